@@ -55,7 +55,7 @@ def main(argv=None) -> int:
     parser.add_argument("--deep-split", type=int, default=P.CompileParams().speech.deep_split)
     parser.add_argument("--theta2", type=float, help="per interaction")
     parser.add_argument("--max-window", type=int)
-    parser.add_argument("--fit", choices=("sum", "mean", "lift"))
+    parser.add_argument("--fit", choices=("sum", "mean", "lift", "cosine"))
     parser.add_argument("--theta4", type=float)
     parser.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "results", "compile_quality.json"))
     args = parser.parse_args(argv)
@@ -117,7 +117,7 @@ def main(argv=None) -> int:
         topic = None
         for _, agent, text, turn in pairs:
             if text:
-                new, _ = interp.topic_estimator.predict(*interp.vectorizer.vector(text))
+                new = interp.estimate_topic(text)
                 topic = new if new is not None else topic
                 n_turns += 1
                 truth = normal.turns[2 * turn].gold["topic"]
@@ -127,6 +127,37 @@ def main(argv=None) -> int:
                 topic = interp.agent_topic[agent]
     topic_state = hits / n_turns if n_turns else 0.0
 
+    # Table 4.5: ambiguous customer actions answered per topic.  An action is ambiguous when most of its
+    # utterances are (gold); an answer is right for a topic when most of its utterances carry that topic's product.
+    ambiguous_share = defaultdict(Counter)
+    carries = defaultdict(Counter)
+    for role in ("customer", "agent"):
+        for (i, k, _), label in zip(utterances[role], actions[role].labels):
+            if label >= 0:
+                g = gold_corpus[i].turns[k].gold
+                aid = actions[role].ids[label]
+                if role == "customer":
+                    ambiguous_share[aid][bool(g.get("ambiguous"))] += 1
+                else:
+                    carries[aid][(g.get("carries") or {}).get("product") or g["topic"]] += 1
+    ambiguous_actions = {a for a, c in ambiguous_share.items() if c[True] > c[False]}
+    table45 = defaultdict(dict)
+    for rule in ruleset.rules:
+        who, topic_cond = rule.condition("customer"), rule.condition("topic")
+        if who is not None and who.value in ambiguous_actions:
+            table45[who.value][topic_cond.value if topic_cond else None] = rule.says
+    per_topic = {a: t for a, t in table45.items() if len({s for s in t.values()}) > 1 and len(t) > 1}
+    right_rules = total_rules = 0
+    for a, by_topic in per_topic.items():
+        for topic, says in by_topic.items():
+            if topic is not None:
+                total_rules += 1
+                right_rules += majority(carries[says.split(P.AT)[0]], share=0.0) == topic_gold.get(topic)
+    table45_shown = right_rules > 0
+    table45_text = []
+    for a in sorted(per_topic, key=lambda a: -actions["customer"].sizes[actions["customer"].ids.index(a)])[:3]:
+        table45_text.append(f"  {a}: " + "; ".join(f"{topic_gold.get(t, 'any') if t else 'any'} -> {s}" for t, s in per_topic[a].items()))
+
     rows_out = [
         ("topics found", len(found), THESIS["topics"]),
         ("topics kept in the rule set (with triggers)", len(ruleset.topics), "-"),
@@ -135,11 +166,15 @@ def main(argv=None) -> int:
         ("utterances clustered", f"{clustered / total:.0%}", "82%"),
         ("matching accuracy, 10-fold CV", f"{matching:.0%}", "91%"),
         ("topic-state accuracy (customer turns)", f"{topic_state:.0%}", "70.3%"),
+        ("ambiguous actions answered per topic (Table 4.5)", f"{len(per_topic)}/{len(ambiguous_actions)}", "-"),
+        ("  their topic rules giving that topic's answer", f"{right_rules}/{total_rules}", "-"),
     ]
     print(f"travel-agent, {args.n} interactions, seed {args.seed}\n")
     print(f"{'':46} {'cuecard':>14} {'thesis':>8}")
     for name, ours, theirs in rows_out:
         print(f"{name:46} {ours!s:>14} {theirs!s:>8}")
+    print("\nTable 4.5, most frequent ambiguous actions with per-topic rules (gold topic -> answer):")
+    print("\n".join(table45_text) or "  none")
     print("\ntopic state (gold -> estimated), most frequent:", ", ".join(f"{g}->{e} {n}" for (g, e), n in confusion.most_common(12)))
     print("\ntopics:", ", ".join(f"{tid} -> {topic_gold[tid]} ({len(m)} actions)" for tid, m in found))
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)

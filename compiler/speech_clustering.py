@@ -20,18 +20,9 @@ from scipy.cluster.hierarchy import linkage
 from scipy.spatial.distance import squareform
 
 from .dynamic_tree_cut import cutree_hybrid
+from .params import SpeechClusteringParams
 
 UNCLUSTERED = -1
-
-
-@dataclass(frozen=True)
-class SpeechClusteringParams:
-    min_cluster_size: int = 5
-    deep_split: int = 2
-    max_mean_distance: float = 0.85  # a cluster whose members are farther apart on average is noise
-    max_assign_distance: float = 0.6  # farther than this from every centroid: unclustered
-    sample_size: int = 25_000
-    seed: int = 0
 
 
 @dataclass(frozen=True)

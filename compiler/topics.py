@@ -2,14 +2,10 @@
 
 The support of a pair of actions is the number of subsequences (contiguous
 windows of 2 to 5 actions) that contain both; a sparse window x action
-incidence matrix W gives all of them at once as W.T @ W.  The thesis's
-thresholds are counts on a 192-interaction corpus (theta1 = 6, theta2 = 90);
-cuecard expresses them per interaction (6/192 and, by default, 20/192 rather
-than 90/192, with seeds taken as communities, see seed_topics; theta4
-defaults to 2 rather than 3, which the thesis chose arbitrarily) and
-multiplies by the corpus size, so they transfer to corpora of other sizes.  theta3 (0.4,
-the minimum Fit) and theta4 (3, how many times better than the second-best
-topic) are ratios and transfer as they are.
+incidence matrix W gives all of them at once as W.T @ W.  The thresholds and
+their defaults are in :mod:`.params`; where cuecard departs from the thesis
+(seeds as communities with a lift condition, Fit on cosine-normalised
+support, theta2 = 20/192, theta4 = 2), the functions below say why.
 """
 
 from __future__ import annotations
@@ -20,23 +16,7 @@ import networkx as nx
 import numpy as np
 from scipy import sparse
 
-THESIS_INTERACTIONS = 192
-
-
-@dataclass(frozen=True)
-class TopicParams:
-    theta1: float = 6 / THESIS_INTERACTIONS  # filter: support count per interaction
-    theta2: float = 20 / THESIS_INTERACTIONS  # seed pairs: support count per interaction (thesis: 90; see README)
-    theta3: float = 0.4  # minimum Fit
-    theta4: float = 2.0  # best Fit / second-best Fit (thesis: 3, "chosen arbitrarily"; see README)
-    min_window: int = 2
-    max_window: int = 5
-    max_iterations: int = 300
-    min_lift: float = 2.0  # cuecard's addition to seeding, see seed_topics
-    fit: str = "mean"  # "sum": equation 4.5.2 as written; "mean": support per member (see fits); "lift": mean lift
-    seeding: str = "communities"  # "components": the thesis's connected components; see seed_topics
-    resolution: float = 1.0  # Louvain resolution when seeding by communities
-
+from .params import THESIS_INTERACTIONS, TopicParams  # noqa: F401 (re-exported)
 
 @dataclass(frozen=True)
 class TopicClustering:
@@ -77,9 +57,11 @@ def fits(support: sparse.csr_matrix, topics: list[set[int]], kind: str = "mean")
     support favours big topics: once one topic is larger than the others,
     every action that touches it fits it best, it grows, and on the
     simulated travel agent it swallowed every other topic (one topic at
-    every theta2 tried).  ``kind="mean"`` divides each topic's share by its
-    size -- the average support per member -- which keeps the criteria
-    (theta3, theta4) and the Add/Remove loop as they are.
+    every theta2 tried; started from the gold topics, too).  ``kind="mean"``
+    divides each topic's share by its size -- the average support per member
+    -- which keeps the criteria (theta3, theta4) and the Add/Remove loop as
+    they are.  ``cluster_topics`` may pass a normalised support matrix (see
+    ``weighted_support``); this function only sums or averages it.
     """
     n = support.shape[0]
     if not topics:
@@ -93,6 +75,35 @@ def fits(support: sparse.csr_matrix, topics: list[set[int]], kind: str = "mean")
     total = to_topic.sum(axis=1, keepdims=True)
     total[total == 0] = 1.0
     return to_topic / total
+
+
+def weighted_support(support: sparse.csr_matrix, windows_with: np.ndarray, n_windows: int, fit: str) -> tuple[sparse.csr_matrix, str]:
+    """The support the Fit is computed on, and how it is aggregated ('sum' or 'mean').
+
+    ``cosine`` (the default) divides the support of a pair by the geometric
+    mean of how many windows hold each action, then averages per member.
+    The opening and closing actions occur in nearly every interaction, so
+    their raw support with whatever stands next to them is high; a
+    package's actions are many and each is rare.  Raw support (``mean``)
+    pulls a package's introductions into the opening topic, lift
+    (support x windows / both counts) over-rewards rare actions that met by
+    chance.  The cosine lies between.  Measured on the simulated travel
+    agent (benchmarks/compile_quality.py, seeds 0 and 1): started from the
+    gold topics, the loop keeps 86% of its clustered actions in the right
+    topic with cosine, 77% with mean; from the seeds, topic-state accuracy
+    53% and 46% with cosine, 51% and 47% with mean, and more ambiguous
+    questions answered per topic (15 and 17 actions, against 15 and 7).
+    """
+    if fit in ("sum", "mean"):
+        return support, fit
+    coo = support.tocoo()
+    if fit == "cosine":
+        data = coo.data / np.sqrt(windows_with[coo.row] * windows_with[coo.col])
+    elif fit == "lift":
+        data = coo.data * n_windows / (windows_with[coo.row] * windows_with[coo.col])
+    else:
+        raise ValueError(f"fit must be 'cosine', 'mean', 'sum' or 'lift', not {fit!r}")
+    return sparse.csr_matrix((data, (coo.row, coo.col)), shape=support.shape), "mean"
 
 
 def _meets(fit_row: np.ndarray, params: TopicParams) -> int | None:
@@ -149,12 +160,7 @@ def cluster_topics(sequences: list[list[int]], n_actions: int, n_interactions: i
     filtered = support.multiply(support >= low).tocsr()
     topics = seed_topics(filtered, windows_with, n_windows, params.theta2 * n_interactions, params.min_lift,
                          params.seeding, params.resolution)
-    kind = params.fit
-    if kind == "lift":  # mean lift per member: frequent topics (opening, closing) stop attracting everything
-        coo = filtered.tocoo()
-        lifted = coo.data * n_windows / (windows_with[coo.row] * windows_with[coo.col])
-        filtered = sparse.csr_matrix((lifted, (coo.row, coo.col)), shape=filtered.shape)
-        kind = "mean"
+    filtered, kind = weighted_support(filtered, windows_with, n_windows, params.fit)
     seen: dict[tuple, int] = {}
     converged = False
     iteration = 0

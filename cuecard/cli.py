@@ -105,13 +105,21 @@ def _add_compile(sub):
     p.add_argument("--force", action="store_true", help="replace an existing output file that does not load")
     p.add_argument("--skip-bad", action="store_true", help="skip malformed corpus records instead of stopping")
     p.add_argument("--show-diff", action="store_true", help="list every added, removed and changed rule")
-    tuning = p.add_argument_group("parameters (defaults: see the README)")
-    tuning.add_argument("--min-cluster-size", type=int, help="Dynamic Tree Cut minimum cluster size (default 5)")
-    tuning.add_argument("--deep-split", type=int, choices=range(5), help="Dynamic Tree Cut deepSplit 0-4 (default 2)")
-    tuning.add_argument("--sample-size", type=int, help="cluster at most this many utterances per role (default 25000)")
-    for name, default in (("theta1", "6/192"), ("theta2", "90/192"), ("theta3", "0.4"), ("theta4", "3"), ("theta5", "0.6")):
-        tuning.add_argument(f"--{name}", type=float, help=f"(default {default}{' per interaction' if name in ('theta1', 'theta2') else ''})")
-    tuning.add_argument("--max-examples", type=int, help="example utterances kept per action (default 20)")
+    from cuecard.compiler.params import CompileParams  # plain dataclasses: cheap to import
+
+    defaults = CompileParams()
+    speech, topics = defaults.speech, defaults.topics
+    tuning = p.add_argument_group("parameters (the README explains each)")
+    tuning.add_argument("--min-cluster-size", type=int, help=f"Dynamic Tree Cut minimum cluster size (default {speech.min_cluster_size})")
+    tuning.add_argument("--deep-split", type=int, choices=range(5), help=f"Dynamic Tree Cut deepSplit 0-4 (default {speech.deep_split})")
+    tuning.add_argument("--sample-size", type=int, help=f"cluster at most this many utterances per role (default {speech.sample_size})")
+    per_interaction = {"theta1": "seed-pair filter", "theta2": "seed pairs"}
+    for name, what in (("theta1", "support filter, per interaction"), ("theta2", "seed pairs' support, per interaction"),
+                       ("theta3", "minimum Fit"), ("theta4", "best Fit over second best"), ("theta5", "P_trans for a topic trigger")):
+        value = getattr(topics, name, None) if name != "theta5" else defaults.theta5
+        shown = f"{value * 192:g}/192" if name in per_interaction else f"{value:g}"
+        tuning.add_argument(f"--{name}", type=float, help=f"{what} (default {shown})")
+    tuning.add_argument("--max-examples", type=int, help=f"example utterances kept per action (default {defaults.max_examples})")
     p.set_defaults(func=cmd_compile)
 
 

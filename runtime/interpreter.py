@@ -257,6 +257,10 @@ class Interpreter:
             moves.append(f"{cause}: {topic or 'none'} -> {target or 'none'}")
         return target
 
+    def estimate_topic(self, text: str | None) -> str | None:
+        """The topic a customer utterance moves the state to, or None (no update), as a turn would."""
+        return self._understand(text).new_topic
+
     def _understand(self, text: str | None) -> "_Heard":
         """Match an utterance to a customer action and estimate the topic it implies."""
         if text is None:
@@ -266,6 +270,9 @@ class Interpreter:
         best, similarity = ranked[0] if ranked else (None, 0.0)
         understood = best is not None and similarity >= self.ruleset.matcher.threshold
         new_topic, probs = self.topic_estimator.predict(indices, weights)
+        if not understood:
+            # an utterance like nothing in the rule set (often recognition noise) is no evidence of a topic
+            new_topic = None
         probabilities = tuple(sorted(probs.items(), key=lambda kv: -kv[1]))
         return _Heard(
             key=best if understood else UNKNOWN,

@@ -1,0 +1,87 @@
+"""The compiler's parameters, one frozen dataclass per stage, validated once.
+
+Kept apart from the stages so that ``cuecard compile --help`` can show the
+defaults without importing numpy, scipy or networkx.  The thesis's
+thresholds are counts on its 192-interaction corpus; theta1 and theta2 are
+stored per interaction and multiplied by the corpus size, so they transfer to
+corpora of other sizes.  Where a default differs from the thesis, the README
+("Departures from the thesis") says why, with the figures measured.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+
+THESIS_INTERACTIONS = 192
+
+FITS = ("cosine", "mean", "sum", "lift")
+SEEDINGS = ("communities", "components")
+
+
+def _check(ok: bool, name: str, value, want: str) -> None:
+    if not ok:
+        raise ValueError(f"{name} must be {want}, not {value!r}")
+
+
+@dataclass(frozen=True)
+class SpeechClusteringParams:
+    min_cluster_size: int = 5
+    deep_split: int = 2
+    max_mean_distance: float = 0.85  # a cluster whose members are farther apart on average is noise
+    max_assign_distance: float = 0.6  # farther than this from every centroid: unclustered
+    sample_size: int = 25_000
+    seed: int = 0
+
+    def __post_init__(self):
+        _check(isinstance(self.min_cluster_size, int) and self.min_cluster_size >= 2, "min_cluster_size", self.min_cluster_size, "an integer >= 2")
+        _check(self.deep_split in range(5), "deep_split", self.deep_split, "0, 1, 2, 3 or 4")
+        _check(0 < self.max_mean_distance <= 2, "max_mean_distance", self.max_mean_distance, "in (0, 2]")
+        _check(0 < self.max_assign_distance <= 2, "max_assign_distance", self.max_assign_distance, "in (0, 2]")
+        _check(isinstance(self.sample_size, int) and self.sample_size >= 10, "sample_size", self.sample_size, "an integer >= 10")
+
+
+@dataclass(frozen=True)
+class TopicParams:
+    theta1: float = 6 / THESIS_INTERACTIONS  # filter: support count per interaction
+    theta2: float = 20 / THESIS_INTERACTIONS  # seed pairs: support count per interaction (thesis: 90)
+    theta3: float = 0.4  # minimum Fit
+    theta4: float = 2.0  # best Fit / second-best Fit (thesis: 3, "chosen arbitrarily")
+    min_window: int = 2
+    max_window: int = 5
+    max_iterations: int = 300
+    min_lift: float = 2.0  # cuecard's addition to seeding, see topics.seed_topics
+    fit: str = "cosine"  # how support enters equation 4.5.2, see topics.fits
+    seeding: str = "communities"  # "components": the thesis's connected components; see topics.seed_topics
+    resolution: float = 1.0  # Louvain resolution when seeding by communities
+
+    def __post_init__(self):
+        for name in ("theta1", "theta2"):
+            _check(getattr(self, name) >= 0, name, getattr(self, name), "a support count per interaction >= 0")
+        _check(0 <= self.theta3 <= 1, "theta3", self.theta3, "a Fit between 0 and 1")
+        _check(self.theta4 >= 1, "theta4", self.theta4, ">= 1 (times better than the second-best topic)")
+        _check(isinstance(self.min_window, int) and isinstance(self.max_window, int) and 2 <= self.min_window <= self.max_window,
+               "window", (self.min_window, self.max_window), "integers with 2 <= min_window <= max_window")
+        _check(self.fit in FITS, "fit", self.fit, " or ".join(map(repr, FITS)))
+        _check(self.seeding in SEEDINGS, "seeding", self.seeding, " or ".join(map(repr, SEEDINGS)))
+        _check(self.max_iterations >= 1, "max_iterations", self.max_iterations, ">= 1")
+
+
+@dataclass(frozen=True)
+class CompileParams:
+    speech: SpeechClusteringParams = field(default_factory=SpeechClusteringParams)
+    topics: TopicParams = field(default_factory=TopicParams)
+    theta5: float = 0.6  # P_trans threshold for a topic trigger
+    min_trigger_count: int = 5  # P_trans from fewer occurrences is chance: no trigger
+    min_support: int = 2  # pairs seen once are pruned
+    max_examples: int = 20  # example utterances kept per action
+    max_alternatives: int = 3
+    min_alternative: float = 0.1
+    evidence: int = 3  # source turns named per rule
+
+    def __post_init__(self):
+        _check(0 < self.theta5 <= 1, "theta5", self.theta5, "a probability in (0, 1]")
+        _check(self.min_support >= 1, "min_support", self.min_support, ">= 1")
+        _check(self.max_examples >= 1, "max_examples", self.max_examples, ">= 1")
+
+    def as_dict(self) -> dict:
+        return asdict(self)
