@@ -238,12 +238,15 @@ def _topics(sequences, catalogue, n_interactions, params: CompileParams, utteran
 
 
 def _topic_name(members, catalogue, taken):
-    """The content word most over-represented in the topic's utterances."""
+    """The content word most over-represented in the topic's (agent) utterances."""
     def words(action):
         return [w for t in (action.says, *action.examples) for w in re.findall(r"[a-z]+", t.lower())
                 if w not in FUNCTION_WORDS and len(w) > 2]
 
-    inside = Counter(w for a in members for w in words(a))
+    # the agent's words name a topic best: a customer's ambiguous questions ("what is the price?") join
+    # package topics by mistake, the agent's answers carry the package's own words
+    speaking = [a for a in members if a.role == "agent"] or members
+    inside = Counter(w for a in speaking for w in words(a))
     overall = Counter(w for a in catalogue.values() if AT not in a.id for w in words(a))
     total_in, total_all = sum(inside.values()) or 1, sum(overall.values()) or 1
     scored = sorted(inside, key=lambda w: (-(inside[w] / total_in) / (overall[w] / total_all) * np.log1p(inside[w]), w))

@@ -33,6 +33,7 @@ def atomic_writer(path: str | os.PathLike):
     """
     path = os.fspath(path)
     folder = os.path.dirname(os.path.abspath(path))
+    os.makedirs(folder, exist_ok=True)  # "-o build/rules.yaml" on a fresh checkout
     fd, tmp = tempfile.mkstemp(prefix=".cuecard-", suffix=".tmp", dir=folder)
     try:
         with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:  # newline="": write exactly what is given

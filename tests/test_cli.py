@@ -157,3 +157,13 @@ def test_simulate_bad_scenario_is_a_clean_error(tmp_path):
     result = cuecard("simulate", str(bad), "-o", str(tmp_path / "o.jsonl"))
     assert result.returncode == 1 and "Traceback" not in result.stderr
     assert "s.yaml:" in result.stderr and not (tmp_path / "o.jsonl").exists()
+
+
+def test_compile_help_shows_the_real_defaults():
+    from cuecard.compiler.params import CompileParams
+
+    defaults = CompileParams()
+    text = " ".join(cuecard("compile", "--help").stdout.split())
+    assert f"(default {defaults.topics.theta2 * 192:g}/192)" in text
+    assert f"best Fit over second best (default {defaults.topics.theta4:g})" in text
+    assert f"minimum cluster size (default {defaults.speech.min_cluster_size})" in text

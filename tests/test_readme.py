@@ -7,7 +7,7 @@ from cuecard.runtime.lint import lint_result
 from cuecard.runtime.loader import check_text, loads
 from cuecard.runtime.interpreter import Interpreter, Session
 
-from helpers import ROOT
+from helpers import ROOT, cuecard
 
 README = open(os.path.join(ROOT, "README.md"), encoding="utf-8").read()
 
@@ -23,6 +23,26 @@ def test_readme_rule_set_loads_and_has_no_lint_errors():
 
 def test_readme_starts_with_the_two_commands():
     blocks = re.findall(r"```sh\n(.*?)```", README, re.S)
-    assert "cuecard chat" in blocks[0] and "pytest" in blocks[1]
+    assert all(f"cuecard {c}" in blocks[0] for c in ("simulate", "compile", "chat")) and "pytest" in blocks[1]
     ci = open(os.path.join(ROOT, ".ci", "run"), encoding="utf-8").read()
     assert "python -m pytest -q" in ci
+
+
+def test_readme_first_command_runs_and_rebuilds_the_committed_rules(tmp_path):
+    """The main job, as the README runs it (minus the set-up), from a folder with no build/ yet.
+
+    Its rule set must be the one committed as rules/compiled/travel_agent.yaml: after a compiler
+    change, rerun the README's command and copy build/travel_agent.yaml there.
+    """
+    first = re.findall(r"```sh\n(.*?)```", README, re.S)[0]
+    steps = [s.strip() for s in first.split("&&") if "cuecard " in s]
+    os.symlink(os.path.join(ROOT, "examples"), tmp_path / "examples")
+    for step in steps:
+        command, _, script = step.partition("<")
+        words = command.split()[1:]  # drop .venv/bin/cuecard: the CLI under test runs as python -m cuecard
+        stdin = open(os.path.join(ROOT, script.strip()), encoding="utf-8").read() if script else None
+        result = cuecard(*words, stdin=stdin, cwd=tmp_path, timeout=600)
+        assert result.returncode == 0, (step, result.stderr)
+    assert "agent> hi there how can i help you today" in result.stdout
+    committed = open(os.path.join(ROOT, "rules", "compiled", "travel_agent.yaml"), encoding="utf-8").read()
+    assert (tmp_path / "build" / "travel_agent.yaml").read_text(encoding="utf-8") == committed

@@ -114,3 +114,11 @@ def test_topic_clustering_finds_topics_and_leaves_out_hubs():
     result = cluster_topics(sequences, 17, 192)
     assert result.topics == ((0, 1, 2, 3, 4), (5, 6, 7, 8, 9), (10, 11, 12, 13, 14))
     assert result.converged
+
+
+@pytest.mark.parametrize("bad", [{"fit": "median"}, {"seeding": "kmeans"}, {"theta3": 1.5}, {"theta4": 0.5}, {"min_window": 1}])
+def test_topic_params_are_validated_once(bad):
+    from cuecard.compiler.params import TopicParams
+
+    with pytest.raises(ValueError, match=next(iter(bad)).replace("min_", "")):
+        TopicParams(**bad)

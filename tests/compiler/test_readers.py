@@ -118,3 +118,9 @@ def test_writes_are_atomic(tmp_path):
         write_corpus(broken(), path)
     assert path.read_text() == "old\n"
     assert os.listdir(tmp_path) == ["c.jsonl"]
+
+
+def test_writes_make_the_output_folder(tmp_path):
+    path = tmp_path / "build" / "deeper" / "c.jsonl"
+    write_corpus([Interaction("a", (Turn("customer", "hi"),))], path)
+    assert path.exists() and os.listdir(path.parent) == ["c.jsonl"]
