@@ -138,8 +138,9 @@ def compile_corpus(interactions, params: CompileParams = CompileParams(), *, nam
     report.artifacts = {"turns": turns, "utterances": utterances, "actions": actions, "sequences": sequences,
                         "topics_found": topic_result[0]}
     compiled = {"corpus": corpus, "corpus_sha256": checksum, "params": params.as_dict(), "counts": report.counts}
+    locations = tuple(dict.fromkeys(a.location for a in ruleset.actions if a.location))  # in order of first use
     ruleset = RuleSet(name=ruleset.name, description=f"Compiled by cuecard from {corpus or 'a corpus'}.", actions=ruleset.actions,
-                      topics=ruleset.topics, rules=ruleset.rules, compiled=tuple(compiled.items()))
+                      topics=ruleset.topics, rules=ruleset.rules, locations=locations, compiled=tuple(compiled.items()))
     return ruleset, report
 
 

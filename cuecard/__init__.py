@@ -12,7 +12,8 @@ The public API, re-exported from the packages that define it:
 - corpora and the compiler (imported on first use, so the runtime stays
   light): :class:`Interaction`, :func:`read_corpus`, :func:`write_corpus`,
   :func:`load_scenario`, :func:`simulate`, :func:`corpus_stats`,
-  :func:`compile_corpus`, :class:`CompileParams`;
+  :func:`compile_corpus`, :class:`CompileParams`, :func:`evaluate` (the
+  offline evaluation, which alone reads gold);
 - errors: :class:`CuecardError` and its subclasses, :class:`Diagnostic`.
 
 >>> import cuecard
@@ -46,6 +47,7 @@ _LAZY = {
     "Interaction": "cuecard.compiler.corpus",
     "compile_corpus": "cuecard.compiler.pipeline",
     "corpus_stats": "cuecard.compiler.corpus_stats",
+    "evaluate": "cuecard.compiler.evaluation.offline",
     "load_scenario": "cuecard.compiler.scenario",
     "read_corpus": "cuecard.compiler.readers",
     "simulate": "cuecard.compiler.simulator",
@@ -93,6 +95,7 @@ __all__ = [
     "compile_corpus",
     "corpus_stats",
     "dump",
+    "evaluate",
     "format_source",
     "get_scorer",
     "lint_file",

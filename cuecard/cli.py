@@ -68,6 +68,20 @@ def _add_schema(sub):
     p.set_defaults(func=cmd_schema)
 
 
+def _add_eval(sub):
+    p = sub.add_parser("eval", help="cross-validate the compiler against baselines on a corpus with gold labels",
+                       description="The thesis's offline evaluation (section 4.6, Table 4.6): each fold compiles its "
+                       "training interactions; every condition answers the held-out customer turns; the gold judges "
+                       "whether each answer carries what the turn needed. Only evaluation reads gold.")
+    p.add_argument("corpus", help="corpus file with gold labels (.jsonl or .csv), e.g. from cuecard simulate")
+    p.add_argument("--folds", default="10", help="number of folds over interactions, or 'loo' for hold-one-out (default 10)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the fold split (default 0)")
+    p.add_argument("--conditions", help="comma-separated subset of: nearest-neighbour, without-state, proposed, oracle-topic")
+    p.add_argument("--json", action="store_true", help="print counts and tests as JSON instead of the table")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(func=cmd_eval)
+
+
 def _add_simulate(sub):
     p = sub.add_parser("simulate", help="simulate a corpus from a scenario file, with gold labels",
                        description="Generate interactions from a scenario (a YAML file, or a bundled name: travel-agent, "
@@ -130,7 +144,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"cuecard {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for add in (_add_compile, _add_chat, _add_lint, _add_test, _add_fmt, _add_schema, _add_simulate, _add_corpus):
+    for add in (_add_compile, _add_chat, _add_lint, _add_test, _add_fmt, _add_schema, _add_simulate, _add_corpus, _add_eval):
         add(sub)
     return parser
 
@@ -321,6 +335,52 @@ def cmd_simulate(args) -> int:
     seconds = time.perf_counter() - start
     print(f"wrote {count} interactions of {scenario.name} (seed {args.seed}) to {args.output} in {seconds:.1f} s", file=sys.stderr)
     return 0
+
+
+def cmd_eval(args) -> int:
+    import time
+
+    from cuecard.compiler.evaluation.offline import evaluate, format_table
+    from cuecard.compiler.readers import read_corpus
+
+    folds = args.folds if args.folds == "loo" else _positive_int(args.folds, "--folds")
+    conditions = [c.strip() for c in args.conditions.split(",") if c.strip()] if args.conditions else None
+    interactions = list(read_corpus(args.corpus))
+    start = time.perf_counter()
+    bar = None
+    if not args.no_progress:
+        from tqdm import tqdm
+
+        from cuecard.compiler.evaluation.conditions import CONDITIONS
+
+        n_folds = len(interactions) if folds == "loo" else folds
+        bar = tqdm(total=n_folds * len(conditions or CONDITIONS), unit=" runs", desc="folds x conditions", file=sys.stderr)
+    try:
+        result = evaluate(interactions, folds=folds, seed=args.seed, conditions=conditions,
+                          progress=(lambda fold, name: bar.update(1)) if bar else None)
+    except ValueError as exc:
+        raise CuecardError(f"{args.corpus}: {exc}") from None
+    finally:
+        if bar:
+            bar.close()
+    seconds = time.perf_counter() - start
+    if args.json:
+        print(json.dumps({"corpus": args.corpus, "folds": result.folds, "seconds": round(seconds, 1),
+                          "counts": result.counts(), "versus_proposed": result.versus()}, indent=2))
+    else:
+        print(format_table(result))
+        print(f"{len(interactions)} interactions, {seconds:.0f} s")
+    return 0
+
+
+def _positive_int(text: str, flag: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise CuecardError(f"{flag} must be a whole number or 'loo', not {text!r}") from None
+    if value < 2:
+        raise CuecardError(f"{flag} must be at least 2")
+    return value
 
 
 def cmd_corpus_stats(args) -> int:

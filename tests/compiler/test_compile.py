@@ -39,6 +39,19 @@ def test_compiled_rule_set_runs_and_has_no_lint_errors(compiled, tmp_path):
     assert dict(ruleset.compiled)["corpus_sha256"]
 
 
+def test_compiled_shop_declares_its_locations_and_lints_clean(tmp_path):
+    """Locations fold into agent actions (thesis 2.5.3); the file must declare every one it uses."""
+    sample = os.path.join(ROOT, "examples", "camera_shop", "corpus.jsonl")
+    ruleset, _ = compile_corpus(list(read_corpus(sample)), name="camera-shop")
+    used = {a.location for a in ruleset.actions if a.location}
+    assert used and set(ruleset.locations) == used
+    path = tmp_path / "shop.yaml"
+    path.write_text(dump(ruleset))
+    assert not [d for d in lint_file(path) if d.severity == "error"]
+    decision = Session(Interpreter(load(path))).say("hello", location=ruleset.locations[0])
+    assert decision.trace.location == ruleset.locations[0]
+
+
 def test_gold_never_changes_the_output(compiled):
     stripped = [strip_gold(i) for i in read_corpus(SAMPLE)]
     again, _ = compile_corpus(stripped, name="travel-agent", corpus="sample.jsonl")

@@ -1,0 +1,16 @@
+"""The systems Table 4.6 compares, one module each, one interface (:mod:`.base`).
+
+A condition is fitted on a fold's training interactions (with what the fold's
+compile made, shared by the rule-based ones) and returns a responder that
+answers a test interaction's customer turns one at a time.
+"""
+
+from .base import Condition, FoldTraining, Responder
+from .nearest_neighbour import NearestNeighbour
+from .oracle_topic import OracleTopic
+from .proposed import Proposed
+from .without_state import WithoutState
+
+CONDITIONS = {c.name: c for c in (NearestNeighbour, WithoutState, Proposed, OracleTopic)}
+
+__all__ = ["CONDITIONS", "Condition", "FoldTraining", "NearestNeighbour", "OracleTopic", "Proposed", "Responder", "WithoutState"]
