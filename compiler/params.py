@@ -70,6 +70,7 @@ class TopicParams:
 class CompileParams:
     speech: SpeechClusteringParams = field(default_factory=SpeechClusteringParams)
     topics: TopicParams = field(default_factory=TopicParams)
+    keyword_weight: float = 0.5  # the keyword block's weight beside the n-grams, clustering and the runtime's matcher alike
     theta5: float = 0.6  # P_trans threshold for a topic trigger
     min_trigger_count: int = 5  # P_trans from fewer occurrences is chance: no trigger
     min_support: int = 2  # pairs seen once are pruned
@@ -79,6 +80,7 @@ class CompileParams:
     evidence: int = 3  # source turns named per rule
 
     def __post_init__(self):
+        _check(0 <= self.keyword_weight <= 10, "keyword_weight", self.keyword_weight, "between 0 and 10")
         _check(0 < self.theta5 <= 1, "theta5", self.theta5, "a probability in (0, 1]")
         _check(self.min_support >= 1, "min_support", self.min_support, ">= 1")
         _check(self.max_examples >= 1, "max_examples", self.max_examples, ">= 1")

@@ -107,7 +107,7 @@ def compile_corpus(interactions, params: CompileParams = CompileParams(), *, nam
     t.summary = f"{len(turns)} interactions, {sum(len(i.turns) for i in turns) // 2} turns"
     utterances = {role: [(i, k, turn.text) for i, inter in enumerate(turns) for k, turn in enumerate(inter.turns)
                          if turn.speaker == role and turn.text] for role in ("customer", "agent")}
-    vectors, t = stages.run("vectors", _vectorize, utterances)
+    vectors, t = stages.run("vectors", _vectorize, utterances, params.keyword_weight)
     t.summary = ", ".join(f"{r}: {m.shape[0]} utterances x {m.shape[1]} features" for r, (_, m) in vectors.items())
     taken: set[str] = {"wait"}
     actions = {}
@@ -140,17 +140,17 @@ def compile_corpus(interactions, params: CompileParams = CompileParams(), *, nam
     compiled = {"corpus": corpus, "corpus_sha256": checksum, "params": params.as_dict(), "counts": report.counts}
     locations = tuple(dict.fromkeys(a.location for a in ruleset.actions if a.location))  # in order of first use
     ruleset = RuleSet(name=ruleset.name, description=f"Compiled by cuecard from {corpus or 'a corpus'}.", actions=ruleset.actions,
-                      topics=ruleset.topics, rules=ruleset.rules, locations=locations, compiled=tuple(compiled.items()))
+                      topics=ruleset.topics, rules=ruleset.rules, matcher=ruleset.matcher, locations=locations, compiled=tuple(compiled.items()))
     return ruleset, report
 
 
 # -- stages -----------------------------------------------------------------------
 
 
-def _vectorize(utterances):
+def _vectorize(utterances, keyword_weight):
     out = {}
     for role, items in utterances.items():
-        vectorizer = UtteranceVectorizer()
+        vectorizer = UtteranceVectorizer(keyword_weight=keyword_weight)
         out[role] = (vectorizer, vectorizer.fit_transform([text for _, _, text in items]))
     return out
 
@@ -291,16 +291,22 @@ def _triggers(sequences, catalogue, topics, params: CompileParams, name):
     for tid, members in topics:
         triggers[tid].extend(a for a in members if a not in triggering and catalogue[a].role == "agent")
     built = tuple(Topic(tid, tuple(members), tuple(sorted(triggers.get(tid, []), key=list(catalogue).index))) for tid, members in topics)
-    return RuleSet(name=name, actions=tuple(catalogue.values()), topics=built)
+    return RuleSet(name=name, actions=tuple(catalogue.values()), topics=built, matcher=_matcher_settings(params))
 
 
 def _rules(draft: RuleSet, turns, sequences, params: CompileParams) -> RuleSet:
-    """Replay the corpus through the runtime's own topic estimator, count, argmax, prune."""
+    """Replay the corpus through the runtime's own topic estimator (in hindsight, see below), count, argmax, prune."""
     interp = Interpreter(draft, scorers=[])
     agent_topic = interp.agent_topic
     stateful: dict[tuple, Counter] = defaultdict(Counter)
     stateless: dict[str, Counter] = defaultdict(Counter)
     evidence: dict[tuple, list] = defaultdict(list)
+    # The rules are counted in hindsight: when the agent's reply is an action of a topic, the turn was about
+    # that topic whatever the estimator said.  The runtime still estimates the topic as it goes; this only
+    # keeps the estimator's mistakes out of what the rules learn.  Measured (benchmarks/compile_quality.py):
+    # ambiguous actions with per-topic rules 15 -> 20 (seed 0) and 17 -> 25 (seed 1), the share of those rules
+    # giving the topic's own answer 60% -> 70% and 54% -> 67%; oracle-topic on ambiguous turns 31% -> 35%.
+    member_topic = {a: t.id for t in draft.topics for a in t.actions}
     for inter, pairs in zip(turns, sequences):
         topic = None
         for key, agent, text, turn in pairs:
@@ -308,6 +314,7 @@ def _rules(draft: RuleSet, turns, sequences, params: CompileParams) -> RuleSet:
                 new = interp.estimate_topic(text)
                 topic = new if new is not None else topic
             if agent is not None:
+                topic = member_topic.get(agent, topic)
                 stateful[(key, topic)][agent] += 1
                 stateless[key][agent] += 1
                 if len(evidence[(key, topic)]) < params.evidence:
@@ -360,7 +367,7 @@ def _trimmed(draft: RuleSet, rules) -> RuleSet:
     heard = {c.value for r in rules for c in r.conditions if c.kind == "customer"}
     keep = [a for a in draft.actions if (a.role == "agent" and a.id in said) or (a.role == "customer" and a.id in heard)]
     kept_ids = {a.id for a in keep}
-    keep = _consistent_examples(keep)
+    keep = _consistent_examples(keep, draft.matcher)
     topics = []
     for t in draft.topics:
         triggers = tuple(a for a in t.triggers if a in kept_ids)
@@ -368,10 +375,15 @@ def _trimmed(draft: RuleSet, rules) -> RuleSet:
             topics.append(Topic(t.id, tuple(a for a in t.actions if a in kept_ids), triggers))
     topic_ids = {t.id for t in topics}
     rules = tuple(r for r in rules if not r.condition("topic") or r.condition("topic").value in topic_ids)
-    return RuleSet(name=draft.name, actions=tuple(keep), topics=tuple(topics), rules=rules)
+    return RuleSet(name=draft.name, actions=tuple(keep), topics=tuple(topics), rules=rules, matcher=draft.matcher)
 
 
-def _consistent_examples(actions, rounds: int = 10):
+def _matcher_settings(params: CompileParams) -> MatcherSettings:
+    """The runtime matches with the vectors the compiler clustered with."""
+    return MatcherSettings(keyword_weight=params.keyword_weight)
+
+
+def _consistent_examples(actions, settings: MatcherSettings, rounds: int = 10):
     """Drop examples the matcher would give to another action, and examples listed twice."""
     seen = set()
     cleaned = []
@@ -387,7 +399,7 @@ def _consistent_examples(actions, rounds: int = 10):
     for _ in range(rounds):
         if not customers:
             break
-        vectorizer, matcher, _, _ = fit_matcher(customers, MatcherSettings())  # exactly what the runtime will fit
+        vectorizer, matcher, _, _ = fit_matcher(customers, settings)  # exactly what the runtime will fit
         changed = False
         fixed = []
         for a in customers:

@@ -24,6 +24,7 @@ compiled:
       fit: cosine
       seeding: communities
       resolution: 1.0
+    keyword_weight: 0.5
     theta5: 0.6
     min_trigger_count: 5
     min_support: 2
@@ -39,7 +40,7 @@ compiled:
     customer_clustered: 0.9157
     agent_clustered: 0.8877
     topics: 5
-    rules: 183
+    rules: 200
 actions:
   thanks_for_your_help:
     role: customer
@@ -3475,6 +3476,24 @@ rules:
       - travel-agent-0-000001#22
       - travel-agent-0-000001#34
       - travel-agent-0-000001#35
+  - rule: IF customer oh_nice, topic wonderful THEN say okay_that_s_a_great_choice
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000004#14
+      - travel-agent-0-000017#5
+      - travel-agent-0-000067#11
+  - rule: IF customer oh_nice, topic help THEN say great_let_me_help_you_with
+    support: 2
+    probability: 0.5
+    alternatives:
+      is_there_anything_else_you_would: 0.5
+    source: compiled
+    evidence:
+      - travel-agent-0-000019#4
+      - travel-agent-0-000021#4
+      - travel-agent-0-000059#0
   - rule: IF customer oh_nice, topic icebergs THEN say do_you_have_any_other_questions
     support: 3
     probability: 1.0
@@ -3482,7 +3501,7 @@ rules:
     evidence:
       - travel-agent-0-000021#12
       - travel-agent-0-000049#5
-      - travel-agent-0-000088#6
+      - travel-agent-0-000094#11
   - rule: IF customer hey THEN say good_morning_what_can_i_do
     support: 8
     probability: 0.3333
@@ -3494,6 +3513,14 @@ rules:
       - travel-agent-0-000005#0
       - travel-agent-0-000013#0
       - travel-agent-0-000014#0
+  - rule: IF customer hey, topic wonderful THEN say of_course_here_is_a_brochure
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000128#10
+      - travel-agent-0-000139#9
+      - travel-agent-0-000179#31
   - rule: IF customer hi THEN say hi_how_can_i_help
     support: 7
     probability: 0.3333
@@ -3528,6 +3555,14 @@ rules:
       - travel-agent-0-000001#27
       - travel-agent-0-000001#29
       - travel-agent-0-000013#3
+  - rule: IF customer how_long_is_that_trip, topic wonderful THEN say sure_come_back_any_time
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000043#10
+      - travel-agent-0-000141#9
+      - travel-agent-0-000150#4
   - rule: IF customer how_long_is_that_trip, topic thousand THEN say it_lasts_five_nights_just_so
     support: 2
     probability: 0.5
@@ -3538,14 +3573,20 @@ rules:
       - travel-agent-0-000001#27
       - travel-agent-0-000001#29
       - travel-agent-0-000020#8
-  - rule: IF customer how_long_is_that_trip, topic own THEN say fourteen_nights
+  - rule: IF customer how_long_is_that_trip, topic icebergs THEN say the_trip_is_ten_days
     support: 2
-    probability: 0.5
-    alternatives:
-      the_trip_is_ten_days: 0.5
+    probability: 1.0
     source: compiled
     evidence:
+      - travel-agent-0-000013#3
       - travel-agent-0-000022#12
+      - travel-agent-0-000179#19
+  - rule: IF customer how_long_is_that_trip, topic own THEN say fourteen_nights
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000033#3
       - travel-agent-0-000046#5
       - travel-agent-0-000054#6
   - rule: IF customer thank_you_goodbye THEN say thanks_for_stopping_by
@@ -3579,6 +3620,14 @@ rules:
       - travel-agent-0-000008#6
       - travel-agent-0-000016#7
       - travel-agent-0-000021#9
+  - rule: IF customer what_comes_with_that_one, topic icebergs THEN say that_includes_flights_the_camel_caravan
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000040#21
+      - travel-agent-0-000095#6
+      - travel-agent-0-000148#4
   - rule: IF customer hello_how_are_you THEN say good_morning_what_can_i_do
     support: 10
     probability: 0.5
@@ -3681,6 +3730,14 @@ rules:
       - travel-agent-0-000008#0
       - travel-agent-0-000011#6
       - travel-agent-0-000018#12
+  - rule: IF customer uh_huh, topic help THEN say okay_i_see
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000008#0
+      - travel-agent-0-000011#6
+      - travel-agent-0-000031#1
   - rule: IF customer uh_huh, topic thousand THEN say anything_else
     support: 3
     probability: 0.5
@@ -3718,8 +3775,8 @@ rules:
     source: compiled
     evidence:
       - travel-agent-0-000031#5
-      - travel-agent-0-000037#10
       - travel-agent-0-000111#4
+      - travel-agent-0-000128#5
   - rule: IF customer okay_and_how_long_is_the THEN say that_is_ten_days
     support: 4
     probability: 0.3333
@@ -3778,20 +3835,22 @@ rules:
       - travel-agent-0-000004#6
   - rule: IF customer what_do_i_get_with_that, topic icebergs THEN say you_get_flights_a_central_hotel
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      your_cabin_all_meals_and_the: 0.5
     source: compiled
     evidence:
-      - travel-agent-0-000013#4
       - travel-agent-0-000062#8
-      - travel-agent-0-000112#11
+      - travel-agent-0-000074#4
+      - travel-agent-0-000094#6
   - rule: IF customer what_do_i_get_with_that, topic own THEN say it_comes_with_flights_a_central
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - travel-agent-0-000039#6
       - travel-agent-0-000040#16
-      - travel-agent-0-000094#6
+      - travel-agent-0-000139#7
+      - travel-agent-0-000144#9
   - rule: IF customer and_the_length_of_that_one THEN say it_lasts_five_nights
     support: 2
     probability: 0.25
@@ -3863,14 +3922,30 @@ rules:
       - travel-agent-0-000002#5
       - travel-agent-0-000007#1
       - travel-agent-0-000018#11
+  - rule: IF customer what_is_included_in_that_one, topic thousand THEN say it_costs_eight_thousand_dollars
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000018#11
+      - travel-agent-0-000055#10
+      - travel-agent-0-000088#7
+  - rule: IF customer what_is_included_in_that_one, topic icebergs THEN say your_cabin_all_meals_and_the
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000075#4
+      - travel-agent-0-000134#7
+      - travel-agent-0-000179#12
   - rule: IF customer what_is_included_in_that_one, topic own THEN say that_includes_flights_a_central_hotel
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000002#5
-      - travel-agent-0-000055#10
-      - travel-agent-0-000179#14
+      - travel-agent-0-000180#8
+      - travel-agent-0-000191#5
   - rule: IF customer what_trips_do_you_have THEN say we_have_three_packages_the_sahara
     support: 9
     probability: 0.4286
@@ -3905,6 +3980,14 @@ rules:
       - travel-agent-0-000015#5
       - travel-agent-0-000042#6
       - travel-agent-0-000050#2
+  - rule: IF customer what_is_there_to_do_on, topic icebergs THEN say penguin_watching_kayaking_among_icebergs_and
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000102#9
+      - travel-agent-0-000116#10
+      - travel-agent-0-000121#7
   - rule: IF customer i_need_some_time_to_decide THEN say sure_come_back_any_time
     support: 6
     probability: 0.6
@@ -3946,6 +4029,14 @@ rules:
       - travel-agent-0-000012#3
       - travel-agent-0-000118#4
       - travel-agent-0-000122#8
+  - rule: IF customer where_exactly_is_that, topic icebergs THEN say you_would_be_in_the_antarctic
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000023#7
+      - travel-agent-0-000146#6
+      - travel-agent-0-000148#6
   - rule: IF customer can_you_tell_me_more_about THEN say the_sahara_desert_trip_takes_you
     support: 6
     probability: 0.4286
@@ -3976,7 +4067,7 @@ rules:
     evidence:
       - travel-agent-0-000009#4
       - travel-agent-0-000078#2
-      - travel-agent-0-000095#2
+      - travel-agent-0-000088#8
   - rule: IF customer hmm_okay, topic own THEN say is_there_anything_else_you_would
     support: 3
     probability: 0.6
@@ -4046,14 +4137,6 @@ rules:
       - travel-agent-0-000001#26
       - travel-agent-0-000013#2
       - travel-agent-0-000040#24
-  - rule: IF customer does_that_trip_include_meals, topic icebergs THEN say you_get_your_cabin_all_meals
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000040#24
-      - travel-agent-0-000066#2
-      - travel-agent-0-000102#10
   - rule: IF customer does_that_trip_include_meals, topic own THEN say you_get_flights_a_central_hotel
     support: 2
     probability: 1.0
@@ -4061,7 +4144,7 @@ rules:
     evidence:
       - travel-agent-0-000055#7
       - travel-agent-0-000056#12
-      - travel-agent-0-000173#10
+      - travel-agent-0-000080#4
   - rule: IF customer my_budget_is_pretty_small THEN say great_let_me_help_you_with
     support: 3
     probability: 0.375
@@ -4085,6 +4168,13 @@ rules:
       - travel-agent-0-000024#1
       - travel-agent-0-000025#3
       - travel-agent-0-000038#3
+  - rule: IF customer so_where_is_that_one, topic own THEN say it_goes_to_central_london_in
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000038#7
+      - travel-agent-0-000040#12
   - rule: IF customer okay THEN say anything_else
     support: 7
     probability: 0.3889
@@ -4182,14 +4272,16 @@ rules:
       - travel-agent-0-000002#2
       - travel-agent-0-000015#3
       - travel-agent-0-000018#3
-  - rule: IF customer um_how_long_would_the_trip, topic help THEN say it_lasts_five_nights
+  - rule: IF customer um_how_long_would_the_trip, topic own THEN say it_lasts_five_nights
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      that_is_five_nights: 0.5
     source: compiled
     evidence:
       - travel-agent-0-000002#2
-      - travel-agent-0-000018#3
-      - travel-agent-0-000062#6
+      - travel-agent-0-000053#8
+      - travel-agent-0-000126#6
   - rule: IF customer let_s_book_the_sahara THEN say great_choice_i_ll_book_it
     support: 4
     probability: 0.4
@@ -4233,14 +4325,14 @@ rules:
       - travel-agent-0-000001#28
       - travel-agent-0-000018#10
       - travel-agent-0-000036#4
-  - rule: IF customer so_uh_what_does_that_trip, topic help THEN say twelve_hundred_dollars_in_total
+  - rule: IF customer so_uh_what_does_that_trip, topic icebergs THEN say that_is_eight_thousand_dollars
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - travel-agent-0-000036#4
-      - travel-agent-0-000040#15
-      - travel-agent-0-000052#6
+      - travel-agent-0-000089#8
+      - travel-agent-0-000094#12
+      - travel-agent-0-000111#8
   - rule: IF customer what_can_i_do_on_the THEN say the_highlights_are_penguin_watching_kayaking
     support: 3
     probability: 0.4286
@@ -4408,17 +4500,17 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
-      - travel-agent-0-000034#3
       - travel-agent-0-000071#6
       - travel-agent-0-000095#4
+      - travel-agent-0-000171#8
   - rule: IF customer is_it_a_group_trip, topic own THEN say you_travel_on_your_own_with
-    support: 2
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000002#3
+      - travel-agent-0-000034#3
       - travel-agent-0-000173#8
-      - travel-agent-0-000181#18
   - rule: IF customer okay_how_much_is_the_trip THEN say it_costs_twelve_hundred_dollars
     support: 3
     probability: 0.3333
@@ -4438,7 +4530,15 @@ rules:
     evidence:
       - travel-agent-0-000114#2
       - travel-agent-0-000149#5
-      - travel-agent-0-000167#1
+      - travel-agent-0-000176#3
+  - rule: IF customer okay_how_much_is_the_trip, topic thousand THEN say that_is_three_thousand_dollars_so
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000001#18
+      - travel-agent-0-000001#19
+      - travel-agent-0-000162#5
   - rule: IF customer who_else_goes_on_the_trip THEN say you_travel_on_your_own_with
     support: 3
     probability: 0.2727
@@ -4529,14 +4629,6 @@ rules:
       - travel-agent-0-000043#9
       - travel-agent-0-000053#6
       - travel-agent-0-000067#10
-  - rule: IF customer where_does_the_trip_go, topic own THEN say it_goes_to_central_london_in_2
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000053#6
-      - travel-agent-0-000067#10
-      - travel-agent-0-000191#12
   - rule: IF customer where_exactly_is_this_one THEN say that_is_the_antarctic_peninsula_sailing
     support: 2
     probability: 1.0
@@ -4574,12 +4666,13 @@ rules:
       - travel-agent-0-000001#33
       - travel-agent-0-000006#2
   - rule: IF customer who_would_i_be_with_on_2, topic own THEN say you_travel_on_your_own_with
-    support: 2
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000001#33
       - travel-agent-0-000105#4
+      - travel-agent-0-000190#6
   - rule: IF customer will_there_be_other_people_on_3 THEN say you_travel_on_your_own_with
     support: 3
     probability: 0.6
@@ -4623,6 +4716,14 @@ rules:
       - travel-agent-0-000025#2
       - travel-agent-0-000028#9
       - travel-agent-0-000057#4
+  - rule: IF customer can_you_tell_me_more_about_2, topic icebergs THEN say sure_the_antarctic_cruise_visits_the
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000025#2
+      - travel-agent-0-000057#4
+      - travel-agent-0-000157#5
   - rule: IF customer let_s_book_the_trip_to THEN say wonderful_let_s_get_you_booked
     support: 6
     probability: 0.5455
@@ -4674,14 +4775,14 @@ rules:
       - travel-agent-0-000012#16
       - travel-agent-0-000023#5
       - travel-agent-0-000037#14
-  - rule: IF customer how_much_does_that_cost, topic thousand THEN say that_is_three_thousand_dollars
+  - rule: IF customer how_much_does_that_cost, topic icebergs THEN say that_is_eight_thousand_dollars
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - travel-agent-0-000037#14
+      - travel-agent-0-000023#5
       - travel-agent-0-000153#6
-      - travel-agent-0-000182#12
+      - travel-agent-0-000181#10
   - rule: IF customer how_much_does_that_cost, topic own THEN say the_price_is_twelve_hundred_dollars
     support: 2
     probability: 1.0
@@ -4689,6 +4790,7 @@ rules:
     evidence:
       - travel-agent-0-000051#3
       - travel-agent-0-000056#9
+      - travel-agent-0-000090#3
   - rule: IF customer so_what_would_i_do_on_2 THEN say there_is_museums_a_west_end
     support: 2
     probability: 1.0
@@ -4742,7 +4844,7 @@ rules:
     evidence:
       - travel-agent-0-000103#8
       - travel-agent-0-000132#4
-      - travel-agent-0-000181#17
+      - travel-agent-0-000151#8
   - rule: IF customer who_would_i_be_with_on_3 THEN say you_travel_on_your_own_with
     support: 3
     probability: 0.6
@@ -4781,6 +4883,14 @@ rules:
       - travel-agent-0-000023#8
       - travel-agent-0-000051#9
       - travel-agent-0-000066#6
+  - rule: IF customer what_do_i_get_with_this, topic icebergs THEN say that_includes_flights_the_camel_caravan
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000023#8
+      - travel-agent-0-000051#9
+      - travel-agent-0-000066#6
   - rule: IF customer what_about_the_sahara_desert THEN say sure_the_sahara_desert_trip_visits
     support: 3
     probability: 0.4286
@@ -4814,6 +4924,13 @@ rules:
       - travel-agent-0-000002#11
       - travel-agent-0-000069#14
       - travel-agent-0-000084#1
+  - rule: IF customer i_m_not_sure_what_i, topic wonderful THEN say bye_have_a_nice_day
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000002#11
+      - travel-agent-0-000069#14
   - rule: IF customer is_that_one_a_group_trip THEN say you_travel_on_your_own_with
     support: 3
     probability: 1.0
@@ -4852,6 +4969,14 @@ rules:
       - travel-agent-0-000015#7
       - travel-agent-0-000019#16
       - travel-agent-0-000022#2
+  - rule: IF customer what_is_included_in_this_package, topic icebergs THEN say your_cabin_all_meals_and_the
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000022#2
+      - travel-agent-0-000042#3
+      - travel-agent-0-000120#4
   - rule: IF customer what_do_i_get_with_the THEN say it_comes_with_flights_a_central
     support: 2
     probability: 1.0
@@ -4997,6 +5122,14 @@ rules:
       - travel-agent-0-000022#7
       - travel-agent-0-000024#7
       - travel-agent-0-000065#3
+  - rule: IF customer so_where_is_it, topic thousand THEN say it_goes_to_the_sahara_desert
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000022#7
+      - travel-agent-0-000024#7
+      - travel-agent-0-000131#5
   - rule: IF customer how_much_does_the_trip_cost THEN say that_is_eight_thousand_dollars
     support: 2
     probability: 1.0
@@ -5201,40 +5334,57 @@ rules:
       - travel-agent-0-000001#20
   - rule: IF unknown, topic wonderful THEN say thanks_for_stopping_by
     support: 5
-    probability: 1.0
+    probability: 0.3125
+    alternatives:
+      great_choice_i_ll_book_it: 0.25
+      okay_that_s_a_great_choice: 0.25
+      wonderful_let_s_get_you_booked: 0.1875
     source: compiled
     evidence:
+      - travel-agent-0-000007#0
       - travel-agent-0-000010#1
       - travel-agent-0-000017#8
-      - travel-agent-0-000033#7
-  - rule: IF unknown, topic help THEN say the_sahara_desert_trip_takes_you
-    support: 5
-    probability: 0.0893
+  - rule: IF unknown, topic help THEN say good_morning_what_can_i_do
+    support: 6
+    probability: 0.0968
     source: compiled
     evidence:
       - travel-agent-0-000001#14
-      - travel-agent-0-000001#20
       - travel-agent-0-000004#3
-  - rule: IF unknown, topic thousand THEN say is_there_anything_else_you_would
-    support: 2
-    probability: 0.2
+      - travel-agent-0-000006#0
+  - rule: IF unknown, topic thousand THEN say you_will_be_with_a_group_2
+    support: 3
+    probability: 0.2308
     alternatives:
-      okay_that_s_a_great_choice: 0.2
-      there_is_camel_trekking_sandboarding_and: 0.2
-      there_is_museums_a_west_end: 0.2
+      is_there_anything_else_you_would: 0.1538
+      it_costs_three_thousand_dollars: 0.1538
+      the_sahara_desert_in_morocco_starting: 0.1538
     source: compiled
     evidence:
       - travel-agent-0-000001#9
+      - travel-agent-0-000001#20
       - travel-agent-0-000014#6
-      - travel-agent-0-000016#6
-  - rule: IF unknown, topic icebergs THEN say it_is_about_a_hundred_passengers
-    support: 3
-    probability: 0.4286
+  - rule: IF unknown, topic icebergs THEN say penguin_watching_kayaking_among_icebergs_and
+    support: 4
+    probability: 0.3636
     alternatives:
-      okay_that_s_a_great_choice: 0.2857
-      the_trip_is_fourteen_nights: 0.2857
+      it_is_about_a_hundred_passengers: 0.2727
+      sure_the_antarctic_cruise_visits_the: 0.1818
+      the_trip_is_fourteen_nights: 0.1818
     source: compiled
     evidence:
+      - travel-agent-0-000005#1
       - travel-agent-0-000012#5
       - travel-agent-0-000018#9
-      - travel-agent-0-000020#7
+  - rule: IF unknown, topic own THEN say you_travel_on_your_own_with
+    support: 4
+    probability: 0.2667
+    alternatives:
+      do_you_have_any_other_questions: 0.2
+      is_there_anything_else_you_would: 0.1333
+      it_comes_with_flights_a_central: 0.1333
+    source: compiled
+    evidence:
+      - travel-agent-0-000015#6
+      - travel-agent-0-000019#3
+      - travel-agent-0-000029#5
