@@ -257,6 +257,10 @@ class Interpreter:
             moves.append(f"{cause}: {topic or 'none'} -> {target or 'none'}")
         return target
 
+    def customer_key(self, text: str | None) -> str:
+        """The customer action the rules see for ``text``: an action id, ``<unknown>`` or ``<silence>``."""
+        return self._understand(text).key
+
     def estimate_topic(self, text: str | None) -> str | None:
         """The topic a customer utterance moves the state to, or None (no update), as a turn would."""
         return self._understand(text).new_topic

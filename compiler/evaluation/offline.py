@@ -99,7 +99,7 @@ def fold_training(train, params: CompileParams) -> FoldTraining:
             if aid in topic_of and gold.get("topic"):
                 topic_votes[topic_of[aid]][gold["topic"]] += 1
     topic_gold = {t: c.most_common(1)[0][0] for t, c in topic_votes.items() if c}
-    return FoldTraining(normal, ruleset, ActionInformation.from_members(members), topic_gold)
+    return FoldTraining(normal, ruleset, ActionInformation.from_members(members), topic_gold, report)
 
 
 def evaluate(interactions, *, folds: int | str = 10, seed: int = 0, conditions=None, params: CompileParams | None = None,

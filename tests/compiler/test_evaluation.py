@@ -75,19 +75,21 @@ def trivial():
 def test_each_condition_learns_a_trivial_corpus(trivial):
     _, result = trivial
     counts = result.counts()
-    assert set(counts) == {"nearest-neighbour", "without-state", "proposed", "oracle-topic"}
+    assert set(counts) == {"nearest-neighbour", "without-state", "nmf-topic", "proposed", "oracle-topic"}
     judged = {c: by["all"][1] for c, by in counts.items()}
     assert len(set(judged.values())) == 1 and judged["proposed"] > 300  # every condition answers the same turns
     for condition, by in counts.items():
         ok, n = by["unambiguous"]
         assert ok / n >= 0.85, (condition, ok, n)
         assert by["ambiguous"][1] + by["unambiguous"][1] == by["all"][1]
+    # handed the true topic, the rules must do better on ambiguous turns than with no topic at all
+    assert counts["oracle-topic"]["ambiguous"][0] > counts["without-state"]["ambiguous"][0]
 
 
 def test_chi_squared_against_proposed(trivial):
     _, result = trivial
     tests = result.versus()
-    assert set(tests) == {"nearest-neighbour", "without-state", "oracle-topic"}
+    assert set(tests) == {"nearest-neighbour", "without-state", "nmf-topic", "oracle-topic"}
     for by in tests.values():
         assert set(by) == set(SUBSETS) and all(0.0 <= p <= 1.0 for _, p in by.values())
 

@@ -7,10 +7,11 @@ answers a test interaction's customer turns one at a time.
 
 from .base import Condition, FoldTraining, Responder
 from .nearest_neighbour import NearestNeighbour
+from .nmf_topic import NmfTopic
 from .oracle_topic import OracleTopic
 from .proposed import Proposed
 from .without_state import WithoutState
 
-CONDITIONS = {c.name: c for c in (NearestNeighbour, WithoutState, Proposed, OracleTopic)}
+CONDITIONS = {c.name: c for c in (NearestNeighbour, WithoutState, NmfTopic, Proposed, OracleTopic)}
 
-__all__ = ["CONDITIONS", "Condition", "FoldTraining", "NearestNeighbour", "OracleTopic", "Proposed", "Responder", "WithoutState"]
+__all__ = ["CONDITIONS", "Condition", "FoldTraining", "NearestNeighbour", "NmfTopic", "OracleTopic", "Proposed", "Responder", "WithoutState"]

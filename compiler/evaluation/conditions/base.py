@@ -16,6 +16,7 @@ class FoldTraining:
     ruleset: object  # the compiled RuleSet
     information: ActionInformation  # agent action -> what it carries
     topic_gold: dict  # compiled topic id -> the gold topic most of its members' utterances had
+    report: object = None  # the fold's CompileReport (its artifacts: sequences, turns, actions)
 
     def compiled_topic(self, gold_topic: str | None) -> str | None:
         """The compiled topic standing for ``gold_topic`` (the oracle's state), or None."""
