@@ -76,7 +76,7 @@ def _add_eval(sub):
     p.add_argument("corpus", help="corpus file with gold labels (.jsonl or .csv), e.g. from cuecard simulate")
     p.add_argument("--folds", default="10", help="number of folds over interactions, or 'loo' for hold-one-out (default 10)")
     p.add_argument("--seed", type=int, default=0, help="seed of the fold split (default 0)")
-    p.add_argument("--conditions", help="comma-separated subset of: nearest-neighbour, without-state, nmf-topic, proposed, oracle-topic (default: all)")
+    p.add_argument("--conditions", help="comma-separated subset of: nearest-neighbour, without-state, nmf-topic, rnn, lstm, proposed, oracle-topic (default: all)")
     p.add_argument("--json", action="store_true", help="print counts and tests as JSON instead of the table")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_eval)

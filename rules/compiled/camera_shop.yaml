@@ -24,6 +24,7 @@ compiled:
       fit: cosine
       seeding: communities
       resolution: 1.0
+    keyword_weight: 0.5
     theta5: 0.6
     min_trigger_count: 5
     min_support: 2
@@ -39,7 +40,7 @@ compiled:
     customer_clustered: 0.8993
     agent_clustered: 0.8492
     topics: 4
-    rules: 823
+    rules: 839
 locations:
   - counter
   - middle
@@ -13290,6 +13291,22 @@ rules:
       - camera-shop-0-000015#1
       - camera-shop-0-000044#1
       - camera-shop-0-000049#1
+  - rule: IF customer hello, topic time THEN say sure_take_your_time-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000258#6
+      - camera-shop-0-000375#4
+      - camera-shop-0-000519#14
+  - rule: IF customer hello, topic popular THEN say let_me_introduce_the_sony-at-sony
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000185#2
+      - camera-shop-0-001255#3
+      - camera-shop-0-001262#3
   - rule: IF customer good_afternoon THEN say welcome_how_can_i_help-at-middle
     support: 52
     probability: 0.2364
@@ -13302,14 +13319,6 @@ rules:
       - camera-shop-0-000000#1
       - camera-shop-0-000011#1
       - camera-shop-0-000016#1
-  - rule: IF customer good_afternoon, topic time THEN say hello_can_i_help_you-at-middle
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000166#1
-      - camera-shop-0-000168#1
-      - camera-shop-0-000534#1
   - rule: IF customer hi_there THEN say hi_are_you_looking_for_anything-at-middle
     support: 52
     probability: 0.2667
@@ -13523,6 +13532,13 @@ rules:
       - camera-shop-0-000002#1
       - camera-shop-0-000007#2
       - camera-shop-0-000032#22
+  - rule: IF customer i_m_just_browsing, topic popular THEN say this_is_the_canon_it_is-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000966#5
+      - camera-shop-0-001251#16
   - rule: IF customer and_can_i_take_long_exposure THEN say no_it_is_not_able_to-at-nikon
     support: 8
     probability: 0.1818
@@ -13547,6 +13563,22 @@ rules:
       - camera-shop-0-000012#22
       - camera-shop-0-000023#1
       - camera-shop-0-000023#3
+  - rule: IF customer i_often_travel_between_tokyo_and, topic time THEN say thanks_for_stopping_by-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000012#22
+      - camera-shop-0-000241#9
+      - camera-shop-0-000368#6
+  - rule: IF customer i_often_travel_between_tokyo_and, topic popular THEN say let_me_introduce_the_sony-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000313#8
+      - camera-shop-0-001415#23
+      - camera-shop-0-001559#11
   - rule: IF customer just_looking_thanks THEN say no_problem_i_ll_be_at-at-middle
     support: 16
     probability: 0.32
@@ -13594,6 +13626,23 @@ rules:
       - camera-shop-0-000014#4
       - camera-shop-0-000024#2
       - camera-shop-0-000050#4
+  - rule: IF customer tell_make_about_the, topic three THEN say okay_i_see-at-counter
+    support: 2
+    probability: 0.5
+    alternatives:
+      welcome_how_can_i_help-at-middle: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000050#4
+      - camera-shop-0-000628#1
+      - camera-shop-0-000924#6
+  - rule: IF customer tell_make_about_the, topic problem THEN say this_is_the_nikon_it_is-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000024#2
+      - camera-shop-0-000845#3
   - rule: IF customer i_m_an_expert_user THEN say sure_i_have_just_the_thing-at-middle
     support: 8
     probability: 0.2759
@@ -13699,6 +13748,14 @@ rules:
       - camera-shop-0-000005#6
       - camera-shop-0-000028#2
       - camera-shop-0-000100#2
+  - rule: IF customer mostly_simple_snapshots, topic time THEN say not_really_no-at-canon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000318#4
+      - camera-shop-0-000369#10
+      - camera-shop-0-001312#5
   - rule: IF customer for_family_pictures THEN say great_let_s_have_a_look-at-middle
     support: 6
     probability: 0.25
@@ -13758,6 +13815,14 @@ rules:
       - camera-shop-0-000074#3
       - camera-shop-0-000239#5
       - camera-shop-0-000241#5
+  - rule: IF customer tell_me_about_this_nikon, topic popular THEN say the_canon_is_one_of_our-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000239#5
+      - camera-shop-0-000584#4
+      - camera-shop-0-000701#2
   - rule: IF customer can_you_tell_me_about_the THEN say the_canon_is_one_of_our-at-canon
     support: 11
     probability: 0.3235
@@ -13894,6 +13959,14 @@ rules:
       - camera-shop-0-000066#2
       - camera-shop-0-000241#8
       - camera-shop-0-000267#1
+  - rule: IF customer thanks, topic three THEN say good_afternoon_how_can_i_help-at-middle
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000267#1
+      - camera-shop-0-000656#1
+      - camera-shop-0-000943#3
   - rule: IF customer tell_me_about_the_sony_alpha THEN say the_sony_is_one_of_our-at-sony
     support: 12
     probability: 0.4444
@@ -14006,6 +14079,14 @@ rules:
       - camera-shop-0-000173#10
       - camera-shop-0-000182#2
       - camera-shop-0-000215#1
+  - rule: IF customer think_her_which, topic time THEN say thank_you_for_coming-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000173#10
+      - camera-shop-0-000182#2
+      - camera-shop-0-000215#1
   - rule: IF customer nothing_fancy_just_everyday_photos THEN say sure_i_have_just_the_thing-at-middle
     support: 8
     probability: 0.3636
@@ -14106,6 +14187,14 @@ rules:
       - camera-shop-0-000061#4
       - camera-shop-0-000252#4
       - camera-shop-0-000291#9
+  - rule: IF customer nighttime, topic popular THEN say let_me_introduce_the_canon-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000871#2
+      - camera-shop-0-001079#2
+      - camera-shop-0-001830#5
   - rule: IF customer how_many_autofocus_points_does_this THEN say yes_it_is_equipped_with_many-at-nikon
     support: 5
     probability: 0.2778
@@ -14163,13 +14252,6 @@ rules:
       - camera-shop-0-000010#9
       - camera-shop-0-000013#4
       - camera-shop-0-000162#16
-  - rule: IF customer can_i_control_everything_manually_on, topic three THEN say not_really_no-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000587#4
-      - camera-shop-0-000815#4
   - rule: IF customer does_this_have_full_manual_control THEN say it_is_fully_manual_if_you-at-canon
     support: 7
     probability: 0.4667
@@ -14529,14 +14611,16 @@ rules:
       - camera-shop-0-000011#3
       - camera-shop-0-000146#6
       - camera-shop-0-000222#7
-  - rule: IF customer tell_me_around_the_eos, topic three THEN say this_is_the_canon_it_is-at-canon
+  - rule: IF customer tell_me_around_the_eos, topic popular THEN say the_canon_is_one_of_our-at-canon
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      this_is_the_canon_it_is-at-canon: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000011#3
-      - camera-shop-0-000535#4
+      - camera-shop-0-000525#3
       - camera-shop-0-000877#1
+      - camera-shop-0-001152#3
   - rule: IF customer i_want_to_buy_this_sony THEN say great_i_ll_ring_you_up-at-sony
     support: 8
     probability: 0.4211
@@ -14630,10 +14714,11 @@ rules:
       - camera-shop-0-000130#1
       - camera-shop-0-000614#7
   - rule: IF customer tell_me_out_this_sony, topic problem THEN say this_is_the_nikon_it_is-at-nikon
-    support: 2
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000887#9
       - camera-shop-0-000917#2
       - camera-shop-0-001323#2
   - rule: IF customer and_how_much_is_this_camera THEN say it_is_quite_cheap-at-nikon
@@ -15465,6 +15550,14 @@ rules:
       - camera-shop-0-000013#12
       - camera-shop-0-000052#11
       - camera-shop-0-000069#11
+  - rule: IF customer um_does_the_alpha_come_in, topic three THEN say not_really_no-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000671#3
+      - camera-shop-0-001065#4
+      - camera-shop-0-001320#2
   - rule: IF customer does_the_nikon_coolpix_come_in THEN say yes_it_is_available_in_purple-at-nikon
     support: 4
     probability: 0.6667
@@ -15854,6 +15947,13 @@ rules:
       - camera-shop-0-000161#1
       - camera-shop-0-000307#1
       - camera-shop-0-000379#13
+  - rule: IF customer there, topic time THEN say have_a_nice_day-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000379#13
+      - camera-shop-0-000737#10
   - rule: IF customer is_this_heavy THEN say yeah_this_one_is_quite_heavy-at-canon
     support: 2
     probability: 1.0
@@ -15877,9 +15977,9 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000139#2
       - camera-shop-0-000227#4
       - camera-shop-0-000397#2
+      - camera-shop-0-000942#4
   - rule: IF customer um_how_many_autofocus_points_does THEN say not_really_no-at-canon
     support: 4
     probability: 0.5714
@@ -15969,14 +16069,12 @@ rules:
       - camera-shop-0-000466#9
   - rule: IF customer um_is_this_canon_a_point, topic three THEN say no_it_is_not_a_point-at-canon
     support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-canon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000372#3
       - camera-shop-0-000817#9
       - camera-shop-0-000859#3
+      - camera-shop-0-001514#2
   - rule: IF customer and_is_this_a_proper_dslr THEN say it_is_a_dslr-at-canon
     support: 2
     probability: 0.3333
@@ -16190,6 +16288,13 @@ rules:
       - camera-shop-0-000099#6
       - camera-shop-0-000189#3
       - camera-shop-0-000292#10
+  - rule: IF customer i_ll_pink_it_over, topic three THEN say good_afternoon_how_can_i_help-at-middle
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000508#1
+      - camera-shop-0-000996#1
   - rule: IF customer and_how_heavy_is_this THEN say no_it_is_not_very_light-at-canon
     support: 5
     probability: 1.0
@@ -16366,6 +16471,16 @@ rules:
       - camera-shop-0-000117#3
       - camera-shop-0-000394#18
       - camera-shop-0-000430#3
+  - rule: IF customer and_can_i_control_everything_manually_4, topic time THEN say not_really_no-at-nikon
+    support: 3
+    probability: 0.6
+    alternatives:
+      no_it_is_not_fully_manual-at-nikon: 0.4
+    source: compiled
+    evidence:
+      - camera-shop-0-000117#3
+      - camera-shop-0-000394#18
+      - camera-shop-0-000944#3
   - rule: IF customer can_i_control_everything_manually_on_3 THEN say not_really_no-at-nikon
     support: 3
     probability: 0.6
@@ -16503,7 +16618,7 @@ rules:
     evidence:
       - camera-shop-0-000117#7
       - camera-shop-0-000604#15
-      - camera-shop-0-000706#4
+      - camera-shop-0-001376#5
   - rule: IF customer um_is_that_camera_heavy THEN say it_is_quite_heavy-at-canon
     support: 3
     probability: 1.0
@@ -16728,19 +16843,19 @@ rules:
       - camera-shop-0-000096#5
       - camera-shop-0-000241#10
       - camera-shop-0-000542#12
-  - rule: IF customer does_it_come_in_red, topic time THEN say not_really_no-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000096#5
-      - camera-shop-0-000241#10
-      - camera-shop-0-000542#12
   - rule: IF customer does_the_canon_lots_come_i THEN say no_it_is_not_available_in_3-at-canon
     support: 3
     probability: 0.6
     alternatives:
       not_really_no-at-canon: 0.4
+    source: compiled
+    evidence:
+      - camera-shop-0-000109#10
+      - camera-shop-0-000146#10
+      - camera-shop-0-000184#5
+  - rule: IF customer does_the_canon_lots_come_i, topic time THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000109#10
@@ -16970,6 +17085,14 @@ rules:
       - camera-shop-0-000048#3
       - camera-shop-0-000196#4
       - camera-shop-0-000220#4
+  - rule: IF customer is_this_canon_full_frame, topic three THEN say yeah_this_one_is_a_full-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000196#4
+      - camera-shop-0-000448#3
+      - camera-shop-0-000609#3
   - rule: IF customer does_this_one_have_a_full THEN say no_unfortunately_this_one_is_not_2-at-nikon
     support: 2
     probability: 0.3333
@@ -17072,6 +17195,16 @@ rules:
       - camera-shop-0-000167#5
       - camera-shop-0-000208#15
       - camera-shop-0-000212#3
+  - rule: IF customer and_can_i_get_the_canon, topic time THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.5
+    alternatives:
+      yeah_this_one_is_available_in-at-canon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000167#5
+      - camera-shop-0-000208#15
+      - camera-shop-0-000212#3
   - rule: IF customer can_i_take_long_exposure_shots_2 THEN say no_it_is_not_able_to-at-nikon
     support: 2
     probability: 1.0
@@ -17104,7 +17237,6 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000742#4
       - camera-shop-0-001484#1
       - camera-shop-0-001648#1
   - rule: IF customer what_about_the, topic popular THEN say the_canon_is_one_of_our-at-canon
@@ -17112,9 +17244,9 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000071#6
       - camera-shop-0-000188#2
       - camera-shop-0-000599#3
+      - camera-shop-0-000703#5
   - rule: IF customer tell_me_about_this_sony THEN say this_is_the_sony_it_is-at-sony
     support: 6
     probability: 0.5455
@@ -17163,6 +17295,14 @@ rules:
       - camera-shop-0-000072#2
       - camera-shop-0-000176#17
       - camera-shop-0-000492#2
+  - rule: IF customer does_the_eos_come_in_red, topic time THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000176#17
+      - camera-shop-0-000534#4
+      - camera-shop-0-000746#19
   - rule: IF customer do_you_have_one_that_is_4 THEN say then_you_want_the_canon_it_2-at-canon
     support: 5
     probability: 0.4167
@@ -17206,13 +17346,13 @@ rules:
       - camera-shop-0-000142#3
       - camera-shop-0-000393#3
   - rule: IF customer um_is_the_nikon_heavy, topic time THEN say not_really_no-at-nikon
-    support: 2
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000134#3
       - camera-shop-0-000415#5
-      - camera-shop-0-001200#8
+      - camera-shop-0-000475#3
   - rule: IF customer and_how_heavy_is_that_one THEN say it_is_very_light-at-nikon
     support: 2
     probability: 0.3333
@@ -17868,16 +18008,6 @@ rules:
       - camera-shop-0-000047#8
       - camera-shop-0-000158#2
       - camera-shop-0-000233#4
-  - rule: IF customer does_the_nikon_have_full_manual, topic time THEN say no_it_is_not_fully_manual-at-nikon
-    support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-nikon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000047#8
-      - camera-shop-0-000233#4
-      - camera-shop-0-000791#8
   - rule: IF customer does_the_coolpix_come_in_different THEN say yeah_this_one_is_available_in_4-at-nikon
     support: 4
     probability: 1.0
@@ -17896,14 +18026,6 @@ rules:
       - camera-shop-0-000129#7
       - camera-shop-0-000167#2
       - camera-shop-0-000203#2
-  - rule: IF customer um_does_the_canon_come_in, topic time THEN say yes_it_is_available_in_black-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000129#7
-      - camera-shop-0-000273#18
-      - camera-shop-0-000312#11
   - rule: IF customer um_does_this_camera_come_in_2 THEN say it_is_available_in_silver-at-nikon
     support: 4
     probability: 0.5714
@@ -18069,14 +18191,6 @@ rules:
       - camera-shop-0-000127#11
       - camera-shop-0-000341#3
       - camera-shop-0-000429#3
-  - rule: IF customer um_is_the_canon_eos_heavy, topic three THEN say not_really_no-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000341#3
-      - camera-shop-0-000429#3
-      - camera-shop-0-000736#4
   - rule: IF customer uh THEN say anything_else_i_can_help_with-at-canon
     support: 2
     probability: 1.0
@@ -18138,6 +18252,17 @@ rules:
       - camera-shop-0-000000#3
       - camera-shop-0-000118#3
       - camera-shop-0-000461#5
+  - rule: IF customer um_how_many_autofocus_points_does_3, topic time THEN say yes_it_is_equipped_with_many-at-nikon
+    support: 2
+    probability: 0.3333
+    alternatives:
+      yes_it_is_equipped_with_many_3-at-nikon: 0.3333
+      yes_it_is_equipped_with_many_4-at-nikon: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000000#3
+      - camera-shop-0-000118#3
+      - camera-shop-0-000929#5
   - rule: IF customer how_good_is_the_autofocus_on_4 THEN say yeah_this_one_is_equipped_with-at-sony
     support: 2
     probability: 1.0
@@ -18176,26 +18301,13 @@ rules:
       - camera-shop-0-000017#2
       - camera-shop-0-000274#4
       - camera-shop-0-000428#5
-  - rule: IF customer is_the_canon_eos_easy_to, topic time THEN say no_unfortunately_this_one_is_not-at-canon
-    support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-canon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000274#4
-      - camera-shop-0-000428#5
-      - camera-shop-0-000670#6
   - rule: IF customer is_the_canon_eos_easy_to, topic three THEN say no_it_is_not_a_point-at-canon
     support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-canon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000017#2
       - camera-shop-0-000561#2
-      - camera-shop-0-000952#4
+      - camera-shop-0-001513#2
   - rule: IF customer and_is_the_coolpix_easy_to THEN say yeah_this_one_is_a_point-at-nikon
     support: 4
     probability: 0.5
@@ -18258,14 +18370,12 @@ rules:
       - camera-shop-0-000493#8
   - rule: IF customer and_is_the_coolpix_a_proper, topic three THEN say no_unfortunately_this_one_is_not_6-at-nikon
     support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-nikon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000493#8
-      - camera-shop-0-000615#3
       - camera-shop-0-000666#2
+      - camera-shop-0-001143#2
   - rule: IF customer um_is_that_camera_expensive THEN say it_is_on_the_expensive_side-at-canon
     support: 3
     probability: 0.4286
@@ -18576,13 +18686,6 @@ rules:
       - camera-shop-0-000176#6
       - camera-shop-0-000613#5
       - camera-shop-0-000859#6
-  - rule: IF customer and_does_the_nikon_weigh_a, topic three THEN say not_really_no-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000613#5
-      - camera-shop-0-001986#4
   - rule: IF customer and_does_this_canon_weigh_a THEN say it_is_quite_heavy-at-canon
     support: 4
     probability: 0.6667
@@ -18918,9 +19021,9 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000470#4
       - camera-shop-0-000753#2
       - camera-shop-0-000919#3
+      - camera-shop-0-001480#3
   - rule: IF customer can_i_control_everything_manually_on_4 THEN say it_is_fully_manual_if_you-at-canon
     support: 2
     probability: 0.5
@@ -18976,13 +19079,6 @@ rules:
       - camera-shop-0-000118#5
       - camera-shop-0-000943#9
       - camera-shop-0-001352#6
-  - rule: IF customer does_this_one_come_in_white, topic problem THEN say not_really_no-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-001465#5
-      - camera-shop-0-001578#13
   - rule: IF customer does_this_one_come_in_red THEN say it_is_available_in_red-at-nikon
     support: 2
     probability: 1.0
@@ -19205,6 +19301,14 @@ rules:
       - camera-shop-0-000097#1
       - camera-shop-0-000254#2
       - camera-shop-0-000379#2
+  - rule: IF customer how_many_autofocus_points_does_the_4, topic time THEN say yes_it_is_equipped_with_many-at-nikon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000097#1
+      - camera-shop-0-001108#3
+      - camera-shop-0-001291#4
   - rule: IF customer um_how_many_autofocus_points_does_5 THEN say yes_it_is_equipped_with_many-at-nikon
     support: 3
     probability: 0.6
@@ -19220,6 +19324,14 @@ rules:
     probability: 0.5
     alternatives:
       yes_it_is_equipped_with_many-at-sony: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000126#10
+      - camera-shop-0-000450#2
+      - camera-shop-0-000904#4
+  - rule: IF customer um_how_many_autofocus_points_does_6, topic time THEN say yes_it_is_equipped_with_many-at-sony
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000126#10
@@ -19492,6 +19604,16 @@ rules:
       - camera-shop-0-000033#3
       - camera-shop-0-000369#3
       - camera-shop-0-000374#3
+  - rule: IF customer and_can_the_canon_do_beauty, topic three THEN say no_it_is_not_equipped_with-at-canon
+    support: 2
+    probability: 0.5
+    alternatives:
+      no_unfortunately_this_one_is_not_4-at-canon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000033#3
+      - camera-shop-0-001518#2
+      - camera-shop-0-001740#3
   - rule: IF customer can_this_nikon_do_beauty_retouching THEN say yeah_this_one_is_equipped_with_2-at-nikon
     support: 3
     probability: 0.6
@@ -19567,16 +19689,6 @@ rules:
       - camera-shop-0-000012#12
       - camera-shop-0-000237#2
       - camera-shop-0-000332#3
-  - rule: IF customer um_can_the_canon_eos_do, topic time THEN say yeah_this_one_is_able_to-at-canon
-    support: 2
-    probability: 0.5
-    alternatives:
-      yes_it_is_able_to_do-at-canon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000012#12
-      - camera-shop-0-000767#5
-      - camera-shop-0-001654#4
   - rule: IF customer can_the_sony_do_long_exposure THEN say yes_it_is_able_to_do-at-sony
     support: 4
     probability: 0.6667
@@ -19597,14 +19709,14 @@ rules:
       - camera-shop-0-000068#4
       - camera-shop-0-000224#4
       - camera-shop-0-000230#5
-  - rule: IF customer your_sony, topic three THEN say this_is_the_sony_it_is-at-sony
+  - rule: IF customer your_sony, topic popular THEN say this_is_the_sony_it_is-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000068#4
-      - camera-shop-0-000323#1
+      - camera-shop-0-000230#5
       - camera-shop-0-000533#3
+      - camera-shop-0-001087#3
   - rule: IF customer well_me_about_the THEN say the_sony_is_one_of_our-at-sony
     support: 2
     probability: 0.5
@@ -19738,7 +19850,6 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000703#4
       - camera-shop-0-000785#1
       - camera-shop-0-000847#1
   - rule: IF customer is_the_coolpix_pricey THEN say no_it_is_not_on_the-at-nikon
@@ -19758,7 +19869,6 @@ rules:
     source: compiled
     evidence:
       - camera-shop-0-000273#4
-      - camera-shop-0-000630#3
       - camera-shop-0-001023#3
   - rule: IF customer is_the_canon_a_point_and THEN say no_unfortunately_this_one_is_not-at-canon
     support: 2
@@ -20110,14 +20220,14 @@ rules:
       - camera-shop-0-000073#3
       - camera-shop-0-000797#13
       - camera-shop-0-000926#9
-  - rule: IF customer can_the_coolpix_do_long_exposure, topic three THEN say not_really_no-at-nikon
+  - rule: IF customer can_the_coolpix_do_long_exposure, topic time THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000073#3
+      - camera-shop-0-000797#13
+      - camera-shop-0-000926#9
       - camera-shop-0-001180#3
-      - camera-shop-0-001958#6
   - rule: IF customer can_this_nikon_do_long_exposure THEN say no_it_is_not_able_to-at-nikon
     support: 2
     probability: 0.5
@@ -20133,16 +20243,6 @@ rules:
     probability: 0.6
     alternatives:
       no_it_is_not_equipped_with_3-at-nikon: 0.4
-    source: compiled
-    evidence:
-      - camera-shop-0-000144#6
-      - camera-shop-0-000498#7
-      - camera-shop-0-000882#11
-  - rule: IF customer can_the_nikon_do_bulb_exposures, topic time THEN say no_it_is_not_equipped_with_3-at-nikon
-    support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-nikon: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000144#6
@@ -20273,6 +20373,13 @@ rules:
     evidence:
       - camera-shop-0-000584#1
       - camera-shop-0-001088#11
+      - camera-shop-0-001295#1
+  - rule: IF customer and_is_a_silver_one, topic three THEN say welcome_how_can_i_help-at-middle
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000584#1
       - camera-shop-0-001295#1
   - rule: IF customer um_is_this_sony_heavy THEN say no_it_is_not_quite_heavy-at-sony
     support: 2
@@ -20706,14 +20813,6 @@ rules:
       - camera-shop-0-000622#10
       - camera-shop-0-001495#14
       - camera-shop-0-001748#7
-  - rule: IF customer thank_you_much, topic time THEN say have_a_nice_day-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000622#10
-      - camera-shop-0-001748#7
-      - camera-shop-0-001764#4
   - rule: IF customer photos THEN say welcome_how_can_i_help-at-middle
     support: 3
     probability: 1.0
@@ -20863,6 +20962,14 @@ rules:
       - camera-shop-0-000716#2
       - camera-shop-0-000773#14
       - camera-shop-0-000890#3
+  - rule: IF customer and_are_there_scene_modes_on_5, topic time THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000773#14
+      - camera-shop-0-000890#3
+      - camera-shop-0-001054#5
   - rule: IF customer are_there_art_filters_on_this_3 THEN say no_unfortunately_this_one_is_not_5-at-nikon
     support: 2
     probability: 1.0
@@ -20982,6 +21089,14 @@ rules:
       - camera-shop-0-000427#11
       - camera-shop-0-001017#2
       - camera-shop-0-001428#4
+  - rule: IF customer does_this_canon_come_in_purple, topic time THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000427#11
+      - camera-shop-0-001428#4
+      - camera-shop-0-001900#8
   - rule: IF customer does_this_canon_have_retouch_effects THEN say no_unfortunately_this_one_is_not_4-at-canon
     support: 2
     probability: 1.0
@@ -21406,20 +21521,33 @@ rules:
       - camera-shop-0-000003#7
       - camera-shop-0-000005#8
   - rule: IF unknown, topic three THEN say over_here_we_have_the_nikon-at-middle
-    support: 25
-    probability: 0.0447
+    support: 28
+    probability: 0.0681
     source: compiled
     evidence:
       - camera-shop-0-000005#8
-      - camera-shop-0-000008#3
       - camera-shop-0-000011#2
+      - camera-shop-0-000019#5
   - rule: IF unknown, topic popular THEN say let_me_introduce_the_sony-at-sony
-    support: 3
-    probability: 0.6
+    support: 18
+    probability: 0.2368
     alternatives:
-      this_is_the_canon_it_is-at-canon: 0.4
+      let_me_introduce_the_canon-at-canon: 0.1842
+      this_is_the_canon_it_is-at-canon: 0.1579
+      this_is_the_sony_it_is-at-sony: 0.1579
     source: compiled
     evidence:
+      - camera-shop-0-000003#2
+      - camera-shop-0-000008#3
       - camera-shop-0-000032#19
-      - camera-shop-0-000106#8
-      - camera-shop-0-000369#2
+  - rule: IF unknown, topic problem THEN say this_is_the_nikon_it_is-at-nikon
+    support: 14
+    probability: 0.3182
+    alternatives:
+      let_me_introduce_the_nikon-at-nikon: 0.25
+      the_nikon_is_one_of_our-at-nikon: 0.25
+    source: compiled
+    evidence:
+      - camera-shop-0-000045#2
+      - camera-shop-0-000096#7
+      - camera-shop-0-000119#12

@@ -75,7 +75,7 @@ def trivial():
 def test_each_condition_learns_a_trivial_corpus(trivial):
     _, result = trivial
     counts = result.counts()
-    assert set(counts) == {"nearest-neighbour", "without-state", "nmf-topic", "proposed", "oracle-topic"}
+    assert set(counts) == {"nearest-neighbour", "without-state", "nmf-topic", "rnn", "lstm", "proposed", "oracle-topic"}
     judged = {c: by["all"][1] for c, by in counts.items()}
     assert len(set(judged.values())) == 1 and judged["proposed"] > 300  # every condition answers the same turns
     for condition, by in counts.items():
@@ -89,7 +89,7 @@ def test_each_condition_learns_a_trivial_corpus(trivial):
 def test_chi_squared_against_proposed(trivial):
     _, result = trivial
     tests = result.versus()
-    assert set(tests) == {"nearest-neighbour", "without-state", "nmf-topic", "oracle-topic"}
+    assert set(tests) == {"nearest-neighbour", "without-state", "nmf-topic", "rnn", "lstm", "oracle-topic"}
     for by in tests.values():
         assert set(by) == set(SUBSETS) and all(0.0 <= p <= 1.0 for _, p in by.values())
 

@@ -10,8 +10,9 @@ from .nearest_neighbour import NearestNeighbour
 from .nmf_topic import NmfTopic
 from .oracle_topic import OracleTopic
 from .proposed import Proposed
+from .recurrent import Lstm, Rnn
 from .without_state import WithoutState
 
-CONDITIONS = {c.name: c for c in (NearestNeighbour, WithoutState, NmfTopic, Proposed, OracleTopic)}
+CONDITIONS = {c.name: c for c in (NearestNeighbour, WithoutState, NmfTopic, Rnn, Lstm, Proposed, OracleTopic)}
 
-__all__ = ["CONDITIONS", "Condition", "FoldTraining", "NearestNeighbour", "NmfTopic", "OracleTopic", "Proposed", "Responder", "WithoutState"]
+__all__ = ["CONDITIONS", "Condition", "FoldTraining", "NearestNeighbour", "Lstm", "NmfTopic", "OracleTopic", "Proposed", "Responder", "Rnn", "WithoutState"]
