@@ -3,7 +3,7 @@
 Simulates the default corpus (192 interactions, seed 0), cross-validates every
 condition (10 folds by default; --folds loo for the thesis's hold-one-out),
 prints the table with Yates' chi-squared tests against proposed, how long it
-took, and writes benchmarks/results/offline_eval.json.
+took, and writes benchmarks/results/offline_eval.json and offline_eval.png.
 
     python benchmarks/offline_eval.py [--folds 10] [--n 192] [--seed 0]
 """
@@ -16,7 +16,7 @@ import os
 import sys
 import time
 
-from cuecard.compiler.evaluation.offline import THESIS_TABLE_4_6, evaluate, format_table
+from cuecard.compiler.evaluation.offline import THESIS_TABLE_4_6, evaluate, format_table, write_chart
 from cuecard.compiler.scenario import load_scenario
 from cuecard.compiler.simulator import simulate
 
@@ -35,11 +35,14 @@ def main(argv=None) -> int:
     seconds = time.perf_counter() - start
     print(f"travel-agent, {args.n} interactions (seed {args.seed}), {result.folds} folds, {seconds:.0f} s\n")
     print(format_table(result))
+    chart = os.path.splitext(args.out)[0] + ".png"
+    write_chart(result, chart)
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     with open(args.out, "w", encoding="utf-8") as fh:
         json.dump({"interactions": args.n, "seed": args.seed, "folds": result.folds, "seconds": seconds, "counts": result.counts(),
-                   "versus_proposed": result.versus(), "thesis_table_4_6": THESIS_TABLE_4_6}, fh, indent=2)
-    print(f"\nresults written to {args.out}")
+                   "versus_proposed": result.versus(), "proposed": result.diagnostics(), "thesis_table_4_6": THESIS_TABLE_4_6},
+                  fh, indent=2)
+    print(f"\nresults written to {args.out} and {chart}")
     return 0
 
 

@@ -78,6 +78,7 @@ def _add_eval(sub):
     p.add_argument("--seed", type=int, default=0, help="seed of the fold split (default 0)")
     p.add_argument("--conditions", help="comma-separated subset of: nearest-neighbour, without-state, nmf-topic, rnn, lstm, proposed, oracle-topic (default: all)")
     p.add_argument("--json", action="store_true", help="print counts and tests as JSON instead of the table")
+    p.add_argument("--chart", metavar="PNG", help="also write a bar chart of percent correct per condition and subset")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_eval)
 
@@ -340,7 +341,7 @@ def cmd_simulate(args) -> int:
 def cmd_eval(args) -> int:
     import time
 
-    from cuecard.compiler.evaluation.offline import evaluate, format_table
+    from cuecard.compiler.evaluation.offline import evaluate, format_table, write_chart
     from cuecard.compiler.readers import read_corpus
 
     folds = args.folds if args.folds == "loo" else _positive_int(args.folds, "--folds")
@@ -364,9 +365,11 @@ def cmd_eval(args) -> int:
         if bar:
             bar.close()
     seconds = time.perf_counter() - start
+    if args.chart:
+        write_chart(result, args.chart)
     if args.json:
-        print(json.dumps({"corpus": args.corpus, "folds": result.folds, "seconds": round(seconds, 1),
-                          "counts": result.counts(), "versus_proposed": result.versus()}, indent=2))
+        print(json.dumps({"corpus": args.corpus, "folds": result.folds, "seconds": round(seconds, 1), "counts": result.counts(),
+                          "versus_proposed": result.versus(), "proposed": result.diagnostics()}, indent=2))
     else:
         print(format_table(result))
         print(f"{len(interactions)} interactions, {seconds:.0f} s")

@@ -9,6 +9,8 @@ split as in Table 4.6 into ambiguous and unambiguous turns.
 
 from __future__ import annotations
 
+import os
+import tempfile
 from collections import Counter, defaultdict
 from dataclasses import dataclass, field
 
@@ -39,6 +41,9 @@ class Judgement:
     turn: int
     ambiguous: bool
     correct: bool
+    topic_right: bool | None = None  # proposed only: the state the reply used was the true topic
+    matched_right: bool | None = None  # proposed only: the utterance went to an action that means what it meant
+    error: str | None = None  # proposed only, wrong answers: one of ERRORS
 
 
 @dataclass
@@ -55,6 +60,18 @@ class Evaluation:
                 cell[0] += j.correct
                 cell[1] += 1
         return {c: {s: tuple(v) for s, v in by.items()} for c, by in out.items()}
+
+    def diagnostics(self) -> dict:
+        """Proposed's topic-state accuracy, matching accuracy and error breakdown (share of its errors)."""
+        mine = [j for j in self.judgements if j.condition == "proposed"]
+        if not mine:
+            return {}
+        matched = [j.matched_right for j in mine if j.matched_right is not None]
+        errors = Counter(j.error for j in mine if not j.correct)
+        wrong = sum(errors.values())
+        return {"topic_state_accuracy": sum(j.topic_right for j in mine) / len(mine),
+                "matching_accuracy": sum(matched) / len(matched) if matched else None,
+                "errors": {e: errors.get(e, 0) for e in ERRORS}, "error_share": {e: errors.get(e, 0) / wrong if wrong else 0.0 for e in ERRORS}}
 
     def versus(self, baseline: str = "proposed") -> dict:
         """Yates-corrected chi-squared of each condition against ``baseline``, per subset: (chi2, p)."""
@@ -84,7 +101,7 @@ def fold_training(train, params: CompileParams) -> FoldTraining:
     ruleset, report = compile_corpus(train, params, name="fold")
     normal = [normalise_turns(i) for i in train]  # same turn order as the compiler's, gold kept
     utterances, actions = report.artifacts["utterances"], report.artifacts["actions"]
-    members, topic_votes = [], defaultdict(Counter)
+    members, topic_votes, intent_votes = [], defaultdict(Counter), defaultdict(Counter)
     topic_of = {}  # speech cluster -> compiled topic (an agent's cluster is in a topic with its location)
     for topic in ruleset.topics:
         for action in topic.actions:
@@ -96,10 +113,47 @@ def fold_training(train, params: CompileParams) -> FoldTraining:
             aid, gold = actions[role].ids[label], normal[i].turns[k].gold
             if role == "agent":
                 members.append((aid, gold))
+            else:
+                intent_votes[aid][_meaning(gold)] += 1
             if aid in topic_of and gold.get("topic"):
                 topic_votes[topic_of[aid]][gold["topic"]] += 1
     topic_gold = {t: c.most_common(1)[0][0] for t, c in topic_votes.items() if c}
-    return FoldTraining(normal, ruleset, ActionInformation.from_members(members), topic_gold, report)
+    customer_intent = {a: c.most_common(1)[0][0] for a, c in intent_votes.items()}
+    return FoldTraining(normal, ruleset, ActionInformation.from_members(members), topic_gold, report, customer_intent)
+
+
+def _meaning(gold: dict) -> tuple:
+    """What a customer utterance means, for matching accuracy: its intent, and the product if it names one."""
+    return (gold.get("intent"), None if gold.get("ambiguous") else (gold.get("needs") or {}).get("product"))
+
+
+ERRORS = ("ASR noise", "unlike any training utterance", "matching error", "topic-state error", "wrong rule")
+
+
+def diagnose(trace, gold: dict, training: FoldTraining) -> dict:
+    """Topic state and matching of one proposed turn, and what went wrong (section 4.7.8's categories).
+
+    ASR noise: the gold says the recognition was nonsense.  Unlike any: the
+    matcher placed the utterance nowhere.  Matching error: the action it was
+    matched to means something else (its training utterances' majority intent
+    and named product differ from the turn's).  Topic-state error: the topic
+    the reply was chosen under stands for another gold topic.  Otherwise the
+    rule itself was wrong.
+    """
+    topic = training.topic_gold.get(trace.topic_for_reply)
+    matched = training.customer_intent.get(trace.customer_action) if trace.customer_action else None
+    out = {"topic_right": topic == gold.get("topic"), "matched_right": None if not trace.utterance else matched == _meaning(gold)}
+    if gold.get("asr") == "nonsense":
+        out["error"] = ERRORS[0]
+    elif trace.utterance and trace.customer_action is None:
+        out["error"] = ERRORS[1]
+    elif trace.utterance and not out["matched_right"]:
+        out["error"] = ERRORS[2]
+    elif not out["topic_right"]:
+        out["error"] = ERRORS[3]
+    else:
+        out["error"] = ERRORS[4]
+    return out
 
 
 def evaluate(interactions, *, folds: int | str = 10, seed: int = 0, conditions=None, params: CompileParams | None = None,
@@ -131,8 +185,14 @@ def evaluate(interactions, *, folds: int | str = 10, seed: int = 0, conditions=N
                     needs = (turn.gold or {}).get("needs")
                     answer = responder.respond(turn.text, turn.location, (turn.gold or {}).get("topic"))
                     if needs is not None:
+                        correct = is_correct(needs, answer)
+                        extra = {}
+                        if hasattr(responder, "last_trace") and name == "proposed":
+                            extra = diagnose(responder.last_trace, turn.gold, training)
+                            if correct:
+                                extra["error"] = None
                         result.judgements.append(Judgement(name, f, test.id, k // 2, bool(turn.gold.get("ambiguous")),
-                                                           is_correct(needs, answer)))
+                                                           correct, **extra))
             if progress:
                 progress(f, name)
     return result
@@ -158,4 +218,48 @@ def format_table(evaluation: Evaluation) -> str:
     lines.append("")
     lines.append(f"percent correct (turns judged) [thesis, Table 4.6]; {evaluation.folds} folds; "
                  "* p<.05 ** p<.01 *** p<.001, Yates' chi-squared against proposed")
+    found = evaluation.diagnostics()
+    if found:
+        lines.append("")
+        lines.append(f"proposed: topic-state accuracy {100 * found['topic_state_accuracy']:.0f}% [70.3], "
+                     f"matching accuracy {100 * (found['matching_accuracy'] or 0):.0f}% [91]")
+        thesis = dict(zip(ERRORS, (8, 23, 33, 18, 18)))
+        lines.append("proposed's errors: " + ", ".join(f"{e} {100 * found['error_share'][e]:.0f}% [{thesis[e]}]" for e in ERRORS))
     return "\n".join(lines)
+
+
+def write_chart(evaluation: Evaluation, path: str) -> None:
+    """A PNG bar chart of percent correct per condition and subset, the thesis's beside where it has one."""
+    import matplotlib
+
+    matplotlib.use("Agg")  # no screen needed
+    import matplotlib.pyplot as plt
+
+    counts = evaluation.counts()
+    names = [c for c in CONDITIONS if c in counts]
+    fig, ax = plt.subplots(figsize=(max(6, 1.3 * len(names)), 4))
+    width = 0.8 / len(SUBSETS)
+    for j, subset in enumerate(SUBSETS):
+        values = [100 * counts[c][subset][0] / max(counts[c][subset][1], 1) for c in names]
+        xs = [i + (j - 1) * width for i in range(len(names))]
+        ax.bar(xs, values, width, label=subset)
+        for x, c in zip(xs, names):
+            if c in THESIS_TABLE_4_6:
+                ax.plot([x - width / 2, x + width / 2], [THESIS_TABLE_4_6[c][j]] * 2, color="black", linewidth=1.5)
+    ax.set_xticks(range(len(names)), names, rotation=20)
+    ax.set_ylabel("percent correct")
+    ax.set_ylim(0, 110)
+    ax.set_title(f"Offline evaluation, {evaluation.folds} folds (black lines: thesis Table 4.6)")
+    ax.legend(loc="upper center", ncol=len(SUBSETS), frameon=False)
+    fig.tight_layout()
+    folder = os.path.dirname(os.path.abspath(path))
+    os.makedirs(folder, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=".cuecard-", suffix=".png", dir=folder)  # written beside, then renamed
+    os.close(fd)
+    try:
+        fig.savefig(tmp, dpi=120)
+        os.replace(tmp, path)
+    finally:
+        plt.close(fig)
+        if os.path.exists(tmp):
+            os.unlink(tmp)

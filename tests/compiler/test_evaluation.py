@@ -7,7 +7,7 @@ import pytest
 from cuecard.compiler.corpus import strip_gold
 from cuecard.compiler.evaluation.folds import interaction_folds
 from cuecard.compiler.evaluation.judge import SILENT, ActionInformation, Information, is_correct
-from cuecard.compiler.evaluation.offline import SUBSETS, evaluate
+from cuecard.compiler.evaluation.offline import ERRORS, SUBSETS, evaluate, write_chart
 from cuecard.compiler.readers import write_corpus
 from cuecard.compiler.scenario import load_scenario
 from cuecard.compiler.simulator import Simulator
@@ -98,12 +98,27 @@ def test_eval_cli_json_and_errors(tmp_path, trivial):
     interactions, _ = trivial
     path = tmp_path / "bikes.jsonl"
     write_corpus(interactions[:30], path)
-    result = cuecard("eval", str(path), "--folds", "2", "--conditions", "nearest-neighbour,proposed", "--json", "--no-progress", timeout=300)
+    chart = tmp_path / "chart.png"
+    result = cuecard("eval", str(path), "--folds", "2", "--conditions", "nearest-neighbour,proposed", "--json", "--no-progress",
+                     "--chart", str(chart), timeout=300)
     assert result.returncode == 0, result.stderr
     report = json.loads(result.stdout)
     assert report["folds"] == 2 and set(report["counts"]) == {"nearest-neighbour", "proposed"}
+    assert "topic_state_accuracy" in report["proposed"] and chart.exists()
     bad = cuecard("eval", str(path), "--conditions", "telepathy", "--no-progress")
     assert bad.returncode == 1 and "unknown condition(s) telepathy" in bad.stderr
     write_corpus([strip_gold(i) for i in interactions[:12]], tmp_path / "nogold.jsonl")
     nogold = cuecard("eval", str(tmp_path / "nogold.jsonl"), "--folds", "2", "--no-progress")
     assert nogold.returncode == 1 and "no gold labels" in nogold.stderr
+
+
+def test_proposed_diagnostics_account_for_every_error(trivial, tmp_path):
+    _, result = trivial
+    found = result.diagnostics()
+    wrong = sum(1 for j in result.judgements if j.condition == "proposed" and not j.correct)
+    assert set(found["errors"]) == set(ERRORS) and sum(found["errors"].values()) == wrong
+    assert 0.0 <= found["topic_state_accuracy"] <= 1.0 and 0.5 <= found["matching_accuracy"] <= 1.0
+    assert found["errors"]["ASR noise"] == 0  # the trivial corpus has no recognition errors
+    chart = tmp_path / "out" / "chart.png"
+    write_chart(result, str(chart))
+    assert chart.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and [p.name for p in chart.parent.iterdir()] == ["chart.png"]

@@ -17,6 +17,7 @@ class FoldTraining:
     information: ActionInformation  # agent action -> what it carries
     topic_gold: dict  # compiled topic id -> the gold topic most of its members' utterances had
     report: object = None  # the fold's CompileReport (its artifacts: sequences, turns, actions)
+    customer_intent: dict = None  # customer action id -> (intent, product) most of its training utterances had
 
     def compiled_topic(self, gold_topic: str | None) -> str | None:
         """The compiled topic standing for ``gold_topic`` (the oracle's state), or None."""

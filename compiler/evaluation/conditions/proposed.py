@@ -17,6 +17,7 @@ class _Chat(Responder):
 
     def respond(self, text, location, gold_topic):
         decision = self.session.say(text, location) if text else self.session.silence(location)
+        self.last_trace = decision.trace  # for the error breakdown
         return self.information.of(decision.action)
 
 
