@@ -7,7 +7,9 @@ every turn whose agent utterance was clustered.  Where the thesis trained for
 a fixed 1,000 epochs with Adagrad (learning rate 0.001), cuecard trains with
 Adam (learning rate 0.001) and stops early on a validation split of the
 training interactions (10%, patience 10 epochs), keeping the best weights:
-on 173 interactions a fixed epoch count either under- or over-fits.  torch is
+on 173 interactions a fixed epoch count either under- or over-fits.  The
+input drops n-grams seen in only one training utterance: on a travel-agent
+fold that took the LSTM's fit from 137 s to 51 s (one thread).  torch is
 imported here only, when the condition is fitted.
 """
 
@@ -23,6 +25,7 @@ HIDDEN = 100
 MAX_EPOCHS = 300
 PATIENCE = 10
 VALIDATION = 0.1
+MIN_DF = 2
 
 
 def _sequences(training):
@@ -75,7 +78,8 @@ class _RecurrentCondition(Condition):
 
         torch.manual_seed(0)
         sequences, ids = _sequences(training)
-        vectorizer = UtteranceVectorizer().fit([t for texts, _ in sequences for t in texts if t])
+        # features seen once in training teach a network nothing and were most of the LSTM's time (min_df)
+        vectorizer = UtteranceVectorizer(min_df=MIN_DF).fit([t for texts, _ in sequences for t in texts if t])
         longest = max(len(texts) for texts, _ in sequences)
         x = np.zeros((len(sequences), longest, vectorizer.n_features), dtype=np.float32)
         y = np.full((len(sequences), longest), -1, dtype=np.int64)
