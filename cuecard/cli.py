@@ -128,7 +128,7 @@ def _add_compile(sub):
     tuning.add_argument("--min-cluster-size", type=int, help=f"Dynamic Tree Cut minimum cluster size (default {speech.min_cluster_size})")
     tuning.add_argument("--deep-split", type=int, choices=range(5), help=f"Dynamic Tree Cut deepSplit 0-4 (default {speech.deep_split})")
     tuning.add_argument("--sample-size", type=int, help=f"cluster at most this many utterances per role (default {speech.sample_size})")
-    per_interaction = {"theta1": "seed-pair filter", "theta2": "seed pairs"}
+    per_interaction = {"theta1", "theta2"}  # stored per interaction; shown as the thesis's counts on 192
     for name, what in (("theta1", "support filter, per interaction"), ("theta2", "seed pairs' support, per interaction"),
                        ("theta3", "minimum Fit"), ("theta4", "best Fit over second best"), ("theta5", "P_trans for a topic trigger")):
         value = getattr(topics, name, None) if name != "theta5" else defaults.theta5

@@ -25,18 +25,19 @@ def atomic_write_text(path: str | os.PathLike, text: str, *, backup: bool = Fals
 
 
 @contextlib.contextmanager
-def atomic_writer(path: str | os.PathLike):
-    """A text file handle whose contents replace ``path`` only if the block succeeds.
+def atomic_writer(path: str | os.PathLike, *, binary: bool = False):
+    """A file handle (text, or bytes with ``binary``) whose contents replace ``path`` only if the block succeeds.
 
-    For output written as a stream (a corpus of 50,000 interactions): it goes to
-    a temporary file beside ``path`` and is renamed over it at the end.
+    For output written as a stream (a corpus of 50,000 interactions, a chart): it goes
+    to a temporary file beside ``path`` and is renamed over it at the end.
     """
     path = os.fspath(path)
     folder = os.path.dirname(os.path.abspath(path))
     os.makedirs(folder, exist_ok=True)  # "-o build/rules.yaml" on a fresh checkout
     fd, tmp = tempfile.mkstemp(prefix=".cuecard-", suffix=".tmp", dir=folder)
     try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:  # newline="": write exactly what is given
+        opened = os.fdopen(fd, "wb") if binary else os.fdopen(fd, "w", encoding="utf-8", newline="")  # newline="": as given
+        with opened as fh:
             yield fh
             fh.flush()
             os.fsync(fh.fileno())

@@ -68,9 +68,7 @@ class ActionInformation:
 
     def of(self, action: str | None) -> Information:
         """What ``action`` carries; ``wait``, no action, and actions never seen carry nothing."""
-        if action is None or action == "wait":
-            return SILENT
-        base = action.split("-at-")[0]
+        base = action.split("-at-")[0] if action is not None else "wait"
         if base == "wait":
             return SILENT
         return self.table.get(base, Information("unknown"))

@@ -9,10 +9,10 @@ split as in Table 4.6 into ambiguous and unambiguous turns.
 
 from __future__ import annotations
 
-import os
-import tempfile
 from collections import Counter, defaultdict
 from dataclasses import dataclass, field
+
+from cuecard.runtime.files import atomic_writer
 
 from ..pipeline import CompileParams, compile_corpus
 from ..turns import normalise_turns
@@ -175,10 +175,10 @@ def evaluate(interactions, *, folds: int | str = 10, seed: int = 0, conditions=N
     result = Evaluation(folds=len(split))
     for f, (train_idx, test_idx) in enumerate(split):
         training = fold_training([interactions[i] for i in train_idx], params or CompileParams())
+        tests = [normalise_turns(interactions[i]) for i in test_idx]
         for name in names:
             responder = CONDITIONS[name]().fit(training)
-            for i in test_idx:
-                test = normalise_turns(interactions[i])
+            for test in tests:
                 responder.reset()
                 for k in range(0, len(test.turns) - 1, 2):
                     turn = test.turns[k]
@@ -187,7 +187,7 @@ def evaluate(interactions, *, folds: int | str = 10, seed: int = 0, conditions=N
                     if needs is not None:
                         correct = is_correct(needs, answer)
                         extra = {}
-                        if hasattr(responder, "last_trace") and name == "proposed":
+                        if name == "proposed":
                             extra = diagnose(responder.last_trace, turn.gold, training)
                             if correct:
                                 extra["error"] = None
@@ -252,14 +252,8 @@ def write_chart(evaluation: Evaluation, path: str) -> None:
     ax.set_title(f"Offline evaluation, {evaluation.folds} folds (black lines: thesis Table 4.6)")
     ax.legend(loc="upper center", ncol=len(SUBSETS), frameon=False)
     fig.tight_layout()
-    folder = os.path.dirname(os.path.abspath(path))
-    os.makedirs(folder, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=".cuecard-", suffix=".png", dir=folder)  # written beside, then renamed
-    os.close(fd)
     try:
-        fig.savefig(tmp, dpi=120)
-        os.replace(tmp, path)
+        with atomic_writer(path, binary=True) as fh:
+            fig.savefig(fh, format="png", dpi=120)
     finally:
         plt.close(fig)
-        if os.path.exists(tmp):
-            os.unlink(tmp)
