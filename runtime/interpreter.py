@@ -251,6 +251,18 @@ class Interpreter:
         )
         return new_state, Decision(chosen, says, trace)
 
+    def agent_did(self, state: State, action_id: str) -> State:
+        """The state after the agent did ``action_id`` instead of what the rules chose.
+
+        For a human operator who overrides the robot (and for replaying a
+        recorded interaction): the agent action becomes the previous one and,
+        when it is a topic trigger, moves the topic, as if the rules had
+        chosen it.
+        """
+        if not self.ruleset.has_action(action_id) or self.ruleset.action(action_id).role != "agent":
+            raise RuntimeStateError(f"unknown agent action {action_id!r}")
+        return replace(state, previous_agent_action=action_id, topic=self.agent_topic.get(action_id, state.topic))
+
     @staticmethod
     def _move(moves: list, topic, target, cause: str):
         if target != topic:
@@ -363,6 +375,10 @@ class Session:
     def silence(self, location: str | None = None) -> Decision:
         """The customer yields the turn without speaking."""
         return self.turn(Turn(None, location))
+
+    def agent_did(self, action_id: str) -> None:
+        """The agent actually did ``action_id`` (an operator's override); the next turn follows from it."""
+        self.state = self.interpreter.agent_did(self.state, action_id)
 
     def move_to(self, location: str) -> None:
         """The customer is now at ``location`` (takes effect on the next turn)."""

@@ -184,6 +184,9 @@ def evaluate(interactions, *, folds: int | str = 10, seed: int = 0, conditions=N
                     turn = test.turns[k]
                     needs = (turn.gold or {}).get("needs")
                     answer = responder.respond(turn.text, turn.location, (turn.gold or {}).get("topic"))
+                    reply = test.turns[k + 1]
+                    if reply.text:
+                        responder.heard_agent(reply.text, reply.location)
                     if needs is not None:
                         correct = is_correct(needs, answer)
                         extra = {}

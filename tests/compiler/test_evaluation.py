@@ -5,6 +5,7 @@ import json
 import pytest
 
 from cuecard.compiler.corpus import strip_gold
+from cuecard.compiler.params import CompileParams
 from cuecard.compiler.evaluation.folds import interaction_folds
 from cuecard.compiler.evaluation.judge import SILENT, ActionInformation, Information, is_correct
 from cuecard.compiler.evaluation.offline import ERRORS, SUBSETS, evaluate, write_chart
@@ -122,3 +123,19 @@ def test_proposed_diagnostics_account_for_every_error(trivial, tmp_path):
     chart = tmp_path / "out" / "chart.png"
     write_chart(result, str(chart))
     assert chart.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and [p.name for p in chart.parent.iterdir()] == ["chart.png"]
+
+
+def test_proposed_follows_the_recorded_agent(trivial):
+    from cuecard.compiler.evaluation.conditions.proposed import Proposed
+    from cuecard.compiler.evaluation.offline import fold_training
+
+    interactions, _ = trivial
+    training = fold_training(interactions[:40], CompileParams())
+    chat = Proposed().fit(training)
+    interpreter = chat.session.interpreter
+    trigger, topic = next(iter(interpreter.agent_topic.items()))
+    chat.reset()
+    chat.heard_agent(interpreter.ruleset.action(trigger).says, None)  # the recorded agent said the trigger's typical line
+    assert chat.session.state.topic == topic and chat.session.state.previous_agent_action == trigger
+    chat.heard_agent("zzz qqq", None)  # like nothing the agent says: no change
+    assert chat.session.state.topic == topic

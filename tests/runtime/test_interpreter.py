@@ -124,3 +124,13 @@ def test_default_rule_answers_what_nothing_else_does():
     interp = Interpreter(loads(TINY), scorers=[])
     (d,) = run(interp, "completely unrelated words")
     assert d.action == "london_intro"
+
+
+def test_an_operators_override_moves_the_topic_like_a_chosen_action(travel_interpreter):
+    session = Session(travel_interpreter)
+    session.say("tell me about london")
+    session.agent_did("sahara_overview")  # the operator talked about the desert instead
+    assert session.state.topic == "desert" and session.state.previous_agent_action == "sahara_overview"
+    assert session.say("how much is it?").action == "sahara_price"
+    with pytest.raises(RuntimeStateError, match="unknown agent action 'tell_me_about_london'"):
+        session.agent_did("tell_me_about_london")  # a customer action

@@ -42,6 +42,9 @@ class Responder:
         """What the agent says to this customer turn (``gold_topic`` is for the oracle only)."""
         raise NotImplementedError
 
+    def heard_agent(self, text: str, location: str | None) -> None:
+        """The recorded agent's utterance after the turn just answered: the history the next turn follows."""
+
 
 class Condition:
     """A system under evaluation: ``fit`` a fold's training, get a responder."""
