@@ -16,6 +16,7 @@ THESIS_INTERACTIONS = 192
 
 FITS = ("cosine", "mean", "sum", "lift")
 SEEDINGS = ("communities", "components")
+PAIRS = ("agent", "all")
 
 
 def _check(ok: bool, name: str, value, want: str) -> None:
@@ -43,7 +44,7 @@ class SpeechClusteringParams:
 @dataclass(frozen=True)
 class TopicParams:
     theta1: float = 6 / THESIS_INTERACTIONS  # filter: support count per interaction
-    theta2: float = 20 / THESIS_INTERACTIONS  # seed pairs: support count per interaction (thesis: 90)
+    theta2: float = 10 / THESIS_INTERACTIONS  # seed pairs: support count per interaction (thesis: 90)
     theta3: float = 0.4  # minimum Fit
     theta4: float = 2.0  # best Fit / second-best Fit (thesis: 3, "chosen arbitrarily")
     min_window: int = 2
@@ -52,7 +53,8 @@ class TopicParams:
     min_lift: float = 2.0  # cuecard's addition to seeding, see topics.seed_topics
     fit: str = "cosine"  # how support enters equation 4.5.2, see topics.fits
     seeding: str = "communities"  # "components": the thesis's connected components; see topics.seed_topics
-    resolution: float = 1.0  # Louvain resolution when seeding by communities
+    resolution: float = 0.4  # Louvain resolution when seeding by communities
+    pairs: str = "agent"  # which pairs of actions count as support, see topics.role_support ("all": the thesis)
 
     def __post_init__(self):
         for name in ("theta1", "theta2"):
@@ -63,6 +65,8 @@ class TopicParams:
                "window", (self.min_window, self.max_window), "integers with 2 <= min_window <= max_window")
         _check(self.fit in FITS, "fit", self.fit, " or ".join(map(repr, FITS)))
         _check(self.seeding in SEEDINGS, "seeding", self.seeding, " or ".join(map(repr, SEEDINGS)))
+        _check(self.pairs in PAIRS, "pairs", self.pairs, " or ".join(map(repr, PAIRS)))
+        _check(self.resolution > 0, "resolution", self.resolution, "> 0")
         _check(self.max_iterations >= 1, "max_iterations", self.max_iterations, ">= 1")
 
 

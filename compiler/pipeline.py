@@ -227,7 +227,7 @@ def _topics(sequences, catalogue, n_interactions, params: CompileParams, utteran
                 if token in index:
                     seq.append(index[token])
         seqs.append(seq)
-    result = cluster_topics(seqs, len(ids), n_interactions, params.topics)
+    result = cluster_topics(seqs, len(ids), n_interactions, params.topics, [catalogue[a].role == "agent" for a in ids])
     freq = np.asarray(result.support.sum(axis=1)).ravel()
     topics = []
     taken = set()

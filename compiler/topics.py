@@ -132,9 +132,11 @@ def seed_topics(support: sparse.csr_matrix, windows_with: np.ndarray, n_windows:
     communities rather than components: each package's actions are spread
     over many phrasing clusters, so at any theta2 a package either seeds
     several small components that the loop never merges, or its components
-    join another topic's.  Measured on the simulated travel agent: components
-    gave 6 topics with packages split (theta2 40/192), communities the
-    thesis's five -- three packages, opening, closing (theta2 20/192).
+    join another topic's.  Measured on the simulated travel agent with every
+    pair counted: components gave 6 topics with packages split (theta2
+    40/192), communities the thesis's five -- three packages, opening,
+    closing (theta2 20/192); on the agent's pairs, theta2 10/192 and
+    resolution 0.4 give the five.
     """
     pairs = sparse.triu(support.multiply(support >= high), k=1).tocoo()
     lift = pairs.data * n_windows / (windows_with[pairs.row] * windows_with[pairs.col])
@@ -153,14 +155,52 @@ def seed_topics(support: sparse.csr_matrix, windows_with: np.ndarray, n_windows:
     return [set(c) for c in sorted(groups, key=min) if len(c) >= smallest]
 
 
-def cluster_topics(sequences: list[list[int]], n_actions: int, n_interactions: int, params: TopicParams = TopicParams()) -> TopicClustering:
-    """Table 4.4: filter, seed by connected components, then Add and Remove until a cycle."""
+def role_support(support: sparse.csr_matrix, is_agent, pairs: str) -> sparse.csr_matrix:
+    """The support the topic stage clusters on: every pair (the thesis), or the agent's pairs only.
+
+    ``pairs="agent"`` (the default) keeps the support between two agent
+    actions.  A customer's ambiguous question ("how long is that trip?")
+    stands next to every package's answer, and its pairs with them -- a
+    question and its answer, the dialogue act, not the topic -- bridge the
+    packages: seeds and topics mixed the three packages' duration answers.
+    Two agent answers in one window are about one package.  Customer actions
+    then belong to no topic; they move the state as triggers (P_trans of
+    the next agent action's topic, equation 4.5.3), which is unchanged.
+    The figures, measured on the simulated travel agent, are in the README
+    ("The compiler", the departures from the thesis): more actions in the
+    right topic, and ambiguous questions answered by topic far more often.
+    """
+    if pairs == "all":
+        return support
+    if pairs != "agent":
+        raise ValueError(f"pairs must be 'agent' or 'all', not {pairs!r}")
+    if is_agent is None:
+        raise ValueError("pairs='agent' needs is_agent: which actions are the agent's")
+    keep = sparse.diags(np.asarray(is_agent, dtype=np.float64))
+    return sparse.csr_matrix(keep @ support @ keep)
+
+
+def cluster_topics(sequences: list[list[int]], n_actions: int, n_interactions: int, params: TopicParams = TopicParams(),
+                   is_agent=None) -> TopicClustering:
+    """Table 4.4: filter, seed, then Add and Remove until a cycle.
+
+    ``is_agent`` (one bool per action) is needed when ``params.pairs`` is
+    "agent" (the default), see :func:`role_support`.
+    """
     support, windows_with, n_windows = support_matrix(sequences, n_actions, params)
+    support = role_support(support, is_agent, params.pairs)
+    support.eliminate_zeros()
     low = params.theta1 * n_interactions
     filtered = support.multiply(support >= low).tocsr()
     topics = seed_topics(filtered, windows_with, n_windows, params.theta2 * n_interactions, params.min_lift,
                          params.seeding, params.resolution)
     filtered, kind = weighted_support(filtered, windows_with, n_windows, params.fit)
+    topics, iteration, converged = _add_remove(filtered, kind, topics, n_actions, params)
+    return TopicClustering(tuple(tuple(sorted(t)) for t in topics), iteration, converged, support)
+
+
+def _add_remove(filtered, kind, topics, n_actions, params: TopicParams):
+    """Add and Remove until a state repeats (a cycle) or max_iterations; returns (topics, iterations, converged)."""
     seen: dict[tuple, int] = {}
     converged = False
     iteration = 0
@@ -185,4 +225,4 @@ def cluster_topics(sequences: list[list[int]], n_actions: int, n_interactions: i
                 if _meets(fit[action], params) != j:
                     topic.discard(action)
         topics = [t for t in topics if t]
-    return TopicClustering(tuple(tuple(sorted(t)) for t in topics), iteration, converged, support)
+    return topics, iteration, converged

@@ -14,7 +14,7 @@ compiled:
       seed: 0
     topics:
       theta1: 0.03125
-      theta2: 0.10416666666666667
+      theta2: 0.052083333333333336
       theta3: 0.4
       theta4: 2.0
       min_window: 2
@@ -23,7 +23,8 @@ compiled:
       min_lift: 2.0
       fit: cosine
       seeding: communities
-      resolution: 1.0
+      resolution: 0.4
+      pairs: agent
     keyword_weight: 0.5
     theta5: 0.6
     min_trigger_count: 5
@@ -39,8 +40,8 @@ compiled:
     agent_clusters: 444
     customer_clustered: 0.8993
     agent_clustered: 0.8492
-    topics: 4
-    rules: 839
+    topics: 3
+    rules: 1031
 locations:
   - counter
   - middle
@@ -10709,26 +10710,6 @@ actions:
       - yeah this one is very
       - one is very light
       - this one is very light
-  one_nice_thing_is_that_it-at-sony:
-    role: agent
-    says: one nice thing is that it is available in black
-    location: sony
-    size: 61
-    examples:
-      - one nice thing is that it is available in black
-      - one nice anything is that it is available fine white
-      - one nice that it available in black
-      - one nice it thing is that it available so in black
-      - one nice thing is that it is able in it black
-      - one nice anything is that it is in black
-      - one nice thing is that so it is available in black
-      - one nice thing is that i is available in black
-      - one nice thing is um that it is available in black
-      - one nice thing is that it is uh available in black
-      - one nice thing is that its its available in black
-      - one nice thing is that it is available
-      - thing is that it is available in black
-      - one nice thing is that it is available in
   no_unfortunately_this_one_is_not_13-at-canon:
     role: agent
     says: no unfortunately this one is not available in white
@@ -10905,24 +10886,6 @@ actions:
       - yeah this one is a mirrorless come
       - year this one is a mirrorless camera
       - yeah this one is a mirrorless games
-  i_should_mention_it_is_equipped-at-sony:
-    role: agent
-    says: i should mention it is equipped with many autofocus points
-    location: sony
-    size: 34
-    examples:
-      - i should mention it is equipped with many autofocus points
-      - popular black buy should questions have see would
-      - i should questions it is available in silver
-      - real this fine is equipped many autofocus points
-      - i should version it is equipped many autofocus points
-      - it its equipped many autofocus points
-      - in should questions it is in black
-      - i should mention it is equipped many autofocus lots
-      - i should questions it is equipped with many autofocus points
-      - i should mention is equipped with many autofocus points
-      - is should mention it is equipped with many autofocus points
-      - should mention it is equipped with many autofocus points
   is_there_anything_else_you_d-at-canon:
     role: agent
     says: is there anything else you'd like to know
@@ -11437,6 +11400,19 @@ actions:
     says: yes it is able to do long exposures which makes it good for the outdoors
     location: canon
     size: 32
+  yeah_this_one_is_a_full_3-at-canon:
+    role: agent
+    says: yeah this one is a full frame camera which makes it good for the outdoors
+    location: canon
+    size: 15
+    examples:
+      - it is a full frame camera which makes it good for the outdoors
+      - yeah this one is a full frame camera which makes it good for the outdoors
+      - yes it oh its a fully frame camera which makes it good for the outdoors
+      - yeah one is a full frame camera which you makes it good for the outdoors
+      - yes it is a full frame camera which makes it good for the outdoors
+      - frame camera which makes it good for the outdoors
+      - this camera is a full frame camera which makes it good for the outdoors
   no_unfortunately_this_one_is_not_18-at-canon:
     role: agent
     says: no unfortunately this one is not available in pink
@@ -11799,6 +11775,14 @@ actions:
       - it is available
       - it is available in never
       - yes it is available in
+  no_unfortunately_this_one_is_not_24-at-canon:
+    role: agent
+    says: no unfortunately this one is not available in silver
+    location: canon
+    size: 11
+    examples:
+      - no unfortunately this one is not available in silver
+      - unfortunately help be silver outdoor up
   yes_it_is_able_to_do_3-at-canon:
     role: agent
     says: yes it is able to do long exposures which makes it suitable for night shots
@@ -12143,29 +12127,6 @@ actions:
       - yeah this one is uh great at high iso high makes it suitable for sports
       - it is great a high iso which makes suitable sports
       - i should mention it is great at high iso which makes it suitable for sports
-  i_should_mention_it_is_help-at-sony:
-    role: agent
-    says: i should mention it is help
-    location: sony
-    size: 18
-    examples:
-      - i should mention it is equipped with
-      - i should mention it is a
-      - i should mention it
-      - i should mention its is and all white
-      - this nikon have should does up
-      - i should mention it a is so available in pink
-      - i should mention it as very nighttime
-      - i should mention the it in look
-      - i should mention it is help
-      - i should mention it iso very
-      - i should mention it is over light
-      - i should mention it iso equipped with a buy models
-      - should so up
-      - i should mention it is equipped
-      - i should mention it as experienced a bulb mode
-      - should sony
-      - i should mention it a is equipped with many points
   no_it_is_not_quite_cheap-at-canon:
     role: agent
     says: no it is not quite cheap
@@ -12300,6 +12261,21 @@ actions:
     says: yeah this one is able to do long exposures
     location: canon
     size: 49
+  no_it_is_not_available_in_7-at-canon:
+    role: agent
+    says: no it is not available in
+    location: canon
+    size: 13
+    examples:
+      - this camera is available in give
+      - no it is not available in
+      - no it is not available
+      - no it is not available in filters
+      - no it is not available i never
+      - no it is not available in give
+      - no it is not available in with
+      - no you it is not available in a white
+      - no this one is not available in a red
   then_you_want_the_sony_it_2-at-sony:
     role: agent
     says: then you want the sony it is able to do long exposures
@@ -12343,6 +12319,26 @@ actions:
       - no it as not quite heavy
       - no i is not quite heavy
       - no it is not quite
+  no_it_is_not_a_models-at-sony:
+    role: agent
+    says: no it is not a models
+    location: sony
+    size: 16
+    examples:
+      - no it is not at light iso
+      - no it is not a models
+      - no it is not on pricey modes
+      - no it is not a point and
+      - no it is not a
+      - no it is not at high is
+      - no it is not a point
+      - not it is not a models come
+      - no it is not counter heavy
+      - no it is not counter shoot come
+      - no it is not at mirrorless camera
+      - thing camera its a models
+      - her models great
+      - no it is not on the exposure fine
   it_is_quite_cheap_which_is-at-sony:
     role: agent
     says: it is quite cheap which is perfect for a beginner
@@ -12581,6 +12577,17 @@ actions:
       - yeah this one is a any shoot camera which makes if suitable for sports
       - yeah so this one is equipped with an points take at suitable for sports
       - it is fully is you which makes it suitable for sports
+  the_nikon_is_one_of_our_2-at-nikon:
+    role: agent
+    says: the nikon is one of our most popular modes
+    location: nikon
+    size: 7
+    examples:
+      - the nikon is one of our most popular modes
+      - the nikon is one of our
+      - he nikon is one of our most popular mode
+      - the nikon is one of our most particular
+      - the nikon is one of our most
   then_you_want_the_nikon_it_3-at-nikon:
     role: agent
     says: then you want the nikon it is equipped with glamour retouch effects
@@ -12591,110 +12598,40 @@ actions:
 topics:
   time:
     actions:
-      - not_really_no-at-canon
       - not_really_no-at-nikon
-      - thank_you
-      - thanks_bye
-      - okay_thanks_for_the_information
-      - maybe_i_ll_come_back_later
-      - thank_you_very_much
-      - i_need_to_think_about_it
-      - let_me_think_about_it
-      - i_ll_think_it_over
-      - right
-      - huh
-      - i_see
-      - okay_let_s_see
-      - okay
-      - uh_huh
-      - of_course-at-canon
       - of_course-at-nikon
-      - anything_else_i_can_help_with-at-nikon
-      - and_is_there_a_silver_one
-      - anything_else_i_can_help_with-at-canon
       - no_problem_come_back_any_time-at-nikon
-      - no_problem_come_back_any_time-at-sony
+      - anything_else_i_can_help_with-at-nikon
       - of_course-at-sony
-      - is_there_a_pink_one
-      - anything_else_i_can_help_with-at-sony
-      - sure_take_your_time-at-canon
-      - any_other_questions-at-nikon
-      - is_there_anything_else_you_d-at-sony
-      - no_problem_come_back_any_time-at-canon
-      - is_there_anything_else_you_d-at-nikon
-      - is_there_anything_else_you_d-at-canon
-      - sure_take_your_time-at-nikon
-      - sure_take_your_time-at-sony
-      - and_can_i_take_long_exposure
-      - yes_it_is_equipped_with_many-at-nikon
-      - excellent_choice_let_s_go_to-at-nikon
-      - any_other_questions-at-canon
-      - great_thanks_for_your_time_have-at-canon
+      - no_problem_come_back_any_time-at-sony
       - thank_you_for_coming-at-nikon
       - great_thanks_for_your_time_have-at-sony
-      - great_i_ll_ring_you_up-at-nikon
       - thanks_for_stopping_by-at-nikon
-      - have_a_nice_day-at-canon
-      - great_i_ll_ring_you_up-at-canon
-      - excellent_choice_let_s_go_to-at-canon
-      - excellent_choice_let_s_go_to-at-sony
+      - sure_take_your_time-at-nikon
+      - sure_take_your_time-at-sony
       - have_a_nice_day-at-nikon
-      - thank_you_i_ll_get_one-at-canon
-      - thanks_for_stopping_by-at-canon
+      - excellent_choice_let_s_go_to-at-nikon
       - great_thanks_for_your_time_have-at-nikon
-      - yes_it_is_able_to_do-at-canon
-      - thank_you_i_ll_get_one-at-nikon
-      - any_other_questions-at-sony
-      - yes_it_is_equipped_with_many-at-sony
-      - great_i_ll_ring_you_up-at-sony
-      - are_there_scene_modes_on_this
+      - over_here_we_have_the_nikon-at-counter
       - thank_you_for_coming-at-sony
-      - yes_it_is_great_at_high-at-canon
-      - thank_you_for_coming-at-canon
+      - yes_it_is_equipped_with_many-at-nikon
       - thanks_for_stopping_by-at-sony
-      - i_want_to_buy_the_canon
-      - thank_you_i_ll_get_one-at-sony
-      - it_is_a_full_frame_camera-at-canon
+      - great_i_ll_ring_you_up-at-nikon
+      - excellent_choice_let_s_go_to-at-sony
       - have_a_nice_day-at-sony
-      - how_is_the_iso_on_this
-      - it_is_available_in_silver-at-nikon
-      - how_good_is_the_autofocus_on
-      - it_is_available_in_silver-at-sony
-      - it_is_available_in_pink-at-nikon
-      - okay_i_think_i_ll_buy
-      - no_it_is_not_able_to-at-nikon
-      - um_does_this_have_preset_modes
-      - i_want_to_buy_the_nikon
-      - i_ll_take_the_sony
-      - and_can_i_get_this_in
-      - i_ll_take_the_canon_eos
-      - i_ll_take_the_nikon
-      - i_want_to_buy_the_sony
-      - i_want_to_buy_this_sony
-      - no_it_is_not_available_in_2-at-sony
-      - okay_i_think_i_ll_buy_3
-      - and_can_i_take_long_exposure_2
-      - i_want_to_buy_the_alpha
-      - i_ll_take_the_coolpix
-      - does_the_canon_eos_come_in
-      - yeah_this_one_is_available_in_5-at-nikon
-      - yeah_this_one_is_available_in_2-at-nikon
-      - no_it_is_not_available_in_6-at-canon
-      - and_how_good_is_the_autofocus
-      - i_ll_take_this_nikon
-      - no_unfortunately_this_one_is_not_18-at-canon
-      - okay_i_think_i_ll_buy_6
-      - no_it_is_not_available_in_2-at-canon
-      - okay_i_think_i_ll_buy_5
-      - is_the_canon_light
-      - um_does_the_eos_have_preset
+      - great_i_ll_ring_you_up-at-sony
+      - we_have_three_cameras_the_nikon-at-counter
+      - thank_you_i_ll_get_one-at-nikon
+      - okay_i_see-at-counter
+      - sure_i_have_just_the_thing-at-counter
+      - great_let_s_have_a_look-at-counter
+      - okay_let_me_show_you-at-counter
     triggers:
       - thank_you
       - thanks_bye
       - okay_thanks_for_the_information
       - thank_you_very_much
       - maybe_i_ll_come_back_later
-      - i_need_to_think_about_it
       - let_me_think_about_it
       - i_ll_think_it_over
       - right
@@ -12703,131 +12640,53 @@ topics:
       - okay_let_s_see
       - uh_huh
       - okay
-      - and_is_there_a_silver_one
-      - is_there_a_pink_one
       - and_can_i_take_long_exposure
-      - are_there_scene_modes_on_this
-      - tell_make_about_the
-      - i_want_to_buy_the_canon
       - how_is_the_iso_on_this
-      - and_are_there_art_filters_on
       - how_good_is_the_autofocus_on
-      - okay_i_think_i_ll_buy
-      - um_does_this_have_preset_modes
-      - thanks
       - i_want_to_buy_the_nikon
-      - is_there_a_white_version_of
-      - think_her_which
       - how_many_autofocus_points_does_this
       - i_ll_take_the_sony
       - thank_would_very_much
-      - i_ll_take_the_canon_eos
-      - and_can_i_get_this_in
-      - how_good_is_the_autofocus_on_2
       - i_ll_take_the_nikon
-      - is_it_expensive
-      - does_this_have_artistic_modes
       - i_want_to_buy_the_sony
       - okay_i_think_i_ll_buy_2
       - i_want_to_buy_this_sony
-      - is_this_camera_full_frame
       - thank_could_very_much
-      - is_this_cheap
-      - and_can_i_take_long_exposure_2
       - okay_i_think_i_ll_buy_3
       - okay_i_think_i_ll_buy_4
       - i_ll_thank_it_over
-      - okay_thanks_for_the
       - thanks_able
-      - does_this_canon_a_come_in
-      - and_does_this_have_high_iso
-      - are_there_scene_modes_on_it
       - i_want_to_buy_the_coolpix
       - i_want_to_buy_the_alpha
       - i_ll_take_the_coolpix
-      - does_that_one_have_high_iso
-      - does_the_canon_eos_come_in
       - um_how_is_the_iso_on
       - is_this_a_dslr
-      - i_ll_take_the_eos
       - i_ll_take_this_nikon
-      - can_this_camera_do_long_exposure
-      - how_is_the_iso_on_this_2
-      - um_does_this_long_have_modes
-      - does_it_have_a_full_frame
       - can_this_one_do_long_exposure
       - okay_i_think_i_ll_buy_5
-      - okay_i_think_i_ll_buy_6
-      - um_how_many_autofocus_points_does
-      - um_how_many_autofocus_points_does_2
-      - how_good_is_the_autofocus_on_3
-      - and_how_good_is_the_autofocus_2
-      - maybe_i_ll_come_back
-      - i_want_to_buy_this_canon
       - think_it_over
       - okay_for_the_information
       - you_very_much
-      - i_ll_pink_it_over
-      - how_many_autofocus_points_does_it
-      - um_is_this_full_frame
       - i_ll_take_this_sony
-      - um_does_this_nikon_come_in
-      - can_it_do_long_exposure
       - i_want_to_buy_this_nikon
       - okay_i_think_i_ll_buy_7
-      - than_bye
-      - and_is_it_one_of_those
-      - okay_i_think_i_ll_buy_8
       - of_up_us_sports_excellent
       - having_everyday
-      - how_many_autofocus_points_does_that
-      - how_many_autofocus_points_does_this_2
-      - is_the_canon_light
-      - um_does_the_eos_have_preset
       - and_does_the_coolpix_have_a
-      - i_ll_take_this_canon
-      - um_can_this_do_long_exposure
-      - me_think_about_it
-      - on_photography_having
       - i_ll_take_the_alpha
-      - can_i_take_long_exposure_shots_3
-      - can_the_canon_do_long_exposure
-      - and_how_good_is_the_autofocus_3
-      - and_how_good_is_the_autofocus_4
-      - and_how_good_is_the_autofocus_5
-      - um_does_this_camera_come_in_2
-      - does_it_come_in_silver
-      - does_it_come_in_pink
-      - can_the_nikon_do_long_exposure
-      - uh
       - you
-      - is_the_nikon
-      - um_does_this_one_come_in
-      - i_want_to_buy_the_eos
       - okay_i_think_i_ll_buy_9
-      - thank_you_very
-      - and_does_the_canon_eos_have
-      - can_i_take_long_exposure_shots_4
-      - and_is_a_silver_one
-      - um_does_that_one_come_in_3
       - i_an_to_buy_the_canon
       - that_you
-      - i
-      - let_me_think_around_it
       - okay_thanks_the_information
-      - uh_much
-      - yes_it_is_equipped_with_many_4-at-nikon
-      - not_really_no-at-canon
-      - no_problem_come_back_any_time-at-canon
+      - okay_i_see-at-counter
+      - over_here_we_have_the_nikon-at-counter
       - yeah_this_one_is_available_in-at-nikon
       - great_i_ll_ring_you_up-at-nikon
       - thanks_for_stopping_by-at-nikon
-      - no_unfortunately_this_one_is_not_20-at-canon
-      - let_me_introduce_the-at-canon
       - the_nikon_is_one_of_our-at-nikon
       - sure_take_your_time-at-nikon
       - let_me_introduce_the_sony-at-sony
-      - the_canon_is_one_of_our-at-canon
       - this_is_the_nikon_it_is-at-nikon
       - no_it_is_not_great_at-at-nikon
       - no_unfortunately_this_one_is_not_2-at-nikon
@@ -12838,175 +12697,81 @@ topics:
       - yes_it_is_equipped_with_many-at-nikon
       - excellent_choice_let_s_go_to-at-nikon
       - great_thanks_for_your_time_have-at-nikon
+      - sure_i_have_just_the_thing-at-counter
       - is_there_anything_else_you_d-at-sony
       - no_it_is_not_full_of-at-nikon
       - no_it_is_not_on_the-at-nikon
       - no_problem_come_back_any_time-at-nikon
-      - this_is_the_canon_it_is-at-canon
-      - yes_it_is_able_to_do-at-canon
-      - yes_it_is_great_at_high-at-canon
       - no_unfortunately_this_one_is_not_4-at-sony
-      - no_unfortunately_this_one_is_not_6-at-sony
-      - anything_else_i_can_help_with-at-sony
       - no_unfortunately_this_one_is_not_10-at-nikon
-      - no_unfortunately_this_one_is_not_11-at-nikon
       - thank_you_for_coming-at-nikon
       - it_is_full_of_preset_modes-at-nikon
       - anything_else_i_can_help_with-at-nikon
-      - no_it_is_not_available_in_2-at-sony
       - not_really_no-at-sony
       - it_is_quite_cheap-at-sony
-      - no_it_is_not_a_dslr-at-sony
-      - yeah_this_one_is_full_of-at-sony
-      - yeah_this_one_is_on_the-at-canon
-      - sure_take_your_time-at-canon
-      - thank_you_for_coming-at-canon
-      - any_other_questions-at-canon
-      - it_is_on_the_expensive_side-at-canon
       - it_is_available_in_red-at-nikon
-      - yeah_this_one_is_available_in_5-at-nikon
-      - it_is_quite_heavy-at-canon
-      - excellent_choice_let_s_go_to-at-canon
-      - great_thanks_for_your_time_have-at-canon
       - no_unfortunately_this_one_is_not_2-at-sony
       - any_other_questions-at-sony
-      - no_it_is_not_available_in_5-at-sony
-      - yes_it_is_able_to_do_5-at-sony
       - yes_it_is_equipped_with_many-at-sony
-      - have_a_nice_day-at-canon
-      - no_it_is_not_a_point-at-sony
       - it_is_full_of_artistic_modes-at-sony
-      - yeah_this_one_is_quite_heavy-at-canon
-      - no_it_is_not_equipped_with_2-at-canon
       - this_is_the_sony_it_is-at-sony
       - sure_take_your_time-at-sony
-      - yeah_this_one_is_fully_manual-at-sony
+      - great_let_s_have_a_look-at-counter
       - no_unfortunately_this_one_is_not_5-at-nikon
       - of_course-at-sony
-      - no_it_is_not_full_of_2-at-canon
-      - no_it_is_not_full_of-at-canon
-      - anything_else_i_can_help_with-at-canon
       - let_me_introduce_the_nikon-at-nikon
-      - no_unfortunately_this_one_is_not_14-at-canon
       - excellent_choice_let_s_go_to-at-sony
       - thank_you_for_coming-at-sony
-      - no_unfortunately_this_one_is_not-at-sony
       - have_a_nice_day-at-sony
-      - no_it_is_not_very_light-at-canon
-      - no_unfortunately_this_one_is_not_4-at-canon
       - no_it_is_not_a_full-at-sony
       - no_problem_come_back_any_time-at-sony
-      - no_unfortunately_this_one_is_not_5-at-canon
-      - no_unfortunately_this_one_is_not_7-at-canon
-      - it_is_a_full_frame_camera-at-canon
-      - of_course-at-canon
-      - thanks_for_stopping_by-at-canon
-      - no_it_is_not_a_mirrorless-at-canon
       - yes_it_is_available_in_purple-at-nikon
       - it_is_available_in_silver-at-sony
       - great_thanks_for_your_time_have-at-sony
-      - yes_it_is_able_to_do_2-at-canon
-      - yes_it_is_great_at_high_2-at-canon
-      - no_it_is_not_available_in-at-canon
-      - it_is_equipped_with_a_bulb-at-canon
-      - no_unfortunately_this_one_is_not_13-at-canon
       - the_nikon_is_the_one_that-at-nikon
       - it_is_equipped_with_glamour_retouch-at-nikon
-      - yeah_this_one_is_equipped_with_3-at-canon
-      - yeah_this_one_is_available_in-at-canon
-      - great_i_ll_ring_you_up-at-canon
       - no_it_is_not_able_to-at-nikon
       - yeah_this_one_is_equipped_with_2-at-nikon
       - it_is_very_light-at-nikon
-      - yeah_this_one_is_a_mirrorless-at-sony
-      - is_there_anything_else_you_d-at-canon
       - yeah_this_one_is_full_of_3-at-sony
-      - yes_it_is_equipped_with_glamour-at-nikon
       - the_sony_is_one_of_our-at-sony
       - it_is_full_of_preset_modes-at-sony
       - yes_it_is_available_in_black-at-nikon
       - no_unfortunately_this_one_is_not_19-at-nikon
       - it_is_quite_cheap-at-nikon
-      - no_unfortunately_this_one_is_not_17-at-nikon
       - it_is_fully_manual_if_you-at-sony
       - of_course-at-nikon
-      - no_it_is_not_on_the-at-sony
       - thanks_for_stopping_by-at-sony
-      - it_is_fully_manual_if_you-at-canon
-      - yes_it_is_available_in_black-at-sony
-      - not_really-at-sony
-      - it_is_available_in_white-at-sony
       - yes_it_is_a_mirrorless_camera-at-sony
-      - yes_it_is_a_point_and_2-at-nikon
       - have_a_nice_day-at-nikon
-      - yeah_this_one_is_full_of-at-nikon
       - is_there_anything_else_you_d-at-nikon
       - then_you_want_the_nikon_it-at-nikon
       - no_unfortunately_this_one_is_not_6-at-nikon
       - yes_it_is_full_of_preset_2-at-nikon
       - no_it_is_not_available_in_3-at-nikon
-      - yeah_this_one_is_available_in_7-at-nikon
       - yeah_this_one_is_available_in_2-at-nikon
       - no_it_is_not_great_at-at-sony
       - thank_you_i_ll_get_one-at-sony
-      - thank_you_i_ll_get_one-at-canon
-      - yeah_this_one_is_a_full-at-canon
-      - no_it_is_not_equipped_with_3-at-sony
-      - no_unfortunately_this_one_is_not_3-at-sony
-      - yes_it_is_able_to_do_4-at-canon
-      - no_unfortunately_this_one_is_not_18-at-canon
-      - yeah_this_one_is_equipped_with-at-sony
-      - yeah_this_one_is_quite_cheap-at-sony
       - great_i_ll_ring_you_up-at-sony
-      - yeah_this_one_is_quite_cheap-at-nikon
-      - no_it_is_not_a_point-at-canon
-      - let_me_introduce_the_canon-at-canon
-      - no_it_is_not_available_in_5-at-canon
       - yeah_this_one_is_a_point-at-nikon
       - it_is_available_in_lots_of-at-nikon
       - no_it_is_not_a_full-at-nikon
       - it_is_available_in_silver-at-nikon
-      - yeah_this_one_is_a_dslr-at-canon
-      - no_unfortunately_this_one_is_not-at-canon
       - no_it_is_not_equipped_with_3-at-nikon
-      - no_it_is_not_available_in_2-at-canon
       - no_it_is_not_fully_manual-at-nikon
+      - okay_let_me_show_you-at-counter
       - any_other_questions-at-nikon
       - yes_it_is_equipped_with_many_3-at-nikon
       - thank_you_i_ll_get_one-at-nikon
       - no_unfortunately_this_one_is_not_13-at-nikon
-      - it_is_available_in-at-nikon
       - no_unfortunately_this_one_is_not_3-at-nikon
-      - yes_it_is_able_to_do_2-at-sony
       - yes_it_is_a_point_and-at-nikon
-      - yes_it_is_equipped_with_glamour_2-at-nikon
-      - yeah_this_one_is_fully_manual-at-canon
-      - yes_it_is_full_of_artistic_2-at-sony
-      - it_is_a_dslr-at-canon
-      - no_it_is_not_available_in-at-sony
       - no_it_is_not_equipped_with-at-sony
-      - no_unfortunately_this_one_is_not_12-at-nikon
       - yes_it_is_able_to_do-at-sony
-      - yeah_this_one_is_great_at-at-canon
-      - no_unfortunately_this_one_is_not_15-at-canon
-      - yes_it_is_available_in_black-at-canon
-      - yes_it_is_great_at_high_4-at-canon
-      - no_it_is_not_quite_cheap-at-canon
-      - yes_it_is_fully_manual_if-at-canon
-      - yes_it_is_full_of_preset_4-at-nikon
-      - no_unfortunately_this_one_is_not_17-at-canon
-      - no_it_is_not_available_in_6-at-canon
-      - no_it_is_not_equipped_with-at-canon
-      - no_unfortunately_this_one_is_not_9-at-sony
-      - yes_it_is_equipped_with_many_5-at-sony
-      - yeah_this_one_is_able_to-at-canon
-      - yeah_this_one_is_equipped_with-at-nikon
       - yeah_this_one_is_full_of_2-at-nikon
       - it_is_available_in_pink-at-nikon
       - no_it_is_not_quite_heavy-at-nikon
       - no_unfortunately_this_one_is_not_8-at-sony
-      - yes_it_is_very_light_which-at-sony
-      - then_you_want_the_canon_it-at-canon
   three:
     actions:
       - welcome_how_can_i_help-at-middle
@@ -13015,43 +12780,14 @@ topics:
       - we_have_three_cameras_the_nikon-at-middle
       - hello_can_i_help_you-at-middle
       - good_afternoon_how_can_i_help-at-middle
-      - hi
       - sure_i_have_just_the_thing-at-middle
       - okay_i_see-at-middle
-      - excuse_me
-      - hello
       - okay_let_me_show_you-at-middle
-      - i_need_a_new_camera
-      - good_afternoon
-      - i_m_looking_for_a_camera
-      - what_cameras_do_you_have
+      - let_me_introduce_the_canon-at-canon
       - great_let_s_have_a_look-at-middle
-      - can_you_show_me_some_cameras
-      - hi_there
-      - over_here_we_have_the_nikon-at-counter
-      - we_have_three_cameras_the_nikon-at-counter
-      - i_often_travel_between_tokyo_and
-      - okay_i_see-at-counter
-      - sure_i_have_just_the_thing-at-counter
-      - i_m_an_expert_user
-      - i_ve_never_had_a_real
-      - for_family_pictures
-      - for_my_art_school_projects
-      - i_love_outdoor_photography
-      - okay_let_me_show_you-at-counter
-      - mostly_photos_of_my_kids_and
-      - great_let_s_have_a_look-at-counter
-      - i_want_a_camera_for_my
-      - i_don_t_know_much_about
-      - mostly_hiking_and_landscape_pictures
-      - i_m_a_beginner_with_cameras
-      - mostly_sports_and_action
-      - i_just_want_to_take_simple
-      - nothing_fancy_just_everyday_photos
-      - i_want_to_take_pictures_of
-      - i_want_to_photograph_sports
-      - i_like_taking_pictures_at_night
-      - i_want_to_take_pictures_of_2
+      - let_me_introduce_the_sony-at-sony
+      - no_problem_i_ll_be_at-at-middle
+      - okay_let_me_know_if_you-at-middle
     triggers:
       - hi
       - excuse_me
@@ -13062,21 +12798,30 @@ topics:
       - i_m_looking_for_a_camera
       - what_cameras_do_you_have
       - can_you_show_me_some_cameras
+      - i_m_just_browsing
       - i_often_travel_between_tokyo_and
+      - just_looking_thanks
+      - i_m_just_having_a_look
       - i_m_an_expert_user
       - for_my_art_school_projects
       - i_ve_never_had_a_real
       - i_love_outdoor_photography
+      - tell_me_about_the_canon
       - mostly_photos_of_my_kids_and
       - i_want_a_camera_for_my
       - mostly_simple_snapshots
       - for_family_pictures
       - i_don_t_know_much_about
+      - can_you_tell_me_about_the
       - i_m_a_beginner_with_cameras
+      - can_you_tell_me_about_the_3
       - mostly_hiking_and_landscape_pictures
+      - tell_me_about_the_sony_alpha
+      - what_s_the_sony_like
       - i_just_want_to_take_simple
       - mostly_sports_and_action
       - i_travel_a_lot_for_work
+      - what_s_the_canon_like
       - i_want_to_take_pictures_of
       - nothing_fancy_just_everyday_photos
       - i_take_a_lot_of_pictures
@@ -13087,137 +12832,106 @@ topics:
       - i_want_to_take_pictures_of_2
       - mostly_nighttime_photography
       - mostly_photos_of_my_pets
+      - i_shoot_my_son_s_soccer
+      - what_about_this_sony
       - i_m_studying_photography_at_art
       - exposures
-      - my_cats_are_my_favorite_subject
-      - i_m_a_pretty_experienced_photographer
-      - i_know_cameras_well_i_ve
-      - there
-      - well
-      - he
-      - instead
-      - photos
-      - wait-at-counter
-      - good_afternoon_how_can_i_help-at-middle
-      - sure_i_have_just_the_thing-at-middle
-      - okay_i_see-at-counter
-      - over_here_we_have_the_nikon-at-counter
-      - welcome_how_can_i_help-at-middle
-      - great_let_s_have_a_look-at-middle
-      - sure_i_have_just_the_thing-at-counter
-      - okay_let_me_show_you-at-middle
-      - hello_can_i_help_you-at-middle
-      - we_have_three_cameras_the_nikon-at-middle
-      - great_let_s_have_a_look-at-counter
-      - over_here_we_have_the_nikon-at-middle
-      - hi_are_you_looking_for_anything-at-middle
-      - okay_i_see-at-middle
-      - okay_let_me_show_you-at-counter
-  popular:
-    actions:
-      - let_me_introduce_the_canon-at-canon
-      - the_canon_is_one_of_our-at-canon
-      - this_is_the_canon_it_is-at-canon
-      - let_me_introduce_the_sony-at-sony
-      - this_is_the_sony_it_is-at-sony
-      - the_sony_is_one_of_our-at-sony
-      - tell_me_about_the_canon
-      - can_you_tell_me_about_the
-      - can_you_tell_me_about_the_3
-      - tell_me_about_the_sony_alpha
-      - what_s_the_sony_like
-      - what_s_the_canon_like
-      - what_about_this_sony
-      - what_about_the_canon
-      - can_you_tell_me_about_this_2
-      - what_s_the_eos_like
-      - what_about_the_canon_eos
-      - what_s_this_canon_like
-      - what_s_the_alpha_like
-      - tell_me_about_the_eos
-      - what_s_the_canon_eos_like
-      - can_you_tell_me_about_the_5
-    triggers:
-      - tell_me_about_the_canon
-      - can_you_tell_me_about_the
-      - can_you_tell_me_about_the_3
-      - tell_me_about_the_sony_alpha
-      - what_s_the_sony_like
-      - what_s_the_canon_like
-      - what_about_the_canon
-      - what_about_this_sony
       - what_s_the_eos_like
       - can_you_tell_me_about_this_2
       - tell_me_about_the_alpha
+      - i_m_a_pretty_experienced_photographer
       - what_about_the_canon_eos
+      - tell_me_out_this_sony
       - what_s_this_canon_like
-      - what_about_the_eos
-      - what_about_the_sony
+      - i_know_cameras_well_i_ve
       - what_s_this_sony_like
       - tell_me_about_the_eos
       - what_s_the_alpha_like
       - what_s_the_canon_eos_like
+      - and_can_is_the_canon_in
       - what_about_this_canon
-      - can_you_tell_me_about_the_5
-      - what_s_the_sony_alpha_like
+      - there
       - what_about_the_sony_alpha
-      - can_you_tell_me_about_this_3
       - tell_me_about_this_canon
-      - tell_me_about_this_sony
+      - and_this_one_do_easy_nothing
+      - well
       - can_you_tell_me_about_the_6
-      - what_about_the_alpha
-      - well_me_about_the
-      - tell_be_about_the_canon
-      - can_you_all_me_about_the
-      - can_could_tell_me_about_the
+      - coming
+      - he
+      - instead
+      - wait-at-counter
+      - good_afternoon_how_can_i_help-at-middle
+      - sure_i_have_just_the_thing-at-middle
+      - welcome_how_can_i_help-at-middle
+      - great_let_s_have_a_look-at-middle
+      - no_problem_i_ll_be_at-at-middle
       - we_have_three_cameras_the_nikon-at-counter
-  problem:
+      - okay_let_me_show_you-at-middle
+      - hello_can_i_help_you-at-middle
+      - we_have_three_cameras_the_nikon-at-middle
+      - over_here_we_have_the_nikon-at-middle
+      - hi_are_you_looking_for_anything-at-middle
+      - okay_i_see-at-middle
+      - okay_let_me_know_if_you-at-middle
+  ring:
     actions:
-      - this_is_the_nikon_it_is-at-nikon
-      - the_nikon_is_one_of_our-at-nikon
-      - let_me_introduce_the_nikon-at-nikon
-      - i_m_just_browsing
-      - tell_me_about_this_nikon
-      - no_problem_i_ll_be_at-at-middle
-      - just_looking_thanks
-      - can_you_tell_me_about_the_2
-      - i_m_just_having_a_look
-      - what_s_this_nikon_like
-      - okay_let_me_know_if_you-at-middle
-      - what_s_the_coolpix_like
-      - tell_me_about_the_nikon
-      - can_you_tell_me_about_this
-      - sure_take_your_time_let_me-at-middle
-      - can_you_tell_me_about_the_4
-      - what_s_the_nikon_like
-      - what_about_this_nikon
-      - what_about_the_nikon_coolpix
-      - what_about_the_nikon
-      - tell_me_about_the_coolpix
-      - what_about_the_coolpix
+      - of_course-at-canon
+      - sure_take_your_time-at-canon
+      - great_thanks_for_your_time_have-at-canon
+      - thanks_for_stopping_by-at-canon
+      - have_a_nice_day-at-canon
+      - no_problem_come_back_any_time-at-canon
+      - thank_you_for_coming-at-canon
+      - great_i_ll_ring_you_up-at-canon
+      - excellent_choice_let_s_go_to-at-canon
+      - thank_you_i_ll_get_one-at-canon
     triggers:
-      - i_m_just_browsing
-      - just_looking_thanks
-      - i_m_just_having_a_look
-      - tell_me_about_this_nikon
-      - can_you_tell_me_about_the_2
-      - what_s_this_nikon_like
-      - tell_me_about_the_nikon
-      - what_s_the_coolpix_like
-      - can_you_tell_me_about_this
-      - can_you_tell_me_about_the_4
-      - what_s_the_nikon_like
-      - what_about_this_nikon
-      - what_about_the_nikon_coolpix
-      - what_about_the_nikon
-      - tell_me_about_the_nikon_coolpix
-      - tell_me_about_the_coolpix
-      - what_s_the_nikon_coolpix_like
-      - what_about_the_coolpix
-      - can_you_tell_me_the_nikon
-      - no_problem_i_ll_be_at-at-middle
-      - okay_let_me_know_if_you-at-middle
-      - sure_take_your_time_let_me-at-middle
+      - i_want_to_buy_the_canon
+      - okay_i_think_i_ll_buy
+      - i_ll_take_the_canon_eos
+      - i_ll_take_the_eos
+      - okay_i_think_i_ll_buy_6
+      - i_want_to_buy_this_canon
+      - okay_i_think_i_ll_buy_8
+      - i_ll_take_this_canon
+      - i_want_to_buy_the_eos
+      - let_me_think_around_it
+      - not_really_no-at-canon
+      - no_problem_come_back_any_time-at-canon
+      - the_canon_is_one_of_our-at-canon
+      - this_is_the_canon_it_is-at-canon
+      - yes_it_is_able_to_do-at-canon
+      - sure_take_your_time-at-canon
+      - thank_you_for_coming-at-canon
+      - any_other_questions-at-canon
+      - it_is_on_the_expensive_side-at-canon
+      - it_is_quite_heavy-at-canon
+      - excellent_choice_let_s_go_to-at-canon
+      - great_thanks_for_your_time_have-at-canon
+      - have_a_nice_day-at-canon
+      - no_it_is_not_full_of_2-at-canon
+      - no_it_is_not_full_of-at-canon
+      - anything_else_i_can_help_with-at-canon
+      - it_is_a_full_frame_camera-at-canon
+      - of_course-at-canon
+      - thanks_for_stopping_by-at-canon
+      - no_it_is_not_a_mirrorless-at-canon
+      - yes_it_is_able_to_do_2-at-canon
+      - no_it_is_not_available_in-at-canon
+      - it_is_equipped_with_a_bulb-at-canon
+      - yeah_this_one_is_equipped_with_3-at-canon
+      - great_i_ll_ring_you_up-at-canon
+      - is_there_anything_else_you_d-at-canon
+      - it_is_fully_manual_if_you-at-canon
+      - thank_you_i_ll_get_one-at-canon
+      - yeah_this_one_is_a_full-at-canon
+      - let_me_introduce_the_canon-at-canon
+      - yeah_this_one_is_a_dslr-at-canon
+      - no_unfortunately_this_one_is_not-at-canon
+      - yeah_this_one_is_fully_manual-at-canon
+      - no_unfortunately_this_one_is_not_17-at-canon
+      - no_it_is_not_available_in_6-at-canon
+      - yeah_this_one_is_able_to-at-canon
 rules:
   - rule: IF customer thank_you THEN say great_thanks_for_your_time_have-at-canon
     support: 30
@@ -13227,9 +12941,33 @@ rules:
       - camera-shop-0-000008#13
       - camera-shop-0-000011#23
       - camera-shop-0-000014#11
+  - rule: IF customer thank_you, topic time THEN say great_thanks_for_your_time_have-at-sony
+    support: 28
+    probability: 0.1436
+    alternatives:
+      thank_you_for_coming-at-nikon: 0.1436
+      great_thanks_for_your_time_have-at-nikon: 0.1333
+      thank_you_for_coming-at-sony: 0.1077
+    source: compiled
+    evidence:
+      - camera-shop-0-000008#13
+      - camera-shop-0-000046#5
+      - camera-shop-0-000047#12
   - rule: IF customer thanks_bye THEN say great_thanks_for_your_time_have-at-canon
     support: 28
     probability: 0.1057
+    source: compiled
+    evidence:
+      - camera-shop-0-000003#10
+      - camera-shop-0-000005#14
+      - camera-shop-0-000020#5
+  - rule: IF customer thanks_bye, topic time THEN say thanks_for_stopping_by-at-nikon
+    support: 23
+    probability: 0.1285
+    alternatives:
+      great_thanks_for_your_time_have-at-nikon: 0.1229
+      great_thanks_for_your_time_have-at-sony: 0.1173
+      have_a_nice_day-at-sony: 0.1061
     source: compiled
     evidence:
       - camera-shop-0-000003#10
@@ -13243,6 +12981,18 @@ rules:
       - camera-shop-0-000009#4
       - camera-shop-0-000013#25
       - camera-shop-0-000019#17
+  - rule: IF customer okay_thanks_for_the_information, topic ring THEN say great_thanks_for_your_time_have-at-canon
+    support: 20
+    probability: 0.274
+    alternatives:
+      thank_you_for_coming-at-canon: 0.2603
+      thanks_for_stopping_by-at-canon: 0.2603
+      have_a_nice_day-at-canon: 0.2055
+    source: compiled
+    evidence:
+      - camera-shop-0-000013#25
+      - camera-shop-0-000068#10
+      - camera-shop-0-000073#7
   - rule: IF customer hi THEN say hello_can_i_help_you-at-middle
     support: 59
     probability: 0.2611
@@ -13267,6 +13017,18 @@ rules:
       - camera-shop-0-000018#5
       - camera-shop-0-000039#15
       - camera-shop-0-000041#16
+  - rule: IF customer thank_you_very_much, topic time THEN say thanks_for_stopping_by-at-nikon
+    support: 24
+    probability: 0.1611
+    alternatives:
+      have_a_nice_day-at-nikon: 0.1342
+      thank_you_for_coming-at-sony: 0.1342
+      great_thanks_for_your_time_have-at-sony: 0.1275
+    source: compiled
+    evidence:
+      - camera-shop-0-000039#15
+      - camera-shop-0-000041#16
+      - camera-shop-0-000043#9
   - rule: IF customer excuse_me THEN say good_afternoon_how_can_i_help-at-middle
     support: 55
     probability: 0.2466
@@ -13291,22 +13053,14 @@ rules:
       - camera-shop-0-000015#1
       - camera-shop-0-000044#1
       - camera-shop-0-000049#1
-  - rule: IF customer hello, topic time THEN say sure_take_your_time-at-canon
+  - rule: IF customer hello, topic ring THEN say sure_take_your_time-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000258#6
       - camera-shop-0-000375#4
-      - camera-shop-0-000519#14
-  - rule: IF customer hello, topic popular THEN say let_me_introduce_the_sony-at-sony
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000185#2
-      - camera-shop-0-001255#3
-      - camera-shop-0-001262#3
+      - camera-shop-0-001256#5
+      - camera-shop-0-001336#12
   - rule: IF customer good_afternoon THEN say welcome_how_can_i_help-at-middle
     support: 52
     probability: 0.2364
@@ -13343,6 +13097,18 @@ rules:
       - camera-shop-0-000004#4
       - camera-shop-0-000006#7
       - camera-shop-0-000010#13
+  - rule: IF customer maybe_i_ll_come_back_later, topic time THEN say of_course-at-nikon
+    support: 24
+    probability: 0.186
+    alternatives:
+      no_problem_come_back_any_time-at-nikon: 0.1705
+      sure_take_your_time-at-sony: 0.1628
+      no_problem_come_back_any_time-at-sony: 0.155
+    source: compiled
+    evidence:
+      - camera-shop-0-000004#4
+      - camera-shop-0-000006#7
+      - camera-shop-0-000010#13
   - rule: IF customer i_need_to_think_about_it THEN say of_course-at-canon
     support: 29
     probability: 0.1726
@@ -13355,6 +13121,18 @@ rules:
       - camera-shop-0-000011#22
       - camera-shop-0-000019#16
       - camera-shop-0-000038#13
+  - rule: IF customer i_need_to_think_about_it, topic time THEN say of_course-at-nikon
+    support: 21
+    probability: 0.2079
+    alternatives:
+      no_problem_come_back_any_time-at-sony: 0.198
+      of_course-at-sony: 0.1782
+      no_problem_come_back_any_time-at-nikon: 0.1683
+    source: compiled
+    evidence:
+      - camera-shop-0-000045#3
+      - camera-shop-0-000046#4
+      - camera-shop-0-000054#8
   - rule: IF customer let_me_think_about_it THEN say of_course-at-nikon
     support: 23
     probability: 0.1447
@@ -13367,6 +13145,17 @@ rules:
       - camera-shop-0-000024#17
       - camera-shop-0-000027#4
       - camera-shop-0-000028#4
+  - rule: IF customer let_me_think_about_it, topic ring THEN say of_course-at-canon
+    support: 22
+    probability: 0.4151
+    alternatives:
+      no_problem_come_back_any_time-at-canon: 0.3774
+      sure_take_your_time-at-canon: 0.2075
+    source: compiled
+    evidence:
+      - camera-shop-0-000027#4
+      - camera-shop-0-000085#6
+      - camera-shop-0-000191#8
   - rule: IF customer i_ll_think_it_over THEN say of_course-at-nikon
     support: 20
     probability: 0.1389
@@ -13379,6 +13168,17 @@ rules:
       - camera-shop-0-000009#3
       - camera-shop-0-000017#10
       - camera-shop-0-000020#4
+  - rule: IF customer i_ll_think_it_over, topic ring THEN say of_course-at-canon
+    support: 15
+    probability: 0.3846
+    alternatives:
+      no_problem_come_back_any_time-at-canon: 0.3077
+      sure_take_your_time-at-canon: 0.3077
+    source: compiled
+    evidence:
+      - camera-shop-0-000179#4
+      - camera-shop-0-000218#7
+      - camera-shop-0-000253#8
   - rule: IF customer i_need_a_new_camera THEN say over_here_we_have_the_nikon-at-middle
     support: 46
     probability: 0.3511
@@ -13391,6 +13191,16 @@ rules:
       - camera-shop-0-000075#2
       - camera-shop-0-000099#2
       - camera-shop-0-000113#2
+  - rule: IF customer i_need_a_new_camera, topic time THEN say over_here_we_have_the_nikon-at-counter
+    support: 24
+    probability: 0.5854
+    alternatives:
+      we_have_three_cameras_the_nikon-at-counter: 0.4146
+    source: compiled
+    evidence:
+      - camera-shop-0-000113#2
+      - camera-shop-0-000151#1
+      - camera-shop-0-000177#5
   - rule: IF customer right THEN say is_there_anything_else_you_d-at-canon
     support: 14
     probability: 0.1333
@@ -13426,6 +13236,16 @@ rules:
       - camera-shop-0-000001#2
       - camera-shop-0-000012#2
       - camera-shop-0-000022#2
+  - rule: IF customer i_m_looking_for_a_camera, topic time THEN say we_have_three_cameras_the_nikon-at-counter
+    support: 15
+    probability: 0.6522
+    alternatives:
+      over_here_we_have_the_nikon-at-counter: 0.3478
+    source: compiled
+    evidence:
+      - camera-shop-0-000001#2
+      - camera-shop-0-000277#2
+      - camera-shop-0-000369#1
   - rule: IF customer what_cameras_do_you_have THEN say over_here_we_have_the_nikon-at-middle
     support: 48
     probability: 0.3902
@@ -13438,6 +13258,16 @@ rules:
       - camera-shop-0-000008#1
       - camera-shop-0-000054#3
       - camera-shop-0-000067#2
+  - rule: IF customer what_cameras_do_you_have, topic time THEN say we_have_three_cameras_the_nikon-at-counter
+    support: 16
+    probability: 0.5161
+    alternatives:
+      over_here_we_have_the_nikon-at-counter: 0.4839
+    source: compiled
+    evidence:
+      - camera-shop-0-000008#1
+      - camera-shop-0-000096#2
+      - camera-shop-0-000237#1
   - rule: IF customer i_see THEN say anything_else_i_can_help_with-at-nikon
     support: 15
     probability: 0.1531
@@ -13473,6 +13303,16 @@ rules:
       - camera-shop-0-000019#3
       - camera-shop-0-000032#3
       - camera-shop-0-000047#2
+  - rule: IF customer can_you_show_me_some_cameras, topic time THEN say over_here_we_have_the_nikon-at-counter
+    support: 20
+    probability: 0.7692
+    alternatives:
+      we_have_three_cameras_the_nikon-at-counter: 0.2308
+    source: compiled
+    evidence:
+      - camera-shop-0-000050#5
+      - camera-shop-0-000098#2
+      - camera-shop-0-000239#2
   - rule: IF customer uh_huh THEN say anything_else_i_can_help_with-at-canon
     support: 14
     probability: 0.14
@@ -13508,6 +13348,28 @@ rules:
       - camera-shop-0-000102#11
       - camera-shop-0-000112#4
       - camera-shop-0-000126#4
+  - rule: IF customer and_is_there_a_silver_one, topic three THEN say it_is_available_in_silver-at-sony
+    support: 6
+    probability: 0.3
+    alternatives:
+      no_it_is_not_available_in_7-at-canon: 0.15
+      yeah_this_one_is_available_in_2-at-sony: 0.15
+      it_is_available_in_silver-at-nikon: 0.1
+    source: compiled
+    evidence:
+      - camera-shop-0-000102#11
+      - camera-shop-0-000112#4
+      - camera-shop-0-000126#4
+  - rule: IF customer and_is_there_a_silver_one, topic ring THEN say no_it_is_not_available_in_6-at-canon
+    support: 7
+    probability: 0.7778
+    alternatives:
+      no_unfortunately_this_one_is_not_24-at-canon: 0.2222
+    source: compiled
+    evidence:
+      - camera-shop-0-000166#9
+      - camera-shop-0-000167#4
+      - camera-shop-0-000281#10
   - rule: IF customer is_there_a_pink_one THEN say it_is_available_in_pink-at-nikon
     support: 11
     probability: 0.1618
@@ -13520,6 +13382,29 @@ rules:
       - camera-shop-0-000015#3
       - camera-shop-0-000053#4
       - camera-shop-0-000079#7
+  - rule: IF customer is_there_a_pink_one, topic three THEN say no_it_is_not_available_in_2-at-canon
+    support: 4
+    probability: 0.2105
+    alternatives:
+      not_really_no-at-canon: 0.2105
+      it_is_available_in_pink-at-nikon: 0.1579
+      no_unfortunately_this_one_is_not_18-at-canon: 0.1053
+    source: compiled
+    evidence:
+      - camera-shop-0-000015#3
+      - camera-shop-0-000213#2
+      - camera-shop-0-000272#5
+  - rule: IF customer is_there_a_pink_one, topic ring THEN say no_unfortunately_this_one_is_not_18-at-canon
+    support: 5
+    probability: 0.4545
+    alternatives:
+      no_it_is_not_available_in_2-at-canon: 0.2727
+      not_really_no-at-canon: 0.2727
+    source: compiled
+    evidence:
+      - camera-shop-0-000079#7
+      - camera-shop-0-000088#4
+      - camera-shop-0-000182#8
   - rule: IF customer i_m_just_browsing THEN say okay_let_me_know_if_you-at-middle
     support: 12
     probability: 0.2791
@@ -13532,13 +13417,6 @@ rules:
       - camera-shop-0-000002#1
       - camera-shop-0-000007#2
       - camera-shop-0-000032#22
-  - rule: IF customer i_m_just_browsing, topic popular THEN say this_is_the_canon_it_is-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000966#5
-      - camera-shop-0-001251#16
   - rule: IF customer and_can_i_take_long_exposure THEN say no_it_is_not_able_to-at-nikon
     support: 8
     probability: 0.1818
@@ -13563,7 +13441,17 @@ rules:
       - camera-shop-0-000012#22
       - camera-shop-0-000023#1
       - camera-shop-0-000023#3
-  - rule: IF customer i_often_travel_between_tokyo_and, topic time THEN say thanks_for_stopping_by-at-canon
+  - rule: IF customer i_often_travel_between_tokyo_and, topic time THEN say okay_i_see-at-counter
+    support: 3
+    probability: 0.6
+    alternatives:
+      sure_i_have_just_the_thing-at-counter: 0.4
+    source: compiled
+    evidence:
+      - camera-shop-0-000023#1
+      - camera-shop-0-000185#1
+      - camera-shop-0-000384#6
+  - rule: IF customer i_often_travel_between_tokyo_and, topic ring THEN say thanks_for_stopping_by-at-canon
     support: 2
     probability: 1.0
     source: compiled
@@ -13571,14 +13459,6 @@ rules:
       - camera-shop-0-000012#22
       - camera-shop-0-000241#9
       - camera-shop-0-000368#6
-  - rule: IF customer i_often_travel_between_tokyo_and, topic popular THEN say let_me_introduce_the_sony-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000313#8
-      - camera-shop-0-001415#23
-      - camera-shop-0-001559#11
   - rule: IF customer just_looking_thanks THEN say no_problem_i_ll_be_at-at-middle
     support: 16
     probability: 0.32
@@ -13603,6 +13483,39 @@ rules:
       - camera-shop-0-000022#9
       - camera-shop-0-000052#7
       - camera-shop-0-000053#2
+  - rule: IF customer are_there_scene_modes_on_this, topic time THEN say yes_it_is_full_of_preset_4-at-nikon
+    support: 3
+    probability: 0.2727
+    alternatives:
+      it_is_full_of_preset_modes-at-sony: 0.1818
+      not_really_no-at-canon: 0.1818
+      yeah_this_one_is_full_of-at-sony: 0.1818
+    source: compiled
+    evidence:
+      - camera-shop-0-000022#9
+      - camera-shop-0-000053#2
+      - camera-shop-0-000135#6
+  - rule: IF customer are_there_scene_modes_on_this, topic three THEN say no_unfortunately_this_one_is_not_7-at-canon
+    support: 3
+    probability: 0.6
+    alternatives:
+      not_really_no-at-canon: 0.4
+    source: compiled
+    evidence:
+      - camera-shop-0-000052#7
+      - camera-shop-0-000072#3
+      - camera-shop-0-000490#4
+  - rule: IF customer are_there_scene_modes_on_this, topic ring THEN say no_it_is_not_full_of_2-at-canon
+    support: 5
+    probability: 0.5
+    alternatives:
+      not_really_no-at-canon: 0.3
+      it_is_full_of_preset_modes-at-sony: 0.2
+    source: compiled
+    evidence:
+      - camera-shop-0-000605#5
+      - camera-shop-0-000639#12
+      - camera-shop-0-000705#10
   - rule: IF customer i_m_just_having_a_look THEN say no_problem_i_ll_be_at-at-middle
     support: 18
     probability: 0.45
@@ -13626,23 +13539,25 @@ rules:
       - camera-shop-0-000014#4
       - camera-shop-0-000024#2
       - camera-shop-0-000050#4
-  - rule: IF customer tell_make_about_the, topic three THEN say okay_i_see-at-counter
+  - rule: IF customer tell_make_about_the, topic time THEN say is_there_anything_else_you_d-at-nikon
     support: 2
-    probability: 0.5
+    probability: 0.3333
     alternatives:
-      welcome_how_can_i_help-at-middle: 0.5
+      no_problem_come_back_any_time-at-sony: 0.3333
+      okay_i_see-at-counter: 0.3333
     source: compiled
     evidence:
       - camera-shop-0-000050#4
-      - camera-shop-0-000628#1
-      - camera-shop-0-000924#6
-  - rule: IF customer tell_make_about_the, topic problem THEN say this_is_the_nikon_it_is-at-nikon
+      - camera-shop-0-000052#13
+      - camera-shop-0-000081#11
+  - rule: IF customer tell_make_about_the, topic ring THEN say thank_you_i_ll_get_one-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000024#2
-      - camera-shop-0-000845#3
+      - camera-shop-0-000203#4
+      - camera-shop-0-000743#6
+      - camera-shop-0-000887#5
   - rule: IF customer i_m_an_expert_user THEN say sure_i_have_just_the_thing-at-middle
     support: 8
     probability: 0.2759
@@ -13655,6 +13570,16 @@ rules:
       - camera-shop-0-000104#5
       - camera-shop-0-000249#1
       - camera-shop-0-000260#1
+  - rule: IF customer i_m_an_expert_user, topic time THEN say okay_i_see-at-counter
+    support: 4
+    probability: 0.5714
+    alternatives:
+      okay_let_me_show_you-at-counter: 0.4286
+    source: compiled
+    evidence:
+      - camera-shop-0-000249#1
+      - camera-shop-0-000260#1
+      - camera-shop-0-000458#7
   - rule: IF customer i_want_to_buy_the_canon THEN say excellent_choice_let_s_go_to-at-canon
     support: 12
     probability: 0.375
@@ -13666,6 +13591,14 @@ rules:
       - camera-shop-0-000057#8
       - camera-shop-0-000058#6
       - camera-shop-0-000176#20
+  - rule: IF customer i_want_to_buy_the_canon, topic time THEN say excellent_choice_let_s_go_to-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000254#5
+      - camera-shop-0-000692#14
+      - camera-shop-0-001067#11
   - rule: IF customer for_my_art_school_projects THEN say great_let_s_have_a_look-at-counter
     support: 8
     probability: 0.2162
@@ -13678,6 +13611,18 @@ rules:
       - camera-shop-0-000113#1
       - camera-shop-0-000190#2
       - camera-shop-0-000203#1
+  - rule: IF customer for_my_art_school_projects, topic three THEN say sure_i_have_just_the_thing-at-middle
+    support: 7
+    probability: 0.28
+    alternatives:
+      great_let_s_have_a_look-at-middle: 0.24
+      okay_i_see-at-middle: 0.24
+      okay_let_me_show_you-at-middle: 0.16
+    source: compiled
+    evidence:
+      - camera-shop-0-000190#2
+      - camera-shop-0-000206#2
+      - camera-shop-0-000272#4
   - rule: IF customer i_ve_never_had_a_real THEN say okay_i_see-at-middle
     support: 8
     probability: 0.3077
@@ -13689,6 +13634,14 @@ rules:
       - camera-shop-0-000010#2
       - camera-shop-0-000058#2
       - camera-shop-0-000244#10
+  - rule: IF customer i_ve_never_had_a_real, topic time THEN say sure_i_have_just_the_thing-at-counter
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001004#9
+      - camera-shop-0-001248#1
+      - camera-shop-0-001585#1
   - rule: IF customer i_love_outdoor_photography THEN say great_let_s_have_a_look-at-middle
     support: 6
     probability: 0.2222
@@ -13701,6 +13654,16 @@ rules:
       - camera-shop-0-000123#4
       - camera-shop-0-000135#2
       - camera-shop-0-000213#7
+  - rule: IF customer i_love_outdoor_photography, topic time THEN say okay_i_see-at-counter
+    support: 4
+    probability: 0.6667
+    alternatives:
+      great_let_s_have_a_look-at-counter: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000213#7
+      - camera-shop-0-000477#1
+      - camera-shop-0-000575#10
   - rule: IF customer tell_me_about_the_canon THEN say this_is_the_canon_it_is-at-canon
     support: 14
     probability: 0.3684
@@ -13724,6 +13687,16 @@ rules:
       - camera-shop-0-000098#1
       - camera-shop-0-000159#2
       - camera-shop-0-000186#2
+  - rule: IF customer mostly_photos_of_my_kids_and, topic time THEN say great_let_s_have_a_look-at-counter
+    support: 2
+    probability: 0.5
+    alternatives:
+      sure_i_have_just_the_thing-at-counter: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000098#1
+      - camera-shop-0-001204#5
+      - camera-shop-0-001315#6
   - rule: IF customer i_want_a_camera_for_my THEN say okay_let_me_show_you-at-middle
     support: 7
     probability: 0.2692
@@ -13736,6 +13709,17 @@ rules:
       - camera-shop-0-000015#2
       - camera-shop-0-000104#1
       - camera-shop-0-000180#1
+  - rule: IF customer i_want_a_camera_for_my, topic time THEN say okay_let_me_show_you-at-counter
+    support: 3
+    probability: 0.4286
+    alternatives:
+      okay_i_see-at-counter: 0.2857
+      sure_i_have_just_the_thing-at-counter: 0.2857
+    source: compiled
+    evidence:
+      - camera-shop-0-000104#1
+      - camera-shop-0-000277#1
+      - camera-shop-0-000385#1
   - rule: IF customer mostly_simple_snapshots THEN say great_let_s_have_a_look-at-middle
     support: 4
     probability: 0.1905
@@ -13748,14 +13732,16 @@ rules:
       - camera-shop-0-000005#6
       - camera-shop-0-000028#2
       - camera-shop-0-000100#2
-  - rule: IF customer mostly_simple_snapshots, topic time THEN say not_really_no-at-canon
+  - rule: IF customer mostly_simple_snapshots, topic time THEN say okay_let_me_show_you-at-counter
     support: 3
-    probability: 1.0
+    probability: 0.6
+    alternatives:
+      okay_i_see-at-counter: 0.4
     source: compiled
     evidence:
-      - camera-shop-0-000318#4
+      - camera-shop-0-000339#1
       - camera-shop-0-000369#10
-      - camera-shop-0-001312#5
+      - camera-shop-0-000372#1
   - rule: IF customer for_family_pictures THEN say great_let_s_have_a_look-at-middle
     support: 6
     probability: 0.25
@@ -13768,6 +13754,14 @@ rules:
       - camera-shop-0-000019#15
       - camera-shop-0-000041#2
       - camera-shop-0-000436#2
+  - rule: IF customer for_family_pictures, topic time THEN say sure_i_have_just_the_thing-at-counter
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000473#6
+      - camera-shop-0-000823#1
+      - camera-shop-0-001558#9
   - rule: IF customer i_don_t_know_much_about THEN say okay_i_see-at-middle
     support: 7
     probability: 0.25
@@ -13780,6 +13774,16 @@ rules:
       - camera-shop-0-000000#5
       - camera-shop-0-000033#2
       - camera-shop-0-000081#2
+  - rule: IF customer i_don_t_know_much_about, topic time THEN say great_let_s_have_a_look-at-counter
+    support: 4
+    probability: 0.6667
+    alternatives:
+      sure_i_have_just_the_thing-at-counter: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-001130#4
+      - camera-shop-0-001132#1
+      - camera-shop-0-001145#8
   - rule: IF customer how_is_the_iso_on_this THEN say yes_it_is_great_at_high-at-canon
     support: 8
     probability: 0.2963
@@ -13804,6 +13808,18 @@ rules:
       - camera-shop-0-000077#4
       - camera-shop-0-000202#5
       - camera-shop-0-000230#6
+  - rule: IF customer and_are_there_art_filters_on, topic time THEN say yeah_this_one_is_full_of_3-at-sony
+    support: 4
+    probability: 0.3077
+    alternatives:
+      it_is_full_of_artistic_modes-at-sony: 0.2308
+      no_unfortunately_this_one_is_not_5-at-nikon: 0.1538
+      yes_it_is_full_of_artistic_3-at-sony: 0.1538
+    source: compiled
+    evidence:
+      - camera-shop-0-000202#5
+      - camera-shop-0-000230#6
+      - camera-shop-0-000586#4
   - rule: IF customer tell_me_about_this_nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 10
     probability: 0.303
@@ -13815,14 +13831,17 @@ rules:
       - camera-shop-0-000074#3
       - camera-shop-0-000239#5
       - camera-shop-0-000241#5
-  - rule: IF customer tell_me_about_this_nikon, topic popular THEN say the_canon_is_one_of_our-at-canon
-    support: 2
-    probability: 1.0
+  - rule: IF customer tell_me_about_this_nikon, topic ring THEN say the_nikon_is_one_of_our-at-nikon
+    support: 3
+    probability: 0.4286
+    alternatives:
+      the_nikon_is_one_of_our_2-at-nikon: 0.2857
+      this_is_the_nikon_it_is-at-nikon: 0.2857
     source: compiled
     evidence:
-      - camera-shop-0-000239#5
-      - camera-shop-0-000584#4
-      - camera-shop-0-000701#2
+      - camera-shop-0-000508#11
+      - camera-shop-0-000806#9
+      - camera-shop-0-001280#7
   - rule: IF customer can_you_tell_me_about_the THEN say the_canon_is_one_of_our-at-canon
     support: 11
     probability: 0.3235
@@ -13878,6 +13897,17 @@ rules:
       - camera-shop-0-000134#2
       - camera-shop-0-000256#3
       - camera-shop-0-000261#3
+  - rule: IF customer can_you_tell_me_about_the_2, topic three THEN say this_is_the_nikon_it_is-at-nikon
+    support: 6
+    probability: 0.4286
+    alternatives:
+      let_me_introduce_the_nikon-at-nikon: 0.2857
+      the_nikon_is_one_of_our-at-nikon: 0.2857
+    source: compiled
+    evidence:
+      - camera-shop-0-000134#2
+      - camera-shop-0-000256#3
+      - camera-shop-0-000282#1
   - rule: IF customer i_m_a_beginner_with_cameras THEN say okay_let_me_show_you-at-middle
     support: 9
     probability: 0.3
@@ -13890,6 +13920,16 @@ rules:
       - camera-shop-0-000048#2
       - camera-shop-0-000120#2
       - camera-shop-0-000142#2
+  - rule: IF customer i_m_a_beginner_with_cameras, topic time THEN say great_let_s_have_a_look-at-counter
+    support: 4
+    probability: 0.6667
+    alternatives:
+      sure_i_have_just_the_thing-at-counter: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000483#1
+      - camera-shop-0-000563#1
+      - camera-shop-0-000821#1
   - rule: IF customer um_does_this_have_preset_modes THEN say not_really_no-at-canon
     support: 6
     probability: 0.5455
@@ -13901,6 +13941,16 @@ rules:
       - camera-shop-0-000139#3
       - camera-shop-0-000162#13
       - camera-shop-0-000176#18
+  - rule: IF customer um_does_this_have_preset_modes, topic time THEN say it_is_full_of_preset_modes-at-nikon
+    support: 2
+    probability: 0.5
+    alternatives:
+      not_really_no-at-canon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000162#13
+      - camera-shop-0-000176#18
+      - camera-shop-0-000360#10
   - rule: IF customer and_can_i_control_everything_manually THEN say no_unfortunately_this_one_is_not_10-at-nikon
     support: 4
     probability: 0.1905
@@ -13913,6 +13963,16 @@ rules:
       - camera-shop-0-000063#8
       - camera-shop-0-000105#3
       - camera-shop-0-000190#11
+  - rule: IF customer and_can_i_control_everything_manually, topic ring THEN say it_is_fully_manual_if_you-at-canon
+    support: 2
+    probability: 0.5
+    alternatives:
+      yes_it_is_fully_manual_if-at-canon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000063#8
+      - camera-shop-0-000926#4
+      - camera-shop-0-000953#14
   - rule: IF customer can_you_tell_me_about_the_3 THEN say let_me_introduce_the_sony-at-sony
     support: 9
     probability: 0.3
@@ -13959,14 +14019,26 @@ rules:
       - camera-shop-0-000066#2
       - camera-shop-0-000241#8
       - camera-shop-0-000267#1
+  - rule: IF customer thanks, topic time THEN say thanks_for_stopping_by-at-nikon
+    support: 3
+    probability: 0.2308
+    alternatives:
+      great_thanks_for_your_time_have-at-nikon: 0.1538
+      have_a_nice_day-at-nikon: 0.1538
+      have_a_nice_day-at-sony: 0.1538
+    source: compiled
+    evidence:
+      - camera-shop-0-000397#9
+      - camera-shop-0-000402#10
+      - camera-shop-0-000464#15
   - rule: IF customer thanks, topic three THEN say good_afternoon_how_can_i_help-at-middle
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000066#2
       - camera-shop-0-000267#1
       - camera-shop-0-000656#1
-      - camera-shop-0-000943#3
   - rule: IF customer tell_me_about_the_sony_alpha THEN say the_sony_is_one_of_our-at-sony
     support: 12
     probability: 0.4444
@@ -14012,6 +14084,16 @@ rules:
       - camera-shop-0-000180#2
       - camera-shop-0-000239#1
       - camera-shop-0-000515#1
+  - rule: IF customer i_just_want_to_take_simple, topic time THEN say okay_i_see-at-counter
+    support: 4
+    probability: 0.6667
+    alternatives:
+      okay_let_me_show_you-at-counter: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000515#1
+      - camera-shop-0-000603#4
+      - camera-shop-0-000936#1
   - rule: IF customer mostly_sports_and_action THEN say okay_i_see-at-middle
     support: 7
     probability: 0.3333
@@ -14023,6 +14105,14 @@ rules:
       - camera-shop-0-000000#2
       - camera-shop-0-000078#2
       - camera-shop-0-000216#2
+  - rule: IF customer mostly_sports_and_action, topic time THEN say okay_i_see-at-counter
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000265#5
+      - camera-shop-0-000786#4
+      - camera-shop-0-000912#2
   - rule: IF customer i_travel_a_lot_for_work THEN say sure_i_have_just_the_thing-at-middle
     support: 5
     probability: 0.3125
@@ -14035,6 +14125,14 @@ rules:
       - camera-shop-0-000002#5
       - camera-shop-0-000042#2
       - camera-shop-0-000086#2
+  - rule: IF customer i_travel_a_lot_for_work, topic time THEN say okay_i_see-at-counter
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000002#5
+      - camera-shop-0-000558#1
+      - camera-shop-0-000679#6
   - rule: IF customer is_there_a_white_version_of THEN say it_is_available_in_white-at-sony
     support: 9
     probability: 0.4286
@@ -14046,6 +14144,14 @@ rules:
       - camera-shop-0-000032#21
       - camera-shop-0-000062#12
       - camera-shop-0-000119#8
+  - rule: IF customer is_there_a_white_version_of, topic ring THEN say not_really_no-at-canon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000119#8
+      - camera-shop-0-000263#6
+      - camera-shop-0-000755#6
   - rule: IF customer what_s_the_canon_like THEN say let_me_introduce_the_canon-at-canon
     support: 13
     probability: 0.5417
@@ -14069,6 +14175,17 @@ rules:
       - camera-shop-0-000071#2
       - camera-shop-0-000131#2
       - camera-shop-0-000172#2
+  - rule: IF customer i_want_to_take_pictures_of, topic time THEN say sure_i_have_just_the_thing-at-counter
+    support: 3
+    probability: 0.4286
+    alternatives:
+      okay_i_see-at-counter: 0.2857
+      okay_let_me_show_you-at-counter: 0.2857
+    source: compiled
+    evidence:
+      - camera-shop-0-000227#1
+      - camera-shop-0-000250#1
+      - camera-shop-0-000683#4
   - rule: IF customer think_her_which THEN say let_me_introduce_the_nikon-at-nikon
     support: 2
     probability: 0.5
@@ -14079,14 +14196,14 @@ rules:
       - camera-shop-0-000173#10
       - camera-shop-0-000182#2
       - camera-shop-0-000215#1
-  - rule: IF customer think_her_which, topic time THEN say thank_you_for_coming-at-canon
+  - rule: IF customer think_her_which, topic ring THEN say thank_you_for_coming-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000173#10
-      - camera-shop-0-000182#2
-      - camera-shop-0-000215#1
+      - camera-shop-0-000241#12
+      - camera-shop-0-000311#10
+      - camera-shop-0-000738#4
   - rule: IF customer nothing_fancy_just_everyday_photos THEN say sure_i_have_just_the_thing-at-middle
     support: 8
     probability: 0.3636
@@ -14099,12 +14216,34 @@ rules:
       - camera-shop-0-000001#1
       - camera-shop-0-000018#2
       - camera-shop-0-000079#2
+  - rule: IF customer nothing_fancy_just_everyday_photos, topic time THEN say okay_i_see-at-counter
+    support: 4
+    probability: 0.5714
+    alternatives:
+      okay_let_me_show_you-at-counter: 0.4286
+    source: compiled
+    evidence:
+      - camera-shop-0-000001#1
+      - camera-shop-0-000108#1
+      - camera-shop-0-000370#1
   - rule: IF customer is_this_one_easy_to_just THEN say no_unfortunately_this_one_is_not-at-canon
     support: 5
     probability: 0.2174
     alternatives:
       not_really_no-at-canon: 0.1304
       yeah_this_one_is_a_point-at-nikon: 0.1304
+    source: compiled
+    evidence:
+      - camera-shop-0-000052#8
+      - camera-shop-0-000125#7
+      - camera-shop-0-000131#5
+  - rule: IF customer is_this_one_easy_to_just, topic time THEN say no_it_is_not_a_models-at-sony
+    support: 2
+    probability: 0.1667
+    alternatives:
+      no_it_is_not_a_point-at-canon: 0.1667
+      no_it_is_not_a_point-at-sony: 0.1667
+      not_really_no-at-sony: 0.1667
     source: compiled
     evidence:
       - camera-shop-0-000052#8
@@ -14121,12 +14260,45 @@ rules:
       - camera-shop-0-000013#22
       - camera-shop-0-000075#3
       - camera-shop-0-000141#13
+  - rule: IF customer tell_me_about_the_nikon, topic three THEN say the_nikon_is_one_of_our-at-nikon
+    support: 5
+    probability: 0.3571
+    alternatives:
+      this_is_the_nikon_it_is-at-nikon: 0.3571
+      let_me_introduce_the_nikon-at-nikon: 0.2857
+    source: compiled
+    evidence:
+      - camera-shop-0-000075#3
+      - camera-shop-0-000141#13
+      - camera-shop-0-000243#6
+  - rule: IF customer tell_me_about_the_nikon, topic ring THEN say let_me_introduce_the_nikon-at-nikon
+    support: 2
+    probability: 0.3333
+    alternatives:
+      the_nikon_is_one_of_our-at-nikon: 0.3333
+      this_is_the_nikon_it_is-at-nikon: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000362#10
+      - camera-shop-0-000371#4
+      - camera-shop-0-000550#5
   - rule: IF customer what_s_the_coolpix_like THEN say this_is_the_nikon_it_is-at-nikon
     support: 10
     probability: 0.4348
     alternatives:
       let_me_introduce_the_nikon-at-nikon: 0.3913
       the_nikon_is_one_of_our-at-nikon: 0.1739
+    source: compiled
+    evidence:
+      - camera-shop-0-000107#3
+      - camera-shop-0-000109#5
+      - camera-shop-0-000193#1
+  - rule: IF customer what_s_the_coolpix_like, topic three THEN say let_me_introduce_the_nikon-at-nikon
+    support: 7
+    probability: 0.3889
+    alternatives:
+      this_is_the_nikon_it_is-at-nikon: 0.3889
+      the_nikon_is_one_of_our-at-nikon: 0.2222
     source: compiled
     evidence:
       - camera-shop-0-000107#3
@@ -14143,6 +14315,17 @@ rules:
       - camera-shop-0-000106#1
       - camera-shop-0-000157#5
       - camera-shop-0-000236#2
+  - rule: IF customer i_take_a_lot_of_pictures, topic time THEN say okay_i_see-at-counter
+    support: 2
+    probability: 0.3333
+    alternatives:
+      okay_let_me_show_you-at-counter: 0.3333
+      sure_i_have_just_the_thing-at-counter: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000157#5
+      - camera-shop-0-000365#1
+      - camera-shop-0-000607#1
   - rule: IF customer i_like_taking_pictures_at_night THEN say okay_let_me_show_you-at-middle
     support: 7
     probability: 0.3043
@@ -14154,6 +14337,16 @@ rules:
       - camera-shop-0-000065#2
       - camera-shop-0-000156#1
       - camera-shop-0-000181#2
+  - rule: IF customer i_like_taking_pictures_at_night, topic time THEN say sure_i_have_just_the_thing-at-counter
+    support: 5
+    probability: 0.7143
+    alternatives:
+      okay_i_see-at-counter: 0.2857
+    source: compiled
+    evidence:
+      - camera-shop-0-000156#1
+      - camera-shop-0-000226#1
+      - camera-shop-0-000317#5
   - rule: IF customer i_go_to_art_school_and THEN say okay_i_see-at-middle
     support: 6
     probability: 0.25
@@ -14165,6 +14358,17 @@ rules:
       - camera-shop-0-000091#2
       - camera-shop-0-000127#2
       - camera-shop-0-000162#1
+  - rule: IF customer i_go_to_art_school_and, topic time THEN say great_let_s_have_a_look-at-counter
+    support: 2
+    probability: 0.3333
+    alternatives:
+      okay_i_see-at-counter: 0.3333
+      okay_let_me_show_you-at-counter: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000162#1
+      - camera-shop-0-000748#1
+      - camera-shop-0-000944#1
   - rule: IF customer i_want_to_photograph_sports THEN say okay_i_see-at-middle
     support: 10
     probability: 0.4167
@@ -14176,6 +14380,16 @@ rules:
       - camera-shop-0-000046#2
       - camera-shop-0-000111#2
       - camera-shop-0-000145#1
+  - rule: IF customer i_want_to_photograph_sports, topic time THEN say okay_let_me_show_you-at-counter
+    support: 2
+    probability: 0.5
+    alternatives:
+      sure_i_have_just_the_thing-at-counter: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000145#1
+      - camera-shop-0-000487#1
+      - camera-shop-0-000517#1
   - rule: IF customer nighttime THEN say any_other_questions-at-nikon
     support: 2
     probability: 0.3333
@@ -14187,14 +14401,14 @@ rules:
       - camera-shop-0-000061#4
       - camera-shop-0-000252#4
       - camera-shop-0-000291#9
-  - rule: IF customer nighttime, topic popular THEN say let_me_introduce_the_canon-at-canon
+  - rule: IF customer nighttime, topic three THEN say let_me_introduce_the_canon-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000871#2
+      - camera-shop-0-000061#4
+      - camera-shop-0-000354#1
       - camera-shop-0-001079#2
-      - camera-shop-0-001830#5
   - rule: IF customer how_many_autofocus_points_does_this THEN say yes_it_is_equipped_with_many-at-nikon
     support: 5
     probability: 0.2778
@@ -14240,6 +14454,16 @@ rules:
       - camera-shop-0-000061#2
       - camera-shop-0-000132#2
       - camera-shop-0-000491#2
+  - rule: IF customer i_shoot_a_lot_of_night, topic time THEN say okay_i_see-at-counter
+    support: 3
+    probability: 0.5
+    alternatives:
+      okay_let_me_show_you-at-counter: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000980#1
+      - camera-shop-0-001068#6
+      - camera-shop-0-001319#5
   - rule: IF customer can_i_control_everything_manually_on THEN say no_unfortunately_this_one_is_not_10-at-nikon
     support: 5
     probability: 0.2632
@@ -14252,6 +14476,26 @@ rules:
       - camera-shop-0-000010#9
       - camera-shop-0-000013#4
       - camera-shop-0-000162#16
+  - rule: IF customer can_i_control_everything_manually_on, topic time THEN say no_it_is_not_fully_manual-at-nikon
+    support: 4
+    probability: 0.2667
+    alternatives:
+      no_unfortunately_this_one_is_not_10-at-nikon: 0.2667
+      not_really_no-at-nikon: 0.2667
+      yes_it_is_fully_manual_if-at-sony: 0.2
+    source: compiled
+    evidence:
+      - camera-shop-0-000010#9
+      - camera-shop-0-000162#16
+      - camera-shop-0-000350#3
+  - rule: IF customer can_i_control_everything_manually_on, topic ring THEN say it_is_fully_manual_if_you-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000620#9
+      - camera-shop-0-000706#14
+      - camera-shop-0-001136#10
   - rule: IF customer does_this_have_full_manual_control THEN say it_is_fully_manual_if_you-at-canon
     support: 7
     probability: 0.4667
@@ -14264,6 +14508,24 @@ rules:
       - camera-shop-0-000138#4
       - camera-shop-0-000198#5
       - camera-shop-0-000208#11
+  - rule: IF customer does_this_have_full_manual_control, topic time THEN say it_is_fully_manual_if_you-at-sony
+    support: 2
+    probability: 0.5
+    alternatives:
+      no_unfortunately_this_one_is_not_10-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000230#8
+      - camera-shop-0-000336#6
+      - camera-shop-0-000638#12
+  - rule: IF customer does_this_have_full_manual_control, topic three THEN say no_it_is_not_fully_manual-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000138#4
+      - camera-shop-0-001419#1
+      - camera-shop-0-001681#9
   - rule: IF customer i_want_to_take_pictures_of_2 THEN say sure_i_have_just_the_thing-at-middle
     support: 9
     probability: 0.5
@@ -14295,13 +14557,24 @@ rules:
       - camera-shop-0-000188#6
       - camera-shop-0-000276#5
       - camera-shop-0-000278#13
-  - rule: IF customer um_does_that_one_have_preset, topic problem THEN say yes_it_is_full_of_preset-at-nikon
+  - rule: IF customer um_does_that_one_have_preset, topic time THEN say it_is_full_of_preset_modes-at-sony
+    support: 2
+    probability: 0.5
+    alternatives:
+      yeah_this_one_is_full_of-at-sony: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000188#6
+      - camera-shop-0-000369#7
+      - camera-shop-0-000506#9
+  - rule: IF customer um_does_that_one_have_preset, topic three THEN say yes_it_is_full_of_preset-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000276#5
+      - camera-shop-0-000651#11
       - camera-shop-0-001107#5
-      - camera-shop-0-001885#9
   - rule: IF customer mostly_nighttime_photography THEN say okay_i_see-at-middle
     support: 5
     probability: 0.25
@@ -14314,6 +14587,14 @@ rules:
       - camera-shop-0-000063#2
       - camera-shop-0-000261#1
       - camera-shop-0-000306#2
+  - rule: IF customer mostly_nighttime_photography, topic time THEN say sure_i_have_just_the_thing-at-counter
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000261#1
+      - camera-shop-0-000957#1
+      - camera-shop-0-001326#1
   - rule: IF customer i_ll_take_the_canon_eos THEN say excellent_choice_let_s_go_to-at-canon
     support: 7
     probability: 0.3333
@@ -14337,6 +14618,14 @@ rules:
       - camera-shop-0-000002#8
       - camera-shop-0-000059#4
       - camera-shop-0-000112#8
+  - rule: IF customer and_can_i_get_this_in, topic ring THEN say no_it_is_not_available_in-at-canon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000127#13
+      - camera-shop-0-000947#10
+      - camera-shop-0-000987#11
   - rule: IF customer can_you_tell_me_about_this THEN say the_nikon_is_one_of_our-at-nikon
     support: 11
     probability: 0.5
@@ -14348,6 +14637,26 @@ rules:
       - camera-shop-0-000088#12
       - camera-shop-0-000113#26
       - camera-shop-0-000192#3
+  - rule: IF customer can_you_tell_me_about_this, topic time THEN say let_me_introduce_the_nikon-at-nikon
+    support: 3
+    probability: 0.5
+    alternatives:
+      the_nikon_is_one_of_our-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000088#12
+      - camera-shop-0-000113#26
+      - camera-shop-0-000300#5
+  - rule: IF customer can_you_tell_me_about_this, topic ring THEN say let_me_introduce_the_nikon-at-nikon
+    support: 2
+    probability: 0.5
+    alternatives:
+      the_nikon_is_one_of_our-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000345#4
+      - camera-shop-0-000988#5
+      - camera-shop-0-001433#5
   - rule: IF customer mostly_photos_of_my_pets THEN say great_let_s_have_a_look-at-middle
     support: 6
     probability: 0.24
@@ -14360,6 +14669,17 @@ rules:
       - camera-shop-0-000077#2
       - camera-shop-0-000202#2
       - camera-shop-0-000275#1
+  - rule: IF customer mostly_photos_of_my_pets, topic time THEN say okay_i_see-at-counter
+    support: 3
+    probability: 0.4286
+    alternatives:
+      great_let_s_have_a_look-at-counter: 0.2857
+      okay_let_me_show_you-at-counter: 0.2857
+    source: compiled
+    evidence:
+      - camera-shop-0-000275#1
+      - camera-shop-0-000461#4
+      - camera-shop-0-000528#1
   - rule: IF customer i_shoot_my_son_s_soccer THEN say okay_let_me_show_you-at-middle
     support: 4
     probability: 0.5
@@ -14383,6 +14703,26 @@ rules:
       - camera-shop-0-000068#7
       - camera-shop-0-000188#5
       - camera-shop-0-000225#10
+  - rule: IF customer how_good_is_the_autofocus_on_2, topic time THEN say yeah_this_one_is_equipped_with-at-nikon
+    support: 4
+    probability: 0.3333
+    alternatives:
+      yes_it_is_equipped_with_many-at-nikon: 0.25
+      yes_it_is_equipped_with_many_4-at-nikon: 0.25
+      yes_it_is_equipped_with_many_3-at-nikon: 0.1667
+    source: compiled
+    evidence:
+      - camera-shop-0-000068#7
+      - camera-shop-0-000188#5
+      - camera-shop-0-000225#10
+  - rule: IF customer how_good_is_the_autofocus_on_2, topic three THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000272#3
+      - camera-shop-0-000816#4
+      - camera-shop-0-001406#5
   - rule: IF customer and_can_i_control_everything_manually_2 THEN say it_is_fully_manual_if_you-at-sony
     support: 4
     probability: 0.2105
@@ -14395,6 +14735,14 @@ rules:
       - camera-shop-0-000019#13
       - camera-shop-0-000191#5
       - camera-shop-0-000538#4
+  - rule: IF customer and_can_i_control_everything_manually_2, topic ring THEN say yeah_this_one_is_fully_manual-at-canon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000019#13
+      - camera-shop-0-000843#12
+      - camera-shop-0-000955#5
   - rule: IF customer i_ll_take_the_nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 9
     probability: 0.36
@@ -14442,6 +14790,16 @@ rules:
       - camera-shop-0-000031#2
       - camera-shop-0-000032#2
       - camera-shop-0-000366#2
+  - rule: IF customer i_m_studying_photography_at_art, topic time THEN say okay_let_me_show_you-at-counter
+    support: 4
+    probability: 0.6667
+    alternatives:
+      sure_i_have_just_the_thing-at-counter: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000373#1
+      - camera-shop-0-000450#1
+      - camera-shop-0-000811#1
   - rule: IF customer good_action THEN say hello_can_i_help_you-at-middle
     support: 2
     probability: 1.0
@@ -14462,6 +14820,14 @@ rules:
       - camera-shop-0-000203#10
       - camera-shop-0-000352#10
       - camera-shop-0-000464#3
+  - rule: IF customer is_this_a_point_and_shoot, topic ring THEN say no_it_is_not_a_point-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000493#14
+      - camera-shop-0-001468#17
+      - camera-shop-0-001596#6
   - rule: IF customer is_it_expensive THEN say it_is_on_the_expensive_side-at-canon
     support: 2
     probability: 0.5
@@ -14472,6 +14838,14 @@ rules:
       - camera-shop-0-000077#8
       - camera-shop-0-000291#13
       - camera-shop-0-000333#13
+  - rule: IF customer is_it_expensive, topic time THEN say no_unfortunately_this_one_is_not_12-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000291#13
+      - camera-shop-0-000333#13
+      - camera-shop-0-000625#18
   - rule: IF customer does_this_have_artistic_modes THEN say no_it_is_not_full_of-at-canon
     support: 3
     probability: 0.25
@@ -14484,6 +14858,18 @@ rules:
       - camera-shop-0-000011#19
       - camera-shop-0-000076#6
       - camera-shop-0-000211#5
+  - rule: IF customer does_this_have_artistic_modes, topic time THEN say it_is_full_of_artistic_modes-at-sony
+    support: 2
+    probability: 0.25
+    alternatives:
+      no_it_is_not_full_of-at-nikon: 0.25
+      not_really_no-at-nikon: 0.25
+      yes_it_is_full_of_artistic_2-at-sony: 0.25
+    source: compiled
+    evidence:
+      - camera-shop-0-000011#19
+      - camera-shop-0-000211#5
+      - camera-shop-0-000222#5
   - rule: IF customer does_this_one_have_preset_modes THEN say it_is_full_of_preset_modes-at-nikon
     support: 4
     probability: 0.2105
@@ -14496,6 +14882,14 @@ rules:
       - camera-shop-0-000125#5
       - camera-shop-0-000177#9
       - camera-shop-0-000246#4
+  - rule: IF customer does_this_one_have_preset_modes, topic ring THEN say no_it_is_not_full_of_2-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000519#13
+      - camera-shop-0-000688#11
+      - camera-shop-0-001924#8
   - rule: IF customer and_are_there_scene_modes_on THEN say it_is_full_of_preset_modes-at-sony
     support: 6
     probability: 0.3333
@@ -14508,6 +14902,16 @@ rules:
       - camera-shop-0-000011#4
       - camera-shop-0-000032#6
       - camera-shop-0-000122#4
+  - rule: IF customer and_are_there_scene_modes_on, topic ring THEN say no_unfortunately_this_one_is_not_7-at-canon
+    support: 3
+    probability: 0.6
+    alternatives:
+      no_it_is_not_full_of_2-at-canon: 0.4
+    source: compiled
+    evidence:
+      - camera-shop-0-000032#6
+      - camera-shop-0-000548#9
+      - camera-shop-0-000664#6
   - rule: IF customer exposures THEN say welcome_how_can_i_help-at-middle
     support: 3
     probability: 0.4286
@@ -14530,6 +14934,24 @@ rules:
       - camera-shop-0-000069#8
       - camera-shop-0-000120#7
       - camera-shop-0-000128#7
+  - rule: IF customer do_you_have_one_that_is, topic time THEN say the_nikon_is_the_one_that-at-nikon
+    support: 2
+    probability: 0.5
+    alternatives:
+      then_you_want_the_nikon_it-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000128#7
+      - camera-shop-0-000347#7
+      - camera-shop-0-000525#23
+  - rule: IF customer do_you_have_one_that_is, topic three THEN say the_nikon_is_the_one_that-at-nikon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000069#8
+      - camera-shop-0-000696#7
+      - camera-shop-0-001769#7
   - rule: IF customer what_s_the_eos_like THEN say let_me_introduce_the_canon-at-canon
     support: 8
     probability: 0.4444
@@ -14553,6 +14975,16 @@ rules:
       - camera-shop-0-000118#2
       - camera-shop-0-000283#2
       - camera-shop-0-000364#2
+  - rule: IF customer my_cats_are_my_favorite_subject, topic time THEN say okay_i_see-at-counter
+    support: 2
+    probability: 0.5
+    alternatives:
+      okay_let_me_show_you-at-counter: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000500#1
+      - camera-shop-0-000664#1
+      - camera-shop-0-000904#1
   - rule: IF customer i_want_to_buy_the_sony THEN say great_i_ll_ring_you_up-at-sony
     support: 8
     probability: 0.4211
@@ -14611,16 +15043,14 @@ rules:
       - camera-shop-0-000011#3
       - camera-shop-0-000146#6
       - camera-shop-0-000222#7
-  - rule: IF customer tell_me_around_the_eos, topic popular THEN say the_canon_is_one_of_our-at-canon
+  - rule: IF customer tell_me_around_the_eos, topic three THEN say this_is_the_canon_it_is-at-canon
     support: 2
-    probability: 0.5
-    alternatives:
-      this_is_the_canon_it_is-at-canon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000525#3
-      - camera-shop-0-000877#1
-      - camera-shop-0-001152#3
+      - camera-shop-0-000535#4
+      - camera-shop-0-000557#4
   - rule: IF customer i_want_to_buy_this_sony THEN say great_i_ll_ring_you_up-at-sony
     support: 8
     probability: 0.4211
@@ -14644,6 +15074,14 @@ rules:
       - camera-shop-0-000004#2
       - camera-shop-0-000039#2
       - camera-shop-0-000109#2
+  - rule: IF customer i_m_a_pretty_experienced_photographer, topic time THEN say sure_i_have_just_the_thing-at-counter
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000685#1
+      - camera-shop-0-000971#1
+      - camera-shop-0-001538#6
   - rule: IF customer does_it_have_preset_modes THEN say yeah_this_one_is_full_of-at-sony
     support: 3
     probability: 0.2727
@@ -14668,6 +15106,25 @@ rules:
       - camera-shop-0-000225#9
       - camera-shop-0-000227#5
       - camera-shop-0-000333#14
+  - rule: IF customer is_this_camera_full_frame, topic time THEN say no_it_is_not_a_full-at-nikon
+    support: 2
+    probability: 0.3333
+    alternatives:
+      no_unfortunately_this_one_is_not_2-at-nikon: 0.3333
+      not_really_no-at-sony: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000225#9
+      - camera-shop-0-000333#14
+      - camera-shop-0-000428#9
+  - rule: IF customer is_this_camera_full_frame, topic three THEN say yeah_this_one_is_a_full-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000227#5
+      - camera-shop-0-000737#4
+      - camera-shop-0-001186#1
   - rule: IF customer what_about_the_canon_eos THEN say this_is_the_canon_it_is-at-canon
     support: 7
     probability: 0.3684
@@ -14691,13 +15148,12 @@ rules:
       - camera-shop-0-000081#9
       - camera-shop-0-000173#7
       - camera-shop-0-000268#6
-  - rule: IF customer um_does_this_camera_have_preset, topic time THEN say yeah_this_one_is_full_of-at-sony
+  - rule: IF customer um_does_this_camera_have_preset, topic time THEN say yeah_this_one_is_full_of_2-at-sony
     support: 2
-    probability: 0.25
+    probability: 0.3333
     alternatives:
-      yeah_this_one_is_full_of_2-at-sony: 0.25
-      yes_it_is_full_of_preset_2-at-sony: 0.25
-      yes_it_is_full_of_preset_3-at-nikon: 0.25
+      yes_it_is_full_of_preset_2-at-sony: 0.3333
+      yes_it_is_full_of_preset_3-at-nikon: 0.3333
     source: compiled
     evidence:
       - camera-shop-0-000081#9
@@ -14713,14 +15169,6 @@ rules:
       - camera-shop-0-000063#15
       - camera-shop-0-000130#1
       - camera-shop-0-000614#7
-  - rule: IF customer tell_me_out_this_sony, topic problem THEN say this_is_the_nikon_it_is-at-nikon
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000887#9
-      - camera-shop-0-000917#2
-      - camera-shop-0-001323#2
   - rule: IF customer and_how_much_is_this_camera THEN say it_is_quite_cheap-at-nikon
     support: 3
     probability: 0.25
@@ -14733,6 +15181,14 @@ rules:
       - camera-shop-0-000060#10
       - camera-shop-0-000145#3
       - camera-shop-0-000231#7
+  - rule: IF customer and_how_much_is_this_camera, topic three THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000333#7
+      - camera-shop-0-000365#5
+      - camera-shop-0-000585#4
   - rule: IF customer and_is_this_pricey THEN say yeah_this_one_is_on_the-at-canon
     support: 5
     probability: 0.7143
@@ -14755,6 +15211,17 @@ rules:
       - camera-shop-0-000103#5
       - camera-shop-0-000193#17
       - camera-shop-0-000250#9
+  - rule: IF customer um_is_this_camera_a_point, topic time THEN say no_it_is_not_a_point-at-canon
+    support: 3
+    probability: 0.3333
+    alternatives:
+      not_really_no-at-sony: 0.3333
+      yes_it_is_a_point_and-at-nikon: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000250#9
+      - camera-shop-0-000455#4
+      - camera-shop-0-000520#9
   - rule: IF customer is_it_a_point_and_shoot THEN say yes_it_is_a_point_and-at-nikon
     support: 3
     probability: 0.2727
@@ -14767,6 +15234,14 @@ rules:
       - camera-shop-0-000059#6
       - camera-shop-0-000503#8
       - camera-shop-0-000510#9
+  - rule: IF customer is_it_a_point_and_shoot, topic ring THEN say no_unfortunately_this_one_is_not-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000510#9
+      - camera-shop-0-001223#8
+      - camera-shop-0-001549#9
   - rule: IF customer and_are_there_scene_modes_on_2 THEN say it_is_full_of_preset_modes_2-at-nikon
     support: 5
     probability: 0.3846
@@ -14780,15 +15255,13 @@ rules:
       - camera-shop-0-000398#3
       - camera-shop-0-000424#5
   - rule: IF customer and_are_there_scene_modes_on_2, topic time THEN say it_is_full_of_preset_modes-at-nikon
-    support: 3
-    probability: 0.6
-    alternatives:
-      it_is_full_of_preset_modes_2-at-nikon: 0.4
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000277#6
       - camera-shop-0-000424#5
       - camera-shop-0-000762#8
+      - camera-shop-0-000792#9
   - rule: IF customer does_this_have_a_full_frame THEN say yeah_this_one_is_a_full-at-canon
     support: 4
     probability: 0.3077
@@ -14801,6 +15274,17 @@ rules:
       - camera-shop-0-000029#4
       - camera-shop-0-000169#8
       - camera-shop-0-000204#6
+  - rule: IF customer does_this_have_a_full_frame, topic time THEN say no_it_is_not_a_full-at-sony
+    support: 2
+    probability: 0.3333
+    alternatives:
+      no_unfortunately_this_one_is_not_2-at-sony: 0.3333
+      yeah_this_one_is_a_full_3-at-canon: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000169#8
+      - camera-shop-0-000321#3
+      - camera-shop-0-000698#6
   - rule: IF customer what_colors_does_this_come_in THEN say no_unfortunately_this_one_is_not_9-at-sony
     support: 4
     probability: 0.2353
@@ -14813,6 +15297,22 @@ rules:
       - camera-shop-0-000146#8
       - camera-shop-0-000158#5
       - camera-shop-0-000275#8
+  - rule: IF customer what_colors_does_this_come_in, topic three THEN say yeah_this_one_is_available_in_4-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000580#5
+      - camera-shop-0-000588#4
+      - camera-shop-0-001016#3
+  - rule: IF customer what_colors_does_this_come_in, topic ring THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000470#12
+      - camera-shop-0-000482#17
+      - camera-shop-0-000510#15
   - rule: IF customer can_you_tell_me_about_the_4 THEN say the_nikon_is_one_of_our-at-nikon
     support: 8
     probability: 0.4211
@@ -14854,6 +15354,24 @@ rules:
       - camera-shop-0-000125#2
       - camera-shop-0-000194#12
       - camera-shop-0-000234#1
+  - rule: IF customer what_s_the_nikon_like, topic three THEN say let_me_introduce_the_nikon-at-nikon
+    support: 2
+    probability: 0.5
+    alternatives:
+      the_nikon_is_one_of_our-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000125#2
+      - camera-shop-0-000234#1
+      - camera-shop-0-000438#4
+  - rule: IF customer what_s_the_nikon_like, topic ring THEN say let_me_introduce_the_nikon-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001016#9
+      - camera-shop-0-001355#6
+      - camera-shop-0-001775#7
   - rule: IF customer is_this_cheap THEN say it_is_quite_cheap-at-sony
     support: 2
     probability: 0.5
@@ -14864,6 +15382,14 @@ rules:
       - camera-shop-0-000060#3
       - camera-shop-0-000063#21
       - camera-shop-0-000079#10
+  - rule: IF customer is_this_cheap, topic ring THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000281#11
+      - camera-shop-0-000334#5
+      - camera-shop-0-000513#9
   - rule: IF customer does_this_one_have_high_iso THEN say not_really_no-at-sony
     support: 3
     probability: 0.2308
@@ -14876,6 +15402,14 @@ rules:
       - camera-shop-0-000113#22
       - camera-shop-0-000162#14
       - camera-shop-0-000201#9
+  - rule: IF customer does_this_one_have_high_iso, topic ring THEN say yes_it_is_great_at_high_2-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000201#9
+      - camera-shop-0-000292#4
+      - camera-shop-0-001030#6
   - rule: IF customer are_there_art_filters_on_this THEN say it_is_full_of_artistic_modes-at-sony
     support: 4
     probability: 0.3333
@@ -14925,11 +15459,9 @@ rules:
       - camera-shop-0-000208#16
   - rule: IF customer do_you_have_one_that_is_2, topic time THEN say the_canon_is_the_one_that-at-canon
     support: 2
-    probability: 0.2
+    probability: 0.5
     alternatives:
-      the_sony_is_the_one_that_2-at-nikon: 0.2
-      the_sony_is_the_one_that_2-at-sony: 0.2
-      then_you_want_the_canon_it_3-at-canon: 0.2
+      then_you_want_the_canon_it_3-at-canon: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000119#14
@@ -14979,6 +15511,13 @@ rules:
       - camera-shop-0-000071#7
       - camera-shop-0-000243#19
       - camera-shop-0-000371#7
+  - rule: IF customer okay_i_think_i_ll_buy_4, topic ring THEN say excellent_choice_let_s_go_to-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000243#19
+      - camera-shop-0-000608#4
   - rule: IF customer i_ll_thank_it_over THEN say no_problem_come_back_any_time-at-nikon
     support: 3
     probability: 0.375
@@ -14990,6 +15529,14 @@ rules:
       - camera-shop-0-000105#4
       - camera-shop-0-000119#5
       - camera-shop-0-000137#7
+  - rule: IF customer i_ll_thank_it_over, topic ring THEN say of_course-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000492#4
+      - camera-shop-0-001345#5
+      - camera-shop-0-001668#11
   - rule: IF customer i_know_cameras_well_i_ve THEN say sure_i_have_just_the_thing-at-middle
     support: 6
     probability: 0.3529
@@ -15002,6 +15549,13 @@ rules:
       - camera-shop-0-000080#2
       - camera-shop-0-000114#2
       - camera-shop-0-000169#2
+  - rule: IF customer i_know_cameras_well_i_ve, topic time THEN say great_let_s_have_a_look-at-counter
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001244#1
+      - camera-shop-0-001281#1
   - rule: IF customer okay_thanks_for_the THEN say thanks_for_stopping_by-at-canon
     support: 4
     probability: 0.2353
@@ -15009,6 +15563,18 @@ rules:
       great_thanks_for_your_time_have-at-nikon: 0.1765
       great_thanks_for_your_time_have-at-sony: 0.1176
       have_a_nice_day-at-canon: 0.1176
+    source: compiled
+    evidence:
+      - camera-shop-0-000032#24
+      - camera-shop-0-000082#5
+      - camera-shop-0-000141#18
+  - rule: IF customer okay_thanks_for_the, topic time THEN say great_thanks_for_your_time_have-at-nikon
+    support: 3
+    probability: 0.3333
+    alternatives:
+      great_thanks_for_your_time_have-at-sony: 0.2222
+      have_a_nice_day-at-nikon: 0.2222
+      thank_you_for_coming-at-nikon: 0.2222
     source: compiled
     evidence:
       - camera-shop-0-000032#24
@@ -15025,6 +15591,21 @@ rules:
       - camera-shop-0-000035#8
       - camera-shop-0-000055#5
       - camera-shop-0-000057#5
+  - rule: IF customer does_that_camera_have_preset_modes, topic three THEN say yes_it_is_full_of_preset_5-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000943#5
+      - camera-shop-0-001703#4
+  - rule: IF customer does_that_camera_have_preset_modes, topic ring THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000035#8
+      - camera-shop-0-000799#11
+      - camera-shop-0-001153#5
   - rule: IF customer thanks_able THEN say thank_you_for_coming-at-nikon
     support: 2
     probability: 1.0
@@ -15044,6 +15625,22 @@ rules:
       - camera-shop-0-000131#14
       - camera-shop-0-000134#7
       - camera-shop-0-000396#3
+  - rule: IF customer does_this_canon_a_come_in, topic time THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000706#10
+      - camera-shop-0-000708#5
+      - camera-shop-0-001234#9
+  - rule: IF customer does_this_canon_a_come_in, topic ring THEN say have_a_nice_day-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000131#14
+      - camera-shop-0-000134#7
+      - camera-shop-0-000499#6
   - rule: IF customer and_does_this_have_high_iso THEN say not_really_no-at-nikon
     support: 3
     probability: 0.25
@@ -15068,6 +15665,27 @@ rules:
       - camera-shop-0-000012#23
       - camera-shop-0-000116#4
       - camera-shop-0-000144#1
+  - rule: IF customer are_there_scene_modes_on_it, topic time THEN say anything_else_i_can_help_with-at-sony
+    support: 2
+    probability: 0.3333
+    alternatives:
+      it_is_full_of_preset_modes-at-nikon: 0.3333
+      it_is_full_of_preset_modes-at-sony: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000245#7
+      - camera-shop-0-000371#6
+      - camera-shop-0-000473#9
+  - rule: IF customer are_there_scene_modes_on_it, topic ring THEN say no_it_is_not_full_of_2-at-canon
+    support: 2
+    probability: 0.5
+    alternatives:
+      no_unfortunately_this_one_is_not_7-at-canon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000012#23
+      - camera-shop-0-000520#18
+      - camera-shop-0-000650#12
   - rule: IF customer what_about_the_nikon_coolpix THEN say this_is_the_nikon_it_is-at-nikon
     support: 8
     probability: 0.5
@@ -15079,6 +15697,16 @@ rules:
       - camera-shop-0-000020#3
       - camera-shop-0-000022#3
       - camera-shop-0-000177#11
+  - rule: IF customer what_about_the_nikon_coolpix, topic ring THEN say let_me_introduce_the_nikon-at-nikon
+    support: 3
+    probability: 0.5
+    alternatives:
+      this_is_the_nikon_it_is-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000177#11
+      - camera-shop-0-000299#8
+      - camera-shop-0-000760#5
   - rule: IF customer i_want_to_buy_the_coolpix THEN say thank_you_i_ll_get_one-at-nikon
     support: 6
     probability: 0.4
@@ -15134,6 +15762,14 @@ rules:
       - camera-shop-0-000103#7
       - camera-shop-0-000260#11
       - camera-shop-0-000633#3
+  - rule: IF customer is_there_something_available_in_pink, topic three THEN say the_nikon_is_the_one_that-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000633#3
+      - camera-shop-0-000982#13
+      - camera-shop-0-001320#3
   - rule: IF customer how_heavy_is_this THEN say it_is_very_light-at-nikon
     support: 4
     probability: 0.25
@@ -15146,6 +15782,16 @@ rules:
       - camera-shop-0-000237#11
       - camera-shop-0-000278#7
       - camera-shop-0-000304#11
+  - rule: IF customer how_heavy_is_this, topic ring THEN say no_it_is_not_very_light-at-canon
+    support: 2
+    probability: 0.5
+    alternatives:
+      no_unfortunately_this_one_is_not_20-at-canon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000330#3
+      - camera-shop-0-000489#11
+      - camera-shop-0-000919#13
   - rule: IF customer is_that_one_light THEN say it_is_very_light-at-nikon
     support: 3
     probability: 0.3333
@@ -15157,17 +15803,14 @@ rules:
       - camera-shop-0-000038#11
       - camera-shop-0-000157#12
       - camera-shop-0-000208#14
-  - rule: IF customer is_that_one_light, topic time THEN say no_unfortunately_this_one_is_not_20-at-canon
-    support: 3
-    probability: 0.375
-    alternatives:
-      yeah_this_one_is_very_light-at-nikon: 0.375
-      it_is_very_light-at-nikon: 0.25
+  - rule: IF customer is_that_one_light, topic ring THEN say no_unfortunately_this_one_is_not_20-at-canon
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000038#11
-      - camera-shop-0-000157#12
       - camera-shop-0-000208#14
+      - camera-shop-0-000558#7
   - rule: IF customer is_this_light THEN say it_is_very_light-at-nikon
     support: 2
     probability: 0.3333
@@ -15179,16 +15822,14 @@ rules:
       - camera-shop-0-000017#1
       - camera-shop-0-000207#8
       - camera-shop-0-000312#2
-  - rule: IF customer is_this_light, topic time THEN say not_really_no-at-canon
+  - rule: IF customer is_this_light, topic ring THEN say not_really_no-at-canon
     support: 2
-    probability: 0.5
-    alternatives:
-      yeah_this_one_is_very_light-at-sony: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000207#8
       - camera-shop-0-000459#4
-      - camera-shop-0-000508#12
+      - camera-shop-0-000601#15
+      - camera-shop-0-000793#20
   - rule: IF customer does_that_one_have_high_iso THEN say yes_it_is_great_at_high-at-canon
     support: 4
     probability: 0.5
@@ -15200,6 +15841,22 @@ rules:
       - camera-shop-0-000010#11
       - camera-shop-0-000012#7
       - camera-shop-0-000112#14
+  - rule: IF customer does_that_one_have_high_iso, topic time THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000010#11
+      - camera-shop-0-000012#7
+      - camera-shop-0-000112#14
+  - rule: IF customer does_that_one_have_high_iso, topic three THEN say no_unfortunately_this_one_is_not_3-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000894#4
+      - camera-shop-0-000909#7
+      - camera-shop-0-000968#9
   - rule: IF customer um_does_this_camera_have_full THEN say it_is_fully_manual_if_you-at-canon
     support: 3
     probability: 0.3333
@@ -15207,6 +15864,16 @@ rules:
       not_really_no-at-nikon: 0.2222
       yeah_this_one_is_fully_manual-at-sony: 0.2222
       yes_it_is_fully_manual_if-at-sony: 0.2222
+    source: compiled
+    evidence:
+      - camera-shop-0-000005#11
+      - camera-shop-0-000091#6
+      - camera-shop-0-000501#9
+  - rule: IF customer um_does_this_camera_have_full, topic time THEN say not_really_no-at-nikon
+    support: 2
+    probability: 0.5
+    alternatives:
+      yes_it_is_fully_manual_if-at-sony: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000005#11
@@ -15235,6 +15902,17 @@ rules:
       - camera-shop-0-000052#12
       - camera-shop-0-000087#6
       - camera-shop-0-000188#9
+  - rule: IF customer does_it_have_retouch_effects, topic time THEN say no_it_is_not_equipped_with-at-sony
+    support: 3
+    probability: 0.4286
+    alternatives:
+      no_unfortunately_this_one_is_not_4-at-sony: 0.2857
+      yeah_this_one_is_equipped_with_2-at-nikon: 0.2857
+    source: compiled
+    evidence:
+      - camera-shop-0-000052#12
+      - camera-shop-0-000087#6
+      - camera-shop-0-000188#9
   - rule: IF customer what_about_the_eos THEN say the_canon_is_one_of_our-at-canon
     support: 5
     probability: 0.5
@@ -15245,6 +15923,16 @@ rules:
       - camera-shop-0-000146#19
       - camera-shop-0-000293#5
       - camera-shop-0-000402#3
+  - rule: IF customer what_about_the_eos, topic time THEN say this_is_the_canon_it_is-at-canon
+    support: 4
+    probability: 0.6667
+    alternatives:
+      the_canon_is_one_of_our-at-canon: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000146#19
+      - camera-shop-0-000293#5
+      - camera-shop-0-000622#2
   - rule: IF customer what_about_the_sony THEN say let_me_introduce_the_sony-at-sony
     support: 4
     probability: 0.2857
@@ -15290,6 +15978,22 @@ rules:
       - camera-shop-0-000044#4
       - camera-shop-0-000313#13
       - camera-shop-0-000336#16
+  - rule: IF customer how_much_is_it, topic three THEN say it_is_quite_cheap_which_is-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000802#5
+      - camera-shop-0-001366#6
+      - camera-shop-0-001510#5
+  - rule: IF customer how_much_is_it, topic ring THEN say no_it_is_not_quite_cheap-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000405#9
+      - camera-shop-0-000548#7
+      - camera-shop-0-001541#7
   - rule: IF customer is_this_a_dslr THEN say it_is_a_dslr-at-canon
     support: 3
     probability: 0.5
@@ -15312,6 +16016,14 @@ rules:
       - camera-shop-0-000133#11
       - camera-shop-0-000137#10
       - camera-shop-0-000164#3
+  - rule: IF customer and_does_it_have_high_iso, topic ring THEN say yeah_this_one_is_great_at-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000137#10
+      - camera-shop-0-000405#10
+      - camera-shop-0-001023#15
   - rule: IF customer um_does_that_camera_have_full THEN say it_is_fully_manual_if_you-at-sony
     support: 3
     probability: 0.25
@@ -15324,6 +16036,25 @@ rules:
       - camera-shop-0-000226#3
       - camera-shop-0-000240#5
       - camera-shop-0-000397#7
+  - rule: IF customer um_does_that_camera_have_full, topic time THEN say not_really_no-at-nikon
+    support: 3
+    probability: 0.4286
+    alternatives:
+      it_is_fully_manual_if_you-at-sony: 0.2857
+      no_it_is_not_fully_manual-at-nikon: 0.2857
+    source: compiled
+    evidence:
+      - camera-shop-0-000226#3
+      - camera-shop-0-000240#5
+      - camera-shop-0-000397#7
+  - rule: IF customer um_does_that_camera_have_full, topic ring THEN say yeah_this_one_is_fully_manual-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000978#11
+      - camera-shop-0-001272#18
+      - camera-shop-0-001378#6
   - rule: IF customer i_ll_take_the_eos THEN say excellent_choice_let_s_go_to-at-canon
     support: 5
     probability: 0.3333
@@ -15342,6 +16073,16 @@ rules:
       not_really_no-at-canon: 0.25
       yeah_this_one_is_equipped_with_2-at-nikon: 0.25
       no_it_is_not_equipped_with-at-sony: 0.1667
+    source: compiled
+    evidence:
+      - camera-shop-0-000183#17
+      - camera-shop-0-000314#10
+      - camera-shop-0-000339#6
+  - rule: IF customer can_this_do_beauty_retouching, topic time THEN say yeah_this_one_is_equipped_with_2-at-nikon
+    support: 3
+    probability: 0.6
+    alternatives:
+      no_it_is_not_equipped_with-at-sony: 0.4
     source: compiled
     evidence:
       - camera-shop-0-000183#17
@@ -15394,6 +16135,14 @@ rules:
       - camera-shop-0-000197#12
       - camera-shop-0-000205#6
       - camera-shop-0-000330#6
+  - rule: IF customer what_about_the_nikon, topic time THEN say this_is_the_nikon_it_is-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000197#12
+      - camera-shop-0-000586#13
+      - camera-shop-0-000588#8
   - rule: IF customer tell_me_about_the_eos THEN say this_is_the_canon_it_is-at-canon
     support: 7
     probability: 0.4118
@@ -15428,6 +16177,16 @@ rules:
       - camera-shop-0-000056#5
       - camera-shop-0-000360#4
       - camera-shop-0-000625#21
+  - rule: IF customer is_that_camera_a_point_and, topic time THEN say no_unfortunately_this_one_is_not-at-sony
+    support: 2
+    probability: 0.5
+    alternatives:
+      yes_it_is_a_point_and-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000625#21
+      - camera-shop-0-000676#6
+      - camera-shop-0-000907#10
   - rule: IF customer high THEN say hi_are_you_looking_for_anything-at-middle
     support: 3
     probability: 0.6
@@ -15449,17 +16208,14 @@ rules:
       - camera-shop-0-000132#3
       - camera-shop-0-000173#5
       - camera-shop-0-000550#3
-  - rule: IF customer and_how_good_is_the_autofocus, topic time THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.4
-    alternatives:
-      no_it_is_not_equipped_with_2-at-canon: 0.3
-      no_unfortunately_this_one_is_not_15-at-canon: 0.3
+  - rule: IF customer and_how_good_is_the_autofocus, topic ring THEN say no_unfortunately_this_one_is_not_15-at-canon
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000132#3
-      - camera-shop-0-000173#5
-      - camera-shop-0-000550#3
+      - camera-shop-0-001126#5
+      - camera-shop-0-001202#8
+      - camera-shop-0-001353#11
   - rule: IF customer how_is_the_iso_on_that THEN say no_it_is_not_great_at-at-nikon
     support: 3
     probability: 0.3333
@@ -15472,6 +16228,14 @@ rules:
       - camera-shop-0-000089#4
       - camera-shop-0-000124#7
       - camera-shop-0-000428#11
+  - rule: IF customer how_is_the_iso_on_that, topic ring THEN say yes_it_is_great_at_high-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000799#8
+      - camera-shop-0-000956#4
+      - camera-shop-0-001396#9
   - rule: IF customer and_is_that_one_easy_to THEN say no_unfortunately_this_one_is_not-at-sony
     support: 3
     probability: 0.3333
@@ -15495,6 +16259,14 @@ rules:
       - camera-shop-0-000062#13
       - camera-shop-0-000281#5
       - camera-shop-0-000325#9
+  - rule: IF customer are_there_scene_modes_on_this_2, topic ring THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001078#5
+      - camera-shop-0-001776#16
+      - camera-shop-0-001996#6
   - rule: IF customer and_are_there_art_filters_on_2 THEN say it_is_full_of_artistic_modes-at-sony
     support: 6
     probability: 0.6667
@@ -15550,14 +16322,6 @@ rules:
       - camera-shop-0-000013#12
       - camera-shop-0-000052#11
       - camera-shop-0-000069#11
-  - rule: IF customer um_does_the_alpha_come_in, topic three THEN say not_really_no-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000671#3
-      - camera-shop-0-001065#4
-      - camera-shop-0-001320#2
   - rule: IF customer does_the_nikon_coolpix_come_in THEN say yes_it_is_available_in_purple-at-nikon
     support: 4
     probability: 0.6667
@@ -15568,16 +16332,6 @@ rules:
       - camera-shop-0-000028#3
       - camera-shop-0-000054#6
       - camera-shop-0-000060#19
-  - rule: IF customer does_the_nikon_coolpix_come_in, topic three THEN say no_it_is_not_available_in_3-at-nikon
-    support: 2
-    probability: 0.5
-    alternatives:
-      yes_it_is_available_in_purple-at-nikon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000028#3
-      - camera-shop-0-000594#6
-      - camera-shop-0-000921#3
   - rule: IF customer um_does_this_canon_come_in THEN say no_it_is_not_available_in_3-at-canon
     support: 2
     probability: 1.0
@@ -15597,6 +16351,14 @@ rules:
       - camera-shop-0-000146#9
       - camera-shop-0-000371#5
       - camera-shop-0-000482#21
+  - rule: IF customer can_this_one_do_beauty_retouching, topic ring THEN say no_unfortunately_this_one_is_not_4-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000482#21
+      - camera-shop-0-000584#9
+      - camera-shop-0-001022#8
   - rule: IF customer and_can_this_sony_do_beauty THEN say no_it_is_not_equipped_with-at-sony
     support: 5
     probability: 0.3846
@@ -15620,6 +16382,22 @@ rules:
       - camera-shop-0-000133#3
       - camera-shop-0-000156#6
       - camera-shop-0-000159#5
+  - rule: IF customer can_this_camera_do_long_exposure, topic time THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000133#3
+      - camera-shop-0-000156#6
+      - camera-shop-0-000159#5
+  - rule: IF customer can_this_camera_do_long_exposure, topic ring THEN say yes_it_is_able_to_do_2-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000203#3
+      - camera-shop-0-000279#3
+      - camera-shop-0-000542#10
   - rule: IF customer tell_me_about_the_nikon_coolpix THEN say this_is_the_nikon_it_is-at-nikon
     support: 6
     probability: 0.5455
@@ -15631,6 +16409,14 @@ rules:
       - camera-shop-0-000217#3
       - camera-shop-0-000298#10
       - camera-shop-0-000339#3
+  - rule: IF customer tell_me_about_the_nikon_coolpix, topic time THEN say the_nikon_is_one_of_our-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000298#10
+      - camera-shop-0-000339#3
+      - camera-shop-0-000480#3
   - rule: IF customer what_s_the_canon_eos_like THEN say let_me_introduce_the_canon-at-canon
     support: 7
     probability: 0.5385
@@ -15652,6 +16438,14 @@ rules:
       - camera-shop-0-000182#5
       - camera-shop-0-000271#6
       - camera-shop-0-000405#16
+  - rule: IF customer how_is_the_iso_on_the, topic three THEN say not_really_no-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000182#5
+      - camera-shop-0-000530#4
+      - camera-shop-0-000619#4
   - rule: IF customer nothing THEN say over_here_we_have_the_nikon-at-middle
     support: 2
     probability: 1.0
@@ -15696,17 +16490,16 @@ rules:
       - camera-shop-0-000200#7
       - camera-shop-0-000648#8
   - rule: IF customer is_it_pricey, topic time THEN say no_it_is_not_on_the-at-sony
-    support: 3
+    support: 2
     probability: 0.3333
     alternatives:
-      it_is_on_the_expensive_side-at-canon: 0.2222
-      no_unfortunately_this_one_is_not_12-at-sony: 0.2222
-      not_really_no-at-nikon: 0.2222
+      no_unfortunately_this_one_is_not_12-at-sony: 0.3333
+      not_really_no-at-nikon: 0.3333
     source: compiled
     evidence:
       - camera-shop-0-000036#8
-      - camera-shop-0-000200#7
       - camera-shop-0-000648#8
+      - camera-shop-0-000695#16
   - rule: IF customer does_this_have_bulb_mode THEN say no_unfortunately_this_one_is_not_11-at-nikon
     support: 5
     probability: 0.3846
@@ -15719,6 +16512,22 @@ rules:
       - camera-shop-0-000010#12
       - camera-shop-0-000035#6
       - camera-shop-0-000079#5
+  - rule: IF customer does_this_have_bulb_mode, topic three THEN say yeah_this_one_is_equipped_with_3-at-canon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000291#4
+      - camera-shop-0-000864#12
+      - camera-shop-0-001394#3
+  - rule: IF customer does_this_have_bulb_mode, topic ring THEN say it_is_equipped_with_a_bulb-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000079#5
+      - camera-shop-0-001296#11
+      - camera-shop-0-001840#5
   - rule: IF customer um_does_this_long_have_modes THEN say no_unfortunately_this_one_is_not_5-at-canon
     support: 2
     probability: 1.0
@@ -15771,6 +16580,14 @@ rules:
       - camera-shop-0-000155#5
       - camera-shop-0-000162#6
       - camera-shop-0-000379#7
+  - rule: IF customer can_this_camera_do_beauty_retouching, topic ring THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000571#9
+      - camera-shop-0-000774#8
+      - camera-shop-0-001396#6
   - rule: IF customer can_it_do_beauty_retouching THEN say no_it_is_not_equipped_with-at-canon
     support: 3
     probability: 0.3
@@ -15778,6 +16595,16 @@ rules:
       not_really_no-at-sony: 0.3
       it_is_equipped_with_glamour_retouch-at-nikon: 0.2
       yes_it_is_equipped_with_glamour_3-at-nikon: 0.2
+    source: compiled
+    evidence:
+      - camera-shop-0-000013#20
+      - camera-shop-0-000036#7
+      - camera-shop-0-000144#10
+  - rule: IF customer can_it_do_beauty_retouching, topic time THEN say not_really_no-at-sony
+    support: 3
+    probability: 0.6
+    alternatives:
+      it_is_equipped_with_glamour_retouch-at-nikon: 0.4
     source: compiled
     evidence:
       - camera-shop-0-000013#20
@@ -15793,6 +16620,14 @@ rules:
       - camera-shop-0-000088#5
       - camera-shop-0-000519#4
       - camera-shop-0-000650#8
+  - rule: IF customer does_this_one_have_retouch_effects, topic time THEN say no_unfortunately_this_one_is_not_4-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000519#4
+      - camera-shop-0-000929#11
+      - camera-shop-0-000985#6
   - rule: IF customer can_i_get_this_in_red THEN say it_is_available_in_red-at-nikon
     support: 2
     probability: 0.3333
@@ -15804,6 +16639,14 @@ rules:
       - camera-shop-0-000010#4
       - camera-shop-0-000260#10
       - camera-shop-0-000270#5
+  - rule: IF customer can_i_get_this_in_red, topic ring THEN say no_it_is_not_available_in_4-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000532#10
+      - camera-shop-0-000571#7
+      - camera-shop-0-000806#16
   - rule: IF customer and_can_is_the_canon_in THEN say no_it_is_not_available_in_4-at-canon
     support: 3
     probability: 1.0
@@ -15857,6 +16700,16 @@ rules:
       - camera-shop-0-000171#11
       - camera-shop-0-000332#6
       - camera-shop-0-000335#7
+  - rule: IF customer tell_me_about_the_coolpix, topic time THEN say the_nikon_is_one_of_our-at-nikon
+    support: 3
+    probability: 0.6
+    alternatives:
+      this_is_the_nikon_it_is-at-nikon: 0.4
+    source: compiled
+    evidence:
+      - camera-shop-0-000335#7
+      - camera-shop-0-000384#8
+      - camera-shop-0-001199#4
   - rule: IF customer can_you_tell_me_about_the_5 THEN say the_canon_is_one_of_our-at-canon
     support: 7
     probability: 0.7
@@ -15878,6 +16731,16 @@ rules:
       - camera-shop-0-000030#7
       - camera-shop-0-000188#7
       - camera-shop-0-000418#7
+  - rule: IF customer what_s_the_nikon_coolpix_like, topic three THEN say the_nikon_is_one_of_our-at-nikon
+    support: 2
+    probability: 0.5
+    alternatives:
+      this_is_the_nikon_it_is-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-001109#2
+      - camera-shop-0-001334#2
+      - camera-shop-0-001350#4
   - rule: IF customer what_s_the_sony_alpha_like THEN say let_me_introduce_the_sony-at-sony
     support: 4
     probability: 0.3333
@@ -15923,6 +16786,24 @@ rules:
       - camera-shop-0-000339#9
       - camera-shop-0-000342#13
       - camera-shop-0-000626#3
+  - rule: IF customer um_does_this_camera_have_artistic, topic time THEN say no_it_is_not_full_of-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000339#9
+      - camera-shop-0-001061#6
+      - camera-shop-0-001537#10
+  - rule: IF customer um_does_this_camera_have_artistic, topic three THEN say no_unfortunately_this_one_is_not_5-at-canon
+    support: 2
+    probability: 0.5
+    alternatives:
+      not_really_no-at-canon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000342#13
+      - camera-shop-0-000626#3
+      - camera-shop-0-001429#13
   - rule: IF customer um_is_the_alpha_light THEN say it_is_very_light-at-sony
     support: 4
     probability: 0.3333
@@ -15930,6 +16811,17 @@ rules:
       yeah_this_one_is_very_light-at-sony: 0.25
       yes_it_is_very_light_which-at-sony: 0.25
       yes_it_is_very_high-at-sony: 0.1667
+    source: compiled
+    evidence:
+      - camera-shop-0-000032#17
+      - camera-shop-0-000047#3
+      - camera-shop-0-000052#6
+  - rule: IF customer um_is_the_alpha_light, topic three THEN say yeah_this_one_is_very_light-at-sony
+    support: 3
+    probability: 0.4286
+    alternatives:
+      it_is_very_light-at-sony: 0.2857
+      yes_it_is_very_light_which-at-sony: 0.2857
     source: compiled
     evidence:
       - camera-shop-0-000032#17
@@ -15947,7 +16839,7 @@ rules:
       - camera-shop-0-000161#1
       - camera-shop-0-000307#1
       - camera-shop-0-000379#13
-  - rule: IF customer there, topic time THEN say have_a_nice_day-at-canon
+  - rule: IF customer there, topic ring THEN say have_a_nice_day-at-canon
     support: 2
     probability: 1.0
     source: compiled
@@ -15977,9 +16869,9 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000139#2
       - camera-shop-0-000227#4
-      - camera-shop-0-000397#2
-      - camera-shop-0-000942#4
+      - camera-shop-0-000310#4
   - rule: IF customer um_how_many_autofocus_points_does THEN say not_really_no-at-canon
     support: 4
     probability: 0.5714
@@ -15990,6 +16882,16 @@ rules:
       - camera-shop-0-000188#8
       - camera-shop-0-000230#3
       - camera-shop-0-000314#6
+  - rule: IF customer um_how_many_autofocus_points_does, topic ring THEN say no_unfortunately_this_one_is_not_15-at-canon
+    support: 2
+    probability: 0.5
+    alternatives:
+      not_really_no-at-canon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000230#3
+      - camera-shop-0-000342#9
+      - camera-shop-0-000581#21
   - rule: IF customer um_how_many_autofocus_points_does_2 THEN say yeah_this_one_is_equipped_with-at-nikon
     support: 3
     probability: 0.25
@@ -16002,6 +16904,14 @@ rules:
       - camera-shop-0-000174#4
       - camera-shop-0-000304#22
       - camera-shop-0-000430#6
+  - rule: IF customer um_how_many_autofocus_points_does_2, topic ring THEN say yes_it_is_equipped_with_many-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000604#12
+      - camera-shop-0-000695#9
+      - camera-shop-0-000727#3
   - rule: IF customer how_good_is_the_autofocus_on_3 THEN say yes_it_is_equipped_with_many-at-nikon
     support: 4
     probability: 0.5714
@@ -16012,6 +16922,13 @@ rules:
       - camera-shop-0-000086#5
       - camera-shop-0-000411#7
       - camera-shop-0-000419#9
+  - rule: IF customer how_good_is_the_autofocus_on_3, topic three THEN say no_it_is_not_equipped_with_2-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001209#3
+      - camera-shop-0-001809#3
   - rule: IF customer and_how_good_is_the_autofocus_2 THEN say no_it_is_not_equipped_with_2-at-canon
     support: 3
     probability: 0.375
@@ -16023,6 +16940,16 @@ rules:
       - camera-shop-0-000127#14
       - camera-shop-0-000229#4
       - camera-shop-0-000317#10
+  - rule: IF customer and_how_good_is_the_autofocus_2, topic time THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.5
+    alternatives:
+      yes_it_is_equipped_with_many-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000229#4
+      - camera-shop-0-000489#9
+      - camera-shop-0-000517#3
   - rule: IF customer how_much_is_that_camera THEN say it_is_quite_cheap-at-nikon
     support: 4
     probability: 0.4
@@ -16035,6 +16962,16 @@ rules:
       - camera-shop-0-000089#5
       - camera-shop-0-000129#6
       - camera-shop-0-000149#5
+  - rule: IF customer how_much_is_that_camera, topic ring THEN say no_it_is_not_quite_cheap-at-canon
+    support: 2
+    probability: 0.5
+    alternatives:
+      no_unfortunately_this_one_is_not_21-at-canon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000129#6
+      - camera-shop-0-000149#5
+      - camera-shop-0-000351#3
   - rule: IF customer is_this_camera_easy_to_just THEN say yeah_this_one_is_a_point-at-nikon
     support: 4
     probability: 0.5
@@ -16072,8 +17009,8 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000817#9
       - camera-shop-0-000859#3
+      - camera-shop-0-000957#3
       - camera-shop-0-001514#2
   - rule: IF customer and_is_this_a_proper_dslr THEN say it_is_a_dslr-at-canon
     support: 2
@@ -16086,6 +17023,14 @@ rules:
       - camera-shop-0-000023#13
       - camera-shop-0-000113#19
       - camera-shop-0-000141#5
+  - rule: IF customer and_is_this_a_proper_dslr, topic time THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000023#13
+      - camera-shop-0-000183#6
+      - camera-shop-0-000312#3
   - rule: IF customer and_does_this_camera_have_high THEN say no_unfortunately_this_one_is_not_3-at-nikon
     support: 4
     probability: 0.4444
@@ -16097,6 +17042,14 @@ rules:
       - camera-shop-0-000051#5
       - camera-shop-0-000305#15
       - camera-shop-0-000413#4
+  - rule: IF customer and_does_this_camera_have_high, topic ring THEN say yes_it_is_great_at_high-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000051#5
+      - camera-shop-0-000668#3
+      - camera-shop-0-000926#6
   - rule: IF customer are_there_art_filters_on_that THEN say it_is_full_of_artistic_modes-at-sony
     support: 2
     probability: 0.25
@@ -16133,6 +17086,22 @@ rules:
       - camera-shop-0-000167#3
       - camera-shop-0-000170#5
       - camera-shop-0-000184#4
+  - rule: IF customer um_does_this_one_have_full, topic time THEN say no_it_is_not_fully_manual-at-nikon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000170#5
+      - camera-shop-0-000184#4
+      - camera-shop-0-000780#7
+  - rule: IF customer um_does_this_one_have_full, topic ring THEN say yeah_this_one_is_fully_manual-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000278#21
+      - camera-shop-0-000331#7
+      - camera-shop-0-000688#8
   - rule: IF customer maybe_i_ll_come_back THEN say no_problem_come_back_any_time-at-nikon
     support: 3
     probability: 0.375
@@ -16144,6 +17113,16 @@ rules:
       - camera-shop-0-000157#13
       - camera-shop-0-000402#9
       - camera-shop-0-000460#3
+  - rule: IF customer maybe_i_ll_come_back, topic ring THEN say of_course-at-canon
+    support: 3
+    probability: 0.6
+    alternatives:
+      sure_take_your_time-at-canon: 0.4
+    source: compiled
+    evidence:
+      - camera-shop-0-000601#16
+      - camera-shop-0-000909#16
+      - camera-shop-0-001072#11
   - rule: IF customer does_this_come_in_different_colors THEN say it_is_available_in_lots_of-at-nikon
     support: 4
     probability: 0.3636
@@ -16156,6 +17135,14 @@ rules:
       - camera-shop-0-000129#4
       - camera-shop-0-000172#8
       - camera-shop-0-000183#7
+  - rule: IF customer does_this_come_in_different_colors, topic ring THEN say no_it_is_not_available_in_5-at-canon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000129#4
+      - camera-shop-0-000277#7
+      - camera-shop-0-000511#5
   - rule: IF customer can_i_take_long_exposure_shots THEN say no_it_is_not_able_to-at-nikon
     support: 2
     probability: 0.3333
@@ -16167,6 +17154,14 @@ rules:
       - camera-shop-0-000011#11
       - camera-shop-0-000074#8
       - camera-shop-0-000279#10
+  - rule: IF customer can_i_take_long_exposure_shots, topic ring THEN say yes_it_is_able_to_do_2-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000074#8
+      - camera-shop-0-000811#10
+      - camera-shop-0-001378#8
   - rule: IF customer can_this_camera_do_bulb_exposures THEN say it_is_equipped_with_a_bulb-at-canon
     support: 3
     probability: 0.3
@@ -16179,6 +17174,14 @@ rules:
       - camera-shop-0-000063#31
       - camera-shop-0-000095#4
       - camera-shop-0-000128#3
+  - rule: IF customer can_this_camera_do_bulb_exposures, topic time THEN say no_it_is_not_equipped_with_3-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000095#4
+      - camera-shop-0-000188#14
+      - camera-shop-0-000194#11
   - rule: IF customer what_about_the_sony_alpha THEN say let_me_introduce_the_sony-at-sony
     support: 6
     probability: 0.5
@@ -16196,6 +17199,17 @@ rules:
     alternatives:
       let_me_introduce_the_sony-at-sony: 0.3077
       this_is_the_sony_it_is-at-sony: 0.3077
+    source: compiled
+    evidence:
+      - camera-shop-0-000087#2
+      - camera-shop-0-000241#4
+      - camera-shop-0-000431#2
+  - rule: IF customer can_you_tell_me_about_this_3, topic three THEN say let_me_introduce_the_sony-at-sony
+    support: 4
+    probability: 0.5
+    alternatives:
+      the_sony_is_one_of_our-at-sony: 0.25
+      this_is_the_sony_it_is-at-sony: 0.25
     source: compiled
     evidence:
       - camera-shop-0-000087#2
@@ -16224,6 +17238,14 @@ rules:
       - camera-shop-0-000241#11
       - camera-shop-0-000471#15
       - camera-shop-0-000524#5
+  - rule: IF customer think_it_over, topic ring THEN say of_course-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000241#11
+      - camera-shop-0-000471#15
+      - camera-shop-0-001836#5
   - rule: IF customer okay_for_the_information THEN say great_thanks_for_your_time_have-at-nikon
     support: 2
     probability: 0.3333
@@ -16235,6 +17257,14 @@ rules:
       - camera-shop-0-000025#4
       - camera-shop-0-000049#6
       - camera-shop-0-000484#6
+  - rule: IF customer okay_for_the_information, topic ring THEN say thanks_for_stopping_by-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000025#4
+      - camera-shop-0-000539#7
+      - camera-shop-0-001262#6
   - rule: IF customer you_very_much THEN say thank_you_for_coming-at-nikon
     support: 3
     probability: 0.6
@@ -16295,6 +17325,15 @@ rules:
     evidence:
       - camera-shop-0-000508#1
       - camera-shop-0-000996#1
+      - camera-shop-0-001036#1
+  - rule: IF customer i_ll_pink_it_over, topic ring THEN say of_course-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000504#8
+      - camera-shop-0-000532#13
+      - camera-shop-0-001660#13
   - rule: IF customer and_how_heavy_is_this THEN say no_it_is_not_very_light-at-canon
     support: 5
     probability: 1.0
@@ -16315,6 +17354,16 @@ rules:
       - camera-shop-0-000145#5
       - camera-shop-0-000171#12
       - camera-shop-0-000223#5
+  - rule: IF customer how_many_autofocus_points_does_it, topic time THEN say yes_it_is_equipped_with_many-at-nikon
+    support: 2
+    probability: 0.5
+    alternatives:
+      yes_it_is_equipped_with_many-at-sony: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000223#5
+      - camera-shop-0-000250#8
+      - camera-shop-0-000882#7
   - rule: IF customer is_this_one_pricey THEN say not_really_no-at-nikon
     support: 4
     probability: 0.5
@@ -16326,6 +17375,14 @@ rules:
       - camera-shop-0-000304#12
       - camera-shop-0-000480#4
       - camera-shop-0-000604#11
+  - rule: IF customer is_this_one_pricey, topic ring THEN say yeah_this_one_is_on_the-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000604#11
+      - camera-shop-0-000719#4
+      - camera-shop-0-000740#8
   - rule: IF customer is_that_camera_easy_to_just THEN say no_it_is_not_a_point-at-sony
     support: 3
     probability: 0.375
@@ -16337,17 +17394,16 @@ rules:
       - camera-shop-0-000104#6
       - camera-shop-0-000108#14
       - camera-shop-0-000302#8
-  - rule: IF customer is_that_camera_easy_to_just, topic time THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.4286
+  - rule: IF customer is_that_camera_easy_to_just, topic ring THEN say no_it_is_not_a_point-at-canon
+    support: 2
+    probability: 0.5
     alternatives:
-      no_it_is_not_a_point-at-canon: 0.2857
-      no_it_is_not_a_point-at-sony: 0.2857
+      not_really_no-at-canon: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000104#6
-      - camera-shop-0-000108#14
       - camera-shop-0-000302#8
+      - camera-shop-0-000848#10
+      - camera-shop-0-001584#8
   - rule: IF customer um_is_the_nikon_coolpix_a THEN say yes_it_is_a_point_and-at-nikon
     support: 4
     probability: 0.3636
@@ -16360,16 +17416,6 @@ rules:
       - camera-shop-0-000333#4
       - camera-shop-0-000558#2
       - camera-shop-0-000567#10
-  - rule: IF customer um_is_the_nikon_coolpix_a, topic time THEN say yeah_this_one_is_a_any-at-nikon
-    support: 2
-    probability: 0.5
-    alternatives:
-      yes_it_is_a_point_and-at-nikon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000567#10
-      - camera-shop-0-000590#6
-      - camera-shop-0-000661#5
   - rule: IF customer is_this_one_a_proper_dslr THEN say no_unfortunately_this_one_is_not_6-at-nikon
     support: 3
     probability: 0.4286
@@ -16401,23 +17447,12 @@ rules:
       - camera-shop-0-000317#7
       - camera-shop-0-000350#4
       - camera-shop-0-000886#12
-  - rule: IF customer does_that_camera_have_bulb_mode, topic time THEN say it_is_equipped_with_a_bulb-at-canon
-    support: 2
-    probability: 0.25
-    alternatives:
-      no_it_is_not_equipped_with_3-at-nikon: 0.25
-      no_it_is_not_equipped_with_3-at-sony: 0.25
-      not_really_no-at-sony: 0.25
-    source: compiled
-    evidence:
-      - camera-shop-0-000350#4
-      - camera-shop-0-000886#12
-      - camera-shop-0-000909#10
   - rule: IF customer does_that_camera_have_bulb_mode, topic three THEN say no_unfortunately_this_one_is_not_11-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000987#10
       - camera-shop-0-001169#4
       - camera-shop-0-001541#5
   - rule: IF customer does_that_one_have_artistic_modes THEN say yes_it_is_full_of_artistic_3-at-sony
@@ -16439,6 +17474,16 @@ rules:
       - camera-shop-0-000139#14
       - camera-shop-0-000208#12
       - camera-shop-0-000322#7
+  - rule: IF customer does_it_have_artistic_modes, topic time THEN say no_it_is_not_full_of-at-nikon
+    support: 2
+    probability: 0.5
+    alternatives:
+      no_unfortunately_this_one_is_not_5-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000139#14
+      - camera-shop-0-000322#7
+      - camera-shop-0-000562#11
   - rule: IF customer and_are_there_scene_modes_on_3 THEN say it_is_full_of_preset_modes-at-nikon
     support: 2
     probability: 0.25
@@ -16456,6 +17501,14 @@ rules:
     probability: 0.6667
     alternatives:
       not_really_no-at-nikon: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000008#10
+      - camera-shop-0-000163#6
+      - camera-shop-0-000298#8
+  - rule: IF customer um_is_this_full_frame, topic time THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000008#10
@@ -16514,14 +17567,6 @@ rules:
       - camera-shop-0-000200#2
       - camera-shop-0-000362#25
       - camera-shop-0-000693#8
-  - rule: IF customer does_the_nikon_come_in_red, topic three THEN say yes_it_is_available_in_black-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000200#2
-      - camera-shop-0-001251#4
-      - camera-shop-0-001392#2
   - rule: IF customer um_does_this_nikon_come_in THEN say it_is_available_in_red-at-nikon
     support: 2
     probability: 0.1667
@@ -16534,6 +17579,24 @@ rules:
       - camera-shop-0-000041#8
       - camera-shop-0-000259#3
       - camera-shop-0-000302#2
+  - rule: IF customer um_does_this_nikon_come_in, topic time THEN say not_really_no-at-nikon
+    support: 2
+    probability: 0.5
+    alternatives:
+      yes_it_is_available_in_black-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000041#8
+      - camera-shop-0-001183#5
+      - camera-shop-0-001190#2
+  - rule: IF customer um_does_this_nikon_come_in, topic three THEN say yeah_this_one_is_available_in_5-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000259#3
+      - camera-shop-0-000302#2
+      - camera-shop-0-000497#12
   - rule: IF customer um_can_that_camera_do_long THEN say not_really_no-at-nikon
     support: 2
     probability: 0.3333
@@ -16601,6 +17664,16 @@ rules:
       - camera-shop-0-000024#18
       - camera-shop-0-000027#5
       - camera-shop-0-000218#8
+  - rule: IF customer than_bye, topic time THEN say thank_you_for_coming-at-sony
+    support: 3
+    probability: 0.6
+    alternatives:
+      great_thanks_for_your_time_have-at-sony: 0.4
+    source: compiled
+    evidence:
+      - camera-shop-0-000024#18
+      - camera-shop-0-000837#7
+      - camera-shop-0-001190#4
   - rule: IF customer on_hiking THEN say let_me_introduce_the_nikon-at-nikon
     support: 2
     probability: 0.5
@@ -16611,14 +17684,13 @@ rules:
       - camera-shop-0-000117#7
       - camera-shop-0-000586#1
       - camera-shop-0-000604#15
-  - rule: IF customer on_hiking, topic time THEN say thanks_for_stopping_by-at-canon
+  - rule: IF customer on_hiking, topic ring THEN say thanks_for_stopping_by-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000117#7
       - camera-shop-0-000604#15
-      - camera-shop-0-001376#5
   - rule: IF customer um_is_that_camera_heavy THEN say it_is_quite_heavy-at-canon
     support: 3
     probability: 1.0
@@ -16657,6 +17729,14 @@ rules:
       - camera-shop-0-000014#7
       - camera-shop-0-000406#13
       - camera-shop-0-001154#8
+  - rule: IF customer um_is_this_camera_heavy, topic time THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000406#13
+      - camera-shop-0-001154#8
+      - camera-shop-0-001279#13
   - rule: IF customer is_that_one_a_point_and THEN say not_really_no-at-canon
     support: 3
     probability: 0.4286
@@ -16668,6 +17748,16 @@ rules:
       - camera-shop-0-000452#5
       - camera-shop-0-000531#3
       - camera-shop-0-000581#13
+  - rule: IF customer is_that_one_a_point_and, topic time THEN say no_it_is_not_a_point-at-sony
+    support: 2
+    probability: 0.5
+    alternatives:
+      yes_it_is_a_point_and-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000581#13
+      - camera-shop-0-001109#8
+      - camera-shop-0-001312#15
   - rule: IF customer um_is_this_one_a_point THEN say not_really_no-at-sony
     support: 3
     probability: 0.4286
@@ -16679,6 +17769,14 @@ rules:
       - camera-shop-0-000110#6
       - camera-shop-0-000322#14
       - camera-shop-0-000398#4
+  - rule: IF customer um_is_this_one_a_point, topic ring THEN say no_it_is_not_a_point-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001398#8
+      - camera-shop-0-001506#4
+      - camera-shop-0-001923#7
   - rule: IF customer and_this_one_do_easy_nothing THEN say welcome_how_can_i_help-at-middle
     support: 2
     probability: 1.0
@@ -16743,14 +17841,12 @@ rules:
       - camera-shop-0-000496#7
   - rule: IF customer are_there_scene_modes_on_the_2, topic time THEN say it_is_full_of_preset_modes-at-nikon
     support: 2
-    probability: 0.5
-    alternatives:
-      yes_it_is_full_of_preset-at-sony: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000480#2
       - camera-shop-0-000496#7
       - camera-shop-0-000531#7
+      - camera-shop-0-000918#10
   - rule: IF customer are_there_scene_modes_on_the_3 THEN say no_it_is_not_full_of_2-at-canon
     support: 3
     probability: 0.6
@@ -16761,14 +17857,14 @@ rules:
       - camera-shop-0-000079#3
       - camera-shop-0-000165#7
       - camera-shop-0-000268#15
-  - rule: IF customer are_there_scene_modes_on_the_3, topic time THEN say no_unfortunately_this_one_is_not_7-at-canon
+  - rule: IF customer are_there_scene_modes_on_the_3, topic ring THEN say no_unfortunately_this_one_is_not_7-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000165#7
-      - camera-shop-0-000268#15
       - camera-shop-0-000457#4
+      - camera-shop-0-000529#6
   - rule: IF customer um_is_this_one_full_frame THEN say no_unfortunately_this_one_is_not_2-at-nikon
     support: 3
     probability: 0.4286
@@ -16780,17 +17876,16 @@ rules:
       - camera-shop-0-000023#10
       - camera-shop-0-000113#4
       - camera-shop-0-000243#18
-  - rule: IF customer um_is_this_one_full_frame, topic time THEN say it_is_a_full_frame_camera-at-canon
+  - rule: IF customer um_is_this_one_full_frame, topic ring THEN say it_is_a_full_frame_camera-at-canon
     support: 2
-    probability: 0.3333
+    probability: 0.5
     alternatives:
-      no_unfortunately_this_one_is_not_2-at-nikon: 0.3333
-      yeah_this_one_is_a_full_4-at-canon: 0.3333
+      yeah_this_one_is_a_full_4-at-canon: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000023#10
-      - camera-shop-0-000113#4
       - camera-shop-0-000243#18
+      - camera-shop-0-001136#7
+      - camera-shop-0-001210#16
   - rule: IF customer um_is_it_full_frame THEN say not_really_no-at-sony
     support: 3
     probability: 0.6
@@ -16801,6 +17896,14 @@ rules:
       - camera-shop-0-000073#4
       - camera-shop-0-000141#16
       - camera-shop-0-000158#9
+  - rule: IF customer um_is_it_full_frame, topic time THEN say no_unfortunately_this_one_is_not_2-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000073#4
+      - camera-shop-0-000141#16
+      - camera-shop-0-000494#7
   - rule: IF customer and_can_i_control_everything_manually_5 THEN say it_is_fully_manual_if_you-at-sony
     support: 4
     probability: 0.3333
@@ -16853,14 +17956,6 @@ rules:
       - camera-shop-0-000109#10
       - camera-shop-0-000146#10
       - camera-shop-0-000184#5
-  - rule: IF customer does_the_canon_lots_come_i, topic time THEN say not_really_no-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000109#10
-      - camera-shop-0-000146#10
-      - camera-shop-0-000184#5
   - rule: IF customer can_i_get_that_one_in THEN say yes_it_is_available_in_purple-at-nikon
     support: 5
     probability: 0.625
@@ -16882,6 +17977,14 @@ rules:
       - camera-shop-0-000193#16
       - camera-shop-0-000394#3
       - camera-shop-0-000496#15
+  - rule: IF customer can_i_get_this_camera_in, topic ring THEN say yes_it_is_available_in_black-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000394#3
+      - camera-shop-0-001202#13
+      - camera-shop-0-001678#7
   - rule: IF customer okay_i_think_i_ll_buy_8 THEN say great_i_ll_ring_you_up-at-canon
     support: 5
     probability: 0.4167
@@ -16952,6 +18055,16 @@ rules:
       - camera-shop-0-000335#5
       - camera-shop-0-000335#8
       - camera-shop-0-000546#6
+  - rule: IF customer how_many_autofocus_points_does_that, topic time THEN say yes_it_is_equipped_with_many-at-nikon
+    support: 3
+    probability: 0.5
+    alternatives:
+      yes_it_is_equipped_with_many-at-sony: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000335#8
+      - camera-shop-0-000546#6
+      - camera-shop-0-000708#4
   - rule: IF customer how_many_autofocus_points_does_this_2 THEN say yes_it_is_equipped_with_many-at-nikon
     support: 4
     probability: 0.5
@@ -16982,16 +18095,14 @@ rules:
       - camera-shop-0-000346#2
       - camera-shop-0-000399#4
       - camera-shop-0-000483#2
-  - rule: IF customer is_the_sony_easy_to_just, topic time THEN say not_really_no-at-sony
-    support: 3
-    probability: 0.6
-    alternatives:
-      no_it_is_not_a_point-at-sony: 0.4
+  - rule: IF customer is_the_sony_easy_to_just, topic three THEN say no_unfortunately_this_one_is_not-at-sony
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000535#6
-      - camera-shop-0-001287#9
-      - camera-shop-0-001469#6
+      - camera-shop-0-000346#2
+      - camera-shop-0-000399#4
+      - camera-shop-0-001657#4
   - rule: IF customer and_is_this_canon_easy_to THEN say no_unfortunately_this_one_is_not-at-canon
     support: 5
     probability: 0.4545
@@ -17005,12 +18116,15 @@ rules:
       - camera-shop-0-000740#4
   - rule: IF customer and_is_this_canon_easy_to, topic three THEN say no_it_is_not_a_point-at-canon
     support: 2
-    probability: 1.0
+    probability: 0.3333
+    alternatives:
+      no_unfortunately_this_one_is_not-at-canon: 0.3333
+      not_really_no-at-canon: 0.3333
     source: compiled
     evidence:
       - camera-shop-0-000625#7
       - camera-shop-0-000740#4
-      - camera-shop-0-000979#4
+      - camera-shop-0-000908#9
   - rule: IF customer um_is_that_camera_mirrorless THEN say no_it_is_not_a_mirrorless-at-canon
     support: 4
     probability: 0.4444
@@ -17022,6 +18136,14 @@ rules:
       - camera-shop-0-000313#4
       - camera-shop-0-000372#5
       - camera-shop-0-000482#22
+  - rule: IF customer um_is_that_camera_mirrorless, topic time THEN say no_it_is_not_a_mirrorless-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000689#5
+      - camera-shop-0-001059#5
+      - camera-shop-0-001189#7
   - rule: IF customer is_the_canon_light THEN say not_really_no-at-canon
     support: 6
     probability: 0.6667
@@ -17038,6 +18160,14 @@ rules:
     alternatives:
       it_is_full_of_artistic_modes-at-sony: 0.2857
       no_unfortunately_this_one_is_not_5-at-nikon: 0.2857
+    source: compiled
+    evidence:
+      - camera-shop-0-000060#9
+      - camera-shop-0-000122#3
+      - camera-shop-0-000420#8
+  - rule: IF customer does_that_camera_have_artistic_modes, topic time THEN say no_unfortunately_this_one_is_not_5-at-nikon
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000060#9
@@ -17085,14 +18215,6 @@ rules:
       - camera-shop-0-000048#3
       - camera-shop-0-000196#4
       - camera-shop-0-000220#4
-  - rule: IF customer is_this_canon_full_frame, topic three THEN say yeah_this_one_is_a_full-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000196#4
-      - camera-shop-0-000448#3
-      - camera-shop-0-000609#3
   - rule: IF customer does_this_one_have_a_full THEN say no_unfortunately_this_one_is_not_2-at-nikon
     support: 2
     probability: 0.3333
@@ -17115,6 +18237,13 @@ rules:
       - camera-shop-0-000380#3
       - camera-shop-0-000413#3
       - camera-shop-0-000725#5
+  - rule: IF customer does_the_sony_alpha_have_a, topic ring THEN say not_really_no-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000380#3
+      - camera-shop-0-001467#8
   - rule: IF customer and_does_the_coolpix_have_a THEN say no_it_is_not_a_full-at-nikon
     support: 7
     probability: 0.5833
@@ -17148,6 +18277,24 @@ rules:
       - camera-shop-0-000236#9
       - camera-shop-0-000322#17
       - camera-shop-0-000882#14
+  - rule: IF customer and_what_colors_does_that_one, topic time THEN say it_is_available_in_lots_of-at-nikon
+    support: 2
+    probability: 0.5
+    alternatives:
+      yeah_this_one_is_available_in_4-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000236#9
+      - camera-shop-0-001310#5
+      - camera-shop-0-001424#12
+  - rule: IF customer and_what_colors_does_that_one, topic ring THEN say no_it_is_not_available_in_5-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000322#17
+      - camera-shop-0-001303#6
+      - camera-shop-0-001923#10
   - rule: IF customer um_does_the_coolpix_come_in THEN say it_is_available_in_pink-at-nikon
     support: 2
     probability: 0.3333
@@ -17195,16 +18342,6 @@ rules:
       - camera-shop-0-000167#5
       - camera-shop-0-000208#15
       - camera-shop-0-000212#3
-  - rule: IF customer and_can_i_get_the_canon, topic time THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.5
-    alternatives:
-      yeah_this_one_is_available_in-at-canon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000167#5
-      - camera-shop-0-000208#15
-      - camera-shop-0-000212#3
   - rule: IF customer can_i_take_long_exposure_shots_2 THEN say no_it_is_not_able_to-at-nikon
     support: 2
     probability: 1.0
@@ -17232,21 +18369,24 @@ rules:
       - camera-shop-0-000071#6
       - camera-shop-0-000188#2
       - camera-shop-0-000599#3
-  - rule: IF customer what_about_the, topic three THEN say good_afternoon_how_can_i_help-at-middle
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-001484#1
-      - camera-shop-0-001648#1
-  - rule: IF customer what_about_the, topic popular THEN say the_canon_is_one_of_our-at-canon
+  - rule: IF customer what_about_the, topic time THEN say the_canon_is_one_of_our-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000188#2
-      - camera-shop-0-000599#3
       - camera-shop-0-000703#5
+      - camera-shop-0-001269#2
+  - rule: IF customer what_about_the, topic three THEN say good_afternoon_how_can_i_help-at-middle
+    support: 2
+    probability: 0.5
+    alternatives:
+      this_is_the_nikon_it_is-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000071#6
+      - camera-shop-0-000599#3
+      - camera-shop-0-000742#4
   - rule: IF customer tell_me_about_this_sony THEN say this_is_the_sony_it_is-at-sony
     support: 6
     probability: 0.5455
@@ -17295,14 +18435,6 @@ rules:
       - camera-shop-0-000072#2
       - camera-shop-0-000176#17
       - camera-shop-0-000492#2
-  - rule: IF customer does_the_eos_come_in_red, topic time THEN say not_really_no-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000176#17
-      - camera-shop-0-000534#4
-      - camera-shop-0-000746#19
   - rule: IF customer do_you_have_one_that_is_4 THEN say then_you_want_the_canon_it_2-at-canon
     support: 5
     probability: 0.4167
@@ -17347,12 +18479,14 @@ rules:
       - camera-shop-0-000393#3
   - rule: IF customer um_is_the_nikon_heavy, topic time THEN say not_really_no-at-nikon
     support: 3
-    probability: 1.0
+    probability: 0.6
+    alternatives:
+      no_it_is_not_quite_heavy-at-nikon: 0.4
     source: compiled
     evidence:
       - camera-shop-0-000134#3
-      - camera-shop-0-000415#5
       - camera-shop-0-000475#3
+      - camera-shop-0-000517#2
   - rule: IF customer and_how_heavy_is_that_one THEN say it_is_very_light-at-nikon
     support: 2
     probability: 0.3333
@@ -17364,6 +18498,14 @@ rules:
       - camera-shop-0-000187#5
       - camera-shop-0-000761#6
       - camera-shop-0-000863#6
+  - rule: IF customer and_how_heavy_is_that_one, topic ring THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000187#5
+      - camera-shop-0-000863#6
+      - camera-shop-0-000992#6
   - rule: IF customer how_many_autofocus_points_does_the THEN say yes_it_is_equipped_with_many_2-at-sony
     support: 4
     probability: 0.5714
@@ -17375,15 +18517,15 @@ rules:
       - camera-shop-0-000401#4
       - camera-shop-0-000458#4
   - rule: IF customer how_many_autofocus_points_does_the, topic three THEN say yeah_this_one_is_equipped_with-at-sony
-    support: 2
-    probability: 0.5
+    support: 3
+    probability: 0.6
     alternatives:
-      yes_it_is_equipped_with_many_2-at-sony: 0.5
+      yes_it_is_equipped_with_many_2-at-sony: 0.4
     source: compiled
     evidence:
+      - camera-shop-0-000069#9
       - camera-shop-0-000401#4
-      - camera-shop-0-000667#3
-      - camera-shop-0-000720#2
+      - camera-shop-0-000458#4
   - rule: IF customer how_many_autofocus_points_does_the_2 THEN say no_it_is_not_equipped_with_2-at-canon
     support: 4
     probability: 0.4444
@@ -17395,6 +18537,14 @@ rules:
       - camera-shop-0-000002#9
       - camera-shop-0-000012#20
       - camera-shop-0-000129#10
+  - rule: IF customer how_many_autofocus_points_does_the_2, topic three THEN say no_unfortunately_this_one_is_not_15-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000662#2
+      - camera-shop-0-000907#4
+      - camera-shop-0-000954#7
   - rule: IF customer um_how_is_the_iso_on_2 THEN say no_unfortunately_this_one_is_not_3-at-nikon
     support: 4
     probability: 0.4444
@@ -17428,13 +18578,15 @@ rules:
       - camera-shop-0-000120#15
       - camera-shop-0-000273#5
   - rule: IF customer is_the_sony_alpha_easy_to, topic three THEN say not_really_no-at-sony
-    support: 2
-    probability: 1.0
+    support: 3
+    probability: 0.6
+    alternatives:
+      no_it_is_not_a_point-at-sony: 0.4
     source: compiled
     evidence:
       - camera-shop-0-000109#3
-      - camera-shop-0-000518#2
-      - camera-shop-0-000750#3
+      - camera-shop-0-000273#5
+      - camera-shop-0-000655#6
   - rule: IF customer um_is_this_nikon_a_point THEN say yes_it_is_a_point_and-at-nikon
     support: 3
     probability: 0.6
@@ -17455,6 +18607,16 @@ rules:
       - camera-shop-0-000059#7
       - camera-shop-0-000062#14
       - camera-shop-0-000079#6
+  - rule: IF customer is_this_expensive, topic ring THEN say it_is_on_the_expensive_side-at-canon
+    support: 3
+    probability: 0.5
+    alternatives:
+      yeah_this_one_is_on_the-at-canon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000079#6
+      - camera-shop-0-000482#16
+      - camera-shop-0-000622#5
   - rule: IF customer um_is_the_nikon_coolpix_mirrorless THEN say no_it_is_not_a_mirrorless-at-nikon
     support: 4
     probability: 0.5
@@ -17467,14 +18629,12 @@ rules:
       - camera-shop-0-000443#3
   - rule: IF customer um_is_the_nikon_coolpix_mirrorless, topic time THEN say not_really_no-at-nikon
     support: 4
-    probability: 0.6667
-    alternatives:
-      no_it_is_not_a_mirrorless-at-nikon: 0.3333
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000337#5
       - camera-shop-0-000526#4
-      - camera-shop-0-000638#8
+      - camera-shop-0-000882#6
   - rule: IF customer is_this_camera_cheap THEN say it_is_quite_cheap-at-nikon
     support: 4
     probability: 0.4444
@@ -17496,16 +18656,14 @@ rules:
       - camera-shop-0-000714#8
       - camera-shop-0-000738#3
       - camera-shop-0-000800#6
-  - rule: IF customer is_that_camera_cheap, topic time THEN say no_unfortunately_this_one_is_not_21-at-canon
-    support: 3
-    probability: 0.6
-    alternatives:
-      it_is_quite_cheap-at-nikon: 0.4
+  - rule: IF customer is_that_camera_cheap, topic ring THEN say no_unfortunately_this_one_is_not_21-at-canon
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000714#8
       - camera-shop-0-000738#3
       - camera-shop-0-000800#6
+      - camera-shop-0-001901#7
   - rule: IF customer um_is_the_coolpix_cheap THEN say it_is_quite_cheap-at-nikon
     support: 4
     probability: 0.5
@@ -17518,14 +18676,12 @@ rules:
       - camera-shop-0-000325#5
   - rule: IF customer um_is_the_coolpix_cheap, topic time THEN say it_is_quite_cheap_which_is-at-nikon
     support: 4
-    probability: 0.6667
-    alternatives:
-      it_is_quite_cheap-at-nikon: 0.3333
+    probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000049#10
       - camera-shop-0-000120#11
       - camera-shop-0-000325#5
-      - camera-shop-0-000640#6
   - rule: IF customer um_is_this_one_light THEN say it_is_very_light-at-sony
     support: 3
     probability: 0.6
@@ -17536,6 +18692,14 @@ rules:
       - camera-shop-0-000113#11
       - camera-shop-0-000208#18
       - camera-shop-0-000587#3
+  - rule: IF customer um_is_this_one_light, topic three THEN say no_unfortunately_this_one_is_not_20-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000587#3
+      - camera-shop-0-000662#3
+      - camera-shop-0-000898#2
   - rule: IF customer does_this_one_have_bulb_mode THEN say it_is_equipped_with_a_bulb-at-canon
     support: 4
     probability: 0.4444
@@ -17547,6 +18711,16 @@ rules:
       - camera-shop-0-000032#10
       - camera-shop-0-000279#4
       - camera-shop-0-000620#14
+  - rule: IF customer does_this_one_have_bulb_mode, topic time THEN say no_it_is_not_equipped_with_3-at-nikon
+    support: 3
+    probability: 0.6
+    alternatives:
+      no_it_is_not_equipped_with_3-at-sony: 0.4
+    source: compiled
+    evidence:
+      - camera-shop-0-000797#22
+      - camera-shop-0-000806#14
+      - camera-shop-0-001066#7
   - rule: IF customer um_does_the_sony_have_artistic THEN say yes_it_is_full_of_artistic_2-at-sony
     support: 3
     probability: 0.4286
@@ -17558,14 +18732,6 @@ rules:
       - camera-shop-0-000214#3
       - camera-shop-0-000739#2
       - camera-shop-0-001177#6
-  - rule: IF customer um_does_the_sony_have_artistic, topic time THEN say it_is_full_of_artistic_modes-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000214#3
-      - camera-shop-0-001177#6
-      - camera-shop-0-001229#9
   - rule: IF customer does_this_one_have_artistic_modes THEN say no_it_is_not_full_of-at-canon
     support: 2
     probability: 0.3333
@@ -17577,6 +18743,14 @@ rules:
       - camera-shop-0-000022#7
       - camera-shop-0-000024#11
       - camera-shop-0-000036#11
+  - rule: IF customer does_this_one_have_artistic_modes, topic time THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000022#7
+      - camera-shop-0-000024#11
+      - camera-shop-0-000160#4
   - rule: IF customer um_does_the_sony_alpha_have THEN say it_is_full_of_preset_modes_2-at-sony
     support: 2
     probability: 0.5
@@ -17587,14 +18761,6 @@ rules:
       - camera-shop-0-000277#11
       - camera-shop-0-000404#5
       - camera-shop-0-000427#2
-  - rule: IF customer um_does_the_sony_alpha_have, topic three THEN say yes_it_is_full_of_preset_2-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000427#2
-      - camera-shop-0-001299#3
-      - camera-shop-0-001340#3
   - rule: IF customer are_there_art_filters_on_the THEN say no_unfortunately_this_one_is_not_5-at-nikon
     support: 4
     probability: 0.5714
@@ -17605,6 +18771,16 @@ rules:
       - camera-shop-0-000017#7
       - camera-shop-0-000304#23
       - camera-shop-0-000395#7
+  - rule: IF customer are_there_art_filters_on_the, topic three THEN say no_it_is_not_full_of-at-nikon
+    support: 2
+    probability: 0.5
+    alternatives:
+      no_unfortunately_this_one_is_not_5-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000552#4
+      - camera-shop-0-000658#3
+      - camera-shop-0-001247#8
   - rule: IF customer and_are_there_art_filters_on_3 THEN say no_unfortunately_this_one_is_not_5-at-canon
     support: 2
     probability: 0.5
@@ -17615,6 +18791,14 @@ rules:
       - camera-shop-0-000362#15
       - camera-shop-0-000404#17
       - camera-shop-0-000842#6
+  - rule: IF customer and_are_there_art_filters_on_3, topic time THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000362#15
+      - camera-shop-0-000842#6
+      - camera-shop-0-001044#6
   - rule: IF customer um_is_the_sony_alpha_full THEN say no_it_is_not_a_full-at-sony
     support: 4
     probability: 0.5
@@ -17626,13 +18810,21 @@ rules:
       - camera-shop-0-000088#7
       - camera-shop-0-000443#4
       - camera-shop-0-001104#6
+  - rule: IF customer um_is_the_sony_alpha_full, topic time THEN say no_unfortunately_this_one_is_not_2-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000443#4
+      - camera-shop-0-001104#6
+      - camera-shop-0-001281#3
   - rule: IF customer um_is_the_sony_alpha_full, topic three THEN say not_really_no-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-001156#5
-      - camera-shop-0-001281#3
+      - camera-shop-0-001373#6
       - camera-shop-0-001695#3
   - rule: IF customer does_that_one_have_full_manual THEN say it_is_fully_manual_if_you-at-canon
     support: 2
@@ -17646,6 +18838,14 @@ rules:
       - camera-shop-0-000060#21
       - camera-shop-0-000298#7
       - camera-shop-0-000403#3
+  - rule: IF customer does_that_one_have_full_manual, topic time THEN say no_unfortunately_this_one_is_not_10-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000060#21
+      - camera-shop-0-000456#4
+      - camera-shop-0-000979#11
   - rule: IF customer does_the_canon_eos_have_full THEN say it_is_fully_manual_if_you-at-canon
     support: 5
     probability: 0.5556
@@ -17657,14 +18857,6 @@ rules:
       - camera-shop-0-000037#7
       - camera-shop-0-000117#5
       - camera-shop-0-000171#10
-  - rule: IF customer does_the_canon_eos_have_full, topic time THEN say yes_it_is_fully_manual_if-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000171#10
-      - camera-shop-0-000766#7
-      - camera-shop-0-000845#4
   - rule: IF customer i_ll_take_the_alpha THEN say thank_you_i_ll_get_one-at-sony
     support: 4
     probability: 0.4444
@@ -17688,6 +18880,14 @@ rules:
       - camera-shop-0-000013#15
       - camera-shop-0-000494#4
       - camera-shop-0-000999#7
+  - rule: IF customer what_colors_does_that_camera_come, topic ring THEN say no_it_is_not_available_in_5-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000999#7
+      - camera-shop-0-001019#9
+      - camera-shop-0-001353#16
   - rule: IF customer and_what_colors_does_it_come THEN say no_unfortunately_this_one_is_not_9-at-canon
     support: 4
     probability: 0.4
@@ -17701,15 +18901,12 @@ rules:
       - camera-shop-0-000362#6
   - rule: IF customer and_what_colors_does_it_come, topic time THEN say not_really_no-at-sony
     support: 4
-    probability: 0.4444
-    alternatives:
-      no_unfortunately_this_one_is_not_9-at-canon: 0.3333
-      not_really_no-at-canon: 0.2222
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000271#11
-      - camera-shop-0-000297#14
-      - camera-shop-0-000362#6
+      - camera-shop-0-000483#6
+      - camera-shop-0-000503#7
   - rule: IF customer um_does_this_come_in_purple THEN say no_it_is_not_available_in-at-canon
     support: 2
     probability: 0.5
@@ -17751,16 +18948,6 @@ rules:
       - camera-shop-0-000104#7
       - camera-shop-0-000122#5
       - camera-shop-0-000200#3
-  - rule: IF customer can_the_nikon_do_beauty_retouching, topic time THEN say yeah_this_one_is_equipped_with_2-at-nikon
-    support: 3
-    probability: 0.6
-    alternatives:
-      it_is_equipped_with_glamour_retouch-at-nikon: 0.4
-    source: compiled
-    evidence:
-      - camera-shop-0-000104#7
-      - camera-shop-0-000122#5
-      - camera-shop-0-000200#3
   - rule: IF customer um_does_that_one_have_retouch THEN say it_is_equipped_with_glamour_retouch-at-nikon
     support: 3
     probability: 0.6
@@ -17792,6 +18979,14 @@ rules:
       - camera-shop-0-000428#15
       - camera-shop-0-000508#2
       - camera-shop-0-000761#3
+  - rule: IF customer can_i_take_long_exposure_shots_3, topic ring THEN say yes_it_is_able_to_do-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000508#2
+      - camera-shop-0-000805#16
+      - camera-shop-0-001136#6
   - rule: IF customer and_can_i_take_long_exposure_3 THEN say yes_it_is_able_to_do-at-sony
     support: 4
     probability: 0.5714
@@ -17813,6 +19008,17 @@ rules:
       - camera-shop-0-000035#10
       - camera-shop-0-000099#3
       - camera-shop-0-000201#6
+  - rule: IF customer can_the_canon_do_long_exposure, topic time THEN say yeah_this_one_is_able_to-at-canon
+    support: 2
+    probability: 0.3333
+    alternatives:
+      yes_it_is_able_to_do-at-canon: 0.3333
+      yes_it_is_able_to_do_2-at-canon: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000201#6
+      - camera-shop-0-000241#6
+      - camera-shop-0-000354#5
   - rule: IF customer um_is_the_alpha_a_point THEN say no_it_is_not_a_point-at-sony
     support: 3
     probability: 0.375
@@ -17824,16 +19030,16 @@ rules:
       - camera-shop-0-000177#6
       - camera-shop-0-000244#7
       - camera-shop-0-000272#2
-  - rule: IF customer um_is_the_alpha_a_point, topic time THEN say not_really_no-at-sony
-    support: 3
-    probability: 0.6
+  - rule: IF customer um_is_the_alpha_a_point, topic time THEN say no_unfortunately_this_one_is_not-at-sony
+    support: 2
+    probability: 0.5
     alternatives:
-      no_unfortunately_this_one_is_not-at-sony: 0.4
+      not_really_no-at-sony: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000244#7
+      - camera-shop-0-000177#6
       - camera-shop-0-000354#3
-      - camera-shop-0-000643#4
+      - camera-shop-0-000791#5
   - rule: IF customer um_does_the_canon_eos_have THEN say not_really_no-at-canon
     support: 4
     probability: 0.4444
@@ -17845,6 +19051,13 @@ rules:
       - camera-shop-0-000365#10
       - camera-shop-0-000452#2
       - camera-shop-0-000470#11
+  - rule: IF customer um_does_the_canon_eos_have, topic ring THEN say no_unfortunately_this_one_is_not_7-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001237#6
+      - camera-shop-0-001893#4
   - rule: IF customer he THEN say good_afternoon_how_can_i_help-at-middle
     support: 2
     probability: 0.5
@@ -17889,10 +19102,9 @@ rules:
       - camera-shop-0-000746#17
   - rule: IF customer um_is_it_heavy, topic time THEN say no_unfortunately_this_one_is_not_8-at-nikon
     support: 2
-    probability: 0.3333
+    probability: 0.5
     alternatives:
-      no_unfortunately_this_one_is_not_8-at-sony: 0.3333
-      not_really_no-at-sony: 0.3333
+      no_unfortunately_this_one_is_not_8-at-sony: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000113#8
@@ -17909,6 +19121,14 @@ rules:
       - camera-shop-0-000115#3
       - camera-shop-0-000204#4
       - camera-shop-0-000456#1
+  - rule: IF customer and_how_good_is_the_autofocus_3, topic time THEN say yeah_this_one_is_equipped_with-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001297#4
+      - camera-shop-0-001809#13
+      - camera-shop-0-001817#4
   - rule: IF customer and_how_good_is_the_autofocus_4 THEN say yes_it_is_equipped_with_many-at-sony
     support: 5
     probability: 0.5556
@@ -17920,11 +19140,29 @@ rules:
       - camera-shop-0-000190#9
       - camera-shop-0-000344#3
       - camera-shop-0-000353#17
+  - rule: IF customer and_how_good_is_the_autofocus_4, topic three THEN say yes_it_is_equipped_with_many_5-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000344#3
+      - camera-shop-0-000989#4
+      - camera-shop-0-001782#2
   - rule: IF customer and_how_good_is_the_autofocus_5 THEN say no_it_is_not_equipped_with_2-at-canon
     support: 4
     probability: 0.5
     alternatives:
       not_really_no-at-canon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000000#4
+      - camera-shop-0-000088#9
+      - camera-shop-0-000206#9
+  - rule: IF customer and_how_good_is_the_autofocus_5, topic time THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.6
+    alternatives:
+      no_it_is_not_equipped_with_2-at-canon: 0.4
     source: compiled
     evidence:
       - camera-shop-0-000000#4
@@ -17950,6 +19188,14 @@ rules:
       - camera-shop-0-000130#5
       - camera-shop-0-000494#6
       - camera-shop-0-000506#11
+  - rule: IF customer um_is_it_a_dslr, topic time THEN say no_unfortunately_this_one_is_not_6-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000130#5
+      - camera-shop-0-000494#6
+      - camera-shop-0-000506#11
   - rule: IF customer is_the_alpha_a_dslr THEN say no_unfortunately_this_one_is_not_6-at-sony
     support: 5
     probability: 0.5556
@@ -17961,14 +19207,6 @@ rules:
       - camera-shop-0-000156#2
       - camera-shop-0-000309#7
       - camera-shop-0-000335#6
-  - rule: IF customer is_the_alpha_a_dslr, topic time THEN say not_really_no-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000309#7
-      - camera-shop-0-000335#6
-      - camera-shop-0-000440#9
   - rule: IF customer and_does_the_sony_alpha_have THEN say no_unfortunately_this_one_is_not_3-at-sony
     support: 5
     probability: 0.7143
@@ -17979,6 +19217,14 @@ rules:
       - camera-shop-0-000021#8
       - camera-shop-0-000065#6
       - camera-shop-0-000113#3
+  - rule: IF customer and_does_the_sony_alpha_have, topic ring THEN say not_really_no-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000021#8
+      - camera-shop-0-000212#8
+      - camera-shop-0-000303#4
   - rule: IF customer um_does_the_nikon_coolpix_have THEN say not_really_no-at-nikon
     support: 3
     probability: 1.0
@@ -18026,11 +19272,29 @@ rules:
       - camera-shop-0-000129#7
       - camera-shop-0-000167#2
       - camera-shop-0-000203#2
+  - rule: IF customer um_does_the_canon_come_in, topic time THEN say yes_it_is_available_in_black-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000203#2
+      - camera-shop-0-000273#18
+      - camera-shop-0-000312#11
   - rule: IF customer um_does_this_camera_come_in_2 THEN say it_is_available_in_silver-at-nikon
     support: 4
     probability: 0.5714
     alternatives:
       yeah_this_one_is_available_in_2-at-nikon: 0.4286
+    source: compiled
+    evidence:
+      - camera-shop-0-000113#12
+      - camera-shop-0-000120#9
+      - camera-shop-0-000268#8
+  - rule: IF customer um_does_this_camera_come_in_2, topic time THEN say yeah_this_one_is_available_in_2-at-nikon
+    support: 3
+    probability: 0.6
+    alternatives:
+      it_is_available_in_silver-at-nikon: 0.4
     source: compiled
     evidence:
       - camera-shop-0-000113#12
@@ -18056,6 +19320,13 @@ rules:
       - camera-shop-0-000060#24
       - camera-shop-0-000284#4
       - camera-shop-0-000525#18
+  - rule: IF customer does_it_come_in_silver, topic ring THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000773#5
+      - camera-shop-0-000953#17
   - rule: IF customer does_it_come_in_pink THEN say it_is_available_in_pink-at-nikon
     support: 3
     probability: 1.0
@@ -18093,6 +19364,14 @@ rules:
       - camera-shop-0-000002#6
       - camera-shop-0-000013#17
       - camera-shop-0-000291#5
+  - rule: IF customer and_can_i_take_long_exposure_4, topic time THEN say yeah_this_one_is_able_to-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000002#6
+      - camera-shop-0-000013#17
+      - camera-shop-0-000291#5
   - rule: IF customer can_the_nikon_do_long_exposure THEN say no_unfortunately_this_one_is_not_19-at-nikon
     support: 4
     probability: 0.4444
@@ -18104,6 +19383,14 @@ rules:
       - camera-shop-0-000065#3
       - camera-shop-0-000092#2
       - camera-shop-0-000237#5
+  - rule: IF customer can_the_nikon_do_long_exposure, topic time THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000237#5
+      - camera-shop-0-000853#6
+      - camera-shop-0-001177#8
   - rule: IF customer and_can_this_do_bulb_exposures THEN say it_is_equipped_with_a_bulb-at-canon
     support: 3
     probability: 0.4286
@@ -18115,6 +19402,16 @@ rules:
       - camera-shop-0-000011#20
       - camera-shop-0-000333#6
       - camera-shop-0-000405#14
+  - rule: IF customer and_can_this_do_bulb_exposures, topic time THEN say no_unfortunately_this_one_is_not_11-at-sony
+    support: 2
+    probability: 0.5
+    alternatives:
+      not_really_no-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000011#20
+      - camera-shop-0-000405#14
+      - camera-shop-0-000457#9
   - rule: IF customer and_can_this_one_do_bulb THEN say it_is_equipped_with_a_bulb-at-canon
     support: 3
     probability: 0.4286
@@ -18126,6 +19423,14 @@ rules:
       - camera-shop-0-000278#18
       - camera-shop-0-000411#12
       - camera-shop-0-000504#10
+  - rule: IF customer and_can_this_one_do_bulb, topic time THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000411#12
+      - camera-shop-0-001859#5
+      - camera-shop-0-001894#4
   - rule: IF customer what_about_the_alpha THEN say the_sony_is_one_of_our-at-sony
     support: 4
     probability: 0.4444
@@ -18137,6 +19442,14 @@ rules:
       - camera-shop-0-000097#8
       - camera-shop-0-000537#2
       - camera-shop-0-000677#3
+  - rule: IF customer what_about_the_alpha, topic three THEN say let_me_introduce_the_sony-at-sony
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000537#2
+      - camera-shop-0-000771#4
+      - camera-shop-0-000837#5
   - rule: IF customer instead THEN say good_afternoon_how_can_i_help-at-middle
     support: 2
     probability: 0.5
@@ -18180,6 +19493,14 @@ rules:
       - camera-shop-0-000692#10
       - camera-shop-0-000890#8
       - camera-shop-0-000926#7
+  - rule: IF customer um_is_that_camera_light, topic ring THEN say no_it_is_not_very_light-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000890#8
+      - camera-shop-0-000926#7
+      - camera-shop-0-001153#6
   - rule: IF customer um_is_the_canon_eos_heavy THEN say no_unfortunately_this_one_is_not_21-at-canon
     support: 3
     probability: 0.4286
@@ -18191,6 +19512,14 @@ rules:
       - camera-shop-0-000127#11
       - camera-shop-0-000341#3
       - camera-shop-0-000429#3
+  - rule: IF customer um_is_the_canon_eos_heavy, topic three THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000341#3
+      - camera-shop-0-000429#3
+      - camera-shop-0-000736#4
   - rule: IF customer uh THEN say anything_else_i_can_help_with-at-canon
     support: 2
     probability: 1.0
@@ -18209,6 +19538,14 @@ rules:
       - camera-shop-0-000145#13
       - camera-shop-0-000265#8
       - camera-shop-0-000735#6
+  - rule: IF customer you, topic ring THEN say have_a_nice_day-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001029#7
+      - camera-shop-0-001480#11
+      - camera-shop-0-001586#5
   - rule: IF customer and_does_this_one_weigh_a THEN say it_is_quite_heavy-at-canon
     support: 4
     probability: 0.5
@@ -18220,6 +19557,22 @@ rules:
       - camera-shop-0-000128#11
       - camera-shop-0-000714#12
       - camera-shop-0-000899#7
+  - rule: IF customer and_does_this_one_weigh_a, topic time THEN say not_really_no-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000128#11
+      - camera-shop-0-000714#12
+      - camera-shop-0-001700#9
+  - rule: IF customer and_does_this_one_weigh_a, topic ring THEN say yeah_this_one_is_quite_heavy-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000899#7
+      - camera-shop-0-000937#4
+      - camera-shop-0-001906#2
   - rule: IF customer is_there_a_white_version_of_3 THEN say no_it_is_not_available_in_3-at-nikon
     support: 2
     probability: 0.3333
@@ -18231,6 +19584,14 @@ rules:
       - camera-shop-0-000039#6
       - camera-shop-0-000083#11
       - camera-shop-0-000088#11
+  - rule: IF customer is_there_a_white_version_of_3, topic ring THEN say no_unfortunately_this_one_is_not_13-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000039#6
+      - camera-shop-0-000083#11
+      - camera-shop-0-000489#14
   - rule: IF customer um_is_that_one_heavy THEN say no_it_is_not_quite_heavy-at-nikon
     support: 2
     probability: 0.5
@@ -18241,6 +19602,14 @@ rules:
       - camera-shop-0-000360#14
       - camera-shop-0-000428#14
       - camera-shop-0-000833#9
+  - rule: IF customer um_is_that_one_heavy, topic time THEN say no_it_is_not_quite_heavy-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000428#14
+      - camera-shop-0-000833#9
+      - camera-shop-0-001187#8
   - rule: IF customer um_how_many_autofocus_points_does_3 THEN say yes_it_is_equipped_with_many_3-at-nikon
     support: 3
     probability: 0.4286
@@ -18261,8 +19630,8 @@ rules:
     source: compiled
     evidence:
       - camera-shop-0-000000#3
-      - camera-shop-0-000118#3
-      - camera-shop-0-000929#5
+      - camera-shop-0-000461#5
+      - camera-shop-0-000976#8
   - rule: IF customer how_good_is_the_autofocus_on_4 THEN say yeah_this_one_is_equipped_with-at-sony
     support: 2
     probability: 1.0
@@ -18301,13 +19670,24 @@ rules:
       - camera-shop-0-000017#2
       - camera-shop-0-000274#4
       - camera-shop-0-000428#5
-  - rule: IF customer is_the_canon_eos_easy_to, topic three THEN say no_it_is_not_a_point-at-canon
+  - rule: IF customer is_the_canon_eos_easy_to, topic time THEN say no_unfortunately_this_one_is_not-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000017#2
+      - camera-shop-0-000274#4
+      - camera-shop-0-000670#6
+  - rule: IF customer is_the_canon_eos_easy_to, topic three THEN say no_it_is_not_a_point-at-canon
+    support: 2
+    probability: 0.5
+    alternatives:
+      not_really_no-at-canon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000428#5
       - camera-shop-0-000561#2
-      - camera-shop-0-001513#2
+      - camera-shop-0-000952#4
   - rule: IF customer and_is_the_coolpix_easy_to THEN say yeah_this_one_is_a_point-at-nikon
     support: 4
     probability: 0.5
@@ -18331,12 +19711,14 @@ rules:
       - camera-shop-0-000234#4
   - rule: IF customer um_is_the_sony_a_point, topic three THEN say no_it_is_not_a_point-at-sony
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      no_unfortunately_this_one_is_not-at-sony: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000014#3
-      - camera-shop-0-001257#3
-      - camera-shop-0-001546#2
+      - camera-shop-0-000234#4
+      - camera-shop-0-000497#11
   - rule: IF customer and_is_that_one_a_proper THEN say it_is_a_dslr-at-canon
     support: 3
     probability: 0.3333
@@ -18349,6 +19731,17 @@ rules:
       - camera-shop-0-000032#11
       - camera-shop-0-000334#7
       - camera-shop-0-000363#15
+  - rule: IF customer and_is_that_one_a_proper, topic time THEN say no_it_is_not_a_dslr-at-nikon
+    support: 2
+    probability: 0.3333
+    alternatives:
+      not_really_no-at-nikon: 0.3333
+      not_really_no-at-sony: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000334#7
+      - camera-shop-0-000369#8
+      - camera-shop-0-000974#6
   - rule: IF customer is_it_a_proper_dslr_camera THEN say it_is_a_dslr-at-canon
     support: 3
     probability: 1.0
@@ -18368,14 +19761,6 @@ rules:
       - camera-shop-0-000079#8
       - camera-shop-0-000334#8
       - camera-shop-0-000493#8
-  - rule: IF customer and_is_the_coolpix_a_proper, topic three THEN say no_unfortunately_this_one_is_not_6-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000493#8
-      - camera-shop-0-000666#2
-      - camera-shop-0-001143#2
   - rule: IF customer um_is_that_camera_expensive THEN say it_is_on_the_expensive_side-at-canon
     support: 3
     probability: 0.4286
@@ -18387,6 +19772,16 @@ rules:
       - camera-shop-0-000230#4
       - camera-shop-0-000365#11
       - camera-shop-0-000487#9
+  - rule: IF customer um_is_that_camera_expensive, topic time THEN say no_it_is_not_on_the-at-nikon
+    support: 2
+    probability: 0.5
+    alternatives:
+      not_really_no-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000487#9
+      - camera-shop-0-000681#7
+      - camera-shop-0-000706#8
   - rule: IF customer is_the_nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 2
     probability: 1.0
@@ -18423,9 +19818,9 @@ rules:
       it_is_quite_cheap-at-sony: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000069#10
       - camera-shop-0-000188#12
-      - camera-shop-0-000399#7
+      - camera-shop-0-000508#16
+      - camera-shop-0-000522#7
   - rule: IF customer um_is_this_one_cheap THEN say not_really_no-at-canon
     support: 3
     probability: 0.6
@@ -18436,6 +19831,14 @@ rules:
       - camera-shop-0-000132#6
       - camera-shop-0-000459#3
       - camera-shop-0-000487#18
+  - rule: IF customer um_is_this_one_cheap, topic time THEN say it_is_quite_cheap-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000132#6
+      - camera-shop-0-000487#18
+      - camera-shop-0-000746#14
   - rule: IF customer um_is_it_cheap THEN say no_it_is_not_quite_cheap-at-canon
     support: 2
     probability: 0.5
@@ -18461,9 +19864,9 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000391#5
       - camera-shop-0-000947#4
       - camera-shop-0-001461#4
-      - camera-shop-0-001529#4
   - rule: IF customer does_this_sony_have_preset_modes THEN say it_is_full_of_preset_modes-at-sony
     support: 2
     probability: 0.5
@@ -18479,14 +19882,6 @@ rules:
     probability: 0.5
     alternatives:
       yeah_this_one_is_full_of_2-at-nikon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000307#6
-      - camera-shop-0-000449#4
-      - camera-shop-0-000731#4
-  - rule: IF customer are_there_scene_modes_on_the_4, topic time THEN say yeah_this_one_is_full_of_2-at-nikon
-    support: 2
-    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000307#6
@@ -18561,13 +19956,13 @@ rules:
       - camera-shop-0-000281#13
       - camera-shop-0-000496#14
   - rule: IF customer can_the_nikon_coolpix_do_beauty, topic time THEN say yeah_this_one_is_equipped_with_2-at-nikon
-    support: 3
+    support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000204#5
       - camera-shop-0-000496#14
       - camera-shop-0-000749#5
+      - camera-shop-0-000801#12
   - rule: IF customer does_the_alpha_have_retouch_effects THEN say not_really_no-at-sony
     support: 4
     probability: 0.6667
@@ -18588,16 +19983,6 @@ rules:
       - camera-shop-0-000063#20
       - camera-shop-0-000129#18
       - camera-shop-0-000405#18
-  - rule: IF customer and_can_i_get_the_sony, topic time THEN say no_it_is_not_available_in-at-sony
-    support: 2
-    probability: 0.5
-    alternatives:
-      yes_it_is_available_in_black-at-sony: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000063#20
-      - camera-shop-0-000129#18
-      - camera-shop-0-000405#18
   - rule: IF customer and_can_i_get_this_nikon THEN say it_is_available_in_red-at-nikon
     support: 4
     probability: 0.5714
@@ -18608,14 +19993,6 @@ rules:
       - camera-shop-0-000114#4
       - camera-shop-0-000131#4
       - camera-shop-0-000184#7
-  - rule: IF customer and_can_i_get_this_nikon, topic time THEN say yeah_this_one_is_available_in_3-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000131#4
-      - camera-shop-0-000184#7
-      - camera-shop-0-000331#8
   - rule: IF customer and_can_i_get_the_sony_2 THEN say no_it_is_not_available_in_4-at-sony
     support: 2
     probability: 0.3333
@@ -18633,8 +20010,8 @@ rules:
     source: compiled
     evidence:
       - camera-shop-0-000133#5
-      - camera-shop-0-000210#4
       - camera-shop-0-000391#15
+      - camera-shop-0-000520#7
   - rule: IF customer and_can_it_do_bulb_exposures THEN say yeah_this_one_is_equipped_with_3-at-canon
     support: 4
     probability: 0.4
@@ -18647,6 +20024,17 @@ rules:
       - camera-shop-0-000184#14
       - camera-shop-0-000442#13
       - camera-shop-0-000509#4
+  - rule: IF customer and_can_it_do_bulb_exposures, topic time THEN say no_it_is_not_equipped_with_3-at-sony
+    support: 2
+    probability: 0.3333
+    alternatives:
+      not_really_no-at-nikon: 0.3333
+      yeah_this_one_is_equipped_with_3-at-canon: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000184#14
+      - camera-shop-0-000442#13
+      - camera-shop-0-000633#6
   - rule: IF customer i_want_to_buy_the_eos THEN say thank_you_i_ll_get_one-at-canon
     support: 4
     probability: 0.6667
@@ -18706,16 +20094,14 @@ rules:
       - camera-shop-0-000093#8
       - camera-shop-0-000516#3
       - camera-shop-0-000965#3
-  - rule: IF customer and_does_the_eos_weigh_a, topic time THEN say yeah_this_one_is_quite_heavy-at-canon
+  - rule: IF customer and_does_the_eos_weigh_a, topic ring THEN say yeah_this_one_is_quite_heavy-at-canon
     support: 3
-    probability: 0.6
-    alternatives:
-      it_is_quite_heavy-at-canon: 0.4
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000093#8
       - camera-shop-0-000516#3
-      - camera-shop-0-001305#8
+      - camera-shop-0-001398#6
   - rule: IF customer then THEN say okay_i_see-at-middle
     support: 2
     probability: 1.0
@@ -18734,6 +20120,14 @@ rules:
       - camera-shop-0-000402#7
       - camera-shop-0-000437#15
       - camera-shop-0-000504#13
+  - rule: IF customer is_there_something_point_and_shoot, topic ring THEN say yes_it_is_a_point_and-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000402#7
+      - camera-shop-0-000504#13
+      - camera-shop-0-001569#4
   - rule: IF customer how_many_autofocus_points_does_the_3 THEN say yeah_this_one_is_equipped_with-at-nikon
     support: 3
     probability: 0.6
@@ -18804,14 +20198,6 @@ rules:
       - camera-shop-0-000247#3
       - camera-shop-0-000526#3
       - camera-shop-0-000581#5
-  - rule: IF customer and_is_the_nikon_easy_to, topic time THEN say not_really_no-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000581#5
-      - camera-shop-0-000634#6
-      - camera-shop-0-000802#9
   - rule: IF customer um_is_the_canon_eos_a THEN say no_unfortunately_this_one_is_not-at-canon
     support: 4
     probability: 0.5714
@@ -18824,14 +20210,12 @@ rules:
       - camera-shop-0-000286#4
   - rule: IF customer um_is_the_canon_eos_a, topic time THEN say no_it_is_not_a_point-at-canon
     support: 3
-    probability: 0.6
-    alternatives:
-      no_unfortunately_this_one_is_not-at-canon: 0.4
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000062#16
       - camera-shop-0-000081#12
-      - camera-shop-0-000286#4
+      - camera-shop-0-000437#12
   - rule: IF customer um_is_the_eos_a_point THEN say no_unfortunately_this_one_is_not-at-canon
     support: 3
     probability: 0.6
@@ -18853,6 +20237,14 @@ rules:
       - camera-shop-0-000278#16
       - camera-shop-0-000298#5
       - camera-shop-0-000746#7
+  - rule: IF customer is_this_one_expensive, topic ring THEN say yeah_this_one_is_on_the-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000278#16
+      - camera-shop-0-000298#5
+      - camera-shop-0-001203#10
   - rule: IF customer is_the_canon_eos_one_of THEN say no_it_is_not_a_mirrorless-at-canon
     support: 4
     probability: 1.0
@@ -18910,6 +20302,14 @@ rules:
       - camera-shop-0-000041#10
       - camera-shop-0-000474#4
       - camera-shop-0-000625#19
+  - rule: IF customer um_does_that_one_have_bulb, topic time THEN say no_it_is_not_equipped_with_3-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000041#10
+      - camera-shop-0-000625#19
+      - camera-shop-0-001399#6
   - rule: IF customer um_does_the_sony_alpha_have_2 THEN say it_is_full_of_artistic_modes-at-sony
     support: 3
     probability: 0.4286
@@ -18921,14 +20321,16 @@ rules:
       - camera-shop-0-000244#9
       - camera-shop-0-000456#6
       - camera-shop-0-000611#2
-  - rule: IF customer um_does_the_sony_alpha_have_2, topic three THEN say yes_it_is_full_of_artistic-at-sony
+  - rule: IF customer um_does_the_sony_alpha_have_2, topic three THEN say yeah_this_one_is_full_of_3-at-sony
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      yes_it_is_full_of_artistic-at-sony: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000611#2
+      - camera-shop-0-000718#3
       - camera-shop-0-001231#4
-      - camera-shop-0-001248#2
   - rule: IF customer um_does_the_nikon_have_artistic THEN say no_it_is_not_full_of-at-nikon
     support: 5
     probability: 0.7143
@@ -18989,14 +20391,15 @@ rules:
       - camera-shop-0-001010#2
   - rule: IF customer is_the_sony_alpha_pricey, topic three THEN say no_it_is_not_on_the-at-sony
     support: 2
-    probability: 0.5
+    probability: 0.3333
     alternatives:
-      not_really_no-at-sony: 0.5
+      no_unfortunately_this_one_is_not_12-at-sony: 0.3333
+      not_really_no-at-sony: 0.3333
     source: compiled
     evidence:
       - camera-shop-0-000354#2
-      - camera-shop-0-001010#2
       - camera-shop-0-001313#1
+      - camera-shop-0-001525#2
   - rule: IF customer um_is_the_sony_alpha_mirrorless THEN say yes_it_is_a_mirrorless_camera-at-sony
     support: 3
     probability: 1.0
@@ -19016,6 +20419,14 @@ rules:
       - camera-shop-0-000081#7
       - camera-shop-0-000308#8
       - camera-shop-0-000411#6
+  - rule: IF customer does_this_nikon_have_a_full, topic time THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000081#7
+      - camera-shop-0-000411#6
+      - camera-shop-0-000470#4
   - rule: IF customer does_this_nikon_have_a_full, topic three THEN say no_unfortunately_this_one_is_not_2-at-nikon
     support: 2
     probability: 1.0
@@ -19079,6 +20490,16 @@ rules:
       - camera-shop-0-000118#5
       - camera-shop-0-000943#9
       - camera-shop-0-001352#6
+  - rule: IF customer does_this_one_come_in_white, topic time THEN say no_it_is_not_available_in_3-at-nikon
+    support: 2
+    probability: 0.5
+    alternatives:
+      not_really_no-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000118#5
+      - camera-shop-0-001352#6
+      - camera-shop-0-001465#5
   - rule: IF customer does_this_one_come_in_red THEN say it_is_available_in_red-at-nikon
     support: 2
     probability: 1.0
@@ -19169,9 +20590,9 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000036#3
       - camera-shop-0-000425#13
       - camera-shop-0-001329#14
+      - camera-shop-0-001806#13
   - rule: IF customer can_that_camera_do_bulb_exposures THEN say it_is_equipped_with_a_bulb-at-canon
     support: 3
     probability: 0.375
@@ -19185,15 +20606,14 @@ rules:
       - camera-shop-0-000558#4
   - rule: IF customer can_that_camera_do_bulb_exposures, topic time THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.4286
+    probability: 0.6
     alternatives:
-      it_is_equipped_with_a_bulb-at-canon: 0.2857
-      no_unfortunately_this_one_is_not_11-at-sony: 0.2857
+      no_unfortunately_this_one_is_not_11-at-sony: 0.4
     source: compiled
     evidence:
       - camera-shop-0-000108#9
       - camera-shop-0-000260#5
-      - camera-shop-0-000558#4
+      - camera-shop-0-000658#5
   - rule: IF customer do_you_have_one_that_is_5 THEN say yes_it_is_equipped_with_many-at-sony
     support: 3
     probability: 0.4286
@@ -19205,6 +20625,16 @@ rules:
       - camera-shop-0-000063#29
       - camera-shop-0-000232#4
       - camera-shop-0-000360#17
+  - rule: IF customer do_you_have_one_that_is_5, topic time THEN say then_you_want_the_canon_it-at-canon
+    support: 2
+    probability: 0.5
+    alternatives:
+      yes_it_is_equipped_with_many-at-sony: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000232#4
+      - camera-shop-0-000360#17
+      - camera-shop-0-000556#4
   - rule: IF customer what_about_the_coolpix THEN say the_nikon_is_one_of_our-at-nikon
     support: 7
     probability: 1.0
@@ -19308,7 +20738,7 @@ rules:
     evidence:
       - camera-shop-0-000097#1
       - camera-shop-0-001108#3
-      - camera-shop-0-001291#4
+      - camera-shop-0-001908#8
   - rule: IF customer um_how_many_autofocus_points_does_5 THEN say yes_it_is_equipped_with_many-at-nikon
     support: 3
     probability: 0.6
@@ -19336,7 +20766,7 @@ rules:
     evidence:
       - camera-shop-0-000126#10
       - camera-shop-0-000450#2
-      - camera-shop-0-000904#4
+      - camera-shop-0-000998#2
   - rule: IF customer how_is_the_iso_on_the_3 THEN say yes_it_is_great_at_high-at-canon
     support: 3
     probability: 0.4286
@@ -19348,6 +20778,14 @@ rules:
       - camera-shop-0-000059#2
       - camera-shop-0-000359#10
       - camera-shop-0-000414#6
+  - rule: IF customer how_is_the_iso_on_the_3, topic three THEN say yes_it_is_great_at_high_2-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000059#2
+      - camera-shop-0-000359#10
+      - camera-shop-0-000693#4
   - rule: IF customer how_is_the_iso_on_this_3 THEN say no_it_is_not_great_at-at-sony
     support: 3
     probability: 0.5
@@ -19358,14 +20796,6 @@ rules:
       - camera-shop-0-000604#3
       - camera-shop-0-001195#3
       - camera-shop-0-001334#13
-  - rule: IF customer how_is_the_iso_on_this_3, topic three THEN say no_unfortunately_this_one_is_not_3-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-001195#3
-      - camera-shop-0-001593#4
-      - camera-shop-0-001709#2
   - rule: IF customer and_how_much_is_the_nikon THEN say it_is_quite_cheap-at-nikon
     support: 8
     probability: 1.0
@@ -19393,13 +20823,13 @@ rules:
       - camera-shop-0-000378#6
       - camera-shop-0-000391#16
   - rule: IF customer how_much_is_the_sony_alpha, topic time THEN say yeah_this_one_is_quite_cheap-at-sony
-    support: 3
+    support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000050#6
       - camera-shop-0-000378#6
       - camera-shop-0-000391#16
-      - camera-shop-0-000589#3
   - rule: IF customer is_this_one_a_dslr THEN say it_is_a_dslr-at-canon
     support: 5
     probability: 1.0
@@ -19453,14 +20883,6 @@ rules:
       - camera-shop-0-000553#3
       - camera-shop-0-000659#16
       - camera-shop-0-000693#7
-  - rule: IF customer um_does_the_alpha_have_bulb, topic time THEN say not_really_no-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000659#16
-      - camera-shop-0-000693#7
-      - camera-shop-0-000716#3
   - rule: IF customer um_does_this_nikon_have_artistic THEN say no_it_is_not_full_of-at-nikon
     support: 2
     probability: 0.3333
@@ -19487,14 +20909,6 @@ rules:
     probability: 0.6667
     alternatives:
       yeah_this_one_is_on_the-at-canon: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-000011#21
-      - camera-shop-0-000351#4
-      - camera-shop-0-000679#12
-  - rule: IF customer um_is_the_eos_expensive, topic time THEN say yeah_this_one_is_on_the-at-canon
-    support: 2
-    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000011#21
@@ -19539,9 +20953,7 @@ rules:
       - camera-shop-0-000278#10
   - rule: IF customer does_the_sony_alpha_have_full, topic time THEN say yeah_this_one_is_fully_manual-at-sony
     support: 2
-    probability: 0.5
-    alternatives:
-      yes_it_is_fully_manual_if-at-sony: 0.5
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000017#6
@@ -19557,6 +20969,16 @@ rules:
       - camera-shop-0-000437#5
       - camera-shop-0-000906#6
       - camera-shop-0-001006#5
+  - rule: IF customer does_that_one_come_in_different, topic time THEN say it_is_available_in_lots_of-at-nikon
+    support: 2
+    probability: 0.5
+    alternatives:
+      not_really_no-at-canon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000437#5
+      - camera-shop-0-000906#6
+      - camera-shop-0-001019#13
   - rule: IF customer um_does_this_camera_come_in_3 THEN say it_is_available_in_pink-at-nikon
     support: 2
     probability: 1.0
@@ -19582,7 +21004,7 @@ rules:
     evidence:
       - camera-shop-0-000052#10
       - camera-shop-0-000271#8
-      - camera-shop-0-000548#8
+      - camera-shop-0-001702#16
   - rule: IF customer um_does_that_camera_come_in_3 THEN say yeah_this_one_is_available_in-at-sony
     support: 2
     probability: 0.5
@@ -19604,21 +21026,19 @@ rules:
       - camera-shop-0-000033#3
       - camera-shop-0-000369#3
       - camera-shop-0-000374#3
-  - rule: IF customer and_can_the_canon_do_beauty, topic three THEN say no_it_is_not_equipped_with-at-canon
-    support: 2
-    probability: 0.5
-    alternatives:
-      no_unfortunately_this_one_is_not_4-at-canon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000033#3
-      - camera-shop-0-001518#2
-      - camera-shop-0-001740#3
   - rule: IF customer can_this_nikon_do_beauty_retouching THEN say yeah_this_one_is_equipped_with_2-at-nikon
     support: 3
     probability: 0.6
     alternatives:
       it_is_equipped_with_glamour_retouch-at-nikon: 0.4
+    source: compiled
+    evidence:
+      - camera-shop-0-000475#4
+      - camera-shop-0-000770#2
+      - camera-shop-0-001279#4
+  - rule: IF customer can_this_nikon_do_beauty_retouching, topic time THEN say it_is_equipped_with_glamour_retouch-at-nikon
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000475#4
@@ -19651,14 +21071,6 @@ rules:
       - camera-shop-0-000138#3
       - camera-shop-0-000276#3
       - camera-shop-0-000587#6
-  - rule: IF customer does_the_coolpix_have_retouch_effects, topic time THEN say yes_it_is_equipped_with_glamour-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000587#6
-      - camera-shop-0-001230#9
-      - camera-shop-0-001300#9
   - rule: IF customer can_i_get_the_canon_in THEN say not_really_no-at-canon
     support: 2
     probability: 0.5
@@ -19679,6 +21091,14 @@ rules:
       - camera-shop-0-000184#8
       - camera-shop-0-000295#3
       - camera-shop-0-000441#2
+  - rule: IF customer and_can_i_get_this_sony, topic three THEN say yes_it_is_available_in_black-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000295#3
+      - camera-shop-0-000961#3
+      - camera-shop-0-001693#20
   - rule: IF customer um_can_the_canon_eos_do THEN say yes_it_is_able_to_do-at-canon
     support: 4
     probability: 0.5714
@@ -19689,6 +21109,14 @@ rules:
       - camera-shop-0-000012#12
       - camera-shop-0-000237#2
       - camera-shop-0-000332#3
+  - rule: IF customer um_can_the_canon_eos_do, topic time THEN say yeah_this_one_is_able_to-at-canon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000237#2
+      - camera-shop-0-000767#5
+      - camera-shop-0-001654#4
   - rule: IF customer can_the_sony_do_long_exposure THEN say yes_it_is_able_to_do-at-sony
     support: 4
     probability: 0.6667
@@ -19699,6 +21127,14 @@ rules:
       - camera-shop-0-000263#1
       - camera-shop-0-000953#7
       - camera-shop-0-000993#25
+  - rule: IF customer can_the_sony_do_long_exposure, topic time THEN say yes_it_is_able_to_do_2-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000953#7
+      - camera-shop-0-000993#25
+      - camera-shop-0-001115#7
   - rule: IF customer your_sony THEN say thanks_for_stopping_by-at-sony
     support: 2
     probability: 0.5
@@ -19709,14 +21145,6 @@ rules:
       - camera-shop-0-000068#4
       - camera-shop-0-000224#4
       - camera-shop-0-000230#5
-  - rule: IF customer your_sony, topic popular THEN say this_is_the_sony_it_is-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000230#5
-      - camera-shop-0-000533#3
-      - camera-shop-0-001087#3
   - rule: IF customer well_me_about_the THEN say the_sony_is_one_of_our-at-sony
     support: 2
     probability: 0.5
@@ -19769,6 +21197,14 @@ rules:
       - camera-shop-0-000302#10
       - camera-shop-0-000479#6
       - camera-shop-0-000908#3
+  - rule: IF customer and_how_heavy_is_that_camera, topic time THEN say yes_it_is_very_light_which-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000908#3
+      - camera-shop-0-001595#8
+      - camera-shop-0-001841#9
   - rule: IF customer and_how_good_is_the_autofocus_6 THEN say yes_it_is_equipped_with_many-at-nikon
     support: 4
     probability: 1.0
@@ -19846,12 +21282,13 @@ rules:
       - camera-shop-0-000703#4
       - camera-shop-0-000785#1
   - rule: IF customer is_this_nikon_pricey, topic three THEN say no_unfortunately_this_one_is_not_12-at-nikon
-    support: 2
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000785#1
       - camera-shop-0-000847#1
+      - camera-shop-0-001657#7
   - rule: IF customer is_the_coolpix_pricey THEN say no_it_is_not_on_the-at-nikon
     support: 3
     probability: 0.4286
@@ -19870,6 +21307,7 @@ rules:
     evidence:
       - camera-shop-0-000273#4
       - camera-shop-0-001023#3
+      - camera-shop-0-001717#4
   - rule: IF customer is_the_canon_a_point_and THEN say no_unfortunately_this_one_is_not-at-canon
     support: 2
     probability: 0.5
@@ -19880,14 +21318,13 @@ rules:
       - camera-shop-0-001165#5
       - camera-shop-0-001174#2
       - camera-shop-0-001183#8
-  - rule: IF customer is_the_canon_a_point_and, topic time THEN say not_really_no-at-canon
+  - rule: IF customer is_the_canon_a_point_and, topic ring THEN say not_really_no-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-001165#5
-      - camera-shop-0-001183#8
       - camera-shop-0-001187#13
+      - camera-shop-0-001889#6
   - rule: IF customer is_this_nikon_a_dslr THEN say not_really_no-at-nikon
     support: 3
     probability: 0.6
@@ -19924,14 +21361,6 @@ rules:
       - camera-shop-0-000956#5
       - camera-shop-0-001153#8
       - camera-shop-0-001311#3
-  - rule: IF customer is_the_alpha_one_of_those, topic time THEN say yeah_this_one_is_a_mirrorless-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000956#5
-      - camera-shop-0-001153#8
-      - camera-shop-0-001491#4
   - rule: IF customer um_is_this_sony_cheap THEN say it_is_quite_cheap-at-sony
     support: 2
     probability: 0.3333
@@ -19943,14 +21372,16 @@ rules:
       - camera-shop-0-000365#12
       - camera-shop-0-000484#3
       - camera-shop-0-000543#7
-  - rule: IF customer um_is_this_sony_cheap, topic three THEN say yeah_this_one_is_quite_cheap-at-sony
+  - rule: IF customer um_is_this_sony_cheap, topic three THEN say it_is_quite_cheap_which_is-at-sony
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      yeah_this_one_is_quite_cheap-at-sony: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000484#3
+      - camera-shop-0-001222#6
       - camera-shop-0-001420#3
-      - camera-shop-0-001498#2
   - rule: IF customer is_this_nikon_light THEN say it_is_very_light-at-nikon
     support: 2
     probability: 0.3333
@@ -19980,6 +21411,14 @@ rules:
       - camera-shop-0-000260#3
       - camera-shop-0-000406#11
       - camera-shop-0-000539#2
+  - rule: IF customer and_does_the_nikon_coolpix_have, topic three THEN say no_unfortunately_this_one_is_not_3-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000539#2
+      - camera-shop-0-000860#4
+      - camera-shop-0-001158#2
   - rule: IF customer and_does_the_alpha_have_high THEN say no_unfortunately_this_one_is_not_3-at-sony
     support: 2
     probability: 1.0
@@ -20018,6 +21457,14 @@ rules:
       - camera-shop-0-000024#12
       - camera-shop-0-000129#23
       - camera-shop-0-000601#7
+  - rule: IF customer and_are_there_scene_modes_on_4, topic three THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000972#5
+      - camera-shop-0-001082#2
+      - camera-shop-0-001427#6
   - rule: IF customer are_there_scene_modes_on_this_3 THEN say it_is_full_of_preset_modes-at-sony
     support: 2
     probability: 0.5
@@ -20028,6 +21475,14 @@ rules:
       - camera-shop-0-000152#2
       - camera-shop-0-000347#5
       - camera-shop-0-000641#2
+  - rule: IF customer are_there_scene_modes_on_this_3, topic three THEN say yeah_this_one_is_full_of-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000152#2
+      - camera-shop-0-000641#2
+      - camera-shop-0-001113#7
   - rule: IF customer are_there_scene_modes_on_this_4 THEN say it_is_full_of_preset_modes-at-nikon
     support: 2
     probability: 1.0
@@ -20086,6 +21541,14 @@ rules:
       - camera-shop-0-000236#3
       - camera-shop-0-000391#11
       - camera-shop-0-000546#7
+  - rule: IF customer um_does_this_sony_have_full, topic three THEN say yeah_this_one_is_fully_manual-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000236#3
+      - camera-shop-0-000391#11
+      - camera-shop-0-001055#2
   - rule: IF customer does_the_coolpix_have_full_manual THEN say no_unfortunately_this_one_is_not_10-at-nikon
     support: 3
     probability: 1.0
@@ -20109,9 +21572,9 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000008#8
       - camera-shop-0-000406#8
       - camera-shop-0-000537#8
+      - camera-shop-0-001042#5
   - rule: IF customer um_does_that_camera_come_in_4 THEN say it_is_available_in_lots_of-at-nikon
     support: 2
     probability: 0.5
@@ -20200,6 +21663,14 @@ rules:
       - camera-shop-0-000548#3
       - camera-shop-0-000677#2
       - camera-shop-0-000977#3
+  - rule: IF customer can_i_take_long_exposure_shots_5, topic time THEN say yes_it_is_able_to_do_2-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001349#10
+      - camera-shop-0-001373#12
+      - camera-shop-0-001984#13
   - rule: IF customer can_the_alpha_do_long_exposure THEN say yes_it_is_able_to_do-at-sony
     support: 3
     probability: 0.6
@@ -20226,8 +21697,8 @@ rules:
     source: compiled
     evidence:
       - camera-shop-0-000797#13
-      - camera-shop-0-000926#9
       - camera-shop-0-001180#3
+      - camera-shop-0-001958#6
   - rule: IF customer can_this_nikon_do_long_exposure THEN say no_it_is_not_able_to-at-nikon
     support: 2
     probability: 0.5
@@ -20284,16 +21755,6 @@ rules:
       - camera-shop-0-000221#3
       - camera-shop-0-000238#7
       - camera-shop-0-001115#5
-  - rule: IF customer does_the_sony_have_high_iso, topic time THEN say no_it_is_not_great_at-at-sony
-    support: 2
-    probability: 0.5
-    alternatives:
-      no_unfortunately_this_one_is_not_3-at-sony: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000238#7
-      - camera-shop-0-001115#5
-      - camera-shop-0-001208#10
   - rule: IF customer is_that_one_all_frame THEN say it_is_a_full_frame_camera-at-canon
     support: 2
     probability: 1.0
@@ -20381,6 +21842,7 @@ rules:
     evidence:
       - camera-shop-0-000584#1
       - camera-shop-0-001295#1
+      - camera-shop-0-001594#9
   - rule: IF customer um_is_this_sony_heavy THEN say no_it_is_not_quite_heavy-at-sony
     support: 2
     probability: 0.5
@@ -20439,12 +21901,14 @@ rules:
       - camera-shop-0-001175#4
   - rule: IF customer is_this_sony_expensive, topic three THEN say no_it_is_not_on_the-at-sony
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      not_really_no-at-sony: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000067#4
       - camera-shop-0-001175#4
-      - camera-shop-0-001463#2
+      - camera-shop-0-001292#4
   - rule: IF customer is_this_nikon_expensive THEN say not_really_no-at-nikon
     support: 4
     probability: 1.0
@@ -20490,6 +21954,14 @@ rules:
       - camera-shop-0-000341#5
       - camera-shop-0-000408#6
       - camera-shop-0-000624#2
+  - rule: IF customer um_does_this_canon_have_artistic, topic time THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000408#6
+      - camera-shop-0-001328#5
+      - camera-shop-0-001344#5
   - rule: IF customer um_does_the_nikon_have_preset THEN say it_is_full_of_preset_modes-at-nikon
     support: 2
     probability: 1.0
@@ -20641,6 +22113,14 @@ rules:
       - camera-shop-0-000297#11
       - camera-shop-0-000639#7
       - camera-shop-0-000860#7
+  - rule: IF customer does_the_canon_eos_have_retouch, topic time THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000639#7
+      - camera-shop-0-000860#7
+      - camera-shop-0-000896#5
   - rule: IF customer does_this_nikon_have_retouch_effects THEN say yeah_this_one_is_equipped_with_2-at-nikon
     support: 2
     probability: 0.5
@@ -20698,6 +22178,14 @@ rules:
     probability: 0.5
     alternatives:
       yes_it_is_available_in_purple-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000119#19
+      - camera-shop-0-001151#5
+      - camera-shop-0-001246#4
+  - rule: IF customer and_can_i_get_it_in_2, topic time THEN say yes_it_is_available_in_purple-at-nikon
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000119#19
@@ -20831,6 +22319,13 @@ rules:
       - camera-shop-0-000518#6
       - camera-shop-0-000687#3
       - camera-shop-0-000723#7
+  - rule: IF customer is_there_something_full_frame_camera, topic three THEN say the_canon_is_the_one_that-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000687#3
+      - camera-shop-0-001235#6
   - rule: IF customer is_there_something_available_in_silver THEN say the_nikon_is_the_one_that-at-nikon
     support: 2
     probability: 1.0
@@ -20935,14 +22430,6 @@ rules:
       - camera-shop-0-000302#13
       - camera-shop-0-000363#3
       - camera-shop-0-000581#3
-  - rule: IF customer um_does_this_sony_have_artistic, topic three THEN say yes_it_is_full_of_artistic_3-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000363#3
-      - camera-shop-0-000581#3
-      - camera-shop-0-000654#7
   - rule: IF customer does_the_canon_have_artistic_modes THEN say not_really_no-at-canon
     support: 3
     probability: 1.0
@@ -20967,9 +22454,8 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000773#14
-      - camera-shop-0-000890#3
       - camera-shop-0-001054#5
+      - camera-shop-0-001683#6
   - rule: IF customer are_there_art_filters_on_this_3 THEN say no_unfortunately_this_one_is_not_5-at-nikon
     support: 2
     probability: 1.0
@@ -20998,11 +22484,14 @@ rules:
       - camera-shop-0-001031#8
   - rule: IF customer um_is_the_sony_alpha_expensive, topic three THEN say no_it_is_not_on_the-at-sony
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      not_really_no-at-sony: 0.5
     source: compiled
     evidence:
       - camera-shop-0-001005#1
-      - camera-shop-0-001862#3
+      - camera-shop-0-001031#8
+      - camera-shop-0-001618#7
   - rule: IF customer um_is_the_nikon_coolpix_full THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
@@ -21089,14 +22578,6 @@ rules:
       - camera-shop-0-000427#11
       - camera-shop-0-001017#2
       - camera-shop-0-001428#4
-  - rule: IF customer does_this_canon_come_in_purple, topic time THEN say not_really_no-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000427#11
-      - camera-shop-0-001428#4
-      - camera-shop-0-001900#8
   - rule: IF customer does_this_canon_have_retouch_effects THEN say no_unfortunately_this_one_is_not_4-at-canon
     support: 2
     probability: 1.0
@@ -21294,6 +22775,14 @@ rules:
     probability: 0.5
     alternatives:
       the_canon_is_the_one_that-at-canon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000036#10
+      - camera-shop-0-000901#6
+      - camera-shop-0-000943#20
+  - rule: IF customer is_there_something_equipped_with_bulb, topic time THEN say the_canon_is_the_one_that-at-canon
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000036#10
@@ -21501,17 +22990,6 @@ rules:
       - camera-shop-0-000000#0
       - camera-shop-0-000000#7
       - camera-shop-0-000001#0
-  - rule: IF silence, topic popular THEN say i_should_mention_it_is_equipped-at-sony
-    support: 3
-    probability: 0.12
-    alternatives:
-      i_should_mention_it_is_help-at-sony: 0.12
-      one_nice_thing_is_that_it-at-sony: 0.12
-    source: compiled
-    evidence:
-      - camera-shop-0-000001#5
-      - camera-shop-0-000013#5
-      - camera-shop-0-000032#15
   - rule: IF unknown THEN say not_really_no-at-canon
     support: 49
     probability: 0.0355
@@ -21520,34 +22998,27 @@ rules:
       - camera-shop-0-000003#2
       - camera-shop-0-000003#7
       - camera-shop-0-000005#8
-  - rule: IF unknown, topic three THEN say over_here_we_have_the_nikon-at-middle
-    support: 28
-    probability: 0.0681
+  - rule: IF unknown, topic time THEN say not_really_no-at-nikon
+    support: 39
+    probability: 0.0747
     source: compiled
     evidence:
-      - camera-shop-0-000005#8
-      - camera-shop-0-000011#2
-      - camera-shop-0-000019#5
-  - rule: IF unknown, topic popular THEN say let_me_introduce_the_sony-at-sony
-    support: 18
-    probability: 0.2368
-    alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1842
-      this_is_the_canon_it_is-at-canon: 0.1579
-      this_is_the_sony_it_is-at-sony: 0.1579
+      - camera-shop-0-000003#7
+      - camera-shop-0-000010#7
+      - camera-shop-0-000010#14
+  - rule: IF unknown, topic three THEN say over_here_we_have_the_nikon-at-middle
+    support: 28
+    probability: 0.0493
     source: compiled
     evidence:
       - camera-shop-0-000003#2
+      - camera-shop-0-000005#8
       - camera-shop-0-000008#3
-      - camera-shop-0-000032#19
-  - rule: IF unknown, topic problem THEN say this_is_the_nikon_it_is-at-nikon
-    support: 14
-    probability: 0.3182
-    alternatives:
-      let_me_introduce_the_nikon-at-nikon: 0.25
-      the_nikon_is_one_of_our-at-nikon: 0.25
+  - rule: IF unknown, topic ring THEN say sure_take_your_time-at-canon
+    support: 16
+    probability: 0.1176
     source: compiled
     evidence:
-      - camera-shop-0-000045#2
-      - camera-shop-0-000096#7
-      - camera-shop-0-000119#12
+      - camera-shop-0-000012#13
+      - camera-shop-0-000019#9
+      - camera-shop-0-000026#3

@@ -14,7 +14,7 @@ compiled:
       seed: 0
     topics:
       theta1: 0.03125
-      theta2: 0.10416666666666667
+      theta2: 0.052083333333333336
       theta3: 0.4
       theta4: 2.0
       min_window: 2
@@ -23,7 +23,8 @@ compiled:
       min_lift: 2.0
       fit: cosine
       seeding: communities
-      resolution: 1.0
+      resolution: 0.4
+      pairs: agent
     keyword_weight: 0.5
     theta5: 0.6
     min_trigger_count: 5
@@ -40,7 +41,7 @@ compiled:
     customer_clustered: 0.9157
     agent_clustered: 0.8877
     topics: 5
-    rules: 200
+    rules: 237
 actions:
   thanks_for_your_help:
     role: customer
@@ -3182,29 +3183,15 @@ actions:
 topics:
   wonderful:
     actions:
-      - thanks_for_your_help
       - okay_that_s_a_great_choice
       - wonderful_let_s_get_you_booked
-      - okay_i_guess_i_ll_go
       - thanks_for_stopping_by
-      - bye
-      - thanks_bye
-      - i_ll_come_back_later
       - great_choice_i_ll_book_it
-      - sure_come_back_any_time
-      - let_me_think_it_over
       - thank_you_for_coming_have_a
-      - i_need_some_time_to_decide
       - bye_have_a_nice_day
-      - thank_you_goodbye
       - of_course_here_is_a_brochure
-      - i_d_like_to_book_the
       - no_problem_take_your_time
-      - i_ll_think_about_it
-      - let_s_book_the_sahara
-      - i_think_i_ll_take_the
       - it_comes_with_flights_a_central_3
-      - let_s_book_the_city_break
     triggers:
       - thanks_for_your_help
       - bye
@@ -3212,7 +3199,6 @@ topics:
       - thank_you_goodbye
       - okay_i_guess_i_ll_go
       - i_ll_come_back_later
-      - i_need_some_time_to_decide
       - let_me_think_it_over
       - i_d_like_to_book_the
       - let_s_book_the_sahara
@@ -3228,47 +3214,74 @@ topics:
       - sure_come_back_any_time
       - of_course_here_is_a_brochure
       - no_problem_take_your_time
+      - three_thousand_dollars_in_total_which
       - it_comes_with_flights_a_central_3
+  survival:
+    actions:
+      - a_group_of_eight_travelers_with
+      - fourteen_nights
+      - it_goes_to_the_sahara_desert
+      - the_sahara_desert_in_morocco_starting
+      - it_costs_three_thousand_dollars
+      - you_will_be_with_a_group
+      - it_comes_with_flights_the_camel
+      - the_trip_is_fourteen_nights
+      - that_is_three_thousand_dollars
+      - there_is_camel_trekking_sandboarding_and
+      - that_includes_flights_the_camel_caravan
+      - you_will_be_with_a_group_2
+      - that_is_fourteen_nights
+      - it_lasts_fourteen_nights_just_so
+      - you_get_flights_the_camel_caravan
+      - you_can_enjoy_camel_trekking_sandboarding_2
+      - you_can_enjoy_camel_trekking_sandboarding_3
+      - that_is_the_sahara_desert_in
+      - the_sahara_desert_in_morocco_starting_2
+    triggers:
+      - tell_me_about_the_sahara_desert
+      - is_that_package_a_group_trip
+      - where_is_the_trip_again
+      - what_can_i_do_on_this
+      - okay_how_much_is_that_package
+      - does_the_sahara_desert_include_meals
+      - a_group_of_eight_travelers_with
+      - the_sahara_desert_trip_goes_to
+      - sure_the_sahara_desert_trip_visits
+      - fourteen_nights
+      - it_goes_to_the_sahara_desert
+      - camel_trekking_sandboarding_and_stargazing
+      - it_costs_three_thousand_dollars
+      - the_sahara_desert_in_morocco_starting
+      - it_comes_with_flights_the_camel
+      - you_will_be_with_a_group
+      - that_is_three_thousand_dollars
+      - the_trip_is_fourteen_nights
+      - that_includes_flights_the_camel_caravan
+      - that_is_three_thousand_dollars_which
+      - that_is_fourteen_nights
+      - there_is_camel_trekking_sandboarding_and
+      - you_will_be_with_a_group_2
+      - it_lasts_fourteen_nights_just_so
+      - you_can_enjoy_camel_trekking_sandboarding_2
+      - you_get_flights_the_camel_caravan
+      - you_can_enjoy_camel_trekking_sandboarding_3
+      - that_is_the_sahara_desert_in
+      - the_sahara_desert_in_morocco_starting_2
   help:
     actions:
       - there_are_three_trips_the_sahara
       - we_have_three_packages_the_sahara
-      - the_sahara_desert_trip_goes_to
       - i_understand
-      - the_sahara_desert_trip_takes_you
       - okay_i_see
-      - sure_the_sahara_desert_trip_visits
       - great_let_me_help_you_with
       - good_morning_what_can_i_do
-      - uh_what_s_available
       - right_now_we_offer_the_sahara
-      - can_you_tell_me_more_about
       - sure_no_problem
-      - what_trips_do_you_have
       - hello_welcome_how_can_i_help
-      - what_kind_of_packages_do_you
       - hi_how_can_i_help
-      - hey
-      - i_want_something_really_adventurous
-      - i_haven_t_decided_anything_yet
-      - i_m_interested_in_the_desert
-      - i_m_looking_for_a_crazy
+      - that_is_three_thousand_dollars_so
       - hi_there_how_can_i_help
-      - hello
-      - what_vacations_do_you_have
-      - tell_me_about_the_antarctic_cruise
-      - so_um_the_sahara_desert_what
-      - tell_me_about_the_sahara_desert
-      - i_m_a_student_so_i
-      - good_morning
-      - i_m_interested_in_london
-      - i_love_adventure_and_extreme_stuff
-      - what_about_the_desert
-      - i_am_looking_for_something_cheap
-      - hello_how_are_you
-      - hi_there
-      - what_about_the_antarctica_trip
-      - i_m_not_sure_what_i
+      - that_includes_flights_the_camel_caravan_2
     triggers:
       - hey
       - hi
@@ -3281,20 +3294,12 @@ topics:
       - what_trips_do_you_have
       - what_kind_of_packages_do_you
       - i_haven_t_decided_anything_yet
-      - can_you_tell_me_more_about
       - i_m_looking_for_a_crazy
       - what_vacations_do_you_have
-      - i_m_interested_in_the_desert
-      - i_m_just_collecting_some_information
       - i_m_a_student_so_i
-      - so_um_the_sahara_desert_what
       - i_love_adventure_and_extreme_stuff
-      - tell_me_about_the_sahara_desert
       - i_am_looking_for_something_cheap
-      - what_about_the_sahara_desert
       - i_m_not_sure_what_i
-      - what_about_the_desert
-      - tell_me_about_the_desert_trip
       - gear_sahara_trip_includes_later
       - good_morning_what_can_i_do
       - hello_welcome_how_can_i_help
@@ -3305,132 +3310,102 @@ topics:
       - okay_i_see
       - hi_there_how_can_i_help
       - great_let_me_help_you_with
-      - the_sahara_desert_trip_takes_you
-      - sure_the_sahara_desert_trip_visits
       - sure_no_problem
       - right_now_we_offer_the_sahara
-  thousand:
-    actions:
-      - what_is_included_in_that_one
-      - what_is_the_price_of_that
-      - hmm_okay
-      - it_costs_three_thousand_dollars
-      - the_sahara_desert_in_morocco_starting
       - that_is_three_thousand_dollars_so
-      - that_is_three_thousand_dollars_which
-      - what_is_the_price_of_the
-      - flights_the_camel_caravan_tent_camps
-      - the_highlights_are_penguin_watching_kayaking
-      - you_will_be_with_a_group_2
-      - what_comes_with_the_trip
-      - what_do_i_get_with_the
-      - it_costs_eight_thousand_dollars
-      - so_what_would_i_do_on_3
-      - what_activities_are_there_on_this
-      - how_much_is_the_desert_package
-      - okay_how_much_is_that_package
-      - so_um_the_antarctic_cruise_what
-      - the_price_is_eight_thousand_dollars
-      - um
-    triggers:
-      - what_is_the_price_of_that
-      - so_where_is_that_one
-      - how_much_is_that
-      - what_is_the_price_of_the
-      - what_comes_with_the_trip
-      - the_sahara_desert_trip_goes_to
-      - camel_trekking_sandboarding_and_stargazing
-      - it_costs_three_thousand_dollars
-      - the_sahara_desert_in_morocco_starting
-      - that_is_three_thousand_dollars_so
-      - that_is_three_thousand_dollars_which
-      - flights_the_camel_caravan_tent_camps
-      - you_will_be_with_a_group_2
-      - the_highlights_are_penguin_watching_kayaking
-      - it_is_about_a_hundred_passengers_2
-      - it_costs_eight_thousand_dollars
-      - the_price_is_eight_thousand_dollars
-  icebergs:
-    actions:
-      - what_is_there_to_do_on
-      - does_that_trip_include_meals
-      - penguin_watching_kayaking_among_icebergs_and
-      - your_cabin_all_meals_and_the
-      - sure_the_antarctic_cruise_visits_the
-      - that_is_eight_thousand_dollars
-      - what_can_i_do_on_that
-      - that_includes_flights_the_camel_caravan
-      - you_would_be_in_the_antarctic
-      - what_about_the_boat_cruise_to
-      - you_can_enjoy_penguin_watching_kayaking
-      - what_is_included_in_this_package
-      - so_um_the_boat_cruise_to
-      - uh_where_would_that_package_take
-      - are_penguin_watching_kayaking_among_icebergs
-      - the_trip_is_ten_days
-      - so_um_the_london_trip_what
-      - can_you_tell_me_more_about_3
-    triggers:
-      - what_can_i_do_on_that
-      - so_what_would_i_do_on
-      - what_about_the_boat_cruise_to
-      - what_do_i_get_with_this
-      - so_um_the_boat_cruise_to
-      - penguin_watching_kayaking_among_icebergs_and
-      - sure_the_antarctic_cruise_visits_the
-      - that_is_eight_thousand_dollars
-      - your_cabin_all_meals_and_the
-      - you_would_be_in_the_antarctic
-      - that_includes_flights_the_camel_caravan
-      - you_can_enjoy_penguin_watching_kayaking
-      - that_is_the_antarctic_peninsula_sailing
-      - eight_thousand_dollars_in_total
-      - the_trip_is_ten_days
-      - are_penguin_watching_kayaking_among_icebergs
-  own:
+      - that_includes_flights_the_camel_caravan_2
+  show:
     actions:
       - you_travel_on_your_own_with
-      - and_the_length_of_that_one
-      - okay
+      - there_is_museums_a_west_end
       - it_goes_to_central_london_in
-      - will_there_be_other_people_on_2
+      - central_london_in_england
+      - there_is_museums_a_west_end_2
       - it_lasts_five_nights
-      - is_it_a_group_trip
-      - the_highlights_are_museums_a_west
-      - uh_where_would_this_package_take
-      - okay_how_much_is_it
+      - flights_a_central_hotel_and_one
+      - the_price_is_twelve_hundred_dollars
+      - it_goes_to_central_london_in_2
+      - it_comes_with_flights_a_central
       - it_costs_twelve_hundred_dollars
-      - where_does_the_trip_go
       - twelve_hundred_dollars_in_total
-      - that_is_central_london_in_england
-      - um_how_long_would_that_one
+      - that_includes_flights_a_central_hotel
       - that_is_five_nights
-      - is_that_one_a_group_trip
-      - how_much_does_this_package_cost
-      - how_much_is_the_city_break
+      - you_can_enjoy_museums_a_west
+      - it_is_you_travel_on_your
       - the_trip_is_five_nights
-      - okay_and_how_is_that
+      - it_lasts_five_nights_just_so
     triggers:
-      - what_activities_are_there_on_that
       - and_the_length_of_that_one
-      - how_many_nights_is_that_trip
-      - who_else_goes_on_that_one
-      - will_there_be_other_people_on
-      - will_there_be_other_people_on_2
-      - uh_where_would_this_package_take
+      - what_activities_are_there_on_the
+      - what_do_i_get_with_the
       - how_much_is_the_city_break
       - you_travel_on_your_own_with
+      - there_is_museums_a_west_end
+      - the_london_trip_goes_to_central
       - the_london_trip_takes_you_to
       - it_goes_to_central_london_in
       - central_london_in_england
       - it_lasts_five_nights
+      - the_price_is_twelve_hundred_dollars
       - the_highlights_are_museums_a_west
+      - there_is_museums_a_west_end_2
+      - it_goes_to_central_london_in_2
+      - flights_a_central_hotel_and_one
       - it_costs_twelve_hundred_dollars
       - that_is_central_london_in_england
       - that_includes_flights_a_central_hotel
+      - it_comes_with_flights_a_central
       - twelve_hundred_dollars_in_total
       - that_is_five_nights
+      - it_is_you_travel_on_your
+      - you_can_enjoy_museums_a_west
+      - that_is_twelve_hundred_dollars_which
       - the_trip_is_five_nights
+      - it_lasts_five_nights_just_so
+  ten:
+    actions:
+      - it_is_about_a_hundred_passengers
+      - the_antarctic_peninsula_sailing_from_ushuaia
+      - penguin_watching_kayaking_among_icebergs_and
+      - that_is_eight_thousand_dollars
+      - your_cabin_all_meals_and_the
+      - ten_days
+      - you_would_be_in_the_antarctic
+      - the_highlights_are_penguin_watching_kayaking
+      - you_can_enjoy_penguin_watching_kayaking
+      - it_is_about_a_hundred_passengers_2
+      - you_get_your_cabin_all_meals
+      - that_is_the_antarctic_peninsula_sailing
+      - it_costs_eight_thousand_dollars
+      - eight_thousand_dollars_in_total
+      - that_is_ten_days_just_so
+      - the_trip_is_ten_days
+      - are_penguin_watching_kayaking_among_icebergs
+      - the_price_is_eight_thousand_dollars
+    triggers:
+      - what_about_the_boat_cruise_to
+      - how_long_is_that_one
+      - it_is_about_a_hundred_passengers
+      - the_antarctic_peninsula_sailing_from_ushuaia
+      - penguin_watching_kayaking_among_icebergs_and
+      - sure_the_antarctic_cruise_visits_the
+      - that_is_eight_thousand_dollars
+      - your_cabin_all_meals_and_the
+      - ten_days
+      - five_nights
+      - the_antarctic_cruise_goes_to_the
+      - you_would_be_in_the_antarctic
+      - the_highlights_are_penguin_watching_kayaking
+      - it_is_about_a_hundred_passengers_2
+      - you_can_enjoy_penguin_watching_kayaking
+      - that_is_the_antarctic_peninsula_sailing
+      - you_get_your_cabin_all_meals
+      - it_costs_eight_thousand_dollars
+      - eight_thousand_dollars_in_total
+      - that_is_ten_days_just_so
+      - the_trip_is_ten_days
+      - are_penguin_watching_kayaking_among_icebergs
+      - the_price_is_eight_thousand_dollars
 rules:
   - rule: IF customer thanks_for_your_help THEN say bye_have_a_nice_day
     support: 13
@@ -3484,24 +3459,27 @@ rules:
       - travel-agent-0-000004#14
       - travel-agent-0-000017#5
       - travel-agent-0-000067#11
-  - rule: IF customer oh_nice, topic help THEN say great_let_me_help_you_with
+  - rule: IF customer oh_nice, topic survival THEN say do_you_have_any_other_questions
+    support: 3
+    probability: 0.375
+    alternatives:
+      is_there_anything_else_you_would: 0.375
+      anything_else: 0.25
+    source: compiled
+    evidence:
+      - travel-agent-0-000001#22
+      - travel-agent-0-000004#9
+      - travel-agent-0-000022#19
+  - rule: IF customer oh_nice, topic help THEN say do_you_have_any_other_questions
     support: 2
     probability: 0.5
     alternatives:
-      is_there_anything_else_you_would: 0.5
+      great_let_me_help_you_with: 0.5
     source: compiled
     evidence:
       - travel-agent-0-000019#4
       - travel-agent-0-000021#4
-      - travel-agent-0-000059#0
-  - rule: IF customer oh_nice, topic icebergs THEN say do_you_have_any_other_questions
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000021#12
-      - travel-agent-0-000049#5
-      - travel-agent-0-000094#11
+      - travel-agent-0-000045#4
   - rule: IF customer hey THEN say good_morning_what_can_i_do
     support: 8
     probability: 0.3333
@@ -3555,40 +3533,37 @@ rules:
       - travel-agent-0-000001#27
       - travel-agent-0-000001#29
       - travel-agent-0-000013#3
-  - rule: IF customer how_long_is_that_trip, topic wonderful THEN say sure_come_back_any_time
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000043#10
-      - travel-agent-0-000141#9
-      - travel-agent-0-000150#4
-  - rule: IF customer how_long_is_that_trip, topic thousand THEN say it_lasts_five_nights_just_so
-    support: 2
-    probability: 0.5
+  - rule: IF customer how_long_is_that_trip, topic survival THEN say the_trip_is_fourteen_nights
+    support: 3
+    probability: 0.3333
     alternatives:
-      the_trip_is_fourteen_nights: 0.5
+      fourteen_nights: 0.2222
+      it_lasts_fourteen_nights_just_so: 0.2222
+      that_is_fourteen_nights: 0.2222
     source: compiled
     evidence:
       - travel-agent-0-000001#27
       - travel-agent-0-000001#29
       - travel-agent-0-000020#8
-  - rule: IF customer how_long_is_that_trip, topic icebergs THEN say the_trip_is_ten_days
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000013#3
-      - travel-agent-0-000022#12
-      - travel-agent-0-000179#19
-  - rule: IF customer how_long_is_that_trip, topic own THEN say fourteen_nights
+  - rule: IF customer how_long_is_that_trip, topic show THEN say it_lasts_five_nights_just_so
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000033#3
       - travel-agent-0-000046#5
-      - travel-agent-0-000054#6
+      - travel-agent-0-000056#14
+  - rule: IF customer how_long_is_that_trip, topic ten THEN say ten_days
+    support: 2
+    probability: 0.3333
+    alternatives:
+      that_is_ten_days_just_so: 0.3333
+      the_trip_is_ten_days: 0.3333
+    source: compiled
+    evidence:
+      - travel-agent-0-000013#3
+      - travel-agent-0-000022#12
+      - travel-agent-0-000043#10
   - rule: IF customer thank_you_goodbye THEN say thanks_for_stopping_by
     support: 9
     probability: 0.4091
@@ -3612,22 +3587,22 @@ rules:
       - travel-agent-0-000008#6
       - travel-agent-0-000016#7
       - travel-agent-0-000021#9
-  - rule: IF customer what_comes_with_that_one, topic thousand THEN say that_includes_flights_the_camel_caravan_2
-    support: 2
+  - rule: IF customer what_comes_with_that_one, topic survival THEN say that_includes_flights_the_camel_caravan
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000008#6
       - travel-agent-0-000016#7
-      - travel-agent-0-000021#9
-  - rule: IF customer what_comes_with_that_one, topic icebergs THEN say that_includes_flights_the_camel_caravan
+      - travel-agent-0-000040#21
+  - rule: IF customer what_comes_with_that_one, topic help THEN say that_includes_flights_the_camel_caravan_2
     support: 3
     probability: 1.0
     source: compiled
     evidence:
-      - travel-agent-0-000040#21
-      - travel-agent-0-000095#6
-      - travel-agent-0-000148#4
+      - travel-agent-0-000100#4
+      - travel-agent-0-000102#4
+      - travel-agent-0-000146#4
   - rule: IF customer hello_how_are_you THEN say good_morning_what_can_i_do
     support: 10
     probability: 0.5
@@ -3674,6 +3649,16 @@ rules:
       - travel-agent-0-000002#4
       - travel-agent-0-000016#10
       - travel-agent-0-000019#8
+  - rule: IF customer what_activities_are_there_on_that, topic survival THEN say camel_trekking_sandboarding_and_stargazing
+    support: 3
+    probability: 0.6
+    alternatives:
+      you_can_enjoy_camel_trekking_sandboarding_2: 0.4
+    source: compiled
+    evidence:
+      - travel-agent-0-000016#10
+      - travel-agent-0-000038#4
+      - travel-agent-0-000073#10
   - rule: IF customer good_morning THEN say hello_welcome_how_can_i_help
     support: 7
     probability: 0.35
@@ -3708,16 +3693,16 @@ rules:
       - travel-agent-0-000001#13
       - travel-agent-0-000031#6
       - travel-agent-0-000044#5
-  - rule: IF customer right, topic thousand THEN say anything_else
-    support: 3
-    probability: 0.6
+  - rule: IF customer right, topic survival THEN say anything_else
+    support: 2
+    probability: 0.5
     alternatives:
-      is_there_anything_else_you_would: 0.4
+      do_you_have_any_other_questions: 0.5
     source: compiled
     evidence:
+      - travel-agent-0-000001#13
       - travel-agent-0-000031#6
       - travel-agent-0-000044#5
-      - travel-agent-0-000075#3
   - rule: IF customer uh_huh THEN say is_there_anything_else_you_would
     support: 6
     probability: 0.4
@@ -3736,18 +3721,16 @@ rules:
     source: compiled
     evidence:
       - travel-agent-0-000008#0
-      - travel-agent-0-000011#6
       - travel-agent-0-000031#1
-  - rule: IF customer uh_huh, topic thousand THEN say anything_else
-    support: 3
-    probability: 0.5
-    alternatives:
-      is_there_anything_else_you_would: 0.5
+      - travel-agent-0-000070#8
+  - rule: IF customer uh_huh, topic ten THEN say anything_else
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000018#12
-      - travel-agent-0-000031#3
-      - travel-agent-0-000086#6
+      - travel-agent-0-000104#8
+      - travel-agent-0-000112#3
   - rule: IF customer i_see THEN say do_you_have_any_other_questions
     support: 5
     probability: 0.3846
@@ -3759,24 +3742,16 @@ rules:
       - travel-agent-0-000012#15
       - travel-agent-0-000019#18
       - travel-agent-0-000026#6
-  - rule: IF customer i_see, topic help THEN say anything_else
-    support: 3
-    probability: 0.6
+  - rule: IF customer i_see, topic survival THEN say anything_else
+    support: 2
+    probability: 0.5
     alternatives:
-      is_there_anything_else_you_would: 0.4
+      is_there_anything_else_you_would: 0.5
     source: compiled
     evidence:
-      - travel-agent-0-000012#15
       - travel-agent-0-000026#6
       - travel-agent-0-000029#10
-  - rule: IF customer i_see, topic thousand THEN say is_there_anything_else_you_would
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
       - travel-agent-0-000031#5
-      - travel-agent-0-000111#4
-      - travel-agent-0-000128#5
   - rule: IF customer okay_and_how_long_is_the THEN say that_is_ten_days
     support: 4
     probability: 0.3333
@@ -3789,16 +3764,26 @@ rules:
       - travel-agent-0-000006#4
       - travel-agent-0-000015#8
       - travel-agent-0-000024#11
-  - rule: IF customer okay_and_how_long_is_the, topic help THEN say fourteen_nights
+  - rule: IF customer okay_and_how_long_is_the, topic survival THEN say fourteen_nights
     support: 2
-    probability: 0.5
+    probability: 0.25
     alternatives:
-      that_is_ten_days: 0.5
+      it_lasts_fourteen_nights_just_so: 0.25
+      that_is_fourteen_nights: 0.25
+      that_is_ten_days: 0.25
     source: compiled
     evidence:
       - travel-agent-0-000006#4
       - travel-agent-0-000024#11
       - travel-agent-0-000041#4
+  - rule: IF customer okay_and_how_long_is_the, topic ten THEN say ten_days
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000079#5
+      - travel-agent-0-000089#10
+      - travel-agent-0-000103#10
   - rule: IF customer who_would_i_be_with_on THEN say a_group_of_eight_travelers_with
     support: 5
     probability: 0.3571
@@ -3811,16 +3796,16 @@ rules:
       - travel-agent-0-000001#11
       - travel-agent-0-000001#23
       - travel-agent-0-000019#5
-  - rule: IF customer who_would_i_be_with_on, topic icebergs THEN say it_is_about_a_hundred_passengers
-    support: 2
-    probability: 0.5
+  - rule: IF customer who_would_i_be_with_on, topic ten THEN say it_is_about_a_hundred_passengers
+    support: 4
+    probability: 0.5714
     alternatives:
-      it_is_about_a_hundred_passengers_2: 0.5
+      it_is_about_a_hundred_passengers_2: 0.4286
     source: compiled
     evidence:
+      - travel-agent-0-000019#5
       - travel-agent-0-000023#3
-      - travel-agent-0-000066#3
-      - travel-agent-0-000074#6
+      - travel-agent-0-000028#3
   - rule: IF customer what_do_i_get_with_that THEN say flights_the_camel_caravan_tent_camps
     support: 3
     probability: 0.3
@@ -3833,24 +3818,23 @@ rules:
       - travel-agent-0-000001#24
       - travel-agent-0-000002#1
       - travel-agent-0-000004#6
-  - rule: IF customer what_do_i_get_with_that, topic icebergs THEN say you_get_flights_a_central_hotel
-    support: 2
-    probability: 0.5
+  - rule: IF customer what_do_i_get_with_that, topic show THEN say you_get_flights_a_central_hotel
+    support: 3
+    probability: 0.6
     alternatives:
-      your_cabin_all_meals_and_the: 0.5
+      it_comes_with_flights_a_central: 0.4
     source: compiled
     evidence:
-      - travel-agent-0-000062#8
-      - travel-agent-0-000074#4
-      - travel-agent-0-000094#6
-  - rule: IF customer what_do_i_get_with_that, topic own THEN say it_comes_with_flights_a_central
+      - travel-agent-0-000040#16
+      - travel-agent-0-000112#11
+      - travel-agent-0-000139#7
+  - rule: IF customer what_do_i_get_with_that, topic ten THEN say your_cabin_all_meals_and_the
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - travel-agent-0-000040#16
-      - travel-agent-0-000139#7
-      - travel-agent-0-000144#9
+      - travel-agent-0-000062#8
+      - travel-agent-0-000094#6
   - rule: IF customer and_the_length_of_that_one THEN say it_lasts_five_nights
     support: 2
     probability: 0.25
@@ -3887,6 +3871,14 @@ rules:
       - travel-agent-0-000010#8
       - travel-agent-0-000012#12
       - travel-agent-0-000016#9
+  - rule: IF customer how_many_nights_is_that_trip, topic show THEN say it_lasts_five_nights
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000019#12
+      - travel-agent-0-000047#5
+      - travel-agent-0-000111#18
   - rule: IF customer who_else_goes_on_that_one THEN say a_group_of_eight_travelers_with
     support: 5
     probability: 0.3333
@@ -3899,6 +3891,24 @@ rules:
       - travel-agent-0-000002#9
       - travel-agent-0-000010#2
       - travel-agent-0-000024#9
+  - rule: IF customer who_else_goes_on_that_one, topic show THEN say you_travel_on_your_own_with
+    support: 5
+    probability: 0.7143
+    alternatives:
+      you_will_be_with_you_travel: 0.2857
+    source: compiled
+    evidence:
+      - travel-agent-0-000010#2
+      - travel-agent-0-000038#5
+      - travel-agent-0-000039#4
+  - rule: IF customer who_else_goes_on_that_one, topic ten THEN say it_is_about_a_hundred_passengers
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000002#9
+      - travel-agent-0-000078#17
+      - travel-agent-0-000176#6
   - rule: IF customer i_ll_come_back_later THEN say of_course_here_is_a_brochure
     support: 6
     probability: 0.4
@@ -3922,23 +3932,7 @@ rules:
       - travel-agent-0-000002#5
       - travel-agent-0-000007#1
       - travel-agent-0-000018#11
-  - rule: IF customer what_is_included_in_that_one, topic thousand THEN say it_costs_eight_thousand_dollars
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000018#11
-      - travel-agent-0-000055#10
-      - travel-agent-0-000088#7
-  - rule: IF customer what_is_included_in_that_one, topic icebergs THEN say your_cabin_all_meals_and_the
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000075#4
-      - travel-agent-0-000134#7
-      - travel-agent-0-000179#12
-  - rule: IF customer what_is_included_in_that_one, topic own THEN say that_includes_flights_a_central_hotel
+  - rule: IF customer what_is_included_in_that_one, topic show THEN say that_includes_flights_a_central_hotel
     support: 2
     probability: 1.0
     source: compiled
@@ -3946,6 +3940,17 @@ rules:
       - travel-agent-0-000002#5
       - travel-agent-0-000180#8
       - travel-agent-0-000191#5
+  - rule: IF customer what_is_included_in_that_one, topic ten THEN say it_costs_eight_thousand_dollars
+    support: 2
+    probability: 0.3333
+    alternatives:
+      you_get_your_cabin_all_meals: 0.3333
+      your_cabin_all_meals_and_the: 0.3333
+    source: compiled
+    evidence:
+      - travel-agent-0-000018#11
+      - travel-agent-0-000075#4
+      - travel-agent-0-000088#7
   - rule: IF customer what_trips_do_you_have THEN say we_have_three_packages_the_sahara
     support: 9
     probability: 0.4286
@@ -3980,14 +3985,14 @@ rules:
       - travel-agent-0-000015#5
       - travel-agent-0-000042#6
       - travel-agent-0-000050#2
-  - rule: IF customer what_is_there_to_do_on, topic icebergs THEN say penguin_watching_kayaking_among_icebergs_and
+  - rule: IF customer what_is_there_to_do_on, topic ten THEN say penguin_watching_kayaking_among_icebergs_and
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000102#9
-      - travel-agent-0-000116#10
       - travel-agent-0-000121#7
+      - travel-agent-0-000161#4
   - rule: IF customer i_need_some_time_to_decide THEN say sure_come_back_any_time
     support: 6
     probability: 0.6
@@ -3998,6 +4003,14 @@ rules:
       - travel-agent-0-000001#0
       - travel-agent-0-000011#8
       - travel-agent-0-000024#6
+  - rule: IF customer i_need_some_time_to_decide, topic wonderful THEN say no_problem_take_your_time
+    support: 4
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000011#8
+      - travel-agent-0-000103#12
+      - travel-agent-0-000109#11
   - rule: IF customer i_haven_t_decided_anything_yet THEN say great_let_me_help_you_with
     support: 5
     probability: 0.4167
@@ -4021,22 +4034,22 @@ rules:
       - travel-agent-0-000001#21
       - travel-agent-0-000012#3
       - travel-agent-0-000019#13
-  - rule: IF customer where_exactly_is_that, topic help THEN say the_sahara_desert_in_morocco_starting_2
+  - rule: IF customer where_exactly_is_that, topic show THEN say central_london_in_england
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - travel-agent-0-000012#3
-      - travel-agent-0-000118#4
-      - travel-agent-0-000122#8
-  - rule: IF customer where_exactly_is_that, topic icebergs THEN say you_would_be_in_the_antarctic
+      - travel-agent-0-000111#13
+      - travel-agent-0-000120#25
+      - travel-agent-0-000136#2
+  - rule: IF customer where_exactly_is_that, topic ten THEN say you_would_be_in_the_antarctic
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - travel-agent-0-000021#10
       - travel-agent-0-000023#7
       - travel-agent-0-000146#6
-      - travel-agent-0-000148#6
   - rule: IF customer can_you_tell_me_more_about THEN say the_sahara_desert_trip_takes_you
     support: 6
     probability: 0.4286
@@ -4068,16 +4081,25 @@ rules:
       - travel-agent-0-000009#4
       - travel-agent-0-000078#2
       - travel-agent-0-000088#8
-  - rule: IF customer hmm_okay, topic own THEN say is_there_anything_else_you_would
+  - rule: IF customer hmm_okay, topic show THEN say anything_else
     support: 3
-    probability: 0.6
+    probability: 0.375
     alternatives:
-      anything_else: 0.4
+      do_you_have_any_other_questions: 0.375
+      is_there_anything_else_you_would: 0.25
     source: compiled
     evidence:
+      - travel-agent-0-000014#5
       - travel-agent-0-000046#4
       - travel-agent-0-000051#7
-      - travel-agent-0-000056#18
+  - rule: IF customer hmm_okay, topic ten THEN say is_there_anything_else_you_would
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000078#5
+      - travel-agent-0-000095#2
+      - travel-agent-0-000141#5
   - rule: IF customer i_m_looking_for_a_crazy THEN say okay_i_see
     support: 6
     probability: 0.4286
@@ -4101,6 +4123,22 @@ rules:
       - travel-agent-0-000000#4
       - travel-agent-0-000022#11
       - travel-agent-0-000023#15
+  - rule: IF customer will_there_be_other_people_on, topic survival THEN say you_will_be_with_a_group
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000082#3
+      - travel-agent-0-000090#11
+      - travel-agent-0-000164#3
+  - rule: IF customer will_there_be_other_people_on, topic show THEN say you_travel_on_your_own_with
+    support: 5
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000056#19
+      - travel-agent-0-000117#2
+      - travel-agent-0-000140#8
   - rule: IF customer what_is_the_price_of_that THEN say that_is_three_thousand_dollars_which
     support: 4
     probability: 0.3333
@@ -4113,6 +4151,24 @@ rules:
       - travel-agent-0-000010#4
       - travel-agent-0-000022#8
       - travel-agent-0-000024#10
+  - rule: IF customer what_is_the_price_of_that, topic help THEN say that_is_three_thousand_dollars_so
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000024#10
+      - travel-agent-0-000055#11
+      - travel-agent-0-000079#4
+  - rule: IF customer what_is_the_price_of_that, topic show THEN say the_price_is_twelve_hundred_dollars
+    support: 3
+    probability: 0.6
+    alternatives:
+      that_is_twelve_hundred_dollars_which: 0.4
+    source: compiled
+    evidence:
+      - travel-agent-0-000010#4
+      - travel-agent-0-000050#6
+      - travel-agent-0-000142#6
   - rule: IF customer let_me_think_it_over THEN say sure_come_back_any_time
     support: 6
     probability: 0.375
@@ -4137,14 +4193,24 @@ rules:
       - travel-agent-0-000001#26
       - travel-agent-0-000013#2
       - travel-agent-0-000040#24
-  - rule: IF customer does_that_trip_include_meals, topic own THEN say you_get_flights_a_central_hotel
+  - rule: IF customer does_that_trip_include_meals, topic survival THEN say it_comes_with_flights_the_camel
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - travel-agent-0-000001#26
+      - travel-agent-0-000142#12
+      - travel-agent-0-000173#10
+  - rule: IF customer does_that_trip_include_meals, topic show THEN say flights_a_central_hotel_and_one
+    support: 2
+    probability: 0.5
+    alternatives:
+      you_get_flights_a_central_hotel: 0.5
+    source: compiled
+    evidence:
       - travel-agent-0-000055#7
       - travel-agent-0-000056#12
-      - travel-agent-0-000080#4
+      - travel-agent-0-000072#5
   - rule: IF customer my_budget_is_pretty_small THEN say great_let_me_help_you_with
     support: 3
     probability: 0.375
@@ -4168,13 +4234,24 @@ rules:
       - travel-agent-0-000024#1
       - travel-agent-0-000025#3
       - travel-agent-0-000038#3
-  - rule: IF customer so_where_is_that_one, topic own THEN say it_goes_to_central_london_in
+  - rule: IF customer so_where_is_that_one, topic show THEN say it_goes_to_central_london_in
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000038#7
       - travel-agent-0-000040#12
+      - travel-agent-0-000100#10
+  - rule: IF customer so_where_is_that_one, topic ten THEN say the_antarctic_peninsula_sailing_from_ushuaia
+    support: 3
+    probability: 0.6
+    alternatives:
+      that_is_central_london_in_england_2: 0.4
+    source: compiled
+    evidence:
+      - travel-agent-0-000024#1
+      - travel-agent-0-000025#3
+      - travel-agent-0-000071#8
   - rule: IF customer okay THEN say anything_else
     support: 7
     probability: 0.3889
@@ -4186,13 +4263,14 @@ rules:
       - travel-agent-0-000001#17
       - travel-agent-0-000002#8
       - travel-agent-0-000016#5
-  - rule: IF customer okay, topic icebergs THEN say do_you_have_any_other_questions
+  - rule: IF customer okay, topic survival THEN say do_you_have_any_other_questions
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - travel-agent-0-000002#8
-      - travel-agent-0-000101#3
+      - travel-agent-0-000016#5
+      - travel-agent-0-000078#15
+      - travel-agent-0-000182#6
   - rule: IF customer what_vacations_do_you_have THEN say there_are_three_trips_the_sahara
     support: 8
     probability: 0.4706
@@ -4216,6 +4294,22 @@ rules:
       - travel-agent-0-000012#11
       - travel-agent-0-000015#13
       - travel-agent-0-000018#8
+  - rule: IF customer what_can_i_do_on_that, topic survival THEN say you_can_enjoy_camel_trekking_sandboarding_3
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000012#11
+      - travel-agent-0-000051#12
+      - travel-agent-0-000142#11
+  - rule: IF customer what_can_i_do_on_that, topic show THEN say there_is_museums_a_west_end_2
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000053#12
+      - travel-agent-0-000096#9
+      - travel-agent-0-000120#29
   - rule: IF customer so_what_would_i_do_on THEN say there_is_museums_a_west_end
     support: 5
     probability: 0.4545
@@ -4228,6 +4322,24 @@ rules:
       - travel-agent-0-000022#4
       - travel-agent-0-000024#4
       - travel-agent-0-000034#4
+  - rule: IF customer so_what_would_i_do_on, topic survival THEN say you_can_enjoy_camel_trekking_sandboarding_2
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000037#15
+      - travel-agent-0-000078#23
+      - travel-agent-0-000111#7
+  - rule: IF customer so_what_would_i_do_on, topic ten THEN say penguin_watching_kayaking_among_icebergs_and
+    support: 2
+    probability: 0.5
+    alternatives:
+      you_can_enjoy_penguin_watching_kayaking: 0.5
+    source: compiled
+    evidence:
+      - travel-agent-0-000022#4
+      - travel-agent-0-000095#5
+      - travel-agent-0-000112#5
   - rule: IF customer i_d_like_to_book_the THEN say wonderful_let_s_get_you_booked
     support: 7
     probability: 0.4375
@@ -4250,6 +4362,17 @@ rules:
       - travel-agent-0-000009#5
       - travel-agent-0-000015#2
       - travel-agent-0-000022#15
+  - rule: IF customer i_m_interested_in_the_desert, topic help THEN say the_sahara_desert_trip_goes_to
+    support: 3
+    probability: 0.4286
+    alternatives:
+      sure_the_sahara_desert_trip_visits: 0.2857
+      the_antarctic_cruise_goes_to_the: 0.2857
+    source: compiled
+    evidence:
+      - travel-agent-0-000009#5
+      - travel-agent-0-000015#2
+      - travel-agent-0-000107#3
   - rule: IF customer uh_where_would_that_trip_take THEN say you_would_be_in_the_antarctic
     support: 3
     probability: 0.6
@@ -4260,6 +4383,14 @@ rules:
       - travel-agent-0-000040#23
       - travel-agent-0-000051#5
       - travel-agent-0-000060#6
+  - rule: IF customer uh_where_would_that_trip_take, topic show THEN say that_is_central_london_in_england_2
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000051#5
+      - travel-agent-0-000112#7
+      - travel-agent-0-000120#27
   - rule: IF customer um_how_long_would_the_trip THEN say five_nights
     support: 2
     probability: 0.25
@@ -4272,16 +4403,14 @@ rules:
       - travel-agent-0-000002#2
       - travel-agent-0-000015#3
       - travel-agent-0-000018#3
-  - rule: IF customer um_how_long_would_the_trip, topic own THEN say it_lasts_five_nights
+  - rule: IF customer um_how_long_would_the_trip, topic survival THEN say the_trip_is_fourteen_nights
     support: 2
-    probability: 0.5
-    alternatives:
-      that_is_five_nights: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - travel-agent-0-000002#2
-      - travel-agent-0-000053#8
-      - travel-agent-0-000126#6
+      - travel-agent-0-000015#3
+      - travel-agent-0-000018#3
+      - travel-agent-0-000067#3
   - rule: IF customer let_s_book_the_sahara THEN say great_choice_i_ll_book_it
     support: 4
     probability: 0.4
@@ -4313,6 +4442,14 @@ rules:
       - travel-agent-0-000001#4
       - travel-agent-0-000033#4
       - travel-agent-0-000087#5
+  - rule: IF customer will_there_be_other_people_on_2, topic show THEN say you_travel_on_your_own_with
+    support: 4
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000112#8
+      - travel-agent-0-000142#2
+      - travel-agent-0-000155#6
   - rule: IF customer so_uh_what_does_that_trip THEN say it_costs_twelve_hundred_dollars
     support: 2
     probability: 0.25
@@ -4325,14 +4462,21 @@ rules:
       - travel-agent-0-000001#28
       - travel-agent-0-000018#10
       - travel-agent-0-000036#4
-  - rule: IF customer so_uh_what_does_that_trip, topic icebergs THEN say that_is_eight_thousand_dollars
+  - rule: IF customer so_uh_what_does_that_trip, topic survival THEN say that_is_three_thousand_dollars
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000001#28
+      - travel-agent-0-000066#10
+      - travel-agent-0-000111#8
+  - rule: IF customer so_uh_what_does_that_trip, topic ten THEN say that_is_eight_thousand_dollars
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000089#8
       - travel-agent-0-000094#12
-      - travel-agent-0-000111#8
   - rule: IF customer what_can_i_do_on_the THEN say the_highlights_are_penguin_watching_kayaking
     support: 3
     probability: 0.4286
@@ -4344,16 +4488,22 @@ rules:
       - travel-agent-0-000001#36
       - travel-agent-0-000008#5
       - travel-agent-0-000029#11
-  - rule: IF customer what_can_i_do_on_the, topic help THEN say there_is_camel_trekking_sandboarding_and
+  - rule: IF customer what_can_i_do_on_the, topic survival THEN say there_is_camel_trekking_sandboarding_and
     support: 2
-    probability: 0.5
-    alternatives:
-      there_is_museums_a_west_end_2: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - travel-agent-0-000008#5
       - travel-agent-0-000029#11
+      - travel-agent-0-000152#1
+      - travel-agent-0-000183#18
+  - rule: IF customer what_can_i_do_on_the, topic show THEN say there_is_museums_a_west_end_2
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000001#36
       - travel-agent-0-000122#3
+      - travel-agent-0-000157#3
   - rule: IF customer tell_me_about_the_antarctic_cruise THEN say the_antarctic_cruise_goes_to_the
     support: 3
     probability: 0.5
@@ -4364,6 +4514,13 @@ rules:
       - travel-agent-0-000006#5
       - travel-agent-0-000017#3
       - travel-agent-0-000023#2
+  - rule: IF customer tell_me_about_the_antarctic_cruise, topic show THEN say the_antarctic_cruise_takes_you_to
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000070#13
+      - travel-agent-0-000147#5
   - rule: IF customer and_the_length_of_the_trip THEN say five_nights
     support: 2
     probability: 0.25
@@ -4376,14 +4533,24 @@ rules:
       - travel-agent-0-000008#7
       - travel-agent-0-000060#8
       - travel-agent-0-000072#12
-  - rule: IF customer and_the_length_of_the_trip, topic help THEN say the_trip_is_fourteen_nights
+  - rule: IF customer and_the_length_of_the_trip, topic survival THEN say that_is_fourteen_nights
+    support: 2
+    probability: 0.5
+    alternatives:
+      the_trip_is_fourteen_nights: 0.5
+    source: compiled
+    evidence:
+      - travel-agent-0-000060#8
+      - travel-agent-0-000072#12
+      - travel-agent-0-000084#8
+  - rule: IF customer and_the_length_of_the_trip, topic show THEN say it_lasts_fourteen_nights
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - travel-agent-0-000072#12
-      - travel-agent-0-000084#8
-      - travel-agent-0-000095#3
+      - travel-agent-0-000008#7
+      - travel-agent-0-000120#14
+      - travel-agent-0-000150#6
   - rule: IF customer i_ll_think_about_it THEN say no_problem_take_your_time
     support: 5
     probability: 0.4167
@@ -4424,6 +4591,14 @@ rules:
       - travel-agent-0-000022#16
       - travel-agent-0-000040#19
       - travel-agent-0-000049#6
+  - rule: IF customer how_much_is_that, topic help THEN say that_is_three_thousand_dollars_so
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000072#4
+      - travel-agent-0-000114#10
+      - travel-agent-0-000137#8
   - rule: IF customer what_is_included_in_the_london THEN say flights_a_central_hotel_and_one
     support: 2
     probability: 0.3333
@@ -4435,14 +4610,22 @@ rules:
       - travel-agent-0-000023#19
       - travel-agent-0-000030#3
       - travel-agent-0-000064#2
-  - rule: IF customer what_is_included_in_the_london, topic icebergs THEN say your_cabin_all_meals_and_the
+  - rule: IF customer what_is_included_in_the_london, topic survival THEN say you_get_flights_a_central_hotel
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - travel-agent-0-000023#19
+      - travel-agent-0-000064#2
+      - travel-agent-0-000182#16
+  - rule: IF customer what_is_included_in_the_london, topic ten THEN say your_cabin_all_meals_and_the
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000104#4
       - travel-agent-0-000117#4
       - travel-agent-0-000118#9
-      - travel-agent-0-000134#10
   - rule: IF customer so_um_the_sahara_desert_what THEN say the_sahara_desert_trip_takes_you
     support: 6
     probability: 0.5455
@@ -4484,6 +4667,14 @@ rules:
       - travel-agent-0-000012#9
       - travel-agent-0-000023#14
       - travel-agent-0-000026#9
+  - rule: IF customer uh_where_would_this_package_take, topic ten THEN say that_is_the_antarctic_peninsula_sailing
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000023#14
+      - travel-agent-0-000141#7
+      - travel-agent-0-000188#3
   - rule: IF customer is_it_a_group_trip THEN say a_group_of_eight_travelers_with
     support: 3
     probability: 0.3333
@@ -4495,15 +4686,7 @@ rules:
       - travel-agent-0-000002#3
       - travel-agent-0-000016#4
       - travel-agent-0-000034#3
-  - rule: IF customer is_it_a_group_trip, topic help THEN say it_is_about_a_hundred_passengers
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000071#6
-      - travel-agent-0-000095#4
-      - travel-agent-0-000171#8
-  - rule: IF customer is_it_a_group_trip, topic own THEN say you_travel_on_your_own_with
+  - rule: IF customer is_it_a_group_trip, topic show THEN say you_travel_on_your_own_with
     support: 3
     probability: 1.0
     source: compiled
@@ -4511,6 +4694,14 @@ rules:
       - travel-agent-0-000002#3
       - travel-agent-0-000034#3
       - travel-agent-0-000173#8
+  - rule: IF customer is_it_a_group_trip, topic ten THEN say it_is_about_a_hundred_passengers
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000095#4
+      - travel-agent-0-000117#8
+      - travel-agent-0-000172#3
   - rule: IF customer okay_how_much_is_the_trip THEN say it_costs_twelve_hundred_dollars
     support: 3
     probability: 0.3333
@@ -4523,22 +4714,17 @@ rules:
       - travel-agent-0-000001#18
       - travel-agent-0-000001#19
       - travel-agent-0-000053#5
-  - rule: IF customer okay_how_much_is_the_trip, topic help THEN say that_is_twelve_hundred_dollars_which
+  - rule: IF customer okay_how_much_is_the_trip, topic help THEN say that_is_three_thousand_dollars_so
     support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000114#2
-      - travel-agent-0-000149#5
-      - travel-agent-0-000176#3
-  - rule: IF customer okay_how_much_is_the_trip, topic thousand THEN say that_is_three_thousand_dollars_so
-    support: 2
-    probability: 1.0
+    probability: 0.3333
+    alternatives:
+      that_is_twelve_hundred_dollars_which: 0.3333
+      three_thousand_dollars_in_total_which: 0.3333
     source: compiled
     evidence:
       - travel-agent-0-000001#18
       - travel-agent-0-000001#19
-      - travel-agent-0-000162#5
+      - travel-agent-0-000114#2
   - rule: IF customer who_else_goes_on_the_trip THEN say you_travel_on_your_own_with
     support: 3
     probability: 0.2727
@@ -4551,14 +4737,23 @@ rules:
       - travel-agent-0-000000#7
       - travel-agent-0-000015#4
       - travel-agent-0-000035#4
-  - rule: IF customer who_else_goes_on_the_trip, topic icebergs THEN say you_will_be_with_a_group
+  - rule: IF customer who_else_goes_on_the_trip, topic survival THEN say a_group_of_eight_travelers_with
+    support: 2
+    probability: 0.5
+    alternatives:
+      you_will_be_with_a_group: 0.5
+    source: compiled
+    evidence:
+      - travel-agent-0-000049#4
+      - travel-agent-0-000051#14
+      - travel-agent-0-000055#12
+  - rule: IF customer who_else_goes_on_the_trip, topic ten THEN say it_is_about_a_hundred_passengers
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - travel-agent-0-000035#4
       - travel-agent-0-000049#3
-      - travel-agent-0-000049#4
-      - travel-agent-0-000051#14
   - rule: IF customer so_uh_what_does_the_trip THEN say that_is_three_thousand_dollars
     support: 3
     probability: 0.6
@@ -4569,6 +4764,14 @@ rules:
       - travel-agent-0-000010#6
       - travel-agent-0-000034#6
       - travel-agent-0-000043#8
+  - rule: IF customer so_uh_what_does_the_trip, topic ten THEN say eight_thousand_dollars_in_total
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000043#8
+      - travel-agent-0-000117#3
+      - travel-agent-0-000134#8
   - rule: IF customer what_activities_are_there_on_the THEN say there_is_museums_a_west_end
     support: 4
     probability: 0.6667
@@ -4591,6 +4794,24 @@ rules:
       - travel-agent-0-000012#8
       - travel-agent-0-000016#8
       - travel-agent-0-000023#9
+  - rule: IF customer what_is_the_price_of_the, topic help THEN say that_is_three_thousand_dollars_so
+    support: 2
+    probability: 0.5
+    alternatives:
+      that_is_three_thousand_dollars_which: 0.5
+    source: compiled
+    evidence:
+      - travel-agent-0-000146#2
+      - travel-agent-0-000162#6
+      - travel-agent-0-000166#6
+  - rule: IF customer what_is_the_price_of_the, topic ten THEN say the_price_is_eight_thousand_dollars
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000023#9
+      - travel-agent-0-000078#13
+      - travel-agent-0-000117#15
   - rule: IF customer tell_me_about_the_sahara_desert THEN say sure_the_sahara_desert_trip_visits
     support: 3
     probability: 0.5
@@ -4611,14 +4832,6 @@ rules:
       - travel-agent-0-000010#7
       - travel-agent-0-000022#13
       - travel-agent-0-000054#11
-  - rule: IF customer where_does_that_one_go, topic thousand THEN say the_sahara_desert_in_morocco_starting
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000066#14
-      - travel-agent-0-000074#11
-      - travel-agent-0-000111#6
   - rule: IF customer where_does_the_trip_go THEN say that_is_central_london_in_england
     support: 3
     probability: 0.6
@@ -4627,6 +4840,13 @@ rules:
     source: compiled
     evidence:
       - travel-agent-0-000043#9
+      - travel-agent-0-000053#6
+      - travel-agent-0-000067#10
+  - rule: IF customer where_does_the_trip_go, topic show THEN say it_goes_to_central_london_in_2
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
       - travel-agent-0-000053#6
       - travel-agent-0-000067#10
   - rule: IF customer where_exactly_is_this_one THEN say that_is_the_antarctic_peninsula_sailing
@@ -4665,7 +4885,7 @@ rules:
       - travel-agent-0-000001#25
       - travel-agent-0-000001#33
       - travel-agent-0-000006#2
-  - rule: IF customer who_would_i_be_with_on_2, topic own THEN say you_travel_on_your_own_with
+  - rule: IF customer who_would_i_be_with_on_2, topic show THEN say you_travel_on_your_own_with
     support: 3
     probability: 1.0
     source: compiled
@@ -4673,6 +4893,13 @@ rules:
       - travel-agent-0-000001#33
       - travel-agent-0-000105#4
       - travel-agent-0-000190#6
+  - rule: IF customer who_would_i_be_with_on_2, topic ten THEN say it_is_about_a_hundred_passengers
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000026#1
+      - travel-agent-0-000086#8
   - rule: IF customer will_there_be_other_people_on_3 THEN say you_travel_on_your_own_with
     support: 3
     probability: 0.6
@@ -4683,6 +4910,14 @@ rules:
       - travel-agent-0-000015#14
       - travel-agent-0-000037#12
       - travel-agent-0-000056#7
+  - rule: IF customer will_there_be_other_people_on_3, topic survival THEN say you_will_be_with_a_group
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000037#12
+      - travel-agent-0-000078#19
+      - travel-agent-0-000100#5
   - rule: IF customer tell_me_about_the_london_trip THEN say sure_the_london_trip_visits_central
     support: 5
     probability: 0.5
@@ -4695,10 +4930,8 @@ rules:
       - travel-agent-0-000048#9
       - travel-agent-0-000053#2
   - rule: IF customer tell_me_about_the_london_trip, topic help THEN say the_antarctic_cruise_takes_you_to
-    support: 3
-    probability: 0.6
-    alternatives:
-      sure_the_london_trip_visits_central: 0.4
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000053#2
@@ -4716,14 +4949,6 @@ rules:
       - travel-agent-0-000025#2
       - travel-agent-0-000028#9
       - travel-agent-0-000057#4
-  - rule: IF customer can_you_tell_me_more_about_2, topic icebergs THEN say sure_the_antarctic_cruise_visits_the
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000025#2
-      - travel-agent-0-000057#4
-      - travel-agent-0-000157#5
   - rule: IF customer let_s_book_the_trip_to THEN say wonderful_let_s_get_you_booked
     support: 6
     probability: 0.5455
@@ -4775,22 +5000,21 @@ rules:
       - travel-agent-0-000012#16
       - travel-agent-0-000023#5
       - travel-agent-0-000037#14
-  - rule: IF customer how_much_does_that_cost, topic icebergs THEN say that_is_eight_thousand_dollars
+  - rule: IF customer how_much_does_that_cost, topic survival THEN say that_is_three_thousand_dollars
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - travel-agent-0-000023#5
-      - travel-agent-0-000153#6
-      - travel-agent-0-000181#10
-  - rule: IF customer how_much_does_that_cost, topic own THEN say the_price_is_twelve_hundred_dollars
+      - travel-agent-0-000037#14
+      - travel-agent-0-000182#12
+  - rule: IF customer how_much_does_that_cost, topic show THEN say the_price_is_twelve_hundred_dollars
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - travel-agent-0-000012#16
       - travel-agent-0-000051#3
       - travel-agent-0-000056#9
-      - travel-agent-0-000090#3
   - rule: IF customer so_what_would_i_do_on_2 THEN say there_is_museums_a_west_end
     support: 2
     probability: 1.0
@@ -4827,6 +5051,13 @@ rules:
       - travel-agent-0-000021#5
       - travel-agent-0-000043#11
       - travel-agent-0-000062#7
+  - rule: IF customer where_does_this_package_go, topic survival THEN say it_goes_to_the_sahara_desert
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000133#9
+      - travel-agent-0-000171#7
   - rule: IF customer um_how_long_would_that_one THEN say five_nights
     support: 2
     probability: 0.5
@@ -4837,14 +5068,6 @@ rules:
       - travel-agent-0-000024#5
       - travel-agent-0-000035#5
       - travel-agent-0-000103#8
-  - rule: IF customer um_how_long_would_that_one, topic own THEN say that_is_five_nights
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000103#8
-      - travel-agent-0-000132#4
-      - travel-agent-0-000151#8
   - rule: IF customer who_would_i_be_with_on_3 THEN say you_travel_on_your_own_with
     support: 3
     probability: 0.6
@@ -4855,6 +5078,14 @@ rules:
       - travel-agent-0-000012#7
       - travel-agent-0-000053#4
       - travel-agent-0-000058#10
+  - rule: IF customer who_would_i_be_with_on_3, topic survival THEN say a_group_of_eight_travelers_with
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000012#7
+      - travel-agent-0-000066#9
+      - travel-agent-0-000111#3
   - rule: IF customer what_comes_with_the_trip THEN say flights_the_camel_caravan_tent_camps
     support: 4
     probability: 1.0
@@ -4883,14 +5114,14 @@ rules:
       - travel-agent-0-000023#8
       - travel-agent-0-000051#9
       - travel-agent-0-000066#6
-  - rule: IF customer what_do_i_get_with_this, topic icebergs THEN say that_includes_flights_the_camel_caravan
+  - rule: IF customer what_do_i_get_with_this, topic survival THEN say that_includes_flights_the_camel_caravan
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - travel-agent-0-000023#8
       - travel-agent-0-000051#9
       - travel-agent-0-000066#6
+      - travel-agent-0-000134#17
   - rule: IF customer what_about_the_sahara_desert THEN say sure_the_sahara_desert_trip_visits
     support: 3
     probability: 0.4286
@@ -4913,6 +5144,14 @@ rules:
       - travel-agent-0-000003#2
       - travel-agent-0-000032#2
       - travel-agent-0-000087#3
+  - rule: IF customer i_m_interested_in_london, topic help THEN say the_london_trip_takes_you_to
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000003#2
+      - travel-agent-0-000106#3
+      - travel-agent-0-000110#2
   - rule: IF customer i_m_not_sure_what_i THEN say great_let_me_help_you_with
     support: 3
     probability: 0.4286
@@ -4949,6 +5188,13 @@ rules:
       - travel-agent-0-000022#14
       - travel-agent-0-000036#5
       - travel-agent-0-000037#3
+  - rule: IF customer how_long_is_that_one, topic survival THEN say the_trip_is_fourteen_nights
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000078#20
+      - travel-agent-0-000179#28
   - rule: IF customer how_much_is_the_desert_package THEN say it_costs_three_thousand_dollars
     support: 2
     probability: 0.5
@@ -4969,14 +5215,14 @@ rules:
       - travel-agent-0-000015#7
       - travel-agent-0-000019#16
       - travel-agent-0-000022#2
-  - rule: IF customer what_is_included_in_this_package, topic icebergs THEN say your_cabin_all_meals_and_the
+  - rule: IF customer what_is_included_in_this_package, topic ten THEN say your_cabin_all_meals_and_the
     support: 3
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000022#2
       - travel-agent-0-000042#3
-      - travel-agent-0-000120#4
+      - travel-agent-0-000173#3
   - rule: IF customer what_do_i_get_with_the THEN say it_comes_with_flights_a_central
     support: 2
     probability: 1.0
@@ -5003,6 +5249,14 @@ rules:
       - travel-agent-0-000078#3
       - travel-agent-0-000083#3
       - travel-agent-0-000110#10
+  - rule: IF customer so_what_would_i_do_on_3, topic survival THEN say there_is_camel_trekking_sandboarding_and
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000110#10
+      - travel-agent-0-000148#3
+      - travel-agent-0-000178#11
   - rule: IF customer so_um_the_boat_cruise_to THEN say sure_the_antarctic_cruise_visits_the
     support: 4
     probability: 1.0
@@ -5021,6 +5275,14 @@ rules:
       - travel-agent-0-000036#2
       - travel-agent-0-000052#5
       - travel-agent-0-000063#2
+  - rule: IF customer what_about_the_desert, topic help THEN say the_london_trip_takes_you_to
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000063#2
+      - travel-agent-0-000079#2
+      - travel-agent-0-000099#2
   - rule: IF customer how_much_does_this_package_cost THEN say it_costs_twelve_hundred_dollars
     support: 2
     probability: 0.5
@@ -5031,13 +5293,13 @@ rules:
       - travel-agent-0-000001#32
       - travel-agent-0-000040#9
       - travel-agent-0-000071#9
-  - rule: IF customer how_much_does_this_package_cost, topic thousand THEN say that_is_three_thousand_dollars
+  - rule: IF customer how_much_does_this_package_cost, topic survival THEN say that_is_three_thousand_dollars
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - travel-agent-0-000071#9
       - travel-agent-0-000109#4
+      - travel-agent-0-000130#10
       - travel-agent-0-000158#9
   - rule: IF customer okay_how_much_is_this_package THEN say three_thousand_dollars_in_total
     support: 2
@@ -5057,6 +5319,14 @@ rules:
       - travel-agent-0-000047#3
       - travel-agent-0-000067#8
       - travel-agent-0-000072#11
+  - rule: IF customer who_else_goes_on_this_one, topic show THEN say it_is_you_travel_on_your
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000047#3
+      - travel-agent-0-000067#8
+      - travel-agent-0-000116#5
   - rule: IF customer what_can_i_do_on_that_2 THEN say there_is_museums_a_west_end
     support: 3
     probability: 0.6
@@ -5081,6 +5351,16 @@ rules:
     alternatives:
       there_is_camel_trekking_sandboarding_and: 0.3333
       you_can_enjoy_camel_trekking_sandboarding_3: 0.3333
+    source: compiled
+    evidence:
+      - travel-agent-0-000010#9
+      - travel-agent-0-000017#7
+      - travel-agent-0-000096#4
+  - rule: IF customer so_what_would_i_do_on_4, topic survival THEN say there_is_camel_trekking_sandboarding_and
+    support: 2
+    probability: 0.5
+    alternatives:
+      you_can_enjoy_camel_trekking_sandboarding_3: 0.5
     source: compiled
     evidence:
       - travel-agent-0-000010#9
@@ -5122,14 +5402,14 @@ rules:
       - travel-agent-0-000022#7
       - travel-agent-0-000024#7
       - travel-agent-0-000065#3
-  - rule: IF customer so_where_is_it, topic thousand THEN say it_goes_to_the_sahara_desert
+  - rule: IF customer so_where_is_it, topic survival THEN say it_goes_to_the_sahara_desert
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - travel-agent-0-000022#7
-      - travel-agent-0-000024#7
       - travel-agent-0-000131#5
+      - travel-agent-0-000169#3
+      - travel-agent-0-000180#5
   - rule: IF customer how_much_does_the_trip_cost THEN say that_is_eight_thousand_dollars
     support: 2
     probability: 1.0
@@ -5156,7 +5436,7 @@ rules:
       - travel-agent-0-000012#13
       - travel-agent-0-000019#9
       - travel-agent-0-000061#4
-  - rule: IF customer so_um_the_london_trip_what, topic icebergs THEN say sure_the_london_trip_visits_central
+  - rule: IF customer so_um_the_london_trip_what, topic ten THEN say sure_the_london_trip_visits_central
     support: 2
     probability: 1.0
     source: compiled
@@ -5184,6 +5464,13 @@ rules:
       - travel-agent-0-000076#4
       - travel-agent-0-000085#2
       - travel-agent-0-000091#3
+  - rule: IF customer what_about_the_london_package, topic survival THEN say the_london_trip_takes_you_to
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000093#6
+      - travel-agent-0-000188#7
   - rule: IF customer what_about_the_antarctica_trip THEN say the_antarctic_cruise_takes_you_to
     support: 3
     probability: 1.0
@@ -5234,6 +5521,14 @@ rules:
       - travel-agent-0-000004#13
       - travel-agent-0-000019#10
       - travel-agent-0-000050#3
+  - rule: IF customer so_um_the_desert_package_what, topic help THEN say the_sahara_desert_trip_takes_you
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000004#13
+      - travel-agent-0-000059#5
+      - travel-agent-0-000124#3
   - rule: IF customer so_um_the_city_break_in THEN say sure_the_london_trip_visits_central
     support: 2
     probability: 1.0
@@ -5342,49 +5637,48 @@ rules:
     source: compiled
     evidence:
       - travel-agent-0-000007#0
-      - travel-agent-0-000010#1
-      - travel-agent-0-000017#8
-  - rule: IF unknown, topic help THEN say good_morning_what_can_i_do
+      - travel-agent-0-000030#7
+      - travel-agent-0-000033#7
+  - rule: IF unknown, topic survival THEN say fourteen_nights
     support: 6
-    probability: 0.0968
+    probability: 0.1935
     source: compiled
     evidence:
       - travel-agent-0-000001#14
-      - travel-agent-0-000004#3
-      - travel-agent-0-000006#0
-  - rule: IF unknown, topic thousand THEN say you_will_be_with_a_group_2
-    support: 3
-    probability: 0.2308
+      - travel-agent-0-000011#7
+      - travel-agent-0-000012#5
+  - rule: IF unknown, topic help THEN say good_morning_what_can_i_do
+    support: 6
+    probability: 0.1538
     alternatives:
-      is_there_anything_else_you_would: 0.1538
-      it_costs_three_thousand_dollars: 0.1538
-      the_sahara_desert_in_morocco_starting: 0.1538
+      hi_how_can_i_help: 0.1026
+      the_sahara_desert_trip_takes_you: 0.1026
+      there_are_three_trips_the_sahara: 0.1026
     source: compiled
     evidence:
       - travel-agent-0-000001#9
       - travel-agent-0-000001#20
+      - travel-agent-0-000006#0
+  - rule: IF unknown, topic show THEN say there_is_museums_a_west_end
+    support: 6
+    probability: 0.2609
+    alternatives:
+      you_travel_on_your_own_with: 0.1739
+      do_you_have_any_other_questions: 0.1304
+    source: compiled
+    evidence:
+      - travel-agent-0-000010#1
       - travel-agent-0-000014#6
-  - rule: IF unknown, topic icebergs THEN say penguin_watching_kayaking_among_icebergs_and
-    support: 4
-    probability: 0.3636
-    alternatives:
-      it_is_about_a_hundred_passengers: 0.2727
-      sure_the_antarctic_cruise_visits_the: 0.1818
-      the_trip_is_fourteen_nights: 0.1818
-    source: compiled
-    evidence:
-      - travel-agent-0-000005#1
-      - travel-agent-0-000012#5
-      - travel-agent-0-000018#9
-  - rule: IF unknown, topic own THEN say you_travel_on_your_own_with
-    support: 4
-    probability: 0.2667
-    alternatives:
-      do_you_have_any_other_questions: 0.2
-      is_there_anything_else_you_would: 0.1333
-      it_comes_with_flights_a_central: 0.1333
-    source: compiled
-    evidence:
       - travel-agent-0-000015#6
-      - travel-agent-0-000019#3
-      - travel-agent-0-000029#5
+  - rule: IF unknown, topic ten THEN say it_is_about_a_hundred_passengers
+    support: 4
+    probability: 0.3333
+    alternatives:
+      penguin_watching_kayaking_among_icebergs_and: 0.3333
+      it_is_about_a_hundred_passengers_2: 0.1667
+      the_antarctic_peninsula_sailing_from_ushuaia: 0.1667
+    source: compiled
+    evidence:
+      - travel-agent-0-000004#3
+      - travel-agent-0-000005#1
+      - travel-agent-0-000018#9

@@ -124,9 +124,25 @@ def test_topic_clustering_finds_topics_and_leaves_out_hubs():
             for _ in range(6):
                 seq.append(int(rng.integers(5 * topic, 5 * topic + 5)) if rng.random() < 0.7 else int(rng.choice([15, 16])))
         sequences.append(seq)
-    result = cluster_topics(sequences, 17, 192)
+    result = cluster_topics(sequences, 17, 192, TopicParams(pairs="all"))  # one role: every pair counts
     assert result.topics == ((0, 1, 2, 3, 4), (5, 6, 7, 8, 9), (10, 11, 12, 13, 14))
     assert result.converged
+
+
+def test_topic_clustering_on_agent_pairs_finds_the_agents_topics():
+    # the customer asks 30 or 31 (the same questions in every topic); the agent answers from topic t's 5t..5t+4
+    rng = np.random.default_rng(1)
+    sequences = []
+    for _ in range(192):
+        seq = []
+        for topic in rng.permutation(6)[:2]:
+            for _ in range(4):
+                seq += [int(rng.choice([30, 31])), int(rng.integers(5 * topic, 5 * topic + 5))]
+        sequences.append(seq)
+    result = cluster_topics(sequences, 32, 192, TopicParams(), [True] * 30 + [False] * 2)
+    assert result.topics == tuple(tuple(range(5 * t, 5 * t + 5)) for t in range(6))  # the questions in none
+    with pytest.raises(ValueError, match="is_agent"):
+        cluster_topics(sequences, 32, 192, TopicParams())
 
 
 @pytest.mark.parametrize("bad", [{"fit": "median"}, {"seeding": "kmeans"}, {"theta3": 1.5}, {"theta4": 0.5}, {"min_window": 1}])
