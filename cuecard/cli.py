@@ -134,6 +134,10 @@ def _add_compile(sub):
         value = getattr(topics, name, None) if name != "theta5" else defaults.theta5
         shown = f"{value * 192:g}/192" if name in per_interaction else f"{value:g}"
         tuning.add_argument(f"--{name}", type=float, help=f"{what} (default {shown})")
+    from cuecard.compiler.params import PAIRS
+
+    tuning.add_argument("--pairs", choices=PAIRS, help=f"which action pairs count as topic support: the agent's, or all as in "
+                        f"the thesis (default {topics.pairs}; 'all' where the agent's words do not tell the topics apart)")
     tuning.add_argument("--max-examples", type=int, help=f"example utterances kept per action (default {defaults.max_examples})")
     p.set_defaults(func=cmd_compile)
 
@@ -272,7 +276,7 @@ def _compile_params(args):
     params = CompileParams()
     speech = {k: v for k, v in (("min_cluster_size", args.min_cluster_size), ("deep_split", args.deep_split),
                                 ("sample_size", args.sample_size)) if v is not None}
-    topics = {k: getattr(args, k) for k in ("theta1", "theta2", "theta3", "theta4") if getattr(args, k) is not None}
+    topics = {k: getattr(args, k) for k in ("theta1", "theta2", "theta3", "theta4", "pairs") if getattr(args, k) is not None}
     top = {k: v for k, v in (("theta5", args.theta5), ("max_examples", args.max_examples)) if v is not None}
     return replace(params, speech=replace(params.speech, **speech), topics=replace(params.topics, **topics), **top)
 

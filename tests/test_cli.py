@@ -166,4 +166,5 @@ def test_compile_help_shows_the_real_defaults():
     text = " ".join(cuecard("compile", "--help").stdout.split())
     assert f"(default {defaults.topics.theta2 * 192:g}/192)" in text
     assert f"best Fit over second best (default {defaults.topics.theta4:g})" in text
+    assert f"(default {defaults.topics.pairs};" in text
     assert f"minimum cluster size (default {defaults.speech.min_cluster_size})" in text

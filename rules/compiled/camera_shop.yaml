@@ -24,7 +24,7 @@ compiled:
       fit: cosine
       seeding: communities
       resolution: 0.4
-      pairs: agent
+      pairs: all
     keyword_weight: 0.5
     theta5: 0.6
     min_trigger_count: 5
@@ -40,8 +40,8 @@ compiled:
     agent_clusters: 444
     customer_clustered: 0.8993
     agent_clustered: 0.8492
-    topics: 3
-    rules: 1031
+    topics: 9
+    rules: 984
 locations:
   - counter
   - middle
@@ -9602,6 +9602,22 @@ actions:
       - no unfortunately this one is not fully manual
       - this one is not fully manual if you want
       - unfortunately this one is not fully manual if you want
+  yes_it_is_full_of_preset_5-at-nikon:
+    role: agent
+    says: yes it is full of preset modes which is perfect for a beginner
+    location: nikon
+    size: 24
+    examples:
+      - yes it is full of preset modes which is perfect for a beginner
+      - it is full of preset modes which is perfect or a beginner
+      - yes it is full of preset modes which is perfect a beginner
+      - it is of preset modes which is perfect for a beginner
+      - one nice thing is that it is full of preset modes which is perfect for a beginner
+      - yeah one is full of preset modes which is perfect for a beginner
+      - i should mention it is full of preset modes which is perfect for a beginner
+      - yeah this one is full of preset modes which is perfect for a beginner
+      - is full of preset modes which is perfect for a beginner
+      - it is full of preset modes which is perfect for a beginner
   no_unfortunately_this_one_is_not_11-at-nikon:
     role: agent
     says: no unfortunately this one is not equipped with a bulb mode
@@ -10901,6 +10917,19 @@ actions:
     says: yes it is able to do long exposures which an expert like you will appreciate
     location: canon
     size: 27
+  i_should_mention_it_is_available-at-nikon:
+    role: agent
+    says: i should mention it is available in black
+    location: nikon
+    size: 47
+    examples:
+      - i should mention it is available in black
+      - i should canon it is an the expert side
+      - i should canon it oh is available in filters
+      - i should canon it a is available in
+      - i should canon it is available in
+      - i should mention it is available
+      - i should mention it is available in
   yeah_this_one_is_full_of_3-at-sony:
     role: agent
     says: yeah this one is full of artistic modes
@@ -11190,6 +11219,21 @@ actions:
     says: have a nice day
     location: nikon
     size: 327
+  i_should_mention_it_is_available_2-at-nikon:
+    role: agent
+    says: i should mention it is available in silver
+    location: nikon
+    size: 37
+    examples:
+      - i should mention it is available in silver
+      - i could mention it is bye go do long exposures
+      - show uh go silver pictures us unfortunately in just mention
+      - i around mention i is available in fine
+      - i should mention i is quite really
+      - i could mention it its available in black
+      - i should mention oh it available in silver
+      - i could mention it is available in silver
+      - i should mention i is available in silver
   yeah_this_one_is_full_of-at-nikon:
     role: agent
     says: yeah this one is full of preset modes
@@ -11400,19 +11444,6 @@ actions:
     says: yes it is able to do long exposures which makes it good for the outdoors
     location: canon
     size: 32
-  yeah_this_one_is_a_full_3-at-canon:
-    role: agent
-    says: yeah this one is a full frame camera which makes it good for the outdoors
-    location: canon
-    size: 15
-    examples:
-      - it is a full frame camera which makes it good for the outdoors
-      - yeah this one is a full frame camera which makes it good for the outdoors
-      - yes it oh its a fully frame camera which makes it good for the outdoors
-      - yeah one is a full frame camera which you makes it good for the outdoors
-      - yes it is a full frame camera which makes it good for the outdoors
-      - frame camera which makes it good for the outdoors
-      - this camera is a full frame camera which makes it good for the outdoors
   no_unfortunately_this_one_is_not_18-at-canon:
     role: agent
     says: no unfortunately this one is not available in pink
@@ -11775,14 +11806,6 @@ actions:
       - it is available
       - it is available in never
       - yes it is available in
-  no_unfortunately_this_one_is_not_24-at-canon:
-    role: agent
-    says: no unfortunately this one is not available in silver
-    location: canon
-    size: 11
-    examples:
-      - no unfortunately this one is not available in silver
-      - unfortunately help be silver outdoor up
   yes_it_is_able_to_do_3-at-canon:
     role: agent
     says: yes it is able to do long exposures which makes it suitable for night shots
@@ -11805,6 +11828,21 @@ actions:
       - able to do long exposures which makes it suitable for night shots
       - it is able to do long exposures which makes it suitable
       - it is able to do long exposures which makes it suitable for night shots
+  one_nice_thing_is_that_it_10-at-nikon:
+    role: agent
+    says: one nice thing is that it is available in purple
+    location: nikon
+    size: 21
+    examples:
+      - one nice thing is that it is available in purple
+      - come nice thing is it is quite heavy
+      - one nice so anything is i that it iso in purple
+      - yes it is in purple
+      - one nice thing is it so is it available red
+      - on nice thing is it is a dslr
+      - nice thing is that it is in purple
+      - come nice thing is it is available in purple
+      - long nice thing is that it is available in purple
   no_unfortunately_this_one_is_not_3-at-nikon:
     role: agent
     says: no unfortunately this one is not great at high iso
@@ -12261,21 +12299,6 @@ actions:
     says: yeah this one is able to do long exposures
     location: canon
     size: 49
-  no_it_is_not_available_in_7-at-canon:
-    role: agent
-    says: no it is not available in
-    location: canon
-    size: 13
-    examples:
-      - this camera is available in give
-      - no it is not available in
-      - no it is not available
-      - no it is not available in filters
-      - no it is not available i never
-      - no it is not available in give
-      - no it is not available in with
-      - no you it is not available in a white
-      - no this one is not available in a red
   then_you_want_the_sony_it_2-at-sony:
     role: agent
     says: then you want the sony it is able to do long exposures
@@ -12319,26 +12342,6 @@ actions:
       - no it as not quite heavy
       - no i is not quite heavy
       - no it is not quite
-  no_it_is_not_a_models-at-sony:
-    role: agent
-    says: no it is not a models
-    location: sony
-    size: 16
-    examples:
-      - no it is not at light iso
-      - no it is not a models
-      - no it is not on pricey modes
-      - no it is not a point and
-      - no it is not a
-      - no it is not at high is
-      - no it is not a point
-      - not it is not a models come
-      - no it is not counter heavy
-      - no it is not counter shoot come
-      - no it is not at mirrorless camera
-      - thing camera its a models
-      - her models great
-      - no it is not on the exposure fine
   it_is_quite_cheap_which_is-at-sony:
     role: agent
     says: it is quite cheap which is perfect for a beginner
@@ -12459,22 +12462,23 @@ actions:
     says: no unfortunately this one is not quite heavy
     location: sony
     size: 46
+  this_camera_is_a_full_frame-at-canon:
+    role: agent
+    says: this camera is a full frame camera
+    location: canon
+    size: 18
+    examples:
+      - this camera is a full frame camera
+      - this camera is at full frame camera
+      - no unfortunately this one is now an full frame camera
+      - i should mention it is at full frame camera
+      - this camera is an full frame camera
+      - yeah this fine is at full frame camera which makes good for art school
   yes_it_is_full_of_preset_5-at-sony:
     role: agent
     says: yes it is full of preset modes which is perfect for a beginner
     location: sony
     size: 24
-    examples:
-      - yes it is full of preset modes which is perfect for a beginner
-      - it is full of preset modes which is perfect or a beginner
-      - yes it is full of preset modes which is perfect a beginner
-      - it is of preset modes which is perfect for a beginner
-      - one nice thing is that it is full of preset modes which is perfect for a beginner
-      - yeah one is full of preset modes which is perfect for a beginner
-      - i should mention it is full of preset modes which is perfect for a beginner
-      - yeah this one is full of preset modes which is perfect for a beginner
-      - is full of preset modes which is perfect for a beginner
-      - it is full of preset modes which is perfect for a beginner
   no_unfortunately_this_one_is_not_22-at-canon:
     role: agent
     says: no unfortunately this one is not available in
@@ -12577,17 +12581,6 @@ actions:
       - yeah this one is a any shoot camera which makes if suitable for sports
       - yeah so this one is equipped with an points take at suitable for sports
       - it is fully is you which makes it suitable for sports
-  the_nikon_is_one_of_our_2-at-nikon:
-    role: agent
-    says: the nikon is one of our most popular modes
-    location: nikon
-    size: 7
-    examples:
-      - the nikon is one of our most popular modes
-      - the nikon is one of our
-      - he nikon is one of our most popular mode
-      - the nikon is one of our most particular
-      - the nikon is one of our most
   then_you_want_the_nikon_it_3-at-nikon:
     role: agent
     says: then you want the nikon it is equipped with glamour retouch effects
@@ -12596,232 +12589,86 @@ actions:
     examples:
       - then you want the nikon it is equipped with glamour retouch effects
 topics:
-  time:
+  ring:
     actions:
-      - not_really_no-at-nikon
-      - of_course-at-nikon
-      - no_problem_come_back_any_time-at-nikon
-      - anything_else_i_can_help_with-at-nikon
-      - of_course-at-sony
-      - no_problem_come_back_any_time-at-sony
-      - thank_you_for_coming-at-nikon
-      - great_thanks_for_your_time_have-at-sony
-      - thanks_for_stopping_by-at-nikon
-      - sure_take_your_time-at-nikon
-      - sure_take_your_time-at-sony
-      - have_a_nice_day-at-nikon
       - excellent_choice_let_s_go_to-at-nikon
-      - great_thanks_for_your_time_have-at-nikon
-      - over_here_we_have_the_nikon-at-counter
-      - thank_you_for_coming-at-sony
-      - yes_it_is_equipped_with_many-at-nikon
-      - thanks_for_stopping_by-at-sony
       - great_i_ll_ring_you_up-at-nikon
       - excellent_choice_let_s_go_to-at-sony
-      - have_a_nice_day-at-sony
-      - great_i_ll_ring_you_up-at-sony
-      - we_have_three_cameras_the_nikon-at-counter
       - thank_you_i_ll_get_one-at-nikon
-      - okay_i_see-at-counter
-      - sure_i_have_just_the_thing-at-counter
-      - great_let_s_have_a_look-at-counter
-      - okay_let_me_show_you-at-counter
-    triggers:
-      - thank_you
-      - thanks_bye
-      - okay_thanks_for_the_information
-      - thank_you_very_much
-      - maybe_i_ll_come_back_later
-      - let_me_think_about_it
-      - i_ll_think_it_over
-      - right
-      - huh
-      - i_see
-      - okay_let_s_see
-      - uh_huh
-      - okay
-      - and_can_i_take_long_exposure
-      - how_is_the_iso_on_this
-      - how_good_is_the_autofocus_on
+      - great_i_ll_ring_you_up-at-sony
+      - thank_you_i_ll_get_one-at-sony
       - i_want_to_buy_the_nikon
-      - how_many_autofocus_points_does_this
       - i_ll_take_the_sony
-      - thank_would_very_much
+      - i_ll_take_the_nikon
+      - i_want_to_buy_the_sony
+      - i_want_to_buy_this_sony
+      - okay_i_think_i_ll_buy_3
+      - i_want_to_buy_the_alpha
+      - i_ll_take_the_coolpix
+      - i_ll_take_this_nikon
+      - okay_i_think_i_ll_buy_5
+    triggers:
+      - i_want_to_buy_the_nikon
+      - i_ll_take_the_sony
       - i_ll_take_the_nikon
       - i_want_to_buy_the_sony
       - okay_i_think_i_ll_buy_2
       - i_want_to_buy_this_sony
-      - thank_could_very_much
       - okay_i_think_i_ll_buy_3
       - okay_i_think_i_ll_buy_4
-      - i_ll_thank_it_over
-      - thanks_able
       - i_want_to_buy_the_coolpix
       - i_want_to_buy_the_alpha
       - i_ll_take_the_coolpix
-      - um_how_is_the_iso_on
-      - is_this_a_dslr
       - i_ll_take_this_nikon
-      - can_this_one_do_long_exposure
       - okay_i_think_i_ll_buy_5
-      - think_it_over
-      - okay_for_the_information
-      - you_very_much
       - i_ll_take_this_sony
       - i_want_to_buy_this_nikon
       - okay_i_think_i_ll_buy_7
-      - of_up_us_sports_excellent
-      - having_everyday
-      - and_does_the_coolpix_have_a
       - i_ll_take_the_alpha
-      - you
       - okay_i_think_i_ll_buy_9
       - i_an_to_buy_the_canon
-      - that_you
-      - okay_thanks_the_information
-      - okay_i_see-at-counter
-      - over_here_we_have_the_nikon-at-counter
-      - yeah_this_one_is_available_in-at-nikon
       - great_i_ll_ring_you_up-at-nikon
-      - thanks_for_stopping_by-at-nikon
-      - the_nikon_is_one_of_our-at-nikon
-      - sure_take_your_time-at-nikon
-      - let_me_introduce_the_sony-at-sony
-      - this_is_the_nikon_it_is-at-nikon
-      - no_it_is_not_great_at-at-nikon
-      - no_unfortunately_this_one_is_not_2-at-nikon
-      - yeah_this_one_is_available_in_4-at-nikon
-      - no_unfortunately_this_one_is_not_8-at-nikon
-      - no_it_is_not_a_mirrorless-at-nikon
-      - not_really_no-at-nikon
-      - yes_it_is_equipped_with_many-at-nikon
       - excellent_choice_let_s_go_to-at-nikon
-      - great_thanks_for_your_time_have-at-nikon
-      - sure_i_have_just_the_thing-at-counter
-      - is_there_anything_else_you_d-at-sony
-      - no_it_is_not_full_of-at-nikon
-      - no_it_is_not_on_the-at-nikon
-      - no_problem_come_back_any_time-at-nikon
       - no_unfortunately_this_one_is_not_4-at-sony
-      - no_unfortunately_this_one_is_not_10-at-nikon
-      - thank_you_for_coming-at-nikon
-      - it_is_full_of_preset_modes-at-nikon
-      - anything_else_i_can_help_with-at-nikon
-      - not_really_no-at-sony
-      - it_is_quite_cheap-at-sony
-      - it_is_available_in_red-at-nikon
-      - no_unfortunately_this_one_is_not_2-at-sony
-      - any_other_questions-at-sony
-      - yes_it_is_equipped_with_many-at-sony
-      - it_is_full_of_artistic_modes-at-sony
-      - this_is_the_sony_it_is-at-sony
-      - sure_take_your_time-at-sony
-      - great_let_s_have_a_look-at-counter
-      - no_unfortunately_this_one_is_not_5-at-nikon
-      - of_course-at-sony
-      - let_me_introduce_the_nikon-at-nikon
       - excellent_choice_let_s_go_to-at-sony
-      - thank_you_for_coming-at-sony
-      - have_a_nice_day-at-sony
-      - no_it_is_not_a_full-at-sony
-      - no_problem_come_back_any_time-at-sony
-      - yes_it_is_available_in_purple-at-nikon
-      - it_is_available_in_silver-at-sony
-      - great_thanks_for_your_time_have-at-sony
-      - the_nikon_is_the_one_that-at-nikon
-      - it_is_equipped_with_glamour_retouch-at-nikon
-      - no_it_is_not_able_to-at-nikon
-      - yeah_this_one_is_equipped_with_2-at-nikon
-      - it_is_very_light-at-nikon
-      - yeah_this_one_is_full_of_3-at-sony
-      - the_sony_is_one_of_our-at-sony
-      - it_is_full_of_preset_modes-at-sony
-      - yes_it_is_available_in_black-at-nikon
-      - no_unfortunately_this_one_is_not_19-at-nikon
-      - it_is_quite_cheap-at-nikon
-      - it_is_fully_manual_if_you-at-sony
-      - of_course-at-nikon
-      - thanks_for_stopping_by-at-sony
-      - yes_it_is_a_mirrorless_camera-at-sony
-      - have_a_nice_day-at-nikon
-      - is_there_anything_else_you_d-at-nikon
-      - then_you_want_the_nikon_it-at-nikon
-      - no_unfortunately_this_one_is_not_6-at-nikon
-      - yes_it_is_full_of_preset_2-at-nikon
-      - no_it_is_not_available_in_3-at-nikon
-      - yeah_this_one_is_available_in_2-at-nikon
-      - no_it_is_not_great_at-at-sony
+      - yeah_this_one_is_a_mirrorless-at-sony
       - thank_you_i_ll_get_one-at-sony
       - great_i_ll_ring_you_up-at-sony
-      - yeah_this_one_is_a_point-at-nikon
-      - it_is_available_in_lots_of-at-nikon
-      - no_it_is_not_a_full-at-nikon
-      - it_is_available_in_silver-at-nikon
-      - no_it_is_not_equipped_with_3-at-nikon
-      - no_it_is_not_fully_manual-at-nikon
-      - okay_let_me_show_you-at-counter
-      - any_other_questions-at-nikon
-      - yes_it_is_equipped_with_many_3-at-nikon
       - thank_you_i_ll_get_one-at-nikon
-      - no_unfortunately_this_one_is_not_13-at-nikon
-      - no_unfortunately_this_one_is_not_3-at-nikon
-      - yes_it_is_a_point_and-at-nikon
-      - no_it_is_not_equipped_with-at-sony
-      - yes_it_is_able_to_do-at-sony
-      - yeah_this_one_is_full_of_2-at-nikon
-      - it_is_available_in_pink-at-nikon
-      - no_it_is_not_quite_heavy-at-nikon
-      - no_unfortunately_this_one_is_not_8-at-sony
   three:
     actions:
-      - welcome_how_can_i_help-at-middle
-      - hi_are_you_looking_for_anything-at-middle
       - over_here_we_have_the_nikon-at-middle
       - we_have_three_cameras_the_nikon-at-middle
-      - hello_can_i_help_you-at-middle
-      - good_afternoon_how_can_i_help-at-middle
       - sure_i_have_just_the_thing-at-middle
       - okay_i_see-at-middle
       - okay_let_me_show_you-at-middle
-      - let_me_introduce_the_canon-at-canon
+      - i_need_a_new_camera
+      - i_m_looking_for_a_camera
+      - what_cameras_do_you_have
       - great_let_s_have_a_look-at-middle
-      - let_me_introduce_the_sony-at-sony
-      - no_problem_i_ll_be_at-at-middle
-      - okay_let_me_know_if_you-at-middle
+      - can_you_show_me_some_cameras
+      - over_here_we_have_the_nikon-at-counter
+      - we_have_three_cameras_the_nikon-at-counter
     triggers:
-      - hi
-      - excuse_me
-      - hello
-      - good_afternoon
-      - hi_there
       - i_need_a_new_camera
       - i_m_looking_for_a_camera
       - what_cameras_do_you_have
       - can_you_show_me_some_cameras
-      - i_m_just_browsing
       - i_often_travel_between_tokyo_and
-      - just_looking_thanks
-      - i_m_just_having_a_look
       - i_m_an_expert_user
       - for_my_art_school_projects
       - i_ve_never_had_a_real
       - i_love_outdoor_photography
-      - tell_me_about_the_canon
       - mostly_photos_of_my_kids_and
       - i_want_a_camera_for_my
       - mostly_simple_snapshots
       - for_family_pictures
       - i_don_t_know_much_about
-      - can_you_tell_me_about_the
       - i_m_a_beginner_with_cameras
-      - can_you_tell_me_about_the_3
       - mostly_hiking_and_landscape_pictures
-      - tell_me_about_the_sony_alpha
-      - what_s_the_sony_like
       - i_just_want_to_take_simple
       - mostly_sports_and_action
       - i_travel_a_lot_for_work
-      - what_s_the_canon_like
       - i_want_to_take_pictures_of
       - nothing_fancy_just_everyday_photos
       - i_take_a_lot_of_pictures
@@ -12832,106 +12679,325 @@ topics:
       - i_want_to_take_pictures_of_2
       - mostly_nighttime_photography
       - mostly_photos_of_my_pets
-      - i_shoot_my_son_s_soccer
-      - what_about_this_sony
       - i_m_studying_photography_at_art
-      - exposures
-      - what_s_the_eos_like
-      - can_you_tell_me_about_this_2
-      - tell_me_about_the_alpha
+      - my_cats_are_my_favorite_subject
       - i_m_a_pretty_experienced_photographer
-      - what_about_the_canon_eos
-      - tell_me_out_this_sony
-      - what_s_this_canon_like
       - i_know_cameras_well_i_ve
-      - what_s_this_sony_like
-      - tell_me_about_the_eos
-      - what_s_the_alpha_like
-      - what_s_the_canon_eos_like
-      - and_can_is_the_canon_in
-      - what_about_this_canon
-      - there
-      - what_about_the_sony_alpha
-      - tell_me_about_this_canon
-      - and_this_one_do_easy_nothing
-      - well
-      - can_you_tell_me_about_the_6
-      - coming
-      - he
-      - instead
       - wait-at-counter
       - good_afternoon_how_can_i_help-at-middle
       - sure_i_have_just_the_thing-at-middle
+      - okay_i_see-at-counter
+      - over_here_we_have_the_nikon-at-counter
       - welcome_how_can_i_help-at-middle
       - great_let_s_have_a_look-at-middle
-      - no_problem_i_ll_be_at-at-middle
+      - sure_i_have_just_the_thing-at-counter
       - we_have_three_cameras_the_nikon-at-counter
       - okay_let_me_show_you-at-middle
       - hello_can_i_help_you-at-middle
       - we_have_three_cameras_the_nikon-at-middle
+      - great_let_s_have_a_look-at-counter
       - over_here_we_have_the_nikon-at-middle
       - hi_are_you_looking_for_anything-at-middle
       - okay_i_see-at-middle
-      - okay_let_me_know_if_you-at-middle
-  ring:
+      - okay_let_me_show_you-at-counter
+  else:
     actions:
+      - not_really_no-at-nikon
+      - right
+      - huh
+      - i_see
+      - okay_let_s_see
+      - okay
+      - uh_huh
+      - anything_else_i_can_help_with-at-nikon
+      - anything_else_i_can_help_with-at-canon
+      - anything_else_i_can_help_with-at-sony
+      - any_other_questions-at-nikon
+      - is_there_anything_else_you_d-at-sony
+      - is_there_anything_else_you_d-at-nikon
+      - is_there_anything_else_you_d-at-canon
+      - and_can_i_take_long_exposure
+      - yes_it_is_equipped_with_many-at-nikon
+      - any_other_questions-at-canon
+      - any_other_questions-at-sony
+      - no_it_is_not_able_to-at-nikon
+    triggers:
+      - right
+      - huh
+      - i_see
+      - okay_let_s_see
+      - uh_huh
+      - okay
+      - and_can_i_take_long_exposure
+      - how_many_autofocus_points_does_this
+      - and_does_this_have_high_iso
+      - um_how_is_the_iso_on
+      - high
+      - can_this_one_do_long_exposure
+      - um_how_many_autofocus_points_does_2
+      - how_good_is_the_autofocus_on_3
+      - can_it_do_long_exposure
+      - how_many_autofocus_points_does_this_2
+      - and_does_the_coolpix_have_a
+      - can_the_nikon_do_long_exposure
+      - uh
+      - can_i_take_long_exposure_shots_4
+      - uh_much
+      - yeah_this_one_is_available_in_4-at-nikon
+      - not_really_no-at-nikon
+      - yes_it_is_equipped_with_many-at-nikon
+      - is_there_anything_else_you_d-at-sony
+      - anything_else_i_can_help_with-at-sony
+      - anything_else_i_can_help_with-at-nikon
+      - any_other_questions-at-canon
+      - yeah_this_one_is_available_in_5-at-nikon
+      - any_other_questions-at-sony
+      - yeah_this_one_is_fully_manual-at-sony
+      - no_it_is_not_able_to-at-nikon
+      - no_unfortunately_this_one_is_not_17-at-nikon
+      - no_it_is_not_on_the-at-sony
+      - is_there_anything_else_you_d-at-nikon
+      - it_is_available_in_silver-at-nikon
+      - any_other_questions-at-nikon
+      - it_is_a_dslr-at-canon
+      - no_unfortunately_this_one_is_not_12-at-nikon
+      - yeah_this_one_is_full_of_2-at-nikon
+  silver:
+    actions:
+      - and_is_there_a_silver_one
+      - it_is_available_in_silver-at-nikon
+      - it_is_available_in_silver-at-sony
+      - yeah_this_one_is_available_in_2-at-nikon
+      - no_it_is_not_available_in_6-at-canon
+    triggers:
+      - and_is_there_a_silver_one
+      - um_does_this_camera_come_in_2
+      - does_it_come_in_silver
+      - um_does_this_one_come_in
+      - it_is_available_in_silver-at-sony
+      - yeah_this_one_is_available_in_2-at-nikon
+  pink:
+    actions:
+      - let_me_introduce_the_sony-at-sony
+      - this_is_the_sony_it_is-at-sony
+      - the_sony_is_one_of_our-at-sony
+      - is_there_a_pink_one
+      - yes_it_is_able_to_do-at-canon
+      - yes_it_is_equipped_with_many-at-sony
+      - yes_it_is_great_at_high-at-canon
+      - how_is_the_iso_on_this
+      - how_good_is_the_autofocus_on
+      - it_is_available_in_pink-at-nikon
+      - can_you_tell_me_about_the_3
+      - tell_me_about_the_sony_alpha
+      - what_s_the_sony_like
+      - what_about_this_sony
+      - no_it_is_not_available_in_2-at-sony
+      - and_can_i_take_long_exposure_2
+      - yeah_this_one_is_available_in_5-at-nikon
+      - what_s_the_alpha_like
+      - no_unfortunately_this_one_is_not_18-at-canon
+      - no_it_is_not_available_in_2-at-canon
+    triggers:
+      - is_there_a_pink_one
+      - how_is_the_iso_on_this
+      - can_you_tell_me_about_the_3
+      - tell_me_about_the_sony_alpha
+      - what_s_the_sony_like
+      - what_about_this_sony
+      - tell_me_about_the_alpha
+      - and_can_i_take_long_exposure_2
+      - what_about_the_sony
+      - what_s_this_sony_like
+      - what_s_the_alpha_like
+      - how_is_the_iso_on_this_2
+      - what_s_the_sony_alpha_like
+      - what_about_the_sony_alpha
+      - can_you_tell_me_about_this_3
+      - tell_me_about_this_sony
+      - can_you_tell_me_about_the_6
+      - can_the_canon_do_long_exposure
+      - and_how_good_is_the_autofocus_4
+      - does_it_come_in_pink
+      - what_about_the_alpha
+      - and_does_the_canon_eos_have
+      - can_could_tell_me_about_the
+      - let_me_introduce_the_sony-at-sony
+      - yes_it_is_able_to_do-at-canon
+      - yes_it_is_great_at_high-at-canon
+      - no_it_is_not_available_in_2-at-sony
+      - yes_it_is_equipped_with_many-at-sony
+      - yeah_this_one_is_quite_heavy-at-canon
+      - this_is_the_sony_it_is-at-sony
+      - the_sony_is_one_of_our-at-sony
+      - no_unfortunately_this_one_is_not_18-at-canon
+      - no_it_is_not_available_in_2-at-canon
+      - yes_it_is_able_to_do_2-at-sony
+      - it_is_available_in_pink-at-nikon
+  problem:
+    actions:
+      - i_m_just_browsing
+      - no_problem_i_ll_be_at-at-middle
+      - just_looking_thanks
+      - i_m_just_having_a_look
+      - okay_let_me_know_if_you-at-middle
+      - sure_take_your_time_let_me-at-middle
+    triggers:
+      - i_m_just_browsing
+      - just_looking_thanks
+      - i_m_just_having_a_look
+      - no_problem_i_ll_be_at-at-middle
+      - okay_let_me_know_if_you-at-middle
+      - sure_take_your_time_let_me-at-middle
+  time:
+    actions:
+      - thank_you
+      - thanks_bye
+      - okay_thanks_for_the_information
+      - maybe_i_ll_come_back_later
+      - thank_you_very_much
+      - i_need_to_think_about_it
+      - let_me_think_about_it
+      - i_ll_think_it_over
       - of_course-at-canon
+      - of_course-at-nikon
+      - no_problem_come_back_any_time-at-nikon
+      - no_problem_come_back_any_time-at-sony
+      - of_course-at-sony
       - sure_take_your_time-at-canon
-      - great_thanks_for_your_time_have-at-canon
-      - thanks_for_stopping_by-at-canon
-      - have_a_nice_day-at-canon
       - no_problem_come_back_any_time-at-canon
-      - thank_you_for_coming-at-canon
+      - sure_take_your_time-at-nikon
+      - sure_take_your_time-at-sony
       - great_i_ll_ring_you_up-at-canon
       - excellent_choice_let_s_go_to-at-canon
       - thank_you_i_ll_get_one-at-canon
-    triggers:
       - i_want_to_buy_the_canon
       - okay_i_think_i_ll_buy
       - i_ll_take_the_canon_eos
+      - okay_i_think_i_ll_buy_6
+    triggers:
+      - maybe_i_ll_come_back_later
+      - i_need_to_think_about_it
+      - let_me_think_about_it
+      - i_ll_think_it_over
+      - i_want_to_buy_the_canon
+      - okay_i_think_i_ll_buy
+      - i_ll_take_the_canon_eos
+      - exposures
+      - i_ll_thank_it_over
       - i_ll_take_the_eos
       - okay_i_think_i_ll_buy_6
+      - maybe_i_ll_come_back
       - i_want_to_buy_this_canon
+      - think_it_over
+      - i_ll_pink_it_over
       - okay_i_think_i_ll_buy_8
       - i_ll_take_this_canon
+      - me_think_about_it
       - i_want_to_buy_the_eos
       - let_me_think_around_it
-      - not_really_no-at-canon
       - no_problem_come_back_any_time-at-canon
-      - the_canon_is_one_of_our-at-canon
-      - this_is_the_canon_it_is-at-canon
-      - yes_it_is_able_to_do-at-canon
+      - sure_take_your_time-at-nikon
+      - no_problem_come_back_any_time-at-nikon
       - sure_take_your_time-at-canon
-      - thank_you_for_coming-at-canon
-      - any_other_questions-at-canon
-      - it_is_on_the_expensive_side-at-canon
       - it_is_quite_heavy-at-canon
       - excellent_choice_let_s_go_to-at-canon
-      - great_thanks_for_your_time_have-at-canon
-      - have_a_nice_day-at-canon
+      - sure_take_your_time-at-sony
+      - of_course-at-sony
       - no_it_is_not_full_of_2-at-canon
       - no_it_is_not_full_of-at-canon
       - anything_else_i_can_help_with-at-canon
-      - it_is_a_full_frame_camera-at-canon
+      - no_problem_come_back_any_time-at-sony
       - of_course-at-canon
-      - thanks_for_stopping_by-at-canon
       - no_it_is_not_a_mirrorless-at-canon
       - yes_it_is_able_to_do_2-at-canon
       - no_it_is_not_available_in-at-canon
-      - it_is_equipped_with_a_bulb-at-canon
       - yeah_this_one_is_equipped_with_3-at-canon
       - great_i_ll_ring_you_up-at-canon
       - is_there_anything_else_you_d-at-canon
-      - it_is_fully_manual_if_you-at-canon
+      - of_course-at-nikon
+      - yes_it_is_a_point_and_2-at-nikon
       - thank_you_i_ll_get_one-at-canon
-      - yeah_this_one_is_a_full-at-canon
-      - let_me_introduce_the_canon-at-canon
       - yeah_this_one_is_a_dslr-at-canon
-      - no_unfortunately_this_one_is_not-at-canon
-      - yeah_this_one_is_fully_manual-at-canon
-      - no_unfortunately_this_one_is_not_17-at-canon
+      - no_unfortunately_this_one_is_not_13-at-nikon
+      - yes_it_is_great_at_high_4-at-canon
+      - yes_it_is_fully_manual_if-at-canon
       - no_it_is_not_available_in_6-at-canon
-      - yeah_this_one_is_able_to-at-canon
+      - this_camera_is_a_full_frame-at-canon
+      - yes_it_is_very_light_which-at-sony
+  popular:
+    actions:
+      - let_me_introduce_the_canon-at-canon
+      - the_canon_is_one_of_our-at-canon
+      - this_is_the_canon_it_is-at-canon
+      - tell_me_about_the_canon
+      - can_you_tell_me_about_the
+      - what_s_the_canon_like
+      - what_about_the_canon
+      - can_you_tell_me_about_this_2
+      - what_s_the_eos_like
+      - what_about_the_canon_eos
+      - what_s_this_canon_like
+      - tell_me_about_the_eos
+      - what_s_the_canon_eos_like
+      - can_you_tell_me_about_the_5
+    triggers:
+      - tell_me_about_the_canon
+      - can_you_tell_me_about_the
+      - what_s_the_canon_like
+      - what_about_the_canon
+      - what_s_the_eos_like
+      - can_you_tell_me_about_this_2
+      - what_about_the_canon_eos
+      - what_s_this_canon_like
+      - what_about_the_eos
+      - tell_me_about_the_eos
+      - what_s_the_canon_eos_like
+      - what_about_this_canon
+      - can_you_tell_me_about_the_5
+      - tell_me_about_this_canon
+      - tell_be_about_the_canon
+      - the_canon_is_one_of_our-at-canon
+      - this_is_the_canon_it_is-at-canon
+      - let_me_introduce_the_canon-at-canon
+  most:
+    actions:
+      - this_is_the_nikon_it_is-at-nikon
+      - the_nikon_is_one_of_our-at-nikon
+      - let_me_introduce_the_nikon-at-nikon
+      - tell_me_about_this_nikon
+      - can_you_tell_me_about_the_2
+      - what_s_this_nikon_like
+      - what_s_the_coolpix_like
+      - tell_me_about_the_nikon
+      - can_you_tell_me_about_this
+      - can_you_tell_me_about_the_4
+      - what_s_the_nikon_like
+      - what_about_this_nikon
+      - what_about_the_nikon_coolpix
+      - what_about_the_nikon
+      - tell_me_about_the_coolpix
+      - what_about_the_coolpix
+    triggers:
+      - tell_me_about_this_nikon
+      - can_you_tell_me_about_the_2
+      - what_s_this_nikon_like
+      - tell_me_about_the_nikon
+      - what_s_the_coolpix_like
+      - can_you_tell_me_about_this
+      - can_you_tell_me_about_the_4
+      - what_s_the_nikon_like
+      - what_about_this_nikon
+      - what_about_the_nikon_coolpix
+      - what_about_the_nikon
+      - tell_me_about_the_nikon_coolpix
+      - tell_me_about_the_coolpix
+      - what_s_the_nikon_coolpix_like
+      - what_about_the_coolpix
+      - can_you_tell_me_the_nikon
+      - the_nikon_is_one_of_our-at-nikon
+      - this_is_the_nikon_it_is-at-nikon
+      - let_me_introduce_the_nikon-at-nikon
 rules:
   - rule: IF customer thank_you THEN say great_thanks_for_your_time_have-at-canon
     support: 30
@@ -12941,18 +13007,18 @@ rules:
       - camera-shop-0-000008#13
       - camera-shop-0-000011#23
       - camera-shop-0-000014#11
-  - rule: IF customer thank_you, topic time THEN say great_thanks_for_your_time_have-at-sony
-    support: 28
-    probability: 0.1436
+  - rule: IF customer thank_you, topic ring THEN say thank_you_for_coming-at-nikon
+    support: 11
+    probability: 0.1803
     alternatives:
-      thank_you_for_coming-at-nikon: 0.1436
-      great_thanks_for_your_time_have-at-nikon: 0.1333
-      thank_you_for_coming-at-sony: 0.1077
+      great_thanks_for_your_time_have-at-sony: 0.1639
+      thank_you_for_coming-at-sony: 0.1311
+      great_thanks_for_your_time_have-at-nikon: 0.1148
     source: compiled
     evidence:
       - camera-shop-0-000008#13
-      - camera-shop-0-000046#5
-      - camera-shop-0-000047#12
+      - camera-shop-0-000076#8
+      - camera-shop-0-000095#6
   - rule: IF customer thanks_bye THEN say great_thanks_for_your_time_have-at-canon
     support: 28
     probability: 0.1057
@@ -12961,18 +13027,18 @@ rules:
       - camera-shop-0-000003#10
       - camera-shop-0-000005#14
       - camera-shop-0-000020#5
-  - rule: IF customer thanks_bye, topic time THEN say thanks_for_stopping_by-at-nikon
-    support: 23
-    probability: 0.1285
+  - rule: IF customer thanks_bye, topic ring THEN say great_thanks_for_your_time_have-at-nikon
+    support: 10
+    probability: 0.1493
     alternatives:
-      great_thanks_for_your_time_have-at-nikon: 0.1229
-      great_thanks_for_your_time_have-at-sony: 0.1173
-      have_a_nice_day-at-sony: 0.1061
+      thank_you_for_coming-at-nikon: 0.1493
+      thank_you_for_coming-at-sony: 0.1493
+      great_thanks_for_your_time_have-at-sony: 0.1343
     source: compiled
     evidence:
-      - camera-shop-0-000003#10
       - camera-shop-0-000005#14
-      - camera-shop-0-000020#5
+      - camera-shop-0-000021#10
+      - camera-shop-0-000029#9
   - rule: IF customer okay_thanks_for_the_information THEN say thanks_for_stopping_by-at-sony
     support: 28
     probability: 0.1102
@@ -12981,18 +13047,17 @@ rules:
       - camera-shop-0-000009#4
       - camera-shop-0-000013#25
       - camera-shop-0-000019#17
-  - rule: IF customer okay_thanks_for_the_information, topic ring THEN say great_thanks_for_your_time_have-at-canon
+  - rule: IF customer okay_thanks_for_the_information, topic time THEN say great_thanks_for_your_time_have-at-canon
     support: 20
-    probability: 0.274
+    probability: 0.1143
     alternatives:
-      thank_you_for_coming-at-canon: 0.2603
-      thanks_for_stopping_by-at-canon: 0.2603
-      have_a_nice_day-at-canon: 0.2055
+      great_thanks_for_your_time_have-at-sony: 0.1086
+      thank_you_for_coming-at-canon: 0.1086
     source: compiled
     evidence:
+      - camera-shop-0-000009#4
       - camera-shop-0-000013#25
-      - camera-shop-0-000068#10
-      - camera-shop-0-000073#7
+      - camera-shop-0-000019#17
   - rule: IF customer hi THEN say hello_can_i_help_you-at-middle
     support: 59
     probability: 0.2611
@@ -13005,6 +13070,14 @@ rules:
       - camera-shop-0-000008#9
       - camera-shop-0-000013#1
       - camera-shop-0-000020#1
+  - rule: IF customer hi, topic else THEN say not_really_no-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000615#6
+      - camera-shop-0-000986#7
+      - camera-shop-0-001036#12
   - rule: IF customer thank_you_very_much THEN say great_thanks_for_your_time_have-at-canon
     support: 25
     probability: 0.1064
@@ -13017,18 +13090,30 @@ rules:
       - camera-shop-0-000018#5
       - camera-shop-0-000039#15
       - camera-shop-0-000041#16
-  - rule: IF customer thank_you_very_much, topic time THEN say thanks_for_stopping_by-at-nikon
-    support: 24
-    probability: 0.1611
+  - rule: IF customer thank_you_very_much, topic ring THEN say have_a_nice_day-at-nikon
+    support: 10
+    probability: 0.2222
     alternatives:
-      have_a_nice_day-at-nikon: 0.1342
-      thank_you_for_coming-at-sony: 0.1342
-      great_thanks_for_your_time_have-at-sony: 0.1275
+      thank_you_for_coming-at-sony: 0.1556
+      thanks_for_stopping_by-at-sony: 0.1556
+      great_thanks_for_your_time_have-at-sony: 0.1333
     source: compiled
     evidence:
-      - camera-shop-0-000039#15
-      - camera-shop-0-000041#16
       - camera-shop-0-000043#9
+      - camera-shop-0-000063#35
+      - camera-shop-0-000087#8
+  - rule: IF customer thank_you_very_much, topic time THEN say thank_you_for_coming-at-canon
+    support: 24
+    probability: 0.1379
+    alternatives:
+      have_a_nice_day-at-canon: 0.1322
+      great_thanks_for_your_time_have-at-canon: 0.1264
+      thanks_for_stopping_by-at-nikon: 0.1092
+    source: compiled
+    evidence:
+      - camera-shop-0-000018#5
+      - camera-shop-0-000041#16
+      - camera-shop-0-000056#13
   - rule: IF customer excuse_me THEN say good_afternoon_how_can_i_help-at-middle
     support: 55
     probability: 0.2466
@@ -13041,6 +13126,14 @@ rules:
       - camera-shop-0-000005#1
       - camera-shop-0-000010#1
       - camera-shop-0-000014#1
+  - rule: IF customer excuse_me, topic most THEN say hello_can_i_help_you-at-middle
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000869#1
+      - camera-shop-0-001155#1
+      - camera-shop-0-001407#1
   - rule: IF customer hello THEN say hi_are_you_looking_for_anything-at-middle
     support: 49
     probability: 0.2526
@@ -13053,14 +13146,22 @@ rules:
       - camera-shop-0-000015#1
       - camera-shop-0-000044#1
       - camera-shop-0-000049#1
-  - rule: IF customer hello, topic ring THEN say sure_take_your_time-at-canon
+  - rule: IF customer hello, topic pink THEN say let_me_introduce_the_sony-at-sony
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000185#2
+      - camera-shop-0-001255#3
+      - camera-shop-0-001286#6
+  - rule: IF customer hello, topic time THEN say sure_take_your_time-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000375#4
+      - camera-shop-0-000519#14
       - camera-shop-0-001256#5
-      - camera-shop-0-001336#12
   - rule: IF customer good_afternoon THEN say welcome_how_can_i_help-at-middle
     support: 52
     probability: 0.2364
@@ -13097,18 +13198,6 @@ rules:
       - camera-shop-0-000004#4
       - camera-shop-0-000006#7
       - camera-shop-0-000010#13
-  - rule: IF customer maybe_i_ll_come_back_later, topic time THEN say of_course-at-nikon
-    support: 24
-    probability: 0.186
-    alternatives:
-      no_problem_come_back_any_time-at-nikon: 0.1705
-      sure_take_your_time-at-sony: 0.1628
-      no_problem_come_back_any_time-at-sony: 0.155
-    source: compiled
-    evidence:
-      - camera-shop-0-000004#4
-      - camera-shop-0-000006#7
-      - camera-shop-0-000010#13
   - rule: IF customer i_need_to_think_about_it THEN say of_course-at-canon
     support: 29
     probability: 0.1726
@@ -13121,18 +13210,6 @@ rules:
       - camera-shop-0-000011#22
       - camera-shop-0-000019#16
       - camera-shop-0-000038#13
-  - rule: IF customer i_need_to_think_about_it, topic time THEN say of_course-at-nikon
-    support: 21
-    probability: 0.2079
-    alternatives:
-      no_problem_come_back_any_time-at-sony: 0.198
-      of_course-at-sony: 0.1782
-      no_problem_come_back_any_time-at-nikon: 0.1683
-    source: compiled
-    evidence:
-      - camera-shop-0-000045#3
-      - camera-shop-0-000046#4
-      - camera-shop-0-000054#8
   - rule: IF customer let_me_think_about_it THEN say of_course-at-nikon
     support: 23
     probability: 0.1447
@@ -13145,17 +13222,6 @@ rules:
       - camera-shop-0-000024#17
       - camera-shop-0-000027#4
       - camera-shop-0-000028#4
-  - rule: IF customer let_me_think_about_it, topic ring THEN say of_course-at-canon
-    support: 22
-    probability: 0.4151
-    alternatives:
-      no_problem_come_back_any_time-at-canon: 0.3774
-      sure_take_your_time-at-canon: 0.2075
-    source: compiled
-    evidence:
-      - camera-shop-0-000027#4
-      - camera-shop-0-000085#6
-      - camera-shop-0-000191#8
   - rule: IF customer i_ll_think_it_over THEN say of_course-at-nikon
     support: 20
     probability: 0.1389
@@ -13168,17 +13234,6 @@ rules:
       - camera-shop-0-000009#3
       - camera-shop-0-000017#10
       - camera-shop-0-000020#4
-  - rule: IF customer i_ll_think_it_over, topic ring THEN say of_course-at-canon
-    support: 15
-    probability: 0.3846
-    alternatives:
-      no_problem_come_back_any_time-at-canon: 0.3077
-      sure_take_your_time-at-canon: 0.3077
-    source: compiled
-    evidence:
-      - camera-shop-0-000179#4
-      - camera-shop-0-000218#7
-      - camera-shop-0-000253#8
   - rule: IF customer i_need_a_new_camera THEN say over_here_we_have_the_nikon-at-middle
     support: 46
     probability: 0.3511
@@ -13191,16 +13246,6 @@ rules:
       - camera-shop-0-000075#2
       - camera-shop-0-000099#2
       - camera-shop-0-000113#2
-  - rule: IF customer i_need_a_new_camera, topic time THEN say over_here_we_have_the_nikon-at-counter
-    support: 24
-    probability: 0.5854
-    alternatives:
-      we_have_three_cameras_the_nikon-at-counter: 0.4146
-    source: compiled
-    evidence:
-      - camera-shop-0-000113#2
-      - camera-shop-0-000151#1
-      - camera-shop-0-000177#5
   - rule: IF customer right THEN say is_there_anything_else_you_d-at-canon
     support: 14
     probability: 0.1333
@@ -13236,16 +13281,6 @@ rules:
       - camera-shop-0-000001#2
       - camera-shop-0-000012#2
       - camera-shop-0-000022#2
-  - rule: IF customer i_m_looking_for_a_camera, topic time THEN say we_have_three_cameras_the_nikon-at-counter
-    support: 15
-    probability: 0.6522
-    alternatives:
-      over_here_we_have_the_nikon-at-counter: 0.3478
-    source: compiled
-    evidence:
-      - camera-shop-0-000001#2
-      - camera-shop-0-000277#2
-      - camera-shop-0-000369#1
   - rule: IF customer what_cameras_do_you_have THEN say over_here_we_have_the_nikon-at-middle
     support: 48
     probability: 0.3902
@@ -13258,16 +13293,6 @@ rules:
       - camera-shop-0-000008#1
       - camera-shop-0-000054#3
       - camera-shop-0-000067#2
-  - rule: IF customer what_cameras_do_you_have, topic time THEN say we_have_three_cameras_the_nikon-at-counter
-    support: 16
-    probability: 0.5161
-    alternatives:
-      over_here_we_have_the_nikon-at-counter: 0.4839
-    source: compiled
-    evidence:
-      - camera-shop-0-000008#1
-      - camera-shop-0-000096#2
-      - camera-shop-0-000237#1
   - rule: IF customer i_see THEN say anything_else_i_can_help_with-at-nikon
     support: 15
     probability: 0.1531
@@ -13303,16 +13328,6 @@ rules:
       - camera-shop-0-000019#3
       - camera-shop-0-000032#3
       - camera-shop-0-000047#2
-  - rule: IF customer can_you_show_me_some_cameras, topic time THEN say over_here_we_have_the_nikon-at-counter
-    support: 20
-    probability: 0.7692
-    alternatives:
-      we_have_three_cameras_the_nikon-at-counter: 0.2308
-    source: compiled
-    evidence:
-      - camera-shop-0-000050#5
-      - camera-shop-0-000098#2
-      - camera-shop-0-000239#2
   - rule: IF customer uh_huh THEN say anything_else_i_can_help_with-at-canon
     support: 14
     probability: 0.14
@@ -13348,28 +13363,14 @@ rules:
       - camera-shop-0-000102#11
       - camera-shop-0-000112#4
       - camera-shop-0-000126#4
-  - rule: IF customer and_is_there_a_silver_one, topic three THEN say it_is_available_in_silver-at-sony
-    support: 6
-    probability: 0.3
-    alternatives:
-      no_it_is_not_available_in_7-at-canon: 0.15
-      yeah_this_one_is_available_in_2-at-sony: 0.15
-      it_is_available_in_silver-at-nikon: 0.1
+  - rule: IF customer and_is_there_a_silver_one, topic pink THEN say yeah_this_one_is_available_in_5-at-nikon
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000102#11
-      - camera-shop-0-000112#4
-      - camera-shop-0-000126#4
-  - rule: IF customer and_is_there_a_silver_one, topic ring THEN say no_it_is_not_available_in_6-at-canon
-    support: 7
-    probability: 0.7778
-    alternatives:
-      no_unfortunately_this_one_is_not_24-at-canon: 0.2222
-    source: compiled
-    evidence:
-      - camera-shop-0-000166#9
-      - camera-shop-0-000167#4
-      - camera-shop-0-000281#10
+      - camera-shop-0-000757#3
+      - camera-shop-0-000985#7
+      - camera-shop-0-001798#18
   - rule: IF customer is_there_a_pink_one THEN say it_is_available_in_pink-at-nikon
     support: 11
     probability: 0.1618
@@ -13382,29 +13383,6 @@ rules:
       - camera-shop-0-000015#3
       - camera-shop-0-000053#4
       - camera-shop-0-000079#7
-  - rule: IF customer is_there_a_pink_one, topic three THEN say no_it_is_not_available_in_2-at-canon
-    support: 4
-    probability: 0.2105
-    alternatives:
-      not_really_no-at-canon: 0.2105
-      it_is_available_in_pink-at-nikon: 0.1579
-      no_unfortunately_this_one_is_not_18-at-canon: 0.1053
-    source: compiled
-    evidence:
-      - camera-shop-0-000015#3
-      - camera-shop-0-000213#2
-      - camera-shop-0-000272#5
-  - rule: IF customer is_there_a_pink_one, topic ring THEN say no_unfortunately_this_one_is_not_18-at-canon
-    support: 5
-    probability: 0.4545
-    alternatives:
-      no_it_is_not_available_in_2-at-canon: 0.2727
-      not_really_no-at-canon: 0.2727
-    source: compiled
-    evidence:
-      - camera-shop-0-000079#7
-      - camera-shop-0-000088#4
-      - camera-shop-0-000182#8
   - rule: IF customer i_m_just_browsing THEN say okay_let_me_know_if_you-at-middle
     support: 12
     probability: 0.2791
@@ -13417,6 +13395,13 @@ rules:
       - camera-shop-0-000002#1
       - camera-shop-0-000007#2
       - camera-shop-0-000032#22
+  - rule: IF customer i_m_just_browsing, topic popular THEN say this_is_the_canon_it_is-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000966#5
+      - camera-shop-0-001251#16
   - rule: IF customer and_can_i_take_long_exposure THEN say no_it_is_not_able_to-at-nikon
     support: 8
     probability: 0.1818
@@ -13429,6 +13414,14 @@ rules:
       - camera-shop-0-000008#6
       - camera-shop-0-000057#2
       - camera-shop-0-000077#5
+  - rule: IF customer and_can_i_take_long_exposure, topic pink THEN say yes_it_is_able_to_do-at-canon
+    support: 5
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000008#6
+      - camera-shop-0-000077#5
+      - camera-shop-0-000507#5
   - rule: IF customer i_often_travel_between_tokyo_and THEN say great_let_s_have_a_look-at-middle
     support: 5
     probability: 0.1724
@@ -13441,24 +13434,14 @@ rules:
       - camera-shop-0-000012#22
       - camera-shop-0-000023#1
       - camera-shop-0-000023#3
-  - rule: IF customer i_often_travel_between_tokyo_and, topic time THEN say okay_i_see-at-counter
-    support: 3
-    probability: 0.6
-    alternatives:
-      sure_i_have_just_the_thing-at-counter: 0.4
-    source: compiled
-    evidence:
-      - camera-shop-0-000023#1
-      - camera-shop-0-000185#1
-      - camera-shop-0-000384#6
-  - rule: IF customer i_often_travel_between_tokyo_and, topic ring THEN say thanks_for_stopping_by-at-canon
+  - rule: IF customer i_often_travel_between_tokyo_and, topic pink THEN say let_me_introduce_the_sony-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000012#22
-      - camera-shop-0-000241#9
-      - camera-shop-0-000368#6
+      - camera-shop-0-000313#8
+      - camera-shop-0-000406#10
+      - camera-shop-0-001559#11
   - rule: IF customer just_looking_thanks THEN say no_problem_i_ll_be_at-at-middle
     support: 16
     probability: 0.32
@@ -13483,39 +13466,44 @@ rules:
       - camera-shop-0-000022#9
       - camera-shop-0-000052#7
       - camera-shop-0-000053#2
-  - rule: IF customer are_there_scene_modes_on_this, topic time THEN say yes_it_is_full_of_preset_4-at-nikon
-    support: 3
-    probability: 0.2727
+  - rule: IF customer are_there_scene_modes_on_this, topic three THEN say it_is_full_of_preset_modes-at-sony
+    support: 2
+    probability: 0.3333
     alternatives:
-      it_is_full_of_preset_modes-at-sony: 0.1818
-      not_really_no-at-canon: 0.1818
-      yeah_this_one_is_full_of-at-sony: 0.1818
-    source: compiled
-    evidence:
-      - camera-shop-0-000022#9
-      - camera-shop-0-000053#2
-      - camera-shop-0-000135#6
-  - rule: IF customer are_there_scene_modes_on_this, topic three THEN say no_unfortunately_this_one_is_not_7-at-canon
-    support: 3
-    probability: 0.6
-    alternatives:
-      not_really_no-at-canon: 0.4
+      no_it_is_not_full_of_2-at-canon: 0.3333
+      not_really_no-at-canon: 0.3333
     source: compiled
     evidence:
       - camera-shop-0-000052#7
+      - camera-shop-0-000053#2
       - camera-shop-0-000072#3
-      - camera-shop-0-000490#4
-  - rule: IF customer are_there_scene_modes_on_this, topic ring THEN say no_it_is_not_full_of_2-at-canon
-    support: 5
-    probability: 0.5
+  - rule: IF customer are_there_scene_modes_on_this, topic else THEN say no_unfortunately_this_one_is_not_7-at-canon
+    support: 2
+    probability: 0.3333
     alternatives:
-      not_really_no-at-canon: 0.3
-      it_is_full_of_preset_modes-at-sony: 0.2
+      not_really_no-at-canon: 0.3333
+      yes_it_is_full_of_preset_4-at-nikon: 0.3333
     source: compiled
     evidence:
-      - camera-shop-0-000605#5
-      - camera-shop-0-000639#12
+      - camera-shop-0-000022#9
+      - camera-shop-0-000166#13
+      - camera-shop-0-000190#7
+  - rule: IF customer are_there_scene_modes_on_this, topic popular THEN say no_it_is_not_full_of_2-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
       - camera-shop-0-000705#10
+      - camera-shop-0-001066#13
+      - camera-shop-0-001580#6
+  - rule: IF customer are_there_scene_modes_on_this, topic most THEN say yes_it_is_full_of_preset_5-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000162#3
+      - camera-shop-0-000714#9
+      - camera-shop-0-001444#4
   - rule: IF customer i_m_just_having_a_look THEN say no_problem_i_ll_be_at-at-middle
     support: 18
     probability: 0.45
@@ -13539,25 +13527,39 @@ rules:
       - camera-shop-0-000014#4
       - camera-shop-0-000024#2
       - camera-shop-0-000050#4
-  - rule: IF customer tell_make_about_the, topic time THEN say is_there_anything_else_you_d-at-nikon
-    support: 2
-    probability: 0.3333
-    alternatives:
-      no_problem_come_back_any_time-at-sony: 0.3333
-      okay_i_see-at-counter: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-000050#4
-      - camera-shop-0-000052#13
-      - camera-shop-0-000081#11
-  - rule: IF customer tell_make_about_the, topic ring THEN say thank_you_i_ll_get_one-at-canon
+  - rule: IF customer tell_make_about_the, topic else THEN say is_there_anything_else_you_d-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000081#11
+      - camera-shop-0-000108#16
+      - camera-shop-0-000258#3
+  - rule: IF customer tell_make_about_the, topic time THEN say no_problem_come_back_any_time-at-sony
+    support: 2
+    probability: 0.5
+    alternatives:
+      thank_you_i_ll_get_one-at-canon: 0.5
+    source: compiled
+    evidence:
       - camera-shop-0-000203#4
-      - camera-shop-0-000743#6
-      - camera-shop-0-000887#5
+      - camera-shop-0-000323#5
+      - camera-shop-0-000605#16
+  - rule: IF customer tell_make_about_the, topic popular THEN say no_unfortunately_this_one_is_not_5-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001419#7
+      - camera-shop-0-001577#12
+  - rule: IF customer tell_make_about_the, topic most THEN say this_is_the_nikon_it_is-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000024#2
+      - camera-shop-0-000845#3
+      - camera-shop-0-001210#12
   - rule: IF customer i_m_an_expert_user THEN say sure_i_have_just_the_thing-at-middle
     support: 8
     probability: 0.2759
@@ -13570,16 +13572,6 @@ rules:
       - camera-shop-0-000104#5
       - camera-shop-0-000249#1
       - camera-shop-0-000260#1
-  - rule: IF customer i_m_an_expert_user, topic time THEN say okay_i_see-at-counter
-    support: 4
-    probability: 0.5714
-    alternatives:
-      okay_let_me_show_you-at-counter: 0.4286
-    source: compiled
-    evidence:
-      - camera-shop-0-000249#1
-      - camera-shop-0-000260#1
-      - camera-shop-0-000458#7
   - rule: IF customer i_want_to_buy_the_canon THEN say excellent_choice_let_s_go_to-at-canon
     support: 12
     probability: 0.375
@@ -13591,7 +13583,7 @@ rules:
       - camera-shop-0-000057#8
       - camera-shop-0-000058#6
       - camera-shop-0-000176#20
-  - rule: IF customer i_want_to_buy_the_canon, topic time THEN say excellent_choice_let_s_go_to-at-nikon
+  - rule: IF customer i_want_to_buy_the_canon, topic ring THEN say excellent_choice_let_s_go_to-at-nikon
     support: 2
     probability: 1.0
     source: compiled
@@ -13611,18 +13603,6 @@ rules:
       - camera-shop-0-000113#1
       - camera-shop-0-000190#2
       - camera-shop-0-000203#1
-  - rule: IF customer for_my_art_school_projects, topic three THEN say sure_i_have_just_the_thing-at-middle
-    support: 7
-    probability: 0.28
-    alternatives:
-      great_let_s_have_a_look-at-middle: 0.24
-      okay_i_see-at-middle: 0.24
-      okay_let_me_show_you-at-middle: 0.16
-    source: compiled
-    evidence:
-      - camera-shop-0-000190#2
-      - camera-shop-0-000206#2
-      - camera-shop-0-000272#4
   - rule: IF customer i_ve_never_had_a_real THEN say okay_i_see-at-middle
     support: 8
     probability: 0.3077
@@ -13634,14 +13614,6 @@ rules:
       - camera-shop-0-000010#2
       - camera-shop-0-000058#2
       - camera-shop-0-000244#10
-  - rule: IF customer i_ve_never_had_a_real, topic time THEN say sure_i_have_just_the_thing-at-counter
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-001004#9
-      - camera-shop-0-001248#1
-      - camera-shop-0-001585#1
   - rule: IF customer i_love_outdoor_photography THEN say great_let_s_have_a_look-at-middle
     support: 6
     probability: 0.2222
@@ -13654,16 +13626,6 @@ rules:
       - camera-shop-0-000123#4
       - camera-shop-0-000135#2
       - camera-shop-0-000213#7
-  - rule: IF customer i_love_outdoor_photography, topic time THEN say okay_i_see-at-counter
-    support: 4
-    probability: 0.6667
-    alternatives:
-      great_let_s_have_a_look-at-counter: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-000213#7
-      - camera-shop-0-000477#1
-      - camera-shop-0-000575#10
   - rule: IF customer tell_me_about_the_canon THEN say this_is_the_canon_it_is-at-canon
     support: 14
     probability: 0.3684
@@ -13687,16 +13649,6 @@ rules:
       - camera-shop-0-000098#1
       - camera-shop-0-000159#2
       - camera-shop-0-000186#2
-  - rule: IF customer mostly_photos_of_my_kids_and, topic time THEN say great_let_s_have_a_look-at-counter
-    support: 2
-    probability: 0.5
-    alternatives:
-      sure_i_have_just_the_thing-at-counter: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000098#1
-      - camera-shop-0-001204#5
-      - camera-shop-0-001315#6
   - rule: IF customer i_want_a_camera_for_my THEN say okay_let_me_show_you-at-middle
     support: 7
     probability: 0.2692
@@ -13709,17 +13661,6 @@ rules:
       - camera-shop-0-000015#2
       - camera-shop-0-000104#1
       - camera-shop-0-000180#1
-  - rule: IF customer i_want_a_camera_for_my, topic time THEN say okay_let_me_show_you-at-counter
-    support: 3
-    probability: 0.4286
-    alternatives:
-      okay_i_see-at-counter: 0.2857
-      sure_i_have_just_the_thing-at-counter: 0.2857
-    source: compiled
-    evidence:
-      - camera-shop-0-000104#1
-      - camera-shop-0-000277#1
-      - camera-shop-0-000385#1
   - rule: IF customer mostly_simple_snapshots THEN say great_let_s_have_a_look-at-middle
     support: 4
     probability: 0.1905
@@ -13732,16 +13673,6 @@ rules:
       - camera-shop-0-000005#6
       - camera-shop-0-000028#2
       - camera-shop-0-000100#2
-  - rule: IF customer mostly_simple_snapshots, topic time THEN say okay_let_me_show_you-at-counter
-    support: 3
-    probability: 0.6
-    alternatives:
-      okay_i_see-at-counter: 0.4
-    source: compiled
-    evidence:
-      - camera-shop-0-000339#1
-      - camera-shop-0-000369#10
-      - camera-shop-0-000372#1
   - rule: IF customer for_family_pictures THEN say great_let_s_have_a_look-at-middle
     support: 6
     probability: 0.25
@@ -13754,14 +13685,6 @@ rules:
       - camera-shop-0-000019#15
       - camera-shop-0-000041#2
       - camera-shop-0-000436#2
-  - rule: IF customer for_family_pictures, topic time THEN say sure_i_have_just_the_thing-at-counter
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000473#6
-      - camera-shop-0-000823#1
-      - camera-shop-0-001558#9
   - rule: IF customer i_don_t_know_much_about THEN say okay_i_see-at-middle
     support: 7
     probability: 0.25
@@ -13774,16 +13697,6 @@ rules:
       - camera-shop-0-000000#5
       - camera-shop-0-000033#2
       - camera-shop-0-000081#2
-  - rule: IF customer i_don_t_know_much_about, topic time THEN say great_let_s_have_a_look-at-counter
-    support: 4
-    probability: 0.6667
-    alternatives:
-      sure_i_have_just_the_thing-at-counter: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-001130#4
-      - camera-shop-0-001132#1
-      - camera-shop-0-001145#8
   - rule: IF customer how_is_the_iso_on_this THEN say yes_it_is_great_at_high-at-canon
     support: 8
     probability: 0.2963
@@ -13796,6 +13709,14 @@ rules:
       - camera-shop-0-000039#14
       - camera-shop-0-000176#10
       - camera-shop-0-000182#10
+  - rule: IF customer how_is_the_iso_on_this, topic else THEN say not_really_no-at-nikon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000746#8
+      - camera-shop-0-001611#7
+      - camera-shop-0-001618#11
   - rule: IF customer and_are_there_art_filters_on THEN say no_unfortunately_this_one_is_not_5-at-canon
     support: 5
     probability: 0.1667
@@ -13808,18 +13729,35 @@ rules:
       - camera-shop-0-000077#4
       - camera-shop-0-000202#5
       - camera-shop-0-000230#6
-  - rule: IF customer and_are_there_art_filters_on, topic time THEN say yeah_this_one_is_full_of_3-at-sony
-    support: 4
-    probability: 0.3077
+  - rule: IF customer and_are_there_art_filters_on, topic else THEN say no_it_is_not_full_of-at-canon
+    support: 2
+    probability: 0.5
     alternatives:
-      it_is_full_of_artistic_modes-at-sony: 0.2308
-      no_unfortunately_this_one_is_not_5-at-nikon: 0.1538
-      yes_it_is_full_of_artistic_3-at-sony: 0.1538
+      yeah_this_one_is_full_of_3-at-sony: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000202#5
+      - camera-shop-0-000746#12
+      - camera-shop-0-000761#14
+  - rule: IF customer and_are_there_art_filters_on, topic pink THEN say it_is_full_of_artistic_modes-at-sony
+    support: 2
+    probability: 0.3333
+    alternatives:
+      no_unfortunately_this_one_is_not_5-at-canon: 0.3333
+      yeah_this_one_is_full_of_3-at-sony: 0.3333
+    source: compiled
+    evidence:
       - camera-shop-0-000230#6
       - camera-shop-0-000586#4
+      - camera-shop-0-000978#4
+  - rule: IF customer and_are_there_art_filters_on, topic time THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000077#4
+      - camera-shop-0-000706#13
+      - camera-shop-0-001006#11
   - rule: IF customer tell_me_about_this_nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 10
     probability: 0.303
@@ -13831,17 +13769,14 @@ rules:
       - camera-shop-0-000074#3
       - camera-shop-0-000239#5
       - camera-shop-0-000241#5
-  - rule: IF customer tell_me_about_this_nikon, topic ring THEN say the_nikon_is_one_of_our-at-nikon
-    support: 3
-    probability: 0.4286
-    alternatives:
-      the_nikon_is_one_of_our_2-at-nikon: 0.2857
-      this_is_the_nikon_it_is-at-nikon: 0.2857
+  - rule: IF customer tell_me_about_this_nikon, topic popular THEN say the_canon_is_one_of_our-at-canon
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000508#11
-      - camera-shop-0-000806#9
-      - camera-shop-0-001280#7
+      - camera-shop-0-000239#5
+      - camera-shop-0-000584#4
+      - camera-shop-0-000701#2
   - rule: IF customer can_you_tell_me_about_the THEN say the_canon_is_one_of_our-at-canon
     support: 11
     probability: 0.3235
@@ -13875,6 +13810,22 @@ rules:
       - camera-shop-0-000014#9
       - camera-shop-0-000033#8
       - camera-shop-0-000098#5
+  - rule: IF customer how_good_is_the_autofocus_on, topic else THEN say yes_it_is_equipped_with_many-at-nikon
+    support: 5
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000098#5
+      - camera-shop-0-000310#6
+      - camera-shop-0-000336#15
+  - rule: IF customer how_good_is_the_autofocus_on, topic most THEN say yes_it_is_equipped_with_many_4-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000150#3
+      - camera-shop-0-000861#11
+      - camera-shop-0-001510#6
   - rule: IF customer okay_i_think_i_ll_buy THEN say great_i_ll_ring_you_up-at-canon
     support: 13
     probability: 0.3421
@@ -13897,17 +13848,6 @@ rules:
       - camera-shop-0-000134#2
       - camera-shop-0-000256#3
       - camera-shop-0-000261#3
-  - rule: IF customer can_you_tell_me_about_the_2, topic three THEN say this_is_the_nikon_it_is-at-nikon
-    support: 6
-    probability: 0.4286
-    alternatives:
-      let_me_introduce_the_nikon-at-nikon: 0.2857
-      the_nikon_is_one_of_our-at-nikon: 0.2857
-    source: compiled
-    evidence:
-      - camera-shop-0-000134#2
-      - camera-shop-0-000256#3
-      - camera-shop-0-000282#1
   - rule: IF customer i_m_a_beginner_with_cameras THEN say okay_let_me_show_you-at-middle
     support: 9
     probability: 0.3
@@ -13920,16 +13860,6 @@ rules:
       - camera-shop-0-000048#2
       - camera-shop-0-000120#2
       - camera-shop-0-000142#2
-  - rule: IF customer i_m_a_beginner_with_cameras, topic time THEN say great_let_s_have_a_look-at-counter
-    support: 4
-    probability: 0.6667
-    alternatives:
-      sure_i_have_just_the_thing-at-counter: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-000483#1
-      - camera-shop-0-000563#1
-      - camera-shop-0-000821#1
   - rule: IF customer um_does_this_have_preset_modes THEN say not_really_no-at-canon
     support: 6
     probability: 0.5455
@@ -13941,16 +13871,6 @@ rules:
       - camera-shop-0-000139#3
       - camera-shop-0-000162#13
       - camera-shop-0-000176#18
-  - rule: IF customer um_does_this_have_preset_modes, topic time THEN say it_is_full_of_preset_modes-at-nikon
-    support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-canon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000162#13
-      - camera-shop-0-000176#18
-      - camera-shop-0-000360#10
   - rule: IF customer and_can_i_control_everything_manually THEN say no_unfortunately_this_one_is_not_10-at-nikon
     support: 4
     probability: 0.1905
@@ -13963,16 +13883,14 @@ rules:
       - camera-shop-0-000063#8
       - camera-shop-0-000105#3
       - camera-shop-0-000190#11
-  - rule: IF customer and_can_i_control_everything_manually, topic ring THEN say it_is_fully_manual_if_you-at-canon
+  - rule: IF customer and_can_i_control_everything_manually, topic pink THEN say yes_it_is_fully_manual_if-at-sony
     support: 2
-    probability: 0.5
-    alternatives:
-      yes_it_is_fully_manual_if-at-canon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000063#8
-      - camera-shop-0-000926#4
-      - camera-shop-0-000953#14
+      - camera-shop-0-000190#11
+      - camera-shop-0-000332#5
+      - camera-shop-0-000478#9
   - rule: IF customer can_you_tell_me_about_the_3 THEN say let_me_introduce_the_sony-at-sony
     support: 9
     probability: 0.3
@@ -14019,26 +13937,24 @@ rules:
       - camera-shop-0-000066#2
       - camera-shop-0-000241#8
       - camera-shop-0-000267#1
-  - rule: IF customer thanks, topic time THEN say thanks_for_stopping_by-at-nikon
-    support: 3
-    probability: 0.2308
+  - rule: IF customer thanks, topic ring THEN say great_thanks_for_your_time_have-at-nikon
+    support: 2
+    probability: 0.5
     alternatives:
-      great_thanks_for_your_time_have-at-nikon: 0.1538
-      have_a_nice_day-at-nikon: 0.1538
-      have_a_nice_day-at-sony: 0.1538
+      thanks_for_stopping_by-at-nikon: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000397#9
-      - camera-shop-0-000402#10
-      - camera-shop-0-000464#15
+      - camera-shop-0-000500#4
+      - camera-shop-0-000537#10
+      - camera-shop-0-000545#4
   - rule: IF customer thanks, topic three THEN say good_afternoon_how_can_i_help-at-middle
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000066#2
       - camera-shop-0-000267#1
       - camera-shop-0-000656#1
+      - camera-shop-0-000943#3
   - rule: IF customer tell_me_about_the_sony_alpha THEN say the_sony_is_one_of_our-at-sony
     support: 12
     probability: 0.4444
@@ -14084,16 +14000,6 @@ rules:
       - camera-shop-0-000180#2
       - camera-shop-0-000239#1
       - camera-shop-0-000515#1
-  - rule: IF customer i_just_want_to_take_simple, topic time THEN say okay_i_see-at-counter
-    support: 4
-    probability: 0.6667
-    alternatives:
-      okay_let_me_show_you-at-counter: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-000515#1
-      - camera-shop-0-000603#4
-      - camera-shop-0-000936#1
   - rule: IF customer mostly_sports_and_action THEN say okay_i_see-at-middle
     support: 7
     probability: 0.3333
@@ -14105,14 +14011,6 @@ rules:
       - camera-shop-0-000000#2
       - camera-shop-0-000078#2
       - camera-shop-0-000216#2
-  - rule: IF customer mostly_sports_and_action, topic time THEN say okay_i_see-at-counter
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000265#5
-      - camera-shop-0-000786#4
-      - camera-shop-0-000912#2
   - rule: IF customer i_travel_a_lot_for_work THEN say sure_i_have_just_the_thing-at-middle
     support: 5
     probability: 0.3125
@@ -14125,14 +14023,6 @@ rules:
       - camera-shop-0-000002#5
       - camera-shop-0-000042#2
       - camera-shop-0-000086#2
-  - rule: IF customer i_travel_a_lot_for_work, topic time THEN say okay_i_see-at-counter
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000002#5
-      - camera-shop-0-000558#1
-      - camera-shop-0-000679#6
   - rule: IF customer is_there_a_white_version_of THEN say it_is_available_in_white-at-sony
     support: 9
     probability: 0.4286
@@ -14144,14 +14034,16 @@ rules:
       - camera-shop-0-000032#21
       - camera-shop-0-000062#12
       - camera-shop-0-000119#8
-  - rule: IF customer is_there_a_white_version_of, topic ring THEN say not_really_no-at-canon
-    support: 3
-    probability: 1.0
+  - rule: IF customer is_there_a_white_version_of, topic else THEN say not_really_no-at-nikon
+    support: 4
+    probability: 0.5714
+    alternatives:
+      it_is_available_in_white-at-sony: 0.4286
     source: compiled
     evidence:
-      - camera-shop-0-000119#8
-      - camera-shop-0-000263#6
-      - camera-shop-0-000755#6
+      - camera-shop-0-000146#18
+      - camera-shop-0-000363#12
+      - camera-shop-0-000620#7
   - rule: IF customer what_s_the_canon_like THEN say let_me_introduce_the_canon-at-canon
     support: 13
     probability: 0.5417
@@ -14175,17 +14067,6 @@ rules:
       - camera-shop-0-000071#2
       - camera-shop-0-000131#2
       - camera-shop-0-000172#2
-  - rule: IF customer i_want_to_take_pictures_of, topic time THEN say sure_i_have_just_the_thing-at-counter
-    support: 3
-    probability: 0.4286
-    alternatives:
-      okay_i_see-at-counter: 0.2857
-      okay_let_me_show_you-at-counter: 0.2857
-    source: compiled
-    evidence:
-      - camera-shop-0-000227#1
-      - camera-shop-0-000250#1
-      - camera-shop-0-000683#4
   - rule: IF customer think_her_which THEN say let_me_introduce_the_nikon-at-nikon
     support: 2
     probability: 0.5
@@ -14196,14 +14077,14 @@ rules:
       - camera-shop-0-000173#10
       - camera-shop-0-000182#2
       - camera-shop-0-000215#1
-  - rule: IF customer think_her_which, topic ring THEN say thank_you_for_coming-at-canon
+  - rule: IF customer think_her_which, topic time THEN say thank_you_for_coming-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000241#12
       - camera-shop-0-000311#10
-      - camera-shop-0-000738#4
+      - camera-shop-0-000965#10
   - rule: IF customer nothing_fancy_just_everyday_photos THEN say sure_i_have_just_the_thing-at-middle
     support: 8
     probability: 0.3636
@@ -14216,16 +14097,6 @@ rules:
       - camera-shop-0-000001#1
       - camera-shop-0-000018#2
       - camera-shop-0-000079#2
-  - rule: IF customer nothing_fancy_just_everyday_photos, topic time THEN say okay_i_see-at-counter
-    support: 4
-    probability: 0.5714
-    alternatives:
-      okay_let_me_show_you-at-counter: 0.4286
-    source: compiled
-    evidence:
-      - camera-shop-0-000001#1
-      - camera-shop-0-000108#1
-      - camera-shop-0-000370#1
   - rule: IF customer is_this_one_easy_to_just THEN say no_unfortunately_this_one_is_not-at-canon
     support: 5
     probability: 0.2174
@@ -14237,18 +14108,33 @@ rules:
       - camera-shop-0-000052#8
       - camera-shop-0-000125#7
       - camera-shop-0-000131#5
-  - rule: IF customer is_this_one_easy_to_just, topic time THEN say no_it_is_not_a_models-at-sony
+  - rule: IF customer is_this_one_easy_to_just, topic three THEN say no_it_is_not_a_point-at-sony
     support: 2
-    probability: 0.1667
+    probability: 0.3333
     alternatives:
-      no_it_is_not_a_point-at-canon: 0.1667
-      no_it_is_not_a_point-at-sony: 0.1667
-      not_really_no-at-sony: 0.1667
+      no_unfortunately_this_one_is_not-at-canon: 0.3333
+      yeah_this_one_is_a_point-at-nikon: 0.3333
     source: compiled
     evidence:
       - camera-shop-0-000052#8
-      - camera-shop-0-000125#7
       - camera-shop-0-000131#5
+      - camera-shop-0-000363#6
+  - rule: IF customer is_this_one_easy_to_just, topic pink THEN say no_unfortunately_this_one_is_not-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000273#14
+      - camera-shop-0-000408#5
+      - camera-shop-0-000548#12
+  - rule: IF customer is_this_one_easy_to_just, topic time THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000201#7
+      - camera-shop-0-000720#9
+      - camera-shop-0-001113#16
   - rule: IF customer tell_me_about_the_nikon THEN say this_is_the_nikon_it_is-at-nikon
     support: 10
     probability: 0.3846
@@ -14260,45 +14146,12 @@ rules:
       - camera-shop-0-000013#22
       - camera-shop-0-000075#3
       - camera-shop-0-000141#13
-  - rule: IF customer tell_me_about_the_nikon, topic three THEN say the_nikon_is_one_of_our-at-nikon
-    support: 5
-    probability: 0.3571
-    alternatives:
-      this_is_the_nikon_it_is-at-nikon: 0.3571
-      let_me_introduce_the_nikon-at-nikon: 0.2857
-    source: compiled
-    evidence:
-      - camera-shop-0-000075#3
-      - camera-shop-0-000141#13
-      - camera-shop-0-000243#6
-  - rule: IF customer tell_me_about_the_nikon, topic ring THEN say let_me_introduce_the_nikon-at-nikon
-    support: 2
-    probability: 0.3333
-    alternatives:
-      the_nikon_is_one_of_our-at-nikon: 0.3333
-      this_is_the_nikon_it_is-at-nikon: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-000362#10
-      - camera-shop-0-000371#4
-      - camera-shop-0-000550#5
   - rule: IF customer what_s_the_coolpix_like THEN say this_is_the_nikon_it_is-at-nikon
     support: 10
     probability: 0.4348
     alternatives:
       let_me_introduce_the_nikon-at-nikon: 0.3913
       the_nikon_is_one_of_our-at-nikon: 0.1739
-    source: compiled
-    evidence:
-      - camera-shop-0-000107#3
-      - camera-shop-0-000109#5
-      - camera-shop-0-000193#1
-  - rule: IF customer what_s_the_coolpix_like, topic three THEN say let_me_introduce_the_nikon-at-nikon
-    support: 7
-    probability: 0.3889
-    alternatives:
-      this_is_the_nikon_it_is-at-nikon: 0.3889
-      the_nikon_is_one_of_our-at-nikon: 0.2222
     source: compiled
     evidence:
       - camera-shop-0-000107#3
@@ -14315,17 +14168,6 @@ rules:
       - camera-shop-0-000106#1
       - camera-shop-0-000157#5
       - camera-shop-0-000236#2
-  - rule: IF customer i_take_a_lot_of_pictures, topic time THEN say okay_i_see-at-counter
-    support: 2
-    probability: 0.3333
-    alternatives:
-      okay_let_me_show_you-at-counter: 0.3333
-      sure_i_have_just_the_thing-at-counter: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-000157#5
-      - camera-shop-0-000365#1
-      - camera-shop-0-000607#1
   - rule: IF customer i_like_taking_pictures_at_night THEN say okay_let_me_show_you-at-middle
     support: 7
     probability: 0.3043
@@ -14337,16 +14179,6 @@ rules:
       - camera-shop-0-000065#2
       - camera-shop-0-000156#1
       - camera-shop-0-000181#2
-  - rule: IF customer i_like_taking_pictures_at_night, topic time THEN say sure_i_have_just_the_thing-at-counter
-    support: 5
-    probability: 0.7143
-    alternatives:
-      okay_i_see-at-counter: 0.2857
-    source: compiled
-    evidence:
-      - camera-shop-0-000156#1
-      - camera-shop-0-000226#1
-      - camera-shop-0-000317#5
   - rule: IF customer i_go_to_art_school_and THEN say okay_i_see-at-middle
     support: 6
     probability: 0.25
@@ -14358,17 +14190,6 @@ rules:
       - camera-shop-0-000091#2
       - camera-shop-0-000127#2
       - camera-shop-0-000162#1
-  - rule: IF customer i_go_to_art_school_and, topic time THEN say great_let_s_have_a_look-at-counter
-    support: 2
-    probability: 0.3333
-    alternatives:
-      okay_i_see-at-counter: 0.3333
-      okay_let_me_show_you-at-counter: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-000162#1
-      - camera-shop-0-000748#1
-      - camera-shop-0-000944#1
   - rule: IF customer i_want_to_photograph_sports THEN say okay_i_see-at-middle
     support: 10
     probability: 0.4167
@@ -14380,16 +14201,6 @@ rules:
       - camera-shop-0-000046#2
       - camera-shop-0-000111#2
       - camera-shop-0-000145#1
-  - rule: IF customer i_want_to_photograph_sports, topic time THEN say okay_let_me_show_you-at-counter
-    support: 2
-    probability: 0.5
-    alternatives:
-      sure_i_have_just_the_thing-at-counter: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000145#1
-      - camera-shop-0-000487#1
-      - camera-shop-0-000517#1
   - rule: IF customer nighttime THEN say any_other_questions-at-nikon
     support: 2
     probability: 0.3333
@@ -14401,13 +14212,21 @@ rules:
       - camera-shop-0-000061#4
       - camera-shop-0-000252#4
       - camera-shop-0-000291#9
-  - rule: IF customer nighttime, topic three THEN say let_me_introduce_the_canon-at-canon
+  - rule: IF customer nighttime, topic pink THEN say yes_it_is_equipped_with_many-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000061#4
-      - camera-shop-0-000354#1
+      - camera-shop-0-000602#9
+      - camera-shop-0-000871#2
+      - camera-shop-0-001096#5
+  - rule: IF customer nighttime, topic popular THEN say let_me_introduce_the_canon-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000252#4
+      - camera-shop-0-001034#4
       - camera-shop-0-001079#2
   - rule: IF customer how_many_autofocus_points_does_this THEN say yes_it_is_equipped_with_many-at-nikon
     support: 5
@@ -14421,6 +14240,13 @@ rules:
       - camera-shop-0-000060#16
       - camera-shop-0-000128#6
       - camera-shop-0-000273#7
+  - rule: IF customer how_many_autofocus_points_does_this, topic pink THEN say yes_it_is_equipped_with_many-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000273#7
+      - camera-shop-0-000990#4
   - rule: IF customer i_ll_take_the_sony THEN say thank_you_i_ll_get_one-at-sony
     support: 8
     probability: 0.3478
@@ -14454,16 +14280,6 @@ rules:
       - camera-shop-0-000061#2
       - camera-shop-0-000132#2
       - camera-shop-0-000491#2
-  - rule: IF customer i_shoot_a_lot_of_night, topic time THEN say okay_i_see-at-counter
-    support: 3
-    probability: 0.5
-    alternatives:
-      okay_let_me_show_you-at-counter: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000980#1
-      - camera-shop-0-001068#6
-      - camera-shop-0-001319#5
   - rule: IF customer can_i_control_everything_manually_on THEN say no_unfortunately_this_one_is_not_10-at-nikon
     support: 5
     probability: 0.2632
@@ -14476,26 +14292,24 @@ rules:
       - camera-shop-0-000010#9
       - camera-shop-0-000013#4
       - camera-shop-0-000162#16
-  - rule: IF customer can_i_control_everything_manually_on, topic time THEN say no_it_is_not_fully_manual-at-nikon
+  - rule: IF customer can_i_control_everything_manually_on, topic else THEN say not_really_no-at-nikon
     support: 4
-    probability: 0.2667
+    probability: 0.5
     alternatives:
-      no_unfortunately_this_one_is_not_10-at-nikon: 0.2667
-      not_really_no-at-nikon: 0.2667
-      yes_it_is_fully_manual_if-at-sony: 0.2
+      no_it_is_not_fully_manual-at-nikon: 0.25
+      no_unfortunately_this_one_is_not_10-at-nikon: 0.25
     source: compiled
     evidence:
-      - camera-shop-0-000010#9
       - camera-shop-0-000162#16
-      - camera-shop-0-000350#3
-  - rule: IF customer can_i_control_everything_manually_on, topic ring THEN say it_is_fully_manual_if_you-at-canon
+      - camera-shop-0-000380#5
+      - camera-shop-0-000505#6
+  - rule: IF customer can_i_control_everything_manually_on, topic popular THEN say it_is_fully_manual_if_you-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000620#9
-      - camera-shop-0-000706#14
-      - camera-shop-0-001136#10
+      - camera-shop-0-001923#5
   - rule: IF customer does_this_have_full_manual_control THEN say it_is_fully_manual_if_you-at-canon
     support: 7
     probability: 0.4667
@@ -14508,16 +14322,6 @@ rules:
       - camera-shop-0-000138#4
       - camera-shop-0-000198#5
       - camera-shop-0-000208#11
-  - rule: IF customer does_this_have_full_manual_control, topic time THEN say it_is_fully_manual_if_you-at-sony
-    support: 2
-    probability: 0.5
-    alternatives:
-      no_unfortunately_this_one_is_not_10-at-nikon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000230#8
-      - camera-shop-0-000336#6
-      - camera-shop-0-000638#12
   - rule: IF customer does_this_have_full_manual_control, topic three THEN say no_it_is_not_fully_manual-at-nikon
     support: 2
     probability: 1.0
@@ -14525,7 +14329,17 @@ rules:
     evidence:
       - camera-shop-0-000138#4
       - camera-shop-0-001419#1
-      - camera-shop-0-001681#9
+      - camera-shop-0-001654#14
+  - rule: IF customer does_this_have_full_manual_control, topic else THEN say any_other_questions-at-sony
+    support: 2
+    probability: 0.5
+    alternatives:
+      it_is_fully_manual_if_you-at-canon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000208#11
+      - camera-shop-0-000230#8
+      - camera-shop-0-000336#6
   - rule: IF customer i_want_to_take_pictures_of_2 THEN say sure_i_have_just_the_thing-at-middle
     support: 9
     probability: 0.5
@@ -14557,24 +14371,21 @@ rules:
       - camera-shop-0-000188#6
       - camera-shop-0-000276#5
       - camera-shop-0-000278#13
-  - rule: IF customer um_does_that_one_have_preset, topic time THEN say it_is_full_of_preset_modes-at-sony
-    support: 2
-    probability: 0.5
-    alternatives:
-      yeah_this_one_is_full_of-at-sony: 0.5
+  - rule: IF customer um_does_that_one_have_preset, topic popular THEN say not_really_no-at-canon
+    support: 3
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000188#6
-      - camera-shop-0-000369#7
-      - camera-shop-0-000506#9
-  - rule: IF customer um_does_that_one_have_preset, topic three THEN say yes_it_is_full_of_preset-at-nikon
+      - camera-shop-0-000461#7
+      - camera-shop-0-000525#11
+      - camera-shop-0-001131#21
+  - rule: IF customer um_does_that_one_have_preset, topic most THEN say yes_it_is_full_of_preset-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000276#5
-      - camera-shop-0-000651#11
       - camera-shop-0-001107#5
+      - camera-shop-0-001885#9
   - rule: IF customer mostly_nighttime_photography THEN say okay_i_see-at-middle
     support: 5
     probability: 0.25
@@ -14587,14 +14398,6 @@ rules:
       - camera-shop-0-000063#2
       - camera-shop-0-000261#1
       - camera-shop-0-000306#2
-  - rule: IF customer mostly_nighttime_photography, topic time THEN say sure_i_have_just_the_thing-at-counter
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000261#1
-      - camera-shop-0-000957#1
-      - camera-shop-0-001326#1
   - rule: IF customer i_ll_take_the_canon_eos THEN say excellent_choice_let_s_go_to-at-canon
     support: 7
     probability: 0.3333
@@ -14618,14 +14421,13 @@ rules:
       - camera-shop-0-000002#8
       - camera-shop-0-000059#4
       - camera-shop-0-000112#8
-  - rule: IF customer and_can_i_get_this_in, topic ring THEN say no_it_is_not_available_in-at-canon
-    support: 3
+  - rule: IF customer and_can_i_get_this_in, topic time THEN say no_it_is_not_available_in-at-canon
+    support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000127#13
-      - camera-shop-0-000947#10
-      - camera-shop-0-000987#11
+      - camera-shop-0-001378#13
   - rule: IF customer can_you_tell_me_about_this THEN say the_nikon_is_one_of_our-at-nikon
     support: 11
     probability: 0.5
@@ -14637,26 +14439,6 @@ rules:
       - camera-shop-0-000088#12
       - camera-shop-0-000113#26
       - camera-shop-0-000192#3
-  - rule: IF customer can_you_tell_me_about_this, topic time THEN say let_me_introduce_the_nikon-at-nikon
-    support: 3
-    probability: 0.5
-    alternatives:
-      the_nikon_is_one_of_our-at-nikon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000088#12
-      - camera-shop-0-000113#26
-      - camera-shop-0-000300#5
-  - rule: IF customer can_you_tell_me_about_this, topic ring THEN say let_me_introduce_the_nikon-at-nikon
-    support: 2
-    probability: 0.5
-    alternatives:
-      the_nikon_is_one_of_our-at-nikon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000345#4
-      - camera-shop-0-000988#5
-      - camera-shop-0-001433#5
   - rule: IF customer mostly_photos_of_my_pets THEN say great_let_s_have_a_look-at-middle
     support: 6
     probability: 0.24
@@ -14669,17 +14451,6 @@ rules:
       - camera-shop-0-000077#2
       - camera-shop-0-000202#2
       - camera-shop-0-000275#1
-  - rule: IF customer mostly_photos_of_my_pets, topic time THEN say okay_i_see-at-counter
-    support: 3
-    probability: 0.4286
-    alternatives:
-      great_let_s_have_a_look-at-counter: 0.2857
-      okay_let_me_show_you-at-counter: 0.2857
-    source: compiled
-    evidence:
-      - camera-shop-0-000275#1
-      - camera-shop-0-000461#4
-      - camera-shop-0-000528#1
   - rule: IF customer i_shoot_my_son_s_soccer THEN say okay_let_me_show_you-at-middle
     support: 4
     probability: 0.5
@@ -14703,26 +14474,33 @@ rules:
       - camera-shop-0-000068#7
       - camera-shop-0-000188#5
       - camera-shop-0-000225#10
-  - rule: IF customer how_good_is_the_autofocus_on_2, topic time THEN say yeah_this_one_is_equipped_with-at-nikon
-    support: 4
-    probability: 0.3333
-    alternatives:
-      yes_it_is_equipped_with_many-at-nikon: 0.25
-      yes_it_is_equipped_with_many_4-at-nikon: 0.25
-      yes_it_is_equipped_with_many_3-at-nikon: 0.1667
-    source: compiled
-    evidence:
-      - camera-shop-0-000068#7
-      - camera-shop-0-000188#5
-      - camera-shop-0-000225#10
-  - rule: IF customer how_good_is_the_autofocus_on_2, topic three THEN say not_really_no-at-canon
+  - rule: IF customer how_good_is_the_autofocus_on_2, topic three THEN say yeah_this_one_is_equipped_with-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000272#3
-      - camera-shop-0-000816#4
-      - camera-shop-0-001406#5
+      - camera-shop-0-000068#7
+      - camera-shop-0-000302#5
+      - camera-shop-0-000753#3
+  - rule: IF customer how_good_is_the_autofocus_on_2, topic else THEN say yes_it_is_equipped_with_many-at-nikon
+    support: 3
+    probability: 0.4286
+    alternatives:
+      no_unfortunately_this_one_is_not_15-at-canon: 0.2857
+      yes_it_is_equipped_with_many_4-at-nikon: 0.2857
+    source: compiled
+    evidence:
+      - camera-shop-0-000188#5
+      - camera-shop-0-000225#10
+      - camera-shop-0-000514#7
+  - rule: IF customer how_good_is_the_autofocus_on_2, topic most THEN say yeah_this_one_is_equipped_with-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000292#7
+      - camera-shop-0-000772#6
+      - camera-shop-0-001441#4
   - rule: IF customer and_can_i_control_everything_manually_2 THEN say it_is_fully_manual_if_you-at-sony
     support: 4
     probability: 0.2105
@@ -14735,14 +14513,16 @@ rules:
       - camera-shop-0-000019#13
       - camera-shop-0-000191#5
       - camera-shop-0-000538#4
-  - rule: IF customer and_can_i_control_everything_manually_2, topic ring THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 3
-    probability: 1.0
+  - rule: IF customer and_can_i_control_everything_manually_2, topic three THEN say no_unfortunately_this_one_is_not_10-at-nikon
+    support: 2
+    probability: 0.5
+    alternatives:
+      yes_it_is_fully_manual_if_2-at-sony: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000019#13
-      - camera-shop-0-000843#12
-      - camera-shop-0-000955#5
+      - camera-shop-0-000191#5
+      - camera-shop-0-000552#7
+      - camera-shop-0-000638#4
   - rule: IF customer i_ll_take_the_nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 9
     probability: 0.36
@@ -14790,16 +14570,6 @@ rules:
       - camera-shop-0-000031#2
       - camera-shop-0-000032#2
       - camera-shop-0-000366#2
-  - rule: IF customer i_m_studying_photography_at_art, topic time THEN say okay_let_me_show_you-at-counter
-    support: 4
-    probability: 0.6667
-    alternatives:
-      sure_i_have_just_the_thing-at-counter: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-000373#1
-      - camera-shop-0-000450#1
-      - camera-shop-0-000811#1
   - rule: IF customer good_action THEN say hello_can_i_help_you-at-middle
     support: 2
     probability: 1.0
@@ -14820,14 +14590,6 @@ rules:
       - camera-shop-0-000203#10
       - camera-shop-0-000352#10
       - camera-shop-0-000464#3
-  - rule: IF customer is_this_a_point_and_shoot, topic ring THEN say no_it_is_not_a_point-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000493#14
-      - camera-shop-0-001468#17
-      - camera-shop-0-001596#6
   - rule: IF customer is_it_expensive THEN say it_is_on_the_expensive_side-at-canon
     support: 2
     probability: 0.5
@@ -14838,14 +14600,6 @@ rules:
       - camera-shop-0-000077#8
       - camera-shop-0-000291#13
       - camera-shop-0-000333#13
-  - rule: IF customer is_it_expensive, topic time THEN say no_unfortunately_this_one_is_not_12-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000291#13
-      - camera-shop-0-000333#13
-      - camera-shop-0-000625#18
   - rule: IF customer does_this_have_artistic_modes THEN say no_it_is_not_full_of-at-canon
     support: 3
     probability: 0.25
@@ -14858,18 +14612,21 @@ rules:
       - camera-shop-0-000011#19
       - camera-shop-0-000076#6
       - camera-shop-0-000211#5
-  - rule: IF customer does_this_have_artistic_modes, topic time THEN say it_is_full_of_artistic_modes-at-sony
+  - rule: IF customer does_this_have_artistic_modes, topic else THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.25
-    alternatives:
-      no_it_is_not_full_of-at-nikon: 0.25
-      not_really_no-at-nikon: 0.25
-      yes_it_is_full_of_artistic_2-at-sony: 0.25
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000011#19
+      - camera-shop-0-000076#6
       - camera-shop-0-000211#5
+  - rule: IF customer does_this_have_artistic_modes, topic most THEN say no_it_is_not_full_of-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
       - camera-shop-0-000222#5
+      - camera-shop-0-001697#7
   - rule: IF customer does_this_one_have_preset_modes THEN say it_is_full_of_preset_modes-at-nikon
     support: 4
     probability: 0.2105
@@ -14882,14 +14639,16 @@ rules:
       - camera-shop-0-000125#5
       - camera-shop-0-000177#9
       - camera-shop-0-000246#4
-  - rule: IF customer does_this_one_have_preset_modes, topic ring THEN say no_it_is_not_full_of_2-at-canon
+  - rule: IF customer does_this_one_have_preset_modes, topic else THEN say yeah_this_one_is_full_of-at-nikon
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      yes_it_is_full_of_preset_2-at-nikon: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000519#13
+      - camera-shop-0-000125#5
+      - camera-shop-0-000581#12
       - camera-shop-0-000688#11
-      - camera-shop-0-001924#8
   - rule: IF customer and_are_there_scene_modes_on THEN say it_is_full_of_preset_modes-at-sony
     support: 6
     probability: 0.3333
@@ -14902,15 +14661,13 @@ rules:
       - camera-shop-0-000011#4
       - camera-shop-0-000032#6
       - camera-shop-0-000122#4
-  - rule: IF customer and_are_there_scene_modes_on, topic ring THEN say no_unfortunately_this_one_is_not_7-at-canon
-    support: 3
-    probability: 0.6
-    alternatives:
-      no_it_is_not_full_of_2-at-canon: 0.4
+  - rule: IF customer and_are_there_scene_modes_on, topic time THEN say no_unfortunately_this_one_is_not_7-at-canon
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000032#6
-      - camera-shop-0-000548#9
+      - camera-shop-0-000287#8
       - camera-shop-0-000664#6
   - rule: IF customer exposures THEN say welcome_how_can_i_help-at-middle
     support: 3
@@ -14934,24 +14691,26 @@ rules:
       - camera-shop-0-000069#8
       - camera-shop-0-000120#7
       - camera-shop-0-000128#7
-  - rule: IF customer do_you_have_one_that_is, topic time THEN say the_nikon_is_the_one_that-at-nikon
+  - rule: IF customer do_you_have_one_that_is, topic three THEN say the_nikon_is_the_one_that-at-nikon
     support: 2
     probability: 0.5
     alternatives:
       then_you_want_the_nikon_it-at-nikon: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000128#7
-      - camera-shop-0-000347#7
-      - camera-shop-0-000525#23
-  - rule: IF customer do_you_have_one_that_is, topic three THEN say the_nikon_is_the_one_that-at-nikon
-    support: 3
-    probability: 1.0
+      - camera-shop-0-000696#7
+      - camera-shop-0-001128#6
+      - camera-shop-0-001768#4
+  - rule: IF customer do_you_have_one_that_is, topic pink THEN say the_nikon_is_the_one_that-at-nikon
+    support: 2
+    probability: 0.5
+    alternatives:
+      then_you_want_the_nikon_it-at-nikon: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000069#8
-      - camera-shop-0-000696#7
-      - camera-shop-0-001769#7
+      - camera-shop-0-000347#7
+      - camera-shop-0-000512#15
   - rule: IF customer what_s_the_eos_like THEN say let_me_introduce_the_canon-at-canon
     support: 8
     probability: 0.4444
@@ -14975,16 +14734,6 @@ rules:
       - camera-shop-0-000118#2
       - camera-shop-0-000283#2
       - camera-shop-0-000364#2
-  - rule: IF customer my_cats_are_my_favorite_subject, topic time THEN say okay_i_see-at-counter
-    support: 2
-    probability: 0.5
-    alternatives:
-      okay_let_me_show_you-at-counter: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000500#1
-      - camera-shop-0-000664#1
-      - camera-shop-0-000904#1
   - rule: IF customer i_want_to_buy_the_sony THEN say great_i_ll_ring_you_up-at-sony
     support: 8
     probability: 0.4211
@@ -15043,14 +14792,16 @@ rules:
       - camera-shop-0-000011#3
       - camera-shop-0-000146#6
       - camera-shop-0-000222#7
-  - rule: IF customer tell_me_around_the_eos, topic three THEN say this_is_the_canon_it_is-at-canon
+  - rule: IF customer tell_me_around_the_eos, topic popular THEN say the_canon_is_one_of_our-at-canon
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      this_is_the_canon_it_is-at-canon: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000525#3
-      - camera-shop-0-000535#4
-      - camera-shop-0-000557#4
+      - camera-shop-0-000650#11
+      - camera-shop-0-000877#1
   - rule: IF customer i_want_to_buy_this_sony THEN say great_i_ll_ring_you_up-at-sony
     support: 8
     probability: 0.4211
@@ -15074,14 +14825,6 @@ rules:
       - camera-shop-0-000004#2
       - camera-shop-0-000039#2
       - camera-shop-0-000109#2
-  - rule: IF customer i_m_a_pretty_experienced_photographer, topic time THEN say sure_i_have_just_the_thing-at-counter
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000685#1
-      - camera-shop-0-000971#1
-      - camera-shop-0-001538#6
   - rule: IF customer does_it_have_preset_modes THEN say yeah_this_one_is_full_of-at-sony
     support: 3
     probability: 0.2727
@@ -15094,6 +14837,14 @@ rules:
       - camera-shop-0-000173#22
       - camera-shop-0-000365#6
       - camera-shop-0-000612#4
+  - rule: IF customer does_it_have_preset_modes, topic popular THEN say no_it_is_not_full_of_2-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000612#4
+      - camera-shop-0-001261#4
+      - camera-shop-0-001812#6
   - rule: IF customer is_this_camera_full_frame THEN say it_is_a_full_frame_camera-at-canon
     support: 3
     probability: 0.1875
@@ -15106,25 +14857,24 @@ rules:
       - camera-shop-0-000225#9
       - camera-shop-0-000227#5
       - camera-shop-0-000333#14
-  - rule: IF customer is_this_camera_full_frame, topic time THEN say no_it_is_not_a_full-at-nikon
+  - rule: IF customer is_this_camera_full_frame, topic else THEN say no_it_is_not_a_full-at-nikon
     support: 2
-    probability: 0.3333
+    probability: 0.5
     alternatives:
-      no_unfortunately_this_one_is_not_2-at-nikon: 0.3333
-      not_really_no-at-sony: 0.3333
+      no_unfortunately_this_one_is_not_2-at-nikon: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000225#9
       - camera-shop-0-000333#14
-      - camera-shop-0-000428#9
-  - rule: IF customer is_this_camera_full_frame, topic three THEN say yeah_this_one_is_a_full-at-canon
+      - camera-shop-0-000453#8
+  - rule: IF customer is_this_camera_full_frame, topic pink THEN say no_it_is_not_a_full-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000227#5
-      - camera-shop-0-000737#4
-      - camera-shop-0-001186#1
+      - camera-shop-0-000710#7
+      - camera-shop-0-001051#17
+      - camera-shop-0-001278#5
   - rule: IF customer what_about_the_canon_eos THEN say this_is_the_canon_it_is-at-canon
     support: 7
     probability: 0.3684
@@ -15148,17 +14898,6 @@ rules:
       - camera-shop-0-000081#9
       - camera-shop-0-000173#7
       - camera-shop-0-000268#6
-  - rule: IF customer um_does_this_camera_have_preset, topic time THEN say yeah_this_one_is_full_of_2-at-sony
-    support: 2
-    probability: 0.3333
-    alternatives:
-      yes_it_is_full_of_preset_2-at-sony: 0.3333
-      yes_it_is_full_of_preset_3-at-nikon: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-000081#9
-      - camera-shop-0-000173#7
-      - camera-shop-0-000268#6
   - rule: IF customer tell_me_out_this_sony THEN say let_me_introduce_the_sony-at-sony
     support: 3
     probability: 0.5
@@ -15169,6 +14908,14 @@ rules:
       - camera-shop-0-000063#15
       - camera-shop-0-000130#1
       - camera-shop-0-000614#7
+  - rule: IF customer tell_me_out_this_sony, topic most THEN say this_is_the_nikon_it_is-at-nikon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000887#9
+      - camera-shop-0-000917#2
+      - camera-shop-0-001323#2
   - rule: IF customer and_how_much_is_this_camera THEN say it_is_quite_cheap-at-nikon
     support: 3
     probability: 0.25
@@ -15186,9 +14933,25 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000060#10
       - camera-shop-0-000333#7
       - camera-shop-0-000365#5
-      - camera-shop-0-000585#4
+  - rule: IF customer and_how_much_is_this_camera, topic else THEN say no_it_is_not_quite_cheap-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000231#7
+      - camera-shop-0-000404#15
+      - camera-shop-0-001097#9
+  - rule: IF customer and_how_much_is_this_camera, topic pink THEN say yeah_this_one_is_quite_cheap-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000145#3
+      - camera-shop-0-001189#5
+      - camera-shop-0-001245#11
   - rule: IF customer and_is_this_pricey THEN say yeah_this_one_is_on_the-at-canon
     support: 5
     probability: 0.7143
@@ -15211,17 +14974,14 @@ rules:
       - camera-shop-0-000103#5
       - camera-shop-0-000193#17
       - camera-shop-0-000250#9
-  - rule: IF customer um_is_this_camera_a_point, topic time THEN say no_it_is_not_a_point-at-canon
-    support: 3
-    probability: 0.3333
-    alternatives:
-      not_really_no-at-sony: 0.3333
-      yes_it_is_a_point_and-at-nikon: 0.3333
+  - rule: IF customer um_is_this_camera_a_point, topic else THEN say yes_it_is_a_point_and-at-nikon
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000103#5
       - camera-shop-0-000250#9
-      - camera-shop-0-000455#4
-      - camera-shop-0-000520#9
+      - camera-shop-0-000531#10
   - rule: IF customer is_it_a_point_and_shoot THEN say yes_it_is_a_point_and-at-nikon
     support: 3
     probability: 0.2727
@@ -15234,14 +14994,13 @@ rules:
       - camera-shop-0-000059#6
       - camera-shop-0-000503#8
       - camera-shop-0-000510#9
-  - rule: IF customer is_it_a_point_and_shoot, topic ring THEN say no_unfortunately_this_one_is_not-at-canon
+  - rule: IF customer is_it_a_point_and_shoot, topic pink THEN say no_unfortunately_this_one_is_not-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000510#9
-      - camera-shop-0-001223#8
-      - camera-shop-0-001549#9
+      - camera-shop-0-000807#5
+      - camera-shop-0-001952#10
   - rule: IF customer and_are_there_scene_modes_on_2 THEN say it_is_full_of_preset_modes_2-at-nikon
     support: 5
     probability: 0.3846
@@ -15254,13 +15013,13 @@ rules:
       - camera-shop-0-000277#6
       - camera-shop-0-000398#3
       - camera-shop-0-000424#5
-  - rule: IF customer and_are_there_scene_modes_on_2, topic time THEN say it_is_full_of_preset_modes-at-nikon
-    support: 2
+  - rule: IF customer and_are_there_scene_modes_on_2, topic else THEN say it_is_full_of_preset_modes-at-nikon
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000277#6
       - camera-shop-0-000424#5
-      - camera-shop-0-000762#8
       - camera-shop-0-000792#9
   - rule: IF customer does_this_have_a_full_frame THEN say yeah_this_one_is_a_full-at-canon
     support: 4
@@ -15274,17 +15033,6 @@ rules:
       - camera-shop-0-000029#4
       - camera-shop-0-000169#8
       - camera-shop-0-000204#6
-  - rule: IF customer does_this_have_a_full_frame, topic time THEN say no_it_is_not_a_full-at-sony
-    support: 2
-    probability: 0.3333
-    alternatives:
-      no_unfortunately_this_one_is_not_2-at-sony: 0.3333
-      yeah_this_one_is_a_full_3-at-canon: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-000169#8
-      - camera-shop-0-000321#3
-      - camera-shop-0-000698#6
   - rule: IF customer what_colors_does_this_come_in THEN say no_unfortunately_this_one_is_not_9-at-sony
     support: 4
     probability: 0.2353
@@ -15297,22 +15045,17 @@ rules:
       - camera-shop-0-000146#8
       - camera-shop-0-000158#5
       - camera-shop-0-000275#8
-  - rule: IF customer what_colors_does_this_come_in, topic three THEN say yeah_this_one_is_available_in_4-at-nikon
+  - rule: IF customer what_colors_does_this_come_in, topic else THEN say it_is_available_in_lots_of-at-nikon
     support: 2
-    probability: 1.0
+    probability: 0.3333
+    alternatives:
+      no_unfortunately_this_one_is_not_9-at-sony: 0.3333
+      yeah_this_one_is_available_in_4-at-nikon: 0.3333
     source: compiled
     evidence:
-      - camera-shop-0-000580#5
-      - camera-shop-0-000588#4
-      - camera-shop-0-001016#3
-  - rule: IF customer what_colors_does_this_come_in, topic ring THEN say not_really_no-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000470#12
+      - camera-shop-0-000146#8
+      - camera-shop-0-000158#5
       - camera-shop-0-000482#17
-      - camera-shop-0-000510#15
   - rule: IF customer can_you_tell_me_about_the_4 THEN say the_nikon_is_one_of_our-at-nikon
     support: 8
     probability: 0.4211
@@ -15354,24 +15097,6 @@ rules:
       - camera-shop-0-000125#2
       - camera-shop-0-000194#12
       - camera-shop-0-000234#1
-  - rule: IF customer what_s_the_nikon_like, topic three THEN say let_me_introduce_the_nikon-at-nikon
-    support: 2
-    probability: 0.5
-    alternatives:
-      the_nikon_is_one_of_our-at-nikon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000125#2
-      - camera-shop-0-000234#1
-      - camera-shop-0-000438#4
-  - rule: IF customer what_s_the_nikon_like, topic ring THEN say let_me_introduce_the_nikon-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-001016#9
-      - camera-shop-0-001355#6
-      - camera-shop-0-001775#7
   - rule: IF customer is_this_cheap THEN say it_is_quite_cheap-at-sony
     support: 2
     probability: 0.5
@@ -15382,14 +15107,6 @@ rules:
       - camera-shop-0-000060#3
       - camera-shop-0-000063#21
       - camera-shop-0-000079#10
-  - rule: IF customer is_this_cheap, topic ring THEN say not_really_no-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000281#11
-      - camera-shop-0-000334#5
-      - camera-shop-0-000513#9
   - rule: IF customer does_this_one_have_high_iso THEN say not_really_no-at-sony
     support: 3
     probability: 0.2308
@@ -15402,14 +15119,25 @@ rules:
       - camera-shop-0-000113#22
       - camera-shop-0-000162#14
       - camera-shop-0-000201#9
-  - rule: IF customer does_this_one_have_high_iso, topic ring THEN say yes_it_is_great_at_high_2-at-canon
+  - rule: IF customer does_this_one_have_high_iso, topic else THEN say no_it_is_not_great_at-at-sony
+    support: 2
+    probability: 0.3333
+    alternatives:
+      no_unfortunately_this_one_is_not_3-at-nikon: 0.3333
+      not_really_no-at-nikon: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000113#22
+      - camera-shop-0-000162#14
+      - camera-shop-0-000638#13
+  - rule: IF customer does_this_one_have_high_iso, topic pink THEN say yes_it_is_great_at_high-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000201#9
       - camera-shop-0-000292#4
-      - camera-shop-0-001030#6
+      - camera-shop-0-000378#7
+      - camera-shop-0-000705#4
   - rule: IF customer are_there_art_filters_on_this THEN say it_is_full_of_artistic_modes-at-sony
     support: 4
     probability: 0.3333
@@ -15452,16 +15180,6 @@ rules:
       the_canon_is_the_one_that-at-canon: 0.1818
       the_sony_is_the_one_that_2-at-nikon: 0.1818
       then_you_want_the_canon_it_3-at-canon: 0.1818
-    source: compiled
-    evidence:
-      - camera-shop-0-000119#14
-      - camera-shop-0-000208#3
-      - camera-shop-0-000208#16
-  - rule: IF customer do_you_have_one_that_is_2, topic time THEN say the_canon_is_the_one_that-at-canon
-    support: 2
-    probability: 0.5
-    alternatives:
-      then_you_want_the_canon_it_3-at-canon: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000119#14
@@ -15511,7 +15229,7 @@ rules:
       - camera-shop-0-000071#7
       - camera-shop-0-000243#19
       - camera-shop-0-000371#7
-  - rule: IF customer okay_i_think_i_ll_buy_4, topic ring THEN say excellent_choice_let_s_go_to-at-canon
+  - rule: IF customer okay_i_think_i_ll_buy_4, topic time THEN say excellent_choice_let_s_go_to-at-canon
     support: 2
     probability: 1.0
     source: compiled
@@ -15529,14 +15247,6 @@ rules:
       - camera-shop-0-000105#4
       - camera-shop-0-000119#5
       - camera-shop-0-000137#7
-  - rule: IF customer i_ll_thank_it_over, topic ring THEN say of_course-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000492#4
-      - camera-shop-0-001345#5
-      - camera-shop-0-001668#11
   - rule: IF customer i_know_cameras_well_i_ve THEN say sure_i_have_just_the_thing-at-middle
     support: 6
     probability: 0.3529
@@ -15549,13 +15259,6 @@ rules:
       - camera-shop-0-000080#2
       - camera-shop-0-000114#2
       - camera-shop-0-000169#2
-  - rule: IF customer i_know_cameras_well_i_ve, topic time THEN say great_let_s_have_a_look-at-counter
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-001244#1
-      - camera-shop-0-001281#1
   - rule: IF customer okay_thanks_for_the THEN say thanks_for_stopping_by-at-canon
     support: 4
     probability: 0.2353
@@ -15568,18 +15271,17 @@ rules:
       - camera-shop-0-000032#24
       - camera-shop-0-000082#5
       - camera-shop-0-000141#18
-  - rule: IF customer okay_thanks_for_the, topic time THEN say great_thanks_for_your_time_have-at-nikon
-    support: 3
+  - rule: IF customer okay_thanks_for_the, topic ring THEN say great_thanks_for_your_time_have-at-nikon
+    support: 2
     probability: 0.3333
     alternatives:
-      great_thanks_for_your_time_have-at-sony: 0.2222
-      have_a_nice_day-at-nikon: 0.2222
-      thank_you_for_coming-at-nikon: 0.2222
+      great_thanks_for_your_time_have-at-sony: 0.3333
+      have_a_nice_day-at-nikon: 0.3333
     source: compiled
     evidence:
-      - camera-shop-0-000032#24
-      - camera-shop-0-000082#5
       - camera-shop-0-000141#18
+      - camera-shop-0-000177#13
+      - camera-shop-0-000781#11
   - rule: IF customer does_that_camera_have_preset_modes THEN say no_it_is_not_full_of_2-at-canon
     support: 2
     probability: 0.3333
@@ -15597,15 +15299,8 @@ rules:
     source: compiled
     evidence:
       - camera-shop-0-000943#5
-      - camera-shop-0-001703#4
-  - rule: IF customer does_that_camera_have_preset_modes, topic ring THEN say not_really_no-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000035#8
-      - camera-shop-0-000799#11
       - camera-shop-0-001153#5
+      - camera-shop-0-001382#5
   - rule: IF customer thanks_able THEN say thank_you_for_coming-at-nikon
     support: 2
     probability: 1.0
@@ -15625,22 +15320,14 @@ rules:
       - camera-shop-0-000131#14
       - camera-shop-0-000134#7
       - camera-shop-0-000396#3
-  - rule: IF customer does_this_canon_a_come_in, topic time THEN say not_really_no-at-canon
+  - rule: IF customer does_this_canon_a_come_in, topic else THEN say not_really_no-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000499#6
       - camera-shop-0-000706#10
       - camera-shop-0-000708#5
-      - camera-shop-0-001234#9
-  - rule: IF customer does_this_canon_a_come_in, topic ring THEN say have_a_nice_day-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000131#14
-      - camera-shop-0-000134#7
-      - camera-shop-0-000499#6
   - rule: IF customer and_does_this_have_high_iso THEN say not_really_no-at-nikon
     support: 3
     probability: 0.25
@@ -15653,6 +15340,13 @@ rules:
       - camera-shop-0-000013#7
       - camera-shop-0-000113#5
       - camera-shop-0-000249#14
+  - rule: IF customer and_does_this_have_high_iso, topic pink THEN say yes_it_is_great_at_high-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001188#15
+      - camera-shop-0-001848#3
   - rule: IF customer are_there_scene_modes_on_it THEN say no_unfortunately_this_one_is_not_7-at-canon
     support: 3
     probability: 0.2308
@@ -15665,27 +15359,16 @@ rules:
       - camera-shop-0-000012#23
       - camera-shop-0-000116#4
       - camera-shop-0-000144#1
-  - rule: IF customer are_there_scene_modes_on_it, topic time THEN say anything_else_i_can_help_with-at-sony
-    support: 2
-    probability: 0.3333
-    alternatives:
-      it_is_full_of_preset_modes-at-nikon: 0.3333
-      it_is_full_of_preset_modes-at-sony: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-000245#7
-      - camera-shop-0-000371#6
-      - camera-shop-0-000473#9
-  - rule: IF customer are_there_scene_modes_on_it, topic ring THEN say no_it_is_not_full_of_2-at-canon
+  - rule: IF customer are_there_scene_modes_on_it, topic else THEN say anything_else_i_can_help_with-at-sony
     support: 2
     probability: 0.5
     alternatives:
-      no_unfortunately_this_one_is_not_7-at-canon: 0.5
+      it_is_full_of_preset_modes-at-nikon: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000012#23
-      - camera-shop-0-000520#18
-      - camera-shop-0-000650#12
+      - camera-shop-0-000245#7
+      - camera-shop-0-000590#5
+      - camera-shop-0-000773#7
   - rule: IF customer what_about_the_nikon_coolpix THEN say this_is_the_nikon_it_is-at-nikon
     support: 8
     probability: 0.5
@@ -15697,16 +15380,6 @@ rules:
       - camera-shop-0-000020#3
       - camera-shop-0-000022#3
       - camera-shop-0-000177#11
-  - rule: IF customer what_about_the_nikon_coolpix, topic ring THEN say let_me_introduce_the_nikon-at-nikon
-    support: 3
-    probability: 0.5
-    alternatives:
-      this_is_the_nikon_it_is-at-nikon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000177#11
-      - camera-shop-0-000299#8
-      - camera-shop-0-000760#5
   - rule: IF customer i_want_to_buy_the_coolpix THEN say thank_you_i_ll_get_one-at-nikon
     support: 6
     probability: 0.4
@@ -15768,8 +15441,8 @@ rules:
     source: compiled
     evidence:
       - camera-shop-0-000633#3
-      - camera-shop-0-000982#13
       - camera-shop-0-001320#3
+      - camera-shop-0-001750#3
   - rule: IF customer how_heavy_is_this THEN say it_is_very_light-at-nikon
     support: 4
     probability: 0.25
@@ -15782,16 +15455,21 @@ rules:
       - camera-shop-0-000237#11
       - camera-shop-0-000278#7
       - camera-shop-0-000304#11
-  - rule: IF customer how_heavy_is_this, topic ring THEN say no_it_is_not_very_light-at-canon
+  - rule: IF customer how_heavy_is_this, topic time THEN say no_it_is_not_very_light-at-canon
     support: 2
-    probability: 0.5
-    alternatives:
-      no_unfortunately_this_one_is_not_20-at-canon: 0.5
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000489#11
+      - camera-shop-0-000919#13
+      - camera-shop-0-001378#7
+  - rule: IF customer how_heavy_is_this, topic popular THEN say no_unfortunately_this_one_is_not_20-at-canon
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000330#3
-      - camera-shop-0-000489#11
-      - camera-shop-0-000919#13
+      - camera-shop-0-001678#5
   - rule: IF customer is_that_one_light THEN say it_is_very_light-at-nikon
     support: 3
     probability: 0.3333
@@ -15803,14 +15481,14 @@ rules:
       - camera-shop-0-000038#11
       - camera-shop-0-000157#12
       - camera-shop-0-000208#14
-  - rule: IF customer is_that_one_light, topic ring THEN say no_unfortunately_this_one_is_not_20-at-canon
+  - rule: IF customer is_that_one_light, topic else THEN say yeah_this_one_is_very_light-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000038#11
+      - camera-shop-0-000157#12
       - camera-shop-0-000208#14
-      - camera-shop-0-000558#7
+      - camera-shop-0-000360#13
   - rule: IF customer is_this_light THEN say it_is_very_light-at-nikon
     support: 2
     probability: 0.3333
@@ -15822,14 +15500,6 @@ rules:
       - camera-shop-0-000017#1
       - camera-shop-0-000207#8
       - camera-shop-0-000312#2
-  - rule: IF customer is_this_light, topic ring THEN say not_really_no-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000459#4
-      - camera-shop-0-000601#15
-      - camera-shop-0-000793#20
   - rule: IF customer does_that_one_have_high_iso THEN say yes_it_is_great_at_high-at-canon
     support: 4
     probability: 0.5
@@ -15841,22 +15511,14 @@ rules:
       - camera-shop-0-000010#11
       - camera-shop-0-000012#7
       - camera-shop-0-000112#14
-  - rule: IF customer does_that_one_have_high_iso, topic time THEN say not_really_no-at-nikon
+  - rule: IF customer does_that_one_have_high_iso, topic else THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000010#11
-      - camera-shop-0-000012#7
       - camera-shop-0-000112#14
-  - rule: IF customer does_that_one_have_high_iso, topic three THEN say no_unfortunately_this_one_is_not_3-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000894#4
-      - camera-shop-0-000909#7
-      - camera-shop-0-000968#9
+      - camera-shop-0-000169#10
   - rule: IF customer um_does_this_camera_have_full THEN say it_is_fully_manual_if_you-at-canon
     support: 3
     probability: 0.3333
@@ -15869,16 +15531,14 @@ rules:
       - camera-shop-0-000005#11
       - camera-shop-0-000091#6
       - camera-shop-0-000501#9
-  - rule: IF customer um_does_this_camera_have_full, topic time THEN say not_really_no-at-nikon
+  - rule: IF customer um_does_this_camera_have_full, topic else THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.5
-    alternatives:
-      yes_it_is_fully_manual_if-at-sony: 0.5
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000005#11
       - camera-shop-0-000091#6
-      - camera-shop-0-000501#9
+      - camera-shop-0-001313#3
   - rule: IF customer does_the_canon_eos_come_in THEN say not_really_no-at-canon
     support: 9
     probability: 0.6923
@@ -15902,17 +15562,6 @@ rules:
       - camera-shop-0-000052#12
       - camera-shop-0-000087#6
       - camera-shop-0-000188#9
-  - rule: IF customer does_it_have_retouch_effects, topic time THEN say no_it_is_not_equipped_with-at-sony
-    support: 3
-    probability: 0.4286
-    alternatives:
-      no_unfortunately_this_one_is_not_4-at-sony: 0.2857
-      yeah_this_one_is_equipped_with_2-at-nikon: 0.2857
-    source: compiled
-    evidence:
-      - camera-shop-0-000052#12
-      - camera-shop-0-000087#6
-      - camera-shop-0-000188#9
   - rule: IF customer what_about_the_eos THEN say the_canon_is_one_of_our-at-canon
     support: 5
     probability: 0.5
@@ -15923,16 +15572,6 @@ rules:
       - camera-shop-0-000146#19
       - camera-shop-0-000293#5
       - camera-shop-0-000402#3
-  - rule: IF customer what_about_the_eos, topic time THEN say this_is_the_canon_it_is-at-canon
-    support: 4
-    probability: 0.6667
-    alternatives:
-      the_canon_is_one_of_our-at-canon: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-000146#19
-      - camera-shop-0-000293#5
-      - camera-shop-0-000622#2
   - rule: IF customer what_about_the_sony THEN say let_me_introduce_the_sony-at-sony
     support: 4
     probability: 0.2857
@@ -15978,22 +15617,6 @@ rules:
       - camera-shop-0-000044#4
       - camera-shop-0-000313#13
       - camera-shop-0-000336#16
-  - rule: IF customer how_much_is_it, topic three THEN say it_is_quite_cheap_which_is-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000802#5
-      - camera-shop-0-001366#6
-      - camera-shop-0-001510#5
-  - rule: IF customer how_much_is_it, topic ring THEN say no_it_is_not_quite_cheap-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000405#9
-      - camera-shop-0-000548#7
-      - camera-shop-0-001541#7
   - rule: IF customer is_this_a_dslr THEN say it_is_a_dslr-at-canon
     support: 3
     probability: 0.5
@@ -16004,6 +15627,14 @@ rules:
       - camera-shop-0-000082#3
       - camera-shop-0-000415#9
       - camera-shop-0-000459#8
+  - rule: IF customer is_this_a_dslr, topic else THEN say not_really_no-at-nikon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000459#8
+      - camera-shop-0-000918#9
+      - camera-shop-0-001326#12
   - rule: IF customer and_does_it_have_high_iso THEN say no_it_is_not_great_at-at-sony
     support: 3
     probability: 0.2727
@@ -16016,14 +15647,13 @@ rules:
       - camera-shop-0-000133#11
       - camera-shop-0-000137#10
       - camera-shop-0-000164#3
-  - rule: IF customer and_does_it_have_high_iso, topic ring THEN say yeah_this_one_is_great_at-at-canon
+  - rule: IF customer and_does_it_have_high_iso, topic three THEN say no_unfortunately_this_one_is_not_3-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000137#10
-      - camera-shop-0-000405#10
-      - camera-shop-0-001023#15
+      - camera-shop-0-000656#8
+      - camera-shop-0-001227#4
   - rule: IF customer um_does_that_camera_have_full THEN say it_is_fully_manual_if_you-at-sony
     support: 3
     probability: 0.25
@@ -16036,25 +15666,14 @@ rules:
       - camera-shop-0-000226#3
       - camera-shop-0-000240#5
       - camera-shop-0-000397#7
-  - rule: IF customer um_does_that_camera_have_full, topic time THEN say not_really_no-at-nikon
+  - rule: IF customer um_does_that_camera_have_full, topic else THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.4286
-    alternatives:
-      it_is_fully_manual_if_you-at-sony: 0.2857
-      no_it_is_not_fully_manual-at-nikon: 0.2857
-    source: compiled
-    evidence:
-      - camera-shop-0-000226#3
-      - camera-shop-0-000240#5
-      - camera-shop-0-000397#7
-  - rule: IF customer um_does_that_camera_have_full, topic ring THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000978#11
-      - camera-shop-0-001272#18
-      - camera-shop-0-001378#6
+      - camera-shop-0-000240#5
+      - camera-shop-0-000411#10
+      - camera-shop-0-000746#13
   - rule: IF customer i_ll_take_the_eos THEN say excellent_choice_let_s_go_to-at-canon
     support: 5
     probability: 0.3333
@@ -16078,16 +15697,22 @@ rules:
       - camera-shop-0-000183#17
       - camera-shop-0-000314#10
       - camera-shop-0-000339#6
-  - rule: IF customer can_this_do_beauty_retouching, topic time THEN say yeah_this_one_is_equipped_with_2-at-nikon
-    support: 3
-    probability: 0.6
-    alternatives:
-      no_it_is_not_equipped_with-at-sony: 0.4
+  - rule: IF customer can_this_do_beauty_retouching, topic three THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000183#17
-      - camera-shop-0-000314#10
-      - camera-shop-0-000339#6
+      - camera-shop-0-000663#4
+      - camera-shop-0-001214#7
+      - camera-shop-0-001312#20
+  - rule: IF customer can_this_do_beauty_retouching, topic most THEN say yeah_this_one_is_equipped_with_2-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000508#13
+      - camera-shop-0-000595#4
+      - camera-shop-0-001940#8
   - rule: IF customer does_this_camera_have_retouch_effects THEN say no_it_is_not_equipped_with-at-sony
     support: 4
     probability: 0.4
@@ -16112,6 +15737,22 @@ rules:
       - camera-shop-0-000119#7
       - camera-shop-0-000210#8
       - camera-shop-0-000244#8
+  - rule: IF customer does_this_have_retouch_effects, topic three THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000294#4
+      - camera-shop-0-000833#5
+      - camera-shop-0-000933#6
+  - rule: IF customer does_this_have_retouch_effects, topic pink THEN say no_unfortunately_this_one_is_not_4-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000709#15
+      - camera-shop-0-000968#12
+      - camera-shop-0-001189#8
   - rule: IF customer do_you_have_one_that_is_3 THEN say the_canon_is_the_one_that-at-canon
     support: 4
     probability: 0.3333
@@ -16135,14 +15776,6 @@ rules:
       - camera-shop-0-000197#12
       - camera-shop-0-000205#6
       - camera-shop-0-000330#6
-  - rule: IF customer what_about_the_nikon, topic time THEN say this_is_the_nikon_it_is-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000197#12
-      - camera-shop-0-000586#13
-      - camera-shop-0-000588#8
   - rule: IF customer tell_me_about_the_eos THEN say this_is_the_canon_it_is-at-canon
     support: 7
     probability: 0.4118
@@ -16177,16 +15810,14 @@ rules:
       - camera-shop-0-000056#5
       - camera-shop-0-000360#4
       - camera-shop-0-000625#21
-  - rule: IF customer is_that_camera_a_point_and, topic time THEN say no_unfortunately_this_one_is_not-at-sony
+  - rule: IF customer is_that_camera_a_point_and, topic pink THEN say no_unfortunately_this_one_is_not-at-sony
     support: 2
-    probability: 0.5
-    alternatives:
-      yes_it_is_a_point_and-at-nikon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000625#21
-      - camera-shop-0-000676#6
-      - camera-shop-0-000907#10
+      - camera-shop-0-001338#28
+      - camera-shop-0-001415#6
+      - camera-shop-0-001615#15
   - rule: IF customer high THEN say hi_are_you_looking_for_anything-at-middle
     support: 3
     probability: 0.6
@@ -16208,14 +15839,6 @@ rules:
       - camera-shop-0-000132#3
       - camera-shop-0-000173#5
       - camera-shop-0-000550#3
-  - rule: IF customer and_how_good_is_the_autofocus, topic ring THEN say no_unfortunately_this_one_is_not_15-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-001126#5
-      - camera-shop-0-001202#8
-      - camera-shop-0-001353#11
   - rule: IF customer how_is_the_iso_on_that THEN say no_it_is_not_great_at-at-nikon
     support: 3
     probability: 0.3333
@@ -16228,14 +15851,22 @@ rules:
       - camera-shop-0-000089#4
       - camera-shop-0-000124#7
       - camera-shop-0-000428#11
-  - rule: IF customer how_is_the_iso_on_that, topic ring THEN say yes_it_is_great_at_high-at-canon
+  - rule: IF customer how_is_the_iso_on_that, topic else THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000089#4
+      - camera-shop-0-001066#10
+      - camera-shop-0-001182#10
+  - rule: IF customer how_is_the_iso_on_that, topic pink THEN say yes_it_is_great_at_high-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000799#8
       - camera-shop-0-000956#4
-      - camera-shop-0-001396#9
+      - camera-shop-0-001284#5
   - rule: IF customer and_is_that_one_easy_to THEN say no_unfortunately_this_one_is_not-at-sony
     support: 3
     probability: 0.3333
@@ -16259,14 +15890,6 @@ rules:
       - camera-shop-0-000062#13
       - camera-shop-0-000281#5
       - camera-shop-0-000325#9
-  - rule: IF customer are_there_scene_modes_on_this_2, topic ring THEN say not_really_no-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-001078#5
-      - camera-shop-0-001776#16
-      - camera-shop-0-001996#6
   - rule: IF customer and_are_there_art_filters_on_2 THEN say it_is_full_of_artistic_modes-at-sony
     support: 6
     probability: 0.6667
@@ -16322,6 +15945,14 @@ rules:
       - camera-shop-0-000013#12
       - camera-shop-0-000052#11
       - camera-shop-0-000069#11
+  - rule: IF customer um_does_the_alpha_come_in, topic three THEN say not_really_no-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000052#11
+      - camera-shop-0-000671#3
+      - camera-shop-0-001065#4
   - rule: IF customer does_the_nikon_coolpix_come_in THEN say yes_it_is_available_in_purple-at-nikon
     support: 4
     probability: 0.6667
@@ -16332,6 +15963,16 @@ rules:
       - camera-shop-0-000028#3
       - camera-shop-0-000054#6
       - camera-shop-0-000060#19
+  - rule: IF customer does_the_nikon_coolpix_come_in, topic three THEN say no_it_is_not_available_in_3-at-nikon
+    support: 2
+    probability: 0.5
+    alternatives:
+      yes_it_is_available_in_purple-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000028#3
+      - camera-shop-0-000467#4
+      - camera-shop-0-000594#6
   - rule: IF customer um_does_this_canon_come_in THEN say no_it_is_not_available_in_3-at-canon
     support: 2
     probability: 1.0
@@ -16351,14 +15992,6 @@ rules:
       - camera-shop-0-000146#9
       - camera-shop-0-000371#5
       - camera-shop-0-000482#21
-  - rule: IF customer can_this_one_do_beauty_retouching, topic ring THEN say no_unfortunately_this_one_is_not_4-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000482#21
-      - camera-shop-0-000584#9
-      - camera-shop-0-001022#8
   - rule: IF customer and_can_this_sony_do_beauty THEN say no_it_is_not_equipped_with-at-sony
     support: 5
     probability: 0.3846
@@ -16370,6 +16003,24 @@ rules:
       - camera-shop-0-000122#11
       - camera-shop-0-000279#7
       - camera-shop-0-000437#9
+  - rule: IF customer and_can_this_sony_do_beauty, topic three THEN say no_unfortunately_this_one_is_not_4-at-sony
+    support: 3
+    probability: 0.6
+    alternatives:
+      no_it_is_not_equipped_with-at-sony: 0.4
+    source: compiled
+    evidence:
+      - camera-shop-0-000437#9
+      - camera-shop-0-000522#8
+      - camera-shop-0-000824#1
+  - rule: IF customer and_can_this_sony_do_beauty, topic else THEN say not_really_no-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000122#11
+      - camera-shop-0-000985#10
+      - camera-shop-0-001883#7
   - rule: IF customer can_this_camera_do_long_exposure THEN say yes_it_is_able_to_do-at-canon
     support: 3
     probability: 0.3
@@ -16382,22 +16033,22 @@ rules:
       - camera-shop-0-000133#3
       - camera-shop-0-000156#6
       - camera-shop-0-000159#5
-  - rule: IF customer can_this_camera_do_long_exposure, topic time THEN say not_really_no-at-nikon
+  - rule: IF customer can_this_camera_do_long_exposure, topic three THEN say yes_it_is_able_to_do_3-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000156#6
+      - camera-shop-0-000159#5
+      - camera-shop-0-000203#3
+  - rule: IF customer can_this_camera_do_long_exposure, topic else THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000133#3
-      - camera-shop-0-000156#6
-      - camera-shop-0-000159#5
-  - rule: IF customer can_this_camera_do_long_exposure, topic ring THEN say yes_it_is_able_to_do_2-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000203#3
-      - camera-shop-0-000279#3
-      - camera-shop-0-000542#10
+      - camera-shop-0-000617#11
+      - camera-shop-0-001462#5
   - rule: IF customer tell_me_about_the_nikon_coolpix THEN say this_is_the_nikon_it_is-at-nikon
     support: 6
     probability: 0.5455
@@ -16409,14 +16060,6 @@ rules:
       - camera-shop-0-000217#3
       - camera-shop-0-000298#10
       - camera-shop-0-000339#3
-  - rule: IF customer tell_me_about_the_nikon_coolpix, topic time THEN say the_nikon_is_one_of_our-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000298#10
-      - camera-shop-0-000339#3
-      - camera-shop-0-000480#3
   - rule: IF customer what_s_the_canon_eos_like THEN say let_me_introduce_the_canon-at-canon
     support: 7
     probability: 0.5385
@@ -16438,14 +16081,6 @@ rules:
       - camera-shop-0-000182#5
       - camera-shop-0-000271#6
       - camera-shop-0-000405#16
-  - rule: IF customer how_is_the_iso_on_the, topic three THEN say not_really_no-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000182#5
-      - camera-shop-0-000530#4
-      - camera-shop-0-000619#4
   - rule: IF customer nothing THEN say over_here_we_have_the_nikon-at-middle
     support: 2
     probability: 1.0
@@ -16489,17 +16124,14 @@ rules:
       - camera-shop-0-000036#8
       - camera-shop-0-000200#7
       - camera-shop-0-000648#8
-  - rule: IF customer is_it_pricey, topic time THEN say no_it_is_not_on_the-at-sony
+  - rule: IF customer is_it_pricey, topic else THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.3333
-    alternatives:
-      no_unfortunately_this_one_is_not_12-at-sony: 0.3333
-      not_really_no-at-nikon: 0.3333
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000036#8
-      - camera-shop-0-000648#8
       - camera-shop-0-000695#16
+      - camera-shop-0-001338#11
   - rule: IF customer does_this_have_bulb_mode THEN say no_unfortunately_this_one_is_not_11-at-nikon
     support: 5
     probability: 0.3846
@@ -16512,22 +16144,14 @@ rules:
       - camera-shop-0-000010#12
       - camera-shop-0-000035#6
       - camera-shop-0-000079#5
-  - rule: IF customer does_this_have_bulb_mode, topic three THEN say yeah_this_one_is_equipped_with_3-at-canon
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000291#4
-      - camera-shop-0-000864#12
-      - camera-shop-0-001394#3
-  - rule: IF customer does_this_have_bulb_mode, topic ring THEN say it_is_equipped_with_a_bulb-at-canon
+  - rule: IF customer does_this_have_bulb_mode, topic time THEN say it_is_equipped_with_a_bulb-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000079#5
+      - camera-shop-0-000864#12
       - camera-shop-0-001296#11
-      - camera-shop-0-001840#5
   - rule: IF customer um_does_this_long_have_modes THEN say no_unfortunately_this_one_is_not_5-at-canon
     support: 2
     probability: 1.0
@@ -16546,6 +16170,14 @@ rules:
       - camera-shop-0-000063#7
       - camera-shop-0-000206#10
       - camera-shop-0-000312#7
+  - rule: IF customer does_that_one_have_a_full, topic three THEN say no_it_is_not_a_full-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000312#7
+      - camera-shop-0-000374#6
+      - camera-shop-0-000922#4
   - rule: IF customer does_it_have_a_full_frame THEN say it_is_a_full_frame_camera-at-canon
     support: 4
     probability: 0.3333
@@ -16558,6 +16190,17 @@ rules:
       - camera-shop-0-000126#5
       - camera-shop-0-000139#4
       - camera-shop-0-000144#9
+  - rule: IF customer does_it_have_a_full_frame, topic else THEN say no_unfortunately_this_one_is_not_2-at-sony
+    support: 3
+    probability: 0.4286
+    alternatives:
+      it_is_a_full_frame_camera-at-canon: 0.2857
+      not_really_no-at-nikon: 0.2857
+    source: compiled
+    evidence:
+      - camera-shop-0-000144#9
+      - camera-shop-0-000675#8
+      - camera-shop-0-001592#10
   - rule: IF customer and_can_i_control_everything_manually_3 THEN say yes_it_is_fully_manual_if-at-canon
     support: 3
     probability: 0.4286
@@ -16569,6 +16212,14 @@ rules:
       - camera-shop-0-000139#8
       - camera-shop-0-000206#12
       - camera-shop-0-000353#7
+  - rule: IF customer and_can_i_control_everything_manually_3, topic popular THEN say yes_it_is_fully_manual_if_3-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001618#5
+      - camera-shop-0-001677#7
+      - camera-shop-0-001839#14
   - rule: IF customer can_this_camera_do_beauty_retouching THEN say it_is_equipped_with_glamour_retouch-at-nikon
     support: 4
     probability: 0.4444
@@ -16580,14 +16231,6 @@ rules:
       - camera-shop-0-000155#5
       - camera-shop-0-000162#6
       - camera-shop-0-000379#7
-  - rule: IF customer can_this_camera_do_beauty_retouching, topic ring THEN say not_really_no-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000571#9
-      - camera-shop-0-000774#8
-      - camera-shop-0-001396#6
   - rule: IF customer can_it_do_beauty_retouching THEN say no_it_is_not_equipped_with-at-canon
     support: 3
     probability: 0.3
@@ -16595,16 +16238,6 @@ rules:
       not_really_no-at-sony: 0.3
       it_is_equipped_with_glamour_retouch-at-nikon: 0.2
       yes_it_is_equipped_with_glamour_3-at-nikon: 0.2
-    source: compiled
-    evidence:
-      - camera-shop-0-000013#20
-      - camera-shop-0-000036#7
-      - camera-shop-0-000144#10
-  - rule: IF customer can_it_do_beauty_retouching, topic time THEN say not_really_no-at-sony
-    support: 3
-    probability: 0.6
-    alternatives:
-      it_is_equipped_with_glamour_retouch-at-nikon: 0.4
     source: compiled
     evidence:
       - camera-shop-0-000013#20
@@ -16620,14 +16253,14 @@ rules:
       - camera-shop-0-000088#5
       - camera-shop-0-000519#4
       - camera-shop-0-000650#8
-  - rule: IF customer does_this_one_have_retouch_effects, topic time THEN say no_unfortunately_this_one_is_not_4-at-sony
+  - rule: IF customer does_this_one_have_retouch_effects, topic pink THEN say no_unfortunately_this_one_is_not_4-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000519#4
+      - camera-shop-0-000088#5
       - camera-shop-0-000929#11
-      - camera-shop-0-000985#6
+      - camera-shop-0-001114#9
   - rule: IF customer can_i_get_this_in_red THEN say it_is_available_in_red-at-nikon
     support: 2
     probability: 0.3333
@@ -16639,14 +16272,6 @@ rules:
       - camera-shop-0-000010#4
       - camera-shop-0-000260#10
       - camera-shop-0-000270#5
-  - rule: IF customer can_i_get_this_in_red, topic ring THEN say no_it_is_not_available_in_4-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000532#10
-      - camera-shop-0-000571#7
-      - camera-shop-0-000806#16
   - rule: IF customer and_can_is_the_canon_in THEN say no_it_is_not_available_in_4-at-canon
     support: 3
     probability: 1.0
@@ -16665,6 +16290,14 @@ rules:
       - camera-shop-0-000069#4
       - camera-shop-0-000091#4
       - camera-shop-0-000153#4
+  - rule: IF customer can_this_one_do_long_exposure, topic pink THEN say yes_it_is_able_to_do-at-canon
+    support: 4
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000551#7
+      - camera-shop-0-000571#6
+      - camera-shop-0-001055#4
   - rule: IF customer um_can_that_one_do_long THEN say yes_it_is_able_to_do-at-sony
     support: 3
     probability: 0.3333
@@ -16672,6 +16305,14 @@ rules:
       not_really_no-at-nikon: 0.2222
       yeah_this_one_is_able_to-at-canon: 0.2222
       yes_it_is_able_to_do_2-at-canon: 0.2222
+    source: compiled
+    evidence:
+      - camera-shop-0-000005#9
+      - camera-shop-0-000176#11
+      - camera-shop-0-000352#3
+  - rule: IF customer um_can_that_one_do_long, topic else THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000005#9
@@ -16700,16 +16341,6 @@ rules:
       - camera-shop-0-000171#11
       - camera-shop-0-000332#6
       - camera-shop-0-000335#7
-  - rule: IF customer tell_me_about_the_coolpix, topic time THEN say the_nikon_is_one_of_our-at-nikon
-    support: 3
-    probability: 0.6
-    alternatives:
-      this_is_the_nikon_it_is-at-nikon: 0.4
-    source: compiled
-    evidence:
-      - camera-shop-0-000335#7
-      - camera-shop-0-000384#8
-      - camera-shop-0-001199#4
   - rule: IF customer can_you_tell_me_about_the_5 THEN say the_canon_is_one_of_our-at-canon
     support: 7
     probability: 0.7
@@ -16731,16 +16362,6 @@ rules:
       - camera-shop-0-000030#7
       - camera-shop-0-000188#7
       - camera-shop-0-000418#7
-  - rule: IF customer what_s_the_nikon_coolpix_like, topic three THEN say the_nikon_is_one_of_our-at-nikon
-    support: 2
-    probability: 0.5
-    alternatives:
-      this_is_the_nikon_it_is-at-nikon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-001109#2
-      - camera-shop-0-001334#2
-      - camera-shop-0-001350#4
   - rule: IF customer what_s_the_sony_alpha_like THEN say let_me_introduce_the_sony-at-sony
     support: 4
     probability: 0.3333
@@ -16786,24 +16407,14 @@ rules:
       - camera-shop-0-000339#9
       - camera-shop-0-000342#13
       - camera-shop-0-000626#3
-  - rule: IF customer um_does_this_camera_have_artistic, topic time THEN say no_it_is_not_full_of-at-nikon
+  - rule: IF customer um_does_this_camera_have_artistic, topic most THEN say no_it_is_not_full_of-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000339#9
       - camera-shop-0-001061#6
-      - camera-shop-0-001537#10
-  - rule: IF customer um_does_this_camera_have_artistic, topic three THEN say no_unfortunately_this_one_is_not_5-at-canon
-    support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-canon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000342#13
-      - camera-shop-0-000626#3
-      - camera-shop-0-001429#13
+      - camera-shop-0-001625#9
+      - camera-shop-0-001640#8
   - rule: IF customer um_is_the_alpha_light THEN say it_is_very_light-at-sony
     support: 4
     probability: 0.3333
@@ -16811,17 +16422,6 @@ rules:
       yeah_this_one_is_very_light-at-sony: 0.25
       yes_it_is_very_light_which-at-sony: 0.25
       yes_it_is_very_high-at-sony: 0.1667
-    source: compiled
-    evidence:
-      - camera-shop-0-000032#17
-      - camera-shop-0-000047#3
-      - camera-shop-0-000052#6
-  - rule: IF customer um_is_the_alpha_light, topic three THEN say yeah_this_one_is_very_light-at-sony
-    support: 3
-    probability: 0.4286
-    alternatives:
-      it_is_very_light-at-sony: 0.2857
-      yes_it_is_very_light_which-at-sony: 0.2857
     source: compiled
     evidence:
       - camera-shop-0-000032#17
@@ -16839,7 +16439,7 @@ rules:
       - camera-shop-0-000161#1
       - camera-shop-0-000307#1
       - camera-shop-0-000379#13
-  - rule: IF customer there, topic ring THEN say have_a_nice_day-at-canon
+  - rule: IF customer there, topic time THEN say have_a_nice_day-at-canon
     support: 2
     probability: 1.0
     source: compiled
@@ -16882,16 +16482,14 @@ rules:
       - camera-shop-0-000188#8
       - camera-shop-0-000230#3
       - camera-shop-0-000314#6
-  - rule: IF customer um_how_many_autofocus_points_does, topic ring THEN say no_unfortunately_this_one_is_not_15-at-canon
+  - rule: IF customer um_how_many_autofocus_points_does, topic else THEN say no_unfortunately_this_one_is_not_15-at-canon
     support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-canon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000230#3
+      - camera-shop-0-000314#6
       - camera-shop-0-000342#9
-      - camera-shop-0-000581#21
+      - camera-shop-0-001337#5
   - rule: IF customer um_how_many_autofocus_points_does_2 THEN say yeah_this_one_is_equipped_with-at-nikon
     support: 3
     probability: 0.25
@@ -16904,14 +16502,13 @@ rules:
       - camera-shop-0-000174#4
       - camera-shop-0-000304#22
       - camera-shop-0-000430#6
-  - rule: IF customer um_how_many_autofocus_points_does_2, topic ring THEN say yes_it_is_equipped_with_many-at-canon
+  - rule: IF customer um_how_many_autofocus_points_does_2, topic pink THEN say yes_it_is_equipped_with_many-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000604#12
-      - camera-shop-0-000695#9
-      - camera-shop-0-000727#3
+      - camera-shop-0-000174#4
+      - camera-shop-0-000844#4
   - rule: IF customer how_good_is_the_autofocus_on_3 THEN say yes_it_is_equipped_with_many-at-nikon
     support: 4
     probability: 0.5714
@@ -16922,13 +16519,6 @@ rules:
       - camera-shop-0-000086#5
       - camera-shop-0-000411#7
       - camera-shop-0-000419#9
-  - rule: IF customer how_good_is_the_autofocus_on_3, topic three THEN say no_it_is_not_equipped_with_2-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-001209#3
-      - camera-shop-0-001809#3
   - rule: IF customer and_how_good_is_the_autofocus_2 THEN say no_it_is_not_equipped_with_2-at-canon
     support: 3
     probability: 0.375
@@ -16940,16 +16530,14 @@ rules:
       - camera-shop-0-000127#14
       - camera-shop-0-000229#4
       - camera-shop-0-000317#10
-  - rule: IF customer and_how_good_is_the_autofocus_2, topic time THEN say not_really_no-at-canon
+  - rule: IF customer and_how_good_is_the_autofocus_2, topic else THEN say yes_it_is_equipped_with_many-at-nikon
     support: 2
-    probability: 0.5
-    alternatives:
-      yes_it_is_equipped_with_many-at-nikon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000229#4
-      - camera-shop-0-000489#9
-      - camera-shop-0-000517#3
+      - camera-shop-0-000692#12
+      - camera-shop-0-001648#6
+      - camera-shop-0-001841#7
   - rule: IF customer how_much_is_that_camera THEN say it_is_quite_cheap-at-nikon
     support: 4
     probability: 0.4
@@ -16962,16 +16550,14 @@ rules:
       - camera-shop-0-000089#5
       - camera-shop-0-000129#6
       - camera-shop-0-000149#5
-  - rule: IF customer how_much_is_that_camera, topic ring THEN say no_it_is_not_quite_cheap-at-canon
+  - rule: IF customer how_much_is_that_camera, topic popular THEN say no_unfortunately_this_one_is_not_21-at-canon
     support: 2
-    probability: 0.5
-    alternatives:
-      no_unfortunately_this_one_is_not_21-at-canon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000129#6
       - camera-shop-0-000149#5
       - camera-shop-0-000351#3
+      - camera-shop-0-001071#8
   - rule: IF customer is_this_camera_easy_to_just THEN say yeah_this_one_is_a_point-at-nikon
     support: 4
     probability: 0.5
@@ -16983,6 +16569,14 @@ rules:
       - camera-shop-0-000217#4
       - camera-shop-0-000246#5
       - camera-shop-0-000314#12
+  - rule: IF customer is_this_camera_easy_to_just, topic three THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000394#10
+      - camera-shop-0-000577#8
+      - camera-shop-0-000783#8
   - rule: IF customer and_is_it_easy_to_just THEN say not_really_no-at-canon
     support: 3
     probability: 0.6
@@ -17006,12 +16600,14 @@ rules:
       - camera-shop-0-000466#9
   - rule: IF customer um_is_this_canon_a_point, topic three THEN say no_it_is_not_a_point-at-canon
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      not_really_no-at-canon: 0.5
     source: compiled
     evidence:
+      - camera-shop-0-000372#3
       - camera-shop-0-000859#3
       - camera-shop-0-000957#3
-      - camera-shop-0-001514#2
   - rule: IF customer and_is_this_a_proper_dslr THEN say it_is_a_dslr-at-canon
     support: 2
     probability: 0.3333
@@ -17023,14 +16619,14 @@ rules:
       - camera-shop-0-000023#13
       - camera-shop-0-000113#19
       - camera-shop-0-000141#5
-  - rule: IF customer and_is_this_a_proper_dslr, topic time THEN say not_really_no-at-nikon
+  - rule: IF customer and_is_this_a_proper_dslr, topic else THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000023#13
       - camera-shop-0-000183#6
-      - camera-shop-0-000312#3
+      - camera-shop-0-000474#7
   - rule: IF customer and_does_this_camera_have_high THEN say no_unfortunately_this_one_is_not_3-at-nikon
     support: 4
     probability: 0.4444
@@ -17042,14 +16638,14 @@ rules:
       - camera-shop-0-000051#5
       - camera-shop-0-000305#15
       - camera-shop-0-000413#4
-  - rule: IF customer and_does_this_camera_have_high, topic ring THEN say yes_it_is_great_at_high-at-canon
-    support: 2
+  - rule: IF customer and_does_this_camera_have_high, topic pink THEN say yes_it_is_great_at_high-at-canon
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000051#5
-      - camera-shop-0-000668#3
-      - camera-shop-0-000926#6
+      - camera-shop-0-001203#11
+      - camera-shop-0-001235#13
   - rule: IF customer are_there_art_filters_on_that THEN say it_is_full_of_artistic_modes-at-sony
     support: 2
     probability: 0.25
@@ -17062,6 +16658,14 @@ rules:
       - camera-shop-0-000087#3
       - camera-shop-0-000394#14
       - camera-shop-0-000507#8
+  - rule: IF customer are_there_art_filters_on_that, topic else THEN say no_it_is_not_full_of-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000507#8
+      - camera-shop-0-000918#7
+      - camera-shop-0-000960#9
   - rule: IF customer does_this_camera_have_a_full THEN say it_is_a_full_frame_camera-at-canon
     support: 2
     probability: 0.25
@@ -17086,22 +16690,6 @@ rules:
       - camera-shop-0-000167#3
       - camera-shop-0-000170#5
       - camera-shop-0-000184#4
-  - rule: IF customer um_does_this_one_have_full, topic time THEN say no_it_is_not_fully_manual-at-nikon
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000170#5
-      - camera-shop-0-000184#4
-      - camera-shop-0-000780#7
-  - rule: IF customer um_does_this_one_have_full, topic ring THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000278#21
-      - camera-shop-0-000331#7
-      - camera-shop-0-000688#8
   - rule: IF customer maybe_i_ll_come_back THEN say no_problem_come_back_any_time-at-nikon
     support: 3
     probability: 0.375
@@ -17113,16 +16701,6 @@ rules:
       - camera-shop-0-000157#13
       - camera-shop-0-000402#9
       - camera-shop-0-000460#3
-  - rule: IF customer maybe_i_ll_come_back, topic ring THEN say of_course-at-canon
-    support: 3
-    probability: 0.6
-    alternatives:
-      sure_take_your_time-at-canon: 0.4
-    source: compiled
-    evidence:
-      - camera-shop-0-000601#16
-      - camera-shop-0-000909#16
-      - camera-shop-0-001072#11
   - rule: IF customer does_this_come_in_different_colors THEN say it_is_available_in_lots_of-at-nikon
     support: 4
     probability: 0.3636
@@ -17135,12 +16713,12 @@ rules:
       - camera-shop-0-000129#4
       - camera-shop-0-000172#8
       - camera-shop-0-000183#7
-  - rule: IF customer does_this_come_in_different_colors, topic ring THEN say no_it_is_not_available_in_5-at-canon
-    support: 3
+  - rule: IF customer does_this_come_in_different_colors, topic else THEN say yeah_this_one_is_available_in_4-at-nikon
+    support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000129#4
+      - camera-shop-0-000183#7
       - camera-shop-0-000277#7
       - camera-shop-0-000511#5
   - rule: IF customer can_i_take_long_exposure_shots THEN say no_it_is_not_able_to-at-nikon
@@ -17154,14 +16732,6 @@ rules:
       - camera-shop-0-000011#11
       - camera-shop-0-000074#8
       - camera-shop-0-000279#10
-  - rule: IF customer can_i_take_long_exposure_shots, topic ring THEN say yes_it_is_able_to_do_2-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000074#8
-      - camera-shop-0-000811#10
-      - camera-shop-0-001378#8
   - rule: IF customer can_this_camera_do_bulb_exposures THEN say it_is_equipped_with_a_bulb-at-canon
     support: 3
     probability: 0.3
@@ -17174,14 +16744,14 @@ rules:
       - camera-shop-0-000063#31
       - camera-shop-0-000095#4
       - camera-shop-0-000128#3
-  - rule: IF customer can_this_camera_do_bulb_exposures, topic time THEN say no_it_is_not_equipped_with_3-at-sony
+  - rule: IF customer can_this_camera_do_bulb_exposures, topic else THEN say no_it_is_not_equipped_with_3-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000095#4
-      - camera-shop-0-000188#14
+      - camera-shop-0-000063#31
       - camera-shop-0-000194#11
+      - camera-shop-0-000562#10
   - rule: IF customer what_about_the_sony_alpha THEN say let_me_introduce_the_sony-at-sony
     support: 6
     probability: 0.5
@@ -17199,17 +16769,6 @@ rules:
     alternatives:
       let_me_introduce_the_sony-at-sony: 0.3077
       this_is_the_sony_it_is-at-sony: 0.3077
-    source: compiled
-    evidence:
-      - camera-shop-0-000087#2
-      - camera-shop-0-000241#4
-      - camera-shop-0-000431#2
-  - rule: IF customer can_you_tell_me_about_this_3, topic three THEN say let_me_introduce_the_sony-at-sony
-    support: 4
-    probability: 0.5
-    alternatives:
-      the_sony_is_one_of_our-at-sony: 0.25
-      this_is_the_sony_it_is-at-sony: 0.25
     source: compiled
     evidence:
       - camera-shop-0-000087#2
@@ -17238,14 +16797,6 @@ rules:
       - camera-shop-0-000241#11
       - camera-shop-0-000471#15
       - camera-shop-0-000524#5
-  - rule: IF customer think_it_over, topic ring THEN say of_course-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000241#11
-      - camera-shop-0-000471#15
-      - camera-shop-0-001836#5
   - rule: IF customer okay_for_the_information THEN say great_thanks_for_your_time_have-at-nikon
     support: 2
     probability: 0.3333
@@ -17257,14 +16808,22 @@ rules:
       - camera-shop-0-000025#4
       - camera-shop-0-000049#6
       - camera-shop-0-000484#6
-  - rule: IF customer okay_for_the_information, topic ring THEN say thanks_for_stopping_by-at-canon
+  - rule: IF customer okay_for_the_information, topic ring THEN say have_a_nice_day-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000484#6
+      - camera-shop-0-000590#9
+      - camera-shop-0-000998#11
+  - rule: IF customer okay_for_the_information, topic time THEN say thanks_for_stopping_by-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000025#4
       - camera-shop-0-000539#7
-      - camera-shop-0-001262#6
+      - camera-shop-0-001173#11
   - rule: IF customer you_very_much THEN say thank_you_for_coming-at-nikon
     support: 3
     probability: 0.6
@@ -17285,6 +16844,14 @@ rules:
       - camera-shop-0-000012#21
       - camera-shop-0-000077#3
       - camera-shop-0-000335#4
+  - rule: IF customer does_this_camera_weigh_a_lot, topic time THEN say yeah_this_one_is_quite_heavy-at-canon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000695#5
+      - camera-shop-0-001273#7
+      - camera-shop-0-001471#6
   - rule: IF customer is_there_a_white_version_of_2 THEN say no_it_is_not_available_in_3-at-nikon
     support: 3
     probability: 0.2727
@@ -17297,7 +16864,7 @@ rules:
       - camera-shop-0-000146#3
       - camera-shop-0-000253#4
       - camera-shop-0-000305#11
-  - rule: IF customer is_there_a_white_version_of_2, topic time THEN say no_unfortunately_this_one_is_not_13-at-nikon
+  - rule: IF customer is_there_a_white_version_of_2, topic else THEN say no_unfortunately_this_one_is_not_13-at-nikon
     support: 2
     probability: 0.5
     alternatives:
@@ -17318,22 +16885,6 @@ rules:
       - camera-shop-0-000099#6
       - camera-shop-0-000189#3
       - camera-shop-0-000292#10
-  - rule: IF customer i_ll_pink_it_over, topic three THEN say good_afternoon_how_can_i_help-at-middle
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000508#1
-      - camera-shop-0-000996#1
-      - camera-shop-0-001036#1
-  - rule: IF customer i_ll_pink_it_over, topic ring THEN say of_course-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000504#8
-      - camera-shop-0-000532#13
-      - camera-shop-0-001660#13
   - rule: IF customer and_how_heavy_is_this THEN say no_it_is_not_very_light-at-canon
     support: 5
     probability: 1.0
@@ -17354,16 +16905,13 @@ rules:
       - camera-shop-0-000145#5
       - camera-shop-0-000171#12
       - camera-shop-0-000223#5
-  - rule: IF customer how_many_autofocus_points_does_it, topic time THEN say yes_it_is_equipped_with_many-at-nikon
+  - rule: IF customer how_many_autofocus_points_does_it, topic pink THEN say yes_it_is_equipped_with_many-at-sony
     support: 2
-    probability: 0.5
-    alternatives:
-      yes_it_is_equipped_with_many-at-sony: 0.5
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000223#5
-      - camera-shop-0-000250#8
-      - camera-shop-0-000882#7
+      - camera-shop-0-001153#11
   - rule: IF customer is_this_one_pricey THEN say not_really_no-at-nikon
     support: 4
     probability: 0.5
@@ -17375,14 +16923,6 @@ rules:
       - camera-shop-0-000304#12
       - camera-shop-0-000480#4
       - camera-shop-0-000604#11
-  - rule: IF customer is_this_one_pricey, topic ring THEN say yeah_this_one_is_on_the-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000604#11
-      - camera-shop-0-000719#4
-      - camera-shop-0-000740#8
   - rule: IF customer is_that_camera_easy_to_just THEN say no_it_is_not_a_point-at-sony
     support: 3
     probability: 0.375
@@ -17394,16 +16934,6 @@ rules:
       - camera-shop-0-000104#6
       - camera-shop-0-000108#14
       - camera-shop-0-000302#8
-  - rule: IF customer is_that_camera_easy_to_just, topic ring THEN say no_it_is_not_a_point-at-canon
-    support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-canon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000302#8
-      - camera-shop-0-000848#10
-      - camera-shop-0-001584#8
   - rule: IF customer um_is_the_nikon_coolpix_a THEN say yes_it_is_a_point_and-at-nikon
     support: 4
     probability: 0.3636
@@ -17447,14 +16977,21 @@ rules:
       - camera-shop-0-000317#7
       - camera-shop-0-000350#4
       - camera-shop-0-000886#12
-  - rule: IF customer does_that_camera_have_bulb_mode, topic three THEN say no_unfortunately_this_one_is_not_11-at-sony
+  - rule: IF customer does_that_camera_have_bulb_mode, topic else THEN say no_it_is_not_equipped_with_3-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000987#10
-      - camera-shop-0-001169#4
-      - camera-shop-0-001541#5
+      - camera-shop-0-000886#12
+      - camera-shop-0-000991#5
+      - camera-shop-0-001272#6
+  - rule: IF customer does_that_camera_have_bulb_mode, topic pink THEN say not_really_no-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000909#10
+      - camera-shop-0-001352#21
   - rule: IF customer does_that_one_have_artistic_modes THEN say yes_it_is_full_of_artistic_3-at-sony
     support: 2
     probability: 1.0
@@ -17474,14 +17011,14 @@ rules:
       - camera-shop-0-000139#14
       - camera-shop-0-000208#12
       - camera-shop-0-000322#7
-  - rule: IF customer does_it_have_artistic_modes, topic time THEN say no_it_is_not_full_of-at-nikon
+  - rule: IF customer does_it_have_artistic_modes, topic else THEN say no_it_is_not_full_of-at-nikon
     support: 2
     probability: 0.5
     alternatives:
-      no_unfortunately_this_one_is_not_5-at-nikon: 0.5
+      not_really_no-at-canon: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000139#14
+      - camera-shop-0-000208#12
       - camera-shop-0-000322#7
       - camera-shop-0-000562#11
   - rule: IF customer and_are_there_scene_modes_on_3 THEN say it_is_full_of_preset_modes-at-nikon
@@ -17496,6 +17033,13 @@ rules:
       - camera-shop-0-000113#14
       - camera-shop-0-000180#4
       - camera-shop-0-000528#4
+  - rule: IF customer and_are_there_scene_modes_on_3, topic time THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000906#15
+      - camera-shop-0-001909#11
   - rule: IF customer um_is_this_full_frame THEN say it_is_a_full_frame_camera-at-canon
     support: 4
     probability: 0.6667
@@ -17506,14 +17050,14 @@ rules:
       - camera-shop-0-000008#10
       - camera-shop-0-000163#6
       - camera-shop-0-000298#8
-  - rule: IF customer um_is_this_full_frame, topic time THEN say not_really_no-at-nikon
+  - rule: IF customer um_is_this_full_frame, topic else THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000008#10
-      - camera-shop-0-000163#6
       - camera-shop-0-000298#8
+      - camera-shop-0-000845#16
   - rule: IF customer and_can_i_control_everything_manually_4 THEN say no_it_is_not_fully_manual-at-nikon
     support: 5
     probability: 0.625
@@ -17524,16 +17068,14 @@ rules:
       - camera-shop-0-000117#3
       - camera-shop-0-000394#18
       - camera-shop-0-000430#3
-  - rule: IF customer and_can_i_control_everything_manually_4, topic time THEN say not_really_no-at-nikon
+  - rule: IF customer and_can_i_control_everything_manually_4, topic else THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.6
-    alternatives:
-      no_it_is_not_fully_manual-at-nikon: 0.4
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000117#3
-      - camera-shop-0-000394#18
-      - camera-shop-0-000944#3
+      - camera-shop-0-001057#4
+      - camera-shop-0-001483#7
   - rule: IF customer can_i_control_everything_manually_on_3 THEN say not_really_no-at-nikon
     support: 3
     probability: 0.6
@@ -17567,6 +17109,14 @@ rules:
       - camera-shop-0-000200#2
       - camera-shop-0-000362#25
       - camera-shop-0-000693#8
+  - rule: IF customer does_the_nikon_come_in_red, topic three THEN say yes_it_is_available_in_black-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000200#2
+      - camera-shop-0-001251#4
+      - camera-shop-0-001392#2
   - rule: IF customer um_does_this_nikon_come_in THEN say it_is_available_in_red-at-nikon
     support: 2
     probability: 0.1667
@@ -17579,24 +17129,29 @@ rules:
       - camera-shop-0-000041#8
       - camera-shop-0-000259#3
       - camera-shop-0-000302#2
-  - rule: IF customer um_does_this_nikon_come_in, topic time THEN say not_really_no-at-nikon
+  - rule: IF customer um_does_this_nikon_come_in, topic else THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.5
-    alternatives:
-      yes_it_is_available_in_black-at-nikon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000041#8
-      - camera-shop-0-001183#5
-      - camera-shop-0-001190#2
-  - rule: IF customer um_does_this_nikon_come_in, topic three THEN say yeah_this_one_is_available_in_5-at-nikon
+      - camera-shop-0-001198#9
+      - camera-shop-0-001524#10
+  - rule: IF customer um_does_this_nikon_come_in, topic silver THEN say it_is_available_in_silver-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001745#6
+      - camera-shop-0-001964#3
+  - rule: IF customer um_does_this_nikon_come_in, topic pink THEN say yeah_this_one_is_available_in_5-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000259#3
-      - camera-shop-0-000302#2
-      - camera-shop-0-000497#12
+      - camera-shop-0-001251#13
+      - camera-shop-0-001621#3
   - rule: IF customer um_can_that_camera_do_long THEN say not_really_no-at-nikon
     support: 2
     probability: 0.3333
@@ -17608,6 +17163,13 @@ rules:
       - camera-shop-0-000008#11
       - camera-shop-0-000129#28
       - camera-shop-0-000133#10
+  - rule: IF customer um_can_that_camera_do_long, topic pink THEN say yes_it_is_able_to_do-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001566#6
+      - camera-shop-0-001816#3
   - rule: IF customer can_it_do_long_exposure THEN say no_it_is_not_able_to-at-nikon
     support: 3
     probability: 0.3333
@@ -17620,6 +17182,13 @@ rules:
       - camera-shop-0-000673#4
       - camera-shop-0-000818#5
       - camera-shop-0-000845#12
+  - rule: IF customer can_it_do_long_exposure, topic pink THEN say yes_it_is_able_to_do-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000863#3
+      - camera-shop-0-001731#10
   - rule: IF customer tell_me_about_this_canon THEN say let_me_introduce_the_canon-at-canon
     support: 6
     probability: 0.4286
@@ -17664,16 +17233,14 @@ rules:
       - camera-shop-0-000024#18
       - camera-shop-0-000027#5
       - camera-shop-0-000218#8
-  - rule: IF customer than_bye, topic time THEN say thank_you_for_coming-at-sony
-    support: 3
-    probability: 0.6
-    alternatives:
-      great_thanks_for_your_time_have-at-sony: 0.4
+  - rule: IF customer than_bye, topic ring THEN say thank_you_for_coming-at-sony
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000024#18
       - camera-shop-0-000837#7
       - camera-shop-0-001190#4
+      - camera-shop-0-001277#12
   - rule: IF customer on_hiking THEN say let_me_introduce_the_nikon-at-nikon
     support: 2
     probability: 0.5
@@ -17684,7 +17251,7 @@ rules:
       - camera-shop-0-000117#7
       - camera-shop-0-000586#1
       - camera-shop-0-000604#15
-  - rule: IF customer on_hiking, topic ring THEN say thanks_for_stopping_by-at-canon
+  - rule: IF customer on_hiking, topic time THEN say thanks_for_stopping_by-at-canon
     support: 2
     probability: 1.0
     source: compiled
@@ -17729,7 +17296,7 @@ rules:
       - camera-shop-0-000014#7
       - camera-shop-0-000406#13
       - camera-shop-0-001154#8
-  - rule: IF customer um_is_this_camera_heavy, topic time THEN say not_really_no-at-nikon
+  - rule: IF customer um_is_this_camera_heavy, topic else THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
@@ -17748,16 +17315,6 @@ rules:
       - camera-shop-0-000452#5
       - camera-shop-0-000531#3
       - camera-shop-0-000581#13
-  - rule: IF customer is_that_one_a_point_and, topic time THEN say no_it_is_not_a_point-at-sony
-    support: 2
-    probability: 0.5
-    alternatives:
-      yes_it_is_a_point_and-at-nikon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000581#13
-      - camera-shop-0-001109#8
-      - camera-shop-0-001312#15
   - rule: IF customer um_is_this_one_a_point THEN say not_really_no-at-sony
     support: 3
     probability: 0.4286
@@ -17769,14 +17326,6 @@ rules:
       - camera-shop-0-000110#6
       - camera-shop-0-000322#14
       - camera-shop-0-000398#4
-  - rule: IF customer um_is_this_one_a_point, topic ring THEN say no_it_is_not_a_point-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-001398#8
-      - camera-shop-0-001506#4
-      - camera-shop-0-001923#7
   - rule: IF customer and_this_one_do_easy_nothing THEN say welcome_how_can_i_help-at-middle
     support: 2
     probability: 1.0
@@ -17808,6 +17357,13 @@ rules:
       - camera-shop-0-000005#10
       - camera-shop-0-000360#19
       - camera-shop-0-000433#7
+  - rule: IF customer um_is_this_camera_light, topic most THEN say it_is_very_light-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000978#6
+      - camera-shop-0-001638#7
   - rule: IF customer is_it_light THEN say it_is_very_light-at-nikon
     support: 2
     probability: 0.3333
@@ -17819,6 +17375,14 @@ rules:
       - camera-shop-0-000548#5
       - camera-shop-0-000595#20
       - camera-shop-0-000746#6
+  - rule: IF customer is_it_light, topic three THEN say yes_it_is_very_light_which-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000814#3
+      - camera-shop-0-000919#8
+      - camera-shop-0-001266#5
   - rule: IF customer are_there_scene_modes_on_the THEN say it_is_full_of_preset_modes-at-sony
     support: 2
     probability: 1.0
@@ -17839,14 +17403,21 @@ rules:
       - camera-shop-0-000086#3
       - camera-shop-0-000480#2
       - camera-shop-0-000496#7
-  - rule: IF customer are_there_scene_modes_on_the_2, topic time THEN say it_is_full_of_preset_modes-at-nikon
+  - rule: IF customer are_there_scene_modes_on_the_2, topic else THEN say it_is_full_of_preset_modes-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000496#7
       - camera-shop-0-000531#7
       - camera-shop-0-000918#10
+      - camera-shop-0-001275#8
+  - rule: IF customer are_there_scene_modes_on_the_2, topic popular THEN say it_is_full_of_preset_modes-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000480#2
+      - camera-shop-0-000733#4
   - rule: IF customer are_there_scene_modes_on_the_3 THEN say no_it_is_not_full_of_2-at-canon
     support: 3
     probability: 0.6
@@ -17857,7 +17428,7 @@ rules:
       - camera-shop-0-000079#3
       - camera-shop-0-000165#7
       - camera-shop-0-000268#15
-  - rule: IF customer are_there_scene_modes_on_the_3, topic ring THEN say no_unfortunately_this_one_is_not_7-at-canon
+  - rule: IF customer are_there_scene_modes_on_the_3, topic time THEN say no_unfortunately_this_one_is_not_7-at-canon
     support: 2
     probability: 1.0
     source: compiled
@@ -17876,14 +17447,12 @@ rules:
       - camera-shop-0-000023#10
       - camera-shop-0-000113#4
       - camera-shop-0-000243#18
-  - rule: IF customer um_is_this_one_full_frame, topic ring THEN say it_is_a_full_frame_camera-at-canon
+  - rule: IF customer um_is_this_one_full_frame, topic time THEN say yeah_this_one_is_a_full_4-at-canon
     support: 2
-    probability: 0.5
-    alternatives:
-      yeah_this_one_is_a_full_4-at-canon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000243#18
+      - camera-shop-0-000482#9
       - camera-shop-0-001136#7
       - camera-shop-0-001210#16
   - rule: IF customer um_is_it_full_frame THEN say not_really_no-at-sony
@@ -17896,14 +17465,6 @@ rules:
       - camera-shop-0-000073#4
       - camera-shop-0-000141#16
       - camera-shop-0-000158#9
-  - rule: IF customer um_is_it_full_frame, topic time THEN say no_unfortunately_this_one_is_not_2-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000073#4
-      - camera-shop-0-000141#16
-      - camera-shop-0-000494#7
   - rule: IF customer and_can_i_control_everything_manually_5 THEN say it_is_fully_manual_if_you-at-sony
     support: 4
     probability: 0.3333
@@ -17926,6 +17487,14 @@ rules:
       - camera-shop-0-000546#4
       - camera-shop-0-000605#7
       - camera-shop-0-000680#2
+  - rule: IF customer does_that_one_come_in_red, topic three THEN say not_really_no-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000546#4
+      - camera-shop-0-000680#2
+      - camera-shop-0-001065#6
   - rule: IF customer um_does_that_one_come_in THEN say yeah_this_one_is_available_in-at-nikon
     support: 3
     probability: 0.6
@@ -17966,6 +17535,14 @@ rules:
       - camera-shop-0-000060#20
       - camera-shop-0-000112#17
       - camera-shop-0-000297#8
+  - rule: IF customer can_i_get_that_one_in, topic three THEN say not_really_no-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001373#7
+      - camera-shop-0-001556#5
+      - camera-shop-0-001643#4
   - rule: IF customer can_i_get_this_camera_in THEN say no_unfortunately_this_one_is_not_14-at-sony
     support: 3
     probability: 0.4286
@@ -17977,14 +17554,14 @@ rules:
       - camera-shop-0-000193#16
       - camera-shop-0-000394#3
       - camera-shop-0-000496#15
-  - rule: IF customer can_i_get_this_camera_in, topic ring THEN say yes_it_is_available_in_black-at-canon
+  - rule: IF customer can_i_get_this_camera_in, topic time THEN say yes_it_is_available_in_black-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000394#3
-      - camera-shop-0-001202#13
-      - camera-shop-0-001678#7
+      - camera-shop-0-000193#16
+      - camera-shop-0-000976#4
+      - camera-shop-0-001060#9
   - rule: IF customer okay_i_think_i_ll_buy_8 THEN say great_i_ll_ring_you_up-at-canon
     support: 5
     probability: 0.4167
@@ -18035,6 +17612,14 @@ rules:
       - camera-shop-0-000142#7
       - camera-shop-0-000345#6
       - camera-shop-0-000660#11
+  - rule: IF customer having_everyday, topic time THEN say thanks_for_stopping_by-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000660#11
+      - camera-shop-0-000902#8
+      - camera-shop-0-001028#4
   - rule: IF customer how_heavy_is_it THEN say no_unfortunately_this_one_is_not_20-at-canon
     support: 4
     probability: 0.6667
@@ -18055,16 +17640,14 @@ rules:
       - camera-shop-0-000335#5
       - camera-shop-0-000335#8
       - camera-shop-0-000546#6
-  - rule: IF customer how_many_autofocus_points_does_that, topic time THEN say yes_it_is_equipped_with_many-at-nikon
+  - rule: IF customer how_many_autofocus_points_does_that, topic else THEN say yes_it_is_equipped_with_many-at-nikon
     support: 3
-    probability: 0.5
-    alternatives:
-      yes_it_is_equipped_with_many-at-sony: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000335#8
-      - camera-shop-0-000546#6
       - camera-shop-0-000708#4
+      - camera-shop-0-001385#8
+      - camera-shop-0-001387#6
   - rule: IF customer how_many_autofocus_points_does_this_2 THEN say yes_it_is_equipped_with_many-at-nikon
     support: 4
     probability: 0.5
@@ -18076,6 +17659,13 @@ rules:
       - camera-shop-0-000140#4
       - camera-shop-0-000174#8
       - camera-shop-0-000271#5
+  - rule: IF customer how_many_autofocus_points_does_this_2, topic pink THEN say yes_it_is_equipped_with_many-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000271#5
+      - camera-shop-0-001803#6
   - rule: IF customer is_that_camera_pricey THEN say no_it_is_not_on_the-at-sony
     support: 2
     probability: 1.0
@@ -18095,14 +17685,14 @@ rules:
       - camera-shop-0-000346#2
       - camera-shop-0-000399#4
       - camera-shop-0-000483#2
-  - rule: IF customer is_the_sony_easy_to_just, topic three THEN say no_unfortunately_this_one_is_not-at-sony
+  - rule: IF customer is_the_sony_easy_to_just, topic else THEN say not_really_no-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000346#2
-      - camera-shop-0-000399#4
-      - camera-shop-0-001657#4
+      - camera-shop-0-001469#6
+      - camera-shop-0-001489#9
+      - camera-shop-0-001937#20
   - rule: IF customer and_is_this_canon_easy_to THEN say no_unfortunately_this_one_is_not-at-canon
     support: 5
     probability: 0.4545
@@ -18114,17 +17704,16 @@ rules:
       - camera-shop-0-000625#7
       - camera-shop-0-000658#12
       - camera-shop-0-000740#4
-  - rule: IF customer and_is_this_canon_easy_to, topic three THEN say no_it_is_not_a_point-at-canon
-    support: 2
-    probability: 0.3333
+  - rule: IF customer and_is_this_canon_easy_to, topic three THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.6
     alternatives:
-      no_unfortunately_this_one_is_not-at-canon: 0.3333
-      not_really_no-at-canon: 0.3333
+      no_it_is_not_a_point-at-canon: 0.4
     source: compiled
     evidence:
       - camera-shop-0-000625#7
       - camera-shop-0-000740#4
-      - camera-shop-0-000908#9
+      - camera-shop-0-000979#4
   - rule: IF customer um_is_that_camera_mirrorless THEN say no_it_is_not_a_mirrorless-at-canon
     support: 4
     probability: 0.4444
@@ -18136,14 +17725,6 @@ rules:
       - camera-shop-0-000313#4
       - camera-shop-0-000372#5
       - camera-shop-0-000482#22
-  - rule: IF customer um_is_that_camera_mirrorless, topic time THEN say no_it_is_not_a_mirrorless-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000689#5
-      - camera-shop-0-001059#5
-      - camera-shop-0-001189#7
   - rule: IF customer is_the_canon_light THEN say not_really_no-at-canon
     support: 6
     probability: 0.6667
@@ -18160,14 +17741,6 @@ rules:
     alternatives:
       it_is_full_of_artistic_modes-at-sony: 0.2857
       no_unfortunately_this_one_is_not_5-at-nikon: 0.2857
-    source: compiled
-    evidence:
-      - camera-shop-0-000060#9
-      - camera-shop-0-000122#3
-      - camera-shop-0-000420#8
-  - rule: IF customer does_that_camera_have_artistic_modes, topic time THEN say no_unfortunately_this_one_is_not_5-at-nikon
-    support: 2
-    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000060#9
@@ -18205,6 +17778,14 @@ rules:
       - camera-shop-0-000047#4
       - camera-shop-0-000188#13
       - camera-shop-0-000195#3
+  - rule: IF customer are_there_art_filters_on_that_2, topic else THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000195#3
+      - camera-shop-0-000248#8
+      - camera-shop-0-001427#13
   - rule: IF customer is_this_canon_full_frame THEN say it_is_a_full_frame_camera-at-canon
     support: 3
     probability: 0.5
@@ -18226,6 +17807,21 @@ rules:
       - camera-shop-0-000114#7
       - camera-shop-0-000173#8
       - camera-shop-0-000464#5
+  - rule: IF customer does_this_one_have_a_full, topic else THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000464#5
+      - camera-shop-0-000935#9
+      - camera-shop-0-001835#7
+  - rule: IF customer does_this_one_have_a_full, topic pink THEN say not_really_no-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000496#6
+      - camera-shop-0-001440#10
   - rule: IF customer does_the_sony_alpha_have_a THEN say no_unfortunately_this_one_is_not_2-at-sony
     support: 5
     probability: 0.4545
@@ -18237,13 +17833,6 @@ rules:
       - camera-shop-0-000380#3
       - camera-shop-0-000413#3
       - camera-shop-0-000725#5
-  - rule: IF customer does_the_sony_alpha_have_a, topic ring THEN say not_really_no-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000380#3
-      - camera-shop-0-001467#8
   - rule: IF customer and_does_the_coolpix_have_a THEN say no_it_is_not_a_full-at-nikon
     support: 7
     probability: 0.5833
@@ -18277,23 +17866,12 @@ rules:
       - camera-shop-0-000236#9
       - camera-shop-0-000322#17
       - camera-shop-0-000882#14
-  - rule: IF customer and_what_colors_does_that_one, topic time THEN say it_is_available_in_lots_of-at-nikon
-    support: 2
-    probability: 0.5
-    alternatives:
-      yeah_this_one_is_available_in_4-at-nikon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000236#9
-      - camera-shop-0-001310#5
-      - camera-shop-0-001424#12
-  - rule: IF customer and_what_colors_does_that_one, topic ring THEN say no_it_is_not_available_in_5-at-canon
+  - rule: IF customer and_what_colors_does_that_one, topic time THEN say no_it_is_not_available_in_5-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000322#17
-      - camera-shop-0-001303#6
       - camera-shop-0-001923#10
   - rule: IF customer um_does_the_coolpix_come_in THEN say it_is_available_in_pink-at-nikon
     support: 2
@@ -18316,6 +17894,14 @@ rules:
       - camera-shop-0-000014#8
       - camera-shop-0-000063#25
       - camera-shop-0-000282#2
+  - rule: IF customer um_does_that_camera_come_in, topic else THEN say no_it_is_not_available_in_4-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000063#25
+      - camera-shop-0-000331#11
+      - camera-shop-0-000508#10
   - rule: IF customer um_does_this_camera_come_in THEN say no_it_is_not_available_in-at-canon
     support: 3
     probability: 1.0
@@ -18369,24 +17955,14 @@ rules:
       - camera-shop-0-000071#6
       - camera-shop-0-000188#2
       - camera-shop-0-000599#3
-  - rule: IF customer what_about_the, topic time THEN say the_canon_is_one_of_our-at-canon
+  - rule: IF customer what_about_the, topic popular THEN say the_canon_is_one_of_our-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000188#2
       - camera-shop-0-000703#5
-      - camera-shop-0-001269#2
-  - rule: IF customer what_about_the, topic three THEN say good_afternoon_how_can_i_help-at-middle
-    support: 2
-    probability: 0.5
-    alternatives:
-      this_is_the_nikon_it_is-at-nikon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000071#6
-      - camera-shop-0-000599#3
-      - camera-shop-0-000742#4
+      - camera-shop-0-000877#4
   - rule: IF customer tell_me_about_this_sony THEN say this_is_the_sony_it_is-at-sony
     support: 6
     probability: 0.5455
@@ -18447,6 +18023,14 @@ rules:
       - camera-shop-0-000024#8
       - camera-shop-0-000033#7
       - camera-shop-0-000119#17
+  - rule: IF customer do_you_have_one_that_is_4, topic most THEN say then_you_want_the_nikon_it-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000033#7
+      - camera-shop-0-000119#17
+      - camera-shop-0-000442#12
   - rule: IF customer can_you_tell_me_about_the_6 THEN say let_me_introduce_the_sony-at-sony
     support: 6
     probability: 0.5
@@ -18477,16 +18061,14 @@ rules:
       - camera-shop-0-000134#3
       - camera-shop-0-000142#3
       - camera-shop-0-000393#3
-  - rule: IF customer um_is_the_nikon_heavy, topic time THEN say not_really_no-at-nikon
+  - rule: IF customer um_is_the_nikon_heavy, topic else THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.6
-    alternatives:
-      no_it_is_not_quite_heavy-at-nikon: 0.4
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000134#3
       - camera-shop-0-000475#3
-      - camera-shop-0-000517#2
+      - camera-shop-0-001200#8
   - rule: IF customer and_how_heavy_is_that_one THEN say it_is_very_light-at-nikon
     support: 2
     probability: 0.3333
@@ -18498,14 +18080,6 @@ rules:
       - camera-shop-0-000187#5
       - camera-shop-0-000761#6
       - camera-shop-0-000863#6
-  - rule: IF customer and_how_heavy_is_that_one, topic ring THEN say not_really_no-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000187#5
-      - camera-shop-0-000863#6
-      - camera-shop-0-000992#6
   - rule: IF customer how_many_autofocus_points_does_the THEN say yes_it_is_equipped_with_many_2-at-sony
     support: 4
     probability: 0.5714
@@ -18517,15 +18091,15 @@ rules:
       - camera-shop-0-000401#4
       - camera-shop-0-000458#4
   - rule: IF customer how_many_autofocus_points_does_the, topic three THEN say yeah_this_one_is_equipped_with-at-sony
-    support: 3
-    probability: 0.6
+    support: 2
+    probability: 0.5
     alternatives:
-      yes_it_is_equipped_with_many_2-at-sony: 0.4
+      yes_it_is_equipped_with_many_2-at-sony: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000069#9
       - camera-shop-0-000401#4
-      - camera-shop-0-000458#4
+      - camera-shop-0-000667#3
+      - camera-shop-0-000720#2
   - rule: IF customer how_many_autofocus_points_does_the_2 THEN say no_it_is_not_equipped_with_2-at-canon
     support: 4
     probability: 0.4444
@@ -18537,14 +18111,21 @@ rules:
       - camera-shop-0-000002#9
       - camera-shop-0-000012#20
       - camera-shop-0-000129#10
-  - rule: IF customer how_many_autofocus_points_does_the_2, topic three THEN say no_unfortunately_this_one_is_not_15-at-canon
+  - rule: IF customer how_many_autofocus_points_does_the_2, topic three THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000737#5
+      - camera-shop-0-000907#4
+      - camera-shop-0-001294#5
+  - rule: IF customer how_many_autofocus_points_does_the_2, topic else THEN say no_unfortunately_this_one_is_not_15-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000662#2
-      - camera-shop-0-000907#4
-      - camera-shop-0-000954#7
+      - camera-shop-0-001411#19
   - rule: IF customer um_how_is_the_iso_on_2 THEN say no_unfortunately_this_one_is_not_3-at-nikon
     support: 4
     probability: 0.4444
@@ -18577,15 +18158,16 @@ rules:
       - camera-shop-0-000109#3
       - camera-shop-0-000120#15
       - camera-shop-0-000273#5
-  - rule: IF customer is_the_sony_alpha_easy_to, topic three THEN say not_really_no-at-sony
-    support: 3
-    probability: 0.6
+  - rule: IF customer is_the_sony_alpha_easy_to, topic three THEN say no_it_is_not_a_point-at-sony
+    support: 2
+    probability: 0.3333
     alternatives:
-      no_it_is_not_a_point-at-sony: 0.4
+      no_unfortunately_this_one_is_not-at-sony: 0.3333
+      not_really_no-at-sony: 0.3333
     source: compiled
     evidence:
       - camera-shop-0-000109#3
-      - camera-shop-0-000273#5
+      - camera-shop-0-000518#2
       - camera-shop-0-000655#6
   - rule: IF customer um_is_this_nikon_a_point THEN say yes_it_is_a_point_and-at-nikon
     support: 3
@@ -18607,16 +18189,6 @@ rules:
       - camera-shop-0-000059#7
       - camera-shop-0-000062#14
       - camera-shop-0-000079#6
-  - rule: IF customer is_this_expensive, topic ring THEN say it_is_on_the_expensive_side-at-canon
-    support: 3
-    probability: 0.5
-    alternatives:
-      yeah_this_one_is_on_the-at-canon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000079#6
-      - camera-shop-0-000482#16
-      - camera-shop-0-000622#5
   - rule: IF customer um_is_the_nikon_coolpix_mirrorless THEN say no_it_is_not_a_mirrorless-at-nikon
     support: 4
     probability: 0.5
@@ -18627,7 +18199,7 @@ rules:
       - camera-shop-0-000337#5
       - camera-shop-0-000360#8
       - camera-shop-0-000443#3
-  - rule: IF customer um_is_the_nikon_coolpix_mirrorless, topic time THEN say not_really_no-at-nikon
+  - rule: IF customer um_is_the_nikon_coolpix_mirrorless, topic else THEN say not_really_no-at-nikon
     support: 4
     probability: 1.0
     source: compiled
@@ -18656,14 +18228,6 @@ rules:
       - camera-shop-0-000714#8
       - camera-shop-0-000738#3
       - camera-shop-0-000800#6
-  - rule: IF customer is_that_camera_cheap, topic ring THEN say no_unfortunately_this_one_is_not_21-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000738#3
-      - camera-shop-0-000800#6
-      - camera-shop-0-001901#7
   - rule: IF customer um_is_the_coolpix_cheap THEN say it_is_quite_cheap-at-nikon
     support: 4
     probability: 0.5
@@ -18674,14 +18238,14 @@ rules:
       - camera-shop-0-000049#10
       - camera-shop-0-000120#11
       - camera-shop-0-000325#5
-  - rule: IF customer um_is_the_coolpix_cheap, topic time THEN say it_is_quite_cheap_which_is-at-nikon
-    support: 4
+  - rule: IF customer um_is_the_coolpix_cheap, topic else THEN say it_is_quite_cheap_which_is-at-nikon
+    support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000049#10
-      - camera-shop-0-000120#11
-      - camera-shop-0-000325#5
+      - camera-shop-0-001188#21
+      - camera-shop-0-001257#14
+      - camera-shop-0-001473#12
   - rule: IF customer um_is_this_one_light THEN say it_is_very_light-at-sony
     support: 3
     probability: 0.6
@@ -18692,14 +18256,6 @@ rules:
       - camera-shop-0-000113#11
       - camera-shop-0-000208#18
       - camera-shop-0-000587#3
-  - rule: IF customer um_is_this_one_light, topic three THEN say no_unfortunately_this_one_is_not_20-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000587#3
-      - camera-shop-0-000662#3
-      - camera-shop-0-000898#2
   - rule: IF customer does_this_one_have_bulb_mode THEN say it_is_equipped_with_a_bulb-at-canon
     support: 4
     probability: 0.4444
@@ -18711,16 +18267,6 @@ rules:
       - camera-shop-0-000032#10
       - camera-shop-0-000279#4
       - camera-shop-0-000620#14
-  - rule: IF customer does_this_one_have_bulb_mode, topic time THEN say no_it_is_not_equipped_with_3-at-nikon
-    support: 3
-    probability: 0.6
-    alternatives:
-      no_it_is_not_equipped_with_3-at-sony: 0.4
-    source: compiled
-    evidence:
-      - camera-shop-0-000797#22
-      - camera-shop-0-000806#14
-      - camera-shop-0-001066#7
   - rule: IF customer um_does_the_sony_have_artistic THEN say yes_it_is_full_of_artistic_2-at-sony
     support: 3
     probability: 0.4286
@@ -18743,14 +18289,16 @@ rules:
       - camera-shop-0-000022#7
       - camera-shop-0-000024#11
       - camera-shop-0-000036#11
-  - rule: IF customer does_this_one_have_artistic_modes, topic time THEN say not_really_no-at-nikon
+  - rule: IF customer does_this_one_have_artistic_modes, topic else THEN say no_unfortunately_this_one_is_not_5-at-canon
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      not_really_no-at-nikon: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000022#7
       - camera-shop-0-000024#11
-      - camera-shop-0-000160#4
+      - camera-shop-0-000036#11
   - rule: IF customer um_does_the_sony_alpha_have THEN say it_is_full_of_preset_modes_2-at-sony
     support: 2
     probability: 0.5
@@ -18761,6 +18309,14 @@ rules:
       - camera-shop-0-000277#11
       - camera-shop-0-000404#5
       - camera-shop-0-000427#2
+  - rule: IF customer um_does_the_sony_alpha_have, topic three THEN say yes_it_is_full_of_preset_2-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000404#5
+      - camera-shop-0-000427#2
+      - camera-shop-0-001245#7
   - rule: IF customer are_there_art_filters_on_the THEN say no_unfortunately_this_one_is_not_5-at-nikon
     support: 4
     probability: 0.5714
@@ -18771,16 +18327,6 @@ rules:
       - camera-shop-0-000017#7
       - camera-shop-0-000304#23
       - camera-shop-0-000395#7
-  - rule: IF customer are_there_art_filters_on_the, topic three THEN say no_it_is_not_full_of-at-nikon
-    support: 2
-    probability: 0.5
-    alternatives:
-      no_unfortunately_this_one_is_not_5-at-nikon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000552#4
-      - camera-shop-0-000658#3
-      - camera-shop-0-001247#8
   - rule: IF customer and_are_there_art_filters_on_3 THEN say no_unfortunately_this_one_is_not_5-at-canon
     support: 2
     probability: 0.5
@@ -18791,14 +18337,14 @@ rules:
       - camera-shop-0-000362#15
       - camera-shop-0-000404#17
       - camera-shop-0-000842#6
-  - rule: IF customer and_are_there_art_filters_on_3, topic time THEN say not_really_no-at-nikon
+  - rule: IF customer and_are_there_art_filters_on_3, topic else THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000362#15
+      - camera-shop-0-000404#17
       - camera-shop-0-000842#6
-      - camera-shop-0-001044#6
   - rule: IF customer um_is_the_sony_alpha_full THEN say no_it_is_not_a_full-at-sony
     support: 4
     probability: 0.5
@@ -18810,22 +18356,6 @@ rules:
       - camera-shop-0-000088#7
       - camera-shop-0-000443#4
       - camera-shop-0-001104#6
-  - rule: IF customer um_is_the_sony_alpha_full, topic time THEN say no_unfortunately_this_one_is_not_2-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000443#4
-      - camera-shop-0-001104#6
-      - camera-shop-0-001281#3
-  - rule: IF customer um_is_the_sony_alpha_full, topic three THEN say not_really_no-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-001156#5
-      - camera-shop-0-001373#6
-      - camera-shop-0-001695#3
   - rule: IF customer does_that_one_have_full_manual THEN say it_is_fully_manual_if_you-at-canon
     support: 2
     probability: 0.25
@@ -18838,14 +18368,14 @@ rules:
       - camera-shop-0-000060#21
       - camera-shop-0-000298#7
       - camera-shop-0-000403#3
-  - rule: IF customer does_that_one_have_full_manual, topic time THEN say no_unfortunately_this_one_is_not_10-at-nikon
+  - rule: IF customer does_that_one_have_full_manual, topic else THEN say no_unfortunately_this_one_is_not_10-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000060#21
+      - camera-shop-0-000298#7
       - camera-shop-0-000456#4
-      - camera-shop-0-000979#11
   - rule: IF customer does_the_canon_eos_have_full THEN say it_is_fully_manual_if_you-at-canon
     support: 5
     probability: 0.5556
@@ -18880,14 +18410,14 @@ rules:
       - camera-shop-0-000013#15
       - camera-shop-0-000494#4
       - camera-shop-0-000999#7
-  - rule: IF customer what_colors_does_that_camera_come, topic ring THEN say no_it_is_not_available_in_5-at-canon
+  - rule: IF customer what_colors_does_that_camera_come, topic else THEN say no_it_is_not_available_in_5-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000013#15
       - camera-shop-0-000999#7
       - camera-shop-0-001019#9
-      - camera-shop-0-001353#16
   - rule: IF customer and_what_colors_does_it_come THEN say no_unfortunately_this_one_is_not_9-at-canon
     support: 4
     probability: 0.4
@@ -18899,14 +18429,22 @@ rules:
       - camera-shop-0-000271#11
       - camera-shop-0-000297#14
       - camera-shop-0-000362#6
-  - rule: IF customer and_what_colors_does_it_come, topic time THEN say not_really_no-at-sony
-    support: 4
+  - rule: IF customer and_what_colors_does_it_come, topic else THEN say not_really_no-at-sony
+    support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000271#11
-      - camera-shop-0-000483#6
+      - camera-shop-0-000297#14
       - camera-shop-0-000503#7
+  - rule: IF customer and_what_colors_does_it_come, topic pink THEN say not_really_no-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001468#2
+      - camera-shop-0-001712#6
+      - camera-shop-0-001828#4
   - rule: IF customer um_does_this_come_in_purple THEN say no_it_is_not_available_in-at-canon
     support: 2
     probability: 0.5
@@ -18948,6 +18486,14 @@ rules:
       - camera-shop-0-000104#7
       - camera-shop-0-000122#5
       - camera-shop-0-000200#3
+  - rule: IF customer can_the_nikon_do_beauty_retouching, topic else THEN say yeah_this_one_is_equipped_with_2-at-nikon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000122#5
+      - camera-shop-0-001035#14
+      - camera-shop-0-001104#5
   - rule: IF customer um_does_that_one_have_retouch THEN say it_is_equipped_with_glamour_retouch-at-nikon
     support: 3
     probability: 0.6
@@ -18979,14 +18525,13 @@ rules:
       - camera-shop-0-000428#15
       - camera-shop-0-000508#2
       - camera-shop-0-000761#3
-  - rule: IF customer can_i_take_long_exposure_shots_3, topic ring THEN say yes_it_is_able_to_do-at-canon
+  - rule: IF customer can_i_take_long_exposure_shots_3, topic pink THEN say yes_it_is_able_to_do-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000508#2
-      - camera-shop-0-000805#16
-      - camera-shop-0-001136#6
+      - camera-shop-0-001203#9
+      - camera-shop-0-001206#4
   - rule: IF customer and_can_i_take_long_exposure_3 THEN say yes_it_is_able_to_do-at-sony
     support: 4
     probability: 0.5714
@@ -19008,17 +18553,6 @@ rules:
       - camera-shop-0-000035#10
       - camera-shop-0-000099#3
       - camera-shop-0-000201#6
-  - rule: IF customer can_the_canon_do_long_exposure, topic time THEN say yeah_this_one_is_able_to-at-canon
-    support: 2
-    probability: 0.3333
-    alternatives:
-      yes_it_is_able_to_do-at-canon: 0.3333
-      yes_it_is_able_to_do_2-at-canon: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-000201#6
-      - camera-shop-0-000241#6
-      - camera-shop-0-000354#5
   - rule: IF customer um_is_the_alpha_a_point THEN say no_it_is_not_a_point-at-sony
     support: 3
     probability: 0.375
@@ -19030,16 +18564,6 @@ rules:
       - camera-shop-0-000177#6
       - camera-shop-0-000244#7
       - camera-shop-0-000272#2
-  - rule: IF customer um_is_the_alpha_a_point, topic time THEN say no_unfortunately_this_one_is_not-at-sony
-    support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-sony: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000177#6
-      - camera-shop-0-000354#3
-      - camera-shop-0-000791#5
   - rule: IF customer um_does_the_canon_eos_have THEN say not_really_no-at-canon
     support: 4
     probability: 0.4444
@@ -19051,13 +18575,16 @@ rules:
       - camera-shop-0-000365#10
       - camera-shop-0-000452#2
       - camera-shop-0-000470#11
-  - rule: IF customer um_does_the_canon_eos_have, topic ring THEN say no_unfortunately_this_one_is_not_7-at-canon
+  - rule: IF customer um_does_the_canon_eos_have, topic else THEN say no_it_is_not_full_of_2-at-canon
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      not_really_no-at-canon: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-001237#6
-      - camera-shop-0-001893#4
+      - camera-shop-0-000365#10
+      - camera-shop-0-000470#11
+      - camera-shop-0-000882#17
   - rule: IF customer he THEN say good_afternoon_how_can_i_help-at-middle
     support: 2
     probability: 0.5
@@ -19078,6 +18605,14 @@ rules:
       - camera-shop-0-000505#3
       - camera-shop-0-001287#5
       - camera-shop-0-001332#4
+  - rule: IF customer is_there_something_equipped_with_many, topic else THEN say yes_it_is_equipped_with_many-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000505#3
+      - camera-shop-0-001287#5
+      - camera-shop-0-001638#3
   - rule: IF customer is_this_one_heavy THEN say no_unfortunately_this_one_is_not_8-at-sony
     support: 3
     probability: 0.6
@@ -19088,6 +18623,13 @@ rules:
       - camera-shop-0-000334#4
       - camera-shop-0-000489#10
       - camera-shop-0-001209#10
+  - rule: IF customer is_this_one_heavy, topic else THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001209#10
+      - camera-shop-0-001792#5
   - rule: IF customer um_is_it_heavy THEN say no_it_is_not_quite_heavy-at-sony
     support: 2
     probability: 0.25
@@ -19100,16 +18642,14 @@ rules:
       - camera-shop-0-000113#8
       - camera-shop-0-000506#8
       - camera-shop-0-000746#17
-  - rule: IF customer um_is_it_heavy, topic time THEN say no_unfortunately_this_one_is_not_8-at-nikon
+  - rule: IF customer um_is_it_heavy, topic else THEN say no_unfortunately_this_one_is_not_8-at-sony
     support: 2
-    probability: 0.5
-    alternatives:
-      no_unfortunately_this_one_is_not_8-at-sony: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000113#8
       - camera-shop-0-000506#8
       - camera-shop-0-000746#17
+      - camera-shop-0-001276#7
   - rule: IF customer and_how_good_is_the_autofocus_3 THEN say yes_it_is_equipped_with_many-at-sony
     support: 4
     probability: 0.4444
@@ -19121,14 +18661,6 @@ rules:
       - camera-shop-0-000115#3
       - camera-shop-0-000204#4
       - camera-shop-0-000456#1
-  - rule: IF customer and_how_good_is_the_autofocus_3, topic time THEN say yeah_this_one_is_equipped_with-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-001297#4
-      - camera-shop-0-001809#13
-      - camera-shop-0-001817#4
   - rule: IF customer and_how_good_is_the_autofocus_4 THEN say yes_it_is_equipped_with_many-at-sony
     support: 5
     probability: 0.5556
@@ -19140,14 +18672,6 @@ rules:
       - camera-shop-0-000190#9
       - camera-shop-0-000344#3
       - camera-shop-0-000353#17
-  - rule: IF customer and_how_good_is_the_autofocus_4, topic three THEN say yes_it_is_equipped_with_many_5-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000344#3
-      - camera-shop-0-000989#4
-      - camera-shop-0-001782#2
   - rule: IF customer and_how_good_is_the_autofocus_5 THEN say no_it_is_not_equipped_with_2-at-canon
     support: 4
     probability: 0.5
@@ -19158,16 +18682,14 @@ rules:
       - camera-shop-0-000000#4
       - camera-shop-0-000088#9
       - camera-shop-0-000206#9
-  - rule: IF customer and_how_good_is_the_autofocus_5, topic time THEN say not_really_no-at-canon
+  - rule: IF customer and_how_good_is_the_autofocus_5, topic else THEN say not_really_no-at-canon
     support: 3
-    probability: 0.6
-    alternatives:
-      no_it_is_not_equipped_with_2-at-canon: 0.4
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000000#4
-      - camera-shop-0-000088#9
       - camera-shop-0-000206#9
+      - camera-shop-0-000464#11
   - rule: IF customer um_how_is_the_iso_on_3 THEN say no_it_is_not_great_at-at-nikon
     support: 2
     probability: 0.5
@@ -19183,14 +18705,6 @@ rules:
     probability: 0.6667
     alternatives:
       no_unfortunately_this_one_is_not_6-at-sony: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-000130#5
-      - camera-shop-0-000494#6
-      - camera-shop-0-000506#11
-  - rule: IF customer um_is_it_a_dslr, topic time THEN say no_unfortunately_this_one_is_not_6-at-sony
-    support: 2
-    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000130#5
@@ -19217,14 +18731,6 @@ rules:
       - camera-shop-0-000021#8
       - camera-shop-0-000065#6
       - camera-shop-0-000113#3
-  - rule: IF customer and_does_the_sony_alpha_have, topic ring THEN say not_really_no-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000021#8
-      - camera-shop-0-000212#8
-      - camera-shop-0-000303#4
   - rule: IF customer um_does_the_nikon_coolpix_have THEN say not_really_no-at-nikon
     support: 3
     probability: 1.0
@@ -19272,29 +18778,11 @@ rules:
       - camera-shop-0-000129#7
       - camera-shop-0-000167#2
       - camera-shop-0-000203#2
-  - rule: IF customer um_does_the_canon_come_in, topic time THEN say yes_it_is_available_in_black-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000203#2
-      - camera-shop-0-000273#18
-      - camera-shop-0-000312#11
   - rule: IF customer um_does_this_camera_come_in_2 THEN say it_is_available_in_silver-at-nikon
     support: 4
     probability: 0.5714
     alternatives:
       yeah_this_one_is_available_in_2-at-nikon: 0.4286
-    source: compiled
-    evidence:
-      - camera-shop-0-000113#12
-      - camera-shop-0-000120#9
-      - camera-shop-0-000268#8
-  - rule: IF customer um_does_this_camera_come_in_2, topic time THEN say yeah_this_one_is_available_in_2-at-nikon
-    support: 3
-    probability: 0.6
-    alternatives:
-      it_is_available_in_silver-at-nikon: 0.4
     source: compiled
     evidence:
       - camera-shop-0-000113#12
@@ -19320,13 +18808,6 @@ rules:
       - camera-shop-0-000060#24
       - camera-shop-0-000284#4
       - camera-shop-0-000525#18
-  - rule: IF customer does_it_come_in_silver, topic ring THEN say not_really_no-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000773#5
-      - camera-shop-0-000953#17
   - rule: IF customer does_it_come_in_pink THEN say it_is_available_in_pink-at-nikon
     support: 3
     probability: 1.0
@@ -19364,14 +18845,6 @@ rules:
       - camera-shop-0-000002#6
       - camera-shop-0-000013#17
       - camera-shop-0-000291#5
-  - rule: IF customer and_can_i_take_long_exposure_4, topic time THEN say yeah_this_one_is_able_to-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000002#6
-      - camera-shop-0-000013#17
-      - camera-shop-0-000291#5
   - rule: IF customer can_the_nikon_do_long_exposure THEN say no_unfortunately_this_one_is_not_19-at-nikon
     support: 4
     probability: 0.4444
@@ -19383,14 +18856,6 @@ rules:
       - camera-shop-0-000065#3
       - camera-shop-0-000092#2
       - camera-shop-0-000237#5
-  - rule: IF customer can_the_nikon_do_long_exposure, topic time THEN say not_really_no-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000237#5
-      - camera-shop-0-000853#6
-      - camera-shop-0-001177#8
   - rule: IF customer and_can_this_do_bulb_exposures THEN say it_is_equipped_with_a_bulb-at-canon
     support: 3
     probability: 0.4286
@@ -19402,7 +18867,7 @@ rules:
       - camera-shop-0-000011#20
       - camera-shop-0-000333#6
       - camera-shop-0-000405#14
-  - rule: IF customer and_can_this_do_bulb_exposures, topic time THEN say no_unfortunately_this_one_is_not_11-at-sony
+  - rule: IF customer and_can_this_do_bulb_exposures, topic else THEN say no_unfortunately_this_one_is_not_11-at-sony
     support: 2
     probability: 0.5
     alternatives:
@@ -19423,14 +18888,14 @@ rules:
       - camera-shop-0-000278#18
       - camera-shop-0-000411#12
       - camera-shop-0-000504#10
-  - rule: IF customer and_can_this_one_do_bulb, topic time THEN say not_really_no-at-nikon
+  - rule: IF customer and_can_this_one_do_bulb, topic else THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000411#12
+      - camera-shop-0-000900#18
       - camera-shop-0-001859#5
-      - camera-shop-0-001894#4
   - rule: IF customer what_about_the_alpha THEN say the_sony_is_one_of_our-at-sony
     support: 4
     probability: 0.4444
@@ -19442,14 +18907,6 @@ rules:
       - camera-shop-0-000097#8
       - camera-shop-0-000537#2
       - camera-shop-0-000677#3
-  - rule: IF customer what_about_the_alpha, topic three THEN say let_me_introduce_the_sony-at-sony
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000537#2
-      - camera-shop-0-000771#4
-      - camera-shop-0-000837#5
   - rule: IF customer instead THEN say good_afternoon_how_can_i_help-at-middle
     support: 2
     probability: 0.5
@@ -19493,14 +18950,6 @@ rules:
       - camera-shop-0-000692#10
       - camera-shop-0-000890#8
       - camera-shop-0-000926#7
-  - rule: IF customer um_is_that_camera_light, topic ring THEN say no_it_is_not_very_light-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000890#8
-      - camera-shop-0-000926#7
-      - camera-shop-0-001153#6
   - rule: IF customer um_is_the_canon_eos_heavy THEN say no_unfortunately_this_one_is_not_21-at-canon
     support: 3
     probability: 0.4286
@@ -19538,14 +18987,14 @@ rules:
       - camera-shop-0-000145#13
       - camera-shop-0-000265#8
       - camera-shop-0-000735#6
-  - rule: IF customer you, topic ring THEN say have_a_nice_day-at-canon
+  - rule: IF customer you, topic time THEN say have_a_nice_day-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000265#8
+      - camera-shop-0-000735#6
       - camera-shop-0-001029#7
-      - camera-shop-0-001480#11
-      - camera-shop-0-001586#5
   - rule: IF customer and_does_this_one_weigh_a THEN say it_is_quite_heavy-at-canon
     support: 4
     probability: 0.5
@@ -19557,22 +19006,14 @@ rules:
       - camera-shop-0-000128#11
       - camera-shop-0-000714#12
       - camera-shop-0-000899#7
-  - rule: IF customer and_does_this_one_weigh_a, topic time THEN say not_really_no-at-sony
+  - rule: IF customer and_does_this_one_weigh_a, topic three THEN say not_really_no-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000128#11
-      - camera-shop-0-000714#12
-      - camera-shop-0-001700#9
-  - rule: IF customer and_does_this_one_weigh_a, topic ring THEN say yeah_this_one_is_quite_heavy-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
       - camera-shop-0-000899#7
-      - camera-shop-0-000937#4
-      - camera-shop-0-001906#2
+      - camera-shop-0-001243#5
   - rule: IF customer is_there_a_white_version_of_3 THEN say no_it_is_not_available_in_3-at-nikon
     support: 2
     probability: 0.3333
@@ -19584,7 +19025,7 @@ rules:
       - camera-shop-0-000039#6
       - camera-shop-0-000083#11
       - camera-shop-0-000088#11
-  - rule: IF customer is_there_a_white_version_of_3, topic ring THEN say no_unfortunately_this_one_is_not_13-at-canon
+  - rule: IF customer is_there_a_white_version_of_3, topic time THEN say no_unfortunately_this_one_is_not_13-at-canon
     support: 2
     probability: 1.0
     source: compiled
@@ -19602,14 +19043,6 @@ rules:
       - camera-shop-0-000360#14
       - camera-shop-0-000428#14
       - camera-shop-0-000833#9
-  - rule: IF customer um_is_that_one_heavy, topic time THEN say no_it_is_not_quite_heavy-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000428#14
-      - camera-shop-0-000833#9
-      - camera-shop-0-001187#8
   - rule: IF customer um_how_many_autofocus_points_does_3 THEN say yes_it_is_equipped_with_many_3-at-nikon
     support: 3
     probability: 0.4286
@@ -19621,7 +19054,7 @@ rules:
       - camera-shop-0-000000#3
       - camera-shop-0-000118#3
       - camera-shop-0-000461#5
-  - rule: IF customer um_how_many_autofocus_points_does_3, topic time THEN say yes_it_is_equipped_with_many-at-nikon
+  - rule: IF customer um_how_many_autofocus_points_does_3, topic else THEN say yes_it_is_equipped_with_many-at-nikon
     support: 2
     probability: 0.3333
     alternatives:
@@ -19630,8 +19063,8 @@ rules:
     source: compiled
     evidence:
       - camera-shop-0-000000#3
-      - camera-shop-0-000461#5
-      - camera-shop-0-000976#8
+      - camera-shop-0-000118#3
+      - camera-shop-0-000929#5
   - rule: IF customer how_good_is_the_autofocus_on_4 THEN say yeah_this_one_is_equipped_with-at-sony
     support: 2
     probability: 1.0
@@ -19670,14 +19103,6 @@ rules:
       - camera-shop-0-000017#2
       - camera-shop-0-000274#4
       - camera-shop-0-000428#5
-  - rule: IF customer is_the_canon_eos_easy_to, topic time THEN say no_unfortunately_this_one_is_not-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000017#2
-      - camera-shop-0-000274#4
-      - camera-shop-0-000670#6
   - rule: IF customer is_the_canon_eos_easy_to, topic three THEN say no_it_is_not_a_point-at-canon
     support: 2
     probability: 0.5
@@ -19685,7 +19110,7 @@ rules:
       not_really_no-at-canon: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000428#5
+      - camera-shop-0-000017#2
       - camera-shop-0-000561#2
       - camera-shop-0-000952#4
   - rule: IF customer and_is_the_coolpix_easy_to THEN say yeah_this_one_is_a_point-at-nikon
@@ -19711,14 +19136,12 @@ rules:
       - camera-shop-0-000234#4
   - rule: IF customer um_is_the_sony_a_point, topic three THEN say no_it_is_not_a_point-at-sony
     support: 2
-    probability: 0.5
-    alternatives:
-      no_unfortunately_this_one_is_not-at-sony: 0.5
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000014#3
-      - camera-shop-0-000234#4
-      - camera-shop-0-000497#11
+      - camera-shop-0-001257#3
+      - camera-shop-0-001546#2
   - rule: IF customer and_is_that_one_a_proper THEN say it_is_a_dslr-at-canon
     support: 3
     probability: 0.3333
@@ -19731,17 +19154,14 @@ rules:
       - camera-shop-0-000032#11
       - camera-shop-0-000334#7
       - camera-shop-0-000363#15
-  - rule: IF customer and_is_that_one_a_proper, topic time THEN say no_it_is_not_a_dslr-at-nikon
+  - rule: IF customer and_is_that_one_a_proper, topic else THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.3333
-    alternatives:
-      not_really_no-at-nikon: 0.3333
-      not_really_no-at-sony: 0.3333
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000334#7
-      - camera-shop-0-000369#8
       - camera-shop-0-000974#6
+      - camera-shop-0-001281#12
   - rule: IF customer is_it_a_proper_dslr_camera THEN say it_is_a_dslr-at-canon
     support: 3
     probability: 1.0
@@ -19761,6 +19181,14 @@ rules:
       - camera-shop-0-000079#8
       - camera-shop-0-000334#8
       - camera-shop-0-000493#8
+  - rule: IF customer and_is_the_coolpix_a_proper, topic three THEN say no_unfortunately_this_one_is_not_6-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000493#8
+      - camera-shop-0-000666#2
+      - camera-shop-0-001143#2
   - rule: IF customer um_is_that_camera_expensive THEN say it_is_on_the_expensive_side-at-canon
     support: 3
     probability: 0.4286
@@ -19772,16 +19200,14 @@ rules:
       - camera-shop-0-000230#4
       - camera-shop-0-000365#11
       - camera-shop-0-000487#9
-  - rule: IF customer um_is_that_camera_expensive, topic time THEN say no_it_is_not_on_the-at-nikon
+  - rule: IF customer um_is_that_camera_expensive, topic else THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-nikon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000365#11
       - camera-shop-0-000487#9
-      - camera-shop-0-000681#7
-      - camera-shop-0-000706#8
+      - camera-shop-0-000695#12
   - rule: IF customer is_the_nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 2
     probability: 1.0
@@ -19811,16 +19237,6 @@ rules:
       - camera-shop-0-000069#10
       - camera-shop-0-000188#12
       - camera-shop-0-000327#3
-  - rule: IF customer um_is_that_one_cheap, topic time THEN say it_is_quite_cheap-at-nikon
-    support: 2
-    probability: 0.5
-    alternatives:
-      it_is_quite_cheap-at-sony: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000188#12
-      - camera-shop-0-000508#16
-      - camera-shop-0-000522#7
   - rule: IF customer um_is_this_one_cheap THEN say not_really_no-at-canon
     support: 3
     probability: 0.6
@@ -19831,14 +19247,14 @@ rules:
       - camera-shop-0-000132#6
       - camera-shop-0-000459#3
       - camera-shop-0-000487#18
-  - rule: IF customer um_is_this_one_cheap, topic time THEN say it_is_quite_cheap-at-nikon
+  - rule: IF customer um_is_this_one_cheap, topic else THEN say it_is_quite_cheap-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000132#6
-      - camera-shop-0-000487#18
       - camera-shop-0-000746#14
+      - camera-shop-0-000765#5
+      - camera-shop-0-000793#14
   - rule: IF customer um_is_it_cheap THEN say no_it_is_not_quite_cheap-at-canon
     support: 2
     probability: 0.5
@@ -19864,7 +19280,7 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000391#5
+      - camera-shop-0-000085#3
       - camera-shop-0-000947#4
       - camera-shop-0-001461#4
   - rule: IF customer does_this_sony_have_preset_modes THEN say it_is_full_of_preset_modes-at-sony
@@ -19955,14 +19371,6 @@ rules:
       - camera-shop-0-000204#5
       - camera-shop-0-000281#13
       - camera-shop-0-000496#14
-  - rule: IF customer can_the_nikon_coolpix_do_beauty, topic time THEN say yeah_this_one_is_equipped_with_2-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000496#14
-      - camera-shop-0-000749#5
-      - camera-shop-0-000801#12
   - rule: IF customer does_the_alpha_have_retouch_effects THEN say not_really_no-at-sony
     support: 4
     probability: 0.6667
@@ -19993,6 +19401,13 @@ rules:
       - camera-shop-0-000114#4
       - camera-shop-0-000131#4
       - camera-shop-0-000184#7
+  - rule: IF customer and_can_i_get_this_nikon, topic popular THEN say yeah_this_one_is_available_in_3-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000331#8
+      - camera-shop-0-000877#3
   - rule: IF customer and_can_i_get_the_sony_2 THEN say no_it_is_not_available_in_4-at-sony
     support: 2
     probability: 0.3333
@@ -20004,14 +19419,14 @@ rules:
       - camera-shop-0-000133#5
       - camera-shop-0-000210#4
       - camera-shop-0-000391#15
-  - rule: IF customer and_can_i_get_the_sony_2, topic time THEN say not_really_no-at-sony
+  - rule: IF customer and_can_i_get_the_sony_2, topic else THEN say not_really_no-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000133#5
       - camera-shop-0-000391#15
-      - camera-shop-0-000520#7
+      - camera-shop-0-001563#8
   - rule: IF customer and_can_it_do_bulb_exposures THEN say yeah_this_one_is_equipped_with_3-at-canon
     support: 4
     probability: 0.4
@@ -20024,12 +19439,11 @@ rules:
       - camera-shop-0-000184#14
       - camera-shop-0-000442#13
       - camera-shop-0-000509#4
-  - rule: IF customer and_can_it_do_bulb_exposures, topic time THEN say no_it_is_not_equipped_with_3-at-sony
+  - rule: IF customer and_can_it_do_bulb_exposures, topic else THEN say no_it_is_not_equipped_with_3-at-sony
     support: 2
-    probability: 0.3333
+    probability: 0.5
     alternatives:
-      not_really_no-at-nikon: 0.3333
-      yeah_this_one_is_equipped_with_3-at-canon: 0.3333
+      not_really_no-at-nikon: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000184#14
@@ -20094,12 +19508,11 @@ rules:
       - camera-shop-0-000093#8
       - camera-shop-0-000516#3
       - camera-shop-0-000965#3
-  - rule: IF customer and_does_the_eos_weigh_a, topic ring THEN say yeah_this_one_is_quite_heavy-at-canon
-    support: 3
+  - rule: IF customer and_does_the_eos_weigh_a, topic popular THEN say yeah_this_one_is_quite_heavy-at-canon
+    support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000093#8
       - camera-shop-0-000516#3
       - camera-shop-0-001398#6
   - rule: IF customer then THEN say okay_i_see-at-middle
@@ -20120,27 +19533,11 @@ rules:
       - camera-shop-0-000402#7
       - camera-shop-0-000437#15
       - camera-shop-0-000504#13
-  - rule: IF customer is_there_something_point_and_shoot, topic ring THEN say yes_it_is_a_point_and-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000402#7
-      - camera-shop-0-000504#13
-      - camera-shop-0-001569#4
   - rule: IF customer how_many_autofocus_points_does_the_3 THEN say yeah_this_one_is_equipped_with-at-nikon
     support: 3
     probability: 0.6
     alternatives:
       yes_it_is_equipped_with_many_2-at-nikon: 0.4
-    source: compiled
-    evidence:
-      - camera-shop-0-000166#14
-      - camera-shop-0-000499#13
-      - camera-shop-0-000581#9
-  - rule: IF customer how_many_autofocus_points_does_the_3, topic time THEN say yes_it_is_equipped_with_many_2-at-nikon
-    support: 2
-    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000166#14
@@ -20180,6 +19577,16 @@ rules:
       - camera-shop-0-000012#3
       - camera-shop-0-000046#3
       - camera-shop-0-001506#7
+  - rule: IF customer and_is_the_sony_pricey, topic three THEN say no_it_is_not_on_the-at-sony
+    support: 2
+    probability: 0.5
+    alternatives:
+      not_really_no-at-sony: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000012#3
+      - camera-shop-0-000046#3
+      - camera-shop-0-001506#7
   - rule: IF customer and_is_this_nikon_easy_to THEN say yes_it_is_a_point_and-at-nikon
     support: 2
     probability: 1.0
@@ -20198,6 +19605,13 @@ rules:
       - camera-shop-0-000247#3
       - camera-shop-0-000526#3
       - camera-shop-0-000581#5
+  - rule: IF customer and_is_the_nikon_easy_to, topic else THEN say not_really_no-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000581#5
+      - camera-shop-0-000929#8
   - rule: IF customer um_is_the_canon_eos_a THEN say no_unfortunately_this_one_is_not-at-canon
     support: 4
     probability: 0.5714
@@ -20208,14 +19622,6 @@ rules:
       - camera-shop-0-000062#16
       - camera-shop-0-000081#12
       - camera-shop-0-000286#4
-  - rule: IF customer um_is_the_canon_eos_a, topic time THEN say no_it_is_not_a_point-at-canon
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000062#16
-      - camera-shop-0-000081#12
-      - camera-shop-0-000437#12
   - rule: IF customer um_is_the_eos_a_point THEN say no_unfortunately_this_one_is_not-at-canon
     support: 3
     probability: 0.6
@@ -20237,14 +19643,14 @@ rules:
       - camera-shop-0-000278#16
       - camera-shop-0-000298#5
       - camera-shop-0-000746#7
-  - rule: IF customer is_this_one_expensive, topic ring THEN say yeah_this_one_is_on_the-at-canon
+  - rule: IF customer is_this_one_expensive, topic pink THEN say yeah_this_one_is_on_the-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000278#16
-      - camera-shop-0-000298#5
-      - camera-shop-0-001203#10
+      - camera-shop-0-000901#4
+      - camera-shop-0-000953#8
   - rule: IF customer is_the_canon_eos_one_of THEN say no_it_is_not_a_mirrorless-at-canon
     support: 4
     probability: 1.0
@@ -20263,6 +19669,14 @@ rules:
       - camera-shop-0-000120#14
       - camera-shop-0-000304#13
       - camera-shop-0-000318#6
+  - rule: IF customer is_that_one_mirrorless, topic else THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000120#14
+      - camera-shop-0-000304#13
+      - camera-shop-0-001257#17
   - rule: IF customer and_does_the_canon_eos_have THEN say yes_it_is_great_at_high-at-canon
     support: 5
     probability: 0.7143
@@ -20291,6 +19705,14 @@ rules:
       - camera-shop-0-000127#4
       - camera-shop-0-000350#1
       - camera-shop-0-000466#3
+  - rule: IF customer and_does_this_nikon_have_high, topic else THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000879#3
+      - camera-shop-0-001121#8
+      - camera-shop-0-001701#18
   - rule: IF customer um_does_that_one_have_bulb THEN say it_is_equipped_with_a_bulb-at-canon
     support: 2
     probability: 0.3333
@@ -20302,14 +19724,14 @@ rules:
       - camera-shop-0-000041#10
       - camera-shop-0-000474#4
       - camera-shop-0-000625#19
-  - rule: IF customer um_does_that_one_have_bulb, topic time THEN say no_it_is_not_equipped_with_3-at-nikon
+  - rule: IF customer um_does_that_one_have_bulb, topic three THEN say no_unfortunately_this_one_is_not_11-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000041#10
-      - camera-shop-0-000625#19
-      - camera-shop-0-001399#6
+      - camera-shop-0-000474#4
+      - camera-shop-0-001500#6
+      - camera-shop-0-001979#8
   - rule: IF customer um_does_the_sony_alpha_have_2 THEN say it_is_full_of_artistic_modes-at-sony
     support: 3
     probability: 0.4286
@@ -20375,9 +19797,9 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000998#7
       - camera-shop-0-001069#3
       - camera-shop-0-001140#3
-      - camera-shop-0-001216#4
   - rule: IF customer is_the_sony_alpha_pricey THEN say no_unfortunately_this_one_is_not_12-at-sony
     support: 4
     probability: 0.4444
@@ -20390,16 +19812,16 @@ rules:
       - camera-shop-0-000906#9
       - camera-shop-0-001010#2
   - rule: IF customer is_the_sony_alpha_pricey, topic three THEN say no_it_is_not_on_the-at-sony
-    support: 2
-    probability: 0.3333
+    support: 3
+    probability: 0.375
     alternatives:
-      no_unfortunately_this_one_is_not_12-at-sony: 0.3333
-      not_really_no-at-sony: 0.3333
+      no_unfortunately_this_one_is_not_12-at-sony: 0.375
+      not_really_no-at-sony: 0.25
     source: compiled
     evidence:
       - camera-shop-0-000354#2
-      - camera-shop-0-001313#1
-      - camera-shop-0-001525#2
+      - camera-shop-0-000906#9
+      - camera-shop-0-001010#2
   - rule: IF customer um_is_the_sony_alpha_mirrorless THEN say yes_it_is_a_mirrorless_camera-at-sony
     support: 3
     probability: 1.0
@@ -20419,7 +19841,7 @@ rules:
       - camera-shop-0-000081#7
       - camera-shop-0-000308#8
       - camera-shop-0-000411#6
-  - rule: IF customer does_this_nikon_have_a_full, topic time THEN say not_really_no-at-nikon
+  - rule: IF customer does_this_nikon_have_a_full, topic else THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
@@ -20427,14 +19849,6 @@ rules:
       - camera-shop-0-000081#7
       - camera-shop-0-000411#6
       - camera-shop-0-000470#4
-  - rule: IF customer does_this_nikon_have_a_full, topic three THEN say no_unfortunately_this_one_is_not_2-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000753#2
-      - camera-shop-0-000919#3
-      - camera-shop-0-001480#3
   - rule: IF customer can_i_control_everything_manually_on_4 THEN say it_is_fully_manual_if_you-at-canon
     support: 2
     probability: 0.5
@@ -20490,7 +19904,7 @@ rules:
       - camera-shop-0-000118#5
       - camera-shop-0-000943#9
       - camera-shop-0-001352#6
-  - rule: IF customer does_this_one_come_in_white, topic time THEN say no_it_is_not_available_in_3-at-nikon
+  - rule: IF customer does_this_one_come_in_white, topic else THEN say no_it_is_not_available_in_3-at-nikon
     support: 2
     probability: 0.5
     alternatives:
@@ -20536,6 +19950,16 @@ rules:
       - camera-shop-0-000141#4
       - camera-shop-0-000650#5
       - camera-shop-0-000822#9
+  - rule: IF customer and_can_i_get_that_camera_2, topic else THEN say yeah_this_one_is_available_in-at-sony
+    support: 2
+    probability: 0.5
+    alternatives:
+      yes_it_is_available_in_black-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000650#5
+      - camera-shop-0-000897#4
+      - camera-shop-0-001388#17
   - rule: IF customer and_can_i_get_it_in THEN say yes_it_is_available_in_black-at-canon
     support: 2
     probability: 0.5
@@ -20546,6 +19970,14 @@ rules:
       - camera-shop-0-000452#7
       - camera-shop-0-000661#7
       - camera-shop-0-000709#6
+  - rule: IF customer and_can_i_get_it_in, topic three THEN say yes_it_is_available_in_black-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000709#6
+      - camera-shop-0-001144#4
+      - camera-shop-0-001617#3
   - rule: IF customer can_i_get_it_in_red THEN say no_it_is_not_available_in_4-at-canon
     support: 2
     probability: 0.5
@@ -20585,14 +20017,14 @@ rules:
       - camera-shop-0-000036#3
       - camera-shop-0-000425#13
       - camera-shop-0-001226#3
-  - rule: IF customer can_the_nikon_coolpix_do_long, topic time THEN say not_really_no-at-nikon
+  - rule: IF customer can_the_nikon_coolpix_do_long, topic else THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000036#3
       - camera-shop-0-000425#13
       - camera-shop-0-001329#14
-      - camera-shop-0-001806#13
   - rule: IF customer can_that_camera_do_bulb_exposures THEN say it_is_equipped_with_a_bulb-at-canon
     support: 3
     probability: 0.375
@@ -20604,16 +20036,22 @@ rules:
       - camera-shop-0-000108#9
       - camera-shop-0-000260#5
       - camera-shop-0-000558#4
-  - rule: IF customer can_that_camera_do_bulb_exposures, topic time THEN say not_really_no-at-nikon
+  - rule: IF customer can_that_camera_do_bulb_exposures, topic else THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.6
-    alternatives:
-      no_unfortunately_this_one_is_not_11-at-sony: 0.4
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000108#9
-      - camera-shop-0-000260#5
       - camera-shop-0-000658#5
+      - camera-shop-0-000660#5
+  - rule: IF customer can_that_camera_do_bulb_exposures, topic pink THEN say no_unfortunately_this_one_is_not_11-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000260#5
+      - camera-shop-0-001297#5
+      - camera-shop-0-001820#13
   - rule: IF customer do_you_have_one_that_is_5 THEN say yes_it_is_equipped_with_many-at-sony
     support: 3
     probability: 0.4286
@@ -20625,16 +20063,13 @@ rules:
       - camera-shop-0-000063#29
       - camera-shop-0-000232#4
       - camera-shop-0-000360#17
-  - rule: IF customer do_you_have_one_that_is_5, topic time THEN say then_you_want_the_canon_it-at-canon
+  - rule: IF customer do_you_have_one_that_is_5, topic else THEN say then_you_want_the_sony_it_5-at-sony
     support: 2
-    probability: 0.5
-    alternatives:
-      yes_it_is_equipped_with_many-at-sony: 0.5
+    probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000063#29
       - camera-shop-0-000232#4
-      - camera-shop-0-000360#17
-      - camera-shop-0-000556#4
   - rule: IF customer what_about_the_coolpix THEN say the_nikon_is_one_of_our-at-nikon
     support: 7
     probability: 1.0
@@ -20709,17 +20144,14 @@ rules:
       - camera-shop-0-000060#7
       - camera-shop-0-000163#5
       - camera-shop-0-000650#19
-  - rule: IF customer and_how_heavy_is_the_nikon, topic time THEN say eh_thing_one_is_very_right-at-nikon
+  - rule: IF customer and_how_heavy_is_the_nikon, topic three THEN say eh_thing_one_is_very_right-at-nikon
     support: 2
-    probability: 0.3333
-    alternatives:
-      it_is_very_light-at-nikon: 0.3333
-      yeah_this_one_is_very_light-at-nikon: 0.3333
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000060#7
-      - camera-shop-0-000163#5
       - camera-shop-0-000650#19
+      - camera-shop-0-001099#3
   - rule: IF customer how_many_autofocus_points_does_the_4 THEN say yeah_this_one_is_equipped_with-at-nikon
     support: 3
     probability: 0.375
@@ -20731,14 +20163,6 @@ rules:
       - camera-shop-0-000097#1
       - camera-shop-0-000254#2
       - camera-shop-0-000379#2
-  - rule: IF customer how_many_autofocus_points_does_the_4, topic time THEN say yes_it_is_equipped_with_many-at-nikon
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000097#1
-      - camera-shop-0-001108#3
-      - camera-shop-0-001908#8
   - rule: IF customer um_how_many_autofocus_points_does_5 THEN say yes_it_is_equipped_with_many-at-nikon
     support: 3
     probability: 0.6
@@ -20759,14 +20183,13 @@ rules:
       - camera-shop-0-000126#10
       - camera-shop-0-000450#2
       - camera-shop-0-000904#4
-  - rule: IF customer um_how_many_autofocus_points_does_6, topic time THEN say yes_it_is_equipped_with_many-at-sony
+  - rule: IF customer um_how_many_autofocus_points_does_6, topic pink THEN say yes_it_is_equipped_with_many-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000126#10
       - camera-shop-0-000450#2
-      - camera-shop-0-000998#2
   - rule: IF customer how_is_the_iso_on_the_3 THEN say yes_it_is_great_at_high-at-canon
     support: 3
     probability: 0.4286
@@ -20778,14 +20201,6 @@ rules:
       - camera-shop-0-000059#2
       - camera-shop-0-000359#10
       - camera-shop-0-000414#6
-  - rule: IF customer how_is_the_iso_on_the_3, topic three THEN say yes_it_is_great_at_high_2-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000059#2
-      - camera-shop-0-000359#10
-      - camera-shop-0-000693#4
   - rule: IF customer how_is_the_iso_on_this_3 THEN say no_it_is_not_great_at-at-sony
     support: 3
     probability: 0.5
@@ -20822,14 +20237,6 @@ rules:
       - camera-shop-0-000050#6
       - camera-shop-0-000378#6
       - camera-shop-0-000391#16
-  - rule: IF customer how_much_is_the_sony_alpha, topic time THEN say yeah_this_one_is_quite_cheap-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000050#6
-      - camera-shop-0-000378#6
-      - camera-shop-0-000391#16
   - rule: IF customer is_this_one_a_dslr THEN say it_is_a_dslr-at-canon
     support: 5
     probability: 1.0
@@ -20849,13 +20256,12 @@ rules:
       - camera-shop-0-000011#18
       - camera-shop-0-000249#6
       - camera-shop-0-000445#2
-  - rule: IF customer um_is_this_sony_a_dslr, topic time THEN say no_it_is_not_a_dslr-at-sony
+  - rule: IF customer um_is_this_sony_a_dslr, topic else THEN say no_it_is_not_a_dslr-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000011#18
-      - camera-shop-0-000249#6
       - camera-shop-0-000677#9
   - rule: IF customer um_is_this_camera_mirrorless THEN say no_it_is_not_a_mirrorless-at-canon
     support: 4
@@ -20894,11 +20300,26 @@ rules:
       - camera-shop-0-000029#3
       - camera-shop-0-000121#7
       - camera-shop-0-000210#9
+  - rule: IF customer um_does_this_nikon_have_artistic, topic popular THEN say no_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000029#3
+      - camera-shop-0-000210#9
   - rule: IF customer um_is_the_eos_full_frame THEN say it_is_a_full_frame_camera-at-canon
     support: 3
     probability: 0.6
     alternatives:
       yeah_this_one_is_a_full_2-at-canon: 0.4
+    source: compiled
+    evidence:
+      - camera-shop-0-000228#2
+      - camera-shop-0-000520#17
+      - camera-shop-0-000694#3
+  - rule: IF customer um_is_the_eos_full_frame, topic three THEN say yeah_this_one_is_a_full_2-at-canon
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000228#2
@@ -20924,14 +20345,6 @@ rules:
       - camera-shop-0-000247#4
       - camera-shop-0-000844#2
       - camera-shop-0-000897#2
-  - rule: IF customer is_the_alpha_cheap, topic time THEN say yeah_this_one_is_quite_cheap-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000247#4
-      - camera-shop-0-001063#4
-      - camera-shop-0-001912#7
   - rule: IF customer um_does_the_sony_have_full THEN say it_is_fully_manual_if_you-at-sony
     support: 4
     probability: 1.0
@@ -20951,14 +20364,22 @@ rules:
       - camera-shop-0-000017#6
       - camera-shop-0-000110#4
       - camera-shop-0-000278#10
-  - rule: IF customer does_the_sony_alpha_have_full, topic time THEN say yeah_this_one_is_fully_manual-at-sony
+  - rule: IF customer does_the_sony_alpha_have_full, topic three THEN say yes_it_is_fully_manual_if-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001239#4
+      - camera-shop-0-001839#5
+      - camera-shop-0-001960#2
+  - rule: IF customer does_the_sony_alpha_have_full, topic else THEN say yeah_this_one_is_fully_manual-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000017#6
-      - camera-shop-0-000110#4
       - camera-shop-0-000688#5
+      - camera-shop-0-001221#4
   - rule: IF customer does_that_one_come_in_different THEN say not_really_no-at-canon
     support: 3
     probability: 0.6
@@ -20969,16 +20390,6 @@ rules:
       - camera-shop-0-000437#5
       - camera-shop-0-000906#6
       - camera-shop-0-001006#5
-  - rule: IF customer does_that_one_come_in_different, topic time THEN say it_is_available_in_lots_of-at-nikon
-    support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-canon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000437#5
-      - camera-shop-0-000906#6
-      - camera-shop-0-001019#13
   - rule: IF customer um_does_this_camera_come_in_3 THEN say it_is_available_in_pink-at-nikon
     support: 2
     probability: 1.0
@@ -20997,14 +20408,14 @@ rules:
       - camera-shop-0-000052#10
       - camera-shop-0-000271#8
       - camera-shop-0-000279#15
-  - rule: IF customer does_this_camera_come_in_black, topic time THEN say yes_it_is_available_in_black-at-sony
+  - rule: IF customer does_this_camera_come_in_black, topic three THEN say yes_it_is_available_in_black-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000052#10
-      - camera-shop-0-000271#8
-      - camera-shop-0-001702#16
+      - camera-shop-0-000722#5
+      - camera-shop-0-001363#4
   - rule: IF customer um_does_that_camera_come_in_3 THEN say yeah_this_one_is_available_in-at-sony
     support: 2
     probability: 0.5
@@ -21015,6 +20426,14 @@ rules:
       - camera-shop-0-000535#11
       - camera-shop-0-000874#8
       - camera-shop-0-001326#8
+  - rule: IF customer um_does_that_camera_come_in_3, topic pink THEN say yes_it_is_available_in_black-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000874#8
+      - camera-shop-0-001482#10
+      - camera-shop-0-001937#11
   - rule: IF customer and_can_the_canon_do_beauty THEN say not_really_no-at-canon
     support: 3
     probability: 0.4286
@@ -21031,14 +20450,6 @@ rules:
     probability: 0.6
     alternatives:
       it_is_equipped_with_glamour_retouch-at-nikon: 0.4
-    source: compiled
-    evidence:
-      - camera-shop-0-000475#4
-      - camera-shop-0-000770#2
-      - camera-shop-0-001279#4
-  - rule: IF customer can_this_nikon_do_beauty_retouching, topic time THEN say it_is_equipped_with_glamour_retouch-at-nikon
-    support: 2
-    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000475#4
@@ -21061,6 +20472,7 @@ rules:
     evidence:
       - camera-shop-0-000867#4
       - camera-shop-0-001511#4
+      - camera-shop-0-001981#9
   - rule: IF customer does_the_coolpix_have_retouch_effects THEN say it_is_equipped_with_glamour_retouch-at-nikon
     support: 4
     probability: 0.5714
@@ -21097,8 +20509,8 @@ rules:
     source: compiled
     evidence:
       - camera-shop-0-000295#3
-      - camera-shop-0-000961#3
-      - camera-shop-0-001693#20
+      - camera-shop-0-000441#2
+      - camera-shop-0-000726#10
   - rule: IF customer um_can_the_canon_eos_do THEN say yes_it_is_able_to_do-at-canon
     support: 4
     probability: 0.5714
@@ -21109,14 +20521,6 @@ rules:
       - camera-shop-0-000012#12
       - camera-shop-0-000237#2
       - camera-shop-0-000332#3
-  - rule: IF customer um_can_the_canon_eos_do, topic time THEN say yeah_this_one_is_able_to-at-canon
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000237#2
-      - camera-shop-0-000767#5
-      - camera-shop-0-001654#4
   - rule: IF customer can_the_sony_do_long_exposure THEN say yes_it_is_able_to_do-at-sony
     support: 4
     probability: 0.6667
@@ -21127,14 +20531,6 @@ rules:
       - camera-shop-0-000263#1
       - camera-shop-0-000953#7
       - camera-shop-0-000993#25
-  - rule: IF customer can_the_sony_do_long_exposure, topic time THEN say yes_it_is_able_to_do_2-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000953#7
-      - camera-shop-0-000993#25
-      - camera-shop-0-001115#7
   - rule: IF customer your_sony THEN say thanks_for_stopping_by-at-sony
     support: 2
     probability: 0.5
@@ -21145,6 +20541,14 @@ rules:
       - camera-shop-0-000068#4
       - camera-shop-0-000224#4
       - camera-shop-0-000230#5
+  - rule: IF customer your_sony, topic pink THEN say this_is_the_sony_it_is-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000230#5
+      - camera-shop-0-000533#3
+      - camera-shop-0-001087#3
   - rule: IF customer well_me_about_the THEN say the_sony_is_one_of_our-at-sony
     support: 2
     probability: 0.5
@@ -21197,14 +20601,6 @@ rules:
       - camera-shop-0-000302#10
       - camera-shop-0-000479#6
       - camera-shop-0-000908#3
-  - rule: IF customer and_how_heavy_is_that_camera, topic time THEN say yes_it_is_very_light_which-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000908#3
-      - camera-shop-0-001595#8
-      - camera-shop-0-001841#9
   - rule: IF customer and_how_good_is_the_autofocus_6 THEN say yes_it_is_equipped_with_many-at-nikon
     support: 4
     probability: 1.0
@@ -21307,7 +20703,14 @@ rules:
     evidence:
       - camera-shop-0-000273#4
       - camera-shop-0-001023#3
-      - camera-shop-0-001717#4
+  - rule: IF customer is_the_coolpix_pricey, topic else THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000057#3
+      - camera-shop-0-000567#14
+      - camera-shop-0-000630#3
   - rule: IF customer is_the_canon_a_point_and THEN say no_unfortunately_this_one_is_not-at-canon
     support: 2
     probability: 0.5
@@ -21318,13 +20721,6 @@ rules:
       - camera-shop-0-001165#5
       - camera-shop-0-001174#2
       - camera-shop-0-001183#8
-  - rule: IF customer is_the_canon_a_point_and, topic ring THEN say not_really_no-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-001187#13
-      - camera-shop-0-001889#6
   - rule: IF customer is_this_nikon_a_dslr THEN say not_really_no-at-nikon
     support: 3
     probability: 0.6
@@ -21393,14 +20789,6 @@ rules:
       - camera-shop-0-000038#2
       - camera-shop-0-000520#11
       - camera-shop-0-000575#9
-  - rule: IF customer is_this_nikon_light, topic time THEN say yes_it_is_very_light_which_2-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000520#11
-      - camera-shop-0-000575#9
-      - camera-shop-0-001384#5
   - rule: IF customer and_does_the_nikon_coolpix_have THEN say no_it_is_not_great_at-at-nikon
     support: 2
     probability: 0.5
@@ -21416,9 +20804,9 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000260#3
       - camera-shop-0-000539#2
       - camera-shop-0-000860#4
-      - camera-shop-0-001158#2
   - rule: IF customer and_does_the_alpha_have_high THEN say no_unfortunately_this_one_is_not_3-at-sony
     support: 2
     probability: 1.0
@@ -21462,7 +20850,7 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000972#5
+      - camera-shop-0-000914#6
       - camera-shop-0-001082#2
       - camera-shop-0-001427#6
   - rule: IF customer are_there_scene_modes_on_this_3 THEN say it_is_full_of_preset_modes-at-sony
@@ -21541,14 +20929,6 @@ rules:
       - camera-shop-0-000236#3
       - camera-shop-0-000391#11
       - camera-shop-0-000546#7
-  - rule: IF customer um_does_this_sony_have_full, topic three THEN say yeah_this_one_is_fully_manual-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000236#3
-      - camera-shop-0-000391#11
-      - camera-shop-0-001055#2
   - rule: IF customer does_the_coolpix_have_full_manual THEN say no_unfortunately_this_one_is_not_10-at-nikon
     support: 3
     probability: 1.0
@@ -21567,14 +20947,14 @@ rules:
       - camera-shop-0-000008#8
       - camera-shop-0-000406#8
       - camera-shop-0-000537#8
-  - rule: IF customer um_does_this_camera_come_in_5, topic time THEN say not_really_no-at-sony
+  - rule: IF customer um_does_this_camera_come_in_5, topic pink THEN say not_really_no-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000008#8
       - camera-shop-0-000406#8
       - camera-shop-0-000537#8
-      - camera-shop-0-001042#5
   - rule: IF customer um_does_that_camera_come_in_4 THEN say it_is_available_in_lots_of-at-nikon
     support: 2
     probability: 0.5
@@ -21585,6 +20965,14 @@ rules:
       - camera-shop-0-000190#10
       - camera-shop-0-000998#9
       - camera-shop-0-001048#13
+  - rule: IF customer um_does_that_camera_come_in_4, topic pink THEN say no_unfortunately_this_one_is_not_9-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000190#10
+      - camera-shop-0-001056#7
+      - camera-shop-0-001654#6
   - rule: IF customer and_what_colors_does_the_canon THEN say no_unfortunately_this_one_is_not_9-at-canon
     support: 3
     probability: 1.0
@@ -21663,14 +21051,14 @@ rules:
       - camera-shop-0-000548#3
       - camera-shop-0-000677#2
       - camera-shop-0-000977#3
-  - rule: IF customer can_i_take_long_exposure_shots_5, topic time THEN say yes_it_is_able_to_do_2-at-canon
+  - rule: IF customer can_i_take_long_exposure_shots_5, topic else THEN say yes_it_is_able_to_do_2-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-001349#10
       - camera-shop-0-001373#12
-      - camera-shop-0-001984#13
+      - camera-shop-0-001690#5
   - rule: IF customer can_the_alpha_do_long_exposure THEN say yes_it_is_able_to_do-at-sony
     support: 3
     probability: 0.6
@@ -21691,12 +21079,11 @@ rules:
       - camera-shop-0-000073#3
       - camera-shop-0-000797#13
       - camera-shop-0-000926#9
-  - rule: IF customer can_the_coolpix_do_long_exposure, topic time THEN say not_really_no-at-nikon
+  - rule: IF customer can_the_coolpix_do_long_exposure, topic else THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000797#13
       - camera-shop-0-001180#3
       - camera-shop-0-001958#6
   - rule: IF customer can_this_nikon_do_long_exposure THEN say no_it_is_not_able_to-at-nikon
@@ -21842,7 +21229,6 @@ rules:
     evidence:
       - camera-shop-0-000584#1
       - camera-shop-0-001295#1
-      - camera-shop-0-001594#9
   - rule: IF customer um_is_this_sony_heavy THEN say no_it_is_not_quite_heavy-at-sony
     support: 2
     probability: 0.5
@@ -21871,6 +21257,13 @@ rules:
       - camera-shop-0-000075#4
       - camera-shop-0-000158#6
       - camera-shop-0-000321#2
+  - rule: IF customer um_how_is_the_iso_on_6, topic else THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000665#3
+      - camera-shop-0-001479#14
   - rule: IF customer um_is_the_sony_alpha_a THEN say no_unfortunately_this_one_is_not-at-sony
     support: 3
     probability: 0.6
@@ -21901,14 +21294,12 @@ rules:
       - camera-shop-0-001175#4
   - rule: IF customer is_this_sony_expensive, topic three THEN say no_it_is_not_on_the-at-sony
     support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-sony: 0.5
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000067#4
       - camera-shop-0-001175#4
-      - camera-shop-0-001292#4
+      - camera-shop-0-001463#2
   - rule: IF customer is_this_nikon_expensive THEN say not_really_no-at-nikon
     support: 4
     probability: 1.0
@@ -21954,14 +21345,6 @@ rules:
       - camera-shop-0-000341#5
       - camera-shop-0-000408#6
       - camera-shop-0-000624#2
-  - rule: IF customer um_does_this_canon_have_artistic, topic time THEN say not_really_no-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000408#6
-      - camera-shop-0-001328#5
-      - camera-shop-0-001344#5
   - rule: IF customer um_does_the_nikon_have_preset THEN say it_is_full_of_preset_modes-at-nikon
     support: 2
     probability: 1.0
@@ -22035,6 +21418,13 @@ rules:
       - camera-shop-0-000146#13
       - camera-shop-0-000359#11
       - camera-shop-0-000385#4
+  - rule: IF customer um_does_that_one_come_in_3, topic time THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000146#13
+      - camera-shop-0-000359#11
   - rule: IF customer um_does_this_one_come_in_2 THEN say yes_it_is_available_in_black-at-canon
     support: 2
     probability: 1.0
@@ -22113,14 +21503,6 @@ rules:
       - camera-shop-0-000297#11
       - camera-shop-0-000639#7
       - camera-shop-0-000860#7
-  - rule: IF customer does_the_canon_eos_have_retouch, topic time THEN say not_really_no-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000639#7
-      - camera-shop-0-000860#7
-      - camera-shop-0-000896#5
   - rule: IF customer does_this_nikon_have_retouch_effects THEN say yeah_this_one_is_equipped_with_2-at-nikon
     support: 2
     probability: 0.5
@@ -22183,7 +21565,7 @@ rules:
       - camera-shop-0-000119#19
       - camera-shop-0-001151#5
       - camera-shop-0-001246#4
-  - rule: IF customer and_can_i_get_it_in_2, topic time THEN say yes_it_is_available_in_purple-at-nikon
+  - rule: IF customer and_can_i_get_it_in_2, topic most THEN say yes_it_is_available_in_purple-at-nikon
     support: 2
     probability: 1.0
     source: compiled
@@ -22249,6 +21631,14 @@ rules:
       - camera-shop-0-000184#9
       - camera-shop-0-000363#16
       - camera-shop-0-001006#10
+  - rule: IF customer do_you_have_one_that_is_9, topic else THEN say the_sony_is_the_one_that_4-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000184#9
+      - camera-shop-0-000363#16
+      - camera-shop-0-001654#3
   - rule: IF customer i_an_to_buy_the_canon THEN say excellent_choice_let_s_go_to-at-sony
     support: 2
     probability: 1.0
@@ -22301,6 +21691,14 @@ rules:
       - camera-shop-0-000622#10
       - camera-shop-0-001495#14
       - camera-shop-0-001748#7
+  - rule: IF customer thank_you_much, topic time THEN say have_a_nice_day-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000622#10
+      - camera-shop-0-001764#4
+      - camera-shop-0-001999#13
   - rule: IF customer photos THEN say welcome_how_can_i_help-at-middle
     support: 3
     probability: 1.0
@@ -22319,13 +21717,6 @@ rules:
       - camera-shop-0-000518#6
       - camera-shop-0-000687#3
       - camera-shop-0-000723#7
-  - rule: IF customer is_there_something_full_frame_camera, topic three THEN say the_canon_is_the_one_that-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000687#3
-      - camera-shop-0-001235#6
   - rule: IF customer is_there_something_available_in_silver THEN say the_nikon_is_the_one_that-at-nikon
     support: 2
     probability: 1.0
@@ -22430,6 +21821,13 @@ rules:
       - camera-shop-0-000302#13
       - camera-shop-0-000363#3
       - camera-shop-0-000581#3
+  - rule: IF customer um_does_this_sony_have_artistic, topic three THEN say yes_it_is_full_of_artistic_3-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000363#3
+      - camera-shop-0-000581#3
   - rule: IF customer does_the_canon_have_artistic_modes THEN say not_really_no-at-canon
     support: 3
     probability: 1.0
@@ -22449,13 +21847,16 @@ rules:
       - camera-shop-0-000716#2
       - camera-shop-0-000773#14
       - camera-shop-0-000890#3
-  - rule: IF customer and_are_there_scene_modes_on_5, topic time THEN say not_really_no-at-canon
+  - rule: IF customer and_are_there_scene_modes_on_5, topic three THEN say no_unfortunately_this_one_is_not_7-at-canon
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      not_really_no-at-canon: 0.5
     source: compiled
     evidence:
+      - camera-shop-0-000716#2
+      - camera-shop-0-000890#3
       - camera-shop-0-001054#5
-      - camera-shop-0-001683#6
   - rule: IF customer are_there_art_filters_on_this_3 THEN say no_unfortunately_this_one_is_not_5-at-nikon
     support: 2
     probability: 1.0
@@ -22484,14 +21885,12 @@ rules:
       - camera-shop-0-001031#8
   - rule: IF customer um_is_the_sony_alpha_expensive, topic three THEN say no_it_is_not_on_the-at-sony
     support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-sony: 0.5
+    probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000374#4
       - camera-shop-0-001005#1
-      - camera-shop-0-001031#8
-      - camera-shop-0-001618#7
+      - camera-shop-0-001128#5
   - rule: IF customer um_is_the_nikon_coolpix_full THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
@@ -22780,14 +22179,6 @@ rules:
       - camera-shop-0-000036#10
       - camera-shop-0-000901#6
       - camera-shop-0-000943#20
-  - rule: IF customer is_there_something_equipped_with_bulb, topic time THEN say the_canon_is_the_one_that-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000036#10
-      - camera-shop-0-000901#6
-      - camera-shop-0-000943#20
   - rule: IF customer is_there_something_equipped_with_glamour THEN say then_you_want_the_nikon_it_3-at-nikon
     support: 2
     probability: 1.0
@@ -22908,14 +22299,6 @@ rules:
       - camera-shop-0-000001#6
       - camera-shop-0-000436#7
       - camera-shop-0-000540#6
-  - rule: IF customer and_can_i_get_this_nikon_2, topic time THEN say yes_it_is_available_in_black-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000436#7
-      - camera-shop-0-000540#6
-      - camera-shop-0-000597#4
   - rule: IF customer can_this_sony_do_bulb_exposures THEN say not_really_no-at-sony
     support: 3
     probability: 0.6
@@ -22990,6 +22373,33 @@ rules:
       - camera-shop-0-000000#0
       - camera-shop-0-000000#7
       - camera-shop-0-000001#0
+  - rule: IF silence, topic silver THEN say i_should_mention_it_is_available-at-nikon
+    support: 2
+    probability: 0.3333
+    alternatives:
+      one_nice_thing_is_that_it_10-at-nikon: 0.3333
+      wait-at-counter: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000069#14
+      - camera-shop-0-000069#17
+      - camera-shop-0-000120#10
+  - rule: IF silence, topic popular THEN say this_camera_is_a_full_frame-at-canon
+    support: 10
+    probability: 0.0725
+    source: compiled
+    evidence:
+      - camera-shop-0-000008#4
+      - camera-shop-0-000008#5
+      - camera-shop-0-000041#14
+  - rule: IF silence, topic most THEN say i_should_mention_it_is_available_2-at-nikon
+    support: 6
+    probability: 0.0571
+    source: compiled
+    evidence:
+      - camera-shop-0-000003#6
+      - camera-shop-0-000024#3
+      - camera-shop-0-000024#5
   - rule: IF unknown THEN say not_really_no-at-canon
     support: 49
     probability: 0.0355
@@ -22998,27 +22408,94 @@ rules:
       - camera-shop-0-000003#2
       - camera-shop-0-000003#7
       - camera-shop-0-000005#8
-  - rule: IF unknown, topic time THEN say not_really_no-at-nikon
-    support: 39
-    probability: 0.0747
+  - rule: IF unknown, topic ring THEN say great_i_ll_ring_you_up-at-sony
+    support: 11
+    probability: 0.1803
+    alternatives:
+      thank_you_i_ll_get_one-at-nikon: 0.1475
+      excellent_choice_let_s_go_to-at-nikon: 0.1311
+      excellent_choice_let_s_go_to-at-sony: 0.1311
     source: compiled
     evidence:
-      - camera-shop-0-000003#7
-      - camera-shop-0-000010#7
-      - camera-shop-0-000010#14
+      - camera-shop-0-000021#9
+      - camera-shop-0-000064#5
+      - camera-shop-0-000071#8
   - rule: IF unknown, topic three THEN say over_here_we_have_the_nikon-at-middle
     support: 28
-    probability: 0.0493
+    probability: 0.0617
+    source: compiled
+    evidence:
+      - camera-shop-0-000005#8
+      - camera-shop-0-000011#2
+      - camera-shop-0-000017#8
+  - rule: IF unknown, topic else THEN say not_really_no-at-nikon
+    support: 39
+    probability: 0.2241
+    source: compiled
+    evidence:
+      - camera-shop-0-000010#7
+      - camera-shop-0-000011#17
+      - camera-shop-0-000012#9
+  - rule: IF unknown, topic silver THEN say it_is_available_in_silver-at-sony
+    support: 9
+    probability: 0.5294
+    alternatives:
+      no_it_is_not_available_in_6-at-canon: 0.2353
+      it_is_available_in_silver-at-nikon: 0.1176
+      not_really_no-at-canon: 0.1176
+    source: compiled
+    evidence:
+      - camera-shop-0-000030#3
+      - camera-shop-0-000093#7
+      - camera-shop-0-000113#15
+  - rule: IF unknown, topic pink THEN say let_me_introduce_the_sony-at-sony
+    support: 18
+    probability: 0.1765
+    alternatives:
+      this_is_the_sony_it_is-at-sony: 0.1176
     source: compiled
     evidence:
       - camera-shop-0-000003#2
-      - camera-shop-0-000005#8
-      - camera-shop-0-000008#3
-  - rule: IF unknown, topic ring THEN say sure_take_your_time-at-canon
-    support: 16
-    probability: 0.1176
+      - camera-shop-0-000011#10
+      - camera-shop-0-000012#13
+  - rule: IF unknown, topic problem THEN say no_problem_i_ll_be_at-at-middle
+    support: 4
+    probability: 0.5
+    alternatives:
+      sure_take_your_time_let_me-at-middle: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000012#13
+      - camera-shop-0-000075#7
+      - camera-shop-0-000157#2
+      - camera-shop-0-000385#3
+  - rule: IF unknown, topic time THEN say sure_take_your_time-at-canon
+    support: 16
+    probability: 0.0751
+    source: compiled
+    evidence:
+      - camera-shop-0-000010#14
       - camera-shop-0-000019#9
       - camera-shop-0-000026#3
+  - rule: IF unknown, topic popular THEN say let_me_introduce_the_canon-at-canon
+    support: 14
+    probability: 0.3043
+    alternatives:
+      this_is_the_canon_it_is-at-canon: 0.2609
+      the_canon_is_one_of_our-at-canon: 0.2391
+      not_really_no-at-canon: 0.1087
+    source: compiled
+    evidence:
+      - camera-shop-0-000008#3
+      - camera-shop-0-000097#7
+      - camera-shop-0-000137#8
+  - rule: IF unknown, topic most THEN say this_is_the_nikon_it_is-at-nikon
+    support: 14
+    probability: 0.35
+    alternatives:
+      let_me_introduce_the_nikon-at-nikon: 0.275
+      the_nikon_is_one_of_our-at-nikon: 0.275
+    source: compiled
+    evidence:
+      - camera-shop-0-000003#7
+      - camera-shop-0-000043#7
+      - camera-shop-0-000045#2
