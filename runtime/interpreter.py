@@ -131,17 +131,17 @@ class NearMiss:
     similarity: float | None = None
 
 
-def fit_matcher(customers, settings):
-    """The vectoriser and matcher a rule set's customer actions give, as the runtime fits them.
+def fit_matcher(actions, settings):
+    """The vectoriser and matcher some actions give (a rule set's customer actions, at run time), as the runtime fits them.
 
     Returns (vectorizer, matcher, utterance vectors, owning action per vector); the
     interpreter also fits its topic estimator on the vectors, the linter and the
-    compiler use the matcher alone.
+    compiler use the matcher alone, the evaluation matches recorded agent turns with it.
     """
-    owners = [a.id for a in customers for _ in action_utterances(a)]
+    owners = [a.id for a in actions for _ in action_utterances(a)]
     vectorizer = UtteranceVectorizer(keyword_weight=settings.keyword_weight)
-    vectors = vectorizer.fit_transform([t for a in customers for t in action_utterances(a)])
-    matcher = NearestCentroidMatcher(prune=settings.prune).fit_vectors(vectors, owners, [a.id for a in customers])
+    vectors = vectorizer.fit_transform([t for a in actions for t in action_utterances(a)])
+    matcher = NearestCentroidMatcher(prune=settings.prune).fit_vectors(vectors, owners, [a.id for a in actions])
     return vectorizer, matcher, vectors, owners
 
 
