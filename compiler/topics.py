@@ -177,7 +177,9 @@ def role_support(support: sparse.csr_matrix, is_agent, pairs: str) -> sparse.csr
     if is_agent is None:
         raise ValueError("pairs='agent' needs is_agent: which actions are the agent's")
     keep = sparse.diags(np.asarray(is_agent, dtype=np.float64))
-    return sparse.csr_matrix(keep @ support @ keep)
+    masked = sparse.csr_matrix(keep @ support @ keep)
+    masked.eliminate_zeros()  # the customer's pairs, zeroed, would still be stored
+    return masked
 
 
 def cluster_topics(sequences: list[list[int]], n_actions: int, n_interactions: int, params: TopicParams = TopicParams(),
@@ -189,7 +191,6 @@ def cluster_topics(sequences: list[list[int]], n_actions: int, n_interactions: i
     """
     support, windows_with, n_windows = support_matrix(sequences, n_actions, params)
     support = role_support(support, is_agent, params.pairs)
-    support.eliminate_zeros()
     low = params.theta1 * n_interactions
     filtered = support.multiply(support >= low).tocsr()
     topics = seed_topics(filtered, windows_with, n_windows, params.theta2 * n_interactions, params.min_lift,
