@@ -64,7 +64,7 @@ def merge(compiled: RuleSet, previous: RuleSet | None) -> tuple[RuleSet, RuleDif
             if name and name not in topics and name in {t.id for t in previous.topics}:
                 old = previous.topic(name)
                 topics[name] = Topic(old.id, tuple(a for a in old.actions if a in actions),
-                                     tuple(a for a in old.triggers if a in actions), old.description)
+                                     tuple(a for a in old.triggers if a in actions), old.description, old.words)
         diff.kept.append(rule.line)
     before = {_key(r): r for r in previous.rules}
     after = {_key(r): r for r in rules}

@@ -75,8 +75,10 @@ class CompileParams:
     speech: SpeechClusteringParams = field(default_factory=SpeechClusteringParams)
     topics: TopicParams = field(default_factory=TopicParams)
     keyword_weight: float = 0.5  # the keyword block's weight beside the n-grams, clustering and the runtime's matcher alike
-    theta5: float = 0.6  # P_trans threshold for a topic trigger
+    theta5: float = 0.6  # P_trans threshold for a topic trigger (agent actions, customer words)
+    theta5_customer: float = 0.9  # P_trans threshold for a customer action (the thesis: theta5); see pipeline._triggers
     min_trigger_count: int = 5  # P_trans from fewer occurrences is chance: no trigger
+    topic_words: bool = True  # P_trans for the customer's words too (see compiler.topic_words); False: the thesis
     min_support: int = 2  # pairs seen once are pruned
     max_examples: int = 20  # example utterances kept per action
     max_alternatives: int = 3
@@ -86,6 +88,7 @@ class CompileParams:
     def __post_init__(self):
         _check(0 <= self.keyword_weight <= 10, "keyword_weight", self.keyword_weight, "between 0 and 10")
         _check(0 < self.theta5 <= 1, "theta5", self.theta5, "a probability in (0, 1]")
+        _check(0 < self.theta5_customer <= 1, "theta5_customer", self.theta5_customer, "a probability in (0, 1]")
         _check(self.min_support >= 1, "min_support", self.min_support, ">= 1")
         _check(self.max_examples >= 1, "max_examples", self.max_examples, ">= 1")
 

@@ -5,7 +5,8 @@
     actions    speech clustering per role, medoids, readable ids
     sequences  each interaction as action ids, agent location folded in
     topics     support matrix, topic clustering (theta1..theta4)
-    triggers   P_trans with theta5; the runtime's topic estimator refit on them
+    triggers   P_trans with theta5 for actions and for the customer's words;
+               the runtime's topic estimator refit on them
     rules      argmax P(agent | customer, topic), pairs seen once pruned, fallbacks
 
 Every stage is a function of plain data; ``compile_corpus`` times each one.
@@ -33,6 +34,7 @@ from cuecard.runtime.vectorizer import FUNCTION_WORDS, UtteranceVectorizer
 from .corpus import interaction_to_record, strip_gold
 from .params import CompileParams, SpeechClusteringParams, TopicParams  # noqa: F401 (re-exported)
 from .speech_clustering import UNCLUSTERED, cluster_speech
+from .topic_words import topic_words
 from .topics import cluster_topics
 from .turns import normalise_turns
 from .typical import medoid, representative, unique_ids
@@ -120,7 +122,7 @@ def compile_corpus(interactions, params: CompileParams = CompileParams(), *, nam
     topic_result, t = stages.run("topics", _topics, sequences, catalogue, len(turns), params, utterances, actions)
     t.summary = f"{len(topic_result[0])} topics after {topic_result[1].iterations} iterations ({'cycle' if topic_result[1].converged else 'max iterations'})"
     draft, t = stages.run("triggers", _triggers, sequences, catalogue, topic_result[0], params, name)
-    t.summary = f"{sum(len(x.triggers) for x in draft.topics)} topic triggers"
+    t.summary = f"{sum(len(x.triggers) for x in draft.topics)} topic triggers, {sum(len(x.words) for x in draft.topics)} topic words"
     ruleset, t = stages.run("rules", _rules, draft, turns, sequences, params)
     t.summary = f"{len(ruleset.rules)} rules"
     checksum = corpus_checksum(raw)
@@ -281,7 +283,11 @@ def _triggers(sequences, catalogue, topics, params: CompileParams, name):
     for aid, seen in counts.items():
         total = sum(seen.values())
         best, n = max(((tid, c) for tid, c in seen.items() if tid is not None), key=lambda x: (x[1], x[0]), default=(None, 0))
-        if best is not None and total >= params.min_trigger_count and n / total >= params.theta5:
+        # a customer action is a way of saying something, and its cluster often holds every product's
+        # version of it ("tell me about london / the sahara"); the product's own words move the state
+        # (topic_words), so a customer action triggers a topic only when nearly all its replies are in it
+        threshold = params.theta5_customer if catalogue[aid].role == "customer" else params.theta5
+        if best is not None and total >= params.min_trigger_count and n / total >= threshold:
             triggers[best].append(aid)
     # An agent action of a topic moves the state to it unless its P_trans names another topic: when the
     # agent says what is only said in one topic, the conversation is about that topic.  Measured on the
@@ -290,8 +296,31 @@ def _triggers(sequences, catalogue, topics, params: CompileParams, name):
     triggering = {a for listed in triggers.values() for a in listed}
     for tid, members in topics:
         triggers[tid].extend(a for a in members if a not in triggering and catalogue[a].role == "agent")
-    built = tuple(Topic(tid, tuple(members), tuple(sorted(triggers.get(tid, []), key=list(catalogue).index))) for tid, members in topics)
+    words = {}
+    if params.topic_words:
+        moves_to = {a: tid for tid, listed in triggers.items() for a in listed if catalogue[a].role == "agent"}
+        words = topic_words([(text, agent) for pairs in sequences for _, agent, text, _ in pairs], moves_to,
+                            theta5=params.theta5, min_count=params.min_trigger_count)
+    names = _names_from_words([tid for tid, _ in topics], words)
+    built = tuple(Topic(names[tid], tuple(members), tuple(sorted(triggers.get(tid, []), key=list(catalogue).index)), words=words.get(tid, ()))
+                  for tid, members in topics)
     return RuleSet(name=name, actions=tuple(catalogue.values()), topics=built, matcher=_matcher_settings(params))
+
+
+def _names_from_words(topic_ids, words) -> dict:
+    """A topic is named by its most frequent word when it has one ("sahara"), else keeps its name.
+
+    The customer names the product ("tell me about the sahara"); the agent's
+    over-represented words, which named the topic so far, are often a
+    detail of one answer ("survival" for the desert trip's guide).
+    """
+    taken = set()
+    names = {}
+    for tid in topic_ids:
+        name = next((w for w in words.get(tid, ()) if re.fullmatch(r"[a-z][a-z0-9_]*", w) and w not in taken and w not in topic_ids), tid)
+        taken.add(name)
+        names[tid] = name
+    return names
 
 
 def _rules(draft: RuleSet, turns, sequences, params: CompileParams) -> RuleSet:
@@ -371,8 +400,8 @@ def _trimmed(draft: RuleSet, rules) -> RuleSet:
     topics = []
     for t in draft.topics:
         triggers = tuple(a for a in t.triggers if a in kept_ids)
-        if triggers:
-            topics.append(Topic(t.id, tuple(a for a in t.actions if a in kept_ids), triggers))
+        if triggers or t.words:
+            topics.append(Topic(t.id, tuple(a for a in t.actions if a in kept_ids), triggers, words=t.words))
     topic_ids = {t.id for t in topics}
     rules = tuple(r for r in rules if not r.condition("topic") or r.condition("topic").value in topic_ids)
     return RuleSet(name=draft.name, actions=tuple(keep), topics=tuple(topics), rules=rules, matcher=draft.matcher)

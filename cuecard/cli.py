@@ -138,6 +138,10 @@ def _add_compile(sub):
 
     tuning.add_argument("--pairs", choices=PAIRS, help=f"which action pairs count as topic support: the agent's, or all as in "
                         f"the thesis (default {topics.pairs}; 'all' where the agent's words do not tell the topics apart)")
+    tuning.add_argument("--theta5-customer", type=float, help=f"P_trans for a customer action to be a topic trigger "
+                        f"(default {defaults.theta5_customer:g}; the thesis: theta5)")
+    tuning.add_argument("--no-topic-words", dest="topic_words", action="store_false", default=None,
+                        help="no topic words: only actions move the topic state, as in the thesis")
     tuning.add_argument("--max-examples", type=int, help=f"example utterances kept per action (default {defaults.max_examples})")
     p.set_defaults(func=cmd_compile)
 
@@ -277,7 +281,8 @@ def _compile_params(args):
     speech = {k: v for k, v in (("min_cluster_size", args.min_cluster_size), ("deep_split", args.deep_split),
                                 ("sample_size", args.sample_size)) if v is not None}
     topics = {k: getattr(args, k) for k in ("theta1", "theta2", "theta3", "theta4", "pairs") if getattr(args, k) is not None}
-    top = {k: v for k, v in (("theta5", args.theta5), ("max_examples", args.max_examples)) if v is not None}
+    top = {k: v for k, v in (("theta5", args.theta5), ("theta5_customer", args.theta5_customer), ("topic_words", args.topic_words),
+                             ("max_examples", args.max_examples)) if v is not None}
     return replace(params, speech=replace(params.speech, **speech), topics=replace(params.topics, **topics), **top)
 
 
@@ -306,7 +311,8 @@ def cmd_compile(args) -> int:
     c = report.counts
     print(f"clusters: {c['customer_clusters']} customer ({100 * c['customer_clustered']:.0f}% of utterances clustered), "
           f"{c['agent_clusters']} agent ({100 * c['agent_clustered']:.0f}%)")
-    print(f"topics: {len(merged.topics)}" + "".join(f"\n  {t.id}: {', '.join(t.actions[:3])}" for t in merged.topics))
+    print(f"topics: {len(merged.topics)}" + "".join(f"\n  {t.id}: {', '.join(t.actions[:3])}"
+                                                   + (f"; words: {', '.join(t.words[:5])}" if t.words else "") for t in merged.topics))
     print(f"rules: {len(merged.rules)} ({diff.summary()})")
     if args.show_diff or args.dry_run:
         for line in diff.lines():

@@ -6,7 +6,9 @@ library users.  Per customer turn:
 
 1. vectorise the utterance and match it to a customer action by nearest
    centroid (below the matcher threshold it is *unknown*);
-2. update the topic state with the estimator (or leave it: 'no update');
+2. update the topic state: to the topic whose word the utterance says
+   (``words``, when it says the words of one topic only), else by the
+   estimator (or leave it: 'no update');
 3. apply the most specific matching *topic rule* (a rule with only a topic
    effect), which may set the topic before the reply is chosen;
 4. pick the most specific matching rule that says something: customer action
@@ -42,7 +44,7 @@ from .model import Rule, RuleSet
 from .plugins import TurnRecord, load_scorers
 from .rule_index import SILENCE, UNKNOWN, customer_key, holds, index_rules
 from .topic_state import TopicStateEstimator, action_utterances
-from .vectorizer import UtteranceVectorizer
+from .vectorizer import UtteranceVectorizer, stem_word, word_stems
 
 
 
@@ -63,6 +65,7 @@ class State:
     location: str | None = None
     turn: int = 0
     history: tuple[TurnRecord, ...] = ()
+    topic_for_reply: str | None = None  # the topic the last reply was chosen under, before the reply moved it
 
 
 @dataclass(frozen=True)
@@ -118,6 +121,7 @@ class _Heard:
     runner_ups: tuple
     new_topic: str | None
     probabilities: tuple
+    topic_word: str | None = None  # the topic word that set new_topic, if one did
 
 
 @dataclass(frozen=True)
@@ -153,6 +157,10 @@ class Interpreter:
         settings = ruleset.matcher
         self.vectorizer, self.matcher, vectors, owners = fit_matcher(ruleset.actions_of("customer"), settings)
         self.topic_estimator = TopicStateEstimator().fit_vectors(vectors, owners, ruleset)
+        self.topic_words = {}  # stem -> (topic, the word as the rule set writes it)
+        for topic in ruleset.topics:
+            for word in topic.words:
+                self.topic_words.setdefault(stem_word(word), (topic.id, word))
         self.agent_topic = {}
         for topic in ruleset.topics:
             for action_id in topic.triggers:
@@ -199,7 +207,10 @@ class Interpreter:
         moves: list[str] = []
         topic = state.topic
         if heard.new_topic is not None and heard.new_topic != topic:
-            moves.append(f"estimator: {topic or 'none'} -> {heard.new_topic} (p={dict(heard.probabilities)[heard.new_topic]:.2f})")
+            if heard.topic_word is not None:
+                moves.append(f"word {heard.topic_word!r}: {topic or 'none'} -> {heard.new_topic}")
+            else:
+                moves.append(f"estimator: {topic or 'none'} -> {heard.new_topic} (p={dict(heard.probabilities)[heard.new_topic]:.2f})")
             topic = heard.new_topic
         previous = state.previous_agent_action
         rules = self.ruleset.rules
@@ -248,20 +259,29 @@ class Interpreter:
             location=location,
             turn=state.turn + 1,
             history=state.history + (TurnRecord(turn.text, heard.action, topic, chosen, location),),
+            topic_for_reply=topic_for_reply,
         )
         return new_state, Decision(chosen, says, trace)
 
-    def agent_did(self, state: State, action_id: str) -> State:
+    def agent_did(self, state: State, action_id: str | None) -> State:
         """The state after the agent did ``action_id`` instead of what the rules chose.
 
         For a human operator who overrides the robot (and for replaying a
-        recorded interaction): the agent action becomes the previous one and,
-        when it is a topic trigger, moves the topic, as if the rules had
-        chosen it.
+        recorded interaction): the agent action becomes the previous one and
+        the topic is what it would have been had the rules chosen it: the
+        topic the reply was chosen under, moved by the action when it is a
+        topic trigger.  Whatever the overridden reply did to the topic is
+        undone -- it was never said.  Before any turn, the current topic
+        stands for the topic of the reply.  ``action_id=None``: the agent
+        said something that is no action of the rule set; the rules' reply
+        is undone and nothing moves the topic.
         """
+        before = state.topic_for_reply if state.turn else state.topic
+        if action_id is None:
+            return replace(state, previous_agent_action=None, topic=before)
         if not self.ruleset.has_action(action_id) or self.ruleset.action(action_id).role != "agent":
             raise RuntimeStateError(f"unknown agent action {action_id!r}")
-        return replace(state, previous_agent_action=action_id, topic=self.agent_topic.get(action_id, state.topic))
+        return replace(state, previous_agent_action=action_id, topic=self.agent_topic.get(action_id, before))
 
     @staticmethod
     def _move(moves: list, topic, target, cause: str):
@@ -289,6 +309,17 @@ class Interpreter:
         if not understood:
             # an utterance like nothing in the rule set (often recognition noise) is no evidence of a topic
             new_topic = None
+        topic_word = None
+        said = {}
+        for stem in word_stems(text):
+            if stem in self.topic_words:
+                said.setdefault(*self.topic_words[stem])
+        if len(said) == 1 and understood:
+            # a topic's own word ("sahara") says which topic; words of two topics ("london or the
+            # sahara?") leave it to the estimator.  Not in an utterance like nothing in the rule set,
+            # as for the estimator: recognition noise is made of the corpus's words too (measured on the
+            # simulated travel agent, 5 folds: topic state right on 80% of ambiguous turns, not 76%)
+            new_topic, topic_word = next(iter(said.items()))
         probabilities = tuple(sorted(probs.items(), key=lambda kv: -kv[1]))
         return _Heard(
             key=best if understood else UNKNOWN,
@@ -297,6 +328,7 @@ class Interpreter:
             runner_ups=tuple(ranked[1:] if understood else ranked),
             new_topic=new_topic,
             probabilities=probabilities,
+            topic_word=topic_word,
         )
 
     def _candidates(self, rule: Rule, history) -> tuple[Candidate, ...]:
@@ -376,8 +408,8 @@ class Session:
         """The customer yields the turn without speaking."""
         return self.turn(Turn(None, location))
 
-    def agent_did(self, action_id: str) -> None:
-        """The agent actually did ``action_id`` (an operator's override); the next turn follows from it."""
+    def agent_did(self, action_id: str | None) -> None:
+        """The agent actually did ``action_id`` (an operator's override; None: nothing the rule set knows); the next turn follows from it."""
         self.state = self.interpreter.agent_did(self.state, action_id)
 
     def move_to(self, location: str) -> None:

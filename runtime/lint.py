@@ -140,7 +140,7 @@ class _Checks:
 
     def topics_entered(self) -> set[str]:
         said = {r.says for r in self.rs.rules if r.says} | {a for r in self.rs.rules for a, _ in r.alternatives}
-        entered = set()
+        entered = {topic.id for topic in self.rs.topics if topic.words}  # the customer can say them
         for topic in self.rs.topics:
             for action_id in topic.triggers:
                 action = self.rs.action(action_id)
@@ -166,14 +166,14 @@ class _Checks:
 
     def topic_flow(self) -> None:
         customer_triggered = {
-            t.id for t in self.rs.topics if any(self.rs.action(a).role == "customer" for a in t.triggers)
+            t.id for t in self.rs.topics if t.words or any(self.rs.action(a).role == "customer" for a in t.triggers)
         }
         agent_topic = {
             a: t.id for t in self.rs.topics for a in t.triggers if self.rs.action(a).role == "agent"
         }
         for topic in self.rs.topics:
             if topic.id not in self.entered:
-                self.add(topic.span, "CC303", f"topic {topic.id!r} is never entered: no customer trigger, no agent trigger a rule says, no rule sets it")
+                self.add(topic.span, "CC303", f"topic {topic.id!r} is never entered: no word, no customer trigger, no agent trigger a rule says, no rule sets it")
                 continue
             if customer_triggered - {topic.id}:
                 continue

@@ -91,7 +91,7 @@ CODES: dict[str, LintCode] = {
         LintCode(
             "CC204", "unreachable-topic", "warning",
             "A rule's condition names a topic nothing ever enters.",
-            "No customer trigger, agent trigger or rule effect leads to that topic, so the rule cannot fire.",
+            "No topic word, customer trigger, agent trigger or rule effect leads to that topic, so the rule cannot fire.",
             "topics: {london: {triggers: []}}\n- IF customer how_much_is_it, topic london THEN say london_price   # CC204",
         ),
         LintCode(
@@ -108,7 +108,7 @@ CODES: dict[str, LintCode] = {
         ),
         LintCode(
             "CC303", "topic-never-entered", "warning",
-            "A topic has no customer trigger, no agent trigger that a rule says, and no rule sets it.",
+            "A topic has no words, no customer trigger, no agent trigger that a rule says, and no rule sets it.",
             "The topic state can never be this topic, so rules conditioned on it are dead.",
             "topics: {london: {actions: [london_price]}}   # no triggers",
         ),

@@ -176,8 +176,11 @@ class _Builder:
         return tuple(out)
 
     def topics(self) -> tuple[Topic, ...]:
+        from .vectorizer import stem_word  # imported here: it brings numpy, which `cuecard --help` does without
+
         out = []
         trigger_of: dict[str, str] = {}
+        word_of: dict[str, tuple[str, str]] = {}  # stem -> (topic, the word as written)
         for topic_id, entry in _dict(self.data.get("topics")).items():
             entry = entry if isinstance(entry, dict) else {}
             if topic_id == "none":
@@ -193,11 +196,24 @@ class _Builder:
                         "an action can move the topic state to one topic only",
                     )
                 trigger_of.setdefault(action_id, topic_id)
+            words = []
+            for i, word in enumerate(_list(entry.get("words"))):
+                if not isinstance(word, str):
+                    continue  # the schema reports it
+                stem = stem_word(word)
+                if stem in word_of and word_of[stem][0] != topic_id:
+                    other, said = word_of[stem]
+                    same = f"the same stem as {said!r}, " if said != word else ""
+                    self.error(self.doc.span(("topics", topic_id, "words", i)), "CC105",
+                               f"word {word!r} is {same}already a word of topic {other!r}; a word can move the topic state to one topic only")
+                word_of.setdefault(stem, (topic_id, word))
+                words.append(word)
             out.append(
                 Topic(
                     id=topic_id,
                     actions=members,
                     triggers=triggers,
+                    words=tuple(words),
                     description=entry.get("description") if isinstance(entry.get("description"), str) else None,
                     span=self.doc.span(("topics", topic_id), key=True),
                 )

@@ -42,12 +42,15 @@ class Topic:
     ``actions`` is the topic cluster: actions typical of the topic.
     ``triggers`` are the actions that move the topic state here: customer
     triggers train the topic-state estimator, agent triggers set it directly.
+    ``words`` move it here too: a customer utterance that says one of them
+    (compared by stem) and no word of another topic.
     """
 
     id: str
     actions: tuple[str, ...] = ()
     triggers: tuple[str, ...] = ()
     description: str | None = None
+    words: tuple[str, ...] = ()
     span: Span | None = _nospan()
 
 

@@ -138,6 +138,8 @@ def _diagnostics(doc: YamlDocument, error) -> list[Diagnostic]:
         message = f"{where}: {error.instance!r} is not a valid id (letters, digits, '_' and '-', not starting with '-')"
         if error.validator_value.startswith("^[0-9a-f]{64}"):
             message = f"{where} must be 64 lowercase hex digits"
+        elif error.validator_value.startswith("^[a-z0-9]+"):
+            message = f"{where}: {error.instance!r} is not one lowercase word (letters and digits, an apostrophe inside: \"don't\")"
     elif validator in ("minimum", "maximum"):
         message = f"{where} must be {'at least' if validator == 'minimum' else 'at most'} {error.validator_value}, not {error.instance!r}"
     elif validator == "minLength":

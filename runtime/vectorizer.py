@@ -177,4 +177,19 @@ def _stemmer():
     return _STEMMER
 
 
+def stem_word(word: str) -> str:
+    """The stem a word is compared by (topic words, the keyword block): ``stem_word("Cruises") == "cruis"``."""
+    return _stemmer().stemWord(word.lower())
+
+
+def word_stems(text: str) -> list[str]:
+    """The stems of ``text``'s words, in order, repeats kept."""
+    return _stemmer().stemWords(_TOKEN.findall(text.lower()))
+
+
+def content_stems(text: str) -> list[str]:
+    """The stems of ``text``'s content words (not in FUNCTION_WORDS), in order, repeats kept."""
+    return [s for s in word_stems(text) if s not in _FUNCTION_STEMS]
+
+
 _FUNCTION_STEMS = frozenset(Stemmer.Stemmer("english").stemWords(sorted(FUNCTION_WORDS)))

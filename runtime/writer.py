@@ -60,6 +60,8 @@ def _topic(topic) -> dict:
         out["description"] = topic.description
     out["actions"] = list(topic.actions)
     out["triggers"] = list(topic.triggers)
+    if topic.words:
+        out["words"] = list(topic.words)
     return out
 
 

@@ -4,7 +4,7 @@ import importlib
 import pytest
 
 MODULES = [f"cuecard.runtime.{m}" for m in ("loader", "rule_parser", "vectorizer", "matcher", "interpreter", "lint")]
-MODULES += [f"cuecard.compiler.{m}" for m in ("readers", "turns")]
+MODULES += [f"cuecard.compiler.{m}" for m in ("readers", "turns", "topic_words")]
 
 
 @pytest.mark.parametrize("name", MODULES)

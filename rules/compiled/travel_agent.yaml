@@ -27,7 +27,9 @@ compiled:
       pairs: agent
     keyword_weight: 0.5
     theta5: 0.6
+    theta5_customer: 0.9
     min_trigger_count: 5
+    topic_words: true
     min_support: 2
     max_examples: 20
     max_alternatives: 3
@@ -41,7 +43,7 @@ compiled:
     customer_clustered: 0.9157
     agent_clustered: 0.8877
     topics: 5
-    rules: 237
+    rules: 231
 actions:
   thanks_for_your_help:
     role: customer
@@ -3181,7 +3183,7 @@ actions:
       - it lasts five nights just so you can compare
       - the trip is five nights just so you can compare
 topics:
-  wonderful:
+  thanks:
     actions:
       - okay_that_s_a_great_choice
       - wonderful_let_s_get_you_booked
@@ -3193,16 +3195,11 @@ topics:
       - no_problem_take_your_time
       - it_comes_with_flights_a_central_3
     triggers:
-      - thanks_for_your_help
       - bye
       - thanks_bye
-      - thank_you_goodbye
       - okay_i_guess_i_ll_go
-      - i_ll_come_back_later
       - let_me_think_it_over
       - i_d_like_to_book_the
-      - let_s_book_the_sahara
-      - i_ll_think_about_it
       - let_s_book_the_trip_to
       - i_think_i_ll_take_the
       - thanks_for_stopping_by
@@ -3216,7 +3213,22 @@ topics:
       - no_problem_take_your_time
       - three_thousand_dollars_in_total_which
       - it_comes_with_flights_a_central_3
-  survival:
+    words:
+      - thanks
+      - bye
+      - i'll
+      - book
+      - let
+      - think
+      - help
+      - guess
+      - goodbye
+      - i'd
+      - back
+      - over
+      - later
+      - need
+  desert:
     actions:
       - a_group_of_eight_travelers_with
       - fourteen_nights
@@ -3238,12 +3250,6 @@ topics:
       - that_is_the_sahara_desert_in
       - the_sahara_desert_in_morocco_starting_2
     triggers:
-      - tell_me_about_the_sahara_desert
-      - is_that_package_a_group_trip
-      - where_is_the_trip_again
-      - what_can_i_do_on_this
-      - okay_how_much_is_that_package
-      - does_the_sahara_desert_include_meals
       - a_group_of_eight_travelers_with
       - the_sahara_desert_trip_goes_to
       - sure_the_sahara_desert_trip_visits
@@ -3267,7 +3273,12 @@ topics:
       - you_can_enjoy_camel_trekking_sandboarding_3
       - that_is_the_sahara_desert_in
       - the_sahara_desert_in_morocco_starting_2
-  help:
+    words:
+      - desert
+      - sahara
+      - even
+      - three
+  hello:
     actions:
       - there_are_three_trips_the_sahara
       - we_have_three_packages_the_sahara
@@ -3283,24 +3294,12 @@ topics:
       - hi_there_how_can_i_help
       - that_includes_flights_the_camel_caravan_2
     triggers:
-      - hey
-      - hi
-      - hello
       - hello_how_are_you
-      - uh_what_s_available
       - hi_there
-      - good_morning
-      - i_want_something_really_adventurous
       - what_trips_do_you_have
       - what_kind_of_packages_do_you
-      - i_haven_t_decided_anything_yet
-      - i_m_looking_for_a_crazy
       - what_vacations_do_you_have
-      - i_m_a_student_so_i
-      - i_love_adventure_and_extreme_stuff
       - i_am_looking_for_something_cheap
-      - i_m_not_sure_what_i
-      - gear_sahara_trip_includes_later
       - good_morning_what_can_i_do
       - hello_welcome_how_can_i_help
       - there_are_three_trips_the_sahara
@@ -3314,7 +3313,31 @@ topics:
       - right_now_we_offer_the_sahara
       - that_is_three_thousand_dollars_so
       - that_includes_flights_the_camel_caravan_2
-  show:
+    words:
+      - hello
+      - hi
+      - vacations
+      - hey
+      - adventurous
+      - something
+      - good
+      - kind
+      - student
+      - available
+      - morning
+      - offer
+      - want
+      - crazy
+      - anything
+      - haven't
+      - small
+      - sure
+      - money
+      - pretty
+      - don't
+      - love
+      - stuff
+  london:
     actions:
       - you_travel_on_your_own_with
       - there_is_museums_a_west_end
@@ -3335,9 +3358,6 @@ topics:
       - the_trip_is_five_nights
       - it_lasts_five_nights_just_so
     triggers:
-      - and_the_length_of_that_one
-      - what_activities_are_there_on_the
-      - what_do_i_get_with_the
       - how_much_is_the_city_break
       - you_travel_on_your_own_with
       - there_is_museums_a_west_end
@@ -3362,7 +3382,12 @@ topics:
       - that_is_twelve_hundred_dollars_which
       - the_trip_is_five_nights
       - it_lasts_five_nights_just_so
-  ten:
+    words:
+      - london
+      - city
+      - break
+      - survival
+  antarctica:
     actions:
       - it_is_about_a_hundred_passengers
       - the_antarctic_peninsula_sailing_from_ushuaia
@@ -3384,7 +3409,6 @@ topics:
       - the_price_is_eight_thousand_dollars
     triggers:
       - what_about_the_boat_cruise_to
-      - how_long_is_that_one
       - it_is_about_a_hundred_passengers
       - the_antarctic_peninsula_sailing_from_ushuaia
       - penguin_watching_kayaking_among_icebergs_and
@@ -3406,6 +3430,12 @@ topics:
       - the_trip_is_ten_days
       - are_penguin_watching_kayaking_among_icebergs
       - the_price_is_eight_thousand_dollars
+    words:
+      - antarctica
+      - cruise
+      - boat
+      - all
+      - icebergs
 rules:
   - rule: IF customer thanks_for_your_help THEN say bye_have_a_nice_day
     support: 13
@@ -3451,7 +3481,7 @@ rules:
       - travel-agent-0-000001#22
       - travel-agent-0-000001#34
       - travel-agent-0-000001#35
-  - rule: IF customer oh_nice, topic wonderful THEN say okay_that_s_a_great_choice
+  - rule: IF customer oh_nice, topic thanks THEN say okay_that_s_a_great_choice
     support: 2
     probability: 1.0
     source: compiled
@@ -3459,27 +3489,24 @@ rules:
       - travel-agent-0-000004#14
       - travel-agent-0-000017#5
       - travel-agent-0-000067#11
-  - rule: IF customer oh_nice, topic survival THEN say do_you_have_any_other_questions
-    support: 3
-    probability: 0.375
-    alternatives:
-      is_there_anything_else_you_would: 0.375
-      anything_else: 0.25
-    source: compiled
-    evidence:
-      - travel-agent-0-000001#22
-      - travel-agent-0-000004#9
-      - travel-agent-0-000022#19
-  - rule: IF customer oh_nice, topic help THEN say do_you_have_any_other_questions
+  - rule: IF customer oh_nice, topic hello THEN say great_let_me_help_you_with
     support: 2
-    probability: 0.5
-    alternatives:
-      great_let_me_help_you_with: 0.5
+    probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000019#4
+      - travel-agent-0-000059#0
+      - travel-agent-0-000089#5
+  - rule: IF customer oh_nice, topic london THEN say do_you_have_any_other_questions
+    support: 4
+    probability: 0.5
+    alternatives:
+      is_there_anything_else_you_would: 0.5
+    source: compiled
+    evidence:
+      - travel-agent-0-000001#34
+      - travel-agent-0-000001#35
       - travel-agent-0-000021#4
-      - travel-agent-0-000045#4
   - rule: IF customer hey THEN say good_morning_what_can_i_do
     support: 8
     probability: 0.3333
@@ -3491,7 +3518,7 @@ rules:
       - travel-agent-0-000005#0
       - travel-agent-0-000013#0
       - travel-agent-0-000014#0
-  - rule: IF customer hey, topic wonderful THEN say of_course_here_is_a_brochure
+  - rule: IF customer hey, topic thanks THEN say of_course_here_is_a_brochure
     support: 2
     probability: 1.0
     source: compiled
@@ -3533,32 +3560,21 @@ rules:
       - travel-agent-0-000001#27
       - travel-agent-0-000001#29
       - travel-agent-0-000013#3
-  - rule: IF customer how_long_is_that_trip, topic survival THEN say the_trip_is_fourteen_nights
-    support: 3
-    probability: 0.3333
-    alternatives:
-      fourteen_nights: 0.2222
-      it_lasts_fourteen_nights_just_so: 0.2222
-      that_is_fourteen_nights: 0.2222
-    source: compiled
-    evidence:
-      - travel-agent-0-000001#27
-      - travel-agent-0-000001#29
-      - travel-agent-0-000020#8
-  - rule: IF customer how_long_is_that_trip, topic show THEN say it_lasts_five_nights_just_so
+  - rule: IF customer how_long_is_that_trip, topic london THEN say it_lasts_five_nights_just_so
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000033#3
-      - travel-agent-0-000046#5
       - travel-agent-0-000056#14
-  - rule: IF customer how_long_is_that_trip, topic ten THEN say ten_days
+      - travel-agent-0-000074#13
+  - rule: IF customer how_long_is_that_trip, topic antarctica THEN say sure_come_back_any_time
     support: 2
-    probability: 0.3333
+    probability: 0.25
     alternatives:
-      that_is_ten_days_just_so: 0.3333
-      the_trip_is_ten_days: 0.3333
+      ten_days: 0.25
+      that_is_ten_days_just_so: 0.25
+      the_trip_is_ten_days: 0.25
     source: compiled
     evidence:
       - travel-agent-0-000013#3
@@ -3587,7 +3603,7 @@ rules:
       - travel-agent-0-000008#6
       - travel-agent-0-000016#7
       - travel-agent-0-000021#9
-  - rule: IF customer what_comes_with_that_one, topic survival THEN say that_includes_flights_the_camel_caravan
+  - rule: IF customer what_comes_with_that_one, topic desert THEN say that_includes_flights_the_camel_caravan
     support: 3
     probability: 1.0
     source: compiled
@@ -3595,7 +3611,7 @@ rules:
       - travel-agent-0-000008#6
       - travel-agent-0-000016#7
       - travel-agent-0-000040#21
-  - rule: IF customer what_comes_with_that_one, topic help THEN say that_includes_flights_the_camel_caravan_2
+  - rule: IF customer what_comes_with_that_one, topic hello THEN say that_includes_flights_the_camel_caravan_2
     support: 3
     probability: 1.0
     source: compiled
@@ -3649,16 +3665,16 @@ rules:
       - travel-agent-0-000002#4
       - travel-agent-0-000016#10
       - travel-agent-0-000019#8
-  - rule: IF customer what_activities_are_there_on_that, topic survival THEN say camel_trekking_sandboarding_and_stargazing
-    support: 3
-    probability: 0.6
+  - rule: IF customer what_activities_are_there_on_that, topic desert THEN say camel_trekking_sandboarding_and_stargazing
+    support: 4
+    probability: 0.6667
     alternatives:
-      you_can_enjoy_camel_trekking_sandboarding_2: 0.4
+      you_can_enjoy_camel_trekking_sandboarding_2: 0.3333
     source: compiled
     evidence:
       - travel-agent-0-000016#10
       - travel-agent-0-000038#4
-      - travel-agent-0-000073#10
+      - travel-agent-0-000066#13
   - rule: IF customer good_morning THEN say hello_welcome_how_can_i_help
     support: 7
     probability: 0.35
@@ -3693,16 +3709,14 @@ rules:
       - travel-agent-0-000001#13
       - travel-agent-0-000031#6
       - travel-agent-0-000044#5
-  - rule: IF customer right, topic survival THEN say anything_else
+  - rule: IF customer right, topic desert THEN say anything_else
     support: 2
-    probability: 0.5
-    alternatives:
-      do_you_have_any_other_questions: 0.5
+    probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000001#13
-      - travel-agent-0-000031#6
       - travel-agent-0-000044#5
+      - travel-agent-0-000110#4
   - rule: IF customer uh_huh THEN say is_there_anything_else_you_would
     support: 6
     probability: 0.4
@@ -3715,22 +3729,22 @@ rules:
       - travel-agent-0-000008#0
       - travel-agent-0-000011#6
       - travel-agent-0-000018#12
-  - rule: IF customer uh_huh, topic help THEN say okay_i_see
+  - rule: IF customer uh_huh, topic hello THEN say okay_i_see
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000008#0
+      - travel-agent-0-000011#6
       - travel-agent-0-000031#1
-      - travel-agent-0-000070#8
-  - rule: IF customer uh_huh, topic ten THEN say anything_else
-    support: 2
+  - rule: IF customer uh_huh, topic antarctica THEN say anything_else
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000018#12
+      - travel-agent-0-000088#4
       - travel-agent-0-000104#8
-      - travel-agent-0-000112#3
   - rule: IF customer i_see THEN say do_you_have_any_other_questions
     support: 5
     probability: 0.3846
@@ -3742,16 +3756,14 @@ rules:
       - travel-agent-0-000012#15
       - travel-agent-0-000019#18
       - travel-agent-0-000026#6
-  - rule: IF customer i_see, topic survival THEN say anything_else
-    support: 2
-    probability: 0.5
-    alternatives:
-      is_there_anything_else_you_would: 0.5
+  - rule: IF customer i_see, topic desert THEN say anything_else
+    support: 3
+    probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000026#6
       - travel-agent-0-000029#10
-      - travel-agent-0-000031#5
+      - travel-agent-0-000032#6
   - rule: IF customer okay_and_how_long_is_the THEN say that_is_ten_days
     support: 4
     probability: 0.3333
@@ -3764,26 +3776,17 @@ rules:
       - travel-agent-0-000006#4
       - travel-agent-0-000015#8
       - travel-agent-0-000024#11
-  - rule: IF customer okay_and_how_long_is_the, topic survival THEN say fourteen_nights
+  - rule: IF customer okay_and_how_long_is_the, topic desert THEN say fourteen_nights
     support: 2
-    probability: 0.25
+    probability: 0.3333
     alternatives:
-      it_lasts_fourteen_nights_just_so: 0.25
-      that_is_fourteen_nights: 0.25
-      that_is_ten_days: 0.25
+      it_lasts_fourteen_nights_just_so: 0.3333
+      that_is_fourteen_nights: 0.3333
     source: compiled
     evidence:
-      - travel-agent-0-000006#4
       - travel-agent-0-000024#11
-      - travel-agent-0-000041#4
-  - rule: IF customer okay_and_how_long_is_the, topic ten THEN say ten_days
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000079#5
-      - travel-agent-0-000089#10
-      - travel-agent-0-000103#10
+      - travel-agent-0-000069#3
+      - travel-agent-0-000078#28
   - rule: IF customer who_would_i_be_with_on THEN say a_group_of_eight_travelers_with
     support: 5
     probability: 0.3571
@@ -3796,7 +3799,7 @@ rules:
       - travel-agent-0-000001#11
       - travel-agent-0-000001#23
       - travel-agent-0-000019#5
-  - rule: IF customer who_would_i_be_with_on, topic ten THEN say it_is_about_a_hundred_passengers
+  - rule: IF customer who_would_i_be_with_on, topic antarctica THEN say it_is_about_a_hundred_passengers
     support: 4
     probability: 0.5714
     alternatives:
@@ -3818,21 +3821,22 @@ rules:
       - travel-agent-0-000001#24
       - travel-agent-0-000002#1
       - travel-agent-0-000004#6
-  - rule: IF customer what_do_i_get_with_that, topic show THEN say you_get_flights_a_central_hotel
-    support: 3
-    probability: 0.6
+  - rule: IF customer what_do_i_get_with_that, topic london THEN say it_comes_with_flights_a_central
+    support: 2
+    probability: 0.5
     alternatives:
-      it_comes_with_flights_a_central: 0.4
+      you_get_flights_a_central_hotel: 0.5
     source: compiled
     evidence:
       - travel-agent-0-000040#16
-      - travel-agent-0-000112#11
       - travel-agent-0-000139#7
-  - rule: IF customer what_do_i_get_with_that, topic ten THEN say your_cabin_all_meals_and_the
+      - travel-agent-0-000144#9
+  - rule: IF customer what_do_i_get_with_that, topic antarctica THEN say your_cabin_all_meals_and_the
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - travel-agent-0-000008#4
       - travel-agent-0-000062#8
       - travel-agent-0-000094#6
   - rule: IF customer and_the_length_of_that_one THEN say it_lasts_five_nights
@@ -3847,6 +3851,14 @@ rules:
       - travel-agent-0-000023#6
       - travel-agent-0-000037#11
       - travel-agent-0-000040#5
+  - rule: IF customer and_the_length_of_that_one, topic desert THEN say that_is_fourteen_nights_if_that
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000037#11
+      - travel-agent-0-000056#3
+      - travel-agent-0-000094#5
   - rule: IF customer i_want_something_really_adventurous THEN say i_understand
     support: 3
     probability: 0.3
@@ -3871,7 +3883,7 @@ rules:
       - travel-agent-0-000010#8
       - travel-agent-0-000012#12
       - travel-agent-0-000016#9
-  - rule: IF customer how_many_nights_is_that_trip, topic show THEN say it_lasts_five_nights
+  - rule: IF customer how_many_nights_is_that_trip, topic london THEN say it_lasts_five_nights
     support: 3
     probability: 1.0
     source: compiled
@@ -3891,7 +3903,7 @@ rules:
       - travel-agent-0-000002#9
       - travel-agent-0-000010#2
       - travel-agent-0-000024#9
-  - rule: IF customer who_else_goes_on_that_one, topic show THEN say you_travel_on_your_own_with
+  - rule: IF customer who_else_goes_on_that_one, topic london THEN say you_travel_on_your_own_with
     support: 5
     probability: 0.7143
     alternatives:
@@ -3899,9 +3911,9 @@ rules:
     source: compiled
     evidence:
       - travel-agent-0-000010#2
+      - travel-agent-0-000024#9
       - travel-agent-0-000038#5
-      - travel-agent-0-000039#4
-  - rule: IF customer who_else_goes_on_that_one, topic ten THEN say it_is_about_a_hundred_passengers
+  - rule: IF customer who_else_goes_on_that_one, topic antarctica THEN say it_is_about_a_hundred_passengers
     support: 2
     probability: 1.0
     source: compiled
@@ -3932,7 +3944,7 @@ rules:
       - travel-agent-0-000002#5
       - travel-agent-0-000007#1
       - travel-agent-0-000018#11
-  - rule: IF customer what_is_included_in_that_one, topic show THEN say that_includes_flights_a_central_hotel
+  - rule: IF customer what_is_included_in_that_one, topic london THEN say that_includes_flights_a_central_hotel
     support: 2
     probability: 1.0
     source: compiled
@@ -3940,7 +3952,7 @@ rules:
       - travel-agent-0-000002#5
       - travel-agent-0-000180#8
       - travel-agent-0-000191#5
-  - rule: IF customer what_is_included_in_that_one, topic ten THEN say it_costs_eight_thousand_dollars
+  - rule: IF customer what_is_included_in_that_one, topic antarctica THEN say it_costs_eight_thousand_dollars
     support: 2
     probability: 0.3333
     alternatives:
@@ -3985,7 +3997,15 @@ rules:
       - travel-agent-0-000015#5
       - travel-agent-0-000042#6
       - travel-agent-0-000050#2
-  - rule: IF customer what_is_there_to_do_on, topic ten THEN say penguin_watching_kayaking_among_icebergs_and
+  - rule: IF customer what_is_there_to_do_on, topic desert THEN say camel_trekking_sandboarding_and_stargazing
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000072#7
+      - travel-agent-0-000102#5
+      - travel-agent-0-000116#10
+  - rule: IF customer what_is_there_to_do_on, topic antarctica THEN say penguin_watching_kayaking_among_icebergs_and
     support: 2
     probability: 1.0
     source: compiled
@@ -4003,14 +4023,6 @@ rules:
       - travel-agent-0-000001#0
       - travel-agent-0-000011#8
       - travel-agent-0-000024#6
-  - rule: IF customer i_need_some_time_to_decide, topic wonderful THEN say no_problem_take_your_time
-    support: 4
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000011#8
-      - travel-agent-0-000103#12
-      - travel-agent-0-000109#11
   - rule: IF customer i_haven_t_decided_anything_yet THEN say great_let_me_help_you_with
     support: 5
     probability: 0.4167
@@ -4034,7 +4046,7 @@ rules:
       - travel-agent-0-000001#21
       - travel-agent-0-000012#3
       - travel-agent-0-000019#13
-  - rule: IF customer where_exactly_is_that, topic show THEN say central_london_in_england
+  - rule: IF customer where_exactly_is_that, topic london THEN say central_london_in_england
     support: 2
     probability: 1.0
     source: compiled
@@ -4042,7 +4054,7 @@ rules:
       - travel-agent-0-000111#13
       - travel-agent-0-000120#25
       - travel-agent-0-000136#2
-  - rule: IF customer where_exactly_is_that, topic ten THEN say you_would_be_in_the_antarctic
+  - rule: IF customer where_exactly_is_that, topic antarctica THEN say you_would_be_in_the_antarctic
     support: 2
     probability: 1.0
     source: compiled
@@ -4062,6 +4074,14 @@ rules:
       - travel-agent-0-000002#6
       - travel-agent-0-000011#3
       - travel-agent-0-000013#1
+  - rule: IF customer can_you_tell_me_more_about, topic london THEN say the_london_trip_goes_to_central
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000026#8
+      - travel-agent-0-000060#4
+      - travel-agent-0-000062#9
   - rule: IF customer hmm_okay THEN say do_you_have_any_other_questions
     support: 8
     probability: 0.4706
@@ -4073,15 +4093,7 @@ rules:
       - travel-agent-0-000007#5
       - travel-agent-0-000009#4
       - travel-agent-0-000014#5
-  - rule: IF customer hmm_okay, topic help THEN say anything_else
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000009#4
-      - travel-agent-0-000078#2
-      - travel-agent-0-000088#8
-  - rule: IF customer hmm_okay, topic show THEN say anything_else
+  - rule: IF customer hmm_okay, topic london THEN say anything_else
     support: 3
     probability: 0.375
     alternatives:
@@ -4092,14 +4104,14 @@ rules:
       - travel-agent-0-000014#5
       - travel-agent-0-000046#4
       - travel-agent-0-000051#7
-  - rule: IF customer hmm_okay, topic ten THEN say is_there_anything_else_you_would
+  - rule: IF customer hmm_okay, topic antarctica THEN say is_there_anything_else_you_would
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - travel-agent-0-000078#2
       - travel-agent-0-000078#5
       - travel-agent-0-000095#2
-      - travel-agent-0-000141#5
   - rule: IF customer i_m_looking_for_a_crazy THEN say okay_i_see
     support: 6
     probability: 0.4286
@@ -4123,7 +4135,7 @@ rules:
       - travel-agent-0-000000#4
       - travel-agent-0-000022#11
       - travel-agent-0-000023#15
-  - rule: IF customer will_there_be_other_people_on, topic survival THEN say you_will_be_with_a_group
+  - rule: IF customer will_there_be_other_people_on, topic desert THEN say you_will_be_with_a_group
     support: 3
     probability: 1.0
     source: compiled
@@ -4131,7 +4143,7 @@ rules:
       - travel-agent-0-000082#3
       - travel-agent-0-000090#11
       - travel-agent-0-000164#3
-  - rule: IF customer will_there_be_other_people_on, topic show THEN say you_travel_on_your_own_with
+  - rule: IF customer will_there_be_other_people_on, topic london THEN say you_travel_on_your_own_with
     support: 5
     probability: 1.0
     source: compiled
@@ -4151,15 +4163,15 @@ rules:
       - travel-agent-0-000010#4
       - travel-agent-0-000022#8
       - travel-agent-0-000024#10
-  - rule: IF customer what_is_the_price_of_that, topic help THEN say that_is_three_thousand_dollars_so
+  - rule: IF customer what_is_the_price_of_that, topic hello THEN say that_is_three_thousand_dollars_so
     support: 3
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000024#10
       - travel-agent-0-000055#11
-      - travel-agent-0-000079#4
-  - rule: IF customer what_is_the_price_of_that, topic show THEN say the_price_is_twelve_hundred_dollars
+      - travel-agent-0-000097#5
+  - rule: IF customer what_is_the_price_of_that, topic london THEN say the_price_is_twelve_hundred_dollars
     support: 3
     probability: 0.6
     alternatives:
@@ -4193,7 +4205,7 @@ rules:
       - travel-agent-0-000001#26
       - travel-agent-0-000013#2
       - travel-agent-0-000040#24
-  - rule: IF customer does_that_trip_include_meals, topic survival THEN say it_comes_with_flights_the_camel
+  - rule: IF customer does_that_trip_include_meals, topic desert THEN say it_comes_with_flights_the_camel
     support: 2
     probability: 1.0
     source: compiled
@@ -4201,7 +4213,7 @@ rules:
       - travel-agent-0-000001#26
       - travel-agent-0-000142#12
       - travel-agent-0-000173#10
-  - rule: IF customer does_that_trip_include_meals, topic show THEN say flights_a_central_hotel_and_one
+  - rule: IF customer does_that_trip_include_meals, topic london THEN say flights_a_central_hotel_and_one
     support: 2
     probability: 0.5
     alternatives:
@@ -4234,24 +4246,24 @@ rules:
       - travel-agent-0-000024#1
       - travel-agent-0-000025#3
       - travel-agent-0-000038#3
-  - rule: IF customer so_where_is_that_one, topic show THEN say it_goes_to_central_london_in
+  - rule: IF customer so_where_is_that_one, topic london THEN say it_goes_to_central_london_in
     support: 2
+    probability: 0.5
+    alternatives:
+      that_is_central_london_in_england_2: 0.5
+    source: compiled
+    evidence:
+      - travel-agent-0-000025#3
+      - travel-agent-0-000038#7
+      - travel-agent-0-000040#12
+  - rule: IF customer so_where_is_that_one, topic antarctica THEN say the_antarctic_peninsula_sailing_from_ushuaia
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
-      - travel-agent-0-000038#7
-      - travel-agent-0-000040#12
-      - travel-agent-0-000100#10
-  - rule: IF customer so_where_is_that_one, topic ten THEN say the_antarctic_peninsula_sailing_from_ushuaia
-    support: 3
-    probability: 0.6
-    alternatives:
-      that_is_central_london_in_england_2: 0.4
-    source: compiled
-    evidence:
       - travel-agent-0-000024#1
-      - travel-agent-0-000025#3
       - travel-agent-0-000071#8
+      - travel-agent-0-000078#7
   - rule: IF customer okay THEN say anything_else
     support: 7
     probability: 0.3889
@@ -4263,13 +4275,13 @@ rules:
       - travel-agent-0-000001#17
       - travel-agent-0-000002#8
       - travel-agent-0-000016#5
-  - rule: IF customer okay, topic survival THEN say do_you_have_any_other_questions
-    support: 2
+  - rule: IF customer okay, topic desert THEN say do_you_have_any_other_questions
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000016#5
-      - travel-agent-0-000078#15
+      - travel-agent-0-000046#6
       - travel-agent-0-000182#6
   - rule: IF customer what_vacations_do_you_have THEN say there_are_three_trips_the_sahara
     support: 8
@@ -4294,7 +4306,7 @@ rules:
       - travel-agent-0-000012#11
       - travel-agent-0-000015#13
       - travel-agent-0-000018#8
-  - rule: IF customer what_can_i_do_on_that, topic survival THEN say you_can_enjoy_camel_trekking_sandboarding_3
+  - rule: IF customer what_can_i_do_on_that, topic desert THEN say you_can_enjoy_camel_trekking_sandboarding_3
     support: 2
     probability: 1.0
     source: compiled
@@ -4302,7 +4314,7 @@ rules:
       - travel-agent-0-000012#11
       - travel-agent-0-000051#12
       - travel-agent-0-000142#11
-  - rule: IF customer what_can_i_do_on_that, topic show THEN say there_is_museums_a_west_end_2
+  - rule: IF customer what_can_i_do_on_that, topic london THEN say there_is_museums_a_west_end_2
     support: 2
     probability: 1.0
     source: compiled
@@ -4322,7 +4334,7 @@ rules:
       - travel-agent-0-000022#4
       - travel-agent-0-000024#4
       - travel-agent-0-000034#4
-  - rule: IF customer so_what_would_i_do_on, topic survival THEN say you_can_enjoy_camel_trekking_sandboarding_2
+  - rule: IF customer so_what_would_i_do_on, topic desert THEN say you_can_enjoy_camel_trekking_sandboarding_2
     support: 2
     probability: 1.0
     source: compiled
@@ -4330,7 +4342,7 @@ rules:
       - travel-agent-0-000037#15
       - travel-agent-0-000078#23
       - travel-agent-0-000111#7
-  - rule: IF customer so_what_would_i_do_on, topic ten THEN say penguin_watching_kayaking_among_icebergs_and
+  - rule: IF customer so_what_would_i_do_on, topic antarctica THEN say penguin_watching_kayaking_among_icebergs_and
     support: 2
     probability: 0.5
     alternatives:
@@ -4339,7 +4351,7 @@ rules:
     evidence:
       - travel-agent-0-000022#4
       - travel-agent-0-000095#5
-      - travel-agent-0-000112#5
+      - travel-agent-0-000115#10
   - rule: IF customer i_d_like_to_book_the THEN say wonderful_let_s_get_you_booked
     support: 7
     probability: 0.4375
@@ -4362,17 +4374,14 @@ rules:
       - travel-agent-0-000009#5
       - travel-agent-0-000015#2
       - travel-agent-0-000022#15
-  - rule: IF customer i_m_interested_in_the_desert, topic help THEN say the_sahara_desert_trip_goes_to
-    support: 3
-    probability: 0.4286
-    alternatives:
-      sure_the_sahara_desert_trip_visits: 0.2857
-      the_antarctic_cruise_goes_to_the: 0.2857
+  - rule: IF customer i_m_interested_in_the_desert, topic antarctica THEN say the_antarctic_cruise_goes_to_the
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000009#5
-      - travel-agent-0-000015#2
-      - travel-agent-0-000107#3
+      - travel-agent-0-000126#2
+      - travel-agent-0-000153#3
   - rule: IF customer uh_where_would_that_trip_take THEN say you_would_be_in_the_antarctic
     support: 3
     probability: 0.6
@@ -4383,7 +4392,7 @@ rules:
       - travel-agent-0-000040#23
       - travel-agent-0-000051#5
       - travel-agent-0-000060#6
-  - rule: IF customer uh_where_would_that_trip_take, topic show THEN say that_is_central_london_in_england_2
+  - rule: IF customer uh_where_would_that_trip_take, topic london THEN say that_is_central_london_in_england_2
     support: 2
     probability: 1.0
     source: compiled
@@ -4403,7 +4412,7 @@ rules:
       - travel-agent-0-000002#2
       - travel-agent-0-000015#3
       - travel-agent-0-000018#3
-  - rule: IF customer um_how_long_would_the_trip, topic survival THEN say the_trip_is_fourteen_nights
+  - rule: IF customer um_how_long_would_the_trip, topic desert THEN say the_trip_is_fourteen_nights
     support: 2
     probability: 1.0
     source: compiled
@@ -4442,7 +4451,7 @@ rules:
       - travel-agent-0-000001#4
       - travel-agent-0-000033#4
       - travel-agent-0-000087#5
-  - rule: IF customer will_there_be_other_people_on_2, topic show THEN say you_travel_on_your_own_with
+  - rule: IF customer will_there_be_other_people_on_2, topic london THEN say you_travel_on_your_own_with
     support: 4
     probability: 1.0
     source: compiled
@@ -4462,7 +4471,7 @@ rules:
       - travel-agent-0-000001#28
       - travel-agent-0-000018#10
       - travel-agent-0-000036#4
-  - rule: IF customer so_uh_what_does_that_trip, topic survival THEN say that_is_three_thousand_dollars
+  - rule: IF customer so_uh_what_does_that_trip, topic desert THEN say that_is_three_thousand_dollars
     support: 2
     probability: 1.0
     source: compiled
@@ -4470,7 +4479,7 @@ rules:
       - travel-agent-0-000001#28
       - travel-agent-0-000066#10
       - travel-agent-0-000111#8
-  - rule: IF customer so_uh_what_does_that_trip, topic ten THEN say that_is_eight_thousand_dollars
+  - rule: IF customer so_uh_what_does_that_trip, topic antarctica THEN say that_is_eight_thousand_dollars
     support: 2
     probability: 1.0
     source: compiled
@@ -4488,15 +4497,15 @@ rules:
       - travel-agent-0-000001#36
       - travel-agent-0-000008#5
       - travel-agent-0-000029#11
-  - rule: IF customer what_can_i_do_on_the, topic survival THEN say there_is_camel_trekking_sandboarding_and
+  - rule: IF customer what_can_i_do_on_the, topic desert THEN say there_is_camel_trekking_sandboarding_and
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - travel-agent-0-000008#5
       - travel-agent-0-000029#11
       - travel-agent-0-000152#1
-      - travel-agent-0-000183#18
-  - rule: IF customer what_can_i_do_on_the, topic show THEN say there_is_museums_a_west_end_2
+  - rule: IF customer what_can_i_do_on_the, topic london THEN say there_is_museums_a_west_end_2
     support: 2
     probability: 1.0
     source: compiled
@@ -4514,13 +4523,6 @@ rules:
       - travel-agent-0-000006#5
       - travel-agent-0-000017#3
       - travel-agent-0-000023#2
-  - rule: IF customer tell_me_about_the_antarctic_cruise, topic show THEN say the_antarctic_cruise_takes_you_to
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000070#13
-      - travel-agent-0-000147#5
   - rule: IF customer and_the_length_of_the_trip THEN say five_nights
     support: 2
     probability: 0.25
@@ -4533,24 +4535,17 @@ rules:
       - travel-agent-0-000008#7
       - travel-agent-0-000060#8
       - travel-agent-0-000072#12
-  - rule: IF customer and_the_length_of_the_trip, topic survival THEN say that_is_fourteen_nights
+  - rule: IF customer and_the_length_of_the_trip, topic desert THEN say it_lasts_fourteen_nights
     support: 2
-    probability: 0.5
+    probability: 0.3333
     alternatives:
-      the_trip_is_fourteen_nights: 0.5
-    source: compiled
-    evidence:
-      - travel-agent-0-000060#8
-      - travel-agent-0-000072#12
-      - travel-agent-0-000084#8
-  - rule: IF customer and_the_length_of_the_trip, topic show THEN say it_lasts_fourteen_nights
-    support: 2
-    probability: 1.0
+      that_is_fourteen_nights: 0.3333
+      the_trip_is_fourteen_nights: 0.3333
     source: compiled
     evidence:
       - travel-agent-0-000008#7
-      - travel-agent-0-000120#14
-      - travel-agent-0-000150#6
+      - travel-agent-0-000060#8
+      - travel-agent-0-000072#12
   - rule: IF customer i_ll_think_about_it THEN say no_problem_take_your_time
     support: 5
     probability: 0.4167
@@ -4591,12 +4586,11 @@ rules:
       - travel-agent-0-000022#16
       - travel-agent-0-000040#19
       - travel-agent-0-000049#6
-  - rule: IF customer how_much_is_that, topic help THEN say that_is_three_thousand_dollars_so
+  - rule: IF customer how_much_is_that, topic hello THEN say that_is_three_thousand_dollars_so
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - travel-agent-0-000072#4
       - travel-agent-0-000114#10
       - travel-agent-0-000137#8
   - rule: IF customer what_is_included_in_the_london THEN say flights_a_central_hotel_and_one
@@ -4610,27 +4604,29 @@ rules:
       - travel-agent-0-000023#19
       - travel-agent-0-000030#3
       - travel-agent-0-000064#2
-  - rule: IF customer what_is_included_in_the_london, topic survival THEN say you_get_flights_a_central_hotel
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000023#19
-      - travel-agent-0-000064#2
-      - travel-agent-0-000182#16
-  - rule: IF customer what_is_included_in_the_london, topic ten THEN say your_cabin_all_meals_and_the
+  - rule: IF customer what_is_included_in_the_london, topic antarctica THEN say your_cabin_all_meals_and_the
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000104#4
+      - travel-agent-0-000108#2
       - travel-agent-0-000117#4
-      - travel-agent-0-000118#9
   - rule: IF customer so_um_the_sahara_desert_what THEN say the_sahara_desert_trip_takes_you
     support: 6
     probability: 0.5455
     alternatives:
       the_sahara_desert_trip_goes_to: 0.4545
+    source: compiled
+    evidence:
+      - travel-agent-0-000001#8
+      - travel-agent-0-000009#3
+      - travel-agent-0-000021#13
+  - rule: IF customer so_um_the_sahara_desert_what, topic desert THEN say the_sahara_desert_trip_goes_to
+    support: 5
+    probability: 0.5
+    alternatives:
+      the_sahara_desert_trip_takes_you: 0.5
     source: compiled
     evidence:
       - travel-agent-0-000001#8
@@ -4667,7 +4663,7 @@ rules:
       - travel-agent-0-000012#9
       - travel-agent-0-000023#14
       - travel-agent-0-000026#9
-  - rule: IF customer uh_where_would_this_package_take, topic ten THEN say that_is_the_antarctic_peninsula_sailing
+  - rule: IF customer uh_where_would_this_package_take, topic antarctica THEN say that_is_the_antarctic_peninsula_sailing
     support: 2
     probability: 1.0
     source: compiled
@@ -4686,7 +4682,7 @@ rules:
       - travel-agent-0-000002#3
       - travel-agent-0-000016#4
       - travel-agent-0-000034#3
-  - rule: IF customer is_it_a_group_trip, topic show THEN say you_travel_on_your_own_with
+  - rule: IF customer is_it_a_group_trip, topic london THEN say you_travel_on_your_own_with
     support: 3
     probability: 1.0
     source: compiled
@@ -4694,7 +4690,7 @@ rules:
       - travel-agent-0-000002#3
       - travel-agent-0-000034#3
       - travel-agent-0-000173#8
-  - rule: IF customer is_it_a_group_trip, topic ten THEN say it_is_about_a_hundred_passengers
+  - rule: IF customer is_it_a_group_trip, topic antarctica THEN say it_is_about_a_hundred_passengers
     support: 3
     probability: 1.0
     source: compiled
@@ -4714,17 +4710,14 @@ rules:
       - travel-agent-0-000001#18
       - travel-agent-0-000001#19
       - travel-agent-0-000053#5
-  - rule: IF customer okay_how_much_is_the_trip, topic help THEN say that_is_three_thousand_dollars_so
+  - rule: IF customer okay_how_much_is_the_trip, topic hello THEN say that_is_three_thousand_dollars_so
     support: 2
-    probability: 0.3333
-    alternatives:
-      that_is_twelve_hundred_dollars_which: 0.3333
-      three_thousand_dollars_in_total_which: 0.3333
+    probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000001#18
       - travel-agent-0-000001#19
-      - travel-agent-0-000114#2
+      - travel-agent-0-000162#5
   - rule: IF customer who_else_goes_on_the_trip THEN say you_travel_on_your_own_with
     support: 3
     probability: 0.2727
@@ -4737,7 +4730,7 @@ rules:
       - travel-agent-0-000000#7
       - travel-agent-0-000015#4
       - travel-agent-0-000035#4
-  - rule: IF customer who_else_goes_on_the_trip, topic survival THEN say a_group_of_eight_travelers_with
+  - rule: IF customer who_else_goes_on_the_trip, topic desert THEN say a_group_of_eight_travelers_with
     support: 2
     probability: 0.5
     alternatives:
@@ -4747,7 +4740,7 @@ rules:
       - travel-agent-0-000049#4
       - travel-agent-0-000051#14
       - travel-agent-0-000055#12
-  - rule: IF customer who_else_goes_on_the_trip, topic ten THEN say it_is_about_a_hundred_passengers
+  - rule: IF customer who_else_goes_on_the_trip, topic antarctica THEN say it_is_about_a_hundred_passengers
     support: 2
     probability: 1.0
     source: compiled
@@ -4764,7 +4757,7 @@ rules:
       - travel-agent-0-000010#6
       - travel-agent-0-000034#6
       - travel-agent-0-000043#8
-  - rule: IF customer so_uh_what_does_the_trip, topic ten THEN say eight_thousand_dollars_in_total
+  - rule: IF customer so_uh_what_does_the_trip, topic antarctica THEN say eight_thousand_dollars_in_total
     support: 2
     probability: 1.0
     source: compiled
@@ -4794,24 +4787,21 @@ rules:
       - travel-agent-0-000012#8
       - travel-agent-0-000016#8
       - travel-agent-0-000023#9
-  - rule: IF customer what_is_the_price_of_the, topic help THEN say that_is_three_thousand_dollars_so
+  - rule: IF customer what_is_the_price_of_the, topic hello THEN say that_is_three_thousand_dollars_so
     support: 2
-    probability: 0.5
-    alternatives:
-      that_is_three_thousand_dollars_which: 0.5
+    probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000146#2
-      - travel-agent-0-000162#6
-      - travel-agent-0-000166#6
-  - rule: IF customer what_is_the_price_of_the, topic ten THEN say the_price_is_eight_thousand_dollars
+      - travel-agent-0-000176#10
+  - rule: IF customer what_is_the_price_of_the, topic antarctica THEN say the_price_is_eight_thousand_dollars
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000023#9
       - travel-agent-0-000078#13
-      - travel-agent-0-000117#15
+      - travel-agent-0-000125#7
   - rule: IF customer tell_me_about_the_sahara_desert THEN say sure_the_sahara_desert_trip_visits
     support: 3
     probability: 0.5
@@ -4842,13 +4832,14 @@ rules:
       - travel-agent-0-000043#9
       - travel-agent-0-000053#6
       - travel-agent-0-000067#10
-  - rule: IF customer where_does_the_trip_go, topic show THEN say it_goes_to_central_london_in_2
+  - rule: IF customer where_does_the_trip_go, topic london THEN say it_goes_to_central_london_in_2
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000053#6
       - travel-agent-0-000067#10
+      - travel-agent-0-000109#5
   - rule: IF customer where_exactly_is_this_one THEN say that_is_the_antarctic_peninsula_sailing
     support: 2
     probability: 1.0
@@ -4885,7 +4876,7 @@ rules:
       - travel-agent-0-000001#25
       - travel-agent-0-000001#33
       - travel-agent-0-000006#2
-  - rule: IF customer who_would_i_be_with_on_2, topic show THEN say you_travel_on_your_own_with
+  - rule: IF customer who_would_i_be_with_on_2, topic london THEN say you_travel_on_your_own_with
     support: 3
     probability: 1.0
     source: compiled
@@ -4893,7 +4884,7 @@ rules:
       - travel-agent-0-000001#33
       - travel-agent-0-000105#4
       - travel-agent-0-000190#6
-  - rule: IF customer who_would_i_be_with_on_2, topic ten THEN say it_is_about_a_hundred_passengers
+  - rule: IF customer who_would_i_be_with_on_2, topic antarctica THEN say it_is_about_a_hundred_passengers
     support: 2
     probability: 1.0
     source: compiled
@@ -4910,7 +4901,7 @@ rules:
       - travel-agent-0-000015#14
       - travel-agent-0-000037#12
       - travel-agent-0-000056#7
-  - rule: IF customer will_there_be_other_people_on_3, topic survival THEN say you_will_be_with_a_group
+  - rule: IF customer will_there_be_other_people_on_3, topic desert THEN say you_will_be_with_a_group
     support: 2
     probability: 1.0
     source: compiled
@@ -4929,14 +4920,14 @@ rules:
       - travel-agent-0-000042#4
       - travel-agent-0-000048#9
       - travel-agent-0-000053#2
-  - rule: IF customer tell_me_about_the_london_trip, topic help THEN say the_antarctic_cruise_takes_you_to
-    support: 2
+  - rule: IF customer tell_me_about_the_london_trip, topic antarctica THEN say the_antarctic_cruise_takes_you_to
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
-      - travel-agent-0-000053#2
       - travel-agent-0-000056#5
-      - travel-agent-0-000083#4
+      - travel-agent-0-000099#3
+      - travel-agent-0-000120#11
   - rule: IF customer can_you_tell_me_more_about_2 THEN say central_london_in_england
     support: 3
     probability: 0.3333
@@ -4949,6 +4940,14 @@ rules:
       - travel-agent-0-000025#2
       - travel-agent-0-000028#9
       - travel-agent-0-000057#4
+  - rule: IF customer can_you_tell_me_more_about_2, topic antarctica THEN say the_antarctic_cruise_takes_you_to
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000090#7
+      - travel-agent-0-000135#2
+      - travel-agent-0-000157#5
   - rule: IF customer let_s_book_the_trip_to THEN say wonderful_let_s_get_you_booked
     support: 6
     probability: 0.5455
@@ -5000,14 +4999,14 @@ rules:
       - travel-agent-0-000012#16
       - travel-agent-0-000023#5
       - travel-agent-0-000037#14
-  - rule: IF customer how_much_does_that_cost, topic survival THEN say that_is_three_thousand_dollars
+  - rule: IF customer how_much_does_that_cost, topic desert THEN say that_is_three_thousand_dollars
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000037#14
       - travel-agent-0-000182#12
-  - rule: IF customer how_much_does_that_cost, topic show THEN say the_price_is_twelve_hundred_dollars
+  - rule: IF customer how_much_does_that_cost, topic london THEN say the_price_is_twelve_hundred_dollars
     support: 2
     probability: 1.0
     source: compiled
@@ -5051,7 +5050,7 @@ rules:
       - travel-agent-0-000021#5
       - travel-agent-0-000043#11
       - travel-agent-0-000062#7
-  - rule: IF customer where_does_this_package_go, topic survival THEN say it_goes_to_the_sahara_desert
+  - rule: IF customer where_does_this_package_go, topic desert THEN say it_goes_to_the_sahara_desert
     support: 2
     probability: 1.0
     source: compiled
@@ -5078,7 +5077,7 @@ rules:
       - travel-agent-0-000012#7
       - travel-agent-0-000053#4
       - travel-agent-0-000058#10
-  - rule: IF customer who_would_i_be_with_on_3, topic survival THEN say a_group_of_eight_travelers_with
+  - rule: IF customer who_would_i_be_with_on_3, topic desert THEN say a_group_of_eight_travelers_with
     support: 2
     probability: 1.0
     source: compiled
@@ -5114,7 +5113,7 @@ rules:
       - travel-agent-0-000023#8
       - travel-agent-0-000051#9
       - travel-agent-0-000066#6
-  - rule: IF customer what_do_i_get_with_this, topic survival THEN say that_includes_flights_the_camel_caravan
+  - rule: IF customer what_do_i_get_with_this, topic desert THEN say that_includes_flights_the_camel_caravan
     support: 2
     probability: 1.0
     source: compiled
@@ -5144,14 +5143,13 @@ rules:
       - travel-agent-0-000003#2
       - travel-agent-0-000032#2
       - travel-agent-0-000087#3
-  - rule: IF customer i_m_interested_in_london, topic help THEN say the_london_trip_takes_you_to
+  - rule: IF customer i_m_interested_in_london, topic antarctica THEN say the_antarctic_cruise_takes_you_to
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - travel-agent-0-000003#2
-      - travel-agent-0-000106#3
-      - travel-agent-0-000110#2
+      - travel-agent-0-000122#6
+      - travel-agent-0-000159#3
   - rule: IF customer i_m_not_sure_what_i THEN say great_let_me_help_you_with
     support: 3
     probability: 0.4286
@@ -5163,13 +5161,14 @@ rules:
       - travel-agent-0-000002#11
       - travel-agent-0-000069#14
       - travel-agent-0-000084#1
-  - rule: IF customer i_m_not_sure_what_i, topic wonderful THEN say bye_have_a_nice_day
+  - rule: IF customer i_m_not_sure_what_i, topic thanks THEN say bye_have_a_nice_day
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000002#11
       - travel-agent-0-000069#14
+      - travel-agent-0-000123#7
   - rule: IF customer is_that_one_a_group_trip THEN say you_travel_on_your_own_with
     support: 3
     probability: 1.0
@@ -5188,7 +5187,7 @@ rules:
       - travel-agent-0-000022#14
       - travel-agent-0-000036#5
       - travel-agent-0-000037#3
-  - rule: IF customer how_long_is_that_one, topic survival THEN say the_trip_is_fourteen_nights
+  - rule: IF customer how_long_is_that_one, topic desert THEN say the_trip_is_fourteen_nights
     support: 2
     probability: 1.0
     source: compiled
@@ -5215,7 +5214,7 @@ rules:
       - travel-agent-0-000015#7
       - travel-agent-0-000019#16
       - travel-agent-0-000022#2
-  - rule: IF customer what_is_included_in_this_package, topic ten THEN say your_cabin_all_meals_and_the
+  - rule: IF customer what_is_included_in_this_package, topic antarctica THEN say your_cabin_all_meals_and_the
     support: 3
     probability: 1.0
     source: compiled
@@ -5249,7 +5248,7 @@ rules:
       - travel-agent-0-000078#3
       - travel-agent-0-000083#3
       - travel-agent-0-000110#10
-  - rule: IF customer so_what_would_i_do_on_3, topic survival THEN say there_is_camel_trekking_sandboarding_and
+  - rule: IF customer so_what_would_i_do_on_3, topic desert THEN say there_is_camel_trekking_sandboarding_and
     support: 2
     probability: 1.0
     source: compiled
@@ -5275,14 +5274,6 @@ rules:
       - travel-agent-0-000036#2
       - travel-agent-0-000052#5
       - travel-agent-0-000063#2
-  - rule: IF customer what_about_the_desert, topic help THEN say the_london_trip_takes_you_to
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000063#2
-      - travel-agent-0-000079#2
-      - travel-agent-0-000099#2
   - rule: IF customer how_much_does_this_package_cost THEN say it_costs_twelve_hundred_dollars
     support: 2
     probability: 0.5
@@ -5293,7 +5284,7 @@ rules:
       - travel-agent-0-000001#32
       - travel-agent-0-000040#9
       - travel-agent-0-000071#9
-  - rule: IF customer how_much_does_this_package_cost, topic survival THEN say that_is_three_thousand_dollars
+  - rule: IF customer how_much_does_this_package_cost, topic desert THEN say that_is_three_thousand_dollars
     support: 2
     probability: 1.0
     source: compiled
@@ -5319,7 +5310,7 @@ rules:
       - travel-agent-0-000047#3
       - travel-agent-0-000067#8
       - travel-agent-0-000072#11
-  - rule: IF customer who_else_goes_on_this_one, topic show THEN say it_is_you_travel_on_your
+  - rule: IF customer who_else_goes_on_this_one, topic london THEN say it_is_you_travel_on_your
     support: 2
     probability: 1.0
     source: compiled
@@ -5356,7 +5347,7 @@ rules:
       - travel-agent-0-000010#9
       - travel-agent-0-000017#7
       - travel-agent-0-000096#4
-  - rule: IF customer so_what_would_i_do_on_4, topic survival THEN say there_is_camel_trekking_sandboarding_and
+  - rule: IF customer so_what_would_i_do_on_4, topic desert THEN say there_is_camel_trekking_sandboarding_and
     support: 2
     probability: 0.5
     alternatives:
@@ -5402,7 +5393,7 @@ rules:
       - travel-agent-0-000022#7
       - travel-agent-0-000024#7
       - travel-agent-0-000065#3
-  - rule: IF customer so_where_is_it, topic survival THEN say it_goes_to_the_sahara_desert
+  - rule: IF customer so_where_is_it, topic desert THEN say it_goes_to_the_sahara_desert
     support: 2
     probability: 1.0
     source: compiled
@@ -5436,14 +5427,16 @@ rules:
       - travel-agent-0-000012#13
       - travel-agent-0-000019#9
       - travel-agent-0-000061#4
-  - rule: IF customer so_um_the_london_trip_what, topic ten THEN say sure_the_london_trip_visits_central
+  - rule: IF customer so_um_the_london_trip_what, topic london THEN say sure_the_london_trip_visits_central
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      the_london_trip_goes_to_central: 0.5
     source: compiled
     evidence:
       - travel-agent-0-000019#9
       - travel-agent-0-000061#4
-      - travel-agent-0-000092#4
+      - travel-agent-0-000077#4
   - rule: IF customer tell_me_about_the_desert_trip THEN say the_sahara_desert_trip_goes_to
     support: 3
     probability: 0.6
@@ -5464,13 +5457,6 @@ rules:
       - travel-agent-0-000076#4
       - travel-agent-0-000085#2
       - travel-agent-0-000091#3
-  - rule: IF customer what_about_the_london_package, topic survival THEN say the_london_trip_takes_you_to
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000093#6
-      - travel-agent-0-000188#7
   - rule: IF customer what_about_the_antarctica_trip THEN say the_antarctic_cruise_takes_you_to
     support: 3
     probability: 1.0
@@ -5521,14 +5507,6 @@ rules:
       - travel-agent-0-000004#13
       - travel-agent-0-000019#10
       - travel-agent-0-000050#3
-  - rule: IF customer so_um_the_desert_package_what, topic help THEN say the_sahara_desert_trip_takes_you
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000004#13
-      - travel-agent-0-000059#5
-      - travel-agent-0-000124#3
   - rule: IF customer so_um_the_city_break_in THEN say sure_the_london_trip_visits_central
     support: 2
     probability: 1.0
@@ -5547,14 +5525,6 @@ rules:
       - travel-agent-0-000021#7
       - travel-agent-0-000078#1
       - travel-agent-0-000085#1
-  - rule: IF customer so_um_the_antarctic_cruise_what, topic help THEN say the_antarctic_cruise_takes_you_to
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000078#1
-      - travel-agent-0-000085#1
-      - travel-agent-0-000186#4
   - rule: IF customer um THEN say hi_how_can_i_help
     support: 2
     probability: 1.0
@@ -5627,7 +5597,7 @@ rules:
       - travel-agent-0-000001#9
       - travel-agent-0-000001#14
       - travel-agent-0-000001#20
-  - rule: IF unknown, topic wonderful THEN say thanks_for_stopping_by
+  - rule: IF unknown, topic thanks THEN say thanks_for_stopping_by
     support: 5
     probability: 0.3125
     alternatives:
@@ -5639,38 +5609,39 @@ rules:
       - travel-agent-0-000007#0
       - travel-agent-0-000030#7
       - travel-agent-0-000033#7
-  - rule: IF unknown, topic survival THEN say fourteen_nights
+  - rule: IF unknown, topic desert THEN say fourteen_nights
     support: 6
-    probability: 0.1935
+    probability: 0.1765
     source: compiled
     evidence:
       - travel-agent-0-000001#14
-      - travel-agent-0-000011#7
       - travel-agent-0-000012#5
-  - rule: IF unknown, topic help THEN say good_morning_what_can_i_do
+      - travel-agent-0-000016#3
+  - rule: IF unknown, topic hello THEN say good_morning_what_can_i_do
     support: 6
-    probability: 0.1538
+    probability: 0.1667
     alternatives:
-      hi_how_can_i_help: 0.1026
-      the_sahara_desert_trip_takes_you: 0.1026
-      there_are_three_trips_the_sahara: 0.1026
+      hi_how_can_i_help: 0.1111
+      there_are_three_trips_the_sahara: 0.1111
+      we_have_three_packages_the_sahara: 0.1111
     source: compiled
     evidence:
       - travel-agent-0-000001#9
       - travel-agent-0-000001#20
       - travel-agent-0-000006#0
-  - rule: IF unknown, topic show THEN say there_is_museums_a_west_end
+  - rule: IF unknown, topic london THEN say there_is_museums_a_west_end
     support: 6
-    probability: 0.2609
+    probability: 0.25
     alternatives:
-      you_travel_on_your_own_with: 0.1739
-      do_you_have_any_other_questions: 0.1304
+      you_travel_on_your_own_with: 0.1667
+      do_you_have_any_other_questions: 0.125
+      you_will_be_with_you_travel: 0.125
     source: compiled
     evidence:
       - travel-agent-0-000010#1
       - travel-agent-0-000014#6
       - travel-agent-0-000015#6
-  - rule: IF unknown, topic ten THEN say it_is_about_a_hundred_passengers
+  - rule: IF unknown, topic antarctica THEN say it_is_about_a_hundred_passengers
     support: 4
     probability: 0.3333
     alternatives:

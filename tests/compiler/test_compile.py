@@ -151,3 +151,23 @@ def test_topic_params_are_validated_once(bad):
 
     with pytest.raises(ValueError, match=next(iter(bad)).replace("min_", "")):
         TopicParams(**bad)
+
+
+def test_the_compiled_travel_agent_moves_its_topic_on_the_package_names():
+    # rules/compiled/travel_agent.yaml is the README command's compile of the default corpus (test_readme)
+    ruleset = load(os.path.join(ROOT, "rules", "compiled", "travel_agent.yaml"))
+    words = {t.id: t.words for t in ruleset.topics}
+    for package, names in (("desert", {"sahara", "desert"}), ("london", {"london"}), ("antarctica", {"antarctica", "cruise"})):
+        assert package in words, f"no topic named {package!r}: {sorted(words)}"  # named by its most frequent word
+        assert names <= set(words[package])
+    session = Session(Interpreter(ruleset, scorers=[]))
+    session.say("tell me about the sahara desert")
+    assert session.state.topic == "desert"
+
+
+def test_compile_without_topic_words_writes_none(tmp_path):
+    out = tmp_path / "r.yaml"
+    result = cuecard("compile", SAMPLE, "-o", str(out), "--no-topic-words")
+    assert result.returncode == 0, result.stderr
+    assert "topic_words: false" in out.read_text(encoding="utf-8")
+    assert all(not t.words for t in load(str(out)).topics)

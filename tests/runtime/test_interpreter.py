@@ -134,3 +134,64 @@ def test_an_operators_override_moves_the_topic_like_a_chosen_action(travel_inter
     assert session.say("how much is it?").action == "sahara_price"
     with pytest.raises(RuntimeStateError, match="unknown agent action 'tell_me_about_london'"):
         session.agent_did("tell_me_about_london")  # a customer action
+
+
+def test_an_override_undoes_the_topic_move_of_the_reply_it_replaces():
+    interp = Interpreter(loads("""
+cuecard: 1
+name: override
+topics:
+  london: {triggers: [london_intro]}
+actions:
+  hello: {role: customer, says: hello}
+  london_intro: {role: agent, says: The London trip is a city break.}
+  hi_there: {role: agent, says: Hi there!}
+rules:
+  - IF customer hello THEN say london_intro
+"""), scorers=[])
+    session = Session(interp)
+    assert session.say("hello").action == "london_intro" and session.state.topic == "london"
+    session.agent_did("hi_there")  # what was said instead moves no topic: the London intro never happened
+    assert session.state.topic is None and session.state.previous_agent_action == "hi_there"
+    session.agent_did("london_intro")
+    assert session.state.topic == "london"
+    session.agent_did(None)  # the agent said something the rule set has no action for
+    assert session.state.topic is None and session.state.previous_agent_action is None
+
+
+WORDS = """
+cuecard: 1
+name: words
+topics:
+  london: {words: [london, city]}
+  desert: {words: [sahara]}
+actions:
+  tell_me_about: {role: customer, says: tell me about it, examples: [tell me about london, tell me about the sahara]}
+  how_much_is_it: {role: customer, says: how much is it, examples: [what does it cost]}
+  london_price: {role: agent, says: That is $1200.}
+  sahara_price: {role: agent, says: That is $3000.}
+  which_one: {role: agent, says: Which trip do you mean?}
+rules:
+  - IF customer how_much_is_it, topic london THEN say london_price
+  - IF customer how_much_is_it, topic desert THEN say sahara_price
+  - IF customer how_much_is_it THEN say which_one
+  - IF customer tell_me_about THEN say which_one
+"""
+
+
+def test_a_topic_word_moves_the_topic_and_the_next_rule_follows():
+    session = Session(Interpreter(loads(WORDS), scorers=[]))
+    decision = session.say("tell me about the Sahara")
+    assert session.state.topic == "desert" and decision.trace.topic_moves == ("word 'sahara': none -> desert",)
+    assert session.say("how much is it").action == "sahara_price"
+    session.say("tell me about the cities")  # compared by stem: "cities" is a word of london ("city")
+    assert session.state.topic == "london"
+    assert session.say("how much is it").action == "london_price"
+
+
+def test_words_of_two_topics_or_an_unknown_utterance_move_nothing():
+    session = Session(Interpreter(loads(WORDS), scorers=[]))
+    session.say("tell me about london or the sahara")
+    assert session.state.topic is None
+    session.say("zebra sahara quantum")  # like no example: recognition noise, no evidence of a topic
+    assert session.state.topic is None and session.last.trace.customer_action is None

@@ -69,3 +69,11 @@ def test_every_code_is_documented():
         text = code.explain()
         assert "What it does" in text and "Why it matters" in text and "Example" in text
         assert code.severity in ("error", "warning")
+
+
+def test_a_topic_entered_by_its_words_is_entered(tmp_path):
+    text = open(fixture("lint", "CC303.yaml"), encoding="utf-8").read()
+    path = tmp_path / "words.yaml"
+    path.write_text(text.replace("rome: {description: never entered}", "rome: {description: entered by its words, words: [rome]}"), encoding="utf-8")
+    assert "words: [rome]" in path.read_text(encoding="utf-8")
+    assert "CC303" not in {d.code for d in lint_file(str(path))}

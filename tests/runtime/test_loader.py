@@ -36,6 +36,8 @@ def test_all_errors_reported_not_just_the_first():
         ("version.yaml", "unsupported format version 7"),
         ("unsafe_tag.yaml", "unsupported YAML tag"),
         ("alias.yaml", "anchors and aliases are not supported"),
+        ("topic_words.yaml", "word 'cities' is the same stem as 'city', already a word of topic 'london'"),
+        ("topic_words.yaml", "'boat trip' is not one lowercase word"),
     ],
 )
 def test_messages_name_the_field(name, fragment):

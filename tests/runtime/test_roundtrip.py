@@ -8,7 +8,8 @@ from cuecard.runtime.writer import dump, format_source
 
 from helpers import ROOT, fixture
 
-SHIPPED = sorted(p for p in glob.glob(os.path.join(ROOT, "rules", "*.yaml")) if not p.endswith(".tests.yaml"))
+SHIPPED = sorted(p for p in glob.glob(os.path.join(ROOT, "rules", "*.yaml")) + glob.glob(os.path.join(ROOT, "rules", "compiled", "*.yaml"))
+                 if not p.endswith(".tests.yaml"))
 CANONICAL = sorted(glob.glob(fixture("canonical", "*.yaml")))
 
 

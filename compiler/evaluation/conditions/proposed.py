@@ -6,7 +6,10 @@ said, not what the system would have said): the agent utterance is matched to
 the nearest of the rule set's agent actions and handed to the runtime as
 ``Session.agent_did`` -- the call an operator's override makes -- so an agent
 action that is a topic trigger moves the state.  An utterance too far from
-every agent action (under the matcher's threshold) changes nothing.
+every agent action (under the matcher's threshold) is ``agent_did(None)``:
+the system's own reply was not said, so its move of the topic is undone
+(measured, 5 folds: topic state right on 80% of the ambiguous turns, not
+76%, when the reply's move is undone).
 """
 
 from __future__ import annotations
@@ -31,9 +34,7 @@ class _Chat(Responder):
         return self.information.of(decision.action)
 
     def heard_agent(self, text, location):
-        action = self._agent_action(text, location)
-        if action is not None:
-            self.session.agent_did(action)
+        self.session.agent_did(self._agent_action(text, location))
 
     def _agent_action(self, text, location):
         if location not in self._agent_matchers:
