@@ -79,6 +79,7 @@ class CompileParams:
     theta5_customer: float = 0.9  # P_trans threshold for a customer action (the thesis: theta5); see pipeline._triggers
     min_trigger_count: int = 5  # P_trans from fewer occurrences is chance: no trigger
     topic_words: bool = True  # P_trans for the customer's words too (see compiler.topic_words); False: the thesis
+    complete_topics: bool = True  # a topic also takes the actions outside every cluster whose P_trans names it; False: the thesis
     min_support: int = 2  # pairs seen once are pruned
     max_examples: int = 20  # example utterances kept per action
     max_alternatives: int = 3

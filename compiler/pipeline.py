@@ -138,7 +138,7 @@ def compile_corpus(interactions, params: CompileParams = CompileParams(), *, nam
     }
     report.topics = [(t.id, list(t.actions[:4])) for t in ruleset.topics]
     report.artifacts = {"turns": turns, "utterances": utterances, "actions": actions, "sequences": sequences,
-                        "topics_found": topic_result[0]}
+                        "topics_found": [(t.id, list(t.actions)) for t in draft.topics]}  # named as in the rule set
     compiled = {"corpus": corpus, "corpus_sha256": checksum, "params": params.as_dict(), "counts": report.counts}
     locations = tuple(dict.fromkeys(a.location for a in ruleset.actions if a.location))  # in order of first use
     ruleset = RuleSet(name=ruleset.name, description=f"Compiled by cuecard from {corpus or 'a corpus'}.", actions=ruleset.actions,
@@ -280,6 +280,7 @@ def _triggers(sequences, catalogue, topics, params: CompileParams, name):
             if agent is not None and following in topic_of:
                 counts[agent][topic_of[following]] += 1
     triggers: dict[str, list] = defaultdict(list)
+    belongs: dict[str, list] = defaultdict(list)
     for aid, seen in counts.items():
         total = sum(seen.values())
         best, n = max(((tid, c) for tid, c in seen.items() if tid is not None), key=lambda x: (x[1], x[0]), default=(None, 0))
@@ -289,6 +290,8 @@ def _triggers(sequences, catalogue, topics, params: CompileParams, name):
         threshold = params.theta5_customer if catalogue[aid].role == "customer" else params.theta5
         if best is not None and total >= params.min_trigger_count and n / total >= threshold:
             triggers[best].append(aid)
+        if best is not None and total >= params.min_trigger_count and n / total >= params.theta5 and aid not in topic_of:
+            belongs[best].append(aid)  # see complete_topics below
     # An agent action of a topic moves the state to it unless its P_trans names another topic: when the
     # agent says what is only said in one topic, the conversation is about that topic.  Measured on the
     # simulated travel agent, P_trans alone left package answers that often end a run (before "anything
@@ -302,6 +305,12 @@ def _triggers(sequences, catalogue, topics, params: CompileParams, name):
         words = topic_words([(text, agent) for pairs in sequences for _, agent, text, _ in pairs], moves_to,
                             theta5=params.theta5, min_count=params.min_trigger_count)
     names = _names_from_words([tid for tid, _ in topics], words)
+    if params.complete_topics:
+        # with the agent's pairs the cluster holds no customer action, and leaves out agent actions
+        # too rare to pass the Fit; the actions whose P_trans names a topic belong to it (they do not
+        # all trigger it: a customer action triggers only at theta5_customer).  Measured (seed 0):
+        # all actions right 61% -> 76%, clustered actions in the right topic 94% -> 90%.
+        topics = [(tid, list(members) + belongs.get(tid, [])) for tid, members in topics]
     built = tuple(Topic(names[tid], tuple(members), tuple(sorted(triggers.get(tid, []), key=list(catalogue).index)), words=words.get(tid, ()))
                   for tid, members in topics)
     return RuleSet(name=name, actions=tuple(catalogue.values()), topics=built, matcher=_matcher_settings(params))

@@ -164,8 +164,9 @@ def role_support(support: sparse.csr_matrix, is_agent, pairs: str) -> sparse.csr
     question and its answer, the dialogue act, not the topic -- bridge the
     packages: seeds and topics mixed the three packages' duration answers.
     Two agent answers in one window are about one package.  Customer actions
-    then belong to no topic; they move the state as triggers (P_trans of
-    the next agent action's topic, equation 4.5.3), which is unchanged.
+    then join topics after the loop, by P_trans (equation 4.5.3: the topic
+    of the agent's replies; ``CompileParams.complete_topics``), and move the
+    state as triggers, as before.
     The figures, measured on the simulated travel agent, are in the README
     ("The compiler", the departures from the thesis): more actions in the
     right topic, and ambiguous questions answered by topic far more often.

@@ -30,6 +30,7 @@ compiled:
     theta5_customer: 0.9
     min_trigger_count: 5
     topic_words: true
+    complete_topics: true
     min_support: 2
     max_examples: 20
     max_alternatives: 3
@@ -43,7 +44,7 @@ compiled:
     customer_clustered: 0.9157
     agent_clustered: 0.8877
     topics: 5
-    rules: 231
+    rules: 236
 actions:
   thanks_for_your_help:
     role: customer
@@ -3194,6 +3195,20 @@ topics:
       - of_course_here_is_a_brochure
       - no_problem_take_your_time
       - it_comes_with_flights_a_central_3
+      - let_s_book_the_trip_to
+      - sure_come_back_any_time
+      - bye
+      - thank_you_goodbye
+      - i_d_like_to_book_the
+      - thanks_for_your_help
+      - okay_i_guess_i_ll_go
+      - thanks_bye
+      - three_thousand_dollars_in_total_which
+      - let_me_think_it_over
+      - let_s_book_the_sahara
+      - i_think_i_ll_take_the
+      - i_ll_think_about_it
+      - i_ll_come_back_later
     triggers:
       - bye
       - thanks_bye
@@ -3249,6 +3264,16 @@ topics:
       - you_can_enjoy_camel_trekking_sandboarding_3
       - that_is_the_sahara_desert_in
       - the_sahara_desert_in_morocco_starting_2
+      - the_sahara_desert_trip_goes_to
+      - that_is_three_thousand_dollars_which
+      - tell_me_about_the_sahara_desert
+      - camel_trekking_sandboarding_and_stargazing
+      - where_is_the_trip_again
+      - is_that_package_a_group_trip
+      - what_can_i_do_on_this
+      - does_the_sahara_desert_include_meals
+      - sure_the_sahara_desert_trip_visits
+      - okay_how_much_is_that_package
     triggers:
       - a_group_of_eight_travelers_with
       - the_sahara_desert_trip_goes_to
@@ -3293,6 +3318,24 @@ topics:
       - that_is_three_thousand_dollars_so
       - hi_there_how_can_i_help
       - that_includes_flights_the_camel_caravan_2
+      - good_morning
+      - i_haven_t_decided_anything_yet
+      - what_vacations_do_you_have
+      - i_m_a_student_so_i
+      - what_trips_do_you_have
+      - i_love_adventure_and_extreme_stuff
+      - i_m_not_sure_what_i
+      - hi
+      - i_want_something_really_adventurous
+      - hey
+      - what_kind_of_packages_do_you
+      - gear_sahara_trip_includes_later
+      - uh_what_s_available
+      - i_am_looking_for_something_cheap
+      - hello_how_are_you
+      - hi_there
+      - hello
+      - i_m_looking_for_a_crazy
     triggers:
       - hello_how_are_you
       - hi_there
@@ -3357,6 +3400,15 @@ topics:
       - it_is_you_travel_on_your
       - the_trip_is_five_nights
       - it_lasts_five_nights_just_so
+      - how_much_is_the_city_break
+      - that_is_twelve_hundred_dollars_which
+      - the_highlights_are_museums_a_west
+      - what_do_i_get_with_the
+      - and_the_length_of_that_one
+      - the_london_trip_takes_you_to
+      - the_london_trip_goes_to_central
+      - that_is_central_london_in_england
+      - what_activities_are_there_on_the
     triggers:
       - how_much_is_the_city_break
       - you_travel_on_your_own_with
@@ -3407,6 +3459,11 @@ topics:
       - the_trip_is_ten_days
       - are_penguin_watching_kayaking_among_icebergs
       - the_price_is_eight_thousand_dollars
+      - the_antarctic_cruise_goes_to_the
+      - sure_the_antarctic_cruise_visits_the
+      - how_long_is_that_one
+      - five_nights
+      - what_about_the_boat_cruise_to
     triggers:
       - what_about_the_boat_cruise_to
       - it_is_about_a_hundred_passengers
@@ -3526,6 +3583,13 @@ rules:
       - travel-agent-0-000128#10
       - travel-agent-0-000139#9
       - travel-agent-0-000179#31
+  - rule: IF customer hey, topic desert THEN say the_sahara_desert_trip_goes_to
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000031#2
+      - travel-agent-0-000096#3
   - rule: IF customer hi THEN say hi_how_can_i_help
     support: 7
     probability: 0.3333
@@ -3550,6 +3614,14 @@ rules:
       - travel-agent-0-000012#14
       - travel-agent-0-000023#0
       - travel-agent-0-000025#0
+  - rule: IF customer hello, topic antarctica THEN say five_nights
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000012#14
+      - travel-agent-0-000092#3
+      - travel-agent-0-000093#12
   - rule: IF customer how_long_is_that_trip THEN say that_is_fourteen_nights_if_that
     support: 3
     probability: 0.1364
@@ -3560,6 +3632,13 @@ rules:
       - travel-agent-0-000001#27
       - travel-agent-0-000001#29
       - travel-agent-0-000013#3
+  - rule: IF customer how_long_is_that_trip, topic thanks THEN say sure_come_back_any_time
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000043#10
+      - travel-agent-0-000179#8
   - rule: IF customer how_long_is_that_trip, topic london THEN say it_lasts_five_nights_just_so
     support: 2
     probability: 1.0
@@ -3568,18 +3647,17 @@ rules:
       - travel-agent-0-000033#3
       - travel-agent-0-000056#14
       - travel-agent-0-000074#13
-  - rule: IF customer how_long_is_that_trip, topic antarctica THEN say sure_come_back_any_time
+  - rule: IF customer how_long_is_that_trip, topic antarctica THEN say ten_days
     support: 2
-    probability: 0.25
+    probability: 0.3333
     alternatives:
-      ten_days: 0.25
-      that_is_ten_days_just_so: 0.25
-      the_trip_is_ten_days: 0.25
+      that_is_ten_days_just_so: 0.3333
+      the_trip_is_ten_days: 0.3333
     source: compiled
     evidence:
       - travel-agent-0-000013#3
       - travel-agent-0-000022#12
-      - travel-agent-0-000043#10
+      - travel-agent-0-000095#1
   - rule: IF customer thank_you_goodbye THEN say thanks_for_stopping_by
     support: 9
     probability: 0.4091
@@ -3716,7 +3794,7 @@ rules:
     evidence:
       - travel-agent-0-000001#13
       - travel-agent-0-000044#5
-      - travel-agent-0-000110#4
+      - travel-agent-0-000136#5
   - rule: IF customer uh_huh THEN say is_there_anything_else_you_would
     support: 6
     probability: 0.4
@@ -4313,7 +4391,7 @@ rules:
     evidence:
       - travel-agent-0-000012#11
       - travel-agent-0-000051#12
-      - travel-agent-0-000142#11
+      - travel-agent-0-000114#14
   - rule: IF customer what_can_i_do_on_that, topic london THEN say there_is_museums_a_west_end_2
     support: 2
     probability: 1.0
@@ -4420,6 +4498,16 @@ rules:
       - travel-agent-0-000015#3
       - travel-agent-0-000018#3
       - travel-agent-0-000067#3
+  - rule: IF customer um_how_long_would_the_trip, topic london THEN say it_lasts_five_nights
+    support: 2
+    probability: 0.5
+    alternatives:
+      that_is_five_nights: 0.5
+    source: compiled
+    evidence:
+      - travel-agent-0-000002#2
+      - travel-agent-0-000053#8
+      - travel-agent-0-000126#6
   - rule: IF customer let_s_book_the_sahara THEN say great_choice_i_ll_book_it
     support: 4
     probability: 0.4
@@ -4710,13 +4798,19 @@ rules:
       - travel-agent-0-000001#18
       - travel-agent-0-000001#19
       - travel-agent-0-000053#5
+  - rule: IF customer okay_how_much_is_the_trip, topic thanks THEN say three_thousand_dollars_in_total_which
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000001#19
+      - travel-agent-0-000176#3
   - rule: IF customer okay_how_much_is_the_trip, topic hello THEN say that_is_three_thousand_dollars_so
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000001#18
-      - travel-agent-0-000001#19
       - travel-agent-0-000162#5
   - rule: IF customer who_else_goes_on_the_trip THEN say you_travel_on_your_own_with
     support: 3
@@ -4832,14 +4926,6 @@ rules:
       - travel-agent-0-000043#9
       - travel-agent-0-000053#6
       - travel-agent-0-000067#10
-  - rule: IF customer where_does_the_trip_go, topic london THEN say it_goes_to_central_london_in_2
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000053#6
-      - travel-agent-0-000067#10
-      - travel-agent-0-000109#5
   - rule: IF customer where_exactly_is_this_one THEN say that_is_the_antarctic_peninsula_sailing
     support: 2
     probability: 1.0
@@ -4940,14 +5026,16 @@ rules:
       - travel-agent-0-000025#2
       - travel-agent-0-000028#9
       - travel-agent-0-000057#4
-  - rule: IF customer can_you_tell_me_more_about_2, topic antarctica THEN say the_antarctic_cruise_takes_you_to
+  - rule: IF customer can_you_tell_me_more_about_2, topic antarctica THEN say sure_the_antarctic_cruise_visits_the
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      the_antarctic_cruise_takes_you_to: 0.5
     source: compiled
     evidence:
+      - travel-agent-0-000025#2
       - travel-agent-0-000090#7
       - travel-agent-0-000135#2
-      - travel-agent-0-000157#5
   - rule: IF customer let_s_book_the_trip_to THEN say wonderful_let_s_get_you_booked
     support: 6
     probability: 0.5455
@@ -5067,6 +5155,14 @@ rules:
       - travel-agent-0-000024#5
       - travel-agent-0-000035#5
       - travel-agent-0-000103#8
+  - rule: IF customer um_how_long_would_that_one, topic london THEN say that_is_five_nights
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000103#8
+      - travel-agent-0-000151#8
+      - travel-agent-0-000181#17
   - rule: IF customer who_would_i_be_with_on_3 THEN say you_travel_on_your_own_with
     support: 3
     probability: 0.6
@@ -5274,6 +5370,13 @@ rules:
       - travel-agent-0-000036#2
       - travel-agent-0-000052#5
       - travel-agent-0-000063#2
+  - rule: IF customer what_about_the_desert, topic london THEN say the_london_trip_takes_you_to
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000099#2
+      - travel-agent-0-000184#1
   - rule: IF customer how_much_does_this_package_cost THEN say it_costs_twelve_hundred_dollars
     support: 2
     probability: 0.5
@@ -5328,6 +5431,13 @@ rules:
       - travel-agent-0-000015#10
       - travel-agent-0-000015#11
       - travel-agent-0-000053#10
+  - rule: IF customer what_can_i_do_on_that_2, topic desert THEN say camel_trekking_sandboarding_and_stargazing
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000162#8
+      - travel-agent-0-000183#10
   - rule: IF customer what_can_i_do_on_this THEN say camel_trekking_sandboarding_and_stargazing
     support: 2
     probability: 1.0
@@ -5342,16 +5452,6 @@ rules:
     alternatives:
       there_is_camel_trekking_sandboarding_and: 0.3333
       you_can_enjoy_camel_trekking_sandboarding_3: 0.3333
-    source: compiled
-    evidence:
-      - travel-agent-0-000010#9
-      - travel-agent-0-000017#7
-      - travel-agent-0-000096#4
-  - rule: IF customer so_what_would_i_do_on_4, topic desert THEN say there_is_camel_trekking_sandboarding_and
-    support: 2
-    probability: 0.5
-    alternatives:
-      you_can_enjoy_camel_trekking_sandboarding_3: 0.5
     source: compiled
     evidence:
       - travel-agent-0-000010#9
@@ -5427,16 +5527,6 @@ rules:
       - travel-agent-0-000012#13
       - travel-agent-0-000019#9
       - travel-agent-0-000061#4
-  - rule: IF customer so_um_the_london_trip_what, topic london THEN say sure_the_london_trip_visits_central
-    support: 2
-    probability: 0.5
-    alternatives:
-      the_london_trip_goes_to_central: 0.5
-    source: compiled
-    evidence:
-      - travel-agent-0-000019#9
-      - travel-agent-0-000061#4
-      - travel-agent-0-000077#4
   - rule: IF customer tell_me_about_the_desert_trip THEN say the_sahara_desert_trip_goes_to
     support: 3
     probability: 0.6
@@ -5611,12 +5701,14 @@ rules:
       - travel-agent-0-000033#7
   - rule: IF unknown, topic desert THEN say fourteen_nights
     support: 6
-    probability: 0.1765
+    probability: 0.1538
+    alternatives:
+      camel_trekking_sandboarding_and_stargazing: 0.1026
     source: compiled
     evidence:
       - travel-agent-0-000001#14
+      - travel-agent-0-000001#20
       - travel-agent-0-000012#5
-      - travel-agent-0-000016#3
   - rule: IF unknown, topic hello THEN say good_morning_what_can_i_do
     support: 6
     probability: 0.1667
@@ -5627,8 +5719,8 @@ rules:
     source: compiled
     evidence:
       - travel-agent-0-000001#9
-      - travel-agent-0-000001#20
       - travel-agent-0-000006#0
+      - travel-agent-0-000008#1
   - rule: IF unknown, topic london THEN say there_is_museums_a_west_end
     support: 6
     probability: 0.25
@@ -5643,11 +5735,11 @@ rules:
       - travel-agent-0-000015#6
   - rule: IF unknown, topic antarctica THEN say it_is_about_a_hundred_passengers
     support: 4
-    probability: 0.3333
+    probability: 0.2857
     alternatives:
-      penguin_watching_kayaking_among_icebergs_and: 0.3333
-      it_is_about_a_hundred_passengers_2: 0.1667
-      the_antarctic_peninsula_sailing_from_ushuaia: 0.1667
+      penguin_watching_kayaking_among_icebergs_and: 0.2857
+      it_is_about_a_hundred_passengers_2: 0.1429
+      sure_the_antarctic_cruise_visits_the: 0.1429
     source: compiled
     evidence:
       - travel-agent-0-000004#3

@@ -163,6 +163,9 @@ def test_the_compiled_travel_agent_moves_its_topic_on_the_package_names():
     session = Session(Interpreter(ruleset, scorers=[]))
     session.say("tell me about the sahara desert")
     assert session.state.topic == "desert"
+    # completed topics: the customer's questions about a package are among its actions
+    desert = ruleset.topic("desert")
+    assert any(ruleset.action(a).role == "customer" and "sahara" in ruleset.action(a).says for a in desert.actions)
 
 
 def test_compile_without_topic_words_writes_none(tmp_path):
