@@ -27,7 +27,10 @@ compiled:
       pairs: all
     keyword_weight: 0.5
     theta5: 0.6
+    theta5_customer: 0.9
     min_trigger_count: 5
+    topic_words: true
+    complete_topics: true
     min_support: 2
     max_examples: 20
     max_alternatives: 3
@@ -41,7 +44,7 @@ compiled:
     customer_clustered: 0.8993
     agent_clustered: 0.8492
     topics: 9
-    rules: 984
+    rules: 1024
 locations:
   - counter
   - middle
@@ -9602,22 +9605,6 @@ actions:
       - no unfortunately this one is not fully manual
       - this one is not fully manual if you want
       - unfortunately this one is not fully manual if you want
-  yes_it_is_full_of_preset_5-at-nikon:
-    role: agent
-    says: yes it is full of preset modes which is perfect for a beginner
-    location: nikon
-    size: 24
-    examples:
-      - yes it is full of preset modes which is perfect for a beginner
-      - it is full of preset modes which is perfect or a beginner
-      - yes it is full of preset modes which is perfect a beginner
-      - it is of preset modes which is perfect for a beginner
-      - one nice thing is that it is full of preset modes which is perfect for a beginner
-      - yeah one is full of preset modes which is perfect for a beginner
-      - i should mention it is full of preset modes which is perfect for a beginner
-      - yeah this one is full of preset modes which is perfect for a beginner
-      - is full of preset modes which is perfect for a beginner
-      - it is full of preset modes which is perfect for a beginner
   no_unfortunately_this_one_is_not_11-at-nikon:
     role: agent
     says: no unfortunately this one is not equipped with a bulb mode
@@ -10281,6 +10268,25 @@ actions:
       - not it is not full of preset modes
       - no it is not full of preset
       - it is not full of preset modes
+  i_should_mention_it_is_quite-at-canon:
+    role: agent
+    says: i should mention it is quite heavy
+    location: canon
+    size: 34
+    examples:
+      - i should mention it is quite heavy
+      - heavy night mention go do after
+      - yes it is heavy
+      - i should mention is available in white
+      - i mention it is quite cheap
+      - i should mention is very light
+      - if should mention is quite heavy
+      - i should it mention it is quite heavy
+      - i should mention it is heavy
+      - i mention it is quite heavy
+      - if should mention it is quite heavy
+      - mention it is quite heavy
+      - i should mention is quite heavy
   no_unfortunately_this_one_is_not_9-at-canon:
     role: agent
     says: no unfortunately this one is not available in lots of colors
@@ -10302,6 +10308,21 @@ actions:
     says: no it is not full of artistic modes
     location: canon
     size: 78
+  i_should_mention_it_is_equipped_2-at-canon:
+    role: agent
+    says: i should mention it is equipped with a bulb mode
+    location: canon
+    size: 22
+    examples:
+      - i should mention it is equipped with a bulb mode
+      - i should it is experienced with bulb
+      - no if is not equipped with a but mode
+      - i should its white a bulb mode
+      - i should mention it is equipped with an bulb mode
+      - this camera is equipped with a but mode
+      - i should mention it is equipped with a but mode
+      - it is equipped with a but mode
+      - should mention it is equipped with a bulb mode
   anything_else_i_can_help_with-at-canon:
     role: agent
     says: anything else i can help with
@@ -10475,6 +10496,20 @@ actions:
       - no it is not uh a full frame come
       - no it not a fully frame camera
       - it is not a full frame come
+  this_camera_is_available_in_black-at-sony:
+    role: agent
+    says: this camera is available in black
+    location: sony
+    size: 52
+    examples:
+      - this camera is available in black
+      - this camera available in lots colors
+      - this uh camera available in black
+      - this camera available in white
+      - this camera is available in you black
+      - camera available in black
+      - this camera is available in black uh
+      - camera is available in black
   no_problem_come_back_any_time-at-sony:
     role: agent
     says: no problem come back any time
@@ -10917,19 +10952,6 @@ actions:
     says: yes it is able to do long exposures which an expert like you will appreciate
     location: canon
     size: 27
-  i_should_mention_it_is_available-at-nikon:
-    role: agent
-    says: i should mention it is available in black
-    location: nikon
-    size: 47
-    examples:
-      - i should mention it is available in black
-      - i should canon it is an the expert side
-      - i should canon it oh is available in filters
-      - i should canon it a is available in
-      - i should canon it is available in
-      - i should mention it is available
-      - i should mention it is available in
   yeah_this_one_is_full_of_3-at-sony:
     role: agent
     says: yeah this one is full of artistic modes
@@ -10945,6 +10967,11 @@ actions:
       - yeah this one is full on artistic modes
       - yeah this one his full of artistic modes
       - this one is full of artistic modes
+  no_problem_i_ll_be_at-at-counter:
+    role: agent
+    says: no problem i'll be at the counter
+    location: counter
+    size: 69
   yes_it_is_equipped_with_glamour-at-nikon:
     role: agent
     says: yes it is equipped with glamour retouch effects which makes it great for family and friends
@@ -11135,6 +11162,15 @@ actions:
     says: it is very light
     location: sony
     size: 97
+  this_camera_is_available_in_white-at-sony:
+    role: agent
+    says: this camera is available in white
+    location: sony
+    size: 23
+    examples:
+      - this camera is available in white
+      - yes it is in white
+      - this camera is in white
   yes_it_is_available_in_black-at-sony:
     role: agent
     says: yes it is available in black
@@ -11424,6 +11460,20 @@ actions:
       - no unfortunately this one is now great at high iso
       - no unfortunately this one is not great at high iso you
       - this one is not great at high iso
+  yes_it_is_great_at_high_3-at-canon:
+    role: agent
+    says: yes it is great at high iso which makes it suitable for night shots
+    location: canon
+    size: 15
+    examples:
+      - yes it is great at high iso which makes it suitable for night shots
+      - yeah this one is great at high iso which makes it suitable for night shots
+      - it is great at high iso which makes it suitable for night shots
+      - one nice thing is that it is great at high iso which makes it suitable for night shots
+      - this camera is great at high iso which makes it suitable for night shots
+      - yes is great at high iso which makes it suitable for night shots
+      - yes it is great at which i suitable for night shots
+      - yeah this one is preset at high iso which makes it suitable for night shots
   the_canon_is_the_one_that-at-canon:
     role: agent
     says: the canon is the one that is a dslr
@@ -11444,6 +11494,19 @@ actions:
     says: yes it is able to do long exposures which makes it good for the outdoors
     location: canon
     size: 32
+  yeah_this_one_is_a_full_3-at-canon:
+    role: agent
+    says: yeah this one is a full frame camera which makes it good for the outdoors
+    location: canon
+    size: 15
+    examples:
+      - it is a full frame camera which makes it good for the outdoors
+      - yeah this one is a full frame camera which makes it good for the outdoors
+      - yes it oh its a fully frame camera which makes it good for the outdoors
+      - yeah one is a full frame camera which you makes it good for the outdoors
+      - yes it is a full frame camera which makes it good for the outdoors
+      - frame camera which makes it good for the outdoors
+      - this camera is a full frame camera which makes it good for the outdoors
   no_unfortunately_this_one_is_not_18-at-canon:
     role: agent
     says: no unfortunately this one is not available in pink
@@ -11684,6 +11747,21 @@ actions:
     says: no it is not available in pink
     location: canon
     size: 40
+  it_quite_with_many_autofocus_points-at-sony:
+    role: agent
+    says: it quite with many autofocus points which makes it great for uh family and friends
+    location: sony
+    size: 9
+    examples:
+      - it its equipped with an about points weigh makes it great for family and fine
+      - it is with autofocus points which modes it great for family and friends
+      - its is equipped with glamour retouch effects make it real for family and friends
+      - it quite with many autofocus points which makes it great for uh family and friends
+      - one nice thing is you what it is with points high make it great for family and friends
+      - does it its purple with many autofocus points which makes it great for family oh and friends
+      - it is equipped weigh many autofocus which makes it real for family and friends
+      - year this is full of preset it modes which makes it great more family and friends
+      - yes it is bulb of artistic you models which makes it great more family and friends
   no_it_is_not_fully_manual-at-nikon:
     role: agent
     says: no it is not fully manual if you want
@@ -11828,21 +11906,6 @@ actions:
       - able to do long exposures which makes it suitable for night shots
       - it is able to do long exposures which makes it suitable
       - it is able to do long exposures which makes it suitable for night shots
-  one_nice_thing_is_that_it_10-at-nikon:
-    role: agent
-    says: one nice thing is that it is available in purple
-    location: nikon
-    size: 21
-    examples:
-      - one nice thing is that it is available in purple
-      - come nice thing is it is quite heavy
-      - one nice so anything is i that it iso in purple
-      - yes it is in purple
-      - one nice thing is it so is it available red
-      - on nice thing is it is a dslr
-      - nice thing is that it is in purple
-      - come nice thing is it is available in purple
-      - long nice thing is that it is available in purple
   no_unfortunately_this_one_is_not_3-at-nikon:
     role: agent
     says: no unfortunately this one is not great at high iso
@@ -12148,6 +12211,17 @@ actions:
     says: yes it is available in black
     location: canon
     size: 97
+  one_nice_thing_is_that_it_9-at-sony:
+    role: agent
+    says: one nice thing is that it is a mirrorless camera
+    location: sony
+    size: 21
+    examples:
+      - one nice thing is that it is a mirrorless camera
+      - one nice thing is that if as a mirrorless camera
+      - nice thing is that it the is a mirrorless camera
+      - one nice thing is that its as a mirrorless camera
+      - thing is that it is a mirrorless camera
   yes_it_is_great_at_high_4-at-canon:
     role: agent
     says: yes it is great at high iso which makes it suitable for sports
@@ -12219,6 +12293,19 @@ actions:
       - no it is not available in silver
       - no it his not available in silver
       - is not available in silver
+  yes_it_is_full_of_artistic_4-at-sony:
+    role: agent
+    says: yes it is full of artistic modes which makes it suitable for everyday pictures
+    location: sony
+    size: 12
+    examples:
+      - it is you full of artistic makes weigh makes it quite for everyday pictures
+      - artistic modes which makes it suitable for everyday pictures
+      - this camera is full of artistic modes which makes it suitable for everyday pictures
+      - yes it is full of artistic modes which makes it suitable for everyday pictures
+      - i questions it is full of artistic does which makes it suitable for everyday pictures
+      - yeah this one is full of artistic modes which makes it suitable for everyday pictures
+      - it is full of artistic modes which makes it suitable for everyday pictures
   yeah_this_one_is_full_of_2-at-sony:
     role: agent
     says: yeah this one is full of preset modes which makes it suitable for everyday pictures
@@ -12294,6 +12381,18 @@ actions:
     says: yes it is full of preset modes which makes it great for family and friends
     location: sony
     size: 32
+  one_nice_thing_is_that_it_23-at-nikon:
+    role: agent
+    says: one nice thing is that it is equipped with glamour retouch effects
+    location: nikon
+    size: 10
+    examples:
+      - one nice thing is that it is equipped with glamour retouch oh effects
+      - one nice thing is at it is equipped white glamour retouch effects
+      - one nice thing is that it is equipped with about retouch effects
+      - one nice thing is that it is equipped with glamour retouch effects
+      - one nice thing is that it is equipped white glamour effects
+      - this camera is equipped white glamour retouch effects high modes it great for pet pictures
   yeah_this_one_is_able_to-at-canon:
     role: agent
     says: yeah this one is able to do long exposures
@@ -12462,23 +12561,22 @@ actions:
     says: no unfortunately this one is not quite heavy
     location: sony
     size: 46
-  this_camera_is_a_full_frame-at-canon:
-    role: agent
-    says: this camera is a full frame camera
-    location: canon
-    size: 18
-    examples:
-      - this camera is a full frame camera
-      - this camera is at full frame camera
-      - no unfortunately this one is now an full frame camera
-      - i should mention it is at full frame camera
-      - this camera is an full frame camera
-      - yeah this fine is at full frame camera which makes good for art school
   yes_it_is_full_of_preset_5-at-sony:
     role: agent
     says: yes it is full of preset modes which is perfect for a beginner
     location: sony
     size: 24
+    examples:
+      - yes it is full of preset modes which is perfect for a beginner
+      - it is full of preset modes which is perfect or a beginner
+      - yes it is full of preset modes which is perfect a beginner
+      - it is of preset modes which is perfect for a beginner
+      - one nice thing is that it is full of preset modes which is perfect for a beginner
+      - yeah one is full of preset modes which is perfect for a beginner
+      - i should mention it is full of preset modes which is perfect for a beginner
+      - yeah this one is full of preset modes which is perfect for a beginner
+      - is full of preset modes which is perfect for a beginner
+      - it is full of preset modes which is perfect for a beginner
   no_unfortunately_this_one_is_not_22-at-canon:
     role: agent
     says: no unfortunately this one is not available in
@@ -12589,7 +12687,7 @@ actions:
     examples:
       - then you want the nikon it is equipped with glamour retouch effects
 topics:
-  ring:
+  buy:
     actions:
       - excellent_choice_let_s_go_to-at-nikon
       - great_i_ll_ring_you_up-at-nikon
@@ -12607,6 +12705,17 @@ topics:
       - i_ll_take_the_coolpix
       - i_ll_take_this_nikon
       - okay_i_think_i_ll_buy_5
+      - okay_i_think_i_ll_buy_9
+      - no_unfortunately_this_one_is_not_4-at-sony
+      - okay_i_think_i_ll_buy_2
+      - okay_i_think_i_ll_buy_4
+      - i_want_to_buy_this_nikon
+      - i_want_to_buy_the_coolpix
+      - i_ll_take_this_sony
+      - i_ll_take_the_alpha
+      - okay_i_think_i_ll_buy_7
+      - yeah_this_one_is_a_mirrorless-at-sony
+      - i_an_to_buy_the_canon
     triggers:
       - i_want_to_buy_the_nikon
       - i_ll_take_the_sony
@@ -12615,8 +12724,6 @@ topics:
       - okay_i_think_i_ll_buy_2
       - i_want_to_buy_this_sony
       - okay_i_think_i_ll_buy_3
-      - okay_i_think_i_ll_buy_4
-      - i_want_to_buy_the_coolpix
       - i_want_to_buy_the_alpha
       - i_ll_take_the_coolpix
       - i_ll_take_this_nikon
@@ -12626,7 +12733,6 @@ topics:
       - okay_i_think_i_ll_buy_7
       - i_ll_take_the_alpha
       - okay_i_think_i_ll_buy_9
-      - i_an_to_buy_the_canon
       - great_i_ll_ring_you_up-at-nikon
       - excellent_choice_let_s_go_to-at-nikon
       - no_unfortunately_this_one_is_not_4-at-sony
@@ -12635,7 +12741,9 @@ topics:
       - thank_you_i_ll_get_one-at-sony
       - great_i_ll_ring_you_up-at-sony
       - thank_you_i_ll_get_one-at-nikon
-  three:
+    words:
+      - buy
+  camera:
     actions:
       - over_here_we_have_the_nikon-at-middle
       - we_have_three_cameras_the_nikon-at-middle
@@ -12649,26 +12757,57 @@ topics:
       - can_you_show_me_some_cameras
       - over_here_we_have_the_nikon-at-counter
       - we_have_three_cameras_the_nikon-at-counter
+      - good_afternoon_how_can_i_help-at-middle
+      - mostly_sports_and_action
+      - i_don_t_know_much_about
+      - okay_i_see-at-counter
+      - welcome_how_can_i_help-at-middle
+      - i_m_a_pretty_experienced_photographer
+      - wait-at-counter
+      - i_ve_never_had_a_real
+      - hello_can_i_help_you-at-middle
+      - i_often_travel_between_tokyo_and
+      - i_want_a_camera_for_my
+      - nothing_fancy_just_everyday_photos
+      - mostly_hiking_and_landscape_pictures
+      - mostly_simple_snapshots
+      - hi_are_you_looking_for_anything-at-middle
+      - i_m_studying_photography_at_art
+      - for_family_pictures
+      - i_travel_a_lot_for_work
+      - i_want_to_photograph_sports
+      - i_m_a_beginner_with_cameras
+      - i_want_to_take_pictures_of_2
+      - i_shoot_a_lot_of_night
+      - mostly_nighttime_photography
+      - i_like_taking_pictures_at_night
+      - i_want_to_take_pictures_of
+      - mostly_photos_of_my_pets
+      - i_know_cameras_well_i_ve
+      - i_go_to_art_school_and
+      - great_let_s_have_a_look-at-counter
+      - my_cats_are_my_favorite_subject
+      - i_love_outdoor_photography
+      - i_just_want_to_take_simple
+      - mostly_photos_of_my_kids_and
+      - for_my_art_school_projects
+      - sure_i_have_just_the_thing-at-counter
+      - i_take_a_lot_of_pictures
+      - okay_let_me_show_you-at-counter
+      - i_m_an_expert_user
     triggers:
       - i_need_a_new_camera
       - i_m_looking_for_a_camera
       - what_cameras_do_you_have
       - can_you_show_me_some_cameras
-      - i_often_travel_between_tokyo_and
       - i_m_an_expert_user
       - for_my_art_school_projects
-      - i_ve_never_had_a_real
-      - i_love_outdoor_photography
       - mostly_photos_of_my_kids_and
-      - i_want_a_camera_for_my
-      - mostly_simple_snapshots
       - for_family_pictures
-      - i_don_t_know_much_about
       - i_m_a_beginner_with_cameras
       - mostly_hiking_and_landscape_pictures
       - i_just_want_to_take_simple
       - mostly_sports_and_action
-      - i_travel_a_lot_for_work
       - i_want_to_take_pictures_of
       - nothing_fancy_just_everyday_photos
       - i_take_a_lot_of_pictures
@@ -12700,7 +12839,63 @@ topics:
       - hi_are_you_looking_for_anything-at-middle
       - okay_i_see-at-middle
       - okay_let_me_show_you-at-counter
-  else:
+    words:
+      - camera
+      - hi
+      - excuse
+      - good
+      - afternoon
+      - i'm
+      - hello
+      - pictures
+      - mostly
+      - new
+      - show
+      - some
+      - school
+      - art
+      - photos
+      - photography
+      - friends
+      - photograph
+      - outdoor
+      - family
+      - simple
+      - know
+      - night
+      - travel
+      - everyday
+      - sports
+      - projects
+      - go
+      - i've
+      - kids
+      - beginner
+      - hiking
+      - much
+      - trips
+      - nothing
+      - expert
+      - landscape
+      - love
+      - studying
+      - before
+      - between
+      - class
+      - fancy
+      - osaka
+      - real
+      - user
+      - don't
+      - experienced
+      - often
+      - tokyo
+      - snapshots
+      - because
+      - favorite
+      - games
+      - son's
+  huh:
     actions:
       - not_really_no-at-nikon
       - right
@@ -12721,6 +12916,29 @@ topics:
       - any_other_questions-at-canon
       - any_other_questions-at-sony
       - no_it_is_not_able_to-at-nikon
+      - no_it_is_not_on_the-at-sony
+      - um_how_is_the_iso_on
+      - can_this_one_do_long_exposure
+      - can_the_nikon_do_long_exposure
+      - high
+      - uh
+      - no_unfortunately_this_one_is_not_17-at-nikon
+      - um_how_many_autofocus_points_does_2
+      - how_many_autofocus_points_does_this_2
+      - yeah_this_one_is_available_in_4-at-nikon
+      - it_is_a_dslr-at-canon
+      - yeah_this_one_is_fully_manual-at-sony
+      - how_many_autofocus_points_does_this
+      - and_does_the_coolpix_have_a
+      - one_nice_thing_is_that_it_23-at-nikon
+      - how_good_is_the_autofocus_on_3
+      - no_unfortunately_this_one_is_not_12-at-nikon
+      - can_i_take_long_exposure_shots_4
+      - yes_it_is_full_of_artistic_4-at-sony
+      - and_does_this_have_high_iso
+      - can_it_do_long_exposure
+      - yeah_this_one_is_full_of_2-at-nikon
+      - uh_much
     triggers:
       - right
       - huh
@@ -12728,16 +12946,6 @@ topics:
       - okay_let_s_see
       - uh_huh
       - okay
-      - and_can_i_take_long_exposure
-      - how_many_autofocus_points_does_this
-      - and_does_this_have_high_iso
-      - um_how_is_the_iso_on
-      - high
-      - can_this_one_do_long_exposure
-      - um_how_many_autofocus_points_does_2
-      - how_good_is_the_autofocus_on_3
-      - can_it_do_long_exposure
-      - how_many_autofocus_points_does_this_2
       - and_does_the_coolpix_have_a
       - can_the_nikon_do_long_exposure
       - uh
@@ -12761,7 +12969,15 @@ topics:
       - any_other_questions-at-nikon
       - it_is_a_dslr-at-canon
       - no_unfortunately_this_one_is_not_12-at-nikon
+      - yes_it_is_full_of_artistic_4-at-sony
+      - one_nice_thing_is_that_it_23-at-nikon
       - yeah_this_one_is_full_of_2-at-nikon
+    words:
+      - huh
+      - see
+      - right
+      - dslr
+      - pricey
   silver:
     actions:
       - and_is_there_a_silver_one
@@ -12769,6 +12985,9 @@ topics:
       - it_is_available_in_silver-at-sony
       - yeah_this_one_is_available_in_2-at-nikon
       - no_it_is_not_available_in_6-at-canon
+      - does_it_come_in_silver
+      - um_does_this_camera_come_in_2
+      - um_does_this_one_come_in
     triggers:
       - and_is_there_a_silver_one
       - um_does_this_camera_come_in_2
@@ -12798,30 +13017,42 @@ topics:
       - what_s_the_alpha_like
       - no_unfortunately_this_one_is_not_18-at-canon
       - no_it_is_not_available_in_2-at-canon
+      - can_you_tell_me_about_the_6
+      - can_the_canon_do_long_exposure
+      - what_about_the_sony_alpha
+      - can_you_tell_me_about_this_3
+      - what_about_the_alpha
+      - does_it_come_in_pink
+      - what_about_the_sony
+      - and_does_the_canon_eos_have
+      - what_s_this_sony_like
+      - tell_me_about_this_sony
+      - and_how_good_is_the_autofocus_4
+      - tell_me_about_the_alpha
+      - can_could_tell_me_about_the
+      - yes_it_is_able_to_do_2-at-sony
+      - yeah_this_one_is_quite_heavy-at-canon
+      - how_is_the_iso_on_this_2
+      - what_s_the_sony_alpha_like
     triggers:
       - is_there_a_pink_one
-      - how_is_the_iso_on_this
       - can_you_tell_me_about_the_3
       - tell_me_about_the_sony_alpha
       - what_s_the_sony_like
       - what_about_this_sony
       - tell_me_about_the_alpha
-      - and_can_i_take_long_exposure_2
       - what_about_the_sony
       - what_s_this_sony_like
       - what_s_the_alpha_like
-      - how_is_the_iso_on_this_2
       - what_s_the_sony_alpha_like
       - what_about_the_sony_alpha
       - can_you_tell_me_about_this_3
       - tell_me_about_this_sony
       - can_you_tell_me_about_the_6
-      - can_the_canon_do_long_exposure
       - and_how_good_is_the_autofocus_4
       - does_it_come_in_pink
       - what_about_the_alpha
       - and_does_the_canon_eos_have
-      - can_could_tell_me_about_the
       - let_me_introduce_the_sony-at-sony
       - yes_it_is_able_to_do-at-canon
       - yes_it_is_great_at_high-at-canon
@@ -12834,6 +13065,8 @@ topics:
       - no_it_is_not_available_in_2-at-canon
       - yes_it_is_able_to_do_2-at-sony
       - it_is_available_in_pink-at-nikon
+    words:
+      - pink
   problem:
     actions:
       - i_m_just_browsing
@@ -12843,13 +13076,12 @@ topics:
       - okay_let_me_know_if_you-at-middle
       - sure_take_your_time_let_me-at-middle
     triggers:
-      - i_m_just_browsing
       - just_looking_thanks
       - i_m_just_having_a_look
       - no_problem_i_ll_be_at-at-middle
       - okay_let_me_know_if_you-at-middle
       - sure_take_your_time_let_me-at-middle
-  time:
+  think:
     actions:
       - thank_you
       - thanks_bye
@@ -12875,26 +13107,49 @@ topics:
       - okay_i_think_i_ll_buy
       - i_ll_take_the_canon_eos
       - okay_i_think_i_ll_buy_6
+      - it_is_quite_heavy-at-canon
+      - no_it_is_not_a_mirrorless-at-canon
+      - okay_i_think_i_ll_buy_8
+      - i_ll_take_the_eos
+      - yes_it_is_a_point_and_2-at-nikon
+      - i_want_to_buy_this_canon
+      - yes_it_is_great_at_high_3-at-canon
+      - i_ll_take_this_canon
+      - yeah_this_one_is_a_full_3-at-canon
+      - i_ll_pink_it_over
+      - i_should_mention_it_is_quite-at-canon
+      - i_ll_thank_it_over
+      - no_unfortunately_this_one_is_not_13-at-nikon
+      - i_want_to_buy_the_eos
+      - yes_it_is_fully_manual_if-at-canon
+      - maybe_i_ll_come_back
+      - no_it_is_not_full_of_2-at-canon
+      - exposures
+      - yeah_this_one_is_equipped_with_3-at-canon
+      - me_think_about_it
+      - think_it_over
+      - yeah_this_one_is_a_dslr-at-canon
+      - no_it_is_not_full_of-at-canon
+      - let_me_think_around_it
+      - yes_it_is_very_light_which-at-sony
+      - no_it_is_not_available_in-at-canon
+      - yes_it_is_able_to_do_2-at-canon
+      - yes_it_is_great_at_high_4-at-canon
     triggers:
       - maybe_i_ll_come_back_later
       - i_need_to_think_about_it
       - let_me_think_about_it
       - i_ll_think_it_over
-      - i_want_to_buy_the_canon
       - okay_i_think_i_ll_buy
       - i_ll_take_the_canon_eos
-      - exposures
-      - i_ll_thank_it_over
       - i_ll_take_the_eos
       - okay_i_think_i_ll_buy_6
       - maybe_i_ll_come_back
       - i_want_to_buy_this_canon
       - think_it_over
-      - i_ll_pink_it_over
       - okay_i_think_i_ll_buy_8
       - i_ll_take_this_canon
       - me_think_about_it
-      - i_want_to_buy_the_eos
       - let_me_think_around_it
       - no_problem_come_back_any_time-at-canon
       - sure_take_your_time-at-nikon
@@ -12905,6 +13160,7 @@ topics:
       - sure_take_your_time-at-sony
       - of_course-at-sony
       - no_it_is_not_full_of_2-at-canon
+      - i_should_mention_it_is_quite-at-canon
       - no_it_is_not_full_of-at-canon
       - anything_else_i_can_help_with-at-canon
       - no_problem_come_back_any_time-at-sony
@@ -12918,13 +13174,23 @@ topics:
       - of_course-at-nikon
       - yes_it_is_a_point_and_2-at-nikon
       - thank_you_i_ll_get_one-at-canon
+      - yes_it_is_great_at_high_3-at-canon
+      - yeah_this_one_is_a_full_3-at-canon
       - yeah_this_one_is_a_dslr-at-canon
       - no_unfortunately_this_one_is_not_13-at-nikon
       - yes_it_is_great_at_high_4-at-canon
       - yes_it_is_fully_manual_if-at-canon
       - no_it_is_not_available_in_6-at-canon
-      - this_camera_is_a_full_frame-at-canon
       - yes_it_is_very_light_which-at-sony
+    words:
+      - think
+      - i'll
+      - back
+      - maybe
+      - later
+      - let
+      - over
+      - purple
   popular:
     actions:
       - let_me_introduce_the_canon-at-canon
@@ -12941,13 +13207,16 @@ topics:
       - tell_me_about_the_eos
       - what_s_the_canon_eos_like
       - can_you_tell_me_about_the_5
+      - what_about_this_canon
+      - tell_me_about_this_canon
+      - what_about_the_eos
+      - tell_be_about_the_canon
     triggers:
       - tell_me_about_the_canon
       - can_you_tell_me_about_the
       - what_s_the_canon_like
       - what_about_the_canon
       - what_s_the_eos_like
-      - can_you_tell_me_about_this_2
       - what_about_the_canon_eos
       - what_s_this_canon_like
       - what_about_the_eos
@@ -12956,7 +13225,6 @@ topics:
       - what_about_this_canon
       - can_you_tell_me_about_the_5
       - tell_me_about_this_canon
-      - tell_be_about_the_canon
       - the_canon_is_one_of_our-at-canon
       - this_is_the_canon_it_is-at-canon
       - let_me_introduce_the_canon-at-canon
@@ -12978,13 +13246,14 @@ topics:
       - what_about_the_nikon
       - tell_me_about_the_coolpix
       - what_about_the_coolpix
+      - what_s_the_nikon_coolpix_like
+      - tell_me_about_the_nikon_coolpix
+      - can_you_tell_me_the_nikon
     triggers:
-      - tell_me_about_this_nikon
       - can_you_tell_me_about_the_2
       - what_s_this_nikon_like
       - tell_me_about_the_nikon
       - what_s_the_coolpix_like
-      - can_you_tell_me_about_this
       - can_you_tell_me_about_the_4
       - what_s_the_nikon_like
       - what_about_this_nikon
@@ -12994,7 +13263,6 @@ topics:
       - tell_me_about_the_coolpix
       - what_s_the_nikon_coolpix_like
       - what_about_the_coolpix
-      - can_you_tell_me_the_nikon
       - the_nikon_is_one_of_our-at-nikon
       - this_is_the_nikon_it_is-at-nikon
       - let_me_introduce_the_nikon-at-nikon
@@ -13007,18 +13275,34 @@ rules:
       - camera-shop-0-000008#13
       - camera-shop-0-000011#23
       - camera-shop-0-000014#11
-  - rule: IF customer thank_you, topic ring THEN say thank_you_for_coming-at-nikon
-    support: 11
-    probability: 0.1803
+  - rule: IF customer thank_you, topic buy THEN say great_thanks_for_your_time_have-at-sony
+    support: 10
+    probability: 0.1695
     alternatives:
-      great_thanks_for_your_time_have-at-sony: 0.1639
-      thank_you_for_coming-at-sony: 0.1311
-      great_thanks_for_your_time_have-at-nikon: 0.1148
+      thank_you_for_coming-at-nikon: 0.1695
+      great_thanks_for_your_time_have-at-nikon: 0.1186
+      thank_you_for_coming-at-sony: 0.1186
     source: compiled
     evidence:
       - camera-shop-0-000008#13
       - camera-shop-0-000076#8
       - camera-shop-0-000095#6
+  - rule: IF customer thank_you, topic camera THEN say thank_you_for_coming-at-sony
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000231#11
+      - camera-shop-0-000448#6
+      - camera-shop-0-000718#5
+  - rule: IF customer thank_you, topic huh THEN say thank_you_for_coming-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000307#15
+      - camera-shop-0-000318#10
+      - camera-shop-0-001099#8
   - rule: IF customer thanks_bye THEN say great_thanks_for_your_time_have-at-canon
     support: 28
     probability: 0.1057
@@ -13027,18 +13311,26 @@ rules:
       - camera-shop-0-000003#10
       - camera-shop-0-000005#14
       - camera-shop-0-000020#5
-  - rule: IF customer thanks_bye, topic ring THEN say great_thanks_for_your_time_have-at-nikon
+  - rule: IF customer thanks_bye, topic buy THEN say great_thanks_for_your_time_have-at-nikon
     support: 10
-    probability: 0.1493
+    probability: 0.1613
     alternatives:
-      thank_you_for_coming-at-nikon: 0.1493
-      thank_you_for_coming-at-sony: 0.1493
-      great_thanks_for_your_time_have-at-sony: 0.1343
+      thank_you_for_coming-at-nikon: 0.1613
+      great_thanks_for_your_time_have-at-sony: 0.129
+      thank_you_for_coming-at-sony: 0.129
     source: compiled
     evidence:
       - camera-shop-0-000005#14
       - camera-shop-0-000021#10
       - camera-shop-0-000029#9
+  - rule: IF customer thanks_bye, topic camera THEN say have_a_nice_day-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000232#7
+      - camera-shop-0-000299#11
+      - camera-shop-0-000955#8
   - rule: IF customer okay_thanks_for_the_information THEN say thanks_for_stopping_by-at-sony
     support: 28
     probability: 0.1102
@@ -13047,12 +13339,12 @@ rules:
       - camera-shop-0-000009#4
       - camera-shop-0-000013#25
       - camera-shop-0-000019#17
-  - rule: IF customer okay_thanks_for_the_information, topic time THEN say great_thanks_for_your_time_have-at-canon
-    support: 20
-    probability: 0.1143
+  - rule: IF customer okay_thanks_for_the_information, topic think THEN say great_thanks_for_your_time_have-at-sony
+    support: 21
+    probability: 0.118
     alternatives:
-      great_thanks_for_your_time_have-at-sony: 0.1086
-      thank_you_for_coming-at-canon: 0.1086
+      great_thanks_for_your_time_have-at-canon: 0.1124
+      thank_you_for_coming-at-canon: 0.1011
     source: compiled
     evidence:
       - camera-shop-0-000009#4
@@ -13070,14 +13362,6 @@ rules:
       - camera-shop-0-000008#9
       - camera-shop-0-000013#1
       - camera-shop-0-000020#1
-  - rule: IF customer hi, topic else THEN say not_really_no-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000615#6
-      - camera-shop-0-000986#7
-      - camera-shop-0-001036#12
   - rule: IF customer thank_you_very_much THEN say great_thanks_for_your_time_have-at-canon
     support: 25
     probability: 0.1064
@@ -13090,30 +13374,6 @@ rules:
       - camera-shop-0-000018#5
       - camera-shop-0-000039#15
       - camera-shop-0-000041#16
-  - rule: IF customer thank_you_very_much, topic ring THEN say have_a_nice_day-at-nikon
-    support: 10
-    probability: 0.2222
-    alternatives:
-      thank_you_for_coming-at-sony: 0.1556
-      thanks_for_stopping_by-at-sony: 0.1556
-      great_thanks_for_your_time_have-at-sony: 0.1333
-    source: compiled
-    evidence:
-      - camera-shop-0-000043#9
-      - camera-shop-0-000063#35
-      - camera-shop-0-000087#8
-  - rule: IF customer thank_you_very_much, topic time THEN say thank_you_for_coming-at-canon
-    support: 24
-    probability: 0.1379
-    alternatives:
-      have_a_nice_day-at-canon: 0.1322
-      great_thanks_for_your_time_have-at-canon: 0.1264
-      thanks_for_stopping_by-at-nikon: 0.1092
-    source: compiled
-    evidence:
-      - camera-shop-0-000018#5
-      - camera-shop-0-000041#16
-      - camera-shop-0-000056#13
   - rule: IF customer excuse_me THEN say good_afternoon_how_can_i_help-at-middle
     support: 55
     probability: 0.2466
@@ -13126,14 +13386,6 @@ rules:
       - camera-shop-0-000005#1
       - camera-shop-0-000010#1
       - camera-shop-0-000014#1
-  - rule: IF customer excuse_me, topic most THEN say hello_can_i_help_you-at-middle
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000869#1
-      - camera-shop-0-001155#1
-      - camera-shop-0-001407#1
   - rule: IF customer hello THEN say hi_are_you_looking_for_anything-at-middle
     support: 49
     probability: 0.2526
@@ -13153,15 +13405,15 @@ rules:
     evidence:
       - camera-shop-0-000185#2
       - camera-shop-0-001255#3
-      - camera-shop-0-001286#6
-  - rule: IF customer hello, topic time THEN say sure_take_your_time-at-canon
+      - camera-shop-0-001418#2
+  - rule: IF customer hello, topic think THEN say sure_take_your_time-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000375#4
       - camera-shop-0-000519#14
-      - camera-shop-0-001256#5
+      - camera-shop-0-000881#3
   - rule: IF customer good_afternoon THEN say welcome_how_can_i_help-at-middle
     support: 52
     probability: 0.2364
@@ -13395,11 +13647,23 @@ rules:
       - camera-shop-0-000002#1
       - camera-shop-0-000007#2
       - camera-shop-0-000032#22
+  - rule: IF customer i_m_just_browsing, topic camera THEN say sure_take_your_time_let_me-at-counter
+    support: 5
+    probability: 0.4545
+    alternatives:
+      no_problem_i_ll_be_at-at-counter: 0.3636
+      okay_let_me_know_if_you-at-counter: 0.1818
+    source: compiled
+    evidence:
+      - camera-shop-0-000002#1
+      - camera-shop-0-000032#22
+      - camera-shop-0-000084#1
   - rule: IF customer i_m_just_browsing, topic popular THEN say this_is_the_canon_it_is-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000342#11
       - camera-shop-0-000966#5
       - camera-shop-0-001251#16
   - rule: IF customer and_can_i_take_long_exposure THEN say no_it_is_not_able_to-at-nikon
@@ -13414,14 +13678,38 @@ rules:
       - camera-shop-0-000008#6
       - camera-shop-0-000057#2
       - camera-shop-0-000077#5
+  - rule: IF customer and_can_i_take_long_exposure, topic camera THEN say yes_it_is_able_to_do_4-at-canon
+    support: 4
+    probability: 0.4
+    alternatives:
+      yeah_this_one_is_able_to-at-canon: 0.2
+      yeah_this_one_is_able_to-at-sony: 0.2
+      yes_it_is_able_to_do-at-sony: 0.2
+    source: compiled
+    evidence:
+      - camera-shop-0-000162#7
+      - camera-shop-0-000236#6
+      - camera-shop-0-000279#18
   - rule: IF customer and_can_i_take_long_exposure, topic pink THEN say yes_it_is_able_to_do-at-canon
     support: 5
-    probability: 1.0
+    probability: 0.625
+    alternatives:
+      yes_it_is_able_to_do_2-at-sony: 0.375
     source: compiled
     evidence:
       - camera-shop-0-000008#6
       - camera-shop-0-000077#5
-      - camera-shop-0-000507#5
+      - camera-shop-0-000113#7
+  - rule: IF customer and_can_i_take_long_exposure, topic think THEN say yes_it_is_able_to_do_2-at-canon
+    support: 3
+    probability: 0.6
+    alternatives:
+      yes_it_is_able_to_do_3-at-canon: 0.4
+    source: compiled
+    evidence:
+      - camera-shop-0-000112#9
+      - camera-shop-0-000359#7
+      - camera-shop-0-000403#6
   - rule: IF customer i_often_travel_between_tokyo_and THEN say great_let_s_have_a_look-at-middle
     support: 5
     probability: 0.1724
@@ -13440,8 +13728,8 @@ rules:
     source: compiled
     evidence:
       - camera-shop-0-000313#8
-      - camera-shop-0-000406#10
       - camera-shop-0-001559#11
+      - camera-shop-0-001682#6
   - rule: IF customer just_looking_thanks THEN say no_problem_i_ll_be_at-at-middle
     support: 16
     probability: 0.32
@@ -13466,44 +13754,22 @@ rules:
       - camera-shop-0-000022#9
       - camera-shop-0-000052#7
       - camera-shop-0-000053#2
-  - rule: IF customer are_there_scene_modes_on_this, topic three THEN say it_is_full_of_preset_modes-at-sony
+  - rule: IF customer are_there_scene_modes_on_this, topic huh THEN say yes_it_is_full_of_preset_4-at-nikon
     support: 2
-    probability: 0.3333
-    alternatives:
-      no_it_is_not_full_of_2-at-canon: 0.3333
-      not_really_no-at-canon: 0.3333
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000052#7
-      - camera-shop-0-000053#2
-      - camera-shop-0-000072#3
-  - rule: IF customer are_there_scene_modes_on_this, topic else THEN say no_unfortunately_this_one_is_not_7-at-canon
-    support: 2
-    probability: 0.3333
-    alternatives:
-      not_really_no-at-canon: 0.3333
-      yes_it_is_full_of_preset_4-at-nikon: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-000022#9
       - camera-shop-0-000166#13
       - camera-shop-0-000190#7
-  - rule: IF customer are_there_scene_modes_on_this, topic popular THEN say no_it_is_not_full_of_2-at-canon
-    support: 2
+      - camera-shop-0-000845#17
+  - rule: IF customer are_there_scene_modes_on_this, topic think THEN say no_it_is_not_full_of_2-at-canon
+    support: 6
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000705#10
+      - camera-shop-0-000639#12
       - camera-shop-0-001066#13
-      - camera-shop-0-001580#6
-  - rule: IF customer are_there_scene_modes_on_this, topic most THEN say yes_it_is_full_of_preset_5-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000162#3
-      - camera-shop-0-000714#9
-      - camera-shop-0-001444#4
+      - camera-shop-0-001282#14
   - rule: IF customer i_m_just_having_a_look THEN say no_problem_i_ll_be_at-at-middle
     support: 18
     probability: 0.45
@@ -13515,6 +13781,16 @@ rules:
       - camera-shop-0-000102#2
       - camera-shop-0-000161#2
       - camera-shop-0-000175#2
+  - rule: IF customer i_m_just_having_a_look, topic camera THEN say no_problem_i_ll_be_at-at-counter
+    support: 2
+    probability: 0.5
+    alternatives:
+      sure_take_your_time_let_me-at-counter: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000317#2
+      - camera-shop-0-000636#1
+      - camera-shop-0-001054#1
   - rule: IF customer tell_make_about_the THEN say it_is_full_of_artistic_modes-at-sony
     support: 3
     probability: 0.1765
@@ -13527,31 +13803,34 @@ rules:
       - camera-shop-0-000014#4
       - camera-shop-0-000024#2
       - camera-shop-0-000050#4
-  - rule: IF customer tell_make_about_the, topic else THEN say is_there_anything_else_you_d-at-nikon
+  - rule: IF customer tell_make_about_the, topic camera THEN say okay_i_see-at-counter
+    support: 2
+    probability: 0.5
+    alternatives:
+      welcome_how_can_i_help-at-middle: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000050#4
+      - camera-shop-0-000052#13
+      - camera-shop-0-000081#11
+  - rule: IF customer tell_make_about_the, topic huh THEN say is_there_anything_else_you_d-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000081#11
       - camera-shop-0-000108#16
       - camera-shop-0-000258#3
-  - rule: IF customer tell_make_about_the, topic time THEN say no_problem_come_back_any_time-at-sony
+      - camera-shop-0-000496#19
+  - rule: IF customer tell_make_about_the, topic think THEN say no_problem_come_back_any_time-at-sony
     support: 2
     probability: 0.5
     alternatives:
       thank_you_i_ll_get_one-at-canon: 0.5
     source: compiled
     evidence:
+      - camera-shop-0-000014#4
       - camera-shop-0-000203#4
       - camera-shop-0-000323#5
-      - camera-shop-0-000605#16
-  - rule: IF customer tell_make_about_the, topic popular THEN say no_unfortunately_this_one_is_not_5-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-001419#7
-      - camera-shop-0-001577#12
   - rule: IF customer tell_make_about_the, topic most THEN say this_is_the_nikon_it_is-at-nikon
     support: 2
     probability: 1.0
@@ -13559,7 +13838,6 @@ rules:
     evidence:
       - camera-shop-0-000024#2
       - camera-shop-0-000845#3
-      - camera-shop-0-001210#12
   - rule: IF customer i_m_an_expert_user THEN say sure_i_have_just_the_thing-at-middle
     support: 8
     probability: 0.2759
@@ -13583,14 +13861,14 @@ rules:
       - camera-shop-0-000057#8
       - camera-shop-0-000058#6
       - camera-shop-0-000176#20
-  - rule: IF customer i_want_to_buy_the_canon, topic ring THEN say excellent_choice_let_s_go_to-at-nikon
+  - rule: IF customer i_want_to_buy_the_canon, topic buy THEN say excellent_choice_let_s_go_to-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000057#8
       - camera-shop-0-000254#5
       - camera-shop-0-000692#14
-      - camera-shop-0-001067#11
   - rule: IF customer for_my_art_school_projects THEN say great_let_s_have_a_look-at-counter
     support: 8
     probability: 0.2162
@@ -13709,14 +13987,26 @@ rules:
       - camera-shop-0-000039#14
       - camera-shop-0-000176#10
       - camera-shop-0-000182#10
-  - rule: IF customer how_is_the_iso_on_this, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer how_is_the_iso_on_this, topic camera THEN say not_really_no-at-sony
+    support: 4
+    probability: 0.3636
+    alternatives:
+      no_unfortunately_this_one_is_not_3-at-sony: 0.2727
+      no_it_is_not_great_at-at-nikon: 0.1818
+      no_unfortunately_this_one_is_not_3-at-nikon: 0.1818
+    source: compiled
+    evidence:
+      - camera-shop-0-000365#14
+      - camera-shop-0-000481#4
+      - camera-shop-0-000491#12
+  - rule: IF customer how_is_the_iso_on_this, topic huh THEN say not_really_no-at-nikon
     support: 3
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000039#14
+      - camera-shop-0-000176#10
       - camera-shop-0-000746#8
-      - camera-shop-0-001611#7
-      - camera-shop-0-001618#11
   - rule: IF customer and_are_there_art_filters_on THEN say no_unfortunately_this_one_is_not_5-at-canon
     support: 5
     probability: 0.1667
@@ -13729,35 +14019,22 @@ rules:
       - camera-shop-0-000077#4
       - camera-shop-0-000202#5
       - camera-shop-0-000230#6
-  - rule: IF customer and_are_there_art_filters_on, topic else THEN say no_it_is_not_full_of-at-canon
-    support: 2
-    probability: 0.5
-    alternatives:
-      yeah_this_one_is_full_of_3-at-sony: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000202#5
-      - camera-shop-0-000746#12
-      - camera-shop-0-000761#14
-  - rule: IF customer and_are_there_art_filters_on, topic pink THEN say it_is_full_of_artistic_modes-at-sony
-    support: 2
-    probability: 0.3333
-    alternatives:
-      no_unfortunately_this_one_is_not_5-at-canon: 0.3333
-      yeah_this_one_is_full_of_3-at-sony: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-000230#6
-      - camera-shop-0-000586#4
-      - camera-shop-0-000978#4
-  - rule: IF customer and_are_there_art_filters_on, topic time THEN say not_really_no-at-canon
-    support: 2
+  - rule: IF customer and_are_there_art_filters_on, topic huh THEN say yes_it_is_full_of_artistic_4-at-sony
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000077#4
-      - camera-shop-0-000706#13
-      - camera-shop-0-001006#11
+      - camera-shop-0-000202#5
+      - camera-shop-0-000801#5
+      - camera-shop-0-001458#6
+  - rule: IF customer and_are_there_art_filters_on, topic think THEN say no_it_is_not_full_of-at-canon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001187#11
+      - camera-shop-0-001398#11
+      - camera-shop-0-001912#12
   - rule: IF customer tell_me_about_this_nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 10
     probability: 0.303
@@ -13810,22 +14087,26 @@ rules:
       - camera-shop-0-000014#9
       - camera-shop-0-000033#8
       - camera-shop-0-000098#5
-  - rule: IF customer how_good_is_the_autofocus_on, topic else THEN say yes_it_is_equipped_with_many-at-nikon
+  - rule: IF customer how_good_is_the_autofocus_on, topic camera THEN say no_it_is_not_equipped_with_2-at-canon
+    support: 3
+    probability: 0.1875
+    alternatives:
+      yeah_this_one_is_equipped_with-at-nikon: 0.1875
+      it_quite_with_many_autofocus_points-at-sony: 0.125
+      yeah_this_one_is_equipped_with-at-sony: 0.125
+    source: compiled
+    evidence:
+      - camera-shop-0-000014#9
+      - camera-shop-0-000098#5
+      - camera-shop-0-000150#3
+  - rule: IF customer how_good_is_the_autofocus_on, topic huh THEN say yes_it_is_equipped_with_many-at-nikon
     support: 5
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000098#5
       - camera-shop-0-000310#6
       - camera-shop-0-000336#15
-  - rule: IF customer how_good_is_the_autofocus_on, topic most THEN say yes_it_is_equipped_with_many_4-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000150#3
-      - camera-shop-0-000861#11
-      - camera-shop-0-001510#6
+      - camera-shop-0-000697#4
   - rule: IF customer okay_i_think_i_ll_buy THEN say great_i_ll_ring_you_up-at-canon
     support: 13
     probability: 0.3421
@@ -13883,14 +14164,25 @@ rules:
       - camera-shop-0-000063#8
       - camera-shop-0-000105#3
       - camera-shop-0-000190#11
-  - rule: IF customer and_can_i_control_everything_manually, topic pink THEN say yes_it_is_fully_manual_if-at-sony
+  - rule: IF customer and_can_i_control_everything_manually, topic camera THEN say it_is_fully_manual_if_you-at-canon
+    support: 2
+    probability: 0.3333
+    alternatives:
+      it_is_fully_manual_if_you-at-sony: 0.3333
+      yes_it_is_fully_manual_if-at-sony: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000063#8
+      - camera-shop-0-000190#11
+      - camera-shop-0-000297#16
+  - rule: IF customer and_can_i_control_everything_manually, topic think THEN say yes_it_is_fully_manual_if-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000190#11
-      - camera-shop-0-000332#5
-      - camera-shop-0-000478#9
+      - camera-shop-0-000953#14
+      - camera-shop-0-001251#12
+      - camera-shop-0-001481#5
   - rule: IF customer can_you_tell_me_about_the_3 THEN say let_me_introduce_the_sony-at-sony
     support: 9
     probability: 0.3
@@ -13937,17 +14229,15 @@ rules:
       - camera-shop-0-000066#2
       - camera-shop-0-000241#8
       - camera-shop-0-000267#1
-  - rule: IF customer thanks, topic ring THEN say great_thanks_for_your_time_have-at-nikon
+  - rule: IF customer thanks, topic buy THEN say great_thanks_for_your_time_have-at-nikon
     support: 2
-    probability: 0.5
-    alternatives:
-      thanks_for_stopping_by-at-nikon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000500#4
       - camera-shop-0-000537#10
       - camera-shop-0-000545#4
-  - rule: IF customer thanks, topic three THEN say good_afternoon_how_can_i_help-at-middle
+  - rule: IF customer thanks, topic camera THEN say good_afternoon_how_can_i_help-at-middle
     support: 2
     probability: 1.0
     source: compiled
@@ -14034,16 +14324,14 @@ rules:
       - camera-shop-0-000032#21
       - camera-shop-0-000062#12
       - camera-shop-0-000119#8
-  - rule: IF customer is_there_a_white_version_of, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer is_there_a_white_version_of, topic huh THEN say not_really_no-at-nikon
     support: 4
-    probability: 0.5714
-    alternatives:
-      it_is_available_in_white-at-sony: 0.4286
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000146#18
-      - camera-shop-0-000363#12
       - camera-shop-0-000620#7
+      - camera-shop-0-000968#7
+      - camera-shop-0-001489#7
   - rule: IF customer what_s_the_canon_like THEN say let_me_introduce_the_canon-at-canon
     support: 13
     probability: 0.5417
@@ -14077,7 +14365,7 @@ rules:
       - camera-shop-0-000173#10
       - camera-shop-0-000182#2
       - camera-shop-0-000215#1
-  - rule: IF customer think_her_which, topic time THEN say thank_you_for_coming-at-canon
+  - rule: IF customer think_her_which, topic think THEN say thank_you_for_coming-at-canon
     support: 2
     probability: 1.0
     source: compiled
@@ -14108,26 +14396,15 @@ rules:
       - camera-shop-0-000052#8
       - camera-shop-0-000125#7
       - camera-shop-0-000131#5
-  - rule: IF customer is_this_one_easy_to_just, topic three THEN say no_it_is_not_a_point-at-sony
-    support: 2
-    probability: 0.3333
-    alternatives:
-      no_unfortunately_this_one_is_not-at-canon: 0.3333
-      yeah_this_one_is_a_point-at-nikon: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-000052#8
-      - camera-shop-0-000131#5
-      - camera-shop-0-000363#6
   - rule: IF customer is_this_one_easy_to_just, topic pink THEN say no_unfortunately_this_one_is_not-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000273#14
       - camera-shop-0-000408#5
       - camera-shop-0-000548#12
-  - rule: IF customer is_this_one_easy_to_just, topic time THEN say not_really_no-at-canon
+      - camera-shop-0-000667#8
+  - rule: IF customer is_this_one_easy_to_just, topic think THEN say not_really_no-at-canon
     support: 2
     probability: 1.0
     source: compiled
@@ -14219,15 +14496,15 @@ rules:
     evidence:
       - camera-shop-0-000602#9
       - camera-shop-0-000871#2
-      - camera-shop-0-001096#5
+      - camera-shop-0-001194#5
   - rule: IF customer nighttime, topic popular THEN say let_me_introduce_the_canon-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000252#4
-      - camera-shop-0-001034#4
       - camera-shop-0-001079#2
+      - camera-shop-0-001830#5
   - rule: IF customer how_many_autofocus_points_does_this THEN say yes_it_is_equipped_with_many-at-nikon
     support: 5
     probability: 0.2778
@@ -14240,12 +14517,23 @@ rules:
       - camera-shop-0-000060#16
       - camera-shop-0-000128#6
       - camera-shop-0-000273#7
+  - rule: IF customer how_many_autofocus_points_does_this, topic camera THEN say no_it_is_not_equipped_with_2-at-canon
+    support: 3
+    probability: 0.6
+    alternatives:
+      yeah_this_one_is_equipped_with-at-sony: 0.4
+    source: compiled
+    evidence:
+      - camera-shop-0-000415#11
+      - camera-shop-0-000425#7
+      - camera-shop-0-000590#4
   - rule: IF customer how_many_autofocus_points_does_this, topic pink THEN say yes_it_is_equipped_with_many-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000273#7
+      - camera-shop-0-000297#15
       - camera-shop-0-000990#4
   - rule: IF customer i_ll_take_the_sony THEN say thank_you_i_ll_get_one-at-sony
     support: 8
@@ -14258,6 +14546,13 @@ rules:
       - camera-shop-0-000063#34
       - camera-shop-0-000087#7
       - camera-shop-0-000211#8
+  - rule: IF customer i_ll_take_the_sony, topic think THEN say thank_you_i_ll_get_for-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001266#6
+      - camera-shop-0-001491#8
   - rule: IF customer thank_would_very_much THEN say not_really_no-at-sony
     support: 2
     probability: 0.5
@@ -14292,24 +14587,27 @@ rules:
       - camera-shop-0-000010#9
       - camera-shop-0-000013#4
       - camera-shop-0-000162#16
-  - rule: IF customer can_i_control_everything_manually_on, topic else THEN say not_really_no-at-nikon
-    support: 4
-    probability: 0.5
+  - rule: IF customer can_i_control_everything_manually_on, topic camera THEN say it_is_fully_manual_if_you-at-canon
+    support: 2
+    probability: 0.3333
     alternatives:
-      no_it_is_not_fully_manual-at-nikon: 0.25
-      no_unfortunately_this_one_is_not_10-at-nikon: 0.25
+      no_unfortunately_this_one_is_not_10-at-nikon: 0.3333
+      yes_it_is_fully_manual_if-at-sony: 0.3333
     source: compiled
     evidence:
+      - camera-shop-0-000013#4
       - camera-shop-0-000162#16
+      - camera-shop-0-000350#3
+  - rule: IF customer can_i_control_everything_manually_on, topic huh THEN say not_really_no-at-nikon
+    support: 4
+    probability: 0.6667
+    alternatives:
+      no_it_is_not_fully_manual-at-nikon: 0.3333
+    source: compiled
+    evidence:
       - camera-shop-0-000380#5
       - camera-shop-0-000505#6
-  - rule: IF customer can_i_control_everything_manually_on, topic popular THEN say it_is_fully_manual_if_you-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000620#9
-      - camera-shop-0-001923#5
+      - camera-shop-0-000572#17
   - rule: IF customer does_this_have_full_manual_control THEN say it_is_fully_manual_if_you-at-canon
     support: 7
     probability: 0.4667
@@ -14322,24 +14620,22 @@ rules:
       - camera-shop-0-000138#4
       - camera-shop-0-000198#5
       - camera-shop-0-000208#11
-  - rule: IF customer does_this_have_full_manual_control, topic three THEN say no_it_is_not_fully_manual-at-nikon
+  - rule: IF customer does_this_have_full_manual_control, topic camera THEN say no_it_is_not_fully_manual-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000138#4
+      - camera-shop-0-001210#7
       - camera-shop-0-001419#1
-      - camera-shop-0-001654#14
-  - rule: IF customer does_this_have_full_manual_control, topic else THEN say any_other_questions-at-sony
+  - rule: IF customer does_this_have_full_manual_control, topic huh THEN say any_other_questions-at-sony
     support: 2
-    probability: 0.5
-    alternatives:
-      it_is_fully_manual_if_you-at-canon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000208#11
       - camera-shop-0-000230#8
       - camera-shop-0-000336#6
+      - camera-shop-0-000414#5
   - rule: IF customer i_want_to_take_pictures_of_2 THEN say sure_i_have_just_the_thing-at-middle
     support: 9
     probability: 0.5
@@ -14377,8 +14673,8 @@ rules:
     source: compiled
     evidence:
       - camera-shop-0-000461#7
-      - camera-shop-0-000525#11
       - camera-shop-0-001131#21
+      - camera-shop-0-001152#4
   - rule: IF customer um_does_that_one_have_preset, topic most THEN say yes_it_is_full_of_preset-at-nikon
     support: 2
     probability: 1.0
@@ -14421,13 +14717,14 @@ rules:
       - camera-shop-0-000002#8
       - camera-shop-0-000059#4
       - camera-shop-0-000112#8
-  - rule: IF customer and_can_i_get_this_in, topic time THEN say no_it_is_not_available_in-at-canon
+  - rule: IF customer and_can_i_get_this_in, topic camera THEN say yes_it_is_available_in_black-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000127#13
-      - camera-shop-0-001378#13
+      - camera-shop-0-000002#8
+      - camera-shop-0-000449#3
+      - camera-shop-0-000967#4
   - rule: IF customer can_you_tell_me_about_this THEN say the_nikon_is_one_of_our-at-nikon
     support: 11
     probability: 0.5
@@ -14474,33 +14771,14 @@ rules:
       - camera-shop-0-000068#7
       - camera-shop-0-000188#5
       - camera-shop-0-000225#10
-  - rule: IF customer how_good_is_the_autofocus_on_2, topic three THEN say yeah_this_one_is_equipped_with-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000068#7
-      - camera-shop-0-000302#5
-      - camera-shop-0-000753#3
-  - rule: IF customer how_good_is_the_autofocus_on_2, topic else THEN say yes_it_is_equipped_with_many-at-nikon
+  - rule: IF customer how_good_is_the_autofocus_on_2, topic huh THEN say yes_it_is_equipped_with_many-at-nikon
     support: 3
-    probability: 0.4286
-    alternatives:
-      no_unfortunately_this_one_is_not_15-at-canon: 0.2857
-      yes_it_is_equipped_with_many_4-at-nikon: 0.2857
-    source: compiled
-    evidence:
-      - camera-shop-0-000188#5
-      - camera-shop-0-000225#10
-      - camera-shop-0-000514#7
-  - rule: IF customer how_good_is_the_autofocus_on_2, topic most THEN say yeah_this_one_is_equipped_with-at-nikon
-    support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000292#7
-      - camera-shop-0-000772#6
-      - camera-shop-0-001441#4
+      - camera-shop-0-001314#8
+      - camera-shop-0-001638#8
+      - camera-shop-0-001704#5
   - rule: IF customer and_can_i_control_everything_manually_2 THEN say it_is_fully_manual_if_you-at-sony
     support: 4
     probability: 0.2105
@@ -14513,16 +14791,17 @@ rules:
       - camera-shop-0-000019#13
       - camera-shop-0-000191#5
       - camera-shop-0-000538#4
-  - rule: IF customer and_can_i_control_everything_manually_2, topic three THEN say no_unfortunately_this_one_is_not_10-at-nikon
-    support: 2
-    probability: 0.5
+  - rule: IF customer and_can_i_control_everything_manually_2, topic huh THEN say yeah_this_one_is_fully_manual-at-sony
+    support: 3
+    probability: 0.4286
     alternatives:
-      yes_it_is_fully_manual_if_2-at-sony: 0.5
+      it_is_fully_manual_if_you-at-sony: 0.2857
+      not_really_no-at-nikon: 0.2857
     source: compiled
     evidence:
-      - camera-shop-0-000191#5
-      - camera-shop-0-000552#7
-      - camera-shop-0-000638#4
+      - camera-shop-0-000761#13
+      - camera-shop-0-000843#12
+      - camera-shop-0-000906#10
   - rule: IF customer i_ll_take_the_nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 9
     probability: 0.36
@@ -14600,6 +14879,14 @@ rules:
       - camera-shop-0-000077#8
       - camera-shop-0-000291#13
       - camera-shop-0-000333#13
+  - rule: IF customer is_it_expensive, topic huh THEN say no_unfortunately_this_one_is_not_12-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000291#13
+      - camera-shop-0-000625#18
+      - camera-shop-0-000882#20
   - rule: IF customer does_this_have_artistic_modes THEN say no_it_is_not_full_of-at-canon
     support: 3
     probability: 0.25
@@ -14612,7 +14899,15 @@ rules:
       - camera-shop-0-000011#19
       - camera-shop-0-000076#6
       - camera-shop-0-000211#5
-  - rule: IF customer does_this_have_artistic_modes, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer does_this_have_artistic_modes, topic camera THEN say yes_it_is_full_of_artistic_2-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000597#15
+      - camera-shop-0-000750#5
+      - camera-shop-0-000810#3
+  - rule: IF customer does_this_have_artistic_modes, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
@@ -14639,7 +14934,7 @@ rules:
       - camera-shop-0-000125#5
       - camera-shop-0-000177#9
       - camera-shop-0-000246#4
-  - rule: IF customer does_this_one_have_preset_modes, topic else THEN say yeah_this_one_is_full_of-at-nikon
+  - rule: IF customer does_this_one_have_preset_modes, topic huh THEN say yeah_this_one_is_full_of-at-nikon
     support: 2
     probability: 0.5
     alternatives:
@@ -14648,7 +14943,15 @@ rules:
     evidence:
       - camera-shop-0-000125#5
       - camera-shop-0-000581#12
+      - camera-shop-0-000833#10
+  - rule: IF customer does_this_one_have_preset_modes, topic think THEN say no_it_is_not_full_of_2-at-canon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
       - camera-shop-0-000688#11
+      - camera-shop-0-001602#5
+      - camera-shop-0-001900#4
   - rule: IF customer and_are_there_scene_modes_on THEN say it_is_full_of_preset_modes-at-sony
     support: 6
     probability: 0.3333
@@ -14661,14 +14964,16 @@ rules:
       - camera-shop-0-000011#4
       - camera-shop-0-000032#6
       - camera-shop-0-000122#4
-  - rule: IF customer and_are_there_scene_modes_on, topic time THEN say no_unfortunately_this_one_is_not_7-at-canon
+  - rule: IF customer and_are_there_scene_modes_on, topic think THEN say no_it_is_not_full_of_2-at-canon
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      no_unfortunately_this_one_is_not_7-at-canon: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000032#6
       - camera-shop-0-000287#8
-      - camera-shop-0-000664#6
+      - camera-shop-0-000548#9
   - rule: IF customer exposures THEN say welcome_how_can_i_help-at-middle
     support: 3
     probability: 0.4286
@@ -14691,26 +14996,14 @@ rules:
       - camera-shop-0-000069#8
       - camera-shop-0-000120#7
       - camera-shop-0-000128#7
-  - rule: IF customer do_you_have_one_that_is, topic three THEN say the_nikon_is_the_one_that-at-nikon
-    support: 2
-    probability: 0.5
-    alternatives:
-      then_you_want_the_nikon_it-at-nikon: 0.5
+  - rule: IF customer do_you_have_one_that_is, topic think THEN say the_nikon_is_the_one_that-at-nikon
+    support: 3
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000696#7
-      - camera-shop-0-001128#6
-      - camera-shop-0-001768#4
-  - rule: IF customer do_you_have_one_that_is, topic pink THEN say the_nikon_is_the_one_that-at-nikon
-    support: 2
-    probability: 0.5
-    alternatives:
-      then_you_want_the_nikon_it-at-nikon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000069#8
-      - camera-shop-0-000347#7
-      - camera-shop-0-000512#15
+      - camera-shop-0-000120#7
+      - camera-shop-0-000540#8
+      - camera-shop-0-000933#11
   - rule: IF customer what_s_the_eos_like THEN say let_me_introduce_the_canon-at-canon
     support: 8
     probability: 0.4444
@@ -14800,8 +15093,8 @@ rules:
     source: compiled
     evidence:
       - camera-shop-0-000525#3
-      - camera-shop-0-000650#11
       - camera-shop-0-000877#1
+      - camera-shop-0-001152#3
   - rule: IF customer i_want_to_buy_this_sony THEN say great_i_ll_ring_you_up-at-sony
     support: 8
     probability: 0.4211
@@ -14837,14 +15130,16 @@ rules:
       - camera-shop-0-000173#22
       - camera-shop-0-000365#6
       - camera-shop-0-000612#4
-  - rule: IF customer does_it_have_preset_modes, topic popular THEN say no_it_is_not_full_of_2-at-canon
+  - rule: IF customer does_it_have_preset_modes, topic think THEN say no_it_is_not_full_of_2-at-canon
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      no_unfortunately_this_one_is_not_7-at-canon: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000612#4
-      - camera-shop-0-001261#4
-      - camera-shop-0-001812#6
+      - camera-shop-0-000643#7
+      - camera-shop-0-000751#4
   - rule: IF customer is_this_camera_full_frame THEN say it_is_a_full_frame_camera-at-canon
     support: 3
     probability: 0.1875
@@ -14857,24 +15152,6 @@ rules:
       - camera-shop-0-000225#9
       - camera-shop-0-000227#5
       - camera-shop-0-000333#14
-  - rule: IF customer is_this_camera_full_frame, topic else THEN say no_it_is_not_a_full-at-nikon
-    support: 2
-    probability: 0.5
-    alternatives:
-      no_unfortunately_this_one_is_not_2-at-nikon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000225#9
-      - camera-shop-0-000333#14
-      - camera-shop-0-000453#8
-  - rule: IF customer is_this_camera_full_frame, topic pink THEN say no_it_is_not_a_full-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000710#7
-      - camera-shop-0-001051#17
-      - camera-shop-0-001278#5
   - rule: IF customer what_about_the_canon_eos THEN say this_is_the_canon_it_is-at-canon
     support: 7
     probability: 0.3684
@@ -14928,30 +15205,6 @@ rules:
       - camera-shop-0-000060#10
       - camera-shop-0-000145#3
       - camera-shop-0-000231#7
-  - rule: IF customer and_how_much_is_this_camera, topic three THEN say not_really_no-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000060#10
-      - camera-shop-0-000333#7
-      - camera-shop-0-000365#5
-  - rule: IF customer and_how_much_is_this_camera, topic else THEN say no_it_is_not_quite_cheap-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000231#7
-      - camera-shop-0-000404#15
-      - camera-shop-0-001097#9
-  - rule: IF customer and_how_much_is_this_camera, topic pink THEN say yeah_this_one_is_quite_cheap-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000145#3
-      - camera-shop-0-001189#5
-      - camera-shop-0-001245#11
   - rule: IF customer and_is_this_pricey THEN say yeah_this_one_is_on_the-at-canon
     support: 5
     probability: 0.7143
@@ -14974,14 +15227,13 @@ rules:
       - camera-shop-0-000103#5
       - camera-shop-0-000193#17
       - camera-shop-0-000250#9
-  - rule: IF customer um_is_this_camera_a_point, topic else THEN say yes_it_is_a_point_and-at-nikon
+  - rule: IF customer um_is_this_camera_a_point, topic think THEN say yes_it_is_a_point_and_2-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000103#5
-      - camera-shop-0-000250#9
-      - camera-shop-0-000531#10
+      - camera-shop-0-000455#4
   - rule: IF customer is_it_a_point_and_shoot THEN say yes_it_is_a_point_and-at-nikon
     support: 3
     probability: 0.2727
@@ -14994,13 +15246,14 @@ rules:
       - camera-shop-0-000059#6
       - camera-shop-0-000503#8
       - camera-shop-0-000510#9
-  - rule: IF customer is_it_a_point_and_shoot, topic pink THEN say no_unfortunately_this_one_is_not-at-sony
+  - rule: IF customer is_it_a_point_and_shoot, topic think THEN say no_unfortunately_this_one_is_not-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000807#5
-      - camera-shop-0-001952#10
+      - camera-shop-0-000510#9
+      - camera-shop-0-001223#8
+      - camera-shop-0-001357#11
   - rule: IF customer and_are_there_scene_modes_on_2 THEN say it_is_full_of_preset_modes_2-at-nikon
     support: 5
     probability: 0.3846
@@ -15013,9 +15266,11 @@ rules:
       - camera-shop-0-000277#6
       - camera-shop-0-000398#3
       - camera-shop-0-000424#5
-  - rule: IF customer and_are_there_scene_modes_on_2, topic else THEN say it_is_full_of_preset_modes-at-nikon
+  - rule: IF customer and_are_there_scene_modes_on_2, topic huh THEN say it_is_full_of_preset_modes-at-nikon
     support: 3
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      yeah_this_one_is_full_of_2-at-nikon: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000277#6
@@ -15033,6 +15288,22 @@ rules:
       - camera-shop-0-000029#4
       - camera-shop-0-000169#8
       - camera-shop-0-000204#6
+  - rule: IF customer does_this_have_a_full_frame, topic camera THEN say no_unfortunately_this_one_is_not_2-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000204#6
+      - camera-shop-0-000379#3
+      - camera-shop-0-000745#6
+  - rule: IF customer does_this_have_a_full_frame, topic think THEN say yeah_this_one_is_a_full_3-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000169#8
+      - camera-shop-0-000453#6
+      - camera-shop-0-001107#12
   - rule: IF customer what_colors_does_this_come_in THEN say no_unfortunately_this_one_is_not_9-at-sony
     support: 4
     probability: 0.2353
@@ -15045,17 +15316,14 @@ rules:
       - camera-shop-0-000146#8
       - camera-shop-0-000158#5
       - camera-shop-0-000275#8
-  - rule: IF customer what_colors_does_this_come_in, topic else THEN say it_is_available_in_lots_of-at-nikon
-    support: 2
-    probability: 0.3333
-    alternatives:
-      no_unfortunately_this_one_is_not_9-at-sony: 0.3333
-      yeah_this_one_is_available_in_4-at-nikon: 0.3333
+  - rule: IF customer what_colors_does_this_come_in, topic huh THEN say yeah_this_one_is_available_in_4-at-nikon
+    support: 3
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000146#8
       - camera-shop-0-000158#5
-      - camera-shop-0-000482#17
+      - camera-shop-0-001214#10
+      - camera-shop-0-001703#9
   - rule: IF customer can_you_tell_me_about_the_4 THEN say the_nikon_is_one_of_our-at-nikon
     support: 8
     probability: 0.4211
@@ -15119,12 +15387,11 @@ rules:
       - camera-shop-0-000113#22
       - camera-shop-0-000162#14
       - camera-shop-0-000201#9
-  - rule: IF customer does_this_one_have_high_iso, topic else THEN say no_it_is_not_great_at-at-sony
+  - rule: IF customer does_this_one_have_high_iso, topic huh THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.3333
+    probability: 0.5
     alternatives:
-      no_unfortunately_this_one_is_not_3-at-nikon: 0.3333
-      not_really_no-at-nikon: 0.3333
+      not_really_no-at-sony: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000113#22
@@ -15136,8 +15403,8 @@ rules:
     source: compiled
     evidence:
       - camera-shop-0-000292#4
-      - camera-shop-0-000378#7
       - camera-shop-0-000705#4
+      - camera-shop-0-001329#6
   - rule: IF customer are_there_art_filters_on_this THEN say it_is_full_of_artistic_modes-at-sony
     support: 4
     probability: 0.3333
@@ -15150,6 +15417,14 @@ rules:
       - camera-shop-0-000098#6
       - camera-shop-0-000126#9
       - camera-shop-0-000172#9
+  - rule: IF customer are_there_art_filters_on_this, topic huh THEN say yes_it_is_full_of_artistic_4-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001087#14
+      - camera-shop-0-001276#5
+      - camera-shop-0-001771#6
   - rule: IF customer can_i_control_everything_manually_on_2 THEN say it_is_fully_manual_if_you-at-sony
     support: 4
     probability: 0.4
@@ -15173,6 +15448,22 @@ rules:
       - camera-shop-0-000044#3
       - camera-shop-0-000053#6
       - camera-shop-0-000145#4
+  - rule: IF customer and_can_i_take_long_exposure_2, topic camera THEN say yeah_this_one_is_able_to-at-canon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000044#3
+      - camera-shop-0-000263#5
+      - camera-shop-0-001377#2
+  - rule: IF customer and_can_i_take_long_exposure_2, topic think THEN say yes_it_is_able_to_do_2-at-canon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000399#9
+      - camera-shop-0-000604#8
+      - camera-shop-0-000845#10
   - rule: IF customer do_you_have_one_that_is_2 THEN say the_sony_is_the_one_that_2-at-sony
     support: 3
     probability: 0.2727
@@ -15185,6 +15476,16 @@ rules:
       - camera-shop-0-000119#14
       - camera-shop-0-000208#3
       - camera-shop-0-000208#16
+  - rule: IF customer do_you_have_one_that_is_2, topic camera THEN say the_canon_is_the_one_that-at-canon
+    support: 2
+    probability: 0.5
+    alternatives:
+      then_you_want_the_canon_it_3-at-canon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000119#14
+      - camera-shop-0-000319#3
+      - camera-shop-0-000706#17
   - rule: IF customer what_about_this_nikon THEN say this_is_the_nikon_it_is-at-nikon
     support: 9
     probability: 0.5
@@ -15229,13 +15530,14 @@ rules:
       - camera-shop-0-000071#7
       - camera-shop-0-000243#19
       - camera-shop-0-000371#7
-  - rule: IF customer okay_i_think_i_ll_buy_4, topic time THEN say excellent_choice_let_s_go_to-at-canon
+  - rule: IF customer okay_i_think_i_ll_buy_4, topic think THEN say excellent_choice_let_s_go_to-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000243#19
       - camera-shop-0-000608#4
+      - camera-shop-0-001912#10
   - rule: IF customer i_ll_thank_it_over THEN say no_problem_come_back_any_time-at-nikon
     support: 3
     probability: 0.375
@@ -15271,7 +15573,7 @@ rules:
       - camera-shop-0-000032#24
       - camera-shop-0-000082#5
       - camera-shop-0-000141#18
-  - rule: IF customer okay_thanks_for_the, topic ring THEN say great_thanks_for_your_time_have-at-nikon
+  - rule: IF customer okay_thanks_for_the, topic buy THEN say great_thanks_for_your_time_have-at-nikon
     support: 2
     probability: 0.3333
     alternatives:
@@ -15293,14 +15595,16 @@ rules:
       - camera-shop-0-000035#8
       - camera-shop-0-000055#5
       - camera-shop-0-000057#5
-  - rule: IF customer does_that_camera_have_preset_modes, topic three THEN say yes_it_is_full_of_preset_5-at-sony
+  - rule: IF customer does_that_camera_have_preset_modes, topic camera THEN say not_really_no-at-canon
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      yes_it_is_full_of_preset_5-at-sony: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000943#5
-      - camera-shop-0-001153#5
-      - camera-shop-0-001382#5
+      - camera-shop-0-000035#8
+      - camera-shop-0-000055#5
+      - camera-shop-0-000057#5
   - rule: IF customer thanks_able THEN say thank_you_for_coming-at-nikon
     support: 2
     probability: 1.0
@@ -15320,14 +15624,6 @@ rules:
       - camera-shop-0-000131#14
       - camera-shop-0-000134#7
       - camera-shop-0-000396#3
-  - rule: IF customer does_this_canon_a_come_in, topic else THEN say not_really_no-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000499#6
-      - camera-shop-0-000706#10
-      - camera-shop-0-000708#5
   - rule: IF customer and_does_this_have_high_iso THEN say not_really_no-at-nikon
     support: 3
     probability: 0.25
@@ -15340,13 +15636,31 @@ rules:
       - camera-shop-0-000013#7
       - camera-shop-0-000113#5
       - camera-shop-0-000249#14
-  - rule: IF customer and_does_this_have_high_iso, topic pink THEN say yes_it_is_great_at_high-at-canon
+  - rule: IF customer and_does_this_have_high_iso, topic camera THEN say no_it_is_not_great_at-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000249#14
+      - camera-shop-0-000719#16
+  - rule: IF customer and_does_this_have_high_iso, topic pink THEN say not_really_no-at-sony
+    support: 2
+    probability: 0.5
+    alternatives:
+      yes_it_is_great_at_high-at-canon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000113#5
       - camera-shop-0-001188#15
-      - camera-shop-0-001848#3
+      - camera-shop-0-001522#5
+  - rule: IF customer and_does_this_have_high_iso, topic think THEN say yes_it_is_great_at_high_3-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000542#11
+      - camera-shop-0-001390#8
+      - camera-shop-0-001684#5
   - rule: IF customer are_there_scene_modes_on_it THEN say no_unfortunately_this_one_is_not_7-at-canon
     support: 3
     probability: 0.2308
@@ -15359,7 +15673,7 @@ rules:
       - camera-shop-0-000012#23
       - camera-shop-0-000116#4
       - camera-shop-0-000144#1
-  - rule: IF customer are_there_scene_modes_on_it, topic else THEN say anything_else_i_can_help_with-at-sony
+  - rule: IF customer are_there_scene_modes_on_it, topic huh THEN say anything_else_i_can_help_with-at-sony
     support: 2
     probability: 0.5
     alternatives:
@@ -15367,8 +15681,16 @@ rules:
     source: compiled
     evidence:
       - camera-shop-0-000245#7
-      - camera-shop-0-000590#5
+      - camera-shop-0-000650#12
       - camera-shop-0-000773#7
+  - rule: IF customer are_there_scene_modes_on_it, topic think THEN say no_it_is_not_full_of_2-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000012#23
+      - camera-shop-0-001425#5
+      - camera-shop-0-001733#13
   - rule: IF customer what_about_the_nikon_coolpix THEN say this_is_the_nikon_it_is-at-nikon
     support: 8
     probability: 0.5
@@ -15435,14 +15757,22 @@ rules:
       - camera-shop-0-000103#7
       - camera-shop-0-000260#11
       - camera-shop-0-000633#3
-  - rule: IF customer is_there_something_available_in_pink, topic three THEN say the_nikon_is_the_one_that-at-nikon
+  - rule: IF customer is_there_something_available_in_pink, topic camera THEN say the_nikon_is_the_one_that-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000633#3
-      - camera-shop-0-001320#3
+      - camera-shop-0-000656#10
       - camera-shop-0-001750#3
+  - rule: IF customer is_there_something_available_in_pink, topic pink THEN say the_nikon_is_the_one_that-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001194#6
+      - camera-shop-0-001320#3
+      - camera-shop-0-001694#4
   - rule: IF customer how_heavy_is_this THEN say it_is_very_light-at-nikon
     support: 4
     probability: 0.25
@@ -15455,14 +15785,6 @@ rules:
       - camera-shop-0-000237#11
       - camera-shop-0-000278#7
       - camera-shop-0-000304#11
-  - rule: IF customer how_heavy_is_this, topic time THEN say no_it_is_not_very_light-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000489#11
-      - camera-shop-0-000919#13
-      - camera-shop-0-001378#7
   - rule: IF customer how_heavy_is_this, topic popular THEN say no_unfortunately_this_one_is_not_20-at-canon
     support: 2
     probability: 1.0
@@ -15481,14 +15803,21 @@ rules:
       - camera-shop-0-000038#11
       - camera-shop-0-000157#12
       - camera-shop-0-000208#14
-  - rule: IF customer is_that_one_light, topic else THEN say yeah_this_one_is_very_light-at-nikon
+  - rule: IF customer is_that_one_light, topic huh THEN say yeah_this_one_is_very_light-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000157#12
-      - camera-shop-0-000208#14
       - camera-shop-0-000360#13
+      - camera-shop-0-000470#6
+  - rule: IF customer is_that_one_light, topic think THEN say no_unfortunately_this_one_is_not_20-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000558#7
+      - camera-shop-0-001357#9
   - rule: IF customer is_this_light THEN say it_is_very_light-at-nikon
     support: 2
     probability: 0.3333
@@ -15500,6 +15829,14 @@ rules:
       - camera-shop-0-000017#1
       - camera-shop-0-000207#8
       - camera-shop-0-000312#2
+  - rule: IF customer is_this_light, topic camera THEN say yeah_this_one_is_very_light-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000017#1
+      - camera-shop-0-000312#2
+      - camera-shop-0-000459#4
   - rule: IF customer does_that_one_have_high_iso THEN say yes_it_is_great_at_high-at-canon
     support: 4
     probability: 0.5
@@ -15511,14 +15848,13 @@ rules:
       - camera-shop-0-000010#11
       - camera-shop-0-000012#7
       - camera-shop-0-000112#14
-  - rule: IF customer does_that_one_have_high_iso, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer does_that_one_have_high_iso, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000010#11
-      - camera-shop-0-000112#14
-      - camera-shop-0-000169#10
+      - camera-shop-0-001191#12
   - rule: IF customer um_does_this_camera_have_full THEN say it_is_fully_manual_if_you-at-canon
     support: 3
     probability: 0.3333
@@ -15531,14 +15867,16 @@ rules:
       - camera-shop-0-000005#11
       - camera-shop-0-000091#6
       - camera-shop-0-000501#9
-  - rule: IF customer um_does_this_camera_have_full, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer um_does_this_camera_have_full, topic huh THEN say not_really_no-at-nikon
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      yeah_this_one_is_fully_manual-at-sony: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000005#11
       - camera-shop-0-000091#6
-      - camera-shop-0-001313#3
+      - camera-shop-0-001051#8
   - rule: IF customer does_the_canon_eos_come_in THEN say not_really_no-at-canon
     support: 9
     probability: 0.6923
@@ -15550,6 +15888,13 @@ rules:
       - camera-shop-0-000288#4
       - camera-shop-0-000319#2
       - camera-shop-0-000438#5
+  - rule: IF customer does_the_canon_eos_come_in, topic think THEN say no_unfortunately_this_one_is_not_14-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000920#10
+      - camera-shop-0-001942#6
   - rule: IF customer does_it_have_retouch_effects THEN say no_it_is_not_equipped_with-at-canon
     support: 3
     probability: 0.3
@@ -15562,6 +15907,13 @@ rules:
       - camera-shop-0-000052#12
       - camera-shop-0-000087#6
       - camera-shop-0-000188#9
+  - rule: IF customer does_it_have_retouch_effects, topic buy THEN say no_unfortunately_this_one_is_not_4-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000087#6
+      - camera-shop-0-000695#18
   - rule: IF customer what_about_the_eos THEN say the_canon_is_one_of_our-at-canon
     support: 5
     probability: 0.5
@@ -15605,6 +15957,14 @@ rules:
       - camera-shop-0-000083#9
       - camera-shop-0-000174#9
       - camera-shop-0-000219#9
+  - rule: IF customer um_how_is_the_iso_on, topic huh THEN say not_really_no-at-nikon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000174#9
+      - camera-shop-0-000804#4
+      - camera-shop-0-000938#2
   - rule: IF customer how_much_is_it THEN say it_is_quite_cheap-at-nikon
     support: 3
     probability: 0.3333
@@ -15627,14 +15987,6 @@ rules:
       - camera-shop-0-000082#3
       - camera-shop-0-000415#9
       - camera-shop-0-000459#8
-  - rule: IF customer is_this_a_dslr, topic else THEN say not_really_no-at-nikon
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000459#8
-      - camera-shop-0-000918#9
-      - camera-shop-0-001326#12
   - rule: IF customer and_does_it_have_high_iso THEN say no_it_is_not_great_at-at-sony
     support: 3
     probability: 0.2727
@@ -15647,13 +15999,16 @@ rules:
       - camera-shop-0-000133#11
       - camera-shop-0-000137#10
       - camera-shop-0-000164#3
-  - rule: IF customer and_does_it_have_high_iso, topic three THEN say no_unfortunately_this_one_is_not_3-at-sony
+  - rule: IF customer and_does_it_have_high_iso, topic camera THEN say no_unfortunately_this_one_is_not_3-at-nikon
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      no_unfortunately_this_one_is_not_3-at-sony: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000656#8
-      - camera-shop-0-001227#4
+      - camera-shop-0-000133#11
+      - camera-shop-0-000237#8
+      - camera-shop-0-000405#10
   - rule: IF customer um_does_that_camera_have_full THEN say it_is_fully_manual_if_you-at-sony
     support: 3
     probability: 0.25
@@ -15666,14 +16021,14 @@ rules:
       - camera-shop-0-000226#3
       - camera-shop-0-000240#5
       - camera-shop-0-000397#7
-  - rule: IF customer um_does_that_camera_have_full, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer um_does_that_camera_have_full, topic huh THEN say not_really_no-at-nikon
     support: 3
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000240#5
+      - camera-shop-0-000397#7
       - camera-shop-0-000411#10
-      - camera-shop-0-000746#13
   - rule: IF customer i_ll_take_the_eos THEN say excellent_choice_let_s_go_to-at-canon
     support: 5
     probability: 0.3333
@@ -15697,14 +16052,14 @@ rules:
       - camera-shop-0-000183#17
       - camera-shop-0-000314#10
       - camera-shop-0-000339#6
-  - rule: IF customer can_this_do_beauty_retouching, topic three THEN say not_really_no-at-canon
+  - rule: IF customer can_this_do_beauty_retouching, topic camera THEN say not_really_no-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000663#4
+      - camera-shop-0-000820#10
       - camera-shop-0-001214#7
-      - camera-shop-0-001312#20
   - rule: IF customer can_this_do_beauty_retouching, topic most THEN say yeah_this_one_is_equipped_with_2-at-nikon
     support: 2
     probability: 1.0
@@ -15737,22 +16092,22 @@ rules:
       - camera-shop-0-000119#7
       - camera-shop-0-000210#8
       - camera-shop-0-000244#8
-  - rule: IF customer does_this_have_retouch_effects, topic three THEN say not_really_no-at-canon
-    support: 2
+  - rule: IF customer does_this_have_retouch_effects, topic buy THEN say no_unfortunately_this_one_is_not_4-at-sony
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000294#4
-      - camera-shop-0-000833#5
-      - camera-shop-0-000933#6
-  - rule: IF customer does_this_have_retouch_effects, topic pink THEN say no_unfortunately_this_one_is_not_4-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000709#15
-      - camera-shop-0-000968#12
       - camera-shop-0-001189#8
+      - camera-shop-0-001361#4
+      - camera-shop-0-001485#6
+  - rule: IF customer does_this_have_retouch_effects, topic camera THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000210#8
+      - camera-shop-0-000294#4
+      - camera-shop-0-000352#6
   - rule: IF customer do_you_have_one_that_is_3 THEN say the_canon_is_the_one_that-at-canon
     support: 4
     probability: 0.3333
@@ -15765,6 +16120,14 @@ rules:
       - camera-shop-0-000197#9
       - camera-shop-0-000231#4
       - camera-shop-0-000322#10
+  - rule: IF customer do_you_have_one_that_is_3, topic camera THEN say the_nikon_is_the_one_that_2-at-nikon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000520#10
+      - camera-shop-0-000744#6
+      - camera-shop-0-000782#9
   - rule: IF customer what_about_the_nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 7
     probability: 0.4667
@@ -15810,14 +16173,6 @@ rules:
       - camera-shop-0-000056#5
       - camera-shop-0-000360#4
       - camera-shop-0-000625#21
-  - rule: IF customer is_that_camera_a_point_and, topic pink THEN say no_unfortunately_this_one_is_not-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-001338#28
-      - camera-shop-0-001415#6
-      - camera-shop-0-001615#15
   - rule: IF customer high THEN say hi_are_you_looking_for_anything-at-middle
     support: 3
     probability: 0.6
@@ -15851,22 +16206,29 @@ rules:
       - camera-shop-0-000089#4
       - camera-shop-0-000124#7
       - camera-shop-0-000428#11
-  - rule: IF customer how_is_the_iso_on_that, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer how_is_the_iso_on_that, topic camera THEN say no_it_is_not_great_at-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000124#7
+      - camera-shop-0-000428#11
+      - camera-shop-0-001066#10
+  - rule: IF customer how_is_the_iso_on_that, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000089#4
-      - camera-shop-0-001066#10
       - camera-shop-0-001182#10
+      - camera-shop-0-001959#12
   - rule: IF customer how_is_the_iso_on_that, topic pink THEN say yes_it_is_great_at_high-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000799#8
       - camera-shop-0-000956#4
-      - camera-shop-0-001284#5
+      - camera-shop-0-001453#11
   - rule: IF customer and_is_that_one_easy_to THEN say no_unfortunately_this_one_is_not-at-sony
     support: 3
     probability: 0.3333
@@ -15890,6 +16252,14 @@ rules:
       - camera-shop-0-000062#13
       - camera-shop-0-000281#5
       - camera-shop-0-000325#9
+  - rule: IF customer are_there_scene_modes_on_this_2, topic think THEN say yes_it_is_full_of_preset-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000671#10
+      - camera-shop-0-001205#9
+      - camera-shop-0-001550#7
   - rule: IF customer and_are_there_art_filters_on_2 THEN say it_is_full_of_artistic_modes-at-sony
     support: 6
     probability: 0.6667
@@ -15912,6 +16282,14 @@ rules:
       - camera-shop-0-000051#4
       - camera-shop-0-000367#8
       - camera-shop-0-000711#4
+  - rule: IF customer um_does_this_canon_have_full, topic think THEN say yes_it_is_fully_manual_if-at-canon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000367#8
+      - camera-shop-0-001282#16
+      - camera-shop-0-001630#3
   - rule: IF customer i_ll_take_this_nikon THEN say excellent_choice_let_s_go_to-at-nikon
     support: 7
     probability: 0.4375
@@ -15945,14 +16323,20 @@ rules:
       - camera-shop-0-000013#12
       - camera-shop-0-000052#11
       - camera-shop-0-000069#11
-  - rule: IF customer um_does_the_alpha_come_in, topic three THEN say not_really_no-at-sony
+  - rule: IF customer um_does_the_alpha_come_in, topic camera THEN say yeah_this_one_is_available_in-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000052#11
-      - camera-shop-0-000671#3
+      - camera-shop-0-000558#10
+      - camera-shop-0-001320#2
+  - rule: IF customer um_does_the_alpha_come_in, topic think THEN say not_really_no-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
       - camera-shop-0-001065#4
+      - camera-shop-0-001602#7
   - rule: IF customer does_the_nikon_coolpix_come_in THEN say yes_it_is_available_in_purple-at-nikon
     support: 4
     probability: 0.6667
@@ -15963,16 +16347,14 @@ rules:
       - camera-shop-0-000028#3
       - camera-shop-0-000054#6
       - camera-shop-0-000060#19
-  - rule: IF customer does_the_nikon_coolpix_come_in, topic three THEN say no_it_is_not_available_in_3-at-nikon
+  - rule: IF customer does_the_nikon_coolpix_come_in, topic camera THEN say no_it_is_not_available_in_3-at-nikon
     support: 2
-    probability: 0.5
-    alternatives:
-      yes_it_is_available_in_purple-at-nikon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000028#3
       - camera-shop-0-000467#4
       - camera-shop-0-000594#6
+      - camera-shop-0-000923#3
   - rule: IF customer um_does_this_canon_come_in THEN say no_it_is_not_available_in_3-at-canon
     support: 2
     probability: 1.0
@@ -16003,24 +16385,14 @@ rules:
       - camera-shop-0-000122#11
       - camera-shop-0-000279#7
       - camera-shop-0-000437#9
-  - rule: IF customer and_can_this_sony_do_beauty, topic three THEN say no_unfortunately_this_one_is_not_4-at-sony
-    support: 3
-    probability: 0.6
-    alternatives:
-      no_it_is_not_equipped_with-at-sony: 0.4
-    source: compiled
-    evidence:
-      - camera-shop-0-000437#9
-      - camera-shop-0-000522#8
-      - camera-shop-0-000824#1
-  - rule: IF customer and_can_this_sony_do_beauty, topic else THEN say not_really_no-at-sony
-    support: 2
+  - rule: IF customer and_can_this_sony_do_beauty, topic buy THEN say no_unfortunately_this_one_is_not_4-at-sony
+    support: 5
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000122#11
-      - camera-shop-0-000985#10
-      - camera-shop-0-001883#7
+      - camera-shop-0-000522#8
+      - camera-shop-0-001681#4
+      - camera-shop-0-001758#3
   - rule: IF customer can_this_camera_do_long_exposure THEN say yes_it_is_able_to_do-at-canon
     support: 3
     probability: 0.3
@@ -16033,22 +16405,29 @@ rules:
       - camera-shop-0-000133#3
       - camera-shop-0-000156#6
       - camera-shop-0-000159#5
-  - rule: IF customer can_this_camera_do_long_exposure, topic three THEN say yes_it_is_able_to_do_3-at-canon
-    support: 2
+  - rule: IF customer can_this_camera_do_long_exposure, topic camera THEN say yes_it_is_able_to_do_3-at-canon
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000156#6
       - camera-shop-0-000159#5
-      - camera-shop-0-000203#3
-  - rule: IF customer can_this_camera_do_long_exposure, topic else THEN say not_really_no-at-nikon
+      - camera-shop-0-000430#10
+  - rule: IF customer can_this_camera_do_long_exposure, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000133#3
-      - camera-shop-0-000617#11
       - camera-shop-0-001462#5
+      - camera-shop-0-001979#16
+  - rule: IF customer can_this_camera_do_long_exposure, topic think THEN say yes_it_is_able_to_do_2-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000203#3
+      - camera-shop-0-001208#5
   - rule: IF customer tell_me_about_the_nikon_coolpix THEN say this_is_the_nikon_it_is-at-nikon
     support: 6
     probability: 0.5455
@@ -16100,6 +16479,14 @@ rules:
       - camera-shop-0-000024#10
       - camera-shop-0-000088#8
       - camera-shop-0-000137#9
+  - rule: IF customer does_this_weigh_a_lot, topic think THEN say it_is_quite_heavy-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000137#9
+      - camera-shop-0-000457#3
+      - camera-shop-0-001081#8
   - rule: IF customer how_is_the_iso_on_this_2 THEN say yes_it_is_great_at_high-at-canon
     support: 5
     probability: 0.4545
@@ -16124,14 +16511,6 @@ rules:
       - camera-shop-0-000036#8
       - camera-shop-0-000200#7
       - camera-shop-0-000648#8
-  - rule: IF customer is_it_pricey, topic else THEN say not_really_no-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000036#8
-      - camera-shop-0-000695#16
-      - camera-shop-0-001338#11
   - rule: IF customer does_this_have_bulb_mode THEN say no_unfortunately_this_one_is_not_11-at-nikon
     support: 5
     probability: 0.3846
@@ -16144,14 +16523,16 @@ rules:
       - camera-shop-0-000010#12
       - camera-shop-0-000035#6
       - camera-shop-0-000079#5
-  - rule: IF customer does_this_have_bulb_mode, topic time THEN say it_is_equipped_with_a_bulb-at-canon
-    support: 2
-    probability: 1.0
+  - rule: IF customer does_this_have_bulb_mode, topic think THEN say yeah_this_one_is_equipped_with_3-at-canon
+    support: 4
+    probability: 0.6667
+    alternatives:
+      it_is_equipped_with_a_bulb-at-canon: 0.3333
     source: compiled
     evidence:
+      - camera-shop-0-000035#6
       - camera-shop-0-000079#5
       - camera-shop-0-000864#12
-      - camera-shop-0-001296#11
   - rule: IF customer um_does_this_long_have_modes THEN say no_unfortunately_this_one_is_not_5-at-canon
     support: 2
     probability: 1.0
@@ -16170,14 +16551,14 @@ rules:
       - camera-shop-0-000063#7
       - camera-shop-0-000206#10
       - camera-shop-0-000312#7
-  - rule: IF customer does_that_one_have_a_full, topic three THEN say no_it_is_not_a_full-at-sony
+  - rule: IF customer does_that_one_have_a_full, topic camera THEN say no_it_is_not_a_full-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000312#7
+      - camera-shop-0-000206#10
       - camera-shop-0-000374#6
-      - camera-shop-0-000922#4
+      - camera-shop-0-000621#6
   - rule: IF customer does_it_have_a_full_frame THEN say it_is_a_full_frame_camera-at-canon
     support: 4
     probability: 0.3333
@@ -16190,12 +16571,9 @@ rules:
       - camera-shop-0-000126#5
       - camera-shop-0-000139#4
       - camera-shop-0-000144#9
-  - rule: IF customer does_it_have_a_full_frame, topic else THEN say no_unfortunately_this_one_is_not_2-at-sony
-    support: 3
-    probability: 0.4286
-    alternatives:
-      it_is_a_full_frame_camera-at-canon: 0.2857
-      not_really_no-at-nikon: 0.2857
+  - rule: IF customer does_it_have_a_full_frame, topic huh THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000144#9
@@ -16212,14 +16590,14 @@ rules:
       - camera-shop-0-000139#8
       - camera-shop-0-000206#12
       - camera-shop-0-000353#7
-  - rule: IF customer and_can_i_control_everything_manually_3, topic popular THEN say yes_it_is_fully_manual_if_3-at-canon
+  - rule: IF customer and_can_i_control_everything_manually_3, topic camera THEN say yes_it_is_fully_manual_if_3-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-001618#5
-      - camera-shop-0-001677#7
-      - camera-shop-0-001839#14
+      - camera-shop-0-000139#8
+      - camera-shop-0-000519#5
+      - camera-shop-0-000741#4
   - rule: IF customer can_this_camera_do_beauty_retouching THEN say it_is_equipped_with_glamour_retouch-at-nikon
     support: 4
     probability: 0.4444
@@ -16243,6 +16621,13 @@ rules:
       - camera-shop-0-000013#20
       - camera-shop-0-000036#7
       - camera-shop-0-000144#10
+  - rule: IF customer can_it_do_beauty_retouching, topic think THEN say not_really_no-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001578#23
+      - camera-shop-0-001995#3
   - rule: IF customer does_this_one_have_retouch_effects THEN say no_it_is_not_equipped_with-at-canon
     support: 2
     probability: 0.5
@@ -16253,12 +16638,11 @@ rules:
       - camera-shop-0-000088#5
       - camera-shop-0-000519#4
       - camera-shop-0-000650#8
-  - rule: IF customer does_this_one_have_retouch_effects, topic pink THEN say no_unfortunately_this_one_is_not_4-at-sony
+  - rule: IF customer does_this_one_have_retouch_effects, topic buy THEN say no_unfortunately_this_one_is_not_4-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000088#5
       - camera-shop-0-000929#11
       - camera-shop-0-001114#9
   - rule: IF customer can_i_get_this_in_red THEN say it_is_available_in_red-at-nikon
@@ -16310,7 +16694,7 @@ rules:
       - camera-shop-0-000005#9
       - camera-shop-0-000176#11
       - camera-shop-0-000352#3
-  - rule: IF customer um_can_that_one_do_long, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer um_can_that_one_do_long, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
@@ -16318,6 +16702,13 @@ rules:
       - camera-shop-0-000005#9
       - camera-shop-0-000176#11
       - camera-shop-0-000352#3
+  - rule: IF customer um_can_that_one_do_long, topic think THEN say yes_it_is_able_to_do_2-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000812#13
+      - camera-shop-0-001142#6
   - rule: IF customer what_about_this_canon THEN say let_me_introduce_the_canon-at-canon
     support: 6
     probability: 0.375
@@ -16407,14 +16798,17 @@ rules:
       - camera-shop-0-000339#9
       - camera-shop-0-000342#13
       - camera-shop-0-000626#3
-  - rule: IF customer um_does_this_camera_have_artistic, topic most THEN say no_it_is_not_full_of-at-nikon
-    support: 2
-    probability: 1.0
+  - rule: IF customer um_does_this_camera_have_artistic, topic camera THEN say no_it_is_not_full_of-at-nikon
+    support: 3
+    probability: 0.3333
+    alternatives:
+      no_unfortunately_this_one_is_not_5-at-canon: 0.3333
+      not_really_no-at-canon: 0.3333
     source: compiled
     evidence:
-      - camera-shop-0-001061#6
-      - camera-shop-0-001625#9
-      - camera-shop-0-001640#8
+      - camera-shop-0-000339#9
+      - camera-shop-0-000342#13
+      - camera-shop-0-000626#3
   - rule: IF customer um_is_the_alpha_light THEN say it_is_very_light-at-sony
     support: 4
     probability: 0.3333
@@ -16427,6 +16821,14 @@ rules:
       - camera-shop-0-000032#17
       - camera-shop-0-000047#3
       - camera-shop-0-000052#6
+  - rule: IF customer um_is_the_alpha_light, topic think THEN say yes_it_is_very_light_which-at-sony
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000824#8
+      - camera-shop-0-000890#11
+      - camera-shop-0-001802#6
   - rule: IF customer there THEN say welcome_how_can_i_help-at-middle
     support: 6
     probability: 0.4
@@ -16439,13 +16841,6 @@ rules:
       - camera-shop-0-000161#1
       - camera-shop-0-000307#1
       - camera-shop-0-000379#13
-  - rule: IF customer there, topic time THEN say have_a_nice_day-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000379#13
-      - camera-shop-0-000737#10
   - rule: IF customer is_this_heavy THEN say yeah_this_one_is_quite_heavy-at-canon
     support: 2
     probability: 1.0
@@ -16464,14 +16859,14 @@ rules:
       - camera-shop-0-000023#5
       - camera-shop-0-000035#7
       - camera-shop-0-000139#2
-  - rule: IF customer and_how_heavy_is_the_canon, topic three THEN say no_unfortunately_this_one_is_not_20-at-canon
+  - rule: IF customer and_how_heavy_is_the_canon, topic camera THEN say no_unfortunately_this_one_is_not_20-at-canon
     support: 3
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000139#2
       - camera-shop-0-000227#4
-      - camera-shop-0-000310#4
+      - camera-shop-0-000397#2
   - rule: IF customer um_how_many_autofocus_points_does THEN say not_really_no-at-canon
     support: 4
     probability: 0.5714
@@ -16482,14 +16877,6 @@ rules:
       - camera-shop-0-000188#8
       - camera-shop-0-000230#3
       - camera-shop-0-000314#6
-  - rule: IF customer um_how_many_autofocus_points_does, topic else THEN say no_unfortunately_this_one_is_not_15-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000314#6
-      - camera-shop-0-000342#9
-      - camera-shop-0-001337#5
   - rule: IF customer um_how_many_autofocus_points_does_2 THEN say yeah_this_one_is_equipped_with-at-nikon
     support: 3
     probability: 0.25
@@ -16502,12 +16889,23 @@ rules:
       - camera-shop-0-000174#4
       - camera-shop-0-000304#22
       - camera-shop-0-000430#6
+  - rule: IF customer um_how_many_autofocus_points_does_2, topic huh THEN say yes_it_is_equipped_with_many-at-nikon
+    support: 3
+    probability: 0.6
+    alternatives:
+      yes_it_is_equipped_with_many-at-canon: 0.4
+    source: compiled
+    evidence:
+      - camera-shop-0-000304#22
+      - camera-shop-0-000430#6
+      - camera-shop-0-000604#12
   - rule: IF customer um_how_many_autofocus_points_does_2, topic pink THEN say yes_it_is_equipped_with_many-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000174#4
+      - camera-shop-0-000706#2
       - camera-shop-0-000844#4
   - rule: IF customer how_good_is_the_autofocus_on_3 THEN say yes_it_is_equipped_with_many-at-nikon
     support: 4
@@ -16519,6 +16917,14 @@ rules:
       - camera-shop-0-000086#5
       - camera-shop-0-000411#7
       - camera-shop-0-000419#9
+  - rule: IF customer how_good_is_the_autofocus_on_3, topic camera THEN say no_it_is_not_equipped_with_2-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000425#11
+      - camera-shop-0-001209#3
+      - camera-shop-0-001278#11
   - rule: IF customer and_how_good_is_the_autofocus_2 THEN say no_it_is_not_equipped_with_2-at-canon
     support: 3
     probability: 0.375
@@ -16530,12 +16936,11 @@ rules:
       - camera-shop-0-000127#14
       - camera-shop-0-000229#4
       - camera-shop-0-000317#10
-  - rule: IF customer and_how_good_is_the_autofocus_2, topic else THEN say yes_it_is_equipped_with_many-at-nikon
+  - rule: IF customer and_how_good_is_the_autofocus_2, topic huh THEN say yes_it_is_equipped_with_many-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000692#12
       - camera-shop-0-001648#6
       - camera-shop-0-001841#7
   - rule: IF customer how_much_is_that_camera THEN say it_is_quite_cheap-at-nikon
@@ -16550,14 +16955,6 @@ rules:
       - camera-shop-0-000089#5
       - camera-shop-0-000129#6
       - camera-shop-0-000149#5
-  - rule: IF customer how_much_is_that_camera, topic popular THEN say no_unfortunately_this_one_is_not_21-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000149#5
-      - camera-shop-0-000351#3
-      - camera-shop-0-001071#8
   - rule: IF customer is_this_camera_easy_to_just THEN say yeah_this_one_is_a_point-at-nikon
     support: 4
     probability: 0.5
@@ -16569,14 +16966,6 @@ rules:
       - camera-shop-0-000217#4
       - camera-shop-0-000246#5
       - camera-shop-0-000314#12
-  - rule: IF customer is_this_camera_easy_to_just, topic three THEN say not_really_no-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000394#10
-      - camera-shop-0-000577#8
-      - camera-shop-0-000783#8
   - rule: IF customer and_is_it_easy_to_just THEN say not_really_no-at-canon
     support: 3
     probability: 0.6
@@ -16598,11 +16987,12 @@ rules:
       - camera-shop-0-000098#4
       - camera-shop-0-000372#3
       - camera-shop-0-000466#9
-  - rule: IF customer um_is_this_canon_a_point, topic three THEN say no_it_is_not_a_point-at-canon
+  - rule: IF customer um_is_this_canon_a_point, topic camera THEN say no_it_is_not_a_point-at-canon
     support: 2
-    probability: 0.5
+    probability: 0.3333
     alternatives:
-      not_really_no-at-canon: 0.5
+      no_unfortunately_this_one_is_not-at-canon: 0.3333
+      not_really_no-at-canon: 0.3333
     source: compiled
     evidence:
       - camera-shop-0-000372#3
@@ -16619,14 +17009,6 @@ rules:
       - camera-shop-0-000023#13
       - camera-shop-0-000113#19
       - camera-shop-0-000141#5
-  - rule: IF customer and_is_this_a_proper_dslr, topic else THEN say not_really_no-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000023#13
-      - camera-shop-0-000183#6
-      - camera-shop-0-000474#7
   - rule: IF customer and_does_this_camera_have_high THEN say no_unfortunately_this_one_is_not_3-at-nikon
     support: 4
     probability: 0.4444
@@ -16658,14 +17040,17 @@ rules:
       - camera-shop-0-000087#3
       - camera-shop-0-000394#14
       - camera-shop-0-000507#8
-  - rule: IF customer are_there_art_filters_on_that, topic else THEN say no_it_is_not_full_of-at-nikon
+  - rule: IF customer are_there_art_filters_on_that, topic camera THEN say no_it_is_not_full_of-at-nikon
     support: 2
-    probability: 1.0
+    probability: 0.3333
+    alternatives:
+      no_unfortunately_this_one_is_not_5-at-nikon: 0.3333
+      not_really_no-at-canon: 0.3333
     source: compiled
     evidence:
       - camera-shop-0-000507#8
-      - camera-shop-0-000918#7
-      - camera-shop-0-000960#9
+      - camera-shop-0-000509#3
+      - camera-shop-0-000805#10
   - rule: IF customer does_this_camera_have_a_full THEN say it_is_a_full_frame_camera-at-canon
     support: 2
     probability: 0.25
@@ -16713,7 +17098,7 @@ rules:
       - camera-shop-0-000129#4
       - camera-shop-0-000172#8
       - camera-shop-0-000183#7
-  - rule: IF customer does_this_come_in_different_colors, topic else THEN say yeah_this_one_is_available_in_4-at-nikon
+  - rule: IF customer does_this_come_in_different_colors, topic huh THEN say yeah_this_one_is_available_in_4-at-nikon
     support: 2
     probability: 1.0
     source: compiled
@@ -16732,6 +17117,14 @@ rules:
       - camera-shop-0-000011#11
       - camera-shop-0-000074#8
       - camera-shop-0-000279#10
+  - rule: IF customer can_i_take_long_exposure_shots, topic think THEN say yes_it_is_able_to_do_2-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000811#10
+      - camera-shop-0-001272#14
+      - camera-shop-0-001378#8
   - rule: IF customer can_this_camera_do_bulb_exposures THEN say it_is_equipped_with_a_bulb-at-canon
     support: 3
     probability: 0.3
@@ -16744,14 +17137,6 @@ rules:
       - camera-shop-0-000063#31
       - camera-shop-0-000095#4
       - camera-shop-0-000128#3
-  - rule: IF customer can_this_camera_do_bulb_exposures, topic else THEN say no_it_is_not_equipped_with_3-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000063#31
-      - camera-shop-0-000194#11
-      - camera-shop-0-000562#10
   - rule: IF customer what_about_the_sony_alpha THEN say let_me_introduce_the_sony-at-sony
     support: 6
     probability: 0.5
@@ -16808,22 +17193,14 @@ rules:
       - camera-shop-0-000025#4
       - camera-shop-0-000049#6
       - camera-shop-0-000484#6
-  - rule: IF customer okay_for_the_information, topic ring THEN say have_a_nice_day-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000484#6
-      - camera-shop-0-000590#9
-      - camera-shop-0-000998#11
-  - rule: IF customer okay_for_the_information, topic time THEN say thanks_for_stopping_by-at-canon
+  - rule: IF customer okay_for_the_information, topic think THEN say thanks_for_stopping_by-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000025#4
       - camera-shop-0-000539#7
-      - camera-shop-0-001173#11
+      - camera-shop-0-000998#11
   - rule: IF customer you_very_much THEN say thank_you_for_coming-at-nikon
     support: 3
     probability: 0.6
@@ -16844,14 +17221,14 @@ rules:
       - camera-shop-0-000012#21
       - camera-shop-0-000077#3
       - camera-shop-0-000335#4
-  - rule: IF customer does_this_camera_weigh_a_lot, topic time THEN say yeah_this_one_is_quite_heavy-at-canon
-    support: 3
+  - rule: IF customer does_this_camera_weigh_a_lot, topic pink THEN say yeah_this_one_is_quite_heavy-at-canon
+    support: 4
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000695#5
       - camera-shop-0-001273#7
-      - camera-shop-0-001471#6
+      - camera-shop-0-001307#4
   - rule: IF customer is_there_a_white_version_of_2 THEN say no_it_is_not_available_in_3-at-nikon
     support: 3
     probability: 0.2727
@@ -16864,16 +17241,21 @@ rules:
       - camera-shop-0-000146#3
       - camera-shop-0-000253#4
       - camera-shop-0-000305#11
-  - rule: IF customer is_there_a_white_version_of_2, topic else THEN say no_unfortunately_this_one_is_not_13-at-nikon
+  - rule: IF customer is_there_a_white_version_of_2, topic huh THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-nikon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000305#11
       - camera-shop-0-000322#4
+      - camera-shop-0-001360#13
+  - rule: IF customer is_there_a_white_version_of_2, topic think THEN say no_unfortunately_this_one_is_not_13-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
       - camera-shop-0-000597#6
+      - camera-shop-0-000863#11
   - rule: IF customer i_ll_pink_it_over THEN say no_problem_come_back_any_time-at-nikon
     support: 3
     probability: 0.4286
@@ -16885,6 +17267,14 @@ rules:
       - camera-shop-0-000099#6
       - camera-shop-0-000189#3
       - camera-shop-0-000292#10
+  - rule: IF customer i_ll_pink_it_over, topic camera THEN say good_afternoon_how_can_i_help-at-middle
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000508#1
+      - camera-shop-0-000996#1
+      - camera-shop-0-001036#1
   - rule: IF customer and_how_heavy_is_this THEN say no_it_is_not_very_light-at-canon
     support: 5
     probability: 1.0
@@ -16905,13 +17295,29 @@ rules:
       - camera-shop-0-000145#5
       - camera-shop-0-000171#12
       - camera-shop-0-000223#5
+  - rule: IF customer how_many_autofocus_points_does_it, topic camera THEN say no_unfortunately_this_one_is_not_15-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000305#9
+      - camera-shop-0-000525#9
+  - rule: IF customer how_many_autofocus_points_does_it, topic huh THEN say yes_it_is_equipped_with_many-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000882#7
+      - camera-shop-0-001468#9
+      - camera-shop-0-001479#11
   - rule: IF customer how_many_autofocus_points_does_it, topic pink THEN say yes_it_is_equipped_with_many-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000145#5
       - camera-shop-0-000223#5
-      - camera-shop-0-001153#11
+      - camera-shop-0-000250#8
   - rule: IF customer is_this_one_pricey THEN say not_really_no-at-nikon
     support: 4
     probability: 0.5
@@ -16946,6 +17352,14 @@ rules:
       - camera-shop-0-000333#4
       - camera-shop-0-000558#2
       - camera-shop-0-000567#10
+  - rule: IF customer um_is_the_nikon_coolpix_a, topic think THEN say yes_it_is_a_point_and_2-at-nikon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000558#2
+      - camera-shop-0-001089#9
+      - camera-shop-0-001602#3
   - rule: IF customer is_this_one_a_proper_dslr THEN say no_unfortunately_this_one_is_not_6-at-nikon
     support: 3
     probability: 0.4286
@@ -16957,6 +17371,14 @@ rules:
       - camera-shop-0-000314#18
       - camera-shop-0-000722#6
       - camera-shop-0-000822#12
+  - rule: IF customer is_this_one_a_proper_dslr, topic huh THEN say it_is_a_dslr-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001081#7
+      - camera-shop-0-001357#12
+      - camera-shop-0-001415#21
   - rule: IF customer is_this_mirrorless THEN say no_it_is_not_a_mirrorless-at-canon
     support: 2
     probability: 1.0
@@ -16977,21 +17399,6 @@ rules:
       - camera-shop-0-000317#7
       - camera-shop-0-000350#4
       - camera-shop-0-000886#12
-  - rule: IF customer does_that_camera_have_bulb_mode, topic else THEN say no_it_is_not_equipped_with_3-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000886#12
-      - camera-shop-0-000991#5
-      - camera-shop-0-001272#6
-  - rule: IF customer does_that_camera_have_bulb_mode, topic pink THEN say not_really_no-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000909#10
-      - camera-shop-0-001352#21
   - rule: IF customer does_that_one_have_artistic_modes THEN say yes_it_is_full_of_artistic_3-at-sony
     support: 2
     probability: 1.0
@@ -17011,16 +17418,14 @@ rules:
       - camera-shop-0-000139#14
       - camera-shop-0-000208#12
       - camera-shop-0-000322#7
-  - rule: IF customer does_it_have_artistic_modes, topic else THEN say no_it_is_not_full_of-at-nikon
+  - rule: IF customer does_it_have_artistic_modes, topic huh THEN say no_it_is_not_full_of-at-nikon
     support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-canon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000208#12
       - camera-shop-0-000322#7
-      - camera-shop-0-000562#11
+      - camera-shop-0-000799#6
+      - camera-shop-0-000819#9
   - rule: IF customer and_are_there_scene_modes_on_3 THEN say it_is_full_of_preset_modes-at-nikon
     support: 2
     probability: 0.25
@@ -17033,13 +17438,13 @@ rules:
       - camera-shop-0-000113#14
       - camera-shop-0-000180#4
       - camera-shop-0-000528#4
-  - rule: IF customer and_are_there_scene_modes_on_3, topic time THEN say not_really_no-at-canon
+  - rule: IF customer and_are_there_scene_modes_on_3, topic think THEN say no_it_is_not_full_of_2-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000906#15
-      - camera-shop-0-001909#11
+      - camera-shop-0-000180#4
+      - camera-shop-0-001971#14
   - rule: IF customer um_is_this_full_frame THEN say it_is_a_full_frame_camera-at-canon
     support: 4
     probability: 0.6667
@@ -17050,14 +17455,14 @@ rules:
       - camera-shop-0-000008#10
       - camera-shop-0-000163#6
       - camera-shop-0-000298#8
-  - rule: IF customer um_is_this_full_frame, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer um_is_this_full_frame, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000008#10
-      - camera-shop-0-000298#8
       - camera-shop-0-000845#16
+      - camera-shop-0-001699#4
   - rule: IF customer and_can_i_control_everything_manually_4 THEN say no_it_is_not_fully_manual-at-nikon
     support: 5
     probability: 0.625
@@ -17068,7 +17473,7 @@ rules:
       - camera-shop-0-000117#3
       - camera-shop-0-000394#18
       - camera-shop-0-000430#3
-  - rule: IF customer and_can_i_control_everything_manually_4, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer and_can_i_control_everything_manually_4, topic huh THEN say not_really_no-at-nikon
     support: 3
     probability: 1.0
     source: compiled
@@ -17109,7 +17514,7 @@ rules:
       - camera-shop-0-000200#2
       - camera-shop-0-000362#25
       - camera-shop-0-000693#8
-  - rule: IF customer does_the_nikon_come_in_red, topic three THEN say yes_it_is_available_in_black-at-nikon
+  - rule: IF customer does_the_nikon_come_in_red, topic camera THEN say yes_it_is_available_in_black-at-nikon
     support: 2
     probability: 1.0
     source: compiled
@@ -17117,6 +17522,14 @@ rules:
       - camera-shop-0-000200#2
       - camera-shop-0-001251#4
       - camera-shop-0-001392#2
+  - rule: IF customer does_the_nikon_come_in_red, topic think THEN say yes_it_is_available_in_purple-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001288#11
+      - camera-shop-0-001372#9
+      - camera-shop-0-001800#3
   - rule: IF customer um_does_this_nikon_come_in THEN say it_is_available_in_red-at-nikon
     support: 2
     probability: 0.1667
@@ -17129,7 +17542,15 @@ rules:
       - camera-shop-0-000041#8
       - camera-shop-0-000259#3
       - camera-shop-0-000302#2
-  - rule: IF customer um_does_this_nikon_come_in, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer um_does_this_nikon_come_in, topic camera THEN say yes_it_is_available_in_black-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000302#2
+      - camera-shop-0-000497#12
+      - camera-shop-0-001183#5
+  - rule: IF customer um_does_this_nikon_come_in, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
@@ -17163,11 +17584,20 @@ rules:
       - camera-shop-0-000008#11
       - camera-shop-0-000129#28
       - camera-shop-0-000133#10
+  - rule: IF customer um_can_that_camera_do_long, topic camera THEN say yes_it_is_able_to_do-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000129#28
+      - camera-shop-0-000133#10
+      - camera-shop-0-000182#16
   - rule: IF customer um_can_that_camera_do_long, topic pink THEN say yes_it_is_able_to_do-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000725#6
       - camera-shop-0-001566#6
       - camera-shop-0-001816#3
   - rule: IF customer can_it_do_long_exposure THEN say no_it_is_not_able_to-at-nikon
@@ -17187,8 +17617,9 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000845#12
       - camera-shop-0-000863#3
-      - camera-shop-0-001731#10
+      - camera-shop-0-001068#9
   - rule: IF customer tell_me_about_this_canon THEN say let_me_introduce_the_canon-at-canon
     support: 6
     probability: 0.4286
@@ -17233,14 +17664,6 @@ rules:
       - camera-shop-0-000024#18
       - camera-shop-0-000027#5
       - camera-shop-0-000218#8
-  - rule: IF customer than_bye, topic ring THEN say thank_you_for_coming-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000837#7
-      - camera-shop-0-001190#4
-      - camera-shop-0-001277#12
   - rule: IF customer on_hiking THEN say let_me_introduce_the_nikon-at-nikon
     support: 2
     probability: 0.5
@@ -17251,12 +17674,13 @@ rules:
       - camera-shop-0-000117#7
       - camera-shop-0-000586#1
       - camera-shop-0-000604#15
-  - rule: IF customer on_hiking, topic time THEN say thanks_for_stopping_by-at-canon
+  - rule: IF customer on_hiking, topic camera THEN say thanks_for_stopping_by-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000117#7
+      - camera-shop-0-000586#1
       - camera-shop-0-000604#15
   - rule: IF customer um_is_that_camera_heavy THEN say it_is_quite_heavy-at-canon
     support: 3
@@ -17296,14 +17720,21 @@ rules:
       - camera-shop-0-000014#7
       - camera-shop-0-000406#13
       - camera-shop-0-001154#8
-  - rule: IF customer um_is_this_camera_heavy, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer um_is_this_camera_heavy, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000406#13
-      - camera-shop-0-001154#8
-      - camera-shop-0-001279#13
+      - camera-shop-0-001376#7
+  - rule: IF customer um_is_this_camera_heavy, topic pink THEN say yeah_this_one_is_quite_heavy-at-canon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000014#7
+      - camera-shop-0-001712#8
+      - camera-shop-0-001735#6
   - rule: IF customer is_that_one_a_point_and THEN say not_really_no-at-canon
     support: 3
     probability: 0.4286
@@ -17345,6 +17776,14 @@ rules:
       - camera-shop-0-000362#12
       - camera-shop-0-000805#6
       - camera-shop-0-001036#23
+  - rule: IF customer and_is_it_one_of_those, topic camera THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000362#12
+      - camera-shop-0-000805#6
+      - camera-shop-0-001036#23
   - rule: IF customer um_is_this_camera_light THEN say it_is_very_light-at-sony
     support: 4
     probability: 0.3636
@@ -17357,13 +17796,13 @@ rules:
       - camera-shop-0-000005#10
       - camera-shop-0-000360#19
       - camera-shop-0-000433#7
-  - rule: IF customer um_is_this_camera_light, topic most THEN say it_is_very_light-at-nikon
+  - rule: IF customer um_is_this_camera_light, topic think THEN say yes_it_is_very_light_which-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000978#6
-      - camera-shop-0-001638#7
+      - camera-shop-0-000481#9
+      - camera-shop-0-001371#6
   - rule: IF customer is_it_light THEN say it_is_very_light-at-nikon
     support: 2
     probability: 0.3333
@@ -17375,14 +17814,14 @@ rules:
       - camera-shop-0-000548#5
       - camera-shop-0-000595#20
       - camera-shop-0-000746#6
-  - rule: IF customer is_it_light, topic three THEN say yes_it_is_very_light_which-at-nikon
+  - rule: IF customer is_it_light, topic camera THEN say yes_it_is_very_light_which-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000595#20
       - camera-shop-0-000814#3
       - camera-shop-0-000919#8
-      - camera-shop-0-001266#5
   - rule: IF customer are_there_scene_modes_on_the THEN say it_is_full_of_preset_modes-at-sony
     support: 2
     probability: 1.0
@@ -17403,7 +17842,7 @@ rules:
       - camera-shop-0-000086#3
       - camera-shop-0-000480#2
       - camera-shop-0-000496#7
-  - rule: IF customer are_there_scene_modes_on_the_2, topic else THEN say it_is_full_of_preset_modes-at-nikon
+  - rule: IF customer are_there_scene_modes_on_the_2, topic huh THEN say it_is_full_of_preset_modes-at-nikon
     support: 2
     probability: 1.0
     source: compiled
@@ -17428,14 +17867,6 @@ rules:
       - camera-shop-0-000079#3
       - camera-shop-0-000165#7
       - camera-shop-0-000268#15
-  - rule: IF customer are_there_scene_modes_on_the_3, topic time THEN say no_unfortunately_this_one_is_not_7-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000165#7
-      - camera-shop-0-000457#4
-      - camera-shop-0-000529#6
   - rule: IF customer um_is_this_one_full_frame THEN say no_unfortunately_this_one_is_not_2-at-nikon
     support: 3
     probability: 0.4286
@@ -17447,14 +17878,14 @@ rules:
       - camera-shop-0-000023#10
       - camera-shop-0-000113#4
       - camera-shop-0-000243#18
-  - rule: IF customer um_is_this_one_full_frame, topic time THEN say yeah_this_one_is_a_full_4-at-canon
+  - rule: IF customer um_is_this_one_full_frame, topic think THEN say yeah_this_one_is_a_full_4-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000482#9
+      - camera-shop-0-000920#7
       - camera-shop-0-001136#7
-      - camera-shop-0-001210#16
   - rule: IF customer um_is_it_full_frame THEN say not_really_no-at-sony
     support: 3
     probability: 0.6
@@ -17477,6 +17908,14 @@ rules:
       - camera-shop-0-000024#7
       - camera-shop-0-000113#6
       - camera-shop-0-000201#3
+  - rule: IF customer and_can_i_control_everything_manually_5, topic huh THEN say yeah_this_one_is_fully_manual-at-sony
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000024#7
+      - camera-shop-0-001852#3
+      - camera-shop-0-001876#2
   - rule: IF customer does_that_one_come_in_red THEN say it_is_available_in-at-nikon
     support: 2
     probability: 0.5
@@ -17487,14 +17926,14 @@ rules:
       - camera-shop-0-000546#4
       - camera-shop-0-000605#7
       - camera-shop-0-000680#2
-  - rule: IF customer does_that_one_come_in_red, topic three THEN say not_really_no-at-sony
+  - rule: IF customer does_that_one_come_in_red, topic camera THEN say not_really_no-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000546#4
+      - camera-shop-0-000605#7
       - camera-shop-0-000680#2
-      - camera-shop-0-001065#6
   - rule: IF customer um_does_that_one_come_in THEN say yeah_this_one_is_available_in-at-nikon
     support: 3
     probability: 0.6
@@ -17505,6 +17944,14 @@ rules:
       - camera-shop-0-000081#5
       - camera-shop-0-000122#14
       - camera-shop-0-000172#4
+  - rule: IF customer um_does_that_one_come_in, topic huh THEN say yeah_this_one_is_available_in-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000081#5
+      - camera-shop-0-000122#14
+      - camera-shop-0-001635#13
   - rule: IF customer does_it_come_in_red THEN say not_really_no-at-canon
     support: 2
     probability: 0.5
@@ -17535,14 +17982,6 @@ rules:
       - camera-shop-0-000060#20
       - camera-shop-0-000112#17
       - camera-shop-0-000297#8
-  - rule: IF customer can_i_get_that_one_in, topic three THEN say not_really_no-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-001373#7
-      - camera-shop-0-001556#5
-      - camera-shop-0-001643#4
   - rule: IF customer can_i_get_this_camera_in THEN say no_unfortunately_this_one_is_not_14-at-sony
     support: 3
     probability: 0.4286
@@ -17554,14 +17993,6 @@ rules:
       - camera-shop-0-000193#16
       - camera-shop-0-000394#3
       - camera-shop-0-000496#15
-  - rule: IF customer can_i_get_this_camera_in, topic time THEN say yes_it_is_available_in_black-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000193#16
-      - camera-shop-0-000976#4
-      - camera-shop-0-001060#9
   - rule: IF customer okay_i_think_i_ll_buy_8 THEN say great_i_ll_ring_you_up-at-canon
     support: 5
     probability: 0.4167
@@ -17594,6 +18025,14 @@ rules:
       - camera-shop-0-000035#9
       - camera-shop-0-000277#13
       - camera-shop-0-000520#12
+  - rule: IF customer can_i_get_this_one_in, topic camera THEN say yeah_this_one_is_available_in-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000035#9
+      - camera-shop-0-001526#6
+      - camera-shop-0-001820#15
   - rule: IF customer of_up_us_sports_excellent THEN say this_is_the_canon_it_is-at-canon
     support: 2
     probability: 1.0
@@ -17612,14 +18051,14 @@ rules:
       - camera-shop-0-000142#7
       - camera-shop-0-000345#6
       - camera-shop-0-000660#11
-  - rule: IF customer having_everyday, topic time THEN say thanks_for_stopping_by-at-sony
+  - rule: IF customer having_everyday, topic camera THEN say thanks_for_stopping_by-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000345#6
       - camera-shop-0-000660#11
-      - camera-shop-0-000902#8
-      - camera-shop-0-001028#4
+      - camera-shop-0-000724#4
   - rule: IF customer how_heavy_is_it THEN say no_unfortunately_this_one_is_not_20-at-canon
     support: 4
     probability: 0.6667
@@ -17640,7 +18079,7 @@ rules:
       - camera-shop-0-000335#5
       - camera-shop-0-000335#8
       - camera-shop-0-000546#6
-  - rule: IF customer how_many_autofocus_points_does_that, topic else THEN say yes_it_is_equipped_with_many-at-nikon
+  - rule: IF customer how_many_autofocus_points_does_that, topic huh THEN say yes_it_is_equipped_with_many-at-nikon
     support: 3
     probability: 1.0
     source: compiled
@@ -17659,6 +18098,14 @@ rules:
       - camera-shop-0-000140#4
       - camera-shop-0-000174#8
       - camera-shop-0-000271#5
+  - rule: IF customer how_many_autofocus_points_does_this_2, topic camera THEN say yes_it_is_equipped_with_many_3-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000140#4
+      - camera-shop-0-000331#10
+      - camera-shop-0-000705#8
   - rule: IF customer how_many_autofocus_points_does_this_2, topic pink THEN say yes_it_is_equipped_with_many-at-sony
     support: 2
     probability: 1.0
@@ -17685,14 +18132,14 @@ rules:
       - camera-shop-0-000346#2
       - camera-shop-0-000399#4
       - camera-shop-0-000483#2
-  - rule: IF customer is_the_sony_easy_to_just, topic else THEN say not_really_no-at-sony
+  - rule: IF customer is_the_sony_easy_to_just, topic camera THEN say no_unfortunately_this_one_is_not-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-001469#6
-      - camera-shop-0-001489#9
-      - camera-shop-0-001937#20
+      - camera-shop-0-000346#2
+      - camera-shop-0-000399#4
+      - camera-shop-0-000483#2
   - rule: IF customer and_is_this_canon_easy_to THEN say no_unfortunately_this_one_is_not-at-canon
     support: 5
     probability: 0.4545
@@ -17704,16 +18151,17 @@ rules:
       - camera-shop-0-000625#7
       - camera-shop-0-000658#12
       - camera-shop-0-000740#4
-  - rule: IF customer and_is_this_canon_easy_to, topic three THEN say not_really_no-at-canon
+  - rule: IF customer and_is_this_canon_easy_to, topic camera THEN say not_really_no-at-canon
     support: 3
-    probability: 0.6
+    probability: 0.4286
     alternatives:
-      no_it_is_not_a_point-at-canon: 0.4
+      no_it_is_not_a_point-at-canon: 0.2857
+      no_unfortunately_this_one_is_not-at-canon: 0.2857
     source: compiled
     evidence:
       - camera-shop-0-000625#7
       - camera-shop-0-000740#4
-      - camera-shop-0-000979#4
+      - camera-shop-0-000953#12
   - rule: IF customer um_is_that_camera_mirrorless THEN say no_it_is_not_a_mirrorless-at-canon
     support: 4
     probability: 0.4444
@@ -17725,6 +18173,16 @@ rules:
       - camera-shop-0-000313#4
       - camera-shop-0-000372#5
       - camera-shop-0-000482#22
+  - rule: IF customer um_is_that_camera_mirrorless, topic camera THEN say yes_it_is_a_mirrorless_camera-at-sony
+    support: 3
+    probability: 0.6
+    alternatives:
+      no_it_is_not_a_mirrorless-at-nikon: 0.4
+    source: compiled
+    evidence:
+      - camera-shop-0-000313#4
+      - camera-shop-0-000689#5
+      - camera-shop-0-000986#5
   - rule: IF customer is_the_canon_light THEN say not_really_no-at-canon
     support: 6
     probability: 0.6667
@@ -17746,6 +18204,16 @@ rules:
       - camera-shop-0-000060#9
       - camera-shop-0-000122#3
       - camera-shop-0-000420#8
+  - rule: IF customer does_that_camera_have_artistic_modes, topic camera THEN say it_is_full_of_artistic_modes-at-sony
+    support: 2
+    probability: 0.5
+    alternatives:
+      no_unfortunately_this_one_is_not_5-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000060#9
+      - camera-shop-0-000420#8
+      - camera-shop-0-000613#7
   - rule: IF customer does_the_nikon_coolpix_have_preset THEN say it_is_full_of_preset_modes-at-nikon
     support: 2
     probability: 0.5
@@ -17756,6 +18224,14 @@ rules:
       - camera-shop-0-000069#12
       - camera-shop-0-000207#3
       - camera-shop-0-000211#4
+  - rule: IF customer does_the_nikon_coolpix_have_preset, topic camera THEN say yes_it_is_full_of_preset_2-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000207#3
+      - camera-shop-0-000393#4
+      - camera-shop-0-001497#4
   - rule: IF customer um_does_the_eos_have_preset THEN say not_really_no-at-canon
     support: 6
     probability: 0.5
@@ -17767,6 +18243,14 @@ rules:
       - camera-shop-0-000253#6
       - camera-shop-0-000559#2
       - camera-shop-0-000738#2
+  - rule: IF customer um_does_the_eos_have_preset, topic think THEN say no_it_is_not_full_of_2-at-canon
+    support: 4
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000559#2
+      - camera-shop-0-001226#7
+      - camera-shop-0-001691#7
   - rule: IF customer are_there_art_filters_on_that_2 THEN say it_is_full_of_artistic_modes-at-sony
     support: 3
     probability: 0.4286
@@ -17778,14 +18262,13 @@ rules:
       - camera-shop-0-000047#4
       - camera-shop-0-000188#13
       - camera-shop-0-000195#3
-  - rule: IF customer are_there_art_filters_on_that_2, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer are_there_art_filters_on_that_2, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000195#3
       - camera-shop-0-000248#8
-      - camera-shop-0-001427#13
   - rule: IF customer is_this_canon_full_frame THEN say it_is_a_full_frame_camera-at-canon
     support: 3
     probability: 0.5
@@ -17807,20 +18290,13 @@ rules:
       - camera-shop-0-000114#7
       - camera-shop-0-000173#8
       - camera-shop-0-000464#5
-  - rule: IF customer does_this_one_have_a_full, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer does_this_one_have_a_full, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000464#5
       - camera-shop-0-000935#9
-      - camera-shop-0-001835#7
-  - rule: IF customer does_this_one_have_a_full, topic pink THEN say not_really_no-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000496#6
       - camera-shop-0-001440#10
   - rule: IF customer does_the_sony_alpha_have_a THEN say no_unfortunately_this_one_is_not_2-at-sony
     support: 5
@@ -17866,7 +18342,7 @@ rules:
       - camera-shop-0-000236#9
       - camera-shop-0-000322#17
       - camera-shop-0-000882#14
-  - rule: IF customer and_what_colors_does_that_one, topic time THEN say no_it_is_not_available_in_5-at-canon
+  - rule: IF customer and_what_colors_does_that_one, topic think THEN say no_it_is_not_available_in_5-at-canon
     support: 2
     probability: 1.0
     source: compiled
@@ -17894,14 +18370,6 @@ rules:
       - camera-shop-0-000014#8
       - camera-shop-0-000063#25
       - camera-shop-0-000282#2
-  - rule: IF customer um_does_that_camera_come_in, topic else THEN say no_it_is_not_available_in_4-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000063#25
-      - camera-shop-0-000331#11
-      - camera-shop-0-000508#10
   - rule: IF customer um_does_this_camera_come_in THEN say no_it_is_not_available_in-at-canon
     support: 3
     probability: 1.0
@@ -17955,6 +18423,13 @@ rules:
       - camera-shop-0-000071#6
       - camera-shop-0-000188#2
       - camera-shop-0-000599#3
+  - rule: IF customer what_about_the, topic camera THEN say good_afternoon_how_can_i_help-at-middle
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001484#1
+      - camera-shop-0-001648#1
   - rule: IF customer what_about_the, topic popular THEN say the_canon_is_one_of_our-at-canon
     support: 2
     probability: 1.0
@@ -18023,14 +18498,16 @@ rules:
       - camera-shop-0-000024#8
       - camera-shop-0-000033#7
       - camera-shop-0-000119#17
-  - rule: IF customer do_you_have_one_that_is_4, topic most THEN say then_you_want_the_nikon_it-at-nikon
-    support: 2
-    probability: 1.0
+  - rule: IF customer do_you_have_one_that_is_4, topic camera THEN say the_canon_is_the_one_that_2-at-canon
+    support: 3
+    probability: 0.6
+    alternatives:
+      then_you_want_the_nikon_it-at-nikon: 0.4
     source: compiled
     evidence:
-      - camera-shop-0-000033#7
       - camera-shop-0-000119#17
-      - camera-shop-0-000442#12
+      - camera-shop-0-000219#4
+      - camera-shop-0-000273#15
   - rule: IF customer can_you_tell_me_about_the_6 THEN say let_me_introduce_the_sony-at-sony
     support: 6
     probability: 0.5
@@ -18061,7 +18538,7 @@ rules:
       - camera-shop-0-000134#3
       - camera-shop-0-000142#3
       - camera-shop-0-000393#3
-  - rule: IF customer um_is_the_nikon_heavy, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer um_is_the_nikon_heavy, topic huh THEN say not_really_no-at-nikon
     support: 3
     probability: 1.0
     source: compiled
@@ -18080,6 +18557,14 @@ rules:
       - camera-shop-0-000187#5
       - camera-shop-0-000761#6
       - camera-shop-0-000863#6
+  - rule: IF customer and_how_heavy_is_that_one, topic camera THEN say not_really_no-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000863#6
+      - camera-shop-0-000992#6
+      - camera-shop-0-001087#19
   - rule: IF customer how_many_autofocus_points_does_the THEN say yes_it_is_equipped_with_many_2-at-sony
     support: 4
     probability: 0.5714
@@ -18090,16 +18575,6 @@ rules:
       - camera-shop-0-000069#9
       - camera-shop-0-000401#4
       - camera-shop-0-000458#4
-  - rule: IF customer how_many_autofocus_points_does_the, topic three THEN say yeah_this_one_is_equipped_with-at-sony
-    support: 2
-    probability: 0.5
-    alternatives:
-      yes_it_is_equipped_with_many_2-at-sony: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000401#4
-      - camera-shop-0-000667#3
-      - camera-shop-0-000720#2
   - rule: IF customer how_many_autofocus_points_does_the_2 THEN say no_it_is_not_equipped_with_2-at-canon
     support: 4
     probability: 0.4444
@@ -18111,21 +18586,16 @@ rules:
       - camera-shop-0-000002#9
       - camera-shop-0-000012#20
       - camera-shop-0-000129#10
-  - rule: IF customer how_many_autofocus_points_does_the_2, topic three THEN say not_really_no-at-canon
+  - rule: IF customer how_many_autofocus_points_does_the_2, topic camera THEN say no_unfortunately_this_one_is_not_15-at-canon
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      not_really_no-at-canon: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000737#5
-      - camera-shop-0-000907#4
-      - camera-shop-0-001294#5
-  - rule: IF customer how_many_autofocus_points_does_the_2, topic else THEN say no_unfortunately_this_one_is_not_15-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
+      - camera-shop-0-000002#9
+      - camera-shop-0-000129#10
       - camera-shop-0-000662#2
-      - camera-shop-0-001411#19
   - rule: IF customer um_how_is_the_iso_on_2 THEN say no_unfortunately_this_one_is_not_3-at-nikon
     support: 4
     probability: 0.4444
@@ -18137,16 +18607,16 @@ rules:
       - camera-shop-0-000178#2
       - camera-shop-0-000406#7
       - camera-shop-0-000497#13
-  - rule: IF customer um_how_is_the_iso_on_2, topic three THEN say no_it_is_not_great_at-at-nikon
-    support: 2
-    probability: 0.5
+  - rule: IF customer um_how_is_the_iso_on_2, topic camera THEN say no_it_is_not_great_at-at-sony
+    support: 3
+    probability: 0.6
     alternatives:
-      no_it_is_not_great_at-at-sony: 0.5
+      no_it_is_not_great_at-at-nikon: 0.4
     source: compiled
     evidence:
       - camera-shop-0-000178#2
-      - camera-shop-0-000712#3
-      - camera-shop-0-000747#4
+      - camera-shop-0-000406#7
+      - camera-shop-0-000497#13
   - rule: IF customer is_the_sony_alpha_easy_to THEN say no_unfortunately_this_one_is_not-at-sony
     support: 4
     probability: 0.3636
@@ -18158,7 +18628,7 @@ rules:
       - camera-shop-0-000109#3
       - camera-shop-0-000120#15
       - camera-shop-0-000273#5
-  - rule: IF customer is_the_sony_alpha_easy_to, topic three THEN say no_it_is_not_a_point-at-sony
+  - rule: IF customer is_the_sony_alpha_easy_to, topic camera THEN say no_it_is_not_a_point-at-sony
     support: 2
     probability: 0.3333
     alternatives:
@@ -18167,8 +18637,8 @@ rules:
     source: compiled
     evidence:
       - camera-shop-0-000109#3
+      - camera-shop-0-000505#7
       - camera-shop-0-000518#2
-      - camera-shop-0-000655#6
   - rule: IF customer um_is_this_nikon_a_point THEN say yes_it_is_a_point_and-at-nikon
     support: 3
     probability: 0.6
@@ -18179,6 +18649,16 @@ rules:
       - camera-shop-0-000248#6
       - camera-shop-0-000759#6
       - camera-shop-0-000797#19
+  - rule: IF customer um_is_this_nikon_a_point, topic camera THEN say yeah_this_one_is_a_point-at-nikon
+    support: 2
+    probability: 0.5
+    alternatives:
+      yes_it_is_a_point_and-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-001112#3
+      - camera-shop-0-001351#2
+      - camera-shop-0-001468#6
   - rule: IF customer is_this_expensive THEN say yeah_this_one_is_on_the-at-canon
     support: 5
     probability: 0.625
@@ -18189,6 +18669,14 @@ rules:
       - camera-shop-0-000059#7
       - camera-shop-0-000062#14
       - camera-shop-0-000079#6
+  - rule: IF customer is_this_expensive, topic camera THEN say it_is_on_the_expensive_side-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000622#5
+      - camera-shop-0-001420#5
+      - camera-shop-0-001578#3
   - rule: IF customer um_is_the_nikon_coolpix_mirrorless THEN say no_it_is_not_a_mirrorless-at-nikon
     support: 4
     probability: 0.5
@@ -18199,14 +18687,14 @@ rules:
       - camera-shop-0-000337#5
       - camera-shop-0-000360#8
       - camera-shop-0-000443#3
-  - rule: IF customer um_is_the_nikon_coolpix_mirrorless, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer um_is_the_nikon_coolpix_mirrorless, topic huh THEN say not_really_no-at-nikon
     support: 4
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000337#5
       - camera-shop-0-000526#4
-      - camera-shop-0-000882#6
+      - camera-shop-0-000823#3
   - rule: IF customer is_this_camera_cheap THEN say it_is_quite_cheap-at-nikon
     support: 4
     probability: 0.4444
@@ -18238,14 +18726,13 @@ rules:
       - camera-shop-0-000049#10
       - camera-shop-0-000120#11
       - camera-shop-0-000325#5
-  - rule: IF customer um_is_the_coolpix_cheap, topic else THEN say it_is_quite_cheap_which_is-at-nikon
+  - rule: IF customer um_is_the_coolpix_cheap, topic huh THEN say it_is_quite_cheap_which_is-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-001188#21
       - camera-shop-0-001257#14
-      - camera-shop-0-001473#12
   - rule: IF customer um_is_this_one_light THEN say it_is_very_light-at-sony
     support: 3
     probability: 0.6
@@ -18289,16 +18776,14 @@ rules:
       - camera-shop-0-000022#7
       - camera-shop-0-000024#11
       - camera-shop-0-000036#11
-  - rule: IF customer does_this_one_have_artistic_modes, topic else THEN say no_unfortunately_this_one_is_not_5-at-canon
+  - rule: IF customer does_this_one_have_artistic_modes, topic huh THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-nikon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000022#7
       - camera-shop-0-000024#11
-      - camera-shop-0-000036#11
+      - camera-shop-0-000160#4
   - rule: IF customer um_does_the_sony_alpha_have THEN say it_is_full_of_preset_modes_2-at-sony
     support: 2
     probability: 0.5
@@ -18309,14 +18794,14 @@ rules:
       - camera-shop-0-000277#11
       - camera-shop-0-000404#5
       - camera-shop-0-000427#2
-  - rule: IF customer um_does_the_sony_alpha_have, topic three THEN say yes_it_is_full_of_preset_2-at-sony
+  - rule: IF customer um_does_the_sony_alpha_have, topic camera THEN say yes_it_is_full_of_preset_2-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000404#5
       - camera-shop-0-000427#2
-      - camera-shop-0-001245#7
+      - camera-shop-0-000509#5
   - rule: IF customer are_there_art_filters_on_the THEN say no_unfortunately_this_one_is_not_5-at-nikon
     support: 4
     probability: 0.5714
@@ -18337,13 +18822,12 @@ rules:
       - camera-shop-0-000362#15
       - camera-shop-0-000404#17
       - camera-shop-0-000842#6
-  - rule: IF customer and_are_there_art_filters_on_3, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer and_are_there_art_filters_on_3, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000362#15
-      - camera-shop-0-000404#17
       - camera-shop-0-000842#6
   - rule: IF customer um_is_the_sony_alpha_full THEN say no_it_is_not_a_full-at-sony
     support: 4
@@ -18368,14 +18852,14 @@ rules:
       - camera-shop-0-000060#21
       - camera-shop-0-000298#7
       - camera-shop-0-000403#3
-  - rule: IF customer does_that_one_have_full_manual, topic else THEN say no_unfortunately_this_one_is_not_10-at-nikon
+  - rule: IF customer does_that_one_have_full_manual, topic camera THEN say it_is_fully_manual_if_you-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000060#21
       - camera-shop-0-000298#7
-      - camera-shop-0-000456#4
+      - camera-shop-0-000726#4
+      - camera-shop-0-000822#20
   - rule: IF customer does_the_canon_eos_have_full THEN say it_is_fully_manual_if_you-at-canon
     support: 5
     probability: 0.5556
@@ -18387,6 +18871,13 @@ rules:
       - camera-shop-0-000037#7
       - camera-shop-0-000117#5
       - camera-shop-0-000171#10
+  - rule: IF customer does_the_canon_eos_have_full, topic think THEN say yes_it_is_fully_manual_if-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000845#4
+      - camera-shop-0-001210#17
   - rule: IF customer i_ll_take_the_alpha THEN say thank_you_i_ll_get_one-at-sony
     support: 4
     probability: 0.4444
@@ -18410,14 +18901,6 @@ rules:
       - camera-shop-0-000013#15
       - camera-shop-0-000494#4
       - camera-shop-0-000999#7
-  - rule: IF customer what_colors_does_that_camera_come, topic else THEN say no_it_is_not_available_in_5-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000013#15
-      - camera-shop-0-000999#7
-      - camera-shop-0-001019#9
   - rule: IF customer and_what_colors_does_it_come THEN say no_unfortunately_this_one_is_not_9-at-canon
     support: 4
     probability: 0.4
@@ -18429,22 +18912,21 @@ rules:
       - camera-shop-0-000271#11
       - camera-shop-0-000297#14
       - camera-shop-0-000362#6
-  - rule: IF customer and_what_colors_does_it_come, topic else THEN say not_really_no-at-sony
+  - rule: IF customer and_what_colors_does_it_come, topic huh THEN say not_really_no-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000271#11
-      - camera-shop-0-000297#14
       - camera-shop-0-000503#7
   - rule: IF customer and_what_colors_does_it_come, topic pink THEN say not_really_no-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000297#14
       - camera-shop-0-001468#2
       - camera-shop-0-001712#6
-      - camera-shop-0-001828#4
   - rule: IF customer um_does_this_come_in_purple THEN say no_it_is_not_available_in-at-canon
     support: 2
     probability: 0.5
@@ -18476,6 +18958,16 @@ rules:
       - camera-shop-0-000129#12
       - camera-shop-0-000146#21
       - camera-shop-0-000511#6
+  - rule: IF customer can_the_canon_eos_do_beauty, topic huh THEN say no_unfortunately_this_one_is_not_4-at-canon
+    support: 3
+    probability: 0.6
+    alternatives:
+      no_it_is_not_equipped_with-at-canon: 0.4
+    source: compiled
+    evidence:
+      - camera-shop-0-000146#21
+      - camera-shop-0-000511#6
+      - camera-shop-0-001356#5
   - rule: IF customer can_the_nikon_do_beauty_retouching THEN say it_is_equipped_with_glamour_retouch-at-nikon
     support: 4
     probability: 0.5714
@@ -18486,7 +18978,7 @@ rules:
       - camera-shop-0-000104#7
       - camera-shop-0-000122#5
       - camera-shop-0-000200#3
-  - rule: IF customer can_the_nikon_do_beauty_retouching, topic else THEN say yeah_this_one_is_equipped_with_2-at-nikon
+  - rule: IF customer can_the_nikon_do_beauty_retouching, topic huh THEN say yeah_this_one_is_equipped_with_2-at-nikon
     support: 3
     probability: 1.0
     source: compiled
@@ -18525,6 +19017,14 @@ rules:
       - camera-shop-0-000428#15
       - camera-shop-0-000508#2
       - camera-shop-0-000761#3
+  - rule: IF customer can_i_take_long_exposure_shots_3, topic camera THEN say yes_it_is_able_to_do_3-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000805#16
+      - camera-shop-0-001326#4
+      - camera-shop-0-001650#8
   - rule: IF customer can_i_take_long_exposure_shots_3, topic pink THEN say yes_it_is_able_to_do-at-canon
     support: 2
     probability: 1.0
@@ -18553,6 +19053,13 @@ rules:
       - camera-shop-0-000035#10
       - camera-shop-0-000099#3
       - camera-shop-0-000201#6
+  - rule: IF customer can_the_canon_do_long_exposure, topic think THEN say yes_it_is_able_to_do_2-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000201#6
+      - camera-shop-0-001980#7
   - rule: IF customer um_is_the_alpha_a_point THEN say no_it_is_not_a_point-at-sony
     support: 3
     probability: 0.375
@@ -18564,6 +19071,14 @@ rules:
       - camera-shop-0-000177#6
       - camera-shop-0-000244#7
       - camera-shop-0-000272#2
+  - rule: IF customer um_is_the_alpha_a_point, topic huh THEN say not_really_no-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000244#7
+      - camera-shop-0-000354#3
+      - camera-shop-0-001895#6
   - rule: IF customer um_does_the_canon_eos_have THEN say not_really_no-at-canon
     support: 4
     probability: 0.4444
@@ -18575,16 +19090,14 @@ rules:
       - camera-shop-0-000365#10
       - camera-shop-0-000452#2
       - camera-shop-0-000470#11
-  - rule: IF customer um_does_the_canon_eos_have, topic else THEN say no_it_is_not_full_of_2-at-canon
+  - rule: IF customer um_does_the_canon_eos_have, topic think THEN say no_it_is_not_full_of_2-at-canon
     support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-canon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000365#10
       - camera-shop-0-000470#11
-      - camera-shop-0-000882#17
+      - camera-shop-0-001296#10
+      - camera-shop-0-001893#4
   - rule: IF customer he THEN say good_afternoon_how_can_i_help-at-middle
     support: 2
     probability: 0.5
@@ -18605,7 +19118,7 @@ rules:
       - camera-shop-0-000505#3
       - camera-shop-0-001287#5
       - camera-shop-0-001332#4
-  - rule: IF customer is_there_something_equipped_with_many, topic else THEN say yes_it_is_equipped_with_many-at-nikon
+  - rule: IF customer is_there_something_equipped_with_many, topic huh THEN say yes_it_is_equipped_with_many-at-nikon
     support: 2
     probability: 1.0
     source: compiled
@@ -18623,12 +19136,13 @@ rules:
       - camera-shop-0-000334#4
       - camera-shop-0-000489#10
       - camera-shop-0-001209#10
-  - rule: IF customer is_this_one_heavy, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer is_this_one_heavy, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-001209#10
+      - camera-shop-0-001360#4
       - camera-shop-0-001792#5
   - rule: IF customer um_is_it_heavy THEN say no_it_is_not_quite_heavy-at-sony
     support: 2
@@ -18642,7 +19156,7 @@ rules:
       - camera-shop-0-000113#8
       - camera-shop-0-000506#8
       - camera-shop-0-000746#17
-  - rule: IF customer um_is_it_heavy, topic else THEN say no_unfortunately_this_one_is_not_8-at-sony
+  - rule: IF customer um_is_it_heavy, topic huh THEN say no_unfortunately_this_one_is_not_8-at-sony
     support: 2
     probability: 1.0
     source: compiled
@@ -18661,6 +19175,16 @@ rules:
       - camera-shop-0-000115#3
       - camera-shop-0-000204#4
       - camera-shop-0-000456#1
+  - rule: IF customer and_how_good_is_the_autofocus_3, topic camera THEN say yeah_this_one_is_equipped_with-at-sony
+    support: 3
+    probability: 0.6
+    alternatives:
+      yes_it_is_equipped_with_many_5-at-sony: 0.4
+    source: compiled
+    evidence:
+      - camera-shop-0-000204#4
+      - camera-shop-0-000456#1
+      - camera-shop-0-000519#12
   - rule: IF customer and_how_good_is_the_autofocus_4 THEN say yes_it_is_equipped_with_many-at-sony
     support: 5
     probability: 0.5556
@@ -18672,6 +19196,16 @@ rules:
       - camera-shop-0-000190#9
       - camera-shop-0-000344#3
       - camera-shop-0-000353#17
+  - rule: IF customer and_how_good_is_the_autofocus_4, topic camera THEN say yes_it_is_equipped_with_many_2-at-sony
+    support: 2
+    probability: 0.5
+    alternatives:
+      yes_it_is_equipped_with_many_5-at-sony: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000344#3
+      - camera-shop-0-000372#6
+      - camera-shop-0-001246#7
   - rule: IF customer and_how_good_is_the_autofocus_5 THEN say no_it_is_not_equipped_with_2-at-canon
     support: 4
     probability: 0.5
@@ -18682,14 +19216,6 @@ rules:
       - camera-shop-0-000000#4
       - camera-shop-0-000088#9
       - camera-shop-0-000206#9
-  - rule: IF customer and_how_good_is_the_autofocus_5, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000000#4
-      - camera-shop-0-000206#9
-      - camera-shop-0-000464#11
   - rule: IF customer um_how_is_the_iso_on_3 THEN say no_it_is_not_great_at-at-nikon
     support: 2
     probability: 0.5
@@ -18760,6 +19286,14 @@ rules:
       - camera-shop-0-000047#8
       - camera-shop-0-000158#2
       - camera-shop-0-000233#4
+  - rule: IF customer does_the_nikon_have_full_manual, topic camera THEN say no_unfortunately_this_one_is_not_10-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000347#3
+      - camera-shop-0-000359#3
+      - camera-shop-0-000791#8
   - rule: IF customer does_the_coolpix_come_in_different THEN say yeah_this_one_is_available_in_4-at-nikon
     support: 4
     probability: 1.0
@@ -18798,6 +19332,13 @@ rules:
       - camera-shop-0-000336#5
       - camera-shop-0-000565#4
       - camera-shop-0-000824#5
+  - rule: IF customer does_it_come_in_white, topic think THEN say no_unfortunately_this_one_is_not_13-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000336#5
+      - camera-shop-0-001338#19
   - rule: IF customer does_it_come_in_silver THEN say it_is_available_in_silver-at-nikon
     support: 3
     probability: 0.6
@@ -18845,6 +19386,14 @@ rules:
       - camera-shop-0-000002#6
       - camera-shop-0-000013#17
       - camera-shop-0-000291#5
+  - rule: IF customer and_can_i_take_long_exposure_4, topic pink THEN say yes_it_is_able_to_do_2-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000291#5
+      - camera-shop-0-000481#6
+      - camera-shop-0-001751#3
   - rule: IF customer can_the_nikon_do_long_exposure THEN say no_unfortunately_this_one_is_not_19-at-nikon
     support: 4
     probability: 0.4444
@@ -18867,16 +19416,14 @@ rules:
       - camera-shop-0-000011#20
       - camera-shop-0-000333#6
       - camera-shop-0-000405#14
-  - rule: IF customer and_can_this_do_bulb_exposures, topic else THEN say no_unfortunately_this_one_is_not_11-at-sony
+  - rule: IF customer and_can_this_do_bulb_exposures, topic huh THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-nikon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000011#20
       - camera-shop-0-000405#14
-      - camera-shop-0-000457#9
+      - camera-shop-0-001411#18
   - rule: IF customer and_can_this_one_do_bulb THEN say it_is_equipped_with_a_bulb-at-canon
     support: 3
     probability: 0.4286
@@ -18888,13 +19435,12 @@ rules:
       - camera-shop-0-000278#18
       - camera-shop-0-000411#12
       - camera-shop-0-000504#10
-  - rule: IF customer and_can_this_one_do_bulb, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer and_can_this_one_do_bulb, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000411#12
-      - camera-shop-0-000900#18
       - camera-shop-0-001859#5
   - rule: IF customer what_about_the_alpha THEN say the_sony_is_one_of_our-at-sony
     support: 4
@@ -18928,6 +19474,13 @@ rules:
       - camera-shop-0-000055#6
       - camera-shop-0-000076#3
       - camera-shop-0-000428#10
+  - rule: IF customer how_heavy_is_the_alpha, topic think THEN say yes_it_is_very_light_which-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000994#5
+      - camera-shop-0-001581#3
   - rule: IF customer um_is_this_camera_a_dslr THEN say no_unfortunately_this_one_is_not_6-at-sony
     support: 3
     probability: 0.4286
@@ -18939,6 +19492,14 @@ rules:
       - camera-shop-0-000010#6
       - camera-shop-0-000133#6
       - camera-shop-0-000158#8
+  - rule: IF customer um_is_this_camera_a_dslr, topic camera THEN say not_really_no-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000507#9
+      - camera-shop-0-000663#3
+      - camera-shop-0-001821#15
   - rule: IF customer um_is_that_camera_light THEN say it_is_very_light-at-nikon
     support: 3
     probability: 0.4286
@@ -18961,14 +19522,14 @@ rules:
       - camera-shop-0-000127#11
       - camera-shop-0-000341#3
       - camera-shop-0-000429#3
-  - rule: IF customer um_is_the_canon_eos_heavy, topic three THEN say not_really_no-at-canon
+  - rule: IF customer um_is_the_canon_eos_heavy, topic camera THEN say not_really_no-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000341#3
       - camera-shop-0-000429#3
-      - camera-shop-0-000736#4
+      - camera-shop-0-001382#4
   - rule: IF customer uh THEN say anything_else_i_can_help_with-at-canon
     support: 2
     probability: 1.0
@@ -18987,7 +19548,7 @@ rules:
       - camera-shop-0-000145#13
       - camera-shop-0-000265#8
       - camera-shop-0-000735#6
-  - rule: IF customer you, topic time THEN say have_a_nice_day-at-canon
+  - rule: IF customer you, topic think THEN say have_a_nice_day-at-canon
     support: 2
     probability: 1.0
     source: compiled
@@ -19006,14 +19567,14 @@ rules:
       - camera-shop-0-000128#11
       - camera-shop-0-000714#12
       - camera-shop-0-000899#7
-  - rule: IF customer and_does_this_one_weigh_a, topic three THEN say not_really_no-at-sony
+  - rule: IF customer and_does_this_one_weigh_a, topic pink THEN say yeah_this_one_is_quite_heavy-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000128#11
       - camera-shop-0-000899#7
-      - camera-shop-0-001243#5
+      - camera-shop-0-001906#2
   - rule: IF customer is_there_a_white_version_of_3 THEN say no_it_is_not_available_in_3-at-nikon
     support: 2
     probability: 0.3333
@@ -19025,14 +19586,14 @@ rules:
       - camera-shop-0-000039#6
       - camera-shop-0-000083#11
       - camera-shop-0-000088#11
-  - rule: IF customer is_there_a_white_version_of_3, topic time THEN say no_unfortunately_this_one_is_not_13-at-canon
+  - rule: IF customer is_there_a_white_version_of_3, topic think THEN say no_unfortunately_this_one_is_not_13-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000039#6
       - camera-shop-0-000083#11
-      - camera-shop-0-000489#14
+      - camera-shop-0-000139#13
   - rule: IF customer um_is_that_one_heavy THEN say no_it_is_not_quite_heavy-at-nikon
     support: 2
     probability: 0.5
@@ -19054,17 +19615,14 @@ rules:
       - camera-shop-0-000000#3
       - camera-shop-0-000118#3
       - camera-shop-0-000461#5
-  - rule: IF customer um_how_many_autofocus_points_does_3, topic else THEN say yes_it_is_equipped_with_many-at-nikon
+  - rule: IF customer um_how_many_autofocus_points_does_3, topic huh THEN say yes_it_is_equipped_with_many-at-nikon
     support: 2
-    probability: 0.3333
-    alternatives:
-      yes_it_is_equipped_with_many_3-at-nikon: 0.3333
-      yes_it_is_equipped_with_many_4-at-nikon: 0.3333
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000000#3
-      - camera-shop-0-000118#3
       - camera-shop-0-000929#5
+      - camera-shop-0-001492#7
+      - camera-shop-0-001914#4
   - rule: IF customer how_good_is_the_autofocus_on_4 THEN say yeah_this_one_is_equipped_with-at-sony
     support: 2
     probability: 1.0
@@ -19103,7 +19661,7 @@ rules:
       - camera-shop-0-000017#2
       - camera-shop-0-000274#4
       - camera-shop-0-000428#5
-  - rule: IF customer is_the_canon_eos_easy_to, topic three THEN say no_it_is_not_a_point-at-canon
+  - rule: IF customer is_the_canon_eos_easy_to, topic camera THEN say no_it_is_not_a_point-at-canon
     support: 2
     probability: 0.5
     alternatives:
@@ -19124,6 +19682,13 @@ rules:
       - camera-shop-0-000187#7
       - camera-shop-0-000352#4
       - camera-shop-0-000419#3
+  - rule: IF customer and_is_the_coolpix_easy_to, topic think THEN say yes_it_is_a_point_and_2-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000600#3
+      - camera-shop-0-000822#5
   - rule: IF customer um_is_the_sony_a_point THEN say no_unfortunately_this_one_is_not-at-sony
     support: 5
     probability: 0.625
@@ -19134,14 +19699,16 @@ rules:
       - camera-shop-0-000014#3
       - camera-shop-0-000087#4
       - camera-shop-0-000234#4
-  - rule: IF customer um_is_the_sony_a_point, topic three THEN say no_it_is_not_a_point-at-sony
+  - rule: IF customer um_is_the_sony_a_point, topic camera THEN say no_it_is_not_a_point-at-sony
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      no_unfortunately_this_one_is_not-at-sony: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000014#3
+      - camera-shop-0-000497#11
       - camera-shop-0-001257#3
-      - camera-shop-0-001546#2
   - rule: IF customer and_is_that_one_a_proper THEN say it_is_a_dslr-at-canon
     support: 3
     probability: 0.3333
@@ -19154,14 +19721,6 @@ rules:
       - camera-shop-0-000032#11
       - camera-shop-0-000334#7
       - camera-shop-0-000363#15
-  - rule: IF customer and_is_that_one_a_proper, topic else THEN say not_really_no-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000334#7
-      - camera-shop-0-000974#6
-      - camera-shop-0-001281#12
   - rule: IF customer is_it_a_proper_dslr_camera THEN say it_is_a_dslr-at-canon
     support: 3
     probability: 1.0
@@ -19181,14 +19740,16 @@ rules:
       - camera-shop-0-000079#8
       - camera-shop-0-000334#8
       - camera-shop-0-000493#8
-  - rule: IF customer and_is_the_coolpix_a_proper, topic three THEN say no_unfortunately_this_one_is_not_6-at-nikon
+  - rule: IF customer and_is_the_coolpix_a_proper, topic camera THEN say no_it_is_not_a_dslr-at-nikon
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      no_unfortunately_this_one_is_not_6-at-nikon: 0.5
     source: compiled
     evidence:
       - camera-shop-0-000493#8
       - camera-shop-0-000666#2
-      - camera-shop-0-001143#2
+      - camera-shop-0-001066#6
   - rule: IF customer um_is_that_camera_expensive THEN say it_is_on_the_expensive_side-at-canon
     support: 3
     probability: 0.4286
@@ -19200,14 +19761,13 @@ rules:
       - camera-shop-0-000230#4
       - camera-shop-0-000365#11
       - camera-shop-0-000487#9
-  - rule: IF customer um_is_that_camera_expensive, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer um_is_that_camera_expensive, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000365#11
-      - camera-shop-0-000487#9
-      - camera-shop-0-000695#12
+      - camera-shop-0-001384#4
+      - camera-shop-0-001796#17
   - rule: IF customer is_the_nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 2
     probability: 1.0
@@ -19227,6 +19787,14 @@ rules:
       - camera-shop-0-000044#5
       - camera-shop-0-000169#14
       - camera-shop-0-000278#17
+  - rule: IF customer is_the_canon_mirrorless, topic think THEN say no_it_is_not_a_mirrorless-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000169#14
+      - camera-shop-0-000278#17
+      - camera-shop-0-001714#2
   - rule: IF customer um_is_that_one_cheap THEN say it_is_quite_cheap-at-sony
     support: 4
     probability: 0.5714
@@ -19247,14 +19815,6 @@ rules:
       - camera-shop-0-000132#6
       - camera-shop-0-000459#3
       - camera-shop-0-000487#18
-  - rule: IF customer um_is_this_one_cheap, topic else THEN say it_is_quite_cheap-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000746#14
-      - camera-shop-0-000765#5
-      - camera-shop-0-000793#14
   - rule: IF customer um_is_it_cheap THEN say no_it_is_not_quite_cheap-at-canon
     support: 2
     probability: 0.5
@@ -19275,14 +19835,14 @@ rules:
       - camera-shop-0-000085#3
       - camera-shop-0-000391#5
       - camera-shop-0-000947#4
-  - rule: IF customer does_the_coolpix_have_preset_modes, topic three THEN say yes_it_is_full_of_preset_4-at-nikon
+  - rule: IF customer does_the_coolpix_have_preset_modes, topic camera THEN say yes_it_is_full_of_preset_4-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000085#3
-      - camera-shop-0-000947#4
       - camera-shop-0-001461#4
+      - camera-shop-0-001529#4
   - rule: IF customer does_this_sony_have_preset_modes THEN say it_is_full_of_preset_modes-at-sony
     support: 2
     probability: 0.5
@@ -19303,6 +19863,14 @@ rules:
       - camera-shop-0-000307#6
       - camera-shop-0-000449#4
       - camera-shop-0-000731#4
+  - rule: IF customer are_there_scene_modes_on_the_4, topic huh THEN say yeah_this_one_is_full_of_2-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000449#4
+      - camera-shop-0-000731#4
+      - camera-shop-0-000817#13
   - rule: IF customer are_there_art_filters_on_this_2 THEN say it_is_full_of_artistic_modes-at-sony
     support: 6
     probability: 1.0
@@ -19361,6 +19929,13 @@ rules:
       - camera-shop-0-000065#5
       - camera-shop-0-000120#6
       - camera-shop-0-000312#5
+  - rule: IF customer um_does_that_camera_come_in_2, topic think THEN say no_it_is_not_available_in-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000120#6
+      - camera-shop-0-001923#11
   - rule: IF customer can_the_nikon_coolpix_do_beauty THEN say it_is_equipped_with_glamour_retouch-at-nikon
     support: 3
     probability: 0.5
@@ -19371,6 +19946,14 @@ rules:
       - camera-shop-0-000204#5
       - camera-shop-0-000281#13
       - camera-shop-0-000496#14
+  - rule: IF customer can_the_nikon_coolpix_do_beauty, topic camera THEN say yeah_this_one_is_equipped_with_2-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000204#5
+      - camera-shop-0-000496#14
+      - camera-shop-0-000893#2
   - rule: IF customer does_the_alpha_have_retouch_effects THEN say not_really_no-at-sony
     support: 4
     probability: 0.6667
@@ -19391,6 +19974,14 @@ rules:
       - camera-shop-0-000063#20
       - camera-shop-0-000129#18
       - camera-shop-0-000405#18
+  - rule: IF customer and_can_i_get_the_sony, topic think THEN say no_it_is_not_available_in-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000129#18
+      - camera-shop-0-000428#7
+      - camera-shop-0-000865#7
   - rule: IF customer and_can_i_get_this_nikon THEN say it_is_available_in_red-at-nikon
     support: 4
     probability: 0.5714
@@ -19419,14 +20010,6 @@ rules:
       - camera-shop-0-000133#5
       - camera-shop-0-000210#4
       - camera-shop-0-000391#15
-  - rule: IF customer and_can_i_get_the_sony_2, topic else THEN say not_really_no-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000133#5
-      - camera-shop-0-000391#15
-      - camera-shop-0-001563#8
   - rule: IF customer and_can_it_do_bulb_exposures THEN say yeah_this_one_is_equipped_with_3-at-canon
     support: 4
     probability: 0.4
@@ -19439,16 +20022,14 @@ rules:
       - camera-shop-0-000184#14
       - camera-shop-0-000442#13
       - camera-shop-0-000509#4
-  - rule: IF customer and_can_it_do_bulb_exposures, topic else THEN say no_it_is_not_equipped_with_3-at-sony
+  - rule: IF customer and_can_it_do_bulb_exposures, topic huh THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-nikon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000184#14
       - camera-shop-0-000442#13
       - camera-shop-0-000633#6
+      - camera-shop-0-001249#16
   - rule: IF customer i_want_to_buy_the_eos THEN say thank_you_i_ll_get_one-at-canon
     support: 4
     probability: 0.6667
@@ -19488,6 +20069,14 @@ rules:
       - camera-shop-0-000176#6
       - camera-shop-0-000613#5
       - camera-shop-0-000859#6
+  - rule: IF customer and_does_the_nikon_weigh_a, topic huh THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000613#5
+      - camera-shop-0-001773#10
+      - camera-shop-0-001986#4
   - rule: IF customer and_does_this_canon_weigh_a THEN say it_is_quite_heavy-at-canon
     support: 4
     probability: 0.6667
@@ -19498,6 +20087,13 @@ rules:
       - camera-shop-0-000039#13
       - camera-shop-0-000083#15
       - camera-shop-0-000112#5
+  - rule: IF customer and_does_this_canon_weigh_a, topic pink THEN say yeah_this_one_is_quite_heavy-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000083#15
+      - camera-shop-0-000920#9
   - rule: IF customer and_does_the_eos_weigh_a THEN say it_is_quite_heavy-at-canon
     support: 3
     probability: 0.5
@@ -19508,11 +20104,12 @@ rules:
       - camera-shop-0-000093#8
       - camera-shop-0-000516#3
       - camera-shop-0-000965#3
-  - rule: IF customer and_does_the_eos_weigh_a, topic popular THEN say yeah_this_one_is_quite_heavy-at-canon
-    support: 2
+  - rule: IF customer and_does_the_eos_weigh_a, topic pink THEN say yeah_this_one_is_quite_heavy-at-canon
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000093#8
       - camera-shop-0-000516#3
       - camera-shop-0-001398#6
   - rule: IF customer then THEN say okay_i_see-at-middle
@@ -19577,16 +20174,6 @@ rules:
       - camera-shop-0-000012#3
       - camera-shop-0-000046#3
       - camera-shop-0-001506#7
-  - rule: IF customer and_is_the_sony_pricey, topic three THEN say no_it_is_not_on_the-at-sony
-    support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-sony: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000012#3
-      - camera-shop-0-000046#3
-      - camera-shop-0-001506#7
   - rule: IF customer and_is_this_nikon_easy_to THEN say yes_it_is_a_point_and-at-nikon
     support: 2
     probability: 1.0
@@ -19605,7 +20192,7 @@ rules:
       - camera-shop-0-000247#3
       - camera-shop-0-000526#3
       - camera-shop-0-000581#5
-  - rule: IF customer and_is_the_nikon_easy_to, topic else THEN say not_really_no-at-sony
+  - rule: IF customer and_is_the_nikon_easy_to, topic huh THEN say not_really_no-at-sony
     support: 2
     probability: 1.0
     source: compiled
@@ -19650,7 +20237,7 @@ rules:
     evidence:
       - camera-shop-0-000278#16
       - camera-shop-0-000901#4
-      - camera-shop-0-000953#8
+      - camera-shop-0-001203#10
   - rule: IF customer is_the_canon_eos_one_of THEN say no_it_is_not_a_mirrorless-at-canon
     support: 4
     probability: 1.0
@@ -19669,7 +20256,7 @@ rules:
       - camera-shop-0-000120#14
       - camera-shop-0-000304#13
       - camera-shop-0-000318#6
-  - rule: IF customer is_that_one_mirrorless, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer is_that_one_mirrorless, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
@@ -19705,14 +20292,13 @@ rules:
       - camera-shop-0-000127#4
       - camera-shop-0-000350#1
       - camera-shop-0-000466#3
-  - rule: IF customer and_does_this_nikon_have_high, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer and_does_this_nikon_have_high, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000879#3
       - camera-shop-0-001121#8
-      - camera-shop-0-001701#18
   - rule: IF customer um_does_that_one_have_bulb THEN say it_is_equipped_with_a_bulb-at-canon
     support: 2
     probability: 0.3333
@@ -19724,14 +20310,14 @@ rules:
       - camera-shop-0-000041#10
       - camera-shop-0-000474#4
       - camera-shop-0-000625#19
-  - rule: IF customer um_does_that_one_have_bulb, topic three THEN say no_unfortunately_this_one_is_not_11-at-nikon
+  - rule: IF customer um_does_that_one_have_bulb, topic camera THEN say no_unfortunately_this_one_is_not_11-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000474#4
+      - camera-shop-0-000688#9
       - camera-shop-0-001500#6
-      - camera-shop-0-001979#8
   - rule: IF customer um_does_the_sony_alpha_have_2 THEN say it_is_full_of_artistic_modes-at-sony
     support: 3
     probability: 0.4286
@@ -19743,7 +20329,7 @@ rules:
       - camera-shop-0-000244#9
       - camera-shop-0-000456#6
       - camera-shop-0-000611#2
-  - rule: IF customer um_does_the_sony_alpha_have_2, topic three THEN say yeah_this_one_is_full_of_3-at-sony
+  - rule: IF customer um_does_the_sony_alpha_have_2, topic camera THEN say yeah_this_one_is_full_of_3-at-sony
     support: 2
     probability: 0.5
     alternatives:
@@ -19774,14 +20360,24 @@ rules:
       - camera-shop-0-000058#4
       - camera-shop-0-000137#5
       - camera-shop-0-000404#14
-  - rule: IF customer um_does_the_coolpix_have_artistic, topic three THEN say no_unfortunately_this_one_is_not_5-at-nikon
+  - rule: IF customer um_does_the_coolpix_have_artistic, topic camera THEN say no_unfortunately_this_one_is_not_5-at-nikon
     support: 3
-    probability: 1.0
+    probability: 0.6
+    alternatives:
+      no_it_is_not_full_of-at-nikon: 0.4
     source: compiled
     evidence:
       - camera-shop-0-000058#4
+      - camera-shop-0-000820#8
       - camera-shop-0-000904#3
-      - camera-shop-0-001536#3
+  - rule: IF customer um_does_the_coolpix_have_artistic, topic huh THEN say not_really_no-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000137#5
+      - camera-shop-0-000404#14
+      - camera-shop-0-001566#7
   - rule: IF customer um_does_the_canon_have_preset THEN say no_it_is_not_full_of_2-at-canon
     support: 3
     probability: 0.6
@@ -19792,7 +20388,7 @@ rules:
       - camera-shop-0-000067#6
       - camera-shop-0-000277#5
       - camera-shop-0-000391#13
-  - rule: IF customer um_does_the_canon_have_preset, topic three THEN say no_unfortunately_this_one_is_not_7-at-canon
+  - rule: IF customer um_does_the_canon_have_preset, topic camera THEN say no_unfortunately_this_one_is_not_7-at-canon
     support: 2
     probability: 1.0
     source: compiled
@@ -19806,17 +20402,6 @@ rules:
     alternatives:
       no_it_is_not_on_the-at-sony: 0.3333
       not_really_no-at-sony: 0.2222
-    source: compiled
-    evidence:
-      - camera-shop-0-000354#2
-      - camera-shop-0-000906#9
-      - camera-shop-0-001010#2
-  - rule: IF customer is_the_sony_alpha_pricey, topic three THEN say no_it_is_not_on_the-at-sony
-    support: 3
-    probability: 0.375
-    alternatives:
-      no_unfortunately_this_one_is_not_12-at-sony: 0.375
-      not_really_no-at-sony: 0.25
     source: compiled
     evidence:
       - camera-shop-0-000354#2
@@ -19841,7 +20426,7 @@ rules:
       - camera-shop-0-000081#7
       - camera-shop-0-000308#8
       - camera-shop-0-000411#6
-  - rule: IF customer does_this_nikon_have_a_full, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer does_this_nikon_have_a_full, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
@@ -19859,6 +20444,14 @@ rules:
       - camera-shop-0-000039#5
       - camera-shop-0-000352#13
       - camera-shop-0-000453#7
+  - rule: IF customer can_i_control_everything_manually_on_4, topic think THEN say yes_it_is_fully_manual_if_2-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000039#5
+      - camera-shop-0-000453#7
+      - camera-shop-0-000848#9
   - rule: IF customer does_the_canon_eos_come_in_2 THEN say no_it_is_not_available_in_5-at-canon
     support: 4
     probability: 0.5714
@@ -19869,7 +20462,7 @@ rules:
       - camera-shop-0-000281#3
       - camera-shop-0-000489#4
       - camera-shop-0-000567#16
-  - rule: IF customer does_the_canon_eos_come_in_2, topic three THEN say no_unfortunately_this_one_is_not_9-at-canon
+  - rule: IF customer does_the_canon_eos_come_in_2, topic camera THEN say no_unfortunately_this_one_is_not_9-at-canon
     support: 2
     probability: 1.0
     source: compiled
@@ -19904,16 +20497,14 @@ rules:
       - camera-shop-0-000118#5
       - camera-shop-0-000943#9
       - camera-shop-0-001352#6
-  - rule: IF customer does_this_one_come_in_white, topic else THEN say no_it_is_not_available_in_3-at-nikon
+  - rule: IF customer does_this_one_come_in_white, topic huh THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.5
-    alternatives:
-      not_really_no-at-nikon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000118#5
       - camera-shop-0-001352#6
       - camera-shop-0-001465#5
+      - camera-shop-0-001578#13
   - rule: IF customer does_this_one_come_in_red THEN say it_is_available_in_red-at-nikon
     support: 2
     probability: 1.0
@@ -19940,6 +20531,13 @@ rules:
       - camera-shop-0-000139#6
       - camera-shop-0-000650#23
       - camera-shop-0-001699#7
+  - rule: IF customer can_that_camera_do_beauty_retouching, topic buy THEN say no_unfortunately_this_one_is_not_4-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001711#8
+      - camera-shop-0-001872#13
   - rule: IF customer and_can_i_get_that_camera_2 THEN say yes_it_is_available_in_black-at-nikon
     support: 4
     probability: 0.6667
@@ -19950,16 +20548,6 @@ rules:
       - camera-shop-0-000141#4
       - camera-shop-0-000650#5
       - camera-shop-0-000822#9
-  - rule: IF customer and_can_i_get_that_camera_2, topic else THEN say yeah_this_one_is_available_in-at-sony
-    support: 2
-    probability: 0.5
-    alternatives:
-      yes_it_is_available_in_black-at-nikon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000650#5
-      - camera-shop-0-000897#4
-      - camera-shop-0-001388#17
   - rule: IF customer and_can_i_get_it_in THEN say yes_it_is_available_in_black-at-canon
     support: 2
     probability: 0.5
@@ -19970,7 +20558,7 @@ rules:
       - camera-shop-0-000452#7
       - camera-shop-0-000661#7
       - camera-shop-0-000709#6
-  - rule: IF customer and_can_i_get_it_in, topic three THEN say yes_it_is_available_in_black-at-nikon
+  - rule: IF customer and_can_i_get_it_in, topic camera THEN say yes_it_is_available_in_black-at-nikon
     support: 2
     probability: 1.0
     source: compiled
@@ -20017,7 +20605,7 @@ rules:
       - camera-shop-0-000036#3
       - camera-shop-0-000425#13
       - camera-shop-0-001226#3
-  - rule: IF customer can_the_nikon_coolpix_do_long, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer can_the_nikon_coolpix_do_long, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
@@ -20036,22 +20624,14 @@ rules:
       - camera-shop-0-000108#9
       - camera-shop-0-000260#5
       - camera-shop-0-000558#4
-  - rule: IF customer can_that_camera_do_bulb_exposures, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer can_that_camera_do_bulb_exposures, topic huh THEN say not_really_no-at-nikon
     support: 3
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000108#9
       - camera-shop-0-000658#5
-      - camera-shop-0-000660#5
-  - rule: IF customer can_that_camera_do_bulb_exposures, topic pink THEN say no_unfortunately_this_one_is_not_11-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000260#5
-      - camera-shop-0-001297#5
-      - camera-shop-0-001820#13
+      - camera-shop-0-001477#10
   - rule: IF customer do_you_have_one_that_is_5 THEN say yes_it_is_equipped_with_many-at-sony
     support: 3
     probability: 0.4286
@@ -20063,13 +20643,6 @@ rules:
       - camera-shop-0-000063#29
       - camera-shop-0-000232#4
       - camera-shop-0-000360#17
-  - rule: IF customer do_you_have_one_that_is_5, topic else THEN say then_you_want_the_sony_it_5-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000063#29
-      - camera-shop-0-000232#4
   - rule: IF customer what_about_the_coolpix THEN say the_nikon_is_one_of_our-at-nikon
     support: 7
     probability: 1.0
@@ -20096,6 +20669,13 @@ rules:
       - camera-shop-0-000060#12
       - camera-shop-0-000424#7
       - camera-shop-0-000795#9
+  - rule: IF customer is_this_camera_one_of_those, topic huh THEN say no_unfortunately_this_one_is_not_17-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001331#9
+      - camera-shop-0-001874#4
   - rule: IF customer um_does_the_alpha_have_preset THEN say it_is_full_of_preset_modes-at-sony
     support: 2
     probability: 0.5
@@ -20106,14 +20686,14 @@ rules:
       - camera-shop-0-000119#16
       - camera-shop-0-000293#6
       - camera-shop-0-000631#2
-  - rule: IF customer um_does_the_alpha_have_preset, topic three THEN say yes_it_is_full_of_preset_2-at-sony
+  - rule: IF customer um_does_the_alpha_have_preset, topic camera THEN say yes_it_is_full_of_preset_2-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000119#16
       - camera-shop-0-000631#2
       - camera-shop-0-000949#4
-      - camera-shop-0-001176#3
   - rule: IF customer um_does_the_sony_have_preset THEN say yeah_this_one_is_full_of-at-sony
     support: 3
     probability: 1.0
@@ -20133,6 +20713,14 @@ rules:
       - camera-shop-0-000030#6
       - camera-shop-0-000193#12
       - camera-shop-0-000478#7
+  - rule: IF customer is_there_a_white_version_of_4, topic camera THEN say yeah_this_one_is_available_in_6-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000478#7
+      - camera-shop-0-000950#3
+      - camera-shop-0-001148#6
   - rule: IF customer and_how_heavy_is_the_nikon THEN say it_is_very_light-at-nikon
     support: 3
     probability: 0.4286
@@ -20144,14 +20732,6 @@ rules:
       - camera-shop-0-000060#7
       - camera-shop-0-000163#5
       - camera-shop-0-000650#19
-  - rule: IF customer and_how_heavy_is_the_nikon, topic three THEN say eh_thing_one_is_very_right-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000060#7
-      - camera-shop-0-000650#19
-      - camera-shop-0-001099#3
   - rule: IF customer how_many_autofocus_points_does_the_4 THEN say yeah_this_one_is_equipped_with-at-nikon
     support: 3
     probability: 0.375
@@ -20163,6 +20743,14 @@ rules:
       - camera-shop-0-000097#1
       - camera-shop-0-000254#2
       - camera-shop-0-000379#2
+  - rule: IF customer how_many_autofocus_points_does_the_4, topic huh THEN say yes_it_is_equipped_with_many-at-nikon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000097#1
+      - camera-shop-0-001108#3
+      - camera-shop-0-001908#8
   - rule: IF customer um_how_many_autofocus_points_does_5 THEN say yes_it_is_equipped_with_many-at-nikon
     support: 3
     probability: 0.6
@@ -20201,6 +20789,14 @@ rules:
       - camera-shop-0-000059#2
       - camera-shop-0-000359#10
       - camera-shop-0-000414#6
+  - rule: IF customer how_is_the_iso_on_the_3, topic camera THEN say yes_it_is_great_at_high_2-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000059#2
+      - camera-shop-0-000359#10
+      - camera-shop-0-001118#6
   - rule: IF customer how_is_the_iso_on_this_3 THEN say no_it_is_not_great_at-at-sony
     support: 3
     probability: 0.5
@@ -20211,6 +20807,14 @@ rules:
       - camera-shop-0-000604#3
       - camera-shop-0-001195#3
       - camera-shop-0-001334#13
+  - rule: IF customer how_is_the_iso_on_this_3, topic camera THEN say no_unfortunately_this_one_is_not_3-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000604#3
+      - camera-shop-0-001195#3
+      - camera-shop-0-001593#4
   - rule: IF customer and_how_much_is_the_nikon THEN say it_is_quite_cheap-at-nikon
     support: 8
     probability: 1.0
@@ -20256,13 +20860,6 @@ rules:
       - camera-shop-0-000011#18
       - camera-shop-0-000249#6
       - camera-shop-0-000445#2
-  - rule: IF customer um_is_this_sony_a_dslr, topic else THEN say no_it_is_not_a_dslr-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000011#18
-      - camera-shop-0-000677#9
   - rule: IF customer um_is_this_camera_mirrorless THEN say no_it_is_not_a_mirrorless-at-canon
     support: 4
     probability: 1.0
@@ -20300,26 +20897,11 @@ rules:
       - camera-shop-0-000029#3
       - camera-shop-0-000121#7
       - camera-shop-0-000210#9
-  - rule: IF customer um_does_this_nikon_have_artistic, topic popular THEN say no_really_no-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000029#3
-      - camera-shop-0-000210#9
   - rule: IF customer um_is_the_eos_full_frame THEN say it_is_a_full_frame_camera-at-canon
     support: 3
     probability: 0.6
     alternatives:
       yeah_this_one_is_a_full_2-at-canon: 0.4
-    source: compiled
-    evidence:
-      - camera-shop-0-000228#2
-      - camera-shop-0-000520#17
-      - camera-shop-0-000694#3
-  - rule: IF customer um_is_the_eos_full_frame, topic three THEN say yeah_this_one_is_a_full_2-at-canon
-    support: 2
-    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000228#2
@@ -20364,7 +20946,7 @@ rules:
       - camera-shop-0-000017#6
       - camera-shop-0-000110#4
       - camera-shop-0-000278#10
-  - rule: IF customer does_the_sony_alpha_have_full, topic three THEN say yes_it_is_fully_manual_if-at-sony
+  - rule: IF customer does_the_sony_alpha_have_full, topic camera THEN say yes_it_is_fully_manual_if-at-sony
     support: 2
     probability: 1.0
     source: compiled
@@ -20372,7 +20954,7 @@ rules:
       - camera-shop-0-001239#4
       - camera-shop-0-001839#5
       - camera-shop-0-001960#2
-  - rule: IF customer does_the_sony_alpha_have_full, topic else THEN say yeah_this_one_is_fully_manual-at-sony
+  - rule: IF customer does_the_sony_alpha_have_full, topic huh THEN say yeah_this_one_is_fully_manual-at-sony
     support: 2
     probability: 1.0
     source: compiled
@@ -20408,14 +20990,6 @@ rules:
       - camera-shop-0-000052#10
       - camera-shop-0-000271#8
       - camera-shop-0-000279#15
-  - rule: IF customer does_this_camera_come_in_black, topic three THEN say yes_it_is_available_in_black-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000052#10
-      - camera-shop-0-000722#5
-      - camera-shop-0-001363#4
   - rule: IF customer um_does_that_camera_come_in_3 THEN say yeah_this_one_is_available_in-at-sony
     support: 2
     probability: 0.5
@@ -20426,14 +21000,6 @@ rules:
       - camera-shop-0-000535#11
       - camera-shop-0-000874#8
       - camera-shop-0-001326#8
-  - rule: IF customer um_does_that_camera_come_in_3, topic pink THEN say yes_it_is_available_in_black-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000874#8
-      - camera-shop-0-001482#10
-      - camera-shop-0-001937#11
   - rule: IF customer and_can_the_canon_do_beauty THEN say not_really_no-at-canon
     support: 3
     probability: 0.4286
@@ -20465,14 +21031,14 @@ rules:
       - camera-shop-0-000867#4
       - camera-shop-0-001372#8
       - camera-shop-0-001511#4
-  - rule: IF customer does_the_eos_have_retouch_effects, topic three THEN say no_unfortunately_this_one_is_not_4-at-canon
+  - rule: IF customer does_the_eos_have_retouch_effects, topic camera THEN say no_unfortunately_this_one_is_not_4-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000867#4
       - camera-shop-0-001511#4
-      - camera-shop-0-001981#9
+      - camera-shop-0-001577#11
   - rule: IF customer does_the_coolpix_have_retouch_effects THEN say it_is_equipped_with_glamour_retouch-at-nikon
     support: 4
     probability: 0.5714
@@ -20503,14 +21069,14 @@ rules:
       - camera-shop-0-000184#8
       - camera-shop-0-000295#3
       - camera-shop-0-000441#2
-  - rule: IF customer and_can_i_get_this_sony, topic three THEN say yes_it_is_available_in_black-at-sony
+  - rule: IF customer and_can_i_get_this_sony, topic camera THEN say yes_it_is_available_in_black-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000295#3
-      - camera-shop-0-000441#2
-      - camera-shop-0-000726#10
+      - camera-shop-0-000811#14
+      - camera-shop-0-001693#20
+      - camera-shop-0-001881#7
   - rule: IF customer um_can_the_canon_eos_do THEN say yes_it_is_able_to_do-at-canon
     support: 4
     probability: 0.5714
@@ -20531,6 +21097,13 @@ rules:
       - camera-shop-0-000263#1
       - camera-shop-0-000953#7
       - camera-shop-0-000993#25
+  - rule: IF customer can_the_sony_do_long_exposure, topic pink THEN say yes_it_is_able_to_do_2-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000953#7
+      - camera-shop-0-001916#2
   - rule: IF customer your_sony THEN say thanks_for_stopping_by-at-sony
     support: 2
     probability: 0.5
@@ -20677,14 +21250,6 @@ rules:
       - camera-shop-0-000053#8
       - camera-shop-0-000703#4
       - camera-shop-0-000785#1
-  - rule: IF customer is_this_nikon_pricey, topic three THEN say no_unfortunately_this_one_is_not_12-at-nikon
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000785#1
-      - camera-shop-0-000847#1
-      - camera-shop-0-001657#7
   - rule: IF customer is_the_coolpix_pricey THEN say no_it_is_not_on_the-at-nikon
     support: 3
     probability: 0.4286
@@ -20696,21 +21261,6 @@ rules:
       - camera-shop-0-000057#3
       - camera-shop-0-000210#7
       - camera-shop-0-000273#4
-  - rule: IF customer is_the_coolpix_pricey, topic three THEN say no_unfortunately_this_one_is_not_12-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000273#4
-      - camera-shop-0-001023#3
-  - rule: IF customer is_the_coolpix_pricey, topic else THEN say not_really_no-at-nikon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000057#3
-      - camera-shop-0-000567#14
-      - camera-shop-0-000630#3
   - rule: IF customer is_the_canon_a_point_and THEN say no_unfortunately_this_one_is_not-at-canon
     support: 2
     probability: 0.5
@@ -20757,6 +21307,13 @@ rules:
       - camera-shop-0-000956#5
       - camera-shop-0-001153#8
       - camera-shop-0-001311#3
+  - rule: IF customer is_the_alpha_one_of_those, topic buy THEN say yeah_this_one_is_a_mirrorless-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000956#5
+      - camera-shop-0-001491#4
   - rule: IF customer um_is_this_sony_cheap THEN say it_is_quite_cheap-at-sony
     support: 2
     probability: 0.3333
@@ -20768,16 +21325,6 @@ rules:
       - camera-shop-0-000365#12
       - camera-shop-0-000484#3
       - camera-shop-0-000543#7
-  - rule: IF customer um_is_this_sony_cheap, topic three THEN say it_is_quite_cheap_which_is-at-sony
-    support: 2
-    probability: 0.5
-    alternatives:
-      yeah_this_one_is_quite_cheap-at-sony: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000484#3
-      - camera-shop-0-001222#6
-      - camera-shop-0-001420#3
   - rule: IF customer is_this_nikon_light THEN say it_is_very_light-at-nikon
     support: 2
     probability: 0.3333
@@ -20799,14 +21346,14 @@ rules:
       - camera-shop-0-000260#3
       - camera-shop-0-000406#11
       - camera-shop-0-000539#2
-  - rule: IF customer and_does_the_nikon_coolpix_have, topic three THEN say no_unfortunately_this_one_is_not_3-at-nikon
+  - rule: IF customer and_does_the_nikon_coolpix_have, topic camera THEN say no_unfortunately_this_one_is_not_3-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000260#3
+      - camera-shop-0-000406#11
       - camera-shop-0-000539#2
-      - camera-shop-0-000860#4
   - rule: IF customer and_does_the_alpha_have_high THEN say no_unfortunately_this_one_is_not_3-at-sony
     support: 2
     probability: 1.0
@@ -20845,14 +21392,14 @@ rules:
       - camera-shop-0-000024#12
       - camera-shop-0-000129#23
       - camera-shop-0-000601#7
-  - rule: IF customer and_are_there_scene_modes_on_4, topic three THEN say not_really_no-at-canon
+  - rule: IF customer and_are_there_scene_modes_on_4, topic camera THEN say not_really_no-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000914#6
       - camera-shop-0-001082#2
       - camera-shop-0-001427#6
+      - camera-shop-0-001877#13
   - rule: IF customer are_there_scene_modes_on_this_3 THEN say it_is_full_of_preset_modes-at-sony
     support: 2
     probability: 0.5
@@ -20863,14 +21410,6 @@ rules:
       - camera-shop-0-000152#2
       - camera-shop-0-000347#5
       - camera-shop-0-000641#2
-  - rule: IF customer are_there_scene_modes_on_this_3, topic three THEN say yeah_this_one_is_full_of-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000152#2
-      - camera-shop-0-000641#2
-      - camera-shop-0-001113#7
   - rule: IF customer are_there_scene_modes_on_this_4 THEN say it_is_full_of_preset_modes-at-nikon
     support: 2
     probability: 1.0
@@ -20929,6 +21468,13 @@ rules:
       - camera-shop-0-000236#3
       - camera-shop-0-000391#11
       - camera-shop-0-000546#7
+  - rule: IF customer um_does_this_sony_have_full, topic huh THEN say yeah_this_one_is_fully_manual-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000391#11
+      - camera-shop-0-001055#2
   - rule: IF customer does_the_coolpix_have_full_manual THEN say no_unfortunately_this_one_is_not_10-at-nikon
     support: 3
     probability: 1.0
@@ -20947,14 +21493,6 @@ rules:
       - camera-shop-0-000008#8
       - camera-shop-0-000406#8
       - camera-shop-0-000537#8
-  - rule: IF customer um_does_this_camera_come_in_5, topic pink THEN say not_really_no-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000008#8
-      - camera-shop-0-000406#8
-      - camera-shop-0-000537#8
   - rule: IF customer um_does_that_camera_come_in_4 THEN say it_is_available_in_lots_of-at-nikon
     support: 2
     probability: 0.5
@@ -20965,14 +21503,6 @@ rules:
       - camera-shop-0-000190#10
       - camera-shop-0-000998#9
       - camera-shop-0-001048#13
-  - rule: IF customer um_does_that_camera_come_in_4, topic pink THEN say no_unfortunately_this_one_is_not_9-at-sony
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000190#10
-      - camera-shop-0-001056#7
-      - camera-shop-0-001654#6
   - rule: IF customer and_what_colors_does_the_canon THEN say no_unfortunately_this_one_is_not_9-at-canon
     support: 3
     probability: 1.0
@@ -21033,6 +21563,14 @@ rules:
       - camera-shop-0-000059#3
       - camera-shop-0-000182#18
       - camera-shop-0-000870#2
+  - rule: IF customer does_this_sony_have_retouch_effects, topic camera THEN say not_really_no-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000059#3
+      - camera-shop-0-000182#18
+      - camera-shop-0-000870#2
   - rule: IF customer can_i_get_the_alpha_in THEN say no_it_is_not_available_in_4-at-sony
     support: 2
     probability: 1.0
@@ -21051,14 +21589,13 @@ rules:
       - camera-shop-0-000548#3
       - camera-shop-0-000677#2
       - camera-shop-0-000977#3
-  - rule: IF customer can_i_take_long_exposure_shots_5, topic else THEN say yes_it_is_able_to_do_2-at-canon
+  - rule: IF customer can_i_take_long_exposure_shots_5, topic think THEN say yes_it_is_able_to_do_2-at-canon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-001349#10
       - camera-shop-0-001373#12
-      - camera-shop-0-001690#5
   - rule: IF customer can_the_alpha_do_long_exposure THEN say yes_it_is_able_to_do-at-sony
     support: 3
     probability: 0.6
@@ -21079,7 +21616,7 @@ rules:
       - camera-shop-0-000073#3
       - camera-shop-0-000797#13
       - camera-shop-0-000926#9
-  - rule: IF customer can_the_coolpix_do_long_exposure, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer can_the_coolpix_do_long_exposure, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
@@ -21096,6 +21633,13 @@ rules:
       - camera-shop-0-000147#8
       - camera-shop-0-000834#5
       - camera-shop-0-001219#3
+  - rule: IF customer can_this_nikon_do_long_exposure, topic camera THEN say no_unfortunately_this_one_is_not_19-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000147#8
+      - camera-shop-0-000834#5
   - rule: IF customer can_the_nikon_do_bulb_exposures THEN say not_really_no-at-nikon
     support: 3
     probability: 0.6
@@ -21132,6 +21676,13 @@ rules:
       - camera-shop-0-000739#4
       - camera-shop-0-000892#3
       - camera-shop-0-001045#5
+  - rule: IF customer tell_be_about_the_canon, topic camera THEN say this_is_the_nikon_it_is-at-canon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000892#3
+      - camera-shop-0-001207#3
   - rule: IF customer does_the_sony_have_high_iso THEN say no_unfortunately_this_one_is_not_3-at-sony
     support: 4
     probability: 0.6667
@@ -21222,7 +21773,7 @@ rules:
       - camera-shop-0-000584#1
       - camera-shop-0-001088#11
       - camera-shop-0-001295#1
-  - rule: IF customer and_is_a_silver_one, topic three THEN say welcome_how_can_i_help-at-middle
+  - rule: IF customer and_is_a_silver_one, topic camera THEN say welcome_how_can_i_help-at-middle
     support: 2
     probability: 1.0
     source: compiled
@@ -21257,11 +21808,12 @@ rules:
       - camera-shop-0-000075#4
       - camera-shop-0-000158#6
       - camera-shop-0-000321#2
-  - rule: IF customer um_how_is_the_iso_on_6, topic else THEN say not_really_no-at-nikon
+  - rule: IF customer um_how_is_the_iso_on_6, topic huh THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000158#6
       - camera-shop-0-000665#3
       - camera-shop-0-001479#14
   - rule: IF customer um_is_the_sony_alpha_a THEN say no_unfortunately_this_one_is_not-at-sony
@@ -21292,12 +21844,12 @@ rules:
       - camera-shop-0-000067#4
       - camera-shop-0-000835#2
       - camera-shop-0-001175#4
-  - rule: IF customer is_this_sony_expensive, topic three THEN say no_it_is_not_on_the-at-sony
+  - rule: IF customer is_this_sony_expensive, topic huh THEN say no_it_is_not_on_the-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000067#4
+      - camera-shop-0-000835#2
       - camera-shop-0-001175#4
       - camera-shop-0-001463#2
   - rule: IF customer is_this_nikon_expensive THEN say not_really_no-at-nikon
@@ -21408,6 +21960,13 @@ rules:
       - camera-shop-0-000860#6
       - camera-shop-0-001278#6
       - camera-shop-0-001357#4
+  - rule: IF customer um_does_this_sony_come_in, topic camera THEN say yes_it_is_available_in_black-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-001278#6
+      - camera-shop-0-001393#4
   - rule: IF customer um_does_that_one_come_in_3 THEN say it_is_available_in_pink-at-nikon
     support: 2
     probability: 0.5
@@ -21418,13 +21977,6 @@ rules:
       - camera-shop-0-000146#13
       - camera-shop-0-000359#11
       - camera-shop-0-000385#4
-  - rule: IF customer um_does_that_one_come_in_3, topic time THEN say not_really_no-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000146#13
-      - camera-shop-0-000359#11
   - rule: IF customer um_does_this_one_come_in_2 THEN say yes_it_is_available_in_black-at-canon
     support: 2
     probability: 1.0
@@ -21485,14 +22037,14 @@ rules:
       - camera-shop-0-000034#2
       - camera-shop-0-000511#15
       - camera-shop-0-000579#3
-  - rule: IF customer does_the_sony_alpha_have_retouch, topic three THEN say not_really_no-at-sony
+  - rule: IF customer does_the_sony_alpha_have_retouch, topic camera THEN say not_really_no-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000034#2
       - camera-shop-0-000579#3
       - camera-shop-0-000781#2
+      - camera-shop-0-001183#3
   - rule: IF customer does_the_canon_eos_have_retouch THEN say no_unfortunately_this_one_is_not_4-at-canon
     support: 3
     probability: 0.6
@@ -21513,14 +22065,14 @@ rules:
       - camera-shop-0-000395#4
       - camera-shop-0-000980#3
       - camera-shop-0-001596#9
-  - rule: IF customer does_this_nikon_have_retouch_effects, topic three THEN say yes_it_is_equipped_with_glamour_2-at-nikon
+  - rule: IF customer does_this_nikon_have_retouch_effects, topic camera THEN say yes_it_is_equipped_with_glamour_2-at-nikon
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000980#3
+      - camera-shop-0-001596#9
       - camera-shop-0-001869#3
-      - camera-shop-0-001992#3
   - rule: IF customer and_does_this_one_have_iso THEN say not_really_no-at-sony
     support: 2
     probability: 1.0
@@ -21560,14 +22112,6 @@ rules:
     probability: 0.5
     alternatives:
       yes_it_is_available_in_purple-at-nikon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000119#19
-      - camera-shop-0-001151#5
-      - camera-shop-0-001246#4
-  - rule: IF customer and_can_i_get_it_in_2, topic most THEN say yes_it_is_available_in_purple-at-nikon
-    support: 2
-    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000119#19
@@ -21631,7 +22175,7 @@ rules:
       - camera-shop-0-000184#9
       - camera-shop-0-000363#16
       - camera-shop-0-001006#10
-  - rule: IF customer do_you_have_one_that_is_9, topic else THEN say the_sony_is_the_one_that_4-at-sony
+  - rule: IF customer do_you_have_one_that_is_9, topic huh THEN say the_sony_is_the_one_that_4-at-sony
     support: 2
     probability: 1.0
     source: compiled
@@ -21691,14 +22235,6 @@ rules:
       - camera-shop-0-000622#10
       - camera-shop-0-001495#14
       - camera-shop-0-001748#7
-  - rule: IF customer thank_you_much, topic time THEN say have_a_nice_day-at-canon
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000622#10
-      - camera-shop-0-001764#4
-      - camera-shop-0-001999#13
   - rule: IF customer photos THEN say welcome_how_can_i_help-at-middle
     support: 3
     probability: 1.0
@@ -21753,6 +22289,14 @@ rules:
       - camera-shop-0-000023#8
       - camera-shop-0-000217#7
       - camera-shop-0-000223#8
+  - rule: IF customer and_how_heavy_is_the_sony, topic camera THEN say yes_it_is_very_light_which_2-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000023#8
+      - camera-shop-0-000217#7
+      - camera-shop-0-000806#4
   - rule: IF customer and_how_much_is_the_coolpix THEN say yeah_this_one_is_quite_cheap-at-nikon
     support: 3
     probability: 0.6
@@ -21821,11 +22365,12 @@ rules:
       - camera-shop-0-000302#13
       - camera-shop-0-000363#3
       - camera-shop-0-000581#3
-  - rule: IF customer um_does_this_sony_have_artistic, topic three THEN say yes_it_is_full_of_artistic_3-at-sony
+  - rule: IF customer um_does_this_sony_have_artistic, topic camera THEN say yes_it_is_full_of_artistic_3-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camera-shop-0-000302#13
       - camera-shop-0-000363#3
       - camera-shop-0-000581#3
   - rule: IF customer does_the_canon_have_artistic_modes THEN say not_really_no-at-canon
@@ -21847,16 +22392,16 @@ rules:
       - camera-shop-0-000716#2
       - camera-shop-0-000773#14
       - camera-shop-0-000890#3
-  - rule: IF customer and_are_there_scene_modes_on_5, topic three THEN say no_unfortunately_this_one_is_not_7-at-canon
+  - rule: IF customer and_are_there_scene_modes_on_5, topic camera THEN say no_unfortunately_this_one_is_not_7-at-canon
     support: 2
     probability: 0.5
     alternatives:
       not_really_no-at-canon: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000716#2
       - camera-shop-0-000890#3
       - camera-shop-0-001054#5
+      - camera-shop-0-001605#2
   - rule: IF customer are_there_art_filters_on_this_3 THEN say no_unfortunately_this_one_is_not_5-at-nikon
     support: 2
     probability: 1.0
@@ -21883,14 +22428,13 @@ rules:
       - camera-shop-0-000374#4
       - camera-shop-0-001005#1
       - camera-shop-0-001031#8
-  - rule: IF customer um_is_the_sony_alpha_expensive, topic three THEN say no_it_is_not_on_the-at-sony
+  - rule: IF customer um_is_the_sony_alpha_expensive, topic huh THEN say no_it_is_not_on_the-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camera-shop-0-000374#4
       - camera-shop-0-001005#1
-      - camera-shop-0-001128#5
+      - camera-shop-0-001862#3
   - rule: IF customer um_is_the_nikon_coolpix_full THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
@@ -22053,6 +22597,14 @@ rules:
       - camera-shop-0-000186#6
       - camera-shop-0-000207#9
       - camera-shop-0-000267#4
+  - rule: IF customer is_there_something_able_to_do, topic camera THEN say then_you_want_the_sony_it_2-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000186#6
+      - camera-shop-0-000207#9
+      - camera-shop-0-000384#9
   - rule: IF customer do_you_have_one_that_is_10 THEN say the_nikon_is_the_one_that_3-at-nikon
     support: 4
     probability: 1.0
@@ -22237,6 +22789,14 @@ rules:
       - camera-shop-0-000506#23
       - camera-shop-0-000525#25
       - camera-shop-0-000862#4
+  - rule: IF customer um_is_the_nikon_coolpix_expensive, topic huh THEN say no_unfortunately_this_one_is_not_12-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000525#25
+      - camera-shop-0-000862#4
+      - camera-shop-0-001066#2
   - rule: IF customer and_does_this_sony_have_high THEN say no_it_is_not_great_at-at-sony
     support: 2
     probability: 0.5
@@ -22373,20 +22933,43 @@ rules:
       - camera-shop-0-000000#0
       - camera-shop-0-000000#7
       - camera-shop-0-000001#0
-  - rule: IF silence, topic silver THEN say i_should_mention_it_is_available-at-nikon
+  - rule: IF silence, topic buy THEN say one_nice_thing_is_that_it_9-at-sony
     support: 2
-    probability: 0.3333
+    probability: 0.5
     alternatives:
-      one_nice_thing_is_that_it_10-at-nikon: 0.3333
-      wait-at-counter: 0.3333
+      this_camera_is_available_in_black-at-sony: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000069#14
-      - camera-shop-0-000069#17
-      - camera-shop-0-000120#10
-  - rule: IF silence, topic popular THEN say this_camera_is_a_full_frame-at-canon
+      - camera-shop-0-000038#4
+      - camera-shop-0-000038#5
+      - camera-shop-0-000131#6
+  - rule: IF silence, topic huh THEN say one_nice_thing_is_that_it_23-at-nikon
     support: 10
-    probability: 0.0725
+    probability: 0.0279
+    source: compiled
+    evidence:
+      - camera-shop-0-000006#5
+      - camera-shop-0-000011#5
+      - camera-shop-0-000011#9
+  - rule: IF silence, topic pink THEN say this_camera_is_available_in_white-at-sony
+    support: 6
+    probability: 0.0345
+    source: compiled
+    evidence:
+      - camera-shop-0-000001#5
+      - camera-shop-0-000012#16
+      - camera-shop-0-000051#6
+  - rule: IF silence, topic think THEN say i_should_mention_it_is_quite-at-canon
+    support: 29
+    probability: 0.0887
+    source: compiled
+    evidence:
+      - camera-shop-0-000017#3
+      - camera-shop-0-000019#6
+      - camera-shop-0-000019#10
+  - rule: IF silence, topic popular THEN say i_should_mention_it_is_equipped_2-at-canon
+    support: 5
+    probability: 0.0704
     source: compiled
     evidence:
       - camera-shop-0-000008#4
@@ -22394,7 +22977,7 @@ rules:
       - camera-shop-0-000041#14
   - rule: IF silence, topic most THEN say i_should_mention_it_is_available_2-at-nikon
     support: 6
-    probability: 0.0571
+    probability: 0.0857
     source: compiled
     evidence:
       - camera-shop-0-000003#6
@@ -22408,51 +22991,43 @@ rules:
       - camera-shop-0-000003#2
       - camera-shop-0-000003#7
       - camera-shop-0-000005#8
-  - rule: IF unknown, topic ring THEN say great_i_ll_ring_you_up-at-sony
+  - rule: IF unknown, topic buy THEN say great_i_ll_ring_you_up-at-sony
     support: 11
-    probability: 0.1803
+    probability: 0.1833
     alternatives:
-      thank_you_i_ll_get_one-at-nikon: 0.1475
-      excellent_choice_let_s_go_to-at-nikon: 0.1311
-      excellent_choice_let_s_go_to-at-sony: 0.1311
+      thank_you_i_ll_get_one-at-nikon: 0.15
+      excellent_choice_let_s_go_to-at-nikon: 0.1333
+      excellent_choice_let_s_go_to-at-sony: 0.1333
     source: compiled
     evidence:
       - camera-shop-0-000021#9
+      - camera-shop-0-000038#3
       - camera-shop-0-000064#5
-      - camera-shop-0-000071#8
-  - rule: IF unknown, topic three THEN say over_here_we_have_the_nikon-at-middle
-    support: 28
-    probability: 0.0617
-    source: compiled
-    evidence:
-      - camera-shop-0-000005#8
-      - camera-shop-0-000011#2
-      - camera-shop-0-000017#8
-  - rule: IF unknown, topic else THEN say not_really_no-at-nikon
+  - rule: IF unknown, topic huh THEN say not_really_no-at-nikon
     support: 39
-    probability: 0.2241
+    probability: 0.312
     source: compiled
     evidence:
       - camera-shop-0-000010#7
-      - camera-shop-0-000011#17
-      - camera-shop-0-000012#9
+      - camera-shop-0-000041#7
+      - camera-shop-0-000052#15
   - rule: IF unknown, topic silver THEN say it_is_available_in_silver-at-sony
     support: 9
-    probability: 0.5294
+    probability: 0.6
     alternatives:
-      no_it_is_not_available_in_6-at-canon: 0.2353
-      it_is_available_in_silver-at-nikon: 0.1176
-      not_really_no-at-canon: 0.1176
+      no_it_is_not_available_in_6-at-canon: 0.2667
+      it_is_available_in_silver-at-nikon: 0.1333
     source: compiled
     evidence:
       - camera-shop-0-000030#3
-      - camera-shop-0-000093#7
-      - camera-shop-0-000113#15
+      - camera-shop-0-000173#3
+      - camera-shop-0-000206#4
   - rule: IF unknown, topic pink THEN say let_me_introduce_the_sony-at-sony
     support: 18
-    probability: 0.1765
+    probability: 0.2338
     alternatives:
-      this_is_the_sony_it_is-at-sony: 0.1176
+      this_is_the_sony_it_is-at-sony: 0.1558
+      the_sony_is_one_of_our-at-sony: 0.1169
     source: compiled
     evidence:
       - camera-shop-0-000003#2
@@ -22465,37 +23040,36 @@ rules:
       sure_take_your_time_let_me-at-middle: 0.5
     source: compiled
     evidence:
-      - camera-shop-0-000075#7
       - camera-shop-0-000157#2
-      - camera-shop-0-000385#3
-  - rule: IF unknown, topic time THEN say sure_take_your_time-at-canon
+      - camera-shop-0-000717#2
+      - camera-shop-0-000898#9
+  - rule: IF unknown, topic think THEN say sure_take_your_time-at-canon
     support: 16
-    probability: 0.0751
+    probability: 0.0705
     source: compiled
     evidence:
       - camera-shop-0-000010#14
+      - camera-shop-0-000019#5
       - camera-shop-0-000019#9
-      - camera-shop-0-000026#3
   - rule: IF unknown, topic popular THEN say let_me_introduce_the_canon-at-canon
     support: 14
-    probability: 0.3043
+    probability: 0.3784
     alternatives:
-      this_is_the_canon_it_is-at-canon: 0.2609
-      the_canon_is_one_of_our-at-canon: 0.2391
-      not_really_no-at-canon: 0.1087
+      this_is_the_canon_it_is-at-canon: 0.3243
+      the_canon_is_one_of_our-at-canon: 0.2973
     source: compiled
     evidence:
       - camera-shop-0-000008#3
-      - camera-shop-0-000097#7
       - camera-shop-0-000137#8
+      - camera-shop-0-000322#18
   - rule: IF unknown, topic most THEN say this_is_the_nikon_it_is-at-nikon
     support: 14
-    probability: 0.35
+    probability: 0.3684
     alternatives:
-      let_me_introduce_the_nikon-at-nikon: 0.275
-      the_nikon_is_one_of_our-at-nikon: 0.275
+      let_me_introduce_the_nikon-at-nikon: 0.2895
+      the_nikon_is_one_of_our-at-nikon: 0.2895
     source: compiled
     evidence:
-      - camera-shop-0-000003#7
       - camera-shop-0-000043#7
       - camera-shop-0-000045#2
+      - camera-shop-0-000096#7
