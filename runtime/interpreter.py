@@ -309,16 +309,13 @@ class Interpreter:
         if not understood:
             # an utterance like nothing in the rule set (often recognition noise) is no evidence of a topic
             new_topic = None
+        # a topic's own word ("sahara") says which topic; words of two topics ("london or the sahara?")
+        # leave it to the estimator.  Not in an utterance like nothing in the rule set, as for the
+        # estimator: recognition noise is made of the corpus's words too (measured on the simulated
+        # travel agent, 5 folds: topic state right on 80% of ambiguous turns, not 76%)
+        said = dict(self.topic_words[s] for s in word_stems(text) if s in self.topic_words) if understood else {}
         topic_word = None
-        said = {}
-        for stem in word_stems(text):
-            if stem in self.topic_words:
-                said.setdefault(*self.topic_words[stem])
-        if len(said) == 1 and understood:
-            # a topic's own word ("sahara") says which topic; words of two topics ("london or the
-            # sahara?") leave it to the estimator.  Not in an utterance like nothing in the rule set,
-            # as for the estimator: recognition noise is made of the corpus's words too (measured on the
-            # simulated travel agent, 5 folds: topic state right on 80% of ambiguous turns, not 76%)
+        if len(said) == 1:
             new_topic, topic_word = next(iter(said.items()))
         probabilities = tuple(sorted(probs.items(), key=lambda kv: -kv[1]))
         return _Heard(

@@ -62,7 +62,7 @@ class UtteranceVectorizer:
         return _TOKEN.findall(text.lower())
 
     def stems(self, text: str) -> list[str]:
-        return _stemmer().stemWords(self.tokens(text))
+        return word_stems(text)
 
     def analyze(self, text: str) -> list[str]:
         """The features of one utterance: stem n-grams, then ``k:``-prefixed keywords."""
