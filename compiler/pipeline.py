@@ -284,13 +284,15 @@ def _triggers(sequences, catalogue, topics, params: CompileParams, name):
     for aid, seen in counts.items():
         total = sum(seen.values())
         best, n = max(((tid, c) for tid, c in seen.items() if tid is not None), key=lambda x: (x[1], x[0]), default=(None, 0))
+        if best is None or total < params.min_trigger_count:
+            continue
         # a customer action is a way of saying something, and its cluster often holds every product's
         # version of it ("tell me about london / the sahara"); the product's own words move the state
         # (topic_words), so a customer action triggers a topic only when nearly all its replies are in it
         threshold = params.theta5_customer if catalogue[aid].role == "customer" else params.theta5
-        if best is not None and total >= params.min_trigger_count and n / total >= threshold:
+        if n / total >= threshold:
             triggers[best].append(aid)
-        if best is not None and total >= params.min_trigger_count and n / total >= params.theta5 and aid not in topic_of:
+        if n / total >= params.theta5 and aid not in topic_of:
             belongs[best].append(aid)  # see complete_topics below
     # An agent action of a topic moves the state to it unless its P_trans names another topic: when the
     # agent says what is only said in one topic, the conversation is about that topic.  Measured on the

@@ -312,7 +312,8 @@ class Interpreter:
         # a topic's own word ("sahara") says which topic; words of two topics ("london or the sahara?")
         # leave it to the estimator.  Not in an utterance like nothing in the rule set, as for the
         # estimator: recognition noise is made of the corpus's words too (measured on the simulated
-        # travel agent, 5 folds: topic state right on 80% of ambiguous turns, not 76%)
+        # travel agent while developing it, 5 folds: topic state right on 80% of ambiguous turns, not 76%;
+        # README, "Topic words")
         said = dict(self.topic_words[s] for s in word_stems(text) if s in self.topic_words) if understood else {}
         topic_word = None
         if len(said) == 1:
