@@ -22,8 +22,8 @@ import sys
 import time
 
 from cuecard.compiler.pipeline import compile_corpus
-from cuecard.compiler.scenario import load_scenario
-from cuecard.compiler.simulator import simulate
+from cuecard.simulation.scenario import load_scenario
+from cuecard.simulation.simulator import simulate
 
 THESIS_TOPIC_SECONDS = 10.0
 
@@ -32,7 +32,7 @@ def run(scenario: str, n: int) -> dict:
     interactions = list(simulate(load_scenario(scenario), n, seed=0))
     start = time.perf_counter()
     ruleset, report = compile_corpus(interactions, name=scenario, corpus=f"{scenario} n={n} seed=0",
-                                     progress=lambda m: print(f"    {m}", file=sys.stderr, flush=True))
+                                     progress=lambda m: print(f"    {m}", file=sys.stderr, flush=True), profile_memory=True)
     total = time.perf_counter() - start
     return {
         "corpus": f"{scenario} ({n})",

@@ -28,13 +28,17 @@ from collections import Counter, defaultdict
 
 import numpy as np
 
-from cuecard.compiler import pipeline as P
-from cuecard.compiler.scenario import load_scenario
-from cuecard.compiler.simulator import simulate
-from cuecard.compiler.turns import normalise_turns
+from cuecard.compiler.params import CompileParams
+from cuecard.compiler.pipeline import compile_corpus
+from cuecard.compiler.replay import EstimatorTracker, replay
+from cuecard.compiler.state import speech_id
+from cuecard.corpus.turn_taking import normalise_turns
 from cuecard.runtime.interpreter import Interpreter
 from cuecard.runtime.matcher import NearestCentroidMatcher
+from cuecard.runtime.model import ROLES
 from cuecard.runtime.vectorizer import UtteranceVectorizer
+from cuecard.simulation.scenario import load_scenario
+from cuecard.simulation.simulator import simulate
 
 THESIS = {"topics": 5, "clustered_in_right_topic": 0.90, "all_right": 0.75, "utterances_clustered": 0.82,
           "matching_accuracy": 0.91, "topic_state_accuracy": 0.703}
@@ -51,8 +55,8 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n", type=int, default=192)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--min-cluster-size", type=int, default=P.CompileParams().speech.min_cluster_size)
-    parser.add_argument("--deep-split", type=int, default=P.CompileParams().speech.deep_split)
+    parser.add_argument("--min-cluster-size", type=int, default=CompileParams().speech.min_cluster_size)
+    parser.add_argument("--deep-split", type=int, default=CompileParams().speech.deep_split)
     parser.add_argument("--theta2", type=float, help="per interaction")
     parser.add_argument("--max-window", type=int)
     parser.add_argument("--fit", choices=("sum", "mean", "lift", "cosine"))
@@ -62,29 +66,31 @@ def main(argv=None) -> int:
     gold_corpus = list(simulate(load_scenario("travel-agent"), args.n, seed=args.seed))
     from dataclasses import replace
 
-    params = P.CompileParams()
+    params = CompileParams()
     topic_changes = {k: v for k, v in (("theta2", args.theta2), ("max_window", args.max_window), ("fit", args.fit), ("theta4", args.theta4)) if v is not None}
     params = replace(params, speech=replace(params.speech, min_cluster_size=args.min_cluster_size, deep_split=args.deep_split),
                      topics=replace(params.topics, **topic_changes))
-    ruleset, report = P.compile_corpus(gold_corpus, params, name="travel-agent")
+    ruleset, report = compile_corpus(gold_corpus, params, name="travel-agent")
 
-    made = report.artifacts  # the compiler's own intermediate results (it never saw the gold)
-    utterances, actions, sequences, found = made["utterances"], made["actions"], made["sequences"], made["topics_found"]
+    made = report.state  # what the compiler's stages made (they never saw the gold)
+    utterances, actions, sequences = made.utterances, made.actions, made.sequences
+    found = [(t.id, list(t.actions)) for t in made.draft.topics]  # as found, named as in the rule set, before trimming
+    normal = [normalise_turns(i) for i in gold_corpus]  # gold stays on the turns; the order matches the compiler's
     gold_of = defaultdict(Counter)
     clustered = total = 0
-    for role in ("customer", "agent"):
-        for (i, k, _), label in zip(utterances[role], actions[role].labels):
+    for role in ROLES:
+        for u, label in zip(utterances[role], actions[role].labels):
             total += 1
             if label >= 0:
                 clustered += 1
-                gold_of[actions[role].ids[label]][gold_corpus[i].turns[k].gold["topic"]] += 1
+                gold_of[actions[role].ids[label]][normal[u.interaction].turns[u.turn].gold["topic"]] += 1
     action_gold = {aid: majority(c) for aid, c in gold_of.items()}
 
     # topics: as found by the topic stage (before the rule set keeps those with triggers)
     topic_gold = {}
     in_topic = {}
     for tid, members in found:
-        base = [m.split(P.AT)[0] for m in members]
+        base = [speech_id(m) for m in members]
         topic_gold[tid] = majority(sum((gold_of[b] for b in base), Counter()), share=0.0)
         for b in base:
             in_topic[b] = tid
@@ -95,7 +101,8 @@ def main(argv=None) -> int:
                     for a in named)
 
     # matching accuracy: 10-fold CV over clustered customer utterances
-    rows = [(text, actions["customer"].ids[label]) for (_, _, text), label in zip(utterances["customer"], actions["customer"].labels) if label >= 0]
+    rows = [(u.text, actions["customer"].ids[label]) for u, label in zip(utterances["customer"], actions["customer"].labels)
+            if label >= 0]
     rng = np.random.default_rng(0)
     folds = rng.permutation(len(rows)) % 10
     correct = 0
@@ -108,33 +115,27 @@ def main(argv=None) -> int:
     matching = correct / len(rows)
 
     # topic-state accuracy of the compiled rule set's estimator, replayed over the corpus
-    interp = Interpreter(ruleset, scorers=[])
+    # (the agent action the corpus shows moves the state after each reply, as at run time)
     mapping = {t.id: topic_gold.get(t.id, "other") for t in ruleset.topics}
     hits = n_turns = 0
     confusion = Counter()
-    for inter, pairs in zip(gold_corpus, sequences):
-        normal = normalise_turns(inter)  # gold stays on the turns; the order matches the compiler's sequences
-        topic = None
-        for _, agent, text, turn in pairs:
-            if text:
-                new = interp.estimate_topic(text)
-                topic = new if new is not None else topic
-                n_turns += 1
-                truth = normal.turns[2 * turn].gold["topic"]
-                hits += mapping.get(topic, "none") == truth
-                confusion[(truth, mapping.get(topic, "none"))] += 1
-            if agent in interp.agent_topic:  # the agent action the corpus shows moves the state, as at run time
-                topic = interp.agent_topic[agent]
+    position = {seq.interaction: i for i, seq in enumerate(sequences)}
+    for seq, exchange, topic in replay(sequences, EstimatorTracker(Interpreter(ruleset, scorers=[]))):
+        if exchange.text:
+            n_turns += 1
+            truth = normal[position[seq.interaction]].turns[2 * exchange.turn].gold["topic"]
+            hits += mapping.get(topic, "none") == truth
+            confusion[(truth, mapping.get(topic, "none"))] += 1
     topic_state = hits / n_turns if n_turns else 0.0
 
     # Table 4.5: ambiguous customer actions answered per topic.  An action is ambiguous when most of its
     # utterances are (gold); an answer is right for a topic when most of its utterances carry that topic's product.
     ambiguous_share = defaultdict(Counter)
     carries = defaultdict(Counter)
-    for role in ("customer", "agent"):
-        for (i, k, _), label in zip(utterances[role], actions[role].labels):
+    for role in ROLES:
+        for u, label in zip(utterances[role], actions[role].labels):
             if label >= 0:
-                g = gold_corpus[i].turns[k].gold
+                g = normal[u.interaction].turns[u.turn].gold
                 aid = actions[role].ids[label]
                 if role == "customer":
                     ambiguous_share[aid][bool(g.get("ambiguous"))] += 1
@@ -152,7 +153,7 @@ def main(argv=None) -> int:
         for topic, says in by_topic.items():
             if topic is not None:
                 total_rules += 1
-                right_rules += majority(carries[says.split(P.AT)[0]], share=0.0) == topic_gold.get(topic)
+                right_rules += majority(carries[speech_id(says)], share=0.0) == topic_gold.get(topic)
     table45_shown = right_rules > 0
     table45_text = []
     for a in sorted(per_topic, key=lambda a: -actions["customer"].sizes[actions["customer"].ids.index(a)])[:3]:

@@ -16,9 +16,9 @@ import os
 import sys
 import time
 
-from cuecard.compiler.evaluation.offline import THESIS_TABLE_4_6, evaluate, format_table, write_chart
-from cuecard.compiler.scenario import load_scenario
-from cuecard.compiler.simulator import simulate
+from cuecard.evaluation.offline import THESIS_TABLE_4_6, evaluate, format_table, write_chart
+from cuecard.simulation.scenario import load_scenario
+from cuecard.simulation.simulator import simulate
 
 
 def main(argv=None) -> int:
@@ -31,7 +31,7 @@ def main(argv=None) -> int:
     folds = args.folds if args.folds == "loo" else int(args.folds)
     interactions = list(simulate(load_scenario("travel-agent"), args.n, seed=args.seed))
     start = time.perf_counter()
-    result = evaluate(interactions, folds=folds, progress=lambda f, c: print(f"  fold {f + 1}: {c}", file=sys.stderr, flush=True))
+    result = evaluate(interactions, folds=folds, progress=lambda step: print(f"  fold {step.fold + 1}: {step.condition}", file=sys.stderr, flush=True))
     seconds = time.perf_counter() - start
     print(f"travel-agent, {args.n} interactions (seed {args.seed}), {result.folds} folds, {seconds:.0f} s\n")
     print(format_table(result))

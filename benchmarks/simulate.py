@@ -21,10 +21,10 @@ import sys
 import tempfile
 import time
 
-from cuecard.compiler.corpus_stats import corpus_stats
-from cuecard.compiler.readers import CorpusReader, write_corpus
-from cuecard.compiler.scenario import load_scenario
-from cuecard.compiler.simulator import Simulator
+from cuecard.corpus.stats import corpus_stats
+from cuecard.corpus.readers import CorpusReader, write_corpus
+from cuecard.simulation.scenario import load_scenario
+from cuecard.simulation.simulator import Simulator
 
 THESIS = {"interactions": 50_000, "turns": 619_848, "customer_vocabulary": 938, "agent_vocabulary": 1255}
 

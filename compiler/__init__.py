@@ -1,11 +1,15 @@
-"""The compiler side of cuecard: corpora in, rule sets out.
+"""The compiler: a corpus in, a rule set out (thesis chapter 4).
 
-Corpora: :mod:`.corpus` (the model), :mod:`.readers` (JSONL/CSV, streaming),
-:mod:`.turns` (turn-taking normalisation), :mod:`.corpus_stats`; simulated
-ones: :mod:`.scenario`, :mod:`.simulator`, :mod:`.asr`.
+:mod:`.pipeline` runs the stages of :mod:`.stages` in order over one
+:class:`~.state.CompileState` (the data between stages, in :mod:`.state`);
+:mod:`.params` holds their parameters, validated once.  The algorithms the
+stages use sit beside them, one module each: :mod:`.speech_clustering` with
+:mod:`.dynamic_tree_cut`, :mod:`.typical_utterances`, :mod:`.topic_clustering`,
+:mod:`.p_trans`, :mod:`.topic_words`, :mod:`.topic_names`, :mod:`.replay`
+(replaying and counting replies) and :mod:`.example_cleaning`.
+:mod:`.merge` keeps a person's hand edits when a compile replaces a file,
+:mod:`.compile_file` is ``cuecard compile`` as one call.
 
-Stages of ``cuecard compile``, run in order by :mod:`.pipeline`:
-vectors (the runtime's vectorizer), :mod:`.speech_clustering` with
-:mod:`.dynamic_tree_cut`, :mod:`.typical`, sequences, :mod:`.topics`,
-triggers, rules; :mod:`.emit` writes the result and keeps hand edits.
+Imports :mod:`cuecard.corpus` and :mod:`cuecard.runtime`; never the
+simulation or the evaluation.
 """

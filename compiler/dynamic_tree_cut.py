@@ -33,6 +33,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from cuecard.runtime.errors import ParameterError
+
 CORE_SCATTER_BY_DEEP_SPLIT = (0.64, 0.73, 0.82, 0.91, 0.95)
 REFERENCE_QUANTILE = 0.05
 
@@ -61,9 +63,9 @@ def resolve_params(heights, *, cut_height=None, min_cluster_size=20, deep_split=
                    pam_stage=True, pam_respects_dendro=True, respect_small_clusters=True, max_pam_dist=None) -> TreeCutParams:
     """The absolute thresholds the cut uses, from the relative parameters."""
     if not (isinstance(deep_split, (int, bool)) and 0 <= int(deep_split) <= 4):
-        raise ValueError(f"deep_split must be an integer 0..4, not {deep_split!r}")
+        raise ParameterError(f"deep_split must be an integer 0..4, not {deep_split!r}")
     if min_cluster_size < 1:
-        raise ValueError("min_cluster_size must be at least 1")
+        raise ParameterError("min_cluster_size must be at least 1")
     ordered = np.sort(np.asarray(heights, dtype=float))
     reference = ordered[int(round(len(ordered) * REFERENCE_QUANTILE))] if len(ordered) else 0.0
     top = ordered[-1] if len(ordered) else 0.0

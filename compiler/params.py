@@ -10,7 +10,9 @@ corpora of other sizes.  Where a default differs from the thesis, the README
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
+
+from cuecard.runtime.errors import ParameterError
 
 THESIS_INTERACTIONS = 192
 
@@ -21,7 +23,7 @@ PAIRS = ("agent", "all")
 
 def _check(ok: bool, name: str, value, want: str) -> None:
     if not ok:
-        raise ValueError(f"{name} must be {want}, not {value!r}")
+        raise ParameterError(f"{name} must be {want}, not {value!r}")
 
 
 @dataclass(frozen=True)
@@ -95,3 +97,19 @@ class CompileParams:
 
     def as_dict(self) -> dict:
         return asdict(self)
+
+
+def params_from_options(**options) -> CompileParams:
+    """The parameters for flat options, as a command line has them; an option that is None keeps its default.
+
+    >>> params_from_options(theta2=20 / 192, min_cluster_size=8, max_examples=None).speech.min_cluster_size
+    8
+    """
+    given = {name: value for name, value in options.items() if value is not None}
+    defaults = CompileParams()
+    speech = {k: given.pop(k) for k in list(given) if k in SpeechClusteringParams.__dataclass_fields__}
+    topics = {k: given.pop(k) for k in list(given) if k in TopicParams.__dataclass_fields__}
+    unknown = sorted(set(given) - set(CompileParams.__dataclass_fields__) | {k for k in given if k in ("speech", "topics")})
+    if unknown:
+        raise ParameterError(f"unknown compile parameter(s): {', '.join(unknown)}")
+    return replace(defaults, speech=replace(defaults.speech, **speech), topics=replace(defaults.topics, **topics), **given)

@@ -1,4 +1,4 @@
-"""Speech clustering (thesis section 4.3.6): utterances of one role -> speech clusters.
+"""Speech clustering (thesis section 4.3.6): utterances of one role -> speech clusters (the actions stage's algorithm).
 
 Average-linkage hierarchical clustering on cosine distance, cut by Dynamic
 Tree Cut, then the second pass: clusters whose members are far apart on
@@ -31,8 +31,6 @@ class SpeechClusters:
 
     labels: np.ndarray
     centroids: sparse.csr_matrix
-    dropped: int  # noisy clusters removed in the second pass
-    sampled: int  # utterances the tree was built on
 
     @property
     def n_clusters(self) -> int:
@@ -78,7 +76,7 @@ def cluster_speech(vectors: sparse.csr_matrix, params: SpeechClusteringParams = 
     """Cluster the unit utterance vectors (rows) of one role."""
     n = vectors.shape[0]
     if n < 2:
-        return SpeechClusters(np.full(n, UNCLUSTERED), sparse.csr_matrix((0, vectors.shape[1])), 0, n)
+        return SpeechClusters(np.full(n, UNCLUSTERED), sparse.csr_matrix((0, vectors.shape[1])))
     rng = np.random.default_rng(params.seed)
     sample = np.sort(rng.choice(n, params.sample_size, replace=False)) if n > params.sample_size else np.arange(n)
     sub = vectors[sample]
@@ -106,4 +104,4 @@ def cluster_speech(vectors: sparse.csr_matrix, params: SpeechClusteringParams = 
     todo = np.flatnonzero(labels == UNCLUSTERED)
     labels[todo] = _nearest(vectors[todo], centroids, params.max_assign_distance)
     centroids = _unit_centroids(vectors, labels, len(keep))
-    return SpeechClusters(labels, centroids, (cut.max() + 1) - len(keep), len(sample))
+    return SpeechClusters(labels, centroids)

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from collections import Counter, defaultdict
 
-from cuecard.runtime.vectorizer import UtteranceVectorizer, content_stems, word_stems
+from cuecard.runtime.text import content_stems, tokens, word_stems
 
 
 def topic_words(customer_turns, moves_to: dict, *, theta5: float, min_count: int) -> dict[str, tuple[str, ...]]:
@@ -42,7 +42,7 @@ def topic_words(customer_turns, moves_to: dict, *, theta5: float, min_count: int
         content = set(content_stems(text))
         for stem in content:
             by_topic[stem][topic] += 1
-        for token, stem in zip(UtteranceVectorizer.tokens(text), word_stems(text)):
+        for token, stem in zip(tokens(text), word_stems(text)):
             if stem in content:
                 written[stem][token] += 1
     out: dict[str, list] = defaultdict(list)

@@ -14,7 +14,8 @@ The public API, re-exported from the packages that define it:
   :func:`load_scenario`, :func:`simulate`, :func:`corpus_stats`,
   :func:`compile_corpus`, :class:`CompileParams`, :func:`evaluate` (the
   offline evaluation, which alone reads gold);
-- errors: :class:`CuecardError` and its subclasses, :class:`Diagnostic`.
+- errors: :class:`CuecardError` and its subclasses (the tree is in
+  :mod:`cuecard.runtime.errors`), :class:`Diagnostic`.
 
 >>> import cuecard
 >>> rs = cuecard.load("rules/travel_agent.yaml")        # doctest: +SKIP
@@ -25,12 +26,17 @@ __version__ = "0.1.0"
 
 from cuecard.runtime.conversation_tests import load_tests, run_tests
 from cuecard.runtime.errors import (
+    CompileError,
     ConversationTestError,
     CorpusError,
     CuecardError,
     Diagnostic,
+    EvaluationError,
+    FileError,
+    ParameterError,
     PluginError,
     RuleSetError,
+    RuleSyntaxError,
     RuntimeStateError,
     ScenarioError,
     Span,
@@ -43,15 +49,15 @@ from cuecard.runtime.plugins import ConstantScorer, Scorer, get_scorer
 from cuecard.runtime.writer import dump, format_source
 
 _LAZY = {
-    "CompileParams": "cuecard.compiler.pipeline",
-    "Interaction": "cuecard.compiler.corpus",
+    "CompileParams": "cuecard.compiler.params",
+    "Interaction": "cuecard.corpus.model",
     "compile_corpus": "cuecard.compiler.pipeline",
-    "corpus_stats": "cuecard.compiler.corpus_stats",
-    "evaluate": "cuecard.compiler.evaluation.offline",
-    "load_scenario": "cuecard.compiler.scenario",
-    "read_corpus": "cuecard.compiler.readers",
-    "simulate": "cuecard.compiler.simulator",
-    "write_corpus": "cuecard.compiler.readers",
+    "corpus_stats": "cuecard.corpus.stats",
+    "evaluate": "cuecard.evaluation.offline",
+    "load_scenario": "cuecard.simulation.scenario",
+    "read_corpus": "cuecard.corpus.readers",
+    "simulate": "cuecard.simulation.simulator",
+    "write_corpus": "cuecard.corpus.readers",
 }
 
 
@@ -66,6 +72,7 @@ def __getattr__(name):
 
 __all__ = [
     "Action",
+    "CompileError",
     "CompileParams",
     "Condition",
     "ConstantScorer",
@@ -75,13 +82,17 @@ __all__ = [
     "Decision",
     "Diagnostic",
     "Effect",
+    "EvaluationError",
+    "FileError",
     "Interaction",
     "Interpreter",
+    "ParameterError",
     "Plugin",
     "PluginError",
     "Rule",
     "RuleSet",
     "RuleSetError",
+    "RuleSyntaxError",
     "RuntimeStateError",
     "ScenarioError",
     "Scorer",

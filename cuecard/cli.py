@@ -8,11 +8,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 
 from cuecard import __version__
-from cuecard.runtime.errors import CuecardError, RuleSetError
+from cuecard.runtime.errors import CuecardError, FileError
 
 
 def _add_chat(sub):
@@ -143,7 +142,13 @@ def _add_compile(sub):
     tuning.add_argument("--no-topic-words", dest="topic_words", action="store_false", default=None,
                         help="no topic words: only actions move the topic state, as in the thesis")
     tuning.add_argument("--max-examples", type=int, help=f"example utterances kept per action (default {defaults.max_examples})")
+    p.add_argument("--profile-memory", action="store_true", help="also measure each stage's peak memory (slower)")
     p.set_defaults(func=cmd_compile)
+
+
+# the compile options that are parameters, as params_from_options names them
+COMPILE_OPTIONS = ("min_cluster_size", "deep_split", "sample_size", "theta1", "theta2", "theta3", "theta4", "pairs", "theta5",
+                   "theta5_customer", "topic_words", "max_examples")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -161,6 +166,10 @@ def build_parser() -> argparse.ArgumentParser:
 # -- commands -------------------------------------------------------------------
 
 
+def _stderr(message: str) -> None:
+    print(message, file=sys.stderr, flush=True)
+
+
 def cmd_chat(args) -> int:
     from cuecard.repl import run
     from cuecard.runtime.interpreter import Interpreter
@@ -169,220 +178,118 @@ def cmd_chat(args) -> int:
 
 
 def cmd_lint(args) -> int:
-    from cuecard.runtime.lint import lint_paths, select_codes
-    from cuecard.runtime.lint_codes import CODES
+    from cuecard.runtime.lint_report import explain_code, lint_report
 
     if args.explain:
-        code = args.explain.upper()
-        if code not in CODES:
-            raise CuecardError(f"unknown lint code {args.explain!r}; known codes: {', '.join(CODES)}")
-        print(CODES[code].explain())
+        print(explain_code(args.explain))
         return 0
-    if not args.paths:
-        raise CuecardError("lint needs at least one rule-set file or folder")
-    for path in args.paths:
-        if not os.path.exists(path):
-            raise CuecardError(f"no such file or folder: {path}")
-    findings = lint_paths(args.paths, min_support=args.min_support)
-    findings = select_codes(findings, args.select.split(",") if args.select else None, args.ignore.split(",") if args.ignore else None)
-    if args.format == "json":
-        print(json.dumps([d.as_dict() for d in findings], indent=2))
-    else:
-        sources = {}
-        for d in findings:
-            if args.format == "full":
-                if d.span.path not in sources:
-                    sources[d.span.path] = _read_text(d.span.path)
-                print(d.render(sources[d.span.path]))
-            else:
-                print(d)
-        errors = sum(d.severity == "error" for d in findings)
-        if findings:
-            print(f"Found {len(findings)} problem(s): {errors} error(s), {len(findings) - errors} warning(s).", file=sys.stderr)
-    failed = any(d.severity == "error" for d in findings) or (args.strict and findings)
-    return 1 if failed else 0
+    report = lint_report(args.paths, select=_prefixes(args.select), ignore=_prefixes(args.ignore), min_support=args.min_support)
+    text = report.format(args.format)
+    if text:
+        print(text)
+    if report.summary() and args.format != "json":
+        _stderr(report.summary())
+    return 1 if report.failed(strict=args.strict) else 0
 
 
-def _read_text(path: str) -> str | None:
-    try:
-        with open(path, encoding="utf-8", errors="replace") as fh:
-            return fh.read()
-    except OSError:
-        return None
+def _prefixes(text: str):
+    return text.split(",") if text else None
 
 
 def cmd_test(args) -> int:
-    from cuecard.runtime.conversation_tests import check_against, default_tests_path, load_tests_with_source, run_tests
-    from cuecard.runtime.explain import explain
-    from cuecard.runtime.interpreter import Interpreter
+    from cuecard.runtime.conversation_tests import run_test_file
 
-    tests_path = args.tests or default_tests_path(args.rules)
-    if not os.path.exists(tests_path):
-        raise CuecardError(f"no test file {tests_path!r}; give one as the second argument")
-    interpreter = Interpreter.from_file(args.rules)
-    dialogues, source = load_tests_with_source(tests_path)
-    check_against(dialogues, interpreter.ruleset, source)
-    report = run_tests(interpreter, dialogues)
-    failed = {f.dialogue.name for f in report.failures}
-    if not args.quiet:
-        for d in dialogues:
-            print(f"{'FAIL' if d.name in failed else 'ok  '} {d.name}")
-    for failure in report.failures:
-        print(f"\nFAIL {failure.summary()}")
-        print(explain(interpreter, failure.trace))
-    print(f"\n{report.dialogues - len(failed)} passed, {len(failed)} failed ({report.turns} turns run)")
+    report = run_test_file(args.rules, args.tests)
+    print(report.format(quiet=args.quiet))
     return 0 if report.ok else 1
 
 
 def cmd_fmt(args) -> int:
-    from cuecard.runtime.files import atomic_write_text
-    from cuecard.runtime.writer import format_source
-    from cuecard.runtime.yamlsource import decode
+    from cuecard.runtime.writer import format_file
 
     changed = 0
     for path in args.paths:
-        with open(path, "rb") as fh:
-            text, problems = decode(path, fh.read())
-        if text is None:
-            raise RuleSetError(problems)
-        new = format_source(text, path)
-        if new == text:
-            continue
-        changed += 1
-        if args.check:
-            print(f"would reformat {path}")
-        else:
-            backup = atomic_write_text(path, new, backup=not args.no_backup)
-            print(f"reformatted {path}" + (f" (old file kept as {backup})" if backup else ""))
-    if args.check:
-        return 1 if changed else 0
-    return 0
+        result = format_file(path, check=args.check, backup=not args.no_backup)
+        changed += result.changed
+        if result.line():
+            print(result.line())
+    return 1 if args.check and changed else 0
 
 
 def cmd_schema(args) -> int:
-    from cuecard.runtime.files import atomic_write_text
-    from cuecard.runtime.schema import ruleset_schema
+    from cuecard.runtime.atomic_files import atomic_write_text
+    from cuecard.runtime.schema import ruleset_schema_text
 
-    text = json.dumps(ruleset_schema(), indent=2) + "\n"
     if args.output:
-        atomic_write_text(args.output, text)
+        atomic_write_text(args.output, ruleset_schema_text())
         print(f"schema written to {args.output}")
     else:
-        sys.stdout.write(text)
+        sys.stdout.write(ruleset_schema_text())
     return 0
 
 
-def _compile_params(args):
-    from dataclasses import replace
-
-    from cuecard.compiler.pipeline import CompileParams
-
-    params = CompileParams()
-    speech = {k: v for k, v in (("min_cluster_size", args.min_cluster_size), ("deep_split", args.deep_split),
-                                ("sample_size", args.sample_size)) if v is not None}
-    topics = {k: getattr(args, k) for k in ("theta1", "theta2", "theta3", "theta4", "pairs") if getattr(args, k) is not None}
-    top = {k: v for k, v in (("theta5", args.theta5), ("theta5_customer", args.theta5_customer), ("topic_words", args.topic_words),
-                             ("max_examples", args.max_examples)) if v is not None}
-    return replace(params, speech=replace(params.speech, **speech), topics=replace(params.topics, **topics), **top)
-
-
 def cmd_compile(args) -> int:
-    import time
+    from cuecard.compiler.compile_file import compile_file
+    from cuecard.compiler.params import params_from_options
 
-    from cuecard.compiler.emit import emit
-    from cuecard.compiler.pipeline import compile_corpus
-    from cuecard.compiler.readers import CorpusReader
-
-    params = _compile_params(args)
-    name = args.name or os.path.splitext(os.path.basename(args.output))[0].replace("_", "-")
-    reader = CorpusReader(args.corpus, skip_bad=args.skip_bad)
-    start = time.perf_counter()
-    print(f"reading {args.corpus} ...", file=sys.stderr, flush=True)
-    interactions = list(reader)
-    for error in reader.skipped[:10]:
-        print(f"skipped: {error}", file=sys.stderr)
-    if not interactions:
-        raise CuecardError(f"{args.corpus} has no interactions")
-    ruleset, report = compile_corpus(interactions, params, name=name, corpus=args.corpus,
-                                     progress=lambda m: print(f"  {m}", file=sys.stderr, flush=True))
-    for stage in report.stages:
-        print(f"  {stage.name:<20} {stage.seconds:7.2f} s  {stage.peak_mib:8.1f} MiB  {stage.summary}", file=sys.stderr)
-    merged, diff, backup = emit(ruleset, args.output, dry_run=args.dry_run, force=args.force)
-    c = report.counts
-    print(f"clusters: {c['customer_clusters']} customer ({100 * c['customer_clustered']:.0f}% of utterances clustered), "
-          f"{c['agent_clusters']} agent ({100 * c['agent_clustered']:.0f}%)")
-    print(f"topics: {len(merged.topics)}" + "".join(f"\n  {t.id}: {', '.join(t.actions[:3])}"
-                                                   + (f"; words: {', '.join(t.words[:5])}" if t.words else "") for t in merged.topics))
-    print(f"rules: {len(merged.rules)} ({diff.summary()})")
-    if args.show_diff or args.dry_run:
-        for line in diff.lines():
-            print(line)
-    verb = "would write" if args.dry_run else "wrote"
-    extra = f"; the old file is kept as {backup}" if backup else ""
-    print(f"{verb} {args.output} in {time.perf_counter() - start:.1f} s{extra}", file=sys.stderr)
+    params = params_from_options(**{name: getattr(args, name) for name in COMPILE_OPTIONS})
+    result = compile_file(args.corpus, args.output, params, name=args.name, dry_run=args.dry_run, force=args.force,
+                          skip_bad=args.skip_bad, progress=_stderr, profile_memory=args.profile_memory)
+    if result.skipped:
+        _stderr(result.skipped_lines())
+    _stderr(result.stage_lines())
+    print(result.summary(show_diff=args.show_diff))
+    _stderr(result.closing_line())
     return 0
 
 
 def cmd_simulate(args) -> int:
-    import time
+    from cuecard.simulation.simulate_file import simulate_file
 
-    from cuecard.compiler.readers import write_corpus
-    from cuecard.compiler.scenario import load_scenario
-    from cuecard.compiler.simulator import Simulator
+    bar = None
 
-    scenario = load_scenario(args.scenario)
-    n = args.interactions if args.interactions is not None else scenario.interactions
-    if n < 1:
-        raise CuecardError("-n must be at least 1")
-    if args.wer is not None and not 0.0 <= args.wer <= 0.6:
-        raise CuecardError("--wer must be between 0 and 0.6")
-    stream = Simulator(scenario, seed=args.seed, wer=args.wer).interactions(n)
-    if not args.no_progress:
-        from tqdm import tqdm
+    def advance(done, total):
+        nonlocal bar
+        if bar is None:
+            from tqdm import tqdm
 
-        stream = tqdm(stream, total=n, unit=" interactions", desc=f"simulating {scenario.name}", file=sys.stderr)
-    start = time.perf_counter()
-    count = write_corpus(stream, args.output)
-    seconds = time.perf_counter() - start
-    print(f"wrote {count} interactions of {scenario.name} (seed {args.seed}) to {args.output} in {seconds:.1f} s", file=sys.stderr)
+            bar = tqdm(total=total, unit=" interactions", desc=f"simulating {args.scenario}", file=sys.stderr)
+        bar.update(1)
+
+    try:
+        result = simulate_file(args.scenario, args.output, n=args.interactions, seed=args.seed, wer=args.wer,
+                               progress=None if args.no_progress else advance)
+    finally:
+        if bar is not None:
+            bar.close()
+    _stderr(result.line())
     return 0
 
 
 def cmd_eval(args) -> int:
-    import time
-
-    from cuecard.compiler.evaluation.offline import evaluate, format_table, write_chart
-    from cuecard.compiler.readers import read_corpus
+    from cuecard.evaluation.offline import evaluate_file, format_table, write_chart
 
     folds = args.folds if args.folds == "loo" else _positive_int(args.folds, "--folds")
     conditions = [c.strip() for c in args.conditions.split(",") if c.strip()] if args.conditions else None
-    interactions = list(read_corpus(args.corpus))
-    start = time.perf_counter()
     bar = None
-    if not args.no_progress:
-        from tqdm import tqdm
 
-        from cuecard.compiler.evaluation.conditions import CONDITIONS
+    def advance(step):
+        nonlocal bar
+        if bar is None:
+            from tqdm import tqdm
 
-        n_folds = len(interactions) if folds == "loo" else folds
-        bar = tqdm(total=n_folds * len(conditions or CONDITIONS), unit=" runs", desc="folds x conditions", file=sys.stderr)
+            bar = tqdm(total=step.total, unit=" runs", desc="folds x conditions", file=sys.stderr)
+        bar.update(1)
+
     try:
-        result = evaluate(interactions, folds=folds, seed=args.seed, conditions=conditions,
-                          progress=(lambda fold, name: bar.update(1)) if bar else None)
-    except ValueError as exc:
-        raise CuecardError(f"{args.corpus}: {exc}") from None
+        result = evaluate_file(args.corpus, folds=folds, seed=args.seed, conditions=conditions,
+                               progress=None if args.no_progress else advance)
     finally:
-        if bar:
+        if bar is not None:
             bar.close()
-    seconds = time.perf_counter() - start
     if args.chart:
         write_chart(result, args.chart)
-    if args.json:
-        print(json.dumps({"corpus": args.corpus, "folds": result.folds, "seconds": round(seconds, 1), "counts": result.counts(),
-                          "versus_proposed": result.versus(), "proposed": result.diagnostics()}, indent=2))
-    else:
-        print(format_table(result))
-        print(f"{len(interactions)} interactions, {seconds:.0f} s")
+    print(result.as_json(args.corpus) if args.json else format_table(result))
     return 0
 
 
@@ -397,16 +304,11 @@ def _positive_int(text: str, flag: str) -> int:
 
 
 def cmd_corpus_stats(args) -> int:
-    from cuecard.compiler.corpus_stats import corpus_stats, format_stats
-    from cuecard.compiler.readers import CorpusReader
+    from cuecard.corpus.stats import corpus_file_stats, format_skipped, format_stats
 
-    reader = CorpusReader(args.file, skip_bad=args.skip_bad)
-    stats = corpus_stats(reader)
-    stats.skipped = len(reader.skipped)
-    for error in reader.skipped[:20]:
-        print(f"skipped: {error}", file=sys.stderr)
-    if len(reader.skipped) > 20:
-        print(f"skipped: ... and {len(reader.skipped) - 20} more", file=sys.stderr)
+    stats, skipped = corpus_file_stats(args.file, skip_bad=args.skip_bad)
+    if skipped:
+        _stderr(format_skipped(skipped))
     print(json.dumps(stats.as_dict(), indent=2) if args.json else format_stats(stats, args.file))
     return 0
 
@@ -419,7 +321,7 @@ def main(argv=None) -> int:
         return 2
     try:
         return args.func(args)
-    except RuleSetError as exc:
+    except FileError as exc:
         print(exc.render(), file=sys.stderr)
         print(f"Error: {len(exc.diagnostics)} problem(s) in the file; nothing was run.", file=sys.stderr)
         return 1

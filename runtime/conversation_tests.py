@@ -20,8 +20,10 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 
-from .errors import ConversationTestError, Diagnostic, Span
+from .errors import ConversationTestError, CuecardError, Diagnostic, Span
+from .explain import explain
 from .interpreter import Interpreter, Session, Trace, Turn
+from .loader import suggest
 from .yamlsource import MAX_BYTES, decode, read_yaml
 
 TURN_FIELDS = {"customer", "silence", "at", "expect", "topic"}
@@ -51,6 +53,7 @@ class TestFailure:
     got_action: str | None
     got_topic: str | None
     trace: Trace
+    explanation: str = ""  # the trace of the turn that went wrong, as `:why` shows it
 
     def summary(self) -> str:
         exp = self.expected_turn
@@ -67,10 +70,21 @@ class TestReport:
     dialogues: int
     turns: int
     failures: tuple[TestFailure, ...]
+    names: tuple[str, ...] = ()  # of the dialogues run, in order
 
     @property
     def ok(self) -> bool:
         return not self.failures
+
+    def format(self, *, quiet: bool = False) -> str:
+        """One line per dialogue (not with ``quiet``), each failure with its trace, then the count."""
+        failed = {f.dialogue.name for f in self.failures}
+        lines = [] if quiet else [f"{'FAIL' if name in failed else 'ok  '} {name}" for name in self.names]
+        for failure in self.failures:
+            lines.append(f"\nFAIL {failure.summary()}")
+            lines.append(failure.explanation)
+        lines.append(f"\n{self.dialogues - len(failed)} passed, {len(failed)} failed ({self.turns} turns run)")
+        return "\n".join(lines)
 
 
 def default_tests_path(rules_path: str) -> str:
@@ -159,15 +173,25 @@ def run_tests(interpreter: Interpreter, dialogues) -> TestReport:
             decision = session.turn(expected.turn)
             topic = session.state.topic
             if decision.action != expected.expect or (expected.check_topic and topic != expected.topic):
-                failures.append(TestFailure(dialogue, k, expected, decision.action, topic, decision.trace))
+                failures.append(TestFailure(dialogue, k, expected, decision.action, topic, decision.trace,
+                                            explain(interpreter, decision.trace)))
                 break  # later turns depend on this one; report the first divergence
-    return TestReport(len(dialogues), n_turns, tuple(failures))
+    return TestReport(len(dialogues), n_turns, tuple(failures), tuple(d.name for d in dialogues))
+
+
+def run_test_file(rules_path: str, tests_path: str | None = None) -> TestReport:
+    """Load a rule set and its tests (default: ``RULES.tests.yaml``), check the tests' names, run them."""
+    tests_path = tests_path or default_tests_path(rules_path)
+    if not os.path.exists(tests_path):
+        raise CuecardError(f"no test file {tests_path!r}; give one as the second argument")
+    interpreter = Interpreter.from_file(rules_path)
+    dialogues, source = load_tests_with_source(tests_path)
+    check_against(dialogues, interpreter.ruleset, source)
+    return run_tests(interpreter, dialogues)
 
 
 def check_against(dialogues, ruleset, source: str | None = None) -> None:
     """Raise :class:`ConversationTestError` if a test names an unknown action, topic or location."""
-    from .loader import suggest
-
     agents = {a.id for a in ruleset.actions_of("agent")}
     topics = {t.id for t in ruleset.topics}
     errors = []

@@ -3,12 +3,17 @@
 The tree::
 
     CuecardError
-    ├── RuleSetError          a rule-set file could not be loaded (carries diagnostics)
-    ├── ConversationTestError a conversation-test file could not be loaded
-    ├── CorpusError           a corpus record is malformed (file, line, field)
-    ├── ScenarioError         a simulator scenario file is malformed
-    ├── RuntimeStateError     the interpreter was used wrongly (e.g. unknown location)
-    └── PluginError           a scoring plugin is missing, unknown or fails its checksum
+    ├── FileError                 a file cuecard reads is malformed (carries diagnostics)
+    │   ├── RuleSetError          a rule-set file
+    │   ├── ConversationTestError a conversation-test file
+    │   └── ScenarioError         a simulator scenario file
+    ├── RuleSyntaxError           one rule line does not parse (the loader reports it as CC103)
+    ├── CorpusError               a corpus record is malformed (file, line, field)
+    ├── ParameterError            a parameter is out of its range (also a ValueError)
+    ├── CompileError              a compile cannot go on (no interactions, an output that does not load)
+    ├── EvaluationError           an evaluation cannot run (a corpus without gold)
+    ├── RuntimeStateError         the interpreter was used wrongly (e.g. unknown location)
+    └── PluginError               a scoring plugin is missing, unknown or fails its checksum
 
 Every error about a file carries :class:`Diagnostic` objects: the path, the
 1-based line and column, a lint code and a message, and can render the offending
@@ -71,8 +76,8 @@ class CuecardError(Exception):
     """Root of every error cuecard raises on purpose."""
 
 
-class RuleSetError(CuecardError):
-    """A rule-set file is malformed. ``diagnostics`` lists every problem found."""
+class FileError(CuecardError):
+    """A file cuecard reads is malformed. ``diagnostics`` lists every problem found."""
 
     def __init__(self, diagnostics: list[Diagnostic], source: str | None = None):
         self.diagnostics = tuple(diagnostics)
@@ -83,8 +88,32 @@ class RuleSetError(CuecardError):
         return "\n".join(d.render(self.source) for d in self.diagnostics)
 
 
-class ConversationTestError(RuleSetError):
+class RuleSetError(FileError):
+    """A rule-set file is malformed."""
+
+
+class ConversationTestError(FileError):
     """A conversation-test file is malformed."""
+
+
+class ScenarioError(FileError):
+    """A scenario file is malformed."""
+
+
+@dataclass(frozen=True)
+class LineProblem:
+    """Where and why one line of text does not parse: a 1-based column within the line."""
+
+    column: int
+    message: str
+
+
+class RuleSyntaxError(CuecardError):
+    """A rule line that does not parse; ``error`` says where (column within the line) and why."""
+
+    def __init__(self, error: LineProblem):
+        self.error = error
+        super().__init__(f"column {error.column}: {error.message}")
 
 
 class CorpusError(CuecardError):
@@ -96,8 +125,16 @@ class CorpusError(CuecardError):
         super().__init__(f"{path}:{line}:{where} {message}")
 
 
-class ScenarioError(RuleSetError):
-    """A scenario file is malformed; ``diagnostics`` lists every problem."""
+class ParameterError(CuecardError, ValueError):
+    """A parameter is out of its range.  Also a ``ValueError``, as scikit-learn's ``InvalidParameterError``."""
+
+
+class CompileError(CuecardError):
+    """A compile cannot go on: the corpus has no interactions, or the output file cannot be merged with."""
+
+
+class EvaluationError(CuecardError):
+    """An evaluation cannot run on the corpus it was given (for instance: no gold labels)."""
 
 
 class RuntimeStateError(CuecardError):

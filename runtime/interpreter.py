@@ -39,14 +39,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 from .errors import RuntimeStateError
-from .matcher import NearestCentroidMatcher
+from .loader import load
+from .matcher import fit_matcher
 from .model import Rule, RuleSet
 from .plugins import TurnRecord, load_scorers
 from .rule_index import SILENCE, UNKNOWN, customer_key, holds, index_rules
-from .topic_state import TopicStateEstimator, action_utterances
-from .vectorizer import UtteranceVectorizer, stem_word, word_stems
-
-
+from .text import stem_word, word_stems
+from .topic_state import TopicStateEstimator
 
 @dataclass(frozen=True)
 class Turn:
@@ -135,20 +134,6 @@ class NearMiss:
     similarity: float | None = None
 
 
-def fit_matcher(actions, settings):
-    """The vectoriser and matcher some actions give (a rule set's customer actions, at run time), as the runtime fits them.
-
-    Returns (vectorizer, matcher, utterance vectors, owning action per vector); the
-    interpreter also fits its topic estimator on the vectors, the linter and the
-    compiler use the matcher alone, the evaluation matches recorded agent turns with it.
-    """
-    owners = [a.id for a in actions for _ in action_utterances(a)]
-    vectorizer = UtteranceVectorizer(keyword_weight=settings.keyword_weight)
-    vectors = vectorizer.fit_transform([t for a in actions for t in action_utterances(a)])
-    matcher = NearestCentroidMatcher(prune=settings.prune).fit_vectors(vectors, owners, [a.id for a in actions])
-    return vectorizer, matcher, vectors, owners
-
-
 class Interpreter:
     """Everything the rule set determines, fit once at load; ``step`` is pure."""
 
@@ -161,18 +146,13 @@ class Interpreter:
         for topic in ruleset.topics:
             for word in topic.words:
                 self.topic_words.setdefault(stem_word(word), (topic.id, word))
-        self.agent_topic = {}
-        for topic in ruleset.topics:
-            for action_id in topic.triggers:
-                if ruleset.has_action(action_id) and ruleset.action(action_id).role == "agent":
-                    self.agent_topic.setdefault(action_id, topic.id)
+        self.agent_topic = ruleset.triggers_of("agent")  # agent action -> the topic saying it moves the state to
         self._index_rules()
         self.scorers = load_scorers(ruleset) if scorers is None else list(scorers)
 
     @classmethod
-    def from_file(cls, path) -> "Interpreter":
-        from .loader import load
-
+    def from_file(cls, path) -> Interpreter:
+        """Load the rule-set file at ``path`` and fit an interpreter for it (its plugins too)."""
         return cls(load(path))
 
     # -- rule index ---------------------------------------------------------------

@@ -28,6 +28,7 @@ import re
 from dataclasses import replace
 
 from .errors import CuecardError, Diagnostic, Span
+from .example_checks import misplaced_examples, repeated_examples
 from .lint_codes import CODES, severity
 from .loader import LoadResult, check_file
 from .model import RuleSet
@@ -168,9 +169,7 @@ class _Checks:
         customer_triggered = {
             t.id for t in self.rs.topics if t.words or any(self.rs.action(a).role == "customer" for a in t.triggers)
         }
-        agent_topic = {
-            a: t.id for t in self.rs.topics for a in t.triggers if self.rs.action(a).role == "agent"
-        }
+        agent_topic = self.rs.triggers_of("agent")
         for topic in self.rs.topics:
             if topic.id not in self.entered:
                 self.add(topic.span, "CC303", f"topic {topic.id!r} is never entered: no word, no customer trigger, no agent trigger a rule says, no rule sets it")
@@ -194,33 +193,21 @@ class _Checks:
     # -- CC4: examples ------------------------------------------------------------------
 
     def examples(self) -> None:
-        seen: dict[str, tuple[str, int]] = {}
-        for action in self.rs.actions:
-            for i, text in enumerate(action.examples):
-                norm = " ".join(re.findall(r"[a-z0-9']+", text.lower()))
-                if not norm:
-                    continue
-                if norm in seen and seen[norm][0] != action.id:
-                    other = seen[norm][0]
-                    self.add(self._example_span(action.id, i), "CC402", f"example {text!r} is also listed under action {other!r}")
-                seen.setdefault(norm, (action.id, i))
+        for repeat in repeated_examples(self.rs.actions):
+            if repeat.first_action != repeat.action:
+                self.add(self._example_span(repeat.action, repeat.index), "CC402",
+                         f"example {repeat.text!r} is also listed under action {repeat.first_action!r}")
         customers = self.rs.actions_of("customer")
         if not customers:
             return
-        from .interpreter import fit_matcher  # fitting is the expensive part; only here
-
         try:
-            vectorizer, matcher, _, _ = fit_matcher(customers, self.rs.matcher)
-        except ValueError as exc:
+            misplaced = misplaced_examples(customers, self.rs.matcher)
+        except ValueError as exc:  # a ParameterError from the file's matcher settings, or no utterances at all
             self.add(None, "CC401", f"could not fit the matcher: {exc}")
             return
-        for action in customers:
-            for i, text in enumerate(action.examples):
-                ranked = matcher.match(*vectorizer.vector(text), k=1)
-                if ranked and ranked[0][0] != action.id:
-                    best, sim = ranked[0]
-                    self.add(self._example_span(action.id, i), "CC401",
-                             f"example {text!r} of {action.id!r} matches action {best!r} instead (similarity {sim:.2f})")
+        for m in misplaced:
+            self.add(self._example_span(m.action, m.index), "CC401",
+                     f"example {m.text!r} of {m.action!r} matches action {m.matched!r} instead (similarity {m.similarity:.2f})")
 
     def _example_span(self, action_id: str, index: int) -> Span:
         return self.doc.span(("actions", action_id, "examples", index))

@@ -24,10 +24,11 @@ import difflib
 import os
 from dataclasses import dataclass
 
-from .errors import Diagnostic, RuleSetError, Span
-from .model import Action, Condition, MatcherSettings, Plugin, Rule, RuleSet, Topic
-from .rule_parser import RuleSyntaxLineError, parse_rule
+from .errors import Diagnostic, RuleSetError, RuleSyntaxError, Span
+from .model import ROLES, SOURCES, Action, Condition, MatcherSettings, Plugin, Rule, RuleSet, Topic
+from .rule_parser import parse_rule
 from .schema import validate
+from .text import stem_word
 from .yamlsource import MAX_BYTES, YamlDocument, decode, read_yaml
 
 
@@ -159,7 +160,7 @@ class _Builder:
         for action_id, entry in _dict(self.data.get("actions")).items():
             if not isinstance(entry, dict):
                 continue
-            role = entry.get("role") if entry.get("role") in ("customer", "agent") else None
+            role = entry.get("role") if entry.get("role") in ROLES else None
             examples = tuple(x for x in _list(entry.get("examples")) if isinstance(x, str))
             out.append(
                 Action(
@@ -176,8 +177,6 @@ class _Builder:
         return tuple(out)
 
     def topics(self) -> tuple[Topic, ...]:
-        from .vectorizer import stem_word  # imported here: it brings numpy, which `cuecard --help` does without
-
         out = []
         trigger_of: dict[str, str] = {}
         word_of: dict[str, tuple[str, str]] = {}  # stem -> (topic, the word as written)
@@ -261,7 +260,7 @@ class _Builder:
         locate = self.column_mapper(line_path, line)
         try:
             conditions, effects = parse_rule(line, locate)
-        except RuleSyntaxLineError as exc:
+        except RuleSyntaxError as exc:
             self.error(locate(exc.error.column), "CC103", f"rule syntax: {exc.error.message}")
             return None
         span = self.doc.span(path)
@@ -279,7 +278,7 @@ class _Builder:
             support=fields.get("support") if isinstance(fields.get("support"), int) else None,
             probability=_number(fields.get("probability"), None),
             alternatives=alternatives,
-            source=fields.get("source") if fields.get("source") in ("compiled", "hand") else "hand",
+            source=fields.get("source") if fields.get("source") in SOURCES else "hand",
             locked=fields.get("locked") is True,
             evidence=tuple(str(x) for x in _list(fields.get("evidence"))),
             span=span,

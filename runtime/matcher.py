@@ -18,6 +18,26 @@ from __future__ import annotations
 import numpy as np
 from scipy import sparse
 
+from .errors import ParameterError
+from .vectorizer import UtteranceVectorizer
+
+
+def fit_matcher(actions, settings):
+    """The vectorizer and matcher some actions give, exactly as the runtime fits them.
+
+    ``actions`` are a rule set's customer actions (at load), or any actions
+    (the evaluation matches recorded agent turns); ``settings`` are the rule
+    set's :class:`~cuecard.runtime.model.MatcherSettings`.  Returns
+    (vectorizer, matcher, utterance vectors, the owning action of each vector):
+    the interpreter also fits its topic estimator on the vectors; lint, the
+    compiler's example check and the evaluation use the matcher alone.
+    """
+    owners = [a.id for a in actions for _ in a.utterances]
+    vectorizer = UtteranceVectorizer(keyword_weight=settings.keyword_weight)
+    vectors = vectorizer.fit_transform([t for a in actions for t in a.utterances])
+    matcher = NearestCentroidMatcher(prune=settings.prune).fit_vectors(vectors, owners, [a.id for a in actions])
+    return vectorizer, matcher, vectors, owners
+
 
 class NearestCentroidMatcher:
     """Cosine nearest-centroid classifier over unit utterance vectors.
@@ -44,7 +64,7 @@ class NearestCentroidMatcher:
     def fit_vectors(self, vectors: sparse.csr_matrix, owners, action_ids=None) -> "NearestCentroidMatcher":
         """Fit from utterance vectors (rows) and the action each belongs to."""
         if not 0.0 <= self.prune < 1.0:
-            raise ValueError(f"prune must be in [0, 1), not {self.prune!r}")
+            raise ParameterError(f"prune must be in [0, 1), not {self.prune!r}")
         self.action_ids_ = tuple(action_ids) if action_ids is not None else tuple(dict.fromkeys(owners))
         row_of = {a: i for i, a in enumerate(self.action_ids_)}
         groups = np.array([row_of[a] for a in owners], dtype=np.int64)

@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from .errors import Span
+from .rule_text import format_rule
 
 FORMAT_VERSION = 1
 ROLES = ("customer", "agent")
@@ -33,6 +34,14 @@ class Action:
     motion: str | None = None
     location: str | None = None
     span: Span | None = _nospan()
+
+    @property
+    def utterances(self) -> tuple[str, ...]:
+        """The utterances that stand for the action: its typical utterance, then its examples, once each.
+
+        The matcher's centroids and the topic estimator are fit on these.
+        """
+        return tuple(dict.fromkeys(t for t in (self.says, *self.examples) if t))
 
 
 @dataclass(frozen=True)
@@ -138,8 +147,6 @@ class Rule:
     @property
     def line(self) -> str:
         """The canonical rule line."""
-        from .rule_parser import format_rule  # the grammar owns the surface syntax
-
         return format_rule(self.conditions, self.effects)
 
 
@@ -207,3 +214,22 @@ class RuleSet:
 
     def actions_of(self, role: str) -> tuple[Action, ...]:
         return tuple(a for a in self.actions if a.role == role)
+
+    def triggers_of(self, role: str) -> dict[str, str]:
+        """The ``role``'s actions that move the topic state, each to its topic (see :func:`trigger_map`)."""
+        return trigger_map(self.topics, {a.id: a.role for a in self.actions}, role)
+
+
+def trigger_map(topics, role_of: dict[str, str], role: str) -> dict[str, str]:
+    """Action id -> the topic it triggers, for the triggers of ``role`` (``role_of``: action id -> role).
+
+    An action listed as the trigger of two topics (a loader error, CC105)
+    triggers the first one.  Agent triggers set the topic when said; customer
+    triggers are what the topic-state estimator learns from.
+    """
+    out: dict[str, str] = {}
+    for topic in topics:
+        for action_id in topic.triggers:
+            if role_of.get(action_id) == role:
+                out.setdefault(action_id, topic.id)
+    return out

@@ -9,15 +9,16 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from functools import lru_cache
 
 from lark import Lark, Token, Transformer, UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
+from .errors import LineProblem, RuleSyntaxError
 from .model import Condition, Effect
+from .rule_text import NO_TOPIC, RESERVED, format_condition, format_effect, format_rule
 
-NO_TOPIC = "none"
-RESERVED = frozenset({"customer", "silence", "unknown", "topic", "at", "after", "otherwise", "say", "IF", "THEN"})
+__all__ = ["RESERVED", "SYNTAX_MISTAKES", "format_condition", "format_effect", "format_rule", "parse_rule", "parser"]
+
 
 # Friendly messages for common mistakes: (message, bad examples).  lark's
 # match_examples finds the example whose parser state matches the error.
@@ -49,14 +50,6 @@ SYNTAX_MISTAKES: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("separate conditions and effects with commas", ("IF customer a topic b THEN say c", "IF customer a THEN say b topic c")),
     ("nothing may follow the effects", ("IF customer a THEN say b THEN say c", "IF customer a THEN say b IF")),
 )
-
-
-@dataclass(frozen=True)
-class RuleSyntaxError:
-    """A rule line that does not parse: 1-based column within the line."""
-
-    column: int
-    message: str
 
 
 class _ToAst(Transformer):
@@ -128,30 +121,24 @@ def parse_rule(line: str, locate=lambda column: None):
     """Parse one rule line into (conditions, effects).
 
     ``locate(column)`` maps a 1-based column of ``line`` to a span in the file.
-    Raises :class:`RuleSyntaxLineError` when the line does not parse.
+    Raises :class:`~cuecard.runtime.errors.RuleSyntaxError` when the line does not parse.
     """
     try:
         tree = parser().parse(line)
     except UnexpectedInput as exc:
-        raise RuleSyntaxLineError(_describe(line, exc)) from None
+        raise RuleSyntaxError(_describe(line, exc)) from None
     conditions, effects = _ToAst(locate).transform(tree)
     return conditions, effects
 
 
-class RuleSyntaxLineError(ValueError):
-    def __init__(self, error: RuleSyntaxError):
-        self.error = error
-        super().__init__(f"column {error.column}: {error.message}")
-
-
-def _describe(line: str, exc: UnexpectedInput) -> RuleSyntaxError:
+def _describe(line: str, exc: UnexpectedInput) -> LineProblem:
     column = getattr(exc, "column", None)
     if not isinstance(column, int) or column < 1:
         column = len(line.rstrip()) + 1
     if isinstance(exc, UnexpectedEOF) or (isinstance(exc, UnexpectedToken) and exc.token.type == "$END"):
         column = len(line.rstrip()) + 1
     if isinstance(exc, UnexpectedCharacters) and not _is_name_char(line, exc.pos_in_stream):
-        return RuleSyntaxError(column, _generic_message(line, exc))
+        return LineProblem(column, _generic_message(line, exc))
     try:
         label = exc.match_examples(parser().parse, dict(SYNTAX_MISTAKES), use_accepts=True)
     except Exception:  # match_examples re-parses; never let the helper hide the real error
@@ -162,7 +149,7 @@ def _describe(line: str, exc: UnexpectedInput) -> RuleSyntaxError:
         word = str(exc.token)
         if word in RESERVED and word not in ("IF", "THEN") and label.startswith("'"):
             label += f" ({word!r} is a reserved word)"
-    return RuleSyntaxError(column, label)
+    return LineProblem(column, label)
 
 
 def _is_name_char(line: str, pos: int) -> bool:
@@ -178,22 +165,3 @@ def _generic_message(line: str, exc: UnexpectedInput) -> str:
             return "the rule line ends too early"
         return f"unexpected {str(exc.token)!r}"
     return "the rule line ends too early"
-
-
-def format_rule(conditions, effects) -> str:
-    """The canonical text of a rule line."""
-    return f"IF {', '.join(map(format_condition, conditions))} THEN {', '.join(map(format_effect, effects))}"
-
-
-def format_condition(cond: Condition) -> str:
-    if cond.kind in ("silence", "unknown", "otherwise"):
-        return cond.kind
-    if cond.kind == "topic":
-        return f"topic {cond.value or NO_TOPIC}"
-    return f"{cond.kind} {cond.value}"
-
-
-def format_effect(eff: Effect) -> str:
-    if eff.kind == "topic":
-        return f"topic {eff.value or NO_TOPIC}"
-    return f"{eff.kind} {eff.value}"

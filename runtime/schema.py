@@ -33,6 +33,11 @@ def ruleset_schema() -> dict:
     return shipped_schema(SCHEMA_FILE)
 
 
+def ruleset_schema_text() -> str:
+    """The JSON Schema of rule-set files as a JSON document (what ``cuecard schema`` prints)."""
+    return json.dumps(ruleset_schema(), indent=2) + "\n"
+
+
 @lru_cache(maxsize=4)
 def _validator(name: str):
     schema = shipped_schema(name)

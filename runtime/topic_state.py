@@ -16,6 +16,8 @@ import math
 
 import numpy as np
 
+from .errors import ParameterError
+
 NO_UPDATE = "(no update)"
 
 
@@ -25,12 +27,6 @@ class TopicStateEstimator:
     def __init__(self, C: float = 10.0, max_iter: int = 2000):
         self.C = C
         self.max_iter = max_iter
-
-    def fit(self, vectorizer, ruleset) -> "TopicStateEstimator":
-        """Fit on the example utterances of the rule set's customer actions."""
-        owners = [a.id for a in ruleset.actions_of("customer") for _ in action_utterances(a)]
-        texts = [t for a in ruleset.actions_of("customer") for t in action_utterances(a)]
-        return self.fit_vectors(vectorizer.transform(texts) if texts else None, owners, ruleset)
 
     def fit_vectors(self, vectors, owners, ruleset) -> "TopicStateEstimator":
         """Fit from utterance vectors (rows), the customer action of each, and the rule set."""
@@ -47,7 +43,7 @@ class TopicStateEstimator:
         from sklearn.linear_model import LogisticRegression  # imported here: load time only
 
         if not self.C > 0:
-            raise ValueError(f"C must be positive, not {self.C!r}")
+            raise ParameterError(f"C must be positive, not {self.C!r}")
         model = LogisticRegression(C=self.C, max_iter=self.max_iter, class_weight="balanced")
         model.fit(vectors, labels)
         order = [list(model.classes_).index(c) for c in self.classes_]
@@ -88,19 +84,5 @@ def training_labels(owners, ruleset) -> list[str]:
     customer action's with 'no update'; with no customer trigger at all there
     is nothing to learn and every label is 'no update'.
     """
-    topic_of = {}
-    for topic in ruleset.topics:
-        for action_id in topic.triggers:
-            if ruleset.has_action(action_id) and ruleset.action(action_id).role == "customer":
-                topic_of.setdefault(action_id, topic.id)
+    topic_of = ruleset.triggers_of("customer")
     return [topic_of.get(owner, NO_UPDATE) for owner in owners]
-
-
-def action_utterances(action) -> list[str]:
-    """The utterances that stand for an action: its typical utterance and examples."""
-    seen, out = set(), []
-    for text in (action.says, *action.examples):
-        if text and text not in seen:
-            seen.add(text)
-            out.append(text)
-    return out

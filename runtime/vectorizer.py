@@ -5,9 +5,8 @@ keywords from a cloud API.  cuecard runs offline, so the keyword block is the
 tf-idf weighted *content-word* stems of the utterance, a separate
 l2-normalised block scaled by ``keyword_weight``.  Function words stay in the
 n-gram block on purpose: in dialogue they carry the act ("how much", "can I"),
-and removing stop words halved clustering quality in measurements on these
-machines (shared/notes/algorithms.md).  Stems come from PyStemmer (Snowball
-English, C code, no data files to download).
+and removing stop words halved clustering quality when we measured it on
+dialogue.  Words and stems come from :mod:`.text`.
 
 The compiler fits the same class on a corpus; the runtime refits it on a rule
 set's examples at load.
@@ -22,24 +21,13 @@ set's examples at load.
 from __future__ import annotations
 
 import math
-import re
 from collections import Counter
 
 import numpy as np
-import Stemmer
 from scipy import sparse
 
-_TOKEN = re.compile(r"[a-z0-9]+(?:'[a-z]+)?")
-
-# Words that carry grammar rather than content; excluded from the keyword block
-# only.  Deliberately small: wh-words, negations and modals are content here.
-FUNCTION_WORDS = frozenset(
-    """a an the and or but if of to in on at by for with from as into onto than then so
-    i me my mine you your yours he him his she her hers it its we us our they them their
-    this that these those there here is am are was were be been being do does did have has had
-    uh um er ah oh okay ok yeah yes well like just really very um hmm mm""".split()
-)
-
+from .errors import ParameterError
+from .text import FUNCTION_STEMS, word_stems
 
 class UtteranceVectorizer:
     """Fit a vocabulary of stem n-grams and keywords; map utterances to unit vectors.
@@ -56,22 +44,14 @@ class UtteranceVectorizer:
 
     # -- analysis ---------------------------------------------------------------
 
-    @staticmethod
-    def tokens(text: str) -> list[str]:
-        """Lower-case word tokens of ``text``."""
-        return _TOKEN.findall(text.lower())
-
-    def stems(self, text: str) -> list[str]:
-        return word_stems(text)
-
     def analyze(self, text: str) -> list[str]:
         """The features of one utterance: stem n-grams, then ``k:``-prefixed keywords."""
-        stems = self.stems(text)
+        stems = word_stems(text)
         low, high = self.ngram_range
         grams = []
         for n in range(low, high + 1):
             grams.extend(" ".join(stems[i : i + n]) for i in range(len(stems) - n + 1))
-        grams.extend("k:" + s for s in stems if s not in _FUNCTION_STEMS)
+        grams.extend("k:" + s for s in stems if s not in FUNCTION_STEMS)
         return grams
 
     # -- fitting ------------------------------------------------------------------
@@ -79,11 +59,11 @@ class UtteranceVectorizer:
     def _validate(self) -> None:
         low, high = self.ngram_range
         if not (isinstance(low, int) and isinstance(high, int) and 1 <= low <= high <= 5):
-            raise ValueError(f"ngram_range must be (low, high) with 1 <= low <= high <= 5, not {self.ngram_range!r}")
+            raise ParameterError(f"ngram_range must be (low, high) with 1 <= low <= high <= 5, not {self.ngram_range!r}")
         if not 0 <= float(self.keyword_weight) <= 10:
-            raise ValueError(f"keyword_weight must be between 0 and 10, not {self.keyword_weight!r}")
+            raise ParameterError(f"keyword_weight must be between 0 and 10, not {self.keyword_weight!r}")
         if not (isinstance(self.min_df, int) and self.min_df >= 1):
-            raise ValueError(f"min_df must be a positive integer, not {self.min_df!r}")
+            raise ParameterError(f"min_df must be a positive integer, not {self.min_df!r}")
 
     def fit(self, utterances) -> "UtteranceVectorizer":
         """Learn the vocabulary and inverse document frequencies."""
@@ -165,31 +145,3 @@ class UtteranceVectorizer:
         cat_i = np.concatenate(indices) if indices else np.empty(0, dtype=np.int64)
         cat_w = np.concatenate(data) if data else np.empty(0)
         return sparse.csr_matrix((cat_w, cat_i, np.array(indptr)), shape=(n_rows, self.n_features))
-
-
-_STEMMER = None
-
-
-def _stemmer():
-    global _STEMMER
-    if _STEMMER is None:
-        _STEMMER = Stemmer.Stemmer("english")
-    return _STEMMER
-
-
-def stem_word(word: str) -> str:
-    """The stem a word is compared by (topic words, the keyword block): ``stem_word("Cruises") == "cruis"``."""
-    return _stemmer().stemWord(word.lower())
-
-
-def word_stems(text: str) -> list[str]:
-    """The stems of ``text``'s words, in order, repeats kept."""
-    return _stemmer().stemWords(_TOKEN.findall(text.lower()))
-
-
-def content_stems(text: str) -> list[str]:
-    """The stems of ``text``'s content words (not in FUNCTION_WORDS), in order, repeats kept."""
-    return [s for s in word_stems(text) if s not in _FUNCTION_STEMS]
-
-
-_FUNCTION_STEMS = frozenset(Stemmer.Stemmer("english").stemWords(sorted(FUNCTION_WORDS)))

@@ -13,11 +13,15 @@ from __future__ import annotations
 
 import json
 import re
+from dataclasses import dataclass
 
 import yaml
 
+from .atomic_files import atomic_write_text
 from .errors import RuleSetError
+from .loader import check_text
 from .model import FORMAT_VERSION, MatcherSettings, Rule, RuleSet
+from .yamlsource import decode
 
 
 def to_data(ruleset: RuleSet) -> dict:
@@ -117,8 +121,6 @@ _PLAIN_SAFE = re.compile(r"^[A-Za-z][A-Za-z0-9_, \-]*$")
 
 def format_source(text: str, path: str = "<string>") -> str:
     """``text`` with every rule line rewritten canonically; comments and layout kept."""
-    from .loader import check_text
-
     result = check_text(text, path)
     errors = [d for d in result.diagnostics if d.severity == "error"]
     if errors:
@@ -144,3 +146,37 @@ def _scalar(line: str, style) -> str:
     if style == "'":
         return "'" + line.replace("'", "''") + "'"
     return json.dumps(line)
+
+
+@dataclass(frozen=True)
+class FormatResult:
+    """What :func:`format_file` did to one file."""
+
+    path: str
+    changed: bool  # its rule lines were (or, with ``check``, would be) rewritten
+    backup: str | None = None
+    checked: bool = False
+
+    def line(self) -> str:
+        """One line for a person: what happened to the file ('' when nothing did)."""
+        if not self.changed:
+            return ""
+        if self.checked:
+            return f"would reformat {self.path}"
+        return f"reformatted {self.path}" + (f" (old file kept as {self.backup})" if self.backup else "")
+
+
+def format_file(path: str, *, check: bool = False, backup: bool = True) -> FormatResult:
+    """Rewrite a rule-set file's rule lines canonically, in place (the old file kept as ``.bak``).
+
+    With ``check`` nothing is written.  Raises :class:`RuleSetError` when the
+    file does not load: a file with errors is never rewritten.
+    """
+    with open(path, "rb") as fh:
+        text, problems = decode(path, fh.read())
+    if text is None:
+        raise RuleSetError(problems)
+    new = format_source(text, path)
+    if new == text or check:
+        return FormatResult(path, new != text, None, check)
+    return FormatResult(path, True, atomic_write_text(path, new, backup=backup))

@@ -66,7 +66,7 @@ def test_cli_lint_never_prints_a_traceback(tmp_path, data):
 @settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
 @given(st.binary(max_size=300), st.sampled_from(["c.jsonl", "c.csv"]))
 def test_corpus_readers_give_clean_errors(tmp_path, data, name):
-    from cuecard.compiler.readers import CorpusReader
+    from cuecard.corpus.readers import CorpusReader
     from cuecard.runtime.errors import CorpusError
 
     path = tmp_path / name

@@ -5,11 +5,12 @@ import os
 import numpy as np
 import pytest
 
-from cuecard.compiler.corpus import strip_gold
-from cuecard.compiler.emit import emit
+from cuecard.corpus.model import strip_gold
+from cuecard.compiler.merge import emit
 from cuecard.compiler.pipeline import compile_corpus
-from cuecard.compiler.readers import read_corpus
-from cuecard.compiler.topics import TopicParams, cluster_topics, support_matrix
+from cuecard.corpus.readers import read_corpus
+from cuecard.compiler.params import TopicParams
+from cuecard.compiler.topic_clustering import cluster_topics, support_matrix
 from cuecard.runtime.interpreter import Interpreter, Session
 from cuecard.runtime.lint import lint_file
 from cuecard.runtime.loader import load

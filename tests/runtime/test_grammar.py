@@ -1,6 +1,7 @@
 import pytest
 
-from cuecard.runtime.rule_parser import SYNTAX_MISTAKES, RuleSyntaxLineError, format_rule, parse_rule
+from cuecard.runtime.errors import RuleSyntaxError
+from cuecard.runtime.rule_parser import SYNTAX_MISTAKES, format_rule, parse_rule
 
 
 def kinds(line):
@@ -43,7 +44,7 @@ def test_canonical_form(messy, canonical):
 
 @pytest.mark.parametrize("message, example", [(m, e) for m, examples in SYNTAX_MISTAKES for e in examples])
 def test_every_mistake_in_the_table_gets_its_message(message, example):
-    with pytest.raises(RuleSyntaxLineError) as info:
+    with pytest.raises(RuleSyntaxError) as info:
         parse_rule(example)
     assert info.value.error.message.startswith(message)
 
@@ -59,14 +60,14 @@ def test_every_mistake_in_the_table_gets_its_message(message, example):
     ],
 )
 def test_error_columns(line, column, message):
-    with pytest.raises(RuleSyntaxLineError) as info:
+    with pytest.raises(RuleSyntaxError) as info:
         parse_rule(line)
     assert info.value.error.column == column
     assert message in info.value.error.message
 
 
 def test_keywords_are_reserved_as_ids():
-    with pytest.raises(RuleSyntaxLineError):
+    with pytest.raises(RuleSyntaxError):
         parse_rule("IF customer THEN say hi")  # THEN is not an action id
 
 

@@ -1,0 +1,96 @@
+"""``cuecard compile`` as one library call: read a corpus file, compile it, merge it into the output file.
+
+:func:`compile_file` returns a :class:`CompileResult` that formats its own
+report, so the command line only prints it.  A compile that fails writes
+nothing; an output that exists is merged with (hand-written and locked rules
+kept, the old file kept as ``.bak``; see :mod:`.merge`).
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from cuecard.corpus.readers import CorpusReader
+from cuecard.runtime.errors import CompileError, CorpusError
+from cuecard.runtime.model import RuleSet
+
+from .merge import RuleDiff, emit
+from .params import CompileParams
+from .pipeline import CompileReport, compile_corpus
+
+SKIPPED_SHOWN = 10
+
+
+@dataclass(frozen=True)
+class CompileResult:
+    """What :func:`compile_file` did: the rule set as written (or as it would be, on a dry run), and how."""
+
+    ruleset: RuleSet
+    report: CompileReport
+    diff: RuleDiff
+    output: str
+    backup: str | None
+    dry_run: bool
+    skipped: tuple[CorpusError, ...]
+    seconds: float
+
+    def stage_lines(self) -> str:
+        """Per stage: seconds, peak memory where it was measured, and what it made."""
+        lines = []
+        for stage in self.report.stages:
+            memory = f"{stage.peak_mib:8.1f} MiB" if stage.peak_mib is not None else " " * 12
+            lines.append(f"  {stage.name:<20} {stage.seconds:7.2f} s  {memory}  {stage.summary}")
+        return "\n".join(lines)
+
+    def summary(self, *, show_diff: bool = False) -> str:
+        """Clusters, topics (with their first actions and words), rules and what changed."""
+        c, merged = self.report.counts, self.ruleset
+        lines = [f"clusters: {c['customer_clusters']} customer ({100 * c['customer_clustered']:.0f}% of utterances "
+                 f"clustered), {c['agent_clusters']} agent ({100 * c['agent_clustered']:.0f}%)",
+                 f"topics: {len(merged.topics)}"]
+        for t in merged.topics:
+            words = f"; words: {', '.join(t.words[:5])}" if t.words else ""
+            lines.append(f"  {t.id}: {', '.join(t.actions[:3])}{words}")
+        lines.append(f"rules: {len(merged.rules)} ({self.diff.summary()})")
+        if show_diff or self.dry_run:
+            lines.extend(self.diff.lines())
+        return "\n".join(lines)
+
+    def closing_line(self) -> str:
+        verb = "would write" if self.dry_run else "wrote"
+        extra = f"; the old file is kept as {self.backup}" if self.backup else ""
+        return f"{verb} {self.output} in {self.seconds:.1f} s{extra}"
+
+    def skipped_lines(self) -> str:
+        """The first malformed records skipped (``skip_bad``), one per line."""
+        return "\n".join(f"skipped: {error}" for error in self.skipped[:SKIPPED_SHOWN])
+
+
+def default_name(output: str) -> str:
+    """A rule set's name from its file name: ``rules/travel_agent.yaml`` -> ``travel-agent``."""
+    return os.path.splitext(os.path.basename(output))[0].replace("_", "-")
+
+
+def compile_file(corpus: str, output: str, params: CompileParams | None = None, *, name: str | None = None,
+                 dry_run: bool = False, force: bool = False, skip_bad: bool = False,
+                 progress: Callable[[str], None] = lambda message: None, profile_memory: bool = False) -> CompileResult:
+    """Compile the corpus file ``corpus`` into the rule-set file ``output``.
+
+    Raises :class:`~cuecard.runtime.errors.CorpusError` on a malformed record
+    (unless ``skip_bad``), :class:`~cuecard.runtime.errors.CompileError` when
+    the corpus has no interactions or ``output`` exists but does not load
+    (unless ``force``).  ``progress`` gets a line as each step starts.
+    """
+    start = time.perf_counter()
+    reader = CorpusReader(corpus, skip_bad=skip_bad)
+    progress(f"reading {corpus} ...")
+    interactions = list(reader)
+    if not interactions:
+        raise CompileError(f"{corpus} has no interactions")
+    ruleset, report = compile_corpus(interactions, params, name=name or default_name(output), corpus=corpus,
+                                     progress=lambda message: progress(f"  {message}"), profile_memory=profile_memory)
+    merged, diff, backup = emit(ruleset, output, dry_run=dry_run, force=force)
+    return CompileResult(merged, report, diff, output, backup, dry_run, tuple(reader.skipped), time.perf_counter() - start)

@@ -1,0 +1,118 @@
+"""Replay a corpus's action sequences under a topic state, and count the agent's replies.
+
+One loop serves the compiler's rules stage, the evaluation's NMF-topic
+condition and the quality benchmark: :func:`replay` walks every exchange of
+every sequence with a *tracker* that says what the topic state is when the
+agent replies and after it has replied; :func:`count_replies` counts the
+agent actions seen per customer action and topic; :func:`decide` turns one
+such count into a rule's choice (argmax, pairs seen fewer than
+``min_support`` times pruned, alternatives kept).
+
+>>> from collections import Counter
+>>> decide(Counter({"london_price": 5, "desert_price": 2, "hello": 1}), CompileParams())
+RuleChoice(action='london_price', support=5, probability=0.7143, alternatives=(('desert_price', 0.2857),))
+"""
+
+from __future__ import annotations
+
+from collections import Counter, defaultdict
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from typing import Protocol
+
+from .params import CompileParams
+from .state import Exchange, Sequence
+
+
+class TopicTracker(Protocol):
+    """How the topic state moves during a replay."""
+
+    def heard(self, topic: str | None, exchange: Exchange) -> str | None:
+        """The topic the agent's reply to ``exchange`` is chosen under."""
+
+    def replied(self, topic: str | None, exchange: Exchange) -> str | None:
+        """The topic after the agent's reply."""
+
+
+def replay(sequences, tracker: TopicTracker) -> Iterator[tuple[Sequence, Exchange, str | None]]:
+    """Every exchange, in order, with the topic its reply was chosen under; each interaction starts with no topic."""
+    for seq in sequences:
+        topic = None
+        for exchange in seq.exchanges:
+            topic = tracker.heard(topic, exchange)
+            yield seq, exchange, topic
+            topic = tracker.replied(topic, exchange)
+
+
+class EstimatorTracker:
+    """The runtime's own topic-state estimate, as a turn of the interpreter makes it.
+
+    A customer utterance moves the state by the interpreter's estimate (topic
+    words, then the estimator); an agent action that triggers a topic moves it
+    after the reply.  With ``hindsight`` (the action -> topic of a rule set's
+    topic clusters), a reply that is an action of a topic sets the topic the
+    reply counts under, whatever the estimate said: the compiler counts rules
+    this way so that the estimator's mistakes stay out of what they learn.
+    """
+
+    def __init__(self, interpreter, hindsight: dict[str, str] | None = None):
+        self.interpreter = interpreter
+        self.agent_topic = interpreter.agent_topic
+        self.hindsight = hindsight or {}
+
+    def heard(self, topic, exchange):
+        if exchange.text:
+            new = self.interpreter.estimate_topic(exchange.text)
+            topic = new if new is not None else topic
+        return self.hindsight.get(exchange.agent, topic)
+
+    def replied(self, topic, exchange):
+        return self.agent_topic.get(exchange.agent, topic)
+
+
+@dataclass
+class ReplyCounts:
+    """Agent actions seen per (customer action, topic) and per customer action, with a few source turns each."""
+
+    by_topic: dict = field(default_factory=lambda: defaultdict(Counter))  # (customer key, topic) -> Counter
+    overall: dict = field(default_factory=lambda: defaultdict(Counter))  # customer key -> Counter
+    evidence_by_topic: dict = field(default_factory=lambda: defaultdict(list))  # (customer key, topic) -> ["id#turn"]
+    evidence: dict = field(default_factory=lambda: defaultdict(list))  # customer key -> ["id#turn"]
+
+
+def count_replies(replayed, evidence: int = 0) -> ReplyCounts:
+    """Count the replies of a :func:`replay`, keeping up to ``evidence`` source turns per count."""
+    counts = ReplyCounts()
+    for seq, ex, topic in replayed:
+        if ex.agent is None:
+            continue  # the agent said something in no speech cluster
+        counts.by_topic[(ex.customer, topic)][ex.agent] += 1
+        counts.overall[ex.customer][ex.agent] += 1
+        where = f"{seq.interaction}#{ex.turn}"
+        for listed in (counts.evidence_by_topic[(ex.customer, topic)], counts.evidence[ex.customer]):
+            if len(listed) < evidence:
+                listed.append(where)
+    return counts
+
+
+@dataclass(frozen=True)
+class RuleChoice:
+    """What a rule says, how often it was seen, its probability, and its alternatives with theirs."""
+
+    action: str
+    support: int
+    probability: float
+    alternatives: tuple[tuple[str, float], ...]
+
+
+def decide(seen: Counter, params: CompileParams) -> RuleChoice | None:
+    """The most frequent reply among those seen ``min_support`` times or more (None: none was)."""
+    seen = Counter({a: n for a, n in seen.items() if n >= params.min_support})
+    total = sum(seen.values())
+    if not total:
+        return None
+    ranked = sorted(seen.items(), key=lambda x: (-x[1], x[0]))
+    best, n = ranked[0]
+    alternatives = tuple((a, round(c / total, 4)) for a, c in ranked[1 : 1 + params.max_alternatives]
+                         if c / total >= params.min_alternative)
+    return RuleChoice(best, n, round(n / total, 4), alternatives)

@@ -1,0 +1,77 @@
+"""Stage 7: the rules, counted by replaying the corpus through the runtime's own topic estimator.
+
+For each customer action (and ``<silence>``, ``<unknown>``) the most frequent
+reply becomes a rule (pairs seen once pruned); under each topic where the
+most frequent reply differs, a rule conditioned on the topic.  Then the rule
+set keeps only what its rules use, and only examples consistent with its
+matcher (:mod:`..example_cleaning`).
+
+The rules are counted in hindsight: when the agent's reply is an action of a
+topic, the turn was about that topic whatever the estimator said.  The
+runtime still estimates the topic as it goes; this only keeps the
+estimator's mistakes out of what the rules learn.  Measured
+(benchmarks/compile_quality.py): ambiguous actions with per-topic rules 15 ->
+20 (seed 0) and 17 -> 25 (seed 1), the share of those rules giving the
+topic's own answer 60% -> 70% and 54% -> 67%; oracle-topic on ambiguous turns
+31% -> 35%.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from cuecard.runtime.interpreter import Interpreter
+from cuecard.runtime.model import Condition, Effect, Rule, RuleSet, Topic
+from cuecard.runtime.rule_index import SILENCE, UNKNOWN
+
+from ..example_cleaning import clean_examples
+from ..replay import EstimatorTracker, RuleChoice, count_replies, decide, replay
+from ..state import CompileState
+
+
+def rules(state: CompileState) -> CompileState:
+    draft, params = state.draft, state.params
+    members = {a: t.id for t in draft.topics for a in t.actions}
+    tracker = EstimatorTracker(Interpreter(draft, scorers=[]), hindsight=members)
+    counts = count_replies(replay(state.sequences, tracker), evidence=params.evidence)
+    found = []
+    keys = [a.id for a in draft.actions if a.role == "customer"] + [SILENCE, UNKNOWN]
+    for key in keys:
+        base = decide(counts.overall.get(key, {}), params)
+        if base is not None:
+            found.append(_rule(key, None, base, counts.evidence[key]))
+        for topic in [t.id for t in draft.topics]:
+            choice = decide(counts.by_topic.get((key, topic), {}), params)
+            if choice is not None and (base is None or choice.action != base.action):
+                found.append(_rule(key, topic, choice, counts.evidence_by_topic[(key, topic)]))
+    return replace(state, ruleset=_trimmed(draft, tuple(found)))
+
+
+def _rule(key: str, topic: str | None, choice: RuleChoice, evidence) -> Rule:
+    if key == SILENCE:
+        conditions = [Condition("silence")]
+    elif key == UNKNOWN:
+        conditions = [Condition("unknown")]
+    else:
+        conditions = [Condition("customer", key)]
+    if topic is not None:
+        conditions.append(Condition("topic", topic))
+    return Rule(tuple(conditions), (Effect("say", choice.action),), support=choice.support, probability=choice.probability,
+                alternatives=choice.alternatives, source="compiled", evidence=tuple(evidence))
+
+
+def _trimmed(draft: RuleSet, rules) -> RuleSet:
+    """Keep only what the rules use, so the file is lint-clean and readable."""
+    said = {r.says for r in rules} | {a for r in rules for a, _ in r.alternatives}
+    heard = {c.value for r in rules for c in r.conditions if c.kind == "customer"}
+    keep = [a for a in draft.actions if (a.role == "agent" and a.id in said) or (a.role == "customer" and a.id in heard)]
+    kept_ids = {a.id for a in keep}
+    keep = clean_examples(keep, draft.matcher)
+    topics = []
+    for t in draft.topics:
+        triggers = tuple(a for a in t.triggers if a in kept_ids)
+        if triggers or t.words:
+            topics.append(Topic(t.id, tuple(a for a in t.actions if a in kept_ids), triggers, words=t.words))
+    topic_ids = {t.id for t in topics}
+    rules = tuple(r for r in rules if not r.condition("topic") or r.condition("topic").value in topic_ids)
+    return RuleSet(name=draft.name, actions=tuple(keep), topics=tuple(topics), rules=rules, matcher=draft.matcher)

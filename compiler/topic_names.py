@@ -1,0 +1,57 @@
+"""Topic ids a person can read: the topic's own words, where it has them, else the agent's telling words.
+
+:func:`name_by_agent_words` names a topic cluster when it is found: the
+content word most over-represented in its agent utterances.
+:func:`names_from_words` renames it once the topic's words are known
+(:mod:`.topic_words`): the customer names the product ("tell me about the
+sahara"); the agent's over-represented words are often a detail of one
+answer ("survival" for the desert trip's guide).
+"""
+
+from __future__ import annotations
+
+import re
+from collections import Counter
+
+import numpy as np
+
+from cuecard.runtime.text import FUNCTION_WORDS, id_words
+
+from .state import AT
+
+_ID = re.compile(r"[a-z][a-z0-9_]*")  # a word that can be a topic id as it is
+
+
+def _words(action) -> list[str]:
+    # letters only, a contraction by its parts ("let's" -> "let"); short words say little
+    return [w for text in (action.says, *action.examples) for w in id_words(text)
+            if w.isalpha() and w not in FUNCTION_WORDS and len(w) > 2]
+
+
+def name_by_agent_words(members, catalogue, taken: set) -> str:
+    """The content word most over-represented in the topic's agent actions (``taken`` is updated)."""
+    # the agent's words name a topic best: a customer's ambiguous questions ("what is the price?") join
+    # package topics by mistake, the agent's answers carry the package's own words
+    speaking = [a for a in members if a.role == "agent"] or members
+    inside = Counter(w for a in speaking for w in _words(a))
+    overall = Counter(w for a in catalogue.values() if AT not in a.id for w in _words(a))
+    total_in, total_all = sum(inside.values()) or 1, sum(overall.values()) or 1
+    scored = sorted(inside, key=lambda w: (-(inside[w] / total_in) / (overall[w] / total_all) * np.log1p(inside[w]), w))
+    for word in scored:
+        if word not in taken and _ID.fullmatch(word):
+            taken.add(word)
+            return word
+    name = f"topic_{len(taken) + 1}"
+    taken.add(name)
+    return name
+
+
+def names_from_words(topic_ids, words: dict) -> dict[str, str]:
+    """Topic id -> its new name: its most frequent word that can be an id and is free, else the id it had."""
+    taken = set()
+    names = {}
+    for tid in topic_ids:
+        name = next((w for w in words.get(tid, ()) if _ID.fullmatch(w) and w not in taken and w not in topic_ids), tid)
+        taken.add(name)
+        names[tid] = name
+    return names

@@ -1,0 +1,28 @@
+"""Cross-validation folds over interactions: no interaction is ever in both train and test."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cuecard.runtime.errors import ParameterError
+
+
+def interaction_folds(n: int, folds: int | str = 10, seed: int = 0) -> list[tuple[list[int], list[int]]]:
+    """(train indices, test indices) per fold; ``folds="loo"`` holds out one interaction at a time.
+
+    Interactions are shuffled once with ``seed`` and dealt round-robin, so
+    fold sizes differ by at most one.
+    """
+    if folds == "loo":
+        folds = n
+    if not isinstance(folds, int) or isinstance(folds, bool) or folds < 2:
+        raise ParameterError(f"folds must be an integer >= 2 or 'loo', not {folds!r}")
+    if n < folds:
+        raise ParameterError(f"{folds} folds need at least {folds} interactions, the corpus has {n}")
+    order = np.random.default_rng(seed).permutation(n)
+    out = []
+    for f in range(folds):
+        test = sorted(int(i) for i in order[f::folds])
+        held = set(test)
+        out.append(([i for i in range(n) if i not in held], test))
+    return out

@@ -1,0 +1,141 @@
+"""Offline evaluation: the judge, the fold split, and every condition on a trivial corpus."""
+
+import json
+
+import pytest
+
+from cuecard.corpus.model import strip_gold
+from cuecard.compiler.params import CompileParams
+from cuecard.evaluation.folds import interaction_folds
+from cuecard.evaluation.judge import SILENT, ActionInformation, Information, is_correct
+from cuecard.evaluation.offline import ERRORS, SUBSETS, evaluate, write_chart
+from cuecard.corpus.readers import write_corpus
+from cuecard.simulation.scenario import load_scenario
+from cuecard.simulation.simulator import Simulator
+
+from helpers import cuecard, fixture
+
+LONDON_PRICE = {"product": "london", "attribute": "price"}
+
+
+@pytest.mark.parametrize("needs, answer, right", [
+    (LONDON_PRICE, Information("answer", "london", "price"), True),
+    (LONDON_PRICE, Information("answer_with_memory", "london", "price"), True),  # memory is not judged here
+    (LONDON_PRICE, Information("answer", "desert", "price"), False),  # the right attribute of the wrong package
+    (LONDON_PRICE, Information("answer", "london", "duration"), False),
+    (LONDON_PRICE, Information("anything_else"), False),
+    (LONDON_PRICE, None, False),
+    ({"acts": ["greet"]}, Information("greet"), True),
+    ({"acts": ["greet"]}, Information("goodbye"), False),
+    ({"acts": ["anything_else", "yield"]}, None, True),  # saying nothing is a yield
+    ({"acts": ["anything_else", "yield"]}, SILENT, True),
+    ({"product": "london", "acts": ["introduce"]}, Information("introduce", "london"), True),
+    ({"product": "london", "acts": ["introduce"]}, Information("introduce", "antarctica"), False),
+])
+def test_judge_on_hand_made_cases(needs, answer, right):
+    assert is_correct(needs, answer) is right
+
+
+def test_an_action_carries_the_majority_of_its_training_utterances():
+    gold = lambda product: {"carries": {"act": "answer", "product": product, "attribute": "price"}}  # noqa: E731
+    info = ActionInformation.from_members([("it_costs", gold("london")), ("it_costs", gold("london")), ("it_costs", gold("desert")),
+                                           ("hello", {"carries": {"act": "greet"}}), ("noise", {})])
+    assert info.of("it_costs") == Information("answer", "london", "price")
+    assert info.of("it_costs-at-desk") == info.of("it_costs")  # located actions carry what their speech does
+    assert info.of("hello") == Information("greet")
+    assert info.of("wait") == SILENT and info.of(None) == SILENT
+    assert not is_correct({"acts": ["greet"]}, info.of("never_seen"))
+
+
+@pytest.mark.parametrize("n, k", [(10, 3), (192, 10), (7, "loo")])
+def test_folds_partition_the_interactions(n, k):
+    folds = interaction_folds(n, k, seed=1)
+    assert len(folds) == (n if k == "loo" else k)
+    tested = [i for _, test in folds for i in test]
+    assert sorted(tested) == list(range(n))  # every interaction is tested exactly once
+    for train, test in folds:
+        assert not set(train) & set(test) and sorted(train + test) == list(range(n))
+    assert max(len(t) for _, t in folds) - min(len(t) for _, t in folds) <= 1
+    assert interaction_folds(n, k, seed=1) == folds
+
+
+@pytest.mark.parametrize("n, k", [(5, 10), (10, 1), (10, "two"), (10, True)])
+def test_bad_fold_counts_are_refused(n, k):
+    with pytest.raises(ValueError, match="folds"):
+        interaction_folds(n, k)
+
+
+@pytest.fixture(scope="module")
+def trivial():
+    """Bike rental without recognition errors: every condition should answer plain questions right."""
+    scenario = load_scenario(fixture("scenarios", "bike_rental.yaml"))
+    interactions = list(Simulator(scenario, seed=0, wer=0.0).interactions(60))
+    return interactions, evaluate(interactions, folds=3)
+
+
+def test_each_condition_learns_a_trivial_corpus(trivial):
+    _, result = trivial
+    counts = result.counts()
+    assert set(counts) == {"nearest-neighbour", "without-state", "nmf-topic", "rnn", "lstm", "proposed", "oracle-topic"}
+    judged = {c: by["all"][1] for c, by in counts.items()}
+    assert len(set(judged.values())) == 1 and judged["proposed"] > 300  # every condition answers the same turns
+    for condition, by in counts.items():
+        ok, n = by["unambiguous"]
+        assert ok / n >= 0.85, (condition, ok, n)
+        assert by["ambiguous"][1] + by["unambiguous"][1] == by["all"][1]
+    # handed the true topic, the rules must do better on ambiguous turns than with no topic at all
+    assert counts["oracle-topic"]["ambiguous"][0] > counts["without-state"]["ambiguous"][0]
+
+
+def test_chi_squared_against_proposed(trivial):
+    _, result = trivial
+    tests = result.versus()
+    assert set(tests) == {"nearest-neighbour", "without-state", "nmf-topic", "rnn", "lstm", "oracle-topic"}
+    for by in tests.values():
+        assert set(by) == set(SUBSETS) and all(0.0 <= p <= 1.0 for _, p in by.values())
+
+
+def test_eval_cli_json_and_errors(tmp_path, trivial):
+    interactions, _ = trivial
+    path = tmp_path / "bikes.jsonl"
+    write_corpus(interactions[:30], path)
+    chart = tmp_path / "chart.png"
+    result = cuecard("eval", str(path), "--folds", "2", "--conditions", "nearest-neighbour,proposed", "--json", "--no-progress",
+                     "--chart", str(chart), timeout=300)
+    assert result.returncode == 0, result.stderr
+    report = json.loads(result.stdout)
+    assert report["folds"] == 2 and set(report["counts"]) == {"nearest-neighbour", "proposed"}
+    assert "topic_state_accuracy" in report["proposed"] and chart.exists()
+    bad = cuecard("eval", str(path), "--conditions", "telepathy", "--no-progress")
+    assert bad.returncode == 1 and "unknown condition(s) telepathy" in bad.stderr
+    write_corpus([strip_gold(i) for i in interactions[:12]], tmp_path / "nogold.jsonl")
+    nogold = cuecard("eval", str(tmp_path / "nogold.jsonl"), "--folds", "2", "--no-progress")
+    assert nogold.returncode == 1 and "no gold labels" in nogold.stderr
+
+
+def test_proposed_diagnostics_account_for_every_error(trivial, tmp_path):
+    _, result = trivial
+    found = result.diagnostics()
+    wrong = sum(1 for j in result.judgements if j.condition == "proposed" and not j.correct)
+    assert set(found["errors"]) == set(ERRORS) and sum(found["errors"].values()) == wrong
+    assert 0.0 <= found["topic_state_accuracy"] <= 1.0 and 0.5 <= found["matching_accuracy"] <= 1.0
+    assert found["errors"]["ASR noise"] == 0  # the trivial corpus has no recognition errors
+    chart = tmp_path / "out" / "chart.png"
+    write_chart(result, str(chart))
+    assert chart.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and [p.name for p in chart.parent.iterdir()] == ["chart.png"]
+
+
+def test_proposed_follows_the_recorded_agent(trivial):
+    from cuecard.evaluation.conditions.proposed import Proposed
+    from cuecard.evaluation.offline import fold_training
+
+    interactions, _ = trivial
+    training = fold_training(interactions[:40], CompileParams())
+    chat = Proposed().fit(training)
+    interpreter = chat.session.interpreter
+    trigger, topic = next(iter(interpreter.agent_topic.items()))
+    chat.reset()
+    chat.heard_agent(interpreter.ruleset.action(trigger).says, None)  # the recorded agent said the trigger's typical line
+    assert chat.session.state.topic == topic and chat.session.state.previous_agent_action == trigger
+    chat.heard_agent("zzz qqq", None)  # like nothing the agent says: no change
+    assert chat.session.state.topic == topic
