@@ -31,13 +31,20 @@ THESIS_TOPIC_SECONDS = 10.0
 def run(scenario: str, n: int) -> dict:
     interactions = list(simulate(load_scenario(scenario), n, seed=0))
     start = time.perf_counter()
-    ruleset, report = compile_corpus(interactions, name=scenario, corpus=f"{scenario} n={n} seed=0",
-                                     progress=lambda m: print(f"    {m}", file=sys.stderr, flush=True), profile_memory=True)
+    ruleset, report = compile_corpus(
+        interactions,
+        name=scenario,
+        corpus=f"{scenario} n={n} seed=0",
+        progress=lambda m: print(f"    {m}", file=sys.stderr, flush=True),
+        profile_memory=True,
+    )
     total = time.perf_counter() - start
     return {
         "corpus": f"{scenario} ({n})",
         "seconds": total,
-        "stages": [{"name": s.name, "seconds": s.seconds, "peak_mib": s.peak_mib, "summary": s.summary} for s in report.stages],
+        "stages": [
+            {"name": s.name, "seconds": s.seconds, "peak_mib": s.peak_mib, "summary": s.summary} for s in report.stages
+        ],
         "counts": report.counts,
         "peak_rss_mib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
     }
@@ -63,7 +70,10 @@ def main(argv=None) -> int:
         for s in r["stages"]:
             print(f"  {s['name']:<20} {s['seconds']:>8.2f} {s['peak_mib']:>9.1f}  {s['summary']}")
         topic = next(s for s in r["stages"] if s["name"] == "topics")
-        print(f"  topic clustering {topic['seconds']:.2f} s (thesis: {THESIS_TOPIC_SECONDS} s per run on 192 interactions)")
+        print(
+            f"  topic clustering {topic['seconds']:.2f} s (thesis: {THESIS_TOPIC_SECONDS} s per run on 192 "
+            "interactions)"
+        )
         print(f"  counts: {r['counts']}")
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     with open(args.out, "w", encoding="utf-8") as fh:

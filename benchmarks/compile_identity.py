@@ -56,7 +56,9 @@ def main(argv=None) -> int:
         start = time.perf_counter()
         found[label] = checksum(scenario, n, seed, options, label)
         same = reference.get(label) == found[label]
-        verdict = "recorded" if args.record else ("same" if same else "DIFFERENT" if label in reference else "no reference")
+        verdict = (
+            "recorded" if args.record else ("same" if same else "DIFFERENT" if label in reference else "no reference")
+        )
         print(f"{label:<36} {found[label][:16]}  {verdict:<12} {time.perf_counter() - start:6.1f} s", flush=True)
         if not args.record and not same:
             differ.append(label)

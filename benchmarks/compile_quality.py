@@ -40,8 +40,14 @@ from cuecard.runtime.vectorizer import UtteranceVectorizer
 from cuecard.simulation.scenario import load_scenario
 from cuecard.simulation.simulator import simulate
 
-THESIS = {"topics": 5, "clustered_in_right_topic": 0.90, "all_right": 0.75, "utterances_clustered": 0.82,
-          "matching_accuracy": 0.91, "topic_state_accuracy": 0.703}
+THESIS = {
+    "topics": 5,
+    "clustered_in_right_topic": 0.90,
+    "all_right": 0.75,
+    "utterances_clustered": 0.82,
+    "matching_accuracy": 0.91,
+    "topic_state_accuracy": 0.703,
+}
 
 
 def majority(counter: Counter, share: float = 0.6) -> str:
@@ -67,9 +73,21 @@ def main(argv=None) -> int:
     from dataclasses import replace
 
     params = CompileParams()
-    topic_changes = {k: v for k, v in (("theta2", args.theta2), ("max_window", args.max_window), ("fit", args.fit), ("theta4", args.theta4)) if v is not None}
-    params = replace(params, speech=replace(params.speech, min_cluster_size=args.min_cluster_size, deep_split=args.deep_split),
-                     topics=replace(params.topics, **topic_changes))
+    topic_changes = {
+        k: v
+        for k, v in (
+            ("theta2", args.theta2),
+            ("max_window", args.max_window),
+            ("fit", args.fit),
+            ("theta4", args.theta4),
+        )
+        if v is not None
+    }
+    params = replace(
+        params,
+        speech=replace(params.speech, min_cluster_size=args.min_cluster_size, deep_split=args.deep_split),
+        topics=replace(params.topics, **topic_changes),
+    )
     ruleset, report = compile_corpus(gold_corpus, params, name="travel-agent")
 
     made = report.state  # what the compiler's stages made (they never saw the gold)
@@ -97,12 +115,18 @@ def main(argv=None) -> int:
     named = sorted(action_gold)
     right_in = sum(action_gold[a] == topic_gold[in_topic[a]] for a in named if a in in_topic)
     n_in = sum(a in in_topic for a in named)
-    all_right = sum((a in in_topic and action_gold[a] == topic_gold[in_topic[a]]) or (a not in in_topic and action_gold[a] == "other")
-                    for a in named)
+    all_right = sum(
+        (a in in_topic and action_gold[a] == topic_gold[in_topic[a]])
+        or (a not in in_topic and action_gold[a] == "other")
+        for a in named
+    )
 
     # matching accuracy: 10-fold CV over clustered customer utterances
-    rows = [(u.text, actions["customer"].ids[label]) for u, label in zip(utterances["customer"], actions["customer"].labels)
-            if label >= 0]
+    rows = [
+        (u.text, actions["customer"].ids[label])
+        for u, label in zip(utterances["customer"], actions["customer"].labels)
+        if label >= 0
+    ]
     rng = np.random.default_rng(0)
     folds = rng.permutation(len(rows)) % 10
     correct = 0
@@ -110,8 +134,12 @@ def main(argv=None) -> int:
         train = [rows[j] for j in np.flatnonzero(folds != f)]
         test = [rows[j] for j in np.flatnonzero(folds == f)]
         vectorizer = UtteranceVectorizer()
-        matcher = NearestCentroidMatcher(prune=0.2).fit_vectors(vectorizer.fit_transform([t for t, _ in train]), [a for _, a in train])
-        correct += sum(matcher.match(*vectorizer.vector(t), k=1)[0][0] == a for t, a in test if len(vectorizer.vector(t)[0]))
+        matcher = NearestCentroidMatcher(prune=0.2).fit_vectors(
+            vectorizer.fit_transform([t for t, _ in train]), [a for _, a in train]
+        )
+        correct += sum(
+            matcher.match(*vectorizer.vector(t), k=1)[0][0] == a for t, a in test if len(vectorizer.vector(t)[0])
+        )
     matching = correct / len(rows)
 
     # topic-state accuracy of the compiled rule set's estimator, replayed over the corpus
@@ -149,15 +177,17 @@ def main(argv=None) -> int:
             table45[who.value][topic_cond.value if topic_cond else None] = rule.says
     per_topic = {a: t for a, t in table45.items() if len({s for s in t.values()}) > 1 and len(t) > 1}
     right_rules = total_rules = 0
-    for a, by_topic in per_topic.items():
+    for by_topic in per_topic.values():
         for topic, says in by_topic.items():
             if topic is not None:
                 total_rules += 1
                 right_rules += majority(carries[speech_id(says)], share=0.0) == topic_gold.get(topic)
-    table45_shown = right_rules > 0
     table45_text = []
     for a in sorted(per_topic, key=lambda a: -actions["customer"].sizes[actions["customer"].ids.index(a)])[:3]:
-        table45_text.append(f"  {a}: " + "; ".join(f"{topic_gold.get(t, 'any') if t else 'any'} -> {s}" for t, s in per_topic[a].items()))
+        table45_text.append(
+            f"  {a}: "
+            + "; ".join(f"{topic_gold.get(t, 'any') if t else 'any'} -> {s}" for t, s in per_topic[a].items())
+        )
 
     rows_out = [
         ("topics found", len(found), THESIS["topics"]),
@@ -176,11 +206,19 @@ def main(argv=None) -> int:
         print(f"{name:46} {ours!s:>14} {theirs!s:>8}")
     print("\nTable 4.5, most frequent ambiguous actions with per-topic rules (gold topic -> answer):")
     print("\n".join(table45_text) or "  none")
-    print("\ntopic state (gold -> estimated), most frequent:", ", ".join(f"{g}->{e} {n}" for (g, e), n in confusion.most_common(12)))
+    print(
+        "\ntopic state (gold -> estimated), most frequent:",
+        ", ".join(f"{g}->{e} {n}" for (g, e), n in confusion.most_common(12)),
+    )
     print("\ntopics:", ", ".join(f"{tid} -> {topic_gold[tid]} ({len(m)} actions)" for tid, m in found))
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     with open(args.out, "w", encoding="utf-8") as fh:
-        json.dump({"rows": rows_out, "topics": {tid: topic_gold[tid] for tid, _ in found}, "counts": report.counts}, fh, indent=2, default=str)
+        json.dump(
+            {"rows": rows_out, "topics": {tid: topic_gold[tid] for tid, _ in found}, "counts": report.counts},
+            fh,
+            indent=2,
+            default=str,
+        )
     return 0
 
 

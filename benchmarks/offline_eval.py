@@ -31,7 +31,11 @@ def main(argv=None) -> int:
     folds = args.folds if args.folds == "loo" else int(args.folds)
     interactions = list(simulate(load_scenario("travel-agent"), args.n, seed=args.seed))
     start = time.perf_counter()
-    result = evaluate(interactions, folds=folds, progress=lambda step: print(f"  fold {step.fold + 1}: {step.condition}", file=sys.stderr, flush=True))
+    result = evaluate(
+        interactions,
+        folds=folds,
+        progress=lambda step: print(f"  fold {step.fold + 1}: {step.condition}", file=sys.stderr, flush=True),
+    )
     seconds = time.perf_counter() - start
     print(f"travel-agent, {args.n} interactions (seed {args.seed}), {result.folds} folds, {seconds:.0f} s\n")
     print(format_table(result))
@@ -39,9 +43,20 @@ def main(argv=None) -> int:
     write_chart(result, chart)
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     with open(args.out, "w", encoding="utf-8") as fh:
-        json.dump({"interactions": args.n, "seed": args.seed, "folds": result.folds, "seconds": seconds, "counts": result.counts(),
-                   "versus_proposed": result.versus(), "proposed": result.diagnostics(), "thesis_table_4_6": THESIS_TABLE_4_6},
-                  fh, indent=2)
+        json.dump(
+            {
+                "interactions": args.n,
+                "seed": args.seed,
+                "folds": result.folds,
+                "seconds": seconds,
+                "counts": result.counts(),
+                "versus_proposed": result.versus(),
+                "proposed": result.diagnostics(),
+                "thesis_table_4_6": THESIS_TABLE_4_6,
+            },
+            fh,
+            indent=2,
+        )
     print(f"\nresults written to {args.out} and {chart}")
     return 0
 

@@ -44,8 +44,14 @@ TOPICS = ("alpha", "bravo", "charlie", "delta")
 RULES_PER_CUSTOMER_ACTION = 5  # one stateless rule + one per topic
 EXAMPLES = 20
 OPENERS = ("", "okay ", "um ", "so ", "and ", "well ")
-FRAMES = ("can you tell me about the {} {}", "how about the {} {} please", "what is the {} {} like",
-          "i want the {} {}", "is the {} {} good", "tell me more about {} {}")
+FRAMES = (
+    "can you tell me about the {} {}",
+    "how about the {} {} please",
+    "what is the {} {} like",
+    "i want the {} {}",
+    "is the {} {} good",
+    "tell me more about {} {}",
+)
 
 
 def word(i: int) -> str:
@@ -203,14 +209,20 @@ def main(argv=None) -> int:
         for n in sizes:
             print(f"measuring {n} rules ...", file=sys.stderr, flush=True)
             rows.append(measure(n, args.turns, folder))
-    header = (f"{'rules':>6} {'c.act':>6} {'examples':>8} {'MB':>5} {'load s':>7} {'fit s':>6} "
-              f"{'turn med us':>11} {'p99 us':>7} {'NN med us':>9} {'NN p99':>7} {'NN/turn':>7} {'sp NN us':>8} {'acc':>5} {'NN acc':>6}")
+    header = (
+        f"{'rules':>6} {'c.act':>6} {'examples':>8} {'MB':>5} {'load s':>7} {'fit s':>6} "
+        f"{'turn med us':>11} {'p99 us':>7} {'NN med us':>9} {'NN p99':>7} {'NN/turn':>7} {'sp NN us':>8} "
+        f"{'acc':>5} {'NN acc':>6}"
+    )
     print(header)
     for r in rows:
-        print(f"{r['rules']:>6} {r['customer_actions']:>6} {r['examples']:>8} {r['file_mb']:>5.1f} {r['load_file_s']:>7.2f} "
-              f"{r['fit_s']:>6.2f} {r['step_median_us']:>11.0f} {r['step_p99_us']:>7.0f} {r['nn_median_us']:>9.0f} "
-              f"{r['nn_p99_us']:>7.0f} {r['nn_median_us'] / r['step_median_us']:>7.1f} {r['nn_scipy_median_us']:>8.0f} "
-              f"{r['match_accuracy']:>5.2f} {r['nn_match_accuracy']:>6.2f}")
+        print(
+            f"{r['rules']:>6} {r['customer_actions']:>6} {r['examples']:>8} {r['file_mb']:>5.1f} "
+            f"{r['load_file_s']:>7.2f} "
+            f"{r['fit_s']:>6.2f} {r['step_median_us']:>11.0f} {r['step_p99_us']:>7.0f} {r['nn_median_us']:>9.0f} "
+            f"{r['nn_p99_us']:>7.0f} {r['nn_median_us'] / r['step_median_us']:>7.1f} {r['nn_scipy_median_us']:>8.0f} "
+            f"{r['match_accuracy']:>5.2f} {r['nn_match_accuracy']:>6.2f}"
+        )
     summary = {}
     if len(rows) > 1:
         small, large = rows[0], rows[-1]
@@ -219,15 +231,28 @@ def main(argv=None) -> int:
             "nn_over_interpreter_at_largest": large["nn_median_us"] / large["step_median_us"],
             "scipy_nn_over_interpreter_at_largest": large["nn_scipy_median_us"] / large["step_median_us"],
         }
-        print(f"\nturn at {large['rules']} rules / turn at {small['rules']} rules: "
-              f"{summary['turn_cost_largest_over_smallest']:.2f}x (aim: at most 2x)")
-        print(f"nearest neighbour / interpreter per turn at {large['rules']} rules: "
-              f"{summary['nn_over_interpreter_at_largest']:.1f}x with the same inverted index, "
-              f"{summary['scipy_nn_over_interpreter_at_largest']:.1f}x with a plain scipy product (aim: at least 10x)")
+        print(
+            f"\nturn at {large['rules']} rules / turn at {small['rules']} rules: "
+            f"{summary['turn_cost_largest_over_smallest']:.2f}x (aim: at most 2x)"
+        )
+        print(
+            f"nearest neighbour / interpreter per turn at {large['rules']} rules: "
+            f"{summary['nn_over_interpreter_at_largest']:.1f}x with the same inverted index, "
+            f"{summary['scipy_nn_over_interpreter_at_largest']:.1f}x with a plain scipy product (aim: at least 10x)"
+        )
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     with open(args.out, "w", encoding="utf-8") as fh:
-        json.dump({"machine": platform.platform(), "python": platform.python_version(), "cpus": os.cpu_count(),
-                   "rows": rows, "summary": summary}, fh, indent=2)
+        json.dump(
+            {
+                "machine": platform.platform(),
+                "python": platform.python_version(),
+                "cpus": os.cpu_count(),
+                "rows": rows,
+                "summary": summary,
+            },
+            fh,
+            indent=2,
+        )
     print(f"results written to {args.out}")
     return 0
 

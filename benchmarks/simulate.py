@@ -21,8 +21,8 @@ import sys
 import tempfile
 import time
 
-from cuecard.corpus.stats import corpus_stats
 from cuecard.corpus.readers import CorpusReader, write_corpus
+from cuecard.corpus.stats import corpus_stats
 from cuecard.simulation.scenario import load_scenario
 from cuecard.simulation.simulator import Simulator
 
@@ -61,7 +61,11 @@ def main(argv=None) -> int:
             yield interaction
             if i % step == 0:
                 checkpoints.append((i, time.perf_counter() - start, rss_mib()))
-                print(f"  {i:>7} interactions  {checkpoints[-1][1]:6.1f} s  rss {checkpoints[-1][2]:6.1f} MiB", file=sys.stderr, flush=True)
+                print(
+                    f"  {i:>7} interactions  {checkpoints[-1][1]:6.1f} s  rss {checkpoints[-1][2]:6.1f} MiB",
+                    file=sys.stderr,
+                    flush=True,
+                )
 
     write_corpus(watched(), path)
     sim_seconds = time.perf_counter() - start
@@ -72,16 +76,25 @@ def main(argv=None) -> int:
     stats = corpus_stats(CorpusReader(path))
     stats_seconds = time.perf_counter() - start
 
-    print(f"\nsimulated {args.n} camera-shop interactions in {sim_seconds:.1f} s: {args.n / sim_seconds:.0f} interactions/s, "
-          f"file {size_mb:.0f} MB, peak RSS {sim_peak:.0f} MiB")
+    print(
+        f"\nsimulated {args.n} camera-shop interactions in {sim_seconds:.1f} s: {args.n / sim_seconds:.0f} "
+        "interactions/s, "
+        f"file {size_mb:.0f} MB, peak RSS {sim_peak:.0f} MiB"
+    )
     first, last = checkpoints[0], checkpoints[-1]
-    print(f"RSS after {first[0]} interactions {first[2]:.1f} MiB, after {last[0]}: {last[2]:.1f} MiB "
-          f"({last[2] - first[2]:+.1f} MiB: {'flat' if last[2] - first[2] < 50 else 'GROWING'})")
+    print(
+        f"RSS after {first[0]} interactions {first[2]:.1f} MiB, after {last[0]}: {last[2]:.1f} MiB "
+        f"({last[2] - first[2]:+.1f} MiB: {'flat' if last[2] - first[2] < 50 else 'GROWING'})"
+    )
     print(f"corpus stats read it back in {stats_seconds:.1f} s ({args.n / stats_seconds:.0f} interactions/s)\n")
     rows = [
         ("interactions", stats.interactions, THESIS["interactions"]),
         ("turns (customer/shopkeeper pairs)", stats.turns, THESIS["turns"]),
-        ("turns per interaction", round(stats.turns_per_interaction, 2), round(THESIS["turns"] / THESIS["interactions"], 2)),
+        (
+            "turns per interaction",
+            round(stats.turns_per_interaction, 2),
+            round(THESIS["turns"] / THESIS["interactions"], 2),
+        ),
         ("customer vocabulary (words)", stats.vocabulary["customer"], THESIS["customer_vocabulary"]),
         ("shopkeeper vocabulary (words)", stats.vocabulary["agent"], THESIS["agent_vocabulary"]),
         ("word error rate", f"{100 * stats.word_error_rate:.1f}%", "23% (travel agent, 4.3.3)"),
@@ -91,9 +104,23 @@ def main(argv=None) -> int:
         print(f"{name:36} {ours!s:>12} {theirs!s:>26}")
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     with open(args.out, "w", encoding="utf-8") as fh:
-        json.dump({"machine": platform.platform(), "cpus": os.cpu_count(), "n": args.n, "seconds": sim_seconds,
-                   "interactions_per_second": args.n / sim_seconds, "peak_rss_mib": sim_peak, "file_mb": size_mb,
-                   "checkpoints": checkpoints, "stats_seconds": stats_seconds, "stats": stats.as_dict(), "thesis": THESIS}, fh, indent=2)
+        json.dump(
+            {
+                "machine": platform.platform(),
+                "cpus": os.cpu_count(),
+                "n": args.n,
+                "seconds": sim_seconds,
+                "interactions_per_second": args.n / sim_seconds,
+                "peak_rss_mib": sim_peak,
+                "file_mb": size_mb,
+                "checkpoints": checkpoints,
+                "stats_seconds": stats_seconds,
+                "stats": stats.as_dict(),
+                "thesis": THESIS,
+            },
+            fh,
+            indent=2,
+        )
     print(f"\nresults written to {args.out}")
     if not args.keep:
         os.unlink(path)

@@ -48,9 +48,11 @@ class CompileResult:
     def summary(self, *, show_diff: bool = False) -> str:
         """Clusters, topics (with their first actions and words), rules and what changed."""
         c, merged = self.report.counts, self.ruleset
-        lines = [f"clusters: {c['customer_clusters']} customer ({100 * c['customer_clustered']:.0f}% of utterances "
-                 f"clustered), {c['agent_clusters']} agent ({100 * c['agent_clustered']:.0f}%)",
-                 f"topics: {len(merged.topics)}"]
+        lines = [
+            f"clusters: {c['customer_clusters']} customer ({100 * c['customer_clustered']:.0f}% of utterances "
+            f"clustered), {c['agent_clusters']} agent ({100 * c['agent_clustered']:.0f}%)",
+            f"topics: {len(merged.topics)}",
+        ]
         for t in merged.topics:
             words = f"; words: {', '.join(t.words[:5])}" if t.words else ""
             lines.append(f"  {t.id}: {', '.join(t.actions[:3])}{words}")
@@ -74,9 +76,18 @@ def default_name(output: str) -> str:
     return os.path.splitext(os.path.basename(output))[0].replace("_", "-")
 
 
-def compile_file(corpus: str, output: str, params: CompileParams | None = None, *, name: str | None = None,
-                 dry_run: bool = False, force: bool = False, skip_bad: bool = False,
-                 progress: Callable[[str], None] = lambda message: None, profile_memory: bool = False) -> CompileResult:
+def compile_file(
+    corpus: str,
+    output: str,
+    params: CompileParams | None = None,
+    *,
+    name: str | None = None,
+    dry_run: bool = False,
+    force: bool = False,
+    skip_bad: bool = False,
+    progress: Callable[[str], None] = lambda message: None,
+    profile_memory: bool = False,
+) -> CompileResult:
     """Compile the corpus file ``corpus`` into the rule-set file ``output``.
 
     Raises :class:`~cuecard.runtime.errors.CorpusError` on a malformed record
@@ -90,7 +101,15 @@ def compile_file(corpus: str, output: str, params: CompileParams | None = None, 
     interactions = list(reader)
     if not interactions:
         raise CompileError(f"{corpus} has no interactions")
-    ruleset, report = compile_corpus(interactions, params, name=name or default_name(output), corpus=corpus,
-                                     progress=lambda message: progress(f"  {message}"), profile_memory=profile_memory)
+    ruleset, report = compile_corpus(
+        interactions,
+        params,
+        name=name or default_name(output),
+        corpus=corpus,
+        progress=lambda message: progress(f"  {message}"),
+        profile_memory=profile_memory,
+    )
     merged, diff, backup = emit(ruleset, output, dry_run=dry_run, force=force)
-    return CompileResult(merged, report, diff, output, backup, dry_run, tuple(reader.skipped), time.perf_counter() - start)
+    return CompileResult(
+        merged, report, diff, output, backup, dry_run, tuple(reader.skipped), time.perf_counter() - start
+    )

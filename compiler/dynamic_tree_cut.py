@@ -59,8 +59,19 @@ class TreeCutParams:
     respect_small_clusters: bool
 
 
-def resolve_params(heights, *, cut_height=None, min_cluster_size=20, deep_split=1, max_core_scatter=None, min_gap=None,
-                   pam_stage=True, pam_respects_dendro=True, respect_small_clusters=True, max_pam_dist=None) -> TreeCutParams:
+def resolve_params(
+    heights,
+    *,
+    cut_height=None,
+    min_cluster_size=20,
+    deep_split=1,
+    max_core_scatter=None,
+    min_gap=None,
+    pam_stage=True,
+    pam_respects_dendro=True,
+    respect_small_clusters=True,
+    max_pam_dist=None,
+) -> TreeCutParams:
     """The absolute thresholds the cut uses, from the relative parameters."""
     if not (isinstance(deep_split, (int, bool)) and 0 <= int(deep_split) <= 4):
         raise ParameterError(f"deep_split must be an integer 0..4, not {deep_split!r}")

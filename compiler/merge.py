@@ -28,7 +28,10 @@ class RuleDiff:
     kept: list = field(default_factory=list)  # hand-written or locked rules carried over
 
     def summary(self) -> str:
-        return f"{len(self.added)} added, {len(self.removed)} removed, {len(self.changed)} changed, {len(self.kept)} kept (hand-written or locked)"
+        return (
+            f"{len(self.added)} added, {len(self.removed)} removed, {len(self.changed)} changed, "
+            f"{len(self.kept)} kept (hand-written or locked)"
+        )
 
     def lines(self) -> list[str]:
         out = [f"+ {line}" for line in self.added]
@@ -60,11 +63,18 @@ def merge(compiled: RuleSet, previous: RuleSet | None) -> tuple[RuleSet, RuleDif
         for eff in rule.effects:
             if eff.kind == "say" and eff.value not in actions and previous.has_action(eff.value):
                 actions[eff.value] = previous.action(eff.value)
-        for name in [c.value for c in rule.conditions if c.kind == "topic"] + [e.value for e in rule.effects if e.kind == "topic"]:
+        for name in [c.value for c in rule.conditions if c.kind == "topic"] + [
+            e.value for e in rule.effects if e.kind == "topic"
+        ]:
             if name and name not in topics and name in {t.id for t in previous.topics}:
                 old = previous.topic(name)
-                topics[name] = Topic(old.id, tuple(a for a in old.actions if a in actions),
-                                     tuple(a for a in old.triggers if a in actions), old.description, old.words)
+                topics[name] = Topic(
+                    old.id,
+                    tuple(a for a in old.actions if a in actions),
+                    tuple(a for a in old.triggers if a in actions),
+                    old.description,
+                    old.words,
+                )
         diff.kept.append(rule.line)
     before = {_key(r): r for r in previous.rules}
     after = {_key(r): r for r in rules}
@@ -88,7 +98,9 @@ def merge(compiled: RuleSet, previous: RuleSet | None) -> tuple[RuleSet, RuleDif
     return merged, diff
 
 
-def emit(compiled: RuleSet, path: str, *, dry_run: bool = False, force: bool = False) -> tuple[RuleSet, RuleDiff, str | None]:
+def emit(
+    compiled: RuleSet, path: str, *, dry_run: bool = False, force: bool = False
+) -> tuple[RuleSet, RuleDiff, str | None]:
     """Merge with the file at ``path`` (if any) and write it; returns (rule set, diff, backup path)."""
     previous = None
     if os.path.exists(path):

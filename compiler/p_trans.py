@@ -32,7 +32,9 @@ def p_trans(sequences, topic_of: dict[str, str]) -> dict[str, Counter]:
 def most_likely_topic(seen: Counter, min_count: int) -> tuple[str, float] | None:
     """(topic, P_trans) of the topic that most often follows, or None when seen fewer than ``min_count`` times."""
     total = sum(seen.values())
-    best, n = max(((tid, c) for tid, c in seen.items() if tid is not None), key=lambda x: (x[1], x[0]), default=(None, 0))
+    best, n = max(
+        ((tid, c) for tid, c in seen.items() if tid is not None), key=lambda x: (x[1], x[0]), default=(None, 0)
+    )
     if best is None or total < min_count:
         return None
     return best, n / total

@@ -36,11 +36,21 @@ class SpeechClusteringParams:
     seed: int = 0
 
     def __post_init__(self):
-        _check(isinstance(self.min_cluster_size, int) and self.min_cluster_size >= 2, "min_cluster_size", self.min_cluster_size, "an integer >= 2")
+        _check(
+            isinstance(self.min_cluster_size, int) and self.min_cluster_size >= 2,
+            "min_cluster_size",
+            self.min_cluster_size,
+            "an integer >= 2",
+        )
         _check(self.deep_split in range(5), "deep_split", self.deep_split, "0, 1, 2, 3 or 4")
         _check(0 < self.max_mean_distance <= 2, "max_mean_distance", self.max_mean_distance, "in (0, 2]")
         _check(0 < self.max_assign_distance <= 2, "max_assign_distance", self.max_assign_distance, "in (0, 2]")
-        _check(isinstance(self.sample_size, int) and self.sample_size >= 10, "sample_size", self.sample_size, "an integer >= 10")
+        _check(
+            isinstance(self.sample_size, int) and self.sample_size >= 10,
+            "sample_size",
+            self.sample_size,
+            "an integer >= 10",
+        )
 
 
 @dataclass(frozen=True)
@@ -63,8 +73,14 @@ class TopicParams:
             _check(getattr(self, name) >= 0, name, getattr(self, name), "a support count per interaction >= 0")
         _check(0 <= self.theta3 <= 1, "theta3", self.theta3, "a Fit between 0 and 1")
         _check(self.theta4 >= 1, "theta4", self.theta4, ">= 1 (times better than the second-best topic)")
-        _check(isinstance(self.min_window, int) and isinstance(self.max_window, int) and 2 <= self.min_window <= self.max_window,
-               "window", (self.min_window, self.max_window), "integers with 2 <= min_window <= max_window")
+        _check(
+            isinstance(self.min_window, int)
+            and isinstance(self.max_window, int)
+            and 2 <= self.min_window <= self.max_window,
+            "window",
+            (self.min_window, self.max_window),
+            "integers with 2 <= min_window <= max_window",
+        )
         _check(self.fit in FITS, "fit", self.fit, " or ".join(map(repr, FITS)))
         _check(self.seeding in SEEDINGS, "seeding", self.seeding, " or ".join(map(repr, SEEDINGS)))
         _check(self.pairs in PAIRS, "pairs", self.pairs, " or ".join(map(repr, PAIRS)))
@@ -76,12 +92,16 @@ class TopicParams:
 class CompileParams:
     speech: SpeechClusteringParams = field(default_factory=SpeechClusteringParams)
     topics: TopicParams = field(default_factory=TopicParams)
-    keyword_weight: float = 0.5  # the keyword block's weight beside the n-grams, clustering and the runtime's matcher alike
+    keyword_weight: float = (
+        0.5  # the keyword block's weight beside the n-grams, clustering and the runtime's matcher alike
+    )
     theta5: float = 0.6  # P_trans threshold for a topic trigger (agent actions, customer words)
     theta5_customer: float = 0.9  # P_trans threshold for a customer action (the thesis: theta5); see pipeline._triggers
     min_trigger_count: int = 5  # P_trans from fewer occurrences is chance: no trigger
     topic_words: bool = True  # P_trans for the customer's words too (see compiler.topic_words); False: the thesis
-    complete_topics: bool = True  # a topic also takes the actions outside every cluster whose P_trans names it; False: the thesis
+    complete_topics: bool = (
+        True  # a topic also takes the actions outside every cluster whose P_trans names it; False: the thesis
+    )
     min_support: int = 2  # pairs seen once are pruned
     max_examples: int = 20  # example utterances kept per action
     max_alternatives: int = 3
@@ -109,7 +129,11 @@ def params_from_options(**options) -> CompileParams:
     defaults = CompileParams()
     speech = {k: given.pop(k) for k in list(given) if k in SpeechClusteringParams.__dataclass_fields__}
     topics = {k: given.pop(k) for k in list(given) if k in TopicParams.__dataclass_fields__}
-    unknown = sorted(set(given) - set(CompileParams.__dataclass_fields__) | {k for k in given if k in ("speech", "topics")})
+    unknown = sorted(
+        set(given) - set(CompileParams.__dataclass_fields__) | {k for k in given if k in ("speech", "topics")}
+    )
     if unknown:
         raise ParameterError(f"unknown compile parameter(s): {', '.join(unknown)}")
-    return replace(defaults, speech=replace(defaults.speech, **speech), topics=replace(defaults.topics, **topics), **given)
+    return replace(
+        defaults, speech=replace(defaults.speech, **speech), topics=replace(defaults.topics, **topics), **given
+    )

@@ -61,14 +61,25 @@ def _topics_summary(state: CompileState) -> str:
 
 STAGES: tuple[Stage, ...] = (
     Stage("turns", turns, lambda s: f"{len(s.turns)} interactions, {sum(len(i.turns) for i in s.turns) // 2} turns"),
-    Stage("vectors", vectors, lambda s: ", ".join(f"{role}: {v.matrix.shape[0]} utterances x {v.matrix.shape[1]} features"
-                                                  for role, v in s.vectors.items())),
+    Stage(
+        "vectors",
+        vectors,
+        lambda s: ", ".join(
+            f"{role}: {v.matrix.shape[0]} utterances x {v.matrix.shape[1]} features" for role, v in s.vectors.items()
+        ),
+    ),
     Stage("actions (customer)", partial(speech_actions, role="customer"), partial(_actions_summary, role="customer")),
     Stage("actions (agent)", partial(speech_actions, role="agent"), partial(_actions_summary, role="agent")),
     Stage("sequences", sequences, lambda s: f"{sum(len(seq.exchanges) for seq in s.sequences)} actions in sequence"),
     Stage("topics", topics, _topics_summary),
-    Stage("triggers", triggers, lambda s: f"{sum(len(t.triggers) for t in s.draft.topics)} topic triggers, "
-                                          f"{sum(len(t.words) for t in s.draft.topics)} topic words"),
+    Stage(
+        "triggers",
+        triggers,
+        lambda s: (
+            f"{sum(len(t.triggers) for t in s.draft.topics)} topic triggers, "
+            f"{sum(len(t.words) for t in s.draft.topics)} topic words"
+        ),
+    ),
     Stage("rules", rules, lambda s: f"{len(s.ruleset.rules)} rules"),
 )
 
@@ -115,9 +126,15 @@ def _run(stage: Stage, state: CompileState, profile_memory: bool) -> tuple[Compi
     return state, StageTiming(stage.name, seconds, peak, stage.summary(state))
 
 
-def compile_corpus(interactions, params: CompileParams | None = None, *, name: str = "compiled", corpus: str = "",
-                   progress: Callable[[str], None] = lambda message: None,
-                   profile_memory: bool = False) -> tuple[RuleSet, CompileReport]:
+def compile_corpus(
+    interactions,
+    params: CompileParams | None = None,
+    *,
+    name: str = "compiled",
+    corpus: str = "",
+    progress: Callable[[str], None] = lambda message: None,
+    profile_memory: bool = False,
+) -> tuple[RuleSet, CompileReport]:
     """Compile interactions into a rule set; returns it and a report of every stage.
 
     ``corpus`` names the source in the file's provenance; ``progress`` gets a
@@ -144,10 +161,21 @@ def compile_corpus(interactions, params: CompileParams | None = None, *, name: s
         "rules": len(found.rules),
     }
     report.state = state
-    compiled = {"corpus": corpus, "corpus_sha256": corpus_checksum(state.interactions), "params": params.as_dict(),
-                "counts": report.counts}
+    compiled = {
+        "corpus": corpus,
+        "corpus_sha256": corpus_checksum(state.interactions),
+        "params": params.as_dict(),
+        "counts": report.counts,
+    }
     locations = tuple(dict.fromkeys(a.location for a in found.actions if a.location))  # in order of first use
-    ruleset = RuleSet(name=found.name, description=f"Compiled by cuecard from {corpus or 'a corpus'}.", actions=found.actions,
-                      topics=found.topics, rules=found.rules, matcher=found.matcher, locations=locations,
-                      compiled=tuple(compiled.items()))
+    ruleset = RuleSet(
+        name=found.name,
+        description=f"Compiled by cuecard from {corpus or 'a corpus'}.",
+        actions=found.actions,
+        topics=found.topics,
+        rules=found.rules,
+        matcher=found.matcher,
+        locations=locations,
+        compiled=tuple(compiled.items()),
+    )
     return ruleset, report

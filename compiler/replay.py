@@ -113,6 +113,9 @@ def decide(seen: Counter, params: CompileParams) -> RuleChoice | None:
         return None
     ranked = sorted(seen.items(), key=lambda x: (-x[1], x[0]))
     best, n = ranked[0]
-    alternatives = tuple((a, round(c / total, 4)) for a, c in ranked[1 : 1 + params.max_alternatives]
-                         if c / total >= params.min_alternative)
+    alternatives = tuple(
+        (a, round(c / total, 4))
+        for a, c in ranked[1 : 1 + params.max_alternatives]
+        if c / total >= params.min_alternative
+    )
     return RuleChoice(best, n, round(n / total, 4), alternatives)

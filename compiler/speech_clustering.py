@@ -72,8 +72,9 @@ def cosine_distances(vectors: sparse.csr_matrix) -> np.ndarray:
     return similarity
 
 
-def cluster_speech(vectors: sparse.csr_matrix, params: SpeechClusteringParams = SpeechClusteringParams()) -> SpeechClusters:
+def cluster_speech(vectors: sparse.csr_matrix, params: SpeechClusteringParams | None = None) -> SpeechClusters:
     """Cluster the unit utterance vectors (rows) of one role."""
+    params = params if params is not None else SpeechClusteringParams()
     n = vectors.shape[0]
     if n < 2:
         return SpeechClusters(np.full(n, UNCLUSTERED), sparse.csr_matrix((0, vectors.shape[1])))

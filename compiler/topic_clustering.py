@@ -80,7 +80,9 @@ def fits(support: sparse.csr_matrix, topics: list[set[int]], kind: str = "mean")
     return to_topic / total
 
 
-def weighted_support(support: sparse.csr_matrix, windows_with: np.ndarray, n_windows: int, fit: str) -> tuple[sparse.csr_matrix, str]:
+def weighted_support(
+    support: sparse.csr_matrix, windows_with: np.ndarray, n_windows: int, fit: str
+) -> tuple[sparse.csr_matrix, str]:
     """The support the Fit is computed on, and how it is aggregated ('sum' or 'mean').
 
     ``cosine`` (the default) divides the support of a pair by the geometric
@@ -121,8 +123,15 @@ def _meets(fit_row: np.ndarray, params: TopicParams) -> int | None:
     return None
 
 
-def seed_topics(support: sparse.csr_matrix, windows_with: np.ndarray, n_windows: int, high: float, min_lift: float,
-                seeding: str = "communities", resolution: float = 1.0) -> list[set[int]]:
+def seed_topics(
+    support: sparse.csr_matrix,
+    windows_with: np.ndarray,
+    n_windows: int,
+    high: float,
+    min_lift: float,
+    seeding: str = "communities",
+    resolution: float = 1.0,
+) -> list[set[int]]:
     """Seed topics from the pairs with very high support (theta2).
 
     The thesis takes connected components of those pairs.  cuecard adds a
@@ -186,19 +195,28 @@ def role_support(support: sparse.csr_matrix, is_agent, pairs: str) -> sparse.csr
     return masked
 
 
-def cluster_topics(sequences: list[list[int]], n_actions: int, n_interactions: int, params: TopicParams = TopicParams(),
-                   is_agent=None) -> TopicClustering:
+def cluster_topics(
+    sequences: list[list[int]], n_actions: int, n_interactions: int, params: TopicParams | None = None, is_agent=None
+) -> TopicClustering:
     """Table 4.4: filter, seed, then Add and Remove until a cycle.
 
     ``is_agent`` (one bool per action) is needed when ``params.pairs`` is
     "agent" (the default), see :func:`role_support`.
     """
+    params = params if params is not None else TopicParams()
     support, windows_with, n_windows = support_matrix(sequences, n_actions, params)
     support = role_support(support, is_agent, params.pairs)
     low = params.theta1 * n_interactions
     filtered = support.multiply(support >= low).tocsr()
-    topics = seed_topics(filtered, windows_with, n_windows, params.theta2 * n_interactions, params.min_lift,
-                         params.seeding, params.resolution)
+    topics = seed_topics(
+        filtered,
+        windows_with,
+        n_windows,
+        params.theta2 * n_interactions,
+        params.min_lift,
+        params.seeding,
+        params.resolution,
+    )
     filtered, kind = weighted_support(filtered, windows_with, n_windows, params.fit)
     topics, iteration, converged = _add_remove(filtered, kind, topics, n_actions, params)
     return TopicClustering(tuple(tuple(sorted(t)) for t in topics), iteration, converged, support)

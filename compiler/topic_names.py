@@ -24,8 +24,12 @@ _ID = re.compile(r"[a-z][a-z0-9_]*")  # a word that can be a topic id as it is
 
 def _words(action) -> list[str]:
     # letters only, a contraction by its parts ("let's" -> "let"); short words say little
-    return [w for text in (action.says, *action.examples) for w in id_words(text)
-            if w.isalpha() and w not in FUNCTION_WORDS and len(w) > 2]
+    return [
+        w
+        for text in (action.says, *action.examples)
+        for w in id_words(text)
+        if w.isalpha() and w not in FUNCTION_WORDS and len(w) > 2
+    ]
 
 
 def name_by_agent_words(members, catalogue, taken: set) -> str:

@@ -51,4 +51,7 @@ def topic_words(customer_turns, moves_to: dict, *, theta5: float, min_count: int
         topic, n = max(topics.items(), key=lambda kv: (kv[1], kv[0]))
         if seen >= min_count and n / seen >= theta5:
             out[topic].append((-n, stem))
-    return {topic: tuple(written[stem].most_common(1)[0][0] for _, stem in sorted(found)) for topic, found in sorted(out.items())}
+    return {
+        topic: tuple(written[stem].most_common(1)[0][0] for _, stem in sorted(found))
+        for topic, found in sorted(out.items())
+    }

@@ -66,13 +66,21 @@ def write(interactions: Iterable[Interaction], fh, with_gold: bool) -> int:
     writer.writeheader()
     for interaction in buffered:
         for index, turn in enumerate(interaction.turns):
-            row = {"interaction": interaction.id, "turn": index, "speaker": turn.speaker, "text": turn.text or "",
-                   "location": turn.location or ""}
+            row = {
+                "interaction": interaction.id,
+                "turn": index,
+                "speaker": turn.speaker,
+                "text": turn.text or "",
+                "location": turn.location or "",
+            }
             row.update({k: _cell_text(v) for k, v in turn.spatial})
             if with_gold:
                 row["gold"] = json.dumps(turn.gold, ensure_ascii=False, sort_keys=True) if turn.gold is not None else ""
-                row["interaction_gold"] = (json.dumps(interaction.gold, ensure_ascii=False, sort_keys=True)
-                                           if interaction.gold is not None and index == 0 else "")
+                row["interaction_gold"] = (
+                    json.dumps(interaction.gold, ensure_ascii=False, sort_keys=True)
+                    if interaction.gold is not None and index == 0
+                    else ""
+                )
             writer.writerow(row)
     return len(buffered)
 
@@ -108,7 +116,9 @@ def _interaction_from_rows(path, ident, rows, start) -> Interaction:
         gold = gold or _json_cell(path, number, "interaction_gold", row.get("interaction_gold"))
         spatial = tuple((k, _cell_value(v)) for k, v in row.items() if k not in KNOWN_COLUMNS and v not in (None, ""))
         text = row.get("text")
-        turns.append(Turn(speaker, text if text not in (None, "") else None, row.get("location") or None, spatial, turn_gold))
+        turns.append(
+            Turn(speaker, text if text not in (None, "") else None, row.get("location") or None, spatial, turn_gold)
+        )
     return Interaction(ident, tuple(turns), gold, (path, start))
 
 

@@ -80,7 +80,9 @@ class CorpusReader:
                 self.skipped.append(interaction)
                 continue
             if interaction.id in seen:
-                error = CorpusError(self.path, interaction.source[1], "id", f"duplicate interaction id {interaction.id!r}")
+                error = CorpusError(
+                    self.path, interaction.source[1], "id", f"duplicate interaction id {interaction.id!r}"
+                )
                 if not self.skip_bad:
                     raise error
                 self.skipped.append(error)

@@ -79,7 +79,9 @@ def corpus_stats(interactions) -> CorpusStats:
         stats.turns_per_interaction = total / n
         stats.turns_per_interaction_sd = math.sqrt(max(0.0, squares / n - (total / n) ** 2))
     stats.vocabulary = {role: len(words) for role, words in vocab.items()}
-    stats.words_per_utterance = {r: (stats.words[r] / stats.utterances[r] if stats.utterances[r] else 0.0) for r in vocab}
+    stats.words_per_utterance = {
+        r: (stats.words[r] / stats.utterances[r] if stats.utterances[r] else 0.0) for r in vocab
+    }
     stats.locations = len(locations)
     stats.word_error_rate = edits / reference if reference else None
     return stats
@@ -127,7 +129,10 @@ def format_stats(stats: CorpusStats, path: str) -> str:
     if stats.locations:
         lines.append(f"locations              {stats.locations}")
     if stats.word_error_rate is not None:
-        lines.append(f"word error rate        {100 * stats.word_error_rate:.1f}% (measured on {stats.gold_utterances} utterances with gold clean text)")
+        lines.append(
+            f"word error rate        {100 * stats.word_error_rate:.1f}% (measured on {stats.gold_utterances} "
+            "utterances with gold clean text)"
+        )
     else:
         lines.append("word error rate        (no gold clean text in this corpus)")
     if stats.skipped:

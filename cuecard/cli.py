@@ -15,34 +15,53 @@ from cuecard.runtime.errors import CuecardError, FileError
 
 
 def _add_chat(sub):
-    p = sub.add_parser("chat", help="chat with a rule set (REPL; scripted when stdin is not a terminal)",
-                       description="Type what the customer says and see the agent's reply. With stdin not a "
-                       "terminal, reads one customer line per input line and prints one reply per line.")
+    p = sub.add_parser(
+        "chat",
+        help="chat with a rule set (REPL; scripted when stdin is not a terminal)",
+        description="Type what the customer says and see the agent's reply. With stdin not a "
+        "terminal, reads one customer line per input line and prints one reply per line.",
+    )
     p.add_argument("rules", help="rule-set YAML file")
     p.add_argument("--json", action="store_true", help="print the full trace of each turn as one JSON object per line")
-    p.add_argument("--transcript", action="store_true", help="with scripted input, echo each customer line: a readable conversation")
+    p.add_argument(
+        "--transcript",
+        action="store_true",
+        help="with scripted input, echo each customer line: a readable conversation",
+    )
     p.set_defaults(func=cmd_chat)
 
 
 def _add_lint(sub):
-    p = sub.add_parser("lint", help="check rule sets for errors, conflicts, dead rules and gaps",
-                       description="Print findings as 'path:line:col: CODE message'. Exit 1 when any error-level "
-                       "finding remains after --select/--ignore (or any finding with --strict).")
+    p = sub.add_parser(
+        "lint",
+        help="check rule sets for errors, conflicts, dead rules and gaps",
+        description="Print findings as 'path:line:col: CODE message'. Exit 1 when any error-level "
+        "finding remains after --select/--ignore (or any finding with --strict).",
+    )
     p.add_argument("paths", nargs="*", help="rule-set files or folders (folders: every *.yaml except *.tests.yaml)")
-    p.add_argument("--format", choices=("concise", "full", "json"), default="concise",
-                   help="concise: one line per finding; full: with the source line and a caret; json: a list")
+    p.add_argument(
+        "--format",
+        choices=("concise", "full", "json"),
+        default="concise",
+        help="concise: one line per finding; full: with the source line and a caret; json: a list",
+    )
     p.add_argument("--select", default="", help="comma-separated code prefixes to report, e.g. CC2,CC401")
     p.add_argument("--ignore", default="", help="comma-separated code prefixes to leave out")
     p.add_argument("--strict", action="store_true", help="exit 1 on warnings too")
-    p.add_argument("--min-support", type=int, default=2, metavar="N", help="CC501: minimum support of a compiled rule (default 2)")
+    p.add_argument(
+        "--min-support", type=int, default=2, metavar="N", help="CC501: minimum support of a compiled rule (default 2)"
+    )
     p.add_argument("--explain", metavar="CODE", help="describe a lint code and exit")
     p.set_defaults(func=cmd_lint)
 
 
 def _add_test(sub):
-    p = sub.add_parser("test", help="run conversation tests against a rule set",
-                       description="Run dialogues of customer lines with the expected agent action (and optionally "
-                       "topic) after each. A failure shows the trace of the turn that went wrong; exit 1 on any failure.")
+    p = sub.add_parser(
+        "test",
+        help="run conversation tests against a rule set",
+        description="Run dialogues of customer lines with the expected agent action (and optionally "
+        "topic) after each. A failure shows the trace of the turn that went wrong; exit 1 on any failure.",
+    )
     p.add_argument("rules", help="rule-set YAML file")
     p.add_argument("tests", nargs="?", help="test file (default: RULES with .tests.yaml in place of .yaml)")
     p.add_argument("-q", "--quiet", action="store_true", help="print only failures and the summary")
@@ -50,9 +69,12 @@ def _add_test(sub):
 
 
 def _add_fmt(sub):
-    p = sub.add_parser("fmt", help="rewrite rule lines canonically, keeping comments and layout",
-                       description="Rewrite every rule line into its canonical spelling, in place. Comments and the "
-                       "rest of the file are kept byte for byte; the old file is kept as FILE.bak.")
+    p = sub.add_parser(
+        "fmt",
+        help="rewrite rule lines canonically, keeping comments and layout",
+        description="Rewrite every rule line into its canonical spelling, in place. Comments and the "
+        "rest of the file are kept byte for byte; the old file is kept as FILE.bak.",
+    )
     p.add_argument("paths", nargs="+", help="rule-set files")
     p.add_argument("--check", action="store_true", help="change nothing; exit 1 if a file would change")
     p.add_argument("--no-backup", action="store_true", help="do not keep FILE.bak")
@@ -60,22 +82,34 @@ def _add_fmt(sub):
 
 
 def _add_schema(sub):
-    p = sub.add_parser("schema", help="print the JSON Schema of rule-set files (for editors)",
-                       description="Print the JSON Schema rule-set files follow. Point your editor at it, e.g. with "
-                       "'# yaml-language-server: $schema=PATH' as the first line of a rule set.")
+    p = sub.add_parser(
+        "schema",
+        help="print the JSON Schema of rule-set files (for editors)",
+        description="Print the JSON Schema rule-set files follow. Point your editor at it, e.g. with "
+        "'# yaml-language-server: $schema=PATH' as the first line of a rule set.",
+    )
     p.add_argument("-o", "--output", help="write it to this file instead of stdout")
     p.set_defaults(func=cmd_schema)
 
 
 def _add_eval(sub):
-    p = sub.add_parser("eval", help="cross-validate the compiler against baselines on a corpus with gold labels",
-                       description="The thesis's offline evaluation (section 4.6, Table 4.6): each fold compiles its "
-                       "training interactions; every condition answers the held-out customer turns; the gold judges "
-                       "whether each answer carries what the turn needed. Only evaluation reads gold.")
+    p = sub.add_parser(
+        "eval",
+        help="cross-validate the compiler against baselines on a corpus with gold labels",
+        description="The thesis's offline evaluation (section 4.6, Table 4.6): each fold compiles its "
+        "training interactions; every condition answers the held-out customer turns; the gold judges "
+        "whether each answer carries what the turn needed. Only evaluation reads gold.",
+    )
     p.add_argument("corpus", help="corpus file with gold labels (.jsonl or .csv), e.g. from cuecard simulate")
-    p.add_argument("--folds", default="10", help="number of folds over interactions, or 'loo' for hold-one-out (default 10)")
+    p.add_argument(
+        "--folds", default="10", help="number of folds over interactions, or 'loo' for hold-one-out (default 10)"
+    )
     p.add_argument("--seed", type=int, default=0, help="seed of the fold split (default 0)")
-    p.add_argument("--conditions", help="comma-separated subset of: nearest-neighbour, without-state, nmf-topic, rnn, lstm, proposed, oracle-topic (default: all)")
+    p.add_argument(
+        "--conditions",
+        help="comma-separated subset of: nearest-neighbour, without-state, nmf-topic, rnn, lstm, proposed, "
+        "oracle-topic (default: all)",
+    )
     p.add_argument("--json", action="store_true", help="print counts and tests as JSON instead of the table")
     p.add_argument("--chart", metavar="PNG", help="also write a bar chart of percent correct per condition and subset")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -83,13 +117,18 @@ def _add_eval(sub):
 
 
 def _add_simulate(sub):
-    p = sub.add_parser("simulate", help="simulate a corpus from a scenario file, with gold labels",
-                       description="Generate interactions from a scenario (a YAML file, or a bundled name: travel-agent, "
-                       "camera-shop), with ASR noise and gold labels, streamed to a .jsonl or .csv file.")
+    p = sub.add_parser(
+        "simulate",
+        help="simulate a corpus from a scenario file, with gold labels",
+        description="Generate interactions from a scenario (a YAML file, or a bundled name: travel-agent, "
+        "camera-shop), with ASR noise and gold labels, streamed to a .jsonl or .csv file.",
+    )
     p.add_argument("scenario", help="scenario file or bundled scenario name")
     p.add_argument("-n", "--interactions", type=int, help="how many (default: the scenario's own)")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0): the same seed gives the same corpus")
-    p.add_argument("--wer", type=float, help="word error rate to simulate (default: the scenario's, 0.23 in the thesis)")
+    p.add_argument(
+        "--wer", type=float, help="word error rate to simulate (default: the scenario's, 0.23 in the thesis)"
+    )
     p.add_argument("-o", "--output", required=True, help="corpus file to write (.jsonl or .csv)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_simulate)
@@ -98,20 +137,28 @@ def _add_simulate(sub):
 def _add_corpus(sub):
     p = sub.add_parser("corpus", help="inspect corpora", description="Inspect corpus files.")
     corpus_sub = p.add_subparsers(dest="corpus_command", metavar="COMMAND", required=True)
-    stats = corpus_sub.add_parser("stats", help="interactions, turns, vocabulary per role, measured word error rate",
-                                  description="Read a corpus (.jsonl or .csv) and print its statistics; where gold holds "
-                                  "the clean text, the measured word error rate.")
+    stats = corpus_sub.add_parser(
+        "stats",
+        help="interactions, turns, vocabulary per role, measured word error rate",
+        description="Read a corpus (.jsonl or .csv) and print its statistics; where gold holds "
+        "the clean text, the measured word error rate.",
+    )
     stats.add_argument("file", help="corpus file")
-    stats.add_argument("--skip-bad", action="store_true", help="skip malformed records (reported and counted) instead of stopping")
+    stats.add_argument(
+        "--skip-bad", action="store_true", help="skip malformed records (reported and counted) instead of stopping"
+    )
     stats.add_argument("--json", action="store_true", help="print the statistics as JSON")
     stats.set_defaults(func=cmd_corpus_stats)
 
 
 def _add_compile(sub):
-    p = sub.add_parser("compile", help="compile a corpus into a rule set",
-                       description="Turn an unannotated corpus (.jsonl or .csv) into a rule set by the method of the "
-                       "thesis's chapter 4. Re-compiling onto an existing file keeps its hand-written and locked rules "
-                       "and reports what changed; the old file is kept as .bak. Gold labels are never read.")
+    p = sub.add_parser(
+        "compile",
+        help="compile a corpus into a rule set",
+        description="Turn an unannotated corpus (.jsonl or .csv) into a rule set by the method of the "
+        "thesis's chapter 4. Re-compiling onto an existing file keeps its hand-written and locked rules "
+        "and reports what changed; the old file is kept as .bak. Gold labels are never read.",
+    )
     p.add_argument("corpus", help="corpus file")
     p.add_argument("-o", "--output", required=True, help="rule-set file to write")
     p.add_argument("--name", help="rule-set name (default: from the output file name)")
@@ -124,31 +171,71 @@ def _add_compile(sub):
     defaults = CompileParams()
     speech, topics = defaults.speech, defaults.topics
     tuning = p.add_argument_group("parameters (the README explains each)")
-    tuning.add_argument("--min-cluster-size", type=int, help=f"Dynamic Tree Cut minimum cluster size (default {speech.min_cluster_size})")
-    tuning.add_argument("--deep-split", type=int, choices=range(5), help=f"Dynamic Tree Cut deepSplit 0-4 (default {speech.deep_split})")
-    tuning.add_argument("--sample-size", type=int, help=f"cluster at most this many utterances per role (default {speech.sample_size})")
+    tuning.add_argument(
+        "--min-cluster-size",
+        type=int,
+        help=f"Dynamic Tree Cut minimum cluster size (default {speech.min_cluster_size})",
+    )
+    tuning.add_argument(
+        "--deep-split", type=int, choices=range(5), help=f"Dynamic Tree Cut deepSplit 0-4 (default {speech.deep_split})"
+    )
+    tuning.add_argument(
+        "--sample-size", type=int, help=f"cluster at most this many utterances per role (default {speech.sample_size})"
+    )
     per_interaction = {"theta1", "theta2"}  # stored per interaction; shown as the thesis's counts on 192
-    for name, what in (("theta1", "support filter, per interaction"), ("theta2", "seed pairs' support, per interaction"),
-                       ("theta3", "minimum Fit"), ("theta4", "best Fit over second best"), ("theta5", "P_trans for a topic trigger")):
+    for name, what in (
+        ("theta1", "support filter, per interaction"),
+        ("theta2", "seed pairs' support, per interaction"),
+        ("theta3", "minimum Fit"),
+        ("theta4", "best Fit over second best"),
+        ("theta5", "P_trans for a topic trigger"),
+    ):
         value = getattr(topics, name, None) if name != "theta5" else defaults.theta5
         shown = f"{value * 192:g}/192" if name in per_interaction else f"{value:g}"
         tuning.add_argument(f"--{name}", type=float, help=f"{what} (default {shown})")
     from cuecard.compiler.params import PAIRS
 
-    tuning.add_argument("--pairs", choices=PAIRS, help=f"which action pairs count as topic support: the agent's, or all as in "
-                        f"the thesis (default {topics.pairs}; 'all' where the agent's words do not tell the topics apart)")
-    tuning.add_argument("--theta5-customer", type=float, help=f"P_trans for a customer action to be a topic trigger "
-                        f"(default {defaults.theta5_customer:g}; the thesis: theta5)")
-    tuning.add_argument("--no-topic-words", dest="topic_words", action="store_false", default=None,
-                        help="no topic words: only actions move the topic state, as in the thesis")
-    tuning.add_argument("--max-examples", type=int, help=f"example utterances kept per action (default {defaults.max_examples})")
+    tuning.add_argument(
+        "--pairs",
+        choices=PAIRS,
+        help=f"which action pairs count as topic support: the agent's, or all as in "
+        f"the thesis (default {topics.pairs}; 'all' where the agent's words do not tell the topics apart)",
+    )
+    tuning.add_argument(
+        "--theta5-customer",
+        type=float,
+        help=f"P_trans for a customer action to be a topic trigger "
+        f"(default {defaults.theta5_customer:g}; the thesis: theta5)",
+    )
+    tuning.add_argument(
+        "--no-topic-words",
+        dest="topic_words",
+        action="store_false",
+        default=None,
+        help="no topic words: only actions move the topic state, as in the thesis",
+    )
+    tuning.add_argument(
+        "--max-examples", type=int, help=f"example utterances kept per action (default {defaults.max_examples})"
+    )
     p.add_argument("--profile-memory", action="store_true", help="also measure each stage's peak memory (slower)")
     p.set_defaults(func=cmd_compile)
 
 
 # the compile options that are parameters, as params_from_options names them
-COMPILE_OPTIONS = ("min_cluster_size", "deep_split", "sample_size", "theta1", "theta2", "theta3", "theta4", "pairs", "theta5",
-                   "theta5_customer", "topic_words", "max_examples")
+COMPILE_OPTIONS = (
+    "min_cluster_size",
+    "deep_split",
+    "sample_size",
+    "theta1",
+    "theta2",
+    "theta3",
+    "theta4",
+    "pairs",
+    "theta5",
+    "theta5_customer",
+    "topic_words",
+    "max_examples",
+)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -158,7 +245,17 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"cuecard {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for add in (_add_compile, _add_chat, _add_lint, _add_test, _add_fmt, _add_schema, _add_simulate, _add_corpus, _add_eval):
+    for add in (
+        _add_compile,
+        _add_chat,
+        _add_lint,
+        _add_test,
+        _add_fmt,
+        _add_schema,
+        _add_simulate,
+        _add_corpus,
+        _add_eval,
+    ):
         add(sub)
     return parser
 
@@ -183,7 +280,9 @@ def cmd_lint(args) -> int:
     if args.explain:
         print(explain_code(args.explain))
         return 0
-    report = lint_report(args.paths, select=_prefixes(args.select), ignore=_prefixes(args.ignore), min_support=args.min_support)
+    report = lint_report(
+        args.paths, select=_prefixes(args.select), ignore=_prefixes(args.ignore), min_support=args.min_support
+    )
     text = report.format(args.format)
     if text:
         print(text)
@@ -233,8 +332,17 @@ def cmd_compile(args) -> int:
     from cuecard.compiler.params import params_from_options
 
     params = params_from_options(**{name: getattr(args, name) for name in COMPILE_OPTIONS})
-    result = compile_file(args.corpus, args.output, params, name=args.name, dry_run=args.dry_run, force=args.force,
-                          skip_bad=args.skip_bad, progress=_stderr, profile_memory=args.profile_memory)
+    result = compile_file(
+        args.corpus,
+        args.output,
+        params,
+        name=args.name,
+        dry_run=args.dry_run,
+        force=args.force,
+        skip_bad=args.skip_bad,
+        progress=_stderr,
+        profile_memory=args.profile_memory,
+    )
     if result.skipped:
         _stderr(result.skipped_lines())
     _stderr(result.stage_lines())
@@ -257,8 +365,14 @@ def cmd_simulate(args) -> int:
         bar.update(1)
 
     try:
-        result = simulate_file(args.scenario, args.output, n=args.interactions, seed=args.seed, wer=args.wer,
-                               progress=None if args.no_progress else advance)
+        result = simulate_file(
+            args.scenario,
+            args.output,
+            n=args.interactions,
+            seed=args.seed,
+            wer=args.wer,
+            progress=None if args.no_progress else advance,
+        )
     finally:
         if bar is not None:
             bar.close()
@@ -282,8 +396,13 @@ def cmd_eval(args) -> int:
         bar.update(1)
 
     try:
-        result = evaluate_file(args.corpus, folds=folds, seed=args.seed, conditions=conditions,
-                               progress=None if args.no_progress else advance)
+        result = evaluate_file(
+            args.corpus,
+            folds=folds,
+            seed=args.seed,
+            conditions=conditions,
+            progress=None if args.no_progress else advance,
+        )
     finally:
         if bar is not None:
             bar.close()

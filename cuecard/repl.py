@@ -36,13 +36,24 @@ def _said(decision) -> str:
     if decision.says is None:
         return NO_REPLY
     return decision.says or WAITS
+
+
 HISTORY_FILE = os.path.join(os.path.expanduser("~"), ".cuecard_history")
 
 
 class Chat:
     """Reads customer lines and commands, writes replies."""
 
-    def __init__(self, interpreter: Interpreter, out=sys.stdout, err=sys.stderr, *, json_mode=False, interactive=False, transcript=False):
+    def __init__(
+        self,
+        interpreter: Interpreter,
+        out=sys.stdout,
+        err=sys.stderr,
+        *,
+        json_mode=False,
+        interactive=False,
+        transcript=False,
+    ):
         self.session = Session(interpreter)
         self.interpreter = interpreter
         self.out = out
@@ -126,9 +137,20 @@ class Chat:
 
     def cmd_history(self, arg):
         if self.json_mode:
-            self.emit_json({"command": "history", "turns": [
-                {"customer": d.trace.utterance, "action": d.action, "says": d.says, "topic": d.trace.topic_after}
-                for d in self.session.decisions]})
+            self.emit_json(
+                {
+                    "command": "history",
+                    "turns": [
+                        {
+                            "customer": d.trace.utterance,
+                            "action": d.action,
+                            "says": d.says,
+                            "topic": d.trace.topic_after,
+                        }
+                        for d in self.session.decisions
+                    ],
+                }
+            )
             return
         if not self.session.decisions:
             self.emit("(no turns yet)")
@@ -142,9 +164,13 @@ class Chat:
         self.emit("(new conversation)")
 
 
-def run(interpreter: Interpreter, stdin=sys.stdin, out=sys.stdout, err=sys.stderr, *, json_mode=False, transcript=False) -> int:
+def run(
+    interpreter: Interpreter, stdin=sys.stdin, out=sys.stdout, err=sys.stderr, *, json_mode=False, transcript=False
+) -> int:
     interactive = stdin.isatty() and out.isatty() and not json_mode
-    chat = Chat(interpreter, out, err, json_mode=json_mode, interactive=interactive, transcript=transcript and not json_mode)
+    chat = Chat(
+        interpreter, out, err, json_mode=json_mode, interactive=interactive, transcript=transcript and not json_mode
+    )
     if interactive:
         return _interactive(chat, interpreter)
     for line in stdin:
@@ -164,7 +190,10 @@ def _interactive(chat: Chat, interpreter: Interpreter) -> int:
     except ImportError:  # e.g. Windows without pyreadline
         readline = None
     rs = interpreter.ruleset
-    chat.emit(f"cuecard chat: {rs.name} ({len(rs.actions)} actions, {len(rs.topics)} topics, {len(rs.rules)} rules). :help for commands.")
+    chat.emit(
+        f"cuecard chat: {rs.name} ({len(rs.actions)} actions, {len(rs.topics)} topics, {len(rs.rules)} rules). "
+        ":help for commands."
+    )
     try:
         while True:
             try:

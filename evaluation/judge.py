@@ -59,7 +59,7 @@ class ActionInformation:
         self.table = dict(table)
 
     @classmethod
-    def from_members(cls, members) -> "ActionInformation":
+    def from_members(cls, members) -> ActionInformation:
         """``members``: (agent action id, agent turn gold) for every clustered training utterance."""
         votes: dict[str, Counter] = {}
         for action, gold in members:

@@ -64,8 +64,17 @@ class Evaluation:
 
     def as_json(self, corpus: str = "") -> str:
         """Counts, the tests against proposed and proposed's diagnostics, as ``cuecard eval --json`` prints them."""
-        return json.dumps({"corpus": corpus, "folds": self.folds, "seconds": round(self.seconds, 1), "counts": self.counts(),
-                           "versus_proposed": self.versus(), "proposed": self.diagnostics()}, indent=2)
+        return json.dumps(
+            {
+                "corpus": corpus,
+                "folds": self.folds,
+                "seconds": round(self.seconds, 1),
+                "counts": self.counts(),
+                "versus_proposed": self.versus(),
+                "proposed": self.diagnostics(),
+            },
+            indent=2,
+        )
 
     def counts(self) -> dict:
         """condition -> subset -> (correct, total)."""
@@ -85,9 +94,12 @@ class Evaluation:
         matched = [j.matched_right for j in mine if j.matched_right is not None]
         errors = Counter(j.error for j in mine if not j.correct)
         wrong = sum(errors.values())
-        return {"topic_state_accuracy": sum(j.topic_right for j in mine) / len(mine),
-                "matching_accuracy": sum(matched) / len(matched) if matched else None,
-                "errors": {e: errors.get(e, 0) for e in ERRORS}, "error_share": {e: errors.get(e, 0) / wrong if wrong else 0.0 for e in ERRORS}}
+        return {
+            "topic_state_accuracy": sum(j.topic_right for j in mine) / len(mine),
+            "matching_accuracy": sum(matched) / len(matched) if matched else None,
+            "errors": {e: errors.get(e, 0) for e in ERRORS},
+            "error_share": {e: errors.get(e, 0) / wrong if wrong else 0.0 for e in ERRORS},
+        }
 
     def versus(self, baseline: str = "proposed") -> dict:
         """Yates-corrected chi-squared of each condition against ``baseline``, per subset: (chi2, p)."""
@@ -135,7 +147,9 @@ def fold_training(train, params: CompileParams) -> FoldTraining:
                 topic_votes[topic_of[aid]][gold["topic"]] += 1
     topic_gold = {t: c.most_common(1)[0][0] for t, c in topic_votes.items() if c}
     customer_intent = {a: c.most_common(1)[0][0] for a, c in intent_votes.items()}
-    return FoldTraining(normal, ruleset, ActionInformation.from_members(members), topic_gold, report, customer_intent, params)
+    return FoldTraining(
+        normal, ruleset, ActionInformation.from_members(members), topic_gold, report, customer_intent, params
+    )
 
 
 def _meaning(gold: dict) -> tuple:
@@ -158,7 +172,10 @@ def diagnose(trace, gold: dict, training: FoldTraining) -> dict:
     """
     topic = training.topic_gold.get(trace.topic_for_reply)
     matched = training.customer_intent.get(trace.customer_action) if trace.customer_action else None
-    out = {"topic_right": topic == gold.get("topic"), "matched_right": None if not trace.utterance else matched == _meaning(gold)}
+    out = {
+        "topic_right": topic == gold.get("topic"),
+        "matched_right": None if not trace.utterance else matched == _meaning(gold),
+    }
     if gold.get("asr") == "nonsense":
         out["error"] = ERRORS[0]
     elif trace.utterance and trace.customer_action is None:
@@ -174,7 +191,7 @@ def diagnose(trace, gold: dict, training: FoldTraining) -> dict:
 
 @dataclass(frozen=True)
 class Progress:
-    """Where an evaluation is: ``done`` of ``total`` (fold, condition) runs, the last being ``condition`` on ``fold``."""
+    """Where an evaluation is: ``done`` of ``total`` (fold, condition) runs, the last ``condition`` on ``fold``."""
 
     done: int
     total: int
@@ -182,8 +199,15 @@ class Progress:
     condition: str
 
 
-def evaluate(interactions, *, folds: int | str = 10, seed: int = 0, conditions=None, params: CompileParams | None = None,
-             progress=None) -> Evaluation:
+def evaluate(
+    interactions,
+    *,
+    folds: int | str = 10,
+    seed: int = 0,
+    conditions=None,
+    params: CompileParams | None = None,
+    progress=None,
+) -> Evaluation:
     """Cross-validate ``conditions`` (names; default all) on gold-labelled interactions.
 
     Returns an :class:`Evaluation`: one :class:`Judgement` per judged customer
@@ -262,15 +286,21 @@ def format_table(evaluation: Evaluation) -> str:
             row += f"{cell:>22}"
         lines.append(row)
     lines.append("")
-    lines.append(f"percent correct (turns judged) [thesis, Table 4.6]; {evaluation.folds} folds; "
-                 "* p<.05 ** p<.01 *** p<.001, Yates' chi-squared against proposed")
+    lines.append(
+        f"percent correct (turns judged) [thesis, Table 4.6]; {evaluation.folds} folds; "
+        "* p<.05 ** p<.01 *** p<.001, Yates' chi-squared against proposed"
+    )
     found = evaluation.diagnostics()
     if found:
         lines.append("")
-        lines.append(f"proposed: topic-state accuracy {100 * found['topic_state_accuracy']:.0f}% [70.3], "
-                     f"matching accuracy {100 * (found['matching_accuracy'] or 0):.0f}% [91]")
+        lines.append(
+            f"proposed: topic-state accuracy {100 * found['topic_state_accuracy']:.0f}% [70.3], "
+            f"matching accuracy {100 * (found['matching_accuracy'] or 0):.0f}% [91]"
+        )
         thesis = dict(zip(ERRORS, (8, 23, 33, 18, 18)))
-        lines.append("proposed's errors: " + ", ".join(f"{e} {100 * found['error_share'][e]:.0f}% [{thesis[e]}]" for e in ERRORS))
+        lines.append(
+            "proposed's errors: " + ", ".join(f"{e} {100 * found['error_share'][e]:.0f}% [{thesis[e]}]" for e in ERRORS)
+        )
     lines.append(f"{evaluation.interactions} interactions, {evaluation.seconds:.0f} s")
     return "\n".join(lines)
 

@@ -36,7 +36,9 @@ def atomic_writer(path: str | os.PathLike, *, binary: bool = False):
     os.makedirs(folder, exist_ok=True)  # "-o build/rules.yaml" on a fresh checkout
     fd, tmp = tempfile.mkstemp(prefix=".cuecard-", suffix=".tmp", dir=folder)
     try:
-        opened = os.fdopen(fd, "wb") if binary else os.fdopen(fd, "w", encoding="utf-8", newline="")  # newline="": as given
+        opened = (
+            os.fdopen(fd, "wb") if binary else os.fdopen(fd, "w", encoding="utf-8", newline="")
+        )  # newline="": as given
         with opened as fh:
             yield fh
             fh.flush()

@@ -103,7 +103,9 @@ def load_tests_with_source(path: str) -> tuple[list[Dialogue], str]:
         with open(path, "rb") as fh:
             raw = fh.read(MAX_BYTES + 1)
     except OSError as exc:
-        raise ConversationTestError([Diagnostic(Span(path, 1, 1), "CC101", f"cannot read file: {exc.strerror or exc}")]) from None
+        raise ConversationTestError(
+            [Diagnostic(Span(path, 1, 1), "CC101", f"cannot read file: {exc.strerror or exc}")]
+        ) from None
     text, diags = decode(path, raw)
     if text is None:
         raise ConversationTestError(diags)
@@ -115,7 +117,13 @@ def load_tests_with_source(path: str) -> tuple[list[Dialogue], str]:
         errors.append(Diagnostic(doc.span(()), "CC102", "a test file is a mapping with a 'dialogues' list"))
     if not errors:
         if data.get("cuecard-tests", 1) != 1:
-            errors.append(Diagnostic(doc.span(("cuecard-tests",)), "CC106", f"unsupported test format version {data.get('cuecard-tests')!r}"))
+            errors.append(
+                Diagnostic(
+                    doc.span(("cuecard-tests",)),
+                    "CC106",
+                    f"unsupported test format version {data.get('cuecard-tests')!r}",
+                )
+            )
         for i, entry in enumerate(data["dialogues"]):
             dialogue = _dialogue(doc, i, entry, errors)
             if dialogue is not None:
@@ -140,14 +148,24 @@ def _dialogue(doc, i, entry, errors) -> Dialogue | None:
             continue
         unknown = set(t) - TURN_FIELDS
         for key in sorted(unknown):
-            errors.append(Diagnostic(doc.span(tpath + (key,), key=True), "CC102", f"unknown field {key!r} in a test turn (known: {', '.join(sorted(TURN_FIELDS))})"))
+            errors.append(
+                Diagnostic(
+                    doc.span(tpath + (key,), key=True),
+                    "CC102",
+                    f"unknown field {key!r} in a test turn (known: {', '.join(sorted(TURN_FIELDS))})",
+                )
+            )
         silent = t.get("silence") is True
         text = t.get("customer")
         if silent == (text is not None) or (text is not None and not isinstance(text, str)):
-            errors.append(Diagnostic(span, "CC102", f"turn {j + 1} of {name!r} needs either 'customer: TEXT' or 'silence: true'"))
+            errors.append(
+                Diagnostic(span, "CC102", f"turn {j + 1} of {name!r} needs either 'customer: TEXT' or 'silence: true'")
+            )
             continue
         if "expect" not in t:
-            errors.append(Diagnostic(span, "CC102", f"turn {j + 1} of {name!r} needs 'expect: AGENT_ACTION' (null for no reply)"))
+            errors.append(
+                Diagnostic(span, "CC102", f"turn {j + 1} of {name!r} needs 'expect: AGENT_ACTION' (null for no reply)")
+            )
             continue
         topic = t.get("topic")
         turns.append(
@@ -173,8 +191,17 @@ def run_tests(interpreter: Interpreter, dialogues) -> TestReport:
             decision = session.turn(expected.turn)
             topic = session.state.topic
             if decision.action != expected.expect or (expected.check_topic and topic != expected.topic):
-                failures.append(TestFailure(dialogue, k, expected, decision.action, topic, decision.trace,
-                                            explain(interpreter, decision.trace)))
+                failures.append(
+                    TestFailure(
+                        dialogue,
+                        k,
+                        expected,
+                        decision.action,
+                        topic,
+                        decision.trace,
+                        explain(interpreter, decision.trace),
+                    )
+                )
                 break  # later turns depend on this one; report the first divergence
     return TestReport(len(dialogues), n_turns, tuple(failures), tuple(d.name for d in dialogues))
 
@@ -198,11 +225,30 @@ def check_against(dialogues, ruleset, source: str | None = None) -> None:
     for dialogue in dialogues:
         for expected in dialogue.turns:
             if expected.expect is not None and expected.expect not in agents:
-                errors.append(Diagnostic(expected.span, "CC104", f"expected agent action {expected.expect!r} is not in the rule set{suggest(str(expected.expect), agents)}"))
+                errors.append(
+                    Diagnostic(
+                        expected.span,
+                        "CC104",
+                        f"expected agent action {expected.expect!r} is not in the rule "
+                        f"set{suggest(str(expected.expect), agents)}",
+                    )
+                )
             if expected.check_topic and expected.topic is not None and expected.topic not in topics:
-                errors.append(Diagnostic(expected.span, "CC104", f"expected topic {expected.topic!r} is not in the rule set{suggest(expected.topic, topics)}"))
+                errors.append(
+                    Diagnostic(
+                        expected.span,
+                        "CC104",
+                        f"expected topic {expected.topic!r} is not in the rule set{suggest(expected.topic, topics)}",
+                    )
+                )
             loc = expected.turn.location
             if loc is not None and loc not in ruleset.locations:
-                errors.append(Diagnostic(expected.span, "CC104", f"location {loc!r} is not in the rule set{suggest(str(loc), ruleset.locations)}"))
+                errors.append(
+                    Diagnostic(
+                        expected.span,
+                        "CC104",
+                        f"location {loc!r} is not in the rule set{suggest(str(loc), ruleset.locations)}",
+                    )
+                )
     if errors:
         raise ConversationTestError(errors, source)

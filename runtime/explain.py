@@ -19,7 +19,10 @@ def explain(interpreter: Interpreter, trace: Trace) -> str:
             lines.append(f"  matched     {trace.customer_action} (similarity {trace.similarity:.2f})")
         else:
             threshold = interpreter.ruleset.matcher.threshold
-            lines.append(f"  matched     nothing: best similarity {trace.similarity or 0:.2f} is below the threshold {threshold:.2f}")
+            lines.append(
+                f"  matched     nothing: best similarity {trace.similarity or 0:.2f} is below the threshold "
+                f"{threshold:.2f}"
+            )
         if trace.runner_ups:
             lines.append("  runner-ups  " + ", ".join(f"{a} {s:.2f}" for a, s in trace.runner_ups))
     moved = "; ".join(trace.topic_moves) if trace.topic_moves else "no update"
@@ -62,8 +65,14 @@ def trace_dict(interpreter: Interpreter, trace: Trace) -> dict:
     def rule(r, index):
         if r is None:
             return None
-        return {"index": index, "line": r.line, "source_line": r.span.line if r.span else None, "source": r.source,
-                "support": r.support, "probability": r.probability}
+        return {
+            "index": index,
+            "line": r.line,
+            "source_line": r.span.line if r.span else None,
+            "source": r.source,
+            "support": r.support,
+            "probability": r.probability,
+        }
 
     return {
         "turn": trace.turn,
@@ -88,8 +97,13 @@ def trace_dict(interpreter: Interpreter, trace: Trace) -> dict:
         "action": trace.action,
         "says": trace.says,
         "near_misses": [
-            {"rule": m.rule.line, "source_line": m.rule.span.line if m.rule.span else None, "differs_on": m.differs_on,
-             "needed": m.needed, "similarity": m.similarity}
+            {
+                "rule": m.rule.line,
+                "source_line": m.rule.span.line if m.rule.span else None,
+                "differs_on": m.differs_on,
+                "needed": m.needed,
+                "similarity": m.similarity,
+            }
             for m in interpreter.near_misses(trace)
         ],
     }

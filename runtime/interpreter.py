@@ -47,6 +47,7 @@ from .rule_index import SILENCE, UNKNOWN, customer_key, holds, index_rules
 from .text import stem_word, word_stems
 from .topic_state import TopicStateEstimator
 
+
 @dataclass(frozen=True)
 class Turn:
     """What the customer did: an utterance, or ``text=None`` for a yield (silence)."""
@@ -182,7 +183,9 @@ class Interpreter:
         """One customer turn: the new state and the agent's decision."""
         location = turn.location if turn.location is not None else state.location
         if location is not None and self.ruleset.locations and location not in self.ruleset.locations:
-            raise RuntimeStateError(f"unknown location {location!r}; the rule set knows: {', '.join(self.ruleset.locations)}")
+            raise RuntimeStateError(
+                f"unknown location {location!r}; the rule set knows: {', '.join(self.ruleset.locations)}"
+            )
         heard = self._understand(turn.text)
         moves: list[str] = []
         topic = state.topic
@@ -190,7 +193,10 @@ class Interpreter:
             if heard.topic_word is not None:
                 moves.append(f"word {heard.topic_word!r}: {topic or 'none'} -> {heard.new_topic}")
             else:
-                moves.append(f"estimator: {topic or 'none'} -> {heard.new_topic} (p={dict(heard.probabilities)[heard.new_topic]:.2f})")
+                moves.append(
+                    f"estimator: {topic or 'none'} -> {heard.new_topic} "
+                    f"(p={dict(heard.probabilities)[heard.new_topic]:.2f})"
+                )
             topic = heard.new_topic
         previous = state.previous_agent_action
         rules = self.ruleset.rules
@@ -277,7 +283,7 @@ class Interpreter:
         """The topic a customer utterance moves the state to, or None (no update), as a turn would."""
         return self._understand(text).new_topic
 
-    def _understand(self, text: str | None) -> "_Heard":
+    def _understand(self, text: str | None) -> _Heard:
         """Match an utterance to a customer action and estimate the topic it implies."""
         if text is None:
             return _Heard(SILENCE, None, None, (), None, ())
@@ -387,7 +393,11 @@ class Session:
         return self.turn(Turn(None, location))
 
     def agent_did(self, action_id: str | None) -> None:
-        """The agent actually did ``action_id`` (an operator's override; None: nothing the rule set knows); the next turn follows from it."""
+        """The agent actually did ``action_id``; the next turn follows from it.
+
+        An operator's override, or a recorded agent turn; ``None``: something
+        that is no action of the rule set (see :meth:`Interpreter.agent_did`).
+        """
         self.state = self.interpreter.agent_did(self.state, action_id)
 
     def move_to(self, location: str) -> None:

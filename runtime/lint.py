@@ -106,8 +106,13 @@ class _Checks:
             if {(e.kind, e.value) for e in other.effects} == {(e.kind, e.value) for e in rule.effects}:
                 self.add(rule.span, "CC202", f"duplicate of the rule at {where}")
             else:
-                self.add(rule.span, "CC201", f"conflicts with the rule at {where}: same conditions, different effects "
-                         f"({other.line.split(' THEN ')[1]!r} there, {rule.line.split(' THEN ')[1]!r} here); only the first fires")
+                self.add(
+                    rule.span,
+                    "CC201",
+                    f"conflicts with the rule at {where}: same conditions, different effects "
+                    f"({other.line.split(' THEN ')[1]!r} there, {rule.line.split(' THEN ')[1]!r} here); only the "
+                    "first fires",
+                )
 
     def shadowed(self) -> None:
         """A rule without a topic condition is dead if, for every topic state, an earlier rule answers."""
@@ -126,7 +131,12 @@ class _Checks:
                     loc = rule.condition("at").value if rule.condition("at") else None
                     prev = rule.condition("after").value if rule.condition("after") else None
                     if all(self._answered_before(order[:pos], probe_key, t, loc, prev, rule) for t in states):
-                        self.add(rule.span, "CC203", f"rule can never fire: for every topic state ({', '.join(t or 'none' for t in states)}) a more specific rule answers first")
+                        self.add(
+                            rule.span,
+                            "CC203",
+                            "rule can never fire: for every topic state "
+                            f"({', '.join(t or 'none' for t in states)}) a more specific rule answers first",
+                        )
 
     def _answered_before(self, earlier, key, topic, loc, prev, rule) -> bool:
         for j in earlier:
@@ -172,7 +182,12 @@ class _Checks:
         agent_topic = self.rs.triggers_of("agent")
         for topic in self.rs.topics:
             if topic.id not in self.entered:
-                self.add(topic.span, "CC303", f"topic {topic.id!r} is never entered: no word, no customer trigger, no agent trigger a rule says, no rule sets it")
+                self.add(
+                    topic.span,
+                    "CC303",
+                    f"topic {topic.id!r} is never entered: no word, no customer trigger, no agent trigger a rule "
+                    "says, no rule sets it",
+                )
                 continue
             if customer_triggered - {topic.id}:
                 continue
@@ -188,15 +203,22 @@ class _Checks:
                     exits = True
                     break
             if not exits:
-                self.add(topic.span, "CC304", f"topic {topic.id!r} is never left: once entered, nothing moves the topic state elsewhere")
+                self.add(
+                    topic.span,
+                    "CC304",
+                    f"topic {topic.id!r} is never left: once entered, nothing moves the topic state elsewhere",
+                )
 
     # -- CC4: examples ------------------------------------------------------------------
 
     def examples(self) -> None:
         for repeat in repeated_examples(self.rs.actions):
             if repeat.first_action != repeat.action:
-                self.add(self._example_span(repeat.action, repeat.index), "CC402",
-                         f"example {repeat.text!r} is also listed under action {repeat.first_action!r}")
+                self.add(
+                    self._example_span(repeat.action, repeat.index),
+                    "CC402",
+                    f"example {repeat.text!r} is also listed under action {repeat.first_action!r}",
+                )
         customers = self.rs.actions_of("customer")
         if not customers:
             return
@@ -206,8 +228,12 @@ class _Checks:
             self.add(None, "CC401", f"could not fit the matcher: {exc}")
             return
         for m in misplaced:
-            self.add(self._example_span(m.action, m.index), "CC401",
-                     f"example {m.text!r} of {m.action!r} matches action {m.matched!r} instead (similarity {m.similarity:.2f})")
+            self.add(
+                self._example_span(m.action, m.index),
+                "CC401",
+                f"example {m.text!r} of {m.action!r} matches action {m.matched!r} instead (similarity "
+                f"{m.similarity:.2f})",
+            )
 
     def _example_span(self, action_id: str, index: int) -> Span:
         return self.doc.span(("actions", action_id, "examples", index))
@@ -217,12 +243,22 @@ class _Checks:
     def evidence(self) -> None:
         for rule in self.rs.rules:
             if rule.source == "compiled" and rule.support is not None and rule.support < self.min_support:
-                self.add(rule.span, "CC501", f"compiled rule rests on {rule.support} observation(s), below the minimum support {self.min_support}")
+                self.add(
+                    rule.span,
+                    "CC501",
+                    f"compiled rule rests on {rule.support} observation(s), below the minimum support "
+                    f"{self.min_support}",
+                )
             p = rule.probability
             alts = [x for _, x in rule.alternatives]
             # numbers in a file are rounded (the compiler writes 4 decimals): allow for it
             if p is not None and (p + sum(alts) > 1.0 + 1e-3 or any(x > p + 1e-3 for x in alts)):
-                self.add(rule.span, "CC502", f"probabilities are inconsistent: the rule's {p:g}, alternatives {', '.join(f'{x:g}' for x in alts)}")
+                self.add(
+                    rule.span,
+                    "CC502",
+                    f"probabilities are inconsistent: the rule's {p:g}, alternatives "
+                    f"{', '.join(f'{x:g}' for x in alts)}",
+                )
 
     # -- CC6: plugins ----------------------------------------------------------------------
 
@@ -236,7 +272,12 @@ class _Checks:
             if not os.path.isfile(path):
                 self.add(plugin.span, "CC601", f"plugin file {plugin.path!r} not found (looked at {path})")
             elif plugin.sha256 is not None and sha256_of(path) != plugin.sha256:
-                self.add(plugin.span, "CC602", f"plugin file {plugin.path!r} fails its checksum (sha256 {sha256_of(path)}, the rule set says {plugin.sha256})")
+                self.add(
+                    plugin.span,
+                    "CC602",
+                    f"plugin file {plugin.path!r} fails its checksum (sha256 {sha256_of(path)}, the rule set says "
+                    f"{plugin.sha256})",
+                )
 
 
 def lint_paths(paths, *, min_support: int = DEFAULT_MIN_SUPPORT) -> list[Diagnostic]:
@@ -266,6 +307,7 @@ def expand_paths(paths) -> list[str]:
 
 def select_codes(findings, select=None, ignore=None):
     """Keep findings whose code starts with a selected prefix and no ignored one."""
+
     def matches(code, prefixes):
         return any(code.startswith(p.strip().upper()) for p in prefixes if p.strip())
 
@@ -277,5 +319,3 @@ def select_codes(findings, select=None, ignore=None):
             continue
         out.append(d)
     return out
-
-

@@ -33,7 +33,7 @@ class LintReport:
         return bool(self.errors or (strict and self.findings))
 
     def format(self, style: str = "concise") -> str:
-        """``concise``: one ``path:line:col: CODE message`` per finding; ``full``: with the line and a caret; ``json``."""
+        """``concise``: ``path:line:col: CODE message`` per finding; ``full``: with the line and a caret; ``json``."""
         if style == "json":
             return json.dumps([d.as_dict() for d in self.findings], indent=2)
         if style == "full":
@@ -50,7 +50,8 @@ class LintReport:
         """One line counting what was found ('' when nothing was)."""
         if not self.findings:
             return ""
-        return f"Found {len(self.findings)} problem(s): {self.errors} error(s), {len(self.findings) - self.errors} warning(s)."
+        warnings = len(self.findings) - self.errors
+        return f"Found {len(self.findings)} problem(s): {self.errors} error(s), {warnings} warning(s)."
 
 
 def lint_report(paths, *, select=None, ignore=None, min_support: int = DEFAULT_MIN_SUPPORT) -> LintReport:

@@ -71,7 +71,9 @@ def check_file(path: str | os.PathLike, *, max_bytes: int = MAX_BYTES) -> LoadRe
         with open(name, "rb") as fh:
             raw = fh.read(max_bytes + 1)
     except OSError as exc:
-        return LoadResult(None, (Diagnostic(Span(name, 1, 1), "CC101", f"cannot read file: {exc.strerror or exc}"),), None)
+        return LoadResult(
+            None, (Diagnostic(Span(name, 1, 1), "CC101", f"cannot read file: {exc.strerror or exc}"),), None
+        )
     text, diags = decode(name, raw, max_bytes)
     if text is None:
         return LoadResult(None, tuple(diags), None)
@@ -183,7 +185,9 @@ class _Builder:
         for topic_id, entry in _dict(self.data.get("topics")).items():
             entry = entry if isinstance(entry, dict) else {}
             if topic_id == "none":
-                self.error(self.doc.span(("topics", topic_id), key=True), "CC102", "'none' is reserved for 'no topic yet'")
+                self.error(
+                    self.doc.span(("topics", topic_id), key=True), "CC102", "'none' is reserved for 'no topic yet'"
+                )
             members = self.id_list(("topics", topic_id, "actions"))
             triggers = self.id_list(("topics", topic_id, "triggers"))
             for i, action_id in enumerate(triggers):
@@ -203,8 +207,12 @@ class _Builder:
                 if stem in word_of and word_of[stem][0] != topic_id:
                     other, said = word_of[stem]
                     same = f"the same stem as {said!r}, " if said != word else ""
-                    self.error(self.doc.span(("topics", topic_id, "words", i)), "CC105",
-                               f"word {word!r} is {same}already a word of topic {other!r}; a word can move the topic state to one topic only")
+                    self.error(
+                        self.doc.span(("topics", topic_id, "words", i)),
+                        "CC105",
+                        f"word {word!r} is {same}already a word of topic {other!r}; a word can move the topic "
+                        "state to one topic only",
+                    )
                 word_of.setdefault(stem, (topic_id, word))
                 words.append(word)
             out.append(
@@ -237,7 +245,9 @@ class _Builder:
 
     def check_location(self, location: str, span: Span) -> None:
         if location not in self.locations:
-            hint = suggest(location, self.locations) or (" (declare it under 'locations')" if not self.locations else "")
+            hint = suggest(location, self.locations) or (
+                " (declare it under 'locations')" if not self.locations else ""
+            )
             self.error(span, "CC104", f"undefined location {location!r}{hint}")
 
     # -- rules -----------------------------------------------------------------
@@ -290,7 +300,9 @@ class _Builder:
         for cond in conditions:
             family = "customer" if cond.kind in customer_kinds else cond.kind
             if family in seen:
-                self.error(cond.span or span, "CC103", f"rule has two {family} conditions; a rule names each at most once")
+                self.error(
+                    cond.span or span, "CC103", f"rule has two {family} conditions; a rule names each at most once"
+                )
             seen[family] = cond
             if cond.kind == "otherwise" and len(conditions) > 1:
                 self.error(cond.span or span, "CC103", "'otherwise' is the only condition of a default rule")
@@ -342,7 +354,11 @@ class _Builder:
     def plugins(self) -> tuple[Plugin, ...]:
         out = []
         for index, entry in enumerate(_list(self.data.get("plugins"))):
-            if not isinstance(entry, dict) or not isinstance(entry.get("kind"), str) or not isinstance(entry.get("path"), str):
+            if (
+                not isinstance(entry, dict)
+                or not isinstance(entry.get("kind"), str)
+                or not isinstance(entry.get("path"), str)
+            ):
                 continue
             out.append(
                 Plugin(

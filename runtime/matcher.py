@@ -55,13 +55,13 @@ class NearestCentroidMatcher:
     def __init__(self, prune: float = 0.0):
         self.prune = prune
 
-    def fit(self, vectorizer, examples_by_action: dict[str, list[str]]) -> "NearestCentroidMatcher":
+    def fit(self, vectorizer, examples_by_action: dict[str, list[str]]) -> NearestCentroidMatcher:
         """``examples_by_action`` maps an action id to its example utterances."""
         owners = [a for a, texts in examples_by_action.items() for _ in texts]
         texts = [t for ts in examples_by_action.values() for t in ts]
         return self.fit_vectors(vectorizer.transform(texts), owners, tuple(examples_by_action))
 
-    def fit_vectors(self, vectors: sparse.csr_matrix, owners, action_ids=None) -> "NearestCentroidMatcher":
+    def fit_vectors(self, vectors: sparse.csr_matrix, owners, action_ids=None) -> NearestCentroidMatcher:
         """Fit from utterance vectors (rows) and the action each belongs to."""
         if not 0.0 <= self.prune < 1.0:
             raise ParameterError(f"prune must be in [0, 1), not {self.prune!r}")
@@ -70,7 +70,9 @@ class NearestCentroidMatcher:
         groups = np.array([row_of[a] for a in owners], dtype=np.int64)
         counts = np.bincount(groups, minlength=len(self.action_ids_)).astype(float)
         counts[counts == 0] = 1.0
-        member = sparse.csr_matrix((1.0 / counts[groups], (groups, np.arange(len(owners)))), shape=(len(self.action_ids_), vectors.shape[0]))
+        member = sparse.csr_matrix(
+            (1.0 / counts[groups], (groups, np.arange(len(owners)))), shape=(len(self.action_ids_), vectors.shape[0])
+        )
         centroids = sparse.csr_matrix(member @ vectors)
         centroids = _unit_rows(self._pruned(centroids) if self.prune > 0 else centroids)
         self.centroids_ = centroids

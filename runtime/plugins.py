@@ -43,7 +43,7 @@ class Scorer:
 
     kind = "scorer"
 
-    def fit(self, path: str | None) -> "Scorer":  # pragma: no cover - interface
+    def fit(self, path: str | None) -> Scorer:  # pragma: no cover - interface
         raise NotImplementedError
 
     def score(self, history: tuple[TurnRecord, ...], candidates: tuple[str, ...]) -> list[float]:  # pragma: no cover
@@ -66,7 +66,7 @@ class ConstantScorer(Scorer):
         self.value = value
         self.scores = scores
 
-    def fit(self, path: str | None = None) -> "ConstantScorer":
+    def fit(self, path: str | None = None) -> ConstantScorer:
         if not 0.0 <= float(self.value) <= 1.0:
             raise PluginError(f"constant scorer value must be in [0, 1], not {self.value!r}")
         self.scores_ = {str(k): float(v) for k, v in (self.scores or {}).items()}
@@ -122,7 +122,9 @@ def verify_plugin_file(plugin, ruleset_path: str | None) -> str:
     if plugin.sha256 is not None:
         actual = sha256_of(path)
         if actual != plugin.sha256:
-            raise PluginError(f"plugin file {plugin.path!r} fails its checksum: sha256 is {actual}, the rule set says {plugin.sha256}")
+            raise PluginError(
+                f"plugin file {plugin.path!r} fails its checksum: sha256 is {actual}, the rule set says {plugin.sha256}"
+            )
     return path
 
 

@@ -38,7 +38,10 @@ SYNTAX_MISTAKES: tuple[tuple[str, tuple[str, ...]], ...] = (
     ),
     ("'say' needs an agent action id", ("IF customer hello THEN say", "IF customer a THEN say , topic b")),
     ("'customer' needs a customer action id", ("IF customer THEN say hi", "IF customer , topic a THEN say b")),
-    ("'topic' needs a topic id (or 'none')", ("IF topic THEN say hi", "IF customer a, topic THEN say b", "IF customer a THEN topic")),
+    (
+        "'topic' needs a topic id (or 'none')",
+        ("IF topic THEN say hi", "IF customer a, topic THEN say b", "IF customer a THEN topic"),
+    ),
     ("'at' needs a location", ("IF at THEN say hi", "IF customer a, at THEN say b")),
     ("'after' needs an agent action id", ("IF after THEN say hi", "IF customer a, after THEN say b")),
     ("IF needs a condition", ("IF THEN say hi", "IF , customer a THEN say b")),
@@ -47,7 +50,10 @@ SYNTAX_MISTAKES: tuple[tuple[str, tuple[str, ...]], ...] = (
         "'silence', 'unknown' or 'otherwise'",
         ("IF hello THEN say hi", "IF customer a, hello THEN say hi", "IF say a THEN say b"),
     ),
-    ("separate conditions and effects with commas", ("IF customer a topic b THEN say c", "IF customer a THEN say b topic c")),
+    (
+        "separate conditions and effects with commas",
+        ("IF customer a topic b THEN say c", "IF customer a THEN say b topic c"),
+    ),
     ("nothing may follow the effects", ("IF customer a THEN say b THEN say c", "IF customer a THEN say b IF")),
 )
 

@@ -120,7 +120,9 @@ def _diagnostics(doc: YamlDocument, error) -> list[Diagnostic]:
                 continue
             hint = difflib.get_close_matches(key, allowed, n=1)
             suggestion = f"; did you mean {hint[0]!r}?" if hint else f" (known: {', '.join(allowed)})"
-            out.append(Diagnostic(doc.span(path + (key,), key=True), code, f"unknown field {key!r} in {where}{suggestion}"))
+            out.append(
+                Diagnostic(doc.span(path + (key,), key=True), code, f"unknown field {key!r} in {where}{suggestion}")
+            )
         return out
     if validator == "required":
         missing = error.message.split("'")[1] if "'" in error.message else error.message
@@ -144,9 +146,13 @@ def _diagnostics(doc: YamlDocument, error) -> list[Diagnostic]:
         if error.validator_value.startswith("^[0-9a-f]{64}"):
             message = f"{where} must be 64 lowercase hex digits"
         elif error.validator_value.startswith("^[a-z0-9]+"):
-            message = f"{where}: {error.instance!r} is not one lowercase word (letters and digits, an apostrophe inside: \"don't\")"
+            message = (
+                f"{where}: {error.instance!r} is not one lowercase word "
+                '(letters and digits, an apostrophe inside: "don\'t")'
+            )
     elif validator in ("minimum", "maximum"):
-        message = f"{where} must be {'at least' if validator == 'minimum' else 'at most'} {error.validator_value}, not {error.instance!r}"
+        bound = "at least" if validator == "minimum" else "at most"
+        message = f"{where} must be {bound} {error.validator_value}, not {error.instance!r}"
     elif validator == "minLength":
         message = f"{where} must not be empty"
     else:

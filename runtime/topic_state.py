@@ -28,7 +28,7 @@ class TopicStateEstimator:
         self.C = C
         self.max_iter = max_iter
 
-    def fit_vectors(self, vectors, owners, ruleset) -> "TopicStateEstimator":
+    def fit_vectors(self, vectors, owners, ruleset) -> TopicStateEstimator:
         """Fit from utterance vectors (rows), the customer action of each, and the rule set."""
         labels = training_labels(owners, ruleset)
         self.classes_ = tuple(sorted(set(labels), key=lambda c: (c == NO_UPDATE, c)))

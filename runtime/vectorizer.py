@@ -29,6 +29,7 @@ from scipy import sparse
 from .errors import ParameterError
 from .text import FUNCTION_STEMS, word_stems
 
+
 class UtteranceVectorizer:
     """Fit a vocabulary of stem n-grams and keywords; map utterances to unit vectors.
 
@@ -59,13 +60,15 @@ class UtteranceVectorizer:
     def _validate(self) -> None:
         low, high = self.ngram_range
         if not (isinstance(low, int) and isinstance(high, int) and 1 <= low <= high <= 5):
-            raise ParameterError(f"ngram_range must be (low, high) with 1 <= low <= high <= 5, not {self.ngram_range!r}")
+            raise ParameterError(
+                f"ngram_range must be (low, high) with 1 <= low <= high <= 5, not {self.ngram_range!r}"
+            )
         if not 0 <= float(self.keyword_weight) <= 10:
             raise ParameterError(f"keyword_weight must be between 0 and 10, not {self.keyword_weight!r}")
         if not (isinstance(self.min_df, int) and self.min_df >= 1):
             raise ParameterError(f"min_df must be a positive integer, not {self.min_df!r}")
 
-    def fit(self, utterances) -> "UtteranceVectorizer":
+    def fit(self, utterances) -> UtteranceVectorizer:
         """Learn the vocabulary and inverse document frequencies."""
         self._fit_features([self.analyze(text) for text in utterances])
         return self

@@ -70,7 +70,9 @@ def _topic(topic) -> dict:
 
 
 def _rule(rule: Rule):
-    plain = rule.source == "hand" and not (rule.support is not None or rule.probability is not None or rule.alternatives or rule.locked or rule.evidence)
+    plain = rule.source == "hand" and not (
+        rule.support is not None or rule.probability is not None or rule.alternatives or rule.locked or rule.evidence
+    )
     if plain:
         return rule.line
     out: dict = {"rule": rule.line}
@@ -111,7 +113,9 @@ class _Dumper(yaml.SafeDumper):
 
 def dump(ruleset: RuleSet, *, schema: str | None = None) -> str:
     """The canonical YAML text of ``ruleset``; ``schema`` adds an editor modeline."""
-    body = yaml.dump(to_data(ruleset), Dumper=_Dumper, sort_keys=False, allow_unicode=True, width=4096, default_flow_style=False)
+    body = yaml.dump(
+        to_data(ruleset), Dumper=_Dumper, sort_keys=False, allow_unicode=True, width=4096, default_flow_style=False
+    )
     head = f"# yaml-language-server: $schema={schema}\n" if schema else ""
     return head + body
 

@@ -49,9 +49,19 @@ ATTRIBUTE_FIELDS = {
     "most": {"product", "it"},
 }
 FLOW_DEFAULTS = {
-    "greet": 0.9, "reveal_type": 0.5, "overview": 0.5, "products": (1, 3), "tell_me_about": 0.5,
-    "follow_ups": 3.0, "ambiguous": 0.8, "prefer_weight": 3.0, "backchannel": 0.1, "silence": 0.0,
-    "more": 0.0, "just_browsing": 0.0, "decide": 0.5,
+    "greet": 0.9,
+    "reveal_type": 0.5,
+    "overview": 0.5,
+    "products": (1, 3),
+    "tell_me_about": 0.5,
+    "follow_ups": 3.0,
+    "ambiguous": 0.8,
+    "prefer_weight": 3.0,
+    "backchannel": 0.1,
+    "silence": 0.0,
+    "more": 0.0,
+    "just_browsing": 0.0,
+    "decide": 0.5,
 }
 
 
@@ -123,8 +133,20 @@ def resolve_scenario(name_or_path: str) -> str:
         candidate = os.path.join(folder, stem + ".yaml")
         if os.path.isfile(candidate):
             return candidate
-    known = sorted(n[:-5].replace("_", "-") for n in os.listdir(bundled_scenarios_dir()) if n.endswith(".yaml")) if os.path.isdir(bundled_scenarios_dir()) else []
-    raise ScenarioError([Diagnostic(Span(name_or_path, 1, 1), "CC101", f"no scenario file or bundled scenario {name_or_path!r}; bundled: {', '.join(known) or 'none'}")])
+    known = (
+        sorted(n[:-5].replace("_", "-") for n in os.listdir(bundled_scenarios_dir()) if n.endswith(".yaml"))
+        if os.path.isdir(bundled_scenarios_dir())
+        else []
+    )
+    raise ScenarioError(
+        [
+            Diagnostic(
+                Span(name_or_path, 1, 1),
+                "CC101",
+                f"no scenario file or bundled scenario {name_or_path!r}; bundled: {', '.join(known) or 'none'}",
+            )
+        ]
+    )
 
 
 def load_scenario(name_or_path: str) -> Scenario:
@@ -160,12 +182,25 @@ def _build(data: dict, path: str) -> Scenario:
         Product(pid, _tuple(p["names"]), dict(p["values"]), p.get("location")) for pid, p in data["products"].items()
     )
     attributes = tuple(
-        Attribute(aid, _tuple(a["ask"]), _tuple(a["answer"]), _tuple(a.get("answer_no")), _tuple(a.get("introduce")),
-                  _tuple(a.get("more")), _tuple(a.get("most")))
+        Attribute(
+            aid,
+            _tuple(a["ask"]),
+            _tuple(a["answer"]),
+            _tuple(a.get("answer_no")),
+            _tuple(a.get("introduce")),
+            _tuple(a.get("more")),
+            _tuple(a.get("most")),
+        )
         for aid, a in data["attributes"].items()
     )
     types = tuple(
-        CustomerType(tid, float(t.get("weight", 1.0)), _tuple(t.get("reveal")), _tuple(t.get("prefers")), _tuple(t.get("memory_phrase")))
+        CustomerType(
+            tid,
+            float(t.get("weight", 1.0)),
+            _tuple(t.get("reveal")),
+            _tuple(t.get("prefers")),
+            _tuple(t.get("memory_phrase")),
+        )
         for tid, t in (data.get("customer_types") or {"anyone": {}}).items()
     )
     phrases = {act: {role: _tuple(v) for role, v in roles.items()} for act, roles in data["phrases"].items()}
@@ -198,13 +233,19 @@ def _check(s: Scenario, doc) -> list[Diagnostic]:
     for product in s.products:
         for aid in product.values:
             if aid not in attribute_ids:
-                err(("products", product.id, "values", aid), f"product {product.id!r} has a value for unknown attribute {aid!r}")
+                err(
+                    ("products", product.id, "values", aid),
+                    f"product {product.id!r} has a value for unknown attribute {aid!r}",
+                )
         for aid in attribute_ids - set(product.values):
             err(("products", product.id, "values"), f"product {product.id!r} has no value for attribute {aid!r}")
     for ctype in s.customer_types:
         for i, aid in enumerate(ctype.prefers):
             if aid not in attribute_ids:
-                err(("customer_types", ctype.id, "prefers", i), f"customer type {ctype.id!r} prefers unknown attribute {aid!r}")
+                err(
+                    ("customer_types", ctype.id, "prefers", i),
+                    f"customer type {ctype.id!r} prefers unknown attribute {aid!r}",
+                )
     for act, roles in s.phrases.items():
         if act not in ACTS:
             err(("phrases", act), f"unknown act {act!r} (known: {', '.join(sorted(ACTS))})")
@@ -217,8 +258,14 @@ def _check(s: Scenario, doc) -> list[Diagnostic]:
     for attribute in s.attributes:
         for kind, fields in ATTRIBUTE_FIELDS.items():
             out.extend(_check_templates(doc, ("attributes", attribute.id, kind), getattr(attribute, kind), fields))
-    needed = [("greet", "customer"), ("greet", "agent"), ("tell_me_about", "customer"), ("introduce", "agent"),
-              ("goodbye", "customer"), ("goodbye", "agent")]
+    needed = [
+        ("greet", "customer"),
+        ("greet", "agent"),
+        ("tell_me_about", "customer"),
+        ("introduce", "agent"),
+        ("goodbye", "customer"),
+        ("goodbye", "agent"),
+    ]
     if s.flow["overview"] > 0:
         needed += [("overview", "customer"), ("overview", "agent")]
     if s.flow["decide"] > 0:
@@ -242,7 +289,11 @@ def _check_templates(doc, path, templates, allowed) -> list[Diagnostic]:
     for i, template in enumerate(templates):
         for name in FIELD.findall(template):
             if name not in allowed:
-                hint = f" (allowed here: {', '.join('{' + f + '}' for f in sorted(allowed))})" if allowed else " (no fields allowed here)"
+                hint = (
+                    f" (allowed here: {', '.join('{' + f + '}' for f in sorted(allowed))})"
+                    if allowed
+                    else " (no fields allowed here)"
+                )
                 out.append(Diagnostic(doc.span(path + (i,)), "CC104", f"unknown template field {{{name}}}{hint}"))
     return out
 

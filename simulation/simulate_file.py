@@ -26,12 +26,21 @@ class SimulationResult:
     seconds: float
 
     def line(self) -> str:
-        return (f"wrote {self.interactions} interactions of {self.scenario} (seed {self.seed}) to {self.output} "
-                f"in {self.seconds:.1f} s")
+        return (
+            f"wrote {self.interactions} interactions of {self.scenario} (seed {self.seed}) to {self.output} "
+            f"in {self.seconds:.1f} s"
+        )
 
 
-def simulate_file(scenario: str, output: str, *, n: int | None = None, seed: int = 0, wer: float | None = None,
-                  progress: Callable[[int, int], None] | None = None) -> SimulationResult:
+def simulate_file(
+    scenario: str,
+    output: str,
+    *,
+    n: int | None = None,
+    seed: int = 0,
+    wer: float | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> SimulationResult:
     """Simulate ``n`` interactions (default: the scenario's own number) of a scenario file or bundled name.
 
     ``progress(done, total)`` is called after each interaction.  The file is

@@ -27,8 +27,9 @@ import random
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 
-from .recognition_noise import NoiseModel, Recogniser
 from cuecard.corpus.model import Interaction, Turn
+
+from .recognition_noise import NoiseModel, Recogniser
 from .scenario import FIELD, Scenario, fill
 
 
@@ -85,11 +86,17 @@ class Simulator:
         rng = random.Random(self.seed * 1_000_003 + index)
         types = self.scenario.customer_types
         ctype = rng.choices(types, weights=[t.weight for t in types])[0]
-        conv = _Conversation(rng, ctype, customer_at=self.scenario.locations.get("door"),
-                             agent_at=self.scenario.locations.get("counter"))
+        conv = _Conversation(
+            rng, ctype, customer_at=self.scenario.locations.get("door"), agent_at=self.scenario.locations.get("counter")
+        )
         self._play(conv)
-        gold = {"scenario": self.scenario.name, "customer_type": ctype.id, "seed": self.seed, "index": index,
-                "wer": self.noise.wer}
+        gold = {
+            "scenario": self.scenario.name,
+            "customer_type": ctype.id,
+            "seed": self.seed,
+            "index": index,
+            "wer": self.noise.wer,
+        }
         return Interaction(f"{self.scenario.name}-{self.seed}-{index:06d}", tuple(conv.turns), gold)
 
     # -- emitting turns ------------------------------------------------------------------
@@ -121,12 +128,24 @@ class Simulator:
     def _play(self, conv) -> None:
         rng, flow = conv.rng, self.flow
         if self.has_space:  # the customer comes in; the agent waits at the counter
-            self._pair(conv, (None, {}, "enter", "opening", {"ambiguous": False, "needs": {"acts": ["yield", "greet"]}}),
-                       (None, {}, "wait", "opening", {"carries": {"act": "yield"}}))
+            self._pair(
+                conv,
+                (None, {}, "enter", "opening", {"ambiguous": False, "needs": {"acts": ["yield", "greet"]}}),
+                (None, {}, "wait", "opening", {"carries": {"act": "yield"}}),
+            )
         if rng.random() < flow["greet"]:
             self._approach(conv, None)
-            self._pair(conv, (self._pick(conv, "greet", "customer"), {}, "greet", "opening", {"ambiguous": False, "needs": {"acts": ["greet"]}}),
-                       (self._pick(conv, "greet", "agent"), {}, "greet", "opening", {"carries": {"act": "greet"}}))
+            self._pair(
+                conv,
+                (
+                    self._pick(conv, "greet", "customer"),
+                    {},
+                    "greet",
+                    "opening",
+                    {"ambiguous": False, "needs": {"acts": ["greet"]}},
+                ),
+                (self._pick(conv, "greet", "agent"), {}, "greet", "opening", {"carries": {"act": "greet"}}),
+            )
         if flow["just_browsing"] and rng.random() < flow["just_browsing"]:
             if self._browse(conv):
                 return
@@ -135,8 +154,23 @@ class Simulator:
         if rng.random() < flow["overview"]:
             names = [p.name for p in self.scenario.products]
             listing = ", ".join(names[:-1]) + " and " + names[-1] if len(names) > 1 else names[0]
-            self._pair(conv, (self._pick(conv, "overview", "customer"), {}, "overview", "opening", {"ambiguous": False, "needs": {"acts": ["overview"]}}),
-                       (self._pick(conv, "overview", "agent"), {"products": listing}, "overview", "opening", {"carries": {"act": "overview"}}))
+            self._pair(
+                conv,
+                (
+                    self._pick(conv, "overview", "customer"),
+                    {},
+                    "overview",
+                    "opening",
+                    {"ambiguous": False, "needs": {"acts": ["overview"]}},
+                ),
+                (
+                    self._pick(conv, "overview", "agent"),
+                    {"products": listing},
+                    "overview",
+                    "opening",
+                    {"carries": {"act": "overview"}},
+                ),
+            )
         low, high = flow["products"]
         count = min(len(self.scenario.products), rng.randint(low, high))
         for product in rng.sample(self.scenario.products, count):
@@ -147,12 +181,31 @@ class Simulator:
         if self.has_space and product is not None and product.location:
             conv.customer_at = product.location
         if self.has_space:
-            conv.agent_at = conv.customer_at if conv.customer_at != self.scenario.locations.get("door") else self.scenario.locations.get("middle", conv.agent_at)
+            conv.agent_at = (
+                conv.customer_at
+                if conv.customer_at != self.scenario.locations.get("door")
+                else self.scenario.locations.get("middle", conv.agent_at)
+            )
 
     def _browse(self, conv) -> bool:
         """The customer is just browsing: the agent leaves them. True if they then leave."""
-        self._pair(conv, (self._pick(conv, "just_browsing", "customer"), {}, "just_browsing", "opening", {"ambiguous": False, "needs": {"acts": ["just_browsing"]}}),
-                   (self._pick(conv, "just_browsing", "agent"), {}, "just_browsing", "opening", {"carries": {"act": "just_browsing"}}))
+        self._pair(
+            conv,
+            (
+                self._pick(conv, "just_browsing", "customer"),
+                {},
+                "just_browsing",
+                "opening",
+                {"ambiguous": False, "needs": {"acts": ["just_browsing"]}},
+            ),
+            (
+                self._pick(conv, "just_browsing", "agent"),
+                {},
+                "just_browsing",
+                "opening",
+                {"carries": {"act": "just_browsing"}},
+            ),
+        )
         conv.browsing = True
         if self.has_space:
             conv.agent_at = self.scenario.locations.get("counter")
@@ -160,8 +213,11 @@ class Simulator:
             if self.has_space and product.location:
                 conv.customer_at = product.location
             # browsing silently: the agent does not re-approach
-            self._pair(conv, (None, {}, "examine", product.id, {"ambiguous": False, "needs": {"acts": ["yield"]}}),
-                       (None, {}, "yield", product.id, {"carries": {"act": "yield"}}))
+            self._pair(
+                conv,
+                (None, {}, "examine", product.id, {"ambiguous": False, "needs": {"acts": ["yield"]}}),
+                (None, {}, "yield", product.id, {"carries": {"act": "yield"}}),
+            )
         if conv.rng.random() < 0.5:
             self._leave(conv)
             return True
@@ -171,9 +227,23 @@ class Simulator:
     def _reveal(self, conv) -> None:
         ctype = conv.customer_type
         conv.memory.append(ctype.id)
-        self._pair(conv, (conv.rng.choice(ctype.reveal), {}, "reveal_type", "opening",
-                          {"ambiguous": False, "memory_setting": ctype.id, "needs": {"acts": ["acknowledge"]}}),
-                   (self._pick(conv, "acknowledge", "agent"), {}, "acknowledge", "opening", {"carries": {"act": "acknowledge"}}))
+        self._pair(
+            conv,
+            (
+                conv.rng.choice(ctype.reveal),
+                {},
+                "reveal_type",
+                "opening",
+                {"ambiguous": False, "memory_setting": ctype.id, "needs": {"acts": ["acknowledge"]}},
+            ),
+            (
+                self._pick(conv, "acknowledge", "agent"),
+                {},
+                "acknowledge",
+                "opening",
+                {"carries": {"act": "acknowledge"}},
+            ),
+        )
 
     def _discuss(self, conv, product) -> None:
         rng, flow = conv.rng, self.flow
@@ -188,8 +258,23 @@ class Simulator:
         while rng.random() < keep:
             draw = rng.random()
             if draw < flow["backchannel"]:
-                self._pair(conv, (self._pick(conv, "backchannel", "customer"), {}, "backchannel", conv.product.id, {"ambiguous": False, "needs": {"acts": ["anything_else", "introduce_feature", "yield"]}}),
-                           (self._pick(conv, "anything_else", "agent"), {}, "anything_else", conv.product.id, {"carries": {"act": "anything_else"}}))
+                self._pair(
+                    conv,
+                    (
+                        self._pick(conv, "backchannel", "customer"),
+                        {},
+                        "backchannel",
+                        conv.product.id,
+                        {"ambiguous": False, "needs": {"acts": ["anything_else", "introduce_feature", "yield"]}},
+                    ),
+                    (
+                        self._pick(conv, "anything_else", "agent"),
+                        {},
+                        "anything_else",
+                        conv.product.id,
+                        {"carries": {"act": "anything_else"}},
+                    ),
+                )
             elif draw < flow["backchannel"] + flow["silence"]:
                 self._silence(conv)
             elif draw < flow["backchannel"] + flow["silence"] + flow["more"]:
@@ -200,14 +285,29 @@ class Simulator:
     def _introduce(self, conv, product) -> None:
         summary_attr = next((a for a in self.scenario.attributes if isinstance(product.values.get(a.id), str)), None)
         summary = product.values[summary_attr.id] if summary_attr else ""
-        self._pair(conv, (self._pick(conv, "tell_me_about", "customer"), {"product": conv.rng.choice(product.names)}, "tell_me_about", product.id,
-                          {"ambiguous": False, "needs": {"product": product.id, "acts": ["introduce"]}}),
-                   (self._pick(conv, "introduce", "agent"), {"product": product.name, "summary": summary}, "introduce", product.id,
-                    {"carries": {"act": "introduce", "product": product.id}}))
+        self._pair(
+            conv,
+            (
+                self._pick(conv, "tell_me_about", "customer"),
+                {"product": conv.rng.choice(product.names)},
+                "tell_me_about",
+                product.id,
+                {"ambiguous": False, "needs": {"product": product.id, "acts": ["introduce"]}},
+            ),
+            (
+                self._pick(conv, "introduce", "agent"),
+                {"product": product.name, "summary": summary},
+                "introduce",
+                product.id,
+                {"carries": {"act": "introduce", "product": product.id}},
+            ),
+        )
 
     def _choose_attribute(self, conv, product):
         prefers = set(conv.customer_type.prefers)
-        options = [a for a in self.scenario.attributes if (product.id, a.id) not in conv.asked] or list(self.scenario.attributes)
+        options = [a for a in self.scenario.attributes if (product.id, a.id) not in conv.asked] or list(
+            self.scenario.attributes
+        )
         weights = [self.flow["prefer_weight"] if a.id in prefers else 1.0 for a in options]
         return conv.rng.choices(options, weights=weights)[0]
 
@@ -220,8 +320,17 @@ class Simulator:
         memory = self._memory_for(conv, attribute)
         if memory:
             needs["memory"] = memory
-        self._pair(conv, (rng.choice(attribute.ask), {"it": it}, f"ask_{attribute.id}", product.id, {"ambiguous": ambiguous, "needs": needs}),
-                   self._answer(conv, product, attribute, "answer"))
+        self._pair(
+            conv,
+            (
+                rng.choice(attribute.ask),
+                {"it": it},
+                f"ask_{attribute.id}",
+                product.id,
+                {"ambiguous": ambiguous, "needs": needs},
+            ),
+            self._answer(conv, product, attribute, "answer"),
+        )
 
     def _memory_for(self, conv, attribute):
         ctype = conv.customer_type
@@ -246,9 +355,21 @@ class Simulator:
     def _silence(self, conv) -> None:
         """The customer says nothing; the agent introduces a feature not yet introduced."""
         product = conv.product
-        fresh = [a for a in self.scenario.attributes if a.introduce and product.values.get(a.id) not in (False, None)
-                 and (product.id, a.id) not in conv.introduced and (product.id, a.id) not in conv.asked]
-        customer = (None, {}, "silent", product.id, {"ambiguous": False, "needs": {"acts": ["introduce_feature", "yield"]}})
+        fresh = [
+            a
+            for a in self.scenario.attributes
+            if a.introduce
+            and product.values.get(a.id) not in (False, None)
+            and (product.id, a.id) not in conv.introduced
+            and (product.id, a.id) not in conv.asked
+        ]
+        customer = (
+            None,
+            {},
+            "silent",
+            product.id,
+            {"ambiguous": False, "needs": {"acts": ["introduce_feature", "yield"]}},
+        )
         if conv.browsing or not fresh:
             self._pair(conv, customer, (None, {}, "yield", product.id, {"carries": {"act": "yield"}}))
             return
@@ -263,37 +384,97 @@ class Simulator:
         if not candidates:
             return self._question(conv, conv.product, ambiguous=True)
         attribute = rng.choice(candidates)
-        better = [p for p in self.scenario.products if p.id != conv.product.id and p.values.get(attribute.id) not in (False, None)]
+        better = [
+            p
+            for p in self.scenario.products
+            if p.id != conv.product.id and p.values.get(attribute.id) not in (False, None)
+        ]
         if not better:
             return self._question(conv, conv.product, ambiguous=True)
         target = rng.choice(better)
-        self._say(conv, "customer", rng.choice(attribute.more), {"it": rng.choice(self.scenario.pronouns)}, f"more_{attribute.id}",
-                  conv.product.id, ambiguous=True, needs={"product": target.id, "attribute": attribute.id})
+        self._say(
+            conv,
+            "customer",
+            rng.choice(attribute.more),
+            {"it": rng.choice(self.scenario.pronouns)},
+            f"more_{attribute.id}",
+            conv.product.id,
+            ambiguous=True,
+            needs={"product": target.id, "attribute": attribute.id},
+        )
         conv.product = target
         self._approach(conv, target)
-        self._say(conv, "agent", rng.choice(attribute.most), {"product": target.name, "it": target.name}, f"most_{attribute.id}",
-                  target.id, carries={"act": "most", "product": target.id, "attribute": attribute.id})
+        self._say(
+            conv,
+            "agent",
+            rng.choice(attribute.most),
+            {"product": target.name, "it": target.name},
+            f"most_{attribute.id}",
+            target.id,
+            carries={"act": "most", "product": target.id, "attribute": attribute.id},
+        )
 
     def _close(self, conv) -> None:
         rng = conv.rng
         if rng.random() < self.flow["decide"] and conv.product is not None:
             product = conv.product
-            self._pair(conv, (self._pick(conv, "decide", "customer"), {"product": rng.choice(product.names)}, "decide", "closing",
-                              {"ambiguous": False, "chosen": product.id, "needs": {"acts": ["decide"]}}),
-                       (self._pick(conv, "decide", "agent"), {"product": product.name}, "decide", "closing", {"carries": {"act": "decide"}}))
+            self._pair(
+                conv,
+                (
+                    self._pick(conv, "decide", "customer"),
+                    {"product": rng.choice(product.names)},
+                    "decide",
+                    "closing",
+                    {"ambiguous": False, "chosen": product.id, "needs": {"acts": ["decide"]}},
+                ),
+                (
+                    self._pick(conv, "decide", "agent"),
+                    {"product": product.name},
+                    "decide",
+                    "closing",
+                    {"carries": {"act": "decide"}},
+                ),
+            )
         else:
-            self._pair(conv, (self._pick(conv, "think_over", "customer"), {}, "think_over", "closing", {"ambiguous": False, "needs": {"acts": ["think_over"]}}),
-                       (self._pick(conv, "think_over", "agent"), {}, "think_over", "closing", {"carries": {"act": "think_over"}}))
-        self._pair(conv, (self._pick(conv, "goodbye", "customer"), {}, "goodbye", "closing", {"ambiguous": False, "needs": {"acts": ["goodbye"]}}),
-                   (self._pick(conv, "goodbye", "agent"), {}, "goodbye", "closing", {"carries": {"act": "goodbye"}}))
+            self._pair(
+                conv,
+                (
+                    self._pick(conv, "think_over", "customer"),
+                    {},
+                    "think_over",
+                    "closing",
+                    {"ambiguous": False, "needs": {"acts": ["think_over"]}},
+                ),
+                (
+                    self._pick(conv, "think_over", "agent"),
+                    {},
+                    "think_over",
+                    "closing",
+                    {"carries": {"act": "think_over"}},
+                ),
+            )
+        self._pair(
+            conv,
+            (
+                self._pick(conv, "goodbye", "customer"),
+                {},
+                "goodbye",
+                "closing",
+                {"ambiguous": False, "needs": {"acts": ["goodbye"]}},
+            ),
+            (self._pick(conv, "goodbye", "agent"), {}, "goodbye", "closing", {"carries": {"act": "goodbye"}}),
+        )
         if self.has_space:
             self._leave(conv)
 
     def _leave(self, conv) -> None:
         conv.customer_at = self.scenario.locations.get("door")
         conv.agent_at = self.scenario.locations.get("counter")
-        self._pair(conv, (None, {}, "leave", "closing", {"ambiguous": False, "needs": {"acts": ["yield"]}}),
-                   (None, {}, "yield", "closing", {"carries": {"act": "yield"}}))
+        self._pair(
+            conv,
+            (None, {}, "leave", "closing", {"ambiguous": False, "needs": {"acts": ["yield"]}}),
+            (None, {}, "yield", "closing", {"carries": {"act": "yield"}}),
+        )
 
 
 def simulate(scenario: Scenario, n: int, *, seed: int = 0, wer: float | None = None) -> Iterator[Interaction]:

@@ -7,9 +7,9 @@ import numpy as np
 from scipy.cluster.hierarchy import linkage as scipy_linkage
 from scipy.spatial.distance import squareform
 
+from cuecard.runtime.vectorizer import UtteranceVectorizer
 from cuecard.simulation.scenario import load_scenario
 from cuecard.simulation.simulator import simulate
-from cuecard.runtime.vectorizer import UtteranceVectorizer
 
 DATASETS = {"travel_customer": ("travel-agent", "customer", 60), "camera_agent": ("camera-shop", "agent", 40)}
 CONFIGS = [

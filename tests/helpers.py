@@ -31,4 +31,3 @@ def cuecard(*args, stdin: str | None = None, cwd=None, timeout=120) -> subproces
         cwd=cwd or ROOT,
         timeout=timeout,
     )
-

@@ -2,7 +2,6 @@ import json
 import os
 
 import pytest
-
 from helpers import ROOT, TRAVEL, cuecard, fixture
 
 
@@ -84,14 +83,18 @@ def test_test_command_fails_with_trace(tmp_path):
     )
     result = cuecard("test", TRAVEL, str(tests))
     assert result.returncode == 1
-    assert "t.tests.yaml:5:9: dialogue 'wrong on purpose' turn 2: expected sahara_price, got london_price" in result.stdout
+    assert (
+        "t.tests.yaml:5:9: dialogue 'wrong on purpose' turn 2: expected sahara_price, got london_price" in result.stdout
+    )
     assert "rule        line" in result.stdout and "near misses" in result.stdout
     assert "0 passed, 1 failed" in result.stdout
 
 
 def test_test_file_errors_have_positions(tmp_path):
     tests = tmp_path / "t.tests.yaml"
-    tests.write_text("dialogues:\n  - turns:\n      - {customer: hi, expect: hi_how_can_i_hlp}\n      - {custmer: hi, expect: x}\n")
+    tests.write_text(
+        "dialogues:\n  - turns:\n      - {customer: hi, expect: hi_how_can_i_hlp}\n      - {custmer: hi, expect: x}\n"
+    )
     result = cuecard("test", TRAVEL, str(tests))
     assert result.returncode == 1
     assert "t.tests.yaml:4:10: CC102 unknown field 'custmer'" in result.stderr
@@ -143,7 +146,9 @@ def test_simulate_then_stats(tmp_path):
 
 def test_stats_skip_bad(tmp_path):
     path = tmp_path / "c.jsonl"
-    path.write_text('{"id": "a", "turns": [{"speaker": "customer", "text": "hi"}]}\n{"id": 5, "turns": [{"speaker": "x"}]}\n')
+    path.write_text(
+        '{"id": "a", "turns": [{"speaker": "customer", "text": "hi"}]}\n{"id": 5, "turns": [{"speaker": "x"}]}\n'
+    )
     failed = cuecard("corpus", "stats", str(path))
     assert failed.returncode == 1 and "c.jsonl:2: field 'turns[0].speaker'" in failed.stderr
     skipped = cuecard("corpus", "stats", "--skip-bad", str(path))

@@ -3,8 +3,10 @@ import importlib
 
 import pytest
 
-MODULES = [f"cuecard.runtime.{m}" for m in ("loader", "rule_parser", "rule_text", "text", "vectorizer", "matcher", "interpreter",
-                                            "lint")]
+MODULES = [
+    f"cuecard.runtime.{m}"
+    for m in ("loader", "rule_parser", "rule_text", "text", "vectorizer", "matcher", "interpreter", "lint")
+]
 MODULES += [f"cuecard.corpus.{m}" for m in ("readers", "turn_taking", "stats")]
 MODULES += [f"cuecard.compiler.{m}" for m in ("params", "topic_words", "replay")]
 

@@ -10,11 +10,16 @@ import ast
 import os
 
 import pytest
-
 from helpers import ROOT
 
-PACKAGES = {"cuecard": "cuecard", "runtime": "cuecard.runtime", "corpus": "cuecard.corpus",
-            "simulation": "cuecard.simulation", "compiler": "cuecard.compiler", "evaluation": "cuecard.evaluation"}
+PACKAGES = {
+    "cuecard": "cuecard",
+    "runtime": "cuecard.runtime",
+    "corpus": "cuecard.corpus",
+    "simulation": "cuecard.simulation",
+    "compiler": "cuecard.compiler",
+    "evaluation": "cuecard.evaluation",
+}
 # what each layer may import (besides itself); cuecard/ (CLI, REPL, public API) may import everything
 MAY_IMPORT = {
     "cuecard.runtime": {"cuecard.grammars"},
@@ -74,8 +79,15 @@ def _layer(module: str) -> str:
 
 
 def test_the_modules_are_found():
-    assert {"cuecard.cli", "cuecard.runtime.interpreter", "cuecard.corpus.readers", "cuecard.simulation.simulator",
-            "cuecard.compiler.pipeline", "cuecard.compiler.stages.rules", "cuecard.evaluation.offline"} <= set(MODULES)
+    assert {
+        "cuecard.cli",
+        "cuecard.runtime.interpreter",
+        "cuecard.corpus.readers",
+        "cuecard.simulation.simulator",
+        "cuecard.compiler.pipeline",
+        "cuecard.compiler.stages.rules",
+        "cuecard.evaluation.offline",
+    } <= set(MODULES)
 
 
 @pytest.mark.parametrize("module", sorted(MODULES))
@@ -107,7 +119,7 @@ def test_no_import_cycles():
         state[module] = 1
         for nxt in sorted(graph[module]):
             if state.get(nxt) == 1:
-                raise AssertionError("import cycle: " + " -> ".join(path[path.index(nxt):] + [nxt]))
+                raise AssertionError("import cycle: " + " -> ".join(path[path.index(nxt) :] + [nxt]))
             if nxt not in state:
                 visit(nxt, path + [nxt])
         state[module] = 2

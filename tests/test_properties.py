@@ -1,6 +1,7 @@
 """Arbitrary bytes and arbitrary YAML never crash the loader or the linter."""
 
 import yaml
+from helpers import cuecard
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -8,17 +9,48 @@ from cuecard.runtime.errors import RuleSetError
 from cuecard.runtime.lint import lint_result
 from cuecard.runtime.loader import check_file, check_text, loads
 
-from helpers import cuecard
-
-KEYS = st.sampled_from(["cuecard", "name", "actions", "topics", "rules", "plugins", "role", "says", "examples",
-                        "triggers", "rule", "support", "probability", "alternatives", "source", "kind", "path",
-                        "hello", "hi", "london", "customer", "agent", "x"])
+KEYS = st.sampled_from(
+    [
+        "cuecard",
+        "name",
+        "actions",
+        "topics",
+        "rules",
+        "plugins",
+        "role",
+        "says",
+        "examples",
+        "triggers",
+        "rule",
+        "support",
+        "probability",
+        "alternatives",
+        "source",
+        "kind",
+        "path",
+        "hello",
+        "hi",
+        "london",
+        "customer",
+        "agent",
+        "x",
+    ]
+)
 SCALARS = st.one_of(
-    st.none(), st.booleans(), st.integers(-5, 5), st.floats(allow_nan=False, allow_infinity=False),
-    st.sampled_from(["customer", "agent", "hello", "hi", "IF customer hello THEN say hi", "IF x", "compiled", "hand", 1]),
+    st.none(),
+    st.booleans(),
+    st.integers(-5, 5),
+    st.floats(allow_nan=False, allow_infinity=False),
+    st.sampled_from(
+        ["customer", "agent", "hello", "hi", "IF customer hello THEN say hi", "IF x", "compiled", "hand", 1]
+    ),
     st.text(max_size=20),
 )
-DOCS = st.recursive(SCALARS, lambda inner: st.one_of(st.lists(inner, max_size=4), st.dictionaries(KEYS, inner, max_size=5)), max_leaves=25)
+DOCS = st.recursive(
+    SCALARS,
+    lambda inner: st.one_of(st.lists(inner, max_size=4), st.dictionaries(KEYS, inner, max_size=5)),
+    max_leaves=25,
+)
 
 
 def _never_crashes(result):
@@ -53,7 +85,9 @@ def test_arbitrary_text(text):
     _never_crashes(check_text(text, "x.yaml"))
 
 
-@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@settings(
+    max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture]
+)
 @given(st.one_of(st.binary(max_size=200), DOCS.map(lambda d: yaml.safe_dump(d).encode())))
 def test_cli_lint_never_prints_a_traceback(tmp_path, data):
     path = tmp_path / "x.yaml"
@@ -63,7 +97,9 @@ def test_cli_lint_never_prints_a_traceback(tmp_path, data):
     assert "Traceback" not in result.stderr + result.stdout
 
 
-@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@settings(
+    max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture]
+)
 @given(st.binary(max_size=300), st.sampled_from(["c.jsonl", "c.csv"]))
 def test_corpus_readers_give_clean_errors(tmp_path, data, name):
     from cuecard.corpus.readers import CorpusReader

@@ -19,7 +19,9 @@ def test_runtime_never_imports_the_compiler_or_torch():
     import subprocess
     import sys
 
-    code = ("import sys, cuecard; from cuecard.runtime.interpreter import Interpreter; "
-            "print(any(m.startswith('cuecard.compiler') or m == 'torch' for m in sys.modules))")
+    code = (
+        "import sys, cuecard; from cuecard.runtime.interpreter import Interpreter; "
+        "print(any(m.startswith('cuecard.compiler') or m == 'torch' for m in sys.modules))"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "False"

@@ -3,11 +3,11 @@
 import os
 import re
 
+from helpers import ROOT, cuecard
+
+from cuecard.runtime.interpreter import Interpreter, Session
 from cuecard.runtime.lint import lint_result
 from cuecard.runtime.loader import check_text, loads
-from cuecard.runtime.interpreter import Interpreter, Session
-
-from helpers import ROOT, cuecard
 
 README = open(os.path.join(ROOT, "README.md"), encoding="utf-8").read()
 

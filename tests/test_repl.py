@@ -7,7 +7,6 @@ import sys
 import time
 
 import pytest
-
 from helpers import ROOT, TRAVEL, cuecard
 
 
@@ -40,7 +39,9 @@ def test_json_mode_prints_full_trace_per_turn():
 
 
 def test_meta_commands():
-    script = ":help\ntell me about london\n:topic\n:why\n:at door\n:silence\n:history\n:reset\n:topic\n:nope\n:quit\nhello\n"
+    script = (
+        ":help\ntell me about london\n:topic\n:why\n:at door\n:silence\n:history\n:reset\n:topic\n:nope\n:quit\nhello\n"
+    )
     result = cuecard("chat", TRAVEL, stdin=script)
     out = result.stdout
     assert ":why" in out and "topic: london" in out
@@ -74,7 +75,9 @@ def _read_until(fd, needle: bytes, timeout=60.0) -> bytes:
 def test_interactive_terminal_session(tmp_path):
     main, sub = pty.openpty()
     env = dict(os.environ, HOME=str(tmp_path), TERM="dumb")
-    proc = subprocess.Popen([sys.executable, "-m", "cuecard", "chat", TRAVEL], stdin=sub, stdout=sub, stderr=sub, cwd=ROOT, env=env)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "cuecard", "chat", TRAVEL], stdin=sub, stdout=sub, stderr=sub, cwd=ROOT, env=env
+    )
     os.close(sub)
     try:
         assert b"customer> " in _read_until(main, b"customer> ")
@@ -97,4 +100,6 @@ def test_committed_transcript_is_what_the_chat_says_today():
     with open(os.path.join(folder, "chat_script.txt"), encoding="utf-8") as fh:
         result = cuecard("chat", "--transcript", TRAVEL, stdin=fh.read())
     with open(os.path.join(folder, "transcript.txt"), encoding="utf-8") as fh:
-        assert result.stdout == fh.read(), "regenerate: cuecard chat --transcript rules/travel_agent.yaml < examples/travel_agent/chat_script.txt"
+        assert result.stdout == fh.read(), (
+            "regenerate: cuecard chat --transcript rules/travel_agent.yaml < examples/travel_agent/chat_script.txt"
+        )

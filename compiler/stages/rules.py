@@ -56,15 +56,24 @@ def _rule(key: str, topic: str | None, choice: RuleChoice, evidence) -> Rule:
         conditions = [Condition("customer", key)]
     if topic is not None:
         conditions.append(Condition("topic", topic))
-    return Rule(tuple(conditions), (Effect("say", choice.action),), support=choice.support, probability=choice.probability,
-                alternatives=choice.alternatives, source="compiled", evidence=tuple(evidence))
+    return Rule(
+        tuple(conditions),
+        (Effect("say", choice.action),),
+        support=choice.support,
+        probability=choice.probability,
+        alternatives=choice.alternatives,
+        source="compiled",
+        evidence=tuple(evidence),
+    )
 
 
 def _trimmed(draft: RuleSet, rules) -> RuleSet:
     """Keep only what the rules use, so the file is lint-clean and readable."""
     said = {r.says for r in rules} | {a for r in rules for a, _ in r.alternatives}
     heard = {c.value for r in rules for c in r.conditions if c.kind == "customer"}
-    keep = [a for a in draft.actions if (a.role == "agent" and a.id in said) or (a.role == "customer" and a.id in heard)]
+    keep = [
+        a for a in draft.actions if (a.role == "agent" and a.id in said) or (a.role == "customer" and a.id in heard)
+    ]
     kept_ids = {a.id for a in keep}
     keep = clean_examples(keep, draft.matcher)
     topics = []

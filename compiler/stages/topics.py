@@ -21,8 +21,10 @@ def topics(state: CompileState) -> CompileState:
     catalogue = state.catalogue
     ids = list(catalogue)
     index = {aid: i for i, aid in enumerate(ids)}
-    sequences = [[index[token] for ex in seq.exchanges for token in (ex.customer, ex.agent) if token in index]
-                 for seq in state.sequences]
+    sequences = [
+        [index[token] for ex in seq.exchanges for token in (ex.customer, ex.agent) if token in index]
+        for seq in state.sequences
+    ]
     is_agent = [catalogue[a].role == "agent" for a in ids]
     result = cluster_topics(sequences, len(ids), len(state.turns), state.params.topics, is_agent)
     support = np.asarray(result.support.sum(axis=1)).ravel()

@@ -55,17 +55,29 @@ def triggers(state: CompileState) -> CompileState:
     words = {}
     if params.topic_words:
         role_of = {aid: action.role for aid, action in catalogue.items()}
-        moves_to = trigger_map([Topic(tid, triggers=tuple(listed)) for tid, listed in triggering.items()], role_of, "agent")
+        moves_to = trigger_map(
+            [Topic(tid, triggers=tuple(listed)) for tid, listed in triggering.items()], role_of, "agent"
+        )
         customer_turns = [(ex.text, ex.agent) for seq in state.sequences for ex in seq.exchanges]
         words = topic_words(customer_turns, moves_to, theta5=params.theta5, min_count=params.min_trigger_count)
     names = names_from_words([tid for tid, _ in found], words)
     if params.complete_topics:
         found = [(tid, tuple(members) + tuple(belongs.get(tid, ()))) for tid, members in found]
     order = {aid: i for i, aid in enumerate(catalogue)}
-    topics = tuple(Topic(names[tid], tuple(members), tuple(sorted(triggering.get(tid, ()), key=order.__getitem__)),
-                         words=words.get(tid, ()))
-                   for tid, members in found)
+    topics = tuple(
+        Topic(
+            names[tid],
+            tuple(members),
+            tuple(sorted(triggering.get(tid, ()), key=order.__getitem__)),
+            words=words.get(tid, ()),
+        )
+        for tid, members in found
+    )
     # the runtime matches with the vectors the compiler clustered with
-    draft = RuleSet(name=state.name, actions=tuple(catalogue.values()), topics=topics,
-                    matcher=MatcherSettings(keyword_weight=params.keyword_weight))
+    draft = RuleSet(
+        name=state.name,
+        actions=tuple(catalogue.values()),
+        topics=topics,
+        matcher=MatcherSettings(keyword_weight=params.keyword_weight),
+    )
     return replace(state, draft=draft)

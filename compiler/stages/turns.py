@@ -13,8 +13,12 @@ from ..state import CompileState, Utterance
 def turns(state: CompileState) -> CompileState:
     normal = tuple(normalise_turns(i) for i in state.interactions)
     utterances = {
-        role: tuple(Utterance(i, k, turn.text) for i, inter in enumerate(normal) for k, turn in enumerate(inter.turns)
-                    if turn.speaker == role and turn.text)
+        role: tuple(
+            Utterance(i, k, turn.text)
+            for i, inter in enumerate(normal)
+            for k, turn in enumerate(inter.turns)
+            if turn.speaker == role and turn.text
+        )
         for role in ROLES
     }
     return replace(state, turns=normal, utterances=utterances)

@@ -15,4 +15,16 @@ from .without_state import WithoutState
 
 CONDITIONS = {c.name: c for c in (NearestNeighbour, WithoutState, NmfTopic, Rnn, Lstm, Proposed, OracleTopic)}
 
-__all__ = ["CONDITIONS", "Condition", "FoldTraining", "NearestNeighbour", "Lstm", "NmfTopic", "OracleTopic", "Proposed", "Responder", "Rnn", "WithoutState"]
+__all__ = [
+    "CONDITIONS",
+    "Condition",
+    "FoldTraining",
+    "NearestNeighbour",
+    "Lstm",
+    "NmfTopic",
+    "OracleTopic",
+    "Proposed",
+    "Responder",
+    "Rnn",
+    "WithoutState",
+]

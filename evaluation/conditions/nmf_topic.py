@@ -28,7 +28,12 @@ class _TopicModel:
 
         self.tfidf = TfidfVectorizer(sublinear_tf=True)
         matrix = self.tfidf.fit_transform(texts)
-        self.nmf = NMF(n_components=min(n_topics, matrix.shape[0], matrix.shape[1]), init="nndsvda", random_state=seed, max_iter=500)
+        self.nmf = NMF(
+            n_components=min(n_topics, matrix.shape[0], matrix.shape[1]),
+            init="nndsvda",
+            random_state=seed,
+            max_iter=500,
+        )
         self.nmf.fit(matrix)
 
     def topic(self, text: str | None) -> int | None:
@@ -84,7 +89,10 @@ class NmfTopic(Condition):
         counts = count_replies(replay(compiled.sequences, _NmfTracker(model)))
         params = training.params  # the fold's, as for the proposed rules
         fallback = {k: choice.action for k, seen in counts.overall.items() if (choice := decide(seen, params))}
-        rules = {k: choice.action for k, seen in counts.by_topic.items()
-                 if (choice := decide(seen, params)) and choice.action != fallback.get(k[0])}
+        rules = {
+            k: choice.action
+            for k, seen in counts.by_topic.items()
+            if (choice := decide(seen, params)) and choice.action != fallback.get(k[0])
+        }
         says = {a.id: a.says for a in training.ruleset.actions if a.role == "agent"}
         return _NmfChat(Interpreter(training.ruleset, scorers=[]), model, rules, fallback, training.information, says)

@@ -22,7 +22,10 @@ from .base import Condition, Responder
 
 
 class RuleSetResponder(Responder):
-    """A rule set answering through a runtime :class:`~cuecard.runtime.interpreter.Session`, following the recorded agent."""
+    """A rule set answering through a runtime :class:`~cuecard.runtime.interpreter.Session`.
+
+    Between customer turns it follows what the recorded agent did (see the module's docstring).
+    """
 
     def __init__(self, interpreter, information):
         self.session = Session(interpreter)

@@ -4,19 +4,18 @@ import os
 
 import numpy as np
 import pytest
+from helpers import ROOT, cuecard
 
-from cuecard.corpus.model import strip_gold
 from cuecard.compiler.merge import emit
-from cuecard.compiler.pipeline import compile_corpus
-from cuecard.corpus.readers import read_corpus
 from cuecard.compiler.params import TopicParams
+from cuecard.compiler.pipeline import compile_corpus
 from cuecard.compiler.topic_clustering import cluster_topics, support_matrix
+from cuecard.corpus.model import strip_gold
+from cuecard.corpus.readers import read_corpus
 from cuecard.runtime.interpreter import Interpreter, Session
 from cuecard.runtime.lint import lint_file
 from cuecard.runtime.loader import load
 from cuecard.runtime.writer import dump
-
-from helpers import ROOT, cuecard
 
 SAMPLE = os.path.join(ROOT, "examples", "travel_agent", "corpus.jsonl")
 
@@ -34,8 +33,16 @@ def test_compiled_rule_set_runs_and_has_no_lint_errors(compiled, tmp_path):
     session = Session(Interpreter(load(path)))
     decision = session.say("hello")
     assert decision.action is not None
-    assert [s.name for s in report.stages] == ["turns", "vectors", "actions (customer)", "actions (agent)", "sequences",
-                                                "topics", "triggers", "rules"]
+    assert [s.name for s in report.stages] == [
+        "turns",
+        "vectors",
+        "actions (customer)",
+        "actions (agent)",
+        "sequences",
+        "topics",
+        "triggers",
+        "rules",
+    ]
     assert report.counts["rules"] == len(ruleset.rules) > 10
     assert dict(ruleset.compiled)["corpus_sha256"]
 
@@ -123,7 +130,9 @@ def test_topic_clustering_finds_topics_and_leaves_out_hubs():
         seq = []
         for topic in rng.permutation(3)[:2]:
             for _ in range(6):
-                seq.append(int(rng.integers(5 * topic, 5 * topic + 5)) if rng.random() < 0.7 else int(rng.choice([15, 16])))
+                seq.append(
+                    int(rng.integers(5 * topic, 5 * topic + 5)) if rng.random() < 0.7 else int(rng.choice([15, 16]))
+                )
         sequences.append(seq)
     result = cluster_topics(sequences, 17, 192, TopicParams(pairs="all"))  # one role: every pair counts
     assert result.topics == ((0, 1, 2, 3, 4), (5, 6, 7, 8, 9), (10, 11, 12, 13, 14))
@@ -146,7 +155,9 @@ def test_topic_clustering_on_agent_pairs_finds_the_agents_topics():
         cluster_topics(sequences, 32, 192, TopicParams())
 
 
-@pytest.mark.parametrize("bad", [{"fit": "median"}, {"seeding": "kmeans"}, {"theta3": 1.5}, {"theta4": 0.5}, {"min_window": 1}])
+@pytest.mark.parametrize(
+    "bad", [{"fit": "median"}, {"seeding": "kmeans"}, {"theta3": 1.5}, {"theta4": 0.5}, {"min_window": 1}]
+)
 def test_topic_params_are_validated_once(bad):
     from cuecard.compiler.params import TopicParams
 
@@ -158,7 +169,11 @@ def test_the_compiled_travel_agent_moves_its_topic_on_the_package_names():
     # rules/compiled/travel_agent.yaml is the README command's compile of the default corpus (test_readme)
     ruleset = load(os.path.join(ROOT, "rules", "compiled", "travel_agent.yaml"))
     words = {t.id: t.words for t in ruleset.topics}
-    for package, names in (("desert", {"sahara", "desert"}), ("london", {"london"}), ("antarctica", {"antarctica", "cruise"})):
+    for package, names in (
+        ("desert", {"sahara", "desert"}),
+        ("london", {"london"}),
+        ("antarctica", {"antarctica", "cruise"}),
+    ):
         assert package in words, f"no topic named {package!r}: {sorted(words)}"  # named by its most frequent word
         assert names <= set(words[package])
     session = Session(Interpreter(ruleset, scorers=[]))

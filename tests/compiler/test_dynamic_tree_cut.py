@@ -5,12 +5,11 @@ import json
 
 import numpy as np
 import pytest
+from dtc_data import tree_from
+from helpers import fixture
 from sklearn.metrics import adjusted_rand_score
 
 from cuecard.compiler.dynamic_tree_cut import core_size, cutree_hybrid, resolve_params
-
-from dtc_data import tree_from
-from helpers import fixture
 
 FIXTURES = ["travel_customer", "camera_agent"]
 
@@ -34,8 +33,10 @@ def test_agrees_with_r_on_the_default_parameters(case):
 
 def test_agrees_with_r_across_parameters(case):
     name, data, distances, linkage = case
-    scores = [adjusted_rand_score(np.array(ref), cutree_hybrid(linkage, distances, **cfg))
-              for cfg, ref in zip(data["configs"], data["r_labels"])]
+    scores = [
+        adjusted_rand_score(np.array(ref), cutree_hybrid(linkage, distances, **cfg))
+        for cfg, ref in zip(data["configs"], data["r_labels"])
+    ]
     assert min(scores) >= 0.8, scores
     assert np.mean(scores) >= 0.9, scores
 

@@ -2,12 +2,11 @@ import json
 import os
 
 import pytest
+from helpers import ROOT
 
 from cuecard.corpus.model import Interaction, Turn, strip_gold
 from cuecard.corpus.readers import CorpusReader, read_corpus, write_corpus
 from cuecard.runtime.errors import CorpusError
-
-from helpers import ROOT
 
 SAMPLE = os.path.join(ROOT, "examples", "travel_agent", "corpus.jsonl")
 GOOD = {"id": "a", "turns": [{"speaker": "customer", "text": "hi"}, {"speaker": "agent", "text": "hello"}]}
@@ -28,7 +27,11 @@ def write_lines(tmp_path, *records, name="c.jsonl"):
         ({"id": "x"}, "turns", "required"),
         ({"id": "x", "turns": [{"speaker": "robot", "text": "hi"}]}, "turns[0].speaker", "must be customer or agent"),
         ({"id": "x", "turns": [{"speaker": "agent", "text": 3}]}, "turns[0].text", "must be a string"),
-        ({"id": "x", "turns": [{"speaker": "agent"}, {"speaker": "agent", "gold": []}]}, "turns[1].gold", "must be an object"),
+        (
+            {"id": "x", "turns": [{"speaker": "agent"}, {"speaker": "agent", "gold": []}]},
+            "turns[1].gold",
+            "must be an object",
+        ),
         ({"id": "x", "turns": [], "extra": 1}, "extra", "unknown field"),
         ({"id": "x", "turns": [{"speaker": "agent", "pose": {"x": 1}}]}, "turns[0].pose", "plain values"),
     ],
@@ -90,7 +93,10 @@ def test_csv_missing_column(tmp_path):
 
 def test_csv_and_jsonl_of_the_same_corpus_load_the_same(tmp_path):
     interactions = list(read_corpus(SAMPLE))
-    extra = Interaction("spatial", (Turn("customer", None, "door", (("motion", "walk"), ("x", 1.5), ("tag", "007"))), Turn("agent", "hi")))
+    extra = Interaction(
+        "spatial",
+        (Turn("customer", None, "door", (("motion", "walk"), ("x", 1.5), ("tag", "007"))), Turn("agent", "hi")),
+    )
     interactions.append(extra)
     csv_path, jsonl_path = tmp_path / "c.csv", tmp_path / "c.jsonl"
     write_corpus(interactions, csv_path)

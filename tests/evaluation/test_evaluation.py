@@ -3,43 +3,52 @@
 import json
 
 import pytest
+from helpers import cuecard, fixture
 
-from cuecard.corpus.model import strip_gold
 from cuecard.compiler.params import CompileParams
+from cuecard.corpus.model import strip_gold
+from cuecard.corpus.readers import write_corpus
 from cuecard.evaluation.folds import interaction_folds
 from cuecard.evaluation.judge import SILENT, ActionInformation, Information, is_correct
 from cuecard.evaluation.offline import ERRORS, SUBSETS, evaluate, write_chart
-from cuecard.corpus.readers import write_corpus
 from cuecard.simulation.scenario import load_scenario
 from cuecard.simulation.simulator import Simulator
-
-from helpers import cuecard, fixture
 
 LONDON_PRICE = {"product": "london", "attribute": "price"}
 
 
-@pytest.mark.parametrize("needs, answer, right", [
-    (LONDON_PRICE, Information("answer", "london", "price"), True),
-    (LONDON_PRICE, Information("answer_with_memory", "london", "price"), True),  # memory is not judged here
-    (LONDON_PRICE, Information("answer", "desert", "price"), False),  # the right attribute of the wrong package
-    (LONDON_PRICE, Information("answer", "london", "duration"), False),
-    (LONDON_PRICE, Information("anything_else"), False),
-    (LONDON_PRICE, None, False),
-    ({"acts": ["greet"]}, Information("greet"), True),
-    ({"acts": ["greet"]}, Information("goodbye"), False),
-    ({"acts": ["anything_else", "yield"]}, None, True),  # saying nothing is a yield
-    ({"acts": ["anything_else", "yield"]}, SILENT, True),
-    ({"product": "london", "acts": ["introduce"]}, Information("introduce", "london"), True),
-    ({"product": "london", "acts": ["introduce"]}, Information("introduce", "antarctica"), False),
-])
+@pytest.mark.parametrize(
+    "needs, answer, right",
+    [
+        (LONDON_PRICE, Information("answer", "london", "price"), True),
+        (LONDON_PRICE, Information("answer_with_memory", "london", "price"), True),  # memory is not judged here
+        (LONDON_PRICE, Information("answer", "desert", "price"), False),  # the right attribute of the wrong package
+        (LONDON_PRICE, Information("answer", "london", "duration"), False),
+        (LONDON_PRICE, Information("anything_else"), False),
+        (LONDON_PRICE, None, False),
+        ({"acts": ["greet"]}, Information("greet"), True),
+        ({"acts": ["greet"]}, Information("goodbye"), False),
+        ({"acts": ["anything_else", "yield"]}, None, True),  # saying nothing is a yield
+        ({"acts": ["anything_else", "yield"]}, SILENT, True),
+        ({"product": "london", "acts": ["introduce"]}, Information("introduce", "london"), True),
+        ({"product": "london", "acts": ["introduce"]}, Information("introduce", "antarctica"), False),
+    ],
+)
 def test_judge_on_hand_made_cases(needs, answer, right):
     assert is_correct(needs, answer) is right
 
 
 def test_an_action_carries_the_majority_of_its_training_utterances():
     gold = lambda product: {"carries": {"act": "answer", "product": product, "attribute": "price"}}  # noqa: E731
-    info = ActionInformation.from_members([("it_costs", gold("london")), ("it_costs", gold("london")), ("it_costs", gold("desert")),
-                                           ("hello", {"carries": {"act": "greet"}}), ("noise", {})])
+    info = ActionInformation.from_members(
+        [
+            ("it_costs", gold("london")),
+            ("it_costs", gold("london")),
+            ("it_costs", gold("desert")),
+            ("hello", {"carries": {"act": "greet"}}),
+            ("noise", {}),
+        ]
+    )
     assert info.of("it_costs") == Information("answer", "london", "price")
     assert info.of("it_costs-at-desk") == info.of("it_costs")  # located actions carry what their speech does
     assert info.of("hello") == Information("greet")
@@ -100,8 +109,19 @@ def test_eval_cli_json_and_errors(tmp_path, trivial):
     path = tmp_path / "bikes.jsonl"
     write_corpus(interactions[:30], path)
     chart = tmp_path / "chart.png"
-    result = cuecard("eval", str(path), "--folds", "2", "--conditions", "nearest-neighbour,proposed", "--json", "--no-progress",
-                     "--chart", str(chart), timeout=300)
+    result = cuecard(
+        "eval",
+        str(path),
+        "--folds",
+        "2",
+        "--conditions",
+        "nearest-neighbour,proposed",
+        "--json",
+        "--no-progress",
+        "--chart",
+        str(chart),
+        timeout=300,
+    )
     assert result.returncode == 0, result.stderr
     report = json.loads(result.stdout)
     assert report["folds"] == 2 and set(report["counts"]) == {"nearest-neighbour", "proposed"}
@@ -135,7 +155,9 @@ def test_proposed_follows_the_recorded_agent(trivial):
     interpreter = chat.session.interpreter
     trigger, topic = next(iter(interpreter.agent_topic.items()))
     chat.reset()
-    chat.heard_agent(interpreter.ruleset.action(trigger).says, None)  # the recorded agent said the trigger's typical line
+    chat.heard_agent(
+        interpreter.ruleset.action(trigger).says, None
+    )  # the recorded agent said the trigger's typical line
     assert chat.session.state.topic == topic and chat.session.state.previous_agent_action == trigger
     chat.heard_agent("zzz qqq", None)  # like nothing the agent says: no change
     assert chat.session.state.topic == topic

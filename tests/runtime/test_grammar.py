@@ -13,17 +13,29 @@ def kinds(line):
     "line, conditions, effects",
     [
         ("IF customer hello THEN say hi", [("customer", "hello")], [("say", "hi")]),
-        ("IF customer how_much, topic london THEN say p", [("customer", "how_much"), ("topic", "london")], [("say", "p")]),
+        (
+            "IF customer how_much, topic london THEN say p",
+            [("customer", "how_much"), ("topic", "london")],
+            [("say", "p")],
+        ),
         ("IF customer a, topic none THEN say b", [("customer", "a"), ("topic", None)], [("say", "b")]),
         ("IF silence, at door THEN say welcome", [("silence", None), ("at", "door")], [("say", "welcome")]),
-        ("IF customer okay, after great_choice THEN say ring", [("customer", "okay"), ("after", "great_choice")], [("say", "ring")]),
+        (
+            "IF customer okay, after great_choice THEN say ring",
+            [("customer", "okay"), ("after", "great_choice")],
+            [("say", "ring")],
+        ),
         ("IF unknown THEN say sorry", [("unknown", None)], [("say", "sorry")]),
         ("IF otherwise THEN say how_can_i_help", [("otherwise", None)], [("say", "how_can_i_help")]),
         ("IF customer x THEN topic london", [("customer", "x")], [("topic", "london")]),
         ("IF customer x THEN say y, topic none", [("customer", "x")], [("say", "y"), ("topic", None)]),
         ("IF customer 2017 THEN say 3008", [("customer", "2017")], [("say", "3008")]),
         # ids may contain keywords as parts
-        ("IF customer at_home, topic say-so THEN say topical", [("customer", "at_home"), ("topic", "say-so")], [("say", "topical")]),
+        (
+            "IF customer at_home, topic say-so THEN say topical",
+            [("customer", "at_home"), ("topic", "say-so")],
+            [("say", "topical")],
+        ),
     ],
 )
 def test_parses(line, conditions, effects):

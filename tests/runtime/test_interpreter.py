@@ -1,11 +1,10 @@
 import pytest
+from helpers import TRAVEL
 
 from cuecard.runtime.errors import RuntimeStateError
 from cuecard.runtime.interpreter import Interpreter, Session, State, Turn
 from cuecard.runtime.loader import load, loads
 from cuecard.runtime.plugins import ConstantScorer
-
-from helpers import TRAVEL
 
 
 def run(interpreter, *lines):
@@ -137,7 +136,8 @@ def test_an_operators_override_moves_the_topic_like_a_chosen_action(travel_inter
 
 
 def test_an_override_undoes_the_topic_move_of_the_reply_it_replaces():
-    interp = Interpreter(loads("""
+    interp = Interpreter(
+        loads("""
 cuecard: 1
 name: override
 topics:
@@ -148,7 +148,9 @@ actions:
   hi_there: {role: agent, says: Hi there!}
 rules:
   - IF customer hello THEN say london_intro
-"""), scorers=[])
+"""),
+        scorers=[],
+    )
     session = Session(interp)
     assert session.say("hello").action == "london_intro" and session.state.topic == "london"
     session.agent_did("hi_there")  # what was said instead moves no topic: the London intro never happened

@@ -2,11 +2,10 @@ import glob
 import os
 
 import pytest
+from helpers import ROOT, expected_findings, fixture
 
 from cuecard.runtime.lint import lint_file, lint_paths, select_codes
 from cuecard.runtime.lint_codes import CODES
-
-from helpers import ROOT, expected_findings, fixture
 
 LINT_FIXTURES = sorted(glob.glob(fixture("lint", "CC*.yaml")))
 
@@ -25,7 +24,9 @@ def test_every_code_beyond_the_loader_has_a_fixture():
     assert set(CODES) <= covered | broken_codes
 
 
-@pytest.mark.parametrize("path", [fixture("lint", "good.yaml"), os.path.join(ROOT, "rules", "travel_agent.yaml")], ids=os.path.basename)
+@pytest.mark.parametrize(
+    "path", [fixture("lint", "good.yaml"), os.path.join(ROOT, "rules", "travel_agent.yaml")], ids=os.path.basename
+)
 def test_silent_on_good_files(path):
     assert lint_file(path) == []
 
@@ -38,8 +39,10 @@ def test_loader_errors_are_lint_findings():
 
 def test_noqa_suppresses_a_finding(tmp_path):
     text = open(fixture("lint", "CC202.yaml"), encoding="utf-8").read()
-    marked = text.replace("  - IF customer hello THEN say hi_there\n  - IF customer hello THEN say hi_there",
-                          "  - IF customer hello THEN say hi_there\n  - IF customer hello THEN say hi_there  # cuecard: noqa: CC202")
+    marked = text.replace(
+        "  - IF customer hello THEN say hi_there\n  - IF customer hello THEN say hi_there",
+        "  - IF customer hello THEN say hi_there\n  - IF customer hello THEN say hi_there  # cuecard: noqa: CC202",
+    )
     assert marked != text
     path = tmp_path / "x.yaml"
     path.write_text(marked)
@@ -74,6 +77,9 @@ def test_every_code_is_documented():
 def test_a_topic_entered_by_its_words_is_entered(tmp_path):
     text = open(fixture("lint", "CC303.yaml"), encoding="utf-8").read()
     path = tmp_path / "words.yaml"
-    path.write_text(text.replace("rome: {description: never entered}", "rome: {description: entered by its words, words: [rome]}"), encoding="utf-8")
+    path.write_text(
+        text.replace("rome: {description: never entered}", "rome: {description: entered by its words, words: [rome]}"),
+        encoding="utf-8",
+    )
     assert "words: [rome]" in path.read_text(encoding="utf-8")
     assert "CC303" not in {d.code for d in lint_file(str(path))}

@@ -2,11 +2,10 @@ import glob
 import os
 
 import pytest
+from helpers import TRAVEL, expected_findings, fixture
 
 from cuecard.runtime.errors import RuleSetError
 from cuecard.runtime.loader import check_file, load, loads
-
-from helpers import TRAVEL, expected_findings, fixture
 
 BROKEN = sorted(glob.glob(fixture("broken", "*.yaml")))
 
@@ -83,5 +82,8 @@ def test_travel_agent_loads():
 
 
 def test_yes_and_no_stay_ids():
-    rs = loads("cuecard: 1\nname: n\nactions:\n  no: {role: customer, says: 'no'}\n  yes: {role: agent, says: 'yes'}\nrules:\n  - IF customer no THEN say yes\n")
+    rs = loads(
+        "cuecard: 1\nname: n\nactions:\n  no: {role: customer, says: 'no'}\n  yes: "
+        "{role: agent, says: 'yes'}\nrules:\n  - IF customer no THEN say yes\n"
+    )
     assert [a.id for a in rs.actions] == ["no", "yes"]

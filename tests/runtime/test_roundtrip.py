@@ -2,14 +2,17 @@ import glob
 import os
 
 import pytest
+from helpers import ROOT, fixture
 
 from cuecard.runtime.loader import load, loads
 from cuecard.runtime.writer import dump, format_source
 
-from helpers import ROOT, fixture
-
-SHIPPED = sorted(p for p in glob.glob(os.path.join(ROOT, "rules", "*.yaml")) + glob.glob(os.path.join(ROOT, "rules", "compiled", "*.yaml"))
-                 if not p.endswith(".tests.yaml"))
+SHIPPED = sorted(
+    p
+    for p in glob.glob(os.path.join(ROOT, "rules", "*.yaml"))
+    + glob.glob(os.path.join(ROOT, "rules", "compiled", "*.yaml"))
+    if not p.endswith(".tests.yaml")
+)
 CANONICAL = sorted(glob.glob(fixture("canonical", "*.yaml")))
 
 
@@ -47,7 +50,12 @@ def test_format_source_keeps_comments_and_layout():
     assert "  - IF customer hello THEN say hi_how_can_i_help   # the greeting" in fixed
     assert '  - "IF customer okay THEN say anything_else"' in fixed
     # everything else, comments included, is untouched
-    assert fixed.replace("   # the greeting", "").replace('"IF customer okay THEN say anything_else"', "IF customer okay THEN say anything_else") == original
+    assert (
+        fixed.replace("   # the greeting", "").replace(
+            '"IF customer okay THEN say anything_else"', "IF customer okay THEN say anything_else"
+        )
+        == original
+    )
     assert format_source(fixed) == fixed
 
 

@@ -3,10 +3,9 @@ import os
 
 import jsonschema
 import yaml
+from helpers import ROOT, fixture
 
 from cuecard.runtime.schema import ruleset_schema
-
-from helpers import ROOT, fixture
 
 
 def test_shipped_rule_sets_validate_against_the_shipped_schema():

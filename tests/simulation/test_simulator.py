@@ -3,14 +3,13 @@ import os
 import re
 
 import pytest
+from helpers import fixture
 
-from cuecard.corpus.stats import corpus_stats
 from cuecard.corpus.model import interaction_to_record
+from cuecard.corpus.stats import corpus_stats
+from cuecard.runtime.errors import ScenarioError
 from cuecard.simulation.scenario import load_scenario
 from cuecard.simulation.simulator import Simulator, simulate
-from cuecard.runtime.errors import ScenarioError
-
-from helpers import fixture
 
 
 @pytest.fixture(scope="module")
@@ -44,7 +43,13 @@ def test_no_noise_means_no_errors(travel):
 def test_ambiguous_turns_do_not_reveal_their_topic(travel):
     """Every ambiguous customer turn has a true topic that its words alone do not name."""
     names = {p.id: p.names for p in travel.products}
-    name_words = {w for ns in names.values() for n in ns for w in n.split() if w not in {"the", "trip", "to", "package", "city", "break", "in", "boat"}}
+    name_words = {
+        w
+        for ns in names.values()
+        for n in ns
+        for w in n.split()
+        if w not in {"the", "trip", "to", "package", "city", "break", "in", "boat"}
+    }
     ambiguous = 0
     for interaction in simulate(travel, travel.interactions, seed=0):
         for turn in interaction.turns:
@@ -96,7 +101,7 @@ def test_camera_shop_rules_of_chapter_2():
                 assert key not in introduced  # features are not re-introduced
                 introduced.add(key)
                 assert not browsing  # a browsing customer is not approached
-            if turn.speaker == "customer" and not gold["intent"] in ("examine", "just_browsing", "leave"):
+            if turn.speaker == "customer" and gold["intent"] not in ("examine", "just_browsing", "leave"):
                 browsing = False
             assert turn.location in {"door", "counter", "middle", "nikon", "sony", "canon"}
 
@@ -112,7 +117,9 @@ def test_third_scenario_needs_no_code():
 
 def test_scenario_errors_have_positions(tmp_path):
     text = open(fixture("scenarios", "bike_rental.yaml"), encoding="utf-8").read()
-    bad = text.replace('ask: ["is {it} electric"]', 'ask: ["is {thing} electric"]').replace("prefers: [price]", "prefers: [colour]")
+    bad = text.replace('ask: ["is {it} electric"]', 'ask: ["is {thing} electric"]').replace(
+        "prefers: [price]", "prefers: [colour]"
+    )
     path = tmp_path / "bad.yaml"
     path.write_text(bad)
     with pytest.raises(ScenarioError) as info:
@@ -130,9 +137,9 @@ def test_unknown_scenario_name_lists_bundled_ones():
 @pytest.mark.parametrize("name", ["travel_agent", "camera_shop"])
 def test_bundled_samples_are_what_the_simulator_makes(tmp_path, name):
     """The README says the samples are `cuecard simulate NAME -n 50 --seed 1`."""
-    from cuecard.corpus.readers import write_corpus
-
     from helpers import ROOT
+
+    from cuecard.corpus.readers import write_corpus
 
     out = tmp_path / "sample.jsonl"
     write_corpus(simulate(load_scenario(name.replace("_", "-")), 50, seed=1), out)
