@@ -173,3 +173,19 @@ def test_compile_help_shows_the_real_defaults():
     assert f"best Fit over second best (default {defaults.topics.theta4:g})" in text
     assert f"(default {defaults.topics.pairs};" in text
     assert f"minimum cluster size (default {defaults.speech.min_cluster_size})" in text
+
+
+def test_compile_with_a_bad_parameter_is_a_clean_error(tmp_path):
+    sample = os.path.join(ROOT, "examples", "travel_agent", "corpus.jsonl")
+    result = cuecard("compile", sample, "-o", str(tmp_path / "r.yaml"), "--theta3", "1.5")
+    assert result.returncode == 1 and "Traceback" not in result.stderr
+    assert (
+        result.stderr.startswith("Error: theta3 must be a Fit between 0 and 1") and not (tmp_path / "r.yaml").exists()
+    )
+
+
+def test_compile_profiles_memory_when_asked(tmp_path):
+    sample = os.path.join(ROOT, "examples", "travel_agent", "corpus.jsonl")
+    result = cuecard("compile", sample, "-o", str(tmp_path / "r.yaml"), "--profile-memory", "--dry-run")
+    assert result.returncode == 0, result.stderr
+    assert " MiB " in result.stderr and "actions (customer)" in result.stderr
