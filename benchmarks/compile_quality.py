@@ -1,21 +1,26 @@
-"""Compile quality on the travel-agent default corpus, measured with gold, beside the thesis.
+"""Compile quality, measured with the simulator's gold, per seed and as mean and spread, beside the thesis.
 
-Only this script reads gold (the compiler never does).  Figures:
+Only this script (and the evaluation) reads gold; the compiler never does.
+For each seed it simulates the scenario, compiles the corpus with the
+defaults (or the parameters given), and measures:
 
-- topics found (thesis 5: three packages, opening, closing), each named by the
-  majority gold topic of its member actions' utterances;
-- share of clustered actions in the right topic (thesis 90%) and of all
-  actions in the right topic or rightly left out (75%); an action's gold
-  topic is the majority gold topic of its utterances, or 'other' when no
-  topic has 60% of them (ambiguous actions, which belong in no topic);
-- share of utterances clustered (thesis 82%);
-- utterance-to-action matching accuracy, 10-fold cross-validation of the
-  nearest-centroid matcher on the clustered customer utterances (thesis 91%);
-- topic-state accuracy: the runtime's estimator replayed over the corpus
-  against the gold topic of each customer turn (thesis 70.3%);
-- whether one ambiguous question is answered differently per topic (Table 4.5).
+- topics: how many the rule set has, and which gold topic each stands for
+  (the majority gold topic of its member actions' utterances; thesis: five,
+  three packages, opening, closing);
+- the probe share: the scenario's probe dialogues (``cuecard simulate
+  --probes``: an ambiguous question after a product was introduced, or after a
+  switch from another product) answered with the right product's value and
+  no other's, single and switch dialogues apart;
+- topic-state accuracy: the rule set's estimator replayed over the corpus
+  against each customer turn's gold topic (thesis 70.3%);
+- matching accuracy: 10-fold cross-validation of the nearest-centroid matcher
+  on the clustered customer utterances (thesis 91%);
+- clustered actions in the right topic (thesis 90%), utterances clustered (82%);
+- the nonsense share of the file's example utterances (gold ``asr: nonsense``);
+- actions (customer, agent), rules, examples per action.
 
-    python benchmarks/compile_quality.py [--n 192] [--seed 0]
+    python benchmarks/compile_quality.py --seeds 0-4
+    python benchmarks/compile_quality.py --seeds 0,3 --theta2 0.06 --scenario camera-shop --n 2000
 """
 
 from __future__ import annotations
@@ -23,31 +28,40 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import statistics
 import sys
+import time
 from collections import Counter, defaultdict
 
 import numpy as np
 
-from cuecard.compiler.params import CompileParams
+from cuecard.compiler.params import params_from_options
 from cuecard.compiler.pipeline import compile_corpus
 from cuecard.compiler.replay import EstimatorTracker, replay
 from cuecard.compiler.state import speech_id
 from cuecard.corpus.turn_taking import normalise_turns
+from cuecard.runtime.conversation_tests import load_tests_text, run_tests
 from cuecard.runtime.interpreter import Interpreter
 from cuecard.runtime.matcher import NearestCentroidMatcher
 from cuecard.runtime.model import ROLES
 from cuecard.runtime.vectorizer import UtteranceVectorizer
+from cuecard.simulation.probes import probes_text
 from cuecard.simulation.scenario import load_scenario
 from cuecard.simulation.simulator import simulate
 
-THESIS = {
-    "topics": 5,
-    "clustered_in_right_topic": 0.90,
-    "all_right": 0.75,
-    "utterances_clustered": 0.82,
-    "matching_accuracy": 0.91,
-    "topic_state_accuracy": 0.703,
-}
+THESIS = {"topics": 5, "in_right_topic": 0.90, "clustered": 0.82, "matching": 0.91, "topic_state": 0.703}
+PARAMETERS = (
+    "min_cluster_size",
+    "deep_split",
+    "theta1",
+    "theta2",
+    "theta3",
+    "theta4",
+    "theta5",
+    "theta5_customer",
+    "pairs",
+    "max_examples",
+)
 
 
 def majority(counter: Counter, share: float = 0.6) -> str:
@@ -57,168 +71,165 @@ def majority(counter: Counter, share: float = 0.6) -> str:
     return label if n / sum(counter.values()) >= share else "other"
 
 
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--n", type=int, default=192)
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--min-cluster-size", type=int, default=CompileParams().speech.min_cluster_size)
-    parser.add_argument("--deep-split", type=int, default=CompileParams().speech.deep_split)
-    parser.add_argument("--theta2", type=float, help="per interaction")
-    parser.add_argument("--max-window", type=int)
-    parser.add_argument("--fit", choices=("sum", "mean", "lift", "cosine"))
-    parser.add_argument("--theta4", type=float)
-    parser.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "results", "compile_quality.json"))
-    args = parser.parse_args(argv)
-    gold_corpus = list(simulate(load_scenario("travel-agent"), args.n, seed=args.seed))
-    from dataclasses import replace
+def seeds_of(text: str) -> list[int]:
+    """'0-4' or '0,2,5' -> seeds."""
+    out = []
+    for part in text.split(","):
+        low, _, high = part.partition("-")
+        out.extend(range(int(low), int(high or low) + 1))
+    return out
 
-    params = CompileParams()
-    topic_changes = {
-        k: v
-        for k, v in (
-            ("theta2", args.theta2),
-            ("max_window", args.max_window),
-            ("fit", args.fit),
-            ("theta4", args.theta4),
-        )
-        if v is not None
-    }
-    params = replace(
-        params,
-        speech=replace(params.speech, min_cluster_size=args.min_cluster_size, deep_split=args.deep_split),
-        topics=replace(params.topics, **topic_changes),
-    )
-    ruleset, report = compile_corpus(gold_corpus, params, name="travel-agent")
 
+def measure(scenario_name: str, n: int, seed: int, params) -> dict:
+    scenario = load_scenario(scenario_name)
+    corpus = list(simulate(scenario, n, seed=seed))
+    start = time.perf_counter()
+    ruleset, report = compile_corpus(corpus, params, name=scenario_name)
+    seconds = time.perf_counter() - start
     made = report.state  # what the compiler's stages made (they never saw the gold)
-    utterances, actions, sequences = made.utterances, made.actions, made.sequences
-    found = [(t.id, list(t.actions)) for t in made.draft.topics]  # as found, named as in the rule set, before trimming
-    normal = [normalise_turns(i) for i in gold_corpus]  # gold stays on the turns; the order matches the compiler's
-    gold_of = defaultdict(Counter)
+    normal = [normalise_turns(i) for i in corpus]  # gold stays on the turns; the order matches the compiler's
+    gold = lambda u: normal[u.interaction].turns[u.turn].gold  # noqa: E731
+
+    topic_of_action, asr_of_text = defaultdict(Counter), defaultdict(Counter)
     clustered = total = 0
     for role in ROLES:
-        for u, label in zip(utterances[role], actions[role].labels):
+        for u, label in zip(made.utterances[role], made.actions[role].labels):
             total += 1
+            asr_of_text[u.text][gold(u).get("asr")] += 1
             if label >= 0:
                 clustered += 1
-                gold_of[actions[role].ids[label]][normal[u.interaction].turns[u.turn].gold["topic"]] += 1
-    action_gold = {aid: majority(c) for aid, c in gold_of.items()}
+                topic_of_action[made.actions[role].ids[label]][gold(u)["topic"]] += 1
+    action_gold = {aid: majority(c) for aid, c in topic_of_action.items()}
+    topic_gold = {
+        t.id: majority(sum((topic_of_action[speech_id(a)] for a in t.actions), Counter()), share=0.0)
+        for t in ruleset.topics
+    }
+    members = {speech_id(a): t.id for t in ruleset.topics for a in t.actions}
+    in_topic = [a for a in action_gold if a in members]
+    right_in = sum(action_gold[a] == topic_gold[members[a]] for a in in_topic)
 
-    # topics: as found by the topic stage (before the rule set keeps those with triggers)
-    topic_gold = {}
-    in_topic = {}
-    for tid, members in found:
-        base = [speech_id(m) for m in members]
-        topic_gold[tid] = majority(sum((gold_of[b] for b in base), Counter()), share=0.0)
-        for b in base:
-            in_topic[b] = tid
-    named = sorted(action_gold)
-    right_in = sum(action_gold[a] == topic_gold[in_topic[a]] for a in named if a in in_topic)
-    n_in = sum(a in in_topic for a in named)
-    all_right = sum(
-        (a in in_topic and action_gold[a] == topic_gold[in_topic[a]])
-        or (a not in in_topic and action_gold[a] == "other")
-        for a in named
-    )
-
-    # matching accuracy: 10-fold CV over clustered customer utterances
     rows = [
-        (u.text, actions["customer"].ids[label])
-        for u, label in zip(utterances["customer"], actions["customer"].labels)
+        (u.text, made.actions["customer"].ids[label])
+        for u, label in zip(made.utterances["customer"], made.actions["customer"].labels)
         if label >= 0
     ]
-    rng = np.random.default_rng(0)
-    folds = rng.permutation(len(rows)) % 10
-    correct = 0
+    folds = np.random.default_rng(0).permutation(len(rows)) % 10
+    matched = 0
     for f in range(10):
         train = [rows[j] for j in np.flatnonzero(folds != f)]
-        test = [rows[j] for j in np.flatnonzero(folds == f)]
         vectorizer = UtteranceVectorizer()
         matcher = NearestCentroidMatcher(prune=0.2).fit_vectors(
             vectorizer.fit_transform([t for t, _ in train]), [a for _, a in train]
         )
-        correct += sum(
-            matcher.match(*vectorizer.vector(t), k=1)[0][0] == a for t, a in test if len(vectorizer.vector(t)[0])
-        )
-    matching = correct / len(rows)
+        for j in np.flatnonzero(folds == f):
+            text, action = rows[j]
+            if len(vectorizer.vector(text)[0]):
+                matched += matcher.match(*vectorizer.vector(text), k=1)[0][0] == action
 
-    # topic-state accuracy of the compiled rule set's estimator, replayed over the corpus
-    # (the agent action the corpus shows moves the state after each reply, as at run time)
-    mapping = {t.id: topic_gold.get(t.id, "other") for t in ruleset.topics}
-    hits = n_turns = 0
-    confusion = Counter()
-    position = {seq.interaction: i for i, seq in enumerate(sequences)}
-    for seq, exchange, topic in replay(sequences, EstimatorTracker(Interpreter(ruleset, scorers=[]))):
+    interpreter = Interpreter(ruleset, scorers=[])
+    hits = turns = 0
+    position = {seq.interaction: i for i, seq in enumerate(made.sequences)}
+    for seq, exchange, topic in replay(made.sequences, EstimatorTracker(interpreter)):
         if exchange.text:
-            n_turns += 1
-            truth = normal[position[seq.interaction]].turns[2 * exchange.turn].gold["topic"]
-            hits += mapping.get(topic, "none") == truth
-            confusion[(truth, mapping.get(topic, "none"))] += 1
-    topic_state = hits / n_turns if n_turns else 0.0
+            turns += 1
+            hits += (
+                topic_gold.get(topic, "none")
+                == normal[position[seq.interaction]].turns[2 * exchange.turn].gold["topic"]
+            )
 
-    # Table 4.5: ambiguous customer actions answered per topic.  An action is ambiguous when most of its
-    # utterances are (gold); an answer is right for a topic when most of its utterances carry that topic's product.
-    ambiguous_share = defaultdict(Counter)
-    carries = defaultdict(Counter)
-    for role in ROLES:
-        for u, label in zip(utterances[role], actions[role].labels):
-            if label >= 0:
-                g = normal[u.interaction].turns[u.turn].gold
-                aid = actions[role].ids[label]
-                if role == "customer":
-                    ambiguous_share[aid][bool(g.get("ambiguous"))] += 1
-                else:
-                    carries[aid][(g.get("carries") or {}).get("product") or g["topic"]] += 1
-    ambiguous_actions = {a for a, c in ambiguous_share.items() if c[True] > c[False]}
-    table45 = defaultdict(dict)
-    for rule in ruleset.rules:
-        who, topic_cond = rule.condition("customer"), rule.condition("topic")
-        if who is not None and who.value in ambiguous_actions:
-            table45[who.value][topic_cond.value if topic_cond else None] = rule.says
-    per_topic = {a: t for a, t in table45.items() if len({s for s in t.values()}) > 1 and len(t) > 1}
-    right_rules = total_rules = 0
-    for by_topic in per_topic.values():
-        for topic, says in by_topic.items():
-            if topic is not None:
-                total_rules += 1
-                right_rules += majority(carries[speech_id(says)], share=0.0) == topic_gold.get(topic)
-    table45_text = []
-    for a in sorted(per_topic, key=lambda a: -actions["customer"].sizes[actions["customer"].ids.index(a)])[:3]:
-        table45_text.append(
-            f"  {a}: "
-            + "; ".join(f"{topic_gold.get(t, 'any') if t else 'any'} -> {s}" for t, s in per_topic[a].items())
-        )
+    probes = load_tests_text(probes_text(scenario), f"{scenario_name} probes")
+    failed = {f.dialogue.name for f in run_tests(interpreter, probes).failures}
+    probe = {}
+    for kind in ("single", "switch"):
+        names = [d.name for d in probes if d.name.startswith(kind)]
+        probe[kind] = (sum(name not in failed for name in names), len(names))
 
-    rows_out = [
-        ("topics found", len(found), THESIS["topics"]),
-        ("topics kept in the rule set (with triggers)", len(ruleset.topics), "-"),
-        ("clustered actions in the right topic", f"{right_in / max(n_in, 1):.0%} ({right_in}/{n_in})", "90%"),
-        ("all actions right (in topic or left out)", f"{all_right / len(named):.0%} ({all_right}/{len(named)})", "75%"),
-        ("utterances clustered", f"{clustered / total:.0%}", "82%"),
-        ("matching accuracy, 10-fold CV", f"{matching:.0%}", "91%"),
-        ("topic-state accuracy (customer turns)", f"{topic_state:.0%}", "70.3%"),
-        ("ambiguous actions answered per topic (Table 4.5)", f"{len(per_topic)}/{len(ambiguous_actions)}", "-"),
-        ("  their topic rules giving that topic's answer", f"{right_rules}/{total_rules}", "-"),
-    ]
-    print(f"travel-agent, {args.n} interactions, seed {args.seed}\n")
-    print(f"{'':46} {'cuecard':>14} {'thesis':>8}")
-    for name, ours, theirs in rows_out:
-        print(f"{name:46} {ours!s:>14} {theirs!s:>8}")
-    print("\nTable 4.5, most frequent ambiguous actions with per-topic rules (gold topic -> answer):")
-    print("\n".join(table45_text) or "  none")
-    print(
-        "\ntopic state (gold -> estimated), most frequent:",
-        ", ".join(f"{g}->{e} {n}" for (g, e), n in confusion.most_common(12)),
+    examples = [t for a in ruleset.actions for t in a.examples]
+    nonsense = sum(
+        asr_of_text[t]["nonsense"] > 0 and asr_of_text[t]["nonsense"] >= sum(asr_of_text[t].values()) / 2
+        for t in examples
     )
-    print("\ntopics:", ", ".join(f"{tid} -> {topic_gold[tid]} ({len(m)} actions)" for tid, m in found))
+    return {
+        "seed": seed,
+        "seconds": round(seconds, 1),
+        "topics": [f"{t.id}={topic_gold[t.id]}" for t in ruleset.topics],
+        "n_topics": len(ruleset.topics),
+        "probe_single": probe["single"][0] / max(probe["single"][1], 1),
+        "probe_switch": probe["switch"][0] / max(probe["switch"][1], 1),
+        "probe_counts": probe,
+        "topic_state": hits / max(turns, 1),
+        "matching": matched / max(len(rows), 1),
+        "in_right_topic": right_in / max(len(in_topic), 1),
+        "clustered": clustered / max(total, 1),
+        "nonsense_examples": nonsense / max(len(examples), 1),
+        "customer_actions": len(ruleset.actions_of("customer")),
+        "agent_actions": len(ruleset.actions_of("agent")),
+        "rules": len(ruleset.rules),
+        "examples_per_action": len(examples) / max(len(ruleset.actions), 1),
+        "failed_probes": sorted(failed),
+    }
+
+
+ROWS = [  # (key, label, format, thesis)
+    ("n_topics", "topics", "{:.0f}", "5"),
+    ("probe_single", "probe, single", "{:.0%}", "-"),
+    ("probe_switch", "probe, switch", "{:.0%}", "-"),
+    ("topic_state", "topic-state accuracy", "{:.0%}", "70.3%"),
+    ("matching", "matching accuracy (10-fold)", "{:.0%}", "91%"),
+    ("in_right_topic", "topic members in the right topic", "{:.0%}", "90%"),
+    ("clustered", "utterances clustered", "{:.0%}", "82%"),
+    ("nonsense_examples", "nonsense among examples", "{:.1%}", "-"),
+    ("customer_actions", "customer actions", "{:.0f}", "-"),
+    ("agent_actions", "agent actions", "{:.0f}", "-"),
+    ("rules", "rules", "{:.0f}", "-"),
+    ("examples_per_action", "examples per action", "{:.1f}", "-"),
+]
+
+
+def table(results: list[dict]) -> str:
+    head = (
+        f"{'':34}" + "".join(f"{'seed ' + str(r['seed']):>10}" for r in results) + f"{'mean':>10}{'sd':>8}{'thesis':>8}"
+    )
+    lines = [head]
+    for key, label, fmt, thesis in ROWS:
+        values = [r[key] for r in results]
+        spread = statistics.pstdev(values) if len(values) > 1 else 0.0
+        lines.append(
+            f"{label:34}"
+            + "".join(f"{fmt.format(v):>10}" for v in values)
+            + f"{fmt.format(statistics.mean(values)):>10}{fmt.format(spread):>8}{thesis:>8}"
+        )
+    lines.append("")
+    for r in results:
+        lines.append(f"seed {r['seed']} topics: {', '.join(r['topics'])}")
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", default="0-4", help="seeds to simulate: 0-4 or 0,3 (default 0-4)")
+    parser.add_argument("--scenario", default="travel-agent")
+    parser.add_argument("--n", type=int, default=192, help="interactions per corpus (default 192)")
+    for name in PARAMETERS:
+        parser.add_argument("--" + name.replace("_", "-"), type=str if name == "pairs" else float)
+    parser.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "results", "compile_quality.json"))
+    args = parser.parse_args(argv)
+    options = {name: getattr(args, name) for name in PARAMETERS}
+    for name in ("min_cluster_size", "deep_split", "max_examples"):
+        options[name] = int(options[name]) if options[name] is not None else None
+    params = params_from_options(**options)
+    results = []
+    for seed in seeds_of(args.seeds):
+        print(f"seed {seed} ...", file=sys.stderr, flush=True)
+        results.append(measure(args.scenario, args.n, seed, params))
+    print(f"{args.scenario}, {args.n} interactions per seed\n")
+    print(table(results))
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     with open(args.out, "w", encoding="utf-8") as fh:
         json.dump(
-            {"rows": rows_out, "topics": {tid: topic_gold[tid] for tid, _ in found}, "counts": report.counts},
-            fh,
-            indent=2,
-            default=str,
+            {"scenario": args.scenario, "n": args.n, "params": params.as_dict(), "results": results}, fh, indent=2
         )
+    print(f"\nresults written to {args.out}")
     return 0
 
 

@@ -131,6 +131,12 @@ def _add_simulate(sub):
     )
     p.add_argument("-o", "--output", required=True, help="corpus file to write (.jsonl or .csv)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument(
+        "--probes",
+        action="store_true",
+        help="write the scenario's probe dialogues instead, a conversation-test file for `cuecard test RULES FILE`: "
+        "ambiguous questions about each product, judged by what the reply says",
+    )
     p.set_defaults(func=cmd_simulate)
 
 
@@ -353,6 +359,13 @@ def cmd_compile(args) -> int:
 
 def cmd_simulate(args) -> int:
     from cuecard.simulation.simulate_file import simulate_file
+
+    if args.probes:
+        from cuecard.simulation.probes import write_probes
+
+        count = write_probes(args.scenario, args.output)
+        _stderr(f"wrote {count} probe dialogues of {args.scenario} to {args.output}")
+        return 0
 
     bar = None
 

@@ -1,4 +1,4 @@
-"""Conversation tests: dialogues with the agent action expected after each turn.
+"""Conversation tests: dialogues with what the agent is expected to do after each turn.
 
 A test file (``RULES.tests.yaml`` beside the rule set by default)::
 
@@ -10,7 +10,11 @@ A test file (``RULES.tests.yaml`` beside the rule set by default)::
           - {customer: how much is it, expect: london_price}
           - {silence: true, at: door, expect: welcome_come_in}
 
-``expect`` is an agent action id (``null``: the agent must not reply);
+``expect`` is an agent action id (``null``: the agent must not reply), or
+what the reply must say whatever action says it, compared by words:
+``{says: fourteen nights, not: [five nights, ten days]}`` (the form probes
+use, so that one test file serves every rule set of a domain; see
+:mod:`cuecard.simulation.probes`).  A turn without ``expect`` is not checked.
 ``topic`` (optional) is the topic the state must be in after the turn
 (``none`` for no topic).  Every dialogue starts a fresh session.
 """
@@ -24,6 +28,7 @@ from .errors import ConversationTestError, CuecardError, Diagnostic, Span
 from .explain import explain
 from .interpreter import Interpreter, Session, Trace, Turn
 from .loader import suggest
+from .text import normalised
 from .yamlsource import MAX_BYTES, decode, read_yaml
 
 TURN_FIELDS = {"customer", "silence", "at", "expect", "topic"}
@@ -32,10 +37,25 @@ TURN_FIELDS = {"customer", "silence", "at", "expect", "topic"}
 @dataclass(frozen=True)
 class ExpectedTurn:
     turn: Turn
-    expect: str | None
+    expect: str | None  # the agent action expected (None: no reply), when check_action
     topic: str | None  # None: not checked
     check_topic: bool
     span: Span
+    check_action: bool = True
+    says: str | None = None  # the reply must say this (compared by words) ...
+    says_not: tuple[str, ...] = ()  # ... and none of these
+
+    def met_by(self, action: str | None, said: str | None, topic: str | None) -> bool:
+        """Does a reply (its action, what it said) and the topic after it meet this turn's expectations?"""
+        if self.check_action and action != self.expect:
+            return False
+        if self.check_topic and topic != self.topic:
+            return False
+        if self.says is not None:
+            words = f" {normalised(said or '')} "
+            if f" {normalised(self.says)} " not in words or any(f" {normalised(n)} " in words for n in self.says_not):
+                return False
+        return True
 
 
 @dataclass(frozen=True)
@@ -58,8 +78,12 @@ class TestFailure:
     def summary(self) -> str:
         exp = self.expected_turn
         parts = []
-        if exp.expect != self.got_action:
+        if exp.check_action and exp.expect != self.got_action:
             parts.append(f"expected {exp.expect or 'no reply'}, got {self.got_action or 'no reply'}")
+        if exp.says is not None and not exp.met_by(self.got_action, self.trace.says, self.got_topic):
+            unless = f" and not {' or '.join(repr(n) for n in exp.says_not)}" if exp.says_not else ""
+            got = f"{self.got_action}: {self.trace.says!r}" if self.got_action else "no reply"
+            parts.append(f"expected a reply saying {exp.says!r}{unless}, got {got}")
         if exp.check_topic and exp.topic != self.got_topic:
             parts.append(f"expected topic {exp.topic or 'none'}, got {self.got_topic or 'none'}")
         return f"{exp.span}: dialogue {self.dialogue.name!r} turn {self.turn_number}: " + "; ".join(parts)
@@ -109,6 +133,11 @@ def load_tests_with_source(path: str) -> tuple[list[Dialogue], str]:
     text, diags = decode(path, raw)
     if text is None:
         raise ConversationTestError(diags)
+    return load_tests_text(text, path), text
+
+
+def load_tests_text(text: str, path: str = "<string>") -> list[Dialogue]:
+    """The dialogues of a conversation-test file's text (``path`` names it in errors)."""
     doc = read_yaml(path, text)
     errors = list(doc.diagnostics)
     dialogues = []
@@ -130,7 +159,7 @@ def load_tests_with_source(path: str) -> tuple[list[Dialogue], str]:
                 dialogues.append(dialogue)
     if errors:
         raise ConversationTestError(errors, text)
-    return dialogues, text
+    return dialogues
 
 
 def _dialogue(doc, i, entry, errors) -> Dialogue | None:
@@ -162,19 +191,41 @@ def _dialogue(doc, i, entry, errors) -> Dialogue | None:
                 Diagnostic(span, "CC102", f"turn {j + 1} of {name!r} needs either 'customer: TEXT' or 'silence: true'")
             )
             continue
-        if "expect" not in t:
+        expect = t.get("expect")
+        says, says_not = None, ()
+        if isinstance(expect, dict):
+            says, says_not = expect.get("says"), expect.get("not") or ()
+            if (
+                set(expect) - {"says", "not"}
+                or not isinstance(says, str)
+                or not isinstance(says_not, list)
+                or not all(isinstance(n, str) for n in says_not)
+            ):
+                errors.append(
+                    Diagnostic(
+                        doc.span(tpath + ("expect",)),
+                        "CC102",
+                        f"turn {j + 1} of {name!r}: 'expect' is an agent action id, null (no reply) or "
+                        "{says: TEXT, not: [TEXT, ...]}",
+                    )
+                )
+                continue
+        elif expect is not None and not isinstance(expect, str):
             errors.append(
-                Diagnostic(span, "CC102", f"turn {j + 1} of {name!r} needs 'expect: AGENT_ACTION' (null for no reply)")
+                Diagnostic(doc.span(tpath + ("expect",)), "CC102", f"turn {j + 1} of {name!r}: 'expect' must be an id")
             )
             continue
         topic = t.get("topic")
         turns.append(
             ExpectedTurn(
                 turn=Turn(None if silent else text, t.get("at")),
-                expect=t["expect"],
+                expect=expect if isinstance(expect, str) else None,
                 topic=None if topic in (None, "none") else str(topic),
                 check_topic="topic" in t,
                 span=span,
+                check_action="expect" in t and not isinstance(expect, dict),
+                says=says,
+                says_not=tuple(says_not),
             )
         )
     return Dialogue(name, tuple(turns), doc.span(path))
@@ -190,7 +241,7 @@ def run_tests(interpreter: Interpreter, dialogues) -> TestReport:
             n_turns += 1
             decision = session.turn(expected.turn)
             topic = session.state.topic
-            if decision.action != expected.expect or (expected.check_topic and topic != expected.topic):
+            if not expected.met_by(decision.action, decision.says, topic):
                 failures.append(
                     TestFailure(
                         dialogue,
@@ -224,7 +275,7 @@ def check_against(dialogues, ruleset, source: str | None = None) -> None:
     errors = []
     for dialogue in dialogues:
         for expected in dialogue.turns:
-            if expected.expect is not None and expected.expect not in agents:
+            if expected.check_action and expected.expect is not None and expected.expect not in agents:
                 errors.append(
                     Diagnostic(
                         expected.span,

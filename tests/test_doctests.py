@@ -9,6 +9,7 @@ MODULES = [
 ]
 MODULES += [f"cuecard.corpus.{m}" for m in ("readers", "turn_taking", "stats")]
 MODULES += [f"cuecard.compiler.{m}" for m in ("params", "topic_words", "replay")]
+MODULES += ["cuecard.simulation.probes"]
 
 
 @pytest.mark.parametrize("name", MODULES)
