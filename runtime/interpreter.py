@@ -186,7 +186,7 @@ class Interpreter:
             raise RuntimeStateError(
                 f"unknown location {location!r}; the rule set knows: {', '.join(self.ruleset.locations)}"
             )
-        heard = self._understand(turn.text)
+        heard = self._understand(turn.text, state.topic)
         moves: list[str] = []
         topic = state.topic
         if heard.new_topic is not None and heard.new_topic != topic:
@@ -279,12 +279,12 @@ class Interpreter:
         """The customer action the rules see for ``text``: an action id, ``<unknown>`` or ``<silence>``."""
         return self._understand(text).key
 
-    def estimate_topic(self, text: str | None) -> str | None:
-        """The topic a customer utterance moves the state to, or None (no update), as a turn would."""
-        return self._understand(text).new_topic
+    def estimate_topic(self, text: str | None, topic: str | None = None) -> str | None:
+        """The topic a customer utterance moves the state to from ``topic``, or None (no update), as a turn would."""
+        return self._understand(text, topic).new_topic
 
-    def _understand(self, text: str | None) -> _Heard:
-        """Match an utterance to a customer action and estimate the topic it implies."""
+    def _understand(self, text: str | None, topic: str | None = None) -> _Heard:
+        """Match an utterance to a customer action and estimate the topic it moves the state to from ``topic``."""
         if text is None:
             return _Heard(SILENCE, None, None, (), None, ())
         indices, weights = self.vectorizer.vector(text)
@@ -295,12 +295,17 @@ class Interpreter:
         if not understood:
             # an utterance like nothing in the rule set (often recognition noise) is no evidence of a topic
             new_topic = None
-        # a topic's own word ("sahara") says which topic; words of two topics ("london or the sahara?")
-        # leave it to the estimator.  Not in an utterance like nothing in the rule set, as for the
-        # estimator: recognition noise is made of the corpus's words too (measured on the simulated
-        # travel agent while developing it, 5 folds: topic state right on 80% of ambiguous turns, not 76%;
-        # README, "Topic words")
-        said = dict(self.topic_words[s] for s in word_stems(text) if s in self.topic_words) if understood else {}
+        # a topic's own word ("sahara") says which topic.  Not in an utterance like nothing in the rule set
+        # (below matcher.word_threshold), as for the estimator: recognition noise is made of the corpus's words too
+        # (measured on the simulated travel agent while developing it, 5 folds: topic state right on 80% of ambiguous
+        # turns, not 76%; README, "Topic words").  The bar can be lower than the matcher's own: "the cruise sounds
+        # interesting" is like no action well enough to be placed, and still names the cruise.  With words of two
+        # topics, the current topic's word says nothing new: "and london, after the sahara?" moves from the desert
+        # to london.  Words of two other topics ("london or the sahara?") leave it to the estimator.
+        heard_words = best is not None and similarity >= self.ruleset.matcher.word_threshold
+        said = dict(self.topic_words[s] for s in word_stems(text) if s in self.topic_words) if heard_words else {}
+        if len(said) > 1:
+            said.pop(topic, None)
         topic_word = None
         if len(said) == 1:
             new_topic, topic_word = next(iter(said.items()))

@@ -140,6 +140,7 @@ class _Builder:
             threshold=_number(matcher.get("threshold"), MatcherSettings.threshold),
             keyword_weight=_number(matcher.get("keyword_weight"), MatcherSettings.keyword_weight),
             prune=_number(matcher.get("prune"), MatcherSettings.prune),
+            word_threshold=_number(matcher.get("word_threshold"), MatcherSettings.word_threshold),
         )
         compiled = self.data.get("compiled")
         return RuleSet(

@@ -169,6 +169,7 @@ class MatcherSettings:
     threshold: float = 0.25
     keyword_weight: float = 0.5
     prune: float = 0.2
+    word_threshold: float = 0.25  # topic words count in an utterance at least this like some action
 
 
 @dataclass(frozen=True)

@@ -30,6 +30,14 @@ FUNCTION_WORDS = frozenset(
     uh um er ah oh okay ok yeah yes well like just really very um hmm mm""".split()
 )
 
+# A pronoun contracted with a verb is as much grammar as the two words are: never a topic word
+# nor the last word of an id.  (Kept out of FUNCTION_WORDS, which also shapes the keyword block and
+# so every distance the clustering sees.)
+CONTRACTIONS = frozenset(
+    """i'm i'll i'd i've you're you'll you'd you've he's she's it's we're we'll we've they're they'll
+    that's there's here's let's""".split()
+)
+
 
 def tokens(text: str) -> list[str]:
     """The lower-case words of ``text``: letters and digits, with an inner apostrophe ("don't")."""
@@ -71,8 +79,9 @@ def word_stems(text: str) -> list[str]:
 
 
 FUNCTION_STEMS = frozenset(Stemmer.Stemmer("english").stemWords(sorted(FUNCTION_WORDS)))
+_GRAMMAR_STEMS = FUNCTION_STEMS | frozenset(Stemmer.Stemmer("english").stemWords(sorted(CONTRACTIONS)))
 
 
 def content_stems(text: str) -> list[str]:
-    """The stems of ``text``'s content words (not in FUNCTION_WORDS), in order, repeats kept."""
-    return [s for s in word_stems(text) if s not in FUNCTION_STEMS]
+    """The stems of ``text``'s content words (not in FUNCTION_WORDS nor CONTRACTIONS), in order, repeats kept."""
+    return [s for s in word_stems(text) if s not in _GRAMMAR_STEMS]

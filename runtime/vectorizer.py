@@ -29,6 +29,8 @@ from scipy import sparse
 from .errors import ParameterError
 from .text import FUNCTION_STEMS, word_stems
 
+MASK = "<topic>"  # what a masked stem becomes
+
 
 class UtteranceVectorizer:
     """Fit a vocabulary of stem n-grams and keywords; map utterances to unit vectors.
@@ -37,22 +39,32 @@ class UtteranceVectorizer:
     contract).  Fitted attributes end in ``_``.
     """
 
-    def __init__(self, ngram_range=(1, 3), keyword_weight: float = 0.5, min_df: int = 1, sublinear_tf: bool = True):
+    def __init__(
+        self,
+        ngram_range=(1, 3),
+        keyword_weight: float = 0.5,
+        min_df: int = 1,
+        sublinear_tf: bool = True,
+        masked=frozenset(),
+    ):
         self.ngram_range = ngram_range
         self.keyword_weight = keyword_weight
         self.min_df = min_df
         self.sublinear_tf = sublinear_tf
+        self.masked = masked  # stems that all read as one placeholder (delexicalised: "tell me about <topic>")
 
     # -- analysis ---------------------------------------------------------------
 
     def analyze(self, text: str) -> list[str]:
         """The features of one utterance: stem n-grams, then ``k:``-prefixed keywords."""
         stems = word_stems(text)
+        if self.masked:
+            stems = [MASK if s in self.masked else s for s in stems]
         low, high = self.ngram_range
         grams = []
         for n in range(low, high + 1):
             grams.extend(" ".join(stems[i : i + n]) for i in range(len(stems) - n + 1))
-        grams.extend("k:" + s for s in stems if s not in FUNCTION_STEMS)
+        grams.extend("k:" + s for s in stems if s not in FUNCTION_STEMS and s != MASK)
         return grams
 
     # -- fitting ------------------------------------------------------------------

@@ -33,7 +33,12 @@ def to_data(ruleset: RuleSet) -> dict:
         out["compiled"] = dict(ruleset.compiled)
     if ruleset.matcher != MatcherSettings():
         m = ruleset.matcher
-        out["matcher"] = {"threshold": m.threshold, "keyword_weight": m.keyword_weight, "prune": m.prune}
+        out["matcher"] = {
+            "threshold": m.threshold,
+            "keyword_weight": m.keyword_weight,
+            "prune": m.prune,
+            "word_threshold": m.word_threshold,
+        }
     if ruleset.locations:
         out["locations"] = list(ruleset.locations)
     out["actions"] = {a.id: _action(a) for a in ruleset.actions}
