@@ -56,6 +56,12 @@ class CompileResult:
         for t in merged.topics:
             words = f"; words: {', '.join(t.words[:5])}" if t.words else ""
             lines.append(f"  {t.id}: {', '.join(t.actions[:3])}{words}")
+        customers, agents = merged.actions_of("customer"), merged.actions_of("agent")
+        examples = [len(a.examples) for a in merged.actions]
+        lines.append(
+            f"actions: {len(customers)} customer, {len(agents)} agent; examples per action: "
+            f"{sum(examples) / max(len(examples), 1):.1f} on average, {max(examples, default=0)} at most"
+        )
         lines.append(f"rules: {len(merged.rules)} ({self.diff.summary()})")
         if show_diff or self.dry_run:
             lines.extend(self.diff.lines())

@@ -17,8 +17,10 @@ from cuecard.runtime.errors import ParameterError
 THESIS_INTERACTIONS = 192
 
 FITS = ("cosine", "mean", "sum", "lift")
-SEEDINGS = ("communities", "components")
+SEEDINGS = ("modularity", "communities", "components")
 PAIRS = ("agent", "all")
+RULES = ("smoothed", "argmax")
+EXAMPLES = ("typical", "covering")
 
 
 def _check(ok: bool, name: str, value, want: str) -> None:
@@ -64,8 +66,10 @@ class TopicParams:
     max_iterations: int = 300
     min_lift: float = 2.0  # cuecard's addition to seeding, see topics.seed_topics
     fit: str = "cosine"  # how support enters equation 4.5.2, see topics.fits
-    seeding: str = "communities"  # "components": the thesis's connected components; see topics.seed_topics
-    resolution: float = 0.4  # Louvain resolution when seeding by communities
+    # "modularity": Louvain on the whole filtered graph (topic_clustering.modularity_seeds); "communities": Louvain on
+    # the pairs above theta2 (measured at resolution 0.4); "components": the thesis's connected components of them
+    seeding: str = "modularity"
+    resolution: float = 0.9  # Louvain resolution (see topic_clustering.modularity_seeds)
     pairs: str = "agent"  # which pairs of actions count as support, see topics.role_support ("all": the thesis)
 
     def __post_init__(self):
@@ -92,18 +96,24 @@ class TopicParams:
 class CompileParams:
     speech: SpeechClusteringParams = field(default_factory=SpeechClusteringParams)
     topics: TopicParams = field(default_factory=TopicParams)
-    keyword_weight: float = (
-        0.5  # the keyword block's weight beside the n-grams, clustering and the runtime's matcher alike
-    )
+    # the keyword block's weight beside the n-grams, in clustering and in the runtime's matcher alike
+    keyword_weight: float = 0.5
     theta5: float = 0.6  # P_trans threshold for a topic trigger (agent actions, customer words)
-    theta5_customer: float = 0.9  # P_trans threshold for a customer action (the thesis: theta5); see pipeline._triggers
+    theta5_customer: float = 0.9  # P_trans threshold for a customer action (the thesis: theta5); see stages.triggers
     min_trigger_count: int = 5  # P_trans from fewer occurrences is chance: no trigger
     topic_words: bool = True  # P_trans for the customer's words too (see compiler.topic_words); False: the thesis
-    complete_topics: bool = (
-        True  # a topic also takes the actions outside every cluster whose P_trans names it; False: the thesis
-    )
+    # a topic also takes the actions outside every cluster whose P_trans names it; False: the thesis
+    complete_topics: bool = True
+    # a topic also takes the agent actions the replay says mostly in it (see stages.triggers.said_under)
+    replayed_triggers: bool = True
+    # an agent speech action said in two topics, each in its own words, is split in one per topic (stages.topic_actions)
+    topic_actions: bool = True
+    # how a (customer action, topic) rule is chosen: "argmax" of its counts (the thesis), or "smoothed" (reply_model)
+    rules: str = "smoothed"
     min_support: int = 2  # pairs seen once are pruned
     max_examples: int = 20  # example utterances kept per action
+    # which: the most "typical" (nearest the cluster's centroid), or "covering" it (farthest-point sampling)
+    examples: str = "typical"
     max_alternatives: int = 3
     min_alternative: float = 0.1
     evidence: int = 3  # source turns named per rule
@@ -113,6 +123,8 @@ class CompileParams:
         _check(0 < self.theta5 <= 1, "theta5", self.theta5, "a probability in (0, 1]")
         _check(0 < self.theta5_customer <= 1, "theta5_customer", self.theta5_customer, "a probability in (0, 1]")
         _check(self.min_support >= 1, "min_support", self.min_support, ">= 1")
+        _check(self.rules in RULES, "rules", self.rules, " or ".join(map(repr, RULES)))
+        _check(self.examples in EXAMPLES, "examples", self.examples, " or ".join(map(repr, EXAMPLES)))
         _check(self.max_examples >= 1, "max_examples", self.max_examples, ">= 1")
 
     def as_dict(self) -> dict:

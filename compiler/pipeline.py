@@ -6,7 +6,8 @@
     sequences  each interaction as exchanges of actions, agent location folded in
     topics     support matrix, topic clustering (theta1..theta4)
     triggers   P_trans for actions and for the customer's words; the draft rule set
-    rules      argmax P(agent | customer, topic), pairs seen once pruned, fallbacks
+    topic actions  an agent speech action said in two topics split in two
+    rules      P(agent | customer, topic), smoothed over answers alike; pairs seen once pruned; fallbacks
 
 Every stage is a function of the :class:`~.state.CompileState`;
 :func:`compile_corpus` times each one (and, when asked, measures its peak
@@ -32,6 +33,7 @@ from .params import CompileParams
 from .stages.rules import rules
 from .stages.sequences import sequences
 from .stages.speech_actions import speech_actions
+from .stages.topic_actions import topic_actions
 from .stages.topics import topics
 from .stages.triggers import triggers
 from .stages.turns import turns
@@ -80,6 +82,7 @@ STAGES: tuple[Stage, ...] = (
             f"{sum(len(t.words) for t in s.draft.topics)} topic words"
         ),
     ),
+    Stage("topic actions", topic_actions, lambda s: f"{len(s.actions['agent'].ids)} agent speech actions"),
     Stage("rules", rules, lambda s: f"{len(s.ruleset.rules)} rules"),
 )
 

@@ -62,7 +62,7 @@ class EstimatorTracker:
 
     def heard(self, topic, exchange):
         if exchange.text:
-            new = self.interpreter.estimate_topic(exchange.text)
+            new = self.interpreter.estimate_topic(exchange.text, topic)
             topic = new if new is not None else topic
         return self.hindsight.get(exchange.agent, topic)
 

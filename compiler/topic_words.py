@@ -9,49 +9,160 @@ sahara" as well, so it is no trigger, and the state stayed on the opening
 while the customer asked for a package.  The same test on words finds the
 package names ("sahara", "cruise", "london"): a content word whose turns the
 agent answers with a move to one topic in at least ``theta5`` of them, seen
-in at least ``min_count`` turns, becomes a word of that topic.
+in at least ``min_count`` turns, becomes a word of that topic -- when the
+share is ``theta5`` or more with the evidence for it: the lower Wilson bound
+of the share (one standard error) must reach ``theta5``.  Recognition noise
+is made of the corpus's own words, and a word heard five or six times in
+noise can land in one topic four times by chance; measured on the simulated
+travel agent (seed 0), such words ("could", "ticket", "plenty" for the
+Sahara, "total" for London) were seen 5-6 times, the package names 30-190.
 
 >>> turns = ([("tell me about the sahara", "desert_intro")] * 4 + [("tell me about london", "london_intro")] * 3
 ...          + [("how much is the sahara trip", "desert_price"), ("how much is the london trip", "london_price")] * 2)
 >>> moves_to = {"desert_intro": "desert", "desert_price": "desert", "london_intro": "london", "london_price": "london"}
 >>> topic_words(turns, moves_to, theta5=0.6, min_count=5)
 {'desert': ('sahara',), 'london': ('london',)}
+>>> topic_words(turns + [("what about london or the desert", "desert_intro")] * 2, moves_to, theta5=0.6, min_count=5)
+{'desert': ('sahara',)}
+
+(With two turns more, "london" is said in 7 turns, 5 of them London's: a share of 0.71 whose lower bound is 0.53.)
 
 "tell", "about", "much" and "trip" are said in both topics' turns, none in 60% of them for one topic.
 """
 
 from __future__ import annotations
 
+import math
 from collections import Counter, defaultdict
 
 from cuecard.runtime.text import content_stems, tokens, word_stems
 
 
-def topic_words(customer_turns, moves_to: dict, *, theta5: float, min_count: int) -> dict[str, tuple[str, ...]]:
+def topic_words(
+    customer_turns, moves_to: dict, *, theta5: float, min_count: int, theta5_action: float | None = None
+) -> dict[str, tuple[str, ...]]:
     """The words of each topic, most frequent first, written as the customer most often said them.
 
     ``customer_turns`` are (utterance, the agent action that answered it, or
-    None); ``moves_to`` maps an agent action to the topic it moves the state to.
+    None), or (utterance, agent action, customer action); ``moves_to`` maps an
+    agent action to the topic it moves the state to.  With the customer
+    actions and ``theta5_action``: a word said mostly (``theta5``) in one
+    customer action's turns tells no more than that action does, and is held
+    to the action's threshold -- "huh" is the whole of "uh huh", and a
+    backchannel one topic's "anything else?" happened to answer most often is
+    no word of that topic; "london" is said in many actions' turns.
     """
+    by_topic, written, within = word_counts(customer_turns, moves_to)
+    out: dict[str, list] = defaultdict(list)
+    for stem, topics in by_topic.items():
+        seen = sum(topics.values())
+        topic, n = max(topics.items(), key=lambda kv: (kv[1], kv[0]))
+        threshold = theta5
+        if theta5_action is not None and within[stem] and max(within[stem].values()) >= theta5 * seen:
+            threshold = max(theta5, theta5_action)
+        if seen >= min_count and wilson_lower(n, seen) >= threshold:
+            out[topic].append((-n, stem))
+    return {
+        topic: tuple(written[stem].most_common(1)[0][0] for _, stem in sorted(found))
+        for topic, found in sorted(out.items())
+    }
+
+
+def wilson_lower(successes: int, trials: int, z: float = 1.0) -> float:
+    """The lower Wilson score bound of a share (``z`` standard errors): what ``successes / trials`` is at least.
+
+    >>> round(wilson_lower(5, 5), 2), round(wilson_lower(4, 6), 2), round(wilson_lower(150, 194), 2)
+    (0.83, 0.46, 0.74)
+    """
+    if trials == 0:
+        return 0.0
+    p, z2 = successes / trials, z * z
+    centre = p + z2 / (2 * trials)
+    spread = z * math.sqrt(p * (1 - p) / trials + z2 / (4 * trials * trials))
+    return (centre - spread) / (1 + z2 / trials)
+
+
+def word_counts(customer_turns, moves_to: dict):
+    """Per content stem: how often its turns' replies moved the state to each topic; how it was written; and in
+    which customer actions' turns (when the turns name them) it was said."""
     by_topic: dict[str, Counter] = defaultdict(Counter)
     written: dict[str, Counter] = defaultdict(Counter)
-    for text, agent in customer_turns:
+    within: dict[str, Counter] = defaultdict(Counter)
+    for text, agent, *customer in customer_turns:
         topic = moves_to.get(agent)
         if topic is None or not text:
             continue
         content = set(content_stems(text))
         for stem in content:
             by_topic[stem][topic] += 1
+            if customer:
+                within[stem][customer[0]] += 1
         for token, stem in zip(tokens(text), word_stems(text)):
             if stem in content:
                 written[stem][token] += 1
-    out: dict[str, list] = defaultdict(list)
-    for stem, topics in by_topic.items():
-        seen = sum(topics.values())
+    return by_topic, written, within
+
+
+def agent_topic_words(agent_turns, member_of: dict, *, min_count: int, specific: float) -> dict[str, str]:
+    """Content stem -> topic, for the stems nearly all (``specific``) of whose utterances by the topics' members,
+    and ``min_count`` of them, are one topic's members' (see :func:`named_by_their_words`).
+
+    >>> turns = [("desert_price", "three thousand dollars"), ("london_price", "twelve hundred dollars")] * 3
+    >>> agent_topic_words(turns, {"desert_price": "desert", "london_price": "london"}, min_count=3, specific=0.9)
+    {'three': 'desert', 'thousand': 'desert', 'twelv': 'london', 'hundr': 'london'}
+    """
+    by_stem: dict[str, Counter] = defaultdict(Counter)
+    for action, text in agent_turns:
+        if action in member_of and text:
+            for stem in dict.fromkeys(content_stems(text)):
+                by_stem[stem][member_of[action]] += 1
+    word_of = {}
+    for stem, topics in by_stem.items():
         topic, n = max(topics.items(), key=lambda kv: (kv[1], kv[0]))
-        if seen >= min_count and n / seen >= theta5:
-            out[topic].append((-n, stem))
-    return {
-        topic: tuple(written[stem].most_common(1)[0][0] for _, stem in sorted(found))
-        for topic, found in sorted(out.items())
-    }
+        if n >= min_count and n / sum(topics.values()) >= specific:
+            word_of[stem] = topic
+    return word_of
+
+
+def named_by_their_words(
+    agent_turns, member_of: dict, *, theta5: float, min_count: int, specific: float = 0.9
+) -> dict[str, list[str]]:
+    """Agent actions outside every topic whose own words name one topic, by topic.
+
+    ``agent_turns`` are (agent action, what the agent said); ``member_of``
+    maps the topics' member actions to their topic.  A content word is one
+    topic's when nearly all (``specific``) of the members' utterances that say
+    it, and ``min_count`` of them, are that topic's members': the agent's
+    words are many, and a word of the answers' templates ("in total") is as
+    often one topic's as another's.  An action outside
+    every topic belongs to the topic whose words its utterances say, when at
+    least ``theta5`` of the words they say are that topic's, in at least
+    ``min_count`` of its utterances.  The agent names what it talks about: a
+    product's introduction says the product's destination, as the product's
+    answers do, though its P_trans is split (it is as often followed by the
+    next product or the closing as by questions about it).
+
+    >>> turns = [("desert_price", "it costs three thousand dollars"), ("desert_where", "the sahara in morocco")] * 3
+    >>> turns += [("london_where", "central london in england")] * 3
+    >>> turns += [("desert_intro", "sure the sahara takes you to morocco")] * 5
+    >>> named_by_their_words(turns, {"desert_price": "desert", "desert_where": "desert", "london_where": "london"},
+    ...                      theta5=0.6, min_count=3)
+    {'desert': ['desert_intro']}
+    """
+    word_of = agent_topic_words(agent_turns, member_of, min_count=min_count, specific=specific)
+    votes: dict[str, Counter] = defaultdict(Counter)
+    voting: Counter = Counter()
+    for action, text in agent_turns:
+        if action in member_of or not text:
+            continue
+        said = [word_of[s] for s in set(content_stems(text)) if s in word_of]
+        votes[action].update(said)
+        voting[action] += bool(said)
+    out: dict[str, list[str]] = defaultdict(list)
+    for action, seen in votes.items():
+        if not seen or voting[action] < min_count:
+            continue
+        topic, n = max(seen.items(), key=lambda kv: (kv[1], kv[0]))
+        if n / sum(seen.values()) >= theta5:
+            out[topic].append(action)
+    return dict(out)

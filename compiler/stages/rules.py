@@ -18,14 +18,20 @@ topic's own answer 60% -> 70% and 54% -> 67%; oracle-topic on ambiguous turns
 
 from __future__ import annotations
 
+from collections import defaultdict
 from dataclasses import replace
+
+from scipy import sparse
 
 from cuecard.runtime.interpreter import Interpreter
 from cuecard.runtime.model import Condition, Effect, Rule, RuleSet, Topic
 from cuecard.runtime.rule_index import SILENCE, UNKNOWN
+from cuecard.runtime.text import stem_word
+from cuecard.runtime.vectorizer import UtteranceVectorizer
 
 from ..example_cleaning import clean_examples
 from ..replay import EstimatorTracker, RuleChoice, count_replies, decide, replay
+from ..reply_model import ReplyModel
 from ..state import CompileState
 
 
@@ -34,17 +40,68 @@ def rules(state: CompileState) -> CompileState:
     members = {a: t.id for t in draft.topics for a in t.actions}
     tracker = EstimatorTracker(Interpreter(draft, scorers=[]), hindsight=members)
     counts = count_replies(replay(state.sequences, tracker), evidence=params.evidence)
+    model = ReplyModel.fit(counts.by_topic, answer_contexts(state), members) if params.rules == "smoothed" else None
     found = []
     keys = [a.id for a in draft.actions if a.role == "customer"] + [SILENCE, UNKNOWN]
     for key in keys:
         base = decide(counts.overall.get(key, {}), params)
+        if base is None and model is not None:
+            base = _anywhere(model, key, params)
         if base is not None:
             found.append(_rule(key, None, base, counts.evidence[key]))
         for topic in [t.id for t in draft.topics]:
-            choice = decide(counts.by_topic.get((key, topic), {}), params)
-            if choice is not None and (base is None or choice.action != base.action):
-                found.append(_rule(key, topic, choice, counts.evidence_by_topic[(key, topic)]))
+            if model is None:
+                choice = decide(counts.by_topic.get((key, topic), {}), params)
+            else:
+                choice = _smoothed(model, key, topic, params)
+            if choice is not None and (base is None or not _same(model, choice.action, base.action)):
+                evidence = counts.evidence_by_topic.get((key, topic)) or counts.evidence[key]
+                found.append(_rule(key, topic, choice, evidence))
     return replace(state, ruleset=_trimmed(draft, tuple(found)))
+
+
+def answer_contexts(state: CompileState) -> dict:
+    """Agent action -> what it answers: the sum of the customer utterances it replied to, delexicalised.
+
+    The customer's topic words read as one placeholder ("tell me about
+    <topic>"), so the introductions of two products answer the same thing
+    although no customer speech cluster was answered by both.
+    """
+    masked = frozenset(stem_word(w) for t in state.draft.topics for w in t.words)
+    vectorizer = UtteranceVectorizer(keyword_weight=state.params.keyword_weight, masked=masked)
+    vectorizer.fit(u.text for u in state.utterances["customer"])
+    rows: dict[str, list] = defaultdict(list)
+    for seq in state.sequences:
+        for ex in seq.exchanges:
+            if ex.agent is not None and ex.text and ex.customer != UNKNOWN:
+                rows[ex.agent].append(ex.text)
+    return {agent: sparse.csr_matrix(vectorizer.transform(texts).sum(axis=0)) for agent, texts in rows.items()}
+
+
+def _same(model: ReplyModel | None, a: str, b: str) -> bool:
+    """Would a rule saying ``a`` say what the rule saying ``b`` says?  (Then the topic's rule is not written.)"""
+    return a == b or (model is not None and model.same_answer(a, b))
+
+
+def _anywhere(model: ReplyModel, key: str, params) -> RuleChoice | None:
+    """The reply model's choice whatever the topic, for a customer action no reply was seen twice for."""
+    found = model.best_anywhere(key, min_said=params.min_support)
+    if found is None or found[2] < params.min_support:
+        return None
+    return RuleChoice(found[0], int(round(found[2])), round(found[1], 4), ())
+
+
+def _smoothed(model: ReplyModel, key: str, topic: str, params) -> RuleChoice | None:
+    """The reply model's choice, when it rests on enough: the customer action answered so (or by siblings of the
+    answer) ``min_support`` times, and the answer said in the topic ``min_support`` times."""
+    ranked = model.best(key, topic, k=1 + params.max_alternatives, min_said=params.min_support)
+    if not ranked:
+        return None
+    action, probability, evidence, said = ranked[0]
+    if evidence < params.min_support or said < params.min_support:
+        return None
+    alternatives = tuple((a, round(p, 4)) for a, p, _, _ in ranked[1:] if p >= params.min_alternative)
+    return RuleChoice(action, int(round(evidence)), round(probability, 4), alternatives)
 
 
 def _rule(key: str, topic: str | None, choice: RuleChoice, evidence) -> Rule:

@@ -22,20 +22,25 @@
 
 from __future__ import annotations
 
-from collections import defaultdict
+from collections import Counter, defaultdict
 from dataclasses import replace
 
+from cuecard.runtime.interpreter import Interpreter
 from cuecard.runtime.model import MatcherSettings, RuleSet, Topic, trigger_map
+from cuecard.runtime.rule_index import UNKNOWN
 
 from ..p_trans import most_likely_topic, p_trans
+from ..replay import EstimatorTracker
 from ..state import CompileState
-from ..topic_names import names_from_words
-from ..topic_words import topic_words
+from ..topic_names import names_from_words, phases
+from ..topic_words import named_by_their_words, topic_words
+
+REPLAYS = 3  # at most; the replays stop when one changes nothing
 
 
 def triggers(state: CompileState) -> CompileState:
     params, catalogue = state.params, state.catalogue
-    found = state.topics.topics
+    found = [(tid, list(members)) for tid, members in state.topics.topics]
     topic_of = {aid: tid for tid, members in found for aid in members}
     triggering: dict[str, list] = defaultdict(list)
     belongs: dict[str, list] = defaultdict(list)
@@ -52,18 +57,66 @@ def triggers(state: CompileState) -> CompileState:
     named = {a for listed in triggering.values() for a in listed}
     for tid, members in found:
         triggering[tid].extend(a for a in members if a not in named and catalogue[a].role == "agent")
-    words = {}
-    if params.topic_words:
-        role_of = {aid: action.role for aid, action in catalogue.items()}
-        moves_to = trigger_map(
-            [Topic(tid, triggers=tuple(listed)) for tid, listed in triggering.items()], role_of, "agent"
-        )
-        customer_turns = [(ex.text, ex.agent) for seq in state.sequences for ex in seq.exchanges]
-        words = topic_words(customer_turns, moves_to, theta5=params.theta5, min_count=params.min_trigger_count)
-    names = names_from_words([tid for tid, _ in found], words)
     if params.complete_topics:
-        found = [(tid, tuple(members) + tuple(belongs.get(tid, ()))) for tid, members in found]
-    order = {aid: i for i, aid in enumerate(catalogue)}
+        found = [(tid, members + belongs.get(tid, [])) for tid, members in found]
+    if params.replayed_triggers:
+        member_of = {a: tid for tid, members in found for a in members}
+        agent_turns = [(ex.agent, ex.reply) for seq in state.sequences for ex in seq.exchanges if ex.agent]
+        named_by = named_by_their_words(
+            agent_turns,
+            member_of,
+            theta5=params.theta5,
+            min_count=params.min_trigger_count,
+            specific=params.theta5_customer,
+        )
+        for tid, members in found:
+            members.extend(named_by.get(tid, ()))
+            triggering[tid].extend(named_by.get(tid, ()))
+    phase_of = phases(found, state.sequences)
+    words = _words(state, triggering, phase_of)
+    for _ in range(REPLAYS if params.replayed_triggers else 0):
+        # each replay's new triggers give the words more turns to count, which move the next replay's state
+        said = said_under(_draft(state, found, triggering, words), state.sequences, params)
+        if not said:
+            break
+        moved = {a for listed in said.values() for a in listed}  # those under None leave their topic
+        for tid, members in found:
+            members[:] = [a for a in members if a not in moved] + said.get(tid, [])
+            triggering[tid] = [a for a in triggering[tid] if a not in moved] + said.get(tid, [])
+        words = _words(state, triggering, phase_of)
+    phase_of = phases(found, state.sequences)
+    words = {tid: listed for tid, listed in words.items() if tid not in phase_of}
+    names = names_from_words([tid for tid, _ in found], words, phase_of)
+    return replace(state, draft=_draft(state, found, triggering, words, names))
+
+
+def _words(state: CompileState, triggering: dict, phase_of: dict) -> dict:
+    """The customer's topic words, by P_trans on the agent triggers' topics (none when ``topic_words`` is off).
+
+    The opening and the closing (``phase_of``) get none: they are where the
+    interaction is, not what it is about, and their words ("hi", "sure",
+    "help", "over", "see") are everyday words that recognition noise is full
+    of; their triggers (greetings, goodbyes, the agent's offers) move the
+    state to them.
+    """
+    params, catalogue = state.params, state.catalogue
+    if not params.topic_words:
+        return {}
+    role_of = {aid: action.role for aid, action in catalogue.items()}
+    moves_to = trigger_map([Topic(tid, triggers=tuple(listed)) for tid, listed in triggering.items()], role_of, "agent")
+    # only utterances the matcher places count, as at run time: recognition noise is made of the corpus's words too
+    turns = [
+        (ex.text, ex.agent, ex.customer) for seq in state.sequences for ex in seq.exchanges if ex.customer != UNKNOWN
+    ]
+    found = topic_words(
+        turns, moves_to, theta5=params.theta5, min_count=params.min_trigger_count, theta5_action=params.theta5_customer
+    )
+    return {tid: listed for tid, listed in found.items() if tid not in phase_of}
+
+
+def _draft(state: CompileState, found, triggering, words, names=None) -> RuleSet:
+    names = names or {tid: tid for tid, _ in found}
+    order = {aid: i for i, aid in enumerate(state.catalogue)}
     topics = tuple(
         Topic(
             names[tid],
@@ -73,11 +126,74 @@ def triggers(state: CompileState) -> CompileState:
         )
         for tid, members in found
     )
-    # the runtime matches with the vectors the compiler clustered with
-    draft = RuleSet(
-        name=state.name,
-        actions=tuple(catalogue.values()),
-        topics=topics,
-        matcher=MatcherSettings(keyword_weight=params.keyword_weight),
+    # the runtime matches as the compiler clustered: with its vectors, and an utterance the compiler would have left
+    # unclustered (farther than max_assign_distance from every centroid) is one the runtime does not place.  At the
+    # runtime's default threshold (0.25) 71% of the simulated travel agent's recognition nonsense was placed (seed 1),
+    # and its words moved the topic; at 0.4, 24%, and 12% of the utterances with minor errors were not placed.
+    matcher = MatcherSettings(
+        threshold=round(1 - state.params.speech.max_assign_distance, 4), keyword_weight=state.params.keyword_weight
     )
-    return replace(state, draft=draft)
+    return RuleSet(name=state.name, actions=tuple(state.catalogue.values()), topics=topics, matcher=matcher)
+
+
+def said_under(draft: RuleSet, sequences, params) -> dict[str | None, list]:
+    """Agent actions that the replay, as the runtime would run it, says mostly in a topic they are not members of.
+
+    An action counts for topic t when at least ``theta5`` of its occurrences
+    (and ``min_trigger_count`` of them) are replies chosen while the state is
+    t.  A product's introduction is the case in point: it follows the
+    customer naming the product, and its P_trans is split, since the next
+    agent action is as often the next product's or the closing's as the
+    product's own.  A member of another topic moves (co-occurrence put one
+    product's answer among another's now and then); a member said mostly in
+    its own topic stays.
+
+    Under ``None``: members said in every topic, whose occurrences in other
+    topics are ``theta5`` or more of those in any topic ("is there anything
+    else you would like to know", said after each product's answers).  Their
+    co-occurrence placed them in one topic, and there they would move the
+    state to it each time the agent says them: they leave it.  An occurrence
+    under a state the action itself set (by an earlier occurrence in the
+    interaction, nothing having moved it since) does not count: as a trigger,
+    such an action keeps the state in its own topic until it is said again,
+    and would seem said there.
+    """
+    member_of = {a: t.id for t in draft.topics for a in t.actions}
+    said, unset = _said(draft, sequences)
+    out: dict[str | None, list] = defaultdict(list)
+    for action, seen in said.items():
+        if draft.action(action).role != "agent":
+            continue
+        total = sum(seen.values())
+        likely = most_likely_topic(seen, params.min_trigger_count)
+        if likely is not None and seen[likely[0]] / total >= params.theta5 and member_of.get(action) != likely[0]:
+            out[likely[0]].append(action)
+            continue
+        home, under = member_of.get(action), unset.get(action, Counter())
+        in_topics = sum(under.values()) - under[None]
+        if home is not None and in_topics >= params.min_trigger_count:
+            if (in_topics - under[home]) / in_topics >= params.theta5:
+                out[None].append(action)
+    return out
+
+
+def _said(draft: RuleSet, sequences) -> tuple[dict[str, Counter], dict[str, Counter]]:
+    """Agent action -> how often the replay chose it under each topic; and the same without the occurrences under
+    a state that an earlier occurrence of the action set."""
+    tracker = EstimatorTracker(Interpreter(draft, scorers=[]))
+    said: dict[str, Counter] = defaultdict(Counter)
+    unset: dict[str, Counter] = defaultdict(Counter)
+    for seq in sequences:
+        topic, set_by = None, None
+        for exchange in seq.exchanges:
+            heard = tracker.heard(topic, exchange)
+            if heard != topic:
+                set_by = None
+            if exchange.agent is not None:
+                said[exchange.agent][heard] += 1
+                if set_by != exchange.agent:
+                    unset[exchange.agent][heard] += 1
+            topic = tracker.replied(heard, exchange)
+            if topic != heard:
+                set_by = exchange.agent
+    return said, unset
