@@ -1,8 +1,8 @@
 """Does a refactor change what the compiler writes?  SHA-256 of the rule sets compiled from fixed corpora.
 
 Corpora: the travel agent (192 interactions) of seeds 0 to 4 with the
-default parameters, and the camera shop (2,000 interactions, seed 0) with
-``--pairs all``, as its committed rule set is compiled.  Each rule set is
+default parameters, and the camera shop (2,000 interactions, seed 0), as its
+committed rule set is compiled (with the defaults too).  Each rule set is
 compiled with the name ``identity`` and its corpus label as provenance, so
 the bytes depend on the corpus and the compiler only.  The script compares
 each checksum with ``benchmarks/compile_identity.reference.json`` and exits 1
@@ -31,7 +31,7 @@ from cuecard.simulation.simulator import simulate
 
 REFERENCE = os.path.join(os.path.dirname(__file__), "compile_identity.reference.json")
 CORPORA = [(f"travel-agent seed {seed}", "travel-agent", 192, seed, {}) for seed in range(5)]
-CORPORA.append(("camera-shop 2000 seed 0 pairs all", "camera-shop", 2000, 0, {"pairs": "all"}))
+CORPORA.append(("camera-shop 2000 seed 0", "camera-shop", 2000, 0, {}))
 
 
 def checksum(scenario: str, n: int, seed: int, options: dict, label: str) -> str:

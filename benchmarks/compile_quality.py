@@ -14,7 +14,9 @@ defaults (or the parameters given), and measures:
 - topic-state accuracy: the rule set's estimator replayed over the corpus
   against each customer turn's gold topic (thesis 70.3%);
 - matching accuracy: 10-fold cross-validation of the nearest-centroid matcher
-  on the clustered customer utterances (thesis 91%);
+  on the clustered customer utterances (thesis 91%); and the rule set's own
+  matcher, fit on the file's examples only, on every clustered customer
+  utterance of an action the file keeps (what keeping few examples costs);
 - clustered actions in the right topic (thesis 90%), utterances clustered (82%);
 - the nonsense share of the file's example utterances (gold ``asr: nonsense``);
 - actions (customer, agent), rules, examples per action.
@@ -61,7 +63,12 @@ PARAMETERS = (
     "theta5_customer",
     "pairs",
     "max_examples",
+    "examples",
+    "rules",
+    "seeding",
+    "resolution",
 )
+TEXT_PARAMETERS = ("pairs", "examples", "rules", "seeding")
 
 
 def majority(counter: Counter, share: float = 0.6) -> str:
@@ -127,6 +134,10 @@ def measure(scenario_name: str, n: int, seed: int, params) -> dict:
                 matched += matcher.match(*vectorizer.vector(text), k=1)[0][0] == action
 
     interpreter = Interpreter(ruleset, scorers=[])
+    # the rule set's own matcher (fit on the file's examples only) on every clustered customer utterance
+    kept = {a.id for a in ruleset.actions_of("customer")}
+    in_file = [(text, action) for text, action in rows if action in kept]
+    file_matched = sum(interpreter.customer_key(text) == action for text, action in in_file)
     hits = turns = 0
     position = {seq.interaction: i for i, seq in enumerate(made.sequences)}
     for seq, exchange, topic in replay(made.sequences, EstimatorTracker(interpreter)):
@@ -159,6 +170,7 @@ def measure(scenario_name: str, n: int, seed: int, params) -> dict:
         "probe_counts": probe,
         "topic_state": hits / max(turns, 1),
         "matching": matched / max(len(rows), 1),
+        "file_matching": file_matched / max(len(in_file), 1),
         "in_right_topic": right_in / max(len(in_topic), 1),
         "clustered": clustered / max(total, 1),
         "nonsense_examples": nonsense / max(len(examples), 1),
@@ -176,6 +188,7 @@ ROWS = [  # (key, label, format, thesis)
     ("probe_switch", "probe, switch", "{:.0%}", "-"),
     ("topic_state", "topic-state accuracy", "{:.0%}", "70.3%"),
     ("matching", "matching accuracy (10-fold)", "{:.0%}", "91%"),
+    ("file_matching", "the file's matcher on all members", "{:.0%}", "-"),
     ("in_right_topic", "topic members in the right topic", "{:.0%}", "90%"),
     ("clustered", "utterances clustered", "{:.0%}", "82%"),
     ("nonsense_examples", "nonsense among examples", "{:.1%}", "-"),
@@ -211,7 +224,7 @@ def main(argv=None) -> int:
     parser.add_argument("--scenario", default="travel-agent")
     parser.add_argument("--n", type=int, default=192, help="interactions per corpus (default 192)")
     for name in PARAMETERS:
-        parser.add_argument("--" + name.replace("_", "-"), type=str if name == "pairs" else float)
+        parser.add_argument("--" + name.replace("_", "-"), type=str if name in TEXT_PARAMETERS else float)
     parser.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "results", "compile_quality.json"))
     args = parser.parse_args(argv)
     options = {name: getattr(args, name) for name in PARAMETERS}

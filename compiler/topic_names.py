@@ -51,7 +51,8 @@ def name_by_agent_words(members, catalogue, taken: set) -> str:
 
 
 def names_from_words(topic_ids, words: dict, fixed: dict | None = None) -> dict[str, str]:
-    """Topic id -> its new name: its most frequent word that can be an id and is free, else the id it had.
+    """Topic id -> its new name: its most frequent word (of three letters or more, if it has one) that can be an id
+    and is free, else the id it had.
 
     ``fixed`` names some topics already (the opening and closing, see :func:`phases`).
     """
@@ -61,7 +62,9 @@ def names_from_words(topic_ids, words: dict, fixed: dict | None = None) -> dict[
     for tid in topic_ids:
         if tid in fixed:
             continue
-        name = next((w for w in words.get(tid, ()) if _ID.fullmatch(w) and w not in taken and w not in topic_ids), tid)
+        # a letter or two ("e" of "e-bike") names nothing a person would recognise; a longer word first
+        candidates = sorted(words.get(tid, ()), key=lambda w: len(w) < 3)
+        name = next((w for w in candidates if _ID.fullmatch(w) and w not in taken and w not in topic_ids), tid)
         taken.add(name)
         names[tid] = name
     return names

@@ -46,3 +46,16 @@ def test_readme_first_command_runs_and_rebuilds_the_committed_rules(tmp_path):
     assert "agent> hi there how can i help you today" in result.stdout
     committed = open(os.path.join(ROOT, "rules", "compiled", "travel_agent.yaml"), encoding="utf-8").read()
     assert (tmp_path / "build" / "travel_agent.yaml").read_text(encoding="utf-8") == committed
+    # the chat, as the README shows it: committed, and answering each package's questions with that package's values
+    transcript = open(
+        os.path.join(ROOT, "examples", "travel_agent", "compiled_transcript.txt"), encoding="utf-8"
+    ).read()
+    assert result.stdout == transcript
+    replies = dict(re.findall(r"customer> (.*)\nagent> (.*)", transcript))
+    asked = re.findall(r"customer> (.*)\nagent> (.*)", transcript)
+    price = [reply for line, reply in asked if line == "how much is it"]
+    assert "twelve hundred" in price[0] and "three thousand" in price[1], price
+    assert "five nights" in replies["how long is it"]
+    assert "desert" in replies["who else is going"]
+    assert "ten days" in replies["how long is that trip"]
+    assert "antarctic" in replies["where does it go"]

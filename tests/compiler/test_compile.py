@@ -41,6 +41,7 @@ def test_compiled_rule_set_runs_and_has_no_lint_errors(compiled, tmp_path):
         "sequences",
         "topics",
         "triggers",
+        "topic actions",
         "rules",
     ]
     assert report.counts["rules"] == len(ruleset.rules) > 10

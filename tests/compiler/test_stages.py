@@ -13,6 +13,8 @@ from cuecard.compiler.state import CompileState, located_id, speech_id
 from cuecard.corpus.readers import read_corpus
 from cuecard.runtime.errors import CuecardError, ParameterError
 from cuecard.runtime.interpreter import Interpreter
+from cuecard.simulation.scenario import load_scenario
+from cuecard.simulation.simulator import simulate
 
 SAMPLE = os.path.join(ROOT, "examples", "travel_agent", "corpus.jsonl")
 
@@ -29,7 +31,7 @@ def test_each_stage_fills_in_only_its_own_fields(interactions):
         before = {f.name: getattr(state, f.name) for f in fields(state)}
         state = stage.run(state)
         changed = {name for name, value in before.items() if getattr(state, name) is not value}
-        assert changed, stage.name
+        assert changed or stage.name == "topic actions", stage.name  # it splits what is mixed; 30 interactions mix none
         assert changed <= {
             "turns",
             "utterances",
@@ -53,17 +55,34 @@ def test_memory_is_profiled_only_when_asked(interactions):
     assert [s.summary for s in plain.stages] == [s.summary for s in profiled.stages]
 
 
-def test_replay_counts_what_the_rules_stage_counted(interactions):
-    ruleset, report = compile_corpus(interactions)
+def _replayed(report):
     state = report.state
     members = {a: t.id for t in state.draft.topics for a in t.actions}
-    counts = count_replies(replay(state.sequences, EstimatorTracker(Interpreter(state.draft, scorers=[]), members)))
+    return count_replies(replay(state.sequences, EstimatorTracker(Interpreter(state.draft, scorers=[]), members)))
+
+
+def test_replay_counts_what_the_argmax_rules_counted(interactions):
+    ruleset, report = compile_corpus(interactions, CompileParams(rules="argmax"))
+    counts = _replayed(report)
     for rule in ruleset.rules:
         customer, topic = rule.condition("customer"), rule.condition("topic")
         if customer is None:
             continue
         seen = counts.by_topic[(customer.value, topic.value)] if topic else counts.overall[customer.value]
         assert seen[rule.says] == rule.support
+
+
+def test_smoothed_topic_rules_say_what_was_said_in_their_topic(interactions):
+    params = CompileParams()
+    assert params.rules == "smoothed"
+    ruleset, report = compile_corpus(interactions, params)
+    counts = _replayed(report)
+    topic_rules = [r for r in ruleset.rules if r.condition("customer") and r.condition("topic")]
+    assert topic_rules
+    for rule in topic_rules:
+        topic = rule.condition("topic").value
+        said_in_topic = sum(seen[rule.says] for (_, t), seen in counts.by_topic.items() if t == topic)
+        assert said_in_topic >= params.min_support and rule.support >= params.min_support, rule
 
 
 def test_located_ids_round_trip():
@@ -81,3 +100,26 @@ def test_params_from_options_routes_each_option_to_its_stage():
         params_from_options(theta3=1.5)
     with pytest.raises(CuecardError):  # ... and a CuecardError, so the CLI reports it cleanly
         params_from_options(deep_split=9)
+
+
+PRICES = ("twelve hundred", "three thousand", "eight thousand")
+
+
+def _prices_per_action(ruleset):
+    return [
+        {p for p in PRICES for e in a.examples if p in e} for a in ruleset.actions if a.role == "agent" and a.examples
+    ]
+
+
+def test_topic_actions_split_the_answers_two_packages_share_a_phrase_in():
+    """ "That is three / eight thousand dollars which is good value on a student budget" cluster together by their
+    long shared phrase; the topic actions stage gives each package its own action (the simulated travel agent)."""
+    corpus = list(simulate(load_scenario("travel-agent"), 192, seed=0))
+    split, _ = compile_corpus(corpus)
+    mixed, _ = compile_corpus(corpus, CompileParams(topic_actions=False))
+    two_prices = [sum(len(prices) > 1 for prices in _prices_per_action(r)) for r in (mixed, split)]
+    assert two_prices[0] >= 2 and two_prices[1] < two_prices[0], two_prices  # (a small three-way cluster stays mixed)
+    # the question asked after every package ("is there anything else ...") is not split
+    assert sum(a.id.startswith("is_there_anything_else") for a in split.actions) == sum(
+        a.id.startswith("is_there_anything_else") for a in mixed.actions
+    )
