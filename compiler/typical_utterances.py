@@ -62,6 +62,14 @@ def unique_ids(texts: list[str], taken: set[str]) -> list[str]:
     return out
 
 
+def examples_of(vectors, members: np.ndarray, typical: int, k: int, how: str) -> list[int]:
+    """The members shown as an action's examples: the ``"typical"`` ones (:func:`most_typical`) or those
+    ``"covering"`` the cluster (:func:`representative`), as ``CompileParams.examples`` says."""
+    if how == "typical":
+        return most_typical(vectors, members, typical, k)
+    return representative(vectors, members, typical, k)
+
+
 def most_typical(vectors, members: np.ndarray, typical: int, k: int, floor: float = 0.5) -> list[int]:
     """Up to ``k`` members most like the typical utterance (row ``typical``), by cosine similarity, best first.
 

@@ -13,7 +13,7 @@ import numpy as np
 
 from ..speech_clustering import UNCLUSTERED, cluster_speech
 from ..state import WAIT, CompileState, SpeechActions
-from ..typical_utterances import medoid, most_typical, representative, unique_ids
+from ..typical_utterances import examples_of, medoid, unique_ids
 
 
 def speech_actions(state: CompileState, role: str) -> CompileState:
@@ -32,10 +32,7 @@ def speech_actions(state: CompileState, role: str) -> CompileState:
         members = np.flatnonzero(labels == k)
         centre = int(members[medoid([texts[i] for i in members], rng)])
         says.append(texts[centre])
-        if params.examples == "typical":
-            picked = most_typical(vectors, members, centre, params.max_examples)
-        else:
-            picked = representative(vectors, members, centre, params.max_examples)
+        picked = examples_of(vectors, members, centre, params.max_examples, params.examples)
         examples.append(tuple(dict.fromkeys(texts[i] for i in picked)))
         sizes.append(len(members))
     taken = {WAIT} | {aid for other in state.actions.values() for aid in other.ids}

@@ -34,7 +34,7 @@ from cuecard.runtime.text import content_stems
 from ..replay import EstimatorTracker, replay
 from ..speech_clustering import UNCLUSTERED
 from ..state import WAIT, CompileState, SpeechActions, speech_id
-from ..typical_utterances import medoid, most_typical, representative, unique_ids
+from ..typical_utterances import examples_of, medoid, unique_ids
 from .sequences import sequences
 
 
@@ -129,10 +129,7 @@ def _split(state: CompileState, found: SpeechActions, parts: dict[int, list], to
                 ids.append(None), says.append(None), examples.append(None), sizes.append(None)
             labels[chosen] = index
             ids[index], says[index], sizes[index] = new_id, texts[centres[t]], len(chosen)
-            if params.examples == "typical":
-                picked = most_typical(vectors, chosen, centres[t], params.max_examples)
-            else:
-                picked = representative(vectors, chosen, centres[t], params.max_examples)
+            picked = examples_of(vectors, chosen, centres[t], params.max_examples, params.examples)
             examples[index] = tuple(dict.fromkeys(texts[i] for i in picked))
             topic_of[new_id] = t
     split = SpeechActions(labels, tuple(ids), tuple(says), tuple(examples), tuple(sizes), found.share_clustered)
