@@ -115,6 +115,8 @@ class CompileParams:
     # which: the most "typical" (nearest the cluster's centroid), or "covering" it (farthest-point sampling)
     examples: str = "typical"
     max_alternatives: int = 3
+    # an alternative listed in a rule is this probable; an answer a topic rule may choose has this share of the
+    # evidence of the customer action's best-evidenced answer (compiler.reply_model)
     min_alternative: float = 0.1
     evidence: int = 3  # source turns named per rule
 

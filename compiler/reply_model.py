@@ -149,22 +149,40 @@ class ReplyModel:
         i, j = self.agents.index(a), self.agents.index(b)
         return self.home[i] == self.home[j] and self.kernel[i, j] >= SAME_ANSWER
 
-    def best(self, customer: str, topic: str | None, k: int = 4, min_said: float = 0.0) -> list[tuple]:
+    def best(
+        self, customer: str, topic: str | None, k: int = 4, min_said: float = 0.0, min_share: float = 0.0
+    ) -> list[tuple]:
         """Up to ``k`` (agent action, probability, evidence, times said in the topic), best first.
 
-        Only actions said in the topic ``min_said`` times or more; ``evidence``
-        counts the customer action's answers by a or by actions that answer the
-        same (kernel-weighted).
+        Only actions said in the topic ``min_said`` times or more, and that
+        answer the customer action: with at least ``min_share`` of the
+        evidence of its best-evidenced answer.  ``evidence`` counts the
+        customer action's answers by a or by actions that answer the same
+        (kernel-weighted).
+
+        Without ``min_share``, a topic's own frequent answers win where the
+        customer action's real answer is rarely counted in the topic: "bye"
+        is answered by a goodbye, which counts for the closing (the rules'
+        hindsight), so under the cruise the smoothing prior of P(c | a) let
+        "penguin watching", said twice after a misheard "bye", answer it.
+
+        >>> from collections import Counter
+        >>> model = ReplyModel.fit({("bye", "closing"): Counter(goodbye=40), ("bye", "cruise"): Counter(penguins=2),
+        ...                         ("activities", "cruise"): Counter(penguins=20)})
+        >>> model.best("bye", "cruise", min_said=2)[0][0]
+        'penguins'
+        >>> model.best("bye", "cruise", min_said=2, min_share=0.1)  # no answer of "bye" said in the cruise: no rule
+        []
         """
         scores = self.scores(customer, topic)
         if not scores.any():
             return []
         said = self.said_count[self.topics.index(topic)]
-        scores = np.where(said >= min_said, scores, 0.0)
+        row = self.evidence[self.customers.index(customer)]
+        scores = np.where((said >= min_said) & (row >= min_share * row.max()), scores, 0.0)
         if not scores.any():
             return []
         probabilities = scores / scores.sum()
-        row = self.evidence[self.customers.index(customer)]
         order = [i for i in np.lexsort((np.arange(len(scores)), -scores))[:k] if scores[i] > 0]
         return [(self.agents[i], float(probabilities[i]), float(row[i]), float(said[i])) for i in order]
 

@@ -50,24 +50,51 @@ def name_by_agent_words(members, catalogue, taken: set) -> str:
     return name
 
 
-def names_from_words(topic_ids, words: dict, fixed: dict | None = None) -> dict[str, str]:
+def names_from_words(topic_ids, words: dict, fixed: dict | None = None, texts=()) -> dict[str, str]:
     """Topic id -> its new name: its most frequent word (of three letters or more, if it has one) that can be an id
     and is free, else the id it had.
 
-    ``fixed`` names some topics already (the opening and closing, see :func:`phases`).
+    ``fixed`` names some topics already (the opening and closing, see :func:`phases`).  A word of a letter or two
+    names nothing a person would recognise: with the customer's ``texts``, it is written with the word that most
+    often follows it, where one does in most of its turns ("e" of "e-bike": ``e_bike``).
+
+    >>> names_from_words(["t1"], {"t1": ("e",)}, texts=["is the e-bike electric", "tell me about the e bike"])
+    {'t1': 'e_bike'}
     """
     fixed = fixed or {}
     taken = set(fixed.values())
     names = dict(fixed)
+    short = {w for listed in words.values() for w in listed if len(w) < 3}
+    compounds = _compounds(short, texts) if short else {}
     for tid in topic_ids:
         if tid in fixed:
             continue
-        # a letter or two ("e" of "e-bike") names nothing a person would recognise; a longer word first
-        candidates = sorted(words.get(tid, ()), key=lambda w: len(w) < 3)
+        written = [compounds.get(w, w) for w in words.get(tid, ())]
+        candidates = sorted(written, key=lambda w: len(w) < 3)  # a longer word first
         name = next((w for w in candidates if _ID.fullmatch(w) and w not in taken and w not in topic_ids), tid)
         taken.add(name)
         names[tid] = name
     return names
+
+
+def _compounds(short: set, texts) -> dict[str, str]:
+    """Short word -> it joined to the word that follows it in most of the texts that say it."""
+    following: dict[str, Counter] = {w: Counter() for w in short}
+    said: Counter = Counter()
+    for text in texts:
+        words = id_words(text)
+        for k, word in enumerate(words):
+            if word in following:
+                said[word] += 1
+                if k + 1 < len(words):
+                    following[word][words[k + 1]] += 1
+    out = {}
+    for word, after in following.items():
+        if after:
+            nxt, n = after.most_common(1)[0]
+            if 2 * n > said[word] and nxt.isalpha() and len(nxt) >= 3:
+                out[word] = f"{word}_{nxt}"
+    return out
 
 
 def phases(topics, sequences) -> dict[str, str]:

@@ -39,7 +39,13 @@ from cuecard.runtime.text import content_stems, tokens, word_stems
 
 
 def topic_words(
-    customer_turns, moves_to: dict, *, theta5: float, min_count: int, theta5_action: float | None = None
+    customer_turns,
+    moves_to: dict,
+    *,
+    theta5: float,
+    min_count: int,
+    theta5_action: float | None = None,
+    aside: frozenset = frozenset(),
 ) -> dict[str, tuple[str, ...]]:
     """The words of each topic, most frequent first, written as the customer most often said them.
 
@@ -51,14 +57,35 @@ def topic_words(
     to the action's threshold -- "huh" is the whole of "uh huh", and a
     backchannel one topic's "anything else?" happened to answer most often is
     no word of that topic; "london" is said in many actions' turns.
+
+    Topics ``aside`` (the opening and the closing) get no words, and the
+    turns answered by a move to them count neither for nor against another
+    topic's word -- unless they are ``theta5`` or more of the word's turns:
+    "goodbye", said before the closing's replies, is no word of the package
+    a misheard goodbye was answered with a few times.
+
+    >>> moves_to = {"canon_answer": "canon", "ring_up": "closing", "nikon_answer": "nikon", "bye_back": "closing"}
+    >>> turns = ([("does the canon come in red", "canon_answer")] * 5 + [("i'll take the canon", "ring_up")] * 5
+    ...          + [("goodbye", "bye_back")] * 8 + [("goodbye", "nikon_answer")] * 5)
+    >>> topic_words(turns, moves_to, theta5=0.6, min_count=5)
+    {'canon': ('come', 'red'), 'closing': ('take',)}
+    >>> topic_words(turns, moves_to, theta5=0.6, min_count=5, aside=frozenset({"closing"}))
+    {'canon': ('canon', 'come', 'red')}
+
+    (Without ``aside``, "canon" is said 5 times in 10 before the canon's answers; with it, the 8 goodbyes of 13
+    answered by the closing keep "goodbye" from the Nikon, whose answer to 5 misheard goodbyes would make it a word.)
     """
     by_topic, written, within = word_counts(customer_turns, moves_to)
     out: dict[str, list] = defaultdict(list)
-    for stem, topics in by_topic.items():
+    for stem, everywhere in by_topic.items():
+        said = sum(everywhere.values())
+        topics = Counter({t: n for t, n in everywhere.items() if t not in aside})
+        if not topics or said - sum(topics.values()) >= theta5 * said:
+            continue
         seen = sum(topics.values())
         topic, n = max(topics.items(), key=lambda kv: (kv[1], kv[0]))
         threshold = theta5
-        if theta5_action is not None and within[stem] and max(within[stem].values()) >= theta5 * seen:
+        if theta5_action is not None and within[stem] and max(within[stem].values()) >= theta5 * said:
             threshold = max(theta5, theta5_action)
         if seen >= min_count and wilson_lower(n, seen) >= threshold:
             out[topic].append((-n, stem))

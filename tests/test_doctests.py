@@ -8,7 +8,11 @@ MODULES = [
     for m in ("loader", "rule_parser", "rule_text", "text", "vectorizer", "matcher", "interpreter", "lint")
 ]
 MODULES += [f"cuecard.corpus.{m}" for m in ("readers", "turn_taking", "stats")]
-MODULES += [f"cuecard.compiler.{m}" for m in ("params", "topic_words", "replay", "reply_model", "typical_utterances")]
+MODULES += [
+    f"cuecard.compiler.{m}"
+    for m in ("params", "topic_words", "replay", "reply_model", "typical_utterances", "topic_names")
+]
+MODULES += ["cuecard.compiler.stages.triggers"]
 MODULES += ["cuecard.simulation.probes"]
 
 

@@ -93,8 +93,11 @@ def _anywhere(model: ReplyModel, key: str, params) -> RuleChoice | None:
 
 def _smoothed(model: ReplyModel, key: str, topic: str, params) -> RuleChoice | None:
     """The reply model's choice, when it rests on enough: the customer action answered so (or by siblings of the
-    answer) ``min_support`` times, and the answer said in the topic ``min_support`` times."""
-    ranked = model.best(key, topic, k=1 + params.max_alternatives, min_said=params.min_support)
+    answer) ``min_support`` times and at least ``min_alternative`` as often as by its best-evidenced answer, and the
+    answer said in the topic ``min_support`` times."""
+    ranked = model.best(
+        key, topic, k=1 + params.max_alternatives, min_said=params.min_support, min_share=params.min_alternative
+    )
     if not ranked:
         return None
     action, probability, evidence, said = ranked[0]

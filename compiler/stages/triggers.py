@@ -4,7 +4,16 @@
   action only at ``theta5_customer``: a customer action is a way of saying
   something, and its cluster often holds every product's version of it
   ("tell me about london / the sahara"); the product's own words move the
-  state instead (``topic_words``).
+  state instead (``topic_words``).  For a product's topic (not the opening
+  or the closing), with the evidence a topic word needs: the lower Wilson
+  bound of the P_trans must reach ``theta5_customer``.  Among a hundred
+  customer clusters, a few small clusters of a question every product gets
+  ("so where is that package") are answered 6 times in 6 by one product by
+  chance, and as triggers they moved the state away from the product being
+  talked about.  Measured on the simulated travel agent (10 folds, seed 0),
+  proposed right on 79.8% of the ambiguous turns, not 79.0%; with the bound
+  on the opening's and the closing's triggers too, topic state fell from 80%
+  to 74% (their goodbyes, said 6 to 20 times, lost their trigger).
 - An agent action of a topic triggers it unless its P_trans names another
   topic: when the agent says what is only said in one topic, the
   conversation is about that topic.  Measured on the simulated travel agent,
@@ -33,7 +42,7 @@ from ..p_trans import most_likely_topic, p_trans
 from ..replay import EstimatorTracker
 from ..state import CompileState
 from ..topic_names import names_from_words, phases
-from ..topic_words import named_by_their_words, topic_words
+from ..topic_words import named_by_their_words, topic_words, wilson_lower
 
 REPLAYS = 3  # at most; the replays stop when one changes nothing
 
@@ -44,13 +53,13 @@ def triggers(state: CompileState) -> CompileState:
     topic_of = {aid: tid for tid, members in found for aid in members}
     triggering: dict[str, list] = defaultdict(list)
     belongs: dict[str, list] = defaultdict(list)
+    phase_of = phases(found, state.sequences)
     for aid, seen in p_trans(state.sequences, topic_of).items():
         likely = most_likely_topic(seen, params.min_trigger_count)
         if likely is None:
             continue
         topic, probability = likely
-        threshold = params.theta5_customer if catalogue[aid].role == "customer" else params.theta5
-        if probability >= threshold:
+        if triggers_topic(catalogue[aid].role, seen, topic, topic in phase_of, params):
             triggering[topic].append(aid)
         if probability >= params.theta5 and aid not in topic_of:
             belongs[topic].append(aid)
@@ -86,8 +95,32 @@ def triggers(state: CompileState) -> CompileState:
         words = _words(state, triggering, phase_of)
     phase_of = phases(found, state.sequences)
     words = {tid: listed for tid, listed in words.items() if tid not in phase_of}
-    names = names_from_words([tid for tid, _ in found], words, phase_of)
+    texts = (ex.text for seq in state.sequences for ex in seq.exchanges if ex.text)
+    names = names_from_words([tid for tid, _ in found], words, phase_of, texts)
     return replace(state, draft=_draft(state, found, triggering, words, names))
+
+
+def triggers_topic(role: str, seen, topic: str, phase: bool, params) -> bool:
+    """Does an action of ``role`` whose P_trans counts are ``seen`` trigger ``topic`` (its most likely one)?
+
+    >>> from collections import Counter
+    >>> from cuecard.compiler.params import CompileParams
+    >>> params = CompileParams()
+    >>> triggers_topic("agent", Counter(london=4, desert=2), "london", False, params)
+    True
+    >>> triggers_topic("customer", Counter(london=6), "london", False, params)  # 6 in 6: a chance, among 100 clusters
+    False
+    >>> triggers_topic("customer", Counter(london=12), "london", False, params)
+    True
+    >>> triggers_topic("customer", Counter(closing=6), "closing", True, params)
+    True
+    """
+    share = seen[topic] / sum(seen.values())
+    if role != "customer":
+        return share >= params.theta5
+    if phase:
+        return share >= params.theta5_customer
+    return wilson_lower(seen[topic], sum(seen.values())) >= params.theta5_customer
 
 
 def _words(state: CompileState, triggering: dict, phase_of: dict) -> dict:
@@ -97,7 +130,12 @@ def _words(state: CompileState, triggering: dict, phase_of: dict) -> dict:
     interaction is, not what it is about, and their words ("hi", "sure",
     "help", "over", "see") are everyday words that recognition noise is full
     of; their triggers (greetings, goodbyes, the agent's offers) move the
-    state to them.
+    state to them.  Nor do turns answered by a move to them count for or
+    against a product's word, unless they are most of its turns ("goodbye"):
+    "i'll take the canon" ends the interaction and names the canon, and the
+    camera shop's canon, bought in a reply the topic clustering put in the
+    closing, had no word, "canon" being said half the time before the
+    canon's answers and half before the closing's.
     """
     params, catalogue = state.params, state.catalogue
     if not params.topic_words:
@@ -109,7 +147,12 @@ def _words(state: CompileState, triggering: dict, phase_of: dict) -> dict:
         (ex.text, ex.agent, ex.customer) for seq in state.sequences for ex in seq.exchanges if ex.customer != UNKNOWN
     ]
     found = topic_words(
-        turns, moves_to, theta5=params.theta5, min_count=params.min_trigger_count, theta5_action=params.theta5_customer
+        turns,
+        moves_to,
+        theta5=params.theta5,
+        min_count=params.min_trigger_count,
+        theta5_action=params.theta5_customer,
+        aside=frozenset(phase_of),
     )
     return {tid: listed for tid, listed in found.items() if tid not in phase_of}
 

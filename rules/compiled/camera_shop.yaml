@@ -48,7 +48,7 @@ compiled:
     customer_clustered: 0.8993
     agent_clustered: 0.8492
     topics: 5
-    rules: 2456
+    rules: 2155
 matcher:
   threshold: 0.4
   keyword_weight: 0.5
@@ -6256,6 +6256,12 @@ actions:
     examples:
       - had about the canon i
       - had about the canon
+  what_s_them_alpha:
+    role: customer
+    says: what's them alpha like
+    size: 6
+    examples:
+      - what's them alpha like
   i_2:
     role: customer
     says: i
@@ -6434,6 +6440,13 @@ actions:
       - does the sony have bulb modes
       - um does this sony have bulb mode
       - dog the sony have bulb mode
+  does_that_camera_had_artistic_modes:
+    role: customer
+    says: does that camera had artistic modes
+    size: 5
+    examples:
+      - does that camera had artistic modes
+      - um does a this camera had artistic modes
   and_are_there_scene_makes_on_that_one:
     role: customer
     says: and are there scene makes on that one
@@ -6443,6 +6456,13 @@ actions:
       - and are there scene makes on the nikon coolpix
       - are there scene makes on this sony
       - around are there scene makes on the sony
+  um_does_this_one_come_in_different_colors:
+    role: customer
+    says: um does this one come in different colors
+    size: 5
+    examples:
+      - um does this one come in different colors
+      - does this one come in different colors
   does_this_nikon_come_in_different_colors:
     role: customer
     says: does this nikon come in different colors
@@ -6896,17 +6916,6 @@ actions:
     size: 122
     examples:
       - this is the canon it is a great camera
-  i_should_mention_it_is_help-at-canon:
-    role: agent
-    says: i should mention it is help
-    location: canon
-    size: 18
-    examples:
-      - i should mention it is help
-      - i should mention it
-      - i should mention it is a
-      - i should mention it is equipped
-      - i should mention it is equipped with
   yes_it_is_able_to_do_long_exposures-at-canon:
     role: agent
     says: yes it is able to do long exposures
@@ -6964,6 +6973,19 @@ actions:
     size: 40
     examples:
       - no unfortunately this one is not fully manual if you want
+  yes_it_is_full_of_preset_modes_which_5-at-nikon:
+    role: agent
+    says: yes it is full of preset modes which is perfect for a beginner
+    location: nikon
+    size: 24
+    examples:
+      - yes it is full of preset modes which is perfect for a beginner
+      - it is full of preset modes which is perfect for a beginner
+      - is full of preset modes which is perfect for a beginner
+      - yeah this one is full of preset modes which is perfect for a beginner
+      - i should mention it is full of preset modes which is perfect for a beginner
+      - yeah one is full of preset modes which is perfect for a beginner
+      - one nice thing is that it is full of preset modes which is perfect for a beginner
   no_unfortunately_this_one_is_not_equipped_2-at-nikon:
     role: agent
     says: no unfortunately this one is not equipped with a bulb mode
@@ -7298,13 +7320,6 @@ actions:
     size: 56
     examples:
       - no it is not full of preset modes
-  i_should_mention_it_is_quite_heavy-at-canon:
-    role: agent
-    says: i should mention it is quite heavy
-    location: canon
-    size: 34
-    examples:
-      - i should mention it is quite heavy
   no_unfortunately_this_one_is_not_available-at-canon:
     role: agent
     says: no unfortunately this one is not available in lots of colors
@@ -7365,6 +7380,16 @@ actions:
     says: thank you for coming
     location: sony
     size: 337
+  it_is_fully_of_artistic_modes-at-sony:
+    role: agent
+    says: it is fully of artistic modes
+    location: sony
+    size: 6
+    examples:
+      - it is fully of artistic modes
+      - no this one is not fully of artistic modes
+      - it is fully of preset modes
+      - yes it is fully of preset modes
   no_unfortunately_this_one_is_not_a_point-at-sony:
     role: agent
     says: no unfortunately this one is not a point and shoot camera
@@ -7676,11 +7701,6 @@ actions:
       - no come back any time
       - no people come back any time
       - no proper come back any time
-  no_problem_i_ll_be_at_the_counter-at-counter:
-    role: agent
-    says: no problem i'll be at the counter
-    location: counter
-    size: 69
   yes_it_is_equipped_with_glamour_retouch_effects-at-nikon:
     role: agent
     says: yes it is equipped with glamour retouch effects which makes it great for family and friends
@@ -7763,14 +7783,6 @@ actions:
       - yes it is very high
       - it is very high
       - yes i is very high
-  you_for_coming-at-canon:
-    role: agent
-    says: you for coming
-    location: canon
-    size: 16
-    examples:
-      - you for coming
-      - think you for coming
   yeah_this_one_is_available_in_silver-at-sony:
     role: agent
     says: yeah this one is available in silver
@@ -7808,6 +7820,20 @@ actions:
     says: yes it is available in black
     location: sony
     size: 97
+  no_unfortunately_this_one_is_not_available_6-at-sony:
+    role: agent
+    says: no unfortunately this one is not available in
+    location: sony
+    size: 16
+    examples:
+      - no unfortunately this one is not available in
+      - no unfortunately this one is not available
+      - no unfortunately this one is not available in quite
+      - no unfortunately this one is not available in think
+      - now unfortunately this one is not available in
+      - no unfortunately this one is not available an pink
+      - no unfortunately this one is not available if people
+      - no unfortunately this is not available in need
   not-at-sony:
     role: agent
     says: not really
@@ -7832,6 +7858,11 @@ actions:
     examples:
       - yes it is a mirrorless camera
       - it is a mirrorless camera
+  not-at-nikon:
+    role: agent
+    says: not really
+    location: nikon
+    size: 34
   yeah_this_one_is_available_in_red-at-nikon:
     role: agent
     says: yeah this one is available in red
@@ -7859,11 +7890,25 @@ actions:
       - yes is a point and shoot camera which makes at suitable for travel you
       - yes it its a i shoot camera which makes it suitable for travel
       - it is a and shoot camera which make it you suitable for travel
+  know_really_no-at-sony:
+    role: agent
+    says: know really no
+    location: sony
+    size: 12
+    examples:
+      - know really no
   have_a_nice_day-at-nikon:
     role: agent
     says: have a nice day
     location: nikon
     size: 327
+  i_should_mention_it_is_available_in_silver-at-nikon:
+    role: agent
+    says: i should mention it is available in silver
+    location: nikon
+    size: 37
+    examples:
+      - i should mention it is available in silver
   yeah_this_one_is_full_of_preset_modes-at-nikon:
     role: agent
     says: yeah this one is full of preset modes
@@ -8031,6 +8076,19 @@ actions:
     says: yes it is able to do long exposures which makes it good for the outdoors
     location: canon
     size: 32
+  yeah_this_one_is_a_full_frame_camera_3-at-canon:
+    role: agent
+    says: yeah this one is a full frame camera which makes it good for the outdoors
+    location: canon
+    size: 15
+    examples:
+      - yeah this one is a full frame camera which makes it good for the outdoors
+      - it is a full frame camera which makes it good for the outdoors
+      - yes it is a full frame camera which makes it good for the outdoors
+      - this camera is a full frame camera which makes it good for the outdoors
+      - frame camera which makes it good for the outdoors
+      - yeah one is a full frame camera which you makes it good for the outdoors
+      - yes it oh its a fully frame camera which makes it good for the outdoors
   no_unfortunately_this_one_is_not_available_5-at-canon:
     role: agent
     says: no unfortunately this one is not available in pink
@@ -8052,10 +8110,10 @@ actions:
     size: 35
     examples:
       - yeah this one is quite cheap
-  yes_it_is_full_of_preset_modes_which-at-sony:
+  yes_it_is_full_of_preset_modes_which-at-nikon:
     role: agent
     says: yes it is full of preset modes which makes it good for the outdoors
-    location: sony
+    location: nikon
     size: 32
     examples:
       - yes it is full of preset modes which makes it good for the outdoors
@@ -8063,6 +8121,11 @@ actions:
       - it is full of preset modes which makes it good for the outdoors
       - mention it is full of preset modes which makes it good for the outdoors
       - yeah this one is full of preset modes which makes it good for the outdoors
+  yes_it_is_full_of_preset_modes_which-at-sony:
+    role: agent
+    says: yes it is full of preset modes which makes it good for the outdoors
+    location: sony
+    size: 32
   the_sony_is_one_of_or_most_popular-at-sony:
     role: agent
     says: the sony is one of or most popular modes
@@ -8170,6 +8233,13 @@ actions:
     examples:
       - yeah this one is available in white
       - years this one is available in white
+  i_should_mention_it_is_very_light-at-nikon:
+    role: agent
+    says: i should mention it is very light
+    location: nikon
+    size: 42
+    examples:
+      - i should mention it is very light
   it_is_available_in_lots_of_colors-at-nikon:
     role: agent
     says: it is available in lots of colors
@@ -8244,6 +8314,15 @@ actions:
       - yeah this one is full of preset modes which makes it suitable for travel
       - this camera is full of preset modes which makes it suitable for travel
       - one nice thing is that it is full of preset modes which makes it suitable for travel
+  not_all_no-at-sony:
+    role: agent
+    says: not all no
+    location: sony
+    size: 34
+    examples:
+      - not all no
+      - all no
+      - not all
   okay_let_me_show-at-counter:
     role: agent
     says: okay let me show you
@@ -8259,6 +8338,17 @@ actions:
     says: any other questions
     location: nikon
     size: 203
+  sure_take-at-nikon:
+    role: agent
+    says: sure take your
+    location: nikon
+    size: 28
+    examples:
+      - sure take your
+      - sure take your come
+      - sure take your give
+      - sure take your uh time
+      - sure take your so time
   yes_it_is_equipped_with_many_autofocus_points_3-at-nikon:
     role: agent
     says: yes it is equipped with many autofocus points which makes it great for pet pictures
@@ -8377,13 +8467,6 @@ actions:
     says: no it is not available in white
     location: canon
     size: 39
-  this_camera_is_fully_manual_if_you_want-at-canon:
-    role: agent
-    says: this camera is fully manual if you want
-    location: canon
-    size: 30
-    examples:
-      - this camera is fully manual if you want
   the_sony_is_the_one_that_is_full-at-sony:
     role: agent
     says: the sony is the one that is full of preset modes
@@ -8561,6 +8644,15 @@ actions:
     says: is there anything else you'd like to
     location: sony
     size: 35
+  not_really_go-at-sony:
+    role: agent
+    says: not really go
+    location: sony
+    size: 18
+    examples:
+      - not really go
+      - really go
+      - no really go
   no_it_is_not_quite_cheap-at-canon:
     role: agent
     says: no it is not quite cheap
@@ -8609,6 +8701,18 @@ actions:
       - no it is not available in silver
       - is not available in silver
       - no it his not available in silver
+  yes_it_is_full_of_artistic_modes_which_4-at-sony:
+    role: agent
+    says: yes it is full of artistic modes which makes it suitable for everyday pictures
+    location: sony
+    size: 12
+    examples:
+      - yes it is full of artistic modes which makes it suitable for everyday pictures
+      - it is full of artistic modes which makes it suitable for everyday pictures
+      - yeah this one is full of artistic modes which makes it suitable for everyday pictures
+      - this camera is full of artistic modes which makes it suitable for everyday pictures
+      - artistic modes which makes it suitable for everyday pictures
+      - i questions it is full of artistic does which makes it suitable for everyday pictures
   yeah_this_one_is_full_of_preset_modes_2-at-sony:
     role: agent
     says: yeah this one is full of preset modes which makes it suitable for everyday pictures
@@ -8636,11 +8740,6 @@ actions:
     examples:
       - then you want the canon it is great at high iso
       - then you want the canon it is great
-  any_other-at-canon:
-    role: agent
-    says: any other
-    location: canon
-    size: 56
   no_it_is_not_equipped_with_glamour_retouch-at-canon:
     role: agent
     says: no it is not equipped with glamour retouch effects
@@ -8684,6 +8783,17 @@ actions:
     says: yeah this one is able to do long exposures
     location: canon
     size: 49
+  no_it_is_not_available-at-canon:
+    role: agent
+    says: no it is not available in
+    location: canon
+    size: 13
+    examples:
+      - no it is not available in
+      - no it is not available
+      - no it is not available in with
+      - no it is not available in give
+      - no it is not available in filters
   then_you_want_the_sony_it_is_able-at-sony:
     role: agent
     says: then you want the sony it is able to do long exposures
@@ -8736,32 +8846,11 @@ actions:
     says: no it is not a dslr
     location: nikon
     size: 33
-  yes_it_is_great_at_high_iso_which_4-at-canon:
-    role: agent
-    says: yes it is great at high iso which makes it good for the outdoors
-    location: canon
-    size: 11
-    examples:
-      - yes it is great at high iso which makes it good for the outdoors
-      - it is great at high iso which makes it good for the outdoors
-      - this one is great at high iso which makes it good for the outdoors
-      - yeah this one is great at high iso which makes it good for the outdoors
-      - one nice thing is it is great at high iso which makes it good he outdoor
   it_is_full_of_preset_modes_which_makes-at-sony:
     role: agent
     says: it is full of preset modes which makes it suitable for travel
     location: sony
     size: 29
-  this_its_the_canon_it_a_great_camera-at-canon:
-    role: agent
-    says: this its the canon it a great camera
-    location: canon
-    size: 7
-    examples:
-      - this its the canon it a great camera
-      - this its the canon it as a great camera
-      - this as the canon it a great camera
-      - this is them canon it a great camera
   the_sony_is_the_one_that_is_able-at-sony:
     role: agent
     says: the sony is the one that is able to do long exposures
@@ -8798,6 +8887,16 @@ actions:
       - it is available in pink
       - is available in pink
       - yes it is available in pink
+  no_it_is_not_a_models-at-canon:
+    role: agent
+    says: no it is not a models
+    location: canon
+    size: 16
+    examples:
+      - no it is not a models
+      - not it is not a models come
+      - no it is not a
+      - no it is not a point
   then_you_want_the_sony_it_is_fully-at-sony:
     role: agent
     says: then you want the sony it is fully manual if you want
@@ -8809,6 +8908,17 @@ actions:
       - then you want the sony it is fully oh manual if you want
       - then you want the
       - then your want the canon it is fully manual if you want
+  yeah_this_one_is_available_in_shots-at-nikon:
+    role: agent
+    says: yeah this one is available in shots of colors
+    location: nikon
+    size: 7
+    examples:
+      - yeah this one is available in shots of colors
+      - now unfortunately this one is not available in shots of colors
+      - no unfortunately this one is not available in shots of cameras
+      - yes it is manual in shots of colors
+      - this camera is available in shots colors
   then_you_want_the_sony_it_is_full-at-sony:
     role: agent
     says: then you want the sony it is full of artistic modes
@@ -8817,6 +8927,19 @@ actions:
     examples:
       - then you want the sony it is full of artistic modes
       - then you want the sony it is full of preset modes
+  yes_it_is_great_at_high_iso-at-nikon:
+    role: agent
+    says: yes it is great at high iso
+    location: nikon
+    size: 63
+  no_it_is_available_if_silver-at-sony:
+    role: agent
+    says: no it is available if silver
+    location: sony
+    size: 8
+    examples:
+      - no it is available if silver
+      - it uh is available if silver
   this_is_the_nikon_it_is_a_great-at-canon:
     role: agent
     says: this is the nikon it is a great camera
@@ -8827,6 +8950,14 @@ actions:
     says: no it is not quite heavy
     location: nikon
     size: 30
+  not_no-at-nikon:
+    role: agent
+    says: not no
+    location: nikon
+    size: 16
+    examples:
+      - not no
+      - not no um
   yes_it_is_full_of_artistic_modes_which_3-at-sony:
     role: agent
     says: yes it is full of artistic modes which makes it great for pet pictures
@@ -8846,15 +8977,21 @@ actions:
     says: no unfortunately this one is not quite heavy
     location: sony
     size: 46
-  this_camera_is_a_full_frame_camera-at-canon:
+  yes_it_is_quite_cheap_which_makes-at-sony:
     role: agent
-    says: this camera is a full frame camera
-    location: canon
-    size: 18
+    says: yes it is quite cheap which makes it good for art school
+    location: sony
+    size: 23
     examples:
-      - this camera is a full frame camera
-      - this camera is at full frame camera
-      - this camera is an full frame camera
+      - yes it is quite cheap which makes it good for art school
+      - it is quite cheap which makes it good for art school
+      - is quite cheap which makes it good for art school
+      - yeah this one is quite cheap which makes it good for art school
+      - it is quite cheap which makes it good for
+      - this camera quite cheap which makes it good for art school
+      - i should mention it is quite cheap which it good for art school
+      - i should uh mention it his quite cheap which makes it good for art school
+      - yeah this one is quite cheap which makes it shoot for art
   let_me_introduce-at-nikon:
     role: agent
     says: let me introduce the
@@ -8865,28 +9002,11 @@ actions:
     says: yes it is full of preset modes which is perfect for a beginner
     location: sony
     size: 24
-    examples:
-      - yes it is full of preset modes which is perfect for a beginner
-      - it is full of preset modes which is perfect for a beginner
-      - is full of preset modes which is perfect for a beginner
-      - yeah this one is full of preset modes which is perfect for a beginner
-      - i should mention it is full of preset modes which is perfect for a beginner
-      - yeah one is full of preset modes which is perfect for a beginner
-      - one nice thing is that it is full of preset modes which is perfect for a beginner
   no_unfortunately_this_one_is_not_available_6-at-canon:
     role: agent
     says: no unfortunately this one is not available in
     location: canon
     size: 16
-    examples:
-      - no unfortunately this one is not available in
-      - no unfortunately this one is not available
-      - no unfortunately this one is not available in quite
-      - no unfortunately this one is not available in think
-      - now unfortunately this one is not available in
-      - no unfortunately this one is not available an pink
-      - no unfortunately this one is not available if people
-      - no unfortunately this is not available in need
   thank_you_i_ll_get-at-sony:
     role: agent
     says: thank you i'll get for you
@@ -8909,6 +9029,11 @@ actions:
       - does it is a full frame later which an expert like you will appreciate
       - year this one is a full frame camera a which an expert like and you will appreciate
       - it is a full frame cameras which an expert love you will
+  yes_it_is_quite_cheap_which_makes-at-nikon:
+    role: agent
+    says: yes it is quite cheap which makes it good for art school
+    location: nikon
+    size: 23
   yes_it_is_very_light_which_makes-at-sony:
     role: agent
     says: yes it is very light which makes it good for the outdoors
@@ -8931,6 +9056,13 @@ actions:
     says: yes it is very light which makes it suitable for travel
     location: nikon
     size: 18
+  no_unfortunately_this_one_is_not_preset_art-at-nikon:
+    role: agent
+    says: no unfortunately this one is not preset art high iso
+    location: nikon
+    size: 8
+    examples:
+      - no unfortunately this one is not preset art high iso
   then_you_want_the_canon-at-canon:
     role: agent
     says: then you want the canon it is a dslr
@@ -8944,6 +9076,17 @@ actions:
       - then you want the canon it is equipped with a bulb mode
       - then you want the canon it is equipped with a but mode
       - you an the canon it is a dslr
+  no_problem_welcome_back_any_time-at-canon:
+    role: agent
+    says: no problem welcome back any time
+    location: canon
+    size: 12
+    examples:
+      - no problem welcome back any time
+      - no uh problem welcome back any time
+      - no problem welcome back an time
+      - no welcome back any time
+      - no problem welcome back fancy time
   yeah_this_one_is_a_any_shoot_camera-at-nikon:
     role: agent
     says: yeah this one is a any shoot camera which makes if suitable for sports
@@ -8951,6 +9094,18 @@ actions:
     size: 6
     examples:
       - yeah this one is a any shoot camera which makes if suitable for sports
+  no_unfortunately_one_is_not_available_silver-at-canon:
+    role: agent
+    says: no unfortunately one is not available silver
+    location: canon
+    size: 7
+    examples:
+      - no unfortunately one is not available silver
+  it_is_available-at-canon:
+    role: agent
+    says: it is available in
+    location: canon
+    size: 22
   the_nikon_is_one_of_our_most_popular-at-canon:
     role: agent
     says: the nikon is one of our most popular models
@@ -8975,7 +9130,6 @@ topics:
       - sure_i_have_just_the_thing-at-middle
       - okay_i_see-at-middle
       - okay_let_me_show-at-middle
-      - let_me_introduce_the_canon-at-canon
       - great_let_s_have_a_look-at-middle
       - no_problem_i_ll_be_at_the_counter-at-middle
       - okay_let_me_know_if_you_need_help-at-middle
@@ -9033,14 +9187,10 @@ topics:
       - sure_take_your_time_let_me_know-at-counter
       - sure_i_have_just_the_thing-at-counter
       - great_let_s_have_a_look-at-counter
-      - no_problem_i_ll_be_at_the_counter-at-counter
       - sure_take_your_time_let_me_know-at-middle
       - okay_let_me_show-at-counter
       - over_here_we_have_the_nikon_the_sony-at-counter
       - we_have_three_cameras_the_nikon_the_sony-at-counter
-      - yes_it_is_great_at_high_iso_which_4-at-canon
-      - this_its_the_canon_it_a_great_camera-at-canon
-      - the_nikon_is_one_of_our_most_popular-at-canon
     triggers:
       - hi
       - excuse
@@ -9068,17 +9218,14 @@ topics:
       - over_here_we_have_the_nikon_the_sony-at-middle
       - hi_are_you_looking_for_anything_in_particular-at-middle
       - okay_i_see-at-middle
-      - no_problem_i_ll_be_at_the_counter-at-counter
       - okay_let_me_know_if_you_need_help-at-middle
       - sure_take_your_time_let_me_know-at-middle
       - okay_let_me_know_if_you_need_help-at-counter
-      - let_me_introduce_the_canon-at-canon
       - okay_let_me_show-at-counter
-      - yes_it_is_great_at_high_iso_which_4-at-canon
-      - this_its_the_canon_it_a_great_camera-at-canon
-      - the_nikon_is_one_of_our_most_popular-at-canon
-  else:
+  canon:
     actions:
+      - not_really_no-at-canon
+      - the_canon_is_one_of_our_most_popular-at-canon
       - anything_else_i_can_help-at-canon
       - is_there_anything_else-at-canon
       - any_other_questions-at-canon
@@ -9093,10 +9240,11 @@ topics:
       - can_you_tell_me_about_the_eos
       - and_does_this_camera_have_high_iso
       - and_can_i_take_long_exposure_shots_2
+      - this_is_the_canon_it_is_a_great-at-canon
       - and_are_there_art_filters_on_this_camera
       - does_the_canon_lots_come_i_white
       - yeah_this_one_is_fully_manual-at-canon
-      - this_camera_is_fully_manual_if_you_want-at-canon
+      - no_it_is_not_a_point_and_shoot-at-canon
       - can_this_camera_do_long_exposure
       - is_the_canon_light
       - does_it_have_a_full_frame_sensor
@@ -9106,6 +9254,9 @@ topics:
       - um_does_this_have_preset_modes
       - it_is_a_dslr-at-canon
       - can_this_do_beauty_retouching
+      - no_it_is_not_equipped_with_many_autofocus-at-canon
+      - no_unfortunately_this_one_is_not_equipped-at-canon
+      - no_it_is_not_quite_cheap-at-canon
       - no_unfortunately_this_one_is_not_full-at-canon
       - um_does_the_eos_have_preset_modes
       - can_you_tell_me_about_this_canon
@@ -9113,60 +9264,167 @@ topics:
       - no_it_is_not_available_in_lots-at-canon
       - um_how_many_autofocus_points
       - no_unfortunately_this_one_is_not_available_3-at-canon
+      - yeah_this_one_is_great_at_high_iso-at-canon
       - what_about_the_eos
+      - no_it_is_not_equipped_with_glamour_retouch-at-canon
       - yeah_this_one_is_quite_heavy-at-canon
       - how_is_the_iso_on_this_one
       - are_there_scene_modes
       - does_the_canon_eos_come_in_red
       - is_this_one_easy_to_just_point
       - um_can_this_do_long_exposure
-      - i_should_mention_it_is_help-at-canon
+      - let_me_introduce-at-canon
       - yeah_this_one_is_on_the_expensive_side-at-canon
-      - i_should_mention_it_is_quite_heavy-at-canon
-      - is_there_anything_else_2-at-canon
-      - no_unfortunately_this_one_is_not_quite_cheap-at-canon
-      - the_nikon_is_the_one_that_is_equipped-at-nikon
-      - this_camera_is_a_full_frame_camera-at-canon
+      - sure_take_your_time-at-canon
+      - it_is_on_the_expensive_side-at-canon
+      - it_is_quite_heavy-at-canon
+      - excellent_choice_let_s_go_to_the_counter-at-canon
+      - no_it_is_not_available_in_red-at-canon
+      - no_it_is_not_full_of_preset_modes-at-canon
+      - no_unfortunately_this_one_is_not_available-at-canon
+      - no_it_is_not_full_of_artistic_modes-at-canon
+      - yes_it_is_fully_manual_if_you_want_3-at-canon
+      - no_unfortunately_this_one_is_not_full_2-at-canon
+      - of_course-at-canon
       - no_it_is_not_a_mirrorless_camera-at-canon
-      - then_you_want_the_nikon_it_is_equipped-at-nikon
+      - yes_it_is_able_to_do_long_exposures_2-at-canon
+      - no_it_is_not_available_in_purple-at-canon
+      - yeah_this_one_is_equipped_with_a_bulb-at-canon
+      - great_i_ll_ring_you_up-at-canon
+      - yes_it_is_fully_manual_if_you_want_2-at-canon
+      - yes_it_is_able_to_do_long_exposures_5-at-canon
+      - it_is_fully_manual_if_you_want-at-canon
+      - thank_you_i_ll_get-at-canon
+      - thank_you_i_ll_get_one-at-canon
+      - yeah_this_one_is_a_full_frame_camera-at-canon
+      - no_unfortunately_this_one_is_not_available_4-at-canon
+      - yes_it_is_able_to_do_long_exposures_4-at-canon
+      - yeah_this_one_is_a_full_frame_camera_3-at-canon
+      - no_unfortunately_this_one_is_not_available_5-at-canon
+      - one_nice_thing_2-at-canon
+      - let_me_introduce_the_canon-at-canon
+      - is_there_anything_else_2-at-canon
+      - yeah_this_one_is_a_dslr-at-canon
+      - no_unfortunately_this_one_is_not_a_point-at-canon
+      - no_unfortunately_this_one_is_not_available_7-at-canon
+      - no_it_is_not_available_in_white-at-canon
+      - no_unfortunately_this_one_is_not_quite_cheap-at-canon
+      - no_unfortunately_this_one_is_not_equipped_3-at-canon
+      - yes_it_is_great_at_high_iso_which_3-at-canon
+      - yes_it_is_fully_manual_if_you_want-at-canon
+      - no_unfortunately_this_one_is_not_a_mirrorless-at-canon
+      - no_it_is_not_available_in_silver-at-canon
+      - yeah_this_one_is_able_to_do_long-at-canon
+      - no_it_is_not_a_models-at-canon
+      - this_is_the_nikon_it_is_a_great-at-canon
+      - no_unfortunately_this_one_is_not_available_6-at-canon
+      - yeah_this_one_is_a_full_frame_camera_2-at-canon
+      - no_unfortunately_one_is_not_available_silver-at-canon
+      - the_nikon_is_one_of_our_most_popular-at-canon
+      - no_problem_come_back_any_time-at-canon
+      - thank_you_for_coming-at-canon
+      - great_thanks_for_your_time_have_a_great-at-canon
+      - have_a_nice_day-at-canon
+      - thanks_for_stopping-at-canon
+      - yes_it_is_great_at_high_iso_which-at-canon
+      - no_unfortunately_this_one_is_not_available_2-at-canon
+      - yes_it_is_great_at_high_iso_which_2-at-canon
+      - no_it_is_not_available_in_pink-at-canon
+      - yes_it_is_able_to_do_long_exposures_3-at-canon
+      - yeah_this_one_is_a_full_frame_camera_4-at-canon
+      - no_problem_welcome_back_any_time-at-canon
+      - no_it_is_not_available-at-canon
     triggers:
-      - are_there_scene_modes
-      - and_can_i_get_this_in_purple
-      - does_the_canon_eos_come_in_red
-      - is_the_canon_light
-      - um_does_the_eos_have_preset_modes
-      - and_does_the_canon_eos_have_high_iso
+      - not_really_no-at-canon
+      - no_problem_come_back_any_time-at-canon
       - no_unfortunately_this_one_is_not_very_light-at-canon
-      - i_should_mention_it_is_help-at-canon
+      - let_me_introduce-at-canon
+      - the_canon_is_one_of_our_most_popular-at-canon
+      - this_is_the_canon_it_is_a_great-at-canon
       - yes_it_is_able_to_do_long_exposures-at-canon
       - yes_it_is_great_at_high_iso-at-canon
       - yeah_this_one_is_on_the_expensive_side-at-canon
+      - sure_take_your_time-at-canon
+      - thank_you_for_coming-at-canon
       - any_other_questions-at-canon
+      - it_is_on_the_expensive_side-at-canon
+      - it_is_quite_heavy-at-canon
+      - excellent_choice_let_s_go_to_the_counter-at-canon
+      - great_thanks_for_your_time_have_a_great-at-canon
+      - have_a_nice_day-at-canon
       - yeah_this_one_is_quite_heavy-at-canon
-      - i_should_mention_it_is_quite_heavy-at-canon
+      - no_it_is_not_available_in_red-at-canon
+      - no_it_is_not_equipped_with_many_autofocus-at-canon
+      - no_it_is_not_full_of_preset_modes-at-canon
+      - no_unfortunately_this_one_is_not_available-at-canon
+      - no_it_is_not_full_of_artistic_modes-at-canon
       - anything_else_i_can_help-at-canon
+      - yes_it_is_fully_manual_if_you_want_3-at-canon
       - no_unfortunately_this_one_is_not_available_3-at-canon
       - no_it_is_not_very_light-at-canon
+      - no_unfortunately_this_one_is_not_equipped-at-canon
       - no_unfortunately_this_one_is_not_full-at-canon
+      - no_unfortunately_this_one_is_not_full_2-at-canon
       - it_is_a_full_frame_camera-at-canon
+      - of_course-at-canon
+      - thanks_for_stopping-at-canon
       - no_it_is_not_a_mirrorless_camera-at-canon
+      - yes_it_is_able_to_do_long_exposures_2-at-canon
+      - yes_it_is_great_at_high_iso_which-at-canon
+      - no_it_is_not_available_in_purple-at-canon
       - it_is_equipped_with_a_bulb_mode-at-canon
+      - no_unfortunately_this_one_is_not_available_2-at-canon
+      - yeah_this_one_is_equipped_with_a_bulb-at-canon
+      - great_i_ll_ring_you_up-at-canon
       - is_there_anything_else-at-canon
+      - yes_it_is_fully_manual_if_you_want_2-at-canon
+      - yes_it_is_able_to_do_long_exposures_5-at-canon
+      - it_is_fully_manual_if_you_want-at-canon
+      - thank_you_i_ll_get-at-canon
+      - thank_you_i_ll_get_one-at-canon
+      - yeah_this_one_is_a_full_frame_camera-at-canon
+      - no_unfortunately_this_one_is_not_available_4-at-canon
+      - yes_it_is_great_at_high_iso_which_2-at-canon
+      - yes_it_is_able_to_do_long_exposures_4-at-canon
+      - yeah_this_one_is_a_full_frame_camera_3-at-canon
+      - no_unfortunately_this_one_is_not_available_5-at-canon
+      - one_nice_thing_2-at-canon
+      - no_it_is_not_a_point_and_shoot-at-canon
+      - let_me_introduce_the_canon-at-canon
       - no_it_is_not_available_in_lots-at-canon
       - is_there_anything_else_2-at-canon
+      - yeah_this_one_is_a_dslr-at-canon
+      - no_unfortunately_this_one_is_not_a_point-at-canon
+      - no_it_is_not_available_in_pink-at-canon
+      - no_unfortunately_this_one_is_not_available_7-at-canon
+      - yes_it_is_able_to_do_long_exposures_3-at-canon
       - yeah_this_one_is_fully_manual-at-canon
-      - this_camera_is_fully_manual_if_you_want-at-canon
+      - no_it_is_not_available_in_white-at-canon
+      - yeah_this_one_is_a_full_frame_camera_4-at-canon
       - no_unfortunately_this_one_is_not_quite_cheap-at-canon
       - it_is_a_dslr-at-canon
-      - the_nikon_is_the_one_that_is_equipped-at-nikon
-      - this_camera_is_a_full_frame_camera-at-canon
-      - then_you_want_the_nikon_it_is_equipped-at-nikon
+      - yeah_this_one_is_great_at_high_iso-at-canon
+      - no_unfortunately_this_one_is_not_equipped_3-at-canon
+      - yes_it_is_great_at_high_iso_which_3-at-canon
+      - no_it_is_not_quite_cheap-at-canon
+      - yes_it_is_fully_manual_if_you_want-at-canon
+      - no_unfortunately_this_one_is_not_a_mirrorless-at-canon
+      - no_it_is_not_available_in_silver-at-canon
+      - no_it_is_not_equipped_with_glamour_retouch-at-canon
+      - yeah_this_one_is_able_to_do_long-at-canon
+      - no_it_is_not_available-at-canon
+      - no_it_is_not_a_models-at-canon
+      - this_is_the_nikon_it_is_a_great-at-canon
+      - no_unfortunately_this_one_is_not_available_6-at-canon
+      - yeah_this_one_is_a_full_frame_camera_2-at-canon
+      - no_problem_welcome_back_any_time-at-canon
+      - no_unfortunately_one_is_not_available_silver-at-canon
+      - the_nikon_is_one_of_our_most_popular-at-canon
+    words:
+      - canon
+      - eos
   closing:
     actions:
-      - have_a_nice_day-at-canon
-      - great_i_ll_ring_you_up-at-canon
-      - excellent_choice_let_s_go_to_the_counter-at-canon
-      - thank_you_i_ll_get_one-at-canon
       - okay_i_think_i_ll_buy_this_canon
       - i_ll_take_the_eos
       - i_want_to_buy_the_canon
@@ -9177,8 +9435,6 @@ topics:
       - i_want_to_buy_the_eos
       - okay_i_think_i_ll_buy_the_eos
       - let_me_think_around
-      - you_for_coming-at-canon
-      - thank_you_i_ll_get-at-canon
     triggers:
       - okay_i_think_i_ll_buy_the_canon
       - i_ll_take_the_canon_eos
@@ -9186,12 +9442,6 @@ topics:
       - i_want_to_buy_this_canon
       - okay_i_think_i_ll_buy_this_canon
       - i_ll_take_this_canon
-      - excellent_choice_let_s_go_to_the_counter-at-canon
-      - have_a_nice_day-at-canon
-      - great_i_ll_ring_you_up-at-canon
-      - you_for_coming-at-canon
-      - thank_you_i_ll_get-at-canon
-      - thank_you_i_ll_get_one-at-canon
   nikon:
     actions:
       - not_really_no-at-nikon
@@ -9214,6 +9464,7 @@ topics:
       - okay_i_think_i_ll_buy_this_nikon
       - no_it_is_not_on_the_expensive_side-at-nikon
       - no_it_is_not_a_mirrorless_camera-at-nikon
+      - yes_it_is_full_of_preset_modes_which_5-at-nikon
       - let_me_introduce_the_nikon-at-nikon
       - yes_it_is_available_in_purple-at-nikon
       - no_unfortunately_this_one_is_not_a_full-at-nikon
@@ -9245,9 +9496,11 @@ topics:
       - it_is_equipped_with_glamour_retouch_effects-at-nikon
       - i_want_to_buy_the_coolpix
       - it_is_available_in_lots_of_colors-at-nikon
+      - i_should_mention_it_is_available_in_silver-at-nikon
       - yes_it_is_full_of_preset_modes_which_2-at-nikon
       - no_it_is_not_able_to_do_long-at-nikon
       - no_unfortunately_this_one_is_not_fully_manual-at-nikon
+      - sure_take-at-nikon
       - yeah_this_one_is_available_in_lots-at-nikon
       - yeah_this_one_is_available_in_silver-at-nikon
       - no_it_is_not_great_at_high_iso-at-nikon
@@ -9272,15 +9525,23 @@ topics:
       - no_unfortunately_this_one_is_not_equipped_2-at-nikon
       - the_canon_is_the_one_that_is_quite-at-canon
       - yeah_this_one_is_available_in_pink-at-nikon
-      - yeah_this_one_is_available_in_black-at-canon
+      - the_sony_is_the_one-at-sony
+      - then_you_want_the_sony_it_is_available-at-sony
+      - it_is_fully_of_artistic_modes-at-sony
+      - they_you_want_then_canon-at-canon
+      - then_you_want_the_canon_it_is_quite-at-canon
       - yeah_this_one_is_very_light-at-nikon
       - yes_it_is_equipped_with_glamour_retouch_effects-at-nikon
       - no_unfortunately_this_one_is_not_a_mirrorless-at-nikon
+      - not-at-nikon
       - yeah_this_one_is_available_in_red-at-nikon
       - yes_it_is_a_point_and_shoot_camera_2-at-nikon
       - yeah_this_one_is_full_of_preset_modes-at-nikon
       - yeah_this_one_is_available_in_purple-at-nikon
+      - the_canon_is_the_one-at-canon
+      - yes_it_is_full_of_preset_modes_which-at-nikon
       - yeah_this_one_is_quite_cheap-at-nikon
+      - i_should_mention_it_is_very_light-at-nikon
       - it_is_a_point_and_shoot_camera_which-at-nikon
       - it_is_full_of_preset_modes_which_makes-at-nikon
       - yes_it_is_equipped_with_many_autofocus_points_2-at-nikon
@@ -9292,16 +9553,28 @@ topics:
       - the_sony_is_the_one_that_is_available-at-sony
       - any_other-at-nikon
       - yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon
-      - yes_it_is_available_in_black-at-canon
       - yes_it_is_full_of_preset_modes_which_4-at-nikon
+      - then_you_want_the_canon_it_is_great-at-canon
       - lots_me_introduce_the_nikon-at-nikon
       - no_it_is_not_a_point_and_shoot-at-nikon
       - yeah_this_one_is_equipped_with_many_autofocus-at-nikon
       - no_it_is_not_a_dslr-at-nikon
       - yes_it_is_full_of_preset_modes_which_3-at-nikon
+      - yeah_this_one_is_available_in_shots-at-nikon
+      - then_you_want_the_sony_it_is_full-at-sony
+      - yes_it_is_great_at_high_iso-at-nikon
+      - not_no-at-nikon
       - let_me_introduce-at-nikon
+      - yes_it_is_quite_cheap_which_makes-at-nikon
       - thank_you_i_ll_get-at-nikon
+      - then_you_want_the_canon_2-at-canon
       - yes_it_is_very_light_which_makes_2-at-nikon
+      - no_unfortunately_this_one_is_not_preset_art-at-nikon
+      - then_you_want_the_canon-at-canon
+      - the_nikon_is_the_one_that_is_equipped-at-nikon
+      - then_you_want_the_sony_it_is_able-at-sony
+      - the_nikon_is_the_one-at-nikon
+      - then_you_want_the_nikon_it_is_equipped-at-nikon
     triggers:
       - i_want_to_buy_the_nikon
       - i_ll_take_the_nikon
@@ -9332,6 +9605,7 @@ topics:
       - no_it_is_not_on_the_expensive_side-at-nikon
       - no_problem_come_back_any_time-at-nikon
       - no_unfortunately_this_one_is_not_fully_manual-at-nikon
+      - yes_it_is_full_of_preset_modes_which_5-at-nikon
       - no_unfortunately_this_one_is_not_equipped_2-at-nikon
       - thank_you_for_coming-at-nikon
       - it_is_full_of_preset_modes-at-nikon
@@ -9339,12 +9613,16 @@ topics:
       - the_canon_is_the_one_that_is_quite-at-canon
       - it_is_available_in_red-at-nikon
       - yeah_this_one_is_available_in_pink-at-nikon
+      - the_sony_is_the_one-at-sony
       - no_unfortunately_this_one_is_not_full-at-nikon
+      - then_you_want_the_sony_it_is_available-at-sony
       - let_me_introduce_the_nikon-at-nikon
+      - it_is_fully_of_artistic_modes-at-sony
+      - they_you_want_then_canon-at-canon
       - yes_it_is_available_in_purple-at-nikon
+      - then_you_want_the_canon_it_is_quite-at-canon
       - the_nikon_is_the_one_that_is_available-at-nikon
       - it_is_equipped_with_glamour_retouch_effects-at-nikon
-      - yeah_this_one_is_available_in_black-at-canon
       - yeah_this_one_is_very_light-at-nikon
       - no_it_is_not_able_to_do_long-at-nikon
       - yeah_this_one_is_equipped_with_glamour_retouch-at-nikon
@@ -9355,9 +9633,11 @@ topics:
       - it_is_quite_cheap-at-nikon
       - no_unfortunately_this_one_is_not_a_mirrorless-at-nikon
       - of_course-at-nikon
+      - not-at-nikon
       - yeah_this_one_is_available_in_red-at-nikon
       - yes_it_is_a_point_and_shoot_camera_2-at-nikon
       - have_a_nice_day-at-nikon
+      - i_should_mention_it_is_available_in_silver-at-nikon
       - yeah_this_one_is_full_of_preset_modes-at-nikon
       - is_there_anything_else-at-nikon
       - then_you_want_the_nikon_it_is_available-at-nikon
@@ -9366,8 +9646,11 @@ topics:
       - no_it_is_not_available_in_white-at-nikon
       - yeah_this_one_is_available_in_purple-at-nikon
       - yeah_this_one_is_available_in_silver-at-nikon
+      - the_canon_is_the_one-at-canon
+      - yes_it_is_full_of_preset_modes_which-at-nikon
       - yeah_this_one_is_quite_cheap-at-nikon
       - yeah_this_one_is_a_point_and_shoot-at-nikon
+      - i_should_mention_it_is_very_light-at-nikon
       - it_is_available_in_lots_of_colors-at-nikon
       - no_it_is_not_a_full_frame_camera-at-nikon
       - it_is_available_in_silver-at-nikon
@@ -9376,6 +9659,7 @@ topics:
       - it_is_a_point_and_shoot_camera_which-at-nikon
       - it_is_full_of_preset_modes_which_makes-at-nikon
       - any_other_questions-at-nikon
+      - sure_take-at-nikon
       - yes_it_is_equipped_with_many_autofocus_points_3-at-nikon
       - thank_you_i_ll_get_one-at-nikon
       - no_unfortunately_this_one_is_not_available_2-at-nikon
@@ -9391,24 +9675,40 @@ topics:
       - any_other-at-nikon
       - no_unfortunately_this_one_is_not-at-nikon
       - yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon
-      - yes_it_is_available_in_black-at-canon
+      - the_nikon_is_the_one_that_is_equipped-at-nikon
       - yes_it_is_full_of_preset_modes_which_4-at-nikon
+      - then_you_want_the_canon_it_is_great-at-canon
       - lots_me_introduce_the_nikon-at-nikon
+      - then_you_want_the_sony_it_is_able-at-sony
       - no_it_is_not_a_point_and_shoot-at-nikon
+      - the_nikon_is_the_one-at-nikon
       - yeah_this_one_is_equipped_with_many_autofocus-at-nikon
       - no_it_is_not_a_dslr-at-nikon
       - yeah_this_one_is_full_of_preset_modes_2-at-nikon
       - yes_it_is_full_of_preset_modes_which_3-at-nikon
       - it_is_available_in_pink-at-nikon
+      - yeah_this_one_is_available_in_shots-at-nikon
+      - then_you_want_the_sony_it_is_full-at-sony
+      - yes_it_is_great_at_high_iso-at-nikon
       - no_it_is_not_quite_heavy-at-nikon
+      - not_no-at-nikon
       - let_me_introduce-at-nikon
+      - yes_it_is_quite_cheap_which_makes-at-nikon
       - thank_you_i_ll_get-at-nikon
+      - then_you_want_the_canon_2-at-canon
       - yes_it_is_very_light_which_makes_2-at-nikon
+      - no_unfortunately_this_one_is_not_preset_art-at-nikon
+      - then_you_want_the_canon-at-canon
+      - then_you_want_the_nikon_it_is_equipped-at-nikon
     words:
       - nikon
       - coolpix
+      - more
+      - something
+      - instead
       - black
       - available
+      - glamour
       - course
   sony:
     actions:
@@ -9499,35 +9799,38 @@ topics:
       - yes_it_is_fully_manual_if_you_want_2-at-sony
       - yes_it_is_able_to_do_long_exposures_5-at-sony
       - yes_it_is_very_light_which_makes_2-at-sony
-      - they_you_want_then_canon-at-canon
       - no_it_is_not_available_in_red-at-sony
       - yeah_this_one_is_very_light-at-sony
       - yeah_this_one_is_a_mirrorless_camera-at-sony
       - no_it_is_not_on_the_expensive_side-at-sony
       - yes_it_is_fully_manual_if_you_want_3-at-sony
       - it_is_very_light-at-sony
+      - no_unfortunately_this_one_is_not_available_6-at-sony
       - not-at-sony
+      - know_really_no-at-sony
       - yes_it_is_full_of_preset_modes_which-at-sony
       - yes_it_is_full_of_artistic_modes_which-at-sony
       - yes_it_is_full_of_preset_modes_which_3-at-sony
       - yeah_this_one_is_available_in_white-at-sony
+      - not_all_no-at-sony
       - this_is_the_nikon_it_is_a_great-at-sony
       - yes_it_is_able_to_do_long_exposures_2-at-sony
       - no_unfortunately_this_one_is_not_available_3-at-sony
       - no_unfortunately_this_one_is_not_available_5-at-sony
       - is_there_anything_else_2-at-sony
+      - not_really_go-at-sony
+      - yes_it_is_full_of_artistic_modes_which_4-at-sony
       - yeah_this_one_is_full_of_preset_modes_2-at-sony
-      - then_you_want_the_canon_it_is_great-at-canon
       - no_unfortunately_this_one_is_not_available-at-sony
       - yes_it_is_equipped_with_many_autofocus_points_5-at-sony
       - yes_it_is_full_of_preset_modes_which_2-at-sony
-      - the_nikon_is_the_one-at-nikon
       - no_it_is_not_quite_heavy-at-sony
       - it_is_full_of_preset_modes_which_makes-at-sony
       - me_choice_the_sony-at-sony
+      - no_it_is_available_if_silver-at-sony
       - yes_it_is_full_of_artistic_modes_which_3-at-sony
+      - yes_it_is_quite_cheap_which_makes-at-sony
       - yes_it_is_full_of_preset_modes_which_5-at-sony
-      - then_you_want_the_canon_2-at-canon
     triggers:
       - can_you_tell_me_about_the_sony
       - tell_me_about_the_sony_alpha
@@ -9578,7 +9881,6 @@ topics:
       - yes_it_is_very_light_which_makes_2-at-sony
       - no_it_is_not_a_full_frame_camera-at-sony
       - no_problem_come_back_any_time-at-sony
-      - they_you_want_then_canon-at-canon
       - it_is_available_in_silver-at-sony
       - great_thanks_for_your_time_have_a_great-at-sony
       - no_it_is_not_available_in_red-at-sony
@@ -9595,9 +9897,11 @@ topics:
       - yes_it_is_fully_manual_if_you_want_3-at-sony
       - thanks_for_stopping-at-sony
       - it_is_very_light-at-sony
+      - no_unfortunately_this_one_is_not_available_6-at-sony
       - not-at-sony
       - it_is_available_in_white-at-sony
       - yes_it_is_a_mirrorless_camera-at-sony
+      - know_really_no-at-sony
       - no_it_is_not_great_at_high_iso-at-sony
       - thank_you_i_ll_get_one-at-sony
       - no_it_is_not_equipped_with_a_bulb-at-sony
@@ -9609,6 +9913,7 @@ topics:
       - great_i_ll_ring_you_up-at-sony
       - yes_it_is_full_of_preset_modes_which_3-at-sony
       - yeah_this_one_is_available_in_white-at-sony
+      - not_all_no-at-sony
       - this_is_the_nikon_it_is_a_great-at-sony
       - yes_it_is_fully_manual_if_you_want-at-sony
       - yes_it_is_able_to_do_long_exposures_2-at-sony
@@ -9619,21 +9924,22 @@ topics:
       - no_it_is_not_equipped_with_glamour_retouch-at-sony
       - yes_it_is_able_to_do_long_exposures-at-sony
       - is_there_anything_else_2-at-sony
+      - not_really_go-at-sony
+      - yes_it_is_full_of_artistic_modes_which_4-at-sony
       - yeah_this_one_is_full_of_preset_modes_2-at-sony
-      - then_you_want_the_canon_it_is_great-at-canon
       - no_unfortunately_this_one_is_not_available-at-sony
       - yes_it_is_equipped_with_many_autofocus_points_5-at-sony
       - yes_it_is_full_of_preset_modes_which_2-at-sony
-      - the_nikon_is_the_one-at-nikon
       - no_it_is_not_quite_heavy-at-sony
       - it_is_quite_cheap_which_is_perfect-at-sony
       - it_is_full_of_preset_modes_which_makes-at-sony
       - me_choice_the_sony-at-sony
+      - no_it_is_available_if_silver-at-sony
       - yes_it_is_full_of_artistic_modes_which_3-at-sony
       - no_unfortunately_this_one_is_not_quite_heavy-at-sony
+      - yes_it_is_quite_cheap_which_makes-at-sony
       - yes_it_is_full_of_preset_modes_which_5-at-sony
       - yes_it_is_very_light_which_makes-at-sony
-      - then_you_want_the_canon_2-at-canon
     words:
       - sony
       - alpha
@@ -9646,37 +9952,13 @@ rules:
       - camera-shop-0-000008#13
       - camera-shop-0-000011#23
       - camera-shop-0-000014#11
-  - rule: IF customer thank, topic opening THEN say sure_take_your_time_let_me_know-at-middle
-    support: 7
-    probability: 0.1088
-    alternatives:
-      okay_let_me_know_if_you_need_help-at-middle: 0.1083
-      no_problem_i_ll_be_at_the_counter-at-middle: 0.1061
-      no_problem_i_ll_be_at_the_counter-at-counter: 0.1035
-    source: compiled
-    evidence:
-      - camera-shop-0-000300#8
-      - camera-shop-0-001003#5
-      - camera-shop-0-001115#15
-  - rule: IF customer thank, topic closing THEN say have_a_nice_day-at-canon
-    support: 280
-    probability: 0.3524
-    alternatives:
-      you_for_coming-at-canon: 0.2887
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1316
-      thank_you_for_coming-at-canon: 0.1086
-    source: compiled
-    evidence:
-      - camera-shop-0-000047#12
-      - camera-shop-0-000048#8
-      - camera-shop-0-000127#16
   - rule: IF customer thank, topic nikon THEN say thank_you_for_coming-at-nikon
-    support: 284
-    probability: 0.14
+    support: 285
+    probability: 0.1505
     alternatives:
-      thanks_for_stopping-at-nikon: 0.139
-      great_thanks_for_your_time_have_a_great-at-nikon: 0.1388
-      have_a_nice_day-at-nikon: 0.1379
+      thanks_for_stopping-at-nikon: 0.1493
+      great_thanks_for_your_time_have_a_great-at-nikon: 0.1491
+      have_a_nice_day-at-nikon: 0.1482
     source: compiled
     evidence:
       - camera-shop-0-000008#13
@@ -9684,11 +9966,11 @@ rules:
       - camera-shop-0-000095#6
   - rule: IF customer thank, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 284
-    probability: 0.1183
+    probability: 0.126
     alternatives:
-      have_a_nice_day-at-sony: 0.1176
-      thank_you_for_coming-at-sony: 0.117
-      thanks_for_stopping-at-sony: 0.1153
+      have_a_nice_day-at-sony: 0.1252
+      thank_you_for_coming-at-sony: 0.1246
+      thanks_for_stopping-at-sony: 0.1228
     source: compiled
     evidence:
       - camera-shop-0-000046#5
@@ -9702,37 +9984,13 @@ rules:
       - camera-shop-0-000003#10
       - camera-shop-0-000005#14
       - camera-shop-0-000020#5
-  - rule: IF customer thanks_bye, topic opening THEN say sure_take_your_time_let_me_know-at-middle
-    support: 6
-    probability: 0.1072
-    alternatives:
-      okay_let_me_know_if_you_need_help-at-middle: 0.1067
-      no_problem_i_ll_be_at_the_counter-at-middle: 0.1045
-      no_problem_i_ll_be_at_the_counter-at-counter: 0.1019
-    source: compiled
-    evidence:
-      - camera-shop-0-000326#4
-      - camera-shop-0-000739#6
-      - camera-shop-0-000957#5
-  - rule: IF customer thanks_bye, topic closing THEN say have_a_nice_day-at-canon
-    support: 254
-    probability: 0.3514
-    alternatives:
-      you_for_coming-at-canon: 0.2875
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1308
-      thank_you_for_coming-at-canon: 0.1082
-    source: compiled
-    evidence:
-      - camera-shop-0-000080#10
-      - camera-shop-0-000092#7
-      - camera-shop-0-000093#11
   - rule: IF customer thanks_bye, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 254
-    probability: 0.1389
+    probability: 0.1504
     alternatives:
-      thanks_for_stopping-at-nikon: 0.1379
-      great_thanks_for_your_time_have_a_great-at-nikon: 0.1376
-      have_a_nice_day-at-nikon: 0.1369
+      thanks_for_stopping-at-nikon: 0.1493
+      great_thanks_for_your_time_have_a_great-at-nikon: 0.1491
+      have_a_nice_day-at-nikon: 0.1482
     source: compiled
     evidence:
       - camera-shop-0-000003#10
@@ -9740,11 +9998,11 @@ rules:
       - camera-shop-0-000020#5
   - rule: IF customer thanks_bye, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 254
-    probability: 0.1173
+    probability: 0.1259
     alternatives:
-      have_a_nice_day-at-sony: 0.1165
-      thank_you_for_coming-at-sony: 0.116
-      thanks_for_stopping-at-sony: 0.1143
+      have_a_nice_day-at-sony: 0.1252
+      thank_you_for_coming-at-sony: 0.1246
+      thanks_for_stopping-at-sony: 0.1228
     source: compiled
     evidence:
       - camera-shop-0-000021#10
@@ -9758,48 +10016,21 @@ rules:
       - camera-shop-0-000009#4
       - camera-shop-0-000013#25
       - camera-shop-0-000019#17
-  - rule: IF customer okay_thanks_for_the_information, topic opening THEN say sure_take_your_time_let_me_know-at-middle
-    support: 6
-    probability: 0.1092
-    alternatives:
-      okay_let_me_know_if_you_need_help-at-middle: 0.1088
-      no_problem_i_ll_be_at_the_counter-at-middle: 0.1065
-      no_problem_i_ll_be_at_the_counter-at-counter: 0.1039
-    source: compiled
-    evidence:
-      - camera-shop-0-000341#7
-      - camera-shop-0-000534#6
-      - camera-shop-0-000704#5
-  - rule: IF customer okay_thanks_for_the_information, topic else THEN say thanks_for_stopping-at-canon
-    support: 255
-    probability: 0.2585
-    alternatives:
-      great_thanks_for_your_time_have_a_great-at-canon: 0.2433
-      thank_you_for_coming-at-canon: 0.205
+  - rule: IF customer okay_thanks_for_the_information, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+    support: 254
+    probability: 0.0994
     source: compiled
     evidence:
       - camera-shop-0-000009#4
-      - camera-shop-0-000019#17
-      - camera-shop-0-000074#10
-  - rule: IF customer okay_thanks_for_the_information, topic closing THEN say have_a_nice_day-at-canon
-    support: 251
-    probability: 0.3519
-    alternatives:
-      you_for_coming-at-canon: 0.2879
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1316
-      thank_you_for_coming-at-canon: 0.1092
-    source: compiled
-    evidence:
       - camera-shop-0-000013#25
-      - camera-shop-0-000062#20
-      - camera-shop-0-000068#10
+      - camera-shop-0-000019#17
   - rule: IF customer okay_thanks_for_the_information, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 256
-    probability: 0.1413
+    probability: 0.1505
     alternatives:
-      thanks_for_stopping-at-nikon: 0.1402
-      great_thanks_for_your_time_have_a_great-at-nikon: 0.14
-      have_a_nice_day-at-nikon: 0.1392
+      thanks_for_stopping-at-nikon: 0.1494
+      great_thanks_for_your_time_have_a_great-at-nikon: 0.1492
+      have_a_nice_day-at-nikon: 0.1483
     source: compiled
     evidence:
       - camera-shop-0-000028#5
@@ -9817,30 +10048,6 @@ rules:
       - camera-shop-0-000008#9
       - camera-shop-0-000013#1
       - camera-shop-0-000020#1
-  - rule: IF customer hi, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.0534
-    source: compiled
-    evidence:
-      - camera-shop-0-000661#3
-      - camera-shop-0-000768#12
-      - camera-shop-0-001803#10
-  - rule: IF customer hi, topic nikon THEN say not_really_no-at-nikon
-    support: 4
-    probability: 0.0236
-    source: compiled
-    evidence:
-      - camera-shop-0-000008#9
-      - camera-shop-0-000615#6
-      - camera-shop-0-000623#10
-  - rule: IF customer hi, topic sony THEN say not_really_no-at-sony
-    support: 6
-    probability: 0.0315
-    source: compiled
-    evidence:
-      - camera-shop-0-000164#2
-      - camera-shop-0-000182#3
-      - camera-shop-0-000313#9
   - rule: IF customer thank_you_very_much THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 25
     probability: 0.1064
@@ -9853,37 +10060,13 @@ rules:
       - camera-shop-0-000018#5
       - camera-shop-0-000039#15
       - camera-shop-0-000041#16
-  - rule: IF customer thank_you_very_much, topic opening THEN say sure_take_your_time_let_me_know-at-middle
-    support: 5
-    probability: 0.109
-    alternatives:
-      okay_let_me_know_if_you_need_help-at-middle: 0.1086
-      no_problem_i_ll_be_at_the_counter-at-middle: 0.1064
-      no_problem_i_ll_be_at_the_counter-at-counter: 0.1037
-    source: compiled
-    evidence:
-      - camera-shop-0-000018#5
-      - camera-shop-0-000375#5
-      - camera-shop-0-000753#12
-  - rule: IF customer thank_you_very_much, topic closing THEN say have_a_nice_day-at-canon
-    support: 236
-    probability: 0.3537
-    alternatives:
-      you_for_coming-at-canon: 0.2897
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1309
-      thank_you_for_coming-at-canon: 0.1092
-    source: compiled
-    evidence:
-      - camera-shop-0-000058#7
-      - camera-shop-0-000075#9
-      - camera-shop-0-000129#33
   - rule: IF customer thank_you_very_much, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 235
-    probability: 0.1411
+    probability: 0.1504
     alternatives:
-      thanks_for_stopping-at-nikon: 0.1401
-      great_thanks_for_your_time_have_a_great-at-nikon: 0.1398
-      have_a_nice_day-at-nikon: 0.139
+      thanks_for_stopping-at-nikon: 0.1493
+      great_thanks_for_your_time_have_a_great-at-nikon: 0.1491
+      have_a_nice_day-at-nikon: 0.1482
     source: compiled
     evidence:
       - camera-shop-0-000043#9
@@ -9891,11 +10074,11 @@ rules:
       - camera-shop-0-000096#9
   - rule: IF customer thank_you_very_much, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 234
-    probability: 0.1187
+    probability: 0.1259
     alternatives:
-      have_a_nice_day-at-sony: 0.1179
-      thank_you_for_coming-at-sony: 0.1174
-      thanks_for_stopping-at-sony: 0.1156
+      have_a_nice_day-at-sony: 0.1251
+      thank_you_for_coming-at-sony: 0.1246
+      thanks_for_stopping-at-sony: 0.1227
     source: compiled
     evidence:
       - camera-shop-0-000039#15
@@ -9913,22 +10096,6 @@ rules:
       - camera-shop-0-000005#1
       - camera-shop-0-000010#1
       - camera-shop-0-000014#1
-  - rule: IF customer excuse, topic nikon THEN say thank_you_for_coming-at-nikon
-    support: 3
-    probability: 0.0174
-    source: compiled
-    evidence:
-      - camera-shop-0-000078#6
-      - camera-shop-0-000104#12
-      - camera-shop-0-000621#13
-  - rule: IF customer excuse, topic sony THEN say not_really_no-at-sony
-    support: 3
-    probability: 0.0214
-    source: compiled
-    evidence:
-      - camera-shop-0-000063#13
-      - camera-shop-0-000086#7
-      - camera-shop-0-000501#2
   - rule: IF customer hello THEN say hi_are_you_looking_for_anything_in_particular-at-middle
     support: 49
     probability: 0.2526
@@ -9941,29 +10108,6 @@ rules:
       - camera-shop-0-000015#1
       - camera-shop-0-000044#1
       - camera-shop-0-000049#1
-  - rule: IF customer hello, topic else THEN say anything_else_i_can_help-at-canon
-    support: 3
-    probability: 0.0938
-    source: compiled
-    evidence:
-      - camera-shop-0-000227#6
-      - camera-shop-0-001256#5
-  - rule: IF customer hello, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 7
-    probability: 0.0336
-    source: compiled
-    evidence:
-      - camera-shop-0-000214#4
-      - camera-shop-0-000790#1
-      - camera-shop-0-000793#9
-  - rule: IF customer hello, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 7
-    probability: 0.032
-    source: compiled
-    evidence:
-      - camera-shop-0-000185#2
-      - camera-shop-0-000258#6
-      - camera-shop-0-000519#14
   - rule: IF customer good_afternoon THEN say welcome_how_can_i_help-at-middle
     support: 52
     probability: 0.2364
@@ -9976,41 +10120,6 @@ rules:
       - camera-shop-0-000000#1
       - camera-shop-0-000011#1
       - camera-shop-0-000016#1
-  - rule: IF customer good_afternoon, topic else THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.0677
-    source: compiled
-    evidence:
-      - camera-shop-0-000129#9
-      - camera-shop-0-001307#6
-      - camera-shop-0-001788#12
-  - rule: IF customer good_afternoon, topic closing THEN say have_a_nice_day-at-canon
-    support: 3
-    probability: 0.2773
-    alternatives:
-      you_for_coming-at-canon: 0.2266
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1044
-    source: compiled
-    evidence:
-      - camera-shop-0-000000#1
-      - camera-shop-0-000011#1
-      - camera-shop-0-000016#1
-  - rule: IF customer good_afternoon, topic nikon THEN say not_really_no-at-nikon
-    support: 2
-    probability: 0.0235
-    source: compiled
-    evidence:
-      - camera-shop-0-000520#16
-      - camera-shop-0-000543#10
-      - camera-shop-0-000666#3
-  - rule: IF customer good_afternoon, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
-    support: 3
-    probability: 0.023
-    source: compiled
-    evidence:
-      - camera-shop-0-000249#13
-      - camera-shop-0-001227#5
-      - camera-shop-0-001496#7
   - rule: IF customer hi_2 THEN say hi_are_you_looking_for_anything_in_particular-at-middle
     support: 52
     probability: 0.2667
@@ -10035,24 +10144,13 @@ rules:
       - camera-shop-0-000004#4
       - camera-shop-0-000006#7
       - camera-shop-0-000010#13
-  - rule: IF customer maybe_i_ll_come_back_later, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 6
-    probability: 0.2589
-    alternatives:
-      great_i_ll_ring_you_up-at-canon: 0.2582
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2572
-      thank_you_i_ll_get-at-canon: 0.1845
-    source: compiled
-    evidence:
-      - camera-shop-0-000004#4
-      - camera-shop-0-000006#7
-      - camera-shop-0-000010#13
   - rule: IF customer maybe_i_ll_come_back_later, topic nikon THEN say of_course-at-nikon
     support: 188
-    probability: 0.1731
+    probability: 0.2252
     alternatives:
-      no_problem_come_back_any_time-at-nikon: 0.1723
-      sure_take_your_time-at-nikon: 0.1721
+      no_problem_come_back_any_time-at-nikon: 0.2241
+      sure_take_your_time-at-nikon: 0.224
+      sure_take-at-nikon: 0.1216
     source: compiled
     evidence:
       - camera-shop-0-000004#4
@@ -10060,11 +10158,11 @@ rules:
       - camera-shop-0-000010#13
   - rule: IF customer maybe_i_ll_come_back_later, topic sony THEN say of_course-at-sony
     support: 187
-    probability: 0.1624
+    probability: 0.2065
     alternatives:
-      no_problem_come_back_any_time-at-sony: 0.1623
-      sure_take_your_time-at-sony: 0.161
-      no_come_back_any_time-at-sony: 0.1346
+      no_problem_come_back_any_time-at-sony: 0.2064
+      sure_take_your_time-at-sony: 0.2048
+      no_come_back_any_time-at-sony: 0.1712
     source: compiled
     evidence:
       - camera-shop-0-000015#7
@@ -10082,24 +10180,13 @@ rules:
       - camera-shop-0-000011#22
       - camera-shop-0-000019#16
       - camera-shop-0-000038#13
-  - rule: IF customer i_need_to_think_about, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 6
-    probability: 0.2682
-    alternatives:
-      great_i_ll_ring_you_up-at-canon: 0.2675
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2665
-      thank_you_i_ll_get-at-canon: 0.1912
-    source: compiled
-    evidence:
-      - camera-shop-0-000011#22
-      - camera-shop-0-000019#16
-      - camera-shop-0-000038#13
   - rule: IF customer i_need_to_think_about, topic nikon THEN say of_course-at-nikon
     support: 164
-    probability: 0.1722
+    probability: 0.2215
     alternatives:
-      no_problem_come_back_any_time-at-nikon: 0.1712
-      sure_take_your_time-at-nikon: 0.1711
+      no_problem_come_back_any_time-at-nikon: 0.2202
+      sure_take_your_time-at-nikon: 0.2201
+      sure_take-at-nikon: 0.1195
     source: compiled
     evidence:
       - camera-shop-0-000045#3
@@ -10107,16 +10194,16 @@ rules:
       - camera-shop-0-000113#27
   - rule: IF customer i_need_to_think_about, topic sony THEN say of_course-at-sony
     support: 164
-    probability: 0.1615
+    probability: 0.2065
     alternatives:
-      no_problem_come_back_any_time-at-sony: 0.1614
-      sure_take_your_time-at-sony: 0.1601
-      no_come_back_any_time-at-sony: 0.1339
+      no_problem_come_back_any_time-at-sony: 0.2064
+      sure_take_your_time-at-sony: 0.2047
+      no_come_back_any_time-at-sony: 0.1712
     source: compiled
     evidence:
       - camera-shop-0-000046#4
-      - camera-shop-0-000055#8
       - camera-shop-0-000167#10
+      - camera-shop-0-000203#15
   - rule: IF customer let_me_think_about THEN say of_course-at-nikon
     support: 23
     probability: 0.1447
@@ -10129,47 +10216,25 @@ rules:
       - camera-shop-0-000024#17
       - camera-shop-0-000027#4
       - camera-shop-0-000028#4
-  - rule: IF customer let_me_think_about, topic opening THEN say of_course-at-canon
+  - rule: IF customer let_me_think_about, topic canon THEN say of_course-at-canon
     support: 156
-    probability: 0.2185
+    probability: 0.1887
     alternatives:
-      sure_take_your_time-at-canon: 0.1341
+      sure_take_your_time-at-canon: 0.1865
+      no_problem_come_back_any_time-at-canon: 0.185
+      no_problem_welcome_back_any_time-at-canon: 0.1396
     source: compiled
     evidence:
       - camera-shop-0-000027#4
-      - camera-shop-0-000326#3
-      - camera-shop-0-000476#3
-  - rule: IF customer let_me_think_about, topic else THEN say of_course-at-canon
-    support: 156
-    probability: 0.2461
-    alternatives:
-      sure_take_your_time-at-canon: 0.2131
-      no_problem_come_back_any_time-at-canon: 0.1869
-      i_should_mention_it_is_quite_heavy-at-canon: 0.1254
-    source: compiled
-    evidence:
-      - camera-shop-0-000354#8
-      - camera-shop-0-000382#6
-      - camera-shop-0-000395#15
-  - rule: IF customer let_me_think_about, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 5
-    probability: 0.2633
-    alternatives:
-      great_i_ll_ring_you_up-at-canon: 0.2627
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2616
-      thank_you_i_ll_get-at-canon: 0.1877
-    source: compiled
-    evidence:
-      - camera-shop-0-000024#17
-      - camera-shop-0-000027#4
-      - camera-shop-0-000028#4
+      - camera-shop-0-000085#6
+      - camera-shop-0-000191#8
   - rule: IF customer let_me_think_about, topic sony THEN say of_course-at-sony
     support: 156
-    probability: 0.1613
+    probability: 0.2064
     alternatives:
-      no_problem_come_back_any_time-at-sony: 0.1612
-      sure_take_your_time-at-sony: 0.16
-      no_come_back_any_time-at-sony: 0.1338
+      no_problem_come_back_any_time-at-sony: 0.2063
+      sure_take_your_time-at-sony: 0.2047
+      no_come_back_any_time-at-sony: 0.1712
     source: compiled
     evidence:
       - camera-shop-0-000024#17
@@ -10187,47 +10252,25 @@ rules:
       - camera-shop-0-000009#3
       - camera-shop-0-000017#10
       - camera-shop-0-000020#4
-  - rule: IF customer i_ll_think_it_over, topic opening THEN say of_course-at-canon
+  - rule: IF customer i_ll_think_it_over, topic canon THEN say of_course-at-canon
     support: 137
-    probability: 0.2249
+    probability: 0.1883
     alternatives:
-      sure_take_your_time-at-canon: 0.1397
-    source: compiled
-    evidence:
-      - camera-shop-0-000341#6
-      - camera-shop-0-000349#5
-      - camera-shop-0-000364#4
-  - rule: IF customer i_ll_think_it_over, topic else THEN say of_course-at-canon
-    support: 137
-    probability: 0.2435
-    alternatives:
-      sure_take_your_time-at-canon: 0.2136
-      no_problem_come_back_any_time-at-canon: 0.1837
-      i_should_mention_it_is_quite_heavy-at-canon: 0.1319
+      sure_take_your_time-at-canon: 0.1862
+      no_problem_come_back_any_time-at-canon: 0.1845
+      no_problem_welcome_back_any_time-at-canon: 0.1396
     source: compiled
     evidence:
       - camera-shop-0-000009#3
       - camera-shop-0-000179#4
-      - camera-shop-0-000218#7
-  - rule: IF customer i_ll_think_it_over, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 5
-    probability: 0.2604
-    alternatives:
-      great_i_ll_ring_you_up-at-canon: 0.2597
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2587
-      thank_you_i_ll_get-at-canon: 0.1855
-    source: compiled
-    evidence:
-      - camera-shop-0-000009#3
-      - camera-shop-0-000017#10
-      - camera-shop-0-000020#4
+      - camera-shop-0-000201#12
   - rule: IF customer i_ll_think_it_over, topic sony THEN say of_course-at-sony
     support: 140
-    probability: 0.1631
+    probability: 0.2062
     alternatives:
-      no_problem_come_back_any_time-at-sony: 0.163
-      sure_take_your_time-at-sony: 0.1617
-      no_come_back_any_time-at-sony: 0.1352
+      no_problem_come_back_any_time-at-sony: 0.2061
+      sure_take_your_time-at-sony: 0.2045
+      no_come_back_any_time-at-sony: 0.171
     source: compiled
     evidence:
       - camera-shop-0-000017#10
@@ -10245,28 +10288,6 @@ rules:
       - camera-shop-0-000075#2
       - camera-shop-0-000099#2
       - camera-shop-0-000113#2
-  - rule: IF customer i_need_a_new_camera, topic else THEN say it_is_a_dslr-at-canon
-    support: 2
-    probability: 0.0927
-    source: compiled
-    evidence:
-      - camera-shop-0-000075#2
-      - camera-shop-0-000099#2
-      - camera-shop-0-000113#2
-  - rule: IF customer i_need_a_new_camera, topic nikon THEN say not_really_no-at-nikon
-    support: 4
-    probability: 0.0333
-    source: compiled
-    evidence:
-      - camera-shop-0-000287#5
-      - camera-shop-0-000995#4
-  - rule: IF customer i_need_a_new_camera, topic sony THEN say not_really_no-at-sony
-    support: 3
-    probability: 0.0321
-    source: compiled
-    evidence:
-      - camera-shop-0-001127#9
-      - camera-shop-0-001917#8
   - rule: IF customer right THEN say is_there_anything_else-at-canon
     support: 14
     probability: 0.1333
@@ -10279,23 +10300,13 @@ rules:
       - camera-shop-0-000013#11
       - camera-shop-0-000021#3
       - camera-shop-0-000038#6
-  - rule: IF customer right, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 3
-    probability: 0.2039
-    alternatives:
-      great_i_ll_ring_you_up-at-canon: 0.2028
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2025
-      thank_you_i_ll_get-at-canon: 0.1466
-    source: compiled
-    evidence:
-      - camera-shop-0-000318#9
-      - camera-shop-0-000896#10
   - rule: IF customer right, topic nikon THEN say anything_else_i_can_help-at-nikon
     support: 91
-    probability: 0.1309
+    probability: 0.2072
     alternatives:
-      any_other_questions-at-nikon: 0.1307
-      is_there_anything_else-at-nikon: 0.127
+      any_other_questions-at-nikon: 0.2071
+      is_there_anything_else-at-nikon: 0.2012
+      any_other-at-nikon: 0.1535
     source: compiled
     evidence:
       - camera-shop-0-000039#9
@@ -10303,10 +10314,11 @@ rules:
       - camera-shop-0-000124#4
   - rule: IF customer right, topic sony THEN say anything_else_i_can_help-at-sony
     support: 88
-    probability: 0.1281
+    probability: 0.2099
     alternatives:
-      is_there_anything_else-at-sony: 0.1272
-      any_other_questions-at-sony: 0.1211
+      is_there_anything_else-at-sony: 0.2083
+      any_other_questions-at-sony: 0.1984
+      is_there_anything_else_2-at-sony: 0.1472
     source: compiled
     evidence:
       - camera-shop-0-000013#11
@@ -10324,35 +10336,25 @@ rules:
       - camera-shop-0-000011#6
       - camera-shop-0-000012#8
       - camera-shop-0-000013#16
-  - rule: IF customer huh, topic else THEN say anything_else_i_can_help-at-canon
+  - rule: IF customer huh, topic canon THEN say anything_else_i_can_help-at-canon
     support: 98
-    probability: 0.1838
+    probability: 0.1691
     alternatives:
-      any_other_questions-at-canon: 0.1794
-      is_there_anything_else-at-canon: 0.1774
-      is_there_anything_else_2-at-canon: 0.148
+      any_other_questions-at-canon: 0.1651
+      is_there_anything_else-at-canon: 0.1636
+      is_there_anything_else_2-at-canon: 0.1363
     source: compiled
     evidence:
       - camera-shop-0-000012#8
       - camera-shop-0-000146#24
       - camera-shop-0-000183#15
-  - rule: IF customer huh, topic closing THEN say have_a_nice_day-at-canon
-    support: 8
-    probability: 0.1548
-    alternatives:
-      thank_you_i_ll_get_one-at-canon: 0.1523
-      great_i_ll_ring_you_up-at-canon: 0.1515
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.1512
-    source: compiled
-    evidence:
-      - camera-shop-0-000703#6
   - rule: IF customer huh, topic nikon THEN say anything_else_i_can_help-at-nikon
     support: 98
-    probability: 0.1459
+    probability: 0.2074
     alternatives:
-      any_other_questions-at-nikon: 0.1457
-      is_there_anything_else-at-nikon: 0.1414
-      any_other-at-nikon: 0.108
+      any_other_questions-at-nikon: 0.2071
+      is_there_anything_else-at-nikon: 0.2011
+      any_other-at-nikon: 0.1533
     source: compiled
     evidence:
       - camera-shop-0-000011#6
@@ -10364,30 +10366,6 @@ rules:
     alternatives:
       over_here_we_have_the_nikon_the_sony-at-middle: 0.3594
       we_have_three_cameras_the_nikon_the_sony-at-counter: 0.1172
-    source: compiled
-    evidence:
-      - camera-shop-0-000001#2
-      - camera-shop-0-000012#2
-      - camera-shop-0-000022#2
-  - rule: IF customer i_m_looking_for_a_camera, topic else THEN say it_is_a_dslr-at-canon
-    support: 2
-    probability: 0.1111
-    source: compiled
-    evidence:
-      - camera-shop-0-000001#2
-      - camera-shop-0-000012#2
-      - camera-shop-0-000022#2
-  - rule: IF customer i_m_looking_for_a_camera, topic nikon THEN say not_really_no-at-nikon
-    support: 3
-    probability: 0.0347
-    source: compiled
-    evidence:
-      - camera-shop-0-000001#2
-      - camera-shop-0-000012#2
-      - camera-shop-0-000022#2
-  - rule: IF customer i_m_looking_for_a_camera, topic sony THEN say not_really_no-at-sony
-    support: 3
-    probability: 0.0361
     source: compiled
     evidence:
       - camera-shop-0-000001#2
@@ -10405,29 +10383,6 @@ rules:
       - camera-shop-0-000008#1
       - camera-shop-0-000054#3
       - camera-shop-0-000067#2
-  - rule: IF customer what_cameras, topic else THEN say it_is_a_dslr-at-canon
-    support: 2
-    probability: 0.0942
-    source: compiled
-    evidence:
-      - camera-shop-0-000008#1
-      - camera-shop-0-000054#3
-      - camera-shop-0-000067#2
-  - rule: IF customer what_cameras, topic nikon THEN say not_really_no-at-nikon
-    support: 3
-    probability: 0.0348
-    source: compiled
-    evidence:
-      - camera-shop-0-000008#1
-      - camera-shop-0-000054#3
-      - camera-shop-0-000067#2
-  - rule: IF customer what_cameras, topic sony THEN say not_really_no-at-sony
-    support: 3
-    probability: 0.0334
-    source: compiled
-    evidence:
-      - camera-shop-0-000128#8
-      - camera-shop-0-001654#10
   - rule: IF customer i_see THEN say anything_else_i_can_help-at-nikon
     support: 15
     probability: 0.1531
@@ -10440,13 +10395,13 @@ rules:
       - camera-shop-0-000021#4
       - camera-shop-0-000024#14
       - camera-shop-0-000047#10
-  - rule: IF customer i_see, topic else THEN say anything_else_i_can_help-at-canon
+  - rule: IF customer i_see, topic canon THEN say anything_else_i_can_help-at-canon
     support: 92
-    probability: 0.188
+    probability: 0.1698
     alternatives:
-      any_other_questions-at-canon: 0.1844
-      is_there_anything_else-at-canon: 0.1816
-      is_there_anything_else_2-at-canon: 0.1529
+      any_other_questions-at-canon: 0.1666
+      is_there_anything_else-at-canon: 0.1644
+      is_there_anything_else_2-at-canon: 0.1382
     source: compiled
     evidence:
       - camera-shop-0-000021#4
@@ -10454,11 +10409,11 @@ rules:
       - camera-shop-0-000047#10
   - rule: IF customer i_see, topic sony THEN say anything_else_i_can_help-at-sony
     support: 86
-    probability: 0.1768
+    probability: 0.2109
     alternatives:
-      is_there_anything_else-at-sony: 0.1755
-      any_other_questions-at-sony: 0.1673
-      is_there_anything_else_2-at-sony: 0.124
+      is_there_anything_else-at-sony: 0.2093
+      any_other_questions-at-sony: 0.1995
+      is_there_anything_else_2-at-sony: 0.1479
     source: compiled
     evidence:
       - camera-shop-0-000063#19
@@ -10476,13 +10431,13 @@ rules:
       - camera-shop-0-000006#3
       - camera-shop-0-000013#6
       - camera-shop-0-000039#4
-  - rule: IF customer okay_let_s_see, topic else THEN say anything_else_i_can_help-at-canon
+  - rule: IF customer okay_let_s_see, topic canon THEN say anything_else_i_can_help-at-canon
     support: 101
-    probability: 0.1879
+    probability: 0.1699
     alternatives:
-      any_other_questions-at-canon: 0.1842
-      is_there_anything_else-at-canon: 0.1813
-      is_there_anything_else_2-at-canon: 0.1528
+      any_other_questions-at-canon: 0.1666
+      is_there_anything_else-at-canon: 0.1643
+      is_there_anything_else_2-at-canon: 0.1382
     source: compiled
     evidence:
       - camera-shop-0-000039#4
@@ -10490,11 +10445,11 @@ rules:
       - camera-shop-0-000083#8
   - rule: IF customer okay_let_s_see, topic sony THEN say anything_else_i_can_help-at-sony
     support: 93
-    probability: 0.179
+    probability: 0.2111
     alternatives:
-      is_there_anything_else-at-sony: 0.1776
-      any_other_questions-at-sony: 0.1695
-      is_there_anything_else_2-at-sony: 0.1256
+      is_there_anything_else-at-sony: 0.2094
+      any_other_questions-at-sony: 0.1998
+      is_there_anything_else_2-at-sony: 0.148
     source: compiled
     evidence:
       - camera-shop-0-000006#3
@@ -10511,19 +10466,6 @@ rules:
       - camera-shop-0-000019#3
       - camera-shop-0-000032#3
       - camera-shop-0-000047#2
-  - rule: IF customer can_you_show_me_some_cameras, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 3
-    probability: 0.0349
-    source: compiled
-    evidence:
-      - camera-shop-0-000311#8
-      - camera-shop-0-000400#2
-  - rule: IF customer can_you_show_me_some_cameras, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 3
-    probability: 0.0374
-    source: compiled
-    evidence:
-      - camera-shop-0-001732#3
   - rule: IF customer uh_huh THEN say anything_else_i_can_help-at-canon
     support: 14
     probability: 0.14
@@ -10536,31 +10478,25 @@ rules:
       - camera-shop-0-000012#4
       - camera-shop-0-000019#12
       - camera-shop-0-000023#9
-  - rule: IF customer uh_huh, topic opening THEN say any_other-at-canon
-    support: 52
-    probability: 0.1347
-    source: compiled
-    evidence:
-      - camera-shop-0-001630#4
   - rule: IF customer uh_huh, topic nikon THEN say anything_else_i_can_help-at-nikon
     support: 90
-    probability: 0.1935
+    probability: 0.2073
     alternatives:
-      any_other_questions-at-nikon: 0.1932
-      is_there_anything_else-at-nikon: 0.1876
-      any_other-at-nikon: 0.1429
+      any_other_questions-at-nikon: 0.2071
+      is_there_anything_else-at-nikon: 0.2011
+      any_other-at-nikon: 0.153
     source: compiled
     evidence:
       - camera-shop-0-000059#8
-      - camera-shop-0-000146#11
       - camera-shop-0-000176#14
+      - camera-shop-0-000231#2
   - rule: IF customer uh_huh, topic sony THEN say anything_else_i_can_help-at-sony
     support: 88
-    probability: 0.1909
+    probability: 0.2113
     alternatives:
-      is_there_anything_else-at-sony: 0.1895
-      any_other_questions-at-sony: 0.1804
-      is_there_anything_else_2-at-sony: 0.1339
+      is_there_anything_else-at-sony: 0.2098
+      any_other_questions-at-sony: 0.1997
+      is_there_anything_else_2-at-sony: 0.1482
     source: compiled
     evidence:
       - camera-shop-0-000012#4
@@ -10577,21 +10513,13 @@ rules:
       - camera-shop-0-000013#18
       - camera-shop-0-000032#12
       - camera-shop-0-000041#4
-  - rule: IF customer okay, topic opening THEN say any_other-at-canon
-    support: 48
-    probability: 0.1123
-    source: compiled
-    evidence:
-      - camera-shop-0-000013#18
-      - camera-shop-0-000032#12
-      - camera-shop-0-000041#4
   - rule: IF customer okay, topic nikon THEN say anything_else_i_can_help-at-nikon
     support: 83
-    probability: 0.1871
+    probability: 0.2074
     alternatives:
-      any_other_questions-at-nikon: 0.187
-      is_there_anything_else-at-nikon: 0.1817
-      any_other-at-nikon: 0.1382
+      any_other_questions-at-nikon: 0.2074
+      is_there_anything_else-at-nikon: 0.2014
+      any_other-at-nikon: 0.1531
     source: compiled
     evidence:
       - camera-shop-0-000041#4
@@ -10599,11 +10527,11 @@ rules:
       - camera-shop-0-000211#6
   - rule: IF customer okay, topic sony THEN say anything_else_i_can_help-at-sony
     support: 81
-    probability: 0.1845
+    probability: 0.211
     alternatives:
-      is_there_anything_else-at-sony: 0.183
-      any_other_questions-at-sony: 0.1746
-      is_there_anything_else_2-at-sony: 0.1291
+      is_there_anything_else-at-sony: 0.2093
+      any_other_questions-at-sony: 0.1997
+      is_there_anything_else_2-at-sony: 0.1477
     source: compiled
     evidence:
       - camera-shop-0-000013#18
@@ -10621,27 +10549,35 @@ rules:
       - camera-shop-0-000102#11
       - camera-shop-0-000112#4
       - camera-shop-0-000126#4
-  - rule: IF customer and_is_there_a_silver_one, topic opening THEN say not_really_no-at-canon
-    support: 12
-    probability: 0.1025
+  - rule: IF customer and_is_there_a_silver_one, topic opening THEN say yeah_this_one_is_available_in_black-at-sony
+    support: 6
+    probability: 0.6182
+    alternatives:
+      yes_it_is_available_in_black-at-canon: 0.3818
+    source: compiled
+    evidence:
+      - camera-shop-0-000102#11
+      - camera-shop-0-000112#4
+      - camera-shop-0-000126#4
+  - rule: IF customer and_is_there_a_silver_one, topic canon THEN say no_it_is_not_available_in_silver-at-canon
+    support: 59
+    probability: 0.1722
+    alternatives:
+      no_unfortunately_this_one_is_not_available_7-at-canon: 0.1566
+      no_unfortunately_one_is_not_available_silver-at-canon: 0.1561
+      no_it_is_not_available-at-canon: 0.1338
     source: compiled
     evidence:
       - camera-shop-0-000112#4
-      - camera-shop-0-000167#4
-      - camera-shop-0-000574#3
-  - rule: IF customer and_is_there_a_silver_one, topic else THEN say no_it_is_not_available_in_silver-at-canon
-    support: 58
-    probability: 0.1604
-    alternatives:
-      not_really_no-at-canon: 0.1557
-    source: compiled
-    evidence:
       - camera-shop-0-000166#9
-      - camera-shop-0-000281#10
-      - camera-shop-0-000414#7
+      - camera-shop-0-000167#4
   - rule: IF customer and_is_there_a_silver_one, topic sony THEN say it_is_available_in_silver-at-sony
-    support: 57
-    probability: 0.1037
+    support: 59
+    probability: 0.2605
+    alternatives:
+      yeah_this_one_is_available_in_silver-at-sony: 0.2357
+      no_it_is_available_if_silver-at-sony: 0.1044
+      not_really_no-at-sony: 0.1009
     source: compiled
     evidence:
       - camera-shop-0-000273#8
@@ -10659,32 +10595,39 @@ rules:
       - camera-shop-0-000015#3
       - camera-shop-0-000053#4
       - camera-shop-0-000079#7
-  - rule: IF customer is_there_a_pink_one, topic opening THEN say not_really_no-at-canon
-    support: 16
-    probability: 0.122
+  - rule: IF customer is_there_a_pink_one, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 5
+    probability: 0.5157
+    alternatives:
+      yeah_this_one_is_available_in_black-at-sony: 0.2959
+      yes_it_is_available_in_black-at-canon: 0.1884
     source: compiled
     evidence:
-      - camera-shop-0-000088#4
-      - camera-shop-0-000213#2
-      - camera-shop-0-000394#5
-  - rule: IF customer is_there_a_pink_one, topic else THEN say not_really_no-at-canon
-    support: 16
-    probability: 0.1729
+      - camera-shop-0-000015#3
+      - camera-shop-0-000053#4
+      - camera-shop-0-000079#7
+  - rule: IF customer is_there_a_pink_one, topic canon THEN say no_it_is_not_available_in_pink-at-canon
+    support: 49
+    probability: 0.1459
     alternatives:
-      no_it_is_not_available_in_pink-at-canon: 0.1049
+      no_unfortunately_this_one_is_not_available_5-at-canon: 0.1456
+      not_really_no-at-canon: 0.1361
     source: compiled
     evidence:
       - camera-shop-0-000079#7
-      - camera-shop-0-000216#4
-      - camera-shop-0-000695#6
+      - camera-shop-0-000088#4
+      - camera-shop-0-000182#8
   - rule: IF customer is_there_a_pink_one, topic sony THEN say no_it_is_not_available_in_pink-at-sony
-    support: 49
-    probability: 0.0535
+    support: 50
+    probability: 0.1731
+    alternatives:
+      no_unfortunately_this_one_is_not_available_5-at-sony: 0.1691
+      not_really_no-at-sony: 0.1688
     source: compiled
     evidence:
       - camera-shop-0-000053#4
       - camera-shop-0-000098#7
-      - camera-shop-0-000182#8
+      - camera-shop-0-000272#5
   - rule: IF customer i_m_just_browsing THEN say okay_let_me_know_if_you_need_help-at-middle
     support: 12
     probability: 0.2791
@@ -10697,32 +10640,6 @@ rules:
       - camera-shop-0-000002#1
       - camera-shop-0-000007#2
       - camera-shop-0-000032#22
-  - rule: IF customer i_m_just_browsing, topic closing THEN say have_a_nice_day-at-canon
-    support: 4
-    probability: 0.1585
-    alternatives:
-      thank_you_i_ll_get_one-at-canon: 0.1506
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.1497
-      great_i_ll_ring_you_up-at-canon: 0.1497
-    source: compiled
-    evidence:
-      - camera-shop-0-001657#11
-  - rule: IF customer i_m_just_browsing, topic nikon THEN say thank_you_for_coming-at-nikon
-    support: 4
-    probability: 0.0269
-    source: compiled
-    evidence:
-      - camera-shop-0-000032#22
-      - camera-shop-0-000116#7
-      - camera-shop-0-000118#7
-  - rule: IF customer i_m_just_browsing, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
-    support: 4
-    probability: 0.03
-    source: compiled
-    evidence:
-      - camera-shop-0-000185#6
-      - camera-shop-0-000340#6
-      - camera-shop-0-000354#4
   - rule: IF customer and_can_i_take_long_exposure_shots THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 8
     probability: 0.1818
@@ -10735,29 +10652,30 @@ rules:
       - camera-shop-0-000008#6
       - camera-shop-0-000057#2
       - camera-shop-0-000077#5
-  - rule: IF customer and_can_i_take_long_exposure_shots, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 36
-    probability: 0.0745
-    source: compiled
-    evidence:
-      - camera-shop-0-001084#3
-      - camera-shop-0-001595#4
-  - rule: IF customer and_can_i_take_long_exposure_shots, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
-    support: 38
-    probability: 0.3691
+  - rule: IF customer and_can_i_take_long_exposure_shots, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
+    support: 40
+    probability: 0.1727
+    alternatives:
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1679
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.166
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1602
     source: compiled
     evidence:
       - camera-shop-0-000008#6
       - camera-shop-0-000077#5
       - camera-shop-0-000112#9
   - rule: IF customer and_can_i_take_long_exposure_shots, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
-    support: 40
-    probability: 0.0909
+    support: 41
+    probability: 0.1509
+    alternatives:
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1506
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1424
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1394
     source: compiled
     evidence:
       - camera-shop-0-000113#7
-      - camera-shop-0-000236#6
       - camera-shop-0-000353#16
+      - camera-shop-0-000522#9
   - rule: IF customer i_often_travel_between_tokyo_and_osaka THEN say great_let_s_have_a_look-at-middle
     support: 5
     probability: 0.1724
@@ -10770,32 +10688,30 @@ rules:
       - camera-shop-0-000012#22
       - camera-shop-0-000023#1
       - camera-shop-0-000023#3
-  - rule: IF customer i_often_travel_between_tokyo_and_osaka, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 2
-    probability: 0.2187
-    alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2176
-      great_i_ll_ring_you_up-at-canon: 0.2171
-      thank_you_i_ll_get-at-canon: 0.1553
+  - rule: IF customer i_often_travel_between_tokyo_and_osaka, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 5
+    probability: 0.0639
     source: compiled
     evidence:
       - camera-shop-0-000012#22
+      - camera-shop-0-000023#3
+      - camera-shop-0-000241#9
   - rule: IF customer i_often_travel_between_tokyo_and_osaka, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 4
-    probability: 0.0335
+    support: 5
+    probability: 0.0794
     source: compiled
     evidence:
-      - camera-shop-0-000241#9
       - camera-shop-0-000634#7
       - camera-shop-0-000706#7
+      - camera-shop-0-000913#6
   - rule: IF customer i_often_travel_between_tokyo_and_osaka, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 4
-    probability: 0.0321
+    support: 5
+    probability: 0.0655
     source: compiled
     evidence:
       - camera-shop-0-000172#5
       - camera-shop-0-000313#8
-      - camera-shop-0-000368#6
+      - camera-shop-0-000384#6
   - rule: IF customer just_looking_thanks THEN say no_problem_i_ll_be_at_the_counter-at-middle
     support: 16
     probability: 0.32
@@ -10821,21 +10737,21 @@ rules:
       - camera-shop-0-000052#7
       - camera-shop-0-000053#2
   - rule: IF customer are_there_scene_modes, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
-    support: 32
-    probability: 0.0648
+    support: 34
+    probability: 0.0984
     source: compiled
     evidence:
       - camera-shop-0-000022#9
       - camera-shop-0-000135#6
       - camera-shop-0-000162#3
   - rule: IF customer are_there_scene_modes, topic sony THEN say it_is_full_of_preset_modes-at-sony
-    support: 33
-    probability: 0.0675
+    support: 34
+    probability: 0.0886
     source: compiled
     evidence:
       - camera-shop-0-000052#7
+      - camera-shop-0-000053#2
       - camera-shop-0-000166#13
-      - camera-shop-0-000490#4
   - rule: IF customer i_m_just_having_a_look_around THEN say no_problem_i_ll_be_at_the_counter-at-middle
     support: 18
     probability: 0.45
@@ -10861,50 +10777,27 @@ rules:
       - camera-shop-0-000050#4
   - rule: IF customer tell_make_about, topic opening THEN say welcome_how_can_i_help-at-middle
     support: 4
-    probability: 0.0435
+    probability: 0.0475
     source: compiled
     evidence:
       - camera-shop-0-000050#4
-      - camera-shop-0-000203#4
       - camera-shop-0-000274#1
-  - rule: IF customer tell_make_about, topic else THEN say anything_else_i_can_help-at-canon
+      - camera-shop-0-000628#1
+  - rule: IF customer tell_make_about, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.1084
-    alternatives:
-      any_other_questions-at-canon: 0.1063
-      is_there_anything_else-at-canon: 0.1047
+    probability: 0.0276
     source: compiled
     evidence:
       - camera-shop-0-000108#16
-      - camera-shop-0-001235#3
-      - camera-shop-0-001398#12
-  - rule: IF customer tell_make_about, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 3
-    probability: 0.2282
-    alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2268
-      great_i_ll_ring_you_up-at-canon: 0.2268
-      thank_you_i_ll_get-at-canon: 0.1621
-    source: compiled
-    evidence:
-      - camera-shop-0-000743#6
-      - camera-shop-0-001214#13
-      - camera-shop-0-001264#6
+      - camera-shop-0-000203#4
+      - camera-shop-0-000406#3
   - rule: IF customer tell_make_about, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 4
-    probability: 0.0263
+    probability: 0.026
     source: compiled
     evidence:
       - camera-shop-0-000024#2
       - camera-shop-0-000081#11
-      - camera-shop-0-000258#3
-  - rule: IF customer tell_make_about, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 4
-    probability: 0.0234
-    source: compiled
-    evidence:
-      - camera-shop-0-000014#4
-      - camera-shop-0-000052#13
       - camera-shop-0-000083#7
   - rule: IF customer i_m_an_expert_user THEN say sure_i_have_just_the_thing-at-middle
     support: 8
@@ -10930,28 +10823,28 @@ rules:
       - camera-shop-0-000058#6
       - camera-shop-0-000176#20
   - rule: IF customer i_want_to_buy_the_canon, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
-    support: 21
-    probability: 0.1641
+    support: 33
+    probability: 0.2532
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.1606
-      thank_you_i_ll_get_one-at-nikon: 0.1597
-      thank_you_i_ll_get-at-nikon: 0.1443
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2477
+      thank_you_i_ll_get_one-at-nikon: 0.2462
+      thank_you_i_ll_get-at-nikon: 0.2228
     source: compiled
     evidence:
       - camera-shop-0-000254#5
       - camera-shop-0-001067#11
       - camera-shop-0-001686#3
   - rule: IF customer i_want_to_buy_the_canon, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
-    support: 22
-    probability: 0.1803
+    support: 33
+    probability: 0.3215
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.1788
-      thank_you_i_ll_get_one-at-sony: 0.1768
+      great_i_ll_ring_you_up-at-sony: 0.3186
+      thank_you_i_ll_get_one-at-sony: 0.3151
     source: compiled
     evidence:
       - camera-shop-0-000692#14
-      - camera-shop-0-000941#4
       - camera-shop-0-001525#5
+      - camera-shop-0-001795#6
   - rule: IF customer for_my_art_school_projects THEN say great_let_s_have_a_look-at-counter
     support: 8
     probability: 0.2162
@@ -10966,10 +10859,11 @@ rules:
       - camera-shop-0-000203#1
   - rule: IF customer for_my_art_school_projects, topic opening THEN say okay_let_me_show-at-middle
     support: 27
-    probability: 0.1022
+    probability: 0.107
     alternatives:
-      great_let_s_have_a_look-at-middle: 0.1019
-      sure_i_have_just_the_thing-at-middle: 0.1008
+      great_let_s_have_a_look-at-middle: 0.1067
+      sure_i_have_just_the_thing-at-middle: 0.1056
+      okay_i_see-at-middle: 0.1043
     source: compiled
     evidence:
       - camera-shop-0-000113#1
@@ -10988,7 +10882,7 @@ rules:
       - camera-shop-0-000244#10
   - rule: IF customer i_ve_never_had_a_real_camera_before, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0306
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-000244#10
@@ -11017,61 +10911,30 @@ rules:
       - camera-shop-0-000018#3
       - camera-shop-0-000056#8
       - camera-shop-0-000069#3
-  - rule: IF customer tell_me_about_the_canon, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 36
-    probability: 0.2371
-    alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.2012
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1974
-    source: compiled
-    evidence:
-      - camera-shop-0-000018#3
-      - camera-shop-0-000069#3
-      - camera-shop-0-000209#3
-  - rule: IF customer tell_me_about_the_canon, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.12
-    source: compiled
-    evidence:
-      - camera-shop-0-000018#3
-      - camera-shop-0-000056#8
-      - camera-shop-0-000069#3
-  - rule: IF customer tell_me_about_the_canon, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 3
-    probability: 0.2692
-    alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2684
-      great_i_ll_ring_you_up-at-canon: 0.2672
-      thank_you_i_ll_get-at-canon: 0.1927
-    source: compiled
-    evidence:
-      - camera-shop-0-000018#3
-      - camera-shop-0-000056#8
-      - camera-shop-0-000069#3
   - rule: IF customer tell_me_about_the_canon, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 16
-    probability: 0.1271
+    support: 35
+    probability: 0.1779
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1269
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1268
-      let_me_introduce-at-nikon: 0.1195
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1775
+      let_me_introduce-at-nikon: 0.1672
     source: compiled
     evidence:
-      - camera-shop-0-000109#7
-      - camera-shop-0-000359#4
-      - camera-shop-0-000587#9
-  - rule: IF customer tell_me_about_the_canon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 16
-    probability: 0.1113
-    alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1104
-      this_is_the_sony_it_is_a_great-at-sony: 0.1099
-      this_is_the_nikon_it_is_a_great-at-sony: 0.105
-    source: compiled
-    evidence:
+      - camera-shop-0-000018#3
       - camera-shop-0-000056#8
-      - camera-shop-0-000373#4
-      - camera-shop-0-000420#10
+      - camera-shop-0-000069#3
+  - rule: IF customer tell_me_about_the_canon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
+    support: 36
+    probability: 0.1492
+    alternatives:
+      let_me_introduce_the_sony-at-sony: 0.148
+      this_is_the_sony_it_is_a_great-at-sony: 0.1471
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
+    source: compiled
+    evidence:
+      - camera-shop-0-000018#3
+      - camera-shop-0-000056#8
+      - camera-shop-0-000069#3
   - rule: IF customer mostly_photos_of_my_kids_and_friends THEN say okay_let_me_show-at-middle
     support: 11
     probability: 0.3143
@@ -11108,14 +10971,30 @@ rules:
       - camera-shop-0-000005#6
       - camera-shop-0-000028#2
       - camera-shop-0-000100#2
+  - rule: IF customer mostly_simple_snapshots, topic canon THEN say not_really_no-at-canon
+    support: 4
+    probability: 0.3704
+    alternatives:
+      anything_else_i_can_help-at-canon: 0.1762
+      any_other_questions-at-canon: 0.1727
+      is_there_anything_else-at-canon: 0.1709
+    source: compiled
+    evidence:
+      - camera-shop-0-000318#4
+      - camera-shop-0-001438#6
+      - camera-shop-0-001645#7
   - rule: IF customer mostly_simple_snapshots, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.033
+    probability: 0.2955
+    alternatives:
+      not-at-sony: 0.1652
+      anything_else_i_can_help-at-sony: 0.1574
+      is_there_anything_else-at-sony: 0.1564
     source: compiled
     evidence:
       - camera-shop-0-000369#10
       - camera-shop-0-001222#7
-      - camera-shop-0-001689#7
+      - camera-shop-0-001733#3
   - rule: IF customer for_family_pictures THEN say great_let_s_have_a_look-at-middle
     support: 6
     probability: 0.25
@@ -11128,9 +11007,9 @@ rules:
       - camera-shop-0-000019#15
       - camera-shop-0-000041#2
       - camera-shop-0-000436#2
-  - rule: IF customer for_family_pictures, topic nikon THEN say not_really_no-at-nikon
+  - rule: IF customer for_family_pictures, topic nikon THEN say no_unfortunately_this_one_is_not_a_full-at-nikon
     support: 2
-    probability: 0.0375
+    probability: 1.0
     source: compiled
     evidence:
       - camera-shop-0-001060#11
@@ -11147,28 +11026,6 @@ rules:
       - camera-shop-0-000000#5
       - camera-shop-0-000033#2
       - camera-shop-0-000081#2
-  - rule: IF customer i_don_t_know_much_about_cameras, topic else THEN say of_course-at-canon
-    support: 2
-    probability: 0.0863
-    source: compiled
-    evidence:
-      - camera-shop-0-000000#5
-      - camera-shop-0-000033#2
-      - camera-shop-0-000081#2
-  - rule: IF customer i_don_t_know_much_about_cameras, topic nikon THEN say of_course-at-nikon
-    support: 2
-    probability: 0.0409
-    source: compiled
-    evidence:
-      - camera-shop-0-000000#5
-      - camera-shop-0-000708#2
-      - camera-shop-0-001271#8
-  - rule: IF customer i_don_t_know_much_about_cameras, topic sony THEN say of_course-at-sony
-    support: 2
-    probability: 0.0448
-    source: compiled
-    evidence:
-      - camera-shop-0-001145#8
   - rule: IF customer how_is_the_iso THEN say yes_it_is_great_at_high_iso-at-canon
     support: 8
     probability: 0.2963
@@ -11182,16 +11039,24 @@ rules:
       - camera-shop-0-000176#10
       - camera-shop-0-000182#10
   - rule: IF customer how_is_the_iso, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
-    support: 21
-    probability: 0.0502
+    support: 22
+    probability: 0.1732
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.1691
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1504
+      not_really_no-at-nikon: 0.1438
     source: compiled
     evidence:
       - camera-shop-0-000176#10
       - camera-shop-0-000746#8
       - camera-shop-0-000988#7
   - rule: IF customer how_is_the_iso, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
-    support: 21
-    probability: 0.0544
+    support: 22
+    probability: 0.2211
+    alternatives:
+      no_it_is_not_great_at_high_iso-at-sony: 0.2196
+      not_really_no-at-sony: 0.2114
+      not-at-sony: 0.1626
     source: compiled
     evidence:
       - camera-shop-0-000039#14
@@ -11209,29 +11074,38 @@ rules:
       - camera-shop-0-000077#4
       - camera-shop-0-000202#5
       - camera-shop-0-000230#6
-  - rule: IF customer and_are_there_art_filters_on_this_camera, topic opening THEN say not_really_no-at-canon
-    support: 9
-    probability: 0.1325
+  - rule: IF customer and_are_there_art_filters_on_this_camera, topic canon THEN say not_really_no-at-canon
+    support: 10
+    probability: 0.1623
+    alternatives:
+      no_unfortunately_this_one_is_not_full-at-canon: 0.1582
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.1535
     source: compiled
     evidence:
       - camera-shop-0-000077#4
-      - camera-shop-0-001780#3
+      - camera-shop-0-000320#3
+      - camera-shop-0-000706#13
   - rule: IF customer and_are_there_art_filters_on_this_camera, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
-    support: 21
-    probability: 0.057
+    support: 23
+    probability: 0.1148
+    alternatives:
+      no_unfortunately_this_one_is_not_full-at-nikon: 0.1138
     source: compiled
     evidence:
       - camera-shop-0-000202#5
+      - camera-shop-0-000295#5
       - camera-shop-0-000700#5
-      - camera-shop-0-000706#13
   - rule: IF customer and_are_there_art_filters_on_this_camera, topic sony THEN say it_is_full_of_artistic_modes-at-sony
-    support: 22
-    probability: 0.0725
+    support: 23
+    probability: 0.1051
+    alternatives:
+      yeah_this_one_is_full_of_artistic_modes-at-sony: 0.103
+      yes_it_is_full_of_artistic_modes_which-at-sony: 0.102
     source: compiled
     evidence:
       - camera-shop-0-000230#6
-      - camera-shop-0-000295#5
       - camera-shop-0-000586#4
+      - camera-shop-0-000761#14
   - rule: IF customer tell_me_about_this_nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 10
     probability: 0.303
@@ -11243,26 +11117,27 @@ rules:
       - camera-shop-0-000074#3
       - camera-shop-0-000239#5
       - camera-shop-0-000241#5
-  - rule: IF customer tell_me_about_this_nikon, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 16
-    probability: 0.199
+  - rule: IF customer tell_me_about_this_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 32
+    probability: 0.1621
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1692
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1653
-    source: compiled
-    evidence:
-      - camera-shop-0-000584#4
-  - rule: IF customer tell_me_about_this_nikon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 33
-    probability: 0.1136
-    alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1127
-      this_is_the_sony_it_is_a_great-at-sony: 0.1121
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1071
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1618
+      let_me_introduce_the_canon-at-canon: 0.1617
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1466
     source: compiled
     evidence:
       - camera-shop-0-000239#5
+      - camera-shop-0-000584#4
       - camera-shop-0-000701#2
+  - rule: IF customer tell_me_about_this_nikon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
+    support: 35
+    probability: 0.1493
+    alternatives:
+      let_me_introduce_the_sony-at-sony: 0.1481
+      this_is_the_sony_it_is_a_great-at-sony: 0.1473
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1409
+    source: compiled
+    evidence:
       - camera-shop-0-000896#4
   - rule: IF customer can_you_tell_me_about_the_canon_eos THEN say the_canon_is_one_of_our_most_popular-at-canon
     support: 11
@@ -11275,59 +11150,30 @@ rules:
       - camera-shop-0-000014#6
       - camera-shop-0-000141#3
       - camera-shop-0-000158#7
-  - rule: IF customer can_you_tell_me_about_the_canon_eos, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 32
-    probability: 0.2355
-    alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1997
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1959
-    source: compiled
-    evidence:
-      - camera-shop-0-000141#3
-      - camera-shop-0-000187#4
-      - camera-shop-0-000217#2
-  - rule: IF customer can_you_tell_me_about_the_canon_eos, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1155
-    source: compiled
-    evidence:
-      - camera-shop-0-001071#7
-  - rule: IF customer can_you_tell_me_about_the_canon_eos, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 3
-    probability: 0.269
-    alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2682
-      great_i_ll_ring_you_up-at-canon: 0.2671
-      thank_you_i_ll_get-at-canon: 0.1926
-    source: compiled
-    evidence:
-      - camera-shop-0-000014#6
-      - camera-shop-0-000141#3
-      - camera-shop-0-000158#7
   - rule: IF customer can_you_tell_me_about_the_canon_eos, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 15
-    probability: 0.1271
+    support: 32
+    probability: 0.178
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1269
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1268
-      let_me_introduce-at-nikon: 0.1195
-    source: compiled
-    evidence:
-      - camera-shop-0-000158#7
-      - camera-shop-0-000258#4
-      - camera-shop-0-000519#6
-  - rule: IF customer can_you_tell_me_about_the_canon_eos, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 15
-    probability: 0.111
-    alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1101
-      this_is_the_sony_it_is_a_great-at-sony: 0.1096
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1047
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
+      let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
       - camera-shop-0-000014#6
-      - camera-shop-0-000177#10
-      - camera-shop-0-000223#7
+      - camera-shop-0-000141#3
+      - camera-shop-0-000158#7
+  - rule: IF customer can_you_tell_me_about_the_canon_eos, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
+    support: 32
+    probability: 0.1493
+    alternatives:
+      let_me_introduce_the_sony-at-sony: 0.1481
+      this_is_the_sony_it_is_a_great-at-sony: 0.1473
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1409
+    source: compiled
+    evidence:
+      - camera-shop-0-000014#6
+      - camera-shop-0-000141#3
+      - camera-shop-0-000158#7
   - rule: IF customer use THEN say hi_are_you_looking_for_anything_in_particular-at-middle
     support: 2
     probability: 0.5
@@ -11338,32 +11184,17 @@ rules:
       - camera-shop-0-000091#9
       - camera-shop-0-000170#7
       - camera-shop-0-000239#9
-  - rule: IF customer use, topic else THEN say anything_else_i_can_help-at-canon
-    support: 3
-    probability: 0.1286
-    alternatives:
-      any_other_questions-at-canon: 0.1266
-      is_there_anything_else-at-canon: 0.124
-      is_there_anything_else_2-at-canon: 0.1054
-    source: compiled
-    evidence:
-      - camera-shop-0-000239#9
-      - camera-shop-0-000639#10
-  - rule: IF customer use, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 2
-    probability: 0.2029
-    alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2018
-      great_i_ll_ring_you_up-at-canon: 0.2018
-      thank_you_i_ll_get-at-canon: 0.1442
+  - rule: IF customer use, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+    support: 4
+    probability: 0.0394
     source: compiled
     evidence:
       - camera-shop-0-000091#9
+      - camera-shop-0-000239#9
       - camera-shop-0-000392#6
-      - camera-shop-0-001520#9
   - rule: IF customer use, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 4
-    probability: 0.0284
+    probability: 0.0359
     source: compiled
     evidence:
       - camera-shop-0-000170#7
@@ -11371,7 +11202,7 @@ rules:
       - camera-shop-0-000664#4
   - rule: IF customer use, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 4
-    probability: 0.032
+    probability: 0.0412
     source: compiled
     evidence:
       - camera-shop-0-000342#5
@@ -11389,27 +11220,24 @@ rules:
       - camera-shop-0-000014#9
       - camera-shop-0-000033#8
       - camera-shop-0-000098#5
-  - rule: IF customer how_good_is_the_autofocus_on_this_one, topic opening THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 25
-    probability: 0.1343
+  - rule: IF customer how_good_is_the_autofocus_on_this_one, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
+    support: 27
+    probability: 0.3636
     alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1088
-    source: compiled
-    evidence:
-      - camera-shop-0-000805#15
-  - rule: IF customer how_good_is_the_autofocus_on_this_one, topic else THEN say not_really_no-at-canon
-    support: 6
-    probability: 0.1733
-    alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.151
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1468
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3564
+      not_really_no-at-canon: 0.2405
     source: compiled
     evidence:
       - camera-shop-0-000014#9
       - camera-shop-0-000511#9
+      - camera-shop-0-000551#6
   - rule: IF customer how_good_is_the_autofocus_on_this_one, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
     support: 27
-    probability: 0.0963
+    probability: 0.1593
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.1516
+      yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1498
+      yes_it_is_equipped_with_many_autofocus_points_2-at-nikon: 0.1368
     source: compiled
     evidence:
       - camera-shop-0-000150#3
@@ -11426,40 +11254,24 @@ rules:
       - camera-shop-0-000067#8
       - camera-shop-0-000075#8
       - camera-shop-0-000109#11
-  - rule: IF customer okay_i_think_i_ll_buy_the_canon, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 4
-    probability: 0.0716
-    source: compiled
-    evidence:
-      - camera-shop-0-000067#8
-      - camera-shop-0-000075#8
-      - camera-shop-0-000109#11
-  - rule: IF customer okay_i_think_i_ll_buy_the_canon, topic else THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.0889
-    source: compiled
-    evidence:
-      - camera-shop-0-000067#8
-      - camera-shop-0-000075#8
-      - camera-shop-0-000109#11
   - rule: IF customer okay_i_think_i_ll_buy_the_canon, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
-    support: 20
-    probability: 0.1721
+    support: 35
+    probability: 0.2535
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.1682
-      thank_you_i_ll_get_one-at-nikon: 0.1675
-      thank_you_i_ll_get-at-nikon: 0.1512
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2476
+      thank_you_i_ll_get_one-at-nikon: 0.2465
+      thank_you_i_ll_get-at-nikon: 0.2229
     source: compiled
     evidence:
       - camera-shop-0-000067#8
       - camera-shop-0-000075#8
       - camera-shop-0-000109#11
   - rule: IF customer okay_i_think_i_ll_buy_the_canon, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
-    support: 20
-    probability: 0.1952
+    support: 34
+    probability: 0.3203
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.1937
-      thank_you_i_ll_get_one-at-sony: 0.1917
+      great_i_ll_ring_you_up-at-sony: 0.3176
+      thank_you_i_ll_get_one-at-sony: 0.3143
     source: compiled
     evidence:
       - camera-shop-0-000067#8
@@ -11476,12 +11288,13 @@ rules:
       - camera-shop-0-000134#2
       - camera-shop-0-000256#3
       - camera-shop-0-000261#3
-  - rule: IF customer can_you_tell_me_about_the_nikon, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 12
-    probability: 0.194
+  - rule: IF customer can_you_tell_me_about_the_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 29
+    probability: 0.1623
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1651
-      this_its_the_canon_it_a_great_camera-at-canon: 0.161
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1619
+      let_me_introduce_the_canon-at-canon: 0.1617
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
     source: compiled
     evidence:
       - camera-shop-0-000134#2
@@ -11489,11 +11302,11 @@ rules:
       - camera-shop-0-000261#3
   - rule: IF customer can_you_tell_me_about_the_nikon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 30
-    probability: 0.1154
+    probability: 0.1494
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1145
-      this_is_the_sony_it_is_a_great-at-sony: 0.1139
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1088
+      let_me_introduce_the_sony-at-sony: 0.1482
+      this_is_the_sony_it_is_a_great-at-sony: 0.1474
+      this_is_the_nikon_it_is_a_great-at-sony: 0.141
     source: compiled
     evidence:
       - camera-shop-0-000134#2
@@ -11524,23 +11337,26 @@ rules:
       - camera-shop-0-000176#18
   - rule: IF customer um_does_this_have_preset_modes, topic opening THEN say hi_are_you_looking_for_anything_in_particular-at-middle
     support: 2
-    probability: 0.048
+    probability: 0.1194
+    alternatives:
+      welcome_how_can_i_help-at-middle: 0.1193
+      hello_can_i_help-at-middle: 0.1183
+      good_afternoon_how_can_i_help_today-at-middle: 0.1178
     source: compiled
     evidence:
       - camera-shop-0-000504#1
-      - camera-shop-0-000506#3
       - camera-shop-0-001626#1
   - rule: IF customer um_does_this_have_preset_modes, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
-    support: 15
-    probability: 0.0471
+    support: 16
+    probability: 0.0757
     source: compiled
     evidence:
       - camera-shop-0-000139#3
-      - camera-shop-0-000359#5
       - camera-shop-0-000360#10
+      - camera-shop-0-000680#11
   - rule: IF customer um_does_this_have_preset_modes, topic sony THEN say it_is_full_of_preset_modes-at-sony
     support: 14
-    probability: 0.051
+    probability: 0.0754
     source: compiled
     evidence:
       - camera-shop-0-000162#13
@@ -11558,33 +11374,25 @@ rules:
       - camera-shop-0-000063#8
       - camera-shop-0-000105#3
       - camera-shop-0-000190#11
-  - rule: IF customer and_can_i_control_everything_manually, topic opening THEN say it_is_fully_manual_if_you_want-at-canon
+  - rule: IF customer and_can_i_control_everything_manually, topic canon THEN say it_is_fully_manual_if_you_want-at-canon
     support: 21
-    probability: 0.1319
+    probability: 0.1471
     alternatives:
-      yes_it_is_fully_manual_if_you_want-at-canon: 0.1055
-    source: compiled
-    evidence:
-      - camera-shop-0-000692#3
-      - camera-shop-0-000926#4
-  - rule: IF customer and_can_i_control_everything_manually, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 20
-    probability: 0.2399
-    alternatives:
-      it_is_fully_manual_if_you_want-at-canon: 0.152
-      this_camera_is_fully_manual_if_you_want-at-canon: 0.1432
+      yes_it_is_fully_manual_if_you_want-at-canon: 0.1434
+      yeah_this_one_is_fully_manual-at-canon: 0.1425
+      yes_it_is_fully_manual_if_you_want_2-at-canon: 0.14
     source: compiled
     evidence:
       - camera-shop-0-000063#8
       - camera-shop-0-000297#16
-      - camera-shop-0-000953#14
+      - camera-shop-0-000692#3
   - rule: IF customer and_can_i_control_everything_manually, topic sony THEN say it_is_fully_manual_if_you_want-at-sony
-    support: 23
-    probability: 0.1205
+    support: 24
+    probability: 0.1703
     alternatives:
-      yes_it_is_fully_manual_if_you_want-at-sony: 0.1195
-      yeah_this_one_is_fully_manual-at-sony: 0.1181
-      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1083
+      yes_it_is_fully_manual_if_you_want-at-sony: 0.1691
+      yeah_this_one_is_fully_manual-at-sony: 0.1671
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1534
     source: compiled
     evidence:
       - camera-shop-0-000105#3
@@ -11601,12 +11409,13 @@ rules:
       - camera-shop-0-000032#13
       - camera-shop-0-000110#3
       - camera-shop-0-000136#2
-  - rule: IF customer can_you_tell_me_about_the_sony, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 12
-    probability: 0.1895
+  - rule: IF customer can_you_tell_me_about_the_sony, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 29
+    probability: 0.1622
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1615
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1575
+      let_me_introduce_the_canon-at-canon: 0.1617
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1615
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-000032#13
@@ -11614,11 +11423,11 @@ rules:
       - camera-shop-0-000136#2
   - rule: IF customer can_you_tell_me_about_the_sony, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 30
-    probability: 0.1294
+    probability: 0.178
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1292
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1291
-      let_me_introduce-at-nikon: 0.1215
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
       - camera-shop-0-000032#13
@@ -11647,22 +11456,23 @@ rules:
       - camera-shop-0-000010#8
       - camera-shop-0-000055#1
       - camera-shop-0-000067#5
-  - rule: IF customer what_s_this_nikon, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 11
-    probability: 0.1941
+  - rule: IF customer what_s_this_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 24
+    probability: 0.1623
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1652
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1611
+      the_canon_is_one_of_our_most_popular-at-canon: 0.162
+      let_me_introduce_the_canon-at-canon: 0.1618
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-000505#2
   - rule: IF customer what_s_this_nikon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 25
-    probability: 0.1154
+    probability: 0.1494
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1146
-      this_is_the_sony_it_is_a_great-at-sony: 0.1139
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1089
+      let_me_introduce_the_sony-at-sony: 0.1481
+      this_is_the_sony_it_is_a_great-at-sony: 0.1473
+      this_is_the_nikon_it_is_a_great-at-sony: 0.141
     source: compiled
     evidence:
       - camera-shop-0-000010#8
@@ -11682,28 +11492,19 @@ rules:
       - camera-shop-0-000267#1
   - rule: IF customer thanks, topic opening THEN say welcome_how_can_i_help-at-middle
     support: 3
-    probability: 0.0442
+    probability: 0.082
     source: compiled
     evidence:
       - camera-shop-0-000066#2
       - camera-shop-0-000267#1
       - camera-shop-0-000656#1
-  - rule: IF customer thanks, topic else THEN say thanks_for_stopping-at-canon
-    support: 20
-    probability: 0.2015
-    alternatives:
-      great_thanks_for_your_time_have_a_great-at-canon: 0.19
-      thank_you_for_coming-at-canon: 0.1601
-    source: compiled
-    evidence:
-      - camera-shop-0-000241#8
   - rule: IF customer thanks, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 20
-    probability: 0.1294
+    probability: 0.1505
     alternatives:
-      thanks_for_stopping-at-nikon: 0.1285
-      great_thanks_for_your_time_have_a_great-at-nikon: 0.1283
-      have_a_nice_day-at-nikon: 0.1276
+      thanks_for_stopping-at-nikon: 0.1493
+      great_thanks_for_your_time_have_a_great-at-nikon: 0.1491
+      have_a_nice_day-at-nikon: 0.1483
     source: compiled
     evidence:
       - camera-shop-0-000402#10
@@ -11711,11 +11512,11 @@ rules:
       - camera-shop-0-000593#3
   - rule: IF customer thanks, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 20
-    probability: 0.1095
+    probability: 0.126
     alternatives:
-      have_a_nice_day-at-sony: 0.1088
-      thank_you_for_coming-at-sony: 0.1083
-      thanks_for_stopping-at-sony: 0.1068
+      have_a_nice_day-at-sony: 0.1253
+      thank_you_for_coming-at-sony: 0.1246
+      thanks_for_stopping-at-sony: 0.1229
     source: compiled
     evidence:
       - camera-shop-0-000397#9
@@ -11732,22 +11533,23 @@ rules:
       - camera-shop-0-000220#5
       - camera-shop-0-000288#5
       - camera-shop-0-000338#2
-  - rule: IF customer tell_me_about_the_sony_alpha, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 12
-    probability: 0.1959
+  - rule: IF customer tell_me_about_the_sony_alpha, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 27
+    probability: 0.1622
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1668
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1629
+      let_me_introduce_the_canon-at-canon: 0.1617
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1615
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-001066#12
   - rule: IF customer tell_me_about_the_sony_alpha, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 27
-    probability: 0.1318
+    support: 28
+    probability: 0.178
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1316
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1315
-      let_me_introduce-at-nikon: 0.1238
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
       - camera-shop-0-000220#5
@@ -11764,19 +11566,25 @@ rules:
       - camera-shop-0-000035#3
       - camera-shop-0-000147#4
       - camera-shop-0-000235#3
-  - rule: IF customer what_s_the_sony, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 12
-    probability: 0.0697
+  - rule: IF customer what_s_the_sony, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 28
+    probability: 0.1622
+    alternatives:
+      let_me_introduce_the_canon-at-canon: 0.1618
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1613
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
-      - camera-shop-0-000437#1
+      - camera-shop-0-000035#3
+      - camera-shop-0-000147#4
+      - camera-shop-0-000235#3
   - rule: IF customer what_s_the_sony, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 29
-    probability: 0.1318
+    probability: 0.178
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1315
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1315
-      let_me_introduce-at-nikon: 0.1238
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
       - camera-shop-0-000035#3
@@ -11793,13 +11601,13 @@ rules:
       - camera-shop-0-000001#7
       - camera-shop-0-000008#12
       - camera-shop-0-000043#8
-  - rule: IF customer i_want_to_buy_the_nikon, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 16
-    probability: 0.2705
+  - rule: IF customer i_want_to_buy_the_nikon, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 27
+    probability: 0.2598
     alternatives:
-      great_i_ll_ring_you_up-at-canon: 0.2687
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2687
-      thank_you_i_ll_get-at-canon: 0.1916
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2583
+      great_i_ll_ring_you_up-at-canon: 0.2578
+      thank_you_i_ll_get-at-canon: 0.1836
     source: compiled
     evidence:
       - camera-shop-0-000001#7
@@ -11807,10 +11615,10 @@ rules:
       - camera-shop-0-000043#8
   - rule: IF customer i_want_to_buy_the_nikon, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
     support: 27
-    probability: 0.1843
+    probability: 0.3349
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.1826
-      thank_you_i_ll_get_one-at-sony: 0.1807
+      great_i_ll_ring_you_up-at-sony: 0.3317
+      thank_you_i_ll_get_one-at-sony: 0.328
     source: compiled
     evidence:
       - camera-shop-0-000001#7
@@ -11862,24 +11670,29 @@ rules:
       - camera-shop-0-000032#21
       - camera-shop-0-000062#12
       - camera-shop-0-000119#8
-  - rule: IF customer is_there_a_white_version_of_this_one, topic opening THEN say not_really_no-at-canon
-    support: 7
-    probability: 0.1046
+  - rule: IF customer is_there_a_white_version_of_this_one, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 3
+    probability: 0.3968
+    alternatives:
+      yeah_this_one_is_available_in_black-at-sony: 0.3096
+      yeah_this_one_is_available_in_black-at-canon: 0.1611
+      yes_it_is_available_in_black-at-canon: 0.1325
     source: compiled
     evidence:
+      - camera-shop-0-000032#21
+      - camera-shop-0-000062#12
       - camera-shop-0-000119#8
-      - camera-shop-0-001060#5
-  - rule: IF customer is_there_a_white_version_of_this_one, topic else THEN say not_really_no-at-canon
-    support: 7
-    probability: 0.1528
+  - rule: IF customer is_there_a_white_version_of_this_one, topic canon THEN say not_really_no-at-canon
+    support: 8
+    probability: 0.1245
     source: compiled
     evidence:
-      - camera-shop-0-000342#14
-      - camera-shop-0-000755#6
-      - camera-shop-0-000912#4
+      - camera-shop-0-000032#21
+      - camera-shop-0-000119#8
+      - camera-shop-0-000263#6
   - rule: IF customer is_there_a_white_version_of_this_one, topic nikon THEN say not_really_no-at-nikon
     support: 7
-    probability: 0.0378
+    probability: 0.092
     source: compiled
     evidence:
       - camera-shop-0-000146#18
@@ -11896,50 +11709,30 @@ rules:
       - camera-shop-0-000055#7
       - camera-shop-0-000119#3
       - camera-shop-0-000205#4
-  - rule: IF customer what_s_the_canon, topic else THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.129
-    source: compiled
-    evidence:
-      - camera-shop-0-000055#7
-      - camera-shop-0-000119#3
-      - camera-shop-0-000205#4
-  - rule: IF customer what_s_the_canon, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 2
-    probability: 0.2692
-    alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2684
-      great_i_ll_ring_you_up-at-canon: 0.2672
-      thank_you_i_ll_get-at-canon: 0.1927
-    source: compiled
-    evidence:
-      - camera-shop-0-000055#7
-      - camera-shop-0-000119#3
-      - camera-shop-0-000205#4
   - rule: IF customer what_s_the_canon, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 11
-    probability: 0.1303
+    support: 24
+    probability: 0.1779
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1301
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1301
-      let_me_introduce-at-nikon: 0.1225
-    source: compiled
-    evidence:
-      - camera-shop-0-000291#22
-      - camera-shop-0-000302#7
-      - camera-shop-0-000685#5
-  - rule: IF customer what_s_the_canon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 11
-    probability: 0.1145
-    alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1136
-      this_is_the_sony_it_is_a_great-at-sony: 0.1131
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1081
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
+      let_me_introduce-at-nikon: 0.1672
     source: compiled
     evidence:
       - camera-shop-0-000055#7
-      - camera-shop-0-000236#4
-      - camera-shop-0-000387#9
+      - camera-shop-0-000119#3
+      - camera-shop-0-000205#4
+  - rule: IF customer what_s_the_canon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
+    support: 25
+    probability: 0.1491
+    alternatives:
+      let_me_introduce_the_sony-at-sony: 0.1478
+      this_is_the_sony_it_is_a_great-at-sony: 0.147
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1406
+    source: compiled
+    evidence:
+      - camera-shop-0-000055#7
+      - camera-shop-0-000119#3
+      - camera-shop-0-000205#4
   - rule: IF customer i_want_to_take_pictures_of_my_family THEN say sure_i_have_just_the_thing-at-middle
     support: 6
     probability: 0.2222
@@ -11962,35 +11755,25 @@ rules:
       - camera-shop-0-000173#10
       - camera-shop-0-000182#2
       - camera-shop-0-000215#1
-  - rule: IF customer think_her_which, topic else THEN say anything_else_i_can_help-at-canon
-    support: 4
-    probability: 0.1242
-    alternatives:
-      any_other_questions-at-canon: 0.1208
-      is_there_anything_else-at-canon: 0.1197
-    source: compiled
-    evidence:
-      - camera-shop-0-000965#10
-  - rule: IF customer think_her_which, topic closing THEN say have_a_nice_day-at-canon
+  - rule: IF customer think_her_which, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 6
-    probability: 0.2954
-    alternatives:
-      you_for_coming-at-canon: 0.2421
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1087
+    probability: 0.039
     source: compiled
     evidence:
-      - camera-shop-0-001239#13
+      - camera-shop-0-000241#12
+      - camera-shop-0-000311#10
+      - camera-shop-0-000934#4
   - rule: IF customer think_her_which, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 5
-    probability: 0.0308
+    probability: 0.0387
     source: compiled
     evidence:
       - camera-shop-0-000182#2
-      - camera-shop-0-000241#12
-      - camera-shop-0-000311#10
+      - camera-shop-0-000536#2
+      - camera-shop-0-000577#6
   - rule: IF customer think_her_which, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 5
-    probability: 0.0301
+    probability: 0.0386
     source: compiled
     evidence:
       - camera-shop-0-000173#10
@@ -12019,27 +11802,24 @@ rules:
       - camera-shop-0-000052#8
       - camera-shop-0-000125#7
       - camera-shop-0-000131#5
-  - rule: IF customer is_this_one_easy_to_just_point, topic else THEN say not_really_no-at-canon
-    support: 7
-    probability: 0.1919
-    alternatives:
-      no_unfortunately_this_one_is_not_a_point-at-canon: 0.1007
-    source: compiled
-    evidence:
-      - camera-shop-0-000427#9
-      - camera-shop-0-000583#5
-      - camera-shop-0-000720#9
   - rule: IF customer is_this_one_easy_to_just_point, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
-    support: 17
-    probability: 0.0667
+    support: 18
+    probability: 0.1172
+    alternatives:
+      yeah_this_one_is_a_point_and_shoot-at-nikon: 0.1162
+      it_is_a_point_and_shoot_camera_which-at-nikon: 0.1108
+      yes_it_is_a_point_and_shoot_camera_2-at-nikon: 0.1085
     source: compiled
     evidence:
       - camera-shop-0-000125#7
       - camera-shop-0-000131#5
-      - camera-shop-0-000201#7
+      - camera-shop-0-000273#14
   - rule: IF customer is_this_one_easy_to_just_point, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
-    support: 17
-    probability: 0.0641
+    support: 18
+    probability: 0.1902
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-sony: 0.1886
+      not_really_no-at-sony: 0.1744
     source: compiled
     evidence:
       - camera-shop-0-000052#8
@@ -12056,13 +11836,23 @@ rules:
       - camera-shop-0-000013#22
       - camera-shop-0-000075#3
       - camera-shop-0-000141#13
-  - rule: IF customer tell_me_about_the_nikon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 26
-    probability: 0.1153
+  - rule: IF customer tell_me_about_the_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 25
+    probability: 0.1623
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1144
-      this_is_the_sony_it_is_a_great-at-sony: 0.1138
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1088
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1619
+      let_me_introduce_the_canon-at-canon: 0.1618
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
+    source: compiled
+    evidence:
+      - camera-shop-0-001604#3
+  - rule: IF customer tell_me_about_the_nikon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
+    support: 27
+    probability: 0.1493
+    alternatives:
+      let_me_introduce_the_sony-at-sony: 0.1481
+      this_is_the_sony_it_is_a_great-at-sony: 0.1473
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1409
     source: compiled
     evidence:
       - camera-shop-0-001880#3
@@ -12077,19 +11867,25 @@ rules:
       - camera-shop-0-000107#3
       - camera-shop-0-000109#5
       - camera-shop-0-000193#1
-  - rule: IF customer what_s_the_coolpix, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 10
-    probability: 0.0609
+  - rule: IF customer what_s_the_coolpix, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 22
+    probability: 0.162
+    alternatives:
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1616
+      let_me_introduce_the_canon-at-canon: 0.1616
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1465
     source: compiled
     evidence:
-      - camera-shop-0-001476#1
+      - camera-shop-0-000107#3
+      - camera-shop-0-000109#5
+      - camera-shop-0-000193#1
   - rule: IF customer what_s_the_coolpix, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 24
-    probability: 0.1122
+    probability: 0.1493
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1113
-      this_is_the_sony_it_is_a_great-at-sony: 0.1107
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1058
+      let_me_introduce_the_sony-at-sony: 0.148
+      this_is_the_sony_it_is_a_great-at-sony: 0.1473
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
     source: compiled
     evidence:
       - camera-shop-0-000107#3
@@ -12150,28 +11946,25 @@ rules:
       - camera-shop-0-000061#4
       - camera-shop-0-000252#4
       - camera-shop-0-000291#9
-  - rule: IF customer nighttime, topic else THEN say anything_else_i_can_help-at-canon
-    support: 2
-    probability: 0.1099
-    alternatives:
-      any_other_questions-at-canon: 0.1078
-      is_there_anything_else-at-canon: 0.1059
+  - rule: IF customer nighttime, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 5
+    probability: 0.0425
     source: compiled
     evidence:
       - camera-shop-0-000252#4
       - camera-shop-0-000930#5
       - camera-shop-0-001034#4
   - rule: IF customer nighttime, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 4
-    probability: 0.0337
+    support: 5
+    probability: 0.0464
     source: compiled
     evidence:
       - camera-shop-0-000061#4
       - camera-shop-0-000291#9
       - camera-shop-0-000993#8
   - rule: IF customer nighttime, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 4
-    probability: 0.0331
+    support: 5
+    probability: 0.0437
     source: compiled
     evidence:
       - camera-shop-0-000344#10
@@ -12189,30 +11982,24 @@ rules:
       - camera-shop-0-000060#16
       - camera-shop-0-000128#6
       - camera-shop-0-000273#7
-  - rule: IF customer how_many_autofocus_points, topic opening THEN say not_really_no-at-canon
-    support: 6
-    probability: 0.1135
+  - rule: IF customer how_many_autofocus_points, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
+    support: 18
+    probability: 0.284
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.1089
-    source: compiled
-    evidence:
-      - camera-shop-0-001137#3
-      - camera-shop-0-001347#3
-      - camera-shop-0-001674#3
-  - rule: IF customer how_many_autofocus_points, topic else THEN say not_really_no-at-canon
-    support: 6
-    probability: 0.1901
-    alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.1156
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1086
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.2792
+      not_really_no-at-canon: 0.2376
     source: compiled
     evidence:
       - camera-shop-0-000128#6
+      - camera-shop-0-000297#15
       - camera-shop-0-000425#7
-      - camera-shop-0-000886#9
   - rule: IF customer how_many_autofocus_points, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
-    support: 18
-    probability: 0.0863
+    support: 19
+    probability: 0.1632
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1599
+      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1508
+      yes_it_is_equipped_with_many_autofocus_points_5-at-sony: 0.1408
     source: compiled
     evidence:
       - camera-shop-0-000273#7
@@ -12229,25 +12016,25 @@ rules:
       - camera-shop-0-000063#34
       - camera-shop-0-000087#7
       - camera-shop-0-000211#8
-  - rule: IF customer i_ll_take_the_sony, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 13
-    probability: 0.2705
+  - rule: IF customer i_ll_take_the_sony, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 21
+    probability: 0.2599
     alternatives:
-      great_i_ll_ring_you_up-at-canon: 0.2688
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2687
-      thank_you_i_ll_get-at-canon: 0.1916
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2583
+      great_i_ll_ring_you_up-at-canon: 0.2579
+      thank_you_i_ll_get-at-canon: 0.1835
     source: compiled
     evidence:
       - camera-shop-0-000063#34
       - camera-shop-0-000087#7
       - camera-shop-0-000211#8
   - rule: IF customer i_ll_take_the_sony, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
-    support: 21
-    probability: 0.1719
+    support: 20
+    probability: 0.2532
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.1685
-      thank_you_i_ll_get_one-at-nikon: 0.1672
-      thank_you_i_ll_get-at-nikon: 0.1513
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2481
+      thank_you_i_ll_get_one-at-nikon: 0.246
+      thank_you_i_ll_get-at-nikon: 0.2229
     source: compiled
     evidence:
       - camera-shop-0-000063#34
@@ -12263,20 +12050,17 @@ rules:
       - camera-shop-0-000202#4
       - camera-shop-0-000236#11
       - camera-shop-0-000301#2
-  - rule: IF customer thank_would_very_much, topic closing THEN say have_a_nice_day-at-canon
+  - rule: IF customer thank_would_very_much, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 7
-    probability: 0.3073
-    alternatives:
-      you_for_coming-at-canon: 0.2515
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1145
+    probability: 0.0573
     source: compiled
     evidence:
-      - camera-shop-0-000202#4
-      - camera-shop-0-000236#11
-      - camera-shop-0-000301#2
+      - camera-shop-0-000519#9
+      - camera-shop-0-000556#17
+      - camera-shop-0-001477#7
   - rule: IF customer thank_would_very_much, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 7
-    probability: 0.0484
+    probability: 0.0705
     source: compiled
     evidence:
       - camera-shop-0-000202#4
@@ -12284,12 +12068,12 @@ rules:
       - camera-shop-0-000504#5
   - rule: IF customer thank_would_very_much, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 7
-    probability: 0.0471
+    probability: 0.0659
     source: compiled
     evidence:
       - camera-shop-0-000312#10
       - camera-shop-0-000420#6
-      - camera-shop-0-000556#17
+      - camera-shop-0-001093#6
   - rule: IF customer i_shoot_a_lot_of_night_scenes THEN say great_let_s_have_a_look-at-middle
     support: 6
     probability: 0.2609
@@ -12314,28 +12098,25 @@ rules:
       - camera-shop-0-000010#9
       - camera-shop-0-000013#4
       - camera-shop-0-000162#16
-  - rule: IF customer can_i_control_everything_manually_on_this_camera, topic opening THEN say it_is_fully_manual_if_you_want-at-canon
-    support: 19
-    probability: 0.0945
+  - rule: IF customer can_i_control_everything_manually_on_this_camera, topic canon THEN say it_is_fully_manual_if_you_want-at-canon
+    support: 20
+    probability: 0.1472
+    alternatives:
+      yes_it_is_fully_manual_if_you_want-at-canon: 0.1427
+      yeah_this_one_is_fully_manual-at-canon: 0.1425
+      yes_it_is_fully_manual_if_you_want_2-at-canon: 0.1394
     source: compiled
     evidence:
       - camera-shop-0-000620#9
-      - camera-shop-0-001136#10
-      - camera-shop-0-001702#6
-  - rule: IF customer can_i_control_everything_manually_on_this_camera, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 18
-    probability: 0.1861
-    alternatives:
-      it_is_fully_manual_if_you_want-at-canon: 0.1177
-      this_camera_is_fully_manual_if_you_want-at-canon: 0.1122
-    source: compiled
-    evidence:
       - camera-shop-0-000706#14
-      - camera-shop-0-001179#8
-      - camera-shop-0-001422#15
+      - camera-shop-0-001136#10
   - rule: IF customer can_i_control_everything_manually_on_this_camera, topic sony THEN say it_is_fully_manual_if_you_want-at-sony
-    support: 20
-    probability: 0.0935
+    support: 21
+    probability: 0.1649
+    alternatives:
+      yes_it_is_fully_manual_if_you_want-at-sony: 0.1636
+      yeah_this_one_is_fully_manual-at-sony: 0.1617
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1477
     source: compiled
     evidence:
       - camera-shop-0-000013#4
@@ -12353,17 +12134,13 @@ rules:
       - camera-shop-0-000138#4
       - camera-shop-0-000198#5
       - camera-shop-0-000208#11
-  - rule: IF customer does_this_have_full_manual_control, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 13
-    probability: 0.1182
-    source: compiled
-    evidence:
-      - camera-shop-0-000198#5
-      - camera-shop-0-000208#11
-      - camera-shop-0-000414#5
   - rule: IF customer does_this_have_full_manual_control, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
-    support: 14
-    probability: 0.0729
+    support: 15
+    probability: 0.1933
+    alternatives:
+      no_it_is_not_fully_manual-at-nikon: 0.193
+      not_really_no-at-nikon: 0.136
+      not_no-at-nikon: 0.1141
     source: compiled
     evidence:
       - camera-shop-0-000138#4
@@ -12371,7 +12148,11 @@ rules:
       - camera-shop-0-000638#12
   - rule: IF customer does_this_have_full_manual_control, topic sony THEN say it_is_fully_manual_if_you_want-at-sony
     support: 14
-    probability: 0.0958
+    probability: 0.1583
+    alternatives:
+      yes_it_is_fully_manual_if_you_want-at-sony: 0.1568
+      yeah_this_one_is_fully_manual-at-sony: 0.1551
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1405
     source: compiled
     evidence:
       - camera-shop-0-000230#8
@@ -12396,27 +12177,25 @@ rules:
       - camera-shop-0-000157#10
       - camera-shop-0-000227#11
       - camera-shop-0-000246#6
-  - rule: IF customer does_this_one_have_retouch_expert, topic else THEN say anything_else_i_can_help-at-canon
+  - rule: IF customer does_this_one_have_retouch_expert, topic canon THEN say anything_else_i_can_help-at-canon
     support: 3
-    probability: 0.1213
-    alternatives:
-      any_other_questions-at-canon: 0.1178
-      is_there_anything_else-at-canon: 0.1171
+    probability: 0.0405
     source: compiled
     evidence:
+      - camera-shop-0-000581#16
+      - camera-shop-0-000720#13
       - camera-shop-0-001516#3
-      - camera-shop-0-001908#6
-  - rule: IF customer does_this_one_have_retouch_expert, topic nikon THEN say not_really_no-at-nikon
+  - rule: IF customer does_this_one_have_retouch_expert, topic nikon THEN say anything_else_i_can_help-at-nikon
     support: 3
-    probability: 0.0291
+    probability: 0.0464
     source: compiled
     evidence:
       - camera-shop-0-000157#10
       - camera-shop-0-000227#11
-      - camera-shop-0-000581#16
+      - camera-shop-0-000888#7
   - rule: IF customer does_this_one_have_retouch_expert, topic sony THEN say anything_else_i_can_help-at-sony
     support: 3
-    probability: 0.0284
+    probability: 0.0438
     source: compiled
     evidence:
       - camera-shop-0-000246#6
@@ -12434,35 +12213,28 @@ rules:
       - camera-shop-0-000188#6
       - camera-shop-0-000276#5
       - camera-shop-0-000278#13
-  - rule: IF customer um_does_that_one_have_preset_modes, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer um_does_that_one_have_preset_modes, topic canon THEN say not_really_no-at-canon
     support: 9
-    probability: 0.2048
-    source: compiled
-    evidence:
-      - camera-shop-0-001152#4
-      - camera-shop-0-001208#7
-  - rule: IF customer um_does_that_one_have_preset_modes, topic else THEN say not_really_no-at-canon
-    support: 9
-    probability: 0.1615
+    probability: 0.1914
     alternatives:
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1223
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1171
+      no_it_is_not_full_of_preset_modes-at-canon: 0.1839
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1823
     source: compiled
     evidence:
       - camera-shop-0-000188#6
+      - camera-shop-0-000276#5
       - camera-shop-0-000278#13
-      - camera-shop-0-000686#15
   - rule: IF customer um_does_that_one_have_preset_modes, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
-    support: 17
-    probability: 0.0631
+    support: 18
+    probability: 0.0979
     source: compiled
     evidence:
-      - camera-shop-0-000276#5
-      - camera-shop-0-000461#7
       - camera-shop-0-000525#11
+      - camera-shop-0-000900#13
+      - camera-shop-0-001035#10
   - rule: IF customer um_does_that_one_have_preset_modes, topic sony THEN say it_is_full_of_preset_modes-at-sony
-    support: 16
-    probability: 0.0657
+    support: 17
+    probability: 0.0885
     source: compiled
     evidence:
       - camera-shop-0-000369#7
@@ -12491,32 +12263,24 @@ rules:
       - camera-shop-0-000127#15
       - camera-shop-0-000134#6
       - camera-shop-0-000240#9
-  - rule: IF customer i_ll_take_the_canon_eos, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 2
-    probability: 0.0723
-    source: compiled
-    evidence:
-      - camera-shop-0-000127#15
-      - camera-shop-0-000134#6
-      - camera-shop-0-000240#9
   - rule: IF customer i_ll_take_the_canon_eos, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
-    support: 12
-    probability: 0.169
+    support: 20
+    probability: 0.2534
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.1653
-      thank_you_i_ll_get_one-at-nikon: 0.1645
-      thank_you_i_ll_get-at-nikon: 0.1486
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2476
+      thank_you_i_ll_get_one-at-nikon: 0.2465
+      thank_you_i_ll_get-at-nikon: 0.2229
     source: compiled
     evidence:
       - camera-shop-0-000127#15
       - camera-shop-0-000134#6
       - camera-shop-0-000240#9
   - rule: IF customer i_ll_take_the_canon_eos, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
-    support: 12
-    probability: 0.1933
+    support: 20
+    probability: 0.3213
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.1917
-      thank_you_i_ll_get_one-at-sony: 0.1896
+      great_i_ll_ring_you_up-at-sony: 0.3185
+      thank_you_i_ll_get_one-at-sony: 0.3151
     source: compiled
     evidence:
       - camera-shop-0-000127#15
@@ -12534,20 +12298,34 @@ rules:
       - camera-shop-0-000002#8
       - camera-shop-0-000059#4
       - camera-shop-0-000112#8
+  - rule: IF customer and_can_i_get_this_in_purple, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 8
+    probability: 0.4269
+    alternatives:
+      yeah_this_one_is_available_in_black-at-canon: 0.1855
+      yeah_this_one_is_available_in_black-at-sony: 0.1487
+      it_is_available-at-canon: 0.1414
+    source: compiled
+    evidence:
+      - camera-shop-0-000002#8
+      - camera-shop-0-000059#4
+      - camera-shop-0-000112#8
   - rule: IF customer and_can_i_get_this_in_purple, topic nikon THEN say yes_it_is_available_in_purple-at-nikon
-    support: 10
-    probability: 0.041
+    support: 11
+    probability: 0.0568
     source: compiled
     evidence:
       - camera-shop-0-000139#12
       - camera-shop-0-000293#4
       - camera-shop-0-000331#9
   - rule: IF customer and_can_i_get_this_in_purple, topic sony THEN say not_really_no-at-sony
-    support: 5
-    probability: 0.0442
+    support: 6
+    probability: 0.0745
     source: compiled
     evidence:
-      - camera-shop-0-001201#8
+      - camera-shop-0-000059#4
+      - camera-shop-0-001719#12
+      - camera-shop-0-001851#9
   - rule: IF customer can_you_tell_me_about_this_nikon THEN say the_nikon_is_one_of_our_most_popular-at-nikon
     support: 11
     probability: 0.5
@@ -12559,28 +12337,26 @@ rules:
       - camera-shop-0-000088#12
       - camera-shop-0-000113#26
       - camera-shop-0-000192#3
-  - rule: IF customer can_you_tell_me_about_this_nikon, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 11
-    probability: 0.1947
+  - rule: IF customer can_you_tell_me_about_this_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 24
+    probability: 0.1622
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1657
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1617
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1619
+      let_me_introduce_the_canon-at-canon: 0.1618
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
     source: compiled
     evidence:
-      - camera-shop-0-000088#12
-      - camera-shop-0-000113#26
-      - camera-shop-0-000192#3
-  - rule: IF customer can_you_tell_me_about_this_nikon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 25
-    probability: 0.1155
-    alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1146
-      this_is_the_sony_it_is_a_great-at-sony: 0.114
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1089
-    source: compiled
-    evidence:
-      - camera-shop-0-000192#3
       - camera-shop-0-000769#4
+  - rule: IF customer can_you_tell_me_about_this_nikon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
+    support: 26
+    probability: 0.1493
+    alternatives:
+      let_me_introduce_the_sony-at-sony: 0.1481
+      this_is_the_sony_it_is_a_great-at-sony: 0.1473
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1409
+    source: compiled
+    evidence:
+      - camera-shop-0-000192#3
       - camera-shop-0-001705#3
   - rule: IF customer mostly_photos_of_my_pets THEN say great_let_s_have_a_look-at-middle
     support: 6
@@ -12605,19 +12381,17 @@ rules:
       - camera-shop-0-000114#5
       - camera-shop-0-000116#2
       - camera-shop-0-000128#12
-  - rule: IF customer i_shoot_my_son_s_soccer_games, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 2
-    probability: 0.2339
-    alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2324
-      great_i_ll_ring_you_up-at-canon: 0.2324
-      thank_you_i_ll_get-at-canon: 0.1658
+  - rule: IF customer i_shoot_my_son_s_soccer_games, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 3
+    probability: 0.072
     source: compiled
     evidence:
       - camera-shop-0-000648#11
+      - camera-shop-0-001691#6
+      - camera-shop-0-001842#3
   - rule: IF customer i_shoot_my_son_s_soccer_games, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 3
-    probability: 0.0438
+    probability: 0.0733
     source: compiled
     evidence:
       - camera-shop-0-000114#5
@@ -12625,12 +12399,11 @@ rules:
       - camera-shop-0-000483#9
   - rule: IF customer i_shoot_my_son_s_soccer_games, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
     support: 3
-    probability: 0.0453
+    probability: 0.0771
     source: compiled
     evidence:
       - camera-shop-0-001323#6
       - camera-shop-0-001464#2
-      - camera-shop-0-001691#6
   - rule: IF customer how_good_is_the_autofocus THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
     support: 5
     probability: 0.2632
@@ -12643,28 +12416,25 @@ rules:
       - camera-shop-0-000068#7
       - camera-shop-0-000188#5
       - camera-shop-0-000225#10
-  - rule: IF customer how_good_is_the_autofocus, topic else THEN say not_really_no-at-canon
-    support: 5
-    probability: 0.1872
-    alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.1351
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1233
-    source: compiled
-    evidence:
-      - camera-shop-0-000188#5
-      - camera-shop-0-001406#5
-      - camera-shop-0-001736#8
   - rule: IF customer how_good_is_the_autofocus, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
     support: 19
-    probability: 0.0929
+    probability: 0.1589
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.1512
+      yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1495
+      yes_it_is_equipped_with_many_autofocus_points_2-at-nikon: 0.1363
     source: compiled
     evidence:
       - camera-shop-0-000068#7
       - camera-shop-0-000225#10
       - camera-shop-0-000292#7
   - rule: IF customer how_good_is_the_autofocus, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
-    support: 18
-    probability: 0.0969
+    support: 19
+    probability: 0.1818
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1785
+      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1676
+      yes_it_is_equipped_with_many_autofocus_points_5-at-sony: 0.1578
     source: compiled
     evidence:
       - camera-shop-0-000272#3
@@ -12682,23 +12452,25 @@ rules:
       - camera-shop-0-000019#13
       - camera-shop-0-000191#5
       - camera-shop-0-000538#4
-  - rule: IF customer and_can_i_control_everything_manually_2, topic opening THEN say it_is_fully_manual_if_you_want-at-canon
-    support: 16
-    probability: 0.1067
-    source: compiled
-    evidence:
-      - camera-shop-0-000638#4
-  - rule: IF customer and_can_i_control_everything_manually_2, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 16
-    probability: 0.1526
+  - rule: IF customer and_can_i_control_everything_manually_2, topic canon THEN say it_is_fully_manual_if_you_want-at-canon
+    support: 17
+    probability: 0.147
+    alternatives:
+      yes_it_is_fully_manual_if_you_want-at-canon: 0.1429
+      yeah_this_one_is_fully_manual-at-canon: 0.1425
+      yes_it_is_fully_manual_if_you_want_2-at-canon: 0.1396
     source: compiled
     evidence:
       - camera-shop-0-000019#13
+      - camera-shop-0-000638#4
       - camera-shop-0-000843#12
-      - camera-shop-0-001519#13
   - rule: IF customer and_can_i_control_everything_manually_2, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
-    support: 18
-    probability: 0.076
+    support: 19
+    probability: 0.2358
+    alternatives:
+      no_it_is_not_fully_manual-at-nikon: 0.235
+      not_really_no-at-nikon: 0.1756
+      not_no-at-nikon: 0.1417
     source: compiled
     evidence:
       - camera-shop-0-000191#5
@@ -12715,13 +12487,13 @@ rules:
       - camera-shop-0-000128#14
       - camera-shop-0-000144#11
       - camera-shop-0-000150#4
-  - rule: IF customer i_ll_take_the_nikon, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 14
-    probability: 0.2704
+  - rule: IF customer i_ll_take_the_nikon, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 23
+    probability: 0.2592
     alternatives:
-      great_i_ll_ring_you_up-at-canon: 0.2688
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2686
-      thank_you_i_ll_get-at-canon: 0.1917
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2577
+      great_i_ll_ring_you_up-at-canon: 0.2574
+      thank_you_i_ll_get-at-canon: 0.1835
     source: compiled
     evidence:
       - camera-shop-0-000128#14
@@ -12729,10 +12501,10 @@ rules:
       - camera-shop-0-000150#4
   - rule: IF customer i_ll_take_the_nikon, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
     support: 23
-    probability: 0.1787
+    probability: 0.3202
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.177
-      thank_you_i_ll_get_one-at-sony: 0.1754
+      great_i_ll_ring_you_up-at-sony: 0.3172
+      thank_you_i_ll_get_one-at-sony: 0.3141
     source: compiled
     evidence:
       - camera-shop-0-000128#14
@@ -12750,40 +12522,30 @@ rules:
       - camera-shop-0-000057#7
       - camera-shop-0-000129#3
       - camera-shop-0-000149#4
-  - rule: IF customer what_about_the_canon, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 19
-    probability: 0.2318
-    alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1967
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1932
-    source: compiled
-    evidence:
-      - camera-shop-0-000129#3
-      - camera-shop-0-000211#3
-      - camera-shop-0-000331#4
   - rule: IF customer what_about_the_canon, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 8
-    probability: 0.119
+    support: 19
+    probability: 0.1777
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1188
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1187
-      let_me_introduce-at-nikon: 0.1118
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1774
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1773
+      let_me_introduce-at-nikon: 0.167
     source: compiled
     evidence:
       - camera-shop-0-000057#7
-      - camera-shop-0-000847#5
-      - camera-shop-0-001624#6
+      - camera-shop-0-000129#3
+      - camera-shop-0-000149#4
   - rule: IF customer what_about_the_canon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 9
-    probability: 0.1046
+    support: 20
+    probability: 0.147
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1038
-      this_is_the_sony_it_is_a_great-at-sony: 0.1032
+      let_me_introduce_the_sony-at-sony: 0.1459
+      this_is_the_sony_it_is_a_great-at-sony: 0.1449
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1388
     source: compiled
     evidence:
+      - camera-shop-0-000057#7
+      - camera-shop-0-000129#3
       - camera-shop-0-000149#4
-      - camera-shop-0-001090#6
-      - camera-shop-0-001131#20
   - rule: IF customer what_about_this_sony THEN say this_is_the_sony_it_is_a_great-at-sony
     support: 7
     probability: 0.35
@@ -12796,12 +12558,13 @@ rules:
       - camera-shop-0-000001#3
       - camera-shop-0-000013#3
       - camera-shop-0-000121#3
-  - rule: IF customer what_about_this_sony, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 8
-    probability: 0.1885
+  - rule: IF customer what_about_this_sony, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 20
+    probability: 0.1621
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1605
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1568
+      let_me_introduce_the_canon-at-canon: 0.1616
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1612
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
     source: compiled
     evidence:
       - camera-shop-0-000001#3
@@ -12809,11 +12572,11 @@ rules:
       - camera-shop-0-000121#3
   - rule: IF customer what_about_this_sony, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 21
-    probability: 0.1289
+    probability: 0.1779
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1287
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1286
-      let_me_introduce-at-nikon: 0.1211
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      let_me_introduce-at-nikon: 0.1672
     source: compiled
     evidence:
       - camera-shop-0-000001#3
@@ -12851,28 +12614,25 @@ rules:
       - camera-shop-0-000203#10
       - camera-shop-0-000352#10
       - camera-shop-0-000464#3
-  - rule: IF customer is_this_a_point_and_shoot, topic opening THEN say no_unfortunately_this_one_is_not_a_point-at-canon
-    support: 16
-    probability: 0.1366
-    source: compiled
-    evidence:
-      - camera-shop-0-000203#10
-      - camera-shop-0-000352#10
-      - camera-shop-0-000464#3
-  - rule: IF customer is_this_a_point_and_shoot, topic else THEN say not_really_no-at-canon
-    support: 5
-    probability: 0.1847
+  - rule: IF customer is_this_a_point_and_shoot, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
+    support: 18
+    probability: 0.2557
     alternatives:
-      no_unfortunately_this_one_is_not_a_point-at-canon: 0.1445
-      no_it_is_not_a_point_and_shoot-at-canon: 0.1174
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2554
+      not_really_no-at-canon: 0.1803
+      no_it_is_not_a_models-at-canon: 0.1347
     source: compiled
     evidence:
       - camera-shop-0-000493#14
+      - camera-shop-0-001262#4
       - camera-shop-0-001468#17
-      - camera-shop-0-001596#6
   - rule: IF customer is_this_a_point_and_shoot, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
-    support: 18
-    probability: 0.078
+    support: 19
+    probability: 0.1183
+    alternatives:
+      yeah_this_one_is_a_point_and_shoot-at-nikon: 0.1172
+      it_is_a_point_and_shoot_camera_which-at-nikon: 0.1121
+      yes_it_is_a_point_and_shoot_camera_2-at-nikon: 0.1095
     source: compiled
     evidence:
       - camera-shop-0-000203#10
@@ -12890,7 +12650,7 @@ rules:
       - camera-shop-0-000333#13
   - rule: IF customer is_it_expensive, topic nikon THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.0294
+    probability: 0.0483
     source: compiled
     evidence:
       - camera-shop-0-000291#13
@@ -12908,18 +12668,22 @@ rules:
       - camera-shop-0-000011#19
       - camera-shop-0-000076#6
       - camera-shop-0-000211#5
-  - rule: IF customer does_this_have_artistic_modes, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
-    support: 11
-    probability: 0.216
+  - rule: IF customer does_this_have_artistic_modes, topic canon THEN say not_really_no-at-canon
+    support: 5
+    probability: 0.1698
     alternatives:
-      not_really_no-at-canon: 0.1243
+      no_unfortunately_this_one_is_not_full-at-canon: 0.1623
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.1609
     source: compiled
     evidence:
+      - camera-shop-0-000428#6
       - camera-shop-0-000487#19
-      - camera-shop-0-000982#11
+      - camera-shop-0-000584#6
   - rule: IF customer does_this_have_artistic_modes, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 12
-    probability: 0.0502
+    probability: 0.1037
+    alternatives:
+      no_unfortunately_this_one_is_not_full-at-nikon: 0.1026
     source: compiled
     evidence:
       - camera-shop-0-000211#5
@@ -12927,7 +12691,7 @@ rules:
       - camera-shop-0-000810#3
   - rule: IF customer does_this_have_artistic_modes, topic sony THEN say yeah_this_one_is_full_of_artistic_modes-at-sony
     support: 11
-    probability: 0.0603
+    probability: 0.093
     source: compiled
     evidence:
       - camera-shop-0-000011#19
@@ -12945,26 +12709,20 @@ rules:
       - camera-shop-0-000125#5
       - camera-shop-0-000177#9
       - camera-shop-0-000246#4
-  - rule: IF customer does_this_one_have_preset_modes, topic opening THEN say not_really_no-at-canon
-    support: 7
-    probability: 0.1955
-    source: compiled
-    evidence:
-      - camera-shop-0-001018#5
-  - rule: IF customer does_this_one_have_preset_modes, topic else THEN say not_really_no-at-canon
-    support: 7
-    probability: 0.2009
+  - rule: IF customer does_this_one_have_preset_modes, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
+    support: 19
+    probability: 0.1908
     alternatives:
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1836
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1687
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1891
+      not_really_no-at-canon: 0.1854
     source: compiled
     evidence:
       - camera-shop-0-000688#11
       - camera-shop-0-000960#7
-      - camera-shop-0-001900#4
+      - camera-shop-0-001018#5
   - rule: IF customer does_this_one_have_preset_modes, topic sony THEN say it_is_full_of_preset_modes-at-sony
-    support: 17
-    probability: 0.0685
+    support: 18
+    probability: 0.0944
     source: compiled
     evidence:
       - camera-shop-0-000177#9
@@ -12982,27 +12740,22 @@ rules:
       - camera-shop-0-000011#4
       - camera-shop-0-000032#6
       - camera-shop-0-000122#4
-  - rule: IF customer and_are_there_scene_modes_on_that_one, topic opening THEN say not_really_no-at-canon
-    support: 7
-    probability: 0.1819
+  - rule: IF customer and_are_there_scene_modes_on_that_one, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
+    support: 20
+    probability: 0.1987
     alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1068
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1971
+      not_really_no-at-canon: 0.1778
     source: compiled
     evidence:
       - camera-shop-0-000032#6
-  - rule: IF customer and_are_there_scene_modes_on_that_one, topic else THEN say no_it_is_not_full_of_preset_modes-at-canon
-    support: 19
-    probability: 0.2107
-    alternatives:
-      not_really_no-at-canon: 0.1986
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1979
-    source: compiled
-    evidence:
-      - camera-shop-0-001192#14
-      - camera-shop-0-001761#5
+      - camera-shop-0-000548#9
+      - camera-shop-0-000664#6
   - rule: IF customer and_are_there_scene_modes_on_that_one, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
-    support: 18
-    probability: 0.0731
+    support: 19
+    probability: 0.1045
+    alternatives:
+      yeah_this_one_is_full_of_preset_modes-at-nikon: 0.1017
     source: compiled
     evidence:
       - camera-shop-0-000011#4
@@ -13030,14 +12783,12 @@ rules:
       - camera-shop-0-000069#8
       - camera-shop-0-000120#7
       - camera-shop-0-000128#7
-  - rule: IF customer do_you_have_one_that_is_more_available, topic else THEN say the_nikon_is_the_one_that_is_equipped-at-nikon
-    support: 4
-    probability: 0.1521
-    alternatives:
-      then_you_want_the_nikon_it_is_equipped-at-nikon: 0.139
-      then_you_want_the_sony_it_is_available-at-sony: 0.1171
+  - rule: IF customer do_you_have_one_that_is_more_available, topic canon THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.1045
     source: compiled
     evidence:
+      - camera-shop-0-001619#8
       - camera-shop-0-001984#16
   - rule: IF customer what_s_the_eos THEN say let_me_introduce_the_canon-at-canon
     support: 8
@@ -13051,27 +12802,29 @@ rules:
       - camera-shop-0-000208#7
       - camera-shop-0-000251#2
   - rule: IF customer what_s_the_eos, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 8
-    probability: 0.1284
+    support: 19
+    probability: 0.1779
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1281
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1281
-      let_me_introduce-at-nikon: 0.1207
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1775
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1775
+      let_me_introduce-at-nikon: 0.1671
     source: compiled
     evidence:
       - camera-shop-0-000091#7
       - camera-shop-0-000208#7
+      - camera-shop-0-000251#2
   - rule: IF customer what_s_the_eos, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 9
-    probability: 0.1132
+    support: 20
+    probability: 0.149
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1123
-      this_is_the_sony_it_is_a_great-at-sony: 0.1117
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1068
+      let_me_introduce_the_sony-at-sony: 0.1478
+      this_is_the_sony_it_is_a_great-at-sony: 0.1468
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1406
     source: compiled
     evidence:
-      - camera-shop-0-000669#3
-      - camera-shop-0-001972#11
+      - camera-shop-0-000091#7
+      - camera-shop-0-000208#7
+      - camera-shop-0-000251#2
   - rule: IF customer my_cats_are_my_favorite_subject THEN say sure_i_have_just_the_thing-at-middle
     support: 5
     probability: 0.3571
@@ -13095,23 +12848,23 @@ rules:
       - camera-shop-0-000061#6
       - camera-shop-0-000160#9
       - camera-shop-0-000472#4
-  - rule: IF customer i_want_to_buy_the_sony, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 12
-    probability: 0.2705
+  - rule: IF customer i_want_to_buy_the_sony, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 19
+    probability: 0.2598
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2688
-      great_i_ll_ring_you_up-at-canon: 0.2688
-      thank_you_i_ll_get-at-canon: 0.1915
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2583
+      great_i_ll_ring_you_up-at-canon: 0.2577
+      thank_you_i_ll_get-at-canon: 0.1837
     source: compiled
     evidence:
       - camera-shop-0-001684#11
   - rule: IF customer i_want_to_buy_the_sony, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 18
-    probability: 0.1595
+    probability: 0.2527
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.1566
-      thank_you_i_ll_get_one-at-nikon: 0.155
-      thank_you_i_ll_get-at-nikon: 0.1405
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.248
+      thank_you_i_ll_get_one-at-nikon: 0.2453
+      thank_you_i_ll_get-at-nikon: 0.2227
     source: compiled
     evidence:
       - camera-shop-0-000061#6
@@ -13129,13 +12882,13 @@ rules:
       - camera-shop-0-000064#4
       - camera-shop-0-000114#10
       - camera-shop-0-000141#17
-  - rule: IF customer okay_i_think_i_ll_buy_the_nikon, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 12
-    probability: 0.2705
+  - rule: IF customer okay_i_think_i_ll_buy_the_nikon, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 19
+    probability: 0.2598
     alternatives:
-      great_i_ll_ring_you_up-at-canon: 0.2688
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2687
-      thank_you_i_ll_get-at-canon: 0.1917
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2582
+      great_i_ll_ring_you_up-at-canon: 0.2578
+      thank_you_i_ll_get-at-canon: 0.1837
     source: compiled
     evidence:
       - camera-shop-0-000064#4
@@ -13143,33 +12896,32 @@ rules:
       - camera-shop-0-000141#17
   - rule: IF customer okay_i_think_i_ll_buy_the_nikon, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
     support: 19
-    probability: 0.1877
+    probability: 0.3219
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.186
-      thank_you_i_ll_get_one-at-sony: 0.1841
+      great_i_ll_ring_you_up-at-sony: 0.3188
+      thank_you_i_ll_get_one-at-sony: 0.3154
     source: compiled
     evidence:
       - camera-shop-0-000846#8
   - rule: IF customer outdoor THEN say hi_are_you_looking_for_anything_in_particular-at-middle
     support: 3
-    probability: 0.0274
+    probability: 0.0251
     source: compiled
     evidence:
       - camera-shop-0-000001#8
       - camera-shop-0-000130#6
       - camera-shop-0-000156#10
-  - rule: IF customer outdoor, topic closing THEN say have_a_nice_day-at-canon
+  - rule: IF customer outdoor, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 5
-    probability: 0.2866
-    alternatives:
-      you_for_coming-at-canon: 0.2345
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1076
+    probability: 0.0629
     source: compiled
     evidence:
       - camera-shop-0-000156#10
+      - camera-shop-0-001906#1
+      - camera-shop-0-001924#2
   - rule: IF customer outdoor, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 5
-    probability: 0.0594
+    probability: 0.079
     source: compiled
     evidence:
       - camera-shop-0-000001#8
@@ -13177,7 +12929,7 @@ rules:
       - camera-shop-0-001399#7
   - rule: IF customer outdoor, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 5
-    probability: 0.0599
+    probability: 0.073
     source: compiled
     evidence:
       - camera-shop-0-000130#6
@@ -13194,40 +12946,28 @@ rules:
       - camera-shop-0-000279#2
       - camera-shop-0-000313#2
       - camera-shop-0-000328#2
-  - rule: IF customer can_you_tell_me_about_this_canon, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 17
-    probability: 0.2319
+  - rule: IF customer can_you_tell_me_about_this_canon, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
+    support: 18
+    probability: 0.1779
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1966
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1929
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
       - camera-shop-0-000279#2
       - camera-shop-0-000313#2
       - camera-shop-0-000328#2
-  - rule: IF customer can_you_tell_me_about_this_canon, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 9
-    probability: 0.1245
-    alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1242
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1242
-      let_me_introduce-at-nikon: 0.117
-    source: compiled
-    evidence:
-      - camera-shop-0-001577#9
-      - camera-shop-0-001690#4
   - rule: IF customer can_you_tell_me_about_this_canon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 9
-    probability: 0.1084
+    support: 18
+    probability: 0.1493
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1076
-      this_is_the_sony_it_is_a_great-at-sony: 0.1071
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1023
+      let_me_introduce_the_sony-at-sony: 0.1481
+      this_is_the_sony_it_is_a_great-at-sony: 0.1473
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
     source: compiled
     evidence:
-      - camera-shop-0-001103#4
-      - camera-shop-0-001191#9
-      - camera-shop-0-001390#5
+      - camera-shop-0-001635#4
   - rule: IF customer tell_me_about_the_alpha THEN say let_me_introduce_the_sony-at-sony
     support: 6
     probability: 0.3158
@@ -13240,12 +12980,13 @@ rules:
       - camera-shop-0-000207#12
       - camera-shop-0-000213#3
       - camera-shop-0-000468#4
-  - rule: IF customer tell_me_about_the_alpha, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 8
-    probability: 0.1921
+  - rule: IF customer tell_me_about_the_alpha, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 19
+    probability: 0.1622
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1637
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1596
+      let_me_introduce_the_canon-at-canon: 0.1618
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1615
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000207#12
@@ -13253,11 +12994,11 @@ rules:
       - camera-shop-0-000468#4
   - rule: IF customer tell_me_about_the_alpha, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 20
-    probability: 0.1321
+    probability: 0.178
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1319
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1318
-      let_me_introduce-at-nikon: 0.1241
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
       - camera-shop-0-000207#12
@@ -13275,28 +13016,24 @@ rules:
       - camera-shop-0-000011#3
       - camera-shop-0-000146#6
       - camera-shop-0-000222#7
-  - rule: IF customer tell_me_around_the_eos, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 7
-    probability: 0.1737
+  - rule: IF customer tell_me_around_the_eos, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 10
+    probability: 0.1206
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1476
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1444
+      let_me_introduce_the_canon-at-canon: 0.1202
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1201
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1095
     source: compiled
     evidence:
       - camera-shop-0-000525#3
       - camera-shop-0-000650#11
       - camera-shop-0-000877#1
-  - rule: IF customer tell_me_around_the_eos, topic else THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.1178
-    source: compiled
-    evidence:
-      - camera-shop-0-000011#3
-      - camera-shop-0-000146#6
-      - camera-shop-0-000222#7
   - rule: IF customer tell_me_around_the_eos, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 8
-    probability: 0.0668
+    support: 11
+    probability: 0.1053
+    alternatives:
+      let_me_introduce_the_sony-at-sony: 0.1045
+      this_is_the_sony_it_is_a_great-at-sony: 0.1039
     source: compiled
     evidence:
       - camera-shop-0-000146#6
@@ -13313,13 +13050,13 @@ rules:
       - camera-shop-0-000097#10
       - camera-shop-0-000330#10
       - camera-shop-0-000516#8
-  - rule: IF customer i_want_to_buy_this_sony, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 12
-    probability: 0.2706
+  - rule: IF customer i_want_to_buy_this_sony, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 19
+    probability: 0.2599
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2689
-      great_i_ll_ring_you_up-at-canon: 0.2688
-      thank_you_i_ll_get-at-canon: 0.1915
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2584
+      great_i_ll_ring_you_up-at-canon: 0.2578
+      thank_you_i_ll_get-at-canon: 0.1834
     source: compiled
     evidence:
       - camera-shop-0-000097#10
@@ -13327,26 +13064,34 @@ rules:
       - camera-shop-0-000516#8
   - rule: IF customer i_want_to_buy_this_sony, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 18
-    probability: 0.1623
+    probability: 0.247
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.1595
-      thank_you_i_ll_get_one-at-nikon: 0.1577
-      thank_you_i_ll_get-at-nikon: 0.143
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2425
+      thank_you_i_ll_get_one-at-nikon: 0.2397
+      thank_you_i_ll_get-at-nikon: 0.2177
     source: compiled
     evidence:
       - camera-shop-0-000916#4
       - camera-shop-0-001809#15
   - rule: IF customer iso_the_eos_a_counter_and_shoot THEN say let_me_introduce_the_nikon-at-nikon
     support: 4
-    probability: 0.0176
+    probability: 0.0123
     source: compiled
     evidence:
       - camera-shop-0-000080#5
       - camera-shop-0-000118#6
       - camera-shop-0-000249#15
+  - rule: IF customer iso_the_eos_a_counter_and_shoot, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 4
+    probability: 0.0321
+    source: compiled
+    evidence:
+      - camera-shop-0-000402#4
+      - camera-shop-0-000625#12
+      - camera-shop-0-001744#6
   - rule: IF customer iso_the_eos_a_counter_and_shoot, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 4
-    probability: 0.0338
+    probability: 0.034
     source: compiled
     evidence:
       - camera-shop-0-000551#4
@@ -13376,35 +13121,27 @@ rules:
       - camera-shop-0-000173#22
       - camera-shop-0-000365#6
       - camera-shop-0-000612#4
-  - rule: IF customer does_it_have_preset_modes, topic opening THEN say not_really_no-at-canon
-    support: 6
-    probability: 0.192
+  - rule: IF customer does_it_have_preset_modes, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
+    support: 18
+    probability: 0.1939
     alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1057
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1923
+      not_really_no-at-canon: 0.1803
     source: compiled
     evidence:
       - camera-shop-0-000612#4
-      - camera-shop-0-001261#4
-      - camera-shop-0-001812#6
-  - rule: IF customer does_it_have_preset_modes, topic else THEN say no_it_is_not_full_of_preset_modes-at-canon
-    support: 17
-    probability: 0.1983
-    alternatives:
-      not_really_no-at-canon: 0.1975
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1845
-    source: compiled
-    evidence:
       - camera-shop-0-000643#7
-      - camera-shop-0-001249#18
-      - camera-shop-0-001378#10
+      - camera-shop-0-000751#4
   - rule: IF customer does_it_have_preset_modes, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 18
-    probability: 0.0717
+    probability: 0.1057
+    alternatives:
+      yeah_this_one_is_full_of_preset_modes-at-nikon: 0.1026
     source: compiled
     evidence:
       - camera-shop-0-000173#22
       - camera-shop-0-000365#6
-      - camera-shop-0-000751#4
+      - camera-shop-0-000752#9
   - rule: IF customer is_this_camera_full_frame THEN say it_is_a_full_frame_camera-at-canon
     support: 3
     probability: 0.1875
@@ -13418,16 +13155,22 @@ rules:
       - camera-shop-0-000227#5
       - camera-shop-0-000333#14
   - rule: IF customer is_this_camera_full_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
-    support: 14
-    probability: 0.0753
+    support: 15
+    probability: 0.2461
+    alternatives:
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.2447
+      not_really_no-at-nikon: 0.1617
     source: compiled
     evidence:
       - camera-shop-0-000225#9
-      - camera-shop-0-000453#8
       - camera-shop-0-001156#11
+      - camera-shop-0-001275#3
   - rule: IF customer is_this_camera_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
-    support: 14
-    probability: 0.0832
+    support: 15
+    probability: 0.2348
+    alternatives:
+      no_it_is_not_a_full_frame_camera-at-sony: 0.2334
+      not_really_no-at-sony: 0.1309
     source: compiled
     evidence:
       - camera-shop-0-000333#14
@@ -13444,50 +13187,30 @@ rules:
       - camera-shop-0-000012#19
       - camera-shop-0-000074#5
       - camera-shop-0-000083#12
-  - rule: IF customer what_about_the_canon_eos, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 20
-    probability: 0.2349
-    alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1992
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1957
-    source: compiled
-    evidence:
-      - camera-shop-0-000083#12
-      - camera-shop-0-000275#2
-      - camera-shop-0-000300#6
-  - rule: IF customer what_about_the_canon_eos, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 3
-    probability: 0.2696
-    alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2686
-      great_i_ll_ring_you_up-at-canon: 0.2677
-      thank_you_i_ll_get-at-canon: 0.1925
-    source: compiled
-    evidence:
-      - camera-shop-0-000930#3
   - rule: IF customer what_about_the_canon_eos, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 9
-    probability: 0.1258
+    support: 19
+    probability: 0.1778
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1256
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1256
-      let_me_introduce-at-nikon: 0.1183
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1775
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1774
+      let_me_introduce-at-nikon: 0.1671
     source: compiled
     evidence:
       - camera-shop-0-000012#19
       - camera-shop-0-000074#5
-      - camera-shop-0-000311#7
+      - camera-shop-0-000083#12
   - rule: IF customer what_about_the_canon_eos, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 9
-    probability: 0.1114
+    support: 20
+    probability: 0.149
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1105
-      this_is_the_sony_it_is_a_great-at-sony: 0.1099
-      this_is_the_nikon_it_is_a_great-at-sony: 0.105
+      let_me_introduce_the_sony-at-sony: 0.1478
+      this_is_the_sony_it_is_a_great-at-sony: 0.1469
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1406
     source: compiled
     evidence:
-      - camera-shop-0-000207#11
-      - camera-shop-0-000542#8
+      - camera-shop-0-000012#19
+      - camera-shop-0-000074#5
+      - camera-shop-0-000083#12
   - rule: IF customer um_does_this_camera_have_preset_modes THEN say yes_it_is_full_of_preset_modes_which_2-at-sony
     support: 4
     probability: 0.4
@@ -13500,27 +13223,20 @@ rules:
       - camera-shop-0-000081#9
       - camera-shop-0-000173#7
       - camera-shop-0-000268#6
-  - rule: IF customer um_does_this_camera_have_preset_modes, topic opening THEN say not_really_no-at-canon
-    support: 5
-    probability: 0.1523
-    source: compiled
-    evidence:
-      - camera-shop-0-000081#9
-      - camera-shop-0-000173#7
-      - camera-shop-0-000268#6
-  - rule: IF customer um_does_this_camera_have_preset_modes, topic else THEN say not_really_no-at-canon
-    support: 5
-    probability: 0.1697
+  - rule: IF customer um_does_this_camera_have_preset_modes, topic canon THEN say not_really_no-at-canon
+    support: 6
+    probability: 0.176
     alternatives:
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1526
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1387
+      no_it_is_not_full_of_preset_modes-at-canon: 0.1735
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1718
     source: compiled
     evidence:
       - camera-shop-0-000654#5
       - camera-shop-0-001194#9
+      - camera-shop-0-001197#7
   - rule: IF customer um_does_this_camera_have_preset_modes, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 14
-    probability: 0.0603
+    probability: 0.0927
     source: compiled
     evidence:
       - camera-shop-0-000081#9
@@ -13536,9 +13252,25 @@ rules:
       - camera-shop-0-000063#15
       - camera-shop-0-000130#1
       - camera-shop-0-000614#7
-  - rule: IF customer tell_me_out_this_sony, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
+  - rule: IF customer tell_me_out_this_sony, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 9
-    probability: 0.0786
+    probability: 0.1255
+    alternatives:
+      let_me_introduce_the_canon-at-canon: 0.125
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1249
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1136
+    source: compiled
+    evidence:
+      - camera-shop-0-000614#7
+      - camera-shop-0-001270#8
+      - camera-shop-0-001468#11
+  - rule: IF customer tell_me_out_this_sony, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
+    support: 10
+    probability: 0.133
+    alternatives:
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1327
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1327
+      let_me_introduce-at-nikon: 0.1248
     source: compiled
     evidence:
       - camera-shop-0-000887#9
@@ -13556,32 +13288,29 @@ rules:
       - camera-shop-0-000060#10
       - camera-shop-0-000145#3
       - camera-shop-0-000231#7
-  - rule: IF customer and_how_much_is_this_camera, topic opening THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1386
+  - rule: IF customer and_how_much_is_this_camera, topic canon THEN say not_really_no-at-canon
+    support: 4
+    probability: 0.2019
+    alternatives:
+      no_unfortunately_this_one_is_not_quite_cheap-at-canon: 0.1966
+      no_it_is_not_quite_cheap-at-canon: 0.1945
     source: compiled
     evidence:
+      - camera-shop-0-000231#7
       - camera-shop-0-000585#4
       - camera-shop-0-000702#4
-      - camera-shop-0-001867#3
-  - rule: IF customer and_how_much_is_this_camera, topic else THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
-    support: 10
-    probability: 0.174
-    alternatives:
-      not_really_no-at-canon: 0.1069
-    source: compiled
-    evidence:
-      - camera-shop-0-001097#9
-      - camera-shop-0-001118#8
-      - camera-shop-0-001733#8
   - rule: IF customer and_how_much_is_this_camera, topic sony THEN say it_is_quite_cheap-at-sony
-    support: 11
-    probability: 0.0751
+    support: 12
+    probability: 0.18
+    alternatives:
+      it_is_quite_cheap_which_is_perfect-at-sony: 0.1682
+      yeah_this_one_is_quite_cheap-at-sony: 0.1662
+      yes_it_is_quite_cheap_which_makes-at-sony: 0.1421
     source: compiled
     evidence:
       - camera-shop-0-000145#3
-      - camera-shop-0-000231#7
       - camera-shop-0-000914#3
+      - camera-shop-0-001144#6
   - rule: IF customer and_is_this_pricey THEN say yeah_this_one_is_on_the_expensive_side-at-canon
     support: 5
     probability: 0.7143
@@ -13594,15 +13323,14 @@ rules:
       - camera-shop-0-000131#8
   - rule: IF customer and_is_this_pricey, topic nikon THEN say no_it_is_not_on_the_expensive_side-at-nikon
     support: 6
-    probability: 0.0355
+    probability: 0.0826
     source: compiled
     evidence:
       - camera-shop-0-000131#8
       - camera-shop-0-001179#4
-      - camera-shop-0-001431#18
   - rule: IF customer and_is_this_pricey, topic sony THEN say no_it_is_not_on_the_expensive_side-at-sony
     support: 7
-    probability: 0.0465
+    probability: 0.0971
     source: compiled
     evidence:
       - camera-shop-0-000053#3
@@ -13620,23 +13348,25 @@ rules:
       - camera-shop-0-000103#5
       - camera-shop-0-000193#17
       - camera-shop-0-000250#9
-  - rule: IF customer um_is_this_camera_a_point_and_shoot, topic opening THEN say no_unfortunately_this_one_is_not_a_point-at-canon
-    support: 12
-    probability: 0.1065
-    source: compiled
-    evidence:
-      - camera-shop-0-000936#5
-  - rule: IF customer um_is_this_camera_a_point_and_shoot, topic else THEN say not_really_no-at-canon
-    support: 5
-    probability: 0.1751
+  - rule: IF customer um_is_this_camera_a_point_and_shoot, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
+    support: 14
+    probability: 0.2159
     alternatives:
-      no_unfortunately_this_one_is_not_a_point-at-canon: 0.1007
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2157
+      not_really_no-at-canon: 0.1923
+      no_it_is_not_a_models-at-canon: 0.1225
     source: compiled
     evidence:
+      - camera-shop-0-000250#9
+      - camera-shop-0-000621#8
       - camera-shop-0-000817#6
   - rule: IF customer um_is_this_camera_a_point_and_shoot, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
-    support: 13
-    probability: 0.0623
+    support: 14
+    probability: 0.1155
+    alternatives:
+      yeah_this_one_is_a_point_and_shoot-at-nikon: 0.114
+      it_is_a_point_and_shoot_camera_which-at-nikon: 0.1091
+      yes_it_is_a_point_and_shoot_camera_2-at-nikon: 0.1069
     source: compiled
     evidence:
       - camera-shop-0-000103#5
@@ -13654,20 +13384,24 @@ rules:
       - camera-shop-0-000059#6
       - camera-shop-0-000503#8
       - camera-shop-0-000510#9
-  - rule: IF customer is_it_a_point_and_shoot, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1681
+  - rule: IF customer is_it_a_point_and_shoot, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
+    support: 13
+    probability: 0.2588
     alternatives:
-      no_unfortunately_this_one_is_not_a_point-at-canon: 0.1482
-      no_it_is_not_a_point_and_shoot-at-canon: 0.1187
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2584
+      not_really_no-at-canon: 0.1734
+      no_it_is_not_a_models-at-canon: 0.1345
     source: compiled
     evidence:
+      - camera-shop-0-000510#9
       - camera-shop-0-001223#8
       - camera-shop-0-001357#11
-      - camera-shop-0-001549#9
   - rule: IF customer is_it_a_point_and_shoot, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
     support: 13
-    probability: 0.0701
+    probability: 0.2024
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-sony: 0.2007
+      not_really_no-at-sony: 0.1634
     source: compiled
     evidence:
       - camera-shop-0-000503#8
@@ -13685,29 +13419,18 @@ rules:
       - camera-shop-0-000277#6
       - camera-shop-0-000398#3
       - camera-shop-0-000424#5
-  - rule: IF customer and_are_there_scene_modes_on_the_nikon, topic opening THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.1819
+  - rule: IF customer and_are_there_scene_modes_on_the_nikon, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
+    support: 14
+    probability: 0.2034
     alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1278
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1064
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2018
+      not_really_no-at-canon: 0.1734
     source: compiled
     evidence:
       - camera-shop-0-001780#7
-  - rule: IF customer and_are_there_scene_modes_on_the_nikon, topic else THEN say no_it_is_not_full_of_preset_modes-at-canon
-    support: 12
-    probability: 0.2506
-    alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2292
-      not_really_no-at-canon: 0.1924
-    source: compiled
-    evidence:
-      - camera-shop-0-000277#6
-      - camera-shop-0-000398#3
-      - camera-shop-0-000424#5
   - rule: IF customer and_are_there_scene_modes_on_the_nikon, topic sony THEN say it_is_full_of_preset_modes-at-sony
     support: 13
-    probability: 0.0766
+    probability: 0.0973
     source: compiled
     evidence:
       - camera-shop-0-000424#5
@@ -13723,19 +13446,12 @@ rules:
       - camera-shop-0-000029#4
       - camera-shop-0-000169#8
       - camera-shop-0-000204#6
-  - rule: IF customer does_this_have_a_full_frame_sensor, topic else THEN say it_is_a_full_frame_camera-at-canon
-    support: 13
-    probability: 0.2851
-    alternatives:
-      this_camera_is_a_full_frame_camera-at-canon: 0.2157
-    source: compiled
-    evidence:
-      - camera-shop-0-000208#10
-      - camera-shop-0-000698#6
-      - camera-shop-0-000745#6
   - rule: IF customer does_this_have_a_full_frame_sensor, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 14
-    probability: 0.0885
+    probability: 0.2411
+    alternatives:
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.2398
+      not_really_no-at-nikon: 0.1656
     source: compiled
     evidence:
       - camera-shop-0-000029#4
@@ -13743,7 +13459,10 @@ rules:
       - camera-shop-0-000321#3
   - rule: IF customer does_this_have_a_full_frame_sensor, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
     support: 14
-    probability: 0.0964
+    probability: 0.2437
+    alternatives:
+      no_it_is_not_a_full_frame_camera-at-sony: 0.2418
+      not_really_no-at-sony: 0.1092
     source: compiled
     evidence:
       - camera-shop-0-000169#8
@@ -13761,33 +13480,45 @@ rules:
       - camera-shop-0-000146#8
       - camera-shop-0-000158#5
       - camera-shop-0-000275#8
-  - rule: IF customer what_colors_does_this_come, topic opening THEN say not_really_no-at-canon
-    support: 6
-    probability: 0.1424
+  - rule: IF customer what_colors_does_this_come, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 3
+    probability: 0.4197
+    alternatives:
+      yeah_this_one_is_available_in_black-at-sony: 0.2451
+      yeah_this_one_is_available_in_black-at-canon: 0.1711
+      yes_it_is_available_in_black-at-canon: 0.164
     source: compiled
     evidence:
-      - camera-shop-0-001016#3
-  - rule: IF customer what_colors_does_this_come, topic else THEN say no_it_is_not_available_in_lots-at-canon
-    support: 13
-    probability: 0.1664
+      - camera-shop-0-000146#8
+      - camera-shop-0-000158#5
+      - camera-shop-0-000275#8
+  - rule: IF customer what_colors_does_this_come, topic canon THEN say not_really_no-at-canon
+    support: 7
+    probability: 0.1512
     alternatives:
-      not_really_no-at-canon: 0.16
+      no_it_is_not_available_in_lots-at-canon: 0.112
+      no_unfortunately_this_one_is_not_available-at-canon: 0.1095
     source: compiled
     evidence:
       - camera-shop-0-000470#12
       - camera-shop-0-000482#17
       - camera-shop-0-000510#15
   - rule: IF customer what_colors_does_this_come, topic nikon THEN say it_is_available_in_lots_of_colors-at-nikon
-    support: 14
-    probability: 0.0569
+    support: 15
+    probability: 0.1241
+    alternatives:
+      yeah_this_one_is_available_in_lots-at-nikon: 0.1226
     source: compiled
     evidence:
       - camera-shop-0-000158#5
       - camera-shop-0-000482#4
       - camera-shop-0-001080#6
   - rule: IF customer what_colors_does_this_come, topic sony THEN say not_really_no-at-sony
-    support: 6
-    probability: 0.0535
+    support: 7
+    probability: 0.144
+    alternatives:
+      no_unfortunately_this_one_is_not_available-at-sony: 0.105
+      no_it_is_not_available_in_lots-at-sony: 0.101
     source: compiled
     evidence:
       - camera-shop-0-000146#8
@@ -13804,12 +13535,13 @@ rules:
       - camera-shop-0-000095#3
       - camera-shop-0-000108#3
       - camera-shop-0-000162#2
-  - rule: IF customer can_you_tell_me_about_the_coolpix, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 9
-    probability: 0.194
+  - rule: IF customer can_you_tell_me_about_the_coolpix, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 20
+    probability: 0.1623
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1651
-      this_its_the_canon_it_a_great_camera-at-canon: 0.161
+      the_canon_is_one_of_our_most_popular-at-canon: 0.162
+      let_me_introduce_the_canon-at-canon: 0.1617
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
     source: compiled
     evidence:
       - camera-shop-0-000095#3
@@ -13817,11 +13549,11 @@ rules:
       - camera-shop-0-000162#2
   - rule: IF customer can_you_tell_me_about_the_coolpix, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 21
-    probability: 0.1156
+    probability: 0.1494
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1147
-      this_is_the_sony_it_is_a_great-at-sony: 0.1141
-      this_is_the_nikon_it_is_a_great-at-sony: 0.109
+      let_me_introduce_the_sony-at-sony: 0.1482
+      this_is_the_sony_it_is_a_great-at-sony: 0.1474
+      this_is_the_nikon_it_is_a_great-at-sony: 0.141
     source: compiled
     evidence:
       - camera-shop-0-000095#3
@@ -13838,35 +13570,25 @@ rules:
       - camera-shop-0-000003#3
       - camera-shop-0-000044#7
       - camera-shop-0-000086#4
-  - rule: IF customer what_s_this_canon, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 18
-    probability: 0.2377
-    alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.2016
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1978
-    source: compiled
-    evidence:
-      - camera-shop-0-000214#2
-      - camera-shop-0-000389#2
-      - camera-shop-0-000558#3
   - rule: IF customer what_s_this_canon, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 8
-    probability: 0.131
+    support: 17
+    probability: 0.178
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1308
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1307
-      let_me_introduce-at-nikon: 0.1232
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
+      let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
-      - camera-shop-0-000706#11
-      - camera-shop-0-001615#10
+      - camera-shop-0-000003#3
+      - camera-shop-0-000044#7
+      - camera-shop-0-000086#4
   - rule: IF customer what_s_this_canon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 8
-    probability: 0.1146
+    support: 18
+    probability: 0.1492
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1137
-      this_is_the_sony_it_is_a_great-at-sony: 0.1132
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1082
+      let_me_introduce_the_sony-at-sony: 0.148
+      this_is_the_sony_it_is_a_great-at-sony: 0.1472
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
     source: compiled
     evidence:
       - camera-shop-0-000003#3
@@ -13882,24 +13604,27 @@ rules:
       - camera-shop-0-000419#13
   - rule: IF customer thank_could_very_much, topic opening THEN say okay_let_me_show-at-middle
     support: 2
-    probability: 0.0531
+    probability: 0.104
+    alternatives:
+      great_let_s_have_a_look-at-middle: 0.1034
+      sure_i_have_just_the_thing-at-middle: 0.1028
+      okay_i_see-at-middle: 0.1012
     source: compiled
     evidence:
       - camera-shop-0-000025#1
       - camera-shop-0-000326#1
       - camera-shop-0-000652#5
-  - rule: IF customer thank_could_very_much, topic closing THEN say have_a_nice_day-at-canon
+  - rule: IF customer thank_could_very_much, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 8
-    probability: 0.241
-    alternatives:
-      you_for_coming-at-canon: 0.1974
+    probability: 0.0826
     source: compiled
     evidence:
       - camera-shop-0-000985#14
-      - camera-shop-0-001768#15
+      - camera-shop-0-001023#17
+      - camera-shop-0-001255#9
   - rule: IF customer thank_could_very_much, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 8
-    probability: 0.0648
+    probability: 0.0867
     source: compiled
     evidence:
       - camera-shop-0-001068#12
@@ -13916,12 +13641,13 @@ rules:
       - camera-shop-0-000125#2
       - camera-shop-0-000194#12
       - camera-shop-0-000234#1
-  - rule: IF customer what_s_the_nikon, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 8
-    probability: 0.1922
+  - rule: IF customer what_s_the_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 18
+    probability: 0.1621
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1636
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1596
+      let_me_introduce_the_canon-at-canon: 0.1618
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1617
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
     source: compiled
     evidence:
       - camera-shop-0-000125#2
@@ -13929,11 +13655,11 @@ rules:
       - camera-shop-0-000234#1
   - rule: IF customer what_s_the_nikon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 19
-    probability: 0.1143
+    probability: 0.1492
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1135
-      this_is_the_sony_it_is_a_great-at-sony: 0.1128
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1078
+      let_me_introduce_the_sony-at-sony: 0.148
+      this_is_the_sony_it_is_a_great-at-sony: 0.1472
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
     source: compiled
     evidence:
       - camera-shop-0-000125#2
@@ -13949,22 +13675,22 @@ rules:
       - camera-shop-0-000060#3
       - camera-shop-0-000063#21
       - camera-shop-0-000079#10
-  - rule: IF customer is_this_cheap, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1028
+  - rule: IF customer is_this_cheap, topic canon THEN say not_really_no-at-canon
+    support: 4
+    probability: 0.0554
     source: compiled
     evidence:
       - camera-shop-0-000060#3
+      - camera-shop-0-000281#11
       - camera-shop-0-000334#5
-      - camera-shop-0-000686#17
   - rule: IF customer is_this_cheap, topic nikon THEN say it_is_quite_cheap-at-nikon
     support: 6
-    probability: 0.0359
+    probability: 0.0521
     source: compiled
     evidence:
       - camera-shop-0-000079#10
-      - camera-shop-0-000281#11
       - camera-shop-0-001301#4
+      - camera-shop-0-001314#15
   - rule: IF customer does_this_one_have_high_iso THEN say not_really_no-at-sony
     support: 3
     probability: 0.2308
@@ -13977,29 +13703,42 @@ rules:
       - camera-shop-0-000113#22
       - camera-shop-0-000162#14
       - camera-shop-0-000201#9
-  - rule: IF customer does_this_one_have_high_iso, topic opening THEN say yes_it_is_great_at_high_iso_which-at-canon
-    support: 10
-    probability: 0.0788
+  - rule: IF customer does_this_one_have_high_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
+    support: 12
+    probability: 0.1422
+    alternatives:
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1341
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1227
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1206
     source: compiled
     evidence:
-      - camera-shop-0-001030#6
-      - camera-shop-0-001409#4
-  - rule: IF customer does_this_one_have_high_iso, topic else THEN say yes_it_is_great_at_high_iso-at-canon
-    support: 11
-    probability: 0.2352
-    source: compiled
-    evidence:
+      - camera-shop-0-000201#9
       - camera-shop-0-000292#4
-      - camera-shop-0-001329#6
-      - camera-shop-0-001829#10
+      - camera-shop-0-001030#6
   - rule: IF customer does_this_one_have_high_iso, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 12
-    probability: 0.0485
+    probability: 0.1652
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.1618
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1438
+      not_really_no-at-nikon: 0.1413
     source: compiled
     evidence:
       - camera-shop-0-000113#22
-      - camera-shop-0-000201#9
       - camera-shop-0-000638#13
+      - camera-shop-0-000964#8
+  - rule: IF customer does_this_one_have_high_iso, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
+    support: 12
+    probability: 0.2165
+    alternatives:
+      not_really_no-at-sony: 0.2159
+      no_it_is_not_great_at_high_iso-at-sony: 0.215
+      not-at-sony: 0.1637
+    source: compiled
+    evidence:
+      - camera-shop-0-000162#14
+      - camera-shop-0-000378#7
+      - camera-shop-0-000705#4
   - rule: IF customer are_there_art_filters_on_this_one THEN say it_is_full_of_artistic_modes-at-sony
     support: 4
     probability: 0.3333
@@ -14012,25 +13751,23 @@ rules:
       - camera-shop-0-000098#6
       - camera-shop-0-000126#9
       - camera-shop-0-000172#9
-  - rule: IF customer are_there_art_filters_on_this_one, topic opening THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.1329
-    source: compiled
-    evidence:
-      - camera-shop-0-001893#3
-  - rule: IF customer are_there_art_filters_on_this_one, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
-    support: 13
-    probability: 0.2604
+  - rule: IF customer are_there_art_filters_on_this_one, topic canon THEN say no_unfortunately_this_one_is_not_full-at-canon
+    support: 14
+    probability: 0.1939
     alternatives:
-      not_really_no-at-canon: 0.1255
-      i_should_mention_it_is_help-at-canon: 0.1015
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.1884
+      not_really_no-at-canon: 0.1857
+      no_it_is_not_full_of_preset_modes-at-canon: 0.1099
     source: compiled
     evidence:
+      - camera-shop-0-001660#11
+      - camera-shop-0-001708#8
       - camera-shop-0-001712#12
-      - camera-shop-0-001962#8
   - rule: IF customer are_there_art_filters_on_this_one, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 13
-    probability: 0.059
+    probability: 0.111
+    alternatives:
+      no_unfortunately_this_one_is_not_full-at-nikon: 0.11
     source: compiled
     evidence:
       - camera-shop-0-000254#4
@@ -14048,30 +13785,30 @@ rules:
       - camera-shop-0-000044#6
       - camera-shop-0-000281#17
       - camera-shop-0-000305#3
-  - rule: IF customer can_i_control_everything_manually_on_the_alpha, topic opening THEN say it_is_fully_manual_if_you_want-at-canon
-    support: 12
-    probability: 0.0909
+  - rule: IF customer can_i_control_everything_manually_on_the_alpha, topic canon THEN say it_is_fully_manual_if_you_want-at-canon
+    support: 13
+    probability: 0.1469
+    alternatives:
+      yes_it_is_fully_manual_if_you_want-at-canon: 0.1433
+      yeah_this_one_is_fully_manual-at-canon: 0.1424
+      yes_it_is_fully_manual_if_you_want_2-at-canon: 0.1399
     source: compiled
     evidence:
       - camera-shop-0-000725#3
-  - rule: IF customer can_i_control_everything_manually_on_the_alpha, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 12
-    probability: 0.2276
-    alternatives:
-      it_is_fully_manual_if_you_want-at-canon: 0.142
-      this_camera_is_fully_manual_if_you_want-at-canon: 0.1339
-    source: compiled
-    evidence:
-      - camera-shop-0-000919#15
-      - camera-shop-0-001569#3
-  - rule: IF customer can_i_control_everything_manually_on_the_alpha, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
-    support: 14
-    probability: 0.0809
-    source: compiled
-    evidence:
       - camera-shop-0-000889#3
+      - camera-shop-0-000919#15
+  - rule: IF customer can_i_control_everything_manually_on_the_alpha, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
+    support: 15
+    probability: 0.2723
+    alternatives:
+      no_it_is_not_fully_manual-at-nikon: 0.2708
+      not_really_no-at-nikon: 0.1614
+      not_no-at-nikon: 0.1508
+    source: compiled
+    evidence:
       - camera-shop-0-001275#5
       - camera-shop-0-001280#10
+      - camera-shop-0-001320#9
   - rule: IF customer and_can_i_take_long_exposure_shots_2 THEN say yes_it_is_able_to_do_long_exposures-at-canon
     support: 7
     probability: 0.5385
@@ -14083,33 +13820,28 @@ rules:
       - camera-shop-0-000044#3
       - camera-shop-0-000053#6
       - camera-shop-0-000145#4
-  - rule: IF customer and_can_i_take_long_exposure_shots_2, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 15
-    probability: 0.0769
-    source: compiled
-    evidence:
-      - camera-shop-0-000157#6
-      - camera-shop-0-001377#2
-      - camera-shop-0-001569#2
   - rule: IF customer and_can_i_take_long_exposure_shots_2, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
-    support: 16
-    probability: 0.0771
+    support: 17
+    probability: 0.2436
+    alternatives:
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2352
+      not_really_no-at-nikon: 0.1961
+      not-at-nikon: 0.1257
     source: compiled
     evidence:
       - camera-shop-0-000044#3
-      - camera-shop-0-000399#9
-      - camera-shop-0-001698#4
+      - camera-shop-0-001746#7
   - rule: IF customer and_can_i_take_long_exposure_shots_2, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
-    support: 16
-    probability: 0.1062
+    support: 17
+    probability: 0.1551
     alternatives:
-      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.106
-      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1003
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1549
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1466
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1437
     source: compiled
     evidence:
-      - camera-shop-0-000263#5
-      - camera-shop-0-000604#8
       - camera-shop-0-000898#8
+      - camera-shop-0-001460#7
   - rule: IF customer do_you_have_one_that_is_more_full THEN say the_sony_is_the_one_that_is_full-at-sony
     support: 3
     probability: 0.2727
@@ -14124,20 +13856,18 @@ rules:
       - camera-shop-0-000208#16
   - rule: IF customer do_you_have_one_that_is_more_full, topic nikon THEN say then_you_want_the_nikon_it_is_available-at-nikon
     support: 5
-    probability: 0.0473
+    probability: 0.0545
     source: compiled
     evidence:
       - camera-shop-0-000119#14
+      - camera-shop-0-000208#3
       - camera-shop-0-000208#16
-      - camera-shop-0-000391#7
   - rule: IF customer do_you_have_one_that_is_more_full, topic sony THEN say it_is_full_of_preset_modes-at-sony
     support: 2
-    probability: 0.0318
+    probability: 0.069
     source: compiled
     evidence:
-      - camera-shop-0-000208#3
       - camera-shop-0-000319#3
-      - camera-shop-0-001158#5
   - rule: IF customer what_about_this_nikon THEN say this_is_the_nikon_it_is_a_great-at-nikon
     support: 9
     probability: 0.5
@@ -14149,12 +13879,13 @@ rules:
       - camera-shop-0-000056#9
       - camera-shop-0-000172#3
       - camera-shop-0-000209#2
-  - rule: IF customer what_about_this_nikon, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 8
-    probability: 0.1956
+  - rule: IF customer what_about_this_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 18
+    probability: 0.1623
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1664
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1624
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1618
+      let_me_introduce_the_canon-at-canon: 0.1617
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
     source: compiled
     evidence:
       - camera-shop-0-000056#9
@@ -14162,11 +13893,11 @@ rules:
       - camera-shop-0-000209#2
   - rule: IF customer what_about_this_nikon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 18
-    probability: 0.1153
+    probability: 0.1493
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1144
-      this_is_the_sony_it_is_a_great-at-sony: 0.1138
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1087
+      let_me_introduce_the_sony-at-sony: 0.1481
+      this_is_the_sony_it_is_a_great-at-sony: 0.1473
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1409
     source: compiled
     evidence:
       - camera-shop-0-000056#9
@@ -14182,9 +13913,17 @@ rules:
       - camera-shop-0-000091#8
       - camera-shop-0-000149#1
       - camera-shop-0-000207#14
+  - rule: IF customer i_need_go_think_about, topic canon THEN say of_course-at-canon
+    support: 3
+    probability: 0.069
+    source: compiled
+    evidence:
+      - camera-shop-0-000091#8
+      - camera-shop-0-000379#12
+      - camera-shop-0-001165#6
   - rule: IF customer i_need_go_think_about, topic nikon THEN say of_course-at-nikon
     support: 3
-    probability: 0.0495
+    probability: 0.0602
     source: compiled
     evidence:
       - camera-shop-0-000455#5
@@ -14192,7 +13931,7 @@ rules:
       - camera-shop-0-000578#6
   - rule: IF customer i_need_go_think_about, topic sony THEN say of_course-at-sony
     support: 3
-    probability: 0.0531
+    probability: 0.0728
     source: compiled
     evidence:
       - camera-shop-0-000207#14
@@ -14209,13 +13948,13 @@ rules:
       - camera-shop-0-000130#7
       - camera-shop-0-000224#3
       - camera-shop-0-000333#16
-  - rule: IF customer okay_i_think_i_ll_buy_the_sony, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 12
-    probability: 0.2704
+  - rule: IF customer okay_i_think_i_ll_buy_the_sony, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 20
+    probability: 0.2597
     alternatives:
-      great_i_ll_ring_you_up-at-canon: 0.2687
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2686
-      thank_you_i_ll_get-at-canon: 0.1914
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2582
+      great_i_ll_ring_you_up-at-canon: 0.2577
+      thank_you_i_ll_get-at-canon: 0.1834
     source: compiled
     evidence:
       - camera-shop-0-000130#7
@@ -14223,11 +13962,11 @@ rules:
       - camera-shop-0-000333#16
   - rule: IF customer okay_i_think_i_ll_buy_the_sony, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 19
-    probability: 0.168
+    probability: 0.2531
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.1648
-      thank_you_i_ll_get_one-at-nikon: 0.1634
-      thank_you_i_ll_get-at-nikon: 0.148
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2481
+      thank_you_i_ll_get_one-at-nikon: 0.2458
+      thank_you_i_ll_get-at-nikon: 0.2229
     source: compiled
     evidence:
       - camera-shop-0-000130#7
@@ -14245,25 +13984,25 @@ rules:
       - camera-shop-0-000071#7
       - camera-shop-0-000243#19
       - camera-shop-0-000371#7
-  - rule: IF customer okay_i_think_i_ll_buy_the_alpha, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 11
-    probability: 0.2704
+  - rule: IF customer okay_i_think_i_ll_buy_the_alpha, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 17
+    probability: 0.2598
     alternatives:
-      great_i_ll_ring_you_up-at-canon: 0.2687
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2687
-      thank_you_i_ll_get-at-canon: 0.1916
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2583
+      great_i_ll_ring_you_up-at-canon: 0.2578
+      thank_you_i_ll_get-at-canon: 0.1836
     source: compiled
     evidence:
       - camera-shop-0-000243#19
-      - camera-shop-0-000451#8
       - camera-shop-0-000608#4
+      - camera-shop-0-001912#10
   - rule: IF customer okay_i_think_i_ll_buy_the_alpha, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
-    support: 16
-    probability: 0.1653
+    support: 17
+    probability: 0.2532
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.162
-      thank_you_i_ll_get_one-at-nikon: 0.1608
-      thank_you_i_ll_get-at-nikon: 0.1455
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2479
+      thank_you_i_ll_get_one-at-nikon: 0.2461
+      thank_you_i_ll_get-at-nikon: 0.2228
     source: compiled
     evidence:
       - camera-shop-0-000071#7
@@ -14280,23 +14019,25 @@ rules:
       - camera-shop-0-000105#4
       - camera-shop-0-000119#5
       - camera-shop-0-000137#7
-  - rule: IF customer i_ll_thank_it_over, topic else THEN say of_course-at-canon
+  - rule: IF customer i_ll_thank_it_over, topic canon THEN say of_course-at-canon
     support: 13
-    probability: 0.1456
+    probability: 0.1876
     alternatives:
-      sure_take_your_time-at-canon: 0.1266
-      no_problem_come_back_any_time-at-canon: 0.1098
+      sure_take_your_time-at-canon: 0.1851
+      no_problem_come_back_any_time-at-canon: 0.1836
+      no_problem_welcome_back_any_time-at-canon: 0.1392
     source: compiled
     evidence:
+      - camera-shop-0-000119#5
       - camera-shop-0-000492#4
-      - camera-shop-0-001345#5
+      - camera-shop-0-000976#3
   - rule: IF customer i_ll_thank_it_over, topic sony THEN say of_course-at-sony
     support: 13
-    probability: 0.1264
+    probability: 0.2058
     alternatives:
-      no_problem_come_back_any_time-at-sony: 0.1263
-      sure_take_your_time-at-sony: 0.1254
-      no_come_back_any_time-at-sony: 0.1048
+      no_problem_come_back_any_time-at-sony: 0.2056
+      sure_take_your_time-at-sony: 0.2041
+      no_come_back_any_time-at-sony: 0.1707
     source: compiled
     evidence:
       - camera-shop-0-000105#4
@@ -14316,7 +14057,7 @@ rules:
       - camera-shop-0-000169#2
   - rule: IF customer um_does_that_one_come_fine THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.0142
+    probability: 0.011
     source: compiled
     evidence:
       - camera-shop-0-000101#3
@@ -14334,25 +14075,13 @@ rules:
       - camera-shop-0-000032#24
       - camera-shop-0-000082#5
       - camera-shop-0-000141#18
-  - rule: IF customer okay_thanks, topic closing THEN say have_a_nice_day-at-canon
-    support: 20
-    probability: 0.3527
-    alternatives:
-      you_for_coming-at-canon: 0.2888
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1318
-      thank_you_for_coming-at-canon: 0.109
-    source: compiled
-    evidence:
-      - camera-shop-0-000493#16
-      - camera-shop-0-000947#12
-      - camera-shop-0-001521#17
   - rule: IF customer okay_thanks, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 20
-    probability: 0.1425
+    probability: 0.1505
     alternatives:
-      thanks_for_stopping-at-nikon: 0.1414
-      great_thanks_for_your_time_have_a_great-at-nikon: 0.1412
-      have_a_nice_day-at-nikon: 0.1403
+      thanks_for_stopping-at-nikon: 0.1493
+      great_thanks_for_your_time_have_a_great-at-nikon: 0.1492
+      have_a_nice_day-at-nikon: 0.1483
     source: compiled
     evidence:
       - camera-shop-0-000032#24
@@ -14360,11 +14089,11 @@ rules:
       - camera-shop-0-000177#13
   - rule: IF customer okay_thanks, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 20
-    probability: 0.12
+    probability: 0.1261
     alternatives:
-      have_a_nice_day-at-sony: 0.1192
-      thank_you_for_coming-at-sony: 0.1187
-      thanks_for_stopping-at-sony: 0.117
+      have_a_nice_day-at-sony: 0.1253
+      thank_you_for_coming-at-sony: 0.1247
+      thanks_for_stopping-at-sony: 0.1229
     source: compiled
     evidence:
       - camera-shop-0-000082#5
@@ -14381,28 +14110,20 @@ rules:
       - camera-shop-0-000035#8
       - camera-shop-0-000055#5
       - camera-shop-0-000057#5
-  - rule: IF customer does_that_camera_have_preset_modes, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer does_that_camera_have_preset_modes, topic canon THEN say not_really_no-at-canon
     support: 6
-    probability: 0.1404
-    source: compiled
-    evidence:
-      - camera-shop-0-001382#5
-      - camera-shop-0-001559#6
-      - camera-shop-0-001839#15
-  - rule: IF customer does_that_camera_have_preset_modes, topic else THEN say not_really_no-at-canon
-    support: 6
-    probability: 0.1861
+    probability: 0.1676
     alternatives:
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1444
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1329
+      no_it_is_not_full_of_preset_modes-at-canon: 0.1604
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1588
     source: compiled
     evidence:
       - camera-shop-0-000035#8
       - camera-shop-0-000659#14
       - camera-shop-0-000799#11
   - rule: IF customer does_that_camera_have_preset_modes, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
-    support: 12
-    probability: 0.062
+    support: 13
+    probability: 0.0953
     source: compiled
     evidence:
       - camera-shop-0-000055#5
@@ -14410,7 +14131,7 @@ rules:
       - camera-shop-0-000470#9
   - rule: IF customer does_that_camera_have_preset_modes, topic sony THEN say it_is_full_of_preset_modes-at-sony
     support: 11
-    probability: 0.0641
+    probability: 0.0885
     source: compiled
     evidence:
       - camera-shop-0-000537#4
@@ -14424,27 +14145,15 @@ rules:
       - camera-shop-0-000033#6
       - camera-shop-0-000160#3
       - camera-shop-0-000269#1
-  - rule: IF customer thanks_able, topic else THEN say thanks_for_stopping-at-canon
+  - rule: IF customer thanks_able, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 6
-    probability: 0.0999
+    probability: 0.0637
     source: compiled
     evidence:
       - camera-shop-0-001140#8
-  - rule: IF customer thanks_able, topic closing THEN say have_a_nice_day-at-canon
-    support: 6
-    probability: 0.3267
-    alternatives:
-      you_for_coming-at-canon: 0.2674
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1223
-      thank_you_for_coming-at-canon: 0.1009
-    source: compiled
-    evidence:
-      - camera-shop-0-000033#6
-      - camera-shop-0-000160#3
-      - camera-shop-0-000269#1
   - rule: IF customer thanks_able, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 6
-    probability: 0.0565
+    probability: 0.0739
     source: compiled
     evidence:
       - camera-shop-0-000269#1
@@ -14463,48 +14172,36 @@ rules:
       - camera-shop-0-000396#3
   - rule: IF customer does_this_canon_a_come_in_silver, topic opening THEN say over_here_we_have_the_nikon_the_sony-at-middle
     support: 2
-    probability: 0.0491
+    probability: 0.054
     source: compiled
     evidence:
       - camera-shop-0-000548#2
       - camera-shop-0-001114#1
       - camera-shop-0-001342#2
-  - rule: IF customer does_this_canon_a_come_in_silver, topic else THEN say anything_else_i_can_help-at-canon
+  - rule: IF customer does_this_canon_a_come_in_silver, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1326
-    alternatives:
-      any_other_questions-at-canon: 0.1295
-      is_there_anything_else-at-canon: 0.1278
-      is_there_anything_else_2-at-canon: 0.1069
-    source: compiled
-    evidence:
-      - camera-shop-0-000499#6
-      - camera-shop-0-001578#11
-  - rule: IF customer does_this_canon_a_come_in_silver, topic closing THEN say have_a_nice_day-at-canon
-    support: 2
-    probability: 0.2613
-    alternatives:
-      you_for_coming-at-canon: 0.214
+    probability: 0.0396
     source: compiled
     evidence:
       - camera-shop-0-000131#14
       - camera-shop-0-000134#7
+      - camera-shop-0-000499#6
   - rule: IF customer does_this_canon_a_come_in_silver, topic nikon THEN say anything_else_i_can_help-at-nikon
     support: 3
-    probability: 0.0304
+    probability: 0.04
     source: compiled
     evidence:
       - camera-shop-0-000482#3
       - camera-shop-0-000706#10
-      - camera-shop-0-000708#5
+      - camera-shop-0-001645#5
   - rule: IF customer does_this_canon_a_come_in_silver, topic sony THEN say anything_else_i_can_help-at-sony
     support: 3
-    probability: 0.0304
+    probability: 0.0387
     source: compiled
     evidence:
       - camera-shop-0-000396#3
-      - camera-shop-0-001234#9
       - camera-shop-0-001349#4
+      - camera-shop-0-001809#5
   - rule: IF customer and_does_this_have_high_iso THEN say not_really_no-at-nikon
     support: 3
     probability: 0.25
@@ -14517,22 +14214,25 @@ rules:
       - camera-shop-0-000013#7
       - camera-shop-0-000113#5
       - camera-shop-0-000249#14
-  - rule: IF customer and_does_this_have_high_iso, topic opening THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.0623
-    source: compiled
-    evidence:
-      - camera-shop-0-001684#5
-  - rule: IF customer and_does_this_have_high_iso, topic else THEN say yes_it_is_great_at_high_iso-at-canon
+  - rule: IF customer and_does_this_have_high_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 10
-    probability: 0.2311
+    probability: 0.1204
+    alternatives:
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.112
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1026
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1021
     source: compiled
     evidence:
+      - camera-shop-0-000542#11
       - camera-shop-0-001188#15
-      - camera-shop-0-001848#3
+      - camera-shop-0-001390#8
   - rule: IF customer and_does_this_have_high_iso, topic sony THEN say not_really_no-at-sony
-    support: 6
-    probability: 0.0534
+    support: 7
+    probability: 0.1667
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-sony: 0.15
+      no_it_is_not_great_at_high_iso-at-sony: 0.149
+      not-at-sony: 0.1214
     source: compiled
     evidence:
       - camera-shop-0-000013#7
@@ -14550,28 +14250,28 @@ rules:
       - camera-shop-0-000012#23
       - camera-shop-0-000116#4
       - camera-shop-0-000144#1
-  - rule: IF customer are_there_scene_modes_2, topic else THEN say anything_else_i_can_help-at-canon
-    support: 3
-    probability: 0.1112
+  - rule: IF customer are_there_scene_modes_2, topic canon THEN say not_really_no-at-canon
+    support: 6
+    probability: 0.1328
     alternatives:
-      any_other_questions-at-canon: 0.1081
-      is_there_anything_else-at-canon: 0.1071
+      no_it_is_not_full_of_preset_modes-at-canon: 0.1283
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1271
     source: compiled
     evidence:
-      - camera-shop-0-001029#5
-      - camera-shop-0-001425#5
-      - camera-shop-0-001733#13
-  - rule: IF customer are_there_scene_modes_2, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
-    support: 11
-    probability: 0.0555
-    source: compiled
-    evidence:
+      - camera-shop-0-000012#23
       - camera-shop-0-000473#9
       - camera-shop-0-000520#18
+  - rule: IF customer are_there_scene_modes_2, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
+    support: 12
+    probability: 0.0848
+    source: compiled
+    evidence:
       - camera-shop-0-000773#7
+      - camera-shop-0-000919#6
+      - camera-shop-0-001080#8
   - rule: IF customer are_there_scene_modes_2, topic sony THEN say it_is_full_of_preset_modes-at-sony
-    support: 11
-    probability: 0.0586
+    support: 12
+    probability: 0.0786
     source: compiled
     evidence:
       - camera-shop-0-000116#4
@@ -14588,12 +14288,13 @@ rules:
       - camera-shop-0-000020#3
       - camera-shop-0-000022#3
       - camera-shop-0-000177#11
-  - rule: IF customer what_about_the_nikon_coolpix, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 7
-    probability: 0.1925
+  - rule: IF customer what_about_the_nikon_coolpix, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 16
+    probability: 0.1623
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1639
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1599
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1617
+      let_me_introduce_the_canon-at-canon: 0.1616
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
     source: compiled
     evidence:
       - camera-shop-0-000020#3
@@ -14601,11 +14302,11 @@ rules:
       - camera-shop-0-000177#11
   - rule: IF customer what_about_the_nikon_coolpix, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 17
-    probability: 0.1148
+    probability: 0.1492
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1139
-      this_is_the_sony_it_is_a_great-at-sony: 0.1132
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1082
+      let_me_introduce_the_sony-at-sony: 0.148
+      this_is_the_sony_it_is_a_great-at-sony: 0.1472
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
     source: compiled
     evidence:
       - camera-shop-0-000020#3
@@ -14622,23 +14323,23 @@ rules:
       - camera-shop-0-000145#12
       - camera-shop-0-000257#4
       - camera-shop-0-000362#26
-  - rule: IF customer i_want_to_buy_the_coolpix, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 11
-    probability: 0.2704
+  - rule: IF customer i_want_to_buy_the_coolpix, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 17
+    probability: 0.2598
     alternatives:
-      great_i_ll_ring_you_up-at-canon: 0.2687
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2687
-      thank_you_i_ll_get-at-canon: 0.1917
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2582
+      great_i_ll_ring_you_up-at-canon: 0.2578
+      thank_you_i_ll_get-at-canon: 0.1837
     source: compiled
     evidence:
       - camera-shop-0-000559#3
       - camera-shop-0-001375#7
   - rule: IF customer i_want_to_buy_the_coolpix, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
-    support: 16
-    probability: 0.1888
+    support: 17
+    probability: 0.3219
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.187
-      thank_you_i_ll_get_one-at-sony: 0.1852
+      great_i_ll_ring_you_up-at-sony: 0.3188
+      thank_you_i_ll_get_one-at-sony: 0.3154
     source: compiled
     evidence:
       - camera-shop-0-001864#9
@@ -14653,13 +14354,13 @@ rules:
       - camera-shop-0-000029#8
       - camera-shop-0-000216#8
       - camera-shop-0-000258#7
-  - rule: IF customer i_want_to_buy_the_alpha, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 11
-    probability: 0.2706
+  - rule: IF customer i_want_to_buy_the_alpha, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 18
+    probability: 0.2599
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2688
-      great_i_ll_ring_you_up-at-canon: 0.2688
-      thank_you_i_ll_get-at-canon: 0.1915
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2584
+      great_i_ll_ring_you_up-at-canon: 0.2578
+      thank_you_i_ll_get-at-canon: 0.1835
     source: compiled
     evidence:
       - camera-shop-0-000029#8
@@ -14667,11 +14368,11 @@ rules:
       - camera-shop-0-000258#7
   - rule: IF customer i_want_to_buy_the_alpha, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 17
-    probability: 0.1722
+    probability: 0.2531
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.169
-      thank_you_i_ll_get_one-at-nikon: 0.1674
-      thank_you_i_ll_get-at-nikon: 0.1517
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2483
+      thank_you_i_ll_get_one-at-nikon: 0.2457
+      thank_you_i_ll_get-at-nikon: 0.2229
     source: compiled
     evidence:
       - camera-shop-0-000029#8
@@ -14689,32 +14390,30 @@ rules:
       - camera-shop-0-000003#8
       - camera-shop-0-000049#11
       - camera-shop-0-000119#11
-  - rule: IF customer um_is_that_camera_full_frame, topic opening THEN say yeah_this_one_is_a_full_frame_camera_4-at-canon
-    support: 12
-    probability: 0.1
-    source: compiled
-    evidence:
-      - camera-shop-0-001268#4
-  - rule: IF customer um_is_that_camera_full_frame, topic else THEN say it_is_a_full_frame_camera-at-canon
+  - rule: IF customer um_is_that_camera_full_frame, topic canon THEN say it_is_a_full_frame_camera-at-canon
     support: 14
-    probability: 0.3182
+    probability: 0.1584
     alternatives:
-      this_camera_is_a_full_frame_camera-at-canon: 0.2374
+      yeah_this_one_is_a_full_frame_camera-at-canon: 0.1526
+      yeah_this_one_is_a_full_frame_camera_2-at-canon: 0.1469
+      yeah_this_one_is_a_full_frame_camera_3-at-canon: 0.1374
     source: compiled
     evidence:
       - camera-shop-0-000119#11
       - camera-shop-0-000308#7
-      - camera-shop-0-001280#4
+      - camera-shop-0-000604#10
   - rule: IF customer um_is_that_camera_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
     support: 14
-    probability: 0.1264
+    probability: 0.3291
     alternatives:
-      no_it_is_not_a_full_frame_camera-at-sony: 0.1256
+      no_it_is_not_a_full_frame_camera-at-sony: 0.3265
+      not_all_no-at-sony: 0.1173
+      not_really_no-at-sony: 0.1114
     source: compiled
     evidence:
       - camera-shop-0-000491#10
       - camera-shop-0-000538#7
-      - camera-shop-0-000604#10
+      - camera-shop-0-001480#6
   - rule: IF customer i_ll_take_the_coolpix THEN say thank_you_i_ll_get_one-at-nikon
     support: 10
     probability: 0.5263
@@ -14726,22 +14425,22 @@ rules:
       - camera-shop-0-000255#4
       - camera-shop-0-000384#10
       - camera-shop-0-000481#14
-  - rule: IF customer i_ll_take_the_coolpix, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 12
-    probability: 0.2704
+  - rule: IF customer i_ll_take_the_coolpix, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 19
+    probability: 0.2598
     alternatives:
-      great_i_ll_ring_you_up-at-canon: 0.2688
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2686
-      thank_you_i_ll_get-at-canon: 0.1918
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2582
+      great_i_ll_ring_you_up-at-canon: 0.2578
+      thank_you_i_ll_get-at-canon: 0.1838
     source: compiled
     evidence:
       - camera-shop-0-000384#10
   - rule: IF customer i_ll_take_the_coolpix, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
-    support: 18
-    probability: 0.1868
+    support: 19
+    probability: 0.3215
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.1851
-      thank_you_i_ll_get_one-at-sony: 0.1834
+      great_i_ll_ring_you_up-at-sony: 0.3184
+      thank_you_i_ll_get_one-at-sony: 0.3153
     source: compiled
     evidence:
       - camera-shop-0-000255#4
@@ -14757,15 +14456,6 @@ rules:
       - camera-shop-0-000103#7
       - camera-shop-0-000260#11
       - camera-shop-0-000633#3
-  - rule: IF customer is_there_something_available_in_pink_instead, topic else THEN say the_nikon_is_the_one_that_is_equipped-at-nikon
-    support: 4
-    probability: 0.2325
-    alternatives:
-      then_you_want_the_nikon_it_is_equipped-at-nikon: 0.2115
-      then_you_want_the_sony_it_is_available-at-sony: 0.1356
-    source: compiled
-    evidence:
-      - camera-shop-0-000633#3
   - rule: IF customer how_heavy THEN say it_is_very_light-at-nikon
     support: 4
     probability: 0.25
@@ -14778,25 +14468,24 @@ rules:
       - camera-shop-0-000237#11
       - camera-shop-0-000278#7
       - camera-shop-0-000304#11
-  - rule: IF customer how_heavy, topic opening THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.1832
-    source: compiled
-    evidence:
-      - camera-shop-0-000478#3
-  - rule: IF customer how_heavy, topic else THEN say no_it_is_not_very_light-at-canon
-    support: 11
-    probability: 0.2346
+  - rule: IF customer how_heavy, topic canon THEN say not_really_no-at-canon
+    support: 5
+    probability: 0.1888
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2314
+      no_unfortunately_this_one_is_not_very_light-at-canon: 0.1803
+      no_it_is_not_very_light-at-canon: 0.1803
     source: compiled
     evidence:
       - camera-shop-0-000330#3
+      - camera-shop-0-000478#3
       - camera-shop-0-000489#11
-      - camera-shop-0-000919#13
   - rule: IF customer how_heavy, topic sony THEN say it_is_very_light-at-sony
     support: 12
-    probability: 0.0664
+    probability: 0.162
+    alternatives:
+      yeah_this_one_is_very_light-at-sony: 0.1378
+      yes_it_is_very_light_which_makes-at-sony: 0.1339
+      yes_it_is_very_light_which_makes_2-at-sony: 0.1296
     source: compiled
     evidence:
       - camera-shop-0-000278#7
@@ -14813,31 +14502,27 @@ rules:
       - camera-shop-0-000038#11
       - camera-shop-0-000157#12
       - camera-shop-0-000208#14
-  - rule: IF customer is_that_one_light, topic opening THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1435
-    source: compiled
-    evidence:
-      - camera-shop-0-000038#11
-      - camera-shop-0-000157#12
-      - camera-shop-0-000208#14
-  - rule: IF customer is_that_one_light, topic else THEN say no_it_is_not_very_light-at-canon
-    support: 9
-    probability: 0.226
+  - rule: IF customer is_that_one_light, topic canon THEN say no_unfortunately_this_one_is_not_very_light-at-canon
+    support: 11
+    probability: 0.1302
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2254
+      no_it_is_not_very_light-at-canon: 0.1291
+      not_really_no-at-canon: 0.1194
     source: compiled
     evidence:
       - camera-shop-0-000038#11
       - camera-shop-0-000208#14
       - camera-shop-0-000558#7
   - rule: IF customer is_that_one_light, topic sony THEN say it_is_very_light-at-sony
-    support: 10
-    probability: 0.0618
+    support: 11
+    probability: 0.141
+    alternatives:
+      yeah_this_one_is_very_light-at-sony: 0.1185
+      yes_it_is_very_light_which_makes-at-sony: 0.1178
+      yes_it_is_very_light_which_makes_2-at-sony: 0.1125
     source: compiled
     evidence:
       - camera-shop-0-000586#7
-      - camera-shop-0-001420#10
       - camera-shop-0-001615#19
   - rule: IF customer is_this_light THEN say it_is_very_light-at-nikon
     support: 2
@@ -14850,16 +14535,17 @@ rules:
       - camera-shop-0-000017#1
       - camera-shop-0-000207#8
       - camera-shop-0-000312#2
-  - rule: IF customer is_this_light, topic else THEN say no_it_is_not_very_light-at-canon
+  - rule: IF customer is_this_light, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.0988
+    probability: 0.0665
     source: compiled
     evidence:
+      - camera-shop-0-000459#4
       - camera-shop-0-000601#15
-      - camera-shop-0-001353#10
+      - camera-shop-0-000793#20
   - rule: IF customer is_this_light, topic sony THEN say it_is_very_light-at-sony
     support: 4
-    probability: 0.033
+    probability: 0.0382
     source: compiled
     evidence:
       - camera-shop-0-000673#5
@@ -14876,15 +14562,13 @@ rules:
       - camera-shop-0-000010#11
       - camera-shop-0-000012#7
       - camera-shop-0-000112#14
-  - rule: IF customer does_that_one_have_high_iso, topic opening THEN say yes_it_is_great_at_high_iso_which-at-canon
-    support: 8
-    probability: 0.0819
-    source: compiled
-    evidence:
-      - camera-shop-0-001613#4
   - rule: IF customer does_that_one_have_high_iso, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
-    support: 9
-    probability: 0.05
+    support: 10
+    probability: 0.1466
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.1434
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1274
+      not_really_no-at-nikon: 0.1235
     source: compiled
     evidence:
       - camera-shop-0-000010#11
@@ -14892,7 +14576,11 @@ rules:
       - camera-shop-0-001191#12
   - rule: IF customer does_that_one_have_high_iso, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
     support: 10
-    probability: 0.0549
+    probability: 0.1921
+    alternatives:
+      no_it_is_not_great_at_high_iso-at-sony: 0.1911
+      not_really_no-at-sony: 0.1671
+      not-at-sony: 0.1331
     source: compiled
     evidence:
       - camera-shop-0-000169#10
@@ -14910,20 +14598,13 @@ rules:
       - camera-shop-0-000005#11
       - camera-shop-0-000091#6
       - camera-shop-0-000501#9
-  - rule: IF customer um_does_this_camera_have_full_manual_control, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 10
-    probability: 0.169
-    alternatives:
-      this_camera_is_fully_manual_if_you_want-at-canon: 0.1085
-      it_is_fully_manual_if_you_want-at-canon: 0.1072
-    source: compiled
-    evidence:
-      - camera-shop-0-000976#6
-      - camera-shop-0-001313#3
-      - camera-shop-0-001912#16
   - rule: IF customer um_does_this_camera_have_full_manual_control, topic nikon THEN say no_it_is_not_fully_manual-at-nikon
     support: 11
-    probability: 0.0599
+    probability: 0.2127
+    alternatives:
+      no_unfortunately_this_one_is_not_fully_manual-at-nikon: 0.2122
+      not_really_no-at-nikon: 0.1972
+      not_no-at-nikon: 0.141
     source: compiled
     evidence:
       - camera-shop-0-000005#11
@@ -14931,12 +14612,16 @@ rules:
       - camera-shop-0-000501#9
   - rule: IF customer um_does_this_camera_have_full_manual_control, topic sony THEN say it_is_fully_manual_if_you_want-at-sony
     support: 10
-    probability: 0.0829
+    probability: 0.1604
+    alternatives:
+      yes_it_is_fully_manual_if_you_want-at-sony: 0.1589
+      yeah_this_one_is_fully_manual-at-sony: 0.1572
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1422
     source: compiled
     evidence:
-      - camera-shop-0-000539#5
       - camera-shop-0-001051#8
       - camera-shop-0-001416#7
+      - camera-shop-0-001521#9
   - rule: IF customer does_the_canon_eos_come_in_red THEN say not_really_no-at-canon
     support: 9
     probability: 0.6923
@@ -14948,16 +14633,27 @@ rules:
       - camera-shop-0-000288#4
       - camera-shop-0-000319#2
       - camera-shop-0-000438#5
-  - rule: IF customer does_the_canon_eos_come_in_red, topic nikon THEN say yeah_this_one_is_available_in_black-at-nikon
+  - rule: IF customer does_the_canon_eos_come_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
     support: 4
-    probability: 0.0253
+    probability: 0.4041
+    alternatives:
+      yeah_this_one_is_available_in_black-at-canon: 0.1884
+      yeah_this_one_is_available_in_black-at-sony: 0.184
+      yes_it_is_available_in_black-at-canon: 0.1242
     source: compiled
     evidence:
       - camera-shop-0-000288#4
+      - camera-shop-0-000319#2
       - camera-shop-0-000438#5
+  - rule: IF customer does_the_canon_eos_come_in_red, topic nikon THEN say not_really_no-at-nikon
+    support: 3
+    probability: 0.0316
+    source: compiled
+    evidence:
+      - camera-shop-0-000288#4
   - rule: IF customer does_the_canon_eos_come_in_red, topic sony THEN say not_really_no-at-sony
-    support: 4
-    probability: 0.0403
+    support: 7
+    probability: 0.0597
     source: compiled
     evidence:
       - camera-shop-0-000288#4
@@ -14976,16 +14672,24 @@ rules:
       - camera-shop-0-000087#6
       - camera-shop-0-000188#9
   - rule: IF customer does_it_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
-    support: 11
-    probability: 0.0956
+    support: 12
+    probability: 0.1743
+    alternatives:
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1597
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1587
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1489
     source: compiled
     evidence:
       - camera-shop-0-000338#7
       - camera-shop-0-000578#4
-      - camera-shop-0-001704#12
+      - camera-shop-0-001776#4
   - rule: IF customer does_it_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
-    support: 11
-    probability: 0.0851
+    support: 12
+    probability: 0.2296
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2256
+      not_really_no-at-sony: 0.154
+      not-at-sony: 0.1034
     source: compiled
     evidence:
       - camera-shop-0-000052#12
@@ -15001,40 +14705,30 @@ rules:
       - camera-shop-0-000146#19
       - camera-shop-0-000293#5
       - camera-shop-0-000402#3
-  - rule: IF customer what_about_the_eos, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 13
-    probability: 0.2312
-    alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1963
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1925
-    source: compiled
-    evidence:
-      - camera-shop-0-000402#3
-      - camera-shop-0-000622#2
-      - camera-shop-0-000941#3
   - rule: IF customer what_about_the_eos, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 6
-    probability: 0.1252
+    support: 13
+    probability: 0.1778
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.125
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.125
-      let_me_introduce-at-nikon: 0.1178
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1775
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1774
+      let_me_introduce-at-nikon: 0.1671
     source: compiled
     evidence:
       - camera-shop-0-000146#19
       - camera-shop-0-000293#5
-      - camera-shop-0-000645#4
+      - camera-shop-0-000402#3
   - rule: IF customer what_about_the_eos, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 6
-    probability: 0.1097
+    support: 14
+    probability: 0.1471
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1088
-      this_is_the_sony_it_is_a_great-at-sony: 0.1083
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1035
+      let_me_introduce_the_sony-at-sony: 0.146
+      this_is_the_sony_it_is_a_great-at-sony: 0.145
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1389
     source: compiled
     evidence:
-      - camera-shop-0-001626#11
-      - camera-shop-0-001964#10
+      - camera-shop-0-000146#19
+      - camera-shop-0-000293#5
+      - camera-shop-0-000402#3
   - rule: IF customer what_about_the_sony THEN say let_me_introduce_the_sony-at-sony
     support: 4
     probability: 0.2857
@@ -15047,12 +14741,13 @@ rules:
       - camera-shop-0-000071#3
       - camera-shop-0-000132#5
       - camera-shop-0-000145#2
-  - rule: IF customer what_about_the_sony, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 6
-    probability: 0.186
+  - rule: IF customer what_about_the_sony, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 14
+    probability: 0.1621
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1586
-      this_its_the_canon_it_a_great_camera-at-canon: 0.155
+      let_me_introduce_the_canon-at-canon: 0.1613
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1609
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1466
     source: compiled
     evidence:
       - camera-shop-0-000071#3
@@ -15060,11 +14755,11 @@ rules:
       - camera-shop-0-000145#2
   - rule: IF customer what_about_the_sony, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 14
-    probability: 0.1274
+    probability: 0.1779
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1271
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1271
-      let_me_introduce-at-nikon: 0.1196
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1775
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1775
+      let_me_introduce-at-nikon: 0.1672
     source: compiled
     evidence:
       - camera-shop-0-000071#3
@@ -15081,12 +14776,13 @@ rules:
       - camera-shop-0-000154#1
       - camera-shop-0-000262#4
       - camera-shop-0-000360#20
-  - rule: IF customer what_s_this_sony, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 6
-    probability: 0.1828
+  - rule: IF customer what_s_this_sony, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 14
+    probability: 0.1621
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1559
-      this_its_the_canon_it_a_great_camera-at-canon: 0.152
+      let_me_introduce_the_canon-at-canon: 0.1616
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1612
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-000154#1
@@ -15094,11 +14790,11 @@ rules:
       - camera-shop-0-000360#20
   - rule: IF customer what_s_this_sony, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 14
-    probability: 0.1267
+    probability: 0.1776
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1264
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1264
-      let_me_introduce-at-nikon: 0.119
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1772
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1772
+      let_me_introduce-at-nikon: 0.1669
     source: compiled
     evidence:
       - camera-shop-0-000154#1
@@ -15114,24 +14810,25 @@ rules:
       - camera-shop-0-000083#9
       - camera-shop-0-000174#9
       - camera-shop-0-000219#9
-  - rule: IF customer um_how_is_the_iso, topic opening THEN say yes_it_is_great_at_high_iso_which_4-at-canon
-    support: 7
-    probability: 0.0674
-    source: compiled
-    evidence:
-      - camera-shop-0-000219#9
-      - camera-shop-0-000602#5
-      - camera-shop-0-001778#6
-  - rule: IF customer um_how_is_the_iso, topic else THEN say yes_it_is_great_at_high_iso-at-canon
-    support: 9
-    probability: 0.2361
+  - rule: IF customer um_how_is_the_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
+    support: 10
+    probability: 0.1383
+    alternatives:
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1293
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1177
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1174
     source: compiled
     evidence:
       - camera-shop-0-000083#9
-      - camera-shop-0-001754#6
+      - camera-shop-0-000219#9
+      - camera-shop-0-000602#5
   - rule: IF customer um_how_is_the_iso, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
     support: 9
-    probability: 0.047
+    probability: 0.2024
+    alternatives:
+      no_it_is_not_great_at_high_iso-at-sony: 0.2016
+      not_really_no-at-sony: 0.1953
+      not-at-sony: 0.151
     source: compiled
     evidence:
       - camera-shop-0-000553#4
@@ -15149,16 +14846,24 @@ rules:
       - camera-shop-0-000044#4
       - camera-shop-0-000313#13
       - camera-shop-0-000336#16
-  - rule: IF customer how_much, topic else THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
-    support: 8
-    probability: 0.1369
+  - rule: IF customer how_much, topic canon THEN say no_it_is_not_quite_cheap-at-canon
+    support: 9
+    probability: 0.2397
+    alternatives:
+      no_unfortunately_this_one_is_not_quite_cheap-at-canon: 0.2389
+      not_really_no-at-canon: 0.1565
     source: compiled
     evidence:
       - camera-shop-0-000405#9
       - camera-shop-0-000548#7
+      - camera-shop-0-001541#7
   - rule: IF customer how_much, topic sony THEN say it_is_quite_cheap-at-sony
-    support: 9
-    probability: 0.084
+    support: 10
+    probability: 0.2071
+    alternatives:
+      it_is_quite_cheap_which_is_perfect-at-sony: 0.1933
+      yeah_this_one_is_quite_cheap-at-sony: 0.1905
+      yes_it_is_quite_cheap_which_makes-at-sony: 0.1626
     source: compiled
     evidence:
       - camera-shop-0-000313#13
@@ -15176,7 +14881,7 @@ rules:
       - camera-shop-0-000459#8
   - rule: IF customer is_this_a_dslr, topic nikon THEN say not_really_no-at-nikon
     support: 5
-    probability: 0.0461
+    probability: 0.0879
     source: compiled
     evidence:
       - camera-shop-0-000415#9
@@ -15184,7 +14889,7 @@ rules:
       - camera-shop-0-000918#9
   - rule: IF customer is_this_a_dslr, topic sony THEN say not_really_no-at-sony
     support: 4
-    probability: 0.0414
+    probability: 0.0698
     source: compiled
     evidence:
       - camera-shop-0-000082#3
@@ -15202,30 +14907,30 @@ rules:
       - camera-shop-0-000133#11
       - camera-shop-0-000137#10
       - camera-shop-0-000164#3
-  - rule: IF customer and_does_it_have_high_iso, topic opening THEN say yes_it_is_great_at_high_iso_which-at-canon
-    support: 10
-    probability: 0.1159
+  - rule: IF customer and_does_it_have_high_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
+    support: 12
+    probability: 0.1548
     alternatives:
-      yes_it_is_great_at_high_iso_which_4-at-canon: 0.1077
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1468
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1333
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.132
     source: compiled
     evidence:
-      - camera-shop-0-001479#4
-      - camera-shop-0-001755#6
-  - rule: IF customer and_does_it_have_high_iso, topic else THEN say yes_it_is_great_at_high_iso-at-canon
-    support: 11
-    probability: 0.3376
-    source: compiled
-    evidence:
+      - camera-shop-0-000137#10
       - camera-shop-0-000405#10
       - camera-shop-0-001023#15
   - rule: IF customer and_does_it_have_high_iso, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 12
-    probability: 0.0678
+    probability: 0.1983
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.1948
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1724
+      yes_it_is_great_at_high_iso-at-nikon: 0.1587
     source: compiled
     evidence:
-      - camera-shop-0-000137#10
       - camera-shop-0-000237#8
       - camera-shop-0-000365#9
+      - camera-shop-0-000795#7
   - rule: IF customer um_does_that_camera_have_full_manual_control THEN say it_is_fully_manual_if_you_want-at-sony
     support: 3
     probability: 0.25
@@ -15238,26 +14943,25 @@ rules:
       - camera-shop-0-000226#3
       - camera-shop-0-000240#5
       - camera-shop-0-000397#7
-  - rule: IF customer um_does_that_camera_have_full_manual_control, topic opening THEN say it_is_fully_manual_if_you_want-at-canon
-    support: 11
-    probability: 0.0881
+  - rule: IF customer um_does_that_camera_have_full_manual_control, topic canon THEN say it_is_fully_manual_if_you_want-at-canon
+    support: 12
+    probability: 0.1433
+    alternatives:
+      yeah_this_one_is_fully_manual-at-canon: 0.1387
+      yes_it_is_fully_manual_if_you_want-at-canon: 0.1384
+      yes_it_is_fully_manual_if_you_want_2-at-canon: 0.1353
     source: compiled
     evidence:
       - camera-shop-0-000463#5
-  - rule: IF customer um_does_that_camera_have_full_manual_control, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 11
-    probability: 0.177
-    alternatives:
-      this_camera_is_fully_manual_if_you_want-at-canon: 0.1107
-      it_is_fully_manual_if_you_want-at-canon: 0.1083
-    source: compiled
-    evidence:
       - camera-shop-0-000978#11
       - camera-shop-0-001272#18
-      - camera-shop-0-001378#6
   - rule: IF customer um_does_that_camera_have_full_manual_control, topic nikon THEN say no_it_is_not_fully_manual-at-nikon
     support: 12
-    probability: 0.0629
+    probability: 0.2115
+    alternatives:
+      no_unfortunately_this_one_is_not_fully_manual-at-nikon: 0.2111
+      not_really_no-at-nikon: 0.2002
+      not_no-at-nikon: 0.141
     source: compiled
     evidence:
       - camera-shop-0-000240#5
@@ -15275,21 +14979,21 @@ rules:
       - camera-shop-0-000092#6
       - camera-shop-0-000151#3
   - rule: IF customer i_ll_take_the_eos, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
-    support: 9
-    probability: 0.1478
+    support: 16
+    probability: 0.2529
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.1445
-      thank_you_i_ll_get_one-at-nikon: 0.1439
-      thank_you_i_ll_get-at-nikon: 0.1299
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2471
+      thank_you_i_ll_get_one-at-nikon: 0.2461
+      thank_you_i_ll_get-at-nikon: 0.2224
     source: compiled
     evidence:
       - camera-shop-0-001254#10
   - rule: IF customer i_ll_take_the_eos, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
-    support: 9
-    probability: 0.1649
+    support: 15
+    probability: 0.3211
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.1635
-      thank_you_i_ll_get_one-at-sony: 0.1618
+      great_i_ll_ring_you_up-at-sony: 0.3183
+      thank_you_i_ll_get_one-at-sony: 0.3149
     source: compiled
     evidence:
       - camera-shop-0-000048#7
@@ -15307,26 +15011,24 @@ rules:
       - camera-shop-0-000183#17
       - camera-shop-0-000314#10
       - camera-shop-0-000339#6
-  - rule: IF customer can_this_do_beauty_retouching, topic else THEN say not_really_no-at-canon
-    support: 5
-    probability: 0.1541
-    alternatives:
-      no_it_is_not_equipped_with_glamour_retouch-at-canon: 0.112
-    source: compiled
-    evidence:
-      - camera-shop-0-000183#17
-      - camera-shop-0-000551#8
   - rule: IF customer can_this_do_beauty_retouching, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 12
-    probability: 0.0743
+    probability: 0.159
+    alternatives:
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1468
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1447
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1368
     source: compiled
     evidence:
       - camera-shop-0-000314#10
       - camera-shop-0-000339#6
       - camera-shop-0-000508#13
   - rule: IF customer can_this_do_beauty_retouching, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
-    support: 11
-    probability: 0.0601
+    support: 12
+    probability: 0.1704
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1677
+      not_really_no-at-sony: 0.1507
     source: compiled
     evidence:
       - camera-shop-0-000568#7
@@ -15344,27 +15046,24 @@ rules:
       - camera-shop-0-000171#8
       - camera-shop-0-000405#6
       - camera-shop-0-000501#3
-  - rule: IF customer does_this_camera_have_retouch_effects, topic opening THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 9
-    probability: 0.1405
+  - rule: IF customer does_this_camera_have_retouch_effects, topic canon THEN say no_unfortunately_this_one_is_not_equipped-at-canon
+    support: 10
+    probability: 0.2906
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.1097
-    source: compiled
-    evidence:
-      - camera-shop-0-000525#4
-  - rule: IF customer does_this_camera_have_retouch_effects, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1296
-    alternatives:
-      no_it_is_not_equipped_with_glamour_retouch-at-canon: 0.1143
+      no_it_is_not_equipped_with_glamour_retouch-at-canon: 0.2904
+      not_really_no-at-canon: 0.2122
     source: compiled
     evidence:
       - camera-shop-0-000171#8
       - camera-shop-0-000405#6
-      - camera-shop-0-001835#12
+      - camera-shop-0-000525#4
   - rule: IF customer does_this_camera_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 10
-    probability: 0.0671
+    probability: 0.1512
+    alternatives:
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1379
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.136
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1267
     source: compiled
     evidence:
       - camera-shop-0-001237#8
@@ -15382,28 +15081,24 @@ rules:
       - camera-shop-0-000119#7
       - camera-shop-0-000210#8
       - camera-shop-0-000244#8
-  - rule: IF customer does_this_have_retouch_effects, topic opening THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 10
-    probability: 0.1532
+  - rule: IF customer does_this_have_retouch_effects, topic canon THEN say no_unfortunately_this_one_is_not_equipped-at-canon
+    support: 12
+    probability: 0.2922
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.1228
-      not_really_no-at-canon: 0.1111
+      no_it_is_not_equipped_with_glamour_retouch-at-canon: 0.292
+      not_really_no-at-canon: 0.2105
     source: compiled
     evidence:
       - camera-shop-0-000119#7
       - camera-shop-0-000294#4
-  - rule: IF customer does_this_have_retouch_effects, topic else THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.152
-    alternatives:
-      no_it_is_not_equipped_with_glamour_retouch-at-canon: 0.1209
-    source: compiled
-    evidence:
       - camera-shop-0-000676#4
-      - camera-shop-0-000709#15
   - rule: IF customer does_this_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 11
-    probability: 0.0777
+    probability: 0.163
+    alternatives:
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1486
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1477
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1376
     source: compiled
     evidence:
       - camera-shop-0-000210#8
@@ -15421,23 +15116,14 @@ rules:
       - camera-shop-0-000197#9
       - camera-shop-0-000231#4
       - camera-shop-0-000322#10
-  - rule: IF customer do_you_have_one_that_is_more_dslr, topic else THEN say the_nikon_is_the_one_that_is_equipped-at-nikon
-    support: 3
-    probability: 0.1569
-    alternatives:
-      then_you_want_the_nikon_it_is_equipped-at-nikon: 0.1478
-    source: compiled
-    evidence:
-      - camera-shop-0-000744#6
-      - camera-shop-0-001259#7
   - rule: IF customer do_you_have_one_that_is_more_dslr, topic nikon THEN say then_you_want_the_nikon_it_is_available-at-nikon
-    support: 6
-    probability: 0.0584
+    support: 5
+    probability: 0.0585
     source: compiled
     evidence:
+      - camera-shop-0-000197#9
       - camera-shop-0-000231#4
       - camera-shop-0-000322#10
-      - camera-shop-0-000529#4
   - rule: IF customer what_about_the_nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 7
     probability: 0.4667
@@ -15449,12 +15135,13 @@ rules:
       - camera-shop-0-000197#12
       - camera-shop-0-000205#6
       - camera-shop-0-000330#6
-  - rule: IF customer what_about_the_nikon, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 6
-    probability: 0.1938
+  - rule: IF customer what_about_the_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 15
+    probability: 0.1622
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.165
-      this_its_the_canon_it_a_great_camera-at-canon: 0.161
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1617
+      let_me_introduce_the_canon-at-canon: 0.1616
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
     source: compiled
     evidence:
       - camera-shop-0-000197#12
@@ -15462,11 +15149,11 @@ rules:
       - camera-shop-0-000330#6
   - rule: IF customer what_about_the_nikon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 16
-    probability: 0.1153
+    probability: 0.1493
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1144
-      this_is_the_sony_it_is_a_great-at-sony: 0.1138
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1087
+      let_me_introduce_the_sony-at-sony: 0.148
+      this_is_the_sony_it_is_a_great-at-sony: 0.1472
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
     source: compiled
     evidence:
       - camera-shop-0-000197#12
@@ -15483,41 +15170,30 @@ rules:
       - camera-shop-0-000162#17
       - camera-shop-0-000210#3
       - camera-shop-0-000229#2
-  - rule: IF customer tell_me_about_the_eos, topic opening THEN say let_me_introduce_the_canon-at-canon
+  - rule: IF customer tell_me_about_the_eos, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 16
-    probability: 0.2391
+    probability: 0.178
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.2028
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1991
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
+      let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
       - camera-shop-0-000162#17
       - camera-shop-0-000210#3
       - camera-shop-0-000229#2
-  - rule: IF customer tell_me_about_the_eos, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 7
-    probability: 0.1314
-    alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1312
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1312
-      let_me_introduce-at-nikon: 0.1235
-    source: compiled
-    evidence:
-      - camera-shop-0-000411#15
-      - camera-shop-0-000705#9
-      - camera-shop-0-000786#8
   - rule: IF customer tell_me_about_the_eos, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 7
-    probability: 0.1152
+    support: 16
+    probability: 0.1491
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1142
-      this_is_the_sony_it_is_a_great-at-sony: 0.1137
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1087
+      let_me_introduce_the_sony-at-sony: 0.1479
+      this_is_the_sony_it_is_a_great-at-sony: 0.1471
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
     source: compiled
     evidence:
-      - camera-shop-0-000894#6
-      - camera-shop-0-001022#7
-      - camera-shop-0-001811#10
+      - camera-shop-0-000162#17
+      - camera-shop-0-000210#3
+      - camera-shop-0-000229#2
   - rule: IF customer what_s_the_alpha THEN say let_me_introduce_the_sony-at-sony
     support: 7
     probability: 0.4667
@@ -15529,12 +15205,13 @@ rules:
       - camera-shop-0-000101#5
       - camera-shop-0-000106#6
       - camera-shop-0-000496#5
-  - rule: IF customer what_s_the_alpha, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 6
-    probability: 0.1887
+  - rule: IF customer what_s_the_alpha, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 15
+    probability: 0.1622
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1608
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1569
+      let_me_introduce_the_canon-at-canon: 0.1618
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1613
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000101#5
@@ -15542,11 +15219,11 @@ rules:
       - camera-shop-0-000496#5
   - rule: IF customer what_s_the_alpha, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 15
-    probability: 0.1313
+    probability: 0.178
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.131
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.131
-      let_me_introduce-at-nikon: 0.1233
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
       - camera-shop-0-000101#5
@@ -15554,28 +15231,12 @@ rules:
       - camera-shop-0-000496#5
   - rule: IF customer their_studying THEN say great_let_s_have_a_look-at-middle
     support: 2
-    probability: 0.0214
+    probability: 0.0227
     source: compiled
     evidence:
       - camera-shop-0-000201#13
       - camera-shop-0-000379#11
       - camera-shop-0-000594#1
-  - rule: IF customer their_studying, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
-    support: 2
-    probability: 0.0282
-    source: compiled
-    evidence:
-      - camera-shop-0-000201#13
-      - camera-shop-0-000762#11
-      - camera-shop-0-000851#2
-  - rule: IF customer their_studying, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
-    support: 2
-    probability: 0.0258
-    source: compiled
-    evidence:
-      - camera-shop-0-000764#4
-      - camera-shop-0-001504#9
-      - camera-shop-0-001949#4
   - rule: IF customer is_that_camera_a_point_and_shoot THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 3
     probability: 0.3333
@@ -15589,21 +15250,29 @@ rules:
       - camera-shop-0-000360#4
       - camera-shop-0-000625#21
   - rule: IF customer is_that_camera_a_point_and_shoot, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
-    support: 10
-    probability: 0.091
+    support: 11
+    probability: 0.121
+    alternatives:
+      yeah_this_one_is_a_point_and_shoot-at-nikon: 0.1195
+      it_is_a_point_and_shoot_camera_which-at-nikon: 0.1144
+      yes_it_is_a_point_and_shoot_camera_2-at-nikon: 0.1119
     source: compiled
     evidence:
       - camera-shop-0-000625#21
       - camera-shop-0-000907#10
-      - camera-shop-0-001134#5
+      - camera-shop-0-001048#9
   - rule: IF customer is_that_camera_a_point_and_shoot, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
     support: 10
-    probability: 0.0987
+    probability: 0.2229
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-sony: 0.2214
+      not_really_no-at-sony: 0.1403
+      know_really_no-at-sony: 0.1062
     source: compiled
     evidence:
       - camera-shop-0-000056#5
-      - camera-shop-0-001048#9
-      - camera-shop-0-001175#13
+      - camera-shop-0-001415#6
+      - camera-shop-0-001615#15
   - rule: IF customer high THEN say hi_are_you_looking_for_anything_in_particular-at-middle
     support: 3
     probability: 0.6
@@ -15614,19 +15283,16 @@ rules:
       - camera-shop-0-000103#3
       - camera-shop-0-000108#2
       - camera-shop-0-000127#1
-  - rule: IF customer high, topic else THEN say anything_else_i_can_help-at-canon
+  - rule: IF customer high, topic canon THEN say anything_else_i_can_help-at-canon
     support: 4
-    probability: 0.169
-    alternatives:
-      any_other_questions-at-canon: 0.166
-      is_there_anything_else-at-canon: 0.163
-      is_there_anything_else_2-at-canon: 0.138
+    probability: 0.0818
     source: compiled
     evidence:
       - camera-shop-0-000277#4
+      - camera-shop-0-000748#8
   - rule: IF customer high, topic nikon THEN say anything_else_i_can_help-at-nikon
     support: 4
-    probability: 0.0655
+    probability: 0.095
     source: compiled
     evidence:
       - camera-shop-0-000103#3
@@ -15634,7 +15300,7 @@ rules:
       - camera-shop-0-000176#9
   - rule: IF customer high, topic sony THEN say anything_else_i_can_help-at-sony
     support: 3
-    probability: 0.0593
+    probability: 0.088
     source: compiled
     evidence:
       - camera-shop-0-000288#8
@@ -15650,38 +15316,39 @@ rules:
       - camera-shop-0-000132#3
       - camera-shop-0-000173#5
       - camera-shop-0-000550#3
-  - rule: IF customer and_how_good_is_the_autofocus, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer and_how_good_is_the_autofocus, topic canon THEN say not_really_no-at-canon
     support: 6
-    probability: 0.1527
+    probability: 0.2119
+    alternatives:
+      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1814
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.177
     source: compiled
     evidence:
       - camera-shop-0-000132#3
       - camera-shop-0-000550#3
-      - camera-shop-0-000936#3
-  - rule: IF customer and_how_good_is_the_autofocus, topic else THEN say not_really_no-at-canon
-    support: 6
-    probability: 0.2113
-    source: compiled
-    evidence:
-      - camera-shop-0-001126#5
-      - camera-shop-0-001353#11
-      - camera-shop-0-001924#5
+      - camera-shop-0-000688#7
   - rule: IF customer and_how_good_is_the_autofocus, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
-    support: 10
-    probability: 0.0721
+    support: 11
+    probability: 0.1356
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.1291
+      yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1275
+      yes_it_is_equipped_with_many_autofocus_points_2-at-nikon: 0.1164
     source: compiled
     evidence:
-      - camera-shop-0-000832#5
-      - camera-shop-0-001139#3
-      - camera-shop-0-001698#6
+      - camera-shop-0-000132#3
+      - camera-shop-0-000173#5
+      - camera-shop-0-000550#3
   - rule: IF customer and_how_good_is_the_autofocus, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
-    support: 10
-    probability: 0.0724
+    support: 11
+    probability: 0.1302
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1273
+      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1195
+      yes_it_is_equipped_with_many_autofocus_points_5-at-sony: 0.1129
     source: compiled
     evidence:
       - camera-shop-0-000173#5
-      - camera-shop-0-000688#7
-      - camera-shop-0-001255#5
   - rule: IF customer how_is_the_iso_on_that_camera THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 3
     probability: 0.3333
@@ -15694,25 +15361,25 @@ rules:
       - camera-shop-0-000089#4
       - camera-shop-0-000124#7
       - camera-shop-0-000428#11
-  - rule: IF customer how_is_the_iso_on_that_camera, topic opening THEN say yes_it_is_great_at_high_iso_which-at-canon
-    support: 8
-    probability: 0.0857
-    source: compiled
-    evidence:
-      - camera-shop-0-000089#4
-      - camera-shop-0-000124#7
-      - camera-shop-0-000428#11
-  - rule: IF customer how_is_the_iso_on_that_camera, topic else THEN say yes_it_is_great_at_high_iso-at-canon
-    support: 10
-    probability: 0.2952
+  - rule: IF customer how_is_the_iso_on_that_camera, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
+    support: 11
+    probability: 0.1426
+    alternatives:
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1328
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1215
+      yes_it_is_great_at_high_iso_which-at-canon: 0.12
     source: compiled
     evidence:
       - camera-shop-0-000799#8
       - camera-shop-0-000956#4
-      - camera-shop-0-001453#11
-  - rule: IF customer how_is_the_iso_on_that_camera, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
-    support: 10
-    probability: 0.0604
+      - camera-shop-0-001396#9
+  - rule: IF customer how_is_the_iso_on_that_camera, topic sony THEN say no_it_is_not_great_at_high_iso-at-sony
+    support: 11
+    probability: 0.212
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-sony: 0.2119
+      not_really_no-at-sony: 0.1753
+      not-at-sony: 0.1422
     source: compiled
     evidence:
       - camera-shop-0-000428#11
@@ -15730,31 +15397,30 @@ rules:
       - camera-shop-0-000122#9
       - camera-shop-0-000220#6
       - camera-shop-0-000302#3
-  - rule: IF customer and_is_that_one_easy_to_just_point, topic opening THEN say no_unfortunately_this_one_is_not_a_point-at-canon
-    support: 12
-    probability: 0.1322
-    source: compiled
-    evidence:
-      - camera-shop-0-001924#3
-  - rule: IF customer and_is_that_one_easy_to_just_point, topic else THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.1761
-    alternatives:
-      no_unfortunately_this_one_is_not_a_point-at-canon: 0.1289
-      no_it_is_not_a_point_and_shoot-at-canon: 0.1028
-    source: compiled
-    evidence:
-      - camera-shop-0-000516#4
-      - camera-shop-0-000558#9
-      - camera-shop-0-000767#7
-  - rule: IF customer and_is_that_one_easy_to_just_point, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
+  - rule: IF customer and_is_that_one_easy_to_just_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 13
-    probability: 0.0765
+    probability: 0.2539
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2534
+      not_really_no-at-canon: 0.1838
+      no_it_is_not_a_models-at-canon: 0.1352
     source: compiled
     evidence:
       - camera-shop-0-000122#9
+      - camera-shop-0-000516#4
+      - camera-shop-0-000558#9
+  - rule: IF customer and_is_that_one_easy_to_just_point, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
+    support: 13
+    probability: 0.1179
+    alternatives:
+      yeah_this_one_is_a_point_and_shoot-at-nikon: 0.117
+      it_is_a_point_and_shoot_camera_which-at-nikon: 0.1117
+      yes_it_is_a_point_and_shoot_camera_2-at-nikon: 0.1093
+    source: compiled
+    evidence:
       - camera-shop-0-000302#3
       - camera-shop-0-000395#5
+      - camera-shop-0-000482#8
   - rule: IF customer are_there_scene_modes_on_this_one THEN say it_is_full_of_preset_modes-at-sony
     support: 3
     probability: 0.375
@@ -15766,28 +15432,20 @@ rules:
       - camera-shop-0-000062#13
       - camera-shop-0-000281#5
       - camera-shop-0-000325#9
-  - rule: IF customer are_there_scene_modes_on_this_one, topic opening THEN say not_really_no-at-canon
-    support: 5
-    probability: 0.1933
-    source: compiled
-    evidence:
-      - camera-shop-0-000062#13
-      - camera-shop-0-000281#5
-      - camera-shop-0-000325#9
-  - rule: IF customer are_there_scene_modes_on_this_one, topic else THEN say not_really_no-at-canon
-    support: 5
-    probability: 0.2182
+  - rule: IF customer are_there_scene_modes_on_this_one, topic canon THEN say not_really_no-at-canon
+    support: 6
+    probability: 0.1934
     alternatives:
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1231
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1163
+      no_it_is_not_full_of_preset_modes-at-canon: 0.158
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1563
     source: compiled
     evidence:
       - camera-shop-0-000281#5
       - camera-shop-0-000671#10
-      - camera-shop-0-001078#5
+      - camera-shop-0-000985#11
   - rule: IF customer are_there_scene_modes_on_this_one, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 8
-    probability: 0.055
+    probability: 0.0902
     source: compiled
     evidence:
       - camera-shop-0-000325#9
@@ -15801,21 +15459,13 @@ rules:
       - camera-shop-0-000166#12
       - camera-shop-0-000194#4
       - camera-shop-0-000225#3
-  - rule: IF customer and_are_there_art_filters_on_the_sony, topic opening THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.1193
-    source: compiled
-    evidence:
-      - camera-shop-0-000166#12
-      - camera-shop-0-000194#4
-      - camera-shop-0-000225#3
-  - rule: IF customer and_are_there_art_filters_on_the_sony, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
-    support: 10
-    probability: 0.3294
+  - rule: IF customer and_are_there_art_filters_on_the_sony, topic canon THEN say no_unfortunately_this_one_is_not_full-at-canon
+    support: 11
+    probability: 0.2002
     alternatives:
-      i_should_mention_it_is_help-at-canon: 0.1389
-      not_really_no-at-canon: 0.1106
-      no_it_is_not_full_of_artistic_modes-at-canon: 0.1096
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.1918
+      not_really_no-at-canon: 0.1725
+      no_it_is_not_full_of_preset_modes-at-canon: 0.1105
     source: compiled
     evidence:
       - camera-shop-0-000166#12
@@ -15823,7 +15473,9 @@ rules:
       - camera-shop-0-000225#3
   - rule: IF customer and_are_there_art_filters_on_the_sony, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 10
-    probability: 0.0661
+    probability: 0.1247
+    alternatives:
+      no_unfortunately_this_one_is_not_full-at-nikon: 0.1237
     source: compiled
     evidence:
       - camera-shop-0-000166#12
@@ -15841,39 +15493,28 @@ rules:
       - camera-shop-0-000051#4
       - camera-shop-0-000367#8
       - camera-shop-0-000711#4
-  - rule: IF customer um_does_this_canon_have_full_manual_control, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 12
-    probability: 0.2151
-    alternatives:
-      this_camera_is_fully_manual_if_you_want-at-canon: 0.1747
-      it_is_fully_manual_if_you_want-at-canon: 0.1312
-    source: compiled
-    evidence:
-      - camera-shop-0-001282#16
-      - camera-shop-0-001372#6
-      - camera-shop-0-001640#7
   - rule: IF customer um_does_this_canon_have_full_manual_control, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
     support: 12
-    probability: 0.104
+    probability: 0.282
     alternatives:
-      no_it_is_not_fully_manual-at-nikon: 0.1038
+      no_it_is_not_fully_manual-at-nikon: 0.2813
+      not_really_no-at-nikon: 0.1718
+      not_no-at-nikon: 0.1583
     source: compiled
     evidence:
-      - camera-shop-0-000791#15
-      - camera-shop-0-000964#9
       - camera-shop-0-001060#8
   - rule: IF customer um_does_this_canon_have_full_manual_control, topic sony THEN say it_is_fully_manual_if_you_want-at-sony
-    support: 11
-    probability: 0.1187
+    support: 12
+    probability: 0.1701
     alternatives:
-      yes_it_is_fully_manual_if_you_want-at-sony: 0.1176
-      yeah_this_one_is_fully_manual-at-sony: 0.1163
-      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1052
+      yes_it_is_fully_manual_if_you_want-at-sony: 0.1685
+      yeah_this_one_is_fully_manual-at-sony: 0.1667
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1508
     source: compiled
     evidence:
       - camera-shop-0-000051#4
       - camera-shop-0-000367#8
-      - camera-shop-0-001203#4
+      - camera-shop-0-000711#4
   - rule: IF customer i_ll_take_this_nikon THEN say excellent_choice_let_s_go_to_the_counter-at-nikon
     support: 7
     probability: 0.4375
@@ -15885,22 +15526,22 @@ rules:
       - camera-shop-0-000136#5
       - camera-shop-0-000173#23
       - camera-shop-0-000187#10
-  - rule: IF customer i_ll_take_this_nikon, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 10
-    probability: 0.2704
+  - rule: IF customer i_ll_take_this_nikon, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 16
+    probability: 0.2598
     alternatives:
-      great_i_ll_ring_you_up-at-canon: 0.2687
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2687
-      thank_you_i_ll_get-at-canon: 0.1916
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2583
+      great_i_ll_ring_you_up-at-canon: 0.2578
+      thank_you_i_ll_get-at-canon: 0.1836
     source: compiled
     evidence:
       - camera-shop-0-001118#11
   - rule: IF customer i_ll_take_this_nikon, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
     support: 16
-    probability: 0.1882
+    probability: 0.3349
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.1864
-      thank_you_i_ll_get_one-at-sony: 0.1845
+      great_i_ll_ring_you_up-at-sony: 0.3316
+      thank_you_i_ll_get_one-at-sony: 0.328
     source: compiled
     evidence:
       - camera-shop-0-000136#5
@@ -15917,25 +15558,17 @@ rules:
       - camera-shop-0-000113#10
       - camera-shop-0-000149#3
       - camera-shop-0-000378#8
-  - rule: IF customer um_does_the_sony_alpha_come_in_silver, topic opening THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.0962
+  - rule: IF customer um_does_the_sony_alpha_come_in_silver, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.0843
     source: compiled
     evidence:
       - camera-shop-0-000113#10
       - camera-shop-0-000149#3
       - camera-shop-0-000378#8
-  - rule: IF customer um_does_the_sony_alpha_come_in_silver, topic else THEN say not_really_no-at-canon
+  - rule: IF customer um_does_the_sony_alpha_come_in_silver, topic nikon THEN say it_is_available-at-nikon
     support: 2
-    probability: 0.1332
-    source: compiled
-    evidence:
-      - camera-shop-0-000113#10
-      - camera-shop-0-000149#3
-      - camera-shop-0-000378#8
-  - rule: IF customer um_does_the_sony_alpha_come_in_silver, topic nikon THEN say yeah_this_one_is_available_in_black-at-nikon
-    support: 2
-    probability: 0.0277
+    probability: 0.0361
     source: compiled
     evidence:
       - camera-shop-0-000113#10
@@ -15943,7 +15576,7 @@ rules:
       - camera-shop-0-000378#8
   - rule: IF customer um_does_the_sony_alpha_come_in_silver, topic sony THEN say not_really_no-at-sony
     support: 4
-    probability: 0.0528
+    probability: 0.0821
     source: compiled
     evidence:
       - camera-shop-0-000113#10
@@ -15960,27 +15593,31 @@ rules:
       - camera-shop-0-000013#12
       - camera-shop-0-000052#11
       - camera-shop-0-000069#11
-  - rule: IF customer um_does_the_alpha_come_in_pink, topic opening THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.0935
+  - rule: IF customer um_does_the_alpha_come_in_pink, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 4
+    probability: 0.421
+    alternatives:
+      yeah_this_one_is_available_in_black-at-sony: 0.2044
+      yeah_this_one_is_available_in_black-at-canon: 0.1694
+      yes_it_is_available_in_black-at-canon: 0.1156
     source: compiled
     evidence:
       - camera-shop-0-001320#2
-  - rule: IF customer um_does_the_alpha_come_in_pink, topic else THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.1425
+  - rule: IF customer um_does_the_alpha_come_in_pink, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.081
     source: compiled
     evidence:
       - camera-shop-0-000558#10
   - rule: IF customer um_does_the_alpha_come_in_pink, topic nikon THEN say yeah_this_one_is_available_in_black-at-nikon
     support: 4
-    probability: 0.0319
+    probability: 0.0383
     source: compiled
     evidence:
       - camera-shop-0-000427#5
   - rule: IF customer um_does_the_alpha_come_in_pink, topic sony THEN say not_really_no-at-sony
     support: 4
-    probability: 0.0542
+    probability: 0.0867
     source: compiled
     evidence:
       - camera-shop-0-000013#12
@@ -15996,9 +15633,29 @@ rules:
       - camera-shop-0-000028#3
       - camera-shop-0-000054#6
       - camera-shop-0-000060#19
+  - rule: IF customer does_the_nikon_coolpix_come_in_pink, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 4
+    probability: 0.4135
+    alternatives:
+      yeah_this_one_is_available_in_black-at-canon: 0.1789
+      yeah_this_one_is_available_in_black-at-sony: 0.177
+      it_is_available-at-canon: 0.1215
+    source: compiled
+    evidence:
+      - camera-shop-0-000028#3
+      - camera-shop-0-000054#6
+      - camera-shop-0-000060#19
+  - rule: IF customer does_the_nikon_coolpix_come_in_pink, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.1016
+    source: compiled
+    evidence:
+      - camera-shop-0-000028#3
+      - camera-shop-0-000054#6
+      - camera-shop-0-000060#19
   - rule: IF customer does_the_nikon_coolpix_come_in_pink, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0484
+    probability: 0.0898
     source: compiled
     evidence:
       - camera-shop-0-000028#3
@@ -16012,37 +15669,37 @@ rules:
       - camera-shop-0-000243#9
       - camera-shop-0-000252#5
       - camera-shop-0-000413#6
-  - rule: IF customer um_does_this_canon_come_in_black, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer um_does_this_canon_come_in_black, topic opening THEN say yes_it_is_available_in_black-at-sony
     support: 3
-    probability: 0.1173
+    probability: 0.4011
+    alternatives:
+      yeah_this_one_is_available_in_black-at-sony: 0.1965
+      yeah_this_one_is_available_in_black-at-canon: 0.1858
+      yes_it_is_available_in_black-at-canon: 0.1292
     source: compiled
     evidence:
-      - camera-shop-0-000426#2
-      - camera-shop-0-000866#7
-      - camera-shop-0-001111#5
-  - rule: IF customer um_does_this_canon_come_in_black, topic else THEN say not_really_no-at-canon
+      - camera-shop-0-001277#2
+  - rule: IF customer um_does_this_canon_come_in_black, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1638
-    source: compiled
-    evidence:
-      - camera-shop-0-000252#5
-      - camera-shop-0-000688#10
-  - rule: IF customer um_does_this_canon_come_in_black, topic nikon THEN say yeah_this_one_is_available_in_black-at-nikon
-    support: 3
-    probability: 0.0335
+    probability: 0.0886
     source: compiled
     evidence:
       - camera-shop-0-000243#9
+      - camera-shop-0-000252#5
       - camera-shop-0-000413#6
-      - camera-shop-0-000620#11
-  - rule: IF customer um_does_this_canon_come_in_black, topic sony THEN say it_is_available_in_silver-at-sony
-    support: 3
-    probability: 0.0391
+  - rule: IF customer um_does_this_canon_come_in_black, topic nikon THEN say it_is_available_in_silver-at-nikon
+    support: 4
+    probability: 0.0467
     source: compiled
     evidence:
-      - camera-shop-0-000523#5
-      - camera-shop-0-001064#7
-      - camera-shop-0-001113#12
+      - camera-shop-0-000620#11
+      - camera-shop-0-001661#5
+  - rule: IF customer um_does_this_canon_come_in_black, topic sony THEN say not_really_no-at-sony
+    support: 2
+    probability: 0.066
+    source: compiled
+    evidence:
+      - camera-shop-0-001824#14
   - rule: IF customer can_this_one_do_beauty_retouching THEN say not_really_no-at-sony
     support: 3
     probability: 0.375
@@ -16054,31 +15711,41 @@ rules:
       - camera-shop-0-000146#9
       - camera-shop-0-000371#5
       - camera-shop-0-000482#21
-  - rule: IF customer can_this_one_do_beauty_retouching, topic opening THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 9
-    probability: 0.1511
+  - rule: IF customer can_this_one_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
+    support: 11
+    probability: 0.2973
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.113
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.2964
+      not_really_no-at-canon: 0.2004
     source: compiled
     evidence:
       - camera-shop-0-000482#21
-  - rule: IF customer can_this_one_do_beauty_retouching, topic else THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 9
-    probability: 0.1153
-    alternatives:
-      not_really_no-at-canon: 0.1115
-    source: compiled
-    evidence:
       - camera-shop-0-000960#4
-      - camera-shop-0-001206#5
+      - camera-shop-0-001022#8
   - rule: IF customer can_this_one_do_beauty_retouching, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 11
-    probability: 0.0678
+    probability: 0.1543
+    alternatives:
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1411
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1407
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1314
     source: compiled
     evidence:
       - camera-shop-0-000371#5
       - camera-shop-0-000584#9
       - camera-shop-0-000785#2
+  - rule: IF customer can_this_one_do_beauty_retouching, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
+    support: 11
+    probability: 0.1874
+    alternatives:
+      not_really_no-at-sony: 0.1867
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.184
+      not-at-sony: 0.116
+    source: compiled
+    evidence:
+      - camera-shop-0-000146#9
+      - camera-shop-0-000546#8
+      - camera-shop-0-000966#10
   - rule: IF customer and_can_this_sony_do_beauty_retouching THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 5
     probability: 0.3846
@@ -16090,17 +15757,22 @@ rules:
       - camera-shop-0-000122#11
       - camera-shop-0-000279#7
       - camera-shop-0-000437#9
-  - rule: IF customer and_can_this_sony_do_beauty_retouching, topic else THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 8
-    probability: 0.1148
+  - rule: IF customer and_can_this_sony_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
+    support: 10
+    probability: 0.2996
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.2989
+      not_really_no-at-canon: 0.1996
     source: compiled
     evidence:
-      - camera-shop-0-000122#11
-      - camera-shop-0-000279#7
-      - camera-shop-0-000437#9
+      - camera-shop-0-000536#10
   - rule: IF customer and_can_this_sony_do_beauty_retouching, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 10
-    probability: 0.0639
+    probability: 0.1621
+    alternatives:
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1477
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1475
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1375
     source: compiled
     evidence:
       - camera-shop-0-000122#11
@@ -16118,29 +15790,30 @@ rules:
       - camera-shop-0-000133#3
       - camera-shop-0-000156#6
       - camera-shop-0-000159#5
-  - rule: IF customer can_this_camera_do_long_exposure, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 12
-    probability: 0.0703
-    source: compiled
-    evidence:
-      - camera-shop-0-000203#3
-      - camera-shop-0-001208#5
   - rule: IF customer can_this_camera_do_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 13
-    probability: 0.0662
+    probability: 0.2298
+    alternatives:
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2207
+      not_really_no-at-nikon: 0.2162
+      not-at-nikon: 0.1349
     source: compiled
     evidence:
       - camera-shop-0-000133#3
       - camera-shop-0-000159#5
       - camera-shop-0-001462#5
   - rule: IF customer can_this_camera_do_long_exposure, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
-    support: 13
-    probability: 0.0965
+    support: 14
+    probability: 0.1509
+    alternatives:
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1506
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1427
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1398
     source: compiled
     evidence:
       - camera-shop-0-000156#6
       - camera-shop-0-000430#10
-      - camera-shop-0-000542#10
+      - camera-shop-0-000617#11
   - rule: IF customer tell_me_about_the_nikon_coolpix THEN say this_is_the_nikon_it_is_a_great-at-nikon
     support: 6
     probability: 0.5455
@@ -16152,12 +15825,13 @@ rules:
       - camera-shop-0-000217#3
       - camera-shop-0-000298#10
       - camera-shop-0-000339#3
-  - rule: IF customer tell_me_about_the_nikon_coolpix, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 5
-    probability: 0.1974
+  - rule: IF customer tell_me_about_the_nikon_coolpix, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 12
+    probability: 0.1623
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1681
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1639
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1618
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-000217#3
@@ -16165,11 +15839,11 @@ rules:
       - camera-shop-0-000339#3
   - rule: IF customer tell_me_about_the_nikon_coolpix, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 13
-    probability: 0.1149
+    probability: 0.1493
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.114
-      this_is_the_sony_it_is_a_great-at-sony: 0.1134
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1083
+      let_me_introduce_the_sony-at-sony: 0.1481
+      this_is_the_sony_it_is_a_great-at-sony: 0.1473
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
     source: compiled
     evidence:
       - camera-shop-0-000217#3
@@ -16186,37 +15860,28 @@ rules:
       - camera-shop-0-000156#8
       - camera-shop-0-000240#6
       - camera-shop-0-000424#2
-  - rule: IF customer what_s_the_canon_eos, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 2
-    probability: 0.2697
-    alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2686
-      great_i_ll_ring_you_up-at-canon: 0.2678
-      thank_you_i_ll_get-at-canon: 0.1924
-    source: compiled
-    evidence:
-      - camera-shop-0-001829#20
   - rule: IF customer what_s_the_canon_eos, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 6
-    probability: 0.1207
+    support: 13
+    probability: 0.1778
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1204
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1204
-      let_me_introduce-at-nikon: 0.1133
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1774
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1773
+      let_me_introduce-at-nikon: 0.167
     source: compiled
     evidence:
       - camera-shop-0-001101#9
   - rule: IF customer what_s_the_canon_eos, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 6
-    probability: 0.1073
+    support: 13
+    probability: 0.1491
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1065
-      this_is_the_sony_it_is_a_great-at-sony: 0.106
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1012
+      let_me_introduce_the_sony-at-sony: 0.1479
+      this_is_the_sony_it_is_a_great-at-sony: 0.147
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1406
     source: compiled
     evidence:
       - camera-shop-0-000156#8
-      - camera-shop-0-000710#8
+      - camera-shop-0-000240#6
+      - camera-shop-0-000424#2
   - rule: IF customer how_is_the_iso_on_the_sony_alpha THEN say no_it_is_not_great_at_high_iso-at-sony
     support: 6
     probability: 0.6
@@ -16227,17 +15892,13 @@ rules:
       - camera-shop-0-000182#5
       - camera-shop-0-000271#6
       - camera-shop-0-000405#16
-  - rule: IF customer how_is_the_iso_on_the_sony_alpha, topic opening THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.0775
-    source: compiled
-    evidence:
-      - camera-shop-0-000182#5
-      - camera-shop-0-000271#6
-      - camera-shop-0-000405#16
-  - rule: IF customer how_is_the_iso_on_the_sony_alpha, topic else THEN say yes_it_is_great_at_high_iso-at-canon
-    support: 8
-    probability: 0.2706
+  - rule: IF customer how_is_the_iso_on_the_sony_alpha, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
+    support: 9
+    probability: 0.1214
+    alternatives:
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1128
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1031
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1024
     source: compiled
     evidence:
       - camera-shop-0-000182#5
@@ -16245,7 +15906,11 @@ rules:
       - camera-shop-0-000405#16
   - rule: IF customer how_is_the_iso_on_the_sony_alpha, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 9
-    probability: 0.0446
+    probability: 0.132
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.1281
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1142
+      yes_it_is_great_at_high_iso-at-nikon: 0.1053
     source: compiled
     evidence:
       - camera-shop-0-000182#5
@@ -16253,7 +15918,11 @@ rules:
       - camera-shop-0-000405#16
   - rule: IF customer how_is_the_iso_on_the_sony_alpha, topic sony THEN say not_really_no-at-sony
     support: 6
-    probability: 0.0581
+    probability: 0.1619
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-sony: 0.1437
+      no_it_is_not_great_at_high_iso-at-sony: 0.1433
+      not-at-sony: 0.1176
     source: compiled
     evidence:
       - camera-shop-0-000182#5
@@ -16278,20 +15947,22 @@ rules:
       - camera-shop-0-000024#10
       - camera-shop-0-000088#8
       - camera-shop-0-000137#9
-  - rule: IF customer does_this_weigh_a_lot, topic else THEN say yeah_this_one_is_quite_heavy-at-canon
-    support: 4
-    probability: 0.0979
+  - rule: IF customer does_this_weigh_a_lot, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.0534
     source: compiled
     evidence:
       - camera-shop-0-000024#10
+      - camera-shop-0-000137#9
+      - camera-shop-0-000457#3
   - rule: IF customer does_this_weigh_a_lot, topic nikon THEN say not_really_no-at-nikon
     support: 4
-    probability: 0.0367
+    probability: 0.054
     source: compiled
     evidence:
-      - camera-shop-0-000137#9
       - camera-shop-0-000594#7
       - camera-shop-0-001081#8
+      - camera-shop-0-001198#11
   - rule: IF customer how_is_the_iso_on_this_one THEN say yes_it_is_great_at_high_iso-at-canon
     support: 5
     probability: 0.4545
@@ -16304,25 +15975,23 @@ rules:
       - camera-shop-0-000127#7
       - camera-shop-0-000463#6
       - camera-shop-0-000548#15
-  - rule: IF customer how_is_the_iso_on_this_one, topic opening THEN say yes_it_is_great_at_high_iso_which-at-canon
-    support: 9
-    probability: 0.1245
-    alternatives:
-      yes_it_is_great_at_high_iso_which_4-at-canon: 0.1204
-    source: compiled
-    evidence:
-      - camera-shop-0-000127#7
-      - camera-shop-0-000463#6
-      - camera-shop-0-001735#5
   - rule: IF customer how_is_the_iso_on_this_one, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 11
-    probability: 0.0748
+    probability: 0.2073
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.2027
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1796
+      yes_it_is_great_at_high_iso-at-nikon: 0.1664
     source: compiled
     evidence:
       - camera-shop-0-000791#13
   - rule: IF customer how_is_the_iso_on_this_one, topic sony THEN say no_it_is_not_great_at_high_iso-at-sony
-    support: 11
-    probability: 0.0804
+    support: 12
+    probability: 0.2413
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-sony: 0.2409
+      not_really_no-at-sony: 0.153
+      not-at-sony: 0.1414
     source: compiled
     evidence:
       - camera-shop-0-000835#3
@@ -16340,25 +16009,22 @@ rules:
       - camera-shop-0-000036#8
       - camera-shop-0-000200#7
       - camera-shop-0-000648#8
-  - rule: IF customer is_it_pricey, topic else THEN say yeah_this_one_is_on_the_expensive_side-at-canon
-    support: 6
-    probability: 0.1759
-    source: compiled
-    evidence:
-      - camera-shop-0-000200#7
-      - camera-shop-0-000648#8
-      - camera-shop-0-001353#13
   - rule: IF customer is_it_pricey, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0441
+    probability: 0.1227
+    alternatives:
+      no_it_is_not_on_the_expensive_side-at-nikon: 0.1012
     source: compiled
     evidence:
       - camera-shop-0-000036#8
-      - camera-shop-0-000899#6
       - camera-shop-0-001338#11
+      - camera-shop-0-001937#9
   - rule: IF customer is_it_pricey, topic sony THEN say no_it_is_not_on_the_expensive_side-at-sony
-    support: 7
-    probability: 0.048
+    support: 8
+    probability: 0.1324
+    alternatives:
+      no_unfortunately_this_one_is_not-at-sony: 0.127
+      not_really_no-at-sony: 0.1083
     source: compiled
     evidence:
       - camera-shop-0-000695#16
@@ -16376,35 +16042,38 @@ rules:
       - camera-shop-0-000010#12
       - camera-shop-0-000035#6
       - camera-shop-0-000079#5
-  - rule: IF customer does_this_have_bulb_mode, topic opening THEN say yeah_this_one_is_equipped_with_a_bulb-at-canon
-    support: 11
-    probability: 0.0786
-    source: compiled
-    evidence:
-      - camera-shop-0-001394#3
-  - rule: IF customer does_this_have_bulb_mode, topic else THEN say it_is_equipped_with_a_bulb_mode-at-canon
+  - rule: IF customer does_this_have_bulb_mode, topic canon THEN say it_is_equipped_with_a_bulb_mode-at-canon
     support: 10
-    probability: 0.346
+    probability: 0.2273
+    alternatives:
+      yeah_this_one_is_equipped_with_a_bulb-at-canon: 0.2151
+      not_really_no-at-canon: 0.1108
     source: compiled
     evidence:
+      - camera-shop-0-000035#6
       - camera-shop-0-000079#5
       - camera-shop-0-000864#12
-      - camera-shop-0-001296#11
   - rule: IF customer does_this_have_bulb_mode, topic nikon THEN say not_really_no-at-nikon
     support: 5
-    probability: 0.051
+    probability: 0.1707
+    alternatives:
+      no_it_is_not_equipped_with_a_bulb-at-nikon: 0.1395
+      no_unfortunately_this_one_is_not_equipped_2-at-nikon: 0.1342
+      not-at-nikon: 0.1086
     source: compiled
     evidence:
       - camera-shop-0-000010#12
-      - camera-shop-0-000035#6
       - camera-shop-0-000586#14
+      - camera-shop-0-000733#8
   - rule: IF customer does_this_have_bulb_mode, topic sony THEN say not_really_no-at-sony
     support: 4
-    probability: 0.0446
+    probability: 0.1588
+    alternatives:
+      no_it_is_not_equipped_with_a_bulb-at-sony: 0.1403
+      no_unfortunately_this_one_is_not_equipped_2-at-sony: 0.1281
     source: compiled
     evidence:
       - camera-shop-0-000291#4
-      - camera-shop-0-001432#9
   - rule: IF customer um_does_this_long_have_modes THEN say no_unfortunately_this_one_is_not_full-at-canon
     support: 2
     probability: 1.0
@@ -16413,9 +16082,9 @@ rules:
       - camera-shop-0-000278#19
       - camera-shop-0-000302#15
       - camera-shop-0-000603#9
-  - rule: IF customer um_does_this_long_have_modes, topic else THEN say not_really_no-at-canon
+  - rule: IF customer um_does_this_long_have_modes, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.072
+    probability: 0.0559
     source: compiled
     evidence:
       - camera-shop-0-000278#19
@@ -16423,7 +16092,7 @@ rules:
       - camera-shop-0-001023#16
   - rule: IF customer um_does_this_long_have_modes, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 3
-    probability: 0.0275
+    probability: 0.0348
     source: compiled
     evidence:
       - camera-shop-0-000603#9
@@ -16431,11 +16100,10 @@ rules:
       - camera-shop-0-001362#5
   - rule: IF customer um_does_this_long_have_modes, topic sony THEN say it_is_full_of_preset_modes-at-sony
     support: 3
-    probability: 0.0316
+    probability: 0.0381
     source: compiled
     evidence:
       - camera-shop-0-000302#15
-      - camera-shop-0-001156#8
       - camera-shop-0-001937#22
   - rule: IF customer does_that_one_have_a_full_frame_sensor THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 3
@@ -16447,25 +16115,24 @@ rules:
       - camera-shop-0-000063#7
       - camera-shop-0-000206#10
       - camera-shop-0-000312#7
-  - rule: IF customer does_that_one_have_a_full_frame_sensor, topic opening THEN say yeah_this_one_is_a_full_frame_camera-at-canon
+  - rule: IF customer does_that_one_have_a_full_frame_sensor, topic canon THEN say it_is_a_full_frame_camera-at-canon
     support: 9
-    probability: 0.0656
-    source: compiled
-    evidence:
-      - camera-shop-0-001030#5
-      - camera-shop-0-001118#7
-  - rule: IF customer does_that_one_have_a_full_frame_sensor, topic else THEN say it_is_a_full_frame_camera-at-canon
-    support: 9
-    probability: 0.2525
+    probability: 0.1437
     alternatives:
-      this_camera_is_a_full_frame_camera-at-canon: 0.1944
+      yeah_this_one_is_a_full_frame_camera-at-canon: 0.1385
+      yeah_this_one_is_a_full_frame_camera_2-at-canon: 0.1335
+      yeah_this_one_is_a_full_frame_camera_3-at-canon: 0.1243
     source: compiled
     evidence:
       - camera-shop-0-000063#7
-      - camera-shop-0-001638#11
+      - camera-shop-0-000206#10
+      - camera-shop-0-000621#6
   - rule: IF customer does_that_one_have_a_full_frame_sensor, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
     support: 9
-    probability: 0.0745
+    probability: 0.2593
+    alternatives:
+      no_it_is_not_a_full_frame_camera-at-sony: 0.2578
+      not_really_no-at-sony: 0.1588
     source: compiled
     evidence:
       - camera-shop-0-000312#7
@@ -16483,17 +16150,12 @@ rules:
       - camera-shop-0-000126#5
       - camera-shop-0-000139#4
       - camera-shop-0-000144#9
-  - rule: IF customer does_it_have_a_full_frame_sensor, topic opening THEN say yeah_this_one_is_a_full_frame_camera-at-canon
-    support: 11
-    probability: 0.0769
-    source: compiled
-    evidence:
-      - camera-shop-0-000126#5
-      - camera-shop-0-000139#4
-      - camera-shop-0-000144#9
   - rule: IF customer does_it_have_a_full_frame_sensor, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 12
-    probability: 0.0826
+    probability: 0.2427
+    alternatives:
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.2415
+      not_really_no-at-nikon: 0.1837
     source: compiled
     evidence:
       - camera-shop-0-000126#5
@@ -16501,7 +16163,11 @@ rules:
       - camera-shop-0-000144#9
   - rule: IF customer does_it_have_a_full_frame_sensor, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
     support: 12
-    probability: 0.0957
+    probability: 0.2862
+    alternatives:
+      no_it_is_not_a_full_frame_camera-at-sony: 0.2837
+      not_really_no-at-sony: 0.1293
+      not_all_no-at-sony: 0.1041
     source: compiled
     evidence:
       - camera-shop-0-000639#6
@@ -16518,37 +16184,30 @@ rules:
       - camera-shop-0-000139#8
       - camera-shop-0-000206#12
       - camera-shop-0-000353#7
-  - rule: IF customer and_can_i_control_everything_manually_3, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 11
-    probability: 0.2294
-    alternatives:
-      it_is_fully_manual_if_you_want-at-canon: 0.1455
-      this_camera_is_fully_manual_if_you_want-at-canon: 0.1418
-    source: compiled
-    evidence:
-      - camera-shop-0-001942#8
   - rule: IF customer and_can_i_control_everything_manually_3, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
     support: 13
-    probability: 0.104
+    probability: 0.2771
     alternatives:
-      no_it_is_not_fully_manual-at-nikon: 0.1034
+      no_it_is_not_fully_manual-at-nikon: 0.2756
+      not_really_no-at-nikon: 0.158
+      not_no-at-nikon: 0.1507
     source: compiled
     evidence:
       - camera-shop-0-000139#8
-      - camera-shop-0-000206#12
       - camera-shop-0-000353#7
+      - camera-shop-0-000519#5
   - rule: IF customer and_can_i_control_everything_manually_3, topic sony THEN say it_is_fully_manual_if_you_want-at-sony
-    support: 12
-    probability: 0.1189
+    support: 13
+    probability: 0.1671
     alternatives:
-      yes_it_is_fully_manual_if_you_want-at-sony: 0.1179
-      yeah_this_one_is_fully_manual-at-sony: 0.1165
-      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1068
+      yes_it_is_fully_manual_if_you_want-at-sony: 0.1657
+      yeah_this_one_is_fully_manual-at-sony: 0.1639
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1501
     source: compiled
     evidence:
       - camera-shop-0-000597#8
       - camera-shop-0-000741#4
-      - camera-shop-0-000812#14
+      - camera-shop-0-000961#5
   - rule: IF customer can_this_camera_do_beauty_retouching THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 4
     probability: 0.4444
@@ -16560,29 +16219,24 @@ rules:
       - camera-shop-0-000155#5
       - camera-shop-0-000162#6
       - camera-shop-0-000379#7
-  - rule: IF customer can_this_camera_do_beauty_retouching, topic opening THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 9
-    probability: 0.1457
+  - rule: IF customer can_this_camera_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
+    support: 11
+    probability: 0.2911
     alternatives:
-      not_really_no-at-canon: 0.1046
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.1011
-    source: compiled
-    evidence:
-      - camera-shop-0-000155#5
-      - camera-shop-0-000162#6
-      - camera-shop-0-000379#7
-  - rule: IF customer can_this_camera_do_beauty_retouching, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1497
-    alternatives:
-      no_it_is_not_equipped_with_glamour_retouch-at-canon: 0.1202
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.2895
+      not_really_no-at-canon: 0.2183
     source: compiled
     evidence:
       - camera-shop-0-000571#9
       - camera-shop-0-000664#9
+      - camera-shop-0-000726#9
   - rule: IF customer can_this_camera_do_beauty_retouching, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
-    support: 9
-    probability: 0.0629
+    support: 10
+    probability: 0.1978
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1945
+      not_really_no-at-sony: 0.1755
+      not-at-sony: 0.1092
     source: compiled
     evidence:
       - camera-shop-0-000379#7
@@ -16600,30 +16254,30 @@ rules:
       - camera-shop-0-000013#20
       - camera-shop-0-000036#7
       - camera-shop-0-000144#10
-  - rule: IF customer can_it_do_beauty_retouching, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1347
-    alternatives:
-      no_it_is_not_equipped_with_glamour_retouch-at-canon: 0.1261
-    source: compiled
-    evidence:
-      - camera-shop-0-001249#14
   - rule: IF customer can_it_do_beauty_retouching, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
-    support: 10
-    probability: 0.0704
+    support: 11
+    probability: 0.162
+    alternatives:
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1492
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1472
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1394
     source: compiled
     evidence:
       - camera-shop-0-000036#7
       - camera-shop-0-000144#10
       - camera-shop-0-000225#8
   - rule: IF customer can_it_do_beauty_retouching, topic sony THEN say not_really_no-at-sony
-    support: 5
-    probability: 0.0575
+    support: 6
+    probability: 0.1889
+    alternatives:
+      no_it_is_not_equipped_with_glamour_retouch-at-sony: 0.1885
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1854
+      not-at-sony: 0.1168
     source: compiled
     evidence:
       - camera-shop-0-000013#20
-      - camera-shop-0-000699#5
       - camera-shop-0-001192#6
+      - camera-shop-0-001222#10
   - rule: IF customer does_this_one_have_retouch_effects THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
     support: 2
     probability: 0.5
@@ -16635,21 +16289,29 @@ rules:
       - camera-shop-0-000519#4
       - camera-shop-0-000650#8
   - rule: IF customer does_this_one_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
-    support: 10
-    probability: 0.0816
+    support: 11
+    probability: 0.1647
+    alternatives:
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1503
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1499
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1398
     source: compiled
     evidence:
       - camera-shop-0-000519#4
       - camera-shop-0-000876#11
       - camera-shop-0-000985#6
   - rule: IF customer does_this_one_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
-    support: 10
-    probability: 0.0688
+    support: 11
+    probability: 0.2034
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1998
+      not_really_no-at-sony: 0.166
+      not-at-sony: 0.1061
     source: compiled
     evidence:
       - camera-shop-0-000929#11
-      - camera-shop-0-000987#9
       - camera-shop-0-001114#9
+      - camera-shop-0-001245#12
   - rule: IF customer can_i_get_this_in_red THEN say it_is_available_in_red-at-nikon
     support: 2
     probability: 0.3333
@@ -16661,25 +16323,29 @@ rules:
       - camera-shop-0-000010#4
       - camera-shop-0-000260#10
       - camera-shop-0-000270#5
-  - rule: IF customer can_i_get_this_in_red, topic opening THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1464
+  - rule: IF customer can_i_get_this_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 4
+    probability: 0.4133
+    alternatives:
+      yeah_this_one_is_available_in_black-at-canon: 0.1753
+      yeah_this_one_is_available_in_black-at-sony: 0.1657
+      it_is_available-at-canon: 0.1457
     source: compiled
     evidence:
       - camera-shop-0-000010#4
       - camera-shop-0-000260#10
       - camera-shop-0-000270#5
-  - rule: IF customer can_i_get_this_in_red, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1789
+  - rule: IF customer can_i_get_this_in_red, topic canon THEN say not_really_no-at-canon
+    support: 4
+    probability: 0.1322
     source: compiled
     evidence:
       - camera-shop-0-000532#10
       - camera-shop-0-000571#7
       - camera-shop-0-000625#8
   - rule: IF customer can_i_get_this_in_red, topic sony THEN say not_really_no-at-sony
-    support: 3
-    probability: 0.0481
+    support: 4
+    probability: 0.1043
     source: compiled
     evidence:
       - camera-shop-0-000010#4
@@ -16694,8 +16360,8 @@ rules:
       - camera-shop-0-000147#7
       - camera-shop-0-000188#18
   - rule: IF customer and_can_is_the_canon_in_red, topic nikon THEN say it_is_available_in_red-at-nikon
-    support: 3
-    probability: 0.0304
+    support: 4
+    probability: 0.0417
     source: compiled
     evidence:
       - camera-shop-0-000147#7
@@ -16711,23 +16377,25 @@ rules:
       - camera-shop-0-000069#4
       - camera-shop-0-000091#4
       - camera-shop-0-000153#4
-  - rule: IF customer can_this_one_do_long_exposure, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 8
-    probability: 0.0553
+  - rule: IF customer can_this_one_do_long_exposure, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
+    support: 10
+    probability: 0.143
+    alternatives:
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1387
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1367
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1324
     source: compiled
     evidence:
       - camera-shop-0-000069#4
-  - rule: IF customer can_this_one_do_long_exposure, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
-    support: 9
-    probability: 0.2798
-    source: compiled
-    evidence:
       - camera-shop-0-000551#7
       - camera-shop-0-000571#6
-      - camera-shop-0-001055#4
   - rule: IF customer can_this_one_do_long_exposure, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
-    support: 9
-    probability: 0.0647
+    support: 10
+    probability: 0.1258
+    alternatives:
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1255
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1189
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1163
     source: compiled
     evidence:
       - camera-shop-0-001289#9
@@ -16745,21 +16413,25 @@ rules:
       - camera-shop-0-000005#9
       - camera-shop-0-000176#11
       - camera-shop-0-000352#3
-  - rule: IF customer um_can_that_one_do_long_exposure, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 10
-    probability: 0.0776
+  - rule: IF customer um_can_that_one_do_long_exposure, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
+    support: 11
+    probability: 0.1728
+    alternatives:
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1681
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.166
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1603
     source: compiled
     evidence:
-      - camera-shop-0-001773#4
-  - rule: IF customer um_can_that_one_do_long_exposure, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
-    support: 10
-    probability: 0.386
-    source: compiled
-    evidence:
+      - camera-shop-0-000812#13
+      - camera-shop-0-001142#6
       - camera-shop-0-001483#6
   - rule: IF customer um_can_that_one_do_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 11
-    probability: 0.0645
+    probability: 0.2138
+    alternatives:
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2063
+      not_really_no-at-nikon: 0.205
+      not-at-nikon: 0.1274
     source: compiled
     evidence:
       - camera-shop-0-000005#9
@@ -16777,28 +16449,29 @@ rules:
       - camera-shop-0-000219#7
       - camera-shop-0-000287#9
   - rule: IF customer what_about_this_canon, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 7
-    probability: 0.1311
+    support: 15
+    probability: 0.1779
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1309
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1309
-      let_me_introduce-at-nikon: 0.1233
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
+      let_me_introduce-at-nikon: 0.1672
     source: compiled
     evidence:
-      - camera-shop-0-000287#9
-      - camera-shop-0-000461#6
-  - rule: IF customer what_about_this_canon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 7
-    probability: 0.115
-    alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1141
-      this_is_the_sony_it_is_a_great-at-sony: 0.1135
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1085
-    source: compiled
-    evidence:
+      - camera-shop-0-000029#2
       - camera-shop-0-000219#7
-      - camera-shop-0-000780#13
-      - camera-shop-0-001379#5
+      - camera-shop-0-000287#9
+  - rule: IF customer what_about_this_canon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
+    support: 16
+    probability: 0.1491
+    alternatives:
+      let_me_introduce_the_sony-at-sony: 0.1479
+      this_is_the_sony_it_is_a_great-at-sony: 0.147
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1407
+    source: compiled
+    evidence:
+      - camera-shop-0-000029#2
+      - camera-shop-0-000219#7
+      - camera-shop-0-000287#9
   - rule: IF customer tell_me_about_the_coolpix THEN say this_is_the_nikon_it_is_a_great-at-nikon
     support: 7
     probability: 0.4667
@@ -16811,12 +16484,13 @@ rules:
       - camera-shop-0-000171#11
       - camera-shop-0-000332#6
       - camera-shop-0-000335#7
-  - rule: IF customer tell_me_about_the_coolpix, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 6
-    probability: 0.1861
+  - rule: IF customer tell_me_about_the_coolpix, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 14
+    probability: 0.1622
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1585
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1545
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1619
+      let_me_introduce_the_canon-at-canon: 0.1617
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-000171#11
@@ -16824,11 +16498,11 @@ rules:
       - camera-shop-0-000335#7
   - rule: IF customer tell_me_about_the_coolpix, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 15
-    probability: 0.1119
+    probability: 0.1493
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.111
-      this_is_the_sony_it_is_a_great-at-sony: 0.1104
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1055
+      let_me_introduce_the_sony-at-sony: 0.1481
+      this_is_the_sony_it_is_a_great-at-sony: 0.1473
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1409
     source: compiled
     evidence:
       - camera-shop-0-000171#11
@@ -16844,38 +16518,27 @@ rules:
       - camera-shop-0-000041#13
       - camera-shop-0-000252#2
       - camera-shop-0-000342#8
-  - rule: IF customer can_you_tell_me_about_the_eos, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 12
-    probability: 0.2355
-    alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1998
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1959
-    source: compiled
-    evidence:
-      - camera-shop-0-000252#2
-      - camera-shop-0-000342#8
-      - camera-shop-0-000414#3
   - rule: IF customer can_you_tell_me_about_the_eos, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 6
-    probability: 0.1315
+    support: 12
+    probability: 0.178
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1313
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1312
-      let_me_introduce-at-nikon: 0.1236
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1777
+      let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
       - camera-shop-0-000041#13
-      - camera-shop-0-000822#13
+      - camera-shop-0-000252#2
+      - camera-shop-0-000342#8
   - rule: IF customer can_you_tell_me_about_the_eos, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 6
-    probability: 0.1151
+    support: 12
+    probability: 0.1492
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1142
-      this_is_the_sony_it_is_a_great-at-sony: 0.1136
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1086
+      let_me_introduce_the_sony-at-sony: 0.148
+      this_is_the_sony_it_is_a_great-at-sony: 0.1472
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
     source: compiled
     evidence:
-      - camera-shop-0-000379#8
       - camera-shop-0-000676#7
   - rule: IF customer what_s_the_nikon_coolpix THEN say let_me_introduce_the_nikon-at-nikon
     support: 6
@@ -16888,12 +16551,13 @@ rules:
       - camera-shop-0-000030#7
       - camera-shop-0-000188#7
       - camera-shop-0-000418#7
-  - rule: IF customer what_s_the_nikon_coolpix, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 6
-    probability: 0.1835
+  - rule: IF customer what_s_the_nikon_coolpix, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 13
+    probability: 0.1622
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1563
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1524
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1618
+      let_me_introduce_the_canon-at-canon: 0.1617
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
     source: compiled
     evidence:
       - camera-shop-0-000030#7
@@ -16901,11 +16565,11 @@ rules:
       - camera-shop-0-000418#7
   - rule: IF customer what_s_the_nikon_coolpix, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 14
-    probability: 0.1128
+    probability: 0.1493
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1119
-      this_is_the_sony_it_is_a_great-at-sony: 0.1113
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1063
+      let_me_introduce_the_sony-at-sony: 0.1481
+      this_is_the_sony_it_is_a_great-at-sony: 0.1473
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1409
     source: compiled
     evidence:
       - camera-shop-0-000030#7
@@ -16922,12 +16586,13 @@ rules:
       - camera-shop-0-000176#2
       - camera-shop-0-000342#4
       - camera-shop-0-000729#4
-  - rule: IF customer what_s_the_sony_alpha, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 5
-    probability: 0.1867
+  - rule: IF customer what_s_the_sony_alpha, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 13
+    probability: 0.162
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1591
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1554
+      let_me_introduce_the_canon-at-canon: 0.1618
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1611
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000176#2
@@ -16935,11 +16600,11 @@ rules:
       - camera-shop-0-000729#4
   - rule: IF customer what_s_the_sony_alpha, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 13
-    probability: 0.129
+    probability: 0.1771
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1287
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1286
-      let_me_introduce-at-nikon: 0.1211
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1768
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1768
+      let_me_introduce-at-nikon: 0.1664
     source: compiled
     evidence:
       - camera-shop-0-000176#2
@@ -16956,22 +16621,22 @@ rules:
       - camera-shop-0-000079#11
       - camera-shop-0-000095#5
       - camera-shop-0-000199#4
-  - rule: IF customer okay_i_think_i_ll_buy_the_coolpix, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 9
-    probability: 0.2704
+  - rule: IF customer okay_i_think_i_ll_buy_the_coolpix, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 15
+    probability: 0.2598
     alternatives:
-      great_i_ll_ring_you_up-at-canon: 0.2688
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2686
-      thank_you_i_ll_get-at-canon: 0.1917
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2582
+      great_i_ll_ring_you_up-at-canon: 0.2578
+      thank_you_i_ll_get-at-canon: 0.1837
     source: compiled
     evidence:
       - camera-shop-0-001895#13
   - rule: IF customer okay_i_think_i_ll_buy_the_coolpix, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
-    support: 14
-    probability: 0.186
+    support: 15
+    probability: 0.3215
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.1842
-      thank_you_i_ll_get_one-at-sony: 0.1825
+      great_i_ll_ring_you_up-at-sony: 0.3184
+      thank_you_i_ll_get_one-at-sony: 0.3152
     source: compiled
     evidence:
       - camera-shop-0-000079#11
@@ -16989,23 +16654,23 @@ rules:
       - camera-shop-0-000198#7
       - camera-shop-0-000262#10
   - rule: IF customer okay_i_think_i_ll_buy_the_eos, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
-    support: 8
-    probability: 0.1794
+    support: 14
+    probability: 0.2612
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.1755
-      thank_you_i_ll_get_one-at-nikon: 0.1746
-      thank_you_i_ll_get-at-nikon: 0.1577
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2552
+      thank_you_i_ll_get_one-at-nikon: 0.254
+      thank_you_i_ll_get-at-nikon: 0.2297
     source: compiled
     evidence:
       - camera-shop-0-000170#10
       - camera-shop-0-000198#7
       - camera-shop-0-000262#10
   - rule: IF customer okay_i_think_i_ll_buy_the_eos, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
-    support: 8
-    probability: 0.2061
+    support: 14
+    probability: 0.3212
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.2045
-      thank_you_i_ll_get_one-at-sony: 0.2023
+      great_i_ll_ring_you_up-at-sony: 0.3185
+      thank_you_i_ll_get_one-at-sony: 0.3151
     source: compiled
     evidence:
       - camera-shop-0-000170#10
@@ -17023,34 +16688,30 @@ rules:
       - camera-shop-0-000339#9
       - camera-shop-0-000342#13
       - camera-shop-0-000626#3
-  - rule: IF customer um_does_this_camera_have_artistic_modes, topic opening THEN say not_really_no-at-canon
-    support: 5
-    probability: 0.1502
-    source: compiled
-    evidence:
-      - camera-shop-0-000626#3
-      - camera-shop-0-000690#10
-  - rule: IF customer um_does_this_camera_have_artistic_modes, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
-    support: 9
-    probability: 0.1899
+  - rule: IF customer um_does_this_camera_have_artistic_modes, topic canon THEN say not_really_no-at-canon
+    support: 6
+    probability: 0.1763
     alternatives:
-      not_really_no-at-canon: 0.1659
+      no_unfortunately_this_one_is_not_full-at-canon: 0.1422
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.1417
     source: compiled
     evidence:
       - camera-shop-0-000342#13
+      - camera-shop-0-000626#3
       - camera-shop-0-000684#6
-      - camera-shop-0-001060#7
   - rule: IF customer um_does_this_camera_have_artistic_modes, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
-    support: 9
-    probability: 0.0488
+    support: 10
+    probability: 0.1016
+    alternatives:
+      no_unfortunately_this_one_is_not_full-at-nikon: 0.1005
     source: compiled
     evidence:
       - camera-shop-0-000339#9
       - camera-shop-0-001061#6
-      - camera-shop-0-001467#5
+      - camera-shop-0-001537#10
   - rule: IF customer um_does_this_camera_have_artistic_modes, topic sony THEN say yeah_this_one_is_full_of_artistic_modes-at-sony
-    support: 8
-    probability: 0.0576
+    support: 9
+    probability: 0.0887
     source: compiled
     evidence:
       - camera-shop-0-000339#9
@@ -17068,11 +16729,12 @@ rules:
       - camera-shop-0-000032#17
       - camera-shop-0-000047#3
       - camera-shop-0-000052#6
-  - rule: IF customer um_is_the_alpha_light, topic else THEN say no_it_is_not_very_light-at-canon
-    support: 7
-    probability: 0.2668
+  - rule: IF customer um_is_the_alpha_light, topic canon THEN say no_it_is_not_very_light-at-canon
+    support: 9
+    probability: 0.2052
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2632
+      no_unfortunately_this_one_is_not_very_light-at-canon: 0.204
+      not_really_no-at-canon: 0.1315
     source: compiled
     evidence:
       - camera-shop-0-000032#17
@@ -17080,10 +16742,15 @@ rules:
       - camera-shop-0-000052#6
   - rule: IF customer um_is_the_alpha_light, topic nikon THEN say it_is_very_light-at-nikon
     support: 10
-    probability: 0.0736
+    probability: 0.1537
+    alternatives:
+      yeah_this_one_is_very_light-at-nikon: 0.1321
+      yes_it_is_very_light_which_makes-at-nikon: 0.1319
+      i_should_mention_it_is_very_light-at-nikon: 0.1181
     source: compiled
     evidence:
       - camera-shop-0-000125#6
+      - camera-shop-0-001437#12
   - rule: IF customer there THEN say welcome_how_can_i_help-at-middle
     support: 6
     probability: 0.4
@@ -17096,17 +16763,6 @@ rules:
       - camera-shop-0-000161#1
       - camera-shop-0-000307#1
       - camera-shop-0-000379#13
-  - rule: IF customer there, topic closing THEN say have_a_nice_day-at-canon
-    support: 2
-    probability: 0.3565
-    alternatives:
-      you_for_coming-at-canon: 0.2921
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1296
-      thank_you_for_coming-at-canon: 0.1073
-    source: compiled
-    evidence:
-      - camera-shop-0-000379#13
-      - camera-shop-0-000737#10
   - rule: IF customer is_this_heavy THEN say yeah_this_one_is_quite_heavy-at-canon
     support: 2
     probability: 1.0
@@ -17116,8 +16772,8 @@ rules:
       - camera-shop-0-000120#4
       - camera-shop-0-000289#3
   - rule: IF customer is_this_heavy, topic nikon THEN say no_unfortunately_this_one_is_not_quite_heavy-at-nikon
-    support: 4
-    probability: 0.0287
+    support: 5
+    probability: 0.0702
     source: compiled
     evidence:
       - camera-shop-0-000103#6
@@ -17131,27 +16787,30 @@ rules:
       - camera-shop-0-000023#5
       - camera-shop-0-000035#7
       - camera-shop-0-000139#2
-  - rule: IF customer and_how_heavy_is_the_canon_eos, topic opening THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1433
+  - rule: IF customer and_how_heavy_is_the_canon_eos, topic nikon THEN say it_is_very_light-at-nikon
+    support: 6
+    probability: 0.1453
+    alternatives:
+      yes_it_is_very_light_which_makes-at-nikon: 0.1302
+      yeah_this_one_is_very_light-at-nikon: 0.1249
+      i_should_mention_it_is_very_light-at-nikon: 0.1203
     source: compiled
     evidence:
       - camera-shop-0-000023#5
       - camera-shop-0-000035#7
       - camera-shop-0-000139#2
-  - rule: IF customer and_how_heavy_is_the_canon_eos, topic nikon THEN say it_is_very_light-at-nikon
-    support: 5
-    probability: 0.0654
-    source: compiled
-    evidence:
-      - camera-shop-0-000798#8
-      - camera-shop-0-001519#11
   - rule: IF customer and_how_heavy_is_the_canon_eos, topic sony THEN say it_is_very_light-at-sony
-    support: 6
-    probability: 0.064
+    support: 7
+    probability: 0.146
+    alternatives:
+      yeah_this_one_is_very_light-at-sony: 0.1259
+      yes_it_is_very_light_which_makes_2-at-sony: 0.1198
+      yes_it_is_very_light_which_makes-at-sony: 0.1196
     source: compiled
     evidence:
-      - camera-shop-0-000824#9
+      - camera-shop-0-000023#5
+      - camera-shop-0-000035#7
+      - camera-shop-0-000139#2
   - rule: IF customer um_how_many_autofocus_points THEN say not_really_no-at-canon
     support: 4
     probability: 0.5714
@@ -17163,21 +16822,26 @@ rules:
       - camera-shop-0-000230#3
       - camera-shop-0-000314#6
   - rule: IF customer um_how_many_autofocus_points, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
-    support: 9
-    probability: 0.0673
+    support: 10
+    probability: 0.1098
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.1049
+      yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1034
     source: compiled
     evidence:
-      - camera-shop-0-000314#6
-      - camera-shop-0-000581#21
       - camera-shop-0-000860#3
+      - camera-shop-0-001359#9
+      - camera-shop-0-001716#5
   - rule: IF customer um_how_many_autofocus_points, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
     support: 9
-    probability: 0.0653
+    probability: 0.1052
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1026
     source: compiled
     evidence:
       - camera-shop-0-000188#8
       - camera-shop-0-000369#6
-      - camera-shop-0-001337#5
+      - camera-shop-0-001537#18
   - rule: IF customer um_how_many_autofocus_points_does_this_one THEN say yeah_this_one_is_equipped_with_many_autofocus-at-nikon
     support: 3
     probability: 0.25
@@ -17190,28 +16854,24 @@ rules:
       - camera-shop-0-000174#4
       - camera-shop-0-000304#22
       - camera-shop-0-000430#6
-  - rule: IF customer um_how_many_autofocus_points_does_this_one, topic opening THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.1373
+  - rule: IF customer um_how_many_autofocus_points_does_this_one, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
+    support: 11
+    probability: 0.3296
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.1198
-    source: compiled
-    evidence:
-      - camera-shop-0-001207#4
-      - camera-shop-0-001330#4
-  - rule: IF customer um_how_many_autofocus_points_does_this_one, topic else THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.1975
-    alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.1093
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3261
+      not_really_no-at-canon: 0.3002
     source: compiled
     evidence:
       - camera-shop-0-000604#12
       - camera-shop-0-000695#9
       - camera-shop-0-000727#3
   - rule: IF customer um_how_many_autofocus_points_does_this_one, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
-    support: 11
-    probability: 0.0871
+    support: 12
+    probability: 0.178
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1739
+      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1654
+      yes_it_is_equipped_with_many_autofocus_points_5-at-sony: 0.152
     source: compiled
     evidence:
       - camera-shop-0-000174#4
@@ -17227,24 +16887,26 @@ rules:
       - camera-shop-0-000086#5
       - camera-shop-0-000411#7
       - camera-shop-0-000419#9
-  - rule: IF customer how_good_is_the_autofocus_on_that_one, topic opening THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
+  - rule: IF customer how_good_is_the_autofocus_on_that_one, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 9
-    probability: 0.1421
+    probability: 0.2275
     alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.117
-    source: compiled
-    evidence:
-      - camera-shop-0-001121#5
-      - camera-shop-0-001209#3
-      - camera-shop-0-001809#3
-  - rule: IF customer how_good_is_the_autofocus_on_that_one, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
-    support: 9
-    probability: 0.1073
-    alternatives:
-      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1054
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.2231
+      not_really_no-at-canon: 0.1321
     source: compiled
     evidence:
       - camera-shop-0-000086#5
+      - camera-shop-0-001121#5
+      - camera-shop-0-001209#3
+  - rule: IF customer how_good_is_the_autofocus_on_that_one, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
+    support: 9
+    probability: 0.1785
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1754
+      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1645
+      yes_it_is_equipped_with_many_autofocus_points_5-at-sony: 0.1552
+    source: compiled
+    evidence:
       - camera-shop-0-001278#11
       - camera-shop-0-001521#10
   - rule: IF customer and_how_good_is_the_autofocus_2 THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
@@ -17258,32 +16920,36 @@ rules:
       - camera-shop-0-000127#14
       - camera-shop-0-000229#4
       - camera-shop-0-000317#10
-  - rule: IF customer and_how_good_is_the_autofocus_2, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer and_how_good_is_the_autofocus_2, topic canon THEN say not_really_no-at-canon
     support: 5
-    probability: 0.1435
-    source: compiled
-    evidence:
-      - camera-shop-0-001018#6
-      - camera-shop-0-001791#3
-  - rule: IF customer and_how_good_is_the_autofocus_2, topic else THEN say not_really_no-at-canon
-    support: 5
-    probability: 0.2103
+    probability: 0.2222
+    alternatives:
+      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1953
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.1908
     source: compiled
     evidence:
       - camera-shop-0-000127#14
       - camera-shop-0-000229#4
-      - camera-shop-0-000489#9
+      - camera-shop-0-000317#10
   - rule: IF customer and_how_good_is_the_autofocus_2, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
     support: 9
-    probability: 0.0743
+    probability: 0.1402
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.1336
+      yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1319
+      yes_it_is_equipped_with_many_autofocus_points_2-at-nikon: 0.1204
     source: compiled
     evidence:
-      - camera-shop-0-000317#10
-      - camera-shop-0-000517#3
       - camera-shop-0-001187#5
+      - camera-shop-0-001648#6
+      - camera-shop-0-001841#7
   - rule: IF customer and_how_good_is_the_autofocus_2, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
     support: 9
-    probability: 0.0747
+    probability: 0.1331
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1302
+      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1224
+      yes_it_is_equipped_with_many_autofocus_points_5-at-sony: 0.1152
     source: compiled
     evidence:
       - camera-shop-0-000692#12
@@ -17301,32 +16967,29 @@ rules:
       - camera-shop-0-000089#5
       - camera-shop-0-000129#6
       - camera-shop-0-000149#5
-  - rule: IF customer how_much_is_that_camera, topic opening THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.1323
-    source: compiled
-    evidence:
-      - camera-shop-0-000089#5
-      - camera-shop-0-000129#6
-      - camera-shop-0-000149#5
-  - rule: IF customer how_much_is_that_camera, topic else THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
-    support: 8
-    probability: 0.1984
+  - rule: IF customer how_much_is_that_camera, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
+    support: 10
+    probability: 0.2084
     alternatives:
-      not_really_no-at-canon: 0.1024
+      no_it_is_not_quite_cheap-at-canon: 0.2052
+      not_really_no-at-canon: 0.1951
     source: compiled
     evidence:
       - camera-shop-0-000129#6
+      - camera-shop-0-000149#5
       - camera-shop-0-000351#3
-      - camera-shop-0-000504#11
   - rule: IF customer how_much_is_that_camera, topic sony THEN say it_is_quite_cheap-at-sony
-    support: 9
-    probability: 0.0799
+    support: 10
+    probability: 0.1866
+    alternatives:
+      it_is_quite_cheap_which_is_perfect-at-sony: 0.1726
+      yeah_this_one_is_quite_cheap-at-sony: 0.171
+      yes_it_is_quite_cheap_which_makes-at-sony: 0.1441
     source: compiled
     evidence:
-      - camera-shop-0-000149#5
       - camera-shop-0-000950#4
       - camera-shop-0-001150#4
+      - camera-shop-0-001528#4
   - rule: IF customer is_this_camera_easy_to_just_point THEN say yeah_this_one_is_a_point_and_shoot-at-nikon
     support: 4
     probability: 0.5
@@ -17338,27 +17001,24 @@ rules:
       - camera-shop-0-000217#4
       - camera-shop-0-000246#5
       - camera-shop-0-000314#12
-  - rule: IF customer is_this_camera_easy_to_just_point, topic opening THEN say no_unfortunately_this_one_is_not_a_point-at-canon
-    support: 10
-    probability: 0.1107
+  - rule: IF customer is_this_camera_easy_to_just_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
+    support: 11
+    probability: 0.2279
     alternatives:
-      not_really_no-at-canon: 0.1072
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2276
+      not_really_no-at-canon: 0.2074
+      no_it_is_not_a_models-at-canon: 0.1311
     source: compiled
     evidence:
-      - camera-shop-0-001682#5
-  - rule: IF customer is_this_camera_easy_to_just_point, topic else THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.1973
-    alternatives:
-      no_unfortunately_this_one_is_not_a_point-at-canon: 0.1039
-    source: compiled
-    evidence:
+      - camera-shop-0-000394#10
       - camera-shop-0-000577#8
       - camera-shop-0-000662#4
-      - camera-shop-0-001512#7
   - rule: IF customer is_this_camera_easy_to_just_point, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
-    support: 10
-    probability: 0.0634
+    support: 11
+    probability: 0.1902
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-sony: 0.1886
+      not_really_no-at-sony: 0.1754
     source: compiled
     evidence:
       - camera-shop-0-000246#5
@@ -17374,22 +17034,41 @@ rules:
       - camera-shop-0-000022#10
       - camera-shop-0-000054#7
       - camera-shop-0-000113#25
+  - rule: IF customer and_is_it_easy_to_just_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
+    support: 11
+    probability: 0.2002
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-canon: 0.1998
+      not_really_no-at-canon: 0.1879
+      no_it_is_not_a_models-at-canon: 0.1173
+    source: compiled
+    evidence:
+      - camera-shop-0-000127#6
+      - camera-shop-0-000359#12
+      - camera-shop-0-000519#10
   - rule: IF customer and_is_it_easy_to_just_point, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
-    support: 10
-    probability: 0.0724
+    support: 11
+    probability: 0.1176
+    alternatives:
+      yeah_this_one_is_a_point_and_shoot-at-nikon: 0.1168
+      it_is_a_point_and_shoot_camera_which-at-nikon: 0.1113
+      yes_it_is_a_point_and_shoot_camera_2-at-nikon: 0.1091
     source: compiled
     evidence:
       - camera-shop-0-000054#7
       - camera-shop-0-000113#25
       - camera-shop-0-000142#6
   - rule: IF customer and_is_it_easy_to_just_point, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
-    support: 10
-    probability: 0.0716
+    support: 11
+    probability: 0.2012
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-sony: 0.1998
+      not_really_no-at-sony: 0.164
     source: compiled
     evidence:
       - camera-shop-0-000022#10
-      - camera-shop-0-000894#7
-      - camera-shop-0-001022#9
+      - camera-shop-0-001258#3
+      - camera-shop-0-001281#9
   - rule: IF customer um_is_this_canon_a_point_and_shoot THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 4
     probability: 0.4444
@@ -17401,24 +17080,25 @@ rules:
       - camera-shop-0-000098#4
       - camera-shop-0-000372#3
       - camera-shop-0-000466#9
-  - rule: IF customer um_is_this_canon_a_point_and_shoot, topic else THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.2163
-    alternatives:
-      no_unfortunately_this_one_is_not_a_point-at-canon: 0.1126
-    source: compiled
-    evidence:
-      - camera-shop-0-000466#9
-      - camera-shop-0-001577#15
   - rule: IF customer um_is_this_canon_a_point_and_shoot, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
-    support: 8
-    probability: 0.0747
+    support: 9
+    probability: 0.1181
+    alternatives:
+      yeah_this_one_is_a_point_and_shoot-at-nikon: 0.117
+      it_is_a_point_and_shoot_camera_which-at-nikon: 0.1117
+      yes_it_is_a_point_and_shoot_camera_2-at-nikon: 0.1093
     source: compiled
     evidence:
-      - camera-shop-0-000526#5
+      - camera-shop-0-000098#4
+      - camera-shop-0-000372#3
+      - camera-shop-0-000466#9
   - rule: IF customer um_is_this_canon_a_point_and_shoot, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
-    support: 8
-    probability: 0.0748
+    support: 9
+    probability: 0.2047
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-sony: 0.2031
+      not_really_no-at-sony: 0.1605
+      know_really_no-at-sony: 0.1001
     source: compiled
     evidence:
       - camera-shop-0-000098#4
@@ -17436,7 +17116,10 @@ rules:
       - camera-shop-0-000141#5
   - rule: IF customer and_is_this_a_proper_dslr_camera, topic nikon THEN say not_really_no-at-nikon
     support: 4
-    probability: 0.0479
+    probability: 0.1488
+    alternatives:
+      no_unfortunately_this_one_is_not_a_dslr-at-nikon: 0.1031
+      no_it_is_not_a_dslr-at-nikon: 0.1006
     source: compiled
     evidence:
       - camera-shop-0-000113#19
@@ -17444,7 +17127,10 @@ rules:
       - camera-shop-0-000183#6
   - rule: IF customer and_is_this_a_proper_dslr_camera, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0462
+    probability: 0.1375
+    alternatives:
+      no_unfortunately_this_one_is_not_a_dslr-at-sony: 0.1292
+      no_it_is_not_a_dslr-at-sony: 0.125
     source: compiled
     evidence:
       - camera-shop-0-000023#13
@@ -17461,27 +17147,25 @@ rules:
       - camera-shop-0-000051#5
       - camera-shop-0-000305#15
       - camera-shop-0-000413#4
-  - rule: IF customer and_does_this_camera_have_high_iso, topic opening THEN say yes_it_is_great_at_high_iso_which_4-at-canon
-    support: 10
-    probability: 0.1136
+  - rule: IF customer and_does_this_camera_have_high_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
+    support: 12
+    probability: 0.1544
     alternatives:
-      yes_it_is_great_at_high_iso_which-at-canon: 0.1126
-    source: compiled
-    evidence:
-      - camera-shop-0-000668#3
-      - camera-shop-0-000926#6
-      - camera-shop-0-001618#6
-  - rule: IF customer and_does_this_camera_have_high_iso, topic else THEN say yes_it_is_great_at_high_iso-at-canon
-    support: 11
-    probability: 0.3484
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1464
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1331
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1311
     source: compiled
     evidence:
       - camera-shop-0-000051#5
-      - camera-shop-0-001203#11
-      - camera-shop-0-001235#13
+      - camera-shop-0-000668#3
+      - camera-shop-0-000926#6
   - rule: IF customer and_does_this_camera_have_high_iso, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
     support: 12
-    probability: 0.0704
+    probability: 0.2628
+    alternatives:
+      no_it_is_not_great_at_high_iso-at-sony: 0.2614
+      not_really_no-at-sony: 0.2128
+      not-at-sony: 0.1759
     source: compiled
     evidence:
       - camera-shop-0-000413#4
@@ -17499,25 +17183,20 @@ rules:
       - camera-shop-0-000087#3
       - camera-shop-0-000394#14
       - camera-shop-0-000507#8
-  - rule: IF customer are_there_art_filters_on_that_camera, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer are_there_art_filters_on_that_camera, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.1395
-    source: compiled
-    evidence:
-      - camera-shop-0-000509#3
-  - rule: IF customer are_there_art_filters_on_that_camera, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
-    support: 7
-    probability: 0.1843
+    probability: 0.1734
     alternatives:
-      not_really_no-at-canon: 0.1509
+      no_unfortunately_this_one_is_not_full-at-canon: 0.1372
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.1348
     source: compiled
     evidence:
       - camera-shop-0-000394#14
+      - camera-shop-0-000509#3
       - camera-shop-0-001272#16
-      - camera-shop-0-001992#13
   - rule: IF customer are_there_art_filters_on_that_camera, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 8
-    probability: 0.0457
+    probability: 0.091
     source: compiled
     evidence:
       - camera-shop-0-000805#10
@@ -17535,24 +17214,22 @@ rules:
       - camera-shop-0-000140#6
       - camera-shop-0-000190#12
       - camera-shop-0-000392#4
-  - rule: IF customer does_this_camera_have_a_full_frame_sensor, topic opening THEN say yeah_this_one_is_a_full_frame_camera-at-canon
-    support: 9
-    probability: 0.0568
-    source: compiled
-    evidence:
-      - camera-shop-0-000392#4
-      - camera-shop-0-000573#8
-      - camera-shop-0-000622#4
   - rule: IF customer does_this_camera_have_a_full_frame_sensor, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 9
-    probability: 0.0592
+    probability: 0.2155
+    alternatives:
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.2145
+      not_really_no-at-nikon: 0.1907
     source: compiled
     evidence:
       - camera-shop-0-001363#7
       - camera-shop-0-001517#7
   - rule: IF customer does_this_camera_have_a_full_frame_sensor, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
     support: 9
-    probability: 0.0632
+    probability: 0.1913
+    alternatives:
+      no_it_is_not_a_full_frame_camera-at-sony: 0.1902
+      not_really_no-at-sony: 0.1413
     source: compiled
     evidence:
       - camera-shop-0-000190#12
@@ -17570,20 +17247,13 @@ rules:
       - camera-shop-0-000167#3
       - camera-shop-0-000170#5
       - camera-shop-0-000184#4
-  - rule: IF customer um_does_this_one_have_full_manual_control, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 10
-    probability: 0.2073
-    alternatives:
-      this_camera_is_fully_manual_if_you_want-at-canon: 0.1323
-      it_is_fully_manual_if_you_want-at-canon: 0.1295
-    source: compiled
-    evidence:
-      - camera-shop-0-000278#21
-      - camera-shop-0-000688#8
-      - camera-shop-0-001312#8
   - rule: IF customer um_does_this_one_have_full_manual_control, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
     support: 11
-    probability: 0.0815
+    probability: 0.2456
+    alternatives:
+      no_it_is_not_fully_manual-at-nikon: 0.2455
+      not_really_no-at-nikon: 0.182
+      not_no-at-nikon: 0.1478
     source: compiled
     evidence:
       - camera-shop-0-000170#5
@@ -17591,10 +17261,11 @@ rules:
       - camera-shop-0-000331#7
   - rule: IF customer um_does_this_one_have_full_manual_control, topic sony THEN say it_is_fully_manual_if_you_want-at-sony
     support: 10
-    probability: 0.1022
+    probability: 0.1702
     alternatives:
-      yes_it_is_fully_manual_if_you_want-at-sony: 0.1012
-      yeah_this_one_is_fully_manual-at-sony: 0.1001
+      yes_it_is_fully_manual_if_you_want-at-sony: 0.1686
+      yeah_this_one_is_fully_manual-at-sony: 0.1669
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1509
     source: compiled
     evidence:
       - camera-shop-0-000923#9
@@ -17609,29 +17280,29 @@ rules:
       - camera-shop-0-000157#13
       - camera-shop-0-000402#9
       - camera-shop-0-000460#3
-  - rule: IF customer maybe_i_ll_come_back, topic else THEN say of_course-at-canon
+  - rule: IF customer maybe_i_ll_come_back, topic canon THEN say of_course-at-canon
     support: 9
-    probability: 0.2309
+    probability: 0.1429
     alternatives:
-      sure_take_your_time-at-canon: 0.2051
-      no_problem_come_back_any_time-at-canon: 0.17
-      i_should_mention_it_is_quite_heavy-at-canon: 0.1356
+      sure_take_your_time-at-canon: 0.1415
+      no_problem_come_back_any_time-at-canon: 0.1399
+      no_problem_welcome_back_any_time-at-canon: 0.1061
     source: compiled
     evidence:
       - camera-shop-0-000601#16
-      - camera-shop-0-001903#10
+      - camera-shop-0-000909#16
+      - camera-shop-0-001072#11
   - rule: IF customer maybe_i_ll_come_back, topic sony THEN say of_course-at-sony
     support: 9
-    probability: 0.1322
+    probability: 0.1601
     alternatives:
-      no_problem_come_back_any_time-at-sony: 0.1321
-      sure_take_your_time-at-sony: 0.1311
-      no_come_back_any_time-at-sony: 0.1095
+      no_problem_come_back_any_time-at-sony: 0.16
+      sure_take_your_time-at-sony: 0.1588
+      no_come_back_any_time-at-sony: 0.1327
     source: compiled
     evidence:
       - camera-shop-0-000920#13
-      - camera-shop-0-001141#6
-      - camera-shop-0-001328#6
+      - camera-shop-0-001439#8
   - rule: IF customer does_this_come_in_different_colors THEN say it_is_available_in_lots_of_colors-at-nikon
     support: 4
     probability: 0.3636
@@ -17644,28 +17315,24 @@ rules:
       - camera-shop-0-000129#4
       - camera-shop-0-000172#8
       - camera-shop-0-000183#7
-  - rule: IF customer does_this_come_in_different_colors, topic opening THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1387
+  - rule: IF customer does_this_come_in_different_colors, topic canon THEN say no_it_is_not_available_in_lots-at-canon
+    support: 12
+    probability: 0.1858
     alternatives:
-      no_unfortunately_this_one_is_not_available-at-canon: 0.1117
+      no_unfortunately_this_one_is_not_available-at-canon: 0.1831
+      not_really_no-at-canon: 0.1623
     source: compiled
     evidence:
       - camera-shop-0-000129#4
-  - rule: IF customer does_this_come_in_different_colors, topic else THEN say no_it_is_not_available_in_lots-at-canon
-    support: 11
-    probability: 0.2697
-    alternatives:
-      not_really_no-at-canon: 0.1393
-      no_unfortunately_this_one_is_not_available-at-canon: 0.1293
-    source: compiled
-    evidence:
       - camera-shop-0-000511#5
       - camera-shop-0-000664#7
-      - camera-shop-0-001071#10
   - rule: IF customer does_this_come_in_different_colors, topic sony THEN say no_unfortunately_this_one_is_not_available-at-sony
-    support: 11
-    probability: 0.0658
+    support: 12
+    probability: 0.2444
+    alternatives:
+      no_it_is_not_available_in_lots-at-sony: 0.2361
+      not_really_no-at-sony: 0.2119
+      no_unfortunately_this_one_is_not_available_6-at-sony: 0.107
     source: compiled
     evidence:
       - camera-shop-0-000172#8
@@ -17682,27 +17349,25 @@ rules:
       - camera-shop-0-000011#11
       - camera-shop-0-000074#8
       - camera-shop-0-000279#10
-  - rule: IF customer can_i_take_long_exposure_shots, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 8
-    probability: 0.0861
-    source: compiled
-    evidence:
-      - camera-shop-0-000011#11
-      - camera-shop-0-000074#8
-      - camera-shop-0-000279#10
-  - rule: IF customer can_i_take_long_exposure_shots, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
-    support: 9
-    probability: 0.4255
+  - rule: IF customer can_i_take_long_exposure_shots, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
+    support: 10
+    probability: 0.178
+    alternatives:
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1732
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1717
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1652
     source: compiled
     evidence:
       - camera-shop-0-000074#8
       - camera-shop-0-000811#10
-      - camera-shop-0-001378#8
+      - camera-shop-0-001272#14
   - rule: IF customer can_i_take_long_exposure_shots, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
-    support: 9
-    probability: 0.1048
+    support: 10
+    probability: 0.1554
     alternatives:
-      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1046
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1552
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1465
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1436
     source: compiled
     evidence:
       - camera-shop-0-000011#11
@@ -17722,14 +17387,22 @@ rules:
       - camera-shop-0-000128#3
   - rule: IF customer can_this_camera_do_bulb_exposures, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0423
+    probability: 0.2323
+    alternatives:
+      no_it_is_not_equipped_with_a_bulb-at-nikon: 0.2124
+      no_unfortunately_this_one_is_not_equipped_2-at-nikon: 0.1992
+      not-at-nikon: 0.1486
     source: compiled
     evidence:
       - camera-shop-0-000095#4
       - camera-shop-0-001796#11
   - rule: IF customer can_this_camera_do_bulb_exposures, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0501
+    probability: 0.3131
+    alternatives:
+      no_it_is_not_equipped_with_a_bulb-at-sony: 0.2657
+      no_unfortunately_this_one_is_not_equipped_2-at-sony: 0.2521
+      not-at-sony: 0.1631
     source: compiled
     evidence:
       - camera-shop-0-000063#31
@@ -17746,24 +17419,25 @@ rules:
       - camera-shop-0-000060#25
       - camera-shop-0-000193#18
       - camera-shop-0-000208#2
-  - rule: IF customer what_about_the_sony_alpha, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 5
-    probability: 0.1779
+  - rule: IF customer what_about_the_sony_alpha, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 11
+    probability: 0.1589
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1516
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1479
+      let_me_introduce_the_canon-at-canon: 0.1584
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1581
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1438
     source: compiled
     evidence:
       - camera-shop-0-000060#25
       - camera-shop-0-000193#18
       - camera-shop-0-000208#2
   - rule: IF customer what_about_the_sony_alpha, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 12
-    probability: 0.1256
+    support: 11
+    probability: 0.1779
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1254
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1253
-      let_me_introduce-at-nikon: 0.1179
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1775
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1775
+      let_me_introduce-at-nikon: 0.1671
     source: compiled
     evidence:
       - camera-shop-0-000060#25
@@ -17780,24 +17454,25 @@ rules:
       - camera-shop-0-000087#2
       - camera-shop-0-000241#4
       - camera-shop-0-000431#2
-  - rule: IF customer can_you_tell_me_about_this_sony, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 5
-    probability: 0.1914
+  - rule: IF customer can_you_tell_me_about_this_sony, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 12
+    probability: 0.1622
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1631
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1591
+      let_me_introduce_the_canon-at-canon: 0.1617
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1615
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-000087#2
       - camera-shop-0-000241#4
       - camera-shop-0-000431#2
   - rule: IF customer can_you_tell_me_about_this_sony, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 13
-    probability: 0.1318
+    support: 12
+    probability: 0.178
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1315
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1315
-      let_me_introduce-at-nikon: 0.1238
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
       - camera-shop-0-000087#2
@@ -17815,23 +17490,23 @@ rules:
       - camera-shop-0-000073#6
       - camera-shop-0-000169#15
   - rule: IF customer i_want_to_buy_this_canon, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
-    support: 7
-    probability: 0.1793
+    support: 12
+    probability: 0.2534
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.1754
-      thank_you_i_ll_get_one-at-nikon: 0.1745
-      thank_you_i_ll_get-at-nikon: 0.1577
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2477
+      thank_you_i_ll_get_one-at-nikon: 0.2464
+      thank_you_i_ll_get-at-nikon: 0.2229
     source: compiled
     evidence:
       - camera-shop-0-000062#19
       - camera-shop-0-000073#6
       - camera-shop-0-000169#15
   - rule: IF customer i_want_to_buy_this_canon, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
-    support: 7
-    probability: 0.2065
+    support: 12
+    probability: 0.3214
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.2048
-      thank_you_i_ll_get_one-at-sony: 0.2026
+      great_i_ll_ring_you_up-at-sony: 0.3187
+      thank_you_i_ll_get_one-at-sony: 0.3151
     source: compiled
     evidence:
       - camera-shop-0-000062#19
@@ -17849,36 +17524,25 @@ rules:
       - camera-shop-0-000241#11
       - camera-shop-0-000471#15
       - camera-shop-0-000524#5
-  - rule: IF customer think_it_over, topic opening THEN say of_course-at-canon
+  - rule: IF customer think_it_over, topic canon THEN say of_course-at-canon
     support: 13
-    probability: 0.2308
+    probability: 0.1888
     alternatives:
-      sure_take_your_time-at-canon: 0.1435
-      no_problem_come_back_any_time-at-canon: 0.101
+      sure_take_your_time-at-canon: 0.1866
+      no_problem_come_back_any_time-at-canon: 0.185
+      no_problem_welcome_back_any_time-at-canon: 0.1397
     source: compiled
     evidence:
       - camera-shop-0-000241#11
       - camera-shop-0-000471#15
-      - camera-shop-0-000524#5
-  - rule: IF customer think_it_over, topic else THEN say of_course-at-canon
-    support: 13
-    probability: 0.2533
-    alternatives:
-      sure_take_your_time-at-canon: 0.2222
-      no_problem_come_back_any_time-at-canon: 0.1893
-      i_should_mention_it_is_quite_heavy-at-canon: 0.1307
-    source: compiled
-    evidence:
-      - camera-shop-0-000471#15
       - camera-shop-0-001630#8
-      - camera-shop-0-001922#7
   - rule: IF customer think_it_over, topic sony THEN say of_course-at-sony
     support: 13
-    probability: 0.1659
+    probability: 0.2065
     alternatives:
-      no_problem_come_back_any_time-at-sony: 0.1658
-      sure_take_your_time-at-sony: 0.1645
-      no_come_back_any_time-at-sony: 0.1375
+      no_problem_come_back_any_time-at-sony: 0.2064
+      sure_take_your_time-at-sony: 0.2047
+      no_come_back_any_time-at-sony: 0.1712
     source: compiled
     evidence:
       - camera-shop-0-000641#4
@@ -17895,24 +17559,26 @@ rules:
       - camera-shop-0-000025#4
       - camera-shop-0-000049#6
       - camera-shop-0-000484#6
-  - rule: IF customer okay_for_the_information, topic closing THEN say have_a_nice_day-at-canon
+  - rule: IF customer okay_for_the_information, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 9
-    probability: 0.3399
-    alternatives:
-      you_for_coming-at-canon: 0.2782
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1272
-      thank_you_for_coming-at-canon: 0.1053
+    probability: 0.0925
     source: compiled
     evidence:
+      - camera-shop-0-000025#4
+      - camera-shop-0-000539#7
       - camera-shop-0-001262#6
   - rule: IF customer okay_for_the_information, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 9
-    probability: 0.1
+    probability: 0.1149
+    alternatives:
+      have_a_nice_day-at-sony: 0.1141
+      thank_you_for_coming-at-sony: 0.1135
+      thanks_for_stopping-at-sony: 0.112
     source: compiled
     evidence:
       - camera-shop-0-000484#6
-      - camera-shop-0-000539#7
       - camera-shop-0-000651#12
+      - camera-shop-0-001822#8
   - rule: IF customer you_very_much THEN say thank_you_for_coming-at-nikon
     support: 3
     probability: 0.6
@@ -17923,35 +17589,19 @@ rules:
       - camera-shop-0-000004#5
       - camera-shop-0-000150#5
       - camera-shop-0-000456#9
-  - rule: IF customer you_very_much, topic else THEN say thanks_for_stopping-at-canon
-    support: 9
-    probability: 0.1189
-    alternatives:
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1154
-      anything_else_i_can_help-at-canon: 0.1044
-      is_there_anything_else-at-canon: 0.1
+  - rule: IF customer you_very_much, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+    support: 10
+    probability: 0.0984
     source: compiled
     evidence:
       - camera-shop-0-000487#21
-  - rule: IF customer you_very_much, topic closing THEN say have_a_nice_day-at-canon
-    support: 10
-    probability: 0.3542
-    alternatives:
-      you_for_coming-at-canon: 0.2904
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1303
-      thank_you_for_coming-at-canon: 0.1096
-    source: compiled
-    evidence:
-      - camera-shop-0-000004#5
-      - camera-shop-0-000150#5
-      - camera-shop-0-000456#9
   - rule: IF customer you_very_much, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 9
-    probability: 0.1136
+    probability: 0.1253
     alternatives:
-      have_a_nice_day-at-sony: 0.1128
-      thank_you_for_coming-at-sony: 0.1124
-      thanks_for_stopping-at-sony: 0.1106
+      have_a_nice_day-at-sony: 0.1245
+      thank_you_for_coming-at-sony: 0.1241
+      thanks_for_stopping-at-sony: 0.1221
     source: compiled
     evidence:
       - camera-shop-0-000456#9
@@ -17966,25 +17616,15 @@ rules:
       - camera-shop-0-000012#21
       - camera-shop-0-000077#3
       - camera-shop-0-000335#4
-  - rule: IF customer does_this_camera_weigh_a_lot, topic else THEN say yeah_this_one_is_quite_heavy-at-canon
-    support: 9
-    probability: 0.2114
-    source: compiled
-    evidence:
-      - camera-shop-0-000695#5
-      - camera-shop-0-001273#7
-      - camera-shop-0-001307#4
   - rule: IF customer does_this_camera_weigh_a_lot, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0398
+    probability: 0.1167
     source: compiled
     evidence:
-      - camera-shop-0-000012#21
-      - camera-shop-0-000621#10
       - camera-shop-0-001036#5
   - rule: IF customer does_this_camera_weigh_a_lot, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0436
+    probability: 0.1175
     source: compiled
     evidence:
       - camera-shop-0-000335#4
@@ -18002,9 +17642,20 @@ rules:
       - camera-shop-0-000146#3
       - camera-shop-0-000253#4
       - camera-shop-0-000305#11
+  - rule: IF customer is_there_a_white_version_of_the_coolpix, topic canon THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.1373
+    alternatives:
+      no_unfortunately_this_one_is_not_available_2-at-canon: 0.112
+      no_it_is_not_available_in_white-at-canon: 0.1112
+    source: compiled
+    evidence:
+      - camera-shop-0-000146#3
+      - camera-shop-0-000253#4
+      - camera-shop-0-000305#11
   - rule: IF customer is_there_a_white_version_of_the_coolpix, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0393
+    probability: 0.0951
     source: compiled
     evidence:
       - camera-shop-0-000305#11
@@ -18012,7 +17663,10 @@ rules:
       - camera-shop-0-000387#3
   - rule: IF customer is_there_a_white_version_of_the_coolpix, topic sony THEN say it_is_available_in_white-at-sony
     support: 8
-    probability: 0.0534
+    probability: 0.1488
+    alternatives:
+      yeah_this_one_is_available_in_white-at-sony: 0.1444
+      not_really_no-at-sony: 0.1034
     source: compiled
     evidence:
       - camera-shop-0-000146#3
@@ -18029,17 +17683,32 @@ rules:
       - camera-shop-0-000099#6
       - camera-shop-0-000189#3
       - camera-shop-0-000292#10
-  - rule: IF customer i_ll_pink_it_over, topic opening THEN say welcome_how_can_i_help-at-middle
+  - rule: IF customer i_ll_pink_it_over, topic opening THEN say hi_are_you_looking_for_anything_in_particular-at-middle
     support: 3
-    probability: 0.0529
+    probability: 0.0541
+    source: compiled
+    evidence:
+      - camera-shop-0-000508#1
+      - camera-shop-0-000996#1
+      - camera-shop-0-001036#1
+  - rule: IF customer i_ll_pink_it_over, topic canon THEN say of_course-at-canon
+    support: 5
+    probability: 0.1265
+    alternatives:
+      sure_take_your_time-at-canon: 0.1248
+      no_problem_come_back_any_time-at-canon: 0.1235
     source: compiled
     evidence:
       - camera-shop-0-000504#8
-      - camera-shop-0-000508#1
-      - camera-shop-0-000996#1
+      - camera-shop-0-000532#13
+      - camera-shop-0-001660#13
   - rule: IF customer i_ll_pink_it_over, topic sony THEN say of_course-at-sony
     support: 5
-    probability: 0.0944
+    probability: 0.1301
+    alternatives:
+      no_problem_come_back_any_time-at-sony: 0.1299
+      sure_take_your_time-at-sony: 0.1289
+      no_come_back_any_time-at-sony: 0.1077
     source: compiled
     evidence:
       - camera-shop-0-000189#3
@@ -18054,14 +17723,22 @@ rules:
       - camera-shop-0-000403#4
   - rule: IF customer and_how_heavy, topic nikon THEN say it_is_very_light-at-nikon
     support: 6
-    probability: 0.0952
+    probability: 0.1793
+    alternatives:
+      yes_it_is_very_light_which_makes-at-nikon: 0.1591
+      yeah_this_one_is_very_light-at-nikon: 0.1532
+      i_should_mention_it_is_very_light-at-nikon: 0.1446
     source: compiled
     evidence:
       - camera-shop-0-000797#23
       - camera-shop-0-001989#13
   - rule: IF customer and_how_heavy, topic sony THEN say it_is_very_light-at-sony
     support: 7
-    probability: 0.0955
+    probability: 0.1979
+    alternatives:
+      yeah_this_one_is_very_light-at-sony: 0.1704
+      yes_it_is_very_light_which_makes-at-sony: 0.1609
+      yes_it_is_very_light_which_makes_2-at-sony: 0.1568
     source: compiled
     evidence:
       - camera-shop-0-000312#6
@@ -18078,33 +17755,29 @@ rules:
       - camera-shop-0-000145#5
       - camera-shop-0-000171#12
       - camera-shop-0-000223#5
-  - rule: IF customer how_many_autofocus_points_2, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1691
-    alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.1107
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1054
-    source: compiled
-    evidence:
-      - camera-shop-0-000145#5
-      - camera-shop-0-000510#20
-      - camera-shop-0-001635#10
   - rule: IF customer how_many_autofocus_points_2, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
     support: 10
-    probability: 0.0883
+    probability: 0.1458
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.139
+      yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1371
+      yes_it_is_equipped_with_many_autofocus_points_2-at-nikon: 0.1251
     source: compiled
     evidence:
       - camera-shop-0-000171#12
       - camera-shop-0-000882#7
-      - camera-shop-0-001101#7
+      - camera-shop-0-001468#9
   - rule: IF customer how_many_autofocus_points_2, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
     support: 10
-    probability: 0.0932
+    probability: 0.1629
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1596
+      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.15
+      yes_it_is_equipped_with_many_autofocus_points_5-at-sony: 0.141
     source: compiled
     evidence:
       - camera-shop-0-000223#5
-      - camera-shop-0-000250#8
-      - camera-shop-0-000305#9
+      - camera-shop-0-001153#11
   - rule: IF customer is_this_one_pricey THEN say not_really_no-at-nikon
     support: 4
     probability: 0.5
@@ -18116,22 +17789,17 @@ rules:
       - camera-shop-0-000304#12
       - camera-shop-0-000480#4
       - camera-shop-0-000604#11
-  - rule: IF customer is_this_one_pricey, topic opening THEN say it_is_on_the_expensive_side-at-canon
-    support: 4
-    probability: 0.0728
-    source: compiled
-    evidence:
-      - camera-shop-0-000719#4
-  - rule: IF customer is_this_one_pricey, topic else THEN say yeah_this_one_is_on_the_expensive_side-at-canon
+  - rule: IF customer is_this_one_pricey, topic canon THEN say it_is_on_the_expensive_side-at-canon
     support: 5
-    probability: 0.1801
+    probability: 0.0721
     source: compiled
     evidence:
       - camera-shop-0-000604#11
+      - camera-shop-0-000719#4
       - camera-shop-0-000740#8
   - rule: IF customer is_this_one_pricey, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0414
+    probability: 0.0677
     source: compiled
     evidence:
       - camera-shop-0-001371#8
@@ -18147,31 +17815,30 @@ rules:
       - camera-shop-0-000104#6
       - camera-shop-0-000108#14
       - camera-shop-0-000302#8
-  - rule: IF customer is_that_camera_easy_to_just_point, topic opening THEN say not_really_no-at-canon
-    support: 5
-    probability: 0.1301
+  - rule: IF customer is_that_camera_easy_to_just_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
+    support: 10
+    probability: 0.1847
     alternatives:
-      no_unfortunately_this_one_is_not_a_point-at-canon: 0.1112
+      no_it_is_not_a_point_and_shoot-at-canon: 0.1844
+      not_really_no-at-canon: 0.1819
+      no_it_is_not_a_models-at-canon: 0.1101
     source: compiled
     evidence:
-      - camera-shop-0-000104#6
-      - camera-shop-0-000108#14
       - camera-shop-0-000302#8
-  - rule: IF customer is_that_camera_easy_to_just_point, topic else THEN say not_really_no-at-canon
-    support: 5
-    probability: 0.2219
-    source: compiled
-    evidence:
       - camera-shop-0-000848#10
       - camera-shop-0-001487#5
   - rule: IF customer is_that_camera_easy_to_just_point, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
-    support: 9
-    probability: 0.0703
+    support: 10
+    probability: 0.1161
+    alternatives:
+      yeah_this_one_is_a_point_and_shoot-at-nikon: 0.1152
+      it_is_a_point_and_shoot_camera_which-at-nikon: 0.1098
+      yes_it_is_a_point_and_shoot_camera_2-at-nikon: 0.1077
     source: compiled
     evidence:
       - camera-shop-0-000104#6
-      - camera-shop-0-000302#8
       - camera-shop-0-000945#9
+      - camera-shop-0-001199#5
   - rule: IF customer um_is_the_nikon_coolpix_a_point THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
     support: 4
     probability: 0.3636
@@ -18184,22 +17851,13 @@ rules:
       - camera-shop-0-000333#4
       - camera-shop-0-000558#2
       - camera-shop-0-000567#10
-  - rule: IF customer um_is_the_nikon_coolpix_a_point, topic opening THEN say no_unfortunately_this_one_is_not_a_point-at-canon
-    support: 10
-    probability: 0.1623
+  - rule: IF customer um_is_the_nikon_coolpix_a_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
+    support: 12
+    probability: 0.2675
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.1143
-    source: compiled
-    evidence:
-      - camera-shop-0-000333#4
-      - camera-shop-0-000558#2
-      - camera-shop-0-000567#10
-  - rule: IF customer um_is_the_nikon_coolpix_a_point, topic else THEN say no_unfortunately_this_one_is_not_a_point-at-canon
-    support: 10
-    probability: 0.2118
-    alternatives:
-      not_really_no-at-canon: 0.1919
-      no_it_is_not_a_point_and_shoot-at-canon: 0.1714
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2669
+      not_really_no-at-canon: 0.1548
+      no_it_is_not_a_models-at-canon: 0.1334
     source: compiled
     evidence:
       - camera-shop-0-000333#4
@@ -18207,7 +17865,11 @@ rules:
       - camera-shop-0-000567#10
   - rule: IF customer um_is_the_nikon_coolpix_a_point, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
     support: 12
-    probability: 0.0932
+    probability: 0.223
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-sony: 0.2217
+      not_really_no-at-sony: 0.1397
+      know_really_no-at-sony: 0.1049
     source: compiled
     evidence:
       - camera-shop-0-000976#13
@@ -18222,24 +17884,24 @@ rules:
       - camera-shop-0-000314#18
       - camera-shop-0-000722#6
       - camera-shop-0-000822#12
-  - rule: IF customer is_this_one_a_proper_dslr_camera, topic opening THEN say one_nice_thing_2-at-canon
-    support: 3
-    probability: 0.0838
-    source: compiled
-    evidence:
-      - camera-shop-0-000314#18
-      - camera-shop-0-000722#6
-      - camera-shop-0-000822#12
-  - rule: IF customer is_this_one_a_proper_dslr_camera, topic else THEN say it_is_a_dslr-at-canon
-    support: 7
-    probability: 0.3419
+  - rule: IF customer is_this_one_a_proper_dslr_camera, topic canon THEN say it_is_a_dslr-at-canon
+    support: 8
+    probability: 0.3119
+    alternatives:
+      yeah_this_one_is_a_dslr-at-canon: 0.2671
+      one_nice_thing_2-at-canon: 0.2008
+      not_really_no-at-canon: 0.1047
     source: compiled
     evidence:
       - camera-shop-0-001357#12
       - camera-shop-0-001512#5
   - rule: IF customer is_this_one_a_proper_dslr_camera, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0509
+    probability: 0.2235
+    alternatives:
+      no_unfortunately_this_one_is_not_a_dslr-at-nikon: 0.1913
+      no_it_is_not_a_dslr-at-nikon: 0.1858
+      not-at-nikon: 0.1061
     source: compiled
     evidence:
       - camera-shop-0-000314#18
@@ -18247,7 +17909,10 @@ rules:
       - camera-shop-0-000822#12
   - rule: IF customer is_this_one_a_proper_dslr_camera, topic sony THEN say no_unfortunately_this_one_is_not_a_dslr-at-sony
     support: 6
-    probability: 0.054
+    probability: 0.2199
+    alternatives:
+      no_it_is_not_a_dslr-at-sony: 0.2132
+      not_really_no-at-sony: 0.1977
     source: compiled
     evidence:
       - camera-shop-0-000943#15
@@ -18261,13 +17926,28 @@ rules:
       - camera-shop-0-000063#10
       - camera-shop-0-000119#9
       - camera-shop-0-000122#10
-  - rule: IF customer is_this_mirrorless, topic sony THEN say yes_it_is_a_mirrorless_camera-at-sony
+  - rule: IF customer is_this_mirrorless, topic canon THEN say let_me_introduce_the_canon-at-canon
     support: 3
-    probability: 0.033
+    probability: 0.0563
+    source: compiled
+    evidence:
+      - camera-shop-0-000063#10
+      - camera-shop-0-000119#9
+      - camera-shop-0-000122#10
+  - rule: IF customer is_this_mirrorless, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
+    support: 3
+    probability: 0.0565
+    source: compiled
+    evidence:
+      - camera-shop-0-001088#10
+      - camera-shop-0-001129#4
+      - camera-shop-0-001173#9
+  - rule: IF customer is_this_mirrorless, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
+    support: 3
+    probability: 0.0526
     source: compiled
     evidence:
       - camera-shop-0-000656#6
-      - camera-shop-0-000732#3
       - camera-shop-0-001370#6
   - rule: IF customer does_that_camera_have_bulb_mode THEN say no_it_is_not_equipped_with_a_bulb-at-nikon
     support: 3
@@ -18281,16 +17961,24 @@ rules:
       - camera-shop-0-000317#7
       - camera-shop-0-000350#4
       - camera-shop-0-000886#12
-  - rule: IF customer does_that_camera_have_bulb_mode, topic else THEN say it_is_equipped_with_a_bulb_mode-at-canon
-    support: 9
-    probability: 0.3732
+  - rule: IF customer does_that_camera_have_bulb_mode, topic canon THEN say it_is_equipped_with_a_bulb_mode-at-canon
+    support: 10
+    probability: 0.3446
+    alternatives:
+      yeah_this_one_is_equipped_with_a_bulb-at-canon: 0.3234
+      not_really_no-at-canon: 0.1718
     source: compiled
     evidence:
       - camera-shop-0-000987#10
       - camera-shop-0-001407#8
+      - camera-shop-0-001706#9
   - rule: IF customer does_that_camera_have_bulb_mode, topic nikon THEN say not_really_no-at-nikon
     support: 4
-    probability: 0.0467
+    probability: 0.2354
+    alternatives:
+      no_it_is_not_equipped_with_a_bulb-at-nikon: 0.2012
+      no_unfortunately_this_one_is_not_equipped_2-at-nikon: 0.1897
+      not-at-nikon: 0.1487
     source: compiled
     evidence:
       - camera-shop-0-000317#7
@@ -18298,7 +17986,11 @@ rules:
       - camera-shop-0-000919#7
   - rule: IF customer does_that_camera_have_bulb_mode, topic sony THEN say not_really_no-at-sony
     support: 4
-    probability: 0.0497
+    probability: 0.2688
+    alternatives:
+      no_it_is_not_equipped_with_a_bulb-at-sony: 0.2222
+      no_unfortunately_this_one_is_not_equipped_2-at-sony: 0.2078
+      not-at-sony: 0.1409
     source: compiled
     evidence:
       - camera-shop-0-000886#12
@@ -18312,23 +18004,20 @@ rules:
       - camera-shop-0-000238#4
       - camera-shop-0-000514#9
       - camera-shop-0-000605#9
-  - rule: IF customer does_that_one_have_artistic_modes, topic opening THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1465
-    source: compiled
-    evidence:
-      - camera-shop-0-001839#13
-  - rule: IF customer does_that_one_have_artistic_modes, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
-    support: 7
-    probability: 0.1343
+  - rule: IF customer does_that_one_have_artistic_modes, topic canon THEN say not_really_no-at-canon
+    support: 4
+    probability: 0.1578
+    alternatives:
+      no_unfortunately_this_one_is_not_full-at-canon: 0.1384
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.1379
     source: compiled
     evidence:
       - camera-shop-0-000238#4
       - camera-shop-0-000605#9
       - camera-shop-0-000620#17
   - rule: IF customer does_that_one_have_artistic_modes, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
-    support: 7
-    probability: 0.0451
+    support: 8
+    probability: 0.098
     source: compiled
     evidence:
       - camera-shop-0-001050#8
@@ -18345,19 +18034,12 @@ rules:
       - camera-shop-0-000139#14
       - camera-shop-0-000208#12
       - camera-shop-0-000322#7
-  - rule: IF customer does_it_have_artistic_modes, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer does_it_have_artistic_modes, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.1491
-    source: compiled
-    evidence:
-      - camera-shop-0-000139#14
-      - camera-shop-0-000208#12
-      - camera-shop-0-000322#7
-  - rule: IF customer does_it_have_artistic_modes, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
-    support: 7
-    probability: 0.1403
+    probability: 0.1706
     alternatives:
-      not_really_no-at-canon: 0.1108
+      no_unfortunately_this_one_is_not_full-at-canon: 0.1416
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.1409
     source: compiled
     evidence:
       - camera-shop-0-000208#12
@@ -18365,7 +18047,7 @@ rules:
       - camera-shop-0-000819#9
   - rule: IF customer does_it_have_artistic_modes, topic sony THEN say yeah_this_one_is_full_of_artistic_modes-at-sony
     support: 7
-    probability: 0.056
+    probability: 0.0942
     source: compiled
     evidence:
       - camera-shop-0-000562#11
@@ -18382,29 +18064,25 @@ rules:
       - camera-shop-0-000113#14
       - camera-shop-0-000180#4
       - camera-shop-0-000528#4
-  - rule: IF customer and_are_there_scene_modes_on_that_camera, topic opening THEN say not_really_no-at-canon
-    support: 5
-    probability: 0.175
+  - rule: IF customer and_are_there_scene_modes_on_that_camera, topic canon THEN say not_really_no-at-canon
+    support: 6
+    probability: 0.1923
+    alternatives:
+      no_it_is_not_full_of_preset_modes-at-canon: 0.185
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1831
     source: compiled
     evidence:
       - camera-shop-0-000180#4
-  - rule: IF customer and_are_there_scene_modes_on_that_camera, topic else THEN say not_really_no-at-canon
-    support: 5
-    probability: 0.2086
-    alternatives:
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1658
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.152
-    source: compiled
-    evidence:
-      - camera-shop-0-001971#14
+      - camera-shop-0-000906#15
+      - camera-shop-0-001909#11
   - rule: IF customer and_are_there_scene_modes_on_that_camera, topic sony THEN say it_is_full_of_preset_modes-at-sony
     support: 11
-    probability: 0.068
+    probability: 0.0914
     source: compiled
     evidence:
       - camera-shop-0-000113#14
       - camera-shop-0-000773#9
-      - camera-shop-0-000906#15
+      - camera-shop-0-001439#6
   - rule: IF customer um_is_this_full_frame THEN say it_is_a_full_frame_camera-at-canon
     support: 4
     probability: 0.6667
@@ -18415,23 +18093,25 @@ rules:
       - camera-shop-0-000008#10
       - camera-shop-0-000163#6
       - camera-shop-0-000298#8
-  - rule: IF customer um_is_this_full_frame, topic opening THEN say yeah_this_one_is_a_full_frame_camera-at-canon
-    support: 8
-    probability: 0.0542
-    source: compiled
-    evidence:
-      - camera-shop-0-001702#23
   - rule: IF customer um_is_this_full_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
-    support: 8
-    probability: 0.0599
+    support: 9
+    probability: 0.2217
+    alternatives:
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.221
+      not_really_no-at-nikon: 0.203
+      not-at-nikon: 0.1039
     source: compiled
     evidence:
       - camera-shop-0-000008#10
       - camera-shop-0-000163#6
       - camera-shop-0-000845#16
   - rule: IF customer um_is_this_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
-    support: 8
-    probability: 0.0662
+    support: 9
+    probability: 0.2502
+    alternatives:
+      no_it_is_not_a_full_frame_camera-at-sony: 0.2489
+      not_really_no-at-sony: 0.1689
+      not-at-sony: 0.1007
     source: compiled
     evidence:
       - camera-shop-0-000298#8
@@ -18447,25 +18127,23 @@ rules:
       - camera-shop-0-000117#3
       - camera-shop-0-000394#18
       - camera-shop-0-000430#3
-  - rule: IF customer and_can_i_control_everything_manually_4, topic opening THEN say it_is_fully_manual_if_you_want-at-canon
-    support: 7
-    probability: 0.0722
+  - rule: IF customer and_can_i_control_everything_manually_4, topic canon THEN say it_is_fully_manual_if_you_want-at-canon
+    support: 8
+    probability: 0.1214
+    alternatives:
+      yeah_this_one_is_fully_manual-at-canon: 0.1175
+      yes_it_is_fully_manual_if_you_want-at-canon: 0.1171
+      yes_it_is_fully_manual_if_you_want_2-at-canon: 0.1145
     source: compiled
     evidence:
-      - camera-shop-0-000117#3
-      - camera-shop-0-000394#18
-      - camera-shop-0-000430#3
-  - rule: IF customer and_can_i_control_everything_manually_4, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 7
-    probability: 0.144
-    source: compiled
-    evidence:
-      - camera-shop-0-000117#3
-      - camera-shop-0-000394#18
-      - camera-shop-0-000430#3
+      - camera-shop-0-001107#10
   - rule: IF customer and_can_i_control_everything_manually_4, topic nikon THEN say not_really_no-at-nikon
     support: 5
-    probability: 0.0593
+    probability: 0.1798
+    alternatives:
+      no_it_is_not_fully_manual-at-nikon: 0.1552
+      no_unfortunately_this_one_is_not_fully_manual-at-nikon: 0.1544
+      not_no-at-nikon: 0.1158
     source: compiled
     evidence:
       - camera-shop-0-000117#3
@@ -18473,10 +18151,16 @@ rules:
       - camera-shop-0-000430#3
   - rule: IF customer and_can_i_control_everything_manually_4, topic sony THEN say it_is_fully_manual_if_you_want-at-sony
     support: 8
-    probability: 0.071
+    probability: 0.1387
+    alternatives:
+      yes_it_is_fully_manual_if_you_want-at-sony: 0.1373
+      yeah_this_one_is_fully_manual-at-sony: 0.1358
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1234
     source: compiled
     evidence:
-      - camera-shop-0-001107#10
+      - camera-shop-0-000117#3
+      - camera-shop-0-000394#18
+      - camera-shop-0-000430#3
   - rule: IF customer can_i_control_everything_manually_on_that_one THEN say not_really_no-at-nikon
     support: 3
     probability: 0.6
@@ -18487,22 +18171,25 @@ rules:
       - camera-shop-0-000169#9
       - camera-shop-0-000308#3
       - camera-shop-0-000404#13
-  - rule: IF customer can_i_control_everything_manually_on_that_one, topic opening THEN say it_is_fully_manual_if_you_want-at-canon
-    support: 7
-    probability: 0.0665
-    source: compiled
-    evidence:
-      - camera-shop-0-001604#4
-      - camera-shop-0-001981#8
-  - rule: IF customer can_i_control_everything_manually_on_that_one, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 7
-    probability: 0.1386
+  - rule: IF customer can_i_control_everything_manually_on_that_one, topic canon THEN say it_is_fully_manual_if_you_want-at-canon
+    support: 8
+    probability: 0.1131
+    alternatives:
+      yes_it_is_fully_manual_if_you_want-at-canon: 0.1095
+      yeah_this_one_is_fully_manual-at-canon: 0.1095
+      yes_it_is_fully_manual_if_you_want_2-at-canon: 0.1071
     source: compiled
     evidence:
       - camera-shop-0-001487#6
+      - camera-shop-0-001604#4
+      - camera-shop-0-001964#12
   - rule: IF customer can_i_control_everything_manually_on_that_one, topic sony THEN say it_is_fully_manual_if_you_want-at-sony
     support: 9
-    probability: 0.0726
+    probability: 0.1384
+    alternatives:
+      yes_it_is_fully_manual_if_you_want-at-sony: 0.1371
+      yeah_this_one_is_fully_manual-at-sony: 0.1356
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1238
     source: compiled
     evidence:
       - camera-shop-0-000169#9
@@ -18519,13 +18206,13 @@ rules:
       - camera-shop-0-000290#7
       - camera-shop-0-000359#14
       - camera-shop-0-000458#6
-  - rule: IF customer i_ll_take_this_sony, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 6
-    probability: 0.2706
+  - rule: IF customer i_ll_take_this_sony, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 10
+    probability: 0.2596
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2688
-      great_i_ll_ring_you_up-at-canon: 0.2688
-      thank_you_i_ll_get-at-canon: 0.1915
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2581
+      great_i_ll_ring_you_up-at-canon: 0.2576
+      thank_you_i_ll_get-at-canon: 0.1833
     source: compiled
     evidence:
       - camera-shop-0-000290#7
@@ -18533,11 +18220,11 @@ rules:
       - camera-shop-0-000458#6
   - rule: IF customer i_ll_take_this_sony, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 10
-    probability: 0.1657
+    probability: 0.253
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.1626
-      thank_you_i_ll_get_one-at-nikon: 0.161
-      thank_you_i_ll_get-at-nikon: 0.1459
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2482
+      thank_you_i_ll_get_one-at-nikon: 0.2457
+      thank_you_i_ll_get-at-nikon: 0.2228
     source: compiled
     evidence:
       - camera-shop-0-000290#7
@@ -18555,9 +18242,21 @@ rules:
       - camera-shop-0-000200#2
       - camera-shop-0-000362#25
       - camera-shop-0-000693#8
+  - rule: IF customer does_the_nikon_come_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 4
+    probability: 0.4221
+    alternatives:
+      yeah_this_one_is_available_in_black-at-canon: 0.1816
+      yeah_this_one_is_available_in_black-at-sony: 0.1636
+      it_is_available-at-canon: 0.1273
+    source: compiled
+    evidence:
+      - camera-shop-0-000200#2
+      - camera-shop-0-000362#25
+      - camera-shop-0-000693#8
   - rule: IF customer does_the_nikon_come_in_red, topic nikon THEN say yes_it_is_available_in_black-at-nikon
     support: 5
-    probability: 0.0492
+    probability: 0.0645
     source: compiled
     evidence:
       - camera-shop-0-000200#2
@@ -18565,7 +18264,7 @@ rules:
       - camera-shop-0-000693#8
   - rule: IF customer does_the_nikon_come_in_red, topic sony THEN say not_really_no-at-sony
     support: 2
-    probability: 0.049
+    probability: 0.0899
     source: compiled
     evidence:
       - camera-shop-0-000200#2
@@ -18583,9 +18282,29 @@ rules:
       - camera-shop-0-000041#8
       - camera-shop-0-000259#3
       - camera-shop-0-000302#2
+  - rule: IF customer um_does_this_nikon_come_in_black, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 4
+    probability: 0.4318
+    alternatives:
+      yeah_this_one_is_available_in_black-at-canon: 0.1795
+      yeah_this_one_is_available_in_black-at-sony: 0.1692
+      yes_it_is_available_in_black-at-canon: 0.1128
+    source: compiled
+    evidence:
+      - camera-shop-0-000041#8
+      - camera-shop-0-000259#3
+      - camera-shop-0-000302#2
+  - rule: IF customer um_does_this_nikon_come_in_black, topic canon THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.0778
+    source: compiled
+    evidence:
+      - camera-shop-0-000041#8
+      - camera-shop-0-000259#3
+      - camera-shop-0-000302#2
   - rule: IF customer um_does_this_nikon_come_in_black, topic nikon THEN say yeah_this_one_is_available_in_black-at-nikon
     support: 5
-    probability: 0.0354
+    probability: 0.0455
     source: compiled
     evidence:
       - camera-shop-0-000041#8
@@ -18593,7 +18312,7 @@ rules:
       - camera-shop-0-000302#2
   - rule: IF customer um_does_this_nikon_come_in_black, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0434
+    probability: 0.0777
     source: compiled
     evidence:
       - camera-shop-0-000041#8
@@ -18610,25 +18329,25 @@ rules:
       - camera-shop-0-000008#11
       - camera-shop-0-000129#28
       - camera-shop-0-000133#10
-  - rule: IF customer um_can_that_camera_do_long_exposure, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 8
-    probability: 0.0653
-    source: compiled
-    evidence:
-      - camera-shop-0-000008#11
-      - camera-shop-0-000129#28
-      - camera-shop-0-000133#10
-  - rule: IF customer um_can_that_camera_do_long_exposure, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
+  - rule: IF customer um_can_that_camera_do_long_exposure, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
     support: 9
-    probability: 0.349
+    probability: 0.1632
+    alternatives:
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1583
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1562
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.151
     source: compiled
     evidence:
       - camera-shop-0-000129#28
       - camera-shop-0-001566#6
-      - camera-shop-0-001816#3
+      - camera-shop-0-001684#8
   - rule: IF customer um_can_that_camera_do_long_exposure, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
     support: 9
-    probability: 0.0825
+    probability: 0.1487
+    alternatives:
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1483
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1407
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1376
     source: compiled
     evidence:
       - camera-shop-0-000133#10
@@ -18646,30 +18365,25 @@ rules:
       - camera-shop-0-000673#4
       - camera-shop-0-000818#5
       - camera-shop-0-000845#12
-  - rule: IF customer can_it_do_long_exposure, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 8
-    probability: 0.0774
-    source: compiled
-    evidence:
-      - camera-shop-0-001202#9
-  - rule: IF customer can_it_do_long_exposure, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
-    support: 9
-    probability: 0.3803
+  - rule: IF customer can_it_do_long_exposure, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
+    support: 10
+    probability: 0.173
+    alternatives:
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1679
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1656
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1601
     source: compiled
     evidence:
       - camera-shop-0-000863#3
+      - camera-shop-0-001202#9
       - camera-shop-0-001731#10
-  - rule: IF customer can_it_do_long_exposure, topic nikon THEN say not_really_no-at-nikon
-    support: 4
-    probability: 0.0631
-    source: compiled
-    evidence:
-      - camera-shop-0-000673#4
-      - camera-shop-0-000818#5
-      - camera-shop-0-001025#6
   - rule: IF customer can_it_do_long_exposure, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
-    support: 9
-    probability: 0.0898
+    support: 10
+    probability: 0.1491
+    alternatives:
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.149
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1412
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1389
     source: compiled
     evidence:
       - camera-shop-0-000845#12
@@ -18687,27 +18401,29 @@ rules:
       - camera-shop-0-000190#4
       - camera-shop-0-000330#2
   - rule: IF customer tell_me_about_this_canon, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 7
-    probability: 0.1312
+    support: 15
+    probability: 0.178
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.131
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.131
-      let_me_introduce-at-nikon: 0.1234
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
-      - camera-shop-0-000477#7
+      - camera-shop-0-000127#5
+      - camera-shop-0-000190#4
+      - camera-shop-0-000330#2
   - rule: IF customer tell_me_about_this_canon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 7
-    probability: 0.1148
+    support: 15
+    probability: 0.1492
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1139
-      this_is_the_sony_it_is_a_great-at-sony: 0.1134
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1083
+      let_me_introduce_the_sony-at-sony: 0.1479
+      this_is_the_sony_it_is_a_great-at-sony: 0.1471
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1407
     source: compiled
     evidence:
-      - camera-shop-0-000362#5
-      - camera-shop-0-001311#5
-      - camera-shop-0-001361#11
+      - camera-shop-0-000127#5
+      - camera-shop-0-000190#4
+      - camera-shop-0-000330#2
   - rule: IF customer i_want_to_buy_this_nikon THEN say excellent_choice_let_s_go_to_the_counter-at-nikon
     support: 6
     probability: 0.5455
@@ -18719,13 +18435,13 @@ rules:
       - camera-shop-0-000124#9
       - camera-shop-0-000125#9
       - camera-shop-0-000278#24
-  - rule: IF customer i_want_to_buy_this_nikon, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 6
-    probability: 0.2702
+  - rule: IF customer i_want_to_buy_this_nikon, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 10
+    probability: 0.2597
     alternatives:
-      great_i_ll_ring_you_up-at-canon: 0.2685
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2685
-      thank_you_i_ll_get-at-canon: 0.1914
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2582
+      great_i_ll_ring_you_up-at-canon: 0.2576
+      thank_you_i_ll_get-at-canon: 0.1836
     source: compiled
     evidence:
       - camera-shop-0-000124#9
@@ -18733,10 +18449,10 @@ rules:
       - camera-shop-0-000278#24
   - rule: IF customer i_want_to_buy_this_nikon, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
     support: 10
-    probability: 0.1709
+    probability: 0.3349
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.1693
-      thank_you_i_ll_get_one-at-sony: 0.1675
+      great_i_ll_ring_you_up-at-sony: 0.3318
+      thank_you_i_ll_get_one-at-sony: 0.328
     source: compiled
     evidence:
       - camera-shop-0-000124#9
@@ -18753,13 +18469,13 @@ rules:
       - camera-shop-0-000033#9
       - camera-shop-0-000495#9
       - camera-shop-0-000663#9
-  - rule: IF customer okay_i_think_i_ll_buy_this_sony, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 7
-    probability: 0.2705
+  - rule: IF customer okay_i_think_i_ll_buy_this_sony, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 12
+    probability: 0.2598
     alternatives:
-      great_i_ll_ring_you_up-at-canon: 0.2688
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2688
-      thank_you_i_ll_get-at-canon: 0.1916
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2583
+      great_i_ll_ring_you_up-at-canon: 0.2578
+      thank_you_i_ll_get-at-canon: 0.1836
     source: compiled
     evidence:
       - camera-shop-0-000033#9
@@ -18767,11 +18483,11 @@ rules:
       - camera-shop-0-000663#9
   - rule: IF customer okay_i_think_i_ll_buy_this_sony, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 12
-    probability: 0.1631
+    probability: 0.2531
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.1598
-      thank_you_i_ll_get_one-at-nikon: 0.1587
-      thank_you_i_ll_get-at-nikon: 0.1435
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2479
+      thank_you_i_ll_get_one-at-nikon: 0.246
+      thank_you_i_ll_get-at-nikon: 0.2228
     source: compiled
     evidence:
       - camera-shop-0-001636#4
@@ -18786,40 +18502,29 @@ rules:
       - camera-shop-0-000024#18
       - camera-shop-0-000027#5
       - camera-shop-0-000218#8
-  - rule: IF customer than_bye, topic closing THEN say have_a_nice_day-at-canon
-    support: 13
-    probability: 0.3539
-    alternatives:
-      you_for_coming-at-canon: 0.29
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1315
-      thank_you_for_coming-at-canon: 0.1094
-    source: compiled
-    evidence:
-      - camera-shop-0-000754#7
-      - camera-shop-0-001808#6
   - rule: IF customer than_bye, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 13
-    probability: 0.1424
+    probability: 0.1504
     alternatives:
-      thanks_for_stopping-at-nikon: 0.1413
-      great_thanks_for_your_time_have_a_great-at-nikon: 0.1411
-      have_a_nice_day-at-nikon: 0.1403
+      thanks_for_stopping-at-nikon: 0.1493
+      great_thanks_for_your_time_have_a_great-at-nikon: 0.1491
+      have_a_nice_day-at-nikon: 0.1482
     source: compiled
     evidence:
       - camera-shop-0-001190#4
       - camera-shop-0-001875#14
   - rule: IF customer than_bye, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 13
-    probability: 0.1197
+    probability: 0.126
     alternatives:
-      have_a_nice_day-at-sony: 0.119
-      thank_you_for_coming-at-sony: 0.1185
-      thanks_for_stopping-at-sony: 0.1166
+      have_a_nice_day-at-sony: 0.1252
+      thank_you_for_coming-at-sony: 0.1246
+      thanks_for_stopping-at-sony: 0.1227
     source: compiled
     evidence:
       - camera-shop-0-000024#18
-      - camera-shop-0-000769#7
       - camera-shop-0-000837#7
+      - camera-shop-0-001277#12
   - rule: IF customer on_hiking THEN say let_me_introduce_the_nikon-at-nikon
     support: 2
     probability: 0.5
@@ -18830,9 +18535,16 @@ rules:
       - camera-shop-0-000117#7
       - camera-shop-0-000586#1
       - camera-shop-0-000604#15
+  - rule: IF customer on_hiking, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 3
+    probability: 0.066
+    source: compiled
+    evidence:
+      - camera-shop-0-000117#7
+      - camera-shop-0-000604#15
   - rule: IF customer on_hiking, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 3
-    probability: 0.0534
+    probability: 0.0637
     source: compiled
     evidence:
       - camera-shop-0-000117#7
@@ -18846,17 +18558,9 @@ rules:
       - camera-shop-0-000011#13
       - camera-shop-0-000243#8
       - camera-shop-0-000748#5
-  - rule: IF customer um_is_that_camera_heavy, topic else THEN say yeah_this_one_is_quite_heavy-at-canon
-    support: 5
-    probability: 0.1369
-    source: compiled
-    evidence:
-      - camera-shop-0-000758#2
-      - camera-shop-0-001071#9
-      - camera-shop-0-001887#5
   - rule: IF customer um_is_that_camera_heavy, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.036
+    probability: 0.0846
     source: compiled
     evidence:
       - camera-shop-0-000243#8
@@ -18864,12 +18568,12 @@ rules:
       - camera-shop-0-001067#10
   - rule: IF customer um_is_that_camera_heavy, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0386
+    probability: 0.078
     source: compiled
     evidence:
       - camera-shop-0-000011#13
-      - camera-shop-0-000748#5
       - camera-shop-0-001353#19
+      - camera-shop-0-001717#6
   - rule: IF customer and_does_that_camera_have_a_full_frame THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 3
     probability: 0.4286
@@ -18881,28 +18585,30 @@ rules:
       - camera-shop-0-000108#8
       - camera-shop-0-000160#7
       - camera-shop-0-000208#4
-  - rule: IF customer and_does_that_camera_have_a_full_frame, topic opening THEN say yeah_this_one_is_a_full_frame_camera-at-canon
-    support: 10
-    probability: 0.0735
-    source: compiled
-    evidence:
-      - camera-shop-0-000585#5
-  - rule: IF customer and_does_that_camera_have_a_full_frame, topic else THEN say it_is_a_full_frame_camera-at-canon
-    support: 10
-    probability: 0.287
+  - rule: IF customer and_does_that_camera_have_a_full_frame, topic canon THEN say it_is_a_full_frame_camera-at-canon
+    support: 11
+    probability: 0.158
     alternatives:
-      this_camera_is_a_full_frame_camera-at-canon: 0.219
+      yeah_this_one_is_a_full_frame_camera-at-canon: 0.1522
+      yeah_this_one_is_a_full_frame_camera_2-at-canon: 0.1466
+      yeah_this_one_is_a_full_frame_camera_3-at-canon: 0.1368
     source: compiled
     evidence:
       - camera-shop-0-000386#14
+      - camera-shop-0-000585#5
+      - camera-shop-0-000766#10
   - rule: IF customer and_does_that_camera_have_a_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
-    support: 10
-    probability: 0.1001
+    support: 11
+    probability: 0.2887
+    alternatives:
+      no_it_is_not_a_full_frame_camera-at-sony: 0.2866
+      not_really_no-at-sony: 0.1263
+      not_all_no-at-sony: 0.1046
     source: compiled
     evidence:
       - camera-shop-0-000537#5
-      - camera-shop-0-000766#10
       - camera-shop-0-001371#9
+      - camera-shop-0-001751#4
   - rule: IF customer is_there_something_dslr_instead THEN say then_you_want_the_canon-at-canon
     support: 4
     probability: 1.0
@@ -18911,14 +18617,6 @@ rules:
       - camera-shop-0-000113#13
       - camera-shop-0-000452#12
       - camera-shop-0-000527#3
-  - rule: IF customer is_there_something_dslr_instead, topic nikon THEN say then_you_want_the_nikon_it_is_available-at-nikon
-    support: 2
-    probability: 0.0294
-    source: compiled
-    evidence:
-      - camera-shop-0-000452#12
-      - camera-shop-0-001077#5
-      - camera-shop-0-001131#15
   - rule: IF customer um_is_this_camera_heavy THEN say it_is_quite_heavy-at-canon
     support: 3
     probability: 0.375
@@ -18930,17 +18628,12 @@ rules:
       - camera-shop-0-000014#7
       - camera-shop-0-000406#13
       - camera-shop-0-001154#8
-  - rule: IF customer um_is_this_camera_heavy, topic else THEN say yeah_this_one_is_quite_heavy-at-canon
-    support: 7
-    probability: 0.2094
-    source: compiled
-    evidence:
-      - camera-shop-0-000014#7
-      - camera-shop-0-001712#8
-      - camera-shop-0-001735#6
   - rule: IF customer um_is_this_camera_heavy, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0492
+    probability: 0.1646
+    alternatives:
+      no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.1262
+      no_it_is_not_quite_heavy-at-nikon: 0.1082
     source: compiled
     evidence:
       - camera-shop-0-000406#13
@@ -18948,11 +18641,13 @@ rules:
       - camera-shop-0-001376#7
   - rule: IF customer um_is_this_camera_heavy, topic sony THEN say not_really_no-at-sony
     support: 2
-    probability: 0.0434
+    probability: 0.155
+    alternatives:
+      no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.148
+      no_it_is_not_quite_heavy-at-sony: 0.1432
     source: compiled
     evidence:
       - camera-shop-0-001154#8
-      - camera-shop-0-001836#4
       - camera-shop-0-001917#4
   - rule: IF customer is_that_one_a_point_and_shoot THEN say not_really_no-at-canon
     support: 3
@@ -18967,15 +18662,21 @@ rules:
       - camera-shop-0-000581#13
   - rule: IF customer is_that_one_a_point_and_shoot, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
     support: 8
-    probability: 0.066
+    probability: 0.1074
+    alternatives:
+      yeah_this_one_is_a_point_and_shoot-at-nikon: 0.1063
+      it_is_a_point_and_shoot_camera_which-at-nikon: 0.1015
     source: compiled
     evidence:
       - camera-shop-0-000581#13
       - camera-shop-0-001706#5
       - camera-shop-0-001796#7
   - rule: IF customer is_that_one_a_point_and_shoot, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
-    support: 7
-    probability: 0.0635
+    support: 8
+    probability: 0.141
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-sony: 0.1399
+      not_really_no-at-sony: 0.127
     source: compiled
     evidence:
       - camera-shop-0-001109#8
@@ -18991,23 +18692,20 @@ rules:
       - camera-shop-0-000110#6
       - camera-shop-0-000322#14
       - camera-shop-0-000398#4
-  - rule: IF customer um_is_this_one_a_point_and_shoot, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer um_is_this_one_a_point_and_shoot, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.1014
-    source: compiled
-    evidence:
-      - camera-shop-0-001506#4
-      - camera-shop-0-001923#7
-  - rule: IF customer um_is_this_one_a_point_and_shoot, topic else THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.1681
+    probability: 0.1325
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-canon: 0.1171
+      no_unfortunately_this_one_is_not_a_point-at-canon: 0.117
     source: compiled
     evidence:
       - camera-shop-0-000322#14
       - camera-shop-0-001398#8
+      - camera-shop-0-001506#4
   - rule: IF customer um_is_this_one_a_point_and_shoot, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
-    support: 7
-    probability: 0.0503
+    support: 8
+    probability: 0.0823
     source: compiled
     evidence:
       - camera-shop-0-000398#4
@@ -19021,14 +18719,14 @@ rules:
       - camera-shop-0-000093#3
       - camera-shop-0-000129#32
       - camera-shop-0-000420#1
-  - rule: IF customer and_this_one_do_easy_nothing, topic else THEN say not_really_no-at-canon
+  - rule: IF customer and_this_one_do_easy_nothing, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.1107
+    probability: 0.0623
     source: compiled
     evidence:
-      - camera-shop-0-001135#6
-      - camera-shop-0-001263#7
-      - camera-shop-0-001429#10
+      - camera-shop-0-000093#3
+      - camera-shop-0-000129#32
+      - camera-shop-0-000531#2
   - rule: IF customer and_is_it_one_of_those_mirrorless_cameras THEN say not_really_no-at-nikon
     support: 4
     probability: 0.5
@@ -19040,23 +18738,17 @@ rules:
       - camera-shop-0-000362#12
       - camera-shop-0-000805#6
       - camera-shop-0-001036#23
-  - rule: IF customer and_is_it_one_of_those_mirrorless_cameras, topic opening THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.0916
+  - rule: IF customer and_is_it_one_of_those_mirrorless_cameras, topic canon THEN say not_really_no-at-canon
+    support: 4
+    probability: 0.063
     source: compiled
     evidence:
-      - camera-shop-0-000362#12
-      - camera-shop-0-000805#6
-      - camera-shop-0-001036#23
-  - rule: IF customer and_is_it_one_of_those_mirrorless_cameras, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1086
-    source: compiled
-    evidence:
+      - camera-shop-0-001072#8
       - camera-shop-0-001338#30
+      - camera-shop-0-001901#4
   - rule: IF customer and_is_it_one_of_those_mirrorless_cameras, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0388
+    probability: 0.0487
     source: compiled
     evidence:
       - camera-shop-0-000805#6
@@ -19073,25 +18765,22 @@ rules:
       - camera-shop-0-000005#10
       - camera-shop-0-000360#19
       - camera-shop-0-000433#7
-  - rule: IF customer um_is_this_camera_light, topic opening THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.1556
+  - rule: IF customer um_is_this_camera_light, topic canon THEN say no_unfortunately_this_one_is_not_very_light-at-canon
+    support: 8
+    probability: 0.2064
+    alternatives:
+      no_it_is_not_very_light-at-canon: 0.2062
+      not_really_no-at-canon: 0.1737
     source: compiled
     evidence:
       - camera-shop-0-001136#9
-  - rule: IF customer um_is_this_camera_light, topic else THEN say no_it_is_not_very_light-at-canon
-    support: 7
-    probability: 0.2562
-    alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2539
-    source: compiled
-    evidence:
-      - camera-shop-0-000005#10
-      - camera-shop-0-000360#19
-      - camera-shop-0-000433#7
   - rule: IF customer um_is_this_camera_light, topic nikon THEN say it_is_very_light-at-nikon
     support: 10
-    probability: 0.0829
+    probability: 0.1643
+    alternatives:
+      yeah_this_one_is_very_light-at-nikon: 0.1416
+      yes_it_is_very_light_which_makes-at-nikon: 0.1401
+      i_should_mention_it_is_very_light-at-nikon: 0.1235
     source: compiled
     evidence:
       - camera-shop-0-000005#10
@@ -19108,18 +18797,24 @@ rules:
       - camera-shop-0-000548#5
       - camera-shop-0-000595#20
       - camera-shop-0-000746#6
-  - rule: IF customer is_it_light, topic else THEN say no_it_is_not_very_light-at-canon
-    support: 7
-    probability: 0.2622
+  - rule: IF customer is_it_light, topic canon THEN say no_unfortunately_this_one_is_not_very_light-at-canon
+    support: 8
+    probability: 0.2131
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2595
+      no_it_is_not_very_light-at-canon: 0.2131
+      not_really_no-at-canon: 0.1686
     source: compiled
     evidence:
       - camera-shop-0-000548#5
+      - camera-shop-0-001347#4
       - camera-shop-0-001829#18
   - rule: IF customer is_it_light, topic sony THEN say it_is_very_light-at-sony
     support: 8
-    probability: 0.0772
+    probability: 0.1762
+    alternatives:
+      yeah_this_one_is_very_light-at-sony: 0.1485
+      yes_it_is_very_light_which_makes-at-sony: 0.1447
+      yes_it_is_very_light_which_makes_2-at-sony: 0.1396
     source: compiled
     evidence:
       - camera-shop-0-000595#20
@@ -19133,12 +18828,12 @@ rules:
       - camera-shop-0-000261#6
       - camera-shop-0-000508#5
       - camera-shop-0-000599#5
-  - rule: IF customer are_there_scene_modes_on_the_sony_alpha, topic else THEN say no_it_is_not_full_of_preset_modes-at-canon
-    support: 6
-    probability: 0.2481
+  - rule: IF customer are_there_scene_modes_on_the_sony_alpha, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
+    support: 7
+    probability: 0.217
     alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2275
-      not_really_no-at-canon: 0.1868
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2153
+      not_really_no-at-canon: 0.1821
     source: compiled
     evidence:
       - camera-shop-0-000261#6
@@ -19146,7 +18841,7 @@ rules:
       - camera-shop-0-000599#5
   - rule: IF customer are_there_scene_modes_on_the_sony_alpha, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 7
-    probability: 0.077
+    probability: 0.1019
     source: compiled
     evidence:
       - camera-shop-0-000261#6
@@ -19164,23 +18859,12 @@ rules:
       - camera-shop-0-000086#3
       - camera-shop-0-000480#2
       - camera-shop-0-000496#7
-  - rule: IF customer are_there_scene_modes_on_the_alpha, topic opening THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1817
+  - rule: IF customer are_there_scene_modes_on_the_alpha, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
+    support: 11
+    probability: 0.2033
     alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1271
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1055
-    source: compiled
-    evidence:
-      - camera-shop-0-000086#3
-      - camera-shop-0-000480#2
-      - camera-shop-0-000496#7
-  - rule: IF customer are_there_scene_modes_on_the_alpha, topic else THEN say no_it_is_not_full_of_preset_modes-at-canon
-    support: 10
-    probability: 0.2498
-    alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2291
-      not_really_no-at-canon: 0.1931
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2017
+      not_really_no-at-canon: 0.1721
     source: compiled
     evidence:
       - camera-shop-0-000086#3
@@ -19188,7 +18872,9 @@ rules:
       - camera-shop-0-000496#7
   - rule: IF customer are_there_scene_modes_on_the_alpha, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 11
-    probability: 0.0775
+    probability: 0.105
+    alternatives:
+      yeah_this_one_is_full_of_preset_modes-at-nikon: 0.102
     source: compiled
     evidence:
       - camera-shop-0-000531#7
@@ -19204,39 +18890,32 @@ rules:
       - camera-shop-0-000079#3
       - camera-shop-0-000165#7
       - camera-shop-0-000268#15
-  - rule: IF customer are_there_scene_modes_on_the_canon, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer are_there_scene_modes_on_the_canon, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.1908
+    probability: 0.1815
+    alternatives:
+      no_it_is_not_full_of_preset_modes-at-canon: 0.1667
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1649
     source: compiled
     evidence:
       - camera-shop-0-000079#3
-      - camera-shop-0-000294#3
-      - camera-shop-0-000457#4
-  - rule: IF customer are_there_scene_modes_on_the_canon, topic else THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.2075
-    alternatives:
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1411
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1314
-    source: compiled
-    evidence:
       - camera-shop-0-000165#7
-      - camera-shop-0-001349#12
+      - camera-shop-0-000268#15
   - rule: IF customer are_there_scene_modes_on_the_canon, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 7
-    probability: 0.0619
+    probability: 0.0958
     source: compiled
     evidence:
+      - camera-shop-0-000079#3
+      - camera-shop-0-000165#7
       - camera-shop-0-000268#15
-      - camera-shop-0-000529#6
   - rule: IF customer are_there_scene_modes_on_the_canon, topic sony THEN say it_is_full_of_preset_modes-at-sony
     support: 7
-    probability: 0.0672
+    probability: 0.0889
     source: compiled
     evidence:
       - camera-shop-0-000503#10
       - camera-shop-0-000876#4
-      - camera-shop-0-001013#5
   - rule: IF customer um_is_this_one_full_frame THEN say no_unfortunately_this_one_is_not_a_full-at-nikon
     support: 3
     probability: 0.4286
@@ -19248,25 +18927,25 @@ rules:
       - camera-shop-0-000023#10
       - camera-shop-0-000113#4
       - camera-shop-0-000243#18
-  - rule: IF customer um_is_this_one_full_frame, topic opening THEN say yeah_this_one_is_a_full_frame_camera_4-at-canon
-    support: 9
-    probability: 0.0743
-    source: compiled
-    evidence:
-      - camera-shop-0-000920#7
-      - camera-shop-0-001136#7
-  - rule: IF customer um_is_this_one_full_frame, topic else THEN say it_is_a_full_frame_camera-at-canon
+  - rule: IF customer um_is_this_one_full_frame, topic canon THEN say it_is_a_full_frame_camera-at-canon
     support: 10
-    probability: 0.2746
+    probability: 0.1532
     alternatives:
-      this_camera_is_a_full_frame_camera-at-canon: 0.2023
+      yeah_this_one_is_a_full_frame_camera-at-canon: 0.1472
+      yeah_this_one_is_a_full_frame_camera_2-at-canon: 0.1419
+      yeah_this_one_is_a_full_frame_camera_3-at-canon: 0.1333
     source: compiled
     evidence:
       - camera-shop-0-000243#18
-      - camera-shop-0-001468#20
+      - camera-shop-0-000920#7
+      - camera-shop-0-001136#7
   - rule: IF customer um_is_this_one_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
-    support: 9
-    probability: 0.0835
+    support: 10
+    probability: 0.2662
+    alternatives:
+      no_it_is_not_a_full_frame_camera-at-sony: 0.2646
+      not_really_no-at-sony: 0.1513
+      not_all_no-at-sony: 0.1003
     source: compiled
     evidence:
       - camera-shop-0-000023#10
@@ -19282,19 +18961,24 @@ rules:
       - camera-shop-0-000073#4
       - camera-shop-0-000141#16
       - camera-shop-0-000158#9
-  - rule: IF customer um_is_it_full_frame, topic else THEN say it_is_a_full_frame_camera-at-canon
-    support: 6
-    probability: 0.2244
+  - rule: IF customer um_is_it_full_frame, topic canon THEN say it_is_a_full_frame_camera-at-canon
+    support: 7
+    probability: 0.122
     alternatives:
-      this_camera_is_a_full_frame_camera-at-canon: 0.1646
+      yeah_this_one_is_a_full_frame_camera-at-canon: 0.117
+      yeah_this_one_is_a_full_frame_camera_2-at-canon: 0.113
+      yeah_this_one_is_a_full_frame_camera_3-at-canon: 0.1063
     source: compiled
     evidence:
       - camera-shop-0-000165#8
       - camera-shop-0-000819#10
-      - camera-shop-0-001056#5
+      - camera-shop-0-000953#11
   - rule: IF customer um_is_it_full_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 7
-    probability: 0.047
+    probability: 0.1125
+    alternatives:
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.1124
+      not_really_no-at-nikon: 0.101
     source: compiled
     evidence:
       - camera-shop-0-000073#4
@@ -19312,22 +18996,13 @@ rules:
       - camera-shop-0-000024#7
       - camera-shop-0-000113#6
       - camera-shop-0-000201#3
-  - rule: IF customer and_can_i_control_everything_manually_5, topic opening THEN say it_is_fully_manual_if_you_want-at-canon
-    support: 9
-    probability: 0.1301
+  - rule: IF customer and_can_i_control_everything_manually_5, topic canon THEN say it_is_fully_manual_if_you_want-at-canon
+    support: 10
+    probability: 0.1468
     alternatives:
-      yes_it_is_fully_manual_if_you_want-at-canon: 0.1049
-    source: compiled
-    evidence:
-      - camera-shop-0-000024#7
-      - camera-shop-0-000113#6
-      - camera-shop-0-000201#3
-  - rule: IF customer and_can_i_control_everything_manually_5, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 9
-    probability: 0.2478
-    alternatives:
-      it_is_fully_manual_if_you_want-at-canon: 0.1557
-      this_camera_is_fully_manual_if_you_want-at-canon: 0.14
+      yes_it_is_fully_manual_if_you_want-at-canon: 0.1434
+      yeah_this_one_is_fully_manual-at-canon: 0.1423
+      yes_it_is_fully_manual_if_you_want_2-at-canon: 0.1401
     source: compiled
     evidence:
       - camera-shop-0-000024#7
@@ -19335,9 +19010,11 @@ rules:
       - camera-shop-0-000201#3
   - rule: IF customer and_can_i_control_everything_manually_5, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
     support: 12
-    probability: 0.1024
+    probability: 0.277
     alternatives:
-      no_it_is_not_fully_manual-at-nikon: 0.1018
+      no_it_is_not_fully_manual-at-nikon: 0.2753
+      not_really_no-at-nikon: 0.1583
+      not_no-at-nikon: 0.1508
     source: compiled
     evidence:
       - camera-shop-0-000024#7
@@ -19353,30 +19030,37 @@ rules:
       - camera-shop-0-000546#4
       - camera-shop-0-000605#7
       - camera-shop-0-000680#2
-  - rule: IF customer does_that_one_come_in_red, topic opening THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1407
+  - rule: IF customer does_that_one_come_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 2
+    probability: 0.4031
+    alternatives:
+      yeah_this_one_is_available_in_black-at-sony: 0.1931
+      yeah_this_one_is_available_in_black-at-canon: 0.1779
+      yes_it_is_available_in_black-at-canon: 0.1211
     source: compiled
     evidence:
-      - camera-shop-0-001773#3
-  - rule: IF customer does_that_one_come_in_red, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1706
+      - camera-shop-0-000546#4
+      - camera-shop-0-000605#7
+      - camera-shop-0-000680#2
+  - rule: IF customer does_that_one_come_in_red, topic canon THEN say not_really_no-at-canon
+    support: 4
+    probability: 0.0992
     source: compiled
     evidence:
       - camera-shop-0-000605#7
-      - camera-shop-0-001666#4
+      - camera-shop-0-000685#8
+      - camera-shop-0-001303#7
   - rule: IF customer does_that_one_come_in_red, topic nikon THEN say it_is_available_in_red-at-nikon
-    support: 4
-    probability: 0.0319
+    support: 5
+    probability: 0.0452
     source: compiled
     evidence:
-      - camera-shop-0-000685#8
       - camera-shop-0-000780#10
       - camera-shop-0-000887#11
+      - camera-shop-0-001065#6
   - rule: IF customer does_that_one_come_in_red, topic sony THEN say not_really_no-at-sony
     support: 4
-    probability: 0.0527
+    probability: 0.0827
     source: compiled
     evidence:
       - camera-shop-0-000546#4
@@ -19392,23 +19076,27 @@ rules:
       - camera-shop-0-000081#5
       - camera-shop-0-000122#14
       - camera-shop-0-000172#4
-  - rule: IF customer um_does_that_one_come_in_black, topic opening THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.1198
-    source: compiled
-    evidence:
-      - camera-shop-0-000525#8
-  - rule: IF customer um_does_that_one_come_in_black, topic else THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.1797
+  - rule: IF customer um_does_that_one_come_in_black, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 9
+    probability: 0.4176
+    alternatives:
+      yeah_this_one_is_available_in_black-at-canon: 0.1833
+      yeah_this_one_is_available_in_black-at-sony: 0.1693
+      it_is_available-at-canon: 0.1222
     source: compiled
     evidence:
       - camera-shop-0-000081#5
       - camera-shop-0-000122#14
       - camera-shop-0-000172#4
+  - rule: IF customer um_does_that_one_come_in_black, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.1647
+    source: compiled
+    evidence:
+      - camera-shop-0-000525#8
   - rule: IF customer um_does_that_one_come_in_black, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0475
+    probability: 0.1112
     source: compiled
     evidence:
       - camera-shop-0-000122#14
@@ -19422,22 +19110,34 @@ rules:
       - camera-shop-0-000096#5
       - camera-shop-0-000241#10
       - camera-shop-0-000542#12
-  - rule: IF customer does_it_come_in_red, topic nikon THEN say yes_it_is_available_in_black-at-nikon
+  - rule: IF customer does_it_come_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
     support: 5
-    probability: 0.0377
-    source: compiled
-    evidence:
-      - camera-shop-0-000241#10
-      - camera-shop-0-000572#14
-      - camera-shop-0-001094#10
-  - rule: IF customer does_it_come_in_red, topic sony THEN say not_really_no-at-sony
-    support: 4
-    probability: 0.0514
+    probability: 0.4106
+    alternatives:
+      yeah_this_one_is_available_in_black-at-canon: 0.1893
+      yeah_this_one_is_available_in_black-at-sony: 0.1668
+      it_is_available-at-canon: 0.1289
     source: compiled
     evidence:
       - camera-shop-0-000096#5
+      - camera-shop-0-000241#10
       - camera-shop-0-000542#12
+  - rule: IF customer does_it_come_in_red, topic nikon THEN say yes_it_is_available_in_black-at-nikon
+    support: 5
+    probability: 0.0434
+    source: compiled
+    evidence:
+      - camera-shop-0-000572#14
+      - camera-shop-0-001101#6
+      - camera-shop-0-001301#5
+  - rule: IF customer does_it_come_in_red, topic sony THEN say not_really_no-at-sony
+    support: 5
+    probability: 0.0752
+    source: compiled
+    evidence:
       - camera-shop-0-000762#7
+      - camera-shop-0-000968#11
+      - camera-shop-0-001230#7
   - rule: IF customer does_the_canon_lots_come_i_white THEN say no_it_is_not_available_in_white-at-canon
     support: 3
     probability: 0.6
@@ -19448,14 +19148,29 @@ rules:
       - camera-shop-0-000109#10
       - camera-shop-0-000146#10
       - camera-shop-0-000184#5
-  - rule: IF customer does_the_canon_lots_come_i_white, topic else THEN say not_really_no-at-canon
+  - rule: IF customer does_the_canon_lots_come_i_white, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.0861
+    probability: 0.0475
     source: compiled
     evidence:
       - camera-shop-0-000109#10
-      - camera-shop-0-001027#4
-      - camera-shop-0-001802#16
+      - camera-shop-0-000638#3
+      - camera-shop-0-000661#2
+  - rule: IF customer does_the_canon_lots_come_i_white, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
+    support: 2
+    probability: 0.0322
+    source: compiled
+    evidence:
+      - camera-shop-0-000146#10
+      - camera-shop-0-000184#5
+      - camera-shop-0-001616#15
+  - rule: IF customer does_the_canon_lots_come_i_white, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
+    support: 2
+    probability: 0.0327
+    source: compiled
+    evidence:
+      - camera-shop-0-000642#10
+      - camera-shop-0-001623#7
   - rule: IF customer can_i_get_that_one_in_purple THEN say yes_it_is_available_in_purple-at-nikon
     support: 5
     probability: 0.625
@@ -19466,27 +19181,35 @@ rules:
       - camera-shop-0-000060#20
       - camera-shop-0-000112#17
       - camera-shop-0-000297#8
-  - rule: IF customer can_i_get_that_one_in_purple, topic opening THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.1006
+  - rule: IF customer can_i_get_that_one_in_purple, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 3
+    probability: 0.4064
+    alternatives:
+      yeah_this_one_is_available_in_black-at-canon: 0.1898
+      it_is_available-at-canon: 0.1536
+      yeah_this_one_is_available_in_black-at-sony: 0.1507
     source: compiled
     evidence:
       - camera-shop-0-000060#20
       - camera-shop-0-000112#17
       - camera-shop-0-000297#8
-  - rule: IF customer can_i_get_that_one_in_purple, topic else THEN say no_unfortunately_this_one_is_not_available_3-at-canon
-    support: 6
-    probability: 0.129
+  - rule: IF customer can_i_get_that_one_in_purple, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.1763
     alternatives:
-      not_really_no-at-canon: 0.1233
-      no_it_is_not_available_in_purple-at-canon: 0.1034
+      no_unfortunately_this_one_is_not_available_3-at-canon: 0.1363
+      no_it_is_not_available_in_purple-at-canon: 0.1344
     source: compiled
     evidence:
+      - camera-shop-0-000581#18
       - camera-shop-0-000919#16
       - camera-shop-0-001224#10
   - rule: IF customer can_i_get_that_one_in_purple, topic sony THEN say not_really_no-at-sony
     support: 5
-    probability: 0.0576
+    probability: 0.1668
+    alternatives:
+      no_it_is_not_available_in_purple-at-sony: 0.1132
+      no_unfortunately_this_one_is_not_available_3-at-sony: 0.1128
     source: compiled
     evidence:
       - camera-shop-0-001373#7
@@ -19503,17 +19226,17 @@ rules:
       - camera-shop-0-000193#16
       - camera-shop-0-000394#3
       - camera-shop-0-000496#15
-  - rule: IF customer can_i_get_this_camera_in_purple, topic else THEN say not_really_no-at-canon
+  - rule: IF customer can_i_get_this_camera_in_purple, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1538
+    probability: 0.1337
     source: compiled
     evidence:
-      - camera-shop-0-000193#16
       - camera-shop-0-000394#3
-      - camera-shop-0-000496#15
-  - rule: IF customer can_i_get_this_camera_in_purple, topic nikon THEN say yes_it_is_available_in_black-at-nikon
+      - camera-shop-0-000976#4
+      - camera-shop-0-001708#5
+  - rule: IF customer can_i_get_this_camera_in_purple, topic nikon THEN say yes_it_is_available_in_purple-at-nikon
     support: 5
-    probability: 0.0439
+    probability: 0.0672
     source: compiled
     evidence:
       - camera-shop-0-000496#15
@@ -19521,7 +19244,7 @@ rules:
       - camera-shop-0-001060#9
   - rule: IF customer can_i_get_this_camera_in_purple, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0504
+    probability: 0.1082
     source: compiled
     evidence:
       - camera-shop-0-000193#16
@@ -19539,23 +19262,23 @@ rules:
       - camera-shop-0-000408#7
       - camera-shop-0-000479#7
   - rule: IF customer okay_i_think_i_ll_buy_this_canon, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
-    support: 7
-    probability: 0.1624
+    support: 11
+    probability: 0.253
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.1589
-      thank_you_i_ll_get_one-at-nikon: 0.1581
-      thank_you_i_ll_get-at-nikon: 0.1428
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2473
+      thank_you_i_ll_get_one-at-nikon: 0.2461
+      thank_you_i_ll_get-at-nikon: 0.2225
     source: compiled
     evidence:
       - camera-shop-0-000035#11
       - camera-shop-0-000408#7
       - camera-shop-0-000479#7
   - rule: IF customer okay_i_think_i_ll_buy_this_canon, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
-    support: 7
-    probability: 0.1736
+    support: 11
+    probability: 0.3213
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.1722
-      thank_you_i_ll_get_one-at-sony: 0.1704
+      great_i_ll_ring_you_up-at-sony: 0.3185
+      thank_you_i_ll_get_one-at-sony: 0.315
     source: compiled
     evidence:
       - camera-shop-0-000035#11
@@ -19584,12 +19307,12 @@ rules:
       - camera-shop-0-000520#12
   - rule: IF customer can_i_get_this_one_in_black, topic nikon THEN say yes_it_is_available_in_black-at-nikon
     support: 7
-    probability: 0.0574
+    probability: 0.0912
     source: compiled
     evidence:
-      - camera-shop-0-000035#9
       - camera-shop-0-000277#13
       - camera-shop-0-000520#12
+      - camera-shop-0-000908#8
   - rule: IF customer of_up_us_sports_excellent THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 2
     probability: 1.0
@@ -19598,17 +19321,17 @@ rules:
       - camera-shop-0-000078#8
       - camera-shop-0-000151#4
       - camera-shop-0-000233#3
-  - rule: IF customer of_up_us_sports_excellent, topic closing THEN say have_a_nice_day-at-canon
+  - rule: IF customer of_up_us_sports_excellent, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 3
-    probability: 0.2277
-    alternatives:
-      you_for_coming-at-canon: 0.1864
+    probability: 0.0378
     source: compiled
     evidence:
       - camera-shop-0-000151#4
+      - camera-shop-0-000233#3
+      - camera-shop-0-001680#6
   - rule: IF customer of_up_us_sports_excellent, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 3
-    probability: 0.035
+    probability: 0.047
     source: compiled
     evidence:
       - camera-shop-0-000078#8
@@ -19616,7 +19339,7 @@ rules:
       - camera-shop-0-000573#6
   - rule: IF customer of_up_us_sports_excellent, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 3
-    probability: 0.0334
+    probability: 0.0411
     source: compiled
     evidence:
       - camera-shop-0-000247#5
@@ -19632,21 +19355,20 @@ rules:
       - camera-shop-0-000142#7
       - camera-shop-0-000345#6
       - camera-shop-0-000660#11
-  - rule: IF customer having_everyday, topic closing THEN say have_a_nice_day-at-canon
+  - rule: IF customer having_everyday, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 6
-    probability: 0.219
-    alternatives:
-      you_for_coming-at-canon: 0.179
-      thank_you_i_ll_get_one-at-canon: 0.1031
-      great_i_ll_ring_you_up-at-canon: 0.1026
+    probability: 0.0803
     source: compiled
     evidence:
       - camera-shop-0-000142#7
-      - camera-shop-0-000345#6
-      - camera-shop-0-000660#11
+      - camera-shop-0-001914#18
   - rule: IF customer having_everyday, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 6
-    probability: 0.0832
+    probability: 0.105
+    alternatives:
+      have_a_nice_day-at-sony: 0.1043
+      thank_you_for_coming-at-sony: 0.1037
+      thanks_for_stopping-at-sony: 0.1025
     source: compiled
     evidence:
       - camera-shop-0-000660#11
@@ -19664,15 +19386,23 @@ rules:
       - camera-shop-0-000581#22
   - rule: IF customer how_heavy_2, topic nikon THEN say it_is_very_light-at-nikon
     support: 8
-    probability: 0.0968
+    probability: 0.1805
+    alternatives:
+      yes_it_is_very_light_which_makes-at-nikon: 0.1612
+      yeah_this_one_is_very_light-at-nikon: 0.1541
+      i_should_mention_it_is_very_light-at-nikon: 0.1472
     source: compiled
     evidence:
       - camera-shop-0-000266#4
-      - camera-shop-0-000581#22
       - camera-shop-0-001251#9
+      - camera-shop-0-001340#8
   - rule: IF customer how_heavy_2, topic sony THEN say it_is_very_light-at-sony
     support: 8
-    probability: 0.0954
+    probability: 0.2208
+    alternatives:
+      yeah_this_one_is_very_light-at-sony: 0.1892
+      yes_it_is_very_light_which_makes-at-sony: 0.1789
+      yes_it_is_very_light_which_makes_2-at-sony: 0.1739
     source: compiled
     evidence:
       - camera-shop-0-001037#5
@@ -19687,28 +19417,22 @@ rules:
       - camera-shop-0-000335#5
       - camera-shop-0-000335#8
       - camera-shop-0-000546#6
-  - rule: IF customer how_many_autofocus_points_does_that_one, topic opening THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
+  - rule: IF customer how_many_autofocus_points_does_that_one, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 9
-    probability: 0.1607
+    probability: 0.3693
     alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.118
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3647
+      not_really_no-at-canon: 0.2215
     source: compiled
     evidence:
       - camera-shop-0-001574#3
-  - rule: IF customer how_many_autofocus_points_does_that_one, topic else THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 9
-    probability: 0.1828
-    alternatives:
-      not_really_no-at-canon: 0.1663
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1611
-    source: compiled
-    evidence:
-      - camera-shop-0-000335#5
-      - camera-shop-0-000335#8
-      - camera-shop-0-000546#6
   - rule: IF customer how_many_autofocus_points_does_that_one, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
     support: 10
-    probability: 0.1006
+    probability: 0.1594
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.1519
+      yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1499
+      yes_it_is_equipped_with_many_autofocus_points_2-at-nikon: 0.1369
     source: compiled
     evidence:
       - camera-shop-0-000335#8
@@ -19725,27 +19449,24 @@ rules:
       - camera-shop-0-000140#4
       - camera-shop-0-000174#8
       - camera-shop-0-000271#5
-  - rule: IF customer how_many_autofocus_points_does_this_camera, topic opening THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
+  - rule: IF customer how_many_autofocus_points_does_this_camera, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 10
-    probability: 0.1348
+    probability: 0.3499
     alternatives:
-      not_really_no-at-canon: 0.1141
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.345
+      not_really_no-at-canon: 0.2635
     source: compiled
     evidence:
       - camera-shop-0-000140#4
-  - rule: IF customer how_many_autofocus_points_does_this_camera, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1862
-    alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.1394
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1237
-    source: compiled
-    evidence:
       - camera-shop-0-001235#10
       - camera-shop-0-001559#9
   - rule: IF customer how_many_autofocus_points_does_this_camera, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
-    support: 10
-    probability: 0.0965
+    support: 11
+    probability: 0.1816
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.178
+      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.168
+      yes_it_is_equipped_with_many_autofocus_points_5-at-sony: 0.1566
     source: compiled
     evidence:
       - camera-shop-0-000271#5
@@ -19759,23 +19480,22 @@ rules:
       - camera-shop-0-000137#6
       - camera-shop-0-000278#8
       - camera-shop-0-000405#12
-  - rule: IF customer is_that_camera_pricey, topic opening THEN say it_is_on_the_expensive_side-at-canon
-    support: 4
-    probability: 0.1213
+  - rule: IF customer is_that_camera_pricey, topic canon THEN say it_is_on_the_expensive_side-at-canon
+    support: 5
+    probability: 0.2505
+    alternatives:
+      yeah_this_one_is_on_the_expensive_side-at-canon: 0.2408
+      not_really_no-at-canon: 0.1189
     source: compiled
     evidence:
       - camera-shop-0-001347#7
-  - rule: IF customer is_that_camera_pricey, topic else THEN say yeah_this_one_is_on_the_expensive_side-at-canon
-    support: 5
-    probability: 0.2607
-    alternatives:
-      it_is_on_the_expensive_side-at-canon: 0.1024
-    source: compiled
-    evidence:
       - camera-shop-0-001984#4
   - rule: IF customer is_that_camera_pricey, topic nikon THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.0474
+    probability: 0.1334
+    alternatives:
+      no_it_is_not_on_the_expensive_side-at-nikon: 0.1253
+      no_unfortunately_this_one_is_not-at-nikon: 0.1244
     source: compiled
     evidence:
       - camera-shop-0-000137#6
@@ -19792,17 +19512,13 @@ rules:
       - camera-shop-0-000346#2
       - camera-shop-0-000399#4
       - camera-shop-0-000483#2
-  - rule: IF customer is_the_sony_easy_to_just_point, topic opening THEN say no_unfortunately_this_one_is_not_a_point-at-canon
-    support: 6
-    probability: 0.1023
-    source: compiled
-    evidence:
-      - camera-shop-0-000346#2
-      - camera-shop-0-000399#4
-      - camera-shop-0-000483#2
-  - rule: IF customer is_the_sony_easy_to_just_point, topic else THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.154
+  - rule: IF customer is_the_sony_easy_to_just_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
+    support: 7
+    probability: 0.1832
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-canon: 0.183
+      not_really_no-at-canon: 0.1688
+      no_it_is_not_a_models-at-canon: 0.1049
     source: compiled
     evidence:
       - camera-shop-0-000346#2
@@ -19810,7 +19526,7 @@ rules:
       - camera-shop-0-000483#2
   - rule: IF customer is_the_sony_easy_to_just_point, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
     support: 7
-    probability: 0.0567
+    probability: 0.1002
     source: compiled
     evidence:
       - camera-shop-0-000346#2
@@ -19818,7 +19534,10 @@ rules:
       - camera-shop-0-000483#2
   - rule: IF customer is_the_sony_easy_to_just_point, topic sony THEN say not_really_no-at-sony
     support: 5
-    probability: 0.0621
+    probability: 0.1766
+    alternatives:
+      no_unfortunately_this_one_is_not_a_point-at-sony: 0.1576
+      no_it_is_not_a_point_and_shoot-at-sony: 0.1559
     source: compiled
     evidence:
       - camera-shop-0-000346#2
@@ -19835,38 +19554,41 @@ rules:
       - camera-shop-0-000625#7
       - camera-shop-0-000658#12
       - camera-shop-0-000740#4
-  - rule: IF customer and_is_this_canon_easy_to_just_point, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer and_is_this_canon_easy_to_just_point, topic canon THEN say not_really_no-at-canon
     support: 5
-    probability: 0.1374
+    probability: 0.1732
     alternatives:
-      no_unfortunately_this_one_is_not_a_point-at-canon: 0.1142
-    source: compiled
-    evidence:
-      - camera-shop-0-000740#4
-      - camera-shop-0-000979#4
-      - camera-shop-0-001105#4
-  - rule: IF customer and_is_this_canon_easy_to_just_point, topic else THEN say not_really_no-at-canon
-    support: 5
-    probability: 0.2201
-    source: compiled
-    evidence:
-      - camera-shop-0-001280#5
-  - rule: IF customer and_is_this_canon_easy_to_just_point, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
-    support: 8
-    probability: 0.0672
-    source: compiled
-    evidence:
-      - camera-shop-0-000908#9
-      - camera-shop-0-001082#14
-      - camera-shop-0-001312#6
-  - rule: IF customer and_is_this_canon_easy_to_just_point, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
-    support: 7
-    probability: 0.0647
+      no_unfortunately_this_one_is_not_a_point-at-canon: 0.1725
+      no_it_is_not_a_point_and_shoot-at-canon: 0.1721
+      no_it_is_not_a_models-at-canon: 0.1035
     source: compiled
     evidence:
       - camera-shop-0-000625#7
       - camera-shop-0-000658#12
-      - camera-shop-0-000953#12
+      - camera-shop-0-000740#4
+  - rule: IF customer and_is_this_canon_easy_to_just_point, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
+    support: 9
+    probability: 0.1144
+    alternatives:
+      yeah_this_one_is_a_point_and_shoot-at-nikon: 0.1134
+      it_is_a_point_and_shoot_camera_which-at-nikon: 0.1082
+      yes_it_is_a_point_and_shoot_camera_2-at-nikon: 0.106
+    source: compiled
+    evidence:
+      - camera-shop-0-000625#7
+      - camera-shop-0-000658#12
+      - camera-shop-0-000740#4
+  - rule: IF customer and_is_this_canon_easy_to_just_point, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
+    support: 9
+    probability: 0.1703
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-sony: 0.1689
+      not_really_no-at-sony: 0.1477
+    source: compiled
+    evidence:
+      - camera-shop-0-000625#7
+      - camera-shop-0-000658#12
+      - camera-shop-0-000740#4
   - rule: IF customer um_is_that_camera_mirrorless THEN say no_it_is_not_a_mirrorless_camera-at-canon
     support: 4
     probability: 0.4444
@@ -19880,15 +19602,20 @@ rules:
       - camera-shop-0-000482#22
   - rule: IF customer um_is_that_camera_mirrorless, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
     support: 7
-    probability: 0.0688
+    probability: 0.2186
+    alternatives:
+      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.2089
+      not_really_no-at-nikon: 0.1294
     source: compiled
     evidence:
       - camera-shop-0-000689#5
       - camera-shop-0-001059#5
       - camera-shop-0-001693#8
   - rule: IF customer um_is_that_camera_mirrorless, topic sony THEN say yes_it_is_a_mirrorless_camera-at-sony
-    support: 7
-    probability: 0.1172
+    support: 8
+    probability: 0.3396
+    alternatives:
+      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.2903
     source: compiled
     evidence:
       - camera-shop-0-000313#4
@@ -19905,16 +19632,14 @@ rules:
       - camera-shop-0-000144#5
       - camera-shop-0-000404#16
   - rule: IF customer is_the_canon_light, topic nikon THEN say it_is_very_light-at-nikon
-    support: 4
-    probability: 0.0333
+    support: 5
+    probability: 0.0393
     source: compiled
     evidence:
-      - camera-shop-0-000404#16
       - camera-shop-0-001446#5
-      - camera-shop-0-001713#5
   - rule: IF customer is_the_canon_light, topic sony THEN say not_really_no-at-sony
-    support: 3
-    probability: 0.0367
+    support: 4
+    probability: 0.0502
     source: compiled
     evidence:
       - camera-shop-0-000002#7
@@ -19931,26 +19656,20 @@ rules:
       - camera-shop-0-000060#9
       - camera-shop-0-000122#3
       - camera-shop-0-000420#8
-  - rule: IF customer does_that_camera_have_artistic_modes, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer does_that_camera_have_artistic_modes, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1163
+    probability: 0.1616
+    alternatives:
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.1418
+      no_unfortunately_this_one_is_not_full-at-canon: 0.1416
     source: compiled
     evidence:
       - camera-shop-0-000695#4
+      - camera-shop-0-000802#16
       - camera-shop-0-000812#5
-  - rule: IF customer does_that_camera_have_artistic_modes, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
-    support: 6
-    probability: 0.1865
-    alternatives:
-      not_really_no-at-canon: 0.1329
-    source: compiled
-    evidence:
-      - camera-shop-0-000060#9
-      - camera-shop-0-000122#3
-      - camera-shop-0-000420#8
   - rule: IF customer does_that_camera_have_artistic_modes, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 7
-    probability: 0.0452
+    probability: 0.0898
     source: compiled
     evidence:
       - camera-shop-0-000060#9
@@ -19958,7 +19677,7 @@ rules:
       - camera-shop-0-000714#10
   - rule: IF customer does_that_camera_have_artistic_modes, topic sony THEN say yeah_this_one_is_full_of_artistic_modes-at-sony
     support: 6
-    probability: 0.0542
+    probability: 0.0843
     source: compiled
     evidence:
       - camera-shop-0-000420#8
@@ -19974,12 +19693,12 @@ rules:
       - camera-shop-0-000069#12
       - camera-shop-0-000207#3
       - camera-shop-0-000211#4
-  - rule: IF customer does_the_nikon_coolpix_have_preset_modes, topic else THEN say no_it_is_not_full_of_preset_modes-at-canon
-    support: 5
-    probability: 0.2256
+  - rule: IF customer does_the_nikon_coolpix_have_preset_modes, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
+    support: 6
+    probability: 0.1802
     alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2072
-      not_really_no-at-canon: 0.1869
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1786
+      not_really_no-at-canon: 0.1658
     source: compiled
     evidence:
       - camera-shop-0-000069#12
@@ -19987,7 +19706,7 @@ rules:
       - camera-shop-0-000211#4
   - rule: IF customer does_the_nikon_coolpix_have_preset_modes, topic sony THEN say yeah_this_one_is_full_of_preset_modes-at-sony
     support: 6
-    probability: 0.0685
+    probability: 0.0934
     source: compiled
     evidence:
       - camera-shop-0-000069#12
@@ -20005,16 +19724,16 @@ rules:
       - camera-shop-0-000559#2
       - camera-shop-0-000738#2
   - rule: IF customer um_does_the_eos_have_preset_modes, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
-    support: 6
-    probability: 0.0425
+    support: 7
+    probability: 0.0533
     source: compiled
     evidence:
       - camera-shop-0-000253#6
       - camera-shop-0-000559#2
       - camera-shop-0-000738#2
   - rule: IF customer um_does_the_eos_have_preset_modes, topic sony THEN say it_is_full_of_preset_modes-at-sony
-    support: 6
-    probability: 0.0492
+    support: 7
+    probability: 0.0592
     source: compiled
     evidence:
       - camera-shop-0-000253#6
@@ -20031,16 +19750,23 @@ rules:
       - camera-shop-0-000047#4
       - camera-shop-0-000188#13
       - camera-shop-0-000195#3
-  - rule: IF customer are_there_art_filters_on_that_one, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
+  - rule: IF customer are_there_art_filters_on_that_one, topic canon THEN say no_unfortunately_this_one_is_not_full-at-canon
     support: 7
-    probability: 0.2309
+    probability: 0.206
+    alternatives:
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.2003
+      not_really_no-at-canon: 0.1855
     source: compiled
     evidence:
       - camera-shop-0-000414#8
       - camera-shop-0-001424#4
+      - camera-shop-0-001633#5
   - rule: IF customer are_there_art_filters_on_that_one, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
-    support: 6
-    probability: 0.0493
+    support: 7
+    probability: 0.1109
+    alternatives:
+      no_unfortunately_this_one_is_not_full-at-nikon: 0.1101
+      not_really_no-at-nikon: 0.1059
     source: compiled
     evidence:
       - camera-shop-0-000195#3
@@ -20056,34 +19782,28 @@ rules:
       - camera-shop-0-000048#3
       - camera-shop-0-000196#4
       - camera-shop-0-000220#4
-  - rule: IF customer is_this_canon_full_frame, topic opening THEN say yeah_this_one_is_a_full_frame_camera-at-canon
-    support: 9
-    probability: 0.1074
-    alternatives:
-      yeah_this_one_is_a_full_frame_camera_2-at-canon: 0.1032
-    source: compiled
-    evidence:
-      - camera-shop-0-000448#3
-      - camera-shop-0-000609#3
-      - camera-shop-0-000743#3
   - rule: IF customer is_this_canon_full_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 9
-    probability: 0.1163
+    probability: 0.3129
     alternatives:
-      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.1154
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.3104
+      not_really_no-at-nikon: 0.1779
+      then_you_want_the_canon_2-at-canon: 0.1108
     source: compiled
     evidence:
       - camera-shop-0-001663#4
-      - camera-shop-0-001909#9
   - rule: IF customer is_this_canon_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
-    support: 8
-    probability: 0.1326
+    support: 9
+    probability: 0.3251
     alternatives:
-      no_it_is_not_a_full_frame_camera-at-sony: 0.1317
+      no_it_is_not_a_full_frame_camera-at-sony: 0.3227
+      not_really_no-at-sony: 0.118
+      not_all_no-at-sony: 0.1153
     source: compiled
     evidence:
+      - camera-shop-0-000048#3
       - camera-shop-0-000196#4
-      - camera-shop-0-001693#24
+      - camera-shop-0-000220#4
   - rule: IF customer does_this_one_have_a_full_frame_sensor THEN say no_unfortunately_this_one_is_not_a_full-at-nikon
     support: 2
     probability: 0.3333
@@ -20095,17 +19815,15 @@ rules:
       - camera-shop-0-000114#7
       - camera-shop-0-000173#8
       - camera-shop-0-000464#5
-  - rule: IF customer does_this_one_have_a_full_frame_sensor, topic else THEN say it_is_a_full_frame_camera-at-canon
+  - rule: IF customer does_this_one_have_a_full_frame_sensor, topic canon THEN say it_is_a_full_frame_camera-at-canon
     support: 6
-    probability: 0.2051
-    alternatives:
-      this_camera_is_a_full_frame_camera-at-canon: 0.1553
+    probability: 0.0949
     source: compiled
     evidence:
       - camera-shop-0-000556#22
   - rule: IF customer does_this_one_have_a_full_frame_sensor, topic nikon THEN say not_really_no-at-nikon
     support: 4
-    probability: 0.0513
+    probability: 0.112
     source: compiled
     evidence:
       - camera-shop-0-000114#7
@@ -20113,7 +19831,10 @@ rules:
       - camera-shop-0-000609#6
   - rule: IF customer does_this_one_have_a_full_frame_sensor, topic sony THEN say not_really_no-at-sony
     support: 4
-    probability: 0.0513
+    probability: 0.1125
+    alternatives:
+      no_unfortunately_this_one_is_not_a_full-at-sony: 0.1061
+      no_it_is_not_a_full_frame_camera-at-sony: 0.1059
     source: compiled
     evidence:
       - camera-shop-0-000173#8
@@ -20130,11 +19851,13 @@ rules:
       - camera-shop-0-000380#3
       - camera-shop-0-000413#3
       - camera-shop-0-000725#5
-  - rule: IF customer does_the_sony_alpha_have_a_full_frame, topic else THEN say it_is_a_full_frame_camera-at-canon
-    support: 7
-    probability: 0.231
+  - rule: IF customer does_the_sony_alpha_have_a_full_frame, topic canon THEN say it_is_a_full_frame_camera-at-canon
+    support: 8
+    probability: 0.1341
     alternatives:
-      this_camera_is_a_full_frame_camera-at-canon: 0.1832
+      yeah_this_one_is_a_full_frame_camera-at-canon: 0.1289
+      yeah_this_one_is_a_full_frame_camera_2-at-canon: 0.1245
+      yeah_this_one_is_a_full_frame_camera_3-at-canon: 0.1163
     source: compiled
     evidence:
       - camera-shop-0-000380#3
@@ -20142,7 +19865,10 @@ rules:
       - camera-shop-0-000725#5
   - rule: IF customer does_the_sony_alpha_have_a_full_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 8
-    probability: 0.0504
+    probability: 0.1651
+    alternatives:
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.1645
+      not_really_no-at-nikon: 0.1581
     source: compiled
     evidence:
       - camera-shop-0-001396#2
@@ -20156,11 +19882,9 @@ rules:
       - camera-shop-0-000336#11
       - camera-shop-0-000495#3
       - camera-shop-0-000571#4
-  - rule: IF customer and_does_the_coolpix_have_a_full_frame, topic else THEN say it_is_a_full_frame_camera-at-canon
+  - rule: IF customer and_does_the_coolpix_have_a_full_frame, topic canon THEN say it_is_a_full_frame_camera-at-canon
     support: 8
-    probability: 0.2003
-    alternatives:
-      this_camera_is_a_full_frame_camera-at-canon: 0.1529
+    probability: 0.0931
     source: compiled
     evidence:
       - camera-shop-0-000336#11
@@ -20168,7 +19892,10 @@ rules:
       - camera-shop-0-000571#4
   - rule: IF customer and_does_the_coolpix_have_a_full_frame, topic nikon THEN say not_really_no-at-nikon
     support: 7
-    probability: 0.0587
+    probability: 0.1341
+    alternatives:
+      no_it_is_not_a_full_frame_camera-at-nikon: 0.1058
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.1057
     source: compiled
     evidence:
       - camera-shop-0-000336#11
@@ -20176,7 +19903,10 @@ rules:
       - camera-shop-0-000620#5
   - rule: IF customer and_does_the_coolpix_have_a_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
     support: 9
-    probability: 0.0486
+    probability: 0.1158
+    alternatives:
+      no_it_is_not_a_full_frame_camera-at-sony: 0.1155
+      not_really_no-at-sony: 0.1053
     source: compiled
     evidence:
       - camera-shop-0-000571#4
@@ -20192,23 +19922,23 @@ rules:
       - camera-shop-0-000737#9
       - camera-shop-0-000786#12
   - rule: IF customer i_ll_take_this_canon, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
-    support: 4
-    probability: 0.1789
+    support: 8
+    probability: 0.2534
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.1751
-      thank_you_i_ll_get_one-at-nikon: 0.1741
-      thank_you_i_ll_get-at-nikon: 0.1574
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2478
+      thank_you_i_ll_get_one-at-nikon: 0.2464
+      thank_you_i_ll_get-at-nikon: 0.2229
     source: compiled
     evidence:
       - camera-shop-0-000065#8
       - camera-shop-0-000737#9
       - camera-shop-0-000786#12
   - rule: IF customer i_ll_take_this_canon, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
-    support: 4
-    probability: 0.2059
+    support: 7
+    probability: 0.3215
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.2042
-      thank_you_i_ll_get_one-at-sony: 0.202
+      great_i_ll_ring_you_up-at-sony: 0.3187
+      thank_you_i_ll_get_one-at-sony: 0.3151
     source: compiled
     evidence:
       - camera-shop-0-000065#8
@@ -20226,26 +19956,23 @@ rules:
       - camera-shop-0-000236#9
       - camera-shop-0-000322#17
       - camera-shop-0-000882#14
-  - rule: IF customer and_what_colors_does_that_one_come, topic opening THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1511
-    source: compiled
-    evidence:
-      - camera-shop-0-000236#9
-      - camera-shop-0-000322#17
-      - camera-shop-0-000882#14
-  - rule: IF customer and_what_colors_does_that_one_come, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1677
+  - rule: IF customer and_what_colors_does_that_one_come, topic canon THEN say not_really_no-at-canon
+    support: 4
+    probability: 0.1578
     alternatives:
-      no_it_is_not_available_in_lots-at-canon: 0.1652
+      no_it_is_not_available_in_lots-at-canon: 0.1112
+      no_unfortunately_this_one_is_not_available-at-canon: 0.1078
     source: compiled
     evidence:
       - camera-shop-0-000322#17
-      - camera-shop-0-001923#10
+      - camera-shop-0-001303#6
+      - camera-shop-0-001719#4
   - rule: IF customer and_what_colors_does_that_one_come, topic sony THEN say not_really_no-at-sony
-    support: 3
-    probability: 0.053
+    support: 4
+    probability: 0.1514
+    alternatives:
+      no_unfortunately_this_one_is_not_available-at-sony: 0.1083
+      no_it_is_not_available_in_lots-at-sony: 0.1045
     source: compiled
     evidence:
       - camera-shop-0-001310#5
@@ -20261,9 +19988,21 @@ rules:
       - camera-shop-0-000089#3
       - camera-shop-0-000160#2
       - camera-shop-0-000173#19
-  - rule: IF customer um_does_the_coolpix_come_in_pink, topic nikon THEN say yeah_this_one_is_available_in_black-at-nikon
-    support: 3
-    probability: 0.0424
+  - rule: IF customer um_does_the_coolpix_come_in_pink, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 2
+    probability: 0.4157
+    alternatives:
+      yeah_this_one_is_available_in_black-at-sony: 0.184
+      yeah_this_one_is_available_in_black-at-canon: 0.1758
+      it_is_available-at-canon: 0.1161
+    source: compiled
+    evidence:
+      - camera-shop-0-000089#3
+      - camera-shop-0-000160#2
+      - camera-shop-0-000173#19
+  - rule: IF customer um_does_the_coolpix_come_in_pink, topic nikon THEN say it_is_available_in_red-at-nikon
+    support: 4
+    probability: 0.0619
     source: compiled
     evidence:
       - camera-shop-0-000089#3
@@ -20279,23 +20018,39 @@ rules:
       - camera-shop-0-000014#8
       - camera-shop-0-000063#25
       - camera-shop-0-000282#2
-  - rule: IF customer um_does_that_camera_come_in_red, topic else THEN say no_unfortunately_this_one_is_not_available_4-at-canon
-    support: 7
-    probability: 0.1592
+  - rule: IF customer um_does_that_camera_come_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 3
+    probability: 0.4075
     alternatives:
-      not_really_no-at-canon: 0.1276
-      no_it_is_not_available_in_red-at-canon: 0.1229
+      it_is_available-at-canon: 0.1785
+      yeah_this_one_is_available_in_black-at-canon: 0.1702
+      yeah_this_one_is_available_in_black-at-sony: 0.1506
     source: compiled
     evidence:
       - camera-shop-0-000014#8
-  - rule: IF customer um_does_that_camera_come_in_red, topic sony THEN say no_unfortunately_this_one_is_not_available_4-at-sony
-    support: 7
-    probability: 0.0682
+      - camera-shop-0-000063#25
+      - camera-shop-0-000282#2
+  - rule: IF customer um_does_that_camera_come_in_red, topic canon THEN say no_unfortunately_this_one_is_not_available_4-at-canon
+    support: 8
+    probability: 0.1366
+    alternatives:
+      no_it_is_not_available_in_red-at-canon: 0.1317
+      not_really_no-at-canon: 0.1228
     source: compiled
     evidence:
+      - camera-shop-0-000014#8
       - camera-shop-0-000063#25
+  - rule: IF customer um_does_that_camera_come_in_red, topic sony THEN say no_unfortunately_this_one_is_not_available_4-at-sony
+    support: 7
+    probability: 0.1503
+    alternatives:
+      no_it_is_not_available_in_red-at-sony: 0.1482
+      not_really_no-at-sony: 0.1029
+    source: compiled
+    evidence:
       - camera-shop-0-000508#10
       - camera-shop-0-001287#7
+      - camera-shop-0-001821#10
   - rule: IF customer um_does_this_camera_come_in_purple THEN say no_it_is_not_available_in_purple-at-canon
     support: 3
     probability: 1.0
@@ -20304,9 +20059,29 @@ rules:
       - camera-shop-0-000032#7
       - camera-shop-0-000083#13
       - camera-shop-0-000348#9
-  - rule: IF customer um_does_this_camera_come_in_purple, topic nikon THEN say yes_it_is_available_in_black-at-nikon
-    support: 4
-    probability: 0.0416
+  - rule: IF customer um_does_this_camera_come_in_purple, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 3
+    probability: 0.4141
+    alternatives:
+      yeah_this_one_is_available_in_black-at-sony: 0.1856
+      yeah_this_one_is_available_in_black-at-canon: 0.1738
+      yes_it_is_available_in_black-at-canon: 0.1141
+    source: compiled
+    evidence:
+      - camera-shop-0-000032#7
+      - camera-shop-0-000083#13
+      - camera-shop-0-000348#9
+  - rule: IF customer um_does_this_camera_come_in_purple, topic canon THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.1152
+    source: compiled
+    evidence:
+      - camera-shop-0-000032#7
+      - camera-shop-0-000083#13
+      - camera-shop-0-001274#4
+  - rule: IF customer um_does_this_camera_come_in_purple, topic nikon THEN say yes_it_is_available_in_purple-at-nikon
+    support: 5
+    probability: 0.07
     source: compiled
     evidence:
       - camera-shop-0-000348#9
@@ -20314,7 +20089,7 @@ rules:
       - camera-shop-0-000810#4
   - rule: IF customer um_does_this_camera_come_in_purple, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0536
+    probability: 0.1139
     source: compiled
     evidence:
       - camera-shop-0-001159#7
@@ -20328,9 +20103,15 @@ rules:
       - camera-shop-0-000043#6
       - camera-shop-0-000436#6
       - camera-shop-0-000466#12
+  - rule: IF customer are_the_colors, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 3
+    probability: 0.0849
+    source: compiled
+    evidence:
+      - camera-shop-0-000848#5
   - rule: IF customer are_the_colors, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 3
-    probability: 0.0609
+    probability: 0.0828
     source: compiled
     evidence:
       - camera-shop-0-000466#12
@@ -20346,19 +20127,28 @@ rules:
       - camera-shop-0-000167#5
       - camera-shop-0-000208#15
       - camera-shop-0-000212#3
-  - rule: IF customer and_can_i_get_the_canon_eos, topic opening THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.1459
+  - rule: IF customer and_can_i_get_the_canon_eos, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.1381
     source: compiled
     evidence:
       - camera-shop-0-000167#5
-  - rule: IF customer and_can_i_get_the_canon_eos, topic else THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.1875
+      - camera-shop-0-000212#3
+      - camera-shop-0-000727#1
+  - rule: IF customer and_can_i_get_the_canon_eos, topic nikon THEN say yes_it_is_available_in_black-at-nikon
+    support: 6
+    probability: 0.0796
     source: compiled
     evidence:
-      - camera-shop-0-001038#3
-      - camera-shop-0-001255#7
+      - camera-shop-0-000208#15
+  - rule: IF customer and_can_i_get_the_canon_eos, topic sony THEN say not_really_no-at-sony
+    support: 3
+    probability: 0.1066
+    source: compiled
+    evidence:
+      - camera-shop-0-000167#5
+      - camera-shop-0-000208#15
+      - camera-shop-0-000212#3
   - rule: IF customer can_i_take_long_exposure_shots_2 THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 2
     probability: 1.0
@@ -20367,26 +20157,25 @@ rules:
       - camera-shop-0-000132#4
       - camera-shop-0-000379#6
       - camera-shop-0-001191#11
-  - rule: IF customer can_i_take_long_exposure_shots_2, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 9
-    probability: 0.0911
+  - rule: IF customer can_i_take_long_exposure_shots_2, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
+    support: 10
+    probability: 0.1782
+    alternatives:
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1733
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1715
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1653
     source: compiled
     evidence:
       - camera-shop-0-000132#4
-      - camera-shop-0-001885#15
-  - rule: IF customer can_i_take_long_exposure_shots_2, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
-    support: 9
-    probability: 0.484
-    source: compiled
-    evidence:
       - camera-shop-0-001354#7
+      - camera-shop-0-001885#15
   - rule: IF customer can_i_take_long_exposure_shots_2, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
     support: 10
-    probability: 0.1159
+    probability: 0.1585
     alternatives:
-      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1157
-      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1094
-      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1071
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1583
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1497
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1466
     source: compiled
     evidence:
       - camera-shop-0-000379#6
@@ -20400,23 +20189,24 @@ rules:
       - camera-shop-0-000190#8
       - camera-shop-0-000512#9
       - camera-shop-0-000719#7
-  - rule: IF customer um_can_this_do_long_exposure, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 8
-    probability: 0.076
-    source: compiled
-    evidence:
-      - camera-shop-0-000887#4
   - rule: IF customer um_can_this_do_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
-    support: 8
-    probability: 0.059
+    support: 9
+    probability: 0.1587
+    alternatives:
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.1534
+      not_really_no-at-nikon: 0.1425
     source: compiled
     evidence:
       - camera-shop-0-000190#8
       - camera-shop-0-000786#7
       - camera-shop-0-001131#8
   - rule: IF customer um_can_this_do_long_exposure, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
-    support: 8
-    probability: 0.0889
+    support: 9
+    probability: 0.1373
+    alternatives:
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.137
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1297
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1272
     source: compiled
     evidence:
       - camera-shop-0-000512#9
@@ -20433,18 +20223,29 @@ rules:
       - camera-shop-0-000071#6
       - camera-shop-0-000188#2
       - camera-shop-0-000599#3
-  - rule: IF customer what_about, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 8
-    probability: 0.115
+  - rule: IF customer what_about, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 9
+    probability: 0.1622
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1141
-      this_is_the_sony_it_is_a_great-at-sony: 0.1135
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1084
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1616
+      let_me_introduce_the_canon-at-canon: 0.1615
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1466
+    source: compiled
+    evidence:
+      - camera-shop-0-000188#2
+      - camera-shop-0-000703#5
+      - camera-shop-0-001863#3
+  - rule: IF customer what_about, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
+    support: 9
+    probability: 0.1492
+    alternatives:
+      let_me_introduce_the_sony-at-sony: 0.148
+      this_is_the_sony_it_is_a_great-at-sony: 0.1472
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
     source: compiled
     evidence:
       - camera-shop-0-000599#3
       - camera-shop-0-001269#2
-      - camera-shop-0-001863#3
   - rule: IF customer tell_me_about_this_sony THEN say this_is_the_sony_it_is_a_great-at-sony
     support: 6
     probability: 0.5455
@@ -20455,12 +20256,13 @@ rules:
       - camera-shop-0-000165#14
       - camera-shop-0-000395#3
       - camera-shop-0-000464#13
-  - rule: IF customer tell_me_about_this_sony, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 5
-    probability: 0.1968
+  - rule: IF customer tell_me_about_this_sony, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 12
+    probability: 0.1622
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1676
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1636
+      let_me_introduce_the_canon-at-canon: 0.1618
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1616
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-000165#14
@@ -20468,11 +20270,11 @@ rules:
       - camera-shop-0-000464#13
   - rule: IF customer tell_me_about_this_sony, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 12
-    probability: 0.1325
+    probability: 0.178
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1322
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1322
-      let_me_introduce-at-nikon: 0.1244
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1777
+      let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
       - camera-shop-0-000165#14
@@ -20488,28 +20290,30 @@ rules:
       - camera-shop-0-000239#8
       - camera-shop-0-000245#9
       - camera-shop-0-000250#10
-  - rule: IF customer me_think_about, topic else THEN say of_course-at-canon
+  - rule: IF customer me_think_about, topic canon THEN say of_course-at-canon
     support: 10
-    probability: 0.2484
+    probability: 0.1883
     alternatives:
-      sure_take_your_time-at-canon: 0.2176
-      no_problem_come_back_any_time-at-canon: 0.1883
-      i_should_mention_it_is_quite_heavy-at-canon: 0.14
+      sure_take_your_time-at-canon: 0.1863
+      no_problem_come_back_any_time-at-canon: 0.1846
+      no_problem_welcome_back_any_time-at-canon: 0.1398
     source: compiled
     evidence:
       - camera-shop-0-000239#8
+      - camera-shop-0-000250#10
+      - camera-shop-0-001677#8
   - rule: IF customer me_think_about, topic sony THEN say of_course-at-sony
     support: 10
-    probability: 0.1653
+    probability: 0.2066
     alternatives:
-      no_problem_come_back_any_time-at-sony: 0.1652
-      sure_take_your_time-at-sony: 0.1639
-      no_come_back_any_time-at-sony: 0.137
+      no_problem_come_back_any_time-at-sony: 0.2064
+      sure_take_your_time-at-sony: 0.2049
+      no_come_back_any_time-at-sony: 0.1713
     source: compiled
     evidence:
       - camera-shop-0-000245#9
-      - camera-shop-0-000250#10
       - camera-shop-0-001085#5
+      - camera-shop-0-001440#11
   - rule: IF customer and_does_the_coolpix_have_high_iso THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 6
     probability: 0.6667
@@ -20520,25 +20324,23 @@ rules:
       - camera-shop-0-000012#14
       - camera-shop-0-000307#3
       - camera-shop-0-000697#6
-  - rule: IF customer and_does_the_coolpix_have_high_iso, topic opening THEN say yes_it_is_great_at_high_iso_which-at-canon
-    support: 8
-    probability: 0.1235
+  - rule: IF customer and_does_the_coolpix_have_high_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
+    support: 10
+    probability: 0.1566
     alternatives:
-      yes_it_is_great_at_high_iso_which_4-at-canon: 0.1227
-    source: compiled
-    evidence:
-      - camera-shop-0-000012#14
-      - camera-shop-0-000307#3
-      - camera-shop-0-000697#6
-  - rule: IF customer and_does_the_coolpix_have_high_iso, topic else THEN say yes_it_is_great_at_high_iso-at-canon
-    support: 9
-    probability: 0.3528
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1475
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1333
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1331
     source: compiled
     evidence:
       - camera-shop-0-001468#24
   - rule: IF customer and_does_the_coolpix_have_high_iso, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
     support: 10
-    probability: 0.0741
+    probability: 0.2798
+    alternatives:
+      no_it_is_not_great_at_high_iso-at-sony: 0.2795
+      not_really_no-at-sony: 0.19
+      not-at-sony: 0.1689
     source: compiled
     evidence:
       - camera-shop-0-001387#4
@@ -20550,29 +20352,29 @@ rules:
       - camera-shop-0-000032#9
       - camera-shop-0-000248#10
       - camera-shop-0-000279#16
-  - rule: IF customer and_does_that_camera_have_high_iso, topic else THEN say yes_it_is_great_at_high_iso-at-canon
-    support: 8
-    probability: 0.2778
-    source: compiled
-    evidence:
-      - camera-shop-0-001378#14
-      - camera-shop-0-001630#7
   - rule: IF customer and_does_that_camera_have_high_iso, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 8
-    probability: 0.0557
+    probability: 0.1675
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.1649
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1461
+      yes_it_is_great_at_high_iso-at-nikon: 0.1335
     source: compiled
     evidence:
       - camera-shop-0-000248#10
       - camera-shop-0-000279#16
-      - camera-shop-0-000812#16
+      - camera-shop-0-001427#11
   - rule: IF customer and_does_that_camera_have_high_iso, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
     support: 8
-    probability: 0.0597
+    probability: 0.2546
+    alternatives:
+      no_it_is_not_great_at_high_iso-at-sony: 0.2524
+      not_really_no-at-sony: 0.2256
+      not-at-sony: 0.179
     source: compiled
     evidence:
       - camera-shop-0-000421#8
       - camera-shop-0-000510#6
-      - camera-shop-0-001907#6
   - rule: IF customer does_the_eos_come_in_red THEN say no_it_is_not_available_in_purple-at-canon
     support: 2
     probability: 0.5
@@ -20583,22 +20385,42 @@ rules:
       - camera-shop-0-000072#2
       - camera-shop-0-000176#17
       - camera-shop-0-000492#2
-  - rule: IF customer does_the_eos_come_in_red, topic opening THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.1629
+  - rule: IF customer does_the_eos_come_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 2
+    probability: 0.403
+    alternatives:
+      yeah_this_one_is_available_in_black-at-sony: 0.1811
+      yeah_this_one_is_available_in_black-at-canon: 0.1739
+      it_is_available-at-canon: 0.1258
     source: compiled
     evidence:
       - camera-shop-0-000072#2
-      - camera-shop-0-000534#4
-      - camera-shop-0-000713#4
-  - rule: IF customer does_the_eos_come_in_red, topic else THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.1817
-    source: compiled
-    evidence:
       - camera-shop-0-000176#17
       - camera-shop-0-000492#2
-      - camera-shop-0-000767#8
+  - rule: IF customer does_the_eos_come_in_red, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.0976
+    source: compiled
+    evidence:
+      - camera-shop-0-000072#2
+      - camera-shop-0-000176#17
+      - camera-shop-0-000492#2
+  - rule: IF customer does_the_eos_come_in_red, topic nikon THEN say yes_it_is_available_in_purple-at-nikon
+    support: 3
+    probability: 0.0457
+    source: compiled
+    evidence:
+      - camera-shop-0-000072#2
+      - camera-shop-0-000176#17
+      - camera-shop-0-000492#2
+  - rule: IF customer does_the_eos_come_in_red, topic sony THEN say not_really_no-at-sony
+    support: 3
+    probability: 0.0705
+    source: compiled
+    evidence:
+      - camera-shop-0-000072#2
+      - camera-shop-0-000176#17
+      - camera-shop-0-000492#2
   - rule: IF customer do_you_have_one_that_is_more_quite THEN say then_you_want_the_canon_it_is_quite-at-canon
     support: 5
     probability: 0.4167
@@ -20611,14 +20433,6 @@ rules:
       - camera-shop-0-000024#8
       - camera-shop-0-000033#7
       - camera-shop-0-000119#17
-  - rule: IF customer do_you_have_one_that_is_more_quite, topic nikon THEN say then_you_want_the_nikon_it_is_available-at-nikon
-    support: 5
-    probability: 0.0963
-    source: compiled
-    evidence:
-      - camera-shop-0-000033#7
-      - camera-shop-0-000119#17
-      - camera-shop-0-000219#4
   - rule: IF customer can_you_tell_me_about_the_alpha THEN say let_me_introduce_the_sony-at-sony
     support: 6
     probability: 0.5
@@ -20630,12 +20444,13 @@ rules:
       - camera-shop-0-000024#16
       - camera-shop-0-000130#2
       - camera-shop-0-000578#9
-  - rule: IF customer can_you_tell_me_about_the_alpha, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 5
-    probability: 0.1889
+  - rule: IF customer can_you_tell_me_about_the_alpha, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 11
+    probability: 0.1622
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1609
-      this_its_the_canon_it_a_great_camera-at-canon: 0.157
+      let_me_introduce_the_canon-at-canon: 0.1617
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1615
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-000024#16
@@ -20643,11 +20458,11 @@ rules:
       - camera-shop-0-000578#9
   - rule: IF customer can_you_tell_me_about_the_alpha, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 11
-    probability: 0.1315
+    probability: 0.178
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1313
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1312
-      let_me_introduce-at-nikon: 0.1235
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
       - camera-shop-0-000024#16
@@ -20663,14 +20478,13 @@ rules:
       - camera-shop-0-000487#15
   - rule: IF customer on_photography_having, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 3
-    probability: 0.0521
+    probability: 0.0675
     source: compiled
     evidence:
       - camera-shop-0-000468#3
-      - camera-shop-0-000487#15
   - rule: IF customer on_photography_having, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 3
-    probability: 0.0547
+    probability: 0.0706
     source: compiled
     evidence:
       - camera-shop-0-000798#12
@@ -20687,9 +20501,9 @@ rules:
       - camera-shop-0-000134#3
       - camera-shop-0-000142#3
       - camera-shop-0-000393#3
-  - rule: IF customer um_is_the_nikon_heavy, topic else THEN say yeah_this_one_is_quite_heavy-at-canon
-    support: 3
-    probability: 0.119
+  - rule: IF customer um_is_the_nikon_heavy, topic canon THEN say it_is_quite_heavy-at-canon
+    support: 4
+    probability: 0.0688
     source: compiled
     evidence:
       - camera-shop-0-000134#3
@@ -20697,7 +20511,7 @@ rules:
       - camera-shop-0-000393#3
   - rule: IF customer um_is_the_nikon_heavy, topic nikon THEN say not_really_no-at-nikon
     support: 4
-    probability: 0.0475
+    probability: 0.0786
     source: compiled
     evidence:
       - camera-shop-0-000134#3
@@ -20705,7 +20519,7 @@ rules:
       - camera-shop-0-000393#3
   - rule: IF customer um_is_the_nikon_heavy, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0434
+    probability: 0.0741
     source: compiled
     evidence:
       - camera-shop-0-000134#3
@@ -20722,31 +20536,23 @@ rules:
       - camera-shop-0-000187#5
       - camera-shop-0-000761#6
       - camera-shop-0-000863#6
-  - rule: IF customer and_how_heavy_is_that_one, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer and_how_heavy_is_that_one, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1765
-    source: compiled
-    evidence:
-      - camera-shop-0-000187#5
-      - camera-shop-0-000761#6
-      - camera-shop-0-000863#6
-  - rule: IF customer and_how_heavy_is_that_one, topic else THEN say no_it_is_not_very_light-at-canon
-    support: 6
-    probability: 0.2158
+    probability: 0.1568
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2132
+      no_unfortunately_this_one_is_not_very_light-at-canon: 0.1265
+      no_it_is_not_very_light-at-canon: 0.126
     source: compiled
     evidence:
       - camera-shop-0-000187#5
+      - camera-shop-0-000992#6
       - camera-shop-0-001699#9
-      - camera-shop-0-001761#7
   - rule: IF customer and_how_heavy_is_that_one, topic sony THEN say it_is_very_light-at-sony
     support: 6
-    probability: 0.0575
+    probability: 0.1083
     source: compiled
     evidence:
       - camera-shop-0-001087#19
-      - camera-shop-0-001965#10
   - rule: IF customer how_many_autofocus_points_does_the_alpha THEN say yes_it_is_equipped_with_many_autofocus_points_2-at-sony
     support: 4
     probability: 0.5714
@@ -20757,28 +20563,22 @@ rules:
       - camera-shop-0-000069#9
       - camera-shop-0-000401#4
       - camera-shop-0-000458#4
-  - rule: IF customer how_many_autofocus_points_does_the_alpha, topic opening THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
+  - rule: IF customer how_many_autofocus_points_does_the_alpha, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 10
-    probability: 0.1611
+    probability: 0.3706
     alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1266
-    source: compiled
-    evidence:
-      - camera-shop-0-000069#9
-      - camera-shop-0-000401#4
-      - camera-shop-0-000458#4
-  - rule: IF customer how_many_autofocus_points_does_the_alpha, topic else THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 10
-    probability: 0.187
-    alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1764
-      not_really_no-at-canon: 0.1654
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3641
+      not_really_no-at-canon: 0.2231
     source: compiled
     evidence:
       - camera-shop-0-001006#8
   - rule: IF customer how_many_autofocus_points_does_the_alpha, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
     support: 11
-    probability: 0.0994
+    probability: 0.1595
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.152
+      yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1501
+      yes_it_is_equipped_with_many_autofocus_points_2-at-nikon: 0.137
     source: compiled
     evidence:
       - camera-shop-0-001569#8
@@ -20793,35 +20593,41 @@ rules:
       - camera-shop-0-000002#9
       - camera-shop-0-000012#20
       - camera-shop-0-000129#10
-  - rule: IF customer how_many_autofocus_points_does_the_canon_eos, topic opening THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.1169
-    source: compiled
-    evidence:
-      - camera-shop-0-000662#2
-      - camera-shop-0-000907#4
-  - rule: IF customer how_many_autofocus_points_does_the_canon_eos, topic else THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.1866
+  - rule: IF customer how_many_autofocus_points_does_the_canon_eos, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.1519
+    alternatives:
+      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1468
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.1438
     source: compiled
     evidence:
       - camera-shop-0-000002#9
+      - camera-shop-0-000012#20
       - camera-shop-0-000129#10
-      - camera-shop-0-000253#7
   - rule: IF customer how_many_autofocus_points_does_the_canon_eos, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
     support: 7
-    probability: 0.072
+    probability: 0.1415
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.1348
+      yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1331
+      yes_it_is_equipped_with_many_autofocus_points_2-at-nikon: 0.1214
     source: compiled
     evidence:
+      - camera-shop-0-000002#9
       - camera-shop-0-000012#20
-      - camera-shop-0-000808#11
-      - camera-shop-0-001151#4
+      - camera-shop-0-000129#10
   - rule: IF customer how_many_autofocus_points_does_the_canon_eos, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
     support: 7
-    probability: 0.0704
+    probability: 0.1371
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1341
+      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1266
+      yes_it_is_equipped_with_many_autofocus_points_5-at-sony: 0.1183
     source: compiled
     evidence:
-      - camera-shop-0-000954#7
+      - camera-shop-0-000002#9
+      - camera-shop-0-000012#20
+      - camera-shop-0-000129#10
   - rule: IF customer um_how_is_the_iso_on_the_coolpix THEN say no_unfortunately_this_one_is_not_great-at-nikon
     support: 4
     probability: 0.4444
@@ -20833,19 +20639,13 @@ rules:
       - camera-shop-0-000178#2
       - camera-shop-0-000406#7
       - camera-shop-0-000497#13
-  - rule: IF customer um_how_is_the_iso_on_the_coolpix, topic opening THEN say yes_it_is_great_at_high_iso_which-at-canon
-    support: 7
-    probability: 0.1618
+  - rule: IF customer um_how_is_the_iso_on_the_coolpix, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
+    support: 9
+    probability: 0.1455
     alternatives:
-      yes_it_is_great_at_high_iso_which_4-at-canon: 0.1583
-    source: compiled
-    evidence:
-      - camera-shop-0-000178#2
-      - camera-shop-0-000406#7
-      - camera-shop-0-000497#13
-  - rule: IF customer um_how_is_the_iso_on_the_coolpix, topic else THEN say yes_it_is_great_at_high_iso-at-canon
-    support: 8
-    probability: 0.3729
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1368
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.124
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1232
     source: compiled
     evidence:
       - camera-shop-0-000178#2
@@ -20853,7 +20653,11 @@ rules:
       - camera-shop-0-000497#13
   - rule: IF customer um_how_is_the_iso_on_the_coolpix, topic sony THEN say no_it_is_not_great_at_high_iso-at-sony
     support: 9
-    probability: 0.0806
+    probability: 0.2014
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-sony: 0.2004
+      not_really_no-at-sony: 0.1231
+      not-at-sony: 0.1143
     source: compiled
     evidence:
       - camera-shop-0-000178#2
@@ -20870,17 +20674,13 @@ rules:
       - camera-shop-0-000109#3
       - camera-shop-0-000120#15
       - camera-shop-0-000273#5
-  - rule: IF customer is_the_sony_alpha_easy_to_just_point, topic opening THEN say no_unfortunately_this_one_is_not_a_point-at-canon
-    support: 7
-    probability: 0.0997
-    source: compiled
-    evidence:
-      - camera-shop-0-000109#3
-      - camera-shop-0-000120#15
-      - camera-shop-0-000273#5
-  - rule: IF customer is_the_sony_alpha_easy_to_just_point, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1545
+  - rule: IF customer is_the_sony_alpha_easy_to_just_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
+    support: 8
+    probability: 0.1954
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-canon: 0.1953
+      not_really_no-at-canon: 0.1816
+      no_it_is_not_a_models-at-canon: 0.1121
     source: compiled
     evidence:
       - camera-shop-0-000109#3
@@ -20888,13 +20688,16 @@ rules:
       - camera-shop-0-000273#5
   - rule: IF customer is_the_sony_alpha_easy_to_just_point, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
     support: 8
-    probability: 0.0559
+    probability: 0.0974
     source: compiled
     evidence:
       - camera-shop-0-000505#7
   - rule: IF customer is_the_sony_alpha_easy_to_just_point, topic sony THEN say not_really_no-at-sony
     support: 6
-    probability: 0.0621
+    probability: 0.172
+    alternatives:
+      no_unfortunately_this_one_is_not_a_point-at-sony: 0.1511
+      no_it_is_not_a_point_and_shoot-at-sony: 0.1493
     source: compiled
     evidence:
       - camera-shop-0-000109#3
@@ -20910,22 +20713,13 @@ rules:
       - camera-shop-0-000248#6
       - camera-shop-0-000759#6
       - camera-shop-0-000797#19
-  - rule: IF customer um_is_this_nikon_a_point_and_shoot, topic opening THEN say no_unfortunately_this_one_is_not_a_point-at-canon
-    support: 6
-    probability: 0.1732
+  - rule: IF customer um_is_this_nikon_a_point_and_shoot, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
+    support: 7
+    probability: 0.2722
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.1228
-    source: compiled
-    evidence:
-      - camera-shop-0-000248#6
-      - camera-shop-0-000759#6
-      - camera-shop-0-000797#19
-  - rule: IF customer um_is_this_nikon_a_point_and_shoot, topic else THEN say no_unfortunately_this_one_is_not_a_point-at-canon
-    support: 6
-    probability: 0.2317
-    alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.1886
-      not_really_no-at-canon: 0.1873
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2717
+      not_really_no-at-canon: 0.1445
+      no_it_is_not_a_models-at-canon: 0.1329
     source: compiled
     evidence:
       - camera-shop-0-000248#6
@@ -20933,9 +20727,11 @@ rules:
       - camera-shop-0-000797#19
   - rule: IF customer um_is_this_nikon_a_point_and_shoot, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
     support: 7
-    probability: 0.1018
+    probability: 0.2264
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-sony: 0.1012
+      no_it_is_not_a_point_and_shoot-at-sony: 0.2252
+      not_really_no-at-sony: 0.1367
+      know_really_no-at-sony: 0.1057
     source: compiled
     evidence:
       - camera-shop-0-000248#6
@@ -20951,23 +20747,24 @@ rules:
       - camera-shop-0-000059#7
       - camera-shop-0-000062#14
       - camera-shop-0-000079#6
-  - rule: IF customer is_this_expensive, topic opening THEN say it_is_on_the_expensive_side-at-canon
-    support: 8
-    probability: 0.2124
-    source: compiled
-    evidence:
-      - camera-shop-0-000622#5
-      - camera-shop-0-001578#3
   - rule: IF customer is_this_expensive, topic nikon THEN say no_it_is_not_on_the_expensive_side-at-nikon
-    support: 7
-    probability: 0.0524
+    support: 8
+    probability: 0.2239
+    alternatives:
+      no_unfortunately_this_one_is_not-at-nikon: 0.2233
+      not_really_no-at-nikon: 0.2068
+      i_should_mention_it_is_available_in_silver-at-nikon: 0.1557
     source: compiled
     evidence:
       - camera-shop-0-000059#7
       - camera-shop-0-001437#8
   - rule: IF customer is_this_expensive, topic sony THEN say no_it_is_not_on_the_expensive_side-at-sony
-    support: 7
-    probability: 0.0669
+    support: 8
+    probability: 0.2326
+    alternatives:
+      no_unfortunately_this_one_is_not-at-sony: 0.2219
+      not_really_no-at-sony: 0.1454
+      not_really_go-at-sony: 0.1018
     source: compiled
     evidence:
       - camera-shop-0-000062#14
@@ -20982,17 +20779,9 @@ rules:
       - camera-shop-0-000337#5
       - camera-shop-0-000360#8
       - camera-shop-0-000443#3
-  - rule: IF customer um_is_the_nikon_coolpix_mirrorless, topic else THEN say no_it_is_not_a_mirrorless_camera-at-canon
-    support: 4
-    probability: 0.1259
-    source: compiled
-    evidence:
-      - camera-shop-0-000337#5
-      - camera-shop-0-000360#8
-      - camera-shop-0-000443#3
   - rule: IF customer um_is_the_nikon_coolpix_mirrorless, topic nikon THEN say not_really_no-at-nikon
     support: 5
-    probability: 0.0572
+    probability: 0.109
     source: compiled
     evidence:
       - camera-shop-0-000337#5
@@ -21000,7 +20789,7 @@ rules:
       - camera-shop-0-000443#3
   - rule: IF customer um_is_the_nikon_coolpix_mirrorless, topic sony THEN say yes_it_is_a_mirrorless_camera-at-sony
     support: 4
-    probability: 0.0417
+    probability: 0.0708
     source: compiled
     evidence:
       - camera-shop-0-000337#5
@@ -21017,32 +20806,25 @@ rules:
       - camera-shop-0-000011#14
       - camera-shop-0-000075#6
       - camera-shop-0-000212#4
-  - rule: IF customer is_this_camera_cheap, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer is_this_camera_cheap, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1367
+    probability: 0.1323
     source: compiled
     evidence:
-      - camera-shop-0-000011#14
-      - camera-shop-0-000075#6
       - camera-shop-0-000212#4
-  - rule: IF customer is_this_camera_cheap, topic else THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
-    support: 5
-    probability: 0.1404
-    alternatives:
-      not_really_no-at-canon: 0.138
-    source: compiled
-    evidence:
-      - camera-shop-0-000011#14
-      - camera-shop-0-000075#6
-      - camera-shop-0-000212#4
+      - camera-shop-0-000299#6
+      - camera-shop-0-001431#16
   - rule: IF customer is_this_camera_cheap, topic sony THEN say it_is_quite_cheap-at-sony
     support: 7
-    probability: 0.0607
+    probability: 0.1172
+    alternatives:
+      it_is_quite_cheap_which_is_perfect-at-sony: 0.1073
+      yeah_this_one_is_quite_cheap-at-sony: 0.1068
     source: compiled
     evidence:
       - camera-shop-0-000011#14
       - camera-shop-0-000075#6
-      - camera-shop-0-000299#6
+      - camera-shop-0-000780#12
   - rule: IF customer is_that_camera_cheap THEN say it_is_quite_cheap-at-nikon
     support: 3
     probability: 0.5
@@ -21053,9 +20835,11 @@ rules:
       - camera-shop-0-000714#8
       - camera-shop-0-000738#3
       - camera-shop-0-000800#6
-  - rule: IF customer is_that_camera_cheap, topic else THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
-    support: 6
-    probability: 0.2078
+  - rule: IF customer is_that_camera_cheap, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
+    support: 7
+    probability: 0.1492
+    alternatives:
+      no_it_is_not_quite_cheap-at-canon: 0.1443
     source: compiled
     evidence:
       - camera-shop-0-000738#3
@@ -21063,7 +20847,11 @@ rules:
       - camera-shop-0-001666#3
   - rule: IF customer is_that_camera_cheap, topic sony THEN say it_is_quite_cheap-at-sony
     support: 6
-    probability: 0.0779
+    probability: 0.164
+    alternatives:
+      it_is_quite_cheap_which_is_perfect-at-sony: 0.1507
+      yeah_this_one_is_quite_cheap-at-sony: 0.1496
+      yes_it_is_quite_cheap_which_makes-at-sony: 0.1262
     source: compiled
     evidence:
       - camera-shop-0-001017#7
@@ -21078,20 +20866,27 @@ rules:
       - camera-shop-0-000049#10
       - camera-shop-0-000120#11
       - camera-shop-0-000325#5
-  - rule: IF customer um_is_the_coolpix_cheap, topic else THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
-    support: 6
-    probability: 0.244
+  - rule: IF customer um_is_the_coolpix_cheap, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
+    support: 8
+    probability: 0.2171
+    alternatives:
+      no_it_is_not_quite_cheap-at-canon: 0.2131
+      not_really_no-at-canon: 0.1389
+    source: compiled
+    evidence:
+      - camera-shop-0-001907#5
+  - rule: IF customer um_is_the_coolpix_cheap, topic sony THEN say it_is_quite_cheap-at-sony
+    support: 8
+    probability: 0.1912
+    alternatives:
+      it_is_quite_cheap_which_is_perfect-at-sony: 0.1779
+      yeah_this_one_is_quite_cheap-at-sony: 0.1767
+      yes_it_is_quite_cheap_which_makes-at-sony: 0.1482
     source: compiled
     evidence:
       - camera-shop-0-000049#10
       - camera-shop-0-000120#11
       - camera-shop-0-000325#5
-  - rule: IF customer um_is_the_coolpix_cheap, topic sony THEN say it_is_quite_cheap-at-sony
-    support: 8
-    probability: 0.0929
-    source: compiled
-    evidence:
-      - camera-shop-0-001907#5
   - rule: IF customer um_is_this_one_light THEN say it_is_very_light-at-sony
     support: 3
     probability: 0.6
@@ -21102,23 +20897,27 @@ rules:
       - camera-shop-0-000113#11
       - camera-shop-0-000208#18
       - camera-shop-0-000587#3
-  - rule: IF customer um_is_this_one_light, topic else THEN say no_it_is_not_very_light-at-canon
-    support: 5
-    probability: 0.2257
+  - rule: IF customer um_is_this_one_light, topic canon THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.1547
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2248
+      no_unfortunately_this_one_is_not_very_light-at-canon: 0.1369
+      no_it_is_not_very_light-at-canon: 0.1357
     source: compiled
     evidence:
       - camera-shop-0-000662#3
-      - camera-shop-0-000797#5
       - camera-shop-0-000900#16
+      - camera-shop-0-001010#7
   - rule: IF customer um_is_this_one_light, topic nikon THEN say it_is_very_light-at-nikon
     support: 5
-    probability: 0.0659
+    probability: 0.1456
+    alternatives:
+      yes_it_is_very_light_which_makes-at-nikon: 0.1256
+      yeah_this_one_is_very_light-at-nikon: 0.1253
+      i_should_mention_it_is_very_light-at-nikon: 0.1123
     source: compiled
     evidence:
       - camera-shop-0-000208#18
-      - camera-shop-0-001010#7
   - rule: IF customer does_this_one_have_bulb_mode THEN say it_is_equipped_with_a_bulb_mode-at-canon
     support: 4
     probability: 0.4444
@@ -21130,25 +20929,24 @@ rules:
       - camera-shop-0-000032#10
       - camera-shop-0-000279#4
       - camera-shop-0-000620#14
-  - rule: IF customer does_this_one_have_bulb_mode, topic opening THEN say yeah_this_one_is_equipped_with_a_bulb-at-canon
-    support: 9
-    probability: 0.1004
-    source: compiled
-    evidence:
-      - camera-shop-0-000032#10
-      - camera-shop-0-000279#4
-      - camera-shop-0-000620#14
   - rule: IF customer does_this_one_have_bulb_mode, topic nikon THEN say no_it_is_not_equipped_with_a_bulb-at-nikon
     support: 9
-    probability: 0.0509
+    probability: 0.2472
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped_2-at-nikon: 0.2319
+      not_really_no-at-nikon: 0.2286
+      not-at-nikon: 0.1532
     source: compiled
     evidence:
-      - camera-shop-0-000620#14
       - camera-shop-0-000797#22
       - camera-shop-0-001066#7
+      - camera-shop-0-001122#8
   - rule: IF customer does_this_one_have_bulb_mode, topic sony THEN say no_it_is_not_equipped_with_a_bulb-at-sony
     support: 9
-    probability: 0.0551
+    probability: 0.3514
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped_2-at-sony: 0.3373
+      not_really_no-at-sony: 0.3059
     source: compiled
     evidence:
       - camera-shop-0-001368#6
@@ -21165,23 +20963,12 @@ rules:
       - camera-shop-0-000214#3
       - camera-shop-0-000739#2
       - camera-shop-0-001177#6
-  - rule: IF customer um_does_the_sony_have_artistic_modes, topic opening THEN say no_it_is_not_full_of_artistic_modes-at-canon
-    support: 6
-    probability: 0.1333
+  - rule: IF customer um_does_the_sony_have_artistic_modes, topic canon THEN say no_unfortunately_this_one_is_not_full-at-canon
+    support: 8
+    probability: 0.2148
     alternatives:
-      not_really_no-at-canon: 0.1298
-    source: compiled
-    evidence:
-      - camera-shop-0-000214#3
-      - camera-shop-0-000739#2
-      - camera-shop-0-001177#6
-  - rule: IF customer um_does_the_sony_have_artistic_modes, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
-    support: 7
-    probability: 0.3417
-    alternatives:
-      no_it_is_not_full_of_artistic_modes-at-canon: 0.1362
-      i_should_mention_it_is_help-at-canon: 0.1273
-      not_really_no-at-canon: 0.1079
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.2107
+      not_really_no-at-canon: 0.1694
     source: compiled
     evidence:
       - camera-shop-0-000214#3
@@ -21189,13 +20976,19 @@ rules:
       - camera-shop-0-001177#6
   - rule: IF customer um_does_the_sony_have_artistic_modes, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 8
-    probability: 0.0781
+    probability: 0.1421
+    alternatives:
+      no_unfortunately_this_one_is_not_full-at-nikon: 0.1407
     source: compiled
     evidence:
       - camera-shop-0-001933#5
   - rule: IF customer um_does_the_sony_have_artistic_modes, topic sony THEN say it_is_full_of_artistic_modes-at-sony
     support: 7
-    probability: 0.086
+    probability: 0.1199
+    alternatives:
+      yeah_this_one_is_full_of_artistic_modes-at-sony: 0.1186
+      yes_it_is_full_of_artistic_modes_which-at-sony: 0.1171
+      yes_it_is_full_of_artistic_modes_which_3-at-sony: 0.1086
     source: compiled
     evidence:
       - camera-shop-0-000214#3
@@ -21212,17 +21005,9 @@ rules:
       - camera-shop-0-000022#7
       - camera-shop-0-000024#11
       - camera-shop-0-000036#11
-  - rule: IF customer does_this_one_have_artistic_modes, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer does_this_one_have_artistic_modes, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1212
-    source: compiled
-    evidence:
-      - camera-shop-0-000760#4
-  - rule: IF customer does_this_one_have_artistic_modes, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
-    support: 6
-    probability: 0.1631
-    alternatives:
-      not_really_no-at-canon: 0.1145
+    probability: 0.1176
     source: compiled
     evidence:
       - camera-shop-0-000024#11
@@ -21230,7 +21015,7 @@ rules:
       - camera-shop-0-000435#6
   - rule: IF customer does_this_one_have_artistic_modes, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0438
+    probability: 0.0795
     source: compiled
     evidence:
       - camera-shop-0-000022#7
@@ -21238,7 +21023,7 @@ rules:
       - camera-shop-0-000876#9
   - rule: IF customer does_this_one_have_artistic_modes, topic sony THEN say yes_it_is_full_of_artistic_modes_which-at-sony
     support: 5
-    probability: 0.0445
+    probability: 0.0686
     source: compiled
     evidence:
       - camera-shop-0-000694#4
@@ -21253,12 +21038,12 @@ rules:
       - camera-shop-0-000277#11
       - camera-shop-0-000404#5
       - camera-shop-0-000427#2
-  - rule: IF customer um_does_the_sony_alpha_have_preset_modes, topic else THEN say no_it_is_not_full_of_preset_modes-at-canon
-    support: 5
-    probability: 0.2376
+  - rule: IF customer um_does_the_sony_alpha_have_preset_modes, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
+    support: 6
+    probability: 0.1995
     alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2144
-      not_really_no-at-canon: 0.1941
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1978
+      not_really_no-at-canon: 0.1761
     source: compiled
     evidence:
       - camera-shop-0-000277#11
@@ -21266,7 +21051,11 @@ rules:
       - camera-shop-0-000427#2
   - rule: IF customer um_does_the_sony_alpha_have_preset_modes, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 6
-    probability: 0.0742
+    probability: 0.1077
+    alternatives:
+      yeah_this_one_is_full_of_preset_modes-at-nikon: 0.1045
+      yes_it_is_full_of_preset_modes_which_5-at-nikon: 0.1008
+      yes_it_is_full_of_preset_modes_which-at-nikon: 0.1001
     source: compiled
     evidence:
       - camera-shop-0-000277#11
@@ -21282,22 +21071,12 @@ rules:
       - camera-shop-0-000017#7
       - camera-shop-0-000304#23
       - camera-shop-0-000395#7
-  - rule: IF customer are_there_art_filters_on_the_coolpix, topic opening THEN say no_it_is_not_full_of_artistic_modes-at-canon
-    support: 6
-    probability: 0.117
+  - rule: IF customer are_there_art_filters_on_the_coolpix, topic canon THEN say no_unfortunately_this_one_is_not_full-at-canon
+    support: 7
+    probability: 0.1741
     alternatives:
-      not_really_no-at-canon: 0.1063
-    source: compiled
-    evidence:
-      - camera-shop-0-000017#7
-      - camera-shop-0-000304#23
-      - camera-shop-0-000395#7
-  - rule: IF customer are_there_art_filters_on_the_coolpix, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
-    support: 6
-    probability: 0.3081
-    alternatives:
-      no_it_is_not_full_of_artistic_modes-at-canon: 0.1246
-      i_should_mention_it_is_help-at-canon: 0.1097
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.1708
+      not_really_no-at-canon: 0.1313
     source: compiled
     evidence:
       - camera-shop-0-000017#7
@@ -21305,7 +21084,10 @@ rules:
       - camera-shop-0-000395#7
   - rule: IF customer are_there_art_filters_on_the_coolpix, topic sony THEN say it_is_full_of_artistic_modes-at-sony
     support: 6
-    probability: 0.0794
+    probability: 0.1096
+    alternatives:
+      yeah_this_one_is_full_of_artistic_modes-at-sony: 0.1079
+      yes_it_is_full_of_artistic_modes_which-at-sony: 0.1067
     source: compiled
     evidence:
       - camera-shop-0-000017#7
@@ -21321,21 +21103,28 @@ rules:
       - camera-shop-0-000362#15
       - camera-shop-0-000404#17
       - camera-shop-0-000842#6
+  - rule: IF customer and_are_there_art_filters, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.1003
+    source: compiled
+    evidence:
+      - camera-shop-0-000404#17
+      - camera-shop-0-001188#11
+      - camera-shop-0-001312#19
   - rule: IF customer and_are_there_art_filters, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0449
+    probability: 0.0785
     source: compiled
     evidence:
       - camera-shop-0-000362#15
-      - camera-shop-0-000404#17
       - camera-shop-0-000842#6
+      - camera-shop-0-001229#5
   - rule: IF customer and_are_there_art_filters, topic sony THEN say yeah_this_one_is_full_of_artistic_modes-at-sony
     support: 4
-    probability: 0.0433
+    probability: 0.0667
     source: compiled
     evidence:
       - camera-shop-0-001044#6
-      - camera-shop-0-001312#19
   - rule: IF customer um_is_the_sony_alpha_full_frame THEN say no_it_is_not_a_full_frame_camera-at-sony
     support: 4
     probability: 0.5
@@ -21347,19 +21136,13 @@ rules:
       - camera-shop-0-000088#7
       - camera-shop-0-000443#4
       - camera-shop-0-001104#6
-  - rule: IF customer um_is_the_sony_alpha_full_frame, topic opening THEN say yeah_this_one_is_a_full_frame_camera-at-canon
+  - rule: IF customer um_is_the_sony_alpha_full_frame, topic canon THEN say it_is_a_full_frame_camera-at-canon
     support: 6
-    probability: 0.0628
-    source: compiled
-    evidence:
-      - camera-shop-0-000088#7
-      - camera-shop-0-000443#4
-      - camera-shop-0-001104#6
-  - rule: IF customer um_is_the_sony_alpha_full_frame, topic else THEN say it_is_a_full_frame_camera-at-canon
-    support: 6
-    probability: 0.2621
+    probability: 0.15
     alternatives:
-      this_camera_is_a_full_frame_camera-at-canon: 0.2071
+      yeah_this_one_is_a_full_frame_camera-at-canon: 0.1444
+      yeah_this_one_is_a_full_frame_camera_2-at-canon: 0.1393
+      yeah_this_one_is_a_full_frame_camera_3-at-canon: 0.1298
     source: compiled
     evidence:
       - camera-shop-0-000088#7
@@ -21367,7 +21150,10 @@ rules:
       - camera-shop-0-001104#6
   - rule: IF customer um_is_the_sony_alpha_full_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 7
-    probability: 0.0627
+    probability: 0.241
+    alternatives:
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.2394
+      not_really_no-at-nikon: 0.1857
     source: compiled
     evidence:
       - camera-shop-0-000088#7
@@ -21385,20 +21171,13 @@ rules:
       - camera-shop-0-000060#21
       - camera-shop-0-000298#7
       - camera-shop-0-000403#3
-  - rule: IF customer does_that_one_have_full_manual_control, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 9
-    probability: 0.2017
-    alternatives:
-      this_camera_is_fully_manual_if_you_want-at-canon: 0.1247
-      it_is_fully_manual_if_you_want-at-canon: 0.1244
-    source: compiled
-    evidence:
-      - camera-shop-0-000403#3
-      - camera-shop-0-000822#20
-      - camera-shop-0-001427#7
   - rule: IF customer does_that_one_have_full_manual_control, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
     support: 10
-    probability: 0.0727
+    probability: 0.2268
+    alternatives:
+      no_it_is_not_fully_manual-at-nikon: 0.2267
+      not_really_no-at-nikon: 0.1828
+      not_no-at-nikon: 0.1437
     source: compiled
     evidence:
       - camera-shop-0-000060#21
@@ -21406,7 +21185,11 @@ rules:
       - camera-shop-0-000726#4
   - rule: IF customer does_that_one_have_full_manual_control, topic sony THEN say it_is_fully_manual_if_you_want-at-sony
     support: 10
-    probability: 0.0956
+    probability: 0.1654
+    alternatives:
+      yes_it_is_fully_manual_if_you_want-at-sony: 0.1638
+      yeah_this_one_is_fully_manual-at-sony: 0.162
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-000298#7
@@ -21423,37 +21206,30 @@ rules:
       - camera-shop-0-000037#7
       - camera-shop-0-000117#5
       - camera-shop-0-000171#10
-  - rule: IF customer does_the_canon_eos_have_full_manual_control, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 9
-    probability: 0.2287
-    alternatives:
-      this_camera_is_fully_manual_if_you_want-at-canon: 0.1533
-      it_is_fully_manual_if_you_want-at-canon: 0.1455
-    source: compiled
-    evidence:
-      - camera-shop-0-000117#5
-      - camera-shop-0-000171#10
-      - camera-shop-0-001055#3
   - rule: IF customer does_the_canon_eos_have_full_manual_control, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
     support: 9
-    probability: 0.1063
+    probability: 0.2844
     alternatives:
-      no_it_is_not_fully_manual-at-nikon: 0.106
+      no_it_is_not_fully_manual-at-nikon: 0.2838
+      not_really_no-at-nikon: 0.1696
+      not_no-at-nikon: 0.1583
     source: compiled
     evidence:
-      - camera-shop-0-000845#4
-      - camera-shop-0-001210#17
-      - camera-shop-0-001822#4
+      - camera-shop-0-000037#7
+      - camera-shop-0-000117#5
+      - camera-shop-0-000171#10
   - rule: IF customer does_the_canon_eos_have_full_manual_control, topic sony THEN say it_is_fully_manual_if_you_want-at-sony
-    support: 8
-    probability: 0.1199
+    support: 9
+    probability: 0.17
     alternatives:
-      yes_it_is_fully_manual_if_you_want-at-sony: 0.1188
-      yeah_this_one_is_fully_manual-at-sony: 0.1175
-      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.106
+      yes_it_is_fully_manual_if_you_want-at-sony: 0.1684
+      yeah_this_one_is_fully_manual-at-sony: 0.1666
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1503
     source: compiled
     evidence:
-      - camera-shop-0-000766#7
+      - camera-shop-0-000037#7
+      - camera-shop-0-000117#5
+      - camera-shop-0-000171#10
   - rule: IF customer i_ll_take_the_alpha THEN say thank_you_i_ll_get_one-at-sony
     support: 4
     probability: 0.4444
@@ -21465,23 +21241,23 @@ rules:
       - camera-shop-0-000319#8
       - camera-shop-0-000542#14
       - camera-shop-0-000545#3
-  - rule: IF customer i_ll_take_the_alpha, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 6
-    probability: 0.2705
+  - rule: IF customer i_ll_take_the_alpha, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 9
+    probability: 0.2599
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2688
-      great_i_ll_ring_you_up-at-canon: 0.2688
-      thank_you_i_ll_get-at-canon: 0.1916
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2584
+      great_i_ll_ring_you_up-at-canon: 0.2578
+      thank_you_i_ll_get-at-canon: 0.1835
     source: compiled
     evidence:
       - camera-shop-0-000542#14
   - rule: IF customer i_ll_take_the_alpha, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 9
-    probability: 0.1724
+    probability: 0.2531
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.1691
-      thank_you_i_ll_get_one-at-nikon: 0.1676
-      thank_you_i_ll_get-at-nikon: 0.1518
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2481
+      thank_you_i_ll_get_one-at-nikon: 0.2459
+      thank_you_i_ll_get-at-nikon: 0.2229
     source: compiled
     evidence:
       - camera-shop-0-000319#8
@@ -21499,26 +21275,23 @@ rules:
       - camera-shop-0-000013#15
       - camera-shop-0-000494#4
       - camera-shop-0-000999#7
-  - rule: IF customer what_colors_does_that_camera_come, topic opening THEN say no_unfortunately_this_one_is_not_available-at-canon
-    support: 8
-    probability: 0.1004
-    source: compiled
-    evidence:
-      - camera-shop-0-001088#4
-  - rule: IF customer what_colors_does_that_camera_come, topic else THEN say no_it_is_not_available_in_lots-at-canon
-    support: 8
-    probability: 0.2388
+  - rule: IF customer what_colors_does_that_camera_come, topic canon THEN say no_it_is_not_available_in_lots-at-canon
+    support: 9
+    probability: 0.1391
     alternatives:
-      no_unfortunately_this_one_is_not_available-at-canon: 0.1259
-      not_really_no-at-canon: 0.1043
+      no_unfortunately_this_one_is_not_available-at-canon: 0.1388
+      not_really_no-at-canon: 0.1128
     source: compiled
     evidence:
       - camera-shop-0-000999#7
       - camera-shop-0-001019#9
-      - camera-shop-0-001353#16
-  - rule: IF customer what_colors_does_that_camera_come, topic sony THEN say not_really_no-at-sony
-    support: 3
-    probability: 0.0533
+      - camera-shop-0-001088#4
+  - rule: IF customer what_colors_does_that_camera_come, topic sony THEN say no_unfortunately_this_one_is_not_available-at-sony
+    support: 9
+    probability: 0.1971
+    alternatives:
+      not_really_no-at-sony: 0.1968
+      no_it_is_not_available_in_lots-at-sony: 0.191
     source: compiled
     evidence:
       - camera-shop-0-000013#15
@@ -21535,34 +21308,28 @@ rules:
       - camera-shop-0-000271#11
       - camera-shop-0-000297#14
       - camera-shop-0-000362#6
-  - rule: IF customer and_what_colors_does_it_come, topic opening THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.1255
-    source: compiled
-    evidence:
-      - camera-shop-0-000934#5
-      - camera-shop-0-001849#9
-  - rule: IF customer and_what_colors_does_it_come, topic else THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.1627
-    source: compiled
-    evidence:
-      - camera-shop-0-000483#6
-  - rule: IF customer and_what_colors_does_it_come, topic nikon THEN say it_is_available_in_lots_of_colors-at-nikon
-    support: 6
-    probability: 0.0328
+  - rule: IF customer and_what_colors_does_it_come, topic canon THEN say not_really_no-at-canon
+    support: 5
+    probability: 0.0934
     source: compiled
     evidence:
       - camera-shop-0-000297#14
+      - camera-shop-0-000362#6
+      - camera-shop-0-000483#6
+  - rule: IF customer and_what_colors_does_it_come, topic nikon THEN say it_is_available_in_lots_of_colors-at-nikon
+    support: 6
+    probability: 0.0487
+    source: compiled
+    evidence:
       - camera-shop-0-000805#12
   - rule: IF customer and_what_colors_does_it_come, topic sony THEN say not_really_no-at-sony
     support: 6
-    probability: 0.0567
+    probability: 0.0836
     source: compiled
     evidence:
       - camera-shop-0-000271#11
-      - camera-shop-0-000362#6
       - camera-shop-0-000503#7
+      - camera-shop-0-001468#2
   - rule: IF customer um_does_this_come_in_purple THEN say no_it_is_not_available_in_purple-at-canon
     support: 2
     probability: 0.5
@@ -21573,30 +21340,37 @@ rules:
       - camera-shop-0-000145#8
       - camera-shop-0-000169#4
       - camera-shop-0-000411#13
-  - rule: IF customer um_does_this_come_in_purple, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer um_does_this_come_in_purple, topic opening THEN say yes_it_is_available_in_black-at-sony
     support: 3
-    probability: 0.1453
+    probability: 0.4196
+    alternatives:
+      yeah_this_one_is_available_in_black-at-canon: 0.1756
+      yeah_this_one_is_available_in_black-at-sony: 0.175
+      yes_it_is_available_in_black-at-canon: 0.1181
     source: compiled
     evidence:
-      - camera-shop-0-001918#3
-  - rule: IF customer um_does_this_come_in_purple, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1746
+      - camera-shop-0-000145#8
+      - camera-shop-0-000169#4
+      - camera-shop-0-000411#13
+  - rule: IF customer um_does_this_come_in_purple, topic canon THEN say not_really_no-at-canon
+    support: 4
+    probability: 0.1095
     source: compiled
     evidence:
       - camera-shop-0-000145#8
       - camera-shop-0-000627#10
+      - camera-shop-0-001404#4
   - rule: IF customer um_does_this_come_in_purple, topic nikon THEN say yes_it_is_available_in_purple-at-nikon
-    support: 4
-    probability: 0.0359
+    support: 5
+    probability: 0.0525
     source: compiled
     evidence:
       - camera-shop-0-000411#13
       - camera-shop-0-001036#7
       - camera-shop-0-001131#6
   - rule: IF customer um_does_this_come_in_purple, topic sony THEN say not_really_no-at-sony
-    support: 3
-    probability: 0.0493
+    support: 4
+    probability: 0.0793
     source: compiled
     evidence:
       - camera-shop-0-000169#4
@@ -21624,26 +21398,28 @@ rules:
       - camera-shop-0-000146#21
       - camera-shop-0-000511#6
   - rule: IF customer can_the_canon_eos_do_beauty_retouching, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
-    support: 9
-    probability: 0.1188
+    support: 12
+    probability: 0.1907
     alternatives:
-      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1086
-      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1077
-      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1012
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1743
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1735
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1626
     source: compiled
     evidence:
+      - camera-shop-0-000129#12
       - camera-shop-0-000146#21
-      - camera-shop-0-000796#3
-      - camera-shop-0-001356#5
+      - camera-shop-0-000511#6
   - rule: IF customer can_the_canon_eos_do_beauty_retouching, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
-    support: 10
-    probability: 0.1158
+    support: 11
+    probability: 0.2459
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1138
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2417
+      not_really_no-at-sony: 0.1337
     source: compiled
     evidence:
-      - camera-shop-0-001733#6
-      - camera-shop-0-001968#13
+      - camera-shop-0-000129#12
+      - camera-shop-0-000146#21
+      - camera-shop-0-000511#6
   - rule: IF customer can_the_nikon_do_beauty_retouching THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 4
     probability: 0.5714
@@ -21654,21 +21430,12 @@ rules:
       - camera-shop-0-000104#7
       - camera-shop-0-000122#5
       - camera-shop-0-000200#3
-  - rule: IF customer can_the_nikon_do_beauty_retouching, topic opening THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 6
-    probability: 0.2812
+  - rule: IF customer can_the_nikon_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
+    support: 8
+    probability: 0.3589
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.1894
-    source: compiled
-    evidence:
-      - camera-shop-0-000104#7
-      - camera-shop-0-000122#5
-      - camera-shop-0-000200#3
-  - rule: IF customer can_the_nikon_do_beauty_retouching, topic else THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 6
-    probability: 0.2606
-    alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.1505
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3543
+      not_really_no-at-canon: 0.1152
     source: compiled
     evidence:
       - camera-shop-0-000104#7
@@ -21676,7 +21443,10 @@ rules:
       - camera-shop-0-000200#3
   - rule: IF customer can_the_nikon_do_beauty_retouching, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 7
-    probability: 0.0999
+    probability: 0.2461
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2429
+      not_really_no-at-sony: 0.1365
     source: compiled
     evidence:
       - camera-shop-0-000104#7
@@ -21692,33 +21462,28 @@ rules:
       - camera-shop-0-000035#5
       - camera-shop-0-000442#6
       - camera-shop-0-000493#12
-  - rule: IF customer um_does_that_one_have_retouch_effects, topic opening THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 7
-    probability: 0.1657
+  - rule: IF customer um_does_that_one_have_retouch_effects, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
+    support: 8
+    probability: 0.3011
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.1264
-      not_really_no-at-canon: 0.1015
-    source: compiled
-    evidence:
-      - camera-shop-0-000035#5
-      - camera-shop-0-000442#6
-      - camera-shop-0-000493#12
-  - rule: IF customer um_does_that_one_have_retouch_effects, topic else THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.1419
-    alternatives:
-      no_it_is_not_equipped_with_glamour_retouch-at-canon: 0.1334
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3005
+      not_really_no-at-canon: 0.1988
     source: compiled
     evidence:
       - camera-shop-0-000493#12
+      - camera-shop-0-001176#8
+      - camera-shop-0-001965#9
   - rule: IF customer um_does_that_one_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 8
-    probability: 0.0663
+    probability: 0.2011
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1974
+      not_really_no-at-sony: 0.1714
+      not-at-sony: 0.1086
     source: compiled
     evidence:
       - camera-shop-0-000442#6
       - camera-shop-0-000496#8
-      - camera-shop-0-001176#8
   - rule: IF customer um_does_that_camera_have_retouch_effects THEN say no_unfortunately_this_one_is_not_equipped-at-canon
     support: 3
     probability: 0.6
@@ -21730,16 +21495,23 @@ rules:
       - camera-shop-0-000268#4
       - camera-shop-0-000372#4
   - rule: IF customer um_does_that_camera_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
-    support: 7
-    probability: 0.1029
+    support: 8
+    probability: 0.1764
+    alternatives:
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1608
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1589
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.148
     source: compiled
     evidence:
       - camera-shop-0-000060#14
       - camera-shop-0-000268#4
       - camera-shop-0-001546#4
   - rule: IF customer um_does_that_camera_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
-    support: 7
-    probability: 0.094
+    support: 8
+    probability: 0.2418
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2368
+      not_really_no-at-sony: 0.1363
     source: compiled
     evidence:
       - camera-shop-0-000580#6
@@ -21755,24 +21527,25 @@ rules:
       - camera-shop-0-000428#15
       - camera-shop-0-000508#2
       - camera-shop-0-000761#3
-  - rule: IF customer can_i_take_long_exposure_shots_3, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 7
-    probability: 0.0745
+  - rule: IF customer can_i_take_long_exposure_shots_3, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
+    support: 8
+    probability: 0.162
+    alternatives:
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1572
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1556
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1499
     source: compiled
     evidence:
       - camera-shop-0-000508#2
       - camera-shop-0-000805#16
       - camera-shop-0-001136#6
-  - rule: IF customer can_i_take_long_exposure_shots_3, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
-    support: 8
-    probability: 0.3826
-    source: compiled
-    evidence:
-      - camera-shop-0-001203#9
-      - camera-shop-0-001206#4
   - rule: IF customer can_i_take_long_exposure_shots_3, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
     support: 8
-    probability: 0.0931
+    probability: 0.1456
+    alternatives:
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1454
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1377
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1349
     source: compiled
     evidence:
       - camera-shop-0-000428#15
@@ -21787,17 +21560,13 @@ rules:
       - camera-shop-0-000378#5
       - camera-shop-0-000457#7
       - camera-shop-0-000538#2
-  - rule: IF customer and_can_i_take_long_exposure_shots_3, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 7
-    probability: 0.0975
-    source: compiled
-    evidence:
-      - camera-shop-0-000378#5
-      - camera-shop-0-000457#7
-      - camera-shop-0-000538#2
-  - rule: IF customer and_can_i_take_long_exposure_shots_3, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
-    support: 7
-    probability: 0.505
+  - rule: IF customer and_can_i_take_long_exposure_shots_3, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
+    support: 8
+    probability: 0.178
+    alternatives:
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1732
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1718
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1652
     source: compiled
     evidence:
       - camera-shop-0-000378#5
@@ -21805,7 +21574,11 @@ rules:
       - camera-shop-0-000538#2
   - rule: IF customer and_can_i_take_long_exposure_shots_3, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 8
-    probability: 0.0941
+    probability: 0.2651
+    alternatives:
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2494
+      not_really_no-at-nikon: 0.1778
+      not-at-nikon: 0.1194
     source: compiled
     evidence:
       - camera-shop-0-000378#5
@@ -21822,28 +21595,28 @@ rules:
       - camera-shop-0-000035#10
       - camera-shop-0-000099#3
       - camera-shop-0-000201#6
-  - rule: IF customer can_the_canon_do_long_exposure, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 9
-    probability: 0.0875
-    source: compiled
-    evidence:
-      - camera-shop-0-000853#2
   - rule: IF customer can_the_canon_do_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
-    support: 9
-    probability: 0.0736
-    source: compiled
-    evidence:
-      - camera-shop-0-000201#6
-      - camera-shop-0-000241#6
-      - camera-shop-0-000495#5
-  - rule: IF customer can_the_canon_do_long_exposure, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
-    support: 9
-    probability: 0.1039
+    support: 10
+    probability: 0.2379
     alternatives:
-      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1037
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2295
+      not_really_no-at-nikon: 0.2044
+      not-at-nikon: 0.1296
     source: compiled
     evidence:
-      - camera-shop-0-000354#5
+      - camera-shop-0-001257#19
+  - rule: IF customer can_the_canon_do_long_exposure, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
+    support: 10
+    probability: 0.1551
+    alternatives:
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1548
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1465
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1435
+    source: compiled
+    evidence:
+      - camera-shop-0-000035#10
+      - camera-shop-0-000099#3
+      - camera-shop-0-000201#6
   - rule: IF customer um_is_the_alpha_a_point_and_shoot THEN say no_it_is_not_a_point_and_shoot-at-sony
     support: 3
     probability: 0.375
@@ -21855,31 +21628,33 @@ rules:
       - camera-shop-0-000177#6
       - camera-shop-0-000244#7
       - camera-shop-0-000272#2
-  - rule: IF customer um_is_the_alpha_a_point_and_shoot, topic opening THEN say no_unfortunately_this_one_is_not_a_point-at-canon
-    support: 7
-    probability: 0.1064
+  - rule: IF customer um_is_the_alpha_a_point_and_shoot, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
+    support: 8
+    probability: 0.2313
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2311
+      not_really_no-at-canon: 0.1989
+      no_it_is_not_a_models-at-canon: 0.1295
     source: compiled
     evidence:
       - camera-shop-0-000643#4
-  - rule: IF customer um_is_the_alpha_a_point_and_shoot, topic else THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.1593
-    alternatives:
-      no_unfortunately_this_one_is_not_a_point-at-canon: 0.105
-    source: compiled
-    evidence:
-      - camera-shop-0-000177#6
-      - camera-shop-0-000244#7
-      - camera-shop-0-000272#2
   - rule: IF customer um_is_the_alpha_a_point_and_shoot, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
     support: 8
-    probability: 0.0596
+    probability: 0.1134
+    alternatives:
+      yeah_this_one_is_a_point_and_shoot-at-nikon: 0.1123
+      it_is_a_point_and_shoot_camera_which-at-nikon: 0.1072
+      yes_it_is_a_point_and_shoot_camera_2-at-nikon: 0.105
     source: compiled
     evidence:
       - camera-shop-0-000244#7
   - rule: IF customer um_is_the_alpha_a_point_and_shoot, topic sony THEN say not_really_no-at-sony
     support: 5
-    probability: 0.0608
+    probability: 0.1883
+    alternatives:
+      no_unfortunately_this_one_is_not_a_point-at-sony: 0.1795
+      no_it_is_not_a_point_and_shoot-at-sony: 0.1776
+      not-at-sony: 0.1059
     source: compiled
     evidence:
       - camera-shop-0-000177#6
@@ -21897,14 +21672,16 @@ rules:
       - camera-shop-0-000452#2
       - camera-shop-0-000470#11
   - rule: IF customer um_does_the_canon_eos_have_preset_modes, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
-    support: 5
-    probability: 0.0468
+    support: 6
+    probability: 0.0675
     source: compiled
     evidence:
       - camera-shop-0-000365#10
+      - camera-shop-0-000452#2
+      - camera-shop-0-000470#11
   - rule: IF customer um_does_the_canon_eos_have_preset_modes, topic sony THEN say it_is_full_of_preset_modes-at-sony
-    support: 5
-    probability: 0.053
+    support: 6
+    probability: 0.0703
     source: compiled
     evidence:
       - camera-shop-0-000365#10
@@ -21930,23 +21707,12 @@ rules:
       - camera-shop-0-000505#3
       - camera-shop-0-001287#5
       - camera-shop-0-001332#4
-  - rule: IF customer is_there_something_equipped_with_many_autofocus, topic opening THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
+  - rule: IF customer is_there_something_equipped_with_many_autofocus, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 4
-    probability: 0.1451
+    probability: 0.3699
     alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1063
-    source: compiled
-    evidence:
-      - camera-shop-0-000505#3
-      - camera-shop-0-001287#5
-      - camera-shop-0-001332#4
-  - rule: IF customer is_there_something_equipped_with_many_autofocus, topic else THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 4
-    probability: 0.146
-    alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1283
-      not_really_no-at-canon: 0.1269
-      the_nikon_is_the_one_that_is_equipped-at-nikon: 0.1008
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3653
+      not_really_no-at-canon: 0.2203
     source: compiled
     evidence:
       - camera-shop-0-000505#3
@@ -21954,7 +21720,11 @@ rules:
       - camera-shop-0-001332#4
   - rule: IF customer is_there_something_equipped_with_many_autofocus, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
     support: 4
-    probability: 0.0974
+    probability: 0.1549
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.1476
+      yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1455
+      yes_it_is_equipped_with_many_autofocus_points_2-at-nikon: 0.1327
     source: compiled
     evidence:
       - camera-shop-0-000505#3
@@ -21962,9 +21732,11 @@ rules:
       - camera-shop-0-001332#4
   - rule: IF customer is_there_something_equipped_with_many_autofocus, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
     support: 4
-    probability: 0.1071
+    probability: 0.1913
     alternatives:
-      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.105
+      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1874
+      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1768
+      yes_it_is_equipped_with_many_autofocus_points_5-at-sony: 0.1646
     source: compiled
     evidence:
       - camera-shop-0-001720#7
@@ -21978,17 +21750,9 @@ rules:
       - camera-shop-0-000334#4
       - camera-shop-0-000489#10
       - camera-shop-0-001209#10
-  - rule: IF customer is_this_one_heavy, topic opening THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.0888
-    source: compiled
-    evidence:
-      - camera-shop-0-000334#4
-      - camera-shop-0-000489#10
-      - camera-shop-0-001209#10
-  - rule: IF customer is_this_one_heavy, topic else THEN say yeah_this_one_is_quite_heavy-at-canon
-    support: 4
-    probability: 0.136
+  - rule: IF customer is_this_one_heavy, topic canon THEN say it_is_quite_heavy-at-canon
+    support: 5
+    probability: 0.0917
     source: compiled
     evidence:
       - camera-shop-0-000334#4
@@ -21996,15 +21760,15 @@ rules:
       - camera-shop-0-001344#8
   - rule: IF customer is_this_one_heavy, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.04
+    probability: 0.0674
     source: compiled
     evidence:
       - camera-shop-0-001209#10
       - camera-shop-0-001360#4
       - camera-shop-0-001792#5
   - rule: IF customer is_this_one_heavy, topic sony THEN say not_really_no-at-sony
-    support: 2
-    probability: 0.0389
+    support: 3
+    probability: 0.0625
     source: compiled
     evidence:
       - camera-shop-0-001222#11
@@ -22022,25 +21786,21 @@ rules:
       - camera-shop-0-000113#8
       - camera-shop-0-000506#8
       - camera-shop-0-000746#17
-  - rule: IF customer um_is_it_heavy, topic opening THEN say it_is_quite_heavy-at-canon
-    support: 5
-    probability: 0.1221
-    source: compiled
-    evidence:
-      - camera-shop-0-000113#8
-      - camera-shop-0-000506#8
-      - camera-shop-0-000746#17
-  - rule: IF customer um_is_it_heavy, topic else THEN say yeah_this_one_is_quite_heavy-at-canon
-    support: 5
-    probability: 0.1867
+  - rule: IF customer um_is_it_heavy, topic canon THEN say it_is_quite_heavy-at-canon
+    support: 6
+    probability: 0.23
     alternatives:
-      no_it_is_not_very_light-at-canon: 0.1005
+      yeah_this_one_is_quite_heavy-at-canon: 0.225
+      not_really_no-at-canon: 0.1405
     source: compiled
     evidence:
       - camera-shop-0-000890#5
   - rule: IF customer um_is_it_heavy, topic nikon THEN say no_unfortunately_this_one_is_not_quite_heavy-at-nikon
     support: 6
-    probability: 0.0368
+    probability: 0.1179
+    alternatives:
+      not_really_no-at-nikon: 0.1144
+      no_it_is_not_quite_heavy-at-nikon: 0.1054
     source: compiled
     evidence:
       - camera-shop-0-000746#17
@@ -22048,7 +21808,10 @@ rules:
       - camera-shop-0-001492#6
   - rule: IF customer um_is_it_heavy, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0524
+    probability: 0.148
+    alternatives:
+      no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.1181
+      no_it_is_not_quite_heavy-at-sony: 0.1149
     source: compiled
     evidence:
       - camera-shop-0-000113#8
@@ -22065,30 +21828,22 @@ rules:
       - camera-shop-0-000115#3
       - camera-shop-0-000204#4
       - camera-shop-0-000456#1
-  - rule: IF customer and_how_good_is_the_autofocus_3, topic opening THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 8
-    probability: 0.1192
+  - rule: IF customer and_how_good_is_the_autofocus_3, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
+    support: 9
+    probability: 0.3526
     alternatives:
-      not_really_no-at-canon: 0.1087
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3449
+      not_really_no-at-canon: 0.2695
     source: compiled
     evidence:
-      - camera-shop-0-000115#3
-      - camera-shop-0-000204#4
-      - camera-shop-0-000456#1
-  - rule: IF customer and_how_good_is_the_autofocus_3, topic else THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.187
-    alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.13
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.128
-    source: compiled
-    evidence:
-      - camera-shop-0-000115#3
-      - camera-shop-0-000204#4
       - camera-shop-0-000456#1
   - rule: IF customer and_how_good_is_the_autofocus_3, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
     support: 9
-    probability: 0.0912
+    probability: 0.1591
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.1513
+      yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1496
+      yes_it_is_equipped_with_many_autofocus_points_2-at-nikon: 0.1367
     source: compiled
     evidence:
       - camera-shop-0-000115#3
@@ -22105,22 +21860,12 @@ rules:
       - camera-shop-0-000190#9
       - camera-shop-0-000344#3
       - camera-shop-0-000353#17
-  - rule: IF customer and_how_good_is_the_autofocus_4, topic opening THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 8
-    probability: 0.148
+  - rule: IF customer and_how_good_is_the_autofocus_4, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
+    support: 9
+    probability: 0.3763
     alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1199
-    source: compiled
-    evidence:
-      - camera-shop-0-000190#9
-      - camera-shop-0-000344#3
-      - camera-shop-0-000353#17
-  - rule: IF customer and_how_good_is_the_autofocus_4, topic else THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 8
-    probability: 0.1807
-    alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1757
-      not_really_no-at-canon: 0.1541
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3685
+      not_really_no-at-canon: 0.2185
     source: compiled
     evidence:
       - camera-shop-0-000190#9
@@ -22128,7 +21873,11 @@ rules:
       - camera-shop-0-000353#17
   - rule: IF customer and_how_good_is_the_autofocus_4, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
     support: 9
-    probability: 0.0992
+    probability: 0.1593
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.1515
+      yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1497
+      yes_it_is_equipped_with_many_autofocus_points_2-at-nikon: 0.1369
     source: compiled
     evidence:
       - camera-shop-0-000190#9
@@ -22144,34 +21893,26 @@ rules:
       - camera-shop-0-000000#4
       - camera-shop-0-000088#9
       - camera-shop-0-000206#9
-  - rule: IF customer and_how_good_is_the_autofocus_5, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer and_how_good_is_the_autofocus_5, topic canon THEN say not_really_no-at-canon
     support: 5
-    probability: 0.1641
-    source: compiled
-    evidence:
-      - camera-shop-0-001508#5
-  - rule: IF customer and_how_good_is_the_autofocus_5, topic else THEN say not_really_no-at-canon
-    support: 5
-    probability: 0.22
-    source: compiled
-    evidence:
-      - camera-shop-0-001260#10
-  - rule: IF customer and_how_good_is_the_autofocus_5, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
-    support: 6
-    probability: 0.0618
+    probability: 0.1421
     source: compiled
     evidence:
       - camera-shop-0-000000#4
       - camera-shop-0-000206#9
+      - camera-shop-0-000464#11
+  - rule: IF customer and_how_good_is_the_autofocus_5, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
+    support: 7
+    probability: 0.09
+    source: compiled
+    evidence:
       - camera-shop-0-000427#12
   - rule: IF customer and_how_good_is_the_autofocus_5, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
     support: 7
-    probability: 0.0604
+    probability: 0.0894
     source: compiled
     evidence:
       - camera-shop-0-000088#9
-      - camera-shop-0-000571#5
-      - camera-shop-0-000998#5
   - rule: IF customer um_how_is_the_iso_on_that_one THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 2
     probability: 0.5
@@ -22182,32 +21923,28 @@ rules:
       - camera-shop-0-000225#5
       - camera-shop-0-000376#8
       - camera-shop-0-000404#10
-  - rule: IF customer um_how_is_the_iso_on_that_one, topic opening THEN say yes_it_is_great_at_high_iso_which-at-canon
-    support: 5
-    probability: 0.1206
+  - rule: IF customer um_how_is_the_iso_on_that_one, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
+    support: 7
+    probability: 0.1533
     alternatives:
-      yes_it_is_great_at_high_iso_which_4-at-canon: 0.1189
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1434
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1311
+      yes_it_is_great_at_high_iso_which-at-canon: 0.129
     source: compiled
     evidence:
-      - camera-shop-0-000225#5
-      - camera-shop-0-000376#8
-      - camera-shop-0-000404#10
-  - rule: IF customer um_how_is_the_iso_on_that_one, topic else THEN say yes_it_is_great_at_high_iso-at-canon
-    support: 6
-    probability: 0.3728
-    source: compiled
-    evidence:
-      - camera-shop-0-000225#5
-      - camera-shop-0-000376#8
-      - camera-shop-0-000404#10
+      - camera-shop-0-000934#7
   - rule: IF customer um_how_is_the_iso_on_that_one, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
     support: 7
-    probability: 0.0739
+    probability: 0.2697
+    alternatives:
+      no_it_is_not_great_at_high_iso-at-sony: 0.2696
+      not_really_no-at-sony: 0.2034
+      not-at-sony: 0.1726
     source: compiled
     evidence:
       - camera-shop-0-000225#5
       - camera-shop-0-001036#17
-      - camera-shop-0-001048#10
+      - camera-shop-0-001380#10
   - rule: IF customer um_is_it_a_dslr THEN say it_is_a_dslr-at-canon
     support: 4
     probability: 0.6667
@@ -22218,17 +21955,12 @@ rules:
       - camera-shop-0-000130#5
       - camera-shop-0-000494#6
       - camera-shop-0-000506#11
-  - rule: IF customer um_is_it_a_dslr, topic opening THEN say one_nice_thing_2-at-canon
-    support: 3
-    probability: 0.1171
-    source: compiled
-    evidence:
-      - camera-shop-0-000130#5
-      - camera-shop-0-000494#6
-      - camera-shop-0-000506#11
   - rule: IF customer um_is_it_a_dslr, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0476
+    probability: 0.1805
+    alternatives:
+      no_unfortunately_this_one_is_not_a_dslr-at-nikon: 0.1487
+      no_it_is_not_a_dslr-at-nikon: 0.1454
     source: compiled
     evidence:
       - camera-shop-0-000876#12
@@ -22236,7 +21968,10 @@ rules:
       - camera-shop-0-001338#15
   - rule: IF customer um_is_it_a_dslr, topic sony THEN say no_unfortunately_this_one_is_not_a_dslr-at-sony
     support: 7
-    probability: 0.0595
+    probability: 0.2041
+    alternatives:
+      no_it_is_not_a_dslr-at-sony: 0.1972
+      not_really_no-at-sony: 0.1585
     source: compiled
     evidence:
       - camera-shop-0-000130#5
@@ -22253,17 +21988,13 @@ rules:
       - camera-shop-0-000156#2
       - camera-shop-0-000309#7
       - camera-shop-0-000335#6
-  - rule: IF customer is_the_alpha_a_dslr, topic opening THEN say one_nice_thing_2-at-canon
-    support: 3
-    probability: 0.1201
-    source: compiled
-    evidence:
-      - camera-shop-0-000156#2
-      - camera-shop-0-000309#7
-      - camera-shop-0-000335#6
-  - rule: IF customer is_the_alpha_a_dslr, topic else THEN say it_is_a_dslr-at-canon
-    support: 5
-    probability: 0.3339
+  - rule: IF customer is_the_alpha_a_dslr, topic canon THEN say it_is_a_dslr-at-canon
+    support: 7
+    probability: 0.2782
+    alternatives:
+      yeah_this_one_is_a_dslr-at-canon: 0.234
+      one_nice_thing_2-at-canon: 0.1982
+      not_really_no-at-canon: 0.1201
     source: compiled
     evidence:
       - camera-shop-0-000156#2
@@ -22271,7 +22002,10 @@ rules:
       - camera-shop-0-000335#6
   - rule: IF customer is_the_alpha_a_dslr, topic nikon THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.0408
+    probability: 0.1946
+    alternatives:
+      no_unfortunately_this_one_is_not_a_dslr-at-nikon: 0.1571
+      no_it_is_not_a_dslr-at-nikon: 0.1539
     source: compiled
     evidence:
       - camera-shop-0-000156#2
@@ -22279,24 +22013,17 @@ rules:
       - camera-shop-0-000335#6
   - rule: IF customer and_is_this_one_of_those_mirrorless_cameras THEN say yes_it_is_a_mirrorless_camera-at-sony
     support: 3
-    probability: 0.0289
+    probability: 0.0213
     source: compiled
     evidence:
       - camera-shop-0-000331#12
       - camera-shop-0-000684#11
       - camera-shop-0-001138#7
-  - rule: IF customer and_is_this_one_of_those_mirrorless_cameras, topic else THEN say no_it_is_not_a_mirrorless_camera-at-canon
-    support: 3
-    probability: 0.1907
-    alternatives:
-      not_really_no-at-canon: 0.13
-    source: compiled
-    evidence:
-      - camera-shop-0-000684#11
-      - camera-shop-0-001728#3
   - rule: IF customer and_is_this_one_of_those_mirrorless_cameras, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
     support: 3
-    probability: 0.0452
+    probability: 0.1063
+    alternatives:
+      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.1021
     source: compiled
     evidence:
       - camera-shop-0-000331#12
@@ -22311,17 +22038,11 @@ rules:
       - camera-shop-0-000021#8
       - camera-shop-0-000065#6
       - camera-shop-0-000113#3
-  - rule: IF customer and_does_the_sony_alpha_have_high_iso, topic opening THEN say yes_it_is_great_at_high_iso_which-at-canon
-    support: 5
-    probability: 0.0703
-    source: compiled
-    evidence:
-      - camera-shop-0-000021#8
-      - camera-shop-0-000065#6
-      - camera-shop-0-000113#3
-  - rule: IF customer and_does_the_sony_alpha_have_high_iso, topic else THEN say yes_it_is_great_at_high_iso-at-canon
+  - rule: IF customer and_does_the_sony_alpha_have_high_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 6
-    probability: 0.2955
+    probability: 0.1139
+    alternatives:
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1069
     source: compiled
     evidence:
       - camera-shop-0-000021#8
@@ -22329,15 +22050,11 @@ rules:
       - camera-shop-0-000113#3
   - rule: IF customer and_does_the_sony_alpha_have_high_iso, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 6
-    probability: 0.0465
-    source: compiled
-    evidence:
-      - camera-shop-0-000021#8
-      - camera-shop-0-000065#6
-      - camera-shop-0-000113#3
-  - rule: IF customer and_does_the_sony_alpha_have_high_iso, topic sony THEN say not_really_no-at-sony
-    support: 4
-    probability: 0.0506
+    probability: 0.1263
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.1232
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1096
+      yes_it_is_great_at_high_iso-at-nikon: 0.1009
     source: compiled
     evidence:
       - camera-shop-0-000021#8
@@ -22351,17 +22068,9 @@ rules:
       - camera-shop-0-000147#9
       - camera-shop-0-000406#16
       - camera-shop-0-000692#6
-  - rule: IF customer um_does_the_nikon_coolpix_have_bulb_mode, topic else THEN say it_is_equipped_with_a_bulb_mode-at-canon
-    support: 2
-    probability: 0.1658
-    source: compiled
-    evidence:
-      - camera-shop-0-000147#9
-      - camera-shop-0-000406#16
-      - camera-shop-0-000692#6
   - rule: IF customer um_does_the_nikon_coolpix_have_bulb_mode, topic sony THEN say not_really_no-at-sony
     support: 2
-    probability: 0.0394
+    probability: 0.0598
     source: compiled
     evidence:
       - camera-shop-0-000147#9
@@ -22369,7 +22078,7 @@ rules:
       - camera-shop-0-000692#6
   - rule: IF customer does THEN say anything_else_i_can_help-at-canon
     support: 3
-    probability: 0.0509
+    probability: 0.0213
     source: compiled
     evidence:
       - camera-shop-0-000010#5
@@ -22377,7 +22086,7 @@ rules:
       - camera-shop-0-000415#6
   - rule: IF customer does, topic nikon THEN say any_other_questions-at-nikon
     support: 3
-    probability: 0.0567
+    probability: 0.075
     source: compiled
     evidence:
       - camera-shop-0-000415#6
@@ -22385,7 +22094,7 @@ rules:
       - camera-shop-0-001638#4
   - rule: IF customer does, topic sony THEN say anything_else_i_can_help-at-sony
     support: 2
-    probability: 0.0446
+    probability: 0.0583
     source: compiled
     evidence:
       - camera-shop-0-000010#5
@@ -22401,39 +22110,29 @@ rules:
       - camera-shop-0-000109#4
       - camera-shop-0-000259#4
       - camera-shop-0-000353#14
-  - rule: IF customer does_it_have_full_manual_control, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 8
-    probability: 0.2367
-    alternatives:
-      this_camera_is_fully_manual_if_you_want-at-canon: 0.1518
-      it_is_fully_manual_if_you_want-at-canon: 0.1451
-    source: compiled
-    evidence:
-      - camera-shop-0-000493#11
-      - camera-shop-0-000740#10
-      - camera-shop-0-001524#5
   - rule: IF customer does_it_have_full_manual_control, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
     support: 8
-    probability: 0.109
+    probability: 0.2894
     alternatives:
-      no_it_is_not_fully_manual-at-nikon: 0.1086
+      no_it_is_not_fully_manual-at-nikon: 0.2883
+      not_really_no-at-nikon: 0.1632
+      not_no-at-nikon: 0.1572
     source: compiled
     evidence:
       - camera-shop-0-000259#4
-      - camera-shop-0-000532#6
       - camera-shop-0-001170#13
   - rule: IF customer does_it_have_full_manual_control, topic sony THEN say it_is_fully_manual_if_you_want-at-sony
     support: 8
-    probability: 0.1213
+    probability: 0.1697
     alternatives:
-      yes_it_is_fully_manual_if_you_want-at-sony: 0.1203
-      yeah_this_one_is_fully_manual-at-sony: 0.1189
-      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1078
+      yes_it_is_fully_manual_if_you_want-at-sony: 0.1684
+      yeah_this_one_is_fully_manual-at-sony: 0.1665
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.151
     source: compiled
     evidence:
       - camera-shop-0-000109#4
       - camera-shop-0-000353#14
-      - camera-shop-0-000604#9
+      - camera-shop-0-001678#10
   - rule: IF customer does_the_nikon_have_full_manual_control THEN say not_really_no-at-nikon
     support: 4
     probability: 0.4
@@ -22445,17 +22144,9 @@ rules:
       - camera-shop-0-000047#8
       - camera-shop-0-000158#2
       - camera-shop-0-000233#4
-  - rule: IF customer does_the_nikon_have_full_manual_control, topic opening THEN say it_is_fully_manual_if_you_want-at-canon
-    support: 6
-    probability: 0.0642
-    source: compiled
-    evidence:
-      - camera-shop-0-000047#8
-      - camera-shop-0-000158#2
-      - camera-shop-0-000233#4
-  - rule: IF customer does_the_nikon_have_full_manual_control, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 6
-    probability: 0.131
+  - rule: IF customer does_the_nikon_have_full_manual_control, topic canon THEN say it_is_fully_manual_if_you_want-at-canon
+    support: 7
+    probability: 0.0981
     source: compiled
     evidence:
       - camera-shop-0-000047#8
@@ -22463,38 +22154,51 @@ rules:
       - camera-shop-0-000233#4
   - rule: IF customer does_the_nikon_have_full_manual_control, topic sony THEN say it_is_fully_manual_if_you_want-at-sony
     support: 7
-    probability: 0.0637
+    probability: 0.1198
+    alternatives:
+      yes_it_is_fully_manual_if_you_want-at-sony: 0.1185
+      yeah_this_one_is_fully_manual-at-sony: 0.1172
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1057
     source: compiled
     evidence:
       - camera-shop-0-000047#8
       - camera-shop-0-000158#2
       - camera-shop-0-000233#4
-  - rule: IF customer take THEN say thank_you_i_ll_get_one-at-canon
+  - rule: IF customer take THEN say hi_are_you_looking_for_anything_in_particular-at-middle
     support: 3
-    probability: 0.045
+    probability: 0.0351
     source: compiled
     evidence:
       - camera-shop-0-000069#13
       - camera-shop-0-000257#1
       - camera-shop-0-000297#18
-  - rule: IF customer take, topic opening THEN say hi_are_you_looking_for_anything_in_particular-at-middle
-    support: 3
-    probability: 0.0526
+  - rule: IF customer take, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 4
+    probability: 0.1044
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.104
+      great_i_ll_ring_you_up-at-canon: 0.1037
     source: compiled
     evidence:
-      - camera-shop-0-000257#1
-      - camera-shop-0-001291#1
-      - camera-shop-0-001366#1
+      - camera-shop-0-000297#18
+      - camera-shop-0-000774#9
+      - camera-shop-0-001596#3
   - rule: IF customer take, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
-    support: 3
-    probability: 0.0686
+    support: 4
+    probability: 0.1065
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.104
+      thank_you_i_ll_get_one-at-nikon: 0.1034
     source: compiled
     evidence:
       - camera-shop-0-001030#10
       - camera-shop-0-001332#5
   - rule: IF customer take, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
-    support: 3
-    probability: 0.0699
+    support: 4
+    probability: 0.1127
+    alternatives:
+      great_i_ll_ring_you_up-at-sony: 0.1117
+      thank_you_i_ll_get_one-at-sony: 0.1105
     source: compiled
     evidence:
       - camera-shop-0-000069#13
@@ -22508,12 +22212,12 @@ rules:
       - camera-shop-0-000004#3
       - camera-shop-0-000039#12
       - camera-shop-0-000424#3
-  - rule: IF customer does_the_coolpix_come_in_different_colors, topic else THEN say no_it_is_not_available_in_lots-at-canon
-    support: 4
-    probability: 0.2311
+  - rule: IF customer does_the_coolpix_come_in_different_colors, topic canon THEN say no_it_is_not_available_in_lots-at-canon
+    support: 5
+    probability: 0.1379
     alternatives:
-      no_unfortunately_this_one_is_not_available-at-canon: 0.12
-      not_really_no-at-canon: 0.1184
+      not_really_no-at-canon: 0.1374
+      no_unfortunately_this_one_is_not_available-at-canon: 0.1369
     source: compiled
     evidence:
       - camera-shop-0-000004#3
@@ -22521,7 +22225,10 @@ rules:
       - camera-shop-0-000424#3
   - rule: IF customer does_the_coolpix_come_in_different_colors, topic sony THEN say not_really_no-at-sony
     support: 2
-    probability: 0.0549
+    probability: 0.1957
+    alternatives:
+      no_unfortunately_this_one_is_not_available-at-sony: 0.1573
+      no_it_is_not_available_in_lots-at-sony: 0.1515
     source: compiled
     evidence:
       - camera-shop-0-000424#3
@@ -22535,9 +22242,29 @@ rules:
       - camera-shop-0-000129#7
       - camera-shop-0-000167#2
       - camera-shop-0-000203#2
+  - rule: IF customer um_does_the_canon_come_in_black, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 4
+    probability: 0.3995
+    alternatives:
+      yeah_this_one_is_available_in_black-at-canon: 0.1881
+      yeah_this_one_is_available_in_black-at-sony: 0.1678
+      yes_it_is_available_in_black-at-canon: 0.1256
+    source: compiled
+    evidence:
+      - camera-shop-0-000129#7
+      - camera-shop-0-000167#2
+      - camera-shop-0-000203#2
   - rule: IF customer um_does_the_canon_come_in_black, topic nikon THEN say yeah_this_one_is_available_in_black-at-nikon
-    support: 3
-    probability: 0.0399
+    support: 4
+    probability: 0.0477
+    source: compiled
+    evidence:
+      - camera-shop-0-000129#7
+      - camera-shop-0-000167#2
+      - camera-shop-0-000203#2
+  - rule: IF customer um_does_the_canon_come_in_black, topic sony THEN say not_really_no-at-sony
+    support: 2
+    probability: 0.0772
     source: compiled
     evidence:
       - camera-shop-0-000312#11
@@ -22553,28 +22280,22 @@ rules:
       - camera-shop-0-000113#12
       - camera-shop-0-000120#9
       - camera-shop-0-000268#8
-  - rule: IF customer um_does_this_camera_come_in_silver, topic opening THEN say no_it_is_not_available_in_silver-at-canon
+  - rule: IF customer um_does_this_camera_come_in_silver, topic canon THEN say no_it_is_not_available_in_silver-at-canon
     support: 9
-    probability: 0.1223
-    source: compiled
-    evidence:
-      - camera-shop-0-000113#12
-      - camera-shop-0-000120#9
-      - camera-shop-0-000268#8
-  - rule: IF customer um_does_this_camera_come_in_silver, topic else THEN say no_it_is_not_available_in_silver-at-canon
-    support: 9
-    probability: 0.2113
+    probability: 0.1844
     alternatives:
-      not_really_no-at-canon: 0.1341
-      no_unfortunately_this_one_is_not_available_7-at-canon: 0.1081
+      no_unfortunately_this_one_is_not_available_7-at-canon: 0.1673
+      no_unfortunately_one_is_not_available_silver-at-canon: 0.1658
+      no_it_is_not_available-at-canon: 0.1394
     source: compiled
     evidence:
       - camera-shop-0-001027#5
   - rule: IF customer um_does_this_camera_come_in_silver, topic sony THEN say it_is_available_in_silver-at-sony
     support: 9
-    probability: 0.1203
+    probability: 0.2897
     alternatives:
-      yeah_this_one_is_available_in_silver-at-sony: 0.1081
+      yeah_this_one_is_available_in_silver-at-sony: 0.2624
+      no_it_is_available_if_silver-at-sony: 0.1163
     source: compiled
     evidence:
       - camera-shop-0-000113#12
@@ -22590,30 +22311,20 @@ rules:
       - camera-shop-0-000336#5
       - camera-shop-0-000565#4
       - camera-shop-0-000824#5
-  - rule: IF customer does_it_come_in_white, topic opening THEN say no_unfortunately_this_one_is_not_available_2-at-canon
+  - rule: IF customer does_it_come_in_white, topic canon THEN say no_unfortunately_this_one_is_not_available_2-at-canon
     support: 6
-    probability: 0.126
+    probability: 0.2308
     alternatives:
-      no_it_is_not_available_in_white-at-canon: 0.1159
-    source: compiled
-    evidence:
-      - camera-shop-0-000336#5
-      - camera-shop-0-000565#4
-      - camera-shop-0-000824#5
-  - rule: IF customer does_it_come_in_white, topic else THEN say no_unfortunately_this_one_is_not_available_2-at-canon
-    support: 6
-    probability: 0.2676
-    alternatives:
-      not_really_no-at-canon: 0.1418
-      no_it_is_not_available_in_white-at-canon: 0.1406
+      no_it_is_not_available_in_white-at-canon: 0.2132
+      not_really_no-at-canon: 0.1493
     source: compiled
     evidence:
       - camera-shop-0-001495#12
   - rule: IF customer does_it_come_in_white, topic sony THEN say it_is_available_in_white-at-sony
-    support: 6
-    probability: 0.1276
+    support: 7
+    probability: 0.4392
     alternatives:
-      yeah_this_one_is_available_in_white-at-sony: 0.122
+      yeah_this_one_is_available_in_white-at-sony: 0.4205
     source: compiled
     evidence:
       - camera-shop-0-000565#4
@@ -22629,29 +22340,22 @@ rules:
       - camera-shop-0-000060#24
       - camera-shop-0-000284#4
       - camera-shop-0-000525#18
-  - rule: IF customer does_it_come_in_silver, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer does_it_come_in_silver, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1334
-    source: compiled
-    evidence:
-      - camera-shop-0-000060#24
-      - camera-shop-0-000284#4
-      - camera-shop-0-000525#18
-  - rule: IF customer does_it_come_in_silver, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1779
+    probability: 0.1135
     source: compiled
     evidence:
       - camera-shop-0-000773#5
+      - camera-shop-0-000824#10
       - camera-shop-0-000953#17
   - rule: IF customer does_it_come_in_silver, topic sony THEN say it_is_available_in_silver-at-sony
     support: 6
-    probability: 0.0612
+    probability: 0.1295
+    alternatives:
+      yeah_this_one_is_available_in_silver-at-sony: 0.1178
     source: compiled
     evidence:
       - camera-shop-0-000568#6
-      - camera-shop-0-000824#10
-      - camera-shop-0-001432#7
   - rule: IF customer does_it_come_in_pink THEN say it_is_available_in_pink-at-nikon
     support: 3
     probability: 1.0
@@ -22660,25 +22364,25 @@ rules:
       - camera-shop-0-000131#7
       - camera-shop-0-000183#20
       - camera-shop-0-000273#10
-  - rule: IF customer does_it_come_in_pink, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer does_it_come_in_pink, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1618
-    source: compiled
-    evidence:
-      - camera-shop-0-001259#5
-  - rule: IF customer does_it_come_in_pink, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.2026
+    probability: 0.1388
+    alternatives:
+      no_it_is_not_available_in_pink-at-canon: 0.1305
+      no_unfortunately_this_one_is_not_available_5-at-canon: 0.1302
     source: compiled
     evidence:
       - camera-shop-0-000183#20
-      - camera-shop-0-001338#27
+      - camera-shop-0-000273#10
+      - camera-shop-0-001209#5
   - rule: IF customer does_it_come_in_pink, topic sony THEN say no_it_is_not_available_in_pink-at-sony
     support: 7
-    probability: 0.0587
+    probability: 0.167
+    alternatives:
+      no_unfortunately_this_one_is_not_available_5-at-sony: 0.1627
+      not_really_no-at-sony: 0.1339
     source: compiled
     evidence:
-      - camera-shop-0-000273#10
       - camera-shop-0-000725#7
   - rule: IF customer and_can_i_get_the_nikon_coolpix THEN say it_is_available_in_red-at-nikon
     support: 3
@@ -22688,13 +22392,13 @@ rules:
       - camera-shop-0-000078#3
       - camera-shop-0-000376#7
       - camera-shop-0-000674#2
-  - rule: IF customer and_can_i_get_the_nikon_coolpix, topic else THEN say no_unfortunately_this_one_is_not_available_3-at-canon
-    support: 2
-    probability: 0.1313
+  - rule: IF customer and_can_i_get_the_nikon_coolpix, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 4
+    probability: 0.4168
     alternatives:
-      no_unfortunately_this_one_is_not_available_4-at-canon: 0.1268
-      not_really_no-at-canon: 0.1236
-      no_it_is_not_available_in_purple-at-canon: 0.1019
+      yeah_this_one_is_available_in_black-at-canon: 0.1808
+      it_is_available-at-canon: 0.1716
+      yeah_this_one_is_available_in_black-at-sony: 0.1395
     source: compiled
     evidence:
       - camera-shop-0-000078#3
@@ -22702,7 +22406,11 @@ rules:
       - camera-shop-0-000674#2
   - rule: IF customer and_can_i_get_the_nikon_coolpix, topic sony THEN say no_unfortunately_this_one_is_not_available_4-at-sony
     support: 5
-    probability: 0.0611
+    probability: 0.1325
+    alternatives:
+      no_it_is_not_available_in_red-at-sony: 0.1292
+      no_it_is_not_available_in_purple-at-sony: 0.1062
+      no_unfortunately_this_one_is_not_available_3-at-sony: 0.1043
     source: compiled
     evidence:
       - camera-shop-0-001326#3
@@ -22716,26 +22424,34 @@ rules:
       - camera-shop-0-000124#6
       - camera-shop-0-000138#6
       - camera-shop-0-000314#7
-  - rule: IF customer and_can_i_get_that_camera_in_purple, topic opening THEN say no_it_is_not_available_in_purple-at-canon
-    support: 7
-    probability: 0.1174
-    source: compiled
-    evidence:
-      - camera-shop-0-001807#9
-  - rule: IF customer and_can_i_get_that_camera_in_purple, topic else THEN say no_unfortunately_this_one_is_not_available_3-at-canon
-    support: 6
-    probability: 0.2304
+  - rule: IF customer and_can_i_get_that_camera_in_purple, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 3
+    probability: 0.4123
     alternatives:
-      no_it_is_not_available_in_purple-at-canon: 0.2056
-      not_really_no-at-canon: 0.105
+      yeah_this_one_is_available_in_black-at-canon: 0.1857
+      it_is_available-at-canon: 0.179
+      yeah_this_one_is_available_in_black-at-sony: 0.1349
     source: compiled
     evidence:
       - camera-shop-0-000124#6
       - camera-shop-0-000138#6
       - camera-shop-0-000314#7
-  - rule: IF customer and_can_i_get_that_camera_in_purple, topic sony THEN say no_it_is_not_available_in_purple-at-sony
+  - rule: IF customer and_can_i_get_that_camera_in_purple, topic canon THEN say no_it_is_not_available_in_purple-at-canon
     support: 8
-    probability: 0.0702
+    probability: 0.1986
+    alternatives:
+      no_unfortunately_this_one_is_not_available_3-at-canon: 0.1928
+      not_really_no-at-canon: 0.1438
+    source: compiled
+    evidence:
+      - camera-shop-0-001807#9
+  - rule: IF customer and_can_i_get_that_camera_in_purple, topic sony THEN say no_it_is_not_available_in_purple-at-sony
+    support: 9
+    probability: 0.1759
+    alternatives:
+      no_unfortunately_this_one_is_not_available_3-at-sony: 0.1732
+      not_really_no-at-sony: 0.1246
+      no_unfortunately_this_one_is_not_available_4-at-sony: 0.1225
     source: compiled
     evidence:
       - camera-shop-0-001022#6
@@ -22750,17 +22466,13 @@ rules:
       - camera-shop-0-000002#6
       - camera-shop-0-000013#17
       - camera-shop-0-000291#5
-  - rule: IF customer and_can_i_take_long_exposure_shots_4, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 7
-    probability: 0.0964
-    source: compiled
-    evidence:
-      - camera-shop-0-000002#6
-      - camera-shop-0-000013#17
-      - camera-shop-0-000291#5
-  - rule: IF customer and_can_i_take_long_exposure_shots_4, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
-    support: 7
-    probability: 0.4991
+  - rule: IF customer and_can_i_take_long_exposure_shots_4, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
+    support: 8
+    probability: 0.1781
+    alternatives:
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1732
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1717
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1651
     source: compiled
     evidence:
       - camera-shop-0-000002#6
@@ -22768,7 +22480,11 @@ rules:
       - camera-shop-0-000291#5
   - rule: IF customer and_can_i_take_long_exposure_shots_4, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 8
-    probability: 0.0943
+    probability: 0.2651
+    alternatives:
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2502
+      not_really_no-at-nikon: 0.1773
+      not-at-nikon: 0.1189
     source: compiled
     evidence:
       - camera-shop-0-000002#6
@@ -22785,17 +22501,13 @@ rules:
       - camera-shop-0-000065#3
       - camera-shop-0-000092#2
       - camera-shop-0-000237#5
-  - rule: IF customer can_the_nikon_do_long_exposure, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 5
-    probability: 0.0674
-    source: compiled
-    evidence:
-      - camera-shop-0-000065#3
-      - camera-shop-0-000092#2
-      - camera-shop-0-000237#5
-  - rule: IF customer can_the_nikon_do_long_exposure, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
-    support: 6
-    probability: 0.3276
+  - rule: IF customer can_the_nikon_do_long_exposure, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
+    support: 7
+    probability: 0.1628
+    alternatives:
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1582
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1556
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1509
     source: compiled
     evidence:
       - camera-shop-0-000065#3
@@ -22803,7 +22515,11 @@ rules:
       - camera-shop-0-000237#5
   - rule: IF customer can_the_nikon_do_long_exposure, topic nikon THEN say not_really_no-at-nikon
     support: 4
-    probability: 0.062
+    probability: 0.2003
+    alternatives:
+      no_it_is_not_able_to_do_long-at-nikon: 0.1779
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.1765
+      not-at-nikon: 0.1204
     source: compiled
     evidence:
       - camera-shop-0-000065#3
@@ -22811,7 +22527,11 @@ rules:
       - camera-shop-0-000237#5
   - rule: IF customer can_the_nikon_do_long_exposure, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
     support: 6
-    probability: 0.0773
+    probability: 0.146
+    alternatives:
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1457
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1384
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1357
     source: compiled
     evidence:
       - camera-shop-0-001821#8
@@ -22828,7 +22548,10 @@ rules:
       - camera-shop-0-000405#14
   - rule: IF customer and_can_this_do_bulb_exposures, topic nikon THEN say not_really_no-at-nikon
     support: 4
-    probability: 0.054
+    probability: 0.1863
+    alternatives:
+      not-at-nikon: 0.1134
+      no_it_is_not_equipped_with_a_bulb-at-nikon: 0.1044
     source: compiled
     evidence:
       - camera-shop-0-000333#6
@@ -22845,22 +22568,18 @@ rules:
       - camera-shop-0-000278#18
       - camera-shop-0-000411#12
       - camera-shop-0-000504#10
-  - rule: IF customer and_can_this_one_do_bulb_exposures, topic opening THEN say yeah_this_one_is_equipped_with_a_bulb-at-canon
-    support: 6
-    probability: 0.0728
-    source: compiled
-    evidence:
-      - camera-shop-0-000278#18
-      - camera-shop-0-000411#12
-      - camera-shop-0-000504#10
   - rule: IF customer and_can_this_one_do_bulb_exposures, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.057
+    probability: 0.2268
+    alternatives:
+      no_it_is_not_equipped_with_a_bulb-at-nikon: 0.1491
+      not-at-nikon: 0.1387
+      no_unfortunately_this_one_is_not_equipped_2-at-nikon: 0.1346
     source: compiled
     evidence:
       - camera-shop-0-000411#12
-      - camera-shop-0-000529#5
       - camera-shop-0-001834#3
+      - camera-shop-0-001859#5
   - rule: IF customer what_about_the_alpha THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 4
     probability: 0.4444
@@ -22872,12 +22591,13 @@ rules:
       - camera-shop-0-000097#8
       - camera-shop-0-000537#2
       - camera-shop-0-000677#3
-  - rule: IF customer what_about_the_alpha, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 4
-    probability: 0.1908
+  - rule: IF customer what_about_the_alpha, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 10
+    probability: 0.1622
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1626
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1587
+      let_me_introduce_the_canon-at-canon: 0.1616
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1613
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
     source: compiled
     evidence:
       - camera-shop-0-000097#8
@@ -22885,11 +22605,11 @@ rules:
       - camera-shop-0-000677#3
   - rule: IF customer what_about_the_alpha, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 10
-    probability: 0.1321
+    probability: 0.178
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1318
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1318
-      let_me_introduce-at-nikon: 0.124
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
       - camera-shop-0-000097#8
@@ -22916,11 +22636,12 @@ rules:
       - camera-shop-0-000055#6
       - camera-shop-0-000076#3
       - camera-shop-0-000428#10
-  - rule: IF customer how_heavy_is_the_alpha, topic else THEN say no_it_is_not_very_light-at-canon
-    support: 5
-    probability: 0.2082
+  - rule: IF customer how_heavy_is_the_alpha, topic canon THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.1201
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2055
+      no_unfortunately_this_one_is_not_very_light-at-canon: 0.1171
+      no_it_is_not_very_light-at-canon: 0.117
     source: compiled
     evidence:
       - camera-shop-0-000055#6
@@ -22928,7 +22649,11 @@ rules:
       - camera-shop-0-000428#10
   - rule: IF customer how_heavy_is_the_alpha, topic nikon THEN say it_is_very_light-at-nikon
     support: 6
-    probability: 0.057
+    probability: 0.1337
+    alternatives:
+      yes_it_is_very_light_which_makes-at-nikon: 0.1154
+      yeah_this_one_is_very_light-at-nikon: 0.1152
+      i_should_mention_it_is_very_light-at-nikon: 0.1031
     source: compiled
     evidence:
       - camera-shop-0-001077#3
@@ -22943,32 +22668,34 @@ rules:
       - camera-shop-0-000010#6
       - camera-shop-0-000133#6
       - camera-shop-0-000158#8
-  - rule: IF customer um_is_this_camera_a_dslr, topic opening THEN say one_nice_thing_2-at-canon
-    support: 3
-    probability: 0.0854
-    source: compiled
-    evidence:
-      - camera-shop-0-000010#6
-      - camera-shop-0-000133#6
-      - camera-shop-0-000158#8
-  - rule: IF customer um_is_this_camera_a_dslr, topic else THEN say it_is_a_dslr-at-canon
+  - rule: IF customer um_is_this_camera_a_dslr, topic canon THEN say it_is_a_dslr-at-canon
     support: 7
-    probability: 0.3075
+    probability: 0.2274
+    alternatives:
+      yeah_this_one_is_a_dslr-at-canon: 0.1934
+      one_nice_thing_2-at-canon: 0.1529
+      not_really_no-at-canon: 0.1074
     source: compiled
     evidence:
+      - camera-shop-0-000663#3
       - camera-shop-0-000799#4
       - camera-shop-0-001188#7
   - rule: IF customer um_is_this_camera_a_dslr, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0439
+    probability: 0.1524
+    alternatives:
+      no_unfortunately_this_one_is_not_a_dslr-at-nikon: 0.1061
+      no_it_is_not_a_dslr-at-nikon: 0.1043
     source: compiled
     evidence:
       - camera-shop-0-000208#20
       - camera-shop-0-000336#7
-      - camera-shop-0-000663#3
   - rule: IF customer um_is_this_camera_a_dslr, topic sony THEN say not_really_no-at-sony
     support: 4
-    probability: 0.0533
+    probability: 0.1746
+    alternatives:
+      no_unfortunately_this_one_is_not_a_dslr-at-sony: 0.1697
+      no_it_is_not_a_dslr-at-sony: 0.1631
     source: compiled
     evidence:
       - camera-shop-0-000010#6
@@ -22985,19 +22712,24 @@ rules:
       - camera-shop-0-000692#10
       - camera-shop-0-000890#8
       - camera-shop-0-000926#7
-  - rule: IF customer um_is_that_camera_light, topic else THEN say no_it_is_not_very_light-at-canon
-    support: 6
-    probability: 0.2424
+  - rule: IF customer um_is_that_camera_light, topic canon THEN say no_unfortunately_this_one_is_not_very_light-at-canon
+    support: 7
+    probability: 0.1382
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2398
+      no_it_is_not_very_light-at-canon: 0.1382
+      not_really_no-at-canon: 0.1142
     source: compiled
     evidence:
       - camera-shop-0-000890#8
       - camera-shop-0-000926#7
-      - camera-shop-0-001359#3
+      - camera-shop-0-001153#6
   - rule: IF customer um_is_that_camera_light, topic sony THEN say it_is_very_light-at-sony
     support: 7
-    probability: 0.0633
+    probability: 0.1294
+    alternatives:
+      yeah_this_one_is_very_light-at-sony: 0.1098
+      yes_it_is_very_light_which_makes-at-sony: 0.1064
+      yes_it_is_very_light_which_makes_2-at-sony: 0.1029
     source: compiled
     evidence:
       - camera-shop-0-000692#10
@@ -23012,28 +22744,30 @@ rules:
       - camera-shop-0-000127#11
       - camera-shop-0-000341#3
       - camera-shop-0-000429#3
-  - rule: IF customer um_is_the_canon_eos_heavy, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer um_is_the_canon_eos_heavy, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1179
-    source: compiled
-    evidence:
-      - camera-shop-0-000341#3
-      - camera-shop-0-001347#2
-      - camera-shop-0-001382#4
-  - rule: IF customer um_is_the_canon_eos_heavy, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1206
+    probability: 0.0815
     source: compiled
     evidence:
       - camera-shop-0-000127#11
+      - camera-shop-0-000341#3
       - camera-shop-0-000429#3
-      - camera-shop-0-001219#6
   - rule: IF customer um_is_the_canon_eos_heavy, topic nikon THEN say it_is_quite_cheap-at-nikon
-    support: 2
-    probability: 0.0344
+    support: 3
+    probability: 0.049
     source: compiled
     evidence:
-      - camera-shop-0-000736#4
+      - camera-shop-0-000127#11
+      - camera-shop-0-000341#3
+      - camera-shop-0-000429#3
+  - rule: IF customer um_is_the_canon_eos_heavy, topic sony THEN say not_really_no-at-sony
+    support: 2
+    probability: 0.0484
+    source: compiled
+    evidence:
+      - camera-shop-0-000127#11
+      - camera-shop-0-000341#3
+      - camera-shop-0-000429#3
   - rule: IF customer uh THEN say anything_else_i_can_help-at-canon
     support: 2
     probability: 1.0
@@ -23044,7 +22778,7 @@ rules:
       - camera-shop-0-000207#7
   - rule: IF customer uh, topic opening THEN say hi_are_you_looking_for_anything_in_particular-at-middle
     support: 3
-    probability: 0.0538
+    probability: 0.0541
     source: compiled
     evidence:
       - camera-shop-0-000609#1
@@ -23052,11 +22786,11 @@ rules:
       - camera-shop-0-001017#1
   - rule: IF customer uh, topic nikon THEN say anything_else_i_can_help-at-nikon
     support: 6
-    probability: 0.1602
+    probability: 0.1734
     alternatives:
-      any_other_questions-at-nikon: 0.16
-      is_there_anything_else-at-nikon: 0.1558
-      any_other-at-nikon: 0.1183
+      any_other_questions-at-nikon: 0.1731
+      is_there_anything_else-at-nikon: 0.1686
+      any_other-at-nikon: 0.1279
     source: compiled
     evidence:
       - camera-shop-0-000139#11
@@ -23064,11 +22798,11 @@ rules:
       - camera-shop-0-000934#9
   - rule: IF customer uh, topic sony THEN say anything_else_i_can_help-at-sony
     support: 6
-    probability: 0.1534
+    probability: 0.1652
     alternatives:
-      is_there_anything_else-at-sony: 0.1523
-      any_other_questions-at-sony: 0.1447
-      is_there_anything_else_2-at-sony: 0.1075
+      is_there_anything_else-at-sony: 0.164
+      any_other_questions-at-sony: 0.1559
+      is_there_anything_else_2-at-sony: 0.1158
     source: compiled
     evidence:
       - camera-shop-0-000386#9
@@ -23083,13 +22817,9 @@ rules:
       - camera-shop-0-000145#13
       - camera-shop-0-000265#8
       - camera-shop-0-000735#6
-  - rule: IF customer you, topic closing THEN say have_a_nice_day-at-canon
+  - rule: IF customer you, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 9
-    probability: 0.3533
-    alternatives:
-      you_for_coming-at-canon: 0.2892
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1315
-      thank_you_for_coming-at-canon: 0.1086
+    probability: 0.0966
     source: compiled
     evidence:
       - camera-shop-0-001029#7
@@ -23097,11 +22827,11 @@ rules:
       - camera-shop-0-001586#5
   - rule: IF customer you, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 9
-    probability: 0.1129
+    probability: 0.1202
     alternatives:
-      have_a_nice_day-at-sony: 0.1122
-      thank_you_for_coming-at-sony: 0.1117
-      thanks_for_stopping-at-sony: 0.1101
+      have_a_nice_day-at-sony: 0.1194
+      thank_you_for_coming-at-sony: 0.1188
+      thanks_for_stopping-at-sony: 0.1171
     source: compiled
     evidence:
       - camera-shop-0-000735#6
@@ -23117,27 +22847,33 @@ rules:
       - camera-shop-0-000128#11
       - camera-shop-0-000714#12
       - camera-shop-0-000899#7
-  - rule: IF customer and_does_this_one_weigh_a_lot, topic else THEN say yeah_this_one_is_quite_heavy-at-canon
-    support: 7
-    probability: 0.2124
+  - rule: IF customer and_does_this_one_weigh_a_lot, topic nikon THEN say not_really_no-at-nikon
+    support: 2
+    probability: 0.1507
+    alternatives:
+      no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.1409
+      no_it_is_not_quite_heavy-at-nikon: 0.1185
     source: compiled
     evidence:
-      - camera-shop-0-000899#7
-      - camera-shop-0-001906#2
+      - camera-shop-0-001863#5
   - rule: IF customer and_does_this_one_weigh_a_lot, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0548
+    probability: 0.1718
+    alternatives:
+      no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.1148
+      no_it_is_not_quite_heavy-at-sony: 0.1107
     source: compiled
     evidence:
       - camera-shop-0-000128#11
       - camera-shop-0-001243#5
       - camera-shop-0-001700#9
-  - rule: IF customer does_it_weigh_a_lot, topic else THEN say yeah_this_one_is_quite_heavy-at-canon
+  - rule: IF customer does_it_weigh_a_lot, topic canon THEN say it_is_quite_heavy-at-canon
     support: 2
-    probability: 0.1362
+    probability: 0.0741
     source: compiled
     evidence:
       - camera-shop-0-001380#7
+      - camera-shop-0-001709#7
   - rule: IF customer is_there_a_white_version_of_that_one THEN say no_it_is_not_available_in_white-at-nikon
     support: 2
     probability: 0.3333
@@ -23149,27 +22885,19 @@ rules:
       - camera-shop-0-000039#6
       - camera-shop-0-000083#11
       - camera-shop-0-000088#11
-  - rule: IF customer is_there_a_white_version_of_that_one, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer is_there_a_white_version_of_that_one, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1297
-    source: compiled
-    evidence:
-      - camera-shop-0-000039#6
-      - camera-shop-0-000083#11
-      - camera-shop-0-000088#11
-  - rule: IF customer is_there_a_white_version_of_that_one, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1782
-    alternatives:
-      no_unfortunately_this_one_is_not_available_2-at-canon: 0.1014
+    probability: 0.1146
     source: compiled
     evidence:
       - camera-shop-0-000039#6
       - camera-shop-0-000083#11
       - camera-shop-0-000489#14
   - rule: IF customer is_there_a_white_version_of_that_one, topic sony THEN say it_is_available_in_white-at-sony
-    support: 5
-    probability: 0.0574
+    support: 6
+    probability: 0.1209
+    alternatives:
+      yeah_this_one_is_available_in_white-at-sony: 0.1183
     source: compiled
     evidence:
       - camera-shop-0-000088#11
@@ -23185,22 +22913,20 @@ rules:
       - camera-shop-0-000360#14
       - camera-shop-0-000428#14
       - camera-shop-0-000833#9
-  - rule: IF customer um_is_that_one_heavy, topic opening THEN say it_is_quite_heavy-at-canon
+  - rule: IF customer um_is_that_one_heavy, topic canon THEN say it_is_quite_heavy-at-canon
     support: 4
-    probability: 0.1067
+    probability: 0.1755
+    alternatives:
+      yeah_this_one_is_quite_heavy-at-canon: 0.172
+      not_really_no-at-canon: 0.1081
     source: compiled
     evidence:
       - camera-shop-0-000841#3
       - camera-shop-0-001031#11
-  - rule: IF customer um_is_that_one_heavy, topic else THEN say yeah_this_one_is_quite_heavy-at-canon
-    support: 4
-    probability: 0.163
-    source: compiled
-    evidence:
       - camera-shop-0-001303#8
   - rule: IF customer um_is_that_one_heavy, topic sony THEN say not_really_no-at-sony
     support: 2
-    probability: 0.0511
+    probability: 0.1197
     source: compiled
     evidence:
       - camera-shop-0-000428#14
@@ -23208,23 +22934,28 @@ rules:
       - camera-shop-0-001577#5
   - rule: IF customer and_how_heavy_is_this_one THEN say it_is_very_light-at-sony
     support: 3
-    probability: 0.0785
+    probability: 0.0768
     source: compiled
     evidence:
       - camera-shop-0-000556#5
       - camera-shop-0-000719#11
       - camera-shop-0-001372#5
-  - rule: IF customer and_how_heavy_is_this_one, topic else THEN say no_it_is_not_very_light-at-canon
+  - rule: IF customer and_how_heavy_is_this_one, topic canon THEN say no_it_is_not_very_light-at-canon
     support: 3
-    probability: 0.288
+    probability: 0.2653
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2851
+      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2644
+      not_really_no-at-canon: 0.1433
     source: compiled
     evidence:
       - camera-shop-0-000556#5
   - rule: IF customer and_how_heavy_is_this_one, topic nikon THEN say it_is_very_light-at-nikon
     support: 3
-    probability: 0.0913
+    probability: 0.1624
+    alternatives:
+      yes_it_is_very_light_which_makes-at-nikon: 0.142
+      yeah_this_one_is_very_light-at-nikon: 0.1394
+      i_should_mention_it_is_very_light-at-nikon: 0.1285
     source: compiled
     evidence:
       - camera-shop-0-000556#5
@@ -23241,22 +22972,12 @@ rules:
       - camera-shop-0-000000#3
       - camera-shop-0-000118#3
       - camera-shop-0-000461#5
-  - rule: IF customer um_how_many_autofocus_points_does_this_nikon, topic opening THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 7
-    probability: 0.167
+  - rule: IF customer um_how_many_autofocus_points_does_this_nikon, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
+    support: 8
+    probability: 0.371
     alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1265
-    source: compiled
-    evidence:
-      - camera-shop-0-000000#3
-      - camera-shop-0-000118#3
-      - camera-shop-0-000461#5
-  - rule: IF customer um_how_many_autofocus_points_does_this_nikon, topic else THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 7
-    probability: 0.1952
-    alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1775
-      not_really_no-at-canon: 0.1646
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3653
+      not_really_no-at-canon: 0.2191
     source: compiled
     evidence:
       - camera-shop-0-000000#3
@@ -23264,9 +22985,11 @@ rules:
       - camera-shop-0-000461#5
   - rule: IF customer um_how_many_autofocus_points_does_this_nikon, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
     support: 8
-    probability: 0.1067
+    probability: 0.191
     alternatives:
-      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.105
+      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1878
+      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1765
+      yes_it_is_equipped_with_many_autofocus_points_5-at-sony: 0.1658
     source: compiled
     evidence:
       - camera-shop-0-000000#3
@@ -23280,35 +23003,28 @@ rules:
       - camera-shop-0-000005#12
       - camera-shop-0-000173#12
       - camera-shop-0-000182#4
-  - rule: IF customer how_good_is_the_autofocus_on_that_camera, topic opening THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
+  - rule: IF customer how_good_is_the_autofocus_on_that_camera, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 8
-    probability: 0.1599
+    probability: 0.3738
     alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1243
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3678
+      not_really_no-at-canon: 0.2166
     source: compiled
     evidence:
-      - camera-shop-0-000005#12
-      - camera-shop-0-000173#12
-      - camera-shop-0-000182#4
-  - rule: IF customer how_good_is_the_autofocus_on_that_camera, topic else THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 8
-    probability: 0.1856
-    alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1731
-      not_really_no-at-canon: 0.1679
-    source: compiled
-    evidence:
-      - camera-shop-0-000005#12
-      - camera-shop-0-000173#12
-      - camera-shop-0-000182#4
+      - camera-shop-0-001169#10
+      - camera-shop-0-001909#10
   - rule: IF customer how_good_is_the_autofocus_on_that_camera, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
     support: 9
-    probability: 0.1014
+    probability: 0.1594
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.1518
+      yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1499
+      yes_it_is_equipped_with_many_autofocus_points_2-at-nikon: 0.1368
     source: compiled
     evidence:
       - camera-shop-0-000005#12
       - camera-shop-0-000173#12
-      - camera-shop-0-001169#10
+      - camera-shop-0-001228#4
   - rule: IF customer how_is_the_iso_on_the_alpha THEN say no_it_is_not_great_at_high_iso-at-sony
     support: 4
     probability: 0.5
@@ -23320,17 +23036,13 @@ rules:
       - camera-shop-0-000387#14
       - camera-shop-0-000447#2
       - camera-shop-0-000853#9
-  - rule: IF customer how_is_the_iso_on_the_alpha, topic opening THEN say yes_it_is_great_at_high_iso_which-at-canon
-    support: 4
-    probability: 0.0865
-    source: compiled
-    evidence:
-      - camera-shop-0-000387#14
-      - camera-shop-0-000447#2
-      - camera-shop-0-000853#9
-  - rule: IF customer how_is_the_iso_on_the_alpha, topic else THEN say yes_it_is_great_at_high_iso-at-canon
-    support: 5
-    probability: 0.3152
+  - rule: IF customer how_is_the_iso_on_the_alpha, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
+    support: 6
+    probability: 0.1458
+    alternatives:
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1359
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1241
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1228
     source: compiled
     evidence:
       - camera-shop-0-000387#14
@@ -23338,7 +23050,11 @@ rules:
       - camera-shop-0-000853#9
   - rule: IF customer how_is_the_iso_on_the_alpha, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 6
-    probability: 0.0536
+    probability: 0.1998
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.1945
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.173
+      yes_it_is_great_at_high_iso-at-nikon: 0.1597
     source: compiled
     evidence:
       - camera-shop-0-000387#14
@@ -23352,15 +23068,23 @@ rules:
       - camera-shop-0-000217#6
       - camera-shop-0-000425#8
       - camera-shop-0-000705#7
-  - rule: IF customer how_much_is_this_one, topic else THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
-    support: 5
-    probability: 0.2596
+  - rule: IF customer how_much_is_this_one, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
+    support: 6
+    probability: 0.2517
+    alternatives:
+      no_it_is_not_quite_cheap-at-canon: 0.2511
+      not_really_no-at-canon: 0.1395
     source: compiled
     evidence:
       - camera-shop-0-000425#8
+      - camera-shop-0-001213#10
   - rule: IF customer how_much_is_this_one, topic nikon THEN say it_is_quite_cheap-at-nikon
-    support: 6
-    probability: 0.1008
+    support: 7
+    probability: 0.2567
+    alternatives:
+      yeah_this_one_is_quite_cheap-at-nikon: 0.2263
+      it_is_quite_cheap_which_is_perfect-at-nikon: 0.1968
+      yes_it_is_quite_cheap_which_makes-at-nikon: 0.1864
     source: compiled
     evidence:
       - camera-shop-0-000217#6
@@ -23368,21 +23092,29 @@ rules:
       - camera-shop-0-001616#16
   - rule: IF customer is_this_easy_to_just_point_and_shoot THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
     support: 6
-    probability: 0.0523
+    probability: 0.0457
     source: compiled
     evidence:
       - camera-shop-0-000017#9
       - camera-shop-0-000418#5
       - camera-shop-0-000692#5
-  - rule: IF customer is_this_easy_to_just_point_and_shoot, topic opening THEN say no_unfortunately_this_one_is_not_a_point-at-canon
+  - rule: IF customer is_this_easy_to_just_point_and_shoot, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 6
-    probability: 0.1437
+    probability: 0.2577
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2572
+      not_really_no-at-canon: 0.1764
+      no_it_is_not_a_models-at-canon: 0.1343
     source: compiled
     evidence:
       - camera-shop-0-000418#5
+      - camera-shop-0-001588#5
   - rule: IF customer is_this_easy_to_just_point_and_shoot, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
     support: 6
-    probability: 0.0745
+    probability: 0.2014
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-sony: 0.1998
+      not_really_no-at-sony: 0.164
     source: compiled
     evidence:
       - camera-shop-0-000017#9
@@ -23399,19 +23131,21 @@ rules:
       - camera-shop-0-000274#4
       - camera-shop-0-000428#5
   - rule: IF customer is_the_canon_eos_easy_to_just_point, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
-    support: 5
-    probability: 0.0503
+    support: 6
+    probability: 0.0646
     source: compiled
     evidence:
+      - camera-shop-0-000017#2
       - camera-shop-0-000274#4
-      - camera-shop-0-001129#6
+      - camera-shop-0-000428#5
   - rule: IF customer is_the_canon_eos_easy_to_just_point, topic sony THEN say not_really_no-at-sony
-    support: 3
-    probability: 0.0468
+    support: 4
+    probability: 0.0753
     source: compiled
     evidence:
-      - camera-shop-0-000670#6
-      - camera-shop-0-001551#5
+      - camera-shop-0-000017#2
+      - camera-shop-0-000274#4
+      - camera-shop-0-000428#5
   - rule: IF customer and_is_the_coolpix_easy_to_just_point THEN say yeah_this_one_is_a_point_and_shoot-at-nikon
     support: 4
     probability: 0.5
@@ -23423,22 +23157,13 @@ rules:
       - camera-shop-0-000187#7
       - camera-shop-0-000352#4
       - camera-shop-0-000419#3
-  - rule: IF customer and_is_the_coolpix_easy_to_just_point, topic opening THEN say no_unfortunately_this_one_is_not_a_point-at-canon
-    support: 7
-    probability: 0.1783
+  - rule: IF customer and_is_the_coolpix_easy_to_just_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
+    support: 8
+    probability: 0.2716
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.1233
-    source: compiled
-    evidence:
-      - camera-shop-0-000187#7
-      - camera-shop-0-000352#4
-      - camera-shop-0-000419#3
-  - rule: IF customer and_is_the_coolpix_easy_to_just_point, topic else THEN say no_unfortunately_this_one_is_not_a_point-at-canon
-    support: 7
-    probability: 0.2438
-    alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.1935
-      not_really_no-at-canon: 0.1909
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2709
+      not_really_no-at-canon: 0.1449
+      no_it_is_not_a_models-at-canon: 0.1335
     source: compiled
     evidence:
       - camera-shop-0-000187#7
@@ -23446,9 +23171,11 @@ rules:
       - camera-shop-0-000419#3
   - rule: IF customer and_is_the_coolpix_easy_to_just_point, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
     support: 8
-    probability: 0.1022
+    probability: 0.2274
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-sony: 0.1016
+      no_it_is_not_a_point_and_shoot-at-sony: 0.2263
+      not_really_no-at-sony: 0.1356
+      know_really_no-at-sony: 0.1061
     source: compiled
     evidence:
       - camera-shop-0-000187#7
@@ -23464,11 +23191,13 @@ rules:
       - camera-shop-0-000014#3
       - camera-shop-0-000087#4
       - camera-shop-0-000234#4
-  - rule: IF customer um_is_the_sony_a_point_and_shoot, topic opening THEN say no_unfortunately_this_one_is_not_a_point-at-canon
-    support: 7
-    probability: 0.15
+  - rule: IF customer um_is_the_sony_a_point_and_shoot, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
+    support: 8
+    probability: 0.2588
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.1053
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2583
+      not_really_no-at-canon: 0.1726
+      no_it_is_not_a_models-at-canon: 0.1342
     source: compiled
     evidence:
       - camera-shop-0-000014#3
@@ -23476,7 +23205,11 @@ rules:
       - camera-shop-0-000234#4
   - rule: IF customer um_is_the_sony_a_point_and_shoot, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
     support: 8
-    probability: 0.076
+    probability: 0.1183
+    alternatives:
+      yeah_this_one_is_a_point_and_shoot-at-nikon: 0.1172
+      it_is_a_point_and_shoot_camera_which-at-nikon: 0.112
+      yes_it_is_a_point_and_shoot_camera_2-at-nikon: 0.1096
     source: compiled
     evidence:
       - camera-shop-0-000014#3
@@ -23496,7 +23229,7 @@ rules:
       - camera-shop-0-000363#15
   - rule: IF customer and_is_that_one_a_proper_dslr_camera, topic nikon THEN say not_really_no-at-nikon
     support: 4
-    probability: 0.0492
+    probability: 0.1062
     source: compiled
     evidence:
       - camera-shop-0-000974#6
@@ -23504,7 +23237,7 @@ rules:
       - camera-shop-0-001547#4
   - rule: IF customer and_is_that_one_a_proper_dslr_camera, topic sony THEN say not_really_no-at-sony
     support: 4
-    probability: 0.0522
+    probability: 0.117
     source: compiled
     evidence:
       - camera-shop-0-000369#8
@@ -23517,24 +23250,24 @@ rules:
       - camera-shop-0-000043#3
       - camera-shop-0-000387#8
       - camera-shop-0-000715#4
-  - rule: IF customer is_it_a_proper_dslr_camera, topic opening THEN say one_nice_thing_2-at-canon
-    support: 2
-    probability: 0.0942
-    source: compiled
-    evidence:
-      - camera-shop-0-000043#3
-      - camera-shop-0-000387#8
-      - camera-shop-0-000715#4
   - rule: IF customer is_it_a_proper_dslr_camera, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0504
+    probability: 0.2244
+    alternatives:
+      no_unfortunately_this_one_is_not_a_dslr-at-nikon: 0.1882
+      no_it_is_not_a_dslr-at-nikon: 0.1843
+      not-at-nikon: 0.1058
     source: compiled
     evidence:
       - camera-shop-0-001210#13
       - camera-shop-0-001747#11
   - rule: IF customer is_it_a_proper_dslr_camera, topic sony THEN say no_unfortunately_this_one_is_not_a_dslr-at-sony
     support: 6
-    probability: 0.0595
+    probability: 0.2585
+    alternatives:
+      no_it_is_not_a_dslr-at-sony: 0.2506
+      not_really_no-at-sony: 0.2119
+      not-at-sony: 0.1067
     source: compiled
     evidence:
       - camera-shop-0-000043#3
@@ -23551,9 +23284,9 @@ rules:
       - camera-shop-0-000079#8
       - camera-shop-0-000334#8
       - camera-shop-0-000493#8
-  - rule: IF customer and_is_the_coolpix_a_proper_dslr_camera, topic else THEN say it_is_a_dslr-at-canon
+  - rule: IF customer and_is_the_coolpix_a_proper_dslr_camera, topic canon THEN say it_is_a_dslr-at-canon
     support: 5
-    probability: 0.2506
+    probability: 0.1023
     source: compiled
     evidence:
       - camera-shop-0-000079#8
@@ -23561,7 +23294,7 @@ rules:
       - camera-shop-0-000493#8
   - rule: IF customer and_is_the_coolpix_a_proper_dslr_camera, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0442
+    probability: 0.0865
     source: compiled
     evidence:
       - camera-shop-0-000079#8
@@ -23578,16 +23311,9 @@ rules:
       - camera-shop-0-000230#4
       - camera-shop-0-000365#11
       - camera-shop-0-000487#9
-  - rule: IF customer um_is_that_camera_expensive, topic else THEN say yeah_this_one_is_on_the_expensive_side-at-canon
-    support: 5
-    probability: 0.1765
-    source: compiled
-    evidence:
-      - camera-shop-0-000365#11
-      - camera-shop-0-000695#12
   - rule: IF customer um_is_that_camera_expensive, topic nikon THEN say not_really_no-at-nikon
     support: 4
-    probability: 0.0492
+    probability: 0.117
     source: compiled
     evidence:
       - camera-shop-0-000487#9
@@ -23595,11 +23321,10 @@ rules:
       - camera-shop-0-001384#4
   - rule: IF customer um_is_that_camera_expensive, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0464
+    probability: 0.0999
     source: compiled
     evidence:
       - camera-shop-0-000681#7
-      - camera-shop-0-001090#7
       - camera-shop-0-001937#19
   - rule: IF customer is_the_nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 2
@@ -23611,7 +23336,7 @@ rules:
       - camera-shop-0-000474#3
   - rule: IF customer is_the_nikon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 2
-    probability: 0.0498
+    probability: 0.0635
     source: compiled
     evidence:
       - camera-shop-0-000074#1
@@ -23628,36 +23353,33 @@ rules:
       - camera-shop-0-000044#5
       - camera-shop-0-000169#14
       - camera-shop-0-000278#17
-  - rule: IF customer is_the_canon_mirrorless, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer is_the_canon_mirrorless, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.1473
-    source: compiled
-    evidence:
-      - camera-shop-0-000356#4
-  - rule: IF customer is_the_canon_mirrorless, topic else THEN say no_it_is_not_a_mirrorless_camera-at-canon
-    support: 6
-    probability: 0.1641
+    probability: 0.1656
     alternatives:
-      not_really_no-at-canon: 0.1472
+      no_it_is_not_a_mirrorless_camera-at-canon: 0.1118
+      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.1088
     source: compiled
     evidence:
+      - camera-shop-0-000169#14
       - camera-shop-0-000278#17
-      - camera-shop-0-000786#10
-      - camera-shop-0-001714#2
+      - camera-shop-0-000356#4
   - rule: IF customer is_the_canon_mirrorless, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
-    support: 5
-    probability: 0.0395
+    support: 6
+    probability: 0.098
     source: compiled
     evidence:
       - camera-shop-0-000044#5
   - rule: IF customer is_the_canon_mirrorless, topic sony THEN say yes_it_is_a_mirrorless_camera-at-sony
-    support: 5
-    probability: 0.0636
+    support: 7
+    probability: 0.1559
+    alternatives:
+      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.1333
     source: compiled
     evidence:
+      - camera-shop-0-000044#5
       - camera-shop-0-000169#14
-      - camera-shop-0-000512#12
-      - camera-shop-0-000906#16
+      - camera-shop-0-000278#17
   - rule: IF customer um_is_that_one_cheap THEN say it_is_quite_cheap-at-sony
     support: 4
     probability: 0.5714
@@ -23668,9 +23390,12 @@ rules:
       - camera-shop-0-000069#10
       - camera-shop-0-000188#12
       - camera-shop-0-000327#3
-  - rule: IF customer um_is_that_one_cheap, topic else THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
-    support: 6
-    probability: 0.2573
+  - rule: IF customer um_is_that_one_cheap, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
+    support: 8
+    probability: 0.246
+    alternatives:
+      no_it_is_not_quite_cheap-at-canon: 0.2418
+      not_really_no-at-canon: 0.1471
     source: compiled
     evidence:
       - camera-shop-0-000069#10
@@ -23678,7 +23403,11 @@ rules:
       - camera-shop-0-000327#3
   - rule: IF customer um_is_that_one_cheap, topic nikon THEN say it_is_quite_cheap-at-nikon
     support: 9
-    probability: 0.0976
+    probability: 0.2327
+    alternatives:
+      yeah_this_one_is_quite_cheap-at-nikon: 0.2049
+      it_is_quite_cheap_which_is_perfect-at-nikon: 0.1774
+      yes_it_is_quite_cheap_which_makes-at-nikon: 0.1682
     source: compiled
     evidence:
       - camera-shop-0-000327#3
@@ -23695,8 +23424,8 @@ rules:
       - camera-shop-0-000459#3
       - camera-shop-0-000487#18
   - rule: IF customer um_is_this_one_cheap, topic nikon THEN say it_is_quite_cheap-at-nikon
-    support: 4
-    probability: 0.0489
+    support: 5
+    probability: 0.0665
     source: compiled
     evidence:
       - camera-shop-0-000746#14
@@ -23704,7 +23433,7 @@ rules:
       - camera-shop-0-000793#14
   - rule: IF customer um_is_this_one_cheap, topic sony THEN say it_is_quite_cheap-at-sony
     support: 4
-    probability: 0.0508
+    probability: 0.0664
     source: compiled
     evidence:
       - camera-shop-0-000132#6
@@ -23718,19 +23447,13 @@ rules:
       - camera-shop-0-000130#3
       - camera-shop-0-000207#10
       - camera-shop-0-000287#6
-  - rule: IF customer um_is_it_cheap, topic else THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
-    support: 5
-    probability: 0.183
-    alternatives:
-      not_really_no-at-canon: 0.1139
-    source: compiled
-    evidence:
-      - camera-shop-0-000659#13
-      - camera-shop-0-001188#12
-      - camera-shop-0-001349#13
   - rule: IF customer um_is_it_cheap, topic nikon THEN say it_is_quite_cheap-at-nikon
     support: 7
-    probability: 0.08
+    probability: 0.1929
+    alternatives:
+      yeah_this_one_is_quite_cheap-at-nikon: 0.1714
+      it_is_quite_cheap_which_is_perfect-at-nikon: 0.1467
+      yes_it_is_quite_cheap_which_makes-at-nikon: 0.1415
     source: compiled
     evidence:
       - camera-shop-0-000287#6
@@ -23738,7 +23461,11 @@ rules:
       - camera-shop-0-001713#4
   - rule: IF customer um_is_it_cheap, topic sony THEN say it_is_quite_cheap-at-sony
     support: 6
-    probability: 0.0825
+    probability: 0.1868
+    alternatives:
+      it_is_quite_cheap_which_is_perfect-at-sony: 0.1743
+      yeah_this_one_is_quite_cheap-at-sony: 0.1722
+      yes_it_is_quite_cheap_which_makes-at-sony: 0.1452
     source: compiled
     evidence:
       - camera-shop-0-000130#3
@@ -23753,12 +23480,12 @@ rules:
       - camera-shop-0-000085#3
       - camera-shop-0-000391#5
       - camera-shop-0-000947#4
-  - rule: IF customer does_the_coolpix_have_preset_modes, topic else THEN say no_it_is_not_full_of_preset_modes-at-canon
-    support: 5
-    probability: 0.2473
+  - rule: IF customer does_the_coolpix_have_preset_modes, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
+    support: 6
+    probability: 0.2024
     alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2286
-      not_really_no-at-canon: 0.1942
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2008
+      not_really_no-at-canon: 0.175
     source: compiled
     evidence:
       - camera-shop-0-000085#3
@@ -23766,7 +23493,7 @@ rules:
       - camera-shop-0-000947#4
   - rule: IF customer does_the_coolpix_have_preset_modes, topic sony THEN say it_is_full_of_preset_modes-at-sony
     support: 6
-    probability: 0.074
+    probability: 0.0962
     source: compiled
     evidence:
       - camera-shop-0-000085#3
@@ -23782,12 +23509,12 @@ rules:
       - camera-shop-0-000014#5
       - camera-shop-0-000047#6
       - camera-shop-0-000111#4
-  - rule: IF customer does_this_sony_have_preset_modes, topic else THEN say no_it_is_not_full_of_preset_modes-at-canon
-    support: 5
-    probability: 0.1654
+  - rule: IF customer does_this_sony_have_preset_modes, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
+    support: 6
+    probability: 0.1509
     alternatives:
-      not_really_no-at-canon: 0.1598
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1519
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1495
+      not_really_no-at-canon: 0.1481
     source: compiled
     evidence:
       - camera-shop-0-000014#5
@@ -23795,7 +23522,7 @@ rules:
       - camera-shop-0-000111#4
   - rule: IF customer does_this_sony_have_preset_modes, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 6
-    probability: 0.0592
+    probability: 0.0916
     source: compiled
     evidence:
       - camera-shop-0-000014#5
@@ -23811,12 +23538,12 @@ rules:
       - camera-shop-0-000307#6
       - camera-shop-0-000449#4
       - camera-shop-0-000731#4
-  - rule: IF customer are_there_scene_modes_on_the_coolpix, topic else THEN say no_it_is_not_full_of_preset_modes-at-canon
-    support: 6
-    probability: 0.2604
+  - rule: IF customer are_there_scene_modes_on_the_coolpix, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
+    support: 7
+    probability: 0.2193
     alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2392
-      not_really_no-at-canon: 0.1907
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2176
+      not_really_no-at-canon: 0.1808
     source: compiled
     evidence:
       - camera-shop-0-000307#6
@@ -23824,7 +23551,7 @@ rules:
       - camera-shop-0-000731#4
   - rule: IF customer are_there_scene_modes_on_the_coolpix, topic sony THEN say it_is_full_of_preset_modes-at-sony
     support: 7
-    probability: 0.0778
+    probability: 0.0975
     source: compiled
     evidence:
       - camera-shop-0-000307#6
@@ -23838,20 +23565,13 @@ rules:
       - camera-shop-0-000216#7
       - camera-shop-0-000245#5
       - camera-shop-0-000452#11
-  - rule: IF customer are_there_art_filters_on_this_sony, topic opening THEN say no_it_is_not_full_of_artistic_modes-at-canon
-    support: 5
-    probability: 0.1031
-    source: compiled
-    evidence:
-      - camera-shop-0-000216#7
-      - camera-shop-0-000245#5
-      - camera-shop-0-000452#11
-  - rule: IF customer are_there_art_filters_on_this_sony, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
-    support: 6
-    probability: 0.3784
+  - rule: IF customer are_there_art_filters_on_this_sony, topic canon THEN say no_unfortunately_this_one_is_not_full-at-canon
+    support: 7
+    probability: 0.2918
     alternatives:
-      i_should_mention_it_is_help-at-canon: 0.1771
-      no_it_is_not_full_of_artistic_modes-at-canon: 0.1188
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.2769
+      not_really_no-at-canon: 0.2021
+      no_it_is_not_full_of_preset_modes-at-canon: 0.1149
     source: compiled
     evidence:
       - camera-shop-0-000216#7
@@ -23859,7 +23579,11 @@ rules:
       - camera-shop-0-000452#11
   - rule: IF customer are_there_art_filters_on_this_sony, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 6
-    probability: 0.0831
+    probability: 0.3123
+    alternatives:
+      no_unfortunately_this_one_is_not_full-at-nikon: 0.3103
+      not_really_no-at-nikon: 0.1376
+      it_is_fully_of_artistic_modes-at-sony: 0.1278
     source: compiled
     evidence:
       - camera-shop-0-000216#7
@@ -23873,24 +23597,24 @@ rules:
       - camera-shop-0-000069#5
       - camera-shop-0-000089#7
       - camera-shop-0-000271#12
-  - rule: IF customer is_that_one_full_frame, topic opening THEN say yeah_this_one_is_a_full_frame_camera_4-at-canon
-    support: 5
-    probability: 0.081
+  - rule: IF customer is_that_one_full_frame, topic canon THEN say it_is_a_full_frame_camera-at-canon
+    support: 6
+    probability: 0.153
+    alternatives:
+      yeah_this_one_is_a_full_frame_camera-at-canon: 0.1469
+      yeah_this_one_is_a_full_frame_camera_2-at-canon: 0.1416
+      yeah_this_one_is_a_full_frame_camera_3-at-canon: 0.1335
     source: compiled
     evidence:
       - camera-shop-0-000069#5
-  - rule: IF customer is_that_one_full_frame, topic else THEN say it_is_a_full_frame_camera-at-canon
-    support: 5
-    probability: 0.2793
-    alternatives:
-      this_camera_is_a_full_frame_camera-at-canon: 0.2026
-    source: compiled
-    evidence:
       - camera-shop-0-001378#9
       - camera-shop-0-001415#24
   - rule: IF customer is_that_one_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
     support: 5
-    probability: 0.0825
+    probability: 0.2588
+    alternatives:
+      no_it_is_not_a_full_frame_camera-at-sony: 0.2575
+      not_really_no-at-sony: 0.1596
     source: compiled
     evidence:
       - camera-shop-0-000271#12
@@ -23903,9 +23627,27 @@ rules:
       - camera-shop-0-000387#15
       - camera-shop-0-000458#5
       - camera-shop-0-000500#2
+  - rule: IF customer um_does_the_sony_come_in_pink, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 3
+    probability: 0.425
+    alternatives:
+      yeah_this_one_is_available_in_black-at-sony: 0.1852
+      yeah_this_one_is_available_in_black-at-canon: 0.172
+      yes_it_is_available_in_black-at-canon: 0.1089
+    source: compiled
+    evidence:
+      - camera-shop-0-001505#3
+  - rule: IF customer um_does_the_sony_come_in_pink, topic canon THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.0724
+    source: compiled
+    evidence:
+      - camera-shop-0-000387#15
+      - camera-shop-0-000458#5
+      - camera-shop-0-000500#2
   - rule: IF customer um_does_the_sony_come_in_pink, topic nikon THEN say yeah_this_one_is_available_in_black-at-nikon
     support: 3
-    probability: 0.0332
+    probability: 0.041
     source: compiled
     evidence:
       - camera-shop-0-001626#5
@@ -23917,25 +23659,38 @@ rules:
       - camera-shop-0-000218#5
       - camera-shop-0-000488#6
       - camera-shop-0-000567#6
-  - rule: IF customer um_does_this_one_come_in_silver, topic opening THEN say no_it_is_not_available_in_silver-at-canon
+  - rule: IF customer um_does_this_one_come_in_silver, topic canon THEN say no_it_is_not_available_in_silver-at-canon
     support: 6
-    probability: 0.113
+    probability: 0.1423
     alternatives:
-      not_really_no-at-canon: 0.1128
+      no_unfortunately_one_is_not_available_silver-at-canon: 0.1293
+      no_unfortunately_this_one_is_not_available_7-at-canon: 0.1276
+      no_it_is_not_available-at-canon: 0.1116
     source: compiled
     evidence:
+      - camera-shop-0-000218#5
       - camera-shop-0-001031#12
+      - camera-shop-0-001972#12
   - rule: IF customer um_does_this_one_come_in_silver, topic sony THEN say it_is_available_in_silver-at-sony
     support: 6
-    probability: 0.0917
+    probability: 0.2081
+    alternatives:
+      yeah_this_one_is_available_in_silver-at-sony: 0.1909
     source: compiled
     evidence:
       - camera-shop-0-000567#6
       - camera-shop-0-001449#4
-      - camera-shop-0-001972#12
   - rule: IF customer does_this_come_in_red THEN say no_unfortunately_this_one_is_not_available_4-at-canon
     support: 2
     probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000663#8
+      - camera-shop-0-000746#22
+      - camera-shop-0-001379#7
+  - rule: IF customer does_this_come_in_red, topic nikon THEN say it_is_available_in_red-at-nikon
+    support: 2
+    probability: 0.0614
     source: compiled
     evidence:
       - camera-shop-0-000663#8
@@ -23949,26 +23704,21 @@ rules:
       - camera-shop-0-000184#10
       - camera-shop-0-000194#5
       - camera-shop-0-000259#5
-  - rule: IF customer does_this_come_in_white, topic opening THEN say no_it_is_not_available_in_white-at-canon
+  - rule: IF customer does_this_come_in_white, topic canon THEN say no_it_is_not_available_in_white-at-canon
     support: 4
-    probability: 0.0896
-    source: compiled
-    evidence:
-      - camera-shop-0-000184#10
-      - camera-shop-0-000194#5
-      - camera-shop-0-000259#5
-  - rule: IF customer does_this_come_in_white, topic else THEN say no_unfortunately_this_one_is_not_available_2-at-canon
-    support: 4
-    probability: 0.1578
+    probability: 0.1882
     alternatives:
-      not_really_no-at-canon: 0.1371
-      no_it_is_not_available_in_white-at-canon: 0.1103
+      no_unfortunately_this_one_is_not_available_2-at-canon: 0.1864
+      not_really_no-at-canon: 0.1659
     source: compiled
     evidence:
       - camera-shop-0-001164#5
   - rule: IF customer does_this_come_in_white, topic sony THEN say it_is_available_in_white-at-sony
     support: 4
-    probability: 0.0906
+    probability: 0.2915
+    alternatives:
+      yeah_this_one_is_available_in_white-at-sony: 0.2826
+      not_really_no-at-sony: 0.1288
     source: compiled
     evidence:
       - camera-shop-0-000194#5
@@ -23982,9 +23732,17 @@ rules:
       - camera-shop-0-000065#5
       - camera-shop-0-000120#6
       - camera-shop-0-000312#5
+  - rule: IF customer um_does_that_camera_come_in_purple, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.0962
+    source: compiled
+    evidence:
+      - camera-shop-0-000120#6
+      - camera-shop-0-000482#18
+      - camera-shop-0-001923#11
   - rule: IF customer um_does_that_camera_come_in_purple, topic nikon THEN say yes_it_is_available_in_purple-at-nikon
     support: 4
-    probability: 0.0348
+    probability: 0.0548
     source: compiled
     evidence:
       - camera-shop-0-000065#5
@@ -23999,29 +23757,23 @@ rules:
       - camera-shop-0-000204#5
       - camera-shop-0-000281#13
       - camera-shop-0-000496#14
-  - rule: IF customer can_the_nikon_coolpix_do_beauty_retouching, topic opening THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 7
-    probability: 0.2942
+  - rule: IF customer can_the_nikon_coolpix_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
+    support: 8
+    probability: 0.3581
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.2031
-    source: compiled
-    evidence:
-      - camera-shop-0-000204#5
-      - camera-shop-0-000281#13
-      - camera-shop-0-000496#14
-  - rule: IF customer can_the_nikon_coolpix_do_beauty_retouching, topic else THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 7
-    probability: 0.2595
-    alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.1536
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3539
+      not_really_no-at-canon: 0.1155
     source: compiled
     evidence:
       - camera-shop-0-000204#5
       - camera-shop-0-000281#13
       - camera-shop-0-000496#14
   - rule: IF customer can_the_nikon_coolpix_do_beauty_retouching, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
-    support: 7
-    probability: 0.0995
+    support: 8
+    probability: 0.2454
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2422
+      not_really_no-at-sony: 0.1365
     source: compiled
     evidence:
       - camera-shop-0-000204#5
@@ -24037,17 +23789,9 @@ rules:
       - camera-shop-0-000260#9
       - camera-shop-0-000589#6
       - camera-shop-0-000879#7
-  - rule: IF customer does_the_alpha_have_retouch_effects, topic opening THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.089
-    source: compiled
-    evidence:
-      - camera-shop-0-000260#9
-      - camera-shop-0-000589#6
-      - camera-shop-0-000879#7
-  - rule: IF customer does_the_alpha_have_retouch_effects, topic else THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.1231
+  - rule: IF customer does_the_alpha_have_retouch_effects, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.0908
     source: compiled
     evidence:
       - camera-shop-0-000260#9
@@ -24055,7 +23799,7 @@ rules:
       - camera-shop-0-000879#7
   - rule: IF customer does_the_alpha_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 5
-    probability: 0.0441
+    probability: 0.0711
     source: compiled
     evidence:
       - camera-shop-0-001625#10
@@ -24069,16 +23813,26 @@ rules:
       - camera-shop-0-000063#20
       - camera-shop-0-000129#18
       - camera-shop-0-000405#18
+  - rule: IF customer and_can_i_get_the_sony_alpha, topic canon THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.1436
+    alternatives:
+      no_unfortunately_this_one_is_not_available_3-at-canon: 0.1025
+    source: compiled
+    evidence:
+      - camera-shop-0-000063#20
+      - camera-shop-0-000129#18
+      - camera-shop-0-000405#18
   - rule: IF customer and_can_i_get_the_sony_alpha, topic nikon THEN say yes_it_is_available_in_black-at-nikon
     support: 5
-    probability: 0.0488
+    probability: 0.0824
     source: compiled
     evidence:
       - camera-shop-0-000063#20
       - camera-shop-0-001927#7
   - rule: IF customer and_can_i_get_the_sony_alpha, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0527
+    probability: 0.1231
     source: compiled
     evidence:
       - camera-shop-0-000129#18
@@ -24094,13 +23848,25 @@ rules:
       - camera-shop-0-000114#4
       - camera-shop-0-000131#4
       - camera-shop-0-000184#7
-  - rule: IF customer and_can_i_get_this_nikon_in_red, topic else THEN say no_unfortunately_this_one_is_not_available_4-at-canon
-    support: 5
-    probability: 0.1497
+  - rule: IF customer and_can_i_get_this_nikon_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 4
+    probability: 0.4347
     alternatives:
-      not_really_no-at-canon: 0.1217
-      no_it_is_not_available_in_red-at-canon: 0.1173
-      no_unfortunately_this_one_is_not_available_3-at-canon: 0.105
+      yeah_this_one_is_available_in_black-at-canon: 0.1762
+      it_is_available-at-canon: 0.1625
+      yeah_this_one_is_available_in_black-at-sony: 0.1353
+    source: compiled
+    evidence:
+      - camera-shop-0-000114#4
+      - camera-shop-0-000131#4
+      - camera-shop-0-000184#7
+  - rule: IF customer and_can_i_get_this_nikon_in_red, topic canon THEN say no_unfortunately_this_one_is_not_available_4-at-canon
+    support: 6
+    probability: 0.156
+    alternatives:
+      no_it_is_not_available_in_red-at-canon: 0.1505
+      not_really_no-at-canon: 0.1499
+      no_unfortunately_this_one_is_not_available_3-at-canon: 0.1201
     source: compiled
     evidence:
       - camera-shop-0-000114#4
@@ -24108,7 +23874,11 @@ rules:
       - camera-shop-0-000184#7
   - rule: IF customer and_can_i_get_this_nikon_in_red, topic sony THEN say no_unfortunately_this_one_is_not_available_4-at-sony
     support: 7
-    probability: 0.0665
+    probability: 0.1496
+    alternatives:
+      no_it_is_not_available_in_red-at-sony: 0.1466
+      no_it_is_not_available_in_purple-at-sony: 0.1048
+      no_unfortunately_this_one_is_not_available_3-at-sony: 0.1028
     source: compiled
     evidence:
       - camera-shop-0-000114#4
@@ -24125,15 +23895,25 @@ rules:
       - camera-shop-0-000133#5
       - camera-shop-0-000210#4
       - camera-shop-0-000391#15
-  - rule: IF customer and_can_i_get_the_sony_in_red, topic nikon THEN say yes_it_is_available_in_black-at-nikon
+  - rule: IF customer and_can_i_get_the_sony_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
     support: 3
-    probability: 0.0392
+    probability: 0.3965
+    alternatives:
+      yeah_this_one_is_available_in_black-at-sony: 0.1768
+      yeah_this_one_is_available_in_black-at-canon: 0.1737
+      it_is_available-at-canon: 0.1598
+    source: compiled
+    evidence:
+      - camera-shop-0-000520#7
+  - rule: IF customer and_can_i_get_the_sony_in_red, topic nikon THEN say it_is_available_in_red-at-nikon
+    support: 4
+    probability: 0.0641
     source: compiled
     evidence:
       - camera-shop-0-001563#8
   - rule: IF customer and_can_i_get_the_sony_in_red, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0551
+    probability: 0.1008
     source: compiled
     evidence:
       - camera-shop-0-000133#5
@@ -24151,25 +23931,23 @@ rules:
       - camera-shop-0-000184#14
       - camera-shop-0-000442#13
       - camera-shop-0-000509#4
-  - rule: IF customer and_can_it_do_bulb_exposures, topic else THEN say it_is_equipped_with_a_bulb_mode-at-canon
-    support: 7
-    probability: 0.3432
-    source: compiled
-    evidence:
-      - camera-shop-0-000509#4
-      - camera-shop-0-000556#20
-      - camera-shop-0-000882#23
   - rule: IF customer and_can_it_do_bulb_exposures, topic nikon THEN say not_really_no-at-nikon
-    support: 3
-    probability: 0.0515
+    support: 4
+    probability: 0.186
+    alternatives:
+      no_it_is_not_equipped_with_a_bulb-at-nikon: 0.134
+      no_unfortunately_this_one_is_not_equipped_2-at-nikon: 0.1236
+      not-at-nikon: 0.1152
     source: compiled
     evidence:
-      - camera-shop-0-000184#14
       - camera-shop-0-000442#13
       - camera-shop-0-000633#6
   - rule: IF customer and_can_it_do_bulb_exposures, topic sony THEN say no_it_is_not_equipped_with_a_bulb-at-sony
     support: 7
-    probability: 0.0397
+    probability: 0.164
+    alternatives:
+      not_really_no-at-sony: 0.1557
+      no_unfortunately_this_one_is_not_equipped_2-at-sony: 0.1542
     source: compiled
     evidence:
       - camera-shop-0-001309#3
@@ -24186,21 +23964,21 @@ rules:
       - camera-shop-0-000156#9
       - camera-shop-0-000184#15
   - rule: IF customer i_want_to_buy_the_eos, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
-    support: 5
-    probability: 0.1672
+    support: 8
+    probability: 0.2534
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.1634
-      thank_you_i_ll_get_one-at-nikon: 0.1628
-      thank_you_i_ll_get-at-nikon: 0.1469
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2475
+      thank_you_i_ll_get_one-at-nikon: 0.2465
+      thank_you_i_ll_get-at-nikon: 0.2228
     source: compiled
     evidence:
       - camera-shop-0-001045#7
   - rule: IF customer i_want_to_buy_the_eos, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
-    support: 5
-    probability: 0.1891
+    support: 8
+    probability: 0.3205
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.1875
-      thank_you_i_ll_get_one-at-sony: 0.1856
+      great_i_ll_ring_you_up-at-sony: 0.3178
+      thank_you_i_ll_get_one-at-sony: 0.3143
     source: compiled
     evidence:
       - camera-shop-0-000131#13
@@ -24217,13 +23995,13 @@ rules:
       - camera-shop-0-000005#13
       - camera-shop-0-000177#12
       - camera-shop-0-000196#11
-  - rule: IF customer okay_i_think_i_ll_buy_this_nikon, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 6
-    probability: 0.2705
+  - rule: IF customer okay_i_think_i_ll_buy_this_nikon, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 9
+    probability: 0.2598
     alternatives:
-      great_i_ll_ring_you_up-at-canon: 0.2687
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2687
-      thank_you_i_ll_get-at-canon: 0.1916
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2583
+      great_i_ll_ring_you_up-at-canon: 0.2578
+      thank_you_i_ll_get-at-canon: 0.1836
     source: compiled
     evidence:
       - camera-shop-0-000005#13
@@ -24231,10 +24009,10 @@ rules:
       - camera-shop-0-000196#11
   - rule: IF customer okay_i_think_i_ll_buy_this_nikon, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
     support: 9
-    probability: 0.1882
+    probability: 0.3349
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.1865
-      thank_you_i_ll_get_one-at-sony: 0.1845
+      great_i_ll_ring_you_up-at-sony: 0.3317
+      thank_you_i_ll_get_one-at-sony: 0.328
     source: compiled
     evidence:
       - camera-shop-0-000005#13
@@ -24248,24 +24026,9 @@ rules:
       - camera-shop-0-000057#9
       - camera-shop-0-000283#7
       - camera-shop-0-000584#13
-  - rule: IF customer thank_2, topic else THEN say thanks_for_stopping-at-canon
+  - rule: IF customer thank_2, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 7
-    probability: 0.2699
-    alternatives:
-      great_thanks_for_your_time_have_a_great-at-canon: 0.2572
-      thank_you_for_coming-at-canon: 0.2154
-    source: compiled
-    evidence:
-      - camera-shop-0-000057#9
-      - camera-shop-0-000283#7
-      - camera-shop-0-000584#13
-  - rule: IF customer thank_2, topic closing THEN say have_a_nice_day-at-canon
-    support: 7
-    probability: 0.3533
-    alternatives:
-      you_for_coming-at-canon: 0.2894
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1321
-      thank_you_for_coming-at-canon: 0.109
+    probability: 0.0994
     source: compiled
     evidence:
       - camera-shop-0-000057#9
@@ -24273,11 +24036,11 @@ rules:
       - camera-shop-0-000771#9
   - rule: IF customer thank_2, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 7
-    probability: 0.12
+    probability: 0.1261
     alternatives:
-      have_a_nice_day-at-sony: 0.1193
-      thank_you_for_coming-at-sony: 0.1187
-      thanks_for_stopping-at-sony: 0.1169
+      have_a_nice_day-at-sony: 0.1253
+      thank_you_for_coming-at-sony: 0.1247
+      thanks_for_stopping-at-sony: 0.1228
     source: compiled
     evidence:
       - camera-shop-0-000057#9
@@ -24293,17 +24056,12 @@ rules:
       - camera-shop-0-000176#6
       - camera-shop-0-000613#5
       - camera-shop-0-000859#6
-  - rule: IF customer and_does_the_nikon_weigh_a_lot, topic opening THEN say it_is_quite_heavy-at-canon
-    support: 3
-    probability: 0.0793
-    source: compiled
-    evidence:
-      - camera-shop-0-000176#6
-      - camera-shop-0-000613#5
-      - camera-shop-0-000859#6
-  - rule: IF customer and_does_the_nikon_weigh_a_lot, topic else THEN say yeah_this_one_is_quite_heavy-at-canon
-    support: 3
-    probability: 0.1516
+  - rule: IF customer and_does_the_nikon_weigh_a_lot, topic canon THEN say it_is_quite_heavy-at-canon
+    support: 4
+    probability: 0.2018
+    alternatives:
+      yeah_this_one_is_quite_heavy-at-canon: 0.1973
+      not_really_no-at-canon: 0.1249
     source: compiled
     evidence:
       - camera-shop-0-000176#6
@@ -24311,7 +24069,9 @@ rules:
       - camera-shop-0-000859#6
   - rule: IF customer and_does_the_nikon_weigh_a_lot, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0493
+    probability: 0.1545
+    alternatives:
+      no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.1033
     source: compiled
     evidence:
       - camera-shop-0-000176#6
@@ -24327,13 +24087,6 @@ rules:
       - camera-shop-0-000039#13
       - camera-shop-0-000083#15
       - camera-shop-0-000112#5
-  - rule: IF customer and_does_this_canon_weigh_a_lot, topic else THEN say yeah_this_one_is_quite_heavy-at-canon
-    support: 6
-    probability: 0.2153
-    source: compiled
-    evidence:
-      - camera-shop-0-000083#15
-      - camera-shop-0-000920#9
   - rule: IF customer and_does_the_eos_weigh_a_lot THEN say it_is_quite_heavy-at-canon
     support: 3
     probability: 0.5
@@ -24344,25 +24097,24 @@ rules:
       - camera-shop-0-000093#8
       - camera-shop-0-000516#3
       - camera-shop-0-000965#3
-  - rule: IF customer and_does_the_eos_weigh_a_lot, topic else THEN say yeah_this_one_is_quite_heavy-at-canon
-    support: 6
-    probability: 0.266
+  - rule: IF customer and_does_the_eos_weigh_a_lot, topic nikon THEN say no_unfortunately_this_one_is_not_quite_heavy-at-nikon
+    support: 4
+    probability: 0.3323
+    alternatives:
+      no_it_is_not_quite_heavy-at-nikon: 0.2748
+      not_really_no-at-nikon: 0.2316
+      it_is_very_light-at-nikon: 0.1612
     source: compiled
     evidence:
       - camera-shop-0-000093#8
       - camera-shop-0-000516#3
-      - camera-shop-0-001398#6
-  - rule: IF customer and_does_the_eos_weigh_a_lot, topic nikon THEN say no_unfortunately_this_one_is_not_quite_heavy-at-nikon
-    support: 3
-    probability: 0.0546
-    source: compiled
-    evidence:
-      - camera-shop-0-001305#8
-      - camera-shop-0-001338#20
-      - camera-shop-0-001701#8
+      - camera-shop-0-000965#3
   - rule: IF customer and_does_the_eos_weigh_a_lot, topic sony THEN say no_unfortunately_this_one_is_not_quite_heavy-at-sony
-    support: 3
-    probability: 0.0592
+    support: 4
+    probability: 0.1698
+    alternatives:
+      no_it_is_not_quite_heavy-at-sony: 0.163
+      not_really_no-at-sony: 0.1492
     source: compiled
     evidence:
       - camera-shop-0-000093#8
@@ -24378,7 +24130,7 @@ rules:
       - camera-shop-0-000494#1
   - rule: IF customer then, topic opening THEN say hi_are_you_looking_for_anything_in_particular-at-middle
     support: 3
-    probability: 0.0423
+    probability: 0.0432
     source: compiled
     evidence:
       - camera-shop-0-000259#2
@@ -24394,22 +24146,38 @@ rules:
       - camera-shop-0-000402#7
       - camera-shop-0-000437#15
       - camera-shop-0-000504#13
-  - rule: IF customer is_there_something_point_and_shoot_camera, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
+  - rule: IF customer is_there_something_point_and_shoot_camera, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 3
-    probability: 0.0624
+    probability: 0.2694
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2693
+      not_really_no-at-canon: 0.1948
+      no_it_is_not_a_models-at-canon: 0.1438
     source: compiled
     evidence:
       - camera-shop-0-000402#7
+      - camera-shop-0-000437#15
       - camera-shop-0-000504#13
-      - camera-shop-0-001569#4
-  - rule: IF customer is_there_something_point_and_shoot_camera, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
-    support: 3
-    probability: 0.0726
+  - rule: IF customer is_there_something_point_and_shoot_camera, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
+    support: 4
+    probability: 0.0747
     source: compiled
     evidence:
+      - camera-shop-0-000402#7
       - camera-shop-0-000437#15
-      - camera-shop-0-001154#11
-      - camera-shop-0-001195#4
+      - camera-shop-0-000504#13
+  - rule: IF customer is_there_something_point_and_shoot_camera, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
+    support: 3
+    probability: 0.2394
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-sony: 0.2374
+      not_really_no-at-sony: 0.1823
+      know_really_no-at-sony: 0.1169
+    source: compiled
+    evidence:
+      - camera-shop-0-000402#7
+      - camera-shop-0-000437#15
+      - camera-shop-0-000504#13
   - rule: IF customer how_many_autofocus_points_does_the_coolpix THEN say yeah_this_one_is_equipped_with_many_autofocus-at-nikon
     support: 3
     probability: 0.6
@@ -24420,22 +24188,12 @@ rules:
       - camera-shop-0-000166#14
       - camera-shop-0-000499#13
       - camera-shop-0-000581#9
-  - rule: IF customer how_many_autofocus_points_does_the_coolpix, topic opening THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
+  - rule: IF customer how_many_autofocus_points_does_the_coolpix, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 6
-    probability: 0.1624
+    probability: 0.3702
     alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1178
-    source: compiled
-    evidence:
-      - camera-shop-0-000166#14
-      - camera-shop-0-000499#13
-      - camera-shop-0-000581#9
-  - rule: IF customer how_many_autofocus_points_does_the_coolpix, topic else THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 6
-    probability: 0.1992
-    alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1734
-      not_really_no-at-canon: 0.1658
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.366
+      not_really_no-at-canon: 0.2176
     source: compiled
     evidence:
       - camera-shop-0-000166#14
@@ -24443,10 +24201,11 @@ rules:
       - camera-shop-0-000581#9
   - rule: IF customer how_many_autofocus_points_does_the_coolpix, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
     support: 6
-    probability: 0.1085
+    probability: 0.1906
     alternatives:
-      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1067
-      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1009
+      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1872
+      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1771
+      yes_it_is_equipped_with_many_autofocus_points_5-at-sony: 0.1644
     source: compiled
     evidence:
       - camera-shop-0-000166#14
@@ -24460,31 +24219,22 @@ rules:
       - camera-shop-0-000482#20
       - camera-shop-0-000634#3
       - camera-shop-0-000761#9
-  - rule: IF customer um_how_many_autofocus_points_does_that_camera, topic opening THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
+  - rule: IF customer um_how_many_autofocus_points_does_that_camera, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 5
-    probability: 0.173
+    probability: 0.3748
     alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.129
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3697
+      not_really_no-at-canon: 0.2123
     source: compiled
     evidence:
       - camera-shop-0-000482#20
-  - rule: IF customer um_how_many_autofocus_points_does_that_camera, topic else THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 5
-    probability: 0.1976
-    alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1769
-      not_really_no-at-canon: 0.1651
-    source: compiled
-    evidence:
-      - camera-shop-0-000482#20
-      - camera-shop-0-000634#3
-      - camera-shop-0-000761#9
   - rule: IF customer um_how_many_autofocus_points_does_that_camera, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
-    support: 5
-    probability: 0.1114
+    support: 6
+    probability: 0.1912
     alternatives:
-      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1095
-      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1031
+      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1879
+      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1769
+      yes_it_is_equipped_with_many_autofocus_points_5-at-sony: 0.1655
     source: compiled
     evidence:
       - camera-shop-0-000634#3
@@ -24498,22 +24248,12 @@ rules:
       - camera-shop-0-000131#9
       - camera-shop-0-000273#2
       - camera-shop-0-000352#5
-  - rule: IF customer how_good_is_the_autofocus_on_the_nikon, topic opening THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 7
-    probability: 0.1639
+  - rule: IF customer how_good_is_the_autofocus_on_the_nikon, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
+    support: 8
+    probability: 0.3756
     alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1274
-    source: compiled
-    evidence:
-      - camera-shop-0-000131#9
-      - camera-shop-0-000273#2
-      - camera-shop-0-000352#5
-  - rule: IF customer how_good_is_the_autofocus_on_the_nikon, topic else THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 7
-    probability: 0.1981
-    alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1848
-      not_really_no-at-canon: 0.1608
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3692
+      not_really_no-at-canon: 0.2123
     source: compiled
     evidence:
       - camera-shop-0-000131#9
@@ -24521,22 +24261,23 @@ rules:
       - camera-shop-0-000352#5
   - rule: IF customer how_good_is_the_autofocus_on_the_nikon, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
     support: 8
-    probability: 0.1099
+    probability: 0.1913
     alternatives:
-      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1081
-      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1016
+      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1882
+      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1767
+      yes_it_is_equipped_with_many_autofocus_points_5-at-sony: 0.1663
     source: compiled
     evidence:
       - camera-shop-0-000131#9
       - camera-shop-0-000273#2
       - camera-shop-0-000352#5
-  - rule: IF customer much, topic else THEN say anything_else_i_can_help-at-canon
+  - rule: IF customer much, topic canon THEN say anything_else_i_can_help-at-canon
     support: 3
-    probability: 0.1827
+    probability: 0.1581
     alternatives:
-      any_other_questions-at-canon: 0.1788
-      is_there_anything_else-at-canon: 0.1761
-      is_there_anything_else_2-at-canon: 0.148
+      any_other_questions-at-canon: 0.1548
+      is_there_anything_else-at-canon: 0.1527
+      is_there_anything_else_2-at-canon: 0.1282
     source: compiled
     evidence:
       - camera-shop-0-000023#14
@@ -24544,20 +24285,22 @@ rules:
       - camera-shop-0-000212#1
   - rule: IF customer much, topic nikon THEN say anything_else_i_can_help-at-nikon
     support: 3
-    probability: 0.1264
+    probability: 0.1594
     alternatives:
-      any_other_questions-at-nikon: 0.1264
-      is_there_anything_else-at-nikon: 0.1228
+      any_other_questions-at-nikon: 0.1594
+      is_there_anything_else-at-nikon: 0.1549
+      any_other-at-nikon: 0.1189
     source: compiled
     evidence:
       - camera-shop-0-000168#8
       - camera-shop-0-001166#3
   - rule: IF customer much, topic sony THEN say anything_else_i_can_help-at-sony
     support: 3
-    probability: 0.1126
+    probability: 0.1434
     alternatives:
-      is_there_anything_else-at-sony: 0.1117
-      any_other_questions-at-sony: 0.1066
+      is_there_anything_else-at-sony: 0.1422
+      any_other_questions-at-sony: 0.1358
+      is_there_anything_else_2-at-sony: 0.1003
     source: compiled
     evidence:
       - camera-shop-0-000023#14
@@ -24570,20 +24313,23 @@ rules:
       - camera-shop-0-000032#16
       - camera-shop-0-000038#10
       - camera-shop-0-000080#6
-  - rule: IF customer and_is_this_camera_pricey, topic else THEN say yeah_this_one_is_on_the_expensive_side-at-canon
-    support: 5
-    probability: 0.2086
+  - rule: IF customer and_is_this_camera_pricey, topic canon THEN say it_is_on_the_expensive_side-at-canon
+    support: 4
+    probability: 0.2153
+    alternatives:
+      yeah_this_one_is_on_the_expensive_side-at-canon: 0.2052
+      not_really_no-at-canon: 0.1859
     source: compiled
     evidence:
       - camera-shop-0-000038#10
+      - camera-shop-0-001159#3
       - camera-shop-0-001506#6
   - rule: IF customer and_is_this_camera_pricey, topic nikon THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.04
+    probability: 0.1111
     source: compiled
     evidence:
       - camera-shop-0-000080#6
-      - camera-shop-0-001159#3
       - camera-shop-0-001801#12
   - rule: IF customer and_is_the_sony_pricey THEN say not_really_no-at-sony
     support: 4
@@ -24595,9 +24341,17 @@ rules:
       - camera-shop-0-000012#3
       - camera-shop-0-000046#3
       - camera-shop-0-001506#7
+  - rule: IF customer and_is_the_sony_pricey, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.0871
+    source: compiled
+    evidence:
+      - camera-shop-0-000012#3
+      - camera-shop-0-000046#3
+      - camera-shop-0-001506#7
   - rule: IF customer and_is_the_sony_pricey, topic nikon THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.0353
+    probability: 0.056
     source: compiled
     evidence:
       - camera-shop-0-000012#3
@@ -24611,22 +24365,13 @@ rules:
       - camera-shop-0-000060#13
       - camera-shop-0-000085#2
       - camera-shop-0-000954#8
-  - rule: IF customer and_is_this_nikon_easy_to_just_point, topic opening THEN say no_unfortunately_this_one_is_not_a_point-at-canon
-    support: 5
-    probability: 0.1577
+  - rule: IF customer and_is_this_nikon_easy_to_just_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
+    support: 6
+    probability: 0.2331
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.1105
-    source: compiled
-    evidence:
-      - camera-shop-0-000060#13
-      - camera-shop-0-000085#2
-      - camera-shop-0-000954#8
-  - rule: IF customer and_is_this_nikon_easy_to_just_point, topic else THEN say no_unfortunately_this_one_is_not_a_point-at-canon
-    support: 5
-    probability: 0.1989
-    alternatives:
-      not_really_no-at-canon: 0.1739
-      no_it_is_not_a_point_and_shoot-at-canon: 0.1601
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2326
+      not_really_no-at-canon: 0.1351
+      no_it_is_not_a_models-at-canon: 0.1154
     source: compiled
     evidence:
       - camera-shop-0-000060#13
@@ -24634,7 +24379,10 @@ rules:
       - camera-shop-0-000954#8
   - rule: IF customer and_is_this_nikon_easy_to_just_point, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
     support: 5
-    probability: 0.0904
+    probability: 0.1975
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-sony: 0.1965
+      not_really_no-at-sony: 0.1333
     source: compiled
     evidence:
       - camera-shop-0-000060#13
@@ -24650,17 +24398,23 @@ rules:
       - camera-shop-0-000247#3
       - camera-shop-0-000526#3
       - camera-shop-0-000581#5
-  - rule: IF customer and_is_the_nikon_easy_to_just_point, topic opening THEN say no_unfortunately_this_one_is_not_a_point-at-canon
-    support: 6
-    probability: 0.1048
+  - rule: IF customer and_is_the_nikon_easy_to_just_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
+    support: 7
+    probability: 0.2336
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2333
+      not_really_no-at-canon: 0.1932
+      no_it_is_not_a_models-at-canon: 0.1285
     source: compiled
     evidence:
-      - camera-shop-0-000247#3
-      - camera-shop-0-000526#3
-      - camera-shop-0-000581#5
+      - camera-shop-0-001778#7
   - rule: IF customer and_is_the_nikon_easy_to_just_point, topic sony THEN say not_really_no-at-sony
     support: 4
-    probability: 0.0617
+    probability: 0.1837
+    alternatives:
+      no_unfortunately_this_one_is_not_a_point-at-sony: 0.1829
+      no_it_is_not_a_point_and_shoot-at-sony: 0.1812
+      not-at-sony: 0.1033
     source: compiled
     evidence:
       - camera-shop-0-000581#5
@@ -24675,30 +24429,30 @@ rules:
       - camera-shop-0-000062#16
       - camera-shop-0-000081#12
       - camera-shop-0-000286#4
-  - rule: IF customer um_is_the_canon_eos_a_point, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.2106
-    alternatives:
-      no_unfortunately_this_one_is_not_a_point-at-canon: 0.1305
-    source: compiled
-    evidence:
-      - camera-shop-0-000062#16
-      - camera-shop-0-000081#12
-      - camera-shop-0-000286#4
   - rule: IF customer um_is_the_canon_eos_a_point, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
-    support: 6
-    probability: 0.0806
-    source: compiled
-    evidence:
-      - camera-shop-0-000081#12
-  - rule: IF customer um_is_the_canon_eos_a_point, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
-    support: 6
-    probability: 0.0825
+    support: 7
+    probability: 0.1209
+    alternatives:
+      yeah_this_one_is_a_point_and_shoot-at-nikon: 0.1198
+      it_is_a_point_and_shoot_camera_which-at-nikon: 0.1145
+      yes_it_is_a_point_and_shoot_camera_2-at-nikon: 0.1119
     source: compiled
     evidence:
       - camera-shop-0-000062#16
+      - camera-shop-0-000081#12
       - camera-shop-0-000286#4
-      - camera-shop-0-000437#12
+  - rule: IF customer um_is_the_canon_eos_a_point, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
+    support: 7
+    probability: 0.2107
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-sony: 0.2092
+      not_really_no-at-sony: 0.1538
+      know_really_no-at-sony: 0.1016
+    source: compiled
+    evidence:
+      - camera-shop-0-000062#16
+      - camera-shop-0-000081#12
+      - camera-shop-0-000286#4
   - rule: IF customer um_is_the_eos_a_point_and_shoot THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 3
     probability: 0.6
@@ -24709,22 +24463,23 @@ rules:
       - camera-shop-0-000210#11
       - camera-shop-0-000230#2
       - camera-shop-0-000459#2
-  - rule: IF customer um_is_the_eos_a_point_and_shoot, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1809
-    source: compiled
-    evidence:
-      - camera-shop-0-001066#14
-      - camera-shop-0-001829#16
   - rule: IF customer um_is_the_eos_a_point_and_shoot, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
     support: 6
-    probability: 0.0767
+    probability: 0.1183
+    alternatives:
+      yeah_this_one_is_a_point_and_shoot-at-nikon: 0.1171
+      it_is_a_point_and_shoot_camera_which-at-nikon: 0.1119
+      yes_it_is_a_point_and_shoot_camera_2-at-nikon: 0.1095
     source: compiled
     evidence:
       - camera-shop-0-000210#11
   - rule: IF customer um_is_the_eos_a_point_and_shoot, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
-    support: 5
-    probability: 0.0764
+    support: 7
+    probability: 0.2077
+    alternatives:
+      no_it_is_not_a_point_and_shoot-at-sony: 0.206
+      not_really_no-at-sony: 0.1573
+      know_really_no-at-sony: 0.1009
     source: compiled
     evidence:
       - camera-shop-0-000210#11
@@ -24741,26 +24496,23 @@ rules:
       - camera-shop-0-000278#16
       - camera-shop-0-000298#5
       - camera-shop-0-000746#7
-  - rule: IF customer is_this_one_expensive, topic opening THEN say it_is_on_the_expensive_side-at-canon
-    support: 5
-    probability: 0.1812
-    source: compiled
-    evidence:
-      - camera-shop-0-000278#16
-      - camera-shop-0-000298#5
-      - camera-shop-0-000746#7
-  - rule: IF customer is_this_one_expensive, topic else THEN say yeah_this_one_is_on_the_expensive_side-at-canon
+  - rule: IF customer is_this_one_expensive, topic canon THEN say it_is_on_the_expensive_side-at-canon
     support: 6
-    probability: 0.3046
+    probability: 0.407
     alternatives:
-      it_is_on_the_expensive_side-at-canon: 0.1224
+      yeah_this_one_is_on_the_expensive_side-at-canon: 0.3903
+      not_really_no-at-canon: 0.1865
     source: compiled
     evidence:
       - camera-shop-0-000278#16
       - camera-shop-0-001203#10
+      - camera-shop-0-001584#7
   - rule: IF customer is_this_one_expensive, topic sony THEN say no_it_is_not_on_the_expensive_side-at-sony
     support: 6
-    probability: 0.0579
+    probability: 0.1711
+    alternatives:
+      no_unfortunately_this_one_is_not-at-sony: 0.1631
+      not_really_no-at-sony: 0.1411
     source: compiled
     evidence:
       - camera-shop-0-000298#5
@@ -24775,17 +24527,21 @@ rules:
       - camera-shop-0-000203#6
       - camera-shop-0-000395#9
   - rule: IF customer is_the_canon_eos_one_of_those_mirrorless, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
-    support: 3
-    probability: 0.0648
+    support: 4
+    probability: 0.1345
+    alternatives:
+      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.1289
     source: compiled
     evidence:
+      - camera-shop-0-000026#2
+      - camera-shop-0-000203#6
       - camera-shop-0-000395#9
-      - camera-shop-0-000886#5
   - rule: IF customer is_the_canon_eos_one_of_those_mirrorless, topic sony THEN say yes_it_is_a_mirrorless_camera-at-sony
-    support: 3
-    probability: 0.1168
+    support: 4
+    probability: 0.3552
     alternatives:
-      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.1015
+      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.3051
+      not_really_no-at-sony: 0.1196
     source: compiled
     evidence:
       - camera-shop-0-000026#2
@@ -24801,15 +24557,20 @@ rules:
       - camera-shop-0-000120#14
       - camera-shop-0-000304#13
       - camera-shop-0-000318#6
-  - rule: IF customer is_that_one_mirrorless, topic else THEN say no_it_is_not_a_mirrorless_camera-at-canon
-    support: 4
-    probability: 0.1688
+  - rule: IF customer is_that_one_mirrorless, topic canon THEN say no_it_is_not_a_mirrorless_camera-at-canon
+    support: 5
+    probability: 0.1115
+    alternatives:
+      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.1062
     source: compiled
     evidence:
       - camera-shop-0-000318#6
   - rule: IF customer is_that_one_mirrorless, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0562
+    probability: 0.1484
+    alternatives:
+      no_it_is_not_a_mirrorless_camera-at-nikon: 0.1111
+      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.1052
     source: compiled
     evidence:
       - camera-shop-0-000120#14
@@ -24817,7 +24578,10 @@ rules:
       - camera-shop-0-001038#9
   - rule: IF customer is_that_one_mirrorless, topic sony THEN say yes_it_is_a_mirrorless_camera-at-sony
     support: 5
-    probability: 0.0598
+    probability: 0.18
+    alternatives:
+      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.1564
+      not_really_no-at-sony: 0.1073
     source: compiled
     evidence:
       - camera-shop-0-001693#14
@@ -24831,27 +24595,25 @@ rules:
       - camera-shop-0-000153#2
       - camera-shop-0-000522#11
       - camera-shop-0-000540#3
-  - rule: IF customer and_does_the_canon_eos_have_high_iso, topic opening THEN say yes_it_is_great_at_high_iso_which_4-at-canon
-    support: 6
-    probability: 0.1622
-    alternatives:
-      yes_it_is_great_at_high_iso_which-at-canon: 0.1429
-    source: compiled
-    evidence:
-      - camera-shop-0-001382#7
   - rule: IF customer and_does_the_canon_eos_have_high_iso, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
-    support: 6
-    probability: 0.0936
+    support: 7
+    probability: 0.2426
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.2378
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.2103
+      yes_it_is_great_at_high_iso-at-nikon: 0.1949
     source: compiled
     evidence:
       - camera-shop-0-000153#2
       - camera-shop-0-000522#11
       - camera-shop-0-000540#3
   - rule: IF customer and_does_the_canon_eos_have_high_iso, topic sony THEN say no_it_is_not_great_at_high_iso-at-sony
-    support: 6
-    probability: 0.1019
+    support: 7
+    probability: 0.3093
     alternatives:
-      no_unfortunately_this_one_is_not_great-at-sony: 0.1017
+      no_unfortunately_this_one_is_not_great-at-sony: 0.3088
+      not_really_no-at-sony: 0.1784
+      not-at-sony: 0.1714
     source: compiled
     evidence:
       - camera-shop-0-000153#2
@@ -24865,31 +24627,30 @@ rules:
       - camera-shop-0-000009#2
       - camera-shop-0-000320#2
       - camera-shop-0-000532#5
-  - rule: IF customer and_does_this_canon_have_high_iso, topic opening THEN say yes_it_is_great_at_high_iso_which_4-at-canon
-    support: 6
-    probability: 0.1489
-    alternatives:
-      yes_it_is_great_at_high_iso_which-at-canon: 0.1375
-    source: compiled
-    evidence:
-      - camera-shop-0-000320#2
-      - camera-shop-0-000585#3
-      - camera-shop-0-001440#4
   - rule: IF customer and_does_this_canon_have_high_iso, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
-    support: 5
-    probability: 0.0933
-    source: compiled
-    evidence:
-      - camera-shop-0-000532#5
-  - rule: IF customer and_does_this_canon_have_high_iso, topic sony THEN say no_it_is_not_great_at_high_iso-at-sony
-    support: 5
-    probability: 0.1003
+    support: 6
+    probability: 0.207
     alternatives:
-      no_unfortunately_this_one_is_not_great-at-sony: 0.1003
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.2041
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1801
+      yes_it_is_great_at_high_iso-at-nikon: 0.1664
     source: compiled
     evidence:
-      - camera-shop-0-000671#8
-      - camera-shop-0-000871#10
+      - camera-shop-0-000009#2
+      - camera-shop-0-000320#2
+      - camera-shop-0-000532#5
+  - rule: IF customer and_does_this_canon_have_high_iso, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
+    support: 6
+    probability: 0.2907
+    alternatives:
+      no_it_is_not_great_at_high_iso-at-sony: 0.2905
+      not_really_no-at-sony: 0.1723
+      not-at-sony: 0.1648
+    source: compiled
+    evidence:
+      - camera-shop-0-000009#2
+      - camera-shop-0-000320#2
+      - camera-shop-0-000532#5
   - rule: IF customer and_does_this_nikon_have_high_iso THEN say no_unfortunately_this_one_is_not_great-at-nikon
     support: 4
     probability: 0.6667
@@ -24900,17 +24661,13 @@ rules:
       - camera-shop-0-000127#4
       - camera-shop-0-000350#1
       - camera-shop-0-000466#3
-  - rule: IF customer and_does_this_nikon_have_high_iso, topic opening THEN say yes_it_is_great_at_high_iso_which-at-canon
-    support: 4
-    probability: 0.0839
-    source: compiled
-    evidence:
-      - camera-shop-0-000127#4
-      - camera-shop-0-000350#1
-      - camera-shop-0-000466#3
-  - rule: IF customer and_does_this_nikon_have_high_iso, topic else THEN say yes_it_is_great_at_high_iso-at-canon
-    support: 4
-    probability: 0.2563
+  - rule: IF customer and_does_this_nikon_have_high_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
+    support: 5
+    probability: 0.1489
+    alternatives:
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1414
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1292
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1263
     source: compiled
     evidence:
       - camera-shop-0-000127#4
@@ -24918,7 +24675,11 @@ rules:
       - camera-shop-0-000466#3
   - rule: IF customer and_does_this_nikon_have_high_iso, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
     support: 5
-    probability: 0.0556
+    probability: 0.2453
+    alternatives:
+      no_it_is_not_great_at_high_iso-at-sony: 0.2436
+      not_really_no-at-sony: 0.2118
+      not-at-sony: 0.1694
     source: compiled
     evidence:
       - camera-shop-0-000127#4
@@ -24937,7 +24698,11 @@ rules:
       - camera-shop-0-000625#19
   - rule: IF customer um_does_that_one_have_bulb_mode, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0481
+    probability: 0.2083
+    alternatives:
+      no_it_is_not_equipped_with_a_bulb-at-nikon: 0.1742
+      no_unfortunately_this_one_is_not_equipped_2-at-nikon: 0.1656
+      not-at-nikon: 0.1311
     source: compiled
     evidence:
       - camera-shop-0-000041#10
@@ -24945,7 +24710,11 @@ rules:
       - camera-shop-0-000625#19
   - rule: IF customer um_does_that_one_have_bulb_mode, topic sony THEN say not_really_no-at-sony
     support: 2
-    probability: 0.0478
+    probability: 0.2681
+    alternatives:
+      no_it_is_not_equipped_with_a_bulb-at-sony: 0.2148
+      no_unfortunately_this_one_is_not_equipped_2-at-sony: 0.1979
+      not-at-sony: 0.1411
     source: compiled
     evidence:
       - camera-shop-0-001810#9
@@ -24960,22 +24729,12 @@ rules:
       - camera-shop-0-000244#9
       - camera-shop-0-000456#6
       - camera-shop-0-000611#2
-  - rule: IF customer um_does_the_sony_alpha_have_artistic_modes, topic opening THEN say no_it_is_not_full_of_artistic_modes-at-canon
-    support: 6
-    probability: 0.1183
+  - rule: IF customer um_does_the_sony_alpha_have_artistic_modes, topic canon THEN say no_unfortunately_this_one_is_not_full-at-canon
+    support: 7
+    probability: 0.2157
     alternatives:
-      not_really_no-at-canon: 0.1161
-    source: compiled
-    evidence:
-      - camera-shop-0-000244#9
-      - camera-shop-0-000456#6
-      - camera-shop-0-000611#2
-  - rule: IF customer um_does_the_sony_alpha_have_artistic_modes, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
-    support: 6
-    probability: 0.3334
-    alternatives:
-      i_should_mention_it_is_help-at-canon: 0.1305
-      no_it_is_not_full_of_artistic_modes-at-canon: 0.1252
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.2101
+      not_really_no-at-canon: 0.1677
     source: compiled
     evidence:
       - camera-shop-0-000244#9
@@ -24983,7 +24742,9 @@ rules:
       - camera-shop-0-000611#2
   - rule: IF customer um_does_the_sony_alpha_have_artistic_modes, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 7
-    probability: 0.0752
+    probability: 0.1385
+    alternatives:
+      no_unfortunately_this_one_is_not_full-at-nikon: 0.1373
     source: compiled
     evidence:
       - camera-shop-0-000244#9
@@ -24999,29 +24760,22 @@ rules:
       - camera-shop-0-000006#4
       - camera-shop-0-000265#6
       - camera-shop-0-000721#3
-  - rule: IF customer um_does_the_nikon_have_artistic_modes, topic opening THEN say no_it_is_not_full_of_artistic_modes-at-canon
-    support: 6
-    probability: 0.1405
+  - rule: IF customer um_does_the_nikon_have_artistic_modes, topic canon THEN say no_unfortunately_this_one_is_not_full-at-canon
+    support: 7
+    probability: 0.2156
     alternatives:
-      not_really_no-at-canon: 0.1373
-    source: compiled
-    evidence:
-      - camera-shop-0-000006#4
-      - camera-shop-0-000265#6
-      - camera-shop-0-000721#3
-  - rule: IF customer um_does_the_nikon_have_artistic_modes, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
-    support: 6
-    probability: 0.3291
-    alternatives:
-      no_it_is_not_full_of_artistic_modes-at-canon: 0.143
-      not_really_no-at-canon: 0.1137
-      i_should_mention_it_is_help-at-canon: 0.1034
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.2139
+      not_really_no-at-canon: 0.1702
     source: compiled
     evidence:
       - camera-shop-0-000743#4
   - rule: IF customer um_does_the_nikon_have_artistic_modes, topic sony THEN say yeah_this_one_is_full_of_artistic_modes-at-sony
     support: 7
-    probability: 0.0809
+    probability: 0.1149
+    alternatives:
+      it_is_full_of_artistic_modes-at-sony: 0.1144
+      yes_it_is_full_of_artistic_modes_which-at-sony: 0.1136
+      yes_it_is_full_of_artistic_modes_which_3-at-sony: 0.1059
     source: compiled
     evidence:
       - camera-shop-0-000006#4
@@ -25038,9 +24792,12 @@ rules:
       - camera-shop-0-000058#4
       - camera-shop-0-000137#5
       - camera-shop-0-000404#14
-  - rule: IF customer um_does_the_coolpix_have_artistic_modes, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
+  - rule: IF customer um_does_the_coolpix_have_artistic_modes, topic canon THEN say no_unfortunately_this_one_is_not_full-at-canon
     support: 5
-    probability: 0.1209
+    probability: 0.1443
+    alternatives:
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.1438
+      not_really_no-at-canon: 0.1431
     source: compiled
     evidence:
       - camera-shop-0-000058#4
@@ -25048,7 +24805,7 @@ rules:
       - camera-shop-0-000404#14
   - rule: IF customer um_does_the_coolpix_have_artistic_modes, topic sony THEN say yeah_this_one_is_full_of_artistic_modes-at-sony
     support: 5
-    probability: 0.0537
+    probability: 0.0938
     source: compiled
     evidence:
       - camera-shop-0-000058#4
@@ -25064,34 +24821,15 @@ rules:
       - camera-shop-0-000067#6
       - camera-shop-0-000277#5
       - camera-shop-0-000391#13
-  - rule: IF customer um_does_the_canon_have_preset_modes, topic opening THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1791
-    source: compiled
-    evidence:
-      - camera-shop-0-001069#3
-      - camera-shop-0-001140#3
-      - camera-shop-0-001216#4
-  - rule: IF customer um_does_the_canon_have_preset_modes, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.2004
-    alternatives:
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1865
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1763
-    source: compiled
-    evidence:
-      - camera-shop-0-000277#5
   - rule: IF customer um_does_the_canon_have_preset_modes, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 6
-    probability: 0.0621
+    probability: 0.0843
     source: compiled
     evidence:
-      - camera-shop-0-000067#6
       - camera-shop-0-000998#7
-      - camera-shop-0-001467#4
   - rule: IF customer um_does_the_canon_have_preset_modes, topic sony THEN say it_is_full_of_preset_modes-at-sony
-    support: 6
-    probability: 0.0688
+    support: 7
+    probability: 0.0859
     source: compiled
     evidence:
       - camera-shop-0-000391#13
@@ -25107,25 +24845,24 @@ rules:
       - camera-shop-0-000354#2
       - camera-shop-0-000906#9
       - camera-shop-0-001010#2
-  - rule: IF customer is_the_sony_alpha_pricey, topic opening THEN say it_is_on_the_expensive_side-at-canon
-    support: 3
-    probability: 0.0889
-    source: compiled
-    evidence:
-      - camera-shop-0-000354#2
-      - camera-shop-0-000906#9
-      - camera-shop-0-001010#2
-  - rule: IF customer is_the_sony_alpha_pricey, topic else THEN say yeah_this_one_is_on_the_expensive_side-at-canon
+  - rule: IF customer is_the_sony_alpha_pricey, topic canon THEN say it_is_on_the_expensive_side-at-canon
     support: 4
-    probability: 0.2478
+    probability: 0.2532
+    alternatives:
+      yeah_this_one_is_on_the_expensive_side-at-canon: 0.2445
+      not_really_no-at-canon: 0.1995
     source: compiled
     evidence:
       - camera-shop-0-000354#2
       - camera-shop-0-000906#9
       - camera-shop-0-001010#2
-  - rule: IF customer is_the_sony_alpha_pricey, topic nikon THEN say no_unfortunately_this_one_is_not-at-nikon
-    support: 6
-    probability: 0.039
+  - rule: IF customer is_the_sony_alpha_pricey, topic nikon THEN say not_really_no-at-nikon
+    support: 2
+    probability: 0.1363
+    alternatives:
+      no_unfortunately_this_one_is_not-at-nikon: 0.1359
+      i_should_mention_it_is_available_in_silver-at-nikon: 0.1336
+      no_it_is_not_on_the_expensive_side-at-nikon: 0.1327
     source: compiled
     evidence:
       - camera-shop-0-000354#2
@@ -25133,7 +24870,10 @@ rules:
       - camera-shop-0-001010#2
   - rule: IF customer is_the_sony_alpha_pricey, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0518
+    probability: 0.1577
+    alternatives:
+      no_it_is_not_on_the_expensive_side-at-sony: 0.1546
+      no_unfortunately_this_one_is_not-at-sony: 0.1514
     source: compiled
     evidence:
       - camera-shop-0-000354#2
@@ -25147,12 +24887,11 @@ rules:
       - camera-shop-0-000103#8
       - camera-shop-0-000520#8
       - camera-shop-0-000954#4
-  - rule: IF customer um_is_the_sony_alpha_mirrorless, topic else THEN say no_it_is_not_a_mirrorless_camera-at-canon
-    support: 2
-    probability: 0.1647
+  - rule: IF customer um_is_the_sony_alpha_mirrorless, topic canon THEN say no_it_is_not_a_mirrorless_camera-at-canon
+    support: 3
+    probability: 0.1062
     alternatives:
-      no_it_is_not_very_light-at-canon: 0.1138
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.112
+      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.1009
     source: compiled
     evidence:
       - camera-shop-0-000103#8
@@ -25160,7 +24899,7 @@ rules:
       - camera-shop-0-000954#4
   - rule: IF customer um_is_the_sony_alpha_mirrorless, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
     support: 3
-    probability: 0.0325
+    probability: 0.0538
     source: compiled
     evidence:
       - camera-shop-0-000103#8
@@ -25177,17 +24916,22 @@ rules:
       - camera-shop-0-000081#7
       - camera-shop-0-000308#8
       - camera-shop-0-000411#6
-  - rule: IF customer does_this_nikon_have_a_full_frame_sensor, topic else THEN say it_is_a_full_frame_camera-at-canon
-    support: 5
-    probability: 0.2118
+  - rule: IF customer does_this_nikon_have_a_full_frame_sensor, topic canon THEN say it_is_a_full_frame_camera-at-canon
+    support: 6
+    probability: 0.1244
     alternatives:
-      this_camera_is_a_full_frame_camera-at-canon: 0.1606
+      yeah_this_one_is_a_full_frame_camera-at-canon: 0.1195
+      yeah_this_one_is_a_full_frame_camera_2-at-canon: 0.1153
+      yeah_this_one_is_a_full_frame_camera_3-at-canon: 0.1082
     source: compiled
     evidence:
       - camera-shop-0-000932#6
   - rule: IF customer does_this_nikon_have_a_full_frame_sensor, topic nikon THEN say not_really_no-at-nikon
     support: 4
-    probability: 0.0612
+    probability: 0.1661
+    alternatives:
+      no_it_is_not_a_full_frame_camera-at-nikon: 0.1632
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.1632
     source: compiled
     evidence:
       - camera-shop-0-000081#7
@@ -25195,7 +24939,10 @@ rules:
       - camera-shop-0-000411#6
   - rule: IF customer does_this_nikon_have_a_full_frame_sensor, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
     support: 6
-    probability: 0.0648
+    probability: 0.1993
+    alternatives:
+      no_it_is_not_a_full_frame_camera-at-sony: 0.1982
+      not_really_no-at-sony: 0.134
     source: compiled
     evidence:
       - camera-shop-0-000081#7
@@ -25211,56 +24958,54 @@ rules:
       - camera-shop-0-000039#5
       - camera-shop-0-000352#13
       - camera-shop-0-000453#7
-  - rule: IF customer can_i_control_everything_manually_on_the_canon, topic else THEN say yeah_this_one_is_fully_manual-at-canon
+  - rule: IF customer can_i_control_everything_manually_on_the_canon, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
     support: 5
-    probability: 0.2136
+    probability: 0.2733
     alternatives:
-      it_is_fully_manual_if_you_want-at-canon: 0.1391
-      this_camera_is_fully_manual_if_you_want-at-canon: 0.138
+      no_it_is_not_fully_manual-at-nikon: 0.2723
+      not_really_no-at-nikon: 0.1618
+      not_no-at-nikon: 0.1513
     source: compiled
     evidence:
       - camera-shop-0-000039#5
-      - camera-shop-0-000848#9
-  - rule: IF customer can_i_control_everything_manually_on_the_canon, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
-    support: 5
-    probability: 0.1074
-    alternatives:
-      no_it_is_not_fully_manual-at-nikon: 0.1069
-    source: compiled
-    evidence:
+      - camera-shop-0-000352#13
       - camera-shop-0-000453#7
-      - camera-shop-0-001169#7
   - rule: IF customer can_i_control_everything_manually_on_the_canon, topic sony THEN say it_is_fully_manual_if_you_want-at-sony
     support: 5
-    probability: 0.122
+    probability: 0.1702
     alternatives:
-      yes_it_is_fully_manual_if_you_want-at-sony: 0.121
-      yeah_this_one_is_fully_manual-at-sony: 0.1196
-      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1092
+      yes_it_is_fully_manual_if_you_want-at-sony: 0.1689
+      yeah_this_one_is_fully_manual-at-sony: 0.167
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1526
     source: compiled
     evidence:
+      - camera-shop-0-000039#5
       - camera-shop-0-000352#13
-      - camera-shop-0-001810#12
+      - camera-shop-0-000453#7
   - rule: IF customer about_manually THEN say thank_you_for_coming-at-nikon
     support: 2
-    probability: 0.0227
+    probability: 0.0186
     source: compiled
     evidence:
       - camera-shop-0-000554#2
       - camera-shop-0-000624#5
       - camera-shop-0-000801#10
-  - rule: IF customer about_manually, topic else THEN say thanks_for_stopping-at-canon
-    support: 2
-    probability: 0.081
+  - rule: IF customer about_manually, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+    support: 3
+    probability: 0.0686
     source: compiled
     evidence:
+      - camera-shop-0-000624#5
+      - camera-shop-0-001818#4
       - camera-shop-0-001835#15
   - rule: IF customer about_manually, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 2
-    probability: 0.0598
+    probability: 0.0801
     source: compiled
     evidence:
-      - camera-shop-0-001818#4
+      - camera-shop-0-000554#2
+      - camera-shop-0-000624#5
+      - camera-shop-0-000801#10
   - rule: IF customer does_the_canon_eos_come_in_different_colors THEN say no_it_is_not_available_in_lots-at-canon
     support: 4
     probability: 0.5714
@@ -25271,9 +25016,12 @@ rules:
       - camera-shop-0-000281#3
       - camera-shop-0-000489#4
       - camera-shop-0-000567#16
-  - rule: IF customer does_the_canon_eos_come_in_different_colors, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer does_the_canon_eos_come_in_different_colors, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.1477
+    probability: 0.1545
+    alternatives:
+      no_it_is_not_available_in_lots-at-canon: 0.1491
+      no_unfortunately_this_one_is_not_available-at-canon: 0.147
     source: compiled
     evidence:
       - camera-shop-0-000281#3
@@ -25281,7 +25029,9 @@ rules:
       - camera-shop-0-000567#16
   - rule: IF customer does_the_canon_eos_come_in_different_colors, topic nikon THEN say it_is_available_in_lots_of_colors-at-nikon
     support: 6
-    probability: 0.0768
+    probability: 0.1633
+    alternatives:
+      yeah_this_one_is_available_in_lots-at-nikon: 0.1611
     source: compiled
     evidence:
       - camera-shop-0-000281#3
@@ -25289,7 +25039,10 @@ rules:
       - camera-shop-0-000567#16
   - rule: IF customer does_the_canon_eos_come_in_different_colors, topic sony THEN say no_unfortunately_this_one_is_not_available-at-sony
     support: 6
-    probability: 0.0576
+    probability: 0.1919
+    alternatives:
+      not_really_no-at-sony: 0.1916
+      no_it_is_not_available_in_lots-at-sony: 0.1856
     source: compiled
     evidence:
       - camera-shop-0-000281#3
@@ -25303,22 +25056,6 @@ rules:
       - camera-shop-0-000019#7
       - camera-shop-0-000176#8
       - camera-shop-0-000567#11
-  - rule: IF customer what_colors_does_this_one_come, topic else THEN say no_it_is_not_available_in_lots-at-canon
-    support: 4
-    probability: 0.1969
-    alternatives:
-      not_really_no-at-canon: 0.1658
-      no_unfortunately_this_one_is_not_available-at-canon: 0.1085
-    source: compiled
-    evidence:
-      - camera-shop-0-000019#7
-      - camera-shop-0-000942#6
-  - rule: IF customer what_colors_does_this_one_come, topic sony THEN say no_unfortunately_this_one_is_not_available-at-sony
-    support: 4
-    probability: 0.0528
-    source: compiled
-    evidence:
-      - camera-shop-0-001506#10
   - rule: IF customer does_this_sony_come_in_pink THEN say it_is_available_in_white-at-sony
     support: 2
     probability: 1.0
@@ -25340,42 +25077,46 @@ rules:
       - camera-shop-0-001352#6
   - rule: IF customer does_this_one_come_in_white, topic nikon THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.0485
+    probability: 0.1092
     source: compiled
     evidence:
       - camera-shop-0-000118#5
       - camera-shop-0-001352#6
       - camera-shop-0-001465#5
-  - rule: IF customer um_does_that_one_come_in_purple THEN say not_really_no-at-sony
+  - rule: IF customer um_does_that_one_come_in_purple THEN say not_really_no-at-canon
     support: 3
-    probability: 0.0352
+    probability: 0.0252
     source: compiled
     evidence:
       - camera-shop-0-000166#11
       - camera-shop-0-000400#8
       - camera-shop-0-000438#6
-  - rule: IF customer um_does_that_one_come_in_purple, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer um_does_that_one_come_in_purple, topic opening THEN say yes_it_is_available_in_black-at-sony
     support: 2
-    probability: 0.1392
-    source: compiled
-    evidence:
-      - camera-shop-0-001220#4
-  - rule: IF customer um_does_that_one_come_in_purple, topic else THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.1595
+    probability: 0.415
     alternatives:
-      no_unfortunately_this_one_is_not_available_3-at-canon: 0.1103
+      yeah_this_one_is_available_in_black-at-canon: 0.1789
+      yeah_this_one_is_available_in_black-at-sony: 0.1527
+      it_is_available-at-canon: 0.1513
     source: compiled
     evidence:
+      - camera-shop-0-000166#11
+      - camera-shop-0-000400#8
       - camera-shop-0-000438#6
-      - camera-shop-0-000556#6
-      - camera-shop-0-001824#10
   - rule: IF customer um_does_that_one_come_in_purple, topic nikon THEN say yes_it_is_available_in_purple-at-nikon
-    support: 4
-    probability: 0.0428
+    support: 5
+    probability: 0.0804
     source: compiled
     evidence:
       - camera-shop-0-001813#6
+  - rule: IF customer um_does_that_one_come_in_purple, topic sony THEN say not_really_no-at-sony
+    support: 3
+    probability: 0.118
+    source: compiled
+    evidence:
+      - camera-shop-0-000166#11
+      - camera-shop-0-000400#8
+      - camera-shop-0-000929#13
   - rule: IF customer does_this_one_come_in_red THEN say it_is_available_in_red-at-nikon
     support: 2
     probability: 1.0
@@ -25384,6 +25125,14 @@ rules:
       - camera-shop-0-000120#13
       - camera-shop-0-000182#17
       - camera-shop-0-000325#6
+  - rule: IF customer does_this_one_come_in_red, topic canon THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.0897
+    source: compiled
+    evidence:
+      - camera-shop-0-000402#6
+      - camera-shop-0-001235#16
+      - camera-shop-0-001650#10
   - rule: IF customer and_can_that_one_do_beauty_retouching THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 2
     probability: 1.0
@@ -25392,27 +25141,21 @@ rules:
       - camera-shop-0-000362#9
       - camera-shop-0-000791#9
       - camera-shop-0-000961#8
-  - rule: IF customer and_can_that_one_do_beauty_retouching, topic opening THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 5
-    probability: 0.2771
+  - rule: IF customer and_can_that_one_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
+    support: 6
+    probability: 0.3553
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.2008
-    source: compiled
-    evidence:
-      - camera-shop-0-001592#6
-  - rule: IF customer and_can_that_one_do_beauty_retouching, topic else THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 5
-    probability: 0.2419
-    alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.1502
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3523
+      not_really_no-at-canon: 0.1162
     source: compiled
     evidence:
       - camera-shop-0-000362#9
   - rule: IF customer and_can_that_one_do_beauty_retouching, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
-    support: 5
-    probability: 0.1035
+    support: 6
+    probability: 0.246
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1019
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.242
+      not_really_no-at-sony: 0.1339
     source: compiled
     evidence:
       - camera-shop-0-000961#8
@@ -25427,19 +25170,12 @@ rules:
       - camera-shop-0-000139#6
       - camera-shop-0-000650#23
       - camera-shop-0-001699#7
-  - rule: IF customer can_that_camera_do_beauty_retouching, topic opening THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 4
-    probability: 0.1607
+  - rule: IF customer can_that_camera_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
+    support: 5
+    probability: 0.2121
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.1154
-    source: compiled
-    evidence:
-      - camera-shop-0-000139#6
-      - camera-shop-0-000650#23
-      - camera-shop-0-001699#7
-  - rule: IF customer can_that_camera_do_beauty_retouching, topic else THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 4
-    probability: 0.1277
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.2107
+      not_really_no-at-canon: 0.1144
     source: compiled
     evidence:
       - camera-shop-0-000139#6
@@ -25447,7 +25183,10 @@ rules:
       - camera-shop-0-001699#7
   - rule: IF customer can_that_camera_do_beauty_retouching, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 5
-    probability: 0.0605
+    probability: 0.1589
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1565
+      not_really_no-at-sony: 0.1346
     source: compiled
     evidence:
       - camera-shop-0-001711#8
@@ -25463,11 +25202,31 @@ rules:
       - camera-shop-0-000141#4
       - camera-shop-0-000650#5
       - camera-shop-0-000822#9
+  - rule: IF customer and_can_i_get_that_camera_in_black, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 7
+    probability: 0.4251
+    alternatives:
+      yeah_this_one_is_available_in_black-at-canon: 0.1784
+      yeah_this_one_is_available_in_black-at-sony: 0.1724
+      it_is_available-at-canon: 0.116
+    source: compiled
+    evidence:
+      - camera-shop-0-000141#4
+      - camera-shop-0-000650#5
+      - camera-shop-0-000822#9
   - rule: IF customer and_can_i_get_it_in_black THEN say yes_it_is_available_in_black-at-canon
     support: 2
     probability: 0.5
     alternatives:
       yes_it_is_available_in_black-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000452#7
+      - camera-shop-0-000661#7
+      - camera-shop-0-000709#6
+  - rule: IF customer and_can_i_get_it_in_black, topic nikon THEN say yes_it_is_available_in_black-at-nikon
+    support: 6
+    probability: 0.1008
     source: compiled
     evidence:
       - camera-shop-0-000452#7
@@ -25485,12 +25244,11 @@ rules:
       - camera-shop-0-000642#9
   - rule: IF customer can_i_get_it_in_red, topic nikon THEN say it_is_available_in_red-at-nikon
     support: 4
-    probability: 0.0442
+    probability: 0.0784
     source: compiled
     evidence:
       - camera-shop-0-000502#3
       - camera-shop-0-000781#6
-      - camera-shop-0-001771#17
   - rule: IF customer and_can_i_get_this_camera_in_red THEN say it_is_available_in_red-at-nikon
     support: 3
     probability: 1.0
@@ -25499,18 +25257,34 @@ rules:
       - camera-shop-0-000314#13
       - camera-shop-0-000415#10
       - camera-shop-0-000456#5
-  - rule: IF customer and_can_i_get_this_camera_in_red, topic else THEN say no_unfortunately_this_one_is_not_available_4-at-canon
-    support: 5
-    probability: 0.1589
+  - rule: IF customer and_can_i_get_this_camera_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 4
+    probability: 0.4364
     alternatives:
-      not_really_no-at-canon: 0.1236
-      no_it_is_not_available_in_red-at-canon: 0.1153
+      yeah_this_one_is_available_in_black-at-canon: 0.1722
+      it_is_available-at-canon: 0.161
+      yeah_this_one_is_available_in_black-at-sony: 0.1381
+    source: compiled
+    evidence:
+      - camera-shop-0-000314#13
+      - camera-shop-0-000415#10
+      - camera-shop-0-000456#5
+  - rule: IF customer and_can_i_get_this_camera_in_red, topic canon THEN say no_unfortunately_this_one_is_not_available_4-at-canon
+    support: 6
+    probability: 0.1588
+    alternatives:
+      no_it_is_not_available_in_red-at-canon: 0.1529
+      not_really_no-at-canon: 0.1472
+      no_unfortunately_this_one_is_not_available_3-at-canon: 0.1057
     source: compiled
     evidence:
       - camera-shop-0-001923#14
   - rule: IF customer and_can_i_get_this_camera_in_red, topic sony THEN say no_unfortunately_this_one_is_not_available_4-at-sony
     support: 6
-    probability: 0.0671
+    probability: 0.1482
+    alternatives:
+      no_it_is_not_available_in_red-at-sony: 0.1455
+      not_really_no-at-sony: 0.1005
     source: compiled
     evidence:
       - camera-shop-0-000750#4
@@ -25527,17 +25301,13 @@ rules:
       - camera-shop-0-000483#7
       - camera-shop-0-000759#2
       - camera-shop-0-001081#5
-  - rule: IF customer can_i_take_long_exposure_shots_4, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 5
-    probability: 0.068
-    source: compiled
-    evidence:
-      - camera-shop-0-000483#7
-      - camera-shop-0-000759#2
-      - camera-shop-0-001081#5
-  - rule: IF customer can_i_take_long_exposure_shots_4, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
-    support: 5
-    probability: 0.3256
+  - rule: IF customer can_i_take_long_exposure_shots_4, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
+    support: 6
+    probability: 0.1625
+    alternatives:
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1579
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1556
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1507
     source: compiled
     evidence:
       - camera-shop-0-000483#7
@@ -25545,7 +25315,11 @@ rules:
       - camera-shop-0-001081#5
   - rule: IF customer can_i_take_long_exposure_shots_4, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0623
+    probability: 0.2098
+    alternatives:
+      no_it_is_not_able_to_do_long-at-nikon: 0.1804
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.1757
+      not-at-nikon: 0.1261
     source: compiled
     evidence:
       - camera-shop-0-000483#7
@@ -25553,7 +25327,11 @@ rules:
       - camera-shop-0-001081#5
   - rule: IF customer can_i_take_long_exposure_shots_4, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
     support: 6
-    probability: 0.0771
+    probability: 0.1474
+    alternatives:
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1471
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1395
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1367
     source: compiled
     evidence:
       - camera-shop-0-000483#7
@@ -25569,15 +25347,23 @@ rules:
       - camera-shop-0-000036#3
       - camera-shop-0-000425#13
       - camera-shop-0-001226#3
-  - rule: IF customer can_the_nikon_coolpix_do_long_exposure, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
-    support: 4
-    probability: 0.2767
+  - rule: IF customer can_the_nikon_coolpix_do_long_exposure, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
+    support: 5
+    probability: 0.1452
+    alternatives:
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1409
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1382
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1344
     source: compiled
     evidence:
       - camera-shop-0-001829#12
   - rule: IF customer can_the_nikon_coolpix_do_long_exposure, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0609
+    probability: 0.187
+    alternatives:
+      no_it_is_not_able_to_do_long-at-nikon: 0.1363
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.1362
+      not-at-nikon: 0.109
     source: compiled
     evidence:
       - camera-shop-0-000036#3
@@ -25585,7 +25371,11 @@ rules:
       - camera-shop-0-001226#3
   - rule: IF customer can_the_nikon_coolpix_do_long_exposure, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
     support: 5
-    probability: 0.0638
+    probability: 0.1288
+    alternatives:
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1285
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1223
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1198
     source: compiled
     evidence:
       - camera-shop-0-000036#3
@@ -25604,7 +25394,7 @@ rules:
       - camera-shop-0-000558#4
   - rule: IF customer can_that_camera_do_bulb_exposures, topic nikon THEN say not_really_no-at-nikon
     support: 5
-    probability: 0.0542
+    probability: 0.1526
     source: compiled
     evidence:
       - camera-shop-0-000108#9
@@ -25612,7 +25402,7 @@ rules:
       - camera-shop-0-001477#10
   - rule: IF customer can_that_camera_do_bulb_exposures, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0467
+    probability: 0.1291
     source: compiled
     evidence:
       - camera-shop-0-000660#5
@@ -25629,17 +25419,24 @@ rules:
       - camera-shop-0-000063#29
       - camera-shop-0-000232#4
       - camera-shop-0-000360#17
-  - rule: IF customer do_you_have_one_that_is_more_equipped, topic opening THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
+  - rule: IF customer do_you_have_one_that_is_more_equipped, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 3
-    probability: 0.1027
+    probability: 0.3601
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3543
+      not_really_no-at-canon: 0.2453
     source: compiled
     evidence:
+      - camera-shop-0-000063#29
       - camera-shop-0-000232#4
+      - camera-shop-0-000360#17
   - rule: IF customer do_you_have_one_that_is_more_equipped, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
     support: 3
-    probability: 0.0778
+    probability: 0.0933
     source: compiled
     evidence:
+      - camera-shop-0-000063#29
+      - camera-shop-0-000232#4
       - camera-shop-0-000556#4
   - rule: IF customer what_about_the_coolpix THEN say the_nikon_is_one_of_our_most_popular-at-nikon
     support: 7
@@ -25649,12 +25446,13 @@ rules:
       - camera-shop-0-000150#2
       - camera-shop-0-000295#8
       - camera-shop-0-000491#4
-  - rule: IF customer what_about_the_coolpix, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 4
-    probability: 0.1914
+  - rule: IF customer what_about_the_coolpix, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 8
+    probability: 0.1623
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1629
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1589
+      the_canon_is_one_of_our_most_popular-at-canon: 0.162
+      let_me_introduce_the_canon-at-canon: 0.1618
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
     source: compiled
     evidence:
       - camera-shop-0-000150#2
@@ -25662,11 +25460,11 @@ rules:
       - camera-shop-0-000491#4
   - rule: IF customer what_about_the_coolpix, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 9
-    probability: 0.1161
+    probability: 0.1494
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1152
-      this_is_the_sony_it_is_a_great-at-sony: 0.1146
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1095
+      let_me_introduce_the_sony-at-sony: 0.1482
+      this_is_the_sony_it_is_a_great-at-sony: 0.1474
+      this_is_the_nikon_it_is_a_great-at-sony: 0.141
     source: compiled
     evidence:
       - camera-shop-0-000150#2
@@ -25680,24 +25478,22 @@ rules:
       - camera-shop-0-000503#4
       - camera-shop-0-000767#10
       - camera-shop-0-000997#6
-  - rule: IF customer um_is_that_camera_a_dslr, topic opening THEN say one_nice_thing_2-at-canon
-    support: 2
-    probability: 0.1338
-    source: compiled
-    evidence:
-      - camera-shop-0-000503#4
-      - camera-shop-0-000767#10
-      - camera-shop-0-000997#6
   - rule: IF customer um_is_that_camera_a_dslr, topic nikon THEN say no_unfortunately_this_one_is_not_a_dslr-at-nikon
-    support: 4
-    probability: 0.0667
+    support: 5
+    probability: 0.2906
+    alternatives:
+      no_it_is_not_a_dslr-at-nikon: 0.2838
+      not_really_no-at-nikon: 0.2283
     source: compiled
     evidence:
       - camera-shop-0-000997#6
       - camera-shop-0-001792#11
   - rule: IF customer um_is_that_camera_a_dslr, topic sony THEN say no_unfortunately_this_one_is_not_a_dslr-at-sony
     support: 5
-    probability: 0.1004
+    probability: 0.315
+    alternatives:
+      no_it_is_not_a_dslr-at-sony: 0.3067
+      not_really_no-at-sony: 0.1556
     source: compiled
     evidence:
       - camera-shop-0-000503#4
@@ -25712,19 +25508,12 @@ rules:
       - camera-shop-0-000060#12
       - camera-shop-0-000424#7
       - camera-shop-0-000795#9
-  - rule: IF customer is_this_camera_one_of_those_mirrorless_cameras, topic else THEN say no_it_is_not_a_mirrorless_camera-at-canon
-    support: 3
-    probability: 0.1951
-    alternatives:
-      not_really_no-at-canon: 0.1222
-    source: compiled
-    evidence:
-      - camera-shop-0-000060#12
-      - camera-shop-0-000424#7
-      - camera-shop-0-000795#9
   - rule: IF customer is_this_camera_one_of_those_mirrorless_cameras, topic sony THEN say yes_it_is_a_mirrorless_camera-at-sony
     support: 4
-    probability: 0.0864
+    probability: 0.3793
+    alternatives:
+      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.3438
+      not_really_no-at-sony: 0.1876
     source: compiled
     evidence:
       - camera-shop-0-000424#7
@@ -25738,12 +25527,12 @@ rules:
       - camera-shop-0-000119#16
       - camera-shop-0-000293#6
       - camera-shop-0-000631#2
-  - rule: IF customer um_does_the_alpha_have_preset_modes, topic else THEN say no_it_is_not_full_of_preset_modes-at-canon
+  - rule: IF customer um_does_the_alpha_have_preset_modes, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
     support: 6
-    probability: 0.215
+    probability: 0.192
     alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1975
-      not_really_no-at-canon: 0.1858
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1903
+      not_really_no-at-canon: 0.1741
     source: compiled
     evidence:
       - camera-shop-0-000119#16
@@ -25751,7 +25540,7 @@ rules:
       - camera-shop-0-000631#2
   - rule: IF customer um_does_the_alpha_have_preset_modes, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 6
-    probability: 0.0721
+    probability: 0.0977
     source: compiled
     evidence:
       - camera-shop-0-000119#16
@@ -25765,12 +25554,12 @@ rules:
       - camera-shop-0-000568#2
       - camera-shop-0-000570#3
       - camera-shop-0-000846#7
-  - rule: IF customer um_does_the_sony_have_preset_modes, topic else THEN say no_it_is_not_full_of_preset_modes-at-canon
+  - rule: IF customer um_does_the_sony_have_preset_modes, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
     support: 5
-    probability: 0.2405
+    probability: 0.2016
     alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2201
-      not_really_no-at-canon: 0.1929
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1999
+      not_really_no-at-canon: 0.1733
     source: compiled
     evidence:
       - camera-shop-0-000568#2
@@ -25778,7 +25567,11 @@ rules:
       - camera-shop-0-000846#7
   - rule: IF customer um_does_the_sony_have_preset_modes, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 5
-    probability: 0.0762
+    probability: 0.1078
+    alternatives:
+      yeah_this_one_is_full_of_preset_modes-at-nikon: 0.1047
+      yes_it_is_full_of_preset_modes_which_5-at-nikon: 0.1012
+      yes_it_is_full_of_preset_modes_which-at-nikon: 0.1002
     source: compiled
     evidence:
       - camera-shop-0-000568#2
@@ -25786,49 +25579,50 @@ rules:
       - camera-shop-0-000846#7
   - rule: IF customer say_thanks_for_the_information THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 3
-    probability: 0.0353
+    probability: 0.0294
     source: compiled
     evidence:
       - camera-shop-0-000168#10
       - camera-shop-0-000810#9
       - camera-shop-0-000874#10
-  - rule: IF customer say_thanks_for_the_information, topic closing THEN say have_a_nice_day-at-canon
+  - rule: IF customer say_thanks_for_the_information, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 3
-    probability: 0.348
-    alternatives:
-      you_for_coming-at-canon: 0.2842
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1305
-      thank_you_for_coming-at-canon: 0.1077
+    probability: 0.0763
     source: compiled
     evidence:
       - camera-shop-0-000810#9
+      - camera-shop-0-001708#4
   - rule: IF customer say_thanks_for_the_information, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 3
-    probability: 0.0716
+    probability: 0.1083
+    alternatives:
+      thanks_for_stopping-at-nikon: 0.1075
+      great_thanks_for_your_time_have_a_great-at-nikon: 0.1073
+      have_a_nice_day-at-nikon: 0.1068
     source: compiled
     evidence:
       - camera-shop-0-000168#10
       - camera-shop-0-000874#10
-  - rule: IF customer by, topic closing THEN say have_a_nice_day-at-canon
+  - rule: IF customer by, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 3
-    probability: 0.3288
-    alternatives:
-      you_for_coming-at-canon: 0.2686
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1225
-      thank_you_for_coming-at-canon: 0.1016
+    probability: 0.0727
     source: compiled
     evidence:
       - camera-shop-0-000892#8
   - rule: IF customer by, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 3
-    probability: 0.0829
+    probability: 0.1028
+    alternatives:
+      thanks_for_stopping-at-nikon: 0.102
+      great_thanks_for_your_time_have_a_great-at-nikon: 0.1019
+      have_a_nice_day-at-nikon: 0.1014
     source: compiled
     evidence:
       - camera-shop-0-001070#3
       - camera-shop-0-001885#11
   - rule: IF customer by, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 3
-    probability: 0.0769
+    probability: 0.0903
     source: compiled
     evidence:
       - camera-shop-0-000277#15
@@ -25845,33 +25639,26 @@ rules:
       - camera-shop-0-000030#6
       - camera-shop-0-000193#12
       - camera-shop-0-000478#7
-  - rule: IF customer is_there_a_white_version_of_that_camera, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer is_there_a_white_version_of_that_camera, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1401
+    probability: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000030#6
-      - camera-shop-0-000193#12
-      - camera-shop-0-000478#7
-  - rule: IF customer is_there_a_white_version_of_that_camera, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.2072
-    source: compiled
-    evidence:
-      - camera-shop-0-000030#6
-      - camera-shop-0-000193#12
-      - camera-shop-0-000478#7
+      - camera-shop-0-001205#4
   - rule: IF customer is_there_a_white_version_of_that_camera, topic sony THEN say it_is_available_in_white-at-sony
     support: 5
-    probability: 0.0635
+    probability: 0.1337
+    alternatives:
+      yeah_this_one_is_available_in_white-at-sony: 0.1307
     source: compiled
     evidence:
-      - camera-shop-0-000030#6
       - camera-shop-0-000478#7
       - camera-shop-0-000950#3
-  - rule: IF customer and_is_there_a_white_version THEN say no_it_is_not_available_in_white-at-nikon
-    support: 4
-    probability: 0.0244
+      - camera-shop-0-001148#6
+  - rule: IF customer and_is_there_a_white_version THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.0269
     source: compiled
     evidence:
       - camera-shop-0-000067#7
@@ -25879,11 +25666,13 @@ rules:
       - camera-shop-0-000122#15
   - rule: IF customer and_is_there_a_white_version, topic sony THEN say it_is_available_in_white-at-sony
     support: 4
-    probability: 0.0509
+    probability: 0.1331
+    alternatives:
+      yeah_this_one_is_available_in_white-at-sony: 0.1301
+      not_really_no-at-sony: 0.1163
     source: compiled
     evidence:
       - camera-shop-0-000122#15
-      - camera-shop-0-001313#2
   - rule: IF customer and_how_heavy_is_the_nikon_coolpix THEN say it_is_very_light-at-nikon
     support: 3
     probability: 0.4286
@@ -25895,11 +25684,12 @@ rules:
       - camera-shop-0-000060#7
       - camera-shop-0-000163#5
       - camera-shop-0-000650#19
-  - rule: IF customer and_how_heavy_is_the_nikon_coolpix, topic else THEN say no_it_is_not_very_light-at-canon
-    support: 5
-    probability: 0.2941
+  - rule: IF customer and_how_heavy_is_the_nikon_coolpix, topic canon THEN say no_it_is_not_very_light-at-canon
+    support: 6
+    probability: 0.2493
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2908
+      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2481
+      not_really_no-at-canon: 0.1384
     source: compiled
     evidence:
       - camera-shop-0-000060#7
@@ -25907,7 +25697,11 @@ rules:
       - camera-shop-0-000650#19
   - rule: IF customer and_how_heavy_is_the_nikon_coolpix, topic sony THEN say it_is_very_light-at-sony
     support: 6
-    probability: 0.0853
+    probability: 0.1857
+    alternatives:
+      yeah_this_one_is_very_light-at-sony: 0.1571
+      yes_it_is_very_light_which_makes-at-sony: 0.1537
+      yes_it_is_very_light_which_makes_2-at-sony: 0.1462
     source: compiled
     evidence:
       - camera-shop-0-000060#7
@@ -25924,22 +25718,12 @@ rules:
       - camera-shop-0-000097#1
       - camera-shop-0-000254#2
       - camera-shop-0-000379#2
-  - rule: IF customer how_many_autofocus_points_does_the_nikon_coolpix, topic opening THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 8
-    probability: 0.1795
+  - rule: IF customer how_many_autofocus_points_does_the_nikon_coolpix, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
+    support: 7
+    probability: 0.3711
     alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1294
-    source: compiled
-    evidence:
-      - camera-shop-0-000097#1
-      - camera-shop-0-000254#2
-      - camera-shop-0-000379#2
-  - rule: IF customer how_many_autofocus_points_does_the_nikon_coolpix, topic else THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 8
-    probability: 0.2032
-    alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1758
-      not_really_no-at-canon: 0.1628
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3669
+      not_really_no-at-canon: 0.2154
     source: compiled
     evidence:
       - camera-shop-0-000097#1
@@ -25947,10 +25731,11 @@ rules:
       - camera-shop-0-000379#2
   - rule: IF customer how_many_autofocus_points_does_the_nikon_coolpix, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
     support: 8
-    probability: 0.1085
+    probability: 0.1907
     alternatives:
-      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1067
-      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1009
+      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1873
+      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1771
+      yes_it_is_equipped_with_many_autofocus_points_5-at-sony: 0.1644
     source: compiled
     evidence:
       - camera-shop-0-000097#1
@@ -25966,22 +25751,12 @@ rules:
       - camera-shop-0-000105#2
       - camera-shop-0-000106#9
       - camera-shop-0-000155#3
-  - rule: IF customer um_how_many_autofocus_points_does_the_nikon, topic opening THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
+  - rule: IF customer um_how_many_autofocus_points_does_the_nikon, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 6
-    probability: 0.1713
+    probability: 0.3717
     alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1258
-    source: compiled
-    evidence:
-      - camera-shop-0-000105#2
-      - camera-shop-0-000106#9
-      - camera-shop-0-000155#3
-  - rule: IF customer um_how_many_autofocus_points_does_the_nikon, topic else THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 6
-    probability: 0.1996
-    alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1759
-      not_really_no-at-canon: 0.1631
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3669
+      not_really_no-at-canon: 0.2161
     source: compiled
     evidence:
       - camera-shop-0-000105#2
@@ -25989,10 +25764,11 @@ rules:
       - camera-shop-0-000155#3
   - rule: IF customer um_how_many_autofocus_points_does_the_nikon, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
     support: 6
-    probability: 0.1087
+    probability: 0.1909
     alternatives:
-      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1069
-      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1009
+      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1875
+      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.177
+      yes_it_is_equipped_with_many_autofocus_points_5-at-sony: 0.1649
     source: compiled
     evidence:
       - camera-shop-0-000105#2
@@ -26008,22 +25784,12 @@ rules:
       - camera-shop-0-000126#10
       - camera-shop-0-000450#2
       - camera-shop-0-000904#4
-  - rule: IF customer um_how_many_autofocus_points_does_the_sony, topic opening THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
+  - rule: IF customer um_how_many_autofocus_points_does_the_sony, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 6
-    probability: 0.1621
+    probability: 0.3729
     alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1242
-    source: compiled
-    evidence:
-      - camera-shop-0-000126#10
-      - camera-shop-0-000450#2
-      - camera-shop-0-000904#4
-  - rule: IF customer um_how_many_autofocus_points_does_the_sony, topic else THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 6
-    probability: 0.1955
-    alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1797
-      not_really_no-at-canon: 0.1628
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.367
+      not_really_no-at-canon: 0.2169
     source: compiled
     evidence:
       - camera-shop-0-000126#10
@@ -26031,7 +25797,11 @@ rules:
       - camera-shop-0-000904#4
   - rule: IF customer um_how_many_autofocus_points_does_the_sony, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
     support: 7
-    probability: 0.1015
+    probability: 0.1594
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.1518
+      yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1499
+      yes_it_is_equipped_with_many_autofocus_points_2-at-nikon: 0.1369
     source: compiled
     evidence:
       - camera-shop-0-000126#10
@@ -26048,27 +25818,25 @@ rules:
       - camera-shop-0-000059#2
       - camera-shop-0-000359#10
       - camera-shop-0-000414#6
-  - rule: IF customer how_is_the_iso_on_the_canon_eos, topic opening THEN say yes_it_is_great_at_high_iso_which-at-canon
-    support: 7
-    probability: 0.1414
-    alternatives:
-      yes_it_is_great_at_high_iso_which_4-at-canon: 0.1359
-    source: compiled
-    evidence:
-      - camera-shop-0-000693#4
-      - camera-shop-0-001118#6
-      - camera-shop-0-001736#3
   - rule: IF customer how_is_the_iso_on_the_canon_eos, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
-    support: 6
-    probability: 0.0912
+    support: 7
+    probability: 0.2301
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.2261
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1998
+      yes_it_is_great_at_high_iso-at-nikon: 0.1847
     source: compiled
     evidence:
       - camera-shop-0-000059#2
       - camera-shop-0-000359#10
       - camera-shop-0-000414#6
   - rule: IF customer how_is_the_iso_on_the_canon_eos, topic sony THEN say no_it_is_not_great_at_high_iso-at-sony
-    support: 6
-    probability: 0.0988
+    support: 7
+    probability: 0.2917
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-sony: 0.2914
+      not_really_no-at-sony: 0.1722
+      not-at-sony: 0.1637
     source: compiled
     evidence:
       - camera-shop-0-000059#2
@@ -26084,19 +25852,13 @@ rules:
       - camera-shop-0-000604#3
       - camera-shop-0-001195#3
       - camera-shop-0-001334#13
-  - rule: IF customer how_is_the_iso_on_this_sony, topic opening THEN say yes_it_is_great_at_high_iso_which-at-canon
-    support: 4
-    probability: 0.1161
+  - rule: IF customer how_is_the_iso_on_this_sony, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
+    support: 6
+    probability: 0.1529
     alternatives:
-      yes_it_is_great_at_high_iso_which_4-at-canon: 0.113
-    source: compiled
-    evidence:
-      - camera-shop-0-000604#3
-      - camera-shop-0-001195#3
-      - camera-shop-0-001334#13
-  - rule: IF customer how_is_the_iso_on_this_sony, topic else THEN say yes_it_is_great_at_high_iso-at-canon
-    support: 5
-    probability: 0.3714
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.143
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1303
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1286
     source: compiled
     evidence:
       - camera-shop-0-000604#3
@@ -26104,7 +25866,11 @@ rules:
       - camera-shop-0-001334#13
   - rule: IF customer how_is_the_iso_on_this_sony, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 6
-    probability: 0.066
+    probability: 0.2201
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.2149
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1906
+      yes_it_is_great_at_high_iso-at-nikon: 0.1764
     source: compiled
     evidence:
       - camera-shop-0-000604#3
@@ -26118,12 +25884,12 @@ rules:
       - camera-shop-0-000136#3
       - camera-shop-0-000638#9
       - camera-shop-0-000657#3
-  - rule: IF customer and_how_much_is_the_nikon_coolpix, topic else THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
-    support: 6
-    probability: 0.2597
+  - rule: IF customer and_how_much_is_the_nikon_coolpix, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
+    support: 8
+    probability: 0.2471
     alternatives:
-      no_it_is_not_very_light-at-canon: 0.1035
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.102
+      no_it_is_not_quite_cheap-at-canon: 0.2428
+      not_really_no-at-canon: 0.1441
     source: compiled
     evidence:
       - camera-shop-0-000136#3
@@ -26131,7 +25897,11 @@ rules:
       - camera-shop-0-000657#3
   - rule: IF customer and_how_much_is_the_nikon_coolpix, topic sony THEN say it_is_quite_cheap-at-sony
     support: 8
-    probability: 0.0965
+    probability: 0.2128
+    alternatives:
+      it_is_quite_cheap_which_is_perfect-at-sony: 0.1975
+      yeah_this_one_is_quite_cheap-at-sony: 0.1956
+      yes_it_is_quite_cheap_which_makes-at-sony: 0.1651
     source: compiled
     evidence:
       - camera-shop-0-000136#3
@@ -26145,9 +25915,12 @@ rules:
       - camera-shop-0-000176#12
       - camera-shop-0-000193#20
       - camera-shop-0-000300#4
-  - rule: IF customer how_much_is_the_alpha, topic else THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
-    support: 5
-    probability: 0.2579
+  - rule: IF customer how_much_is_the_alpha, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
+    support: 7
+    probability: 0.2476
+    alternatives:
+      no_it_is_not_quite_cheap-at-canon: 0.2437
+      not_really_no-at-canon: 0.1461
     source: compiled
     evidence:
       - camera-shop-0-000176#12
@@ -26155,7 +25928,11 @@ rules:
       - camera-shop-0-000300#4
   - rule: IF customer how_much_is_the_alpha, topic nikon THEN say it_is_quite_cheap-at-nikon
     support: 8
-    probability: 0.098
+    probability: 0.2749
+    alternatives:
+      yeah_this_one_is_quite_cheap-at-nikon: 0.2418
+      it_is_quite_cheap_which_is_perfect-at-nikon: 0.2102
+      yes_it_is_quite_cheap_which_makes-at-nikon: 0.1989
     source: compiled
     evidence:
       - camera-shop-0-000176#12
@@ -26169,9 +25946,12 @@ rules:
       - camera-shop-0-000050#6
       - camera-shop-0-000378#6
       - camera-shop-0-000391#16
-  - rule: IF customer how_much_is_the_sony_alpha, topic else THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
-    support: 4
-    probability: 0.2649
+  - rule: IF customer how_much_is_the_sony_alpha, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
+    support: 6
+    probability: 0.2692
+    alternatives:
+      no_it_is_not_quite_cheap-at-canon: 0.2638
+      not_really_no-at-canon: 0.158
     source: compiled
     evidence:
       - camera-shop-0-000050#6
@@ -26179,7 +25959,11 @@ rules:
       - camera-shop-0-000391#16
   - rule: IF customer how_much_is_the_sony_alpha, topic nikon THEN say it_is_quite_cheap-at-nikon
     support: 6
-    probability: 0.099
+    probability: 0.2587
+    alternatives:
+      yeah_this_one_is_quite_cheap-at-nikon: 0.2284
+      it_is_quite_cheap_which_is_perfect-at-nikon: 0.1985
+      yes_it_is_quite_cheap_which_makes-at-nikon: 0.1874
     source: compiled
     evidence:
       - camera-shop-0-000050#6
@@ -26193,26 +25977,22 @@ rules:
       - camera-shop-0-000473#14
       - camera-shop-0-000536#4
       - camera-shop-0-000802#14
-  - rule: IF customer is_this_one_a_dslr, topic opening THEN say one_nice_thing_2-at-canon
-    support: 3
-    probability: 0.1516
-    source: compiled
-    evidence:
-      - camera-shop-0-000473#14
-      - camera-shop-0-000536#4
-      - camera-shop-0-000802#14
   - rule: IF customer is_this_one_a_dslr, topic nikon THEN say no_unfortunately_this_one_is_not_a_dslr-at-nikon
     support: 6
-    probability: 0.0829
+    probability: 0.335
+    alternatives:
+      no_it_is_not_a_dslr-at-nikon: 0.3269
+      not_really_no-at-nikon: 0.2245
     source: compiled
     evidence:
       - camera-shop-0-000802#14
       - camera-shop-0-000926#14
   - rule: IF customer is_this_one_a_dslr, topic sony THEN say no_unfortunately_this_one_is_not_a_dslr-at-sony
     support: 6
-    probability: 0.12
+    probability: 0.3465
     alternatives:
-      no_it_is_not_a_dslr-at-sony: 0.1178
+      no_it_is_not_a_dslr-at-sony: 0.3394
+      not_really_no-at-sony: 0.1432
     source: compiled
     evidence:
       - camera-shop-0-000536#4
@@ -26227,9 +26007,13 @@ rules:
       - camera-shop-0-000011#18
       - camera-shop-0-000249#6
       - camera-shop-0-000445#2
-  - rule: IF customer um_is_this_sony_a_dslr, topic else THEN say it_is_a_dslr-at-canon
-    support: 4
-    probability: 0.313
+  - rule: IF customer um_is_this_sony_a_dslr, topic canon THEN say it_is_a_dslr-at-canon
+    support: 5
+    probability: 0.2376
+    alternatives:
+      yeah_this_one_is_a_dslr-at-canon: 0.2003
+      one_nice_thing_2-at-canon: 0.1667
+      not_really_no-at-canon: 0.1192
     source: compiled
     evidence:
       - camera-shop-0-000011#18
@@ -26237,31 +26021,37 @@ rules:
       - camera-shop-0-000445#2
   - rule: IF customer um_is_this_sony_a_dslr, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0567
+    probability: 0.1574
+    alternatives:
+      no_unfortunately_this_one_is_not_a_dslr-at-sony: 0.1514
+      no_it_is_not_a_dslr-at-sony: 0.1447
     source: compiled
     evidence:
       - camera-shop-0-000011#18
       - camera-shop-0-000249#6
       - camera-shop-0-000445#2
   - rule: IF customer is_this_camera_a_proper_dslr_camera THEN say it_is_a_dslr-at-canon
-    support: 3
-    probability: 0.0405
+    support: 4
+    probability: 0.0231
     source: compiled
     evidence:
       - camera-shop-0-000173#17
       - camera-shop-0-000227#9
       - camera-shop-0-000234#6
   - rule: IF customer is_this_camera_a_proper_dslr_camera, topic sony THEN say no_unfortunately_this_one_is_not_a_dslr-at-sony
-    support: 3
-    probability: 0.0591
+    support: 4
+    probability: 0.1638
+    alternatives:
+      no_it_is_not_a_dslr-at-sony: 0.1586
+      not_really_no-at-sony: 0.1219
     source: compiled
     evidence:
       - camera-shop-0-000234#6
       - camera-shop-0-000542#7
       - camera-shop-0-000781#3
-  - rule: IF customer is_this_camera_expensive, topic else THEN say yeah_this_one_is_on_the_expensive_side-at-canon
+  - rule: IF customer is_this_camera_expensive, topic canon THEN say it_is_on_the_expensive_side-at-canon
     support: 2
-    probability: 0.2051
+    probability: 0.0804
     source: compiled
     evidence:
       - camera-shop-0-001338#23
@@ -26275,14 +26065,21 @@ rules:
       - camera-shop-0-000489#15
   - rule: IF customer um_is_this_camera_mirrorless, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
     support: 4
-    probability: 0.0597
+    probability: 0.2383
+    alternatives:
+      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.2278
+      not_really_no-at-nikon: 0.1875
+      the_sony_is_the_one-at-sony: 0.1085
     source: compiled
     evidence:
       - camera-shop-0-000361#6
       - camera-shop-0-001344#17
   - rule: IF customer um_is_this_camera_mirrorless, topic sony THEN say yes_it_is_a_mirrorless_camera-at-sony
-    support: 4
-    probability: 0.1026
+    support: 5
+    probability: 0.4292
+    alternatives:
+      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.3675
+      not_really_no-at-sony: 0.1257
     source: compiled
     evidence:
       - camera-shop-0-001326#6
@@ -26294,21 +26091,27 @@ rules:
       - camera-shop-0-000225#4
       - camera-shop-0-000373#9
       - camera-shop-0-000482#12
-  - rule: IF customer um_is_this_one_mirrorless, topic else THEN say no_it_is_not_a_mirrorless_camera-at-canon
-    support: 5
-    probability: 0.2487
+  - rule: IF customer um_is_this_one_mirrorless, topic canon THEN say no_it_is_not_a_mirrorless_camera-at-canon
+    support: 6
+    probability: 0.2855
+    alternatives:
+      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.2707
+      not_really_no-at-canon: 0.1656
     source: compiled
     evidence:
       - camera-shop-0-000373#9
       - camera-shop-0-001330#13
+      - camera-shop-0-001920#7
   - rule: IF customer um_is_this_one_mirrorless, topic sony THEN say yes_it_is_a_mirrorless_camera-at-sony
-    support: 5
-    probability: 0.0973
+    support: 6
+    probability: 0.3864
+    alternatives:
+      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.3422
+      not_really_no-at-sony: 0.1344
     source: compiled
     evidence:
       - camera-shop-0-000225#4
       - camera-shop-0-000496#9
-      - camera-shop-0-001920#7
   - rule: IF customer um_does_the_alpha_have_bulb_mode THEN say no_it_is_not_equipped_with_a_bulb-at-sony
     support: 4
     probability: 0.6667
@@ -26319,9 +26122,12 @@ rules:
       - camera-shop-0-000553#3
       - camera-shop-0-000659#16
       - camera-shop-0-000693#7
-  - rule: IF customer um_does_the_alpha_have_bulb_mode, topic else THEN say it_is_equipped_with_a_bulb_mode-at-canon
+  - rule: IF customer um_does_the_alpha_have_bulb_mode, topic canon THEN say it_is_equipped_with_a_bulb_mode-at-canon
     support: 3
-    probability: 0.2645
+    probability: 0.137
+    alternatives:
+      yeah_this_one_is_equipped_with_a_bulb-at-canon: 0.1317
+      not_really_no-at-canon: 0.1163
     source: compiled
     evidence:
       - camera-shop-0-000553#3
@@ -26329,7 +26135,7 @@ rules:
       - camera-shop-0-000693#7
   - rule: IF customer um_does_the_alpha_have_bulb_mode, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0496
+    probability: 0.1489
     source: compiled
     evidence:
       - camera-shop-0-000553#3
@@ -26337,7 +26143,7 @@ rules:
       - camera-shop-0-000693#7
   - rule: IF customer does_the_canon_eos_have_bulb_mode THEN say it_is_equipped_with_a_bulb_mode-at-canon
     support: 2
-    probability: 0.1201
+    probability: 0.0501
     source: compiled
     evidence:
       - camera-shop-0-000023#2
@@ -26354,17 +26160,9 @@ rules:
       - camera-shop-0-000029#3
       - camera-shop-0-000121#7
       - camera-shop-0-000210#9
-  - rule: IF customer um_does_this_nikon_have_artistic_modes, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
-    support: 4
-    probability: 0.1999
-    source: compiled
-    evidence:
-      - camera-shop-0-000029#3
-      - camera-shop-0-000121#7
-      - camera-shop-0-000210#9
   - rule: IF customer um_does_this_nikon_have_artistic_modes, topic sony THEN say yeah_this_one_is_full_of_artistic_modes-at-sony
     support: 4
-    probability: 0.0529
+    probability: 0.0887
     source: compiled
     evidence:
       - camera-shop-0-000029#3
@@ -26380,29 +26178,25 @@ rules:
       - camera-shop-0-000228#2
       - camera-shop-0-000520#17
       - camera-shop-0-000694#3
-  - rule: IF customer um_is_the_eos_full_frame, topic opening THEN say yeah_this_one_is_a_full_frame_camera_2-at-canon
-    support: 8
-    probability: 0.1095
-    alternatives:
-      yeah_this_one_is_a_full_frame_camera-at-canon: 0.1058
-    source: compiled
-    evidence:
-      - camera-shop-0-001483#3
-      - camera-shop-0-001824#4
   - rule: IF customer um_is_the_eos_full_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
-    support: 7
-    probability: 0.1244
+    support: 8
+    probability: 0.3161
     alternatives:
-      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.1236
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.3136
+      not_really_no-at-nikon: 0.1735
+      then_you_want_the_canon_2-at-canon: 0.1105
     source: compiled
     evidence:
+      - camera-shop-0-000228#2
       - camera-shop-0-000520#17
-      - camera-shop-0-000726#7
+      - camera-shop-0-000694#3
   - rule: IF customer um_is_the_eos_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
-    support: 7
-    probability: 0.14
+    support: 8
+    probability: 0.3281
     alternatives:
-      no_it_is_not_a_full_frame_camera-at-sony: 0.139
+      no_it_is_not_a_full_frame_camera-at-sony: 0.3257
+      not_all_no-at-sony: 0.116
+      not_really_no-at-sony: 0.1133
     source: compiled
     evidence:
       - camera-shop-0-000694#3
@@ -26416,30 +26210,29 @@ rules:
       - camera-shop-0-000011#21
       - camera-shop-0-000351#4
       - camera-shop-0-000679#12
-  - rule: IF customer um_is_the_eos_expensive, topic else THEN say yeah_this_one_is_on_the_expensive_side-at-canon
-    support: 5
-    probability: 0.259
-    alternatives:
-      it_is_on_the_expensive_side-at-canon: 0.1466
-    source: compiled
-    evidence:
-      - camera-shop-0-000011#21
-      - camera-shop-0-000351#4
   - rule: IF customer um_is_the_eos_expensive, topic nikon THEN say no_it_is_not_on_the_expensive_side-at-nikon
-    support: 3
-    probability: 0.0569
+    support: 5
+    probability: 0.2625
+    alternatives:
+      no_unfortunately_this_one_is_not-at-nikon: 0.2543
+      not_really_no-at-nikon: 0.2107
+      i_should_mention_it_is_available_in_silver-at-nikon: 0.1547
     source: compiled
     evidence:
       - camera-shop-0-000011#21
       - camera-shop-0-000351#4
       - camera-shop-0-000679#12
   - rule: IF customer um_is_the_eos_expensive, topic sony THEN say no_it_is_not_on_the_expensive_side-at-sony
-    support: 3
-    probability: 0.0685
+    support: 4
+    probability: 0.1941
+    alternatives:
+      no_unfortunately_this_one_is_not-at-sony: 0.1827
+      not_really_no-at-sony: 0.1273
     source: compiled
     evidence:
+      - camera-shop-0-000011#21
+      - camera-shop-0-000351#4
       - camera-shop-0-000679#12
-      - camera-shop-0-001788#7
   - rule: IF customer is_the_alpha_cheap THEN say it_is_quite_cheap-at-sony
     support: 3
     probability: 0.6
@@ -26450,9 +26243,12 @@ rules:
       - camera-shop-0-000247#4
       - camera-shop-0-000844#2
       - camera-shop-0-000897#2
-  - rule: IF customer is_the_alpha_cheap, topic else THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
-    support: 4
-    probability: 0.259
+  - rule: IF customer is_the_alpha_cheap, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
+    support: 5
+    probability: 0.2681
+    alternatives:
+      no_it_is_not_quite_cheap-at-canon: 0.2637
+      not_really_no-at-canon: 0.159
     source: compiled
     evidence:
       - camera-shop-0-000247#4
@@ -26460,7 +26256,11 @@ rules:
       - camera-shop-0-000897#2
   - rule: IF customer is_the_alpha_cheap, topic nikon THEN say it_is_quite_cheap-at-nikon
     support: 6
-    probability: 0.0989
+    probability: 0.2742
+    alternatives:
+      yeah_this_one_is_quite_cheap-at-nikon: 0.2424
+      it_is_quite_cheap_which_is_perfect-at-nikon: 0.2109
+      yes_it_is_quite_cheap_which_makes-at-nikon: 0.1993
     source: compiled
     evidence:
       - camera-shop-0-000247#4
@@ -26474,19 +26274,13 @@ rules:
       - camera-shop-0-000008#2
       - camera-shop-0-000231#9
       - camera-shop-0-000386#10
-  - rule: IF customer um_does_the_sony_have_full_manual_control, topic opening THEN say it_is_fully_manual_if_you_want-at-canon
+  - rule: IF customer um_does_the_sony_have_full_manual_control, topic canon THEN say it_is_fully_manual_if_you_want-at-canon
     support: 5
-    probability: 0.1093
-    source: compiled
-    evidence:
-      - camera-shop-0-000008#2
-      - camera-shop-0-000231#9
-      - camera-shop-0-000386#10
-  - rule: IF customer um_does_the_sony_have_full_manual_control, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 5
-    probability: 0.1685
+    probability: 0.1471
     alternatives:
-      it_is_fully_manual_if_you_want-at-canon: 0.1064
+      yes_it_is_fully_manual_if_you_want-at-canon: 0.1435
+      yeah_this_one_is_fully_manual-at-canon: 0.1425
+      yes_it_is_fully_manual_if_you_want_2-at-canon: 0.1401
     source: compiled
     evidence:
       - camera-shop-0-000008#2
@@ -26494,7 +26288,11 @@ rules:
       - camera-shop-0-000386#10
   - rule: IF customer um_does_the_sony_have_full_manual_control, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
     support: 6
-    probability: 0.0877
+    probability: 0.2755
+    alternatives:
+      no_it_is_not_fully_manual-at-nikon: 0.2738
+      not_really_no-at-nikon: 0.16
+      not_no-at-nikon: 0.1512
     source: compiled
     evidence:
       - camera-shop-0-001174#12
@@ -26509,22 +26307,13 @@ rules:
       - camera-shop-0-000017#6
       - camera-shop-0-000110#4
       - camera-shop-0-000278#10
-  - rule: IF customer does_the_sony_alpha_have_full_manual_control, topic opening THEN say it_is_fully_manual_if_you_want-at-canon
-    support: 6
-    probability: 0.1387
+  - rule: IF customer does_the_sony_alpha_have_full_manual_control, topic canon THEN say it_is_fully_manual_if_you_want-at-canon
+    support: 7
+    probability: 0.1471
     alternatives:
-      yes_it_is_fully_manual_if_you_want-at-canon: 0.1092
-    source: compiled
-    evidence:
-      - camera-shop-0-000017#6
-      - camera-shop-0-000110#4
-      - camera-shop-0-000278#10
-  - rule: IF customer does_the_sony_alpha_have_full_manual_control, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 6
-    probability: 0.2475
-    alternatives:
-      it_is_fully_manual_if_you_want-at-canon: 0.1555
-      this_camera_is_fully_manual_if_you_want-at-canon: 0.1434
+      yes_it_is_fully_manual_if_you_want-at-canon: 0.1434
+      yeah_this_one_is_fully_manual-at-canon: 0.1425
+      yes_it_is_fully_manual_if_you_want_2-at-canon: 0.14
     source: compiled
     evidence:
       - camera-shop-0-000017#6
@@ -26532,9 +26321,11 @@ rules:
       - camera-shop-0-000278#10
   - rule: IF customer does_the_sony_alpha_have_full_manual_control, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
     support: 7
-    probability: 0.101
+    probability: 0.2755
     alternatives:
-      no_it_is_not_fully_manual-at-nikon: 0.1005
+      no_it_is_not_fully_manual-at-nikon: 0.2741
+      not_really_no-at-nikon: 0.1601
+      not_no-at-nikon: 0.1511
     source: compiled
     evidence:
       - camera-shop-0-000017#6
@@ -26552,14 +26343,14 @@ rules:
       - camera-shop-0-001006#5
   - rule: IF customer does_that_one_come_in_different_colors, topic nikon THEN say it_is_available_in_lots_of_colors-at-nikon
     support: 4
-    probability: 0.0363
+    probability: 0.0451
     source: compiled
     evidence:
       - camera-shop-0-000437#5
       - camera-shop-0-001090#4
   - rule: IF customer does_that_one_come_in_different_colors, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0497
+    probability: 0.0678
     source: compiled
     evidence:
       - camera-shop-0-000906#6
@@ -26572,16 +26363,42 @@ rules:
       - camera-shop-0-000012#17
       - camera-shop-0-000518#3
       - camera-shop-0-000584#10
+  - rule: IF customer um_does_this_camera_come_in_pink, topic canon THEN say no_it_is_not_available_in_pink-at-canon
+    support: 4
+    probability: 0.1351
+    alternatives:
+      no_unfortunately_this_one_is_not_available_5-at-canon: 0.135
+      not_really_no-at-canon: 0.105
+    source: compiled
+    evidence:
+      - camera-shop-0-001797#6
   - rule: IF customer um_does_this_camera_come_in_pink, topic sony THEN say no_it_is_not_available_in_pink-at-sony
     support: 5
-    probability: 0.078
+    probability: 0.1605
+    alternatives:
+      no_unfortunately_this_one_is_not_available_5-at-sony: 0.1565
+      not_really_no-at-sony: 0.1092
     source: compiled
     evidence:
       - camera-shop-0-000518#3
       - camera-shop-0-000667#7
+  - rule: IF customer does_this_one_come_in_purple THEN say not_really_no-at-sony
+    support: 2
+    probability: 0.0351
+    source: compiled
+    evidence:
+      - camera-shop-0-000425#4
+      - camera-shop-0-001073#3
+      - camera-shop-0-001095#6
+  - rule: IF customer does_this_one_come_in_purple, topic canon THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.0953
+    source: compiled
+    evidence:
+      - camera-shop-0-000425#4
   - rule: IF customer does_this_one_come_in_purple, topic nikon THEN say yes_it_is_available_in_purple-at-nikon
     support: 2
-    probability: 0.0329
+    probability: 0.044
     source: compiled
     evidence:
       - camera-shop-0-001834#4
@@ -26597,7 +26414,11 @@ rules:
       - camera-shop-0-000279#15
   - rule: IF customer does_this_camera_come_in_black, topic opening THEN say yes_it_is_available_in_black-at-sony
     support: 7
-    probability: 0.0989
+    probability: 0.4488
+    alternatives:
+      yeah_this_one_is_available_in_black-at-canon: 0.1768
+      yeah_this_one_is_available_in_black-at-sony: 0.1552
+      it_is_available-at-canon: 0.1097
     source: compiled
     evidence:
       - camera-shop-0-000052#10
@@ -26613,9 +26434,16 @@ rules:
       - camera-shop-0-000535#11
       - camera-shop-0-000874#8
       - camera-shop-0-001326#8
+  - rule: IF customer um_does_that_camera_come_in_black, topic canon THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.1625
+    source: compiled
+    evidence:
+      - camera-shop-0-001482#10
+      - camera-shop-0-001807#13
   - rule: IF customer um_does_that_camera_come_in_black, topic nikon THEN say yes_it_is_available_in_black-at-nikon
     support: 5
-    probability: 0.0531
+    probability: 0.0903
     source: compiled
     evidence:
       - camera-shop-0-000535#11
@@ -26633,20 +26461,19 @@ rules:
       - camera-shop-0-000369#3
       - camera-shop-0-000374#3
   - rule: IF customer and_can_the_canon_do_beauty_retouching, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
-    support: 3
-    probability: 0.0413
+    support: 4
+    probability: 0.0526
     source: compiled
     evidence:
       - camera-shop-0-000033#3
       - camera-shop-0-000369#3
       - camera-shop-0-000374#3
   - rule: IF customer and_can_the_canon_do_beauty_retouching, topic sony THEN say not_really_no-at-sony
-    support: 3
-    probability: 0.0496
+    support: 4
+    probability: 0.0668
     source: compiled
     evidence:
       - camera-shop-0-000369#3
-      - camera-shop-0-001300#5
   - rule: IF customer can_this_nikon_do_beauty_retouching THEN say yeah_this_one_is_equipped_with_glamour_retouch-at-nikon
     support: 3
     probability: 0.6
@@ -26657,21 +26484,12 @@ rules:
       - camera-shop-0-000475#4
       - camera-shop-0-000770#2
       - camera-shop-0-001279#4
-  - rule: IF customer can_this_nikon_do_beauty_retouching, topic opening THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 5
-    probability: 0.2997
+  - rule: IF customer can_this_nikon_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
+    support: 7
+    probability: 0.3578
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.2053
-    source: compiled
-    evidence:
-      - camera-shop-0-000475#4
-      - camera-shop-0-000770#2
-      - camera-shop-0-001279#4
-  - rule: IF customer can_this_nikon_do_beauty_retouching, topic else THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 5
-    probability: 0.26
-    alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.1526
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3536
+      not_really_no-at-canon: 0.1158
     source: compiled
     evidence:
       - camera-shop-0-000475#4
@@ -26679,7 +26497,10 @@ rules:
       - camera-shop-0-001279#4
   - rule: IF customer can_this_nikon_do_beauty_retouching, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 6
-    probability: 0.0999
+    probability: 0.2456
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2424
+      not_really_no-at-sony: 0.1362
     source: compiled
     evidence:
       - camera-shop-0-000475#4
@@ -26696,18 +26517,29 @@ rules:
       - camera-shop-0-001372#8
       - camera-shop-0-001511#4
   - rule: IF customer does_the_eos_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
-    support: 4
-    probability: 0.0833
+    support: 5
+    probability: 0.1691
+    alternatives:
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1542
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.153
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1425
     source: compiled
     evidence:
-      - camera-shop-0-001577#11
-      - camera-shop-0-001953#15
+      - camera-shop-0-000867#4
+      - camera-shop-0-001372#8
+      - camera-shop-0-001511#4
   - rule: IF customer does_the_eos_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
-    support: 4
-    probability: 0.0745
+    support: 5
+    probability: 0.2205
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2161
+      not_really_no-at-sony: 0.164
+      not-at-sony: 0.1062
     source: compiled
     evidence:
-      - camera-shop-0-001782#6
+      - camera-shop-0-000867#4
+      - camera-shop-0-001372#8
+      - camera-shop-0-001511#4
   - rule: IF customer does_the_coolpix_have_retouch_effects THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 4
     probability: 0.5714
@@ -26718,21 +26550,12 @@ rules:
       - camera-shop-0-000138#3
       - camera-shop-0-000276#3
       - camera-shop-0-000587#6
-  - rule: IF customer does_the_coolpix_have_retouch_effects, topic opening THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 6
-    probability: 0.263
+  - rule: IF customer does_the_coolpix_have_retouch_effects, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
+    support: 7
+    probability: 0.3488
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.1999
-    source: compiled
-    evidence:
-      - camera-shop-0-000138#3
-      - camera-shop-0-000276#3
-      - camera-shop-0-000587#6
-  - rule: IF customer does_the_coolpix_have_retouch_effects, topic else THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 6
-    probability: 0.2322
-    alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.1512
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3468
+      not_really_no-at-canon: 0.1241
     source: compiled
     evidence:
       - camera-shop-0-000138#3
@@ -26740,7 +26563,10 @@ rules:
       - camera-shop-0-000587#6
   - rule: IF customer does_the_coolpix_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 7
-    probability: 0.0946
+    probability: 0.2397
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2356
+      not_really_no-at-sony: 0.1395
     source: compiled
     evidence:
       - camera-shop-0-000138#3
@@ -26756,13 +26582,22 @@ rules:
       - camera-shop-0-000262#7
       - camera-shop-0-000364#3
       - camera-shop-0-000482#15
-  - rule: IF customer can_i_get_the_canon_in_red, topic nikon THEN say yeah_this_one_is_available_in_black-at-nikon
+  - rule: IF customer can_i_get_the_canon_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
     support: 2
-    probability: 0.0388
+    probability: 0.395
+    alternatives:
+      yeah_this_one_is_available_in_black-at-canon: 0.1699
+      yeah_this_one_is_available_in_black-at-sony: 0.1609
+      it_is_available-at-canon: 0.1437
+    source: compiled
+    evidence:
+      - camera-shop-0-001649#2
+  - rule: IF customer can_i_get_the_canon_in_red, topic nikon THEN say yes_it_is_available_in_black-at-nikon
+    support: 2
+    probability: 0.0404
     source: compiled
     evidence:
       - camera-shop-0-000812#15
-      - camera-shop-0-001649#2
   - rule: IF customer and_can_i_get_this_sony_in_purple THEN say no_unfortunately_this_one_is_not_available_3-at-sony
     support: 3
     probability: 0.5
@@ -26773,26 +26608,30 @@ rules:
       - camera-shop-0-000184#8
       - camera-shop-0-000295#3
       - camera-shop-0-000441#2
-  - rule: IF customer and_can_i_get_this_sony_in_purple, topic else THEN say no_unfortunately_this_one_is_not_available_3-at-canon
-    support: 3
-    probability: 0.1307
+  - rule: IF customer and_can_i_get_this_sony_in_purple, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 5
+    probability: 0.4468
     alternatives:
-      not_really_no-at-canon: 0.1263
-      no_it_is_not_available_in_purple-at-canon: 0.1108
+      yeah_this_one_is_available_in_black-at-canon: 0.1749
+      it_is_available-at-canon: 0.1538
+      yeah_this_one_is_available_in_black-at-sony: 0.1332
     source: compiled
     evidence:
       - camera-shop-0-000184#8
       - camera-shop-0-000295#3
       - camera-shop-0-000441#2
-  - rule: IF customer and_can_i_get_this_sony_in_purple, topic nikon THEN say yes_it_is_available_in_black-at-nikon
-    support: 5
-    probability: 0.0501
+  - rule: IF customer and_can_i_get_this_sony_in_purple, topic nikon THEN say yes_it_is_available_in_purple-at-nikon
+    support: 4
+    probability: 0.0906
     source: compiled
     evidence:
       - camera-shop-0-001693#20
   - rule: IF customer and_can_i_get_this_sony_in_purple, topic sony THEN say not_really_no-at-sony
-    support: 3
-    probability: 0.053
+    support: 2
+    probability: 0.1352
+    alternatives:
+      no_it_is_not_available_in_purple-at-sony: 0.1159
+      no_unfortunately_this_one_is_not_available_3-at-sony: 0.1152
     source: compiled
     evidence:
       - camera-shop-0-000184#8
@@ -26808,30 +26647,30 @@ rules:
       - camera-shop-0-000012#12
       - camera-shop-0-000237#2
       - camera-shop-0-000332#3
-  - rule: IF customer um_can_the_canon_eos_do_long_exposure, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 7
-    probability: 0.094
+  - rule: IF customer um_can_the_canon_eos_do_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
+    support: 8
+    probability: 0.2662
+    alternatives:
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2572
+      not_really_no-at-nikon: 0.1869
+      not-at-nikon: 0.1235
     source: compiled
     evidence:
+      - camera-shop-0-000012#12
       - camera-shop-0-000237#2
       - camera-shop-0-000332#3
-  - rule: IF customer um_can_the_canon_eos_do_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
-    support: 7
-    probability: 0.0949
-    source: compiled
-    evidence:
-      - camera-shop-0-001654#4
-      - camera-shop-0-001941#11
   - rule: IF customer um_can_the_canon_eos_do_long_exposure, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
-    support: 7
-    probability: 0.1216
+    support: 8
+    probability: 0.1554
     alternatives:
-      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1213
-      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1148
-      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1126
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1551
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1468
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1439
     source: compiled
     evidence:
-      - camera-shop-0-000767#5
+      - camera-shop-0-000012#12
+      - camera-shop-0-000237#2
+      - camera-shop-0-000332#3
   - rule: IF customer can_the_sony_do_long_exposure THEN say yes_it_is_able_to_do_long_exposures-at-sony
     support: 4
     probability: 0.6667
@@ -26842,17 +26681,13 @@ rules:
       - camera-shop-0-000263#1
       - camera-shop-0-000953#7
       - camera-shop-0-000993#25
-  - rule: IF customer can_the_sony_do_long_exposure, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 7
-    probability: 0.0969
-    source: compiled
-    evidence:
-      - camera-shop-0-000263#1
-      - camera-shop-0-000953#7
-      - camera-shop-0-000993#25
-  - rule: IF customer can_the_sony_do_long_exposure, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
-    support: 7
-    probability: 0.4999
+  - rule: IF customer can_the_sony_do_long_exposure, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
+    support: 8
+    probability: 0.1782
+    alternatives:
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1733
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1716
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1653
     source: compiled
     evidence:
       - camera-shop-0-000263#1
@@ -26860,7 +26695,11 @@ rules:
       - camera-shop-0-000993#25
   - rule: IF customer can_the_sony_do_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 8
-    probability: 0.0956
+    probability: 0.2644
+    alternatives:
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2524
+      not_really_no-at-nikon: 0.1761
+      not-at-nikon: 0.1179
     source: compiled
     evidence:
       - camera-shop-0-000263#1
@@ -26876,32 +26715,19 @@ rules:
       - camera-shop-0-000068#4
       - camera-shop-0-000224#4
       - camera-shop-0-000230#5
-  - rule: IF customer your_sony, topic closing THEN say have_a_nice_day-at-canon
+  - rule: IF customer your_sony, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 3
-    probability: 0.3444
-    alternatives:
-      you_for_coming-at-canon: 0.2812
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1299
-      thank_you_for_coming-at-canon: 0.1083
+    probability: 0.0552
     source: compiled
     evidence:
-      - camera-shop-0-000068#4
-      - camera-shop-0-000224#4
-      - camera-shop-0-000230#5
+      - camera-shop-0-001220#6
+      - camera-shop-0-001427#8
   - rule: IF customer your_sony, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 3
-    probability: 0.0599
+    probability: 0.0673
     source: compiled
     evidence:
       - camera-shop-0-000068#4
-  - rule: IF customer your_sony, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 3
-    probability: 0.0501
-    source: compiled
-    evidence:
-      - camera-shop-0-000224#4
-      - camera-shop-0-000230#5
-      - camera-shop-0-000533#3
   - rule: IF customer well_me_about THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 2
     probability: 0.5
@@ -26912,22 +26738,23 @@ rules:
       - camera-shop-0-000015#5
       - camera-shop-0-000238#3
       - camera-shop-0-000313#6
-  - rule: IF customer well_me_about, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 3
-    probability: 0.2045
+  - rule: IF customer well_me_about, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 6
+    probability: 0.1622
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1739
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1699
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1618
+      let_me_introduce_the_canon-at-canon: 0.1618
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-000238#3
   - rule: IF customer well_me_about, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 6
-    probability: 0.1325
+    support: 7
+    probability: 0.1781
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1322
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1322
-      let_me_introduce-at-nikon: 0.1244
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1777
+      let_me_introduce-at-nikon: 0.1674
     source: compiled
     evidence:
       - camera-shop-0-000313#6
@@ -26940,22 +26767,23 @@ rules:
       - camera-shop-0-000002#10
       - camera-shop-0-000170#2
       - camera-shop-0-000648#4
-  - rule: IF customer tell_me_but_the_coolpix, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 3
-    probability: 0.2024
+  - rule: IF customer tell_me_but_the_coolpix, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 6
+    probability: 0.1622
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1721
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1681
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1618
+      let_me_introduce_the_canon-at-canon: 0.1618
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-000648#4
   - rule: IF customer tell_me_but_the_coolpix, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 6
-    probability: 0.1153
+    support: 7
+    probability: 0.1493
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1144
-      this_is_the_sony_it_is_a_great-at-sony: 0.1138
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1087
+      let_me_introduce_the_sony-at-sony: 0.148
+      this_is_the_sony_it_is_a_great-at-sony: 0.1473
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
     source: compiled
     evidence:
       - camera-shop-0-000734#6
@@ -26969,41 +26797,39 @@ rules:
       - camera-shop-0-000640#3
       - camera-shop-0-000808#6
       - camera-shop-0-001139#5
-  - rule: IF customer thank_you_very_which THEN say have_a_nice_day-at-canon
+  - rule: IF customer um_does_this_camera_come_in_red, topic nikon THEN say it_is_available_in_red-at-nikon
+    support: 2
+    probability: 0.0425
+    source: compiled
+    evidence:
+      - camera-shop-0-001748#6
+      - camera-shop-0-001798#13
+  - rule: IF customer thank_you_very_which THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 6
-    probability: 0.1173
+    probability: 0.059
     source: compiled
     evidence:
       - camera-shop-0-000051#8
       - camera-shop-0-000114#11
       - camera-shop-0-000993#28
-  - rule: IF customer thank_you_very_which, topic else THEN say thanks_for_stopping-at-canon
-    support: 6
-    probability: 0.2681
-    alternatives:
-      great_thanks_for_your_time_have_a_great-at-canon: 0.2561
-      thank_you_for_coming-at-canon: 0.2157
-    source: compiled
-    evidence:
-      - camera-shop-0-000051#8
   - rule: IF customer thank_you_very_which, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 6
-    probability: 0.1424
+    probability: 0.1504
     alternatives:
-      thanks_for_stopping-at-nikon: 0.1413
-      great_thanks_for_your_time_have_a_great-at-nikon: 0.1411
-      have_a_nice_day-at-nikon: 0.1403
+      thanks_for_stopping-at-nikon: 0.1493
+      great_thanks_for_your_time_have_a_great-at-nikon: 0.1491
+      have_a_nice_day-at-nikon: 0.1482
     source: compiled
     evidence:
       - camera-shop-0-000114#11
       - camera-shop-0-001016#12
   - rule: IF customer thank_you_very_which, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 6
-    probability: 0.1198
+    probability: 0.126
     alternatives:
-      have_a_nice_day-at-sony: 0.119
-      thank_you_for_coming-at-sony: 0.1185
-      thanks_for_stopping-at-sony: 0.1167
+      have_a_nice_day-at-sony: 0.1252
+      thank_you_for_coming-at-sony: 0.1247
+      thanks_for_stopping-at-sony: 0.1227
     source: compiled
     evidence:
       - camera-shop-0-000993#28
@@ -27015,24 +26841,9 @@ rules:
       - camera-shop-0-000595#17
       - camera-shop-0-001307#12
       - camera-shop-0-001376#12
-  - rule: IF customer than, topic else THEN say thanks_for_stopping-at-canon
+  - rule: IF customer than, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 4
-    probability: 0.145
-    alternatives:
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1354
-      thank_you_for_coming-at-canon: 0.1133
-    source: compiled
-    evidence:
-      - camera-shop-0-000595#17
-      - camera-shop-0-001307#12
-      - camera-shop-0-001376#12
-  - rule: IF customer than, topic closing THEN say have_a_nice_day-at-canon
-    support: 4
-    probability: 0.3505
-    alternatives:
-      you_for_coming-at-canon: 0.2867
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1321
-      thank_you_for_coming-at-canon: 0.109
+    probability: 0.0976
     source: compiled
     evidence:
       - camera-shop-0-000595#17
@@ -27040,7 +26851,11 @@ rules:
       - camera-shop-0-001376#12
   - rule: IF customer than, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 4
-    probability: 0.0803
+    probability: 0.1205
+    alternatives:
+      have_a_nice_day-at-sony: 0.1197
+      thank_you_for_coming-at-sony: 0.119
+      thanks_for_stopping-at-sony: 0.1175
     source: compiled
     evidence:
       - camera-shop-0-000595#17
@@ -27053,9 +26868,17 @@ rules:
       - camera-shop-0-000194#3
       - camera-shop-0-000833#2
       - camera-shop-0-001493#11
+  - rule: IF customer does_this_sony_weigh_a_lot, topic canon THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.0756
+    source: compiled
+    evidence:
+      - camera-shop-0-000194#3
+      - camera-shop-0-000833#2
+      - camera-shop-0-001493#11
   - rule: IF customer does_this_sony_weigh_a_lot, topic nikon THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.0348
+    probability: 0.0525
     source: compiled
     evidence:
       - camera-shop-0-000194#3
@@ -27071,28 +26894,16 @@ rules:
       - camera-shop-0-000302#10
       - camera-shop-0-000479#6
       - camera-shop-0-000908#3
-  - rule: IF customer and_how_heavy_is_that_camera, topic else THEN say no_it_is_not_very_light-at-canon
-    support: 5
-    probability: 0.2143
-    alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2114
-      not_really_no-at-canon: 0.1032
-    source: compiled
-    evidence:
-      - camera-shop-0-000302#10
-      - camera-shop-0-000479#6
-      - camera-shop-0-001084#9
   - rule: IF customer and_how_heavy_is_that_camera, topic nikon THEN say it_is_very_light-at-nikon
     support: 4
-    probability: 0.0596
+    probability: 0.103
     source: compiled
     evidence:
       - camera-shop-0-000908#3
       - camera-shop-0-001841#9
-      - camera-shop-0-001930#6
   - rule: IF customer and_how_heavy_is_that_camera, topic sony THEN say it_is_very_light-at-sony
     support: 5
-    probability: 0.0566
+    probability: 0.0974
     source: compiled
     evidence:
       - camera-shop-0-001348#5
@@ -27105,22 +26916,12 @@ rules:
       - camera-shop-0-000108#10
       - camera-shop-0-000168#4
       - camera-shop-0-000524#3
-  - rule: IF customer and_how_good_is_the_autofocus_6, topic opening THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
+  - rule: IF customer and_how_good_is_the_autofocus_6, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 6
-    probability: 0.1628
+    probability: 0.375
     alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1251
-    source: compiled
-    evidence:
-      - camera-shop-0-000108#10
-      - camera-shop-0-000168#4
-      - camera-shop-0-000524#3
-  - rule: IF customer and_how_good_is_the_autofocus_6, topic else THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 6
-    probability: 0.1987
-    alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1833
-      not_really_no-at-canon: 0.1651
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3691
+      not_really_no-at-canon: 0.2128
     source: compiled
     evidence:
       - camera-shop-0-000108#10
@@ -27128,10 +26929,11 @@ rules:
       - camera-shop-0-000524#3
   - rule: IF customer and_how_good_is_the_autofocus_6, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
     support: 6
-    probability: 0.1109
+    probability: 0.1913
     alternatives:
-      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.109
-      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1025
+      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.188
+      yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1767
+      yes_it_is_equipped_with_many_autofocus_points_5-at-sony: 0.1659
     source: compiled
     evidence:
       - camera-shop-0-000108#10
@@ -27145,28 +26947,28 @@ rules:
       - camera-shop-0-000174#5
       - camera-shop-0-000471#13
       - camera-shop-0-000767#4
-  - rule: IF customer how_is_the_iso_on_the_eos, topic opening THEN say yes_it_is_great_at_high_iso_which_4-at-canon
-    support: 4
-    probability: 0.0976
-    source: compiled
-    evidence:
-      - camera-shop-0-000839#8
   - rule: IF customer how_is_the_iso_on_the_eos, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
-    support: 4
-    probability: 0.0584
+    support: 5
+    probability: 0.2051
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.2006
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1779
+      yes_it_is_great_at_high_iso-at-nikon: 0.1643
     source: compiled
     evidence:
       - camera-shop-0-000174#5
       - camera-shop-0-000471#13
       - camera-shop-0-000767#4
   - rule: IF customer how_is_the_iso_on_the_eos, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
-    support: 4
-    probability: 0.0633
+    support: 5
+    probability: 0.2565
+    alternatives:
+      no_it_is_not_great_at_high_iso-at-sony: 0.2555
+      not_really_no-at-sony: 0.2219
+      not-at-sony: 0.1778
     source: compiled
     evidence:
-      - camera-shop-0-000471#13
       - camera-shop-0-000767#4
-      - camera-shop-0-000782#4
   - rule: IF customer um_how_is_the_iso_on_the_nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 3
     probability: 0.6
@@ -27177,19 +26979,13 @@ rules:
       - camera-shop-0-000781#5
       - camera-shop-0-000888#5
       - camera-shop-0-001341#5
-  - rule: IF customer um_how_is_the_iso_on_the_nikon, topic opening THEN say yes_it_is_great_at_high_iso_which-at-canon
-    support: 4
-    probability: 0.1097
-    alternatives:
-      yes_it_is_great_at_high_iso_which_4-at-canon: 0.1081
-    source: compiled
-    evidence:
-      - camera-shop-0-000781#5
-      - camera-shop-0-000888#5
-      - camera-shop-0-001341#5
-  - rule: IF customer um_how_is_the_iso_on_the_nikon, topic else THEN say yes_it_is_great_at_high_iso-at-canon
+  - rule: IF customer um_how_is_the_iso_on_the_nikon, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 5
-    probability: 0.3359
+    probability: 0.1534
+    alternatives:
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1441
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1307
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1301
     source: compiled
     evidence:
       - camera-shop-0-000781#5
@@ -27197,7 +26993,11 @@ rules:
       - camera-shop-0-001341#5
   - rule: IF customer um_how_is_the_iso_on_the_nikon, topic sony THEN say no_it_is_not_great_at_high_iso-at-sony
     support: 5
-    probability: 0.0697
+    probability: 0.2758
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-sony: 0.2754
+      not_really_no-at-sony: 0.1958
+      not-at-sony: 0.1703
     source: compiled
     evidence:
       - camera-shop-0-000781#5
@@ -27211,40 +27011,28 @@ rules:
       - camera-shop-0-000065#7
       - camera-shop-0-000145#7
       - camera-shop-0-000362#13
-  - rule: IF customer um_how_is_the_iso_on_this_canon, topic opening THEN say yes_it_is_great_at_high_iso_which_4-at-canon
-    support: 4
-    probability: 0.1643
-    alternatives:
-      yes_it_is_great_at_high_iso_which-at-canon: 0.1576
-      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1128
-    source: compiled
-    evidence:
-      - camera-shop-0-000065#7
-      - camera-shop-0-000145#7
-      - camera-shop-0-000362#13
-  - rule: IF customer um_how_is_the_iso_on_this_canon, topic else THEN say yes_it_is_great_at_high_iso-at-canon
-    support: 5
-    probability: 0.42
-    source: compiled
-    evidence:
-      - camera-shop-0-000145#7
-      - camera-shop-0-001194#3
   - rule: IF customer um_how_is_the_iso_on_this_canon, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 5
-    probability: 0.0956
+    probability: 0.2439
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.2385
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.2112
+      yes_it_is_great_at_high_iso-at-nikon: 0.1961
     source: compiled
     evidence:
       - camera-shop-0-000362#13
   - rule: IF customer um_how_is_the_iso_on_this_canon, topic sony THEN say no_it_is_not_great_at_high_iso-at-sony
     support: 5
-    probability: 0.1042
+    probability: 0.3143
     alternatives:
-      no_unfortunately_this_one_is_not_great-at-sony: 0.1037
+      no_unfortunately_this_one_is_not_great-at-sony: 0.3126
+      not_really_no-at-sony: 0.1726
+      not-at-sony: 0.1699
     source: compiled
     evidence:
       - camera-shop-0-000065#7
-      - camera-shop-0-001106#10
-      - camera-shop-0-001141#4
+      - camera-shop-0-000145#7
+      - camera-shop-0-000362#13
   - rule: IF customer how_much_is_the_canon_eos THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
     support: 3
     probability: 1.0
@@ -27254,14 +27042,24 @@ rules:
       - camera-shop-0-000511#3
       - camera-shop-0-000931#3
   - rule: IF customer how_much_is_the_canon_eos, topic nikon THEN say it_is_quite_cheap-at-nikon
-    support: 2
-    probability: 0.0675
+    support: 3
+    probability: 0.1696
+    alternatives:
+      yeah_this_one_is_quite_cheap-at-nikon: 0.1467
+      it_is_quite_cheap_which_is_perfect-at-nikon: 0.1287
+      yes_it_is_quite_cheap_which_makes-at-nikon: 0.1207
     source: compiled
     evidence:
-      - camera-shop-0-001369#6
+      - camera-shop-0-000383#4
+      - camera-shop-0-000511#3
+      - camera-shop-0-000931#3
   - rule: IF customer how_much_is_the_canon_eos, topic sony THEN say it_is_quite_cheap-at-sony
-    support: 2
-    probability: 0.0766
+    support: 3
+    probability: 0.1722
+    alternatives:
+      it_is_quite_cheap_which_is_perfect-at-sony: 0.1593
+      yeah_this_one_is_quite_cheap-at-sony: 0.1578
+      yes_it_is_quite_cheap_which_makes-at-sony: 0.1345
     source: compiled
     evidence:
       - camera-shop-0-000383#4
@@ -27276,15 +27074,22 @@ rules:
       - camera-shop-0-000966#4
       - camera-shop-0-001473#11
   - rule: IF customer and_how_much_is_the_canon, topic nikon THEN say it_is_quite_cheap-at-nikon
-    support: 3
-    probability: 0.0649
+    support: 4
+    probability: 0.1733
+    alternatives:
+      yeah_this_one_is_quite_cheap-at-nikon: 0.1518
+      it_is_quite_cheap_which_is_perfect-at-nikon: 0.1315
+      yes_it_is_quite_cheap_which_makes-at-nikon: 0.1263
     source: compiled
     evidence:
       - camera-shop-0-000966#4
-      - camera-shop-0-001871#10
   - rule: IF customer and_how_much_is_the_canon, topic sony THEN say it_is_quite_cheap-at-sony
     support: 3
-    probability: 0.0669
+    probability: 0.1559
+    alternatives:
+      it_is_quite_cheap_which_is_perfect-at-sony: 0.1446
+      yeah_this_one_is_quite_cheap-at-sony: 0.143
+      yes_it_is_quite_cheap_which_makes-at-sony: 0.1209
     source: compiled
     evidence:
       - camera-shop-0-000583#2
@@ -27299,15 +27104,14 @@ rules:
       - camera-shop-0-000506#12
       - camera-shop-0-000528#3
   - rule: IF customer and_how_much_is_that_one, topic nikon THEN say it_is_quite_cheap-at-nikon
-    support: 4
-    probability: 0.0479
+    support: 5
+    probability: 0.067
     source: compiled
     evidence:
       - camera-shop-0-000528#3
-      - camera-shop-0-001778#10
   - rule: IF customer and_how_much_is_that_one, topic sony THEN say it_is_quite_cheap-at-sony
     support: 4
-    probability: 0.049
+    probability: 0.0666
     source: compiled
     evidence:
       - camera-shop-0-000506#12
@@ -27320,12 +27124,12 @@ rules:
       - camera-shop-0-000245#2
       - camera-shop-0-000462#4
       - camera-shop-0-000675#7
-  - rule: IF customer how_much_is_this_nikon, topic else THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
-    support: 3
-    probability: 0.254
+  - rule: IF customer how_much_is_this_nikon, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
+    support: 4
+    probability: 0.246
     alternatives:
-      no_it_is_not_very_light-at-canon: 0.1036
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.1021
+      no_it_is_not_quite_cheap-at-canon: 0.2453
+      not_really_no-at-canon: 0.1443
     source: compiled
     evidence:
       - camera-shop-0-000245#2
@@ -27333,7 +27137,11 @@ rules:
       - camera-shop-0-000675#7
   - rule: IF customer how_much_is_this_nikon, topic sony THEN say it_is_quite_cheap-at-sony
     support: 4
-    probability: 0.0975
+    probability: 0.203
+    alternatives:
+      it_is_quite_cheap_which_is_perfect-at-sony: 0.1898
+      yeah_this_one_is_quite_cheap-at-sony: 0.1874
+      yes_it_is_quite_cheap_which_makes-at-sony: 0.1591
     source: compiled
     evidence:
       - camera-shop-0-000245#2
@@ -27349,17 +27157,9 @@ rules:
       - camera-shop-0-000053#8
       - camera-shop-0-000703#4
       - camera-shop-0-000785#1
-  - rule: IF customer is_this_nikon_pricey, topic else THEN say yeah_this_one_is_on_the_expensive_side-at-canon
-    support: 2
-    probability: 0.108
-    source: compiled
-    evidence:
-      - camera-shop-0-000053#8
-      - camera-shop-0-000703#4
-      - camera-shop-0-000785#1
   - rule: IF customer is_this_nikon_pricey, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0413
+    probability: 0.0675
     source: compiled
     evidence:
       - camera-shop-0-000053#8
@@ -27376,17 +27176,12 @@ rules:
       - camera-shop-0-000057#3
       - camera-shop-0-000210#7
       - camera-shop-0-000273#4
-  - rule: IF customer is_the_coolpix_pricey, topic opening THEN say it_is_on_the_expensive_side-at-canon
-    support: 3
-    probability: 0.1004
-    source: compiled
-    evidence:
-      - camera-shop-0-000057#3
-      - camera-shop-0-000210#7
-      - camera-shop-0-000273#4
-  - rule: IF customer is_the_coolpix_pricey, topic else THEN say yeah_this_one_is_on_the_expensive_side-at-canon
-    support: 3
-    probability: 0.1978
+  - rule: IF customer is_the_coolpix_pricey, topic canon THEN say it_is_on_the_expensive_side-at-canon
+    support: 4
+    probability: 0.1791
+    alternatives:
+      yeah_this_one_is_on_the_expensive_side-at-canon: 0.1659
+      not_really_no-at-canon: 0.1105
     source: compiled
     evidence:
       - camera-shop-0-000057#3
@@ -27394,7 +27189,10 @@ rules:
       - camera-shop-0-000273#4
   - rule: IF customer is_the_coolpix_pricey, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0525
+    probability: 0.1413
+    alternatives:
+      no_it_is_not_on_the_expensive_side-at-nikon: 0.1088
+      no_unfortunately_this_one_is_not-at-nikon: 0.1064
     source: compiled
     evidence:
       - camera-shop-0-000057#3
@@ -27410,37 +27208,46 @@ rules:
       - camera-shop-0-001165#5
       - camera-shop-0-001174#2
       - camera-shop-0-001183#8
-  - rule: IF customer is_the_canon_a_point_and_shoot, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer is_the_canon_a_point_and_shoot, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1471
-    source: compiled
-    evidence:
-      - camera-shop-0-001174#2
-  - rule: IF customer is_the_canon_a_point_and_shoot, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.2235
-    source: compiled
-    evidence:
-      - camera-shop-0-001889#6
-  - rule: IF customer is_the_canon_a_point_and_shoot, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
-    support: 3
-    probability: 0.0576
+    probability: 0.14
+    alternatives:
+      no_unfortunately_this_one_is_not_a_point-at-canon: 0.1138
+      no_it_is_not_a_point_and_shoot-at-canon: 0.1137
     source: compiled
     evidence:
       - camera-shop-0-001165#5
+      - camera-shop-0-001174#2
       - camera-shop-0-001183#8
-      - camera-shop-0-001187#13
-  - rule: IF customer is_the_canon_a_point_and_shoot, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
-    support: 3
-    probability: 0.0534
+  - rule: IF customer is_the_canon_a_point_and_shoot, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
+    support: 4
+    probability: 0.0847
     source: compiled
     evidence:
-      - camera-shop-0-001336#8
+      - camera-shop-0-001165#5
+      - camera-shop-0-001174#2
+      - camera-shop-0-001183#8
+  - rule: IF customer is_the_canon_a_point_and_shoot, topic sony THEN say not_really_no-at-sony
+    support: 2
+    probability: 0.0977
+    source: compiled
+    evidence:
+      - camera-shop-0-001165#5
+      - camera-shop-0-001174#2
+      - camera-shop-0-001183#8
   - rule: IF customer is_this_nikon_a_dslr THEN say not_really_no-at-nikon
     support: 3
     probability: 0.6
     alternatives:
       no_unfortunately_this_one_is_not_a_dslr-at-nikon: 0.4
+    source: compiled
+    evidence:
+      - camera-shop-0-000245#3
+      - camera-shop-0-000752#8
+      - camera-shop-0-001097#3
+  - rule: IF customer is_this_nikon_a_dslr, topic canon THEN say it_is_a_dslr-at-canon
+    support: 2
+    probability: 0.0605
     source: compiled
     evidence:
       - camera-shop-0-000245#3
@@ -27454,17 +27261,17 @@ rules:
       - camera-shop-0-000005#7
       - camera-shop-0-000708#6
       - camera-shop-0-000793#16
-  - rule: IF customer and_is_that_camera_one_of_those_mirrorless, topic else THEN say no_it_is_not_a_mirrorless_camera-at-canon
-    support: 3
-    probability: 0.1542
+  - rule: IF customer and_is_that_camera_one_of_those_mirrorless, topic canon THEN say no_it_is_not_a_mirrorless_camera-at-canon
+    support: 4
+    probability: 0.0824
     source: compiled
     evidence:
-      - camera-shop-0-000005#7
       - camera-shop-0-000708#6
-      - camera-shop-0-000793#16
   - rule: IF customer and_is_that_camera_one_of_those_mirrorless, topic sony THEN say yes_it_is_a_mirrorless_camera-at-sony
     support: 4
-    probability: 0.0554
+    probability: 0.1293
+    alternatives:
+      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.1141
     source: compiled
     evidence:
       - camera-shop-0-001626#8
@@ -27478,17 +27285,20 @@ rules:
       - camera-shop-0-000158#3
       - camera-shop-0-000686#9
       - camera-shop-0-001158#10
-  - rule: IF customer and_is_this_one_one_of_those_mirrorless, topic else THEN say no_it_is_not_a_mirrorless_camera-at-canon
-    support: 4
-    probability: 0.3371
+  - rule: IF customer and_is_this_one_one_of_those_mirrorless, topic canon THEN say no_it_is_not_a_mirrorless_camera-at-canon
+    support: 5
+    probability: 0.4259
+    alternatives:
+      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.3974
+      no_it_is_not_a_models-at-canon: 0.1046
     source: compiled
     evidence:
       - camera-shop-0-001158#10
   - rule: IF customer and_is_this_one_one_of_those_mirrorless, topic sony THEN say yes_it_is_a_mirrorless_camera-at-sony
-    support: 4
-    probability: 0.1475
+    support: 5
+    probability: 0.4883
     alternatives:
-      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.1306
+      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.4352
     source: compiled
     evidence:
       - camera-shop-0-001287#8
@@ -27503,25 +27313,24 @@ rules:
       - camera-shop-0-000956#5
       - camera-shop-0-001153#8
       - camera-shop-0-001311#3
-  - rule: IF customer is_the_alpha_one_of_those_mirrorless_cameras, topic opening THEN say no_unfortunately_this_one_is_not_a_mirrorless-at-canon
-    support: 3
-    probability: 0.0944
-    source: compiled
-    evidence:
-      - camera-shop-0-000956#5
-      - camera-shop-0-001153#8
-      - camera-shop-0-001311#3
-  - rule: IF customer is_the_alpha_one_of_those_mirrorless_cameras, topic else THEN say no_it_is_not_a_mirrorless_camera-at-canon
-    support: 4
-    probability: 0.3764
+  - rule: IF customer is_the_alpha_one_of_those_mirrorless_cameras, topic canon THEN say no_it_is_not_a_mirrorless_camera-at-canon
+    support: 5
+    probability: 0.4577
+    alternatives:
+      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.4356
+      no_it_is_not_a_models-at-canon: 0.1068
     source: compiled
     evidence:
       - camera-shop-0-000956#5
       - camera-shop-0-001153#8
       - camera-shop-0-001311#3
   - rule: IF customer is_the_alpha_one_of_those_mirrorless_cameras, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
-    support: 4
-    probability: 0.087
+    support: 5
+    probability: 0.3047
+    alternatives:
+      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.2941
+      not_really_no-at-nikon: 0.1588
+      the_sony_is_the_one-at-sony: 0.1355
     source: compiled
     evidence:
       - camera-shop-0-000956#5
@@ -27538,9 +27347,12 @@ rules:
       - camera-shop-0-000365#12
       - camera-shop-0-000484#3
       - camera-shop-0-000543#7
-  - rule: IF customer um_is_this_sony_cheap, topic else THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
-    support: 3
-    probability: 0.2339
+  - rule: IF customer um_is_this_sony_cheap, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
+    support: 5
+    probability: 0.2304
+    alternatives:
+      no_it_is_not_quite_cheap-at-canon: 0.227
+      not_really_no-at-canon: 0.1683
     source: compiled
     evidence:
       - camera-shop-0-000365#12
@@ -27548,7 +27360,11 @@ rules:
       - camera-shop-0-000543#7
   - rule: IF customer um_is_this_sony_cheap, topic nikon THEN say it_is_quite_cheap-at-nikon
     support: 5
-    probability: 0.0898
+    probability: 0.2303
+    alternatives:
+      yeah_this_one_is_quite_cheap-at-nikon: 0.2038
+      it_is_quite_cheap_which_is_perfect-at-nikon: 0.1772
+      yes_it_is_quite_cheap_which_makes-at-nikon: 0.1678
     source: compiled
     evidence:
       - camera-shop-0-000365#12
@@ -27565,19 +27381,22 @@ rules:
       - camera-shop-0-000038#2
       - camera-shop-0-000520#11
       - camera-shop-0-000575#9
-  - rule: IF customer is_this_nikon_light, topic else THEN say no_it_is_not_very_light-at-canon
-    support: 3
-    probability: 0.2445
+  - rule: IF customer is_this_nikon_light, topic canon THEN say no_unfortunately_this_one_is_not_very_light-at-canon
+    support: 4
+    probability: 0.1953
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2436
+      no_it_is_not_very_light-at-canon: 0.1951
+      not_really_no-at-canon: 0.1204
     source: compiled
     evidence:
-      - camera-shop-0-000038#2
-      - camera-shop-0-000520#11
-      - camera-shop-0-000575#9
+      - camera-shop-0-001684#7
   - rule: IF customer is_this_nikon_light, topic sony THEN say it_is_very_light-at-sony
     support: 4
-    probability: 0.0801
+    probability: 0.1663
+    alternatives:
+      yeah_this_one_is_very_light-at-sony: 0.1402
+      yes_it_is_very_light_which_makes-at-sony: 0.1393
+      yes_it_is_very_light_which_makes_2-at-sony: 0.1306
     source: compiled
     evidence:
       - camera-shop-0-000038#2
@@ -27593,27 +27412,25 @@ rules:
       - camera-shop-0-000260#3
       - camera-shop-0-000406#11
       - camera-shop-0-000539#2
-  - rule: IF customer and_does_the_nikon_coolpix_have_high_iso, topic opening THEN say yes_it_is_great_at_high_iso_which_4-at-canon
-    support: 4
-    probability: 0.128
+  - rule: IF customer and_does_the_nikon_coolpix_have_high_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
+    support: 5
+    probability: 0.1322
     alternatives:
-      yes_it_is_great_at_high_iso_which-at-canon: 0.1275
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.125
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1127
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1125
     source: compiled
     evidence:
       - camera-shop-0-000260#3
       - camera-shop-0-000406#11
       - camera-shop-0-000539#2
-  - rule: IF customer and_does_the_nikon_coolpix_have_high_iso, topic else THEN say yes_it_is_great_at_high_iso-at-canon
+  - rule: IF customer and_does_the_nikon_coolpix_have_high_iso, topic sony THEN say no_it_is_not_great_at_high_iso-at-sony
     support: 5
-    probability: 0.3633
-    source: compiled
-    evidence:
-      - camera-shop-0-000260#3
-      - camera-shop-0-000406#11
-      - camera-shop-0-000539#2
-  - rule: IF customer and_does_the_nikon_coolpix_have_high_iso, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
-    support: 5
-    probability: 0.0706
+    probability: 0.212
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-sony: 0.212
+      not_really_no-at-sony: 0.1259
+      not-at-sony: 0.12
     source: compiled
     evidence:
       - camera-shop-0-000260#3
@@ -27627,17 +27444,13 @@ rules:
       - camera-shop-0-000362#2
       - camera-shop-0-000633#2
       - camera-shop-0-000790#2
-  - rule: IF customer and_does_the_alpha_have_high_iso, topic opening THEN say yes_it_is_great_at_high_iso_which_4-at-canon
-    support: 2
-    probability: 0.0805
-    source: compiled
-    evidence:
-      - camera-shop-0-000362#2
-      - camera-shop-0-000633#2
-      - camera-shop-0-000790#2
-  - rule: IF customer and_does_the_alpha_have_high_iso, topic else THEN say yes_it_is_great_at_high_iso-at-canon
-    support: 3
-    probability: 0.3032
+  - rule: IF customer and_does_the_alpha_have_high_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
+    support: 4
+    probability: 0.1395
+    alternatives:
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1308
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1183
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1182
     source: compiled
     evidence:
       - camera-shop-0-000362#2
@@ -27645,7 +27458,11 @@ rules:
       - camera-shop-0-000790#2
   - rule: IF customer and_does_the_alpha_have_high_iso, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 4
-    probability: 0.0547
+    probability: 0.183
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.1787
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1587
+      yes_it_is_great_at_high_iso-at-nikon: 0.1465
     source: compiled
     evidence:
       - camera-shop-0-000362#2
@@ -27661,36 +27478,30 @@ rules:
       - camera-shop-0-000197#7
       - camera-shop-0-000783#3
       - camera-shop-0-000886#7
-  - rule: IF customer does_the_canon_eos_have_artistic_modes, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer does_the_canon_eos_have_artistic_modes, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1869
+    probability: 0.1364
     source: compiled
     evidence:
+      - camera-shop-0-000197#7
       - camera-shop-0-000783#3
-  - rule: IF customer does_the_canon_eos_have_artistic_modes, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1945
-    alternatives:
-      no_unfortunately_this_one_is_not_full-at-canon: 0.1458
-    source: compiled
-    evidence:
       - camera-shop-0-000886#7
-      - camera-shop-0-001453#9
-      - camera-shop-0-001829#11
   - rule: IF customer does_the_canon_eos_have_artistic_modes, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 3
-    probability: 0.0374
+    probability: 0.0587
     source: compiled
     evidence:
       - camera-shop-0-000197#7
       - camera-shop-0-000783#3
       - camera-shop-0-000886#7
-  - rule: IF customer does_the_canon_eos_have_artistic_modes, topic sony THEN say yeah_this_one_is_full_of_artistic_modes-at-sony
-    support: 2
-    probability: 0.0471
+  - rule: IF customer does_the_canon_eos_have_artistic_modes, topic sony THEN say yes_it_is_full_of_artistic_modes_which-at-sony
+    support: 3
+    probability: 0.0652
     source: compiled
     evidence:
       - camera-shop-0-000197#7
+      - camera-shop-0-000783#3
+      - camera-shop-0-000886#7
   - rule: IF customer um_does_the_eos_have_artistic_modes THEN say no_unfortunately_this_one_is_not_full-at-canon
     support: 2
     probability: 0.5
@@ -27701,32 +27512,29 @@ rules:
       - camera-shop-0-000297#10
       - camera-shop-0-000933#8
       - camera-shop-0-001252#7
-  - rule: IF customer um_does_the_eos_have_artistic_modes, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer um_does_the_eos_have_artistic_modes, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1869
-    source: compiled
-    evidence:
-      - camera-shop-0-001755#7
-  - rule: IF customer um_does_the_eos_have_artistic_modes, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1924
-    alternatives:
-      no_unfortunately_this_one_is_not_full-at-canon: 0.1541
-    source: compiled
-    evidence:
-      - camera-shop-0-000933#8
-      - camera-shop-0-001889#5
-  - rule: IF customer um_does_the_eos_have_artistic_modes, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
-    support: 3
-    probability: 0.0372
+    probability: 0.1394
     source: compiled
     evidence:
       - camera-shop-0-000297#10
-  - rule: IF customer um_does_the_eos_have_artistic_modes, topic sony THEN say yeah_this_one_is_full_of_artistic_modes-at-sony
-    support: 2
-    probability: 0.0486
+      - camera-shop-0-000933#8
+      - camera-shop-0-001252#7
+  - rule: IF customer um_does_the_eos_have_artistic_modes, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
+    support: 3
+    probability: 0.0583
     source: compiled
     evidence:
+      - camera-shop-0-000297#10
+      - camera-shop-0-000933#8
+      - camera-shop-0-001252#7
+  - rule: IF customer um_does_the_eos_have_artistic_modes, topic sony THEN say yes_it_is_full_of_artistic_modes_which-at-sony
+    support: 3
+    probability: 0.0674
+    source: compiled
+    evidence:
+      - camera-shop-0-000297#10
+      - camera-shop-0-000933#8
       - camera-shop-0-001252#7
   - rule: IF customer and_are_there_scene_modes_on_the_eos THEN say no_it_is_not_full_of_preset_modes-at-canon
     support: 3
@@ -27738,36 +27546,31 @@ rules:
       - camera-shop-0-000024#12
       - camera-shop-0-000129#23
       - camera-shop-0-000601#7
-  - rule: IF customer and_are_there_scene_modes_on_the_eos, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer and_are_there_scene_modes_on_the_eos, topic canon THEN say not_really_no-at-canon
     support: 5
-    probability: 0.2007
-    source: compiled
-    evidence:
-      - camera-shop-0-000972#5
-      - camera-shop-0-001427#6
-  - rule: IF customer and_are_there_scene_modes_on_the_eos, topic else THEN say not_really_no-at-canon
-    support: 5
-    probability: 0.2261
+    probability: 0.1646
     alternatives:
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1059
+      no_it_is_not_full_of_preset_modes-at-canon: 0.1241
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1225
     source: compiled
     evidence:
       - camera-shop-0-000024#12
       - camera-shop-0-000129#23
-      - camera-shop-0-001877#13
+      - camera-shop-0-000601#7
   - rule: IF customer and_are_there_scene_modes_on_the_eos, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
-    support: 5
-    probability: 0.0506
+    support: 6
+    probability: 0.0784
     source: compiled
     evidence:
-      - camera-shop-0-000601#7
       - camera-shop-0-001082#2
   - rule: IF customer and_are_there_scene_modes_on_the_eos, topic sony THEN say it_is_full_of_preset_modes-at-sony
     support: 5
-    probability: 0.0562
+    probability: 0.0777
     source: compiled
     evidence:
-      - camera-shop-0-000914#6
+      - camera-shop-0-000024#12
+      - camera-shop-0-000129#23
+      - camera-shop-0-000601#7
   - rule: IF customer are_there_scene_modes_on_this_sony THEN say it_is_full_of_preset_modes-at-sony
     support: 2
     probability: 0.5
@@ -27778,12 +27581,12 @@ rules:
       - camera-shop-0-000152#2
       - camera-shop-0-000347#5
       - camera-shop-0-000641#2
-  - rule: IF customer are_there_scene_modes_on_this_sony, topic else THEN say no_it_is_not_full_of_preset_modes-at-canon
-    support: 6
-    probability: 0.2417
+  - rule: IF customer are_there_scene_modes_on_this_sony, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
+    support: 7
+    probability: 0.2023
     alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2223
-      not_really_no-at-canon: 0.1934
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2007
+      not_really_no-at-canon: 0.1737
     source: compiled
     evidence:
       - camera-shop-0-000152#2
@@ -27791,7 +27594,9 @@ rules:
       - camera-shop-0-000641#2
   - rule: IF customer are_there_scene_modes_on_this_sony, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 7
-    probability: 0.0762
+    probability: 0.1062
+    alternatives:
+      yeah_this_one_is_full_of_preset_modes-at-nikon: 0.1032
     source: compiled
     evidence:
       - camera-shop-0-000152#2
@@ -27805,12 +27610,12 @@ rules:
       - camera-shop-0-000099#4
       - camera-shop-0-000120#3
       - camera-shop-0-000274#3
-  - rule: IF customer are_there_scene_modes_on_this_nikon, topic else THEN say no_it_is_not_full_of_preset_modes-at-canon
+  - rule: IF customer are_there_scene_modes_on_this_nikon, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
     support: 5
-    probability: 0.2622
+    probability: 0.2187
     alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2396
-      not_really_no-at-canon: 0.1912
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.217
+      not_really_no-at-canon: 0.1814
     source: compiled
     evidence:
       - camera-shop-0-000099#4
@@ -27818,7 +27623,7 @@ rules:
       - camera-shop-0-000274#3
   - rule: IF customer are_there_scene_modes_on_this_nikon, topic sony THEN say it_is_full_of_preset_modes-at-sony
     support: 5
-    probability: 0.0775
+    probability: 0.0973
     source: compiled
     evidence:
       - camera-shop-0-000099#4
@@ -27833,8 +27638,10 @@ rules:
       - camera-shop-0-001498#5
       - camera-shop-0-001692#4
   - rule: IF customer and_are_there_art_filters_on_the_canon, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
-    support: 3
-    probability: 0.0779
+    support: 4
+    probability: 0.1293
+    alternatives:
+      no_unfortunately_this_one_is_not_full-at-nikon: 0.1282
     source: compiled
     evidence:
       - camera-shop-0-000488#2
@@ -27842,11 +27649,14 @@ rules:
       - camera-shop-0-001692#4
   - rule: IF customer and_are_there_art_filters_on_the_canon, topic sony THEN say it_is_full_of_artistic_modes-at-sony
     support: 4
-    probability: 0.0902
+    probability: 0.1157
+    alternatives:
+      yeah_this_one_is_full_of_artistic_modes-at-sony: 0.1119
+      yes_it_is_full_of_artistic_modes_which-at-sony: 0.111
+      yes_it_is_full_of_artistic_modes_which_4-at-sony: 0.104
     source: compiled
     evidence:
       - camera-shop-0-000488#2
-      - camera-shop-0-001498#5
   - rule: IF customer is_the_canon_eos_a_dslr THEN say it_is_a_dslr-at-canon
     support: 3
     probability: 1.0
@@ -27857,7 +27667,11 @@ rules:
       - camera-shop-0-000866#10
   - rule: IF customer is_the_canon_eos_a_dslr, topic nikon THEN say no_unfortunately_this_one_is_not_a_dslr-at-nikon
     support: 3
-    probability: 0.0673
+    probability: 0.1644
+    alternatives:
+      no_it_is_not_a_dslr-at-nikon: 0.1595
+      great_i_ll_ring_you_up-at-nikon: 0.1331
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.13
     source: compiled
     evidence:
       - camera-shop-0-000755#3
@@ -27865,10 +27679,16 @@ rules:
       - camera-shop-0-000866#10
   - rule: IF customer is_the_canon_eos_a_dslr, topic sony THEN say no_unfortunately_this_one_is_not_a_dslr-at-sony
     support: 3
-    probability: 0.0976
+    probability: 0.2185
+    alternatives:
+      no_it_is_not_a_dslr-at-sony: 0.2134
+      excellent_choice_let_s_go_to_the_counter-at-sony: 0.1213
+      great_i_ll_ring_you_up-at-sony: 0.1202
     source: compiled
     evidence:
+      - camera-shop-0-000755#3
       - camera-shop-0-000806#5
+      - camera-shop-0-000866#10
   - rule: IF customer is_the_alpha_mirrorless THEN say yes_it_is_a_mirrorless_camera-at-sony
     support: 3
     probability: 1.0
@@ -27877,17 +27697,13 @@ rules:
       - camera-shop-0-000536#7
       - camera-shop-0-001031#2
       - camera-shop-0-001109#11
-  - rule: IF customer is_the_alpha_mirrorless, topic opening THEN say no_unfortunately_this_one_is_not_a_mirrorless-at-canon
-    support: 2
-    probability: 0.0812
-    source: compiled
-    evidence:
-      - camera-shop-0-000536#7
-      - camera-shop-0-001031#2
-      - camera-shop-0-001109#11
-  - rule: IF customer is_the_alpha_mirrorless, topic else THEN say no_it_is_not_a_mirrorless_camera-at-canon
+  - rule: IF customer is_the_alpha_mirrorless, topic canon THEN say no_it_is_not_a_mirrorless_camera-at-canon
     support: 3
-    probability: 0.2889
+    probability: 0.2842
+    alternatives:
+      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.2698
+      not_really_no-at-canon: 0.1281
+      yeah_this_one_is_quite_heavy-at-canon: 0.1228
     source: compiled
     evidence:
       - camera-shop-0-000536#7
@@ -27895,7 +27711,11 @@ rules:
       - camera-shop-0-001109#11
   - rule: IF customer is_the_alpha_mirrorless, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
     support: 3
-    probability: 0.0685
+    probability: 0.2313
+    alternatives:
+      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.2219
+      not_really_no-at-nikon: 0.1426
+      the_sony_is_the_one-at-sony: 0.1035
     source: compiled
     evidence:
       - camera-shop-0-000536#7
@@ -27909,31 +27729,27 @@ rules:
       - camera-shop-0-000019#8
       - camera-shop-0-000051#3
       - camera-shop-0-000614#5
-  - rule: IF customer does_the_canon_have_a_full_frame_sensor, topic else THEN say it_is_a_full_frame_camera-at-canon
+  - rule: IF customer does_the_canon_have_a_full_frame_sensor, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 5
-    probability: 0.2981
+    probability: 0.192
     alternatives:
-      this_camera_is_a_full_frame_camera-at-canon: 0.2151
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.1902
+      not_really_no-at-nikon: 0.1038
     source: compiled
     evidence:
       - camera-shop-0-000019#8
-      - camera-shop-0-001051#4
-  - rule: IF customer does_the_canon_have_a_full_frame_sensor, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
-    support: 4
-    probability: 0.0951
-    source: compiled
-    evidence:
-      - camera-shop-0-000966#7
-  - rule: IF customer does_the_canon_have_a_full_frame_sensor, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
-    support: 4
-    probability: 0.1009
-    alternatives:
-      no_it_is_not_a_full_frame_camera-at-sony: 0.1002
-    source: compiled
-    evidence:
       - camera-shop-0-000051#3
-      - camera-shop-0-001287#12
-      - camera-shop-0-001872#8
+      - camera-shop-0-000614#5
+  - rule: IF customer does_the_canon_have_a_full_frame_sensor, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
+    support: 5
+    probability: 0.1845
+    alternatives:
+      no_it_is_not_a_full_frame_camera-at-sony: 0.183
+    source: compiled
+    evidence:
+      - camera-shop-0-000019#8
+      - camera-shop-0-000051#3
+      - camera-shop-0-000614#5
   - rule: IF customer does_the_canon_eos_have_a_full_frame THEN say it_is_a_full_frame_camera-at-canon
     support: 3
     probability: 1.0
@@ -27942,17 +27758,13 @@ rules:
       - camera-shop-0-000348#3
       - camera-shop-0-000405#8
       - camera-shop-0-000629#9
-  - rule: IF customer does_the_canon_eos_have_a_full_frame, topic opening THEN say yeah_this_one_is_a_full_frame_camera_4-at-canon
-    support: 4
-    probability: 0.0871
-    source: compiled
-    evidence:
-      - camera-shop-0-001208#9
   - rule: IF customer does_the_canon_eos_have_a_full_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 4
-    probability: 0.1137
+    probability: 0.3094
     alternatives:
-      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.113
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.3075
+      not_really_no-at-nikon: 0.1846
+      then_you_want_the_canon_2-at-canon: 0.1085
     source: compiled
     evidence:
       - camera-shop-0-000348#3
@@ -27960,9 +27772,11 @@ rules:
       - camera-shop-0-000629#9
   - rule: IF customer does_the_canon_eos_have_a_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
     support: 4
-    probability: 0.1279
+    probability: 0.3217
     alternatives:
-      no_it_is_not_a_full_frame_camera-at-sony: 0.1271
+      no_it_is_not_a_full_frame_camera-at-sony: 0.3194
+      not_really_no-at-sony: 0.1233
+      not_all_no-at-sony: 0.1142
     source: compiled
     evidence:
       - camera-shop-0-000348#3
@@ -27978,20 +27792,13 @@ rules:
       - camera-shop-0-000236#3
       - camera-shop-0-000391#11
       - camera-shop-0-000546#7
-  - rule: IF customer um_does_this_sony_have_full_manual_control, topic opening THEN say it_is_fully_manual_if_you_want-at-canon
-    support: 5
-    probability: 0.1235
-    source: compiled
-    evidence:
-      - camera-shop-0-000236#3
-      - camera-shop-0-000391#11
-      - camera-shop-0-000546#7
-  - rule: IF customer um_does_this_sony_have_full_manual_control, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 5
-    probability: 0.2407
+  - rule: IF customer um_does_this_sony_have_full_manual_control, topic canon THEN say it_is_fully_manual_if_you_want-at-canon
+    support: 6
+    probability: 0.1467
     alternatives:
-      it_is_fully_manual_if_you_want-at-canon: 0.1507
-      this_camera_is_fully_manual_if_you_want-at-canon: 0.1374
+      yes_it_is_fully_manual_if_you_want-at-canon: 0.1431
+      yeah_this_one_is_fully_manual-at-canon: 0.1421
+      yes_it_is_fully_manual_if_you_want_2-at-canon: 0.1398
     source: compiled
     evidence:
       - camera-shop-0-000236#3
@@ -27999,7 +27806,11 @@ rules:
       - camera-shop-0-000546#7
   - rule: IF customer um_does_this_sony_have_full_manual_control, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
     support: 6
-    probability: 0.0962
+    probability: 0.272
+    alternatives:
+      no_it_is_not_fully_manual-at-nikon: 0.2706
+      not_really_no-at-nikon: 0.1633
+      not_no-at-nikon: 0.1521
     source: compiled
     evidence:
       - camera-shop-0-000236#3
@@ -28013,17 +27824,13 @@ rules:
       - camera-shop-0-000567#8
       - camera-shop-0-000968#6
       - camera-shop-0-001153#3
-  - rule: IF customer does_the_coolpix_have_full_manual_control, topic opening THEN say it_is_fully_manual_if_you_want-at-canon
+  - rule: IF customer does_the_coolpix_have_full_manual_control, topic canon THEN say it_is_fully_manual_if_you_want-at-canon
     support: 3
-    probability: 0.0812
-    source: compiled
-    evidence:
-      - camera-shop-0-000567#8
-      - camera-shop-0-000968#6
-      - camera-shop-0-001153#3
-  - rule: IF customer does_the_coolpix_have_full_manual_control, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 3
-    probability: 0.1531
+    probability: 0.1264
+    alternatives:
+      yeah_this_one_is_fully_manual-at-canon: 0.1223
+      yes_it_is_fully_manual_if_you_want-at-canon: 0.122
+      yes_it_is_fully_manual_if_you_want_2-at-canon: 0.1192
     source: compiled
     evidence:
       - camera-shop-0-000567#8
@@ -28031,7 +27838,11 @@ rules:
       - camera-shop-0-001153#3
   - rule: IF customer does_the_coolpix_have_full_manual_control, topic sony THEN say it_is_fully_manual_if_you_want-at-sony
     support: 3
-    probability: 0.0755
+    probability: 0.1478
+    alternatives:
+      yes_it_is_fully_manual_if_you_want-at-sony: 0.1464
+      yeah_this_one_is_fully_manual-at-sony: 0.1447
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1316
     source: compiled
     evidence:
       - camera-shop-0-000567#8
@@ -28047,25 +27858,15 @@ rules:
       - camera-shop-0-000008#8
       - camera-shop-0-000406#8
       - camera-shop-0-000537#8
-  - rule: IF customer um_does_this_camera_come_in_different_colors, topic opening THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.1269
-    source: compiled
-    evidence:
-      - camera-shop-0-000008#8
-      - camera-shop-0-000406#8
-      - camera-shop-0-000537#8
-  - rule: IF customer um_does_this_camera_come_in_different_colors, topic else THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.1606
-    alternatives:
-      no_it_is_not_available_in_lots-at-canon: 0.1081
+  - rule: IF customer um_does_this_camera_come_in_different_colors, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.0976
     source: compiled
     evidence:
       - camera-shop-0-000008#8
   - rule: IF customer um_does_this_camera_come_in_different_colors, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0566
+    probability: 0.0939
     source: compiled
     evidence:
       - camera-shop-0-000406#8
@@ -28081,23 +27882,6 @@ rules:
       - camera-shop-0-000190#10
       - camera-shop-0-000998#9
       - camera-shop-0-001048#13
-  - rule: IF customer um_does_that_camera_come_in_different_colors, topic else THEN say no_it_is_not_available_in_lots-at-canon
-    support: 4
-    probability: 0.2038
-    alternatives:
-      not_really_no-at-canon: 0.1638
-      no_unfortunately_this_one_is_not_available-at-canon: 0.1053
-    source: compiled
-    evidence:
-      - camera-shop-0-001654#6
-  - rule: IF customer um_does_that_camera_come_in_different_colors, topic sony THEN say no_unfortunately_this_one_is_not_available-at-sony
-    support: 5
-    probability: 0.0544
-    source: compiled
-    evidence:
-      - camera-shop-0-000190#10
-      - camera-shop-0-001048#13
-      - camera-shop-0-001056#7
   - rule: IF customer and_what_colors_does_the_canon_come THEN say no_unfortunately_this_one_is_not_available-at-canon
     support: 3
     probability: 1.0
@@ -28106,28 +27890,24 @@ rules:
       - camera-shop-0-000288#3
       - camera-shop-0-000960#3
       - camera-shop-0-001032#3
-  - rule: IF customer and_what_colors_does_the_canon_come, topic else THEN say no_it_is_not_available_in_lots-at-canon
-    support: 4
-    probability: 0.2337
-    alternatives:
-      no_unfortunately_this_one_is_not_available-at-canon: 0.148
-      not_really_no-at-canon: 0.1248
-    source: compiled
-    evidence:
-      - camera-shop-0-000960#3
-      - camera-shop-0-001032#3
-      - camera-shop-0-001549#4
   - rule: IF customer and_what_colors_does_the_canon_come, topic nikon THEN say it_is_available_in_lots_of_colors-at-nikon
     support: 4
-    probability: 0.098
+    probability: 0.191
+    alternatives:
+      yeah_this_one_is_available_in_lots-at-nikon: 0.1885
+      yeah_this_one_is_available_in_shots-at-nikon: 0.1085
     source: compiled
     evidence:
       - camera-shop-0-000288#3
       - camera-shop-0-000960#3
       - camera-shop-0-001032#3
   - rule: IF customer and_what_colors_does_the_canon_come, topic sony THEN say no_unfortunately_this_one_is_not_available-at-sony
-    support: 4
-    probability: 0.0778
+    support: 5
+    probability: 0.2601
+    alternatives:
+      no_it_is_not_available_in_lots-at-sony: 0.2505
+      not_really_no-at-sony: 0.2133
+      no_unfortunately_this_one_is_not_available_6-at-sony: 0.116
     source: compiled
     evidence:
       - camera-shop-0-000288#3
@@ -28141,16 +27921,26 @@ rules:
       - camera-shop-0-001048#11
       - camera-shop-0-001082#11
       - camera-shop-0-001230#3
-  - rule: IF customer and_what_colors_does_this_camera_come, topic else THEN say no_it_is_not_available_in_lots-at-canon
-    support: 4
-    probability: 0.209
+  - rule: IF customer and_what_colors_does_this_camera_come, topic canon THEN say no_it_is_not_available_in_lots-at-canon
+    support: 5
+    probability: 0.1486
     alternatives:
-      not_really_no-at-canon: 0.1185
-      no_unfortunately_this_one_is_not_available-at-canon: 0.1146
+      not_really_no-at-canon: 0.1477
+      no_unfortunately_this_one_is_not_available-at-canon: 0.1475
     source: compiled
     evidence:
       - camera-shop-0-001578#9
       - camera-shop-0-001596#7
+  - rule: IF customer and_what_colors_does_this_camera_come, topic sony THEN say not_really_no-at-sony
+    support: 2
+    probability: 0.1808
+    alternatives:
+      no_unfortunately_this_one_is_not_available-at-sony: 0.1406
+      no_it_is_not_available_in_lots-at-sony: 0.1362
+    source: compiled
+    evidence:
+      - camera-shop-0-001697#10
+      - camera-shop-0-001887#10
   - rule: IF customer does_this_one_come_in_pink THEN say no_it_is_not_available_in_pink-at-sony
     support: 2
     probability: 0.5
@@ -28163,11 +27953,12 @@ rules:
       - camera-shop-0-000496#10
   - rule: IF customer does_this_one_come_in_pink, topic nikon THEN say it_is_available_in_pink-at-nikon
     support: 5
-    probability: 0.0645
+    probability: 0.137
+    alternatives:
+      yeah_this_one_is_available_in_pink-at-nikon: 0.125
     source: compiled
     evidence:
       - camera-shop-0-000291#18
-      - camera-shop-0-000297#13
   - rule: IF customer does_this_come_in_pink THEN say not_really_no-at-sony
     support: 2
     probability: 1.0
@@ -28176,17 +27967,9 @@ rules:
       - camera-shop-0-000279#13
       - camera-shop-0-000442#8
       - camera-shop-0-000468#8
-  - rule: IF customer does_this_come_in_pink, topic opening THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.1248
-    source: compiled
-    evidence:
-      - camera-shop-0-000279#13
-      - camera-shop-0-000442#8
-      - camera-shop-0-000468#8
-  - rule: IF customer does_this_come_in_pink, topic else THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.1701
+  - rule: IF customer does_this_come_in_pink, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.0798
     source: compiled
     evidence:
       - camera-shop-0-000556#21
@@ -28207,27 +27990,21 @@ rules:
       - camera-shop-0-000199#3
       - camera-shop-0-000589#2
       - camera-shop-0-001070#13
-  - rule: IF customer um_does_the_nikon_have_retouch_effects, topic opening THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 5
-    probability: 0.268
+  - rule: IF customer um_does_the_nikon_have_retouch_effects, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
+    support: 6
+    probability: 0.3518
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.2049
-    source: compiled
-    evidence:
-      - camera-shop-0-000199#3
-      - camera-shop-0-000589#2
-      - camera-shop-0-001070#13
-  - rule: IF customer um_does_the_nikon_have_retouch_effects, topic else THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 5
-    probability: 0.2342
-    alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.1535
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3497
+      not_really_no-at-canon: 0.1204
     source: compiled
     evidence:
       - camera-shop-0-001962#10
   - rule: IF customer um_does_the_nikon_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 6
-    probability: 0.0996
+    probability: 0.2422
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2383
+      not_really_no-at-sony: 0.1374
     source: compiled
     evidence:
       - camera-shop-0-001070#13
@@ -28241,9 +28018,11 @@ rules:
       - camera-shop-0-000059#3
       - camera-shop-0-000182#18
       - camera-shop-0-000870#2
-  - rule: IF customer does_this_sony_have_retouch_effects, topic opening THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 2
-    probability: 0.0964
+  - rule: IF customer does_this_sony_have_retouch_effects, topic canon THEN say no_unfortunately_this_one_is_not_equipped-at-canon
+    support: 3
+    probability: 0.101
+    alternatives:
+      no_it_is_not_equipped_with_glamour_retouch-at-canon: 0.1003
     source: compiled
     evidence:
       - camera-shop-0-000059#3
@@ -28251,7 +28030,7 @@ rules:
       - camera-shop-0-000870#2
   - rule: IF customer does_this_sony_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 3
-    probability: 0.0477
+    probability: 0.0793
     source: compiled
     evidence:
       - camera-shop-0-000059#3
@@ -28259,7 +28038,7 @@ rules:
       - camera-shop-0-000870#2
   - rule: IF customer does_this_sony_have_retouch_effects, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0599
+    probability: 0.1211
     source: compiled
     evidence:
       - camera-shop-0-000059#3
@@ -28275,7 +28054,7 @@ rules:
       - camera-shop-0-000668#4
   - rule: IF customer can_i_get_the_alpha_in_red, topic nikon THEN say it_is_available_in_red-at-nikon
     support: 3
-    probability: 0.036
+    probability: 0.066
     source: compiled
     evidence:
       - camera-shop-0-000112#19
@@ -28283,7 +28062,7 @@ rules:
       - camera-shop-0-000668#4
   - rule: IF customer can_i_get_the_alpha_in_red, topic sony THEN say not_really_no-at-sony
     support: 2
-    probability: 0.0487
+    probability: 0.092
     source: compiled
     evidence:
       - camera-shop-0-000112#19
@@ -28291,7 +28070,18 @@ rules:
       - camera-shop-0-000668#4
   - rule: IF customer can_i_get_the_alpha_in_purple THEN say no_it_is_not_available_in_purple-at-sony
     support: 3
-    probability: 0.0323
+    probability: 0.035
+    source: compiled
+    evidence:
+      - camera-shop-0-000181#5
+      - camera-shop-0-000268#2
+      - camera-shop-0-000506#10
+  - rule: IF customer can_i_get_the_alpha_in_purple, topic canon THEN say no_it_is_not_available_in_purple-at-canon
+    support: 3
+    probability: 0.1546
+    alternatives:
+      no_unfortunately_this_one_is_not_available_3-at-canon: 0.1521
+      not_really_no-at-canon: 0.1372
     source: compiled
     evidence:
       - camera-shop-0-000181#5
@@ -28299,7 +28089,9 @@ rules:
       - camera-shop-0-000506#10
   - rule: IF customer can_i_get_the_alpha_in_purple, topic nikon THEN say yes_it_is_available_in_purple-at-nikon
     support: 3
-    probability: 0.0667
+    probability: 0.1234
+    alternatives:
+      yeah_this_one_is_available_in_purple-at-nikon: 0.1129
     source: compiled
     evidence:
       - camera-shop-0-000268#2
@@ -28314,29 +28106,27 @@ rules:
       - camera-shop-0-000548#3
       - camera-shop-0-000677#2
       - camera-shop-0-000977#3
-  - rule: IF customer can_i_take_long_exposure_shots_5, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 6
-    probability: 0.0998
-    source: compiled
-    evidence:
-      - camera-shop-0-001823#5
   - rule: IF customer can_i_take_long_exposure_shots_5, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 7
-    probability: 0.0976
+    probability: 0.2704
+    alternatives:
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2585
+      not_really_no-at-nikon: 0.1848
+      not-at-nikon: 0.1231
     source: compiled
     evidence:
-      - camera-shop-0-001349#10
-      - camera-shop-0-001690#5
+      - camera-shop-0-000548#3
+      - camera-shop-0-000677#2
+      - camera-shop-0-000977#3
   - rule: IF customer can_i_take_long_exposure_shots_5, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
     support: 7
-    probability: 0.1227
+    probability: 0.1588
     alternatives:
-      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1225
-      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1157
-      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1134
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1585
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1499
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1468
     source: compiled
     evidence:
-      - camera-shop-0-001373#12
       - camera-shop-0-001984#13
   - rule: IF customer can_the_alpha_do_long_exposure THEN say yes_it_is_able_to_do_long_exposures-at-sony
     support: 3
@@ -28348,19 +28138,13 @@ rules:
       - camera-shop-0-000205#5
       - camera-shop-0-000359#13
       - camera-shop-0-000497#7
-  - rule: IF customer can_the_alpha_do_long_exposure, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 5
-    probability: 0.0906
-    source: compiled
-    evidence:
-      - camera-shop-0-000205#5
-      - camera-shop-0-000359#13
-      - camera-shop-0-000497#7
-  - rule: IF customer can_the_alpha_do_long_exposure, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
+  - rule: IF customer can_the_alpha_do_long_exposure, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
     support: 6
-    probability: 0.5026
+    probability: 0.1783
     alternatives:
-      it_is_equipped_with_a_bulb_mode-at-canon: 0.1005
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1733
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1716
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1653
     source: compiled
     evidence:
       - camera-shop-0-000205#5
@@ -28368,7 +28152,11 @@ rules:
       - camera-shop-0-000497#7
   - rule: IF customer can_the_alpha_do_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 6
-    probability: 0.0941
+    probability: 0.2738
+    alternatives:
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2626
+      not_really_no-at-nikon: 0.1865
+      not-at-nikon: 0.1242
     source: compiled
     evidence:
       - camera-shop-0-000205#5
@@ -28384,9 +28172,17 @@ rules:
       - camera-shop-0-000073#3
       - camera-shop-0-000797#13
       - camera-shop-0-000926#9
+  - rule: IF customer can_the_coolpix_do_long_exposure, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
+    support: 2
+    probability: 0.0847
+    source: compiled
+    evidence:
+      - camera-shop-0-000073#3
+      - camera-shop-0-000797#13
+      - camera-shop-0-000926#9
   - rule: IF customer can_the_coolpix_do_long_exposure, topic nikon THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.0598
+    probability: 0.1249
     source: compiled
     evidence:
       - camera-shop-0-000073#3
@@ -28394,7 +28190,7 @@ rules:
       - camera-shop-0-000926#9
   - rule: IF customer can_the_coolpix_do_long_exposure, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
     support: 2
-    probability: 0.0453
+    probability: 0.0803
     source: compiled
     evidence:
       - camera-shop-0-000073#3
@@ -28410,19 +28206,13 @@ rules:
       - camera-shop-0-000147#8
       - camera-shop-0-000834#5
       - camera-shop-0-001219#3
-  - rule: IF customer can_this_nikon_do_long_exposure, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 3
-    probability: 0.1126
-    source: compiled
-    evidence:
-      - camera-shop-0-000147#8
-      - camera-shop-0-000834#5
-      - camera-shop-0-001219#3
-  - rule: IF customer can_this_nikon_do_long_exposure, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
-    support: 3
-    probability: 0.4848
+  - rule: IF customer can_this_nikon_do_long_exposure, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
+    support: 4
+    probability: 0.1736
     alternatives:
-      it_is_equipped_with_a_bulb_mode-at-canon: 0.1004
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1687
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1662
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1608
     source: compiled
     evidence:
       - camera-shop-0-000147#8
@@ -28430,11 +28220,11 @@ rules:
       - camera-shop-0-001219#3
   - rule: IF customer can_this_nikon_do_long_exposure, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
     support: 4
-    probability: 0.1091
+    probability: 0.1545
     alternatives:
-      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1089
-      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1033
-      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1012
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1543
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1464
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1436
     source: compiled
     evidence:
       - camera-shop-0-000147#8
@@ -28450,9 +28240,9 @@ rules:
       - camera-shop-0-000144#6
       - camera-shop-0-000498#7
       - camera-shop-0-000882#11
-  - rule: IF customer can_the_nikon_do_bulb_exposures, topic else THEN say it_is_equipped_with_a_bulb_mode-at-canon
+  - rule: IF customer can_the_nikon_do_bulb_exposures, topic canon THEN say it_is_equipped_with_a_bulb_mode-at-canon
     support: 3
-    probability: 0.2036
+    probability: 0.0618
     source: compiled
     evidence:
       - camera-shop-0-000144#6
@@ -28466,6 +28256,16 @@ rules:
       - camera-shop-0-000113#17
       - camera-shop-0-000206#5
       - camera-shop-0-000464#7
+  - rule: IF customer do_you_have_one_that_is_more_available_2, topic nikon THEN say the_nikon_is_the_one_that_is_available-at-nikon
+    support: 3
+    probability: 0.1348
+    alternatives:
+      then_you_want_the_nikon_it_is_available-at-nikon: 0.1225
+    source: compiled
+    evidence:
+      - camera-shop-0-000113#17
+      - camera-shop-0-000206#5
+      - camera-shop-0-000464#7
   - rule: IF customer can_you_tell_me_the_nikon THEN say the_nikon_is_one_of_our_most_popular-at-nikon
     support: 3
     probability: 1.0
@@ -28474,12 +28274,13 @@ rules:
       - camera-shop-0-000765#3
       - camera-shop-0-001059#3
       - camera-shop-0-001119#6
-  - rule: IF customer can_you_tell_me_the_nikon, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 2
-    probability: 0.1928
+  - rule: IF customer can_you_tell_me_the_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 5
+    probability: 0.1623
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1641
-      this_its_the_canon_it_a_great_camera-at-canon: 0.16
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1619
+      let_me_introduce_the_canon-at-canon: 0.1618
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
     source: compiled
     evidence:
       - camera-shop-0-000765#3
@@ -28487,11 +28288,11 @@ rules:
       - camera-shop-0-001119#6
   - rule: IF customer can_you_tell_me_the_nikon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 6
-    probability: 0.1156
+    probability: 0.1494
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1147
-      this_is_the_sony_it_is_a_great-at-sony: 0.1141
-      this_is_the_nikon_it_is_a_great-at-sony: 0.109
+      let_me_introduce_the_sony-at-sony: 0.1482
+      this_is_the_sony_it_is_a_great-at-sony: 0.1474
+      this_is_the_nikon_it_is_a_great-at-sony: 0.141
     source: compiled
     evidence:
       - camera-shop-0-001797#8
@@ -28505,34 +28306,23 @@ rules:
       - camera-shop-0-000739#4
       - camera-shop-0-000892#3
       - camera-shop-0-001045#5
-  - rule: IF customer tell_be_about_the_canon, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 6
-    probability: 0.23
-    alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.195
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1912
-    source: compiled
-    evidence:
-      - camera-shop-0-000739#4
-      - camera-shop-0-000892#3
-      - camera-shop-0-001149#3
   - rule: IF customer tell_be_about_the_canon, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 3
-    probability: 0.1308
+    support: 6
+    probability: 0.1781
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1306
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1305
-      let_me_introduce-at-nikon: 0.1229
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1778
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1778
+      let_me_introduce-at-nikon: 0.1674
     source: compiled
     evidence:
       - camera-shop-0-001076#2
   - rule: IF customer tell_be_about_the_canon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 3
-    probability: 0.1136
+    support: 6
+    probability: 0.1494
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1127
-      this_is_the_sony_it_is_a_great-at-sony: 0.1123
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1072
+      let_me_introduce_the_sony-at-sony: 0.1482
+      this_is_the_sony_it_is_a_great-at-sony: 0.1475
+      this_is_the_nikon_it_is_a_great-at-sony: 0.141
     source: compiled
     evidence:
       - camera-shop-0-001045#5
@@ -28546,19 +28336,13 @@ rules:
       - camera-shop-0-000221#3
       - camera-shop-0-000238#7
       - camera-shop-0-001115#5
-  - rule: IF customer does_the_sony_have_high_iso, topic opening THEN say yes_it_is_great_at_high_iso_which-at-canon
-    support: 4
-    probability: 0.1543
+  - rule: IF customer does_the_sony_have_high_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
+    support: 6
+    probability: 0.1643
     alternatives:
-      yes_it_is_great_at_high_iso_which_4-at-canon: 0.1508
-    source: compiled
-    evidence:
-      - camera-shop-0-000221#3
-      - camera-shop-0-000238#7
-      - camera-shop-0-001115#5
-  - rule: IF customer does_the_sony_have_high_iso, topic else THEN say yes_it_is_great_at_high_iso-at-canon
-    support: 5
-    probability: 0.4305
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1541
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.14
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1383
     source: compiled
     evidence:
       - camera-shop-0-000221#3
@@ -28566,7 +28350,11 @@ rules:
       - camera-shop-0-001115#5
   - rule: IF customer does_the_sony_have_high_iso, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 6
-    probability: 0.0791
+    probability: 0.2416
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.2364
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.2092
+      yes_it_is_great_at_high_iso-at-nikon: 0.1941
     source: compiled
     evidence:
       - camera-shop-0-000221#3
@@ -28581,13 +28369,25 @@ rules:
       - camera-shop-0-000452#9
       - camera-shop-0-000817#3
   - rule: IF customer is_that_one_all_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
-    support: 2
-    probability: 0.0513
+    support: 3
+    probability: 0.1656
+    alternatives:
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.1654
+      not_really_no-at-nikon: 0.1526
     source: compiled
     evidence:
       - camera-shop-0-000025#2
       - camera-shop-0-000452#9
       - camera-shop-0-000817#3
+  - rule: IF customer is_that_one_all_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
+    support: 3
+    probability: 0.1686
+    alternatives:
+      no_it_is_not_a_full_frame_camera-at-sony: 0.1684
+      not_really_no-at-sony: 0.1642
+    source: compiled
+    evidence:
+      - camera-shop-0-001809#6
   - rule: IF customer her THEN say hi_are_you_looking_for_anything_in_particular-at-middle
     support: 2
     probability: 1.0
@@ -28596,9 +28396,33 @@ rules:
       - camera-shop-0-000094#1
       - camera-shop-0-000352#1
       - camera-shop-0-000650#7
-  - rule: IF customer what_s_these_canon THEN say let_me_introduce_the_canon-at-canon
+  - rule: IF customer what_s_these_canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 3
-    probability: 0.2019
+    probability: 0.0803
+    source: compiled
+    evidence:
+      - camera-shop-0-000140#3
+      - camera-shop-0-000650#10
+      - camera-shop-0-001171#2
+  - rule: IF customer what_s_these_canon, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
+    support: 3
+    probability: 0.159
+    alternatives:
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1587
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1586
+      let_me_introduce-at-nikon: 0.1492
+    source: compiled
+    evidence:
+      - camera-shop-0-000140#3
+      - camera-shop-0-000650#10
+      - camera-shop-0-001171#2
+  - rule: IF customer what_s_these_canon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
+    support: 3
+    probability: 0.1279
+    alternatives:
+      let_me_introduce_the_sony-at-sony: 0.1269
+      this_is_the_sony_it_is_a_great-at-sony: 0.1261
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1205
     source: compiled
     evidence:
       - camera-shop-0-000140#3
@@ -28614,13 +28438,6 @@ rules:
       - camera-shop-0-000012#5
       - camera-shop-0-000785#7
       - camera-shop-0-000812#11
-  - rule: IF customer as_there_something_quite_heavy_instead_that_one, topic sony THEN say then_you_want_the_canon_it_is_quite-at-canon
-    support: 4
-    probability: 0.1243
-    source: compiled
-    evidence:
-      - camera-shop-0-000812#11
-      - camera-shop-0-001657#5
   - rule: IF customer is_there_something_full_of_artistic_modes THEN say the_sony_is_the_one_that_is_full-at-sony
     support: 2
     probability: 0.5
@@ -28657,15 +28474,6 @@ rules:
       - camera-shop-0-000361#4
       - camera-shop-0-000425#10
       - camera-shop-0-000853#10
-  - rule: IF customer is_there_something_available_in_black_instead, topic else THEN say the_nikon_is_the_one_that_is_equipped-at-nikon
-    support: 2
-    probability: 0.2901
-    alternatives:
-      then_you_want_the_nikon_it_is_equipped-at-nikon: 0.2637
-      then_you_want_the_sony_it_is_available-at-sony: 0.11
-    source: compiled
-    evidence:
-      - camera-shop-0-001144#10
   - rule: IF customer is_there_something_great_at_high_iso_instead THEN say then_you_want_the_canon_it_is_great-at-canon
     support: 4
     probability: 1.0
@@ -28684,29 +28492,22 @@ rules:
       - camera-shop-0-000584#1
       - camera-shop-0-001088#11
       - camera-shop-0-001295#1
-  - rule: IF customer and_is_a_silver_one, topic opening THEN say welcome_how_can_i_help-at-middle
-    support: 2
-    probability: 0.0535
-    source: compiled
-    evidence:
-      - camera-shop-0-000584#1
-      - camera-shop-0-001295#1
-  - rule: IF customer and_is_a_silver_one, topic else THEN say no_it_is_not_available_in_silver-at-canon
+  - rule: IF customer and_is_a_silver_one, topic canon THEN say no_it_is_not_available_in_silver-at-canon
     support: 4
-    probability: 0.2218
+    probability: 0.1973
     alternatives:
-      not_really_no-at-canon: 0.1341
-      no_unfortunately_this_one_is_not_available_7-at-canon: 0.1148
+      no_unfortunately_this_one_is_not_available_7-at-canon: 0.1796
+      no_unfortunately_one_is_not_available_silver-at-canon: 0.1758
+      no_it_is_not_available-at-canon: 0.1445
     source: compiled
     evidence:
-      - camera-shop-0-000584#1
-      - camera-shop-0-001088#11
-      - camera-shop-0-001295#1
+      - camera-shop-0-001835#10
   - rule: IF customer and_is_a_silver_one, topic sony THEN say it_is_available_in_silver-at-sony
     support: 3
-    probability: 0.1293
+    probability: 0.3225
     alternatives:
-      yeah_this_one_is_available_in_silver-at-sony: 0.1171
+      yeah_this_one_is_available_in_silver-at-sony: 0.2945
+      no_it_is_available_if_silver-at-sony: 0.1286
     source: compiled
     evidence:
       - camera-shop-0-001594#9
@@ -28720,20 +28521,12 @@ rules:
       - camera-shop-0-000403#7
       - camera-shop-0-000672#5
       - camera-shop-0-000699#2
-  - rule: IF customer um_is_this_sony_heavy, topic opening THEN say it_is_quite_heavy-at-canon
-    support: 2
-    probability: 0.1627
-    source: compiled
-    evidence:
-      - camera-shop-0-000403#7
-      - camera-shop-0-000672#5
-      - camera-shop-0-000699#2
-  - rule: IF customer um_is_this_sony_heavy, topic else THEN say yeah_this_one_is_quite_heavy-at-canon
-    support: 2
-    probability: 0.1741
+  - rule: IF customer um_is_this_sony_heavy, topic canon THEN say it_is_quite_heavy-at-canon
+    support: 3
+    probability: 0.1838
     alternatives:
-      no_it_is_not_very_light-at-canon: 0.1648
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.1611
+      yeah_this_one_is_quite_heavy-at-canon: 0.1809
+      not_really_no-at-canon: 0.1094
     source: compiled
     evidence:
       - camera-shop-0-000403#7
@@ -28741,17 +28534,18 @@ rules:
       - camera-shop-0-000699#2
   - rule: IF customer and_how_heavy_is_this_nikon THEN say it_is_very_light-at-nikon
     support: 4
-    probability: 0.0965
+    probability: 0.0925
     source: compiled
     evidence:
       - camera-shop-0-000196#7
       - camera-shop-0-000902#4
       - camera-shop-0-000928#6
-  - rule: IF customer and_how_heavy_is_this_nikon, topic else THEN say no_it_is_not_very_light-at-canon
+  - rule: IF customer and_how_heavy_is_this_nikon, topic canon THEN say no_unfortunately_this_one_is_not_very_light-at-canon
     support: 3
-    probability: 0.2957
+    probability: 0.2691
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2943
+      no_it_is_not_very_light-at-canon: 0.2687
+      not_really_no-at-canon: 0.1415
     source: compiled
     evidence:
       - camera-shop-0-000196#7
@@ -28759,7 +28553,11 @@ rules:
       - camera-shop-0-000928#6
   - rule: IF customer and_how_heavy_is_this_nikon, topic sony THEN say it_is_very_light-at-sony
     support: 3
-    probability: 0.0905
+    probability: 0.1996
+    alternatives:
+      yeah_this_one_is_very_light-at-sony: 0.1685
+      yes_it_is_very_light_which_makes-at-sony: 0.164
+      yes_it_is_very_light_which_makes_2-at-sony: 0.1556
     source: compiled
     evidence:
       - camera-shop-0-000196#7
@@ -28773,22 +28571,12 @@ rules:
       - camera-shop-0-000001#4
       - camera-shop-0-000194#2
       - camera-shop-0-001095#5
-  - rule: IF customer how_many_autofocus_points_does_this_sony, topic opening THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
+  - rule: IF customer how_many_autofocus_points_does_this_sony, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 4
-    probability: 0.1573
+    probability: 0.3633
     alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1202
-    source: compiled
-    evidence:
-      - camera-shop-0-000001#4
-      - camera-shop-0-000194#2
-      - camera-shop-0-001095#5
-  - rule: IF customer how_many_autofocus_points_does_this_sony, topic else THEN say no_unfortunately_this_one_is_not_equipped_3-at-canon
-    support: 4
-    probability: 0.1754
-    alternatives:
-      not_really_no-at-canon: 0.1736
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1609
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3573
+      not_really_no-at-canon: 0.2367
     source: compiled
     evidence:
       - camera-shop-0-000001#4
@@ -28796,7 +28584,11 @@ rules:
       - camera-shop-0-001095#5
   - rule: IF customer how_many_autofocus_points_does_this_sony, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
     support: 4
-    probability: 0.0955
+    probability: 0.1592
+    alternatives:
+      yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.1517
+      yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1499
+      yes_it_is_equipped_with_many_autofocus_points_2-at-nikon: 0.1367
     source: compiled
     evidence:
       - camera-shop-0-000001#4
@@ -28812,17 +28604,11 @@ rules:
       - camera-shop-0-000075#4
       - camera-shop-0-000158#6
       - camera-shop-0-000321#2
-  - rule: IF customer um_how_is_the_iso_on_this_nikon, topic opening THEN say yes_it_is_great_at_high_iso_which-at-canon
-    support: 3
-    probability: 0.0687
-    source: compiled
-    evidence:
-      - camera-shop-0-000075#4
-      - camera-shop-0-000158#6
-      - camera-shop-0-000321#2
-  - rule: IF customer um_how_is_the_iso_on_this_nikon, topic else THEN say yes_it_is_great_at_high_iso-at-canon
+  - rule: IF customer um_how_is_the_iso_on_this_nikon, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 4
-    probability: 0.2315
+    probability: 0.111
+    alternatives:
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1041
     source: compiled
     evidence:
       - camera-shop-0-000075#4
@@ -28830,7 +28616,10 @@ rules:
       - camera-shop-0-000321#2
   - rule: IF customer um_how_is_the_iso_on_this_nikon, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0513
+    probability: 0.1242
+    alternatives:
+      no_it_is_not_great_at_high_iso-at-nikon: 0.1133
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.1103
     source: compiled
     evidence:
       - camera-shop-0-000075#4
@@ -28838,7 +28627,11 @@ rules:
       - camera-shop-0-000321#2
   - rule: IF customer um_how_is_the_iso_on_this_nikon, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
     support: 4
-    probability: 0.0497
+    probability: 0.1414
+    alternatives:
+      no_it_is_not_great_at_high_iso-at-sony: 0.1407
+      not_really_no-at-sony: 0.1321
+      not-at-sony: 0.1021
     source: compiled
     evidence:
       - camera-shop-0-000075#4
@@ -28854,9 +28647,12 @@ rules:
       - camera-shop-0-000126#8
       - camera-shop-0-000558#15
       - camera-shop-0-000562#6
-  - rule: IF customer um_is_the_sony_alpha_a_point, topic opening THEN say no_unfortunately_this_one_is_not_a_point-at-canon
-    support: 4
-    probability: 0.092
+  - rule: IF customer um_is_the_sony_alpha_a_point, topic canon THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.1296
+    alternatives:
+      no_unfortunately_this_one_is_not_a_point-at-canon: 0.1293
+      no_it_is_not_a_point_and_shoot-at-canon: 0.1292
     source: compiled
     evidence:
       - camera-shop-0-000126#8
@@ -28864,7 +28660,7 @@ rules:
       - camera-shop-0-000562#6
   - rule: IF customer um_is_the_sony_alpha_a_point, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
     support: 4
-    probability: 0.0512
+    probability: 0.0887
     source: compiled
     evidence:
       - camera-shop-0-000126#8
@@ -28872,7 +28668,10 @@ rules:
       - camera-shop-0-000562#6
   - rule: IF customer um_is_the_sony_alpha_a_point, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0622
+    probability: 0.1569
+    alternatives:
+      no_unfortunately_this_one_is_not_a_point-at-sony: 0.1257
+      no_it_is_not_a_point_and_shoot-at-sony: 0.124
     source: compiled
     evidence:
       - camera-shop-0-000126#8
@@ -28880,7 +28679,7 @@ rules:
       - camera-shop-0-000562#6
   - rule: IF customer and_is_that_camera_a_proper_dslr_camera THEN say it_is_a_dslr-at-canon
     support: 3
-    probability: 0.0375
+    probability: 0.0306
     source: compiled
     evidence:
       - camera-shop-0-000023#7
@@ -28888,7 +28687,7 @@ rules:
       - camera-shop-0-001398#7
   - rule: IF customer and_is_that_camera_a_proper_dslr_camera, topic nikon THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.0498
+    probability: 0.1091
     source: compiled
     evidence:
       - camera-shop-0-001780#14
@@ -28902,20 +28701,34 @@ rules:
       - camera-shop-0-001340#5
   - rule: IF customer and_is_this_canon_a_proper_dslr_camera, topic nikon THEN say no_unfortunately_this_one_is_not_a_dslr-at-nikon
     support: 2
-    probability: 0.0863
+    probability: 0.3392
+    alternatives:
+      no_it_is_not_a_dslr-at-nikon: 0.3293
+      not_really_no-at-nikon: 0.2227
     source: compiled
     evidence:
       - camera-shop-0-000368#4
       - camera-shop-0-000508#3
       - camera-shop-0-001340#5
-  - rule: IF customer is_that_one_expensive, topic opening THEN say it_is_on_the_expensive_side-at-canon
+  - rule: IF customer and_is_this_canon_a_proper_dslr_camera, topic sony THEN say no_unfortunately_this_one_is_not_a_dslr-at-sony
     support: 2
-    probability: 0.1029
+    probability: 0.3449
+    alternatives:
+      no_it_is_not_a_dslr-at-sony: 0.3371
+      not_really_no-at-sony: 0.1459
     source: compiled
     evidence:
-      - camera-shop-0-000125#8
-      - camera-shop-0-000474#8
-      - camera-shop-0-001385#11
+      - camera-shop-0-000368#4
+      - camera-shop-0-000508#3
+      - camera-shop-0-001340#5
+  - rule: IF customer is_that_one_expensive, topic canon THEN say it_is_on_the_expensive_side-at-canon
+    support: 3
+    probability: 0.1424
+    alternatives:
+      yeah_this_one_is_on_the_expensive_side-at-canon: 0.1298
+    source: compiled
+    evidence:
+      - camera-shop-0-001660#10
   - rule: IF customer is_this_sony_expensive THEN say not_really_no-at-sony
     support: 3
     probability: 0.6
@@ -28936,7 +28749,7 @@ rules:
       - camera-shop-0-001060#15
   - rule: IF customer is_this_nikon_expensive, topic sony THEN say not_really_no-at-sony
     support: 2
-    probability: 0.0422
+    probability: 0.0725
     source: compiled
     evidence:
       - camera-shop-0-000581#7
@@ -28950,11 +28763,12 @@ rules:
       - camera-shop-0-000068#6
       - camera-shop-0-000282#3
       - camera-shop-0-001199#9
-  - rule: IF customer is_the_nikon_coolpix_light, topic else THEN say no_it_is_not_very_light-at-canon
+  - rule: IF customer is_the_nikon_coolpix_light, topic canon THEN say no_unfortunately_this_one_is_not_very_light-at-canon
     support: 4
-    probability: 0.2926
+    probability: 0.3583
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2911
+      no_it_is_not_very_light-at-canon: 0.3582
+      not_really_no-at-canon: 0.1987
     source: compiled
     evidence:
       - camera-shop-0-000068#6
@@ -28962,7 +28776,11 @@ rules:
       - camera-shop-0-001199#9
   - rule: IF customer is_the_nikon_coolpix_light, topic sony THEN say it_is_very_light-at-sony
     support: 5
-    probability: 0.0921
+    probability: 0.2192
+    alternatives:
+      yeah_this_one_is_very_light-at-sony: 0.1833
+      yes_it_is_very_light_which_makes-at-sony: 0.1817
+      yes_it_is_very_light_which_makes_2-at-sony: 0.1691
     source: compiled
     evidence:
       - camera-shop-0-000068#6
@@ -28976,25 +28794,23 @@ rules:
       - camera-shop-0-000108#5
       - camera-shop-0-000169#6
       - camera-shop-0-001303#3
-  - rule: IF customer is_it_mirrorless, topic opening THEN say no_unfortunately_this_one_is_not_a_mirrorless-at-canon
-    support: 3
-    probability: 0.0802
+  - rule: IF customer is_it_mirrorless, topic canon THEN say no_it_is_not_a_mirrorless_camera-at-canon
+    support: 4
+    probability: 0.3086
+    alternatives:
+      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.297
+      not_really_no-at-canon: 0.1694
     source: compiled
     evidence:
-      - camera-shop-0-000108#5
-      - camera-shop-0-000169#6
       - camera-shop-0-001303#3
-  - rule: IF customer is_it_mirrorless, topic else THEN say no_it_is_not_a_mirrorless_camera-at-canon
-    support: 3
-    probability: 0.2874
-    source: compiled
-    evidence:
-      - camera-shop-0-000108#5
-      - camera-shop-0-000169#6
-      - camera-shop-0-001303#3
+      - camera-shop-0-001816#2
   - rule: IF customer is_it_mirrorless, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
     support: 4
-    probability: 0.0729
+    probability: 0.2735
+    alternatives:
+      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.2655
+      not_really_no-at-nikon: 0.1614
+      the_sony_is_the_one-at-sony: 0.1239
     source: compiled
     evidence:
       - camera-shop-0-000108#5
@@ -29008,12 +28824,12 @@ rules:
       - camera-shop-0-000581#8
       - camera-shop-0-000628#4
       - camera-shop-0-000709#9
-  - rule: IF customer um_is_this_nikon_cheap, topic else THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
-    support: 3
-    probability: 0.2543
+  - rule: IF customer um_is_this_nikon_cheap, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
+    support: 4
+    probability: 0.2444
     alternatives:
-      no_it_is_not_very_light-at-canon: 0.104
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.1025
+      no_it_is_not_quite_cheap-at-canon: 0.2418
+      not_really_no-at-canon: 0.1472
     source: compiled
     evidence:
       - camera-shop-0-000581#8
@@ -29021,7 +28837,11 @@ rules:
       - camera-shop-0-000709#9
   - rule: IF customer um_is_this_nikon_cheap, topic sony THEN say it_is_quite_cheap-at-sony
     support: 4
-    probability: 0.0982
+    probability: 0.2043
+    alternatives:
+      it_is_quite_cheap_which_is_perfect-at-sony: 0.19
+      yeah_this_one_is_quite_cheap-at-sony: 0.1885
+      yes_it_is_quite_cheap_which_makes-at-sony: 0.159
     source: compiled
     evidence:
       - camera-shop-0-000581#8
@@ -29038,35 +28858,33 @@ rules:
       - camera-shop-0-000341#5
       - camera-shop-0-000408#6
       - camera-shop-0-000624#2
-  - rule: IF customer um_does_this_canon_have_artistic_modes, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer um_does_this_canon_have_artistic_modes, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1819
+    probability: 0.181
+    alternatives:
+      no_unfortunately_this_one_is_not_full-at-canon: 0.1367
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.1359
     source: compiled
     evidence:
       - camera-shop-0-000341#5
+      - camera-shop-0-000408#6
       - camera-shop-0-000624#2
-  - rule: IF customer um_does_this_canon_have_artistic_modes, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
-    support: 5
-    probability: 0.1806
-    alternatives:
-      not_really_no-at-canon: 0.1798
-    source: compiled
-    evidence:
-      - camera-shop-0-001264#4
-      - camera-shop-0-001344#5
   - rule: IF customer um_does_this_canon_have_artistic_modes, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
-    support: 4
-    probability: 0.046
+    support: 5
+    probability: 0.0933
     source: compiled
     evidence:
-      - camera-shop-0-001638#10
+      - camera-shop-0-000341#5
+      - camera-shop-0-000408#6
+      - camera-shop-0-000624#2
   - rule: IF customer um_does_this_canon_have_artistic_modes, topic sony THEN say yeah_this_one_is_full_of_artistic_modes-at-sony
     support: 4
-    probability: 0.0564
+    probability: 0.0859
     source: compiled
     evidence:
+      - camera-shop-0-000341#5
       - camera-shop-0-000408#6
-      - camera-shop-0-001328#5
+      - camera-shop-0-000624#2
   - rule: IF customer um_does_the_nikon_have_preset_modes THEN say it_is_full_of_preset_modes-at-nikon
     support: 2
     probability: 1.0
@@ -29075,12 +28893,12 @@ rules:
       - camera-shop-0-000010#10
       - camera-shop-0-000355#3
       - camera-shop-0-000856#3
-  - rule: IF customer um_does_the_nikon_have_preset_modes, topic else THEN say no_it_is_not_full_of_preset_modes-at-canon
-    support: 3
-    probability: 0.2473
+  - rule: IF customer um_does_the_nikon_have_preset_modes, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
+    support: 4
+    probability: 0.2023
     alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2262
-      not_really_no-at-canon: 0.196
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2006
+      not_really_no-at-canon: 0.1749
     source: compiled
     evidence:
       - camera-shop-0-000010#10
@@ -29088,7 +28906,7 @@ rules:
       - camera-shop-0-000856#3
   - rule: IF customer um_does_the_nikon_have_preset_modes, topic sony THEN say yeah_this_one_is_full_of_preset_modes-at-sony
     support: 4
-    probability: 0.0743
+    probability: 0.0969
     source: compiled
     evidence:
       - camera-shop-0-000010#10
@@ -29102,26 +28920,20 @@ rules:
       - camera-shop-0-000380#2
       - camera-shop-0-000695#3
       - camera-shop-0-001188#6
-  - rule: IF customer does_this_canon_have_preset_modes, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer does_this_canon_have_preset_modes, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.2144
+    probability: 0.1995
+    alternatives:
+      no_it_is_not_full_of_preset_modes-at-canon: 0.1769
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1753
     source: compiled
     evidence:
       - camera-shop-0-000380#2
       - camera-shop-0-000695#3
-      - camera-shop-0-001859#2
-  - rule: IF customer does_this_canon_have_preset_modes, topic else THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.219
-    alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1313
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1273
-    source: compiled
-    evidence:
       - camera-shop-0-001188#6
   - rule: IF customer does_this_canon_have_preset_modes, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
-    support: 3
-    probability: 0.0602
+    support: 4
+    probability: 0.0987
     source: compiled
     evidence:
       - camera-shop-0-000380#2
@@ -29129,7 +28941,7 @@ rules:
       - camera-shop-0-001188#6
   - rule: IF customer does_this_canon_have_preset_modes, topic sony THEN say it_is_full_of_preset_modes-at-sony
     support: 3
-    probability: 0.0643
+    probability: 0.0875
     source: compiled
     evidence:
       - camera-shop-0-000380#2
@@ -29145,33 +28957,25 @@ rules:
       - camera-shop-0-000603#5
       - camera-shop-0-000621#15
       - camera-shop-0-001487#4
-  - rule: IF customer are_there_art_filters_on_the_eos, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer are_there_art_filters_on_the_eos, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.1879
+    probability: 0.1311
     source: compiled
     evidence:
       - camera-shop-0-000603#5
-  - rule: IF customer are_there_art_filters_on_the_eos, topic else THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.1951
-    alternatives:
-      no_unfortunately_this_one_is_not_full-at-canon: 0.1483
-    source: compiled
-    evidence:
-      - camera-shop-0-001487#4
-      - camera-shop-0-001547#5
-      - camera-shop-0-001999#11
-  - rule: IF customer are_there_art_filters_on_the_eos, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
-    support: 3
-    probability: 0.0353
-    source: compiled
-    evidence:
       - camera-shop-0-000621#15
-      - camera-shop-0-001657#9
-      - camera-shop-0-001698#7
+      - camera-shop-0-001487#4
+  - rule: IF customer are_there_art_filters_on_the_eos, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
+    support: 4
+    probability: 0.0533
+    source: compiled
+    evidence:
+      - camera-shop-0-000603#5
+      - camera-shop-0-000621#15
+      - camera-shop-0-001487#4
   - rule: IF customer are_there_art_filters_on_the_eos, topic sony THEN say yes_it_is_full_of_artistic_modes_which-at-sony
-    support: 3
-    probability: 0.0469
+    support: 4
+    probability: 0.0617
     source: compiled
     evidence:
       - camera-shop-0-000603#5
@@ -29185,9 +28989,19 @@ rules:
       - camera-shop-0-000162#4
       - camera-shop-0-000607#3
       - camera-shop-0-000651#9
+  - rule: IF customer is_the_coolpix_full_frame, topic canon THEN say it_is_a_full_frame_camera-at-canon
+    support: 2
+    probability: 0.089
+    source: compiled
+    evidence:
+      - camera-shop-0-000162#4
+      - camera-shop-0-000607#3
+      - camera-shop-0-000651#9
   - rule: IF customer is_the_coolpix_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
     support: 2
-    probability: 0.0471
+    probability: 0.1165
+    alternatives:
+      no_it_is_not_a_full_frame_camera-at-sony: 0.116
     source: compiled
     evidence:
       - camera-shop-0-000162#4
@@ -29196,6 +29010,14 @@ rules:
   - rule: IF customer does_this_sony_come_in_different_colors THEN say not_really_no-at-sony
     support: 3
     probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000238#8
+      - camera-shop-0-000450#4
+      - camera-shop-0-000681#8
+  - rule: IF customer does_this_sony_come_in_different_colors, topic canon THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.0866
     source: compiled
     evidence:
       - camera-shop-0-000238#8
@@ -29211,20 +29033,12 @@ rules:
       - camera-shop-0-000036#1
       - camera-shop-0-000680#10
       - camera-shop-0-001447#17
-  - rule: IF customer and_what_colors_does_the_nikon_coolpix_come, topic opening THEN say no_unfortunately_this_one_is_not_available-at-canon
-    support: 4
-    probability: 0.1536
-    source: compiled
-    evidence:
-      - camera-shop-0-000036#1
-      - camera-shop-0-000680#10
-      - camera-shop-0-001447#17
-  - rule: IF customer and_what_colors_does_the_nikon_coolpix_come, topic else THEN say no_it_is_not_available_in_lots-at-canon
-    support: 4
-    probability: 0.3429
+  - rule: IF customer and_what_colors_does_the_nikon_coolpix_come, topic canon THEN say no_unfortunately_this_one_is_not_available-at-canon
+    support: 5
+    probability: 0.2308
     alternatives:
-      no_unfortunately_this_one_is_not_available-at-canon: 0.1904
-      not_really_no-at-canon: 0.1029
+      no_it_is_not_available_in_lots-at-canon: 0.2282
+      not_really_no-at-canon: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-000036#1
@@ -29232,7 +29046,11 @@ rules:
       - camera-shop-0-001447#17
   - rule: IF customer and_what_colors_does_the_nikon_coolpix_come, topic sony THEN say no_unfortunately_this_one_is_not_available-at-sony
     support: 5
-    probability: 0.076
+    probability: 0.2689
+    alternatives:
+      no_it_is_not_available_in_lots-at-sony: 0.2592
+      not_really_no-at-sony: 0.1976
+      no_unfortunately_this_one_is_not_available_6-at-sony: 0.1185
     source: compiled
     evidence:
       - camera-shop-0-000036#1
@@ -29249,15 +29067,25 @@ rules:
       - camera-shop-0-000860#6
       - camera-shop-0-001278#6
       - camera-shop-0-001357#4
-  - rule: IF customer um_does_this_sony_come_in_purple, topic nikon THEN say yes_it_is_available_in_black-at-nikon
+  - rule: IF customer um_does_this_sony_come_in_purple, topic opening THEN say yes_it_is_available_in_black-at-sony
     support: 3
-    probability: 0.0384
+    probability: 0.4534
+    alternatives:
+      yeah_this_one_is_available_in_black-at-canon: 0.1751
+      yeah_this_one_is_available_in_black-at-sony: 0.1406
+      it_is_available-at-canon: 0.1332
+    source: compiled
+    evidence:
+      - camera-shop-0-001393#4
+  - rule: IF customer um_does_this_sony_come_in_purple, topic nikon THEN say yes_it_is_available_in_purple-at-nikon
+    support: 3
+    probability: 0.0515
     source: compiled
     evidence:
       - camera-shop-0-001278#6
   - rule: IF customer um_does_this_sony_come_in_purple, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0574
+    probability: 0.1018
     source: compiled
     evidence:
       - camera-shop-0-000860#6
@@ -29273,26 +29101,13 @@ rules:
       - camera-shop-0-000146#13
       - camera-shop-0-000359#11
       - camera-shop-0-000385#4
-  - rule: IF customer um_does_that_one_come_in_pink, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer um_does_that_one_come_in_pink, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1715
+    probability: 0.1125
     source: compiled
     evidence:
       - camera-shop-0-000146#13
       - camera-shop-0-000359#11
-      - camera-shop-0-000385#4
-  - rule: IF customer um_does_that_one_come_in_pink, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.2221
-    source: compiled
-    evidence:
-      - camera-shop-0-000359#11
-  - rule: IF customer um_does_that_one_come_in_pink, topic sony THEN say no_it_is_not_available_in_pink-at-sony
-    support: 4
-    probability: 0.045
-    source: compiled
-    evidence:
-      - camera-shop-0-000940#4
   - rule: IF customer um_does_this_one_come_in_black THEN say yes_it_is_available_in_black-at-canon
     support: 2
     probability: 1.0
@@ -29301,9 +29116,25 @@ rules:
       - camera-shop-0-000088#10
       - camera-shop-0-000311#6
       - camera-shop-0-000386#13
+  - rule: IF customer um_does_this_one_come_in_black, topic nikon THEN say yeah_this_one_is_available_in_black-at-nikon
+    support: 4
+    probability: 0.0835
+    source: compiled
+    evidence:
+      - camera-shop-0-000311#6
+      - camera-shop-0-000386#13
+      - camera-shop-0-001060#17
   - rule: IF customer does_this_come_in_black THEN say yes_it_is_available_in_black-at-canon
     support: 2
     probability: 1.0
+    source: compiled
+    evidence:
+      - camera-shop-0-000819#4
+      - camera-shop-0-000979#6
+      - camera-shop-0-001004#7
+  - rule: IF customer does_this_come_in_black, topic nikon THEN say yes_it_is_available_in_black-at-nikon
+    support: 4
+    probability: 0.0994
     source: compiled
     evidence:
       - camera-shop-0-000819#4
@@ -29317,11 +29148,12 @@ rules:
       - camera-shop-0-000403#14
       - camera-shop-0-000467#3
       - camera-shop-0-000482#5
-  - rule: IF customer and_can_the_coolpix_do_beauty_retouching, topic opening THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
+  - rule: IF customer and_can_the_coolpix_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
     support: 3
-    probability: 0.1854
+    probability: 0.2306
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.1335
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.2288
+      not_really_no-at-canon: 0.1214
     source: compiled
     evidence:
       - camera-shop-0-000403#14
@@ -29329,7 +29161,10 @@ rules:
       - camera-shop-0-000482#5
   - rule: IF customer and_can_the_coolpix_do_beauty_retouching, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 3
-    probability: 0.0644
+    probability: 0.1434
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.141
+      not_really_no-at-sony: 0.1029
     source: compiled
     evidence:
       - camera-shop-0-000403#14
@@ -29345,29 +29180,22 @@ rules:
       - camera-shop-0-000250#4
       - camera-shop-0-000279#5
       - camera-shop-0-001369#7
-  - rule: IF customer can_this_canon_do_beauty_retouching, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer can_this_canon_do_beauty_retouching, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.1582
-    alternatives:
-      no_it_is_not_equipped_with_glamour_retouch-at-canon: 0.1012
+    probability: 0.119
     source: compiled
     evidence:
       - camera-shop-0-000250#4
       - camera-shop-0-000279#5
       - camera-shop-0-001369#7
-  - rule: IF customer can_this_canon_do_beauty_retouching, topic else THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.2008
-    source: compiled
-    evidence:
-      - camera-shop-0-000279#5
   - rule: IF customer can_this_canon_do_beauty_retouching, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
-    support: 2
-    probability: 0.0514
+    support: 3
+    probability: 0.0785
     source: compiled
     evidence:
+      - camera-shop-0-000250#4
+      - camera-shop-0-000279#5
       - camera-shop-0-001369#7
-      - camera-shop-0-001930#5
   - rule: IF customer can_the_sony_do_beauty_retouching THEN say not_really_no-at-sony
     support: 3
     probability: 1.0
@@ -29376,9 +29204,17 @@ rules:
       - camera-shop-0-000191#3
       - camera-shop-0-000584#2
       - camera-shop-0-000928#4
+  - rule: IF customer can_the_sony_do_beauty_retouching, topic canon THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.0953
+    source: compiled
+    evidence:
+      - camera-shop-0-000191#3
+      - camera-shop-0-000584#2
+      - camera-shop-0-000928#4
   - rule: IF customer can_the_sony_do_beauty_retouching, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 3
-    probability: 0.0356
+    probability: 0.0547
     source: compiled
     evidence:
       - camera-shop-0-000928#4
@@ -29390,27 +29226,22 @@ rules:
       - camera-shop-0-000248#2
       - camera-shop-0-000250#2
       - camera-shop-0-000554#3
-  - rule: IF customer and_can_the_alpha_do_beauty_retouching, topic opening THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 3
-    probability: 0.1732
+  - rule: IF customer and_can_the_alpha_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
+    support: 4
+    probability: 0.3122
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.1351
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3115
+      not_really_no-at-canon: 0.1808
     source: compiled
     evidence:
-      - camera-shop-0-000554#3
-  - rule: IF customer and_can_the_alpha_do_beauty_retouching, topic else THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 3
-    probability: 0.1448
-    alternatives:
-      not_really_no-at-canon: 0.1132
-    source: compiled
-    evidence:
-      - camera-shop-0-000248#2
-      - camera-shop-0-000250#2
       - camera-shop-0-000554#3
   - rule: IF customer and_can_the_alpha_do_beauty_retouching, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 4
-    probability: 0.0763
+    probability: 0.1746
+    alternatives:
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1592
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1587
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1479
     source: compiled
     evidence:
       - camera-shop-0-000248#2
@@ -29428,7 +29259,7 @@ rules:
       - camera-shop-0-000579#3
   - rule: IF customer does_the_sony_alpha_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 3
-    probability: 0.0437
+    probability: 0.0685
     source: compiled
     evidence:
       - camera-shop-0-000034#2
@@ -29436,7 +29267,7 @@ rules:
       - camera-shop-0-000579#3
   - rule: IF customer does_the_sony_alpha_have_retouch_effects, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.0609
+    probability: 0.1076
     source: compiled
     evidence:
       - camera-shop-0-000034#2
@@ -29452,15 +29283,12 @@ rules:
       - camera-shop-0-000297#11
       - camera-shop-0-000639#7
       - camera-shop-0-000860#7
-  - rule: IF customer does_the_canon_eos_have_retouch_effects, topic opening THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1504
-    source: compiled
-    evidence:
-      - camera-shop-0-001963#4
-  - rule: IF customer does_the_canon_eos_have_retouch_effects, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1962
+  - rule: IF customer does_the_canon_eos_have_retouch_effects, topic canon THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.1343
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.1099
+      no_it_is_not_equipped_with_glamour_retouch-at-canon: 0.1085
     source: compiled
     evidence:
       - camera-shop-0-000297#11
@@ -29468,19 +29296,12 @@ rules:
       - camera-shop-0-000860#7
   - rule: IF customer does_the_canon_eos_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 3
-    probability: 0.0518
+    probability: 0.0886
     source: compiled
     evidence:
       - camera-shop-0-000297#11
-      - camera-shop-0-001399#9
-  - rule: IF customer does_the_canon_eos_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
-    support: 3
-    probability: 0.0459
-    source: compiled
-    evidence:
       - camera-shop-0-000639#7
       - camera-shop-0-000860#7
-      - camera-shop-0-000896#5
   - rule: IF customer does_this_nikon_have_retouch_effects THEN say yeah_this_one_is_equipped_with_glamour_retouch-at-nikon
     support: 2
     probability: 0.5
@@ -29491,21 +29312,12 @@ rules:
       - camera-shop-0-000395#4
       - camera-shop-0-000980#3
       - camera-shop-0-001596#9
-  - rule: IF customer does_this_nikon_have_retouch_effects, topic opening THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 4
-    probability: 0.3075
+  - rule: IF customer does_this_nikon_have_retouch_effects, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
+    support: 5
+    probability: 0.3559
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.2133
-    source: compiled
-    evidence:
-      - camera-shop-0-000395#4
-      - camera-shop-0-000980#3
-      - camera-shop-0-001596#9
-  - rule: IF customer does_this_nikon_have_retouch_effects, topic else THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
-    support: 4
-    probability: 0.2624
-    alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.156
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3519
+      not_really_no-at-canon: 0.1188
     source: compiled
     evidence:
       - camera-shop-0-000395#4
@@ -29513,7 +29325,10 @@ rules:
       - camera-shop-0-001596#9
   - rule: IF customer does_this_nikon_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 4
-    probability: 0.0972
+    probability: 0.2431
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.24
+      not_really_no-at-sony: 0.139
     source: compiled
     evidence:
       - camera-shop-0-000395#4
@@ -29529,7 +29344,7 @@ rules:
       - camera-shop-0-000514#11
   - rule: IF customer and_does_this_one_have_iso, topic nikon THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.0424
+    probability: 0.0626
     source: compiled
     evidence:
       - camera-shop-0-000041#9
@@ -29544,28 +29359,23 @@ rules:
       - camera-shop-0-000021#5
       - camera-shop-0-000080#8
       - camera-shop-0-000083#10
-  - rule: IF customer can_i_get_the_eos_in_purple, topic else THEN say no_unfortunately_this_one_is_not_available_3-at-canon
+  - rule: IF customer can_i_get_the_eos_in_purple, topic nikon THEN say yes_it_is_available_in_purple-at-nikon
     support: 4
-    probability: 0.1825
+    probability: 0.1205
     alternatives:
-      not_really_no-at-canon: 0.1328
-      no_it_is_not_available_in_purple-at-canon: 0.1201
+      yeah_this_one_is_available_in_purple-at-nikon: 0.1101
     source: compiled
     evidence:
       - camera-shop-0-000021#5
-      - camera-shop-0-000083#10
-      - camera-shop-0-001512#9
-  - rule: IF customer can_i_get_the_eos_in_purple, topic nikon THEN say yes_it_is_available_in_purple-at-nikon
-    support: 3
-    probability: 0.0656
-    source: compiled
-    evidence:
       - camera-shop-0-000080#8
-      - camera-shop-0-000751#2
-      - camera-shop-0-001868#4
+      - camera-shop-0-000083#10
   - rule: IF customer can_i_get_the_eos_in_purple, topic sony THEN say no_it_is_not_available_in_purple-at-sony
-    support: 3
-    probability: 0.0616
+    support: 4
+    probability: 0.1443
+    alternatives:
+      no_unfortunately_this_one_is_not_available_3-at-sony: 0.1426
+      not_really_no-at-sony: 0.131
+      no_unfortunately_this_one_is_not_available_4-at-sony: 0.1043
     source: compiled
     evidence:
       - camera-shop-0-000021#5
@@ -29579,9 +29389,25 @@ rules:
       - camera-shop-0-000512#3
       - camera-shop-0-000627#3
       - camera-shop-0-000783#7
-  - rule: IF customer can_i_get_the_coolpix_in_red, topic nikon THEN say yes_it_is_available_in_black-at-nikon
+  - rule: IF customer can_i_get_the_coolpix_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 2
+    probability: 0.4035
+    alternatives:
+      it_is_available-at-canon: 0.1928
+      yeah_this_one_is_available_in_black-at-canon: 0.1809
+      yeah_this_one_is_available_in_black-at-sony: 0.1374
+    source: compiled
+    evidence:
+      - camera-shop-0-000512#3
+      - camera-shop-0-000627#3
+      - camera-shop-0-000783#7
+  - rule: IF customer can_i_get_the_coolpix_in_red, topic canon THEN say no_unfortunately_this_one_is_not_available_3-at-canon
     support: 3
-    probability: 0.0558
+    probability: 0.1308
+    alternatives:
+      no_it_is_not_available_in_purple-at-canon: 0.1295
+      not_really_no-at-canon: 0.1266
+      no_unfortunately_this_one_is_not_available_4-at-canon: 0.1073
     source: compiled
     evidence:
       - camera-shop-0-000512#3
@@ -29589,15 +29415,19 @@ rules:
       - camera-shop-0-000783#7
   - rule: IF customer can_i_get_the_coolpix_in_red, topic sony THEN say no_unfortunately_this_one_is_not_available_4-at-sony
     support: 3
-    probability: 0.0583
+    probability: 0.1286
+    alternatives:
+      no_it_is_not_available_in_red-at-sony: 0.1253
+      no_it_is_not_available_in_purple-at-sony: 0.1204
+      no_unfortunately_this_one_is_not_available_3-at-sony: 0.118
     source: compiled
     evidence:
       - camera-shop-0-000512#3
       - camera-shop-0-000627#3
       - camera-shop-0-000783#7
-  - rule: IF customer and_can_i_get_the_alpha_in_black THEN say yes_it_is_available_in_black-at-nikon
-    support: 4
-    probability: 0.0306
+  - rule: IF customer and_can_i_get_the_alpha_in_black THEN say no_unfortunately_this_one_is_not_available_4-at-sony
+    support: 3
+    probability: 0.0309
     source: compiled
     evidence:
       - camera-shop-0-000312#4
@@ -29605,18 +29435,21 @@ rules:
       - camera-shop-0-000679#7
   - rule: IF customer and_can_i_get_the_alpha_in_black, topic opening THEN say yes_it_is_available_in_black-at-sony
     support: 3
-    probability: 0.0951
+    probability: 0.3951
+    alternatives:
+      yeah_this_one_is_available_in_black-at-canon: 0.1799
+      it_is_available-at-canon: 0.177
+      yeah_this_one_is_available_in_black-at-sony: 0.1586
     source: compiled
     evidence:
       - camera-shop-0-000679#7
-  - rule: IF customer and_can_i_get_the_alpha_in_black, topic sony THEN say no_unfortunately_this_one_is_not_available_4-at-sony
-    support: 3
-    probability: 0.0574
+  - rule: IF customer and_can_i_get_the_alpha_in_black, topic nikon THEN say yes_it_is_available_in_black-at-nikon
+    support: 4
+    probability: 0.092
     source: compiled
     evidence:
-      - camera-shop-0-000312#4
-      - camera-shop-0-000623#5
-      - camera-shop-0-001668#8
+      - camera-shop-0-001130#12
+      - camera-shop-0-001708#15
   - rule: IF customer and_can_i_get_that_camera_in_red THEN say no_it_is_not_available_in_red-at-sony
     support: 3
     probability: 1.0
@@ -29625,9 +29458,23 @@ rules:
       - camera-shop-0-000032#14
       - camera-shop-0-000176#13
       - camera-shop-0-000182#11
+  - rule: IF customer and_can_i_get_that_camera_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
+    support: 2
+    probability: 0.3968
+    alternatives:
+      it_is_available-at-canon: 0.2094
+      yeah_this_one_is_available_in_black-at-canon: 0.1737
+      yeah_this_one_is_available_in_black-at-sony: 0.1395
+    source: compiled
+    evidence:
+      - camera-shop-0-000032#14
+      - camera-shop-0-000176#13
+      - camera-shop-0-000182#11
   - rule: IF customer and_can_i_get_that_camera_in_red, topic nikon THEN say it_is_available_in_red-at-nikon
     support: 5
-    probability: 0.056
+    probability: 0.1116
+    alternatives:
+      yeah_this_one_is_available_in_red-at-nikon: 0.1019
     source: compiled
     evidence:
       - camera-shop-0-000176#13
@@ -29644,12 +29491,12 @@ rules:
       - camera-shop-0-001246#4
   - rule: IF customer and_can_i_get_it_in_purple, topic nikon THEN say yes_it_is_available_in_purple-at-nikon
     support: 4
-    probability: 0.0481
+    probability: 0.0797
     source: compiled
     evidence:
       - camera-shop-0-000119#19
-      - camera-shop-0-001151#5
       - camera-shop-0-001246#4
+      - camera-shop-0-001334#4
   - rule: IF customer and_can_i_get_this_one_in_red THEN say yeah_this_one_is_available_in_red-at-nikon
     support: 2
     probability: 1.0
@@ -29666,17 +29513,13 @@ rules:
       - camera-shop-0-000005#3
       - camera-shop-0-000557#3
       - camera-shop-0-001507#9
-  - rule: IF customer and_can_i_take_long_exposure_shots_5, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
-    support: 4
-    probability: 0.0956
-    source: compiled
-    evidence:
-      - camera-shop-0-000005#3
-      - camera-shop-0-000557#3
-      - camera-shop-0-001507#9
-  - rule: IF customer and_can_i_take_long_exposure_shots_5, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
+  - rule: IF customer and_can_i_take_long_exposure_shots_5, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
     support: 5
-    probability: 0.4863
+    probability: 0.1781
+    alternatives:
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1731
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1717
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.165
     source: compiled
     evidence:
       - camera-shop-0-000005#3
@@ -29684,7 +29527,11 @@ rules:
       - camera-shop-0-001507#9
   - rule: IF customer and_can_i_take_long_exposure_shots_5, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 5
-    probability: 0.0945
+    probability: 0.2659
+    alternatives:
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2505
+      not_really_no-at-nikon: 0.1768
+      not-at-nikon: 0.1187
     source: compiled
     evidence:
       - camera-shop-0-000005#3
@@ -29698,9 +29545,9 @@ rules:
       - camera-shop-0-000299#3
       - camera-shop-0-001089#3
       - camera-shop-0-001378#18
-  - rule: IF customer and_can_the_alpha_do_bulb_exposures, topic else THEN say it_is_equipped_with_a_bulb_mode-at-canon
+  - rule: IF customer and_can_the_alpha_do_bulb_exposures, topic canon THEN say it_is_equipped_with_a_bulb_mode-at-canon
     support: 3
-    probability: 0.2773
+    probability: 0.0905
     source: compiled
     evidence:
       - camera-shop-0-000299#3
@@ -29714,27 +29561,25 @@ rules:
       - camera-shop-0-000032#4
       - camera-shop-0-000093#5
       - camera-shop-0-000219#5
-  - rule: IF customer um_can_the_eos_do_long_exposure, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
-    support: 5
-    probability: 0.4734
-    alternatives:
-      it_is_equipped_with_a_bulb_mode-at-canon: 0.1003
-    source: compiled
-    evidence:
-      - camera-shop-0-000093#5
   - rule: IF customer um_can_the_eos_do_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 5
-    probability: 0.0955
+    probability: 0.2597
+    alternatives:
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2504
+      not_really_no-at-nikon: 0.1805
+      not-at-nikon: 0.1195
     source: compiled
     evidence:
+      - camera-shop-0-000032#4
+      - camera-shop-0-000093#5
       - camera-shop-0-000219#5
   - rule: IF customer um_can_the_eos_do_long_exposure, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
     support: 5
-    probability: 0.1219
+    probability: 0.159
     alternatives:
-      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1217
-      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.115
-      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1126
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1586
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1501
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-000032#4
@@ -29756,26 +29601,41 @@ rules:
       - camera-shop-0-000182#6
       - camera-shop-0-000308#9
       - camera-shop-0-000535#10
-  - rule: IF customer do_you_have_one_that_is_more_able, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
+  - rule: IF customer do_you_have_one_that_is_more_able, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
     support: 2
-    probability: 0.3467
+    probability: 0.1792
     alternatives:
-      then_you_want_the_sony_it_is_able-at-sony: 0.1568
-    source: compiled
-    evidence:
-      - camera-shop-0-000308#9
-      - camera-shop-0-000535#10
-      - camera-shop-0-001419#9
-  - rule: IF customer do_you_have_one_that_is_more_able, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
-    support: 2
-    probability: 0.1088
-    alternatives:
-      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1086
-      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.103
-      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1012
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1739
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1712
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1654
     source: compiled
     evidence:
       - camera-shop-0-000182#6
+      - camera-shop-0-000308#9
+  - rule: IF customer do_you_have_one_that_is_more_able, topic nikon THEN say no_unfortunately_this_one_is_not_able-at-nikon
+    support: 2
+    probability: 0.2008
+    alternatives:
+      no_it_is_not_able_to_do_long-at-nikon: 0.1995
+      then_you_want_the_sony_it_is_able-at-sony: 0.1645
+      not_really_no-at-nikon: 0.1595
+    source: compiled
+    evidence:
+      - camera-shop-0-000535#10
+      - camera-shop-0-000597#14
+      - camera-shop-0-001419#9
+  - rule: IF customer do_you_have_one_that_is_more_able, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
+    support: 2
+    probability: 0.1637
+    alternatives:
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1634
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1551
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1523
+    source: compiled
+    evidence:
+      - camera-shop-0-000182#6
+      - camera-shop-0-000308#9
+      - camera-shop-0-000535#10
   - rule: IF customer do_you_have_one_that_is_more_available_3 THEN say the_nikon_is_the_one_that_is_available-at-nikon
     support: 2
     probability: 0.5
@@ -29794,24 +29654,24 @@ rules:
       - camera-shop-0-000989#6
       - camera-shop-0-001232#5
       - camera-shop-0-001458#8
-  - rule: IF customer i_an_to_buy_the_canon_eos, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 4
-    probability: 0.2704
+  - rule: IF customer i_an_to_buy_the_canon_eos, topic canon THEN say thank_you_i_ll_get_one-at-canon
+    support: 5
+    probability: 0.2599
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2688
-      great_i_ll_ring_you_up-at-canon: 0.2687
-      thank_you_i_ll_get-at-canon: 0.1918
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2584
+      great_i_ll_ring_you_up-at-canon: 0.2578
+      thank_you_i_ll_get-at-canon: 0.1835
     source: compiled
     evidence:
       - camera-shop-0-001232#5
       - camera-shop-0-001706#10
   - rule: IF customer i_an_to_buy_the_canon_eos, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
-    support: 4
-    probability: 0.1745
+    support: 5
+    probability: 0.2531
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.1714
-      thank_you_i_ll_get_one-at-nikon: 0.1696
-      thank_you_i_ll_get-at-nikon: 0.1537
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2483
+      thank_you_i_ll_get_one-at-nikon: 0.2457
+      thank_you_i_ll_get-at-nikon: 0.2229
     source: compiled
     evidence:
       - camera-shop-0-000989#6
@@ -29823,30 +29683,19 @@ rules:
       - camera-shop-0-000340#8
       - camera-shop-0-000560#12
       - camera-shop-0-000991#3
-  - rule: IF customer think, topic else THEN say thanks_for_stopping-at-canon
+  - rule: IF customer think, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 4
-    probability: 0.1993
-    alternatives:
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1892
-      thank_you_for_coming-at-canon: 0.1593
-    source: compiled
-    evidence:
-      - camera-shop-0-000340#8
-      - camera-shop-0-000560#12
-      - camera-shop-0-000991#3
-  - rule: IF customer think, topic closing THEN say have_a_nice_day-at-canon
-    support: 4
-    probability: 0.3457
-    alternatives:
-      you_for_coming-at-canon: 0.2831
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1294
-      thank_you_for_coming-at-canon: 0.1073
+    probability: 0.099
     source: compiled
     evidence:
       - camera-shop-0-000560#12
   - rule: IF customer think, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 4
-    probability: 0.1001
+    probability: 0.1174
+    alternatives:
+      have_a_nice_day-at-sony: 0.1166
+      thank_you_for_coming-at-sony: 0.116
+      thanks_for_stopping-at-sony: 0.1144
     source: compiled
     evidence:
       - camera-shop-0-000340#8
@@ -29861,12 +29710,12 @@ rules:
       - camera-shop-0-000210#6
       - camera-shop-0-001037#2
       - camera-shop-0-001159#12
-  - rule: IF customer um_does_this_nikon_have_preset_modes, topic else THEN say no_it_is_not_full_of_preset_modes-at-canon
-    support: 5
-    probability: 0.2522
+  - rule: IF customer um_does_this_nikon_have_preset_modes, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
+    support: 6
+    probability: 0.2039
     alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2314
-      not_really_no-at-canon: 0.1925
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2023
+      not_really_no-at-canon: 0.1728
     source: compiled
     evidence:
       - camera-shop-0-000210#6
@@ -29874,7 +29723,7 @@ rules:
       - camera-shop-0-001159#12
   - rule: IF customer um_does_this_nikon_have_preset_modes, topic sony THEN say it_is_full_of_preset_modes-at-sony
     support: 5
-    probability: 0.0758
+    probability: 0.0965
     source: compiled
     evidence:
       - camera-shop-0-000210#6
@@ -29888,37 +29737,23 @@ rules:
       - camera-shop-0-000070#6
       - camera-shop-0-000193#21
       - camera-shop-0-000238#11
-  - rule: IF customer okay_thanks_more_them_information, topic else THEN say thanks_for_stopping-at-canon
+  - rule: IF customer okay_thanks_more_them_information, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 4
-    probability: 0.1696
-    alternatives:
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1589
-      thank_you_for_coming-at-canon: 0.1339
-    source: compiled
-    evidence:
-      - camera-shop-0-000070#6
-      - camera-shop-0-000193#21
-      - camera-shop-0-000238#11
-  - rule: IF customer okay_thanks_more_them_information, topic closing THEN say have_a_nice_day-at-canon
-    support: 4
-    probability: 0.3361
-    alternatives:
-      you_for_coming-at-canon: 0.2753
-      great_thanks_for_your_time_have_a_great-at-canon: 0.125
-      thank_you_for_coming-at-canon: 0.1037
+    probability: 0.0884
     source: compiled
     evidence:
       - camera-shop-0-000802#19
   - rule: IF customer okay_thanks_more_them_information, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 4
-    probability: 0.1181
+    probability: 0.1308
     alternatives:
-      thanks_for_stopping-at-nikon: 0.1172
-      great_thanks_for_your_time_have_a_great-at-nikon: 0.117
-      have_a_nice_day-at-nikon: 0.1164
+      thanks_for_stopping-at-nikon: 0.1298
+      great_thanks_for_your_time_have_a_great-at-nikon: 0.1296
+      have_a_nice_day-at-nikon: 0.1289
     source: compiled
     evidence:
       - camera-shop-0-000070#6
+      - camera-shop-0-000996#5
   - rule: IF customer that THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 2
     probability: 1.0
@@ -29927,35 +29762,20 @@ rules:
       - camera-shop-0-000226#7
       - camera-shop-0-000359#15
       - camera-shop-0-000535#13
-  - rule: IF customer that, topic else THEN say thanks_for_stopping-at-canon
+  - rule: IF customer that, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 6
-    probability: 0.2698
-    alternatives:
-      great_thanks_for_your_time_have_a_great-at-canon: 0.2532
-      thank_you_for_coming-at-canon: 0.2127
+    probability: 0.0994
     source: compiled
     evidence:
       - camera-shop-0-001027#10
       - camera-shop-0-001435#6
-  - rule: IF customer that, topic closing THEN say have_a_nice_day-at-canon
-    support: 6
-    probability: 0.3524
-    alternatives:
-      you_for_coming-at-canon: 0.2884
-      great_thanks_for_your_time_have_a_great-at-canon: 0.132
-      thank_you_for_coming-at-canon: 0.1093
-    source: compiled
-    evidence:
-      - camera-shop-0-000226#7
-      - camera-shop-0-000359#15
-      - camera-shop-0-000535#13
   - rule: IF customer that, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 6
-    probability: 0.1424
+    probability: 0.1505
     alternatives:
-      thanks_for_stopping-at-nikon: 0.1414
-      great_thanks_for_your_time_have_a_great-at-nikon: 0.1412
-      have_a_nice_day-at-nikon: 0.1404
+      thanks_for_stopping-at-nikon: 0.1494
+      great_thanks_for_your_time_have_a_great-at-nikon: 0.1492
+      have_a_nice_day-at-nikon: 0.1483
     source: compiled
     evidence:
       - camera-shop-0-001065#9
@@ -29969,34 +29789,23 @@ rules:
       - camera-shop-0-000622#10
       - camera-shop-0-001495#14
       - camera-shop-0-001748#7
-  - rule: IF customer thank_you_much, topic closing THEN say have_a_nice_day-at-canon
-    support: 4
-    probability: 0.3559
-    alternatives:
-      you_for_coming-at-canon: 0.2917
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1311
-      thank_you_for_coming-at-canon: 0.108
-    source: compiled
-    evidence:
-      - camera-shop-0-001764#4
-      - camera-shop-0-001999#13
   - rule: IF customer thank_you_much, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 4
-    probability: 0.1135
+    probability: 0.1431
     alternatives:
-      thanks_for_stopping-at-nikon: 0.1127
-      great_thanks_for_your_time_have_a_great-at-nikon: 0.1125
-      have_a_nice_day-at-nikon: 0.1118
+      thanks_for_stopping-at-nikon: 0.142
+      great_thanks_for_your_time_have_a_great-at-nikon: 0.1418
+      have_a_nice_day-at-nikon: 0.1409
     source: compiled
     evidence:
       - camera-shop-0-001748#7
   - rule: IF customer thank_you_much, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 4
-    probability: 0.1059
+    probability: 0.1237
     alternatives:
-      have_a_nice_day-at-sony: 0.1052
-      thank_you_for_coming-at-sony: 0.1048
-      thanks_for_stopping-at-sony: 0.1031
+      have_a_nice_day-at-sony: 0.1229
+      thank_you_for_coming-at-sony: 0.1224
+      thanks_for_stopping-at-sony: 0.1205
     source: compiled
     evidence:
       - camera-shop-0-000622#10
@@ -30004,40 +29813,25 @@ rules:
       - camera-shop-0-001748#7
   - rule: IF customer thank_you_her_much THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 4
-    probability: 0.0553
+    probability: 0.0489
     source: compiled
     evidence:
       - camera-shop-0-000067#9
       - camera-shop-0-000578#12
       - camera-shop-0-000694#6
-  - rule: IF customer thank_you_her_much, topic else THEN say thanks_for_stopping-at-canon
+  - rule: IF customer thank_you_her_much, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 4
-    probability: 0.2488
-    alternatives:
-      great_thanks_for_your_time_have_a_great-at-canon: 0.2351
-      thank_you_for_coming-at-canon: 0.1982
-    source: compiled
-    evidence:
-      - camera-shop-0-000067#9
-      - camera-shop-0-000578#12
-      - camera-shop-0-000694#6
-  - rule: IF customer thank_you_her_much, topic closing THEN say have_a_nice_day-at-canon
-    support: 3
-    probability: 0.3525
-    alternatives:
-      you_for_coming-at-canon: 0.289
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1308
-      thank_you_for_coming-at-canon: 0.1087
+    probability: 0.0993
     source: compiled
     evidence:
       - camera-shop-0-000067#9
   - rule: IF customer thank_you_her_much, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 4
-    probability: 0.1403
+    probability: 0.1504
     alternatives:
-      thanks_for_stopping-at-nikon: 0.1393
-      great_thanks_for_your_time_have_a_great-at-nikon: 0.139
-      have_a_nice_day-at-nikon: 0.1383
+      thanks_for_stopping-at-nikon: 0.1493
+      great_thanks_for_your_time_have_a_great-at-nikon: 0.1491
+      have_a_nice_day-at-nikon: 0.1482
     source: compiled
     evidence:
       - camera-shop-0-000755#13
@@ -30055,6 +29849,14 @@ rules:
     probability: 0.6667
     alternatives:
       the_canon_is_the_one-at-canon: 0.3333
+    source: compiled
+    evidence:
+      - camera-shop-0-000518#6
+      - camera-shop-0-000687#3
+      - camera-shop-0-000723#7
+  - rule: IF customer is_there_something_full_frame_camera_instead, topic nikon THEN say the_canon_is_the_one-at-canon
+    support: 3
+    probability: 0.0893
     source: compiled
     evidence:
       - camera-shop-0-000518#6
@@ -30088,19 +29890,22 @@ rules:
       - camera-shop-0-001070#16
   - rule: IF customer and_is_there_a_white_version_2, topic nikon THEN say no_unfortunately_this_one_is_not_available_2-at-nikon
     support: 3
-    probability: 0.0662
-    source: compiled
-    evidence:
-      - camera-shop-0-000581#14
-  - rule: IF customer and_is_there_a_white_version_2, topic sony THEN say it_is_available_in_white-at-sony
-    support: 3
-    probability: 0.1043
+    probability: 0.1823
     alternatives:
-      yeah_this_one_is_available_in_white-at-sony: 0.1007
+      no_it_is_not_available_in_white-at-nikon: 0.1823
     source: compiled
     evidence:
       - camera-shop-0-000108#15
+      - camera-shop-0-000581#14
       - camera-shop-0-001070#16
+  - rule: IF customer and_is_there_a_white_version_2, topic sony THEN say it_is_available_in_white-at-sony
+    support: 3
+    probability: 0.37
+    alternatives:
+      yeah_this_one_is_available_in_white-at-sony: 0.3581
+      not_really_no-at-sony: 0.1608
+    source: compiled
+    evidence:
       - camera-shop-0-001749#4
   - rule: IF customer and_how_heavy_is_the_sony_alpha THEN say it_is_very_light-at-sony
     support: 2
@@ -30112,11 +29917,12 @@ rules:
       - camera-shop-0-000023#8
       - camera-shop-0-000217#7
       - camera-shop-0-000223#8
-  - rule: IF customer and_how_heavy_is_the_sony_alpha, topic else THEN say no_it_is_not_very_light-at-canon
+  - rule: IF customer and_how_heavy_is_the_sony_alpha, topic canon THEN say no_it_is_not_very_light-at-canon
     support: 4
-    probability: 0.2925
+    probability: 0.2277
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2869
+      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2255
+      not_really_no-at-canon: 0.1326
     source: compiled
     evidence:
       - camera-shop-0-000023#8
@@ -30124,21 +29930,25 @@ rules:
       - camera-shop-0-000223#8
   - rule: IF customer and_how_heavy_is_the_sony_alpha, topic nikon THEN say it_is_very_light-at-nikon
     support: 4
-    probability: 0.0815
+    probability: 0.1534
+    alternatives:
+      yes_it_is_very_light_which_makes-at-nikon: 0.1366
+      yeah_this_one_is_very_light-at-nikon: 0.1315
+      i_should_mention_it_is_very_light-at-nikon: 0.126
     source: compiled
     evidence:
       - camera-shop-0-000023#8
       - camera-shop-0-000217#7
       - camera-shop-0-000223#8
-  - rule: IF customer how_is_the_into_on_the_nikon, topic else THEN say yes_it_is_great_at_high_iso-at-canon
+  - rule: IF customer how_is_the_into_on_the_nikon, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 2
-    probability: 0.2278
+    probability: 0.0928
     source: compiled
     evidence:
       - camera-shop-0-000843#8
   - rule: IF customer how_is_the_into_on_the_nikon, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 2
-    probability: 0.0364
+    probability: 0.0658
     source: compiled
     evidence:
       - camera-shop-0-000557#5
@@ -30153,12 +29963,12 @@ rules:
       - camera-shop-0-000083#16
       - camera-shop-0-000405#11
       - camera-shop-0-000525#20
-  - rule: IF customer and_how_much_is_the_coolpix, topic else THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
-    support: 3
-    probability: 0.251
+  - rule: IF customer and_how_much_is_the_coolpix, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
+    support: 4
+    probability: 0.2422
     alternatives:
-      no_it_is_not_very_light-at-canon: 0.1037
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.1022
+      no_it_is_not_quite_cheap-at-canon: 0.2401
+      not_really_no-at-canon: 0.1496
     source: compiled
     evidence:
       - camera-shop-0-000083#16
@@ -30166,7 +29976,11 @@ rules:
       - camera-shop-0-000525#20
   - rule: IF customer and_how_much_is_the_coolpix, topic sony THEN say it_is_quite_cheap-at-sony
     support: 4
-    probability: 0.0989
+    probability: 0.2042
+    alternatives:
+      it_is_quite_cheap_which_is_perfect-at-sony: 0.1903
+      yeah_this_one_is_quite_cheap-at-sony: 0.1889
+      yes_it_is_quite_cheap_which_makes-at-sony: 0.1592
     source: compiled
     evidence:
       - camera-shop-0-000083#16
@@ -30180,15 +29994,21 @@ rules:
       - camera-shop-0-000781#7
       - camera-shop-0-001154#5
       - camera-shop-0-001524#12
-  - rule: IF customer um_is_that_one_a_dslr, topic else THEN say it_is_a_dslr-at-canon
+  - rule: IF customer um_is_that_one_a_dslr, topic canon THEN say it_is_a_dslr-at-canon
     support: 4
-    probability: 0.4532
+    probability: 0.3702
+    alternatives:
+      yeah_this_one_is_a_dslr-at-canon: 0.312
+      one_nice_thing_2-at-canon: 0.2495
     source: compiled
     evidence:
       - camera-shop-0-001650#11
   - rule: IF customer um_is_that_one_a_dslr, topic nikon THEN say no_unfortunately_this_one_is_not_a_dslr-at-nikon
     support: 3
-    probability: 0.0781
+    probability: 0.3296
+    alternatives:
+      no_it_is_not_a_dslr-at-nikon: 0.3245
+      not_really_no-at-nikon: 0.2267
     source: compiled
     evidence:
       - camera-shop-0-000781#7
@@ -30201,25 +30021,23 @@ rules:
       - camera-shop-0-000444#4
       - camera-shop-0-000942#5
       - camera-shop-0-000962#4
-  - rule: IF customer and_is_the_canon_eos_a_proper_dslr, topic else THEN say it_is_a_dslr-at-canon
-    support: 3
-    probability: 0.4175
+  - rule: IF customer and_is_the_canon_eos_a_proper_dslr, topic nikon THEN say no_unfortunately_this_one_is_not_a_dslr-at-nikon
+    support: 4
+    probability: 0.3756
+    alternatives:
+      no_it_is_not_a_dslr-at-nikon: 0.3625
+      not_really_no-at-nikon: 0.2345
     source: compiled
     evidence:
+      - camera-shop-0-000444#4
       - camera-shop-0-000942#5
       - camera-shop-0-000962#4
-      - camera-shop-0-001715#10
-  - rule: IF customer and_is_the_canon_eos_a_proper_dslr, topic nikon THEN say no_unfortunately_this_one_is_not_a_dslr-at-nikon
-    support: 3
-    probability: 0.0877
-    source: compiled
-    evidence:
-      - camera-shop-0-001570#13
   - rule: IF customer and_is_the_canon_eos_a_proper_dslr, topic sony THEN say no_unfortunately_this_one_is_not_a_dslr-at-sony
-    support: 2
-    probability: 0.1134
+    support: 3
+    probability: 0.3691
     alternatives:
-      no_it_is_not_a_dslr-at-sony: 0.1112
+      no_it_is_not_a_dslr-at-sony: 0.3601
+      not_really_no-at-sony: 0.1648
     source: compiled
     evidence:
       - camera-shop-0-000444#4
@@ -30241,9 +30059,12 @@ rules:
       - camera-shop-0-000771#6
       - camera-shop-0-001115#10
       - camera-shop-0-001191#7
-  - rule: IF customer um_is_the_sony_mirrorless, topic else THEN say no_it_is_not_a_mirrorless_camera-at-canon
-    support: 2
-    probability: 0.3949
+  - rule: IF customer um_is_the_sony_mirrorless, topic canon THEN say no_it_is_not_a_mirrorless_camera-at-canon
+    support: 3
+    probability: 0.4569
+    alternatives:
+      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.4383
+      no_it_is_not_a_models-at-canon: 0.1048
     source: compiled
     evidence:
       - camera-shop-0-000771#6
@@ -30251,7 +30072,11 @@ rules:
       - camera-shop-0-001191#7
   - rule: IF customer um_is_the_sony_mirrorless, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
     support: 2
-    probability: 0.0851
+    probability: 0.3364
+    alternatives:
+      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.3228
+      not_really_no-at-nikon: 0.1763
+      the_sony_is_the_one-at-sony: 0.1508
     source: compiled
     evidence:
       - camera-shop-0-000771#6
@@ -30283,23 +30108,12 @@ rules:
       - camera-shop-0-000302#13
       - camera-shop-0-000363#3
       - camera-shop-0-000581#3
-  - rule: IF customer um_does_this_sony_have_artistic_modes, topic opening THEN say no_it_is_not_full_of_artistic_modes-at-canon
-    support: 3
-    probability: 0.1259
-    alternatives:
-      not_really_no-at-canon: 0.1188
-    source: compiled
-    evidence:
-      - camera-shop-0-000302#13
-      - camera-shop-0-000363#3
-      - camera-shop-0-000581#3
-  - rule: IF customer um_does_this_sony_have_artistic_modes, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
+  - rule: IF customer um_does_this_sony_have_artistic_modes, topic canon THEN say no_unfortunately_this_one_is_not_full-at-canon
     support: 4
-    probability: 0.3505
+    probability: 0.2207
     alternatives:
-      no_it_is_not_full_of_artistic_modes-at-canon: 0.1367
-      i_should_mention_it_is_help-at-canon: 0.1327
-      not_really_no-at-canon: 0.1049
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.2159
+      not_really_no-at-canon: 0.1641
     source: compiled
     evidence:
       - camera-shop-0-000302#13
@@ -30307,7 +30121,9 @@ rules:
       - camera-shop-0-000581#3
   - rule: IF customer um_does_this_sony_have_artistic_modes, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 4
-    probability: 0.0806
+    probability: 0.1693
+    alternatives:
+      no_unfortunately_this_one_is_not_full-at-nikon: 0.1678
     source: compiled
     evidence:
       - camera-shop-0-000302#13
@@ -30332,20 +30148,12 @@ rules:
       - camera-shop-0-000716#2
       - camera-shop-0-000773#14
       - camera-shop-0-000890#3
-  - rule: IF customer and_are_there_scene_modes_on_this_canon, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer and_are_there_scene_modes_on_this_canon, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.2041
-    source: compiled
-    evidence:
-      - camera-shop-0-000716#2
-      - camera-shop-0-000773#14
-      - camera-shop-0-000890#3
-  - rule: IF customer and_are_there_scene_modes_on_this_canon, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.2251
+    probability: 0.1861
     alternatives:
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1134
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1086
+      no_it_is_not_full_of_preset_modes-at-canon: 0.1475
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1458
     source: compiled
     evidence:
       - camera-shop-0-000716#2
@@ -30353,7 +30161,7 @@ rules:
       - camera-shop-0-000890#3
   - rule: IF customer and_are_there_scene_modes_on_this_canon, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 4
-    probability: 0.0533
+    probability: 0.0853
     source: compiled
     evidence:
       - camera-shop-0-000716#2
@@ -30361,7 +30169,7 @@ rules:
       - camera-shop-0-000890#3
   - rule: IF customer and_are_there_scene_modes_on_this_canon, topic sony THEN say it_is_full_of_preset_modes-at-sony
     support: 4
-    probability: 0.0589
+    probability: 0.0809
     source: compiled
     evidence:
       - camera-shop-0-000716#2
@@ -30369,30 +30177,25 @@ rules:
       - camera-shop-0-000890#3
   - rule: IF customer and_are_her_scene_modes_on_that_one THEN say it_is_full_of_preset_modes-at-sony
     support: 4
-    probability: 0.0622
+    probability: 0.0487
     source: compiled
     evidence:
       - camera-shop-0-000932#8
       - camera-shop-0-001051#13
       - camera-shop-0-001183#4
-  - rule: IF customer and_are_her_scene_modes_on_that_one, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer and_are_her_scene_modes_on_that_one, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.188
-    source: compiled
-    evidence:
-      - camera-shop-0-001355#4
-  - rule: IF customer and_are_her_scene_modes_on_that_one, topic else THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.2127
+    probability: 0.1955
     alternatives:
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1473
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1401
+      no_it_is_not_full_of_preset_modes-at-canon: 0.1781
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1763
     source: compiled
     evidence:
       - camera-shop-0-000932#8
+      - camera-shop-0-001355#4
   - rule: IF customer and_are_her_scene_modes_on_that_one, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 4
-    probability: 0.0621
+    probability: 0.0974
     source: compiled
     evidence:
       - camera-shop-0-000932#8
@@ -30406,17 +30209,9 @@ rules:
       - camera-shop-0-000225#6
       - camera-shop-0-000436#4
       - camera-shop-0-000683#5
-  - rule: IF customer are_there_art_filters_on_this_nikon, topic else THEN say no_unfortunately_this_one_is_not_full-at-canon
-    support: 2
-    probability: 0.1707
-    source: compiled
-    evidence:
-      - camera-shop-0-000225#6
-      - camera-shop-0-000436#4
-      - camera-shop-0-000683#5
   - rule: IF customer are_there_art_filters_on_this_nikon, topic sony THEN say yeah_this_one_is_full_of_artistic_modes-at-sony
     support: 3
-    probability: 0.0501
+    probability: 0.0802
     source: compiled
     evidence:
       - camera-shop-0-000225#6
@@ -30430,19 +30225,13 @@ rules:
       - camera-shop-0-000562#4
       - camera-shop-0-000820#4
       - camera-shop-0-001221#5
-  - rule: IF customer um_is_the_sony_full_frame, topic opening THEN say yeah_this_one_is_a_full_frame_camera-at-canon
+  - rule: IF customer um_is_the_sony_full_frame, topic canon THEN say it_is_a_full_frame_camera-at-canon
     support: 2
-    probability: 0.0805
-    source: compiled
-    evidence:
-      - camera-shop-0-000562#4
-      - camera-shop-0-000820#4
-      - camera-shop-0-001221#5
-  - rule: IF customer um_is_the_sony_full_frame, topic else THEN say it_is_a_full_frame_camera-at-canon
-    support: 2
-    probability: 0.3117
+    probability: 0.1579
     alternatives:
-      this_camera_is_a_full_frame_camera-at-canon: 0.25
+      yeah_this_one_is_a_full_frame_camera-at-canon: 0.1524
+      yeah_this_one_is_a_full_frame_camera_2-at-canon: 0.1469
+      yeah_this_one_is_a_full_frame_camera_3-at-canon: 0.1361
     source: compiled
     evidence:
       - camera-shop-0-000562#4
@@ -30450,7 +30239,11 @@ rules:
       - camera-shop-0-001221#5
   - rule: IF customer um_is_the_sony_full_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 2
-    probability: 0.0987
+    probability: 0.3108
+    alternatives:
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.3079
+      not_really_no-at-nikon: 0.1821
+      then_you_want_the_canon_2-at-canon: 0.1099
     source: compiled
     evidence:
       - camera-shop-0-000562#4
@@ -30466,16 +30259,6 @@ rules:
       - camera-shop-0-000374#4
       - camera-shop-0-001005#1
       - camera-shop-0-001031#8
-  - rule: IF customer um_is_the_sony_alpha_expensive, topic else THEN say yeah_this_one_is_on_the_expensive_side-at-canon
-    support: 2
-    probability: 0.1463
-    alternatives:
-      not_really_no-at-canon: 0.1031
-    source: compiled
-    evidence:
-      - camera-shop-0-000374#4
-      - camera-shop-0-001005#1
-      - camera-shop-0-001031#8
   - rule: IF customer um_is_the_nikon_coolpix_full_frame THEN say not_really_no-at-nikon
     support: 2
     probability: 1.0
@@ -30484,11 +30267,17 @@ rules:
       - camera-shop-0-000159#4
       - camera-shop-0-001122#7
       - camera-shop-0-001326#11
-  - rule: IF customer um_is_the_nikon_coolpix_full_frame, topic else THEN say it_is_a_full_frame_camera-at-canon
+  - rule: IF customer um_is_the_nikon_coolpix_full_frame, topic canon THEN say it_is_a_full_frame_camera-at-canon
     support: 2
-    probability: 0.1796
-    alternatives:
-      this_camera_is_a_full_frame_camera-at-canon: 0.1347
+    probability: 0.0732
+    source: compiled
+    evidence:
+      - camera-shop-0-000159#4
+      - camera-shop-0-001122#7
+      - camera-shop-0-001326#11
+  - rule: IF customer um_is_the_nikon_coolpix_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
+    support: 2
+    probability: 0.078
     source: compiled
     evidence:
       - camera-shop-0-000159#4
@@ -30502,19 +30291,13 @@ rules:
       - camera-shop-0-000419#2
       - camera-shop-0-001406#7
       - camera-shop-0-001493#5
-  - rule: IF customer is_the_nikon_full_frame, topic opening THEN say yeah_this_one_is_a_full_frame_camera-at-canon
+  - rule: IF customer is_the_nikon_full_frame, topic canon THEN say it_is_a_full_frame_camera-at-canon
     support: 3
-    probability: 0.0606
-    source: compiled
-    evidence:
-      - camera-shop-0-000419#2
-      - camera-shop-0-001406#7
-      - camera-shop-0-001493#5
-  - rule: IF customer is_the_nikon_full_frame, topic else THEN say it_is_a_full_frame_camera-at-canon
-    support: 3
-    probability: 0.2499
+    probability: 0.144
     alternatives:
-      this_camera_is_a_full_frame_camera-at-canon: 0.1941
+      yeah_this_one_is_a_full_frame_camera-at-canon: 0.1385
+      yeah_this_one_is_a_full_frame_camera_2-at-canon: 0.1336
+      yeah_this_one_is_a_full_frame_camera_3-at-canon: 0.1247
     source: compiled
     evidence:
       - camera-shop-0-000419#2
@@ -30522,7 +30305,11 @@ rules:
       - camera-shop-0-001493#5
   - rule: IF customer is_the_nikon_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
     support: 3
-    probability: 0.0731
+    probability: 0.2647
+    alternatives:
+      no_it_is_not_a_full_frame_camera-at-sony: 0.2631
+      not_really_no-at-sony: 0.1525
+      not_all_no-at-sony: 0.1017
     source: compiled
     evidence:
       - camera-shop-0-000419#2
@@ -30538,19 +30325,13 @@ rules:
       - camera-shop-0-000546#3
       - camera-shop-0-000685#9
       - camera-shop-0-001477#11
-  - rule: IF customer does_this_sony_have_a_full_frame_sensor, topic opening THEN say yeah_this_one_is_a_full_frame_camera-at-canon
-    support: 4
-    probability: 0.0746
-    source: compiled
-    evidence:
-      - camera-shop-0-000546#3
-      - camera-shop-0-000685#9
-      - camera-shop-0-001477#11
-  - rule: IF customer does_this_sony_have_a_full_frame_sensor, topic else THEN say it_is_a_full_frame_camera-at-canon
-    support: 4
-    probability: 0.2819
+  - rule: IF customer does_this_sony_have_a_full_frame_sensor, topic canon THEN say it_is_a_full_frame_camera-at-canon
+    support: 5
+    probability: 0.1519
     alternatives:
-      this_camera_is_a_full_frame_camera-at-canon: 0.2232
+      yeah_this_one_is_a_full_frame_camera-at-canon: 0.1463
+      yeah_this_one_is_a_full_frame_camera_2-at-canon: 0.141
+      yeah_this_one_is_a_full_frame_camera_3-at-canon: 0.1313
     source: compiled
     evidence:
       - camera-shop-0-000546#3
@@ -30558,7 +30339,10 @@ rules:
       - camera-shop-0-001477#11
   - rule: IF customer does_this_sony_have_a_full_frame_sensor, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 5
-    probability: 0.0743
+    probability: 0.253
+    alternatives:
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.2512
+      not_really_no-at-nikon: 0.1744
     source: compiled
     evidence:
       - camera-shop-0-000546#3
@@ -30574,22 +30358,13 @@ rules:
       - camera-shop-0-000137#2
       - camera-shop-0-000174#6
       - camera-shop-0-000412#4
-  - rule: IF customer does_this_nikon_have_full_manual_control, topic opening THEN say it_is_fully_manual_if_you_want-at-canon
-    support: 4
-    probability: 0.1574
+  - rule: IF customer does_this_nikon_have_full_manual_control, topic canon THEN say it_is_fully_manual_if_you_want-at-canon
+    support: 5
+    probability: 0.1478
     alternatives:
-      yes_it_is_fully_manual_if_you_want-at-canon: 0.1172
-    source: compiled
-    evidence:
-      - camera-shop-0-000137#2
-      - camera-shop-0-000174#6
-      - camera-shop-0-000412#4
-  - rule: IF customer does_this_nikon_have_full_manual_control, topic else THEN say yeah_this_one_is_fully_manual-at-canon
-    support: 4
-    probability: 0.247
-    alternatives:
-      it_is_fully_manual_if_you_want-at-canon: 0.1586
-      this_camera_is_fully_manual_if_you_want-at-canon: 0.156
+      yes_it_is_fully_manual_if_you_want-at-canon: 0.1432
+      yeah_this_one_is_fully_manual-at-canon: 0.143
+      yes_it_is_fully_manual_if_you_want_2-at-canon: 0.1397
     source: compiled
     evidence:
       - camera-shop-0-000137#2
@@ -30597,11 +30372,11 @@ rules:
       - camera-shop-0-000412#4
   - rule: IF customer does_this_nikon_have_full_manual_control, topic sony THEN say it_is_fully_manual_if_you_want-at-sony
     support: 5
-    probability: 0.1171
+    probability: 0.1703
     alternatives:
-      yes_it_is_fully_manual_if_you_want-at-sony: 0.116
-      yeah_this_one_is_fully_manual-at-sony: 0.1147
-      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1042
+      yes_it_is_fully_manual_if_you_want-at-sony: 0.1688
+      yeah_this_one_is_fully_manual-at-sony: 0.167
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1518
     source: compiled
     evidence:
       - camera-shop-0-000137#2
@@ -30623,19 +30398,20 @@ rules:
       - camera-shop-0-000045#4
       - camera-shop-0-000102#9
       - camera-shop-0-000184#16
-  - rule: IF customer thanks_maybe, topic closing THEN say have_a_nice_day-at-canon
+  - rule: IF customer thanks_maybe, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 3
-    probability: 0.347
-    alternatives:
-      you_for_coming-at-canon: 0.2842
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1303
-      thank_you_for_coming-at-canon: 0.1074
+    probability: 0.0891
     source: compiled
     evidence:
       - camera-shop-0-000184#16
+      - camera-shop-0-001524#9
   - rule: IF customer thanks_maybe, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 3
-    probability: 0.0789
+    probability: 0.1058
+    alternatives:
+      have_a_nice_day-at-sony: 0.1051
+      thank_you_for_coming-at-sony: 0.1046
+      thanks_for_stopping-at-sony: 0.1031
     source: compiled
     evidence:
       - camera-shop-0-000045#4
@@ -30649,20 +30425,11 @@ rules:
       - camera-shop-0-000287#14
       - camera-shop-0-000370#2
       - camera-shop-0-000747#7
-  - rule: IF customer and_what_colors_does_the_alpha_come, topic else THEN say no_it_is_not_available_in_lots-at-canon
-    support: 3
-    probability: 0.2185
-    alternatives:
-      not_really_no-at-canon: 0.116
-      no_unfortunately_this_one_is_not_available-at-canon: 0.1127
-    source: compiled
-    evidence:
-      - camera-shop-0-000287#14
-      - camera-shop-0-000370#2
-      - camera-shop-0-000747#7
   - rule: IF customer and_what_colors_does_the_alpha_come, topic nikon THEN say it_is_available_in_lots_of_colors-at-nikon
     support: 4
-    probability: 0.0612
+    probability: 0.1501
+    alternatives:
+      yeah_this_one_is_available_in_lots-at-nikon: 0.1481
     source: compiled
     evidence:
       - camera-shop-0-000287#14
@@ -30676,20 +30443,12 @@ rules:
       - camera-shop-0-000846#5
       - camera-shop-0-001001#3
       - camera-shop-0-001446#3
-  - rule: IF customer and_what_colors_does_this_nikon_come, topic opening THEN say no_unfortunately_this_one_is_not_available-at-canon
+  - rule: IF customer and_what_colors_does_this_nikon_come, topic canon THEN say no_unfortunately_this_one_is_not_available-at-canon
     support: 4
-    probability: 0.142
-    source: compiled
-    evidence:
-      - camera-shop-0-000846#5
-      - camera-shop-0-001001#3
-      - camera-shop-0-001446#3
-  - rule: IF customer and_what_colors_does_this_nikon_come, topic else THEN say no_it_is_not_available_in_lots-at-canon
-    support: 4
-    probability: 0.3428
+    probability: 0.2513
     alternatives:
-      no_unfortunately_this_one_is_not_available-at-canon: 0.1922
-      not_really_no-at-canon: 0.1004
+      no_it_is_not_available_in_lots-at-canon: 0.2481
+      not_really_no-at-canon: 0.1561
     source: compiled
     evidence:
       - camera-shop-0-000846#5
@@ -30697,7 +30456,11 @@ rules:
       - camera-shop-0-001446#3
   - rule: IF customer and_what_colors_does_this_nikon_come, topic sony THEN say no_unfortunately_this_one_is_not_available-at-sony
     support: 4
-    probability: 0.0766
+    probability: 0.2695
+    alternatives:
+      no_it_is_not_available_in_lots-at-sony: 0.2601
+      not_really_no-at-sony: 0.1967
+      no_unfortunately_this_one_is_not_available_6-at-sony: 0.1192
     source: compiled
     evidence:
       - camera-shop-0-000846#5
@@ -30713,7 +30476,7 @@ rules:
       - camera-shop-0-000879#4
   - rule: IF customer does_this_sony_come_in_red, topic nikon THEN say it_is_available_in_red-at-nikon
     support: 3
-    probability: 0.0459
+    probability: 0.1002
     source: compiled
     evidence:
       - camera-shop-0-000059#5
@@ -30729,55 +30492,49 @@ rules:
       - camera-shop-0-000427#11
       - camera-shop-0-001017#2
       - camera-shop-0-001428#4
-  - rule: IF customer does_this_canon_come_in_purple, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer does_this_canon_come_in_purple, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1869
-    source: compiled
-    evidence:
-      - camera-shop-0-001428#4
-  - rule: IF customer does_this_canon_come_in_purple, topic else THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.1995
-    alternatives:
-      no_unfortunately_this_one_is_not_available_3-at-canon: 0.1051
+    probability: 0.1225
     source: compiled
     evidence:
       - camera-shop-0-000427#11
       - camera-shop-0-001017#2
-      - camera-shop-0-001524#4
-  - rule: IF customer does_this_come_in_silver THEN say it_is_available_in_silver-at-nikon
+      - camera-shop-0-001428#4
+  - rule: IF customer does_this_canon_come_in_purple, topic nikon THEN say yes_it_is_available_in_purple-at-nikon
+    support: 3
+    probability: 0.0544
+    source: compiled
+    evidence:
+      - camera-shop-0-000427#11
+      - camera-shop-0-001017#2
+      - camera-shop-0-001428#4
+  - rule: IF customer does_this_come_in_silver THEN say it_is_available_in_silver-at-sony
+    support: 3
+    probability: 0.0402
+    source: compiled
+    evidence:
+      - camera-shop-0-000518#5
+      - camera-shop-0-000520#19
+      - camera-shop-0-000896#8
+  - rule: IF customer does_this_come_in_silver, topic canon THEN say no_it_is_not_available_in_silver-at-canon
+    support: 3
+    probability: 0.1753
+    alternatives:
+      no_unfortunately_one_is_not_available_silver-at-canon: 0.158
+      no_unfortunately_this_one_is_not_available_7-at-canon: 0.1576
+      no_it_is_not_available-at-canon: 0.1341
+    source: compiled
+    evidence:
+      - camera-shop-0-000520#19
+      - camera-shop-0-000896#8
+  - rule: IF customer does_this_come_in_silver, topic nikon THEN say it_is_available_in_silver-at-nikon
     support: 4
-    probability: 0.0482
-    source: compiled
-    evidence:
-      - camera-shop-0-000518#5
-      - camera-shop-0-000520#19
-      - camera-shop-0-000896#8
-  - rule: IF customer does_this_come_in_silver, topic opening THEN say no_it_is_not_available_in_silver-at-canon
-    support: 3
-    probability: 0.1208
+    probability: 0.2291
     alternatives:
-      not_really_no-at-canon: 0.1138
+      yeah_this_one_is_available_in_silver-at-nikon: 0.2212
     source: compiled
     evidence:
-      - camera-shop-0-000518#5
-      - camera-shop-0-000520#19
-      - camera-shop-0-000896#8
-  - rule: IF customer does_this_come_in_silver, topic else THEN say no_it_is_not_available_in_silver-at-canon
-    support: 3
-    probability: 0.1788
-    alternatives:
-      not_really_no-at-canon: 0.1524
-    source: compiled
-    evidence:
-      - camera-shop-0-000896#8
-  - rule: IF customer does_this_come_in_silver, topic sony THEN say it_is_available_in_silver-at-sony
-    support: 3
-    probability: 0.1045
-    source: compiled
-    evidence:
-      - camera-shop-0-000518#5
-      - camera-shop-0-001431#3
+      - camera-shop-0-001591#7
   - rule: IF customer does_this_canon_have_retouch_effects THEN say no_unfortunately_this_one_is_not_equipped-at-canon
     support: 2
     probability: 1.0
@@ -30787,18 +30544,28 @@ rules:
       - camera-shop-0-000646#4
       - camera-shop-0-001008#3
   - rule: IF customer does_this_canon_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
-    support: 3
-    probability: 0.0992
+    support: 4
+    probability: 0.1815
+    alternatives:
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1658
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1642
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1529
     source: compiled
     evidence:
+      - camera-shop-0-000499#4
       - camera-shop-0-000646#4
-      - camera-shop-0-001706#7
+      - camera-shop-0-001008#3
   - rule: IF customer does_this_canon_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
-    support: 3
-    probability: 0.0957
+    support: 4
+    probability: 0.2326
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2279
+      not_really_no-at-sony: 0.1452
     source: compiled
     evidence:
-      - camera-shop-0-001616#6
+      - camera-shop-0-000499#4
+      - camera-shop-0-000646#4
+      - camera-shop-0-001008#3
   - rule: IF customer does_the_canon_have_retouch_effects THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
     support: 4
     probability: 1.0
@@ -30808,22 +30575,44 @@ rules:
       - camera-shop-0-000696#3
       - camera-shop-0-001218#3
   - rule: IF customer does_the_canon_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
-    support: 4
-    probability: 0.085
-    source: compiled
-    evidence:
-      - camera-shop-0-001826#3
-  - rule: IF customer does_the_canon_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
-    support: 4
-    probability: 0.0756
+    support: 5
+    probability: 0.1776
+    alternatives:
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1621
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1617
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1511
     source: compiled
     evidence:
       - camera-shop-0-000030#5
+      - camera-shop-0-000696#3
+      - camera-shop-0-001218#3
+  - rule: IF customer does_the_canon_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
+    support: 5
+    probability: 0.2211
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2172
+      not_really_no-at-sony: 0.1652
+      not-at-sony: 0.1061
+    source: compiled
+    evidence:
+      - camera-shop-0-000030#5
+      - camera-shop-0-000696#3
+      - camera-shop-0-001218#3
   - rule: IF customer can_i_get_that_one_in_black THEN say yeah_this_one_is_available_in_black-at-canon
     support: 2
     probability: 0.5
     alternatives:
       yes_it_is_available_in_black-at-nikon: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000249#18
+      - camera-shop-0-000291#6
+      - camera-shop-0-000581#20
+  - rule: IF customer can_i_get_that_one_in_black, topic nikon THEN say yes_it_is_available_in_black-at-nikon
+    support: 5
+    probability: 0.1117
+    alternatives:
+      yeah_this_one_is_available_in_black-at-nikon: 0.1069
     source: compiled
     evidence:
       - camera-shop-0-000249#18
@@ -30839,7 +30628,7 @@ rules:
       - camera-shop-0-000774#2
   - rule: IF customer can_i_get_this_sony_in_red, topic nikon THEN say it_is_available_in_red-at-nikon
     support: 3
-    probability: 0.0442
+    probability: 0.0965
     source: compiled
     evidence:
       - camera-shop-0-000169#11
@@ -30853,20 +30642,11 @@ rules:
       - camera-shop-0-001043#6
       - camera-shop-0-001480#5
       - camera-shop-0-001485#3
-  - rule: IF customer and_can_i_get_the_sony_in_purple, topic else THEN say no_unfortunately_this_one_is_not_available_3-at-canon
-    support: 2
-    probability: 0.1286
-    alternatives:
-      no_it_is_not_available_in_purple-at-canon: 0.1115
-      not_really_no-at-canon: 0.1115
-    source: compiled
-    evidence:
-      - camera-shop-0-001043#6
-      - camera-shop-0-001480#5
-      - camera-shop-0-001485#3
   - rule: IF customer and_can_i_get_the_sony_in_purple, topic nikon THEN say yes_it_is_available_in_purple-at-nikon
     support: 4
-    probability: 0.0519
+    probability: 0.1268
+    alternatives:
+      yeah_this_one_is_available_in_purple-at-nikon: 0.1169
     source: compiled
     evidence:
       - camera-shop-0-001043#6
@@ -30874,7 +30654,7 @@ rules:
       - camera-shop-0-001485#3
   - rule: IF customer can_i_pet_the_nikon_in_purple THEN say yes_it_is_available_in_purple-at-nikon
     support: 3
-    probability: 0.0406
+    probability: 0.0425
     source: compiled
     evidence:
       - camera-shop-0-000568#5
@@ -30882,22 +30662,18 @@ rules:
       - camera-shop-0-000679#14
   - rule: IF customer can_i_pet_the_nikon_in_purple, topic sony THEN say no_it_is_not_available_in_purple-at-sony
     support: 3
-    probability: 0.0544
+    probability: 0.16
+    alternatives:
+      no_unfortunately_this_one_is_not_available_3-at-sony: 0.1578
+      not_really_no-at-sony: 0.1334
+      no_unfortunately_this_one_is_not_available_4-at-sony: 0.1137
     source: compiled
     evidence:
       - camera-shop-0-000568#5
       - camera-shop-0-000655#3
-  - rule: IF customer can_i_take_looking_exposure_shots, topic opening THEN say yes_it_is_able_to_do_long_exposures_4-at-canon
+  - rule: IF customer can_i_take_looking_exposure_shots THEN say yes_it_is_able_to_do_long_exposures-at-canon
     support: 3
-    probability: 0.062
-    source: compiled
-    evidence:
-      - camera-shop-0-000437#16
-      - camera-shop-0-000911#4
-      - camera-shop-0-001035#3
-  - rule: IF customer can_i_take_looking_exposure_shots, topic else THEN say yes_it_is_able_to_do_long_exposures-at-canon
-    support: 3
-    probability: 0.3163
+    probability: 0.0492
     source: compiled
     evidence:
       - camera-shop-0-000437#16
@@ -30905,10 +30681,16 @@ rules:
       - camera-shop-0-001035#3
   - rule: IF customer can_i_take_looking_exposure_shots, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
     support: 3
-    probability: 0.0765
+    probability: 0.1481
+    alternatives:
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1478
+      yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1397
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1367
     source: compiled
     evidence:
-      - camera-shop-0-001614#9
+      - camera-shop-0-000437#16
+      - camera-shop-0-000911#4
+      - camera-shop-0-001035#3
   - rule: IF customer and_can_this_canon_do_bulb_exposures THEN say it_is_equipped_with_a_bulb_mode-at-canon
     support: 3
     probability: 1.0
@@ -30917,17 +30699,13 @@ rules:
       - camera-shop-0-000216#3
       - camera-shop-0-000283#4
       - camera-shop-0-000705#11
-  - rule: IF customer and_can_this_canon_do_bulb_exposures, topic opening THEN say yeah_this_one_is_equipped_with_a_bulb-at-canon
-    support: 3
-    probability: 0.1397
-    source: compiled
-    evidence:
-      - camera-shop-0-000216#3
-      - camera-shop-0-000283#4
-      - camera-shop-0-000705#11
   - rule: IF customer and_can_this_canon_do_bulb_exposures, topic nikon THEN say no_it_is_not_equipped_with_a_bulb-at-nikon
     support: 3
-    probability: 0.066
+    probability: 0.2828
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped_2-at-nikon: 0.2634
+      not_really_no-at-nikon: 0.2436
+      not-at-nikon: 0.1696
     source: compiled
     evidence:
       - camera-shop-0-000216#3
@@ -30935,7 +30713,10 @@ rules:
       - camera-shop-0-000705#11
   - rule: IF customer and_can_this_canon_do_bulb_exposures, topic sony THEN say no_unfortunately_this_one_is_not_equipped_2-at-sony
     support: 3
-    probability: 0.0798
+    probability: 0.388
+    alternatives:
+      no_it_is_not_equipped_with_a_bulb-at-sony: 0.3831
+      not_really_no-at-sony: 0.2216
     source: compiled
     evidence:
       - camera-shop-0-000216#3
@@ -30949,17 +30730,13 @@ rules:
       - camera-shop-0-000928#3
       - camera-shop-0-001019#8
       - camera-shop-0-001417#4
-  - rule: IF customer and_can_the_eos_do_bulb_exposures, topic opening THEN say yeah_this_one_is_equipped_with_a_bulb-at-canon
-    support: 5
-    probability: 0.1217
-    source: compiled
-    evidence:
-      - camera-shop-0-000928#3
-      - camera-shop-0-001019#8
-      - camera-shop-0-001417#4
   - rule: IF customer and_can_the_eos_do_bulb_exposures, topic nikon THEN say no_it_is_not_equipped_with_a_bulb-at-nikon
-    support: 4
-    probability: 0.0645
+    support: 5
+    probability: 0.255
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped_2-at-nikon: 0.2349
+      not_really_no-at-nikon: 0.2283
+      not-at-nikon: 0.158
     source: compiled
     evidence:
       - camera-shop-0-000928#3
@@ -30967,7 +30744,10 @@ rules:
       - camera-shop-0-001417#4
   - rule: IF customer and_can_the_eos_do_bulb_exposures, topic sony THEN say no_unfortunately_this_one_is_not_equipped_2-at-sony
     support: 5
-    probability: 0.0813
+    probability: 0.3937
+    alternatives:
+      no_it_is_not_equipped_with_a_bulb-at-sony: 0.3791
+      not_really_no-at-sony: 0.2193
     source: compiled
     evidence:
       - camera-shop-0-000928#3
@@ -30975,7 +30755,7 @@ rules:
       - camera-shop-0-001417#4
   - rule: IF customer um_can_the_sony_do_look_exposure THEN say yes_it_is_able_to_do_long_exposures-at-sony
     support: 2
-    probability: 0.0649
+    probability: 0.054
     source: compiled
     evidence:
       - camera-shop-0-000457#5
@@ -30989,34 +30769,44 @@ rules:
       - camera-shop-0-001129#5
       - camera-shop-0-001199#12
       - camera-shop-0-001380#5
-  - rule: IF customer is_there_something_fully_manual_if_you_want, topic opening THEN say it_is_fully_manual_if_you_want-at-canon
-    support: 2
-    probability: 0.0885
-    source: compiled
-    evidence:
-      - camera-shop-0-001129#5
-      - camera-shop-0-001199#12
-      - camera-shop-0-001380#5
-  - rule: IF customer is_there_something_fully_manual_if_you_want, topic else THEN say yeah_this_one_is_fully_manual-at-canon
+  - rule: IF customer is_there_something_fully_manual_if_you_want, topic canon THEN say it_is_fully_manual_if_you_want-at-canon
     support: 3
-    probability: 0.2246
+    probability: 0.1477
     alternatives:
-      it_is_fully_manual_if_you_want-at-canon: 0.1326
-      this_camera_is_fully_manual_if_you_want-at-canon: 0.1312
+      yeah_this_one_is_fully_manual-at-canon: 0.1433
+      yes_it_is_fully_manual_if_you_want-at-canon: 0.1433
+      yes_it_is_fully_manual_if_you_want_2-at-canon: 0.1399
     source: compiled
     evidence:
       - camera-shop-0-001380#5
   - rule: IF customer is_there_something_fully_manual_if_you_want, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
     support: 3
-    probability: 0.0856
+    probability: 0.2337
+    alternatives:
+      no_it_is_not_fully_manual-at-nikon: 0.2329
+      not_really_no-at-nikon: 0.1489
+      not_no-at-nikon: 0.134
     source: compiled
     evidence:
       - camera-shop-0-001129#5
+      - camera-shop-0-001894#13
   - rule: IF customer is_there_something_able_to_do_long_exposures THEN say the_sony_is_the_one_that_is_able-at-sony
     support: 2
     probability: 0.5
     alternatives:
       then_you_want_the_sony_it_is_able-at-sony: 0.5
+    source: compiled
+    evidence:
+      - camera-shop-0-000186#6
+      - camera-shop-0-000207#9
+      - camera-shop-0-000267#4
+  - rule: IF customer is_there_something_able_to_do_long_exposures, topic nikon THEN say then_you_want_the_sony_it_is_able-at-sony
+    support: 4
+    probability: 0.3649
+    alternatives:
+      the_sony_is_the_one_that_is_able-at-sony: 0.2036
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.1652
+      no_it_is_not_able_to_do_long-at-nikon: 0.15
     source: compiled
     evidence:
       - camera-shop-0-000186#6
@@ -31040,14 +30830,6 @@ rules:
       - camera-shop-0-000017#5
       - camera-shop-0-000193#15
       - camera-shop-0-000658#10
-  - rule: IF customer do_you_have_one_that_is_more_mirrorless, topic nikon THEN say then_you_want_the_nikon_it_is_available-at-nikon
-    support: 2
-    probability: 0.0891
-    source: compiled
-    evidence:
-      - camera-shop-0-000193#15
-      - camera-shop-0-000658#10
-      - camera-shop-0-000871#5
   - rule: IF customer full_me_about_they_nikon THEN say this_is_the_nikon_it_is_a_great-at-nikon
     support: 2
     probability: 1.0
@@ -31056,13 +30838,23 @@ rules:
       - camera-shop-0-001032#8
       - camera-shop-0-001611#5
       - camera-shop-0-001696#4
-  - rule: IF customer full_me_about_they_nikon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 2
-    probability: 0.1152
+  - rule: IF customer full_me_about_they_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 3
+    probability: 0.1624
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1143
-      this_is_the_sony_it_is_a_great-at-sony: 0.1136
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1086
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1616
+      let_me_introduce_the_canon-at-canon: 0.1615
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
+    source: compiled
+    evidence:
+      - camera-shop-0-001696#4
+  - rule: IF customer full_me_about_they_nikon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
+    support: 3
+    probability: 0.1492
+    alternatives:
+      let_me_introduce_the_sony-at-sony: 0.148
+      this_is_the_sony_it_is_a_great-at-sony: 0.1472
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
     source: compiled
     evidence:
       - camera-shop-0-001032#8
@@ -31076,6 +30868,58 @@ rules:
       - camera-shop-0-000097#5
       - camera-shop-0-000209#1
       - camera-shop-0-000760#2
+  - rule: IF customer had_about_the_canon, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
+    support: 3
+    probability: 0.178
+    alternatives:
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      let_me_introduce-at-nikon: 0.1673
+    source: compiled
+    evidence:
+      - camera-shop-0-000097#5
+      - camera-shop-0-000209#1
+      - camera-shop-0-000760#2
+  - rule: IF customer had_about_the_canon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
+    support: 3
+    probability: 0.1492
+    alternatives:
+      let_me_introduce_the_sony-at-sony: 0.1479
+      this_is_the_sony_it_is_a_great-at-sony: 0.1471
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1407
+    source: compiled
+    evidence:
+      - camera-shop-0-000097#5
+      - camera-shop-0-000209#1
+      - camera-shop-0-000760#2
+  - rule: IF customer what_s_them_alpha THEN say let_me_introduce_the_nikon-at-nikon
+    support: 2
+    probability: 0.0339
+    source: compiled
+    evidence:
+      - camera-shop-0-000458#3
+      - camera-shop-0-000539#4
+      - camera-shop-0-001109#3
+  - rule: IF customer what_s_them_alpha, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 3
+    probability: 0.1163
+    alternatives:
+      let_me_introduce_the_canon-at-canon: 0.1158
+      the_canon_is_one_of_our_most_popular-at-canon: 0.115
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1054
+    source: compiled
+    evidence:
+      - camera-shop-0-000539#4
+  - rule: IF customer what_s_them_alpha, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
+    support: 3
+    probability: 0.1161
+    alternatives:
+      let_me_introduce_the_sony-at-sony: 0.1153
+      this_is_the_sony_it_is_a_great-at-sony: 0.1143
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1096
+    source: compiled
+    evidence:
+      - camera-shop-0-000458#3
   - rule: IF customer i_2 THEN say is_there_anything_else-at-canon
     support: 3
     probability: 1.0
@@ -31086,11 +30930,11 @@ rules:
       - camera-shop-0-000710#1
   - rule: IF customer i_2, topic nikon THEN say anything_else_i_can_help-at-nikon
     support: 4
-    probability: 0.1971
+    probability: 0.2076
     alternatives:
-      any_other_questions-at-nikon: 0.1968
-      is_there_anything_else-at-nikon: 0.191
-      any_other-at-nikon: 0.1453
+      any_other_questions-at-nikon: 0.2074
+      is_there_anything_else-at-nikon: 0.2012
+      any_other-at-nikon: 0.1529
     source: compiled
     evidence:
       - camera-shop-0-000281#8
@@ -31098,11 +30942,11 @@ rules:
       - camera-shop-0-000710#1
   - rule: IF customer i_2, topic sony THEN say anything_else_i_can_help-at-sony
     support: 3
-    probability: 0.1938
+    probability: 0.2107
     alternatives:
-      is_there_anything_else-at-sony: 0.1925
-      any_other_questions-at-sony: 0.1833
-      is_there_anything_else_2-at-sony: 0.136
+      is_there_anything_else-at-sony: 0.2093
+      any_other_questions-at-sony: 0.1993
+      is_there_anything_else_2-at-sony: 0.1479
     source: compiled
     evidence:
       - camera-shop-0-000281#8
@@ -31116,23 +30960,23 @@ rules:
       - camera-shop-0-000093#10
       - camera-shop-0-000543#9
       - camera-shop-0-000907#17
-  - rule: IF customer okay_i_thank_i_ll_buy_the_eos, topic closing THEN say thank_you_i_ll_get_one-at-canon
+  - rule: IF customer okay_i_thank_i_ll_buy_the_eos, topic canon THEN say thank_you_i_ll_get_one-at-canon
     support: 4
-    probability: 0.2702
+    probability: 0.2597
     alternatives:
-      great_i_ll_ring_you_up-at-canon: 0.2687
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2684
-      thank_you_i_ll_get-at-canon: 0.1919
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.258
+      great_i_ll_ring_you_up-at-canon: 0.2579
+      thank_you_i_ll_get-at-canon: 0.1838
     source: compiled
     evidence:
       - camera-shop-0-000093#10
       - camera-shop-0-001764#3
   - rule: IF customer okay_i_thank_i_ll_buy_the_eos, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
-    support: 3
-    probability: 0.1904
+    support: 4
+    probability: 0.3205
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.1887
-      thank_you_i_ll_get_one-at-sony: 0.1871
+      great_i_ll_ring_you_up-at-sony: 0.3175
+      thank_you_i_ll_get_one-at-sony: 0.3147
     source: compiled
     evidence:
       - camera-shop-0-000907#17
@@ -31146,10 +30990,11 @@ rules:
       - camera-shop-0-000764#6
   - rule: IF customer let_me_think_around, topic nikon THEN say of_course-at-nikon
     support: 5
-    probability: 0.1652
+    probability: 0.2214
     alternatives:
-      no_problem_come_back_any_time-at-nikon: 0.164
-      sure_take_your_time-at-nikon: 0.164
+      sure_take_your_time-at-nikon: 0.2199
+      no_problem_come_back_any_time-at-nikon: 0.2199
+      sure_take-at-nikon: 0.1194
     source: compiled
     evidence:
       - camera-shop-0-000368#5
@@ -31157,14 +31002,13 @@ rules:
       - camera-shop-0-000764#6
   - rule: IF customer let_me_think_around, topic sony THEN say of_course-at-sony
     support: 5
-    probability: 0.1567
+    probability: 0.2058
     alternatives:
-      no_problem_come_back_any_time-at-sony: 0.1566
-      sure_take_your_time-at-sony: 0.1553
-      no_come_back_any_time-at-sony: 0.13
+      no_problem_come_back_any_time-at-sony: 0.2058
+      sure_take_your_time-at-sony: 0.204
+      no_come_back_any_time-at-sony: 0.1707
     source: compiled
     evidence:
-      - camera-shop-0-000368#5
       - camera-shop-0-000574#13
       - camera-shop-0-000779#8
   - rule: IF customer can_i_get_the_eos_in_red THEN say no_unfortunately_this_one_is_not_available_4-at-canon
@@ -31177,15 +31021,24 @@ rules:
       - camera-shop-0-000780#14
   - rule: IF customer can_i_get_the_eos_in_red, topic nikon THEN say it_is_available_in_red-at-nikon
     support: 3
-    probability: 0.0736
+    probability: 0.1272
+    alternatives:
+      yeah_this_one_is_available_in_red-at-nikon: 0.113
     source: compiled
     evidence:
       - camera-shop-0-000024#4
+      - camera-shop-0-000702#2
+      - camera-shop-0-000780#14
   - rule: IF customer can_i_get_the_eos_in_red, topic sony THEN say no_unfortunately_this_one_is_not_available_4-at-sony
-    support: 2
-    probability: 0.0745
+    support: 3
+    probability: 0.1611
+    alternatives:
+      no_it_is_not_available_in_red-at-sony: 0.1589
+      not_really_no-at-sony: 0.1082
     source: compiled
     evidence:
+      - camera-shop-0-000024#4
+      - camera-shop-0-000702#2
       - camera-shop-0-000780#14
   - rule: IF customer um_does_the_eos_have_retouch_projects THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
     support: 2
@@ -31196,16 +31049,23 @@ rules:
       - camera-shop-0-000793#18
       - camera-shop-0-001035#2
   - rule: IF customer um_does_the_eos_have_retouch_projects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
-    support: 3
-    probability: 0.0718
+    support: 4
+    probability: 0.1513
+    alternatives:
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1374
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1374
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.128
     source: compiled
     evidence:
-      - camera-shop-0-000793#18
       - camera-shop-0-001468#7
       - camera-shop-0-001617#5
   - rule: IF customer um_does_the_eos_have_retouch_projects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
-    support: 3
-    probability: 0.064
+    support: 4
+    probability: 0.2091
+    alternatives:
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2054
+      not_really_no-at-sony: 0.1612
+      not-at-sony: 0.1041
     source: compiled
     evidence:
       - camera-shop-0-000023#6
@@ -31227,24 +31087,9 @@ rules:
       - camera-shop-0-000006#8
       - camera-shop-0-000424#11
       - camera-shop-0-000593#6
-  - rule: IF customer okay_thanks_for_information, topic else THEN say thanks_for_stopping-at-canon
+  - rule: IF customer okay_thanks_for_information, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 4
-    probability: 0.2696
-    alternatives:
-      great_thanks_for_your_time_have_a_great-at-canon: 0.2522
-      thank_you_for_coming-at-canon: 0.2119
-    source: compiled
-    evidence:
-      - camera-shop-0-000006#8
-      - camera-shop-0-000424#11
-      - camera-shop-0-000593#6
-  - rule: IF customer okay_thanks_for_information, topic closing THEN say have_a_nice_day-at-canon
-    support: 4
-    probability: 0.352
-    alternatives:
-      you_for_coming-at-canon: 0.288
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1321
-      thank_you_for_coming-at-canon: 0.1094
+    probability: 0.0994
     source: compiled
     evidence:
       - camera-shop-0-000006#8
@@ -31252,29 +31097,18 @@ rules:
       - camera-shop-0-000593#6
   - rule: IF customer okay_thanks_for_information, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 4
-    probability: 0.1425
+    probability: 0.1506
     alternatives:
-      thanks_for_stopping-at-nikon: 0.1414
-      great_thanks_for_your_time_have_a_great-at-nikon: 0.1412
-      have_a_nice_day-at-nikon: 0.1404
+      thanks_for_stopping-at-nikon: 0.1494
+      great_thanks_for_your_time_have_a_great-at-nikon: 0.1493
+      have_a_nice_day-at-nikon: 0.1484
     source: compiled
     evidence:
       - camera-shop-0-000006#8
       - camera-shop-0-000593#6
-  - rule: IF customer okay_than_for_the_information THEN say have_a_nice_day-at-canon
+  - rule: IF customer okay_than_for_the_information THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 4
-    probability: 0.0927
-    source: compiled
-    evidence:
-      - camera-shop-0-000349#6
-      - camera-shop-0-000417#5
-      - camera-shop-0-001696#11
-  - rule: IF customer okay_than_for_the_information, topic else THEN say thanks_for_stopping-at-canon
-    support: 4
-    probability: 0.2681
-    alternatives:
-      great_thanks_for_your_time_have_a_great-at-canon: 0.2579
-      thank_you_for_coming-at-canon: 0.2156
+    probability: 0.058
     source: compiled
     evidence:
       - camera-shop-0-000349#6
@@ -31282,21 +31116,21 @@ rules:
       - camera-shop-0-001696#11
   - rule: IF customer okay_than_for_the_information, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 4
-    probability: 0.1426
+    probability: 0.1505
     alternatives:
-      thanks_for_stopping-at-nikon: 0.1415
-      great_thanks_for_your_time_have_a_great-at-nikon: 0.1413
-      have_a_nice_day-at-nikon: 0.1405
+      thanks_for_stopping-at-nikon: 0.1493
+      great_thanks_for_your_time_have_a_great-at-nikon: 0.1491
+      have_a_nice_day-at-nikon: 0.1482
     source: compiled
     evidence:
       - camera-shop-0-001733#19
   - rule: IF customer okay_than_for_the_information, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 4
-    probability: 0.12
+    probability: 0.126
     alternatives:
-      have_a_nice_day-at-sony: 0.1192
-      thank_you_for_coming-at-sony: 0.1187
-      thanks_for_stopping-at-sony: 0.1169
+      have_a_nice_day-at-sony: 0.1252
+      thank_you_for_coming-at-sony: 0.1247
+      thanks_for_stopping-at-sony: 0.1228
     source: compiled
     evidence:
       - camera-shop-0-001696#11
@@ -31308,24 +31142,9 @@ rules:
       - camera-shop-0-000731#7
       - camera-shop-0-001353#27
       - camera-shop-0-001625#16
-  - rule: IF customer okay_thanks_the_information, topic else THEN say thanks_for_stopping-at-canon
+  - rule: IF customer okay_thanks_the_information, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 5
-    probability: 0.2688
-    alternatives:
-      great_thanks_for_your_time_have_a_great-at-canon: 0.252
-      thank_you_for_coming-at-canon: 0.2114
-    source: compiled
-    evidence:
-      - camera-shop-0-000731#7
-      - camera-shop-0-001353#27
-      - camera-shop-0-001625#16
-  - rule: IF customer okay_thanks_the_information, topic closing THEN say have_a_nice_day-at-canon
-    support: 5
-    probability: 0.3523
-    alternatives:
-      you_for_coming-at-canon: 0.2879
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1324
-      thank_you_for_coming-at-canon: 0.1094
+    probability: 0.0994
     source: compiled
     evidence:
       - camera-shop-0-000731#7
@@ -31333,53 +31152,36 @@ rules:
       - camera-shop-0-001625#16
   - rule: IF customer okay_thanks_the_information, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 5
-    probability: 0.1425
+    probability: 0.1506
     alternatives:
-      thanks_for_stopping-at-nikon: 0.1415
-      great_thanks_for_your_time_have_a_great-at-nikon: 0.1413
-      have_a_nice_day-at-nikon: 0.1405
+      thanks_for_stopping-at-nikon: 0.1494
+      great_thanks_for_your_time_have_a_great-at-nikon: 0.1492
+      have_a_nice_day-at-nikon: 0.1484
     source: compiled
     evidence:
       - camera-shop-0-000731#7
       - camera-shop-0-001353#27
   - rule: IF customer okay_thanks_from_the_information THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 4
-    probability: 0.0835
+    probability: 0.0595
     source: compiled
     evidence:
       - camera-shop-0-000652#10
       - camera-shop-0-000881#11
       - camera-shop-0-001647#4
-  - rule: IF customer okay_thanks_from_the_information, topic else THEN say thanks_for_stopping-at-canon
+  - rule: IF customer okay_thanks_from_the_information, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 4
-    probability: 0.2666
-    alternatives:
-      great_thanks_for_your_time_have_a_great-at-canon: 0.2494
-      thank_you_for_coming-at-canon: 0.2123
+    probability: 0.0994
     source: compiled
     evidence:
       - camera-shop-0-000652#10
-      - camera-shop-0-000881#11
-      - camera-shop-0-001647#4
-  - rule: IF customer okay_thanks_from_the_information, topic closing THEN say have_a_nice_day-at-canon
-    support: 4
-    probability: 0.3519
-    alternatives:
-      you_for_coming-at-canon: 0.2877
-      great_thanks_for_your_time_have_a_great-at-canon: 0.1315
-      thank_you_for_coming-at-canon: 0.1103
-    source: compiled
-    evidence:
-      - camera-shop-0-000652#10
-      - camera-shop-0-000881#11
-      - camera-shop-0-001647#4
   - rule: IF customer okay_thanks_from_the_information, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 4
-    probability: 0.1422
+    probability: 0.1506
     alternatives:
-      thanks_for_stopping-at-nikon: 0.1412
-      great_thanks_for_your_time_have_a_great-at-nikon: 0.141
-      have_a_nice_day-at-nikon: 0.1403
+      thanks_for_stopping-at-nikon: 0.1494
+      great_thanks_for_your_time_have_a_great-at-nikon: 0.1492
+      have_a_nice_day-at-nikon: 0.1484
     source: compiled
     evidence:
       - camera-shop-0-001997#8
@@ -31391,37 +31193,27 @@ rules:
       - camera-shop-0-000206#3
       - camera-shop-0-000463#7
       - camera-shop-0-000640#4
-  - rule: IF customer can_you_all_me_about_the_nikon, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 3
-    probability: 0.2173
-    alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1847
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1808
-    source: compiled
-    evidence:
-      - camera-shop-0-001302#2
   - rule: IF customer can_you_all_me_about_the_nikon, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 4
-    probability: 0.1316
+    support: 5
+    probability: 0.178
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1313
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1313
-      let_me_introduce-at-nikon: 0.1236
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
+      let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
       - camera-shop-0-001661#2
   - rule: IF customer can_you_all_me_about_the_nikon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 4
-    probability: 0.1151
+    support: 5
+    probability: 0.1492
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1142
-      this_is_the_sony_it_is_a_great-at-sony: 0.1135
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1085
+      let_me_introduce_the_sony-at-sony: 0.148
+      this_is_the_sony_it_is_a_great-at-sony: 0.1471
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
     source: compiled
     evidence:
       - camera-shop-0-000206#3
       - camera-shop-0-000463#7
-      - camera-shop-0-000640#4
   - rule: IF customer is_there_something_quite_cheap_instead THEN say the_sony_is_the_one_that_is_quite-at-sony
     support: 2
     probability: 0.5
@@ -31432,15 +31224,14 @@ rules:
       - camera-shop-0-000170#8
       - camera-shop-0-000348#5
       - camera-shop-0-001381#7
-  - rule: IF customer is_there_something_quite_cheap_instead, topic else THEN say then_you_want_the_sony_it_is_available-at-sony
+  - rule: IF customer is_there_something_quite_cheap_instead, topic nikon THEN say then_you_want_the_sony_it_is_available-at-sony
     support: 2
-    probability: 0.2283
-    alternatives:
-      the_nikon_is_the_one_that_is_equipped-at-nikon: 0.1811
-      then_you_want_the_nikon_it_is_equipped-at-nikon: 0.1681
+    probability: 0.0946
     source: compiled
     evidence:
+      - camera-shop-0-000170#8
       - camera-shop-0-000348#5
+      - camera-shop-0-001381#7
   - rule: IF customer is_there_something_equipped_with_bulb_mode THEN say it_is_equipped_with_a_bulb_mode-at-canon
     support: 2
     probability: 0.5
@@ -31451,6 +31242,14 @@ rules:
       - camera-shop-0-000036#10
       - camera-shop-0-000901#6
       - camera-shop-0-000943#20
+  - rule: IF customer is_there_something_equipped_with_bulb_mode, topic nikon THEN say the_canon_is_the_one-at-canon
+    support: 3
+    probability: 0.0752
+    source: compiled
+    evidence:
+      - camera-shop-0-000901#6
+      - camera-shop-0-000943#20
+      - camera-shop-0-000953#10
   - rule: IF customer is_there_something_equipped_with_glamour_retouch THEN say then_you_want_the_nikon_it_is_equipped-at-nikon
     support: 2
     probability: 1.0
@@ -31483,15 +31282,23 @@ rules:
       - camera-shop-0-000923#8
       - camera-shop-0-001104#4
       - camera-shop-0-001128#8
-  - rule: IF customer how_as_the_iso, topic else THEN say yes_it_is_great_at_high_iso-at-canon
+  - rule: IF customer how_as_the_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 3
-    probability: 0.3637
+    probability: 0.1499
+    alternatives:
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1398
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1276
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1258
     source: compiled
     evidence:
       - camera-shop-0-001654#5
   - rule: IF customer how_as_the_iso, topic sony THEN say no_it_is_not_great_at_high_iso-at-sony
     support: 3
-    probability: 0.072
+    probability: 0.2394
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-sony: 0.2385
+      not_really_no-at-sony: 0.1567
+      not-at-sony: 0.1408
     source: compiled
     evidence:
       - camera-shop-0-000923#8
@@ -31503,32 +31310,24 @@ rules:
       - camera-shop-0-000910#6
       - camera-shop-0-000953#15
       - camera-shop-0-001087#10
-  - rule: IF customer uh_much, topic opening THEN say any_other-at-canon
-    support: 2
-    probability: 0.132
-    source: compiled
-    evidence:
-      - camera-shop-0-000910#6
-      - camera-shop-0-000953#15
-      - camera-shop-0-001087#10
-  - rule: IF customer uh_much, topic else THEN say anything_else_i_can_help-at-canon
+  - rule: IF customer uh_much, topic canon THEN say anything_else_i_can_help-at-canon
     support: 5
-    probability: 0.189
+    probability: 0.1699
     alternatives:
-      any_other_questions-at-canon: 0.1846
-      is_there_anything_else-at-canon: 0.1823
-      is_there_anything_else_2-at-canon: 0.1525
+      any_other_questions-at-canon: 0.166
+      is_there_anything_else-at-canon: 0.1642
+      is_there_anything_else_2-at-canon: 0.1372
     source: compiled
     evidence:
       - camera-shop-0-000910#6
       - camera-shop-0-000953#15
   - rule: IF customer uh_much, topic nikon THEN say anything_else_i_can_help-at-nikon
     support: 4
-    probability: 0.1977
+    probability: 0.2074
     alternatives:
-      any_other_questions-at-nikon: 0.1975
-      is_there_anything_else-at-nikon: 0.1919
-      any_other-at-nikon: 0.146
+      any_other_questions-at-nikon: 0.2071
+      is_there_anything_else-at-nikon: 0.2013
+      any_other-at-nikon: 0.153
     source: compiled
     evidence:
       - camera-shop-0-000910#6
@@ -31544,7 +31343,10 @@ rules:
       - camera-shop-0-001359#2
   - rule: IF customer is_this_canon_a_dslr, topic nikon THEN say no_unfortunately_this_one_is_not_a_dslr-at-nikon
     support: 3
-    probability: 0.0842
+    probability: 0.3334
+    alternatives:
+      no_it_is_not_a_dslr-at-nikon: 0.3247
+      not_really_no-at-nikon: 0.2249
     source: compiled
     evidence:
       - camera-shop-0-000819#7
@@ -31552,9 +31354,10 @@ rules:
       - camera-shop-0-001359#2
   - rule: IF customer is_this_canon_a_dslr, topic sony THEN say no_unfortunately_this_one_is_not_a_dslr-at-sony
     support: 3
-    probability: 0.1223
+    probability: 0.3476
     alternatives:
-      no_it_is_not_a_dslr-at-sony: 0.12
+      no_it_is_not_a_dslr-at-sony: 0.3401
+      not_really_no-at-sony: 0.1424
     source: compiled
     evidence:
       - camera-shop-0-000819#7
@@ -31570,17 +31373,12 @@ rules:
       - camera-shop-0-000506#23
       - camera-shop-0-000525#25
       - camera-shop-0-000862#4
-  - rule: IF customer um_is_the_nikon_coolpix_expensive, topic opening THEN say it_is_on_the_expensive_side-at-canon
-    support: 2
-    probability: 0.1309
-    source: compiled
-    evidence:
-      - camera-shop-0-000506#23
-      - camera-shop-0-000525#25
-      - camera-shop-0-000862#4
-  - rule: IF customer um_is_the_nikon_coolpix_expensive, topic else THEN say yeah_this_one_is_on_the_expensive_side-at-canon
-    support: 2
-    probability: 0.2353
+  - rule: IF customer um_is_the_nikon_coolpix_expensive, topic canon THEN say it_is_on_the_expensive_side-at-canon
+    support: 3
+    probability: 0.2869
+    alternatives:
+      yeah_this_one_is_on_the_expensive_side-at-canon: 0.268
+      not_really_no-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000506#23
@@ -31588,7 +31386,10 @@ rules:
       - camera-shop-0-000862#4
   - rule: IF customer um_is_the_nikon_coolpix_expensive, topic sony THEN say no_it_is_not_on_the_expensive_side-at-sony
     support: 3
-    probability: 0.0464
+    probability: 0.1396
+    alternatives:
+      no_unfortunately_this_one_is_not-at-sony: 0.1328
+      not_really_no-at-sony: 0.1246
     source: compiled
     evidence:
       - camera-shop-0-000506#23
@@ -31604,9 +31405,13 @@ rules:
       - camera-shop-0-000061#5
       - camera-shop-0-000675#5
       - camera-shop-0-000746#21
-  - rule: IF customer and_does_this_sony_have_high_iso, topic else THEN say yes_it_is_great_at_high_iso-at-canon
-    support: 2
-    probability: 0.3256
+  - rule: IF customer and_does_this_sony_have_high_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
+    support: 3
+    probability: 0.1344
+    alternatives:
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1253
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1146
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1133
     source: compiled
     evidence:
       - camera-shop-0-000061#5
@@ -31614,7 +31419,11 @@ rules:
       - camera-shop-0-000746#21
   - rule: IF customer and_does_this_sony_have_high_iso, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 3
-    probability: 0.0542
+    probability: 0.1656
+    alternatives:
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.1612
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1433
+      yes_it_is_great_at_high_iso-at-nikon: 0.1326
     source: compiled
     evidence:
       - camera-shop-0-000061#5
@@ -31632,15 +31441,23 @@ rules:
       - camera-shop-0-001339#3
   - rule: IF customer um_does_the_sony_have_bulb_mode, topic sony THEN say not_really_no-at-sony
     support: 2
-    probability: 0.0583
+    probability: 0.0977
     source: compiled
     evidence:
       - camera-shop-0-000051#2
       - camera-shop-0-000674#8
       - camera-shop-0-001339#3
+  - rule: IF customer does_that_camera_had_artistic_modes, topic sony THEN say yeah_this_one_is_full_of_artistic_modes-at-sony
+    support: 2
+    probability: 0.0543
+    source: compiled
+    evidence:
+      - camera-shop-0-000947#5
+      - camera-shop-0-001244#7
+      - camera-shop-0-001344#14
   - rule: IF customer and_are_there_scene_makes_on_that_one THEN say it_is_full_of_preset_modes-at-sony
     support: 3
-    probability: 0.0406
+    probability: 0.0284
     source: compiled
     evidence:
       - camera-shop-0-000216#5
@@ -31648,10 +31465,16 @@ rules:
       - camera-shop-0-001303#10
   - rule: IF customer and_are_there_scene_makes_on_that_one, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 3
-    probability: 0.0591
+    probability: 0.0913
     source: compiled
     evidence:
       - camera-shop-0-001987#2
+  - rule: IF customer um_does_this_one_come_in_different_colors, topic sony THEN say not_really_no-at-sony
+    support: 2
+    probability: 0.0684
+    source: compiled
+    evidence:
+      - camera-shop-0-001281#10
   - rule: IF customer does_this_nikon_come_in_different_colors THEN say it_is_available_in_lots_of_colors-at-nikon
     support: 2
     probability: 1.0
@@ -31660,19 +31483,13 @@ rules:
       - camera-shop-0-000108#6
       - camera-shop-0-001273#3
       - camera-shop-0-001297#1
-  - rule: IF customer does_this_nikon_come_in_different_colors, topic opening THEN say no_unfortunately_this_one_is_not_available-at-canon
+  - rule: IF customer does_this_nikon_come_in_different_colors, topic canon THEN say no_it_is_not_available_in_lots-at-canon
     support: 3
-    probability: 0.1183
-    source: compiled
-    evidence:
-      - camera-shop-0-000108#6
-      - camera-shop-0-001273#3
-      - camera-shop-0-001297#1
-  - rule: IF customer does_this_nikon_come_in_different_colors, topic else THEN say no_it_is_not_available_in_lots-at-canon
-    support: 3
-    probability: 0.2438
+    probability: 0.1153
     alternatives:
-      no_unfortunately_this_one_is_not_available-at-canon: 0.12
+      no_unfortunately_this_one_is_not_available-at-canon: 0.1149
+      of_course-at-canon: 0.1084
+      sure_take_your_time-at-canon: 0.107
     source: compiled
     evidence:
       - camera-shop-0-000108#6
@@ -31680,7 +31497,11 @@ rules:
       - camera-shop-0-001297#1
   - rule: IF customer does_this_nikon_come_in_different_colors, topic sony THEN say no_unfortunately_this_one_is_not_available-at-sony
     support: 3
-    probability: 0.0552
+    probability: 0.126
+    alternatives:
+      of_course-at-sony: 0.1254
+      no_problem_come_back_any_time-at-sony: 0.1244
+      sure_take_your_time-at-sony: 0.1238
     source: compiled
     evidence:
       - camera-shop-0-000108#6
@@ -31694,19 +31515,13 @@ rules:
       - camera-shop-0-000361#3
       - camera-shop-0-000719#13
       - camera-shop-0-000749#4
-  - rule: IF customer does_this_sony_come_in_silver, topic opening THEN say no_it_is_not_available_in_silver-at-canon
+  - rule: IF customer does_this_sony_come_in_silver, topic canon THEN say no_it_is_not_available_in_silver-at-canon
     support: 3
-    probability: 0.1213
-    source: compiled
-    evidence:
-      - camera-shop-0-000361#3
-      - camera-shop-0-000719#13
-      - camera-shop-0-000749#4
-  - rule: IF customer does_this_sony_come_in_silver, topic else THEN say no_it_is_not_available_in_silver-at-canon
-    support: 3
-    probability: 0.1892
+    probability: 0.1413
     alternatives:
-      not_really_no-at-canon: 0.139
+      no_unfortunately_one_is_not_available_silver-at-canon: 0.1313
+      no_unfortunately_this_one_is_not_available_7-at-canon: 0.1268
+      no_it_is_not_available-at-canon: 0.1156
     source: compiled
     evidence:
       - camera-shop-0-000361#3
@@ -31714,7 +31529,9 @@ rules:
       - camera-shop-0-000749#4
   - rule: IF customer does_this_sony_come_in_silver, topic nikon THEN say it_is_available_in_silver-at-nikon
     support: 3
-    probability: 0.076
+    probability: 0.1555
+    alternatives:
+      yeah_this_one_is_available_in_silver-at-nikon: 0.1503
     source: compiled
     evidence:
       - camera-shop-0-000361#3
@@ -31728,19 +31545,12 @@ rules:
       - camera-shop-0-000548#16
       - camera-shop-0-000556#3
       - camera-shop-0-001570#9
-  - rule: IF customer um_does_the_coolpix_come_in_purple, topic opening THEN say no_it_is_not_available_in_purple-at-canon
+  - rule: IF customer um_does_the_coolpix_come_in_purple, topic canon THEN say no_it_is_not_available_in_purple-at-canon
     support: 3
-    probability: 0.1293
-    source: compiled
-    evidence:
-      - camera-shop-0-000548#16
-      - camera-shop-0-000556#3
-      - camera-shop-0-001570#9
-  - rule: IF customer um_does_the_coolpix_come_in_purple, topic else THEN say no_unfortunately_this_one_is_not_available_3-at-canon
-    support: 2
-    probability: 0.2512
+    probability: 0.2074
     alternatives:
-      no_it_is_not_available_in_purple-at-canon: 0.2214
+      no_unfortunately_this_one_is_not_available_3-at-canon: 0.2011
+      not_really_no-at-canon: 0.1426
     source: compiled
     evidence:
       - camera-shop-0-000548#16
@@ -31748,7 +31558,11 @@ rules:
       - camera-shop-0-001570#9
   - rule: IF customer um_does_the_coolpix_come_in_purple, topic sony THEN say no_it_is_not_available_in_purple-at-sony
     support: 3
-    probability: 0.0723
+    probability: 0.1836
+    alternatives:
+      no_unfortunately_this_one_is_not_available_3-at-sony: 0.1811
+      not_really_no-at-sony: 0.127
+      no_unfortunately_this_one_is_not_available_4-at-sony: 0.115
     source: compiled
     evidence:
       - camera-shop-0-000548#16
@@ -31774,7 +31588,11 @@ rules:
       - camera-shop-0-000540#6
   - rule: IF customer and_can_i_get_this_nikon_in_black, topic opening THEN say yes_it_is_available_in_black-at-sony
     support: 4
-    probability: 0.0969
+    probability: 0.4336
+    alternatives:
+      yeah_this_one_is_available_in_black-at-canon: 0.1809
+      yeah_this_one_is_available_in_black-at-sony: 0.1581
+      it_is_available-at-canon: 0.1205
     source: compiled
     evidence:
       - camera-shop-0-000001#6
@@ -31782,33 +31600,28 @@ rules:
       - camera-shop-0-000540#6
   - rule: IF customer can_i_get_this_one_in_purple THEN say yes_it_is_available_in_purple-at-nikon
     support: 3
-    probability: 0.0557
+    probability: 0.0438
     source: compiled
     evidence:
       - camera-shop-0-000478#6
       - camera-shop-0-001205#5
       - camera-shop-0-001556#11
-  - rule: IF customer can_i_get_this_one_in_purple, topic opening THEN say no_it_is_not_available_in_purple-at-canon
+  - rule: IF customer can_i_get_this_one_in_purple, topic canon THEN say no_it_is_not_available_in_purple-at-canon
     support: 3
-    probability: 0.13
-    source: compiled
-    evidence:
-      - camera-shop-0-000478#6
-      - camera-shop-0-001205#5
-      - camera-shop-0-001556#11
-  - rule: IF customer can_i_get_this_one_in_purple, topic else THEN say no_unfortunately_this_one_is_not_available_3-at-canon
-    support: 2
-    probability: 0.242
+    probability: 0.2172
     alternatives:
-      no_it_is_not_available_in_purple-at-canon: 0.2096
+      no_unfortunately_this_one_is_not_available_3-at-canon: 0.2088
+      not_really_no-at-canon: 0.1465
     source: compiled
     evidence:
-      - camera-shop-0-000478#6
       - camera-shop-0-001205#5
-      - camera-shop-0-001556#11
   - rule: IF customer can_i_get_this_one_in_purple, topic sony THEN say no_it_is_not_available_in_purple-at-sony
     support: 3
-    probability: 0.0767
+    probability: 0.1784
+    alternatives:
+      no_unfortunately_this_one_is_not_available_3-at-sony: 0.1753
+      no_unfortunately_this_one_is_not_available_4-at-sony: 0.1206
+      no_it_is_not_available_in_red-at-sony: 0.1149
     source: compiled
     evidence:
       - camera-shop-0-000478#6
@@ -31847,16 +31660,30 @@ rules:
       - camera-shop-0-000165#2
       - camera-shop-0-000480#1
       - camera-shop-0-000686#12
-  - rule: IF customer about_the_canon, topic opening THEN say let_me_introduce_the_canon-at-canon
+  - rule: IF customer about_the_canon, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 4
-    probability: 0.2316
+    probability: 0.1779
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1965
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1928
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1775
+      let_me_introduce-at-nikon: 0.1672
     source: compiled
     evidence:
-      - camera-shop-0-001261#3
-      - camera-shop-0-001568#4
+      - camera-shop-0-000165#2
+      - camera-shop-0-000480#1
+      - camera-shop-0-000686#12
+  - rule: IF customer about_the_canon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
+    support: 4
+    probability: 0.1492
+    alternatives:
+      let_me_introduce_the_sony-at-sony: 0.148
+      this_is_the_sony_it_is_a_great-at-sony: 0.1471
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
+    source: compiled
+    evidence:
+      - camera-shop-0-000165#2
+      - camera-shop-0-000480#1
+      - camera-shop-0-000686#12
   - rule: IF customer can_could_tell_me_about_the_sony THEN say this_is_the_sony_it_is_a_great-at-sony
     support: 2
     probability: 1.0
@@ -31865,13 +31692,25 @@ rules:
       - camera-shop-0-000223#2
       - camera-shop-0-000491#7
       - camera-shop-0-000899#2
+  - rule: IF customer can_could_tell_me_about_the_sony, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 5
+    probability: 0.1622
+    alternatives:
+      let_me_introduce_the_canon-at-canon: 0.1618
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1617
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
+    source: compiled
+    evidence:
+      - camera-shop-0-000223#2
+      - camera-shop-0-000491#7
+      - camera-shop-0-000899#2
   - rule: IF customer can_could_tell_me_about_the_sony, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 5
-    probability: 0.1322
+    probability: 0.1781
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1319
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1318
-      let_me_introduce-at-nikon: 0.1241
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1778
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1777
+      let_me_introduce-at-nikon: 0.1674
     source: compiled
     evidence:
       - camera-shop-0-000223#2
@@ -31884,13 +31723,25 @@ rules:
       - camera-shop-0-001072#2
       - camera-shop-0-001133#5
       - camera-shop-0-001456#7
+  - rule: IF customer tell_about_the_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 3
+    probability: 0.1622
+    alternatives:
+      let_me_introduce_the_canon-at-canon: 0.1617
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1613
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
+    source: compiled
+    evidence:
+      - camera-shop-0-001072#2
+      - camera-shop-0-001133#5
+      - camera-shop-0-001456#7
   - rule: IF customer tell_about_the_nikon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 3
-    probability: 0.115
+    probability: 0.149
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1141
-      this_is_the_sony_it_is_a_great-at-sony: 0.1134
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1084
+      let_me_introduce_the_sony-at-sony: 0.1477
+      this_is_the_sony_it_is_a_great-at-sony: 0.1469
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1406
     source: compiled
     evidence:
       - camera-shop-0-001072#2
@@ -31904,67 +31755,59 @@ rules:
       - camera-shop-0-000595#3
       - camera-shop-0-001023#7
   - rule: IF customer can_you_tell_he_about_the_sony, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 3
-    probability: 0.1314
+    support: 4
+    probability: 0.178
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1312
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1312
-      let_me_introduce-at-nikon: 0.1235
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
       - camera-shop-0-000595#3
   - rule: IF customer can_you_tell_he_about_the_sony, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
-    support: 3
-    probability: 0.1151
+    support: 4
+    probability: 0.1491
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1142
-      this_is_the_sony_it_is_a_great-at-sony: 0.1135
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1085
+      let_me_introduce_the_sony-at-sony: 0.1479
+      this_is_the_sony_it_is_a_great-at-sony: 0.147
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1407
     source: compiled
     evidence:
       - camera-shop-0-001023#7
-  - rule: IF customer tell_come_about_the_alpha THEN say the_sony_is_one_of_our_most_popular-at-sony
+  - rule: IF customer tell_come_about_the_alpha THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 3
-    probability: 0.0878
-    source: compiled
-    evidence:
-      - camera-shop-0-000861#4
-      - camera-shop-0-001015#5
-      - camera-shop-0-001317#3
-  - rule: IF customer tell_come_about_the_alpha, topic opening THEN say let_me_introduce_the_canon-at-canon
-    support: 2
-    probability: 0.2131
-    alternatives:
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1812
-      this_its_the_canon_it_a_great_camera-at-canon: 0.1778
+    probability: 0.0616
     source: compiled
     evidence:
       - camera-shop-0-000861#4
       - camera-shop-0-001015#5
       - camera-shop-0-001317#3
   - rule: IF customer tell_come_about_the_alpha, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
-    support: 2
-    probability: 0.128
+    support: 3
+    probability: 0.1774
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1277
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1277
-      let_me_introduce-at-nikon: 0.1202
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.177
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.177
+      let_me_introduce-at-nikon: 0.1667
     source: compiled
     evidence:
-      - camera-shop-0-001681#11
-  - rule: IF customer i_ll_think, topic opening THEN say of_course-at-canon
+      - camera-shop-0-000861#4
+      - camera-shop-0-001015#5
+      - camera-shop-0-001317#3
+  - rule: IF customer tell_come_about_the_alpha, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 3
-    probability: 0.1483
+    probability: 0.1469
+    alternatives:
+      let_me_introduce_the_sony-at-sony: 0.1458
+      this_is_the_sony_it_is_a_great-at-sony: 0.1448
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1387
     source: compiled
     evidence:
-      - camera-shop-0-001216#5
-  - rule: IF customer i_ll_think, topic else THEN say of_course-at-canon
+      - camera-shop-0-000861#4
+      - camera-shop-0-001317#3
+  - rule: IF customer i_ll_think THEN say of_course-at-canon
     support: 3
-    probability: 0.2403
-    alternatives:
-      sure_take_your_time-at-canon: 0.2073
-      no_problem_come_back_any_time-at-canon: 0.1761
-      i_should_mention_it_is_quite_heavy-at-canon: 0.1148
+    probability: 0.0703
     source: compiled
     evidence:
       - camera-shop-0-000515#4
@@ -31972,20 +31815,20 @@ rules:
       - camera-shop-0-001216#5
   - rule: IF customer i_ll_think, topic nikon THEN say of_course-at-nikon
     support: 3
-    probability: 0.1498
+    probability: 0.1688
     alternatives:
-      no_problem_come_back_any_time-at-nikon: 0.1489
-      sure_take_your_time-at-nikon: 0.1487
+      no_problem_come_back_any_time-at-nikon: 0.1677
+      sure_take_your_time-at-nikon: 0.1674
     source: compiled
     evidence:
       - camera-shop-0-000515#4
   - rule: IF customer i_ll_think, topic sony THEN say of_course-at-sony
     support: 3
-    probability: 0.1458
+    probability: 0.1695
     alternatives:
-      no_problem_come_back_any_time-at-sony: 0.1457
-      sure_take_your_time-at-sony: 0.1445
-      no_come_back_any_time-at-sony: 0.1208
+      no_problem_come_back_any_time-at-sony: 0.1694
+      sure_take_your_time-at-sony: 0.168
+      no_come_back_any_time-at-sony: 0.1404
     source: compiled
     evidence:
       - camera-shop-0-001598#9
@@ -31999,20 +31842,21 @@ rules:
       - camera-shop-0-001468#25
   - rule: IF customer i_need_to_thank_about, topic nikon THEN say of_course-at-nikon
     support: 4
-    probability: 0.1795
+    probability: 0.2257
     alternatives:
-      no_problem_come_back_any_time-at-nikon: 0.1785
-      sure_take_your_time-at-nikon: 0.1783
+      no_problem_come_back_any_time-at-nikon: 0.2245
+      sure_take_your_time-at-nikon: 0.2243
+      sure_take-at-nikon: 0.1218
     source: compiled
     evidence:
       - camera-shop-0-000830#15
   - rule: IF customer i_need_to_thank_about, topic sony THEN say of_course-at-sony
     support: 4
-    probability: 0.1685
+    probability: 0.2067
     alternatives:
-      no_problem_come_back_any_time-at-sony: 0.1684
-      sure_take_your_time-at-sony: 0.167
-      no_come_back_any_time-at-sony: 0.1397
+      no_problem_come_back_any_time-at-sony: 0.2066
+      sure_take_your_time-at-sony: 0.2049
+      no_come_back_any_time-at-sony: 0.1713
     source: compiled
     evidence:
       - camera-shop-0-001563#11
@@ -32034,37 +31878,25 @@ rules:
       - camera-shop-0-000005#8
   - rule: IF unknown, topic opening THEN say hi_are_you_looking_for_anything_in_particular-at-middle
     support: 96
-    probability: 0.0322
+    probability: 0.034
     source: compiled
     evidence:
       - camera-shop-0-000011#2
       - camera-shop-0-000021#2
       - camera-shop-0-000031#3
-  - rule: IF unknown, topic closing THEN say thank_you_i_ll_get_one-at-canon
-    support: 51
-    probability: 0.185
-    alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.184
-      great_i_ll_ring_you_up-at-canon: 0.1839
-      thank_you_i_ll_get-at-canon: 0.1315
-    source: compiled
-    evidence:
-      - camera-shop-0-000065#9
-      - camera-shop-0-000081#15
-      - camera-shop-0-000149#7
   - rule: IF unknown, topic nikon THEN say not_really_no-at-nikon
-    support: 135
-    probability: 0.0217
+    support: 144
+    probability: 0.0221
     source: compiled
     evidence:
       - camera-shop-0-000003#7
       - camera-shop-0-000005#8
       - camera-shop-0-000010#14
   - rule: IF unknown, topic sony THEN say not_really_no-at-sony
-    support: 142
-    probability: 0.0238
+    support: 156
+    probability: 0.0246
     source: compiled
     evidence:
       - camera-shop-0-000003#2
-      - camera-shop-0-000008#3
       - camera-shop-0-000010#7
+      - camera-shop-0-000011#10

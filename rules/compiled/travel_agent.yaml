@@ -48,7 +48,7 @@ compiled:
     customer_clustered: 0.9157
     agent_clustered: 0.8877
     topics: 5
-    rules: 405
+    rules: 412
 matcher:
   threshold: 0.4
   keyword_weight: 0.5
@@ -2418,6 +2418,12 @@ actions:
       - it goes to the sahara desert in morocco starting in marrakesh which is perfect for an adventurer
       - you would be in the sahara desert in morocco starting in marrakesh which is perfect for an adventurer
       - that is the sahara desert fine morocco starting in marrakesh which is perfect more an adventurer
+  sure_come_book_any_fine:
+    role: agent
+    says: sure come book any fine
+    size: 6
+    examples:
+      - sure come book any fine
   it_comes_with_flights_a_central_hotel_3:
     role: agent
     says: it comes with flights a central hotel and one theater ticket so it should fit your budget
@@ -2561,7 +2567,6 @@ topics:
       - it_comes_with_flights_a_central_hotel_3
       - that_is_central_london_in_england_2
     triggers:
-      - how_much_is_the_city_break_in_london
       - you_travel_on_your_own_with_a_city
       - there_is_museums_a_west_end_show
       - sure_the_london_trip_visits_central_london
@@ -2696,8 +2701,6 @@ topics:
       - that_is_three_thousand_dollars_which_is_good
       - it_goes_to_the_sahara_desert_in_morocco_2
     triggers:
-      - so_what_would_i_do_on_this_package
-      - does_the_sahara_desert_include_meals
       - a_group_of_eight_travelers_with_a_desert
       - the_sahara_desert_trip_goes_to_the_sahara
       - the_sahara_desert_trip_takes
@@ -2852,11 +2855,9 @@ rules:
       - travel-agent-0-000001#35
   - rule: IF customer oh_nice, topic opening THEN say great_let_me_help
     support: 2
-    probability: 0.1686
+    probability: 0.8456
     alternatives:
-      sure_no_problem: 0.1486
-      okay_i_see: 0.1198
-      hello_welcome_how_can_i_help: 0.1013
+      anything_else: 0.1544
     source: compiled
     evidence:
       - travel-agent-0-000019#4
@@ -2875,11 +2876,7 @@ rules:
       - travel-agent-0-000014#0
   - rule: IF customer hey, topic closing THEN say of_course_here_is_a_brochure
     support: 2
-    probability: 0.1843
-    alternatives:
-      thanks_for_stopping: 0.1448
-      thank_you_for_coming_have_a_great_day: 0.1443
-      bye_have_a_nice_day: 0.143
+    probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000005#0
@@ -2887,7 +2884,11 @@ rules:
       - travel-agent-0-000014#0
   - rule: IF customer hey, topic london THEN say the_london_trip_goes_to_central_london
     support: 2
-    probability: 0.0617
+    probability: 0.2687
+    alternatives:
+      sure_the_london_trip_visits_central_london: 0.2594
+      the_london_trip_takes_you_to_central_london: 0.2363
+      that_is_twelve_hundred_dollars: 0.1634
     source: compiled
     evidence:
       - travel-agent-0-000076#5
@@ -2895,7 +2896,10 @@ rules:
       - travel-agent-0-000170#9
   - rule: IF customer hey, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 3
-    probability: 0.0657
+    probability: 0.3372
+    alternatives:
+      the_sahara_desert_trip_takes: 0.2946
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.2918
     source: compiled
     evidence:
       - travel-agent-0-000031#2
@@ -2903,7 +2907,11 @@ rules:
       - travel-agent-0-000128#10
   - rule: IF customer hey, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 2
-    probability: 0.0715
+    probability: 0.2323
+    alternatives:
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.2244
+      the_antarctic_cruise_goes_to_the_antarctic: 0.2097
+      ten_days: 0.1482
     source: compiled
     evidence:
       - travel-agent-0-000020#4
@@ -2923,7 +2931,11 @@ rules:
       - travel-agent-0-000018#0
   - rule: IF customer hi, topic london THEN say it_costs_twelve_hundred_dollars
     support: 3
-    probability: 0.071
+    probability: 0.1615
+    alternatives:
+      that_is_twelve_hundred_dollars: 0.1493
+      that_is_twelve_hundred_dollars_which_is_good: 0.1456
+      that_is_twelve_hundred_dollars_so_it_should: 0.1373
     source: compiled
     evidence:
       - travel-agent-0-000040#10
@@ -2931,7 +2943,11 @@ rules:
       - travel-agent-0-000138#8
   - rule: IF customer hi, topic antarctica THEN say ten_days
     support: 2
-    probability: 0.077
+    probability: 0.2762
+    alternatives:
+      that_is_eight_thousand_dollars: 0.2609
+      eight_thousand_dollars_in_total: 0.2453
+      that_is_eight_thousand_dollars_so_it_should: 0.2176
     source: compiled
     evidence:
       - travel-agent-0-000022#3
@@ -2949,7 +2965,11 @@ rules:
       - travel-agent-0-000025#0
   - rule: IF customer hello, topic london THEN say five_nights
     support: 4
-    probability: 0.0734
+    probability: 0.2553
+    alternatives:
+      that_is_five_nights_if_that_helps: 0.217
+      that_is_five_nights: 0.2045
+      it_lasts_five_nights: 0.1993
     source: compiled
     evidence:
       - travel-agent-0-000012#14
@@ -2957,7 +2977,11 @@ rules:
       - travel-agent-0-000093#12
   - rule: IF customer hello, topic desert THEN say the_trip_is_fourteen_nights
     support: 3
-    probability: 0.0772
+    probability: 0.1571
+    alternatives:
+      that_is_fourteen_nights: 0.1508
+      fourteen_nights: 0.1493
+      it_lasts_fourteen_nights: 0.1393
     source: compiled
     evidence:
       - travel-agent-0-000030#0
@@ -2965,7 +2989,11 @@ rules:
       - travel-agent-0-000169#2
   - rule: IF customer hello, topic antarctica THEN say ten_days
     support: 3
-    probability: 0.075
+    probability: 0.2039
+    alternatives:
+      that_is_ten_days_just_so_you_can: 0.1777
+      the_trip_is_ten_days: 0.1722
+      that_is_ten_days_if_that_helps: 0.1608
     source: compiled
     evidence:
       - travel-agent-0-000092#3
@@ -2983,10 +3011,9 @@ rules:
       - travel-agent-0-000013#3
   - rule: IF customer how_long_is_that_trip, topic closing THEN say sure_come_back_any_time
     support: 2
-    probability: 0.3962
+    probability: 0.6126
     alternatives:
-      no_problem_take_your_time: 0.2505
-      of_course_here_is_a_brochure: 0.1297
+      no_problem_take_your_time: 0.3874
     source: compiled
     evidence:
       - travel-agent-0-000001#27
@@ -2994,23 +3021,29 @@ rules:
       - travel-agent-0-000013#3
   - rule: IF customer how_long_is_that_trip, topic london THEN say five_nights
     support: 13
-    probability: 0.1239
+    probability: 0.1678
     alternatives:
-      that_is_five_nights_if_that_helps: 0.117
-      it_lasts_five_nights: 0.1086
-      that_is_five_nights: 0.1062
+      that_is_five_nights_if_that_helps: 0.1584
+      it_lasts_five_nights: 0.1471
+      that_is_five_nights: 0.1438
     source: compiled
     evidence:
       - travel-agent-0-000033#3
       - travel-agent-0-000056#14
       - travel-agent-0-000074#13
+  - rule: IF customer how_long_is_that_trip, topic opening THEN say sure_come_book_any_fine
+    support: 4
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000069#12
   - rule: IF customer how_long_is_that_trip, topic antarctica THEN say ten_days
     support: 14
-    probability: 0.131
+    probability: 0.163
     alternatives:
-      that_is_ten_days_just_so_you_can: 0.1275
-      the_trip_is_ten_days: 0.1263
-      that_is_ten_days: 0.114
+      that_is_ten_days_just_so_you_can: 0.1587
+      the_trip_is_ten_days: 0.1572
+      that_is_ten_days: 0.1418
     source: compiled
     evidence:
       - travel-agent-0-000013#3
@@ -3041,9 +3074,11 @@ rules:
       - travel-agent-0-000021#9
   - rule: IF customer what_comes_with_that_one, topic london THEN say you_get_flights_a_central_hotel_and_one
     support: 11
-    probability: 0.1161
+    probability: 0.15
     alternatives:
-      it_comes_with_flights_a_central_hotel_2: 0.1076
+      it_comes_with_flights_a_central_hotel_2: 0.139
+      flights_a_central_hotel_and_one_theater_ticket: 0.1248
+      that_includes_flights_a_central_hotel_and_one: 0.1228
     source: compiled
     evidence:
       - travel-agent-0-000047#4
@@ -3051,11 +3086,11 @@ rules:
       - travel-agent-0-000121#12
   - rule: IF customer what_comes_with_that_one, topic desert THEN say it_comes_with_flights_the_camel_caravan_tent
     support: 11
-    probability: 0.1142
+    probability: 0.1536
     alternatives:
-      that_includes_flights_the_camel_caravan_tent: 0.1094
-      flights_the_camel_caravan_tent_camps_and_all: 0.1077
-      that_includes_flights_the_camel_caravan_tent_2: 0.106
+      that_includes_flights_the_camel_caravan_tent: 0.1472
+      flights_the_camel_caravan_tent_camps_and_all: 0.1449
+      that_includes_flights_the_camel_caravan_tent_2: 0.1426
     source: compiled
     evidence:
       - travel-agent-0-000008#6
@@ -3063,10 +3098,11 @@ rules:
       - travel-agent-0-000040#21
   - rule: IF customer what_comes_with_that_one, topic antarctica THEN say your_cabin_all_meals_and_the_expedition_gear
     support: 10
-    probability: 0.1484
+    probability: 0.213
     alternatives:
-      your_cabin_all_meals_and_the_expedition_gear_2: 0.1246
-      you_get_your_cabin_all_meals: 0.119
+      your_cabin_all_meals_and_the_expedition_gear_2: 0.1787
+      you_get_your_cabin_all_meals: 0.1708
+      that_includes_your_cabin_all_meals: 0.1284
     source: compiled
     evidence:
       - travel-agent-0-000021#9
@@ -3118,13 +3154,19 @@ rules:
       - travel-agent-0-000002#4
       - travel-agent-0-000016#10
       - travel-agent-0-000019#8
+  - rule: IF customer what_activities, topic opening THEN say i_understand
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000182#22
   - rule: IF customer what_activities, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 17
-    probability: 0.1335
+    probability: 0.2134
     alternatives:
-      you_can_enjoy_camel_trekking_sandboarding_2: 0.1309
-      you_can_enjoy_camel_trekking_sandboarding_3: 0.1259
-      there_is_camel_trekking_sandboarding: 0.1177
+      you_can_enjoy_camel_trekking_sandboarding_2: 0.2092
+      you_can_enjoy_camel_trekking_sandboarding_3: 0.2013
+      there_is_camel_trekking_sandboarding: 0.1881
     source: compiled
     evidence:
       - travel-agent-0-000016#10
@@ -3132,11 +3174,11 @@ rules:
       - travel-agent-0-000066#13
   - rule: IF customer what_activities, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 13
-    probability: 0.1424
+    probability: 0.2292
     alternatives:
-      you_can_enjoy_penguin_watching_kayaking_among: 0.1341
-      the_highlights_are_penguin_watching_kayaking: 0.131
-      there_is_penguin_watching_kayaking_among: 0.1184
+      you_can_enjoy_penguin_watching_kayaking_among: 0.2159
+      the_highlights_are_penguin_watching_kayaking: 0.2108
+      there_is_penguin_watching_kayaking_among: 0.1907
     source: compiled
     evidence:
       - travel-agent-0-000019#8
@@ -3190,7 +3232,10 @@ rules:
       - travel-agent-0-000018#12
   - rule: IF customer uh_huh, topic opening THEN say okay_i_see
     support: 2
-    probability: 0.1251
+    probability: 0.3943
+    alternatives:
+      i_understand: 0.3045
+      there_are_three_trips_the_sahara_desert_trip: 0.2523
     source: compiled
     evidence:
       - travel-agent-0-000008#0
@@ -3221,23 +3266,31 @@ rules:
       - travel-agent-0-000024#11
   - rule: IF customer okay_and_how_long_is_the_trip, topic london THEN say five_nights
     support: 11
-    probability: 0.1282
+    probability: 0.1886
     alternatives:
-      that_is_five_nights_if_that_helps: 0.122
-      it_lasts_five_nights: 0.1144
-      that_is_five_nights: 0.1099
+      that_is_five_nights_if_that_helps: 0.1794
+      it_lasts_five_nights: 0.1683
+      that_is_five_nights: 0.1617
     source: compiled
     evidence:
       - travel-agent-0-000015#8
       - travel-agent-0-000054#12
       - travel-agent-0-000120#22
+  - rule: IF customer okay_and_how_long_is_the_trip, topic opening THEN say sure_come_book_any_fine
+    support: 4
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000006#4
+      - travel-agent-0-000015#8
+      - travel-agent-0-000024#11
   - rule: IF customer okay_and_how_long_is_the_trip, topic desert THEN say the_trip_is_fourteen_nights
     support: 13
-    probability: 0.1344
+    probability: 0.1698
     alternatives:
-      fourteen_nights: 0.1309
-      that_is_fourteen_nights: 0.1299
-      it_lasts_fourteen_nights: 0.1173
+      fourteen_nights: 0.1654
+      that_is_fourteen_nights: 0.1642
+      it_lasts_fourteen_nights: 0.1482
     source: compiled
     evidence:
       - travel-agent-0-000024#11
@@ -3257,10 +3310,10 @@ rules:
       - travel-agent-0-000019#5
   - rule: IF customer who_would, topic london THEN say you_travel_on_your_own_with_a_city
     support: 11
-    probability: 0.17
+    probability: 0.2616
     alternatives:
-      it_is_you_travel_on_your_own: 0.139
-      you_will_be_with_you_travel: 0.1217
+      it_is_you_travel_on_your_own: 0.2138
+      you_will_be_with_you_travel: 0.1873
     source: compiled
     evidence:
       - travel-agent-0-000054#3
@@ -3268,10 +3321,10 @@ rules:
       - travel-agent-0-000120#16
   - rule: IF customer who_would, topic antarctica THEN say it_is_about_a_hundred_passengers
     support: 13
-    probability: 0.1668
+    probability: 0.232
     alternatives:
-      you_will_be_with_about_a_hundred_passengers: 0.1284
-      it_is_about_a_hundred_passengers_2: 0.1275
+      you_will_be_with_about_a_hundred_passengers: 0.1786
+      it_is_about_a_hundred_passengers_2: 0.1773
     source: compiled
     evidence:
       - travel-agent-0-000019#5
@@ -3291,10 +3344,11 @@ rules:
       - travel-agent-0-000004#6
   - rule: IF customer what_do_i_get, topic london THEN say you_get_flights_a_central_hotel_and_one
     support: 10
-    probability: 0.1249
+    probability: 0.1816
     alternatives:
-      it_comes_with_flights_a_central_hotel_2: 0.1138
-      flights_a_central_hotel_and_one_theater_ticket: 0.1037
+      it_comes_with_flights_a_central_hotel_2: 0.1653
+      flights_a_central_hotel_and_one_theater_ticket: 0.1507
+      that_includes_flights_a_central_hotel_and_one: 0.1375
     source: compiled
     evidence:
       - travel-agent-0-000040#16
@@ -3302,11 +3356,11 @@ rules:
       - travel-agent-0-000139#7
   - rule: IF customer what_do_i_get, topic desert THEN say it_comes_with_flights_the_camel_caravan_tent
     support: 9
-    probability: 0.1195
+    probability: 0.1928
     alternatives:
-      flights_the_camel_caravan_tent_camps_and_all: 0.1168
-      that_includes_flights_the_camel_caravan_tent: 0.1142
-      that_includes_flights_the_camel_caravan_tent_2: 0.105
+      flights_the_camel_caravan_tent_camps_and_all: 0.1885
+      that_includes_flights_the_camel_caravan_tent: 0.1842
+      that_includes_flights_the_camel_caravan_tent_2: 0.1694
     source: compiled
     evidence:
       - travel-agent-0-000001#24
@@ -3314,11 +3368,11 @@ rules:
       - travel-agent-0-000039#6
   - rule: IF customer what_do_i_get, topic antarctica THEN say your_cabin_all_meals_and_the_expedition_gear
     support: 9
-    probability: 0.1622
+    probability: 0.2728
     alternatives:
-      your_cabin_all_meals_and_the_expedition_gear_2: 0.1311
-      you_get_your_cabin_all_meals: 0.1246
-      that_includes_your_cabin_all_meals: 0.1035
+      your_cabin_all_meals_and_the_expedition_gear_2: 0.2204
+      you_get_your_cabin_all_meals: 0.2096
+      that_includes_your_cabin_all_meals: 0.1741
     source: compiled
     evidence:
       - travel-agent-0-000008#4
@@ -3338,9 +3392,11 @@ rules:
       - travel-agent-0-000040#5
   - rule: IF customer and_the_length_of_that_one, topic london THEN say five_nights
     support: 7
-    probability: 0.1101
+    probability: 0.1392
     alternatives:
-      that_is_five_nights_if_that_helps: 0.1012
+      that_is_five_nights_if_that_helps: 0.128
+      that_is_five_nights: 0.1217
+      it_lasts_five_nights: 0.1172
     source: compiled
     evidence:
       - travel-agent-0-000048#10
@@ -3348,11 +3404,11 @@ rules:
       - travel-agent-0-000056#16
   - rule: IF customer and_the_length_of_that_one, topic desert THEN say the_trip_is_fourteen_nights
     support: 7
-    probability: 0.1139
+    probability: 0.1365
     alternatives:
-      that_is_fourteen_nights: 0.1101
-      fourteen_nights: 0.108
-      it_lasts_fourteen_nights: 0.1011
+      that_is_fourteen_nights: 0.1319
+      fourteen_nights: 0.1295
+      it_lasts_fourteen_nights: 0.1212
     source: compiled
     evidence:
       - travel-agent-0-000037#11
@@ -3360,7 +3416,11 @@ rules:
       - travel-agent-0-000116#13
   - rule: IF customer and_the_length_of_that_one, topic antarctica THEN say ten_days
     support: 7
-    probability: 0.1061
+    probability: 0.1306
+    alternatives:
+      that_is_ten_days_just_so_you_can: 0.1201
+      the_trip_is_ten_days: 0.1181
+      that_is_ten_days_if_that_helps: 0.1121
     source: compiled
     evidence:
       - travel-agent-0-000023#6
@@ -3380,7 +3440,10 @@ rules:
       - travel-agent-0-000017#1
   - rule: IF customer i_want_something_really_adventurous, topic london THEN say the_london_trip_goes_to_central_london
     support: 3
-    probability: 0.0881
+    probability: 0.1306
+    alternatives:
+      sure_the_london_trip_visits_central_london: 0.1241
+      the_london_trip_takes_you_to_central_london: 0.1204
     source: compiled
     evidence:
       - travel-agent-0-000024#8
@@ -3388,11 +3451,11 @@ rules:
       - travel-agent-0-000100#9
   - rule: IF customer i_want_something_really_adventurous, topic opening THEN say sure_no_problem
     support: 6
-    probability: 0.1861
+    probability: 0.191
     alternatives:
-      great_let_me_help: 0.1818
-      okay_i_see: 0.1795
-      i_understand: 0.1573
+      great_let_me_help: 0.1866
+      okay_i_see: 0.1842
+      i_understand: 0.1615
     source: compiled
     evidence:
       - travel-agent-0-000004#2
@@ -3400,13 +3463,19 @@ rules:
       - travel-agent-0-000017#1
   - rule: IF customer i_want_something_really_adventurous, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 2
-    probability: 0.0812
+    probability: 0.1236
+    alternatives:
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.1123
+      the_sahara_desert_trip_takes: 0.1097
     source: compiled
     evidence:
       - travel-agent-0-000160#4
   - rule: IF customer i_want_something_really_adventurous, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 2
-    probability: 0.1027
+    probability: 0.1545
+    alternatives:
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.1472
+      the_antarctic_cruise_goes_to_the_antarctic: 0.1412
     source: compiled
     evidence:
       - travel-agent-0-000182#2
@@ -3424,23 +3493,31 @@ rules:
       - travel-agent-0-000016#9
   - rule: IF customer how_many_nights_is_that_trip, topic london THEN say five_nights
     support: 10
-    probability: 0.1258
+    probability: 0.1876
     alternatives:
-      that_is_five_nights_if_that_helps: 0.1217
-      it_lasts_five_nights: 0.1171
-      that_is_five_nights: 0.1083
+      that_is_five_nights_if_that_helps: 0.1814
+      it_lasts_five_nights: 0.1745
+      that_is_five_nights: 0.1614
     source: compiled
     evidence:
       - travel-agent-0-000019#12
       - travel-agent-0-000047#5
       - travel-agent-0-000111#18
+  - rule: IF customer how_many_nights_is_that_trip, topic opening THEN say sure_come_book_any_fine
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000010#8
+      - travel-agent-0-000012#12
+      - travel-agent-0-000016#9
   - rule: IF customer how_many_nights_is_that_trip, topic antarctica THEN say ten_days
     support: 10
-    probability: 0.1307
+    probability: 0.1829
     alternatives:
-      that_is_ten_days_just_so_you_can: 0.129
-      the_trip_is_ten_days: 0.1278
-      that_is_ten_days_if_that_helps: 0.1155
+      that_is_ten_days_just_so_you_can: 0.1805
+      the_trip_is_ten_days: 0.1788
+      that_is_ten_days_if_that_helps: 0.1616
     source: compiled
     evidence:
       - travel-agent-0-000023#17
@@ -3460,10 +3537,10 @@ rules:
       - travel-agent-0-000024#9
   - rule: IF customer who_else_goes_on_that_one, topic london THEN say you_travel_on_your_own_with_a_city
     support: 13
-    probability: 0.1948
+    probability: 0.3531
     alternatives:
-      it_is_you_travel_on_your_own: 0.1588
-      you_will_be_with_you_travel: 0.1399
+      it_is_you_travel_on_your_own: 0.2877
+      you_will_be_with_you_travel: 0.2535
     source: compiled
     evidence:
       - travel-agent-0-000010#2
@@ -3471,10 +3548,11 @@ rules:
       - travel-agent-0-000062#10
   - rule: IF customer who_else_goes_on_that_one, topic antarctica THEN say it_is_about_a_hundred_passengers
     support: 12
-    probability: 0.1811
+    probability: 0.3231
     alternatives:
-      you_will_be_with_about_a_hundred_passengers: 0.138
-      it_is_about_a_hundred_passengers_2: 0.1272
+      you_will_be_with_about_a_hundred_passengers: 0.2462
+      it_is_about_a_hundred_passengers_2: 0.2269
+      about_a_hundred_passengers_and_a_team: 0.1218
     source: compiled
     evidence:
       - travel-agent-0-000002#9
@@ -3505,10 +3583,11 @@ rules:
       - travel-agent-0-000018#11
   - rule: IF customer what_is_included_in_that_one, topic london THEN say you_get_flights_a_central_hotel_and_one
     support: 8
-    probability: 0.1112
+    probability: 0.1696
     alternatives:
-      it_comes_with_flights_a_central_hotel_2: 0.1084
-      flights_a_central_hotel_and_one_theater_ticket: 0.102
+      it_comes_with_flights_a_central_hotel_2: 0.1653
+      flights_a_central_hotel_and_one_theater_ticket: 0.1556
+      that_includes_flights_a_central_hotel_and_one: 0.1374
     source: compiled
     evidence:
       - travel-agent-0-000002#5
@@ -3516,10 +3595,11 @@ rules:
       - travel-agent-0-000191#5
   - rule: IF customer what_is_included_in_that_one, topic antarctica THEN say your_cabin_all_meals_and_the_expedition_gear
     support: 10
-    probability: 0.1481
+    probability: 0.2005
     alternatives:
-      your_cabin_all_meals_and_the_expedition_gear_2: 0.1259
-      you_get_your_cabin_all_meals: 0.1198
+      your_cabin_all_meals_and_the_expedition_gear_2: 0.1705
+      you_get_your_cabin_all_meals: 0.1622
+      that_includes_your_cabin_all_meals: 0.1187
     source: compiled
     evidence:
       - travel-agent-0-000018#11
@@ -3561,11 +3641,11 @@ rules:
       - travel-agent-0-000050#2
   - rule: IF customer what, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 11
-    probability: 0.1241
+    probability: 0.1969
     alternatives:
-      you_can_enjoy_camel_trekking_sandboarding_2: 0.1218
-      you_can_enjoy_camel_trekking_sandboarding_3: 0.1176
-      there_is_camel_trekking_sandboarding: 0.1115
+      you_can_enjoy_camel_trekking_sandboarding_2: 0.1933
+      you_can_enjoy_camel_trekking_sandboarding_3: 0.1866
+      there_is_camel_trekking_sandboarding: 0.1769
     source: compiled
     evidence:
       - travel-agent-0-000072#7
@@ -3573,11 +3653,11 @@ rules:
       - travel-agent-0-000116#10
   - rule: IF customer what, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 10
-    probability: 0.1388
+    probability: 0.2195
     alternatives:
-      you_can_enjoy_penguin_watching_kayaking_among: 0.1277
-      the_highlights_are_penguin_watching_kayaking: 0.1232
-      there_is_penguin_watching_kayaking_among: 0.1128
+      you_can_enjoy_penguin_watching_kayaking_among: 0.202
+      the_highlights_are_penguin_watching_kayaking: 0.1948
+      there_is_penguin_watching_kayaking_among: 0.1785
     source: compiled
     evidence:
       - travel-agent-0-000050#2
@@ -3595,11 +3675,11 @@ rules:
       - travel-agent-0-000024#6
   - rule: IF customer i_need_some_time_to_decide, topic opening THEN say hello_welcome_how_can_i_help
     support: 3
-    probability: 0.2155
+    probability: 0.255
     alternatives:
-      hi_there_how_can_i_help_you_today: 0.1994
-      good_morning_what_can: 0.1932
-      hi_how_can_i_help: 0.1759
+      hi_there_how_can_i_help_you_today: 0.2359
+      good_morning_what_can: 0.2286
+      hi_how_can_i_help: 0.2082
     source: compiled
     evidence:
       - travel-agent-0-000001#0
@@ -3630,11 +3710,11 @@ rules:
       - travel-agent-0-000019#13
   - rule: IF customer where_exactly, topic london THEN say central_london_in_england
     support: 9
-    probability: 0.1326
+    probability: 0.1818
     alternatives:
-      that_is_central_london_in_england_2: 0.1251
-      that_is_central_london_in_england: 0.1202
-      it_goes_to_central_london_in_england_2: 0.1191
+      that_is_central_london_in_england_2: 0.1715
+      that_is_central_london_in_england: 0.1648
+      it_goes_to_central_london_in_england_2: 0.1634
     source: compiled
     evidence:
       - travel-agent-0-000111#13
@@ -3642,11 +3722,11 @@ rules:
       - travel-agent-0-000136#2
   - rule: IF customer where_exactly, topic desert THEN say the_sahara_desert_in_morocco_starting
     support: 9
-    probability: 0.1438
+    probability: 0.203
     alternatives:
-      it_goes_to_the_sahara_desert_in_morocco: 0.1407
-      the_sahara_desert_in_morocco_starting_2: 0.1305
-      that_is_the_sahara_desert_in_morocco_starting: 0.1063
+      it_goes_to_the_sahara_desert_in_morocco: 0.1986
+      the_sahara_desert_in_morocco_starting_2: 0.1842
+      that_is_the_sahara_desert_in_morocco_starting: 0.1501
     source: compiled
     evidence:
       - travel-agent-0-000001#21
@@ -3654,10 +3734,10 @@ rules:
       - travel-agent-0-000019#13
   - rule: IF customer where_exactly, topic antarctica THEN say the_antarctic_peninsula_sailing_from_ushuaia
     support: 9
-    probability: 0.214
+    probability: 0.3517
     alternatives:
-      you_would_be_in_the_antarctic_peninsula_sailing: 0.1996
-      that_is_the_antarctic_peninsula_sailing: 0.1868
+      you_would_be_in_the_antarctic_peninsula_sailing: 0.328
+      that_is_the_antarctic_peninsula_sailing: 0.3069
     source: compiled
     evidence:
       - travel-agent-0-000021#10
@@ -3677,20 +3757,20 @@ rules:
       - travel-agent-0-000013#1
   - rule: IF customer can_you_tell_me_more_about_the_sahara, topic closing THEN say thank_you_for_coming_have_a_great_day
     support: 2
-    probability: 0.3302
+    probability: 0.3345
     alternatives:
-      thanks_for_stopping: 0.3302
-      bye_have_a_nice_day: 0.3267
+      thanks_for_stopping: 0.3345
+      bye_have_a_nice_day: 0.331
     source: compiled
     evidence:
       - travel-agent-0-000058#4
       - travel-agent-0-000181#2
   - rule: IF customer can_you_tell_me_more_about_the_sahara, topic london THEN say the_london_trip_goes_to_central_london
     support: 12
-    probability: 0.1567
+    probability: 0.2857
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.1522
-      the_london_trip_takes_you_to_central_london: 0.143
+      sure_the_london_trip_visits_central_london: 0.2774
+      the_london_trip_takes_you_to_central_london: 0.2608
     source: compiled
     evidence:
       - travel-agent-0-000026#8
@@ -3698,10 +3778,10 @@ rules:
       - travel-agent-0-000062#9
   - rule: IF customer can_you_tell_me_more_about_the_sahara, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 11
-    probability: 0.1843
+    probability: 0.311
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.1693
-      the_antarctic_cruise_goes_to_the_antarctic: 0.1614
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.2858
+      the_antarctic_cruise_goes_to_the_antarctic: 0.2725
     source: compiled
     evidence:
       - travel-agent-0-000002#6
@@ -3730,14 +3810,22 @@ rules:
       - travel-agent-0-000040#1
   - rule: IF customer i_m_looking_for_a_crazy_vacation, topic london THEN say there_is_museums_a_west_end_show
     support: 2
-    probability: 0.0854
+    probability: 0.2278
+    alternatives:
+      you_can_enjoy_museums_a_west_end_show: 0.1758
+      there_is_museums_a_west_end_show_3: 0.1753
+      there_is_museums_a_west_end_show_2: 0.1703
     source: compiled
     evidence:
       - travel-agent-0-000044#1
       - travel-agent-0-000170#7
   - rule: IF customer i_m_looking_for_a_crazy_vacation, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 2
-    probability: 0.0862
+    probability: 0.2361
+    alternatives:
+      you_can_enjoy_penguin_watching_kayaking_among: 0.2101
+      the_highlights_are_penguin_watching_kayaking: 0.2033
+      there_is_penguin_watching_kayaking_among: 0.1865
     source: compiled
     evidence:
       - travel-agent-0-000141#4
@@ -3754,10 +3842,10 @@ rules:
       - travel-agent-0-000023#15
   - rule: IF customer will_there_be_other_people, topic london THEN say you_travel_on_your_own_with_a_city
     support: 13
-    probability: 0.2303
+    probability: 0.3828
     alternatives:
-      it_is_you_travel_on_your_own: 0.1859
-      you_will_be_with_you_travel: 0.1545
+      it_is_you_travel_on_your_own: 0.3089
+      you_will_be_with_you_travel: 0.2567
     source: compiled
     evidence:
       - travel-agent-0-000041#5
@@ -3765,10 +3853,10 @@ rules:
       - travel-agent-0-000117#2
   - rule: IF customer will_there_be_other_people, topic desert THEN say a_group_of_eight_travelers_with_a_desert
     support: 12
-    probability: 0.2269
+    probability: 0.3901
     alternatives:
-      you_will_be_with_a_group_of_eight: 0.202
-      you_will_be_with_a_group_of_eight_2: 0.1528
+      you_will_be_with_a_group_of_eight: 0.3472
+      you_will_be_with_a_group_of_eight_2: 0.2627
     source: compiled
     evidence:
       - travel-agent-0-000082#3
@@ -3788,7 +3876,11 @@ rules:
       - travel-agent-0-000024#10
   - rule: IF customer what_is_the_price_of_that_package, topic desert THEN say that_is_three_thousand_dollars_so_it_should
     support: 11
-    probability: 0.1065
+    probability: 0.18
+    alternatives:
+      it_costs_three_thousand_dollars: 0.1602
+      that_is_three_thousand_dollars_which_is_good: 0.1534
+      that_is_three_thousand_dollars: 0.1533
     source: compiled
     evidence:
       - travel-agent-0-000048#8
@@ -3796,10 +3888,11 @@ rules:
       - travel-agent-0-000090#10
   - rule: IF customer what_is_the_price_of_that_package, topic antarctica THEN say eight_thousand_dollars_in_total
     support: 10
-    probability: 0.1128
+    probability: 0.1666
     alternatives:
-      that_is_eight_thousand_dollars: 0.1073
-      it_costs_eight_thousand_dollars: 0.1026
+      that_is_eight_thousand_dollars: 0.1585
+      it_costs_eight_thousand_dollars: 0.1515
+      that_is_eight_thousand_dollars_so_it_should: 0.1453
     source: compiled
     evidence:
       - travel-agent-0-000022#8
@@ -3812,6 +3905,16 @@ rules:
       no_problem_take_your_time: 0.3125
       of_course_here_is_a_brochure: 0.1875
       do_you_have_any_other_questions: 0.125
+    source: compiled
+    evidence:
+      - travel-agent-0-000008#8
+      - travel-agent-0-000054#7
+      - travel-agent-0-000058#17
+  - rule: IF customer let_me_think_it_over, topic opening THEN say sure_come_book_any_fine
+    support: 2
+    probability: 0.6959
+    alternatives:
+      anything_else: 0.3041
     source: compiled
     evidence:
       - travel-agent-0-000008#8
@@ -3831,10 +3934,11 @@ rules:
       - travel-agent-0-000040#24
   - rule: IF customer does_that_trip_include_meals, topic london THEN say you_get_flights_a_central_hotel_and_one
     support: 11
-    probability: 0.1296
+    probability: 0.2008
     alternatives:
-      it_comes_with_flights_a_central_hotel_2: 0.1243
-      flights_a_central_hotel_and_one_theater_ticket: 0.1196
+      it_comes_with_flights_a_central_hotel_2: 0.1927
+      flights_a_central_hotel_and_one_theater_ticket: 0.1854
+      that_includes_flights_a_central_hotel_and_one: 0.1505
     source: compiled
     evidence:
       - travel-agent-0-000055#7
@@ -3842,11 +3946,11 @@ rules:
       - travel-agent-0-000072#5
   - rule: IF customer does_that_trip_include_meals, topic desert THEN say it_comes_with_flights_the_camel_caravan_tent
     support: 13
-    probability: 0.1361
+    probability: 0.2299
     alternatives:
-      that_includes_flights_the_camel_caravan_tent_2: 0.121
-      you_get_flights_the_camel_caravan_tent_camps: 0.1159
-      flights_the_camel_caravan_tent_camps_and_all: 0.1108
+      that_includes_flights_the_camel_caravan_tent_2: 0.2044
+      you_get_flights_the_camel_caravan_tent_camps: 0.1958
+      flights_the_camel_caravan_tent_camps_and_all: 0.1872
     source: compiled
     evidence:
       - travel-agent-0-000001#26
@@ -3877,11 +3981,11 @@ rules:
       - travel-agent-0-000038#3
   - rule: IF customer so_where_is_that_one, topic london THEN say central_london_in_england
     support: 8
-    probability: 0.1313
+    probability: 0.1806
     alternatives:
-      that_is_central_london_in_england_2: 0.1295
-      that_is_central_london_in_england_which: 0.1223
-      it_goes_to_central_london_in_england_2: 0.1223
+      that_is_central_london_in_england_2: 0.1781
+      that_is_central_london_in_england_which: 0.1682
+      it_goes_to_central_london_in_england_2: 0.1682
     source: compiled
     evidence:
       - travel-agent-0-000025#3
@@ -3889,10 +3993,10 @@ rules:
       - travel-agent-0-000040#12
   - rule: IF customer so_where_is_that_one, topic antarctica THEN say the_antarctic_peninsula_sailing_from_ushuaia
     support: 9
-    probability: 0.2271
+    probability: 0.3828
     alternatives:
-      you_would_be_in_the_antarctic_peninsula_sailing: 0.1857
-      that_is_the_antarctic_peninsula_sailing: 0.1804
+      you_would_be_in_the_antarctic_peninsula_sailing: 0.313
+      that_is_the_antarctic_peninsula_sailing: 0.3041
     source: compiled
     evidence:
       - travel-agent-0-000024#1
@@ -3934,11 +4038,11 @@ rules:
       - travel-agent-0-000018#8
   - rule: IF customer what_can, topic london THEN say there_is_museums_a_west_end_show
     support: 11
-    probability: 0.1419
+    probability: 0.2221
     alternatives:
-      you_can_enjoy_museums_a_west_end_show: 0.1139
-      there_is_museums_a_west_end_show_3: 0.1122
-      there_is_museums_a_west_end_show_2: 0.1098
+      you_can_enjoy_museums_a_west_end_show: 0.1783
+      there_is_museums_a_west_end_show_3: 0.1756
+      there_is_museums_a_west_end_show_2: 0.1719
     source: compiled
     evidence:
       - travel-agent-0-000053#12
@@ -3946,11 +4050,11 @@ rules:
       - travel-agent-0-000120#29
   - rule: IF customer what_can, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 12
-    probability: 0.1287
+    probability: 0.18
     alternatives:
-      you_can_enjoy_camel_trekking_sandboarding_2: 0.1263
-      you_can_enjoy_camel_trekking_sandboarding_3: 0.1229
-      there_is_camel_trekking_sandboarding: 0.1174
+      you_can_enjoy_camel_trekking_sandboarding_2: 0.1766
+      you_can_enjoy_camel_trekking_sandboarding_3: 0.1718
+      there_is_camel_trekking_sandboarding: 0.1642
     source: compiled
     evidence:
       - travel-agent-0-000012#11
@@ -3970,11 +4074,11 @@ rules:
       - travel-agent-0-000034#4
   - rule: IF customer so_what_would, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 11
-    probability: 0.1326
+    probability: 0.2106
     alternatives:
-      you_can_enjoy_camel_trekking_sandboarding_2: 0.1317
-      you_can_enjoy_camel_trekking_sandboarding_3: 0.1264
-      there_is_camel_trekking_sandboarding: 0.121
+      you_can_enjoy_camel_trekking_sandboarding_2: 0.2091
+      you_can_enjoy_camel_trekking_sandboarding_3: 0.2007
+      there_is_camel_trekking_sandboarding: 0.1921
     source: compiled
     evidence:
       - travel-agent-0-000037#15
@@ -3982,11 +4086,11 @@ rules:
       - travel-agent-0-000111#7
   - rule: IF customer so_what_would, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 10
-    probability: 0.1449
+    probability: 0.2291
     alternatives:
-      you_can_enjoy_penguin_watching_kayaking_among: 0.1377
-      the_highlights_are_penguin_watching_kayaking: 0.1319
-      there_is_penguin_watching_kayaking_among: 0.1218
+      you_can_enjoy_penguin_watching_kayaking_among: 0.2176
+      the_highlights_are_penguin_watching_kayaking: 0.2084
+      there_is_penguin_watching_kayaking_among: 0.1925
     source: compiled
     evidence:
       - travel-agent-0-000022#4
@@ -4016,19 +4120,19 @@ rules:
       - travel-agent-0-000022#15
   - rule: IF customer i_m_interested_in_the_desert_trip, topic london THEN say the_london_trip_goes_to_central_london
     support: 11
-    probability: 0.1845
+    probability: 0.3213
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.1823
-      the_london_trip_takes_you_to_central_london: 0.1705
+      sure_the_london_trip_visits_central_london: 0.3176
+      the_london_trip_takes_you_to_central_london: 0.297
     source: compiled
     evidence:
       - travel-agent-0-000100#8
   - rule: IF customer i_m_interested_in_the_desert_trip, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 12
-    probability: 0.21
+    probability: 0.3276
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.1916
-      the_antarctic_cruise_goes_to_the_antarctic: 0.1864
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.299
+      the_antarctic_cruise_goes_to_the_antarctic: 0.2908
     source: compiled
     evidence:
       - travel-agent-0-000009#5
@@ -4046,7 +4150,11 @@ rules:
       - travel-agent-0-000060#6
   - rule: IF customer uh_where_would_that_trip_take, topic london THEN say central_london_in_england
     support: 5
-    probability: 0.1027
+    probability: 0.129
+    alternatives:
+      that_is_central_london_in_england_which: 0.1226
+      that_is_central_london_in_england: 0.122
+      that_is_central_london_in_england_2: 0.1195
     source: compiled
     evidence:
       - travel-agent-0-000051#5
@@ -4054,9 +4162,10 @@ rules:
       - travel-agent-0-000120#27
   - rule: IF customer uh_where_would_that_trip_take, topic desert THEN say it_goes_to_the_sahara_desert_in_morocco
     support: 5
-    probability: 0.1027
+    probability: 0.1305
     alternatives:
-      the_sahara_desert_in_morocco_starting: 0.1022
+      the_sahara_desert_in_morocco_starting: 0.1299
+      the_sahara_desert_in_morocco_starting_2: 0.1151
     source: compiled
     evidence:
       - travel-agent-0-000060#6
@@ -4064,10 +4173,10 @@ rules:
       - travel-agent-0-000117#9
   - rule: IF customer uh_where_would_that_trip_take, topic antarctica THEN say the_antarctic_peninsula_sailing_from_ushuaia
     support: 5
-    probability: 0.1575
+    probability: 0.2131
     alternatives:
-      you_would_be_in_the_antarctic_peninsula_sailing: 0.1532
-      that_is_the_antarctic_peninsula_sailing: 0.1363
+      you_would_be_in_the_antarctic_peninsula_sailing: 0.2073
+      that_is_the_antarctic_peninsula_sailing: 0.1844
     source: compiled
     evidence:
       - travel-agent-0-000040#23
@@ -4085,13 +4194,21 @@ rules:
       - travel-agent-0-000002#2
       - travel-agent-0-000015#3
       - travel-agent-0-000018#3
+  - rule: IF customer um_how_long_would_the_trip, topic opening THEN say sure_come_book_any_fine
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000002#2
+      - travel-agent-0-000015#3
+      - travel-agent-0-000018#3
   - rule: IF customer um_how_long_would_the_trip, topic desert THEN say the_trip_is_fourteen_nights
     support: 9
-    probability: 0.1327
+    probability: 0.1696
     alternatives:
-      fourteen_nights: 0.1286
-      that_is_fourteen_nights: 0.1284
-      it_lasts_fourteen_nights: 0.1168
+      fourteen_nights: 0.1643
+      that_is_fourteen_nights: 0.1641
+      it_lasts_fourteen_nights: 0.1493
     source: compiled
     evidence:
       - travel-agent-0-000015#3
@@ -4099,11 +4216,11 @@ rules:
       - travel-agent-0-000067#3
   - rule: IF customer um_how_long_would_the_trip, topic antarctica THEN say ten_days
     support: 8
-    probability: 0.1316
+    probability: 0.181
     alternatives:
-      that_is_ten_days_just_so_you_can: 0.125
-      the_trip_is_ten_days: 0.1234
-      that_is_ten_days_if_that_helps: 0.1141
+      that_is_ten_days_just_so_you_can: 0.172
+      the_trip_is_ten_days: 0.1697
+      that_is_ten_days_if_that_helps: 0.1569
     source: compiled
     evidence:
       - travel-agent-0-000028#8
@@ -4131,11 +4248,11 @@ rules:
       - travel-agent-0-000040#11
   - rule: IF customer i_m_just_collecting_some_information, topic opening THEN say okay_i_see
     support: 3
-    probability: 0.2
+    probability: 0.2079
     alternatives:
-      i_understand: 0.1842
-      sure_no_problem: 0.1622
-      great_let_me_help: 0.155
+      i_understand: 0.1914
+      sure_no_problem: 0.1686
+      great_let_me_help: 0.161
     source: compiled
     evidence:
       - travel-agent-0-000052#1
@@ -4153,10 +4270,10 @@ rules:
       - travel-agent-0-000087#5
   - rule: IF customer will_there_be_other_people_on_the_trip, topic london THEN say you_travel_on_your_own_with_a_city
     support: 9
-    probability: 0.2216
+    probability: 0.3777
     alternatives:
-      it_is_you_travel_on_your_own: 0.1791
-      you_will_be_with_you_travel: 0.1523
+      it_is_you_travel_on_your_own: 0.3053
+      you_will_be_with_you_travel: 0.2595
     source: compiled
     evidence:
       - travel-agent-0-000112#8
@@ -4164,10 +4281,11 @@ rules:
       - travel-agent-0-000155#6
   - rule: IF customer will_there_be_other_people_on_the_trip, topic antarctica THEN say it_is_about_a_hundred_passengers
     support: 8
-    probability: 0.1976
+    probability: 0.3088
     alternatives:
-      you_will_be_with_about_a_hundred_passengers: 0.1563
-      it_is_about_a_hundred_passengers_2: 0.1401
+      you_will_be_with_about_a_hundred_passengers: 0.2442
+      it_is_about_a_hundred_passengers_2: 0.2189
+      about_a_hundred_passengers_and_a_team: 0.1246
     source: compiled
     evidence:
       - travel-agent-0-000001#4
@@ -4186,7 +4304,11 @@ rules:
       - travel-agent-0-000036#4
   - rule: IF customer so_uh_what_does_that_trip_cost, topic desert THEN say that_is_three_thousand_dollars
     support: 8
-    probability: 0.1012
+    probability: 0.1884
+    alternatives:
+      that_is_three_thousand_dollars_so_it_should: 0.1822
+      three_thousand_dollars_in_total: 0.1696
+      it_costs_three_thousand_dollars: 0.1603
     source: compiled
     evidence:
       - travel-agent-0-000001#28
@@ -4194,11 +4316,11 @@ rules:
       - travel-agent-0-000066#10
   - rule: IF customer so_uh_what_does_that_trip_cost, topic antarctica THEN say that_is_eight_thousand_dollars
     support: 8
-    probability: 0.1337
+    probability: 0.2066
     alternatives:
-      eight_thousand_dollars_in_total: 0.1185
-      that_is_eight_thousand_dollars_so_it_should: 0.1058
-      it_costs_eight_thousand_dollars: 0.1013
+      eight_thousand_dollars_in_total: 0.1832
+      that_is_eight_thousand_dollars_so_it_should: 0.1635
+      it_costs_eight_thousand_dollars: 0.1566
     source: compiled
     evidence:
       - travel-agent-0-000018#10
@@ -4217,11 +4339,11 @@ rules:
       - travel-agent-0-000029#11
   - rule: IF customer what_can_i_do_on_the_trip, topic london THEN say there_is_museums_a_west_end_show
     support: 7
-    probability: 0.147
+    probability: 0.245
     alternatives:
-      you_can_enjoy_museums_a_west_end_show: 0.1187
-      there_is_museums_a_west_end_show_3: 0.116
-      there_is_museums_a_west_end_show_2: 0.1144
+      you_can_enjoy_museums_a_west_end_show: 0.1979
+      there_is_museums_a_west_end_show_3: 0.1933
+      there_is_museums_a_west_end_show_2: 0.1908
     source: compiled
     evidence:
       - travel-agent-0-000001#36
@@ -4229,11 +4351,11 @@ rules:
       - travel-agent-0-000157#3
   - rule: IF customer what_can_i_do_on_the_trip, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 8
-    probability: 0.1346
+    probability: 0.2112
     alternatives:
-      you_can_enjoy_camel_trekking_sandboarding_2: 0.1326
-      you_can_enjoy_camel_trekking_sandboarding_3: 0.1282
-      there_is_camel_trekking_sandboarding: 0.1235
+      you_can_enjoy_camel_trekking_sandboarding_2: 0.2081
+      you_can_enjoy_camel_trekking_sandboarding_3: 0.2012
+      there_is_camel_trekking_sandboarding: 0.1938
     source: compiled
     evidence:
       - travel-agent-0-000008#5
@@ -4251,10 +4373,10 @@ rules:
       - travel-agent-0-000023#2
   - rule: IF customer tell_me_about_the_antarctic_cruise, topic london THEN say the_london_trip_goes_to_central_london
     support: 5
-    probability: 0.1259
+    probability: 0.1863
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.1246
-      the_london_trip_takes_you_to_central_london: 0.1147
+      sure_the_london_trip_visits_central_london: 0.1844
+      the_london_trip_takes_you_to_central_london: 0.1697
     source: compiled
     evidence:
       - travel-agent-0-000006#5
@@ -4262,10 +4384,10 @@ rules:
       - travel-agent-0-000023#2
   - rule: IF customer tell_me_about_the_antarctic_cruise, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 6
-    probability: 0.1193
+    probability: 0.1789
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.1083
-      the_sahara_desert_trip_takes: 0.103
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.1624
+      the_sahara_desert_trip_takes: 0.1544
     source: compiled
     evidence:
       - travel-agent-0-000081#2
@@ -4281,13 +4403,21 @@ rules:
       - travel-agent-0-000008#7
       - travel-agent-0-000060#8
       - travel-agent-0-000072#12
+  - rule: IF customer and_the_length_of_the_trip, topic opening THEN say sure_come_book_any_fine
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000008#7
+      - travel-agent-0-000060#8
+      - travel-agent-0-000072#12
   - rule: IF customer and_the_length_of_the_trip, topic desert THEN say the_trip_is_fourteen_nights
     support: 8
-    probability: 0.1301
+    probability: 0.166
     alternatives:
-      that_is_fourteen_nights: 0.1268
-      fourteen_nights: 0.1244
-      it_lasts_fourteen_nights: 0.116
+      that_is_fourteen_nights: 0.1619
+      fourteen_nights: 0.1587
+      it_lasts_fourteen_nights: 0.1481
     source: compiled
     evidence:
       - travel-agent-0-000008#7
@@ -4295,11 +4425,11 @@ rules:
       - travel-agent-0-000072#12
   - rule: IF customer and_the_length_of_the_trip, topic antarctica THEN say ten_days
     support: 7
-    probability: 0.1296
+    probability: 0.192
     alternatives:
-      that_is_ten_days_just_so_you_can: 0.122
-      the_trip_is_ten_days: 0.1204
-      that_is_ten_days_if_that_helps: 0.1105
+      that_is_ten_days_just_so_you_can: 0.1808
+      the_trip_is_ten_days: 0.1784
+      that_is_ten_days_if_that_helps: 0.1637
     source: compiled
     evidence:
       - travel-agent-0-000095#3
@@ -4335,11 +4465,11 @@ rules:
       - travel-agent-0-000054#15
   - rule: IF customer where_is_that_again, topic london THEN say central_london_in_england
     support: 5
-    probability: 0.1288
+    probability: 0.1784
     alternatives:
-      it_goes_to_central_london_in_england_2: 0.1258
-      that_is_central_london_in_england_2: 0.1256
-      that_is_central_london_in_england: 0.1225
+      it_goes_to_central_london_in_england_2: 0.1741
+      that_is_central_london_in_england_2: 0.1738
+      that_is_central_london_in_england: 0.1696
     source: compiled
     evidence:
       - travel-agent-0-000121#13
@@ -4347,11 +4477,11 @@ rules:
       - travel-agent-0-000175#7
   - rule: IF customer where_is_that_again, topic desert THEN say the_sahara_desert_in_morocco_starting
     support: 6
-    probability: 0.1472
+    probability: 0.21
     alternatives:
-      it_goes_to_the_sahara_desert_in_morocco: 0.1458
-      the_sahara_desert_in_morocco_starting_2: 0.1293
-      that_is_the_sahara_desert_in_morocco_starting: 0.1005
+      it_goes_to_the_sahara_desert_in_morocco: 0.2081
+      the_sahara_desert_in_morocco_starting_2: 0.1845
+      that_is_the_sahara_desert_in_morocco_starting: 0.1434
     source: compiled
     evidence:
       - travel-agent-0-000040#20
@@ -4369,11 +4499,11 @@ rules:
       - travel-agent-0-000049#6
   - rule: IF customer how_much, topic london THEN say it_costs_twelve_hundred_dollars
     support: 5
-    probability: 0.1122
+    probability: 0.1544
     alternatives:
-      that_is_twelve_hundred_dollars_which_is_good: 0.109
-      the_price_is_twelve_hundred_dollars: 0.105
-      that_is_twelve_hundred_dollars: 0.1043
+      that_is_twelve_hundred_dollars_which_is_good: 0.15
+      the_price_is_twelve_hundred_dollars: 0.1444
+      that_is_twelve_hundred_dollars: 0.1435
     source: compiled
     evidence:
       - travel-agent-0-000072#4
@@ -4381,11 +4511,11 @@ rules:
       - travel-agent-0-000082#4
   - rule: IF customer how_much, topic antarctica THEN say that_is_eight_thousand_dollars
     support: 5
-    probability: 0.1219
+    probability: 0.1602
     alternatives:
-      eight_thousand_dollars_in_total: 0.121
-      it_costs_eight_thousand_dollars: 0.1108
-      that_is_eight_thousand_dollars_so_it_should: 0.1049
+      eight_thousand_dollars_in_total: 0.1591
+      it_costs_eight_thousand_dollars: 0.1457
+      that_is_eight_thousand_dollars_so_it_should: 0.1379
     source: compiled
     evidence:
       - travel-agent-0-000058#13
@@ -4403,19 +4533,22 @@ rules:
       - travel-agent-0-000064#2
   - rule: IF customer what_is_included_in_the_london_trip, topic desert THEN say it_comes_with_flights_the_camel_caravan_tent
     support: 8
-    probability: 0.1142
+    probability: 0.1951
     alternatives:
-      that_includes_flights_the_camel_caravan_tent_2: 0.1009
+      that_includes_flights_the_camel_caravan_tent_2: 0.1724
+      you_get_flights_the_camel_caravan_tent_camps: 0.161
+      flights_the_camel_caravan_tent_camps_and_all: 0.1585
     source: compiled
     evidence:
       - travel-agent-0-000023#19
       - travel-agent-0-000149#3
   - rule: IF customer what_is_included_in_the_london_trip, topic antarctica THEN say your_cabin_all_meals_and_the_expedition_gear
     support: 8
-    probability: 0.1543
+    probability: 0.2644
     alternatives:
-      your_cabin_all_meals_and_the_expedition_gear_2: 0.1283
-      you_get_your_cabin_all_meals: 0.1192
+      your_cabin_all_meals_and_the_expedition_gear_2: 0.2199
+      you_get_your_cabin_all_meals: 0.2042
+      that_includes_your_cabin_all_meals: 0.1597
     source: compiled
     evidence:
       - travel-agent-0-000104#4
@@ -4433,10 +4566,10 @@ rules:
       - travel-agent-0-000021#13
   - rule: IF customer so_um_the_sahara_desert_what, topic london THEN say the_london_trip_goes_to_central_london
     support: 8
-    probability: 0.1657
+    probability: 0.3227
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.1614
-      the_london_trip_takes_you_to_central_london: 0.15
+      sure_the_london_trip_visits_central_london: 0.3143
+      the_london_trip_takes_you_to_central_london: 0.2922
     source: compiled
     evidence:
       - travel-agent-0-000001#8
@@ -4444,10 +4577,10 @@ rules:
       - travel-agent-0-000021#13
   - rule: IF customer so_um_the_sahara_desert_what, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 8
-    probability: 0.1927
+    probability: 0.3282
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.1769
-      the_antarctic_cruise_goes_to_the_antarctic: 0.1701
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.3012
+      the_antarctic_cruise_goes_to_the_antarctic: 0.2897
     source: compiled
     evidence:
       - travel-agent-0-000001#8
@@ -4466,10 +4599,10 @@ rules:
       - travel-agent-0-000058#8
   - rule: IF customer what_about_the_boat_cruise_to_antarctica, topic london THEN say the_london_trip_goes_to_central_london
     support: 5
-    probability: 0.1241
+    probability: 0.169
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.1223
-      the_london_trip_takes_you_to_central_london: 0.113
+      sure_the_london_trip_visits_central_london: 0.1666
+      the_london_trip_takes_you_to_central_london: 0.154
     source: compiled
     evidence:
       - travel-agent-0-000034#7
@@ -4477,10 +4610,10 @@ rules:
       - travel-agent-0-000058#8
   - rule: IF customer what_about_the_boat_cruise_to_antarctica, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 6
-    probability: 0.1174
+    probability: 0.1638
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.1072
-      the_sahara_desert_trip_takes: 0.1029
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.1495
+      the_sahara_desert_trip_takes: 0.1436
     source: compiled
     evidence:
       - travel-agent-0-000034#7
@@ -4498,11 +4631,11 @@ rules:
       - travel-agent-0-000012#1
   - rule: IF customer i_love_adventure_and_extreme_stuff, topic opening THEN say okay_i_see
     support: 4
-    probability: 0.2563
+    probability: 0.2682
     alternatives:
-      sure_no_problem: 0.2393
-      great_let_me_help: 0.2339
-      i_understand: 0.2261
+      sure_no_problem: 0.2504
+      great_let_me_help: 0.2448
+      i_understand: 0.2366
     source: compiled
     evidence:
       - travel-agent-0-000011#1
@@ -4520,20 +4653,21 @@ rules:
       - travel-agent-0-000026#9
   - rule: IF customer uh_where_would_this_package_take, topic desert THEN say the_sahara_desert_in_morocco_starting
     support: 5
-    probability: 0.1322
+    probability: 0.1849
     alternatives:
-      it_goes_to_the_sahara_desert_in_morocco: 0.1304
-      the_sahara_desert_in_morocco_starting_2: 0.1172
+      it_goes_to_the_sahara_desert_in_morocco: 0.1824
+      the_sahara_desert_in_morocco_starting_2: 0.1639
+      that_is_the_sahara_desert_in_morocco_starting: 0.1371
     source: compiled
     evidence:
       - travel-agent-0-000012#9
       - travel-agent-0-000179#21
   - rule: IF customer uh_where_would_this_package_take, topic antarctica THEN say the_antarctic_peninsula_sailing_from_ushuaia
     support: 5
-    probability: 0.2015
+    probability: 0.3079
     alternatives:
-      you_would_be_in_the_antarctic_peninsula_sailing: 0.1847
-      that_is_the_antarctic_peninsula_sailing: 0.1816
+      you_would_be_in_the_antarctic_peninsula_sailing: 0.2823
+      that_is_the_antarctic_peninsula_sailing: 0.2775
     source: compiled
     evidence:
       - travel-agent-0-000023#14
@@ -4552,10 +4686,10 @@ rules:
       - travel-agent-0-000034#3
   - rule: IF customer is_it_a_group_trip, topic london THEN say you_travel_on_your_own_with_a_city
     support: 8
-    probability: 0.2031
+    probability: 0.36
     alternatives:
-      it_is_you_travel_on_your_own: 0.1644
-      you_will_be_with_you_travel: 0.1403
+      it_is_you_travel_on_your_own: 0.2914
+      you_will_be_with_you_travel: 0.2488
     source: compiled
     evidence:
       - travel-agent-0-000002#3
@@ -4563,10 +4697,11 @@ rules:
       - travel-agent-0-000181#18
   - rule: IF customer is_it_a_group_trip, topic antarctica THEN say it_is_about_a_hundred_passengers
     support: 7
-    probability: 0.1941
+    probability: 0.3159
     alternatives:
-      you_will_be_with_about_a_hundred_passengers: 0.1471
-      it_is_about_a_hundred_passengers_2: 0.1352
+      you_will_be_with_about_a_hundred_passengers: 0.2394
+      it_is_about_a_hundred_passengers_2: 0.2202
+      about_a_hundred_passengers_and_a_team: 0.1185
     source: compiled
     evidence:
       - travel-agent-0-000095#4
@@ -4585,20 +4720,22 @@ rules:
       - travel-agent-0-000053#5
   - rule: IF customer okay_how_much_is_the_trip, topic desert THEN say that_is_three_thousand_dollars_so_it_should
     support: 7
-    probability: 0.11
+    probability: 0.1583
     alternatives:
-      it_costs_three_thousand_dollars: 0.1071
+      it_costs_three_thousand_dollars: 0.1543
+      three_thousand_dollars_in_total: 0.1383
+      that_is_three_thousand_dollars: 0.1345
     source: compiled
     evidence:
       - travel-agent-0-000001#18
       - travel-agent-0-000001#19
   - rule: IF customer okay_how_much_is_the_trip, topic antarctica THEN say that_is_eight_thousand_dollars
     support: 6
-    probability: 0.1264
+    probability: 0.1798
     alternatives:
-      eight_thousand_dollars_in_total: 0.1219
-      it_costs_eight_thousand_dollars: 0.1075
-      that_is_eight_thousand_dollars_so_it_should: 0.1072
+      eight_thousand_dollars_in_total: 0.1734
+      it_costs_eight_thousand_dollars: 0.1529
+      that_is_eight_thousand_dollars_so_it_should: 0.1524
     source: compiled
     evidence:
       - travel-agent-0-000162#5
@@ -4618,10 +4755,10 @@ rules:
       - travel-agent-0-000035#4
   - rule: IF customer who_else_goes_on_the_trip, topic desert THEN say a_group_of_eight_travelers_with_a_desert
     support: 9
-    probability: 0.2329
+    probability: 0.3899
     alternatives:
-      you_will_be_with_a_group_of_eight: 0.2047
-      you_will_be_with_a_group_of_eight_2: 0.1597
+      you_will_be_with_a_group_of_eight: 0.3427
+      you_will_be_with_a_group_of_eight_2: 0.2674
     source: compiled
     evidence:
       - travel-agent-0-000049#4
@@ -4629,10 +4766,11 @@ rules:
       - travel-agent-0-000055#12
   - rule: IF customer who_else_goes_on_the_trip, topic antarctica THEN say it_is_about_a_hundred_passengers
     support: 9
-    probability: 0.2204
+    probability: 0.3511
     alternatives:
-      you_will_be_with_about_a_hundred_passengers: 0.1686
-      it_is_about_a_hundred_passengers_2: 0.1528
+      you_will_be_with_about_a_hundred_passengers: 0.2685
+      it_is_about_a_hundred_passengers_2: 0.2434
+      about_a_hundred_passengers_and_a_team: 0.137
     source: compiled
     evidence:
       - travel-agent-0-000035#4
@@ -4649,7 +4787,11 @@ rules:
       - travel-agent-0-000043#8
   - rule: IF customer so_uh_what_does_the_trip_cost, topic london THEN say it_costs_twelve_hundred_dollars
     support: 5
-    probability: 0.099
+    probability: 0.146
+    alternatives:
+      twelve_hundred_dollars_in_total: 0.1343
+      that_is_twelve_hundred_dollars: 0.1329
+      that_is_twelve_hundred_dollars_which_is_good: 0.1304
     source: compiled
     evidence:
       - travel-agent-0-000056#13
@@ -4657,9 +4799,11 @@ rules:
       - travel-agent-0-000111#17
   - rule: IF customer so_uh_what_does_the_trip_cost, topic antarctica THEN say that_is_eight_thousand_dollars
     support: 7
-    probability: 0.1227
+    probability: 0.186
     alternatives:
-      eight_thousand_dollars_in_total: 0.1143
+      eight_thousand_dollars_in_total: 0.1733
+      that_is_eight_thousand_dollars_so_it_should: 0.1503
+      it_costs_eight_thousand_dollars: 0.1482
     source: compiled
     evidence:
       - travel-agent-0-000043#8
@@ -4677,11 +4821,11 @@ rules:
       - travel-agent-0-000076#3
   - rule: IF customer what_activities_are_there_on_the_desert_trip, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 8
-    probability: 0.1323
+    probability: 0.2114
     alternatives:
-      you_can_enjoy_camel_trekking_sandboarding_2: 0.1308
-      you_can_enjoy_camel_trekking_sandboarding_3: 0.1259
-      there_is_camel_trekking_sandboarding: 0.1192
+      you_can_enjoy_camel_trekking_sandboarding_2: 0.2089
+      you_can_enjoy_camel_trekking_sandboarding_3: 0.2012
+      there_is_camel_trekking_sandboarding: 0.1904
     source: compiled
     evidence:
       - travel-agent-0-000055#9
@@ -4689,11 +4833,11 @@ rules:
       - travel-agent-0-000078#27
   - rule: IF customer what_activities_are_there_on_the_desert_trip, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 7
-    probability: 0.1418
+    probability: 0.2282
     alternatives:
-      you_can_enjoy_penguin_watching_kayaking_among: 0.1348
-      the_highlights_are_penguin_watching_kayaking: 0.1302
-      there_is_penguin_watching_kayaking_among: 0.1194
+      you_can_enjoy_penguin_watching_kayaking_among: 0.217
+      the_highlights_are_penguin_watching_kayaking: 0.2096
+      there_is_penguin_watching_kayaking_among: 0.1921
     source: compiled
     evidence:
       - travel-agent-0-000167#6
@@ -4711,20 +4855,21 @@ rules:
       - travel-agent-0-000023#9
   - rule: IF customer what_is_the_price_of_the_trip, topic london THEN say that_is_twelve_hundred_dollars_which_is_good
     support: 7
-    probability: 0.1042
+    probability: 0.1525
     alternatives:
-      the_price_is_twelve_hundred_dollars: 0.104
-      it_costs_twelve_hundred_dollars: 0.1031
+      the_price_is_twelve_hundred_dollars: 0.1522
+      it_costs_twelve_hundred_dollars: 0.1509
+      that_is_twelve_hundred_dollars: 0.1402
     source: compiled
     evidence:
       - travel-agent-0-000074#12
   - rule: IF customer what_is_the_price_of_the_trip, topic antarctica THEN say eight_thousand_dollars_in_total
     support: 7
-    probability: 0.1178
+    probability: 0.1805
     alternatives:
-      that_is_eight_thousand_dollars: 0.1091
-      it_costs_eight_thousand_dollars: 0.1075
-      that_is_eight_thousand_dollars_so_it_should: 0.1007
+      that_is_eight_thousand_dollars: 0.1672
+      it_costs_eight_thousand_dollars: 0.1647
+      that_is_eight_thousand_dollars_so_it_should: 0.1542
     source: compiled
     evidence:
       - travel-agent-0-000023#9
@@ -4742,10 +4887,10 @@ rules:
       - travel-agent-0-000023#18
   - rule: IF customer tell_me_about_the_sahara_desert_trip, topic london THEN say the_london_trip_goes_to_central_london
     support: 4
-    probability: 0.1157
+    probability: 0.1544
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.1135
-      the_london_trip_takes_you_to_central_london: 0.1049
+      sure_the_london_trip_visits_central_london: 0.1515
+      the_london_trip_takes_you_to_central_london: 0.14
     source: compiled
     evidence:
       - travel-agent-0-000001#12
@@ -4753,10 +4898,10 @@ rules:
       - travel-agent-0-000023#18
   - rule: IF customer tell_me_about_the_sahara_desert_trip, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 4
-    probability: 0.1307
+    probability: 0.1721
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.1189
-      the_antarctic_cruise_goes_to_the_antarctic: 0.1157
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.1566
+      the_antarctic_cruise_goes_to_the_antarctic: 0.1525
     source: compiled
     evidence:
       - travel-agent-0-000001#12
@@ -4774,11 +4919,11 @@ rules:
       - travel-agent-0-000054#11
   - rule: IF customer where_does_that_one_go, topic london THEN say central_london_in_england
     support: 6
-    probability: 0.131
+    probability: 0.1828
     alternatives:
-      it_goes_to_central_london_in_england_2: 0.1233
-      that_is_central_london_in_england_2: 0.1226
-      that_is_central_london_in_england: 0.1188
+      it_goes_to_central_london_in_england_2: 0.1721
+      that_is_central_london_in_england_2: 0.171
+      that_is_central_london_in_england: 0.1658
     source: compiled
     evidence:
       - travel-agent-0-000054#11
@@ -4786,10 +4931,10 @@ rules:
       - travel-agent-0-000130#3
   - rule: IF customer where_does_that_one_go, topic antarctica THEN say the_antarctic_peninsula_sailing_from_ushuaia
     support: 6
-    probability: 0.2225
+    probability: 0.3665
     alternatives:
-      you_would_be_in_the_antarctic_peninsula_sailing: 0.1965
-      that_is_the_antarctic_peninsula_sailing: 0.188
+      you_would_be_in_the_antarctic_peninsula_sailing: 0.3238
+      that_is_the_antarctic_peninsula_sailing: 0.3097
     source: compiled
     evidence:
       - travel-agent-0-000022#13
@@ -4807,21 +4952,21 @@ rules:
       - travel-agent-0-000067#10
   - rule: IF customer where_does_the_trip_go, topic desert THEN say it_goes_to_the_sahara_desert_in_morocco
     support: 4
-    probability: 0.1424
+    probability: 0.2027
     alternatives:
-      the_sahara_desert_in_morocco_starting: 0.1414
-      the_sahara_desert_in_morocco_starting_2: 0.1279
-      that_is_the_sahara_desert_in_morocco_starting: 0.1064
+      the_sahara_desert_in_morocco_starting: 0.2013
+      the_sahara_desert_in_morocco_starting_2: 0.182
+      that_is_the_sahara_desert_in_morocco_starting: 0.1514
     source: compiled
     evidence:
       - travel-agent-0-000082#2
       - travel-agent-0-000133#3
   - rule: IF customer where_does_the_trip_go, topic antarctica THEN say the_antarctic_peninsula_sailing_from_ushuaia
     support: 4
-    probability: 0.2258
+    probability: 0.3555
     alternatives:
-      you_would_be_in_the_antarctic_peninsula_sailing: 0.2078
-      that_is_the_antarctic_peninsula_sailing: 0.2016
+      you_would_be_in_the_antarctic_peninsula_sailing: 0.3272
+      that_is_the_antarctic_peninsula_sailing: 0.3173
     source: compiled
     evidence:
       - travel-agent-0-000043#9
@@ -4836,32 +4981,32 @@ rules:
       - travel-agent-0-000121#3
   - rule: IF customer where_exactly_is_this_one, topic london THEN say that_is_central_london_in_england_2
     support: 3
-    probability: 0.1334
+    probability: 0.1778
     alternatives:
-      central_london_in_england: 0.1313
-      that_is_central_london_in_england_which: 0.1279
-      that_is_central_london_in_england: 0.1257
+      central_london_in_england: 0.1751
+      that_is_central_london_in_england_which: 0.1705
+      that_is_central_london_in_england: 0.1676
     source: compiled
     evidence:
       - travel-agent-0-000040#6
       - travel-agent-0-000126#10
   - rule: IF customer where_exactly_is_this_one, topic desert THEN say it_goes_to_the_sahara_desert_in_morocco
     support: 3
-    probability: 0.1474
+    probability: 0.2029
     alternatives:
-      the_sahara_desert_in_morocco_starting: 0.1459
-      the_sahara_desert_in_morocco_starting_2: 0.1326
-      that_is_the_sahara_desert_in_morocco_starting: 0.1085
+      the_sahara_desert_in_morocco_starting: 0.2008
+      the_sahara_desert_in_morocco_starting_2: 0.1826
+      that_is_the_sahara_desert_in_morocco_starting: 0.1493
     source: compiled
     evidence:
       - travel-agent-0-000121#3
       - travel-agent-0-000183#22
   - rule: IF customer where_exactly_is_this_one, topic antarctica THEN say the_antarctic_peninsula_sailing_from_ushuaia
     support: 3
-    probability: 0.2248
+    probability: 0.3434
     alternatives:
-      that_is_the_antarctic_peninsula_sailing: 0.2149
-      you_would_be_in_the_antarctic_peninsula_sailing: 0.2148
+      that_is_the_antarctic_peninsula_sailing: 0.3284
+      you_would_be_in_the_antarctic_peninsula_sailing: 0.3282
     source: compiled
     evidence:
       - travel-agent-0-000001#7
@@ -4876,19 +5021,20 @@ rules:
       - travel-agent-0-000040#8
   - rule: IF customer is_that_package_a_group_trip, topic london THEN say you_travel_on_your_own_with_a_city
     support: 5
-    probability: 0.2159
+    probability: 0.3935
     alternatives:
-      it_is_you_travel_on_your_own: 0.1765
-      you_will_be_with_you_travel: 0.1563
+      it_is_you_travel_on_your_own: 0.3217
+      you_will_be_with_you_travel: 0.2848
     source: compiled
     evidence:
       - travel-agent-0-000040#8
   - rule: IF customer is_that_package_a_group_trip, topic antarctica THEN say it_is_about_a_hundred_passengers
     support: 5
-    probability: 0.1994
+    probability: 0.3129
     alternatives:
-      you_will_be_with_about_a_hundred_passengers: 0.1621
-      it_is_about_a_hundred_passengers_2: 0.141
+      you_will_be_with_about_a_hundred_passengers: 0.2544
+      it_is_about_a_hundred_passengers_2: 0.2212
+      about_a_hundred_passengers_and_a_team: 0.1466
     source: compiled
     evidence:
       - travel-agent-0-000078#14
@@ -4903,9 +5049,11 @@ rules:
       - travel-agent-0-000081#6
   - rule: IF customer okay_how_much, topic desert THEN say that_is_three_thousand_dollars_so_it_should
     support: 5
-    probability: 0.1054
+    probability: 0.1765
     alternatives:
-      that_is_three_thousand_dollars: 0.1016
+      that_is_three_thousand_dollars: 0.17
+      it_costs_three_thousand_dollars: 0.1647
+      three_thousand_dollars_in_total: 0.1596
     source: compiled
     evidence:
       - travel-agent-0-000017#9
@@ -4913,11 +5061,11 @@ rules:
       - travel-agent-0-000183#20
   - rule: IF customer okay_how_much, topic antarctica THEN say that_is_eight_thousand_dollars
     support: 6
-    probability: 0.138
+    probability: 0.204
     alternatives:
-      eight_thousand_dollars_in_total: 0.1247
-      that_is_eight_thousand_dollars_so_it_should: 0.1101
-      it_costs_eight_thousand_dollars: 0.1081
+      eight_thousand_dollars_in_total: 0.1843
+      that_is_eight_thousand_dollars_so_it_should: 0.1627
+      it_costs_eight_thousand_dollars: 0.1598
     source: compiled
     evidence:
       - travel-agent-0-000020#6
@@ -4935,10 +5083,10 @@ rules:
       - travel-agent-0-000006#2
   - rule: IF customer who_would_i_be_with_on_the_trip, topic london THEN say you_travel_on_your_own_with_a_city
     support: 8
-    probability: 0.235
+    probability: 0.4013
     alternatives:
-      it_is_you_travel_on_your_own: 0.1901
-      you_will_be_with_you_travel: 0.1605
+      it_is_you_travel_on_your_own: 0.3246
+      you_will_be_with_you_travel: 0.2741
     source: compiled
     evidence:
       - travel-agent-0-000001#33
@@ -4946,10 +5094,11 @@ rules:
       - travel-agent-0-000190#6
   - rule: IF customer who_would_i_be_with_on_the_trip, topic antarctica THEN say it_is_about_a_hundred_passengers
     support: 8
-    probability: 0.2206
+    probability: 0.3283
     alternatives:
-      you_will_be_with_about_a_hundred_passengers: 0.1694
-      it_is_about_a_hundred_passengers_2: 0.155
+      you_will_be_with_about_a_hundred_passengers: 0.2521
+      it_is_about_a_hundred_passengers_2: 0.2307
+      about_a_hundred_passengers_and_a_team: 0.1266
     source: compiled
     evidence:
       - travel-agent-0-000026#1
@@ -4966,10 +5115,10 @@ rules:
       - travel-agent-0-000056#7
   - rule: IF customer will_there_be_other_people_on_this_one, topic desert THEN say a_group_of_eight_travelers_with_a_desert
     support: 7
-    probability: 0.2322
+    probability: 0.3889
     alternatives:
-      you_will_be_with_a_group_of_eight: 0.2047
-      you_will_be_with_a_group_of_eight_2: 0.1601
+      you_will_be_with_a_group_of_eight: 0.343
+      you_will_be_with_a_group_of_eight_2: 0.2681
     source: compiled
     evidence:
       - travel-agent-0-000037#12
@@ -4977,11 +5126,11 @@ rules:
       - travel-agent-0-000100#5
   - rule: IF customer will_there_be_other_people_on_this_one, topic antarctica THEN say it_is_about_a_hundred_passengers
     support: 7
-    probability: 0.2163
+    probability: 0.3397
     alternatives:
-      you_will_be_with_about_a_hundred_passengers: 0.1706
-      it_is_about_a_hundred_passengers_2: 0.1494
-      about_a_hundred_passengers_and_a_team: 0.1004
+      you_will_be_with_about_a_hundred_passengers: 0.268
+      it_is_about_a_hundred_passengers_2: 0.2346
+      about_a_hundred_passengers_and_a_team: 0.1577
     source: compiled
     evidence:
       - travel-agent-0-000015#14
@@ -4999,10 +5148,10 @@ rules:
       - travel-agent-0-000053#2
   - rule: IF customer tell_me_about_the_london_trip, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 8
-    probability: 0.1781
+    probability: 0.3588
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.1664
-      the_sahara_desert_trip_takes: 0.1519
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.3352
+      the_sahara_desert_trip_takes: 0.306
     source: compiled
     evidence:
       - travel-agent-0-000042#4
@@ -5010,10 +5159,10 @@ rules:
       - travel-agent-0-000053#2
   - rule: IF customer tell_me_about_the_london_trip, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 9
-    probability: 0.2168
+    probability: 0.3301
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.1952
-      the_antarctic_cruise_goes_to_the_antarctic: 0.1876
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.2972
+      the_antarctic_cruise_goes_to_the_antarctic: 0.2856
     source: compiled
     evidence:
       - travel-agent-0-000056#5
@@ -5033,10 +5182,10 @@ rules:
       - travel-agent-0-000057#4
   - rule: IF customer can_you_tell_me_more_about_london, topic london THEN say the_london_trip_goes_to_central_london
     support: 6
-    probability: 0.1377
+    probability: 0.2
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.1335
-      the_london_trip_takes_you_to_central_london: 0.1254
+      sure_the_london_trip_visits_central_london: 0.1939
+      the_london_trip_takes_you_to_central_london: 0.1821
     source: compiled
     evidence:
       - travel-agent-0-000028#9
@@ -5044,10 +5193,10 @@ rules:
       - travel-agent-0-000065#4
   - rule: IF customer can_you_tell_me_more_about_london, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 5
-    probability: 0.1288
+    probability: 0.1954
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.1189
-      the_sahara_desert_trip_takes: 0.1132
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.1803
+      the_sahara_desert_trip_takes: 0.1717
     source: compiled
     evidence:
       - travel-agent-0-000025#2
@@ -5055,10 +5204,11 @@ rules:
       - travel-agent-0-000057#4
   - rule: IF customer can_you_tell_me_more_about_london, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 6
-    probability: 0.1788
+    probability: 0.261
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.1643
-      the_antarctic_cruise_goes_to_the_antarctic: 0.1557
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.2398
+      the_antarctic_cruise_goes_to_the_antarctic: 0.2272
+      the_antarctic_peninsula_sailing_from_ushuaia: 0.1158
     source: compiled
     evidence:
       - travel-agent-0-000025#2
@@ -5085,10 +5235,10 @@ rules:
       - travel-agent-0-000044#3
   - rule: IF customer what_about_the_city_break_in_london, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 3
-    probability: 0.1305
+    probability: 0.2189
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.1223
-      the_sahara_desert_trip_takes: 0.1083
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.2051
+      the_sahara_desert_trip_takes: 0.1817
     source: compiled
     evidence:
       - travel-agent-0-000029#2
@@ -5096,10 +5246,10 @@ rules:
       - travel-agent-0-000044#3
   - rule: IF customer what_about_the_city_break_in_london, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 4
-    probability: 0.1658
+    probability: 0.2485
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.1492
-      the_antarctic_cruise_goes_to_the_antarctic: 0.1455
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.2238
+      the_antarctic_cruise_goes_to_the_antarctic: 0.2182
     source: compiled
     evidence:
       - travel-agent-0-000036#6
@@ -5125,21 +5275,21 @@ rules:
       - travel-agent-0-000043#3
   - rule: IF customer where_is_the_trip_again, topic london THEN say central_london_in_england
     support: 5
-    probability: 0.1299
+    probability: 0.1769
     alternatives:
-      it_goes_to_central_london_in_england_2: 0.1231
-      that_is_central_london_in_england_2: 0.1224
-      that_is_central_london_in_england: 0.1159
+      it_goes_to_central_london_in_england_2: 0.1676
+      that_is_central_london_in_england_2: 0.1666
+      that_is_central_london_in_england: 0.1579
     source: compiled
     evidence:
       - travel-agent-0-000043#3
       - travel-agent-0-000056#8
   - rule: IF customer where_is_the_trip_again, topic antarctica THEN say the_antarctic_peninsula_sailing_from_ushuaia
     support: 5
-    probability: 0.2219
+    probability: 0.386
     alternatives:
-      you_would_be_in_the_antarctic_peninsula_sailing: 0.1799
-      that_is_the_antarctic_peninsula_sailing: 0.173
+      you_would_be_in_the_antarctic_peninsula_sailing: 0.313
+      that_is_the_antarctic_peninsula_sailing: 0.301
     source: compiled
     evidence:
       - travel-agent-0-000129#9
@@ -5153,11 +5303,11 @@ rules:
       - travel-agent-0-000066#5
   - rule: IF customer how_long_is_this_package, topic london THEN say five_nights
     support: 6
-    probability: 0.1301
+    probability: 0.1911
     alternatives:
-      that_is_five_nights_if_that_helps: 0.1214
-      it_lasts_five_nights: 0.1138
-      that_is_five_nights: 0.1131
+      that_is_five_nights_if_that_helps: 0.1783
+      it_lasts_five_nights: 0.1672
+      that_is_five_nights: 0.1662
     source: compiled
     evidence:
       - travel-agent-0-000010#5
@@ -5165,11 +5315,11 @@ rules:
       - travel-agent-0-000176#18
   - rule: IF customer how_long_is_this_package, topic antarctica THEN say ten_days
     support: 6
-    probability: 0.1332
+    probability: 0.1809
     alternatives:
-      that_is_ten_days_just_so_you_can: 0.1279
-      the_trip_is_ten_days: 0.1267
-      that_is_ten_days_if_that_helps: 0.1161
+      that_is_ten_days_just_so_you_can: 0.1737
+      the_trip_is_ten_days: 0.1722
+      that_is_ten_days_if_that_helps: 0.1577
     source: compiled
     evidence:
       - travel-agent-0-000002#7
@@ -5189,11 +5339,11 @@ rules:
       - travel-agent-0-000037#14
   - rule: IF customer how_much_does_that_cost, topic london THEN say it_costs_twelve_hundred_dollars
     support: 5
-    probability: 0.1096
+    probability: 0.1561
     alternatives:
-      that_is_twelve_hundred_dollars_which_is_good: 0.1017
-      that_is_twelve_hundred_dollars: 0.1013
-      the_price_is_twelve_hundred_dollars: 0.1001
+      that_is_twelve_hundred_dollars_which_is_good: 0.1449
+      that_is_twelve_hundred_dollars: 0.1443
+      the_price_is_twelve_hundred_dollars: 0.1426
     source: compiled
     evidence:
       - travel-agent-0-000012#16
@@ -5201,20 +5351,22 @@ rules:
       - travel-agent-0-000056#9
   - rule: IF customer how_much_does_that_cost, topic desert THEN say that_is_three_thousand_dollars_so_it_should
     support: 6
-    probability: 0.1055
+    probability: 0.1728
     alternatives:
-      that_is_three_thousand_dollars: 0.103
+      that_is_three_thousand_dollars: 0.1688
+      it_costs_three_thousand_dollars: 0.1515
+      three_thousand_dollars_in_total: 0.1505
     source: compiled
     evidence:
       - travel-agent-0-000037#14
       - travel-agent-0-000182#12
   - rule: IF customer how_much_does_that_cost, topic antarctica THEN say that_is_eight_thousand_dollars
     support: 6
-    probability: 0.1312
+    probability: 0.1958
     alternatives:
-      eight_thousand_dollars_in_total: 0.1232
-      it_costs_eight_thousand_dollars: 0.1126
-      that_is_eight_thousand_dollars_so_it_should: 0.1064
+      eight_thousand_dollars_in_total: 0.1838
+      it_costs_eight_thousand_dollars: 0.168
+      that_is_eight_thousand_dollars_so_it_should: 0.1588
     source: compiled
     evidence:
       - travel-agent-0-000023#5
@@ -5230,21 +5382,21 @@ rules:
       - travel-agent-0-000144#7
   - rule: IF customer so_what_would_2, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 5
-    probability: 0.117
+    probability: 0.1678
     alternatives:
-      you_can_enjoy_camel_trekking_sandboarding_2: 0.116
-      you_can_enjoy_camel_trekking_sandboarding_3: 0.1118
-      there_is_camel_trekking_sandboarding: 0.1072
+      you_can_enjoy_camel_trekking_sandboarding_2: 0.1664
+      you_can_enjoy_camel_trekking_sandboarding_3: 0.1603
+      there_is_camel_trekking_sandboarding: 0.1537
     source: compiled
     evidence:
       - travel-agent-0-000144#13
   - rule: IF customer so_what_would_2, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 5
-    probability: 0.1311
+    probability: 0.185
     alternatives:
-      you_can_enjoy_penguin_watching_kayaking_among: 0.1243
-      the_highlights_are_penguin_watching_kayaking: 0.1177
-      there_is_penguin_watching_kayaking_among: 0.1101
+      you_can_enjoy_penguin_watching_kayaking_among: 0.1754
+      the_highlights_are_penguin_watching_kayaking: 0.1662
+      there_is_penguin_watching_kayaking_among: 0.1554
     source: compiled
     evidence:
       - travel-agent-0-000075#1
@@ -5260,10 +5412,10 @@ rules:
       - travel-agent-0-000021#3
   - rule: IF customer tell_me_about_london, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 6
-    probability: 0.1601
+    probability: 0.3068
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.1495
-      the_sahara_desert_trip_takes: 0.1358
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.2863
+      the_sahara_desert_trip_takes: 0.2602
     source: compiled
     evidence:
       - travel-agent-0-000000#3
@@ -5271,10 +5423,11 @@ rules:
       - travel-agent-0-000021#3
   - rule: IF customer tell_me_about_london, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 7
-    probability: 0.1996
+    probability: 0.3172
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.1807
-      the_antarctic_cruise_goes_to_the_antarctic: 0.1748
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.2873
+      the_antarctic_cruise_goes_to_the_antarctic: 0.2778
+      the_antarctic_peninsula_sailing_from_ushuaia: 0.1177
     source: compiled
     evidence:
       - travel-agent-0-000000#3
@@ -5302,11 +5455,11 @@ rules:
       - travel-agent-0-000062#7
   - rule: IF customer where_does_this_package_go, topic london THEN say central_london_in_england
     support: 5
-    probability: 0.1169
+    probability: 0.1548
     alternatives:
-      it_goes_to_central_london_in_england_2: 0.1075
-      that_is_central_london_in_england_2: 0.1055
-      that_is_central_london_in_england: 0.1048
+      it_goes_to_central_london_in_england_2: 0.1423
+      that_is_central_london_in_england_2: 0.1397
+      that_is_central_london_in_england: 0.1387
     source: compiled
     evidence:
       - travel-agent-0-000021#5
@@ -5314,10 +5467,11 @@ rules:
       - travel-agent-0-000181#15
   - rule: IF customer where_does_this_package_go, topic desert THEN say it_goes_to_the_sahara_desert_in_morocco
     support: 6
-    probability: 0.1355
+    probability: 0.1985
     alternatives:
-      the_sahara_desert_in_morocco_starting: 0.1303
-      the_sahara_desert_in_morocco_starting_2: 0.1154
+      the_sahara_desert_in_morocco_starting: 0.1908
+      the_sahara_desert_in_morocco_starting_2: 0.169
+      that_is_the_sahara_desert_in_morocco_starting: 0.1364
     source: compiled
     evidence:
       - travel-agent-0-000133#9
@@ -5334,11 +5488,11 @@ rules:
       - travel-agent-0-000103#8
   - rule: IF customer um_how_long_would_that_one, topic desert THEN say the_trip_is_fourteen_nights
     support: 6
-    probability: 0.1356
+    probability: 0.1704
     alternatives:
-      fourteen_nights: 0.1324
-      that_is_fourteen_nights: 0.1309
-      it_lasts_fourteen_nights: 0.1186
+      fourteen_nights: 0.1664
+      that_is_fourteen_nights: 0.1645
+      it_lasts_fourteen_nights: 0.149
     source: compiled
     evidence:
       - travel-agent-0-000111#5
@@ -5346,11 +5500,11 @@ rules:
       - travel-agent-0-000190#3
   - rule: IF customer um_how_long_would_that_one, topic antarctica THEN say ten_days
     support: 5
-    probability: 0.1341
+    probability: 0.1876
     alternatives:
-      that_is_ten_days_just_so_you_can: 0.1282
-      the_trip_is_ten_days: 0.1267
-      that_is_ten_days: 0.1176
+      that_is_ten_days_just_so_you_can: 0.1795
+      the_trip_is_ten_days: 0.1773
+      that_is_ten_days: 0.1646
     source: compiled
     evidence:
       - travel-agent-0-000035#5
@@ -5366,10 +5520,10 @@ rules:
       - travel-agent-0-000058#10
   - rule: IF customer who_would_i_be_with_on_this_one, topic desert THEN say a_group_of_eight_travelers_with_a_desert
     support: 7
-    probability: 0.1964
+    probability: 0.303
     alternatives:
-      you_will_be_with_a_group_of_eight: 0.1717
-      you_will_be_with_a_group_of_eight_2: 0.1336
+      you_will_be_with_a_group_of_eight: 0.2649
+      you_will_be_with_a_group_of_eight_2: 0.2061
     source: compiled
     evidence:
       - travel-agent-0-000012#7
@@ -5377,10 +5531,11 @@ rules:
       - travel-agent-0-000111#3
   - rule: IF customer who_would_i_be_with_on_this_one, topic antarctica THEN say it_is_about_a_hundred_passengers
     support: 6
-    probability: 0.1826
+    probability: 0.2981
     alternatives:
-      you_will_be_with_about_a_hundred_passengers: 0.1406
-      it_is_about_a_hundred_passengers_2: 0.1291
+      you_will_be_with_about_a_hundred_passengers: 0.2295
+      it_is_about_a_hundred_passengers_2: 0.2108
+      about_a_hundred_passengers_and_a_team: 0.1146
     source: compiled
     evidence:
       - travel-agent-0-000058#10
@@ -5395,19 +5550,21 @@ rules:
       - travel-agent-0-000046#9
   - rule: IF customer what_comes_with_the_trip, topic london THEN say you_get_flights_a_central_hotel_and_one
     support: 4
-    probability: 0.123
+    probability: 0.1904
     alternatives:
-      it_comes_with_flights_a_central_hotel_2: 0.1092
-      it_comes_with_flights_a_central_hotel: 0.103
+      it_comes_with_flights_a_central_hotel_2: 0.1691
+      it_comes_with_flights_a_central_hotel: 0.1594
+      that_includes_flights_a_central_hotel_and_one: 0.1502
     source: compiled
     evidence:
       - travel-agent-0-000014#4
   - rule: IF customer what_comes_with_the_trip, topic antarctica THEN say your_cabin_all_meals_and_the_expedition_gear
     support: 4
-    probability: 0.1582
+    probability: 0.2878
     alternatives:
-      your_cabin_all_meals_and_the_expedition_gear_2: 0.1275
-      you_get_your_cabin_all_meals: 0.1236
+      your_cabin_all_meals_and_the_expedition_gear_2: 0.2319
+      you_get_your_cabin_all_meals: 0.2249
+      that_includes_your_cabin_all_meals: 0.1798
     source: compiled
     evidence:
       - travel-agent-0-000110#11
@@ -5423,22 +5580,22 @@ rules:
       - travel-agent-0-000082#5
   - rule: IF customer does_that_package_include_meals, topic desert THEN say it_comes_with_flights_the_camel_caravan_tent
     support: 6
-    probability: 0.1276
+    probability: 0.2242
     alternatives:
-      flights_the_camel_caravan_tent_camps_and_all: 0.115
-      that_includes_flights_the_camel_caravan_tent: 0.1105
-      that_includes_flights_the_camel_caravan_tent_2: 0.1098
+      flights_the_camel_caravan_tent_camps_and_all: 0.2021
+      that_includes_flights_the_camel_caravan_tent: 0.1942
+      that_includes_flights_the_camel_caravan_tent_2: 0.193
     source: compiled
     evidence:
       - travel-agent-0-000166#9
       - travel-agent-0-000171#4
   - rule: IF customer does_that_package_include_meals, topic antarctica THEN say your_cabin_all_meals_and_the_expedition_gear
     support: 5
-    probability: 0.1663
+    probability: 0.3033
     alternatives:
-      your_cabin_all_meals_and_the_expedition_gear_2: 0.1354
-      you_get_your_cabin_all_meals: 0.132
-      that_includes_your_cabin_all_meals: 0.1146
+      your_cabin_all_meals_and_the_expedition_gear_2: 0.247
+      you_get_your_cabin_all_meals: 0.2407
+      that_includes_your_cabin_all_meals: 0.209
     source: compiled
     evidence:
       - travel-agent-0-000166#3
@@ -5455,21 +5612,22 @@ rules:
       - travel-agent-0-000066#6
   - rule: IF customer what_do_i_get_with_this_one, topic london THEN say you_get_flights_a_central_hotel_and_one
     support: 4
-    probability: 0.128
+    probability: 0.1912
     alternatives:
-      it_comes_with_flights_a_central_hotel_2: 0.1201
-      flights_a_central_hotel_and_one_theater_ticket: 0.1123
+      it_comes_with_flights_a_central_hotel_2: 0.1793
+      flights_a_central_hotel_and_one_theater_ticket: 0.1676
+      it_comes_with_flights_a_central_hotel_3: 0.1463
     source: compiled
     evidence:
       - travel-agent-0-000138#18
       - travel-agent-0-000183#34
   - rule: IF customer what_do_i_get_with_this_one, topic desert THEN say it_comes_with_flights_the_camel_caravan_tent
     support: 5
-    probability: 0.131
+    probability: 0.2191
     alternatives:
-      that_includes_flights_the_camel_caravan_tent: 0.1195
-      that_includes_flights_the_camel_caravan_tent_2: 0.118
-      flights_the_camel_caravan_tent_camps_and_all: 0.1152
+      that_includes_flights_the_camel_caravan_tent: 0.1999
+      that_includes_flights_the_camel_caravan_tent_2: 0.1973
+      flights_the_camel_caravan_tent_camps_and_all: 0.1926
     source: compiled
     evidence:
       - travel-agent-0-000051#9
@@ -5477,11 +5635,11 @@ rules:
       - travel-agent-0-000134#17
   - rule: IF customer what_do_i_get_with_this_one, topic antarctica THEN say your_cabin_all_meals_and_the_expedition_gear
     support: 4
-    probability: 0.1752
+    probability: 0.3078
     alternatives:
-      you_get_your_cabin_all_meals: 0.1441
-      your_cabin_all_meals_and_the_expedition_gear_2: 0.144
-      that_includes_your_cabin_all_meals: 0.106
+      you_get_your_cabin_all_meals: 0.2531
+      your_cabin_all_meals_and_the_expedition_gear_2: 0.2529
+      that_includes_your_cabin_all_meals: 0.1862
     source: compiled
     evidence:
       - travel-agent-0-000023#8
@@ -5499,10 +5657,10 @@ rules:
       - travel-agent-0-000030#4
   - rule: IF customer what_about_the_sahara_desert, topic london THEN say the_london_trip_goes_to_central_london
     support: 5
-    probability: 0.1414
+    probability: 0.2169
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.1379
-      the_london_trip_takes_you_to_central_london: 0.1287
+      sure_the_london_trip_visits_central_london: 0.2116
+      the_london_trip_takes_you_to_central_london: 0.1975
     source: compiled
     evidence:
       - travel-agent-0-000000#5
@@ -5510,10 +5668,11 @@ rules:
       - travel-agent-0-000030#4
   - rule: IF customer what_about_the_sahara_desert, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 5
-    probability: 0.1761
+    probability: 0.2693
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.1591
-      the_antarctic_cruise_goes_to_the_antarctic: 0.1539
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.2434
+      the_antarctic_cruise_goes_to_the_antarctic: 0.2354
+      the_antarctic_peninsula_sailing_from_ushuaia: 0.1233
     source: compiled
     evidence:
       - travel-agent-0-000000#5
@@ -5532,10 +5691,10 @@ rules:
       - travel-agent-0-000087#3
   - rule: IF customer i_m_interested_in_london, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 5
-    probability: 0.1603
+    probability: 0.3053
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.1507
-      the_sahara_desert_trip_takes: 0.1361
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.287
+      the_sahara_desert_trip_takes: 0.2591
     source: compiled
     evidence:
       - travel-agent-0-000003#2
@@ -5543,10 +5702,11 @@ rules:
       - travel-agent-0-000087#3
   - rule: IF customer i_m_interested_in_london, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 6
-    probability: 0.2061
+    probability: 0.3231
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.1841
-      the_antarctic_cruise_goes_to_the_antarctic: 0.1779
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.2887
+      the_antarctic_cruise_goes_to_the_antarctic: 0.2789
+      the_antarctic_peninsula_sailing_from_ushuaia: 0.1093
     source: compiled
     evidence:
       - travel-agent-0-000122#6
@@ -5572,20 +5732,21 @@ rules:
       - travel-agent-0-000086#5
   - rule: IF customer is_that_one_a_group_trip, topic desert THEN say a_group_of_eight_travelers_with_a_desert
     support: 6
-    probability: 0.2324
+    probability: 0.3909
     alternatives:
-      you_will_be_with_a_group_of_eight: 0.2047
-      you_will_be_with_a_group_of_eight_2: 0.1574
+      you_will_be_with_a_group_of_eight: 0.3444
+      you_will_be_with_a_group_of_eight_2: 0.2647
     source: compiled
     evidence:
       - travel-agent-0-000086#5
       - travel-agent-0-000129#6
   - rule: IF customer is_that_one_a_group_trip, topic antarctica THEN say it_is_about_a_hundred_passengers
     support: 6
-    probability: 0.2113
+    probability: 0.3189
     alternatives:
-      you_will_be_with_about_a_hundred_passengers: 0.1684
-      it_is_about_a_hundred_passengers_2: 0.1553
+      you_will_be_with_about_a_hundred_passengers: 0.2542
+      it_is_about_a_hundred_passengers_2: 0.2344
+      about_a_hundred_passengers_and_a_team: 0.1285
     source: compiled
     evidence:
       - travel-agent-0-000143#8
@@ -5602,21 +5763,21 @@ rules:
       - travel-agent-0-000037#3
   - rule: IF customer how_long_is_that_one, topic london THEN say five_nights
     support: 4
-    probability: 0.1309
+    probability: 0.1976
     alternatives:
-      that_is_five_nights_if_that_helps: 0.1237
-      it_lasts_five_nights: 0.1153
-      that_is_five_nights: 0.1146
+      that_is_five_nights_if_that_helps: 0.1866
+      it_lasts_five_nights: 0.1739
+      that_is_five_nights: 0.1728
     source: compiled
     evidence:
       - travel-agent-0-000036#5
   - rule: IF customer how_long_is_that_one, topic desert THEN say the_trip_is_fourteen_nights
     support: 6
-    probability: 0.136
+    probability: 0.1771
     alternatives:
-      fourteen_nights: 0.1318
-      that_is_fourteen_nights: 0.1295
-      it_lasts_fourteen_nights: 0.1168
+      fourteen_nights: 0.1716
+      that_is_fourteen_nights: 0.1687
+      it_lasts_fourteen_nights: 0.1521
     source: compiled
     evidence:
       - travel-agent-0-000078#20
@@ -5633,15 +5794,21 @@ rules:
       - travel-agent-0-000080#6
   - rule: IF customer how_much_is_the_desert_package, topic london THEN say it_costs_twelve_hundred_dollars
     support: 3
-    probability: 0.0902
+    probability: 0.123
+    alternatives:
+      that_is_twelve_hundred_dollars_which_is_good: 0.1173
+      that_is_twelve_hundred_dollars: 0.1107
+      the_price_is_twelve_hundred_dollars: 0.1104
     source: compiled
     evidence:
       - travel-agent-0-000091#4
   - rule: IF customer how_much_is_the_desert_package, topic antarctica THEN say eight_thousand_dollars_in_total
     support: 3
-    probability: 0.1012
+    probability: 0.1372
     alternatives:
-      that_is_eight_thousand_dollars: 0.1002
+      that_is_eight_thousand_dollars: 0.1359
+      that_is_eight_thousand_dollars_so_it_should: 0.1205
+      it_costs_eight_thousand_dollars: 0.1197
     source: compiled
     evidence:
       - travel-agent-0-000028#1
@@ -5659,22 +5826,22 @@ rules:
       - travel-agent-0-000022#2
   - rule: IF customer what_is_included_in_this_package, topic desert THEN say it_comes_with_flights_the_camel_caravan_tent
     support: 6
-    probability: 0.137
+    probability: 0.2336
     alternatives:
-      that_includes_flights_the_camel_caravan_tent_2: 0.1178
-      that_includes_flights_the_camel_caravan_tent: 0.1113
-      you_get_flights_the_camel_caravan_tent_camps: 0.1103
+      that_includes_flights_the_camel_caravan_tent_2: 0.2009
+      that_includes_flights_the_camel_caravan_tent: 0.1898
+      you_get_flights_the_camel_caravan_tent_camps: 0.188
     source: compiled
     evidence:
       - travel-agent-0-000019#16
       - travel-agent-0-000120#4
   - rule: IF customer what_is_included_in_this_package, topic antarctica THEN say your_cabin_all_meals_and_the_expedition_gear
     support: 6
-    probability: 0.1913
+    probability: 0.3198
     alternatives:
-      your_cabin_all_meals_and_the_expedition_gear_2: 0.1534
-      you_get_your_cabin_all_meals: 0.1411
-      that_includes_your_cabin_all_meals: 0.1124
+      your_cabin_all_meals_and_the_expedition_gear_2: 0.2564
+      you_get_your_cabin_all_meals: 0.2358
+      that_includes_your_cabin_all_meals: 0.188
     source: compiled
     evidence:
       - travel-agent-0-000022#2
@@ -5690,9 +5857,11 @@ rules:
       - travel-agent-0-000073#6
   - rule: IF customer what_do_i_get_with_the_trip, topic london THEN say you_get_flights_a_central_hotel_and_one
     support: 4
-    probability: 0.1182
+    probability: 0.1618
     alternatives:
-      it_comes_with_flights_a_central_hotel_2: 0.1055
+      it_comes_with_flights_a_central_hotel_2: 0.1444
+      flights_a_central_hotel_and_one_theater_ticket: 0.1325
+      it_comes_with_flights_a_central_hotel: 0.1245
     source: compiled
     evidence:
       - travel-agent-0-000016#11
@@ -5700,10 +5869,11 @@ rules:
       - travel-agent-0-000085#4
   - rule: IF customer what_do_i_get_with_the_trip, topic desert THEN say it_comes_with_flights_the_camel_caravan_tent
     support: 4
-    probability: 0.1084
+    probability: 0.1653
     alternatives:
-      flights_the_camel_caravan_tent_camps_and_all: 0.1044
-      that_includes_flights_the_camel_caravan_tent: 0.1006
+      flights_the_camel_caravan_tent_camps_and_all: 0.1592
+      that_includes_flights_the_camel_caravan_tent: 0.1534
+      that_includes_flights_the_camel_caravan_tent_2: 0.1423
     source: compiled
     evidence:
       - travel-agent-0-000004#11
@@ -5711,10 +5881,11 @@ rules:
       - travel-agent-0-000169#9
   - rule: IF customer what_do_i_get_with_the_trip, topic antarctica THEN say your_cabin_all_meals_and_the_expedition_gear
     support: 3
-    probability: 0.1446
+    probability: 0.2203
     alternatives:
-      your_cabin_all_meals_and_the_expedition_gear_2: 0.1173
-      you_get_your_cabin_all_meals: 0.113
+      your_cabin_all_meals_and_the_expedition_gear_2: 0.1788
+      you_get_your_cabin_all_meals: 0.1721
+      that_includes_your_cabin_all_meals: 0.1481
     source: compiled
     evidence:
       - travel-agent-0-000073#6
@@ -5728,22 +5899,22 @@ rules:
       - travel-agent-0-000037#9
   - rule: IF customer what_activities_are_there_on_this_one, topic london THEN say there_is_museums_a_west_end_show
     support: 6
-    probability: 0.1464
+    probability: 0.2426
     alternatives:
-      you_can_enjoy_museums_a_west_end_show: 0.1201
-      there_is_museums_a_west_end_show_3: 0.1196
-      the_highlights_are_museums_a_west_end_show: 0.1093
+      you_can_enjoy_museums_a_west_end_show: 0.1989
+      there_is_museums_a_west_end_show_3: 0.1981
+      the_highlights_are_museums_a_west_end_show: 0.1811
     source: compiled
     evidence:
       - travel-agent-0-000038#6
       - travel-agent-0-000053#11
   - rule: IF customer what_activities_are_there_on_this_one, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 6
-    probability: 0.1325
+    probability: 0.2119
     alternatives:
-      you_can_enjoy_camel_trekking_sandboarding_2: 0.1307
-      you_can_enjoy_camel_trekking_sandboarding_3: 0.1254
-      there_is_camel_trekking_sandboarding: 0.1185
+      you_can_enjoy_camel_trekking_sandboarding_2: 0.2091
+      you_can_enjoy_camel_trekking_sandboarding_3: 0.2007
+      there_is_camel_trekking_sandboarding: 0.1896
     source: compiled
     evidence:
       - travel-agent-0-000019#14
@@ -5761,16 +5932,22 @@ rules:
       - travel-agent-0-000110#10
   - rule: IF customer so_what_would_i_do_on_that_trip, topic london THEN say there_is_museums_a_west_end_show
     support: 4
-    probability: 0.1192
+    probability: 0.1754
+    alternatives:
+      you_can_enjoy_museums_a_west_end_show: 0.1371
+      there_is_museums_a_west_end_show_3: 0.1355
+      there_is_museums_a_west_end_show_2: 0.134
     source: compiled
     evidence:
       - travel-agent-0-000083#3
       - travel-agent-0-000146#14
   - rule: IF customer so_what_would_i_do_on_that_trip, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 4
-    probability: 0.1034
+    probability: 0.1405
     alternatives:
-      you_can_enjoy_camel_trekking_sandboarding_2: 0.1026
+      you_can_enjoy_camel_trekking_sandboarding_2: 0.1395
+      you_can_enjoy_camel_trekking_sandboarding_3: 0.1355
+      there_is_camel_trekking_sandboarding: 0.1312
     source: compiled
     evidence:
       - travel-agent-0-000110#10
@@ -5786,7 +5963,10 @@ rules:
       - travel-agent-0-000080#7
   - rule: IF customer how_much_is_the_boat_cruise_to_antarctica, topic london THEN say five_nights
     support: 2
-    probability: 0.0811
+    probability: 0.1077
+    alternatives:
+      that_is_five_nights_if_that_helps: 0.1032
+      it_lasts_five_nights: 0.1006
     source: compiled
     evidence:
       - travel-agent-0-000019#7
@@ -5794,7 +5974,11 @@ rules:
       - travel-agent-0-000080#7
   - rule: IF customer how_much_is_the_boat_cruise_to_antarctica, topic desert THEN say the_trip_is_fourteen_nights
     support: 3
-    probability: 0.0958
+    probability: 0.1213
+    alternatives:
+      fourteen_nights: 0.1174
+      that_is_fourteen_nights: 0.1166
+      it_lasts_fourteen_nights: 0.1046
     source: compiled
     evidence:
       - travel-agent-0-000179#15
@@ -5808,10 +5992,10 @@ rules:
       - travel-agent-0-000052#2
   - rule: IF customer so_um_the_boat_cruise_to_antarctica_what, topic london THEN say the_london_trip_goes_to_central_london
     support: 3
-    probability: 0.1445
+    probability: 0.2413
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.1402
-      the_london_trip_takes_you_to_central_london: 0.1343
+      sure_the_london_trip_visits_central_london: 0.2341
+      the_london_trip_takes_you_to_central_london: 0.2243
     source: compiled
     evidence:
       - travel-agent-0-000027#5
@@ -5819,10 +6003,10 @@ rules:
       - travel-agent-0-000052#2
   - rule: IF customer so_um_the_boat_cruise_to_antarctica_what, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 3
-    probability: 0.1376
+    probability: 0.2245
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.1248
-      the_sahara_desert_trip_takes: 0.1246
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.2036
+      the_sahara_desert_trip_takes: 0.2032
     source: compiled
     evidence:
       - travel-agent-0-000027#5
@@ -5840,10 +6024,10 @@ rules:
       - travel-agent-0-000063#2
   - rule: IF customer what_about_the_desert, topic london THEN say the_london_trip_goes_to_central_london
     support: 6
-    probability: 0.1875
+    probability: 0.32
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.1845
-      the_london_trip_takes_you_to_central_london: 0.1777
+      sure_the_london_trip_visits_central_london: 0.3149
+      the_london_trip_takes_you_to_central_london: 0.3033
     source: compiled
     evidence:
       - travel-agent-0-000099#2
@@ -5851,10 +6035,10 @@ rules:
       - travel-agent-0-000184#1
   - rule: IF customer what_about_the_desert, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 6
-    probability: 0.211
+    probability: 0.3272
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.1949
-      the_antarctic_cruise_goes_to_the_antarctic: 0.1876
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.3023
+      the_antarctic_cruise_goes_to_the_antarctic: 0.291
     source: compiled
     evidence:
       - travel-agent-0-000036#2
@@ -5871,9 +6055,11 @@ rules:
       - travel-agent-0-000071#9
   - rule: IF customer how_much_does_this_package_cost, topic desert THEN say that_is_three_thousand_dollars
     support: 5
-    probability: 0.1072
+    probability: 0.1898
     alternatives:
-      that_is_three_thousand_dollars_so_it_should: 0.1033
+      that_is_three_thousand_dollars_so_it_should: 0.1829
+      three_thousand_dollars_in_total: 0.169
+      it_costs_three_thousand_dollars: 0.1629
     source: compiled
     evidence:
       - travel-agent-0-000109#4
@@ -5881,11 +6067,11 @@ rules:
       - travel-agent-0-000158#9
   - rule: IF customer how_much_does_this_package_cost, topic antarctica THEN say that_is_eight_thousand_dollars
     support: 5
-    probability: 0.1363
+    probability: 0.2031
     alternatives:
-      eight_thousand_dollars_in_total: 0.1252
-      that_is_eight_thousand_dollars_so_it_should: 0.1094
-      it_costs_eight_thousand_dollars: 0.1075
+      eight_thousand_dollars_in_total: 0.1865
+      that_is_eight_thousand_dollars_so_it_should: 0.1631
+      it_costs_eight_thousand_dollars: 0.1601
     source: compiled
     evidence:
       - travel-agent-0-000071#9
@@ -5899,9 +6085,11 @@ rules:
       - travel-agent-0-000057#5
   - rule: IF customer okay_how_much_is_this_package, topic london THEN say it_costs_twelve_hundred_dollars
     support: 3
-    probability: 0.105
+    probability: 0.1485
     alternatives:
-      that_is_twelve_hundred_dollars_which_is_good: 0.1023
+      that_is_twelve_hundred_dollars_which_is_good: 0.1447
+      that_is_twelve_hundred_dollars: 0.1404
+      the_price_is_twelve_hundred_dollars: 0.1331
     source: compiled
     evidence:
       - travel-agent-0-000054#13
@@ -5909,17 +6097,22 @@ rules:
       - travel-agent-0-000183#32
   - rule: IF customer okay_how_much_is_this_package, topic desert THEN say that_is_three_thousand_dollars_so_it_should
     support: 4
-    probability: 0.1011
+    probability: 0.1432
+    alternatives:
+      it_costs_three_thousand_dollars: 0.1375
+      three_thousand_dollars_in_total: 0.1338
+      that_is_three_thousand_dollars: 0.1211
     source: compiled
     evidence:
       - travel-agent-0-000121#5
       - travel-agent-0-000191#19
   - rule: IF customer okay_how_much_is_this_package, topic antarctica THEN say eight_thousand_dollars_in_total
     support: 4
-    probability: 0.115
+    probability: 0.1604
     alternatives:
-      that_is_eight_thousand_dollars: 0.111
-      it_costs_eight_thousand_dollars: 0.1
+      that_is_eight_thousand_dollars: 0.1547
+      it_costs_eight_thousand_dollars: 0.1395
+      that_is_eight_thousand_dollars_so_it_should: 0.1366
     source: compiled
     evidence:
       - travel-agent-0-000028#4
@@ -5937,10 +6130,10 @@ rules:
       - travel-agent-0-000072#11
   - rule: IF customer who_else_goes_on_this_one, topic london THEN say you_travel_on_your_own_with_a_city
     support: 5
-    probability: 0.2332
+    probability: 0.3936
     alternatives:
-      it_is_you_travel_on_your_own: 0.1941
-      you_will_be_with_you_travel: 0.1653
+      it_is_you_travel_on_your_own: 0.3275
+      you_will_be_with_you_travel: 0.279
     source: compiled
     evidence:
       - travel-agent-0-000047#3
@@ -5948,10 +6141,11 @@ rules:
       - travel-agent-0-000116#5
   - rule: IF customer who_else_goes_on_this_one, topic antarctica THEN say it_is_about_a_hundred_passengers
     support: 4
-    probability: 0.2169
+    probability: 0.3544
     alternatives:
-      you_will_be_with_about_a_hundred_passengers: 0.1643
-      it_is_about_a_hundred_passengers_2: 0.1481
+      you_will_be_with_about_a_hundred_passengers: 0.2685
+      it_is_about_a_hundred_passengers_2: 0.242
+      about_a_hundred_passengers_and_a_team: 0.1351
     source: compiled
     evidence:
       - travel-agent-0-000047#3
@@ -5967,7 +6161,11 @@ rules:
       - travel-agent-0-000060#5
   - rule: IF customer so_uh_what_does_that_one_cost, topic antarctica THEN say that_is_eight_thousand_dollars
     support: 3
-    probability: 0.1056
+    probability: 0.1467
+    alternatives:
+      eight_thousand_dollars_in_total: 0.127
+      that_is_eight_thousand_dollars_so_it_should: 0.1153
+      it_costs_eight_thousand_dollars: 0.1082
     source: compiled
     evidence:
       - travel-agent-0-000059#4
@@ -5984,22 +6182,22 @@ rules:
       - travel-agent-0-000053#10
   - rule: IF customer what_can_i_do_on_that_package, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 5
-    probability: 0.1331
+    probability: 0.2139
     alternatives:
-      you_can_enjoy_camel_trekking_sandboarding_2: 0.1298
-      you_can_enjoy_camel_trekking_sandboarding_3: 0.1256
-      there_is_camel_trekking_sandboarding: 0.1183
+      you_can_enjoy_camel_trekking_sandboarding_2: 0.2086
+      you_can_enjoy_camel_trekking_sandboarding_3: 0.2019
+      there_is_camel_trekking_sandboarding: 0.1901
     source: compiled
     evidence:
       - travel-agent-0-000162#8
       - travel-agent-0-000183#10
   - rule: IF customer what_can_i_do_on_that_package, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 4
-    probability: 0.1439
+    probability: 0.2207
     alternatives:
-      you_can_enjoy_penguin_watching_kayaking_among: 0.1333
-      the_highlights_are_penguin_watching_kayaking: 0.129
-      there_is_penguin_watching_kayaking_among: 0.1175
+      you_can_enjoy_penguin_watching_kayaking_among: 0.2046
+      the_highlights_are_penguin_watching_kayaking: 0.198
+      there_is_penguin_watching_kayaking_among: 0.1803
     source: compiled
     evidence:
       - travel-agent-0-000015#10
@@ -6015,21 +6213,21 @@ rules:
       - travel-agent-0-000171#9
   - rule: IF customer what_can_i_do_on_this_one, topic london THEN say there_is_museums_a_west_end_show
     support: 4
-    probability: 0.1423
+    probability: 0.2305
     alternatives:
-      you_can_enjoy_museums_a_west_end_show: 0.1147
-      there_is_museums_a_west_end_show_3: 0.1126
-      there_is_museums_a_west_end_show_2: 0.1091
+      you_can_enjoy_museums_a_west_end_show: 0.1857
+      there_is_museums_a_west_end_show_3: 0.1824
+      there_is_museums_a_west_end_show_2: 0.1766
     source: compiled
     evidence:
       - travel-agent-0-000176#19
   - rule: IF customer what_can_i_do_on_this_one, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 4
-    probability: 0.1456
+    probability: 0.2235
     alternatives:
-      you_can_enjoy_penguin_watching_kayaking_among: 0.1327
-      the_highlights_are_penguin_watching_kayaking: 0.1289
-      there_is_penguin_watching_kayaking_among: 0.1159
+      you_can_enjoy_penguin_watching_kayaking_among: 0.2037
+      the_highlights_are_penguin_watching_kayaking: 0.1978
+      there_is_penguin_watching_kayaking_among: 0.178
     source: compiled
     evidence:
       - travel-agent-0-000007#9
@@ -6046,11 +6244,11 @@ rules:
       - travel-agent-0-000096#4
   - rule: IF customer so_what_would_i_do_on_this_package, topic london THEN say there_is_museums_a_west_end_show
     support: 5
-    probability: 0.1481
+    probability: 0.2454
     alternatives:
-      you_can_enjoy_museums_a_west_end_show: 0.1191
-      there_is_museums_a_west_end_show_3: 0.1172
-      there_is_museums_a_west_end_show_2: 0.1135
+      you_can_enjoy_museums_a_west_end_show: 0.1973
+      there_is_museums_a_west_end_show_3: 0.1942
+      there_is_museums_a_west_end_show_2: 0.1881
     source: compiled
     evidence:
       - travel-agent-0-000010#9
@@ -6058,11 +6256,11 @@ rules:
       - travel-agent-0-000096#4
   - rule: IF customer so_what_would_i_do_on_this_package, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 4
-    probability: 0.1494
+    probability: 0.2316
     alternatives:
-      you_can_enjoy_penguin_watching_kayaking_among: 0.1393
-      the_highlights_are_penguin_watching_kayaking: 0.1353
-      there_is_penguin_watching_kayaking_among: 0.122
+      you_can_enjoy_penguin_watching_kayaking_among: 0.216
+      the_highlights_are_penguin_watching_kayaking: 0.2097
+      there_is_penguin_watching_kayaking_among: 0.1891
     source: compiled
     evidence:
       - travel-agent-0-000010#9
@@ -6078,14 +6276,22 @@ rules:
       - travel-agent-0-000067#2
   - rule: IF customer so_what_would_i_do_on_the_trip, topic london THEN say there_is_museums_a_west_end_show
     support: 3
-    probability: 0.106
+    probability: 0.1431
+    alternatives:
+      there_is_museums_a_west_end_show_2: 0.11
+      you_can_enjoy_museums_a_west_end_show: 0.1099
+      there_is_museums_a_west_end_show_3: 0.1083
     source: compiled
     evidence:
       - travel-agent-0-000096#7
       - travel-agent-0-000161#5
   - rule: IF customer so_what_would_i_do_on_the_trip, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 3
-    probability: 0.09
+    probability: 0.115
+    alternatives:
+      you_can_enjoy_camel_trekking_sandboarding_2: 0.1147
+      you_can_enjoy_camel_trekking_sandboarding_3: 0.1104
+      there_is_camel_trekking_sandboarding: 0.1069
     source: compiled
     evidence:
       - travel-agent-0-000054#5
@@ -6099,16 +6305,19 @@ rules:
       - travel-agent-0-000066#15
   - rule: IF customer what_about_the_trip_to_london, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 3
-    probability: 0.0957
+    probability: 0.123
+    alternatives:
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.1122
+      the_sahara_desert_trip_takes: 0.1088
     source: compiled
     evidence:
       - travel-agent-0-000005#3
   - rule: IF customer what_about_the_trip_to_london, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 3
-    probability: 0.1249
+    probability: 0.1576
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.1146
-      the_antarctic_cruise_goes_to_the_antarctic: 0.109
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.1445
+      the_antarctic_cruise_goes_to_the_antarctic: 0.1374
     source: compiled
     evidence:
       - travel-agent-0-000001#31
@@ -6126,19 +6335,19 @@ rules:
       - travel-agent-0-000056#6
   - rule: IF customer i_m_interested_in_the_london_package, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 4
-    probability: 0.1412
+    probability: 0.2443
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.1334
-      the_sahara_desert_trip_takes: 0.1203
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.2308
+      the_sahara_desert_trip_takes: 0.2082
     source: compiled
     evidence:
       - travel-agent-0-000107#4
   - rule: IF customer i_m_interested_in_the_london_package, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 4
-    probability: 0.1843
+    probability: 0.3003
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.1686
-      the_antarctic_cruise_goes_to_the_antarctic: 0.1616
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.2747
+      the_antarctic_cruise_goes_to_the_antarctic: 0.2634
     source: compiled
     evidence:
       - travel-agent-0-000039#3
@@ -6154,7 +6363,7 @@ rules:
       - travel-agent-0-000100#7
   - rule: IF customer sure_kind_or_cabin, topic london THEN say there_is_museums_a_west_end_show
     support: 2
-    probability: 0.0965
+    probability: 0.1137
     source: compiled
     evidence:
       - travel-agent-0-000156#3
@@ -6169,11 +6378,11 @@ rules:
       - travel-agent-0-000094#3
   - rule: IF customer uh_where_would_that_package_take, topic london THEN say central_london_in_england
     support: 4
-    probability: 0.13
+    probability: 0.1818
     alternatives:
-      it_goes_to_central_london_in_england_2: 0.1228
-      that_is_central_london_in_england_2: 0.1213
-      that_is_central_london_in_england_which: 0.1209
+      it_goes_to_central_london_in_england_2: 0.1718
+      that_is_central_london_in_england_2: 0.1697
+      that_is_central_london_in_england_which: 0.1691
     source: compiled
     evidence:
       - travel-agent-0-000011#5
@@ -6181,11 +6390,11 @@ rules:
       - travel-agent-0-000103#5
   - rule: IF customer uh_where_would_that_package_take, topic desert THEN say it_goes_to_the_sahara_desert_in_morocco
     support: 4
-    probability: 0.142
+    probability: 0.2072
     alternatives:
-      the_sahara_desert_in_morocco_starting: 0.1384
-      the_sahara_desert_in_morocco_starting_2: 0.1236
-      that_is_the_sahara_desert_in_morocco_starting: 0.1053
+      the_sahara_desert_in_morocco_starting: 0.2019
+      the_sahara_desert_in_morocco_starting_2: 0.1803
+      that_is_the_sahara_desert_in_morocco_starting: 0.1536
     source: compiled
     evidence:
       - travel-agent-0-000094#3
@@ -6200,21 +6409,21 @@ rules:
       - travel-agent-0-000138#10
   - rule: IF customer so_where_is_that_package, topic desert THEN say the_sahara_desert_in_morocco_starting
     support: 2
-    probability: 0.1465
+    probability: 0.2048
     alternatives:
-      it_goes_to_the_sahara_desert_in_morocco: 0.1423
-      the_sahara_desert_in_morocco_starting_2: 0.1342
-      that_is_the_sahara_desert_in_morocco_starting: 0.1045
+      it_goes_to_the_sahara_desert_in_morocco: 0.1988
+      the_sahara_desert_in_morocco_starting_2: 0.1876
+      that_is_the_sahara_desert_in_morocco_starting: 0.146
     source: compiled
     evidence:
       - travel-agent-0-000128#9
       - travel-agent-0-000142#9
   - rule: IF customer so_where_is_that_package, topic antarctica THEN say the_antarctic_peninsula_sailing_from_ushuaia
     support: 2
-    probability: 0.22
+    probability: 0.361
     alternatives:
-      you_would_be_in_the_antarctic_peninsula_sailing: 0.1992
-      that_is_the_antarctic_peninsula_sailing: 0.1902
+      you_would_be_in_the_antarctic_peninsula_sailing: 0.3269
+      that_is_the_antarctic_peninsula_sailing: 0.3121
     source: compiled
     evidence:
       - travel-agent-0-000055#8
@@ -6232,20 +6441,20 @@ rules:
       - travel-agent-0-000065#3
   - rule: IF customer so_where, topic london THEN say it_goes_to_central_london_in_england_2
     support: 4
-    probability: 0.1248
+    probability: 0.1802
     alternatives:
-      central_london_in_england: 0.122
-      that_is_central_london_in_england_2: 0.1207
-      that_is_central_london_in_england_which: 0.1164
+      central_london_in_england: 0.1761
+      that_is_central_london_in_england_2: 0.1743
+      that_is_central_london_in_england_which: 0.168
     source: compiled
     evidence:
       - travel-agent-0-000024#7
   - rule: IF customer so_where, topic antarctica THEN say the_antarctic_peninsula_sailing_from_ushuaia
     support: 4
-    probability: 0.2203
+    probability: 0.3865
     alternatives:
-      you_would_be_in_the_antarctic_peninsula_sailing: 0.1788
-      that_is_the_antarctic_peninsula_sailing: 0.1709
+      you_would_be_in_the_antarctic_peninsula_sailing: 0.3137
+      that_is_the_antarctic_peninsula_sailing: 0.2998
     source: compiled
     evidence:
       - travel-agent-0-000022#7
@@ -6259,20 +6468,22 @@ rules:
       - travel-agent-0-000040#25
   - rule: IF customer how_much_does_the_trip_cost, topic london THEN say it_costs_twelve_hundred_dollars
     support: 3
-    probability: 0.115
+    probability: 0.168
     alternatives:
-      twelve_hundred_dollars_in_total: 0.1053
-      that_is_twelve_hundred_dollars_which_is_good: 0.1013
-      that_is_twelve_hundred_dollars_so_it_should: 0.1004
+      twelve_hundred_dollars_in_total: 0.1539
+      that_is_twelve_hundred_dollars_which_is_good: 0.148
+      that_is_twelve_hundred_dollars_so_it_should: 0.1468
     source: compiled
     evidence:
       - travel-agent-0-000007#3
       - travel-agent-0-000103#4
   - rule: IF customer how_much_does_the_trip_cost, topic desert THEN say that_is_three_thousand_dollars_so_it_should
     support: 3
-    probability: 0.1029
+    probability: 0.1841
     alternatives:
-      that_is_three_thousand_dollars: 0.1019
+      that_is_three_thousand_dollars: 0.1824
+      it_costs_three_thousand_dollars: 0.1693
+      three_thousand_dollars_in_total: 0.1661
     source: compiled
     evidence:
       - travel-agent-0-000059#6
@@ -6287,22 +6498,22 @@ rules:
       - travel-agent-0-000106#4
   - rule: IF customer does_that_one_include_meals, topic desert THEN say it_comes_with_flights_the_camel_caravan_tent
     support: 3
-    probability: 0.1312
+    probability: 0.2258
     alternatives:
-      that_includes_flights_the_camel_caravan_tent_2: 0.1179
-      flights_the_camel_caravan_tent_camps_and_all: 0.1118
-      that_includes_flights_the_camel_caravan_tent: 0.1109
+      that_includes_flights_the_camel_caravan_tent_2: 0.2028
+      flights_the_camel_caravan_tent_camps_and_all: 0.1924
+      that_includes_flights_the_camel_caravan_tent: 0.1908
     source: compiled
     evidence:
       - travel-agent-0-000012#6
       - travel-agent-0-000108#5
   - rule: IF customer does_that_one_include_meals, topic antarctica THEN say your_cabin_all_meals_and_the_expedition_gear
     support: 3
-    probability: 0.171
+    probability: 0.3077
     alternatives:
-      your_cabin_all_meals_and_the_expedition_gear_2: 0.1415
-      you_get_your_cabin_all_meals: 0.1363
-      that_includes_your_cabin_all_meals: 0.107
+      your_cabin_all_meals_and_the_expedition_gear_2: 0.2546
+      you_get_your_cabin_all_meals: 0.2452
+      that_includes_your_cabin_all_meals: 0.1925
     source: compiled
     evidence:
       - travel-agent-0-000012#6
@@ -6318,22 +6529,22 @@ rules:
       - travel-agent-0-000061#5
   - rule: IF customer what_is_there_to_do_on_this_one, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 4
-    probability: 0.1279
+    probability: 0.1971
     alternatives:
-      you_can_enjoy_camel_trekking_sandboarding_2: 0.1254
-      you_can_enjoy_camel_trekking_sandboarding_3: 0.1214
-      there_is_camel_trekking_sandboarding: 0.1137
+      you_can_enjoy_camel_trekking_sandboarding_2: 0.1933
+      you_can_enjoy_camel_trekking_sandboarding_3: 0.187
+      there_is_camel_trekking_sandboarding: 0.1752
     source: compiled
     evidence:
       - travel-agent-0-000101#11
       - travel-agent-0-000131#6
   - rule: IF customer what_is_there_to_do_on_this_one, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 3
-    probability: 0.1362
+    probability: 0.2196
     alternatives:
-      you_can_enjoy_penguin_watching_kayaking_among: 0.125
-      the_highlights_are_penguin_watching_kayaking: 0.1217
-      there_is_penguin_watching_kayaking_among: 0.1106
+      you_can_enjoy_penguin_watching_kayaking_among: 0.2014
+      the_highlights_are_penguin_watching_kayaking: 0.1962
+      there_is_penguin_watching_kayaking_among: 0.1783
     source: compiled
     evidence:
       - travel-agent-0-000017#4
@@ -6348,7 +6559,7 @@ rules:
       - travel-agent-0-000085#5
   - rule: IF customer what_the_desert_package, topic london THEN say there_is_museums_a_west_end_show
     support: 2
-    probability: 0.0874
+    probability: 0.1047
     source: compiled
     evidence:
       - travel-agent-0-000085#5
@@ -6364,10 +6575,10 @@ rules:
       - travel-agent-0-000061#4
   - rule: IF customer so_um_the_london_trip_what, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 3
-    probability: 0.1317
+    probability: 0.2162
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.1219
-      the_sahara_desert_trip_takes: 0.1127
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.2002
+      the_sahara_desert_trip_takes: 0.1851
     source: compiled
     evidence:
       - travel-agent-0-000012#13
@@ -6375,10 +6586,10 @@ rules:
       - travel-agent-0-000061#4
   - rule: IF customer so_um_the_london_trip_what, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 4
-    probability: 0.1606
+    probability: 0.2448
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.145
-      the_antarctic_cruise_goes_to_the_antarctic: 0.1395
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.221
+      the_antarctic_cruise_goes_to_the_antarctic: 0.2126
     source: compiled
     evidence:
       - travel-agent-0-000092#4
@@ -6394,10 +6605,10 @@ rules:
       - travel-agent-0-000127#3
   - rule: IF customer tell_me_about_the_desert_trip, topic london THEN say the_london_trip_goes_to_central_london
     support: 4
-    probability: 0.1528
+    probability: 0.2374
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.1511
-      the_london_trip_takes_you_to_central_london: 0.1392
+      sure_the_london_trip_visits_central_london: 0.2347
+      the_london_trip_takes_you_to_central_london: 0.2163
     source: compiled
     evidence:
       - travel-agent-0-000086#4
@@ -6405,10 +6616,11 @@ rules:
       - travel-agent-0-000127#3
   - rule: IF customer tell_me_about_the_desert_trip, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 4
-    probability: 0.1826
+    probability: 0.2773
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.1645
-      the_antarctic_cruise_goes_to_the_antarctic: 0.1607
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.2498
+      the_antarctic_cruise_goes_to_the_antarctic: 0.244
+      the_antarctic_peninsula_sailing_from_ushuaia: 0.1146
     source: compiled
     evidence:
       - travel-agent-0-000086#4
@@ -6426,10 +6638,10 @@ rules:
       - travel-agent-0-000091#3
   - rule: IF customer what_about_the_london_package, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 4
-    probability: 0.1492
+    probability: 0.2689
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.1401
-      the_sahara_desert_trip_takes: 0.1289
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.2525
+      the_sahara_desert_trip_takes: 0.2323
     source: compiled
     evidence:
       - travel-agent-0-000076#4
@@ -6437,10 +6649,11 @@ rules:
       - travel-agent-0-000091#3
   - rule: IF customer what_about_the_london_package, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 4
-    probability: 0.1931
+    probability: 0.3196
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.1747
-      the_antarctic_cruise_goes_to_the_antarctic: 0.1672
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.2893
+      the_antarctic_cruise_goes_to_the_antarctic: 0.2768
+      the_antarctic_peninsula_sailing_from_ushuaia: 0.1143
     source: compiled
     evidence:
       - travel-agent-0-000076#4
@@ -6456,19 +6669,19 @@ rules:
       - travel-agent-0-000033#5
   - rule: IF customer what_about_the_antarctica_trip, topic london THEN say the_london_trip_goes_to_central_london
     support: 3
-    probability: 0.1338
+    probability: 0.1718
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.131
-      the_london_trip_takes_you_to_central_london: 0.1221
+      sure_the_london_trip_visits_central_london: 0.1682
+      the_london_trip_takes_you_to_central_london: 0.1568
     source: compiled
     evidence:
       - travel-agent-0-000043#5
   - rule: IF customer what_about_the_antarctica_trip, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 3
-    probability: 0.129
+    probability: 0.1833
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.1176
-      the_sahara_desert_trip_takes: 0.1147
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.167
+      the_sahara_desert_trip_takes: 0.1629
     source: compiled
     evidence:
       - travel-agent-0-000001#3
@@ -6500,20 +6713,21 @@ rules:
       - travel-agent-0-000125#5
   - rule: IF customer is_the_trip_a_group_trip, topic london THEN say you_travel_on_your_own_with_a_city
     support: 3
-    probability: 0.2217
+    probability: 0.3899
     alternatives:
-      it_is_you_travel_on_your_own: 0.1825
-      you_will_be_with_you_travel: 0.1644
+      it_is_you_travel_on_your_own: 0.321
+      you_will_be_with_you_travel: 0.2891
     source: compiled
     evidence:
       - travel-agent-0-000086#3
       - travel-agent-0-000129#17
   - rule: IF customer is_the_trip_a_group_trip, topic antarctica THEN say it_is_about_a_hundred_passengers
     support: 3
-    probability: 0.2057
+    probability: 0.353
     alternatives:
-      you_will_be_with_about_a_hundred_passengers: 0.1569
-      it_is_about_a_hundred_passengers_2: 0.1391
+      you_will_be_with_about_a_hundred_passengers: 0.2692
+      it_is_about_a_hundred_passengers_2: 0.2387
+      about_a_hundred_passengers_and_a_team: 0.1392
     source: compiled
     evidence:
       - travel-agent-0-000052#8
@@ -6529,13 +6743,21 @@ rules:
       - travel-agent-0-000089#3
   - rule: IF customer okay_how_much_is_that_package, topic london THEN say it_costs_twelve_hundred_dollars
     support: 2
-    probability: 0.085
+    probability: 0.1137
+    alternatives:
+      that_is_twelve_hundred_dollars_which_is_good: 0.1078
+      the_price_is_twelve_hundred_dollars: 0.1052
+      that_is_twelve_hundred_dollars: 0.1014
     source: compiled
     evidence:
       - travel-agent-0-000112#9
   - rule: IF customer okay_how_much_is_that_package, topic antarctica THEN say that_is_eight_thousand_dollars
     support: 2
-    probability: 0.0964
+    probability: 0.1211
+    alternatives:
+      eight_thousand_dollars_in_total: 0.1204
+      that_is_eight_thousand_dollars_so_it_should: 0.1096
+      it_costs_eight_thousand_dollars: 0.1058
     source: compiled
     evidence:
       - travel-agent-0-000073#4
@@ -6552,20 +6774,20 @@ rules:
       - travel-agent-0-000050#3
   - rule: IF customer so_um_the_desert_package_what, topic london THEN say the_london_trip_goes_to_central_london
     support: 4
-    probability: 0.1747
+    probability: 0.321
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.1722
-      the_london_trip_takes_you_to_central_london: 0.1611
+      sure_the_london_trip_visits_central_london: 0.3164
+      the_london_trip_takes_you_to_central_london: 0.2961
     source: compiled
     evidence:
       - travel-agent-0-000004#13
       - travel-agent-0-000137#3
   - rule: IF customer so_um_the_desert_package_what, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 4
-    probability: 0.1988
+    probability: 0.3283
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.1817
-      the_antarctic_cruise_goes_to_the_antarctic: 0.1753
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.3001
+      the_antarctic_cruise_goes_to_the_antarctic: 0.2896
     source: compiled
     evidence:
       - travel-agent-0-000004#13
@@ -6581,10 +6803,10 @@ rules:
       - travel-agent-0-000078#30
   - rule: IF customer so_um_the_city_break_in_london_what, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 2
-    probability: 0.1729
+    probability: 0.36
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.1618
-      the_sahara_desert_trip_takes: 0.1457
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.3368
+      the_sahara_desert_trip_takes: 0.3033
     source: compiled
     evidence:
       - travel-agent-0-000000#6
@@ -6592,10 +6814,10 @@ rules:
       - travel-agent-0-000078#30
   - rule: IF customer so_um_the_city_break_in_london_what, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 2
-    probability: 0.2097
+    probability: 0.3295
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.1872
-      the_antarctic_cruise_goes_to_the_antarctic: 0.1818
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.294
+      the_antarctic_cruise_goes_to_the_antarctic: 0.2856
     source: compiled
     evidence:
       - travel-agent-0-000000#6
@@ -6613,10 +6835,10 @@ rules:
       - travel-agent-0-000085#1
   - rule: IF customer so_um_the_antarctic_cruise_what, topic london THEN say sure_the_london_trip_visits_central_london
     support: 4
-    probability: 0.1926
+    probability: 0.3207
     alternatives:
-      the_london_trip_goes_to_central_london: 0.1923
-      the_london_trip_takes_you_to_central_london: 0.1778
+      the_london_trip_goes_to_central_london: 0.3201
+      the_london_trip_takes_you_to_central_london: 0.296
     source: compiled
     evidence:
       - travel-agent-0-000021#7
@@ -6624,10 +6846,10 @@ rules:
       - travel-agent-0-000085#1
   - rule: IF customer so_um_the_antarctic_cruise_what, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 4
-    probability: 0.1825
+    probability: 0.3592
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.1684
-      the_sahara_desert_trip_takes: 0.1572
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.3314
+      the_sahara_desert_trip_takes: 0.3094
     source: compiled
     evidence:
       - travel-agent-0-000021#7
@@ -6659,20 +6881,20 @@ rules:
       - travel-agent-0-000108#7
   - rule: IF customer where_does_it_go, topic london THEN say central_london_in_england
     support: 2
-    probability: 0.129
+    probability: 0.1776
     alternatives:
-      that_is_central_london_in_england_which: 0.1252
-      that_is_central_london_in_england_2: 0.1246
-      it_goes_to_central_london_in_england_2: 0.1226
+      that_is_central_london_in_england_which: 0.1724
+      that_is_central_london_in_england_2: 0.1715
+      it_goes_to_central_london_in_england_2: 0.1688
     source: compiled
     evidence:
       - travel-agent-0-000096#11
   - rule: IF customer where_does_it_go, topic antarctica THEN say the_antarctic_peninsula_sailing_from_ushuaia
     support: 3
-    probability: 0.2173
+    probability: 0.3548
     alternatives:
-      you_would_be_in_the_antarctic_peninsula_sailing: 0.2065
-      that_is_the_antarctic_peninsula_sailing: 0.1887
+      you_would_be_in_the_antarctic_peninsula_sailing: 0.3371
+      that_is_the_antarctic_peninsula_sailing: 0.3081
     source: compiled
     evidence:
       - travel-agent-0-000009#6
@@ -6686,21 +6908,21 @@ rules:
       - travel-agent-0-000144#12
   - rule: IF customer um_how_long_would_this_package, topic london THEN say five_nights
     support: 3
-    probability: 0.133
+    probability: 0.213
     alternatives:
-      that_is_five_nights_if_that_helps: 0.1219
-      it_lasts_five_nights: 0.114
-      that_is_five_nights: 0.1129
+      that_is_five_nights_if_that_helps: 0.1953
+      it_lasts_five_nights: 0.1825
+      that_is_five_nights: 0.1808
     source: compiled
     evidence:
       - travel-agent-0-000097#8
   - rule: IF customer um_how_long_would_this_package, topic antarctica THEN say ten_days
     support: 2
-    probability: 0.1339
+    probability: 0.1993
     alternatives:
-      that_is_ten_days_just_so_you_can: 0.1338
-      the_trip_is_ten_days: 0.1316
-      that_is_ten_days: 0.1182
+      that_is_ten_days_just_so_you_can: 0.1991
+      the_trip_is_ten_days: 0.1958
+      that_is_ten_days: 0.1759
     source: compiled
     evidence:
       - travel-agent-0-000151#17
@@ -6722,11 +6944,11 @@ rules:
       - travel-agent-0-000129#7
   - rule: IF customer how_much_is_this_one, topic antarctica THEN say eight_thousand_dollars_in_total
     support: 2
-    probability: 0.1142
+    probability: 0.157
     alternatives:
-      that_is_eight_thousand_dollars: 0.1124
-      it_costs_eight_thousand_dollars: 0.103
-      that_is_eight_thousand_dollars_so_it_should: 0.1012
+      that_is_eight_thousand_dollars: 0.1545
+      it_costs_eight_thousand_dollars: 0.1416
+      that_is_eight_thousand_dollars_so_it_should: 0.1391
     source: compiled
     evidence:
       - travel-agent-0-000001#6
@@ -6740,20 +6962,21 @@ rules:
       - travel-agent-0-000133#10
   - rule: IF customer okay_how_much_is_that_one, topic london THEN say the_price_is_twelve_hundred_dollars
     support: 3
-    probability: 0.109
+    probability: 0.1548
     alternatives:
-      that_is_twelve_hundred_dollars_which_is_good: 0.107
-      it_costs_twelve_hundred_dollars: 0.1055
+      that_is_twelve_hundred_dollars_which_is_good: 0.1519
+      it_costs_twelve_hundred_dollars: 0.1497
+      that_is_twelve_hundred_dollars: 0.1401
     source: compiled
     evidence:
       - travel-agent-0-000148#15
   - rule: IF customer okay_how_much_is_that_one, topic antarctica THEN say eight_thousand_dollars_in_total
     support: 3
-    probability: 0.1201
+    probability: 0.1667
     alternatives:
-      that_is_eight_thousand_dollars: 0.1123
-      it_costs_eight_thousand_dollars: 0.1075
-      that_is_eight_thousand_dollars_so_it_should: 0.1028
+      that_is_eight_thousand_dollars: 0.1559
+      it_costs_eight_thousand_dollars: 0.1492
+      that_is_eight_thousand_dollars_so_it_should: 0.1427
     source: compiled
     evidence:
       - travel-agent-0-000037#8
@@ -6767,10 +6990,11 @@ rules:
       - travel-agent-0-000114#13
   - rule: IF customer does_the_sahara_desert_include_meals, topic london THEN say you_get_flights_a_central_hotel_and_one
     support: 2
-    probability: 0.1281
+    probability: 0.2008
     alternatives:
-      it_comes_with_flights_a_central_hotel_2: 0.1202
-      flights_a_central_hotel_and_one_theater_ticket: 0.1107
+      it_comes_with_flights_a_central_hotel_2: 0.1883
+      flights_a_central_hotel_and_one_theater_ticket: 0.1735
+      that_includes_flights_a_central_hotel_and_one: 0.1566
     source: compiled
     evidence:
       - travel-agent-0-000021#14
@@ -6778,11 +7002,11 @@ rules:
       - travel-agent-0-000114#13
   - rule: IF customer does_the_sahara_desert_include_meals, topic desert THEN say it_comes_with_flights_the_camel_caravan_tent
     support: 3
-    probability: 0.1324
+    probability: 0.215
     alternatives:
-      that_includes_flights_the_camel_caravan_tent_2: 0.1253
-      you_get_flights_the_camel_caravan_tent_camps: 0.1243
-      that_includes_flights_the_camel_caravan_tent: 0.1185
+      that_includes_flights_the_camel_caravan_tent_2: 0.2033
+      you_get_flights_the_camel_caravan_tent_camps: 0.2017
+      that_includes_flights_the_camel_caravan_tent: 0.1924
     source: compiled
     evidence:
       - travel-agent-0-000021#14
@@ -6790,11 +7014,11 @@ rules:
       - travel-agent-0-000114#13
   - rule: IF customer does_the_sahara_desert_include_meals, topic antarctica THEN say your_cabin_all_meals_and_the_expedition_gear
     support: 2
-    probability: 0.1709
+    probability: 0.3055
     alternatives:
-      your_cabin_all_meals_and_the_expedition_gear_2: 0.1444
-      you_get_your_cabin_all_meals: 0.1419
-      that_includes_your_cabin_all_meals: 0.1022
+      your_cabin_all_meals_and_the_expedition_gear_2: 0.2581
+      you_get_your_cabin_all_meals: 0.2536
+      that_includes_your_cabin_all_meals: 0.1827
     source: compiled
     evidence:
       - travel-agent-0-000021#14
@@ -6810,21 +7034,21 @@ rules:
       - travel-agent-0-000084#0
   - rule: IF customer what_is_her_to_no_on_this_one, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 3
-    probability: 0.1302
+    probability: 0.2038
     alternatives:
-      you_can_enjoy_camel_trekking_sandboarding_2: 0.128
-      you_can_enjoy_camel_trekking_sandboarding_3: 0.1236
-      there_is_camel_trekking_sandboarding: 0.1175
+      you_can_enjoy_camel_trekking_sandboarding_2: 0.2003
+      you_can_enjoy_camel_trekking_sandboarding_3: 0.1934
+      there_is_camel_trekking_sandboarding: 0.1839
     source: compiled
     evidence:
       - travel-agent-0-000128#7
   - rule: IF customer what_is_her_to_no_on_this_one, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 2
-    probability: 0.1412
+    probability: 0.2197
     alternatives:
-      you_can_enjoy_penguin_watching_kayaking_among: 0.131
-      the_highlights_are_penguin_watching_kayaking: 0.1281
-      there_is_penguin_watching_kayaking_among: 0.1161
+      you_can_enjoy_penguin_watching_kayaking_among: 0.2038
+      the_highlights_are_penguin_watching_kayaking: 0.1994
+      there_is_penguin_watching_kayaking_among: 0.1806
     source: compiled
     evidence:
       - travel-agent-0-000043#2
@@ -6848,10 +7072,10 @@ rules:
       - travel-agent-0-000093#8
   - rule: IF customer can_you_tell_me_more_about_the_antarctica, topic london THEN say the_london_trip_goes_to_central_london
     support: 3
-    probability: 0.1982
+    probability: 0.3199
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.1979
-      the_london_trip_takes_you_to_central_london: 0.181
+      sure_the_london_trip_visits_central_london: 0.3194
+      the_london_trip_takes_you_to_central_london: 0.2921
     source: compiled
     evidence:
       - travel-agent-0-000015#12
@@ -6859,10 +7083,10 @@ rules:
       - travel-agent-0-000093#8
   - rule: IF customer can_you_tell_me_more_about_the_antarctica, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 3
-    probability: 0.1884
+    probability: 0.3574
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.1746
-      the_sahara_desert_trip_takes: 0.1641
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.3312
+      the_sahara_desert_trip_takes: 0.3113
     source: compiled
     evidence:
       - travel-agent-0-000015#12
@@ -6878,10 +7102,10 @@ rules:
       - travel-agent-0-000063#4
   - rule: IF customer what_about_london, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 3
-    probability: 0.1764
+    probability: 0.3557
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.1675
-      the_sahara_desert_trip_takes: 0.1521
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.3377
+      the_sahara_desert_trip_takes: 0.3066
     source: compiled
     evidence:
       - travel-agent-0-000024#3
@@ -6889,10 +7113,10 @@ rules:
       - travel-agent-0-000063#4
   - rule: IF customer what_about_london, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 4
-    probability: 0.2166
+    probability: 0.3307
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.1975
-      the_antarctic_cruise_goes_to_the_antarctic: 0.1887
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.3015
+      the_antarctic_cruise_goes_to_the_antarctic: 0.2882
     source: compiled
     evidence:
       - travel-agent-0-000032#7
