@@ -73,7 +73,8 @@ def fits(support: sparse.csr_matrix, topics: list[set[int]], kind: str = "mean")
         raise ParameterError(f"fit must be 'mean' or 'sum', not {kind!r}")
     member = np.zeros((n, len(topics)))
     for j, topic in enumerate(topics):
-        member[list(topic), j] = 1.0 / len(topic) if kind == "mean" else 1.0
+        if topic:  # an Add step can empty a topic (its last member fits another better): it fits nothing
+            member[list(topic), j] = 1.0 / len(topic) if kind == "mean" else 1.0
     to_topic = np.asarray(support @ member)
     total = to_topic.sum(axis=1, keepdims=True)
     total[total == 0] = 1.0

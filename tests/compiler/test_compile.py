@@ -9,7 +9,7 @@ from helpers import ROOT, cuecard
 from cuecard.compiler.merge import emit
 from cuecard.compiler.params import TopicParams
 from cuecard.compiler.pipeline import compile_corpus
-from cuecard.compiler.topic_clustering import cluster_topics, support_matrix
+from cuecard.compiler.topic_clustering import cluster_topics, fits, support_matrix
 from cuecard.corpus.model import strip_gold
 from cuecard.corpus.readers import read_corpus
 from cuecard.runtime.interpreter import Interpreter, Session
@@ -122,6 +122,29 @@ def test_support_counts_windows():
     assert n_windows == 3
     assert support[0, 1] == 2 and support[1, 2] == 2 and support[0, 2] == 1
     assert list(windows_with) == [2, 3, 2]
+
+
+def test_a_topic_an_add_step_emptied_fits_nothing():
+    # the Add step moves a topic's last member to a topic it fits better; the Remove step's fit then sees it empty
+    support = np.array([[0.0, 2.0, 1.0], [2.0, 0.0, 0.0], [1.0, 0.0, 0.0]])
+    fit = fits(support, [{0, 1}, set(), {2}], "mean")
+    assert fit.shape == (3, 3) and not fit[:, 1].any()
+    assert np.allclose(fit.sum(axis=1), 1.0)
+
+
+def test_the_bike_fixture_compiles_where_a_topic_emptied():
+    # a third domain no code knows; on seed 5 the Add/Remove loop once emptied a topic (ZeroDivisionError)
+    seed = 5
+    from cuecard.simulation.scenario import load_scenario
+    from cuecard.simulation.simulator import simulate
+
+    corpus = list(
+        simulate(
+            load_scenario(os.path.join(ROOT, "tests", "fixtures", "scenarios", "bike_rental.yaml")), 200, seed=seed
+        )
+    )
+    ruleset, _ = compile_corpus(corpus)
+    assert ruleset.rules and {t.id for t in ruleset.topics} >= {"opening"}
 
 
 def test_topic_clustering_finds_topics_and_leaves_out_hubs():
