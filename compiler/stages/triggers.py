@@ -146,7 +146,7 @@ def _words(state: CompileState, triggering: dict, phase_of: dict) -> dict:
     turns = [
         (ex.text, ex.agent, ex.customer) for seq in state.sequences for ex in seq.exchanges if ex.customer != UNKNOWN
     ]
-    found = topic_words(
+    return topic_words(
         turns,
         moves_to,
         theta5=params.theta5,
@@ -154,7 +154,6 @@ def _words(state: CompileState, triggering: dict, phase_of: dict) -> dict:
         theta5_action=params.theta5_customer,
         aside=frozenset(phase_of),
     )
-    return {tid: listed for tid, listed in found.items() if tid not in phase_of}
 
 
 def _draft(state: CompileState, found, triggering, words, names=None) -> RuleSet:
