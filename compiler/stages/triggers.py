@@ -19,7 +19,13 @@
   conversation is about that topic.  Measured on the simulated travel agent,
   P_trans alone left package answers that often end a run (before "anything
   else?" or the next package) without a trigger: topic-state accuracy 50% ->
-  53% (seed 0), 43% -> 46% (seed 1).
+  53% (seed 0), 43% -> 46% (seed 1).  The opening's and the closing's own
+  actions trigger them whatever follows: the bike-rental fixture's overview
+  ("we rent the city bike and the e-bike") is followed by the city bike's
+  answers most often, and as the city bike's trigger it made "what" of
+  "what bikes do you have" a city bike word (seed 4).  Measured on that
+  fixture (seeds 0-5): single-product probes 85% -> 88% (seed 4: 83% ->
+  100%).
 - The customer's content words get the same test (:mod:`..topic_words`), and
   a topic with words is named by its most frequent one (:mod:`..topic_names`).
 - ``complete_topics``: an action outside every topic cluster whose P_trans
@@ -59,6 +65,8 @@ def triggers(state: CompileState) -> CompileState:
         if likely is None:
             continue
         topic, probability = likely
+        if topic_of.get(aid, topic) != topic and topic_of[aid] in phase_of:
+            continue  # the opening's and the closing's own actions move the state to them, see the docstring
         if triggers_topic(catalogue[aid].role, seen, topic, topic in phase_of, params):
             triggering[topic].append(aid)
         if probability >= params.theta5 and aid not in topic_of:
