@@ -140,6 +140,11 @@ class ReplyModel:
         best = int(np.lexsort((np.arange(len(scores)), -scores))[0])
         return self.agents[best], float(scores[best] / scores.sum()), float(self.evidence[c, best])
 
+    def member(self, agent: str) -> str | None:
+        """The topic an agent action is a member of, or None."""
+        i = self.home[self.agents.index(agent)] if agent in self.agents else -1
+        return self.topics[i] if i >= 0 else None
+
     def same_answer(self, a: str, b: str) -> bool:
         """Are two agent actions one answer in other words: members of one topic (or of none) that answer alike?"""
         if a == b:

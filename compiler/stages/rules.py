@@ -14,6 +14,16 @@ estimator's mistakes out of what the rules learn.  Measured
 20 (seed 0) and 17 -> 25 (seed 1), the share of those rules giving the
 topic's own answer 60% -> 70% and 54% -> 67%; oracle-topic on ambiguous turns
 31% -> 35%.
+
+So a topic's rule says one of the topic's own actions, or there is none (the
+rule without the topic answers).  In hindsight every product's answer
+counts under its product, and what is left under another topic for a
+product question is what was said there without being any topic's: on the
+bike-rental fixture (seed 2), where the state was still the opening when
+the customer asked "what does that one cost per day" (the city bike's
+introduction moved nothing), the topic rule said a cluster of recognition
+nonsense ("other over we here", support 11).  Measured on that fixture
+(seeds 0-5): single-product probes 58% -> 88% (rules 152 -> 105).
 """
 
 from __future__ import annotations
@@ -93,8 +103,8 @@ def _anywhere(model: ReplyModel, key: str, params) -> RuleChoice | None:
 
 def _smoothed(model: ReplyModel, key: str, topic: str, params) -> RuleChoice | None:
     """The reply model's choice, when it rests on enough: the customer action answered so (or by siblings of the
-    answer) ``min_support`` times and at least ``min_alternative`` as often as by its best-evidenced answer, and the
-    answer said in the topic ``min_support`` times."""
+    answer) ``min_support`` times and at least ``min_alternative`` as often as by its best-evidenced answer, the
+    answer said in the topic ``min_support`` times, and a member of the topic."""
     ranked = model.best(
         key, topic, k=1 + params.max_alternatives, min_said=params.min_support, min_share=params.min_alternative
     )
@@ -103,6 +113,8 @@ def _smoothed(model: ReplyModel, key: str, topic: str, params) -> RuleChoice | N
     action, probability, evidence, said = ranked[0]
     if evidence < params.min_support or said < params.min_support:
         return None
+    if model.member(action) != topic:
+        return None  # a topic's rule says what is said in the topic (see the module docstring)
     alternatives = tuple((a, round(p, 4)) for a, p, _, _ in ranked[1:] if p >= params.min_alternative)
     return RuleChoice(action, int(round(evidence)), round(probability, 4), alternatives)
 

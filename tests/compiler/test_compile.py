@@ -132,18 +132,42 @@ def test_a_topic_an_add_step_emptied_fits_nothing():
     assert np.allclose(fit.sum(axis=1), 1.0)
 
 
-def test_the_bike_fixture_compiles_where_a_topic_emptied():
-    # a third domain no code knows; on seed 5 the Add/Remove loop once emptied a topic (ZeroDivisionError)
-    seed = 5
+def test_a_member_fits_its_topic_by_its_support_to_the_other_members():
+    # action 0 is as close to its two fellow members (1 each) as to action 3, alone in the other topic (1): an even
+    # fit.  Averaged over all three members, itself (support 0) included, it would fit its own topic 0.4 and leave it.
+    support = np.array([[0, 1, 1, 1], [1, 0, 0, 0], [1, 0, 0, 0], [1, 0, 0, 0]], dtype=float)
+    fit = fits(support, [{0, 1, 2}, {3}], "mean")
+    assert np.allclose(fit[0], [0.5, 0.5])
+    assert np.allclose(fit[3], [1.0, 0.0])  # not a member: the mean over all of them (1, 0, 0)
+
+
+def bike_corpus(seed):
     from cuecard.simulation.scenario import load_scenario
     from cuecard.simulation.simulator import simulate
 
-    corpus = list(
-        simulate(
-            load_scenario(os.path.join(ROOT, "tests", "fixtures", "scenarios", "bike_rental.yaml")), 200, seed=seed
-        )
-    )
-    ruleset, _ = compile_corpus(corpus)
+    scenario = load_scenario(os.path.join(ROOT, "tests", "fixtures", "scenarios", "bike_rental.yaml"))
+    return list(simulate(scenario, 200, seed=seed))
+
+
+@pytest.mark.parametrize("seed", [2, 3])
+def test_the_bike_fixture_has_a_topic_per_bike(seed):
+    # a third domain no code knows, 65% of whose interactions ask about both bikes: on these seeds the city bike's
+    # topic once took the e-bike's answers too (in a small topic, an answer that joined it left again at once)
+    ruleset, _ = compile_corpus(bike_corpus(seed))
+    topics = {t.id: t for t in ruleset.topics}
+    assert {"city", "e_bike"} <= set(topics)
+    assert "it_has_three_gears" in topics["city"].actions and "it_has_seven_gears" in topics["e_bike"].actions
+    # a topic's rule says one of the topic's own actions (else recognition nonsense answered product questions)
+    member_of = {a: t.id for t in ruleset.topics for a in t.actions}
+    topic_rules = [r for r in ruleset.rules if r.condition("topic")]
+    assert topic_rules and all(member_of.get(r.says) == r.condition("topic").value for r in topic_rules)
+    # the opening's own actions move the state to the opening, whatever product follows them
+    assert not set(topics["opening"].actions) & {a for tid, t in topics.items() if tid != "opening" for a in t.triggers}
+
+
+def test_the_bike_fixture_compiles_where_a_topic_emptied():
+    # a third domain no code knows; on seed 5 the Add/Remove loop once emptied a topic (ZeroDivisionError)
+    ruleset, _ = compile_corpus(bike_corpus(5))
     assert ruleset.rules and {t.id for t in ruleset.topics} >= {"opening"}
 
 
