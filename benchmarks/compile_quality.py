@@ -67,6 +67,7 @@ PARAMETERS = (
     "rules",
     "seeding",
     "resolution",
+    "max_mean_distance",
 )
 TEXT_PARAMETERS = ("pairs", "examples", "rules", "seeding")
 
