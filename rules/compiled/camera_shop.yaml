@@ -48,7 +48,7 @@ compiled:
     customer_clustered: 0.8993
     agent_clustered: 0.8492
     topics: 5
-    rules: 2155
+    rules: 2117
 matcher:
   threshold: 0.4
   keyword_weight: 0.5
@@ -9101,11 +9101,6 @@ actions:
     size: 7
     examples:
       - no unfortunately one is not available silver
-  it_is_available-at-canon:
-    role: agent
-    says: it is available in
-    location: canon
-    size: 22
   the_nikon_is_one_of_our_most_popular-at-canon:
     role: agent
     says: the nikon is one of our most popular models
@@ -10549,16 +10544,6 @@ rules:
       - camera-shop-0-000102#11
       - camera-shop-0-000112#4
       - camera-shop-0-000126#4
-  - rule: IF customer and_is_there_a_silver_one, topic opening THEN say yeah_this_one_is_available_in_black-at-sony
-    support: 6
-    probability: 0.6182
-    alternatives:
-      yes_it_is_available_in_black-at-canon: 0.3818
-    source: compiled
-    evidence:
-      - camera-shop-0-000102#11
-      - camera-shop-0-000112#4
-      - camera-shop-0-000126#4
   - rule: IF customer and_is_there_a_silver_one, topic canon THEN say no_it_is_not_available_in_silver-at-canon
     support: 59
     probability: 0.1722
@@ -10590,17 +10575,6 @@ rules:
       no_it_is_not_available_in_pink-at-canon: 0.1618
       no_unfortunately_this_one_is_not_available_5-at-canon: 0.1618
       yeah_this_one_is_available_in_pink-at-nikon: 0.1176
-    source: compiled
-    evidence:
-      - camera-shop-0-000015#3
-      - camera-shop-0-000053#4
-      - camera-shop-0-000079#7
-  - rule: IF customer is_there_a_pink_one, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 5
-    probability: 0.5157
-    alternatives:
-      yeah_this_one_is_available_in_black-at-sony: 0.2959
-      yes_it_is_available_in_black-at-canon: 0.1884
     source: compiled
     evidence:
       - camera-shop-0-000015#3
@@ -11670,18 +11644,6 @@ rules:
       - camera-shop-0-000032#21
       - camera-shop-0-000062#12
       - camera-shop-0-000119#8
-  - rule: IF customer is_there_a_white_version_of_this_one, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 3
-    probability: 0.3968
-    alternatives:
-      yeah_this_one_is_available_in_black-at-sony: 0.3096
-      yeah_this_one_is_available_in_black-at-canon: 0.1611
-      yes_it_is_available_in_black-at-canon: 0.1325
-    source: compiled
-    evidence:
-      - camera-shop-0-000032#21
-      - camera-shop-0-000062#12
-      - camera-shop-0-000119#8
   - rule: IF customer is_there_a_white_version_of_this_one, topic canon THEN say not_really_no-at-canon
     support: 8
     probability: 0.1245
@@ -12293,18 +12255,6 @@ rules:
       no_it_is_not_available_in_purple-at-canon: 0.1875
       yeah_this_one_is_available_in_purple-at-nikon: 0.1875
       yes_it_is_available_in_black-at-nikon: 0.125
-    source: compiled
-    evidence:
-      - camera-shop-0-000002#8
-      - camera-shop-0-000059#4
-      - camera-shop-0-000112#8
-  - rule: IF customer and_can_i_get_this_in_purple, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 8
-    probability: 0.4269
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1855
-      yeah_this_one_is_available_in_black-at-sony: 0.1487
-      it_is_available-at-canon: 0.1414
     source: compiled
     evidence:
       - camera-shop-0-000002#8
@@ -13480,18 +13430,6 @@ rules:
       - camera-shop-0-000146#8
       - camera-shop-0-000158#5
       - camera-shop-0-000275#8
-  - rule: IF customer what_colors_does_this_come, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 3
-    probability: 0.4197
-    alternatives:
-      yeah_this_one_is_available_in_black-at-sony: 0.2451
-      yeah_this_one_is_available_in_black-at-canon: 0.1711
-      yes_it_is_available_in_black-at-canon: 0.164
-    source: compiled
-    evidence:
-      - camera-shop-0-000146#8
-      - camera-shop-0-000158#5
-      - camera-shop-0-000275#8
   - rule: IF customer what_colors_does_this_come, topic canon THEN say not_really_no-at-canon
     support: 7
     probability: 0.1512
@@ -14633,18 +14571,6 @@ rules:
       - camera-shop-0-000288#4
       - camera-shop-0-000319#2
       - camera-shop-0-000438#5
-  - rule: IF customer does_the_canon_eos_come_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 4
-    probability: 0.4041
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1884
-      yeah_this_one_is_available_in_black-at-sony: 0.184
-      yes_it_is_available_in_black-at-canon: 0.1242
-    source: compiled
-    evidence:
-      - camera-shop-0-000288#4
-      - camera-shop-0-000319#2
-      - camera-shop-0-000438#5
   - rule: IF customer does_the_canon_eos_come_in_red, topic nikon THEN say not_really_no-at-nikon
     support: 3
     probability: 0.0316
@@ -15593,16 +15519,6 @@ rules:
       - camera-shop-0-000013#12
       - camera-shop-0-000052#11
       - camera-shop-0-000069#11
-  - rule: IF customer um_does_the_alpha_come_in_pink, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 4
-    probability: 0.421
-    alternatives:
-      yeah_this_one_is_available_in_black-at-sony: 0.2044
-      yeah_this_one_is_available_in_black-at-canon: 0.1694
-      yes_it_is_available_in_black-at-canon: 0.1156
-    source: compiled
-    evidence:
-      - camera-shop-0-001320#2
   - rule: IF customer um_does_the_alpha_come_in_pink, topic canon THEN say not_really_no-at-canon
     support: 3
     probability: 0.081
@@ -15633,18 +15549,6 @@ rules:
       - camera-shop-0-000028#3
       - camera-shop-0-000054#6
       - camera-shop-0-000060#19
-  - rule: IF customer does_the_nikon_coolpix_come_in_pink, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 4
-    probability: 0.4135
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1789
-      yeah_this_one_is_available_in_black-at-sony: 0.177
-      it_is_available-at-canon: 0.1215
-    source: compiled
-    evidence:
-      - camera-shop-0-000028#3
-      - camera-shop-0-000054#6
-      - camera-shop-0-000060#19
   - rule: IF customer does_the_nikon_coolpix_come_in_pink, topic canon THEN say not_really_no-at-canon
     support: 3
     probability: 0.1016
@@ -15669,16 +15573,6 @@ rules:
       - camera-shop-0-000243#9
       - camera-shop-0-000252#5
       - camera-shop-0-000413#6
-  - rule: IF customer um_does_this_canon_come_in_black, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 3
-    probability: 0.4011
-    alternatives:
-      yeah_this_one_is_available_in_black-at-sony: 0.1965
-      yeah_this_one_is_available_in_black-at-canon: 0.1858
-      yes_it_is_available_in_black-at-canon: 0.1292
-    source: compiled
-    evidence:
-      - camera-shop-0-001277#2
   - rule: IF customer um_does_this_canon_come_in_black, topic canon THEN say not_really_no-at-canon
     support: 3
     probability: 0.0886
@@ -16318,18 +16212,6 @@ rules:
     alternatives:
       no_it_is_not_available_in_red-at-canon: 0.3333
       not_really_no-at-canon: 0.3333
-    source: compiled
-    evidence:
-      - camera-shop-0-000010#4
-      - camera-shop-0-000260#10
-      - camera-shop-0-000270#5
-  - rule: IF customer can_i_get_this_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 4
-    probability: 0.4133
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1753
-      yeah_this_one_is_available_in_black-at-sony: 0.1657
-      it_is_available-at-canon: 0.1457
     source: compiled
     evidence:
       - camera-shop-0-000010#4
@@ -18242,18 +18124,6 @@ rules:
       - camera-shop-0-000200#2
       - camera-shop-0-000362#25
       - camera-shop-0-000693#8
-  - rule: IF customer does_the_nikon_come_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 4
-    probability: 0.4221
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1816
-      yeah_this_one_is_available_in_black-at-sony: 0.1636
-      it_is_available-at-canon: 0.1273
-    source: compiled
-    evidence:
-      - camera-shop-0-000200#2
-      - camera-shop-0-000362#25
-      - camera-shop-0-000693#8
   - rule: IF customer does_the_nikon_come_in_red, topic nikon THEN say yes_it_is_available_in_black-at-nikon
     support: 5
     probability: 0.0645
@@ -18277,18 +18147,6 @@ rules:
       it_is_available_in_silver-at-nikon: 0.1667
       not_really_no-at-nikon: 0.1667
       yeah_this_one_is_available_in_black-at-nikon: 0.1667
-    source: compiled
-    evidence:
-      - camera-shop-0-000041#8
-      - camera-shop-0-000259#3
-      - camera-shop-0-000302#2
-  - rule: IF customer um_does_this_nikon_come_in_black, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 4
-    probability: 0.4318
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1795
-      yeah_this_one_is_available_in_black-at-sony: 0.1692
-      yes_it_is_available_in_black-at-canon: 0.1128
     source: compiled
     evidence:
       - camera-shop-0-000041#8
@@ -19030,18 +18888,6 @@ rules:
       - camera-shop-0-000546#4
       - camera-shop-0-000605#7
       - camera-shop-0-000680#2
-  - rule: IF customer does_that_one_come_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 2
-    probability: 0.4031
-    alternatives:
-      yeah_this_one_is_available_in_black-at-sony: 0.1931
-      yeah_this_one_is_available_in_black-at-canon: 0.1779
-      yes_it_is_available_in_black-at-canon: 0.1211
-    source: compiled
-    evidence:
-      - camera-shop-0-000546#4
-      - camera-shop-0-000605#7
-      - camera-shop-0-000680#2
   - rule: IF customer does_that_one_come_in_red, topic canon THEN say not_really_no-at-canon
     support: 4
     probability: 0.0992
@@ -19076,18 +18922,6 @@ rules:
       - camera-shop-0-000081#5
       - camera-shop-0-000122#14
       - camera-shop-0-000172#4
-  - rule: IF customer um_does_that_one_come_in_black, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 9
-    probability: 0.4176
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1833
-      yeah_this_one_is_available_in_black-at-sony: 0.1693
-      it_is_available-at-canon: 0.1222
-    source: compiled
-    evidence:
-      - camera-shop-0-000081#5
-      - camera-shop-0-000122#14
-      - camera-shop-0-000172#4
   - rule: IF customer um_does_that_one_come_in_black, topic canon THEN say not_really_no-at-canon
     support: 3
     probability: 0.1647
@@ -19105,18 +18939,6 @@ rules:
     probability: 0.5
     alternatives:
       not_really_no-at-sony: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000096#5
-      - camera-shop-0-000241#10
-      - camera-shop-0-000542#12
-  - rule: IF customer does_it_come_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 5
-    probability: 0.4106
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1893
-      yeah_this_one_is_available_in_black-at-sony: 0.1668
-      it_is_available-at-canon: 0.1289
     source: compiled
     evidence:
       - camera-shop-0-000096#5
@@ -19176,18 +18998,6 @@ rules:
     probability: 0.625
     alternatives:
       not_really_no-at-sony: 0.375
-    source: compiled
-    evidence:
-      - camera-shop-0-000060#20
-      - camera-shop-0-000112#17
-      - camera-shop-0-000297#8
-  - rule: IF customer can_i_get_that_one_in_purple, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 3
-    probability: 0.4064
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1898
-      it_is_available-at-canon: 0.1536
-      yeah_this_one_is_available_in_black-at-sony: 0.1507
     source: compiled
     evidence:
       - camera-shop-0-000060#20
@@ -19988,18 +19798,6 @@ rules:
       - camera-shop-0-000089#3
       - camera-shop-0-000160#2
       - camera-shop-0-000173#19
-  - rule: IF customer um_does_the_coolpix_come_in_pink, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 2
-    probability: 0.4157
-    alternatives:
-      yeah_this_one_is_available_in_black-at-sony: 0.184
-      yeah_this_one_is_available_in_black-at-canon: 0.1758
-      it_is_available-at-canon: 0.1161
-    source: compiled
-    evidence:
-      - camera-shop-0-000089#3
-      - camera-shop-0-000160#2
-      - camera-shop-0-000173#19
   - rule: IF customer um_does_the_coolpix_come_in_pink, topic nikon THEN say it_is_available_in_red-at-nikon
     support: 4
     probability: 0.0619
@@ -20013,18 +19811,6 @@ rules:
     probability: 0.5
     alternatives:
       no_it_is_not_available_in_red-at-sony: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000014#8
-      - camera-shop-0-000063#25
-      - camera-shop-0-000282#2
-  - rule: IF customer um_does_that_camera_come_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 3
-    probability: 0.4075
-    alternatives:
-      it_is_available-at-canon: 0.1785
-      yeah_this_one_is_available_in_black-at-canon: 0.1702
-      yeah_this_one_is_available_in_black-at-sony: 0.1506
     source: compiled
     evidence:
       - camera-shop-0-000014#8
@@ -20054,18 +19840,6 @@ rules:
   - rule: IF customer um_does_this_camera_come_in_purple THEN say no_it_is_not_available_in_purple-at-canon
     support: 3
     probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000032#7
-      - camera-shop-0-000083#13
-      - camera-shop-0-000348#9
-  - rule: IF customer um_does_this_camera_come_in_purple, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 3
-    probability: 0.4141
-    alternatives:
-      yeah_this_one_is_available_in_black-at-sony: 0.1856
-      yeah_this_one_is_available_in_black-at-canon: 0.1738
-      yes_it_is_available_in_black-at-canon: 0.1141
     source: compiled
     evidence:
       - camera-shop-0-000032#7
@@ -20380,18 +20154,6 @@ rules:
     probability: 0.5
     alternatives:
       not_really_no-at-canon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000072#2
-      - camera-shop-0-000176#17
-      - camera-shop-0-000492#2
-  - rule: IF customer does_the_eos_come_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 2
-    probability: 0.403
-    alternatives:
-      yeah_this_one_is_available_in_black-at-sony: 0.1811
-      yeah_this_one_is_available_in_black-at-canon: 0.1739
-      it_is_available-at-canon: 0.1258
     source: compiled
     evidence:
       - camera-shop-0-000072#2
@@ -21340,18 +21102,6 @@ rules:
       - camera-shop-0-000145#8
       - camera-shop-0-000169#4
       - camera-shop-0-000411#13
-  - rule: IF customer um_does_this_come_in_purple, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 3
-    probability: 0.4196
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1756
-      yeah_this_one_is_available_in_black-at-sony: 0.175
-      yes_it_is_available_in_black-at-canon: 0.1181
-    source: compiled
-    evidence:
-      - camera-shop-0-000145#8
-      - camera-shop-0-000169#4
-      - camera-shop-0-000411#13
   - rule: IF customer um_does_this_come_in_purple, topic canon THEN say not_really_no-at-canon
     support: 4
     probability: 0.1095
@@ -22242,18 +21992,6 @@ rules:
       - camera-shop-0-000129#7
       - camera-shop-0-000167#2
       - camera-shop-0-000203#2
-  - rule: IF customer um_does_the_canon_come_in_black, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 4
-    probability: 0.3995
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1881
-      yeah_this_one_is_available_in_black-at-sony: 0.1678
-      yes_it_is_available_in_black-at-canon: 0.1256
-    source: compiled
-    evidence:
-      - camera-shop-0-000129#7
-      - camera-shop-0-000167#2
-      - camera-shop-0-000203#2
   - rule: IF customer um_does_the_canon_come_in_black, topic nikon THEN say yeah_this_one_is_available_in_black-at-nikon
     support: 4
     probability: 0.0477
@@ -22392,18 +22130,6 @@ rules:
       - camera-shop-0-000078#3
       - camera-shop-0-000376#7
       - camera-shop-0-000674#2
-  - rule: IF customer and_can_i_get_the_nikon_coolpix, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 4
-    probability: 0.4168
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1808
-      it_is_available-at-canon: 0.1716
-      yeah_this_one_is_available_in_black-at-sony: 0.1395
-    source: compiled
-    evidence:
-      - camera-shop-0-000078#3
-      - camera-shop-0-000376#7
-      - camera-shop-0-000674#2
   - rule: IF customer and_can_i_get_the_nikon_coolpix, topic sony THEN say no_unfortunately_this_one_is_not_available_4-at-sony
     support: 5
     probability: 0.1325
@@ -22419,18 +22145,6 @@ rules:
     probability: 0.625
     alternatives:
       yeah_this_one_is_available_in_purple-at-nikon: 0.375
-    source: compiled
-    evidence:
-      - camera-shop-0-000124#6
-      - camera-shop-0-000138#6
-      - camera-shop-0-000314#7
-  - rule: IF customer and_can_i_get_that_camera_in_purple, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 3
-    probability: 0.4123
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1857
-      it_is_available-at-canon: 0.179
-      yeah_this_one_is_available_in_black-at-sony: 0.1349
     source: compiled
     evidence:
       - camera-shop-0-000124#6
@@ -23627,16 +23341,6 @@ rules:
       - camera-shop-0-000387#15
       - camera-shop-0-000458#5
       - camera-shop-0-000500#2
-  - rule: IF customer um_does_the_sony_come_in_pink, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 3
-    probability: 0.425
-    alternatives:
-      yeah_this_one_is_available_in_black-at-sony: 0.1852
-      yeah_this_one_is_available_in_black-at-canon: 0.172
-      yes_it_is_available_in_black-at-canon: 0.1089
-    source: compiled
-    evidence:
-      - camera-shop-0-001505#3
   - rule: IF customer um_does_the_sony_come_in_pink, topic canon THEN say not_really_no-at-canon
     support: 2
     probability: 0.0724
@@ -23848,18 +23552,6 @@ rules:
       - camera-shop-0-000114#4
       - camera-shop-0-000131#4
       - camera-shop-0-000184#7
-  - rule: IF customer and_can_i_get_this_nikon_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 4
-    probability: 0.4347
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1762
-      it_is_available-at-canon: 0.1625
-      yeah_this_one_is_available_in_black-at-sony: 0.1353
-    source: compiled
-    evidence:
-      - camera-shop-0-000114#4
-      - camera-shop-0-000131#4
-      - camera-shop-0-000184#7
   - rule: IF customer and_can_i_get_this_nikon_in_red, topic canon THEN say no_unfortunately_this_one_is_not_available_4-at-canon
     support: 6
     probability: 0.156
@@ -23895,16 +23587,6 @@ rules:
       - camera-shop-0-000133#5
       - camera-shop-0-000210#4
       - camera-shop-0-000391#15
-  - rule: IF customer and_can_i_get_the_sony_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 3
-    probability: 0.3965
-    alternatives:
-      yeah_this_one_is_available_in_black-at-sony: 0.1768
-      yeah_this_one_is_available_in_black-at-canon: 0.1737
-      it_is_available-at-canon: 0.1598
-    source: compiled
-    evidence:
-      - camera-shop-0-000520#7
   - rule: IF customer and_can_i_get_the_sony_in_red, topic nikon THEN say it_is_available_in_red-at-nikon
     support: 4
     probability: 0.0641
@@ -25091,18 +24773,6 @@ rules:
       - camera-shop-0-000166#11
       - camera-shop-0-000400#8
       - camera-shop-0-000438#6
-  - rule: IF customer um_does_that_one_come_in_purple, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 2
-    probability: 0.415
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1789
-      yeah_this_one_is_available_in_black-at-sony: 0.1527
-      it_is_available-at-canon: 0.1513
-    source: compiled
-    evidence:
-      - camera-shop-0-000166#11
-      - camera-shop-0-000400#8
-      - camera-shop-0-000438#6
   - rule: IF customer um_does_that_one_come_in_purple, topic nikon THEN say yes_it_is_available_in_purple-at-nikon
     support: 5
     probability: 0.0804
@@ -25202,18 +24872,6 @@ rules:
       - camera-shop-0-000141#4
       - camera-shop-0-000650#5
       - camera-shop-0-000822#9
-  - rule: IF customer and_can_i_get_that_camera_in_black, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 7
-    probability: 0.4251
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1784
-      yeah_this_one_is_available_in_black-at-sony: 0.1724
-      it_is_available-at-canon: 0.116
-    source: compiled
-    evidence:
-      - camera-shop-0-000141#4
-      - camera-shop-0-000650#5
-      - camera-shop-0-000822#9
   - rule: IF customer and_can_i_get_it_in_black THEN say yes_it_is_available_in_black-at-canon
     support: 2
     probability: 0.5
@@ -25252,18 +24910,6 @@ rules:
   - rule: IF customer and_can_i_get_this_camera_in_red THEN say it_is_available_in_red-at-nikon
     support: 3
     probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000314#13
-      - camera-shop-0-000415#10
-      - camera-shop-0-000456#5
-  - rule: IF customer and_can_i_get_this_camera_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 4
-    probability: 0.4364
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1722
-      it_is_available-at-canon: 0.161
-      yeah_this_one_is_available_in_black-at-sony: 0.1381
     source: compiled
     evidence:
       - camera-shop-0-000314#13
@@ -26412,18 +26058,6 @@ rules:
       - camera-shop-0-000052#10
       - camera-shop-0-000271#8
       - camera-shop-0-000279#15
-  - rule: IF customer does_this_camera_come_in_black, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 7
-    probability: 0.4488
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1768
-      yeah_this_one_is_available_in_black-at-sony: 0.1552
-      it_is_available-at-canon: 0.1097
-    source: compiled
-    evidence:
-      - camera-shop-0-000052#10
-      - camera-shop-0-000271#8
-      - camera-shop-0-000279#15
   - rule: IF customer um_does_that_camera_come_in_black THEN say yeah_this_one_is_available_in_black-at-sony
     support: 2
     probability: 0.5
@@ -26582,16 +26216,6 @@ rules:
       - camera-shop-0-000262#7
       - camera-shop-0-000364#3
       - camera-shop-0-000482#15
-  - rule: IF customer can_i_get_the_canon_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 2
-    probability: 0.395
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1699
-      yeah_this_one_is_available_in_black-at-sony: 0.1609
-      it_is_available-at-canon: 0.1437
-    source: compiled
-    evidence:
-      - camera-shop-0-001649#2
   - rule: IF customer can_i_get_the_canon_in_red, topic nikon THEN say yes_it_is_available_in_black-at-nikon
     support: 2
     probability: 0.0404
@@ -26603,18 +26227,6 @@ rules:
     probability: 0.5
     alternatives:
       yes_it_is_available_in_black-at-sony: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000184#8
-      - camera-shop-0-000295#3
-      - camera-shop-0-000441#2
-  - rule: IF customer and_can_i_get_this_sony_in_purple, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 5
-    probability: 0.4468
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1749
-      it_is_available-at-canon: 0.1538
-      yeah_this_one_is_available_in_black-at-sony: 0.1332
     source: compiled
     evidence:
       - camera-shop-0-000184#8
@@ -29067,16 +28679,6 @@ rules:
       - camera-shop-0-000860#6
       - camera-shop-0-001278#6
       - camera-shop-0-001357#4
-  - rule: IF customer um_does_this_sony_come_in_purple, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 3
-    probability: 0.4534
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1751
-      yeah_this_one_is_available_in_black-at-sony: 0.1406
-      it_is_available-at-canon: 0.1332
-    source: compiled
-    evidence:
-      - camera-shop-0-001393#4
   - rule: IF customer um_does_this_sony_come_in_purple, topic nikon THEN say yes_it_is_available_in_purple-at-nikon
     support: 3
     probability: 0.0515
@@ -29389,18 +28991,6 @@ rules:
       - camera-shop-0-000512#3
       - camera-shop-0-000627#3
       - camera-shop-0-000783#7
-  - rule: IF customer can_i_get_the_coolpix_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 2
-    probability: 0.4035
-    alternatives:
-      it_is_available-at-canon: 0.1928
-      yeah_this_one_is_available_in_black-at-canon: 0.1809
-      yeah_this_one_is_available_in_black-at-sony: 0.1374
-    source: compiled
-    evidence:
-      - camera-shop-0-000512#3
-      - camera-shop-0-000627#3
-      - camera-shop-0-000783#7
   - rule: IF customer can_i_get_the_coolpix_in_red, topic canon THEN say no_unfortunately_this_one_is_not_available_3-at-canon
     support: 3
     probability: 0.1308
@@ -29433,16 +29023,6 @@ rules:
       - camera-shop-0-000312#4
       - camera-shop-0-000623#5
       - camera-shop-0-000679#7
-  - rule: IF customer and_can_i_get_the_alpha_in_black, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 3
-    probability: 0.3951
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1799
-      it_is_available-at-canon: 0.177
-      yeah_this_one_is_available_in_black-at-sony: 0.1586
-    source: compiled
-    evidence:
-      - camera-shop-0-000679#7
   - rule: IF customer and_can_i_get_the_alpha_in_black, topic nikon THEN say yes_it_is_available_in_black-at-nikon
     support: 4
     probability: 0.092
@@ -29453,18 +29033,6 @@ rules:
   - rule: IF customer and_can_i_get_that_camera_in_red THEN say no_it_is_not_available_in_red-at-sony
     support: 3
     probability: 1.0
-    source: compiled
-    evidence:
-      - camera-shop-0-000032#14
-      - camera-shop-0-000176#13
-      - camera-shop-0-000182#11
-  - rule: IF customer and_can_i_get_that_camera_in_red, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 2
-    probability: 0.3968
-    alternatives:
-      it_is_available-at-canon: 0.2094
-      yeah_this_one_is_available_in_black-at-canon: 0.1737
-      yeah_this_one_is_available_in_black-at-sony: 0.1395
     source: compiled
     evidence:
       - camera-shop-0-000032#14
@@ -31581,18 +31149,6 @@ rules:
     probability: 0.5
     alternatives:
       yes_it_is_available_in_black-at-nikon: 0.5
-    source: compiled
-    evidence:
-      - camera-shop-0-000001#6
-      - camera-shop-0-000436#7
-      - camera-shop-0-000540#6
-  - rule: IF customer and_can_i_get_this_nikon_in_black, topic opening THEN say yes_it_is_available_in_black-at-sony
-    support: 4
-    probability: 0.4336
-    alternatives:
-      yeah_this_one_is_available_in_black-at-canon: 0.1809
-      yeah_this_one_is_available_in_black-at-sony: 0.1581
-      it_is_available-at-canon: 0.1205
     source: compiled
     evidence:
       - camera-shop-0-000001#6

@@ -48,7 +48,7 @@ compiled:
     customer_clustered: 0.9157
     agent_clustered: 0.8877
     topics: 5
-    rules: 412
+    rules: 404
 matcher:
   threshold: 0.4
   keyword_weight: 0.5
@@ -2418,12 +2418,6 @@ actions:
       - it goes to the sahara desert in morocco starting in marrakesh which is perfect for an adventurer
       - you would be in the sahara desert in morocco starting in marrakesh which is perfect for an adventurer
       - that is the sahara desert fine morocco starting in marrakesh which is perfect more an adventurer
-  sure_come_book_any_fine:
-    role: agent
-    says: sure come book any fine
-    size: 6
-    examples:
-      - sure come book any fine
   it_comes_with_flights_a_central_hotel_3:
     role: agent
     says: it comes with flights a central hotel and one theater ticket so it should fit your budget
@@ -2874,14 +2868,6 @@ rules:
       - travel-agent-0-000005#0
       - travel-agent-0-000013#0
       - travel-agent-0-000014#0
-  - rule: IF customer hey, topic closing THEN say of_course_here_is_a_brochure
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000005#0
-      - travel-agent-0-000013#0
-      - travel-agent-0-000014#0
   - rule: IF customer hey, topic london THEN say the_london_trip_goes_to_central_london
     support: 2
     probability: 0.2687
@@ -3009,16 +2995,6 @@ rules:
       - travel-agent-0-000001#27
       - travel-agent-0-000001#29
       - travel-agent-0-000013#3
-  - rule: IF customer how_long_is_that_trip, topic closing THEN say sure_come_back_any_time
-    support: 2
-    probability: 0.6126
-    alternatives:
-      no_problem_take_your_time: 0.3874
-    source: compiled
-    evidence:
-      - travel-agent-0-000001#27
-      - travel-agent-0-000001#29
-      - travel-agent-0-000013#3
   - rule: IF customer how_long_is_that_trip, topic london THEN say five_nights
     support: 13
     probability: 0.1678
@@ -3031,12 +3007,6 @@ rules:
       - travel-agent-0-000033#3
       - travel-agent-0-000056#14
       - travel-agent-0-000074#13
-  - rule: IF customer how_long_is_that_trip, topic opening THEN say sure_come_book_any_fine
-    support: 4
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000069#12
   - rule: IF customer how_long_is_that_trip, topic antarctica THEN say ten_days
     support: 14
     probability: 0.163
@@ -3276,14 +3246,6 @@ rules:
       - travel-agent-0-000015#8
       - travel-agent-0-000054#12
       - travel-agent-0-000120#22
-  - rule: IF customer okay_and_how_long_is_the_trip, topic opening THEN say sure_come_book_any_fine
-    support: 4
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000006#4
-      - travel-agent-0-000015#8
-      - travel-agent-0-000024#11
   - rule: IF customer okay_and_how_long_is_the_trip, topic desert THEN say the_trip_is_fourteen_nights
     support: 13
     probability: 0.1698
@@ -3503,14 +3465,6 @@ rules:
       - travel-agent-0-000019#12
       - travel-agent-0-000047#5
       - travel-agent-0-000111#18
-  - rule: IF customer how_many_nights_is_that_trip, topic opening THEN say sure_come_book_any_fine
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000010#8
-      - travel-agent-0-000012#12
-      - travel-agent-0-000016#9
   - rule: IF customer how_many_nights_is_that_trip, topic antarctica THEN say ten_days
     support: 10
     probability: 0.1829
@@ -3910,16 +3864,6 @@ rules:
       - travel-agent-0-000008#8
       - travel-agent-0-000054#7
       - travel-agent-0-000058#17
-  - rule: IF customer let_me_think_it_over, topic opening THEN say sure_come_book_any_fine
-    support: 2
-    probability: 0.6959
-    alternatives:
-      anything_else: 0.3041
-    source: compiled
-    evidence:
-      - travel-agent-0-000008#8
-      - travel-agent-0-000054#7
-      - travel-agent-0-000058#17
   - rule: IF customer does_that_trip_include_meals THEN say your_cabin_all_meals_and_the_expedition_gear
     support: 4
     probability: 0.2667
@@ -4194,14 +4138,6 @@ rules:
       - travel-agent-0-000002#2
       - travel-agent-0-000015#3
       - travel-agent-0-000018#3
-  - rule: IF customer um_how_long_would_the_trip, topic opening THEN say sure_come_book_any_fine
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - travel-agent-0-000002#2
-      - travel-agent-0-000015#3
-      - travel-agent-0-000018#3
   - rule: IF customer um_how_long_would_the_trip, topic desert THEN say the_trip_is_fourteen_nights
     support: 9
     probability: 0.1696
@@ -4398,14 +4334,6 @@ rules:
       it_lasts_fourteen_nights: 0.25
       that_is_fourteen_nights: 0.25
       the_trip_is_fourteen_nights: 0.25
-    source: compiled
-    evidence:
-      - travel-agent-0-000008#7
-      - travel-agent-0-000060#8
-      - travel-agent-0-000072#12
-  - rule: IF customer and_the_length_of_the_trip, topic opening THEN say sure_come_book_any_fine
-    support: 2
-    probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000008#7
