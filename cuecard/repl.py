@@ -24,7 +24,8 @@ Type what the customer says; the agent replies.  Commands:
   :silence        the customer says nothing this turn (a yield turn)
   :at LOCATION    the customer is now at LOCATION
   :history        the conversation so far
-  :reset          start a new conversation
+  :memory         what the scoring plugins remember of this conversation
+  :reset          start a new conversation (the plugins forget it too)
   :help           this text
   :quit           leave (also Ctrl-D)"""
 
@@ -158,6 +159,18 @@ class Chat:
             said = "(silence)" if d.trace.utterance is None else d.trace.utterance
             self.emit(f"{d.trace.turn:>3} customer: {said}")
             self.emit(f"    agent:    {_said(d)}   [{d.action or '-'}, topic {d.trace.topic_after or 'none'}]")
+
+    def cmd_memory(self, arg):
+        notes = self.interpreter.plugin_memory(self.session.state)
+        if self.json_mode:
+            self.emit_json({"command": "memory", "plugins": {kind: list(lines) for kind, lines in notes}})
+        elif not notes:
+            self.emit("no scoring plugin: the rules remember only the topic and the last agent action")
+        else:
+            for kind, lines in notes:
+                self.emit(f"{kind}:")
+                for line in lines or ("(nothing yet)",):
+                    self.emit(f"  {line}")
 
     def cmd_reset(self, arg):
         self.session.reset()

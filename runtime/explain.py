@@ -47,6 +47,9 @@ def explain(interpreter: Interpreter, trace: Trace) -> str:
             lines.append(f"  candidate   {c.action} p={c.probability:.2f}{plugin} -> score {c.score:.2f}")
     if trace.action is not None:
         lines.append(f"  said        {trace.action}: {trace.says!r}")
+    for kind, notes in trace.plugin_notes:
+        for n, note in enumerate(notes):
+            lines.append(f"  {kind if n == 0 else '':<11} {note}" if len(kind) <= 11 else f"  {kind}: {note}")
     misses = interpreter.near_misses(trace)
     if misses:
         lines.append("  near misses")
@@ -96,6 +99,7 @@ def trace_dict(interpreter: Interpreter, trace: Trace) -> dict:
         ],
         "action": trace.action,
         "says": trace.says,
+        "plugins": {kind: list(notes) for kind, notes in trace.plugin_notes},
         "near_misses": [
             {
                 "rule": m.rule.line,

@@ -14,8 +14,9 @@ library users.  Per customer turn:
 4. pick the most specific matching rule that says something: customer action
    and topic over customer action alone over topic alone over ``otherwise``;
    equally specific rules go in file order;
-5. let the scoring plugins rescore the rule's candidates (its action and its
-   alternatives), say the best one, and let it move the topic if it is an
+5. let the scoring plugins observe the turn (each keeps its own memory of the
+   conversation in the state) and rescore the rule's candidates (its action
+   and its alternatives), say the best one, and let it move the topic if it is an
    agent topic trigger (a ``topic`` effect on the rule wins over that).
 
 Everything is recorded in a :class:`Trace`.
@@ -42,7 +43,7 @@ from .errors import RuntimeStateError
 from .loader import load
 from .matcher import fit_matcher
 from .model import Rule, RuleSet
-from .plugins import TurnRecord, load_scorers
+from .plugins import ObservedTurn, load_scorers
 from .rule_index import SILENCE, UNKNOWN, customer_key, holds, index_rules
 from .text import stem_word, word_stems
 from .topic_state import TopicStateEstimator
@@ -64,7 +65,7 @@ class State:
     previous_agent_action: str | None = None
     location: str | None = None
     turn: int = 0
-    history: tuple[TurnRecord, ...] = ()
+    plugin_memory: tuple = ()  # per scoring plugin, in the rule set's order: its memory of this conversation
     topic_for_reply: str | None = None  # the topic the last reply was chosen under, before the reply moved it
 
 
@@ -100,6 +101,7 @@ class Trace:
     action: str | None
     says: str | None
     previous_agent_action: str | None = None
+    plugin_notes: tuple[tuple[str, tuple[str, ...]], ...] = ()  # per plugin kind: what it remembers, in words
 
 
 @dataclass(frozen=True)
@@ -177,7 +179,8 @@ class Interpreter:
     # -- the step -----------------------------------------------------------------
 
     def initial_state(self) -> State:
-        return State()
+        """The state a conversation starts in: no topic, and every plugin's memory at its start."""
+        return State(plugin_memory=tuple(scorer.start() for _, scorer in self.scorers))
 
     def step(self, state: State, turn: Turn) -> tuple[State, Decision]:
         """One customer turn: the new state and the agent's decision."""
@@ -207,9 +210,10 @@ class Interpreter:
             topic = self._move(moves, topic, topic_rule.sets_topic.value, f"rule {_where(topic_rule)}")
         topic_for_reply = topic
 
+        memories = self._observe(state, turn, heard, location, topic_for_reply)
         rule_index = self._first_match(heard.key, topic, location, previous)
         rule = rules[rule_index] if rule_index is not None else None
-        candidates = self._candidates(rule, state.history) if rule is not None else ()
+        candidates = self._candidates(rule, memories) if rule is not None else ()
         chosen = candidates[0].action if candidates else None
         if chosen in self.agent_topic:
             topic = self._move(moves, topic, self.agent_topic[chosen], f"agent action {chosen}")
@@ -238,16 +242,24 @@ class Interpreter:
             action=chosen,
             says=says,
             previous_agent_action=previous,
+            plugin_notes=self._notes(memories),
         )
         new_state = State(
             topic=topic,
             previous_agent_action=chosen if chosen is not None else previous,
             location=location,
             turn=state.turn + 1,
-            history=state.history + (TurnRecord(turn.text, heard.action, topic, chosen, location),),
+            plugin_memory=memories,
             topic_for_reply=topic_for_reply,
         )
         return new_state, Decision(chosen, says, trace)
+
+    def plugin_memory(self, state: State) -> tuple[tuple[str, tuple[str, ...]], ...]:
+        """Per plugin kind: what it remembers in ``state``, in words (the REPL's ``:memory``)."""
+        return self._notes(state.plugin_memory or tuple(scorer.start() for _, scorer in self.scorers))
+
+    def _notes(self, memories) -> tuple[tuple[str, tuple[str, ...]], ...]:
+        return tuple((plugin.kind, tuple(scorer.describe(m))) for (plugin, scorer), m in zip(self.scorers, memories))
 
     def agent_did(self, state: State, action_id: str | None) -> State:
         """The state after the agent did ``action_id`` instead of what the rules chose.
@@ -320,7 +332,15 @@ class Interpreter:
             topic_word=topic_word,
         )
 
-    def _candidates(self, rule: Rule, history) -> tuple[Candidate, ...]:
+    def _observe(self, state: State, turn: Turn, heard: _Heard, location, topic) -> tuple:
+        """Every plugin's memory after this customer turn (a state made by hand starts them)."""
+        if not self.scorers:
+            return ()
+        memories = state.plugin_memory or tuple(scorer.start() for _, scorer in self.scorers)
+        seen = ObservedTurn(state.turn + 1, state.previous_agent_action, turn.text, heard.action, location, topic)
+        return tuple(scorer.observe(memory, seen) for (_, scorer), memory in zip(self.scorers, memories))
+
+    def _candidates(self, rule: Rule, memories) -> tuple[Candidate, ...]:
         primary = rule.probability
         if primary is None:
             primary = max(0.0, 1.0 - sum(p for _, p in rule.alternatives)) if rule.alternatives else 1.0
@@ -328,7 +348,7 @@ class Interpreter:
         if not self.scorers:
             return tuple(Candidate(a, p, (), p) for a, p in options)
         ids = tuple(a for a, _ in options)
-        per_plugin = [(plugin, plugin.weight, scorer.score(history, ids)) for plugin, scorer in self.scorers]
+        per_plugin = [(p, p.weight, scorer.score(m, ids)) for (p, scorer), m in zip(self.scorers, memories)]
         out = []
         for i, (action_id, p) in enumerate(options):
             score = p
@@ -381,6 +401,7 @@ class Session:
         self.reset()
 
     def reset(self) -> None:
+        """Start a new conversation: no topic, no decisions, every plugin's memory back at its start."""
         self.state = self.interpreter.initial_state()
         self.decisions: list[Decision] = []
 

@@ -1,15 +1,27 @@
 """Scoring plugins: rescore the candidate agent actions a rule allows.
 
-A scorer follows the scikit-learn estimator contract: ``__init__`` only stores
-keyword parameters, ``fit`` validates them and returns ``self``, fitted
-attributes end in ``_``, and scoring an unfitted scorer raises a clear error.
+The contract, one for every scorer, stateless or not (README, "Scoring plugins"):
+
+- ``fit(path, ruleset)`` loads the plugin's file (already checked against the
+  rule set's ``sha256``) and checks it against the rule set; it returns
+  ``self``.  As in scikit-learn, ``__init__`` only stores keyword parameters
+  (the rule set's ``options``), fitted attributes end in ``_``, and using an
+  unfitted scorer raises a clear error.
+- ``start()`` is the scorer's memory at the start of a conversation.
+- ``observe(memory, turn)`` is that memory after one more customer turn
+  (:class:`ObservedTurn`: what the agent did before it, what the customer
+  said and did, where): called once per turn, before scoring, so a scorer
+  never recomputes the history.  A memory is a value: ``observe`` returns a
+  new one and leaves the old one as it was, so the interpreter's step stays
+  pure and one fitted scorer serves any number of conversations.
+- ``score(memory, candidates)``: one number in [0, 1] per candidate agent
+  action id.
+- ``describe(memory)``: what the scorer remembers, in words, for the trace.
 
 A rule set names its plugins by ``kind``; :func:`get_scorer` finds the class
 in the built-in registry, then among the ``cuecard.scorers`` entry points, and
 fails with the list of known kinds.  The plugin file is checked against its
-``sha256`` before the scorer sees it.  (The trained memory-GRU and curiosity
-plugins are separate issues; the registry holds only the constant scorer,
-which is the test double.)
+``sha256`` before the scorer sees it.
 """
 
 from __future__ import annotations
@@ -25,29 +37,48 @@ ENTRY_POINT_GROUP = "cuecard.scorers"
 
 
 @dataclass(frozen=True)
-class TurnRecord:
-    """What a scorer sees of one past turn."""
+class ObservedTurn:
+    """What a scorer sees of one customer turn, before the agent replies to it.
 
-    customer_text: str | None
-    customer_action: str | None
+    ``previous_agent_action``: what the agent did last (its reply to the turn
+    before, or what an operator made it do instead), None at the start or
+    after something that is no action of the rule set.
+    """
+
+    turn: int
+    previous_agent_action: str | None
+    customer_text: str | None  # None: a yield (silence)
+    customer_action: str | None  # None: silence or not understood
+    location: str | None
     topic: str | None
-    agent_action: str | None
-    location: str | None = None
 
 
 class Scorer:
-    """Base class.  Subclasses implement ``fit(path)`` and ``score(history, candidates)``.
+    """Base class; see the module's docstring for the contract.
 
-    ``score`` returns one number in [0, 1] per candidate agent action id.
+    A stateless scorer implements ``fit`` and ``score`` and inherits the rest.
     """
 
     kind = "scorer"
 
-    def fit(self, path: str | None) -> Scorer:  # pragma: no cover - interface
+    def fit(self, path: str | None, ruleset=None) -> Scorer:  # pragma: no cover - interface
         raise NotImplementedError
 
-    def score(self, history: tuple[TurnRecord, ...], candidates: tuple[str, ...]) -> list[float]:  # pragma: no cover
+    def start(self):
+        """The memory a conversation starts with."""
+        self._check_fitted()
+        return None
+
+    def observe(self, memory, turn: ObservedTurn):
+        """The memory after ``turn``; ``memory`` itself is not changed."""
+        return memory
+
+    def score(self, memory, candidates: tuple[str, ...]) -> list[float]:  # pragma: no cover - interface
         raise NotImplementedError
+
+    def describe(self, memory) -> tuple[str, ...]:
+        """What the scorer remembers now, one line each, in words."""
+        return ()
 
     def _check_fitted(self) -> None:
         if not getattr(self, "fitted_", False):
@@ -58,6 +89,8 @@ class ConstantScorer(Scorer):
     """Gives every candidate the same score, or a fixed score per action id.
 
     The test double for the plugin interface: ``ConstantScorer(scores={"a": 0.9})``.
+    It remembers how many turns it has seen, which the tests use to prove that
+    conversations do not share a memory.
     """
 
     kind = "constant"
@@ -66,7 +99,7 @@ class ConstantScorer(Scorer):
         self.value = value
         self.scores = scores
 
-    def fit(self, path: str | None = None) -> ConstantScorer:
+    def fit(self, path: str | None = None, ruleset=None) -> ConstantScorer:
         if not 0.0 <= float(self.value) <= 1.0:
             raise PluginError(f"constant scorer value must be in [0, 1], not {self.value!r}")
         self.scores_ = {str(k): float(v) for k, v in (self.scores or {}).items()}
@@ -76,9 +109,19 @@ class ConstantScorer(Scorer):
         self.fitted_ = True
         return self
 
-    def score(self, history, candidates) -> list[float]:
+    def start(self) -> int:
+        self._check_fitted()
+        return 0
+
+    def observe(self, memory: int, turn: ObservedTurn) -> int:
+        return memory + 1
+
+    def score(self, memory, candidates) -> list[float]:
         self._check_fitted()
         return [self.scores_.get(c, float(self.value)) for c in candidates]
+
+    def describe(self, memory) -> tuple[str, ...]:
+        return (f"has seen {memory} turn{'s' if memory != 1 else ''} of this conversation",)
 
 
 BUILTIN_SCORERS: dict[str, type[Scorer]] = {ConstantScorer.kind: ConstantScorer}
@@ -96,7 +139,13 @@ def get_scorer(kind: str) -> type[Scorer]:
         return BUILTIN_SCORERS[kind]
     for ep in entry_points(group=ENTRY_POINT_GROUP):
         if ep.name == kind:
-            return ep.load()
+            cls = ep.load()
+            if not (isinstance(cls, type) and issubclass(cls, Scorer)):
+                raise PluginError(
+                    f"plugin kind {kind!r} (entry point {ep.value}) is not a cuecard.Scorer subclass; "
+                    "see the README, 'Scoring plugins', for the contract"
+                )
+            return cls
     raise PluginError(f"unknown plugin kind {kind!r}; known kinds: {', '.join(known_kinds())}")
 
 
@@ -134,6 +183,6 @@ def load_scorers(ruleset) -> list[tuple[object, Scorer]]:
     for plugin in ruleset.plugins:
         cls = get_scorer(plugin.kind)
         path = verify_plugin_file(plugin, ruleset.path)
-        scorer = cls(**dict(plugin.options)).fit(path)
+        scorer = cls(**dict(plugin.options)).fit(path, ruleset)
         out.append((plugin, scorer))
     return out
