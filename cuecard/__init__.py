@@ -8,7 +8,9 @@ The public API, re-exported from the packages that define it:
   conversation state around it), :class:`Turn`, :class:`Decision`, :class:`Trace`;
 - checking them: :func:`lint_file`, :func:`lint_paths`, :func:`run_tests`,
   :func:`load_tests`;
-- plugins: :class:`Scorer`, :class:`ConstantScorer`, :func:`get_scorer`;
+- plugins: :class:`Scorer` (the contract), :class:`ObservedTurn`,
+  :class:`ConstantScorer`, :class:`MemoryScorer`, :func:`get_scorer`;
+  training the memory plugin: :class:`MemoryParams`, :func:`train_memory_plugin`;
 - corpora and the compiler (imported on first use, so the runtime stays
   light): :class:`Interaction`, :func:`read_corpus`, :func:`write_corpus`,
   :func:`load_scenario`, :func:`simulate`, :func:`corpus_stats`,
@@ -44,13 +46,16 @@ from cuecard.runtime.errors import (
 from cuecard.runtime.interpreter import Decision, Interpreter, Session, State, Trace, Turn
 from cuecard.runtime.lint import lint_file, lint_paths
 from cuecard.runtime.loader import load, loads
+from cuecard.runtime.memory_plugin import MemoryScorer
 from cuecard.runtime.model import Action, Condition, Effect, Plugin, Rule, RuleSet, Topic
-from cuecard.runtime.plugins import ConstantScorer, Scorer, get_scorer
+from cuecard.runtime.plugins import ConstantScorer, ObservedTurn, Scorer, get_scorer
 from cuecard.runtime.writer import dump, format_source
 
 _LAZY = {
     "CompileParams": "cuecard.compiler.params",
     "Interaction": "cuecard.corpus.model",
+    "MemoryParams": "cuecard.compiler.memory",
+    "train_memory_plugin": "cuecard.evaluation.memory_plugin_file",
     "compile_corpus": "cuecard.compiler.pipeline",
     "corpus_stats": "cuecard.corpus.stats",
     "evaluate": "cuecard.evaluation.offline",
@@ -86,6 +91,9 @@ __all__ = [
     "FileError",
     "Interaction",
     "Interpreter",
+    "MemoryParams",
+    "MemoryScorer",
+    "ObservedTurn",
     "ParameterError",
     "Plugin",
     "PluginError",
@@ -118,5 +126,6 @@ __all__ = [
     "read_corpus",
     "run_tests",
     "simulate",
+    "train_memory_plugin",
     "write_corpus",
 ]

@@ -223,8 +223,119 @@ def _add_compile(sub):
     tuning.add_argument(
         "--max-examples", type=int, help=f"example utterances kept per action (default {defaults.max_examples})"
     )
+    tuning.add_argument(
+        "--plugin-alternatives",
+        type=int,
+        help="list up to N alternatives per rule, however improbable, for a scoring plugin to choose from "
+        "(default 0; --plugin sets it to 12 unless given)",
+    )
+    p.add_argument(
+        "--plugin",
+        choices=("memory",),
+        help="also train a scoring plugin on the same corpus and name it in the rule set (memory: the memory GRU, "
+        "written beside the output as NAME.memory.yaml and NAME.memory.safetensors)",
+    )
     p.add_argument("--profile-memory", action="store_true", help="also measure each stage's peak memory (slower)")
+    _memory_options(p)
     p.set_defaults(func=cmd_compile)
+
+
+def _memory_options(p):
+    from cuecard.compiler.memory import MemoryParams
+
+    d = MemoryParams()
+    g = p.add_argument_group("network and training (the README explains each)")
+    g.add_argument(
+        "--architecture",
+        choices=("gru", "perceptron"),
+        default=d.architecture,
+        help="gru: the memory network (default); perceptron: the no-memory perceptron of section 2.6.1",
+    )
+    g.add_argument(
+        "--dense",
+        default=",".join(map(str, d.dense)),
+        help=f"widths of the dense leaky-ReLU layers (default {','.join(map(str, d.dense))})",
+    )
+    g.add_argument("--gru-units", type=int, default=d.gru_units, help=f"GRU units (default {d.gru_units})")
+    g.add_argument("--epochs", type=int, default=d.epochs, help=f"at most this many epochs (default {d.epochs})")
+    g.add_argument(
+        "--patience",
+        type=int,
+        default=d.patience,
+        help=f"stop after this many epochs without a better validation accuracy (default {d.patience})",
+    )
+    g.add_argument("--learning-rate", type=float, default=d.learning_rate, help=f"Adam (default {d.learning_rate:g})")
+    g.add_argument("--dropout", type=float, default=d.dropout, help=f"after each dense layer (default {d.dropout:g})")
+    g.add_argument("--seed", type=int, default=d.seed, help="the same seed and data give the same weights (default 0)")
+
+
+def _memory_params(args):
+    from cuecard.compiler.memory import MemoryParams
+    from cuecard.runtime.errors import CompileError
+
+    try:
+        dense = tuple(int(v) for v in args.dense.split(",") if v.strip())
+    except ValueError:
+        raise CompileError(f"--dense must be comma-separated layer widths, not {args.dense!r}") from None
+    return MemoryParams(
+        architecture=args.architecture,
+        dense=dense,
+        gru_units=args.gru_units,
+        epochs=args.epochs,
+        patience=args.patience,
+        learning_rate=args.learning_rate,
+        dropout=args.dropout,
+        seed=args.seed,
+    )
+
+
+def _add_explain(sub):
+    p = sub.add_parser("explain", help="draw what a trained plugin did", description="Draw what a trained plugin did.")
+    explain_sub = p.add_subparsers(dest="explain_command", metavar="PLUGIN", required=True)
+    m = explain_sub.add_parser(
+        "memory",
+        help="the memory GRU's annotated units over one interaction, as a PNG (thesis Figure 2.5)",
+        description="Rows are the interaction's turns with what was said, columns the annotated units; cells are "
+        "coloured by activation and marked with the gates' state (augment, overwrite). Memory-setting turns "
+        "(by the corpus's gold) are highlighted.",
+    )
+    m.add_argument("plugin", help="memory plugin manifest (NAME.memory.yaml)")
+    m.add_argument("corpus", help="corpus file holding the interaction")
+    m.add_argument("--interaction", required=True, metavar="ID", help="the interaction's id")
+    m.add_argument("--rules", help="the rule set (default: the one the manifest was trained against, beside it)")
+    m.add_argument("-o", "--output", required=True, help="PNG file to write")
+    m.set_defaults(func=cmd_explain_memory)
+
+
+def cmd_explain_memory(args) -> int:
+    from cuecard.evaluation.memory_picture import write_memory_picture
+
+    turns = write_memory_picture(args.plugin, args.corpus, args.interaction, args.output, rules_path=args.rules)
+    _stderr(f"wrote {args.output}: {turns} turns of {args.interaction}")
+    return 0
+
+
+def _add_train(sub):
+    p = sub.add_parser("train", help="train a scoring plugin for a rule set", description="Train a scoring plugin.")
+    train_sub = p.add_subparsers(dest="train_command", metavar="PLUGIN", required=True)
+    m = train_sub.add_parser(
+        "memory",
+        help="the memory GRU (thesis chapter 2): rescores a rule's candidates by what was said turns earlier",
+        description="Train the memory GRU on a corpus against a rule set and write it as a plugin: a YAML manifest "
+        "(-o) and safetensors weights beside it. Training never reads gold; where the corpus has gold memory "
+        "labels, the manifest also says which GRU units remember them. --attach names the plugin in the rule set "
+        "(the old file kept as .bak).",
+    )
+    m.add_argument("rules", help="rule-set YAML file the plugin scores for")
+    m.add_argument("corpus", help="corpus file (.jsonl or .csv)")
+    m.add_argument("-o", "--output", required=True, help="manifest to write, e.g. shop.memory.yaml")
+    m.add_argument("--attach", action="store_true", help="name the plugin in the rule set (keeps RULES.bak)")
+    m.add_argument("--weight", type=float, default=1.0, help="the plugin's weight in the rule set (default 1)")
+    m.add_argument("--no-annotations", action="store_true", help="skip the annotations of what the units remember")
+    m.add_argument("--skip-bad", action="store_true", help="skip malformed corpus records instead of stopping")
+    m.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _memory_options(m)
+    m.set_defaults(func=cmd_train_memory)
 
 
 # the compile options that are parameters, as params_from_options names them
@@ -241,6 +352,7 @@ COMPILE_OPTIONS = (
     "theta5_customer",
     "topic_words",
     "max_examples",
+    "plugin_alternatives",
 )
 
 
@@ -261,6 +373,8 @@ def build_parser() -> argparse.ArgumentParser:
         _add_simulate,
         _add_corpus,
         _add_eval,
+        _add_train,
+        _add_explain,
     ):
         add(sub)
     return parser
@@ -333,10 +447,63 @@ def cmd_schema(args) -> int:
     return 0
 
 
+def _epoch_bar(args, total: int):
+    """A tqdm bar over epochs showing loss and validation accuracy, or None with --no-progress."""
+    if getattr(args, "no_progress", False):
+        return None, None
+    from tqdm import tqdm
+
+    bar = tqdm(total=total, unit=" epoch", desc="training memory", file=sys.stderr)
+
+    def progress(epoch, epochs, loss, accuracy):
+        bar.set_postfix(loss=f"{loss:.3f}", val_acc=f"{100 * accuracy:.1f}%")
+        bar.update(1)
+
+    return bar, progress
+
+
+def _train_memory(args, rules, corpus, output, *, attach, backup=True):
+    from cuecard.evaluation.memory_plugin_file import entry_line, train_memory_plugin
+
+    params = _memory_params(args)
+    bar, progress = _epoch_bar(args, params.epochs)
+    try:
+        result = train_memory_plugin(
+            rules,
+            corpus,
+            output,
+            params,
+            annotations=not getattr(args, "no_annotations", False),
+            attach=attach,
+            backup=backup,
+            weight=getattr(args, "weight", 1.0),
+            skip_bad=args.skip_bad,
+            progress=progress,
+        )
+    finally:
+        if bar is not None:
+            bar.close()
+    print(result.summary())
+    _stderr(f"wrote {result.manifest_path} and {result.weights_path}")
+    if result.attached:
+        kept = f" (the old file is kept as {result.backup})" if result.backup else ""
+        _stderr(f"named it in {rules}{kept}")
+    else:
+        _stderr(f"to use it, add to {rules}:\nplugins:\n{entry_line(result.entry)}\n(or run again with --attach)")
+    return result
+
+
+def cmd_train_memory(args) -> int:
+    _train_memory(args, args.rules, args.corpus, args.output, attach=args.attach)
+    return 0
+
+
 def cmd_compile(args) -> int:
     from cuecard.compiler.compile_file import compile_file
     from cuecard.compiler.params import params_from_options
 
+    if args.plugin and args.plugin_alternatives is None:
+        args.plugin_alternatives = 12
     params = params_from_options(**{name: getattr(args, name) for name in COMPILE_OPTIONS})
     result = compile_file(
         args.corpus,
@@ -354,6 +521,12 @@ def cmd_compile(args) -> int:
     _stderr(result.stage_lines())
     print(result.summary(show_diff=args.show_diff))
     _stderr(result.closing_line())
+    if args.plugin == "memory" and not args.dry_run:
+        import os
+
+        root, _ = os.path.splitext(args.output)
+        # the compile kept the user's old file as .bak; naming the plugin must not replace that backup
+        _train_memory(args, args.output, args.corpus, f"{root}.memory.yaml", attach=True, backup=False)
     return 0
 
 

@@ -265,9 +265,10 @@ class _Checks:
     def plugins(self) -> None:
         for plugin in self.rs.plugins:
             try:
-                get_scorer(plugin.kind)
+                cls = get_scorer(plugin.kind)
             except CuecardError as exc:
                 self.add(plugin.span, "CC603", str(exc))
+                cls = None
             path = plugin_path(plugin, self.rs.path)
             if not os.path.isfile(path):
                 self.add(plugin.span, "CC601", f"plugin file {plugin.path!r} not found (looked at {path})")
@@ -278,6 +279,11 @@ class _Checks:
                     f"plugin file {plugin.path!r} fails its checksum (sha256 {sha256_of(path)}, the rule set says "
                     f"{plugin.sha256})",
                 )
+            elif cls is not None:
+                try:  # what the runtime will do at load: the scorer checks its file against the rule set
+                    cls(**dict(plugin.options)).fit(path, self.rs)
+                except (CuecardError, TypeError) as exc:
+                    self.add(plugin.span, "CC604", str(exc))
 
 
 def lint_paths(paths, *, min_support: int = DEFAULT_MIN_SUPPORT) -> list[Diagnostic]:

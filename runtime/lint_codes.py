@@ -216,6 +216,15 @@ CODES: dict[str, LintCode] = {
             "The runtime cannot load it; the message lists the known kinds.",
             "plugins: [{kind: memroy-gru, path: travel.memory.pt}]",
         ),
+        LintCode(
+            "CC604",
+            "plugin-mismatch",
+            "error",
+            "The plugin's file does not fit the rule set: its actions no longer match the rule set's, its weights "
+            "fail their own checksum, or the file is not a plugin of its kind.",
+            "The runtime refuses to load it; retrain the plugin (`cuecard train memory`) after editing actions.",
+            "plugins: [{kind: memory-gru, path: shop.memory.yaml, sha256: ...}]   # trained before an action was added",
+        ),
     )
 }
 

@@ -29,6 +29,7 @@ from __future__ import annotations
 import hashlib
 import os
 from dataclasses import dataclass
+from importlib import import_module
 from importlib.metadata import entry_points
 
 from .errors import PluginError
@@ -125,10 +126,12 @@ class ConstantScorer(Scorer):
 
 
 BUILTIN_SCORERS: dict[str, type[Scorer]] = {ConstantScorer.kind: ConstantScorer}
+# built in, imported on first use (their module imports this one)
+_BUILTIN_MODULES = {"memory-gru": ("cuecard.runtime.memory_plugin", "MemoryScorer")}
 
 
 def known_kinds() -> list[str]:
-    names = set(BUILTIN_SCORERS)
+    names = set(BUILTIN_SCORERS) | set(_BUILTIN_MODULES)
     names.update(ep.name for ep in entry_points(group=ENTRY_POINT_GROUP))
     return sorted(names)
 
@@ -137,6 +140,9 @@ def get_scorer(kind: str) -> type[Scorer]:
     """The scorer class registered under ``kind``."""
     if kind in BUILTIN_SCORERS:
         return BUILTIN_SCORERS[kind]
+    if kind in _BUILTIN_MODULES:
+        module, name = _BUILTIN_MODULES[kind]
+        return getattr(import_module(module), name)
     for ep in entry_points(group=ENTRY_POINT_GROUP):
         if ep.name == kind:
             cls = ep.load()

@@ -15,8 +15,8 @@ words").
 
 from __future__ import annotations
 
+from cuecard.runtime.agent_placing import AgentActionPlacer
 from cuecard.runtime.interpreter import Interpreter, Session
-from cuecard.runtime.matcher import fit_matcher
 
 from .base import Condition, Responder
 
@@ -30,7 +30,7 @@ class RuleSetResponder(Responder):
     def __init__(self, interpreter, information):
         self.session = Session(interpreter)
         self.information = information
-        self._agent_matchers = {}
+        self._placer = AgentActionPlacer(interpreter.ruleset)
 
     def reset(self):
         self.session.reset()
@@ -41,20 +41,7 @@ class RuleSetResponder(Responder):
         return self.information.of(decision.action)
 
     def heard_agent(self, text, location):
-        self.session.agent_did(self._agent_action(text, location))
-
-    def _agent_action(self, text, location):
-        if location not in self._agent_matchers:
-            ruleset = self.session.interpreter.ruleset
-            agents = [a for a in ruleset.actions_of("agent") if a.says and a.location in (None, location)]
-            self._agent_matchers[location] = fit_matcher(agents, ruleset.matcher)[:2] if agents else None
-        fitted = self._agent_matchers[location]
-        if fitted is None:
-            return None
-        vectorizer, matcher = fitted
-        best = matcher.match(*vectorizer.vector(text), k=1)
-        threshold = self.session.interpreter.ruleset.matcher.threshold
-        return best[0][0] if best and best[0][1] >= threshold else None
+        self.session.agent_did(self._placer.place(text, location))
 
 
 class Proposed(Condition):

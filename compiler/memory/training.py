@@ -1,0 +1,253 @@
+"""Fit the memory network (thesis section 2.6.2): inverse-frequency weighted cross entropy, Adam, early stopping.
+
+The thesis trained an 800-unit network for 200 epochs.  cuecard's defaults
+are sized for two CPU cores (a 5,000-interaction camera shop in minutes):
+narrower layers, and training that stops when the validation accuracy (on a
+held-out tenth of the training interactions) has not improved for
+``patience`` epochs, keeping the best weights.  Everything random is drawn
+from ``seed``: the same data and seed give the same weights.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+from cuecard.runtime.errors import CompileError
+
+from .data import NO_TARGET, MemoryData, tensors
+
+ARCHITECTURES = ("gru", "perceptron")
+
+
+@dataclass(frozen=True)
+class MemoryParams:
+    """The network's size and how it is trained; validated once, at :func:`train_memory`."""
+
+    architecture: str = "gru"
+    dense: tuple[int, ...] = (256, 256, 256)
+    gru_units: int = 128
+    epochs: int = 60
+    patience: int = 8
+    batch: int = 32
+    learning_rate: float = 1e-3
+    dropout: float = 0.0  # after each dense layer, while training
+    weight_decay: float = 0.0
+    validation: float = 0.1
+    stop_on: str = "accuracy"  # what early stopping watches on the validation turns: "accuracy" or "loss"
+    # "actions": a weight row per action (the thesis); "words": rows made from the words the actions say
+    readout: str = "actions"
+    readout_size: int = 64
+    min_count: int = 2  # customer words said fewer times are left out of the vocabulary
+    seed: int = 0
+
+    def validate(self) -> None:
+        problems = []
+        if self.architecture not in ARCHITECTURES:
+            problems.append(f"architecture must be one of {', '.join(ARCHITECTURES)}, not {self.architecture!r}")
+        if not self.dense or any(int(n) < 1 for n in self.dense):
+            problems.append("dense must be one or more positive layer widths")
+        if self.architecture == "gru" and self.gru_units < 1:
+            problems.append("gru_units must be at least 1")
+        for name in ("epochs", "patience", "batch", "min_count"):
+            if getattr(self, name) < 1:
+                problems.append(f"{name} must be at least 1")
+        if not 0 < self.learning_rate < 1:
+            problems.append("learning_rate must be in (0, 1)")
+        if not 0 <= self.dropout < 1:
+            problems.append("dropout must be in [0, 1)")
+        if self.weight_decay < 0:
+            problems.append("weight_decay must be >= 0")
+        if self.readout not in ("actions", "words"):
+            problems.append(f"readout must be 'actions' or 'words', not {self.readout!r}")
+        if self.readout_size < 1:
+            problems.append("readout_size must be at least 1")
+        if self.stop_on not in ("accuracy", "loss"):
+            problems.append(f"stop_on must be 'accuracy' or 'loss', not {self.stop_on!r}")
+        if not 0 < self.validation < 0.5:
+            problems.append("validation must be in (0, 0.5)")
+        if problems:
+            raise CompileError("memory training: " + "; ".join(problems))
+
+    def as_dict(self) -> dict:
+        out = asdict(self)
+        out["dense"] = list(self.dense)
+        if self.architecture == "perceptron":
+            out.pop("gru_units")
+        return out
+
+
+@dataclass
+class TrainedMemory:
+    """A fitted network, what it was fitted on, and how the fit went."""
+
+    params: MemoryParams
+    data: MemoryData
+    network: object  # the torch module, in eval mode
+    history: list = field(default_factory=list)  # per epoch: loss, validation accuracy
+    best_epoch: int = 0
+    seconds: float = 0.0
+    parameters: int = 0
+    validation_accuracy: float = 0.0
+    validation_turns: int = 0
+
+    @property
+    def gru_units(self) -> int:
+        return self.params.gru_units if self.params.architecture == "gru" else 0
+
+
+def class_weights(y: np.ndarray, n_actions: int) -> np.ndarray:
+    """Loss weight per action, inversely proportional to how often it is the target (mean 1 over the targets)."""
+    counts = np.bincount(y[y != NO_TARGET], minlength=n_actions).astype(np.float64)
+    weights = np.zeros(n_actions)
+    seen = counts > 0
+    weights[seen] = counts[seen].sum() / (seen.sum() * counts[seen])
+    return weights.astype(np.float32)
+
+
+def train_memory(
+    ruleset,
+    data: MemoryData,
+    params: MemoryParams | None = None,
+    *,
+    progress: Callable | None = None,
+) -> TrainedMemory:
+    """Fit the network of ``params`` on ``data`` (from :func:`~.data.memory_data` under ``ruleset``).
+
+    ``progress``: None, or a callable given ``(epoch, epochs, loss, validation accuracy)`` after each epoch;
+    the CLI passes a tqdm bar.
+    """
+    params = params or MemoryParams()
+    params.validate()
+    import torch
+    from torch import nn
+
+    from cuecard.runtime.memory_plugin import MemoryInputs
+
+    from .network import MemoryNetwork, parameter_count
+
+    if len(data.interactions) < 10:
+        raise CompileError(f"memory training needs at least 10 interactions, the corpus has {len(data.interactions)}")
+    started = time.perf_counter()
+    torch.manual_seed(params.seed)
+    inputs = MemoryInputs(_draft_manifest(data, params), ruleset)
+    x, y, _ = tensors(data, inputs, ruleset)
+    if not (y != NO_TARGET).any():
+        raise CompileError("memory training: no agent turn of the corpus could be placed on an action of the rule set")
+    n_actions = len(data.actions)
+    rng = np.random.default_rng(params.seed)
+    order = rng.permutation(len(x))
+    n_val = max(1, int(round(params.validation * len(x))))
+    val, train = order[:n_val], order[n_val:]
+    x_t, y_t = torch.from_numpy(x), torch.from_numpy(y)
+    weights = torch.from_numpy(class_weights(y[train], n_actions))
+    units = params.gru_units if params.architecture == "gru" else 0
+    words = _action_words(ruleset, data, inputs) if params.readout == "words" else None
+    net = MemoryNetwork(inputs.n, tuple(params.dense), units, n_actions, params.dropout, words, params.readout_size)
+    optimiser = torch.optim.Adam(net.parameters(), lr=params.learning_rate, weight_decay=params.weight_decay)
+    loss_fn = nn.CrossEntropyLoss(weight=weights, ignore_index=NO_TARGET)
+    batches = torch.Generator().manual_seed(params.seed)
+    train_t, val_t = torch.from_numpy(train), torch.from_numpy(val)
+    best, best_state, best_epoch, waited, history = -float("inf"), None, 0, 0, []
+    best_accuracy = 0.0
+    for epoch in range(1, params.epochs + 1):
+        net.train()
+        total, count = 0.0, 0
+        for batch in train_t[torch.randperm(len(train_t), generator=batches)].split(params.batch):
+            optimiser.zero_grad()
+            logits = net(x_t[batch])
+            loss = loss_fn(logits.reshape(-1, n_actions), y_t[batch].reshape(-1))
+            loss.backward()
+            optimiser.step()
+            total += float(loss.detach()) * len(batch)
+            count += len(batch)
+        accuracy, val_loss = _validation(net, x_t[val_t], y_t[val_t], loss_fn, n_actions)
+        history.append(
+            {
+                "epoch": epoch,
+                "loss": round(total / count, 4),
+                "validation_loss": round(val_loss, 4),
+                "validation_accuracy": round(accuracy, 4),
+            }
+        )
+        if progress is not None:
+            progress(epoch, params.epochs, total / count, accuracy)
+        watched = accuracy if params.stop_on == "accuracy" else -val_loss
+        if watched > best + 1e-6:
+            best, best_epoch, waited = watched, epoch, 0
+            best_accuracy = accuracy
+            best_state = {k: v.clone() for k, v in net.state_dict().items()}
+        else:
+            waited += 1
+            if waited >= params.patience:
+                break
+    net.load_state_dict(best_state)
+    net.eval()
+    return TrainedMemory(
+        params=params,
+        data=data,
+        network=net,
+        history=history,
+        best_epoch=best_epoch,
+        seconds=time.perf_counter() - started,
+        parameters=parameter_count(inputs.n, tuple(params.dense), units, n_actions),
+        validation_accuracy=best_accuracy,
+        validation_turns=int((y[val] != NO_TARGET).sum()),
+    )
+
+
+def _action_words(ruleset, data: MemoryData, inputs):
+    """Actions x (agent words and locations): what each action says, and where, each row summing to 1."""
+    import torch
+
+    from cuecard.runtime.text import tokens
+
+    locations = {loc: i for i, loc in enumerate(data.locations)}
+    words = {w: i for i, w in enumerate(data.agent_vocabulary)}
+    rows = np.zeros((len(data.actions), len(words) + len(locations)), dtype=np.float32)
+    for i, action in enumerate(data.actions):
+        says, location = inputs.agent_part(action)
+        for w in set(tokens(says)):
+            if w in words:
+                rows[i, words[w]] = 1.0
+        if location in locations:
+            rows[i, len(words) + locations[location]] = 1.0
+        rows[i] /= max(rows[i].sum(), 1.0)
+    return torch.from_numpy(rows)
+
+
+def _validation(net, x, y, loss_fn, n_actions) -> tuple[float, float]:
+    """Accuracy and weighted loss on the validation interactions."""
+    import torch
+
+    net.eval()
+    with torch.no_grad():
+        logits = net(x)
+        loss = float(loss_fn(logits.reshape(-1, n_actions), y.reshape(-1)))
+    predicted = logits.argmax(-1)
+    mask = y != NO_TARGET
+    accuracy = float((predicted[mask] == y[mask]).float().mean()) if mask.any() else 0.0
+    return accuracy, loss
+
+
+def _draft_manifest(data: MemoryData, params: MemoryParams):
+    """The manifest's input part, so that training encodes turns with the runtime's own code."""
+    from cuecard.runtime.memory_plugin import MemoryManifest
+
+    return MemoryManifest(
+        path="",
+        architecture=params.architecture,
+        weights="",
+        weights_sha256="",
+        actions=data.actions,
+        customer_vocabulary=data.customer_vocabulary,
+        agent_vocabulary=data.agent_vocabulary,
+        locations=data.locations,
+        dense=tuple(params.dense),
+        gru_units=params.gru_units if params.architecture == "gru" else 0,
+        annotations=(),
+        data={},
+    )
