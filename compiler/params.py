@@ -118,6 +118,9 @@ class CompileParams:
     # an alternative listed in a rule is this probable; an answer a topic rule may choose has this share of the
     # evidence of the customer action's best-evidenced answer (compiler.reply_model)
     min_alternative: float = 0.1
+    # for a scoring plugin to choose from (a memory-dependent answer is a rare sibling of the usual one): a rule
+    # also lists up to this many of the answers its own action could have been, however improbable; 0: none
+    plugin_alternatives: int = 0
     evidence: int = 3  # source turns named per rule
 
     def __post_init__(self):
@@ -128,6 +131,7 @@ class CompileParams:
         _check(self.rules in RULES, "rules", self.rules, " or ".join(map(repr, RULES)))
         _check(self.examples in EXAMPLES, "examples", self.examples, " or ".join(map(repr, EXAMPLES)))
         _check(self.max_examples >= 1, "max_examples", self.max_examples, ">= 1")
+        _check(0 <= self.plugin_alternatives <= 50, "plugin_alternatives", self.plugin_alternatives, "in 0..50")
 
     def as_dict(self) -> dict:
         return asdict(self)

@@ -118,4 +118,8 @@ def decide(seen: Counter, params: CompileParams) -> RuleChoice | None:
         for a, c in ranked[1 : 1 + params.max_alternatives]
         if c / total >= params.min_alternative
     )
+    if params.plugin_alternatives:  # the rarer replies too, for a scoring plugin to choose from (CompileParams)
+        listed = {a for a, _ in alternatives}
+        extra = tuple((a, round(c / total, 4)) for a, c in ranked[1:] if a not in listed)
+        alternatives += extra[: max(0, params.plugin_alternatives - len(alternatives))]
     return RuleChoice(best, n, round(n / total, 4), alternatives)

@@ -105,9 +105,8 @@ def _smoothed(model: ReplyModel, key: str, topic: str, params) -> RuleChoice | N
     """The reply model's choice, when it rests on enough: the customer action answered so (or by siblings of the
     answer) ``min_support`` times and at least ``min_alternative`` as often as by its best-evidenced answer, the
     answer said in the topic ``min_support`` times, and a member of the topic."""
-    ranked = model.best(
-        key, topic, k=1 + params.max_alternatives, min_said=params.min_support, min_share=params.min_alternative
-    )
+    k = 1 + max(params.max_alternatives, params.plugin_alternatives)
+    ranked = model.best(key, topic, k=k, min_said=params.min_support, min_share=params.min_alternative)
     if not ranked:
         return None
     action, probability, evidence, said = ranked[0]
@@ -115,7 +114,19 @@ def _smoothed(model: ReplyModel, key: str, topic: str, params) -> RuleChoice | N
         return None
     if model.member(action) != topic:
         return None  # a topic's rule says what is said in the topic (see the module docstring)
-    alternatives = tuple((a, round(p, 4)) for a, p, _, _ in ranked[1:] if p >= params.min_alternative)
+    alternatives = [
+        (a, round(p, 4)) for a, p, _, _ in ranked[1 : 1 + params.max_alternatives] if p >= params.min_alternative
+    ]
+    if params.plugin_alternatives:
+        # however rarely said beside the usual answer (a memory-dependent answer is said for one customer type in
+        # ten): the plugin, not the share, decides whether it fits; still said in the topic, and of the topic
+        wide = model.best(key, topic, k=1 + k + params.plugin_alternatives, min_said=params.min_support)
+        listed = {action} | {a for a, _ in alternatives}
+        extra = [
+            (a, round(p, 4)) for a, p, _, _ in wide if a not in listed and round(p, 4) > 0 and model.member(a) == topic
+        ]
+        alternatives += extra[: max(0, params.plugin_alternatives - len(alternatives))]
+    alternatives = tuple(alternatives)
     return RuleChoice(action, int(round(evidence)), round(probability, 4), alternatives)
 
 
