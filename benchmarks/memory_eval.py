@@ -208,10 +208,17 @@ def main(argv=None) -> int:
     parser.add_argument("--n", type=int, default=2000, help="interactions per seed (default 2000)")
     parser.add_argument("--seeds", default="0", help="comma-separated seeds (default 0)")
     parser.add_argument("--epochs", type=int, default=MemoryParams().epochs)
+    parser.add_argument(
+        "--thesis", action="store_true", help="the thesis's recipe: a weight row per action, no recall loss"
+    )
     parser.add_argument("--alternatives", type=int, default=12, help="plugin_alternatives of the compile (default 12)")
     parser.add_argument("--out", default=os.path.join(HERE, "results", "memory_eval.json"))
     args = parser.parse_args(argv)
     params = MemoryParams(epochs=args.epochs)
+    if args.thesis:
+        params = MemoryParams(
+            epochs=args.epochs, readout="actions", recall=0.0, dropout=0.0, learning_rate=1e-3, patience=8
+        )
     results = []
     for seed in (int(s) for s in args.seeds.split(",")):
         results.append(

@@ -236,6 +236,7 @@ def _add_compile(sub):
         "written beside the output as NAME.memory.yaml and NAME.memory.safetensors)",
     )
     p.add_argument("--profile-memory", action="store_true", help="also measure each stage's peak memory (slower)")
+    p.add_argument("--no-progress", action="store_true", help="with --plugin: no progress bar while training")
     _memory_options(p)
     p.set_defaults(func=cmd_compile)
 
@@ -266,6 +267,19 @@ def _memory_options(p):
     )
     g.add_argument("--learning-rate", type=float, default=d.learning_rate, help=f"Adam (default {d.learning_rate:g})")
     g.add_argument("--dropout", type=float, default=d.dropout, help=f"after each dense layer (default {d.dropout:g})")
+    g.add_argument(
+        "--readout",
+        choices=("words", "actions"),
+        default=d.readout,
+        help=f"words: an action's output weights made from the words it says; actions: a row per action, the "
+        f"thesis (default {d.readout})",
+    )
+    g.add_argument(
+        "--recall",
+        type=float,
+        default=d.recall,
+        help=f"weight of the second loss, recalling the customer's words so far; 0: the thesis (default {d.recall:g})",
+    )
     g.add_argument("--seed", type=int, default=d.seed, help="the same seed and data give the same weights (default 0)")
 
 
@@ -285,6 +299,8 @@ def _memory_params(args):
         patience=args.patience,
         learning_rate=args.learning_rate,
         dropout=args.dropout,
+        readout=args.readout,
+        recall=args.recall,
         seed=args.seed,
     )
 

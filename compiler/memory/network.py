@@ -53,6 +53,7 @@ class MemoryNetwork(nn.Module):
         dropout: float = 0.0,
         action_words: torch.Tensor | None = None,
         readout_size: int = 64,
+        recall_words: int = 0,
     ):
         super().__init__()
         width = n_inputs
@@ -63,22 +64,28 @@ class MemoryNetwork(nn.Module):
         self.act = nn.LeakyReLU(LEAK)
         self.drop = nn.Dropout(dropout)  # training only: eval mode (and the runtime's numpy pass) has none
         self.gru = nn.GRU(width, gru_units, batch_first=True) if gru_units else None
+        # training only, never exported: from the state, which customer words were said so far (training.recall)
+        self.recall = nn.Linear(gru_units, recall_words) if recall_words and gru_units else None
         if action_words is None:
             self.out = nn.Linear(gru_units or width, n_actions)
         else:
             self.out = WordsReadout(gru_units or width, action_words, readout_size)
 
-    def forward(self, x: torch.Tensor) -> torch.Tensor:
-        """Logits per step: (interactions, steps, actions)."""
+    def forward(self, x: torch.Tensor, *, recall: bool = False):
+        """Logits per step: (interactions, steps, actions); with ``recall``, also the recall head's logits."""
         for name in self.names:
             x = self.drop(self.act(getattr(self, name)(x)))
         if self.gru is not None:
             x, _ = self.gru(x)
+        if recall:
+            return self.out(x), self.recall(x)
         return self.out(x)
 
     def tensors(self) -> dict[str, torch.Tensor]:
         """The weights under the names the runtime reads."""
-        out = {k: v.detach().contiguous() for k, v in self.state_dict().items() if not k.startswith("out.")}
+        out = {
+            k: v.detach().contiguous() for k, v in self.state_dict().items() if not k.startswith(("out.", "recall."))
+        }
         if isinstance(self.out, WordsReadout):
             out["out.weight"] = self.out.weight().detach().contiguous()
             out["out.bias"] = self.out.bias.detach().contiguous()

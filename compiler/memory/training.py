@@ -1,11 +1,31 @@
 """Fit the memory network (thesis section 2.6.2): inverse-frequency weighted cross entropy, Adam, early stopping.
 
 The thesis trained an 800-unit network for 200 epochs.  cuecard's defaults
-are sized for two CPU cores (a 5,000-interaction camera shop in minutes):
-narrower layers, and training that stops when the validation accuracy (on a
-held-out tenth of the training interactions) has not improved for
-``patience`` epochs, keeping the best weights.  Everything random is drawn
-from ``seed``: the same data and seed give the same weights.
+are sized for two CPU cores: narrower layers, and training that stops when
+the validation accuracy (on a held-out tenth of the training interactions)
+has not improved for ``patience`` epochs, keeping the best weights.
+Everything random is drawn from ``seed``: the same data and seed give the
+same weights.
+
+Two departures from the thesis, each a parameter, because with the
+thesis's recipe the GRU's state did not hold the customer's type at all.
+Measured on a simulated camera shop (seed 0; 1,500 training and 500 held-out
+interactions; README, "The memory plugin"), the thesis's recipe (a weight
+row per action, one loss, learning rate 0.001) left the type as readable
+from the GRU's state by a linear probe on held-out turns as by chance (12%
+against 13%) and the GRU alone right on 7% of the memory-dependent turns:
+
+- ``readout="words"``: an action's output weights are made from the words it
+  says (:class:`~.network.WordsReadout`), so "... which makes it suitable
+  for travel" is learnt once for every feature and camera: GRU right on
+  memory-dependent turns 7% -> 11%, overall 67% -> 75%; probe still 15%.
+- ``recall``: a second loss, predicting from the state which customer words
+  have been said so far in the interaction (presence weighted like absence,
+  so "travel" counts as much as "the").  The answer loss gives a
+  memory-setting statement a gradient only through the rare answers that
+  need it; this gives it one every turn after.  With the words read-out,
+  weight 5 and learning rate 0.003 (40 epochs): probe 54%, GRU right on
+  memory-dependent turns 24%; with dropout 0.3 too (60 epochs), 58% and 29%.
 """
 
 from __future__ import annotations
@@ -31,16 +51,21 @@ class MemoryParams:
     dense: tuple[int, ...] = (256, 256, 256)
     gru_units: int = 128
     epochs: int = 60
-    patience: int = 8
+    patience: int = 12
     batch: int = 32
-    learning_rate: float = 1e-3
-    dropout: float = 0.0  # after each dense layer, while training
+    learning_rate: float = 3e-3
+    dropout: float = 0.3  # after each dense layer, while training
     weight_decay: float = 0.0
     validation: float = 0.1
     stop_on: str = "accuracy"  # what early stopping watches on the validation turns: "accuracy" or "loss"
     # "actions": a weight row per action (the thesis); "words": rows made from the words the actions say
-    readout: str = "actions"
+    readout: str = "words"
     readout_size: int = 64
+    # an action's loss weight is its frequency to the power -class_weight_power: 1 the thesis's inverse frequency
+    class_weight_power: float = 1.0
+    # beyond the thesis: weight of a second loss, predicting from the GRU's state which customer words were said
+    # so far in the interaction; 0: none (the thesis).  See the module's docstring for what each measured
+    recall: float = 5.0
     min_count: int = 2  # customer words said fewer times are left out of the vocabulary
     seed: int = 0
 
@@ -63,6 +88,10 @@ class MemoryParams:
             problems.append("weight_decay must be >= 0")
         if self.readout not in ("actions", "words"):
             problems.append(f"readout must be 'actions' or 'words', not {self.readout!r}")
+        if not 0 <= self.class_weight_power <= 1:
+            problems.append("class_weight_power must be in [0, 1]")
+        if self.recall < 0:
+            problems.append("recall must be >= 0")
         if self.readout_size < 1:
             problems.append("readout_size must be at least 1")
         if self.stop_on not in ("accuracy", "loss"):
@@ -99,12 +128,16 @@ class TrainedMemory:
         return self.params.gru_units if self.params.architecture == "gru" else 0
 
 
-def class_weights(y: np.ndarray, n_actions: int) -> np.ndarray:
-    """Loss weight per action, inversely proportional to how often it is the target (mean 1 over the targets)."""
+def class_weights(y: np.ndarray, n_actions: int, power: float = 1.0) -> np.ndarray:
+    """Loss weight per action, proportional to how often it is the target to the power ``-power``.
+
+    Normalised so that the weighted number of targets is the number of targets.
+    """
     counts = np.bincount(y[y != NO_TARGET], minlength=n_actions).astype(np.float64)
     weights = np.zeros(n_actions)
     seen = counts > 0
-    weights[seen] = counts[seen].sum() / (seen.sum() * counts[seen])
+    weights[seen] = counts[seen] ** -power
+    weights *= counts.sum() / max((weights * counts).sum(), 1e-12)
     return weights.astype(np.float32)
 
 
@@ -134,7 +167,10 @@ def train_memory(
     started = time.perf_counter()
     torch.manual_seed(params.seed)
     inputs = MemoryInputs(_draft_manifest(data, params), ruleset)
-    x, y, _ = tensors(data, inputs, ruleset)
+    x, y, lengths = tensors(data, inputs, ruleset)
+    n_words = len(data.customer_vocabulary)
+    units = params.gru_units if params.architecture == "gru" else 0
+    use_recall = params.recall > 0 and units > 0 and n_words > 0
     if not (y != NO_TARGET).any():
         raise CompileError("memory training: no agent turn of the corpus could be placed on an action of the rule set")
     n_actions = len(data.actions)
@@ -143,10 +179,25 @@ def train_memory(
     n_val = max(1, int(round(params.validation * len(x))))
     val, train = order[:n_val], order[n_val:]
     x_t, y_t = torch.from_numpy(x), torch.from_numpy(y)
-    weights = torch.from_numpy(class_weights(y[train], n_actions))
-    units = params.gru_units if params.architecture == "gru" else 0
+    weights = torch.from_numpy(class_weights(y[train], n_actions, params.class_weight_power))
     words = _action_words(ruleset, data, inputs) if params.readout == "words" else None
-    net = MemoryNetwork(inputs.n, tuple(params.dense), units, n_actions, params.dropout, words, params.readout_size)
+    net = MemoryNetwork(
+        inputs.n,
+        tuple(params.dense),
+        units,
+        n_actions,
+        params.dropout,
+        words,
+        params.readout_size,
+        recall_words=n_words if use_recall else 0,
+    )
+    if use_recall:
+        said = torch.from_numpy(np.maximum.accumulate(x[:, :, :n_words], axis=1))  # every customer word so far
+        steps = torch.from_numpy(np.arange(x.shape[1])[None, :] < lengths[:, None])
+        # a word's presence weighs as much as its absence: the rare words ("travel", "beginner") are the ones
+        # worth remembering, and a plain mean would be lowered most by getting "the" and "it" right
+        present = said[steps].mean(0).clamp(1e-4, 1 - 1e-4)
+        recall_loss = nn.BCEWithLogitsLoss(reduction="none", pos_weight=((1 - present) / present).clamp(1, 100))
     optimiser = torch.optim.Adam(net.parameters(), lr=params.learning_rate, weight_decay=params.weight_decay)
     loss_fn = nn.CrossEntropyLoss(weight=weights, ignore_index=NO_TARGET)
     batches = torch.Generator().manual_seed(params.seed)
@@ -158,8 +209,14 @@ def train_memory(
         total, count = 0.0, 0
         for batch in train_t[torch.randperm(len(train_t), generator=batches)].split(params.batch):
             optimiser.zero_grad()
-            logits = net(x_t[batch])
-            loss = loss_fn(logits.reshape(-1, n_actions), y_t[batch].reshape(-1))
+            if use_recall:
+                logits, recalled = net(x_t[batch], recall=True)
+                loss = loss_fn(logits.reshape(-1, n_actions), y_t[batch].reshape(-1))
+                mask = steps[batch]
+                loss = loss + params.recall * recall_loss(recalled, said[batch]).mean(-1)[mask].mean()
+            else:
+                logits = net(x_t[batch])
+                loss = loss_fn(logits.reshape(-1, n_actions), y_t[batch].reshape(-1))
             loss.backward()
             optimiser.step()
             total += float(loss.detach()) * len(batch)
