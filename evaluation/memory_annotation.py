@@ -91,6 +91,7 @@ def annotate(activity: Activity, interpreter, *, seed: int = 0) -> dict:
         unit = next((int(u) for u in np.argsort(-bits, kind="stable") if int(u) not in taken), int(np.argmax(bits)))
         taken.add(unit)
         on, off = float(activity.h[y, unit].mean()), float(activity.h[~y, unit].mean())
+        threshold, above, balanced = _stump(activity.h[:, unit], y)
         out.append(
             {
                 "label": name,
@@ -98,11 +99,17 @@ def annotate(activity: Activity, interpreter, *, seed: int = 0) -> dict:
                 "mi_bits": round(float(bits[unit]), 4),
                 "mean_mi_bits_all_units": round(float(bits.mean()), 4),
                 "activation": {"set": round(on, 3), "unset": round(off, 3)},
+                # the unit reads as holding the label when its activation is above (or below) this; how well
+                # that reading tells set from unset turns, as balanced accuracy on the training turns
+                "holds_when": {
+                    "above" if above else "below": round(threshold, 4),
+                    "balanced_accuracy": round(balanced, 4),
+                },
                 "gates_binary": {
                     "update": round(_binary(activity.update[:, unit]), 4),
                     "reset": round(_binary(activity.reset[:, unit]), 4),
                 },
-                "set_by": _setters(activity, unit, on, off, interpreter),
+                "set_by": _setters(activity, unit, threshold, above, interpreter),
             }
         )
     out.sort(key=lambda a: a["label"])
@@ -130,18 +137,36 @@ def _binary(values: np.ndarray) -> float:
     return float(((values <= GATE_BAR) | (values >= 1 - GATE_BAR)).mean())
 
 
-def _setters(activity: Activity, unit: int, on: float, off: float, interpreter) -> list:
-    """The customer actions on the turns where the unit came to hold its label, most frequent first."""
+def _stump(h: np.ndarray, y: np.ndarray) -> tuple[float, bool, float]:
+    """The threshold on one unit's activation that best tells label-set turns from the others (balanced accuracy)."""
+    best = (0.0, True, 0.5)
+    for threshold in np.unique(np.quantile(h, np.linspace(0.02, 0.98, 49))):
+        for above in (True, False):
+            said = h > threshold if above else h <= threshold
+            balanced = 0.5 * (said[y].mean() + (~said[~y]).mean())
+            if balanced > best[2] + 1e-9:
+                best = (float(threshold), above, float(balanced))
+    return best
+
+
+def _setters(activity: Activity, unit: int, threshold: float, above: bool, interpreter) -> list:
+    """What the customer said on the turns where the unit came to hold its label, most frequent first.
+
+    By customer action (its typical utterance); an utterance no action matched counts as itself.
+    """
     h = activity.h[:, unit]
-    holds = np.abs(h - on) < np.abs(h - off)
+    holds = h > threshold if above else h <= threshold
     before = np.concatenate([[False], holds[:-1]])
-    before[activity.starts] = abs(0.0 - on) < abs(0.0 - off)
+    before[activity.starts] = (0.0 > threshold) == above
     counts = Counter()
     for t in np.flatnonzero(holds & ~before):
-        key = interpreter.customer_key(activity.texts[t])
-        counts[key] += 1
+        text = activity.texts[t]
+        key = interpreter.customer_key(text)
+        counts[key if interpreter.ruleset.has_action(key) else (key, text)] += 1
     out = []
     for key, count in counts.most_common(SETTERS):
-        says = interpreter.ruleset.action(key).says if interpreter.ruleset.has_action(key) else key
-        out.append({"action": key, "says": says, "turns": count})
+        if isinstance(key, tuple):
+            out.append({"action": key[0], "says": key[1] if key[1] is not None else "(silence)", "turns": count})
+        else:
+            out.append({"action": key, "says": interpreter.ruleset.action(key).says, "turns": count})
     return out

@@ -10,6 +10,7 @@ else in the file is left byte for byte.
 
 from __future__ import annotations
 
+import os
 import re
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -92,20 +93,29 @@ _PLUGINS = re.compile(r"^plugins:[ \t]*(#.*)?$", re.M)
 
 
 def attach_plugin(rules_path: str, entry: dict, *, backup: bool = True) -> str | None:
-    """Name the plugin in the rule set: replace the entry with its path, or add it; returns the backup's path.
+    """Name the plugin in the rule set: update the sha256 of its entry, or add one; returns the backup's path.
 
-    Only a one-line entry (``- {kind: ..., path: ..., sha256: ...}``, as
-    cuecard writes them) is replaced; a ``plugins:`` list in another style
-    gets the new entry appended under it.
+    Only that checksum changes in a file that already names the plugin (in
+    any YAML style); otherwise a one-line entry is added under ``plugins:``
+    (or a new ``plugins:`` at the end).
     """
     with open(rules_path, encoding="utf-8") as fh:
         text = fh.read()
-    line = entry_line(entry)
-    own = re.compile(r"^[ \t]*-[ \t]*\{[^}\n]*path:[ \t]*" + re.escape(entry["path"]) + r"[,} \t][^\n]*$", re.M)
-    if own.search(text):
-        new = own.sub(lambda _: line, text, count=1)
+    existing = [p for p in load(rules_path).plugins if os.path.normpath(p.path) == os.path.normpath(entry["path"])]
+    if existing and existing[0].sha256 and existing[0].span is not None:
+        lines = text.splitlines(keepends=True)
+        start = sum(len(line) for line in lines[: existing[0].span.line - 1])
+        at = text.find(existing[0].sha256, start)
+        if at < 0:
+            raise CompileError(f"{rules_path}: cannot find the sha256 of plugin {entry['path']!r} to update it")
+        new = text[:at] + entry["sha256"] + text[at + len(existing[0].sha256) :]
+    elif existing:
+        raise CompileError(
+            f"{rules_path}: plugin {entry['path']!r} is named without a sha256; add sha256: {entry['sha256']} to it"
+        )
     else:
         found = _PLUGINS.search(text)
+        line = entry_line(entry)
         if found:
             new = text[: found.end()] + "\n" + line + text[found.end() :]
         else:

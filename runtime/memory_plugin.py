@@ -56,11 +56,18 @@ class UnitAnnotation:
     mi_bits: float
     on: float  # the unit's mean activation while the label is set
     off: float  # ... and while it is not
+    threshold: float  # the unit reads as holding the label above (or below, ``above`` False) this activation
+    above: bool
+    balanced_accuracy: float  # how well that reading told set from unset turns in training
     set_by: tuple[tuple[str, str], ...] = ()  # (customer action id, its typical utterance) that set it
 
+    RELIABLE = 0.7  # below this balanced accuracy the unit's reading is not claimed as a memory
+
     def holds(self, activation: float) -> bool:
-        """Whether an activation is nearer the label-set mean than the label-unset one."""
-        return abs(activation - self.on) < abs(activation - self.off)
+        """Whether the unit, at this activation, reads as holding its label (and the reading is reliable)."""
+        if self.balanced_accuracy < self.RELIABLE:
+            return False
+        return activation > self.threshold if self.above else activation <= self.threshold
 
 
 @dataclass(frozen=True)
@@ -144,6 +151,8 @@ def read_manifest(path: str) -> MemoryManifest:
     for i, entry in enumerate(data.get("annotations") or []):
         need(isinstance(entry, dict), ("annotations", i), "must be a mapping")
         try:
+            holds = entry["holds_when"]
+            above = "above" in holds
             annotations.append(
                 UnitAnnotation(
                     label=str(entry["label"]),
@@ -151,6 +160,9 @@ def read_manifest(path: str) -> MemoryManifest:
                     mi_bits=float(entry["mi_bits"]),
                     on=float(entry["activation"]["set"]),
                     off=float(entry["activation"]["unset"]),
+                    threshold=float(holds["above"] if above else holds["below"]),
+                    above=above,
+                    balanced_accuracy=float(holds["balanced_accuracy"]),
                     set_by=tuple((str(s["action"]), str(s["says"])) for s in entry.get("set_by") or ()),
                 )
             )

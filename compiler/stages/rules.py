@@ -122,10 +122,20 @@ def _smoothed(model: ReplyModel, key: str, topic: str, params) -> RuleChoice | N
         # ten): the plugin, not the share, decides whether it fits; still said in the topic, and of the topic
         wide = model.best(key, topic, k=1 + k + params.plugin_alternatives, min_said=params.min_support)
         listed = {action} | {a for a, _ in alternatives}
+        # on the rule's own scale (the wide ranking normalises over more answers), never above the rule's answer
+        scale = probability / next((p for a, p, _, _ in wide if a == action), probability)
         extra = [
-            (a, round(p, 4)) for a, p, _, _ in wide if a not in listed and round(p, 4) > 0 and model.member(a) == topic
+            (a, p * scale)
+            for a, p, _, _ in wide
+            if a not in listed and 0 < p * scale <= probability and model.member(a) == topic
         ]
         alternatives += extra[: max(0, params.plugin_alternatives - len(alternatives))]
+        # the numbers beside the rule still add up to at most 1 (lint CC502)
+        total = probability + sum(p for _, p in alternatives)
+        if total > 1:
+            probability = probability / total
+            alternatives = [(a, p / total) for a, p in alternatives]
+        alternatives = [(a, round(p, 4)) for a, p in alternatives]
     alternatives = tuple(alternatives)
     return RuleChoice(action, int(round(evidence)), round(probability, 4), alternatives)
 

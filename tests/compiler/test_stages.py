@@ -1,6 +1,7 @@
 """The stage runner: each stage fills in its own field of the state; memory profiling is opt-in."""
 
 import os
+from collections import Counter
 from dataclasses import fields
 
 import pytest
@@ -8,7 +9,7 @@ from helpers import ROOT
 
 from cuecard.compiler.params import CompileParams, params_from_options
 from cuecard.compiler.pipeline import STAGES, compile_corpus
-from cuecard.compiler.replay import EstimatorTracker, count_replies, replay
+from cuecard.compiler.replay import EstimatorTracker, count_replies, decide, replay
 from cuecard.compiler.state import CompileState, located_id, speech_id
 from cuecard.corpus.readers import read_corpus
 from cuecard.runtime.errors import CuecardError, ParameterError
@@ -123,3 +124,11 @@ def test_topic_actions_split_the_answers_two_packages_share_a_phrase_in():
     assert sum(a.id.startswith("is_there_anything_else") for a in split.actions) == sum(
         a.id.startswith("is_there_anything_else") for a in mixed.actions
     )
+
+
+def test_plugin_alternatives_list_the_rarer_replies_too():
+    seen = Counter(plain=40, with_memory=3, other_memory=2, once=1)
+    assert decide(seen, CompileParams()).alternatives == ()  # below min_alternative: a plugin could not choose them
+    wide = decide(seen, CompileParams(plugin_alternatives=5))
+    assert wide.action == "plain" and wide.probability == decide(seen, CompileParams()).probability
+    assert [a for a, _ in wide.alternatives] == ["with_memory", "other_memory"]  # seen once: still pruned

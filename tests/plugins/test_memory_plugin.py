@@ -242,3 +242,32 @@ def test_explain_memory_draws_the_units_over_an_interaction(toy, tmp_path):
 def test_memory_without_a_plugin_says_so():
     result = cuecard("chat", "rules/travel_agent.yaml", stdin=":memory\n")
     assert result.returncode == 0 and "no scoring plugin" in result.stdout
+
+
+def test_compile_with_the_memory_plugin_twice(tmp_path):
+    """Compile, train and name the plugin; again onto the same file: one entry, its checksum updated, lint-clean."""
+    out = tmp_path / "shop.yaml"
+    for _ in range(2):
+        result = cuecard(
+            "compile",
+            "examples/camera_shop/corpus.jsonl",
+            "-o",
+            str(out),
+            "--plugin",
+            "memory",
+            "--epochs",
+            "2",
+            "--dense",
+            "16",
+            "--gru-units",
+            "8",
+            "--no-progress",
+            timeout=600,
+        )
+        assert result.returncode == 0, result.stderr
+    (plugin,) = load(str(out)).plugins
+    assert plugin.path == "shop.memory.yaml"
+    assert plugin.sha256 == hashlib.sha256((tmp_path / "shop.memory.yaml").read_bytes()).hexdigest()
+    assert any(len(r.alternatives) > 3 for r in load(str(out)).rules)  # --plugin keeps alternatives to choose from
+    lint = cuecard("lint", str(out))
+    assert lint.returncode == 0 and lint.stdout == "", lint.stdout
