@@ -166,7 +166,8 @@ def print_table(results: list[dict]) -> None:
         rows = [r["systems"][name] for r in results]
         mean = {k: sum(r["percent"][k] for r in rows) / len(rows) for k in ("overall", "memory-dependent", "other")}
         rep = sum(r["repeated_percent"] for r in rows) / len(rows)
-        recall = rows[0].get("candidate_recall_percent")
+        recalls = [r["candidate_recall_percent"] for r in rows if "candidate_recall_percent" in r]
+        recall = sum(recalls) / len(recalls) if recalls else None
         chi = "; ".join(f"chi2={r['yates_chi2']:.2f} p={r['p']:.3g}" for r in rows if "yates_chi2" in r)
         recall_text = f"{recall:>8.1f}%" if recall is not None else " " * 9
         print(
