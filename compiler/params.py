@@ -134,7 +134,11 @@ class CompileParams:
         _check(0 <= self.plugin_alternatives <= 50, "plugin_alternatives", self.plugin_alternatives, "in 0..50")
 
     def as_dict(self) -> dict:
-        return asdict(self)
+        out = asdict(self)
+        if not self.plugin_alternatives:
+            # written only when used: a compile without it is byte for byte what it was before it existed
+            del out["plugin_alternatives"]
+        return out
 
 
 def params_from_options(**options) -> CompileParams:
