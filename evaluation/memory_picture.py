@@ -19,10 +19,11 @@ import numpy as np
 from cuecard.compiler.memory import memory_data
 from cuecard.corpus.readers import read_corpus
 from cuecard.corpus.turn_taking import normalise_turns
-from cuecard.runtime.atomic_files import atomic_writer
 from cuecard.runtime.errors import EvaluationError, PluginError
 from cuecard.runtime.loader import load
 from cuecard.runtime.memory_plugin import MemoryNetwork, MemoryScorer, gate_state, read_manifest
+
+from .figures import pyplot, save_png
 
 LABEL_CHARS = 46
 
@@ -82,11 +83,7 @@ def _short(text: str | None) -> str:
 
 def write_memory_picture(manifest_path, corpus_path, interaction_id, output, *, rules_path=None) -> int:
     """Draw the picture; returns the number of turns drawn."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = pyplot()
     found = memory_rows(manifest_path, corpus_path, interaction_id, rules_path)
     rows, columns = found["rows"], found["columns"]
     values = np.array([[h for h, _ in r["units"]] for r in rows])
@@ -112,9 +109,5 @@ def write_memory_picture(manifest_path, corpus_path, interaction_id, output, *, 
         pad=40,
     )
     fig.tight_layout()
-    try:
-        with atomic_writer(output, binary=True) as fh:
-            fig.savefig(fh, format="png", dpi=130)
-    finally:
-        plt.close(fig)
+    save_png(fig, output, dpi=130)
     return len(rows)

@@ -19,11 +19,11 @@ from cuecard.compiler.pipeline import compile_corpus
 from cuecard.compiler.state import speech_id
 from cuecard.corpus.readers import read_corpus
 from cuecard.corpus.turn_taking import normalise_turns
-from cuecard.runtime.atomic_files import atomic_writer
 from cuecard.runtime.errors import EvaluationError, ParameterError
 from cuecard.runtime.model import ROLES
 
 from .conditions import CONDITIONS, FoldTraining
+from .figures import pyplot, save_png
 from .folds import interaction_folds
 from .judge import ActionInformation, is_correct
 
@@ -307,11 +307,7 @@ def format_table(evaluation: Evaluation) -> str:
 
 def write_chart(evaluation: Evaluation, path: str) -> None:
     """A PNG bar chart of percent correct per condition and subset, the thesis's beside where it has one."""
-    import matplotlib
-
-    matplotlib.use("Agg")  # no screen needed
-    import matplotlib.pyplot as plt
-
+    plt = pyplot()
     counts = evaluation.counts()
     names = [c for c in CONDITIONS if c in counts]
     fig, ax = plt.subplots(figsize=(max(6, 1.3 * len(names)), 4))
@@ -329,8 +325,4 @@ def write_chart(evaluation: Evaluation, path: str) -> None:
     ax.set_title(f"Offline evaluation, {evaluation.folds} folds (black lines: thesis Table 4.6)")
     ax.legend(loc="upper center", ncol=len(SUBSETS), frameon=False)
     fig.tight_layout()
-    try:
-        with atomic_writer(path, binary=True) as fh:
-            fig.savefig(fh, format="png", dpi=120)
-    finally:
-        plt.close(fig)
+    save_png(fig, path)
