@@ -26,6 +26,7 @@ import sys
 import tempfile
 import time
 
+import numpy as np
 from scipy.stats import chi2_contingency
 
 from cuecard.compiler.memory import MemoryParams, memory_data, train_memory
@@ -102,6 +103,33 @@ def thesis_cost(n_turn_batches: int, params: MemoryParams, seconds_per_epoch: fl
     }
 
 
+def type_probe(scorer, ruleset, data, train, test, min_count) -> dict:
+    """How well the customer's stated type can be read from the GRU's state: a linear probe on held-out turns.
+
+    Logistic regression from the state to the gold type, fit on the training
+    turns after the type was stated, scored on the held-out ones; beside it
+    the share of the most common type (chance).
+    """
+    from sklearn.linear_model import LogisticRegression
+
+    network, inputs = MemoryNetwork(scorer.manifest_, scorer.weights_), MemoryInputs(scorer.manifest_, ruleset)
+
+    def states(interactions, prepared):
+        activity = run_network(network, inputs, prepared, interactions)
+        labels = np.array([sorted(t)[0] if t else "" for t in activity.labels])
+        return activity.h[labels != ""], labels[labels != ""]
+
+    h_train, y_train = states(train, data)
+    h_test, y_test = states(test, memory_data(ruleset, test, min_count=min_count))
+    probe = LogisticRegression(max_iter=2000).fit(h_train, y_train)
+    chance = max(float(np.mean(y_test == t)) for t in set(y_test))
+    return {
+        "train": round(probe.score(h_train, y_train), 4),
+        "test": round(probe.score(h_test, y_test), 4),
+        "chance": round(chance, 4),
+    }
+
+
 def one_seed(seed: int, n: int, params: MemoryParams, alternatives: int, log) -> dict:
     scenario = load_scenario("camera-shop")
     interactions = list(simulate(scenario, n, seed=seed))
@@ -129,6 +157,7 @@ def one_seed(seed: int, n: int, params: MemoryParams, alternatives: int, log) ->
         MemoryNetwork(gru.manifest_, gru.weights_), MemoryInputs(gru.manifest_, ruleset), data, train
     )
     notes = annotate(activity, Interpreter(ruleset, scorers=[]), seed=seed)
+    probe = type_probe(gru, ruleset, data, train, test, params.min_count)
     information = information_of(ruleset, train)
     plugin = Plugin("memory-gru", "gru.yaml")
     systems = {
@@ -152,6 +181,7 @@ def one_seed(seed: int, n: int, params: MemoryParams, alternatives: int, log) ->
         for arch, t in trained.items()
     }
     out["thesis_network"] = thesis_cost(batches, params, g.seconds / max(len(g.history), 1), g.parameters)
+    out["type_probe"] = probe
     out["annotations"] = notes["annotations"]
     out["gates"] = notes["gates"]
     out["compile_seconds"] = round(compile_seconds, 1)
@@ -196,6 +226,13 @@ def print_table(results: list[dict]) -> None:
         print(
             f"{a['label']:<22}{a['unit']:>6}{a['mi_bits']:>9.3f}"
             f"{TABLE_2_5.get(a['label'], float('nan')):>11.3f}  {setters}"
+        )
+    for res in results:
+        p = res["type_probe"]
+        print(
+            f"seed {res['seed']}: the customer's type read from the GRU's state by a linear probe on "
+            f"{100 * p['test']:.0f}% of held-out turns (chance {100 * p['chance']:.0f}%, "
+            f"training {100 * p['train']:.0f}%)"
         )
     gates = r["gates"]["binary_share_all_units"]
     print(

@@ -9,8 +9,9 @@ same weights.
 
 Two departures from the thesis, each a parameter, because with the
 thesis's recipe the GRU's state did not hold the customer's type at all.
-Measured on a simulated camera shop (seed 0; 1,500 training and 500 held-out
-interactions; README, "The memory plugin"), the thesis's recipe (a weight
+Measured while developing it with one-off scripts, on a simulated camera
+shop (seed 0; 1,500 training and 500 held-out interactions, a compile with
+50 plugin alternatives), the thesis's recipe (a weight
 row per action, one loss, learning rate 0.001) left the type as readable
 from the GRU's state by a linear probe on held-out turns as by chance (12%
 against 13%) and the GRU alone right on 7% of the memory-dependent turns:
