@@ -78,7 +78,9 @@ def train_memory_plugin(
         network = MemoryNetwork(scorer.manifest_, scorer.weights_)
         activity = run_network(network, MemoryInputs(scorer.manifest_, ruleset), data, interactions)
         notes = annotate(activity, Interpreter(ruleset, scorers=[]), seed=params.seed)
-        manifest = write_plugin(trained, output, ruleset_path=rules_path, corpus_path=corpus_path, annotations=notes)
+        manifest = write_plugin(
+            trained, output, ruleset_path=rules_path, corpus_path=corpus_path, annotations=notes, weights=False
+        )
     entry = plugin_entry(output, rules_path, weight)
     kept = attach_plugin(rules_path, entry, backup=backup) if attach else None
     return TrainedPlugin(output, weights_file_for(output), manifest, entry, attach, kept)

@@ -36,14 +36,20 @@ def write_plugin(
     corpus_path: str | None,
     annotations: dict | None = None,
     metrics: dict | None = None,
+    weights: bool = True,
 ) -> dict:
-    """Write the weights and the manifest; returns the manifest as written."""
+    """Write the weights and the manifest; returns the manifest as written.
+
+    ``weights=False``: the weights file beside the manifest is already this network's (only the manifest is
+    rewritten, e.g. with the annotations computed from the weights as the runtime reads them).
+    """
     from safetensors.numpy import save
 
-    tensors = {k: v.numpy() for k, v in trained.network.tensors().items()}
     weights_path = weights_file_for(manifest_path)
-    with atomic_writer(weights_path, binary=True) as fh:
-        fh.write(save(tensors, metadata={"format": MANIFEST_FORMAT}))
+    if weights:
+        tensors = {k: v.numpy() for k, v in trained.network.tensors().items()}
+        with atomic_writer(weights_path, binary=True) as fh:
+            fh.write(save(tensors, metadata={"format": MANIFEST_FORMAT}))
     data, params = trained.data, trained.params
     manifest = {
         "format": MANIFEST_FORMAT,
