@@ -22,14 +22,15 @@ import numpy as np
 from scipy import sparse
 
 from cuecard.corpus.model import Interaction, strip_gold
+
+# the id format the runtime reads, named once there (the stages import them from here)
+from cuecard.runtime.agent_placing import AT as AT
+from cuecard.runtime.agent_placing import WAIT as WAIT
 from cuecard.runtime.model import Action, RuleSet
 from cuecard.runtime.vectorizer import UtteranceVectorizer
 
 from .params import CompileParams
 from .topic_clustering import TopicClustering
-
-WAIT = "wait"  # the agent's yield: an action that says nothing
-AT = "-at-"
 
 
 def located_id(speech: str, location: str) -> str:

@@ -13,8 +13,8 @@ from __future__ import annotations
 
 from .matcher import fit_matcher
 
-WAIT = "wait"
-AT = "-at-"
+WAIT = "wait"  # the agent's yield: an action that says nothing
+AT = "-at-"  # a located agent action's id: speech action, AT, location
 
 
 class AgentActionPlacer:

@@ -466,16 +466,3 @@ class MemoryScorer(Scorer):
             )
         )
         return tuple(lines)
-
-    def units_now(self, memory: Memory) -> list[dict]:
-        """Every annotated unit's activation and gates in ``memory`` (for ``:memory`` and the picture)."""
-        return [
-            {
-                "label": note.label,
-                "unit": note.unit,
-                "activation": float(memory.h[note.unit]),
-                "holds": unit.holds,
-                "gates": unit.gates,
-            }
-            for note, unit in zip(self.manifest_.annotations, memory.units)
-        ]
