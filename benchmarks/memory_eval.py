@@ -130,7 +130,7 @@ def type_probe(scorer, ruleset, data, train, test, min_count) -> dict:
     }
 
 
-def one_seed(seed: int, n: int, params: MemoryParams, alternatives: int, log) -> dict:
+def one_seed(seed: int, n: int, params: MemoryParams, alternatives: int, log, weights=(1.0,)) -> dict:
     scenario = load_scenario("camera-shop")
     interactions = list(simulate(scenario, n, seed=seed))
     cut = int(0.75 * len(interactions))
@@ -159,10 +159,16 @@ def one_seed(seed: int, n: int, params: MemoryParams, alternatives: int, log) ->
     notes = annotate(activity, Interpreter(ruleset, scorers=[]), seed=seed)
     probe = type_probe(gru, ruleset, data, train, test, params.min_count)
     information = information_of(ruleset, train)
-    plugin = Plugin("memory-gru", "gru.yaml")
     systems = {
         "rules alone": RulesAnswer(Interpreter(ruleset, scorers=[])),
-        "rules + memory plugin": RulesAnswer(Interpreter(ruleset, scorers=[(plugin, gru)])),
+        "rules + memory plugin": RulesAnswer(Interpreter(ruleset, scorers=[(Plugin("memory-gru", "gru.yaml"), gru)])),
+        **{
+            f"rules + plugin, weight {w:g}": RulesAnswer(
+                Interpreter(ruleset, scorers=[(Plugin("memory-gru", "gru.yaml", weight=w), gru)])
+            )
+            for w in weights
+            if w != 1
+        },
         "perceptron alone": NetworkAnswer(scorers["perceptron"]),
         "GRU alone": NetworkAnswer(gru),
     }
@@ -250,8 +256,14 @@ def main(argv=None) -> int:
         "--thesis", action="store_true", help="the thesis's recipe: a weight row per action, no recall loss"
     )
     parser.add_argument("--alternatives", type=int, default=12, help="plugin_alternatives of the compile (default 12)")
+    parser.add_argument(
+        "--weights",
+        default="1",
+        help="comma-separated plugin weights to judge rules + plugin with (default 1, the rule set's default)",
+    )
     parser.add_argument("--out", default=os.path.join(HERE, "results", "memory_eval.json"))
     args = parser.parse_args(argv)
+    weights = tuple(float(w) for w in args.weights.split(","))
     params = MemoryParams(epochs=args.epochs)
     if args.thesis:
         params = MemoryParams(
@@ -260,7 +272,7 @@ def main(argv=None) -> int:
     results = []
     for seed in (int(s) for s in args.seeds.split(",")):
         results.append(
-            one_seed(seed, args.n, params, args.alternatives, lambda m: print(m, file=sys.stderr, flush=True))
+            one_seed(seed, args.n, params, args.alternatives, lambda m: print(m, file=sys.stderr, flush=True), weights)
         )
     print_table(results)
     with open(args.out, "w") as fh:

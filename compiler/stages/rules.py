@@ -65,6 +65,12 @@ def rules(state: CompileState) -> CompileState:
             else:
                 choice = _smoothed(model, key, topic, params)
             if choice is not None and (base is None or not _same(model, choice.action, base.action)):
+                pass
+            elif params.plugin_alternatives and model is not None and base is not None:
+                choice = _widened(model, key, topic, choice, base, params)
+            else:
+                choice = None
+            if choice is not None:
                 evidence = counts.evidence_by_topic.get((key, topic)) or counts.evidence[key]
                 found.append(_rule(key, topic, choice, evidence))
     return replace(state, ruleset=_trimmed(draft, tuple(found)))
@@ -118,26 +124,56 @@ def _smoothed(model: ReplyModel, key: str, topic: str, params) -> RuleChoice | N
         (a, round(p, 4)) for a, p, _, _ in ranked[1 : 1 + params.max_alternatives] if p >= params.min_alternative
     ]
     if params.plugin_alternatives:
-        # however rarely said beside the usual answer (a memory-dependent answer is said for one customer type in
-        # ten): the plugin, not the share, decides whether it fits; still said in the topic, and of the topic
-        wide = model.best(key, topic, k=1 + k + params.plugin_alternatives, min_said=params.min_support)
-        listed = {action} | {a for a, _ in alternatives}
-        # on the rule's own scale (the wide ranking normalises over more answers), never above the rule's answer
-        scale = probability / next((p for a, p, _, _ in wide if a == action), probability)
-        extra = [
-            (a, p * scale)
-            for a, p, _, _ in wide
-            if a not in listed and 0 < p * scale <= probability and model.member(a) == topic
-        ]
-        alternatives += extra[: max(0, params.plugin_alternatives - len(alternatives))]
-        # the numbers beside the rule still add up to at most 1 (lint CC502)
-        total = probability + sum(p for _, p in alternatives)
-        if total > 1:
-            probability = probability / total
-            alternatives = [(a, p / total) for a, p in alternatives]
-        alternatives = [(a, round(p, 4)) for a, p in alternatives]
+        probability, alternatives = _with_extras(model, key, topic, action, probability, alternatives, params)
     alternatives = tuple(alternatives)
     return RuleChoice(action, int(round(evidence)), round(probability, 4), alternatives)
+
+
+def _widened(model: ReplyModel, key: str, topic: str, choice: RuleChoice | None, base: RuleChoice, params):
+    """For a scoring plugin: the topic's rule where the rule without the topic says what it would say, when the
+    topic has answers of its own beside it for the plugin to choose from (None: it has none).
+
+    Without it, a customer action whose usual answer is the same in every
+    camera's topic had one rule, whose alternatives, counted over all topics,
+    were the frequent answers of any camera; the memory-dependent phrasings
+    of the camera talked about were rarely among them (and silence, answered
+    by waiting in every topic, never listed a camera's introductions).
+    """
+    # the answers counted over every topic stand beside the topic's own where they are usual answers, not rare ones
+    usual = tuple((a, p) for a, p in base.alternatives[: params.max_alternatives] if p >= params.min_alternative)
+    own = choice or RuleChoice(base.action, base.support, base.probability, usual)
+    if choice is None:
+        probability, alternatives = _with_extras(
+            model, key, topic, own.action, own.probability, list(own.alternatives), params
+        )
+        own = RuleChoice(own.action, own.support, probability, tuple(alternatives))
+    offered = {own.action} | {a for a, _ in own.alternatives}
+    if offered <= {base.action} | {a for a, _ in base.alternatives}:
+        return None
+    return own
+
+
+def _with_extras(model: ReplyModel, key: str, topic: str, action: str, probability: float, alternatives, params):
+    """The rule's answer and alternatives with up to ``plugin_alternatives`` of the topic's rarer answers added."""
+    # however rarely said beside the usual answer (a memory-dependent answer is said for one customer type in
+    # ten): the plugin, not the share, decides whether it fits; still said in the topic, and of the topic
+    k = 1 + max(params.max_alternatives, params.plugin_alternatives)
+    wide = model.best(key, topic, k=1 + k + params.plugin_alternatives, min_said=params.min_support)
+    listed = {action} | {a for a, _ in alternatives}
+    # on the rule's own scale (the wide ranking normalises over more answers), never above the rule's answer
+    scale = probability / next((p for a, p, _, _ in wide if a == action), probability)
+    extra = [
+        (a, p * scale)
+        for a, p, _, _ in wide
+        if a not in listed and 0 < p * scale <= probability and model.member(a) == topic
+    ]
+    alternatives = list(alternatives) + extra[: max(0, params.plugin_alternatives - len(alternatives))]
+    # the numbers beside the rule still add up to at most 1 (lint CC502)
+    total = probability + sum(p for _, p in alternatives)
+    if total > 1:
+        probability = probability / total
+        alternatives = [(a, p / total) for a, p in alternatives]
+    return round(probability, 4), [(a, round(p, 4)) for a, p in alternatives]
 
 
 def _rule(key: str, topic: str | None, choice: RuleChoice, evidence) -> Rule:

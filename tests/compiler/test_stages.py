@@ -10,6 +10,8 @@ from helpers import ROOT
 from cuecard.compiler.params import CompileParams, params_from_options
 from cuecard.compiler.pipeline import STAGES, compile_corpus
 from cuecard.compiler.replay import EstimatorTracker, count_replies, decide, replay
+from cuecard.compiler.reply_model import ReplyModel
+from cuecard.compiler.stages.rules import _widened
 from cuecard.compiler.state import CompileState, located_id, speech_id
 from cuecard.corpus.readers import read_corpus
 from cuecard.runtime.errors import CuecardError, ParameterError
@@ -132,3 +134,22 @@ def test_plugin_alternatives_list_the_rarer_replies_too():
     wide = decide(seen, CompileParams(plugin_alternatives=5))
     assert wide.action == "plain" and wide.probability == decide(seen, CompileParams()).probability
     assert [a for a, _ in wide.alternatives] == ["with_memory", "other_memory"]  # seen once: still pruned
+
+
+def test_for_a_plugin_a_topic_gets_its_own_rule_where_it_has_answers_the_rule_without_topic_does_not_list():
+    # silence is answered by waiting in both cameras' topics; the nikon's introductions are said only there
+    by_topic = {
+        ("<silence>", "nikon"): Counter(wait=30, intro_nikon=4, intro_nikon_for_travel=2),
+        ("<silence>", "sony"): Counter(wait=30, intro_sony=4),
+    }
+    members = {"intro_nikon": "nikon", "intro_nikon_for_travel": "nikon", "intro_sony": "sony"}
+    model = ReplyModel.fit(by_topic, member_of=members)
+    params = CompileParams(plugin_alternatives=2)
+    overall = Counter(wait=60, intro_nikon=4, intro_sony=4, intro_nikon_for_travel=2)
+    base = decide(overall, params)
+    assert [a for a, _ in base.alternatives] == ["intro_nikon", "intro_sony"]  # the rarest nikon answer is left out
+    nikon = _widened(model, "<silence>", "nikon", None, base, params)
+    assert nikon.action == "wait" and nikon.probability <= base.probability  # shared with the added answers
+    assert {a for a, _ in nikon.alternatives} == {"intro_nikon", "intro_nikon_for_travel"}  # not the sony's
+    assert nikon.probability + sum(p for _, p in nikon.alternatives) <= 1.0
+    assert _widened(model, "<silence>", "sony", None, base, params) is None  # nothing the rule without topic lacks
