@@ -169,8 +169,8 @@ def one_seed(seed: int, n: int, params: MemoryParams, alternatives: int, log, we
             for w in weights
             if w != 1
         },
-        "perceptron alone": NetworkAnswer(scorers["perceptron"]),
-        "GRU alone": NetworkAnswer(gru),
+        "perceptron alone": NetworkAnswer(scorers["perceptron"], ruleset),
+        "GRU alone": NetworkAnswer(gru, ruleset),
     }
     scores = evaluate_memory(ruleset, test, systems, information)
     reference = scores["rules + memory plugin"]
@@ -255,6 +255,7 @@ def main(argv=None) -> int:
     parser.add_argument(
         "--thesis", action="store_true", help="the thesis's recipe: a weight row per action, no recall loss"
     )
+    parser.add_argument("--inputs", default=MemoryParams().inputs, choices=("words", "words+action"))
     parser.add_argument("--alternatives", type=int, default=12, help="plugin_alternatives of the compile (default 12)")
     parser.add_argument(
         "--weights",
@@ -264,10 +265,16 @@ def main(argv=None) -> int:
     parser.add_argument("--out", default=os.path.join(HERE, "results", "memory_eval.json"))
     args = parser.parse_args(argv)
     weights = tuple(float(w) for w in args.weights.split(","))
-    params = MemoryParams(epochs=args.epochs)
+    params = MemoryParams(epochs=args.epochs, inputs=args.inputs)
     if args.thesis:
         params = MemoryParams(
-            epochs=args.epochs, readout="actions", recall=0.0, dropout=0.0, learning_rate=1e-3, patience=8
+            epochs=args.epochs,
+            inputs=args.inputs,
+            readout="actions",
+            recall=0.0,
+            dropout=0.0,
+            learning_rate=1e-3,
+            patience=8,
         )
     results = []
     for seed in (int(s) for s in args.seeds.split(",")):

@@ -253,6 +253,13 @@ def _memory_options(p):
         help="gru: the memory network (default); perceptron: the no-memory perceptron of section 2.6.1",
     )
     g.add_argument(
+        "--inputs",
+        choices=("words", "words+action"),
+        default=d.inputs,
+        help=f"words: bags of words and locations (the thesis); words+action: also the customer action the rule "
+        f"set's matcher hears (default {d.inputs})",
+    )
+    g.add_argument(
         "--dense",
         default=",".join(map(str, d.dense)),
         help=f"widths of the dense leaky-ReLU layers (default {','.join(map(str, d.dense))})",
@@ -293,6 +300,7 @@ def _memory_params(args):
         raise CompileError(f"--dense must be comma-separated layer widths, not {args.dense!r}") from None
     return MemoryParams(
         architecture=args.architecture,
+        inputs=args.inputs,
         dense=dense,
         gru_units=args.gru_units,
         epochs=args.epochs,

@@ -53,7 +53,7 @@ def run_network(network: MemoryNetwork, inputs: MemoryInputs, data, interactions
         h = np.zeros(network.units, dtype=np.float32)
         previous = None
         for t, ex in enumerate(exchanges):
-            step = network.step(h, inputs.vector(previous, ex.customer_text, ex.customer_location))
+            step = network.step(h, inputs.vector(previous, ex.customer_text, ex.customer_location, ex.customer_action))
             h = step.h
             hs.append(h)
             ups.append(step.update)

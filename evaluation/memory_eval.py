@@ -23,7 +23,7 @@ import numpy as np
 
 from cuecard.corpus.turn_taking import normalise_turns
 from cuecard.runtime.agent_placing import AgentActionPlacer
-from cuecard.runtime.interpreter import Session
+from cuecard.runtime.interpreter import Interpreter, Session
 from cuecard.runtime.memory_plugin import MemoryInputs, MemoryNetwork
 
 from .judge import SILENT, ActionInformation, Information, carried, is_correct_with_memory
@@ -88,8 +88,9 @@ class RulesAnswer:
 class NetworkAnswer:
     """A memory network (or the perceptron) alone: the most probable of all agent actions."""
 
-    def __init__(self, scorer):
+    def __init__(self, scorer, ruleset):
         self.network = MemoryNetwork(scorer.manifest_, scorer.weights_)
+        self.hear = Interpreter(ruleset, scorers=[]).customer_key  # the matched action, where the network reads it
         self.inputs: MemoryInputs = scorer.inputs_
         self.actions = scorer.manifest_.actions
         self.last_candidates = ()
@@ -100,7 +101,7 @@ class NetworkAnswer:
         self.previous = None
 
     def answer(self, text, location) -> str | None:
-        step = self.network.step(self.h, self.inputs.vector(self.previous, text, location))
+        step = self.network.step(self.h, self.inputs.vector(self.previous, text, location, self.hear(text)))
         self.h = step.h
         return self.actions[int(np.argmax(step.logits))]
 

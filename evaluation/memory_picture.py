@@ -56,7 +56,9 @@ def memory_rows(manifest_path: str, corpus_path: str, interaction_id: str, rules
     h = np.zeros(network.units, dtype=np.float32)
     previous, rows = None, []
     for t, ex in enumerate(data.interactions[0][1]):
-        step = network.step(h, scorer.inputs_.vector(previous, ex.customer_text, ex.customer_location))
+        step = network.step(
+            h, scorer.inputs_.vector(previous, ex.customer_text, ex.customer_location, ex.customer_action)
+        )
         h = step.h
         predicted = manifest.actions[int(np.argmax(step.logits))]
         gold = turns[2 * t].gold or {}

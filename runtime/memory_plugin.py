@@ -86,6 +86,8 @@ class MemoryManifest:
     gru_units: int
     annotations: tuple[UnitAnnotation, ...]
     data: dict  # the whole manifest as read, for display
+    # the rule set's customer actions, when the matched one is an input too (``inputs: words+action``)
+    customer_actions: tuple[str, ...] = ()
 
     @property
     def weights_path(self) -> str:
@@ -93,7 +95,7 @@ class MemoryManifest:
 
     @property
     def n_inputs(self) -> int:
-        customer = len(self.customer_vocabulary) + len(self.locations)
+        customer = len(self.customer_vocabulary) + len(self.locations) + len(self.customer_actions)
         if self.architecture == "perceptron":
             return customer
         return customer + len(self.agent_vocabulary) + len(self.locations)
@@ -182,6 +184,7 @@ def read_manifest(path: str) -> MemoryManifest:
         gru_units=units,
         annotations=tuple(annotations),
         data=data,
+        customer_actions=strings("customer_actions") if "customer_actions" in data else (),
     )
 
 
@@ -236,7 +239,16 @@ def load_weights(manifest: MemoryManifest) -> dict[str, np.ndarray]:
 
 
 def check_actions(manifest: MemoryManifest, ruleset) -> None:
-    """Raise unless the plugin's output actions are exactly the rule set's agent actions."""
+    """Raise unless the plugin's output actions are exactly the rule set's agent actions (and the customer actions
+    it reads, where it reads them, the rule set's customer actions)."""
+    if manifest.customer_actions:
+        heard = {a.id for a in ruleset.actions_of("customer")}
+        if set(manifest.customer_actions) != heard:
+            gone = sorted(set(manifest.customer_actions) ^ heard)
+            raise PluginError(
+                f"{manifest.path}: the customer actions the plugin reads no longer match the rule set's "
+                f"({len(gone)} differ, e.g. {', '.join(gone[:3])}); retrain it with `cuecard train memory`"
+            )
     mine = set(manifest.actions)
     theirs = {a.id for a in ruleset.actions_of("agent")}
     if mine == theirs:
@@ -264,7 +276,8 @@ class MemoryInputs:
         self.customer_index = {w: i for i, w in enumerate(manifest.customer_vocabulary)}
         self.agent_index = {w: i for i, w in enumerate(manifest.agent_vocabulary)}
         self.location_index = {loc: i for i, loc in enumerate(manifest.locations)}
-        self.n_customer = len(self.customer_index) + len(self.location_index)
+        self.heard_index = {a: i for i, a in enumerate(manifest.customer_actions)}
+        self.n_customer = len(self.customer_index) + len(self.location_index) + len(self.heard_index)
         self.n = manifest.n_inputs
         self._agent = {}
         for action in ruleset.actions_of("agent"):
@@ -273,14 +286,25 @@ class MemoryInputs:
     def agent_part(self, action_id: str | None) -> tuple[str, str | None]:
         return self._agent.get(action_id, ("", None)) if action_id else ("", None)
 
-    def vector(self, previous_agent_action: str | None, customer_text: str | None, location: str | None) -> np.ndarray:
+    def vector(
+        self,
+        previous_agent_action: str | None,
+        customer_text: str | None,
+        location: str | None,
+        customer_action: str | None = None,
+    ) -> np.ndarray:
+        """``customer_action``: the rule set's match of the utterance (None: silence or unknown); read only by a
+        network trained with ``inputs: words+action``."""
         says, agent_location = self.agent_part(previous_agent_action)
-        return self.encode(customer_text, location, says, agent_location)
+        return self.encode(customer_text, location, says, agent_location, customer_action)
 
-    def encode(self, customer_text, customer_location, agent_text, agent_location) -> np.ndarray:
+    def encode(self, customer_text, customer_location, agent_text, agent_location, customer_action=None) -> np.ndarray:
         """From words and locations (training uses this with the placed agent action's words)."""
         x = np.zeros(self.n, dtype=np.float32)
         self._fill(x, 0, self.customer_index, customer_text, customer_location)
+        heard = self.heard_index.get(customer_action) if customer_action is not None else None
+        if heard is not None:
+            x[len(self.customer_index) + len(self.location_index) + heard] = 1.0
         if self.architecture == "gru":
             self._fill(x, self.n_customer, self.agent_index, agent_text, agent_location)
         return x
@@ -415,7 +439,7 @@ class MemoryScorer(Scorer):
         return Memory(h, None, units)
 
     def observe(self, memory: Memory, turn: ObservedTurn) -> Memory:
-        x = self.inputs_.vector(turn.previous_agent_action, turn.customer_text, turn.location)
+        x = self.inputs_.vector(turn.previous_agent_action, turn.customer_text, turn.location, turn.customer_action)
         step = self.network_.step(memory.h, x)
         h = step.h.astype(np.float32)
         h.setflags(write=False)

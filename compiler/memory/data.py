@@ -19,6 +19,7 @@ import numpy as np
 from cuecard.corpus.model import strip_gold
 from cuecard.corpus.turn_taking import normalise_turns
 from cuecard.runtime.agent_placing import AgentActionPlacer
+from cuecard.runtime.interpreter import Interpreter
 from cuecard.runtime.text import tokens
 
 NO_TARGET = -1
@@ -30,6 +31,7 @@ class Exchange:
 
     customer_text: str | None
     customer_location: str | None
+    customer_action: str | None  # the rule set's match of the utterance, as the runtime hears it (None: none)
     agent_action: str | None  # the placed reply, None when nothing fits
     agent_location: str | None
 
@@ -43,6 +45,7 @@ class MemoryData:
     agent_vocabulary: tuple[str, ...]
     locations: tuple[str, ...]
     actions: tuple[str, ...]  # the rule set's agent actions, in output order
+    customer_actions: tuple[str, ...]  # the rule set's customer actions (an input with ``inputs: words+action``)
     placed: float  # share of agent turns placed on an action
 
     @property
@@ -59,6 +62,8 @@ def memory_data(ruleset, interactions, *, min_count: int = 2) -> MemoryData:
     runtime can hand the network.
     """
     placer = AgentActionPlacer(ruleset)
+    heard = set(a.id for a in ruleset.actions_of("customer"))
+    interpreter = Interpreter(ruleset, scorers=[])
     out, words, locations = [], Counter(), {}
     placed = total = 0
     for inter in interactions:
@@ -69,7 +74,10 @@ def memory_data(ruleset, interactions, *, min_count: int = 2) -> MemoryData:
             action = placer.place(agent.text, agent.location)
             total += 1
             placed += action is not None
-            exchanges.append(Exchange(customer.text, customer.location, action, agent.location))
+            key = interpreter.customer_key(customer.text)
+            exchanges.append(
+                Exchange(customer.text, customer.location, key if key in heard else None, action, agent.location)
+            )
             words.update(set(tokens(customer.text or "")))
             for loc in (customer.location, agent.location):
                 if loc is not None:
@@ -86,6 +94,7 @@ def memory_data(ruleset, interactions, *, min_count: int = 2) -> MemoryData:
         agent_vocabulary=tuple(agent_words),
         locations=tuple(sorted(locations)),
         actions=tuple(a.id for a in agents),
+        customer_actions=tuple(a.id for a in ruleset.actions_of("customer")),
         placed=placed / total if total else 0.0,
     )
 
@@ -104,7 +113,7 @@ def tensors(data: MemoryData, inputs, ruleset) -> tuple[np.ndarray, np.ndarray, 
     for n, (_, exchanges) in enumerate(data.interactions):
         previous = None
         for t, ex in enumerate(exchanges):
-            x[n, t] = inputs.vector(previous, ex.customer_text, ex.customer_location)
+            x[n, t] = inputs.vector(previous, ex.customer_text, ex.customer_location, ex.customer_action)
             if ex.agent_action is not None:
                 y[n, t] = index[ex.agent_action]
             previous = ex.agent_action

@@ -19,7 +19,7 @@ from cuecard.runtime.atomic_files import atomic_write_text, atomic_writer
 from cuecard.runtime.memory_plugin import MANIFEST_FORMAT, MANIFEST_VERSION
 from cuecard.runtime.plugins import sha256_of
 
-from .training import TrainedMemory
+from .training import TrainedMemory, draft_manifest
 
 
 def weights_file_for(manifest_path: str) -> str:
@@ -67,9 +67,7 @@ def write_plugin(
             },
         },
         "network": {
-            "inputs": len(data.customer_vocabulary)
-            + len(data.locations)
-            + (len(data.agent_vocabulary) + len(data.locations) if params.architecture == "gru" else 0),
+            "inputs": _input_width(trained),
             "dense": list(params.dense),
             "activation": "leaky relu (slope 0.01)",
             "gru_units": trained.gru_units,
@@ -96,6 +94,7 @@ def write_plugin(
         {
             "actions": list(data.actions),
             "locations": list(data.locations),
+            **({"customer_actions": list(data.customer_actions)} if params.inputs == "words+action" else {}),
             "customer_vocabulary": list(data.customer_vocabulary),
             "agent_vocabulary": list(data.agent_vocabulary),
         }
@@ -119,6 +118,10 @@ def plugin_entry(manifest_path: str, ruleset_path: str, weight: float = 1.0) -> 
     if weight != 1.0:
         entry["weight"] = weight
     return entry
+
+
+def _input_width(trained: TrainedMemory) -> int:
+    return draft_manifest(trained.data, trained.params).n_inputs
 
 
 def _file_entry(path: str | None) -> dict:

@@ -42,6 +42,7 @@ from cuecard.runtime.errors import CompileError
 from .data import NO_TARGET, MemoryData, tensors
 
 ARCHITECTURES = ("gru", "perceptron")
+INPUTS = ("words", "words+action")
 
 
 @dataclass(frozen=True)
@@ -49,6 +50,9 @@ class MemoryParams:
     """The network's size and how it is trained; validated once, at :func:`train_memory`."""
 
     architecture: str = "gru"
+    # "words": bags of words and locations (section 2.5.2); "words+action": also the customer action the rule
+    # set's matcher hears, one-hot (beyond the thesis; see the module's docstring for what it measured)
+    inputs: str = "words"
     dense: tuple[int, ...] = (256, 256, 256)
     gru_units: int = 128
     epochs: int = 60
@@ -87,6 +91,8 @@ class MemoryParams:
             problems.append("dropout must be in [0, 1)")
         if self.weight_decay < 0:
             problems.append("weight_decay must be >= 0")
+        if self.inputs not in INPUTS:
+            problems.append(f"inputs must be one of {', '.join(INPUTS)}, not {self.inputs!r}")
         if self.readout not in ("actions", "words"):
             problems.append(f"readout must be 'actions' or 'words', not {self.readout!r}")
         if not 0 <= self.class_weight_power <= 1:
@@ -167,7 +173,7 @@ def train_memory(
         raise CompileError(f"memory training needs at least 10 interactions, the corpus has {len(data.interactions)}")
     started = time.perf_counter()
     torch.manual_seed(params.seed)
-    inputs = MemoryInputs(_draft_manifest(data, params), ruleset)
+    inputs = MemoryInputs(draft_manifest(data, params), ruleset)
     x, y, lengths = tensors(data, inputs, ruleset)
     n_words = len(data.customer_vocabulary)
     units = params.gru_units if params.architecture == "gru" else 0
@@ -291,7 +297,7 @@ def _validation(net, x, y, loss_fn, n_actions) -> tuple[float, float]:
     return accuracy, loss
 
 
-def _draft_manifest(data: MemoryData, params: MemoryParams):
+def draft_manifest(data: MemoryData, params: MemoryParams):
     """The manifest's input part, so that training encodes turns with the runtime's own code."""
     from cuecard.runtime.memory_plugin import MemoryManifest
 
@@ -308,4 +314,5 @@ def _draft_manifest(data: MemoryData, params: MemoryParams):
         gru_units=params.gru_units if params.architecture == "gru" else 0,
         annotations=(),
         data={},
+        customer_actions=data.customer_actions if params.inputs == "words+action" else (),
     )

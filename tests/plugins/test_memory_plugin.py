@@ -271,3 +271,27 @@ def test_compile_with_the_memory_plugin_twice(tmp_path):
     assert any(len(r.alternatives) > 3 for r in load(str(out)).rules)  # --plugin keeps alternatives to choose from
     lint = cuecard("lint", str(out))
     assert lint.returncode == 0 and lint.stdout == "", lint.stdout
+
+
+def test_the_matched_customer_action_as_an_input_too(tmp_path):
+    rules, corpus = write_toy(tmp_path)
+    trained = train_memory_plugin(
+        str(rules),
+        str(corpus),
+        str(tmp_path / "toy.memory.yaml"),
+        MemoryParams(inputs="words+action", **TOY),
+        attach=True,
+    )
+    manifest = read_manifest(trained.manifest_path)
+    assert set(manifest.customer_actions) == {"hello", "travel", "night", "okay", "light", "bye"}
+    assert yaml.safe_load(open(trained.manifest_path))["network"]["inputs"] == manifest.n_inputs
+    answers = _answers(Interpreter.from_file(str(rules)))
+    assert (answers["travel"].action, answers["night"].action) == ("light_travel", "light_night")
+    # the rule set's customer actions changed since: the plugin would read a one-hot that means something else
+    rules.write_text(
+        rules.read_text()
+        .replace("  night: {role: customer", "  night_pictures: {role: customer")
+        .replace("customer night ", "customer night_pictures ")
+    )
+    with pytest.raises(PluginError, match="customer actions the plugin reads no longer match.*night"):
+        Interpreter.from_file(str(rules))
