@@ -253,7 +253,9 @@ def main(argv=None) -> int:
     parser.add_argument("--seeds", default="0", help="comma-separated seeds (default 0)")
     parser.add_argument("--epochs", type=int, default=MemoryParams().epochs)
     parser.add_argument(
-        "--thesis", action="store_true", help="the thesis's recipe: a weight row per action, no recall loss"
+        "--thesis",
+        action="store_true",
+        help="the thesis's recipe: bags of words only, a weight row per action, no recall loss",
     )
     parser.add_argument("--inputs", default=MemoryParams().inputs, choices=("words", "words+action"))
     parser.add_argument("--alternatives", type=int, default=12, help="plugin_alternatives of the compile (default 12)")
@@ -269,7 +271,7 @@ def main(argv=None) -> int:
     if args.thesis:
         params = MemoryParams(
             epochs=args.epochs,
-            inputs=args.inputs,
+            inputs="words",
             readout="actions",
             recall=0.0,
             dropout=0.0,

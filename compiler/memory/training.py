@@ -27,6 +27,15 @@ against 13%) and the GRU alone right on 7% of the memory-dependent turns:
   need it; this gives it one every turn after.  With the words read-out,
   weight 5 and learning rate 0.003 (40 epochs): probe 54%, GRU right on
   memory-dependent turns 24%; with dropout 0.3 too (60 epochs), 58% and 29%.
+
+And one departure in the inputs, ``inputs="words+action"`` (default): the
+customer action the rule set's matcher hears, one-hot, beside the bags of
+words.  With recognition noise a customer's type is spread over many words;
+the matched action is the same turn denoised, as the runtime hears it.
+Measured with ``benchmarks/memory_eval.py --n 2000`` (seeds 0 and 1, the
+same compiles), against ``inputs="words"``: rules + plugin right on
+memory-dependent turns 20.1% -> 26.5% and 15.2% -> 21.1%, GRU alone 22.4%
+-> 28.0% and 18.8% -> 28.1%, overall 78.0% -> 78.1% and 71.9% -> 74.3%.
 """
 
 from __future__ import annotations
@@ -52,7 +61,7 @@ class MemoryParams:
     architecture: str = "gru"
     # "words": bags of words and locations (section 2.5.2); "words+action": also the customer action the rule
     # set's matcher hears, one-hot (beyond the thesis; see the module's docstring for what it measured)
-    inputs: str = "words"
+    inputs: str = "words+action"
     dense: tuple[int, ...] = (256, 256, 256)
     gru_units: int = 128
     epochs: int = 60
