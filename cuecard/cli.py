@@ -38,7 +38,11 @@ def _add_lint(sub):
         description="Print findings as 'path:line:col: CODE message'. Exit 1 when any error-level "
         "finding remains after --select/--ignore (or any finding with --strict).",
     )
-    p.add_argument("paths", nargs="*", help="rule-set files or folders (folders: every *.yaml except *.tests.yaml)")
+    p.add_argument(
+        "paths",
+        nargs="*",
+        help="rule-set files or folders (folders: every *.yaml except *.tests.yaml and plugin manifests)",
+    )
     p.add_argument(
         "--format",
         choices=("concise", "full", "json"),

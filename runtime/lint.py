@@ -31,6 +31,7 @@ from .errors import CuecardError, Diagnostic, Span
 from .example_checks import misplaced_examples, repeated_examples
 from .lint_codes import CODES, severity
 from .loader import LoadResult, check_file
+from .memory_plugin import MANIFEST_FORMAT
 from .model import RuleSet
 from .plugins import get_scorer, plugin_path, sha256_of
 from .rule_index import UNKNOWN, customer_key, holds, index_rules
@@ -287,7 +288,7 @@ class _Checks:
 
 
 def lint_paths(paths, *, min_support: int = DEFAULT_MIN_SUPPORT) -> list[Diagnostic]:
-    """Lint files and folders (folders: every *.yaml/*.yml not ending in .tests.yaml)."""
+    """Lint files and folders (folders: every *.yaml/*.yml not ending in .tests.yaml and no plugin manifest)."""
     out = []
     for path in expand_paths(paths):
         out.extend(lint_file(path, min_support=min_support))
@@ -304,11 +305,23 @@ def expand_paths(paths) -> list[str]:
                 files.extend(
                     os.path.join(folder, n)
                     for n in sorted(names)
-                    if n.endswith((".yaml", ".yml")) and not n.endswith((".tests.yaml", ".tests.yml"))
+                    if n.endswith((".yaml", ".yml"))
+                    and not n.endswith((".tests.yaml", ".tests.yml"))
+                    and not _is_plugin_manifest(os.path.join(folder, n))
                 )
         else:
             files.append(path)
     return files
+
+
+def _is_plugin_manifest(path: str) -> bool:
+    """A scoring plugin's manifest beside its rule set (checked through the rule set, CC604), not a rule set."""
+    try:
+        with open(path, "rb") as fh:
+            head = fh.read(4096).decode("utf-8", "replace")
+    except OSError:
+        return False
+    return any(line.strip() == f"format: {MANIFEST_FORMAT}" for line in head.splitlines())
 
 
 def select_codes(findings, select=None, ignore=None):

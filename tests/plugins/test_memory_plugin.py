@@ -162,6 +162,13 @@ def test_a_manifest_for_other_actions_is_refused_and_linted(toy, tmp_path):
     assert lint.returncode == 1 and "CC604" in lint.stdout and "no longer match" in lint.stdout
 
 
+def test_linting_a_folder_lints_the_rule_set_not_the_plugin_manifests_beside_it(toy, tmp_path):
+    folder = _copy(toy, tmp_path)
+    lint = cuecard("lint", str(folder))
+    assert lint.returncode == 0, lint.stdout
+    assert "memory.yaml" not in lint.stdout and "perceptron.yaml" not in lint.stdout
+
+
 def test_a_truncated_weights_file_is_refused(toy, tmp_path):
     folder = _copy(toy, tmp_path)
     weights = folder / "toy.memory.safetensors"
