@@ -103,3 +103,33 @@ def test_committed_transcript_is_what_the_chat_says_today():
         assert result.stdout == fh.read(), (
             "regenerate: cuecard chat --transcript rules/travel_agent.yaml < examples/travel_agent/chat_script.txt"
         )
+
+
+CAMERA_MEMORY = os.path.join(ROOT, "rules", "compiled", "camera_shop_memory.yaml")
+
+
+def test_the_camera_shop_answers_from_what_the_customer_said_turns_earlier():
+    """The committed camera shop with its memory plugin: the scripted chat, and what the plugin changes in it."""
+    from cuecard.runtime.interpreter import Interpreter, Session
+    from cuecard.runtime.loader import load
+
+    folder = os.path.join(ROOT, "examples", "camera_shop")
+    with open(os.path.join(folder, "memory_chat.txt"), encoding="utf-8") as fh:
+        script = fh.read()
+    result = cuecard("chat", "--transcript", CAMERA_MEMORY, stdin=script)
+    with open(os.path.join(folder, "memory_transcript.txt"), encoding="utf-8") as fh:
+        assert result.stdout == fh.read(), (
+            "regenerate: cuecard chat --transcript rules/compiled/camera_shop_memory.yaml "
+            "< examples/camera_shop/memory_chat.txt > examples/camera_shop/memory_transcript.txt"
+        )
+    conversations = result.stdout.split("(new conversation)")
+    assert "agent> yes it is very light which makes it suitable for travel" in conversations[0]  # said at turn 2
+    assert "agent> it is very light\n" in conversations[1]  # the same question, nothing said about travel
+    assert "light which makes it good for the outdoors" in conversations[2]
+    assert "point and shoot camera which makes it great for family and friends" in conversations[3]
+    # the rules alone answer the first customer as the second: the memory is the plugin's
+    session = Session(Interpreter(load(CAMERA_MEMORY), scorers=[]))
+    session.say("hello")
+    session.say("i travel a lot for work")
+    session.say("tell me about the nikon", "nikon")
+    assert "travel" not in session.say("is it light", "nikon").says

@@ -1,0 +1,2058 @@
+# A cuecard memory plugin (gru); the weights are in camera_shop_memory.memory.safetensors.
+# Written by `cuecard train memory`; the rule set names this file with its sha256.
+format: cuecard-memory-plugin
+version: 1
+architecture: gru
+description: 'The memory GRU (thesis sections 2.5.2-2.5.4): per customer turn, a bag of words of the agent''s previous action
+  and of the customer''s utterance with one-hot locations, dense leaky-ReLU layers, a GRU, and a softmax over the rule set''s
+  agent actions.'
+weights:
+  file: camera_shop_memory.memory.safetensors
+  sha256: 4fdb8a624306d207a50e2b2ad6ff40bec35c0ade98721bb15912f5266cd431d4
+trained_against:
+  ruleset:
+    file: camera_shop_memory.yaml
+    sha256: d9a1a9f7783063d7edf67c97f6e8ab9c830c53b17d102d071838941adc6d9e06
+    agent_actions: 510
+  corpus:
+    file: camera-shop.jsonl
+    sha256: 4eaeeb5a6b7feae0faddd8ccab950901ba61d347458506b4316610f315af67bb
+    interactions: 2000
+    customer_turns: 24946
+    agent_turns_placed: 0.8664
+network:
+  inputs: 1249
+  dense:
+  - 256
+  - 256
+  - 256
+  activation: leaky relu (slope 0.01)
+  gru_units: 128
+  outputs: 510
+  parameters: 665598
+training:
+  loss: cross entropy, each action weighted inversely to its frequency
+  optimiser: adam
+  inputs: words+action
+  dense:
+  - 256
+  - 256
+  - 256
+  gru_units: 128
+  epochs: 60
+  patience: 12
+  batch: 32
+  learning_rate: 0.003
+  dropout: 0.3
+  weight_decay: 0.0
+  validation: 0.1
+  stop_on: accuracy
+  readout: words
+  readout_size: 64
+  class_weight_power: 1.0
+  recall: 5.0
+  min_count: 2
+  seed: 0
+  epochs_run: 60
+  best_epoch: 60
+  seconds: 302.6
+metrics:
+  validation_accuracy: 0.3561
+  validation_turns: 2207
+annotations:
+- label: art_school
+  unit: 38
+  mi_bits: 0.1925
+  mean_mi_bits_all_units: 0.0494
+  activation:
+    set: 0.903
+    unset: -0.252
+  holds_when:
+    above: 0.9551
+    balanced_accuracy: 0.8755
+  gates_binary:
+    update: 0.7913
+    reset: 0.6025
+  set_by:
+  - action: for_my_art_school_projects
+    says: for my art school projects
+    turns: 47
+  - action: i_love_outdoor_photography
+    says: i love outdoor photography
+    turns: 33
+  - action: i_go_to_art_school_and_need
+    says: i go to art school and need a camera for class
+    turns: 31
+- label: everyday_photos
+  unit: 8
+  mi_bits: 0.1126
+  mean_mi_bits_all_units: 0.037
+  activation:
+    set: -0.766
+    unset: 0.059
+  holds_when:
+    below: -0.9149
+    balanced_accuracy: 0.7412
+  gates_binary:
+    update: 0.7768
+    reset: 0.7056
+  set_by:
+  - action: hi
+    says: hi
+    turns: 274
+  - action: excuse
+    says: excuse me
+    turns: 262
+  - action: good_afternoon
+    says: good afternoon
+    turns: 258
+- label: expert_user
+  unit: 4
+  mi_bits: 0.0918
+  mean_mi_bits_all_units: 0.0314
+  activation:
+    set: 0.947
+    unset: 0.095
+  holds_when:
+    above: 0.9412
+    balanced_accuracy: 0.8208
+  gates_binary:
+    update: 0.796
+    reset: 0.7422
+  set_by:
+  - action: i_m_a_beginner_with_cameras
+    says: i'm a beginner with cameras
+    turns: 34
+  - action: i_m_an_expert_user
+    says: i'm an expert user
+    turns: 33
+  - action: i_don_t_know_much_about_cameras
+    says: i don't know much about cameras
+    turns: 30
+- label: family_and_friends
+  unit: 36
+  mi_bits: 0.137
+  mean_mi_bits_all_units: 0.0425
+  activation:
+    set: 0.834
+    unset: -0.219
+  holds_when:
+    above: 0.9318
+    balanced_accuracy: 0.8133
+  gates_binary:
+    update: 0.8765
+    reset: 0.6913
+  set_by:
+  - action: <silence>
+    says: (silence)
+    turns: 108
+  - action: for_my_art_school_projects
+    says: for my art school projects
+    turns: 47
+  - action: mostly_photos_of_my_kids_and_friends
+    says: mostly photos of my kids and friends
+    turns: 42
+- label: nighttime
+  unit: 70
+  mi_bits: 0.1215
+  mean_mi_bits_all_units: 0.0382
+  activation:
+    set: 0.681
+    unset: -0.394
+  holds_when:
+    above: 0.3161
+    balanced_accuracy: 0.8043
+  gates_binary:
+    update: 0.9038
+    reset: 0.6435
+  set_by:
+  - action: for_my_art_school_projects
+    says: for my art school projects
+    turns: 47
+  - action: i_m_a_beginner_with_cameras
+    says: i'm a beginner with cameras
+    turns: 36
+  - action: i_m_an_expert_user
+    says: i'm an expert user
+    turns: 34
+- label: novice_user
+  unit: 40
+  mi_bits: 0.146
+  mean_mi_bits_all_units: 0.0397
+  activation:
+    set: 0.794
+    unset: -0.262
+  holds_when:
+    above: 0.8353
+    balanced_accuracy: 0.8108
+  gates_binary:
+    update: 0.8372
+    reset: 0.5767
+  set_by:
+  - action: for_my_art_school_projects
+    says: for my art school projects
+    turns: 47
+  - action: mostly_photos_of_my_kids_and_friends
+    says: mostly photos of my kids and friends
+    turns: 42
+  - action: i_m_a_beginner_with_cameras
+    says: i'm a beginner with cameras
+    turns: 35
+- label: outdoors
+  unit: 32
+  mi_bits: 0.129
+  mean_mi_bits_all_units: 0.0374
+  activation:
+    set: -0.917
+    unset: -0.035
+  holds_when:
+    below: -0.8894
+    balanced_accuracy: 0.8464
+  gates_binary:
+    update: 0.888
+    reset: 0.6231
+  set_by:
+  - action: mostly_hiking_and_landscape_pictures
+    says: mostly hiking and landscape pictures
+    turns: 30
+  - action: i_love_outdoor_photography
+    says: i love outdoor photography
+    turns: 30
+  - action: i_take_a_lot_of_pictures_outdoors
+    says: i take a lot of pictures outdoors
+    turns: 29
+- label: pets
+  unit: 35
+  mi_bits: 0.0733
+  mean_mi_bits_all_units: 0.0279
+  activation:
+    set: 0.649
+    unset: -0.271
+  holds_when:
+    above: 0.2244
+    balanced_accuracy: 0.7624
+  gates_binary:
+    update: 0.7493
+    reset: 0.6971
+  set_by:
+  - action: for_my_art_school_projects
+    says: for my art school projects
+    turns: 44
+  - action: mostly_photos_of_my_kids_and_friends
+    says: mostly photos of my kids and friends
+    turns: 35
+  - action: i_just_want_to_take_simple_everyday_pictures
+    says: i just want to take simple everyday pictures
+    turns: 29
+- label: sports
+  unit: 41
+  mi_bits: 0.0796
+  mean_mi_bits_all_units: 0.0261
+  activation:
+    set: 0.4
+    unset: -0.309
+  holds_when:
+    above: -0.0332
+    balanced_accuracy: 0.7156
+  gates_binary:
+    update: 0.9125
+    reset: 0.7966
+  set_by:
+  - action: <silence>
+    says: (silence)
+    turns: 174
+  - action: i_m_just_browsing
+    says: i'm just browsing
+    turns: 50
+  - action: just_looking_thanks
+    says: just looking thanks
+    turns: 47
+- label: travel
+  unit: 33
+  mi_bits: 0.0787
+  mean_mi_bits_all_units: 0.0317
+  activation:
+    set: 0.09
+    unset: -0.204
+  holds_when:
+    above: 0.7
+    balanced_accuracy: 0.6254
+  gates_binary:
+    update: 0.7641
+    reset: 0.7579
+  set_by:
+  - action: for_my_art_school_projects
+    says: for my art school projects
+    turns: 47
+  - action: i_m_an_expert_user
+    says: i'm an expert user
+    turns: 34
+  - action: i_love_outdoor_photography
+    says: i love outdoor photography
+    turns: 32
+gates:
+  binary_share_all_units:
+    update: 0.787
+    reset: 0.7148
+  bar: a gate value within 0.1 of 0 or 1 counts as binary
+  turns: 24946
+annotation_method: mutual information between each gold memory label and each GRU unit's activation, k-nearest-neighbour estimator
+  (Ross 2014, k=3) on 8000 of 24946 training turns, in bits
+actions:
+- wait-at-counter
+- good_afternoon_how_can_i_help_today-at-middle
+- sure_i_have_just_the_thing-at-middle
+- yes_it_is_equipped_with_many_autofocus_points_4-at-nikon
+- not_really_no-at-canon
+- no_problem_come_back_any_time-at-canon
+- okay_i_see-at-counter
+- over_here_we_have_the_nikon_the_sony-at-counter
+- the_canon_is_one_of_our_most_popular-at-sony
+- yes_it_is_equipped_with_many_autofocus_points_2-at-sony
+- yeah_this_one_is_available_in_black-at-nikon
+- great_i_ll_ring_you_up-at-nikon
+- thanks_for_stopping-at-nikon
+- sure_take_your_time_let_me_know-at-counter
+- yeah_this_one_is_able_to_do_long-at-sony
+- no_unfortunately_this_one_is_not_very_light-at-canon
+- let_me_introduce-at-canon
+- the_nikon_is_one_of_our_most_popular-at-nikon
+- sure_take_your_time-at-nikon
+- let_me_introduce_the_sony-at-sony
+- the_canon_is_one_of_our_most_popular-at-canon
+- this_is_the_nikon_it_is_a_great-at-nikon
+- no_it_is_not_great_at_high_iso-at-nikon
+- no_unfortunately_this_one_is_not_a_full-at-nikon
+- welcome_how_can_i_help-at-middle
+- great_let_s_have_a_look-at-middle
+- yeah_this_one_is_available_in_lots-at-nikon
+- yes_it_is_able_to_do_long_exposures_4-at-sony
+- no_unfortunately_this_one_is_not_quite_heavy-at-nikon
+- no_it_is_not_a_mirrorless_camera-at-nikon
+- not_really_no-at-nikon
+- yes_it_is_very_light_which_makes-at-nikon
+- yes_it_is_equipped_with_many_autofocus_points-at-nikon
+- excellent_choice_let_s_go_to_the_counter-at-nikon
+- great_thanks_for_your_time_have_a_great-at-nikon
+- sure_i_have_just_the_thing-at-counter
+- is_there_anything_else-at-sony
+- no_it_is_not_full_of_artistic_modes-at-nikon
+- no_it_is_not_on_the_expensive_side-at-nikon
+- no_problem_come_back_any_time-at-nikon
+- no_problem_i_ll_be_at_the_counter-at-middle
+- we_have_three_cameras_the_nikon_the_sony-at-counter
+- this_is_the_canon_it_is_a_great-at-canon
+- i_should_mention_it_is_help-at-canon
+- yes_it_is_able_to_do_long_exposures-at-canon
+- a_nice_day-at-nikon
+- yes_it_is_great_at_high_iso-at-canon
+- no_come_back_any_time-at-canon
+- of_come-at-canon
+- okay_let_me_show-at-middle
+- no_unfortunately_this_one_is_not_available_4-at-sony
+- no_unfortunately_this_one_is_not_equipped-at-sony
+- no_unfortunately_this_one_is_not_a_dslr-at-sony
+- anything_else_i_can_help-at-sony
+- no_unfortunately_this_one_is_not_fully_manual-at-nikon
+- yes_it_is_full_of_preset_modes_which_5-at-nikon
+- no_unfortunately_this_one_is_not_equipped_2-at-nikon
+- thank_you_for_coming-at-nikon
+- it_is_full_of_preset_modes-at-nikon
+- one_nice_thing_6-at-nikon
+- anything_else_i_can_help-at-nikon
+- one_nice_thing_is_that_it_is_available_2-at-sony
+- no_it_is_not_available_in_pink-at-sony
+- yes_it_is_able_to_do_long_exposures_3-at-sony
+- not_really_no-at-sony
+- any_other-at-sony
+- it_is_quite_cheap-at-sony
+- no_it_is_not_a_dslr-at-sony
+- yeah_this_one_is_full_of_preset_modes-at-sony
+- no_unfortunately_this_one_is_not_equipped_2-at-sony
+- yeah_this_one_is_on_the_expensive_side-at-canon
+- sure_take_your_time-at-canon
+- thank_you_for_coming-at-canon
+- hello_can_i_help-at-middle
+- we_have_three_cameras_the_nikon_the_sony-at-middle
+- the_canon_is_the_one_that_is_quite-at-canon
+- one_nice_thing_is_that_it_is_great-at-canon
+- any_other_questions-at-canon
+- it_is_on_the_expensive_side-at-canon
+- it_is_available_in_red-at-nikon
+- yeah_this_one_is_available_in_pink-at-nikon
+- yes_it_is_equipped_with_many_autofocus_points-at-canon
+- it_is_quite_heavy-at-canon
+- excellent_choice_let_s_go_to_the_counter-at-canon
+- great_thanks_for_your_time_have_a_great-at-canon
+- yes_it_is_fully_manual_if_you_want_2-at-sony
+- one_nice_thing-at-sony
+- no_unfortunately_this_one_is_not_a_full-at-sony
+- any_other_questions-at-sony
+- no_it_is_not_available_in_lots-at-sony
+- yes_it_is_able_to_do_long_exposures_5-at-sony
+- yes_it_is_equipped_with_many_autofocus_points-at-sony
+- have_a_nice_day-at-canon
+- no_it_is_not_a_point_and_shoot-at-sony
+- it_is_full_of_artistic_modes-at-sony
+- yeah_this_one_is_quite_heavy-at-canon
+- no_it_is_not_available_in_red-at-canon
+- no_it_is_not_equipped_with_many_autofocus-at-canon
+- can_i_help-at-middle
+- this_is_the_sony_it_is_a_great-at-sony
+- sure_take_your_time-at-sony
+- great_let_s_have_a_look-at-counter
+- one_nice_thing_is_that_it_is_available-at-canon
+- the_sony_is_the_one-at-sony
+- yeah_this_one_is_fully_manual-at-sony
+- no_unfortunately_this_one_is_not_full-at-nikon
+- then_you_want_the_sony_it_is_available-at-sony
+- of_course-at-sony
+- over_here_we_have_the_nikon_the_sony-at-middle
+- no_it_is_not_full_of_preset_modes-at-canon
+- i_should_mention_it_is_quite_heavy-at-canon
+- no_unfortunately_this_one_is_not_available-at-canon
+- no_it_is_not_a_frame_camera-at-canon
+- no_it_is_not_full_of_artistic_modes-at-canon
+- i_should_mention_it_is_equipped-at-canon
+- anything_else_i_can_help-at-canon
+- yes_it_is_fully_manual_if_you_want_3-at-canon
+- not_2-at-canon
+- for_stopping-at-canon
+- hi_are_you_looking_for_anything_in_particular-at-middle
+- let_me_introduce_the_nikon-at-nikon
+- no_unfortunately_this_one_is_not_available_3-at-canon
+- excellent_choice_let_s_go_to_the_counter-at-sony
+- thank_you_for_coming-at-sony
+- it_is_fully_of_artistic_modes-at-sony
+- no_unfortunately_this_one_is_not_a_point-at-sony
+- have_a_nice_day-at-sony
+- no_it_is_not_very_light-at-canon
+- no_unfortunately_this_one_is_not_equipped-at-canon
+- yeah_this_one-at-canon
+- yes_it_is_very_light_which_makes_2-at-sony
+- no_it_is_not_a_full_frame_camera-at-sony
+- this_camera_is_available_in_black-at-sony
+- no_problem_come_back_any_time-at-sony
+- cameras_the_nikon_the_sony_and_the_canon-at-counter
+- one_nice_thing_is_that_it_is_available_2-at-nikon
+- i_should_mention_it_is_a_full_frame-at-canon
+- they_you_want_then_canon-at-canon
+- no_unfortunately_this_one_is_not_full-at-canon
+- no_unfortunately_this_one_is_not_full_2-at-canon
+- i_should_mention_it_is_on_the_expensive-at-canon
+- it_is_a_full_frame_camera-at-canon
+- of_course-at-canon
+- thanks_for_stopping-at-canon
+- no_it_is_not_a_mirrorless_camera-at-canon
+- okay_i_see-at-middle
+- hello_can_i_help_could-at-middle
+- yes_it_is_available_in_purple-at-nikon
+- no_really_no-at-nikon
+- it_is_available_in_silver-at-sony
+- i_have_just_the_thing-at-middle
+- great_thanks_for_your_time_have_a_great-at-sony
+- yes_it_is_able_to_do_long_exposures_2-at-canon
+- yes_it_is_great_at_high_iso_which-at-canon
+- no_it_is_not_available_in_purple-at-canon
+- it_is_equipped_with_a_bulb_mode-at-canon
+- an_other_questions-at-canon
+- let_me_introduce-at-sony
+- no_it_is_not_available_in_red-at-sony
+- no_unfortunately_this_one_is_not-at-sony
+- yeah_this_one_is_very_light-at-sony
+- one_nice_thing_is_that_it_is_available-at-sony
+- no_unfortunately_this_one_is_not_available_2-at-canon
+- i_should_mention_it_is_a_dslr-at-canon
+- then_you_want_the_canon_it_is_quite-at-canon
+- it_is_on_the_expensive_side-at-sony
+- how_can_i_help-at-middle
+- the_nikon_is_the_one_that_is_available-at-nikon
+- it_is_equipped_with_glamour_retouch_effects-at-nikon
+- yeah_this_one_is_equipped_with_a_bulb-at-canon
+- yeah_this_one_is_available_in_black-at-canon
+- great_i_ll_ring_you_up-at-canon
+- yeah_this_one_is_very_light-at-nikon
+- no_it_is_not_able_to_do_long-at-nikon
+- yeah_this_one_is_equipped_with_glamour_retouch-at-nikon
+- one_nice_thing_is_that_it_is_available-at-nikon
+- i_should_mention_it_is_available_in_black-at-canon
+- it_is_very_light-at-nikon
+- yeah_this_one_is_a_mirrorless_camera-at-sony
+- i_should_mention_it_is_equipped_with_many-at-sony
+- an_other_questions-at-sony
+- is_there_anything_else-at-canon
+- yes_it_is_fully_manual_if_you_want_2-at-canon
+- yes_it_is_able_to_do_long_exposures_5-at-canon
+- i_should_mention_it_is_available_in_black-at-nikon
+- yeah_this_one_is_full_of_artistic_modes-at-sony
+- no_come_back_any_time-at-sony
+- no_problem_i_ll_be_at_the_counter-at-counter
+- yes_it_is_equipped_with_glamour_retouch_effects-at-nikon
+- this_camera_is_great_at_high_iso-at-canon
+- give_a_nice_day-at-canon
+- okay_let_me_know_if_you_need_help-at-middle
+- the_sony_is_one_of_our_most_popular-at-sony
+- it_is_full_of_preset_modes-at-sony
+- yes_it_is_available_in_black-at-nikon
+- no_unfortunately_this_one_is_not_able-at-nikon
+- it_is_quite_cheap-at-nikon
+- no_unfortunately_this_one_is_not_a_mirrorless-at-nikon
+- it_is_fully_manual_if_you_want-at-sony
+- of_course-at-nikon
+- no_it_is_not_on_the_expensive_side-at-sony
+- yes_it_is_very_high-at-sony
+- one_nice_thing_is_that_it_is_fully-at-sony
+- really_no-at-canon
+- you_for_coming-at-canon
+- yeah_this_one_is_available_in_silver-at-sony
+- yes_it_is_fully_manual_if_you_want_3-at-sony
+- sure_take_your_time_let_me_know-at-middle
+- thanks_for_stopping-at-sony
+- it_is_fully_manual_if_you_want-at-canon
+- before_how_can_i_help-at-middle
+- it_is_very_light-at-sony
+- lot_really_no-at-sony
+- this_camera_is_available_in_white-at-sony
+- yes_it_is_available_in_black-at-sony
+- no_unfortunately_this_one_is_not_available_6-at-sony
+- not-at-sony
+- it_is_available_in_white-at-sony
+- yes_it_is_a_mirrorless_camera-at-sony
+- not-at-nikon
+- yeah_this_one_is_available_in_red-at-nikon
+- yes_it_is_a_point_and_shoot_camera_2-at-nikon
+- know_really_no-at-sony
+- this_camera_is_available_in_purple-at-nikon
+- have_a_nice_day-at-nikon
+- i_should_mention_it_is_available_in_silver-at-nikon
+- this_camera_is_very_light-at-nikon
+- yeah_this_one_is_full_of_preset_modes-at-nikon
+- thank_you_i_ll_get-at-canon
+- yeah_this_one_is_great_at_high_iso_2-at-canon
+- is_there_anything_else-at-nikon
+- not_all_no-at-nikon
+- then_you_want_the_nikon_it_is_available-at-nikon
+- yes_it_is_a_point_and_shoot_camera_3-at-nikon
+- no_unfortunately_this_one_is_not_a_dslr-at-nikon
+- eh_thing_one_is_very_right-at-nikon
+- yes_it_is_full_of_preset_modes_which_2-at-nikon
+- is_there_anything_else_2-at-nikon
+- it_quite_with_many_autofocus_points_which_makes-at-nikon
+- no_it_is_not_available_in_white-at-nikon
+- yeah_this_one_is_available_in_purple-at-nikon
+- yeah_this_one_iso_available_in_red-at-nikon
+- yeah_this_one_is_available_in_silver-at-nikon
+- hi_are_would_looking_for_anything_in_particular-at-middle
+- no_it_is_not_great_at_high_iso-at-sony
+- thank_you_i_ll_get_one-at-sony
+- this_camera_is_a_mirrorless_camera-at-sony
+- thank_you_i_ll_get_one-at-canon
+- yeah_this_one_is_a_full_frame_camera-at-canon
+- this_camera_is_quite_cheap-at-sony
+- no_unfortunately_this_one_is_not_available_4-at-canon
+- this_camera_is_quite_heavy-at-canon
+- then_you_want_the_sony_it_is_equipped-at-sony
+- no_it_is_not_equipped_with_a_bulb-at-sony
+- no_unfortunately_this_one_is_not_great-at-sony
+- yes_it_is_great_at_high_iso_which_2-at-canon
+- no_unfortunately_this_one_is_not_equipped_4-at-sony
+- a_nice_day-at-canon
+- the_canon_is_the_one-at-canon
+- yes_it_is_able_to_do_long_exposures_4-at-canon
+- yeah_this_one_is_a_full_frame_camera_3-at-canon
+- no_unfortunately_this_one_is_not_available_5-at-canon
+- yeah_this_one_is_equipped_with_many_autofocus-at-sony
+- yeah_this_one_is_quite_cheap-at-sony
+- yes_it_is_full_of_preset_modes_which-at-nikon
+- yes_it_is_full_of_preset_modes_which-at-sony
+- the_sony_is_one_of_or_most_popular-at-sony
+- are_you_looking_for_anything_in_particular-at-middle
+- i_should_mention_it_is_equipped_with_many-at-nikon
+- this_camera_is_fully_manual_if_you_want-at-sony
+- yes_it_is_full_of_artistic_modes_which-at-sony
+- great_i_ll_ring_you_up-at-sony
+- no_come_back_any_time-at-nikon
+- one_nice_thing_2-at-canon
+- yeah_this_one_is_quite_cheap-at-nikon
+- i_should_mention_it_is_a_point-at-nikon
+- yeah_this_one_is_available_in_black-at-sony
+- i_should_mention_it_is_very_light-at-sony
+- no_it_is_not_a_point_and_shoot-at-canon
+- okay_i_see-at-sony
+- okay_let_me_know_if_you_need_help-at-counter
+- let_me_introduce_the_canon-at-canon
+- no_it_is_not_available_in_lots-at-canon
+- is_there_anything_else_2-at-canon
+- yeah_this_one_is_a_point_and_shoot-at-nikon
+- yes_it_is_full_of_preset_modes_which_3-at-sony
+- cameras_the_nikon_the_sony_and_the_canon-at-middle
+- yeah_this_one_is_available_in_white-at-sony
+- i_should_mention_it_is_very_light-at-nikon
+- it_is_available_in_lots_of_colors-at-nikon
+- no_it_is_not_a_full_frame_camera-at-nikon
+- it_is_available_in_silver-at-nikon
+- thanks_for_looking-at-canon
+- yeah_this_one_is_a_dslr-at-canon
+- no_unfortunately_this_one_is_not_a_point-at-canon
+- no_it_is_not_equipped_with_a_bulb-at-nikon
+- no_it_is_not_available_in_pink-at-canon
+- one_nice_thing_is_that_it_is_quite-at-sony
+- it_quite_with_many_autofocus_points_which_makes-at-sony
+- no_it_is_not_fully_manual-at-nikon
+- welcome_how_canon_i_help-at-middle
+- know_really_no-at-nikon
+- it_is_a_point_and_shoot_camera_which-at-nikon
+- it_is_full_of_preset_modes_which_makes-at-nikon
+- not_all_no-at-sony
+- okay_let_me_show-at-counter
+- this_is_the_nikon_it_is_a_great-at-sony
+- any_other_questions-at-nikon
+- sure_take-at-nikon
+- welcome_how_cats_i_help-at-middle
+- yes_it_is_fully_if_you_want-at-canon
+- yes_it_is_equipped_with_many_autofocus_points_3-at-nikon
+- thank_you_i_ll_get_one-at-nikon
+- no_unfortunately_this_one_is_not_available_2-at-nikon
+- yes_it_is_equipped_with_many_autofocus_points_2-at-nikon
+- it_is_available-at-nikon
+- this_camera_is_fully_manual_if_you_want_2-at-sony
+- okay_is_see-at-middle
+- no_unfortunately_this_one_is_not_available_7-at-canon
+- yes_it_is_able_to_do_long_exposures_3-at-canon
+- one_nice_thing_is_that_it_is_available_3-at-nikon
+- no_unfortunately_this_one_is_not_great-at-nikon
+- this_camera_is_available_in_lots_of_colors-at-nikon
+- yes_it_is_fully_manual_if_you_want-at-sony
+- yes_it_is_able_to_do_long_exposures_2-at-sony
+- no_unfortunately_this_one_is_not_available_3-at-sony
+- yes_it_is_full_of_preset_modes_which_4-at-sony
+- then_you_want_the_nikon_it_is_available_2-at-nikon
+- one_nice_thing_is_that_it_is_available_4-at-nikon
+- yes_it_is_a_point_and_shoot_camera-at-nikon
+- yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon
+- yes_it_is_equipped_with_many_autofocus_points_4-at-sony
+- yeah_this_one_is_fully_manual-at-canon
+- this_camera_is_on_the_expensive_side-at-canon
+- no_it_is_not_available_in_white-at-canon
+- this_camera_is_fully_manual_if_you_want-at-canon
+- the_sony_is_the_one_that_is_full-at-sony
+- i_should_mention_it_is_quite_cheap-at-nikon
+- yes_it_is_equipped_with_glamour_retouch_effects_4-at-nikon
+- it_is_quite_cheap_which_is_perfect-at-nikon
+- thanks_for_stopping_2-at-sony
+- okay_i_see-at-nikon
+- it_is_available-at-sony
+- for_stopping-at-nikon
+- yes_it_is_full_of_artistic_modes_which_2-at-sony
+- not_all_no-at-canon
+- yeah_this_one_is_a_full_frame_camera_4-at-canon
+- no_unfortunately_this_one_is_not_quite_cheap-at-canon
+- it_is_a_dslr-at-canon
+- the_sony_is_the_one_that_is_available-at-sony
+- any_the_questions-at-sony
+- no_unfortunately_this_one_is_not_available_5-at-sony
+- any_other-at-nikon
+- no_it_is_not_available_in_purple-at-sony
+- no_it_is_not_equipped_with_glamour_retouch-at-sony
+- no_unfortunately_this_one_is_not-at-nikon
+- yes_it_is_equipped_with_many_autofocus_points_5-at-nikon
+- yes_it_is_able_to_do_long_exposures-at-sony
+- this_camera_is_equipped_with_glamour_retouch-at-nikon
+- yeah_this_one_is_great_at_high_iso-at-canon
+- yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon
+- any_the_questions-at-nikon
+- no_unfortunately_this_one_is_not_equipped_3-at-canon
+- yes_it_is_available_in_black-at-canon
+- one_nice_thing_4-at-canon
+- one_nice_thing_3-at-sony
+- yes_it_is_available_i_red-at-nikon
+- yes_it_is_a_point_and_shoot_camera_4-at-nikon
+- this_camera_is_fully_manual_if_you_want_2-at-canon
+- yes_it_is_great_at_high_iso_which_3-at-canon
+- is_there_anything_else_2-at-sony
+- not_really_go-at-sony
+- the_nikon_is_one_of_our_most_popular-at-sony
+- good_afternoon_know_can_i_help_today-at-middle
+- yeah_this_one-at-sony
+- no_it_is_not_quite_cheap-at-canon
+- yes_it_is_fully_manual_if_you_want-at-canon
+- the_nikon_is_the_one_that_is_equipped-at-nikon
+- one_nice_thing-at-nikon
+- great_let-at-middle
+- yes_it_is_full_of_preset_modes_which_4-at-nikon
+- come_how_can_i_help-at-middle
+- welcome_how_many_i_help-at-middle
+- no_unfortunately_this_one_is_not_a_mirrorless-at-canon
+- no_it_is_not_available_in_silver-at-canon
+- yes_it_is_full_of_artistic_modes_which_4-at-sony
+- yeah_this_one_is_full_of_preset_modes_2-at-sony
+- thank_3-at-nikon
+- one_nice_thing_is_that_it_is_available_5-at-sony
+- i_should_mention_it_is_available_in_lots-at-nikon
+- the_sony_is_the_one_that_is_quite-at-sony
+- then_you_want_the_canon_it_is_great-at-canon
+- any_other-at-canon
+- no_it_is_not_equipped_with_glamour_retouch-at-canon
+- lots_me_introduce_the_nikon-at-nikon
+- no_unfortunately_this_one_is_not_available-at-sony
+- yes_it_is_equipped_with_many_autofocus_points_5-at-sony
+- yes_it_is_full_of_preset_modes_which_2-at-sony
+- good_afternoon_show_can_i_help_today-at-middle
+- yes_it_his_available_in_red-at-nikon
+- no_it_is_not_suitable_in_pink-at-canon
+- this_camera_is_full_of_preset_modes-at-sony
+- a_nice_day-at-sony
+- this_camera_is_in_silver-at-sony
+- yeah_this_one_is_able_to_do_long-at-canon
+- sure_take-at-sony
+- really_no-at-nikon
+- no_it_is_not_available-at-canon
+- then_you_want_the_sony_it_is_able-at-sony
+- no_it_is_not_a_point_and_shoot-at-nikon
+- it_is_full-at-sony
+- the_nikon_is_the_one-at-nikon
+- yeah_this_one_is_equipped_with_many_autofocus-at-nikon
+- no_it_is_not_quite_heavy-at-sony
+- no_it_is_not_a_models-at-sony
+- it_is_quite_cheap_which_is_perfect-at-sony
+- the_sony_is_the_one_that_is_full-at-nikon
+- no_it_is_not_a_dslr-at-nikon
+- any_the_questions-at-canon
+- yes_it_is_great_at_high_iso_which_4-at-canon
+- this_camera_is_available_in_black-at-nikon
+- welcome_shot_can_i_help-at-middle
+- yeah_this_one_is_a_point_and_shoot_2-at-nikon
+- it_is_full_of_preset_modes_which_makes-at-sony
+- this_its_the_canon_it_a_great_camera-at-canon
+- i_should_mention_it_is_fully_manual-at-canon
+- not_really_go-at-nikon
+- this_camera_is_equipped_with_a_bulb_mode-at-canon
+- lot_really_no-at-canon
+- the_sony_is_the_one_that_is_able-at-sony
+- me_choice_the_sony-at-sony
+- not-at-canon
+- yeah_this_one_is_full_of_preset_modes_2-at-nikon
+- yes_it_is_full_of_preset_modes_which_3-at-nikon
+- no_really_no-at-sony
+- sure_i_have_us_the_thing-at-middle
+- thanks_stopping-at-canon
+- this_camera_is_available_in_pink-at-nikon
+- it_is_available_in_pink-at-nikon
+- no_problem_welcome_back_any_time-at-sony
+- no_it_is_not_a_models-at-canon
+- then_you_want_the_sony_it_is_fully-at-sony
+- yeah_this_one_is_available_in_shots-at-nikon
+- of_course-at-middle
+- sure_take-at-canon
+- then_you_want_the_sony_it_is_full-at-sony
+- have_a_nice-at-sony
+- have_a_nice-at-canon
+- welcome_how_i_help-at-middle
+- yes_it_is_great_at_high_iso-at-nikon
+- no_it_is_available_if_silver-at-sony
+- i_should_mention_it_is_available_in_white-at-sony
+- this_is_the_nikon_it_is_a_great-at-canon
+- are_you_looking_for_anything_in_particular-at-nikon
+- no_it_is_not_quite_heavy-at-nikon
+- not_no-at-nikon
+- yes_it_is_full_of_artistic_modes_which_3-at-sony
+- any_other-at-middle
+- no_unfortunately_this_one_is_not_quite_heavy-at-sony
+- than_for_stopping-at-nikon
+- thanks_for_stopping_2-at-canon
+- hello_can_i_cheap-at-middle
+- yes_it_is_quite_cheap_which_makes-at-sony
+- this_camera_is_a_full_frame_camera-at-canon
+- okay_i_see-at-canon
+- good_afternoon_how_can_i_help-at-middle
+- okay_2-at-middle
+- good_afternoon_can_help_today-at-middle
+- let_me_introduce-at-nikon
+- yes_it_is_equipped_with_many_autofocus_points_3-at-sony
+- well_have_three_camera_the_nikon_the_many-at-middle
+- yes_it_is_full_of_preset_modes_which_5-at-sony
+- no_unfortunately_this_one_is_not_available_6-at-canon
+- no_it_is_not_all_in_red-at-sony
+- thank_you_i_ll_get-at-sony
+- yeah_this_one_is_a_full_frame_camera_2-at-canon
+- welcome_how_an_i_help-at-middle
+- yes_it_is_quite_cheap_which_makes-at-nikon
+- yes_it_is_very_light_which_makes-at-sony
+- of_course-at-counter
+- not_really_now-at-canon
+- hello_can_if_help-at-middle
+- sure_take_for_time-at-canon
+- yeah_one_is_a_point_and_shots_camera-at-nikon
+- of-at-sony
+- thank_you_i_ll_get-at-nikon
+- then_you_want_the_canon_2-at-canon
+- yes_it_is_very_light_which_makes_2-at-nikon
+- no_unfortunately_this_one_is_not_preset_art-at-nikon
+- let_come_introduce_the_nikon-at-canon
+- the_canon_is_the_one_2-at-canon
+- okay_let_me_how-at-middle
+- then_you_want_the_canon-at-canon
+- okay_let-at-middle
+- thank_3-at-sony
+- no_problem_welcome_back_any_time-at-canon
+- yeah_this_one_is_a_any_shoot_camera-at-nikon
+- no_unfortunately_one_is_not_available_silver-at-canon
+- else_how_can_i_help-at-middle
+- the_nikon_is_one_of_our_most_popular_2-at-nikon
+- the_nikon_is_one_of_our_most_popular-at-canon
+- well_have_three_camera_the_nikon_the_many-at-counter
+- sure_your_time-at-sony
+- this_camera-at-sony
+- not_really_go-at-canon
+- an_other_questions-at-nikon
+- yeah_thing_one_is_available_an_pink-at-sony
+- no_unfortunately_this_one_iso_not_a_dslr-at-canon
+- then_you_want_the_nikon_it_is_equipped-at-nikon
+- for_stopping-at-sony
+locations:
+- canon
+- counter
+- door
+- middle
+- nikon
+- sony
+customer_actions:
+- thank
+- thanks_bye
+- okay_thanks_for_the_information
+- hi
+- thank_you_very_much
+- excuse
+- hello
+- good_afternoon
+- hi_2
+- maybe_i_ll_come_back_later
+- i_need_to_think_about
+- let_me_think_about
+- i_ll_think_it_over
+- i_need_a_new_camera
+- right
+- huh
+- i_m_looking_for_a_camera
+- what_cameras
+- i_see
+- okay_let_s_see
+- can_you_show_me_some_cameras
+- uh_huh
+- okay
+- and_is_there_a_silver_one
+- is_there_a_pink_one
+- i_m_just_browsing
+- and_can_i_take_long_exposure_shots
+- i_often_travel_between_tokyo_and_osaka
+- just_looking_thanks
+- are_there_scene_modes
+- i_m_just_having_a_look_around
+- tell_make_about
+- i_m_an_expert_user
+- i_want_to_buy_the_canon
+- for_my_art_school_projects
+- i_ve_never_had_a_real_camera_before
+- i_love_outdoor_photography
+- tell_me_about_the_canon
+- mostly_photos_of_my_kids_and_friends
+- i_want_a_camera_for_my_trips
+- mostly_simple_snapshots
+- for_family_pictures
+- i_don_t_know_much_about_cameras
+- how_is_the_iso
+- and_are_there_art_filters_on_this_camera
+- tell_me_about_this_nikon
+- can_you_tell_me_about_the_canon_eos
+- use
+- how_good_is_the_autofocus_on_this_one
+- okay_i_think_i_ll_buy_the_canon
+- can_you_tell_me_about_the_nikon
+- i_m_a_beginner_with_cameras
+- um_does_this_have_preset_modes
+- and_can_i_control_everything_manually
+- can_you_tell_me_about_the_sony
+- mostly_hiking_and_landscape_pictures
+- what_s_this_nikon
+- thanks
+- tell_me_about_the_sony_alpha
+- what_s_the_sony
+- i_want_to_buy_the_nikon
+- i_just_want_to_take_simple_everyday_pictures
+- mostly_sports_and_action
+- i_travel_a_lot_for_work
+- is_there_a_white_version_of_this_one
+- what_s_the_canon
+- i_want_to_take_pictures_of_my_family
+- think_her_which
+- nothing_fancy_just_everyday_photos
+- is_this_one_easy_to_just_point
+- tell_me_about_the_nikon
+- what_s_the_coolpix
+- i_take_a_lot_of_pictures_outdoors
+- i_like_taking_pictures_at_night
+- i_go_to_art_school_and_need
+- i_want_to_photograph_sports
+- nighttime
+- how_many_autofocus_points
+- i_ll_take_the_sony
+- thank_would_very_much
+- i_shoot_a_lot_of_night_scenes
+- can_i_control_everything_manually_on_this_camera
+- does_this_have_full_manual_control
+- i_want_to_take_pictures_of_my_dog
+- does_this_one_have_retouch_expert
+- um_does_that_one_have_preset_modes
+- mostly_nighttime_photography
+- i_ll_take_the_canon_eos
+- and_can_i_get_this_in_purple
+- can_you_tell_me_about_this_nikon
+- mostly_photos_of_my_pets
+- i_shoot_my_son_s_soccer_games
+- how_good_is_the_autofocus
+- and_can_i_control_everything_manually_2
+- i_ll_take_the_nikon
+- what_about_the_canon
+- what_about_this_sony
+- i_m_studying_photography_at_art_school
+- good_action
+- is_this_a_point_and_shoot
+- is_it_expensive
+- does_this_have_artistic_modes
+- does_this_one_have_preset_modes
+- and_are_there_scene_modes_on_that_one
+- exposures
+- do_you_have_one_that_is_more_available
+- what_s_the_eos
+- my_cats_are_my_favorite_subject
+- i_want_to_buy_the_sony
+- okay_i_think_i_ll_buy_the_nikon
+- outdoor
+- can_you_tell_me_about_this_canon
+- tell_me_about_the_alpha
+- tell_me_around_the_eos
+- i_want_to_buy_this_sony
+- iso_the_eos_a_counter_and_shoot
+- i_m_a_pretty_experienced_photographer
+- does_it_have_preset_modes
+- is_this_camera_full_frame
+- what_about_the_canon_eos
+- um_does_this_camera_have_preset_modes
+- tell_me_out_this_sony
+- and_how_much_is_this_camera
+- and_is_this_pricey
+- um_is_this_camera_a_point_and_shoot
+- is_it_a_point_and_shoot
+- and_are_there_scene_modes_on_the_nikon
+- does_this_have_a_full_frame_sensor
+- what_colors_does_this_come
+- can_you_tell_me_about_the_coolpix
+- what_s_this_canon
+- thank_could_very_much
+- what_s_the_nikon
+- is_this_cheap
+- does_this_one_have_high_iso
+- are_there_art_filters_on_this_one
+- can_i_control_everything_manually_on_the_alpha
+- and_can_i_take_long_exposure_shots_2
+- do_you_have_one_that_is_more_full
+- what_about_this_nikon
+- i_need_go_think_about
+- okay_i_think_i_ll_buy_the_sony
+- okay_i_think_i_ll_buy_the_alpha
+- i_ll_thank_it_over
+- i_know_cameras_well_i_ve_shot
+- um_does_that_one_come_fine
+- okay_thanks
+- does_that_camera_have_preset_modes
+- thanks_able
+- does_this_canon_a_come_in_silver
+- and_does_this_have_high_iso
+- are_there_scene_modes_2
+- what_about_the_nikon_coolpix
+- i_want_to_buy_the_coolpix
+- i_want_to_buy_the_alpha
+- um_is_that_camera_full_frame
+- i_ll_take_the_coolpix
+- is_there_something_available_in_pink_instead
+- how_heavy
+- is_that_one_light
+- is_this_light
+- does_that_one_have_high_iso
+- um_does_this_camera_have_full_manual_control
+- does_the_canon_eos_come_in_red
+- does_it_have_retouch_effects
+- what_about_the_eos
+- what_about_the_sony
+- what_s_this_sony
+- um_how_is_the_iso
+- how_much
+- is_this_a_dslr
+- and_does_it_have_high_iso
+- um_does_that_camera_have_full_manual_control
+- i_ll_take_the_eos
+- can_this_do_beauty_retouching
+- does_this_camera_have_retouch_effects
+- does_this_have_retouch_effects
+- do_you_have_one_that_is_more_dslr
+- what_about_the_nikon
+- tell_me_about_the_eos
+- what_s_the_alpha
+- their_studying
+- is_that_camera_a_point_and_shoot
+- high
+- and_how_good_is_the_autofocus
+- how_is_the_iso_on_that_camera
+- and_is_that_one_easy_to_just_point
+- are_there_scene_modes_on_this_one
+- and_are_there_art_filters_on_the_sony
+- um_does_this_canon_have_full_manual_control
+- i_ll_take_this_nikon
+- um_does_the_sony_alpha_come_in_silver
+- um_does_the_alpha_come_in_pink
+- does_the_nikon_coolpix_come_in_pink
+- um_does_this_canon_come_in_black
+- can_this_one_do_beauty_retouching
+- and_can_this_sony_do_beauty_retouching
+- can_this_camera_do_long_exposure
+- tell_me_about_the_nikon_coolpix
+- what_s_the_canon_eos
+- how_is_the_iso_on_the_sony_alpha
+- nothing
+- does_this_weigh_a_lot
+- how_is_the_iso_on_this_one
+- is_it_pricey
+- does_this_have_bulb_mode
+- um_does_this_long_have_modes
+- does_that_one_have_a_full_frame_sensor
+- does_it_have_a_full_frame_sensor
+- and_can_i_control_everything_manually_3
+- can_this_camera_do_beauty_retouching
+- can_it_do_beauty_retouching
+- does_this_one_have_retouch_effects
+- can_i_get_this_in_red
+- and_can_is_the_canon_in_red
+- can_this_one_do_long_exposure
+- um_can_that_one_do_long_exposure
+- what_about_this_canon
+- tell_me_about_the_coolpix
+- can_you_tell_me_about_the_eos
+- what_s_the_nikon_coolpix
+- what_s_the_sony_alpha
+- okay_i_think_i_ll_buy_the_coolpix
+- okay_i_think_i_ll_buy_the_eos
+- um_does_this_camera_have_artistic_modes
+- um_is_the_alpha_light
+- there
+- is_this_heavy
+- and_how_heavy_is_the_canon_eos
+- um_how_many_autofocus_points
+- um_how_many_autofocus_points_does_this_one
+- how_good_is_the_autofocus_on_that_one
+- and_how_good_is_the_autofocus_2
+- how_much_is_that_camera
+- is_this_camera_easy_to_just_point
+- and_is_it_easy_to_just_point
+- um_is_this_canon_a_point_and_shoot
+- and_is_this_a_proper_dslr_camera
+- and_does_this_camera_have_high_iso
+- are_there_art_filters_on_that_camera
+- does_this_camera_have_a_full_frame_sensor
+- um_does_this_one_have_full_manual_control
+- maybe_i_ll_come_back
+- does_this_come_in_different_colors
+- can_i_take_long_exposure_shots
+- can_this_camera_do_bulb_exposures
+- what_about_the_sony_alpha
+- can_you_tell_me_about_this_sony
+- i_want_to_buy_this_canon
+- think_it_over
+- okay_for_the_information
+- you_very_much
+- does_this_camera_weigh_a_lot
+- is_there_a_white_version_of_the_coolpix
+- i_ll_pink_it_over
+- and_how_heavy
+- how_many_autofocus_points_2
+- is_this_one_pricey
+- is_that_camera_easy_to_just_point
+- um_is_the_nikon_coolpix_a_point
+- is_this_one_a_proper_dslr_camera
+- is_this_mirrorless
+- does_that_camera_have_bulb_mode
+- does_that_one_have_artistic_modes
+- does_it_have_artistic_modes
+- and_are_there_scene_modes_on_that_camera
+- um_is_this_full_frame
+- and_can_i_control_everything_manually_4
+- can_i_control_everything_manually_on_that_one
+- i_ll_take_this_sony
+- does_the_nikon_come_in_red
+- um_does_this_nikon_come_in_black
+- um_can_that_camera_do_long_exposure
+- can_it_do_long_exposure
+- tell_me_about_this_canon
+- i_want_to_buy_this_nikon
+- okay_i_think_i_ll_buy_this_sony
+- than_bye
+- on_hiking
+- um_is_that_camera_heavy
+- and_does_that_camera_have_a_full_frame
+- is_there_something_dslr_instead
+- um_is_this_camera_heavy
+- is_that_one_a_point_and_shoot
+- um_is_this_one_a_point_and_shoot
+- and_this_one_do_easy_nothing
+- and_is_it_one_of_those_mirrorless_cameras
+- um_is_this_camera_light
+- is_it_light
+- are_there_scene_modes_on_the_sony_alpha
+- are_there_scene_modes_on_the_alpha
+- are_there_scene_modes_on_the_canon
+- um_is_this_one_full_frame
+- um_is_it_full_frame
+- and_can_i_control_everything_manually_5
+- does_that_one_come_in_red
+- um_does_that_one_come_in_black
+- does_it_come_in_red
+- does_the_canon_lots_come_i_white
+- can_i_get_that_one_in_purple
+- can_i_get_this_camera_in_purple
+- okay_i_think_i_ll_buy_this_canon
+- well
+- can_i_get_this_one_in_black
+- of_up_us_sports_excellent
+- having_everyday
+- how_heavy_2
+- how_many_autofocus_points_does_that_one
+- how_many_autofocus_points_does_this_camera
+- is_that_camera_pricey
+- is_the_sony_easy_to_just_point
+- and_is_this_canon_easy_to_just_point
+- um_is_that_camera_mirrorless
+- is_the_canon_light
+- does_that_camera_have_artistic_modes
+- does_the_nikon_coolpix_have_preset_modes
+- um_does_the_eos_have_preset_modes
+- are_there_art_filters_on_that_one
+- is_this_canon_full_frame
+- does_this_one_have_a_full_frame_sensor
+- does_the_sony_alpha_have_a_full_frame
+- and_does_the_coolpix_have_a_full_frame
+- i_ll_take_this_canon
+- and_what_colors_does_that_one_come
+- um_does_the_coolpix_come_in_pink
+- um_does_that_camera_come_in_red
+- um_does_this_camera_come_in_purple
+- are_the_colors
+- and_can_i_get_the_canon_eos
+- can_i_take_long_exposure_shots_2
+- um_can_this_do_long_exposure
+- what_about
+- tell_me_about_this_sony
+- me_think_about
+- and_does_the_coolpix_have_high_iso
+- and_does_that_camera_have_high_iso
+- does_the_eos_come_in_red
+- do_you_have_one_that_is_more_quite
+- can_you_tell_me_about_the_alpha
+- on_photography_having
+- um_is_the_nikon_heavy
+- and_how_heavy_is_that_one
+- how_many_autofocus_points_does_the_alpha
+- how_many_autofocus_points_does_the_canon_eos
+- um_how_is_the_iso_on_the_coolpix
+- is_the_sony_alpha_easy_to_just_point
+- um_is_this_nikon_a_point_and_shoot
+- is_this_expensive
+- um_is_the_nikon_coolpix_mirrorless
+- is_this_camera_cheap
+- is_that_camera_cheap
+- um_is_the_coolpix_cheap
+- um_is_this_one_light
+- does_this_one_have_bulb_mode
+- um_does_the_sony_have_artistic_modes
+- does_this_one_have_artistic_modes
+- um_does_the_sony_alpha_have_preset_modes
+- are_there_art_filters_on_the_coolpix
+- and_are_there_art_filters
+- um_is_the_sony_alpha_full_frame
+- does_that_one_have_full_manual_control
+- does_the_canon_eos_have_full_manual_control
+- i_ll_take_the_alpha
+- what_colors_does_that_camera_come
+- and_what_colors_does_it_come
+- um_does_this_come_in_purple
+- coming
+- can_the_canon_eos_do_beauty_retouching
+- can_the_nikon_do_beauty_retouching
+- um_does_that_one_have_retouch_effects
+- um_does_that_camera_have_retouch_effects
+- can_i_take_long_exposure_shots_3
+- and_can_i_take_long_exposure_shots_3
+- can_the_canon_do_long_exposure
+- um_is_the_alpha_a_point_and_shoot
+- um_does_the_canon_eos_have_preset_modes
+- he
+- is_there_something_equipped_with_many_autofocus
+- is_this_one_heavy
+- um_is_it_heavy
+- and_how_good_is_the_autofocus_3
+- and_how_good_is_the_autofocus_4
+- and_how_good_is_the_autofocus_5
+- um_how_is_the_iso_on_that_one
+- um_is_it_a_dslr
+- is_the_alpha_a_dslr
+- and_is_this_one_of_those_mirrorless_cameras
+- and_does_the_sony_alpha_have_high_iso
+- um_does_the_nikon_coolpix_have_bulb_mode
+- does
+- does_it_have_full_manual_control
+- does_the_nikon_have_full_manual_control
+- take
+- does_the_coolpix_come_in_different_colors
+- um_does_the_canon_come_in_black
+- um_does_this_camera_come_in_silver
+- does_it_come_in_white
+- does_it_come_in_silver
+- does_it_come_in_pink
+- and_can_i_get_the_nikon_coolpix
+- and_can_i_get_that_camera_in_purple
+- and_can_i_take_long_exposure_shots_4
+- can_the_nikon_do_long_exposure
+- and_can_this_do_bulb_exposures
+- and_can_this_one_do_bulb_exposures
+- what_about_the_alpha
+- instead
+- how_heavy_is_the_alpha
+- um_is_this_camera_a_dslr
+- um_is_that_camera_light
+- um_is_the_canon_eos_heavy
+- uh
+- you
+- and_does_this_one_weigh_a_lot
+- does_it_weigh_a_lot
+- is_there_a_white_version_of_that_one
+- um_is_that_one_heavy
+- and_how_heavy_is_this_one
+- um_how_many_autofocus_points_does_this_nikon
+- how_good_is_the_autofocus_on_that_camera
+- how_is_the_iso_on_the_alpha
+- how_much_is_this_one
+- is_this_easy_to_just_point_and_shoot
+- is_the_canon_eos_easy_to_just_point
+- and_is_the_coolpix_easy_to_just_point
+- um_is_the_sony_a_point_and_shoot
+- and_is_that_one_a_proper_dslr_camera
+- is_it_a_proper_dslr_camera
+- and_is_the_coolpix_a_proper_dslr_camera
+- um_is_that_camera_expensive
+- is_the_nikon
+- is_the_canon_mirrorless
+- um_is_that_one_cheap
+- um_is_this_one_cheap
+- um_is_it_cheap
+- does_the_coolpix_have_preset_modes
+- does_this_sony_have_preset_modes
+- are_there_scene_modes_on_the_coolpix
+- are_there_art_filters_on_this_sony
+- is_that_one_full_frame
+- um_does_the_sony_come_in_pink
+- um_does_this_one_come_in_silver
+- does_this_come_in_red
+- does_this_come_in_white
+- um_does_that_camera_come_in_purple
+- can_the_nikon_coolpix_do_beauty_retouching
+- does_the_alpha_have_retouch_effects
+- and_can_i_get_the_sony_alpha
+- and_can_i_get_this_nikon_in_red
+- and_can_i_get_the_sony_in_red
+- and_can_it_do_bulb_exposures
+- i_want_to_buy_the_eos
+- okay_i_think_i_ll_buy_this_nikon
+- thank_2
+- and_does_the_nikon_weigh_a_lot
+- and_does_this_canon_weigh_a_lot
+- and_does_the_eos_weigh_a_lot
+- then
+- is_there_something_point_and_shoot_camera
+- how_many_autofocus_points_does_the_coolpix
+- um_how_many_autofocus_points_does_that_camera
+- how_good_is_the_autofocus_on_the_nikon
+- much
+- and_is_this_camera_pricey
+- and_is_the_sony_pricey
+- and_is_this_nikon_easy_to_just_point
+- and_is_the_nikon_easy_to_just_point
+- um_is_the_canon_eos_a_point
+- um_is_the_eos_a_point_and_shoot
+- is_this_one_expensive
+- is_the_canon_eos_one_of_those_mirrorless
+- is_that_one_mirrorless
+- and_does_the_canon_eos_have_high_iso
+- and_does_this_canon_have_high_iso
+- and_does_this_nikon_have_high_iso
+- um_does_that_one_have_bulb_mode
+- um_does_the_sony_alpha_have_artistic_modes
+- um_does_the_nikon_have_artistic_modes
+- um_does_the_coolpix_have_artistic_modes
+- um_does_the_canon_have_preset_modes
+- is_the_sony_alpha_pricey
+- um_is_the_sony_alpha_mirrorless
+- does_this_nikon_have_a_full_frame_sensor
+- can_i_control_everything_manually_on_the_canon
+- about_manually
+- does_the_canon_eos_come_in_different_colors
+- what_colors_does_this_one_come
+- does_this_sony_come_in_pink
+- does_this_one_come_in_white
+- um_does_that_one_come_in_purple
+- does_this_one_come_in_red
+- and_can_that_one_do_beauty_retouching
+- can_that_camera_do_beauty_retouching
+- and_can_i_get_that_camera_in_black
+- and_can_i_get_it_in_black
+- can_i_get_it_in_red
+- and_can_i_get_this_camera_in_red
+- can_i_take_long_exposure_shots_4
+- can_the_nikon_coolpix_do_long_exposure
+- can_that_camera_do_bulb_exposures
+- do_you_have_one_that_is_more_equipped
+- what_about_the_coolpix
+- um_is_that_camera_a_dslr
+- is_this_camera_one_of_those_mirrorless_cameras
+- um_does_the_alpha_have_preset_modes
+- um_does_the_sony_have_preset_modes
+- say_thanks_for_the_information
+- by
+- is_there_a_white_version_of_that_camera
+- and_is_there_a_white_version
+- and_how_heavy_is_the_nikon_coolpix
+- how_many_autofocus_points_does_the_nikon_coolpix
+- um_how_many_autofocus_points_does_the_nikon
+- um_how_many_autofocus_points_does_the_sony
+- how_is_the_iso_on_the_canon_eos
+- how_is_the_iso_on_this_sony
+- and_how_much_is_the_nikon_coolpix
+- how_much_is_the_alpha
+- how_much_is_the_sony_alpha
+- is_this_one_a_dslr
+- um_is_this_sony_a_dslr
+- is_this_camera_a_proper_dslr_camera
+- is_this_camera_expensive
+- um_is_this_camera_mirrorless
+- um_is_this_one_mirrorless
+- um_does_the_alpha_have_bulb_mode
+- does_the_canon_eos_have_bulb_mode
+- um_does_this_nikon_have_artistic_modes
+- um_is_the_eos_full_frame
+- um_is_the_eos_expensive
+- is_the_alpha_cheap
+- um_does_the_sony_have_full_manual_control
+- does_the_sony_alpha_have_full_manual_control
+- does_that_one_come_in_different_colors
+- um_does_this_camera_come_in_pink
+- does_this_one_come_in_purple
+- does_this_camera_come_in_black
+- um_does_that_camera_come_in_black
+- and_can_the_canon_do_beauty_retouching
+- can_this_nikon_do_beauty_retouching
+- does_the_eos_have_retouch_effects
+- does_the_coolpix_have_retouch_effects
+- can_i_get_the_canon_in_red
+- and_can_i_get_this_sony_in_purple
+- um_can_the_canon_eos_do_long_exposure
+- can_the_sony_do_long_exposure
+- your_sony
+- well_me_about
+- tell_me_but_the_coolpix
+- um_does_this_camera_come_in_red
+- thank_you_very_which
+- than
+- does_this_sony_weigh_a_lot
+- and_how_heavy_is_that_camera
+- and_how_good_is_the_autofocus_6
+- how_is_the_iso_on_the_eos
+- um_how_is_the_iso_on_the_nikon
+- um_how_is_the_iso_on_this_canon
+- how_much_is_the_canon_eos
+- and_how_much_is_the_canon
+- and_how_much_is_that_one
+- how_much_is_this_nikon
+- is_this_nikon_pricey
+- is_the_coolpix_pricey
+- is_the_canon_a_point_and_shoot
+- is_this_nikon_a_dslr
+- and_is_that_camera_one_of_those_mirrorless
+- and_is_this_one_one_of_those_mirrorless
+- is_the_alpha_one_of_those_mirrorless_cameras
+- um_is_this_sony_cheap
+- is_this_nikon_light
+- and_does_the_nikon_coolpix_have_high_iso
+- and_does_the_alpha_have_high_iso
+- does_the_canon_eos_have_artistic_modes
+- um_does_the_eos_have_artistic_modes
+- and_are_there_scene_modes_on_the_eos
+- are_there_scene_modes_on_this_sony
+- are_there_scene_modes_on_this_nikon
+- and_are_there_art_filters_on_the_canon
+- is_the_canon_eos_a_dslr
+- is_the_alpha_mirrorless
+- does_the_canon_have_a_full_frame_sensor
+- does_the_canon_eos_have_a_full_frame
+- um_does_this_sony_have_full_manual_control
+- does_the_coolpix_have_full_manual_control
+- um_does_this_camera_come_in_different_colors
+- um_does_that_camera_come_in_different_colors
+- and_what_colors_does_the_canon_come
+- and_what_colors_does_this_camera_come
+- does_this_one_come_in_pink
+- does_this_come_in_pink
+- um_does_this_camera_come_in_white
+- um_does_the_nikon_have_retouch_effects
+- does_this_sony_have_retouch_effects
+- can_i_get_the_alpha_in_red
+- can_i_get_the_alpha_in_purple
+- can_i_take_long_exposure_shots_5
+- can_the_alpha_do_long_exposure
+- can_the_coolpix_do_long_exposure
+- can_this_nikon_do_long_exposure
+- can_the_nikon_do_bulb_exposures
+- do_you_have_one_that_is_more_available_2
+- can_you_tell_me_the_nikon
+- tell_be_about_the_canon
+- does_the_sony_have_high_iso
+- is_that_one_all_frame
+- her
+- what_s_these_canon
+- as_there_something_quite_heavy_instead_that_one
+- is_there_something_full_of_artistic_modes
+- is_there_something_full_of_preset_modes_instead
+- is_there_something_mirrorless_camera_instead
+- is_there_something_available_in_black_instead
+- is_there_something_great_at_high_iso_instead
+- and_is_a_silver_one
+- um_is_this_sony_heavy
+- and_how_heavy_is_this_nikon
+- how_many_autofocus_points_does_this_sony
+- um_how_is_the_iso_on_this_nikon
+- um_is_the_sony_alpha_a_point
+- and_is_that_camera_a_proper_dslr_camera
+- and_is_this_canon_a_proper_dslr_camera
+- is_that_one_expensive
+- is_this_sony_expensive
+- is_this_nikon_expensive
+- is_the_nikon_coolpix_light
+- is_it_mirrorless
+- um_is_this_nikon_cheap
+- um_does_this_canon_have_artistic_modes
+- um_does_the_nikon_have_preset_modes
+- does_this_canon_have_preset_modes
+- are_there_art_filters_on_the_eos
+- is_the_coolpix_full_frame
+- does_this_sony_come_in_different_colors
+- and_what_colors_does_the_nikon_coolpix_come
+- um_does_this_sony_come_in_purple
+- um_does_that_one_come_in_pink
+- um_does_this_one_come_in_black
+- does_this_come_in_black
+- and_can_the_coolpix_do_beauty_retouching
+- can_this_canon_do_beauty_retouching
+- can_the_sony_do_beauty_retouching
+- and_can_the_alpha_do_beauty_retouching
+- does_the_sony_alpha_have_retouch_effects
+- does_the_canon_eos_have_retouch_effects
+- does_this_nikon_have_retouch_effects
+- and_does_this_one_have_iso
+- can_i_get_the_eos_in_purple
+- can_i_get_the_coolpix_in_red
+- and_can_i_get_the_alpha_in_black
+- and_can_i_get_that_camera_in_red
+- and_can_i_get_it_in_purple
+- and_can_i_get_this_one_in_red
+- and_can_i_take_long_exposure_shots_5
+- and_can_the_alpha_do_bulb_exposures
+- um_can_the_eos_do_long_exposure
+- do_you_have_one_that_is_more_fully
+- do_you_have_one_that_is_more_able
+- do_you_have_one_that_is_more_available_3
+- i_an_to_buy_the_canon_eos
+- think
+- um_does_this_nikon_have_preset_modes
+- okay_thanks_more_them_information
+- that
+- thank_you_much
+- thank_you_her_much
+- photos
+- is_there_something_full_frame_camera_instead
+- is_there_something_available_in_silver_instead
+- is_there_something_available_in_lots_of_colors
+- and_is_there_a_white_version_2
+- and_how_heavy_is_the_sony_alpha
+- how_is_the_into_on_the_nikon
+- and_how_much_is_the_coolpix
+- um_is_that_one_a_dslr
+- and_is_the_canon_eos_a_proper_dslr
+- and_is_this_sony_a_proper_dslr_camera
+- um_is_the_sony_mirrorless
+- is_the_canon_cheap
+- um_does_it_have_bulb_mode
+- um_does_this_sony_have_artistic_modes
+- does_the_canon_have_artistic_modes
+- and_are_there_scene_modes_on_this_canon
+- and_are_her_scene_modes_on_that_one
+- are_there_art_filters_on_this_nikon
+- um_is_the_sony_full_frame
+- um_is_the_sony_alpha_expensive
+- um_is_the_nikon_coolpix_full_frame
+- is_the_nikon_full_frame
+- does_this_sony_have_a_full_frame_sensor
+- does_this_nikon_have_full_manual_control
+- really
+- thanks_maybe
+- and_what_colors_does_the_alpha_come
+- and_what_colors_does_this_nikon_come
+- does_this_sony_come_in_red
+- does_this_canon_come_in_purple
+- does_this_come_in_silver
+- does_this_canon_have_retouch_effects
+- does_the_canon_have_retouch_effects
+- can_i_get_that_one_in_black
+- can_i_get_this_sony_in_red
+- and_can_i_get_the_sony_in_purple
+- can_i_pet_the_nikon_in_purple
+- can_i_take_looking_exposure_shots
+- and_can_this_canon_do_bulb_exposures
+- and_can_the_eos_do_bulb_exposures
+- um_can_the_sony_do_look_exposure
+- is_there_something_fully_manual_if_you_want
+- is_there_something_able_to_do_long_exposures
+- do_you_have_one_that_is_more_equipped_2
+- do_you_have_one_that_is_more_mirrorless
+- full_me_about_they_nikon
+- had_about_the_canon
+- what_s_them_alpha
+- i_2
+- okay_i_thank_i_ll_buy_the_eos
+- let_me_think_around
+- can_i_get_the_eos_in_red
+- um_does_the_eos_have_retouch_projects
+- just_thanks
+- okay_thanks_for_information
+- okay_than_for_the_information
+- okay_thanks_the_information
+- okay_thanks_from_the_information
+- can_you_all_me_about_the_nikon
+- is_there_something_quite_cheap_instead
+- is_there_something_equipped_with_bulb_mode
+- is_there_something_equipped_with_glamour_retouch
+- is_there_something_very_light_instead
+- is_there_something_on_the_expensive_side_instead
+- how_as_the_iso
+- uh_much
+- is_this_canon_a_dslr
+- um_is_the_nikon_coolpix_expensive
+- and_does_this_sony_have_high_iso
+- um_does_the_sony_have_bulb_mode
+- does_that_camera_had_artistic_modes
+- and_are_there_scene_makes_on_that_one
+- um_does_this_one_come_in_different_colors
+- does_this_nikon_come_in_different_colors
+- does_this_sony_come_in_silver
+- um_does_the_coolpix_come_in_purple
+- does_that_one_come_in_white
+- and_can_i_get_this_nikon_in_black
+- can_i_get_this_one_in_purple
+- can_this_sony_do_bulb_exposures
+- what
+- what_s_the_sony_camera
+- about_the_canon
+- can_could_tell_me_about_the_sony
+- tell_about_the_nikon
+- can_you_tell_he_about_the_sony
+- tell_come_about_the_alpha
+- i_ll_think
+- i_need_to_thank_about
+customer_vocabulary:
+- a
+- able
+- about
+- action
+- after
+- afternoon
+- all
+- alpha
+- also
+- an
+- and
+- any
+- anything
+- appreciate
+- are
+- around
+- art
+- artistic
+- as
+- at
+- autofocus
+- available
+- back
+- be
+- beauty
+- because
+- before
+- beginner
+- between
+- black
+- browsing
+- bulb
+- but
+- buy
+- by
+- bye
+- camera
+- cameras
+- can
+- canon
+- cats
+- cheap
+- choice
+- class
+- colors
+- come
+- coming
+- control
+- coolpix
+- could
+- counter
+- course
+- day
+- different
+- do
+- does
+- dog
+- don't
+- dslr
+- easy
+- effects
+- eh
+- else
+- eos
+- equipped
+- even
+- everyday
+- everything
+- excellent
+- excuse
+- expensive
+- experienced
+- expert
+- exposure
+- exposures
+- family
+- fancy
+- favorite
+- filters
+- fine
+- first
+- for
+- frame
+- friends
+- from
+- full
+- fully
+- games
+- get
+- give
+- glamour
+- go
+- good
+- great
+- had
+- have
+- having
+- he
+- heavy
+- hello
+- help
+- her
+- here
+- hi
+- high
+- hiking
+- him
+- his
+- hmm
+- how
+- huh
+- i
+- i'll
+- i'm
+- i've
+- if
+- in
+- information
+- instead
+- into
+- introduce
+- is
+- iso
+- it
+- its
+- just
+- kids
+- know
+- landscape
+- later
+- let
+- let's
+- light
+- like
+- long
+- look
+- looking
+- lot
+- lots
+- love
+- make
+- makes
+- manual
+- manually
+- many
+- maybe
+- me
+- mention
+- mirrorless
+- mode
+- models
+- modes
+- more
+- most
+- mostly
+- much
+- my
+- need
+- never
+- new
+- nice
+- night
+- nighttime
+- nikon
+- 'no'
+- not
+- nothing
+- now
+- of
+- often
+- oh
+- okay
+- 'on'
+- one
+- only
+- or
+- osaka
+- other
+- our
+- out
+- outdoor
+- outdoors
+- over
+- particular
+- people
+- perfect
+- pet
+- pets
+- photograph
+- photographer
+- photography
+- photos
+- pictures
+- pink
+- point
+- points
+- popular
+- preset
+- pretty
+- pricey
+- problem
+- projects
+- proper
+- purple
+- questions
+- quite
+- real
+- really
+- red
+- retouch
+- retouching
+- right
+- ring
+- say
+- scene
+- scenes
+- school
+- see
+- sensor
+- she
+- shoot
+- shot
+- shots
+- should
+- show
+- side
+- silver
+- simple
+- snapshots
+- so
+- soccer
+- some
+- something
+- son's
+- sony
+- sorry
+- sports
+- stopping
+- studying
+- subject
+- suitable
+- sure
+- take
+- taking
+- tell
+- than
+- thank
+- thanks
+- that
+- the
+- their
+- them
+- then
+- there
+- these
+- they
+- thing
+- think
+- this
+- those
+- three
+- time
+- to
+- today
+- tokyo
+- travel
+- trips
+- two
+- uh
+- um
+- unfortunately
+- up
+- us
+- use
+- user
+- version
+- very
+- want
+- way
+- we
+- weigh
+- welcome
+- well
+- what
+- what's
+- when
+- which
+- white
+- who
+- will
+- with
+- work
+- would
+- yeah
+- year
+- years
+- 'yes'
+- you
+- your
+agent_vocabulary:
+- a
+- able
+- afternoon
+- all
+- an
+- and
+- any
+- anything
+- appreciate
+- are
+- art
+- artistic
+- at
+- autofocus
+- available
+- back
+- be
+- before
+- beginner
+- black
+- bulb
+- by
+- camera
+- cameras
+- can
+- canon
+- cats
+- cheap
+- choice
+- colors
+- come
+- coming
+- could
+- counter
+- course
+- day
+- do
+- dslr
+- effects
+- eh
+- else
+- equipped
+- everyday
+- excellent
+- expensive
+- expert
+- exposures
+- family
+- for
+- frame
+- friends
+- full
+- fully
+- get
+- give
+- glamour
+- go
+- good
+- great
+- have
+- heavy
+- hello
+- help
+- here
+- hi
+- high
+- his
+- how
+- i
+- i'll
+- if
+- in
+- introduce
+- is
+- iso
+- it
+- its
+- just
+- kids
+- know
+- let
+- let's
+- light
+- like
+- long
+- look
+- looking
+- lot
+- lots
+- makes
+- manual
+- many
+- me
+- mention
+- mirrorless
+- mode
+- models
+- modes
+- most
+- need
+- nice
+- night
+- nikon
+- 'no'
+- not
+- now
+- of
+- okay
+- 'on'
+- one
+- or
+- other
+- our
+- outdoors
+- over
+- particular
+- perfect
+- pet
+- pictures
+- pink
+- point
+- points
+- popular
+- preset
+- problem
+- purple
+- questions
+- quite
+- really
+- red
+- retouch
+- right
+- ring
+- school
+- see
+- shoot
+- shot
+- shots
+- should
+- show
+- side
+- silver
+- sony
+- sports
+- stopping
+- suitable
+- sure
+- take
+- than
+- thank
+- thanks
+- that
+- the
+- then
+- there
+- they
+- thing
+- this
+- three
+- time
+- to
+- today
+- travel
+- uh
+- unfortunately
+- up
+- us
+- very
+- want
+- we
+- welcome
+- well
+- which
+- white
+- will
+- with
+- would
+- yeah
+- 'yes'
+- you
+- you'd
+- your
