@@ -67,7 +67,7 @@ def rules(state: CompileState) -> CompileState:
             if choice is not None and (base is None or not _same(model, choice.action, base.action)):
                 pass
             elif params.plugin_alternatives and model is not None and base is not None:
-                choice = _widened(model, key, topic, choice, base, params)
+                choice = topic_rule_for_plugin(model, key, topic, choice, base, params)
             else:
                 choice = None
             if choice is not None:
@@ -129,7 +129,7 @@ def _smoothed(model: ReplyModel, key: str, topic: str, params) -> RuleChoice | N
     return RuleChoice(action, int(round(evidence)), round(probability, 4), alternatives)
 
 
-def _widened(model: ReplyModel, key: str, topic: str, choice: RuleChoice | None, base: RuleChoice, params):
+def topic_rule_for_plugin(model: ReplyModel, key: str, topic: str, choice: RuleChoice | None, base: RuleChoice, params):
     """For a scoring plugin: the topic's rule where the rule without the topic says what it would say, when the
     topic has answers of its own beside it for the plugin to choose from (None: it has none).
 

@@ -11,7 +11,7 @@ from cuecard.compiler.params import CompileParams, params_from_options
 from cuecard.compiler.pipeline import STAGES, compile_corpus
 from cuecard.compiler.replay import EstimatorTracker, count_replies, decide, replay
 from cuecard.compiler.reply_model import ReplyModel
-from cuecard.compiler.stages.rules import _widened
+from cuecard.compiler.stages.rules import topic_rule_for_plugin
 from cuecard.compiler.state import CompileState, located_id, speech_id
 from cuecard.corpus.readers import read_corpus
 from cuecard.runtime.errors import CuecardError, ParameterError
@@ -148,8 +148,9 @@ def test_for_a_plugin_a_topic_gets_its_own_rule_where_it_has_answers_the_rule_wi
     overall = Counter(wait=60, intro_nikon=4, intro_sony=4, intro_nikon_for_travel=2)
     base = decide(overall, params)
     assert [a for a, _ in base.alternatives] == ["intro_nikon", "intro_sony"]  # the rarest nikon answer is left out
-    nikon = _widened(model, "<silence>", "nikon", None, base, params)
+    nikon = topic_rule_for_plugin(model, "<silence>", "nikon", None, base, params)
     assert nikon.action == "wait" and nikon.probability <= base.probability  # shared with the added answers
     assert {a for a, _ in nikon.alternatives} == {"intro_nikon", "intro_nikon_for_travel"}  # not the sony's
     assert nikon.probability + sum(p for _, p in nikon.alternatives) <= 1.0
-    assert _widened(model, "<silence>", "sony", None, base, params) is None  # nothing the rule without topic lacks
+    # nothing the rule without topic lacks: no rule
+    assert topic_rule_for_plugin(model, "<silence>", "sony", None, base, params) is None

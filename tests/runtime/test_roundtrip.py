@@ -4,15 +4,12 @@ import os
 import pytest
 from helpers import ROOT, fixture
 
+from cuecard.runtime.lint import expand_paths
 from cuecard.runtime.loader import load, loads
 from cuecard.runtime.writer import dump, format_source
 
-SHIPPED = sorted(
-    p
-    for p in glob.glob(os.path.join(ROOT, "rules", "*.yaml"))
-    + glob.glob(os.path.join(ROOT, "rules", "compiled", "*.yaml"))
-    if not p.endswith(".tests.yaml")
-)
+# the rule sets `cuecard lint rules` reads: no conversation tests, no plugin manifests
+SHIPPED = sorted(expand_paths([os.path.join(ROOT, "rules")]))
 CANONICAL = sorted(glob.glob(fixture("canonical", "*.yaml")))
 
 
