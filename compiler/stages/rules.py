@@ -64,12 +64,10 @@ def rules(state: CompileState) -> CompileState:
                 choice = decide(counts.by_topic.get((key, topic), {}), params)
             else:
                 choice = _smoothed(model, key, topic, params)
-            if choice is not None and (base is None or not _same(model, choice.action, base.action)):
-                pass
-            elif params.plugin_alternatives and model is not None and base is not None:
-                choice = topic_rule_for_plugin(model, key, topic, choice, base, params)
-            else:
-                choice = None
+            if choice is None or (base is not None and _same(model, choice.action, base.action)):
+                # the rule without the topic says it; for a plugin the topic may have answers of its own to list
+                widen = params.plugin_alternatives and model is not None and base is not None
+                choice = topic_rule_for_plugin(model, key, topic, choice, base, params) if widen else None
             if choice is not None:
                 evidence = counts.evidence_by_topic.get((key, topic)) or counts.evidence[key]
                 found.append(_rule(key, topic, choice, evidence))
