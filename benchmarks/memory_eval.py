@@ -32,6 +32,7 @@ from scipy.stats import chi2_contingency
 from cuecard.compiler.memory import MemoryParams, memory_data, train_memory
 from cuecard.compiler.memory.export import write_plugin
 from cuecard.compiler.memory.network import parameter_count
+from cuecard.compiler.memory.training import INPUTS
 from cuecard.compiler.params import params_from_options
 from cuecard.compiler.pipeline import compile_corpus
 from cuecard.evaluation.memory_annotation import annotate, run_network
@@ -257,7 +258,7 @@ def main(argv=None) -> int:
         action="store_true",
         help="the thesis's recipe: bags of words only, a weight row per action, no recall loss",
     )
-    parser.add_argument("--inputs", default=MemoryParams().inputs, choices=("words", "words+action"))
+    parser.add_argument("--inputs", default=MemoryParams().inputs, choices=INPUTS)
     parser.add_argument("--alternatives", type=int, default=12, help="plugin_alternatives of the compile (default 12)")
     parser.add_argument(
         "--weights",

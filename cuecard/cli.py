@@ -247,6 +247,7 @@ def _add_compile(sub):
 
 def _memory_options(p):
     from cuecard.compiler.memory import MemoryParams
+    from cuecard.compiler.memory.training import INPUTS
 
     d = MemoryParams()
     g = p.add_argument_group("network and training (the README explains each)")
@@ -258,7 +259,7 @@ def _memory_options(p):
     )
     g.add_argument(
         "--inputs",
-        choices=("words", "words+action"),
+        choices=INPUTS,
         default=d.inputs,
         help=f"words: bags of words and locations (the thesis); words+action: also the customer action the rule "
         f"set's matcher hears (default {d.inputs})",
