@@ -90,7 +90,9 @@ class NetworkAnswer:
 
     def __init__(self, scorer, ruleset):
         self.network = MemoryNetwork(scorer.manifest_, scorer.weights_)
-        self.hear = Interpreter(ruleset, scorers=[]).customer_key  # the matched action, where the network reads it
+        # the matched customer action, matched only where the network reads it
+        reads = scorer.manifest_.customer_actions
+        self.hear = Interpreter(ruleset, scorers=[]).customer_key if reads else (lambda text: None)
         self.inputs: MemoryInputs = scorer.inputs_
         self.actions = scorer.manifest_.actions
         self.last_candidates = ()

@@ -302,7 +302,7 @@ class MemoryInputs:
         """From words and locations (training uses this with the placed agent action's words)."""
         x = np.zeros(self.n, dtype=np.float32)
         self._fill(x, 0, self.customer_index, customer_text, customer_location)
-        heard = self.heard_index.get(customer_action) if customer_action is not None else None
+        heard = self.heard_index.get(customer_action)
         if heard is not None:
             x[len(self.customer_index) + len(self.location_index) + heard] = 1.0
         if self.architecture == "gru":

@@ -62,7 +62,8 @@ def memory_data(ruleset, interactions, *, min_count: int = 2) -> MemoryData:
     runtime can hand the network.
     """
     placer = AgentActionPlacer(ruleset)
-    heard = set(a.id for a in ruleset.actions_of("customer"))
+    customer_actions = tuple(a.id for a in ruleset.actions_of("customer"))
+    heard = set(customer_actions)
     interpreter = Interpreter(ruleset, scorers=[])
     out, words, locations = [], Counter(), {}
     placed = total = 0
@@ -94,7 +95,7 @@ def memory_data(ruleset, interactions, *, min_count: int = 2) -> MemoryData:
         agent_vocabulary=tuple(agent_words),
         locations=tuple(sorted(locations)),
         actions=tuple(a.id for a in agents),
-        customer_actions=tuple(a.id for a in ruleset.actions_of("customer")),
+        customer_actions=customer_actions,
         placed=placed / total if total else 0.0,
     )
 

@@ -51,6 +51,7 @@ def write_plugin(
         with atomic_writer(weights_path, binary=True) as fh:
             fh.write(save(tensors, metadata={"format": MANIFEST_FORMAT}))
     data, params = trained.data, trained.params
+    inputs = draft_manifest(data, params)  # what the runtime will read, so the manifest says it once
     manifest = {
         "format": MANIFEST_FORMAT,
         "version": MANIFEST_VERSION,
@@ -67,7 +68,7 @@ def write_plugin(
             },
         },
         "network": {
-            "inputs": _input_width(trained),
+            "inputs": inputs.n_inputs,
             "dense": list(params.dense),
             "activation": "leaky relu (slope 0.01)",
             "gru_units": trained.gru_units,
@@ -94,7 +95,7 @@ def write_plugin(
         {
             "actions": list(data.actions),
             "locations": list(data.locations),
-            **({"customer_actions": list(data.customer_actions)} if params.inputs == "words+action" else {}),
+            **({"customer_actions": list(inputs.customer_actions)} if inputs.customer_actions else {}),
             "customer_vocabulary": list(data.customer_vocabulary),
             "agent_vocabulary": list(data.agent_vocabulary),
         }
@@ -118,10 +119,6 @@ def plugin_entry(manifest_path: str, ruleset_path: str, weight: float = 1.0) -> 
     if weight != 1.0:
         entry["weight"] = weight
     return entry
-
-
-def _input_width(trained: TrainedMemory) -> int:
-    return draft_manifest(trained.data, trained.params).n_inputs
 
 
 def _file_entry(path: str | None) -> dict:
