@@ -62,7 +62,14 @@ def topic_words(
     turns answered by a move to them count neither for nor against another
     topic's word -- unless they are ``theta5`` or more of the word's turns:
     "goodbye", said before the closing's replies, is no word of the package
-    a misheard goodbye was answered with a few times.
+    a misheard goodbye was answered with a few times.  With the customer
+    actions, a goodbye said in one action's turns is held to that action's
+    threshold anyway, and the turns aside must be nearly all
+    (``theta5_action``) of the word's: a customer who buys says the
+    product's name before the closing's replies ("i'll take the nikon"), and
+    at 5,000 simulated camera-shop interactions (seed 0) 62% of the turns
+    saying "nikon" and 67% of those saying "sony" were such, and neither
+    camera had a word; "thanks" was said before the closing in 99% of its.
 
     >>> moves_to = {"canon_answer": "canon", "ring_up": "closing", "nikon_answer": "nikon", "bye_back": "closing"}
     >>> turns = ([("does the canon come in red", "canon_answer")] * 5 + [("i'll take the canon", "ring_up")] * 5
@@ -74,17 +81,33 @@ def topic_words(
 
     (Without ``aside``, "canon" is said 5 times in 10 before the canon's answers; with it, the 8 goodbyes of 13
     answered by the closing keep "goodbye" from the Nikon, whose answer to 5 misheard goodbyes would make it a word.)
+
+    >>> moves_to = {"nikon_answer": "nikon", "ring_up": "closing", "bye_back": "closing"}
+    >>> buying = [("i'll take the nikon", "ring_up", "take_it"), ("i want to buy the nikon", "ring_up", "buy_it")]
+    >>> thanks = [("thanks", "bye_back", "thanks"), ("ok thanks bye", "bye_back", "thanks_bye")]
+    >>> turns = (buying * 4 + [("does the nikon come in black", "nikon_answer", "colour")] * 5 + thanks * 30
+    ...          + [("thanks", "nikon_answer", "thanks"), ("ok thanks bye", "nikon_answer", "thanks_bye")] * 3)
+    >>> topic_words(turns, moves_to, theta5=0.6, min_count=5, theta5_action=0.9, aside=frozenset({"closing"}))
+    {'nikon': ('nikon',)}
+    >>> topic_words([t[:2] for t in turns], moves_to, theta5=0.6, min_count=5, aside=frozenset({"closing"}))
+    {'nikon': ('black', 'come')}
+
+    (With the actions, "nikon" is said 8 times in 13 before the closing and 5 in 5 of the rest before the nikon's
+    answers; "black" and "come" are said in one action's turns only, and held to its threshold.  "thanks", said 60
+    times in 66 before the closing, is no word of the nikon either way.)
     """
     by_topic, written, within = word_counts(customer_turns, moves_to)
     out: dict[str, list] = defaultdict(list)
     for stem, everywhere in by_topic.items():
         said = sum(everywhere.values())
         topics = Counter({t: n for t, n in everywhere.items() if t not in aside})
-        if not topics or said - sum(topics.values()) >= theta5 * said:
+        if not topics:
             continue
         seen = sum(topics.values())
-        topic, n = max(topics.items(), key=lambda kv: (kv[1], kv[0]))
+        if said - seen >= (theta5 if theta5_action is None else max(theta5, theta5_action)) * said:
+            continue
         threshold = theta5
+        topic, n = max(topics.items(), key=lambda kv: (kv[1], kv[0]))
         if theta5_action is not None and within[stem] and max(within[stem].values()) >= theta5 * said:
             threshold = max(theta5, theta5_action)
         if seen >= min_count and wilson_lower(n, seen) >= threshold:

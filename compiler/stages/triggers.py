@@ -90,10 +90,14 @@ def triggers(state: CompileState) -> CompileState:
             members.extend(named_by.get(tid, ()))
             triggering[tid].extend(named_by.get(tid, ()))
     phase_of = phases(found, state.sequences)
+    # the opening's and the closing's own members, as the topic clustering found them, said mostly at their end of
+    # the interactions (see said_under)
+    clustered = [a for tid, members in state.topics.topics if tid in phase_of for a in members]
+    phase_members = frozenset(phases([(a, [a]) for a in clustered], state.sequences))
     words = _words(state, triggering, phase_of)
     for _ in range(REPLAYS if params.replayed_triggers else 0):
         # each replay's new triggers give the words more turns to count, which move the next replay's state
-        said = said_under(_draft(state, found, triggering, words), state.sequences, params)
+        said = said_under(_draft(state, found, triggering, words), state.sequences, params, phase_members)
         if not said:
             break
         moved = {a for listed in said.values() for a in listed}  # those under None leave their topic
@@ -139,11 +143,12 @@ def _words(state: CompileState, triggering: dict, phase_of: dict) -> dict:
     "help", "over", "see") are everyday words that recognition noise is full
     of; their triggers (greetings, goodbyes, the agent's offers) move the
     state to them.  Nor do turns answered by a move to them count for or
-    against a product's word, unless they are most of its turns ("goodbye"):
-    "i'll take the canon" ends the interaction and names the canon, and the
-    camera shop's canon, bought in a reply the topic clustering put in the
-    closing, had no word, "canon" being said half the time before the
-    canon's answers and half before the closing's.
+    against a product's word, unless they are nearly all of its turns
+    ("thanks"): "i'll take the canon" ends the interaction and names the
+    canon, and the camera shop's canon, bought in a reply the topic
+    clustering put in the closing, had no word, "canon" being said half the
+    time before the canon's answers and half before the closing's (see
+    :func:`~..topic_words.topic_words` for the measured shares).
     """
     params, catalogue = state.params, state.catalogue
     if not params.topic_words:
@@ -186,7 +191,7 @@ def _draft(state: CompileState, found, triggering, words, names=None) -> RuleSet
     return RuleSet(name=state.name, actions=tuple(state.catalogue.values()), topics=topics, matcher=matcher)
 
 
-def said_under(draft: RuleSet, sequences, params) -> dict[str | None, list]:
+def said_under(draft: RuleSet, sequences, params, stay: frozenset = frozenset()) -> dict[str | None, list]:
     """Agent actions that the replay, as the runtime would run it, says mostly in a topic they are not members of.
 
     An action counts for topic t when at least ``theta5`` of its occurrences
@@ -207,12 +212,25 @@ def said_under(draft: RuleSet, sequences, params) -> dict[str | None, list]:
     interaction, nothing having moved it since) does not count: as a trigger,
     such an action keeps the state in its own topic until it is said again,
     and would seem said there.
+
+    The actions in ``stay`` stay: the opening's and the closing's members as
+    the topic clustering found them, said mostly at their end of the
+    interactions, which move the state to their phase whatever was talked
+    about before (see the module's docstring).  A goodbye follows the last
+    product's answers, so the replay says it under that product.  (A
+    package's price, clustered with the travel agent's closing as the last
+    answer before it, is said earlier as often: it moves.)  At 5,000 simulated
+    camera-shop interactions (seed 0) the closings said at each camera moved
+    into that camera's topic, whose state then stayed set through the
+    closing; the next replay said the other cameras' answers there too, and
+    one topic held all three cameras (the same corpus keeps them apart with
+    the phases fixed).
     """
     member_of = {a: t.id for t in draft.topics for a in t.actions}
     said, unset = _said(draft, sequences)
     out: dict[str | None, list] = defaultdict(list)
     for action, seen in said.items():
-        if draft.action(action).role != "agent":
+        if draft.action(action).role != "agent" or action in stay:
             continue
         total = sum(seen.values())
         likely = most_likely_topic(seen, params.min_trigger_count)

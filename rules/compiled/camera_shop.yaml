@@ -47,8 +47,8 @@ compiled:
     agent_clusters: 444
     customer_clustered: 0.8993
     agent_clustered: 0.8492
-    topics: 5
-    rules: 2117
+    topics: 6
+    rules: 2212
 matcher:
   threshold: 0.4
   keyword_weight: 0.5
@@ -6931,6 +6931,23 @@ actions:
     size: 63
     examples:
       - yes it is great at high iso
+  no_come_back_any_time-at-canon:
+    role: agent
+    says: no come back any time
+    location: canon
+    size: 21
+    examples:
+      - no come back any time
+      - no people come back any time
+      - no proper come back any time
+  of_come-at-canon:
+    role: agent
+    says: of come
+    location: canon
+    size: 10
+    examples:
+      - of come
+      - come
   okay_let_me_show-at-middle:
     role: agent
     says: okay let me show you
@@ -7320,6 +7337,13 @@ actions:
     size: 56
     examples:
       - no it is not full of preset modes
+  i_should_mention_it_is_quite_heavy-at-canon:
+    role: agent
+    says: i should mention it is quite heavy
+    location: canon
+    size: 34
+    examples:
+      - i should mention it is quite heavy
   no_unfortunately_this_one_is_not_available-at-canon:
     role: agent
     says: no unfortunately this one is not available in lots of colors
@@ -7349,6 +7373,13 @@ actions:
       - yeah this one is fully manual if you want which makes it good for the outdoors
       - i should mention it is fully manual if you want which makes it good for the outdoors
       - manual if you want which makes it good for the outdoors
+  not_2-at-canon:
+    role: agent
+    says: not
+    location: canon
+    size: 9
+    examples:
+      - not
   hi_are_you_looking_for_anything_in_particular-at-middle:
     role: agent
     says: hi are you looking for anything in particular
@@ -7697,10 +7728,6 @@ actions:
     says: no come back any time
     location: sony
     size: 21
-    examples:
-      - no come back any time
-      - no people come back any time
-      - no proper come back any time
   yes_it_is_equipped_with_glamour_retouch_effects-at-nikon:
     role: agent
     says: yes it is equipped with glamour retouch effects which makes it great for family and friends
@@ -7712,6 +7739,16 @@ actions:
       - yeah this one is equipped with glamour retouch effects which makes it great for family and friends
       - i should mention it is equipped with glamour retouch effects which makes it great for family and friends
       - one nice thing is that it is equipped with glamour retouch effects which makes it great for family and friends
+  give_a_nice_day-at-canon:
+    role: agent
+    says: give a nice day
+    location: canon
+    size: 13
+    examples:
+      - give a nice day
+      - give a nice
+      - give a nice day i
+      - give a nice easy
   okay_let_me_know_if_you_need_help-at-middle:
     role: agent
     says: okay let me know if you need help
@@ -8259,6 +8296,13 @@ actions:
     says: it is available in silver
     location: nikon
     size: 81
+  thanks_for_looking-at-canon:
+    role: agent
+    says: thanks for looking by
+    location: canon
+    size: 12
+    examples:
+      - thanks for looking by
   yeah_this_one_is_a_dslr-at-canon:
     role: agent
     says: yeah this one is a dslr
@@ -8740,6 +8784,11 @@ actions:
     examples:
       - then you want the canon it is great at high iso
       - then you want the canon it is great
+  any_other-at-canon:
+    role: agent
+    says: any other
+    location: canon
+    size: 56
   no_it_is_not_equipped_with_glamour_retouch-at-canon:
     role: agent
     says: no it is not equipped with glamour retouch effects
@@ -8919,6 +8968,11 @@ actions:
       - no unfortunately this one is not available in shots of cameras
       - yes it is manual in shots of colors
       - this camera is available in shots colors
+  sure_take-at-canon:
+    role: agent
+    says: sure take your
+    location: canon
+    size: 28
   then_you_want_the_sony_it_is_full-at-sony:
     role: agent
     says: then you want the sony it is full of artistic modes
@@ -8977,6 +9031,17 @@ actions:
     says: no unfortunately this one is not quite heavy
     location: sony
     size: 46
+  thanks_for_stopping_2-at-canon:
+    role: agent
+    says: thanks for stopping
+    location: canon
+    size: 16
+    examples:
+      - thanks for stopping
+      - thanks for stopping be
+      - thanks for stopping my
+      - thanks for stopping bye
+      - thank for stopping bye
   yes_it_is_quite_cheap_which_makes-at-sony:
     role: agent
     says: yes it is quite cheap which makes it good for art school
@@ -8992,6 +9057,11 @@ actions:
       - i should mention it is quite cheap which it good for art school
       - i should uh mention it his quite cheap which makes it good for art school
       - yeah this one is quite cheap which makes it shoot for art
+  okay_i_see-at-canon:
+    role: agent
+    says: okay i see
+    location: canon
+    size: 260
   let_me_introduce-at-nikon:
     role: agent
     says: let me introduce the
@@ -9114,6 +9184,21 @@ actions:
     examples:
       - then you want the nikon it is equipped with glamour retouch effects
 topics:
+  opening_2:
+    actions:
+      - over_here_we_have_the_nikon_the_sony-at-counter
+      - we_have_three_cameras_the_nikon_the_sony-at-counter
+      - okay_i_see-at-counter
+      - sure_i_have_just_the_thing-at-counter
+      - great_let_s_have_a_look-at-counter
+      - okay_let_me_show-at-counter
+    triggers:
+      - okay_i_see-at-counter
+      - over_here_we_have_the_nikon_the_sony-at-counter
+      - sure_i_have_just_the_thing-at-counter
+      - we_have_three_cameras_the_nikon_the_sony-at-counter
+      - great_let_s_have_a_look-at-counter
+      - okay_let_me_show-at-counter
   opening:
     actions:
       - welcome_how_can_i_help-at-middle
@@ -9178,14 +9263,8 @@ topics:
       - well
       - he
       - okay_let_me_know_if_you_need_help-at-counter
-      - okay_i_see-at-counter
       - sure_take_your_time_let_me_know-at-counter
-      - sure_i_have_just_the_thing-at-counter
-      - great_let_s_have_a_look-at-counter
       - sure_take_your_time_let_me_know-at-middle
-      - okay_let_me_show-at-counter
-      - over_here_we_have_the_nikon_the_sony-at-counter
-      - we_have_three_cameras_the_nikon_the_sony-at-counter
     triggers:
       - hi
       - excuse
@@ -9198,25 +9277,19 @@ topics:
       - he
       - good_afternoon_how_can_i_help_today-at-middle
       - sure_i_have_just_the_thing-at-middle
-      - okay_i_see-at-counter
-      - over_here_we_have_the_nikon_the_sony-at-counter
       - sure_take_your_time_let_me_know-at-counter
       - welcome_how_can_i_help-at-middle
       - great_let_s_have_a_look-at-middle
-      - sure_i_have_just_the_thing-at-counter
       - no_problem_i_ll_be_at_the_counter-at-middle
-      - we_have_three_cameras_the_nikon_the_sony-at-counter
       - okay_let_me_show-at-middle
       - hello_can_i_help-at-middle
       - we_have_three_cameras_the_nikon_the_sony-at-middle
-      - great_let_s_have_a_look-at-counter
       - over_here_we_have_the_nikon_the_sony-at-middle
       - hi_are_you_looking_for_anything_in_particular-at-middle
       - okay_i_see-at-middle
       - okay_let_me_know_if_you_need_help-at-middle
       - sure_take_your_time_let_me_know-at-middle
       - okay_let_me_know_if_you_need_help-at-counter
-      - okay_let_me_show-at-counter
   canon:
     actions:
       - not_really_no-at-canon
@@ -9269,28 +9342,25 @@ topics:
       - is_this_one_easy_to_just_point
       - um_can_this_do_long_exposure
       - let_me_introduce-at-canon
+      - of_come-at-canon
       - yeah_this_one_is_on_the_expensive_side-at-canon
-      - sure_take_your_time-at-canon
       - it_is_on_the_expensive_side-at-canon
       - it_is_quite_heavy-at-canon
-      - excellent_choice_let_s_go_to_the_counter-at-canon
       - no_it_is_not_available_in_red-at-canon
       - no_it_is_not_full_of_preset_modes-at-canon
+      - i_should_mention_it_is_quite_heavy-at-canon
       - no_unfortunately_this_one_is_not_available-at-canon
       - no_it_is_not_full_of_artistic_modes-at-canon
       - yes_it_is_fully_manual_if_you_want_3-at-canon
       - no_unfortunately_this_one_is_not_full_2-at-canon
-      - of_course-at-canon
       - no_it_is_not_a_mirrorless_camera-at-canon
       - yes_it_is_able_to_do_long_exposures_2-at-canon
       - no_it_is_not_available_in_purple-at-canon
       - yeah_this_one_is_equipped_with_a_bulb-at-canon
-      - great_i_ll_ring_you_up-at-canon
       - yes_it_is_fully_manual_if_you_want_2-at-canon
       - yes_it_is_able_to_do_long_exposures_5-at-canon
       - it_is_fully_manual_if_you_want-at-canon
       - thank_you_i_ll_get-at-canon
-      - thank_you_i_ll_get_one-at-canon
       - yeah_this_one_is_a_full_frame_camera-at-canon
       - no_unfortunately_this_one_is_not_available_4-at-canon
       - yes_it_is_able_to_do_long_exposures_4-at-canon
@@ -9309,6 +9379,7 @@ topics:
       - yes_it_is_fully_manual_if_you_want-at-canon
       - no_unfortunately_this_one_is_not_a_mirrorless-at-canon
       - no_it_is_not_available_in_silver-at-canon
+      - any_other-at-canon
       - yeah_this_one_is_able_to_do_long-at-canon
       - no_it_is_not_a_models-at-canon
       - this_is_the_nikon_it_is_a_great-at-canon
@@ -9316,53 +9387,48 @@ topics:
       - yeah_this_one_is_a_full_frame_camera_2-at-canon
       - no_unfortunately_one_is_not_available_silver-at-canon
       - the_nikon_is_one_of_our_most_popular-at-canon
-      - no_problem_come_back_any_time-at-canon
-      - thank_you_for_coming-at-canon
-      - great_thanks_for_your_time_have_a_great-at-canon
-      - have_a_nice_day-at-canon
-      - thanks_for_stopping-at-canon
+      - no_come_back_any_time-at-canon
+      - not_2-at-canon
       - yes_it_is_great_at_high_iso_which-at-canon
       - no_unfortunately_this_one_is_not_available_2-at-canon
       - yes_it_is_great_at_high_iso_which_2-at-canon
       - no_it_is_not_available_in_pink-at-canon
       - yes_it_is_able_to_do_long_exposures_3-at-canon
       - yeah_this_one_is_a_full_frame_camera_4-at-canon
+      - sure_take-at-canon
+      - okay_i_see-at-canon
       - no_problem_welcome_back_any_time-at-canon
       - no_it_is_not_available-at-canon
     triggers:
       - not_really_no-at-canon
-      - no_problem_come_back_any_time-at-canon
       - no_unfortunately_this_one_is_not_very_light-at-canon
       - let_me_introduce-at-canon
       - the_canon_is_one_of_our_most_popular-at-canon
       - this_is_the_canon_it_is_a_great-at-canon
       - yes_it_is_able_to_do_long_exposures-at-canon
       - yes_it_is_great_at_high_iso-at-canon
+      - no_come_back_any_time-at-canon
+      - of_come-at-canon
       - yeah_this_one_is_on_the_expensive_side-at-canon
-      - sure_take_your_time-at-canon
-      - thank_you_for_coming-at-canon
       - any_other_questions-at-canon
       - it_is_on_the_expensive_side-at-canon
       - it_is_quite_heavy-at-canon
-      - excellent_choice_let_s_go_to_the_counter-at-canon
-      - great_thanks_for_your_time_have_a_great-at-canon
-      - have_a_nice_day-at-canon
       - yeah_this_one_is_quite_heavy-at-canon
       - no_it_is_not_available_in_red-at-canon
       - no_it_is_not_equipped_with_many_autofocus-at-canon
       - no_it_is_not_full_of_preset_modes-at-canon
+      - i_should_mention_it_is_quite_heavy-at-canon
       - no_unfortunately_this_one_is_not_available-at-canon
       - no_it_is_not_full_of_artistic_modes-at-canon
       - anything_else_i_can_help-at-canon
       - yes_it_is_fully_manual_if_you_want_3-at-canon
+      - not_2-at-canon
       - no_unfortunately_this_one_is_not_available_3-at-canon
       - no_it_is_not_very_light-at-canon
       - no_unfortunately_this_one_is_not_equipped-at-canon
       - no_unfortunately_this_one_is_not_full-at-canon
       - no_unfortunately_this_one_is_not_full_2-at-canon
       - it_is_a_full_frame_camera-at-canon
-      - of_course-at-canon
-      - thanks_for_stopping-at-canon
       - no_it_is_not_a_mirrorless_camera-at-canon
       - yes_it_is_able_to_do_long_exposures_2-at-canon
       - yes_it_is_great_at_high_iso_which-at-canon
@@ -9370,13 +9436,11 @@ topics:
       - it_is_equipped_with_a_bulb_mode-at-canon
       - no_unfortunately_this_one_is_not_available_2-at-canon
       - yeah_this_one_is_equipped_with_a_bulb-at-canon
-      - great_i_ll_ring_you_up-at-canon
       - is_there_anything_else-at-canon
       - yes_it_is_fully_manual_if_you_want_2-at-canon
       - yes_it_is_able_to_do_long_exposures_5-at-canon
       - it_is_fully_manual_if_you_want-at-canon
       - thank_you_i_ll_get-at-canon
-      - thank_you_i_ll_get_one-at-canon
       - yeah_this_one_is_a_full_frame_camera-at-canon
       - no_unfortunately_this_one_is_not_available_4-at-canon
       - yes_it_is_great_at_high_iso_which_2-at-canon
@@ -9405,11 +9469,14 @@ topics:
       - yes_it_is_fully_manual_if_you_want-at-canon
       - no_unfortunately_this_one_is_not_a_mirrorless-at-canon
       - no_it_is_not_available_in_silver-at-canon
+      - any_other-at-canon
       - no_it_is_not_equipped_with_glamour_retouch-at-canon
       - yeah_this_one_is_able_to_do_long-at-canon
       - no_it_is_not_available-at-canon
       - no_it_is_not_a_models-at-canon
+      - sure_take-at-canon
       - this_is_the_nikon_it_is_a_great-at-canon
+      - okay_i_see-at-canon
       - no_unfortunately_this_one_is_not_available_6-at-canon
       - yeah_this_one_is_a_full_frame_camera_2-at-canon
       - no_problem_welcome_back_any_time-at-canon
@@ -9420,6 +9487,16 @@ topics:
       - eos
   closing:
     actions:
+      - of_course-at-canon
+      - sure_take_your_time-at-canon
+      - great_thanks_for_your_time_have_a_great-at-canon
+      - thanks_for_stopping-at-canon
+      - have_a_nice_day-at-canon
+      - no_problem_come_back_any_time-at-canon
+      - thank_you_for_coming-at-canon
+      - great_i_ll_ring_you_up-at-canon
+      - excellent_choice_let_s_go_to_the_counter-at-canon
+      - thank_you_i_ll_get_one-at-canon
       - okay_i_think_i_ll_buy_this_canon
       - i_ll_take_the_eos
       - i_want_to_buy_the_canon
@@ -9430,6 +9507,7 @@ topics:
       - i_want_to_buy_the_eos
       - okay_i_think_i_ll_buy_the_eos
       - let_me_think_around
+      - thanks_for_stopping_2-at-canon
     triggers:
       - okay_i_think_i_ll_buy_the_canon
       - i_ll_take_the_canon_eos
@@ -9437,6 +9515,17 @@ topics:
       - i_want_to_buy_this_canon
       - okay_i_think_i_ll_buy_this_canon
       - i_ll_take_this_canon
+      - no_problem_come_back_any_time-at-canon
+      - sure_take_your_time-at-canon
+      - thank_you_for_coming-at-canon
+      - excellent_choice_let_s_go_to_the_counter-at-canon
+      - great_thanks_for_your_time_have_a_great-at-canon
+      - have_a_nice_day-at-canon
+      - of_course-at-canon
+      - thanks_for_stopping-at-canon
+      - great_i_ll_ring_you_up-at-canon
+      - thank_you_i_ll_get_one-at-canon
+      - thanks_for_stopping_2-at-canon
   nikon:
     actions:
       - not_really_no-at-nikon
@@ -9703,6 +9792,7 @@ topics:
       - instead
       - black
       - available
+      - stopping
       - glamour
       - course
   sony:
@@ -9947,6 +10037,18 @@ rules:
       - camera-shop-0-000008#13
       - camera-shop-0-000011#23
       - camera-shop-0-000014#11
+  - rule: IF customer thank, topic canon THEN say any_other-at-canon
+    support: 42
+    probability: 0.292
+    alternatives:
+      of_come-at-canon: 0.1994
+      not_2-at-canon: 0.1278
+      give_a_nice_day-at-canon: 0.1199
+    source: compiled
+    evidence:
+      - camera-shop-0-000048#8
+      - camera-shop-0-001313#5
+      - camera-shop-0-001345#6
   - rule: IF customer thank, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 285
     probability: 0.1505
@@ -9979,6 +10081,18 @@ rules:
       - camera-shop-0-000003#10
       - camera-shop-0-000005#14
       - camera-shop-0-000020#5
+  - rule: IF customer thanks_bye, topic canon THEN say any_other-at-canon
+    support: 34
+    probability: 0.2622
+    alternatives:
+      of_come-at-canon: 0.217
+      thanks_for_looking-at-canon: 0.1494
+      give_a_nice_day-at-canon: 0.1456
+    source: compiled
+    evidence:
+      - camera-shop-0-000092#7
+      - camera-shop-0-000556#28
+      - camera-shop-0-001416#19
   - rule: IF customer thanks_bye, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 254
     probability: 0.1504
@@ -10011,14 +10125,28 @@ rules:
       - camera-shop-0-000009#4
       - camera-shop-0-000013#25
       - camera-shop-0-000019#17
-  - rule: IF customer okay_thanks_for_the_information, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
-    support: 254
-    probability: 0.0994
+  - rule: IF customer okay_thanks_for_the_information, topic canon THEN say any_other-at-canon
+    support: 34
+    probability: 0.2677
+    alternatives:
+      of_come-at-canon: 0.2268
+      thanks_for_looking-at-canon: 0.1387
+      give_a_nice_day-at-canon: 0.1376
     source: compiled
     evidence:
       - camera-shop-0-000009#4
+  - rule: IF customer okay_thanks_for_the_information, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
+    support: 254
+    probability: 0.1212
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1206
+      have_a_nice_day-at-canon: 0.1205
+      thanks_for_stopping_2-at-canon: 0.119
+    source: compiled
+    evidence:
       - camera-shop-0-000013#25
       - camera-shop-0-000019#17
+      - camera-shop-0-000062#20
   - rule: IF customer okay_thanks_for_the_information, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 256
     probability: 0.1505
@@ -10055,6 +10183,18 @@ rules:
       - camera-shop-0-000018#5
       - camera-shop-0-000039#15
       - camera-shop-0-000041#16
+  - rule: IF customer thank_you_very_much, topic canon THEN say any_other-at-canon
+    support: 31
+    probability: 0.2629
+    alternatives:
+      of_come-at-canon: 0.2169
+      give_a_nice_day-at-canon: 0.1464
+      not_2-at-canon: 0.1369
+    source: compiled
+    evidence:
+      - camera-shop-0-000041#16
+      - camera-shop-0-000793#22
+      - camera-shop-0-000853#15
   - rule: IF customer thank_you_very_much, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 235
     probability: 0.1504
@@ -10139,6 +10279,17 @@ rules:
       - camera-shop-0-000004#4
       - camera-shop-0-000006#7
       - camera-shop-0-000010#13
+  - rule: IF customer maybe_i_ll_come_back_later, topic canon THEN say i_should_mention_it_is_quite_heavy-at-canon
+    support: 60
+    probability: 0.322
+    alternatives:
+      no_problem_welcome_back_any_time-at-canon: 0.2221
+      sure_take-at-canon: 0.1516
+    source: compiled
+    evidence:
+      - camera-shop-0-000041#15
+      - camera-shop-0-000358#5
+      - camera-shop-0-000581#23
   - rule: IF customer maybe_i_ll_come_back_later, topic nikon THEN say of_course-at-nikon
     support: 188
     probability: 0.2252
@@ -10175,6 +10326,17 @@ rules:
       - camera-shop-0-000011#22
       - camera-shop-0-000019#16
       - camera-shop-0-000038#13
+  - rule: IF customer i_need_to_think_about, topic canon THEN say i_should_mention_it_is_quite_heavy-at-canon
+    support: 44
+    probability: 0.3063
+    alternatives:
+      no_problem_welcome_back_any_time-at-canon: 0.2243
+      sure_take-at-canon: 0.1601
+    source: compiled
+    evidence:
+      - camera-shop-0-000308#13
+      - camera-shop-0-000639#13
+      - camera-shop-0-000793#21
   - rule: IF customer i_need_to_think_about, topic nikon THEN say of_course-at-nikon
     support: 164
     probability: 0.2215
@@ -10211,13 +10373,23 @@ rules:
       - camera-shop-0-000024#17
       - camera-shop-0-000027#4
       - camera-shop-0-000028#4
-  - rule: IF customer let_me_think_about, topic canon THEN say of_course-at-canon
-    support: 156
-    probability: 0.1887
+  - rule: IF customer let_me_think_about, topic canon THEN say i_should_mention_it_is_quite_heavy-at-canon
+    support: 42
+    probability: 0.301
     alternatives:
-      sure_take_your_time-at-canon: 0.1865
-      no_problem_come_back_any_time-at-canon: 0.185
-      no_problem_welcome_back_any_time-at-canon: 0.1396
+      no_problem_welcome_back_any_time-at-canon: 0.224
+      sure_take-at-canon: 0.1611
+    source: compiled
+    evidence:
+      - camera-shop-0-000382#6
+      - camera-shop-0-000476#3
+      - camera-shop-0-000503#17
+  - rule: IF customer let_me_think_about, topic closing THEN say of_course-at-canon
+    support: 156
+    probability: 0.3381
+    alternatives:
+      sure_take_your_time-at-canon: 0.3312
+      no_problem_come_back_any_time-at-canon: 0.3307
     source: compiled
     evidence:
       - camera-shop-0-000027#4
@@ -10247,24 +10419,34 @@ rules:
       - camera-shop-0-000009#3
       - camera-shop-0-000017#10
       - camera-shop-0-000020#4
-  - rule: IF customer i_ll_think_it_over, topic canon THEN say of_course-at-canon
-    support: 137
-    probability: 0.1883
+  - rule: IF customer i_ll_think_it_over, topic canon THEN say i_should_mention_it_is_quite_heavy-at-canon
+    support: 39
+    probability: 0.307
     alternatives:
-      sure_take_your_time-at-canon: 0.1862
-      no_problem_come_back_any_time-at-canon: 0.1845
-      no_problem_welcome_back_any_time-at-canon: 0.1396
+      no_problem_welcome_back_any_time-at-canon: 0.2236
+      sure_take-at-canon: 0.1603
     source: compiled
     evidence:
       - camera-shop-0-000009#3
-      - camera-shop-0-000179#4
       - camera-shop-0-000201#12
+      - camera-shop-0-000389#3
+  - rule: IF customer i_ll_think_it_over, topic closing THEN say of_course-at-canon
+    support: 137
+    probability: 0.3381
+    alternatives:
+      sure_take_your_time-at-canon: 0.3313
+      no_problem_come_back_any_time-at-canon: 0.3306
+    source: compiled
+    evidence:
+      - camera-shop-0-000179#4
+      - camera-shop-0-000218#7
+      - camera-shop-0-000253#8
   - rule: IF customer i_ll_think_it_over, topic sony THEN say of_course-at-sony
     support: 140
     probability: 0.2062
     alternatives:
-      no_problem_come_back_any_time-at-sony: 0.2061
-      sure_take_your_time-at-sony: 0.2045
+      no_problem_come_back_any_time-at-sony: 0.2062
+      sure_take_your_time-at-sony: 0.2046
       no_come_back_any_time-at-sony: 0.171
     source: compiled
     evidence:
@@ -10283,6 +10465,16 @@ rules:
       - camera-shop-0-000075#2
       - camera-shop-0-000099#2
       - camera-shop-0-000113#2
+  - rule: IF customer i_need_a_new_camera, topic opening_2 THEN say over_here_we_have_the_nikon_the_sony-at-counter
+    support: 112
+    probability: 0.4979
+    alternatives:
+      we_have_three_cameras_the_nikon_the_sony-at-counter: 0.4825
+    source: compiled
+    evidence:
+      - camera-shop-0-000113#2
+      - camera-shop-0-000151#1
+      - camera-shop-0-000177#5
   - rule: IF customer right THEN say is_there_anything_else-at-canon
     support: 14
     probability: 0.1333
@@ -10333,16 +10525,16 @@ rules:
       - camera-shop-0-000013#16
   - rule: IF customer huh, topic canon THEN say anything_else_i_can_help-at-canon
     support: 98
-    probability: 0.1691
+    probability: 0.1694
     alternatives:
-      any_other_questions-at-canon: 0.1651
-      is_there_anything_else-at-canon: 0.1636
-      is_there_anything_else_2-at-canon: 0.1363
+      any_other_questions-at-canon: 0.1654
+      is_there_anything_else-at-canon: 0.1639
+      is_there_anything_else_2-at-canon: 0.1366
     source: compiled
     evidence:
       - camera-shop-0-000012#8
-      - camera-shop-0-000146#24
       - camera-shop-0-000183#15
+      - camera-shop-0-000308#12
   - rule: IF customer huh, topic nikon THEN say anything_else_i_can_help-at-nikon
     support: 98
     probability: 0.2074
@@ -10366,6 +10558,16 @@ rules:
       - camera-shop-0-000001#2
       - camera-shop-0-000012#2
       - camera-shop-0-000022#2
+  - rule: IF customer i_m_looking_for_a_camera, topic opening_2 THEN say over_here_we_have_the_nikon_the_sony-at-counter
+    support: 103
+    probability: 0.495
+    alternatives:
+      we_have_three_cameras_the_nikon_the_sony-at-counter: 0.484
+    source: compiled
+    evidence:
+      - camera-shop-0-000001#2
+      - camera-shop-0-000277#2
+      - camera-shop-0-000369#1
   - rule: IF customer what_cameras THEN say over_here_we_have_the_nikon_the_sony-at-middle
     support: 48
     probability: 0.3902
@@ -10378,6 +10580,16 @@ rules:
       - camera-shop-0-000008#1
       - camera-shop-0-000054#3
       - camera-shop-0-000067#2
+  - rule: IF customer what_cameras, topic opening_2 THEN say over_here_we_have_the_nikon_the_sony-at-counter
+    support: 103
+    probability: 0.4968
+    alternatives:
+      we_have_three_cameras_the_nikon_the_sony-at-counter: 0.4838
+    source: compiled
+    evidence:
+      - camera-shop-0-000008#1
+      - camera-shop-0-000096#2
+      - camera-shop-0-000237#1
   - rule: IF customer i_see THEN say anything_else_i_can_help-at-nikon
     support: 15
     probability: 0.1531
@@ -10392,10 +10604,10 @@ rules:
       - camera-shop-0-000047#10
   - rule: IF customer i_see, topic canon THEN say anything_else_i_can_help-at-canon
     support: 92
-    probability: 0.1698
+    probability: 0.1699
     alternatives:
       any_other_questions-at-canon: 0.1666
-      is_there_anything_else-at-canon: 0.1644
+      is_there_anything_else-at-canon: 0.1645
       is_there_anything_else_2-at-canon: 0.1382
     source: compiled
     evidence:
@@ -10428,11 +10640,11 @@ rules:
       - camera-shop-0-000039#4
   - rule: IF customer okay_let_s_see, topic canon THEN say anything_else_i_can_help-at-canon
     support: 101
-    probability: 0.1699
+    probability: 0.17
     alternatives:
-      any_other_questions-at-canon: 0.1666
-      is_there_anything_else-at-canon: 0.1643
-      is_there_anything_else_2-at-canon: 0.1382
+      any_other_questions-at-canon: 0.1667
+      is_there_anything_else-at-canon: 0.1644
+      is_there_anything_else_2-at-canon: 0.1383
     source: compiled
     evidence:
       - camera-shop-0-000039#4
@@ -10461,6 +10673,16 @@ rules:
       - camera-shop-0-000019#3
       - camera-shop-0-000032#3
       - camera-shop-0-000047#2
+  - rule: IF customer can_you_show_me_some_cameras, topic opening_2 THEN say over_here_we_have_the_nikon_the_sony-at-counter
+    support: 88
+    probability: 0.4989
+    alternatives:
+      we_have_three_cameras_the_nikon_the_sony-at-counter: 0.4818
+    source: compiled
+    evidence:
+      - camera-shop-0-000050#5
+      - camera-shop-0-000098#2
+      - camera-shop-0-000239#2
   - rule: IF customer uh_huh THEN say anything_else_i_can_help-at-canon
     support: 14
     probability: 0.14
@@ -10546,7 +10768,7 @@ rules:
       - camera-shop-0-000126#4
   - rule: IF customer and_is_there_a_silver_one, topic canon THEN say no_it_is_not_available_in_silver-at-canon
     support: 59
-    probability: 0.1722
+    probability: 0.1723
     alternatives:
       no_unfortunately_this_one_is_not_available_7-at-canon: 0.1566
       no_unfortunately_one_is_not_available_silver-at-canon: 0.1561
@@ -10560,8 +10782,8 @@ rules:
     support: 59
     probability: 0.2605
     alternatives:
-      yeah_this_one_is_available_in_silver-at-sony: 0.2357
-      no_it_is_available_if_silver-at-sony: 0.1044
+      yeah_this_one_is_available_in_silver-at-sony: 0.2358
+      no_it_is_available_if_silver-at-sony: 0.1045
       not_really_no-at-sony: 0.1009
     source: compiled
     evidence:
@@ -10582,10 +10804,10 @@ rules:
       - camera-shop-0-000079#7
   - rule: IF customer is_there_a_pink_one, topic canon THEN say no_it_is_not_available_in_pink-at-canon
     support: 49
-    probability: 0.1459
+    probability: 0.1463
     alternatives:
-      no_unfortunately_this_one_is_not_available_5-at-canon: 0.1456
-      not_really_no-at-canon: 0.1361
+      no_unfortunately_this_one_is_not_available_5-at-canon: 0.1461
+      not_really_no-at-canon: 0.1363
     source: compiled
     evidence:
       - camera-shop-0-000079#7
@@ -10628,7 +10850,7 @@ rules:
       - camera-shop-0-000077#5
   - rule: IF customer and_can_i_take_long_exposure_shots, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
     support: 40
-    probability: 0.1727
+    probability: 0.1728
     alternatives:
       yeah_this_one_is_able_to_do_long-at-canon: 0.1679
       yes_it_is_able_to_do_long_exposures_2-at-canon: 0.166
@@ -10662,14 +10884,42 @@ rules:
       - camera-shop-0-000012#22
       - camera-shop-0-000023#1
       - camera-shop-0-000023#3
+  - rule: IF customer i_often_travel_between_tokyo_and_osaka, topic opening_2 THEN say okay_i_see-at-counter
+    support: 15
+    probability: 0.2419
+    alternatives:
+      okay_let_me_show-at-counter: 0.2418
+      sure_i_have_just_the_thing-at-counter: 0.2251
+      great_let_s_have_a_look-at-counter: 0.1736
+    source: compiled
+    evidence:
+      - camera-shop-0-000023#1
+      - camera-shop-0-000185#1
+      - camera-shop-0-000479#1
   - rule: IF customer i_often_travel_between_tokyo_and_osaka, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 5
-    probability: 0.0639
+    probability: 0.1112
+    alternatives:
+      let_me_introduce_the_canon-at-canon: 0.1112
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1106
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1018
+    source: compiled
+    evidence:
+      - camera-shop-0-000023#3
+      - camera-shop-0-000241#9
+      - camera-shop-0-000483#5
+  - rule: IF customer i_often_travel_between_tokyo_and_osaka, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
+    support: 3
+    probability: 0.1057
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1052
+      have_a_nice_day-at-canon: 0.1051
+      thanks_for_stopping-at-canon: 0.1039
     source: compiled
     evidence:
       - camera-shop-0-000012#22
-      - camera-shop-0-000023#3
-      - camera-shop-0-000241#9
+      - camera-shop-0-000368#6
+      - camera-shop-0-001295#7
   - rule: IF customer i_often_travel_between_tokyo_and_osaka, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 5
     probability: 0.0794
@@ -10749,25 +10999,44 @@ rules:
       - camera-shop-0-000014#4
       - camera-shop-0-000024#2
       - camera-shop-0-000050#4
-  - rule: IF customer tell_make_about, topic opening THEN say welcome_how_can_i_help-at-middle
-    support: 4
-    probability: 0.0475
+  - rule: IF customer tell_make_about, topic opening_2 THEN say okay_i_see-at-counter
+    support: 2
+    probability: 0.3157
+    alternatives:
+      okay_let_me_show-at-counter: 0.2886
+      sure_i_have_just_the_thing-at-counter: 0.2323
+      great_let_s_have_a_look-at-counter: 0.1613
     source: compiled
     evidence:
       - camera-shop-0-000050#4
+      - camera-shop-0-000924#6
+  - rule: IF customer tell_make_about, topic opening THEN say welcome_how_can_i_help-at-middle
+    support: 4
+    probability: 0.051
+    source: compiled
+    evidence:
       - camera-shop-0-000274#1
       - camera-shop-0-000628#1
+      - camera-shop-0-001385#1
   - rule: IF customer tell_make_about, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.0276
+    probability: 0.0437
     source: compiled
     evidence:
       - camera-shop-0-000108#16
       - camera-shop-0-000203#4
       - camera-shop-0-000406#3
+  - rule: IF customer tell_make_about, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 4
+    probability: 0.0791
+    source: compiled
+    evidence:
+      - camera-shop-0-000743#6
+      - camera-shop-0-001214#13
+      - camera-shop-0-001264#6
   - rule: IF customer tell_make_about, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 4
-    probability: 0.026
+    probability: 0.0259
     source: compiled
     evidence:
       - camera-shop-0-000024#2
@@ -10785,6 +11054,18 @@ rules:
       - camera-shop-0-000104#5
       - camera-shop-0-000249#1
       - camera-shop-0-000260#1
+  - rule: IF customer i_m_an_expert_user, topic opening_2 THEN say okay_i_see-at-counter
+    support: 18
+    probability: 0.2815
+    alternatives:
+      okay_let_me_show-at-counter: 0.2802
+      sure_i_have_just_the_thing-at-counter: 0.2498
+      great_let_s_have_a_look-at-counter: 0.1885
+    source: compiled
+    evidence:
+      - camera-shop-0-000249#1
+      - camera-shop-0-000260#1
+      - camera-shop-0-000622#1
   - rule: IF customer i_want_to_buy_the_canon THEN say excellent_choice_let_s_go_to_the_counter-at-canon
     support: 12
     probability: 0.375
@@ -10796,13 +11077,23 @@ rules:
       - camera-shop-0-000057#8
       - camera-shop-0-000058#6
       - camera-shop-0-000176#20
+  - rule: IF customer i_want_to_buy_the_canon, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 25
+    probability: 0.713
+    alternatives:
+      no_come_back_any_time-at-canon: 0.287
+    source: compiled
+    evidence:
+      - camera-shop-0-000057#8
+      - camera-shop-0-000625#13
+      - camera-shop-0-000941#4
   - rule: IF customer i_want_to_buy_the_canon, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 33
     probability: 0.2532
     alternatives:
       excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2477
-      thank_you_i_ll_get_one-at-nikon: 0.2462
-      thank_you_i_ll_get-at-nikon: 0.2228
+      thank_you_i_ll_get_one-at-nikon: 0.2466
+      thank_you_i_ll_get-at-nikon: 0.2226
     source: compiled
     evidence:
       - camera-shop-0-000254#5
@@ -10831,18 +11122,30 @@ rules:
       - camera-shop-0-000113#1
       - camera-shop-0-000190#2
       - camera-shop-0-000203#1
-  - rule: IF customer for_my_art_school_projects, topic opening THEN say okay_let_me_show-at-middle
-    support: 27
-    probability: 0.107
+  - rule: IF customer for_my_art_school_projects, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 21
+    probability: 0.2657
     alternatives:
-      great_let_s_have_a_look-at-middle: 0.1067
-      sure_i_have_just_the_thing-at-middle: 0.1056
-      okay_i_see-at-middle: 0.1043
+      okay_i_see-at-counter: 0.2628
+      sure_i_have_just_the_thing-at-counter: 0.2508
+      great_let_s_have_a_look-at-counter: 0.2207
     source: compiled
     evidence:
       - camera-shop-0-000113#1
-      - camera-shop-0-000190#2
       - camera-shop-0-000203#1
+      - camera-shop-0-000367#4
+  - rule: IF customer for_my_art_school_projects, topic opening THEN say okay_let_me_show-at-middle
+    support: 27
+    probability: 0.1586
+    alternatives:
+      great_let_s_have_a_look-at-middle: 0.1572
+      sure_i_have_just_the_thing-at-middle: 0.1568
+      okay_i_see-at-middle: 0.1564
+    source: compiled
+    evidence:
+      - camera-shop-0-000190#2
+      - camera-shop-0-000206#2
+      - camera-shop-0-000281#2
   - rule: IF customer i_ve_never_had_a_real_camera_before THEN say okay_i_see-at-middle
     support: 8
     probability: 0.3077
@@ -10854,6 +11157,18 @@ rules:
       - camera-shop-0-000010#2
       - camera-shop-0-000058#2
       - camera-shop-0-000244#10
+  - rule: IF customer i_ve_never_had_a_real_camera_before, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 16
+    probability: 0.2712
+    alternatives:
+      okay_i_see-at-counter: 0.2675
+      sure_i_have_just_the_thing-at-counter: 0.2592
+      great_let_s_have_a_look-at-counter: 0.2021
+    source: compiled
+    evidence:
+      - camera-shop-0-001248#1
+      - camera-shop-0-001585#1
+      - camera-shop-0-001599#1
   - rule: IF customer i_ve_never_had_a_real_camera_before, topic sony THEN say not_really_no-at-sony
     support: 3
     probability: 1.0
@@ -10874,6 +11189,18 @@ rules:
       - camera-shop-0-000123#4
       - camera-shop-0-000135#2
       - camera-shop-0-000213#7
+  - rule: IF customer i_love_outdoor_photography, topic opening_2 THEN say okay_i_see-at-counter
+    support: 17
+    probability: 0.2515
+    alternatives:
+      okay_let_me_show-at-counter: 0.2509
+      sure_i_have_just_the_thing-at-counter: 0.2305
+      great_let_s_have_a_look-at-counter: 0.1838
+    source: compiled
+    evidence:
+      - camera-shop-0-000477#1
+      - camera-shop-0-000617#5
+      - camera-shop-0-000763#1
   - rule: IF customer tell_me_about_the_canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 14
     probability: 0.3684
@@ -10890,7 +11217,7 @@ rules:
     probability: 0.1779
     alternatives:
       this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1775
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
       let_me_introduce-at-nikon: 0.1672
     source: compiled
     evidence:
@@ -10921,6 +11248,18 @@ rules:
       - camera-shop-0-000098#1
       - camera-shop-0-000159#2
       - camera-shop-0-000186#2
+  - rule: IF customer mostly_photos_of_my_kids_and_friends, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 20
+    probability: 0.2702
+    alternatives:
+      okay_i_see-at-counter: 0.2656
+      sure_i_have_just_the_thing-at-counter: 0.2587
+      great_let_s_have_a_look-at-counter: 0.2054
+    source: compiled
+    evidence:
+      - camera-shop-0-000098#1
+      - camera-shop-0-001204#5
+      - camera-shop-0-001315#6
   - rule: IF customer i_want_a_camera_for_my_trips THEN say okay_let_me_show-at-middle
     support: 7
     probability: 0.2692
@@ -10933,6 +11272,18 @@ rules:
       - camera-shop-0-000015#2
       - camera-shop-0-000104#1
       - camera-shop-0-000180#1
+  - rule: IF customer i_want_a_camera_for_my_trips, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 18
+    probability: 0.2637
+    alternatives:
+      okay_i_see-at-counter: 0.2607
+      sure_i_have_just_the_thing-at-counter: 0.2436
+      great_let_s_have_a_look-at-counter: 0.1872
+    source: compiled
+    evidence:
+      - camera-shop-0-000104#1
+      - camera-shop-0-000277#1
+      - camera-shop-0-000385#1
   - rule: IF customer mostly_simple_snapshots THEN say great_let_s_have_a_look-at-middle
     support: 4
     probability: 0.1905
@@ -10945,13 +11296,25 @@ rules:
       - camera-shop-0-000005#6
       - camera-shop-0-000028#2
       - camera-shop-0-000100#2
+  - rule: IF customer mostly_simple_snapshots, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 14
+    probability: 0.2788
+    alternatives:
+      okay_i_see-at-counter: 0.2767
+      sure_i_have_just_the_thing-at-counter: 0.252
+      great_let_s_have_a_look-at-counter: 0.1925
+    source: compiled
+    evidence:
+      - camera-shop-0-000339#1
+      - camera-shop-0-000372#1
+      - camera-shop-0-000608#1
   - rule: IF customer mostly_simple_snapshots, topic canon THEN say not_really_no-at-canon
     support: 4
     probability: 0.3704
     alternatives:
-      anything_else_i_can_help-at-canon: 0.1762
+      anything_else_i_can_help-at-canon: 0.1763
       any_other_questions-at-canon: 0.1727
-      is_there_anything_else-at-canon: 0.1709
+      is_there_anything_else-at-canon: 0.1711
     source: compiled
     evidence:
       - camera-shop-0-000318#4
@@ -10962,7 +11325,7 @@ rules:
     probability: 0.2955
     alternatives:
       not-at-sony: 0.1652
-      anything_else_i_can_help-at-sony: 0.1574
+      anything_else_i_can_help-at-sony: 0.1575
       is_there_anything_else-at-sony: 0.1564
     source: compiled
     evidence:
@@ -10981,6 +11344,18 @@ rules:
       - camera-shop-0-000019#15
       - camera-shop-0-000041#2
       - camera-shop-0-000436#2
+  - rule: IF customer for_family_pictures, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 16
+    probability: 0.2489
+    alternatives:
+      okay_i_see-at-counter: 0.2463
+      sure_i_have_just_the_thing-at-counter: 0.2353
+      great_let_s_have_a_look-at-counter: 0.1833
+    source: compiled
+    evidence:
+      - camera-shop-0-000473#6
+      - camera-shop-0-000823#1
+      - camera-shop-0-001615#4
   - rule: IF customer for_family_pictures, topic nikon THEN say no_unfortunately_this_one_is_not_a_full-at-nikon
     support: 2
     probability: 1.0
@@ -11000,6 +11375,18 @@ rules:
       - camera-shop-0-000000#5
       - camera-shop-0-000033#2
       - camera-shop-0-000081#2
+  - rule: IF customer i_don_t_know_much_about_cameras, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 16
+    probability: 0.2664
+    alternatives:
+      okay_i_see-at-counter: 0.2608
+      sure_i_have_just_the_thing-at-counter: 0.257
+      great_let_s_have_a_look-at-counter: 0.2157
+    source: compiled
+    evidence:
+      - camera-shop-0-001130#4
+      - camera-shop-0-001132#1
+      - camera-shop-0-001230#1
   - rule: IF customer how_is_the_iso THEN say yes_it_is_great_at_high_iso-at-canon
     support: 8
     probability: 0.2963
@@ -11026,9 +11413,9 @@ rules:
       - camera-shop-0-000988#7
   - rule: IF customer how_is_the_iso, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
     support: 22
-    probability: 0.2211
+    probability: 0.2212
     alternatives:
-      no_it_is_not_great_at_high_iso-at-sony: 0.2196
+      no_it_is_not_great_at_high_iso-at-sony: 0.2197
       not_really_no-at-sony: 0.2114
       not-at-sony: 0.1626
     source: compiled
@@ -11052,7 +11439,7 @@ rules:
     support: 10
     probability: 0.1623
     alternatives:
-      no_unfortunately_this_one_is_not_full-at-canon: 0.1582
+      no_unfortunately_this_one_is_not_full-at-canon: 0.1581
       no_it_is_not_full_of_artistic_modes-at-canon: 0.1535
     source: compiled
     evidence:
@@ -11061,7 +11448,7 @@ rules:
       - camera-shop-0-000706#13
   - rule: IF customer and_are_there_art_filters_on_this_camera, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 23
-    probability: 0.1148
+    probability: 0.1147
     alternatives:
       no_unfortunately_this_one_is_not_full-at-nikon: 0.1138
     source: compiled
@@ -11093,11 +11480,11 @@ rules:
       - camera-shop-0-000241#5
   - rule: IF customer tell_me_about_this_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 32
-    probability: 0.1621
+    probability: 0.1623
     alternatives:
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1618
-      let_me_introduce_the_canon-at-canon: 0.1617
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1466
+      the_canon_is_one_of_our_most_popular-at-canon: 0.162
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000239#5
@@ -11158,9 +11545,21 @@ rules:
       - camera-shop-0-000091#9
       - camera-shop-0-000170#7
       - camera-shop-0-000239#9
-  - rule: IF customer use, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+  - rule: IF customer use, topic canon THEN say anything_else_i_can_help-at-canon
+    support: 3
+    probability: 0.0552
+    source: compiled
+    evidence:
+      - camera-shop-0-000639#10
+      - camera-shop-0-001056#3
+      - camera-shop-0-001230#13
+  - rule: IF customer use, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 4
-    probability: 0.0394
+    probability: 0.1038
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1033
+      have_a_nice_day-at-canon: 0.1032
+      thanks_for_stopping_2-at-canon: 0.1019
     source: compiled
     evidence:
       - camera-shop-0-000091#9
@@ -11196,10 +11595,10 @@ rules:
       - camera-shop-0-000098#5
   - rule: IF customer how_good_is_the_autofocus_on_this_one, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 27
-    probability: 0.3636
+    probability: 0.3647
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3564
-      not_really_no-at-canon: 0.2405
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3575
+      not_really_no-at-canon: 0.241
     source: compiled
     evidence:
       - camera-shop-0-000014#9
@@ -11228,13 +11627,22 @@ rules:
       - camera-shop-0-000067#8
       - camera-shop-0-000075#8
       - camera-shop-0-000109#11
+  - rule: IF customer okay_i_think_i_ll_buy_the_canon, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 26
+    probability: 0.7104
+    alternatives:
+      no_come_back_any_time-at-canon: 0.2896
+    source: compiled
+    evidence:
+      - camera-shop-0-000643#9
+      - camera-shop-0-001154#13
   - rule: IF customer okay_i_think_i_ll_buy_the_canon, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 35
-    probability: 0.2535
+    probability: 0.2534
     alternatives:
       excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2476
-      thank_you_i_ll_get_one-at-nikon: 0.2465
-      thank_you_i_ll_get-at-nikon: 0.2229
+      thank_you_i_ll_get_one-at-nikon: 0.2469
+      thank_you_i_ll_get-at-nikon: 0.2227
     source: compiled
     evidence:
       - camera-shop-0-000067#8
@@ -11264,11 +11672,11 @@ rules:
       - camera-shop-0-000261#3
   - rule: IF customer can_you_tell_me_about_the_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 29
-    probability: 0.1623
+    probability: 0.1624
     alternatives:
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1619
-      let_me_introduce_the_canon-at-canon: 0.1617
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
+      the_canon_is_one_of_our_most_popular-at-canon: 0.162
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000134#2
@@ -11298,6 +11706,18 @@ rules:
       - camera-shop-0-000048#2
       - camera-shop-0-000120#2
       - camera-shop-0-000142#2
+  - rule: IF customer i_m_a_beginner_with_cameras, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 19
+    probability: 0.2685
+    alternatives:
+      okay_i_see-at-counter: 0.2628
+      sure_i_have_just_the_thing-at-counter: 0.2575
+      great_let_s_have_a_look-at-counter: 0.2112
+    source: compiled
+    evidence:
+      - camera-shop-0-000483#1
+      - camera-shop-0-000563#1
+      - camera-shop-0-000821#1
   - rule: IF customer um_does_this_have_preset_modes THEN say not_really_no-at-canon
     support: 6
     probability: 0.5455
@@ -11311,11 +11731,11 @@ rules:
       - camera-shop-0-000176#18
   - rule: IF customer um_does_this_have_preset_modes, topic opening THEN say hi_are_you_looking_for_anything_in_particular-at-middle
     support: 2
-    probability: 0.1194
+    probability: 0.1195
     alternatives:
-      welcome_how_can_i_help-at-middle: 0.1193
-      hello_can_i_help-at-middle: 0.1183
-      good_afternoon_how_can_i_help_today-at-middle: 0.1178
+      welcome_how_can_i_help-at-middle: 0.1195
+      hello_can_i_help-at-middle: 0.1184
+      good_afternoon_how_can_i_help_today-at-middle: 0.1179
     source: compiled
     evidence:
       - camera-shop-0-000504#1
@@ -11366,7 +11786,7 @@ rules:
     alternatives:
       yes_it_is_fully_manual_if_you_want-at-sony: 0.1691
       yeah_this_one_is_fully_manual-at-sony: 0.1671
-      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1534
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1533
     source: compiled
     evidence:
       - camera-shop-0-000105#3
@@ -11385,11 +11805,11 @@ rules:
       - camera-shop-0-000136#2
   - rule: IF customer can_you_tell_me_about_the_sony, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 29
-    probability: 0.1622
+    probability: 0.1623
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1617
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1615
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
+      let_me_introduce_the_canon-at-canon: 0.1618
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1616
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.147
     source: compiled
     evidence:
       - camera-shop-0-000032#13
@@ -11397,10 +11817,10 @@ rules:
       - camera-shop-0-000136#2
   - rule: IF customer can_you_tell_me_about_the_sony, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 30
-    probability: 0.178
+    probability: 0.1781
     alternatives:
       the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1777
       let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
@@ -11419,6 +11839,18 @@ rules:
       - camera-shop-0-000027#2
       - camera-shop-0-000069#2
       - camera-shop-0-000147#2
+  - rule: IF customer mostly_hiking_and_landscape_pictures, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 14
+    probability: 0.2733
+    alternatives:
+      okay_i_see-at-counter: 0.2687
+      sure_i_have_just_the_thing-at-counter: 0.2574
+      great_let_s_have_a_look-at-counter: 0.2006
+    source: compiled
+    evidence:
+      - camera-shop-0-000158#1
+      - camera-shop-0-000569#4
+      - camera-shop-0-001166#1
   - rule: IF customer what_s_this_nikon THEN say the_nikon_is_one_of_our_most_popular-at-nikon
     support: 12
     probability: 0.4615
@@ -11432,11 +11864,11 @@ rules:
       - camera-shop-0-000067#5
   - rule: IF customer what_s_this_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 24
-    probability: 0.1623
+    probability: 0.1624
     alternatives:
-      the_canon_is_one_of_our_most_popular-at-canon: 0.162
-      let_me_introduce_the_canon-at-canon: 0.1618
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1621
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000505#2
@@ -11444,7 +11876,7 @@ rules:
     support: 25
     probability: 0.1494
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1481
+      let_me_introduce_the_sony-at-sony: 0.1482
       this_is_the_sony_it_is_a_great-at-sony: 0.1473
       this_is_the_nikon_it_is_a_great-at-sony: 0.141
     source: compiled
@@ -11472,6 +11904,16 @@ rules:
       - camera-shop-0-000066#2
       - camera-shop-0-000267#1
       - camera-shop-0-000656#1
+  - rule: IF customer thanks, topic canon THEN say not_2-at-canon
+    support: 3
+    probability: 0.249
+    alternatives:
+      any_other-at-canon: 0.2263
+      of_come-at-canon: 0.192
+      give_a_nice_day-at-canon: 0.1192
+    source: compiled
+    evidence:
+      - camera-shop-0-000241#8
   - rule: IF customer thanks, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 20
     probability: 0.1505
@@ -11509,20 +11951,20 @@ rules:
       - camera-shop-0-000338#2
   - rule: IF customer tell_me_about_the_sony_alpha, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 27
-    probability: 0.1622
+    probability: 0.1623
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1617
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1615
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1616
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.147
     source: compiled
     evidence:
       - camera-shop-0-001066#12
   - rule: IF customer tell_me_about_the_sony_alpha, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 28
-    probability: 0.178
+    probability: 0.1781
     alternatives:
       the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1777
       let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
@@ -11542,11 +11984,11 @@ rules:
       - camera-shop-0-000235#3
   - rule: IF customer what_s_the_sony, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 28
-    probability: 0.1622
+    probability: 0.1623
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1618
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1613
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1614
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.147
     source: compiled
     evidence:
       - camera-shop-0-000035#3
@@ -11558,7 +12000,7 @@ rules:
     alternatives:
       the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
       this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
-      let_me_introduce-at-nikon: 0.1673
+      let_me_introduce-at-nikon: 0.1672
     source: compiled
     evidence:
       - camera-shop-0-000035#3
@@ -11575,13 +12017,22 @@ rules:
       - camera-shop-0-000001#7
       - camera-shop-0-000008#12
       - camera-shop-0-000043#8
-  - rule: IF customer i_want_to_buy_the_nikon, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 27
-    probability: 0.2598
+  - rule: IF customer i_want_to_buy_the_nikon, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 19
+    probability: 0.7045
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2583
-      great_i_ll_ring_you_up-at-canon: 0.2578
-      thank_you_i_ll_get-at-canon: 0.1836
+      no_come_back_any_time-at-canon: 0.2955
+    source: compiled
+    evidence:
+      - camera-shop-0-000001#7
+      - camera-shop-0-000008#12
+      - camera-shop-0-000043#8
+  - rule: IF customer i_want_to_buy_the_nikon, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 27
+    probability: 0.3348
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.3329
+      great_i_ll_ring_you_up-at-canon: 0.3323
     source: compiled
     evidence:
       - camera-shop-0-000001#7
@@ -11610,6 +12061,18 @@ rules:
       - camera-shop-0-000180#2
       - camera-shop-0-000239#1
       - camera-shop-0-000515#1
+  - rule: IF customer i_just_want_to_take_simple_everyday_pictures, topic opening_2 THEN say okay_i_see-at-counter
+    support: 17
+    probability: 0.285
+    alternatives:
+      okay_let_me_show-at-counter: 0.2811
+      sure_i_have_just_the_thing-at-counter: 0.2503
+      great_let_s_have_a_look-at-counter: 0.1837
+    source: compiled
+    evidence:
+      - camera-shop-0-000515#1
+      - camera-shop-0-000603#4
+      - camera-shop-0-000936#1
   - rule: IF customer mostly_sports_and_action THEN say okay_i_see-at-middle
     support: 7
     probability: 0.3333
@@ -11621,6 +12084,18 @@ rules:
       - camera-shop-0-000000#2
       - camera-shop-0-000078#2
       - camera-shop-0-000216#2
+  - rule: IF customer mostly_sports_and_action, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 14
+    probability: 0.2755
+    alternatives:
+      okay_i_see-at-counter: 0.2749
+      sure_i_have_just_the_thing-at-counter: 0.2501
+      great_let_s_have_a_look-at-counter: 0.1995
+    source: compiled
+    evidence:
+      - camera-shop-0-000265#5
+      - camera-shop-0-000786#4
+      - camera-shop-0-000912#2
   - rule: IF customer i_travel_a_lot_for_work THEN say sure_i_have_just_the_thing-at-middle
     support: 5
     probability: 0.3125
@@ -11633,6 +12108,18 @@ rules:
       - camera-shop-0-000002#5
       - camera-shop-0-000042#2
       - camera-shop-0-000086#2
+  - rule: IF customer i_travel_a_lot_for_work, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 13
+    probability: 0.2755
+    alternatives:
+      okay_i_see-at-counter: 0.2746
+      sure_i_have_just_the_thing-at-counter: 0.254
+      great_let_s_have_a_look-at-counter: 0.1959
+    source: compiled
+    evidence:
+      - camera-shop-0-000002#5
+      - camera-shop-0-000558#1
+      - camera-shop-0-000679#6
   - rule: IF customer is_there_a_white_version_of_this_one THEN say it_is_available_in_white-at-sony
     support: 9
     probability: 0.4286
@@ -11654,7 +12141,7 @@ rules:
       - camera-shop-0-000263#6
   - rule: IF customer is_there_a_white_version_of_this_one, topic nikon THEN say not_really_no-at-nikon
     support: 7
-    probability: 0.092
+    probability: 0.0919
     source: compiled
     evidence:
       - camera-shop-0-000146#18
@@ -11673,7 +12160,7 @@ rules:
       - camera-shop-0-000205#4
   - rule: IF customer what_s_the_canon, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 24
-    probability: 0.1779
+    probability: 0.178
     alternatives:
       this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
       the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
@@ -11687,9 +12174,9 @@ rules:
     support: 25
     probability: 0.1491
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1478
+      let_me_introduce_the_sony-at-sony: 0.1479
       this_is_the_sony_it_is_a_great-at-sony: 0.147
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1406
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1407
     source: compiled
     evidence:
       - camera-shop-0-000055#7
@@ -11707,6 +12194,18 @@ rules:
       - camera-shop-0-000071#2
       - camera-shop-0-000131#2
       - camera-shop-0-000172#2
+  - rule: IF customer i_want_to_take_pictures_of_my_family, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 18
+    probability: 0.2769
+    alternatives:
+      okay_i_see-at-counter: 0.274
+      sure_i_have_just_the_thing-at-counter: 0.2584
+      great_let_s_have_a_look-at-counter: 0.1908
+    source: compiled
+    evidence:
+      - camera-shop-0-000227#1
+      - camera-shop-0-000250#1
+      - camera-shop-0-000683#4
   - rule: IF customer think_her_which THEN say let_me_introduce_the_nikon-at-nikon
     support: 2
     probability: 0.5
@@ -11717,17 +12216,28 @@ rules:
       - camera-shop-0-000173#10
       - camera-shop-0-000182#2
       - camera-shop-0-000215#1
-  - rule: IF customer think_her_which, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+  - rule: IF customer think_her_which, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 5
+    probability: 0.0551
+    source: compiled
+    evidence:
+      - camera-shop-0-000934#4
+      - camera-shop-0-001807#7
+  - rule: IF customer think_her_which, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 6
-    probability: 0.039
+    probability: 0.1136
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1131
+      have_a_nice_day-at-canon: 0.113
+      thanks_for_stopping_2-at-canon: 0.1115
     source: compiled
     evidence:
       - camera-shop-0-000241#12
       - camera-shop-0-000311#10
-      - camera-shop-0-000934#4
+      - camera-shop-0-000965#10
   - rule: IF customer think_her_which, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 5
-    probability: 0.0387
+    probability: 0.0389
     source: compiled
     evidence:
       - camera-shop-0-000182#2
@@ -11753,6 +12263,18 @@ rules:
       - camera-shop-0-000001#1
       - camera-shop-0-000018#2
       - camera-shop-0-000079#2
+  - rule: IF customer nothing_fancy_just_everyday_photos, topic opening_2 THEN say okay_i_see-at-counter
+    support: 17
+    probability: 0.2843
+    alternatives:
+      okay_let_me_show-at-counter: 0.2819
+      sure_i_have_just_the_thing-at-counter: 0.2505
+      great_let_s_have_a_look-at-counter: 0.1832
+    source: compiled
+    evidence:
+      - camera-shop-0-000001#1
+      - camera-shop-0-000108#1
+      - camera-shop-0-000370#1
   - rule: IF customer is_this_one_easy_to_just_point THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 5
     probability: 0.2174
@@ -11778,10 +12300,10 @@ rules:
       - camera-shop-0-000273#14
   - rule: IF customer is_this_one_easy_to_just_point, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
     support: 18
-    probability: 0.1902
+    probability: 0.1903
     alternatives:
       no_it_is_not_a_point_and_shoot-at-sony: 0.1886
-      not_really_no-at-sony: 0.1744
+      not_really_no-at-sony: 0.1743
     source: compiled
     evidence:
       - camera-shop-0-000052#8
@@ -11799,12 +12321,12 @@ rules:
       - camera-shop-0-000075#3
       - camera-shop-0-000141#13
   - rule: IF customer tell_me_about_the_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
-    support: 25
-    probability: 0.1623
+    support: 26
+    probability: 0.1624
     alternatives:
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1619
-      let_me_introduce_the_canon-at-canon: 0.1618
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
+      the_canon_is_one_of_our_most_popular-at-canon: 0.162
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-001604#3
@@ -11831,11 +12353,11 @@ rules:
       - camera-shop-0-000193#1
   - rule: IF customer what_s_the_coolpix, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 22
-    probability: 0.162
+    probability: 0.1623
     alternatives:
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1616
-      let_me_introduce_the_canon-at-canon: 0.1616
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1465
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1619
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000107#3
@@ -11864,6 +12386,18 @@ rules:
       - camera-shop-0-000106#1
       - camera-shop-0-000157#5
       - camera-shop-0-000236#2
+  - rule: IF customer i_take_a_lot_of_pictures_outdoors, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 14
+    probability: 0.2765
+    alternatives:
+      okay_i_see-at-counter: 0.2758
+      sure_i_have_just_the_thing-at-counter: 0.2548
+      great_let_s_have_a_look-at-counter: 0.1929
+    source: compiled
+    evidence:
+      - camera-shop-0-000157#5
+      - camera-shop-0-000365#1
+      - camera-shop-0-000607#1
   - rule: IF customer i_like_taking_pictures_at_night THEN say okay_let_me_show-at-middle
     support: 7
     probability: 0.3043
@@ -11875,6 +12409,18 @@ rules:
       - camera-shop-0-000065#2
       - camera-shop-0-000156#1
       - camera-shop-0-000181#2
+  - rule: IF customer i_like_taking_pictures_at_night, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 14
+    probability: 0.2724
+    alternatives:
+      okay_i_see-at-counter: 0.2693
+      sure_i_have_just_the_thing-at-counter: 0.266
+      great_let_s_have_a_look-at-counter: 0.1924
+    source: compiled
+    evidence:
+      - camera-shop-0-000156#1
+      - camera-shop-0-000226#1
+      - camera-shop-0-000317#5
   - rule: IF customer i_go_to_art_school_and_need THEN say okay_i_see-at-middle
     support: 6
     probability: 0.25
@@ -11886,6 +12432,18 @@ rules:
       - camera-shop-0-000091#2
       - camera-shop-0-000127#2
       - camera-shop-0-000162#1
+  - rule: IF customer i_go_to_art_school_and_need, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 16
+    probability: 0.2728
+    alternatives:
+      okay_i_see-at-counter: 0.27
+      sure_i_have_just_the_thing-at-counter: 0.2535
+      great_let_s_have_a_look-at-counter: 0.2036
+    source: compiled
+    evidence:
+      - camera-shop-0-000162#1
+      - camera-shop-0-000748#1
+      - camera-shop-0-000944#1
   - rule: IF customer i_want_to_photograph_sports THEN say okay_i_see-at-middle
     support: 10
     probability: 0.4167
@@ -11897,6 +12455,18 @@ rules:
       - camera-shop-0-000046#2
       - camera-shop-0-000111#2
       - camera-shop-0-000145#1
+  - rule: IF customer i_want_to_photograph_sports, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 17
+    probability: 0.2741
+    alternatives:
+      okay_i_see-at-counter: 0.2691
+      sure_i_have_just_the_thing-at-counter: 0.2574
+      great_let_s_have_a_look-at-counter: 0.1994
+    source: compiled
+    evidence:
+      - camera-shop-0-000145#1
+      - camera-shop-0-000487#1
+      - camera-shop-0-000517#1
   - rule: IF customer nighttime THEN say any_other_questions-at-nikon
     support: 2
     probability: 0.3333
@@ -11910,15 +12480,26 @@ rules:
       - camera-shop-0-000291#9
   - rule: IF customer nighttime, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 5
-    probability: 0.0425
+    probability: 0.0492
     source: compiled
     evidence:
       - camera-shop-0-000252#4
       - camera-shop-0-000930#5
       - camera-shop-0-001034#4
+  - rule: IF customer nighttime, topic closing THEN say of_course-at-canon
+    support: 2
+    probability: 0.2143
+    alternatives:
+      sure_take_your_time-at-canon: 0.2087
+      no_problem_come_back_any_time-at-canon: 0.2075
+      great_i_ll_ring_you_up-at-canon: 0.1239
+    source: compiled
+    evidence:
+      - camera-shop-0-001073#7
+      - camera-shop-0-001722#7
   - rule: IF customer nighttime, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 5
-    probability: 0.0464
+    probability: 0.0461
     source: compiled
     evidence:
       - camera-shop-0-000061#4
@@ -11946,10 +12527,10 @@ rules:
       - camera-shop-0-000273#7
   - rule: IF customer how_many_autofocus_points, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 18
-    probability: 0.284
+    probability: 0.2853
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.2792
-      not_really_no-at-canon: 0.2376
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.2806
+      not_really_no-at-canon: 0.238
     source: compiled
     evidence:
       - camera-shop-0-000128#6
@@ -11978,13 +12559,22 @@ rules:
       - camera-shop-0-000063#34
       - camera-shop-0-000087#7
       - camera-shop-0-000211#8
-  - rule: IF customer i_ll_take_the_sony, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 21
-    probability: 0.2599
+  - rule: IF customer i_ll_take_the_sony, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 14
+    probability: 0.705
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2583
-      great_i_ll_ring_you_up-at-canon: 0.2579
-      thank_you_i_ll_get-at-canon: 0.1835
+      no_come_back_any_time-at-canon: 0.295
+    source: compiled
+    evidence:
+      - camera-shop-0-000063#34
+      - camera-shop-0-000087#7
+      - camera-shop-0-000211#8
+  - rule: IF customer i_ll_take_the_sony, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 21
+    probability: 0.3348
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.3329
+      great_i_ll_ring_you_up-at-canon: 0.3323
     source: compiled
     evidence:
       - camera-shop-0-000063#34
@@ -11992,11 +12582,11 @@ rules:
       - camera-shop-0-000211#8
   - rule: IF customer i_ll_take_the_sony, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 20
-    probability: 0.2532
+    probability: 0.2531
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2481
-      thank_you_i_ll_get_one-at-nikon: 0.246
-      thank_you_i_ll_get-at-nikon: 0.2229
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.248
+      thank_you_i_ll_get_one-at-nikon: 0.2464
+      thank_you_i_ll_get-at-nikon: 0.2227
     source: compiled
     evidence:
       - camera-shop-0-000063#34
@@ -12012,14 +12602,25 @@ rules:
       - camera-shop-0-000202#4
       - camera-shop-0-000236#11
       - camera-shop-0-000301#2
-  - rule: IF customer thank_would_very_much, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
-    support: 7
-    probability: 0.0573
+  - rule: IF customer thank_would_very_much, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.0715
     source: compiled
     evidence:
       - camera-shop-0-000519#9
       - camera-shop-0-000556#17
       - camera-shop-0-001477#7
+  - rule: IF customer thank_would_very_much, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
+    support: 7
+    probability: 0.111
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1104
+      have_a_nice_day-at-canon: 0.1103
+      thanks_for_stopping_2-at-canon: 0.1089
+    source: compiled
+    evidence:
+      - camera-shop-0-001713#8
+      - camera-shop-0-001827#4
   - rule: IF customer thank_would_very_much, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 7
     probability: 0.0705
@@ -12048,6 +12649,18 @@ rules:
       - camera-shop-0-000061#2
       - camera-shop-0-000132#2
       - camera-shop-0-000491#2
+  - rule: IF customer i_shoot_a_lot_of_night_scenes, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 16
+    probability: 0.2793
+    alternatives:
+      okay_i_see-at-counter: 0.2791
+      sure_i_have_just_the_thing-at-counter: 0.2523
+      great_let_s_have_a_look-at-counter: 0.1893
+    source: compiled
+    evidence:
+      - camera-shop-0-000980#1
+      - camera-shop-0-001068#6
+      - camera-shop-0-001319#5
   - rule: IF customer can_i_control_everything_manually_on_this_camera THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
     support: 5
     probability: 0.2632
@@ -12102,7 +12715,7 @@ rules:
     alternatives:
       no_it_is_not_fully_manual-at-nikon: 0.193
       not_really_no-at-nikon: 0.136
-      not_no-at-nikon: 0.1141
+      not_no-at-nikon: 0.1142
     source: compiled
     evidence:
       - camera-shop-0-000138#4
@@ -12131,6 +12744,18 @@ rules:
       - camera-shop-0-000006#1
       - camera-shop-0-000060#2
       - camera-shop-0-000095#2
+  - rule: IF customer i_want_to_take_pictures_of_my_dog, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 15
+    probability: 0.2757
+    alternatives:
+      okay_i_see-at-counter: 0.2726
+      sure_i_have_just_the_thing-at-counter: 0.2571
+      great_let_s_have_a_look-at-counter: 0.1945
+    source: compiled
+    evidence:
+      - camera-shop-0-000006#1
+      - camera-shop-0-000509#1
+      - camera-shop-0-001080#1
   - rule: IF customer does_this_one_have_retouch_expert THEN say great_let_s_have_a_look-at-middle
     support: 3
     probability: 1.0
@@ -12139,14 +12764,24 @@ rules:
       - camera-shop-0-000157#10
       - camera-shop-0-000227#11
       - camera-shop-0-000246#6
+  - rule: IF customer does_this_one_have_retouch_expert, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 4
+    probability: 0.2795
+    alternatives:
+      okay_i_see-at-counter: 0.2765
+      sure_i_have_just_the_thing-at-counter: 0.2502
+      great_let_s_have_a_look-at-counter: 0.1938
+    source: compiled
+    evidence:
+      - camera-shop-0-001433#1
   - rule: IF customer does_this_one_have_retouch_expert, topic canon THEN say anything_else_i_can_help-at-canon
     support: 3
-    probability: 0.0405
+    probability: 0.0527
     source: compiled
     evidence:
       - camera-shop-0-000581#16
-      - camera-shop-0-000720#13
       - camera-shop-0-001516#3
+      - camera-shop-0-001908#6
   - rule: IF customer does_this_one_have_retouch_expert, topic nikon THEN say anything_else_i_can_help-at-nikon
     support: 3
     probability: 0.0464
@@ -12177,9 +12812,9 @@ rules:
       - camera-shop-0-000278#13
   - rule: IF customer um_does_that_one_have_preset_modes, topic canon THEN say not_really_no-at-canon
     support: 9
-    probability: 0.1914
+    probability: 0.1913
     alternatives:
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1839
+      no_it_is_not_full_of_preset_modes-at-canon: 0.184
       no_unfortunately_this_one_is_not_full_2-at-canon: 0.1823
     source: compiled
     evidence:
@@ -12188,7 +12823,7 @@ rules:
       - camera-shop-0-000278#13
   - rule: IF customer um_does_that_one_have_preset_modes, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 18
-    probability: 0.0979
+    probability: 0.0978
     source: compiled
     evidence:
       - camera-shop-0-000525#11
@@ -12214,6 +12849,18 @@ rules:
       - camera-shop-0-000063#2
       - camera-shop-0-000261#1
       - camera-shop-0-000306#2
+  - rule: IF customer mostly_nighttime_photography, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 14
+    probability: 0.2713
+    alternatives:
+      okay_i_see-at-counter: 0.2651
+      sure_i_have_just_the_thing-at-counter: 0.2617
+      great_let_s_have_a_look-at-counter: 0.202
+    source: compiled
+    evidence:
+      - camera-shop-0-000261#1
+      - camera-shop-0-000957#1
+      - camera-shop-0-001326#1
   - rule: IF customer i_ll_take_the_canon_eos THEN say excellent_choice_let_s_go_to_the_counter-at-canon
     support: 7
     probability: 0.3333
@@ -12225,13 +12872,22 @@ rules:
       - camera-shop-0-000127#15
       - camera-shop-0-000134#6
       - camera-shop-0-000240#9
+  - rule: IF customer i_ll_take_the_canon_eos, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 15
+    probability: 0.7164
+    alternatives:
+      no_come_back_any_time-at-canon: 0.2836
+    source: compiled
+    evidence:
+      - camera-shop-0-000824#11
+      - camera-shop-0-001272#21
   - rule: IF customer i_ll_take_the_canon_eos, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 20
     probability: 0.2534
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2476
-      thank_you_i_ll_get_one-at-nikon: 0.2465
-      thank_you_i_ll_get-at-nikon: 0.2229
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2477
+      thank_you_i_ll_get_one-at-nikon: 0.2469
+      thank_you_i_ll_get-at-nikon: 0.2227
     source: compiled
     evidence:
       - camera-shop-0-000127#15
@@ -12262,7 +12918,7 @@ rules:
       - camera-shop-0-000112#8
   - rule: IF customer and_can_i_get_this_in_purple, topic nikon THEN say yes_it_is_available_in_purple-at-nikon
     support: 11
-    probability: 0.0568
+    probability: 0.0567
     source: compiled
     evidence:
       - camera-shop-0-000139#12
@@ -12289,11 +12945,11 @@ rules:
       - camera-shop-0-000192#3
   - rule: IF customer can_you_tell_me_about_this_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 24
-    probability: 0.1622
+    probability: 0.1623
     alternatives:
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1619
-      let_me_introduce_the_canon-at-canon: 0.1618
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
+      the_canon_is_one_of_our_most_popular-at-canon: 0.162
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000769#4
@@ -12320,6 +12976,18 @@ rules:
       - camera-shop-0-000077#2
       - camera-shop-0-000202#2
       - camera-shop-0-000275#1
+  - rule: IF customer mostly_photos_of_my_pets, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 16
+    probability: 0.2748
+    alternatives:
+      okay_i_see-at-counter: 0.2745
+      sure_i_have_just_the_thing-at-counter: 0.2493
+      great_let_s_have_a_look-at-counter: 0.2014
+    source: compiled
+    evidence:
+      - camera-shop-0-000275#1
+      - camera-shop-0-000461#4
+      - camera-shop-0-000528#1
   - rule: IF customer i_shoot_my_son_s_soccer_games THEN say okay_let_me_show-at-middle
     support: 4
     probability: 0.5
@@ -12331,14 +12999,26 @@ rules:
       - camera-shop-0-000114#5
       - camera-shop-0-000116#2
       - camera-shop-0-000128#12
-  - rule: IF customer i_shoot_my_son_s_soccer_games, topic canon THEN say thank_you_i_ll_get_one-at-canon
+  - rule: IF customer i_shoot_my_son_s_soccer_games, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 7
+    probability: 0.2785
+    alternatives:
+      okay_i_see-at-counter: 0.2768
+      sure_i_have_just_the_thing-at-counter: 0.2546
+      great_let_s_have_a_look-at-counter: 0.19
+    source: compiled
+    evidence:
+      - camera-shop-0-001290#1
+      - camera-shop-0-001860#1
+  - rule: IF customer i_shoot_my_son_s_soccer_games, topic closing THEN say thank_you_i_ll_get_one-at-canon
     support: 3
-    probability: 0.072
+    probability: 0.1092
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.1086
+      great_i_ll_ring_you_up-at-canon: 0.1084
     source: compiled
     evidence:
       - camera-shop-0-000648#11
-      - camera-shop-0-001691#6
-      - camera-shop-0-001842#3
   - rule: IF customer i_shoot_my_son_s_soccer_games, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 3
     probability: 0.0733
@@ -12368,7 +13048,7 @@ rules:
       - camera-shop-0-000225#10
   - rule: IF customer how_good_is_the_autofocus, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
     support: 19
-    probability: 0.1589
+    probability: 0.1588
     alternatives:
       yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.1512
       yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1495
@@ -12437,13 +13117,22 @@ rules:
       - camera-shop-0-000128#14
       - camera-shop-0-000144#11
       - camera-shop-0-000150#4
-  - rule: IF customer i_ll_take_the_nikon, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 23
-    probability: 0.2592
+  - rule: IF customer i_ll_take_the_nikon, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 17
+    probability: 0.7031
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2577
-      great_i_ll_ring_you_up-at-canon: 0.2574
-      thank_you_i_ll_get-at-canon: 0.1835
+      no_come_back_any_time-at-canon: 0.2969
+    source: compiled
+    evidence:
+      - camera-shop-0-000128#14
+      - camera-shop-0-000144#11
+      - camera-shop-0-000150#4
+  - rule: IF customer i_ll_take_the_nikon, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 23
+    probability: 0.3347
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.3329
+      great_i_ll_ring_you_up-at-canon: 0.3324
     source: compiled
     evidence:
       - camera-shop-0-000128#14
@@ -12510,11 +13199,11 @@ rules:
       - camera-shop-0-000121#3
   - rule: IF customer what_about_this_sony, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 20
-    probability: 0.1621
+    probability: 0.1623
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1616
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1612
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
+      let_me_introduce_the_canon-at-canon: 0.1617
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1614
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000001#3
@@ -12522,10 +13211,10 @@ rules:
       - camera-shop-0-000121#3
   - rule: IF customer what_about_this_sony, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 21
-    probability: 0.1779
+    probability: 0.178
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
       this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
       let_me_introduce-at-nikon: 0.1672
     source: compiled
     evidence:
@@ -12544,6 +13233,18 @@ rules:
       - camera-shop-0-000031#2
       - camera-shop-0-000032#2
       - camera-shop-0-000366#2
+  - rule: IF customer i_m_studying_photography_at_art_school, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 15
+    probability: 0.2781
+    alternatives:
+      okay_i_see-at-counter: 0.2708
+      sure_i_have_just_the_thing-at-counter: 0.2585
+      great_let_s_have_a_look-at-counter: 0.1926
+    source: compiled
+    evidence:
+      - camera-shop-0-000373#1
+      - camera-shop-0-000450#1
+      - camera-shop-0-000811#1
   - rule: IF customer good_action THEN say hello_can_i_help-at-middle
     support: 2
     probability: 1.0
@@ -12552,6 +13253,14 @@ rules:
       - camera-shop-0-000092#4
       - camera-shop-0-000101#2
       - camera-shop-0-000183#23
+  - rule: IF customer good_action, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 2
+    probability: 0.0687
+    source: compiled
+    evidence:
+      - camera-shop-0-000101#2
+      - camera-shop-0-000231#6
+      - camera-shop-0-000232#2
   - rule: IF customer is_this_a_point_and_shoot THEN say no_it_is_not_a_point_and_shoot-at-sony
     support: 4
     probability: 0.2105
@@ -12566,11 +13275,11 @@ rules:
       - camera-shop-0-000464#3
   - rule: IF customer is_this_a_point_and_shoot, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 18
-    probability: 0.2557
+    probability: 0.2806
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.2554
-      not_really_no-at-canon: 0.1803
-      no_it_is_not_a_models-at-canon: 0.1347
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2802
+      not_really_no-at-canon: 0.1989
+      no_it_is_not_a_models-at-canon: 0.1475
     source: compiled
     evidence:
       - camera-shop-0-000493#14
@@ -12600,7 +13309,7 @@ rules:
       - camera-shop-0-000333#13
   - rule: IF customer is_it_expensive, topic nikon THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.0483
+    probability: 0.0482
     source: compiled
     evidence:
       - camera-shop-0-000291#13
@@ -12620,9 +13329,9 @@ rules:
       - camera-shop-0-000211#5
   - rule: IF customer does_this_have_artistic_modes, topic canon THEN say not_really_no-at-canon
     support: 5
-    probability: 0.1698
+    probability: 0.1697
     alternatives:
-      no_unfortunately_this_one_is_not_full-at-canon: 0.1623
+      no_unfortunately_this_one_is_not_full-at-canon: 0.1622
       no_it_is_not_full_of_artistic_modes-at-canon: 0.1609
     source: compiled
     evidence:
@@ -12633,7 +13342,7 @@ rules:
     support: 12
     probability: 0.1037
     alternatives:
-      no_unfortunately_this_one_is_not_full-at-nikon: 0.1026
+      no_unfortunately_this_one_is_not_full-at-nikon: 0.1028
     source: compiled
     evidence:
       - camera-shop-0-000211#5
@@ -12661,10 +13370,10 @@ rules:
       - camera-shop-0-000246#4
   - rule: IF customer does_this_one_have_preset_modes, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
     support: 19
-    probability: 0.1908
+    probability: 0.1909
     alternatives:
       no_unfortunately_this_one_is_not_full_2-at-canon: 0.1891
-      not_really_no-at-canon: 0.1854
+      not_really_no-at-canon: 0.1853
     source: compiled
     evidence:
       - camera-shop-0-000688#11
@@ -12735,10 +13444,12 @@ rules:
       - camera-shop-0-000128#7
   - rule: IF customer do_you_have_one_that_is_more_available, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.1045
+    probability: 0.2449
+    alternatives:
+      no_unfortunately_this_one_is_not_available_3-at-canon: 0.1087
+      no_it_is_not_available-at-canon: 0.107
     source: compiled
     evidence:
-      - camera-shop-0-001619#8
       - camera-shop-0-001984#16
   - rule: IF customer what_s_the_eos THEN say let_me_introduce_the_canon-at-canon
     support: 8
@@ -12787,6 +13498,18 @@ rules:
       - camera-shop-0-000118#2
       - camera-shop-0-000283#2
       - camera-shop-0-000364#2
+  - rule: IF customer my_cats_are_my_favorite_subject, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 11
+    probability: 0.2782
+    alternatives:
+      okay_i_see-at-counter: 0.278
+      sure_i_have_just_the_thing-at-counter: 0.2505
+      great_let_s_have_a_look-at-counter: 0.1933
+    source: compiled
+    evidence:
+      - camera-shop-0-000500#1
+      - camera-shop-0-000664#1
+      - camera-shop-0-000904#1
   - rule: IF customer i_want_to_buy_the_sony THEN say great_i_ll_ring_you_up-at-sony
     support: 8
     probability: 0.4211
@@ -12798,23 +13521,32 @@ rules:
       - camera-shop-0-000061#6
       - camera-shop-0-000160#9
       - camera-shop-0-000472#4
-  - rule: IF customer i_want_to_buy_the_sony, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 19
-    probability: 0.2598
+  - rule: IF customer i_want_to_buy_the_sony, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 12
+    probability: 0.6941
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2583
-      great_i_ll_ring_you_up-at-canon: 0.2577
-      thank_you_i_ll_get-at-canon: 0.1837
+      no_come_back_any_time-at-canon: 0.3059
+    source: compiled
+    evidence:
+      - camera-shop-0-000061#6
+      - camera-shop-0-000160#9
+      - camera-shop-0-000472#4
+  - rule: IF customer i_want_to_buy_the_sony, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 19
+    probability: 0.3348
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.333
+      great_i_ll_ring_you_up-at-canon: 0.3323
     source: compiled
     evidence:
       - camera-shop-0-001684#11
   - rule: IF customer i_want_to_buy_the_sony, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 18
-    probability: 0.2527
+    probability: 0.2526
     alternatives:
       excellent_choice_let_s_go_to_the_counter-at-nikon: 0.248
-      thank_you_i_ll_get_one-at-nikon: 0.2453
-      thank_you_i_ll_get-at-nikon: 0.2227
+      thank_you_i_ll_get_one-at-nikon: 0.2457
+      thank_you_i_ll_get-at-nikon: 0.2225
     source: compiled
     evidence:
       - camera-shop-0-000061#6
@@ -12832,13 +13564,22 @@ rules:
       - camera-shop-0-000064#4
       - camera-shop-0-000114#10
       - camera-shop-0-000141#17
-  - rule: IF customer okay_i_think_i_ll_buy_the_nikon, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 19
-    probability: 0.2598
+  - rule: IF customer okay_i_think_i_ll_buy_the_nikon, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 14
+    probability: 0.7155
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2582
-      great_i_ll_ring_you_up-at-canon: 0.2578
-      thank_you_i_ll_get-at-canon: 0.1837
+      no_come_back_any_time-at-canon: 0.2845
+    source: compiled
+    evidence:
+      - camera-shop-0-000064#4
+      - camera-shop-0-000114#10
+      - camera-shop-0-000141#17
+  - rule: IF customer okay_i_think_i_ll_buy_the_nikon, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 19
+    probability: 0.3348
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.3329
+      great_i_ll_ring_you_up-at-canon: 0.3323
     source: compiled
     evidence:
       - camera-shop-0-000064#4
@@ -12855,23 +13596,25 @@ rules:
       - camera-shop-0-000846#8
   - rule: IF customer outdoor THEN say hi_are_you_looking_for_anything_in_particular-at-middle
     support: 3
-    probability: 0.0251
+    probability: 0.0273
     source: compiled
     evidence:
       - camera-shop-0-000001#8
       - camera-shop-0-000130#6
       - camera-shop-0-000156#10
-  - rule: IF customer outdoor, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+  - rule: IF customer outdoor, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 5
-    probability: 0.0629
+    probability: 0.1141
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1135
+      have_a_nice_day-at-canon: 0.1134
+      thanks_for_stopping_2-at-canon: 0.1121
     source: compiled
     evidence:
       - camera-shop-0-000156#10
-      - camera-shop-0-001906#1
-      - camera-shop-0-001924#2
   - rule: IF customer outdoor, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 5
-    probability: 0.079
+    probability: 0.0785
     source: compiled
     evidence:
       - camera-shop-0-000001#8
@@ -12898,11 +13641,11 @@ rules:
       - camera-shop-0-000328#2
   - rule: IF customer can_you_tell_me_about_this_canon, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 18
-    probability: 0.1779
+    probability: 0.178
     alternatives:
       the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
       this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
-      let_me_introduce-at-nikon: 0.1673
+      let_me_introduce-at-nikon: 0.1672
     source: compiled
     evidence:
       - camera-shop-0-000279#2
@@ -12914,7 +13657,7 @@ rules:
     alternatives:
       let_me_introduce_the_sony-at-sony: 0.1481
       this_is_the_sony_it_is_a_great-at-sony: 0.1473
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1409
     source: compiled
     evidence:
       - camera-shop-0-001635#4
@@ -12932,11 +13675,11 @@ rules:
       - camera-shop-0-000468#4
   - rule: IF customer tell_me_about_the_alpha, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 19
-    probability: 0.1622
+    probability: 0.1623
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1618
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1615
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1616
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.147
     source: compiled
     evidence:
       - camera-shop-0-000207#12
@@ -12944,10 +13687,10 @@ rules:
       - camera-shop-0-000468#4
   - rule: IF customer tell_me_about_the_alpha, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 20
-    probability: 0.178
+    probability: 0.1781
     alternatives:
       the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1777
       let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
@@ -12968,11 +13711,11 @@ rules:
       - camera-shop-0-000222#7
   - rule: IF customer tell_me_around_the_eos, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 10
-    probability: 0.1206
+    probability: 0.1336
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1202
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1201
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1095
+      let_me_introduce_the_canon-at-canon: 0.1332
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1331
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1215
     source: compiled
     evidence:
       - camera-shop-0-000525#3
@@ -12980,10 +13723,11 @@ rules:
       - camera-shop-0-000877#1
   - rule: IF customer tell_me_around_the_eos, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 11
-    probability: 0.1053
+    probability: 0.1065
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1045
-      this_is_the_sony_it_is_a_great-at-sony: 0.1039
+      let_me_introduce_the_sony-at-sony: 0.1057
+      this_is_the_sony_it_is_a_great-at-sony: 0.1051
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1003
     source: compiled
     evidence:
       - camera-shop-0-000146#6
@@ -13000,13 +13744,22 @@ rules:
       - camera-shop-0-000097#10
       - camera-shop-0-000330#10
       - camera-shop-0-000516#8
-  - rule: IF customer i_want_to_buy_this_sony, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 19
-    probability: 0.2599
+  - rule: IF customer i_want_to_buy_this_sony, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 12
+    probability: 0.6841
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2584
-      great_i_ll_ring_you_up-at-canon: 0.2578
-      thank_you_i_ll_get-at-canon: 0.1834
+      no_come_back_any_time-at-canon: 0.3159
+    source: compiled
+    evidence:
+      - camera-shop-0-000097#10
+      - camera-shop-0-000330#10
+      - camera-shop-0-000516#8
+  - rule: IF customer i_want_to_buy_this_sony, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 19
+    probability: 0.3348
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.333
+      great_i_ll_ring_you_up-at-canon: 0.3322
     source: compiled
     evidence:
       - camera-shop-0-000097#10
@@ -13014,18 +13767,18 @@ rules:
       - camera-shop-0-000516#8
   - rule: IF customer i_want_to_buy_this_sony, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 18
-    probability: 0.247
+    probability: 0.2526
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2425
-      thank_you_i_ll_get_one-at-nikon: 0.2397
-      thank_you_i_ll_get-at-nikon: 0.2177
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2481
+      thank_you_i_ll_get_one-at-nikon: 0.2456
+      thank_you_i_ll_get-at-nikon: 0.2225
     source: compiled
     evidence:
       - camera-shop-0-000916#4
       - camera-shop-0-001809#15
   - rule: IF customer iso_the_eos_a_counter_and_shoot THEN say let_me_introduce_the_nikon-at-nikon
     support: 4
-    probability: 0.0123
+    probability: 0.0124
     source: compiled
     evidence:
       - camera-shop-0-000080#5
@@ -13033,11 +13786,17 @@ rules:
       - camera-shop-0-000249#15
   - rule: IF customer iso_the_eos_a_counter_and_shoot, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 4
-    probability: 0.0321
+    probability: 0.0453
     source: compiled
     evidence:
       - camera-shop-0-000402#4
       - camera-shop-0-000625#12
+      - camera-shop-0-001893#5
+  - rule: IF customer iso_the_eos_a_counter_and_shoot, topic closing THEN say of_course-at-canon
+    support: 2
+    probability: 0.0788
+    source: compiled
+    evidence:
       - camera-shop-0-001744#6
   - rule: IF customer iso_the_eos_a_counter_and_shoot, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 4
@@ -13059,6 +13818,18 @@ rules:
       - camera-shop-0-000004#2
       - camera-shop-0-000039#2
       - camera-shop-0-000109#2
+  - rule: IF customer i_m_a_pretty_experienced_photographer, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 11
+    probability: 0.2721
+    alternatives:
+      okay_i_see-at-counter: 0.2675
+      sure_i_have_just_the_thing-at-counter: 0.2631
+      great_let_s_have_a_look-at-counter: 0.1973
+    source: compiled
+    evidence:
+      - camera-shop-0-000608#3
+      - camera-shop-0-000685#1
+      - camera-shop-0-000971#1
   - rule: IF customer does_it_have_preset_modes THEN say yeah_this_one_is_full_of_preset_modes-at-sony
     support: 3
     probability: 0.2727
@@ -13073,7 +13844,7 @@ rules:
       - camera-shop-0-000612#4
   - rule: IF customer does_it_have_preset_modes, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
     support: 18
-    probability: 0.1939
+    probability: 0.194
     alternatives:
       no_unfortunately_this_one_is_not_full_2-at-canon: 0.1923
       not_really_no-at-canon: 0.1803
@@ -13106,10 +13877,10 @@ rules:
       - camera-shop-0-000333#14
   - rule: IF customer is_this_camera_full_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 15
-    probability: 0.2461
+    probability: 0.2459
     alternatives:
-      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.2447
-      not_really_no-at-nikon: 0.1617
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.2446
+      not_really_no-at-nikon: 0.1618
     source: compiled
     evidence:
       - camera-shop-0-000225#9
@@ -13117,7 +13888,7 @@ rules:
       - camera-shop-0-001275#3
   - rule: IF customer is_this_camera_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
     support: 15
-    probability: 0.2348
+    probability: 0.2349
     alternatives:
       no_it_is_not_a_full_frame_camera-at-sony: 0.2334
       not_really_no-at-sony: 0.1309
@@ -13139,11 +13910,11 @@ rules:
       - camera-shop-0-000083#12
   - rule: IF customer what_about_the_canon_eos, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 19
-    probability: 0.1778
+    probability: 0.1779
     alternatives:
       this_is_the_nikon_it_is_a_great-at-nikon: 0.1775
       the_nikon_is_one_of_our_most_popular-at-nikon: 0.1774
-      let_me_introduce-at-nikon: 0.1671
+      let_me_introduce-at-nikon: 0.167
     source: compiled
     evidence:
       - camera-shop-0-000012#19
@@ -13186,7 +13957,7 @@ rules:
       - camera-shop-0-001197#7
   - rule: IF customer um_does_this_camera_have_preset_modes, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 14
-    probability: 0.0927
+    probability: 0.0926
     source: compiled
     evidence:
       - camera-shop-0-000081#9
@@ -13204,21 +13975,31 @@ rules:
       - camera-shop-0-000614#7
   - rule: IF customer tell_me_out_this_sony, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 9
-    probability: 0.1255
+    probability: 0.1462
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.125
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1249
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1136
+      let_me_introduce_the_canon-at-canon: 0.1458
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1455
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1327
+    source: compiled
+    evidence:
+      - camera-shop-0-001468#11
+      - camera-shop-0-001588#12
+      - camera-shop-0-001771#16
+  - rule: IF customer tell_me_out_this_sony, topic closing THEN say of_course-at-canon
+    support: 2
+    probability: 0.3386
+    alternatives:
+      sure_take_your_time-at-canon: 0.3311
+      no_problem_come_back_any_time-at-canon: 0.3303
     source: compiled
     evidence:
       - camera-shop-0-000614#7
       - camera-shop-0-001270#8
-      - camera-shop-0-001468#11
   - rule: IF customer tell_me_out_this_sony, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 10
     probability: 0.133
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1327
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1328
       the_nikon_is_one_of_our_most_popular-at-nikon: 0.1327
       let_me_introduce-at-nikon: 0.1248
     source: compiled
@@ -13240,10 +14021,10 @@ rules:
       - camera-shop-0-000231#7
   - rule: IF customer and_how_much_is_this_camera, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.2019
+    probability: 0.2021
     alternatives:
-      no_unfortunately_this_one_is_not_quite_cheap-at-canon: 0.1966
-      no_it_is_not_quite_cheap-at-canon: 0.1945
+      no_unfortunately_this_one_is_not_quite_cheap-at-canon: 0.1971
+      no_it_is_not_quite_cheap-at-canon: 0.195
     source: compiled
     evidence:
       - camera-shop-0-000231#7
@@ -13255,7 +14036,7 @@ rules:
     alternatives:
       it_is_quite_cheap_which_is_perfect-at-sony: 0.1682
       yeah_this_one_is_quite_cheap-at-sony: 0.1662
-      yes_it_is_quite_cheap_which_makes-at-sony: 0.1421
+      yes_it_is_quite_cheap_which_makes-at-sony: 0.1422
     source: compiled
     evidence:
       - camera-shop-0-000145#3
@@ -13273,7 +14054,7 @@ rules:
       - camera-shop-0-000131#8
   - rule: IF customer and_is_this_pricey, topic nikon THEN say no_it_is_not_on_the_expensive_side-at-nikon
     support: 6
-    probability: 0.0826
+    probability: 0.0827
     source: compiled
     evidence:
       - camera-shop-0-000131#8
@@ -13300,11 +14081,11 @@ rules:
       - camera-shop-0-000250#9
   - rule: IF customer um_is_this_camera_a_point_and_shoot, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 14
-    probability: 0.2159
+    probability: 0.2336
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.2157
-      not_really_no-at-canon: 0.1923
-      no_it_is_not_a_models-at-canon: 0.1225
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2334
+      not_really_no-at-canon: 0.2096
+      no_it_is_not_a_models-at-canon: 0.1324
     source: compiled
     evidence:
       - camera-shop-0-000250#9
@@ -13336,11 +14117,11 @@ rules:
       - camera-shop-0-000510#9
   - rule: IF customer is_it_a_point_and_shoot, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 13
-    probability: 0.2588
+    probability: 0.2842
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.2584
-      not_really_no-at-canon: 0.1734
-      no_it_is_not_a_models-at-canon: 0.1345
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2837
+      not_really_no-at-canon: 0.1914
+      no_it_is_not_a_models-at-canon: 0.1473
     source: compiled
     evidence:
       - camera-shop-0-000510#9
@@ -13350,7 +14131,7 @@ rules:
     support: 13
     probability: 0.2024
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-sony: 0.2007
+      no_it_is_not_a_point_and_shoot-at-sony: 0.2008
       not_really_no-at-sony: 0.1634
     source: compiled
     evidence:
@@ -13371,10 +14152,10 @@ rules:
       - camera-shop-0-000424#5
   - rule: IF customer and_are_there_scene_modes_on_the_nikon, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
     support: 14
-    probability: 0.2034
+    probability: 0.2035
     alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2018
-      not_really_no-at-canon: 0.1734
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.2019
+      not_really_no-at-canon: 0.1733
     source: compiled
     evidence:
       - camera-shop-0-001780#7
@@ -13398,10 +14179,10 @@ rules:
       - camera-shop-0-000204#6
   - rule: IF customer does_this_have_a_full_frame_sensor, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 14
-    probability: 0.2411
+    probability: 0.2409
     alternatives:
-      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.2398
-      not_really_no-at-nikon: 0.1656
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.2397
+      not_really_no-at-nikon: 0.1657
     source: compiled
     evidence:
       - camera-shop-0-000029#4
@@ -13432,9 +14213,9 @@ rules:
       - camera-shop-0-000275#8
   - rule: IF customer what_colors_does_this_come, topic canon THEN say not_really_no-at-canon
     support: 7
-    probability: 0.1512
+    probability: 0.1511
     alternatives:
-      no_it_is_not_available_in_lots-at-canon: 0.112
+      no_it_is_not_available_in_lots-at-canon: 0.1121
       no_unfortunately_this_one_is_not_available-at-canon: 0.1095
     source: compiled
     evidence:
@@ -13443,9 +14224,9 @@ rules:
       - camera-shop-0-000510#15
   - rule: IF customer what_colors_does_this_come, topic nikon THEN say it_is_available_in_lots_of_colors-at-nikon
     support: 15
-    probability: 0.1241
+    probability: 0.124
     alternatives:
-      yeah_this_one_is_available_in_lots-at-nikon: 0.1226
+      yeah_this_one_is_available_in_lots-at-nikon: 0.1225
     source: compiled
     evidence:
       - camera-shop-0-000158#5
@@ -13475,11 +14256,11 @@ rules:
       - camera-shop-0-000162#2
   - rule: IF customer can_you_tell_me_about_the_coolpix, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 20
-    probability: 0.1623
+    probability: 0.1624
     alternatives:
-      the_canon_is_one_of_our_most_popular-at-canon: 0.162
-      let_me_introduce_the_canon-at-canon: 0.1617
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1621
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000095#3
@@ -13512,8 +14293,8 @@ rules:
     support: 17
     probability: 0.178
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1777
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
       let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
@@ -13542,24 +14323,27 @@ rules:
       - camera-shop-0-000419#13
   - rule: IF customer thank_could_very_much, topic opening THEN say okay_let_me_show-at-middle
     support: 2
-    probability: 0.104
+    probability: 0.1523
     alternatives:
-      great_let_s_have_a_look-at-middle: 0.1034
-      sure_i_have_just_the_thing-at-middle: 0.1028
-      okay_i_see-at-middle: 0.1012
+      okay_i_see-at-middle: 0.1508
+      sure_i_have_just_the_thing-at-middle: 0.1506
+      great_let_s_have_a_look-at-middle: 0.1505
     source: compiled
     evidence:
-      - camera-shop-0-000025#1
       - camera-shop-0-000326#1
-      - camera-shop-0-000652#5
-  - rule: IF customer thank_could_very_much, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+      - camera-shop-0-000972#2
+  - rule: IF customer thank_could_very_much, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 8
-    probability: 0.0826
+    probability: 0.1165
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1159
+      have_a_nice_day-at-canon: 0.1159
+      thanks_for_stopping_2-at-canon: 0.1144
     source: compiled
     evidence:
       - camera-shop-0-000985#14
       - camera-shop-0-001023#17
-      - camera-shop-0-001255#9
+      - camera-shop-0-001768#15
   - rule: IF customer thank_could_very_much, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 8
     probability: 0.0867
@@ -13581,11 +14365,11 @@ rules:
       - camera-shop-0-000234#1
   - rule: IF customer what_s_the_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 18
-    probability: 0.1621
+    probability: 0.1623
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1618
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1617
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1618
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000125#2
@@ -13615,12 +14399,19 @@ rules:
       - camera-shop-0-000079#10
   - rule: IF customer is_this_cheap, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.0554
+    probability: 0.0899
     source: compiled
     evidence:
       - camera-shop-0-000060#3
       - camera-shop-0-000281#11
       - camera-shop-0-000334#5
+  - rule: IF customer is_this_cheap, topic closing THEN say of_course-at-canon
+    support: 2
+    probability: 0.1002
+    source: compiled
+    evidence:
+      - camera-shop-0-000513#9
+      - camera-shop-0-001545#5
   - rule: IF customer is_this_cheap, topic nikon THEN say it_is_quite_cheap-at-nikon
     support: 6
     probability: 0.0521
@@ -13643,11 +14434,11 @@ rules:
       - camera-shop-0-000201#9
   - rule: IF customer does_this_one_have_high_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 12
-    probability: 0.1422
+    probability: 0.1424
     alternatives:
-      yeah_this_one_is_great_at_high_iso-at-canon: 0.1341
-      yes_it_is_great_at_high_iso_which-at-canon: 0.1227
-      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1206
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1343
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1228
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1208
     source: compiled
     evidence:
       - camera-shop-0-000201#9
@@ -13659,7 +14450,7 @@ rules:
     alternatives:
       no_unfortunately_this_one_is_not_great-at-nikon: 0.1618
       no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1438
-      not_really_no-at-nikon: 0.1413
+      not_really_no-at-nikon: 0.1414
     source: compiled
     evidence:
       - camera-shop-0-000113#22
@@ -13667,7 +14458,7 @@ rules:
       - camera-shop-0-000964#8
   - rule: IF customer does_this_one_have_high_iso, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
     support: 12
-    probability: 0.2165
+    probability: 0.2166
     alternatives:
       not_really_no-at-sony: 0.2159
       no_it_is_not_great_at_high_iso-at-sony: 0.215
@@ -13694,7 +14485,7 @@ rules:
     probability: 0.1939
     alternatives:
       no_it_is_not_full_of_artistic_modes-at-canon: 0.1884
-      not_really_no-at-canon: 0.1857
+      not_really_no-at-canon: 0.1856
       no_it_is_not_full_of_preset_modes-at-canon: 0.1099
     source: compiled
     evidence:
@@ -13703,7 +14494,7 @@ rules:
       - camera-shop-0-001712#12
   - rule: IF customer are_there_art_filters_on_this_one, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 13
-    probability: 0.111
+    probability: 0.1109
     alternatives:
       no_unfortunately_this_one_is_not_full-at-nikon: 0.11
     source: compiled
@@ -13740,7 +14531,7 @@ rules:
     probability: 0.2723
     alternatives:
       no_it_is_not_fully_manual-at-nikon: 0.2708
-      not_really_no-at-nikon: 0.1614
+      not_really_no-at-nikon: 0.1615
       not_no-at-nikon: 0.1508
     source: compiled
     evidence:
@@ -13760,11 +14551,11 @@ rules:
       - camera-shop-0-000145#4
   - rule: IF customer and_can_i_take_long_exposure_shots_2, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 17
-    probability: 0.2436
+    probability: 0.243
     alternatives:
-      no_unfortunately_this_one_is_not_able-at-nikon: 0.2352
-      not_really_no-at-nikon: 0.1961
-      not-at-nikon: 0.1257
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2346
+      not_really_no-at-nikon: 0.1957
+      not-at-nikon: 0.1254
     source: compiled
     evidence:
       - camera-shop-0-000044#3
@@ -13819,11 +14610,11 @@ rules:
       - camera-shop-0-000209#2
   - rule: IF customer what_about_this_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 18
-    probability: 0.1623
+    probability: 0.1624
     alternatives:
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1618
-      let_me_introduce_the_canon-at-canon: 0.1617
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
+      the_canon_is_one_of_our_most_popular-at-canon: 0.162
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000056#9
@@ -13831,10 +14622,10 @@ rules:
       - camera-shop-0-000209#2
   - rule: IF customer what_about_this_nikon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 18
-    probability: 0.1493
+    probability: 0.1494
     alternatives:
       let_me_introduce_the_sony-at-sony: 0.1481
-      this_is_the_sony_it_is_a_great-at-sony: 0.1473
+      this_is_the_sony_it_is_a_great-at-sony: 0.1474
       this_is_the_nikon_it_is_a_great-at-sony: 0.1409
     source: compiled
     evidence:
@@ -13851,14 +14642,17 @@ rules:
       - camera-shop-0-000091#8
       - camera-shop-0-000149#1
       - camera-shop-0-000207#14
-  - rule: IF customer i_need_go_think_about, topic canon THEN say of_course-at-canon
+  - rule: IF customer i_need_go_think_about, topic closing THEN say of_course-at-canon
     support: 3
-    probability: 0.069
+    probability: 0.2085
+    alternatives:
+      sure_take_your_time-at-canon: 0.2028
+      no_problem_come_back_any_time-at-canon: 0.2018
+      great_i_ll_ring_you_up-at-canon: 0.1297
     source: compiled
     evidence:
       - camera-shop-0-000091#8
       - camera-shop-0-000379#12
-      - camera-shop-0-001165#6
   - rule: IF customer i_need_go_think_about, topic nikon THEN say of_course-at-nikon
     support: 3
     probability: 0.0602
@@ -13886,13 +14680,22 @@ rules:
       - camera-shop-0-000130#7
       - camera-shop-0-000224#3
       - camera-shop-0-000333#16
-  - rule: IF customer okay_i_think_i_ll_buy_the_sony, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 20
-    probability: 0.2597
+  - rule: IF customer okay_i_think_i_ll_buy_the_sony, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 13
+    probability: 0.6859
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2582
-      great_i_ll_ring_you_up-at-canon: 0.2577
-      thank_you_i_ll_get-at-canon: 0.1834
+      no_come_back_any_time-at-canon: 0.3141
+    source: compiled
+    evidence:
+      - camera-shop-0-000130#7
+      - camera-shop-0-000224#3
+      - camera-shop-0-000333#16
+  - rule: IF customer okay_i_think_i_ll_buy_the_sony, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 20
+    probability: 0.3348
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.3329
+      great_i_ll_ring_you_up-at-canon: 0.3323
     source: compiled
     evidence:
       - camera-shop-0-000130#7
@@ -13900,11 +14703,11 @@ rules:
       - camera-shop-0-000333#16
   - rule: IF customer okay_i_think_i_ll_buy_the_sony, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 19
-    probability: 0.2531
+    probability: 0.253
     alternatives:
       excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2481
-      thank_you_i_ll_get_one-at-nikon: 0.2458
-      thank_you_i_ll_get-at-nikon: 0.2229
+      thank_you_i_ll_get_one-at-nikon: 0.2462
+      thank_you_i_ll_get-at-nikon: 0.2227
     source: compiled
     evidence:
       - camera-shop-0-000130#7
@@ -13922,25 +14725,32 @@ rules:
       - camera-shop-0-000071#7
       - camera-shop-0-000243#19
       - camera-shop-0-000371#7
-  - rule: IF customer okay_i_think_i_ll_buy_the_alpha, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 17
-    probability: 0.2598
+  - rule: IF customer okay_i_think_i_ll_buy_the_alpha, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 12
+    probability: 0.701
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2583
-      great_i_ll_ring_you_up-at-canon: 0.2578
-      thank_you_i_ll_get-at-canon: 0.1836
+      no_come_back_any_time-at-canon: 0.299
+    source: compiled
+    evidence:
+      - camera-shop-0-001912#10
+  - rule: IF customer okay_i_think_i_ll_buy_the_alpha, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 17
+    probability: 0.3348
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.3329
+      great_i_ll_ring_you_up-at-canon: 0.3323
     source: compiled
     evidence:
       - camera-shop-0-000243#19
+      - camera-shop-0-000451#8
       - camera-shop-0-000608#4
-      - camera-shop-0-001912#10
   - rule: IF customer okay_i_think_i_ll_buy_the_alpha, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 17
-    probability: 0.2532
+    probability: 0.2531
     alternatives:
       excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2479
-      thank_you_i_ll_get_one-at-nikon: 0.2461
-      thank_you_i_ll_get-at-nikon: 0.2228
+      thank_you_i_ll_get_one-at-nikon: 0.2465
+      thank_you_i_ll_get-at-nikon: 0.2227
     source: compiled
     evidence:
       - camera-shop-0-000071#7
@@ -13957,23 +14767,34 @@ rules:
       - camera-shop-0-000105#4
       - camera-shop-0-000119#5
       - camera-shop-0-000137#7
-  - rule: IF customer i_ll_thank_it_over, topic canon THEN say of_course-at-canon
-    support: 13
-    probability: 0.1876
+  - rule: IF customer i_ll_thank_it_over, topic canon THEN say i_should_mention_it_is_quite_heavy-at-canon
+    support: 4
+    probability: 0.2834
     alternatives:
-      sure_take_your_time-at-canon: 0.1851
-      no_problem_come_back_any_time-at-canon: 0.1836
-      no_problem_welcome_back_any_time-at-canon: 0.1392
+      no_problem_welcome_back_any_time-at-canon: 0.2142
+      sure_take-at-canon: 0.1576
+      okay_i_see-at-canon: 0.1113
     source: compiled
     evidence:
       - camera-shop-0-000119#5
-      - camera-shop-0-000492#4
       - camera-shop-0-000976#3
+      - camera-shop-0-001674#2
+  - rule: IF customer i_ll_thank_it_over, topic closing THEN say of_course-at-canon
+    support: 13
+    probability: 0.3381
+    alternatives:
+      sure_take_your_time-at-canon: 0.3313
+      no_problem_come_back_any_time-at-canon: 0.3306
+    source: compiled
+    evidence:
+      - camera-shop-0-000492#4
+      - camera-shop-0-001345#5
+      - camera-shop-0-001668#11
   - rule: IF customer i_ll_thank_it_over, topic sony THEN say of_course-at-sony
     support: 13
     probability: 0.2058
     alternatives:
-      no_problem_come_back_any_time-at-sony: 0.2056
+      no_problem_come_back_any_time-at-sony: 0.2057
       sure_take_your_time-at-sony: 0.2041
       no_come_back_any_time-at-sony: 0.1707
     source: compiled
@@ -13993,14 +14814,25 @@ rules:
       - camera-shop-0-000080#2
       - camera-shop-0-000114#2
       - camera-shop-0-000169#2
-  - rule: IF customer um_does_that_one_come_fine THEN say not_really_no-at-nikon
-    support: 2
-    probability: 0.011
+  - rule: IF customer i_know_cameras_well_i_ve_shot, topic opening_2 THEN say okay_let_me_show-at-counter
+    support: 11
+    probability: 0.2697
+    alternatives:
+      okay_i_see-at-counter: 0.2659
+      sure_i_have_just_the_thing-at-counter: 0.2538
+      great_let_s_have_a_look-at-counter: 0.2106
     source: compiled
     evidence:
-      - camera-shop-0-000101#3
-      - camera-shop-0-000128#1
-      - camera-shop-0-000146#12
+      - camera-shop-0-001244#1
+      - camera-shop-0-001281#1
+  - rule: IF customer um_does_that_one_come_fine, topic nikon THEN say not_really_no-at-nikon
+    support: 2
+    probability: 0.0321
+    source: compiled
+    evidence:
+      - camera-shop-0-000304#10
+      - camera-shop-0-000411#9
+      - camera-shop-0-000822#7
   - rule: IF customer okay_thanks THEN say thanks_for_stopping-at-canon
     support: 4
     probability: 0.2353
@@ -14008,6 +14840,18 @@ rules:
       great_thanks_for_your_time_have_a_great-at-nikon: 0.1765
       great_thanks_for_your_time_have_a_great-at-sony: 0.1176
       have_a_nice_day-at-canon: 0.1176
+    source: compiled
+    evidence:
+      - camera-shop-0-000032#24
+      - camera-shop-0-000082#5
+      - camera-shop-0-000141#18
+  - rule: IF customer okay_thanks, topic canon THEN say any_other-at-canon
+    support: 3
+    probability: 0.2447
+    alternatives:
+      of_come-at-canon: 0.2171
+      give_a_nice_day-at-canon: 0.1318
+      thanks_for_looking-at-canon: 0.1304
     source: compiled
     evidence:
       - camera-shop-0-000032#24
@@ -14052,7 +14896,7 @@ rules:
     support: 6
     probability: 0.1676
     alternatives:
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1604
+      no_it_is_not_full_of_preset_modes-at-canon: 0.1605
       no_unfortunately_this_one_is_not_full_2-at-canon: 0.1588
     source: compiled
     evidence:
@@ -14083,9 +14927,24 @@ rules:
       - camera-shop-0-000033#6
       - camera-shop-0-000160#3
       - camera-shop-0-000269#1
-  - rule: IF customer thanks_able, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+  - rule: IF customer thanks_able, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
+    support: 3
+    probability: 0.1049
+    alternatives:
+      let_me_introduce_the_canon-at-canon: 0.1044
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1042
+    source: compiled
+    evidence:
+      - camera-shop-0-000033#6
+      - camera-shop-0-000160#3
+      - camera-shop-0-000269#1
+  - rule: IF customer thanks_able, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 6
-    probability: 0.0637
+    probability: 0.1093
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1087
+      have_a_nice_day-at-canon: 0.1086
+      thanks_for_stopping_2-at-canon: 0.1072
     source: compiled
     evidence:
       - camera-shop-0-001140#8
@@ -14108,22 +14967,14 @@ rules:
       - camera-shop-0-000131#14
       - camera-shop-0-000134#7
       - camera-shop-0-000396#3
-  - rule: IF customer does_this_canon_a_come_in_silver, topic opening THEN say over_here_we_have_the_nikon_the_sony-at-middle
-    support: 2
-    probability: 0.054
-    source: compiled
-    evidence:
-      - camera-shop-0-000548#2
-      - camera-shop-0-001114#1
-      - camera-shop-0-001342#2
   - rule: IF customer does_this_canon_a_come_in_silver, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.0396
+    probability: 0.0532
     source: compiled
     evidence:
-      - camera-shop-0-000131#14
-      - camera-shop-0-000134#7
       - camera-shop-0-000499#6
+      - camera-shop-0-000708#5
+      - camera-shop-0-001234#9
   - rule: IF customer does_this_canon_a_come_in_silver, topic nikon THEN say anything_else_i_can_help-at-nikon
     support: 3
     probability: 0.04
@@ -14154,11 +15005,11 @@ rules:
       - camera-shop-0-000249#14
   - rule: IF customer and_does_this_have_high_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 10
-    probability: 0.1204
+    probability: 0.1205
     alternatives:
-      yeah_this_one_is_great_at_high_iso-at-canon: 0.112
-      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1026
-      yes_it_is_great_at_high_iso_which-at-canon: 0.1021
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1121
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1027
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1022
     source: compiled
     evidence:
       - camera-shop-0-000542#11
@@ -14169,7 +15020,7 @@ rules:
     probability: 0.1667
     alternatives:
       no_unfortunately_this_one_is_not_great-at-sony: 0.15
-      no_it_is_not_great_at_high_iso-at-sony: 0.149
+      no_it_is_not_great_at_high_iso-at-sony: 0.1491
       not-at-sony: 0.1214
     source: compiled
     evidence:
@@ -14190,18 +15041,18 @@ rules:
       - camera-shop-0-000144#1
   - rule: IF customer are_there_scene_modes_2, topic canon THEN say not_really_no-at-canon
     support: 6
-    probability: 0.1328
+    probability: 0.1331
     alternatives:
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1283
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1271
+      no_it_is_not_full_of_preset_modes-at-canon: 0.1287
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1275
     source: compiled
     evidence:
-      - camera-shop-0-000012#23
       - camera-shop-0-000473#9
       - camera-shop-0-000520#18
+      - camera-shop-0-000650#12
   - rule: IF customer are_there_scene_modes_2, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 12
-    probability: 0.0848
+    probability: 0.0847
     source: compiled
     evidence:
       - camera-shop-0-000773#7
@@ -14228,11 +15079,11 @@ rules:
       - camera-shop-0-000177#11
   - rule: IF customer what_about_the_nikon_coolpix, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 16
-    probability: 0.1623
+    probability: 0.1624
     alternatives:
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1617
-      let_me_introduce_the_canon-at-canon: 0.1616
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1618
+      let_me_introduce_the_canon-at-canon: 0.1617
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-000020#3
@@ -14261,23 +15112,32 @@ rules:
       - camera-shop-0-000145#12
       - camera-shop-0-000257#4
       - camera-shop-0-000362#26
-  - rule: IF customer i_want_to_buy_the_coolpix, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 17
-    probability: 0.2598
+  - rule: IF customer i_want_to_buy_the_coolpix, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 12
+    probability: 0.7168
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2582
-      great_i_ll_ring_you_up-at-canon: 0.2578
-      thank_you_i_ll_get-at-canon: 0.1837
+      no_come_back_any_time-at-canon: 0.2832
+    source: compiled
+    evidence:
+      - camera-shop-0-000145#12
+      - camera-shop-0-000257#4
+      - camera-shop-0-000362#26
+  - rule: IF customer i_want_to_buy_the_coolpix, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 17
+    probability: 0.3348
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.3329
+      great_i_ll_ring_you_up-at-canon: 0.3323
     source: compiled
     evidence:
       - camera-shop-0-000559#3
       - camera-shop-0-001375#7
   - rule: IF customer i_want_to_buy_the_coolpix, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
     support: 17
-    probability: 0.3219
+    probability: 0.3347
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.3188
-      thank_you_i_ll_get_one-at-sony: 0.3154
+      great_i_ll_ring_you_up-at-sony: 0.3315
+      thank_you_i_ll_get_one-at-sony: 0.328
     source: compiled
     evidence:
       - camera-shop-0-001864#9
@@ -14292,13 +15152,22 @@ rules:
       - camera-shop-0-000029#8
       - camera-shop-0-000216#8
       - camera-shop-0-000258#7
-  - rule: IF customer i_want_to_buy_the_alpha, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 18
-    probability: 0.2599
+  - rule: IF customer i_want_to_buy_the_alpha, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 12
+    probability: 0.697
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2584
-      great_i_ll_ring_you_up-at-canon: 0.2578
-      thank_you_i_ll_get-at-canon: 0.1835
+      no_come_back_any_time-at-canon: 0.303
+    source: compiled
+    evidence:
+      - camera-shop-0-000029#8
+      - camera-shop-0-000216#8
+      - camera-shop-0-000258#7
+  - rule: IF customer i_want_to_buy_the_alpha, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 18
+    probability: 0.3348
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.333
+      great_i_ll_ring_you_up-at-canon: 0.3323
     source: compiled
     evidence:
       - camera-shop-0-000029#8
@@ -14306,11 +15175,11 @@ rules:
       - camera-shop-0-000258#7
   - rule: IF customer i_want_to_buy_the_alpha, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 17
-    probability: 0.2531
+    probability: 0.253
     alternatives:
       excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2483
-      thank_you_i_ll_get_one-at-nikon: 0.2457
-      thank_you_i_ll_get-at-nikon: 0.2229
+      thank_you_i_ll_get_one-at-nikon: 0.2461
+      thank_you_i_ll_get-at-nikon: 0.2228
     source: compiled
     evidence:
       - camera-shop-0-000029#8
@@ -14332,7 +15201,7 @@ rules:
     support: 14
     probability: 0.1584
     alternatives:
-      yeah_this_one_is_a_full_frame_camera-at-canon: 0.1526
+      yeah_this_one_is_a_full_frame_camera-at-canon: 0.1527
       yeah_this_one_is_a_full_frame_camera_2-at-canon: 0.1469
       yeah_this_one_is_a_full_frame_camera_3-at-canon: 0.1374
     source: compiled
@@ -14363,19 +15232,28 @@ rules:
       - camera-shop-0-000255#4
       - camera-shop-0-000384#10
       - camera-shop-0-000481#14
-  - rule: IF customer i_ll_take_the_coolpix, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 19
-    probability: 0.2598
+  - rule: IF customer i_ll_take_the_coolpix, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 14
+    probability: 0.7247
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2582
-      great_i_ll_ring_you_up-at-canon: 0.2578
-      thank_you_i_ll_get-at-canon: 0.1838
+      no_come_back_any_time-at-canon: 0.2753
+    source: compiled
+    evidence:
+      - camera-shop-0-000255#4
+      - camera-shop-0-000384#10
+      - camera-shop-0-000481#14
+  - rule: IF customer i_ll_take_the_coolpix, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 19
+    probability: 0.3348
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.3328
+      great_i_ll_ring_you_up-at-canon: 0.3324
     source: compiled
     evidence:
       - camera-shop-0-000384#10
   - rule: IF customer i_ll_take_the_coolpix, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
     support: 19
-    probability: 0.3215
+    probability: 0.3216
     alternatives:
       great_i_ll_ring_you_up-at-sony: 0.3184
       thank_you_i_ll_get_one-at-sony: 0.3153
@@ -14441,8 +15319,8 @@ rules:
       - camera-shop-0-000157#12
       - camera-shop-0-000208#14
   - rule: IF customer is_that_one_light, topic canon THEN say no_unfortunately_this_one_is_not_very_light-at-canon
-    support: 11
-    probability: 0.1302
+    support: 10
+    probability: 0.1301
     alternatives:
       no_it_is_not_very_light-at-canon: 0.1291
       not_really_no-at-canon: 0.1194
@@ -14455,7 +15333,7 @@ rules:
     support: 11
     probability: 0.141
     alternatives:
-      yeah_this_one_is_very_light-at-sony: 0.1185
+      yeah_this_one_is_very_light-at-sony: 0.1184
       yes_it_is_very_light_which_makes-at-sony: 0.1178
       yes_it_is_very_light_which_makes_2-at-sony: 0.1125
     source: compiled
@@ -14475,7 +15353,7 @@ rules:
       - camera-shop-0-000312#2
   - rule: IF customer is_this_light, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.0665
+    probability: 0.0748
     source: compiled
     evidence:
       - camera-shop-0-000459#4
@@ -14504,7 +15382,7 @@ rules:
     support: 10
     probability: 0.1466
     alternatives:
-      no_unfortunately_this_one_is_not_great-at-nikon: 0.1434
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.1435
       no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1274
       not_really_no-at-nikon: 0.1235
     source: compiled
@@ -14514,11 +15392,11 @@ rules:
       - camera-shop-0-001191#12
   - rule: IF customer does_that_one_have_high_iso, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
     support: 10
-    probability: 0.1921
+    probability: 0.1922
     alternatives:
       no_it_is_not_great_at_high_iso-at-sony: 0.1911
       not_really_no-at-sony: 0.1671
-      not-at-sony: 0.1331
+      not-at-sony: 0.133
     source: compiled
     evidence:
       - camera-shop-0-000169#10
@@ -14542,7 +15420,7 @@ rules:
     alternatives:
       no_unfortunately_this_one_is_not_fully_manual-at-nikon: 0.2122
       not_really_no-at-nikon: 0.1972
-      not_no-at-nikon: 0.141
+      not_no-at-nikon: 0.1411
     source: compiled
     evidence:
       - camera-shop-0-000005#11
@@ -14552,7 +15430,7 @@ rules:
     support: 10
     probability: 0.1604
     alternatives:
-      yes_it_is_fully_manual_if_you_want-at-sony: 0.1589
+      yes_it_is_fully_manual_if_you_want-at-sony: 0.1588
       yeah_this_one_is_fully_manual-at-sony: 0.1572
       yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1422
     source: compiled
@@ -14601,8 +15479,8 @@ rules:
     support: 12
     probability: 0.1743
     alternatives:
-      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1597
-      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1587
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1596
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1586
       yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1489
     source: compiled
     evidence:
@@ -14611,11 +15489,11 @@ rules:
       - camera-shop-0-001776#4
   - rule: IF customer does_it_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 12
-    probability: 0.2296
+    probability: 0.2295
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2256
-      not_really_no-at-sony: 0.154
-      not-at-sony: 0.1034
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2255
+      not_really_no-at-sony: 0.1541
+      not-at-sony: 0.1035
     source: compiled
     evidence:
       - camera-shop-0-000052#12
@@ -14669,11 +15547,11 @@ rules:
       - camera-shop-0-000145#2
   - rule: IF customer what_about_the_sony, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 14
-    probability: 0.1621
+    probability: 0.1623
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1613
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1609
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1466
+      let_me_introduce_the_canon-at-canon: 0.1614
+      the_canon_is_one_of_our_most_popular-at-canon: 0.161
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-000071#3
@@ -14704,11 +15582,11 @@ rules:
       - camera-shop-0-000360#20
   - rule: IF customer what_s_this_sony, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 14
-    probability: 0.1621
+    probability: 0.1623
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1616
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1612
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
+      let_me_introduce_the_canon-at-canon: 0.1617
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1614
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000154#1
@@ -14718,7 +15596,7 @@ rules:
     support: 14
     probability: 0.1776
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1772
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1773
       this_is_the_nikon_it_is_a_great-at-nikon: 0.1772
       let_me_introduce-at-nikon: 0.1669
     source: compiled
@@ -14738,19 +15616,19 @@ rules:
       - camera-shop-0-000219#9
   - rule: IF customer um_how_is_the_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 10
-    probability: 0.1383
+    probability: 0.144
     alternatives:
-      yeah_this_one_is_great_at_high_iso-at-canon: 0.1293
-      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1177
-      yes_it_is_great_at_high_iso_which-at-canon: 0.1174
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1347
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1227
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1224
     source: compiled
     evidence:
-      - camera-shop-0-000083#9
       - camera-shop-0-000219#9
       - camera-shop-0-000602#5
+      - camera-shop-0-001754#6
   - rule: IF customer um_how_is_the_iso, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
     support: 9
-    probability: 0.2024
+    probability: 0.2025
     alternatives:
       no_it_is_not_great_at_high_iso-at-sony: 0.2016
       not_really_no-at-sony: 0.1953
@@ -14774,9 +15652,9 @@ rules:
       - camera-shop-0-000336#16
   - rule: IF customer how_much, topic canon THEN say no_it_is_not_quite_cheap-at-canon
     support: 9
-    probability: 0.2397
+    probability: 0.2401
     alternatives:
-      no_unfortunately_this_one_is_not_quite_cheap-at-canon: 0.2389
+      no_unfortunately_this_one_is_not_quite_cheap-at-canon: 0.2393
       not_really_no-at-canon: 0.1565
     source: compiled
     evidence:
@@ -14849,9 +15727,9 @@ rules:
     support: 12
     probability: 0.1983
     alternatives:
-      no_unfortunately_this_one_is_not_great-at-nikon: 0.1948
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.1949
       no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1724
-      yes_it_is_great_at_high_iso-at-nikon: 0.1587
+      yes_it_is_great_at_high_iso-at-nikon: 0.1588
     source: compiled
     evidence:
       - camera-shop-0-000237#8
@@ -14885,8 +15763,8 @@ rules:
     support: 12
     probability: 0.2115
     alternatives:
-      no_unfortunately_this_one_is_not_fully_manual-at-nikon: 0.2111
-      not_really_no-at-nikon: 0.2002
+      no_unfortunately_this_one_is_not_fully_manual-at-nikon: 0.2112
+      not_really_no-at-nikon: 0.2003
       not_no-at-nikon: 0.141
     source: compiled
     evidence:
@@ -14904,13 +15782,22 @@ rules:
       - camera-shop-0-000048#7
       - camera-shop-0-000092#6
       - camera-shop-0-000151#3
+  - rule: IF customer i_ll_take_the_eos, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 12
+    probability: 0.6899
+    alternatives:
+      no_come_back_any_time-at-canon: 0.3101
+    source: compiled
+    evidence:
+      - camera-shop-0-000092#6
+      - camera-shop-0-001687#3
   - rule: IF customer i_ll_take_the_eos, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 16
     probability: 0.2529
     alternatives:
       excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2471
-      thank_you_i_ll_get_one-at-nikon: 0.2461
-      thank_you_i_ll_get-at-nikon: 0.2224
+      thank_you_i_ll_get_one-at-nikon: 0.2464
+      thank_you_i_ll_get-at-nikon: 0.2222
     source: compiled
     evidence:
       - camera-shop-0-001254#10
@@ -14939,11 +15826,11 @@ rules:
       - camera-shop-0-000339#6
   - rule: IF customer can_this_do_beauty_retouching, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 12
-    probability: 0.159
+    probability: 0.1589
     alternatives:
-      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1468
-      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1447
-      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1368
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1466
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1446
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1367
     source: compiled
     evidence:
       - camera-shop-0-000314#10
@@ -14951,10 +15838,10 @@ rules:
       - camera-shop-0-000508#13
   - rule: IF customer can_this_do_beauty_retouching, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 12
-    probability: 0.1704
+    probability: 0.1702
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1677
-      not_really_no-at-sony: 0.1507
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1675
+      not_really_no-at-sony: 0.1508
     source: compiled
     evidence:
       - camera-shop-0-000568#7
@@ -14974,10 +15861,10 @@ rules:
       - camera-shop-0-000501#3
   - rule: IF customer does_this_camera_have_retouch_effects, topic canon THEN say no_unfortunately_this_one_is_not_equipped-at-canon
     support: 10
-    probability: 0.2906
+    probability: 0.291
     alternatives:
-      no_it_is_not_equipped_with_glamour_retouch-at-canon: 0.2904
-      not_really_no-at-canon: 0.2122
+      no_it_is_not_equipped_with_glamour_retouch-at-canon: 0.2909
+      not_really_no-at-canon: 0.2126
     source: compiled
     evidence:
       - camera-shop-0-000171#8
@@ -14985,11 +15872,11 @@ rules:
       - camera-shop-0-000525#4
   - rule: IF customer does_this_camera_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 10
-    probability: 0.1512
+    probability: 0.1511
     alternatives:
-      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1379
-      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.136
-      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1267
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1378
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1359
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1266
     source: compiled
     evidence:
       - camera-shop-0-001237#8
@@ -15009,10 +15896,10 @@ rules:
       - camera-shop-0-000244#8
   - rule: IF customer does_this_have_retouch_effects, topic canon THEN say no_unfortunately_this_one_is_not_equipped-at-canon
     support: 12
-    probability: 0.2922
+    probability: 0.2926
     alternatives:
-      no_it_is_not_equipped_with_glamour_retouch-at-canon: 0.292
-      not_really_no-at-canon: 0.2105
+      no_it_is_not_equipped_with_glamour_retouch-at-canon: 0.2924
+      not_really_no-at-canon: 0.211
     source: compiled
     evidence:
       - camera-shop-0-000119#7
@@ -15020,11 +15907,11 @@ rules:
       - camera-shop-0-000676#4
   - rule: IF customer does_this_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 11
-    probability: 0.163
+    probability: 0.1629
     alternatives:
-      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1486
-      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1477
-      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1376
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1485
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1475
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1375
     source: compiled
     evidence:
       - camera-shop-0-000210#8
@@ -15044,7 +15931,7 @@ rules:
       - camera-shop-0-000322#10
   - rule: IF customer do_you_have_one_that_is_more_dslr, topic nikon THEN say then_you_want_the_nikon_it_is_available-at-nikon
     support: 5
-    probability: 0.0585
+    probability: 0.0586
     source: compiled
     evidence:
       - camera-shop-0-000197#9
@@ -15063,11 +15950,11 @@ rules:
       - camera-shop-0-000330#6
   - rule: IF customer what_about_the_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 15
-    probability: 0.1622
+    probability: 0.1624
     alternatives:
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1617
-      let_me_introduce_the_canon-at-canon: 0.1616
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1618
+      let_me_introduce_the_canon-at-canon: 0.1618
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-000197#12
@@ -15079,7 +15966,7 @@ rules:
     alternatives:
       let_me_introduce_the_sony-at-sony: 0.148
       this_is_the_sony_it_is_a_great-at-sony: 0.1472
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1409
     source: compiled
     evidence:
       - camera-shop-0-000197#12
@@ -15100,7 +15987,7 @@ rules:
     support: 16
     probability: 0.178
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1777
       the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
       let_me_introduce-at-nikon: 0.1673
     source: compiled
@@ -15110,9 +15997,9 @@ rules:
       - camera-shop-0-000229#2
   - rule: IF customer tell_me_about_the_eos, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 16
-    probability: 0.1491
+    probability: 0.1492
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1479
+      let_me_introduce_the_sony-at-sony: 0.148
       this_is_the_sony_it_is_a_great-at-sony: 0.1471
       this_is_the_nikon_it_is_a_great-at-sony: 0.1408
     source: compiled
@@ -15133,11 +16020,11 @@ rules:
       - camera-shop-0-000496#5
   - rule: IF customer what_s_the_alpha, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 15
-    probability: 0.1622
+    probability: 0.1623
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1618
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1613
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1614
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.147
     source: compiled
     evidence:
       - camera-shop-0-000101#5
@@ -15155,14 +16042,16 @@ rules:
       - camera-shop-0-000101#5
       - camera-shop-0-000106#6
       - camera-shop-0-000496#5
-  - rule: IF customer their_studying THEN say great_let_s_have_a_look-at-middle
+  - rule: IF customer their_studying, topic opening_2 THEN say okay_i_see-at-counter
     support: 2
-    probability: 0.0227
+    probability: 0.2868
+    alternatives:
+      okay_let_me_show-at-counter: 0.2787
+      sure_i_have_just_the_thing-at-counter: 0.2463
+      great_let_s_have_a_look-at-counter: 0.1882
     source: compiled
     evidence:
-      - camera-shop-0-000201#13
-      - camera-shop-0-000379#11
-      - camera-shop-0-000594#1
+      - camera-shop-0-001111#4
   - rule: IF customer is_that_camera_a_point_and_shoot THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 3
     probability: 0.3333
@@ -15192,7 +16081,7 @@ rules:
     probability: 0.2229
     alternatives:
       no_it_is_not_a_point_and_shoot-at-sony: 0.2214
-      not_really_no-at-sony: 0.1403
+      not_really_no-at-sony: 0.1402
       know_really_no-at-sony: 0.1062
     source: compiled
     evidence:
@@ -15211,11 +16100,14 @@ rules:
       - camera-shop-0-000127#1
   - rule: IF customer high, topic canon THEN say anything_else_i_can_help-at-canon
     support: 4
-    probability: 0.0818
+    probability: 0.1612
+    alternatives:
+      any_other_questions-at-canon: 0.1584
+      is_there_anything_else-at-canon: 0.1559
+      is_there_anything_else_2-at-canon: 0.1317
     source: compiled
     evidence:
       - camera-shop-0-000277#4
-      - camera-shop-0-000748#8
   - rule: IF customer high, topic nikon THEN say anything_else_i_can_help-at-nikon
     support: 4
     probability: 0.095
@@ -15244,10 +16136,10 @@ rules:
       - camera-shop-0-000550#3
   - rule: IF customer and_how_good_is_the_autofocus, topic canon THEN say not_really_no-at-canon
     support: 6
-    probability: 0.2119
+    probability: 0.2121
     alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1814
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.177
+      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1818
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.1774
     source: compiled
     evidence:
       - camera-shop-0-000132#3
@@ -15289,11 +16181,11 @@ rules:
       - camera-shop-0-000428#11
   - rule: IF customer how_is_the_iso_on_that_camera, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 11
-    probability: 0.1426
+    probability: 0.146
     alternatives:
-      yeah_this_one_is_great_at_high_iso-at-canon: 0.1328
-      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1215
-      yes_it_is_great_at_high_iso_which-at-canon: 0.12
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1359
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1244
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1229
     source: compiled
     evidence:
       - camera-shop-0-000799#8
@@ -15301,10 +16193,10 @@ rules:
       - camera-shop-0-001396#9
   - rule: IF customer how_is_the_iso_on_that_camera, topic sony THEN say no_it_is_not_great_at_high_iso-at-sony
     support: 11
-    probability: 0.212
+    probability: 0.2121
     alternatives:
       no_unfortunately_this_one_is_not_great-at-sony: 0.2119
-      not_really_no-at-sony: 0.1753
+      not_really_no-at-sony: 0.1752
       not-at-sony: 0.1422
     source: compiled
     evidence:
@@ -15325,11 +16217,11 @@ rules:
       - camera-shop-0-000302#3
   - rule: IF customer and_is_that_one_easy_to_just_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 13
-    probability: 0.2539
+    probability: 0.2785
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.2534
-      not_really_no-at-canon: 0.1838
-      no_it_is_not_a_models-at-canon: 0.1352
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2779
+      not_really_no-at-canon: 0.2027
+      no_it_is_not_a_models-at-canon: 0.148
     source: compiled
     evidence:
       - camera-shop-0-000122#9
@@ -15360,10 +16252,10 @@ rules:
       - camera-shop-0-000325#9
   - rule: IF customer are_there_scene_modes_on_this_one, topic canon THEN say not_really_no-at-canon
     support: 6
-    probability: 0.1934
+    probability: 0.1933
     alternatives:
-      no_it_is_not_full_of_preset_modes-at-canon: 0.158
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1563
+      no_it_is_not_full_of_preset_modes-at-canon: 0.1581
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1564
     source: compiled
     evidence:
       - camera-shop-0-000281#5
@@ -15389,9 +16281,9 @@ rules:
     support: 11
     probability: 0.2002
     alternatives:
-      no_it_is_not_full_of_artistic_modes-at-canon: 0.1918
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.1919
       not_really_no-at-canon: 0.1725
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1105
+      no_it_is_not_full_of_preset_modes-at-canon: 0.1104
     source: compiled
     evidence:
       - camera-shop-0-000166#12
@@ -15399,9 +16291,9 @@ rules:
       - camera-shop-0-000225#3
   - rule: IF customer and_are_there_art_filters_on_the_sony, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 10
-    probability: 0.1247
+    probability: 0.1246
     alternatives:
-      no_unfortunately_this_one_is_not_full-at-nikon: 0.1237
+      no_unfortunately_this_one_is_not_full-at-nikon: 0.1236
     source: compiled
     evidence:
       - camera-shop-0-000166#12
@@ -15423,8 +16315,8 @@ rules:
     support: 12
     probability: 0.282
     alternatives:
-      no_it_is_not_fully_manual-at-nikon: 0.2813
-      not_really_no-at-nikon: 0.1718
+      no_it_is_not_fully_manual-at-nikon: 0.2814
+      not_really_no-at-nikon: 0.1719
       not_no-at-nikon: 0.1583
     source: compiled
     evidence:
@@ -15452,13 +16344,22 @@ rules:
       - camera-shop-0-000136#5
       - camera-shop-0-000173#23
       - camera-shop-0-000187#10
-  - rule: IF customer i_ll_take_this_nikon, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 16
-    probability: 0.2598
+  - rule: IF customer i_ll_take_this_nikon, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 11
+    probability: 0.7106
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2583
-      great_i_ll_ring_you_up-at-canon: 0.2578
-      thank_you_i_ll_get-at-canon: 0.1836
+      no_come_back_any_time-at-canon: 0.2894
+    source: compiled
+    evidence:
+      - camera-shop-0-000136#5
+      - camera-shop-0-000173#23
+      - camera-shop-0-000187#10
+  - rule: IF customer i_ll_take_this_nikon, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 16
+    probability: 0.3348
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.3329
+      great_i_ll_ring_you_up-at-canon: 0.3323
     source: compiled
     evidence:
       - camera-shop-0-001118#11
@@ -15486,7 +16387,7 @@ rules:
       - camera-shop-0-000378#8
   - rule: IF customer um_does_the_sony_alpha_come_in_silver, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.0843
+    probability: 0.0853
     source: compiled
     evidence:
       - camera-shop-0-000113#10
@@ -15494,7 +16395,7 @@ rules:
       - camera-shop-0-000378#8
   - rule: IF customer um_does_the_sony_alpha_come_in_silver, topic nikon THEN say it_is_available-at-nikon
     support: 2
-    probability: 0.0361
+    probability: 0.0358
     source: compiled
     evidence:
       - camera-shop-0-000113#10
@@ -15521,7 +16422,7 @@ rules:
       - camera-shop-0-000069#11
   - rule: IF customer um_does_the_alpha_come_in_pink, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.081
+    probability: 0.082
     source: compiled
     evidence:
       - camera-shop-0-000558#10
@@ -15575,7 +16476,7 @@ rules:
       - camera-shop-0-000413#6
   - rule: IF customer um_does_this_canon_come_in_black, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.0886
+    probability: 0.0977
     source: compiled
     evidence:
       - camera-shop-0-000243#9
@@ -15607,10 +16508,10 @@ rules:
       - camera-shop-0-000482#21
   - rule: IF customer can_this_one_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
     support: 11
-    probability: 0.2973
+    probability: 0.2979
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.2964
-      not_really_no-at-canon: 0.2004
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.2969
+      not_really_no-at-canon: 0.2006
     source: compiled
     evidence:
       - camera-shop-0-000482#21
@@ -15618,10 +16519,10 @@ rules:
       - camera-shop-0-001022#8
   - rule: IF customer can_this_one_do_beauty_retouching, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 11
-    probability: 0.1543
+    probability: 0.1542
     alternatives:
-      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1411
-      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1407
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1409
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1406
       yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1314
     source: compiled
     evidence:
@@ -15632,8 +16533,8 @@ rules:
     support: 11
     probability: 0.1874
     alternatives:
-      not_really_no-at-sony: 0.1867
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.184
+      not_really_no-at-sony: 0.1868
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1839
       not-at-sony: 0.116
     source: compiled
     evidence:
@@ -15653,20 +16554,22 @@ rules:
       - camera-shop-0-000437#9
   - rule: IF customer and_can_this_sony_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
     support: 10
-    probability: 0.2996
+    probability: 0.3002
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.2989
-      not_really_no-at-canon: 0.1996
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.2994
+      not_really_no-at-canon: 0.1997
     source: compiled
     evidence:
-      - camera-shop-0-000536#10
+      - camera-shop-0-000122#11
+      - camera-shop-0-000279#7
+      - camera-shop-0-000437#9
   - rule: IF customer and_can_this_sony_do_beauty_retouching, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 10
-    probability: 0.1621
+    probability: 0.162
     alternatives:
-      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1477
-      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1475
-      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1375
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1476
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1474
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1374
     source: compiled
     evidence:
       - camera-shop-0-000122#11
@@ -15685,12 +16588,12 @@ rules:
       - camera-shop-0-000156#6
       - camera-shop-0-000159#5
   - rule: IF customer can_this_camera_do_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
-    support: 13
-    probability: 0.2298
+    support: 14
+    probability: 0.2293
     alternatives:
-      no_unfortunately_this_one_is_not_able-at-nikon: 0.2207
-      not_really_no-at-nikon: 0.2162
-      not-at-nikon: 0.1349
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2201
+      not_really_no-at-nikon: 0.2157
+      not-at-nikon: 0.1346
     source: compiled
     evidence:
       - camera-shop-0-000133#3
@@ -15721,11 +16624,11 @@ rules:
       - camera-shop-0-000339#3
   - rule: IF customer tell_me_about_the_nikon_coolpix, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 12
-    probability: 0.1623
+    probability: 0.1624
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1619
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1618
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
+      let_me_introduce_the_canon-at-canon: 0.162
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1619
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.147
     source: compiled
     evidence:
       - camera-shop-0-000217#3
@@ -15737,7 +16640,7 @@ rules:
     alternatives:
       let_me_introduce_the_sony-at-sony: 0.1481
       this_is_the_sony_it_is_a_great-at-sony: 0.1473
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1409
     source: compiled
     evidence:
       - camera-shop-0-000217#3
@@ -15758,8 +16661,8 @@ rules:
     support: 13
     probability: 0.1778
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1774
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1773
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1775
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1774
       let_me_introduce-at-nikon: 0.167
     source: compiled
     evidence:
@@ -15788,11 +16691,11 @@ rules:
       - camera-shop-0-000405#16
   - rule: IF customer how_is_the_iso_on_the_sony_alpha, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 9
-    probability: 0.1214
+    probability: 0.1216
     alternatives:
-      yeah_this_one_is_great_at_high_iso-at-canon: 0.1128
-      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1031
-      yes_it_is_great_at_high_iso_which-at-canon: 0.1024
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.113
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1033
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1025
     source: compiled
     evidence:
       - camera-shop-0-000182#5
@@ -15814,7 +16717,7 @@ rules:
     support: 6
     probability: 0.1619
     alternatives:
-      no_unfortunately_this_one_is_not_great-at-sony: 0.1437
+      no_unfortunately_this_one_is_not_great-at-sony: 0.1438
       no_it_is_not_great_at_high_iso-at-sony: 0.1433
       not-at-sony: 0.1176
     source: compiled
@@ -15830,6 +16733,16 @@ rules:
       - camera-shop-0-000002#11
       - camera-shop-0-000044#2
       - camera-shop-0-000049#2
+  - rule: IF customer nothing, topic opening_2 THEN say over_here_we_have_the_nikon_the_sony-at-counter
+    support: 3
+    probability: 0.2518
+    alternatives:
+      we_have_three_cameras_the_nikon_the_sony-at-counter: 0.248
+      okay_i_see-at-counter: 0.1432
+      okay_let_me_show-at-counter: 0.1387
+    source: compiled
+    evidence:
+      - camera-shop-0-000537#1
   - rule: IF customer does_this_weigh_a_lot THEN say not_really_no-at-sony
     support: 4
     probability: 0.5
@@ -15843,7 +16756,7 @@ rules:
       - camera-shop-0-000137#9
   - rule: IF customer does_this_weigh_a_lot, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.0534
+    probability: 0.0618
     source: compiled
     evidence:
       - camera-shop-0-000024#10
@@ -15881,9 +16794,9 @@ rules:
       - camera-shop-0-000791#13
   - rule: IF customer how_is_the_iso_on_this_one, topic sony THEN say no_it_is_not_great_at_high_iso-at-sony
     support: 12
-    probability: 0.2413
+    probability: 0.2414
     alternatives:
-      no_unfortunately_this_one_is_not_great-at-sony: 0.2409
+      no_unfortunately_this_one_is_not_great-at-sony: 0.241
       not_really_no-at-sony: 0.153
       not-at-sony: 0.1414
     source: compiled
@@ -15938,10 +16851,10 @@ rules:
       - camera-shop-0-000079#5
   - rule: IF customer does_this_have_bulb_mode, topic canon THEN say it_is_equipped_with_a_bulb_mode-at-canon
     support: 10
-    probability: 0.2273
+    probability: 0.2274
     alternatives:
-      yeah_this_one_is_equipped_with_a_bulb-at-canon: 0.2151
-      not_really_no-at-canon: 0.1108
+      yeah_this_one_is_equipped_with_a_bulb-at-canon: 0.2152
+      not_really_no-at-canon: 0.1106
     source: compiled
     evidence:
       - camera-shop-0-000035#6
@@ -15978,15 +16891,15 @@ rules:
       - camera-shop-0-000603#9
   - rule: IF customer um_does_this_long_have_modes, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.0559
+    probability: 0.0901
     source: compiled
     evidence:
       - camera-shop-0-000278#19
       - camera-shop-0-000960#5
-      - camera-shop-0-001023#16
+      - camera-shop-0-001038#6
   - rule: IF customer um_does_this_long_have_modes, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 3
-    probability: 0.0348
+    probability: 0.0347
     source: compiled
     evidence:
       - camera-shop-0-000603#9
@@ -16046,10 +16959,10 @@ rules:
       - camera-shop-0-000144#9
   - rule: IF customer does_it_have_a_full_frame_sensor, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 12
-    probability: 0.2427
+    probability: 0.2425
     alternatives:
-      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.2415
-      not_really_no-at-nikon: 0.1837
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.2414
+      not_really_no-at-nikon: 0.1838
     source: compiled
     evidence:
       - camera-shop-0-000126#5
@@ -16083,7 +16996,7 @@ rules:
     probability: 0.2771
     alternatives:
       no_it_is_not_fully_manual-at-nikon: 0.2756
-      not_really_no-at-nikon: 0.158
+      not_really_no-at-nikon: 0.1581
       not_no-at-nikon: 0.1507
     source: compiled
     evidence:
@@ -16115,10 +17028,10 @@ rules:
       - camera-shop-0-000379#7
   - rule: IF customer can_this_camera_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
     support: 11
-    probability: 0.2911
+    probability: 0.2914
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.2895
-      not_really_no-at-canon: 0.2183
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.2897
+      not_really_no-at-canon: 0.2187
     source: compiled
     evidence:
       - camera-shop-0-000571#9
@@ -16126,11 +17039,11 @@ rules:
       - camera-shop-0-000726#9
   - rule: IF customer can_this_camera_do_beauty_retouching, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 10
-    probability: 0.1978
+    probability: 0.1977
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1945
-      not_really_no-at-sony: 0.1755
-      not-at-sony: 0.1092
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1943
+      not_really_no-at-sony: 0.1757
+      not-at-sony: 0.1093
     source: compiled
     evidence:
       - camera-shop-0-000379#7
@@ -16150,10 +17063,10 @@ rules:
       - camera-shop-0-000144#10
   - rule: IF customer can_it_do_beauty_retouching, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 11
-    probability: 0.162
+    probability: 0.1619
     alternatives:
-      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1492
-      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1472
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.149
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1471
       yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1394
     source: compiled
     evidence:
@@ -16162,11 +17075,11 @@ rules:
       - camera-shop-0-000225#8
   - rule: IF customer can_it_do_beauty_retouching, topic sony THEN say not_really_no-at-sony
     support: 6
-    probability: 0.1889
+    probability: 0.189
     alternatives:
       no_it_is_not_equipped_with_glamour_retouch-at-sony: 0.1885
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1854
-      not-at-sony: 0.1168
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1853
+      not-at-sony: 0.1169
     source: compiled
     evidence:
       - camera-shop-0-000013#20
@@ -16184,10 +17097,10 @@ rules:
       - camera-shop-0-000650#8
   - rule: IF customer does_this_one_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 11
-    probability: 0.1647
+    probability: 0.1646
     alternatives:
-      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1503
-      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1499
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1502
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1498
       yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1398
     source: compiled
     evidence:
@@ -16196,11 +17109,11 @@ rules:
       - camera-shop-0-000985#6
   - rule: IF customer does_this_one_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 11
-    probability: 0.2034
+    probability: 0.2033
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1998
-      not_really_no-at-sony: 0.166
-      not-at-sony: 0.1061
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1997
+      not_really_no-at-sony: 0.1661
+      not-at-sony: 0.1062
     source: compiled
     evidence:
       - camera-shop-0-000929#11
@@ -16219,7 +17132,7 @@ rules:
       - camera-shop-0-000270#5
   - rule: IF customer can_i_get_this_in_red, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.1322
+    probability: 0.1321
     source: compiled
     evidence:
       - camera-shop-0-000532#10
@@ -16275,7 +17188,7 @@ rules:
     support: 10
     probability: 0.1258
     alternatives:
-      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1255
+      yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1256
       yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1189
       yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1163
     source: compiled
@@ -16299,7 +17212,7 @@ rules:
     support: 11
     probability: 0.1728
     alternatives:
-      yeah_this_one_is_able_to_do_long-at-canon: 0.1681
+      yeah_this_one_is_able_to_do_long-at-canon: 0.168
       yes_it_is_able_to_do_long_exposures_2-at-canon: 0.166
       yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1603
     source: compiled
@@ -16309,9 +17222,9 @@ rules:
       - camera-shop-0-001483#6
   - rule: IF customer um_can_that_one_do_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 11
-    probability: 0.2138
+    probability: 0.2137
     alternatives:
-      no_unfortunately_this_one_is_not_able-at-nikon: 0.2063
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2062
       not_really_no-at-nikon: 0.205
       not-at-nikon: 0.1274
     source: compiled
@@ -16332,7 +17245,7 @@ rules:
       - camera-shop-0-000287#9
   - rule: IF customer what_about_this_canon, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 15
-    probability: 0.1779
+    probability: 0.178
     alternatives:
       this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
       the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
@@ -16368,11 +17281,11 @@ rules:
       - camera-shop-0-000335#7
   - rule: IF customer tell_me_about_the_coolpix, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 14
-    probability: 0.1622
+    probability: 0.1624
     alternatives:
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1619
-      let_me_introduce_the_canon-at-canon: 0.1617
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
+      the_canon_is_one_of_our_most_popular-at-canon: 0.162
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000171#11
@@ -16380,11 +17293,11 @@ rules:
       - camera-shop-0-000335#7
   - rule: IF customer tell_me_about_the_coolpix, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 15
-    probability: 0.1493
+    probability: 0.1494
     alternatives:
       let_me_introduce_the_sony-at-sony: 0.1481
       this_is_the_sony_it_is_a_great-at-sony: 0.1473
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1409
+      this_is_the_nikon_it_is_a_great-at-sony: 0.141
     source: compiled
     evidence:
       - camera-shop-0-000171#11
@@ -16402,7 +17315,7 @@ rules:
       - camera-shop-0-000342#8
   - rule: IF customer can_you_tell_me_about_the_eos, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 12
-    probability: 0.178
+    probability: 0.1781
     alternatives:
       the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
       this_is_the_nikon_it_is_a_great-at-nikon: 0.1777
@@ -16414,7 +17327,7 @@ rules:
       - camera-shop-0-000342#8
   - rule: IF customer can_you_tell_me_about_the_eos, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 12
-    probability: 0.1492
+    probability: 0.1493
     alternatives:
       let_me_introduce_the_sony-at-sony: 0.148
       this_is_the_sony_it_is_a_great-at-sony: 0.1472
@@ -16435,11 +17348,11 @@ rules:
       - camera-shop-0-000418#7
   - rule: IF customer what_s_the_nikon_coolpix, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 13
-    probability: 0.1622
+    probability: 0.1623
     alternatives:
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1618
-      let_me_introduce_the_canon-at-canon: 0.1617
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
+      the_canon_is_one_of_our_most_popular-at-canon: 0.162
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000030#7
@@ -16470,11 +17383,11 @@ rules:
       - camera-shop-0-000729#4
   - rule: IF customer what_s_the_sony_alpha, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 13
-    probability: 0.162
+    probability: 0.1622
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1618
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1611
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1612
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1471
     source: compiled
     evidence:
       - camera-shop-0-000176#2
@@ -16482,10 +17395,10 @@ rules:
       - camera-shop-0-000729#4
   - rule: IF customer what_s_the_sony_alpha, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 13
-    probability: 0.1771
+    probability: 0.1772
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1768
       this_is_the_nikon_it_is_a_great-at-nikon: 0.1768
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1768
       let_me_introduce-at-nikon: 0.1664
     source: compiled
     evidence:
@@ -16503,13 +17416,22 @@ rules:
       - camera-shop-0-000079#11
       - camera-shop-0-000095#5
       - camera-shop-0-000199#4
-  - rule: IF customer okay_i_think_i_ll_buy_the_coolpix, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 15
-    probability: 0.2598
+  - rule: IF customer okay_i_think_i_ll_buy_the_coolpix, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 11
+    probability: 0.7197
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2582
-      great_i_ll_ring_you_up-at-canon: 0.2578
-      thank_you_i_ll_get-at-canon: 0.1837
+      no_come_back_any_time-at-canon: 0.2803
+    source: compiled
+    evidence:
+      - camera-shop-0-000079#11
+      - camera-shop-0-000095#5
+      - camera-shop-0-000199#4
+  - rule: IF customer okay_i_think_i_ll_buy_the_coolpix, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 15
+    probability: 0.3348
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.3328
+      great_i_ll_ring_you_up-at-canon: 0.3324
     source: compiled
     evidence:
       - camera-shop-0-001895#13
@@ -16518,7 +17440,7 @@ rules:
     probability: 0.3215
     alternatives:
       great_i_ll_ring_you_up-at-sony: 0.3184
-      thank_you_i_ll_get_one-at-sony: 0.3152
+      thank_you_i_ll_get_one-at-sony: 0.3153
     source: compiled
     evidence:
       - camera-shop-0-000079#11
@@ -16535,13 +17457,23 @@ rules:
       - camera-shop-0-000170#10
       - camera-shop-0-000198#7
       - camera-shop-0-000262#10
+  - rule: IF customer okay_i_think_i_ll_buy_the_eos, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 10
+    probability: 0.7138
+    alternatives:
+      no_come_back_any_time-at-canon: 0.2862
+    source: compiled
+    evidence:
+      - camera-shop-0-000170#10
+      - camera-shop-0-000198#7
+      - camera-shop-0-000262#10
   - rule: IF customer okay_i_think_i_ll_buy_the_eos, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 14
-    probability: 0.2612
+    probability: 0.2611
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2552
-      thank_you_i_ll_get_one-at-nikon: 0.254
-      thank_you_i_ll_get-at-nikon: 0.2297
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2551
+      thank_you_i_ll_get_one-at-nikon: 0.2543
+      thank_you_i_ll_get-at-nikon: 0.2295
     source: compiled
     evidence:
       - camera-shop-0-000170#10
@@ -16572,10 +17504,10 @@ rules:
       - camera-shop-0-000626#3
   - rule: IF customer um_does_this_camera_have_artistic_modes, topic canon THEN say not_really_no-at-canon
     support: 6
-    probability: 0.1763
+    probability: 0.1764
     alternatives:
       no_unfortunately_this_one_is_not_full-at-canon: 0.1422
-      no_it_is_not_full_of_artistic_modes-at-canon: 0.1417
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.1418
     source: compiled
     evidence:
       - camera-shop-0-000342#13
@@ -16583,9 +17515,9 @@ rules:
       - camera-shop-0-000684#6
   - rule: IF customer um_does_this_camera_have_artistic_modes, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 10
-    probability: 0.1016
+    probability: 0.1015
     alternatives:
-      no_unfortunately_this_one_is_not_full-at-nikon: 0.1005
+      no_unfortunately_this_one_is_not_full-at-nikon: 0.1006
     source: compiled
     evidence:
       - camera-shop-0-000339#9
@@ -16613,9 +17545,9 @@ rules:
       - camera-shop-0-000052#6
   - rule: IF customer um_is_the_alpha_light, topic canon THEN say no_it_is_not_very_light-at-canon
     support: 9
-    probability: 0.2052
+    probability: 0.2055
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.204
+      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2043
       not_really_no-at-canon: 0.1315
     source: compiled
     evidence:
@@ -16626,9 +17558,9 @@ rules:
     support: 10
     probability: 0.1537
     alternatives:
-      yeah_this_one_is_very_light-at-nikon: 0.1321
-      yes_it_is_very_light_which_makes-at-nikon: 0.1319
-      i_should_mention_it_is_very_light-at-nikon: 0.1181
+      yeah_this_one_is_very_light-at-nikon: 0.1324
+      yes_it_is_very_light_which_makes-at-nikon: 0.1318
+      i_should_mention_it_is_very_light-at-nikon: 0.1178
     source: compiled
     evidence:
       - camera-shop-0-000125#6
@@ -16655,7 +17587,7 @@ rules:
       - camera-shop-0-000289#3
   - rule: IF customer is_this_heavy, topic nikon THEN say no_unfortunately_this_one_is_not_quite_heavy-at-nikon
     support: 5
-    probability: 0.0702
+    probability: 0.0703
     source: compiled
     evidence:
       - camera-shop-0-000103#6
@@ -16671,11 +17603,11 @@ rules:
       - camera-shop-0-000139#2
   - rule: IF customer and_how_heavy_is_the_canon_eos, topic nikon THEN say it_is_very_light-at-nikon
     support: 6
-    probability: 0.1453
+    probability: 0.1448
     alternatives:
-      yes_it_is_very_light_which_makes-at-nikon: 0.1302
+      yes_it_is_very_light_which_makes-at-nikon: 0.1301
       yeah_this_one_is_very_light-at-nikon: 0.1249
-      i_should_mention_it_is_very_light-at-nikon: 0.1203
+      i_should_mention_it_is_very_light-at-nikon: 0.1201
     source: compiled
     evidence:
       - camera-shop-0-000023#5
@@ -16738,10 +17670,10 @@ rules:
       - camera-shop-0-000430#6
   - rule: IF customer um_how_many_autofocus_points_does_this_one, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 11
-    probability: 0.3296
+    probability: 0.3309
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3261
-      not_really_no-at-canon: 0.3002
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3274
+      not_really_no-at-canon: 0.301
     source: compiled
     evidence:
       - camera-shop-0-000604#12
@@ -16771,10 +17703,10 @@ rules:
       - camera-shop-0-000419#9
   - rule: IF customer how_good_is_the_autofocus_on_that_one, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 9
-    probability: 0.2275
+    probability: 0.228
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.2231
-      not_really_no-at-canon: 0.1321
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.2235
+      not_really_no-at-canon: 0.1322
     source: compiled
     evidence:
       - camera-shop-0-000086#5
@@ -16804,10 +17736,10 @@ rules:
       - camera-shop-0-000317#10
   - rule: IF customer and_how_good_is_the_autofocus_2, topic canon THEN say not_really_no-at-canon
     support: 5
-    probability: 0.2222
+    probability: 0.2225
     alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1953
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.1908
+      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1957
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.1912
     source: compiled
     evidence:
       - camera-shop-0-000127#14
@@ -16851,10 +17783,10 @@ rules:
       - camera-shop-0-000149#5
   - rule: IF customer how_much_is_that_camera, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
     support: 10
-    probability: 0.2084
+    probability: 0.2086
     alternatives:
-      no_it_is_not_quite_cheap-at-canon: 0.2052
-      not_really_no-at-canon: 0.1951
+      no_it_is_not_quite_cheap-at-canon: 0.2055
+      not_really_no-at-canon: 0.195
     source: compiled
     evidence:
       - camera-shop-0-000129#6
@@ -16864,8 +17796,8 @@ rules:
     support: 10
     probability: 0.1866
     alternatives:
-      it_is_quite_cheap_which_is_perfect-at-sony: 0.1726
-      yeah_this_one_is_quite_cheap-at-sony: 0.171
+      it_is_quite_cheap_which_is_perfect-at-sony: 0.1727
+      yeah_this_one_is_quite_cheap-at-sony: 0.1711
       yes_it_is_quite_cheap_which_makes-at-sony: 0.1441
     source: compiled
     evidence:
@@ -16885,11 +17817,11 @@ rules:
       - camera-shop-0-000314#12
   - rule: IF customer is_this_camera_easy_to_just_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 11
-    probability: 0.2279
+    probability: 0.248
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.2276
-      not_really_no-at-canon: 0.2074
-      no_it_is_not_a_models-at-canon: 0.1311
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2475
+      not_really_no-at-canon: 0.2273
+      no_it_is_not_a_models-at-canon: 0.1425
     source: compiled
     evidence:
       - camera-shop-0-000394#10
@@ -16918,11 +17850,11 @@ rules:
       - camera-shop-0-000113#25
   - rule: IF customer and_is_it_easy_to_just_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 11
-    probability: 0.2002
+    probability: 0.2153
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.1998
-      not_really_no-at-canon: 0.1879
-      no_it_is_not_a_models-at-canon: 0.1173
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2149
+      not_really_no-at-canon: 0.2041
+      no_it_is_not_a_models-at-canon: 0.126
     source: compiled
     evidence:
       - camera-shop-0-000127#6
@@ -16942,7 +17874,7 @@ rules:
       - camera-shop-0-000142#6
   - rule: IF customer and_is_it_easy_to_just_point, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
     support: 11
-    probability: 0.2012
+    probability: 0.2013
     alternatives:
       no_it_is_not_a_point_and_shoot-at-sony: 0.1998
       not_really_no-at-sony: 0.164
@@ -17012,7 +17944,7 @@ rules:
     probability: 0.1375
     alternatives:
       no_unfortunately_this_one_is_not_a_dslr-at-sony: 0.1292
-      no_it_is_not_a_dslr-at-sony: 0.125
+      no_it_is_not_a_dslr-at-sony: 0.1251
     source: compiled
     evidence:
       - camera-shop-0-000023#13
@@ -17031,7 +17963,7 @@ rules:
       - camera-shop-0-000413#4
   - rule: IF customer and_does_this_camera_have_high_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 12
-    probability: 0.1544
+    probability: 0.1545
     alternatives:
       yeah_this_one_is_great_at_high_iso-at-canon: 0.1464
       yes_it_is_great_at_high_iso_which-at-canon: 0.1331
@@ -17047,7 +17979,7 @@ rules:
     alternatives:
       no_it_is_not_great_at_high_iso-at-sony: 0.2614
       not_really_no-at-sony: 0.2128
-      not-at-sony: 0.1759
+      not-at-sony: 0.1758
     source: compiled
     evidence:
       - camera-shop-0-000413#4
@@ -17067,9 +17999,9 @@ rules:
       - camera-shop-0-000507#8
   - rule: IF customer are_there_art_filters_on_that_camera, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.1734
+    probability: 0.1735
     alternatives:
-      no_unfortunately_this_one_is_not_full-at-canon: 0.1372
+      no_unfortunately_this_one_is_not_full-at-canon: 0.1371
       no_it_is_not_full_of_artistic_modes-at-canon: 0.1348
     source: compiled
     evidence:
@@ -17078,7 +18010,7 @@ rules:
       - camera-shop-0-001272#16
   - rule: IF customer are_there_art_filters_on_that_camera, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 8
-    probability: 0.091
+    probability: 0.0909
     source: compiled
     evidence:
       - camera-shop-0-000805#10
@@ -17098,10 +18030,10 @@ rules:
       - camera-shop-0-000392#4
   - rule: IF customer does_this_camera_have_a_full_frame_sensor, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 9
-    probability: 0.2155
+    probability: 0.2153
     alternatives:
       no_unfortunately_this_one_is_not_a_full-at-nikon: 0.2145
-      not_really_no-at-nikon: 0.1907
+      not_really_no-at-nikon: 0.1908
     source: compiled
     evidence:
       - camera-shop-0-001363#7
@@ -17110,7 +18042,7 @@ rules:
     support: 9
     probability: 0.1913
     alternatives:
-      no_it_is_not_a_full_frame_camera-at-sony: 0.1902
+      no_it_is_not_a_full_frame_camera-at-sony: 0.1903
       not_really_no-at-sony: 0.1413
     source: compiled
     evidence:
@@ -17131,10 +18063,10 @@ rules:
       - camera-shop-0-000184#4
   - rule: IF customer um_does_this_one_have_full_manual_control, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
     support: 11
-    probability: 0.2456
+    probability: 0.2457
     alternatives:
       no_it_is_not_fully_manual-at-nikon: 0.2455
-      not_really_no-at-nikon: 0.182
+      not_really_no-at-nikon: 0.1821
       not_no-at-nikon: 0.1478
     source: compiled
     evidence:
@@ -17162,13 +18094,23 @@ rules:
       - camera-shop-0-000157#13
       - camera-shop-0-000402#9
       - camera-shop-0-000460#3
-  - rule: IF customer maybe_i_ll_come_back, topic canon THEN say of_course-at-canon
-    support: 9
-    probability: 0.1429
+  - rule: IF customer maybe_i_ll_come_back, topic canon THEN say i_should_mention_it_is_quite_heavy-at-canon
+    support: 3
+    probability: 0.3192
     alternatives:
-      sure_take_your_time-at-canon: 0.1415
-      no_problem_come_back_any_time-at-canon: 0.1399
-      no_problem_welcome_back_any_time-at-canon: 0.1061
+      no_problem_welcome_back_any_time-at-canon: 0.2215
+      sure_take-at-canon: 0.1519
+    source: compiled
+    evidence:
+      - camera-shop-0-000157#13
+      - camera-shop-0-000402#9
+      - camera-shop-0-000460#3
+  - rule: IF customer maybe_i_ll_come_back, topic closing THEN say of_course-at-canon
+    support: 9
+    probability: 0.2204
+    alternatives:
+      sure_take_your_time-at-canon: 0.2161
+      no_problem_come_back_any_time-at-canon: 0.2154
     source: compiled
     evidence:
       - camera-shop-0-000601#16
@@ -17202,18 +18144,18 @@ rules:
     probability: 0.1858
     alternatives:
       no_unfortunately_this_one_is_not_available-at-canon: 0.1831
-      not_really_no-at-canon: 0.1623
+      not_really_no-at-canon: 0.1622
     source: compiled
     evidence:
-      - camera-shop-0-000129#4
       - camera-shop-0-000511#5
       - camera-shop-0-000664#7
+      - camera-shop-0-001071#10
   - rule: IF customer does_this_come_in_different_colors, topic sony THEN say no_unfortunately_this_one_is_not_available-at-sony
     support: 12
     probability: 0.2444
     alternatives:
       no_it_is_not_available_in_lots-at-sony: 0.2361
-      not_really_no-at-sony: 0.2119
+      not_really_no-at-sony: 0.2118
       no_unfortunately_this_one_is_not_available_6-at-sony: 0.107
     source: compiled
     evidence:
@@ -17233,7 +18175,7 @@ rules:
       - camera-shop-0-000279#10
   - rule: IF customer can_i_take_long_exposure_shots, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
     support: 10
-    probability: 0.178
+    probability: 0.1781
     alternatives:
       yeah_this_one_is_able_to_do_long-at-canon: 0.1732
       yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1717
@@ -17269,7 +18211,7 @@ rules:
       - camera-shop-0-000128#3
   - rule: IF customer can_this_camera_do_bulb_exposures, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.2323
+    probability: 0.2322
     alternatives:
       no_it_is_not_equipped_with_a_bulb-at-nikon: 0.2124
       no_unfortunately_this_one_is_not_equipped_2-at-nikon: 0.1992
@@ -17283,8 +18225,8 @@ rules:
     probability: 0.3131
     alternatives:
       no_it_is_not_equipped_with_a_bulb-at-sony: 0.2657
-      no_unfortunately_this_one_is_not_equipped_2-at-sony: 0.2521
-      not-at-sony: 0.1631
+      no_unfortunately_this_one_is_not_equipped_2-at-sony: 0.2522
+      not-at-sony: 0.163
     source: compiled
     evidence:
       - camera-shop-0-000063#31
@@ -17303,11 +18245,11 @@ rules:
       - camera-shop-0-000208#2
   - rule: IF customer what_about_the_sony_alpha, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 11
-    probability: 0.1589
+    probability: 0.1623
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1584
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1581
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1438
+      let_me_introduce_the_canon-at-canon: 0.1618
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1615
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000060#25
@@ -17338,11 +18280,11 @@ rules:
       - camera-shop-0-000431#2
   - rule: IF customer can_you_tell_me_about_this_sony, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 12
-    probability: 0.1622
+    probability: 0.1623
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1617
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1615
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1616
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.147
     source: compiled
     evidence:
       - camera-shop-0-000087#2
@@ -17350,10 +18292,10 @@ rules:
       - camera-shop-0-000431#2
   - rule: IF customer can_you_tell_me_about_this_sony, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 12
-    probability: 0.178
+    probability: 0.1781
     alternatives:
       the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1777
       let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
@@ -17371,13 +18313,23 @@ rules:
       - camera-shop-0-000062#19
       - camera-shop-0-000073#6
       - camera-shop-0-000169#15
+  - rule: IF customer i_want_to_buy_this_canon, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 9
+    probability: 0.7102
+    alternatives:
+      no_come_back_any_time-at-canon: 0.2898
+    source: compiled
+    evidence:
+      - camera-shop-0-000062#19
+      - camera-shop-0-000073#6
+      - camera-shop-0-000169#15
   - rule: IF customer i_want_to_buy_this_canon, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 12
-    probability: 0.2534
+    probability: 0.2533
     alternatives:
       excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2477
-      thank_you_i_ll_get_one-at-nikon: 0.2464
-      thank_you_i_ll_get-at-nikon: 0.2229
+      thank_you_i_ll_get_one-at-nikon: 0.2467
+      thank_you_i_ll_get-at-nikon: 0.2227
     source: compiled
     evidence:
       - camera-shop-0-000062#19
@@ -17385,7 +18337,7 @@ rules:
       - camera-shop-0-000169#15
   - rule: IF customer i_want_to_buy_this_canon, topic sony THEN say excellent_choice_let_s_go_to_the_counter-at-sony
     support: 12
-    probability: 0.3214
+    probability: 0.3215
     alternatives:
       great_i_ll_ring_you_up-at-sony: 0.3187
       thank_you_i_ll_get_one-at-sony: 0.3151
@@ -17406,24 +18358,32 @@ rules:
       - camera-shop-0-000241#11
       - camera-shop-0-000471#15
       - camera-shop-0-000524#5
-  - rule: IF customer think_it_over, topic canon THEN say of_course-at-canon
-    support: 13
-    probability: 0.1888
+  - rule: IF customer think_it_over, topic canon THEN say i_should_mention_it_is_quite_heavy-at-canon
+    support: 4
+    probability: 0.3027
     alternatives:
-      sure_take_your_time-at-canon: 0.1866
-      no_problem_come_back_any_time-at-canon: 0.185
-      no_problem_welcome_back_any_time-at-canon: 0.1397
+      no_problem_welcome_back_any_time-at-canon: 0.2247
+      sure_take-at-canon: 0.1631
+    source: compiled
+    evidence:
+      - camera-shop-0-001630#8
+  - rule: IF customer think_it_over, topic closing THEN say of_course-at-canon
+    support: 13
+    probability: 0.3381
+    alternatives:
+      sure_take_your_time-at-canon: 0.3314
+      no_problem_come_back_any_time-at-canon: 0.3305
     source: compiled
     evidence:
       - camera-shop-0-000241#11
       - camera-shop-0-000471#15
-      - camera-shop-0-001630#8
+      - camera-shop-0-001836#5
   - rule: IF customer think_it_over, topic sony THEN say of_course-at-sony
     support: 13
     probability: 0.2065
     alternatives:
       no_problem_come_back_any_time-at-sony: 0.2064
-      sure_take_your_time-at-sony: 0.2047
+      sure_take_your_time-at-sony: 0.2048
       no_come_back_any_time-at-sony: 0.1712
     source: compiled
     evidence:
@@ -17441,9 +18401,13 @@ rules:
       - camera-shop-0-000025#4
       - camera-shop-0-000049#6
       - camera-shop-0-000484#6
-  - rule: IF customer okay_for_the_information, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+  - rule: IF customer okay_for_the_information, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 9
-    probability: 0.0925
+    probability: 0.1171
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1165
+      have_a_nice_day-at-canon: 0.1164
+      thanks_for_stopping_2-at-canon: 0.115
     source: compiled
     evidence:
       - camera-shop-0-000025#4
@@ -17471,12 +18435,18 @@ rules:
       - camera-shop-0-000004#5
       - camera-shop-0-000150#5
       - camera-shop-0-000456#9
-  - rule: IF customer you_very_much, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+  - rule: IF customer you_very_much, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 10
-    probability: 0.0984
+    probability: 0.1212
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1206
+      have_a_nice_day-at-canon: 0.1205
+      thanks_for_stopping_2-at-canon: 0.119
     source: compiled
     evidence:
-      - camera-shop-0-000487#21
+      - camera-shop-0-000004#5
+      - camera-shop-0-000150#5
+      - camera-shop-0-000456#9
   - rule: IF customer you_very_much, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 9
     probability: 0.1253
@@ -17526,10 +18496,10 @@ rules:
       - camera-shop-0-000305#11
   - rule: IF customer is_there_a_white_version_of_the_coolpix, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.1373
+    probability: 0.1372
     alternatives:
-      no_unfortunately_this_one_is_not_available_2-at-canon: 0.112
-      no_it_is_not_available_in_white-at-canon: 0.1112
+      no_unfortunately_this_one_is_not_available_2-at-canon: 0.1121
+      no_it_is_not_available_in_white-at-canon: 0.1113
     source: compiled
     evidence:
       - camera-shop-0-000146#3
@@ -17537,7 +18507,7 @@ rules:
       - camera-shop-0-000305#11
   - rule: IF customer is_there_a_white_version_of_the_coolpix, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0951
+    probability: 0.0973
     source: compiled
     evidence:
       - camera-shop-0-000305#11
@@ -17573,15 +18543,14 @@ rules:
       - camera-shop-0-000508#1
       - camera-shop-0-000996#1
       - camera-shop-0-001036#1
-  - rule: IF customer i_ll_pink_it_over, topic canon THEN say of_course-at-canon
+  - rule: IF customer i_ll_pink_it_over, topic closing THEN say of_course-at-canon
     support: 5
-    probability: 0.1265
+    probability: 0.2649
     alternatives:
-      sure_take_your_time-at-canon: 0.1248
-      no_problem_come_back_any_time-at-canon: 0.1235
+      sure_take_your_time-at-canon: 0.259
+      no_problem_come_back_any_time-at-canon: 0.2579
     source: compiled
     evidence:
-      - camera-shop-0-000504#8
       - camera-shop-0-000532#13
       - camera-shop-0-001660#13
   - rule: IF customer i_ll_pink_it_over, topic sony THEN say of_course-at-sony
@@ -17590,7 +18559,7 @@ rules:
     alternatives:
       no_problem_come_back_any_time-at-sony: 0.1299
       sure_take_your_time-at-sony: 0.1289
-      no_come_back_any_time-at-sony: 0.1077
+      no_come_back_any_time-at-sony: 0.1076
     source: compiled
     evidence:
       - camera-shop-0-000189#3
@@ -17605,18 +18574,18 @@ rules:
       - camera-shop-0-000403#4
   - rule: IF customer and_how_heavy, topic nikon THEN say it_is_very_light-at-nikon
     support: 6
-    probability: 0.1793
+    probability: 0.1789
     alternatives:
-      yes_it_is_very_light_which_makes-at-nikon: 0.1591
-      yeah_this_one_is_very_light-at-nikon: 0.1532
-      i_should_mention_it_is_very_light-at-nikon: 0.1446
+      yes_it_is_very_light_which_makes-at-nikon: 0.159
+      yeah_this_one_is_very_light-at-nikon: 0.1534
+      i_should_mention_it_is_very_light-at-nikon: 0.1444
     source: compiled
     evidence:
       - camera-shop-0-000797#23
       - camera-shop-0-001989#13
   - rule: IF customer and_how_heavy, topic sony THEN say it_is_very_light-at-sony
     support: 7
-    probability: 0.1979
+    probability: 0.1978
     alternatives:
       yeah_this_one_is_very_light-at-sony: 0.1704
       yes_it_is_very_light_which_makes-at-sony: 0.1609
@@ -17642,7 +18611,7 @@ rules:
     probability: 0.1458
     alternatives:
       yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.139
-      yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1371
+      yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1372
       yes_it_is_equipped_with_many_autofocus_points_2-at-nikon: 0.1251
     source: compiled
     evidence:
@@ -17673,7 +18642,7 @@ rules:
       - camera-shop-0-000604#11
   - rule: IF customer is_this_one_pricey, topic canon THEN say it_is_on_the_expensive_side-at-canon
     support: 5
-    probability: 0.0721
+    probability: 0.0731
     source: compiled
     evidence:
       - camera-shop-0-000604#11
@@ -17699,11 +18668,11 @@ rules:
       - camera-shop-0-000302#8
   - rule: IF customer is_that_camera_easy_to_just_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 10
-    probability: 0.1847
+    probability: 0.1973
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.1844
-      not_really_no-at-canon: 0.1819
-      no_it_is_not_a_models-at-canon: 0.1101
+      no_it_is_not_a_point_and_shoot-at-canon: 0.197
+      not_really_no-at-canon: 0.1958
+      no_it_is_not_a_models-at-canon: 0.1176
     source: compiled
     evidence:
       - camera-shop-0-000302#8
@@ -17735,11 +18704,11 @@ rules:
       - camera-shop-0-000567#10
   - rule: IF customer um_is_the_nikon_coolpix_a_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 12
-    probability: 0.2675
+    probability: 0.2943
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.2669
-      not_really_no-at-canon: 0.1548
-      no_it_is_not_a_models-at-canon: 0.1334
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2936
+      not_really_no-at-canon: 0.1709
+      no_it_is_not_a_models-at-canon: 0.1464
     source: compiled
     evidence:
       - camera-shop-0-000333#4
@@ -17750,7 +18719,7 @@ rules:
     probability: 0.223
     alternatives:
       no_it_is_not_a_point_and_shoot-at-sony: 0.2217
-      not_really_no-at-sony: 0.1397
+      not_really_no-at-sony: 0.1396
       know_really_no-at-sony: 0.1049
     source: compiled
     evidence:
@@ -17768,11 +18737,11 @@ rules:
       - camera-shop-0-000822#12
   - rule: IF customer is_this_one_a_proper_dslr_camera, topic canon THEN say it_is_a_dslr-at-canon
     support: 8
-    probability: 0.3119
+    probability: 0.3121
     alternatives:
-      yeah_this_one_is_a_dslr-at-canon: 0.2671
-      one_nice_thing_2-at-canon: 0.2008
-      not_really_no-at-canon: 0.1047
+      yeah_this_one_is_a_dslr-at-canon: 0.2673
+      one_nice_thing_2-at-canon: 0.2009
+      not_really_no-at-canon: 0.1044
     source: compiled
     evidence:
       - camera-shop-0-001357#12
@@ -17791,9 +18760,9 @@ rules:
       - camera-shop-0-000822#12
   - rule: IF customer is_this_one_a_proper_dslr_camera, topic sony THEN say no_unfortunately_this_one_is_not_a_dslr-at-sony
     support: 6
-    probability: 0.2199
+    probability: 0.22
     alternatives:
-      no_it_is_not_a_dslr-at-sony: 0.2132
+      no_it_is_not_a_dslr-at-sony: 0.2133
       not_really_no-at-sony: 0.1977
     source: compiled
     evidence:
@@ -17810,7 +18779,7 @@ rules:
       - camera-shop-0-000122#10
   - rule: IF customer is_this_mirrorless, topic canon THEN say let_me_introduce_the_canon-at-canon
     support: 3
-    probability: 0.0563
+    probability: 0.0568
     source: compiled
     evidence:
       - camera-shop-0-000063#10
@@ -17826,7 +18795,7 @@ rules:
       - camera-shop-0-001173#9
   - rule: IF customer is_this_mirrorless, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 3
-    probability: 0.0526
+    probability: 0.0527
     source: compiled
     evidence:
       - camera-shop-0-000656#6
@@ -17845,10 +18814,10 @@ rules:
       - camera-shop-0-000886#12
   - rule: IF customer does_that_camera_have_bulb_mode, topic canon THEN say it_is_equipped_with_a_bulb_mode-at-canon
     support: 10
-    probability: 0.3446
+    probability: 0.3448
     alternatives:
-      yeah_this_one_is_equipped_with_a_bulb-at-canon: 0.3234
-      not_really_no-at-canon: 0.1718
+      yeah_this_one_is_equipped_with_a_bulb-at-canon: 0.3235
+      not_really_no-at-canon: 0.1716
     source: compiled
     evidence:
       - camera-shop-0-000987#10
@@ -17859,7 +18828,7 @@ rules:
     probability: 0.2354
     alternatives:
       no_it_is_not_equipped_with_a_bulb-at-nikon: 0.2012
-      no_unfortunately_this_one_is_not_equipped_2-at-nikon: 0.1897
+      no_unfortunately_this_one_is_not_equipped_2-at-nikon: 0.1896
       not-at-nikon: 0.1487
     source: compiled
     evidence:
@@ -17871,7 +18840,7 @@ rules:
     probability: 0.2688
     alternatives:
       no_it_is_not_equipped_with_a_bulb-at-sony: 0.2222
-      no_unfortunately_this_one_is_not_equipped_2-at-sony: 0.2078
+      no_unfortunately_this_one_is_not_equipped_2-at-sony: 0.2079
       not-at-sony: 0.1409
     source: compiled
     evidence:
@@ -17890,7 +18859,7 @@ rules:
     support: 4
     probability: 0.1578
     alternatives:
-      no_unfortunately_this_one_is_not_full-at-canon: 0.1384
+      no_unfortunately_this_one_is_not_full-at-canon: 0.1383
       no_it_is_not_full_of_artistic_modes-at-canon: 0.1379
     source: compiled
     evidence:
@@ -17899,7 +18868,7 @@ rules:
       - camera-shop-0-000620#17
   - rule: IF customer does_that_one_have_artistic_modes, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 8
-    probability: 0.098
+    probability: 0.0979
     source: compiled
     evidence:
       - camera-shop-0-001050#8
@@ -17918,10 +18887,10 @@ rules:
       - camera-shop-0-000322#7
   - rule: IF customer does_it_have_artistic_modes, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.1706
+    probability: 0.1709
     alternatives:
       no_unfortunately_this_one_is_not_full-at-canon: 0.1416
-      no_it_is_not_full_of_artistic_modes-at-canon: 0.1409
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.1411
     source: compiled
     evidence:
       - camera-shop-0-000208#12
@@ -17951,7 +18920,7 @@ rules:
     probability: 0.1923
     alternatives:
       no_it_is_not_full_of_preset_modes-at-canon: 0.185
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1831
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1832
     source: compiled
     evidence:
       - camera-shop-0-000180#4
@@ -17977,10 +18946,10 @@ rules:
       - camera-shop-0-000298#8
   - rule: IF customer um_is_this_full_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 9
-    probability: 0.2217
+    probability: 0.2216
     alternatives:
       no_unfortunately_this_one_is_not_a_full-at-nikon: 0.221
-      not_really_no-at-nikon: 0.203
+      not_really_no-at-nikon: 0.2031
       not-at-nikon: 0.1039
     source: compiled
     evidence:
@@ -18015,7 +18984,7 @@ rules:
     alternatives:
       yeah_this_one_is_fully_manual-at-canon: 0.1175
       yes_it_is_fully_manual_if_you_want-at-canon: 0.1171
-      yes_it_is_fully_manual_if_you_want_2-at-canon: 0.1145
+      yes_it_is_fully_manual_if_you_want_2-at-canon: 0.1146
     source: compiled
     evidence:
       - camera-shop-0-001107#10
@@ -18023,9 +18992,9 @@ rules:
     support: 5
     probability: 0.1798
     alternatives:
-      no_it_is_not_fully_manual-at-nikon: 0.1552
+      no_it_is_not_fully_manual-at-nikon: 0.1551
       no_unfortunately_this_one_is_not_fully_manual-at-nikon: 0.1544
-      not_no-at-nikon: 0.1158
+      not_no-at-nikon: 0.1157
     source: compiled
     evidence:
       - camera-shop-0-000117#3
@@ -18033,11 +19002,11 @@ rules:
       - camera-shop-0-000430#3
   - rule: IF customer and_can_i_control_everything_manually_4, topic sony THEN say it_is_fully_manual_if_you_want-at-sony
     support: 8
-    probability: 0.1387
+    probability: 0.1386
     alternatives:
       yes_it_is_fully_manual_if_you_want-at-sony: 0.1373
       yeah_this_one_is_fully_manual-at-sony: 0.1358
-      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1234
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1233
     source: compiled
     evidence:
       - camera-shop-0-000117#3
@@ -18088,13 +19057,22 @@ rules:
       - camera-shop-0-000290#7
       - camera-shop-0-000359#14
       - camera-shop-0-000458#6
-  - rule: IF customer i_ll_take_this_sony, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 10
-    probability: 0.2596
+  - rule: IF customer i_ll_take_this_sony, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 7
+    probability: 0.6794
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2581
-      great_i_ll_ring_you_up-at-canon: 0.2576
-      thank_you_i_ll_get-at-canon: 0.1833
+      no_come_back_any_time-at-canon: 0.3206
+    source: compiled
+    evidence:
+      - camera-shop-0-000290#7
+      - camera-shop-0-000359#14
+      - camera-shop-0-000458#6
+  - rule: IF customer i_ll_take_this_sony, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 10
+    probability: 0.3348
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.333
+      great_i_ll_ring_you_up-at-canon: 0.3323
     source: compiled
     evidence:
       - camera-shop-0-000290#7
@@ -18104,9 +19082,9 @@ rules:
     support: 10
     probability: 0.253
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2482
-      thank_you_i_ll_get_one-at-nikon: 0.2457
-      thank_you_i_ll_get-at-nikon: 0.2228
+      excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2481
+      thank_you_i_ll_get_one-at-nikon: 0.246
+      thank_you_i_ll_get-at-nikon: 0.2227
     source: compiled
     evidence:
       - camera-shop-0-000290#7
@@ -18154,7 +19132,7 @@ rules:
       - camera-shop-0-000302#2
   - rule: IF customer um_does_this_nikon_come_in_black, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.0778
+    probability: 0.0858
     source: compiled
     evidence:
       - camera-shop-0-000041#8
@@ -18162,7 +19140,7 @@ rules:
       - camera-shop-0-000302#2
   - rule: IF customer um_does_this_nikon_come_in_black, topic nikon THEN say yeah_this_one_is_available_in_black-at-nikon
     support: 5
-    probability: 0.0455
+    probability: 0.0454
     source: compiled
     evidence:
       - camera-shop-0-000041#8
@@ -18191,7 +19169,7 @@ rules:
     support: 9
     probability: 0.1632
     alternatives:
-      yeah_this_one_is_able_to_do_long-at-canon: 0.1583
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1582
       yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1562
       yes_it_is_able_to_do_long_exposures_4-at-canon: 0.151
     source: compiled
@@ -18205,7 +19183,7 @@ rules:
     alternatives:
       yes_it_is_able_to_do_long_exposures_2-at-sony: 0.1483
       yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1407
-      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1376
+      yes_it_is_able_to_do_long_exposures_3-at-sony: 0.1377
     source: compiled
     evidence:
       - camera-shop-0-000133#10
@@ -18262,8 +19240,8 @@ rules:
     support: 15
     probability: 0.178
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1777
       let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
@@ -18274,9 +19252,9 @@ rules:
     support: 15
     probability: 0.1492
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1479
+      let_me_introduce_the_sony-at-sony: 0.148
       this_is_the_sony_it_is_a_great-at-sony: 0.1471
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1407
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
     source: compiled
     evidence:
       - camera-shop-0-000127#5
@@ -18293,13 +19271,22 @@ rules:
       - camera-shop-0-000124#9
       - camera-shop-0-000125#9
       - camera-shop-0-000278#24
-  - rule: IF customer i_want_to_buy_this_nikon, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 10
-    probability: 0.2597
+  - rule: IF customer i_want_to_buy_this_nikon, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 7
+    probability: 0.6966
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2582
-      great_i_ll_ring_you_up-at-canon: 0.2576
-      thank_you_i_ll_get-at-canon: 0.1836
+      no_come_back_any_time-at-canon: 0.3034
+    source: compiled
+    evidence:
+      - camera-shop-0-000124#9
+      - camera-shop-0-000125#9
+      - camera-shop-0-000278#24
+  - rule: IF customer i_want_to_buy_this_nikon, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 10
+    probability: 0.3348
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.3329
+      great_i_ll_ring_you_up-at-canon: 0.3323
     source: compiled
     evidence:
       - camera-shop-0-000124#9
@@ -18309,7 +19296,7 @@ rules:
     support: 10
     probability: 0.3349
     alternatives:
-      great_i_ll_ring_you_up-at-sony: 0.3318
+      great_i_ll_ring_you_up-at-sony: 0.3317
       thank_you_i_ll_get_one-at-sony: 0.328
     source: compiled
     evidence:
@@ -18327,13 +19314,22 @@ rules:
       - camera-shop-0-000033#9
       - camera-shop-0-000495#9
       - camera-shop-0-000663#9
-  - rule: IF customer okay_i_think_i_ll_buy_this_sony, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 12
-    probability: 0.2598
+  - rule: IF customer okay_i_think_i_ll_buy_this_sony, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 8
+    probability: 0.6976
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2583
-      great_i_ll_ring_you_up-at-canon: 0.2578
-      thank_you_i_ll_get-at-canon: 0.1836
+      no_come_back_any_time-at-canon: 0.3024
+    source: compiled
+    evidence:
+      - camera-shop-0-000033#9
+      - camera-shop-0-000495#9
+      - camera-shop-0-000663#9
+  - rule: IF customer okay_i_think_i_ll_buy_this_sony, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 12
+    probability: 0.3348
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.3329
+      great_i_ll_ring_you_up-at-canon: 0.3323
     source: compiled
     evidence:
       - camera-shop-0-000033#9
@@ -18341,11 +19337,11 @@ rules:
       - camera-shop-0-000663#9
   - rule: IF customer okay_i_think_i_ll_buy_this_sony, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 12
-    probability: 0.2531
+    probability: 0.253
     alternatives:
       excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2479
-      thank_you_i_ll_get_one-at-nikon: 0.246
-      thank_you_i_ll_get-at-nikon: 0.2228
+      thank_you_i_ll_get_one-at-nikon: 0.2464
+      thank_you_i_ll_get-at-nikon: 0.2226
     source: compiled
     evidence:
       - camera-shop-0-001636#4
@@ -18395,10 +19391,15 @@ rules:
       - camera-shop-0-000604#15
   - rule: IF customer on_hiking, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 3
-    probability: 0.066
+    probability: 0.1319
+    alternatives:
+      let_me_introduce_the_canon-at-canon: 0.1316
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1315
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1203
     source: compiled
     evidence:
       - camera-shop-0-000117#7
+      - camera-shop-0-000586#1
       - camera-shop-0-000604#15
   - rule: IF customer on_hiking, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 3
@@ -18418,7 +19419,7 @@ rules:
       - camera-shop-0-000748#5
   - rule: IF customer um_is_that_camera_heavy, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.0846
+    probability: 0.0847
     source: compiled
     evidence:
       - camera-shop-0-000243#8
@@ -18488,9 +19489,9 @@ rules:
       - camera-shop-0-001154#8
   - rule: IF customer um_is_this_camera_heavy, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.1646
+    probability: 0.1648
     alternatives:
-      no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.1262
+      no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.1264
       no_it_is_not_quite_heavy-at-nikon: 0.1082
     source: compiled
     evidence:
@@ -18501,7 +19502,7 @@ rules:
     support: 2
     probability: 0.155
     alternatives:
-      no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.148
+      no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.1481
       no_it_is_not_quite_heavy-at-sony: 0.1432
     source: compiled
     evidence:
@@ -18552,10 +19553,10 @@ rules:
       - camera-shop-0-000398#4
   - rule: IF customer um_is_this_one_a_point_and_shoot, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.1325
+    probability: 0.1392
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.1171
-      no_unfortunately_this_one_is_not_a_point-at-canon: 0.117
+      no_it_is_not_a_point_and_shoot-at-canon: 0.1215
+      no_unfortunately_this_one_is_not_a_point-at-canon: 0.1215
     source: compiled
     evidence:
       - camera-shop-0-000322#14
@@ -18579,12 +19580,12 @@ rules:
       - camera-shop-0-000420#1
   - rule: IF customer and_this_one_do_easy_nothing, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.0623
+    probability: 0.074
     source: compiled
     evidence:
       - camera-shop-0-000093#3
-      - camera-shop-0-000129#32
       - camera-shop-0-000531#2
+      - camera-shop-0-001113#22
   - rule: IF customer and_is_it_one_of_those_mirrorless_cameras THEN say not_really_no-at-nikon
     support: 4
     probability: 0.5
@@ -18598,7 +19599,7 @@ rules:
       - camera-shop-0-001036#23
   - rule: IF customer and_is_it_one_of_those_mirrorless_cameras, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.063
+    probability: 0.0637
     source: compiled
     evidence:
       - camera-shop-0-001072#8
@@ -18625,20 +19626,20 @@ rules:
       - camera-shop-0-000433#7
   - rule: IF customer um_is_this_camera_light, topic canon THEN say no_unfortunately_this_one_is_not_very_light-at-canon
     support: 8
-    probability: 0.2064
+    probability: 0.2063
     alternatives:
-      no_it_is_not_very_light-at-canon: 0.2062
-      not_really_no-at-canon: 0.1737
+      no_it_is_not_very_light-at-canon: 0.2061
+      not_really_no-at-canon: 0.1738
     source: compiled
     evidence:
       - camera-shop-0-001136#9
   - rule: IF customer um_is_this_camera_light, topic nikon THEN say it_is_very_light-at-nikon
     support: 10
-    probability: 0.1643
+    probability: 0.1641
     alternatives:
-      yeah_this_one_is_very_light-at-nikon: 0.1416
-      yes_it_is_very_light_which_makes-at-nikon: 0.1401
-      i_should_mention_it_is_very_light-at-nikon: 0.1235
+      yeah_this_one_is_very_light-at-nikon: 0.1418
+      yes_it_is_very_light_which_makes-at-nikon: 0.1399
+      i_should_mention_it_is_very_light-at-nikon: 0.123
     source: compiled
     evidence:
       - camera-shop-0-000005#10
@@ -18655,11 +19656,11 @@ rules:
       - camera-shop-0-000548#5
       - camera-shop-0-000595#20
       - camera-shop-0-000746#6
-  - rule: IF customer is_it_light, topic canon THEN say no_unfortunately_this_one_is_not_very_light-at-canon
+  - rule: IF customer is_it_light, topic canon THEN say no_it_is_not_very_light-at-canon
     support: 8
     probability: 0.2131
     alternatives:
-      no_it_is_not_very_light-at-canon: 0.2131
+      no_unfortunately_this_one_is_not_very_light-at-canon: 0.213
       not_really_no-at-canon: 0.1686
     source: compiled
     evidence:
@@ -18670,7 +19671,7 @@ rules:
     support: 8
     probability: 0.1762
     alternatives:
-      yeah_this_one_is_very_light-at-sony: 0.1485
+      yeah_this_one_is_very_light-at-sony: 0.1484
       yes_it_is_very_light_which_makes-at-sony: 0.1447
       yes_it_is_very_light_which_makes_2-at-sony: 0.1396
     source: compiled
@@ -18691,7 +19692,7 @@ rules:
     probability: 0.217
     alternatives:
       no_unfortunately_this_one_is_not_full_2-at-canon: 0.2153
-      not_really_no-at-canon: 0.1821
+      not_really_no-at-canon: 0.182
     source: compiled
     evidence:
       - camera-shop-0-000261#6
@@ -18730,7 +19731,7 @@ rules:
       - camera-shop-0-000496#7
   - rule: IF customer are_there_scene_modes_on_the_alpha, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 11
-    probability: 0.105
+    probability: 0.1049
     alternatives:
       yeah_this_one_is_full_of_preset_modes-at-nikon: 0.102
     source: compiled
@@ -18750,10 +19751,10 @@ rules:
       - camera-shop-0-000268#15
   - rule: IF customer are_there_scene_modes_on_the_canon, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.1815
+    probability: 0.1814
     alternatives:
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1667
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1649
+      no_it_is_not_full_of_preset_modes-at-canon: 0.1668
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.165
     source: compiled
     evidence:
       - camera-shop-0-000079#3
@@ -18761,7 +19762,7 @@ rules:
       - camera-shop-0-000268#15
   - rule: IF customer are_there_scene_modes_on_the_canon, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 7
-    probability: 0.0958
+    probability: 0.0957
     source: compiled
     evidence:
       - camera-shop-0-000079#3
@@ -18802,7 +19803,7 @@ rules:
     probability: 0.2662
     alternatives:
       no_it_is_not_a_full_frame_camera-at-sony: 0.2646
-      not_really_no-at-sony: 0.1513
+      not_really_no-at-sony: 0.1514
       not_all_no-at-sony: 0.1003
     source: compiled
     evidence:
@@ -18821,11 +19822,11 @@ rules:
       - camera-shop-0-000158#9
   - rule: IF customer um_is_it_full_frame, topic canon THEN say it_is_a_full_frame_camera-at-canon
     support: 7
-    probability: 0.122
+    probability: 0.1221
     alternatives:
-      yeah_this_one_is_a_full_frame_camera-at-canon: 0.117
-      yeah_this_one_is_a_full_frame_camera_2-at-canon: 0.113
-      yeah_this_one_is_a_full_frame_camera_3-at-canon: 0.1063
+      yeah_this_one_is_a_full_frame_camera-at-canon: 0.1171
+      yeah_this_one_is_a_full_frame_camera_2-at-canon: 0.1131
+      yeah_this_one_is_a_full_frame_camera_3-at-canon: 0.1064
     source: compiled
     evidence:
       - camera-shop-0-000165#8
@@ -18833,9 +19834,9 @@ rules:
       - camera-shop-0-000953#11
   - rule: IF customer um_is_it_full_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 7
-    probability: 0.1125
+    probability: 0.1123
     alternatives:
-      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.1124
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.1123
       not_really_no-at-nikon: 0.101
     source: compiled
     evidence:
@@ -18871,8 +19872,8 @@ rules:
     probability: 0.277
     alternatives:
       no_it_is_not_fully_manual-at-nikon: 0.2753
-      not_really_no-at-nikon: 0.1583
-      not_no-at-nikon: 0.1508
+      not_really_no-at-nikon: 0.1584
+      not_no-at-nikon: 0.1509
     source: compiled
     evidence:
       - camera-shop-0-000024#7
@@ -18924,7 +19925,7 @@ rules:
       - camera-shop-0-000172#4
   - rule: IF customer um_does_that_one_come_in_black, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1647
+    probability: 0.1646
     source: compiled
     evidence:
       - camera-shop-0-000525#8
@@ -18946,7 +19947,7 @@ rules:
       - camera-shop-0-000542#12
   - rule: IF customer does_it_come_in_red, topic nikon THEN say yes_it_is_available_in_black-at-nikon
     support: 5
-    probability: 0.0434
+    probability: 0.0438
     source: compiled
     evidence:
       - camera-shop-0-000572#14
@@ -18972,7 +19973,7 @@ rules:
       - camera-shop-0-000184#5
   - rule: IF customer does_the_canon_lots_come_i_white, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.0475
+    probability: 0.0567
     source: compiled
     evidence:
       - camera-shop-0-000109#10
@@ -19005,10 +20006,10 @@ rules:
       - camera-shop-0-000297#8
   - rule: IF customer can_i_get_that_one_in_purple, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1763
+    probability: 0.1762
     alternatives:
-      no_unfortunately_this_one_is_not_available_3-at-canon: 0.1363
-      no_it_is_not_available_in_purple-at-canon: 0.1344
+      no_unfortunately_this_one_is_not_available_3-at-canon: 0.1364
+      no_it_is_not_available_in_purple-at-canon: 0.1345
     source: compiled
     evidence:
       - camera-shop-0-000581#18
@@ -19038,7 +20039,7 @@ rules:
       - camera-shop-0-000496#15
   - rule: IF customer can_i_get_this_camera_in_purple, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1337
+    probability: 0.1336
     source: compiled
     evidence:
       - camera-shop-0-000394#3
@@ -19071,13 +20072,21 @@ rules:
       - camera-shop-0-000035#11
       - camera-shop-0-000408#7
       - camera-shop-0-000479#7
+  - rule: IF customer okay_i_think_i_ll_buy_this_canon, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 8
+    probability: 0.6921
+    alternatives:
+      no_come_back_any_time-at-canon: 0.3079
+    source: compiled
+    evidence:
+      - camera-shop-0-001768#14
   - rule: IF customer okay_i_think_i_ll_buy_this_canon, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 11
     probability: 0.253
     alternatives:
       excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2473
-      thank_you_i_ll_get_one-at-nikon: 0.2461
-      thank_you_i_ll_get-at-nikon: 0.2225
+      thank_you_i_ll_get_one-at-nikon: 0.2464
+      thank_you_i_ll_get-at-nikon: 0.2224
     source: compiled
     evidence:
       - camera-shop-0-000035#11
@@ -19131,14 +20140,12 @@ rules:
       - camera-shop-0-000078#8
       - camera-shop-0-000151#4
       - camera-shop-0-000233#3
-  - rule: IF customer of_up_us_sports_excellent, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+  - rule: IF customer of_up_us_sports_excellent, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 3
-    probability: 0.0378
+    probability: 0.0987
     source: compiled
     evidence:
       - camera-shop-0-000151#4
-      - camera-shop-0-000233#3
-      - camera-shop-0-001680#6
   - rule: IF customer of_up_us_sports_excellent, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 3
     probability: 0.047
@@ -19165,13 +20172,18 @@ rules:
       - camera-shop-0-000142#7
       - camera-shop-0-000345#6
       - camera-shop-0-000660#11
-  - rule: IF customer having_everyday, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+  - rule: IF customer having_everyday, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 6
-    probability: 0.0803
+    probability: 0.1148
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1142
+      have_a_nice_day-at-canon: 0.1141
+      thanks_for_stopping_2-at-canon: 0.1127
     source: compiled
     evidence:
       - camera-shop-0-000142#7
-      - camera-shop-0-001914#18
+      - camera-shop-0-000345#6
+      - camera-shop-0-000660#11
   - rule: IF customer having_everyday, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 6
     probability: 0.105
@@ -19196,11 +20208,11 @@ rules:
       - camera-shop-0-000581#22
   - rule: IF customer how_heavy_2, topic nikon THEN say it_is_very_light-at-nikon
     support: 8
-    probability: 0.1805
+    probability: 0.1801
     alternatives:
-      yes_it_is_very_light_which_makes-at-nikon: 0.1612
-      yeah_this_one_is_very_light-at-nikon: 0.1541
-      i_should_mention_it_is_very_light-at-nikon: 0.1472
+      yes_it_is_very_light_which_makes-at-nikon: 0.1611
+      yeah_this_one_is_very_light-at-nikon: 0.1542
+      i_should_mention_it_is_very_light-at-nikon: 0.147
     source: compiled
     evidence:
       - camera-shop-0-000266#4
@@ -19210,8 +20222,8 @@ rules:
     support: 8
     probability: 0.2208
     alternatives:
-      yeah_this_one_is_very_light-at-sony: 0.1892
-      yes_it_is_very_light_which_makes-at-sony: 0.1789
+      yeah_this_one_is_very_light-at-sony: 0.1891
+      yes_it_is_very_light_which_makes-at-sony: 0.179
       yes_it_is_very_light_which_makes_2-at-sony: 0.1739
     source: compiled
     evidence:
@@ -19229,10 +20241,10 @@ rules:
       - camera-shop-0-000546#6
   - rule: IF customer how_many_autofocus_points_does_that_one, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 9
-    probability: 0.3693
+    probability: 0.3707
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3647
-      not_really_no-at-canon: 0.2215
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3661
+      not_really_no-at-canon: 0.2221
     source: compiled
     evidence:
       - camera-shop-0-001574#3
@@ -19261,10 +20273,10 @@ rules:
       - camera-shop-0-000271#5
   - rule: IF customer how_many_autofocus_points_does_this_camera, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 10
-    probability: 0.3499
+    probability: 0.3512
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.345
-      not_really_no-at-canon: 0.2635
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3463
+      not_really_no-at-canon: 0.2642
     source: compiled
     evidence:
       - camera-shop-0-000140#4
@@ -19292,10 +20304,10 @@ rules:
       - camera-shop-0-000405#12
   - rule: IF customer is_that_camera_pricey, topic canon THEN say it_is_on_the_expensive_side-at-canon
     support: 5
-    probability: 0.2505
+    probability: 0.2516
     alternatives:
-      yeah_this_one_is_on_the_expensive_side-at-canon: 0.2408
-      not_really_no-at-canon: 0.1189
+      yeah_this_one_is_on_the_expensive_side-at-canon: 0.242
+      not_really_no-at-canon: 0.119
     source: compiled
     evidence:
       - camera-shop-0-001347#7
@@ -19324,11 +20336,11 @@ rules:
       - camera-shop-0-000483#2
   - rule: IF customer is_the_sony_easy_to_just_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 7
-    probability: 0.1832
+    probability: 0.1956
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.183
-      not_really_no-at-canon: 0.1688
-      no_it_is_not_a_models-at-canon: 0.1049
+      no_it_is_not_a_point_and_shoot-at-canon: 0.1953
+      not_really_no-at-canon: 0.1815
+      no_it_is_not_a_models-at-canon: 0.1118
     source: compiled
     evidence:
       - camera-shop-0-000346#2
@@ -19346,7 +20358,7 @@ rules:
     support: 5
     probability: 0.1766
     alternatives:
-      no_unfortunately_this_one_is_not_a_point-at-sony: 0.1576
+      no_unfortunately_this_one_is_not_a_point-at-sony: 0.1577
       no_it_is_not_a_point_and_shoot-at-sony: 0.1559
     source: compiled
     evidence:
@@ -19366,11 +20378,11 @@ rules:
       - camera-shop-0-000740#4
   - rule: IF customer and_is_this_canon_easy_to_just_point, topic canon THEN say not_really_no-at-canon
     support: 5
-    probability: 0.1732
+    probability: 0.1855
     alternatives:
-      no_unfortunately_this_one_is_not_a_point-at-canon: 0.1725
-      no_it_is_not_a_point_and_shoot-at-canon: 0.1721
-      no_it_is_not_a_models-at-canon: 0.1035
+      no_unfortunately_this_one_is_not_a_point-at-canon: 0.1833
+      no_it_is_not_a_point_and_shoot-at-canon: 0.1829
+      no_it_is_not_a_models-at-canon: 0.11
     source: compiled
     evidence:
       - camera-shop-0-000625#7
@@ -19382,7 +20394,7 @@ rules:
     alternatives:
       yeah_this_one_is_a_point_and_shoot-at-nikon: 0.1134
       it_is_a_point_and_shoot_camera_which-at-nikon: 0.1082
-      yes_it_is_a_point_and_shoot_camera_2-at-nikon: 0.106
+      yes_it_is_a_point_and_shoot_camera_2-at-nikon: 0.1059
     source: compiled
     evidence:
       - camera-shop-0-000625#7
@@ -19390,7 +20402,7 @@ rules:
       - camera-shop-0-000740#4
   - rule: IF customer and_is_this_canon_easy_to_just_point, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
     support: 9
-    probability: 0.1703
+    probability: 0.1704
     alternatives:
       no_it_is_not_a_point_and_shoot-at-sony: 0.1689
       not_really_no-at-sony: 0.1477
@@ -19411,11 +20423,11 @@ rules:
       - camera-shop-0-000372#5
       - camera-shop-0-000482#22
   - rule: IF customer um_is_that_camera_mirrorless, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
-    support: 7
-    probability: 0.2186
+    support: 8
+    probability: 0.2185
     alternatives:
-      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.2089
-      not_really_no-at-nikon: 0.1294
+      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.2088
+      not_really_no-at-nikon: 0.1296
     source: compiled
     evidence:
       - camera-shop-0-000689#5
@@ -19423,7 +20435,7 @@ rules:
       - camera-shop-0-001693#8
   - rule: IF customer um_is_that_camera_mirrorless, topic sony THEN say yes_it_is_a_mirrorless_camera-at-sony
     support: 8
-    probability: 0.3396
+    probability: 0.3395
     alternatives:
       yeah_this_one_is_a_mirrorless_camera-at-sony: 0.2903
     source: compiled
@@ -19443,7 +20455,7 @@ rules:
       - camera-shop-0-000404#16
   - rule: IF customer is_the_canon_light, topic nikon THEN say it_is_very_light-at-nikon
     support: 5
-    probability: 0.0393
+    probability: 0.0391
     source: compiled
     evidence:
       - camera-shop-0-001446#5
@@ -19468,10 +20480,10 @@ rules:
       - camera-shop-0-000420#8
   - rule: IF customer does_that_camera_have_artistic_modes, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1616
+    probability: 0.1617
     alternatives:
-      no_it_is_not_full_of_artistic_modes-at-canon: 0.1418
-      no_unfortunately_this_one_is_not_full-at-canon: 0.1416
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.1417
+      no_unfortunately_this_one_is_not_full-at-canon: 0.1414
     source: compiled
     evidence:
       - camera-shop-0-000695#4
@@ -19479,7 +20491,7 @@ rules:
       - camera-shop-0-000812#5
   - rule: IF customer does_that_camera_have_artistic_modes, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 7
-    probability: 0.0898
+    probability: 0.0897
     source: compiled
     evidence:
       - camera-shop-0-000060#9
@@ -19487,7 +20499,7 @@ rules:
       - camera-shop-0-000714#10
   - rule: IF customer does_that_camera_have_artistic_modes, topic sony THEN say yeah_this_one_is_full_of_artistic_modes-at-sony
     support: 6
-    probability: 0.0843
+    probability: 0.0842
     source: compiled
     evidence:
       - camera-shop-0-000420#8
@@ -19505,9 +20517,9 @@ rules:
       - camera-shop-0-000211#4
   - rule: IF customer does_the_nikon_coolpix_have_preset_modes, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
     support: 6
-    probability: 0.1802
+    probability: 0.1803
     alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1786
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1787
       not_really_no-at-canon: 0.1658
     source: compiled
     evidence:
@@ -19535,7 +20547,7 @@ rules:
       - camera-shop-0-000738#2
   - rule: IF customer um_does_the_eos_have_preset_modes, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 7
-    probability: 0.0533
+    probability: 0.0529
     source: compiled
     evidence:
       - camera-shop-0-000253#6
@@ -19564,7 +20576,7 @@ rules:
     support: 7
     probability: 0.206
     alternatives:
-      no_it_is_not_full_of_artistic_modes-at-canon: 0.2003
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.2004
       not_really_no-at-canon: 0.1855
     source: compiled
     evidence:
@@ -19573,7 +20585,7 @@ rules:
       - camera-shop-0-001633#5
   - rule: IF customer are_there_art_filters_on_that_one, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 7
-    probability: 0.1109
+    probability: 0.1108
     alternatives:
       no_unfortunately_this_one_is_not_full-at-nikon: 0.1101
       not_really_no-at-nikon: 0.1059
@@ -19594,20 +20606,20 @@ rules:
       - camera-shop-0-000220#4
   - rule: IF customer is_this_canon_full_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 9
-    probability: 0.3129
+    probability: 0.3127
     alternatives:
-      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.3104
-      not_really_no-at-nikon: 0.1779
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.3103
+      not_really_no-at-nikon: 0.1781
       then_you_want_the_canon_2-at-canon: 0.1108
     source: compiled
     evidence:
       - camera-shop-0-001663#4
   - rule: IF customer is_this_canon_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
     support: 9
-    probability: 0.3251
+    probability: 0.3252
     alternatives:
       no_it_is_not_a_full_frame_camera-at-sony: 0.3227
-      not_really_no-at-sony: 0.118
+      not_really_no-at-sony: 0.1179
       not_all_no-at-sony: 0.1153
     source: compiled
     evidence:
@@ -19627,7 +20639,7 @@ rules:
       - camera-shop-0-000464#5
   - rule: IF customer does_this_one_have_a_full_frame_sensor, topic canon THEN say it_is_a_full_frame_camera-at-canon
     support: 6
-    probability: 0.0949
+    probability: 0.095
     source: compiled
     evidence:
       - camera-shop-0-000556#22
@@ -19675,10 +20687,10 @@ rules:
       - camera-shop-0-000725#5
   - rule: IF customer does_the_sony_alpha_have_a_full_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 8
-    probability: 0.1651
+    probability: 0.165
     alternatives:
       no_unfortunately_this_one_is_not_a_full-at-nikon: 0.1645
-      not_really_no-at-nikon: 0.1581
+      not_really_no-at-nikon: 0.1582
     source: compiled
     evidence:
       - camera-shop-0-001396#2
@@ -19704,7 +20716,7 @@ rules:
     support: 7
     probability: 0.1341
     alternatives:
-      no_it_is_not_a_full_frame_camera-at-nikon: 0.1058
+      no_it_is_not_a_full_frame_camera-at-nikon: 0.1057
       no_unfortunately_this_one_is_not_a_full-at-nikon: 0.1057
     source: compiled
     evidence:
@@ -19713,7 +20725,7 @@ rules:
       - camera-shop-0-000620#5
   - rule: IF customer and_does_the_coolpix_have_a_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
     support: 9
-    probability: 0.1158
+    probability: 0.1159
     alternatives:
       no_it_is_not_a_full_frame_camera-at-sony: 0.1155
       not_really_no-at-sony: 0.1053
@@ -19731,13 +20743,21 @@ rules:
       - camera-shop-0-000065#8
       - camera-shop-0-000737#9
       - camera-shop-0-000786#12
+  - rule: IF customer i_ll_take_this_canon, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 5
+    probability: 0.709
+    alternatives:
+      no_come_back_any_time-at-canon: 0.291
+    source: compiled
+    evidence:
+      - camera-shop-0-001078#8
   - rule: IF customer i_ll_take_this_canon, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 8
-    probability: 0.2534
+    probability: 0.2533
     alternatives:
       excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2478
-      thank_you_i_ll_get_one-at-nikon: 0.2464
-      thank_you_i_ll_get-at-nikon: 0.2229
+      thank_you_i_ll_get_one-at-nikon: 0.2467
+      thank_you_i_ll_get-at-nikon: 0.2227
     source: compiled
     evidence:
       - camera-shop-0-000065#8
@@ -19768,10 +20788,10 @@ rules:
       - camera-shop-0-000882#14
   - rule: IF customer and_what_colors_does_that_one_come, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.1578
+    probability: 0.1577
     alternatives:
-      no_it_is_not_available_in_lots-at-canon: 0.1112
-      no_unfortunately_this_one_is_not_available-at-canon: 0.1078
+      no_it_is_not_available_in_lots-at-canon: 0.1113
+      no_unfortunately_this_one_is_not_available-at-canon: 0.1079
     source: compiled
     evidence:
       - camera-shop-0-000322#17
@@ -19781,8 +20801,8 @@ rules:
     support: 4
     probability: 0.1514
     alternatives:
-      no_unfortunately_this_one_is_not_available-at-sony: 0.1083
-      no_it_is_not_available_in_lots-at-sony: 0.1045
+      no_unfortunately_this_one_is_not_available-at-sony: 0.1084
+      no_it_is_not_available_in_lots-at-sony: 0.1046
     source: compiled
     evidence:
       - camera-shop-0-001310#5
@@ -19820,8 +20840,8 @@ rules:
     support: 8
     probability: 0.1366
     alternatives:
-      no_it_is_not_available_in_red-at-canon: 0.1317
-      not_really_no-at-canon: 0.1228
+      no_it_is_not_available_in_red-at-canon: 0.1318
+      not_really_no-at-canon: 0.1227
     source: compiled
     evidence:
       - camera-shop-0-000014#8
@@ -19879,7 +20899,11 @@ rules:
       - camera-shop-0-000466#12
   - rule: IF customer are_the_colors, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 3
-    probability: 0.0849
+    probability: 0.1182
+    alternatives:
+      let_me_introduce_the_canon-at-canon: 0.118
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1179
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1075
     source: compiled
     evidence:
       - camera-shop-0-000848#5
@@ -19965,10 +20989,10 @@ rules:
       - camera-shop-0-000719#7
   - rule: IF customer um_can_this_do_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 9
-    probability: 0.1587
+    probability: 0.1583
     alternatives:
-      no_unfortunately_this_one_is_not_able-at-nikon: 0.1534
-      not_really_no-at-nikon: 0.1425
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.153
+      not_really_no-at-nikon: 0.1423
     source: compiled
     evidence:
       - camera-shop-0-000190#8
@@ -19976,7 +21000,7 @@ rules:
       - camera-shop-0-001131#8
   - rule: IF customer um_can_this_do_long_exposure, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
     support: 9
-    probability: 0.1373
+    probability: 0.1372
     alternatives:
       yes_it_is_able_to_do_long_exposures_2-at-sony: 0.137
       yes_it_is_able_to_do_long_exposures_5-at-sony: 0.1297
@@ -19999,11 +21023,11 @@ rules:
       - camera-shop-0-000599#3
   - rule: IF customer what_about, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 9
-    probability: 0.1622
+    probability: 0.1624
     alternatives:
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1616
-      let_me_introduce_the_canon-at-canon: 0.1615
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1466
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1617
+      let_me_introduce_the_canon-at-canon: 0.1617
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-000188#2
@@ -20032,11 +21056,11 @@ rules:
       - camera-shop-0-000464#13
   - rule: IF customer tell_me_about_this_sony, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 12
-    probability: 0.1622
+    probability: 0.1623
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1618
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1616
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1617
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.147
     source: compiled
     evidence:
       - camera-shop-0-000165#14
@@ -20044,7 +21068,7 @@ rules:
       - camera-shop-0-000464#13
   - rule: IF customer tell_me_about_this_sony, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 12
-    probability: 0.178
+    probability: 0.1781
     alternatives:
       the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
       this_is_the_nikon_it_is_a_great-at-nikon: 0.1777
@@ -20064,13 +21088,23 @@ rules:
       - camera-shop-0-000239#8
       - camera-shop-0-000245#9
       - camera-shop-0-000250#10
-  - rule: IF customer me_think_about, topic canon THEN say of_course-at-canon
-    support: 10
-    probability: 0.1883
+  - rule: IF customer me_think_about, topic canon THEN say i_should_mention_it_is_quite_heavy-at-canon
+    support: 3
+    probability: 0.3135
     alternatives:
-      sure_take_your_time-at-canon: 0.1863
-      no_problem_come_back_any_time-at-canon: 0.1846
-      no_problem_welcome_back_any_time-at-canon: 0.1398
+      no_problem_welcome_back_any_time-at-canon: 0.2225
+      sure_take-at-canon: 0.1545
+    source: compiled
+    evidence:
+      - camera-shop-0-000239#8
+      - camera-shop-0-000245#9
+      - camera-shop-0-000250#10
+  - rule: IF customer me_think_about, topic closing THEN say of_course-at-canon
+    support: 10
+    probability: 0.3381
+    alternatives:
+      sure_take_your_time-at-canon: 0.3313
+      no_problem_come_back_any_time-at-canon: 0.3306
     source: compiled
     evidence:
       - camera-shop-0-000239#8
@@ -20080,7 +21114,7 @@ rules:
     support: 10
     probability: 0.2066
     alternatives:
-      no_problem_come_back_any_time-at-sony: 0.2064
+      no_problem_come_back_any_time-at-sony: 0.2065
       sure_take_your_time-at-sony: 0.2049
       no_come_back_any_time-at-sony: 0.1713
     source: compiled
@@ -20113,8 +21147,8 @@ rules:
     probability: 0.2798
     alternatives:
       no_it_is_not_great_at_high_iso-at-sony: 0.2795
-      not_really_no-at-sony: 0.19
-      not-at-sony: 0.1689
+      not_really_no-at-sony: 0.1899
+      not-at-sony: 0.1688
     source: compiled
     evidence:
       - camera-shop-0-001387#4
@@ -20132,7 +21166,7 @@ rules:
     alternatives:
       no_unfortunately_this_one_is_not_great-at-nikon: 0.1649
       no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1461
-      yes_it_is_great_at_high_iso-at-nikon: 0.1335
+      yes_it_is_great_at_high_iso-at-nikon: 0.1336
     source: compiled
     evidence:
       - camera-shop-0-000248#10
@@ -20142,9 +21176,9 @@ rules:
     support: 8
     probability: 0.2546
     alternatives:
-      no_it_is_not_great_at_high_iso-at-sony: 0.2524
-      not_really_no-at-sony: 0.2256
-      not-at-sony: 0.179
+      no_it_is_not_great_at_high_iso-at-sony: 0.2525
+      not_really_no-at-sony: 0.2255
+      not-at-sony: 0.1789
     source: compiled
     evidence:
       - camera-shop-0-000421#8
@@ -20208,11 +21242,11 @@ rules:
       - camera-shop-0-000578#9
   - rule: IF customer can_you_tell_me_about_the_alpha, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 11
-    probability: 0.1622
+    probability: 0.1623
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1617
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1615
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
+      let_me_introduce_the_canon-at-canon: 0.1618
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1616
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000024#16
@@ -20220,10 +21254,10 @@ rules:
       - camera-shop-0-000578#9
   - rule: IF customer can_you_tell_me_about_the_alpha, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 11
-    probability: 0.178
+    probability: 0.1781
     alternatives:
       the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1777
       let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
@@ -20265,7 +21299,7 @@ rules:
       - camera-shop-0-000393#3
   - rule: IF customer um_is_the_nikon_heavy, topic canon THEN say it_is_quite_heavy-at-canon
     support: 4
-    probability: 0.0688
+    probability: 0.0689
     source: compiled
     evidence:
       - camera-shop-0-000134#3
@@ -20300,9 +21334,9 @@ rules:
       - camera-shop-0-000863#6
   - rule: IF customer and_how_heavy_is_that_one, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1568
+    probability: 0.1569
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.1265
+      no_unfortunately_this_one_is_not_very_light-at-canon: 0.1264
       no_it_is_not_very_light-at-canon: 0.126
     source: compiled
     evidence:
@@ -20327,10 +21361,10 @@ rules:
       - camera-shop-0-000458#4
   - rule: IF customer how_many_autofocus_points_does_the_alpha, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 10
-    probability: 0.3706
+    probability: 0.372
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3641
-      not_really_no-at-canon: 0.2231
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3654
+      not_really_no-at-canon: 0.2236
     source: compiled
     evidence:
       - camera-shop-0-001006#8
@@ -20357,10 +21391,10 @@ rules:
       - camera-shop-0-000129#10
   - rule: IF customer how_many_autofocus_points_does_the_canon_eos, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1519
+    probability: 0.1845
     alternatives:
-      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1468
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.1438
+      no_it_is_not_equipped_with_many_autofocus-at-canon: 0.1787
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.1751
     source: compiled
     evidence:
       - camera-shop-0-000002#9
@@ -20368,7 +21402,7 @@ rules:
       - camera-shop-0-000129#10
   - rule: IF customer how_many_autofocus_points_does_the_canon_eos, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
     support: 7
-    probability: 0.1415
+    probability: 0.1414
     alternatives:
       yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.1348
       yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1331
@@ -20380,9 +21414,9 @@ rules:
       - camera-shop-0-000129#10
   - rule: IF customer how_many_autofocus_points_does_the_canon_eos, topic sony THEN say yes_it_is_equipped_with_many_autofocus_points-at-sony
     support: 7
-    probability: 0.1371
+    probability: 0.1372
     alternatives:
-      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1341
+      yeah_this_one_is_equipped_with_many_autofocus-at-sony: 0.1342
       yes_it_is_equipped_with_many_autofocus_points_2-at-sony: 0.1266
       yes_it_is_equipped_with_many_autofocus_points_5-at-sony: 0.1183
     source: compiled
@@ -20406,8 +21440,8 @@ rules:
     probability: 0.1455
     alternatives:
       yeah_this_one_is_great_at_high_iso-at-canon: 0.1368
-      yes_it_is_great_at_high_iso_which_2-at-canon: 0.124
-      yes_it_is_great_at_high_iso_which-at-canon: 0.1232
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1241
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1233
     source: compiled
     evidence:
       - camera-shop-0-000178#2
@@ -20438,11 +21472,11 @@ rules:
       - camera-shop-0-000273#5
   - rule: IF customer is_the_sony_alpha_easy_to_just_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 8
-    probability: 0.1954
+    probability: 0.2098
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.1953
-      not_really_no-at-canon: 0.1816
-      no_it_is_not_a_models-at-canon: 0.1121
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2096
+      not_really_no-at-canon: 0.1964
+      no_it_is_not_a_models-at-canon: 0.1202
     source: compiled
     evidence:
       - camera-shop-0-000109#3
@@ -20459,7 +21493,7 @@ rules:
     probability: 0.172
     alternatives:
       no_unfortunately_this_one_is_not_a_point-at-sony: 0.1511
-      no_it_is_not_a_point_and_shoot-at-sony: 0.1493
+      no_it_is_not_a_point_and_shoot-at-sony: 0.1494
     source: compiled
     evidence:
       - camera-shop-0-000109#3
@@ -20477,11 +21511,11 @@ rules:
       - camera-shop-0-000797#19
   - rule: IF customer um_is_this_nikon_a_point_and_shoot, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 7
-    probability: 0.2722
+    probability: 0.2998
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.2717
-      not_really_no-at-canon: 0.1445
-      no_it_is_not_a_models-at-canon: 0.1329
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2992
+      not_really_no-at-canon: 0.1596
+      no_it_is_not_a_models-at-canon: 0.1459
     source: compiled
     evidence:
       - camera-shop-0-000248#6
@@ -20489,7 +21523,7 @@ rules:
       - camera-shop-0-000797#19
   - rule: IF customer um_is_this_nikon_a_point_and_shoot, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
     support: 7
-    probability: 0.2264
+    probability: 0.2265
     alternatives:
       no_it_is_not_a_point_and_shoot-at-sony: 0.2252
       not_really_no-at-sony: 0.1367
@@ -20511,9 +21545,9 @@ rules:
       - camera-shop-0-000079#6
   - rule: IF customer is_this_expensive, topic nikon THEN say no_it_is_not_on_the_expensive_side-at-nikon
     support: 8
-    probability: 0.2239
+    probability: 0.224
     alternatives:
-      no_unfortunately_this_one_is_not-at-nikon: 0.2233
+      no_unfortunately_this_one_is_not-at-nikon: 0.2234
       not_really_no-at-nikon: 0.2068
       i_should_mention_it_is_available_in_silver-at-nikon: 0.1557
     source: compiled
@@ -20522,7 +21556,7 @@ rules:
       - camera-shop-0-001437#8
   - rule: IF customer is_this_expensive, topic sony THEN say no_it_is_not_on_the_expensive_side-at-sony
     support: 8
-    probability: 0.2326
+    probability: 0.2327
     alternatives:
       no_unfortunately_this_one_is_not-at-sony: 0.2219
       not_really_no-at-sony: 0.1454
@@ -20551,7 +21585,7 @@ rules:
       - camera-shop-0-000443#3
   - rule: IF customer um_is_the_nikon_coolpix_mirrorless, topic sony THEN say yes_it_is_a_mirrorless_camera-at-sony
     support: 4
-    probability: 0.0708
+    probability: 0.0711
     source: compiled
     evidence:
       - camera-shop-0-000337#5
@@ -20570,7 +21604,10 @@ rules:
       - camera-shop-0-000212#4
   - rule: IF customer is_this_camera_cheap, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1323
+    probability: 0.1946
+    alternatives:
+      no_unfortunately_this_one_is_not_quite_cheap-at-canon: 0.1339
+      no_it_is_not_quite_cheap-at-canon: 0.1286
     source: compiled
     evidence:
       - camera-shop-0-000212#4
@@ -20599,9 +21636,10 @@ rules:
       - camera-shop-0-000800#6
   - rule: IF customer is_that_camera_cheap, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
     support: 7
-    probability: 0.1492
+    probability: 0.2221
     alternatives:
-      no_it_is_not_quite_cheap-at-canon: 0.1443
+      no_it_is_not_quite_cheap-at-canon: 0.2147
+      not_really_no-at-canon: 0.1362
     source: compiled
     evidence:
       - camera-shop-0-000738#3
@@ -20611,8 +21649,8 @@ rules:
     support: 6
     probability: 0.164
     alternatives:
-      it_is_quite_cheap_which_is_perfect-at-sony: 0.1507
-      yeah_this_one_is_quite_cheap-at-sony: 0.1496
+      it_is_quite_cheap_which_is_perfect-at-sony: 0.1508
+      yeah_this_one_is_quite_cheap-at-sony: 0.1497
       yes_it_is_quite_cheap_which_makes-at-sony: 0.1262
     source: compiled
     evidence:
@@ -20630,10 +21668,10 @@ rules:
       - camera-shop-0-000325#5
   - rule: IF customer um_is_the_coolpix_cheap, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
     support: 8
-    probability: 0.2171
+    probability: 0.2173
     alternatives:
-      no_it_is_not_quite_cheap-at-canon: 0.2131
-      not_really_no-at-canon: 0.1389
+      no_it_is_not_quite_cheap-at-canon: 0.2134
+      not_really_no-at-canon: 0.1388
     source: compiled
     evidence:
       - camera-shop-0-001907#5
@@ -20641,7 +21679,7 @@ rules:
     support: 8
     probability: 0.1912
     alternatives:
-      it_is_quite_cheap_which_is_perfect-at-sony: 0.1779
+      it_is_quite_cheap_which_is_perfect-at-sony: 0.178
       yeah_this_one_is_quite_cheap-at-sony: 0.1767
       yes_it_is_quite_cheap_which_makes-at-sony: 0.1482
     source: compiled
@@ -20661,9 +21699,9 @@ rules:
       - camera-shop-0-000587#3
   - rule: IF customer um_is_this_one_light, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.1547
+    probability: 0.1546
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.1369
+      no_unfortunately_this_one_is_not_very_light-at-canon: 0.1368
       no_it_is_not_very_light-at-canon: 0.1357
     source: compiled
     evidence:
@@ -20672,11 +21710,11 @@ rules:
       - camera-shop-0-001010#7
   - rule: IF customer um_is_this_one_light, topic nikon THEN say it_is_very_light-at-nikon
     support: 5
-    probability: 0.1456
+    probability: 0.1451
     alternatives:
-      yes_it_is_very_light_which_makes-at-nikon: 0.1256
-      yeah_this_one_is_very_light-at-nikon: 0.1253
-      i_should_mention_it_is_very_light-at-nikon: 0.1123
+      yes_it_is_very_light_which_makes-at-nikon: 0.1253
+      yeah_this_one_is_very_light-at-nikon: 0.1252
+      i_should_mention_it_is_very_light-at-nikon: 0.1119
     source: compiled
     evidence:
       - camera-shop-0-000208#18
@@ -20727,10 +21765,10 @@ rules:
       - camera-shop-0-001177#6
   - rule: IF customer um_does_the_sony_have_artistic_modes, topic canon THEN say no_unfortunately_this_one_is_not_full-at-canon
     support: 8
-    probability: 0.2148
+    probability: 0.2146
     alternatives:
-      no_it_is_not_full_of_artistic_modes-at-canon: 0.2107
-      not_really_no-at-canon: 0.1694
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.2106
+      not_really_no-at-canon: 0.1695
     source: compiled
     evidence:
       - camera-shop-0-000214#3
@@ -20740,7 +21778,7 @@ rules:
     support: 8
     probability: 0.1421
     alternatives:
-      no_unfortunately_this_one_is_not_full-at-nikon: 0.1407
+      no_unfortunately_this_one_is_not_full-at-nikon: 0.1409
     source: compiled
     evidence:
       - camera-shop-0-001933#5
@@ -20769,7 +21807,7 @@ rules:
       - camera-shop-0-000036#11
   - rule: IF customer does_this_one_have_artistic_modes, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1176
+    probability: 0.1175
     source: compiled
     evidence:
       - camera-shop-0-000024#11
@@ -20802,10 +21840,10 @@ rules:
       - camera-shop-0-000427#2
   - rule: IF customer um_does_the_sony_alpha_have_preset_modes, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
     support: 6
-    probability: 0.1995
+    probability: 0.1996
     alternatives:
       no_unfortunately_this_one_is_not_full_2-at-canon: 0.1978
-      not_really_no-at-canon: 0.1761
+      not_really_no-at-canon: 0.176
     source: compiled
     evidence:
       - camera-shop-0-000277#11
@@ -20815,9 +21853,9 @@ rules:
     support: 6
     probability: 0.1077
     alternatives:
-      yeah_this_one_is_full_of_preset_modes-at-nikon: 0.1045
-      yes_it_is_full_of_preset_modes_which_5-at-nikon: 0.1008
-      yes_it_is_full_of_preset_modes_which-at-nikon: 0.1001
+      yeah_this_one_is_full_of_preset_modes-at-nikon: 0.1044
+      yes_it_is_full_of_preset_modes_which_5-at-nikon: 0.1007
+      yes_it_is_full_of_preset_modes_which-at-nikon: 0.1
     source: compiled
     evidence:
       - camera-shop-0-000277#11
@@ -20835,10 +21873,10 @@ rules:
       - camera-shop-0-000395#7
   - rule: IF customer are_there_art_filters_on_the_coolpix, topic canon THEN say no_unfortunately_this_one_is_not_full-at-canon
     support: 7
-    probability: 0.1741
+    probability: 0.2166
     alternatives:
-      no_it_is_not_full_of_artistic_modes-at-canon: 0.1708
-      not_really_no-at-canon: 0.1313
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.2127
+      not_really_no-at-canon: 0.164
     source: compiled
     evidence:
       - camera-shop-0-000017#7
@@ -20846,9 +21884,9 @@ rules:
       - camera-shop-0-000395#7
   - rule: IF customer are_there_art_filters_on_the_coolpix, topic sony THEN say it_is_full_of_artistic_modes-at-sony
     support: 6
-    probability: 0.1096
+    probability: 0.1094
     alternatives:
-      yeah_this_one_is_full_of_artistic_modes-at-sony: 0.1079
+      yeah_this_one_is_full_of_artistic_modes-at-sony: 0.1078
       yes_it_is_full_of_artistic_modes_which-at-sony: 0.1067
     source: compiled
     evidence:
@@ -20912,10 +21950,10 @@ rules:
       - camera-shop-0-001104#6
   - rule: IF customer um_is_the_sony_alpha_full_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 7
-    probability: 0.241
+    probability: 0.2408
     alternatives:
       no_unfortunately_this_one_is_not_a_full-at-nikon: 0.2394
-      not_really_no-at-nikon: 0.1857
+      not_really_no-at-nikon: 0.1858
     source: compiled
     evidence:
       - camera-shop-0-000088#7
@@ -20938,7 +21976,7 @@ rules:
     probability: 0.2268
     alternatives:
       no_it_is_not_fully_manual-at-nikon: 0.2267
-      not_really_no-at-nikon: 0.1828
+      not_really_no-at-nikon: 0.1829
       not_no-at-nikon: 0.1437
     source: compiled
     evidence:
@@ -20970,10 +22008,10 @@ rules:
       - camera-shop-0-000171#10
   - rule: IF customer does_the_canon_eos_have_full_manual_control, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
     support: 9
-    probability: 0.2844
+    probability: 0.2845
     alternatives:
-      no_it_is_not_fully_manual-at-nikon: 0.2838
-      not_really_no-at-nikon: 0.1696
+      no_it_is_not_fully_manual-at-nikon: 0.2839
+      not_really_no-at-nikon: 0.1697
       not_no-at-nikon: 0.1583
     source: compiled
     evidence:
@@ -21003,13 +22041,22 @@ rules:
       - camera-shop-0-000319#8
       - camera-shop-0-000542#14
       - camera-shop-0-000545#3
-  - rule: IF customer i_ll_take_the_alpha, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 9
-    probability: 0.2599
+  - rule: IF customer i_ll_take_the_alpha, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 6
+    probability: 0.7018
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2584
-      great_i_ll_ring_you_up-at-canon: 0.2578
-      thank_you_i_ll_get-at-canon: 0.1835
+      no_come_back_any_time-at-canon: 0.2982
+    source: compiled
+    evidence:
+      - camera-shop-0-000319#8
+      - camera-shop-0-000542#14
+      - camera-shop-0-000545#3
+  - rule: IF customer i_ll_take_the_alpha, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 9
+    probability: 0.3348
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.3329
+      great_i_ll_ring_you_up-at-canon: 0.3323
     source: compiled
     evidence:
       - camera-shop-0-000542#14
@@ -21018,8 +22065,8 @@ rules:
     probability: 0.2531
     alternatives:
       excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2481
-      thank_you_i_ll_get_one-at-nikon: 0.2459
-      thank_you_i_ll_get-at-nikon: 0.2229
+      thank_you_i_ll_get_one-at-nikon: 0.2463
+      thank_you_i_ll_get-at-nikon: 0.2228
     source: compiled
     evidence:
       - camera-shop-0-000319#8
@@ -21039,10 +22086,10 @@ rules:
       - camera-shop-0-000999#7
   - rule: IF customer what_colors_does_that_camera_come, topic canon THEN say no_it_is_not_available_in_lots-at-canon
     support: 9
-    probability: 0.1391
+    probability: 0.1741
     alternatives:
-      no_unfortunately_this_one_is_not_available-at-canon: 0.1388
-      not_really_no-at-canon: 0.1128
+      no_unfortunately_this_one_is_not_available-at-canon: 0.1737
+      not_really_no-at-canon: 0.141
     source: compiled
     evidence:
       - camera-shop-0-000999#7
@@ -21050,7 +22097,7 @@ rules:
       - camera-shop-0-001088#4
   - rule: IF customer what_colors_does_that_camera_come, topic sony THEN say no_unfortunately_this_one_is_not_available-at-sony
     support: 9
-    probability: 0.1971
+    probability: 0.1972
     alternatives:
       not_really_no-at-sony: 0.1968
       no_it_is_not_available_in_lots-at-sony: 0.191
@@ -21072,7 +22119,7 @@ rules:
       - camera-shop-0-000362#6
   - rule: IF customer and_what_colors_does_it_come, topic canon THEN say not_really_no-at-canon
     support: 5
-    probability: 0.0934
+    probability: 0.0947
     source: compiled
     evidence:
       - camera-shop-0-000297#14
@@ -21080,7 +22127,7 @@ rules:
       - camera-shop-0-000483#6
   - rule: IF customer and_what_colors_does_it_come, topic nikon THEN say it_is_available_in_lots_of_colors-at-nikon
     support: 6
-    probability: 0.0487
+    probability: 0.0488
     source: compiled
     evidence:
       - camera-shop-0-000805#12
@@ -21153,7 +22200,7 @@ rules:
     alternatives:
       yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1743
       yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1735
-      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1626
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1627
     source: compiled
     evidence:
       - camera-shop-0-000129#12
@@ -21161,10 +22208,10 @@ rules:
       - camera-shop-0-000511#6
   - rule: IF customer can_the_canon_eos_do_beauty_retouching, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 11
-    probability: 0.2459
+    probability: 0.2458
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2417
-      not_really_no-at-sony: 0.1337
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2416
+      not_really_no-at-sony: 0.1338
     source: compiled
     evidence:
       - camera-shop-0-000129#12
@@ -21182,10 +22229,10 @@ rules:
       - camera-shop-0-000200#3
   - rule: IF customer can_the_nikon_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
     support: 8
-    probability: 0.3589
+    probability: 0.3592
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3543
-      not_really_no-at-canon: 0.1152
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3546
+      not_really_no-at-canon: 0.1158
     source: compiled
     evidence:
       - camera-shop-0-000104#7
@@ -21193,10 +22240,10 @@ rules:
       - camera-shop-0-000200#3
   - rule: IF customer can_the_nikon_do_beauty_retouching, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 7
-    probability: 0.2461
+    probability: 0.2458
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2429
-      not_really_no-at-sony: 0.1365
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2427
+      not_really_no-at-sony: 0.1368
     source: compiled
     evidence:
       - camera-shop-0-000104#7
@@ -21214,10 +22261,10 @@ rules:
       - camera-shop-0-000493#12
   - rule: IF customer um_does_that_one_have_retouch_effects, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
     support: 8
-    probability: 0.3011
+    probability: 0.3016
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3005
-      not_really_no-at-canon: 0.1988
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.301
+      not_really_no-at-canon: 0.1993
     source: compiled
     evidence:
       - camera-shop-0-000493#12
@@ -21225,11 +22272,11 @@ rules:
       - camera-shop-0-001965#9
   - rule: IF customer um_does_that_one_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 8
-    probability: 0.2011
+    probability: 0.201
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1974
-      not_really_no-at-sony: 0.1714
-      not-at-sony: 0.1086
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1973
+      not_really_no-at-sony: 0.1715
+      not-at-sony: 0.1087
     source: compiled
     evidence:
       - camera-shop-0-000442#6
@@ -21246,10 +22293,10 @@ rules:
       - camera-shop-0-000372#4
   - rule: IF customer um_does_that_camera_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 8
-    probability: 0.1764
+    probability: 0.1763
     alternatives:
-      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1608
-      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1589
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1607
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1587
       yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.148
     source: compiled
     evidence:
@@ -21258,10 +22305,10 @@ rules:
       - camera-shop-0-001546#4
   - rule: IF customer um_does_that_camera_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 8
-    probability: 0.2418
+    probability: 0.2417
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2368
-      not_really_no-at-sony: 0.1363
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2366
+      not_really_no-at-sony: 0.1364
     source: compiled
     evidence:
       - camera-shop-0-000580#6
@@ -21279,16 +22326,16 @@ rules:
       - camera-shop-0-000761#3
   - rule: IF customer can_i_take_long_exposure_shots_3, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
     support: 8
-    probability: 0.162
+    probability: 0.1731
     alternatives:
-      yeah_this_one_is_able_to_do_long-at-canon: 0.1572
-      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1556
-      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1499
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1679
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1662
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1602
     source: compiled
     evidence:
-      - camera-shop-0-000508#2
       - camera-shop-0-000805#16
       - camera-shop-0-001136#6
+      - camera-shop-0-001203#9
   - rule: IF customer can_i_take_long_exposure_shots_3, topic sony THEN say yes_it_is_able_to_do_long_exposures-at-sony
     support: 8
     probability: 0.1456
@@ -21314,7 +22361,7 @@ rules:
     support: 8
     probability: 0.178
     alternatives:
-      yeah_this_one_is_able_to_do_long-at-canon: 0.1732
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1731
       yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1718
       yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1652
     source: compiled
@@ -21324,9 +22371,9 @@ rules:
       - camera-shop-0-000538#2
   - rule: IF customer and_can_i_take_long_exposure_shots_3, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 8
-    probability: 0.2651
+    probability: 0.265
     alternatives:
-      no_unfortunately_this_one_is_not_able-at-nikon: 0.2494
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2493
       not_really_no-at-nikon: 0.1778
       not-at-nikon: 0.1194
     source: compiled
@@ -21347,11 +22394,11 @@ rules:
       - camera-shop-0-000201#6
   - rule: IF customer can_the_canon_do_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 10
-    probability: 0.2379
+    probability: 0.2373
     alternatives:
-      no_unfortunately_this_one_is_not_able-at-nikon: 0.2295
-      not_really_no-at-nikon: 0.2044
-      not-at-nikon: 0.1296
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2289
+      not_really_no-at-nikon: 0.2039
+      not-at-nikon: 0.1293
     source: compiled
     evidence:
       - camera-shop-0-001257#19
@@ -21380,11 +22427,11 @@ rules:
       - camera-shop-0-000272#2
   - rule: IF customer um_is_the_alpha_a_point_and_shoot, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 8
-    probability: 0.2313
+    probability: 0.252
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.2311
-      not_really_no-at-canon: 0.1989
-      no_it_is_not_a_models-at-canon: 0.1295
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2517
+      not_really_no-at-canon: 0.2181
+      no_it_is_not_a_models-at-canon: 0.1409
     source: compiled
     evidence:
       - camera-shop-0-000643#4
@@ -21459,10 +22506,10 @@ rules:
       - camera-shop-0-001332#4
   - rule: IF customer is_there_something_equipped_with_many_autofocus, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 4
-    probability: 0.3699
+    probability: 0.3714
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3653
-      not_really_no-at-canon: 0.2203
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3668
+      not_really_no-at-canon: 0.2208
     source: compiled
     evidence:
       - camera-shop-0-000505#3
@@ -21502,7 +22549,7 @@ rules:
       - camera-shop-0-001209#10
   - rule: IF customer is_this_one_heavy, topic canon THEN say it_is_quite_heavy-at-canon
     support: 5
-    probability: 0.0917
+    probability: 0.0934
     source: compiled
     evidence:
       - camera-shop-0-000334#4
@@ -21538,19 +22585,19 @@ rules:
       - camera-shop-0-000746#17
   - rule: IF customer um_is_it_heavy, topic canon THEN say it_is_quite_heavy-at-canon
     support: 6
-    probability: 0.23
+    probability: 0.2304
     alternatives:
-      yeah_this_one_is_quite_heavy-at-canon: 0.225
-      not_really_no-at-canon: 0.1405
+      yeah_this_one_is_quite_heavy-at-canon: 0.2254
+      not_really_no-at-canon: 0.1404
     source: compiled
     evidence:
       - camera-shop-0-000890#5
   - rule: IF customer um_is_it_heavy, topic nikon THEN say no_unfortunately_this_one_is_not_quite_heavy-at-nikon
     support: 6
-    probability: 0.1179
+    probability: 0.1181
     alternatives:
-      not_really_no-at-nikon: 0.1144
-      no_it_is_not_quite_heavy-at-nikon: 0.1054
+      not_really_no-at-nikon: 0.1146
+      no_it_is_not_quite_heavy-at-nikon: 0.1055
     source: compiled
     evidence:
       - camera-shop-0-000746#17
@@ -21561,7 +22608,7 @@ rules:
     probability: 0.148
     alternatives:
       no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.1181
-      no_it_is_not_quite_heavy-at-sony: 0.1149
+      no_it_is_not_quite_heavy-at-sony: 0.115
     source: compiled
     evidence:
       - camera-shop-0-000113#8
@@ -21580,10 +22627,10 @@ rules:
       - camera-shop-0-000456#1
   - rule: IF customer and_how_good_is_the_autofocus_3, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 9
-    probability: 0.3526
+    probability: 0.3537
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3449
-      not_really_no-at-canon: 0.2695
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.346
+      not_really_no-at-canon: 0.2699
     source: compiled
     evidence:
       - camera-shop-0-000456#1
@@ -21592,7 +22639,7 @@ rules:
     probability: 0.1591
     alternatives:
       yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.1513
-      yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1496
+      yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1495
       yes_it_is_equipped_with_many_autofocus_points_2-at-nikon: 0.1367
     source: compiled
     evidence:
@@ -21612,10 +22659,10 @@ rules:
       - camera-shop-0-000353#17
   - rule: IF customer and_how_good_is_the_autofocus_4, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 9
-    probability: 0.3763
+    probability: 0.3775
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3685
-      not_really_no-at-canon: 0.2185
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3697
+      not_really_no-at-canon: 0.2189
     source: compiled
     evidence:
       - camera-shop-0-000190#9
@@ -21645,7 +22692,7 @@ rules:
       - camera-shop-0-000206#9
   - rule: IF customer and_how_good_is_the_autofocus_5, topic canon THEN say not_really_no-at-canon
     support: 5
-    probability: 0.1421
+    probability: 0.1422
     source: compiled
     evidence:
       - camera-shop-0-000000#4
@@ -21675,17 +22722,17 @@ rules:
       - camera-shop-0-000404#10
   - rule: IF customer um_how_is_the_iso_on_that_one, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 7
-    probability: 0.1533
+    probability: 0.1534
     alternatives:
       yeah_this_one_is_great_at_high_iso-at-canon: 0.1434
       yes_it_is_great_at_high_iso_which_2-at-canon: 0.1311
-      yes_it_is_great_at_high_iso_which-at-canon: 0.129
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1291
     source: compiled
     evidence:
       - camera-shop-0-000934#7
   - rule: IF customer um_how_is_the_iso_on_that_one, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
     support: 7
-    probability: 0.2697
+    probability: 0.2698
     alternatives:
       no_it_is_not_great_at_high_iso-at-sony: 0.2696
       not_really_no-at-sony: 0.2034
@@ -21718,10 +22765,10 @@ rules:
       - camera-shop-0-001338#15
   - rule: IF customer um_is_it_a_dslr, topic sony THEN say no_unfortunately_this_one_is_not_a_dslr-at-sony
     support: 7
-    probability: 0.2041
+    probability: 0.2042
     alternatives:
-      no_it_is_not_a_dslr-at-sony: 0.1972
-      not_really_no-at-sony: 0.1585
+      no_it_is_not_a_dslr-at-sony: 0.1973
+      not_really_no-at-sony: 0.1584
     source: compiled
     evidence:
       - camera-shop-0-000130#5
@@ -21740,11 +22787,11 @@ rules:
       - camera-shop-0-000335#6
   - rule: IF customer is_the_alpha_a_dslr, topic canon THEN say it_is_a_dslr-at-canon
     support: 7
-    probability: 0.2782
+    probability: 0.2786
     alternatives:
-      yeah_this_one_is_a_dslr-at-canon: 0.234
-      one_nice_thing_2-at-canon: 0.1982
-      not_really_no-at-canon: 0.1201
+      yeah_this_one_is_a_dslr-at-canon: 0.2344
+      one_nice_thing_2-at-canon: 0.1986
+      not_really_no-at-canon: 0.12
     source: compiled
     evidence:
       - camera-shop-0-000156#2
@@ -21761,23 +22808,24 @@ rules:
       - camera-shop-0-000156#2
       - camera-shop-0-000309#7
       - camera-shop-0-000335#6
-  - rule: IF customer and_is_this_one_of_those_mirrorless_cameras THEN say yes_it_is_a_mirrorless_camera-at-sony
-    support: 3
-    probability: 0.0213
-    source: compiled
-    evidence:
-      - camera-shop-0-000331#12
-      - camera-shop-0-000684#11
-      - camera-shop-0-001138#7
   - rule: IF customer and_is_this_one_of_those_mirrorless_cameras, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
-    support: 3
+    support: 4
     probability: 0.1063
     alternatives:
-      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.1021
+      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.1019
     source: compiled
     evidence:
       - camera-shop-0-000331#12
       - camera-shop-0-001920#2
+  - rule: IF customer and_is_this_one_of_those_mirrorless_cameras, topic sony THEN say yes_it_is_a_mirrorless_camera-at-sony
+    support: 3
+    probability: 0.1448
+    alternatives:
+      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.1304
+    source: compiled
+    evidence:
+      - camera-shop-0-001138#7
+      - camera-shop-0-001148#8
   - rule: IF customer and_does_the_sony_alpha_have_high_iso THEN say no_unfortunately_this_one_is_not_great-at-sony
     support: 5
     probability: 0.7143
@@ -21790,9 +22838,9 @@ rules:
       - camera-shop-0-000113#3
   - rule: IF customer and_does_the_sony_alpha_have_high_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 6
-    probability: 0.1139
+    probability: 0.114
     alternatives:
-      yeah_this_one_is_great_at_high_iso-at-canon: 0.1069
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.107
     source: compiled
     evidence:
       - camera-shop-0-000021#8
@@ -21828,7 +22876,7 @@ rules:
       - camera-shop-0-000692#6
   - rule: IF customer does THEN say anything_else_i_can_help-at-canon
     support: 3
-    probability: 0.0213
+    probability: 0.0279
     source: compiled
     evidence:
       - camera-shop-0-000010#5
@@ -21844,7 +22892,7 @@ rules:
       - camera-shop-0-001638#4
   - rule: IF customer does, topic sony THEN say anything_else_i_can_help-at-sony
     support: 2
-    probability: 0.0583
+    probability: 0.0582
     source: compiled
     evidence:
       - camera-shop-0-000010#5
@@ -21862,11 +22910,11 @@ rules:
       - camera-shop-0-000353#14
   - rule: IF customer does_it_have_full_manual_control, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
     support: 8
-    probability: 0.2894
+    probability: 0.2895
     alternatives:
       no_it_is_not_fully_manual-at-nikon: 0.2883
       not_really_no-at-nikon: 0.1632
-      not_no-at-nikon: 0.1572
+      not_no-at-nikon: 0.1573
     source: compiled
     evidence:
       - camera-shop-0-000259#4
@@ -21896,7 +22944,7 @@ rules:
       - camera-shop-0-000233#4
   - rule: IF customer does_the_nikon_have_full_manual_control, topic canon THEN say it_is_fully_manual_if_you_want-at-canon
     support: 7
-    probability: 0.0981
+    probability: 0.0982
     source: compiled
     evidence:
       - camera-shop-0-000047#8
@@ -21904,11 +22952,11 @@ rules:
       - camera-shop-0-000233#4
   - rule: IF customer does_the_nikon_have_full_manual_control, topic sony THEN say it_is_fully_manual_if_you_want-at-sony
     support: 7
-    probability: 0.1198
+    probability: 0.1181
     alternatives:
-      yes_it_is_fully_manual_if_you_want-at-sony: 0.1185
-      yeah_this_one_is_fully_manual-at-sony: 0.1172
-      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1057
+      yes_it_is_fully_manual_if_you_want-at-sony: 0.1169
+      yeah_this_one_is_fully_manual-at-sony: 0.1156
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1043
     source: compiled
     evidence:
       - camera-shop-0-000047#8
@@ -21916,29 +22964,28 @@ rules:
       - camera-shop-0-000233#4
   - rule: IF customer take THEN say hi_are_you_looking_for_anything_in_particular-at-middle
     support: 3
-    probability: 0.0351
+    probability: 0.0373
     source: compiled
     evidence:
       - camera-shop-0-000069#13
       - camera-shop-0-000257#1
       - camera-shop-0-000297#18
-  - rule: IF customer take, topic canon THEN say thank_you_i_ll_get_one-at-canon
+  - rule: IF customer take, topic closing THEN say thank_you_i_ll_get_one-at-canon
     support: 4
-    probability: 0.1044
+    probability: 0.3347
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.104
-      great_i_ll_ring_you_up-at-canon: 0.1037
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.3329
+      great_i_ll_ring_you_up-at-canon: 0.3324
     source: compiled
     evidence:
       - camera-shop-0-000297#18
       - camera-shop-0-000774#9
-      - camera-shop-0-001596#3
   - rule: IF customer take, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 4
-    probability: 0.1065
+    probability: 0.1064
     alternatives:
       excellent_choice_let_s_go_to_the_counter-at-nikon: 0.104
-      thank_you_i_ll_get_one-at-nikon: 0.1034
+      thank_you_i_ll_get_one-at-nikon: 0.1035
     source: compiled
     evidence:
       - camera-shop-0-001030#10
@@ -21964,10 +23011,10 @@ rules:
       - camera-shop-0-000424#3
   - rule: IF customer does_the_coolpix_come_in_different_colors, topic canon THEN say no_it_is_not_available_in_lots-at-canon
     support: 5
-    probability: 0.1379
+    probability: 0.138
     alternatives:
       not_really_no-at-canon: 0.1374
-      no_unfortunately_this_one_is_not_available-at-canon: 0.1369
+      no_unfortunately_this_one_is_not_available-at-canon: 0.137
     source: compiled
     evidence:
       - camera-shop-0-000004#3
@@ -21978,7 +23025,7 @@ rules:
     probability: 0.1957
     alternatives:
       no_unfortunately_this_one_is_not_available-at-sony: 0.1573
-      no_it_is_not_available_in_lots-at-sony: 0.1515
+      no_it_is_not_available_in_lots-at-sony: 0.1516
     source: compiled
     evidence:
       - camera-shop-0-000424#3
@@ -22024,7 +23071,7 @@ rules:
     alternatives:
       no_unfortunately_this_one_is_not_available_7-at-canon: 0.1673
       no_unfortunately_one_is_not_available_silver-at-canon: 0.1658
-      no_it_is_not_available-at-canon: 0.1394
+      no_it_is_not_available-at-canon: 0.1395
     source: compiled
     evidence:
       - camera-shop-0-001027#5
@@ -22053,8 +23100,8 @@ rules:
     support: 6
     probability: 0.2308
     alternatives:
-      no_it_is_not_available_in_white-at-canon: 0.2132
-      not_really_no-at-canon: 0.1493
+      no_it_is_not_available_in_white-at-canon: 0.2133
+      not_really_no-at-canon: 0.1492
     source: compiled
     evidence:
       - camera-shop-0-001495#12
@@ -22080,7 +23127,7 @@ rules:
       - camera-shop-0-000525#18
   - rule: IF customer does_it_come_in_silver, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1135
+    probability: 0.1154
     source: compiled
     evidence:
       - camera-shop-0-000773#5
@@ -22104,10 +23151,10 @@ rules:
       - camera-shop-0-000273#10
   - rule: IF customer does_it_come_in_pink, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1388
+    probability: 0.139
     alternatives:
-      no_it_is_not_available_in_pink-at-canon: 0.1305
-      no_unfortunately_this_one_is_not_available_5-at-canon: 0.1302
+      no_it_is_not_available_in_pink-at-canon: 0.1307
+      no_unfortunately_this_one_is_not_available_5-at-canon: 0.1305
     source: compiled
     evidence:
       - camera-shop-0-000183#20
@@ -22132,7 +23179,7 @@ rules:
       - camera-shop-0-000674#2
   - rule: IF customer and_can_i_get_the_nikon_coolpix, topic sony THEN say no_unfortunately_this_one_is_not_available_4-at-sony
     support: 5
-    probability: 0.1325
+    probability: 0.1326
     alternatives:
       no_it_is_not_available_in_red-at-sony: 0.1292
       no_it_is_not_available_in_purple-at-sony: 0.1062
@@ -22152,16 +23199,16 @@ rules:
       - camera-shop-0-000314#7
   - rule: IF customer and_can_i_get_that_camera_in_purple, topic canon THEN say no_it_is_not_available_in_purple-at-canon
     support: 8
-    probability: 0.1986
+    probability: 0.1987
     alternatives:
       no_unfortunately_this_one_is_not_available_3-at-canon: 0.1928
-      not_really_no-at-canon: 0.1438
+      not_really_no-at-canon: 0.1437
     source: compiled
     evidence:
       - camera-shop-0-001807#9
   - rule: IF customer and_can_i_get_that_camera_in_purple, topic sony THEN say no_it_is_not_available_in_purple-at-sony
     support: 9
-    probability: 0.1759
+    probability: 0.176
     alternatives:
       no_unfortunately_this_one_is_not_available_3-at-sony: 0.1732
       not_really_no-at-sony: 0.1246
@@ -22184,9 +23231,9 @@ rules:
     support: 8
     probability: 0.1781
     alternatives:
-      yeah_this_one_is_able_to_do_long-at-canon: 0.1732
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1731
       yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1717
-      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1651
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1652
     source: compiled
     evidence:
       - camera-shop-0-000002#6
@@ -22194,9 +23241,9 @@ rules:
       - camera-shop-0-000291#5
   - rule: IF customer and_can_i_take_long_exposure_shots_4, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 8
-    probability: 0.2651
+    probability: 0.2649
     alternatives:
-      no_unfortunately_this_one_is_not_able-at-nikon: 0.2502
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2501
       not_really_no-at-nikon: 0.1773
       not-at-nikon: 0.1189
     source: compiled
@@ -22217,7 +23264,7 @@ rules:
       - camera-shop-0-000237#5
   - rule: IF customer can_the_nikon_do_long_exposure, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
     support: 7
-    probability: 0.1628
+    probability: 0.1629
     alternatives:
       yeah_this_one_is_able_to_do_long-at-canon: 0.1582
       yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1556
@@ -22229,11 +23276,11 @@ rules:
       - camera-shop-0-000237#5
   - rule: IF customer can_the_nikon_do_long_exposure, topic nikon THEN say not_really_no-at-nikon
     support: 4
-    probability: 0.2003
+    probability: 0.2
     alternatives:
-      no_it_is_not_able_to_do_long-at-nikon: 0.1779
-      no_unfortunately_this_one_is_not_able-at-nikon: 0.1765
-      not-at-nikon: 0.1204
+      no_it_is_not_able_to_do_long-at-nikon: 0.1775
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.1761
+      not-at-nikon: 0.1202
     source: compiled
     evidence:
       - camera-shop-0-000065#3
@@ -22262,10 +23309,10 @@ rules:
       - camera-shop-0-000405#14
   - rule: IF customer and_can_this_do_bulb_exposures, topic nikon THEN say not_really_no-at-nikon
     support: 4
-    probability: 0.1863
+    probability: 0.1801
     alternatives:
-      not-at-nikon: 0.1134
-      no_it_is_not_equipped_with_a_bulb-at-nikon: 0.1044
+      not-at-nikon: 0.1097
+      no_it_is_not_equipped_with_a_bulb-at-nikon: 0.1009
     source: compiled
     evidence:
       - camera-shop-0-000333#6
@@ -22307,11 +23354,11 @@ rules:
       - camera-shop-0-000677#3
   - rule: IF customer what_about_the_alpha, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 10
-    probability: 0.1622
+    probability: 0.1623
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1616
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1613
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
+      let_me_introduce_the_canon-at-canon: 0.1617
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1614
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000097#8
@@ -22321,8 +23368,8 @@ rules:
     support: 10
     probability: 0.178
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
       this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
       let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
@@ -22352,10 +23399,10 @@ rules:
       - camera-shop-0-000428#10
   - rule: IF customer how_heavy_is_the_alpha, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.1201
+    probability: 0.12
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.1171
-      no_it_is_not_very_light-at-canon: 0.117
+      no_unfortunately_this_one_is_not_very_light-at-canon: 0.1172
+      no_it_is_not_very_light-at-canon: 0.1172
     source: compiled
     evidence:
       - camera-shop-0-000055#6
@@ -22363,11 +23410,11 @@ rules:
       - camera-shop-0-000428#10
   - rule: IF customer how_heavy_is_the_alpha, topic nikon THEN say it_is_very_light-at-nikon
     support: 6
-    probability: 0.1337
+    probability: 0.1336
     alternatives:
-      yes_it_is_very_light_which_makes-at-nikon: 0.1154
-      yeah_this_one_is_very_light-at-nikon: 0.1152
-      i_should_mention_it_is_very_light-at-nikon: 0.1031
+      yes_it_is_very_light_which_makes-at-nikon: 0.1153
+      yeah_this_one_is_very_light-at-nikon: 0.1153
+      i_should_mention_it_is_very_light-at-nikon: 0.1028
     source: compiled
     evidence:
       - camera-shop-0-001077#3
@@ -22384,11 +23431,11 @@ rules:
       - camera-shop-0-000158#8
   - rule: IF customer um_is_this_camera_a_dslr, topic canon THEN say it_is_a_dslr-at-canon
     support: 7
-    probability: 0.2274
+    probability: 0.2278
     alternatives:
-      yeah_this_one_is_a_dslr-at-canon: 0.1934
-      one_nice_thing_2-at-canon: 0.1529
-      not_really_no-at-canon: 0.1074
+      yeah_this_one_is_a_dslr-at-canon: 0.1938
+      one_nice_thing_2-at-canon: 0.1531
+      not_really_no-at-canon: 0.1073
     source: compiled
     evidence:
       - camera-shop-0-000663#3
@@ -22408,7 +23455,7 @@ rules:
     support: 4
     probability: 0.1746
     alternatives:
-      no_unfortunately_this_one_is_not_a_dslr-at-sony: 0.1697
+      no_unfortunately_this_one_is_not_a_dslr-at-sony: 0.1698
       no_it_is_not_a_dslr-at-sony: 0.1631
     source: compiled
     evidence:
@@ -22428,10 +23475,10 @@ rules:
       - camera-shop-0-000926#7
   - rule: IF customer um_is_that_camera_light, topic canon THEN say no_unfortunately_this_one_is_not_very_light-at-canon
     support: 7
-    probability: 0.1382
+    probability: 0.1928
     alternatives:
-      no_it_is_not_very_light-at-canon: 0.1382
-      not_really_no-at-canon: 0.1142
+      no_it_is_not_very_light-at-canon: 0.1927
+      not_really_no-at-canon: 0.1596
     source: compiled
     evidence:
       - camera-shop-0-000890#8
@@ -22442,7 +23489,7 @@ rules:
     probability: 0.1294
     alternatives:
       yeah_this_one_is_very_light-at-sony: 0.1098
-      yes_it_is_very_light_which_makes-at-sony: 0.1064
+      yes_it_is_very_light_which_makes-at-sony: 0.1065
       yes_it_is_very_light_which_makes_2-at-sony: 0.1029
     source: compiled
     evidence:
@@ -22460,7 +23507,7 @@ rules:
       - camera-shop-0-000429#3
   - rule: IF customer um_is_the_canon_eos_heavy, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.0815
+    probability: 0.0827
     source: compiled
     evidence:
       - camera-shop-0-000127#11
@@ -22468,7 +23515,7 @@ rules:
       - camera-shop-0-000429#3
   - rule: IF customer um_is_the_canon_eos_heavy, topic nikon THEN say it_is_quite_cheap-at-nikon
     support: 3
-    probability: 0.049
+    probability: 0.0487
     source: compiled
     evidence:
       - camera-shop-0-000127#11
@@ -22531,9 +23578,13 @@ rules:
       - camera-shop-0-000145#13
       - camera-shop-0-000265#8
       - camera-shop-0-000735#6
-  - rule: IF customer you, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+  - rule: IF customer you, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 9
-    probability: 0.0966
+    probability: 0.1212
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1206
+      have_a_nice_day-at-canon: 0.1205
+      thanks_for_stopping_2-at-canon: 0.119
     source: compiled
     evidence:
       - camera-shop-0-001029#7
@@ -22563,10 +23614,10 @@ rules:
       - camera-shop-0-000899#7
   - rule: IF customer and_does_this_one_weigh_a_lot, topic nikon THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.1507
+    probability: 0.1508
     alternatives:
-      no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.1409
-      no_it_is_not_quite_heavy-at-nikon: 0.1185
+      no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.141
+      no_it_is_not_quite_heavy-at-nikon: 0.1186
     source: compiled
     evidence:
       - camera-shop-0-001863#5
@@ -22583,11 +23634,10 @@ rules:
       - camera-shop-0-001700#9
   - rule: IF customer does_it_weigh_a_lot, topic canon THEN say it_is_quite_heavy-at-canon
     support: 2
-    probability: 0.0741
+    probability: 0.0921
     source: compiled
     evidence:
       - camera-shop-0-001380#7
-      - camera-shop-0-001709#7
   - rule: IF customer is_there_a_white_version_of_that_one THEN say no_it_is_not_available_in_white-at-nikon
     support: 2
     probability: 0.3333
@@ -22601,7 +23651,7 @@ rules:
       - camera-shop-0-000088#11
   - rule: IF customer is_there_a_white_version_of_that_one, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1146
+    probability: 0.1359
     source: compiled
     evidence:
       - camera-shop-0-000039#6
@@ -22609,7 +23659,7 @@ rules:
       - camera-shop-0-000489#14
   - rule: IF customer is_there_a_white_version_of_that_one, topic sony THEN say it_is_available_in_white-at-sony
     support: 6
-    probability: 0.1209
+    probability: 0.121
     alternatives:
       yeah_this_one_is_available_in_white-at-sony: 0.1183
     source: compiled
@@ -22629,10 +23679,10 @@ rules:
       - camera-shop-0-000833#9
   - rule: IF customer um_is_that_one_heavy, topic canon THEN say it_is_quite_heavy-at-canon
     support: 4
-    probability: 0.1755
+    probability: 0.1758
     alternatives:
-      yeah_this_one_is_quite_heavy-at-canon: 0.172
-      not_really_no-at-canon: 0.1081
+      yeah_this_one_is_quite_heavy-at-canon: 0.1724
+      not_really_no-at-canon: 0.108
     source: compiled
     evidence:
       - camera-shop-0-000841#3
@@ -22648,7 +23698,7 @@ rules:
       - camera-shop-0-001577#5
   - rule: IF customer and_how_heavy_is_this_one THEN say it_is_very_light-at-sony
     support: 3
-    probability: 0.0768
+    probability: 0.0711
     source: compiled
     evidence:
       - camera-shop-0-000556#5
@@ -22656,20 +23706,20 @@ rules:
       - camera-shop-0-001372#5
   - rule: IF customer and_how_heavy_is_this_one, topic canon THEN say no_it_is_not_very_light-at-canon
     support: 3
-    probability: 0.2653
+    probability: 0.2654
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2644
-      not_really_no-at-canon: 0.1433
+      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2646
+      not_really_no-at-canon: 0.1431
     source: compiled
     evidence:
       - camera-shop-0-000556#5
   - rule: IF customer and_how_heavy_is_this_one, topic nikon THEN say it_is_very_light-at-nikon
     support: 3
-    probability: 0.1624
+    probability: 0.1622
     alternatives:
-      yes_it_is_very_light_which_makes-at-nikon: 0.142
-      yeah_this_one_is_very_light-at-nikon: 0.1394
-      i_should_mention_it_is_very_light-at-nikon: 0.1285
+      yes_it_is_very_light_which_makes-at-nikon: 0.1419
+      yeah_this_one_is_very_light-at-nikon: 0.1395
+      i_should_mention_it_is_very_light-at-nikon: 0.1282
     source: compiled
     evidence:
       - camera-shop-0-000556#5
@@ -22688,10 +23738,10 @@ rules:
       - camera-shop-0-000461#5
   - rule: IF customer um_how_many_autofocus_points_does_this_nikon, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 8
-    probability: 0.371
+    probability: 0.3724
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3653
-      not_really_no-at-canon: 0.2191
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3666
+      not_really_no-at-canon: 0.2197
     source: compiled
     evidence:
       - camera-shop-0-000000#3
@@ -22719,10 +23769,10 @@ rules:
       - camera-shop-0-000182#4
   - rule: IF customer how_good_is_the_autofocus_on_that_camera, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 8
-    probability: 0.3738
+    probability: 0.3751
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3678
-      not_really_no-at-canon: 0.2166
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3691
+      not_really_no-at-canon: 0.2171
     source: compiled
     evidence:
       - camera-shop-0-001169#10
@@ -22752,11 +23802,11 @@ rules:
       - camera-shop-0-000853#9
   - rule: IF customer how_is_the_iso_on_the_alpha, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 6
-    probability: 0.1458
+    probability: 0.1459
     alternatives:
-      yeah_this_one_is_great_at_high_iso-at-canon: 0.1359
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.136
       yes_it_is_great_at_high_iso_which_2-at-canon: 0.1241
-      yes_it_is_great_at_high_iso_which-at-canon: 0.1228
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1229
     source: compiled
     evidence:
       - camera-shop-0-000387#14
@@ -22784,10 +23834,10 @@ rules:
       - camera-shop-0-000705#7
   - rule: IF customer how_much_is_this_one, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
     support: 6
-    probability: 0.2517
+    probability: 0.252
     alternatives:
-      no_it_is_not_quite_cheap-at-canon: 0.2511
-      not_really_no-at-canon: 0.1395
+      no_it_is_not_quite_cheap-at-canon: 0.2514
+      not_really_no-at-canon: 0.1394
     source: compiled
     evidence:
       - camera-shop-0-000425#8
@@ -22806,7 +23856,7 @@ rules:
       - camera-shop-0-001616#16
   - rule: IF customer is_this_easy_to_just_point_and_shoot THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
     support: 6
-    probability: 0.0457
+    probability: 0.0427
     source: compiled
     evidence:
       - camera-shop-0-000017#9
@@ -22814,21 +23864,21 @@ rules:
       - camera-shop-0-000692#5
   - rule: IF customer is_this_easy_to_just_point_and_shoot, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 6
-    probability: 0.2577
+    probability: 0.2829
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.2572
-      not_really_no-at-canon: 0.1764
-      no_it_is_not_a_models-at-canon: 0.1343
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2823
+      not_really_no-at-canon: 0.1947
+      no_it_is_not_a_models-at-canon: 0.1471
     source: compiled
     evidence:
       - camera-shop-0-000418#5
       - camera-shop-0-001588#5
   - rule: IF customer is_this_easy_to_just_point_and_shoot, topic sony THEN say no_unfortunately_this_one_is_not_a_point-at-sony
     support: 6
-    probability: 0.2014
+    probability: 0.2015
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-sony: 0.1998
-      not_really_no-at-sony: 0.164
+      no_it_is_not_a_point_and_shoot-at-sony: 0.1999
+      not_really_no-at-sony: 0.1639
     source: compiled
     evidence:
       - camera-shop-0-000017#9
@@ -22846,7 +23896,7 @@ rules:
       - camera-shop-0-000428#5
   - rule: IF customer is_the_canon_eos_easy_to_just_point, topic nikon THEN say yes_it_is_a_point_and_shoot_camera-at-nikon
     support: 6
-    probability: 0.0646
+    probability: 0.064
     source: compiled
     evidence:
       - camera-shop-0-000017#2
@@ -22873,11 +23923,11 @@ rules:
       - camera-shop-0-000419#3
   - rule: IF customer and_is_the_coolpix_easy_to_just_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 8
-    probability: 0.2716
+    probability: 0.2991
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.2709
-      not_really_no-at-canon: 0.1449
-      no_it_is_not_a_models-at-canon: 0.1335
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2983
+      not_really_no-at-canon: 0.16
+      no_it_is_not_a_models-at-canon: 0.1465
     source: compiled
     evidence:
       - camera-shop-0-000187#7
@@ -22907,11 +23957,11 @@ rules:
       - camera-shop-0-000234#4
   - rule: IF customer um_is_the_sony_a_point_and_shoot, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 8
-    probability: 0.2588
+    probability: 0.2842
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.2583
-      not_really_no-at-canon: 0.1726
-      no_it_is_not_a_models-at-canon: 0.1342
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2836
+      not_really_no-at-canon: 0.1905
+      no_it_is_not_a_models-at-canon: 0.147
     source: compiled
     evidence:
       - camera-shop-0-000014#3
@@ -22943,7 +23993,7 @@ rules:
       - camera-shop-0-000363#15
   - rule: IF customer and_is_that_one_a_proper_dslr_camera, topic nikon THEN say not_really_no-at-nikon
     support: 4
-    probability: 0.1062
+    probability: 0.1061
     source: compiled
     evidence:
       - camera-shop-0-000974#6
@@ -22970,7 +24020,7 @@ rules:
     alternatives:
       no_unfortunately_this_one_is_not_a_dslr-at-nikon: 0.1882
       no_it_is_not_a_dslr-at-nikon: 0.1843
-      not-at-nikon: 0.1058
+      not-at-nikon: 0.1057
     source: compiled
     evidence:
       - camera-shop-0-001210#13
@@ -23027,7 +24077,7 @@ rules:
       - camera-shop-0-000487#9
   - rule: IF customer um_is_that_camera_expensive, topic nikon THEN say not_really_no-at-nikon
     support: 4
-    probability: 0.117
+    probability: 0.1157
     source: compiled
     evidence:
       - camera-shop-0-000487#9
@@ -23069,10 +24119,10 @@ rules:
       - camera-shop-0-000278#17
   - rule: IF customer is_the_canon_mirrorless, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.1656
+    probability: 0.1714
     alternatives:
-      no_it_is_not_a_mirrorless_camera-at-canon: 0.1118
-      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.1088
+      no_it_is_not_a_mirrorless_camera-at-canon: 0.1157
+      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.1126
     source: compiled
     evidence:
       - camera-shop-0-000169#14
@@ -23080,7 +24130,7 @@ rules:
       - camera-shop-0-000356#4
   - rule: IF customer is_the_canon_mirrorless, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
     support: 6
-    probability: 0.098
+    probability: 0.0956
     source: compiled
     evidence:
       - camera-shop-0-000044#5
@@ -23106,10 +24156,10 @@ rules:
       - camera-shop-0-000327#3
   - rule: IF customer um_is_that_one_cheap, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
     support: 8
-    probability: 0.246
+    probability: 0.2464
     alternatives:
-      no_it_is_not_quite_cheap-at-canon: 0.2418
-      not_really_no-at-canon: 0.1471
+      no_it_is_not_quite_cheap-at-canon: 0.2422
+      not_really_no-at-canon: 0.147
     source: compiled
     evidence:
       - camera-shop-0-000069#10
@@ -23121,7 +24171,7 @@ rules:
     alternatives:
       yeah_this_one_is_quite_cheap-at-nikon: 0.2049
       it_is_quite_cheap_which_is_perfect-at-nikon: 0.1774
-      yes_it_is_quite_cheap_which_makes-at-nikon: 0.1682
+      yes_it_is_quite_cheap_which_makes-at-nikon: 0.1681
     source: compiled
     evidence:
       - camera-shop-0-000327#3
@@ -23175,7 +24225,7 @@ rules:
       - camera-shop-0-001713#4
   - rule: IF customer um_is_it_cheap, topic sony THEN say it_is_quite_cheap-at-sony
     support: 6
-    probability: 0.1868
+    probability: 0.1869
     alternatives:
       it_is_quite_cheap_which_is_perfect-at-sony: 0.1743
       yeah_this_one_is_quite_cheap-at-sony: 0.1722
@@ -23225,10 +24275,10 @@ rules:
       - camera-shop-0-000111#4
   - rule: IF customer does_this_sony_have_preset_modes, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
     support: 6
-    probability: 0.1509
+    probability: 0.151
     alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1495
-      not_really_no-at-canon: 0.1481
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1496
+      not_really_no-at-canon: 0.148
     source: compiled
     evidence:
       - camera-shop-0-000014#5
@@ -23284,7 +24334,7 @@ rules:
     probability: 0.2918
     alternatives:
       no_it_is_not_full_of_artistic_modes-at-canon: 0.2769
-      not_really_no-at-canon: 0.2021
+      not_really_no-at-canon: 0.202
       no_it_is_not_full_of_preset_modes-at-canon: 0.1149
     source: compiled
     evidence:
@@ -23293,11 +24343,11 @@ rules:
       - camera-shop-0-000452#11
   - rule: IF customer are_there_art_filters_on_this_sony, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 6
-    probability: 0.3123
+    probability: 0.2904
     alternatives:
-      no_unfortunately_this_one_is_not_full-at-nikon: 0.3103
-      not_really_no-at-nikon: 0.1376
-      it_is_fully_of_artistic_modes-at-sony: 0.1278
+      no_unfortunately_this_one_is_not_full-at-nikon: 0.2885
+      not_really_no-at-nikon: 0.1282
+      it_is_fully_of_artistic_modes-at-sony: 0.1176
     source: compiled
     evidence:
       - camera-shop-0-000216#7
@@ -23325,7 +24375,7 @@ rules:
       - camera-shop-0-001415#24
   - rule: IF customer is_that_one_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
     support: 5
-    probability: 0.2588
+    probability: 0.2589
     alternatives:
       no_it_is_not_a_full_frame_camera-at-sony: 0.2575
       not_really_no-at-sony: 0.1596
@@ -23379,7 +24429,7 @@ rules:
     support: 6
     probability: 0.2081
     alternatives:
-      yeah_this_one_is_available_in_silver-at-sony: 0.1909
+      yeah_this_one_is_available_in_silver-at-sony: 0.191
     source: compiled
     evidence:
       - camera-shop-0-000567#6
@@ -23412,8 +24462,8 @@ rules:
     support: 4
     probability: 0.1882
     alternatives:
-      no_unfortunately_this_one_is_not_available_2-at-canon: 0.1864
-      not_really_no-at-canon: 0.1659
+      no_unfortunately_this_one_is_not_available_2-at-canon: 0.1865
+      not_really_no-at-canon: 0.1658
     source: compiled
     evidence:
       - camera-shop-0-001164#5
@@ -23421,7 +24471,7 @@ rules:
     support: 4
     probability: 0.2915
     alternatives:
-      yeah_this_one_is_available_in_white-at-sony: 0.2826
+      yeah_this_one_is_available_in_white-at-sony: 0.2827
       not_really_no-at-sony: 0.1288
     source: compiled
     evidence:
@@ -23463,10 +24513,10 @@ rules:
       - camera-shop-0-000496#14
   - rule: IF customer can_the_nikon_coolpix_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
     support: 8
-    probability: 0.3581
+    probability: 0.3585
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3539
-      not_really_no-at-canon: 0.1155
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3543
+      not_really_no-at-canon: 0.116
     source: compiled
     evidence:
       - camera-shop-0-000204#5
@@ -23474,10 +24524,10 @@ rules:
       - camera-shop-0-000496#14
   - rule: IF customer can_the_nikon_coolpix_do_beauty_retouching, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 8
-    probability: 0.2454
+    probability: 0.2452
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2422
-      not_really_no-at-sony: 0.1365
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.242
+      not_really_no-at-sony: 0.1367
     source: compiled
     evidence:
       - camera-shop-0-000204#5
@@ -23495,7 +24545,7 @@ rules:
       - camera-shop-0-000879#7
   - rule: IF customer does_the_alpha_have_retouch_effects, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.0908
+    probability: 0.0922
     source: compiled
     evidence:
       - camera-shop-0-000260#9
@@ -23503,7 +24553,7 @@ rules:
       - camera-shop-0-000879#7
   - rule: IF customer does_the_alpha_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 5
-    probability: 0.0711
+    probability: 0.071
     source: compiled
     evidence:
       - camera-shop-0-001625#10
@@ -23519,9 +24569,9 @@ rules:
       - camera-shop-0-000405#18
   - rule: IF customer and_can_i_get_the_sony_alpha, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.1436
+    probability: 0.1435
     alternatives:
-      no_unfortunately_this_one_is_not_available_3-at-canon: 0.1025
+      no_unfortunately_this_one_is_not_available_3-at-canon: 0.1026
     source: compiled
     evidence:
       - camera-shop-0-000063#20
@@ -23554,10 +24604,10 @@ rules:
       - camera-shop-0-000184#7
   - rule: IF customer and_can_i_get_this_nikon_in_red, topic canon THEN say no_unfortunately_this_one_is_not_available_4-at-canon
     support: 6
-    probability: 0.156
+    probability: 0.1561
     alternatives:
-      no_it_is_not_available_in_red-at-canon: 0.1505
-      not_really_no-at-canon: 0.1499
+      no_it_is_not_available_in_red-at-canon: 0.1506
+      not_really_no-at-canon: 0.1498
       no_unfortunately_this_one_is_not_available_3-at-canon: 0.1201
     source: compiled
     evidence:
@@ -23645,13 +24695,21 @@ rules:
       - camera-shop-0-000131#13
       - camera-shop-0-000156#9
       - camera-shop-0-000184#15
+  - rule: IF customer i_want_to_buy_the_eos, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 6
+    probability: 0.6047
+    alternatives:
+      no_come_back_any_time-at-canon: 0.3953
+    source: compiled
+    evidence:
+      - camera-shop-0-001745#14
   - rule: IF customer i_want_to_buy_the_eos, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 8
-    probability: 0.2534
+    probability: 0.2533
     alternatives:
       excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2475
-      thank_you_i_ll_get_one-at-nikon: 0.2465
-      thank_you_i_ll_get-at-nikon: 0.2228
+      thank_you_i_ll_get_one-at-nikon: 0.2468
+      thank_you_i_ll_get-at-nikon: 0.2226
     source: compiled
     evidence:
       - camera-shop-0-001045#7
@@ -23677,13 +24735,22 @@ rules:
       - camera-shop-0-000005#13
       - camera-shop-0-000177#12
       - camera-shop-0-000196#11
-  - rule: IF customer okay_i_think_i_ll_buy_this_nikon, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 9
-    probability: 0.2598
+  - rule: IF customer okay_i_think_i_ll_buy_this_nikon, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 6
+    probability: 0.7106
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2583
-      great_i_ll_ring_you_up-at-canon: 0.2578
-      thank_you_i_ll_get-at-canon: 0.1836
+      no_come_back_any_time-at-canon: 0.2894
+    source: compiled
+    evidence:
+      - camera-shop-0-000005#13
+      - camera-shop-0-000177#12
+      - camera-shop-0-000196#11
+  - rule: IF customer okay_i_think_i_ll_buy_this_nikon, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 9
+    probability: 0.3348
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.3329
+      great_i_ll_ring_you_up-at-canon: 0.3323
     source: compiled
     evidence:
       - camera-shop-0-000005#13
@@ -23708,9 +24775,13 @@ rules:
       - camera-shop-0-000057#9
       - camera-shop-0-000283#7
       - camera-shop-0-000584#13
-  - rule: IF customer thank_2, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+  - rule: IF customer thank_2, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 7
-    probability: 0.0994
+    probability: 0.1212
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1206
+      have_a_nice_day-at-canon: 0.1205
+      thanks_for_stopping_2-at-canon: 0.119
     source: compiled
     evidence:
       - camera-shop-0-000057#9
@@ -23740,10 +24811,10 @@ rules:
       - camera-shop-0-000859#6
   - rule: IF customer and_does_the_nikon_weigh_a_lot, topic canon THEN say it_is_quite_heavy-at-canon
     support: 4
-    probability: 0.2018
+    probability: 0.202
     alternatives:
-      yeah_this_one_is_quite_heavy-at-canon: 0.1973
-      not_really_no-at-canon: 0.1249
+      yeah_this_one_is_quite_heavy-at-canon: 0.1975
+      not_really_no-at-canon: 0.1247
     source: compiled
     evidence:
       - camera-shop-0-000176#6
@@ -23751,7 +24822,7 @@ rules:
       - camera-shop-0-000859#6
   - rule: IF customer and_does_the_nikon_weigh_a_lot, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.1545
+    probability: 0.1546
     alternatives:
       no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.1033
     source: compiled
@@ -23781,11 +24852,11 @@ rules:
       - camera-shop-0-000965#3
   - rule: IF customer and_does_the_eos_weigh_a_lot, topic nikon THEN say no_unfortunately_this_one_is_not_quite_heavy-at-nikon
     support: 4
-    probability: 0.3323
+    probability: 0.3327
     alternatives:
-      no_it_is_not_quite_heavy-at-nikon: 0.2748
-      not_really_no-at-nikon: 0.2316
-      it_is_very_light-at-nikon: 0.1612
+      no_it_is_not_quite_heavy-at-nikon: 0.275
+      not_really_no-at-nikon: 0.2318
+      it_is_very_light-at-nikon: 0.1605
     source: compiled
     evidence:
       - camera-shop-0-000093#8
@@ -23795,8 +24866,8 @@ rules:
     support: 4
     probability: 0.1698
     alternatives:
-      no_it_is_not_quite_heavy-at-sony: 0.163
-      not_really_no-at-sony: 0.1492
+      no_it_is_not_quite_heavy-at-sony: 0.1631
+      not_really_no-at-sony: 0.1491
     source: compiled
     evidence:
       - camera-shop-0-000093#8
@@ -23812,7 +24883,7 @@ rules:
       - camera-shop-0-000494#1
   - rule: IF customer then, topic opening THEN say hi_are_you_looking_for_anything_in_particular-at-middle
     support: 3
-    probability: 0.0432
+    probability: 0.0475
     source: compiled
     evidence:
       - camera-shop-0-000259#2
@@ -23830,11 +24901,11 @@ rules:
       - camera-shop-0-000504#13
   - rule: IF customer is_there_something_point_and_shoot_camera, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 3
-    probability: 0.2694
+    probability: 0.2977
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.2693
-      not_really_no-at-canon: 0.1948
-      no_it_is_not_a_models-at-canon: 0.1438
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2975
+      not_really_no-at-canon: 0.2168
+      no_it_is_not_a_models-at-canon: 0.1585
     source: compiled
     evidence:
       - camera-shop-0-000402#7
@@ -23852,8 +24923,8 @@ rules:
     support: 3
     probability: 0.2394
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-sony: 0.2374
-      not_really_no-at-sony: 0.1823
+      no_it_is_not_a_point_and_shoot-at-sony: 0.2375
+      not_really_no-at-sony: 0.1822
       know_really_no-at-sony: 0.1169
     source: compiled
     evidence:
@@ -23872,10 +24943,10 @@ rules:
       - camera-shop-0-000581#9
   - rule: IF customer how_many_autofocus_points_does_the_coolpix, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 6
-    probability: 0.3702
+    probability: 0.3718
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.366
-      not_really_no-at-canon: 0.2176
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3675
+      not_really_no-at-canon: 0.2183
     source: compiled
     evidence:
       - camera-shop-0-000166#14
@@ -23903,10 +24974,10 @@ rules:
       - camera-shop-0-000761#9
   - rule: IF customer um_how_many_autofocus_points_does_that_camera, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 5
-    probability: 0.3748
+    probability: 0.3762
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3697
-      not_really_no-at-canon: 0.2123
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3711
+      not_really_no-at-canon: 0.2128
     source: compiled
     evidence:
       - camera-shop-0-000482#20
@@ -23932,10 +25003,10 @@ rules:
       - camera-shop-0-000352#5
   - rule: IF customer how_good_is_the_autofocus_on_the_nikon, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 8
-    probability: 0.3756
+    probability: 0.377
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3692
-      not_really_no-at-canon: 0.2123
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3706
+      not_really_no-at-canon: 0.2129
     source: compiled
     evidence:
       - camera-shop-0-000131#9
@@ -23958,7 +25029,7 @@ rules:
     probability: 0.1581
     alternatives:
       any_other_questions-at-canon: 0.1548
-      is_there_anything_else-at-canon: 0.1527
+      is_there_anything_else-at-canon: 0.1528
       is_there_anything_else_2-at-canon: 0.1282
     source: compiled
     evidence:
@@ -23997,10 +25068,10 @@ rules:
       - camera-shop-0-000080#6
   - rule: IF customer and_is_this_camera_pricey, topic canon THEN say it_is_on_the_expensive_side-at-canon
     support: 4
-    probability: 0.2153
+    probability: 0.2158
     alternatives:
-      yeah_this_one_is_on_the_expensive_side-at-canon: 0.2052
-      not_really_no-at-canon: 0.1859
+      yeah_this_one_is_on_the_expensive_side-at-canon: 0.2058
+      not_really_no-at-canon: 0.186
     source: compiled
     evidence:
       - camera-shop-0-000038#10
@@ -24025,7 +25096,7 @@ rules:
       - camera-shop-0-001506#7
   - rule: IF customer and_is_the_sony_pricey, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.0871
+    probability: 0.0887
     source: compiled
     evidence:
       - camera-shop-0-000012#3
@@ -24049,11 +25120,11 @@ rules:
       - camera-shop-0-000954#8
   - rule: IF customer and_is_this_nikon_easy_to_just_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 6
-    probability: 0.2331
+    probability: 0.2527
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.2326
-      not_really_no-at-canon: 0.1351
-      no_it_is_not_a_models-at-canon: 0.1154
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2522
+      not_really_no-at-canon: 0.1471
+      no_it_is_not_a_models-at-canon: 0.1247
     source: compiled
     evidence:
       - camera-shop-0-000060#13
@@ -24082,11 +25153,11 @@ rules:
       - camera-shop-0-000581#5
   - rule: IF customer and_is_the_nikon_easy_to_just_point, topic canon THEN say no_unfortunately_this_one_is_not_a_point-at-canon
     support: 7
-    probability: 0.2336
+    probability: 0.2545
     alternatives:
-      no_it_is_not_a_point_and_shoot-at-canon: 0.2333
-      not_really_no-at-canon: 0.1932
-      no_it_is_not_a_models-at-canon: 0.1285
+      no_it_is_not_a_point_and_shoot-at-canon: 0.2542
+      not_really_no-at-canon: 0.212
+      no_it_is_not_a_models-at-canon: 0.1398
     source: compiled
     evidence:
       - camera-shop-0-001778#7
@@ -24094,7 +25165,7 @@ rules:
     support: 4
     probability: 0.1837
     alternatives:
-      no_unfortunately_this_one_is_not_a_point-at-sony: 0.1829
+      no_unfortunately_this_one_is_not_a_point-at-sony: 0.183
       no_it_is_not_a_point_and_shoot-at-sony: 0.1812
       not-at-sony: 0.1033
     source: compiled
@@ -24180,10 +25251,10 @@ rules:
       - camera-shop-0-000746#7
   - rule: IF customer is_this_one_expensive, topic canon THEN say it_is_on_the_expensive_side-at-canon
     support: 6
-    probability: 0.407
+    probability: 0.4081
     alternatives:
-      yeah_this_one_is_on_the_expensive_side-at-canon: 0.3903
-      not_really_no-at-canon: 0.1865
+      yeah_this_one_is_on_the_expensive_side-at-canon: 0.3915
+      not_really_no-at-canon: 0.1864
     source: compiled
     evidence:
       - camera-shop-0-000278#16
@@ -24191,10 +25262,10 @@ rules:
       - camera-shop-0-001584#7
   - rule: IF customer is_this_one_expensive, topic sony THEN say no_it_is_not_on_the_expensive_side-at-sony
     support: 6
-    probability: 0.1711
+    probability: 0.1713
     alternatives:
-      no_unfortunately_this_one_is_not-at-sony: 0.1631
-      not_really_no-at-sony: 0.1411
+      no_unfortunately_this_one_is_not-at-sony: 0.1633
+      not_really_no-at-sony: 0.1412
     source: compiled
     evidence:
       - camera-shop-0-000298#5
@@ -24210,9 +25281,9 @@ rules:
       - camera-shop-0-000395#9
   - rule: IF customer is_the_canon_eos_one_of_those_mirrorless, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
     support: 4
-    probability: 0.1345
+    probability: 0.1348
     alternatives:
-      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.1289
+      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.1291
     source: compiled
     evidence:
       - camera-shop-0-000026#2
@@ -24241,18 +25312,19 @@ rules:
       - camera-shop-0-000318#6
   - rule: IF customer is_that_one_mirrorless, topic canon THEN say no_it_is_not_a_mirrorless_camera-at-canon
     support: 5
-    probability: 0.1115
+    probability: 0.1146
     alternatives:
-      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.1062
+      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.1091
+      not_really_no-at-canon: 0.101
     source: compiled
     evidence:
       - camera-shop-0-000318#6
   - rule: IF customer is_that_one_mirrorless, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.1484
+    probability: 0.1485
     alternatives:
-      no_it_is_not_a_mirrorless_camera-at-nikon: 0.1111
-      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.1052
+      no_it_is_not_a_mirrorless_camera-at-nikon: 0.1109
+      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.105
     source: compiled
     evidence:
       - camera-shop-0-000120#14
@@ -24260,10 +25332,10 @@ rules:
       - camera-shop-0-001038#9
   - rule: IF customer is_that_one_mirrorless, topic sony THEN say yes_it_is_a_mirrorless_camera-at-sony
     support: 5
-    probability: 0.18
+    probability: 0.1849
     alternatives:
-      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.1564
-      not_really_no-at-sony: 0.1073
+      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.1607
+      not_really_no-at-sony: 0.11
     source: compiled
     evidence:
       - camera-shop-0-001693#14
@@ -24293,7 +25365,7 @@ rules:
     support: 7
     probability: 0.3093
     alternatives:
-      no_unfortunately_this_one_is_not_great-at-sony: 0.3088
+      no_unfortunately_this_one_is_not_great-at-sony: 0.3089
       not_really_no-at-sony: 0.1784
       not-at-sony: 0.1714
     source: compiled
@@ -24325,9 +25397,9 @@ rules:
     support: 6
     probability: 0.2907
     alternatives:
-      no_it_is_not_great_at_high_iso-at-sony: 0.2905
+      no_it_is_not_great_at_high_iso-at-sony: 0.2906
       not_really_no-at-sony: 0.1723
-      not-at-sony: 0.1648
+      not-at-sony: 0.1647
     source: compiled
     evidence:
       - camera-shop-0-000009#2
@@ -24357,10 +25429,10 @@ rules:
       - camera-shop-0-000466#3
   - rule: IF customer and_does_this_nikon_have_high_iso, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
     support: 5
-    probability: 0.2453
+    probability: 0.2454
     alternatives:
       no_it_is_not_great_at_high_iso-at-sony: 0.2436
-      not_really_no-at-sony: 0.2118
+      not_really_no-at-sony: 0.2117
       not-at-sony: 0.1694
     source: compiled
     evidence:
@@ -24415,7 +25487,7 @@ rules:
     support: 7
     probability: 0.2157
     alternatives:
-      no_it_is_not_full_of_artistic_modes-at-canon: 0.2101
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.2102
       not_really_no-at-canon: 0.1677
     source: compiled
     evidence:
@@ -24444,10 +25516,10 @@ rules:
       - camera-shop-0-000721#3
   - rule: IF customer um_does_the_nikon_have_artistic_modes, topic canon THEN say no_unfortunately_this_one_is_not_full-at-canon
     support: 7
-    probability: 0.2156
+    probability: 0.2152
     alternatives:
-      no_it_is_not_full_of_artistic_modes-at-canon: 0.2139
-      not_really_no-at-canon: 0.1702
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.2137
+      not_really_no-at-canon: 0.1706
     source: compiled
     evidence:
       - camera-shop-0-000743#4
@@ -24455,8 +25527,8 @@ rules:
     support: 7
     probability: 0.1149
     alternatives:
-      it_is_full_of_artistic_modes-at-sony: 0.1144
-      yes_it_is_full_of_artistic_modes_which-at-sony: 0.1136
+      it_is_full_of_artistic_modes-at-sony: 0.1143
+      yes_it_is_full_of_artistic_modes_which-at-sony: 0.1135
       yes_it_is_full_of_artistic_modes_which_3-at-sony: 0.1059
     source: compiled
     evidence:
@@ -24476,10 +25548,10 @@ rules:
       - camera-shop-0-000404#14
   - rule: IF customer um_does_the_coolpix_have_artistic_modes, topic canon THEN say no_unfortunately_this_one_is_not_full-at-canon
     support: 5
-    probability: 0.1443
+    probability: 0.144
     alternatives:
-      no_it_is_not_full_of_artistic_modes-at-canon: 0.1438
-      not_really_no-at-canon: 0.1431
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.1436
+      not_really_no-at-canon: 0.1433
     source: compiled
     evidence:
       - camera-shop-0-000058#4
@@ -24529,10 +25601,10 @@ rules:
       - camera-shop-0-001010#2
   - rule: IF customer is_the_sony_alpha_pricey, topic canon THEN say it_is_on_the_expensive_side-at-canon
     support: 4
-    probability: 0.2532
+    probability: 0.2543
     alternatives:
-      yeah_this_one_is_on_the_expensive_side-at-canon: 0.2445
-      not_really_no-at-canon: 0.1995
+      yeah_this_one_is_on_the_expensive_side-at-canon: 0.2458
+      not_really_no-at-canon: 0.2
     source: compiled
     evidence:
       - camera-shop-0-000354#2
@@ -24540,11 +25612,11 @@ rules:
       - camera-shop-0-001010#2
   - rule: IF customer is_the_sony_alpha_pricey, topic nikon THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.1363
+    probability: 0.1422
     alternatives:
-      no_unfortunately_this_one_is_not-at-nikon: 0.1359
-      i_should_mention_it_is_available_in_silver-at-nikon: 0.1336
-      no_it_is_not_on_the_expensive_side-at-nikon: 0.1327
+      no_unfortunately_this_one_is_not-at-nikon: 0.1418
+      i_should_mention_it_is_available_in_silver-at-nikon: 0.1394
+      no_it_is_not_on_the_expensive_side-at-nikon: 0.1384
     source: compiled
     evidence:
       - camera-shop-0-000354#2
@@ -24552,7 +25624,7 @@ rules:
       - camera-shop-0-001010#2
   - rule: IF customer is_the_sony_alpha_pricey, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.1577
+    probability: 0.1576
     alternatives:
       no_it_is_not_on_the_expensive_side-at-sony: 0.1546
       no_unfortunately_this_one_is_not-at-sony: 0.1514
@@ -24571,9 +25643,9 @@ rules:
       - camera-shop-0-000954#4
   - rule: IF customer um_is_the_sony_alpha_mirrorless, topic canon THEN say no_it_is_not_a_mirrorless_camera-at-canon
     support: 3
-    probability: 0.1062
+    probability: 0.1105
     alternatives:
-      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.1009
+      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.1049
     source: compiled
     evidence:
       - camera-shop-0-000103#8
@@ -24581,7 +25653,7 @@ rules:
       - camera-shop-0-000954#4
   - rule: IF customer um_is_the_sony_alpha_mirrorless, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
     support: 3
-    probability: 0.0538
+    probability: 0.0539
     source: compiled
     evidence:
       - camera-shop-0-000103#8
@@ -24610,10 +25682,10 @@ rules:
       - camera-shop-0-000932#6
   - rule: IF customer does_this_nikon_have_a_full_frame_sensor, topic nikon THEN say not_really_no-at-nikon
     support: 4
-    probability: 0.1661
+    probability: 0.1662
     alternatives:
-      no_it_is_not_a_full_frame_camera-at-nikon: 0.1632
-      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.1632
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.1631
+      no_it_is_not_a_full_frame_camera-at-nikon: 0.163
     source: compiled
     evidence:
       - camera-shop-0-000081#7
@@ -24642,10 +25714,10 @@ rules:
       - camera-shop-0-000453#7
   - rule: IF customer can_i_control_everything_manually_on_the_canon, topic nikon THEN say no_unfortunately_this_one_is_not_fully_manual-at-nikon
     support: 5
-    probability: 0.2733
+    probability: 0.2734
     alternatives:
       no_it_is_not_fully_manual-at-nikon: 0.2723
-      not_really_no-at-nikon: 0.1618
+      not_really_no-at-nikon: 0.1619
       not_no-at-nikon: 0.1513
     source: compiled
     evidence:
@@ -24664,22 +25736,22 @@ rules:
       - camera-shop-0-000039#5
       - camera-shop-0-000352#13
       - camera-shop-0-000453#7
-  - rule: IF customer about_manually THEN say thank_you_for_coming-at-nikon
-    support: 2
-    probability: 0.0186
+  - rule: IF customer about_manually THEN say great_thanks_for_your_time_have_a_great-at-canon
+    support: 3
+    probability: 0.0304
     source: compiled
     evidence:
       - camera-shop-0-000554#2
       - camera-shop-0-000624#5
       - camera-shop-0-000801#10
-  - rule: IF customer about_manually, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
-    support: 3
-    probability: 0.0686
+  - rule: IF customer about_manually, topic nikon THEN say thank_you_for_coming-at-nikon
+    support: 2
+    probability: 0.083
     source: compiled
     evidence:
-      - camera-shop-0-000624#5
-      - camera-shop-0-001818#4
-      - camera-shop-0-001835#15
+      - camera-shop-0-000801#10
+      - camera-shop-0-001160#4
+      - camera-shop-0-001702#18
   - rule: IF customer about_manually, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 2
     probability: 0.0801
@@ -24703,7 +25775,7 @@ rules:
     probability: 0.1545
     alternatives:
       no_it_is_not_available_in_lots-at-canon: 0.1491
-      no_unfortunately_this_one_is_not_available-at-canon: 0.147
+      no_unfortunately_this_one_is_not_available-at-canon: 0.1471
     source: compiled
     evidence:
       - camera-shop-0-000281#3
@@ -24711,9 +25783,9 @@ rules:
       - camera-shop-0-000567#16
   - rule: IF customer does_the_canon_eos_come_in_different_colors, topic nikon THEN say it_is_available_in_lots_of_colors-at-nikon
     support: 6
-    probability: 0.1633
+    probability: 0.1632
     alternatives:
-      yeah_this_one_is_available_in_lots-at-nikon: 0.1611
+      yeah_this_one_is_available_in_lots-at-nikon: 0.161
     source: compiled
     evidence:
       - camera-shop-0-000281#3
@@ -24723,7 +25795,7 @@ rules:
     support: 6
     probability: 0.1919
     alternatives:
-      not_really_no-at-sony: 0.1916
+      not_really_no-at-sony: 0.1915
       no_it_is_not_available_in_lots-at-sony: 0.1856
     source: compiled
     evidence:
@@ -24767,7 +25839,7 @@ rules:
       - camera-shop-0-001465#5
   - rule: IF customer um_does_that_one_come_in_purple THEN say not_really_no-at-canon
     support: 3
-    probability: 0.0252
+    probability: 0.0314
     source: compiled
     evidence:
       - camera-shop-0-000166#11
@@ -24797,11 +25869,10 @@ rules:
       - camera-shop-0-000325#6
   - rule: IF customer does_this_one_come_in_red, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.0897
+    probability: 0.1193
     source: compiled
     evidence:
       - camera-shop-0-000402#6
-      - camera-shop-0-001235#16
       - camera-shop-0-001650#10
   - rule: IF customer and_can_that_one_do_beauty_retouching THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 2
@@ -24813,19 +25884,19 @@ rules:
       - camera-shop-0-000961#8
   - rule: IF customer and_can_that_one_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
     support: 6
-    probability: 0.3553
+    probability: 0.3559
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3523
-      not_really_no-at-canon: 0.1162
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3528
+      not_really_no-at-canon: 0.1167
     source: compiled
     evidence:
       - camera-shop-0-000362#9
   - rule: IF customer and_can_that_one_do_beauty_retouching, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 6
-    probability: 0.246
+    probability: 0.2458
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.242
-      not_really_no-at-sony: 0.1339
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2419
+      not_really_no-at-sony: 0.1341
     source: compiled
     evidence:
       - camera-shop-0-000961#8
@@ -24842,10 +25913,10 @@ rules:
       - camera-shop-0-001699#7
   - rule: IF customer can_that_camera_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
     support: 5
-    probability: 0.2121
+    probability: 0.3116
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.2107
-      not_really_no-at-canon: 0.1144
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3095
+      not_really_no-at-canon: 0.1677
     source: compiled
     evidence:
       - camera-shop-0-000139#6
@@ -24853,10 +25924,10 @@ rules:
       - camera-shop-0-001699#7
   - rule: IF customer can_that_camera_do_beauty_retouching, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 5
-    probability: 0.1589
+    probability: 0.1588
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1565
-      not_really_no-at-sony: 0.1346
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1564
+      not_really_no-at-sony: 0.1347
     source: compiled
     evidence:
       - camera-shop-0-001711#8
@@ -24920,7 +25991,7 @@ rules:
     probability: 0.1588
     alternatives:
       no_it_is_not_available_in_red-at-canon: 0.1529
-      not_really_no-at-canon: 0.1472
+      not_really_no-at-canon: 0.1471
       no_unfortunately_this_one_is_not_available_3-at-canon: 0.1057
     source: compiled
     evidence:
@@ -24963,9 +26034,9 @@ rules:
     support: 3
     probability: 0.2098
     alternatives:
-      no_it_is_not_able_to_do_long-at-nikon: 0.1804
-      no_unfortunately_this_one_is_not_able-at-nikon: 0.1757
-      not-at-nikon: 0.1261
+      no_it_is_not_able_to_do_long-at-nikon: 0.1802
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.1755
+      not-at-nikon: 0.126
     source: compiled
     evidence:
       - camera-shop-0-000483#7
@@ -25005,11 +26076,11 @@ rules:
       - camera-shop-0-001829#12
   - rule: IF customer can_the_nikon_coolpix_do_long_exposure, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.187
+    probability: 0.1867
     alternatives:
-      no_it_is_not_able_to_do_long-at-nikon: 0.1363
-      no_unfortunately_this_one_is_not_able-at-nikon: 0.1362
-      not-at-nikon: 0.109
+      no_it_is_not_able_to_do_long-at-nikon: 0.1361
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.136
+      not-at-nikon: 0.1088
     source: compiled
     evidence:
       - camera-shop-0-000036#3
@@ -25040,7 +26111,7 @@ rules:
       - camera-shop-0-000558#4
   - rule: IF customer can_that_camera_do_bulb_exposures, topic nikon THEN say not_really_no-at-nikon
     support: 5
-    probability: 0.1526
+    probability: 0.1524
     source: compiled
     evidence:
       - camera-shop-0-000108#9
@@ -25067,10 +26138,10 @@ rules:
       - camera-shop-0-000360#17
   - rule: IF customer do_you_have_one_that_is_more_equipped, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 3
-    probability: 0.3601
+    probability: 0.3614
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3543
-      not_really_no-at-canon: 0.2453
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3556
+      not_really_no-at-canon: 0.2457
     source: compiled
     evidence:
       - camera-shop-0-000063#29
@@ -25094,11 +26165,11 @@ rules:
       - camera-shop-0-000491#4
   - rule: IF customer what_about_the_coolpix, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 8
-    probability: 0.1623
+    probability: 0.1624
     alternatives:
-      the_canon_is_one_of_our_most_popular-at-canon: 0.162
-      let_me_introduce_the_canon-at-canon: 0.1618
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1622
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-000150#2
@@ -25128,7 +26199,7 @@ rules:
     support: 5
     probability: 0.2906
     alternatives:
-      no_it_is_not_a_dslr-at-nikon: 0.2838
+      no_it_is_not_a_dslr-at-nikon: 0.2839
       not_really_no-at-nikon: 0.2283
     source: compiled
     evidence:
@@ -25138,7 +26209,7 @@ rules:
     support: 5
     probability: 0.315
     alternatives:
-      no_it_is_not_a_dslr-at-sony: 0.3067
+      no_it_is_not_a_dslr-at-sony: 0.3068
       not_really_no-at-sony: 0.1556
     source: compiled
     evidence:
@@ -25156,10 +26227,10 @@ rules:
       - camera-shop-0-000795#9
   - rule: IF customer is_this_camera_one_of_those_mirrorless_cameras, topic sony THEN say yes_it_is_a_mirrorless_camera-at-sony
     support: 4
-    probability: 0.3793
+    probability: 0.3795
     alternatives:
-      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.3438
-      not_really_no-at-sony: 0.1876
+      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.344
+      not_really_no-at-sony: 0.1874
     source: compiled
     evidence:
       - camera-shop-0-000424#7
@@ -25177,7 +26248,7 @@ rules:
     support: 6
     probability: 0.192
     alternatives:
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1903
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1904
       not_really_no-at-canon: 0.1741
     source: compiled
     evidence:
@@ -25215,7 +26286,7 @@ rules:
     support: 5
     probability: 0.1078
     alternatives:
-      yeah_this_one_is_full_of_preset_modes-at-nikon: 0.1047
+      yeah_this_one_is_full_of_preset_modes-at-nikon: 0.1046
       yes_it_is_full_of_preset_modes_which_5-at-nikon: 0.1012
       yes_it_is_full_of_preset_modes_which-at-nikon: 0.1002
     source: compiled
@@ -25223,21 +26294,14 @@ rules:
       - camera-shop-0-000568#2
       - camera-shop-0-000570#3
       - camera-shop-0-000846#7
-  - rule: IF customer say_thanks_for_the_information THEN say great_thanks_for_your_time_have_a_great-at-sony
+  - rule: IF customer say_thanks_for_the_information THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 3
-    probability: 0.0294
+    probability: 0.0309
     source: compiled
     evidence:
       - camera-shop-0-000168#10
       - camera-shop-0-000810#9
       - camera-shop-0-000874#10
-  - rule: IF customer say_thanks_for_the_information, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
-    support: 3
-    probability: 0.0763
-    source: compiled
-    evidence:
-      - camera-shop-0-000810#9
-      - camera-shop-0-001708#4
   - rule: IF customer say_thanks_for_the_information, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 3
     probability: 0.1083
@@ -25249,9 +26313,21 @@ rules:
     evidence:
       - camera-shop-0-000168#10
       - camera-shop-0-000874#10
-  - rule: IF customer by, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+  - rule: IF customer say_thanks_for_the_information, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 3
-    probability: 0.0727
+    probability: 0.095
+    source: compiled
+    evidence:
+      - camera-shop-0-001153#19
+      - camera-shop-0-001217#5
+      - camera-shop-0-001515#4
+  - rule: IF customer by, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
+    support: 3
+    probability: 0.1089
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1084
+      have_a_nice_day-at-canon: 0.1083
+      thanks_for_stopping_2-at-canon: 0.1069
     source: compiled
     evidence:
       - camera-shop-0-000892#8
@@ -25287,14 +26363,14 @@ rules:
       - camera-shop-0-000478#7
   - rule: IF customer is_there_a_white_version_of_that_camera, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1469
+    probability: 0.1468
     source: compiled
     evidence:
       - camera-shop-0-000030#6
       - camera-shop-0-001205#4
   - rule: IF customer is_there_a_white_version_of_that_camera, topic sony THEN say it_is_available_in_white-at-sony
     support: 5
-    probability: 0.1337
+    probability: 0.1338
     alternatives:
       yeah_this_one_is_available_in_white-at-sony: 0.1307
     source: compiled
@@ -25304,7 +26380,7 @@ rules:
       - camera-shop-0-001148#6
   - rule: IF customer and_is_there_a_white_version THEN say not_really_no-at-canon
     support: 2
-    probability: 0.0269
+    probability: 0.0326
     source: compiled
     evidence:
       - camera-shop-0-000067#7
@@ -25332,10 +26408,10 @@ rules:
       - camera-shop-0-000650#19
   - rule: IF customer and_how_heavy_is_the_nikon_coolpix, topic canon THEN say no_it_is_not_very_light-at-canon
     support: 6
-    probability: 0.2493
+    probability: 0.2491
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2481
-      not_really_no-at-canon: 0.1384
+      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2479
+      not_really_no-at-canon: 0.1387
     source: compiled
     evidence:
       - camera-shop-0-000060#7
@@ -25345,8 +26421,8 @@ rules:
     support: 6
     probability: 0.1857
     alternatives:
-      yeah_this_one_is_very_light-at-sony: 0.1571
-      yes_it_is_very_light_which_makes-at-sony: 0.1537
+      yeah_this_one_is_very_light-at-sony: 0.157
+      yes_it_is_very_light_which_makes-at-sony: 0.1538
       yes_it_is_very_light_which_makes_2-at-sony: 0.1462
     source: compiled
     evidence:
@@ -25366,10 +26442,10 @@ rules:
       - camera-shop-0-000379#2
   - rule: IF customer how_many_autofocus_points_does_the_nikon_coolpix, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 7
-    probability: 0.3711
+    probability: 0.3727
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3669
-      not_really_no-at-canon: 0.2154
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3685
+      not_really_no-at-canon: 0.2161
     source: compiled
     evidence:
       - camera-shop-0-000097#1
@@ -25399,10 +26475,10 @@ rules:
       - camera-shop-0-000155#3
   - rule: IF customer um_how_many_autofocus_points_does_the_nikon, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 6
-    probability: 0.3717
+    probability: 0.3732
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3669
-      not_really_no-at-canon: 0.2161
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3684
+      not_really_no-at-canon: 0.2167
     source: compiled
     evidence:
       - camera-shop-0-000105#2
@@ -25432,10 +26508,10 @@ rules:
       - camera-shop-0-000904#4
   - rule: IF customer um_how_many_autofocus_points_does_the_sony, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 6
-    probability: 0.3729
+    probability: 0.3743
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.367
-      not_really_no-at-canon: 0.2169
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3684
+      not_really_no-at-canon: 0.2175
     source: compiled
     evidence:
       - camera-shop-0-000126#10
@@ -25443,7 +26519,7 @@ rules:
       - camera-shop-0-000904#4
   - rule: IF customer um_how_many_autofocus_points_does_the_sony, topic nikon THEN say yes_it_is_equipped_with_many_autofocus_points-at-nikon
     support: 7
-    probability: 0.1594
+    probability: 0.1593
     alternatives:
       yeah_this_one_is_equipped_with_many_autofocus-at-nikon: 0.1518
       yes_it_is_equipped_with_many_autofocus_points_3-at-nikon: 0.1499
@@ -25468,9 +26544,9 @@ rules:
     support: 7
     probability: 0.2301
     alternatives:
-      no_unfortunately_this_one_is_not_great-at-nikon: 0.2261
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.2262
       no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1998
-      yes_it_is_great_at_high_iso-at-nikon: 0.1847
+      yes_it_is_great_at_high_iso-at-nikon: 0.1848
     source: compiled
     evidence:
       - camera-shop-0-000059#2
@@ -25478,11 +26554,11 @@ rules:
       - camera-shop-0-000414#6
   - rule: IF customer how_is_the_iso_on_the_canon_eos, topic sony THEN say no_it_is_not_great_at_high_iso-at-sony
     support: 7
-    probability: 0.2917
+    probability: 0.2918
     alternatives:
       no_unfortunately_this_one_is_not_great-at-sony: 0.2914
-      not_really_no-at-sony: 0.1722
-      not-at-sony: 0.1637
+      not_really_no-at-sony: 0.1721
+      not-at-sony: 0.1636
     source: compiled
     evidence:
       - camera-shop-0-000059#2
@@ -25500,11 +26576,11 @@ rules:
       - camera-shop-0-001334#13
   - rule: IF customer how_is_the_iso_on_this_sony, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 6
-    probability: 0.1529
+    probability: 0.153
     alternatives:
       yeah_this_one_is_great_at_high_iso-at-canon: 0.143
       yes_it_is_great_at_high_iso_which_2-at-canon: 0.1303
-      yes_it_is_great_at_high_iso_which-at-canon: 0.1286
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1287
     source: compiled
     evidence:
       - camera-shop-0-000604#3
@@ -25532,10 +26608,10 @@ rules:
       - camera-shop-0-000657#3
   - rule: IF customer and_how_much_is_the_nikon_coolpix, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
     support: 8
-    probability: 0.2471
+    probability: 0.2474
     alternatives:
-      no_it_is_not_quite_cheap-at-canon: 0.2428
-      not_really_no-at-canon: 0.1441
+      no_it_is_not_quite_cheap-at-canon: 0.2432
+      not_really_no-at-canon: 0.144
     source: compiled
     evidence:
       - camera-shop-0-000136#3
@@ -25563,10 +26639,10 @@ rules:
       - camera-shop-0-000300#4
   - rule: IF customer how_much_is_the_alpha, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
     support: 7
-    probability: 0.2476
+    probability: 0.248
     alternatives:
-      no_it_is_not_quite_cheap-at-canon: 0.2437
-      not_really_no-at-canon: 0.1461
+      no_it_is_not_quite_cheap-at-canon: 0.2442
+      not_really_no-at-canon: 0.146
     source: compiled
     evidence:
       - camera-shop-0-000176#12
@@ -25574,10 +26650,10 @@ rules:
       - camera-shop-0-000300#4
   - rule: IF customer how_much_is_the_alpha, topic nikon THEN say it_is_quite_cheap-at-nikon
     support: 8
-    probability: 0.2749
+    probability: 0.2748
     alternatives:
       yeah_this_one_is_quite_cheap-at-nikon: 0.2418
-      it_is_quite_cheap_which_is_perfect-at-nikon: 0.2102
+      it_is_quite_cheap_which_is_perfect-at-nikon: 0.2103
       yes_it_is_quite_cheap_which_makes-at-nikon: 0.1989
     source: compiled
     evidence:
@@ -25594,9 +26670,9 @@ rules:
       - camera-shop-0-000391#16
   - rule: IF customer how_much_is_the_sony_alpha, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
     support: 6
-    probability: 0.2692
+    probability: 0.2697
     alternatives:
-      no_it_is_not_quite_cheap-at-canon: 0.2638
+      no_it_is_not_quite_cheap-at-canon: 0.2643
       not_really_no-at-canon: 0.158
     source: compiled
     evidence:
@@ -25625,10 +26701,10 @@ rules:
       - camera-shop-0-000802#14
   - rule: IF customer is_this_one_a_dslr, topic nikon THEN say no_unfortunately_this_one_is_not_a_dslr-at-nikon
     support: 6
-    probability: 0.335
+    probability: 0.3351
     alternatives:
       no_it_is_not_a_dslr-at-nikon: 0.3269
-      not_really_no-at-nikon: 0.2245
+      not_really_no-at-nikon: 0.2244
     source: compiled
     evidence:
       - camera-shop-0-000802#14
@@ -25637,8 +26713,8 @@ rules:
     support: 6
     probability: 0.3465
     alternatives:
-      no_it_is_not_a_dslr-at-sony: 0.3394
-      not_really_no-at-sony: 0.1432
+      no_it_is_not_a_dslr-at-sony: 0.3395
+      not_really_no-at-sony: 0.1431
     source: compiled
     evidence:
       - camera-shop-0-000536#4
@@ -25655,11 +26731,11 @@ rules:
       - camera-shop-0-000445#2
   - rule: IF customer um_is_this_sony_a_dslr, topic canon THEN say it_is_a_dslr-at-canon
     support: 5
-    probability: 0.2376
+    probability: 0.238
     alternatives:
-      yeah_this_one_is_a_dslr-at-canon: 0.2003
-      one_nice_thing_2-at-canon: 0.1667
-      not_really_no-at-canon: 0.1192
+      yeah_this_one_is_a_dslr-at-canon: 0.2006
+      one_nice_thing_2-at-canon: 0.167
+      not_really_no-at-canon: 0.119
     source: compiled
     evidence:
       - camera-shop-0-000011#18
@@ -25669,8 +26745,8 @@ rules:
     support: 3
     probability: 0.1574
     alternatives:
-      no_unfortunately_this_one_is_not_a_dslr-at-sony: 0.1514
-      no_it_is_not_a_dslr-at-sony: 0.1447
+      no_unfortunately_this_one_is_not_a_dslr-at-sony: 0.1515
+      no_it_is_not_a_dslr-at-sony: 0.1448
     source: compiled
     evidence:
       - camera-shop-0-000011#18
@@ -25678,7 +26754,7 @@ rules:
       - camera-shop-0-000445#2
   - rule: IF customer is_this_camera_a_proper_dslr_camera THEN say it_is_a_dslr-at-canon
     support: 4
-    probability: 0.0231
+    probability: 0.0306
     source: compiled
     evidence:
       - camera-shop-0-000173#17
@@ -25686,10 +26762,10 @@ rules:
       - camera-shop-0-000234#6
   - rule: IF customer is_this_camera_a_proper_dslr_camera, topic sony THEN say no_unfortunately_this_one_is_not_a_dslr-at-sony
     support: 4
-    probability: 0.1638
+    probability: 0.1637
     alternatives:
-      no_it_is_not_a_dslr-at-sony: 0.1586
-      not_really_no-at-sony: 0.1219
+      no_it_is_not_a_dslr-at-sony: 0.1584
+      not_really_no-at-sony: 0.1218
     source: compiled
     evidence:
       - camera-shop-0-000234#6
@@ -25697,7 +26773,7 @@ rules:
       - camera-shop-0-000781#3
   - rule: IF customer is_this_camera_expensive, topic canon THEN say it_is_on_the_expensive_side-at-canon
     support: 2
-    probability: 0.0804
+    probability: 0.0806
     source: compiled
     evidence:
       - camera-shop-0-001338#23
@@ -25711,10 +26787,10 @@ rules:
       - camera-shop-0-000489#15
   - rule: IF customer um_is_this_camera_mirrorless, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
     support: 4
-    probability: 0.2383
+    probability: 0.2385
     alternatives:
       no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.2278
-      not_really_no-at-nikon: 0.1875
+      not_really_no-at-nikon: 0.1874
       the_sony_is_the_one-at-sony: 0.1085
     source: compiled
     evidence:
@@ -25724,7 +26800,7 @@ rules:
     support: 5
     probability: 0.4292
     alternatives:
-      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.3675
+      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.3676
       not_really_no-at-sony: 0.1257
     source: compiled
     evidence:
@@ -25739,10 +26815,10 @@ rules:
       - camera-shop-0-000482#12
   - rule: IF customer um_is_this_one_mirrorless, topic canon THEN say no_it_is_not_a_mirrorless_camera-at-canon
     support: 6
-    probability: 0.2855
+    probability: 0.3017
     alternatives:
-      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.2707
-      not_really_no-at-canon: 0.1656
+      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.286
+      not_really_no-at-canon: 0.1741
     source: compiled
     evidence:
       - camera-shop-0-000373#9
@@ -25750,10 +26826,10 @@ rules:
       - camera-shop-0-001920#7
   - rule: IF customer um_is_this_one_mirrorless, topic sony THEN say yes_it_is_a_mirrorless_camera-at-sony
     support: 6
-    probability: 0.3864
+    probability: 0.3865
     alternatives:
-      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.3422
-      not_really_no-at-sony: 0.1344
+      yeah_this_one_is_a_mirrorless_camera-at-sony: 0.3423
+      not_really_no-at-sony: 0.1343
     source: compiled
     evidence:
       - camera-shop-0-000225#4
@@ -25770,10 +26846,10 @@ rules:
       - camera-shop-0-000693#7
   - rule: IF customer um_does_the_alpha_have_bulb_mode, topic canon THEN say it_is_equipped_with_a_bulb_mode-at-canon
     support: 3
-    probability: 0.137
+    probability: 0.1863
     alternatives:
-      yeah_this_one_is_equipped_with_a_bulb-at-canon: 0.1317
-      not_really_no-at-canon: 0.1163
+      yeah_this_one_is_equipped_with_a_bulb-at-canon: 0.1791
+      not_really_no-at-canon: 0.1575
     source: compiled
     evidence:
       - camera-shop-0-000553#3
@@ -25789,7 +26865,7 @@ rules:
       - camera-shop-0-000693#7
   - rule: IF customer does_the_canon_eos_have_bulb_mode THEN say it_is_equipped_with_a_bulb_mode-at-canon
     support: 2
-    probability: 0.0501
+    probability: 0.0607
     source: compiled
     evidence:
       - camera-shop-0-000023#2
@@ -25826,10 +26902,10 @@ rules:
       - camera-shop-0-000694#3
   - rule: IF customer um_is_the_eos_full_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 8
-    probability: 0.3161
+    probability: 0.3159
     alternatives:
-      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.3136
-      not_really_no-at-nikon: 0.1735
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.3135
+      not_really_no-at-nikon: 0.1736
       then_you_want_the_canon_2-at-canon: 0.1105
     source: compiled
     evidence:
@@ -25858,10 +26934,10 @@ rules:
       - camera-shop-0-000679#12
   - rule: IF customer um_is_the_eos_expensive, topic nikon THEN say no_it_is_not_on_the_expensive_side-at-nikon
     support: 5
-    probability: 0.2625
+    probability: 0.2624
     alternatives:
-      no_unfortunately_this_one_is_not-at-nikon: 0.2543
-      not_really_no-at-nikon: 0.2107
+      no_unfortunately_this_one_is_not-at-nikon: 0.2542
+      not_really_no-at-nikon: 0.2106
       i_should_mention_it_is_available_in_silver-at-nikon: 0.1547
     source: compiled
     evidence:
@@ -25891,10 +26967,10 @@ rules:
       - camera-shop-0-000897#2
   - rule: IF customer is_the_alpha_cheap, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
     support: 5
-    probability: 0.2681
+    probability: 0.2686
     alternatives:
-      no_it_is_not_quite_cheap-at-canon: 0.2637
-      not_really_no-at-canon: 0.159
+      no_it_is_not_quite_cheap-at-canon: 0.2643
+      not_really_no-at-canon: 0.1589
     source: compiled
     evidence:
       - camera-shop-0-000247#4
@@ -25937,8 +27013,8 @@ rules:
     probability: 0.2755
     alternatives:
       no_it_is_not_fully_manual-at-nikon: 0.2738
-      not_really_no-at-nikon: 0.16
-      not_no-at-nikon: 0.1512
+      not_really_no-at-nikon: 0.1601
+      not_no-at-nikon: 0.1513
     source: compiled
     evidence:
       - camera-shop-0-001174#12
@@ -26011,10 +27087,10 @@ rules:
       - camera-shop-0-000584#10
   - rule: IF customer um_does_this_camera_come_in_pink, topic canon THEN say no_it_is_not_available_in_pink-at-canon
     support: 4
-    probability: 0.1351
+    probability: 0.1354
     alternatives:
-      no_unfortunately_this_one_is_not_available_5-at-canon: 0.135
-      not_really_no-at-canon: 0.105
+      no_unfortunately_this_one_is_not_available_5-at-canon: 0.1353
+      not_really_no-at-canon: 0.1052
     source: compiled
     evidence:
       - camera-shop-0-001797#6
@@ -26030,7 +27106,7 @@ rules:
       - camera-shop-0-000667#7
   - rule: IF customer does_this_one_come_in_purple THEN say not_really_no-at-sony
     support: 2
-    probability: 0.0351
+    probability: 0.0331
     source: compiled
     evidence:
       - camera-shop-0-000425#4
@@ -26038,7 +27114,7 @@ rules:
       - camera-shop-0-001095#6
   - rule: IF customer does_this_one_come_in_purple, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.0953
+    probability: 0.0966
     source: compiled
     evidence:
       - camera-shop-0-000425#4
@@ -26070,7 +27146,7 @@ rules:
       - camera-shop-0-001326#8
   - rule: IF customer um_does_that_camera_come_in_black, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.1625
+    probability: 0.1645
     source: compiled
     evidence:
       - camera-shop-0-001482#10
@@ -26096,7 +27172,7 @@ rules:
       - camera-shop-0-000374#3
   - rule: IF customer and_can_the_canon_do_beauty_retouching, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 4
-    probability: 0.0526
+    probability: 0.0525
     source: compiled
     evidence:
       - camera-shop-0-000033#3
@@ -26120,10 +27196,10 @@ rules:
       - camera-shop-0-001279#4
   - rule: IF customer can_this_nikon_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
     support: 7
-    probability: 0.3578
+    probability: 0.3582
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3536
-      not_really_no-at-canon: 0.1158
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3539
+      not_really_no-at-canon: 0.1164
     source: compiled
     evidence:
       - camera-shop-0-000475#4
@@ -26131,10 +27207,10 @@ rules:
       - camera-shop-0-001279#4
   - rule: IF customer can_this_nikon_do_beauty_retouching, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 6
-    probability: 0.2456
+    probability: 0.2453
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2424
-      not_really_no-at-sony: 0.1362
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2421
+      not_really_no-at-sony: 0.1364
     source: compiled
     evidence:
       - camera-shop-0-000475#4
@@ -26155,7 +27231,7 @@ rules:
     probability: 0.1691
     alternatives:
       yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1542
-      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.153
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1528
       yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1425
     source: compiled
     evidence:
@@ -26164,11 +27240,11 @@ rules:
       - camera-shop-0-001511#4
   - rule: IF customer does_the_eos_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 5
-    probability: 0.2205
+    probability: 0.2204
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2161
-      not_really_no-at-sony: 0.164
-      not-at-sony: 0.1062
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.216
+      not_really_no-at-sony: 0.1641
+      not-at-sony: 0.1063
     source: compiled
     evidence:
       - camera-shop-0-000867#4
@@ -26186,10 +27262,10 @@ rules:
       - camera-shop-0-000587#6
   - rule: IF customer does_the_coolpix_have_retouch_effects, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
     support: 7
-    probability: 0.3488
+    probability: 0.3495
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3468
-      not_really_no-at-canon: 0.1241
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3474
+      not_really_no-at-canon: 0.1246
     source: compiled
     evidence:
       - camera-shop-0-000138#3
@@ -26197,10 +27273,10 @@ rules:
       - camera-shop-0-000587#6
   - rule: IF customer does_the_coolpix_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 7
-    probability: 0.2397
+    probability: 0.2395
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2356
-      not_really_no-at-sony: 0.1395
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2354
+      not_really_no-at-sony: 0.1396
     source: compiled
     evidence:
       - camera-shop-0-000138#3
@@ -26244,6 +27320,7 @@ rules:
     alternatives:
       no_it_is_not_available_in_purple-at-sony: 0.1159
       no_unfortunately_this_one_is_not_available_3-at-sony: 0.1152
+      no_unfortunately_this_one_is_not_available_4-at-sony: 0.1
     source: compiled
     evidence:
       - camera-shop-0-000184#8
@@ -26261,11 +27338,11 @@ rules:
       - camera-shop-0-000332#3
   - rule: IF customer um_can_the_canon_eos_do_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 8
-    probability: 0.2662
+    probability: 0.2654
     alternatives:
-      no_unfortunately_this_one_is_not_able-at-nikon: 0.2572
-      not_really_no-at-nikon: 0.1869
-      not-at-nikon: 0.1235
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2564
+      not_really_no-at-nikon: 0.1865
+      not-at-nikon: 0.1232
     source: compiled
     evidence:
       - camera-shop-0-000012#12
@@ -26298,7 +27375,7 @@ rules:
     probability: 0.1782
     alternatives:
       yeah_this_one_is_able_to_do_long-at-canon: 0.1733
-      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1716
+      yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1717
       yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1653
     source: compiled
     evidence:
@@ -26307,11 +27384,11 @@ rules:
       - camera-shop-0-000993#25
   - rule: IF customer can_the_sony_do_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 8
-    probability: 0.2644
+    probability: 0.2643
     alternatives:
-      no_unfortunately_this_one_is_not_able-at-nikon: 0.2524
-      not_really_no-at-nikon: 0.1761
-      not-at-nikon: 0.1179
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2523
+      not_really_no-at-nikon: 0.1762
+      not-at-nikon: 0.1178
     source: compiled
     evidence:
       - camera-shop-0-000263#1
@@ -26327,13 +27404,26 @@ rules:
       - camera-shop-0-000068#4
       - camera-shop-0-000224#4
       - camera-shop-0-000230#5
-  - rule: IF customer your_sony, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+  - rule: IF customer your_sony, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 3
-    probability: 0.0552
+    probability: 0.1152
+    alternatives:
+      let_me_introduce_the_canon-at-canon: 0.115
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1147
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1051
+    source: compiled
+    evidence:
+      - camera-shop-0-001427#8
+  - rule: IF customer your_sony, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
+    support: 3
+    probability: 0.1212
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1206
+      have_a_nice_day-at-canon: 0.1205
+      thanks_for_stopping_2-at-canon: 0.119
     source: compiled
     evidence:
       - camera-shop-0-001220#6
-      - camera-shop-0-001427#8
   - rule: IF customer your_sony, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 3
     probability: 0.0673
@@ -26352,11 +27442,11 @@ rules:
       - camera-shop-0-000313#6
   - rule: IF customer well_me_about, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 6
-    probability: 0.1622
+    probability: 0.1624
     alternatives:
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1618
-      let_me_introduce_the_canon-at-canon: 0.1618
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1619
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000238#3
@@ -26364,7 +27454,7 @@ rules:
     support: 7
     probability: 0.1781
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1778
       this_is_the_nikon_it_is_a_great-at-nikon: 0.1777
       let_me_introduce-at-nikon: 0.1674
     source: compiled
@@ -26381,11 +27471,11 @@ rules:
       - camera-shop-0-000648#4
   - rule: IF customer tell_me_but_the_coolpix, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 6
-    probability: 0.1622
+    probability: 0.1623
     alternatives:
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1618
-      let_me_introduce_the_canon-at-canon: 0.1618
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1619
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000648#4
@@ -26393,9 +27483,9 @@ rules:
     support: 7
     probability: 0.1493
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.148
+      let_me_introduce_the_sony-at-sony: 0.1481
       this_is_the_sony_it_is_a_great-at-sony: 0.1473
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1408
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1409
     source: compiled
     evidence:
       - camera-shop-0-000734#6
@@ -26418,7 +27508,7 @@ rules:
       - camera-shop-0-001798#13
   - rule: IF customer thank_you_very_which THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 6
-    probability: 0.059
+    probability: 0.0963
     source: compiled
     evidence:
       - camera-shop-0-000051#8
@@ -26453,9 +27543,13 @@ rules:
       - camera-shop-0-000595#17
       - camera-shop-0-001307#12
       - camera-shop-0-001376#12
-  - rule: IF customer than, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+  - rule: IF customer than, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 4
-    probability: 0.0976
+    probability: 0.1212
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1206
+      have_a_nice_day-at-canon: 0.1205
+      thanks_for_stopping_2-at-canon: 0.119
     source: compiled
     evidence:
       - camera-shop-0-000595#17
@@ -26482,7 +27576,7 @@ rules:
       - camera-shop-0-001493#11
   - rule: IF customer does_this_sony_weigh_a_lot, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.0756
+    probability: 0.0768
     source: compiled
     evidence:
       - camera-shop-0-000194#3
@@ -26490,7 +27584,7 @@ rules:
       - camera-shop-0-001493#11
   - rule: IF customer does_this_sony_weigh_a_lot, topic nikon THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.0525
+    probability: 0.0524
     source: compiled
     evidence:
       - camera-shop-0-000194#3
@@ -26508,7 +27602,7 @@ rules:
       - camera-shop-0-000908#3
   - rule: IF customer and_how_heavy_is_that_camera, topic nikon THEN say it_is_very_light-at-nikon
     support: 4
-    probability: 0.103
+    probability: 0.1027
     source: compiled
     evidence:
       - camera-shop-0-000908#3
@@ -26530,10 +27624,10 @@ rules:
       - camera-shop-0-000524#3
   - rule: IF customer and_how_good_is_the_autofocus_6, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 6
-    probability: 0.375
+    probability: 0.3764
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3691
-      not_really_no-at-canon: 0.2128
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3704
+      not_really_no-at-canon: 0.2133
     source: compiled
     evidence:
       - camera-shop-0-000108#10
@@ -26595,7 +27689,7 @@ rules:
     support: 5
     probability: 0.1534
     alternatives:
-      yeah_this_one_is_great_at_high_iso-at-canon: 0.1441
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1442
       yes_it_is_great_at_high_iso_which_2-at-canon: 0.1307
       yes_it_is_great_at_high_iso_which-at-canon: 0.1301
     source: compiled
@@ -26605,10 +27699,10 @@ rules:
       - camera-shop-0-001341#5
   - rule: IF customer um_how_is_the_iso_on_the_nikon, topic sony THEN say no_it_is_not_great_at_high_iso-at-sony
     support: 5
-    probability: 0.2758
+    probability: 0.2759
     alternatives:
       no_unfortunately_this_one_is_not_great-at-sony: 0.2754
-      not_really_no-at-sony: 0.1958
+      not_really_no-at-sony: 0.1957
       not-at-sony: 0.1703
     source: compiled
     evidence:
@@ -26655,10 +27749,10 @@ rules:
       - camera-shop-0-000931#3
   - rule: IF customer how_much_is_the_canon_eos, topic nikon THEN say it_is_quite_cheap-at-nikon
     support: 3
-    probability: 0.1696
+    probability: 0.1695
     alternatives:
       yeah_this_one_is_quite_cheap-at-nikon: 0.1467
-      it_is_quite_cheap_which_is_perfect-at-nikon: 0.1287
+      it_is_quite_cheap_which_is_perfect-at-nikon: 0.1286
       yes_it_is_quite_cheap_which_makes-at-nikon: 0.1207
     source: compiled
     evidence:
@@ -26669,9 +27763,9 @@ rules:
     support: 3
     probability: 0.1722
     alternatives:
-      it_is_quite_cheap_which_is_perfect-at-sony: 0.1593
-      yeah_this_one_is_quite_cheap-at-sony: 0.1578
-      yes_it_is_quite_cheap_which_makes-at-sony: 0.1345
+      it_is_quite_cheap_which_is_perfect-at-sony: 0.1594
+      yeah_this_one_is_quite_cheap-at-sony: 0.1579
+      yes_it_is_quite_cheap_which_makes-at-sony: 0.1346
     source: compiled
     evidence:
       - camera-shop-0-000383#4
@@ -26690,7 +27784,7 @@ rules:
     probability: 0.1733
     alternatives:
       yeah_this_one_is_quite_cheap-at-nikon: 0.1518
-      it_is_quite_cheap_which_is_perfect-at-nikon: 0.1315
+      it_is_quite_cheap_which_is_perfect-at-nikon: 0.1316
       yes_it_is_quite_cheap_which_makes-at-nikon: 0.1263
     source: compiled
     evidence:
@@ -26699,7 +27793,7 @@ rules:
     support: 3
     probability: 0.1559
     alternatives:
-      it_is_quite_cheap_which_is_perfect-at-sony: 0.1446
+      it_is_quite_cheap_which_is_perfect-at-sony: 0.1447
       yeah_this_one_is_quite_cheap-at-sony: 0.143
       yes_it_is_quite_cheap_which_makes-at-sony: 0.1209
     source: compiled
@@ -26738,10 +27832,10 @@ rules:
       - camera-shop-0-000675#7
   - rule: IF customer how_much_is_this_nikon, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
     support: 4
-    probability: 0.246
+    probability: 0.2463
     alternatives:
-      no_it_is_not_quite_cheap-at-canon: 0.2453
-      not_really_no-at-canon: 0.1443
+      no_it_is_not_quite_cheap-at-canon: 0.2456
+      not_really_no-at-canon: 0.1442
     source: compiled
     evidence:
       - camera-shop-0-000245#2
@@ -26790,10 +27884,10 @@ rules:
       - camera-shop-0-000273#4
   - rule: IF customer is_the_coolpix_pricey, topic canon THEN say it_is_on_the_expensive_side-at-canon
     support: 4
-    probability: 0.1791
+    probability: 0.1794
     alternatives:
-      yeah_this_one_is_on_the_expensive_side-at-canon: 0.1659
-      not_really_no-at-canon: 0.1105
+      yeah_this_one_is_on_the_expensive_side-at-canon: 0.1662
+      not_really_no-at-canon: 0.1104
     source: compiled
     evidence:
       - camera-shop-0-000057#3
@@ -26801,10 +27895,10 @@ rules:
       - camera-shop-0-000273#4
   - rule: IF customer is_the_coolpix_pricey, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.1413
+    probability: 0.1412
     alternatives:
-      no_it_is_not_on_the_expensive_side-at-nikon: 0.1088
-      no_unfortunately_this_one_is_not-at-nikon: 0.1064
+      no_it_is_not_on_the_expensive_side-at-nikon: 0.1087
+      no_unfortunately_this_one_is_not-at-nikon: 0.1063
     source: compiled
     evidence:
       - camera-shop-0-000057#3
@@ -26822,10 +27916,10 @@ rules:
       - camera-shop-0-001183#8
   - rule: IF customer is_the_canon_a_point_and_shoot, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.14
+    probability: 0.1466
     alternatives:
-      no_unfortunately_this_one_is_not_a_point-at-canon: 0.1138
-      no_it_is_not_a_point_and_shoot-at-canon: 0.1137
+      no_unfortunately_this_one_is_not_a_point-at-canon: 0.1182
+      no_it_is_not_a_point_and_shoot-at-canon: 0.118
     source: compiled
     evidence:
       - camera-shop-0-001165#5
@@ -26875,7 +27969,9 @@ rules:
       - camera-shop-0-000793#16
   - rule: IF customer and_is_that_camera_one_of_those_mirrorless, topic canon THEN say no_it_is_not_a_mirrorless_camera-at-canon
     support: 4
-    probability: 0.0824
+    probability: 0.1094
+    alternatives:
+      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.1045
     source: compiled
     evidence:
       - camera-shop-0-000708#6
@@ -26899,10 +27995,10 @@ rules:
       - camera-shop-0-001158#10
   - rule: IF customer and_is_this_one_one_of_those_mirrorless, topic canon THEN say no_it_is_not_a_mirrorless_camera-at-canon
     support: 5
-    probability: 0.4259
+    probability: 0.4568
     alternatives:
-      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.3974
-      no_it_is_not_a_models-at-canon: 0.1046
+      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.4261
+      no_it_is_not_a_models-at-canon: 0.11
     source: compiled
     evidence:
       - camera-shop-0-001158#10
@@ -26927,10 +28023,10 @@ rules:
       - camera-shop-0-001311#3
   - rule: IF customer is_the_alpha_one_of_those_mirrorless_cameras, topic canon THEN say no_it_is_not_a_mirrorless_camera-at-canon
     support: 5
-    probability: 0.4577
+    probability: 0.4585
     alternatives:
-      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.4356
-      no_it_is_not_a_models-at-canon: 0.1068
+      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.4364
+      no_it_is_not_a_models-at-canon: 0.1051
     source: compiled
     evidence:
       - camera-shop-0-000956#5
@@ -26938,9 +28034,9 @@ rules:
       - camera-shop-0-001311#3
   - rule: IF customer is_the_alpha_one_of_those_mirrorless_cameras, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
     support: 5
-    probability: 0.3047
+    probability: 0.3048
     alternatives:
-      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.2941
+      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.2939
       not_really_no-at-nikon: 0.1588
       the_sony_is_the_one-at-sony: 0.1355
     source: compiled
@@ -26961,10 +28057,10 @@ rules:
       - camera-shop-0-000543#7
   - rule: IF customer um_is_this_sony_cheap, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
     support: 5
-    probability: 0.2304
+    probability: 0.2307
     alternatives:
-      no_it_is_not_quite_cheap-at-canon: 0.227
-      not_really_no-at-canon: 0.1683
+      no_it_is_not_quite_cheap-at-canon: 0.2273
+      not_really_no-at-canon: 0.1682
     source: compiled
     evidence:
       - camera-shop-0-000365#12
@@ -26995,19 +28091,19 @@ rules:
       - camera-shop-0-000575#9
   - rule: IF customer is_this_nikon_light, topic canon THEN say no_unfortunately_this_one_is_not_very_light-at-canon
     support: 4
-    probability: 0.1953
+    probability: 0.1951
     alternatives:
-      no_it_is_not_very_light-at-canon: 0.1951
-      not_really_no-at-canon: 0.1204
+      no_it_is_not_very_light-at-canon: 0.1948
+      not_really_no-at-canon: 0.1205
     source: compiled
     evidence:
       - camera-shop-0-001684#7
   - rule: IF customer is_this_nikon_light, topic sony THEN say it_is_very_light-at-sony
     support: 4
-    probability: 0.1663
+    probability: 0.1662
     alternatives:
-      yeah_this_one_is_very_light-at-sony: 0.1402
-      yes_it_is_very_light_which_makes-at-sony: 0.1393
+      yeah_this_one_is_very_light-at-sony: 0.1401
+      yes_it_is_very_light_which_makes-at-sony: 0.1394
       yes_it_is_very_light_which_makes_2-at-sony: 0.1306
     source: compiled
     evidence:
@@ -27026,11 +28122,11 @@ rules:
       - camera-shop-0-000539#2
   - rule: IF customer and_does_the_nikon_coolpix_have_high_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 5
-    probability: 0.1322
+    probability: 0.158
     alternatives:
-      yeah_this_one_is_great_at_high_iso-at-canon: 0.125
-      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1127
-      yes_it_is_great_at_high_iso_which-at-canon: 0.1125
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1494
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1347
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1345
     source: compiled
     evidence:
       - camera-shop-0-000260#3
@@ -27058,11 +28154,11 @@ rules:
       - camera-shop-0-000790#2
   - rule: IF customer and_does_the_alpha_have_high_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 4
-    probability: 0.1395
+    probability: 0.1396
     alternatives:
-      yeah_this_one_is_great_at_high_iso-at-canon: 0.1308
-      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1183
-      yes_it_is_great_at_high_iso_which-at-canon: 0.1182
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1309
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1184
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1183
     source: compiled
     evidence:
       - camera-shop-0-000362#2
@@ -27072,8 +28168,8 @@ rules:
     support: 4
     probability: 0.183
     alternatives:
-      no_unfortunately_this_one_is_not_great-at-nikon: 0.1787
-      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1587
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.1786
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1586
       yes_it_is_great_at_high_iso-at-nikon: 0.1465
     source: compiled
     evidence:
@@ -27100,7 +28196,7 @@ rules:
       - camera-shop-0-000886#7
   - rule: IF customer does_the_canon_eos_have_artistic_modes, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 3
-    probability: 0.0587
+    probability: 0.0586
     source: compiled
     evidence:
       - camera-shop-0-000197#7
@@ -27134,7 +28230,7 @@ rules:
       - camera-shop-0-001252#7
   - rule: IF customer um_does_the_eos_have_artistic_modes, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 3
-    probability: 0.0583
+    probability: 0.0582
     source: compiled
     evidence:
       - camera-shop-0-000297#10
@@ -27162,8 +28258,8 @@ rules:
     support: 5
     probability: 0.1646
     alternatives:
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1241
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1225
+      no_it_is_not_full_of_preset_modes-at-canon: 0.1242
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1226
     source: compiled
     evidence:
       - camera-shop-0-000024#12
@@ -27195,10 +28291,10 @@ rules:
       - camera-shop-0-000641#2
   - rule: IF customer are_there_scene_modes_on_this_sony, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
     support: 7
-    probability: 0.2023
+    probability: 0.2024
     alternatives:
       no_unfortunately_this_one_is_not_full_2-at-canon: 0.2007
-      not_really_no-at-canon: 0.1737
+      not_really_no-at-canon: 0.1736
     source: compiled
     evidence:
       - camera-shop-0-000152#2
@@ -27224,10 +28320,10 @@ rules:
       - camera-shop-0-000274#3
   - rule: IF customer are_there_scene_modes_on_this_nikon, topic canon THEN say no_it_is_not_full_of_preset_modes-at-canon
     support: 5
-    probability: 0.2187
+    probability: 0.2188
     alternatives:
       no_unfortunately_this_one_is_not_full_2-at-canon: 0.217
-      not_really_no-at-canon: 0.1814
+      not_really_no-at-canon: 0.1813
     source: compiled
     evidence:
       - camera-shop-0-000099#4
@@ -27251,9 +28347,9 @@ rules:
       - camera-shop-0-001692#4
   - rule: IF customer and_are_there_art_filters_on_the_canon, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 4
-    probability: 0.1293
+    probability: 0.1291
     alternatives:
-      no_unfortunately_this_one_is_not_full-at-nikon: 0.1282
+      no_unfortunately_this_one_is_not_full-at-nikon: 0.128
     source: compiled
     evidence:
       - camera-shop-0-000488#2
@@ -27293,7 +28389,7 @@ rules:
     support: 3
     probability: 0.2185
     alternatives:
-      no_it_is_not_a_dslr-at-sony: 0.2134
+      no_it_is_not_a_dslr-at-sony: 0.2135
       excellent_choice_let_s_go_to_the_counter-at-sony: 0.1213
       great_i_ll_ring_you_up-at-sony: 0.1202
     source: compiled
@@ -27311,11 +28407,11 @@ rules:
       - camera-shop-0-001109#11
   - rule: IF customer is_the_alpha_mirrorless, topic canon THEN say no_it_is_not_a_mirrorless_camera-at-canon
     support: 3
-    probability: 0.2842
+    probability: 0.2846
     alternatives:
-      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.2698
-      not_really_no-at-canon: 0.1281
-      yeah_this_one_is_quite_heavy-at-canon: 0.1228
+      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.2702
+      not_really_no-at-canon: 0.1276
+      yeah_this_one_is_quite_heavy-at-canon: 0.1231
     source: compiled
     evidence:
       - camera-shop-0-000536#7
@@ -27323,7 +28419,7 @@ rules:
       - camera-shop-0-001109#11
   - rule: IF customer is_the_alpha_mirrorless, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
     support: 3
-    probability: 0.2313
+    probability: 0.2314
     alternatives:
       no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.2219
       not_really_no-at-nikon: 0.1426
@@ -27343,10 +28439,10 @@ rules:
       - camera-shop-0-000614#5
   - rule: IF customer does_the_canon_have_a_full_frame_sensor, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 5
-    probability: 0.192
+    probability: 0.1918
     alternatives:
-      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.1902
-      not_really_no-at-nikon: 0.1038
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.1901
+      not_really_no-at-nikon: 0.1039
     source: compiled
     evidence:
       - camera-shop-0-000019#8
@@ -27372,10 +28468,10 @@ rules:
       - camera-shop-0-000629#9
   - rule: IF customer does_the_canon_eos_have_a_full_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 4
-    probability: 0.3094
+    probability: 0.3093
     alternatives:
-      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.3075
-      not_really_no-at-nikon: 0.1846
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.3074
+      not_really_no-at-nikon: 0.1848
       then_you_want_the_canon_2-at-canon: 0.1085
     source: compiled
     evidence:
@@ -27384,7 +28480,7 @@ rules:
       - camera-shop-0-000629#9
   - rule: IF customer does_the_canon_eos_have_a_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
     support: 4
-    probability: 0.3217
+    probability: 0.3218
     alternatives:
       no_it_is_not_a_full_frame_camera-at-sony: 0.3194
       not_really_no-at-sony: 0.1233
@@ -27409,7 +28505,7 @@ rules:
     probability: 0.1467
     alternatives:
       yes_it_is_fully_manual_if_you_want-at-canon: 0.1431
-      yeah_this_one_is_fully_manual-at-canon: 0.1421
+      yeah_this_one_is_fully_manual-at-canon: 0.1422
       yes_it_is_fully_manual_if_you_want_2-at-canon: 0.1398
     source: compiled
     evidence:
@@ -27421,8 +28517,8 @@ rules:
     probability: 0.272
     alternatives:
       no_it_is_not_fully_manual-at-nikon: 0.2706
-      not_really_no-at-nikon: 0.1633
-      not_no-at-nikon: 0.1521
+      not_really_no-at-nikon: 0.1634
+      not_no-at-nikon: 0.1522
     source: compiled
     evidence:
       - camera-shop-0-000236#3
@@ -27440,9 +28536,9 @@ rules:
     support: 3
     probability: 0.1264
     alternatives:
-      yeah_this_one_is_fully_manual-at-canon: 0.1223
+      yeah_this_one_is_fully_manual-at-canon: 0.1224
       yes_it_is_fully_manual_if_you_want-at-canon: 0.122
-      yes_it_is_fully_manual_if_you_want_2-at-canon: 0.1192
+      yes_it_is_fully_manual_if_you_want_2-at-canon: 0.1193
     source: compiled
     evidence:
       - camera-shop-0-000567#8
@@ -27472,7 +28568,7 @@ rules:
       - camera-shop-0-000537#8
   - rule: IF customer um_does_this_camera_come_in_different_colors, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.0976
+    probability: 0.099
     source: compiled
     evidence:
       - camera-shop-0-000008#8
@@ -27504,10 +28600,10 @@ rules:
       - camera-shop-0-001032#3
   - rule: IF customer and_what_colors_does_the_canon_come, topic nikon THEN say it_is_available_in_lots_of_colors-at-nikon
     support: 4
-    probability: 0.191
+    probability: 0.1909
     alternatives:
-      yeah_this_one_is_available_in_lots-at-nikon: 0.1885
-      yeah_this_one_is_available_in_shots-at-nikon: 0.1085
+      yeah_this_one_is_available_in_lots-at-nikon: 0.1884
+      yeah_this_one_is_available_in_shots-at-nikon: 0.1087
     source: compiled
     evidence:
       - camera-shop-0-000288#3
@@ -27518,7 +28614,7 @@ rules:
     probability: 0.2601
     alternatives:
       no_it_is_not_available_in_lots-at-sony: 0.2505
-      not_really_no-at-sony: 0.2133
+      not_really_no-at-sony: 0.2132
       no_unfortunately_this_one_is_not_available_6-at-sony: 0.116
     source: compiled
     evidence:
@@ -27537,7 +28633,7 @@ rules:
     support: 5
     probability: 0.1486
     alternatives:
-      not_really_no-at-canon: 0.1477
+      not_really_no-at-canon: 0.1475
       no_unfortunately_this_one_is_not_available-at-canon: 0.1475
     source: compiled
     evidence:
@@ -27545,10 +28641,10 @@ rules:
       - camera-shop-0-001596#7
   - rule: IF customer and_what_colors_does_this_camera_come, topic sony THEN say not_really_no-at-sony
     support: 2
-    probability: 0.1808
+    probability: 0.1807
     alternatives:
-      no_unfortunately_this_one_is_not_available-at-sony: 0.1406
-      no_it_is_not_available_in_lots-at-sony: 0.1362
+      no_unfortunately_this_one_is_not_available-at-sony: 0.1407
+      no_it_is_not_available_in_lots-at-sony: 0.1363
     source: compiled
     evidence:
       - camera-shop-0-001697#10
@@ -27581,7 +28677,7 @@ rules:
       - camera-shop-0-000468#8
   - rule: IF customer does_this_come_in_pink, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.0798
+    probability: 0.0809
     source: compiled
     evidence:
       - camera-shop-0-000556#21
@@ -27604,19 +28700,19 @@ rules:
       - camera-shop-0-001070#13
   - rule: IF customer um_does_the_nikon_have_retouch_effects, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
     support: 6
-    probability: 0.3518
+    probability: 0.3524
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3497
-      not_really_no-at-canon: 0.1204
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3502
+      not_really_no-at-canon: 0.1208
     source: compiled
     evidence:
       - camera-shop-0-001962#10
   - rule: IF customer um_does_the_nikon_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 6
-    probability: 0.2422
+    probability: 0.2421
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2383
-      not_really_no-at-sony: 0.1374
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2382
+      not_really_no-at-sony: 0.1376
     source: compiled
     evidence:
       - camera-shop-0-001070#13
@@ -27632,9 +28728,10 @@ rules:
       - camera-shop-0-000870#2
   - rule: IF customer does_this_sony_have_retouch_effects, topic canon THEN say no_unfortunately_this_one_is_not_equipped-at-canon
     support: 3
-    probability: 0.101
+    probability: 0.1012
     alternatives:
-      no_it_is_not_equipped_with_glamour_retouch-at-canon: 0.1003
+      no_it_is_not_equipped_with_glamour_retouch-at-canon: 0.1005
+      not_really_no-at-canon: 0.1001
     source: compiled
     evidence:
       - camera-shop-0-000059#3
@@ -27642,7 +28739,7 @@ rules:
       - camera-shop-0-000870#2
   - rule: IF customer does_this_sony_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 3
-    probability: 0.0793
+    probability: 0.0792
     source: compiled
     evidence:
       - camera-shop-0-000059#3
@@ -27690,10 +28787,10 @@ rules:
       - camera-shop-0-000506#10
   - rule: IF customer can_i_get_the_alpha_in_purple, topic canon THEN say no_it_is_not_available_in_purple-at-canon
     support: 3
-    probability: 0.1546
+    probability: 0.1547
     alternatives:
       no_unfortunately_this_one_is_not_available_3-at-canon: 0.1521
-      not_really_no-at-canon: 0.1372
+      not_really_no-at-canon: 0.1371
     source: compiled
     evidence:
       - camera-shop-0-000181#5
@@ -27703,7 +28800,7 @@ rules:
     support: 3
     probability: 0.1234
     alternatives:
-      yeah_this_one_is_available_in_purple-at-nikon: 0.1129
+      yeah_this_one_is_available_in_purple-at-nikon: 0.1128
     source: compiled
     evidence:
       - camera-shop-0-000268#2
@@ -27720,11 +28817,11 @@ rules:
       - camera-shop-0-000977#3
   - rule: IF customer can_i_take_long_exposure_shots_5, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 7
-    probability: 0.2704
+    probability: 0.2696
     alternatives:
-      no_unfortunately_this_one_is_not_able-at-nikon: 0.2585
-      not_really_no-at-nikon: 0.1848
-      not-at-nikon: 0.1231
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2577
+      not_really_no-at-nikon: 0.1844
+      not-at-nikon: 0.1228
     source: compiled
     evidence:
       - camera-shop-0-000548#3
@@ -27752,9 +28849,9 @@ rules:
       - camera-shop-0-000497#7
   - rule: IF customer can_the_alpha_do_long_exposure, topic canon THEN say yes_it_is_able_to_do_long_exposures-at-canon
     support: 6
-    probability: 0.1783
+    probability: 0.1784
     alternatives:
-      yeah_this_one_is_able_to_do_long-at-canon: 0.1733
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1732
       yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1716
       yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1653
     source: compiled
@@ -27764,9 +28861,9 @@ rules:
       - camera-shop-0-000497#7
   - rule: IF customer can_the_alpha_do_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 6
-    probability: 0.2738
+    probability: 0.2736
     alternatives:
-      no_unfortunately_this_one_is_not_able-at-nikon: 0.2626
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2625
       not_really_no-at-nikon: 0.1865
       not-at-nikon: 0.1242
     source: compiled
@@ -27794,7 +28891,7 @@ rules:
       - camera-shop-0-000926#9
   - rule: IF customer can_the_coolpix_do_long_exposure, topic nikon THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.1249
+    probability: 0.1248
     source: compiled
     evidence:
       - camera-shop-0-000073#3
@@ -27822,7 +28919,7 @@ rules:
     support: 4
     probability: 0.1736
     alternatives:
-      yeah_this_one_is_able_to_do_long-at-canon: 0.1687
+      yeah_this_one_is_able_to_do_long-at-canon: 0.1686
       yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1662
       yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1608
     source: compiled
@@ -27854,7 +28951,7 @@ rules:
       - camera-shop-0-000882#11
   - rule: IF customer can_the_nikon_do_bulb_exposures, topic canon THEN say it_is_equipped_with_a_bulb_mode-at-canon
     support: 3
-    probability: 0.0618
+    probability: 0.0619
     source: compiled
     evidence:
       - camera-shop-0-000144#6
@@ -27888,11 +28985,11 @@ rules:
       - camera-shop-0-001119#6
   - rule: IF customer can_you_tell_me_the_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 5
-    probability: 0.1623
+    probability: 0.1624
     alternatives:
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1619
-      let_me_introduce_the_canon-at-canon: 0.1618
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1621
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000765#3
@@ -27920,7 +29017,7 @@ rules:
       - camera-shop-0-001045#5
   - rule: IF customer tell_be_about_the_canon, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 6
-    probability: 0.1781
+    probability: 0.1782
     alternatives:
       the_nikon_is_one_of_our_most_popular-at-nikon: 0.1778
       this_is_the_nikon_it_is_a_great-at-nikon: 0.1778
@@ -27930,7 +29027,7 @@ rules:
       - camera-shop-0-001076#2
   - rule: IF customer tell_be_about_the_canon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 6
-    probability: 0.1494
+    probability: 0.1495
     alternatives:
       let_me_introduce_the_sony-at-sony: 0.1482
       this_is_the_sony_it_is_a_great-at-sony: 0.1475
@@ -27982,10 +29079,10 @@ rules:
       - camera-shop-0-000817#3
   - rule: IF customer is_that_one_all_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 3
-    probability: 0.1656
+    probability: 0.1655
     alternatives:
       no_unfortunately_this_one_is_not_a_full-at-nikon: 0.1654
-      not_really_no-at-nikon: 0.1526
+      not_really_no-at-nikon: 0.1527
     source: compiled
     evidence:
       - camera-shop-0-000025#2
@@ -27993,7 +29090,7 @@ rules:
       - camera-shop-0-000817#3
   - rule: IF customer is_that_one_all_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
     support: 3
-    probability: 0.1686
+    probability: 0.1687
     alternatives:
       no_it_is_not_a_full_frame_camera-at-sony: 0.1684
       not_really_no-at-sony: 0.1642
@@ -28010,7 +29107,7 @@ rules:
       - camera-shop-0-000650#7
   - rule: IF customer what_s_these_canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 3
-    probability: 0.0803
+    probability: 0.0839
     source: compiled
     evidence:
       - camera-shop-0-000140#3
@@ -28018,11 +29115,11 @@ rules:
       - camera-shop-0-001171#2
   - rule: IF customer what_s_these_canon, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 3
-    probability: 0.159
+    probability: 0.1614
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1587
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1586
-      let_me_introduce-at-nikon: 0.1492
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.161
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1609
+      let_me_introduce-at-nikon: 0.1514
     source: compiled
     evidence:
       - camera-shop-0-000140#3
@@ -28030,10 +29127,10 @@ rules:
       - camera-shop-0-001171#2
   - rule: IF customer what_s_these_canon, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 3
-    probability: 0.1279
+    probability: 0.128
     alternatives:
-      let_me_introduce_the_sony-at-sony: 0.1269
-      this_is_the_sony_it_is_a_great-at-sony: 0.1261
+      let_me_introduce_the_sony-at-sony: 0.127
+      this_is_the_sony_it_is_a_great-at-sony: 0.1262
       this_is_the_nikon_it_is_a_great-at-sony: 0.1205
     source: compiled
     evidence:
@@ -28106,7 +29203,7 @@ rules:
       - camera-shop-0-001295#1
   - rule: IF customer and_is_a_silver_one, topic canon THEN say no_it_is_not_available_in_silver-at-canon
     support: 4
-    probability: 0.1973
+    probability: 0.1974
     alternatives:
       no_unfortunately_this_one_is_not_available_7-at-canon: 0.1796
       no_unfortunately_one_is_not_available_silver-at-canon: 0.1758
@@ -28135,10 +29232,10 @@ rules:
       - camera-shop-0-000699#2
   - rule: IF customer um_is_this_sony_heavy, topic canon THEN say it_is_quite_heavy-at-canon
     support: 3
-    probability: 0.1838
+    probability: 0.1845
     alternatives:
-      yeah_this_one_is_quite_heavy-at-canon: 0.1809
-      not_really_no-at-canon: 0.1094
+      yeah_this_one_is_quite_heavy-at-canon: 0.1816
+      not_really_no-at-canon: 0.1093
     source: compiled
     evidence:
       - camera-shop-0-000403#7
@@ -28146,7 +29243,7 @@ rules:
       - camera-shop-0-000699#2
   - rule: IF customer and_how_heavy_is_this_nikon THEN say it_is_very_light-at-nikon
     support: 4
-    probability: 0.0925
+    probability: 0.0922
     source: compiled
     evidence:
       - camera-shop-0-000196#7
@@ -28157,7 +29254,7 @@ rules:
     probability: 0.2691
     alternatives:
       no_it_is_not_very_light-at-canon: 0.2687
-      not_really_no-at-canon: 0.1415
+      not_really_no-at-canon: 0.1416
     source: compiled
     evidence:
       - camera-shop-0-000196#7
@@ -28168,7 +29265,7 @@ rules:
     probability: 0.1996
     alternatives:
       yeah_this_one_is_very_light-at-sony: 0.1685
-      yes_it_is_very_light_which_makes-at-sony: 0.164
+      yes_it_is_very_light_which_makes-at-sony: 0.1641
       yes_it_is_very_light_which_makes_2-at-sony: 0.1556
     source: compiled
     evidence:
@@ -28185,10 +29282,10 @@ rules:
       - camera-shop-0-001095#5
   - rule: IF customer how_many_autofocus_points_does_this_sony, topic canon THEN say no_it_is_not_equipped_with_many_autofocus-at-canon
     support: 4
-    probability: 0.3633
+    probability: 0.3646
     alternatives:
-      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3573
-      not_really_no-at-canon: 0.2367
+      no_unfortunately_this_one_is_not_equipped_3-at-canon: 0.3586
+      not_really_no-at-canon: 0.2373
     source: compiled
     evidence:
       - camera-shop-0-000001#4
@@ -28218,7 +29315,7 @@ rules:
       - camera-shop-0-000321#2
   - rule: IF customer um_how_is_the_iso_on_this_nikon, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 4
-    probability: 0.111
+    probability: 0.1111
     alternatives:
       yeah_this_one_is_great_at_high_iso-at-canon: 0.1041
     source: compiled
@@ -28228,10 +29325,10 @@ rules:
       - camera-shop-0-000321#2
   - rule: IF customer um_how_is_the_iso_on_this_nikon, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.1242
+    probability: 0.1241
     alternatives:
-      no_it_is_not_great_at_high_iso-at-nikon: 0.1133
-      no_unfortunately_this_one_is_not_great-at-nikon: 0.1103
+      no_it_is_not_great_at_high_iso-at-nikon: 0.1132
+      no_unfortunately_this_one_is_not_great-at-nikon: 0.1102
     source: compiled
     evidence:
       - camera-shop-0-000075#4
@@ -28239,9 +29336,9 @@ rules:
       - camera-shop-0-000321#2
   - rule: IF customer um_how_is_the_iso_on_this_nikon, topic sony THEN say no_unfortunately_this_one_is_not_great-at-sony
     support: 4
-    probability: 0.1414
+    probability: 0.1415
     alternatives:
-      no_it_is_not_great_at_high_iso-at-sony: 0.1407
+      no_it_is_not_great_at_high_iso-at-sony: 0.1408
       not_really_no-at-sony: 0.1321
       not-at-sony: 0.1021
     source: compiled
@@ -28261,10 +29358,10 @@ rules:
       - camera-shop-0-000562#6
   - rule: IF customer um_is_the_sony_alpha_a_point, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.1296
+    probability: 0.1363
     alternatives:
-      no_unfortunately_this_one_is_not_a_point-at-canon: 0.1293
-      no_it_is_not_a_point_and_shoot-at-canon: 0.1292
+      no_unfortunately_this_one_is_not_a_point-at-canon: 0.135
+      no_it_is_not_a_point_and_shoot-at-canon: 0.1348
     source: compiled
     evidence:
       - camera-shop-0-000126#8
@@ -28280,7 +29377,7 @@ rules:
       - camera-shop-0-000562#6
   - rule: IF customer um_is_the_sony_alpha_a_point, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.1569
+    probability: 0.1568
     alternatives:
       no_unfortunately_this_one_is_not_a_point-at-sony: 0.1257
       no_it_is_not_a_point_and_shoot-at-sony: 0.124
@@ -28291,7 +29388,7 @@ rules:
       - camera-shop-0-000562#6
   - rule: IF customer and_is_that_camera_a_proper_dslr_camera THEN say it_is_a_dslr-at-canon
     support: 3
-    probability: 0.0306
+    probability: 0.0371
     source: compiled
     evidence:
       - camera-shop-0-000023#7
@@ -28313,7 +29410,7 @@ rules:
       - camera-shop-0-001340#5
   - rule: IF customer and_is_this_canon_a_proper_dslr_camera, topic nikon THEN say no_unfortunately_this_one_is_not_a_dslr-at-nikon
     support: 2
-    probability: 0.3392
+    probability: 0.3393
     alternatives:
       no_it_is_not_a_dslr-at-nikon: 0.3293
       not_really_no-at-nikon: 0.2227
@@ -28327,7 +29424,7 @@ rules:
     probability: 0.3449
     alternatives:
       no_it_is_not_a_dslr-at-sony: 0.3371
-      not_really_no-at-sony: 0.1459
+      not_really_no-at-sony: 0.1458
     source: compiled
     evidence:
       - camera-shop-0-000368#4
@@ -28335,9 +29432,9 @@ rules:
       - camera-shop-0-001340#5
   - rule: IF customer is_that_one_expensive, topic canon THEN say it_is_on_the_expensive_side-at-canon
     support: 3
-    probability: 0.1424
+    probability: 0.1425
     alternatives:
-      yeah_this_one_is_on_the_expensive_side-at-canon: 0.1298
+      yeah_this_one_is_on_the_expensive_side-at-canon: 0.1299
     source: compiled
     evidence:
       - camera-shop-0-001660#10
@@ -28377,10 +29474,10 @@ rules:
       - camera-shop-0-001199#9
   - rule: IF customer is_the_nikon_coolpix_light, topic canon THEN say no_unfortunately_this_one_is_not_very_light-at-canon
     support: 4
-    probability: 0.3583
+    probability: 0.3573
     alternatives:
-      no_it_is_not_very_light-at-canon: 0.3582
-      not_really_no-at-canon: 0.1987
+      no_it_is_not_very_light-at-canon: 0.3573
+      not_really_no-at-canon: 0.2
     source: compiled
     evidence:
       - camera-shop-0-000068#6
@@ -28388,11 +29485,11 @@ rules:
       - camera-shop-0-001199#9
   - rule: IF customer is_the_nikon_coolpix_light, topic sony THEN say it_is_very_light-at-sony
     support: 5
-    probability: 0.2192
+    probability: 0.2191
     alternatives:
-      yeah_this_one_is_very_light-at-sony: 0.1833
-      yes_it_is_very_light_which_makes-at-sony: 0.1817
-      yes_it_is_very_light_which_makes_2-at-sony: 0.1691
+      yeah_this_one_is_very_light-at-sony: 0.1831
+      yes_it_is_very_light_which_makes-at-sony: 0.182
+      yes_it_is_very_light_which_makes_2-at-sony: 0.1692
     source: compiled
     evidence:
       - camera-shop-0-000068#6
@@ -28408,10 +29505,10 @@ rules:
       - camera-shop-0-001303#3
   - rule: IF customer is_it_mirrorless, topic canon THEN say no_it_is_not_a_mirrorless_camera-at-canon
     support: 4
-    probability: 0.3086
+    probability: 0.3264
     alternatives:
-      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.297
-      not_really_no-at-canon: 0.1694
+      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.3141
+      not_really_no-at-canon: 0.1784
     source: compiled
     evidence:
       - camera-shop-0-001303#3
@@ -28420,8 +29517,8 @@ rules:
     support: 4
     probability: 0.2735
     alternatives:
-      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.2655
-      not_really_no-at-nikon: 0.1614
+      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.2654
+      not_really_no-at-nikon: 0.1615
       the_sony_is_the_one-at-sony: 0.1239
     source: compiled
     evidence:
@@ -28438,10 +29535,10 @@ rules:
       - camera-shop-0-000709#9
   - rule: IF customer um_is_this_nikon_cheap, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
     support: 4
-    probability: 0.2444
+    probability: 0.2446
     alternatives:
-      no_it_is_not_quite_cheap-at-canon: 0.2418
-      not_really_no-at-canon: 0.1472
+      no_it_is_not_quite_cheap-at-canon: 0.2421
+      not_really_no-at-canon: 0.1471
     source: compiled
     evidence:
       - camera-shop-0-000581#8
@@ -28451,7 +29548,7 @@ rules:
     support: 4
     probability: 0.2043
     alternatives:
-      it_is_quite_cheap_which_is_perfect-at-sony: 0.19
+      it_is_quite_cheap_which_is_perfect-at-sony: 0.1901
       yeah_this_one_is_quite_cheap-at-sony: 0.1885
       yes_it_is_quite_cheap_which_makes-at-sony: 0.159
     source: compiled
@@ -28472,10 +29569,10 @@ rules:
       - camera-shop-0-000624#2
   - rule: IF customer um_does_this_canon_have_artistic_modes, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.181
+    probability: 0.1809
     alternatives:
       no_unfortunately_this_one_is_not_full-at-canon: 0.1367
-      no_it_is_not_full_of_artistic_modes-at-canon: 0.1359
+      no_it_is_not_full_of_artistic_modes-at-canon: 0.136
     source: compiled
     evidence:
       - camera-shop-0-000341#5
@@ -28483,7 +29580,7 @@ rules:
       - camera-shop-0-000624#2
   - rule: IF customer um_does_this_canon_have_artistic_modes, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 5
-    probability: 0.0933
+    probability: 0.0932
     source: compiled
     evidence:
       - camera-shop-0-000341#5
@@ -28534,7 +29631,7 @@ rules:
       - camera-shop-0-001188#6
   - rule: IF customer does_this_canon_have_preset_modes, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.1995
+    probability: 0.1994
     alternatives:
       no_it_is_not_full_of_preset_modes-at-canon: 0.1769
       no_unfortunately_this_one_is_not_full_2-at-canon: 0.1753
@@ -28571,7 +29668,7 @@ rules:
       - camera-shop-0-001487#4
   - rule: IF customer are_there_art_filters_on_the_eos, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.1311
+    probability: 0.1312
     source: compiled
     evidence:
       - camera-shop-0-000603#5
@@ -28579,7 +29676,7 @@ rules:
       - camera-shop-0-001487#4
   - rule: IF customer are_there_art_filters_on_the_eos, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 4
-    probability: 0.0533
+    probability: 0.0532
     source: compiled
     evidence:
       - camera-shop-0-000603#5
@@ -28611,7 +29708,7 @@ rules:
       - camera-shop-0-000651#9
   - rule: IF customer is_the_coolpix_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
     support: 2
-    probability: 0.1165
+    probability: 0.1164
     alternatives:
       no_it_is_not_a_full_frame_camera-at-sony: 0.116
     source: compiled
@@ -28629,7 +29726,7 @@ rules:
       - camera-shop-0-000681#8
   - rule: IF customer does_this_sony_come_in_different_colors, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.0866
+    probability: 0.0878
     source: compiled
     evidence:
       - camera-shop-0-000238#8
@@ -28647,10 +29744,10 @@ rules:
       - camera-shop-0-001447#17
   - rule: IF customer and_what_colors_does_the_nikon_coolpix_come, topic canon THEN say no_unfortunately_this_one_is_not_available-at-canon
     support: 5
-    probability: 0.2308
+    probability: 0.2307
     alternatives:
       no_it_is_not_available_in_lots-at-canon: 0.2282
-      not_really_no-at-canon: 0.1468
+      not_really_no-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000036#1
@@ -28661,7 +29758,7 @@ rules:
     probability: 0.2689
     alternatives:
       no_it_is_not_available_in_lots-at-sony: 0.2592
-      not_really_no-at-sony: 0.1976
+      not_really_no-at-sony: 0.1975
       no_unfortunately_this_one_is_not_available_6-at-sony: 0.1185
     source: compiled
     evidence:
@@ -28705,7 +29802,7 @@ rules:
       - camera-shop-0-000385#4
   - rule: IF customer um_does_that_one_come_in_pink, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1125
+    probability: 0.1126
     source: compiled
     evidence:
       - camera-shop-0-000146#13
@@ -28752,10 +29849,10 @@ rules:
       - camera-shop-0-000482#5
   - rule: IF customer and_can_the_coolpix_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
     support: 3
-    probability: 0.2306
+    probability: 0.2307
     alternatives:
       no_unfortunately_this_one_is_not_equipped-at-canon: 0.2288
-      not_really_no-at-canon: 0.1214
+      not_really_no-at-canon: 0.1217
     source: compiled
     evidence:
       - camera-shop-0-000403#14
@@ -28763,10 +29860,10 @@ rules:
       - camera-shop-0-000482#5
   - rule: IF customer and_can_the_coolpix_do_beauty_retouching, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 3
-    probability: 0.1434
+    probability: 0.1433
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.141
-      not_really_no-at-sony: 0.1029
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.1409
+      not_really_no-at-sony: 0.103
     source: compiled
     evidence:
       - camera-shop-0-000403#14
@@ -28784,7 +29881,7 @@ rules:
       - camera-shop-0-001369#7
   - rule: IF customer can_this_canon_do_beauty_retouching, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.119
+    probability: 0.1191
     source: compiled
     evidence:
       - camera-shop-0-000250#4
@@ -28792,7 +29889,7 @@ rules:
       - camera-shop-0-001369#7
   - rule: IF customer can_this_canon_do_beauty_retouching, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 3
-    probability: 0.0785
+    probability: 0.0784
     source: compiled
     evidence:
       - camera-shop-0-000250#4
@@ -28808,7 +29905,7 @@ rules:
       - camera-shop-0-000928#4
   - rule: IF customer can_the_sony_do_beauty_retouching, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.0953
+    probability: 0.0969
     source: compiled
     evidence:
       - camera-shop-0-000191#3
@@ -28816,7 +29913,7 @@ rules:
       - camera-shop-0-000928#4
   - rule: IF customer can_the_sony_do_beauty_retouching, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 3
-    probability: 0.0547
+    probability: 0.0546
     source: compiled
     evidence:
       - camera-shop-0-000928#4
@@ -28830,10 +29927,10 @@ rules:
       - camera-shop-0-000554#3
   - rule: IF customer and_can_the_alpha_do_beauty_retouching, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
     support: 4
-    probability: 0.3122
+    probability: 0.3127
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3115
-      not_really_no-at-canon: 0.1808
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.312
+      not_really_no-at-canon: 0.1811
     source: compiled
     evidence:
       - camera-shop-0-000554#3
@@ -28841,8 +29938,8 @@ rules:
     support: 4
     probability: 0.1746
     alternatives:
-      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1592
-      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1587
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1591
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1586
       yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1479
     source: compiled
     evidence:
@@ -28887,10 +29984,10 @@ rules:
       - camera-shop-0-000860#7
   - rule: IF customer does_the_canon_eos_have_retouch_effects, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.1343
+    probability: 0.1346
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.1099
-      no_it_is_not_equipped_with_glamour_retouch-at-canon: 0.1085
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.1101
+      no_it_is_not_equipped_with_glamour_retouch-at-canon: 0.1087
     source: compiled
     evidence:
       - camera-shop-0-000297#11
@@ -28898,7 +29995,7 @@ rules:
       - camera-shop-0-000860#7
   - rule: IF customer does_the_canon_eos_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 3
-    probability: 0.0886
+    probability: 0.0885
     source: compiled
     evidence:
       - camera-shop-0-000297#11
@@ -28916,10 +30013,10 @@ rules:
       - camera-shop-0-001596#9
   - rule: IF customer does_this_nikon_have_retouch_effects, topic canon THEN say no_it_is_not_equipped_with_glamour_retouch-at-canon
     support: 5
-    probability: 0.3559
+    probability: 0.3563
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3519
-      not_really_no-at-canon: 0.1188
+      no_unfortunately_this_one_is_not_equipped-at-canon: 0.3523
+      not_really_no-at-canon: 0.1193
     source: compiled
     evidence:
       - camera-shop-0-000395#4
@@ -28927,10 +30024,10 @@ rules:
       - camera-shop-0-001596#9
   - rule: IF customer does_this_nikon_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 4
-    probability: 0.2431
+    probability: 0.243
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.24
-      not_really_no-at-sony: 0.139
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2398
+      not_really_no-at-sony: 0.1392
     source: compiled
     evidence:
       - camera-shop-0-000395#4
@@ -28997,7 +30094,7 @@ rules:
     alternatives:
       no_it_is_not_available_in_purple-at-canon: 0.1295
       not_really_no-at-canon: 0.1266
-      no_unfortunately_this_one_is_not_available_4-at-canon: 0.1073
+      no_unfortunately_this_one_is_not_available_4-at-canon: 0.1074
     source: compiled
     evidence:
       - camera-shop-0-000512#3
@@ -29005,7 +30102,7 @@ rules:
       - camera-shop-0-000783#7
   - rule: IF customer can_i_get_the_coolpix_in_red, topic sony THEN say no_unfortunately_this_one_is_not_available_4-at-sony
     support: 3
-    probability: 0.1286
+    probability: 0.1287
     alternatives:
       no_it_is_not_available_in_red-at-sony: 0.1253
       no_it_is_not_available_in_purple-at-sony: 0.1204
@@ -29017,7 +30114,7 @@ rules:
       - camera-shop-0-000783#7
   - rule: IF customer and_can_i_get_the_alpha_in_black THEN say no_unfortunately_this_one_is_not_available_4-at-sony
     support: 3
-    probability: 0.0309
+    probability: 0.031
     source: compiled
     evidence:
       - camera-shop-0-000312#4
@@ -29087,7 +30184,7 @@ rules:
     alternatives:
       yeah_this_one_is_able_to_do_long-at-canon: 0.1731
       yes_it_is_able_to_do_long_exposures_2-at-canon: 0.1717
-      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.165
+      yes_it_is_able_to_do_long_exposures_4-at-canon: 0.1651
     source: compiled
     evidence:
       - camera-shop-0-000005#3
@@ -29095,9 +30192,9 @@ rules:
       - camera-shop-0-001507#9
   - rule: IF customer and_can_i_take_long_exposure_shots_5, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 5
-    probability: 0.2659
+    probability: 0.2658
     alternatives:
-      no_unfortunately_this_one_is_not_able-at-nikon: 0.2505
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2503
       not_really_no-at-nikon: 0.1768
       not-at-nikon: 0.1187
     source: compiled
@@ -29115,7 +30212,7 @@ rules:
       - camera-shop-0-001378#18
   - rule: IF customer and_can_the_alpha_do_bulb_exposures, topic canon THEN say it_is_equipped_with_a_bulb_mode-at-canon
     support: 3
-    probability: 0.0905
+    probability: 0.0907
     source: compiled
     evidence:
       - camera-shop-0-000299#3
@@ -29131,10 +30228,10 @@ rules:
       - camera-shop-0-000219#5
   - rule: IF customer um_can_the_eos_do_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long-at-nikon
     support: 5
-    probability: 0.2597
+    probability: 0.2595
     alternatives:
-      no_unfortunately_this_one_is_not_able-at-nikon: 0.2504
-      not_really_no-at-nikon: 0.1805
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.2502
+      not_really_no-at-nikon: 0.1806
       not-at-nikon: 0.1195
     source: compiled
     evidence:
@@ -29182,11 +30279,11 @@ rules:
       - camera-shop-0-000308#9
   - rule: IF customer do_you_have_one_that_is_more_able, topic nikon THEN say no_unfortunately_this_one_is_not_able-at-nikon
     support: 2
-    probability: 0.2008
+    probability: 0.1965
     alternatives:
-      no_it_is_not_able_to_do_long-at-nikon: 0.1995
-      then_you_want_the_sony_it_is_able-at-sony: 0.1645
-      not_really_no-at-nikon: 0.1595
+      no_it_is_not_able_to_do_long-at-nikon: 0.1952
+      then_you_want_the_sony_it_is_able-at-sony: 0.1611
+      not_really_no-at-nikon: 0.1562
     source: compiled
     evidence:
       - camera-shop-0-000535#10
@@ -29222,24 +30319,33 @@ rules:
       - camera-shop-0-000989#6
       - camera-shop-0-001232#5
       - camera-shop-0-001458#8
-  - rule: IF customer i_an_to_buy_the_canon_eos, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 5
-    probability: 0.2599
+  - rule: IF customer i_an_to_buy_the_canon_eos, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 3
+    probability: 0.6981
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.2584
-      great_i_ll_ring_you_up-at-canon: 0.2578
-      thank_you_i_ll_get-at-canon: 0.1835
+      no_come_back_any_time-at-canon: 0.3019
+    source: compiled
+    evidence:
+      - camera-shop-0-000989#6
+      - camera-shop-0-001232#5
+      - camera-shop-0-001458#8
+  - rule: IF customer i_an_to_buy_the_canon_eos, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 5
+    probability: 0.3348
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.333
+      great_i_ll_ring_you_up-at-canon: 0.3322
     source: compiled
     evidence:
       - camera-shop-0-001232#5
       - camera-shop-0-001706#10
   - rule: IF customer i_an_to_buy_the_canon_eos, topic nikon THEN say great_i_ll_ring_you_up-at-nikon
     support: 5
-    probability: 0.2531
+    probability: 0.253
     alternatives:
       excellent_choice_let_s_go_to_the_counter-at-nikon: 0.2483
-      thank_you_i_ll_get_one-at-nikon: 0.2457
-      thank_you_i_ll_get-at-nikon: 0.2229
+      thank_you_i_ll_get_one-at-nikon: 0.2461
+      thank_you_i_ll_get-at-nikon: 0.2228
     source: compiled
     evidence:
       - camera-shop-0-000989#6
@@ -29251,9 +30357,13 @@ rules:
       - camera-shop-0-000340#8
       - camera-shop-0-000560#12
       - camera-shop-0-000991#3
-  - rule: IF customer think, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+  - rule: IF customer think, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 4
-    probability: 0.099
+    probability: 0.1212
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1206
+      have_a_nice_day-at-canon: 0.1205
+      thanks_for_stopping_2-at-canon: 0.119
     source: compiled
     evidence:
       - camera-shop-0-000560#12
@@ -29283,7 +30393,7 @@ rules:
     probability: 0.2039
     alternatives:
       no_unfortunately_this_one_is_not_full_2-at-canon: 0.2023
-      not_really_no-at-canon: 0.1728
+      not_really_no-at-canon: 0.1727
     source: compiled
     evidence:
       - camera-shop-0-000210#6
@@ -29305,9 +30415,13 @@ rules:
       - camera-shop-0-000070#6
       - camera-shop-0-000193#21
       - camera-shop-0-000238#11
-  - rule: IF customer okay_thanks_more_them_information, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+  - rule: IF customer okay_thanks_more_them_information, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 4
-    probability: 0.0884
+    probability: 0.1118
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1113
+      have_a_nice_day-at-canon: 0.1112
+      thanks_for_stopping_2-at-canon: 0.1098
     source: compiled
     evidence:
       - camera-shop-0-000802#19
@@ -29330,9 +30444,13 @@ rules:
       - camera-shop-0-000226#7
       - camera-shop-0-000359#15
       - camera-shop-0-000535#13
-  - rule: IF customer that, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+  - rule: IF customer that, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 6
-    probability: 0.0994
+    probability: 0.1212
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1206
+      have_a_nice_day-at-canon: 0.1205
+      thanks_for_stopping_2-at-canon: 0.119
     source: compiled
     evidence:
       - camera-shop-0-001027#10
@@ -29379,20 +30497,26 @@ rules:
       - camera-shop-0-000622#10
       - camera-shop-0-001495#14
       - camera-shop-0-001748#7
-  - rule: IF customer thank_you_her_much THEN say great_thanks_for_your_time_have_a_great-at-sony
+  - rule: IF customer thank_you_her_much THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 4
-    probability: 0.0489
+    probability: 0.0578
     source: compiled
     evidence:
       - camera-shop-0-000067#9
       - camera-shop-0-000578#12
       - camera-shop-0-000694#6
-  - rule: IF customer thank_you_her_much, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
-    support: 4
-    probability: 0.0993
+  - rule: IF customer thank_you_her_much, topic canon THEN say of_come-at-canon
+    support: 2
+    probability: 0.2472
+    alternatives:
+      any_other-at-canon: 0.2351
+      not_2-at-canon: 0.1407
+      give_a_nice_day-at-canon: 0.1179
     source: compiled
     evidence:
       - camera-shop-0-000067#9
+      - camera-shop-0-000578#12
+      - camera-shop-0-000694#6
   - rule: IF customer thank_you_her_much, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 4
     probability: 0.1504
@@ -29404,6 +30528,17 @@ rules:
     evidence:
       - camera-shop-0-000755#13
       - camera-shop-0-001945#7
+  - rule: IF customer thank_you_her_much, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
+    support: 4
+    probability: 0.126
+    alternatives:
+      have_a_nice_day-at-sony: 0.1252
+      thank_you_for_coming-at-sony: 0.1246
+      thanks_for_stopping-at-sony: 0.1228
+    source: compiled
+    evidence:
+      - camera-shop-0-000578#12
+      - camera-shop-0-000694#6
   - rule: IF customer photos THEN say welcome_how_can_i_help-at-middle
     support: 3
     probability: 1.0
@@ -29424,7 +30559,7 @@ rules:
       - camera-shop-0-000723#7
   - rule: IF customer is_there_something_full_frame_camera_instead, topic nikon THEN say the_canon_is_the_one-at-canon
     support: 3
-    probability: 0.0893
+    probability: 0.0894
     source: compiled
     evidence:
       - camera-shop-0-000518#6
@@ -29470,7 +30605,7 @@ rules:
     support: 3
     probability: 0.37
     alternatives:
-      yeah_this_one_is_available_in_white-at-sony: 0.3581
+      yeah_this_one_is_available_in_white-at-sony: 0.3582
       not_really_no-at-sony: 0.1608
     source: compiled
     evidence:
@@ -29487,10 +30622,10 @@ rules:
       - camera-shop-0-000223#8
   - rule: IF customer and_how_heavy_is_the_sony_alpha, topic canon THEN say no_it_is_not_very_light-at-canon
     support: 4
-    probability: 0.2277
+    probability: 0.228
     alternatives:
-      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2255
-      not_really_no-at-canon: 0.1326
+      no_unfortunately_this_one_is_not_very_light-at-canon: 0.2258
+      not_really_no-at-canon: 0.1324
     source: compiled
     evidence:
       - camera-shop-0-000023#8
@@ -29498,11 +30633,11 @@ rules:
       - camera-shop-0-000223#8
   - rule: IF customer and_how_heavy_is_the_sony_alpha, topic nikon THEN say it_is_very_light-at-nikon
     support: 4
-    probability: 0.1534
+    probability: 0.1532
     alternatives:
-      yes_it_is_very_light_which_makes-at-nikon: 0.1366
-      yeah_this_one_is_very_light-at-nikon: 0.1315
-      i_should_mention_it_is_very_light-at-nikon: 0.126
+      yes_it_is_very_light_which_makes-at-nikon: 0.1365
+      yeah_this_one_is_very_light-at-nikon: 0.1316
+      i_should_mention_it_is_very_light-at-nikon: 0.1257
     source: compiled
     evidence:
       - camera-shop-0-000023#8
@@ -29510,13 +30645,13 @@ rules:
       - camera-shop-0-000223#8
   - rule: IF customer how_is_the_into_on_the_nikon, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 2
-    probability: 0.0928
+    probability: 0.0929
     source: compiled
     evidence:
       - camera-shop-0-000843#8
   - rule: IF customer how_is_the_into_on_the_nikon, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 2
-    probability: 0.0658
+    probability: 0.0657
     source: compiled
     evidence:
       - camera-shop-0-000557#5
@@ -29533,10 +30668,10 @@ rules:
       - camera-shop-0-000525#20
   - rule: IF customer and_how_much_is_the_coolpix, topic canon THEN say no_unfortunately_this_one_is_not_quite_cheap-at-canon
     support: 4
-    probability: 0.2422
+    probability: 0.2424
     alternatives:
-      no_it_is_not_quite_cheap-at-canon: 0.2401
-      not_really_no-at-canon: 0.1496
+      no_it_is_not_quite_cheap-at-canon: 0.2404
+      not_really_no-at-canon: 0.1495
     source: compiled
     evidence:
       - camera-shop-0-000083#16
@@ -29544,10 +30679,10 @@ rules:
       - camera-shop-0-000525#20
   - rule: IF customer and_how_much_is_the_coolpix, topic sony THEN say it_is_quite_cheap-at-sony
     support: 4
-    probability: 0.2042
+    probability: 0.2043
     alternatives:
       it_is_quite_cheap_which_is_perfect-at-sony: 0.1903
-      yeah_this_one_is_quite_cheap-at-sony: 0.1889
+      yeah_this_one_is_quite_cheap-at-sony: 0.189
       yes_it_is_quite_cheap_which_makes-at-sony: 0.1592
     source: compiled
     evidence:
@@ -29576,7 +30711,7 @@ rules:
     probability: 0.3296
     alternatives:
       no_it_is_not_a_dslr-at-nikon: 0.3245
-      not_really_no-at-nikon: 0.2267
+      not_really_no-at-nikon: 0.2266
     source: compiled
     evidence:
       - camera-shop-0-000781#7
@@ -29593,7 +30728,7 @@ rules:
     support: 4
     probability: 0.3756
     alternatives:
-      no_it_is_not_a_dslr-at-nikon: 0.3625
+      no_it_is_not_a_dslr-at-nikon: 0.3626
       not_really_no-at-nikon: 0.2345
     source: compiled
     evidence:
@@ -29602,9 +30737,9 @@ rules:
       - camera-shop-0-000962#4
   - rule: IF customer and_is_the_canon_eos_a_proper_dslr, topic sony THEN say no_unfortunately_this_one_is_not_a_dslr-at-sony
     support: 3
-    probability: 0.3691
+    probability: 0.3692
     alternatives:
-      no_it_is_not_a_dslr-at-sony: 0.3601
+      no_it_is_not_a_dslr-at-sony: 0.3602
       not_really_no-at-sony: 0.1648
     source: compiled
     evidence:
@@ -29629,10 +30764,10 @@ rules:
       - camera-shop-0-001191#7
   - rule: IF customer um_is_the_sony_mirrorless, topic canon THEN say no_it_is_not_a_mirrorless_camera-at-canon
     support: 3
-    probability: 0.4569
+    probability: 0.4576
     alternatives:
-      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.4383
-      no_it_is_not_a_models-at-canon: 0.1048
+      no_unfortunately_this_one_is_not_a_mirrorless-at-canon: 0.439
+      no_it_is_not_a_models-at-canon: 0.1034
     source: compiled
     evidence:
       - camera-shop-0-000771#6
@@ -29640,9 +30775,9 @@ rules:
       - camera-shop-0-001191#7
   - rule: IF customer um_is_the_sony_mirrorless, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
     support: 2
-    probability: 0.3364
+    probability: 0.3365
     alternatives:
-      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.3228
+      no_unfortunately_this_one_is_not_a_mirrorless-at-nikon: 0.3227
       not_really_no-at-nikon: 0.1763
       the_sony_is_the_one-at-sony: 0.1508
     source: compiled
@@ -29678,7 +30813,7 @@ rules:
       - camera-shop-0-000581#3
   - rule: IF customer um_does_this_sony_have_artistic_modes, topic canon THEN say no_unfortunately_this_one_is_not_full-at-canon
     support: 4
-    probability: 0.2207
+    probability: 0.2206
     alternatives:
       no_it_is_not_full_of_artistic_modes-at-canon: 0.2159
       not_really_no-at-canon: 0.1641
@@ -29689,7 +30824,7 @@ rules:
       - camera-shop-0-000581#3
   - rule: IF customer um_does_this_sony_have_artistic_modes, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 4
-    probability: 0.1693
+    probability: 0.1692
     alternatives:
       no_unfortunately_this_one_is_not_full-at-nikon: 0.1678
     source: compiled
@@ -29718,10 +30853,10 @@ rules:
       - camera-shop-0-000890#3
   - rule: IF customer and_are_there_scene_modes_on_this_canon, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.1861
+    probability: 0.186
     alternatives:
-      no_it_is_not_full_of_preset_modes-at-canon: 0.1475
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1458
+      no_it_is_not_full_of_preset_modes-at-canon: 0.1476
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1459
     source: compiled
     evidence:
       - camera-shop-0-000716#2
@@ -29745,7 +30880,7 @@ rules:
       - camera-shop-0-000890#3
   - rule: IF customer and_are_her_scene_modes_on_that_one THEN say it_is_full_of_preset_modes-at-sony
     support: 4
-    probability: 0.0487
+    probability: 0.0441
     source: compiled
     evidence:
       - camera-shop-0-000932#8
@@ -29753,10 +30888,10 @@ rules:
       - camera-shop-0-001183#4
   - rule: IF customer and_are_her_scene_modes_on_that_one, topic canon THEN say not_really_no-at-canon
     support: 2
-    probability: 0.1955
+    probability: 0.1954
     alternatives:
       no_it_is_not_full_of_preset_modes-at-canon: 0.1781
-      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1763
+      no_unfortunately_this_one_is_not_full_2-at-canon: 0.1764
     source: compiled
     evidence:
       - camera-shop-0-000932#8
@@ -29779,7 +30914,7 @@ rules:
       - camera-shop-0-000683#5
   - rule: IF customer are_there_art_filters_on_this_nikon, topic sony THEN say yeah_this_one_is_full_of_artistic_modes-at-sony
     support: 3
-    probability: 0.0802
+    probability: 0.0801
     source: compiled
     evidence:
       - camera-shop-0-000225#6
@@ -29795,7 +30930,7 @@ rules:
       - camera-shop-0-001221#5
   - rule: IF customer um_is_the_sony_full_frame, topic canon THEN say it_is_a_full_frame_camera-at-canon
     support: 2
-    probability: 0.1579
+    probability: 0.1578
     alternatives:
       yeah_this_one_is_a_full_frame_camera-at-canon: 0.1524
       yeah_this_one_is_a_full_frame_camera_2-at-canon: 0.1469
@@ -29807,10 +30942,10 @@ rules:
       - camera-shop-0-001221#5
   - rule: IF customer um_is_the_sony_full_frame, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 2
-    probability: 0.3108
+    probability: 0.3107
     alternatives:
-      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.3079
-      not_really_no-at-nikon: 0.1821
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.3078
+      not_really_no-at-nikon: 0.1822
       then_you_want_the_canon_2-at-canon: 0.1099
     source: compiled
     evidence:
@@ -29865,7 +31000,7 @@ rules:
     alternatives:
       yeah_this_one_is_a_full_frame_camera-at-canon: 0.1385
       yeah_this_one_is_a_full_frame_camera_2-at-canon: 0.1336
-      yeah_this_one_is_a_full_frame_camera_3-at-canon: 0.1247
+      yeah_this_one_is_a_full_frame_camera_3-at-canon: 0.1248
     source: compiled
     evidence:
       - camera-shop-0-000419#2
@@ -29873,7 +31008,7 @@ rules:
       - camera-shop-0-001493#5
   - rule: IF customer is_the_nikon_full_frame, topic sony THEN say no_unfortunately_this_one_is_not_a_full-at-sony
     support: 3
-    probability: 0.2647
+    probability: 0.2648
     alternatives:
       no_it_is_not_a_full_frame_camera-at-sony: 0.2631
       not_really_no-at-sony: 0.1525
@@ -29897,9 +31032,9 @@ rules:
     support: 5
     probability: 0.1519
     alternatives:
-      yeah_this_one_is_a_full_frame_camera-at-canon: 0.1463
+      yeah_this_one_is_a_full_frame_camera-at-canon: 0.1464
       yeah_this_one_is_a_full_frame_camera_2-at-canon: 0.141
-      yeah_this_one_is_a_full_frame_camera_3-at-canon: 0.1313
+      yeah_this_one_is_a_full_frame_camera_3-at-canon: 0.1314
     source: compiled
     evidence:
       - camera-shop-0-000546#3
@@ -29907,10 +31042,10 @@ rules:
       - camera-shop-0-001477#11
   - rule: IF customer does_this_sony_have_a_full_frame_sensor, topic nikon THEN say no_it_is_not_a_full_frame_camera-at-nikon
     support: 5
-    probability: 0.253
+    probability: 0.2528
     alternatives:
-      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.2512
-      not_really_no-at-nikon: 0.1744
+      no_unfortunately_this_one_is_not_a_full-at-nikon: 0.2511
+      not_really_no-at-nikon: 0.1745
     source: compiled
     evidence:
       - camera-shop-0-000546#3
@@ -29944,7 +31079,7 @@ rules:
     alternatives:
       yes_it_is_fully_manual_if_you_want-at-sony: 0.1688
       yeah_this_one_is_fully_manual-at-sony: 0.167
-      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1518
+      yes_it_is_fully_manual_if_you_want_2-at-sony: 0.1517
     source: compiled
     evidence:
       - camera-shop-0-000137#2
@@ -29966,13 +31101,16 @@ rules:
       - camera-shop-0-000045#4
       - camera-shop-0-000102#9
       - camera-shop-0-000184#16
-  - rule: IF customer thanks_maybe, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+  - rule: IF customer thanks_maybe, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 3
-    probability: 0.0891
+    probability: 0.1212
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1206
+      have_a_nice_day-at-canon: 0.1205
+      thanks_for_stopping_2-at-canon: 0.119
     source: compiled
     evidence:
       - camera-shop-0-000184#16
-      - camera-shop-0-001524#9
   - rule: IF customer thanks_maybe, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
     support: 3
     probability: 0.1058
@@ -29995,9 +31133,9 @@ rules:
       - camera-shop-0-000747#7
   - rule: IF customer and_what_colors_does_the_alpha_come, topic nikon THEN say it_is_available_in_lots_of_colors-at-nikon
     support: 4
-    probability: 0.1501
+    probability: 0.15
     alternatives:
-      yeah_this_one_is_available_in_lots-at-nikon: 0.1481
+      yeah_this_one_is_available_in_lots-at-nikon: 0.148
     source: compiled
     evidence:
       - camera-shop-0-000287#14
@@ -30013,10 +31151,10 @@ rules:
       - camera-shop-0-001446#3
   - rule: IF customer and_what_colors_does_this_nikon_come, topic canon THEN say no_unfortunately_this_one_is_not_available-at-canon
     support: 4
-    probability: 0.2513
+    probability: 0.2324
     alternatives:
-      no_it_is_not_available_in_lots-at-canon: 0.2481
-      not_really_no-at-canon: 0.1561
+      no_it_is_not_available_in_lots-at-canon: 0.2294
+      not_really_no-at-canon: 0.1445
     source: compiled
     evidence:
       - camera-shop-0-000846#5
@@ -30027,8 +31165,8 @@ rules:
     probability: 0.2695
     alternatives:
       no_it_is_not_available_in_lots-at-sony: 0.2601
-      not_really_no-at-sony: 0.1967
-      no_unfortunately_this_one_is_not_available_6-at-sony: 0.1192
+      not_really_no-at-sony: 0.1966
+      no_unfortunately_this_one_is_not_available_6-at-sony: 0.1193
     source: compiled
     evidence:
       - camera-shop-0-000846#5
@@ -30076,23 +31214,12 @@ rules:
       - camera-shop-0-000427#11
       - camera-shop-0-001017#2
       - camera-shop-0-001428#4
-  - rule: IF customer does_this_come_in_silver THEN say it_is_available_in_silver-at-sony
+  - rule: IF customer does_this_come_in_silver THEN say no_it_is_not_available_in_silver-at-canon
     support: 3
-    probability: 0.0402
+    probability: 0.0376
     source: compiled
     evidence:
       - camera-shop-0-000518#5
-      - camera-shop-0-000520#19
-      - camera-shop-0-000896#8
-  - rule: IF customer does_this_come_in_silver, topic canon THEN say no_it_is_not_available_in_silver-at-canon
-    support: 3
-    probability: 0.1753
-    alternatives:
-      no_unfortunately_one_is_not_available_silver-at-canon: 0.158
-      no_unfortunately_this_one_is_not_available_7-at-canon: 0.1576
-      no_it_is_not_available-at-canon: 0.1341
-    source: compiled
-    evidence:
       - camera-shop-0-000520#19
       - camera-shop-0-000896#8
   - rule: IF customer does_this_come_in_silver, topic nikon THEN say it_is_available_in_silver-at-nikon
@@ -30103,6 +31230,16 @@ rules:
     source: compiled
     evidence:
       - camera-shop-0-001591#7
+  - rule: IF customer does_this_come_in_silver, topic sony THEN say it_is_available_in_silver-at-sony
+    support: 3
+    probability: 0.2506
+    alternatives:
+      yeah_this_one_is_available_in_silver-at-sony: 0.2294
+      no_it_is_available_if_silver-at-sony: 0.1024
+    source: compiled
+    evidence:
+      - camera-shop-0-000518#5
+      - camera-shop-0-001431#3
   - rule: IF customer does_this_canon_have_retouch_effects THEN say no_unfortunately_this_one_is_not_equipped-at-canon
     support: 2
     probability: 1.0
@@ -30115,8 +31252,8 @@ rules:
     support: 4
     probability: 0.1815
     alternatives:
-      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1658
-      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1642
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1657
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1641
       yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1529
     source: compiled
     evidence:
@@ -30127,7 +31264,7 @@ rules:
     support: 4
     probability: 0.2326
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2279
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2278
       not_really_no-at-sony: 0.1452
     source: compiled
     evidence:
@@ -30144,10 +31281,10 @@ rules:
       - camera-shop-0-001218#3
   - rule: IF customer does_the_canon_have_retouch_effects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 5
-    probability: 0.1776
+    probability: 0.1775
     alternatives:
-      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1621
-      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1617
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.162
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1616
       yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1511
     source: compiled
     evidence:
@@ -30156,11 +31293,11 @@ rules:
       - camera-shop-0-001218#3
   - rule: IF customer does_the_canon_have_retouch_effects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 5
-    probability: 0.2211
+    probability: 0.221
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2172
-      not_really_no-at-sony: 0.1652
-      not-at-sony: 0.1061
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.217
+      not_really_no-at-sony: 0.1653
+      not-at-sony: 0.1062
     source: compiled
     evidence:
       - camera-shop-0-000030#5
@@ -30178,9 +31315,9 @@ rules:
       - camera-shop-0-000581#20
   - rule: IF customer can_i_get_that_one_in_black, topic nikon THEN say yes_it_is_available_in_black-at-nikon
     support: 5
-    probability: 0.1117
+    probability: 0.1116
     alternatives:
-      yeah_this_one_is_available_in_black-at-nikon: 0.1069
+      yeah_this_one_is_available_in_black-at-nikon: 0.1068
     source: compiled
     evidence:
       - camera-shop-0-000249#18
@@ -30241,7 +31378,7 @@ rules:
       - camera-shop-0-000655#3
   - rule: IF customer can_i_take_looking_exposure_shots THEN say yes_it_is_able_to_do_long_exposures-at-canon
     support: 3
-    probability: 0.0492
+    probability: 0.0583
     source: compiled
     evidence:
       - camera-shop-0-000437#16
@@ -30281,7 +31418,7 @@ rules:
       - camera-shop-0-000705#11
   - rule: IF customer and_can_this_canon_do_bulb_exposures, topic sony THEN say no_unfortunately_this_one_is_not_equipped_2-at-sony
     support: 3
-    probability: 0.388
+    probability: 0.3881
     alternatives:
       no_it_is_not_equipped_with_a_bulb-at-sony: 0.3831
       not_really_no-at-sony: 0.2216
@@ -30315,7 +31452,7 @@ rules:
     probability: 0.3937
     alternatives:
       no_it_is_not_equipped_with_a_bulb-at-sony: 0.3791
-      not_really_no-at-sony: 0.2193
+      not_really_no-at-sony: 0.2192
     source: compiled
     evidence:
       - camera-shop-0-000928#3
@@ -30352,7 +31489,7 @@ rules:
     probability: 0.2337
     alternatives:
       no_it_is_not_fully_manual-at-nikon: 0.2329
-      not_really_no-at-nikon: 0.1489
+      not_really_no-at-nikon: 0.149
       not_no-at-nikon: 0.134
     source: compiled
     evidence:
@@ -30370,11 +31507,11 @@ rules:
       - camera-shop-0-000267#4
   - rule: IF customer is_there_something_able_to_do_long_exposures, topic nikon THEN say then_you_want_the_sony_it_is_able-at-sony
     support: 4
-    probability: 0.3649
+    probability: 0.3418
     alternatives:
-      the_sony_is_the_one_that_is_able-at-sony: 0.2036
-      no_unfortunately_this_one_is_not_able-at-nikon: 0.1652
-      no_it_is_not_able_to_do_long-at-nikon: 0.15
+      the_sony_is_the_one_that_is_able-at-sony: 0.2543
+      no_unfortunately_this_one_is_not_able-at-nikon: 0.1547
+      no_it_is_not_able_to_do_long-at-nikon: 0.1405
     source: compiled
     evidence:
       - camera-shop-0-000186#6
@@ -30408,11 +31545,11 @@ rules:
       - camera-shop-0-001696#4
   - rule: IF customer full_me_about_they_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 3
-    probability: 0.1624
+    probability: 0.1625
     alternatives:
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1616
-      let_me_introduce_the_canon-at-canon: 0.1615
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1467
+      let_me_introduce_the_canon-at-canon: 0.1617
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1617
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-001696#4
@@ -30440,8 +31577,8 @@ rules:
     support: 3
     probability: 0.178
     alternatives:
-      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1777
       let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
@@ -30462,7 +31599,7 @@ rules:
       - camera-shop-0-000760#2
   - rule: IF customer what_s_them_alpha THEN say let_me_introduce_the_nikon-at-nikon
     support: 2
-    probability: 0.0339
+    probability: 0.0311
     source: compiled
     evidence:
       - camera-shop-0-000458#3
@@ -30472,19 +31609,19 @@ rules:
     support: 3
     probability: 0.1163
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1158
+      let_me_introduce_the_canon-at-canon: 0.1159
       the_canon_is_one_of_our_most_popular-at-canon: 0.115
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1054
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1055
     source: compiled
     evidence:
       - camera-shop-0-000539#4
   - rule: IF customer what_s_them_alpha, topic sony THEN say the_sony_is_one_of_our_most_popular-at-sony
     support: 3
-    probability: 0.1161
+    probability: 0.1162
     alternatives:
       let_me_introduce_the_sony-at-sony: 0.1153
       this_is_the_sony_it_is_a_great-at-sony: 0.1143
-      this_is_the_nikon_it_is_a_great-at-sony: 0.1096
+      this_is_the_nikon_it_is_a_great-at-sony: 0.1097
     source: compiled
     evidence:
       - camera-shop-0-000458#3
@@ -30528,13 +31665,22 @@ rules:
       - camera-shop-0-000093#10
       - camera-shop-0-000543#9
       - camera-shop-0-000907#17
-  - rule: IF customer okay_i_thank_i_ll_buy_the_eos, topic canon THEN say thank_you_i_ll_get_one-at-canon
-    support: 4
-    probability: 0.2597
+  - rule: IF customer okay_i_thank_i_ll_buy_the_eos, topic canon THEN say thank_you_i_ll_get-at-canon
+    support: 3
+    probability: 0.7289
     alternatives:
-      excellent_choice_let_s_go_to_the_counter-at-canon: 0.258
-      great_i_ll_ring_you_up-at-canon: 0.2579
-      thank_you_i_ll_get-at-canon: 0.1838
+      no_come_back_any_time-at-canon: 0.2711
+    source: compiled
+    evidence:
+      - camera-shop-0-000093#10
+      - camera-shop-0-000543#9
+      - camera-shop-0-000907#17
+  - rule: IF customer okay_i_thank_i_ll_buy_the_eos, topic closing THEN say thank_you_i_ll_get_one-at-canon
+    support: 4
+    probability: 0.3347
+    alternatives:
+      excellent_choice_let_s_go_to_the_counter-at-canon: 0.3327
+      great_i_ll_ring_you_up-at-canon: 0.3326
     source: compiled
     evidence:
       - camera-shop-0-000093#10
@@ -30570,11 +31716,11 @@ rules:
       - camera-shop-0-000764#6
   - rule: IF customer let_me_think_around, topic sony THEN say of_course-at-sony
     support: 5
-    probability: 0.2058
+    probability: 0.2059
     alternatives:
       no_problem_come_back_any_time-at-sony: 0.2058
       sure_take_your_time-at-sony: 0.204
-      no_come_back_any_time-at-sony: 0.1707
+      no_come_back_any_time-at-sony: 0.1708
     source: compiled
     evidence:
       - camera-shop-0-000574#13
@@ -30591,7 +31737,7 @@ rules:
     support: 3
     probability: 0.1272
     alternatives:
-      yeah_this_one_is_available_in_red-at-nikon: 0.113
+      yeah_this_one_is_available_in_red-at-nikon: 0.1129
     source: compiled
     evidence:
       - camera-shop-0-000024#4
@@ -30602,7 +31748,7 @@ rules:
     probability: 0.1611
     alternatives:
       no_it_is_not_available_in_red-at-sony: 0.1589
-      not_really_no-at-sony: 0.1082
+      not_really_no-at-sony: 0.1081
     source: compiled
     evidence:
       - camera-shop-0-000024#4
@@ -30618,22 +31764,22 @@ rules:
       - camera-shop-0-001035#2
   - rule: IF customer um_does_the_eos_have_retouch_projects, topic nikon THEN say it_is_equipped_with_glamour_retouch_effects-at-nikon
     support: 4
-    probability: 0.1513
+    probability: 0.1512
     alternatives:
-      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1374
-      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1374
-      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.128
+      yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon: 0.1373
+      yeah_this_one_is_equipped_with_glamour_retouch-at-nikon: 0.1373
+      yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon: 0.1279
     source: compiled
     evidence:
       - camera-shop-0-001468#7
       - camera-shop-0-001617#5
   - rule: IF customer um_does_the_eos_have_retouch_projects, topic sony THEN say no_it_is_not_equipped_with_glamour_retouch-at-sony
     support: 4
-    probability: 0.2091
+    probability: 0.209
     alternatives:
-      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2054
-      not_really_no-at-sony: 0.1612
-      not-at-sony: 0.1041
+      no_unfortunately_this_one_is_not_equipped-at-sony: 0.2053
+      not_really_no-at-sony: 0.1614
+      not-at-sony: 0.1042
     source: compiled
     evidence:
       - camera-shop-0-000023#6
@@ -30655,9 +31801,13 @@ rules:
       - camera-shop-0-000006#8
       - camera-shop-0-000424#11
       - camera-shop-0-000593#6
-  - rule: IF customer okay_thanks_for_information, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+  - rule: IF customer okay_thanks_for_information, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 4
-    probability: 0.0994
+    probability: 0.1212
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1206
+      have_a_nice_day-at-canon: 0.1205
+      thanks_for_stopping_2-at-canon: 0.119
     source: compiled
     evidence:
       - camera-shop-0-000006#8
@@ -30676,7 +31826,7 @@ rules:
       - camera-shop-0-000593#6
   - rule: IF customer okay_than_for_the_information THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 4
-    probability: 0.058
+    probability: 0.0954
     source: compiled
     evidence:
       - camera-shop-0-000349#6
@@ -30710,9 +31860,13 @@ rules:
       - camera-shop-0-000731#7
       - camera-shop-0-001353#27
       - camera-shop-0-001625#16
-  - rule: IF customer okay_thanks_the_information, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
+  - rule: IF customer okay_thanks_the_information, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 5
-    probability: 0.0994
+    probability: 0.1212
+    alternatives:
+      thank_you_for_coming-at-canon: 0.1206
+      have_a_nice_day-at-canon: 0.1205
+      thanks_for_stopping_2-at-canon: 0.119
     source: compiled
     evidence:
       - camera-shop-0-000731#7
@@ -30729,20 +31883,14 @@ rules:
     evidence:
       - camera-shop-0-000731#7
       - camera-shop-0-001353#27
-  - rule: IF customer okay_thanks_from_the_information THEN say great_thanks_for_your_time_have_a_great-at-sony
+  - rule: IF customer okay_thanks_from_the_information THEN say great_thanks_for_your_time_have_a_great-at-canon
     support: 4
-    probability: 0.0595
+    probability: 0.0652
     source: compiled
     evidence:
       - camera-shop-0-000652#10
       - camera-shop-0-000881#11
       - camera-shop-0-001647#4
-  - rule: IF customer okay_thanks_from_the_information, topic canon THEN say great_thanks_for_your_time_have_a_great-at-canon
-    support: 4
-    probability: 0.0994
-    source: compiled
-    evidence:
-      - camera-shop-0-000652#10
   - rule: IF customer okay_thanks_from_the_information, topic nikon THEN say thank_you_for_coming-at-nikon
     support: 4
     probability: 0.1506
@@ -30753,6 +31901,17 @@ rules:
     source: compiled
     evidence:
       - camera-shop-0-001997#8
+  - rule: IF customer okay_thanks_from_the_information, topic sony THEN say great_thanks_for_your_time_have_a_great-at-sony
+    support: 4
+    probability: 0.1261
+    alternatives:
+      have_a_nice_day-at-sony: 0.1253
+      thank_you_for_coming-at-sony: 0.1247
+      thanks_for_stopping-at-sony: 0.123
+    source: compiled
+    evidence:
+      - camera-shop-0-000881#11
+      - camera-shop-0-001647#4
   - rule: IF customer can_you_all_me_about_the_nikon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 2
     probability: 1.0
@@ -30765,7 +31924,7 @@ rules:
     support: 5
     probability: 0.178
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1777
       the_nikon_is_one_of_our_most_popular-at-nikon: 0.1776
       let_me_introduce-at-nikon: 0.1673
     source: compiled
@@ -30855,8 +32014,8 @@ rules:
     probability: 0.1499
     alternatives:
       yeah_this_one_is_great_at_high_iso-at-canon: 0.1398
-      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1276
-      yes_it_is_great_at_high_iso_which-at-canon: 0.1258
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1277
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1259
     source: compiled
     evidence:
       - camera-shop-0-001654#5
@@ -30865,7 +32024,7 @@ rules:
     probability: 0.2394
     alternatives:
       no_unfortunately_this_one_is_not_great-at-sony: 0.2385
-      not_really_no-at-sony: 0.1567
+      not_really_no-at-sony: 0.1566
       not-at-sony: 0.1408
     source: compiled
     evidence:
@@ -30911,7 +32070,7 @@ rules:
       - camera-shop-0-001359#2
   - rule: IF customer is_this_canon_a_dslr, topic nikon THEN say no_unfortunately_this_one_is_not_a_dslr-at-nikon
     support: 3
-    probability: 0.3334
+    probability: 0.3335
     alternatives:
       no_it_is_not_a_dslr-at-nikon: 0.3247
       not_really_no-at-nikon: 0.2249
@@ -30924,8 +32083,8 @@ rules:
     support: 3
     probability: 0.3476
     alternatives:
-      no_it_is_not_a_dslr-at-sony: 0.3401
-      not_really_no-at-sony: 0.1424
+      no_it_is_not_a_dslr-at-sony: 0.3402
+      not_really_no-at-sony: 0.1423
     source: compiled
     evidence:
       - camera-shop-0-000819#7
@@ -30943,10 +32102,10 @@ rules:
       - camera-shop-0-000862#4
   - rule: IF customer um_is_the_nikon_coolpix_expensive, topic canon THEN say it_is_on_the_expensive_side-at-canon
     support: 3
-    probability: 0.2869
+    probability: 0.3026
     alternatives:
-      yeah_this_one_is_on_the_expensive_side-at-canon: 0.268
-      not_really_no-at-canon: 0.1469
+      yeah_this_one_is_on_the_expensive_side-at-canon: 0.2828
+      not_really_no-at-canon: 0.1545
     source: compiled
     evidence:
       - camera-shop-0-000506#23
@@ -30975,11 +32134,11 @@ rules:
       - camera-shop-0-000746#21
   - rule: IF customer and_does_this_sony_have_high_iso, topic canon THEN say yes_it_is_great_at_high_iso-at-canon
     support: 3
-    probability: 0.1344
+    probability: 0.1345
     alternatives:
-      yeah_this_one_is_great_at_high_iso-at-canon: 0.1253
-      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1146
-      yes_it_is_great_at_high_iso_which-at-canon: 0.1133
+      yeah_this_one_is_great_at_high_iso-at-canon: 0.1254
+      yes_it_is_great_at_high_iso_which_2-at-canon: 0.1147
+      yes_it_is_great_at_high_iso_which-at-canon: 0.1134
     source: compiled
     evidence:
       - camera-shop-0-000061#5
@@ -30990,7 +32149,7 @@ rules:
     probability: 0.1656
     alternatives:
       no_unfortunately_this_one_is_not_great-at-nikon: 0.1612
-      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1433
+      no_unfortunately_this_one_is_not_preset_art-at-nikon: 0.1434
       yes_it_is_great_at_high_iso-at-nikon: 0.1326
     source: compiled
     evidence:
@@ -31017,26 +32176,25 @@ rules:
       - camera-shop-0-001339#3
   - rule: IF customer does_that_camera_had_artistic_modes, topic sony THEN say yeah_this_one_is_full_of_artistic_modes-at-sony
     support: 2
-    probability: 0.0543
+    probability: 0.0548
     source: compiled
     evidence:
       - camera-shop-0-000947#5
       - camera-shop-0-001244#7
       - camera-shop-0-001344#14
-  - rule: IF customer and_are_there_scene_makes_on_that_one THEN say it_is_full_of_preset_modes-at-sony
-    support: 3
-    probability: 0.0284
-    source: compiled
-    evidence:
-      - camera-shop-0-000216#5
-      - camera-shop-0-000573#9
-      - camera-shop-0-001303#10
   - rule: IF customer and_are_there_scene_makes_on_that_one, topic nikon THEN say it_is_full_of_preset_modes-at-nikon
     support: 3
     probability: 0.0913
     source: compiled
     evidence:
       - camera-shop-0-001987#2
+  - rule: IF customer and_are_there_scene_makes_on_that_one, topic sony THEN say it_is_full_of_preset_modes-at-sony
+    support: 3
+    probability: 0.0849
+    source: compiled
+    evidence:
+      - camera-shop-0-000216#5
+      - camera-shop-0-001892#2
   - rule: IF customer um_does_this_one_come_in_different_colors, topic sony THEN say not_really_no-at-sony
     support: 2
     probability: 0.0684
@@ -31053,11 +32211,10 @@ rules:
       - camera-shop-0-001297#1
   - rule: IF customer does_this_nikon_come_in_different_colors, topic canon THEN say no_it_is_not_available_in_lots-at-canon
     support: 3
-    probability: 0.1153
+    probability: 0.2163
     alternatives:
-      no_unfortunately_this_one_is_not_available-at-canon: 0.1149
-      of_course-at-canon: 0.1084
-      sure_take_your_time-at-canon: 0.107
+      no_unfortunately_this_one_is_not_available-at-canon: 0.2155
+      not_really_no-at-canon: 0.1388
     source: compiled
     evidence:
       - camera-shop-0-000108#6
@@ -31065,11 +32222,11 @@ rules:
       - camera-shop-0-001297#1
   - rule: IF customer does_this_nikon_come_in_different_colors, topic sony THEN say no_unfortunately_this_one_is_not_available-at-sony
     support: 3
-    probability: 0.126
+    probability: 0.1261
     alternatives:
-      of_course-at-sony: 0.1254
-      no_problem_come_back_any_time-at-sony: 0.1244
-      sure_take_your_time-at-sony: 0.1238
+      of_course-at-sony: 0.1253
+      no_problem_come_back_any_time-at-sony: 0.1243
+      sure_take_your_time-at-sony: 0.1237
     source: compiled
     evidence:
       - camera-shop-0-000108#6
@@ -31087,9 +32244,9 @@ rules:
     support: 3
     probability: 0.1413
     alternatives:
-      no_unfortunately_one_is_not_available_silver-at-canon: 0.1313
-      no_unfortunately_this_one_is_not_available_7-at-canon: 0.1268
-      no_it_is_not_available-at-canon: 0.1156
+      no_unfortunately_one_is_not_available_silver-at-canon: 0.1314
+      no_unfortunately_this_one_is_not_available_7-at-canon: 0.1269
+      no_it_is_not_available-at-canon: 0.1157
     source: compiled
     evidence:
       - camera-shop-0-000361#3
@@ -31099,7 +32256,7 @@ rules:
     support: 3
     probability: 0.1555
     alternatives:
-      yeah_this_one_is_available_in_silver-at-nikon: 0.1503
+      yeah_this_one_is_available_in_silver-at-nikon: 0.1502
     source: compiled
     evidence:
       - camera-shop-0-000361#3
@@ -31115,10 +32272,10 @@ rules:
       - camera-shop-0-001570#9
   - rule: IF customer um_does_the_coolpix_come_in_purple, topic canon THEN say no_it_is_not_available_in_purple-at-canon
     support: 3
-    probability: 0.2074
+    probability: 0.2075
     alternatives:
       no_unfortunately_this_one_is_not_available_3-at-canon: 0.2011
-      not_really_no-at-canon: 0.1426
+      not_really_no-at-canon: 0.1424
     source: compiled
     evidence:
       - camera-shop-0-000548#16
@@ -31126,7 +32283,7 @@ rules:
       - camera-shop-0-001570#9
   - rule: IF customer um_does_the_coolpix_come_in_purple, topic sony THEN say no_it_is_not_available_in_purple-at-sony
     support: 3
-    probability: 0.1836
+    probability: 0.1837
     alternatives:
       no_unfortunately_this_one_is_not_available_3-at-sony: 0.1811
       not_really_no-at-sony: 0.127
@@ -31156,7 +32313,7 @@ rules:
       - camera-shop-0-000540#6
   - rule: IF customer can_i_get_this_one_in_purple THEN say yes_it_is_available_in_purple-at-nikon
     support: 3
-    probability: 0.0438
+    probability: 0.0414
     source: compiled
     evidence:
       - camera-shop-0-000478#6
@@ -31164,10 +32321,10 @@ rules:
       - camera-shop-0-001556#11
   - rule: IF customer can_i_get_this_one_in_purple, topic canon THEN say no_it_is_not_available_in_purple-at-canon
     support: 3
-    probability: 0.2172
+    probability: 0.2173
     alternatives:
       no_unfortunately_this_one_is_not_available_3-at-canon: 0.2088
-      not_really_no-at-canon: 0.1465
+      not_really_no-at-canon: 0.1464
     source: compiled
     evidence:
       - camera-shop-0-001205#5
@@ -31200,6 +32357,15 @@ rules:
       - camera-shop-0-000470#3
       - camera-shop-0-000477#2
       - camera-shop-0-000798#3
+  - rule: IF customer what, topic opening_2 THEN say over_here_we_have_the_nikon_the_sony-at-counter
+    support: 4
+    probability: 0.4995
+    alternatives:
+      we_have_three_cameras_the_nikon_the_sony-at-counter: 0.4806
+    source: compiled
+    evidence:
+      - camera-shop-0-000477#2
+      - camera-shop-0-001500#2
   - rule: IF customer what_s_the_sony_camera THEN say this_is_the_sony_it_is_a_great-at-sony
     support: 2
     probability: 1.0
@@ -31250,11 +32416,11 @@ rules:
       - camera-shop-0-000899#2
   - rule: IF customer can_could_tell_me_about_the_sony, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 5
-    probability: 0.1622
+    probability: 0.1623
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1618
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1617
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
+      let_me_introduce_the_canon-at-canon: 0.1619
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1619
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-000223#2
@@ -31281,11 +32447,11 @@ rules:
       - camera-shop-0-001456#7
   - rule: IF customer tell_about_the_nikon, topic canon THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 3
-    probability: 0.1622
+    probability: 0.1623
     alternatives:
-      let_me_introduce_the_canon-at-canon: 0.1617
-      the_canon_is_one_of_our_most_popular-at-canon: 0.1613
-      the_nikon_is_one_of_our_most_popular-at-canon: 0.1468
+      let_me_introduce_the_canon-at-canon: 0.1618
+      the_canon_is_one_of_our_most_popular-at-canon: 0.1614
+      the_nikon_is_one_of_our_most_popular-at-canon: 0.1469
     source: compiled
     evidence:
       - camera-shop-0-001072#2
@@ -31312,10 +32478,10 @@ rules:
       - camera-shop-0-001023#7
   - rule: IF customer can_you_tell_he_about_the_sony, topic nikon THEN say let_me_introduce_the_nikon-at-nikon
     support: 4
-    probability: 0.178
+    probability: 0.1781
     alternatives:
       the_nikon_is_one_of_our_most_popular-at-nikon: 0.1777
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.1776
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1777
       let_me_introduce-at-nikon: 0.1673
     source: compiled
     evidence:
@@ -31332,7 +32498,7 @@ rules:
       - camera-shop-0-001023#7
   - rule: IF customer tell_come_about_the_alpha THEN say this_is_the_canon_it_is_a_great-at-canon
     support: 3
-    probability: 0.0616
+    probability: 0.0759
     source: compiled
     evidence:
       - camera-shop-0-000861#4
@@ -31342,7 +32508,7 @@ rules:
     support: 3
     probability: 0.1774
     alternatives:
-      this_is_the_nikon_it_is_a_great-at-nikon: 0.177
+      this_is_the_nikon_it_is_a_great-at-nikon: 0.1771
       the_nikon_is_one_of_our_most_popular-at-nikon: 0.177
       let_me_introduce-at-nikon: 0.1667
     source: compiled
@@ -31363,7 +32529,7 @@ rules:
       - camera-shop-0-001317#3
   - rule: IF customer i_ll_think THEN say of_course-at-canon
     support: 3
-    probability: 0.0703
+    probability: 0.1585
     source: compiled
     evidence:
       - camera-shop-0-000515#4
@@ -31373,7 +32539,7 @@ rules:
     support: 3
     probability: 0.1688
     alternatives:
-      no_problem_come_back_any_time-at-nikon: 0.1677
+      no_problem_come_back_any_time-at-nikon: 0.1678
       sure_take_your_time-at-nikon: 0.1674
     source: compiled
     evidence:
@@ -31432,14 +32598,34 @@ rules:
       - camera-shop-0-000003#2
       - camera-shop-0-000003#7
       - camera-shop-0-000005#8
+  - rule: IF unknown, topic opening_2 THEN say over_here_we_have_the_nikon_the_sony-at-counter
+    support: 68
+    probability: 0.1897
+    alternatives:
+      we_have_three_cameras_the_nikon_the_sony-at-counter: 0.1867
+      okay_let_me_show-at-counter: 0.1674
+      okay_i_see-at-counter: 0.1645
+    source: compiled
+    evidence:
+      - camera-shop-0-000037#6
+      - camera-shop-0-000106#5
+      - camera-shop-0-000363#1
   - rule: IF unknown, topic opening THEN say hi_are_you_looking_for_anything_in_particular-at-middle
     support: 96
-    probability: 0.034
+    probability: 0.0408
     source: compiled
     evidence:
       - camera-shop-0-000011#2
       - camera-shop-0-000021#2
       - camera-shop-0-000031#3
+  - rule: IF unknown, topic closing THEN say great_thanks_for_your_time_have_a_great-at-canon
+    support: 130
+    probability: 0.0833
+    source: compiled
+    evidence:
+      - camera-shop-0-000026#3
+      - camera-shop-0-000044#8
+      - camera-shop-0-000065#9
   - rule: IF unknown, topic nikon THEN say not_really_no-at-nikon
     support: 144
     probability: 0.0221

@@ -48,7 +48,7 @@ compiled:
     customer_clustered: 0.9157
     agent_clustered: 0.8877
     topics: 5
-    rules: 404
+    rules: 416
 matcher:
   threshold: 0.4
   keyword_weight: 0.5
@@ -2493,9 +2493,14 @@ actions:
 topics:
   closing:
     actions:
+      - okay_that_s_a_great_choice
+      - wonderful_let_s_get_you_booked
       - thanks_for_stopping
+      - great_choice_i_ll_book
       - thank_you_for_coming_have_a_great_day
       - bye_have_a_nice_day
+      - no_problem_take_your_time
+      - it_comes_with_flights_a_central_hotel_3
       - let_s_book_the_trip_to_london
       - bye
       - thank_you_goodbye
@@ -2519,6 +2524,11 @@ topics:
       - thanks_for_stopping
       - thank_you_for_coming_have_a_great_day
       - bye_have_a_nice_day
+      - okay_that_s_a_great_choice
+      - wonderful_let_s_get_you_booked
+      - great_choice_i_ll_book
+      - no_problem_take_your_time
+      - it_comes_with_flights_a_central_hotel_3
   london:
     actions:
       - you_travel_on_your_own_with_a_city
@@ -2558,7 +2568,6 @@ topics:
       - there_is_museums_a_west_end_show_3
       - that_is_central_london_in_england
       - five_nights
-      - it_comes_with_flights_a_central_hotel_3
       - that_is_central_london_in_england_2
     triggers:
       - you_travel_on_your_own_with_a_city
@@ -2591,7 +2600,6 @@ topics:
       - that_is_twelve_hundred_dollars_so_it_should
       - that_is_twelve_hundred_dollars_which_is_good
       - that_is_five_nights_if_that_helps
-      - it_comes_with_flights_a_central_hotel_3
       - the_trip_is_five_nights
       - that_is_central_london_in_england_2
     words:
@@ -2847,6 +2855,17 @@ rules:
       - travel-agent-0-000001#22
       - travel-agent-0-000001#34
       - travel-agent-0-000001#35
+  - rule: IF customer oh_nice, topic closing THEN say wonderful_let_s_get_you_booked
+    support: 3
+    probability: 0.3201
+    alternatives:
+      okay_that_s_a_great_choice: 0.3163
+      great_choice_i_ll_book: 0.2958
+    source: compiled
+    evidence:
+      - travel-agent-0-000004#14
+      - travel-agent-0-000067#11
+      - travel-agent-0-000090#13
   - rule: IF customer oh_nice, topic opening THEN say great_let_me_help
     support: 2
     probability: 0.8456
@@ -2870,11 +2889,11 @@ rules:
       - travel-agent-0-000014#0
   - rule: IF customer hey, topic london THEN say the_london_trip_goes_to_central_london
     support: 2
-    probability: 0.2687
+    probability: 0.2686
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.2594
-      the_london_trip_takes_you_to_central_london: 0.2363
-      that_is_twelve_hundred_dollars: 0.1634
+      sure_the_london_trip_visits_central_london: 0.2595
+      the_london_trip_takes_you_to_central_london: 0.2362
+      that_is_twelve_hundred_dollars: 0.1635
     source: compiled
     evidence:
       - travel-agent-0-000076#5
@@ -2890,7 +2909,7 @@ rules:
     evidence:
       - travel-agent-0-000031#2
       - travel-agent-0-000096#3
-      - travel-agent-0-000128#10
+      - travel-agent-0-000179#31
   - rule: IF customer hey, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 2
     probability: 0.2323
@@ -2997,11 +3016,11 @@ rules:
       - travel-agent-0-000013#3
   - rule: IF customer how_long_is_that_trip, topic london THEN say five_nights
     support: 13
-    probability: 0.1678
+    probability: 0.1685
     alternatives:
-      that_is_five_nights_if_that_helps: 0.1584
-      it_lasts_five_nights: 0.1471
-      that_is_five_nights: 0.1438
+      that_is_five_nights_if_that_helps: 0.159
+      it_lasts_five_nights: 0.1476
+      that_is_five_nights: 0.1443
     source: compiled
     evidence:
       - travel-agent-0-000033#3
@@ -3009,11 +3028,11 @@ rules:
       - travel-agent-0-000074#13
   - rule: IF customer how_long_is_that_trip, topic antarctica THEN say ten_days
     support: 14
-    probability: 0.163
+    probability: 0.1642
     alternatives:
-      that_is_ten_days_just_so_you_can: 0.1587
-      the_trip_is_ten_days: 0.1572
-      that_is_ten_days: 0.1418
+      that_is_ten_days_just_so_you_can: 0.1599
+      the_trip_is_ten_days: 0.1584
+      that_is_ten_days: 0.1429
     source: compiled
     evidence:
       - travel-agent-0-000013#3
@@ -3042,13 +3061,20 @@ rules:
       - travel-agent-0-000008#6
       - travel-agent-0-000016#7
       - travel-agent-0-000021#9
+  - rule: IF customer what_comes_with_that_one, topic closing THEN say it_comes_with_flights_a_central_hotel_3
+    support: 7
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000049#7
+      - travel-agent-0-000105#7
   - rule: IF customer what_comes_with_that_one, topic london THEN say you_get_flights_a_central_hotel_and_one
     support: 11
-    probability: 0.15
+    probability: 0.164
     alternatives:
-      it_comes_with_flights_a_central_hotel_2: 0.139
-      flights_a_central_hotel_and_one_theater_ticket: 0.1248
-      that_includes_flights_a_central_hotel_and_one: 0.1228
+      it_comes_with_flights_a_central_hotel_2: 0.152
+      that_includes_flights_a_central_hotel_and_one: 0.1386
+      flights_a_central_hotel_and_one_theater_ticket: 0.1357
     source: compiled
     evidence:
       - travel-agent-0-000047#4
@@ -3272,10 +3298,10 @@ rules:
       - travel-agent-0-000019#5
   - rule: IF customer who_would, topic london THEN say you_travel_on_your_own_with_a_city
     support: 11
-    probability: 0.2616
+    probability: 0.2622
     alternatives:
-      it_is_you_travel_on_your_own: 0.2138
-      you_will_be_with_you_travel: 0.1873
+      it_is_you_travel_on_your_own: 0.2143
+      you_will_be_with_you_travel: 0.1877
     source: compiled
     evidence:
       - travel-agent-0-000054#3
@@ -3306,11 +3332,11 @@ rules:
       - travel-agent-0-000004#6
   - rule: IF customer what_do_i_get, topic london THEN say you_get_flights_a_central_hotel_and_one
     support: 10
-    probability: 0.1816
+    probability: 0.2097
     alternatives:
-      it_comes_with_flights_a_central_hotel_2: 0.1653
-      flights_a_central_hotel_and_one_theater_ticket: 0.1507
-      that_includes_flights_a_central_hotel_and_one: 0.1375
+      it_comes_with_flights_a_central_hotel_2: 0.1907
+      flights_a_central_hotel_and_one_theater_ticket: 0.173
+      that_includes_flights_a_central_hotel_and_one: 0.1635
     source: compiled
     evidence:
       - travel-agent-0-000040#16
@@ -3318,11 +3344,11 @@ rules:
       - travel-agent-0-000139#7
   - rule: IF customer what_do_i_get, topic desert THEN say it_comes_with_flights_the_camel_caravan_tent
     support: 9
-    probability: 0.1928
+    probability: 0.1961
     alternatives:
-      flights_the_camel_caravan_tent_camps_and_all: 0.1885
-      that_includes_flights_the_camel_caravan_tent: 0.1842
-      that_includes_flights_the_camel_caravan_tent_2: 0.1694
+      flights_the_camel_caravan_tent_camps_and_all: 0.1917
+      that_includes_flights_the_camel_caravan_tent: 0.1875
+      that_includes_flights_the_camel_caravan_tent_2: 0.1724
     source: compiled
     evidence:
       - travel-agent-0-000001#24
@@ -3330,16 +3356,16 @@ rules:
       - travel-agent-0-000039#6
   - rule: IF customer what_do_i_get, topic antarctica THEN say your_cabin_all_meals_and_the_expedition_gear
     support: 9
-    probability: 0.2728
+    probability: 0.2798
     alternatives:
-      your_cabin_all_meals_and_the_expedition_gear_2: 0.2204
-      you_get_your_cabin_all_meals: 0.2096
-      that_includes_your_cabin_all_meals: 0.1741
+      your_cabin_all_meals_and_the_expedition_gear_2: 0.2261
+      you_get_your_cabin_all_meals: 0.215
+      that_includes_your_cabin_all_meals: 0.1786
     source: compiled
     evidence:
       - travel-agent-0-000008#4
-      - travel-agent-0-000013#4
       - travel-agent-0-000062#8
+      - travel-agent-0-000094#6
   - rule: IF customer and_the_length_of_that_one THEN say it_lasts_five_nights
     support: 2
     probability: 0.25
@@ -3354,7 +3380,7 @@ rules:
       - travel-agent-0-000040#5
   - rule: IF customer and_the_length_of_that_one, topic london THEN say five_nights
     support: 7
-    probability: 0.1392
+    probability: 0.1393
     alternatives:
       that_is_five_nights_if_that_helps: 0.128
       that_is_five_nights: 0.1217
@@ -3402,10 +3428,10 @@ rules:
       - travel-agent-0-000017#1
   - rule: IF customer i_want_something_really_adventurous, topic london THEN say the_london_trip_goes_to_central_london
     support: 3
-    probability: 0.1306
+    probability: 0.1381
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.1241
-      the_london_trip_takes_you_to_central_london: 0.1204
+      sure_the_london_trip_visits_central_london: 0.1313
+      the_london_trip_takes_you_to_central_london: 0.1274
     source: compiled
     evidence:
       - travel-agent-0-000024#8
@@ -3425,19 +3451,19 @@ rules:
       - travel-agent-0-000017#1
   - rule: IF customer i_want_something_really_adventurous, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 2
-    probability: 0.1236
+    probability: 0.1303
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.1123
-      the_sahara_desert_trip_takes: 0.1097
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.1183
+      the_sahara_desert_trip_takes: 0.1156
     source: compiled
     evidence:
       - travel-agent-0-000160#4
   - rule: IF customer i_want_something_really_adventurous, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 2
-    probability: 0.1545
+    probability: 0.1627
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.1472
-      the_antarctic_cruise_goes_to_the_antarctic: 0.1412
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.1549
+      the_antarctic_cruise_goes_to_the_antarctic: 0.1487
     source: compiled
     evidence:
       - travel-agent-0-000182#2
@@ -3491,10 +3517,10 @@ rules:
       - travel-agent-0-000024#9
   - rule: IF customer who_else_goes_on_that_one, topic london THEN say you_travel_on_your_own_with_a_city
     support: 13
-    probability: 0.3531
+    probability: 0.3536
     alternatives:
-      it_is_you_travel_on_your_own: 0.2877
-      you_will_be_with_you_travel: 0.2535
+      it_is_you_travel_on_your_own: 0.2882
+      you_will_be_with_you_travel: 0.2538
     source: compiled
     evidence:
       - travel-agent-0-000010#2
@@ -3523,6 +3549,18 @@ rules:
       - travel-agent-0-000001#38
       - travel-agent-0-000003#7
       - travel-agent-0-000044#7
+  - rule: IF customer i_ll_come_back_later, topic closing THEN say no_problem_take_your_time
+    support: 12
+    probability: 0.4232
+    alternatives:
+      okay_that_s_a_great_choice: 0.133
+      wonderful_let_s_get_you_booked: 0.1322
+      great_choice_i_ll_book: 0.1284
+    source: compiled
+    evidence:
+      - travel-agent-0-000072#14
+      - travel-agent-0-000112#12
+      - travel-agent-0-000135#11
   - rule: IF customer what_is_included_in_that_one THEN say it_comes_with_flights_the_camel_caravan_tent
     support: 3
     probability: 0.2308
@@ -3537,11 +3575,11 @@ rules:
       - travel-agent-0-000018#11
   - rule: IF customer what_is_included_in_that_one, topic london THEN say you_get_flights_a_central_hotel_and_one
     support: 8
-    probability: 0.1696
+    probability: 0.19
     alternatives:
-      it_comes_with_flights_a_central_hotel_2: 0.1653
-      flights_a_central_hotel_and_one_theater_ticket: 0.1556
-      that_includes_flights_a_central_hotel_and_one: 0.1374
+      it_comes_with_flights_a_central_hotel_2: 0.1859
+      flights_a_central_hotel_and_one_theater_ticket: 0.1745
+      that_includes_flights_a_central_hotel_and_one: 0.1598
     source: compiled
     evidence:
       - travel-agent-0-000002#5
@@ -3595,11 +3633,11 @@ rules:
       - travel-agent-0-000050#2
   - rule: IF customer what, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 11
-    probability: 0.1969
+    probability: 0.197
     alternatives:
-      you_can_enjoy_camel_trekking_sandboarding_2: 0.1933
-      you_can_enjoy_camel_trekking_sandboarding_3: 0.1866
-      there_is_camel_trekking_sandboarding: 0.1769
+      you_can_enjoy_camel_trekking_sandboarding_2: 0.1934
+      you_can_enjoy_camel_trekking_sandboarding_3: 0.1867
+      there_is_camel_trekking_sandboarding: 0.177
     source: compiled
     evidence:
       - travel-agent-0-000072#7
@@ -3627,6 +3665,16 @@ rules:
       - travel-agent-0-000001#0
       - travel-agent-0-000011#8
       - travel-agent-0-000024#6
+  - rule: IF customer i_need_some_time_to_decide, topic closing THEN say no_problem_take_your_time
+    support: 10
+    probability: 0.7146
+    alternatives:
+      sure_come_back_any_time: 0.1926
+    source: compiled
+    evidence:
+      - travel-agent-0-000011#8
+      - travel-agent-0-000103#12
+      - travel-agent-0-000109#11
   - rule: IF customer i_need_some_time_to_decide, topic opening THEN say hello_welcome_how_can_i_help
     support: 3
     probability: 0.255
@@ -3767,7 +3815,7 @@ rules:
     probability: 0.2278
     alternatives:
       you_can_enjoy_museums_a_west_end_show: 0.1758
-      there_is_museums_a_west_end_show_3: 0.1753
+      there_is_museums_a_west_end_show_3: 0.1752
       there_is_museums_a_west_end_show_2: 0.1703
     source: compiled
     evidence:
@@ -3864,6 +3912,18 @@ rules:
       - travel-agent-0-000008#8
       - travel-agent-0-000054#7
       - travel-agent-0-000058#17
+  - rule: IF customer let_me_think_it_over, topic closing THEN say no_problem_take_your_time
+    support: 12
+    probability: 0.4288
+    alternatives:
+      wonderful_let_s_get_you_booked: 0.1306
+      great_choice_i_ll_book: 0.1305
+      okay_that_s_a_great_choice: 0.1302
+    source: compiled
+    evidence:
+      - travel-agent-0-000008#8
+      - travel-agent-0-000058#17
+      - travel-agent-0-000080#8
   - rule: IF customer does_that_trip_include_meals THEN say your_cabin_all_meals_and_the_expedition_gear
     support: 4
     probability: 0.2667
@@ -3876,13 +3936,19 @@ rules:
       - travel-agent-0-000001#26
       - travel-agent-0-000013#2
       - travel-agent-0-000040#24
+  - rule: IF customer does_that_trip_include_meals, topic closing THEN say it_comes_with_flights_a_central_hotel_3
+    support: 9
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000114#5
   - rule: IF customer does_that_trip_include_meals, topic london THEN say you_get_flights_a_central_hotel_and_one
     support: 11
-    probability: 0.2008
+    probability: 0.2333
     alternatives:
-      it_comes_with_flights_a_central_hotel_2: 0.1927
-      flights_a_central_hotel_and_one_theater_ticket: 0.1854
-      that_includes_flights_a_central_hotel_and_one: 0.1505
+      it_comes_with_flights_a_central_hotel_2: 0.2244
+      flights_a_central_hotel_and_one_theater_ticket: 0.2157
+      that_includes_flights_a_central_hotel_and_one: 0.1816
     source: compiled
     evidence:
       - travel-agent-0-000055#7
@@ -4106,7 +4172,7 @@ rules:
       - travel-agent-0-000120#27
   - rule: IF customer uh_where_would_that_trip_take, topic desert THEN say it_goes_to_the_sahara_desert_in_morocco
     support: 5
-    probability: 0.1305
+    probability: 0.1306
     alternatives:
       the_sahara_desert_in_morocco_starting: 0.1299
       the_sahara_desert_in_morocco_starting_2: 0.1151
@@ -4206,10 +4272,10 @@ rules:
       - travel-agent-0-000087#5
   - rule: IF customer will_there_be_other_people_on_the_trip, topic london THEN say you_travel_on_your_own_with_a_city
     support: 9
-    probability: 0.3777
+    probability: 0.3785
     alternatives:
-      it_is_you_travel_on_your_own: 0.3053
-      you_will_be_with_you_travel: 0.2595
+      it_is_you_travel_on_your_own: 0.3059
+      you_will_be_with_you_travel: 0.26
     source: compiled
     evidence:
       - travel-agent-0-000112#8
@@ -4278,7 +4344,7 @@ rules:
     probability: 0.245
     alternatives:
       you_can_enjoy_museums_a_west_end_show: 0.1979
-      there_is_museums_a_west_end_show_3: 0.1933
+      there_is_museums_a_west_end_show_3: 0.1932
       there_is_museums_a_west_end_show_2: 0.1908
     source: compiled
     evidence:
@@ -4309,10 +4375,10 @@ rules:
       - travel-agent-0-000023#2
   - rule: IF customer tell_me_about_the_antarctic_cruise, topic london THEN say the_london_trip_goes_to_central_london
     support: 5
-    probability: 0.1863
+    probability: 0.2022
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.1844
-      the_london_trip_takes_you_to_central_london: 0.1697
+      sure_the_london_trip_visits_central_london: 0.2002
+      the_london_trip_takes_you_to_central_london: 0.1842
     source: compiled
     evidence:
       - travel-agent-0-000006#5
@@ -4320,10 +4386,10 @@ rules:
       - travel-agent-0-000023#2
   - rule: IF customer tell_me_about_the_antarctic_cruise, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 6
-    probability: 0.1789
+    probability: 0.1851
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.1624
-      the_sahara_desert_trip_takes: 0.1544
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.1681
+      the_sahara_desert_trip_takes: 0.1597
     source: compiled
     evidence:
       - travel-agent-0-000081#2
@@ -4341,11 +4407,11 @@ rules:
       - travel-agent-0-000072#12
   - rule: IF customer and_the_length_of_the_trip, topic desert THEN say the_trip_is_fourteen_nights
     support: 8
-    probability: 0.166
+    probability: 0.1689
     alternatives:
-      that_is_fourteen_nights: 0.1619
-      fourteen_nights: 0.1587
-      it_lasts_fourteen_nights: 0.1481
+      that_is_fourteen_nights: 0.1647
+      fourteen_nights: 0.1614
+      it_lasts_fourteen_nights: 0.1506
     source: compiled
     evidence:
       - travel-agent-0-000008#7
@@ -4353,11 +4419,11 @@ rules:
       - travel-agent-0-000072#12
   - rule: IF customer and_the_length_of_the_trip, topic antarctica THEN say ten_days
     support: 7
-    probability: 0.192
+    probability: 0.1968
     alternatives:
-      that_is_ten_days_just_so_you_can: 0.1808
-      the_trip_is_ten_days: 0.1784
-      that_is_ten_days_if_that_helps: 0.1637
+      that_is_ten_days_just_so_you_can: 0.1853
+      the_trip_is_ten_days: 0.1829
+      that_is_ten_days_if_that_helps: 0.1678
     source: compiled
     evidence:
       - travel-agent-0-000095#3
@@ -4459,6 +4525,12 @@ rules:
       - travel-agent-0-000023#19
       - travel-agent-0-000030#3
       - travel-agent-0-000064#2
+  - rule: IF customer what_is_included_in_the_london_trip, topic closing THEN say it_comes_with_flights_a_central_hotel_3
+    support: 6
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000183#30
   - rule: IF customer what_is_included_in_the_london_trip, topic desert THEN say it_comes_with_flights_the_camel_caravan_tent
     support: 8
     probability: 0.1951
@@ -4496,7 +4568,7 @@ rules:
     support: 8
     probability: 0.3227
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.3143
+      sure_the_london_trip_visits_central_london: 0.3144
       the_london_trip_takes_you_to_central_london: 0.2922
     source: compiled
     evidence:
@@ -4786,8 +4858,8 @@ rules:
     probability: 0.1525
     alternatives:
       the_price_is_twelve_hundred_dollars: 0.1522
-      it_costs_twelve_hundred_dollars: 0.1509
-      that_is_twelve_hundred_dollars: 0.1402
+      it_costs_twelve_hundred_dollars: 0.151
+      that_is_twelve_hundred_dollars: 0.1403
     source: compiled
     evidence:
       - travel-agent-0-000074#12
@@ -4815,10 +4887,10 @@ rules:
       - travel-agent-0-000023#18
   - rule: IF customer tell_me_about_the_sahara_desert_trip, topic london THEN say the_london_trip_goes_to_central_london
     support: 4
-    probability: 0.1544
+    probability: 0.1604
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.1515
-      the_london_trip_takes_you_to_central_london: 0.14
+      sure_the_london_trip_visits_central_london: 0.1574
+      the_london_trip_takes_you_to_central_london: 0.1455
     source: compiled
     evidence:
       - travel-agent-0-000001#12
@@ -5121,10 +5193,10 @@ rules:
       - travel-agent-0-000065#4
   - rule: IF customer can_you_tell_me_more_about_london, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 5
-    probability: 0.1954
+    probability: 0.1955
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.1803
-      the_sahara_desert_trip_takes: 0.1717
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.1804
+      the_sahara_desert_trip_takes: 0.1718
     source: compiled
     evidence:
       - travel-agent-0-000025#2
@@ -5163,10 +5235,10 @@ rules:
       - travel-agent-0-000044#3
   - rule: IF customer what_about_the_city_break_in_london, topic desert THEN say the_sahara_desert_trip_goes_to_the_sahara
     support: 3
-    probability: 0.2189
+    probability: 0.2475
     alternatives:
-      sure_the_sahara_desert_trip_visits_the_sahara: 0.2051
-      the_sahara_desert_trip_takes: 0.1817
+      sure_the_sahara_desert_trip_visits_the_sahara: 0.2319
+      the_sahara_desert_trip_takes: 0.2055
     source: compiled
     evidence:
       - travel-agent-0-000029#2
@@ -5174,10 +5246,10 @@ rules:
       - travel-agent-0-000044#3
   - rule: IF customer what_about_the_city_break_in_london, topic antarctica THEN say the_antarctic_cruise_takes_you_to_the_antarctic
     support: 4
-    probability: 0.2485
+    probability: 0.2743
     alternatives:
-      sure_the_antarctic_cruise_visits_the_antarctic: 0.2238
-      the_antarctic_cruise_goes_to_the_antarctic: 0.2182
+      sure_the_antarctic_cruise_visits_the_antarctic: 0.247
+      the_antarctic_cruise_goes_to_the_antarctic: 0.2408
     source: compiled
     evidence:
       - travel-agent-0-000036#6
@@ -5223,7 +5295,7 @@ rules:
       - travel-agent-0-000129#9
   - rule: IF customer how_long_is_this_package THEN say the_trip_is_fourteen_nights
     support: 6
-    probability: 0.064
+    probability: 0.0641
     source: compiled
     evidence:
       - travel-agent-0-000002#7
@@ -5270,7 +5342,7 @@ rules:
     probability: 0.1561
     alternatives:
       that_is_twelve_hundred_dollars_which_is_good: 0.1449
-      that_is_twelve_hundred_dollars: 0.1443
+      that_is_twelve_hundred_dollars: 0.1444
       the_price_is_twelve_hundred_dollars: 0.1426
     source: compiled
     evidence:
@@ -5383,11 +5455,11 @@ rules:
       - travel-agent-0-000062#7
   - rule: IF customer where_does_this_package_go, topic london THEN say central_london_in_england
     support: 5
-    probability: 0.1548
+    probability: 0.1556
     alternatives:
-      it_goes_to_central_london_in_england_2: 0.1423
-      that_is_central_london_in_england_2: 0.1397
-      that_is_central_london_in_england: 0.1387
+      it_goes_to_central_london_in_england_2: 0.143
+      that_is_central_london_in_england_2: 0.1405
+      that_is_central_london_in_england: 0.1394
     source: compiled
     evidence:
       - travel-agent-0-000021#5
@@ -5476,13 +5548,23 @@ rules:
       - travel-agent-0-000014#4
       - travel-agent-0-000045#1
       - travel-agent-0-000046#9
+  - rule: IF customer what_comes_with_the_trip, topic closing THEN say it_comes_with_flights_a_central_hotel_3
+    support: 2
+    probability: 0.84
+    alternatives:
+      do_you_have_any_other_questions: 0.16
+    source: compiled
+    evidence:
+      - travel-agent-0-000014#4
+      - travel-agent-0-000045#1
+      - travel-agent-0-000046#9
   - rule: IF customer what_comes_with_the_trip, topic london THEN say you_get_flights_a_central_hotel_and_one
     support: 4
-    probability: 0.1904
+    probability: 0.2153
     alternatives:
-      it_comes_with_flights_a_central_hotel_2: 0.1691
-      it_comes_with_flights_a_central_hotel: 0.1594
-      that_includes_flights_a_central_hotel_and_one: 0.1502
+      it_comes_with_flights_a_central_hotel_2: 0.1907
+      it_comes_with_flights_a_central_hotel: 0.1858
+      that_includes_flights_a_central_hotel_and_one: 0.1744
     source: compiled
     evidence:
       - travel-agent-0-000014#4
@@ -5506,6 +5588,12 @@ rules:
       - travel-agent-0-000045#3
       - travel-agent-0-000079#7
       - travel-agent-0-000082#5
+  - rule: IF customer does_that_package_include_meals, topic closing THEN say it_comes_with_flights_a_central_hotel_3
+    support: 5
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000079#7
   - rule: IF customer does_that_package_include_meals, topic desert THEN say it_comes_with_flights_the_camel_caravan_tent
     support: 6
     probability: 0.2242
@@ -5540,15 +5628,16 @@ rules:
       - travel-agent-0-000066#6
   - rule: IF customer what_do_i_get_with_this_one, topic london THEN say you_get_flights_a_central_hotel_and_one
     support: 4
-    probability: 0.1912
+    probability: 0.2198
     alternatives:
-      it_comes_with_flights_a_central_hotel_2: 0.1793
-      flights_a_central_hotel_and_one_theater_ticket: 0.1676
-      it_comes_with_flights_a_central_hotel_3: 0.1463
+      it_comes_with_flights_a_central_hotel_2: 0.2063
+      flights_a_central_hotel_and_one_theater_ticket: 0.1919
+      that_includes_flights_a_central_hotel_and_one: 0.1724
     source: compiled
     evidence:
-      - travel-agent-0-000138#18
-      - travel-agent-0-000183#34
+      - travel-agent-0-000023#8
+      - travel-agent-0-000051#9
+      - travel-agent-0-000066#6
   - rule: IF customer what_do_i_get_with_this_one, topic desert THEN say it_comes_with_flights_the_camel_caravan_tent
     support: 5
     probability: 0.2191
@@ -5752,6 +5841,14 @@ rules:
       - travel-agent-0-000015#7
       - travel-agent-0-000019#16
       - travel-agent-0-000022#2
+  - rule: IF customer what_is_included_in_this_package, topic closing THEN say it_comes_with_flights_a_central_hotel_3
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000015#7
+      - travel-agent-0-000019#16
+      - travel-agent-0-000022#2
   - rule: IF customer what_is_included_in_this_package, topic desert THEN say it_comes_with_flights_the_camel_caravan_tent
     support: 6
     probability: 0.2336
@@ -5783,13 +5880,21 @@ rules:
       - travel-agent-0-000004#11
       - travel-agent-0-000016#11
       - travel-agent-0-000073#6
+  - rule: IF customer what_do_i_get_with_the_trip, topic closing THEN say it_comes_with_flights_a_central_hotel_3
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - travel-agent-0-000004#11
+      - travel-agent-0-000016#11
+      - travel-agent-0-000073#6
   - rule: IF customer what_do_i_get_with_the_trip, topic london THEN say you_get_flights_a_central_hotel_and_one
     support: 4
-    probability: 0.1618
+    probability: 0.1788
     alternatives:
-      it_comes_with_flights_a_central_hotel_2: 0.1444
-      flights_a_central_hotel_and_one_theater_ticket: 0.1325
-      it_comes_with_flights_a_central_hotel: 0.1245
+      it_comes_with_flights_a_central_hotel_2: 0.1591
+      flights_a_central_hotel_and_one_theater_ticket: 0.1455
+      it_comes_with_flights_a_central_hotel: 0.142
     source: compiled
     evidence:
       - travel-agent-0-000016#11
@@ -5831,7 +5936,7 @@ rules:
     alternatives:
       you_can_enjoy_museums_a_west_end_show: 0.1989
       there_is_museums_a_west_end_show_3: 0.1981
-      the_highlights_are_museums_a_west_end_show: 0.1811
+      the_highlights_are_museums_a_west_end_show: 0.1812
     source: compiled
     evidence:
       - travel-agent-0-000038#6
@@ -5863,7 +5968,7 @@ rules:
     probability: 0.1754
     alternatives:
       you_can_enjoy_museums_a_west_end_show: 0.1371
-      there_is_museums_a_west_end_show_3: 0.1355
+      there_is_museums_a_west_end_show_3: 0.1354
       there_is_museums_a_west_end_show_2: 0.134
     source: compiled
     evidence:
@@ -5883,7 +5988,7 @@ rules:
       - travel-agent-0-000178#11
   - rule: IF customer how_much_is_the_boat_cruise_to_antarctica THEN say ten_days
     support: 3
-    probability: 0.0832
+    probability: 0.0834
     source: compiled
     evidence:
       - travel-agent-0-000019#7
@@ -5920,10 +6025,10 @@ rules:
       - travel-agent-0-000052#2
   - rule: IF customer so_um_the_boat_cruise_to_antarctica_what, topic london THEN say the_london_trip_goes_to_central_london
     support: 3
-    probability: 0.2413
+    probability: 0.2414
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.2341
-      the_london_trip_takes_you_to_central_london: 0.2243
+      sure_the_london_trip_visits_central_london: 0.2343
+      the_london_trip_takes_you_to_central_london: 0.2244
     source: compiled
     evidence:
       - travel-agent-0-000027#5
@@ -5952,7 +6057,7 @@ rules:
       - travel-agent-0-000063#2
   - rule: IF customer what_about_the_desert, topic london THEN say the_london_trip_goes_to_central_london
     support: 6
-    probability: 0.32
+    probability: 0.3199
     alternatives:
       sure_the_london_trip_visits_central_london: 0.3149
       the_london_trip_takes_you_to_central_london: 0.3033
@@ -6013,11 +6118,11 @@ rules:
       - travel-agent-0-000057#5
   - rule: IF customer okay_how_much_is_this_package, topic london THEN say it_costs_twelve_hundred_dollars
     support: 3
-    probability: 0.1485
+    probability: 0.1558
     alternatives:
-      that_is_twelve_hundred_dollars_which_is_good: 0.1447
-      that_is_twelve_hundred_dollars: 0.1404
-      the_price_is_twelve_hundred_dollars: 0.1331
+      that_is_twelve_hundred_dollars_which_is_good: 0.1518
+      that_is_twelve_hundred_dollars: 0.1473
+      the_price_is_twelve_hundred_dollars: 0.1396
     source: compiled
     evidence:
       - travel-agent-0-000054#13
@@ -6025,26 +6130,25 @@ rules:
       - travel-agent-0-000183#32
   - rule: IF customer okay_how_much_is_this_package, topic desert THEN say that_is_three_thousand_dollars_so_it_should
     support: 4
-    probability: 0.1432
+    probability: 0.149
     alternatives:
-      it_costs_three_thousand_dollars: 0.1375
-      three_thousand_dollars_in_total: 0.1338
-      that_is_three_thousand_dollars: 0.1211
+      it_costs_three_thousand_dollars: 0.143
+      three_thousand_dollars_in_total: 0.1392
+      that_is_three_thousand_dollars: 0.126
     source: compiled
     evidence:
       - travel-agent-0-000121#5
       - travel-agent-0-000191#19
   - rule: IF customer okay_how_much_is_this_package, topic antarctica THEN say eight_thousand_dollars_in_total
     support: 4
-    probability: 0.1604
+    probability: 0.1672
     alternatives:
-      that_is_eight_thousand_dollars: 0.1547
-      it_costs_eight_thousand_dollars: 0.1395
-      that_is_eight_thousand_dollars_so_it_should: 0.1366
+      that_is_eight_thousand_dollars: 0.1613
+      it_costs_eight_thousand_dollars: 0.1454
+      that_is_eight_thousand_dollars_so_it_should: 0.1424
     source: compiled
     evidence:
       - travel-agent-0-000028#4
-      - travel-agent-0-000157#7
       - travel-agent-0-000179#17
   - rule: IF customer who_else_goes_on_this_one THEN say a_group_of_eight_travelers_with_a_desert
     support: 3
@@ -6061,7 +6165,7 @@ rules:
     probability: 0.3936
     alternatives:
       it_is_you_travel_on_your_own: 0.3275
-      you_will_be_with_you_travel: 0.279
+      you_will_be_with_you_travel: 0.2789
     source: compiled
     evidence:
       - travel-agent-0-000047#3
@@ -6081,7 +6185,7 @@ rules:
       - travel-agent-0-000072#11
   - rule: IF customer so_uh_what_does_that_one_cost THEN say that_is_three_thousand_dollars
     support: 2
-    probability: 0.0335
+    probability: 0.034
     source: compiled
     evidence:
       - travel-agent-0-000012#10
@@ -6143,8 +6247,8 @@ rules:
     support: 4
     probability: 0.2305
     alternatives:
-      you_can_enjoy_museums_a_west_end_show: 0.1857
-      there_is_museums_a_west_end_show_3: 0.1824
+      you_can_enjoy_museums_a_west_end_show: 0.1856
+      there_is_museums_a_west_end_show_3: 0.1823
       there_is_museums_a_west_end_show_2: 0.1766
     source: compiled
     evidence:
@@ -6175,7 +6279,7 @@ rules:
     probability: 0.2454
     alternatives:
       you_can_enjoy_museums_a_west_end_show: 0.1973
-      there_is_museums_a_west_end_show_3: 0.1942
+      there_is_museums_a_west_end_show_3: 0.1941
       there_is_museums_a_west_end_show_2: 0.1881
     source: compiled
     evidence:
@@ -6196,7 +6300,7 @@ rules:
       - travel-agent-0-000096#4
   - rule: IF customer so_what_would_i_do_on_the_trip THEN say penguin_watching_kayaking_among_icebergs
     support: 3
-    probability: 0.0524
+    probability: 0.0526
     source: compiled
     evidence:
       - travel-agent-0-000054#5
@@ -6207,8 +6311,8 @@ rules:
     probability: 0.1431
     alternatives:
       there_is_museums_a_west_end_show_2: 0.11
-      you_can_enjoy_museums_a_west_end_show: 0.1099
-      there_is_museums_a_west_end_show_3: 0.1083
+      you_can_enjoy_museums_a_west_end_show: 0.1098
+      there_is_museums_a_west_end_show_3: 0.1082
     source: compiled
     evidence:
       - travel-agent-0-000096#7
@@ -6283,7 +6387,7 @@ rules:
       - travel-agent-0-000056#6
   - rule: IF customer sure_kind_or_cabin THEN say camel_trekking_sandboarding_and_stargazing
     support: 2
-    probability: 0.0485
+    probability: 0.0493
     source: compiled
     evidence:
       - travel-agent-0-000004#0
@@ -6291,7 +6395,7 @@ rules:
       - travel-agent-0-000100#7
   - rule: IF customer sure_kind_or_cabin, topic london THEN say there_is_museums_a_west_end_show
     support: 2
-    probability: 0.1137
+    probability: 0.1184
     source: compiled
     evidence:
       - travel-agent-0-000156#3
@@ -6329,7 +6433,7 @@ rules:
       - travel-agent-0-000162#9
   - rule: IF customer so_where_is_that_package THEN say central_london_in_england
     support: 3
-    probability: 0.0804
+    probability: 0.0815
     source: compiled
     evidence:
       - travel-agent-0-000055#8
@@ -6396,7 +6500,7 @@ rules:
       - travel-agent-0-000040#25
   - rule: IF customer how_much_does_the_trip_cost, topic london THEN say it_costs_twelve_hundred_dollars
     support: 3
-    probability: 0.168
+    probability: 0.1681
     alternatives:
       twelve_hundred_dollars_in_total: 0.1539
       that_is_twelve_hundred_dollars_which_is_good: 0.148
@@ -6418,7 +6522,15 @@ rules:
       - travel-agent-0-000145#2
   - rule: IF customer does_that_one_include_meals THEN say you_get_flights_a_central_hotel_and_one
     support: 3
-    probability: 0.0807
+    probability: 0.0828
+    source: compiled
+    evidence:
+      - travel-agent-0-000012#6
+      - travel-agent-0-000029#6
+      - travel-agent-0-000106#4
+  - rule: IF customer does_that_one_include_meals, topic closing THEN say it_comes_with_flights_a_central_hotel_3
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - travel-agent-0-000012#6
@@ -6449,7 +6561,7 @@ rules:
       - travel-agent-0-000106#4
   - rule: IF customer what_is_there_to_do_on_this_one THEN say there_is_museums_a_west_end_show
     support: 4
-    probability: 0.0653
+    probability: 0.067
     source: compiled
     evidence:
       - travel-agent-0-000017#4
@@ -6457,22 +6569,22 @@ rules:
       - travel-agent-0-000061#5
   - rule: IF customer what_is_there_to_do_on_this_one, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 4
-    probability: 0.1971
+    probability: 0.1991
     alternatives:
-      you_can_enjoy_camel_trekking_sandboarding_2: 0.1933
-      you_can_enjoy_camel_trekking_sandboarding_3: 0.187
-      there_is_camel_trekking_sandboarding: 0.1752
+      you_can_enjoy_camel_trekking_sandboarding_2: 0.1952
+      you_can_enjoy_camel_trekking_sandboarding_3: 0.1889
+      there_is_camel_trekking_sandboarding: 0.177
     source: compiled
     evidence:
       - travel-agent-0-000101#11
       - travel-agent-0-000131#6
   - rule: IF customer what_is_there_to_do_on_this_one, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 3
-    probability: 0.2196
+    probability: 0.223
     alternatives:
-      you_can_enjoy_penguin_watching_kayaking_among: 0.2014
-      the_highlights_are_penguin_watching_kayaking: 0.1962
-      there_is_penguin_watching_kayaking_among: 0.1783
+      you_can_enjoy_penguin_watching_kayaking_among: 0.2046
+      the_highlights_are_penguin_watching_kayaking: 0.1993
+      there_is_penguin_watching_kayaking_among: 0.1811
     source: compiled
     evidence:
       - travel-agent-0-000017#4
@@ -6487,7 +6599,7 @@ rules:
       - travel-agent-0-000085#5
   - rule: IF customer what_the_desert_package, topic london THEN say there_is_museums_a_west_end_show
     support: 2
-    probability: 0.1047
+    probability: 0.1048
     source: compiled
     evidence:
       - travel-agent-0-000085#5
@@ -6597,10 +6709,10 @@ rules:
       - travel-agent-0-000033#5
   - rule: IF customer what_about_the_antarctica_trip, topic london THEN say the_london_trip_goes_to_central_london
     support: 3
-    probability: 0.1718
+    probability: 0.1792
     alternatives:
-      sure_the_london_trip_visits_central_london: 0.1682
-      the_london_trip_takes_you_to_central_london: 0.1568
+      sure_the_london_trip_visits_central_london: 0.1755
+      the_london_trip_takes_you_to_central_london: 0.1636
     source: compiled
     evidence:
       - travel-agent-0-000043#5
@@ -6671,11 +6783,11 @@ rules:
       - travel-agent-0-000089#3
   - rule: IF customer okay_how_much_is_that_package, topic london THEN say it_costs_twelve_hundred_dollars
     support: 2
-    probability: 0.1137
+    probability: 0.1138
     alternatives:
-      that_is_twelve_hundred_dollars_which_is_good: 0.1078
-      the_price_is_twelve_hundred_dollars: 0.1052
-      that_is_twelve_hundred_dollars: 0.1014
+      that_is_twelve_hundred_dollars_which_is_good: 0.1079
+      the_price_is_twelve_hundred_dollars: 0.1053
+      that_is_twelve_hundred_dollars: 0.1015
     source: compiled
     evidence:
       - travel-agent-0-000112#9
@@ -6785,7 +6897,7 @@ rules:
       - travel-agent-0-000085#1
   - rule: IF customer who_else_goes_on_the_city_break THEN say there_is_museums_a_west_end_show
     support: 2
-    probability: 0.0949
+    probability: 0.099
     source: compiled
     evidence:
       - travel-agent-0-000003#3
@@ -6864,7 +6976,7 @@ rules:
       - travel-agent-0-000179#5
   - rule: IF customer how_much_is_this_one THEN say that_is_three_thousand_dollars_so_it_should
     support: 2
-    probability: 0.048
+    probability: 0.0485
     source: compiled
     evidence:
       - travel-agent-0-000001#6
@@ -6882,7 +6994,7 @@ rules:
       - travel-agent-0-000001#6
   - rule: IF customer okay_how_much_is_that_one THEN say that_is_three_thousand_dollars_so_it_should
     support: 3
-    probability: 0.0602
+    probability: 0.0605
     source: compiled
     evidence:
       - travel-agent-0-000004#12
@@ -6918,11 +7030,11 @@ rules:
       - travel-agent-0-000114#13
   - rule: IF customer does_the_sahara_desert_include_meals, topic london THEN say you_get_flights_a_central_hotel_and_one
     support: 2
-    probability: 0.2008
+    probability: 0.2321
     alternatives:
-      it_comes_with_flights_a_central_hotel_2: 0.1883
-      flights_a_central_hotel_and_one_theater_ticket: 0.1735
-      that_includes_flights_a_central_hotel_and_one: 0.1566
+      it_comes_with_flights_a_central_hotel_2: 0.2178
+      flights_a_central_hotel_and_one_theater_ticket: 0.1996
+      that_includes_flights_a_central_hotel_and_one: 0.1883
     source: compiled
     evidence:
       - travel-agent-0-000021#14
@@ -6954,7 +7066,7 @@ rules:
       - travel-agent-0-000114#13
   - rule: IF customer what_is_her_to_no_on_this_one THEN say there_is_museums_a_west_end_show
     support: 3
-    probability: 0.0903
+    probability: 0.0934
     source: compiled
     evidence:
       - travel-agent-0-000043#2
@@ -6984,7 +7096,7 @@ rules:
       - travel-agent-0-000084#0
   - rule: IF customer so_what_would_i_do_on_the_boat THEN say penguin_watching_kayaking_among_icebergs
     support: 2
-    probability: 0.1238
+    probability: 0.1239
     source: compiled
     evidence:
       - travel-agent-0-000001#5
@@ -7064,20 +7176,21 @@ rules:
       - travel-agent-0-000001#9
       - travel-agent-0-000001#14
       - travel-agent-0-000001#20
-  - rule: IF unknown, topic closing THEN say thanks_for_stopping
-    support: 7
-    probability: 0.3078
+  - rule: IF unknown, topic closing THEN say wonderful_let_s_get_you_booked
+    support: 11
+    probability: 0.1804
     alternatives:
-      thank_you_for_coming_have_a_great_day: 0.3075
-      bye_have_a_nice_day: 0.3047
+      okay_that_s_a_great_choice: 0.1777
+      great_choice_i_ll_book: 0.1672
+      thanks_for_stopping: 0.1398
     source: compiled
     evidence:
-      - travel-agent-0-000094#14
-      - travel-agent-0-000107#8
-      - travel-agent-0-000114#16
+      - travel-agent-0-000030#7
+      - travel-agent-0-000055#13
+      - travel-agent-0-000061#6
   - rule: IF unknown, topic london THEN say there_is_museums_a_west_end_show
     support: 23
-    probability: 0.0528
+    probability: 0.0557
     source: compiled
     evidence:
       - travel-agent-0-000008#1
@@ -7097,7 +7210,7 @@ rules:
       - travel-agent-0-000020#1
   - rule: IF unknown, topic desert THEN say a_group_of_eight_travelers_with_a_desert
     support: 19
-    probability: 0.043
+    probability: 0.0439
     source: compiled
     evidence:
       - travel-agent-0-000001#9
@@ -7105,7 +7218,7 @@ rules:
       - travel-agent-0-000001#20
   - rule: IF unknown, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 20
-    probability: 0.0492
+    probability: 0.0504
     source: compiled
     evidence:
       - travel-agent-0-000004#3

@@ -12,10 +12,12 @@ from cuecard.compiler.pipeline import STAGES, compile_corpus
 from cuecard.compiler.replay import EstimatorTracker, count_replies, decide, replay
 from cuecard.compiler.reply_model import ReplyModel
 from cuecard.compiler.stages.rules import topic_rule_for_plugin
-from cuecard.compiler.state import CompileState, located_id, speech_id
+from cuecard.compiler.stages.triggers import said_under
+from cuecard.compiler.state import CompileState, Exchange, Sequence, located_id, speech_id
 from cuecard.corpus.readers import read_corpus
 from cuecard.runtime.errors import CuecardError, ParameterError
 from cuecard.runtime.interpreter import Interpreter
+from cuecard.runtime.model import Action, RuleSet, Topic
 from cuecard.simulation.scenario import load_scenario
 from cuecard.simulation.simulator import simulate
 
@@ -154,3 +156,32 @@ def test_for_a_plugin_a_topic_gets_its_own_rule_where_it_has_answers_the_rule_wi
     assert nikon.probability + sum(p for _, p in nikon.alternatives) <= 1.0
     # nothing the rule without topic lacks: no rule
     assert topic_rule_for_plugin(model, "<silence>", "sony", None, base, params) is None
+
+
+def test_the_closings_own_actions_stay_in_the_closing_though_said_under_a_product():
+    """A customer who says "i'll think it over" at the canon is still talking about the canon when the agent says
+    goodbye there: the replay says the goodbye under the canon, and unless it stays it would leave the closing
+    for the canon's topic (at 5,000 camera-shop interactions the cameras' topics took every closing and then one
+    another)."""
+    actions = (
+        Action("tell_me_about_the_canon", "customer", "tell me about the canon"),
+        Action("think_it_over", "customer", "i'll think it over"),
+        Action("canon_answer", "agent", "the canon is our most popular"),
+        Action("thanks_for_stopping", "agent", "thanks for stopping by"),
+    )
+    draft = RuleSet(
+        name="shop",
+        actions=actions,
+        topics=(
+            Topic("canon", ("canon_answer",), ("canon_answer",), words=("canon",)),
+            Topic("closing", ("thanks_for_stopping",), ()),
+        ),
+    )
+    visit = (
+        Exchange("tell_me_about_the_canon", "canon_answer", "tell me about the canon", "the canon is ...", 0),
+        Exchange("think_it_over", "thanks_for_stopping", "i'll think it over", "thanks for stopping by", 1),
+    )
+    sequences = [Sequence(f"visit{k}", visit) for k in range(8)]
+    params = CompileParams()
+    assert said_under(draft, sequences, params) == {"canon": ["thanks_for_stopping"]}
+    assert said_under(draft, sequences, params, stay=frozenset({"thanks_for_stopping"})) == {}
