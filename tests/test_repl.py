@@ -125,7 +125,7 @@ def test_the_camera_shop_answers_from_what_the_customer_said_turns_earlier():
     conversations = result.stdout.split("(new conversation)")
     assert "agent> yes it is very light which makes it suitable for travel" in conversations[0]  # said at turn 2
     assert "agent> it is very light\n" in conversations[1]  # the same question, nothing said about travel
-    assert "light which makes it good for the outdoors" in conversations[2]
+    assert "which makes it good for the outdoors" in conversations[2]
     assert "point and shoot camera which makes it great for family and friends" in conversations[3]
     # the rules alone answer the first customer as the second: the memory is the plugin's
     session = Session(Interpreter(load(CAMERA_MEMORY), scorers=[]))

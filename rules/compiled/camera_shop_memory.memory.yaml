@@ -8,12 +8,12 @@ description: 'The memory GRU (thesis sections 2.5.2-2.5.4): per customer turn, a
   agent actions.'
 weights:
   file: camera_shop_memory.memory.safetensors
-  sha256: 4fdb8a624306d207a50e2b2ad6ff40bec35c0ade98721bb15912f5266cd431d4
+  sha256: c811159bf75d8d3abc403170fed7bc6d7437fe504e794243b6a95514e464c4a8
 trained_against:
   ruleset:
     file: camera_shop_memory.yaml
-    sha256: d9a1a9f7783063d7edf67c97f6e8ab9c830c53b17d102d071838941adc6d9e06
-    agent_actions: 510
+    sha256: 35234267d4ec7777b57dd8382787b30fd607530fbc94efb9a762c0932e8f4328
+    agent_actions: 507
   corpus:
     file: camera-shop.jsonl
     sha256: 4eaeeb5a6b7feae0faddd8ccab950901ba61d347458506b4316610f315af67bb
@@ -21,15 +21,15 @@ trained_against:
     customer_turns: 24946
     agent_turns_placed: 0.8664
 network:
-  inputs: 1249
+  inputs: 1248
   dense:
   - 256
   - 256
   - 256
   activation: leaky relu (slope 0.01)
   gru_units: 128
-  outputs: 510
-  parameters: 665598
+  outputs: 507
+  parameters: 664955
 training:
   loss: cross entropy, each action weighted inversely to its frequency
   optimiser: adam
@@ -53,141 +53,164 @@ training:
   recall: 5.0
   min_count: 2
   seed: 0
-  epochs_run: 60
-  best_epoch: 60
-  seconds: 302.6
+  epochs_run: 57
+  best_epoch: 45
+  seconds: 542.3
 metrics:
-  validation_accuracy: 0.3561
-  validation_turns: 2207
+  validation_accuracy: 0.354
+  validation_turns: 2206
 annotations:
 - label: art_school
-  unit: 38
-  mi_bits: 0.1925
-  mean_mi_bits_all_units: 0.0494
+  unit: 65
+  mi_bits: 0.1858
+  mean_mi_bits_all_units: 0.0486
   activation:
-    set: 0.903
-    unset: -0.252
+    set: -0.821
+    unset: 0.381
   holds_when:
-    above: 0.9551
-    balanced_accuracy: 0.8755
+    below: -0.9193
+    balanced_accuracy: 0.869
   gates_binary:
-    update: 0.7913
-    reset: 0.6025
-  set_by:
-  - action: for_my_art_school_projects
-    says: for my art school projects
-    turns: 47
-  - action: i_love_outdoor_photography
-    says: i love outdoor photography
-    turns: 33
-  - action: i_go_to_art_school_and_need
-    says: i go to art school and need a camera for class
-    turns: 31
-- label: everyday_photos
-  unit: 8
-  mi_bits: 0.1126
-  mean_mi_bits_all_units: 0.037
-  activation:
-    set: -0.766
-    unset: 0.059
-  holds_when:
-    below: -0.9149
-    balanced_accuracy: 0.7412
-  gates_binary:
-    update: 0.7768
-    reset: 0.7056
-  set_by:
-  - action: hi
-    says: hi
-    turns: 274
-  - action: excuse
-    says: excuse me
-    turns: 262
-  - action: good_afternoon
-    says: good afternoon
-    turns: 258
-- label: expert_user
-  unit: 4
-  mi_bits: 0.0918
-  mean_mi_bits_all_units: 0.0314
-  activation:
-    set: 0.947
-    unset: 0.095
-  holds_when:
-    above: 0.9412
-    balanced_accuracy: 0.8208
-  gates_binary:
-    update: 0.796
-    reset: 0.7422
-  set_by:
-  - action: i_m_a_beginner_with_cameras
-    says: i'm a beginner with cameras
-    turns: 34
-  - action: i_m_an_expert_user
-    says: i'm an expert user
-    turns: 33
-  - action: i_don_t_know_much_about_cameras
-    says: i don't know much about cameras
-    turns: 30
-- label: family_and_friends
-  unit: 36
-  mi_bits: 0.137
-  mean_mi_bits_all_units: 0.0425
-  activation:
-    set: 0.834
-    unset: -0.219
-  holds_when:
-    above: 0.9318
-    balanced_accuracy: 0.8133
-  gates_binary:
-    update: 0.8765
-    reset: 0.6913
+    update: 0.8241
+    reset: 0.7598
   set_by:
   - action: <silence>
     says: (silence)
-    turns: 108
+    turns: 92
+  - action: for_my_art_school_projects
+    says: for my art school projects
+    turns: 47
+  - action: i_want_a_camera_for_my_trips
+    says: i want a camera for my trips
+    turns: 34
+- label: everyday_photos
+  unit: 98
+  mi_bits: 0.0747
+  mean_mi_bits_all_units: 0.0334
+  activation:
+    set: -0.891
+    unset: -0.073
+  holds_when:
+    below: -0.7155
+    balanced_accuracy: 0.7252
+  gates_binary:
+    update: 0.8376
+    reset: 0.798
+  set_by:
   - action: for_my_art_school_projects
     says: for my art school projects
     turns: 47
   - action: mostly_photos_of_my_kids_and_friends
     says: mostly photos of my kids and friends
     turns: 42
-- label: nighttime
-  unit: 70
-  mi_bits: 0.1215
-  mean_mi_bits_all_units: 0.0382
+  - action: i_want_a_camera_for_my_trips
+    says: i want a camera for my trips
+    turns: 34
+- label: expert_user
+  unit: 24
+  mi_bits: 0.1218
+  mean_mi_bits_all_units: 0.0347
   activation:
-    set: 0.681
-    unset: -0.394
+    set: -0.907
+    unset: 0.371
   holds_when:
-    above: 0.3161
-    balanced_accuracy: 0.8043
+    below: -0.8855
+    balanced_accuracy: 0.8775
   gates_binary:
-    update: 0.9038
-    reset: 0.6435
+    update: 0.9376
+    reset: 0.5985
   set_by:
   - action: for_my_art_school_projects
     says: for my art school projects
-    turns: 47
+    turns: 46
   - action: i_m_a_beginner_with_cameras
     says: i'm a beginner with cameras
     turns: 36
-  - action: i_m_an_expert_user
-    says: i'm an expert user
+  - action: i_want_a_camera_for_my_trips
+    says: i want a camera for my trips
     turns: 34
-- label: novice_user
-  unit: 40
-  mi_bits: 0.146
-  mean_mi_bits_all_units: 0.0397
+- label: family_and_friends
+  unit: 75
+  mi_bits: 0.1452
+  mean_mi_bits_all_units: 0.0387
   activation:
-    set: 0.794
-    unset: -0.262
+    set: -0.648
+    unset: 0.648
   holds_when:
-    above: 0.8353
-    balanced_accuracy: 0.8108
+    below: -0.7727
+    balanced_accuracy: 0.8502
   gates_binary:
-    update: 0.8372
-    reset: 0.5767
+    update: 0.9435
+    reset: 0.7444
+  set_by:
+  - action: i_m_just_browsing
+    says: i'm just browsing
+    turns: 52
+  - action: i_m_just_having_a_look_around
+    says: i'm just having a look around
+    turns: 52
+  - action: mostly_photos_of_my_kids_and_friends
+    says: mostly photos of my kids and friends
+    turns: 41
+- label: nighttime
+  unit: 109
+  mi_bits: 0.1145
+  mean_mi_bits_all_units: 0.0366
+  activation:
+    set: -0.867
+    unset: 0.113
+  holds_when:
+    below: -0.9636
+    balanced_accuracy: 0.792
+  gates_binary:
+    update: 0.8617
+    reset: 0.7814
+  set_by:
+  - action: <silence>
+    says: (silence)
+    turns: 49
+  - action: for_my_art_school_projects
+    says: for my art school projects
+    turns: 47
+  - action: i_m_a_beginner_with_cameras
+    says: i'm a beginner with cameras
+    turns: 33
+- label: novice_user
+  unit: 14
+  mi_bits: 0.1579
+  mean_mi_bits_all_units: 0.0414
+  activation:
+    set: -0.873
+    unset: 0.326
+  holds_when:
+    below: -0.6831
+    balanced_accuracy: 0.8584
+  gates_binary:
+    update: 0.8471
+    reset: 0.6243
+  set_by:
+  - action: what_cameras
+    says: what cameras do you have
+    turns: 108
+  - action: i_m_a_beginner_with_cameras
+    says: i'm a beginner with cameras
+    turns: 37
+  - action: i_don_t_know_much_about_cameras
+    says: i don't know much about cameras
+    turns: 33
+- label: outdoors
+  unit: 52
+  mi_bits: 0.0902
+  mean_mi_bits_all_units: 0.032
+  activation:
+    set: -0.858
+    unset: 0.242
+  holds_when:
+    below: -0.6756
+    balanced_accuracy: 0.8018
+  gates_binary:
+    update: 0.7883
+    reset: 0.6438
   set_by:
   - action: for_my_art_school_projects
     says: for my art school projects
@@ -195,105 +218,82 @@ annotations:
   - action: mostly_photos_of_my_kids_and_friends
     says: mostly photos of my kids and friends
     turns: 42
-  - action: i_m_a_beginner_with_cameras
-    says: i'm a beginner with cameras
-    turns: 35
-- label: outdoors
-  unit: 32
-  mi_bits: 0.129
-  mean_mi_bits_all_units: 0.0374
-  activation:
-    set: -0.917
-    unset: -0.035
-  holds_when:
-    below: -0.8894
-    balanced_accuracy: 0.8464
-  gates_binary:
-    update: 0.888
-    reset: 0.6231
-  set_by:
-  - action: mostly_hiking_and_landscape_pictures
-    says: mostly hiking and landscape pictures
-    turns: 30
-  - action: i_love_outdoor_photography
-    says: i love outdoor photography
-    turns: 30
-  - action: i_take_a_lot_of_pictures_outdoors
-    says: i take a lot of pictures outdoors
-    turns: 29
-- label: pets
-  unit: 35
-  mi_bits: 0.0733
-  mean_mi_bits_all_units: 0.0279
-  activation:
-    set: 0.649
-    unset: -0.271
-  holds_when:
-    above: 0.2244
-    balanced_accuracy: 0.7624
-  gates_binary:
-    update: 0.7493
-    reset: 0.6971
-  set_by:
-  - action: for_my_art_school_projects
-    says: for my art school projects
-    turns: 44
-  - action: mostly_photos_of_my_kids_and_friends
-    says: mostly photos of my kids and friends
-    turns: 35
   - action: i_just_want_to_take_simple_everyday_pictures
     says: i just want to take simple everyday pictures
-    turns: 29
-- label: sports
-  unit: 41
-  mi_bits: 0.0796
-  mean_mi_bits_all_units: 0.0261
+    turns: 35
+- label: pets
+  unit: 36
+  mi_bits: 0.089
+  mean_mi_bits_all_units: 0.0286
   activation:
-    set: 0.4
-    unset: -0.309
+    set: 0.672
+    unset: -0.168
   holds_when:
-    above: -0.0332
-    balanced_accuracy: 0.7156
+    above: 0.5955
+    balanced_accuracy: 0.7333
   gates_binary:
-    update: 0.9125
-    reset: 0.7966
+    update: 0.8143
+    reset: 0.8169
+  set_by:
+  - action: just_looking_thanks
+    says: just looking thanks
+    turns: 52
+  - action: i_m_just_browsing
+    says: i'm just browsing
+    turns: 51
+  - action: i_m_just_having_a_look_around
+    says: i'm just having a look around
+    turns: 51
+- label: sports
+  unit: 102
+  mi_bits: 0.0943
+  mean_mi_bits_all_units: 0.0258
+  activation:
+    set: -0.733
+    unset: 0.077
+  holds_when:
+    below: -0.5476
+    balanced_accuracy: 0.7886
+  gates_binary:
+    update: 0.9118
+    reset: 0.7519
   set_by:
   - action: <silence>
     says: (silence)
-    turns: 174
-  - action: i_m_just_browsing
-    says: i'm just browsing
-    turns: 50
-  - action: just_looking_thanks
-    says: just looking thanks
-    turns: 47
-- label: travel
-  unit: 33
-  mi_bits: 0.0787
-  mean_mi_bits_all_units: 0.0317
-  activation:
-    set: 0.09
-    unset: -0.204
-  holds_when:
-    above: 0.7
-    balanced_accuracy: 0.6254
-  gates_binary:
-    update: 0.7641
-    reset: 0.7579
-  set_by:
+    turns: 96
   - action: for_my_art_school_projects
     says: for my art school projects
-    turns: 47
-  - action: i_m_an_expert_user
-    says: i'm an expert user
-    turns: 34
+    turns: 41
   - action: i_love_outdoor_photography
     says: i love outdoor photography
-    turns: 32
+    turns: 29
+- label: travel
+  unit: 104
+  mi_bits: 0.106
+  mean_mi_bits_all_units: 0.0336
+  activation:
+    set: 0.842
+    unset: -0.189
+  holds_when:
+    above: 0.8917
+    balanced_accuracy: 0.8405
+  gates_binary:
+    update: 0.765
+    reset: 0.7473
+  set_by:
+  - action: okay_let_s_see
+    says: okay let's see
+    turns: 95
+  - action: what_cameras
+    says: what cameras do you have
+    turns: 44
+  - action: i_want_a_camera_for_my_trips
+    says: i want a camera for my trips
+    turns: 34
 gates:
   binary_share_all_units:
-    update: 0.787
-    reset: 0.7148
+    update: 0.8061
+    reset: 0.7313
   bar: a gate value within 0.1 of 0 or 1 counts as binary
   turns: 24946
 annotation_method: mutual information between each gold memory label and each GRU unit's activation, k-nearest-neighbour estimator
@@ -542,7 +542,6 @@ actions:
 - yeah_this_one_is_available_in_purple-at-nikon
 - yeah_this_one_iso_available_in_red-at-nikon
 - yeah_this_one_is_available_in_silver-at-nikon
-- hi_are_would_looking_for_anything_in_particular-at-middle
 - no_it_is_not_great_at_high_iso-at-sony
 - thank_you_i_ll_get_one-at-sony
 - this_camera_is_a_mirrorless_camera-at-sony
@@ -644,7 +643,6 @@ actions:
 - it_is_available-at-sony
 - for_stopping-at-nikon
 - yes_it_is_full_of_artistic_modes_which_2-at-sony
-- not_all_no-at-canon
 - yeah_this_one_is_a_full_frame_camera_4-at-canon
 - no_unfortunately_this_one_is_not_quite_cheap-at-canon
 - it_is_a_dslr-at-canon
@@ -775,7 +773,6 @@ actions:
 - no_it_is_not_all_in_red-at-sony
 - thank_you_i_ll_get-at-sony
 - yeah_this_one_is_a_full_frame_camera_2-at-canon
-- welcome_how_an_i_help-at-middle
 - yes_it_is_quite_cheap_which_makes-at-nikon
 - yes_it_is_very_light_which_makes-at-sony
 - of_course-at-counter
@@ -2050,7 +2047,6 @@ agent_vocabulary:
 - white
 - will
 - with
-- would
 - yeah
 - 'yes'
 - you
