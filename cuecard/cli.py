@@ -235,9 +235,10 @@ def _add_compile(sub):
     )
     p.add_argument(
         "--plugin",
-        choices=("memory",),
+        choices=("memory", "curiosity"),
         help="also train a scoring plugin on the same corpus and name it in the rule set (memory: the memory GRU, "
-        "written beside the output as NAME.memory.yaml and NAME.memory.safetensors)",
+        "written beside the output as NAME.memory.yaml and NAME.memory.safetensors; curiosity: the curiosity "
+        "learner with its defaults and --seed, as NAME.curiosity.yaml and .safetensors)",
     )
     p.add_argument("--profile-memory", action="store_true", help="also measure each stage's peak memory (slower)")
     p.add_argument("--no-progress", action="store_true", help="with --plugin: no progress bar while training")
@@ -365,7 +366,84 @@ def _add_train(sub):
     m.add_argument("--no-progress", action="store_true", help="no progress bar")
     _memory_options(m)
     m.set_defaults(func=cmd_train_memory)
+    c = train_sub.add_parser(
+        "curiosity",
+        help="the curiosity learner (thesis chapter 3): prefers, among a rule's top candidates, the ones whose "
+        "outcome it is unsure of, and learns each customer's reactions during the conversation",
+        description="Train the curiosity learner on a corpus against a rule set and write it as a plugin: a YAML "
+        "manifest (-o) and safetensors weights beside it. It predicts the customer's next action from the "
+        "customer's action and the agent's, each placed by the rule set's matcher. Training never reads gold. "
+        "--attach names the plugin in the rule set (the old file kept as .bak).",
+    )
+    c.add_argument("rules", help="rule-set YAML file the plugin scores for")
+    c.add_argument("corpus", help="corpus file (.jsonl or .csv)")
+    c.add_argument("-o", "--output", required=True, help="manifest to write, e.g. shop.curiosity.yaml")
+    c.add_argument("--attach", action="store_true", help="name the plugin in the rule set (keeps RULES.bak)")
+    c.add_argument("--skip-bad", action="store_true", help="skip malformed corpus records instead of stopping")
+    c.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _curiosity_options(c)
+    c.set_defaults(func=cmd_train_curiosity)
 
+
+def _curiosity_options(p):
+    from cuecard.compiler.curiosity import CuriosityParams
+
+    d = CuriosityParams()
+    g = p.add_argument_group("network and training")
+    g.add_argument(
+        "--hidden",
+        default=",".join(map(str, d.hidden)),
+        help=f"widths of the leaky-ReLU hidden layers (default {','.join(map(str, d.hidden))}; the thesis: 800 each)",
+    )
+    g.add_argument("--epochs", type=int, default=d.epochs, help=f"at most this many epochs (default {d.epochs})")
+    g.add_argument(
+        "--patience",
+        type=int,
+        default=d.patience,
+        help=f"stop after this many epochs without a lower validation loss (default {d.patience})",
+    )
+    g.add_argument("--learning-rate", type=float, default=d.learning_rate, help=f"Adam (default {d.learning_rate:g})")
+    g.add_argument("--seed", type=int, default=d.seed, help="the same seed and data give the same weights (default 0)")
+    o = p.add_argument_group("online (the rule set's plugin entry can override each)")
+    o.add_argument(
+        "--beta", type=float, default=d.beta, help=f"weight of curiosity in the utility (default {d.beta:g})"
+    )
+    o.add_argument(
+        "--k", type=int, default=d.k, help=f"candidates explored, and reactions in the entropy (default {d.k})"
+    )
+    o.add_argument("--th", type=float, default=d.th, help=f"online updates stop below this loss (default {d.th:g})")
+    o.add_argument("--l", type=int, default=d.l, help=f"at most this many online updates per turn (default {d.l})")
+    o.add_argument(
+        "--online-learning-rate",
+        type=float,
+        default=d.online_learning_rate,
+        help=f"gradient step of the online updates (default {d.online_learning_rate:g})",
+    )
+
+
+def _curiosity_params(args):
+    from cuecard.compiler.curiosity import CuriosityParams
+    from cuecard.runtime.errors import CompileError
+
+    try:
+        hidden = tuple(int(v) for v in args.hidden.split(",") if v.strip())
+    except ValueError:
+        raise CompileError(f"--hidden must be comma-separated layer widths, not {args.hidden!r}") from None
+    return CuriosityParams(
+        hidden=hidden,
+        epochs=args.epochs,
+        patience=args.patience,
+        learning_rate=args.learning_rate,
+        seed=args.seed,
+        beta=args.beta,
+        k=args.k,
+        th=args.th,
+        l=args.l,
+        online_learning_rate=args.online_learning_rate,
+    )
+
+
+CURIOSITY_ALTERNATIVES = 4  # the rule's action and four more: the thesis's k = 5
 
 # the compile options that are parameters, as params_from_options names them
 COMPILE_OPTIONS = (
@@ -476,23 +554,24 @@ def cmd_schema(args) -> int:
     return 0
 
 
-def _epoch_bar(args, total: int):
+def _epoch_bar(args, total: int, what: str = "training memory", accuracy_name: str = "val_acc"):
     """A tqdm bar over epochs showing loss and validation accuracy, or None with --no-progress."""
     if getattr(args, "no_progress", False):
         return None, None
     from tqdm import tqdm
 
-    bar = tqdm(total=total, unit=" epoch", desc="training memory", file=sys.stderr)
+    bar = tqdm(total=total, unit=" epoch", desc=what, file=sys.stderr)
 
     def progress(epoch, epochs, loss, accuracy):
-        bar.set_postfix(loss=f"{loss:.3f}", val_acc=f"{100 * accuracy:.1f}%")
+        bar.set_postfix({"loss": f"{loss:.3f}", accuracy_name: f"{100 * accuracy:.1f}%"})
         bar.update(1)
 
     return bar, progress
 
 
 def _train_memory(args, rules, corpus, output, *, attach, backup=True):
-    from cuecard.evaluation.memory_plugin_file import entry_line, train_memory_plugin
+    from cuecard.compiler.plugin_files import entry_line
+    from cuecard.evaluation.memory_plugin_file import train_memory_plugin
 
     params = _memory_params(args)
     bar, progress = _epoch_bar(args, params.epochs)
@@ -527,12 +606,40 @@ def cmd_train_memory(args) -> int:
     return 0
 
 
+def _train_curiosity(args, rules, corpus, output, params, *, attach, backup=True):
+    from cuecard.compiler.curiosity.plugin_file import train_curiosity_plugin
+    from cuecard.compiler.plugin_files import entry_line
+
+    bar, progress = _epoch_bar(args, params.epochs, "training curiosity", "val_top1")
+    try:
+        result = train_curiosity_plugin(
+            rules, corpus, output, params, attach=attach, backup=backup, skip_bad=args.skip_bad, progress=progress
+        )
+    finally:
+        if bar is not None:
+            bar.close()
+    print(result.summary())
+    _stderr(f"wrote {result.manifest_path} and {result.weights_path}")
+    if result.attached:
+        kept = f" (the old file is kept as {result.backup})" if result.backup else ""
+        _stderr(f"named it in {rules}{kept}")
+    else:
+        _stderr(f"to use it, add to {rules}:\nplugins:\n{entry_line(result.entry)}\n(or run again with --attach)")
+    return result
+
+
+def cmd_train_curiosity(args) -> int:
+    _train_curiosity(args, args.rules, args.corpus, args.output, _curiosity_params(args), attach=args.attach)
+    return 0
+
+
 def cmd_compile(args) -> int:
     from cuecard.compiler.compile_file import compile_file
     from cuecard.compiler.params import params_from_options
 
     if args.plugin and args.plugin_alternatives is None:
-        args.plugin_alternatives = 12
+        # the memory plugin's answer is often a rare sibling of the plain one; curiosity explores the top k
+        args.plugin_alternatives = 12 if args.plugin == "memory" else CURIOSITY_ALTERNATIVES
     params = params_from_options(**{name: getattr(args, name) for name in COMPILE_OPTIONS})
     result = compile_file(
         args.corpus,
@@ -556,6 +663,14 @@ def cmd_compile(args) -> int:
         root, _ = os.path.splitext(args.output)
         # the compile kept the user's old file as .bak; naming the plugin must not replace that backup
         _train_memory(args, args.output, args.corpus, f"{root}.memory.yaml", attach=True, backup=False)
+    if args.plugin == "curiosity" and not args.dry_run:
+        import os
+
+        from cuecard.compiler.curiosity import CuriosityParams
+
+        root, _ = os.path.splitext(args.output)
+        params = CuriosityParams(seed=args.seed)
+        _train_curiosity(args, args.output, args.corpus, f"{root}.curiosity.yaml", params, attach=True, backup=False)
     return 0
 
 

@@ -25,10 +25,12 @@ Type what the customer says; the agent replies.  Commands:
   :at LOCATION    the customer is now at LOCATION
   :history        the conversation so far
   :memory         what the scoring plugins remember of this conversation
+  :curiosity      what the curiosity plugin has learned about this customer
   :reset          start a new conversation (the plugins forget it too)
   :help           this text
   :quit           leave (also Ctrl-D)"""
 
+CURIOSITY = "curiosity-mlp"
 NO_REPLY = "(no reply)"
 WAITS = "(waits)"  # an agent action that says nothing: the compiled 'wait'
 
@@ -171,6 +173,21 @@ class Chat:
                 self.emit(f"{kind}:")
                 for line in lines or ("(nothing yet)",):
                     self.emit(f"  {line}")
+
+    def cmd_curiosity(self, arg):
+        found = [
+            scorer.learned(memory)
+            for plugin, scorer, memory in self.interpreter.scorer_memories(self.session.state)
+            if plugin.kind == CURIOSITY
+        ]
+        if self.json_mode:
+            self.emit_json({"command": "curiosity", "learned": [line for lines in found for line in lines]})
+        elif not found:
+            self.emit(f"no curiosity plugin: the rule set names no {CURIOSITY} plugin (see `cuecard train curiosity`)")
+        else:
+            for lines in found:
+                for line in lines:
+                    self.emit(line)
 
     def cmd_reset(self, arg):
         self.session.reset()

@@ -10,15 +10,13 @@ else in the file is left byte for byte.
 
 from __future__ import annotations
 
-import os
-import re
 from collections.abc import Callable
 from dataclasses import dataclass
 
 from cuecard.compiler.memory import MemoryParams, memory_data, train_memory
-from cuecard.compiler.memory.export import plugin_entry, weights_file_for, write_plugin
+from cuecard.compiler.memory.export import write_plugin
+from cuecard.compiler.plugin_files import attach_plugin, plugin_entry, weights_file_for
 from cuecard.corpus.readers import read_corpus
-from cuecard.runtime.atomic_files import atomic_write_text
 from cuecard.runtime.errors import CompileError
 from cuecard.runtime.interpreter import Interpreter
 from cuecard.runtime.loader import load
@@ -81,55 +79,6 @@ def train_memory_plugin(
         manifest = write_plugin(
             trained, output, ruleset_path=rules_path, corpus_path=corpus_path, annotations=notes, weights=False
         )
-    entry = plugin_entry(output, rules_path, weight)
+    entry = plugin_entry(output, rules_path, "memory-gru", weight)
     kept = attach_plugin(rules_path, entry, backup=backup) if attach else None
     return TrainedPlugin(output, weights_file_for(output), manifest, entry, attach, kept)
-
-
-def entry_line(entry: dict) -> str:
-    fields = ", ".join(f"{k}: {v}" for k, v in entry.items())
-    return "  - {" + fields + "}"
-
-
-_PLUGINS = re.compile(r"^plugins:[ \t]*(#.*)?$", re.M)
-
-
-def attach_plugin(rules_path: str, entry: dict, *, backup: bool = True) -> str | None:
-    """Name the plugin in the rule set: update the sha256 of its entry, or add one; returns the backup's path.
-
-    Only that checksum changes in a file that already names the plugin (in
-    any YAML style); otherwise a one-line entry is added under ``plugins:``
-    (or a new ``plugins:`` at the end).
-    """
-    with open(rules_path, encoding="utf-8") as fh:
-        text = fh.read()
-    existing = [p for p in load(rules_path).plugins if os.path.normpath(p.path) == os.path.normpath(entry["path"])]
-    if existing and existing[0].sha256 and existing[0].span is not None:
-        lines = text.splitlines(keepends=True)
-        start = sum(len(line) for line in lines[: existing[0].span.line - 1])
-        at = text.find(existing[0].sha256, start)
-        if at < 0:
-            raise CompileError(f"{rules_path}: cannot find the sha256 of plugin {entry['path']!r} to update it")
-        new = text[:at] + entry["sha256"] + text[at + len(existing[0].sha256) :]
-    elif existing:
-        raise CompileError(
-            f"{rules_path}: plugin {entry['path']!r} is named without a sha256; add sha256: {entry['sha256']} to it"
-        )
-    else:
-        found = _PLUGINS.search(text)
-        line = entry_line(entry)
-        if found:
-            new = text[: found.end()] + "\n" + line + text[found.end() :]
-        else:
-            new = text + ("" if text.endswith("\n") else "\n") + "plugins:\n" + line + "\n"
-    kept = None
-    if backup:
-        kept = rules_path + ".bak"
-        atomic_write_text(kept, text)
-    atomic_write_text(rules_path, new)
-    try:
-        load(rules_path)
-    except Exception:
-        atomic_write_text(rules_path, text)  # leave the user's file as it was
-        raise
-    return kept

@@ -42,9 +42,10 @@ def explain(interpreter: Interpreter, trace: Trace) -> str:
             if trace.rule.evidence:
                 bits.append("e.g. " + ", ".join(trace.rule.evidence[:3]))
             lines.append("  evidence    " + "; ".join(bits))
-        for c in trace.candidates:
+        for c, notes in zip(trace.candidates, interpreter.candidate_notes(trace)):
             plugin = "".join(f", {k} {v:.2f}" for k, v in c.plugin_scores)
             lines.append(f"  candidate   {c.action} p={c.probability:.2f}{plugin} -> score {c.score:.2f}")
+            lines.extend(f"              {note}" for note in notes)
     if trace.action is not None:
         lines.append(f"  said        {trace.action}: {trace.says!r}")
     for kind, notes in trace.plugin_notes:
@@ -94,8 +95,14 @@ def trace_dict(interpreter: Interpreter, trace: Trace) -> dict:
         "topic_rule": rule(trace.topic_rule, trace.topic_rule_index),
         "rule": rule(trace.rule, trace.rule_index),
         "candidates": [
-            {"action": c.action, "probability": c.probability, "plugin_scores": dict(c.plugin_scores), "score": c.score}
-            for c in trace.candidates
+            {
+                "action": c.action,
+                "probability": c.probability,
+                "plugin_scores": dict(c.plugin_scores),
+                "score": c.score,
+                "notes": list(notes),
+            }
+            for c, notes in zip(trace.candidates, interpreter.candidate_notes(trace))
         ],
         "action": trace.action,
         "says": trace.says,

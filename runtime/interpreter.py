@@ -102,6 +102,7 @@ class Trace:
     says: str | None
     previous_agent_action: str | None = None
     plugin_notes: tuple[tuple[str, tuple[str, ...]], ...] = ()  # per plugin kind: what it remembers, in words
+    plugin_memory: tuple = field(default=(), repr=False, compare=False)  # the plugins' memories the reply was scored on
 
 
 @dataclass(frozen=True)
@@ -243,6 +244,7 @@ class Interpreter:
             says=says,
             previous_agent_action=previous,
             plugin_notes=self._notes(memories),
+            plugin_memory=memories,
         )
         new_state = State(
             topic=topic,
@@ -257,6 +259,11 @@ class Interpreter:
     def plugin_memory(self, state: State) -> tuple[tuple[str, tuple[str, ...]], ...]:
         """Per plugin kind: what it remembers in ``state``, in words (the REPL's ``:memory``)."""
         return self._notes(state.plugin_memory or tuple(scorer.start() for _, scorer in self.scorers))
+
+    def scorer_memories(self, state: State) -> list[tuple[object, object, object]]:
+        """(plugin entry, fitted scorer, its memory in ``state``) per plugin."""
+        memories = state.plugin_memory or tuple(scorer.start() for _, scorer in self.scorers)
+        return [(plugin, scorer, m) for (plugin, scorer), m in zip(self.scorers, memories)]
 
     def _notes(self, memories) -> tuple[tuple[str, tuple[str, ...]], ...]:
         return tuple((plugin.kind, tuple(scorer.describe(m))) for (plugin, scorer), m in zip(self.scorers, memories))
@@ -347,19 +354,37 @@ class Interpreter:
         options = [(rule.says, primary)] + [(a, p) for a, p in rule.alternatives if a != rule.says]
         if not self.scorers:
             return tuple(Candidate(a, p, (), p) for a, p in options)
-        ids = tuple(a for a, _ in options)
-        per_plugin = [(p, p.weight, scorer.score(m, ids)) for (p, scorer), m in zip(self.scorers, memories)]
-        out = []
-        for i, (action_id, p) in enumerate(options):
-            score = p
-            scores = []
-            for plugin, weight, values in per_plugin:
-                value = max(0.0, min(1.0, float(values[i])))
-                scores.append((plugin.kind, value))
-                score *= value**weight
-            out.append(Candidate(action_id, p, tuple(scores), score))
+        running = list(range(len(options)))  # the candidates still in the running, in the rule's order
+        score = [p for _, p in options]
+        scores: list[list] = [[] for _ in options]
+        for (plugin, scorer), memory in zip(self.scorers, memories):
+            utility = getattr(scorer, "combine", "product") == "utility"
+            if utility and plugin.weight == 0:
+                continue
+            if utility:  # only the most appropriate k are explored (thesis section 3.4.2.1)
+                running = sorted(running, key=lambda i: -score[i])[: scorer.top_k_]
+                running.sort()
+            values = scorer.score(memory, tuple(options[i][0] for i in running))
+            for i, value in zip(running, values):
+                value = max(0.0, min(1.0, float(value)))
+                scores[i].append((plugin.kind, value))
+                if utility:
+                    score[i] = (1.0 - scorer.beta_) * score[i] + scorer.beta_ * value
+                else:
+                    score[i] *= value**plugin.weight
+        out = [Candidate(options[i][0], options[i][1], tuple(scores[i]), score[i]) for i in running]
         # stable sort: the rule's own action wins ties
         return tuple(sorted(out, key=lambda c: -c.score))
+
+    def candidate_notes(self, trace: Trace) -> list[tuple[str, ...]]:
+        """Per candidate of ``trace``: what each plugin says of it, in words (for ``:why``)."""
+        ids = tuple(c.action for c in trace.candidates)
+        out = [[] for _ in ids]
+        for (plugin, scorer), memory in zip(self.scorers, trace.plugin_memory):
+            for row, note in zip(out, scorer.explain(memory, ids)):
+                if note:
+                    row.append(f"{plugin.kind}: {note}")
+        return [tuple(row) for row in out]
 
     # -- explanations ---------------------------------------------------------------
 

@@ -27,11 +27,12 @@ import os
 import re
 from dataclasses import replace
 
+from .curiosity_plugin import MANIFEST_FORMAT as CURIOSITY_FORMAT
 from .errors import CuecardError, Diagnostic, Span
 from .example_checks import misplaced_examples, repeated_examples
 from .lint_codes import CODES, severity
 from .loader import LoadResult, check_file
-from .memory_plugin import MANIFEST_FORMAT
+from .memory_plugin import MANIFEST_FORMAT as MEMORY_FORMAT
 from .model import RuleSet
 from .plugins import get_scorer, plugin_path, sha256_of
 from .rule_index import UNKNOWN, customer_key, holds, index_rules
@@ -321,7 +322,8 @@ def _is_plugin_manifest(path: str) -> bool:
             head = fh.read(4096).decode("utf-8", "replace")
     except OSError:
         return False
-    return any(line.strip() == f"format: {MANIFEST_FORMAT}" for line in head.splitlines())
+    formats = {f"format: {MEMORY_FORMAT}", f"format: {CURIOSITY_FORMAT}"}
+    return any(line.strip() in formats for line in head.splitlines())
 
 
 def select_codes(findings, select=None, ignore=None):

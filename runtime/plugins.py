@@ -17,6 +17,14 @@ The contract, one for every scorer, stateless or not (README, "Scoring plugins")
 - ``score(memory, candidates)``: one number in [0, 1] per candidate agent
   action id.
 - ``describe(memory)``: what the scorer remembers, in words, for the trace.
+- ``explain(memory, candidates)``: optional, one line per candidate, in words
+  (why it scored so), for ``:why``; computed only when asked for.
+
+How a score counts is the class's ``combine``: ``"product"`` (the default)
+multiplies the candidate's probability by the score raised to the plugin's
+``weight``; ``"utility"`` (the curiosity learner, thesis equation 3.4.3)
+keeps the ``top_k_`` candidates that score best so far and gives each
+``(1 - beta_) x its score so far + beta_ x the plugin's score``.
 
 A rule set names its plugins by ``kind``; :func:`get_scorer` finds the class
 in the built-in registry, then among the ``cuecard.scorers`` entry points, and
@@ -61,6 +69,7 @@ class Scorer:
     """
 
     kind = "scorer"
+    combine = "product"  # or "utility": see the module's docstring
 
     def fit(self, path: str | None, ruleset=None) -> Scorer:  # pragma: no cover - interface
         raise NotImplementedError
@@ -80,6 +89,10 @@ class Scorer:
     def describe(self, memory) -> tuple[str, ...]:
         """What the scorer remembers now, one line each, in words."""
         return ()
+
+    def explain(self, memory, candidates: tuple[str, ...]) -> list[str]:
+        """One line per candidate saying why it scored so ("" for nothing to say)."""
+        return [""] * len(candidates)
 
     def _check_fitted(self) -> None:
         if not getattr(self, "fitted_", False):
@@ -127,7 +140,10 @@ class ConstantScorer(Scorer):
 
 BUILTIN_SCORERS: dict[str, type[Scorer]] = {ConstantScorer.kind: ConstantScorer}
 # built in, imported on first use (their module imports this one)
-_BUILTIN_MODULES = {"memory-gru": ("cuecard.runtime.memory_plugin", "MemoryScorer")}
+_BUILTIN_MODULES = {
+    "memory-gru": ("cuecard.runtime.memory_plugin", "MemoryScorer"),
+    "curiosity-mlp": ("cuecard.runtime.curiosity_plugin", "CuriosityScorer"),
+}
 
 
 def known_kinds() -> list[str]:

@@ -1,7 +1,7 @@
 """Write a trained memory network as a plugin: safetensors weights and a YAML manifest a person can read.
 
 Both files are written atomically; the manifest records the weights' sha256,
-and the rule set records the manifest's (``plugin_entry``).  The manifest
+and the rule set records the manifest's (:func:`~cuecard.compiler.plugin_files.plugin_entry`).  The manifest
 lists what the plugin was trained against (rule-set and corpus checksums),
 the network, how it was trained and how it scored on validation, the
 annotations of what its units remember (when the caller computed them from a
@@ -19,13 +19,8 @@ from cuecard.runtime.atomic_files import atomic_write_text, atomic_writer
 from cuecard.runtime.memory_plugin import MANIFEST_FORMAT, MANIFEST_VERSION
 from cuecard.runtime.plugins import sha256_of
 
+from ..plugin_files import file_entry, weights_file_for
 from .training import TrainedMemory, draft_manifest
-
-
-def weights_file_for(manifest_path: str) -> str:
-    """``camera.memory.yaml`` -> ``camera.memory.safetensors``, beside it."""
-    root, ext = os.path.splitext(manifest_path)
-    return (root if ext in (".yaml", ".yml") else manifest_path) + ".safetensors"
 
 
 def write_plugin(
@@ -59,8 +54,8 @@ def write_plugin(
         "description": _description(params.architecture),
         "weights": {"file": os.path.basename(weights_path), "sha256": sha256_of(weights_path)},
         "trained_against": {
-            "ruleset": _file_entry(ruleset_path) | {"agent_actions": len(data.actions)},
-            "corpus": _file_entry(corpus_path)
+            "ruleset": file_entry(ruleset_path) | {"agent_actions": len(data.actions)},
+            "corpus": file_entry(corpus_path)
             | {
                 "interactions": len(data.interactions),
                 "customer_turns": data.turns,
@@ -106,25 +101,6 @@ def write_plugin(
     )
     atomic_write_text(manifest_path, header + yaml.safe_dump(manifest, sort_keys=False, width=120, allow_unicode=True))
     return manifest
-
-
-def plugin_entry(manifest_path: str, ruleset_path: str, weight: float = 1.0) -> dict:
-    """The rule set's ``plugins`` entry for a manifest: kind, path relative to the rule set, sha256."""
-    base = os.path.dirname(os.path.abspath(ruleset_path))
-    entry = {
-        "kind": "memory-gru",
-        "path": os.path.relpath(os.path.abspath(manifest_path), base),
-        "sha256": sha256_of(manifest_path),
-    }
-    if weight != 1.0:
-        entry["weight"] = weight
-    return entry
-
-
-def _file_entry(path: str | None) -> dict:
-    if path is None:
-        return {}
-    return {"file": os.path.basename(path), "sha256": sha256_of(path)}
 
 
 def _description(architecture: str) -> str:

@@ -32,7 +32,7 @@ def test_fit_validates_parameters():
 
 
 def test_unknown_kind_lists_known_ones():
-    with pytest.raises(PluginError, match="known kinds: constant, memory-gru"):
+    with pytest.raises(PluginError, match="known kinds: constant, curiosity-mlp, memory-gru"):
         get_scorer("memroy-gru")
 
 
