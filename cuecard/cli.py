@@ -134,6 +134,12 @@ def _add_simulate(sub):
         "--wer", type=float, help="word error rate to simulate (default: the scenario's, 0.23 in the thesis)"
     )
     p.add_argument("-o", "--output", required=True, help="corpus file to write (.jsonl or .csv)")
+    p.add_argument(
+        "--live",
+        metavar="RULES",
+        help="closed loop: the scenario's customers react turn by turn to what this rule set's robot says "
+        "(with its plugins); the conversations are written with gold",
+    )
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument(
         "--probes",
@@ -702,6 +708,7 @@ def cmd_simulate(args) -> int:
             seed=args.seed,
             wer=args.wer,
             progress=None if args.no_progress else advance,
+            live=args.live,
         )
     finally:
         if bar is not None:

@@ -39,6 +39,8 @@ ACTS = {
     "goodbye": ({"customer", "agent"}, set()),
     "just_browsing": ({"customer", "agent"}, set()),
     "not_understood": ({"agent"}, set()),
+    "ask_type": ({"agent"}, set()),  # the agent asks what the customer is after ("what sort of pictures ...?")
+    "not_sure": ({"customer"}, set()),  # a customer's answer to it that says nothing
 }
 ATTRIBUTE_FIELDS = {
     "ask": {"it"},
@@ -62,6 +64,7 @@ FLOW_DEFAULTS = {
     "more": 0.0,
     "just_browsing": 0.0,
     "decide": 0.5,
+    "ask_type": 0.0,
 }
 
 
@@ -98,6 +101,24 @@ class CustomerType:
 
 
 @dataclass(frozen=True)
+class Disposition:
+    """How a kind of customer takes part (thesis section 3.6.5's engaged and unengaged customers).
+
+    ``questions`` scales the flow's follow-up questions; ``answers`` is the
+    chance of saying what they are when the agent asks (else "not sure", or
+    silence with chance ``silent``); ``silence`` replaces the flow's share of
+    silent turns between questions.
+    """
+
+    id: str
+    weight: float = 1.0
+    questions: float = 1.0
+    answers: float = 1.0
+    silent: float = 0.0
+    silence: float | None = None
+
+
+@dataclass(frozen=True)
 class Scenario:
     name: str
     products: tuple[Product, ...]
@@ -109,6 +130,7 @@ class Scenario:
     interactions: int = 100
     asr: dict = field(default_factory=dict)
     locations: dict = field(default_factory=dict)
+    dispositions: tuple[Disposition, ...] = ()
     path: str | None = None
 
     def phrase_list(self, act: str, role: str) -> tuple[str, ...]:
@@ -218,6 +240,17 @@ def _build(data: dict, path: str) -> Scenario:
         interactions=int(data.get("interactions", 100)),
         asr=dict(data.get("asr") or {}),
         locations=dict(data.get("locations") or {}),
+        dispositions=tuple(
+            Disposition(
+                did,
+                float(d.get("weight", 1.0)),
+                float(d.get("questions", 1.0)),
+                float(d.get("answers", 1.0)),
+                float(d.get("silent", 0.0)),
+                float(d["silence"]) if "silence" in d else None,
+            )
+            for did, d in (data.get("dispositions") or {}).items()
+        ),
         path=path,
     )
 
@@ -276,8 +309,10 @@ def _check(s: Scenario, doc) -> list[Diagnostic]:
         needed += [("just_browsing", "customer"), ("just_browsing", "agent")]
     if s.flow["backchannel"] > 0:
         needed += [("backchannel", "customer"), ("anything_else", "agent")]
-    if s.flow["reveal_type"] > 0:
+    if s.flow["reveal_type"] > 0 or s.flow["ask_type"] > 0:
         needed += [("acknowledge", "agent")]
+    if s.flow["ask_type"] > 0:
+        needed += [("ask_type", "agent"), ("not_sure", "customer")]
     for act, role in needed:
         if not s.phrase_list(act, role):
             err(("phrases",), f"the flow needs phrases for act {act!r} spoken by the {role}")

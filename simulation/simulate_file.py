@@ -40,9 +40,12 @@ def simulate_file(
     seed: int = 0,
     wer: float | None = None,
     progress: Callable[[int, int], None] | None = None,
+    live: str | None = None,
 ) -> SimulationResult:
     """Simulate ``n`` interactions (default: the scenario's own number) of a scenario file or bundled name.
 
+    ``live``: a rule-set file; the scenario's customers then react turn by turn to what its robot says
+    (:mod:`.live`) and the conversations are written, with gold, instead of the scenario's recorded ones.
     ``progress(done, total)`` is called after each interaction.  The file is
     written atomically: an error leaves no partial corpus.
     """
@@ -52,7 +55,14 @@ def simulate_file(
         raise ParameterError("-n must be at least 1")
     if wer is not None and not 0.0 <= wer <= MAX_WER:
         raise ParameterError(f"--wer must be between 0 and {MAX_WER}")
-    stream = Simulator(loaded, seed=seed, wer=wer).interactions(n)
+    if live is not None:  # closed loop: the scenario's customers talk to the rule set's robot
+        from cuecard.runtime.interpreter import Interpreter, Session
+
+        from .live import LiveCustomer
+
+        stream = LiveCustomer(loaded, seed=seed, wer=wer).conversations(Session(Interpreter.from_file(live)), n)
+    else:
+        stream = Simulator(loaded, seed=seed, wer=wer).interactions(n)
     if progress is not None:
         stream = _reporting(stream, n, progress)
     start = time.perf_counter()

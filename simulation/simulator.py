@@ -58,6 +58,7 @@ class _Conversation:
     browsing: bool = False
     customer_at: str | None = None
     agent_at: str | None = None
+    disposition: object = None  # the scenario's Disposition, where it declares any
 
 
 class Simulator:
@@ -89,6 +90,9 @@ class Simulator:
         conv = _Conversation(
             rng, ctype, customer_at=self.scenario.locations.get("door"), agent_at=self.scenario.locations.get("counter")
         )
+        dispositions = self.scenario.dispositions
+        if dispositions:  # drawn only where declared, so other scenarios' corpora stay as they were
+            conv.disposition = rng.choices(dispositions, weights=[d.weight for d in dispositions])[0]
         self._play(conv)
         gold = {
             "scenario": self.scenario.name,
@@ -97,6 +101,8 @@ class Simulator:
             "index": index,
             "wer": self.noise.wer,
         }
+        if conv.disposition is not None:
+            gold["disposition"] = conv.disposition.id
         return Interaction(f"{self.scenario.name}-{self.seed}-{index:06d}", tuple(conv.turns), gold)
 
     # -- emitting turns ------------------------------------------------------------------
@@ -151,6 +157,8 @@ class Simulator:
                 return
         if conv.customer_type.reveal and rng.random() < flow["reveal_type"]:
             self._reveal(conv)
+        elif flow["ask_type"] > 0 and conv.customer_type.reveal and rng.random() < flow["ask_type"]:
+            self._ask_type(conv)
         if rng.random() < flow["overview"]:
             names = [p.name for p in self.scenario.products]
             listing = ", ".join(names[:-1]) + " and " + names[-1] if len(names) > 1 else names[0]
@@ -245,6 +253,42 @@ class Simulator:
             ),
         )
 
+    def _ask_type(self, conv) -> None:
+        """The customer waits; the agent asks what they are after; they answer by their disposition."""
+        self._pair(
+            conv,
+            (None, {}, "silent", "opening", {"ambiguous": False, "needs": {"acts": ["ask_type", "yield"]}}),
+            (self._pick(conv, "ask_type", "agent"), {}, "ask_type", "opening", {"carries": {"act": "ask_type"}}),
+        )
+        self.answer_type(conv)
+
+    def answer_type(self, conv) -> None:
+        """The customer's answer to the agent's question, and the agent's acknowledgement."""
+        disposition, rng = conv.disposition, conv.rng
+        if disposition is None or rng.random() < disposition.answers:
+            return self._reveal(conv)
+        acknowledge = (
+            self._pick(conv, "acknowledge", "agent"),
+            {},
+            "acknowledge",
+            "opening",
+            {"carries": {"act": "acknowledge"}},
+        )
+        needs = {"ambiguous": False, "needs": {"acts": ["acknowledge", "yield", "overview"]}}
+        if rng.random() < disposition.silent:
+            self._pair(conv, (None, {}, "silent", "opening", needs), acknowledge)
+        else:
+            self._pair(conv, (self._pick(conv, "not_sure", "customer"), {}, "not_sure", "opening", needs), acknowledge)
+
+    def follow_ups(self, conv) -> float:
+        """The mean number of follow-up questions per product for this customer."""
+        scale = conv.disposition.questions if conv.disposition is not None else 1.0
+        return self.flow["follow_ups"] * scale
+
+    def silence_share(self, conv) -> float:
+        d = conv.disposition
+        return d.silence if d is not None and d.silence is not None else self.flow["silence"]
+
     def _discuss(self, conv, product) -> None:
         rng, flow = conv.rng, self.flow
         conv.product = product
@@ -254,7 +298,9 @@ class Simulator:
         else:
             self._question(conv, product, ambiguous=False)
         # follow-ups: geometric with the scenario's mean
-        keep = flow["follow_ups"] / (1.0 + flow["follow_ups"])
+        mean = self.follow_ups(conv)
+        keep = mean / (1.0 + mean)
+        silence = self.silence_share(conv)
         while rng.random() < keep:
             draw = rng.random()
             if draw < flow["backchannel"]:
@@ -275,9 +321,9 @@ class Simulator:
                         {"carries": {"act": "anything_else"}},
                     ),
                 )
-            elif draw < flow["backchannel"] + flow["silence"]:
+            elif draw < flow["backchannel"] + silence:
                 self._silence(conv)
-            elif draw < flow["backchannel"] + flow["silence"] + flow["more"]:
+            elif draw < flow["backchannel"] + silence + flow["more"]:
                 self._more(conv)
             else:
                 self._question(conv, conv.product, ambiguous=rng.random() < flow["ambiguous"])

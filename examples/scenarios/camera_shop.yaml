@@ -4,6 +4,9 @@
 # features they prefer (Table 2.8), memory-setting statements of the type and
 # memory-dependent answers that append a phrase about it, just-browsing
 # customers who are not re-approached, and features not re-introduced.
+# Customers differ in how they take part (thesis section 3.6.5): engaged
+# ones ask more and say what they are when the agent asks "what sort of
+# pictures do you take?"; unengaged ones ask less, are "not sure" or silent.
 # The thesis simulated 50,000 interactions (619,848 turns).
 scenario: 1
 name: camera-shop
@@ -266,7 +269,14 @@ customer_types:
     reveal: [i travel a lot for work, i want a camera for my trips, i often travel between tokyo and osaka]
     prefers: [point_and_shoot, light, preset_modes]
     memory_phrase: [which makes it suitable for travel]
+dispositions:
+  engaged: {weight: 1, questions: 1.5, answers: 0.9, silent: 0.2, silence: 0.15}
+  unengaged: {weight: 1, questions: 0.5, answers: 0.2, silent: 0.5, silence: 0.45}
 phrases:
+  ask_type:
+    agent: [what sort of pictures do you take, what kind of photos do you like to take, what will you mostly use the camera for]
+  not_sure:
+    customer: [not sure really, i don't know, hmm hard to say, no idea yet]
   greet:
     customer: [hello, hi, hi there, good afternoon, excuse me]
     agent: [good afternoon how can i help today, hello can i help you, hi are you looking for anything in particular, welcome how can i help]
@@ -309,3 +319,4 @@ flow:
   more: 0.05
   just_browsing: 0.1
   decide: 0.4
+  ask_type: 0.5
