@@ -9,8 +9,10 @@ The public API, re-exported from the packages that define it:
 - checking them: :func:`lint_file`, :func:`lint_paths`, :func:`run_tests`,
   :func:`load_tests`;
 - plugins: :class:`Scorer` (the contract), :class:`ObservedTurn`,
-  :class:`ConstantScorer`, :class:`MemoryScorer`, :func:`get_scorer`;
-  training the memory plugin: :class:`MemoryParams`, :func:`train_memory_plugin`;
+  :class:`ConstantScorer`, :class:`MemoryScorer`, :class:`CuriosityScorer`,
+  :func:`get_scorer`; training them: :class:`MemoryParams`,
+  :func:`train_memory_plugin`, :class:`CuriosityParams`,
+  :func:`train_curiosity_plugin`; a simulated live customer: :class:`LiveCustomer`;
 - corpora and the compiler (imported on first use, so the runtime stays
   light): :class:`Interaction`, :func:`read_corpus`, :func:`write_corpus`,
   :func:`load_scenario`, :func:`simulate`, :func:`corpus_stats`,
@@ -27,6 +29,7 @@ The public API, re-exported from the packages that define it:
 __version__ = "0.1.0"
 
 from cuecard.runtime.conversation_tests import load_tests, run_tests
+from cuecard.runtime.curiosity_plugin import CuriosityScorer
 from cuecard.runtime.errors import (
     CompileError,
     ConversationTestError,
@@ -53,8 +56,11 @@ from cuecard.runtime.writer import dump, format_source
 
 _LAZY = {
     "CompileParams": "cuecard.compiler.params",
+    "CuriosityParams": "cuecard.compiler.curiosity",
     "Interaction": "cuecard.corpus.model",
+    "LiveCustomer": "cuecard.simulation.live",
     "MemoryParams": "cuecard.compiler.memory",
+    "train_curiosity_plugin": "cuecard.compiler.curiosity.plugin_file",
     "train_memory_plugin": "cuecard.evaluation.memory_plugin_file",
     "compile_corpus": "cuecard.compiler.pipeline",
     "corpus_stats": "cuecard.corpus.stats",
@@ -84,6 +90,8 @@ __all__ = [
     "ConversationTestError",
     "CorpusError",
     "CuecardError",
+    "CuriosityParams",
+    "CuriosityScorer",
     "Decision",
     "Diagnostic",
     "Effect",
@@ -91,6 +99,7 @@ __all__ = [
     "FileError",
     "Interaction",
     "Interpreter",
+    "LiveCustomer",
     "MemoryParams",
     "MemoryScorer",
     "ObservedTurn",
@@ -126,6 +135,7 @@ __all__ = [
     "read_corpus",
     "run_tests",
     "simulate",
+    "train_curiosity_plugin",
     "train_memory_plugin",
     "write_corpus",
 ]

@@ -76,6 +76,8 @@ class CuriosityManifest:
     l: int  # noqa: E741 - the thesis's name for the iteration limit
     learning_rate: float  # of the online updates
     data: dict  # the whole manifest as read, for display
+    scope: str = "all"  # what an online update changes (see ``adapt``)
+    min_probability: float = 0.0  # candidates below this rule probability are not explored (0: the thesis's top k)
 
     @property
     def weights_path(self) -> str:
@@ -167,6 +169,8 @@ def read_manifest(path: str) -> CuriosityManifest:
         l=int(number("l", 0, 10_000, integer=True)),
         learning_rate=float(number("learning_rate", 0, 100)),
         data=data,
+        scope=_scope(behaviour.get("scope", "all"), where(*("curiosity", "scope"))),
+        min_probability=float(number("min_probability", 0, 1)) if "min_probability" in behaviour else 0.0,
     )
 
 
@@ -275,10 +279,18 @@ def forward(layers: Layers, customer: np.ndarray, agent: np.ndarray) -> np.ndarr
     return _softmax_rows(z @ w.T + b)
 
 
-def adapt(layers: Layers, customer: int, agent: int, target: int, *, th: float, limit: int, rate: float):
+SCOPES = ("all", "agent")
+
+
+def adapt(
+    layers: Layers, customer: int, agent: int, target: int, *, th: float, limit: int, rate: float, scope: str = "all"
+):
     """Back-propagate one observed reaction (cross entropy, plain gradient descent) until the loss is below
-    ``th`` or after ``limit`` updates.  Returns the new layers (the old ones untouched), the reaction's
-    probability before and after, and the number of updates made."""
+    ``th`` or after ``limit`` updates.  ``scope``: "all" updates every layer (the thesis); "agent" only the
+    first layer's column of the agent action (what this customer does after that action, and nothing else).
+    Returns the new layers (the old ones untouched), the reaction's probability before and after, and the
+    number of updates made."""
+    everything = scope == "all"
     hidden = [(w, b) for w, b in layers.hidden]
     out_w, out_b = layers.out
     before = after = None
@@ -301,29 +313,35 @@ def adapt(layers: Layers, customer: int, agent: int, target: int, *, th: float, 
         if -np.log(max(after, 1e-12)) < th or updates >= limit:
             break
         if not copied:  # the trained weights are shared by every conversation: update copies
-            hidden = [(w.copy(), b.copy()) for w, b in hidden]
-            out_w, out_b = out_w.copy(), out_b.copy()
+            if everything:
+                hidden = [(w.copy(), b.copy()) for w, b in hidden]
+                out_w, out_b = out_w.copy(), out_b.copy()
+            else:
+                hidden[0] = (hidden[0][0].copy(), hidden[0][1])
             copied = True
         grad = p
         grad[target] -= 1.0  # d loss / d logits
         delta = out_w.T @ grad
-        out_w -= rate * np.outer(grad, acts[-1])
-        out_b -= rate * grad
+        if everything:
+            out_w -= rate * np.outer(grad, acts[-1])
+            out_b -= rate * grad
         for i in range(len(hidden) - 1, -1, -1):
             delta = delta * np.where(pre[i] > 0, 1.0, LEAK)
             w, b = hidden[i]
             if i > 0:
                 below = w.T @ delta
-                w -= rate * np.outer(delta, acts[i - 1])
-            else:  # the input is two one-hots: only their two columns have a gradient
-                w[:, customer] -= rate * delta
-                w[:, agent] -= rate * delta
-            b -= rate * delta
-            if i > 0:
+                if everything:
+                    w -= rate * np.outer(delta, acts[i - 1])
+                    b -= rate * delta
                 delta = below
+            else:  # the input is two one-hots: only their two columns have a gradient
+                w[:, agent] -= rate * delta
+                if everything:
+                    w[:, customer] -= rate * delta
+                    b -= rate * delta
         updates += 1
     if copied:
-        layers = Layers(tuple(_frozen(w, b) for w, b in hidden), _frozen(out_w, out_b))
+        layers = Layers(tuple(_frozen(w, b) for w, b in hidden), _frozen(out_w, out_b) if everything else layers.out)
     return layers, before, after, updates
 
 
@@ -373,8 +391,19 @@ class CuriosityScorer(Scorer):
     kind = "curiosity-mlp"
     combine = "utility"
 
-    def __init__(self, beta=None, k=None, th=None, l=None, learning_rate=None, adapt=True):  # noqa: E741
+    def __init__(
+        self,
+        beta=None,
+        k=None,
+        th=None,
+        l=None,  # noqa: E741 - the thesis's name
+        learning_rate=None,
+        adapt=True,
+        scope=None,
+        min_probability=None,
+    ):
         self.beta, self.k, self.th, self.l, self.learning_rate, self.adapt = beta, k, th, l, learning_rate, adapt
+        self.scope, self.min_probability = scope, min_probability
 
     def fit(self, path: str | None, ruleset=None) -> CuriosityScorer:
         if path is None or ruleset is None:
@@ -386,6 +415,10 @@ class CuriosityScorer(Scorer):
         self.th_ = _option("th", self.th, m.th, 0.0, 100.0)
         self.limit_ = int(_option("l", self.l, m.l, 0, 10_000))
         self.rate_ = _option("learning_rate", self.learning_rate, m.learning_rate, 0.0, 100.0)
+        self.min_probability_ = _option("min_probability", self.min_probability, m.min_probability, 0.0, 1.0)
+        self.scope_ = m.scope if self.scope is None else self.scope
+        if self.scope_ not in SCOPES:
+            raise PluginError(f"curiosity-mlp option scope must be one of {', '.join(SCOPES)}, not {self.scope_!r}")
         if not isinstance(self.adapt, bool):
             raise PluginError(f"curiosity-mlp option adapt must be true or false, not {self.adapt!r}")
         check_actions(m, ruleset)
@@ -415,6 +448,7 @@ class CuriosityScorer(Scorer):
             th=self.th_,
             limit=self.limit_,
             rate=self.rate_,
+            scope=self.scope_,
         )
         learned = Learned(turn.turn, memory.customer, agent, reaction, p_before, p_after, updates)
         return CuriosityMemory(layers, reaction, memory.learned + (learned,))
@@ -446,7 +480,8 @@ class CuriosityScorer(Scorer):
             return "(silence)"
         if reaction == UNKNOWN:
             return "(something unlike any action)"
-        return repr(self.says_.get(reaction, reaction))
+        says = self.says_.get(reaction, reaction)
+        return repr(says) if says else "(waits)"
 
     def explain(self, memory: CuriosityMemory, candidates) -> list[str]:
         """Per candidate, in words: the reactions it expects (Figure 3.11's layout)."""
@@ -477,6 +512,12 @@ class CuriosityScorer(Scorer):
         return (
             f"{context}, the customer did {self.says_of(e.reaction)} (p {e.p_before:.2f} -> {e.p_after:.2f}, {updates})"
         )
+
+
+def _scope(value, where: str) -> str:
+    if value not in SCOPES:
+        raise PluginError(f"{where} must be one of {', '.join(SCOPES)}")
+    return value
 
 
 def _option(name, given, default, low, high) -> float:

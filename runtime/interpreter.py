@@ -361,9 +361,10 @@ class Interpreter:
             utility = getattr(scorer, "combine", "product") == "utility"
             if utility and plugin.weight == 0:
                 continue
-            if utility:  # only the most appropriate k are explored (thesis section 3.4.2.1)
-                running = sorted(running, key=lambda i: -score[i])[: scorer.top_k_]
-                running.sort()
+            if utility:  # only the most appropriate k are explored (thesis section 3.4.2.1) ...
+                ranked = sorted(running, key=lambda i: -score[i])
+                floor = getattr(scorer, "min_probability_", 0.0)  # ... that are at least this appropriate
+                running = sorted([ranked[0]] + [i for i in ranked[1 : scorer.top_k_] if score[i] >= floor])
             values = scorer.score(memory, tuple(options[i][0] for i in running))
             for i, value in zip(running, values):
                 value = max(0.0, min(1.0, float(value)))

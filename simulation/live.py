@@ -35,7 +35,7 @@ from cuecard.runtime.interpreter import Session
 from cuecard.runtime.interpreter import Turn as CustomerTurn
 
 from .scenario import Scenario, fill
-from .simulator import Simulator, _Conversation
+from .simulator import Conversation, Simulator
 
 LIVE_STREAM = 7_919  # the live customers' random stream differs from the recorded corpus's of the same seed
 READ_BAR = 60  # below this similarity (rapidfuzz ratio, 0-100) the customer does not understand the robot
@@ -147,7 +147,7 @@ class LiveCustomer:
         s = self.scenario
         types = s.customer_types
         ctype = rng.choices(types, weights=[t.weight for t in types])[0]
-        conv = _Conversation(rng, ctype, customer_at=s.locations.get("door"), agent_at=s.locations.get("counter"))
+        conv = Conversation(rng, ctype, customer_at=s.locations.get("door"), agent_at=s.locations.get("counter"))
         if s.dispositions:
             conv.disposition = rng.choices(s.dispositions, weights=[d.weight for d in s.dispositions])[0]
         session.reset()
@@ -167,7 +167,7 @@ class _Leave(Exception):
 class _Play:
     """One live conversation: the customer's plan, interrupted by what the robot says."""
 
-    def __init__(self, live: LiveCustomer, conv: _Conversation, session: Session):
+    def __init__(self, live: LiveCustomer, conv: Conversation, session: Session):
         self.live, self.sim, self.conv, self.session = live, live.sim, conv, session
         self.flow = live.sim.flow
         self.last = Reading("yield")
@@ -183,7 +183,7 @@ class _Play:
         if len(conv.turns) >= 2 * MAX_TURNS:
             self.ended = "cut off"
             raise _Leave
-        sim._say(conv, "customer", template, values, intent, topic, **gold)
+        sim.say(conv, "customer", template, values, intent, topic, **gold)
         heard = conv.turns[-1]
         location = heard.location
         if location not in self.known_locations:
@@ -231,7 +231,7 @@ class _Play:
             )
         else:
             self.say(
-                self.sim._pick(conv, "not_sure", "customer"), {}, "not_sure", "opening",
+                self.sim.pick(conv, "not_sure", "customer"), {}, "not_sure", "opening",
                 ambiguous=False, needs={"acts": ["acknowledge", "yield", "overview"]},
             )  # fmt: skip
         self.react()
@@ -250,9 +250,9 @@ class _Play:
             self.say(None, {}, "enter", "opening", ambiguous=False, needs={"acts": ["yield", "greet"]})
             self.react()
         if rng.random() < flow["greet"]:
-            sim._approach(conv, None)
+            sim.approach(conv, None)
             self.say(
-                sim._pick(conv, "greet", "customer"), {}, "greet", "opening",
+                sim.pick(conv, "greet", "customer"), {}, "greet", "opening",
                 ambiguous=False, needs={"acts": ["greet", "ask_type"]},
             )  # fmt: skip
             self.react()
@@ -273,10 +273,10 @@ class _Play:
     def discuss(self, product) -> None:
         conv, sim, rng = self.conv, self.sim, self.conv.rng
         conv.product = product
-        sim._approach(conv, product)
+        sim.approach(conv, product)
         if rng.random() < self.flow["tell_me_about"]:
             self.say(
-                sim._pick(conv, "tell_me_about", "customer"), {"product": rng.choice(product.names)}, "tell_me_about",
+                sim.pick(conv, "tell_me_about", "customer"), {"product": rng.choice(product.names)}, "tell_me_about",
                 product.id, ambiguous=False, needs={"product": product.id, "acts": ["introduce"]},
             )  # fmt: skip
             self.react()
@@ -289,7 +289,7 @@ class _Play:
             draw = rng.random()
             if draw < self.flow["backchannel"]:
                 self.say(
-                    sim._pick(conv, "backchannel", "customer"), {}, "backchannel", product.id, ambiguous=False,
+                    sim.pick(conv, "backchannel", "customer"), {}, "backchannel", product.id, ambiguous=False,
                     needs={"acts": ["anything_else", "introduce_feature", "yield", "ask_type"]},
                 )  # fmt: skip
                 self.react()
@@ -304,10 +304,10 @@ class _Play:
 
     def question(self, product, *, ambiguous: bool) -> None:
         conv, sim, rng = self.conv, self.sim, self.conv.rng
-        attribute = sim._choose_attribute(conv, product)
+        attribute = sim.choose_attribute(conv, product)
         conv.asked.add((product.id, attribute.id))
         needs = {"product": product.id, "attribute": attribute.id}
-        memory = sim._memory_for(conv, attribute)
+        memory = sim.memory_for(conv, attribute)
         if memory:
             needs["memory"] = memory
         for attempt in (ambiguous, False):  # a wrong answer: once more, naming the product
@@ -325,19 +325,19 @@ class _Play:
         if rng.random() < self.flow["decide"] and conv.product is not None:
             product = conv.product
             self.say(
-                sim._pick(conv, "decide", "customer"), {"product": rng.choice(product.names)}, "decide", "closing",
+                sim.pick(conv, "decide", "customer"), {"product": rng.choice(product.names)}, "decide", "closing",
                 ambiguous=False, chosen=product.id, needs={"acts": ["decide"]},
             )  # fmt: skip
         else:
             self.say(
-                sim._pick(conv, "think_over", "customer"), {}, "think_over", "closing",
+                sim.pick(conv, "think_over", "customer"), {}, "think_over", "closing",
                 ambiguous=False, needs={"acts": ["think_over"]},
             )  # fmt: skip
         self.goodbye()
 
     def goodbye(self) -> None:
         self.say(
-            self.sim._pick(self.conv, "goodbye", "customer"), {}, "goodbye", "closing",
+            self.sim.pick(self.conv, "goodbye", "customer"), {}, "goodbye", "closing",
             ambiguous=False, needs={"acts": ["goodbye"]},
         )  # fmt: skip
         self.leave()

@@ -45,7 +45,7 @@ def _words(scenario: Scenario) -> set[str]:
 
 
 @dataclass
-class _Conversation:
+class Conversation:
     """The state of one interaction being generated."""
 
     rng: random.Random
@@ -87,7 +87,7 @@ class Simulator:
         rng = random.Random(self.seed * 1_000_003 + index)
         types = self.scenario.customer_types
         ctype = rng.choices(types, weights=[t.weight for t in types])[0]
-        conv = _Conversation(
+        conv = Conversation(
             rng, ctype, customer_at=self.scenario.locations.get("door"), agent_at=self.scenario.locations.get("counter")
         )
         dispositions = self.scenario.dispositions
@@ -107,7 +107,8 @@ class Simulator:
 
     # -- emitting turns ------------------------------------------------------------------
 
-    def _say(self, conv, speaker, template, values, intent, topic, **gold):
+    def say(self, conv, speaker, template, values, intent, topic, **gold):
+        """Append one turn of ``speaker`` to ``conv``: the template filled, through recognition noise, with gold."""
         clean = fill(template, values) if template is not None else None
         text, asr = (None, None) if clean is None else self.recogniser.corrupt(clean, conv.rng)
         labels = {"intent": intent, "topic": topic}
@@ -123,10 +124,11 @@ class Simulator:
 
     def _pair(self, conv, customer, agent):
         """One customer turn and the agent's reply: each (template|None, values, intent, topic, gold)."""
-        self._say(conv, "customer", *customer[:4], **customer[4])
-        self._say(conv, "agent", *agent[:4], **agent[4])
+        self.say(conv, "customer", *customer[:4], **customer[4])
+        self.say(conv, "agent", *agent[:4], **agent[4])
 
-    def _pick(self, conv, act, role):
+    def pick(self, conv, act, role):
+        """One of the scenario's phrases of ``act`` spoken by ``role``, drawn from the conversation's stream."""
         return conv.rng.choice(self.scenario.phrase_list(act, role))
 
     # -- the flow -----------------------------------------------------------------------
@@ -140,17 +142,17 @@ class Simulator:
                 (None, {}, "wait", "opening", {"carries": {"act": "yield"}}),
             )
         if rng.random() < flow["greet"]:
-            self._approach(conv, None)
+            self.approach(conv, None)
             self._pair(
                 conv,
                 (
-                    self._pick(conv, "greet", "customer"),
+                    self.pick(conv, "greet", "customer"),
                     {},
                     "greet",
                     "opening",
                     {"ambiguous": False, "needs": {"acts": ["greet"]}},
                 ),
-                (self._pick(conv, "greet", "agent"), {}, "greet", "opening", {"carries": {"act": "greet"}}),
+                (self.pick(conv, "greet", "agent"), {}, "greet", "opening", {"carries": {"act": "greet"}}),
             )
         if flow["just_browsing"] and rng.random() < flow["just_browsing"]:
             if self._browse(conv):
@@ -165,14 +167,14 @@ class Simulator:
             self._pair(
                 conv,
                 (
-                    self._pick(conv, "overview", "customer"),
+                    self.pick(conv, "overview", "customer"),
                     {},
                     "overview",
                     "opening",
                     {"ambiguous": False, "needs": {"acts": ["overview"]}},
                 ),
                 (
-                    self._pick(conv, "overview", "agent"),
+                    self.pick(conv, "overview", "agent"),
                     {"products": listing},
                     "overview",
                     "opening",
@@ -185,7 +187,8 @@ class Simulator:
             self._discuss(conv, product)
         self._close(conv)
 
-    def _approach(self, conv, product) -> None:
+    def approach(self, conv, product) -> None:
+        """The customer goes to ``product``'s display and the agent joins them (in a scenario with space)."""
         if self.has_space and product is not None and product.location:
             conv.customer_at = product.location
         if self.has_space:
@@ -200,14 +203,14 @@ class Simulator:
         self._pair(
             conv,
             (
-                self._pick(conv, "just_browsing", "customer"),
+                self.pick(conv, "just_browsing", "customer"),
                 {},
                 "just_browsing",
                 "opening",
                 {"ambiguous": False, "needs": {"acts": ["just_browsing"]}},
             ),
             (
-                self._pick(conv, "just_browsing", "agent"),
+                self.pick(conv, "just_browsing", "agent"),
                 {},
                 "just_browsing",
                 "opening",
@@ -245,7 +248,7 @@ class Simulator:
                 {"ambiguous": False, "memory_setting": ctype.id, "needs": {"acts": ["acknowledge"]}},
             ),
             (
-                self._pick(conv, "acknowledge", "agent"),
+                self.pick(conv, "acknowledge", "agent"),
                 {},
                 "acknowledge",
                 "opening",
@@ -258,7 +261,7 @@ class Simulator:
         self._pair(
             conv,
             (None, {}, "silent", "opening", {"ambiguous": False, "needs": {"acts": ["ask_type", "yield"]}}),
-            (self._pick(conv, "ask_type", "agent"), {}, "ask_type", "opening", {"carries": {"act": "ask_type"}}),
+            (self.pick(conv, "ask_type", "agent"), {}, "ask_type", "opening", {"carries": {"act": "ask_type"}}),
         )
         self.answer_type(conv)
 
@@ -268,7 +271,7 @@ class Simulator:
         if disposition is None or rng.random() < disposition.answers:
             return self._reveal(conv)
         acknowledge = (
-            self._pick(conv, "acknowledge", "agent"),
+            self.pick(conv, "acknowledge", "agent"),
             {},
             "acknowledge",
             "opening",
@@ -278,7 +281,7 @@ class Simulator:
         if rng.random() < disposition.silent:
             self._pair(conv, (None, {}, "silent", "opening", needs), acknowledge)
         else:
-            self._pair(conv, (self._pick(conv, "not_sure", "customer"), {}, "not_sure", "opening", needs), acknowledge)
+            self._pair(conv, (self.pick(conv, "not_sure", "customer"), {}, "not_sure", "opening", needs), acknowledge)
 
     def follow_ups(self, conv) -> float:
         """The mean number of follow-up questions per product for this customer."""
@@ -292,7 +295,7 @@ class Simulator:
     def _discuss(self, conv, product) -> None:
         rng, flow = conv.rng, self.flow
         conv.product = product
-        self._approach(conv, product)
+        self.approach(conv, product)
         if rng.random() < flow["tell_me_about"]:
             self._introduce(conv, product)
         else:
@@ -307,14 +310,14 @@ class Simulator:
                 self._pair(
                     conv,
                     (
-                        self._pick(conv, "backchannel", "customer"),
+                        self.pick(conv, "backchannel", "customer"),
                         {},
                         "backchannel",
                         conv.product.id,
                         {"ambiguous": False, "needs": {"acts": ["anything_else", "introduce_feature", "yield"]}},
                     ),
                     (
-                        self._pick(conv, "anything_else", "agent"),
+                        self.pick(conv, "anything_else", "agent"),
                         {},
                         "anything_else",
                         conv.product.id,
@@ -334,14 +337,14 @@ class Simulator:
         self._pair(
             conv,
             (
-                self._pick(conv, "tell_me_about", "customer"),
+                self.pick(conv, "tell_me_about", "customer"),
                 {"product": conv.rng.choice(product.names)},
                 "tell_me_about",
                 product.id,
                 {"ambiguous": False, "needs": {"product": product.id, "acts": ["introduce"]}},
             ),
             (
-                self._pick(conv, "introduce", "agent"),
+                self.pick(conv, "introduce", "agent"),
                 {"product": product.name, "summary": summary},
                 "introduce",
                 product.id,
@@ -349,7 +352,8 @@ class Simulator:
             ),
         )
 
-    def _choose_attribute(self, conv, product):
+    def choose_attribute(self, conv, product):
+        """What the customer asks about next: an attribute not yet asked, the type's preferred ones likelier."""
         prefers = set(conv.customer_type.prefers)
         options = [a for a in self.scenario.attributes if (product.id, a.id) not in conv.asked] or list(
             self.scenario.attributes
@@ -359,11 +363,11 @@ class Simulator:
 
     def _question(self, conv, product, *, ambiguous: bool) -> None:
         rng = conv.rng
-        attribute = self._choose_attribute(conv, product)
+        attribute = self.choose_attribute(conv, product)
         conv.asked.add((product.id, attribute.id))
         it = rng.choice(self.scenario.pronouns) if ambiguous else rng.choice(product.names)
         needs = {"product": product.id, "attribute": attribute.id}
-        memory = self._memory_for(conv, attribute)
+        memory = self.memory_for(conv, attribute)
         if memory:
             needs["memory"] = memory
         self._pair(
@@ -378,7 +382,8 @@ class Simulator:
             self._answer(conv, product, attribute, "answer"),
         )
 
-    def _memory_for(self, conv, attribute):
+    def memory_for(self, conv, attribute):
+        """The customer type an answer about ``attribute`` should speak to, once the type is known; else None."""
         ctype = conv.customer_type
         if ctype.id in conv.memory and attribute.id in ctype.prefers and ctype.memory_phrase:
             return ctype.id
@@ -391,7 +396,7 @@ class Simulator:
             templates = attribute.answer_no if value is False and attribute.answer_no else attribute.answer
         template = rng.choice(templates)
         carries = {"act": intent, "product": product.id, "attribute": attribute.id}
-        memory = self._memory_for(conv, attribute) if value is not False else None
+        memory = self.memory_for(conv, attribute) if value is not False else None
         if memory:
             template = template.rstrip(".!") + " " + rng.choice(conv.customer_type.memory_phrase)
             carries["memory"] = memory
@@ -438,7 +443,7 @@ class Simulator:
         if not better:
             return self._question(conv, conv.product, ambiguous=True)
         target = rng.choice(better)
-        self._say(
+        self.say(
             conv,
             "customer",
             rng.choice(attribute.more),
@@ -449,8 +454,8 @@ class Simulator:
             needs={"product": target.id, "attribute": attribute.id},
         )
         conv.product = target
-        self._approach(conv, target)
-        self._say(
+        self.approach(conv, target)
+        self.say(
             conv,
             "agent",
             rng.choice(attribute.most),
@@ -467,14 +472,14 @@ class Simulator:
             self._pair(
                 conv,
                 (
-                    self._pick(conv, "decide", "customer"),
+                    self.pick(conv, "decide", "customer"),
                     {"product": rng.choice(product.names)},
                     "decide",
                     "closing",
                     {"ambiguous": False, "chosen": product.id, "needs": {"acts": ["decide"]}},
                 ),
                 (
-                    self._pick(conv, "decide", "agent"),
+                    self.pick(conv, "decide", "agent"),
                     {"product": product.name},
                     "decide",
                     "closing",
@@ -485,14 +490,14 @@ class Simulator:
             self._pair(
                 conv,
                 (
-                    self._pick(conv, "think_over", "customer"),
+                    self.pick(conv, "think_over", "customer"),
                     {},
                     "think_over",
                     "closing",
                     {"ambiguous": False, "needs": {"acts": ["think_over"]}},
                 ),
                 (
-                    self._pick(conv, "think_over", "agent"),
+                    self.pick(conv, "think_over", "agent"),
                     {},
                     "think_over",
                     "closing",
@@ -502,13 +507,13 @@ class Simulator:
         self._pair(
             conv,
             (
-                self._pick(conv, "goodbye", "customer"),
+                self.pick(conv, "goodbye", "customer"),
                 {},
                 "goodbye",
                 "closing",
                 {"ambiguous": False, "needs": {"acts": ["goodbye"]}},
             ),
-            (self._pick(conv, "goodbye", "agent"), {}, "goodbye", "closing", {"carries": {"act": "goodbye"}}),
+            (self.pick(conv, "goodbye", "agent"), {}, "goodbye", "closing", {"carries": {"act": "goodbye"}}),
         )
         if self.has_space:
             self._leave(conv)

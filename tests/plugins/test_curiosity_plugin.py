@@ -285,3 +285,43 @@ def test_training_from_the_command_line(tmp_path):
 def test_an_unfitted_scorer_is_refused():
     with pytest.raises(PluginError, match="not fitted"):
         CuriosityScorer().start()
+
+
+def test_the_evaluation_measures_adaptation_and_exploration_on_the_toy(toy):
+    from cuecard.corpus.readers import read_corpus
+    from cuecard.evaluation.curiosity_eval import adaptation_scores, exploration_rate, with_options
+
+    _, rules, corpus, _ = toy
+    interactions = list(read_corpus(str(corpus)))[:30]
+    interpreter = Interpreter.from_file(str(rules))
+    _, _, scorer = _scorer(rules)
+    scores = adaptation_scores(scorer, interpreter.ruleset, interactions).summary(5)
+    assert scores["turns"] == sum(len(i.turns) // 2 for i in interactions)
+    # learning the interaction's own reactions can only make them likelier, and the robot surer of them
+    assert scores["top1"]["after"] >= scores["top1"]["none"]
+    assert scores["mean_curiosity"]["after"] < scores["mean_curiosity"]["none"]
+    assert exploration_rate(with_options(interpreter, beta=0.0), interactions)["explored"] == 0
+    assert exploration_rate(with_options(interpreter, beta=1.0), interactions)["explored"] > 0
+
+
+def test_an_update_of_the_agent_column_only_changes_that_column(toy):
+    _, rules, *_ = toy
+    _, _, scorer = _scorer(rules, scope="agent", learning_rate=1.0)
+    start = scorer.start()
+    memory = scorer.observe(
+        scorer.observe(start, _turn(1, None, "hello", "hello")), _turn(2, "ask_type", "is it light", "light")
+    )
+    assert memory.layers.out is start.layers.out and memory.layers.hidden[1:] == start.layers.hidden[1:]
+    before, after = start.layers.hidden[0][0], memory.layers.hidden[0][0]
+    changed = np.flatnonzero(np.abs(after - before).sum(axis=0) > 0)
+    agents = {scorer.agent_index_["ask_type"], scorer.agent_index_["<nothing>"]}  # the two turns' agent actions
+    assert set(changed) <= agents and scorer.agent_index_["ask_type"] in set(changed)
+
+
+def test_candidates_less_appropriate_than_min_probability_are_not_explored(toy):
+    _, rules, *_ = toy
+    ruleset, plugin, scorer = _scorer(rules, min_probability=0.2)
+    decision = Session(Interpreter(ruleset, scorers=[(plugin, scorer)])).say("hello")
+    assert sorted(c.action for c in decision.trace.candidates) == ["ask_type", "hi"]  # popular (0.15) is below 0.2
+    with pytest.raises(PluginError, match="option scope must be one of all, agent"):
+        CuriosityScorer(scope="everything").fit(scorer.manifest_.path, ruleset)
