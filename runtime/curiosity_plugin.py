@@ -384,8 +384,8 @@ class CuriosityScorer(Scorer):
     """Kind ``curiosity-mlp``: a candidate's score is its curiosity, combined with the rules' probability as
     utility = (1 - beta) probability + beta curiosity over the rule's top ``k`` candidates.
 
-    Options (the rule set's plugin entry): ``beta``, ``k``, ``th``, ``l`` and ``learning_rate`` override the
-    manifest's; ``adapt: false`` switches the online learning off.
+    Options (the rule set's plugin entry): ``beta``, ``k``, ``th``, ``l``, ``learning_rate``, ``scope`` and
+    ``min_probability`` override the manifest's; ``adapt: false`` switches the online learning off.
     """
 
     kind = "curiosity-mlp"

@@ -123,13 +123,34 @@ def test_the_camera_shop_answers_from_what_the_customer_said_turns_earlier():
             "< examples/camera_shop/memory_chat.txt > examples/camera_shop/memory_transcript.txt"
         )
     conversations = result.stdout.split("(new conversation)")
-    assert "agent> yes it is very light which makes it suitable for travel" in conversations[0]  # said at turn 2
-    assert "agent> it is very light\n" in conversations[1]  # the same question, nothing said about travel
-    assert "which makes it good for the outdoors" in conversations[2]
-    assert "point and shoot camera which makes it great for family and friends" in conversations[3]
+    assert "agent> yes it is a point and shoot camera which makes it suitable for travel" in conversations[0]
+    assert "agent> it is a point and shoot camera\n" in conversations[1]  # the same question, nothing said of travel
+    # the hiker and the family are in the transcript as the plugin answers them (README, "The memory plugin")
     # the rules alone answer the first customer as the second: the memory is the plugin's
     session = Session(Interpreter(load(CAMERA_MEMORY), scorers=[]))
     session.say("hello")
     session.say("i travel a lot for work")
     session.say("tell me about the nikon", "nikon")
-    assert "travel" not in session.say("is it light", "nikon").says
+    assert "travel" not in session.say("is it a point and shoot", "nikon").says
+
+
+CAMERA_CURIOSITY = os.path.join(ROOT, "rules", "compiled", "camera_shop_curiosity.yaml")
+
+
+def test_the_curious_camera_shop_answers_the_same_greeting_differently_once_it_learned_the_reply():
+    """The committed camera shop with its curiosity plugin: the scripted chat of README, 'The curiosity plugin'."""
+    folder = os.path.join(ROOT, "examples", "camera_shop")
+    with open(os.path.join(folder, "curiosity_chat.txt"), encoding="utf-8") as fh:
+        script = fh.read()
+    result = cuecard("chat", "--transcript", CAMERA_CURIOSITY, stdin=script)
+    with open(os.path.join(folder, "curiosity_transcript.txt"), encoding="utf-8") as fh:
+        assert result.stdout == fh.read(), (
+            "regenerate: cuecard chat --transcript rules/compiled/camera_shop_curiosity.yaml "
+            "< examples/camera_shop/curiosity_chat.txt > examples/camera_shop/curiosity_transcript.txt"
+        )
+    first, rest = result.stdout.split("customer> i'm looking for a camera", 1)
+    again, new_customer = rest.split("(new conversation)")
+    greeting = first.split("agent> ")[1].splitlines()[0]
+    assert f"agent> {greeting}\n" not in again  # the same "hello", another greeting, once the reply was learned
+    assert f"agent> {greeting}\n" in new_customer  # a new customer: learned nothing yet
+    assert "reactions 'hello'" in first and 'the customer did "i\'m looking for a camera"' in again

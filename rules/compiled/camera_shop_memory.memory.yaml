@@ -8,28 +8,28 @@ description: 'The memory GRU (thesis sections 2.5.2-2.5.4): per customer turn, a
   agent actions.'
 weights:
   file: camera_shop_memory.memory.safetensors
-  sha256: c811159bf75d8d3abc403170fed7bc6d7437fe504e794243b6a95514e464c4a8
+  sha256: c4e9c617232f2c707b36602eaffa73347daa994dc2f267527ecaa58f4720f9f1
 trained_against:
   ruleset:
     file: camera_shop_memory.yaml
-    sha256: 35234267d4ec7777b57dd8382787b30fd607530fbc94efb9a762c0932e8f4328
-    agent_actions: 507
+    sha256: d6c8b26af4704c3870a74b46cf067f01b4369eb8a687229ee6255f6f30885fd1
+    agent_actions: 476
   corpus:
     file: camera-shop.jsonl
-    sha256: 4eaeeb5a6b7feae0faddd8ccab950901ba61d347458506b4316610f315af67bb
+    sha256: fb097c0a1f1c45cabdc7f82adcabdbaec670ee5e36c00f4f38a94546f4877e96
     interactions: 2000
-    customer_turns: 24946
-    agent_turns_placed: 0.8664
+    customer_turns: 25802
+    agent_turns_placed: 0.8585
 network:
-  inputs: 1248
+  inputs: 1272
   dense:
   - 256
   - 256
   - 256
   activation: leaky relu (slope 0.01)
   gru_units: 128
-  outputs: 507
-  parameters: 664955
+  outputs: 476
+  parameters: 667100
 training:
   loss: cross entropy, each action weighted inversely to its frequency
   optimiser: adam
@@ -53,759 +53,728 @@ training:
   recall: 5.0
   min_count: 2
   seed: 0
-  epochs_run: 57
-  best_epoch: 45
-  seconds: 542.3
+  epochs_run: 46
+  best_epoch: 34
+  seconds: 1971.1
 metrics:
-  validation_accuracy: 0.354
-  validation_turns: 2206
+  validation_accuracy: 0.3614
+  validation_turns: 2081
 annotations:
 - label: art_school
-  unit: 65
-  mi_bits: 0.1858
-  mean_mi_bits_all_units: 0.0486
+  unit: 84
+  mi_bits: 0.1864
+  mean_mi_bits_all_units: 0.0495
   activation:
-    set: -0.821
-    unset: 0.381
+    set: -0.765
+    unset: 0.386
   holds_when:
-    below: -0.9193
-    balanced_accuracy: 0.869
+    below: 0.0184
+    balanced_accuracy: 0.8052
   gates_binary:
-    update: 0.8241
-    reset: 0.7598
+    update: 0.8997
+    reset: 0.7033
   set_by:
   - action: <silence>
     says: (silence)
-    turns: 92
-  - action: for_my_art_school_projects
-    says: for my art school projects
-    turns: 47
-  - action: i_want_a_camera_for_my_trips
-    says: i want a camera for my trips
-    turns: 34
-- label: everyday_photos
-  unit: 98
-  mi_bits: 0.0747
-  mean_mi_bits_all_units: 0.0334
-  activation:
-    set: -0.891
-    unset: -0.073
-  holds_when:
-    below: -0.7155
-    balanced_accuracy: 0.7252
-  gates_binary:
-    update: 0.8376
-    reset: 0.798
-  set_by:
-  - action: for_my_art_school_projects
-    says: for my art school projects
-    turns: 47
-  - action: mostly_photos_of_my_kids_and_friends
-    says: mostly photos of my kids and friends
-    turns: 42
-  - action: i_want_a_camera_for_my_trips
-    says: i want a camera for my trips
-    turns: 34
-- label: expert_user
-  unit: 24
-  mi_bits: 0.1218
-  mean_mi_bits_all_units: 0.0347
-  activation:
-    set: -0.907
-    unset: 0.371
-  holds_when:
-    below: -0.8855
-    balanced_accuracy: 0.8775
-  gates_binary:
-    update: 0.9376
-    reset: 0.5985
-  set_by:
-  - action: for_my_art_school_projects
-    says: for my art school projects
-    turns: 46
-  - action: i_m_a_beginner_with_cameras
-    says: i'm a beginner with cameras
-    turns: 36
-  - action: i_want_a_camera_for_my_trips
-    says: i want a camera for my trips
-    turns: 34
-- label: family_and_friends
-  unit: 75
-  mi_bits: 0.1452
-  mean_mi_bits_all_units: 0.0387
-  activation:
-    set: -0.648
-    unset: 0.648
-  holds_when:
-    below: -0.7727
-    balanced_accuracy: 0.8502
-  gates_binary:
-    update: 0.9435
-    reset: 0.7444
-  set_by:
-  - action: i_m_just_browsing
-    says: i'm just browsing
-    turns: 52
+    turns: 227
   - action: i_m_just_having_a_look_around
     says: i'm just having a look around
-    turns: 52
-  - action: mostly_photos_of_my_kids_and_friends
-    says: mostly photos of my kids and friends
+    turns: 35
+  - action: i_m_just_browsing
+    says: i'm just browsing
+    turns: 33
+- label: everyday_photos
+  unit: 80
+  mi_bits: 0.1175
+  mean_mi_bits_all_units: 0.039
+  activation:
+    set: -0.809
+    unset: 0.041
+  holds_when:
+    below: -0.224
+    balanced_accuracy: 0.7664
+  gates_binary:
+    update: 0.8288
+    reset: 0.7165
+  set_by:
+  - action: nothing_fancy_just_everyday_photos
+    says: nothing fancy just everyday photos
     turns: 41
-- label: nighttime
-  unit: 109
-  mi_bits: 0.1145
-  mean_mi_bits_all_units: 0.0366
-  activation:
-    set: -0.867
-    unset: 0.113
-  holds_when:
-    below: -0.9636
-    balanced_accuracy: 0.792
-  gates_binary:
-    update: 0.8617
-    reset: 0.7814
-  set_by:
-  - action: <silence>
-    says: (silence)
-    turns: 49
-  - action: for_my_art_school_projects
-    says: for my art school projects
-    turns: 47
-  - action: i_m_a_beginner_with_cameras
-    says: i'm a beginner with cameras
-    turns: 33
-- label: novice_user
-  unit: 14
-  mi_bits: 0.1579
-  mean_mi_bits_all_units: 0.0414
-  activation:
-    set: -0.873
-    unset: 0.326
-  holds_when:
-    below: -0.6831
-    balanced_accuracy: 0.8584
-  gates_binary:
-    update: 0.8471
-    reset: 0.6243
-  set_by:
-  - action: what_cameras
-    says: what cameras do you have
-    turns: 108
-  - action: i_m_a_beginner_with_cameras
-    says: i'm a beginner with cameras
-    turns: 37
-  - action: i_don_t_know_much_about_cameras
-    says: i don't know much about cameras
-    turns: 33
-- label: outdoors
-  unit: 52
-  mi_bits: 0.0902
-  mean_mi_bits_all_units: 0.032
-  activation:
-    set: -0.858
-    unset: 0.242
-  holds_when:
-    below: -0.6756
-    balanced_accuracy: 0.8018
-  gates_binary:
-    update: 0.7883
-    reset: 0.6438
-  set_by:
-  - action: for_my_art_school_projects
-    says: for my art school projects
-    turns: 47
-  - action: mostly_photos_of_my_kids_and_friends
-    says: mostly photos of my kids and friends
-    turns: 42
+  - action: mostly_sports_and_action
+    says: mostly sports and action
+    turns: 36
   - action: i_just_want_to_take_simple_everyday_pictures
     says: i just want to take simple everyday pictures
     turns: 35
-- label: pets
-  unit: 36
-  mi_bits: 0.089
-  mean_mi_bits_all_units: 0.0286
+- label: expert_user
+  unit: 77
+  mi_bits: 0.1702
+  mean_mi_bits_all_units: 0.0386
   activation:
-    set: 0.672
-    unset: -0.168
+    set: 0.872
+    unset: -0.385
   holds_when:
-    above: 0.5955
-    balanced_accuracy: 0.7333
+    above: 0.6981
+    balanced_accuracy: 0.8784
   gates_binary:
-    update: 0.8143
-    reset: 0.8169
+    update: 0.892
+    reset: 0.7652
   set_by:
-  - action: just_looking_thanks
-    says: just looking thanks
-    turns: 52
-  - action: i_m_just_browsing
-    says: i'm just browsing
-    turns: 51
-  - action: i_m_just_having_a_look_around
-    says: i'm just having a look around
-    turns: 51
-- label: sports
-  unit: 102
-  mi_bits: 0.0943
-  mean_mi_bits_all_units: 0.0258
+  - action: i_know_cameras_well_i_ve_shot
+    says: i know cameras well i've shot for years
+    turns: 34
+  - action: i_ve_never_had_a_real_camera_before
+    says: i've never had a real camera before
+    turns: 33
+  - action: i_m_an_expert_user
+    says: i'm an expert user
+    turns: 30
+- label: family_and_friends
+  unit: 88
+  mi_bits: 0.1028
+  mean_mi_bits_all_units: 0.0364
   activation:
-    set: -0.733
-    unset: 0.077
+    set: 0.78
+    unset: -0.2
   holds_when:
-    below: -0.5476
-    balanced_accuracy: 0.7886
+    above: 0.4103
+    balanced_accuracy: 0.7703
   gates_binary:
-    update: 0.9118
-    reset: 0.7519
+    update: 0.9358
+    reset: 0.7737
+  set_by:
+  - action: i_m_studying_photography_at_art_school
+    says: i'm studying photography at art school
+    turns: 51
+  - action: nothing_fancy_just_everyday_photos
+    says: nothing fancy just everyday photos
+    turns: 44
+  - action: for_my_art_school_projects
+    says: for my art school projects
+    turns: 43
+- label: nighttime
+  unit: 25
+  mi_bits: 0.096
+  mean_mi_bits_all_units: 0.0384
+  activation:
+    set: -0.334
+    unset: 0.493
+  holds_when:
+    below: 0.8124
+    balanced_accuracy: 0.7369
+  gates_binary:
+    update: 0.9255
+    reset: 0.7203
   set_by:
   - action: <silence>
     says: (silence)
-    turns: 96
-  - action: for_my_art_school_projects
-    says: for my art school projects
-    turns: 41
-  - action: i_love_outdoor_photography
-    says: i love outdoor photography
-    turns: 29
-- label: travel
-  unit: 104
-  mi_bits: 0.106
-  mean_mi_bits_all_units: 0.0336
+    turns: 66
+  - action: i_m_just_browsing
+    says: i'm just browsing
+    turns: 61
+  - action: i_m_just_having_a_look_around
+    says: i'm just having a look around
+    turns: 59
+- label: novice_user
+  unit: 31
+  mi_bits: 0.131
+  mean_mi_bits_all_units: 0.0431
   activation:
-    set: 0.842
-    unset: -0.189
+    set: -0.376
+    unset: 0.445
   holds_when:
-    above: 0.8917
-    balanced_accuracy: 0.8405
+    below: 0.4838
+    balanced_accuracy: 0.7449
   gates_binary:
-    update: 0.765
-    reset: 0.7473
+    update: 0.8999
+    reset: 0.701
   set_by:
-  - action: okay_let_s_see
-    says: okay let's see
-    turns: 95
-  - action: what_cameras
-    says: what cameras do you have
-    turns: 44
-  - action: i_want_a_camera_for_my_trips
-    says: i want a camera for my trips
+  - action: <silence>
+    says: (silence)
+    turns: 128
+  - action: i_m_looking_for_a_camera
+    says: i'm looking for a camera
+    turns: 102
+  - action: i_need_a_new_camera
+    says: i need a new camera
+    turns: 101
+- label: outdoors
+  unit: 66
+  mi_bits: 0.0654
+  mean_mi_bits_all_units: 0.0277
+  activation:
+    set: -0.358
+    unset: 0.404
+  holds_when:
+    below: -0.3704
+    balanced_accuracy: 0.7105
+  gates_binary:
+    update: 0.8947
+    reset: 0.616
+  set_by:
+  - action: i_m_just_browsing
+    says: i'm just browsing
+    turns: 57
+  - action: i_m_just_having_a_look_around
+    says: i'm just having a look around
+    turns: 57
+  - action: just_looking_thanks
+    says: just looking thanks
+    turns: 45
+- label: pets
+  unit: 104
+  mi_bits: 0.0948
+  mean_mi_bits_all_units: 0.0396
+  activation:
+    set: 0.692
+    unset: -0.24
+  holds_when:
+    above: 0.5071
+    balanced_accuracy: 0.7678
+  gates_binary:
+    update: 0.8287
+    reset: 0.7026
+  set_by:
+  - action: <silence>
+    says: (silence)
+    turns: 93
+  - action: nothing_fancy_just_everyday_photos
+    says: nothing fancy just everyday photos
+    turns: 45
+  - action: mostly_photos_of_my_pets
+    says: mostly photos of my pets
+    turns: 42
+- label: sports
+  unit: 5
+  mi_bits: 0.1307
+  mean_mi_bits_all_units: 0.0398
+  activation:
+    set: -0.819
+    unset: 0.464
+  holds_when:
+    below: -0.6635
+    balanced_accuracy: 0.8451
+  gates_binary:
+    update: 0.8969
+    reset: 0.5964
+  set_by:
+  - action: mostly_sports_and_action
+    says: mostly sports and action
+    turns: 39
+  - action: i_want_to_take_pictures_of_my_dog
+    says: i want to take pictures of my dog
+    turns: 38
+  - action: i_shoot_my_son_s_soccer_games
+    says: i shoot my son's soccer games
+    turns: 38
+- label: travel
+  unit: 114
+  mi_bits: 0.1365
+  mean_mi_bits_all_units: 0.0432
+  activation:
+    set: 0.852
+    unset: -0.205
+  holds_when:
+    above: 0.9556
+    balanced_accuracy: 0.8314
+  gates_binary:
+    update: 0.8214
+    reset: 0.742
+  set_by:
+  - action: <silence>
+    says: (silence)
+    turns: 301
+  - action: i_shoot_my_son_s_soccer_games
+    says: i shoot my son's soccer games
+    turns: 35
+  - action: i_often_travel_between_tokyo_and_osaka
+    says: i often travel between tokyo and osaka
     turns: 34
 gates:
   binary_share_all_units:
-    update: 0.8061
-    reset: 0.7313
+    update: 0.7975
+    reset: 0.6915
   bar: a gate value within 0.1 of 0 or 1 counts as binary
-  turns: 24946
+  turns: 25802
 annotation_method: mutual information between each gold memory label and each GRU unit's activation, k-nearest-neighbour estimator
-  (Ross 2014, k=3) on 8000 of 24946 training turns, in bits
+  (Ross 2014, k=3) on 8000 of 25802 training turns, in bits
 actions:
 - wait-at-counter
-- good_afternoon_how_can_i_help_today-at-middle
-- sure_i_have_just_the_thing-at-middle
-- yes_it_is_equipped_with_many_autofocus_points_4-at-nikon
-- not_really_no-at-canon
-- no_problem_come_back_any_time-at-canon
-- okay_i_see-at-counter
-- over_here_we_have_the_nikon_the_sony-at-counter
-- the_canon_is_one_of_our_most_popular-at-sony
-- yes_it_is_equipped_with_many_autofocus_points_2-at-sony
-- yeah_this_one_is_available_in_black-at-nikon
-- great_i_ll_ring_you_up-at-nikon
-- thanks_for_stopping-at-nikon
-- sure_take_your_time_let_me_know-at-counter
-- yeah_this_one_is_able_to_do_long-at-sony
-- no_unfortunately_this_one_is_not_very_light-at-canon
-- let_me_introduce-at-canon
-- the_nikon_is_one_of_our_most_popular-at-nikon
-- sure_take_your_time-at-nikon
-- let_me_introduce_the_sony-at-sony
-- the_canon_is_one_of_our_most_popular-at-canon
-- this_is_the_nikon_it_is_a_great-at-nikon
-- no_it_is_not_great_at_high_iso-at-nikon
-- no_unfortunately_this_one_is_not_a_full-at-nikon
 - welcome_how_can_i_help-at-middle
-- great_let_s_have_a_look-at-middle
-- yeah_this_one_is_available_in_lots-at-nikon
-- yes_it_is_able_to_do_long_exposures_4-at-sony
-- no_unfortunately_this_one_is_not_quite_heavy-at-nikon
-- no_it_is_not_a_mirrorless_camera-at-nikon
-- not_really_no-at-nikon
-- yes_it_is_very_light_which_makes-at-nikon
-- yes_it_is_equipped_with_many_autofocus_points-at-nikon
-- excellent_choice_let_s_go_to_the_counter-at-nikon
-- great_thanks_for_your_time_have_a_great-at-nikon
-- sure_i_have_just_the_thing-at-counter
-- is_there_anything_else-at-sony
-- no_it_is_not_full_of_artistic_modes-at-nikon
-- no_it_is_not_on_the_expensive_side-at-nikon
-- no_problem_come_back_any_time-at-nikon
-- no_problem_i_ll_be_at_the_counter-at-middle
-- we_have_three_cameras_the_nikon_the_sony-at-counter
-- this_is_the_canon_it_is_a_great-at-canon
-- i_should_mention_it_is_help-at-canon
-- yes_it_is_able_to_do_long_exposures-at-canon
-- a_nice_day-at-nikon
-- yes_it_is_great_at_high_iso-at-canon
-- no_come_back_any_time-at-canon
-- of_come-at-canon
-- okay_let_me_show-at-middle
-- no_unfortunately_this_one_is_not_available_4-at-sony
-- no_unfortunately_this_one_is_not_equipped-at-sony
-- no_unfortunately_this_one_is_not_a_dslr-at-sony
-- anything_else_i_can_help-at-sony
-- no_unfortunately_this_one_is_not_fully_manual-at-nikon
-- yes_it_is_full_of_preset_modes_which_5-at-nikon
-- no_unfortunately_this_one_is_not_equipped_2-at-nikon
-- thank_you_for_coming-at-nikon
-- it_is_full_of_preset_modes-at-nikon
-- one_nice_thing_6-at-nikon
-- anything_else_i_can_help-at-nikon
-- one_nice_thing_is_that_it_is_available_2-at-sony
-- no_it_is_not_available_in_pink-at-sony
-- yes_it_is_able_to_do_long_exposures_3-at-sony
-- not_really_no-at-sony
-- any_other-at-sony
-- it_is_quite_cheap-at-sony
-- no_it_is_not_a_dslr-at-sony
-- yeah_this_one_is_full_of_preset_modes-at-sony
-- no_unfortunately_this_one_is_not_equipped_2-at-sony
-- yeah_this_one_is_on_the_expensive_side-at-canon
-- sure_take_your_time-at-canon
-- thank_you_for_coming-at-canon
-- hello_can_i_help-at-middle
-- we_have_three_cameras_the_nikon_the_sony-at-middle
-- the_canon_is_the_one_that_is_quite-at-canon
-- one_nice_thing_is_that_it_is_great-at-canon
-- any_other_questions-at-canon
-- it_is_on_the_expensive_side-at-canon
-- it_is_available_in_red-at-nikon
-- yeah_this_one_is_available_in_pink-at-nikon
-- yes_it_is_equipped_with_many_autofocus_points-at-canon
-- it_is_quite_heavy-at-canon
-- excellent_choice_let_s_go_to_the_counter-at-canon
-- great_thanks_for_your_time_have_a_great-at-canon
-- yes_it_is_fully_manual_if_you_want_2-at-sony
-- one_nice_thing-at-sony
-- no_unfortunately_this_one_is_not_a_full-at-sony
-- any_other_questions-at-sony
-- no_it_is_not_available_in_lots-at-sony
-- yes_it_is_able_to_do_long_exposures_5-at-sony
-- yes_it_is_equipped_with_many_autofocus_points-at-sony
-- have_a_nice_day-at-canon
-- no_it_is_not_a_point_and_shoot-at-sony
-- it_is_full_of_artistic_modes-at-sony
-- yeah_this_one_is_quite_heavy-at-canon
-- no_it_is_not_available_in_red-at-canon
-- no_it_is_not_equipped_with_many_autofocus-at-canon
-- can_i_help-at-middle
-- this_is_the_sony_it_is_a_great-at-sony
-- sure_take_your_time-at-sony
-- great_let_s_have_a_look-at-counter
-- one_nice_thing_is_that_it_is_available-at-canon
-- the_sony_is_the_one-at-sony
-- yeah_this_one_is_fully_manual-at-sony
-- no_unfortunately_this_one_is_not_full-at-nikon
-- then_you_want_the_sony_it_is_available-at-sony
-- of_course-at-sony
 - over_here_we_have_the_nikon_the_sony-at-middle
-- no_it_is_not_full_of_preset_modes-at-canon
-- i_should_mention_it_is_quite_heavy-at-canon
-- no_unfortunately_this_one_is_not_available-at-canon
-- no_it_is_not_a_frame_camera-at-canon
-- no_it_is_not_full_of_artistic_modes-at-canon
-- i_should_mention_it_is_equipped-at-canon
-- anything_else_i_can_help-at-canon
-- yes_it_is_fully_manual_if_you_want_3-at-canon
-- not_2-at-canon
-- for_stopping-at-canon
-- hi_are_you_looking_for_anything_in_particular-at-middle
-- let_me_introduce_the_nikon-at-nikon
-- no_unfortunately_this_one_is_not_available_3-at-canon
-- excellent_choice_let_s_go_to_the_counter-at-sony
-- thank_you_for_coming-at-sony
-- it_is_fully_of_artistic_modes-at-sony
-- no_unfortunately_this_one_is_not_a_point-at-sony
-- have_a_nice_day-at-sony
-- no_it_is_not_very_light-at-canon
-- no_unfortunately_this_one_is_not_equipped-at-canon
-- yeah_this_one-at-canon
-- yes_it_is_very_light_which_makes_2-at-sony
-- no_it_is_not_a_full_frame_camera-at-sony
-- this_camera_is_available_in_black-at-sony
-- no_problem_come_back_any_time-at-sony
-- cameras_the_nikon_the_sony_and_the_canon-at-counter
-- one_nice_thing_is_that_it_is_available_2-at-nikon
-- i_should_mention_it_is_a_full_frame-at-canon
-- they_you_want_then_canon-at-canon
-- no_unfortunately_this_one_is_not_full-at-canon
-- no_unfortunately_this_one_is_not_full_2-at-canon
-- i_should_mention_it_is_on_the_expensive-at-canon
-- it_is_a_full_frame_camera-at-canon
-- of_course-at-canon
-- thanks_for_stopping-at-canon
-- no_it_is_not_a_mirrorless_camera-at-canon
-- okay_i_see-at-middle
-- hello_can_i_help_could-at-middle
-- yes_it_is_available_in_purple-at-nikon
-- no_really_no-at-nikon
-- it_is_available_in_silver-at-sony
-- i_have_just_the_thing-at-middle
-- great_thanks_for_your_time_have_a_great-at-sony
-- yes_it_is_able_to_do_long_exposures_2-at-canon
-- yes_it_is_great_at_high_iso_which-at-canon
-- no_it_is_not_available_in_purple-at-canon
-- it_is_equipped_with_a_bulb_mode-at-canon
-- an_other_questions-at-canon
-- let_me_introduce-at-sony
-- no_it_is_not_available_in_red-at-sony
-- no_unfortunately_this_one_is_not-at-sony
-- yeah_this_one_is_very_light-at-sony
-- one_nice_thing_is_that_it_is_available-at-sony
-- no_unfortunately_this_one_is_not_available_2-at-canon
-- i_should_mention_it_is_a_dslr-at-canon
-- then_you_want_the_canon_it_is_quite-at-canon
-- it_is_on_the_expensive_side-at-sony
-- how_can_i_help-at-middle
-- the_nikon_is_the_one_that_is_available-at-nikon
-- it_is_equipped_with_glamour_retouch_effects-at-nikon
-- yeah_this_one_is_equipped_with_a_bulb-at-canon
-- yeah_this_one_is_available_in_black-at-canon
-- great_i_ll_ring_you_up-at-canon
-- yeah_this_one_is_very_light-at-nikon
-- no_it_is_not_able_to_do_long-at-nikon
-- yeah_this_one_is_equipped_with_glamour_retouch-at-nikon
-- one_nice_thing_is_that_it_is_available-at-nikon
-- i_should_mention_it_is_available_in_black-at-canon
-- it_is_very_light-at-nikon
-- yeah_this_one_is_a_mirrorless_camera-at-sony
-- i_should_mention_it_is_equipped_with_many-at-sony
-- an_other_questions-at-sony
-- is_there_anything_else-at-canon
-- yes_it_is_fully_manual_if_you_want_2-at-canon
-- yes_it_is_able_to_do_long_exposures_5-at-canon
-- i_should_mention_it_is_available_in_black-at-nikon
-- yeah_this_one_is_full_of_artistic_modes-at-sony
-- no_come_back_any_time-at-sony
-- no_problem_i_ll_be_at_the_counter-at-counter
-- yes_it_is_equipped_with_glamour_retouch_effects-at-nikon
-- this_camera_is_great_at_high_iso-at-canon
-- give_a_nice_day-at-canon
-- okay_let_me_know_if_you_need_help-at-middle
-- the_sony_is_one_of_our_most_popular-at-sony
-- it_is_full_of_preset_modes-at-sony
-- yes_it_is_available_in_black-at-nikon
-- no_unfortunately_this_one_is_not_able-at-nikon
-- it_is_quite_cheap-at-nikon
-- no_unfortunately_this_one_is_not_a_mirrorless-at-nikon
-- it_is_fully_manual_if_you_want-at-sony
-- of_course-at-nikon
-- no_it_is_not_on_the_expensive_side-at-sony
-- yes_it_is_very_high-at-sony
-- one_nice_thing_is_that_it_is_fully-at-sony
-- really_no-at-canon
-- you_for_coming-at-canon
-- yeah_this_one_is_available_in_silver-at-sony
-- yes_it_is_fully_manual_if_you_want_3-at-sony
-- sure_take_your_time_let_me_know-at-middle
-- thanks_for_stopping-at-sony
-- it_is_fully_manual_if_you_want-at-canon
-- before_how_can_i_help-at-middle
-- it_is_very_light-at-sony
-- lot_really_no-at-sony
-- this_camera_is_available_in_white-at-sony
-- yes_it_is_available_in_black-at-sony
-- no_unfortunately_this_one_is_not_available_6-at-sony
-- not-at-sony
-- it_is_available_in_white-at-sony
-- yes_it_is_a_mirrorless_camera-at-sony
-- not-at-nikon
-- yeah_this_one_is_available_in_red-at-nikon
-- yes_it_is_a_point_and_shoot_camera_2-at-nikon
-- know_really_no-at-sony
-- this_camera_is_available_in_purple-at-nikon
-- have_a_nice_day-at-nikon
-- i_should_mention_it_is_available_in_silver-at-nikon
-- this_camera_is_very_light-at-nikon
-- yeah_this_one_is_full_of_preset_modes-at-nikon
-- thank_you_i_ll_get-at-canon
-- yeah_this_one_is_great_at_high_iso_2-at-canon
-- is_there_anything_else-at-nikon
-- not_all_no-at-nikon
-- then_you_want_the_nikon_it_is_available-at-nikon
-- yes_it_is_a_point_and_shoot_camera_3-at-nikon
-- no_unfortunately_this_one_is_not_a_dslr-at-nikon
-- eh_thing_one_is_very_right-at-nikon
-- yes_it_is_full_of_preset_modes_which_2-at-nikon
-- is_there_anything_else_2-at-nikon
-- it_quite_with_many_autofocus_points_which_makes-at-nikon
-- no_it_is_not_available_in_white-at-nikon
-- yeah_this_one_is_available_in_purple-at-nikon
-- yeah_this_one_iso_available_in_red-at-nikon
-- yeah_this_one_is_available_in_silver-at-nikon
-- no_it_is_not_great_at_high_iso-at-sony
-- thank_you_i_ll_get_one-at-sony
-- this_camera_is_a_mirrorless_camera-at-sony
-- thank_you_i_ll_get_one-at-canon
-- yeah_this_one_is_a_full_frame_camera-at-canon
-- this_camera_is_quite_cheap-at-sony
-- no_unfortunately_this_one_is_not_available_4-at-canon
-- this_camera_is_quite_heavy-at-canon
-- then_you_want_the_sony_it_is_equipped-at-sony
-- no_it_is_not_equipped_with_a_bulb-at-sony
-- no_unfortunately_this_one_is_not_great-at-sony
-- yes_it_is_great_at_high_iso_which_2-at-canon
-- no_unfortunately_this_one_is_not_equipped_4-at-sony
-- a_nice_day-at-canon
-- the_canon_is_the_one-at-canon
-- yes_it_is_able_to_do_long_exposures_4-at-canon
-- yeah_this_one_is_a_full_frame_camera_3-at-canon
-- no_unfortunately_this_one_is_not_available_5-at-canon
-- yeah_this_one_is_equipped_with_many_autofocus-at-sony
-- yeah_this_one_is_quite_cheap-at-sony
-- yes_it_is_full_of_preset_modes_which-at-nikon
-- yes_it_is_full_of_preset_modes_which-at-sony
-- the_sony_is_one_of_or_most_popular-at-sony
-- are_you_looking_for_anything_in_particular-at-middle
-- i_should_mention_it_is_equipped_with_many-at-nikon
-- this_camera_is_fully_manual_if_you_want-at-sony
-- yes_it_is_full_of_artistic_modes_which-at-sony
-- great_i_ll_ring_you_up-at-sony
-- no_come_back_any_time-at-nikon
-- one_nice_thing_2-at-canon
-- yeah_this_one_is_quite_cheap-at-nikon
-- i_should_mention_it_is_a_point-at-nikon
-- yeah_this_one_is_available_in_black-at-sony
-- i_should_mention_it_is_very_light-at-sony
-- no_it_is_not_a_point_and_shoot-at-canon
-- okay_i_see-at-sony
-- okay_let_me_know_if_you_need_help-at-counter
-- let_me_introduce_the_canon-at-canon
-- no_it_is_not_available_in_lots-at-canon
-- is_there_anything_else_2-at-canon
-- yeah_this_one_is_a_point_and_shoot-at-nikon
-- yes_it_is_full_of_preset_modes_which_3-at-sony
-- cameras_the_nikon_the_sony_and_the_canon-at-middle
-- yeah_this_one_is_available_in_white-at-sony
-- i_should_mention_it_is_very_light-at-nikon
-- it_is_available_in_lots_of_colors-at-nikon
-- no_it_is_not_a_full_frame_camera-at-nikon
-- it_is_available_in_silver-at-nikon
-- thanks_for_looking-at-canon
-- yeah_this_one_is_a_dslr-at-canon
-- no_unfortunately_this_one_is_not_a_point-at-canon
-- no_it_is_not_equipped_with_a_bulb-at-nikon
-- no_it_is_not_available_in_pink-at-canon
-- one_nice_thing_is_that_it_is_quite-at-sony
-- it_quite_with_many_autofocus_points_which_makes-at-sony
+- the_canon_is_one_of_our_most_popular-at-canon
+- yes_it_is_equipped_with_many_autofocus_points-at-nikon
 - no_it_is_not_fully_manual-at-nikon
-- welcome_how_canon_i_help-at-middle
-- know_really_no-at-nikon
-- it_is_a_point_and_shoot_camera_which-at-nikon
-- it_is_full_of_preset_modes_which_makes-at-nikon
-- not_all_no-at-sony
-- okay_let_me_show-at-counter
-- this_is_the_nikon_it_is_a_great-at-sony
-- any_other_questions-at-nikon
-- sure_take-at-nikon
-- welcome_how_cats_i_help-at-middle
-- yes_it_is_fully_if_you_want-at-canon
-- yes_it_is_equipped_with_many_autofocus_points_3-at-nikon
-- thank_you_i_ll_get_one-at-nikon
-- no_unfortunately_this_one_is_not_available_2-at-nikon
-- yes_it_is_equipped_with_many_autofocus_points_2-at-nikon
-- it_is_available-at-nikon
-- this_camera_is_fully_manual_if_you_want_2-at-sony
-- okay_is_see-at-middle
-- no_unfortunately_this_one_is_not_available_7-at-canon
-- yes_it_is_able_to_do_long_exposures_3-at-canon
-- one_nice_thing_is_that_it_is_available_3-at-nikon
-- no_unfortunately_this_one_is_not_great-at-nikon
-- this_camera_is_available_in_lots_of_colors-at-nikon
-- yes_it_is_fully_manual_if_you_want-at-sony
-- yes_it_is_able_to_do_long_exposures_2-at-sony
-- no_unfortunately_this_one_is_not_available_3-at-sony
-- yes_it_is_full_of_preset_modes_which_4-at-sony
-- then_you_want_the_nikon_it_is_available_2-at-nikon
-- one_nice_thing_is_that_it_is_available_4-at-nikon
-- yes_it_is_a_point_and_shoot_camera-at-nikon
-- yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon
-- yes_it_is_equipped_with_many_autofocus_points_4-at-sony
-- yeah_this_one_is_fully_manual-at-canon
-- this_camera_is_on_the_expensive_side-at-canon
-- no_it_is_not_available_in_white-at-canon
-- this_camera_is_fully_manual_if_you_want-at-canon
-- the_sony_is_the_one_that_is_full-at-sony
-- i_should_mention_it_is_quite_cheap-at-nikon
-- yes_it_is_equipped_with_glamour_retouch_effects_4-at-nikon
-- it_is_quite_cheap_which_is_perfect-at-nikon
-- thanks_for_stopping_2-at-sony
-- okay_i_see-at-nikon
-- it_is_available-at-sony
-- for_stopping-at-nikon
-- yes_it_is_full_of_artistic_modes_which_2-at-sony
-- yeah_this_one_is_a_full_frame_camera_4-at-canon
-- no_unfortunately_this_one_is_not_quite_cheap-at-canon
-- it_is_a_dslr-at-canon
-- the_sony_is_the_one_that_is_available-at-sony
-- any_the_questions-at-sony
-- no_unfortunately_this_one_is_not_available_5-at-sony
-- any_other-at-nikon
-- no_it_is_not_available_in_purple-at-sony
-- no_it_is_not_equipped_with_glamour_retouch-at-sony
-- no_unfortunately_this_one_is_not-at-nikon
-- yes_it_is_equipped_with_many_autofocus_points_5-at-nikon
-- yes_it_is_able_to_do_long_exposures-at-sony
-- this_camera_is_equipped_with_glamour_retouch-at-nikon
-- yeah_this_one_is_great_at_high_iso-at-canon
+- anything_else_i_can_help-at-nikon
+- yes_it_is_quite_cheap-at-sony
+- or_course-at-sony
+- thank_you_for_coming-at-sony
+- how_can_i_help-at-middle
+- great_let_s_have_a_look-at-middle
 - yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon
-- any_the_questions-at-nikon
-- no_unfortunately_this_one_is_not_equipped_3-at-canon
-- yes_it_is_available_in_black-at-canon
-- one_nice_thing_4-at-canon
-- one_nice_thing_3-at-sony
-- yes_it_is_available_i_red-at-nikon
-- yes_it_is_a_point_and_shoot_camera_4-at-nikon
-- this_camera_is_fully_manual_if_you_want_2-at-canon
-- yes_it_is_great_at_high_iso_which_3-at-canon
-- is_there_anything_else_2-at-sony
-- not_really_go-at-sony
-- the_nikon_is_one_of_our_most_popular-at-sony
-- good_afternoon_know_can_i_help_today-at-middle
-- yeah_this_one-at-sony
-- no_it_is_not_quite_cheap-at-canon
-- yes_it_is_fully_manual_if_you_want-at-canon
-- the_nikon_is_the_one_that_is_equipped-at-nikon
-- one_nice_thing-at-nikon
-- great_let-at-middle
-- yes_it_is_full_of_preset_modes_which_4-at-nikon
-- come_how_can_i_help-at-middle
-- welcome_how_many_i_help-at-middle
-- no_unfortunately_this_one_is_not_a_mirrorless-at-canon
-- no_it_is_not_available_in_silver-at-canon
-- yes_it_is_full_of_artistic_modes_which_4-at-sony
-- yeah_this_one_is_full_of_preset_modes_2-at-sony
-- thank_3-at-nikon
-- one_nice_thing_is_that_it_is_available_5-at-sony
-- i_should_mention_it_is_available_in_lots-at-nikon
-- the_sony_is_the_one_that_is_quite-at-sony
-- then_you_want_the_canon_it_is_great-at-canon
-- any_other-at-canon
-- no_it_is_not_equipped_with_glamour_retouch-at-canon
-- lots_me_introduce_the_nikon-at-nikon
-- no_unfortunately_this_one_is_not_available-at-sony
-- yes_it_is_equipped_with_many_autofocus_points_5-at-sony
-- yes_it_is_full_of_preset_modes_which_2-at-sony
-- good_afternoon_show_can_i_help_today-at-middle
-- yes_it_his_available_in_red-at-nikon
-- no_it_is_not_suitable_in_pink-at-canon
-- this_camera_is_full_of_preset_modes-at-sony
-- a_nice_day-at-sony
-- this_camera_is_in_silver-at-sony
-- yeah_this_one_is_able_to_do_long-at-canon
-- sure_take-at-sony
-- really_no-at-nikon
-- no_it_is_not_available-at-canon
-- then_you_want_the_sony_it_is_able-at-sony
-- no_it_is_not_a_point_and_shoot-at-nikon
-- it_is_full-at-sony
-- the_nikon_is_the_one-at-nikon
-- yeah_this_one_is_equipped_with_many_autofocus-at-nikon
-- no_it_is_not_quite_heavy-at-sony
-- no_it_is_not_a_models-at-sony
-- it_is_quite_cheap_which_is_perfect-at-sony
-- the_sony_is_the_one_that_is_full-at-nikon
-- no_it_is_not_a_dslr-at-nikon
-- any_the_questions-at-canon
-- yes_it_is_great_at_high_iso_which_4-at-canon
-- this_camera_is_available_in_black-at-nikon
-- welcome_shot_can_i_help-at-middle
-- yeah_this_one_is_a_point_and_shoot_2-at-nikon
-- it_is_full_of_preset_modes_which_makes-at-sony
-- this_its_the_canon_it_a_great_camera-at-canon
-- i_should_mention_it_is_fully_manual-at-canon
-- not_really_go-at-nikon
-- this_camera_is_equipped_with_a_bulb_mode-at-canon
-- lot_really_no-at-canon
-- the_sony_is_the_one_that_is_able-at-sony
-- me_choice_the_sony-at-sony
-- not-at-canon
+- not_all_no-at-nikon
 - yeah_this_one_is_full_of_preset_modes_2-at-nikon
-- yes_it_is_full_of_preset_modes_which_3-at-nikon
-- no_really_no-at-sony
-- sure_i_have_us_the_thing-at-middle
-- thanks_stopping-at-canon
-- this_camera_is_available_in_pink-at-nikon
-- it_is_available_in_pink-at-nikon
-- no_problem_welcome_back_any_time-at-sony
-- no_it_is_not_a_models-at-canon
-- then_you_want_the_sony_it_is_fully-at-sony
-- yeah_this_one_is_available_in_shots-at-nikon
-- of_course-at-middle
-- sure_take-at-canon
-- then_you_want_the_sony_it_is_full-at-sony
-- have_a_nice-at-sony
-- have_a_nice-at-canon
-- welcome_how_i_help-at-middle
-- yes_it_is_great_at_high_iso-at-nikon
-- no_it_is_available_if_silver-at-sony
-- i_should_mention_it_is_available_in_white-at-sony
-- this_is_the_nikon_it_is_a_great-at-canon
-- are_you_looking_for_anything_in_particular-at-nikon
-- no_it_is_not_quite_heavy-at-nikon
-- not_no-at-nikon
-- yes_it_is_full_of_artistic_modes_which_3-at-sony
-- any_other-at-middle
-- no_unfortunately_this_one_is_not_quite_heavy-at-sony
-- than_for_stopping-at-nikon
-- thanks_for_stopping_2-at-canon
-- hello_can_i_cheap-at-middle
-- yes_it_is_quite_cheap_which_makes-at-sony
-- this_camera_is_a_full_frame_camera-at-canon
-- okay_i_see-at-canon
+- the_sony_is_one_of_our_most_popular-at-sony
+- not_really_no-at-canon
+- thank_you_for_coming-at-canon
+- hi_are_you_looking_for_anything_in_particular-at-middle
+- sure_i_have_just_the_thing-at-middle
+- no_unfortunately_this_one_is_not_very_light-at-canon
+- thank_you_i_ll_get_one-at-nikon
+- have_a_nice-at-nikon
+- not_all_no-at-middle
+- let_me_introduce_the_canon-at-canon
+- the_nikon_is_one_of_our_most_popular-at-nikon
+- great_i_ll_ring_you_up-at-nikon
+- thank_you_for_coming-at-nikon
+- good_afternoon_how_can_i_help_today-at-middle
+- what_will_you_mostly_use_the_camera-at-middle
+- okay_let_me_show-at-middle
+- yeah_this_one_is_equipped_with_many_autofocus-at-nikon
+- then_you_want_the_canon_it_is_able-at-sony
+- no_it_is_not_quite_heavy-at-sony
+- yes_it_is_able_to_do_long_exposures_3-at-sony
+- yes_it_is_available_in_white-at-sony
+- this_camera_is_available_in_silver-at-sony
+- yes_it_is_fully_manual_if_you_want_5-at-sony
+- no_it_is_not_great_at_high_iso-at-sony
+- yes_it_is_equipped_with_many_autofocus_points-at-sony
+- it_is_available_in_black-at-sony
+- yes_it_is_very_light_which_makes-at-nikon
+- it_is_available_in_silver-at-nikon
+- no_unfortunately_this_one_is_not_fully_manual-at-nikon
+- no_problem_come_back_any_time-at-nikon
+- thanks_for_stopping-at-nikon
+- good_afternoon_shot_can_i_help_today-at-middle
+- yeah_this_one_is_a_full_frame_camera-at-canon
+- it_is_a_mirrorless_camera-at-sony
+- thank_you_i_ll_get_one-at-sony
 - good_afternoon_how_can_i_help-at-middle
+- okay_i_see-at-middle
+- okay_let_me_show-at-counter
+- yes_it_is_full_of_preset_modes_which_4-at-sony
+- no_unfortunately_this_one_is_not_quite_heavy-at-sony
+- yeah_this_one_is_available_in_silver-at-sony
+- not_really_no-at-sony
+- no_it_is_not_available_in_lots-at-sony
+- then_you_want_the_canon_it_is_quite-at-canon
+- it_is_available_in_black-at-canon
+- no_unfortunately_this_one_is_not_a_point-at-canon
+- the_nikon_is_the_one_that_is_available-at-nikon
+- yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon
+- yes_it_is_equipped_with_many_autofocus_points_4-at-nikon
+- yes_it_is_full_of_preset_modes_which_4-at-nikon
+- it_is_equipped_with_glamour_retouch_effects-at-nikon
+- i_should_mention_it_is_a_point-at-nikon
+- yeah_this_one_is_available_in_silver-at-nikon
+- then_you_want_the_sony_it_is_fully-at-sony
+- this_is_the_canon_it_is_a_great-at-canon
+- no_it_is_not_equipped_with_glamour_retouch-at-canon
+- yeah_this_one_is_on_the_expensive_side-at-canon
+- yes_it_is_a_dslr-at-canon
+- no_it_is_not_available_in_red-at-canon
+- anything_else_i_can_help-at-canon
+- not_all_no-at-canon
+- no_it_is_not_available_in_purple-at-canon
+- is_there_anything_else-at-canon
+- yes_it_is_a_full_frame_camera-at-canon
+- no_it_is_not_quite_heavy-at-nikon
+- it_is_available_in_purple-at-nikon
+- excellent_choice_let_s_go_to_the_counter-at-nikon
+- look_afternoon_how_an_i_her_today-at-middle
+- what_sort_of_pictures_do_you_take-at-middle
 - okay_2-at-middle
-- good_afternoon_can_help_today-at-middle
-- let_me_introduce-at-nikon
-- yes_it_is_equipped_with_many_autofocus_points_3-at-sony
-- well_have_three_camera_the_nikon_the_many-at-middle
-- yes_it_is_full_of_preset_modes_which_5-at-sony
-- no_unfortunately_this_one_is_not_available_6-at-canon
-- no_it_is_not_all_in_red-at-sony
-- thank_you_i_ll_get-at-sony
-- yeah_this_one_is_a_full_frame_camera_2-at-canon
-- yes_it_is_quite_cheap_which_makes-at-nikon
-- yes_it_is_very_light_which_makes-at-sony
-- of_course-at-counter
-- not_really_now-at-canon
-- hello_can_if_help-at-middle
-- sure_take_for_time-at-canon
-- yeah_one_is_a_point_and_shots_camera-at-nikon
-- of-at-sony
-- thank_you_i_ll_get-at-nikon
-- then_you_want_the_canon_2-at-canon
-- yes_it_is_very_light_which_makes_2-at-nikon
-- no_unfortunately_this_one_is_not_preset_art-at-nikon
-- let_come_introduce_the_nikon-at-canon
-- the_canon_is_the_one_2-at-canon
-- okay_let_me_how-at-middle
+- let_me_introduce_the_sony-at-sony
+- not_really_no-at-nikon
+- thank_you_i_ll_get_one-at-canon
+- no_problem_i_ll_be_at_the_counter-at-middle
+- okay_i_see-at-counter
+- we_have_three_cameras_the_nikon_the_sony-at-middle
+- this_is_the_sony_it_is_a_great-at-sony
+- yes_it_as_available_in_black-at-sony
+- no_it_is_not_equipped_with_glamour_retouch-at-sony
+- any_other_questions-at-sony
+- the_is_one_of_our_most_popular_models-at-sony
+- no_it_is_not_a_dslr-at-sony
+- no_unfortunately_this_one_is_not_available_4-at-canon
+- anything_else_i_can_help-at-sony
+- no_problem_come_back_any_time-at-sony
+- great_thanks_for_your_time_have_a_great-at-sony
+- no_it_is_not_a_mirrorless_camera-at-canon
+- no_it_is_not_equipped_with_a_bulb-at-nikon
+- this_camera_is_available_in_silver-at-nikon
+- then_you_want_the_nikon_it_is_available-at-nikon
+- have_a_nice_day-at-nikon
+- no_unfortunately_this_one_is_not_great-at-sony
+- sure_take_your_time-at-sony
+- thanks_for_stopping-at-sony
+- hello_can_i_help-at-middle
+- yes_it_is_fully_manual_if_you_want_4-at-sony
+- now_unfortunately_this_one_is_not_available-at-canon
+- thanks_for_stopping-at-canon
+- i_should_mention_it_is_on_the_expensive-at-canon
+- yeah_this_one_is_quite_heavy-at-canon
+- great_i_ll_ring_you_up-at-canon
+- yes_it_is_very_light-at-nikon
+- no_it_is_not_great_at_high_iso-at-nikon
+- yes_it_is_able_to_do_long_exposures-at-sony
+- is_there_anything_else-at-sony
+- of_course-at-sony
+- sure_take_your_time_let_me_know-at-middle
+- yeah_this_one_is_able_to_do_long_2-at-sony
+- yes_it_is_equipped_with_many_autofocus_points_4-at-sony
+- yeah_this_one_is_full_of_artistic_modes_2-at-sony
+- yes_it_is_fully_manual_if_you_want-at-sony
+- no_unfortunately_this_one_is_know_available-at-sony
+- yeah_this_one_is_quite_cheap-at-sony
+- yeah_this_one_is_available_in_white-at-sony
+- let_me_introduce_the_nikon-at-nikon
+- or_course-at-nikon
+- yes_it_is_great_at_high_iso-at-canon
+- the_sony_is_the_one_that_is_equipped-at-nikon
+- sure_take_your_time-at-nikon
+- yes_it_is_quite_heavy-at-canon
+- i_should_mention_it_is_available_in_pink-at-nikon
+- i_should_mention_it_is_available_in_black-at-nikon
+- yes_it_is_quite_cheap-at-nikon
+- great_thanks_for_your_time_have_a_great-at-nikon
+- what_kind_of_photos-at-middle
+- this_is_the_nikon_it_is_a_great-at-nikon
+- yeah_this_one_is_equipped_with_glamour_retouch-at-nikon
+- yes_it_is_a_point_and_shoot_camera-at-nikon
+- any_other_questions-at-nikon
+- this_camera_is_available_in_black-at-nikon
+- yeah_this_one_is_available_in_black-at-nikon
+- no_it_is_not_available-at-canon
+- yeah_this_one_is_available_in_black-at-canon
+- yes_it_is_on_the_expensive_side-at-canon
+- no_it_is_not_available_in_pink-at-sony
+- yes_it_is_full_of_preset_modes_which_2-at-sony
+- one_nice_thing_is_that_it_is_available-at-sony
+- it_is_very_light_which_makes_it_suitable-at-sony
+- the_canon_is_the_one_that_is_fully-at-canon
+- no_it_is_not_a_point_and_shoot-at-canon
+- sure_take_your_time-at-canon
+- have_a_nice_day-at-canon
+- sure_take_your_time_let_me_know-at-counter
+- great_thanks_for_your_time_have_a_great-at-canon
+- we_have_three_cameras_the_nikon_the_sony-at-counter
+- yes_it_is_very_light-at-sony
+- no_unfortunately_this_one_is_not_available_4-at-sony
 - then_you_want_the_canon-at-canon
-- okay_let-at-middle
-- thank_3-at-sony
-- no_problem_welcome_back_any_time-at-canon
-- yeah_this_one_is_a_any_shoot_camera-at-nikon
-- no_unfortunately_one_is_not_available_silver-at-canon
-- else_how_can_i_help-at-middle
-- the_nikon_is_one_of_our_most_popular_2-at-nikon
-- the_nikon_is_one_of_our_most_popular-at-canon
-- well_have_three_camera_the_nikon_the_many-at-counter
-- sure_your_time-at-sony
-- this_camera-at-sony
-- not_really_go-at-canon
-- an_other_questions-at-nikon
-- yeah_thing_one_is_available_an_pink-at-sony
-- no_unfortunately_this_one_iso_not_a_dslr-at-canon
-- then_you_want_the_nikon_it_is_equipped-at-nikon
+- not-at-canon
+- this_camera_is_a_point_and_shoot_camera-at-nikon
+- sure-at-middle
+- yes_it_is_full_of_preset_modes_which-at-sony
+- yeah_this_one_is_available_in_red-at-nikon
+- great_let_s_have_a_look-at-counter
+- yes_it_is_fully_manual_if_you_want_5-at-canon
+- yeah_this_one_is_equipped_with_a_bulb-at-canon
+- it_is_a_point_and_shoot_camera-at-nikon
+- it_is_available_in_lots_of_colors-at-nikon
+- have_a_nice_day-at-sony
+- yeah_this_one_is_full_of_preset_modes_2-at-sony
+- yeah_this_one_is_fully_manual-at-sony
+- yeah_this_one_is_able_to_do_long-at-sony
+- no_it_is_not_a_point_and_shoot-at-sony
+- no_it_is_not_available_in_silver-at-canon
+- no_problem_come_back_any_time-at-canon
+- yeah_this_one_is_quite_cheap_which-at-nikon
+- the_is_one_of_our_most_popular_models-at-nikon
+- no_it_is_not_available_in_purple-at-sony
+- excellent_choice_let_s_go_to_the_counter-at-sony
+- i_have_just_the_thing-at-middle
+- ring_you_up_at_the_counter-at-sony
+- yes_it_is_full_of_preset_modes_which_3-at-sony
+- one_nice_thing_is_that_it_is_available_7-at-nikon
+- yes_it_is_quite_cheap_which_makes-at-nikon
+- it_is_available_in_black-at-nikon
+- thank_4-at-canon
+- no_it_is_not_full_of_artistic_modes-at-nikon
+- ring_you_up_at_the_counter-at-canon
+- any_other_questions-at-canon
+- yes_it_is_great_at_high_iso_which_3-at-canon
+- no_it_is_not_very_light-at-canon
+- yes_it_is_great_at_high_iso_which_2-at-canon
+- yes_it_is_fully_manual_if_you_want_4-at-canon
+- yes_it_is_a_full_frame_camera_which-at-canon
+- no_unfortunately_this_one_is_not_full_2-at-canon
+- this_camera_is_available_in_black-at-sony
+- it_is_available_in_silver-at-sony
+- yeah_this_one_is_full_of_preset_modes-at-canon
+- yes_it_is_able_to_do_long_exposures_3-at-canon
+- sure_i_have_just_the_thing-at-counter
+- yes_it_is_able_to_do_long_exposures_2-at-sony
+- no_unfortunately_this_one_is_not_available_3-at-canon
+- yes_it_is_able_to_do_long_exposures_4-at-canon
+- no_it_is_not_full_of_artistic_modes-at-canon
+- no_unfortunately_this_one_is_not_available-at-nikon
+- no_unfortunately_this_one_is_not_able-at-nikon
+- yeah_this_one_is_able_in_silver-at-nikon
+- of_course-at-nikon
+- no_unfortunately_this_one_is_not_a_dslr-at-nikon
+- yes_it_is_able_to_do_long_exposures-at-canon
+- yes_it_is_fully_manual_if_you_want_2-at-canon
+- this_camera_is_fully_manual_if_you_want-at-canon
+- it_is_great_at_high_iso_which_makes-at-canon
+- yes_it_is_available_in_red-at-nikon
+- over_here_we_have_the_nikon_the_sony-at-counter
+- we_have_three_games_the_nikon_the_sony-at-middle
+- no_it_is_not_available_in_white-at-nikon
+- yeah_this_one_is_equipped_with_many_autofocus-at-sony
+- no_it_is_not_on_the_expensive_side-at-sony
+- great_let-at-middle
+- this_camera_is_on_the_expensive_side-at-canon
+- no_unfortunately_this_one_is_not_available_5-at-sony
+- this_camera_is_quite_cheap-at-sony
+- yes_it_is_able_to_do_long_exposures-at-nikon
+- yes_it_is_full_of_preset_modes_which_2-at-nikon
+- no_it_is_not_a_dslr-at-nikon
+- no_unfortunately_this_one_is_not_full-at-nikon
+- okay_i_see-at-canon
+- yeah_this_one_is_fully_manual-at-canon
+- no_unfortunately_this_one_is_not_equipped_2-at-canon
+- excellent_choice_let_s_go_to_the_counter-at-canon
+- no_problem_i_ll_be_at_the_counter-at-counter
+- no_unfortunately_this_one_is_not_equipped-at-sony
+- yeah_this_one_is_a_mirrorless_camera-at-sony
+- this_camera_is_available_in_white-at-sony
+- yes_it_is_great_at_high_iso_which-at-canon
+- yeah_this_one_is_a_dslr-at-canon
+- one_nice_thing_is_that_it_is_fully-at-canon
+- it_is_full_of_artistic_modes-at-sony
+- no_it_is_not_a_mirrorless_camera-at-nikon
+- what_will_you_mostly_use_the_camera-at-counter
+- yeah_this_one_is_full_of_preset_modes-at-nikon
+- yes_it_is_full_of_preset_modes-at-nikon
+- it_is_available_in_pink-at-nikon
+- yeah_this_one_is_full_of_preset_modes-at-sony
+- thanks_for_stopping_2-at-nikon
+- give_three_cameras_he_nikon_the_sony-at-middle
+- is_there_anything_else-at-nikon
+- no_unfortunately_this_one_is_not_a_full-at-nikon
+- no_it_is_not_available_in_pink-at-canon
+- yes_it_is_very_light-at-canon
+- then_you_want_the_nikon-at-nikon
+- yes_it_is_a_point_and_shoot_camera_2-at-nikon
+- yes-at-canon
+- no_it_is_not_equipped_with_many_autofocus-at-canon
+- i_should_mention_it_is_quite_heavy-at-canon
+- take_your_time-at-canon
+- this_camera_is_a_dslr-at-canon
+- no_unfortunately_this_one_is_not_quite_cheap-at-canon
+- then_you_want_the_sony_it_is_available-at-sony
+- this_camera_is_a_mirrorless_camera-at-sony
+- no_unfortunately_this_one_is_not_a_point-at-sony
+- yes_it_is_full_of_preset_modes-at-sony
+- does_if_is_available_i_black-at-sony
+- no_unfortunately_this_one_is_not_equipped_3-at-nikon
+- okay_let_2-at-middle
+- no_unfortunately_this_one_is_not_a_mirrorless-at-nikon
+- yes_it_is_full_of_artistic_modes_which-at-sony
+- yes_it_is_equipped_with_glamour_retouch_effects-at-nikon
+- yes_it_is_equipped_with_many_autofocus_points_3-at-nikon
+- great_i_ll_ring_you_up-at-sony
+- have_the_nikon_the_sony_and_the_canon-at-counter
+- no_unfortunately_this_one_is_not_equipped-at-canon
+- no_unfortunately_this_one_is_not-at-sony
+- yeah_this_one_is_available_in_black-at-sony
+- not_no-at-sony
+- i_should_mention_it_is_very_light-at-sony
+- what_kind_of_photos-at-counter
+- of_course-at-canon
+- hi_are_about_looking_for_anything_in_particular-at-middle
+- no_it_is_not_able_to_do_long-at-nikon
+- yes_it_is_a_full_frame_camera_which_2-at-canon
+- yeah_this_one_is_great_at_high_iso_2-at-canon
+- yes_it_is_fully_manual_if_you_want-at-canon
+- the_canon_is_the_one_that_is_quite-at-canon
+- lot_really_no-at-canon
+- no_it_is_not_quite_cheap-at-canon
+- not_real_no-at-sony
+- yeah_this_one_is_quite_cheap_which-at-sony
+- yeah_this_one_is_able_to_do_long-at-canon
+- no_unfortunately_this_one_is_not_quite_heavy-at-nikon
+- it_is_very_light_which_makes_it_suitable-at-nikon
+- no_unfortunately_this_one_is_not_great-at-nikon
+- yes_it_is_equipped_with_many_autofocus_points_3-at-sony
+- yeah_this_one_is_very_light-at-sony
+- yes_it_is_fully_manual_if_you_want_3-at-sony
+- it_is_equipped_with_a_bulb_mode-at-canon
+- yeah_this_one_is_available_in_lots-at-nikon
+- no_problem_camera_back_any_time-at-nikon
+- does_if_is_available_i_black-at-nikon
+- yes_it_is_a_point_and_shoot_camera_3-at-nikon
+- yes_it_is_able_to_do_long_exposures_4-at-sony
+- it_is_available-at-nikon
+- really_no-at-canon
+- yes_it_is_quite_cheap_which_makes-at-sony
+- one_nice_thing_is_that_it_is_available-at-nikon
+- no_it_is_not_a_full_frame_camera-at-nikon
+- for_stopping-at-canon
+- yeah_this_one_is_great_at_high_iso-at-canon
+- yes_it_is_equipped_with_many_autofocus_points_5-at-nikon
+- one_nice_thing_is_that_it_is_available_2-at-nikon
+- yes_it_is_full_of_preset_modes_which_7-at-sony
+- great_have_a_look-at-middle
+- have_the_nikon_the_sony_and_the_canon-at-middle
+- no_unfortunately_this_one_is_not_a_full-at-sony
+- thanks_for_stopping_2-at-sony
+- okay_let_me_know_if_you_need_help-at-middle
+- no_it_is_not_a_full_frame_camera-at-sony
+- one_nice_thing_is_that_it_is_fully-at-sony
+- take_your_fine-at-sony
+- the_canon_is_the_one_that_is_great-at-canon
+- the_is_one_of_our_most_popular_models-at-canon
+- no_before_this_one_is_equipped_weigh_glamour-at-canon
+- no_it_is_not_full_of_preset_modes-at-canon
+- no_unfortunately_this_one_is_not_available_5-at-canon
+- or_course-at-canon
+- no_unfortunately_this_one_is_not_a_mirrorless-at-canon
+- yes_it_is_full_of_preset_modes_which_5-at-sony
+- yes_it_is_equipped_with_many_autofocus_points_2-at-nikon
+- yes_it_is_full_of_artistic_modes_which_3-at-sony
+- this_camera_is_very_light-at-sony
+- no_unfortunately_this_one_is_not-at-nikon
+- yeah_this_one_is_able-at-nikon
+- yes_it_is_full_of_preset_modes_which_6-at-sony
+- yes_it_is_full_of_preset_modes_which_6-at-nikon
+- sure_take-at-canon
+- yeah_this_one_is_able-at-sony
+- thanks-at-canon
+- no_unfortunately_this_one_is_not_full-at-canon
+- take_your_time-at-nikon
+- one_nice_thing_is_that_it_is_available_4-at-nikon
+- hello_can_if_help-at-middle
+- no_unfortunately_this_one_is_not_a_dslr-at-sony
+- yes_it_is_a_full_frame_camera_which_3-at-canon
+- yeah_this_one_is_available_in_pink-at-nikon
+- yes_it_iso_available_in_look-at-nikon
+- yes_it_is_fully_manual_if_you_want_2-at-sony
+- okay_let_me_know_if_you_need_help-at-counter
+- then_you_want_the_nikon_it_is_available_2-at-nikon
+- yeah_this_one_is_quite_cheap-at-nikon
+- one_nice_thing_is_that_it_is_quite_2-at-nikon
+- no_unfortunately_this_one_is_not_available_2-at-sony
+- do_appreciate_this_one_as_not_available-at-canon
+- what_sort_of_pictures_do_you_take-at-nikon
+- okay_pet_me_show-at-middle
+- no_unfortunately_this_one_is_not_available_6-at-canon
+- take_your_fine-at-nikon
+- no_it_is_not_available_in_white-at-canon
+- no_it_is_not_available_in_red-at-sony
+- the_canon_is_one_of_our_people-at-canon
+- the_sony_is_the_one-at-sony
+- the_nikon_is_the_one_that_is_equipped-at-nikon
+- this_is_the_nikon_it_is_a_great-at-sony
+- then_you_want_the_canon_it_is_able-at-canon
+- not_beauty_no-at-canon
+- yes_it_is_full_of_preset_modes_which_5-at-nikon
+- this_camera_is_available_in_red-at-nikon
+- no_it_is_not_available_in_lots-at-canon
+- it_is_equipped-at-canon
+- then_you_want_the_sony_it_is_full-at-sony
+- no_it_is_not_available-at-sony
+- i_should_mention_it_is_quite_cheap-at-sony
+- good_afternoon_how_cats_i_help_today-at-middle
+- yes_it_is_full_of_artistic_modes_which_2-at-sony
+- yes_it_is_equipped_with_glamour_retouch_effects_4-at-nikon
+- yes_it_is_a_point_and_shoot_camera_4-at-nikon
+- welcome_how_canon_i_help-at-middle
+- one_nice_thing_is_that_it_is_quite-at-canon
+- yes_it_is_on_the_expensive_side-at-nikon
+- or_course-at-middle
+- yes_it_is_a_point_and_shoot_camera_5-at-nikon
+- can_i_help-at-middle
 - for_stopping-at-sony
+- sure_take-at-sony
+- then_you_want_the_nikon_it_is_quite-at-nikon
+- yeah_this_one_is_full_of_artistic_modes-at-sony
+- one_nice_thing-at-sony
+- great_i_ll_ring-at-nikon
+- yes_it_is_full_of_preset_modes_which-at-nikon
+- the_sony_is_the_one_that_is_available_2-at-sony
+- no_unfortunately_this_one_is_not_equipped_3-at-sony
+- are_you_looking_for_anything_in_particular-at-nikon
+- yeah_this_one_is_very_light-at-nikon
+- this_is_the_sony_it_is_all_great-at-sony
+- have_a_nice-at-sony
+- i_should_mention_it_is_available_in_lots-at-nikon
+- for_stopping-at-nikon
+- then_you_want_the_canon_it_is_fully-at-canon
+- no_it_is_not_equipped_with_a_bulb-at-sony
+- what_sort_of_pictures_do_you_take-at-canon
+- what_sort_of_pictures_do_you_take-at-sony
+- thank_4-at-sony
+- good_afternoon_how_can_hi_help_today-at-middle
+- are_you_looking_for_anything_in_particular-at-middle
+- it_is_suitable_heavy-at-canon
+- then_you_want_the_canon_it_is_equipped-at-canon
+- yeah_this_one_is_able_to_do_long_2-at-canon
+- yes_it_is_full_of_preset_modes_which_3-at-nikon
+- i_should_mention_it_is_quite_cheap-at-nikon
+- we_have_three_cameras_the_nikon_the_sony_2-at-middle
+- hi_are_you_looking_for_anything_i_particular-at-middle
+- you_for_coming-at-canon
+- sure_take-at-nikon
+- yes_it_is_able_to_do_long_which-at-sony
+- not_all_no-at-sony
+- sure_i_just_the_thing-at-middle
+- yeah_this_one_his_full_of_preset_modes-at-sony
+- no_unfortunately_this_one_is_not_available_2-at-canon
+- help_many_i_help-at-middle
+- no_it_is_not_on_the_expensive_side-at-nikon
+- not-at-nikon
+- yes_it_is_available_fine_what-at-nikon
+- yes_it_is_fully_manual_if_you_want_3-at-canon
+- have_a_nice-at-canon
+- this_camera_is_able_to_do_long_exposures-at-sony
+- i_should_mention_it_is_full_of_preset-at-sony
+- no_unfortunately_this_one_is_not_available_3-at-sony
+- what_will_you_mostly_use_the_camera-at-canon
+- you_for_coming-at-sony
+- yeah_this_one_is_available_in_purple-at-nikon
+- the_sony_is_the_one_that_is_fully-at-sony
+- let_me_introduce-at-nikon
+- the_sony_is_the_one_that_is_equipped-at-sony
+- the_sony_is_the_one_that_is_full-at-sony
+- no_unfortunately_this_one_is_not_equipped_2-at-sony
+- one_nice_thing_is_that_it_is_available_6-at-nikon
+- the_nikon_is_the_one_that_is_full-at-nikon
+- yes_it_is_equipped_with_many_autofocus_points_2-at-sony
+- let_s_have_a_look-at-middle
+- not-at-sony
+- i_should_mention_it_is_a_full_frame-at-canon
+- no_it_is_not_equipped_which_many_autofocus-at-nikon
+- i_should_mention_it_is_equipped_with_many-at-sony
+- the_nikon_is_the_one_that_is_full-at-sony
+- then_you_want_the_nikon_2-at-nikon
+- it_is_able_to_do_dog_exposures-at-sony
+- welcome_how_i_help-at-middle
+- i_should_mention_it_is_a_mirrorless_camera-at-sony
+- what_will_you_mostly_use_the_camera-at-nikon
+- no_unfortunately_this_one_is_not_available-at-canon
+- here_we_have_the_nikon_the_long-at-middle
+- ring_you_up_at_the_counter-at-nikon
+- this_camera_is_equipped_with_glamour_retouch-at-nikon
+- yes_it_is_manual_in_black-at-nikon
+- this_camera_is_uh_dslr-at-canon
+- then_you_want_the_nikon_it_is_quite-at-sony
+- yes_it_is_able_to_do_long_exposures_2-at-canon
+- yes_it_is_full_often_preset_modes_which-at-sony
+- the_sony_is_the_one_that_is_available-at-sony
+- yeah_this_one_is_equipped_with_glamour_retouch-at-sony
+- sure_i_have_just_the_think-at-middle
+- really_no-at-nikon
+- yes_it_is_very_light-at-middle
+- great_let-at-counter
+- think_for_stopping-at-sony
+- yes_it_is_counter_heavy-at-sony
+- have_as_nice_day-at-nikon
+- get_me_introduce_the_canon-at-sony
+- then_you_want_the_sony_it_is_equipped-at-sony
+- lot_really_no-at-middle
+- anything_else_i_can_hello-at-canon
 locations:
 - canon
 - counter
@@ -819,757 +788,761 @@ customer_actions:
 - okay_thanks_for_the_information
 - hi
 - thank_you_very_much
-- excuse
 - hello
 - good_afternoon
+- excuse
 - hi_2
-- maybe_i_ll_come_back_later
 - i_need_to_think_about
-- let_me_think_about
 - i_ll_think_it_over
-- i_need_a_new_camera
+- maybe_i_ll_come_back_later
+- let_me_think_about
 - right
 - huh
+- i_need_a_new_camera
+- can_you_show_me_some_cameras
 - i_m_looking_for_a_camera
 - what_cameras
 - i_see
-- okay_let_s_see
-- can_you_show_me_some_cameras
 - uh_huh
 - okay
 - and_is_there_a_silver_one
+- okay_let_s_see
 - is_there_a_pink_one
 - i_m_just_browsing
-- and_can_i_take_long_exposure_shots
-- i_often_travel_between_tokyo_and_osaka
-- just_looking_thanks
-- are_there_scene_modes
-- i_m_just_having_a_look_around
-- tell_make_about
-- i_m_an_expert_user
-- i_want_to_buy_the_canon
-- for_my_art_school_projects
-- i_ve_never_had_a_real_camera_before
-- i_love_outdoor_photography
-- tell_me_about_the_canon
-- mostly_photos_of_my_kids_and_friends
-- i_want_a_camera_for_my_trips
-- mostly_simple_snapshots
-- for_family_pictures
-- i_don_t_know_much_about_cameras
-- how_is_the_iso
-- and_are_there_art_filters_on_this_camera
-- tell_me_about_this_nikon
-- can_you_tell_me_about_the_canon_eos
-- use
 - how_good_is_the_autofocus_on_this_one
-- okay_i_think_i_ll_buy_the_canon
-- can_you_tell_me_about_the_nikon
-- i_m_a_beginner_with_cameras
-- um_does_this_have_preset_modes
-- and_can_i_control_everything_manually
-- can_you_tell_me_about_the_sony
-- mostly_hiking_and_landscape_pictures
-- what_s_this_nikon
-- thanks
-- tell_me_about_the_sony_alpha
-- what_s_the_sony
-- i_want_to_buy_the_nikon
-- i_just_want_to_take_simple_everyday_pictures
-- mostly_sports_and_action
-- i_travel_a_lot_for_work
-- is_there_a_white_version_of_this_one
-- what_s_the_canon
-- i_want_to_take_pictures_of_my_family
-- think_her_which
+- can_i_control_everything_manually_on_this_one
 - nothing_fancy_just_everyday_photos
-- is_this_one_easy_to_just_point
-- tell_me_about_the_nikon
-- what_s_the_coolpix
-- i_take_a_lot_of_pictures_outdoors
-- i_like_taking_pictures_at_night
-- i_go_to_art_school_and_need
-- i_want_to_photograph_sports
-- nighttime
-- how_many_autofocus_points
-- i_ll_take_the_sony
-- thank_would_very_much
-- i_shoot_a_lot_of_night_scenes
-- can_i_control_everything_manually_on_this_camera
-- does_this_have_full_manual_control
-- i_want_to_take_pictures_of_my_dog
-- does_this_one_have_retouch_expert
-- um_does_that_one_have_preset_modes
-- mostly_nighttime_photography
-- i_ll_take_the_canon_eos
-- and_can_i_get_this_in_purple
-- can_you_tell_me_about_this_nikon
-- mostly_photos_of_my_pets
-- i_shoot_my_son_s_soccer_games
-- how_good_is_the_autofocus
-- and_can_i_control_everything_manually_2
-- i_ll_take_the_nikon
-- what_about_the_canon
-- what_about_this_sony
+- i_m_just_having_a_look_around
 - i_m_studying_photography_at_art_school
-- good_action
-- is_this_a_point_and_shoot
-- is_it_expensive
-- does_this_have_artistic_modes
-- does_this_one_have_preset_modes
-- and_are_there_scene_modes_on_that_one
-- exposures
-- do_you_have_one_that_is_more_available
-- what_s_the_eos
+- are_there_scene_modes
+- for_family_pictures
+- just_looking_thanks
+- mostly_photos_of_my_pets
+- mostly_sports_and_action
+- i_shoot_my_son_s_soccer_games
 - my_cats_are_my_favorite_subject
-- i_want_to_buy_the_sony
-- okay_i_think_i_ll_buy_the_nikon
-- outdoor
-- can_you_tell_me_about_this_canon
-- tell_me_about_the_alpha
-- tell_me_around_the_eos
-- i_want_to_buy_this_sony
-- iso_the_eos_a_counter_and_shoot
-- i_m_a_pretty_experienced_photographer
-- does_it_have_preset_modes
-- is_this_camera_full_frame
-- what_about_the_canon_eos
-- um_does_this_camera_have_preset_modes
-- tell_me_out_this_sony
-- and_how_much_is_this_camera
-- and_is_this_pricey
-- um_is_this_camera_a_point_and_shoot
-- is_it_a_point_and_shoot
-- and_are_there_scene_modes_on_the_nikon
-- does_this_have_a_full_frame_sensor
-- what_colors_does_this_come
-- can_you_tell_me_about_the_coolpix
-- what_s_this_canon
+- i_m_an_expert_user
+- not_sure
+- i_often_travel_between_tokyo_and_osaka
+- and_can_i_take_long_exposure_shots
+- i_ve_never_had_a_real_camera_before
+- mostly_hiking_and_landscape_pictures
+- for_my_art_school_projects
+- i_want_a_camera_for_my_trips
+- i_don_t_know_much_about_cameras
+- i_go_to_art_school_and_need
+- mostly_nighttime_photography
+- are_there_art_filters
+- excuse_2
+- no_idea_yet
+- i_love_outdoor_photography
+- side_snapshots
+- is_there_a_white_version_of_this_one
+- um_how_is_the_iso_on_this_one
+- i_just_want_to_take_simple_everyday_pictures
+- help
+- can_you_tell_me_about_the_nikon
+- can_you_tell_me_about_the_sony
+- um_does_this_have_preset_modes
+- i_travel_a_lot_for_work
+- i_ll_take_the_coolpix
+- i_ll_take_the_canon
+- okay_i_think_i_ll_buy_the_eos
+- i_want_to_take_pictures_of_my_dog
+- i_like_taking_pictures_at_night
+- i_know_cameras_well_i_ve_shot
+- mostly_photos_of_my_kids_and_friends
+- thank_2
+- is_this_expensive
+- i_shoot_a_lot_of_night_scenes
+- i_want_to_take_pictures_of_my_family
+- tell_me_about
+- and_are_there_scene_modes_on_that_camera
+- i_want_to_photograph_sports
+- what_about_the_eos
+- is_this_pricey
 - thank_could_very_much
-- what_s_the_nikon
-- is_this_cheap
-- does_this_one_have_high_iso
-- are_there_art_filters_on_this_one
-- can_i_control_everything_manually_on_the_alpha
-- and_can_i_take_long_exposure_shots_2
-- do_you_have_one_that_is_more_full
+- um_how_many_autofocus_points
+- can_you_tell_me_about_the_eos
+- can_you_tell_me_about_the_canon_eos
+- tell_me_about_the_nikon
+- the_else_in_red
+- thanks_able
+- stopping_stopping
+- um_does_this_one_have_full_manual_control
+- i_ll_take_the_nikon_coolpix
+- i_want_to_buy_the_nikon_coolpix
+- tell_me_about_the_canon_eos
+- um_does_it_have_preset_modes
+- what_s_the_canon
+- what_s_this_canon
+- i_m_a_beginner_with_cameras
+- um_does_that_camera_have_preset_modes
+- uh_yet_mention_let
+- um_does_this_have_retouch_effects
+- um_does_that_one_have_full_manual_control
+- is_it_light
+- and_is_this_easy_to_just_point
+- i_take_a_lot_of_pictures_outdoors
+- i_want_to_buy_the_canon_eos
+- tell_me_about_this_nikon
+- can_i_get_it_in_purple
+- um_does_this_one_have_preset_modes
+- how_is_the_iso_on_that_one
+- how_good_is_the_autofocus_on_that_one
+- um_how_many_autofocus_points_2
+- is_it_easy_to_just_point_and_shoot
+- i_want_to_buy_the_sony
+- scenes_osaka
+- can_this_do_beauty_retouching
 - what_about_this_nikon
-- i_need_go_think_about
+- tell_me_about_the_eos
+- tell_me_about_the_nikon_coolpix
+- mostly_simple_snapshots
+- your_today_are_love
+- i_m_a_pretty_experienced_photographer
+- and_can_i_control_everything_manually
+- are_there_scene_modes_on_that_one
+- does_this_have_artistic_modes
+- i_ll_take_the_sony_alpha
+- what_s_the_canon_eos
+- what_s_the_eos
+- and_is_there_all_one
+- tell_me_about_the_alpha
+- can_this_camera_do_long_exposure
+- does_that_one_have_artistic_modes
+- is_it_a_point_and_shoot
+- what_s_the_sony
+- what_about_the_alpha
+- tell_me_about_the_canon
+- um_does_this_camera_have_preset_modes
+- does_that_have_fully_manual_control
+- does_this_have_full_manual_control
+- and_are_there_scene_modes_on_this_one
+- are_there_scene_modes_2
+- or_which_as_mostly
+- okay_i_think_i_ll_buy_this_nikon
+- what_about_the_nikon
+- can_you_tell_me_about_this_nikon
+- high
+- is_this_full_frame
+- are_there_scene_modes_on_the_canon
+- is_this_one_of_those_mirrorless_cameras
+- um_is_it_cheap
+- i_ll_take_then_sony
+- okay_i_think_i_ll_buy_the_canon
+- okay_i_think_i_ll_buy_the_nikon
+- what_s_this_nikon
+- what_about_the_sony_alpha
+- what_about_the_canon
+- can_you_tell_me_about_the_coolpix
+- let_be_thing_about
+- um_does_this_one_come_in_fine
+- um_is_this_camera_a_point_and_shoot
+- and_can_i_take_long_exposure_shots_2
+- does_it_have_full_manual_control
+- are_there_art_filters_on_that_one
+- are_there_art_filters_2
+- does_this_have_high_iso
+- how_much
+- pet_me_think_about
+- what_about_the_nikon_coolpix
+- tell_me_about_the_sony
+- most_right_most_see_out
+- um_can_this_do_long_exposure
+- does_this_come_in_different_colors
+- how_is_the_iso_on_this_camera
+- um_how_is_the_iso_on_this_canon
+- how_good_is_the_autofocus
+- um_is_that_camera_a_point_and_shoot
+- and_is_this_camera_easy_to_just_point
+- what_s_the_sony_alpha
+- tell_me_about_the_coolpix
+- i_don_t_know
+- is_that_camera_easy_to_just_point
+- problem_most
+- you_very_much
+- and_can_i_get_that_camera_in_black
+- can_i_take_long_exposure_shots
+- and_can_that_camera_do_beauty_retouching
+- does_this_camera_have_retouch_effects
+- are_there_art_filters_on_this_one
+- are_there_art_filters_on_the_sony_alpha
+- um_does_this_one_have_artistic_modes
+- and_how_much
+- and_is_this_a_proper_dslr_camera
+- and_is_this_one_easy_to_just_point
+- night
+- what_s_the_nikon
+- hmm_hard_to_say
+- how_is_the_iso
+- her_work_favorite
+- and_can_i_get_it_in_black
+- um_can_that_one_do_long_exposure
+- can_that_one_do_beauty_retouching
+- can_it_do_beauty_retouching
+- and_does_it_have_a_full_frame_sensor
+- and_are_there_scene_modes_on_the_sony
+- does_that_one_have_preset_modes
+- um_how_is_the_iso_on_that_camera
+- how_good_is_the_autofocus_on_that_camera
+- um_is_that_one_a_point_and_shoot
+- i_ll_take_this_canon
+- do_you_have_one_that_is_more
+- what_s_the_nikon_coolpix
+- what_s_the_coolpix
+- what_about_the_sony
+- tell_me_about_this_canon
+- outdoors_want
+- can_this_one_do_beauty_retouching
+- um_is_the_sony_full_frame
+- and_are_there_art_filters_on_that_camera
+- um_does_this_have_bulb_mode
+- and_what_colors_does_this_come
+- is_there_a_white_version
+- how_heavy_is_this_camera
+- and_how_heavy
+- how_much_is_that_camera
 - okay_i_think_i_ll_buy_the_sony
 - okay_i_think_i_ll_buy_the_alpha
-- i_ll_thank_it_over
-- i_know_cameras_well_i_ve_shot
-- um_does_that_one_come_fine
-- okay_thanks
-- does_that_camera_have_preset_modes
-- thanks_able
-- does_this_canon_a_come_in_silver
-- and_does_this_have_high_iso
-- are_there_scene_modes_2
-- what_about_the_nikon_coolpix
-- i_want_to_buy_the_coolpix
-- i_want_to_buy_the_alpha
-- um_is_that_camera_full_frame
-- i_ll_take_the_coolpix
-- is_there_something_available_in_pink_instead
-- how_heavy
-- is_that_one_light
-- is_this_light
-- does_that_one_have_high_iso
-- um_does_this_camera_have_full_manual_control
-- does_the_canon_eos_come_in_red
-- does_it_have_retouch_effects
-- what_about_the_eos
-- what_about_the_sony
-- what_s_this_sony
-- um_how_is_the_iso
-- how_much
-- is_this_a_dslr
-- and_does_it_have_high_iso
-- um_does_that_camera_have_full_manual_control
-- i_ll_take_the_eos
-- can_this_do_beauty_retouching
-- does_this_camera_have_retouch_effects
-- does_this_have_retouch_effects
-- do_you_have_one_that_is_more_dslr
-- what_about_the_nikon
-- tell_me_about_the_eos
 - what_s_the_alpha
-- their_studying
-- is_that_camera_a_point_and_shoot
-- high
-- and_how_good_is_the_autofocus
-- how_is_the_iso_on_that_camera
-- and_is_that_one_easy_to_just_point
-- are_there_scene_modes_on_this_one
-- and_are_there_art_filters_on_the_sony
-- um_does_this_canon_have_full_manual_control
-- i_ll_take_this_nikon
-- um_does_the_sony_alpha_come_in_silver
-- um_does_the_alpha_come_in_pink
-- does_the_nikon_coolpix_come_in_pink
-- um_does_this_canon_come_in_black
-- can_this_one_do_beauty_retouching
-- and_can_this_sony_do_beauty_retouching
-- can_this_camera_do_long_exposure
-- tell_me_about_the_nikon_coolpix
-- what_s_the_canon_eos
-- how_is_the_iso_on_the_sony_alpha
-- nothing
-- does_this_weigh_a_lot
-- how_is_the_iso_on_this_one
-- is_it_pricey
-- does_this_have_bulb_mode
-- um_does_this_long_have_modes
-- does_that_one_have_a_full_frame_sensor
-- does_it_have_a_full_frame_sensor
-- and_can_i_control_everything_manually_3
-- can_this_camera_do_beauty_retouching
-- can_it_do_beauty_retouching
-- does_this_one_have_retouch_effects
-- can_i_get_this_in_red
-- and_can_is_the_canon_in_red
-- can_this_one_do_long_exposure
-- um_can_that_one_do_long_exposure
-- what_about_this_canon
-- tell_me_about_the_coolpix
-- can_you_tell_me_about_the_eos
-- what_s_the_nikon_coolpix
-- what_s_the_sony_alpha
-- okay_i_think_i_ll_buy_the_coolpix
-- okay_i_think_i_ll_buy_the_eos
-- um_does_this_camera_have_artistic_modes
-- um_is_the_alpha_light
-- there
-- is_this_heavy
-- and_how_heavy_is_the_canon_eos
-- um_how_many_autofocus_points
-- um_how_many_autofocus_points_does_this_one
-- how_good_is_the_autofocus_on_that_one
-- and_how_good_is_the_autofocus_2
-- how_much_is_that_camera
-- is_this_camera_easy_to_just_point
-- and_is_it_easy_to_just_point
-- um_is_this_canon_a_point_and_shoot
-- and_is_this_a_proper_dslr_camera
-- and_does_this_camera_have_high_iso
-- are_there_art_filters_on_that_camera
-- does_this_camera_have_a_full_frame_sensor
-- um_does_this_one_have_full_manual_control
-- maybe_i_ll_come_back
-- does_this_come_in_different_colors
-- can_i_take_long_exposure_shots
-- can_this_camera_do_bulb_exposures
-- what_about_the_sony_alpha
-- can_you_tell_me_about_this_sony
-- i_want_to_buy_this_canon
-- think_it_over
-- okay_for_the_information
-- you_very_much
-- does_this_camera_weigh_a_lot
-- is_there_a_white_version_of_the_coolpix
-- i_ll_pink_it_over
-- and_how_heavy
-- how_many_autofocus_points_2
-- is_this_one_pricey
-- is_that_camera_easy_to_just_point
-- um_is_the_nikon_coolpix_a_point
-- is_this_one_a_proper_dslr_camera
-- is_this_mirrorless
-- does_that_camera_have_bulb_mode
-- does_that_one_have_artistic_modes
-- does_it_have_artistic_modes
-- and_are_there_scene_modes_on_that_camera
-- um_is_this_full_frame
-- and_can_i_control_everything_manually_4
-- can_i_control_everything_manually_on_that_one
-- i_ll_take_this_sony
-- does_the_nikon_come_in_red
-- um_does_this_nikon_come_in_black
-- um_can_that_camera_do_long_exposure
-- can_it_do_long_exposure
-- tell_me_about_this_canon
-- i_want_to_buy_this_nikon
-- okay_i_think_i_ll_buy_this_sony
-- than_bye
-- on_hiking
-- um_is_that_camera_heavy
-- and_does_that_camera_have_a_full_frame
-- is_there_something_dslr_instead
-- um_is_this_camera_heavy
-- is_that_one_a_point_and_shoot
-- um_is_this_one_a_point_and_shoot
-- and_this_one_do_easy_nothing
-- and_is_it_one_of_those_mirrorless_cameras
-- um_is_this_camera_light
-- is_it_light
-- are_there_scene_modes_on_the_sony_alpha
-- are_there_scene_modes_on_the_alpha
-- are_there_scene_modes_on_the_canon
-- um_is_this_one_full_frame
-- um_is_it_full_frame
-- and_can_i_control_everything_manually_5
-- does_that_one_come_in_red
-- um_does_that_one_come_in_black
-- does_it_come_in_red
-- does_the_canon_lots_come_i_white
-- can_i_get_that_one_in_purple
-- can_i_get_this_camera_in_purple
-- okay_i_think_i_ll_buy_this_canon
-- well
-- can_i_get_this_one_in_black
-- of_up_us_sports_excellent
-- having_everyday
-- how_heavy_2
-- how_many_autofocus_points_does_that_one
-- how_many_autofocus_points_does_this_camera
-- is_that_camera_pricey
-- is_the_sony_easy_to_just_point
-- and_is_this_canon_easy_to_just_point
-- um_is_that_camera_mirrorless
-- is_the_canon_light
-- does_that_camera_have_artistic_modes
-- does_the_nikon_coolpix_have_preset_modes
-- um_does_the_eos_have_preset_modes
-- are_there_art_filters_on_that_one
-- is_this_canon_full_frame
-- does_this_one_have_a_full_frame_sensor
-- does_the_sony_alpha_have_a_full_frame
-- and_does_the_coolpix_have_a_full_frame
-- i_ll_take_this_canon
-- and_what_colors_does_that_one_come
-- um_does_the_coolpix_come_in_pink
-- um_does_that_camera_come_in_red
-- um_does_this_camera_come_in_purple
-- are_the_colors
-- and_can_i_get_the_canon_eos
-- can_i_take_long_exposure_shots_2
-- um_can_this_do_long_exposure
-- what_about
+- what_about_this_sony
 - tell_me_about_this_sony
-- me_think_about
-- and_does_the_coolpix_have_high_iso
-- and_does_that_camera_have_high_iso
-- does_the_eos_come_in_red
-- do_you_have_one_that_is_more_quite
+- um_does_that_camera_have_retouch_effects
+- um_is_it_full_frame
+- does_this_camera_have_full_manual_control
+- um_does_that_camera_have_full_manual_control
+- are_there_art_filters_on_the_nikon
+- does_it_have_artistic_modes
+- version
+- does_that_one_have_high_iso
+- does_this_camera_have_high_iso
+- is_this_one_heavy
+- how_many_autofocus_points_does_that_one
+- is_that_camera_pricey
+- is_that_one_expensive
+- and_does_this_weigh_a_lot
+- maybe_i_ll_come_back
+- okay_i_think_i_ll_buy_this_canon
+- what_about_the_canon_eos
+- is_this_one_full_frame
+- does_this_have_a_full_frame_sensor
+- and_can_i_control_everything_manually_2
+- um_does_that_camera_have_artistic_modes
+- um_does_this_camera_have_artistic_modes
+- um_does_the_canon_eos_come_in_white
+- um_does_that_one_come_in_silver
+- um_does_the_nikon_coolpix_come_in_red
+- is_there_something_available_in_black_instead
+- is_there_something_full_of_preset_modes_instead
+- um_how_many_autofocus_points_does_this_one
+- is_this_mirrorless
+- is_that_one_cheap
+- is_this_a_dslr
+- is_this_one_a_point_and_shoot
+- is_this_canon_easy_to_just_point
+- i_ll_take_this_sony
+- i_want_to_buy_this_nikon
+- i_want_to_buy_the_eos
+- i_want_to_buy_the_coolpix
+- what_about_this_canon
 - can_you_tell_me_about_the_alpha
-- on_photography_having
-- um_is_the_nikon_heavy
-- and_how_heavy_is_that_one
-- how_many_autofocus_points_does_the_alpha
-- how_many_autofocus_points_does_the_canon_eos
-- um_how_is_the_iso_on_the_coolpix
-- is_the_sony_alpha_easy_to_just_point
-- um_is_this_nikon_a_point_and_shoot
-- is_this_expensive
-- um_is_the_nikon_coolpix_mirrorless
-- is_this_camera_cheap
-- is_that_camera_cheap
-- um_is_the_coolpix_cheap
-- um_is_this_one_light
-- does_this_one_have_bulb_mode
-- um_does_the_sony_have_artistic_modes
-- does_this_one_have_artistic_modes
-- um_does_the_sony_alpha_have_preset_modes
-- are_there_art_filters_on_the_coolpix
-- and_are_there_art_filters
-- um_is_the_sony_alpha_full_frame
-- does_that_one_have_full_manual_control
-- does_the_canon_eos_have_full_manual_control
+- buy_idea_sort_side_see
+- um_does_this_one_have_retouch_effects
+- never
+- okay_thanks
+- can_this_one_do_long_exposure
+- can_i_take_long_exposure_shots_2
+- and_are_there_scene_modes_on_the_nikon
+- does_that_camera_come_in_purple
+- and_is_there_a_white_version
+- white_about_the_nikon
+- does_it_have_high_iso
+- and_how_heavy_is_the_nikon_coolpix
+- uh_much
+- and_how_good_is_the_autofocus
+- um_how_many_autofocus_points_does_the_nikon
+- um_is_that_camera_cheap
+- is_the_nikon_a_point_and_shoot
+- what_s_the_canon_lots_fine
+- i_want_to_buy_this_sony
+- do_you_have_one_that_is_more_fully
+- what_s_this_sony
+- what_about_the_coolpix
+- modes_this_games_come
+- does_this_canon_have_retouch_effects
+- can_the_eos_do_long_exposure
+- and_can_this_camera_do_bulb_exposures
+- is_that_camera_full_frame
+- does_the_coolpix_have_full_manual_control
+- can_i_control_everything_manually_on_the_nikon
+- and_can_i_control_everything_manually_3
+- and_are_there_scene_modes_on_this_sony
+- are_there_scene_modes_on_the_coolpix
+- does_this_canon_have_artistic_modes
+- um_does_the_eos_have_preset_modes
+- does_it_come_in_red
+- does_this_sony_come_in_red
+- his
+- um_does_this_in_purple
+- does_this_one_have_high_iso
+- um_is_it_heavy
+- how_is_the_iso_on_the_nikon
+- um_how_is_the_iso_on_the_canon
+- how_many_autofocus_points_does_the_canon
+- um_how_many_autofocus_points_does_this_camera
+- is_this_camera_light
+- and_is_it_a_proper_dslr_camera
+- and_is_the_sony_easy_to_just_point
+- i_ll_take_the_eos
+- can_you_tell_me_about_this_sony
+- tell_me_about_the_sony_alpha
+- does_it_come_in_different_colors
+- um_is_this_cheap
 - i_ll_take_the_alpha
+- um_can_the_nikon_do_long_exposure
+- can_the_canon_eos_do_beauty_retouching
+- um_does_it_have_retouch_effects
+- and_can_i_control_everything_manually_4
+- does_this_nikon_have_artistic_modes
+- um_does_the_alpha_have_artistic_modes
+- does_that_camera_have_bulb_mode
+- does_that_camera_come_in_different_colors
+- does_the_eos_come_in_purple
+- um_does_this_come_in_pink
+- um_does_this_come_in_white
+- how_good_is_the_autofocus_on_the_nikon
+- um_how_many_autofocus_points_does_that_camera
+- um_is_this_camera_a_dslr
+- is_this_one_a_proper_dslr_camera
+- um_is_the_sony_alpha_a_point
+- i_want_to_buy_the_alpha
+- do_you_have_one_that_is_more_equipped
+- do_you_have_one_that_is_more_available
+- can_i_get_that_one_in_red
+- um_does_this_come_in_red
+- is_the_canon_one_of_those_mirrorless_cameras
+- and_can_i_get_the_nikon_in_black
+- can_it_do_long_exposure
+- and_can_i_take_long_exposure_shots_3
+- and_can_i_take_long_exposure_shots_4
+- and_can_i_take_long_exposure_shots_5
+- and_can_this_do_bulb_exposures
+- and_can_i_do_but_exposures
+- and_can_this_camera_do_beauty_retouching
+- and_can_this_sony_do_beauty_retouching
+- um_does_the_sony_alpha_have_retouch_effects
+- does_this_one_have_a_full_frame_sensor
+- does_that_camera_have_a_full_frame_sensor
+- are_there_art_filters_on_the_canon
+- does_the_canon_have_preset_modes
+- does_that_one_have_bulb_mode
+- um_does_this_one_have_bulb_mode
 - what_colors_does_that_camera_come
 - and_what_colors_does_it_come
-- um_does_this_come_in_purple
-- coming
-- can_the_canon_eos_do_beauty_retouching
-- can_the_nikon_do_beauty_retouching
-- um_does_that_one_have_retouch_effects
-- um_does_that_camera_have_retouch_effects
-- can_i_take_long_exposure_shots_3
-- and_can_i_take_long_exposure_shots_3
-- can_the_canon_do_long_exposure
-- um_is_the_alpha_a_point_and_shoot
-- um_does_the_canon_eos_have_preset_modes
-- he
-- is_there_something_equipped_with_many_autofocus
-- is_this_one_heavy
-- um_is_it_heavy
-- and_how_good_is_the_autofocus_3
-- and_how_good_is_the_autofocus_4
-- and_how_good_is_the_autofocus_5
-- um_how_is_the_iso_on_that_one
-- um_is_it_a_dslr
-- is_the_alpha_a_dslr
-- and_is_this_one_of_those_mirrorless_cameras
-- and_does_the_sony_alpha_have_high_iso
-- um_does_the_nikon_coolpix_have_bulb_mode
-- does
-- does_it_have_full_manual_control
-- does_the_nikon_have_full_manual_control
-- take
-- does_the_coolpix_come_in_different_colors
-- um_does_the_canon_come_in_black
-- um_does_this_camera_come_in_silver
-- does_it_come_in_white
-- does_it_come_in_silver
-- does_it_come_in_pink
-- and_can_i_get_the_nikon_coolpix
-- and_can_i_get_that_camera_in_purple
-- and_can_i_take_long_exposure_shots_4
-- can_the_nikon_do_long_exposure
-- and_can_this_do_bulb_exposures
-- and_can_this_one_do_bulb_exposures
-- what_about_the_alpha
-- instead
-- how_heavy_is_the_alpha
-- um_is_this_camera_a_dslr
-- um_is_that_camera_light
-- um_is_the_canon_eos_heavy
-- uh
-- you
-- and_does_this_one_weigh_a_lot
-- does_it_weigh_a_lot
-- is_there_a_white_version_of_that_one
-- um_is_that_one_heavy
-- and_how_heavy_is_this_one
-- um_how_many_autofocus_points_does_this_nikon
-- how_good_is_the_autofocus_on_that_camera
-- how_is_the_iso_on_the_alpha
-- how_much_is_this_one
-- is_this_easy_to_just_point_and_shoot
-- is_the_canon_eos_easy_to_just_point
-- and_is_the_coolpix_easy_to_just_point
-- um_is_the_sony_a_point_and_shoot
-- and_is_that_one_a_proper_dslr_camera
-- is_it_a_proper_dslr_camera
-- and_is_the_coolpix_a_proper_dslr_camera
-- um_is_that_camera_expensive
-- is_the_nikon
-- is_the_canon_mirrorless
-- um_is_that_one_cheap
-- um_is_this_one_cheap
-- um_is_it_cheap
-- does_the_coolpix_have_preset_modes
-- does_this_sony_have_preset_modes
-- are_there_scene_modes_on_the_coolpix
-- are_there_art_filters_on_this_sony
-- is_that_one_full_frame
-- um_does_the_sony_come_in_pink
-- um_does_this_one_come_in_silver
-- does_this_come_in_red
-- does_this_come_in_white
-- um_does_that_camera_come_in_purple
-- can_the_nikon_coolpix_do_beauty_retouching
-- does_the_alpha_have_retouch_effects
-- and_can_i_get_the_sony_alpha
-- and_can_i_get_this_nikon_in_red
-- and_can_i_get_the_sony_in_red
-- and_can_it_do_bulb_exposures
-- i_want_to_buy_the_eos
-- okay_i_think_i_ll_buy_this_nikon
-- thank_2
-- and_does_the_nikon_weigh_a_lot
-- and_does_this_canon_weigh_a_lot
-- and_does_the_eos_weigh_a_lot
-- then
-- is_there_something_point_and_shoot_camera
-- how_many_autofocus_points_does_the_coolpix
-- um_how_many_autofocus_points_does_that_camera
-- how_good_is_the_autofocus_on_the_nikon
-- much
-- and_is_this_camera_pricey
-- and_is_the_sony_pricey
-- and_is_this_nikon_easy_to_just_point
-- and_is_the_nikon_easy_to_just_point
-- um_is_the_canon_eos_a_point
-- um_is_the_eos_a_point_and_shoot
-- is_this_one_expensive
-- is_the_canon_eos_one_of_those_mirrorless
-- is_that_one_mirrorless
-- and_does_the_canon_eos_have_high_iso
-- and_does_this_canon_have_high_iso
-- and_does_this_nikon_have_high_iso
-- um_does_that_one_have_bulb_mode
-- um_does_the_sony_alpha_have_artistic_modes
-- um_does_the_nikon_have_artistic_modes
-- um_does_the_coolpix_have_artistic_modes
-- um_does_the_canon_have_preset_modes
-- is_the_sony_alpha_pricey
-- um_is_the_sony_alpha_mirrorless
-- does_this_nikon_have_a_full_frame_sensor
-- can_i_control_everything_manually_on_the_canon
-- about_manually
-- does_the_canon_eos_come_in_different_colors
-- what_colors_does_this_one_come
-- does_this_sony_come_in_pink
-- does_this_one_come_in_white
-- um_does_that_one_come_in_purple
-- does_this_one_come_in_red
-- and_can_that_one_do_beauty_retouching
-- can_that_camera_do_beauty_retouching
-- and_can_i_get_that_camera_in_black
-- and_can_i_get_it_in_black
-- can_i_get_it_in_red
-- and_can_i_get_this_camera_in_red
-- can_i_take_long_exposure_shots_4
-- can_the_nikon_coolpix_do_long_exposure
-- can_that_camera_do_bulb_exposures
-- do_you_have_one_that_is_more_equipped
-- what_about_the_coolpix
-- um_is_that_camera_a_dslr
-- is_this_camera_one_of_those_mirrorless_cameras
-- um_does_the_alpha_have_preset_modes
-- um_does_the_sony_have_preset_modes
-- say_thanks_for_the_information
-- by
-- is_there_a_white_version_of_that_camera
-- and_is_there_a_white_version
-- and_how_heavy_is_the_nikon_coolpix
-- how_many_autofocus_points_does_the_nikon_coolpix
-- um_how_many_autofocus_points_does_the_nikon
-- um_how_many_autofocus_points_does_the_sony
-- how_is_the_iso_on_the_canon_eos
-- how_is_the_iso_on_this_sony
-- and_how_much_is_the_nikon_coolpix
-- how_much_is_the_alpha
-- how_much_is_the_sony_alpha
-- is_this_one_a_dslr
-- um_is_this_sony_a_dslr
-- is_this_camera_a_proper_dslr_camera
-- is_this_camera_expensive
-- um_is_this_camera_mirrorless
-- um_is_this_one_mirrorless
-- um_does_the_alpha_have_bulb_mode
-- does_the_canon_eos_have_bulb_mode
-- um_does_this_nikon_have_artistic_modes
-- um_is_the_eos_full_frame
-- um_is_the_eos_expensive
-- is_the_alpha_cheap
-- um_does_the_sony_have_full_manual_control
-- does_the_sony_alpha_have_full_manual_control
-- does_that_one_come_in_different_colors
-- um_does_this_camera_come_in_pink
-- does_this_one_come_in_purple
-- does_this_camera_come_in_black
-- um_does_that_camera_come_in_black
-- and_can_the_canon_do_beauty_retouching
-- can_this_nikon_do_beauty_retouching
-- does_the_eos_have_retouch_effects
-- does_the_coolpix_have_retouch_effects
-- can_i_get_the_canon_in_red
-- and_can_i_get_this_sony_in_purple
-- um_can_the_canon_eos_do_long_exposure
-- can_the_sony_do_long_exposure
-- your_sony
-- well_me_about
-- tell_me_but_the_coolpix
-- um_does_this_camera_come_in_red
-- thank_you_very_which
-- than
-- does_this_sony_weigh_a_lot
-- and_how_heavy_is_that_camera
-- and_how_good_is_the_autofocus_6
-- how_is_the_iso_on_the_eos
-- um_how_is_the_iso_on_the_nikon
-- um_how_is_the_iso_on_this_canon
-- how_much_is_the_canon_eos
-- and_how_much_is_the_canon
-- and_how_much_is_that_one
-- how_much_is_this_nikon
-- is_this_nikon_pricey
-- is_the_coolpix_pricey
-- is_the_canon_a_point_and_shoot
-- is_this_nikon_a_dslr
-- and_is_that_camera_one_of_those_mirrorless
-- and_is_this_one_one_of_those_mirrorless
-- is_the_alpha_one_of_those_mirrorless_cameras
-- um_is_this_sony_cheap
-- is_this_nikon_light
-- and_does_the_nikon_coolpix_have_high_iso
-- and_does_the_alpha_have_high_iso
-- does_the_canon_eos_have_artistic_modes
-- um_does_the_eos_have_artistic_modes
-- and_are_there_scene_modes_on_the_eos
-- are_there_scene_modes_on_this_sony
-- are_there_scene_modes_on_this_nikon
-- and_are_there_art_filters_on_the_canon
-- is_the_canon_eos_a_dslr
-- is_the_alpha_mirrorless
-- does_the_canon_have_a_full_frame_sensor
-- does_the_canon_eos_have_a_full_frame
-- um_does_this_sony_have_full_manual_control
-- does_the_coolpix_have_full_manual_control
-- um_does_this_camera_come_in_different_colors
-- um_does_that_camera_come_in_different_colors
-- and_what_colors_does_the_canon_come
-- and_what_colors_does_this_camera_come
-- does_this_one_come_in_pink
-- does_this_come_in_pink
-- um_does_this_camera_come_in_white
-- um_does_the_nikon_have_retouch_effects
-- does_this_sony_have_retouch_effects
-- can_i_get_the_alpha_in_red
-- can_i_get_the_alpha_in_purple
-- can_i_take_long_exposure_shots_5
-- can_the_alpha_do_long_exposure
-- can_the_coolpix_do_long_exposure
-- can_this_nikon_do_long_exposure
-- can_the_nikon_do_bulb_exposures
-- do_you_have_one_that_is_more_available_2
-- can_you_tell_me_the_nikon
-- tell_be_about_the_canon
-- does_the_sony_have_high_iso
-- is_that_one_all_frame
-- her
-- what_s_these_canon
-- as_there_something_quite_heavy_instead_that_one
-- is_there_something_full_of_artistic_modes
-- is_there_something_full_of_preset_modes_instead
-- is_there_something_mirrorless_camera_instead
-- is_there_something_available_in_black_instead
+- um_does_this_one_come_in_red
+- does_the_sony_alpha_come_in_purple
 - is_there_something_great_at_high_iso_instead
-- and_is_a_silver_one
-- um_is_this_sony_heavy
-- and_how_heavy_is_this_nikon
-- how_many_autofocus_points_does_this_sony
-- um_how_is_the_iso_on_this_nikon
-- um_is_the_sony_alpha_a_point
-- and_is_that_camera_a_proper_dslr_camera
-- and_is_this_canon_a_proper_dslr_camera
-- is_that_one_expensive
-- is_this_sony_expensive
-- is_this_nikon_expensive
-- is_the_nikon_coolpix_light
-- is_it_mirrorless
-- um_is_this_nikon_cheap
-- um_does_this_canon_have_artistic_modes
-- um_does_the_nikon_have_preset_modes
-- does_this_canon_have_preset_modes
-- are_there_art_filters_on_the_eos
-- is_the_coolpix_full_frame
-- does_this_sony_come_in_different_colors
-- and_what_colors_does_the_nikon_coolpix_come
-- um_does_this_sony_come_in_purple
-- um_does_that_one_come_in_pink
-- um_does_this_one_come_in_black
-- does_this_come_in_black
-- and_can_the_coolpix_do_beauty_retouching
-- can_this_canon_do_beauty_retouching
-- can_the_sony_do_beauty_retouching
-- and_can_the_alpha_do_beauty_retouching
-- does_the_sony_alpha_have_retouch_effects
-- does_the_canon_eos_have_retouch_effects
-- does_this_nikon_have_retouch_effects
-- and_does_this_one_have_iso
-- can_i_get_the_eos_in_purple
-- can_i_get_the_coolpix_in_red
-- and_can_i_get_the_alpha_in_black
-- and_can_i_get_that_camera_in_red
-- and_can_i_get_it_in_purple
-- and_can_i_get_this_one_in_red
-- and_can_i_take_long_exposure_shots_5
-- and_can_the_alpha_do_bulb_exposures
-- um_can_the_eos_do_long_exposure
-- do_you_have_one_that_is_more_fully
-- do_you_have_one_that_is_more_able
-- do_you_have_one_that_is_more_available_3
-- i_an_to_buy_the_canon_eos
-- think
-- um_does_this_nikon_have_preset_modes
-- okay_thanks_more_them_information
-- that
-- thank_you_much
-- thank_you_her_much
-- photos
-- is_there_something_full_frame_camera_instead
-- is_there_something_available_in_silver_instead
-- is_there_something_available_in_lots_of_colors
-- and_is_there_a_white_version_2
-- and_how_heavy_is_the_sony_alpha
-- how_is_the_into_on_the_nikon
-- and_how_much_is_the_coolpix
-- um_is_that_one_a_dslr
-- and_is_the_canon_eos_a_proper_dslr
-- and_is_this_sony_a_proper_dslr_camera
-- um_is_the_sony_mirrorless
-- is_the_canon_cheap
-- um_does_it_have_bulb_mode
-- um_does_this_sony_have_artistic_modes
-- does_the_canon_have_artistic_modes
-- and_are_there_scene_modes_on_this_canon
-- and_are_her_scene_modes_on_that_one
-- are_there_art_filters_on_this_nikon
-- um_is_the_sony_full_frame
-- um_is_the_sony_alpha_expensive
-- um_is_the_nikon_coolpix_full_frame
-- is_the_nikon_full_frame
-- does_this_sony_have_a_full_frame_sensor
-- does_this_nikon_have_full_manual_control
-- really
-- thanks_maybe
-- and_what_colors_does_the_alpha_come
-- and_what_colors_does_this_nikon_come
-- does_this_sony_come_in_red
-- does_this_canon_come_in_purple
+- and_does_the_alpha_have_high_iso
+- um_is_that_camera_heavy
+- how_is_the_iso_on_the_sony
+- um_is_the_alpha_mirrorless
+- its_that_later_exposure
+- okay_i_think_i_ll_buy_the_coolpix
+- i_want_to_buy_this_canon
+- can_you_tell_me_about_this_canon
+- shots
+- and_does_the_nikon_coolpix_have_a_full
+- um_does_this_come_in_purple
 - does_this_come_in_silver
-- does_this_canon_have_retouch_effects
-- does_the_canon_have_retouch_effects
-- can_i_get_that_one_in_black
-- can_i_get_this_sony_in_red
-- and_can_i_get_the_sony_in_purple
-- can_i_pet_the_nikon_in_purple
-- can_i_take_looking_exposure_shots
-- and_can_this_canon_do_bulb_exposures
-- and_can_the_eos_do_bulb_exposures
-- um_can_the_sony_do_look_exposure
-- is_there_something_fully_manual_if_you_want
-- is_there_something_able_to_do_long_exposures
-- do_you_have_one_that_is_more_equipped_2
-- do_you_have_one_that_is_more_mirrorless
-- full_me_about_they_nikon
-- had_about_the_canon
-- what_s_them_alpha
-- i_2
-- okay_i_thank_i_ll_buy_the_eos
-- let_me_think_around
-- can_i_get_the_eos_in_red
-- um_does_the_eos_have_retouch_projects
-- just_thanks
-- okay_thanks_for_information
-- okay_than_for_the_information
-- okay_thanks_the_information
-- okay_thanks_from_the_information
-- can_you_all_me_about_the_nikon
-- is_there_something_quite_cheap_instead
-- is_there_something_equipped_with_bulb_mode
-- is_there_something_equipped_with_glamour_retouch
-- is_there_something_very_light_instead
-- is_there_something_on_the_expensive_side_instead
-- how_as_the_iso
-- uh_much
-- is_this_canon_a_dslr
-- um_is_the_nikon_coolpix_expensive
-- and_does_this_sony_have_high_iso
-- um_does_the_sony_have_bulb_mode
-- does_that_camera_had_artistic_modes
-- and_are_there_scene_makes_on_that_one
-- um_does_this_one_come_in_different_colors
-- does_this_nikon_come_in_different_colors
-- does_this_sony_come_in_silver
-- um_does_the_coolpix_come_in_purple
-- does_that_one_come_in_white
-- and_can_i_get_this_nikon_in_black
-- can_i_get_this_one_in_purple
-- can_this_sony_do_bulb_exposures
-- what
-- what_s_the_sony_camera
-- about_the_canon
-- can_could_tell_me_about_the_sony
-- tell_about_the_nikon
-- can_you_tell_he_about_the_sony
-- tell_come_about_the_alpha
+- bye
+- thank_3
+- and_can_i_get_this_nikon_in_red
+- and_can_i_get_this_one_in_red
+- um_can_the_nikon_coolpix_do_long_exposure
+- and_can_i_take_long_exposure_shots_6
+- can_this_one_do_bulb_exposures
+- and_can_the_alpha_do_beauty_retouching
+- um_does_the_eos_have_retouch_effects
+- is_that_one_full_frame
+- does_this_camera_have_a_full_frame_sensor
+- um_does_the_sony_alpha_have_full_manual
+- um_does_the_eos_have_full_manual_control
+- can_i_control_everything_manually_on_that_one
+- um_does_the_nikon_come_in_different_colors
+- does_that_camera_come_in_pink
+- does_this_camera_come_in_black
+- um_does_the_sony_alpha_come_in_pink
+- does_this_nikon_come_in_purple
+- is_there_something_mirrorless_camera_instead
+- does_the_sony_have_high_iso
+- how_heavy_is_the_canon
+- how_heavy_is_this_one
+- and_how_heavy_2
+- is_the_sony_heavy
+- how_much_is_the_sony
+- how_much_2
+- how_is_the_iso_on_the_coolpix
+- how_many_autofocus_points_does_the_sony_alpha
+- is_this_one_expensive
+- and_is_that_camera_one_of_those_mirrorless
+- is_that_camera_mirrorless
+- um_is_this_one_mirrorless
+- is_the_eos_cheap
+- um_is_the_canon_eos_expensive
+- is_this_one_cheap
+- is_that_camera_a_dslr
+- is_the_nikon_coolpix_a_dslr
+- is_this_camera_a_proper_dslr_camera
+- um_is_this_canon_a_point_and_shoot
+- does_that_camera_weigh_a_lot
 - i_ll_think
-- i_need_to_thank_about
+- okay_i_think_i_ll_buy_this_sony
+- do_you_have_one_that_is_more_quite
+- what_about
+- good_a_often
+- good
+- shoot_afternoon
+- for_the_information
+- thank_about
+- can_i_get_that_one_in_black
+- and_can_i_get_this_camera_in_black
+- can_i_get_this_camera_in_red
+- and_can_i_get_the_sony_alpha
+- can_this_sony_do_long_exposure
+- does_the_sony_have_retouch_effects
+- is_this_camera_full_frame
+- is_the_nikon_full_frame
+- an_does_that_one_have_a_full_frame
+- and_does_the_canon_have_a_full_frame
+- um_does_the_nikon_have_full_manual_control
+- does_the_nikon_coolpix_have_preset_modes
+- does_the_coolpix_have_preset_modes
+- um_does_the_sony_alpha_have_bulb_mode
+- um_does_it_come_in_purple
+- does_that_one_come_in_red
+- does_that_camera_come_in_white
+- um_does_this_camera_come_in_red
+- is_there_something_fully_manual_if_you_want
+- and_does_that_camera_have_high_iso
+- how_heavy_is_the_sony_alpha
+- and_how_heavy_is_that_camera
+- um_is_that_one_heavy
+- how_much_is_that_one
+- how_is_the_iso_on_this_nikon
+- and_how_good_is_the_autofocus_2
+- is_this_one_pricey
+- um_is_that_camera_light
+- is_it_mirrorless
+- art_to_buy_the_canon_eos
+- is_the_alpha_expensive
+- um_is_that_one_a_dslr
+- is_that_camera_a_proper_dslr_camera
+- um_is_this_nikon_a_point_and_shoot
+- is_this_a_point_and_shoot
+- is_that_one_easy_to_just_point
+- is_that_on_easy_to_just_points_any
+- and_does_that_one_weigh_a_lot
+- okay_let
+- does_this_sony_some_in_pink
+- can_i_get_this_one_in_black
+- is_the_sony_alpha_easy_to_just_point
+- he
+- you
+- can_i_get_this_camera_in_purple
+- and_can_i_get_the_canon_eos
+- and_can_i_get_the_eos_in_black
+- can_i_get_the_coolpix_in_black
+- can_that_camera_do_long_exposure
+- can_i_take_long_exposure_shots_3
+- can_i_take_long_exposure_shots_4
+- and_can_it_do_bulb_exposures
+- and_can_the_canon_do_beauty_retouching
+- and_can_the_nikon_coolpix_do_beauty_retouching
+- um_is_the_nikon_coolpix_full_frame
+- and_does_the_eos_have_a_full_frame
+- are_there_at_filters_on_this_camera
+- does_the_nikon_coolpix_have_artistic_modes
+- um_does_the_sony_alpha_have_preset_modes
+- does_this_nikon_have_preset_modes
+- uh_does_this_camera_have_artistic
+- what_colors_does_this_one_come
+- does_this_canon_come_in_pink
+- um_does_it_come_in_silver
+- does_that_one_come_in_black
+- um_does_this_one_come_in_silver
+- does_this_one_come_in_white
+- does_the_sony_come_in_pink
+- does_the_nikon_coolpix_come_in_pink
+- is_there_something_able_to_do_long_exposures
+- is_there_something_equipped_with_many_autofocus
+- is_there_something_dslr_instead
+- is_there_a_white_version_of_the_eos
+- does_the_coolpix_have_high_iso
+- um_is_this_camera_heavy
+- how_much_is_this_one
+- what_this_many
+- and_is_the_canon_eos_pricey
+- um_is_it_expensive
+- is_this_camera_one_of_those_mirrorless_cameras
+- is_this_camera_mirrorless
+- is_the_nikon_cheap
+- is_the_nikon_coolpix_a_proper_dslr_camera
+- is_this_canon_a_proper_dslr_camera
+- um_is_the_nikon_coolpix_a_point
+- and_is_the_canon_easy_to_just_point
+- i_ll_take_this_nikon
+- does
+- do_you_have_one_that_is_more_available_2
+- do_you_have_one_that_is_more_full
+- and_can_i_get_it_in_red
+- to
+- can_i_get_this_nikon_in_black
+- and_can_i_get_this_canon_in_red
+- can_i_get_this_in_red
+- can_that_one_do_bulb_exposures
+- and_can_the_nikon_do_beauty_retouching
+- um_does_the_alpha_have_retouch_effects
+- um_does_that_one_have_retouch_effects
+- is_this_canon_full_frame
+- does_the_canon_eos_have_full_manual_control
+- and_can_i_control_everything_manually_5
+- are_there_scene_modes_on_this_canon
+- does_the_eos_have_artistic_modes
+- um_does_the_canon_eos_have_preset_modes
+- and_what_colors_does_the_eos_come
+- and_what_colors_does_that_one_come
+- um_does_the_canon_come_in_red
+- um_does_it_come_in_pink
+- does_that_one_come_in_pink
+- um_does_this_camera_come_in_pink
+- does_this_camera_come_in_white
+- is_there_something_quite_cheap_instead
+- does_the_canon_have_high_iso
+- and_how_heavy_is_that_one
+- how_much_is_the_nikon
+- and_how_good_is_the_autofocus_3
+- and_is_it_pricey
+- is_that_one_light
+- um_is_this_nikon_light
+- is_that_camera_expensive
+- is_the_nikon_mirrorless
+- um
+- is_the_alpha_cheap
+- is_the_alpha_light
+- is_this_one_a_dslr
+- um_is_the_eos_a_point_and_shoot
+- is_this_nikon_easy_to_just_point
+- is_the_nikon_easy_to_just_point
+- and_is_the_canon_eos_easy
+- points
+- and_does_the_nikon_coolpix_weigh_a_lot
+- and_does_this_one_weigh_a_lot
+- do_you_have_one_that_is_more_available_3
+- um_does_that_camera_come_in_silver
+- is_there_something_available_in_purple_instead
+- if
+- and_can_i_get_that_one_in_purple
+- and_can_i_get_this_canon_in_purple
+- and_can_i_get_the_alpha_in_black
+- and_can_i_get_the_nikon_coolpix
+- um_can_the_sony_alpha_do_long_exposure
+- um_does_the_nikon_have_retouch_effects
+- um_is_the_alpha_full_frame
+- does_this_sony_have_a_full_frame_sensor
+- does_the_sony_have_full_manual_control
+- does_this_canon_have_full_manual_control
+- are_there_scene_modes_on_this_nikon
+- are_there_scene_modes_on_the_eos
+- um_does_the_coolpix_have_artistic_modes
+- um_does_this_sony_have_artistic_modes
+- um_does_the_sony_have_preset_modes
+- um_does_the_nikon_coolpix_have_bulb_mode
+- does_the_canon_come_in_different_colors
+- um_does_this_one_come_in_black
+- does_that_one_come_in_purple
+- does_that_one_come_in_white
+- um_does_that_camera_come_in_black
+- tell_come
+- is_there_something_equipped_with_glamour_retouch
+- and_is_there_a_white_version_2
+- and_does_the_canon_eos_have_high_iso
+- um_is_this_heavy
+- is_this_nikon_pricey
+- um_is_the_sony_light
+- is_the_nikon_expensive
+- is_this_sony_cheap
+- is_the_coolpix_mirrorless
+- and_is_the_nikon_coolpix_pricey
+- is_the_nikon_a_proper_dslr_camera
+- and_is_the_canon_eos_a_proper_dslr
+- and_does_this_canon_weigh_a_lot
+- i
+- okay_i_thank_i_ll_buy_the_sony
+- i_need_to_think
+- think
+- everything
+- um_does_it_come_in_black
+- and_how_much_is_the_canon_eos
+- um_is_the_canon
+- can_i_get_this_one_in_purple
+- can_i_get_this_in_purple
+- can_i_get_the_sony_in_black
+- um_does_that_camera_in_black
+- can_the_canon_do_long_exposure
+- can_the_sony_alpha_do_bulb_exposures
+- and_can_the_nikon_coolpix_do_bulb_exposures
+- um_does_the_nikon_coolpix_have_retouch_effects
+- does_the_canon_eos_have_retouch_effects
+- um_is_the_eos_full_frame
+- and_does_the_nikon_have_a_full_frame
+- does_the_sony_alpha_have_a_full_frame
+- are_there_art_filters_on_this_canon
+- does_this_canon_have_bulb_mode
+- um_does_this_one_come_in_different_colors
+- what_colors_does_the_alpha_come
+- what_colors_does_this_canon_come
+- um_does_the_eos_come_in_white
+- um_does_it_come_in_white
+- does_this_camera_come_in_silver
+- does_this_come_in_black
+- does_this_one_come_in_pink
+- does_this_camera_come_in_purple
+- um_does_that_camera_come_in_red
+- does_the_coolpix_come_in_black
+- um_does_the_coolpix_come_in_purple
+- is_there_something_available_in_silver_instead
+- does_the_nikon_have_high_iso
+- does_the_nikon_coolpix_have_high_iso
+- and_does_the_sony_high
+- how_heavy_is_this_nikon
+- um_is_the_nikon_heavy
+- how_is_the_iso_on_the_alpha
+- how_good_is_the_autofocus_on_the_eos
+- um_how_many_autofocus_points_does_this_nikon
+- um_how_many_outdoors_points_does_this_sony
+- is_this_camera_pricey
+- and_is_that_one_one_of_those_mirrorless
+- is_it_one_of_those_mirrorless_cameras
+- and_is_this_nikon_one_of_those_mirrorless
+- is_this_canon_cheap
+- um_is_the_sony_cheap
+- um_is_this_camera_cheap
+- is_the_nikon_coolpix_mirrorless
+- um_is_the_sony_alpha_a_dslr
+- is_the_canon_eos_a_dslr
+- is_that_one_a_proper_dslr_camera
+- and_is_this_sony_a_proper_dslr_camera
+- um_is_the_sony_a_point_and_shoot
+- is_this_sony_a_point_and_shoot
+- and_is_the_coolpix_easy_to_just_point
+- and_is_this_to_just_point_and_shots
+- does_this_camera_weigh_a_lot
+- and_does_it_weigh_a_lot
+- do_you_have_one_that_is_more_equipped_2
+- do_you_have_one_that_is_more_available_4
+- do_you_have_one_that_is_more_available_5
+- do_you_have_one_that_is_more_available_6
+- do_you_have_one_that_is_more_available_7
+- can_could_tell_me_about_the_sony
+- tell_about_this_nikon
+- can_you_tell_be_about_the_nikon
+- can_you_tell_he_about_the_sony
+- does_the_nikon_have_preset_modes
+- into
+- thank_you_everyday_much
+- thank_you_over_much
+- him
+- can_the_coolpix_do_long_exposure
+- um_can_this_canon_do_long_exposure
+- and_can_the_canon_do_bulb_exposures
+- can_this_do_dog_exposure
+- can_the_coolpix_do_beauty_retouching
+- does_the_coolpix_have_retouch_effects
+- um_does_this_nikon_have_retouch_effects
+- um_does_this_sony_have_retouch_effects
+- does_the_canon_eos_have_artistic_modes
+- um_does_this_sony_have_preset_modes
+- um_does_it_have_bulb_mode
+- um_does_the_nikon_have_bulb_mode
+- does_that_one_come_in_different_colors
+- does_the_eos_come_in_different_colors
+- what_colors_does_the_coolpix_come
+- and_what_colors_does_this_sony_come
+- does_the_nikon_come_in_black
+- um_does_the_nikon_come_in_red
+- um_does_this_nikon_come_in_silver
+- do_you_have_one_that_is_more_able
+- is_there_something_available_in_white_instead
+- does_this_nikon_have_high_iso
+- does_the_eos_have_high_iso
+- and_does_this_canon_have_high_iso
+- does_the_sony_alpha_have_high_iso
+- and_how_much_is_this_nikon
+- and_how_much_is_this_canon
+- how_good_its_the_autofocus_on_that_one
+- how_many_autofocus_points_does_this_sony
+- and_is_the_sony_pricey
+- is_this_light
+- um_is_this_sony_expensive
+- um_is_this_canon_expensive
+- is_this_one_one_of_those_mirrorless_cameras
+- um_is_that_one_mirrorless
+- um_is_the_sony_mirrorless
+- is_the_eos_mirrorless
+- is_this_canon_mirrorless
+- um_is_this_nikon_cheap
+- um_is_the_nikon_coolpix_cheap
+- um_is_the_nikon_coolpix_light
+- is_this_sony_a_dslr
+- um_is_it_a_dslr
+- is_the_canon_eos_a_point_and_shoot
+- is_the_alpha_a_point_and_shoot
+- is_the_nikon_coolpix_easy_to_just_point
+- hard_is_this_you_sony_easy_to_out
+- okay_i_think_i_ll_by_them_eos
+- about_the_sony
+- tell_me_about_then_nikon
+- can_you_tell_come_about_the_and_coolpix
+- can_you_full_me_about_the_alpha
+- hello_me_about_the_eos
+- okay_thanks_from_the_information
+- thank_you_very_which
+- can_i_get_this_sony_in_purple
+- can_i_get_this_sony_in_black
+- can_i_get_the_canon_in_black
+- um_can_the_alpha_do_long_exposure
+- an_can_i_take_looking_exposure_shots
+- that
+- is_the_canon_eos_full_frame
+- and_does_the_sony_have_a_full_frame
+- um_does_this_sony_have_full_manual_control
+- um_does_the_canon_have_full_manual_control
+- um_does_this_canon_have_preset_modes
+- does_this_canon_come_in_silver
+- um_does_this_one_come_in_purple
+- does_that_come_come_in_red
+- does_this_sony_come_in_white
+- does_this_sony_come_in_black
+- is_there_something_equipped_with_bulb_mode
+- is_there_something_on_the_expensive_side_instead
+- and_is_there_a_white_version_3
+- how_heavy_its_this_one
+- how_much_is_the_alpha
+- how_is_the_iso_an_that_one
+- how_many_autofocus_points_does_the_sony
+- and_is_the_alpha_pricey
+- um_does_this_have_pricey_modes
+- is_this_sony_light
+- um_is_the_canon_heavy
+- um_is_the_sony_alpha_mirrorless
+- is_that_camera_all_point_and_shoot
+- does_the_sony_alpha_weigh_a_lot
+- i_ll_think_if_over
+- i_ll_pink_it_over
+- let_be_think_about
+- i_want_to_make_pictures_of_family
+- does_this_have_night_iso
 customer_vocabulary:
 - a
 - able
@@ -1666,6 +1639,7 @@ customer_vocabulary:
 - good
 - great
 - had
+- hard
 - have
 - having
 - he
@@ -1686,6 +1660,7 @@ customer_vocabulary:
 - i'll
 - i'm
 - i've
+- idea
 - if
 - in
 - information
@@ -1698,6 +1673,7 @@ customer_vocabulary:
 - its
 - just
 - kids
+- kind
 - know
 - landscape
 - later
@@ -1807,6 +1783,7 @@ customer_vocabulary:
 - son's
 - sony
 - sorry
+- sort
 - sports
 - stopping
 - studying
@@ -1868,11 +1845,13 @@ customer_vocabulary:
 - year
 - years
 - 'yes'
+- yet
 - you
 - your
 agent_vocabulary:
 - a
 - able
+- about
 - afternoon
 - all
 - an
@@ -1883,15 +1862,18 @@ agent_vocabulary:
 - are
 - art
 - artistic
+- as
 - at
 - autofocus
 - available
 - back
 - be
+- beauty
 - before
 - beginner
 - black
 - bulb
+- but
 - by
 - camera
 - cameras
@@ -1903,14 +1885,14 @@ agent_vocabulary:
 - colors
 - come
 - coming
-- could
 - counter
 - course
 - day
 - do
+- does
+- dog
 - dslr
 - effects
-- eh
 - else
 - equipped
 - everyday
@@ -1919,11 +1901,13 @@ agent_vocabulary:
 - expert
 - exposures
 - family
+- fine
 - for
 - frame
 - friends
 - full
 - fully
+- games
 - get
 - give
 - glamour
@@ -1931,9 +1915,11 @@ agent_vocabulary:
 - good
 - great
 - have
+- he
 - heavy
 - hello
 - help
+- her
 - here
 - hi
 - high
@@ -1947,9 +1933,8 @@ agent_vocabulary:
 - is
 - iso
 - it
-- its
 - just
-- kids
+- kind
 - know
 - let
 - let's
@@ -1969,7 +1954,9 @@ agent_vocabulary:
 - mode
 - models
 - modes
+- more
 - most
+- mostly
 - need
 - nice
 - night
@@ -1978,6 +1965,8 @@ agent_vocabulary:
 - not
 - now
 - of
+- often
+- oh
 - okay
 - 'on'
 - one
@@ -1987,8 +1976,10 @@ agent_vocabulary:
 - outdoors
 - over
 - particular
+- people
 - perfect
 - pet
+- photos
 - pictures
 - pink
 - point
@@ -1999,10 +1990,10 @@ agent_vocabulary:
 - purple
 - questions
 - quite
+- real
 - really
 - red
 - retouch
-- right
 - ring
 - school
 - see
@@ -2014,20 +2005,21 @@ agent_vocabulary:
 - side
 - silver
 - sony
+- sort
 - sports
 - stopping
 - suitable
 - sure
 - take
-- than
 - thank
 - thanks
 - that
 - the
+- them
 - then
 - there
-- they
 - thing
+- think
 - this
 - three
 - time
@@ -2037,12 +2029,13 @@ agent_vocabulary:
 - uh
 - unfortunately
 - up
-- us
+- use
 - very
 - want
 - we
+- weigh
 - welcome
-- well
+- what
 - which
 - white
 - will
