@@ -12,8 +12,8 @@ interactions with the thesis's k = 5 candidates kept (``plugin_alternatives``
    for other online settings (``VARIANTS``: learning rates, and updates of
    the agent action's input column only);
 2. appendix 3.9: the exploration rate (turns whose reply is not the rule's
-   own action) against beta from 0 to 1, replaying the held-out
-   interactions; written as a PNG (Figure 3.13);
+   own action) against beta from 0 to 1, replaying the first ``--explore``
+   held-out interactions; written as a PNG (Figure 3.13);
 3. section 3.6.5 in closed loop: the curious robot (beta 0.9; with the
    defaults, and with the ``LOOP_VARIANTS``) and the non-curious one (the
    rules alone) each meet the same simulated live customers (``cuecard
@@ -72,11 +72,11 @@ BETAS = tuple(round(0.1 * i, 1) for i in range(11))
 # first layer's column of the agent action, so what is learned about one action does not spread to the others)
 VARIANTS = {
     "all layers, rate 0.003": {"learning_rate": 0.003},
+    "all layers, rate 0.01": {},
     "all layers, rate 0.03": {"learning_rate": 0.03},
-    "agent column, rate 0.3": {"scope": "agent", "learning_rate": 0.3},
     "agent column, rate 1": {"scope": "agent", "learning_rate": 1.0},
 }
-LOOP_VARIANTS = ("agent column, rate 1", "agent column, rate 0.3")
+LOOP_VARIANTS = ("agent column, rate 1",)
 
 
 def yates(a: dict, b: dict) -> tuple[float, float]:
@@ -87,7 +87,9 @@ def yates(a: dict, b: dict) -> tuple[float, float]:
     return float(chi2), float(p)
 
 
-def one_seed(seed: int, n: int, params: CuriosityParams, live_n: int, variants: dict, loop_variants, log) -> dict:
+def one_seed(
+    seed: int, n: int, params: CuriosityParams, live_n: int, explore_n: int, variants: dict, loop_variants, log
+) -> dict:
     scenario = load_scenario("camera-shop")
     interactions = list(simulate(scenario, n, seed=seed))
     cut = int(0.75 * len(interactions))
@@ -114,13 +116,13 @@ def one_seed(seed: int, n: int, params: CuriosityParams, live_n: int, variants: 
         scores["update_over_rules_turn"] = round(scores["update_ms_mean"] / rules_ms, 2)
         log(f"seed {seed}: adaptation measured on {scores['turns']} held-out customer turns")
         by_variant = {}
-        for name, options in variants.items():
+        for name, options in variants.items():  # on fewer interactions: each online update costs milliseconds
             other = CuriosityScorer(**options).fit(manifest, ruleset)
-            by_variant[name] = adaptation_scores(other, ruleset, test).summary(params.k)
+            by_variant[name] = adaptation_scores(other, ruleset, test[:explore_n]).summary(params.k)
 
         exploration = {}
         for beta in BETAS:
-            exploration[str(beta)] = exploration_rate(with_options(curious, beta=beta), test)
+            exploration[str(beta)] = exploration_rate(with_options(curious, beta=beta), test[:explore_n])
         rates = ", ".join(f"{b}: {e['rate']}%" for b, e in exploration.items())
         log(f"seed {seed}: exploration rate at beta {rates}")
 
@@ -254,6 +256,9 @@ def main(argv=None) -> int:
     parser.add_argument("--n", type=int, default=2000, help="interactions per seed (default 2000)")
     parser.add_argument("--seeds", default="0,1,2", help="comma-separated seeds (default 0,1,2)")
     parser.add_argument("--live", type=int, default=200, help="live customers per robot and seed (default 200)")
+    parser.add_argument(
+        "--explore", type=int, default=100, help="held-out interactions replayed per beta and per other online setting"
+    )
     parser.add_argument("--quick", action="store_true", help="the defaults only: no other online settings")
     parser.add_argument("--out", default=os.path.join(HERE, "results", "curiosity_eval.json"))
     parser.add_argument("--png", default=os.path.join(HERE, "results", "curiosity_exploration.png"))
@@ -268,6 +273,7 @@ def main(argv=None) -> int:
                 args.n,
                 params,
                 args.live,
+                args.explore,
                 variants,
                 loop_variants,
                 lambda m: print(m, file=sys.stderr, flush=True),
