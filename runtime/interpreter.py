@@ -433,6 +433,11 @@ class Session:
 
     def turn(self, turn: Turn) -> Decision:
         self.state, decision = self.interpreter.step(self.state, turn)
+        if self.decisions and self.decisions[-1].trace.plugin_memory:
+            # only the last turn is explained per candidate; a memory can be large (the curiosity plugin's
+            # adapted weights), so the history keeps the traces without them
+            last = self.decisions[-1]
+            self.decisions[-1] = replace(last, trace=replace(last.trace, plugin_memory=()))
         self.decisions.append(decision)
         return decision
 

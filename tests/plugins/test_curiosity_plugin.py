@@ -325,3 +325,12 @@ def test_candidates_less_appropriate_than_min_probability_are_not_explored(toy):
     assert sorted(c.action for c in decision.trace.candidates) == ["ask_type", "hi"]  # popular (0.15) is below 0.2
     with pytest.raises(PluginError, match="option scope must be one of all, agent"):
         CuriosityScorer(scope="everything").fit(scorer.manifest_.path, ruleset)
+
+
+def test_a_session_keeps_the_adapted_weights_of_the_last_turn_only(toy):
+    _, rules, *_ = toy
+    session = Session(Interpreter.from_file(str(rules)))
+    for line in SCRIPT[:3]:
+        session.say(line)
+    assert [bool(d.trace.plugin_memory) for d in session.decisions] == [False, False, True]
+    assert "reactions" in "\n".join(n for row in session.interpreter.candidate_notes(session.last.trace) for n in row)
