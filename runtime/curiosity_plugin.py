@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import PluginError
-from .plugins import ObservedTurn, Scorer, sha256_of
+from .plugins import ObservedTurn, Scorer, load_weights_file
 from .rule_index import SILENCE, UNKNOWN
 from .yamlsource import decode, read_yaml
 
@@ -186,30 +186,7 @@ def expected_shapes(manifest: CuriosityManifest) -> dict[str, tuple[int, ...]]:
 
 def load_weights(manifest: CuriosityManifest) -> dict[str, np.ndarray]:
     """The weights, after checking their file's sha256 and every tensor's shape."""
-    path = manifest.weights_path
-    if not os.path.isfile(path):
-        raise PluginError(f"{manifest.path}: weights file {manifest.weights!r} not found (looked at {path})")
-    actual = sha256_of(path)
-    if actual != manifest.weights_sha256:
-        raise PluginError(
-            f"{manifest.path}: weights file {manifest.weights!r} fails its checksum: sha256 is {actual}, "
-            f"the manifest says {manifest.weights_sha256}"
-        )
-    from safetensors import SafetensorError
-    from safetensors.numpy import load_file
-
-    try:
-        tensors = load_file(path)
-    except (SafetensorError, OSError, ValueError) as exc:
-        raise PluginError(f"{path}: not a readable safetensors file ({exc})") from None
-    for name, shape in expected_shapes(manifest).items():
-        if name not in tensors:
-            raise PluginError(f"{path}: tensor {name!r} is missing")
-        if tuple(tensors[name].shape) != shape:
-            raise PluginError(
-                f"{path}: tensor {name!r} has shape {tuple(tensors[name].shape)}, the manifest implies {shape}"
-            )
-    return {k: v.astype(np.float32) for k, v in tensors.items()}
+    return load_weights_file(manifest, expected_shapes(manifest))
 
 
 def check_actions(manifest: CuriosityManifest, ruleset) -> None:

@@ -179,6 +179,38 @@ def sha256_of(path: str) -> str:
     return digest.hexdigest()
 
 
+def load_weights_file(manifest, shapes: dict) -> dict:
+    """A plugin's safetensors weights as float32 numpy arrays, after checking the file's sha256 against the
+    manifest's (``manifest.path``, ``.weights``, ``.weights_path``, ``.weights_sha256``) and every tensor's shape
+    against ``shapes``; any mismatch is a :class:`PluginError` naming the file."""
+    import numpy as np
+
+    path = manifest.weights_path
+    if not os.path.isfile(path):
+        raise PluginError(f"{manifest.path}: weights file {manifest.weights!r} not found (looked at {path})")
+    actual = sha256_of(path)
+    if actual != manifest.weights_sha256:
+        raise PluginError(
+            f"{manifest.path}: weights file {manifest.weights!r} fails its checksum: sha256 is {actual}, "
+            f"the manifest says {manifest.weights_sha256}"
+        )
+    from safetensors import SafetensorError
+    from safetensors.numpy import load_file
+
+    try:
+        tensors = load_file(path)
+    except (SafetensorError, OSError, ValueError) as exc:
+        raise PluginError(f"{path}: not a readable safetensors file ({exc})") from None
+    for name, shape in shapes.items():
+        if name not in tensors:
+            raise PluginError(f"{path}: tensor {name!r} is missing")
+        if tuple(tensors[name].shape) != shape:
+            raise PluginError(
+                f"{path}: tensor {name!r} has shape {tuple(tensors[name].shape)}, the manifest implies {shape}"
+            )
+    return {k: v.astype(np.float32) for k, v in tensors.items()}
+
+
 def plugin_path(plugin, ruleset_path: str | None) -> str:
     """A plugin's file, resolved relative to its rule set."""
     base = os.path.dirname(os.path.abspath(ruleset_path)) if ruleset_path else os.getcwd()
