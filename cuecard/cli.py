@@ -576,7 +576,6 @@ def _epoch_bar(args, total: int, what: str = "training memory", accuracy_name: s
 
 
 def _train_memory(args, rules, corpus, output, *, attach, backup=True):
-    from cuecard.compiler.plugin_files import entry_line
     from cuecard.evaluation.memory_plugin_file import train_memory_plugin
 
     params = _memory_params(args)
@@ -597,6 +596,14 @@ def _train_memory(args, rules, corpus, output, *, attach, backup=True):
     finally:
         if bar is not None:
             bar.close()
+    _report_plugin(result, rules)
+    return result
+
+
+def _report_plugin(result, rules) -> None:
+    """What a training wrote, and how the rule set names it."""
+    from cuecard.compiler.plugin_files import entry_line
+
     print(result.summary())
     _stderr(f"wrote {result.manifest_path} and {result.weights_path}")
     if result.attached:
@@ -604,7 +611,6 @@ def _train_memory(args, rules, corpus, output, *, attach, backup=True):
         _stderr(f"named it in {rules}{kept}")
     else:
         _stderr(f"to use it, add to {rules}:\nplugins:\n{entry_line(result.entry)}\n(or run again with --attach)")
-    return result
 
 
 def cmd_train_memory(args) -> int:
@@ -614,7 +620,6 @@ def cmd_train_memory(args) -> int:
 
 def _train_curiosity(args, rules, corpus, output, params, *, attach, backup=True):
     from cuecard.compiler.curiosity.plugin_file import train_curiosity_plugin
-    from cuecard.compiler.plugin_files import entry_line
 
     bar, progress = _epoch_bar(args, params.epochs, "training curiosity", "val_top1")
     try:
@@ -624,13 +629,7 @@ def _train_curiosity(args, rules, corpus, output, params, *, attach, backup=True
     finally:
         if bar is not None:
             bar.close()
-    print(result.summary())
-    _stderr(f"wrote {result.manifest_path} and {result.weights_path}")
-    if result.attached:
-        kept = f" (the old file is kept as {result.backup})" if result.backup else ""
-        _stderr(f"named it in {rules}{kept}")
-    else:
-        _stderr(f"to use it, add to {rules}:\nplugins:\n{entry_line(result.entry)}\n(or run again with --attach)")
+    _report_plugin(result, rules)
     return result
 
 
