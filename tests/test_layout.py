@@ -142,3 +142,13 @@ def test_tests_and_benchmarks_use_no_private_names():
                     if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("cuecard"):
                         private = [a.name for a in node.names if a.name.startswith("_") and not a.name.startswith("__")]
                         assert not private, f"{path} imports {private} from {node.module}"
+
+
+def test_every_package_folder_is_installed():
+    """A folder of modules missing from pyproject's package list works in a checkout and not in a wheel."""
+    import tomllib
+
+    with open(os.path.join(ROOT, "pyproject.toml"), "rb") as fh:
+        listed = set(tomllib.load(fh)["tool"]["setuptools"]["packages"])
+    packages = {module for module, (_, is_package) in MODULES.items() if is_package}
+    assert packages - listed == set()
