@@ -4,7 +4,8 @@ Generates rule sets of 100, 1,000 and 10,000 rules (20 example utterances per
 action), writes each to a YAML file, and measures in one run:
 
 - load: reading + validating the file, and fitting the matcher and topic
-  estimator (what ``cuecard chat`` does before the first turn);
+  estimator (what ``cuecard chat`` does before the first turn), uncached,
+  as the first load that writes the load cache, and as a cached load;
 - per-turn latency (median, p99) of ``Interpreter.step`` on held-out
   utterances;
 - the same utterances through a nearest-neighbour baseline that searches every
@@ -14,10 +15,14 @@ action), writes each to a YAML file, and measures in one run:
   interpreter's vectoriser, so the ratios compare the search alone plus the
   interpreter's own topic and rule work.
 
+Then ``cuecard chat`` on the committed camera shop, in a subprocess: the
+wall time to answer its first line without the cache, with an empty one
+and with a warm one, beside the time to start Python and import the CLI.
+
 Ratios are computed within the run, so a noisy machine shifts both sides.
 
     python benchmarks/runtime.py                 # all sizes
-    python benchmarks/runtime.py --sizes 100,1000 --turns 500
+    python benchmarks/runtime.py --sizes 100,1000 --turns 500 --no-chat
 """
 
 from __future__ import annotations
@@ -27,6 +32,7 @@ import json
 import os
 import platform
 import random
+import subprocess
 import sys
 import tempfile
 import time
@@ -35,6 +41,7 @@ import numpy as np
 from scipy import sparse
 
 from cuecard.runtime.interpreter import Interpreter, State, Turn
+from cuecard.runtime.load_cache import ENVIRONMENT, load_fitted
 from cuecard.runtime.loader import load
 from cuecard.runtime.matcher import PostingLists
 from cuecard.runtime.model import Action, Condition, Effect, Rule, RuleSet, Topic
@@ -150,6 +157,13 @@ def measure(n_rules: int, turns: int, folder: str) -> dict:
     t2 = time.perf_counter()
     baseline = NearestNeighbour(interp)
     t3 = time.perf_counter()
+    cache = os.path.join(folder, f"cache_{n_rules}")
+    load_fitted(path, folder=cache)  # a miss: load, fit and write the entry
+    t4 = time.perf_counter()
+    cached = load_fitted(path, folder=cache)
+    t5 = time.perf_counter()
+    Interpreter(cached.ruleset, scorers=[], fitted=cached)
+    t6 = time.perf_counter()
     queries = (queries * (turns // len(queries) + 1))[:turns]
     for text, _ in queries[:50]:  # warm caches on both sides
         interp.step(State(), Turn(text))
@@ -186,6 +200,10 @@ def measure(n_rules: int, turns: int, folder: str) -> dict:
         "load_file_s": t1 - t0,
         "fit_s": t2 - t1,
         "baseline_fit_s": t3 - t2,
+        "first_cached_load_s": t4 - t3,
+        "cached_load_s": t5 - t4,
+        "cached_interpreter_s": t6 - t5,
+        "cache_entry_mb": sum(os.path.getsize(os.path.join(cache, f)) for f in os.listdir(cache)) / 1e6,
         "turns": len(queries),
         "step_median_us": step_med,
         "step_p99_us": step_p99,
@@ -197,18 +215,57 @@ def measure(n_rules: int, turns: int, folder: str) -> dict:
     }
 
 
+CAMERA = os.path.join(
+    os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "rules", "compiled", "camera_shop.yaml"
+)
+
+
+def chat_first_line(folder: str, rules: str = CAMERA, repeats: int = 3) -> dict:
+    """Seconds for ``cuecard chat RULES`` to answer "hello" and exit, in a fresh process (best of ``repeats``)."""
+    env = {**os.environ, ENVIRONMENT: os.path.join(folder, "chat_cache")}
+
+    def best(command, stdin=None):
+        times = []
+        for _ in range(repeats):
+            started = time.perf_counter()
+            done = subprocess.run(command, input=stdin, capture_output=True, text=True, env=env, check=True)
+            times.append(time.perf_counter() - started)
+        return min(times), done.stdout.strip()
+
+    python = [sys.executable, "-m", "cuecard"]
+    imports, _ = best([sys.executable, "-c", "import cuecard.cli"])
+    uncached, reply = best([*python, "chat", rules, "--no-cache"], "hello\n")
+    started = time.perf_counter()
+    subprocess.run([*python, "chat", rules], input="hello\n", capture_output=True, text=True, env=env, check=True)
+    first = time.perf_counter() - started  # an empty cache: load, fit, write
+    cached, cached_reply = best([*python, "chat", rules], "hello\n")
+    if cached_reply != reply:
+        raise SystemExit(f"the cached chat answered {cached_reply!r}, the uncached one {reply!r}")
+    return {
+        "rules": os.path.relpath(rules),
+        "reply": reply,
+        "import_s": imports,
+        "uncached_s": uncached,
+        "empty_cache_s": first,
+        "cached_s": cached,
+    }
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", default="100,1000,10000", help="comma-separated rule counts")
     parser.add_argument("--turns", type=int, default=2000, help="timed turns per size")
+    parser.add_argument("--no-chat", action="store_true", help="skip timing cuecard chat on the camera shop")
     parser.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "results", "runtime.json"))
     args = parser.parse_args(argv)
     sizes = [int(s) for s in args.sizes.split(",")]
     rows = []
     with tempfile.TemporaryDirectory() as folder:
+        measure(10, 10, folder)  # one-off costs (imports, the grammar, the schema validator) out of the first size
         for n in sizes:
             print(f"measuring {n} rules ...", file=sys.stderr, flush=True)
             rows.append(measure(n, args.turns, folder))
+        chat = None if args.no_chat else chat_first_line(folder)
     header = (
         f"{'rules':>6} {'c.act':>6} {'examples':>8} {'MB':>5} {'load s':>7} {'fit s':>6} "
         f"{'turn med us':>11} {'p99 us':>7} {'NN med us':>9} {'NN p99':>7} {'NN/turn':>7} {'sp NN us':>8} "
@@ -222,6 +279,19 @@ def main(argv=None) -> int:
             f"{r['fit_s']:>6.2f} {r['step_median_us']:>11.0f} {r['step_p99_us']:>7.0f} {r['nn_median_us']:>9.0f} "
             f"{r['nn_p99_us']:>7.0f} {r['nn_median_us'] / r['step_median_us']:>7.1f} {r['nn_scipy_median_us']:>8.0f} "
             f"{r['match_accuracy']:>5.2f} {r['nn_match_accuracy']:>6.2f}"
+        )
+    print(f"\n{'rules':>6} {'uncached load+fit s':>19} {'first, writing cache s':>22} {'cached s':>8} {'entry MB':>8}")
+    for r in rows:
+        print(
+            f"{r['rules']:>6} {r['load_file_s'] + r['fit_s']:>19.2f} {r['first_cached_load_s']:>22.2f} "
+            f"{r['cached_load_s'] + r['cached_interpreter_s']:>8.3f} {r['cache_entry_mb']:>8.1f}"
+        )
+    print("(aim at 10,000 rules: cached under 0.5 s, uncached under 2 s)")
+    if chat is not None:
+        print(
+            f"\ncuecard chat {chat['rules']}, first line answered after: {chat['uncached_s']:.2f} s uncached, "
+            f"{chat['empty_cache_s']:.2f} s with an empty cache, {chat['cached_s']:.2f} s cached "
+            f"(Python start and imports alone: {chat['import_s']:.2f} s)"
         )
     summary = {}
     if len(rows) > 1:
@@ -248,6 +318,7 @@ def main(argv=None) -> int:
                 "python": platform.python_version(),
                 "cpus": os.cpu_count(),
                 "rows": rows,
+                "chat": chat,
                 "summary": summary,
             },
             fh,

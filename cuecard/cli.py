@@ -28,6 +28,11 @@ def _add_chat(sub):
         action="store_true",
         help="with scripted input, echo each customer line: a readable conversation",
     )
+    p.add_argument(
+        "--no-cache",
+        action="store_true",
+        help="load and fit the rule set afresh, neither reading nor writing the load cache (see README: load cache)",
+    )
     p.set_defaults(func=cmd_chat)
 
 
@@ -69,6 +74,11 @@ def _add_test(sub):
     p.add_argument("rules", help="rule-set YAML file")
     p.add_argument("tests", nargs="?", help="test file (default: RULES with .tests.yaml in place of .yaml)")
     p.add_argument("-q", "--quiet", action="store_true", help="print only failures and the summary")
+    p.add_argument(
+        "--no-cache",
+        action="store_true",
+        help="load and fit the rule set afresh, neither reading nor writing the load cache (see README: load cache)",
+    )
     p.set_defaults(func=cmd_test)
 
 
@@ -504,7 +514,8 @@ def cmd_chat(args) -> int:
     from cuecard.repl import run
     from cuecard.runtime.interpreter import Interpreter
 
-    return run(Interpreter.from_file(args.rules), json_mode=args.json, transcript=args.transcript)
+    interpreter = Interpreter.from_file(args.rules, cache=not args.no_cache)
+    return run(interpreter, json_mode=args.json, transcript=args.transcript)
 
 
 def cmd_lint(args) -> int:
@@ -531,7 +542,7 @@ def _prefixes(text: str):
 def cmd_test(args) -> int:
     from cuecard.runtime.conversation_tests import run_test_file
 
-    report = run_test_file(args.rules, args.tests)
+    report = run_test_file(args.rules, args.tests, cache=not args.no_cache)
     print(report.format(quiet=args.quiet))
     return 0 if report.ok else 1
 

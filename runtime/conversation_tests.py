@@ -257,12 +257,15 @@ def run_tests(interpreter: Interpreter, dialogues) -> TestReport:
     return TestReport(len(dialogues), n_turns, tuple(failures), tuple(d.name for d in dialogues))
 
 
-def run_test_file(rules_path: str, tests_path: str | None = None) -> TestReport:
-    """Load a rule set and its tests (default: ``RULES.tests.yaml``), check the tests' names, run them."""
+def run_test_file(rules_path: str, tests_path: str | None = None, *, cache: bool = True) -> TestReport:
+    """Load a rule set and its tests (default: ``RULES.tests.yaml``), check the tests' names, run them.
+
+    ``cache``: take the loaded rule set from the load cache (see :meth:`Interpreter.from_file`).
+    """
     tests_path = tests_path or default_tests_path(rules_path)
     if not os.path.exists(tests_path):
         raise CuecardError(f"no test file {tests_path!r}; give one as the second argument")
-    interpreter = Interpreter.from_file(rules_path)
+    interpreter = Interpreter.from_file(rules_path, cache=cache)
     dialogues, source = load_tests_with_source(tests_path)
     check_against(dialogues, interpreter.ruleset, source)
     return run_tests(interpreter, dialogues)

@@ -40,13 +40,12 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 from .errors import RuntimeStateError
-from .loader import load
-from .matcher import fit_matcher
+from .fitting import FittedRuleSet, fit_ruleset
+from .load_cache import load_fitted
 from .model import Rule, RuleSet
 from .plugins import ObservedTurn, load_scorers
 from .rule_index import SILENCE, UNKNOWN, customer_key, holds, index_rules
 from .text import stem_word, word_stems
-from .topic_state import TopicStateEstimator
 
 
 @dataclass(frozen=True)
@@ -141,11 +140,14 @@ class NearMiss:
 class Interpreter:
     """Everything the rule set determines, fit once at load; ``step`` is pure."""
 
-    def __init__(self, ruleset: RuleSet, scorers=None):
+    def __init__(self, ruleset: RuleSet, scorers=None, *, fitted: FittedRuleSet | None = None):
+        """``fitted``: the rule set's matcher and estimator, already fit (from the load cache); else fit here."""
+        if fitted is None:
+            fitted = fit_ruleset(ruleset)
+        elif fitted.ruleset is not ruleset:
+            raise ValueError("fitted is the fit of another rule set")
         self.ruleset = ruleset
-        settings = ruleset.matcher
-        self.vectorizer, self.matcher, vectors, owners = fit_matcher(ruleset.actions_of("customer"), settings)
-        self.topic_estimator = TopicStateEstimator().fit_vectors(vectors, owners, ruleset)
+        self.vectorizer, self.matcher, self.topic_estimator = fitted.vectorizer, fitted.matcher, fitted.topic_estimator
         self.topic_words = {}  # stem -> (topic, the word as the rule set writes it)
         for topic in ruleset.topics:
             for word in topic.words:
@@ -155,9 +157,14 @@ class Interpreter:
         self.scorers = load_scorers(ruleset) if scorers is None else list(scorers)
 
     @classmethod
-    def from_file(cls, path) -> Interpreter:
-        """Load the rule-set file at ``path`` and fit an interpreter for it (its plugins too)."""
-        return cls(load(path))
+    def from_file(cls, path, *, cache: bool = True) -> Interpreter:
+        """Load the rule-set file at ``path`` and fit an interpreter for it (its plugins too).
+
+        With ``cache`` (the default) the loaded and fitted rule set comes from the load cache when this
+        exact file was loaded before (:mod:`.load_cache`); ``cache=False`` loads and fits it afresh.
+        """
+        fitted = load_fitted(path, cache=cache)
+        return cls(fitted.ruleset, fitted=fitted)
 
     # -- rule index ---------------------------------------------------------------
 

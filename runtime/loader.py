@@ -24,6 +24,7 @@ import difflib
 import os
 from dataclasses import dataclass
 
+from .bulk import collector_paused
 from .errors import Diagnostic, RuleSetError, RuleSyntaxError, Span
 from .model import ROLES, SOURCES, Action, Condition, MatcherSettings, Plugin, Rule, RuleSet, Topic
 from .rule_parser import parse_rule
@@ -81,6 +82,12 @@ def check_file(path: str | os.PathLike, *, max_bytes: int = MAX_BYTES) -> LoadRe
 
 
 def check_text(text: str, path: str = "<string>") -> LoadResult:
+    """Load ``text`` (the contents of ``path``) leniently: the rule set (None if unusable) and every diagnostic."""
+    with collector_paused():
+        return _check_text(text, path)
+
+
+def _check_text(text: str, path: str) -> LoadResult:
     doc = read_yaml(path, text)
     diags = list(doc.diagnostics)
     if doc.fatal:

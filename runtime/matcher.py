@@ -79,6 +79,24 @@ class NearestCentroidMatcher:
         self._postings = PostingLists(centroids)
         return self
 
+    def fitted_state(self) -> tuple[dict, dict]:
+        """(parameters and action ids, arrays): what :meth:`from_fitted_state` rebuilds it from."""
+        c = self.centroids_
+        arrays = {"data": c.data, "indices": c.indices, "indptr": c.indptr, "shape": np.array(c.shape, dtype=np.int64)}
+        return {"prune": self.prune, "action_ids": list(self.action_ids_)}, arrays
+
+    @classmethod
+    def from_fitted_state(cls, plain: dict, arrays: dict) -> NearestCentroidMatcher:
+        """The fitted matcher :meth:`fitted_state` described (its centroids already pruned and unit length)."""
+        out = cls(prune=float(plain["prune"]))
+        out.action_ids_ = tuple(plain["action_ids"])
+        rows, columns = (int(n) for n in arrays["shape"])
+        if rows != len(out.action_ids_):
+            raise ValueError("centroids and action ids differ in number")
+        out.centroids_ = sparse.csr_matrix((arrays["data"], arrays["indices"], arrays["indptr"]), shape=(rows, columns))
+        out._postings = PostingLists(out.centroids_)
+        return out
+
     def _pruned(self, centroids: sparse.csr_matrix) -> sparse.csr_matrix:
         coo = centroids.tocoo()
         df = np.bincount(coo.col, minlength=centroids.shape[1])

@@ -56,6 +56,27 @@ class TopicStateEstimator:
         self._by_feature = np.ascontiguousarray(self.coef_.T)  # one row per feature: a turn reads a few rows
         return self
 
+    def fitted_state(self) -> tuple[dict, dict]:
+        """(parameters and classes, arrays): what :meth:`from_fitted_state` rebuilds it from."""
+        plain = {"C": self.C, "max_iter": self.max_iter, "classes": list(self.classes_), "n_examples": self.n_examples_}
+        return plain, {"coef": self.coef_, "intercept": self.intercept_}
+
+    @classmethod
+    def from_fitted_state(cls, plain: dict, arrays: dict) -> TopicStateEstimator:
+        """The fitted estimator :meth:`fitted_state` described."""
+        out = cls(C=float(plain["C"]), max_iter=int(plain["max_iter"]))
+        out.classes_ = tuple(plain["classes"])
+        out.n_examples_ = int(plain["n_examples"])
+        coef, intercept = (
+            np.asarray(arrays["coef"], dtype=np.float64),
+            np.asarray(arrays["intercept"], dtype=np.float64),
+        )
+        if coef.ndim != 2 or coef.shape[0] != intercept.shape[0]:
+            raise ValueError("coefficients and intercepts differ in shape")
+        out.coef_, out.intercept_ = np.ascontiguousarray(coef), intercept
+        out._by_feature = np.ascontiguousarray(out.coef_.T)
+        return out
+
     def probabilities(self, indices, weights) -> dict[str, float]:
         """P(class | utterance) for every class, topics and 'no update'."""
         if not hasattr(self, "classes_"):

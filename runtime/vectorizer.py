@@ -105,6 +105,36 @@ class UtteranceVectorizer:
         self._idf = self.idf_.tolist()
         self._keyword = self.is_keyword_.tolist()
 
+    def fitted_state(self) -> tuple[dict, dict]:
+        """(parameters and vocabulary as plain data, arrays): what :meth:`from_fitted_state` rebuilds it from."""
+        plain = {
+            "ngram_range": list(self.ngram_range),
+            "keyword_weight": float(self.keyword_weight),
+            "min_df": self.min_df,
+            "sublinear_tf": self.sublinear_tf,
+            "masked": sorted(self.masked),
+            "vocabulary": list(self.vocabulary_),  # in index order: a dict keeps insertion order
+            "n_documents": self.n_documents_,
+        }
+        return plain, {"idf": self.idf_, "is_keyword": self.is_keyword_}
+
+    @classmethod
+    def from_fitted_state(cls, plain: dict, arrays: dict) -> UtteranceVectorizer:
+        """The fitted vectorizer :meth:`fitted_state` described."""
+        low, high = plain["ngram_range"]
+        out = cls(
+            (low, high), plain["keyword_weight"], plain["min_df"], plain["sublinear_tf"], frozenset(plain["masked"])
+        )
+        out._validate()
+        vocab = plain["vocabulary"]
+        idf, keyword = np.asarray(arrays["idf"], dtype=np.float64), np.asarray(arrays["is_keyword"], dtype=bool)
+        if idf.shape != (len(vocab),) or keyword.shape != (len(vocab),):
+            raise ValueError("vocabulary and weights differ in length")
+        out.vocabulary_ = {g: i for i, g in enumerate(vocab)}
+        out.idf_, out.is_keyword_, out.n_documents_ = idf, keyword, int(plain["n_documents"])
+        out._idf, out._keyword = idf.tolist(), keyword.tolist()
+        return out
+
     @property
     def n_features(self) -> int:
         return len(self.vocabulary_)
