@@ -9,6 +9,7 @@
 
 from __future__ import annotations
 
+import re
 from functools import lru_cache
 
 from lark import Lark, Token, Transformer, UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
@@ -17,7 +18,16 @@ from .errors import LineProblem, RuleSyntaxError
 from .model import Condition, Effect
 from .rule_text import NO_TOPIC, RESERVED, format_condition, format_effect, format_rule
 
-__all__ = ["RESERVED", "SYNTAX_MISTAKES", "format_condition", "format_effect", "format_rule", "parse_rule", "parser"]
+__all__ = [
+    "RESERVED",
+    "SYNTAX_MISTAKES",
+    "format_condition",
+    "format_effect",
+    "format_rule",
+    "parse_rule",
+    "parse_with_grammar",
+    "parser",
+]
 
 
 # Friendly messages for common mistakes: (message, bad examples).  lark's
@@ -129,12 +139,80 @@ def parse_rule(line: str, locate=lambda column: None):
     ``locate(column)`` maps a 1-based column of ``line`` to a span in the file.
     Raises :class:`~cuecard.runtime.errors.RuleSyntaxError` when the line does not parse.
     """
+    fast = _parse_plain(line, locate)
+    return fast if fast is not None else parse_with_grammar(line, locate)
+
+
+def parse_with_grammar(line: str, locate=lambda column: None):
+    """:func:`parse_rule` by the lark grammar alone: the reference the fast reader of well-formed lines matches."""
     try:
         tree = parser().parse(line)
     except UnexpectedInput as exc:
         raise RuleSyntaxError(_describe(line, exc)) from None
     conditions, effects = _ToAst(locate).transform(tree)
     return conditions, effects
+
+
+# The rule language is regular: a well-formed line is words and commas between spaces and tabs.  Compiled
+# rule sets have thousands of lines and lark's parse was a third of their load, so a well-formed line is read
+# here in one pass; anything this reader does not take whole goes to lark, which words the error.  A property
+# test holds the two to the same result on every line.
+_LEXEME = re.compile(r"[ \t]*(?:(,)|([A-Za-z0-9_][A-Za-z0-9_\-]*))")
+_NAMED = {"customer", "topic", "at", "after"}  # condition keywords followed by a name
+_BARE = {"silence", "unknown", "otherwise"}
+
+
+def _parse_plain(line: str, locate):
+    """(conditions, effects) of a well-formed line, exactly as the grammar gives them; None for anything else."""
+    words, pos, end = [], 0, len(line.rstrip(" \t"))
+    while pos < end:
+        m = _LEXEME.match(line, pos)
+        if m is None or m.end() == pos:
+            return None
+        words.append((m.group(1) or m.group(2), m.start(m.lastindex) + 1))
+        pos = m.end()
+    if len(words) < 4 or words[0][0] != "IF":
+        return None
+    conditions, effects, i, n = [], [], 1, len(words)
+    while True:  # conditions: condition ("," condition)*
+        if i >= n:
+            return None
+        word = words[i][0]
+        if word in _BARE:
+            conditions.append(Condition(word, None, None))
+            i += 1
+        elif word in _NAMED and i + 1 < n and _is_name(words[i + 1][0]):
+            value, column = words[i + 1]
+            if word == "topic" and value == NO_TOPIC:
+                value = None
+            conditions.append(Condition(word, value, locate(column)))
+            i += 2
+        else:
+            return None
+        if i < n and words[i][0] == ",":
+            i += 1
+            continue
+        break
+    if i >= n or words[i][0] != "THEN":
+        return None
+    i += 1
+    while True:  # effects: effect ("," effect)*
+        if i + 1 >= n or words[i][0] not in ("say", "topic") or not _is_name(words[i + 1][0]):
+            return None
+        (kind, _), (value, column) = words[i], words[i + 1]
+        if kind == "topic" and value == NO_TOPIC:
+            value = None
+        effects.append(Effect(kind, value, locate(column)))
+        i += 2
+        if i == n:
+            return tuple(conditions), tuple(effects)
+        if words[i][0] != ",":
+            return None
+        i += 1
+
+
+def _is_name(word: str) -> bool:
+    return word != "," and word not in RESERVED
 
 
 def _describe(line: str, exc: UnexpectedInput) -> LineProblem:

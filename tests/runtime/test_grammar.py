@@ -87,3 +87,80 @@ def test_grammar_is_package_data():
     from cuecard.runtime.rule_parser import parser
 
     assert parser().options.parser == "lalr"
+
+
+# -- the fast reader of well-formed lines against the grammar ---------------------------------------------
+
+import glob  # noqa: E402
+import os  # noqa: E402
+import re  # noqa: E402
+
+from helpers import ROOT  # noqa: E402
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from cuecard.runtime.rule_parser import parse_with_grammar  # noqa: E402
+
+
+def _both(line):
+    """(what parse_rule gives, what the grammar alone gives); an error as its message."""
+    out = []
+    for parse in (parse_rule, parse_with_grammar):
+        try:
+            conditions, effects = parse(line, locate=lambda column: column)
+            out.append(([(c.kind, c.value, c.span) for c in conditions], [(e.kind, e.value, e.span) for e in effects]))
+        except RuleSyntaxError as exc:
+            out.append(str(exc))
+    return out
+
+
+def _committed_lines():
+    """Every rule line of the committed rule sets and fixtures, as written (bad ones included)."""
+    pattern = re.compile(r"^\s*-\s+(?:rule:\s+)?(['\"]?)(IF\b.*?)\1\s*$")
+    lines = []
+    for path in glob.glob(os.path.join(ROOT, "rules", "**", "*.yaml"), recursive=True) + glob.glob(
+        os.path.join(ROOT, "tests", "fixtures", "**", "*.yaml"), recursive=True
+    ):
+        with open(path, encoding="utf-8") as fh:
+            lines += [m.group(2) for m in map(pattern.match, fh) if m]
+    return lines
+
+
+COMMITTED = _committed_lines()
+
+
+def test_every_committed_rule_line_reads_as_the_grammar_reads_it():
+    assert len(COMMITTED) > 10000
+    for line in COMMITTED:
+        fast, grammar = _both(line)
+        assert fast == grammar, line
+
+
+WORDS = ["IF", "THEN", "customer", "silence", "unknown", "topic", "at", "after", "otherwise", "say", "none"]
+WORDS += ["a", "hello_there", "x-1", "-x", "9lives", "IFx", "sayy", "Customer", "if"]
+PIECES = st.lists(
+    st.one_of(st.sampled_from(WORDS), st.sampled_from([",", " ", "\t", "  ", "!", "é", "\n", ", "])), max_size=14
+)
+
+
+@settings(max_examples=600, deadline=None)
+@given(PIECES, st.booleans())
+def test_any_line_reads_as_the_grammar_reads_it(pieces, spaced):
+    line = (" " if spaced else "").join(pieces)
+    fast, grammar = _both(line)
+    assert fast == grammar
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    st.lists(st.sampled_from(["customer a", "silence", "topic none", "at b", "after c", "otherwise"]), min_size=1),
+    st.lists(st.sampled_from(["say d", "topic e", "topic none"]), min_size=1),
+    st.sampled_from([", ", ",", " , ", "\t,\t"]),
+)
+def test_well_formed_lines_take_the_fast_reader(conditions, effects, comma):
+    line = f"IF {comma.join(conditions)} THEN {comma.join(effects)}"
+    fast, grammar = _both(line)
+    assert fast == grammar
+    from cuecard.runtime import rule_parser
+
+    assert rule_parser._parse_plain(line, lambda column: column) is not None
