@@ -17,7 +17,6 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import sparse
 from scipy.cluster.hierarchy import linkage
-from scipy.spatial.distance import squareform
 
 from .dynamic_tree_cut import cutree_hybrid
 from .params import SpeechClusteringParams
@@ -63,13 +62,45 @@ def _nearest(vectors, centroids, max_distance, chunk=4096):
     return out
 
 
-def cosine_distances(vectors: sparse.csr_matrix) -> np.ndarray:
+def _distance_rows(vectors: sparse.csr_matrix, block: int):
+    """(first row, float32 cosine distances of ``block`` rows to all rows), block after block.
+
+    Each entry is the same sum in the same order as in the whole product, so
+    the distances are identical to those of ``(V @ V.T)`` at once; the whole
+    product in float64 would hold twice the float32 result again at its peak.
+    """
+    transposed = vectors.T.tocsr()  # converted once, not once a block
+    for start in range(0, vectors.shape[0], block):
+        rows = (vectors[start : start + block] @ transposed).toarray().astype(np.float32)
+        np.subtract(1.0, rows, out=rows)
+        np.clip(rows, 0.0, 2.0, out=rows)
+        yield start, rows
+
+
+def cosine_distances(vectors: sparse.csr_matrix, block: int = 2048) -> np.ndarray:
     """Square cosine distances of unit rows, float32 to halve the memory."""
-    similarity = (vectors @ vectors.T).toarray().astype(np.float32, copy=False)
-    np.subtract(1.0, similarity, out=similarity)
-    np.clip(similarity, 0.0, 2.0, out=similarity)
-    np.fill_diagonal(similarity, 0.0)
-    return similarity
+    n = vectors.shape[0]
+    distances = np.empty((n, n), dtype=np.float32)
+    for start, rows in _distance_rows(vectors, block):
+        distances[start : start + len(rows)] = rows
+    np.fill_diagonal(distances, 0.0)
+    return distances
+
+
+def condensed_cosine_distances(vectors: sparse.csr_matrix, block: int = 2048) -> np.ndarray:
+    """The upper triangle of :func:`cosine_distances` as the float64 vector ``linkage`` takes.
+
+    Written straight from the blocks, without the square matrix: ``linkage``
+    copies its input, so the square one beside it was a third matrix at the
+    clustering's peak (7.5 GB for a 25,000-utterance sample; 5 GB without).
+    """
+    n = vectors.shape[0]
+    out = np.empty(n * (n - 1) // 2, dtype=np.float64)
+    for start, rows in _distance_rows(vectors, block):
+        for k, row in enumerate(rows, start):
+            at = k * n - k * (k + 1) // 2  # where row k's entries right of the diagonal begin
+            out[at : at + n - k - 1] = row[k + 1 :]
+    return out
 
 
 def cluster_speech(vectors: sparse.csr_matrix, params: SpeechClusteringParams | None = None) -> SpeechClusters:
@@ -81,10 +112,10 @@ def cluster_speech(vectors: sparse.csr_matrix, params: SpeechClusteringParams | 
     rng = np.random.default_rng(params.seed)
     sample = np.sort(rng.choice(n, params.sample_size, replace=False)) if n > params.sample_size else np.arange(n)
     sub = vectors[sample]
-    distances = cosine_distances(sub)
-    condensed = squareform(distances, checks=False).astype(np.float64)
+    condensed = condensed_cosine_distances(sub)
     tree = linkage(condensed, method="average")
     del condensed
+    distances = cosine_distances(sub)  # again, now that linkage's copy is gone: the cut reads it square
     cut = cutree_hybrid(tree, distances, min_cluster_size=params.min_cluster_size, deep_split=params.deep_split) - 1
     # second pass: drop noisy clusters
     keep = []
