@@ -20,6 +20,7 @@ from cuecard.runtime.model import RuleSet
 from .merge import RuleDiff, emit
 from .params import CompileParams
 from .pipeline import CompileReport, compile_corpus
+from .progress import Reporter
 
 SKIPPED_SHOWN = 10
 
@@ -92,6 +93,7 @@ def compile_file(
     force: bool = False,
     skip_bad: bool = False,
     progress: Callable[[str], None] = lambda message: None,
+    steps: Reporter | None = None,
     profile_memory: bool = False,
 ) -> CompileResult:
     """Compile the corpus file ``corpus`` into the rule-set file ``output``.
@@ -99,7 +101,8 @@ def compile_file(
     Raises :class:`~cuecard.runtime.errors.CorpusError` on a malformed record
     (unless ``skip_bad``), :class:`~cuecard.runtime.errors.CompileError` when
     the corpus has no interactions or ``output`` exists but does not load
-    (unless ``force``).  ``progress`` gets a line as each step starts.
+    (unless ``force``).  ``progress`` gets a line as each step starts, ``steps`` how far the long loops
+    inside a stage are (:mod:`.progress`).
     """
     start = time.perf_counter()
     reader = CorpusReader(corpus, skip_bad=skip_bad)
@@ -113,6 +116,7 @@ def compile_file(
         name=name or default_name(output),
         corpus=corpus,
         progress=lambda message: progress(f"  {message}"),
+        steps=steps,
         profile_memory=profile_memory,
     )
     merged, diff, backup = emit(ruleset, output, dry_run=dry_run, force=force)

@@ -30,6 +30,7 @@ from cuecard.corpus.model import interaction_to_record
 from cuecard.runtime.model import RuleSet
 
 from .params import CompileParams
+from .progress import Reporter, reporting
 from .stages.rules import rules
 from .stages.sequences import sequences
 from .stages.speech_actions import speech_actions
@@ -136,6 +137,7 @@ def compile_corpus(
     name: str = "compiled",
     corpus: str = "",
     progress: Callable[[str], None] = lambda message: None,
+    steps: Reporter | None = None,
     profile_memory: bool = False,
 ) -> tuple[RuleSet, CompileReport]:
     """Compile interactions into a rule set; returns it and a report of every stage.
@@ -143,15 +145,17 @@ def compile_corpus(
     ``corpus`` names the source in the file's provenance; ``progress`` gets a
     line as each stage starts; ``profile_memory`` records each stage's peak
     memory with tracemalloc (which slows the stages down: the benchmarks turn
-    it on).
+    it on); ``steps`` gets (what, done, total) from the loops that take long
+    on a large corpus (:mod:`.progress`).
     """
     params = params if params is not None else CompileParams()
     state = CompileState.start(interactions, params, name)
     report = CompileReport()
-    for stage in STAGES:
-        progress(f"{stage.name} ...")
-        state, timing = _run(stage, state, profile_memory)
-        report.stages.append(timing)
+    with reporting(steps):
+        for stage in STAGES:
+            progress(f"{stage.name} ...")
+            state, timing = _run(stage, state, profile_memory)
+            report.stages.append(timing)
     found = state.ruleset
     report.counts = {
         "interactions": len(state.turns),

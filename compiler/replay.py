@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from typing import Protocol
 
 from .params import CompileParams
+from .progress import counted
 from .state import Exchange, Sequence
 
 
@@ -36,7 +37,7 @@ class TopicTracker(Protocol):
 
 def replay(sequences, tracker: TopicTracker) -> Iterator[tuple[Sequence, Exchange, str | None]]:
     """Every exchange, in order, with the topic its reply was chosen under; each interaction starts with no topic."""
-    for seq in sequences:
+    for seq in counted(sequences, "replaying the corpus") if hasattr(sequences, "__len__") else sequences:
         topic = None
         for exchange in seq.exchanges:
             topic = tracker.heard(topic, exchange)

@@ -20,6 +20,7 @@ from scipy.cluster.hierarchy import linkage
 
 from .dynamic_tree_cut import cutree_hybrid
 from .params import SpeechClusteringParams
+from .progress import advance
 
 UNCLUSTERED = -1
 
@@ -54,15 +55,17 @@ def _nearest(vectors, centroids, max_distance, chunk=4096):
     out = np.full(vectors.shape[0], UNCLUSTERED, dtype=np.int64)
     if centroids.shape[0] == 0:
         return out
-    for start in range(0, vectors.shape[0], chunk):
+    n = vectors.shape[0]
+    for start in range(0, n, chunk):
         sims = (vectors[start : start + chunk] @ centroids.T).toarray()
         best = sims.argmax(axis=1)
         ok = 1.0 - sims[np.arange(len(best)), best] <= max_distance
         out[start : start + chunk][ok] = best[ok]
+        advance(f"assigning {n:,} utterances to clusters", min(start + chunk, n), n)
     return out
 
 
-def _distance_rows(vectors: sparse.csr_matrix, block: int):
+def _distance_rows(vectors: sparse.csr_matrix, block: int, what: str):
     """(first row, float32 cosine distances of ``block`` rows to all rows), block after block.
 
     Each entry is the same sum in the same order as in the whole product, so
@@ -70,10 +73,12 @@ def _distance_rows(vectors: sparse.csr_matrix, block: int):
     product in float64 would hold twice the float32 result again at its peak.
     """
     transposed = vectors.T.tocsr()  # converted once, not once a block
-    for start in range(0, vectors.shape[0], block):
+    n = vectors.shape[0]
+    for start in range(0, n, block):
         rows = (vectors[start : start + block] @ transposed).toarray().astype(np.float32)
         np.subtract(1.0, rows, out=rows)
         np.clip(rows, 0.0, 2.0, out=rows)
+        advance(f"{what} of {n:,} utterances", start + len(rows), n)
         yield start, rows
 
 
@@ -81,7 +86,7 @@ def cosine_distances(vectors: sparse.csr_matrix, block: int = 2048) -> np.ndarra
     """Square cosine distances of unit rows, float32 to halve the memory."""
     n = vectors.shape[0]
     distances = np.empty((n, n), dtype=np.float32)
-    for start, rows in _distance_rows(vectors, block):
+    for start, rows in _distance_rows(vectors, block, "distances for the cut"):
         distances[start : start + len(rows)] = rows
     np.fill_diagonal(distances, 0.0)
     return distances
@@ -96,7 +101,7 @@ def condensed_cosine_distances(vectors: sparse.csr_matrix, block: int = 2048) ->
     """
     n = vectors.shape[0]
     out = np.empty(n * (n - 1) // 2, dtype=np.float64)
-    for start, rows in _distance_rows(vectors, block):
+    for start, rows in _distance_rows(vectors, block, "distances for linkage"):
         for k, row in enumerate(rows, start):
             at = k * n - k * (k + 1) // 2  # where row k's entries right of the diagonal begin
             out[at : at + n - k - 1] = row[k + 1 :]

@@ -257,7 +257,11 @@ def _add_compile(sub):
         "learner with its defaults and --seed, as NAME.curiosity.yaml and .safetensors)",
     )
     p.add_argument("--profile-memory", action="store_true", help="also measure each stage's peak memory (slower)")
-    p.add_argument("--no-progress", action="store_true", help="with --plugin: no progress bar while training")
+    p.add_argument(
+        "--no-progress",
+        action="store_true",
+        help="no progress bars (for the compile's longer steps, and for training with --plugin)",
+    )
     _memory_options(p)
     p.set_defaults(func=cmd_compile)
 
@@ -649,6 +653,34 @@ def cmd_train_curiosity(args) -> int:
     return 0
 
 
+def _step_bars(delay: float = 2.0):
+    """(reporter, close) drawing one bar with the time left for each long step of a compile.
+
+    A step shows only once it has run ``delay`` seconds: most steps of a small corpus take less.
+    """
+    from tqdm import tqdm
+
+    bar, current = None, None
+
+    def report(what: str, done: int, total: int) -> None:
+        nonlocal bar, current
+        if bar is None or what != current:
+            if bar is not None:
+                bar.close()
+            fmt = "    {desc}: {percentage:3.0f}% [{elapsed} so far, about {remaining} left]"
+            bar, current = tqdm(total=total, desc=what, bar_format=fmt, file=sys.stderr, leave=False, delay=delay), what
+        bar.update(done - bar.n)
+        if done >= total:
+            bar.close()
+            bar, current = None, None
+
+    def close() -> None:
+        if bar is not None:
+            bar.close()
+
+    return report, close
+
+
 def cmd_compile(args) -> int:
     from cuecard.compiler.compile_file import compile_file
     from cuecard.compiler.params import params_from_options
@@ -657,17 +689,22 @@ def cmd_compile(args) -> int:
         # the memory plugin's answer is often a rare sibling of the plain one; curiosity explores the top k
         args.plugin_alternatives = 12 if args.plugin == "memory" else CURIOSITY_ALTERNATIVES
     params = params_from_options(**{name: getattr(args, name) for name in COMPILE_OPTIONS})
-    result = compile_file(
-        args.corpus,
-        args.output,
-        params,
-        name=args.name,
-        dry_run=args.dry_run,
-        force=args.force,
-        skip_bad=args.skip_bad,
-        progress=_stderr,
-        profile_memory=args.profile_memory,
-    )
+    steps, close_bars = (None, lambda: None) if args.no_progress else _step_bars()
+    try:
+        result = compile_file(
+            args.corpus,
+            args.output,
+            params,
+            name=args.name,
+            dry_run=args.dry_run,
+            force=args.force,
+            skip_bad=args.skip_bad,
+            progress=_stderr,
+            steps=steps,
+            profile_memory=args.profile_memory,
+        )
+    finally:
+        close_bars()
     if result.skipped:
         _stderr(result.skipped_lines())
     _stderr(result.stage_lines())

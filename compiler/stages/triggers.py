@@ -45,6 +45,7 @@ from cuecard.runtime.model import MatcherSettings, RuleSet, Topic, trigger_map
 from cuecard.runtime.rule_index import UNKNOWN
 
 from ..p_trans import most_likely_topic, p_trans
+from ..progress import counted
 from ..replay import EstimatorTracker
 from ..state import CompileState
 from ..topic_names import names_from_words, phases
@@ -251,7 +252,7 @@ def _said(draft: RuleSet, sequences) -> tuple[dict[str, Counter], dict[str, Coun
     tracker = EstimatorTracker(Interpreter(draft, scorers=[]))
     said: dict[str, Counter] = defaultdict(Counter)
     unset: dict[str, Counter] = defaultdict(Counter)
-    for seq in sequences:
+    for seq in counted(sequences, "replaying the corpus") if hasattr(sequences, "__len__") else sequences:
         topic, set_by = None, None
         for exchange in seq.exchanges:
             heard = tracker.heard(topic, exchange)
