@@ -95,14 +95,21 @@ def test_interactive_terminal_session(tmp_path):
     assert (tmp_path / ".cuecard_history").exists()
 
 
-def test_committed_transcript_is_what_the_chat_says_today():
-    folder = os.path.join(ROOT, "examples", "travel_agent")
-    with open(os.path.join(folder, "chat_script.txt"), encoding="utf-8") as fh:
-        result = cuecard("chat", "--transcript", TRAVEL, stdin=fh.read())
-    with open(os.path.join(folder, "transcript.txt"), encoding="utf-8") as fh:
+def _committed_chat(rules: str, example: str, script: str, transcript: str) -> str:
+    """What ``cuecard chat --transcript RULES < examples/EXAMPLE/SCRIPT`` prints, checked against TRANSCRIPT."""
+    folder = os.path.join(ROOT, "examples", example)
+    with open(os.path.join(folder, script), encoding="utf-8") as fh:
+        result = cuecard("chat", "--transcript", rules, stdin=fh.read())
+    with open(os.path.join(folder, transcript), encoding="utf-8") as fh:
         assert result.stdout == fh.read(), (
-            "regenerate: cuecard chat --transcript rules/travel_agent.yaml < examples/travel_agent/chat_script.txt"
+            f"regenerate: cuecard chat --transcript {os.path.relpath(rules, ROOT)} "
+            f"< examples/{example}/{script} > examples/{example}/{transcript}"
         )
+    return result.stdout
+
+
+def test_committed_transcript_is_what_the_chat_says_today():
+    _committed_chat(TRAVEL, "travel_agent", "chat_script.txt", "transcript.txt")
 
 
 CAMERA_MEMORY = os.path.join(ROOT, "rules", "compiled", "camera_shop_memory.yaml")
@@ -113,16 +120,8 @@ def test_the_camera_shop_answers_from_what_the_customer_said_turns_earlier():
     from cuecard.runtime.interpreter import Interpreter, Session
     from cuecard.runtime.loader import load
 
-    folder = os.path.join(ROOT, "examples", "camera_shop")
-    with open(os.path.join(folder, "memory_chat.txt"), encoding="utf-8") as fh:
-        script = fh.read()
-    result = cuecard("chat", "--transcript", CAMERA_MEMORY, stdin=script)
-    with open(os.path.join(folder, "memory_transcript.txt"), encoding="utf-8") as fh:
-        assert result.stdout == fh.read(), (
-            "regenerate: cuecard chat --transcript rules/compiled/camera_shop_memory.yaml "
-            "< examples/camera_shop/memory_chat.txt > examples/camera_shop/memory_transcript.txt"
-        )
-    conversations = result.stdout.split("(new conversation)")
+    said = _committed_chat(CAMERA_MEMORY, "camera_shop", "memory_chat.txt", "memory_transcript.txt")
+    conversations = said.split("(new conversation)")
     assert "agent> yes it is a point and shoot camera which makes it suitable for travel" in conversations[0]
     assert "agent> it is a point and shoot camera\n" in conversations[1]  # the same question, nothing said of travel
     # the hiker and the family are in the transcript as the plugin answers them (README, "The memory plugin")
@@ -139,16 +138,8 @@ CAMERA_CURIOSITY = os.path.join(ROOT, "rules", "compiled", "camera_shop_curiosit
 
 def test_the_curious_camera_shop_answers_the_same_greeting_differently_once_it_learned_the_reply():
     """The committed camera shop with its curiosity plugin: the scripted chat of README, 'The curiosity plugin'."""
-    folder = os.path.join(ROOT, "examples", "camera_shop")
-    with open(os.path.join(folder, "curiosity_chat.txt"), encoding="utf-8") as fh:
-        script = fh.read()
-    result = cuecard("chat", "--transcript", CAMERA_CURIOSITY, stdin=script)
-    with open(os.path.join(folder, "curiosity_transcript.txt"), encoding="utf-8") as fh:
-        assert result.stdout == fh.read(), (
-            "regenerate: cuecard chat --transcript rules/compiled/camera_shop_curiosity.yaml "
-            "< examples/camera_shop/curiosity_chat.txt > examples/camera_shop/curiosity_transcript.txt"
-        )
-    first, rest = result.stdout.split("customer> i'm looking for a camera", 1)
+    said = _committed_chat(CAMERA_CURIOSITY, "camera_shop", "curiosity_chat.txt", "curiosity_transcript.txt")
+    first, rest = said.split("customer> i'm looking for a camera", 1)
     again, new_customer = rest.split("(new conversation)")
     greeting = first.split("agent> ")[1].splitlines()[0]
     assert f"agent> {greeting}\n" not in again  # the same "hello", another greeting, once the reply was learned
