@@ -37,11 +37,15 @@ def advance(what: str, done: int, total: int) -> None:
 
 
 def counted(items, what: str, total: int | None = None):
-    """``items``, reporting each one finished as a step of ``what`` (``total``: its length by default)."""
-    if _reporter.get() is None:
+    """``items``, reporting each one finished as a step of ``what`` (``total``: its length by default).
+
+    Items of no known length pass through unreported: a bar without an end tells no time left.
+    """
+    if total is None and hasattr(items, "__len__"):
+        total = len(items)
+    if _reporter.get() is None or total is None:
         yield from items
         return
-    total = len(items) if total is None else total
     for done, item in enumerate(items, 1):
         yield item
         advance(what, done, total)

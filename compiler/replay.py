@@ -37,7 +37,7 @@ class TopicTracker(Protocol):
 
 def replay(sequences, tracker: TopicTracker) -> Iterator[tuple[Sequence, Exchange, str | None]]:
     """Every exchange, in order, with the topic its reply was chosen under; each interaction starts with no topic."""
-    for seq in counted(sequences, "replaying the corpus") if hasattr(sequences, "__len__") else sequences:
+    for seq in counted(sequences, "replaying the corpus"):
         topic = None
         for exchange in seq.exchanges:
             topic = tracker.heard(topic, exchange)

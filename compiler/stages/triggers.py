@@ -252,7 +252,7 @@ def _said(draft: RuleSet, sequences) -> tuple[dict[str, Counter], dict[str, Coun
     tracker = EstimatorTracker(Interpreter(draft, scorers=[]))
     said: dict[str, Counter] = defaultdict(Counter)
     unset: dict[str, Counter] = defaultdict(Counter)
-    for seq in counted(sequences, "replaying the corpus") if hasattr(sequences, "__len__") else sequences:
+    for seq in counted(sequences, "replaying the corpus"):
         topic, set_by = None, None
         for exchange in seq.exchanges:
             heard = tracker.heard(topic, exchange)
