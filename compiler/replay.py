@@ -56,14 +56,24 @@ class EstimatorTracker:
     this way so that the estimator's mistakes stay out of what they learn.
     """
 
+    KEPT = 200_000  # distinct utterances whose hearing is kept; past that the memo starts over
+
     def __init__(self, interpreter, hindsight: dict[str, str] | None = None):
         self.interpreter = interpreter
         self.agent_topic = interpreter.agent_topic
         self.hindsight = hindsight or {}
+        # What an utterance says is the same every time it is said: a corpus says the same few things again and
+        # again (a 5,000-interaction simulated camera shop: 36% of its customer utterances are distinct).
+        self._hearings: dict = {}
 
     def heard(self, topic, exchange):
         if exchange.text:
-            new = self.interpreter.estimate_topic(exchange.text, topic)
+            hearing = self._hearings.get(exchange.text)
+            if hearing is None:
+                if len(self._hearings) >= self.KEPT:
+                    self._hearings.clear()
+                hearing = self._hearings[exchange.text] = self.interpreter.hearing(exchange.text)
+            new = hearing.new_topic(topic)
             topic = new if new is not None else topic
         return self.hindsight.get(exchange.agent, topic)
 

@@ -127,6 +127,35 @@ class _Heard:
 
 
 @dataclass(frozen=True)
+class Hearing:
+    """A customer utterance as the rule set hears it, before the topic state: :meth:`Interpreter.hearing`."""
+
+    ranked: tuple  # the most similar customer actions, best first, as (action id, similarity)
+    understood: bool  # the best is similar enough to be the utterance's action
+    estimated: str | None  # the estimator's new topic (None: no update, or not understood)
+    probabilities: tuple  # (class, P) of the estimator, most likely first
+    topic_words: tuple  # (topic, word as the rule set writes it) for each topic the utterance names a word of
+
+    def topic_under(self, topic: str | None) -> tuple[str | None, str | None]:
+        """(the topic the utterance moves the state to from ``topic`` or None, the topic word that set it or None).
+
+        With words of two topics, the current topic's word says nothing new: "and london, after the sahara?"
+        moves from the desert to london.  Words of two other topics ("london or the sahara?") leave it to the
+        estimator.
+        """
+        said = self.topic_words
+        if len(said) > 1:
+            said = tuple(kv for kv in said if kv[0] != topic)
+        if len(said) == 1:
+            return said[0]
+        return self.estimated, None
+
+    def new_topic(self, topic: str | None) -> str | None:
+        """The topic the utterance moves the state to from ``topic`` (None: no update)."""
+        return self.topic_under(topic)[0]
+
+
+@dataclass(frozen=True)
 class NearMiss:
     """A rule that would have fired had one thing been different."""
 
@@ -309,40 +338,47 @@ class Interpreter:
         """The topic a customer utterance moves the state to from ``topic``, or None (no update), as a turn would."""
         return self._understand(text, topic).new_topic
 
-    def _understand(self, text: str | None, topic: str | None = None) -> _Heard:
-        """Match an utterance to a customer action and estimate the topic it moves the state to from ``topic``."""
-        if text is None:
-            return _Heard(SILENCE, None, None, (), None, ())
+    def hearing(self, text: str) -> Hearing:
+        """What a customer utterance says before the topic state enters: the part of a turn that is the text's alone.
+
+        ``hearing(text).new_topic(topic)`` is ``estimate_topic(text, topic)``; a replay of a corpus keeps the
+        hearing of each distinct utterance and does the rest per turn.
+        """
         indices, weights = self.vectorizer.vector(text)
         ranked = self.matcher.match(indices, weights, k=4)
         best, similarity = ranked[0] if ranked else (None, 0.0)
         understood = best is not None and similarity >= self.ruleset.matcher.threshold
-        new_topic, probs = self.topic_estimator.predict(indices, weights)
-        if not understood:
-            # an utterance like nothing in the rule set (often recognition noise) is no evidence of a topic
-            new_topic = None
+        estimated, probs = self.topic_estimator.predict(indices, weights)
         # a topic's own word ("sahara") says which topic.  Not in an utterance like nothing in the rule set
         # (below matcher.word_threshold), as for the estimator: recognition noise is made of the corpus's words too
         # (measured on the simulated travel agent while developing it, 5 folds: topic state right on 80% of ambiguous
         # turns, not 76%; README, "Topic words").  The bar can be lower than the matcher's own: "the cruise sounds
-        # interesting" is like no action well enough to be placed, and still names the cruise.  With words of two
-        # topics, the current topic's word says nothing new: "and london, after the sahara?" moves from the desert
-        # to london.  Words of two other topics ("london or the sahara?") leave it to the estimator.
+        # interesting" is like no action well enough to be placed, and still names the cruise.
         heard_words = best is not None and similarity >= self.ruleset.matcher.word_threshold
         said = dict(self.topic_words[s] for s in word_stems(text) if s in self.topic_words) if heard_words else {}
-        if len(said) > 1:
-            said.pop(topic, None)
-        topic_word = None
-        if len(said) == 1:
-            new_topic, topic_word = next(iter(said.items()))
-        probabilities = tuple(sorted(probs.items(), key=lambda kv: -kv[1]))
+        return Hearing(
+            ranked=tuple(ranked),
+            understood=understood,
+            # an utterance like nothing in the rule set (often recognition noise) is no evidence of a topic
+            estimated=estimated if understood else None,
+            probabilities=tuple(sorted(probs.items(), key=lambda kv: -kv[1])),
+            topic_words=tuple(said.items()),
+        )
+
+    def _understand(self, text: str | None, topic: str | None = None) -> _Heard:
+        """Match an utterance to a customer action and estimate the topic it moves the state to from ``topic``."""
+        if text is None:
+            return _Heard(SILENCE, None, None, (), None, ())
+        hearing = self.hearing(text)
+        best, similarity = hearing.ranked[0] if hearing.ranked else (None, 0.0)
+        new_topic, topic_word = hearing.topic_under(topic)
         return _Heard(
-            key=best if understood else UNKNOWN,
-            action=best if understood else None,
+            key=best if hearing.understood else UNKNOWN,
+            action=best if hearing.understood else None,
             similarity=similarity,
-            runner_ups=tuple(ranked[1:] if understood else ranked),
+            runner_ups=hearing.ranked[1:] if hearing.understood else hearing.ranked,
             new_topic=new_topic,
-            probabilities=probabilities,
+            probabilities=hearing.probabilities,
             topic_word=topic_word,
         )
 

@@ -185,3 +185,31 @@ def test_the_closings_own_actions_stay_in_the_closing_though_said_under_a_produc
     params = CompileParams()
     assert said_under(draft, sequences, params) == {"canon": ["thanks_for_stopping"]}
     assert said_under(draft, sequences, params, stay=frozenset({"thanks_for_stopping"})) == {}
+
+
+def test_replay_hears_each_utterance_once_and_tracks_topics_as_the_runtime_does(interactions):
+    """The tracker keeps the hearing of every distinct utterance; its topics are still estimate_topic's, per turn."""
+    from cuecard.runtime.loader import load
+
+    interpreter = Interpreter(load(os.path.join(ROOT, "rules", "travel_agent.yaml")), scorers=[])
+    state = CompileState.start(interactions, CompileParams(), "replay")
+    for stage in STAGES[:5]:  # through the sequences
+        state = stage.run(state)
+    calls = Counter()
+    hearing = interpreter.hearing
+    interpreter.hearing = lambda text: calls.update([text]) or hearing(text)
+    tracker = EstimatorTracker(interpreter)
+    topics = [(exchange, topic) for _, exchange, topic in replay(state.sequences, tracker)]
+    assert calls and max(calls.values()) == 1
+    said = [ex.text for ex, _ in topics if ex.text]
+    assert len(said) > len(calls)  # the corpus says some things more than once
+    expected = []
+    for seq in state.sequences:
+        topic = None
+        for exchange in seq.exchanges:
+            if exchange.text:
+                topic = interpreter.estimate_topic(exchange.text, topic) or topic
+            expected.append(topic)
+            topic = interpreter.agent_topic.get(exchange.agent, topic)
+    assert [topic for _, topic in topics] == expected
+    assert len({t for t in expected if t}) >= 3
