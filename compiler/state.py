@@ -26,6 +26,7 @@ from cuecard.corpus.model import Interaction, strip_gold
 # the id format the runtime reads, named once there (the stages import them from here)
 from cuecard.runtime.agent_placing import AT as AT
 from cuecard.runtime.agent_placing import WAIT as WAIT
+from cuecard.runtime.fitting import FittedRuleSet
 from cuecard.runtime.model import Action, RuleSet
 from cuecard.runtime.vectorizer import UtteranceVectorizer
 
@@ -124,6 +125,8 @@ class CompileState:
     catalogue: Mapping[str, Action] = field(default_factory=dict)  # every action the rule set may name, by id
     topics: TopicsFound | None = None
     draft: RuleSet | None = None  # actions and topics with their triggers and words; no rules yet
+    # the last replayed draft's matcher and estimator: a later draft with the same customer actions reuses its matcher
+    fitted: FittedRuleSet | None = None
     ruleset: RuleSet | None = None
 
     @classmethod

@@ -8,7 +8,7 @@ what this fit gives.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from .bulk import collector_paused
 from .matcher import NearestCentroidMatcher, fit_matcher
@@ -25,11 +25,29 @@ class FittedRuleSet:
     vectorizer: UtteranceVectorizer
     matcher: NearestCentroidMatcher
     topic_estimator: TopicStateEstimator
+    # what the matcher was fit on, so that a rule set with the same customer actions can reuse it (None: not kept)
+    examples: tuple | None = field(default=None, repr=False, compare=False)
+    # text -> what the vectorizer and matcher made of it: a function of the two alone, so shared with every fit that
+    # reuses them (the interpreter fills it in, bounded)
+    heard: dict = field(default_factory=dict, repr=False, compare=False)
 
 
-def fit_ruleset(ruleset: RuleSet) -> FittedRuleSet:
-    """Fit the matcher on the customer actions' utterances and the topic estimator on the same vectors."""
+def fit_ruleset(ruleset: RuleSet, like: FittedRuleSet | None = None) -> FittedRuleSet:
+    """Fit the matcher on the customer actions' utterances and the topic estimator on the same vectors.
+
+    ``like``: a fit of another rule set.  When that one has the same customer actions and matcher settings, its
+    vectorizer and matcher are this one's too (they are a function of those alone) and only the topic estimator,
+    which depends on the topics' triggers, is fit again: the compiler replays its corpus under several drafts of
+    one rule set that differ in their topics only.
+    """
+    customer = ruleset.actions_of("customer")
     with collector_paused():
-        vectorizer, matcher, vectors, owners = fit_matcher(ruleset.actions_of("customer"), ruleset.matcher)
+        if like is not None and like.examples is not None and like.examples[:2] == (customer, ruleset.matcher):
+            _, _, vectors, owners = like.examples
+            vectorizer, matcher, heard = like.vectorizer, like.matcher, like.heard
+        else:
+            vectorizer, matcher, vectors, owners = fit_matcher(customer, ruleset.matcher)
+            heard = {}
         estimator = TopicStateEstimator().fit_vectors(vectors, owners, ruleset)
-    return FittedRuleSet(ruleset, vectorizer, matcher, estimator)
+    examples = (customer, ruleset.matcher, vectors, owners)
+    return FittedRuleSet(ruleset, vectorizer, matcher, estimator, examples, heard)

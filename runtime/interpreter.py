@@ -169,6 +169,8 @@ class NearMiss:
 class Interpreter:
     """Everything the rule set determines, fit once at load; ``step`` is pure."""
 
+    HEARD_KEPT = 100_000  # distinct utterances whose match is kept (a person says "yes" often); then it starts over
+
     def __init__(self, ruleset: RuleSet, scorers=None, *, fitted: FittedRuleSet | None = None):
         """``fitted``: the rule set's matcher and estimator, already fit (from the load cache); else fit here."""
         if fitted is None:
@@ -177,6 +179,8 @@ class Interpreter:
             raise ValueError("fitted is the fit of another rule set")
         self.ruleset = ruleset
         self.vectorizer, self.matcher, self.topic_estimator = fitted.vectorizer, fitted.matcher, fitted.topic_estimator
+        self.fitted = fitted
+        self._heard = fitted.heard  # text -> (vector, best matches, stems): what this matcher made of it before
         self.topic_words = {}  # stem -> (topic, the word as the rule set writes it)
         for topic in ruleset.topics:
             for word in topic.words:
@@ -344,8 +348,14 @@ class Interpreter:
         ``hearing(text).new_topic(topic)`` is ``estimate_topic(text, topic)``; a replay of a corpus keeps the
         hearing of each distinct utterance and does the rest per turn.
         """
-        indices, weights = self.vectorizer.vector(text)
-        ranked = self.matcher.match(indices, weights, k=4)
+        matched = self._heard.get(text)
+        if matched is None:
+            indices, weights = self.vectorizer.vector(text)
+            matched = (indices, weights, tuple(self.matcher.match(indices, weights, k=4)), tuple(word_stems(text)))
+            if len(self._heard) >= self.HEARD_KEPT:
+                self._heard.clear()
+            self._heard[text] = matched
+        indices, weights, ranked, stems = matched
         best, similarity = ranked[0] if ranked else (None, 0.0)
         understood = best is not None and similarity >= self.ruleset.matcher.threshold
         estimated, probs = self.topic_estimator.predict(indices, weights)
@@ -355,9 +365,9 @@ class Interpreter:
         # turns, not 76%; README, "Topic words").  The bar can be lower than the matcher's own: "the cruise sounds
         # interesting" is like no action well enough to be placed, and still names the cruise.
         heard_words = best is not None and similarity >= self.ruleset.matcher.word_threshold
-        said = dict(self.topic_words[s] for s in word_stems(text) if s in self.topic_words) if heard_words else {}
+        said = dict(self.topic_words[s] for s in stems if s in self.topic_words) if heard_words else {}
         return Hearing(
-            ranked=tuple(ranked),
+            ranked=ranked,
             understood=understood,
             # an utterance like nothing in the rule set (often recognition noise) is no evidence of a topic
             estimated=estimated if understood else None,

@@ -82,21 +82,28 @@ class UtteranceVectorizer:
 
     def fit(self, utterances) -> UtteranceVectorizer:
         """Learn the vocabulary and inverse document frequencies."""
-        self._fit_features([self.analyze(text) for text in utterances])
+        said = Counter(utterances)
+        self._fit_features({text: self.analyze(text) for text in said}, said)
         return self
 
     def fit_transform(self, utterances) -> sparse.csr_matrix:
-        """``fit`` then ``transform``, analysing each utterance once."""
-        features = [self.analyze(text) for text in utterances]
-        self._fit_features(features)
-        return self._matrix(self._weights(grams) for grams in features)
+        """``fit`` then ``transform``, analysing and weighting each distinct utterance once."""
+        utterances = list(utterances)
+        said = Counter(utterances)  # a corpus says the same things again and again
+        features = {text: self.analyze(text) for text in said}
+        self._fit_features(features, said)
+        weights = {text: self._weights(grams) for text, grams in features.items()}
+        return self._matrix(weights[text] for text in utterances)
 
-    def _fit_features(self, features) -> None:
+    def _fit_features(self, features: dict, said: Counter) -> None:
+        """``features``: each distinct utterance's features; ``said``: how often each was said (its documents)."""
         self._validate()
         df: Counter = Counter()
-        for grams in features:
-            df.update(set(grams))
-        n = len(features)
+        for text, grams in features.items():
+            times = said[text]
+            for gram in set(grams):
+                df[gram] += times
+        n = sum(said.values())
         vocab = sorted(g for g, c in df.items() if c >= self.min_df)
         self.vocabulary_ = {g: i for i, g in enumerate(vocab)}
         self.idf_ = np.array([math.log((1 + n) / (1 + df[g])) + 1.0 for g in vocab], dtype=np.float64)

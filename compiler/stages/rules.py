@@ -33,6 +33,7 @@ from dataclasses import replace
 
 from scipy import sparse
 
+from cuecard.runtime.fitting import fit_ruleset
 from cuecard.runtime.interpreter import Interpreter
 from cuecard.runtime.model import Condition, Effect, Rule, RuleSet, Topic
 from cuecard.runtime.rule_index import SILENCE, UNKNOWN
@@ -48,7 +49,8 @@ from ..state import CompileState
 def rules(state: CompileState) -> CompileState:
     draft, params = state.draft, state.params
     members = {a: t.id for t in draft.topics for a in t.actions}
-    tracker = EstimatorTracker(Interpreter(draft, scorers=[]), hindsight=members)
+    interpreter = Interpreter(draft, scorers=[], fitted=fit_ruleset(draft, like=state.fitted))
+    tracker = EstimatorTracker(interpreter, hindsight=members)
     counts = count_replies(replay(state.sequences, tracker), evidence=params.evidence)
     model = ReplyModel.fit(counts.by_topic, answer_contexts(state), members) if params.rules == "smoothed" else None
     found = []

@@ -27,6 +27,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from cuecard.runtime.fitting import fit_ruleset
 from cuecard.runtime.interpreter import Interpreter
 from cuecard.runtime.model import RuleSet, Topic
 from cuecard.runtime.text import content_stems
@@ -141,7 +142,8 @@ def _topic_at(state: CompileState) -> dict[int, str]:
     row = {(u.interaction, u.turn): i for i, u in enumerate(state.utterances["agent"])}
     position = {seq.interaction: i for i, seq in enumerate(state.sequences)}
     out = {}
-    for seq, exchange, topic in replay(state.sequences, EstimatorTracker(Interpreter(state.draft, scorers=[]))):
+    interpreter = Interpreter(state.draft, scorers=[], fitted=fit_ruleset(state.draft, like=state.fitted))
+    for seq, exchange, topic in replay(state.sequences, EstimatorTracker(interpreter)):
         index = row.get((position[seq.interaction], 2 * exchange.turn + 1))
         if index is not None:
             out[index] = topic

@@ -40,6 +40,7 @@ from __future__ import annotations
 from collections import Counter, defaultdict
 from dataclasses import replace
 
+from cuecard.runtime.fitting import FittedRuleSet, fit_ruleset
 from cuecard.runtime.interpreter import Interpreter
 from cuecard.runtime.model import MatcherSettings, RuleSet, Topic, trigger_map
 from cuecard.runtime.rule_index import UNKNOWN
@@ -96,9 +97,12 @@ def triggers(state: CompileState) -> CompileState:
     clustered = [a for tid, members in state.topics.topics if tid in phase_of for a in members]
     phase_members = frozenset(phases([(a, [a]) for a in clustered], state.sequences))
     words = _words(state, triggering, phase_of)
+    fitted = state.fitted
     for _ in range(REPLAYS if params.replayed_triggers else 0):
         # each replay's new triggers give the words more turns to count, which move the next replay's state
-        said = said_under(_draft(state, found, triggering, words), state.sequences, params, phase_members)
+        draft = _draft(state, found, triggering, words)
+        fitted = fit_ruleset(draft, like=fitted)
+        said = said_under(draft, state.sequences, params, phase_members, fitted=fitted)
         if not said:
             break
         moved = {a for listed in said.values() for a in listed}  # those under None leave their topic
@@ -110,7 +114,7 @@ def triggers(state: CompileState) -> CompileState:
     words = {tid: listed for tid, listed in words.items() if tid not in phase_of}
     texts = (ex.text for seq in state.sequences for ex in seq.exchanges if ex.text)
     names = names_from_words([tid for tid, _ in found], words, phase_of, texts)
-    return replace(state, draft=_draft(state, found, triggering, words, names))
+    return replace(state, draft=_draft(state, found, triggering, words, names), fitted=fitted)
 
 
 def triggers_topic(role: str, seen, topic: str, phase: bool, params) -> bool:
@@ -192,7 +196,9 @@ def _draft(state: CompileState, found, triggering, words, names=None) -> RuleSet
     return RuleSet(name=state.name, actions=tuple(state.catalogue.values()), topics=topics, matcher=matcher)
 
 
-def said_under(draft: RuleSet, sequences, params, stay: frozenset = frozenset()) -> dict[str | None, list]:
+def said_under(
+    draft: RuleSet, sequences, params, stay: frozenset = frozenset(), fitted: FittedRuleSet | None = None
+) -> dict[str | None, list]:
     """Agent actions that the replay, as the runtime would run it, says mostly in a topic they are not members of.
 
     An action counts for topic t when at least ``theta5`` of its occurrences
@@ -226,9 +232,11 @@ def said_under(draft: RuleSet, sequences, params, stay: frozenset = frozenset())
     closing; the next replay said the other cameras' answers there too, and
     one topic held all three cameras (the same corpus keeps them apart with
     the phases fixed).
+
+    ``fitted``: the draft's fit, where the caller has it (:func:`~cuecard.runtime.fitting.fit_ruleset`).
     """
     member_of = {a: t.id for t in draft.topics for a in t.actions}
-    said, unset = _said(draft, sequences)
+    said, unset = _said(Interpreter(draft, scorers=[], fitted=fitted), sequences)
     out: dict[str | None, list] = defaultdict(list)
     for action, seen in said.items():
         if draft.action(action).role != "agent" or action in stay:
@@ -246,10 +254,10 @@ def said_under(draft: RuleSet, sequences, params, stay: frozenset = frozenset())
     return out
 
 
-def _said(draft: RuleSet, sequences) -> tuple[dict[str, Counter], dict[str, Counter]]:
+def _said(interpreter: Interpreter, sequences) -> tuple[dict[str, Counter], dict[str, Counter]]:
     """Agent action -> how often the replay chose it under each topic; and the same without the occurrences under
     a state that an earlier occurrence of the action set."""
-    tracker = EstimatorTracker(Interpreter(draft, scorers=[]))
+    tracker = EstimatorTracker(interpreter)
     said: dict[str, Counter] = defaultdict(Counter)
     unset: dict[str, Counter] = defaultdict(Counter)
     for seq in counted(sequences, "replaying the corpus"):

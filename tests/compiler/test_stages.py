@@ -46,6 +46,7 @@ def test_each_stage_fills_in_only_its_own_fields(interactions):
             "catalogue",
             "topics",
             "draft",
+            "fitted",
             "ruleset",
         }, (stage.name, changed)
         assert stage.summary(state)

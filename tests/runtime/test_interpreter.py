@@ -197,3 +197,38 @@ def test_words_of_two_topics_or_an_unknown_utterance_move_nothing():
     assert session.state.topic is None
     session.say("zebra sahara quantum")  # like no example: recognition noise, no evidence of a topic
     assert session.state.topic is None and session.last.trace.customer_action is None
+
+
+def test_a_fit_reuses_the_matcher_of_a_rule_set_with_the_same_customer_actions():
+    """The compiler replays drafts that differ in their topics: the matcher is fit once, the estimator each time."""
+    from dataclasses import replace
+
+    import numpy as np
+
+    from cuecard.runtime.fitting import fit_ruleset
+    from cuecard.runtime.model import Topic
+
+    ruleset = load(TRAVEL)
+    first = fit_ruleset(ruleset)
+    Interpreter(ruleset, scorers=[], fitted=first).estimate_topic("how much is the london trip")
+    assert first.heard  # what the matcher made of the text is kept
+    fewer_triggers = replace(
+        ruleset, topics=tuple(Topic(t.id, t.actions, t.triggers[:1], t.description, t.words) for t in ruleset.topics)
+    )
+    again = fit_ruleset(fewer_triggers, like=first)
+    assert again.matcher is first.matcher and again.vectorizer is first.vectorizer and again.heard is first.heard
+    fresh = fit_ruleset(fewer_triggers)
+    assert np.array_equal(again.topic_estimator.coef_, fresh.topic_estimator.coef_)
+    reused, refit = Interpreter(fewer_triggers, scorers=[], fitted=again), Interpreter(fewer_triggers, scorers=[])
+    for text in ("how much is the london trip", "and the sahara?", "what is included", "bye"):
+        for topic in (None, *(t.id for t in ruleset.topics)):
+            assert reused.estimate_topic(text, topic) == refit.estimate_topic(text, topic)
+    customer = next(a for a in ruleset.actions if a.role == "customer")
+    edited = replace(
+        ruleset,
+        actions=tuple(
+            replace(a, examples=a.examples + ("an example added by hand",)) if a is customer else a
+            for a in ruleset.actions
+        ),
+    )
+    assert fit_ruleset(edited, like=first).matcher is not first.matcher  # other examples: fit afresh
