@@ -68,6 +68,7 @@ PARAMETERS = (
     "seeding",
     "resolution",
     "max_mean_distance",
+    "sample_size",
 )
 TEXT_PARAMETERS = ("pairs", "examples", "rules", "seeding")
 
@@ -229,7 +230,7 @@ def main(argv=None) -> int:
     parser.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "results", "compile_quality.json"))
     args = parser.parse_args(argv)
     options = {name: getattr(args, name) for name in PARAMETERS}
-    for name in ("min_cluster_size", "deep_split", "max_examples"):
+    for name in ("min_cluster_size", "deep_split", "max_examples", "sample_size"):
         options[name] = int(options[name]) if options[name] is not None else None
     params = params_from_options(**options)
     results = []

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import os
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from cuecard.corpus.readers import CorpusReader
@@ -84,7 +84,7 @@ def default_name(output: str) -> str:
 
 
 def compile_file(
-    corpus: str,
+    corpus: str | Sequence[str],
     output: str,
     params: CompileParams | None = None,
     *,
@@ -95,19 +95,29 @@ def compile_file(
     progress: Callable[[str], None] = lambda message: None,
     steps: Reporter | None = None,
     profile_memory: bool = False,
+    workers=None,
 ) -> CompileResult:
-    """Compile the corpus file ``corpus`` into the rule-set file ``output``.
+    """Compile the corpus file ``corpus`` (or several, as one corpus in order) into the rule-set file ``output``.
 
     Raises :class:`~cuecard.runtime.errors.CorpusError` on a malformed record
     (unless ``skip_bad``), :class:`~cuecard.runtime.errors.CompileError` when
     the corpus has no interactions or ``output`` exists but does not load
     (unless ``force``).  ``progress`` gets a line as each step starts, ``steps`` how far the long loops
-    inside a stage are (:mod:`.progress`).
+    inside a stage are (:mod:`.progress`); ``workers`` where the data-parallel steps run (:mod:`.workers`).
     """
     start = time.perf_counter()
-    reader = CorpusReader(corpus, skip_bad=skip_bad)
-    progress(f"reading {corpus} ...")
-    interactions = list(reader)
+    paths = [corpus] if isinstance(corpus, str) else list(corpus)
+    interactions, skipped, came_from = [], [], {}
+    for number, path in enumerate(paths):
+        reader = CorpusReader(path, skip_bad=skip_bad)
+        progress(f"reading {path} ...")
+        for interaction in reader:
+            if came_from.setdefault(interaction.id, number) != number:
+                first = paths[came_from[interaction.id]]
+                raise CompileError(f"{path}: interaction id {interaction.id!r} is in {first} too")
+            interactions.append(interaction)
+        skipped.extend(reader.skipped)
+    corpus = ", ".join(paths)
     if not interactions:
         raise CompileError(f"{corpus} has no interactions")
     ruleset, report = compile_corpus(
@@ -118,8 +128,7 @@ def compile_file(
         progress=lambda message: progress(f"  {message}"),
         steps=steps,
         profile_memory=profile_memory,
+        workers=workers,
     )
     merged, diff, backup = emit(ruleset, output, dry_run=dry_run, force=force)
-    return CompileResult(
-        merged, report, diff, output, backup, dry_run, tuple(reader.skipped), time.perf_counter() - start
-    )
+    return CompileResult(merged, report, diff, output, backup, dry_run, tuple(skipped), time.perf_counter() - start)

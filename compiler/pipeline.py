@@ -139,6 +139,7 @@ def compile_corpus(
     progress: Callable[[str], None] = lambda message: None,
     steps: Reporter | None = None,
     profile_memory: bool = False,
+    workers=None,
 ) -> tuple[RuleSet, CompileReport]:
     """Compile interactions into a rule set; returns it and a report of every stage.
 
@@ -146,10 +147,11 @@ def compile_corpus(
     line as each stage starts; ``profile_memory`` records each stage's peak
     memory with tracemalloc (which slows the stages down: the benchmarks turn
     it on); ``steps`` gets (what, done, total) from the loops that take long
-    on a large corpus (:mod:`.progress`).
+    on a large corpus (:mod:`.progress`); ``workers`` runs the data-parallel steps
+    (:class:`~.workers.DaskWorkers` on a cluster; default: this process), with the same result.
     """
     params = params if params is not None else CompileParams()
-    state = CompileState.start(interactions, params, name)
+    state = CompileState.start(interactions, params, name, workers)
     report = CompileReport()
     with reporting(steps):
         for stage in STAGES:

@@ -91,6 +91,36 @@ class ReplyCounts:
     evidence: dict = field(default_factory=lambda: defaultdict(list))  # customer key -> ["id#turn"]
 
 
+def replies_counted(workers, sequences, tracker: TopicTracker, evidence: int = 0) -> ReplyCounts:
+    """``count_replies(replay(sequences, tracker), evidence)``, the interactions replayed on ``workers``.
+
+    Each interaction's replay starts with no topic, so parts of the corpus replay apart; their counts,
+    merged in corpus order, are the whole corpus's (:func:`merged_counts`).
+    """
+    if not workers.partitioned:
+        return count_replies(replay(sequences, tracker), evidence)
+    return merged_counts(workers.map(_replies_of, sequences, tracker=tracker, evidence=evidence), evidence)
+
+
+def _replies_of(sequences, tracker, evidence: int) -> ReplyCounts:
+    return count_replies(replay(sequences, tracker), evidence)
+
+
+def merged_counts(parts, evidence: int) -> ReplyCounts:
+    """The counts of consecutive parts of a corpus as one: every key and count in first-seen order, and the first
+    ``evidence`` source turns, as counting the whole corpus at once gives them."""
+    out = ReplyCounts()
+    for part in parts:
+        for mine, theirs in ((out.by_topic, part.by_topic), (out.overall, part.overall)):
+            for key, seen in theirs.items():
+                mine[key].update(seen)
+        for mine, theirs in ((out.evidence_by_topic, part.evidence_by_topic), (out.evidence, part.evidence)):
+            for key, listed in theirs.items():
+                kept = mine[key]
+                kept.extend(listed[: max(0, evidence - len(kept))])
+    return out
+
+
 def count_replies(replayed, evidence: int = 0) -> ReplyCounts:
     """Count the replies of a :func:`replay`, keeping up to ``evidence`` source turns per count."""
     counts = ReplyCounts()

@@ -21,6 +21,7 @@ from scipy.cluster.hierarchy import linkage
 from .dynamic_tree_cut import cutree_hybrid
 from .params import SpeechClusteringParams
 from .progress import advance
+from .workers import partitions
 
 UNCLUSTERED = -1
 
@@ -108,8 +109,10 @@ def condensed_cosine_distances(vectors: sparse.csr_matrix, block: int = 2048) ->
     return out
 
 
-def cluster_speech(vectors: sparse.csr_matrix, params: SpeechClusteringParams | None = None) -> SpeechClusters:
-    """Cluster the unit utterance vectors (rows) of one role."""
+def cluster_speech(
+    vectors: sparse.csr_matrix, params: SpeechClusteringParams | None = None, workers=None
+) -> SpeechClusters:
+    """Cluster the unit utterance vectors (rows) of one role; ``workers`` assign the rest (:mod:`.workers`)."""
     params = params if params is not None else SpeechClusteringParams()
     n = vectors.shape[0]
     if n < 2:
@@ -139,6 +142,11 @@ def cluster_speech(vectors: sparse.csr_matrix, params: SpeechClusteringParams | 
     labels[sample] = sample_labels
     # everything not in a kept cluster: nearest remaining centroid, or unclustered
     todo = np.flatnonzero(labels == UNCLUSTERED)
-    labels[todo] = _nearest(vectors[todo], centroids, params.max_assign_distance)
+    if workers is not None and workers.partitioned:
+        parts = [vectors[rows] for rows in partitions(todo, workers.parts)]
+        found = workers.map_parts(_nearest, parts, centroids=centroids, max_distance=params.max_assign_distance)
+        labels[todo] = np.concatenate(found) if found else np.empty(0, dtype=np.int64)
+    else:
+        labels[todo] = _nearest(vectors[todo], centroids, params.max_assign_distance)
     centroids = _unit_centroids(vectors, labels, len(keep))
     return SpeechClusters(labels, centroids)

@@ -32,6 +32,7 @@ from cuecard.runtime.vectorizer import UtteranceVectorizer
 
 from .params import CompileParams
 from .topic_clustering import TopicClustering
+from .workers import InProcess
 
 
 def located_id(speech: str, location: str) -> str:
@@ -117,6 +118,8 @@ class CompileState:
     params: CompileParams
     name: str
     interactions: tuple[Interaction, ...]  # as the compiler reads them: gold stripped
+    # where the data-parallel steps run (:mod:`.workers`): not a result, so never compared
+    workers: object = field(default_factory=InProcess, compare=False, repr=False)
     turns: tuple[Interaction, ...] = ()  # turn taking normalised
     utterances: Mapping[str, tuple[Utterance, ...]] = field(default_factory=dict)  # per role
     vectors: Mapping[str, RoleVectors] = field(default_factory=dict)  # per role
@@ -130,6 +133,7 @@ class CompileState:
     ruleset: RuleSet | None = None
 
     @classmethod
-    def start(cls, interactions, params: CompileParams, name: str) -> CompileState:
+    def start(cls, interactions, params: CompileParams, name: str, workers=None) -> CompileState:
         """The state before the first stage: gold is stripped here, so no stage can read it."""
-        return cls(params=params, name=name, interactions=tuple(strip_gold(i) for i in interactions))
+        interactions = tuple(strip_gold(i) for i in interactions)
+        return cls(params=params, name=name, interactions=interactions, workers=workers or InProcess())

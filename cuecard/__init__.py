@@ -16,8 +16,9 @@ The public API, re-exported from the packages that define it:
 - corpora and the compiler (imported on first use, so the runtime stays
   light): :class:`Interaction`, :func:`read_corpus`, :func:`write_corpus`,
   :func:`load_scenario`, :func:`simulate`, :func:`corpus_stats`,
-  :func:`compile_corpus`, :class:`CompileParams`, :func:`evaluate` (the
-  offline evaluation, which alone reads gold);
+  :func:`compile_corpus`, :class:`CompileParams`, :func:`dask_workers` and
+  :class:`DaskWorkers` (a compile's data-parallel steps on a Dask cluster),
+  :func:`evaluate` (the offline evaluation, which alone reads gold);
 - errors: :class:`CuecardError` and its subclasses (the tree is in
   :mod:`cuecard.runtime.errors`), :class:`Diagnostic`.
 
@@ -63,6 +64,8 @@ _LAZY = {
     "train_curiosity_plugin": "cuecard.compiler.curiosity.plugin_file",
     "train_memory_plugin": "cuecard.evaluation.memory_plugin_file",
     "compile_corpus": "cuecard.compiler.pipeline",
+    "DaskWorkers": "cuecard.compiler.workers",
+    "dask_workers": "cuecard.compiler.workers",
     "corpus_stats": "cuecard.corpus.stats",
     "evaluate": "cuecard.evaluation.offline",
     "load_scenario": "cuecard.simulation.scenario",
@@ -92,6 +95,7 @@ __all__ = [
     "CuecardError",
     "CuriosityParams",
     "CuriosityScorer",
+    "DaskWorkers",
     "Decision",
     "Diagnostic",
     "Effect",
@@ -122,6 +126,7 @@ __all__ = [
     "__version__",
     "compile_corpus",
     "corpus_stats",
+    "dask_workers",
     "dump",
     "evaluate",
     "format_source",

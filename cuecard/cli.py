@@ -7,6 +7,7 @@ a usage error exits with 2.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import sys
 
@@ -185,10 +186,20 @@ def _add_compile(sub):
         "thesis's chapter 4. Re-compiling onto an existing file keeps its hand-written and locked rules "
         "and reports what changed; the old file is kept as .bak. Gold labels are never read.",
     )
-    p.add_argument("corpus", help="corpus file")
+    p.add_argument("corpus", nargs="+", help="corpus file(s): several are compiled as one corpus, in order")
     p.add_argument("-o", "--output", required=True, help="rule-set file to write")
     p.add_argument("--name", help="rule-set name (default: from the output file name)")
     p.add_argument("--dry-run", action="store_true", help="compile and show what would change, write nothing")
+    cluster = p.add_mutually_exclusive_group()
+    cluster.add_argument(
+        "--dask",
+        metavar="ADDRESS",
+        help="run the data-parallel steps (vectorising, assignment, counting) on the Dask scheduler at ADDRESS, "
+        "e.g. tcp://10.0.0.5:8786; the same rule set as without (needs: pip install 'cuecard[dask]')",
+    )
+    cluster.add_argument(
+        "--workers", type=int, metavar="N", help="the same on a local Dask cluster of N worker processes"
+    )
     p.add_argument("--force", action="store_true", help="replace an existing output file that does not load")
     p.add_argument("--skip-bad", action="store_true", help="skip malformed corpus records instead of stopping")
     p.add_argument("--show-diff", action="store_true", help="list every added, removed and changed rule")
@@ -689,22 +700,35 @@ def cmd_compile(args) -> int:
         # the memory plugin's answer is often a rare sibling of the plain one; curiosity explores the top k
         args.plugin_alternatives = 12 if args.plugin == "memory" else CURIOSITY_ALTERNATIVES
     params = params_from_options(**{name: getattr(args, name) for name in COMPILE_OPTIONS})
+    if args.plugin and len(args.corpus) > 1:
+        raise CuecardError("--plugin trains on one corpus file; compile one, or train with cuecard train")
+    if args.workers is not None and args.workers < 1:
+        raise CuecardError(f"--workers must be at least 1, not {args.workers}")
     steps, close_bars = (None, lambda: None) if args.no_progress else _step_bars()
-    try:
-        result = compile_file(
-            args.corpus,
-            args.output,
-            params,
-            name=args.name,
-            dry_run=args.dry_run,
-            force=args.force,
-            skip_bad=args.skip_bad,
-            progress=_stderr,
-            steps=steps,
-            profile_memory=args.profile_memory,
-        )
-    finally:
-        close_bars()
+    with contextlib.ExitStack() as stack:
+        workers = None
+        if args.dask or args.workers:
+            from cuecard.compiler.workers import dask_workers
+
+            where = args.dask or f"a local cluster of {args.workers} workers"
+            _stderr(f"starting Dask on {where} ...")
+            workers = stack.enter_context(dask_workers(args.dask, args.workers))
+        try:
+            result = compile_file(
+                args.corpus,
+                args.output,
+                params,
+                name=args.name,
+                dry_run=args.dry_run,
+                force=args.force,
+                skip_bad=args.skip_bad,
+                progress=_stderr,
+                steps=steps,
+                profile_memory=args.profile_memory,
+                workers=workers,
+            )
+        finally:
+            close_bars()
     if result.skipped:
         _stderr(result.skipped_lines())
     _stderr(result.stage_lines())
@@ -715,7 +739,7 @@ def cmd_compile(args) -> int:
 
         root, _ = os.path.splitext(args.output)
         # the compile kept the user's old file as .bak; naming the plugin must not replace that backup
-        _train_memory(args, args.output, args.corpus, f"{root}.memory.yaml", attach=True, backup=False)
+        _train_memory(args, args.output, args.corpus[0], f"{root}.memory.yaml", attach=True, backup=False)
     if args.plugin == "curiosity" and not args.dry_run:
         import os
 
@@ -723,7 +747,7 @@ def cmd_compile(args) -> int:
 
         root, _ = os.path.splitext(args.output)
         params = CuriosityParams(seed=args.seed)
-        _train_curiosity(args, args.output, args.corpus, f"{root}.curiosity.yaml", params, attach=True, backup=False)
+        _train_curiosity(args, args.output, args.corpus[0], f"{root}.curiosity.yaml", params, attach=True, backup=False)
     return 0
 
 

@@ -83,7 +83,7 @@ class UtteranceVectorizer:
     def fit(self, utterances) -> UtteranceVectorizer:
         """Learn the vocabulary and inverse document frequencies."""
         said = Counter(utterances)
-        self._fit_features({text: self.analyze(text) for text in said}, said)
+        self.fit_frequencies(self.document_frequencies(said), sum(said.values()))
         return self
 
     def fit_transform(self, utterances) -> sparse.csr_matrix:
@@ -91,19 +91,21 @@ class UtteranceVectorizer:
         utterances = list(utterances)
         said = Counter(utterances)  # a corpus says the same things again and again
         features = {text: self.analyze(text) for text in said}
-        self._fit_features(features, said)
+        self.fit_frequencies(_frequencies(features, said), len(utterances))
         weights = {text: self._weights(grams) for text, grams in features.items()}
-        return self._matrix(weights[text] for text in utterances)
+        return self.matrix(weights[text] for text in utterances)
 
-    def _fit_features(self, features: dict, said: Counter) -> None:
-        """``features``: each distinct utterance's features; ``said``: how often each was said (its documents)."""
+    def document_frequencies(self, said) -> Counter:
+        """In how many utterances each feature occurs; ``said``: utterance -> how often it was said.
+
+        Counts of parts of a corpus add up to the corpus's: a compile on many workers sums them, then
+        :meth:`fit_frequencies`.
+        """
+        return _frequencies({text: self.analyze(text) for text in said}, said)
+
+    def fit_frequencies(self, df, n: int) -> UtteranceVectorizer:
+        """Learn the vocabulary and inverse document frequencies from feature -> document count, of ``n``."""
         self._validate()
-        df: Counter = Counter()
-        for text, grams in features.items():
-            times = said[text]
-            for gram in set(grams):
-                df[gram] += times
-        n = sum(said.values())
         vocab = sorted(g for g, c in df.items() if c >= self.min_df)
         self.vocabulary_ = {g: i for i, g in enumerate(vocab)}
         self.idf_ = np.array([math.log((1 + n) / (1 + df[g])) + 1.0 for g in vocab], dtype=np.float64)
@@ -111,6 +113,7 @@ class UtteranceVectorizer:
         self.n_documents_ = n
         self._idf = self.idf_.tolist()
         self._keyword = self.is_keyword_.tolist()
+        return self
 
     def fitted_state(self) -> tuple[dict, dict]:
         """(parameters and vocabulary as plain data, arrays): what :meth:`from_fitted_state` rebuilds it from."""
@@ -184,9 +187,10 @@ class UtteranceVectorizer:
 
     def transform(self, utterances) -> sparse.csr_matrix:
         """Utterances as rows of a sparse matrix of unit vectors."""
-        return self._matrix(self.vector(text) for text in utterances)
+        return self.matrix(self.vector(text) for text in utterances)
 
-    def _matrix(self, vectors) -> sparse.csr_matrix:
+    def matrix(self, vectors) -> sparse.csr_matrix:
+        """Rows of (indices, weights), as :meth:`vector` gives them, as one sparse matrix."""
         indptr = [0]
         indices, data = [], []
         for idx, w in vectors:
@@ -197,3 +201,12 @@ class UtteranceVectorizer:
         cat_i = np.concatenate(indices) if indices else np.empty(0, dtype=np.int64)
         cat_w = np.concatenate(data) if data else np.empty(0)
         return sparse.csr_matrix((cat_w, cat_i, np.array(indptr)), shape=(n_rows, self.n_features))
+
+
+def _frequencies(features: dict, said) -> Counter:
+    df: Counter = Counter()
+    for text, grams in features.items():
+        times = said[text]
+        for gram in set(grams):
+            df[gram] += times
+    return df

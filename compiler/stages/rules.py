@@ -41,7 +41,7 @@ from cuecard.runtime.text import stem_word
 from cuecard.runtime.vectorizer import UtteranceVectorizer
 
 from ..example_cleaning import clean_examples
-from ..replay import EstimatorTracker, RuleChoice, count_replies, decide, replay
+from ..replay import EstimatorTracker, RuleChoice, decide, replies_counted
 from ..reply_model import ReplyModel
 from ..state import CompileState
 
@@ -51,7 +51,7 @@ def rules(state: CompileState) -> CompileState:
     members = {a: t.id for t in draft.topics for a in t.actions}
     interpreter = Interpreter(draft, scorers=[], fitted=fit_ruleset(draft, like=state.fitted))
     tracker = EstimatorTracker(interpreter, hindsight=members)
-    counts = count_replies(replay(state.sequences, tracker), evidence=params.evidence)
+    counts = replies_counted(state.workers, state.sequences, tracker, evidence=params.evidence)
     model = ReplyModel.fit(counts.by_topic, answer_contexts(state), members) if params.rules == "smoothed" else None
     found = []
     keys = [a.id for a in draft.actions if a.role == "customer"] + [SILENCE, UNKNOWN]

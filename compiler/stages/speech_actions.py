@@ -20,7 +20,7 @@ def speech_actions(state: CompileState, role: str) -> CompileState:
     params = state.params
     texts = [u.text for u in state.utterances[role]]
     vectors = state.vectors[role].matrix
-    clusters = cluster_speech(vectors, params.speech)
+    clusters = cluster_speech(vectors, params.speech, state.workers)
     labels = clusters.labels
     order = sorted(range(clusters.n_clusters), key=lambda k: (-int((labels == k).sum()), k))
     relabel = np.full(clusters.n_clusters + 1, UNCLUSTERED, dtype=np.int64)

@@ -143,11 +143,17 @@ def _topic_at(state: CompileState) -> dict[int, str]:
     position = {seq.interaction: i for i, seq in enumerate(state.sequences)}
     out = {}
     interpreter = Interpreter(state.draft, scorers=[], fitted=fit_ruleset(state.draft, like=state.fitted))
-    for seq, exchange, topic in replay(state.sequences, EstimatorTracker(interpreter)):
-        index = row.get((position[seq.interaction], 2 * exchange.turn + 1))
-        if index is not None:
-            out[index] = topic
+    for part in state.workers.map(_topics_said, state.sequences, tracker=EstimatorTracker(interpreter)):
+        for interaction, turn, topic in part:
+            index = row.get((position[interaction], 2 * turn + 1))
+            if index is not None:
+                out[index] = topic
     return out
+
+
+def _topics_said(sequences, tracker: EstimatorTracker) -> list[tuple[str, int, str | None]]:
+    """(interaction id, exchange, topic) of each reply in a replay of ``sequences``."""
+    return [(seq.interaction, exchange.turn, topic) for seq, exchange, topic in replay(sequences, tracker)]
 
 
 def _redrafted(before: CompileState, after: CompileState, topic_of_part: dict) -> RuleSet:

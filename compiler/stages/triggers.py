@@ -102,7 +102,7 @@ def triggers(state: CompileState) -> CompileState:
         # each replay's new triggers give the words more turns to count, which move the next replay's state
         draft = _draft(state, found, triggering, words)
         fitted = fit_ruleset(draft, like=fitted)
-        said = said_under(draft, state.sequences, params, phase_members, fitted=fitted)
+        said = said_under(draft, state.sequences, params, phase_members, fitted=fitted, workers=state.workers)
         if not said:
             break
         moved = {a for listed in said.values() for a in listed}  # those under None leave their topic
@@ -197,7 +197,12 @@ def _draft(state: CompileState, found, triggering, words, names=None) -> RuleSet
 
 
 def said_under(
-    draft: RuleSet, sequences, params, stay: frozenset = frozenset(), fitted: FittedRuleSet | None = None
+    draft: RuleSet,
+    sequences,
+    params,
+    stay: frozenset = frozenset(),
+    fitted: FittedRuleSet | None = None,
+    workers=None,
 ) -> dict[str | None, list]:
     """Agent actions that the replay, as the runtime would run it, says mostly in a topic they are not members of.
 
@@ -233,10 +238,19 @@ def said_under(
     one topic held all three cameras (the same corpus keeps them apart with
     the phases fixed).
 
-    ``fitted``: the draft's fit, where the caller has it (:func:`~cuecard.runtime.fitting.fit_ruleset`).
+    ``fitted``: the draft's fit, where the caller has it (:func:`~cuecard.runtime.fitting.fit_ruleset`);
+    ``workers``: where the interactions are replayed (:mod:`..workers`; default here).
     """
     member_of = {a: t.id for t in draft.topics for a in t.actions}
-    said, unset = _said(Interpreter(draft, scorers=[], fitted=fitted), sequences)
+    tracker = EstimatorTracker(Interpreter(draft, scorers=[], fitted=fitted))
+    if workers is not None and workers.partitioned:
+        said, unset = defaultdict(Counter), defaultdict(Counter)
+        for part_said, part_unset in workers.map(_said, sequences, tracker=tracker):
+            for mine, theirs in ((said, part_said), (unset, part_unset)):
+                for action, seen in theirs.items():
+                    mine[action].update(seen)  # in corpus order: the keys as one pass puts them
+    else:
+        said, unset = _said(sequences, tracker)
     out: dict[str | None, list] = defaultdict(list)
     for action, seen in said.items():
         if draft.action(action).role != "agent" or action in stay:
@@ -254,10 +268,9 @@ def said_under(
     return out
 
 
-def _said(interpreter: Interpreter, sequences) -> tuple[dict[str, Counter], dict[str, Counter]]:
+def _said(sequences, tracker: EstimatorTracker) -> tuple[dict[str, Counter], dict[str, Counter]]:
     """Agent action -> how often the replay chose it under each topic; and the same without the occurrences under
     a state that an earlier occurrence of the action set."""
-    tracker = EstimatorTracker(interpreter)
     said: dict[str, Counter] = defaultdict(Counter)
     unset: dict[str, Counter] = defaultdict(Counter)
     for seq in counted(sequences, "replaying the corpus"):
