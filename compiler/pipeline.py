@@ -18,6 +18,7 @@ test proves the output does not change when gold is removed from the corpus).
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import time
@@ -147,13 +148,16 @@ def compile_corpus(
     line as each stage starts; ``profile_memory`` records each stage's peak
     memory with tracemalloc (which slows the stages down: the benchmarks turn
     it on); ``steps`` gets (what, done, total) from the loops that take long
-    on a large corpus (:mod:`.progress`); ``workers`` runs the data-parallel steps
-    (:class:`~.workers.DaskWorkers` on a cluster; default: this process), with the same result.
+    on a large corpus (:mod:`.progress`; None: wherever an enclosing
+    ``reporting`` sends them); ``workers`` runs the data-parallel steps
+    (:class:`~.workers.DaskWorkers` on a cluster; default: this process), with
+    the same result.
     """
     params = params if params is not None else CompileParams()
     state = CompileState.start(interactions, params, name, workers)
     report = CompileReport()
-    with reporting(steps):
+    # steps=None leaves the reports where the caller sends them (cuecard eval: each fold's compile)
+    with reporting(steps) if steps is not None else contextlib.nullcontext():
         for stage in STAGES:
             progress(f"{stage.name} ...")
             state, timing = _run(stage, state, profile_memory)

@@ -99,7 +99,8 @@ def replies_counted(workers, sequences, tracker: TopicTracker, evidence: int = 0
     """
     if not workers.partitioned:
         return count_replies(replay(sequences, tracker), evidence)
-    return merged_counts(workers.map(_replies_of, sequences, tracker=tracker, evidence=evidence), evidence)
+    parts = workers.map(_replies_of, sequences, "replaying the corpus", tracker=tracker, evidence=evidence)
+    return merged_counts(parts, evidence)
 
 
 def _replies_of(sequences, tracker, evidence: int) -> ReplyCounts:

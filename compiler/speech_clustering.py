@@ -144,7 +144,9 @@ def cluster_speech(
     todo = np.flatnonzero(labels == UNCLUSTERED)
     if workers is not None and workers.partitioned:
         parts = [vectors[rows] for rows in partitions(todo, workers.parts)]
-        found = workers.map_parts(_nearest, parts, centroids=centroids, max_distance=params.max_assign_distance)
+        found = workers.map_parts(
+            _nearest, parts, "assigning to clusters", centroids=centroids, max_distance=params.max_assign_distance
+        )
         labels[todo] = np.concatenate(found) if found else np.empty(0, dtype=np.int64)
     else:
         labels[todo] = _nearest(vectors[todo], centroids, params.max_assign_distance)

@@ -21,6 +21,8 @@ from collections.abc import Callable, Iterator, Sequence
 
 from cuecard.runtime.errors import CompileError
 
+from .progress import advance
+
 
 class WorkersError(CompileError):
     """The Dask cluster could not be used (not installed, unreachable)."""
@@ -44,11 +46,14 @@ class InProcess:
         self.parts = parts
         self.partitioned = parts > 1  # the steps take their partitioned path (else: the whole corpus at once)
 
-    def map(self, fn: Callable, items: Sequence, **shared) -> list:
-        """``[fn(part, **shared) for part in partitions(items, parts)]``, in order."""
-        return self.map_parts(fn, partitions(items, self.parts), **shared)
+    def map(self, fn: Callable, items: Sequence, what: str = "", **shared) -> list:
+        """``[fn(part, **shared) for part in partitions(items, parts)]``, in order.
 
-    def map_parts(self, fn: Callable, parts: list, **shared) -> list:
+        ``what`` names the step in the progress reports of a cluster; here the steps report themselves, as always.
+        """
+        return self.map_parts(fn, partitions(items, self.parts), what, **shared)
+
+    def map_parts(self, fn: Callable, parts: list, what: str = "", **shared) -> list:
         """``[fn(part, **shared) for part in parts]``, in order."""
         return [fn(part, **shared) for part in parts]
 
@@ -63,15 +68,20 @@ class DaskWorkers:
         workers = len(client.scheduler_info().get("workers", {})) or 1
         self.parts = parts or 4 * workers  # a few per worker, so a slow one holds up less
 
-    def map(self, fn: Callable, items: Sequence, **shared) -> list:
-        return self.map_parts(fn, partitions(items, self.parts), **shared)
+    def map(self, fn: Callable, items: Sequence, what: str = "", **shared) -> list:
+        return self.map_parts(fn, partitions(items, self.parts), what, **shared)
 
-    def map_parts(self, fn: Callable, parts: list, **shared) -> list:
+    def map_parts(self, fn: Callable, parts: list, what: str = "", **shared) -> list:
         if not parts:
             return []
+        from dask.distributed import as_completed
+
         sent = {name: self.client.scatter(value, broadcast=True) for name, value in shared.items()}
         futures = self.client.map(fn, parts, pure=False, **sent)
-        return self.client.gather(futures)
+        if what:
+            for done, _ in enumerate(as_completed(futures), 1):
+                advance(f"{what} on Dask", done, len(futures))
+        return self.client.gather(futures)  # in the order of the parts, whatever order they finished in
 
 
 @contextlib.contextmanager

@@ -803,15 +803,21 @@ def cmd_eval(args) -> int:
             bar = tqdm(total=step.total, unit=" runs", desc="folds x conditions", file=sys.stderr)
         bar.update(1)
 
+    from cuecard.compiler.progress import reporting
+
+    # the long steps inside a run (each fold's compile, its replays) draw their own bar, as in cuecard compile
+    steps, close_steps = (None, lambda: None) if args.no_progress else _step_bars()
     try:
-        result = evaluate_file(
-            args.corpus,
-            folds=folds,
-            seed=args.seed,
-            conditions=conditions,
-            progress=None if args.no_progress else advance,
-        )
+        with reporting(steps):
+            result = evaluate_file(
+                args.corpus,
+                folds=folds,
+                seed=args.seed,
+                conditions=conditions,
+                progress=None if args.no_progress else advance,
+            )
     finally:
+        close_steps()
         if bar is not None:
             bar.close()
     if args.chart:

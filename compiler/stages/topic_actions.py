@@ -143,7 +143,8 @@ def _topic_at(state: CompileState) -> dict[int, str]:
     position = {seq.interaction: i for i, seq in enumerate(state.sequences)}
     out = {}
     interpreter = Interpreter(state.draft, scorers=[], fitted=fit_ruleset(state.draft, like=state.fitted))
-    for part in state.workers.map(_topics_said, state.sequences, tracker=EstimatorTracker(interpreter)):
+    tracker = EstimatorTracker(interpreter)
+    for part in state.workers.map(_topics_said, state.sequences, "replaying the corpus", tracker=tracker):
         for interaction, turn, topic in part:
             index = row.get((position[interaction], 2 * turn + 1))
             if index is not None:

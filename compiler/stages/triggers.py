@@ -245,7 +245,7 @@ def said_under(
     tracker = EstimatorTracker(Interpreter(draft, scorers=[], fitted=fitted))
     if workers is not None and workers.partitioned:
         said, unset = defaultdict(Counter), defaultdict(Counter)
-        for part_said, part_unset in workers.map(_said, sequences, tracker=tracker):
+        for part_said, part_unset in workers.map(_said, sequences, "replaying the corpus", tracker=tracker):
             for mine, theirs in ((said, part_said), (unset, part_unset)):
                 for action, seen in theirs.items():
                     mine[action].update(seen)  # in corpus order: the keys as one pass puts them

@@ -32,10 +32,10 @@ def _fit_transform_on(workers, vectorizer: UtteranceVectorizer, texts: list[str]
     said = Counter(texts)
     distinct = list(said.items())
     df: Counter = Counter()
-    for part in workers.map(_frequencies_of, distinct, vectorizer=vectorizer):
+    for part in workers.map(_frequencies_of, distinct, "counting n-grams", vectorizer=vectorizer):
         df.update(part)  # sums of counts: the same whatever the parts
     vectorizer.fit_frequencies(df, len(texts))
-    rows = [row for part in workers.map(_vectors_of, distinct, vectorizer=vectorizer) for row in part]
+    rows = [row for part in workers.map(_vectors_of, distinct, "vectorising", vectorizer=vectorizer) for row in part]
     weights = {text: row for (text, _), row in zip(distinct, rows)}
     return vectorizer.matrix(weights[text] for text in texts)
 

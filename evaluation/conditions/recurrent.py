@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from cuecard.compiler.progress import advance
 from cuecard.runtime.vectorizer import UtteranceVectorizer
 
 from .base import Condition, Responder
@@ -94,7 +95,9 @@ class _RecurrentCondition(Condition):
         optimiser = torch.optim.Adam(net.parameters(), lr=1e-3)
         loss_fn = nn.CrossEntropyLoss(ignore_index=-1)
         best, best_state, waited = float("inf"), None, 0
-        for _epoch in range(MAX_EPOCHS):
+        what = f"training the {self.cell} (at most {MAX_EPOCHS} epochs)"
+        for epoch in range(MAX_EPOCHS):
+            advance(what, epoch, MAX_EPOCHS)
             net.train()
             for batch in train[torch.randperm(len(train))].split(32):
                 optimiser.zero_grad()
@@ -112,6 +115,7 @@ class _RecurrentCondition(Condition):
                 waited += 1
                 if waited >= PATIENCE:
                     break
+        advance(what, MAX_EPOCHS, MAX_EPOCHS)  # early stopping ends the bar too
         if best_state is not None:
             net.load_state_dict(best_state)
         net.eval()
