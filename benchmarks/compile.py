@@ -12,11 +12,13 @@ The topic-clustering stage is shown beside the thesis's 10.0 s per run
 
     python benchmarks/compile.py            # travel agent + camera shop 5,000
     python benchmarks/compile.py --full     # + camera shop 50,000 (the thesis's size)
+    python benchmarks/compile.py --full --dask 2   # each again on a local Dask cluster of 2 workers
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import os
 import platform
@@ -25,6 +27,7 @@ import sys
 import time
 
 from cuecard.compiler.pipeline import compile_corpus
+from cuecard.runtime.writer import dump
 from cuecard.simulation.scenario import load_scenario
 from cuecard.simulation.simulator import simulate
 
@@ -48,8 +51,8 @@ def _reset_high_water() -> None:
         pass
 
 
-def run(scenario: str, n: int, tracemalloc: bool = False) -> dict:
-    interactions = list(simulate(load_scenario(scenario), n, seed=0))
+def run(scenario: str, n: int, tracemalloc: bool = False, workers=None, interactions=None) -> dict:
+    interactions = interactions if interactions is not None else list(simulate(load_scenario(scenario), n, seed=0))
     stage_rss = []
 
     def stage_starts(message: str) -> None:
@@ -64,12 +67,14 @@ def run(scenario: str, n: int, tracemalloc: bool = False) -> dict:
         corpus=f"{scenario} n={n} seed=0",
         progress=stage_starts,
         profile_memory=tracemalloc,
+        workers=workers,
     )
     total = time.perf_counter() - start
     stage_rss = stage_rss[1:] + [_high_water_mib()]
     return {
-        "corpus": f"{scenario} ({n})",
+        "corpus": f"{scenario} ({n})" + (" on Dask" if workers is not None else ""),
         "n": n,
+        "sha256": hashlib.sha256(dump(ruleset).encode()).hexdigest(),
         "seconds": total,
         "stages": [
             {"name": s.name, "seconds": s.seconds, "peak_rss_mib": rss, "peak_mib": s.peak_mib, "summary": s.summary}
@@ -88,6 +93,12 @@ def main(argv=None) -> int:
     parser.add_argument("--full", action="store_true", help="also compile 50,000 camera-shop interactions")
     parser.add_argument("--only", help="compile just this one, e.g. camera-shop:50000")
     parser.add_argument("--tracemalloc", action="store_true", help="also the peak of Python-tracked memory per stage")
+    parser.add_argument(
+        "--dask",
+        type=int,
+        metavar="N",
+        help="compile each corpus again on a local Dask cluster of N workers and compare the rule sets' bytes",
+    )
     parser.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "results", "compile.json"))
     args = parser.parse_args(argv)
     plan = [("travel-agent", 192), ("camera-shop", 5000)] + ([("camera-shop", 50000)] if args.full else [])
@@ -97,9 +108,28 @@ def main(argv=None) -> int:
     results = []
     for scenario, n in plan:
         print(f"compiling {scenario} ({n} interactions) ...", file=sys.stderr, flush=True)
-        results.append(run(scenario, n, args.tracemalloc))
+        interactions = list(simulate(load_scenario(scenario), n, seed=0))
+        results.append(run(scenario, n, args.tracemalloc, interactions=interactions))
+        if args.dask:
+            from cuecard.compiler.workers import dask_workers
+
+            start = time.perf_counter()
+            with dask_workers(workers=args.dask) as workers:
+                started = time.perf_counter() - start
+                print(f"  again on Dask ({args.dask} workers, started in {started:.1f} s) ...", file=sys.stderr)
+                on_dask = run(scenario, n, args.tracemalloc, workers, interactions)
+            on_dask["cluster_start_seconds"] = started
+            on_dask["identical"] = on_dask["sha256"] == results[-1]["sha256"]
+            results.append(on_dask)
+        del interactions
     for r in results:
         print(f"\n{r['corpus']}: {r['seconds']:.1f} s, peak RSS {r['peak_rss_mib']:.0f} MiB")
+        if "identical" in r:
+            print(
+                f"  on a local Dask cluster (started in {r['cluster_start_seconds']:.1f} s, not counted; peak RSS of "
+                f"this process only): rule set {'identical to' if r['identical'] else 'DIFFERENT from'} "
+                "the one-process compile"
+            )
         traced = args.tracemalloc
         header = f"  {'stage':<20} {'seconds':>8} {'peak RSS MiB':>13}" + (f" {'traced MiB':>11}" if traced else "")
         print(header + "  summary")
@@ -113,7 +143,7 @@ def main(argv=None) -> int:
             "interactions)"
         )
         print(f"  counts: {r['counts']}")
-    camera = {r["n"]: r["seconds"] for r in results if r["corpus"].startswith("camera-shop")}
+    camera = {r["n"]: r["seconds"] for r in results if r["corpus"].startswith("camera-shop") and "identical" not in r}
     if 5000 in camera and 50000 in camera:
         print(f"\ntime(50,000) / time(5,000) = {camera[50000] / camera[5000]:.2f} (aim: at most 12)")
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
