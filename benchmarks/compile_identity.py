@@ -1,8 +1,8 @@
 """Does a refactor change what the compiler writes?  SHA-256 of the rule sets compiled from fixed corpora.
 
 Corpora: the travel agent (192 interactions) of seeds 0 to 4 with the
-default parameters, and the camera shop (2,000 interactions, seed 0), as its
-committed rule set is compiled (with the defaults too).  Each rule set is
+default parameters, and the camera shop (2,000 interactions, seed 0) with
+the defaults too.  Each rule set is
 compiled with the name ``identity`` and its corpus label as provenance, so
 the bytes depend on the corpus and the compiler only.  The script compares
 each checksum with ``benchmarks/compile_identity.reference.json`` and exits 1

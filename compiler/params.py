@@ -34,7 +34,9 @@ class SpeechClusteringParams:
     deep_split: int = 2
     max_mean_distance: float = 0.85  # a cluster whose members are farther apart on average is noise
     max_assign_distance: float = 0.6  # farther than this from every centroid: unclustered
-    sample_size: int = 25_000
+    # chosen by benchmarks/sample_size.py (README, "The compiler"): past 8,000 utterances the clusters agree with
+    # gold no better, and the clustering's time and memory grow with the square of the sample
+    sample_size: int = 8_000
     seed: int = 0
 
     def __post_init__(self):

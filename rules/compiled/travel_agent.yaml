@@ -10,7 +10,7 @@ compiled:
       deep_split: 2
       max_mean_distance: 0.85
       max_assign_distance: 0.6
-      sample_size: 25000
+      sample_size: 8000
       seed: 0
     topics:
       theta1: 0.03125
