@@ -76,7 +76,7 @@ class DaskWorkers:
             return []
         from dask.distributed import as_completed
 
-        sent = {name: self.client.scatter(value, broadcast=True) for name, value in shared.items()}
+        sent = {name: self.client.scatter(value, broadcast=True, hash=False) for name, value in shared.items()}
         futures = self.client.map(fn, parts, pure=False, **sent)
         if what:
             for done, _ in enumerate(as_completed(futures), 1):
