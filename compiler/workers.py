@@ -77,7 +77,8 @@ class DaskWorkers:
         from dask.distributed import as_completed
 
         sent = {name: self.client.scatter(value, broadcast=True, hash=False) for name, value in shared.items()}
-        futures = self.client.map(fn, parts, pure=False, **sent)
+        # the parts are data, sent to the workers as such rather than inside the task graph
+        futures = self.client.map(fn, self.client.scatter(list(parts), hash=False), pure=False, **sent)
         if what:
             for done, _ in enumerate(as_completed(futures), 1):
                 advance(f"{what} on Dask", done, len(futures))
