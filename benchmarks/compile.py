@@ -88,6 +88,25 @@ def run(scenario: str, n: int, tracemalloc: bool = False, workers=None, interact
     }
 
 
+def _print(r: dict, traced: bool) -> None:
+    print(f"\n{r['corpus']}: {r['seconds']:.1f} s, peak RSS {r['peak_rss_mib']:.0f} MiB")
+    if "identical" in r:
+        print(
+            f"  on a local Dask cluster (started in {r['cluster_start_seconds']:.1f} s, not counted; peak RSS of "
+            f"this process only): rule set {'identical to' if r['identical'] else 'DIFFERENT from'} "
+            "the one-process compile"
+        )
+    header = f"  {'stage':<20} {'seconds':>8} {'peak RSS MiB':>13}" + (f" {'traced MiB':>11}" if traced else "")
+    print(header + "  summary")
+    for s in r["stages"]:
+        rss = f"{s['peak_rss_mib']:>13.0f}" if s["peak_rss_mib"] is not None else f"{'-':>13}"
+        extra = f" {s['peak_mib']:>11.1f}" if traced else ""
+        print(f"  {s['name']:<20} {s['seconds']:>8.2f} {rss}{extra}  {s['summary']}")
+    topic = next(s for s in r["stages"] if s["name"] == "topics")
+    print(f"  topic clustering {topic['seconds']:.2f} s (thesis: {THESIS_TOPIC_SECONDS} s per run on 192 interactions)")
+    print(f"  counts: {r['counts']}", flush=True)
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--full", action="store_true", help="also compile 50,000 camera-shop interactions")
@@ -106,10 +125,19 @@ def main(argv=None) -> int:
         scenario, _, n = args.only.partition(":")
         plan = [(scenario, int(n or 0) or load_scenario(scenario).interactions)]
     results = []
+
+    def done(result: dict) -> None:
+        # each corpus is printed and written as it finishes: a 50,000-interaction run takes minutes
+        results.append(result)
+        _print(result, args.tracemalloc)
+        os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
+        with open(args.out, "w", encoding="utf-8") as fh:
+            json.dump({"machine": platform.platform(), "cpus": os.cpu_count(), "results": results}, fh, indent=2)
+
     for scenario, n in plan:
         print(f"compiling {scenario} ({n} interactions) ...", file=sys.stderr, flush=True)
         interactions = list(simulate(load_scenario(scenario), n, seed=0))
-        results.append(run(scenario, n, args.tracemalloc, interactions=interactions))
+        done(run(scenario, n, args.tracemalloc, interactions=interactions))
         if args.dask:
             from cuecard.compiler.workers import dask_workers
 
@@ -120,35 +148,15 @@ def main(argv=None) -> int:
                 on_dask = run(scenario, n, args.tracemalloc, workers, interactions)
             on_dask["cluster_start_seconds"] = started
             on_dask["identical"] = on_dask["sha256"] == results[-1]["sha256"]
-            results.append(on_dask)
+            done(on_dask)
         del interactions
+    print(f"\n{'corpus':<32} {'seconds':>8} {'peak RSS MiB':>13}  same bytes")
     for r in results:
-        print(f"\n{r['corpus']}: {r['seconds']:.1f} s, peak RSS {r['peak_rss_mib']:.0f} MiB")
-        if "identical" in r:
-            print(
-                f"  on a local Dask cluster (started in {r['cluster_start_seconds']:.1f} s, not counted; peak RSS of "
-                f"this process only): rule set {'identical to' if r['identical'] else 'DIFFERENT from'} "
-                "the one-process compile"
-            )
-        traced = args.tracemalloc
-        header = f"  {'stage':<20} {'seconds':>8} {'peak RSS MiB':>13}" + (f" {'traced MiB':>11}" if traced else "")
-        print(header + "  summary")
-        for s in r["stages"]:
-            rss = f"{s['peak_rss_mib']:>13.0f}" if s["peak_rss_mib"] is not None else f"{'-':>13}"
-            extra = f" {s['peak_mib']:>11.1f}" if traced else ""
-            print(f"  {s['name']:<20} {s['seconds']:>8.2f} {rss}{extra}  {s['summary']}")
-        topic = next(s for s in r["stages"] if s["name"] == "topics")
-        print(
-            f"  topic clustering {topic['seconds']:.2f} s (thesis: {THESIS_TOPIC_SECONDS} s per run on 192 "
-            "interactions)"
-        )
-        print(f"  counts: {r['counts']}")
+        same = {True: "yes", False: "NO"}.get(r.get("identical"), "")
+        print(f"{r['corpus']:<32} {r['seconds']:>8.1f} {r['peak_rss_mib']:>13.0f}  {same}")
     camera = {r["n"]: r["seconds"] for r in results if r["corpus"].startswith("camera-shop") and "identical" not in r}
     if 5000 in camera and 50000 in camera:
         print(f"\ntime(50,000) / time(5,000) = {camera[50000] / camera[5000]:.2f} (aim: at most 12)")
-    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
-    with open(args.out, "w", encoding="utf-8") as fh:
-        json.dump({"machine": platform.platform(), "cpus": os.cpu_count(), "results": results}, fh, indent=2)
     print(f"\nresults written to {args.out}")
     return 0
 

@@ -17,6 +17,7 @@ worker processes (``--workers N``).  Dask is an optional extra
 from __future__ import annotations
 
 import contextlib
+import pickle
 from collections.abc import Callable, Iterator, Sequence
 
 from cuecard.runtime.errors import CompileError
@@ -76,13 +77,23 @@ class DaskWorkers:
             return []
         from dask.distributed import as_completed
 
-        sent = {name: self.client.scatter(value, broadcast=True, hash=False) for name, value in shared.items()}
-        # the parts are data, sent to the workers as such rather than inside the task graph
-        futures = self.client.map(fn, self.client.scatter(list(parts), hash=False), pure=False, **sent)
+        # Pickled here, before they are sent: the client serialises in its own thread, and a large object pickled
+        # there while this thread goes on failed at 50,000 interactions ("dictionary changed size during iteration").
+        sent = {
+            name: self.client.scatter(pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL), broadcast=True, hash=False)
+            for name, value in shared.items()
+        }
+        data = self.client.scatter([pickle.dumps(part, protocol=pickle.HIGHEST_PROTOCOL) for part in parts], hash=False)
+        futures = self.client.map(_run_pickled, data, fn=fn, pure=False, **sent)
         if what:
             for done, _ in enumerate(as_completed(futures), 1):
                 advance(f"{what} on Dask", done, len(futures))
         return self.client.gather(futures)  # in the order of the parts, whatever order they finished in
+
+
+def _run_pickled(part: bytes, fn: Callable, **shared: bytes):
+    """On a worker: ``fn`` of a part, with the shared values, each sent as the bytes it was pickled to."""
+    return fn(pickle.loads(part), **{name: pickle.loads(value) for name, value in shared.items()})
 
 
 @contextlib.contextmanager
