@@ -9,8 +9,8 @@ each checksum with ``benchmarks/compile_identity.reference.json`` and exits 1
 on any difference; ``--record`` writes the current checksums there instead
 (do that only for a change that is meant to change the output, and say so).
 
-    python benchmarks/compile_identity.py                 # all six, about 9 minutes on 2 cores
-    python benchmarks/compile_identity.py --only travel   # the five travel-agent corpora, about 2 minutes
+    python benchmarks/compile_identity.py                 # all six, about 1 minute on 2 cores
+    python benchmarks/compile_identity.py --only travel   # the five travel-agent corpora, about 20 seconds
     python benchmarks/compile_identity.py --record "the new topic naming"
 """
 
