@@ -56,7 +56,7 @@ class EstimatorTracker:
     this way so that the estimator's mistakes stay out of what they learn.
     """
 
-    KEPT = 200_000  # distinct utterances whose hearing is kept; past that the memo starts over
+    KEPT = 300_000  # distinct utterances whose hearing is kept; the rest are heard each time (see Interpreter)
 
     def __init__(self, interpreter, hindsight: dict[str, str] | None = None):
         self.interpreter = interpreter
@@ -70,9 +70,9 @@ class EstimatorTracker:
         if exchange.text:
             hearing = self._hearings.get(exchange.text)
             if hearing is None:
-                if len(self._hearings) >= self.KEPT:
-                    self._hearings.clear()
-                hearing = self._hearings[exchange.text] = self.interpreter.hearing(exchange.text)
+                hearing = self.interpreter.hearing(exchange.text)
+                if len(self._hearings) < self.KEPT:
+                    self._hearings[exchange.text] = hearing
             new = hearing.new_topic(topic)
             topic = new if new is not None else topic
         return self.hindsight.get(exchange.agent, topic)

@@ -138,18 +138,22 @@ def word_counts(customer_turns, moves_to: dict):
     by_topic: dict[str, Counter] = defaultdict(Counter)
     written: dict[str, Counter] = defaultdict(Counter)
     within: dict[str, Counter] = defaultdict(Counter)
+    # a corpus says the same things again and again: each distinct (text, topic, action) is analysed once and
+    # counted as often as it was said, in order of first saying (so every count and key order is the same)
+    said: Counter = Counter()
     for text, agent, *customer in customer_turns:
         topic = moves_to.get(agent)
-        if topic is None or not text:
-            continue
+        if topic is not None and text:
+            said[(text, topic, tuple(customer))] += 1
+    for (text, topic, customer), times in said.items():
         content = set(content_stems(text))
         for stem in content:
-            by_topic[stem][topic] += 1
+            by_topic[stem][topic] += times
             if customer:
-                within[stem][customer[0]] += 1
+                within[stem][customer[0]] += times
         for token, stem in zip(tokens(text), word_stems(text)):
             if stem in content:
-                written[stem][token] += 1
+                written[stem][token] += times
     return by_topic, written, within
 
 
@@ -162,10 +166,10 @@ def agent_topic_words(agent_turns, member_of: dict, *, min_count: int, specific:
     {'three': 'desert', 'thousand': 'desert', 'twelv': 'london', 'hundr': 'london'}
     """
     by_stem: dict[str, Counter] = defaultdict(Counter)
-    for action, text in agent_turns:
+    for (action, text), times in Counter(agent_turns).items():  # each distinct turn analysed once
         if action in member_of and text:
             for stem in dict.fromkeys(content_stems(text)):
-                by_stem[stem][member_of[action]] += 1
+                by_stem[stem][member_of[action]] += times
     word_of = {}
     for stem, topics in by_stem.items():
         topic, n = max(topics.items(), key=lambda kv: (kv[1], kv[0]))
@@ -202,12 +206,12 @@ def named_by_their_words(
     word_of = agent_topic_words(agent_turns, member_of, min_count=min_count, specific=specific)
     votes: dict[str, Counter] = defaultdict(Counter)
     voting: Counter = Counter()
-    for action, text in agent_turns:
+    for (action, text), times in Counter(agent_turns).items():  # each distinct turn analysed once
         if action in member_of or not text:
             continue
-        said = [word_of[s] for s in set(content_stems(text)) if s in word_of]
-        votes[action].update(said)
-        voting[action] += bool(said)
+        said = Counter(word_of[s] for s in set(content_stems(text)) if s in word_of)
+        votes[action].update({topic: n * times for topic, n in said.items()})
+        voting[action] += times if said else 0
     out: dict[str, list[str]] = defaultdict(list)
     for action, seen in votes.items():
         if not seen or voting[action] < min_count:

@@ -169,7 +169,10 @@ class NearMiss:
 class Interpreter:
     """Everything the rule set determines, fit once at load; ``step`` is pure."""
 
-    HEARD_KEPT = 100_000  # distinct utterances whose match is kept (a person says "yes" often); then it starts over
+    # distinct utterances whose match is kept (a person says "yes" often; a compile replays its corpus several
+    # times); past that the rest are matched each time they come, so that a corpus larger than the memo keeps the
+    # hits of the utterances it kept rather than clearing it on every pass
+    HEARD_KEPT = 300_000
 
     def __init__(self, ruleset: RuleSet, scorers=None, *, fitted: FittedRuleSet | None = None):
         """``fitted``: the rule set's matcher and estimator, already fit (from the load cache); else fit here."""
@@ -352,9 +355,8 @@ class Interpreter:
         if matched is None:
             indices, weights = self.vectorizer.vector(text)
             matched = (indices, weights, tuple(self.matcher.match(indices, weights, k=4)), tuple(word_stems(text)))
-            if len(self._heard) >= self.HEARD_KEPT:
-                self._heard.clear()
-            self._heard[text] = matched
+            if len(self._heard) < self.HEARD_KEPT:
+                self._heard[text] = matched
         indices, weights, ranked, stems = matched
         best, similarity = ranked[0] if ranked else (None, 0.0)
         understood = best is not None and similarity >= self.ruleset.matcher.threshold

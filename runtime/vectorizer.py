@@ -186,8 +186,10 @@ class UtteranceVectorizer:
         return np.array(indices, dtype=np.int64), np.array(weights, dtype=np.float64)
 
     def transform(self, utterances) -> sparse.csr_matrix:
-        """Utterances as rows of a sparse matrix of unit vectors."""
-        return self.matrix(self.vector(text) for text in utterances)
+        """Utterances as rows of a sparse matrix of unit vectors (each distinct one weighted once)."""
+        utterances = list(utterances)
+        weights = {text: self.vector(text) for text in dict.fromkeys(utterances)}
+        return self.matrix(weights[text] for text in utterances)
 
     def matrix(self, vectors) -> sparse.csr_matrix:
         """Rows of (indices, weights), as :meth:`vector` gives them, as one sparse matrix."""
