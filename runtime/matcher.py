@@ -116,7 +116,14 @@ class NearestCentroidMatcher:
         if not n:
             return []
         k = min(k, n)
-        top = np.argpartition(-sims, k - 1)[:k] if n > k else np.arange(n)
+        if n > k:
+            # which of several actions tied at the k-th similarity argpartition keeps differs between numpy builds
+            # (its SIMD partitions): the tied ones earliest in the file are kept, so a turn is the same everywhere
+            kth = sims[np.argpartition(-sims, k - 1)[k - 1]]
+            above = np.flatnonzero(sims > kth)
+            top = np.concatenate([above, np.flatnonzero(sims == kth)[: k - len(above)]])
+        else:
+            top = np.arange(n)
         # ties break by the order of actions in the file, so a turn is deterministic
         top = top[np.lexsort((top, -sims[top]))]
         ids = self.action_ids_

@@ -232,3 +232,22 @@ def test_a_fit_reuses_the_matcher_of_a_rule_set_with_the_same_customer_actions()
         ),
     )
     assert fit_ruleset(edited, like=first).matcher is not first.matcher  # other examples: fit afresh
+
+
+def test_runner_ups_tied_in_similarity_are_the_ones_earliest_in_the_file():
+    """argpartition keeps an arbitrary few of many tied actions (it differs between numpy builds): not the matcher."""
+    import numpy as np
+
+    from cuecard.runtime.matcher import NearestCentroidMatcher
+    from cuecard.runtime.vectorizer import UtteranceVectorizer
+
+    # 300 actions: at that size numpy's argpartition kept the last tied ones here, not the first
+    examples = {"price": ["how much is it"], **{f"other{k:03d}": [f"unrelated words number {k}"] for k in range(299)}}
+    vectorizer = UtteranceVectorizer().fit([t for texts in examples.values() for t in texts])
+    matcher = NearestCentroidMatcher().fit(vectorizer, examples)
+    indices, weights = vectorizer.vector("how much")
+    assert np.count_nonzero(matcher.similarities(indices, weights)) == 1  # every other action ties at 0
+    ranked = matcher.match(indices, weights, k=4)
+    assert [a for a, _ in ranked] == ["price", "other000", "other001", "other002"]
+    reversed_order = NearestCentroidMatcher().fit(vectorizer, dict(reversed(list(examples.items()))))
+    assert [a for a, _ in reversed_order.match(indices, weights, k=4)][1:] == ["other298", "other297", "other296"]
