@@ -32,13 +32,14 @@ class FittedRuleSet:
     heard: dict = field(default_factory=dict, repr=False, compare=False)
 
 
-def fit_ruleset(ruleset: RuleSet, like: FittedRuleSet | None = None) -> FittedRuleSet:
+def fit_ruleset(ruleset: RuleSet, like: FittedRuleSet | None = None, *, reusable: bool = False) -> FittedRuleSet:
     """Fit the matcher on the customer actions' utterances and the topic estimator on the same vectors.
 
     ``like``: a fit of another rule set.  When that one has the same customer actions and matcher settings, its
     vectorizer and matcher are this one's too (they are a function of those alone) and only the topic estimator,
     which depends on the topics' triggers, is fit again: the compiler replays its corpus under several drafts of
-    one rule set that differ in their topics only.
+    one rule set that differ in their topics only.  ``reusable`` keeps what the matcher was fit on, so that a
+    later fit can be ``like`` this one (the example vectors: tens of MB for a large rule set, so not by default).
     """
     customer = ruleset.actions_of("customer")
     with collector_paused():
@@ -49,5 +50,5 @@ def fit_ruleset(ruleset: RuleSet, like: FittedRuleSet | None = None) -> FittedRu
             vectorizer, matcher, vectors, owners = fit_matcher(customer, ruleset.matcher)
             heard = {}
         estimator = TopicStateEstimator().fit_vectors(vectors, owners, ruleset)
-    examples = (customer, ruleset.matcher, vectors, owners)
+    examples = (customer, ruleset.matcher, vectors, owners) if reusable else None
     return FittedRuleSet(ruleset, vectorizer, matcher, estimator, examples, heard)

@@ -101,7 +101,7 @@ def triggers(state: CompileState) -> CompileState:
     for _ in range(REPLAYS if params.replayed_triggers else 0):
         # each replay's new triggers give the words more turns to count, which move the next replay's state
         draft = _draft(state, found, triggering, words)
-        fitted = fit_ruleset(draft, like=fitted)
+        fitted = fit_ruleset(draft, like=fitted, reusable=True)
         said = said_under(draft, state.sequences, params, phase_members, fitted=fitted, workers=state.workers)
         if not said:
             break

@@ -209,7 +209,7 @@ def test_a_fit_reuses_the_matcher_of_a_rule_set_with_the_same_customer_actions()
     from cuecard.runtime.model import Topic
 
     ruleset = load(TRAVEL)
-    first = fit_ruleset(ruleset)
+    first = fit_ruleset(ruleset, reusable=True)
     Interpreter(ruleset, scorers=[], fitted=first).estimate_topic("how much is the london trip")
     assert first.heard  # what the matcher made of the text is kept
     fewer_triggers = replace(
@@ -232,6 +232,8 @@ def test_a_fit_reuses_the_matcher_of_a_rule_set_with_the_same_customer_actions()
         ),
     )
     assert fit_ruleset(edited, like=first).matcher is not first.matcher  # other examples: fit afresh
+    plain = fit_ruleset(ruleset)  # as a load fits: the example vectors are not kept, so nothing can reuse it
+    assert plain.examples is None and fit_ruleset(fewer_triggers, like=plain).matcher is not plain.matcher
 
 
 def test_runner_ups_tied_in_similarity_are_the_ones_earliest_in_the_file():
