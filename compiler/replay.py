@@ -107,14 +107,20 @@ def _replies_of(sequences, tracker, evidence: int) -> ReplyCounts:
     return count_replies(replay(sequences, tracker), evidence)
 
 
+def add_counts(into: dict, counts: dict) -> None:
+    """Add ``counts`` (key -> Counter) of the next part of a corpus to ``into``: new keys go last, in their order,
+    so merging parts in corpus order gives the keys in the order one pass over the corpus would."""
+    for key, seen in counts.items():
+        into[key].update(seen)
+
+
 def merged_counts(parts, evidence: int) -> ReplyCounts:
     """The counts of consecutive parts of a corpus as one: every key and count in first-seen order, and the first
     ``evidence`` source turns, as counting the whole corpus at once gives them."""
     out = ReplyCounts()
     for part in parts:
-        for mine, theirs in ((out.by_topic, part.by_topic), (out.overall, part.overall)):
-            for key, seen in theirs.items():
-                mine[key].update(seen)
+        add_counts(out.by_topic, part.by_topic)
+        add_counts(out.overall, part.overall)
         for mine, theirs in ((out.evidence_by_topic, part.evidence_by_topic), (out.evidence, part.evidence)):
             for key, listed in theirs.items():
                 kept = mine[key]

@@ -182,7 +182,6 @@ class Interpreter:
             raise ValueError("fitted is the fit of another rule set")
         self.ruleset = ruleset
         self.vectorizer, self.matcher, self.topic_estimator = fitted.vectorizer, fitted.matcher, fitted.topic_estimator
-        self.fitted = fitted
         self._heard = fitted.heard  # text -> (vector, best matches, stems): what this matcher made of it before
         self.topic_words = {}  # stem -> (topic, the word as the rule set writes it)
         for topic in ruleset.topics:

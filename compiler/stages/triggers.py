@@ -47,7 +47,7 @@ from cuecard.runtime.rule_index import UNKNOWN
 
 from ..p_trans import most_likely_topic, p_trans
 from ..progress import counted
-from ..replay import EstimatorTracker
+from ..replay import EstimatorTracker, add_counts
 from ..state import CompileState
 from ..topic_names import names_from_words, phases
 from ..topic_words import named_by_their_words, topic_words, wilson_lower
@@ -246,9 +246,8 @@ def said_under(
     if workers is not None and workers.partitioned:
         said, unset = defaultdict(Counter), defaultdict(Counter)
         for part_said, part_unset in workers.map(_said, sequences, "replaying the corpus", tracker=tracker):
-            for mine, theirs in ((said, part_said), (unset, part_unset)):
-                for action, seen in theirs.items():
-                    mine[action].update(seen)  # in corpus order: the keys as one pass puts them
+            add_counts(said, part_said)
+            add_counts(unset, part_unset)
     else:
         said, unset = _said(sequences, tracker)
     out: dict[str | None, list] = defaultdict(list)
