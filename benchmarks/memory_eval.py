@@ -36,7 +36,14 @@ from cuecard.compiler.memory.training import INPUTS
 from cuecard.compiler.params import params_from_options
 from cuecard.compiler.pipeline import compile_corpus
 from cuecard.evaluation.memory_annotation import annotate, run_network
-from cuecard.evaluation.memory_eval import NetworkAnswer, RulesAnswer, evaluate_memory, information_of
+from cuecard.evaluation.memory_eval import (
+    SUBSETS,
+    NetworkAnswer,
+    RulesAnswer,
+    evaluate_memory,
+    heard_ceiling,
+    information_of,
+)
 from cuecard.runtime.interpreter import Interpreter
 from cuecard.runtime.memory_plugin import MemoryInputs, MemoryNetwork, MemoryScorer
 from cuecard.runtime.model import Plugin
@@ -181,6 +188,7 @@ def one_seed(seed: int, n: int, params: MemoryParams, alternatives: int, log, we
         if name != "rules + memory plugin":
             row["yates_chi2"], row["p"] = (round(v, 4) for v in yates(score, reference))
         out["systems"][name] = row
+    out["ceiling"] = heard_ceiling(train, test).as_dict()
     g = trained["gru"]
     batches = -(-int(len(data.interactions) * (1 - params.validation)) // params.batch)
     out["training"] = {
@@ -211,6 +219,11 @@ def print_table(results: list[dict]) -> None:
             f"{name:<24}{mean['overall']:>9.1f}%{mean['memory-dependent']:>9.1f}%{mean['other']:>9.1f}%"
             f"{rep:>9.1f}%{recall_text}  {chi}"
         )
+    ceiling = {k: sum(r["ceiling"]["percent"][k] for r in results) / len(results) for k in SUBSETS}
+    print(
+        f"{'ceiling (heard text)':<24}{ceiling['overall']:>9.1f}%{ceiling['memory-dependent']:>9.1f}%"
+        f"{ceiling['other']:>9.1f}%  every turn not recognised as nonsense right, those guessed from context"
+    )
     for name, row in THESIS.items():
         print(
             f"{'thesis ' + name.split()[0]:<24}{row['overall']:>9.1f}%{row['memory-dependent']:>9.1f}%"

@@ -16,6 +16,7 @@ candidates at all (candidate recall).
 
 from __future__ import annotations
 
+from collections import Counter
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -164,6 +165,50 @@ def evaluate_memory(
         if progress is not None:
             progress(n + 1, len(tests))
     return scores
+
+
+NONSENSE = "nonsense"  # the simulator's recognition-noise label for a turn whose every word was replaced
+
+
+def heard_ceiling(trains, tests) -> MemoryScore:
+    """The most any system that hears the recognised text can get right on ``tests``, judged as :func:`evaluate_memory`.
+
+    A turn the recogniser turned into nonsense (gold ``asr``: every word replaced by an unrelated one) tells
+    nothing of what was asked, so the best a system can do there is guess from the context; every other turn
+    (heard right, with minor errors, or a silence) counts as answered right.  The guess is the commonest reply
+    (its information, by gold) to the ``trains`` turns in the same context: the customer types stated so far,
+    where the customer stands and what the agent said last.  An upper bound, read from gold: no system sees it.
+    """
+    guesses: dict[tuple, Counter] = {}
+    for inter in trains:
+        turns = normalise_turns(inter).turns
+        for k in range(0, len(turns) - 1, 2):
+            reply = carried(turns[k + 1].gold, memory=True)
+            if reply is not None:
+                guesses.setdefault(_context(turns, k), Counter())[reply] += 1
+    score = MemoryScore("ceiling")
+    for inter in tests:
+        turns = normalise_turns(inter).turns
+        for k in range(0, len(turns) - 1, 2):
+            gold = turns[k].gold or {}
+            needs = gold.get("needs")
+            if needs is None:
+                continue
+            reply = carried(turns[k + 1].gold, memory=True)
+            subset = "memory-dependent" if reply is not None and reply.memory else "other"
+            if gold.get("asr") != NONSENSE:
+                score.add(subset, True)
+                continue
+            seen = guesses.get(_context(turns, k))
+            guess = max(seen.items(), key=lambda kv: (kv[1], repr(kv[0])))[0] if seen else SILENT
+            score.add(subset, is_correct_with_memory(needs, guess, reply, set(gold.get("memory") or ())))
+    return score
+
+
+def _context(turns, k: int) -> tuple:
+    gold = turns[k].gold or {}
+    before = carried(turns[k - 1].gold, memory=True) if k else None
+    return tuple(sorted(gold.get("memory") or ())), turns[k].location, before
 
 
 def _plain(info: Information) -> Information:

@@ -161,3 +161,31 @@ def test_proposed_follows_the_recorded_agent(trivial):
     assert chat.session.state.topic == topic and chat.session.state.previous_agent_action == trigger
     chat.heard_agent("zzz qqq", None)  # like nothing the agent says: no change
     assert chat.session.state.topic == topic
+
+
+def test_the_heard_ceiling_counts_intelligible_turns_and_guesses_the_rest():
+    from cuecard.corpus.turn_taking import normalise_turns
+    from cuecard.evaluation.memory_eval import NONSENSE, heard_ceiling
+
+    interactions = list(Simulator(load_scenario("camera-shop"), seed=3).interactions(60))
+    judged = intelligible = silent_will_do = 0
+    for inter in interactions:
+        turns = normalise_turns(inter).turns
+        for k in range(0, len(turns) - 1, 2):
+            gold = turns[k].gold or {}
+            if gold.get("needs") is None:
+                continue
+            judged += 1
+            if gold.get("asr") != NONSENSE:
+                intelligible += 1
+            elif "yield" in (gold["needs"].get("acts") or ()) and not (turns[k + 1].gold or {}).get("carries", {}).get(
+                "memory"
+            ):
+                silent_will_do += 1  # with nothing to guess from, the ceiling says nothing, which a yield allows
+    assert 0 < intelligible < judged  # the camera shop's recogniser makes nonsense of some turns
+    blind = heard_ceiling([], interactions)
+    assert blind.total["overall"] == judged
+    assert blind.correct["overall"] == intelligible + silent_will_do
+    # guessing from the same interactions' contexts gets some of the nonsense turns right, and never fewer
+    informed = heard_ceiling(interactions, interactions)
+    assert blind.correct["overall"] < informed.correct["overall"] < judged
