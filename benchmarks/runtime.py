@@ -145,25 +145,35 @@ def percentiles(samples) -> tuple[float, float]:
     return float(np.median(arr)), float(np.percentile(arr, 99))
 
 
-def measure(n_rules: int, turns: int, folder: str) -> dict:
+def measure(n_rules: int, turns: int, folder: str, repeats: int = 3) -> dict:
     ruleset, queries = generate(n_rules)
     path = os.path.join(folder, f"generated_{n_rules}.yaml")
     with open(path, "w", encoding="utf-8") as fh:
         fh.write(dump(ruleset))
-    t0 = time.perf_counter()
-    loaded = load(path)
-    t1 = time.perf_counter()
-    interp = Interpreter(loaded)
+    # Each load is timed ``repeats`` times and the fastest kept (as timeit does): on a shared machine the slower
+    # runs measure the neighbours.
+    uncached = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        loaded = load(path)
+        t1 = time.perf_counter()
+        interp = Interpreter(loaded)
+        uncached.append((t1 - t0, time.perf_counter() - t1))
+    load_file_s, fit_s = min(uncached, key=sum)
     t2 = time.perf_counter()
     baseline = NearestNeighbour(interp)
     t3 = time.perf_counter()
     cache = os.path.join(folder, f"cache_{n_rules}")
     load_fitted(path, folder=cache)  # a miss: load, fit and write the entry
     t4 = time.perf_counter()
-    cached = load_fitted(path, folder=cache)
-    t5 = time.perf_counter()
-    Interpreter(cached.ruleset, scorers=[], fitted=cached)
-    t6 = time.perf_counter()
+    cached = []
+    for _ in range(repeats):
+        a = time.perf_counter()
+        entry = load_fitted(path, folder=cache)
+        b = time.perf_counter()
+        Interpreter(entry.ruleset, scorers=[], fitted=entry)
+        cached.append((b - a, time.perf_counter() - b))
+    cached_load_s, cached_interpreter_s = min(cached, key=sum)
     queries = (queries * (turns // len(queries) + 1))[:turns]
     for text, _ in queries[:50]:  # warm caches on both sides
         interp.step(State(), Turn(text))
@@ -197,12 +207,13 @@ def measure(n_rules: int, turns: int, folder: str) -> dict:
         "agent_actions": len(loaded.actions_of("agent")),
         "examples": sum(len(a.examples) for a in loaded.actions),
         "file_mb": os.path.getsize(path) / 1e6,
-        "load_file_s": t1 - t0,
-        "fit_s": t2 - t1,
+        "repeats": repeats,
+        "load_file_s": load_file_s,
+        "fit_s": fit_s,
         "baseline_fit_s": t3 - t2,
         "first_cached_load_s": t4 - t3,
-        "cached_load_s": t5 - t4,
-        "cached_interpreter_s": t6 - t5,
+        "cached_load_s": cached_load_s,
+        "cached_interpreter_s": cached_interpreter_s,
         "cache_entry_mb": sum(os.path.getsize(os.path.join(cache, f)) for f in os.listdir(cache)) / 1e6,
         "turns": len(queries),
         "step_median_us": step_med,
@@ -255,16 +266,17 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", default="100,1000,10000", help="comma-separated rule counts")
     parser.add_argument("--turns", type=int, default=2000, help="timed turns per size")
+    parser.add_argument("--repeats", type=int, default=3, help="times each load is timed; the fastest is kept")
     parser.add_argument("--no-chat", action="store_true", help="skip timing cuecard chat on the camera shop")
     parser.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "results", "runtime.json"))
     args = parser.parse_args(argv)
     sizes = [int(s) for s in args.sizes.split(",")]
     rows = []
     with tempfile.TemporaryDirectory() as folder:
-        measure(10, 10, folder)  # one-off costs (imports, the grammar, the schema validator) out of the first size
+        measure(10, 10, folder, 1)  # one-off costs (imports, the grammar, the schema validator) out of the first size
         for n in sizes:
             print(f"measuring {n} rules ...", file=sys.stderr, flush=True)
-            rows.append(measure(n, args.turns, folder))
+            rows.append(measure(n, args.turns, folder, args.repeats))
         chat = None if args.no_chat else chat_first_line(folder)
     header = (
         f"{'rules':>6} {'c.act':>6} {'examples':>8} {'MB':>5} {'load s':>7} {'fit s':>6} "
