@@ -152,3 +152,19 @@ def test_every_package_folder_is_installed():
         listed = set(tomllib.load(fh)["tool"]["setuptools"]["packages"])
     packages = {module for module, (_, is_package) in MODULES.items() if is_package}
     assert packages - listed == set()
+
+
+def test_the_bundled_scenarios_are_installed():
+    """`cuecard simulate camera-shop` finds its scenario beside the package in a wheel as in a checkout."""
+    import tomllib
+
+    from cuecard.simulation.scenario import bundled_scenarios_dir
+
+    with open(os.path.join(ROOT, "pyproject.toml"), "rb") as fh:
+        setuptools = tomllib.load(fh)["tool"]["setuptools"]
+    folder = setuptools["package-dir"]["cuecard.examples.scenarios"]
+    assert os.path.samefile(os.path.join(ROOT, folder), bundled_scenarios_dir())
+    # in a wheel the folder lands at cuecard/examples/scenarios, which is where the simulation package looks
+    assert setuptools["package-dir"]["cuecard.simulation"] == "simulation" and folder == "examples/scenarios"
+    assert "cuecard.examples.scenarios" in setuptools["packages"]
+    assert "*.yaml" in setuptools["package-data"]["cuecard.examples.scenarios"]
