@@ -272,6 +272,12 @@ def main(argv=None) -> int:
         help="the thesis's recipe: bags of words only, a weight row per action, no recall loss",
     )
     parser.add_argument("--inputs", default=MemoryParams().inputs, choices=INPUTS)
+    parser.add_argument(
+        "--stop-on",
+        default=MemoryParams().stop_on,
+        choices=("accuracy", "loss"),
+        help="what early stopping watches on the validation turns (default %(default)s)",
+    )
     parser.add_argument("--alternatives", type=int, default=12, help="plugin_alternatives of the compile (default 12)")
     parser.add_argument(
         "--weights",
@@ -281,7 +287,7 @@ def main(argv=None) -> int:
     parser.add_argument("--out", default=os.path.join(HERE, "results", "memory_eval.json"))
     args = parser.parse_args(argv)
     weights = tuple(float(w) for w in args.weights.split(","))
-    params = MemoryParams(epochs=args.epochs, inputs=args.inputs)
+    params = MemoryParams(epochs=args.epochs, inputs=args.inputs, stop_on=args.stop_on)
     if args.thesis:
         params = MemoryParams(
             epochs=args.epochs,
@@ -291,6 +297,7 @@ def main(argv=None) -> int:
             dropout=0.0,
             learning_rate=1e-3,
             patience=8,
+            stop_on=args.stop_on,
         )
     results = []
     for seed in (int(s) for s in args.seeds.split(",")):
