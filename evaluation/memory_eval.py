@@ -177,7 +177,8 @@ def heard_ceiling(trains, tests) -> MemoryScore:
     nothing of what was asked, so the best a system can do there is guess from the context; every other turn
     (heard right, with minor errors, or a silence) counts as answered right.  The guess is the commonest reply
     (its information, by gold) to the ``trains`` turns in the same context: the customer types stated so far,
-    where the customer stands and what the agent said last.  An upper bound, read from gold: no system sees it.
+    where the customer stands and what the agent said last.  Read from gold, which no system sees; an upper bound
+    on the intelligible turns, an estimate on the nonsense ones (a cleverer guess could get a few more of those).
     """
     guesses: dict[tuple, Counter] = {}
     for inter in trains:
