@@ -15,7 +15,7 @@ interactions with the thesis's k = 5 candidates kept (``plugin_alternatives``
    own action) against beta from 0 to 1, replaying the first ``--explore``
    held-out interactions; written as a PNG (Figure 3.13);
 3. section 3.6.5 in closed loop: the curious robot (beta 0.9; with the
-   defaults, and with the ``LOOP_VARIANTS``) and the non-curious one (the
+   defaults, and with the ``LOOP_VARIANTS``: candidate floors) and the non-curious one (the
    rules alone) each meet the same simulated live customers (``cuecard
    simulate --live``): questions asked and unique agent utterances per
    interaction, and the share of replies that gave what the customer's turn
@@ -76,7 +76,9 @@ VARIANTS = {
     "all layers, rate 0.03": {"learning_rate": 0.03},
     "agent column, rate 1": {"scope": "agent", "learning_rate": 1.0},
 }
-LOOP_VARIANTS = ("agent column, rate 1",)
+# in closed loop beside the defaults: exploring only candidates at least this share as probable as the most
+# appropriate one (min_share; the thesis explores the whole top k)
+LOOP_VARIANTS = {"min_share 0.5": {"min_share": 0.5}, "min_share 0.9": {"min_share": 0.9}}
 
 
 def yates(a: dict, b: dict) -> tuple[float, float]:
@@ -127,7 +129,7 @@ def one_seed(
         log(f"seed {seed}: exploration rate at beta {rates}")
 
         robots = {"non-curious": plain, "curious": curious}
-        robots.update({f"curious, {name}": with_options(curious, **variants[name]) for name in loop_variants})
+        robots.update({f"curious, {name}": with_options(curious, **options) for name, options in loop_variants.items()})
         loop = {}
         for name, robot in robots.items():
             customers = LiveCustomer(scenario, seed=seed)  # the same customers for every robot
@@ -266,7 +268,7 @@ def main(argv=None) -> int:
     params = CuriosityParams()
     results = []
     for seed in (int(s) for s in args.seeds.split(",")):
-        variants, loop_variants = ({}, ()) if args.quick else (VARIANTS, LOOP_VARIANTS)
+        variants, loop_variants = ({}, {}) if args.quick else (VARIANTS, LOOP_VARIANTS)
         results.append(
             one_seed(
                 seed,

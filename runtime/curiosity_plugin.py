@@ -78,6 +78,7 @@ class CuriosityManifest:
     data: dict  # the whole manifest as read, for display
     scope: str = "all"  # what an online update changes (see ``adapt``)
     min_probability: float = 0.0  # candidates below this rule probability are not explored (0: the thesis's top k)
+    min_share: float = 0.0  # ... nor those below this share of the most appropriate candidate's probability
 
     @property
     def weights_path(self) -> str:
@@ -171,6 +172,7 @@ def read_manifest(path: str) -> CuriosityManifest:
         data=data,
         scope=_scope(behaviour.get("scope", "all"), where(*("curiosity", "scope"))),
         min_probability=float(number("min_probability", 0, 1)) if "min_probability" in behaviour else 0.0,
+        min_share=float(number("min_share", 0, 1)) if "min_share" in behaviour else 0.0,
     )
 
 
@@ -378,9 +380,10 @@ class CuriosityScorer(Scorer):
         adapt=True,
         scope=None,
         min_probability=None,
+        min_share=None,
     ):
         self.beta, self.k, self.th, self.l, self.learning_rate, self.adapt = beta, k, th, l, learning_rate, adapt
-        self.scope, self.min_probability = scope, min_probability
+        self.scope, self.min_probability, self.min_share = scope, min_probability, min_share
 
     def fit(self, path: str | None, ruleset=None) -> CuriosityScorer:
         if path is None or ruleset is None:
@@ -393,6 +396,7 @@ class CuriosityScorer(Scorer):
         self.limit_ = int(_option("l", self.l, m.l, 0, 10_000))
         self.rate_ = _option("learning_rate", self.learning_rate, m.learning_rate, 0.0, 100.0)
         self.min_probability_ = _option("min_probability", self.min_probability, m.min_probability, 0.0, 1.0)
+        self.min_share_ = _option("min_share", self.min_share, m.min_share, 0.0, 1.0)
         self.scope_ = m.scope if self.scope is None else self.scope
         if self.scope_ not in SCOPES:
             raise PluginError(f"curiosity-mlp option scope must be one of {', '.join(SCOPES)}, not {self.scope_!r}")

@@ -417,7 +417,9 @@ class Interpreter:
                 continue
             if utility:  # only the most appropriate k are explored (thesis section 3.4.2.1) ...
                 ranked = sorted(running, key=lambda i: -score[i])
-                floor = getattr(scorer, "min_probability_", 0.0)  # ... that are at least this appropriate
+                floor = max(  # ... that are at least this appropriate, alone and beside the most appropriate
+                    getattr(scorer, "min_probability_", 0.0), getattr(scorer, "min_share_", 0.0) * score[ranked[0]]
+                )
                 running = sorted([ranked[0]] + [i for i in ranked[1 : scorer.top_k_] if score[i] >= floor])
             values = scorer.score(memory, tuple(options[i][0] for i in running))
             for i, value in zip(running, values):

@@ -327,6 +327,17 @@ def test_candidates_less_appropriate_than_min_probability_are_not_explored(toy):
         CuriosityScorer(scope="everything").fit(scorer.manifest_.path, ruleset)
 
 
+def test_candidates_less_appropriate_than_min_share_of_the_best_are_not_explored(toy):
+    _, rules, *_ = toy
+    # hello: hi 0.6, ask_type 0.25, popular 0.15; a third of the best is 0.2
+    for share, kept in ((1 / 3, ["ask_type", "hi"]), (0.5, ["hi"]), (0.2, ["ask_type", "hi", "popular"])):
+        ruleset, plugin, scorer = _scorer(rules, min_share=share)
+        decision = Session(Interpreter(ruleset, scorers=[(plugin, scorer)])).say("hello")
+        assert sorted(c.action for c in decision.trace.candidates) == kept, share
+    with pytest.raises(PluginError, match=r"option min_share must be a number in \[0.0, 1.0\], not 1.5"):
+        CuriosityScorer(min_share=1.5).fit(scorer.manifest_.path, ruleset)
+
+
 def test_a_session_keeps_the_adapted_weights_of_the_last_turn_only(toy):
     _, rules, *_ = toy
     session = Session(Interpreter.from_file(str(rules)))
