@@ -65,6 +65,7 @@ FLOW_DEFAULTS = {
     "just_browsing": 0.0,
     "decide": 0.5,
     "ask_type": 0.0,
+    "ask_type_later": 0.0,
 }
 
 
@@ -309,9 +310,10 @@ def _check(s: Scenario, doc) -> list[Diagnostic]:
         needed += [("just_browsing", "customer"), ("just_browsing", "agent")]
     if s.flow["backchannel"] > 0:
         needed += [("backchannel", "customer"), ("anything_else", "agent")]
-    if s.flow["reveal_type"] > 0 or s.flow["ask_type"] > 0:
+    asks = s.flow["ask_type"] > 0 or s.flow["ask_type_later"] > 0
+    if s.flow["reveal_type"] > 0 or asks:
         needed += [("acknowledge", "agent")]
-    if s.flow["ask_type"] > 0:
+    if asks:
         needed += [("ask_type", "agent"), ("not_sure", "customer")]
     for act, role in needed:
         if not s.phrase_list(act, role):

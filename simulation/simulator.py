@@ -59,6 +59,7 @@ class Conversation:
     customer_at: str | None = None
     agent_at: str | None = None
     disposition: object = None  # the scenario's Disposition, where it declares any
+    asked_type: bool = False  # the agent has asked what the customer is after
 
 
 class Simulator:
@@ -258,12 +259,33 @@ class Simulator:
 
     def _ask_type(self, conv) -> None:
         """The customer waits; the agent asks what they are after; they answer by their disposition."""
+        conv.asked_type = True
         self._pair(
             conv,
             (None, {}, "silent", "opening", {"ambiguous": False, "needs": {"acts": ["ask_type", "yield"]}}),
             (self.pick(conv, "ask_type", "agent"), {}, "ask_type", "opening", {"carries": {"act": "ask_type"}}),
         )
         self.answer_type(conv)
+
+    def _asks_type_later(self, conv, customer) -> bool:
+        """On a silence or a backchannel at a product, while the customer has not said what they are and has not
+        been asked, the agent may ask then (``flow.ask_type_later``); the customer answers by their disposition.
+        True if it asked."""
+        later = self.flow["ask_type_later"]
+        if not later or conv.asked_type or conv.memory or not conv.customer_type.reveal:
+            return False  # no draw: scenarios without it generate as before
+        if conv.rng.random() >= later:
+            return False
+        conv.asked_type = True
+        text, values, intent, topic, gold = customer
+        gold = {**gold, "needs": {**gold["needs"], "acts": [*gold["needs"]["acts"], "ask_type"]}}
+        self._pair(
+            conv,
+            (text, values, intent, topic, gold),
+            (self.pick(conv, "ask_type", "agent"), {}, "ask_type", topic, {"carries": {"act": "ask_type"}}),
+        )
+        self.answer_type(conv)
+        return True
 
     def answer_type(self, conv) -> None:
         """The customer's answer to the agent's question, and the agent's acknowledgement."""
@@ -307,15 +329,18 @@ class Simulator:
         while rng.random() < keep:
             draw = rng.random()
             if draw < flow["backchannel"]:
+                customer = (
+                    self.pick(conv, "backchannel", "customer"),
+                    {},
+                    "backchannel",
+                    conv.product.id,
+                    {"ambiguous": False, "needs": {"acts": ["anything_else", "introduce_feature", "yield"]}},
+                )
+                if self._asks_type_later(conv, customer):
+                    continue
                 self._pair(
                     conv,
-                    (
-                        self.pick(conv, "backchannel", "customer"),
-                        {},
-                        "backchannel",
-                        conv.product.id,
-                        {"ambiguous": False, "needs": {"acts": ["anything_else", "introduce_feature", "yield"]}},
-                    ),
+                    customer,
                     (
                         self.pick(conv, "anything_else", "agent"),
                         {},
@@ -421,6 +446,8 @@ class Simulator:
             product.id,
             {"ambiguous": False, "needs": {"acts": ["introduce_feature", "yield"]}},
         )
+        if not conv.browsing and self._asks_type_later(conv, customer):
+            return
         if conv.browsing or not fresh:
             self._pair(conv, customer, (None, {}, "yield", product.id, {"carries": {"act": "yield"}}))
             return

@@ -7,6 +7,8 @@
 # Customers differ in how they take part (thesis section 3.6.5): engaged
 # ones ask more and say what they are when the agent asks "what sort of
 # pictures do you take?"; unengaged ones ask less, are "not sure" or silent.
+# The agent asks that at the opening, and later, on a silence or a backchannel
+# at a camera, while the customer has not said what they are.
 # The thesis simulated 50,000 interactions (619,848 turns).
 scenario: 1
 name: camera-shop
@@ -320,3 +322,4 @@ flow:
   just_browsing: 0.1
   decide: 0.4
   ask_type: 0.5
+  ask_type_later: 0.3

@@ -60,6 +60,29 @@ def test_the_camera_shop_declares_engaged_and_unengaged_customers_and_an_agent_w
     assert per["engaged"] > 1.5 * per["unengaged"]  # engaged customers ask more
 
 
+def test_the_agent_also_asks_later_at_a_camera_while_the_customer_has_not_said_what_they_are(shop):
+    later = opening = 0
+    for inter in simulate(shop, 400, seed=2):
+        turns, asked, known = inter.turns, 0, False
+        for i, turn in enumerate(turns):
+            gold = turn.gold or {}
+            if turn.speaker == "customer" and gold.get("memory_setting"):
+                known = True
+            if turn.speaker != "agent" or gold.get("intent") != "ask_type":
+                continue
+            asked += 1
+            customer = turns[i - 1]
+            assert not known  # never once the customer has said what they are ...
+            if customer.gold["topic"] in {p.id for p in shop.products}:  # ... at a camera: on a silence or an "okay"
+                later += 1
+                assert customer.gold["intent"] in ("silent", "backchannel")
+                assert "ask_type" in customer.gold["needs"]["acts"]  # and the question is then an answer that fits
+            else:
+                opening += 1
+        assert asked <= 1  # and once per interaction
+    assert later > 20 and opening > 20, (later, opening)
+
+
 def test_the_reader_reads_the_scenarios_own_agent_turns_back(shop):
     reader = AgentReader(shop)
     clean = wrong = 0
