@@ -61,6 +61,7 @@ PARAMETERS = (
     "theta4",
     "theta5",
     "theta5_customer",
+    "word_odds",
     "pairs",
     "max_examples",
     "examples",

@@ -104,6 +104,9 @@ class CompileParams:
     theta5_customer: float = 0.9  # P_trans threshold for a customer action (the thesis: theta5); see stages.triggers
     min_trigger_count: int = 5  # P_trans from fewer occurrences is chance: no trigger
     topic_words: bool = True  # P_trans for the customer's words too (see compiler.topic_words); False: the thesis
+    # a topic word's turns move to its topic at these odds or more times the odds of any turn (compiler.topic_words;
+    # chosen by measurement: README, 'The compiler'); 0: no such test
+    word_odds: float = 5.0
     # a topic also takes the actions outside every cluster whose P_trans names it; False: the thesis
     complete_topics: bool = True
     # a topic also takes the agent actions the replay says mostly in it (see stages.triggers.said_under)
@@ -128,6 +131,7 @@ class CompileParams:
     def __post_init__(self):
         _check(0 <= self.keyword_weight <= 10, "keyword_weight", self.keyword_weight, "between 0 and 10")
         _check(0 < self.theta5 <= 1, "theta5", self.theta5, "a probability in (0, 1]")
+        _check(0 <= self.word_odds <= 1000, "word_odds", self.word_odds, "between 0 and 1000")
         _check(0 < self.theta5_customer <= 1, "theta5_customer", self.theta5_customer, "a probability in (0, 1]")
         _check(self.min_support >= 1, "min_support", self.min_support, ">= 1")
         _check(self.rules in RULES, "rules", self.rules, " or ".join(map(repr, RULES)))
@@ -140,6 +144,8 @@ class CompileParams:
         if not self.plugin_alternatives:
             # written only when used: a compile without it is byte for byte what it was before it existed
             del out["plugin_alternatives"]
+        if not self.word_odds:
+            del out["word_odds"]
         return out
 
 

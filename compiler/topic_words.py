@@ -46,6 +46,7 @@ def topic_words(
     min_count: int,
     theta5_action: float | None = None,
     aside: frozenset = frozenset(),
+    odds: float = 0.0,
 ) -> dict[str, tuple[str, ...]]:
     """The words of each topic, most frequent first, written as the customer most often said them.
 
@@ -95,8 +96,33 @@ def topic_words(
     (With the actions, "nikon" is said 8 times in 13 before the closing and 5 in 5 of the rest before the nikon's
     answers; "black" and "come" are said in one action's turns only, and held to its threshold.  "thanks", said 60
     times in 66 before the closing, is no word of the nikon either way.)
+
+    ``odds``: a word is specific to its topic: the odds that its turns move
+    there (at the share's lower bound) are at least ``odds`` times the odds
+    for any turn that moves to a topic not aside.  Where one topic's
+    triggers answer most of the turns that count, every everyday word
+    passes the share test for it: on the simulated camera shop (the first
+    1,500 of 2,000 interactions, seed 3) the topic clustering put the
+    nikon's and the sony's introductions in the opening and the canon's in
+    the canon's topic, 59% of the counted turns moved to the canon, and
+    "one", "come", "how", "what", "about" became canon words (odds 1.2 to
+    4 times the base); at run time they moved the state to the canon on
+    every "is this one light?", the replays then said the other cameras'
+    answers there, and one topic held all three cameras.  The cameras'
+    names had 10 to 75 times the base odds.  Measured: README, "The
+    compiler".
+
+    >>> moves_to = {"canon_answer": "canon", "nikon_answer": "nikon"}
+    >>> turns = [("does the canon come in red", "canon_answer")] * 40
+    >>> turns += [("does the nikon come in red", "nikon_answer")] * 8
+    >>> topic_words(turns, moves_to, theta5=0.6, min_count=5)
+    {'canon': ('canon', 'come', 'red'), 'nikon': ('nikon',)}
+    >>> topic_words(turns, moves_to, theta5=0.6, min_count=5, odds=5)
+    {'canon': ('canon',), 'nikon': ('nikon',)}
+
+    (40 of the 48 turns move to the canon, odds 5; "come" and "red" are said in all 48, at the same odds.)
     """
-    by_topic, written, within = word_counts(customer_turns, moves_to)
+    by_topic, written, within, base = word_counts(customer_turns, moves_to, aside)
     out: dict[str, list] = defaultdict(list)
     for stem, everywhere in by_topic.items():
         said = sum(everywhere.values())
@@ -110,7 +136,8 @@ def topic_words(
         topic, n = max(topics.items(), key=lambda kv: (kv[1], kv[0]))
         if theta5_action is not None and within[stem] and max(within[stem].values()) >= theta5 * said:
             threshold = max(theta5, theta5_action)
-        if seen >= min_count and wilson_lower(n, seen) >= threshold:
+        lower = wilson_lower(n, seen)
+        if seen >= min_count and lower >= threshold and _specific(lower, base.get(topic, 0.0), odds):
             out[topic].append((-n, stem))
     return {
         topic: tuple(written[stem].most_common(1)[0][0] for _, stem in sorted(found))
@@ -132,9 +159,17 @@ def wilson_lower(successes: int, trials: int, z: float = 1.0) -> float:
     return (centre - spread) / (1 + z2 / trials)
 
 
-def word_counts(customer_turns, moves_to: dict):
-    """Per content stem: how often its turns' replies moved the state to each topic; how it was written; and in
-    which customer actions' turns (when the turns name them) it was said."""
+def _specific(lower: float, base: float, odds: float) -> bool:
+    """Are the odds of ``lower`` at least ``odds`` times those of ``base`` (always, with one topic or no test)?"""
+    if not odds or not 0.0 < base < 1.0:
+        return True
+    return lower >= 1.0 or lower / (1.0 - lower) >= odds * base / (1.0 - base)
+
+
+def word_counts(customer_turns, moves_to: dict, aside: frozenset = frozenset()):
+    """Per content stem: how often its turns' replies moved the state to each topic; how it was written; in
+    which customer actions' turns (when the turns name them) it was said; and per topic not ``aside``, its share
+    of all the turns whose replies moved the state to one of those topics."""
     by_topic: dict[str, Counter] = defaultdict(Counter)
     written: dict[str, Counter] = defaultdict(Counter)
     within: dict[str, Counter] = defaultdict(Counter)
@@ -154,7 +189,13 @@ def word_counts(customer_turns, moves_to: dict):
         for token, stem in zip(tokens(text), word_stems(text)):
             if stem in content:
                 written[stem][token] += times
-    return by_topic, written, within
+    moved = Counter()
+    for (_, topic, _), times in said.items():
+        if topic not in aside:
+            moved[topic] += times
+    total = sum(moved.values())
+    base = {topic: n / total for topic, n in moved.items()} if total else {}
+    return by_topic, written, within, base
 
 
 def agent_topic_words(agent_turns, member_of: dict, *, min_count: int, specific: float) -> dict[str, str]:

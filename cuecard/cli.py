@@ -252,6 +252,12 @@ def _add_compile(sub):
         help="no topic words: only actions move the topic state, as in the thesis",
     )
     tuning.add_argument(
+        "--word-odds",
+        type=float,
+        help="a topic word's turns must move to its topic at this many times the odds of any turn "
+        f"(default {defaults.word_odds:g}; 0: no such test)",
+    )
+    tuning.add_argument(
         "--max-examples", type=int, help=f"example utterances kept per action (default {defaults.max_examples})"
     )
     tuning.add_argument(
@@ -489,6 +495,7 @@ COMPILE_OPTIONS = (
     "theta5",
     "theta5_customer",
     "topic_words",
+    "word_odds",
     "max_examples",
     "plugin_alternatives",
 )

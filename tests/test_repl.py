@@ -122,26 +122,40 @@ def test_the_camera_shop_answers_from_what_the_customer_said_turns_earlier():
 
     said = _committed_chat(CAMERA_MEMORY, "camera_shop", "memory_chat.txt", "memory_transcript.txt")
     conversations = said.split("(new conversation)")
-    assert "agent> yes it is a point and shoot camera which makes it suitable for travel" in conversations[0]
-    assert "agent> it is a point and shoot camera\n" in conversations[1]  # the same question, nothing said of travel
-    # the hiker and the family are in the transcript as the plugin answers them (README, "The memory plugin")
+    # the customer who said what they are hears a type's phrase (the wrong type's: README, "The memory plugin") ...
+    assert "agent> yes it is a point and shoot camera which makes it suitable for" in conversations[0]
+    assert "agent> it is a point and shoot camera\n" in conversations[1]  # ... one who said nothing, none
+    assert "agent> yes it is a point and shoot camera which makes it great for family and friends" in conversations[3]
     # the rules alone answer the first customer as the second: the memory is the plugin's
     session = Session(Interpreter(load(CAMERA_MEMORY), scorers=[]))
     session.say("hello")
     session.say("i travel a lot for work")
     session.say("tell me about the nikon", "nikon")
-    assert "travel" not in session.say("is it a point and shoot", "nikon").says
+    assert "which makes it" not in session.say("is it a point and shoot", "nikon").says
 
 
 CAMERA_CURIOSITY = os.path.join(ROOT, "rules", "compiled", "camera_shop_curiosity.yaml")
 
 
-def test_the_curious_camera_shop_answers_the_same_greeting_differently_once_it_learned_the_reply():
+def test_the_curious_camera_shop_answers_the_same_okay_differently_once_it_learned_the_reply():
     """The committed camera shop with its curiosity plugin: the scripted chat of README, 'The curiosity plugin'."""
+    from cuecard.runtime.interpreter import Interpreter, Session
+    from cuecard.runtime.loader import load
+
     said = _committed_chat(CAMERA_CURIOSITY, "camera_shop", "curiosity_chat.txt", "curiosity_transcript.txt")
-    first, rest = said.split("customer> i'm looking for a camera", 1)
-    again, new_customer = rest.split("(new conversation)")
-    greeting = first.split("agent> ")[1].splitlines()[0]
-    assert f"agent> {greeting}\n" not in again  # the same "hello", another greeting, once the reply was learned
-    assert f"agent> {greeting}\n" in new_customer  # a new customer: learned nothing yet
-    assert "reactions 'hello'" in first and 'the customer did "i\'m looking for a camera"' in again
+    first, new_customer = said.split("(new conversation)")
+
+    def replies_to_okay(text):
+        lines = text.splitlines()
+        return [lines[i + 1] for i, line in enumerate(lines[:-1]) if line == "customer> okay"]
+
+    okays = replies_to_okay(first)
+    assert len(okays) == 3 and okays[0] != okays[1]  # the same "okay", another answer once the reaction was learned
+    assert replies_to_okay(new_customer) == okays[:1]  # a new customer: learned nothing yet
+    assert "curiosity-mlp 0." in first and "the customer did 'okay'" in first  # :why and :curiosity
+    # the rules alone say the rule's own action to every "okay", and that is not what the curious robot said first
+    session = Session(Interpreter(load(CAMERA_CURIOSITY), scorers=[]))
+    session.say("hello")
+    session.say("tell me about the nikon", "nikon")
+    plain = {session.say("okay", "nikon").says for _ in range(3)}
+    assert len(plain) == 1 and f"agent> {plain.pop()}" != okays[0]

@@ -171,6 +171,7 @@ def _words(state: CompileState, triggering: dict, phase_of: dict) -> dict:
         min_count=params.min_trigger_count,
         theta5_action=params.theta5_customer,
         aside=frozenset(phase_of),
+        odds=params.word_odds,
     )
 
 

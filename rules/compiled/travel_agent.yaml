@@ -30,6 +30,7 @@ compiled:
     theta5_customer: 0.9
     min_trigger_count: 5
     topic_words: true
+    word_odds: 5.0
     complete_topics: true
     replayed_triggers: true
     topic_actions: true

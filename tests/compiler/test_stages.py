@@ -106,6 +106,11 @@ def test_params_from_options_routes_each_option_to_its_stage():
         params_from_options(theta3=1.5)
     with pytest.raises(CuecardError):  # ... and a CuecardError, so the CLI reports it cleanly
         params_from_options(deep_split=9)
+    with pytest.raises(ParameterError, match="word_odds"):
+        params_from_options(word_odds=-1)
+    # recorded where used: a compile without the test writes what it wrote before the test existed
+    assert "word_odds" not in params_from_options(word_odds=0).as_dict()
+    assert params_from_options().as_dict()["word_odds"] == CompileParams().word_odds > 0
 
 
 PRICES = ("twelve hundred", "three thousand", "eight thousand")
