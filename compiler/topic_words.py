@@ -163,7 +163,7 @@ def _specific(lower: float, base: float, odds: float) -> bool:
     """Are the odds of ``lower`` at least ``odds`` times those of ``base`` (always, with one topic or no test)?"""
     if not odds or not 0.0 < base < 1.0:
         return True
-    return lower >= 1.0 or lower / (1.0 - lower) >= odds * base / (1.0 - base)
+    return lower / (1.0 - lower) >= odds * base / (1.0 - base)  # a Wilson lower bound is below 1
 
 
 def word_counts(customer_turns, moves_to: dict, aside: frozenset = frozenset()):
