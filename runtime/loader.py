@@ -45,13 +45,16 @@ class LoadResult:
 
 def load(path: str | os.PathLike, *, max_bytes: int = MAX_BYTES) -> RuleSet:
     """Load a rule-set file; raise :class:`RuleSetError` listing every error."""
-    result = check_file(path, max_bytes=max_bytes)
-    return _strict(result)
+    # The parsed document is dropped inside the pause, so the collector's first pass after it walks the rule set
+    # alone, not the document's data and positions as well (a third of a 10,000-rule load).
+    with collector_paused():
+        return _strict(check_file(path, max_bytes=max_bytes))
 
 
 def loads(text: str, path: str = "<string>") -> RuleSet:
     """Load a rule set from a string (``path`` names it in errors)."""
-    return _strict(check_text(text, path))
+    with collector_paused():
+        return _strict(check_text(text, path))
 
 
 def _strict(result: LoadResult) -> RuleSet:

@@ -73,6 +73,11 @@ def stem_word(word: str) -> str:
     return _stemmer().stemWord(word.lower())
 
 
+def stem_words(words: list[str]) -> list[str]:
+    """The stem of each of ``words`` (lower-case words, as :func:`tokens` gives them)."""
+    return _stemmer().stemWords(words)
+
+
 def word_stems(text: str) -> list[str]:
     """The stems of ``text``'s words, in order, repeats kept."""
     return _stemmer().stemWords(tokens(text))

@@ -22,11 +22,11 @@ from __future__ import annotations
 
 import math
 from collections import Counter
-from itertools import chain
 
 import numpy as np
 from scipy import sparse
 
+from .bulk_analysis import FeatureOccurrences, analyse_all
 from .errors import ParameterError
 from .text import FUNCTION_STEMS, word_stems
 
@@ -94,9 +94,9 @@ class UtteranceVectorizer:
         """``fit`` then ``transform``, analysing and weighting each distinct utterance once."""
         utterances = list(utterances)
         said = Counter(utterances)  # a corpus says the same things again and again
-        features = {text: self.analyze(text) for text in said}
-        self.fit_frequencies(_frequencies(features, said), len(utterances))
-        return self._rows_of(features, utterances)
+        occurrences = self._analyse_all(said)
+        self.fit_frequencies(_document_frequencies(occurrences, list(said.values())), len(utterances))
+        return self._rows_in_order(self._weigh_all(occurrences), list(said), utterances)
 
     def document_frequencies(self, said) -> Counter:
         """In how many utterances each feature occurs; ``said``: utterance -> how often it was said.
@@ -104,7 +104,12 @@ class UtteranceVectorizer:
         Counts of parts of a corpus add up to the corpus's: a compile on many workers sums them, then
         :meth:`fit_frequencies`.
         """
-        return _frequencies({text: self.analyze(text) for text in said}, said)
+        return _document_frequencies(self._analyse_all(said), list(said.values()))
+
+    def _analyse_all(self, texts) -> FeatureOccurrences:
+        """:meth:`analyze` of each of ``texts``, in arrays."""
+        self._validate()
+        return analyse_all(list(texts), self.ngram_range, self.masked, MASK)
 
     def fit_frequencies(self, df, n: int) -> UtteranceVectorizer:
         """Learn the vocabulary and inverse document frequencies from feature -> document count, of ``n``."""
@@ -193,18 +198,19 @@ class UtteranceVectorizer:
         if not hasattr(self, "vocabulary_"):
             raise RuntimeError("UtteranceVectorizer is not fitted; call fit() first")
         utterances = list(utterances)
-        return self._rows_of({text: self.analyze(text) for text in dict.fromkeys(utterances)}, utterances)
+        texts = list(dict.fromkeys(utterances))
+        return self._rows_in_order(self._weigh_all(self._analyse_all(texts)), texts, utterances)
 
-    def _rows_of(self, features: dict, utterances: list) -> sparse.csr_matrix:
-        """One row per utterance, each distinct one (a key of ``features``: text -> its grams) weighted once."""
-        distinct = self._weigh_all(list(features.values()))
+    @staticmethod
+    def _rows_in_order(distinct: sparse.csr_matrix, texts: list, utterances: list) -> sparse.csr_matrix:
+        """One row per utterance, from the rows of the distinct ``texts``."""
         if distinct.shape[0] == len(utterances):  # nothing said twice: the rows are already in the utterances' order
             return distinct
-        row_of = {text: i for i, text in enumerate(features)}
+        row_of = {text: i for i, text in enumerate(texts)}
         return distinct[np.array([row_of[text] for text in utterances], dtype=np.int64)]
 
-    def _weigh_all(self, texts_grams: list) -> sparse.csr_matrix:
-        """:meth:`_weights` of every gram list as the rows of one matrix, in array operations, to the last bit.
+    def _weigh_all(self, occurrences: FeatureOccurrences) -> sparse.csr_matrix:
+        """:meth:`_weights` of every utterance's features as the rows of one matrix, in array operations, exactly.
 
         Loading a large rule set weighs tens of thousands of utterances, and one Python loop per utterance was
         most of the time of a load.  Every step is the IEEE operation :meth:`_weights` does, in the same order:
@@ -213,16 +219,12 @@ class UtteranceVectorizer:
         utterance by utterance, gives the same bytes.
         """
         vocab = self.vocabulary_
-        get = vocab.get
-        found, lengths = [], []
-        for grams in texts_grams:
-            known = [i for i in map(get, grams) if i is not None]
-            found.extend(known)
-            lengths.append(len(known))
-        n_rows, width = len(texts_grams), max(len(vocab), 1)
-        row = np.repeat(np.arange(n_rows, dtype=np.int64), lengths)
+        index = np.array([vocab.get(name, -1) for name in occurrences.names], dtype=np.int64)
+        found = index[occurrences.feature]
+        known = found >= 0  # a feature the vocabulary does not hold weighs nothing
+        n_rows, width = occurrences.n_rows, max(len(vocab), 1)
         # each (utterance, feature) once, with its count, sorted by utterance then feature (as sorted(counts))
-        cells, counts = np.unique(row * width + np.array(found, dtype=np.int64), return_counts=True)
+        cells, counts = np.unique(occurrences.row[known] * width + found[known], return_counts=True)
         row, feature = cells // width, cells % width
         indptr = np.zeros(n_rows + 1, dtype=np.int64)
         np.cumsum(np.bincount(row, minlength=n_rows), out=indptr[1:])
@@ -274,14 +276,12 @@ def _sums_in_order(values: np.ndarray, indptr: np.ndarray) -> np.ndarray:
     return out
 
 
-def _frequencies(features: dict, said) -> Counter:
-    by_times: dict[int, list] = {}  # most utterances are said once: count those in one C-level pass
-    for text, grams in features.items():
-        by_times.setdefault(said[text], []).append(grams)
-    df: Counter = Counter()
-    for times, lists in by_times.items():
-        counted = Counter(chain.from_iterable(map(set, lists)))
-        if times != 1:
-            counted = Counter({gram: n * times for gram, n in counted.items()})
-        df.update(counted)
-    return df
+def _document_frequencies(occurrences: FeatureOccurrences, times: list) -> Counter:
+    """Feature -> in how many utterances it occurs, utterance ``r`` counting ``times[r]`` times."""
+    width = max(len(occurrences.names), 1)
+    # each (utterance, feature) once; np.unique's counts, as sorting: without them numpy 2.4 hashes, 40 times slower
+    cells, _ = np.unique(occurrences.row * width + occurrences.feature, return_counts=True)
+    times = np.asarray(times, dtype=np.int64)
+    df = np.zeros(len(occurrences.names), dtype=np.int64)
+    np.add.at(df, cells % width, times[cells // width])
+    return Counter(dict(zip(occurrences.names, df.tolist())))

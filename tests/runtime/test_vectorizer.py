@@ -1,12 +1,14 @@
 """The vectorizer weighs many utterances at once exactly as it weighs one."""
 
 import json
+from collections import Counter
 
 import numpy as np
 import pytest
 from helpers import ROOT
 
-from cuecard.runtime.vectorizer import UtteranceVectorizer
+from cuecard.runtime.bulk_analysis import analyse_all
+from cuecard.runtime.vectorizer import MASK, UtteranceVectorizer
 
 
 def _corpus_texts():
@@ -42,6 +44,27 @@ def test_many_at_once_is_one_by_one_to_the_last_bit(settings):
         assert a.data.tobytes() == b.data.tobytes()
     norms = np.sqrt(together.multiply(together).sum(axis=1)).A1
     assert np.allclose(norms[norms > 0], 1.0) and (norms == 0).sum() >= 2  # the empty utterances
+
+
+@pytest.mark.parametrize(
+    "ngram_range, masked",
+    [((1, 3), frozenset()), ((1, 1), frozenset()), ((2, 4), frozenset({"nikon", "the"})), ((3, 5), frozenset({"how"}))],
+)
+def test_all_at_once_analysis_lists_what_analyze_lists(ngram_range, masked):
+    """Every utterance's features, as numbers, are the multiset of strings ``analyze`` gives it."""
+    texts = _corpus_texts() + ["Don't I'd pay 1,200?", "nikon the nikon the", "NIKON, the Nikon!"]
+    vectorizer = UtteranceVectorizer(ngram_range=ngram_range, masked=masked)
+    found = analyse_all(texts, ngram_range, masked, MASK)
+    assert found.n_rows == len(texts) and len(set(found.names)) == len(found.names)
+    listed = [Counter() for _ in texts]
+    for row, feature in zip(found.row.tolist(), found.feature.tolist()):
+        listed[row][found.names[feature]] += 1
+    assert listed == [Counter(vectorizer.analyze(t)) for t in texts]
+    said = Counter(texts)
+    expected = Counter()
+    for text, times in said.items():
+        expected.update({gram: times for gram in set(vectorizer.analyze(text))})
+    assert vectorizer.document_frequencies(said) == expected
 
 
 def test_transform_needs_a_fit():
