@@ -45,6 +45,8 @@ VARIANTS = {
     "no topic words": {"topic_words": False},
     "max assign distance 0.8": {"max_assign_distance": 0.8},
     "both": {"topic_words": False, "max_assign_distance": 0.8},
+    "after rules": {"after_rules": True},
+    "both and after rules": {"topic_words": False, "max_assign_distance": 0.8, "after_rules": True},
 }
 VARIANT_CONDITIONS = ("nearest-neighbour", "without-state", "proposed")
 

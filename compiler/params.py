@@ -115,6 +115,9 @@ class CompileParams:
     topic_actions: bool = True
     # how a (customer action, topic) rule is chosen: "argmax" of its counts (the thesis), or "smoothed" (reply_model)
     rules: str = "smoothed"
+    # also a rule conditioned on the agent's previous action, where the replies after it differ (stages.rules); a
+    # departure for human corpora, where what the agent asked last decides the answer to "yes"; False: the thesis
+    after_rules: bool = False
     min_support: int = 2  # pairs seen once are pruned
     max_examples: int = 20  # example utterances kept per action
     # which: the most "typical" (nearest the cluster's centroid), or "covering" it (farthest-point sampling)
@@ -146,6 +149,8 @@ class CompileParams:
             del out["plugin_alternatives"]
         if not self.word_odds:
             del out["word_odds"]
+        if not self.after_rules:
+            del out["after_rules"]
         return out
 
 

@@ -89,6 +89,10 @@ class ReplyCounts:
     overall: dict = field(default_factory=lambda: defaultdict(Counter))  # customer key -> Counter
     evidence_by_topic: dict = field(default_factory=lambda: defaultdict(list))  # (customer key, topic) -> ["id#turn"]
     evidence: dict = field(default_factory=lambda: defaultdict(list))  # customer key -> ["id#turn"]
+    # (customer key, the agent's previous action in the interaction) -> Counter; None: there was none (the start,
+    # or a reply in no speech cluster), as the runtime has it after ``agent_did(None)``
+    by_previous: dict = field(default_factory=lambda: defaultdict(Counter))
+    evidence_by_previous: dict = field(default_factory=lambda: defaultdict(list))
 
 
 def replies_counted(workers, sequences, tracker: TopicTracker, evidence: int = 0) -> ReplyCounts:
@@ -121,7 +125,12 @@ def merged_counts(parts, evidence: int) -> ReplyCounts:
     for part in parts:
         add_counts(out.by_topic, part.by_topic)
         add_counts(out.overall, part.overall)
-        for mine, theirs in ((out.evidence_by_topic, part.evidence_by_topic), (out.evidence, part.evidence)):
+        add_counts(out.by_previous, part.by_previous)
+        for mine, theirs in (
+            (out.evidence_by_topic, part.evidence_by_topic),
+            (out.evidence, part.evidence),
+            (out.evidence_by_previous, part.evidence_by_previous),
+        ):
             for key, listed in theirs.items():
                 kept = mine[key]
                 kept.extend(listed[: max(0, evidence - len(kept))])
@@ -131,13 +140,22 @@ def merged_counts(parts, evidence: int) -> ReplyCounts:
 def count_replies(replayed, evidence: int = 0) -> ReplyCounts:
     """Count the replies of a :func:`replay`, keeping up to ``evidence`` source turns per count."""
     counts = ReplyCounts()
+    current, previous = None, None
     for seq, ex, topic in replayed:
+        if seq is not current:  # each interaction starts with no previous action
+            current, previous = seq, None
+        before, previous = previous, ex.agent
         if ex.agent is None:
             continue  # the agent said something in no speech cluster
         counts.by_topic[(ex.customer, topic)][ex.agent] += 1
         counts.overall[ex.customer][ex.agent] += 1
+        counts.by_previous[(ex.customer, before)][ex.agent] += 1
         where = f"{seq.interaction}#{ex.turn}"
-        for listed in (counts.evidence_by_topic[(ex.customer, topic)], counts.evidence[ex.customer]):
+        for listed in (
+            counts.evidence_by_topic[(ex.customer, topic)],
+            counts.evidence[ex.customer],
+            counts.evidence_by_previous[(ex.customer, before)],
+        ):
             if len(listed) < evidence:
                 listed.append(where)
     return counts

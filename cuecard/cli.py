@@ -283,6 +283,14 @@ def _add_compile(sub):
         help="no topic words: only actions move the topic state, as in the thesis",
     )
     tuning.add_argument(
+        "--after-rules",
+        dest="after_rules",
+        action="store_true",
+        default=None,
+        help="also rules conditioned on the agent's previous action where the replies after it differ "
+        "(IF customer yes, after shall_i_book_it THEN ...); not in the thesis",
+    )
+    tuning.add_argument(
         "--word-odds",
         type=float,
         help="a topic word's turns must move to its topic at this many times the odds of any turn "
@@ -527,6 +535,7 @@ COMPILE_OPTIONS = (
     "theta5",
     "theta5_customer",
     "topic_words",
+    "after_rules",
     "word_odds",
     "max_examples",
     "plugin_alternatives",

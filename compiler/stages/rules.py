@@ -36,7 +36,7 @@ from scipy import sparse
 from cuecard.runtime.fitting import fit_ruleset
 from cuecard.runtime.interpreter import Interpreter
 from cuecard.runtime.model import Condition, Effect, Rule, RuleSet, Topic
-from cuecard.runtime.rule_index import SILENCE, UNKNOWN
+from cuecard.runtime.rule_index import SILENCE, UNKNOWN, customer_key
 from cuecard.runtime.text import stem_word
 from cuecard.runtime.vectorizer import UtteranceVectorizer
 
@@ -73,7 +73,47 @@ def rules(state: CompileState) -> CompileState:
             if choice is not None:
                 evidence = counts.evidence_by_topic.get((key, topic)) or counts.evidence[key]
                 found.append(_rule(key, topic, choice, evidence))
+    if params.after_rules:
+        found = _with_after_rules(found, counts, params)
     return replace(state, ruleset=_trimmed(draft, tuple(found)))
+
+
+def _with_after_rules(found: list[Rule], counts, params) -> list[Rule]:
+    """``found`` and, after each customer action's rule without a topic, its rules conditioned on the agent's
+    previous action: where the replies counted after that action chose another answer (``decide``).
+
+    In a human corpus the same "yes", "no" or "okay" answers whatever the agent asked last ("shall I book
+    it?", "anything else?"), and the topics, which group what is talked about, do not hold that.  Placed before
+    the topic's rules, which are as specific: after that action, the previous action decides.  A rule is kept
+    only after an action some rule says, so that the robot (and an evaluation placing recorded replies among
+    the rule set's actions) can have said it.
+    """
+    base = {customer_key(r): r.says for r in found if r.condition("topic") is None}
+    candidates = []
+    for (key, previous), seen in counts.by_previous.items():
+        choice = decide(seen, params) if previous is not None else None
+        if choice is not None and choice.action != base.get(key):
+            evidence = counts.evidence_by_previous.get((key, previous)) or counts.evidence[key]
+            candidates.append(_rule(key, None, choice, evidence, after=previous))
+    said = {r.says for r in found}
+    while True:  # dropping a rule may leave another after an action nothing says any more
+        kept = [r for r in candidates if r.condition("after").value in said | {c.says for c in candidates}]
+        if len(kept) == len(candidates):
+            break
+        candidates = kept
+    after: dict = {}
+    for rule in candidates:
+        after.setdefault(customer_key(rule), []).append(rule)
+    out = []
+    for rule in found:  # before the first topic rule of their customer action: the base rule, if any, stays first
+        if rule.condition("topic") is not None:
+            out.extend(after.pop(customer_key(rule), []))
+        out.append(rule)
+        if rule.condition("topic") is None:
+            out.extend(after.pop(customer_key(rule), []))
+    for rules in after.values():  # customer actions answered only after some action
+        out.extend(rules)
+    return out
 
 
 def answer_contexts(state: CompileState) -> dict:
@@ -176,7 +216,7 @@ def _with_extras(model: ReplyModel, key: str, topic: str, action: str, probabili
     return round(probability, 4), [(a, round(p, 4)) for a, p in alternatives]
 
 
-def _rule(key: str, topic: str | None, choice: RuleChoice, evidence) -> Rule:
+def _rule(key: str, topic: str | None, choice: RuleChoice, evidence, after: str | None = None) -> Rule:
     if key == SILENCE:
         conditions = [Condition("silence")]
     elif key == UNKNOWN:
@@ -185,6 +225,8 @@ def _rule(key: str, topic: str | None, choice: RuleChoice, evidence) -> Rule:
         conditions = [Condition("customer", key)]
     if topic is not None:
         conditions.append(Condition("topic", topic))
+    if after is not None:
+        conditions.append(Condition("after", after))
     return Rule(
         tuple(conditions),
         (Effect("say", choice.action),),

@@ -36,6 +36,11 @@ class RuleSetResponder(Responder):
         self.session.reset()
 
     def respond(self, text, location, gold_topic):
+        known = self.session.interpreter.ruleset.locations
+        if known and location not in known:
+            # a place no training interaction went to: the runtime refuses a location it does not know (a typo in
+            # chat), but a held-out customer may well stand where the training fold never recorded anyone
+            location = None
         decision = self.session.say(text, location) if text else self.session.silence(location)
         self.last_trace = decision.trace  # for the error breakdown
         return self.information.of(decision.action)

@@ -111,6 +111,8 @@ def test_params_from_options_routes_each_option_to_its_stage():
     # recorded where used: a compile without the test writes what it wrote before the test existed
     assert "word_odds" not in params_from_options(word_odds=0).as_dict()
     assert params_from_options().as_dict()["word_odds"] == CompileParams().word_odds > 0
+    assert "after_rules" not in CompileParams().as_dict()
+    assert params_from_options(after_rules=True).as_dict()["after_rules"] is True
 
 
 PRICES = ("twelve hundred", "three thousand", "eight thousand")
@@ -219,3 +221,55 @@ def test_replay_hears_each_utterance_once_and_tracks_topics_as_the_runtime_does(
             topic = interpreter.agent_topic.get(exchange.agent, topic)
     assert [topic for _, topic in topics] == expected
     assert len({t for t in expected if t}) >= 3
+
+
+def _hotel_desk(path):
+    """A desk where "yes please" is answered by what the clerk asked last: booked, or what else is needed."""
+    import json
+    import random
+
+    rng = random.Random(0)
+    yes = ["yes please", "yes please do", "yeah yes please", "oh yes please"]
+    with open(path, "w", encoding="utf-8") as fh:
+        for i in range(40):
+            said = [
+                (rng.choice(["hello there", "hi there", "hello"]), "hi how can i help you today"),
+                (rng.choice(["i want a room for tonight", "a room for tonight"]), "would you like to book the room"),
+                (rng.choice(yes), "great the room is booked for you"),
+                (rng.choice(["thank you", "thanks a lot"]), "is there anything else i can do"),
+            ]
+            if i % 3 == 0:
+                said += [(rng.choice(yes), "sure what else do you need"), ("a taxi to the station", "it will wait")]
+            said.append((rng.choice(["no thanks goodbye", "goodbye"]), "goodbye and enjoy your stay"))
+            turns = [{"speaker": s, "text": t} for pair in said for s, t in zip(("customer", "agent"), pair)]
+            fh.write(json.dumps({"id": f"desk-{i}", "turns": turns}) + "\n")
+    return list(read_corpus(path))
+
+
+def test_after_rules_answer_by_what_the_agent_said_last(tmp_path):
+    from cuecard.runtime.interpreter import Session
+    from cuecard.runtime.lint import lint_result
+    from cuecard.runtime.loader import check_text
+    from cuecard.runtime.writer import dump
+
+    corpus = _hotel_desk(tmp_path / "desk.jsonl")
+    plain, _ = compile_corpus(corpus, CompileParams())
+    assert not any(r.condition("after") for r in plain.rules)  # the thesis's rules: not unless asked for
+    ruleset, _ = compile_corpus(corpus, CompileParams(after_rules=True))
+    after = [r for r in ruleset.rules if r.condition("after")]
+    assert after and all(r.condition("customer") and r.support >= 2 for r in after)
+    said = {r.says for r in ruleset.rules if not r.condition("after")}
+    assert all(r.condition("after").value in said for r in after)  # after an action the robot can say
+    for rule in after:
+        base = next(r for r in ruleset.rules if r.conditions == rule.conditions[:1])
+        assert rule.says != base.says  # written only where the replies after it differ
+        assert ruleset.rules.index(base) < ruleset.rules.index(rule)
+    assert not [d for d in lint_result(check_text(dump(ruleset))) if d.severity == "error"]
+
+    rule = after[0]
+    yes = next(a for a in ruleset.actions if a.id == rule.condition("customer").value).utterances[0]
+    session = Session(Interpreter(ruleset, scorers=[]))
+    replies = [session.say(text) for text in ("hello", "a room for tonight", yes, "thank you", yes)]
+    anything_else, what_else = replies[3:]
+    assert "anything else" in anything_else.says and "what else" in what_else.says
+    assert what_else.trace.rule == rule and anything_else.action == rule.condition("after").value

@@ -42,10 +42,13 @@ def _bytes(corpus, params=None, **kwargs) -> str:
     return dump(compile_corpus(corpus, params, name="parts", **kwargs)[0])
 
 
-def test_a_compile_cut_into_parts_is_the_same_bytes():
+@pytest.mark.parametrize("after_rules", [False, True])
+def test_a_compile_cut_into_parts_is_the_same_bytes(after_rules):
     corpus = list(read_corpus(SAMPLE))
-    whole = _bytes(corpus)
-    assert _bytes(corpus, workers=InProcess(parts=7)) == whole
+    params = CompileParams(after_rules=after_rules)
+    whole = _bytes(corpus, params)
+    assert _bytes(corpus, params, workers=InProcess(parts=7)) == whole
+    assert (", after " in whole) == after_rules  # the replies after an action are counted across the parts too
 
 
 def test_a_sampled_compile_cut_into_parts_is_the_same_bytes(camera_shop):

@@ -206,3 +206,20 @@ def test_the_heard_ceiling_counts_intelligible_turns_and_guesses_the_rest():
     # guessing from the same interactions' contexts gets some of the nonsense turns right, and never fewer
     informed = heard_ceiling(interactions, interactions)
     assert blind.correct["overall"] < informed.correct["overall"] < judged
+
+
+def test_a_held_out_customer_may_stand_where_no_training_customer_stood():
+    """The runtime refuses an unknown location (a typo in chat); the evaluation answers the turn regardless."""
+    from cuecard.evaluation.conditions.proposed import Proposed
+    from cuecard.evaluation.offline import fold_training
+    from cuecard.runtime.errors import RuntimeStateError
+    from cuecard.runtime.interpreter import Turn
+
+    interactions = list(Simulator(load_scenario("camera-shop"), seed=0).interactions(40))
+    chat = Proposed().fit(fold_training(interactions, CompileParams()))
+    interpreter = chat.session.interpreter
+    assert interpreter.ruleset.locations and "loading_dock" not in interpreter.ruleset.locations
+    with pytest.raises(RuntimeStateError, match="unknown location"):
+        interpreter.step(interpreter.initial_state(), Turn("hello", "loading_dock"))
+    chat.reset()
+    assert chat.respond("hello", "loading_dock", None) is not None
