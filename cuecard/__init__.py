@@ -20,6 +20,8 @@ The public API, re-exported from the packages that define it:
   :func:`compile_corpus`, :class:`CompileParams`, :func:`dask_workers` and
   :class:`DaskWorkers` (a compile's data-parallel steps on a Dask cluster),
   :func:`evaluate` (the offline evaluation, which alone reads gold);
+- utterances by meaning: :class:`SentenceEmbedder` (all-MiniLM-L6-v2, offline; the
+  ``cuecard[embeddings]`` extra);
 - errors: :class:`CuecardError` and its subclasses (the tree is in
   :mod:`cuecard.runtime.errors`), :class:`Diagnostic`.
 
@@ -32,12 +34,14 @@ __version__ = "0.1.0"
 
 from cuecard.runtime.conversation_tests import load_tests, run_tests
 from cuecard.runtime.curiosity_plugin import CuriosityScorer
+from cuecard.runtime.embeddings import SentenceEmbedder
 from cuecard.runtime.errors import (
     CompileError,
     ConversationTestError,
     CorpusError,
     CuecardError,
     Diagnostic,
+    EmbeddingsUnavailable,
     EvaluationError,
     FileError,
     ParameterError,
@@ -101,6 +105,7 @@ __all__ = [
     "Decision",
     "Diagnostic",
     "Effect",
+    "EmbeddingsUnavailable",
     "EvaluationError",
     "FileError",
     "Interaction",
@@ -119,6 +124,7 @@ __all__ = [
     "RuntimeStateError",
     "ScenarioError",
     "Scorer",
+    "SentenceEmbedder",
     "Session",
     "Span",
     "State",

@@ -13,7 +13,8 @@ The tree::
     ├── CompileError              a compile cannot go on (no interactions, an output that does not load)
     ├── EvaluationError           an evaluation cannot run (a corpus without gold)
     ├── RuntimeStateError         the interpreter was used wrongly (e.g. unknown location)
-    └── PluginError               a scoring plugin is missing, unknown or fails its checksum
+    ├── PluginError               a scoring plugin is missing, unknown or fails its checksum
+    └── EmbeddingsUnavailable     the embedding representation was asked for, its extra is not installed
 
 Every error about a file carries :class:`Diagnostic` objects: the path, the
 1-based line and column, a lint code and a message, and can render the offending
@@ -143,3 +144,7 @@ class RuntimeStateError(CuecardError):
 
 class PluginError(CuecardError):
     """A scoring plugin is unknown, missing, or fails its checksum."""
+
+
+class EmbeddingsUnavailable(CuecardError):
+    """The sentence-embedding representation was asked for but ``cuecard[embeddings]`` is not installed."""
