@@ -10,7 +10,10 @@ defaults (or the parameters given), and measures:
 - the probe share: the scenario's probe dialogues (``cuecard simulate
   --probes``: an ambiguous question after a product was introduced, or after a
   switch from another product) answered with the right product's value and
-  no other's, single and switch dialogues apart;
+  no other's, single and switch dialogues apart; and the same for the
+  scenario's hand-written paraphrase probes where it has them
+  (``examples/<scenario>/paraphrase_probes.tests.yaml``: other words than
+  the templates', never in a corpus or a tuning);
 - topic-state accuracy: the rule set's estimator replayed over the corpus
   against each customer turn's gold topic (thesis 70.3%);
 - matching accuracy: 10-fold cross-validation of the nearest-centroid matcher
@@ -42,7 +45,7 @@ from cuecard.compiler.pipeline import compile_corpus
 from cuecard.compiler.replay import EstimatorTracker, replay
 from cuecard.compiler.state import speech_id
 from cuecard.corpus.turn_taking import normalise_turns
-from cuecard.runtime.conversation_tests import load_tests_text, run_tests
+from cuecard.runtime.conversation_tests import load_tests, load_tests_text, run_tests
 from cuecard.runtime.interpreter import Interpreter
 from cuecard.runtime.matcher import NearestCentroidMatcher
 from cuecard.runtime.model import ROLES
@@ -51,6 +54,8 @@ from cuecard.simulation.probes import probes_text
 from cuecard.simulation.scenario import load_scenario
 from cuecard.simulation.simulator import simulate
 
+HERE = os.path.dirname(os.path.abspath(__file__))
+PARAPHRASES = os.path.join(HERE, "..", "examples", "{}", "paraphrase_probes.tests.yaml")
 THESIS = {"topics": 5, "in_right_topic": 0.90, "clustered": 0.82, "matching": 0.91, "topic_state": 0.703}
 PARAMETERS = (
     "min_cluster_size",
@@ -157,6 +162,13 @@ def measure(scenario_name: str, n: int, seed: int, params) -> dict:
     for kind in ("single", "switch"):
         names = [d.name for d in probes if d.name.startswith(kind)]
         probe[kind] = (sum(name not in failed for name in names), len(names))
+    paraphrase_file = PARAPHRASES.format(scenario_name.replace("-", "_"))
+    if os.path.isfile(paraphrase_file):
+        paraphrases = load_tests(paraphrase_file)
+        failed_paraphrases = {f.dialogue.name for f in run_tests(interpreter, paraphrases).failures}
+        for kind in ("single", "switch"):
+            names = [d.name for d in paraphrases if d.name.startswith(kind)]
+            probe["paraphrase " + kind] = (sum(name not in failed_paraphrases for name in names), len(names))
 
     examples = [t for a in ruleset.actions for t in a.examples]
     nonsense = sum(
@@ -170,6 +182,8 @@ def measure(scenario_name: str, n: int, seed: int, params) -> dict:
         "n_topics": len(ruleset.topics),
         "probe_single": probe["single"][0] / max(probe["single"][1], 1),
         "probe_switch": probe["switch"][0] / max(probe["switch"][1], 1),
+        "paraphrase_single": _share(probe.get("paraphrase single")),
+        "paraphrase_switch": _share(probe.get("paraphrase switch")),
         "probe_counts": probe,
         "topic_state": hits / max(turns, 1),
         "matching": matched / max(len(rows), 1),
@@ -185,10 +199,16 @@ def measure(scenario_name: str, n: int, seed: int, params) -> dict:
     }
 
 
-ROWS = [  # (key, label, format, thesis)
+def _share(counts):
+    return None if counts is None else counts[0] / max(counts[1], 1)
+
+
+ROWS = [  # (key, label, format, thesis); a row whose values are None (no paraphrase file) is left out
     ("n_topics", "topics", "{:.0f}", "5"),
     ("probe_single", "probe, single", "{:.0%}", "-"),
     ("probe_switch", "probe, switch", "{:.0%}", "-"),
+    ("paraphrase_single", "paraphrase probe, single", "{:.0%}", "-"),
+    ("paraphrase_switch", "paraphrase probe, switch", "{:.0%}", "-"),
     ("topic_state", "topic-state accuracy", "{:.0%}", "70.3%"),
     ("matching", "matching accuracy (10-fold)", "{:.0%}", "91%"),
     ("file_matching", "the file's matcher on all members", "{:.0%}", "-"),
@@ -209,6 +229,8 @@ def table(results: list[dict]) -> str:
     lines = [head]
     for key, label, fmt, thesis in ROWS:
         values = [r[key] for r in results]
+        if any(v is None for v in values):
+            continue
         spread = statistics.pstdev(values) if len(values) > 1 else 0.0
         lines.append(
             f"{label:34}"
