@@ -75,8 +75,9 @@ PARAMETERS = (
     "resolution",
     "max_mean_distance",
     "sample_size",
+    "representation",
 )
-TEXT_PARAMETERS = ("pairs", "examples", "rules", "seeding")
+TEXT_PARAMETERS = ("pairs", "examples", "rules", "seeding", "representation")
 
 
 def majority(counter: Counter, share: float = 0.6) -> str:

@@ -21,6 +21,7 @@ SEEDINGS = ("modularity", "communities", "components")
 PAIRS = ("agent", "all")
 RULES = ("smoothed", "argmax")
 EXAMPLES = ("typical", "covering")
+REPRESENTATIONS = ("ngram", "embedding")
 
 
 def _check(ok: bool, name: str, value, want: str) -> None:
@@ -118,6 +119,9 @@ class CompileParams:
     # also a rule conditioned on the agent's previous action, where the replies after it differ (stages.rules); a
     # departure for human corpora, where what the agent asked last decides the answer to "yes"; False: the thesis
     after_rules: bool = False
+    # how the rule set's matcher reads utterances: "ngram" (stem n-grams and keywords) or "embedding" (the sentence
+    # embedding of cuecard[embeddings], declared in the file's matcher); the speech clustering stays on n-grams
+    representation: str = "ngram"
     min_support: int = 2  # pairs seen once are pruned
     max_examples: int = 20  # example utterances kept per action
     # which: the most "typical" (nearest the cluster's centroid), or "covering" it (farthest-point sampling)
@@ -138,6 +142,12 @@ class CompileParams:
         _check(0 < self.theta5_customer <= 1, "theta5_customer", self.theta5_customer, "a probability in (0, 1]")
         _check(self.min_support >= 1, "min_support", self.min_support, ">= 1")
         _check(self.rules in RULES, "rules", self.rules, " or ".join(map(repr, RULES)))
+        _check(
+            self.representation in REPRESENTATIONS,
+            "representation",
+            self.representation,
+            " or ".join(map(repr, REPRESENTATIONS)),
+        )
         _check(self.examples in EXAMPLES, "examples", self.examples, " or ".join(map(repr, EXAMPLES)))
         _check(self.max_examples >= 1, "max_examples", self.max_examples, ">= 1")
         _check(0 <= self.plugin_alternatives <= 50, "plugin_alternatives", self.plugin_alternatives, "in 0..50")
@@ -151,6 +161,8 @@ class CompileParams:
             del out["word_odds"]
         if not self.after_rules:
             del out["after_rules"]
+        if self.representation == "ngram":
+            del out["representation"]
         return out
 
 

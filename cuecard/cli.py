@@ -283,6 +283,12 @@ def _add_compile(sub):
         help="no topic words: only actions move the topic state, as in the thesis",
     )
     tuning.add_argument(
+        "--representation",
+        choices=("ngram", "embedding"),
+        help="how the rule set matches utterances: stem n-grams (default) or the sentence embedding of "
+        "cuecard[embeddings], declared in the file (the speech clustering stays on n-grams)",
+    )
+    tuning.add_argument(
         "--after-rules",
         dest="after_rules",
         action="store_true",
@@ -536,6 +542,7 @@ COMPILE_OPTIONS = (
     "theta5_customer",
     "topic_words",
     "after_rules",
+    "representation",
     "word_odds",
     "max_examples",
     "plugin_alternatives",

@@ -38,6 +38,7 @@ from .bulk import collector_paused
 from .fitting import FittedRuleSet, fit_ruleset
 from .loader import load, loads
 from .matcher import NearestCentroidMatcher
+from .representation import restore_vectorizer
 from .topic_state import TopicStateEstimator
 from .vectorizer import UtteranceVectorizer
 from .yamlsource import MAX_BYTES, decode
@@ -128,7 +129,8 @@ def _read_entry(entry: str, key: str, path: str) -> FittedRuleSet | None:
         for part, cls in _PARTS.items():
             prefix = part + "."
             mine = {k[len(prefix) :]: v for k, v in arrays.items() if k.startswith(prefix)}
-            parts[part] = cls.from_fitted_state(plain[part], mine)
+            restore = restore_vectorizer if part == "vectorizer" else cls.from_fitted_state
+            parts[part] = restore(plain[part], mine)
         text = arrays.pop("strings").tobytes().decode("utf-8")
         ends = arrays.pop("string_ends").tolist()
         strings = [text[a:b] for a, b in zip([0, *ends[:-1]], ends)]

@@ -114,6 +114,13 @@ def _dedupe(diags):
             yield d
 
 
+def _representation(value) -> tuple[str, str] | None:
+    """(model name, weights' SHA-256) of a ``matcher.representation`` the schema let through, else None."""
+    if isinstance(value, dict) and isinstance(value.get("name"), str) and isinstance(value.get("sha256"), str):
+        return (value["name"], value["sha256"])
+    return None
+
+
 def _kind(value) -> str:
     return "an empty file" if value is None else f"a {type(value).__name__}"
 
@@ -151,6 +158,7 @@ class _Builder:
             keyword_weight=_number(matcher.get("keyword_weight"), MatcherSettings.keyword_weight),
             prune=_number(matcher.get("prune"), MatcherSettings.prune),
             word_threshold=_number(matcher.get("word_threshold"), MatcherSettings.word_threshold),
+            representation=_representation(matcher.get("representation")),
         )
         compiled = self.data.get("compiled")
         return RuleSet(

@@ -19,7 +19,7 @@ import numpy as np
 from scipy import sparse
 
 from .errors import ParameterError
-from .vectorizer import UtteranceVectorizer
+from .representation import centroid_prune, vectorizer_for
 
 
 def fit_matcher(actions, settings):
@@ -33,9 +33,10 @@ def fit_matcher(actions, settings):
     compiler's example check and the evaluation use the matcher alone.
     """
     owners = [a.id for a in actions for _ in a.utterances]
-    vectorizer = UtteranceVectorizer(keyword_weight=settings.keyword_weight)
+    vectorizer = vectorizer_for(settings)
     vectors = vectorizer.fit_transform([t for a in actions for t in a.utterances])
-    matcher = NearestCentroidMatcher(prune=settings.prune).fit_vectors(vectors, owners, [a.id for a in actions])
+    matcher = NearestCentroidMatcher(prune=centroid_prune(settings))
+    matcher.fit_vectors(vectors, owners, [a.id for a in actions])
     return vectorizer, matcher, vectors, owners
 
 

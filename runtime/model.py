@@ -170,6 +170,8 @@ class MatcherSettings:
     keyword_weight: float = 0.5
     prune: float = 0.2
     word_threshold: float = 0.25  # topic words count in an utterance at least this like some action
+    # (model name, SHA-256 of its weights): utterances matched by that sentence embedding; None: by stem n-grams
+    representation: tuple[str, str] | None = None
 
 
 @dataclass(frozen=True)

@@ -39,6 +39,8 @@ def to_data(ruleset: RuleSet) -> dict:
             "prune": m.prune,
             "word_threshold": m.word_threshold,
         }
+        if m.representation is not None:
+            out["matcher"]["representation"] = {"name": m.representation[0], "sha256": m.representation[1]}
     if ruleset.locations:
         out["locations"] = list(ruleset.locations)
     out["actions"] = {a.id: _action(a) for a in ruleset.actions}
