@@ -21,7 +21,7 @@ SEEDINGS = ("modularity", "communities", "components")
 PAIRS = ("agent", "all")
 RULES = ("smoothed", "argmax")
 EXAMPLES = ("typical", "covering")
-REPRESENTATIONS = ("ngram", "embedding")
+REPRESENTATIONS = ("ngram", "embedding", "ngram+embedding")
 
 
 def _check(ok: bool, name: str, value, want: str) -> None:
@@ -119,8 +119,9 @@ class CompileParams:
     # also a rule conditioned on the agent's previous action, where the replies after it differ (stages.rules); a
     # departure for human corpora, where what the agent asked last decides the answer to "yes"; False: the thesis
     after_rules: bool = False
-    # how the rule set's matcher reads utterances: "ngram" (stem n-grams and keywords) or "embedding" (the sentence
-    # embedding of cuecard[embeddings], declared in the file's matcher); the speech clustering stays on n-grams
+    # how the rule set's matcher reads utterances: "ngram" (stem n-grams and keywords), "embedding" (the sentence
+    # embedding of cuecard[embeddings], declared in the file's matcher) or "ngram+embedding" (each half of the
+    # similarity); the speech clustering stays on n-grams
     representation: str = "ngram"
     min_support: int = 2  # pairs seen once are pruned
     max_examples: int = 20  # example utterances kept per action

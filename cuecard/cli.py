@@ -134,6 +134,7 @@ def _add_eval(sub):
     p.add_argument("--json", action="store_true", help="print counts and tests as JSON instead of the table")
     p.add_argument("--chart", metavar="PNG", help="also write a bar chart of percent correct per condition and subset")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _add_tuning(p)
     p.set_defaults(func=cmd_eval)
 
 
@@ -202,31 +203,8 @@ def _add_corpus(sub):
         f.set_defaults(func=cmd_corpus_import)
 
 
-def _add_compile(sub):
-    p = sub.add_parser(
-        "compile",
-        help="compile a corpus into a rule set",
-        description="Turn an unannotated corpus (.jsonl or .csv) into a rule set by the method of the "
-        "thesis's chapter 4. Re-compiling onto an existing file keeps its hand-written and locked rules "
-        "and reports what changed; the old file is kept as .bak. Gold labels are never read.",
-    )
-    p.add_argument("corpus", nargs="+", help="corpus file(s): several are compiled as one corpus, in order")
-    p.add_argument("-o", "--output", required=True, help="rule-set file to write")
-    p.add_argument("--name", help="rule-set name (default: from the output file name)")
-    p.add_argument("--dry-run", action="store_true", help="compile and show what would change, write nothing")
-    cluster = p.add_mutually_exclusive_group()
-    cluster.add_argument(
-        "--dask",
-        metavar="ADDRESS",
-        help="run the data-parallel steps (vectorising, assignment, counting) on the Dask scheduler at ADDRESS, "
-        "e.g. tcp://10.0.0.5:8786; the same rule set as without (needs: pip install 'cuecard[dask]')",
-    )
-    cluster.add_argument(
-        "--workers", type=int, metavar="N", help="the same on a local Dask cluster of N worker processes"
-    )
-    p.add_argument("--force", action="store_true", help="replace an existing output file that does not load")
-    p.add_argument("--skip-bad", action="store_true", help="skip malformed corpus records instead of stopping")
-    p.add_argument("--show-diff", action="store_true", help="list every added, removed and changed rule")
+def _add_tuning(p):
+    """The compile's parameters as options (cuecard compile, and cuecard eval, whose folds compile too)."""
     from cuecard.compiler.params import CompileParams  # plain dataclasses: cheap to import
 
     defaults = CompileParams()
@@ -284,9 +262,9 @@ def _add_compile(sub):
     )
     tuning.add_argument(
         "--representation",
-        choices=("ngram", "embedding"),
-        help="how the rule set matches utterances: stem n-grams (default) or the sentence embedding of "
-        "cuecard[embeddings], declared in the file (the speech clustering stays on n-grams)",
+        choices=("ngram", "embedding", "ngram+embedding"),
+        help="how the rule set matches utterances: stem n-grams (default), the sentence embedding of "
+        "cuecard[embeddings], or half each; declared in the file (the speech clustering stays on n-grams)",
     )
     tuning.add_argument(
         "--after-rules",
@@ -311,6 +289,34 @@ def _add_compile(sub):
         help="list up to N alternatives per rule, however improbable, for a scoring plugin to choose from "
         "(default 0; --plugin sets it to 12 unless given)",
     )
+
+
+def _add_compile(sub):
+    p = sub.add_parser(
+        "compile",
+        help="compile a corpus into a rule set",
+        description="Turn an unannotated corpus (.jsonl or .csv) into a rule set by the method of the "
+        "thesis's chapter 4. Re-compiling onto an existing file keeps its hand-written and locked rules "
+        "and reports what changed; the old file is kept as .bak. Gold labels are never read.",
+    )
+    p.add_argument("corpus", nargs="+", help="corpus file(s): several are compiled as one corpus, in order")
+    p.add_argument("-o", "--output", required=True, help="rule-set file to write")
+    p.add_argument("--name", help="rule-set name (default: from the output file name)")
+    p.add_argument("--dry-run", action="store_true", help="compile and show what would change, write nothing")
+    cluster = p.add_mutually_exclusive_group()
+    cluster.add_argument(
+        "--dask",
+        metavar="ADDRESS",
+        help="run the data-parallel steps (vectorising, assignment, counting) on the Dask scheduler at ADDRESS, "
+        "e.g. tcp://10.0.0.5:8786; the same rule set as without (needs: pip install 'cuecard[dask]')",
+    )
+    cluster.add_argument(
+        "--workers", type=int, metavar="N", help="the same on a local Dask cluster of N worker processes"
+    )
+    p.add_argument("--force", action="store_true", help="replace an existing output file that does not load")
+    p.add_argument("--skip-bad", action="store_true", help="skip malformed corpus records instead of stopping")
+    p.add_argument("--show-diff", action="store_true", help="list every added, removed and changed rule")
+    _add_tuning(p)
     p.add_argument(
         "--plugin",
         choices=("memory", "curiosity"),
@@ -747,14 +753,20 @@ def _step_bars(delay: float = 2.0):
     return report, close
 
 
+def compile_params(args):
+    """The compile parameters the command line's tuning options give (each left out keeps its default)."""
+    from cuecard.compiler.params import params_from_options
+
+    return params_from_options(**{name: getattr(args, name) for name in COMPILE_OPTIONS})
+
+
 def cmd_compile(args) -> int:
     from cuecard.compiler.compile_file import compile_file
-    from cuecard.compiler.params import params_from_options
 
     if args.plugin and args.plugin_alternatives is None:
         # the memory plugin's answer is often a rare sibling of the plain one; curiosity explores the top k
         args.plugin_alternatives = 12 if args.plugin == "memory" else CURIOSITY_ALTERNATIVES
-    params = params_from_options(**{name: getattr(args, name) for name in COMPILE_OPTIONS})
+    params = compile_params(args)
     if args.plugin and len(args.corpus) > 1:
         raise CuecardError("--plugin trains on one corpus file; compile one, or train with cuecard train")
     if args.workers is not None and args.workers < 1:
@@ -871,6 +883,7 @@ def cmd_eval(args) -> int:
                 conditions=conditions,
                 progress=None if args.no_progress else advance,
                 group_by=args.group_by,
+                params=compile_params(args),
             )
     finally:
         close_steps()

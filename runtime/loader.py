@@ -159,6 +159,12 @@ class _Builder:
             prune=_number(matcher.get("prune"), MatcherSettings.prune),
             word_threshold=_number(matcher.get("word_threshold"), MatcherSettings.word_threshold),
             representation=_representation(matcher.get("representation")),
+            embedding_share=_number(
+                (matcher.get("representation") or {}).get("share")
+                if isinstance(matcher.get("representation"), dict)
+                else None,
+                MatcherSettings.embedding_share,
+            ),
         )
         compiled = self.data.get("compiled")
         return RuleSet(

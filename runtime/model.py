@@ -172,6 +172,8 @@ class MatcherSettings:
     word_threshold: float = 0.25  # topic words count in an utterance at least this like some action
     # (model name, SHA-256 of its weights): utterances matched by that sentence embedding; None: by stem n-grams
     representation: tuple[str, str] | None = None
+    # with a representation: the embedding's share of an utterance's similarity, the n-grams' the rest (1: none)
+    embedding_share: float = 1.0
 
 
 @dataclass(frozen=True)

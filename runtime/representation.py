@@ -23,6 +23,7 @@ from .model import MatcherSettings
 from .vectorizer import UtteranceVectorizer
 
 EMBEDDING = "embedding"
+COMBINED_SHARE = 0.5  # the embedding's share when a compile combines it with the n-grams (one measured point)
 _shared: SentenceEmbedder | None = None
 _checksum: str | None = None
 
@@ -60,7 +61,9 @@ def vectorizer_for(settings: MatcherSettings):
             f"the rule set was made with {name} weights {sha256[:12]}..., the installed ones are "
             f"{installed_checksum()[:12]}...: install the model it names, or re-compile"
         )
-    return EmbeddingVectorizer(shared_embedder())
+    return EmbeddingVectorizer(
+        shared_embedder(), share=settings.embedding_share, keyword_weight=settings.keyword_weight
+    )
 
 
 def centroid_prune(settings: MatcherSettings) -> float:
@@ -77,16 +80,31 @@ def restore_vectorizer(plain: dict, arrays: dict):
 
 
 class EmbeddingVectorizer:
-    """Texts as unit sentence embeddings, each dimension a feature (float64 rows, as the n-gram vectorizer's)."""
+    """Texts as unit sentence embeddings, each dimension a feature (float64 rows, as the n-gram vectorizer's).
 
-    def __init__(self, embedder: SentenceEmbedder | None = None):
+    With ``share`` under 1 a row is the n-gram vector scaled by sqrt(1 - share) beside the embedding scaled by
+    sqrt(share): still unit length, and the cosine of two rows is ``(1 - share)`` times their n-grams' plus
+    ``share`` times their embeddings' (meaning, and the product names' exact words).
+    """
+
+    def __init__(self, embedder: SentenceEmbedder | None = None, share: float = 1.0, keyword_weight: float = 0.5):
+        if not 0 < share <= 1:
+            raise ValueError(f"the embedding's share must be in (0, 1], not {share!r}")
         self.embedder = embedder or shared_embedder()
+        self.share = float(share)
+        self.ngrams = UtteranceVectorizer(keyword_weight=keyword_weight) if share < 1 else None
 
     @property
     def n_features(self) -> int:
         return self.n_features_
 
+    def _offset(self) -> int:
+        return self.ngrams.n_features if self.ngrams is not None else 0
+
     def fit_transform(self, utterances) -> sparse.csr_matrix:
+        utterances = list(utterances)
+        if self.ngrams is not None:
+            self.ngrams.fit(utterances)
         rows = self.transform(utterances)
         self.n_features_ = rows.shape[1]
         return rows
@@ -96,21 +114,45 @@ class EmbeddingVectorizer:
         return self
 
     def transform(self, utterances) -> sparse.csr_matrix:
-        return sparse.csr_matrix(self.embedder.encode(list(utterances)).astype(np.float64))
+        utterances = list(utterances)
+        meaning = sparse.csr_matrix(self.embedder.encode(utterances).astype(np.float64))
+        if self.ngrams is None:
+            return meaning
+        words = self.ngrams.transform(utterances)
+        return sparse.hstack([words * np.sqrt(1 - self.share), meaning * np.sqrt(self.share)], format="csr")
 
     def vector(self, text: str) -> tuple[np.ndarray, np.ndarray]:
         row = self.embedder.encode([text])[0].astype(np.float64)
-        return np.arange(len(row), dtype=np.int64), row
+        indices = np.arange(len(row), dtype=np.int64) + self._offset()
+        if self.ngrams is None:
+            return indices, row
+        words, weights = self.ngrams.vector(text)
+        return np.concatenate([words, indices]), np.concatenate(
+            [weights * np.sqrt(1 - self.share), row * np.sqrt(self.share)]
+        )
 
     def fitted_state(self) -> tuple[dict, dict]:
-        plain = {"kind": EMBEDDING, "model": MODEL_NAME, "sha256": installed_checksum(), "n_features": self.n_features_}
-        return plain, {}
+        plain = {
+            "kind": EMBEDDING,
+            "model": MODEL_NAME,
+            "sha256": installed_checksum(),
+            "share": self.share,
+            "n_features": self.n_features_,
+        }
+        arrays: dict = {}
+        if self.ngrams is not None:
+            plain["ngrams"], words = self.ngrams.fitted_state()
+            arrays = {f"ngrams.{k}": v for k, v in words.items()}
+        return plain, arrays
 
     @classmethod
     def from_fitted_state(cls, plain: dict, arrays: dict) -> EmbeddingVectorizer:
         if plain.get("model") != MODEL_NAME or plain.get("sha256") != installed_checksum():
             # fit under other weights than those installed now: the cache entry is stale
             raise ValueError(f"a cached vectorizer of another model: {plain.get('model')!r}")
-        out = cls()
+        out = cls(share=float(plain["share"]))
+        if "ngrams" in plain:
+            words = {k[len("ngrams.") :]: v for k, v in arrays.items() if k.startswith("ngrams.")}
+            out.ngrams = UtteranceVectorizer.from_fitted_state(plain["ngrams"], words)
         out.n_features_ = int(plain["n_features"])
         return out

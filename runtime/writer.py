@@ -41,6 +41,8 @@ def to_data(ruleset: RuleSet) -> dict:
         }
         if m.representation is not None:
             out["matcher"]["representation"] = {"name": m.representation[0], "sha256": m.representation[1]}
+            if m.embedding_share != MatcherSettings.embedding_share:
+                out["matcher"]["representation"]["share"] = m.embedding_share
     if ruleset.locations:
         out["locations"] = list(ruleset.locations)
     out["actions"] = {a.id: _action(a) for a in ruleset.actions}

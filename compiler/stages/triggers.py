@@ -43,7 +43,7 @@ from dataclasses import replace
 from cuecard.runtime.fitting import FittedRuleSet, fit_ruleset
 from cuecard.runtime.interpreter import Interpreter
 from cuecard.runtime.model import MatcherSettings, RuleSet, Topic, trigger_map
-from cuecard.runtime.representation import embedding_representation
+from cuecard.runtime.representation import COMBINED_SHARE, embedding_representation
 from cuecard.runtime.rule_index import UNKNOWN
 
 from ..p_trans import most_likely_topic, p_trans
@@ -192,11 +192,12 @@ def _draft(state: CompileState, found, triggering, words, names=None) -> RuleSet
     # unclustered (farther than max_assign_distance from every centroid) is one the runtime does not place.  At the
     # runtime's default threshold (0.25) 71% of the simulated travel agent's recognition nonsense was placed (seed 1),
     # and its words moved the topic; at 0.4, 24%, and 12% of the utterances with minor errors were not placed.
-    embedding = embedding_representation() if state.params.representation == "embedding" else None
+    chosen = state.params.representation
     matcher = MatcherSettings(
         threshold=round(1 - state.params.speech.max_assign_distance, 4),
         keyword_weight=state.params.keyword_weight,
-        representation=embedding,
+        representation=embedding_representation() if chosen != "ngram" else None,
+        embedding_share=COMBINED_SHARE if chosen == "ngram+embedding" else 1.0,
     )
     return RuleSet(name=state.name, actions=tuple(state.catalogue.values()), topics=topics, matcher=matcher)
 

@@ -148,6 +148,12 @@ def test_eval_cli_json_and_errors(tmp_path, trivial):
     write_corpus([strip_gold(i) for i in interactions[:12]], tmp_path / "nogold.jsonl")
     nogold = cuecard("eval", str(tmp_path / "nogold.jsonl"), "--folds", "2", "--no-progress")
     assert nogold.returncode == 1 and "no gold labels" in nogold.stderr
+    # each fold compiles with the compile's own options
+    tuned = cuecard("eval", str(path), "--folds", "2", "--conditions", "proposed", "--after-rules", "--json",
+                    "--no-progress", timeout=300)  # fmt: skip
+    assert tuned.returncode == 0, tuned.stderr
+    out_of_range = cuecard("eval", str(path), "--theta3", "1.5", "--no-progress")
+    assert out_of_range.returncode != 0 and "theta3" in out_of_range.stderr
 
 
 def test_proposed_diagnostics_account_for_every_error(trivial, tmp_path):

@@ -39,16 +39,19 @@ rules:
 """
 
 
-def _shop(sha256=None, name="all-MiniLM-L6-v2"):
+def _shop(sha256=None, name="all-MiniLM-L6-v2", share=None):
     if sha256 is None:
         return SHOP.format(representation="")
-    return SHOP.format(representation=f"  representation:\n    name: {name}\n    sha256: {sha256}\n")
+    extra = f"    share: {share}\n" if share is not None else ""
+    return SHOP.format(representation=f"  representation:\n    name: {name}\n    sha256: {sha256}\n{extra}")
 
 
 @needs_model
-def test_a_paraphrase_no_example_shares_a_word_with_is_matched_by_meaning(tmp_path):
+@pytest.mark.parametrize("share", [None, 0.5])
+def test_a_paraphrase_no_example_shares_a_word_with_is_matched_by_meaning(tmp_path, share):
     plain = loads(_shop())
-    by_meaning = loads(_shop(representation.installed_checksum()))
+    by_meaning = loads(_shop(representation.installed_checksum(), share=share))
+    assert by_meaning.matcher.embedding_share == (share or 1.0)
     assert plain.matcher.representation is None
     assert by_meaning.matcher.representation == representation.embedding_representation()
     assert loads(dump(by_meaning)) == by_meaning  # written back as it was read
@@ -61,6 +64,7 @@ def test_a_paraphrase_no_example_shares_a_word_with_is_matched_by_meaning(tmp_pa
     first = load_fitted(path, folder=str(tmp_path / "cache"))
     cached = load_fitted(path, folder=str(tmp_path / "cache"))
     assert type(cached.vectorizer).__name__ == "EmbeddingVectorizer"
+    assert (cached.vectorizer.ngrams is None) == (share is None)  # the n-gram half comes back from the cache too
     for fitted in (first, cached):
         assert Session(Interpreter(fitted.ruleset, scorers=[], fitted=fitted)).say(question).action == "say_price"
 
