@@ -46,7 +46,7 @@ from cuecard.compiler.replay import EstimatorTracker, replay
 from cuecard.compiler.state import speech_id
 from cuecard.corpus.turn_taking import normalise_turns
 from cuecard.runtime.conversation_tests import load_tests, load_tests_text, run_tests
-from cuecard.runtime.interpreter import Interpreter
+from cuecard.runtime.interpreter import Interpreter, Session
 from cuecard.runtime.matcher import NearestCentroidMatcher
 from cuecard.runtime.model import ROLES
 from cuecard.runtime.vectorizer import UtteranceVectorizer
@@ -170,6 +170,16 @@ def measure(scenario_name: str, n: int, seed: int, params) -> dict:
         for kind in ("single", "switch"):
             names = [d.name for d in paraphrases if d.name.startswith(kind)]
             probe["paraphrase " + kind] = (sum(name not in failed_paraphrases for name in names), len(names))
+        # of the failed ones, those whose state at the question is not the package asked about (the name's last
+        # product): the introduction in new words did not move the topic state there
+        off_topic = 0
+        for dialogue in paraphrases:
+            if dialogue.name in failed_paraphrases:
+                session = Session(interpreter)
+                for turn in dialogue.turns:
+                    decision = session.say(turn.turn.text)
+                off_topic += decision.trace.topic_after != dialogue.name.split()[1].split("->")[-1]
+        probe["paraphrase failures off topic"] = (off_topic, len(failed_paraphrases))
 
     examples = [t for a in ruleset.actions for t in a.examples]
     nonsense = sum(
@@ -185,6 +195,7 @@ def measure(scenario_name: str, n: int, seed: int, params) -> dict:
         "probe_switch": probe["switch"][0] / max(probe["switch"][1], 1),
         "paraphrase_single": _share(probe.get("paraphrase single")),
         "paraphrase_switch": _share(probe.get("paraphrase switch")),
+        "paraphrase_off_topic": _share(probe.get("paraphrase failures off topic")),
         "probe_counts": probe,
         "topic_state": hits / max(turns, 1),
         "matching": matched / max(len(rows), 1),
@@ -210,6 +221,7 @@ ROWS = [  # (key, label, format, thesis); a row whose values are None (no paraph
     ("probe_switch", "probe, switch", "{:.0%}", "-"),
     ("paraphrase_single", "paraphrase probe, single", "{:.0%}", "-"),
     ("paraphrase_switch", "paraphrase probe, switch", "{:.0%}", "-"),
+    ("paraphrase_off_topic", "  failed ones, topic not the package", "{:.0%}", "-"),
     ("topic_state", "topic-state accuracy", "{:.0%}", "70.3%"),
     ("matching", "matching accuracy (10-fold)", "{:.0%}", "91%"),
     ("file_matching", "the file's matcher on all members", "{:.0%}", "-"),
