@@ -14,7 +14,7 @@ from cuecard.runtime.interpreter import Interpreter, Session
 from cuecard.runtime.loader import load
 
 COMPILED = sorted(glob.glob(os.path.join(ROOT, "rules", "compiled", "*.yaml")))
-RULE_SETS = [TRAVEL, *(p for p in COMPILED if not p.endswith((".memory.yaml", ".curiosity.yaml")))]
+RULE_SETS = [TRAVEL, *(p for p in COMPILED if not p.endswith((".memory.yaml", ".curiosity.yaml", ".tests.yaml")))]
 CAMERA = os.path.join(ROOT, "rules", "compiled", "camera_shop.yaml")
 LINES = [
     "hello",

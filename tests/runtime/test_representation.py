@@ -101,3 +101,15 @@ def test_the_compile_parameter_is_checked_and_recorded_only_when_used():
     assert params_from_options(representation="embedding").as_dict()["representation"] == "embedding"
     with pytest.raises(ParameterError, match="representation"):
         params_from_options(representation="bag-of-words")
+
+
+@needs_model
+def test_the_committed_rule_set_matched_by_meaning_passes_its_conversation_tests():
+    """rules/compiled/travel_agent_meaning.yaml answers paraphrases the n-gram compile of the same corpus does not."""
+    from helpers import ROOT, cuecard
+
+    tests = f"{ROOT}/rules/compiled/travel_agent_meaning.tests.yaml"
+    meaning = cuecard("test", f"{ROOT}/rules/compiled/travel_agent_meaning.yaml", tests, "-q", timeout=300)
+    assert meaning.returncode == 0, meaning.stdout + meaning.stderr
+    ngrams = cuecard("test", f"{ROOT}/rules/compiled/travel_agent.yaml", tests, "-q", timeout=300)
+    assert ngrams.returncode != 0 and "failed" in ngrams.stdout
