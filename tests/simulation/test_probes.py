@@ -102,22 +102,29 @@ def test_a_says_expectation_must_be_well_formed(tmp_path):
     assert result.returncode == 1 and "t.tests.yaml:3:32: CC102" in result.stderr and "{says: TEXT" in result.stderr
 
 
-def test_the_travel_agents_paraphrase_probes_ask_everything_in_words_of_their_own():
-    """Hand-written probes: each package and attribute, single and after a switch, none a template's line."""
+@pytest.mark.parametrize("scenario_name", ["travel-agent", "camera-shop"])
+def test_the_paraphrase_probes_ask_in_words_of_their_own(scenario_name):
+    """Hand-written probes: each product and attribute asked, single and after a switch, none a template's line."""
     from helpers import ROOT
 
-    scenario = load_scenario("travel-agent")
-    dialogues = load_tests(f"{ROOT}/examples/travel_agent/paraphrase_probes.tests.yaml")
-    expected = [d["turns"][-1]["expect"] for d in probe_dialogues(scenario)]
-    template = {(e["says"], tuple(e["not"])) for e in expected}
-    kinds = {(d.name.split()[0], d.name.split()[-2].split("->")[-1], d.name.split()[-1]) for d in dialogues}
+    folder = scenario_name.replace("-", "_")
+    scenario = load_scenario(scenario_name)
+    dialogues = load_tests(f"{ROOT}/examples/{folder}/paraphrase_probes.tests.yaml")
+    expected = {}
+    for d in probe_dialogues(scenario):
+        kind, pair, attribute, _ = d["name"].split()
+        expect = d["turns"][-1]["expect"]
+        expected[(pair.split("->")[-1], attribute)] = (expect["says"], tuple(expect["not"]))
+    kinds = {(d.name.split()[0], d.name.split()[1].split("->")[-1], d.name.split()[-1]) for d in dialogues}
     products = {p.id for p in scenario.products}
-    attributes = {a for d in probe_dialogues(scenario) for a in [d["name"].split()[-2]]}
+    attributes = {a for _, _, a in kinds}
     assert kinds == {(k, p, a) for k in ("single", "switch") for p in products for a in attributes}
-    with open(f"{ROOT}/examples/scenarios/travel_agent.yaml", encoding="utf-8") as fh:
+    if scenario_name == "travel-agent":
+        assert attributes == {a for _, a in expected}  # every attribute the scenario's own probes ask
+    with open(f"{ROOT}/examples/scenarios/{folder}.yaml", encoding="utf-8") as fh:
         scenario_text = fh.read().lower()
     for d in dialogues:
-        last = d.turns[-1]
-        assert (last.says, tuple(last.says_not)) in template  # the scenario's own values, as its probes expect
+        last, product, attribute = d.turns[-1], d.name.split()[1].split("->")[-1], d.name.split()[-1]
+        assert (last.says, tuple(last.says_not)) == expected[(product, attribute)]  # the scenario's own values
         for turn in d.turns[1:]:
             assert turn.turn.text.lower() not in scenario_text, turn.turn.text
