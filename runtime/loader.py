@@ -114,9 +114,9 @@ def _dedupe(diags):
             yield d
 
 
-def _representation(value) -> tuple[str, str] | None:
+def _representation(value: dict) -> tuple[str, str] | None:
     """(model name, weights' SHA-256) of a ``matcher.representation`` the schema let through, else None."""
-    if isinstance(value, dict) and isinstance(value.get("name"), str) and isinstance(value.get("sha256"), str):
+    if isinstance(value.get("name"), str) and isinstance(value.get("sha256"), str):
         return (value["name"], value["sha256"])
     return None
 
@@ -153,18 +153,14 @@ class _Builder:
                 self.check_location(action.location, self.doc.span(("actions", action.id, "location")))
         rules = self.rules()
         matcher = self.data.get("matcher") if isinstance(self.data.get("matcher"), dict) else {}
+        representation = matcher.get("representation") if isinstance(matcher.get("representation"), dict) else {}
         settings = MatcherSettings(
             threshold=_number(matcher.get("threshold"), MatcherSettings.threshold),
             keyword_weight=_number(matcher.get("keyword_weight"), MatcherSettings.keyword_weight),
             prune=_number(matcher.get("prune"), MatcherSettings.prune),
             word_threshold=_number(matcher.get("word_threshold"), MatcherSettings.word_threshold),
-            representation=_representation(matcher.get("representation")),
-            embedding_share=_number(
-                (matcher.get("representation") or {}).get("share")
-                if isinstance(matcher.get("representation"), dict)
-                else None,
-                MatcherSettings.embedding_share,
-            ),
+            representation=_representation(representation),
+            embedding_share=_number(representation.get("share"), MatcherSettings.embedding_share),
         )
         compiled = self.data.get("compiled")
         return RuleSet(

@@ -109,10 +109,6 @@ class EmbeddingVectorizer:
         self.n_features_ = rows.shape[1]
         return rows
 
-    def fit(self, utterances) -> EmbeddingVectorizer:
-        self.fit_transform(utterances)
-        return self
-
     def transform(self, utterances) -> sparse.csr_matrix:
         utterances = list(utterances)
         meaning = sparse.csr_matrix(self.embedder.encode(utterances).astype(np.float64))
