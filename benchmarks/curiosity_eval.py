@@ -215,6 +215,8 @@ def print_tables(results: list[dict], k: int) -> None:
     for key, label, thesis in (
         ("questions_per_interaction", "questions asked", "2.4 vs 0.6"),
         ("ask_type_per_interaction", "... of them 'what sort of ...'", ""),
+        ("questions_in_turn_per_interaction", "... on turns a question fits", ""),
+        ("question_turns_per_interaction", "turns a question fits (ceiling)", ""),
         ("unique_utterances_per_interaction", "unique agent utterances", "30.6 vs 21.3"),
         ("turns_per_interaction", "turns", ""),
         ("appropriate_share", "replies appropriate by gold %", ""),

@@ -11,7 +11,9 @@
   on which the robot does not say the rule's own action, for a given beta.
 - :func:`closed_loop` (section 3.6.5): a robot against simulated live
   customers: questions asked and unique agent utterances per interaction,
-  and the share of replies that gave what the customer's turn needed.
+  the share of replies that gave what the customer's turn needed, and how
+  many customer turns a question would have answered rightly (the most
+  questions a robot can ask without asking out of turn).
 """
 
 from __future__ import annotations
@@ -141,16 +143,21 @@ def exploration_rate(interpreter, interactions) -> dict:
 
 def closed_loop(conversations) -> dict:
     """Per robot: what it did with live customers (conversations from :mod:`cuecard.simulation.live`)."""
-    questions, unique, replies, right, ask_type = [], [], 0, 0, []
+    questions, unique, replies, right, ask_type, slots, in_slots = [], [], 0, 0, [], [], []
     for c in conversations:
         agent = [t for t in c.turns if t.speaker == "agent"]
         questions.append(sum((t.gold or {}).get("carries", {}).get("act") in QUESTIONS for t in agent))
         ask_type.append(sum((t.gold or {}).get("carries", {}).get("act") == "ask_type" for t in agent))
         unique.append(len({t.text for t in agent if t.text}))
+        slots.append(0)
+        in_slots.append(0)
         for customer, reply in zip(c.turns[::2], c.turns[1::2]):
             needs = (customer.gold or {}).get("needs")
             if needs is None:
                 continue
+            if set(needs.get("acts", ())) & set(QUESTIONS):  # a turn a question answers rightly
+                slots[-1] += 1
+                in_slots[-1] += (reply.gold or {}).get("carries", {}).get("act") in QUESTIONS
             carries = (reply.gold or {}).get("carries") or {"act": "yield"}
             info = Information(carries.get("act", ""), carries.get("product"), carries.get("attribute"))
             replies += 1
@@ -160,6 +167,8 @@ def closed_loop(conversations) -> dict:
         "interactions": len(conversations),
         "questions_per_interaction": round(sum(questions) / n, 2),
         "ask_type_per_interaction": round(sum(ask_type) / n, 2),
+        "question_turns_per_interaction": round(sum(slots) / n, 2),
+        "questions_in_turn_per_interaction": round(sum(in_slots) / n, 2),
         "unique_utterances_per_interaction": round(sum(unique) / n, 2),
         "turns_per_interaction": round(sum(len(c.turns) // 2 for c in conversations) / n, 2),
         "replies": replies,

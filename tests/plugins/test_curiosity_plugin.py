@@ -346,3 +346,27 @@ def test_a_session_keeps_the_adapted_weights_of_the_last_turn_only(toy):
         session.say(line)
     assert [bool(d.trace.plugin_memory) for d in session.decisions] == [False, False, True]
     assert "reactions" in "\n".join(n for row in session.interpreter.candidate_notes(session.last.trace) for n in row)
+
+
+def test_the_closed_loop_counts_questions_and_the_turns_a_question_fits():
+    from cuecard.corpus.model import Interaction, Turn
+    from cuecard.evaluation.curiosity_eval import closed_loop
+
+    def pair(needs, act, text):
+        return (
+            Turn("customer", "okay", gold={"needs": {"acts": needs}}),
+            Turn("agent", text, gold={"carries": {"act": act}}),
+        )
+
+    turns = (
+        *pair(["greet", "ask_type"], "greet", "hello can i help you"),  # a question fitted; a greeting said
+        *pair(["anything_else", "yield"], "anything_else", "anything else"),  # fitted and asked
+        *pair(["acknowledge"], "ask_type", "what sort of pictures do you take"),  # asked out of turn
+    )
+    out = closed_loop([Interaction("a", turns)])
+    assert out["questions_per_interaction"] == 2
+    assert out["ask_type_per_interaction"] == 1
+    assert out["question_turns_per_interaction"] == 2
+    assert out["questions_in_turn_per_interaction"] == 1
+    assert (out["replies"], out["appropriate"]) == (3, 2)
+    assert out["unique_utterances_per_interaction"] == 3
