@@ -78,6 +78,7 @@ PARAMETERS = (
     "representation",
 )
 TEXT_PARAMETERS = ("pairs", "examples", "rules", "seeding", "representation")
+SWITCHES = ("after_rules",)  # departures that are off by default
 
 
 def majority(counter: Counter, share: float = 0.6) -> str:
@@ -263,9 +264,11 @@ def main(argv=None) -> int:
     parser.add_argument("--n", type=int, default=192, help="interactions per corpus (default 192)")
     for name in PARAMETERS:
         parser.add_argument("--" + name.replace("_", "-"), type=str if name in TEXT_PARAMETERS else float)
+    for name in SWITCHES:
+        parser.add_argument("--" + name.replace("_", "-"), action="store_true", default=None)
     parser.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "results", "compile_quality.json"))
     args = parser.parse_args(argv)
-    options = {name: getattr(args, name) for name in PARAMETERS}
+    options = {name: getattr(args, name) for name in PARAMETERS + SWITCHES}
     for name in ("min_cluster_size", "deep_split", "max_examples", "sample_size"):
         options[name] = int(options[name]) if options[name] is not None else None
     params = params_from_options(**options)

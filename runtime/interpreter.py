@@ -45,7 +45,8 @@ from .load_cache import load_fitted
 from .model import Rule, RuleSet
 from .plugins import ObservedTurn, load_scorers
 from .rule_index import SILENCE, UNKNOWN, customer_key, holds, index_rules
-from .text import stem_word, word_stems
+from .text import stem_word, tokens, word_stems
+from .typed_words import TopicWordSlips
 
 
 @dataclass(frozen=True)
@@ -187,9 +188,15 @@ class Interpreter:
         for topic in ruleset.topics:
             for word in topic.words:
                 self.topic_words.setdefault(stem_word(word), (topic.id, word))
+        self.topic_word_slips = TopicWordSlips(self.topic_words, self._texts, edits=ruleset.matcher.word_typos)
         self.agent_topic = ruleset.triggers_of("agent")  # agent action -> the topic saying it moves the state to
         self._index_rules()
         self.scorers = load_scorers(ruleset) if scorers is None else list(scorers)
+
+    def _texts(self):
+        """Every text of the rule set: its actions' examples and what they say."""
+        for action in self.ruleset.actions:
+            yield from action.utterances
 
     @classmethod
     def from_file(cls, path, *, cache: bool = True) -> Interpreter:
@@ -367,6 +374,10 @@ class Interpreter:
         # interesting" is like no action well enough to be placed, and still names the cruise.
         heard_words = best is not None and similarity >= self.ruleset.matcher.word_threshold
         said = dict(self.topic_words[s] for s in stems if s in self.topic_words) if heard_words else {}
+        if heard_words and self.topic_word_slips:  # "lodon": a topic word typed with a slip (see .typed_words)
+            for word, stem in zip(tokens(text), stems):
+                if stem not in self.topic_words and (slip := self.topic_word_slips.find(word)) is not None:
+                    said.setdefault(*slip)
         return Hearing(
             ranked=ranked,
             understood=understood,

@@ -159,6 +159,7 @@ class _Builder:
             keyword_weight=_number(matcher.get("keyword_weight"), MatcherSettings.keyword_weight),
             prune=_number(matcher.get("prune"), MatcherSettings.prune),
             word_threshold=_number(matcher.get("word_threshold"), MatcherSettings.word_threshold),
+            word_typos=int(_number(matcher.get("word_typos"), MatcherSettings.word_typos)),
             representation=_representation(representation),
             embedding_share=_number(representation.get("share"), MatcherSettings.embedding_share),
         )

@@ -170,6 +170,7 @@ class MatcherSettings:
     keyword_weight: float = 0.5
     prune: float = 0.2
     word_threshold: float = 0.25  # topic words count in an utterance at least this like some action
+    word_typos: int = 1  # edits a typed word may be from a topic word and count as it (see runtime.typed_words)
     # (model name, SHA-256 of its weights): utterances matched by that sentence embedding; None: by stem n-grams
     representation: tuple[str, str] | None = None
     # with a representation: the embedding's share of an utterance's similarity, the n-grams' the rest (1: none)

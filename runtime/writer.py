@@ -39,6 +39,8 @@ def to_data(ruleset: RuleSet) -> dict:
             "prune": m.prune,
             "word_threshold": m.word_threshold,
         }
+        if m.word_typos != MatcherSettings.word_typos:
+            out["matcher"]["word_typos"] = m.word_typos
         if m.representation is not None:
             out["matcher"]["representation"] = {"name": m.representation[0], "sha256": m.representation[1]}
             if m.embedding_share != MatcherSettings.embedding_share:

@@ -1,7 +1,7 @@
 # Conversation tests of rules/compiled/travel_agent_meaning.yaml, the default travel-agent corpus compiled with
 # --representation embedding: the paraphrase probes (examples/travel_agent/paraphrase_probes.tests.yaml) it answers
 # right, kept as regression tests of matching by meaning.  They are not a measure of it: the whole paraphrase set
-# is, run by benchmarks/compile_quality.py on seeds 0-4.  The same corpus compiled with n-grams answers 8 of the 36.
+# is, run by benchmarks/compile_quality.py on seeds 0-4.  The same corpus compiled with n-grams answers 12 of the 36.
 #   cuecard test rules/compiled/travel_agent_meaning.yaml rules/compiled/travel_agent_meaning.tests.yaml
 cuecard-tests: 1
 dialogues:
@@ -26,6 +26,16 @@ dialogues:
       not:
       - central london in england
       - the antarctic peninsula sailing from ushuaia
+- name: single desert duration
+  turns:
+  - customer: hiya
+  - customer: that sahra trip looks amazing
+  - customer: how long wuold i be gone
+    expect:
+      says: fourteen nights
+      not:
+      - five nights
+      - ten days
 - name: single desert price
   turns:
   - customer: hey
@@ -36,6 +46,17 @@ dialogues:
       not:
       - twelve hundred dollars
       - eight thousand dollars
+- name: switch antarctica->desert included
+  turns:
+  - customer: morning
+  - customer: i'm curious about the polar voyage
+  - customer: that sahra trip looks amazing
+  - customer: what do i get for my money
+    expect:
+      says: flights the camel caravan tent camps and all meals
+      not:
+      - flights a central hotel and one theater ticket
+      - your cabin all meals and the expedition gear
 - name: single desert activities
   turns:
   - customer: hey
@@ -88,6 +109,17 @@ dialogues:
       not:
       - the sahara desert in morocco starting in marrakesh
       - the antarctic peninsula sailing from ushuaia
+- name: switch antarctica->london destination
+  turns:
+  - customer: good afternoon
+  - customer: the antartica expedition please
+  - customer: what can you say about the lodon package
+  - customer: so where do we end up
+    expect:
+      says: central london in england
+      not:
+      - the sahara desert in morocco starting in marrakesh
+      - the antarctic peninsula sailing from ushuaia
 - name: single london duration
   turns:
   - customer: hiya
@@ -109,11 +141,32 @@ dialogues:
       not:
       - fourteen nights
       - ten days
+- name: single london price
+  turns:
+  - customer: hey
+  - customer: what can you say about the lodon package
+  - customer: is it pricey
+    expect:
+      says: twelve hundred dollars
+      not:
+      - three thousand dollars
+      - eight thousand dollars
 - name: single london activities
   turns:
   - customer: hey
   - customer: my wife keeps talking about your london getaway
   - customer: how would i spend my days
+    expect:
+      says: museums a west end show and a cruise on the thames
+      not:
+      - camel trekking sandboarding and stargazing
+      - penguin watching kayaking among icebergs and zodiac landings
+- name: switch antarctica->london activities
+  turns:
+  - customer: good afternoon
+  - customer: the antartica expedition please
+  - customer: what can you say about the lodon package
+  - customer: any fun things planned
     expect:
       says: museums a west end show and a cruise on the thames
       not:
@@ -140,17 +193,6 @@ dialogues:
       not:
       - the sahara desert in morocco starting in marrakesh
       - central london in england
-- name: switch desert->antarctica destination
-  turns:
-  - customer: good afternoon
-  - customer: that sahra trip looks amazing
-  - customer: tell me everything about that south pole ship trip
-  - customer: so where do we end up
-    expect:
-      says: the antarctic peninsula sailing from ushuaia
-      not:
-      - the sahara desert in morocco starting in marrakesh
-      - central london in england
 - name: single antarctica duration
   turns:
   - customer: hiya
@@ -171,22 +213,22 @@ dialogues:
       not:
       - three thousand dollars
       - twelve hundred dollars
+- name: switch london->antarctica included
+  turns:
+  - customer: morning
+  - customer: my wife keeps talking about your london getaway
+  - customer: the antartica expedition please
+  - customer: what do i get for my money
+    expect:
+      says: your cabin all meals and the expedition gear
+      not:
+      - flights the camel caravan tent camps and all meals
+      - flights a central hotel and one theater ticket
 - name: single antarctica activities
   turns:
   - customer: hey
   - customer: i'm curious about the polar voyage
   - customer: how would i spend my days
-    expect:
-      says: penguin watching kayaking among icebergs and zodiac landings
-      not:
-      - camel trekking sandboarding and stargazing
-      - museums a west end show and a cruise on the thames
-- name: switch desert->antarctica activities
-  turns:
-  - customer: good afternoon
-  - customer: that sahra trip looks amazing
-  - customer: tell me everything about that south pole ship trip
-  - customer: any fun things planned
     expect:
       says: penguin watching kayaking among icebergs and zodiac landings
       not:

@@ -1,10 +1,11 @@
 import pytest
 from helpers import TRAVEL
 
-from cuecard.runtime.errors import RuntimeStateError
+from cuecard.runtime.errors import RuleSetError, RuntimeStateError
 from cuecard.runtime.interpreter import Interpreter, Session, State, Turn
 from cuecard.runtime.loader import load, loads
 from cuecard.runtime.plugins import ConstantScorer
+from cuecard.runtime.writer import dump
 
 
 def run(interpreter, *lines):
@@ -197,6 +198,40 @@ def test_words_of_two_topics_or_an_unknown_utterance_move_nothing():
     assert session.state.topic is None
     session.say("zebra sahara quantum")  # like no example: recognition noise, no evidence of a topic
     assert session.state.topic is None and session.last.trace.customer_action is None
+
+
+def test_a_topic_word_typed_with_one_slip_moves_the_topic():
+    session = Session(Interpreter(loads(WORDS), scorers=[]))
+    decision = session.say("tell me about the sahra")
+    assert session.state.topic == "desert" and decision.trace.topic_moves == ("word 'sahara': none -> desert",)
+    session.say("tell me about lodon")  # a deletion
+    assert session.state.topic == "london"
+    session.say("tell me about the sahrae")  # two edits: no slip
+    assert session.state.topic == "london"
+
+
+def test_a_word_the_rule_set_uses_or_a_short_word_is_no_slip_and_word_typos_0_turns_slips_off():
+    known = WORDS.replace("examples: [what does it cost]", "examples: [what does it cost, is the londen tour open]")
+    session = Session(Interpreter(loads(known), scorers=[]))
+    session.say("tell me about londen")  # one edit from london, but an example of this rule set says it
+    assert session.state.topic is None
+    session.say("tell me about the ciby")  # "city" is too short for one edit to tell a slip from another word
+    assert session.state.topic is None
+    strict = loads(WORDS.replace("name: words", "name: words\nmatcher: {word_typos: 0}"))
+    assert strict.matcher.word_typos == 0
+    session = Session(Interpreter(strict, scorers=[]))
+    session.say("tell me about the sahra")
+    assert session.state.topic is None
+    assert "word_typos: 0" in dump(strict) and "word_typos" not in dump(loads(WORDS))
+    with pytest.raises(RuleSetError, match=r":4:23: CC102 field .matcher.word_typos. must be at most 2"):
+        loads(WORDS.replace("name: words", "name: words\nmatcher: {word_typos: 3}"))
+
+
+def test_a_word_one_slip_from_the_words_of_two_topics_moves_nothing():
+    two = WORDS.replace("desert: {words: [sahara]}", "desert: {words: [sahara, londen]}")
+    session = Session(Interpreter(loads(two), scorers=[]))
+    session.say("tell me about londn")  # one edit from london and from londen
+    assert session.state.topic is None
 
 
 def test_a_fit_reuses_the_matcher_of_a_rule_set_with_the_same_customer_actions():
