@@ -7,8 +7,11 @@ library users.  Per customer turn:
 1. vectorise the utterance and match it to a customer action by nearest
    centroid (below the matcher threshold it is *unknown*);
 2. update the topic state: to the topic whose word the utterance says
-   (``words``, when it says the words of one topic only), else by the
-   estimator (or leave it: 'no update');
+   (``words``, when it says the words of one topic only; a word one slip
+   from a topic word counts, :mod:`.typed_words`), else, when it names no
+   topic, to the topic the matched action's examples name
+   (:meth:`Interpreter.topic_named_by`), else by the estimator (or leave it:
+   'no update');
 3. apply the most specific matching *topic rule* (a rule with only a topic
    effect), which may set the topic before the reply is chosen;
 4. pick the most specific matching rule that says something: customer action
@@ -37,6 +40,7 @@ Everything is recorded in a :class:`Trace`.
 
 from __future__ import annotations
 
+from collections import Counter
 from dataclasses import dataclass, field, replace
 
 from .errors import RuntimeStateError
@@ -125,6 +129,7 @@ class _Heard:
     new_topic: str | None
     probabilities: tuple
     topic_word: str | None = None  # the topic word that set new_topic, if one did
+    named_by_action: bool = False  # the topic word is the matched action's examples', not the utterance's
 
 
 @dataclass(frozen=True)
@@ -136,6 +141,9 @@ class Hearing:
     estimated: str | None  # the estimator's new topic (None: no update, or not understood)
     probabilities: tuple  # (class, P) of the estimator, most likely first
     topic_words: tuple  # (topic, word as the rule set writes it) for each topic the utterance names a word of
+    # (topic, the topic word its examples say) of the matched action, when its examples name one topic: the topic
+    # an utterance placed on it is about though it names none ("that south pole ship trip")
+    action_topic: tuple | None = None
 
     def topic_under(self, topic: str | None) -> tuple[str | None, str | None]:
         """(the topic the utterance moves the state to from ``topic`` or None, the topic word that set it or None).
@@ -149,7 +157,14 @@ class Hearing:
             said = tuple(kv for kv in said if kv[0] != topic)
         if len(said) == 1:
             return said[0]
+        if not said and self.action_topic is not None:
+            return self.action_topic
         return self.estimated, None
+
+    @property
+    def named_by_action(self) -> bool:
+        """Did the matched action's examples, not the utterance's own words, name the topic it moves to?"""
+        return not self.topic_words and self.action_topic is not None
 
     def new_topic(self, topic: str | None) -> str | None:
         """The topic the utterance moves the state to from ``topic`` (None: no update)."""
@@ -189,9 +204,21 @@ class Interpreter:
             for word in topic.words:
                 self.topic_words.setdefault(stem_word(word), (topic.id, word))
         self.topic_word_slips = TopicWordSlips(self.topic_words, self._texts, edits=ruleset.matcher.word_typos)
+        self._topic_named_by: dict = {}  # customer action -> the topic its examples name, worked out when heard
         self.agent_topic = ruleset.triggers_of("agent")  # agent action -> the topic saying it moves the state to
         self._index_rules()
         self.scorers = load_scorers(ruleset) if scorers is None else list(scorers)
+
+    def topic_named_by(self, action_id: str | None) -> tuple[str, str] | None:
+        """(topic, topic word) when the customer action's examples name that topic, nearly all of them (an
+        utterance placed on "what about the antarctica trip" is about antarctica, though it says "that south pole
+        ship trip"); None otherwise, or with ``matcher.topic_from_examples`` off."""
+        if action_id is None or not self.ruleset.matcher.topic_from_examples:
+            return None
+        if action_id not in self._topic_named_by:
+            examples = self.ruleset.action(action_id).examples
+            self._topic_named_by[action_id] = _topic_named(examples, self.topic_words)
+        return self._topic_named_by[action_id]
 
     def _texts(self):
         """Every text of the rule set: its actions' examples and what they say."""
@@ -243,7 +270,11 @@ class Interpreter:
         moves: list[str] = []
         topic = state.topic
         if heard.new_topic is not None and heard.new_topic != topic:
-            if heard.topic_word is not None:
+            if heard.topic_word is not None and heard.named_by_action:
+                moves.append(
+                    f"{heard.key}, whose examples say {heard.topic_word!r}: {topic or 'none'} -> {heard.new_topic}"
+                )
+            elif heard.topic_word is not None:
                 moves.append(f"word {heard.topic_word!r}: {topic or 'none'} -> {heard.new_topic}")
             else:
                 moves.append(
@@ -385,6 +416,7 @@ class Interpreter:
             estimated=estimated if understood else None,
             probabilities=tuple(sorted(probs.items(), key=lambda kv: -kv[1])),
             topic_words=tuple(said.items()),
+            action_topic=self.topic_named_by(best) if understood else None,
         )
 
     def _understand(self, text: str | None, topic: str | None = None) -> _Heard:
@@ -402,6 +434,7 @@ class Interpreter:
             new_topic=new_topic,
             probabilities=hearing.probabilities,
             topic_word=topic_word,
+            named_by_action=hearing.named_by_action,
         )
 
     def _observe(self, state: State, turn: Turn, heard: _Heard, location, topic) -> tuple:
@@ -534,3 +567,24 @@ class Session:
     @property
     def last(self) -> Decision | None:
         return self.decisions[-1] if self.decisions else None
+
+
+NAMING_SHARE = 0.9  # of an action's examples, naming one topic's words: the action names that topic
+
+
+def _topic_named(examples, topic_words: dict) -> tuple[str, str] | None:
+    """(topic, its word said most) when :data:`NAMING_SHARE` of two or more ``examples`` name that topic's words."""
+    if len(examples) < 2:
+        return None
+    naming: Counter = Counter()  # topic -> examples naming it
+    words: Counter = Counter()  # (topic, word) -> examples saying it
+    for example in examples:
+        said = {topic_words[s] for s in word_stems(example) if s in topic_words}
+        naming.update({topic for topic, _ in said})
+        words.update(said)
+    if not naming:
+        return None
+    topic, n = naming.most_common(1)[0]
+    if n < NAMING_SHARE * len(examples):
+        return None
+    return topic, max((c, w) for (t, w), c in words.items() if t == topic)[1]

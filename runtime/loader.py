@@ -160,6 +160,7 @@ class _Builder:
             prune=_number(matcher.get("prune"), MatcherSettings.prune),
             word_threshold=_number(matcher.get("word_threshold"), MatcherSettings.word_threshold),
             word_typos=int(_number(matcher.get("word_typos"), MatcherSettings.word_typos)),
+            topic_from_examples=matcher.get("topic_from_examples", True) is not False,
             representation=_representation(representation),
             embedding_share=_number(representation.get("share"), MatcherSettings.embedding_share),
         )

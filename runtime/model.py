@@ -171,6 +171,8 @@ class MatcherSettings:
     prune: float = 0.2
     word_threshold: float = 0.25  # topic words count in an utterance at least this like some action
     word_typos: int = 1  # edits a typed word may be from a topic word and count as it (see runtime.typed_words)
+    # an utterance naming no topic, placed on an action whose examples name one, is about that topic (interpreter)
+    topic_from_examples: bool = True
     # (model name, SHA-256 of its weights): utterances matched by that sentence embedding; None: by stem n-grams
     representation: tuple[str, str] | None = None
     # with a representation: the embedding's share of an utterance's similarity, the n-grams' the rest (1: none)

@@ -41,6 +41,8 @@ def to_data(ruleset: RuleSet) -> dict:
         }
         if m.word_typos != MatcherSettings.word_typos:
             out["matcher"]["word_typos"] = m.word_typos
+        if m.topic_from_examples != MatcherSettings.topic_from_examples:
+            out["matcher"]["topic_from_examples"] = m.topic_from_examples
         if m.representation is not None:
             out["matcher"]["representation"] = {"name": m.representation[0], "sha256": m.representation[1]}
             if m.embedding_share != MatcherSettings.embedding_share:

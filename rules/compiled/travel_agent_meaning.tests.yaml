@@ -193,11 +193,33 @@ dialogues:
       not:
       - the sahara desert in morocco starting in marrakesh
       - central london in england
+- name: switch desert->antarctica destination
+  turns:
+  - customer: good afternoon
+  - customer: that sahra trip looks amazing
+  - customer: tell me everything about that south pole ship trip
+  - customer: so where do we end up
+    expect:
+      says: the antarctic peninsula sailing from ushuaia
+      not:
+      - the sahara desert in morocco starting in marrakesh
+      - central london in england
 - name: single antarctica duration
   turns:
   - customer: hiya
   - customer: the antartica expedition please
   - customer: how long wuold i be gone
+    expect:
+      says: ten days
+      not:
+      - fourteen nights
+      - five nights
+- name: switch london->antarctica duration
+  turns:
+  - customer: morning
+  - customer: what can you say about the lodon package
+  - customer: i've always wanted to see the ice down south
+  - customer: and the length of the trip
     expect:
       says: ten days
       not:
@@ -234,11 +256,33 @@ dialogues:
       not:
       - camel trekking sandboarding and stargazing
       - museums a west end show and a cruise on the thames
+- name: switch desert->antarctica activities
+  turns:
+  - customer: good afternoon
+  - customer: that sahra trip looks amazing
+  - customer: tell me everything about that south pole ship trip
+  - customer: any fun things planned
+    expect:
+      says: penguin watching kayaking among icebergs and zodiac landings
+      not:
+      - camel trekking sandboarding and stargazing
+      - museums a west end show and a cruise on the thames
 - name: single antarctica company
   turns:
   - customer: hiya
   - customer: the antartica expedition please
   - customer: how big is the group
+    expect:
+      says: about a hundred passengers and a team of naturalist guides
+      not:
+      - a group of eight travelers with a desert survival guide
+      - you travel on your own with a city guide on the first day
+- name: switch london->antarctica company
+  turns:
+  - customer: morning
+  - customer: what can you say about the lodon package
+  - customer: i've always wanted to see the ice down south
+  - customer: will i be travelling alone
     expect:
       says: about a hundred passengers and a team of naturalist guides
       not:

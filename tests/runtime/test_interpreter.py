@@ -234,6 +234,59 @@ def test_a_word_one_slip_from_the_words_of_two_topics_moves_nothing():
     assert session.state.topic is None
 
 
+NAMED = """
+cuecard: 1
+name: named
+topics:
+  london: {words: [london]}
+  desert: {words: [sahara]}
+actions:
+  about_the_sahara:
+    role: customer
+    says: what about the sahara trip
+    examples: [what about the sahara trip, so the sahara trip then, and the sahara trip]
+  about_london: {role: customer, says: what about london, examples: [what about london, tell me about london]}
+  tell_me_about: {role: customer, says: tell me about it, examples: [tell me about london, tell me about the sahara]}
+  how_much_is_it: {role: customer, says: how much is it}
+  london_intro: {role: agent, says: The London trip is a city break.}
+  sahara_intro: {role: agent, says: The Sahara trip crosses the desert.}
+  london_price: {role: agent, says: That is $1200.}
+  sahara_price: {role: agent, says: That is $3000.}
+rules:
+  - IF customer about_london THEN say london_intro
+  - IF customer about_the_sahara THEN say sahara_intro
+  - IF customer tell_me_about THEN say london_intro
+  - IF customer how_much_is_it, topic london THEN say london_price
+  - IF customer how_much_is_it, topic desert THEN say sahara_price
+"""
+
+
+def test_an_utterance_placed_on_an_action_whose_examples_name_a_topic_is_about_that_topic():
+    session = Session(Interpreter(loads(NAMED), scorers=[]))
+    session.say("what about london")
+    decision = session.say("so the desert trip then")  # names no topic word; placed on about_the_sahara
+    assert decision.trace.customer_action == "about_the_sahara" and session.state.topic == "desert"
+    assert decision.trace.topic_moves == ("about_the_sahara, whose examples say 'sahara': london -> desert",)
+    assert session.say("how much is it").action == "sahara_price"
+    session.say("what about london")  # the utterance's own word comes first
+    assert session.state.topic == "london"
+    session.say("tell me about the city")  # its examples name two topics: it names neither
+    assert session.state.topic == "london"
+
+
+def test_topic_from_examples_false_leaves_the_topic_to_the_utterances_words():
+    off = loads(NAMED.replace("name: named", "name: named\nmatcher: {topic_from_examples: false}"))
+    assert not off.matcher.topic_from_examples and "topic_from_examples: false" in dump(off)
+    assert "topic_from_examples" not in dump(loads(NAMED))
+    session = Session(Interpreter(off, scorers=[]))
+    session.say("what about london")
+    session.say("so the desert trip then")
+    assert session.state.topic == "london"
+    refused = r":4:32: CC102 field .matcher.topic_from_examples. must be boolean, not an integer"
+    with pytest.raises(RuleSetError, match=refused):
+        loads(NAMED.replace("name: named", "name: named\nmatcher: {topic_from_examples: 1}"))
+
+
 def test_a_fit_reuses_the_matcher_of_a_rule_set_with_the_same_customer_actions():
     """The compiler replays drafts that differ in their topics: the matcher is fit once, the estimator each time."""
     from dataclasses import replace
