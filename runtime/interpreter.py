@@ -150,7 +150,8 @@ class Hearing:
 
         With words of two topics, the current topic's word says nothing new: "and london, after the sahara?"
         moves from the desert to london.  Words of two other topics ("london or the sahara?") leave it to the
-        estimator.
+        estimator.  Without a topic word, the topic the matched action's examples name, if they name one
+        (``action_topic``), comes before the estimator.
         """
         said = self.topic_words
         if len(said) > 1:
@@ -270,7 +271,7 @@ class Interpreter:
         moves: list[str] = []
         topic = state.topic
         if heard.new_topic is not None and heard.new_topic != topic:
-            if heard.topic_word is not None and heard.named_by_action:
+            if heard.named_by_action:
                 moves.append(
                     f"{heard.key}, whose examples say {heard.topic_word!r}: {topic or 'none'} -> {heard.new_topic}"
                 )
