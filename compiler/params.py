@@ -119,6 +119,11 @@ class CompileParams:
     # also a rule conditioned on the agent's previous action, where the replies after it differ (stages.rules); a
     # departure for human corpora, where what the agent asked last decides the answer to "yes"; False: the thesis
     after_rules: bool = False
+    # agent actions outside every topic that are one template with other values ("it will be sunny ... in detroit",
+    # "it will be raining ... in chicago": what a database said) count together when a rule is chosen
+    # (compiler.answer_families), with at most this share of their words different; False: the thesis
+    answer_families: bool = False
+    family_distance: float = 0.3
     # how the rule set's matcher reads utterances: "ngram" (stem n-grams and keywords), "embedding" (the sentence
     # embedding of cuecard[embeddings], declared in the file's matcher) or "ngram+embedding" (each half of the
     # similarity); the speech clustering stays on n-grams
@@ -150,6 +155,7 @@ class CompileParams:
             " or ".join(map(repr, REPRESENTATIONS)),
         )
         _check(self.examples in EXAMPLES, "examples", self.examples, " or ".join(map(repr, EXAMPLES)))
+        _check(0 < self.family_distance < 1, "family_distance", self.family_distance, "a share of words in (0, 1)")
         _check(self.max_examples >= 1, "max_examples", self.max_examples, ">= 1")
         _check(0 <= self.plugin_alternatives <= 50, "plugin_alternatives", self.plugin_alternatives, "in 0..50")
 
@@ -162,6 +168,8 @@ class CompileParams:
             del out["word_odds"]
         if not self.after_rules:
             del out["after_rules"]
+        if not self.answer_families:
+            del out["answer_families"], out["family_distance"]
         if self.representation == "ngram":
             del out["representation"]
         return out

@@ -275,6 +275,20 @@ def _add_tuning(p):
         "(IF customer yes, after shall_i_book_it THEN ...); not in the thesis",
     )
     tuning.add_argument(
+        "--answer-families",
+        dest="answer_families",
+        action="store_true",
+        default=None,
+        help="count agent actions outside every topic that are one template with other values together when "
+        "a rule is chosen ('it will be sunny ... in detroit', 'it will be raining ... in chicago'); not in the thesis",
+    )
+    tuning.add_argument(
+        "--family-distance",
+        type=float,
+        help="with --answer-families: the most of a template's words that may differ "
+        f"(default {defaults.family_distance:g})",
+    )
+    tuning.add_argument(
         "--word-odds",
         type=float,
         help="a topic word's turns must move to its topic at this many times the odds of any turn "
@@ -548,6 +562,8 @@ COMPILE_OPTIONS = (
     "theta5_customer",
     "topic_words",
     "after_rules",
+    "answer_families",
+    "family_distance",
     "representation",
     "word_odds",
     "max_examples",

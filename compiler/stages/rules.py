@@ -40,6 +40,7 @@ from cuecard.runtime.rule_index import SILENCE, UNKNOWN, customer_key
 from cuecard.runtime.text import stem_word
 from cuecard.runtime.vectorizer import UtteranceVectorizer
 
+from ..answer_families import answer_families
 from ..example_cleaning import clean_examples
 from ..replay import EstimatorTracker, RuleChoice, decide, replies_counted
 from ..reply_model import ReplyModel
@@ -54,16 +55,20 @@ def rules(state: CompileState) -> CompileState:
     counts = replies_counted(state.workers, state.sequences, tracker, evidence=params.evidence)
     model = ReplyModel.fit(counts.by_topic, answer_contexts(state), members) if params.rules == "smoothed" else None
     found = []
+    families = None
+    if params.answer_families:
+        agents = [a for a in draft.actions if a.role == "agent"]
+        families = answer_families(agents, members, params.family_distance)
     keys = [a.id for a in draft.actions if a.role == "customer"] + [SILENCE, UNKNOWN]
     for key in keys:
-        base = decide(counts.overall.get(key, {}), params)
+        base = decide(counts.overall.get(key, {}), params, families)
         if base is None and model is not None:
             base = _anywhere(model, key, params)
         if base is not None:
             found.append(_rule(key, None, base, counts.evidence[key]))
         for topic in [t.id for t in draft.topics]:
             if model is None:
-                choice = decide(counts.by_topic.get((key, topic), {}), params)
+                choice = decide(counts.by_topic.get((key, topic), {}), params, families)
             else:
                 choice = _smoothed(model, key, topic, params)
             if choice is None or (base is not None and _same(model, choice.action, base.action)):
@@ -74,11 +79,11 @@ def rules(state: CompileState) -> CompileState:
                 evidence = counts.evidence_by_topic.get((key, topic)) or counts.evidence[key]
                 found.append(_rule(key, topic, choice, evidence))
     if params.after_rules:
-        found = _with_after_rules(found, counts, params)
+        found = _with_after_rules(found, counts, params, families)
     return replace(state, ruleset=_trimmed(draft, tuple(found)))
 
 
-def _with_after_rules(found: list[Rule], counts, params) -> list[Rule]:
+def _with_after_rules(found: list[Rule], counts, params, families=None) -> list[Rule]:
     """``found`` and, after each customer action's rule without a topic, its rules conditioned on the agent's
     previous action: where the replies counted after that action chose another answer (``decide``).
 
@@ -91,7 +96,7 @@ def _with_after_rules(found: list[Rule], counts, params) -> list[Rule]:
     base = {customer_key(r): r.says for r in found if r.condition("topic") is None}
     candidates = []
     for (key, previous), seen in counts.by_previous.items():
-        choice = decide(seen, params) if previous is not None else None
+        choice = decide(seen, params, families) if previous is not None else None
         if choice is not None and choice.action != base.get(key):
             evidence = counts.evidence_by_previous.get((key, previous)) or counts.evidence[key]
             candidates.append(_rule(key, None, choice, evidence, after=previous))

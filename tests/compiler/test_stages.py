@@ -7,6 +7,7 @@ from dataclasses import fields
 import pytest
 from helpers import ROOT
 
+from cuecard.compiler.answer_families import answer_families
 from cuecard.compiler.params import CompileParams, params_from_options
 from cuecard.compiler.pipeline import STAGES, compile_corpus
 from cuecard.compiler.replay import EstimatorTracker, count_replies, decide, replay
@@ -273,3 +274,95 @@ def test_after_rules_answer_by_what_the_agent_said_last(tmp_path):
     anything_else, what_else = replies[3:]
     assert "anything else" in anything_else.says and "what else" in what_else.says
     assert what_else.trace.rule == rule and anything_else.action == rule.condition("after").value
+
+
+FORECASTS = [
+    Action(
+        "sunny_tuesday_detroit",
+        "agent",
+        "It will be Sunny all day on Tuesday in Detroit, with temperatures of around 30 degrees.",
+    ),
+    Action(
+        "raining_sunday_chicago",
+        "agent",
+        "It will be Raining all day on Sunday in Chicago, with temperatures of around 28 degrees.",
+    ),
+    Action(
+        "cloudy_monday_boston",
+        "agent",
+        "It will be Cloudy all day on Monday in Boston, with temperatures of around 12 degrees.",
+    ),
+]
+ASK_CITY = Action("for_what_city", "agent", "For what city would you like the weather?")
+
+
+def test_answer_families_are_one_template_with_other_values_within_one_topic():
+    open_, closed = Action("it_is_open", "agent", "it is open"), Action("it_is_closed", "agent", "it is closed")
+    families = answer_families([*FORECASTS, ASK_CITY, open_, closed], {}, 0.3)
+    assert {families[a.id] for a in FORECASTS} == {"sunny_tuesday_detroit"}
+    assert ASK_CITY.id not in families  # another template
+    assert open_.id not in families and closed.id not in families  # too short to tell values from meaning
+    # a topic's answers differ because the topics do: never one family across topics
+    apart = answer_families(FORECASTS, {"sunny_tuesday_detroit": "detroit", "raining_sunday_chicago": "chicago"}, 0.3)
+    assert apart == {}
+    at_door = Action("cloudy_monday_boston@door", "agent", FORECASTS[2].says, location="door")
+    assert at_door.id not in answer_families([*FORECASTS, at_door], {}, 0.3)
+    assert answer_families(FORECASTS, {}, 0.1) == {}  # four of sixteen words differ
+
+
+def test_decide_counts_a_family_together_and_says_its_member_said_most():
+    seen = Counter(
+        {"for_what_city": 4, "sunny_tuesday_detroit": 3, "raining_sunday_chicago": 2, "cloudy_monday_boston": 1}
+    )
+    assert decide(seen, CompileParams()).action == "for_what_city"  # each forecast alone is rarer than the question
+    families = answer_families([*FORECASTS, ASK_CITY], {}, 0.3)
+    choice = decide(seen, CompileParams(), families)
+    assert choice.action == "sunny_tuesday_detroit" and choice.support == 6  # one seen once counts in its family
+    assert choice.probability == 0.6 and choice.alternatives == (("for_what_city", 0.4),)
+    assert decide(Counter({"cloudy_monday_boston": 1}), CompileParams(), families) is None  # min_support holds
+
+
+def _weather_desk(path):
+    """A weather desk: the question is asked where the agent does not know the city, else answered with what
+    the forecast database said (a different forecast each time: one template, other values)."""
+    import json
+    import random
+
+    rng = random.Random(0)
+    skies, cities = ["sunny", "raining", "cloudy", "snowing", "windy"], ["detroit", "chicago", "boston", "denver"]
+    days = ["monday", "tuesday", "wednesday", "thursday", "friday"]
+    with open(path, "w", encoding="utf-8") as fh:
+        for i in range(60):
+            city, day = rng.choice(cities), rng.choice(days)
+            forecast = (
+                f"it will be {rng.choice(skies)} all day on {day} in {city} "
+                f"with temperatures of around {rng.randint(10, 35)} degrees"
+            )
+            question = rng.choice(["what is the weather like", "what will the weather be like", "how is the weather"])
+            said = [(rng.choice(["hello there", "hi there", "hello"]), "hello how can i help you")]
+            said += [(question, "for what city would you like the weather"), (city, forecast)] if i % 3 == 0 else []
+            said += [(question, forecast)] if i % 3 else []
+            said.append((rng.choice(["thank you goodbye", "thanks bye"]), "goodbye and have a nice day"))
+            turns = [{"speaker": s, "text": t} for pair in said for s, t in zip(("customer", "agent"), pair)]
+            fh.write(json.dumps({"id": f"weather-{i}", "turns": turns}) + "\n")
+    return list(read_corpus(path))
+
+
+def test_answer_families_answer_the_question_with_what_the_database_said(tmp_path):
+    corpus = _weather_desk(tmp_path / "weather.jsonl")
+    answers = {}
+    for families in (False, True):
+        ruleset, _ = compile_corpus(corpus, CompileParams(answer_families=families))
+        says = {a.id: a.says for a in ruleset.actions}
+        answers[families] = [
+            says[r.says]
+            for r in ruleset.rules
+            if "weather" in r.condition("customer").value and not r.condition("topic")
+        ]
+    # two in three were answered with a forecast, each forecast another action: the question outnumbers each one
+    assert answers[False] and all(a == "for what city would you like the weather" for a in answers[False])
+    assert answers[True] and all(a.startswith("it will be") for a in answers[True])
+    assert "answer_families" not in CompileParams().as_dict()
+    assert CompileParams(answer_families=True).as_dict()["family_distance"] == 0.3
+    with pytest.raises(ParameterError, match="family_distance"):
+        params_from_options(family_distance=1.5)
