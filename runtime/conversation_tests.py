@@ -194,7 +194,7 @@ def _dialogue(doc, i, entry, errors) -> Dialogue | None:
         expect = t.get("expect")
         says, says_not = None, ()
         if isinstance(expect, dict):
-            says, says_not = expect.get("says"), expect.get("not") or ()
+            says, says_not = expect.get("says"), expect.get("not", [])
             if (
                 set(expect) - {"says", "not"}
                 or not isinstance(says, str)

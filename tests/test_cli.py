@@ -90,6 +90,18 @@ def test_test_command_fails_with_trace(tmp_path):
     assert "0 passed, 1 failed" in result.stdout
 
 
+def test_an_expected_reply_by_its_words_needs_no_list_of_what_it_must_not_say(tmp_path):
+    tests = tmp_path / "t.tests.yaml"
+    tests.write_text(
+        "dialogues:\n  - name: by words\n    turns:\n"
+        "      - {customer: hello, expect: {says: how can i help}}\n"
+        "      - {customer: tell me about london, expect: {says: how can i help}}\n"
+    )
+    result = cuecard("test", TRAVEL, str(tests))
+    assert result.returncode == 1 and "0 passed, 1 failed" in result.stdout, result.stdout + result.stderr
+    assert "turn 2: expected a reply saying 'how can i help', got london_overview" in result.stdout
+
+
 def test_test_file_errors_have_positions(tmp_path):
     tests = tmp_path / "t.tests.yaml"
     tests.write_text(
