@@ -78,7 +78,7 @@ PARAMETERS = (
     "representation",
 )
 TEXT_PARAMETERS = ("pairs", "examples", "rules", "seeding", "representation")
-SWITCHES = ("after_rules", "answer_families")  # departures that are off by default
+SWITCHES = ("after_rules", "answer_families", "topic_rule_check")  # departures that are off by default
 
 
 def majority(counter: Counter, share: float = 0.6) -> str:

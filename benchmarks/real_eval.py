@@ -18,6 +18,7 @@ over every dialogue and are not printed here.
     python benchmarks/real_eval.py --data PATH --star-domains all --folds 3 --star-compile
     python benchmarks/real_eval.py --data PATH --by-task     # STAR folds over tasks (unseen tasks in test)
     python benchmarks/real_eval.py --data PATH --variants    # and the measured departures (no topic words, ...)
+    python benchmarks/real_eval.py --data PATH --preset human   # the folds compiled as --preset human compiles
     python benchmarks/real_eval.py --data PATH --no-camrest --star-domains none --star-compile   # the cost only
 """
 
@@ -33,7 +34,7 @@ import sys
 import tempfile
 import time
 
-from cuecard.compiler.params import params_from_options
+from cuecard.compiler.params import HUMAN_CORPUS, PRESETS, params_from_options
 from cuecard.corpus.importing import import_corpus
 from cuecard.corpus.readers import read_corpus
 from cuecard.evaluation.offline import ERRORS, SUBSETS, evaluate
@@ -47,6 +48,9 @@ VARIANTS = {
     "both": {"topic_words": False, "max_assign_distance": 0.8},
     "after rules": {"after_rules": True},
     "both and after rules": {"topic_words": False, "max_assign_distance": 0.8, "after_rules": True},
+    "answer families": {"answer_families": True},
+    "topic rule check": {"topic_rule_check": True},
+    "--preset human (all five)": HUMAN_CORPUS,
 }
 VARIANT_CONDITIONS = ("nearest-neighbour", "without-state", "proposed")
 
@@ -141,9 +145,15 @@ def main() -> int:
         "--variants", action="store_true", help="also each corpus under the compile options of VARIANTS (3 conditions)"
     )
     parser.add_argument("--conditions", help="comma-separated conditions (default: all)")
+    parser.add_argument(
+        "--preset",
+        choices=sorted(PRESETS),
+        help="compile the folds of the main tables with this preset (--variants: each its own)",
+    )
     parser.add_argument("--out", default=os.path.join(HERE, "results", "real_eval.json"))
     args = parser.parse_args()
     conditions = [c.strip() for c in args.conditions.split(",")] if args.conditions else None
+    main = dict(PRESETS[args.preset]) if args.preset else None  # the main tables' compile options
     star, camrest = os.path.join(args.data, "star"), os.path.join(args.data, "camrest676")
     if not os.path.isdir(star) and not os.path.isdir(camrest):
         print(f"skipped: {args.data} holds neither star/ nor camrest676/", file=sys.stderr)
@@ -153,7 +163,7 @@ def main() -> int:
         if os.path.isdir(camrest) and not args.no_camrest:
             corpus = os.path.join(folder, "camrest.jsonl")
             import_corpus("camrest676", camrest, corpus)
-            results.append(run_eval("CamRest676", corpus, args.folds, conditions))
+            results.append(run_eval("CamRest676", corpus, args.folds, conditions, options=main))
             print_table(results[-1])
             if args.variants:
                 results.extend(run_variants("CamRest676", corpus, args.folds))
@@ -161,19 +171,19 @@ def main() -> int:
             if args.star_domains == "all":
                 corpus = os.path.join(folder, "star.jsonl")
                 import_corpus("star", star, corpus)
-                results.append(run_eval("STAR, all domains", corpus, args.folds, conditions))
+                results.append(run_eval("STAR, all domains", corpus, args.folds, conditions, options=main))
                 print_table(results[-1])
             elif args.star_domains != "none":
                 for domain in args.star_domains.split(","):
                     corpus = os.path.join(folder, f"star_{domain}.jsonl")
                     import_corpus("star", star, corpus, domains=domain)
-                    results.append(run_eval(f"STAR {domain}", corpus, args.folds, conditions))
+                    results.append(run_eval(f"STAR {domain}", corpus, args.folds, conditions, options=main))
                     print_table(results[-1])
                     if args.variants:
                         results.extend(run_variants(f"STAR {domain}", corpus, args.folds))
                     tasks = {(i.gold or {}).get("task") for i in read_corpus(corpus)}
                     if args.by_task and len(tasks) > 1:
-                        results.append(run_eval(f"STAR {domain}", corpus, 2, conditions, group_by="task"))
+                        results.append(run_eval(f"STAR {domain}", corpus, 2, conditions, group_by="task", options=main))
                         print_table(results[-1])
                     elif args.by_task:
                         log(f"STAR {domain}: one task only, no folds over tasks")

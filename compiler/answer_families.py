@@ -14,10 +14,12 @@ template: as sequences of words, at most ``max_distance`` of the words
 substituted, inserted or deleted (the values), and long enough to have a
 template (``MIN_WORDS``).  A rule is then chosen among families by their
 summed counts and says the family's member said most there
-(:func:`..replay.decide`).  Two actions of different topics are never one
-family: a topic's answers differ in their values because the topics do
-("that is 1200 pounds" in london, "that is 900 pounds" in paris), and the
-topic rules choose among them.
+(:func:`..replay.decide`: the rules without a topic and those after an
+agent action; a topic's rule, which the reply model chooses, is left to
+it).  Two actions of different topics are never one family: a topic's
+answers differ in their values because the topics do ("that is 1200
+pounds" in london, "that is 900 pounds" in paris), and the topic rules
+choose among them.
 """
 
 from __future__ import annotations

@@ -119,11 +119,14 @@ class CompileParams:
     # also a rule conditioned on the agent's previous action, where the replies after it differ (stages.rules); a
     # departure for human corpora, where what the agent asked last decides the answer to "yes"; False: the thesis
     after_rules: bool = False
-    # agent actions outside every topic that are one template with other values ("it will be sunny ... in detroit",
+    # agent actions of one topic (or none) that are one template with other values ("it will be sunny ... in detroit",
     # "it will be raining ... in chicago": what a database said) count together when a rule is chosen
     # (compiler.answer_families), with at most this share of their words different; False: the thesis
     answer_families: bool = False
     family_distance: float = 0.3
+    # a topic's rule is kept only where, replayed under the topic state the runtime estimates (not in hindsight),
+    # its answer was the reply more often than the answer of the rule without the topic; False: the thesis
+    topic_rule_check: bool = False
     # how the rule set's matcher reads utterances: "ngram" (stem n-grams and keywords), "embedding" (the sentence
     # embedding of cuecard[embeddings], declared in the file's matcher) or "ngram+embedding" (each half of the
     # similarity); the speech clustering stays on n-grams
@@ -170,18 +173,43 @@ class CompileParams:
             del out["after_rules"]
         if not self.answer_families:
             del out["answer_families"], out["family_distance"]
+        if not self.topic_rule_check:
+            del out["topic_rule_check"]
         if self.representation == "ngram":
             del out["representation"]
         return out
 
 
-def params_from_options(**options) -> CompileParams:
+# The departures measured on human corpora (README, "On real corpora"), as flat options: a person's name or an
+# account number is no topic word, long and varied human turns are placed farther from their cluster, "yes"
+# answers what the agent asked last, a reply carrying what a database said is one answer, and a topic found in
+# the phases and names of human talk answers only where the runtime's own topic state bears it out.  Not the defaults:
+# the defaults are the thesis's, measured on the simulated shops, where the product names carry the topic.
+HUMAN_CORPUS = {
+    "topic_words": False,
+    "max_assign_distance": 0.8,
+    "after_rules": True,
+    "answer_families": True,
+    "topic_rule_check": True,
+}
+PRESETS = {"thesis": {}, "human": HUMAN_CORPUS}
+
+
+def params_from_options(preset: str | None = None, **options) -> CompileParams:
     """The parameters for flat options, as a command line has them; an option that is None keeps its default.
+
+    ``preset`` (a key of :data:`PRESETS`) sets its options first; an option given here wins over it.
 
     >>> params_from_options(theta2=20 / 192, min_cluster_size=8, max_examples=None).speech.min_cluster_size
     8
+    >>> params = params_from_options("human", after_rules=False)
+    >>> params.topic_words, params.speech.max_assign_distance, params.after_rules, params.answer_families
+    (False, 0.8, False, True)
     """
-    given = {name: value for name, value in options.items() if value is not None}
+    if preset is not None and preset not in PRESETS:
+        raise ParameterError(f"preset must be {' or '.join(map(repr, PRESETS))}, not {preset!r}")
+    given = {**PRESETS.get(preset or "thesis", {})}
+    given.update({name: value for name, value in options.items() if value is not None})
     defaults = CompileParams()
     speech = {k: given.pop(k) for k in list(given) if k in SpeechClusteringParams.__dataclass_fields__}
     topics = {k: given.pop(k) for k in list(given) if k in TopicParams.__dataclass_fields__}

@@ -17,7 +17,8 @@ The public API, re-exported from the packages that define it:
   light): :class:`Interaction`, :func:`read_corpus`, :func:`write_corpus`,
   :func:`load_scenario`, :func:`simulate`, :func:`corpus_stats`,
   :func:`import_corpus` (STAR, CamRest676 and table logs, with gold),
-  :func:`compile_corpus`, :class:`CompileParams`, :func:`dask_workers` and
+  :func:`compile_corpus`, :class:`CompileParams` (:func:`params_from_options` from
+  flat options, as the command line has them, and presets), :func:`dask_workers` and
   :class:`DaskWorkers` (a compile's data-parallel steps on a Dask cluster),
   :func:`evaluate` (the offline evaluation, which alone reads gold);
 - utterances by meaning: :class:`SentenceEmbedder` (all-MiniLM-L6-v2, offline; the
@@ -75,6 +76,7 @@ _LAZY = {
     "evaluate": "cuecard.evaluation.offline",
     "import_corpus": "cuecard.corpus.importing",
     "load_scenario": "cuecard.simulation.scenario",
+    "params_from_options": "cuecard.compiler.params",
     "read_corpus": "cuecard.corpus.readers",
     "simulate": "cuecard.simulation.simulator",
     "write_corpus": "cuecard.corpus.readers",
@@ -146,6 +148,7 @@ __all__ = [
     "load_scenario",
     "load_tests",
     "loads",
+    "params_from_options",
     "read_corpus",
     "run_tests",
     "simulate",

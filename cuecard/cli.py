@@ -211,6 +211,13 @@ def _add_tuning(p):
     speech, topics = defaults.speech, defaults.topics
     tuning = p.add_argument_group("parameters (the README explains each)")
     tuning.add_argument(
+        "--preset",
+        choices=("thesis", "human"),
+        help="'human': the departures measured on human corpora (--no-topic-words --max-assign-distance 0.8 "
+        "--after-rules --answer-families --topic-rule-check; a value given too, such as --max-assign-distance, "
+        "wins); 'thesis' (default): the thesis's method",
+    )
+    tuning.add_argument(
         "--min-cluster-size",
         type=int,
         help=f"Dynamic Tree Cut minimum cluster size (default {speech.min_cluster_size})",
@@ -279,8 +286,16 @@ def _add_tuning(p):
         dest="answer_families",
         action="store_true",
         default=None,
-        help="count agent actions outside every topic that are one template with other values together when "
+        help="count agent actions of one topic (or none) that are one template with other values together when "
         "a rule is chosen ('it will be sunny ... in detroit', 'it will be raining ... in chicago'); not in the thesis",
+    )
+    tuning.add_argument(
+        "--topic-rule-check",
+        dest="topic_rule_check",
+        action="store_true",
+        default=None,
+        help="keep a topic's rule only where, replayed under the topic state the runtime estimates, its answer "
+        "was said more often than the answer without the topic; not in the thesis",
     )
     tuning.add_argument(
         "--family-distance",
@@ -564,6 +579,7 @@ COMPILE_OPTIONS = (
     "after_rules",
     "answer_families",
     "family_distance",
+    "topic_rule_check",
     "representation",
     "word_odds",
     "max_examples",
@@ -773,7 +789,7 @@ def compile_params(args):
     """The compile parameters the command line's tuning options give (each left out keeps its default)."""
     from cuecard.compiler.params import params_from_options
 
-    return params_from_options(**{name: getattr(args, name) for name in COMPILE_OPTIONS})
+    return params_from_options(args.preset, **{name: getattr(args, name) for name in COMPILE_OPTIONS})
 
 
 def cmd_compile(args) -> int:

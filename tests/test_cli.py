@@ -201,3 +201,19 @@ def test_compile_profiles_memory_when_asked(tmp_path):
     result = cuecard("compile", sample, "-o", str(tmp_path / "r.yaml"), "--profile-memory", "--dry-run")
     assert result.returncode == 0, result.stderr
     assert " MiB " in result.stderr and "actions (customer)" in result.stderr
+
+
+def test_compile_preset_human_writes_the_departures_for_human_corpora(tmp_path):
+    from cuecard.compiler.params import HUMAN_CORPUS
+    from cuecard.runtime.loader import load
+
+    sample = os.path.join(ROOT, "examples", "travel_agent", "corpus.jsonl")
+    out = tmp_path / "r.yaml"
+    result = cuecard("compile", sample, "-o", str(out), "--preset", "human", "--max-assign-distance", "0.7")
+    assert result.returncode == 0, result.stderr
+    params = dict(load(str(out)).compiled)["params"]
+    assert params["topic_words"] is False and params["after_rules"] is True and params["answer_families"] is True
+    assert params["speech"]["max_assign_distance"] == 0.7 != HUMAN_CORPUS["max_assign_distance"]  # given: it wins
+    assert any(r.condition("after") for r in load(str(out)).rules)
+    bad = cuecard("compile", sample, "-o", str(tmp_path / "b.yaml"), "--preset", "people")
+    assert bad.returncode == 2 and "invalid choice: 'people'" in bad.stderr

@@ -16,7 +16,10 @@ topic's own answer 60% -> 70% and 54% -> 67%; oracle-topic on ambiguous turns
 31% -> 35%.
 
 So a topic's rule says one of the topic's own actions, or there is none (the
-rule without the topic answers).  In hindsight every product's answer
+rule without the topic answers).  With ``topic_rule_check`` (a departure for
+human corpora) it is also kept only where, replayed without hindsight, under
+the state the runtime would have estimated, its answer was said more often
+than the rule without the topic's.  In hindsight every product's answer
 counts under its product, and what is left under another topic for a
 product question is what was said there without being any topic's: on the
 bike-rental fixture (seed 2), where the state was still the opening when
@@ -59,6 +62,10 @@ def rules(state: CompileState) -> CompileState:
     if params.answer_families:
         agents = [a for a in draft.actions if a.role == "agent"]
         families = answer_families(agents, members, params.family_distance)
+    # the replies under the topic the runtime would have been in (no hindsight): what a topic's rule must beat
+    as_heard = None
+    if params.topic_rule_check:
+        as_heard = replies_counted(state.workers, state.sequences, EstimatorTracker(interpreter)).by_topic
     keys = [a.id for a in draft.actions if a.role == "customer"] + [SILENCE, UNKNOWN]
     for key in keys:
         base = decide(counts.overall.get(key, {}), params, families)
@@ -75,12 +82,26 @@ def rules(state: CompileState) -> CompileState:
                 # the rule without the topic says it; for a plugin the topic may have answers of its own to list
                 widen = params.plugin_alternatives and model is not None and base is not None
                 choice = topic_rule_for_plugin(model, key, topic, choice, base, params) if widen else None
+            elif as_heard is not None and base is not None:
+                if not _said_more(as_heard.get((key, topic), {}), choice.action, base.action, families):
+                    choice = None
             if choice is not None:
                 evidence = counts.evidence_by_topic.get((key, topic)) or counts.evidence[key]
                 found.append(_rule(key, topic, choice, evidence))
     if params.after_rules:
         found = _with_after_rules(found, counts, params, families)
     return replace(state, ruleset=_trimmed(draft, tuple(found)))
+
+
+def _said_more(seen, action: str, other: str, families=None) -> bool:
+    """Was ``action`` the reply more often than ``other`` in ``seen`` (a family's members counted as one)?"""
+    families = families or {}
+
+    def times(a: str) -> int:
+        family = families.get(a, a)
+        return sum(n for b, n in seen.items() if families.get(b, b) == family)
+
+    return times(action) > times(other)
 
 
 def _with_after_rules(found: list[Rule], counts, params, families=None) -> list[Rule]:

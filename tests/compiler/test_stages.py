@@ -354,10 +354,10 @@ def test_answer_families_answer_the_question_with_what_the_database_said(tmp_pat
     for families in (False, True):
         ruleset, _ = compile_corpus(corpus, CompileParams(answer_families=families))
         says = {a.id: a.says for a in ruleset.actions}
+        asked = {a.id for a in ruleset.actions if a.role == "customer" and "weather" in a.says}
+        # every rule for the question, with a topic or without: a topic's rule answers it in that topic
         answers[families] = [
-            says[r.says]
-            for r in ruleset.rules
-            if "weather" in r.condition("customer").value and not r.condition("topic")
+            says[r.says] for r in ruleset.rules if r.condition("customer") and r.condition("customer").value in asked
         ]
     # two in three were answered with a forecast, each forecast another action: the question outnumbers each one
     assert answers[False] and all(a == "for what city would you like the weather" for a in answers[False])
@@ -366,3 +366,26 @@ def test_answer_families_answer_the_question_with_what_the_database_said(tmp_pat
     assert CompileParams(answer_families=True).as_dict()["family_distance"] == 0.3
     with pytest.raises(ParameterError, match="family_distance"):
         params_from_options(family_distance=1.5)
+
+
+def test_topic_rule_check_keeps_the_topic_rules_the_runtimes_own_state_bears_out(interactions):
+    from cuecard.runtime.fitting import fit_ruleset
+    from cuecard.runtime.rule_index import customer_key
+
+    plain, _ = compile_corpus(interactions, CompileParams())
+    checked, report = compile_corpus(interactions, CompileParams(topic_rule_check=True))
+    topic_rules = {(r.conditions, r.says) for r in plain.rules if r.condition("topic")}
+    kept = [r for r in checked.rules if r.condition("topic")]
+    assert 0 < len(kept) < len(topic_rules)
+    assert {(r.conditions, r.says) for r in kept} <= topic_rules  # only ever fewer: none is chosen otherwise
+    # each one kept was said more often than the rule without the topic, replayed as the runtime tracks the topic
+    state = report.state
+    interpreter = Interpreter(state.draft, scorers=[], fitted=fit_ruleset(state.draft))
+    heard = count_replies(replay(state.sequences, EstimatorTracker(interpreter))).by_topic
+    base = {customer_key(r): r.says for r in checked.rules if len(r.conditions) == 1}
+    for rule in kept:
+        seen = heard[(customer_key(rule), rule.condition("topic").value)]
+        if customer_key(rule) in base:
+            assert seen[rule.says] > seen[base[customer_key(rule)]], rule
+    assert CompileParams(topic_rule_check=True).as_dict()["topic_rule_check"] is True
+    assert "topic_rule_check" not in CompileParams().as_dict()
