@@ -217,3 +217,10 @@ def test_compile_preset_human_writes_the_departures_for_human_corpora(tmp_path):
     assert any(r.condition("after") for r in load(str(out)).rules)
     bad = cuecard("compile", sample, "-o", str(tmp_path / "b.yaml"), "--preset", "people")
     assert bad.returncode == 2 and "invalid choice: 'people'" in bad.stderr
+
+
+@pytest.mark.parametrize("name", ["camrest676", "star_bank", "star_hotel", "star_weather"])
+def test_the_rule_sets_compiled_from_real_corpora_pass_their_conversation_tests(name):
+    result = cuecard("test", os.path.join(ROOT, "rules", "compiled", f"{name}.yaml"), "-q")
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert " passed, 0 failed" in result.stdout

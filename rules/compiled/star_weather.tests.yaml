@@ -1,0 +1,16 @@
+# Conversation tests for star_weather.yaml (STAR's weather domain compiled with --preset human), in words of
+# our own, not the corpus's:  cuecard test rules/compiled/star_weather.yaml
+# Regression tests of what the compile answers, not a measure (the README's "On real corpora" is).
+cuecard-tests: 1
+dialogues:
+  - name: a forecast asked for is answered with one (which one is the recording's, not a database's)
+    turns:
+      - {customer: hello, expect: hello_how_can_i_help}
+      - {customer: what will the weather be like in denver on tuesday, expect: {says: all day on}}
+      - {customer: thanks a lot, expect: is_there_anything_else_that_i_can}
+      - {customer: no that is all, expect: thank_you_and_goodbye}
+
+  - name: a forecast in other words
+    turns:
+      - {customer: could you tell me the forecast for boston on friday, expect: {says: all day on}}
+      - {customer: great that's everything, expect: thank_you_and_goodbye}
