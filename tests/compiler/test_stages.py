@@ -226,7 +226,6 @@ def test_replay_hears_each_utterance_once_and_tracks_topics_as_the_runtime_does(
 
 def _hotel_desk(path):
     """A desk where "yes please" is answered by what the clerk asked last: booked, or what else is needed."""
-    import json
     import random
 
     rng = random.Random(0)
@@ -242,9 +241,16 @@ def _hotel_desk(path):
             if i % 3 == 0:
                 said += [(rng.choice(yes), "sure what else do you need"), ("a taxi to the station", "it will wait")]
             said.append((rng.choice(["no thanks goodbye", "goodbye"]), "goodbye and enjoy your stay"))
-            turns = [{"speaker": s, "text": t} for pair in said for s, t in zip(("customer", "agent"), pair)]
-            fh.write(json.dumps({"id": f"desk-{i}", "turns": turns}) + "\n")
+            _write_exchanges(fh, f"desk-{i}", said)
     return list(read_corpus(path))
+
+
+def _write_exchanges(fh, interaction: str, said) -> None:
+    """One interaction, its (customer, agent) utterance pairs as turns, as a line of a JSONL corpus."""
+    import json
+
+    turns = [{"speaker": s, "text": t} for pair in said for s, t in zip(("customer", "agent"), pair)]
+    fh.write(json.dumps({"id": interaction, "turns": turns}) + "\n")
 
 
 def test_after_rules_answer_by_what_the_agent_said_last(tmp_path):
@@ -325,7 +331,6 @@ def test_decide_counts_a_family_together_and_says_its_member_said_most():
 def _weather_desk(path):
     """A weather desk: the question is asked where the agent does not know the city, else answered with what
     the forecast database said (a different forecast each time: one template, other values)."""
-    import json
     import random
 
     rng = random.Random(0)
@@ -343,8 +348,7 @@ def _weather_desk(path):
             said += [(question, "for what city would you like the weather"), (city, forecast)] if i % 3 == 0 else []
             said += [(question, forecast)] if i % 3 else []
             said.append((rng.choice(["thank you goodbye", "thanks bye"]), "goodbye and have a nice day"))
-            turns = [{"speaker": s, "text": t} for pair in said for s, t in zip(("customer", "agent"), pair)]
-            fh.write(json.dumps({"id": f"weather-{i}", "turns": turns}) + "\n")
+            _write_exchanges(fh, f"weather-{i}", said)
     return list(read_corpus(path))
 
 
