@@ -177,13 +177,18 @@ def decide(seen: Counter, params: CompileParams, families: dict | None = None) -
     With ``families`` (agent action -> its family, :mod:`.answer_families`) a family's replies count together,
     and the rule says the family's member said most.
     """
-    if families:
-        return _decide_among_families(seen, params, families)
-    seen = Counter({a: n for a, n in seen.items() if n >= params.min_support})
-    total = sum(seen.values())
+    families = families or {}
+    totals: Counter = Counter()
+    said_most: dict = {}  # family -> its member said most (without families, each reply is its own)
+    for action, n in sorted(seen.items(), key=lambda x: (-x[1], x[0])):
+        family = families.get(action, action)
+        totals[family] += n
+        said_most.setdefault(family, action)
+    totals = Counter({f: n for f, n in totals.items() if n >= params.min_support})
+    total = sum(totals.values())
     if not total:
         return None
-    ranked = sorted(seen.items(), key=lambda x: (-x[1], x[0]))
+    ranked = [(said_most[f], n) for f, n in sorted(totals.items(), key=lambda x: (-x[1], said_most[x[0]]))]
     best, n = ranked[0]
     alternatives = tuple(
         (a, round(c / total, 4))
@@ -193,31 +198,5 @@ def decide(seen: Counter, params: CompileParams, families: dict | None = None) -
     if params.plugin_alternatives:  # the rarer replies too, for a scoring plugin to choose from (CompileParams)
         listed = {a for a, _ in alternatives}
         extra = tuple((a, round(c / total, 4)) for a, c in ranked[1:] if a not in listed)
-        alternatives += extra[: max(0, params.plugin_alternatives - len(alternatives))]
-    return RuleChoice(best, n, round(n / total, 4), alternatives)
-
-
-def _decide_among_families(seen: Counter, params: CompileParams, families: dict) -> RuleChoice | None:
-    """:func:`decide` over families' summed counts, each family said by its member said most."""
-    totals: Counter = Counter()
-    said_most: dict = {}
-    for action, n in sorted(seen.items(), key=lambda x: (-x[1], x[0])):
-        family = families.get(action, action)
-        totals[family] += n
-        said_most.setdefault(family, action)
-    totals = Counter({f: n for f, n in totals.items() if n >= params.min_support})
-    total = sum(totals.values())
-    if not total:
-        return None
-    ranked = sorted(totals.items(), key=lambda x: (-x[1], said_most[x[0]]))
-    best, n = said_most[ranked[0][0]], ranked[0][1]
-    alternatives = tuple(
-        (said_most[f], round(c / total, 4))
-        for f, c in ranked[1 : 1 + params.max_alternatives]
-        if c / total >= params.min_alternative
-    )
-    if params.plugin_alternatives:
-        listed = {best} | {a for a, _ in alternatives}
-        extra = tuple((said_most[f], round(c / total, 4)) for f, c in ranked[1:] if said_most[f] not in listed)
         alternatives += extra[: max(0, params.plugin_alternatives - len(alternatives))]
     return RuleChoice(best, n, round(n / total, 4), alternatives)
