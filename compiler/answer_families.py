@@ -15,11 +15,11 @@ substituted, inserted or deleted (the values), and long enough to have a
 template (``MIN_WORDS``).  A rule is then chosen among families by their
 summed counts and says the family's member said most there
 (:func:`..replay.decide`: the rules without a topic and those after an
-agent action; a topic's rule, which the reply model chooses, is left to
-it).  Two actions of different topics are never one family: a topic's
-answers differ in their values because the topics do ("that is 1200
-pounds" in london, "that is 900 pounds" in paris), and the topic rules
-choose among them.
+agent action, and the topics' rules where they are argmax rules; a topic's
+rule the reply model chooses, the default, is left to it).  Two actions
+of different topics are never one family: a topic's answers differ in
+their values because the topics do ("that is 1200 pounds" in london, "that
+is 900 pounds" in paris), and the topic rules choose among them.
 """
 
 from __future__ import annotations

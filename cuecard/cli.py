@@ -205,14 +205,14 @@ def _add_corpus(sub):
 
 def _add_tuning(p):
     """The compile's parameters as options (cuecard compile, and cuecard eval, whose folds compile too)."""
-    from cuecard.compiler.params import CompileParams  # plain dataclasses: cheap to import
+    from cuecard.compiler.params import PRESETS, CompileParams  # plain dataclasses: cheap to import
 
     defaults = CompileParams()
     speech, topics = defaults.speech, defaults.topics
     tuning = p.add_argument_group("parameters (the README explains each)")
     tuning.add_argument(
         "--preset",
-        choices=("thesis", "human"),
+        choices=tuple(PRESETS),
         help="'human': the departures measured on human corpora (--no-topic-words --max-assign-distance 0.8 "
         "--after-rules --answer-families --topic-rule-check; a value given too, such as --max-assign-distance, "
         "wins); 'thesis' (default): the thesis's method",
