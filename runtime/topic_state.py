@@ -17,6 +17,7 @@ import math
 import numpy as np
 
 from .errors import ParameterError
+from .logistic import fit_logistic
 
 NO_UPDATE = "(no update)"
 
@@ -40,15 +41,12 @@ class TopicStateEstimator:
             self.intercept_ = np.zeros(1)
             self._by_feature = np.ascontiguousarray(self.coef_.T)
             return self
-        from sklearn.linear_model import LogisticRegression  # imported here: load time only
-
         if not self.C > 0:
             raise ParameterError(f"C must be positive, not {self.C!r}")
-        model = LogisticRegression(C=self.C, max_iter=self.max_iter, class_weight="balanced")
-        model.fit(vectors, labels)
-        order = [list(model.classes_).index(c) for c in self.classes_]
-        coef, intercept = model.coef_, model.intercept_
-        if coef.shape[0] == 1:  # binary: sklearn keeps one row for classes_[1]
+        fitted_classes = sorted(self.classes_)
+        coef, intercept = fit_logistic(vectors, labels, fitted_classes, C=self.C, max_iter=self.max_iter)
+        order = [fitted_classes.index(c) for c in self.classes_]
+        if coef.shape[0] == 1:  # binary: one row for fitted_classes[1]
             coef = np.vstack([-coef[0] / 2, coef[0] / 2])
             intercept = np.array([-intercept[0] / 2, intercept[0] / 2])
         self.coef_ = np.ascontiguousarray(coef[order])

@@ -117,6 +117,18 @@ _STR = "tag:yaml.org,2002:str"
 _SEQ = "tag:yaml.org,2002:seq"
 _MAP = "tag:yaml.org,2002:map"
 _MERGE = "tag:yaml.org,2002:merge"
+# implicit tags whose resolver patterns (PyYAML's) never match a value with a space in it; timestamps may have one
+_SPACELESS = frozenset(
+    "tag:yaml.org,2002:" + name for name in ("bool", "null", "int", "float", "merge", "value", "yaml")
+)
+
+
+class _AnyCharacter(frozenset):
+    def __contains__(self, item) -> bool:
+        return True
+
+
+_ANY_CHARACTER = _AnyCharacter()
 
 
 class _Converter:
@@ -146,6 +158,15 @@ class _Converter:
             if None in loader.yaml_implicit_resolvers or loader.yaml_path_resolvers
             else dict(loader.yaml_implicit_resolvers)
         )
+        # First characters a resolver pattern may match, and of those the ones whose patterns all refuse a space:
+        # most scalars (utterances, rule lines) are plain strings known to be strings from these two checks alone.
+        if self.implicit is None:
+            self.resolvable, self.spaceless = _ANY_CHARACTER, frozenset()
+        else:
+            self.resolvable = frozenset(self.implicit)
+            self.spaceless = frozenset(
+                first for first, pairs in self.implicit.items() if all(tag in _SPACELESS for tag, _ in pairs)
+            )
         # without a '&' or a '*' in the text there is no anchor nor alias to refuse: read the events as they come
         if "&" not in doc.text and "*" not in doc.text:
             self.next_event = loader.get_event
@@ -208,12 +229,21 @@ class _Converter:
                 self.error(event, f"unsupported YAML tag {tag!r}")
             out, i = [], 0
             nodes, get, tag_of = self.doc.nodes, self.next_event, self.tag
+            resolvable, spaceless = self.resolvable, self.spaceless
             shallow = depth < MAX_DEPTH
             while (kind := type(item := get())) is not yaml.SequenceEndEvent:
                 if kind is yaml.ScalarEvent and shallow:  # most items are strings: no call for them
                     nodes[path + (i,)] = item
-                    tag = tag_of(item)
-                    out.append(item.value if tag == _STR else self.scalar(item, tag))
+                    value = item.value
+                    if item.tag is None and (
+                        not item.implicit[0]
+                        or (first := value[:1]) not in resolvable
+                        or (first in spaceless and " " in value)
+                    ):
+                        out.append(value)
+                    else:
+                        tag = tag_of(item)
+                        out.append(value if tag == _STR else self.scalar(item, tag))
                 else:
                     out.append(self.value(item, path + (i,), depth + 1))
                 i += 1
@@ -240,8 +270,11 @@ class _Converter:
     def mapping(self, path: Path, depth: int):
         out: dict = {}
         doc = self.doc
+        resolvable, spaceless = self.resolvable, self.spaceless
         while type(key_event := self.next_event()) is not yaml.MappingEndEvent:
-            if type(key_event) is not yaml.ScalarEvent or self.tag(key_event) == _MERGE:
+            if type(key_event) is not yaml.ScalarEvent or (
+                (key_event.tag is not None or key_event.value[:1] in resolvable) and self.tag(key_event) == _MERGE
+            ):
                 self.error(key_event, "mapping keys must be plain strings")
                 self.skip(key_event)
                 self.skip(self.next_event())
@@ -257,8 +290,16 @@ class _Converter:
             event = self.next_event()
             if type(event) is yaml.ScalarEvent and depth < MAX_DEPTH:
                 doc.nodes[child] = event
-                tag = self.tag(event)
-                out[key] = event.value if tag == _STR else self.scalar(event, tag)
+                value = event.value
+                if event.tag is None and (
+                    not event.implicit[0]
+                    or (first := value[:1]) not in resolvable
+                    or (first in spaceless and " " in value)
+                ):
+                    out[key] = value
+                else:
+                    tag = self.tag(event)
+                    out[key] = value if tag == _STR else self.scalar(event, tag)
             else:
                 out[key] = self.value(event, child, depth + 1)
         return out

@@ -118,3 +118,27 @@ def test_anchors_and_aliases_are_refused(text, line):
 def test_more_than_one_document_is_refused():
     doc = yamlsource.read_yaml("x.yaml", "a: 1\n---\nb: 2\n")
     assert doc.fatal and doc.diagnostics[0].span.line == 2 and "single document" in doc.diagnostics[0].message
+
+
+# plain scalars YAML may resolve to something else than a string, and strings that only look like one
+TRICKY_SCALARS = (
+    "no|no way|yes please|On|on the left|off|null|null and void|Null|~|~ tilde|true|true story|12|1 2|-3.5|.inf|"
+    ".5 of it|-3 days|0x1f|1_000|<< x|= sign|2001-12-14|2001-12-14 21:59:43.10 -5|n|'no'|\"yes\"|tell me more|"
+).split("|")
+
+
+class _DatesAsWritten(yaml.SafeLoader):
+    """PyYAML's safe loader, but a timestamp stays the text that was written, as cuecard reads it."""
+
+
+_DatesAsWritten.add_constructor("tag:yaml.org,2002:timestamp", lambda loader, node: node.value)
+
+
+def test_scalars_resolve_as_pyyaml_resolves_them():
+    """The shortcut for plain strings (no resolver for the first character, or a space no pattern allows) is exact."""
+    items = "".join(f"  - {value}\n" for value in TRICKY_SCALARS if value)
+    keys = "".join(f"  k{i}: {value}\n" for i, value in enumerate(TRICKY_SCALARS))
+    text = f"seq:\n{items}map:\n{keys}"
+    doc = yamlsource.read_yaml("x.yaml", text)
+    assert doc.data == yaml.load(text, Loader=_DatesAsWritten) and not doc.diagnostics
+    assert doc.data["map"]["k0"] is False and doc.data["map"]["k1"] == "no way"
