@@ -36,6 +36,9 @@ class YamlDocument:
     data: object = None
     nodes: dict = field(default_factory=dict)
     key_nodes: dict = field(default_factory=dict)
+    # a sequence's path -> the nodes of its scalar items, by index (None where the item is a collection, in nodes):
+    # most of a rule set's nodes are example utterances, and a path made for each was a fifth of reading one
+    items: dict = field(default_factory=dict)
     diagnostics: list = field(default_factory=list)
     fatal: bool = False  # the text could not be parsed at all
 
@@ -43,7 +46,7 @@ class YamlDocument:
         """The span of the node at ``path``, or of its nearest existing parent."""
         probe = tuple(path)
         while probe:
-            node = (self.key_nodes.get(probe) if key else None) or self.nodes.get(probe)
+            node = (self.key_nodes.get(probe) if key else None) or self.node(probe)
             if node is not None:
                 return _span(self.path, node.start_mark)
             probe = probe[:-1]
@@ -52,8 +55,19 @@ class YamlDocument:
 
     def scalar(self, path: Path) -> tuple[str | None, int, int]:
         """(style, start index, end index) of the scalar at ``path`` in ``text``."""
-        node = self.nodes[path]
+        node = self.node(path)
+        if node is None:
+            raise KeyError(path)
         return node.style or None, node.start_mark.index, node.end_mark.index  # libyaml says "" for plain
+
+    def node(self, path: Path):
+        """The parser's event that began the value at ``path``, or None."""
+        node = self.nodes.get(path)
+        if node is None and path and type(path[-1]) is int:
+            items = self.items.get(path[:-1])
+            if items is not None and 0 <= path[-1] < len(items):
+                node = items[path[-1]]
+        return node
 
 
 class AliasError(yaml.MarkedYAMLError):
@@ -109,7 +123,8 @@ def read_yaml(path: str, text: str, parser=PARSER) -> YamlDocument:
     finally:
         loader.dispose()
     if doc.fatal:  # what was read before the fatal error is dropped, and what it said: the error is the news
-        doc.data, doc.nodes, doc.key_nodes, doc.diagnostics = None, {}, {}, doc.diagnostics[-1:]
+        doc.data, doc.nodes, doc.key_nodes, doc.items = None, {}, {}, {}
+        doc.diagnostics = doc.diagnostics[-1:]
     return doc
 
 
@@ -228,12 +243,13 @@ class _Converter:
             if tag != _SEQ:
                 self.error(event, f"unsupported YAML tag {tag!r}")
             out, i = [], 0
-            nodes, get, tag_of = self.doc.nodes, self.next_event, self.tag
+            items = self.doc.items[path] = []
+            get, tag_of = self.next_event, self.tag
             resolvable, spaceless = self.resolvable, self.spaceless
             shallow = depth < MAX_DEPTH
             while (kind := type(item := get())) is not yaml.SequenceEndEvent:
                 if kind is yaml.ScalarEvent and shallow:  # most items are strings: no call for them
-                    nodes[path + (i,)] = item
+                    items.append(item)
                     value = item.value
                     if item.tag is None and (
                         not item.implicit[0]
@@ -245,6 +261,7 @@ class _Converter:
                         tag = tag_of(item)
                         out.append(value if tag == _STR else self.scalar(item, tag))
                 else:
+                    items.append(None)
                     out.append(self.value(item, path + (i,), depth + 1))
                 i += 1
             return out

@@ -20,8 +20,9 @@ def _marks(doc):
         style = getattr(node, "style", None) or None  # libyaml says "" for plain, PyYAML None
         return node.start_mark.index, node.start_mark.line, node.start_mark.column, style
 
+    items = {path + (i,): node for path, nodes in doc.items.items() for i, node in enumerate(nodes) if node}
     return (
-        {path: marks(node) for path, node in doc.nodes.items()},
+        {path: marks(node) for path, node in (doc.nodes | items).items()},
         {path: marks(node) for path, node in doc.key_nodes.items()},
     )
 
