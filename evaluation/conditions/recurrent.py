@@ -11,6 +11,14 @@ on 173 interactions a fixed epoch count either under- or over-fits.  The
 input drops n-grams seen in only one training utterance: on a travel-agent
 fold that took the LSTM's fit from 137 s to 51 s (one thread).  torch is
 imported here only, when the condition is fitted.
+
+Where the padded inputs of all training interactions would pass
+``DENSE_LIMIT`` bytes as one dense array (all of STAR: 16 GB), the same
+network (the same initial weights) is trained with its input product
+computed from sparse utterance vectors and the recurrence stepped here, one
+batch at a time: the memory is the batch's, and the input product costs the
+utterances' few n-grams, not every feature.  The two compute the same function
+(a test compares them); only their rounding differs.
 """
 
 from __future__ import annotations
@@ -27,6 +35,8 @@ MAX_EPOCHS = 300
 PATIENCE = 10
 VALIDATION = 0.1
 MIN_DF = 2
+BATCH = 32
+DENSE_LIMIT = 1 << 30  # bytes of padded float32 inputs past which training reads sparse vectors
 
 
 def _sequences(training):
@@ -82,12 +92,17 @@ class _RecurrentCondition(Condition):
         # features seen once in training teach a network nothing and were most of the LSTM's time (min_df)
         vectorizer = UtteranceVectorizer(min_df=MIN_DF).fit([t for texts, _ in sequences for t in texts if t])
         longest = max(len(texts) for texts, _ in sequences)
-        x = np.zeros((len(sequences), longest, vectorizer.n_features), dtype=np.float32)
         y = np.full((len(sequences), longest), -1, dtype=np.int64)
-        for n, (texts, targets) in enumerate(sequences):
-            x[n, : len(texts)] = _dense(vectorizer, texts)
+        for n, (_, targets) in enumerate(sequences):
             y[n, : len(targets)] = targets
-        x, y = torch.from_numpy(x), torch.from_numpy(y)
+        y = torch.from_numpy(y)
+        if len(sequences) * longest * vectorizer.n_features * 4 <= DENSE_LIMIT:
+            x = np.zeros((len(sequences), longest, vectorizer.n_features), dtype=np.float32)
+            for n, (texts, _) in enumerate(sequences):
+                x[n, : len(texts)] = _dense(vectorizer, texts)
+            inputs = _DenseInputs(torch.from_numpy(x))
+        else:
+            inputs = _SparseInputs(vectorizer, [texts for texts, _ in sequences])
         order = np.random.default_rng(0).permutation(len(sequences))
         n_val = max(1, int(round(VALIDATION * len(sequences))))
         val, train = torch.from_numpy(order[:n_val]), torch.from_numpy(order[n_val:])
@@ -99,16 +114,24 @@ class _RecurrentCondition(Condition):
         for epoch in range(MAX_EPOCHS):
             advance(what, epoch, MAX_EPOCHS)
             net.train()
-            for batch in train[torch.randperm(len(train))].split(32):
+            for batch in train[torch.randperm(len(train))].split(BATCH):
                 optimiser.zero_grad()
-                logits, _ = net(x[batch])
-                loss = loss_fn(logits.reshape(-1, len(ids)), y[batch].reshape(-1))
+                logits = inputs.logits(net, batch)
+                loss = loss_fn(logits.reshape(-1, len(ids)), y[batch, : logits.shape[1]].reshape(-1))
                 loss.backward()
                 optimiser.step()
             net.eval()
             with torch.no_grad():
-                logits, _ = net(x[val])
-                val_loss = float(loss_fn(logits.reshape(-1, len(ids)), y[val].reshape(-1)))
+                losses = []
+                for batch in val.split(BATCH if isinstance(inputs, _SparseInputs) else len(val)):
+                    logits = inputs.logits(net, batch)
+                    target = y[batch, : logits.shape[1]].reshape(-1)
+                    losses.append((float(loss_fn(logits.reshape(-1, len(ids)), target)), int((target >= 0).sum())))
+                judged = sum(n for _, n in losses)
+                if len(losses) == 1:
+                    val_loss = losses[0][0]
+                else:  # the mean over every judged turn, as one batch would give it
+                    val_loss = sum(loss * n for loss, n in losses if n) / judged if judged else float("nan")
             if val_loss < best - 1e-4:
                 best, best_state, waited = val_loss, {k: v.clone() for k, v in net.state_dict().items()}, 0
             else:
@@ -120,6 +143,53 @@ class _RecurrentCondition(Condition):
             net.load_state_dict(best_state)
         net.eval()
         return _Recurrent(net, vectorizer, ids, training.information)
+
+
+class _DenseInputs:
+    """All training interactions' padded input vectors, one dense array (what fits in ``DENSE_LIMIT``)."""
+
+    def __init__(self, x):
+        self.x = x
+
+    def logits(self, net, batch):
+        logits, _ = net(self.x[batch])
+        return logits
+
+
+class _SparseInputs:
+    """Each interaction's input vectors as sparse rows; a batch's input product is computed from them."""
+
+    def __init__(self, vectorizer, texts_per_interaction):
+        self.rows = []  # per interaction: (step, feature, weight) arrays of its nonzero inputs, and its length
+        for texts in texts_per_interaction:
+            steps, features, weights = [], [], []
+            for step, text in enumerate(texts):
+                if text:
+                    indices, values = vectorizer.vector(text)
+                    steps.append(np.full(len(indices), step))
+                    features.append(np.asarray(indices))
+                    weights.append(np.asarray(values, dtype=np.float32))
+            if steps:
+                self.rows.append((np.concatenate(steps), np.concatenate(features), np.concatenate(weights), len(texts)))
+            else:
+                self.rows.append((np.zeros(0, int), np.zeros(0, int), np.zeros(0, np.float32), len(texts)))
+        self.n_features = vectorizer.n_features
+
+    def logits(self, net, batch):
+        import torch
+
+        parts = [self.rows[int(i)] for i in batch]
+        longest = max(length for *_, length in parts)
+        rows = np.concatenate([n * longest + steps for n, (steps, *_) in enumerate(parts)])
+        features = np.concatenate([features for _, features, _, _ in parts])
+        weights = np.concatenate([weights for _, _, weights, _ in parts])
+        x = torch.sparse_coo_tensor(
+            torch.from_numpy(np.vstack([rows, features]).astype(np.int64)),
+            torch.from_numpy(weights),
+            (len(parts) * longest, self.n_features),
+            check_invariants=True,
+        )
+        return net.from_sparse(x, len(parts), longest)
 
 
 def _network(cell, n_in: int, n_out: int):
@@ -135,6 +205,27 @@ def _network(cell, n_in: int, n_out: int):
         def forward(self, x, hidden=None):
             states, hidden = self.recurrent(x, hidden)
             return self.out(states), hidden
+
+        def from_sparse(self, x, n_sequences: int, steps: int):
+            """The logits of ``forward`` from the inputs as a sparse (sequences x steps, features) matrix."""
+            import torch
+
+            layer = self.recurrent
+            inputs = torch.sparse.mm(x, layer.weight_ih_l0.t()).reshape(n_sequences, steps, -1)
+            inputs = inputs + layer.bias_ih_l0 + layer.bias_hh_l0
+            h = inputs.new_zeros(n_sequences, HIDDEN)
+            c = inputs.new_zeros(n_sequences, HIDDEN)
+            states = []
+            for step in range(steps):  # PyTorch's equations, its gate order (input, forget, cell, output)
+                gates = inputs[:, step] + h @ layer.weight_hh_l0.t()
+                if isinstance(layer, nn.LSTM):
+                    i, f, g, o = gates.chunk(4, dim=1)
+                    c = torch.sigmoid(f) * c + torch.sigmoid(i) * torch.tanh(g)
+                    h = torch.sigmoid(o) * torch.tanh(c)
+                else:
+                    h = torch.tanh(gates)
+                states.append(h)
+            return self.out(torch.stack(states, dim=1))
 
     return Network()
 

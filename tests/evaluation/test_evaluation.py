@@ -112,6 +112,33 @@ def test_each_condition_learns_a_trivial_corpus(trivial):
     assert counts["oracle-topic"]["ambiguous"][0] > counts["without-state"]["ambiguous"][0]
 
 
+def test_recurrent_networks_read_sparse_inputs_past_the_dense_limit(trivial, monkeypatch):
+    """Past DENSE_LIMIT the same networks train on sparse inputs, a batch at a time, and learn the corpus as well."""
+    import torch
+    from torch import nn
+
+    from cuecard.evaluation.conditions import recurrent
+    from cuecard.runtime.vectorizer import UtteranceVectorizer
+
+    texts = [["how much is it", "", "and the nile trip"], ["hello there", "what about egypt please"]]
+    vectorizer = UtteranceVectorizer().fit([t for ts in texts for t in ts if t])
+    x = torch.zeros((2, 3, vectorizer.n_features))
+    for n, ts in enumerate(texts):
+        x[n, : len(ts)] = torch.from_numpy(recurrent._dense(vectorizer, ts))
+    for cell in (nn.RNN, nn.LSTM):
+        net = recurrent._network(cell, vectorizer.n_features, 4)
+        batch = torch.tensor([1, 0])
+        dense = recurrent._DenseInputs(x).logits(net, batch)
+        sparse = recurrent._SparseInputs(vectorizer, texts).logits(net, batch)
+        torch.testing.assert_close(sparse, dense)
+    monkeypatch.setattr(recurrent, "DENSE_LIMIT", 0)
+    interactions, dense_result = trivial
+    counts = evaluate(interactions, folds=3, conditions=["rnn", "lstm"]).counts()
+    for condition in ("rnn", "lstm"):
+        ok, n = counts[condition]["unambiguous"]
+        assert n == dense_result.counts()[condition]["unambiguous"][1] and ok / n >= 0.85, (condition, ok, n)
+
+
 def test_chi_squared_against_proposed(trivial):
     _, result = trivial
     tests = result.versus()
