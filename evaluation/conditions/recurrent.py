@@ -17,8 +17,9 @@ Where the padded inputs of all training interactions would pass
 network (the same initial weights) is trained with its input product
 computed from sparse utterance vectors and the recurrence stepped here, one
 batch at a time: the memory is the batch's, and the input product costs the
-utterances' few n-grams, not every feature.  The two compute the same function
-(a test compares them); only their rounding differs.
+utterances' few n-grams, not every feature; Adam's step is PyTorch's fused one.
+The two compute the same function and gradients (a test compares them); only
+their rounding differs.
 """
 
 from __future__ import annotations
@@ -107,7 +108,10 @@ class _RecurrentCondition(Condition):
         n_val = max(1, int(round(VALIDATION * len(sequences))))
         val, train = torch.from_numpy(order[:n_val]), torch.from_numpy(order[n_val:])
         net = _network(getattr(nn, self.cell), vectorizer.n_features, len(ids))
-        optimiser = torch.optim.Adam(net.parameters(), lr=1e-3)
+        # past the limit the input weights are tens of thousands of features wide, and Adam's step over them
+        # per tensor was most of a batch's time; the dense path keeps the step its recorded figures were measured with
+        fused = True if isinstance(inputs, _SparseInputs) else None
+        optimiser = torch.optim.Adam(net.parameters(), lr=1e-3, fused=fused)
         loss_fn = nn.CrossEntropyLoss(ignore_index=-1)
         best, best_state, waited = float("inf"), None, 0
         what = f"training the {self.cell} (at most {MAX_EPOCHS} epochs)"
@@ -183,18 +187,43 @@ class _SparseInputs:
         rows = np.concatenate([n * longest + steps for n, (steps, *_) in enumerate(parts)])
         features = np.concatenate([features for _, features, _, _ in parts])
         weights = np.concatenate([weights for _, _, weights, _ in parts])
-        x = torch.sparse_coo_tensor(
-            torch.from_numpy(np.vstack([rows, features]).astype(np.int64)),
-            torch.from_numpy(weights),
-            (len(parts) * longest, self.n_features),
-            check_invariants=True,
-        )
-        return net.from_sparse(x, len(parts), longest)
+        inputs = (torch.from_numpy(rows.astype(np.int64)), torch.from_numpy(features.astype(np.int64)))
+        return net.from_sparse(*inputs, torch.from_numpy(weights), len(parts), longest)
+
+
+def _sparse_product():
+    """(rows, features, weights, n_rows, W) -> the product of the sparse inputs with W's transpose.
+
+    torch.sparse.mm's backward builds W's gradient in the transposed layout and
+    copies it back: on all of STAR (40,000 features) that copy and the optimiser's
+    loops were three quarters of a step.  Scattered along W's own rows, the
+    gradient needs no copy.
+    """
+    import torch
+
+    class SparseProduct(torch.autograd.Function):
+        @staticmethod
+        def forward(ctx, rows, features, weights, n_rows, weight):
+            ctx.save_for_backward(rows, features, weights)
+            ctx.weight_shape = weight.shape
+            out = weight.new_zeros(n_rows, weight.shape[0])
+            return out.index_add_(0, rows, weight.t()[features] * weights[:, None])
+
+        @staticmethod
+        def backward(ctx, grad):
+            rows, features, weights = ctx.saved_tensors
+            weight_grad = grad.new_zeros(ctx.weight_shape)
+            weight_grad.index_add_(1, features, (grad[rows] * weights[:, None]).t())
+            return None, None, None, None, weight_grad
+
+    return SparseProduct.apply
 
 
 def _network(cell, n_in: int, n_out: int):
     """The recurrent layer and a linear read-out (the softmax is in the loss)."""
     from torch import nn
+
+    sparse_product = _sparse_product()
 
     class Network(nn.Module):
         def __init__(self):
@@ -206,12 +235,13 @@ def _network(cell, n_in: int, n_out: int):
             states, hidden = self.recurrent(x, hidden)
             return self.out(states), hidden
 
-        def from_sparse(self, x, n_sequences: int, steps: int):
-            """The logits of ``forward`` from the inputs as a sparse (sequences x steps, features) matrix."""
+        def from_sparse(self, rows, features, weights, n_sequences: int, steps: int):
+            """The logits of ``forward`` from the inputs' nonzeros: row (sequence x steps + step), feature, weight."""
             import torch
 
             layer = self.recurrent
-            inputs = torch.sparse.mm(x, layer.weight_ih_l0.t()).reshape(n_sequences, steps, -1)
+            product = sparse_product(rows, features, weights, n_sequences * steps, layer.weight_ih_l0)
+            inputs = product.reshape(n_sequences, steps, -1)
             inputs = inputs + layer.bias_ih_l0 + layer.bias_hh_l0
             h = inputs.new_zeros(n_sequences, HIDDEN)
             c = inputs.new_zeros(n_sequences, HIDDEN)

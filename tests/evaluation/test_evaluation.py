@@ -131,6 +131,16 @@ def test_recurrent_networks_read_sparse_inputs_past_the_dense_limit(trivial, mon
         dense = recurrent._DenseInputs(x).logits(net, batch)
         sparse = recurrent._SparseInputs(vectorizer, texts).logits(net, batch)
         torch.testing.assert_close(sparse, dense)
+        # the sparse product's own backward: the same gradients as nn's dense one, for every weight
+        target = torch.randn_like(dense)
+        gradients = []
+        for logits in (dense, sparse):
+            net.zero_grad()
+            (logits * target).sum().backward(retain_graph=True)
+            gradients.append({name: p.grad.clone() for name, p in net.named_parameters()})
+        for name, gradient in gradients[0].items():
+            assert gradient.abs().sum() > 0, name
+            torch.testing.assert_close(gradients[1][name], gradient, msg=name)
     monkeypatch.setattr(recurrent, "DENSE_LIMIT", 0)
     interactions, dense_result = trivial
     counts = evaluate(interactions, folds=3, conditions=["rnn", "lstm"]).counts()
