@@ -35,6 +35,7 @@ import tempfile
 import time
 
 from cuecard.compiler.params import HUMAN_CORPUS, PRESETS, params_from_options
+from cuecard.compiler.progress import reporting
 from cuecard.corpus.importing import import_corpus
 from cuecard.corpus.readers import read_corpus
 from cuecard.evaluation.offline import ERRORS, SUBSETS, evaluate
@@ -59,12 +60,39 @@ def log(message: str) -> None:
     print(message, file=sys.stderr, flush=True)
 
 
+def progress_lines(name: str, started: float, every: float = 60.0):
+    """(evaluation progress, step reporter): lines on stderr, as a log file keeps them (no bars).
+
+    A fold's condition done gives a line with the time so far and an estimate of the time left; a long
+    step inside one (a network's epochs, a replay) a line at most every ``every`` seconds.
+    """
+    last = [time.perf_counter()]
+
+    def fold_done(p) -> None:
+        so_far = time.perf_counter() - started
+        left = so_far / p.done * (p.total - p.done)
+        where = f"fold {p.fold + 1}, {p.condition} done ({p.done}/{p.total}"
+        log(f"  {name}: {where}; {so_far:.0f} s, about {left:.0f} s left)")
+
+    def step(what: str, done: int, total: int) -> None:
+        now = time.perf_counter()
+        if now - last[0] >= every:
+            last[0] = now
+            log(f"    {what}: {done}/{total}")
+
+    return fold_done, step
+
+
 def run_eval(name: str, corpus: str, folds: int, conditions, group_by=None, options=None) -> dict:
     interactions = list(read_corpus(corpus))
     log(f"{name}: {len(interactions)} dialogues, {folds} folds{' over tasks' if group_by else ''} ...")
     started = time.perf_counter()
     params = params_from_options(**(options or {}))
-    result = evaluate(interactions, folds=folds, conditions=conditions, group_by=group_by, params=params)
+    fold_done, step = progress_lines(name, started)
+    with reporting(step):
+        result = evaluate(
+            interactions, folds=folds, conditions=conditions, group_by=group_by, params=params, progress=fold_done
+        )
     log(f"{name}: {time.perf_counter() - started:.0f} s")
     return {
         "corpus": name,
