@@ -56,8 +56,11 @@ def _sequences(training):
 
 
 class _Recurrent(Responder):
-    def __init__(self, net, vectorizer, ids, information):
+    def __init__(self, net, vectorizer, ids, information, *, stepped=False):
         self.net, self.vectorizer, self.ids, self.information = net, vectorizer, ids, information
+        # trained past the dense limit: answer by the network's own steps from the utterance's few n-grams, since
+        # nn.LSTM's CPU kernel reorders all of its input weights on every call (on all of STAR, most of a turn)
+        self.stepped = stepped
         self.reset()
 
     def reset(self):
@@ -66,8 +69,16 @@ class _Recurrent(Responder):
     def respond(self, text, location, gold_topic):
         import torch
 
-        x = torch.from_numpy(_dense(self.vectorizer, [text]))[None]  # (1, 1, features)
         with torch.no_grad():
+            if self.stepped:
+                indices, weights = self.vectorizer.vector(text) if text else ([], [])
+                logits, self.hidden = self.net.step(
+                    torch.as_tensor(np.asarray(indices, dtype=np.int64)),
+                    torch.as_tensor(np.asarray(weights, dtype=np.float32)),
+                    self.hidden,
+                )
+                return self.information.of(self.ids[int(logits.argmax())])
+            x = torch.from_numpy(_dense(self.vectorizer, [text]))[None]  # (1, 1, features)
             logits, self.hidden = self.net(x, self.hidden)
         return self.information.of(self.ids[int(logits[0, -1].argmax())])
 
@@ -146,7 +157,7 @@ class _RecurrentCondition(Condition):
         if best_state is not None:
             net.load_state_dict(best_state)
         net.eval()
-        return _Recurrent(net, vectorizer, ids, training.information)
+        return _Recurrent(net, vectorizer, ids, training.information, stepped=isinstance(inputs, _SparseInputs))
 
 
 class _DenseInputs:
@@ -239,23 +250,38 @@ def _network(cell, n_in: int, n_out: int):
             """The logits of ``forward`` from the inputs' nonzeros: row (sequence x steps + step), feature, weight."""
             import torch
 
-            layer = self.recurrent
-            product = sparse_product(rows, features, weights, n_sequences * steps, layer.weight_ih_l0)
+            product = sparse_product(rows, features, weights, n_sequences * steps, self.recurrent.weight_ih_l0)
             inputs = product.reshape(n_sequences, steps, -1)
-            inputs = inputs + layer.bias_ih_l0 + layer.bias_hh_l0
-            h = inputs.new_zeros(n_sequences, HIDDEN)
-            c = inputs.new_zeros(n_sequences, HIDDEN)
+            state = None
             states = []
-            for step in range(steps):  # PyTorch's equations, its gate order (input, forget, cell, output)
-                gates = inputs[:, step] + h @ layer.weight_hh_l0.t()
-                if isinstance(layer, nn.LSTM):
-                    i, f, g, o = gates.chunk(4, dim=1)
-                    c = torch.sigmoid(f) * c + torch.sigmoid(i) * torch.tanh(g)
-                    h = torch.sigmoid(o) * torch.tanh(c)
-                else:
-                    h = torch.tanh(gates)
+            for step in range(steps):
+                h, state = self._cell(inputs[:, step], state)
                 states.append(h)
             return self.out(torch.stack(states, dim=1))
+
+        def step(self, features, weights, state):
+            """One customer turn of one sequence from its nonzero inputs: (logits, state), state None at first."""
+            projected = (self.recurrent.weight_ih_l0[:, features] @ weights)[None]
+            h, state = self._cell(projected, state)
+            return self.out(h)[0], state
+
+        def _cell(self, projected, state):
+            """PyTorch's equations, its gate order (input, forget, cell, output), from the input product."""
+            import torch
+
+            layer = self.recurrent
+            gates = projected + layer.bias_ih_l0 + layer.bias_hh_l0
+            if state is not None:
+                gates = gates + state[0] @ layer.weight_hh_l0.t()
+            if isinstance(layer, nn.LSTM):
+                i, f, g, o = gates.chunk(4, dim=1)
+                c = torch.sigmoid(i) * torch.tanh(g)
+                if state is not None:
+                    c = c + torch.sigmoid(f) * state[1]
+                h = torch.sigmoid(o) * torch.tanh(c)
+                return h, (h, c)
+            h = torch.tanh(gates)
+            return h, (h, None)
 
     return Network()
 

@@ -2,6 +2,7 @@
 
 import json
 
+import numpy as np
 import pytest
 from helpers import cuecard, fixture
 
@@ -141,6 +142,16 @@ def test_recurrent_networks_read_sparse_inputs_past_the_dense_limit(trivial, mon
         for name, gradient in gradients[0].items():
             assert gradient.abs().sum() > 0, name
             torch.testing.assert_close(gradients[1][name], gradient, msg=name)
+        # answering turn by turn from the n-grams alone (a silence included) gives the dense network's logits
+        state, stepped = None, []
+        for text in texts[0] + [""]:
+            indices, weights = vectorizer.vector(text) if text else ([], [])
+            features = torch.as_tensor(np.asarray(indices, dtype=np.int64))
+            logits, state = net.step(features, torch.as_tensor(np.asarray(weights, dtype=np.float32)), state)
+            stepped.append(logits)
+        padded = torch.cat([x[:1], torch.zeros((1, 1, vectorizer.n_features))], dim=1)
+        with torch.no_grad():
+            torch.testing.assert_close(torch.stack(stepped), net(padded)[0][0])
     monkeypatch.setattr(recurrent, "DENSE_LIMIT", 0)
     interactions, dense_result = trivial
     counts = evaluate(interactions, folds=3, conditions=["rnn", "lstm"]).counts()
