@@ -172,7 +172,9 @@ def main() -> int:
     parser.add_argument(
         "--variants", action="store_true", help="also each corpus under the compile options of VARIANTS (3 conditions)"
     )
-    parser.add_argument("--conditions", help="comma-separated conditions (default: all)")
+    parser.add_argument(
+        "--conditions", help="comma-separated conditions (default: all but proposed-memory, which must be named)"
+    )
     parser.add_argument(
         "--preset",
         choices=sorted(PRESETS),

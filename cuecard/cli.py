@@ -129,7 +129,8 @@ def _add_eval(sub):
     p.add_argument(
         "--conditions",
         help="comma-separated subset of: most-frequent, nearest-neighbour, without-state, nmf-topic, rnn, lstm, "
-        "proposed, oracle-topic (default: all)",
+        "proposed, oracle-topic (default: these), and proposed-memory (the rules rescored by a memory GRU trained "
+        "on each fold)",
     )
     p.add_argument("--json", action="store_true", help="print counts and tests as JSON instead of the table")
     p.add_argument("--chart", metavar="PNG", help="also write a bar chart of percent correct per condition and subset")

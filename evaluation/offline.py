@@ -22,7 +22,7 @@ from cuecard.corpus.turn_taking import normalise_turns
 from cuecard.runtime.errors import EvaluationError, ParameterError
 from cuecard.runtime.model import ROLES
 
-from .conditions import CONDITIONS, FoldTraining
+from .conditions import CONDITIONS, DEFAULT_CONDITIONS, FoldTraining
 from .figures import pyplot, save_png
 from .folds import group_folds, interaction_folds
 from .judge import ActionInformation, is_correct
@@ -216,7 +216,7 @@ def evaluate(
     progress=None,
     group_by: str | None = None,
 ) -> Evaluation:
-    """Cross-validate ``conditions`` (names; default all) on gold-labelled interactions.
+    """Cross-validate ``conditions`` (names; default ``DEFAULT_CONDITIONS``) on gold-labelled interactions.
 
     ``group_by``: a key of the interactions' gold (``task`` in an imported STAR corpus); the folds then hold out
     whole groups, so that every test interaction's group is unseen in training.
@@ -227,7 +227,7 @@ def evaluate(
     """
     start = time.perf_counter()
     interactions = list(interactions)
-    names = list(conditions or CONDITIONS)
+    names = list(conditions or DEFAULT_CONDITIONS)
     unknown = [n for n in names if n not in CONDITIONS]
     if unknown:
         raise ParameterError(f"unknown condition(s) {', '.join(unknown)}; known: {', '.join(CONDITIONS)}")

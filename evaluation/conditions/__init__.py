@@ -11,16 +11,21 @@ from .nearest_neighbour import NearestNeighbour
 from .nmf_topic import NmfTopic
 from .oracle_topic import OracleTopic
 from .proposed import Proposed
+from .proposed_memory import ProposedMemory
 from .recurrent import Lstm, Rnn
 from .without_state import WithoutState
 
 CONDITIONS = {
-    c.name: c for c in (MostFrequent, NearestNeighbour, WithoutState, NmfTopic, Rnn, Lstm, Proposed, OracleTopic)
+    c.name: c
+    for c in (MostFrequent, NearestNeighbour, WithoutState, NmfTopic, Rnn, Lstm, Proposed, OracleTopic, ProposedMemory)
 }
+# what an evaluation runs unless told: Table 4.6's systems (proposed-memory trains a network per fold; named, it runs)
+DEFAULT_CONDITIONS = tuple(name for name in CONDITIONS if name != ProposedMemory.name)
 
 __all__ = [
     "CONDITIONS",
     "Condition",
+    "DEFAULT_CONDITIONS",
     "FoldTraining",
     "MostFrequent",
     "NearestNeighbour",
@@ -28,6 +33,7 @@ __all__ = [
     "NmfTopic",
     "OracleTopic",
     "Proposed",
+    "ProposedMemory",
     "Responder",
     "Rnn",
     "WithoutState",

@@ -160,6 +160,27 @@ def test_recurrent_networks_read_sparse_inputs_past_the_dense_limit(trivial, mon
         assert n == dense_result.counts()[condition]["unambiguous"][1] and ok / n >= 0.85, (condition, ok, n)
 
 
+def test_proposed_with_its_memory_plugin_rescores_the_rules_candidates(trivial):
+    """Named (never by default), proposed-memory trains a memory GRU per fold and answers through its scores."""
+    from cuecard.evaluation.conditions.proposed_memory import ProposedMemory
+    from cuecard.evaluation.offline import fold_training
+
+    interactions, result = trivial
+    counts = evaluate(interactions, folds=3, conditions=["proposed-memory"]).counts()["proposed-memory"]
+    plain = result.counts()["proposed"]
+    assert counts["all"][1] == plain["all"][1]
+    ok, n = counts["unambiguous"]
+    assert ok / n >= 0.85, (ok, n)
+    training = fold_training(interactions[:40], CompileParams())
+    responder = ProposedMemory().fit(training)
+    responder.reset()
+    turn = interactions[40].turns[0]
+    responder.respond(turn.text, turn.location, None)
+    candidates = responder.last_trace.candidates
+    assert len(candidates) > 1  # the fold was compiled with alternatives for the plugin to choose among
+    assert all([kind for kind, _ in c.plugin_scores] == ["memory-gru"] for c in candidates)
+
+
 def test_chi_squared_against_proposed(trivial):
     _, result = trivial
     tests = result.versus()
