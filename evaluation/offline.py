@@ -154,7 +154,7 @@ def fold_training(train, params: CompileParams) -> FoldTraining:
     topic_gold = {t: c.most_common(1)[0][0] for t, c in topic_votes.items() if c}
     customer_intent = {a: c.most_common(1)[0][0] for a, c in intent_votes.items()}
     return FoldTraining(
-        normal, ruleset, ActionInformation.from_members(members), topic_gold, report, customer_intent, params
+        normal, ruleset, ActionInformation.from_members(members), topic_gold, report, customer_intent, params, train
     )
 
 

@@ -19,6 +19,7 @@ class FoldTraining:
     report: object = None  # the fold's CompileReport (its state: what every stage made)
     customer_intent: dict = None  # customer action id -> (intent, product) most of its training utterances had
     params: object = None  # the fold's CompileParams
+    compiled: list = None  # the training interactions as the fold's compile read them (before normalising)
 
     def compiled_topic(self, gold_topic: str | None) -> str | None:
         """The compiled topic standing for ``gold_topic`` (the oracle's state), or None."""

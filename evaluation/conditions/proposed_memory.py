@@ -22,9 +22,10 @@ from cuecard.compiler.memory import MemoryParams, memory_data, train_memory
 from cuecard.compiler.memory.export import write_plugin
 from cuecard.compiler.pipeline import compile_corpus
 from cuecard.compiler.progress import advance
+from cuecard.runtime.errors import EvaluationError
 from cuecard.runtime.interpreter import Interpreter
 from cuecard.runtime.memory_plugin import MemoryScorer
-from cuecard.runtime.model import Plugin
+from cuecard.runtime.model import ROLES, Plugin
 
 from .base import Condition
 from .proposed import RuleSetResponder
@@ -40,7 +41,12 @@ class ProposedMemory(Condition):
         params = training.params
         if not params.plugin_alternatives:
             params = dataclasses.replace(params, plugin_alternatives=PLUGIN_ALTERNATIVES)
-        ruleset, _ = compile_corpus(training.interactions, params, name="fold")
+        ruleset, report = compile_corpus(training.compiled, params, name="fold")
+        clusters = lambda state: [list(state.actions[role].ids) for role in ROLES]  # noqa: E731
+        if clusters(report.state) != clusters(training.report.state):
+            # what an answer carries is known for the fold's own speech clusters (alternatives keep more of them as
+            # actions of the rule set, but must not change them)
+            raise EvaluationError("the fold compiled with plugin alternatives clustered its speech otherwise")
         memory = MemoryParams()
         data = memory_data(ruleset, training.interactions, min_count=memory.min_count)  # gold stripped there
         what = f"training the memory GRU (at most {memory.epochs} epochs)"
