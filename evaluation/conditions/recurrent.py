@@ -59,7 +59,7 @@ class _Recurrent(Responder):
     def __init__(self, net, vectorizer, ids, information, *, stepped=False):
         self.net, self.vectorizer, self.ids, self.information = net, vectorizer, ids, information
         # trained past the dense limit: answer by the network's own steps from the utterance's few n-grams, since
-        # nn.LSTM's CPU kernel reorders all of its input weights on every call (on all of STAR, most of a turn)
+        # nn.LSTM's CPU kernel reorders all of its input weights on every call (on all of STAR answering stalled)
         self.stepped = stepped
         self.reset()
 
@@ -71,12 +71,7 @@ class _Recurrent(Responder):
 
         with torch.no_grad():
             if self.stepped:
-                indices, weights = self.vectorizer.vector(text) if text else ([], [])
-                logits, self.hidden = self.net.step(
-                    torch.as_tensor(np.asarray(indices, dtype=np.int64)),
-                    torch.as_tensor(np.asarray(weights, dtype=np.float32)),
-                    self.hidden,
-                )
+                logits, self.hidden = self.net.step(*self.vectorizer.vector(text or ""), self.hidden)
                 return self.information.of(self.ids[int(logits.argmax())])
             x = torch.from_numpy(_dense(self.vectorizer, [text]))[None]  # (1, 1, features)
             logits, self.hidden = self.net(x, self.hidden)
@@ -206,9 +201,9 @@ def _sparse_product():
     """(rows, features, weights, n_rows, W) -> the product of the sparse inputs with W's transpose.
 
     torch.sparse.mm's backward builds W's gradient in the transposed layout and
-    copies it back: on all of STAR (40,000 features) that copy and the optimiser's
-    loops were three quarters of a step.  Scattered along W's own rows, the
-    gradient needs no copy.
+    copies it back, the largest part of a step on all of STAR's tens of
+    thousands of features.  Scattered along W's own rows, the gradient needs no
+    copy.
     """
     import torch
 
@@ -260,7 +255,11 @@ def _network(cell, n_in: int, n_out: int):
             return self.out(torch.stack(states, dim=1))
 
         def step(self, features, weights, state):
-            """One customer turn of one sequence from its nonzero inputs: (logits, state), state None at first."""
+            """One customer turn of one sequence from its utterance vector: (logits, state), state None at first."""
+            import torch
+
+            features = torch.as_tensor(np.asarray(features, dtype=np.int64))
+            weights = torch.as_tensor(np.asarray(weights, dtype=np.float32))
             projected = (self.recurrent.weight_ih_l0[:, features] @ weights)[None]
             h, state = self._cell(projected, state)
             return self.out(h)[0], state

@@ -2,7 +2,6 @@
 
 import json
 
-import numpy as np
 import pytest
 from helpers import cuecard, fixture
 
@@ -145,9 +144,7 @@ def test_recurrent_networks_read_sparse_inputs_past_the_dense_limit(trivial, mon
         # answering turn by turn from the n-grams alone (a silence included) gives the dense network's logits
         state, stepped = None, []
         for text in texts[0] + [""]:
-            indices, weights = vectorizer.vector(text) if text else ([], [])
-            features = torch.as_tensor(np.asarray(indices, dtype=np.int64))
-            logits, state = net.step(features, torch.as_tensor(np.asarray(weights, dtype=np.float32)), state)
+            logits, state = net.step(*vectorizer.vector(text), state)
             stepped.append(logits)
         padded = torch.cat([x[:1], torch.zeros((1, 1, vectorizer.n_features))], dim=1)
         with torch.no_grad():
