@@ -98,8 +98,18 @@ def decode(path: str, raw: bytes, max_bytes: int = MAX_BYTES) -> tuple[str | Non
     return text, []
 
 
-def read_yaml(path: str, text: str, parser=PARSER) -> YamlDocument:
-    """Parse ``text`` (the contents of ``path``) into a :class:`YamlDocument`; ``parser``: a PyYAML safe loader."""
+def read_yaml(path: str, text: str, parser=PARSER, *, layout: bool = True) -> YamlDocument:
+    """Parse ``text`` (the contents of ``path``) into a :class:`YamlDocument`; ``parser``: a PyYAML safe loader.
+
+    ``layout``: first try the reader of the writer's own layout (:mod:`.canonical_yaml`), which gives the same
+    document, faster, or declines; the parser's events are read where it declines (only with the default parser).
+    """
+    if layout and parser is PARSER:
+        from .canonical_yaml import read_canonical  # it builds on this module's document
+
+        doc = read_canonical(path, text)
+        if doc is not None:
+            return doc
     doc = YamlDocument(path=path, text=text)
     loader = parser(text)
     try:
