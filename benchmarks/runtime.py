@@ -28,6 +28,7 @@ Ratios are computed within the run, so a noisy machine shifts both sides.
 from __future__ import annotations
 
 import argparse
+import gc
 import json
 import os
 import platform
@@ -150,10 +151,17 @@ def measure(n_rules: int, turns: int, folder: str, repeats: int = 3) -> dict:
     path = os.path.join(folder, f"generated_{n_rules}.yaml")
     with open(path, "w", encoding="utf-8") as fh:
         fh.write(dump(ruleset))
+    # The process holds what a user's would while loading: not the generated rule set, nor the previous load
+    # (the garbage collector's passes during a load walk whatever else is alive).
+    del ruleset
+    gc.collect()
     # Each load is timed ``repeats`` times and the fastest kept (as timeit does): on a shared machine the slower
     # runs measure the neighbours.
     uncached = []
+    loaded = interp = None
     for _ in range(repeats):
+        del loaded, interp
+        gc.collect()
         t0 = time.perf_counter()
         loaded = load(path)
         t1 = time.perf_counter()

@@ -26,7 +26,7 @@ from itertools import accumulate
 
 import yaml
 
-from .yamlsource import MAX_DEPTH, YamlDocument
+from .yaml_document import MAX_DEPTH, YamlDocument
 
 # a plain scalar's first character may not be an indicator (nor a space); these are refused wherever they are
 _INDICATORS = frozenset("-?:,[]{}#&*!|>'\"%@`")

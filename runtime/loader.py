@@ -23,6 +23,7 @@ from __future__ import annotations
 import difflib
 import os
 from dataclasses import dataclass
+from itertools import repeat
 
 from .bulk import collector_paused
 from .errors import Diagnostic, RuleSetError, RuleSyntaxError, Span
@@ -114,6 +115,10 @@ def _dedupe(diags):
             yield d
 
 
+def _strings(values) -> list:
+    return [x for x in values if isinstance(x, str)]
+
+
 def _representation(value: dict) -> tuple[str, str] | None:
     """(model name, weights' SHA-256) of a ``matcher.representation`` the schema let through, else None."""
     if isinstance(value.get("name"), str) and isinstance(value.get("sha256"), str):
@@ -186,7 +191,9 @@ class _Builder:
             if not isinstance(entry, dict):
                 continue
             role = entry.get("role") if entry.get("role") in ROLES else None
-            examples = tuple(x for x in _list(entry.get("examples")) if isinstance(x, str))
+            examples = _list(entry.get("examples"))
+            # nearly always all strings, seen at C speed; else the schema reported the others, which are dropped
+            examples = tuple(examples if all(map(isinstance, examples, repeat(str))) else _strings(examples))
             out.append(
                 Action(
                     id=action_id,
@@ -290,13 +297,13 @@ class _Builder:
         if not isinstance(line, str):
             return None
         line_path = path if isinstance(entry, str) else path + ("rule",)
-        locate = self.column_mapper(line_path, line)
+        span = self.doc.span(path)
+        locate = self.column_mapper(line_path, line, span if line_path == path else None)
         try:
             conditions, effects = parse_rule(line, locate)
         except RuleSyntaxError as exc:
             self.error(locate(exc.error.column), "CC103", f"rule syntax: {exc.error.message}")
             return None
-        span = self.doc.span(path)
         self.check_rule(conditions, effects, span)
         alternatives = tuple(
             (k, float(v))
@@ -354,9 +361,9 @@ class _Builder:
         elif self.roles[name] is not None and self.roles[name] != role:
             self.error(span, "CC104", f"{what} needs {_a(role)} action, but {name!r} is {_a(self.roles[name])} action")
 
-    def column_mapper(self, path, line: str):
-        """Map a 1-based column in the rule text to a span in the file."""
-        start = self.doc.span(path)
+    def column_mapper(self, path, line: str, start: Span | None = None):
+        """Map a 1-based column in the rule text to a span in the file (``start``: the span at ``path``, if known)."""
+        start = start or self.doc.span(path)
         style, begin, end = self.doc.scalar(path)
         raw = self.doc.text[begin:end]
         quote = 1 if style in ("'", '"') else 0

@@ -24,9 +24,15 @@ def customer_key(rule: Rule):
     return cond.value
 
 
-def precedence(rule_ids, rules) -> list[int]:
-    """Rule indices in the order they are tried: more specific first, then file order."""
-    return sorted(rule_ids, key=lambda i: (-rules[i].specificity[0], -rules[i].specificity[1], i))
+def precedence(rule_ids, rules, specificity=None) -> list[int]:
+    """Rule indices in the order they are tried: more specific first, then file order.
+
+    ``specificity``: each rule's :attr:`~cuecard.runtime.model.Rule.specificity`, by index, where the caller
+    has worked it out once for many calls.
+    """
+    if specificity is None:
+        specificity = {i: rules[i].specificity for i in rule_ids}
+    return sorted(rule_ids, key=lambda i: (-specificity[i][0], -specificity[i][1], i))
 
 
 def index_rules(rules, *, says: bool) -> dict:
@@ -36,12 +42,14 @@ def index_rules(rules, *, says: bool) -> dict:
     Key None holds the rules that do not depend on what the customer did.
     """
     table: dict[object, list[int]] = {}
+    specificity = {}
     for i, rule in enumerate(rules):
         if bool(rule.says) == says:
             table.setdefault(customer_key(rule), []).append(i)
+            specificity[i] = rule.specificity
     defaults = table.get(None, [])
-    merged = {key: precedence(own + defaults, rules) for key, own in table.items() if key is not None}
-    merged[None] = precedence(defaults, rules)
+    merged = {key: precedence(own + defaults, rules, specificity) for key, own in table.items() if key is not None}
+    merged[None] = precedence(defaults, rules, specificity)
     return merged
 
 

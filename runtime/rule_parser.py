@@ -157,20 +157,18 @@ def parse_with_grammar(line: str, locate=lambda column: None):
 # rule sets have thousands of lines and lark's parse was a third of their load, so a well-formed line is read
 # here in one pass; anything this reader does not take whole goes to lark, which words the error.  A property
 # test holds the two to the same result on every line.
-_LEXEME = re.compile(r"[ \t]*(?:(,)|([A-Za-z0-9_][A-Za-z0-9_\-]*))")
+_WORD = re.compile(r",|[A-Za-z0-9_][A-Za-z0-9_\-]*")
+# what leaves a line of words, commas, spaces and tabs: another character, or a '-' that begins a word
+_NOT_WORDS = re.compile(r"[^ \tA-Za-z0-9_\-,]|(?:^|[ \t,])-")
 _NAMED = {"customer", "topic", "at", "after"}  # condition keywords followed by a name
 _BARE = {"silence", "unknown", "otherwise"}
 
 
 def _parse_plain(line: str, locate):
     """(conditions, effects) of a well-formed line, exactly as the grammar gives them; None for anything else."""
-    words, pos, end = [], 0, len(line.rstrip(" \t"))
-    while pos < end:
-        m = _LEXEME.match(line, pos)
-        if m is None or m.end() == pos:
-            return None
-        words.append((m.group(1) or m.group(2), m.start(m.lastindex) + 1))
-        pos = m.end()
+    if _NOT_WORDS.search(line):
+        return None
+    words = [(m.group(), m.start() + 1) for m in _WORD.finditer(line)]
     if len(words) < 4 or words[0][0] != "IF":
         return None
     conditions, effects, i, n = [], [], 1, len(words)

@@ -116,7 +116,10 @@ class UtteranceVectorizer:
         self._validate()
         vocab = sorted(g for g, c in df.items() if c >= self.min_df)
         self.vocabulary_ = {g: i for i, g in enumerate(vocab)}
-        self.idf_ = np.array([math.log((1 + n) / (1 + df[g])) + 1.0 for g in vocab], dtype=np.float64)
+        counts = [df[g] for g in vocab]
+        # a few hundred distinct counts among tens of thousands of features: each logarithm taken once
+        idf_of = {c: math.log((1 + n) / (1 + c)) + 1.0 for c in set(counts)}
+        self.idf_ = np.array([idf_of[c] for c in counts], dtype=np.float64)
         self.is_keyword_ = np.array([g.startswith("k:") for g in vocab], dtype=bool)
         self.n_documents_ = n
         self._idf = self.idf_.tolist()

@@ -10,64 +10,13 @@ PyYAML silently resolves to the last one -- are reported.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import yaml
 
+from .canonical_yaml import read_canonical
 from .errors import Diagnostic, Span
+from .yaml_document import MAX_BYTES, MAX_DEPTH, Path, YamlDocument, mark_span
 
-MAX_BYTES = 16 * 1024 * 1024
-MAX_DEPTH = 64
-
-Path = tuple  # a JSON-pointer-like path of keys and indices
-
-
-@dataclass
-class YamlDocument:
-    """Plain data of a YAML file plus the node behind every value and key.
-
-    A node is the parser's event that began it (its marks and scalar style),
-    kept rather than a span: a span is made only when someone asks for one,
-    which is rare (an error) next to the number of nodes in a file.
-    """
-
-    path: str
-    text: str
-    data: object = None
-    nodes: dict = field(default_factory=dict)
-    key_nodes: dict = field(default_factory=dict)
-    # a sequence's path -> the nodes of its scalar items, by index (None where the item is a collection, in nodes):
-    # most of a rule set's nodes are example utterances, and a path made for each was a fifth of reading one
-    items: dict = field(default_factory=dict)
-    diagnostics: list = field(default_factory=list)
-    fatal: bool = False  # the text could not be parsed at all
-
-    def span(self, path: Path, *, key: bool = False) -> Span:
-        """The span of the node at ``path``, or of its nearest existing parent."""
-        probe = tuple(path)
-        while probe:
-            node = (self.key_nodes.get(probe) if key else None) or self.node(probe)
-            if node is not None:
-                return _span(self.path, node.start_mark)
-            probe = probe[:-1]
-        root = self.nodes.get(())
-        return _span(self.path, root.start_mark) if root is not None else Span(self.path, 1, 1)
-
-    def scalar(self, path: Path) -> tuple[str | None, int, int]:
-        """(style, start index, end index) of the scalar at ``path`` in ``text``."""
-        node = self.node(path)
-        if node is None:
-            raise KeyError(path)
-        return node.style or None, node.start_mark.index, node.end_mark.index  # libyaml says "" for plain
-
-    def node(self, path: Path):
-        """The parser's event that began the value at ``path``, or None."""
-        node = self.nodes.get(path)
-        if node is None and path and type(path[-1]) is int:
-            items = self.items.get(path[:-1])
-            if items is not None and 0 <= path[-1] < len(items):
-                node = items[path[-1]]
-        return node
+__all__ = ["MAX_BYTES", "MAX_DEPTH", "Path", "YamlDocument", "decode", "read_yaml"]
 
 
 class AliasError(yaml.MarkedYAMLError):
@@ -76,10 +25,6 @@ class AliasError(yaml.MarkedYAMLError):
 
 # libyaml's parser (C, ten times faster) where PyYAML was built with it; both give the same events and marks
 PARSER = yaml.CSafeLoader if getattr(yaml, "__with_libyaml__", False) else yaml.SafeLoader
-
-
-def _span(path: str, mark) -> Span:
-    return Span(path, mark.line + 1, mark.column + 1)
 
 
 def decode(path: str, raw: bytes, max_bytes: int = MAX_BYTES) -> tuple[str | None, list[Diagnostic]]:
@@ -105,8 +50,6 @@ def read_yaml(path: str, text: str, parser=PARSER, *, layout: bool = True) -> Ya
     document, faster, or declines; the parser's events are read where it declines (only with the default parser).
     """
     if layout and parser is PARSER:
-        from .canonical_yaml import read_canonical  # it builds on this module's document
-
         doc = read_canonical(path, text)
         if doc is not None:
             return doc
@@ -115,11 +58,11 @@ def read_yaml(path: str, text: str, parser=PARSER, *, layout: bool = True) -> Ya
     try:
         doc.data = _Converter(doc, loader).document()
     except AliasError as exc:
-        doc.diagnostics.append(Diagnostic(_span(path, exc.problem_mark), "CC101", exc.problem))
+        doc.diagnostics.append(Diagnostic(mark_span(path, exc.problem_mark), "CC101", exc.problem))
         doc.fatal = True
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
-        where = _span(path, mark) if mark else Span(path, 1, 1)
+        where = mark_span(path, mark) if mark else Span(path, 1, 1)
         message = " ".join(p for p in (exc.context, exc.problem) if p)
         doc.diagnostics.append(Diagnostic(where, "CC101", f"YAML syntax error: {message}"))
         doc.fatal = True
@@ -127,7 +70,7 @@ def read_yaml(path: str, text: str, parser=PARSER, *, layout: bool = True) -> Ya
         mark = getattr(exc, "mark", None) or getattr(exc, "problem_mark", None)
         where = Span(path, 1, 1)
         if mark is not None and hasattr(mark, "line"):
-            where = _span(path, mark)
+            where = mark_span(path, mark)
         doc.diagnostics.append(Diagnostic(where, "CC101", f"YAML error: {exc}".splitlines()[0]))
         doc.fatal = True
     finally:
@@ -197,7 +140,7 @@ class _Converter:
             self.next_event = loader.get_event
 
     def error(self, event, message: str, code: str = "CC101") -> None:
-        self.doc.diagnostics.append(Diagnostic(_span(self.doc.path, event.start_mark), code, message))
+        self.doc.diagnostics.append(Diagnostic(mark_span(self.doc.path, event.start_mark), code, message))
 
     def next_event(self):
         event = self.loader.get_event()

@@ -23,7 +23,7 @@ FILES = sorted(
 AWKWARD = (
     "no|no way|yes please|On|on the left|off|null|Null|~|~ tilde|true|12|1 2|-3.5|.inf|.5 of it|-3 days|0x1f|"
     "1_000|<< x|= sign|2001-12-14|2001-12-14 21:59:43.10 -5|n|'no'|\"yes\"|tell me more|a: b|a :b|a:b|ends with:|"
-    "# hash|a #b|a#b|- dash|-dash|? q|[x]|{y}|x, y|&anchor|*star|!tag|%percent|@at|`tick|it's|say \"hi\"|"
+    '# hash|a #b|a#b|- dash|-dash|? q|[x]|{y}|x, y|&anchor|*star|!tag|%percent|@at|`tick|it\'s|say "hi"|'
     "back\\slash|café crème|naïve ü|日本語|  padded  |trailing |x|:|#|-|'|\"|it''s||okay|yes|5"
 ).split("|")
 
