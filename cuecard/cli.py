@@ -12,7 +12,7 @@ import json
 import sys
 
 from cuecard import __version__
-from cuecard.runtime.errors import CuecardError, FileError
+from cuecard.runtime.errors import CuecardError, FileError, RuleSetError
 
 
 def _add_chat(sub):
@@ -359,6 +359,12 @@ def _add_compile(sub):
         "--no-progress",
         action="store_true",
         help="no progress bars (for the compile's longer steps, and for training with --plugin)",
+    )
+    p.add_argument(
+        "--no-cache",
+        action="store_true",
+        help="do not fit the written rule set into the load cache, from which the next cuecard chat or test of "
+        "the file starts (see README: load cache)",
     )
     _memory_options(p)
     p.set_defaults(func=cmd_compile)
@@ -848,7 +854,20 @@ def cmd_compile(args) -> int:
         root, _ = os.path.splitext(args.output)
         params = CuriosityParams(seed=args.seed)
         _train_curiosity(args, args.output, args.corpus[0], f"{root}.curiosity.yaml", params, attach=True, backup=False)
+    if not args.dry_run and not args.no_cache:
+        _fill_load_cache(args.output)
     return 0
+
+
+def _fill_load_cache(path: str) -> None:
+    """Load and fit the file just written into the load cache: the user's next chat with it starts at once."""
+    from cuecard.runtime.load_cache import cache_folder, load_fitted
+
+    _stderr(f"fitting {path} into the load cache ({cache_folder()}) ...")
+    try:
+        load_fitted(path)
+    except RuleSetError as exc:  # the file is written; chat and lint will say what is wrong with it
+        _stderr(f"not cached: {path} does not load ({len(exc.diagnostics)} problems; run cuecard lint {path})")
 
 
 def cmd_simulate(args) -> int:

@@ -224,3 +224,21 @@ def test_the_rule_sets_compiled_from_real_corpora_pass_their_conversation_tests(
     result = cuecard("test", os.path.join(ROOT, "rules", "compiled", f"{name}.yaml"), "-q")
     assert result.returncode == 0, result.stdout + result.stderr
     assert " passed, 0 failed" in result.stdout
+
+
+def test_compile_fits_what_it_wrote_into_the_load_cache(tmp_path, monkeypatch):
+    """The next chat with a freshly compiled file starts from the cache, unless --no-cache."""
+    from cuecard.runtime.load_cache import entry_key
+
+    corpus = os.path.join(ROOT, "examples", "travel_agent", "corpus.jsonl")
+    for flag, cached in (("--no-cache", False), (None, True)):
+        folder, out = tmp_path / f"cache-{cached}", tmp_path / f"shop-{cached}.yaml"
+        monkeypatch.setenv("CUECARD_CACHE_DIR", str(folder))
+        result = cuecard("compile", corpus, "-o", str(out), "--no-progress", *([flag] if flag else []))
+        assert result.returncode == 0, result.stderr
+        entry = folder / (entry_key(out.read_bytes()) + ".npz")
+        assert entry.exists() is cached and ("into the load cache" in result.stderr) is cached
+        if cached:
+            before = entry.stat().st_ino
+            chat = cuecard("chat", str(out), stdin="hello\n")
+            assert chat.returncode == 0 and entry.stat().st_ino == before  # read, not written again (atomically)
