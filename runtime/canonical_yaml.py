@@ -42,7 +42,6 @@ _PLAIN_REST = r"(?:[^\n:#]|:(?=[^ \n])|(?<=[^ ])#)*(?<![ :])"
 _PLAIN_FIRST = r"(?:[^-?:,\[\]{}#&*!|>'\"%@` \n]|[-?:](?=[^ \n]))"
 _PLAIN = re.compile(_PLAIN_FIRST + _PLAIN_REST + r"\Z")
 
-_STR = "tag:yaml.org,2002:str"
 _IMPLICIT = dict(yaml.SafeLoader.yaml_implicit_resolvers)
 _SPACELESS = frozenset(
     "tag:yaml.org,2002:" + name for name in ("bool", "null", "int", "float", "merge", "value", "yaml")

@@ -5,7 +5,9 @@ constructor, so nothing in the file can run code: only the standard scalar
 tags are accepted, anchors and aliases are refused where they are written (the
 'billion laughs' expansion needs them, and rule sets have no use for them),
 nesting depth and file size are bounded, and duplicate mapping keys -- which
-PyYAML silently resolves to the last one -- are reported.
+PyYAML silently resolves to the last one -- are reported.  A file in the
+writer's own layout is read by :mod:`.canonical_yaml` first, which gives the
+same document faster or declines, and only what it declines is read here.
 """
 
 from __future__ import annotations
