@@ -28,7 +28,7 @@ import yaml
 
 from .yaml_document import MAX_DEPTH, YamlDocument
 
-# a plain scalar's first character may not be an indicator (nor a space); these are refused wherever they are
+# what a plain scalar may not begin with ('-', '?' and ':' only where a space follows them)
 _INDICATORS = frozenset("-?:,[]{}#&*!|>'\"%@`")
 # characters that end or break a line, or that libyaml refuses, anywhere in the text: such a file takes the long way
 _UNSAFE_TEXT = re.compile("[\t\r\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f\u2028\u2029\ufeff\ufffe\uffff\ud800-\udfff]")
