@@ -112,7 +112,7 @@ def load_fitted(path: str | os.PathLike, *, cache: bool = True, folder: str | No
 
 def read_entry(entry: str, key: str, path: str) -> FittedRuleSet | None:
     """The fitted rule set in ``entry``, or None if it is missing, stale or unreadable."""
-    with collector_paused():
+    with collector_paused(long_lived=True):
         return _read_entry(entry, key, path)
 
 

@@ -46,15 +46,15 @@ class LoadResult:
 
 def load(path: str | os.PathLike, *, max_bytes: int = MAX_BYTES) -> RuleSet:
     """Load a rule-set file; raise :class:`RuleSetError` listing every error."""
-    # The parsed document is dropped inside the pause, so the collector's first pass after it walks the rule set
-    # alone, not the document's data and positions as well (a third of a 10,000-rule load).
-    with collector_paused():
+    # The parsed document is dropped inside the pause, so that what the collector keeps is the rule set alone,
+    # not the document's data and positions as well; the rule set lives on (long_lived).
+    with collector_paused(long_lived=True):
         return _strict(check_file(path, max_bytes=max_bytes))
 
 
 def loads(text: str, path: str = "<string>") -> RuleSet:
     """Load a rule set from a string (``path`` names it in errors)."""
-    with collector_paused():
+    with collector_paused(long_lived=True):
         return _strict(check_text(text, path))
 
 
