@@ -26,7 +26,7 @@ from itertools import accumulate
 
 import yaml
 
-from .yaml_document import MAX_DEPTH, YamlDocument
+from .yaml_document import MAX_DEPTH, YamlDocument, spaceless_firsts
 
 # what a plain scalar may not begin with ('-', '?' and ':' only where a space follows them)
 _INDICATORS = frozenset("-?:,[]{}#&*!|>'\"%@`")
@@ -43,11 +43,8 @@ _PLAIN_FIRST = r"(?:[^-?:,\[\]{}#&*!|>'\"%@` \n]|[-?:](?=[^ \n]))"
 _PLAIN = re.compile(_PLAIN_FIRST + _PLAIN_REST + r"\Z")
 
 _IMPLICIT = dict(yaml.SafeLoader.yaml_implicit_resolvers)
-_SPACELESS = frozenset(
-    "tag:yaml.org,2002:" + name for name in ("bool", "null", "int", "float", "merge", "value", "yaml")
-)
 _RESOLVABLE = frozenset(_IMPLICIT)
-_SPACELESS_FIRST = frozenset(first for first, pairs in _IMPLICIT.items() if all(tag in _SPACELESS for tag, _ in pairs))
+_SPACELESS_FIRST = spaceless_firsts(_IMPLICIT)
 _CONSTRUCT = {
     "tag:yaml.org,2002:null": yaml.constructor.SafeConstructor.construct_yaml_null,
     "tag:yaml.org,2002:bool": yaml.constructor.SafeConstructor.construct_yaml_bool,

@@ -69,3 +69,16 @@ class YamlDocument:
 def mark_span(path: str, mark) -> Span:
     """The 1-based span of a parser's (0-based) mark in ``path``."""
     return Span(path, mark.line + 1, mark.column + 1)
+
+
+# implicit tags whose resolver patterns (PyYAML's) never match a value with a space in it; timestamps may have one
+_SPACELESS_TAGS = frozenset(
+    "tag:yaml.org,2002:" + name for name in ("bool", "null", "int", "float", "merge", "value", "yaml")
+)
+
+
+def spaceless_firsts(implicit: dict) -> frozenset:
+    """The first characters of ``implicit`` (a resolver's first character -> (tag, pattern) pairs) all of whose
+    patterns refuse a value with a space: a plain scalar beginning with one of them and holding a space is a string.
+    """
+    return frozenset(first for first, pairs in implicit.items() if all(tag in _SPACELESS_TAGS for tag, _ in pairs))

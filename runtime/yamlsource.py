@@ -16,7 +16,7 @@ import yaml
 
 from .canonical_yaml import read_canonical
 from .errors import Diagnostic, Span
-from .yaml_document import MAX_BYTES, MAX_DEPTH, Path, YamlDocument, mark_span
+from .yaml_document import MAX_BYTES, MAX_DEPTH, Path, YamlDocument, mark_span, spaceless_firsts
 
 __all__ = ["MAX_BYTES", "MAX_DEPTH", "Path", "YamlDocument", "decode", "read_yaml"]
 
@@ -87,10 +87,6 @@ _STR = "tag:yaml.org,2002:str"
 _SEQ = "tag:yaml.org,2002:seq"
 _MAP = "tag:yaml.org,2002:map"
 _MERGE = "tag:yaml.org,2002:merge"
-# implicit tags whose resolver patterns (PyYAML's) never match a value with a space in it; timestamps may have one
-_SPACELESS = frozenset(
-    "tag:yaml.org,2002:" + name for name in ("bool", "null", "int", "float", "merge", "value", "yaml")
-)
 
 
 class _AnyCharacter(frozenset):
@@ -134,9 +130,7 @@ class _Converter:
             self.resolvable, self.spaceless = _ANY_CHARACTER, frozenset()
         else:
             self.resolvable = frozenset(self.implicit)
-            self.spaceless = frozenset(
-                first for first, pairs in self.implicit.items() if all(tag in _SPACELESS for tag, _ in pairs)
-            )
+            self.spaceless = spaceless_firsts(self.implicit)
         # without a '&' or a '*' in the text there is no anchor nor alias to refuse: read the events as they come
         if "&" not in doc.text and "*" not in doc.text:
             self.next_event = loader.get_event
