@@ -5,7 +5,9 @@ action), writes each to a YAML file, and measures in one run:
 
 - load: reading + validating the file, and fitting the matcher and topic
   estimator (what ``cuecard chat`` does before the first turn), uncached,
-  as the first load that writes the load cache, and as a cached load;
+  as the first load that writes the load cache, and as a cached load; the
+  garbage collector's share of the uncached load, and the reading alone
+  from the parser's events against the reader of the writer's layout;
 - per-turn latency (median, p99) of ``Interpreter.step`` on held-out
   utterances;
 - the same utterances through a nearest-neighbour baseline that searches every
@@ -41,12 +43,14 @@ import time
 import numpy as np
 from scipy import sparse
 
+from cuecard.runtime.bulk import collector_paused
 from cuecard.runtime.interpreter import Interpreter, State, Turn
 from cuecard.runtime.load_cache import ENVIRONMENT, load_fitted
 from cuecard.runtime.loader import load
 from cuecard.runtime.matcher import PostingLists
 from cuecard.runtime.model import Action, Condition, Effect, Rule, RuleSet, Topic
 from cuecard.runtime.writer import dump
+from cuecard.runtime.yamlsource import read_yaml
 
 TOPICS = ("alpha", "bravo", "charlie", "delta")
 RULES_PER_CUSTOMER_ACTION = 5  # one stateless rule + one per topic
@@ -159,15 +163,19 @@ def measure(n_rules: int, turns: int, folder: str, repeats: int = 3) -> dict:
     # runs measure the neighbours.
     uncached = []
     loaded = interp = None
+    collecting = _CollectorTime()
     for _ in range(repeats):
         del loaded, interp
         gc.collect()
+        collecting.seconds = 0.0
         t0 = time.perf_counter()
-        loaded = load(path)
-        t1 = time.perf_counter()
-        interp = Interpreter(loaded)
-        uncached.append((t1 - t0, time.perf_counter() - t1))
-    load_file_s, fit_s = min(uncached, key=sum)
+        with collecting:
+            loaded = load(path)
+            t1 = time.perf_counter()
+            interp = Interpreter(loaded)
+        uncached.append((t1 - t0, time.perf_counter() - t1, collecting.seconds))
+    load_file_s, fit_s, collector_s = min(uncached, key=lambda times: times[0] + times[1])
+    read_events_s, read_layout_s = reading_times(path, repeats)
     t2 = time.perf_counter()
     baseline = NearestNeighbour(interp)
     t3 = time.perf_counter()
@@ -218,6 +226,9 @@ def measure(n_rules: int, turns: int, folder: str, repeats: int = 3) -> dict:
         "repeats": repeats,
         "load_file_s": load_file_s,
         "fit_s": fit_s,
+        "collector_s": collector_s,
+        "read_events_s": read_events_s,
+        "read_layout_s": read_layout_s,
         "baseline_fit_s": t3 - t2,
         "first_cached_load_s": t4 - t3,
         "cached_load_s": cached_load_s,
@@ -232,6 +243,43 @@ def measure(n_rules: int, turns: int, folder: str, repeats: int = 3) -> dict:
         "match_accuracy": correct / len(queries),
         "nn_match_accuracy": nn_correct / len(queries),
     }
+
+
+class _CollectorTime:
+    """The seconds the cyclic garbage collector ran inside the block (``gc.callbacks``)."""
+
+    def __init__(self):
+        self.seconds, self._started = 0.0, None
+
+    def _callback(self, phase, info):
+        if phase == "start":
+            self._started = time.perf_counter()
+        elif self._started is not None:
+            self.seconds += time.perf_counter() - self._started
+
+    def __enter__(self):
+        gc.callbacks.append(self._callback)
+        return self
+
+    def __exit__(self, *exc):
+        gc.callbacks.remove(self._callback)
+
+
+def reading_times(path: str, repeats: int) -> tuple[float, float]:
+    """Seconds to read the file into a YAML document from the parser's events and by the writer's-layout reader.
+
+    Alternated, best of ``repeats`` each, the collector paused as ``load`` pauses it: the reading alone.
+    """
+    with open(path, encoding="utf-8") as fh:
+        text = fh.read()
+    events, layout = [], []
+    for _ in range(repeats):
+        for times, use_layout in ((events, False), (layout, True)):
+            with collector_paused():
+                started = time.perf_counter()
+                read_yaml(path, text, layout=use_layout)
+                times.append(time.perf_counter() - started)
+    return min(events), min(layout)
 
 
 CAMERA = os.path.join(
@@ -310,6 +358,9 @@ def main(argv=None) -> int:
             f"{r['cached_load_s'] + r['cached_interpreter_s']:>8.3f} {r['cache_entry_mb']:>8.1f}"
         )
     print("(aim at 10,000 rules: cached under 0.5 s, uncached under 2 s)")
+    print(f"\n{'rules':>6} {'read from events s':>18} {'read by layout s':>16} {'collector during uncached s':>27}")
+    for r in rows:
+        print(f"{r['rules']:>6} {r['read_events_s']:>18.3f} {r['read_layout_s']:>16.3f} {r['collector_s']:>27.3f}")
     if chat is not None:
         print(
             f"\ncuecard chat {chat['rules']}, first line answered after: {chat['uncached_s']:.2f} s uncached, "
