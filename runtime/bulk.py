@@ -9,13 +9,13 @@ remedy the CPython documentation gives for this case.
 
 A rule set that was built lives as long as its interpreter, and right after
 the pause the collector's young passes would still walk all of it, once per
-generation (0.10-0.19 s after a 10,000-rule load here, against 0.01-0.05 s
-with what follows).  ``long_lived`` hands everything alive to the oldest
-generation at the end of the pause instead (``gc.freeze`` then
-``gc.unfreeze``, which moves the frozen objects to the oldest generation):
-nothing is exempt from collection, a full collection still visits it, but no
-young pass does.  The objects the rest of the process made before the build
-move there too, so cyclic garbage among them waits for a full collection.
+generation (`benchmarks/runtime.py` prints the collector's share of a load).
+``long_lived`` hands everything alive to the oldest generation at the end of
+the pause instead (``gc.freeze`` then ``gc.unfreeze``, which moves the frozen
+objects to the oldest generation): nothing is exempt from collection, a full
+collection still visits it, but no young pass does.  The objects the rest of
+the process made before the build move there too, so cyclic garbage among
+them waits for a full collection.
 """
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 
 Reading a 10,000-rule set through libyaml made 370,000 events and twice as
 many marks, most of them for example utterances written one per line
-(``      - how much is it``), and that was half of an uncached load.  The
+(``      - how much is it``), a large part of an uncached load.  The
 writer's layout is a small part of YAML: block mappings and sequences
 indented by two, one scalar per line, plain or quoted on that line, ``[]``
 and ``{}``.  This reader takes exactly that part, line by line (a run of
