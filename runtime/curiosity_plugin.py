@@ -28,6 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .blas_threads import one_blas_thread
 from .errors import PluginError
 from .plugins import ObservedTurn, Scorer, load_weights_file
 from .rule_index import SILENCE, UNKNOWN
@@ -267,27 +268,6 @@ def forward(layers: Layers, customer: np.ndarray, agent: np.ndarray) -> np.ndarr
 SCOPES = ("all", "agent")
 
 
-_BLAS = None  # the process's BLAS libraries, found once (threadpoolctl inspects the loaded libraries)
-
-
-def _one_blas_thread():
-    """A context in which BLAS runs on one thread.
-
-    An online update is a few dozen products of vectors with matrices of some hundred rows.  BLAS splits
-    those over every core, and on two cores that made an update three times slower (its threads wake, wait
-    and spin for work that one core does in microseconds; worse beside torch's idle OpenMP threads after
-    training): 2.4-3.3 ms against 0.8 ms per update in the curiosity benchmark's process.  Limiting it costs
-    about 50 microseconds per update.
-    """
-    global _BLAS
-    if _BLAS is None:
-        from scipy.linalg import blas  # noqa: F401  (loaded before the libraries are listed)
-        from threadpoolctl import ThreadpoolController
-
-        _BLAS = ThreadpoolController()
-    return _BLAS.limit(limits=1, user_api="blas")
-
-
 def _rank_one(dtype):
     """``ger(alpha, x, y, a=m.T)``: m += alpha * outer(y, x) in place, BLAS's rank-one update for the dtype.
 
@@ -307,7 +287,7 @@ def adapt(
     first layer's row of the agent action (what this customer does after that action, and nothing else).
     Returns the new layers (the old ones untouched), the reaction's probability before and after, and the
     number of updates made."""
-    with _one_blas_thread():
+    with one_blas_thread():
         return _adapt(layers, customer, agent, target, th=th, limit=limit, rate=rate, scope=scope)
 
 

@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .blas_threads import one_blas_thread
+
 
 def fit_logistic(X, labels, classes, *, C: float, max_iter: int, tol: float = 1e-4) -> tuple[np.ndarray, np.ndarray]:
     """(coefficients, intercepts) for ``labels`` (one per row of ``X``) drawn from ``classes`` (sorted, two or more).
@@ -68,13 +70,14 @@ def fit_logistic(X, labels, classes, *, C: float, max_iter: int, tol: float = 1e
             return float((weights * loss).sum() / weight_sum) + penalty, grad.ravel(order="F")
 
         w0 = np.zeros(k * (n_features + 1))
-    result = minimize(
-        loss_gradient,
-        w0,
-        method="L-BFGS-B",
-        jac=True,
-        options={"maxiter": max_iter, "maxls": 50, "gtol": tol, "ftol": 64 * np.finfo(float).eps},
-    )
+    with one_blas_thread():  # L-BFGS-B calls BLAS for each of its many short vector operations
+        result = minimize(
+            loss_gradient,
+            w0,
+            method="L-BFGS-B",
+            jac=True,
+            options={"maxiter": max_iter, "maxls": 50, "gtol": tol, "ftol": 64 * np.finfo(float).eps},
+        )
     if len(classes) == 2:
         return result.x[None, :-1], result.x[-1:]
     W = result.x.reshape((len(classes), n_features + 1), order="F")

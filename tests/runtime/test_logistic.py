@@ -1,7 +1,10 @@
 import numpy as np
 import pytest
+import scipy.optimize
 from scipy import sparse
+from scipy.optimize import minimize
 from sklearn.linear_model import LogisticRegression
+from threadpoolctl import threadpool_info
 
 from cuecard.runtime.logistic import fit_logistic
 
@@ -35,3 +38,25 @@ def test_dense_input_and_extreme_scores_stay_finite():
     coef, intercept = fit_logistic(X, ["a", "a", "b", "b"], ["a", "b"], C=1e6, max_iter=200)
     assert np.all(np.isfinite(coef)) and np.all(np.isfinite(intercept))
     assert (X @ coef[0] + intercept[0])[2] > 0 > (X @ coef[0] + intercept[0])[0]
+
+
+def _blas_threads():
+    return sorted((lib["filepath"], lib["num_threads"]) for lib in threadpool_info() if lib["user_api"] == "blas")
+
+
+def test_the_fit_runs_blas_on_one_thread_and_gives_the_threads_back(monkeypatch):
+    """L-BFGS-B's short vector operations run on one BLAS thread (faster on shared cores); the setting is restored."""
+    before = _blas_threads()
+    during = []
+
+    def watched(*args, **kwargs):
+        during.append(_blas_threads())
+        return minimize(*args, **kwargs)
+
+    monkeypatch.setattr(scipy.optimize, "minimize", watched)
+    X, labels = _data(3)
+    fit_logistic(X, labels, sorted(set(labels)), C=1.0, max_iter=100)
+    assert len(during) == 1
+    assert [path for path, _ in during[0]] == [path for path, _ in before]  # numpy's BLAS and scipy's, both limited
+    assert all(threads == 1 for _, threads in during[0])
+    assert _blas_threads() == before
