@@ -4,7 +4,7 @@ Loading a 10,000-rule set analyses some 40,000 distinct example utterances,
 and making every n-gram of each as a string, then looking each string up,
 was a third of the load.  Here every utterance's words are stemmed once per
 distinct word, each n-gram is a number (its prefix's number and its last
-stem's), numbered densely by ``np.unique``, and a feature's string is made
+stem's), numbered densely (:func:`dense_numbering`), and a feature's string is made
 once, not once per utterance that says it.  The result is the same multiset
 of (utterance, feature) pairs ``analyze`` gives, which a test checks: stems
 hold no space, so a stem sequence and its joined string name each other.
@@ -65,8 +65,7 @@ def analyse_all(texts, ngram_range: tuple[int, int], masked, mask: str) -> Featu
             by_position = np.full(len(said), -1, dtype=np.int64)
             by_position[at] = gram
             at = np.flatnonzero(left >= n)
-            keys, gram = np.unique(by_position[at] * n_stems + stem[at + n - 1], return_inverse=True)
-            gram = gram.reshape(-1)
+            keys, gram = dense_numbering(by_position[at] * n_stems + stem[at + n - 1])
             prefix, last = (keys // n_stems).tolist(), (keys % n_stems).tolist()
             gram_names = [gram_names[p] + " " + stems[s] for p, s in zip(prefix, last)]
         if n >= low:
@@ -80,3 +79,29 @@ def analyse_all(texts, ngram_range: tuple[int, int], masked, mask: str) -> Featu
     names.extend("k:" + s for s, keyword in zip(stems, is_keyword.tolist()) if keyword)
     # every name occurs: the stems are those of words said, the n-grams those found
     return FeatureOccurrences(n_rows, names, np.concatenate(rows), np.concatenate(features))
+
+
+# np.unique sorts by quicksort; the keys here come in long runs already in order (one n-gram length's, utterance
+# by utterance), which a stable sort (timsort) merges in a fraction of the time: on a 10,000-rule set's 845,000
+# (utterance, feature) cells 7 against 47 ms, on its 230,000 bigram keys 9 against 28 ms.  Ties cannot tell the two
+# sorts apart in what these return.
+
+
+def distinct_counts(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``np.unique(keys, return_counts=True)``: the distinct keys, ascending, and how often each occurs."""
+    ordered = np.sort(keys, kind="stable")
+    first = np.ones(len(ordered), dtype=bool)
+    np.not_equal(ordered[1:], ordered[:-1], out=first[1:])
+    starts = np.flatnonzero(first)
+    return ordered[starts], np.diff(np.append(starts, len(ordered)))
+
+
+def dense_numbering(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``np.unique(keys, return_inverse=True)`` of a 1-d array: the distinct keys, ascending, and each key's index."""
+    order = np.argsort(keys, kind="stable")
+    ordered = keys[order]
+    first = np.ones(len(ordered), dtype=bool)
+    np.not_equal(ordered[1:], ordered[:-1], out=first[1:])
+    number = np.empty(len(ordered), dtype=np.intp)
+    number[order] = np.cumsum(first) - 1
+    return ordered[first], number

@@ -21,12 +21,13 @@ set's examples at load.
 from __future__ import annotations
 
 import math
+from bisect import bisect_left
 from collections import Counter
 
 import numpy as np
 from scipy import sparse
 
-from .bulk_analysis import FeatureOccurrences, analyse_all
+from .bulk_analysis import FeatureOccurrences, analyse_all, distinct_counts
 from .errors import ParameterError
 from .text import FUNCTION_STEMS, word_stems
 
@@ -120,7 +121,10 @@ class UtteranceVectorizer:
         # a few hundred distinct counts among tens of thousands of features: each logarithm taken once
         idf_of = {c: math.log((1 + n) / (1 + c)) + 1.0 for c in set(counts)}
         self.idf_ = np.array([idf_of[c] for c in counts], dtype=np.float64)
-        self.is_keyword_ = np.array([g.startswith("k:") for g in vocab], dtype=bool)
+        # sorted, the keywords ("k:" and a stem) are one run: from the first name at or after "k:" to the first at
+        # or after "k;" (";" follows ":")
+        self.is_keyword_ = np.zeros(len(vocab), dtype=bool)
+        self.is_keyword_[bisect_left(vocab, "k:") : bisect_left(vocab, "k;")] = True
         self.n_documents_ = n
         self._idf = self.idf_.tolist()
         self._keyword = self.is_keyword_.tolist()
@@ -227,7 +231,7 @@ class UtteranceVectorizer:
         known = found >= 0  # a feature the vocabulary does not hold weighs nothing
         n_rows, width = occurrences.n_rows, max(len(vocab), 1)
         # each (utterance, feature) once, with its count, sorted by utterance then feature (as sorted(counts))
-        cells, counts = np.unique(occurrences.row[known] * width + found[known], return_counts=True)
+        cells, counts = distinct_counts(occurrences.row[known] * width + found[known])
         row, feature = cells // width, cells % width
         indptr = np.zeros(n_rows + 1, dtype=np.int64)
         np.cumsum(np.bincount(row, minlength=n_rows), out=indptr[1:])
@@ -282,8 +286,7 @@ def _sums_in_order(values: np.ndarray, indptr: np.ndarray) -> np.ndarray:
 def _document_frequencies(occurrences: FeatureOccurrences, times: list) -> Counter:
     """Feature -> in how many utterances it occurs, utterance ``r`` counting ``times[r]`` times."""
     width = max(len(occurrences.names), 1)
-    # each (utterance, feature) once; np.unique's counts, as sorting: without them numpy 2.4 hashes, 40 times slower
-    cells, _ = np.unique(occurrences.row * width + occurrences.feature, return_counts=True)
+    cells, _ = distinct_counts(occurrences.row * width + occurrences.feature)  # each (utterance, feature) once
     times = np.asarray(times, dtype=np.int64)
     df = np.zeros(len(occurrences.names), dtype=np.int64)
     np.add.at(df, cells % width, times[cells // width])

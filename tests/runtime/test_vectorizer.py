@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from helpers import ROOT
 
-from cuecard.runtime.bulk_analysis import analyse_all
+from cuecard.runtime.bulk_analysis import analyse_all, dense_numbering, distinct_counts
 from cuecard.runtime.vectorizer import MASK, UtteranceVectorizer
 
 
@@ -70,3 +70,27 @@ def test_all_at_once_analysis_lists_what_analyze_lists(ngram_range, masked):
 def test_transform_needs_a_fit():
     with pytest.raises(RuntimeError, match="not fitted"):
         UtteranceVectorizer().transform(["hello"])
+
+
+@pytest.mark.parametrize("n", [0, 1, 2, 50, 5000])
+@pytest.mark.parametrize("high", [1, 7, 10**12])
+def test_keys_are_counted_and_numbered_as_np_unique_does(n, high):
+    rng = np.random.default_rng(n + high)
+    keys = rng.integers(0, high, n)
+    keys[: n // 2].sort()  # part in runs, as the analysis's keys come
+    for ours, theirs in [
+        (distinct_counts(keys), np.unique(keys, return_counts=True)),
+        (dense_numbering(keys), np.unique(keys, return_inverse=True)),
+    ]:
+        for mine, reference in zip(ours, theirs):
+            assert mine.dtype == reference.dtype and np.array_equal(mine, reference.reshape(-1))
+
+
+def test_the_keyword_features_are_the_names_marked_k():
+    texts = ["k k9 kite is a kayak", "the k is not a kite", "ka ke ki ko ku", "j l jj ll kk", "é è ü kö"]
+    vectorizer = UtteranceVectorizer().fit(texts)
+    names = list(vectorizer.vocabulary_)
+    assert any(name.startswith("k:") for name in names) and any(
+        name.startswith("k") and name[1:2] != ":" for name in names
+    )
+    assert vectorizer.is_keyword_.tolist() == [name.startswith("k:") for name in names]
