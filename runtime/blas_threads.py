@@ -4,11 +4,12 @@ BLAS splits even a dot product of a few hundred thousand numbers over every
 core.  For the short operations that dominate an online update or an L-BFGS
 iteration, its threads wake, wait and spin for work one core does in
 microseconds, and on a machine whose cores are shared they also fight the
-thread that does the work.  Measured on two cores: a curiosity plugin's online
-update took 2.4-3.3 ms against 0.8 ms on one thread (worse beside torch's idle
-OpenMP threads after training), and the topic estimator's fit on a 10,000-rule
-set 0.60-1.16 s against 0.34-0.48 s (L-BFGS-B's steps call BLAS for every
-vector operation).
+thread that does the work (worse beside torch's idle OpenMP threads after
+training).  Both users are of that kind: a curiosity plugin's online update (a
+few dozen products of vectors with matrices of some hundred rows) and the topic
+estimator's L-BFGS-B fit (BLAS for each vector operation over the coefficients);
+on two cores each ran faster on one thread (the commits that limited them give the
+figures).
 """
 
 from __future__ import annotations

@@ -82,8 +82,7 @@ def analyse_all(texts, ngram_range: tuple[int, int], masked, mask: str) -> Featu
 
 
 # np.unique sorts by quicksort; the keys here come in long runs already in order (one n-gram length's, utterance
-# by utterance), which a stable sort (timsort) merges in a fraction of the time: on a 10,000-rule set's 845,000
-# (utterance, feature) cells 7 against 47 ms, on its 230,000 bigram keys 9 against 28 ms.  Ties cannot tell the two
+# by utterance), which a stable sort (timsort) merges in a fraction of quicksort's time.  Ties cannot tell the two
 # sorts apart in what these return.
 
 
