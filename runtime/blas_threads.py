@@ -9,7 +9,8 @@ training).  Both users are of that kind: a curiosity plugin's online update (a
 few dozen products of vectors with matrices of some hundred rows) and the topic
 estimator's L-BFGS-B fit (BLAS for each vector operation over the coefficients);
 on two cores each ran faster on one thread (the commits that limited them give the
-figures).
+figures).  The limit is the process's while the block runs: BLAS called meanwhile
+from another thread runs on one thread too.
 """
 
 from __future__ import annotations
