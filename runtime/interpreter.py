@@ -575,17 +575,26 @@ NAMING_SHARE = 0.9  # of an action's examples, naming one topic's words: the act
 
 def _topic_named(examples, topic_words: dict) -> tuple[str, str] | None:
     """(topic, its word said most) when :data:`NAMING_SHARE` of two or more ``examples`` name that topic's words."""
-    if len(examples) < 2:
+    if len(examples) < 2 or not topic_words:
         return None
+    needed = NAMING_SHARE * len(examples)
     naming: Counter = Counter()  # topic -> examples naming it
     words: Counter = Counter()  # (topic, word) -> examples saying it
+    naming_none = 0
     for example in examples:
         said = {topic_words[s] for s in word_stems(example) if s in topic_words}
+        if not said:
+            naming_none += 1
+            # no topic can be named by enough examples any more: most actions name none, and a first turn
+            # placed on each of a large rule set's actions would otherwise read all their examples
+            if len(examples) - naming_none < needed:
+                return None
+            continue
         naming.update({topic for topic, _ in said})
         words.update(said)
     if not naming:
         return None
     topic, n = naming.most_common(1)[0]
-    if n < NAMING_SHARE * len(examples):
+    if n < needed:
         return None
     return topic, max((c, w) for (t, w), c in words.items() if t == topic)[1]
