@@ -9,7 +9,7 @@ action), writes each to a YAML file, and measures in one run:
   garbage collector's share of the uncached load, and the reading alone
   from the parser's events against the reader of the writer's layout;
 - per-turn latency (median, p99) of ``Interpreter.step`` on held-out
-  utterances;
+  utterances, each matched afresh (the memo of utterances heard before is off);
 - the same utterances through a nearest-neighbour baseline that searches every
   example utterance (section 4.6.1), twice: with the inverted index the
   interpreter's matcher uses (the strong baseline) and as one plain scipy
@@ -191,6 +191,10 @@ def measure(n_rules: int, turns: int, folder: str, repeats: int = 3) -> dict:
         cached.append((b - a, time.perf_counter() - b))
     cached_load_s, cached_interpreter_s = min(cached, key=sum)
     queries = (queries * (turns // len(queries) + 1))[:turns]
+    # Every timed turn is heard afresh, at every size: the smaller rule sets have fewer held-out queries than turns
+    # (40 at 100 rules, each coming back 50 times), and a turn the interpreter's memo of utterances already heard
+    # answers measures the memo, not the rule set.
+    interp.HEARD_KEPT = 0
     for text, _ in queries[:50]:  # warm caches on both sides
         interp.step(State(), Turn(text))
         baseline.match(text)
