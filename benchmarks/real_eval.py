@@ -129,6 +129,8 @@ def compile_cost(corpus: str, folder: str) -> dict:
         capture_output=True,
         text=True,
         cwd=folder,  # not a checkout: ./cuecard must not shadow the installed package
+        # the compile fits what it wrote into a load cache, as a user's does, but into the benchmark's own folder
+        env=dict(os.environ, CUECARD_CACHE_DIR=os.path.join(folder, "load-cache")),
     )
     seconds = time.perf_counter() - started
     if done.returncode != 0:
