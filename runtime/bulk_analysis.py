@@ -89,9 +89,7 @@ def analyse_all(texts, ngram_range: tuple[int, int], masked, mask: str) -> Featu
 def distinct_counts(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``np.unique(keys, return_counts=True)``: the distinct keys, ascending, and how often each occurs."""
     ordered = np.sort(keys, kind="stable")
-    first = np.ones(len(ordered), dtype=bool)
-    np.not_equal(ordered[1:], ordered[:-1], out=first[1:])
-    starts = np.flatnonzero(first)
+    starts = np.flatnonzero(_first_of_each(ordered))
     return ordered[starts], np.diff(np.append(starts, len(ordered)))
 
 
@@ -99,8 +97,14 @@ def dense_numbering(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``np.unique(keys, return_inverse=True)`` of a 1-d array: the distinct keys, ascending, and each key's index."""
     order = np.argsort(keys, kind="stable")
     ordered = keys[order]
-    first = np.ones(len(ordered), dtype=bool)
-    np.not_equal(ordered[1:], ordered[:-1], out=first[1:])
+    first = _first_of_each(ordered)
     number = np.empty(len(ordered), dtype=np.intp)
     number[order] = np.cumsum(first) - 1
     return ordered[first], number
+
+
+def _first_of_each(ordered: np.ndarray) -> np.ndarray:
+    """True where a sorted array's value differs from the one before it (and at the start)."""
+    first = np.ones(len(ordered), dtype=bool)
+    np.not_equal(ordered[1:], ordered[:-1], out=first[1:])
+    return first

@@ -592,8 +592,7 @@ def _topic_named(examples, topic_words: dict) -> tuple[str, str] | None:
             continue
         naming.update({topic for topic, _ in said})
         words.update(said)
-    if not naming:
-        return None
+    # some example named a topic: had none, the loop would have returned (two or more examples need more than one)
     topic, n = naming.most_common(1)[0]
     if n < needed:
         return None
