@@ -126,7 +126,7 @@ def cutree_hybrid(linkage: np.ndarray, distances: np.ndarray, **options) -> np.n
         labels[members] = k
     if params.pam_stage and tree_clusters:
         _pam_stage(labels, loose_groups, subtree_of, distances, params, len(tree_clusters))
-    return _renumber_by_size(labels)
+    return renumber_by_size(labels)
 
 
 def _qualifies(branch: _Branch, height: float, distances, params: TreeCutParams) -> bool:
@@ -225,7 +225,8 @@ def _pam_stage(labels, loose_groups, subtree_info, distances, params, n_clusters
             labels[group] = candidates[best] + 1
 
 
-def _renumber_by_size(labels: np.ndarray) -> np.ndarray:
+def renumber_by_size(labels: np.ndarray) -> np.ndarray:
+    """Cluster labels (0 = unassigned) numbered 1, 2, ... from the largest cluster down, ties by the old label."""
     ids, counts = np.unique(labels[labels > 0], return_counts=True)
     order = sorted(range(len(ids)), key=lambda i: (-counts[i], ids[i]))
     mapping = np.zeros(labels.max() + 1 if labels.size else 1, dtype=np.int64)

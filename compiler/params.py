@@ -22,6 +22,11 @@ PAIRS = ("agent", "all")
 RULES = ("smoothed", "argmax")
 EXAMPLES = ("typical", "covering")
 REPRESENTATIONS = ("ngram", "embedding", "ngram+embedding")
+CUTS = ("dynamic", "height")
+# SpeechClusteringParams.cut_height per representation of the clustered vectors: the middle of the heights at which
+# the height cut found DSTC11's development intents best (README, "Benchmarks"); cosine distances between stem n-gram
+# vectors run higher than between sentence embeddings
+CUT_HEIGHTS = {"ngram": 0.86, "embedding": 0.44}
 
 
 def _check(ok: bool, name: str, value, want: str) -> None:
@@ -39,6 +44,20 @@ class SpeechClusteringParams:
     # gold no better, and the clustering's time and memory grow with the square of the sample
     sample_size: int = 8_000
     seed: int = 0
+    # how the average-linkage tree is cut: "dynamic", Dynamic Tree Cut (the thesis), or "height": every merge up to
+    # cut_height kept, so each cluster's members are no farther from its parts, on average, than that cosine
+    # distance; clusters under min_cluster_size go to the second pass like the dynamic cut's leftovers.  On real
+    # customer-service utterances (DSTC11's development set) the height cut found the intents far better than the
+    # dynamic one, for n-grams and sentence embeddings alike (README, "Benchmarks": benchmarks/intent_clustering.py)
+    cut: str = "dynamic"
+    cut_height: float = CUT_HEIGHTS["ngram"]  # the compiler clusters stem n-grams; CUT_HEIGHTS has the embedding's
+
+    def as_dict(self) -> dict:
+        out = asdict(self)
+        if self.cut == "dynamic":
+            # written only when used: a compile without it is byte for byte what it was before it existed
+            del out["cut"], out["cut_height"]
+        return out
 
     def __post_init__(self):
         _check(
@@ -48,6 +67,8 @@ class SpeechClusteringParams:
             "an integer >= 2",
         )
         _check(self.deep_split in range(5), "deep_split", self.deep_split, "0, 1, 2, 3 or 4")
+        _check(self.cut in CUTS, "cut", self.cut, " or ".join(map(repr, CUTS)))
+        _check(0 < self.cut_height < 2, "cut_height", self.cut_height, "a cosine distance in (0, 2)")
         _check(0 < self.max_mean_distance <= 2, "max_mean_distance", self.max_mean_distance, "in (0, 2]")
         _check(0 < self.max_assign_distance <= 2, "max_assign_distance", self.max_assign_distance, "in (0, 2]")
         _check(
@@ -164,6 +185,7 @@ class CompileParams:
 
     def as_dict(self) -> dict:
         out = asdict(self)
+        out["speech"] = self.speech.as_dict()
         if not self.plugin_alternatives:
             # written only when used: a compile without it is byte for byte what it was before it existed
             del out["plugin_alternatives"]
@@ -213,6 +235,8 @@ def params_from_options(preset: str | None = None, **options) -> CompileParams:
     defaults = CompileParams()
     speech = {k: given.pop(k) for k in list(given) if k in SpeechClusteringParams.__dataclass_fields__}
     topics = {k: given.pop(k) for k in list(given) if k in TopicParams.__dataclass_fields__}
+    if "cut_height" in speech and speech.get("cut", defaults.speech.cut) != "height":
+        raise ParameterError("cut_height is the height cut's: give cut='height' with it (--cut height)")
     unknown = sorted(
         set(given) - set(CompileParams.__dataclass_fields__) | {k for k in given if k in ("speech", "topics")}
     )

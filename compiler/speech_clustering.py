@@ -1,8 +1,9 @@
 """Speech clustering (thesis section 4.3.6): utterances of one role -> speech clusters (the actions stage's algorithm).
 
 Average-linkage hierarchical clustering on cosine distance, cut by Dynamic
-Tree Cut, then the second pass: clusters whose members are far apart on
-average (noisy clusters) are dropped, and their members -- with everything
+Tree Cut (or, with ``cut="height"``, at one height: :func:`height_cut`), then
+the second pass: clusters whose members are far apart on average (noisy
+clusters) are dropped, and their members -- with everything
 the cut left unassigned -- go to the nearest remaining centroid unless it is
 farther than ``max_assign_distance``; the rest stay unclustered.  Beyond
 ``sample_size`` utterances a deterministic sample is clustered and the others
@@ -17,9 +18,9 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy import sparse
-from scipy.cluster.hierarchy import linkage
+from scipy.cluster.hierarchy import fcluster, linkage
 
-from .dynamic_tree_cut import cutree_hybrid
+from .dynamic_tree_cut import cutree_hybrid, renumber_by_size
 from .params import SpeechClusteringParams
 from .progress import advance
 from .workers import partitions
@@ -110,6 +111,24 @@ def condensed_cosine_distances(vectors: sparse.csr_matrix, block: int = 2048) ->
     return out
 
 
+def height_cut(tree: np.ndarray, height: float, min_cluster_size: int) -> np.ndarray:
+    """Cluster labels (0 = unassigned) cutting a linkage ``tree`` at ``height``, numbered from the largest down.
+
+    Every merge at or below ``height`` is kept; a cluster of fewer than
+    ``min_cluster_size`` members is left unassigned, as the dynamic cut
+    leaves what it cannot place.
+
+    >>> from scipy.cluster.hierarchy import linkage
+    >>> points = np.array([[0.0], [0.1], [0.2], [5.0], [5.1], [9.0]])
+    >>> height_cut(linkage(points, method="average"), 1.0, 2).tolist()
+    [1, 1, 1, 2, 2, 0]
+    """
+    flat = fcluster(tree, height, criterion="distance")
+    ids, counts = np.unique(flat, return_counts=True)
+    sizes = counts[np.searchsorted(ids, flat)]
+    return renumber_by_size(np.where(sizes >= min_cluster_size, flat, 0))
+
+
 def cluster_speech(
     vectors: sparse.csr_matrix, params: SpeechClusteringParams | None = None, workers=None
 ) -> SpeechClusters:
@@ -124,17 +143,26 @@ def cluster_speech(
     condensed = condensed_cosine_distances(sub)
     tree = linkage(condensed, method="average")
     del condensed
-    distances = cosine_distances(sub)  # again, now that linkage's copy is gone: the cut reads it square
-    cut = cutree_hybrid(tree, distances, min_cluster_size=params.min_cluster_size, deep_split=params.deep_split) - 1
-    # second pass: drop noisy clusters
-    keep = []
-    for k in range(cut.max() + 1):
-        members = np.flatnonzero(cut == k)
-        block = distances[np.ix_(members, members)]
-        mean = block.sum() / max(len(members) * (len(members) - 1), 1)
-        if mean <= params.max_mean_distance:
-            keep.append(k)
-    del distances
+    if params.cut == "height" and params.cut_height <= params.max_mean_distance:
+        # no cluster can be noisy: its members' mean distance is a mean of merge heights, none above cut_height
+        cut = height_cut(tree, params.cut_height, params.min_cluster_size) - 1
+        keep = list(range(cut.max() + 1))
+    else:
+        distances = cosine_distances(sub)  # again, now that linkage's copy is gone: the cut reads it square
+        if params.cut == "height":
+            cut = height_cut(tree, params.cut_height, params.min_cluster_size) - 1
+        else:
+            cut = cutree_hybrid(tree, distances, min_cluster_size=params.min_cluster_size, deep_split=params.deep_split)
+            cut -= 1
+        # second pass: drop noisy clusters
+        keep = []
+        for k in range(cut.max() + 1):
+            members = np.flatnonzero(cut == k)
+            block = distances[np.ix_(members, members)]
+            mean = block.sum() / max(len(members) * (len(members) - 1), 1)
+            if mean <= params.max_mean_distance:
+                keep.append(k)
+        del distances
     remap = np.full(cut.max() + 2, UNCLUSTERED, dtype=np.int64)  # index -1 (unassigned) hits the last slot
     remap[np.array(keep, dtype=np.int64)] = np.arange(len(keep))
     sample_labels = remap[cut]

@@ -227,6 +227,18 @@ def _add_tuning(p):
         "--deep-split", type=int, choices=range(5), help=f"Dynamic Tree Cut deepSplit 0-4 (default {speech.deep_split})"
     )
     tuning.add_argument(
+        "--cut",
+        choices=("dynamic", "height"),
+        help="how the speech clustering's tree is cut: 'dynamic', Dynamic Tree Cut (default, the thesis), or "
+        "'height', at one cosine distance (--cut-height), which found real customers' intents better",
+    )
+    tuning.add_argument(
+        "--cut-height",
+        type=float,
+        help=f"with --cut height: the height (default {speech.cut_height:g}, measured for the n-grams the "
+        "compiler clusters)",
+    )
+    tuning.add_argument(
         "--sample-size", type=int, help=f"cluster at most this many utterances per role (default {speech.sample_size})"
     )
     tuning.add_argument(
@@ -573,6 +585,8 @@ CURIOSITY_ALTERNATIVES = 4  # the rule's action and four more: the thesis's k = 
 COMPILE_OPTIONS = (
     "min_cluster_size",
     "deep_split",
+    "cut",
+    "cut_height",
     "sample_size",
     "max_assign_distance",
     "theta1",

@@ -219,6 +219,23 @@ def test_compile_preset_human_writes_the_departures_for_human_corpora(tmp_path):
     assert bad.returncode == 2 and "invalid choice: 'people'" in bad.stderr
 
 
+def test_compile_cut_height_clusters_at_one_height_and_says_so_in_the_file(tmp_path):
+    from cuecard.runtime.loader import load
+
+    sample = os.path.join(ROOT, "examples", "travel_agent", "corpus.jsonl")
+    dynamic, height = tmp_path / "dynamic.yaml", tmp_path / "height.yaml"
+    assert cuecard("compile", sample, "-o", str(dynamic), "--no-cache").returncode == 0
+    result = cuecard("compile", sample, "-o", str(height), "--no-cache", "--cut", "height", "--cut-height", "0.5")
+    assert result.returncode == 0, result.stderr
+    speech = dict(load(str(height)).compiled)["params"]["speech"]
+    assert speech["cut"] == "height" and speech["cut_height"] == 0.5
+    assert "cut" not in dict(load(str(dynamic)).compiled)["params"]["speech"]  # the default writes what it wrote before
+    assert height.read_text() != dynamic.read_text()
+    alone = cuecard("compile", sample, "-o", str(tmp_path / "alone.yaml"), "--cut-height", "0.5")
+    assert alone.returncode == 1 and "Traceback" not in alone.stderr
+    assert "cut_height is the height cut's" in alone.stderr and not (tmp_path / "alone.yaml").exists()
+
+
 @pytest.mark.parametrize("name", ["camrest676", "star_bank", "star_hotel", "star_weather"])
 def test_the_rule_sets_compiled_from_real_corpora_pass_their_conversation_tests(name):
     result = cuecard("test", os.path.join(ROOT, "rules", "compiled", f"{name}.yaml"), "-q")
