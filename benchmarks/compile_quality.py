@@ -60,6 +60,8 @@ THESIS = {"topics": 5, "in_right_topic": 0.90, "clustered": 0.82, "matching": 0.
 PARAMETERS = (
     "min_cluster_size",
     "deep_split",
+    "cut",
+    "cut_height",
     "theta1",
     "theta2",
     "theta3",
@@ -77,7 +79,7 @@ PARAMETERS = (
     "sample_size",
     "representation",
 )
-TEXT_PARAMETERS = ("pairs", "examples", "rules", "seeding", "representation")
+TEXT_PARAMETERS = ("pairs", "examples", "rules", "seeding", "representation", "cut")
 SWITCHES = ("after_rules", "answer_families", "topic_rule_check")  # departures that are off by default
 
 
