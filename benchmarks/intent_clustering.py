@@ -22,7 +22,8 @@ representation, or each of ``--cut-height``'s), both by default.
 
 ``--data`` is a folder holding ``utterances.jsonl`` (``utterance``, ``intent``
 per line, the challenge's format); ``--scenario`` simulates that scenario's
-corpus per seed and takes its customer turns' gold intents.
+corpus per seed and takes its customer turns' gold intents; ``--corpus`` takes
+a corpus file's (``cuecard corpus import camrest676``: the user's acts).
 """
 
 from __future__ import annotations
@@ -156,13 +157,27 @@ def simulated_corpus(scenario: str, seed: int, n: int):
     from cuecard.simulation.scenario import load_scenario
     from cuecard.simulation.simulator import simulate
 
+    return (f"{scenario} seed {seed}", *customer_intents(simulate(load_scenario(scenario), n, seed=seed)))
+
+
+def recorded_corpus(path: str):
+    """A cuecard corpus file's customer turns and their gold intents (an imported CamRest676's: the user acts)."""
+    from cuecard.corpus.readers import read_corpus
+
+    texts, gold = customer_intents(read_corpus(path))
+    if not texts:
+        raise SystemExit(f"{path}: no customer turn has a gold intent")
+    return os.path.basename(path), texts, gold
+
+
+def customer_intents(interactions) -> tuple[list[str], list[str]]:
     texts, gold = [], []
-    for interaction in simulate(load_scenario(scenario), n, seed=seed):
+    for interaction in interactions:
         for turn in interaction.turns:
             if turn.speaker == "customer" and turn.text and (turn.gold or {}).get("intent"):
                 texts.append(turn.text)
                 gold.append(turn.gold["intent"])
-    return f"{scenario} seed {seed}", texts, gold
+    return texts, gold
 
 
 def seeds_of(text: str) -> list[int]:
@@ -177,6 +192,7 @@ def main(argv=None) -> int:
     source = parser.add_mutually_exclusive_group(required=True)
     source.add_argument("--data", help="a folder holding utterances.jsonl (utterance, intent per line)")
     source.add_argument("--scenario", help="a simulator scenario: its customer turns' gold intents")
+    source.add_argument("--corpus", help="a cuecard corpus file: its customer turns' gold intents")
     parser.add_argument("--seeds", default="0-4", help="with --scenario: seeds, '0-4' or '0,2' (default 0-4)")
     parser.add_argument("--interactions", type=int, default=192, help="with --scenario: interactions per seed")
     parser.add_argument("--representation", default="ngram,embedding", help="comma-separated: ngram, embedding")
@@ -242,6 +258,8 @@ def main(argv=None) -> int:
             return 0
         corpora = [challenge_corpus(args.data)]
         corpora += list(intent_subsets(*corpora[0], args.intent_subsets))
+    elif args.corpus:
+        corpora = [recorded_corpus(args.corpus)]
     else:
         corpora = [simulated_corpus(args.scenario, seed, args.interactions) for seed in seeds_of(args.seeds)]
     embedder = EncodedOnce(SentenceEmbedder()) if "embedding" in representations else None
