@@ -143,7 +143,7 @@ def cluster_speech(
     condensed = condensed_cosine_distances(sub)
     tree = linkage(condensed, method="average")
     del condensed
-    if params.cut == "height" and params.cut_height <= params.max_mean_distance:
+    if params.cut == "height" and params.cut_height < params.max_mean_distance:
         # no cluster can be noisy: its members' mean distance is a mean of merge heights, none above cut_height
         cut = height_cut(tree, params.cut_height, params.min_cluster_size) - 1
         keep = list(range(cut.max() + 1))
