@@ -206,8 +206,8 @@ def main(argv=None) -> int:
         type=int,
         default=0,
         metavar="N",
-        help="with --data: also N corpora of half the intents each, drawn at random (seeded), to see how the "
-        "scores move with what a corpus holds (default 0)",
+        help="with --data or --corpus: also N corpora of half the intents each, drawn at random (seeded), to see "
+        "how the scores move with what a corpus holds (default 0)",
     )
     parser.add_argument(
         "--cut",
@@ -257,11 +257,12 @@ def main(argv=None) -> int:
             print(f"skipped: {args.data} holds no utterances.jsonl", file=sys.stderr)
             return 0
         corpora = [challenge_corpus(args.data)]
-        corpora += list(intent_subsets(*corpora[0], args.intent_subsets))
     elif args.corpus:
         corpora = [recorded_corpus(args.corpus)]
     else:
         corpora = [simulated_corpus(args.scenario, seed, args.interactions) for seed in seeds_of(args.seeds)]
+    if args.intent_subsets and not args.scenario:
+        corpora += list(intent_subsets(*corpora[0], args.intent_subsets))
     embedder = EncodedOnce(SentenceEmbedder()) if "embedding" in representations else None
     results = []
     print(f"speech clustering {params}, cut as each row says")
@@ -279,7 +280,7 @@ def main(argv=None) -> int:
     for representation in representations:
         for cut in dict.fromkeys(r["cut"] for r in results if r["representation"] == representation):
             mine = [r for r in results if r["representation"] == representation and r["cut"] == cut]
-            if args.data and args.intent_subsets:
+            if args.intent_subsets and not args.scenario:
                 mine = mine[1:]  # the halves alone: the whole corpus has its row above
             if len(mine) > 1:
                 cells = []
