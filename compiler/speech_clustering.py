@@ -111,6 +111,12 @@ def condensed_cosine_distances(vectors: sparse.csr_matrix, block: int = 2048) ->
     return out
 
 
+def _mean_distance(distances: np.ndarray, members: np.ndarray) -> float:
+    """The mean distance between two different members (the diagonal is zero)."""
+    block = distances[np.ix_(members, members)]
+    return block.sum() / max(len(members) * (len(members) - 1), 1)
+
+
 def height_cut(tree: np.ndarray, height: float, min_cluster_size: int) -> np.ndarray:
     """Cluster labels (0 = unassigned) cutting a linkage ``tree`` at ``height``, numbered from the largest down.
 
@@ -143,26 +149,18 @@ def cluster_speech(
     condensed = condensed_cosine_distances(sub)
     tree = linkage(condensed, method="average")
     del condensed
-    if params.cut == "height" and params.cut_height < params.max_mean_distance:
-        # no cluster can be noisy: its members' mean distance is a mean of merge heights, none above cut_height
+    # a height cut under the noise bar leaves no noisy cluster (its members' mean distance is a mean of merge heights,
+    # none above the height), so it needs no square matrix; the dynamic cut reads it
+    noise_possible = params.cut == "dynamic" or params.cut_height >= params.max_mean_distance
+    distances = cosine_distances(sub) if noise_possible else None  # again, now that linkage's copy is gone
+    if params.cut == "height":
         cut = height_cut(tree, params.cut_height, params.min_cluster_size) - 1
-        keep = list(range(cut.max() + 1))
     else:
-        distances = cosine_distances(sub)  # again, now that linkage's copy is gone: the cut reads it square
-        if params.cut == "height":
-            cut = height_cut(tree, params.cut_height, params.min_cluster_size) - 1
-        else:
-            cut = cutree_hybrid(tree, distances, min_cluster_size=params.min_cluster_size, deep_split=params.deep_split)
-            cut -= 1
-        # second pass: drop noisy clusters
-        keep = []
-        for k in range(cut.max() + 1):
-            members = np.flatnonzero(cut == k)
-            block = distances[np.ix_(members, members)]
-            mean = block.sum() / max(len(members) * (len(members) - 1), 1)
-            if mean <= params.max_mean_distance:
-                keep.append(k)
-        del distances
+        cut = cutree_hybrid(tree, distances, min_cluster_size=params.min_cluster_size, deep_split=params.deep_split) - 1
+    keep = list(range(cut.max() + 1))
+    if distances is not None:  # second pass: drop noisy clusters
+        keep = [k for k in keep if _mean_distance(distances, np.flatnonzero(cut == k)) <= params.max_mean_distance]
+    del distances
     remap = np.full(cut.max() + 2, UNCLUSTERED, dtype=np.int64)  # index -1 (unassigned) hits the last slot
     remap[np.array(keep, dtype=np.int64)] = np.arange(len(keep))
     sample_labels = remap[cut]
