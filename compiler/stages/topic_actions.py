@@ -165,9 +165,12 @@ def _redrafted(before: CompileState, after: CompileState, topic_of_part: dict) -
         topic = topic_of_part.get(speech_id(action_id))
         if topic is not None:
             parts_by_topic[topic].append(action_id)
+    # a part may keep the split cluster's id (its typical utterance gave the same slug): it belongs to its own topic
+    # alone then, where it keeps its place, and is no longer in the topic the whole cluster was in
     topics = []
     for t in before.draft.topics:
-        members = tuple(a for a in t.actions if a in known) + tuple(parts_by_topic.get(t.id, ()))
-        triggers = tuple(a for a in t.triggers if a in known) + tuple(parts_by_topic.get(t.id, ()))
+        kept = lambda a, t=t: a in known and topic_of_part.get(speech_id(a), t.id) == t.id  # noqa: E731
+        members = tuple(dict.fromkeys((*(a for a in t.actions if kept(a)), *parts_by_topic.get(t.id, ()))))
+        triggers = tuple(dict.fromkeys((*(a for a in t.triggers if kept(a)), *parts_by_topic.get(t.id, ()))))
         topics.append(Topic(t.id, members, triggers, t.description, t.words))
     return replace(before.draft, actions=tuple(after.catalogue.values()), topics=tuple(topics))

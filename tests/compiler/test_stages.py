@@ -18,7 +18,9 @@ from cuecard.compiler.state import CompileState, Exchange, Sequence, located_id,
 from cuecard.corpus.readers import read_corpus
 from cuecard.runtime.errors import CuecardError, ParameterError
 from cuecard.runtime.interpreter import Interpreter
+from cuecard.runtime.loader import loads
 from cuecard.runtime.model import Action, RuleSet, Topic
+from cuecard.runtime.writer import dump
 from cuecard.simulation.scenario import load_scenario
 from cuecard.simulation.simulator import simulate
 
@@ -137,6 +139,13 @@ def test_topic_actions_split_the_answers_two_packages_share_a_phrase_in():
     assert sum(a.id.startswith("is_there_anything_else") for a in split.actions) == sum(
         a.id.startswith("is_there_anything_else") for a in mixed.actions
     )
+    # a part that kept the cluster's id is its own topic's alone, listed once (seed 0 listed two parts twice, and a
+    # seed-4 compile under the embedding made one the trigger of two topics, a file that did not load)
+    for topic in split.topics:
+        assert len(set(topic.actions)) == len(topic.actions) and len(set(topic.triggers)) == len(topic.triggers)
+    triggered = Counter(a for topic in split.topics for a in topic.triggers)
+    assert max(triggered.values()) == 1
+    assert loads(dump(split)) is not None  # loads: no trigger of two topics
 
 
 def test_plugin_alternatives_list_the_rarer_replies_too():
