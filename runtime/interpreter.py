@@ -51,6 +51,7 @@ from .plugins import ObservedTurn, load_scorers
 from .rule_index import SILENCE, UNKNOWN, customer_key, holds, index_rules
 from .text import stem_word, tokens, word_stems
 from .typed_words import TopicWordSlips
+from .word_meanings import TopicWordMeanings
 
 
 @dataclass(frozen=True)
@@ -205,6 +206,7 @@ class Interpreter:
             for word in topic.words:
                 self.topic_words.setdefault(stem_word(word), (topic.id, word))
         self.topic_word_slips = TopicWordSlips(self.topic_words, self._texts, edits=ruleset.matcher.word_typos)
+        self.topic_word_meanings = _word_meanings(ruleset, self.topic_words)
         self._topic_named_by: dict = {}  # customer action -> the topic its examples name, worked out when heard
         self.agent_topic = ruleset.triggers_of("agent")  # agent action -> the topic saying it moves the state to
         self._index_rules()
@@ -406,10 +408,15 @@ class Interpreter:
         # interesting" is like no action well enough to be placed, and still names the cruise.
         heard_words = best is not None and similarity >= self.ruleset.matcher.word_threshold
         said = dict(self.topic_words[s] for s in stems if s in self.topic_words) if heard_words else {}
-        if heard_words and self.topic_word_slips:  # "lodon": a topic word typed with a slip (see .typed_words)
-            for word, stem in zip(tokens(text), stems):
-                if stem not in self.topic_words and (slip := self.topic_word_slips.find(word)) is not None:
-                    said.setdefault(*slip)
+        unread = [w for w, s in zip(tokens(text), stems) if s not in self.topic_words] if heard_words else []
+        if unread and self.topic_word_slips:  # "lodon": a topic word typed with a slip (see .typed_words)
+            slips = {word: slip for word in unread if (slip := self.topic_word_slips.find(word)) is not None}
+            for slip in slips.values():
+                said.setdefault(*slip)
+            unread = [word for word in unread if word not in slips]
+        if unread and self.topic_word_meanings:  # "the england one": a topic word in other words (.word_meanings)
+            for meant in self.topic_word_meanings.find(unread).values():
+                said.setdefault(*meant)
         return Hearing(
             ranked=ranked,
             understood=understood,
@@ -597,3 +604,27 @@ def _topic_named(examples, topic_words: dict) -> tuple[str, str] | None:
     if n < needed:
         return None
     return topic, max((c, w) for (t, w), c in words.items() if t == topic)[1]
+
+
+def _word_meanings(ruleset: RuleSet, topic_words: dict) -> TopicWordMeanings | None:
+    """The reader of topic words said in other words, where the rule set is matched by a sentence embedding."""
+    threshold = ruleset.matcher.word_meaning
+    if ruleset.matcher.representation is None or not threshold or not topic_words:
+        return None
+    from .representation import shared_embedder  # the embedding's module loads only where a rule set asks for it
+
+    def customer_texts():
+        for action in ruleset.actions:
+            if action.role == "customer":
+                yield from action.examples
+
+    def agent_texts():
+        out = {}
+        for topic in ruleset.topics:
+            for action_id in topic.actions:
+                action = ruleset.action(action_id)
+                if action.role == "agent":
+                    out.setdefault(topic.id, []).extend(action.utterances)
+        return out
+
+    return TopicWordMeanings(topic_words, customer_texts, agent_texts, shared_embedder(), threshold=threshold)

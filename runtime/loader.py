@@ -168,6 +168,7 @@ class _Builder:
             topic_from_examples=matcher.get("topic_from_examples", True) is not False,
             representation=_representation(representation),
             embedding_share=_number(representation.get("share"), MatcherSettings.embedding_share),
+            word_meaning=_number(representation.get("word_meaning"), MatcherSettings.word_meaning),
         )
         compiled = self.data.get("compiled")
         return RuleSet(

@@ -177,6 +177,9 @@ class MatcherSettings:
     representation: tuple[str, str] | None = None
     # with a representation: the embedding's share of an utterance's similarity, the n-grams' the rest (1: none)
     embedding_share: float = 1.0
+    # with a representation: the cosine a word no customer example uses must reach to a topic word to count as it
+    # (see runtime.word_meanings); 0: off
+    word_meaning: float = 0.45
 
 
 @dataclass(frozen=True)

@@ -47,6 +47,8 @@ def to_data(ruleset: RuleSet) -> dict:
             out["matcher"]["representation"] = {"name": m.representation[0], "sha256": m.representation[1]}
             if m.embedding_share != MatcherSettings.embedding_share:
                 out["matcher"]["representation"]["share"] = m.embedding_share
+            if m.word_meaning != MatcherSettings.word_meaning:
+                out["matcher"]["representation"]["word_meaning"] = m.word_meaning
     if ruleset.locations:
         out["locations"] = list(ruleset.locations)
     out["actions"] = {a.id: _action(a) for a in ruleset.actions}

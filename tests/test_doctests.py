@@ -6,6 +6,7 @@ import pytest
 MODULES = [
     f"cuecard.runtime.{m}"
     for m in ("loader", "rule_parser", "rule_text", "text", "vectorizer", "matcher", "interpreter", "lint")
+    + ("word_meanings",)
 ]
 MODULES += [f"cuecard.corpus.{m}" for m in ("readers", "turn_taking", "stats")]
 MODULES += [

@@ -151,6 +151,17 @@ dialogues:
       not:
       - three thousand dollars
       - eight thousand dollars
+- name: switch desert->london included
+  turns:
+  - customer: morning
+  - customer: i saw an ad for your morocco adventure
+  - customer: the england one caught my eye
+  - customer: what do i get for my money
+    expect:
+      says: flights a central hotel and one theater ticket
+      not:
+      - flights the camel caravan tent camps and all meals
+      - your cabin all meals and the expedition gear
 - name: single london activities
   turns:
   - customer: hey
@@ -172,6 +183,16 @@ dialogues:
       not:
       - camel trekking sandboarding and stargazing
       - penguin watching kayaking among icebergs and zodiac landings
+- name: single london company
+  turns:
+  - customer: hiya
+  - customer: the england one caught my eye
+  - customer: how big is the group
+    expect:
+      says: you travel on your own with a city guide on the first day
+      not:
+      - a group of eight travelers with a desert survival guide
+      - about a hundred passengers and a team of naturalist guides
 - name: switch desert->london company
   turns:
   - customer: morning

@@ -2502,8 +2502,6 @@ topics:
       - it_lasts_fourteen_nights
       - that_is_fourteen_nights_if_that_helps
       - three_thousand_dollars_in_total
-      - that_is_three_thousand_dollars_so_it_should
-      - that_is_three_thousand_dollars_which_is_good
       - it_goes_to_the_sahara_desert_in_morocco_2
     triggers:
       - a_group_of_eight_travelers_with_a_desert
@@ -2537,8 +2535,6 @@ topics:
       - that_is_the_sahara_desert_in_morocco_starting
       - that_is_fourteen_nights_if_that_helps
       - the_sahara_desert_in_morocco_starting_2
-      - that_is_three_thousand_dollars_so_it_should
-      - that_is_three_thousand_dollars_which_is_good
       - it_goes_to_the_sahara_desert_in_morocco_2
     words:
       - desert
