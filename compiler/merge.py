@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 from cuecard.runtime.atomic_files import atomic_write_text
 from cuecard.runtime.errors import CompileError, RuleSetError
-from cuecard.runtime.loader import load
+from cuecard.runtime.loader import load, loads
 from cuecard.runtime.model import RuleSet, Topic
 from cuecard.runtime.writer import dump
 
@@ -113,7 +113,16 @@ def emit(
                     "Fix it, or pass --force to replace it (the old file is kept as .bak)."
                 ) from None
     merged, diff = merge(compiled, previous)
+    text = dump(merged)
+    try:
+        loads(text, path)
+    except RuleSetError as exc:
+        # the file the runtime and lint would refuse is never written: the old one, if any, stays as it was
+        raise CompileError(
+            f"{path}: the compiled rule set would not load, so nothing was written (a fault of cuecard's compiler, "
+            f"or of the file's hand-written parts it keeps; please report it):\n{exc.render()}"
+        ) from None
     backup = None
     if not dry_run:
-        backup = atomic_write_text(path, dump(merged), backup=os.path.exists(path))
+        backup = atomic_write_text(path, text, backup=os.path.exists(path))
     return merged, diff, backup

@@ -1,6 +1,7 @@
 """The compiler end to end on the bundled 50-interaction travel-agent sample."""
 
 import os
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -12,6 +13,7 @@ from cuecard.compiler.pipeline import compile_corpus
 from cuecard.compiler.topic_clustering import cluster_topics, fits, support_matrix
 from cuecard.corpus.model import strip_gold
 from cuecard.corpus.readers import read_corpus
+from cuecard.runtime.errors import CompileError
 from cuecard.runtime.interpreter import Interpreter, Session
 from cuecard.runtime.lint import lint_file
 from cuecard.runtime.loader import load
@@ -106,6 +108,29 @@ def test_a_failed_compile_leaves_the_old_file(tmp_path):
     assert target.read_text() == "keep me\n"
     refused = cuecard("compile", SAMPLE, "-o", str(target), "--dry-run")
     assert refused.returncode == 1 and "--force" in refused.stderr
+
+
+def test_a_compiled_rule_set_that_would_not_load_is_never_written(compiled, tmp_path):
+    """The topic-actions fault of an earlier release: an action the trigger of two topics (CC105)."""
+    ruleset, _ = compiled
+    agent = next(a for t in ruleset.topics for a in t.triggers)
+    owner = next(t for t in ruleset.topics if agent in t.triggers)
+    other = next(t for t in ruleset.topics if t.id != owner.id)
+    broken = replace(
+        ruleset,
+        topics=tuple(replace(t, triggers=t.triggers + (agent,)) if t.id == other.id else t for t in ruleset.topics),
+    )
+    target = tmp_path / "rules.yaml"
+    emit(ruleset, str(target))
+    before = target.read_text()
+    for dry_run in (False, True):
+        with pytest.raises(CompileError, match="would not load, so nothing was written") as caught:
+            emit(broken, str(target), dry_run=dry_run)
+        assert "CC105" in str(caught.value) and agent in str(caught.value)
+    assert target.read_text() == before and not list(tmp_path.glob("*.bak"))
+    with pytest.raises(CompileError):
+        emit(broken, str(tmp_path / "new.yaml"))
+    assert not (tmp_path / "new.yaml").exists()
 
 
 def test_compile_cli_dry_run(tmp_path):
