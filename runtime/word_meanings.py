@@ -76,7 +76,8 @@ class TopicWordMeanings:
         self._customer_texts, self._agent_texts = customer_texts, agent_texts
         self._known: frozenset | None = None
         self._spoken: dict | None = None
-        self._targets: np.ndarray | None = None
+        self._targets: np.ndarray | None = None  # the topic words' embeddings, and each one's topic
+        self._topic_of: np.ndarray | None = None
         self._topics: list[str] = sorted({topic for topic, _ in self.targets})
         self._read: dict = {}
 
@@ -90,26 +91,28 @@ class TopicWordMeanings:
         known, spoken = self.known()
         candidates = (w for w in dict.fromkeys(typed) if len(w) >= MIN_LENGTH and w not in self._read)
         new = [w for w in candidates if w in spoken and w not in known and w not in self._spelled]
-        if new:
-            self._read_words(new)
-        return {w: self._read[w] for w in typed if self._read.get(w) is not None}
+        read = self._read_words(new) if new else {}
+        if len(self._read) < KEPT:
+            self._read.update(read)
+        return {w: hit for w in typed if (hit := self._read.get(w) or read.get(w)) is not None}
 
-    def _read_words(self, new: list[str]) -> None:
+    def _read_words(self, new: list[str]) -> dict:
+        """word -> (topic, topic word) or None, for words not read before."""
         if self._targets is None:
             self._targets = np.asarray(self.embedder.encode([word for _, word in self.targets]), dtype=np.float32)
+            self._topic_of = np.array([self._topics.index(topic) for topic, _ in self.targets])
         similarity = np.asarray(self.embedder.encode(new), dtype=np.float32) @ self._targets.T
-        topic_of = np.array([self._topics.index(topic) for topic, _ in self.targets])
+        out = {}
         for word, row in zip(new, similarity):
             best = np.full(len(self._topics), -1.0, dtype=np.float32)
-            np.maximum.at(best, topic_of, row)
+            np.maximum.at(best, self._topic_of, row)  # per topic, its word nearest this one
             order = np.argsort(-best)
-            hit = None
             clear = len(order) == 1 or best[order[0]] - best[order[1]] >= MARGIN
+            out[word] = None
             if best[order[0]] >= self.threshold and clear and self._topics[order[0]] in self._spoken[word]:
-                closest = [j for j in np.flatnonzero(topic_of == order[0])]
-                hit = self.targets[max(closest, key=lambda j: row[j])]
-            if len(self._read) < KEPT:
-                self._read[word] = hit
+                closest = np.flatnonzero(self._topic_of == order[0])
+                out[word] = self.targets[int(closest[np.argmax(row[closest])])]
+        return out
 
     def known(self) -> tuple[frozenset, dict]:
         """Every word of the rule set's customer examples; word -> the topics whose agent actions say it."""
