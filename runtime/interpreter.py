@@ -131,6 +131,7 @@ class _Heard:
     probabilities: tuple
     topic_word: str | None = None  # the topic word that set new_topic, if one did
     named_by_action: bool = False  # the topic word is the matched action's examples', not the utterance's
+    said_as: tuple | None = None  # (the word the utterance said, "slip" or "meaning") where it said the topic word so
 
 
 @dataclass(frozen=True)
@@ -145,6 +146,8 @@ class Hearing:
     # (topic, the topic word its examples say) of the matched action, when its examples name one topic: the topic
     # an utterance placed on it is about though it names none ("that south pole ship trip")
     action_topic: tuple | None = None
+    # topic word -> (the word said, "slip" or "meaning"), for the topic words the utterance said otherwise
+    said_as: tuple = ()
 
     def topic_under(self, topic: str | None) -> tuple[str | None, str | None]:
         """(the topic the utterance moves the state to from ``topic`` or None, the topic word that set it or None).
@@ -278,7 +281,11 @@ class Interpreter:
                     f"{heard.key}, whose examples say {heard.topic_word!r}: {topic or 'none'} -> {heard.new_topic}"
                 )
             elif heard.topic_word is not None:
-                moves.append(f"word {heard.topic_word!r}: {topic or 'none'} -> {heard.new_topic}")
+                word = repr(heard.topic_word)
+                if heard.said_as is not None:  # "word 'lodon' (a slip of 'london')", "'england' (meaning 'london')"
+                    typed, how = heard.said_as
+                    word = f"{typed!r} ({'a slip of' if how == 'slip' else 'meaning'} {word})"
+                moves.append(f"word {word}: {topic or 'none'} -> {heard.new_topic}")
             else:
                 moves.append(
                     f"estimator: {topic or 'none'} -> {heard.new_topic} "
@@ -408,15 +415,18 @@ class Interpreter:
         # interesting" is like no action well enough to be placed, and still names the cruise.
         heard_words = best is not None and similarity >= self.ruleset.matcher.word_threshold
         said = dict(self.topic_words[s] for s in stems if s in self.topic_words) if heard_words else {}
+        said_as: dict = {}
         unread = [w for w, s in zip(tokens(text), stems) if s not in self.topic_words] if heard_words else []
         if unread and self.topic_word_slips:  # "lodon": a topic word typed with a slip (see .typed_words)
             slips = {word: slip for word in unread if (slip := self.topic_word_slips.find(word)) is not None}
-            for slip in slips.values():
-                said.setdefault(*slip)
+            for typed, (topic, word) in slips.items():
+                if topic not in said:
+                    said[topic], said_as[word] = word, (typed, "slip")
             unread = [word for word in unread if word not in slips]
         if unread and self.topic_word_meanings:  # "the england one": a topic word in other words (.word_meanings)
-            for meant in self.topic_word_meanings.find(unread).values():
-                said.setdefault(*meant)
+            for meaning, (topic, word) in self.topic_word_meanings.find(unread).items():
+                if topic not in said:
+                    said[topic], said_as[word] = word, (meaning, "meaning")
         return Hearing(
             ranked=ranked,
             understood=understood,
@@ -425,6 +435,7 @@ class Interpreter:
             probabilities=tuple(sorted(probs.items(), key=lambda kv: -kv[1])),
             topic_words=tuple(said.items()),
             action_topic=self.topic_named_by(best) if understood else None,
+            said_as=tuple(said_as.items()),
         )
 
     def _understand(self, text: str | None, topic: str | None = None) -> _Heard:
@@ -443,6 +454,7 @@ class Interpreter:
             probabilities=hearing.probabilities,
             topic_word=topic_word,
             named_by_action=hearing.named_by_action,
+            said_as=None if hearing.named_by_action else dict(hearing.said_as).get(topic_word),
         )
 
     def _observe(self, state: State, turn: Turn, heard: _Heard, location, topic) -> tuple:

@@ -203,7 +203,8 @@ def test_words_of_two_topics_or_an_unknown_utterance_move_nothing():
 def test_a_topic_word_typed_with_one_slip_moves_the_topic():
     session = Session(Interpreter(loads(WORDS), scorers=[]))
     decision = session.say("tell me about the sahra")
-    assert session.state.topic == "desert" and decision.trace.topic_moves == ("word 'sahara': none -> desert",)
+    moves = decision.trace.topic_moves
+    assert session.state.topic == "desert" and moves == ("word 'sahra' (a slip of 'sahara'): none -> desert",)
     session.say("tell me about lodon")  # a deletion
     assert session.state.topic == "london"
     session.say("tell me about the sahrae")  # two edits: no slip

@@ -155,5 +155,6 @@ def test_the_chat_follows_a_topic_word_said_otherwise(tmp_path):
     )
     assert done.returncode == 0, done.stderr
     first, second = (json.loads(line) for line in done.stdout.splitlines() if line.startswith("{"))
-    assert first["topic_moves"] == ["word 'london': none -> london"]  # the word, not the estimator or the examples
+    # the word, not the estimator or the examples, and the trace says which word it heard
+    assert first["topic_moves"] == ["word 'england' (meaning 'london'): none -> london"]
     assert second["says"] == "central london in england"
