@@ -416,7 +416,8 @@ class Interpreter:
         heard_words = best is not None and similarity >= self.ruleset.matcher.word_threshold
         said = dict(self.topic_words[s] for s in stems if s in self.topic_words) if heard_words else {}
         said_as: dict = {}
-        unread = [w for w, s in zip(tokens(text), stems) if s not in self.topic_words] if heard_words else []
+        reading = heard_words and (self.topic_word_slips or self.topic_word_meanings)  # words said otherwise
+        unread = [w for w, s in zip(tokens(text), stems) if s not in self.topic_words] if reading else []
         if unread and self.topic_word_slips:  # "lodon": a topic word typed with a slip (see .typed_words)
             slips = {word: slip for word in unread if (slip := self.topic_word_slips.find(word)) is not None}
             for typed, (topic, word) in slips.items():
