@@ -206,7 +206,7 @@ def _add_corpus(sub):
 
 def _add_tuning(p):
     """The compile's parameters as options (cuecard compile, and cuecard eval, whose folds compile too)."""
-    from cuecard.compiler.params import PRESETS, CompileParams  # plain dataclasses: cheap to import
+    from cuecard.compiler.params import CUTS, PRESETS, CompileParams  # plain dataclasses: cheap to import
 
     defaults = CompileParams()
     speech, topics = defaults.speech, defaults.topics
@@ -228,7 +228,7 @@ def _add_tuning(p):
     )
     tuning.add_argument(
         "--cut",
-        choices=("dynamic", "height"),
+        choices=CUTS,
         help="how the speech clustering's tree is cut: 'dynamic', Dynamic Tree Cut (default, the thesis), or "
         "'height', at one cosine distance (--cut-height), which found real customers' intents better",
     )
