@@ -16,7 +16,11 @@ library users.  Per customer turn:
    effect), which may set the topic before the reply is chosen;
 4. pick the most specific matching rule that says something: customer action
    and topic over customer action alone over topic alone over ``otherwise``;
-   equally specific rules go in file order;
+   equally specific rules go in file order.  Where that rule has no topic and
+   says another topic's trigger, while the topic the state was on before has
+   a reply of its own to the same customer action, that topic's reply is the
+   one (``matcher.topic_recall``): a package question asked after "i'll book
+   it" moved the state to the closing is about the package;
 5. let the scoring plugins observe the turn (each keeps its own memory of the
    conversation in the state) and rescore the rule's candidates (its action
    and its alternatives), say the best one, and let it move the topic if it is an
@@ -72,6 +76,8 @@ class State:
     turn: int = 0
     plugin_memory: tuple = ()  # per scoring plugin, in the rule set's order: its memory of this conversation
     topic_for_reply: str | None = None  # the topic the last reply was chosen under, before the reply moved it
+    earlier_topic: str | None = None  # the topic the state was on before ``topic`` (the topic recall's)
+    earlier_for_reply: str | None = None  # the one before ``topic_for_reply``
 
 
 @dataclass(frozen=True)
@@ -297,12 +303,26 @@ class Interpreter:
 
         topic_rule_index = self._first_match(heard.key, topic, location, previous, topic_rules=True)
         topic_rule = rules[topic_rule_index] if topic_rule_index is not None else None
+        visited = [state.topic, topic]  # the topics the state is on this turn, in order
         if topic_rule is not None:
             topic = self._move(moves, topic, topic_rule.sets_topic.value, f"rule {_where(topic_rule)}")
+            visited.append(topic)
+
+        rule_index = self._first_match(heard.key, topic, location, previous)
+        if rule_index is not None and topic_rule is None and heard.topic_word is None:
+            # the topic the utterance names, or a rule sets, is the one asked about; only a topic the state came to
+            # otherwise (the estimator, the agent's last reply) gives way to the one before it
+            earlier = _earlier(visited, topic, state.earlier_topic)
+            recalled = self._recalled(rule_index, heard.key, topic, earlier, location, previous)
+            if recalled is not None:
+                said = rules[rule_index].says
+                moves.append(f"recall: {topic or 'none'} -> {earlier} (not {self.agent_topic[said]}'s {said})")
+                topic, rule_index = earlier, recalled
+                visited.append(topic)
         topic_for_reply = topic
+        earlier_for_reply = _earlier(visited, topic, state.earlier_topic)
 
         memories = self._observe(state, turn, heard, location, topic_for_reply)
-        rule_index = self._first_match(heard.key, topic, location, previous)
         rule = rules[rule_index] if rule_index is not None else None
         candidates = self._candidates(rule, memories) if rule is not None else ()
         chosen = candidates[0].action if candidates else None
@@ -310,6 +330,7 @@ class Interpreter:
             topic = self._move(moves, topic, self.agent_topic[chosen], f"agent action {chosen}")
         if rule is not None and rule.sets_topic is not None:
             topic = self._move(moves, topic, rule.sets_topic.value, f"rule {_where(rule)}")
+        visited.append(topic)
 
         says = self.ruleset.action(chosen).says if chosen else None
         trace = Trace(
@@ -343,8 +364,30 @@ class Interpreter:
             turn=state.turn + 1,
             plugin_memory=memories,
             topic_for_reply=topic_for_reply,
+            earlier_topic=_earlier(visited, topic, state.earlier_topic),
+            earlier_for_reply=earlier_for_reply,
         )
         return new_state, Decision(chosen, says, trace)
+
+    def _recalled(self, rule_index: int, key, topic, earlier, location, previous) -> int | None:
+        """The rule that answers under ``earlier`` instead, if the topic recall takes this turn there; else None.
+
+        The rule at ``rule_index`` has no topic and says a trigger of a third topic: it answers as it would
+        anywhere, with another topic's reply ("five nights" under the closing, about the desert).  Under the
+        topic before, a rule on that topic, or one saying that topic's trigger, is an answer about it.
+        """
+        if earlier is None or not self.ruleset.matcher.topic_recall:
+            return None
+        rule = self.ruleset.rules[rule_index]
+        away = self.agent_topic.get(rule.says)
+        if rule.condition("topic") is not None or away is None or away in (topic, earlier):
+            return None
+        other = self._first_match(key, earlier, location, previous)
+        if other is None:
+            return None
+        condition = self.ruleset.rules[other].condition("topic")
+        own = condition is not None and condition.value == earlier
+        return other if own or self.agent_topic.get(self.ruleset.rules[other].says) == earlier else None
 
     def plugin_memory(self, state: State) -> tuple[tuple[str, tuple[str, ...]], ...]:
         """Per plugin kind: what it remembers in ``state``, in words (the REPL's ``:memory``)."""
@@ -372,11 +415,15 @@ class Interpreter:
         is undone and nothing moves the topic.
         """
         before = state.topic_for_reply if state.turn else state.topic
+        earlier = state.earlier_for_reply if state.turn else state.earlier_topic
         if action_id is None:
-            return replace(state, previous_agent_action=None, topic=before)
+            return replace(state, previous_agent_action=None, topic=before, earlier_topic=earlier)
         if not self.ruleset.has_action(action_id) or self.ruleset.action(action_id).role != "agent":
             raise RuntimeStateError(f"unknown agent action {action_id!r}")
-        return replace(state, previous_agent_action=action_id, topic=self.agent_topic.get(action_id, before))
+        topic = self.agent_topic.get(action_id, before)
+        return replace(
+            state, previous_agent_action=action_id, topic=topic, earlier_topic=before if topic != before else earlier
+        )
 
     @staticmethod
     def _move(moves: list, topic, target, cause: str):
@@ -534,6 +581,14 @@ def _trace_key(trace: Trace):
     if trace.utterance is None:
         return SILENCE
     return trace.customer_action if trace.customer_action is not None else UNKNOWN
+
+
+def _earlier(visited, topic, before):
+    """The topic the state was on last before ``topic``: the latest other one of ``visited``, else ``before``."""
+    for other in reversed(visited):
+        if other is not None and other != topic:
+            return other
+    return before if before != topic else None
 
 
 def _where(rule: Rule) -> str:

@@ -166,6 +166,7 @@ class _Builder:
             word_threshold=_number(matcher.get("word_threshold"), MatcherSettings.word_threshold),
             word_typos=int(_number(matcher.get("word_typos"), MatcherSettings.word_typos)),
             topic_from_examples=matcher.get("topic_from_examples", True) is not False,
+            topic_recall=matcher.get("topic_recall", True) is not False,
             representation=_representation(representation),
             embedding_share=_number(representation.get("share"), MatcherSettings.embedding_share),
             word_meaning=_number(representation.get("word_meaning"), MatcherSettings.word_meaning),

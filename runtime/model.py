@@ -173,6 +173,9 @@ class MatcherSettings:
     word_typos: int = 1  # edits a typed word may be from a topic word and count as it (see runtime.typed_words)
     # an utterance naming no topic, placed on an action whose examples name one, is about that topic (interpreter)
     topic_from_examples: bool = True
+    # a reply that would answer as anywhere, with a third topic's trigger, is chosen under the topic the state was
+    # on before where that topic has its own (interpreter)
+    topic_recall: bool = True
     # (model name, SHA-256 of its weights): utterances matched by that sentence embedding; None: by stem n-grams
     representation: tuple[str, str] | None = None
     # with a representation: the embedding's share of an utterance's similarity, the n-grams' the rest (1: none)

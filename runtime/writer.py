@@ -43,6 +43,8 @@ def to_data(ruleset: RuleSet) -> dict:
             out["matcher"]["word_typos"] = m.word_typos
         if m.topic_from_examples != MatcherSettings.topic_from_examples:
             out["matcher"]["topic_from_examples"] = m.topic_from_examples
+        if m.topic_recall != MatcherSettings.topic_recall:
+            out["matcher"]["topic_recall"] = m.topic_recall
         if m.representation is not None:
             out["matcher"]["representation"] = {"name": m.representation[0], "sha256": m.representation[1]}
             if m.embedding_share != MatcherSettings.embedding_share:

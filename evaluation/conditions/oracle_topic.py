@@ -18,7 +18,8 @@ class _Told(Responder):
         self.state = self.interpreter.initial_state()
 
     def respond(self, text, location, gold_topic):
-        told = replace(self.state, topic=self.training.compiled_topic(gold_topic))
+        # no topic before it to recall (runtime: the topic recall): the told topic is the one asked about
+        told = replace(self.state, topic=self.training.compiled_topic(gold_topic), earlier_topic=None)
         self.state, decision = self.interpreter.step(told, Turn(text, location))
         return self.training.information.of(decision.action)
 

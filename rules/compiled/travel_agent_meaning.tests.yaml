@@ -36,6 +36,17 @@ dialogues:
       not:
       - five nights
       - ten days
+- name: switch antarctica->desert duration
+  turns:
+  - customer: morning
+  - customer: tell me everything about that south pole ship trip
+  - customer: i fancy the camel holiday
+  - customer: and the length of the trip
+    expect:
+      says: fourteen nights
+      not:
+      - five nights
+      - ten days
 - name: single desert price
   turns:
   - customer: hey
