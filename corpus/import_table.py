@@ -15,7 +15,10 @@ message carries, on customer rows the customer's intent (both optional,
 mapped as :mod:`.dialogue_gold` describes).  A speaker value that is
 neither side's is an error, unless ``--other drop`` drops such rows (system
 events, say) and counts them.  The format is the file name's: ``.csv``,
-``.tsv``, ``.json`` (a list of objects), ``.jsonl`` / ``.ndjson``.
+``.tsv``, ``.json`` (a list of objects), ``.jsonl`` / ``.ndjson``.  A
+``.csv`` file's separator is the first of ``,`` ``;`` tab ``|`` whose
+header names the most of the columns asked for: spreadsheets set to a
+language that writes a decimal comma export with semicolons.
 """
 
 from __future__ import annotations
@@ -120,14 +123,39 @@ def _rows(src: str, needed: list[str], optional: list[str]) -> Iterator[tuple[in
     A table's header must name the optional columns asked for too; a JSON record may leave them out.
     """
     name = src.lower()
-    if name.endswith((".csv", ".tsv")):
-        yield from _csv_rows(src, needed + optional, "\t" if name.endswith(".tsv") else ",")
+    if name.endswith(".tsv"):
+        yield from _csv_rows(src, needed + optional, "\t")
+    elif name.endswith(".csv"):
+        yield from _csv_rows(src, needed + optional, _separator(src, needed + optional))
     elif name.endswith((".jsonl", ".ndjson")):
         yield from _jsonl_rows(src, needed)
     elif name.endswith(".json"):
         yield from _json_rows(src, needed)
     else:
         raise CorpusError(src, 1, None, "unknown table format: name it .csv, .tsv, .json, .jsonl or .ndjson")
+
+
+SEPARATORS = (",", ";", "\t", "|")
+
+
+def _separator(src: str, needed: list[str]) -> str:
+    """The first of :data:`SEPARATORS` that splits the header into the most of the columns asked for.
+
+    Where none finds them all, the error then names a column the header lacks under the likeliest one.
+    """
+    try:
+        with open(src, encoding="utf-8-sig", newline="") as fh:
+            header = fh.readline(MAX_FIELD)
+    except UnicodeDecodeError:
+        return ","  # the reader says what is wrong with the file, and where
+    found = {}
+    for separator in SEPARATORS:
+        try:
+            names = {name.strip() for name in next(csv.reader([header], delimiter=separator), [])}
+        except csv.Error:
+            continue
+        found[separator] = sum(column in names for column in needed)
+    return max(found, key=found.__getitem__) if found and max(found.values()) else ","
 
 
 def _csv_rows(src: str, needed: list[str], delimiter: str):

@@ -163,6 +163,20 @@ def test_table_csv_as_the_issue_writes_it(tmp_path):
     assert second.turns[0].text == "hello, again"
 
 
+@pytest.mark.parametrize("separator", [";", "|", "\t"])
+def test_table_csv_separated_otherwise_is_read_by_its_header(tmp_path, separator):
+    # a spreadsheet in a language with a decimal comma exports with semicolons; the texts keep their commas
+    rows = [["conv", "who", "utt"], ["1", "user", "is it 2,50 a day, then"], ["1", "clerk", "yes 2,50"]]
+    log = tmp_path / "log.csv"
+    log.write_text("".join(separator.join(row) + "\n" for row in rows))
+    out = tmp_path / "c.jsonl"
+    args = ["--dialogue", "conv", "--speaker", "who", "--text", "utt", "--customer", "user", "--agent", "clerk"]
+    done = cuecard("corpus", "import", "table", str(log), *args, "-o", str(out))
+    assert done.returncode == 0, done.stderr
+    (interaction,) = read_corpus(str(out))
+    assert [t.text for t in interaction.turns] == ["is it 2,50 a day, then", "yes 2,50"]
+
+
 @pytest.mark.parametrize("suffix", [".json", ".jsonl"])
 def test_table_json_and_jsonl(tmp_path, suffix):
     rows = [{"c": "a", "s": "U", "t": "hi"}, {"c": "a", "s": "A", "t": "hello", "g": "greet"}]
@@ -181,6 +195,7 @@ def test_table_json_and_jsonl(tmp_path, suffix):
     [
         ("conv,who,utt\n1,user,hi\n1,robot,beep\n", "log.csv:3: field 'who': unknown speaker 'robot'"),
         ("conv,who\n1,user\n", "log.csv:1: field 'utt': no such column (the header has: conv, who)"),
+        ("conv;who\n1;user\n", "log.csv:1: field 'utt': no such column (the header has: conv, who)"),
         ('conv,who,utt\n1,user,hi\n1,clerk,"hello the\n', "log.csv:3: unreadable row"),  # cut inside a quote
         ("conv,who,utt\n1,user,hi\n1,clerk\n", "log.csv:3: row has 2 fields, the header 3"),
     ],
