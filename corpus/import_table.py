@@ -9,7 +9,16 @@ which the agent::
         --customer user --agent clerk,bot -o CORPUS.jsonl
 
 Rows keep their file order within a dialogue; dialogues are written in the
-order their first row appears.  ``--location`` names a column with where the
+order their first row appears.  A JSON or JSONL file of dialogues rather
+than messages (each dialogue an object holding its list of messages, as many
+public corpora are) is read with ``--turns KEY``, the key of that list:
+``--speaker`` and ``--text`` then name keys of a message, ``--dialogue`` a
+key of the dialogue (optional: else a JSON object's own key, or the
+dialogue's place in the file)::
+
+    cuecard corpus import table DIALOGUES.json --turns turns --dialogue dialogue_id \\
+        --speaker speaker --text utterance --customer USER --agent SYSTEM -o CORPUS.jsonl
+  ``--location`` names a column with where the
 speaker was; ``--gold`` a column with a label: on agent rows the act the
 message carries, on customer rows the customer's intent (both optional,
 mapped as :mod:`.dialogue_gold` describes).  A speaker value that is
@@ -53,6 +62,12 @@ def add_arguments(parser) -> None:
         "--gold", metavar="COLUMN", help="a column with labels: the agent's act, the customer's intent (optional)"
     )
     parser.add_argument(
+        "--turns",
+        metavar="KEY",
+        help="a JSON/JSONL file of dialogues: the key of each dialogue's list of messages (the other options then "
+        "name keys of a message; --dialogue, optional, a key of the dialogue)",
+    )
+    parser.add_argument(
         "--other",
         choices=("error", "drop"),
         default="error",
@@ -65,11 +80,13 @@ def _values(text: str | None) -> set[str]:
 
 
 def _check_options(options, src: str) -> dict:
-    missing = [
-        f"--{name}" for name in ("dialogue", "speaker", "text", "customer", "agent") if not getattr(options, name)
-    ]
+    needed = ("speaker", "text", "customer", "agent")  # and a dialogue column, but where --turns reads dialogues
+    if not getattr(options, "turns", None):
+        needed = ("dialogue", *needed)
+    missing = [f"--{name}" for name in needed if not getattr(options, name)]
     if missing:
-        raise CorpusError(src, 1, None, f"the table importer needs {', '.join(missing)}")
+        dialogues = " (for a JSON file of dialogues, --turns KEY instead)" if "--dialogue" in missing else ""
+        raise CorpusError(src, 1, None, f"the table importer needs {', '.join(missing)}{dialogues}")
     customer, agent = _values(options.customer), _values(options.agent)
     both = customer & agent
     if both:
@@ -83,10 +100,16 @@ def read(src: str, options, dropped: Counter) -> Iterator[SourceDialogue | Corpu
         raise CorpusError(src, 1, None, "no such file")
     if os.path.getsize(src) > MAX_FILE:
         raise CorpusError(src, 1, None, f"file is over {MAX_FILE} bytes")
-    columns = {"dialogue": options.dialogue, "speaker": options.speaker, "text": options.text}
+    turns = getattr(options, "turns", None)
+    dialogue = DIALOGUE_PLACE if turns else options.dialogue  # read from the dialogue, not a message, with --turns
+    columns = {"dialogue": dialogue, "speaker": options.speaker, "text": options.text}
     optional = {"location": options.location, "gold": options.gold}
     dialogues: dict[str, SourceDialogue] = {}
-    for item in _rows(src, list(columns.values()), [c for c in optional.values() if c]):
+    if turns:
+        rows = _dialogue_rows(src, turns, options.dialogue, [options.speaker, options.text])
+    else:
+        rows = _rows(src, list(columns.values()), [c for c in optional.values() if c])
+    for item in rows:
         if isinstance(item, CorpusError):
             yield item
             continue
@@ -192,14 +215,74 @@ def _csv_rows(src: str, needed: list[str], delimiter: str):
             yield start, dict(zip(header, values))
 
 
-def _record(src: str, line: int, record, needed: list[str], where: str = ""):
+DIALOGUE_PLACE = "(dialogue)"  # the row key of a dialogue's id where --turns reads dialogues without --dialogue
+
+
+def _dialogue_rows(src: str, turns: str, dialogue: str | None, needed: list[str]):
+    """(line, row) per message of a JSON/JSONL file of dialogues, each row naming its dialogue's id."""
+    name = src.lower()
+    if name.endswith((".jsonl", ".ndjson")):
+        records = _jsonl_dialogues(src)
+    elif name.endswith(".json"):
+        records = _json_dialogues(src)
+    else:
+        raise CorpusError(src, 1, None, "--turns reads dialogues from .json, .jsonl or .ndjson files")
+    for item in records:
+        if isinstance(item, CorpusError):
+            yield item
+            continue
+        line, place, record = item
+        if not isinstance(record, dict):
+            yield CorpusError(src, line, place, f"a dialogue is a JSON object, not {type(record).__name__}")
+            continue
+        if dialogue is not None and dialogue not in record:
+            yield CorpusError(src, line, f"{place}.{dialogue}", f"missing (the dialogue has: {', '.join(record)})")
+            continue
+        ident = record[dialogue] if dialogue is not None else place.strip("[]")
+        messages = record.get(turns)
+        if not isinstance(messages, list):
+            found = "missing" if turns not in record else f"not a list but {type(messages).__name__}"
+            yield CorpusError(src, line, f"{place}.{turns}", f"{found}: --turns names the dialogue's list of messages")
+            continue
+        for j, message in enumerate(messages):
+            checked = _record(src, line, message, needed, f"{place}.{turns}[{j}]", nested=True)
+            yield checked if isinstance(checked, CorpusError) else (line, {**message, DIALOGUE_PLACE: ident})
+
+
+def _jsonl_dialogues(src: str):
+    with open(src, encoding="utf-8") as fh:
+        for line, text in enumerate(fh, start=1):
+            if text.strip():
+                try:
+                    yield line, f"[{line}]", json.loads(text)
+                except json.JSONDecodeError as exc:
+                    yield CorpusError(src, line, None, f"not valid JSON: {exc.msg} at column {exc.colno}")
+
+
+def _json_dialogues(src: str):
+    text, records = read_json(src, MAX_FILE)
+    if isinstance(records, dict):  # {"id": dialogue, ...}: its keys are the ids
+        yield from ((1, str(key), record) for key, record in records.items())
+        return
+    if not isinstance(records, list):
+        raise CorpusError(
+            src, 1, None, f"a JSON file of dialogues is a list or an object, not {type(records).__name__}"
+        )
+    lines = array_item_lines(text)
+    for i, record in enumerate(records):
+        yield (lines[i] if i < len(lines) else 1), f"[{i + 1}]", record
+
+
+def _record(src: str, line: int, record, needed: list[str], where: str = "", nested: bool = False):
+    """(line, record), or the error of a record that is no message; ``nested``: fields are named under ``where``."""
     if not isinstance(record, dict):
         return CorpusError(src, line, where or None, f"a message is a JSON object, not {type(record).__name__}")
     for column in needed:
+        field = f"{where}.{column}" if nested else column
         if column not in record:
-            return CorpusError(src, line, column, f"missing (the record has: {', '.join(map(str, record))})")
+            return CorpusError(src, line, field, f"missing (the record has: {', '.join(map(str, record))})")
         if isinstance(record[column], (dict, list)):
-            return CorpusError(src, line, column, "must be a plain value, not an object or a list")
+            return CorpusError(src, line, field, "must be a plain value, not an object or a list")
     return line, record
 
 

@@ -190,6 +190,69 @@ def test_table_json_and_jsonl(tmp_path, suffix):
     assert interaction.turns[0].gold["needs"] == {"acts": ["greet"]}
 
 
+DIALOGUES = [
+    {
+        "dialogue_id": "taxi-1",
+        "turns": [
+            {"speaker": "USER", "utterance": "i need a taxi"},
+            {"speaker": "SYSTEM", "utterance": "where to?", "act": "request_dest"},
+        ],
+    },
+    {
+        "dialogue_id": "hi-2",
+        "turns": [{"speaker": "USER", "utterance": "hello"}, {"speaker": "SYSTEM", "utterance": "hi"}],
+    },
+]
+NESTED = ["--turns", "turns", "--speaker", "speaker", "--text", "utterance", "--customer", "USER", "--agent", "SYSTEM"]
+
+
+def test_table_json_of_dialogues_reads_each_dialogues_messages(tmp_path):
+    log, out = tmp_path / "dialogues.json", tmp_path / "c.jsonl"
+    log.write_text(json.dumps(DIALOGUES, indent=1))
+    done = cuecard(
+        "corpus", "import", "table", str(log), *NESTED, "--dialogue", "dialogue_id", "--gold", "act", "-o", str(out)
+    )
+    assert done.returncode == 0, done.stderr
+    taxi, hello = read_corpus(str(out))
+    assert (taxi.id, hello.id) == ("taxi-1", "hi-2")
+    assert [t.text for t in taxi.turns] == ["i need a taxi", "where to?"]
+    assert taxi.turns[0].gold["needs"] == {"acts": ["request_dest"]}
+
+
+@pytest.mark.parametrize("shape", ["jsonl", "object"])
+def test_table_dialogues_without_an_id_key_are_named_by_place_or_key(tmp_path, shape):
+    if shape == "jsonl":
+        log = tmp_path / "dialogues.jsonl"
+        log.write_text("".join(json.dumps({"turns": d["turns"]}) + "\n" for d in DIALOGUES))
+    else:
+        log = tmp_path / "dialogues.json"
+        log.write_text(json.dumps({d["dialogue_id"]: {"turns": d["turns"]} for d in DIALOGUES}))
+    out = tmp_path / "c.jsonl"
+    done = cuecard("corpus", "import", "table", str(log), *NESTED, "-o", str(out))
+    assert done.returncode == 0, done.stderr
+    ids = [i.id for i in read_corpus(str(out))]
+    assert ids == (["1", "2"] if shape == "jsonl" else ["taxi-1", "hi-2"])
+
+
+def test_table_dialogue_errors_name_file_line_and_the_messages_place(tmp_path):
+    broken = json.loads(json.dumps(DIALOGUES))
+    del broken[1]["turns"][1]["utterance"]
+    log, out = tmp_path / "dialogues.json", tmp_path / "c.jsonl"
+    log.write_text(json.dumps(broken, indent=1))
+    done = cuecard("corpus", "import", "table", str(log), *NESTED, "-o", str(out))
+    assert done.returncode == 1 and not out.exists(), done.stderr
+    # the line where the dialogue begins, the field the message within it
+    assert "dialogues.json:16: field '[2].turns[1].utterance': missing (the record has: speaker)" in done.stderr
+    log.write_text(json.dumps([DIALOGUES[0], {"dialogue_id": "x", "turns": 3}]))
+    done = cuecard("corpus", "import", "table", str(log), *NESTED, "--skip-bad", "-o", str(out))
+    assert done.returncode == 0 and "field '[2].turns': not a list but int" in done.stdout, done.stderr
+    assert [i.id for i in read_corpus(str(out))] == ["1"]
+    done = cuecard("corpus", "import", "table", str(log), *NESTED[2:], "-o", str(out))
+    assert (
+        done.returncode == 1 and "needs --dialogue (for a JSON file of dialogues, --turns KEY instead)" in done.stderr
+    )
+
+
 @pytest.mark.parametrize(
     "text, expected",
     [
