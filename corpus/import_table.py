@@ -14,7 +14,8 @@ than messages (each dialogue an object holding its list of messages, as many
 public corpora are) is read with ``--turns KEY``, the key of that list:
 ``--speaker`` and ``--text`` then name keys of a message, ``--dialogue`` a
 key of the dialogue (optional: else a JSON object's own key, or the
-dialogue's place in the file)::
+dialogue's place in the file); the source may be a folder of such files,
+read in the order of their names::
 
     cuecard corpus import table DIALOGUES.json --turns turns --dialogue dialogue_id \\
         --speaker speaker --text utterance --customer USER --agent SYSTEM -o CORPUS.jsonl
@@ -35,6 +36,7 @@ from __future__ import annotations
 import csv
 import json
 import os
+import re
 from collections import Counter
 from collections.abc import Iterator
 
@@ -96,17 +98,22 @@ def _check_options(options, src: str) -> dict:
 
 def read(src: str, options, dropped: Counter) -> Iterator[SourceDialogue | CorpusError]:
     sides = _check_options(options, src)
-    if not os.path.isfile(src):
-        raise CorpusError(src, 1, None, "no such file")
-    if os.path.getsize(src) > MAX_FILE:
-        raise CorpusError(src, 1, None, f"file is over {MAX_FILE} bytes")
     turns = getattr(options, "turns", None)
+    files = _dialogue_files(src) if turns and os.path.isdir(src) else [src]
+    for path in files:
+        if not os.path.isfile(path):
+            raise CorpusError(path, 1, None, "no such file")
+        if os.path.getsize(path) > MAX_FILE:
+            raise CorpusError(path, 1, None, f"file is over {MAX_FILE} bytes")
     dialogue = DIALOGUE_PLACE if turns else options.dialogue  # read from the dialogue, not a message, with --turns
     columns = {"dialogue": dialogue, "speaker": options.speaker, "text": options.text}
     optional = {"location": options.location, "gold": options.gold}
     dialogues: dict[str, SourceDialogue] = {}
     if turns:
-        rows = _dialogue_rows(src, turns, options.dialogue, [options.speaker, options.text])
+        # a message of neither side that --other drop drops needs no text (an event: a database query, say)
+        dropping = (lambda m: str(m.get(options.speaker)).strip() not in sides) if options.other == "drop" else None
+        needed = [options.speaker, options.text]
+        rows = (row for path in files for row in _dialogue_rows(path, turns, options.dialogue, needed, dropping))
     else:
         rows = _rows(src, list(columns.values()), [c for c in optional.values() if c])
     for item in rows:
@@ -114,7 +121,8 @@ def read(src: str, options, dropped: Counter) -> Iterator[SourceDialogue | Corpu
             yield item
             continue
         line, row = item
-        ident, who, said = (row[columns[k]] for k in ("dialogue", "speaker", "text"))
+        ident, who = row[columns["dialogue"]], row[columns["speaker"]]
+        said = row.get(columns["text"])  # absent only from a message of neither side that --other drop drops
         if ident in (None, ""):
             yield CorpusError(src, line, columns["dialogue"], "empty dialogue id")
             continue
@@ -218,13 +226,25 @@ def _csv_rows(src: str, needed: list[str], delimiter: str):
 DIALOGUE_PLACE = "(dialogue)"  # the row key of a dialogue's id where --turns reads dialogues without --dialogue
 
 
-def _dialogue_rows(src: str, turns: str, dialogue: str | None, needed: list[str]):
-    """(line, row) per message of a JSON/JSONL file of dialogues, each row naming its dialogue's id."""
+def _dialogue_files(folder: str) -> list[str]:
+    """The JSON and JSONL files of a folder of dialogues, in the order of their names, numbers by value."""
+    names = [n for n in os.listdir(folder) if n.lower().endswith((".json", ".jsonl", ".ndjson"))]
+    if not names:
+        raise CorpusError(folder, 1, None, "the folder holds no .json, .jsonl or .ndjson file")
+    by_value = lambda name: [(0, int(p), "") if p.isdigit() else (1, 0, p) for p in re.split(r"(\d+)", name)]  # noqa: E731
+    return [os.path.join(folder, n) for n in sorted(names, key=by_value)]
+
+
+def _dialogue_rows(src: str, turns: str, dialogue: str | None, needed: list[str], dropped=None):
+    """(line, row) per message of a JSON/JSONL file of dialogues, each row naming its dialogue's id.
+
+    ``dropped(message)``: the message will be dropped, so only its speaker is needed.
+    """
     name = src.lower()
     if name.endswith((".jsonl", ".ndjson")):
         records = _jsonl_dialogues(src)
     elif name.endswith(".json"):
-        records = _json_dialogues(src)
+        records = _json_dialogues(src, turns)
     else:
         raise CorpusError(src, 1, None, "--turns reads dialogues from .json, .jsonl or .ndjson files")
     for item in records:
@@ -245,7 +265,8 @@ def _dialogue_rows(src: str, turns: str, dialogue: str | None, needed: list[str]
             yield CorpusError(src, line, f"{place}.{turns}", f"{found}: --turns names the dialogue's list of messages")
             continue
         for j, message in enumerate(messages):
-            checked = _record(src, line, message, needed, f"{place}.{turns}[{j}]", nested=True)
+            asked = needed[:1] if dropped is not None and isinstance(message, dict) and dropped(message) else needed
+            checked = _record(src, line, message, asked, f"{place}.{turns}[{j}]", nested=True)
             yield checked if isinstance(checked, CorpusError) else (line, {**message, DIALOGUE_PLACE: ident})
 
 
@@ -259,8 +280,11 @@ def _jsonl_dialogues(src: str):
                     yield CorpusError(src, line, None, f"not valid JSON: {exc.msg} at column {exc.colno}")
 
 
-def _json_dialogues(src: str):
+def _json_dialogues(src: str, turns: str):
     text, records = read_json(src, MAX_FILE)
+    if isinstance(records, dict) and isinstance(records.get(turns), list):  # one dialogue: named by its file
+        yield 1, os.path.splitext(os.path.basename(src))[0], records
+        return
     if isinstance(records, dict):  # {"id": dialogue, ...}: its keys are the ids
         yield from ((1, str(key), record) for key, record in records.items())
         return

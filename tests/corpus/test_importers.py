@@ -234,6 +234,20 @@ def test_table_dialogues_without_an_id_key_are_named_by_place_or_key(tmp_path, s
     assert ids == (["1", "2"] if shape == "jsonl" else ["taxi-1", "hi-2"])
 
 
+def test_table_folder_of_one_dialogue_files_in_order_of_their_numbers(tmp_path):
+    # one dialogue per file, as STAR ships; an event of neither side (a database's reply) carries no text
+    folder = tmp_path / "dialogues"
+    folder.mkdir()
+    for number, dialogue in zip((10, 2), DIALOGUES):
+        events = dialogue["turns"] + [{"speaker": "DATABASE", "result": []}]
+        (folder / f"{number}.json").write_text(json.dumps({"turns": events}))
+    out = tmp_path / "c.jsonl"
+    done = cuecard("corpus", "import", "table", str(folder), *NESTED, "--other", "drop", "-o", str(out))
+    assert done.returncode == 0, done.stderr
+    assert "dropped: 2 speaker DATABASE" in done.stdout
+    assert [(i.id, i.turns[0].text) for i in read_corpus(str(out))] == [("2", "hello"), ("10", "i need a taxi")]
+
+
 def test_table_dialogue_errors_name_file_line_and_the_messages_place(tmp_path):
     broken = json.loads(json.dumps(DIALOGUES))
     del broken[1]["turns"][1]["utterance"]
