@@ -336,6 +336,27 @@ def test_real_star_and_camrest676(tmp_path):
     (dialogue,) = read_corpus(str(out))
     labels = [t.gold["carries"]["act"] for t in dialogue.turns if t.speaker == "agent" and t.gold]
     assert "ask_name" in labels and dialogue.gold["task"] == "doctor_followup"
+    # the generic importer on the same raw file: the same customer turns and as many agent turns (the wizard's
+    # queries, which have no text, skipped; the star importer keeps the labelled part of a wizard's turn)
+    table = tmp_path / "star_table.jsonl"
+    args = ["--turns", "Events", "--speaker", "Agent", "--text", "Text", "--customer", "User", "--agent", "Wizard"]
+    done = cuecard(
+        "corpus",
+        "import",
+        "table",
+        os.path.join(star, "1.json"),
+        *args,
+        "--other",
+        "drop",
+        "--skip-bad",
+        "-o",
+        str(table),
+    )
+    assert done.returncode == 0, done.stderr
+    (generic,) = read_corpus(str(table))
+    assert [t.speaker for t in generic.turns] == [t.speaker for t in dialogue.turns]
+    said = [[t.text for t in d.turns if t.speaker == "customer"] for d in (generic, dialogue)]
+    assert said[0] == said[1]
     val = os.path.join(REAL_DATA, "camrest676", "val.json")
     done = cuecard("corpus", "import", "camrest676", val, "-o", str(out))
     assert done.returncode == 0 and "wrote 135 interactions" in done.stdout, done.stderr
