@@ -271,13 +271,8 @@ def _dialogue_rows(src: str, turns: str, dialogue: str | None, needed: list[str]
 
 
 def _jsonl_dialogues(src: str):
-    with open(src, encoding="utf-8") as fh:
-        for line, text in enumerate(fh, start=1):
-            if text.strip():
-                try:
-                    yield line, f"[{line}]", json.loads(text)
-                except json.JSONDecodeError as exc:
-                    yield CorpusError(src, line, None, f"not valid JSON: {exc.msg} at column {exc.colno}")
+    for item in _jsonl_records(src):
+        yield item if isinstance(item, CorpusError) else (item[0], f"[{item[0]}]", item[1])
 
 
 def _json_dialogues(src: str, turns: str):
@@ -310,17 +305,24 @@ def _record(src: str, line: int, record, needed: list[str], where: str = "", nes
     return line, record
 
 
-def _jsonl_rows(src: str, needed: list[str]):
-    with open(src, encoding="utf-8") as fh:
-        for line, text in enumerate(fh, start=1):
-            if not text.strip():
-                continue
+def _jsonl_records(src: str):
+    """(line, parsed value) per non-blank line of a JSONL file; a line that is no JSON is an error in its place."""
+    with open(src, "rb") as fh:  # decoded line by line, so that a byte that is no UTF-8 is named by its line
+        for line, raw in enumerate(fh, start=1):
             try:
-                record = json.loads(text)
-            except json.JSONDecodeError as exc:
-                yield CorpusError(src, line, None, f"not valid JSON: {exc.msg} at column {exc.colno}")
-                continue
-            yield _record(src, line, record, needed)
+                text = raw.decode("utf-8-sig" if line == 1 else "utf-8")
+            except UnicodeDecodeError as exc:
+                raise CorpusError(src, line, None, f"file is not UTF-8: {exc.reason}") from None
+            if text.strip():
+                try:
+                    yield line, json.loads(text)
+                except json.JSONDecodeError as exc:
+                    yield CorpusError(src, line, None, f"not valid JSON: {exc.msg} at column {exc.colno}")
+
+
+def _jsonl_rows(src: str, needed: list[str]):
+    for item in _jsonl_records(src):
+        yield item if isinstance(item, CorpusError) else _record(src, *item, needed)
 
 
 def _json_rows(src: str, needed: list[str]):

@@ -288,6 +288,14 @@ def test_table_errors_name_file_line_and_field(tmp_path, text, expected):
     assert out.read_text() == "old corpus\n"  # nothing half-written
 
 
+def test_table_jsonl_not_utf8_names_its_line(tmp_path):
+    log, out = tmp_path / "log.jsonl", tmp_path / "c.jsonl"
+    log.write_bytes(b'{"c": "a", "s": "U", "t": "hi"}\n{"c": "a", "s": "A", "t": "caf\xe9"}\n')  # latin-1
+    args = ["--dialogue", "c", "--speaker", "s", "--text", "t", "--customer", "U", "--agent", "A"]
+    done = cuecard("corpus", "import", "table", str(log), *args, "-o", str(out))
+    assert done.returncode == 1 and "log.jsonl:2: file is not UTF-8" in done.stderr, done.stderr
+
+
 def test_table_unknown_speakers_dropped_or_skipped(tmp_path):
     log = tmp_path / "log.csv"
     log.write_text("conv,who,utt\n1,user,hi\n1,system,<db call>\n1,clerk,hello\n")
