@@ -19,10 +19,11 @@ read in the order of their names::
 
     cuecard corpus import table DIALOGUES.json --turns turns --dialogue dialogue_id \\
         --speaker speaker --text utterance --customer USER --agent SYSTEM -o CORPUS.jsonl
-  ``--location`` names a column with where the
-speaker was; ``--gold`` a column with a label: on agent rows the act the
-message carries, on customer rows the customer's intent (both optional,
-mapped as :mod:`.dialogue_gold` describes).  A speaker value that is
+
+``--location`` names a column with where the speaker was; ``--gold`` a
+column with a label: on agent rows the act the message carries, on customer
+rows the customer's intent (both optional, mapped as :mod:`.dialogue_gold`
+describes).  A speaker value that is
 neither side's is an error, unless ``--other drop`` drops such rows (system
 events, say) and counts them.  The format is the file name's: ``.csv``,
 ``.tsv``, ``.json`` (a list of objects), ``.jsonl`` / ``.ndjson``.  A
@@ -110,10 +111,10 @@ def read(src: str, options, dropped: Counter) -> Iterator[SourceDialogue | Corpu
     optional = {"location": options.location, "gold": options.gold}
     dialogues: dict[str, SourceDialogue] = {}
     if turns:
-        # a message of neither side that --other drop drops needs no text (an event: a database query, say)
-        dropping = (lambda m: str(m.get(options.speaker)).strip() not in sides) if options.other == "drop" else None
+        # a message of neither side needs no text (an event: a database's reply): it is dropped or named as such
+        neither = lambda m: str(m.get(options.speaker)).strip() not in sides  # noqa: E731
         needed = [options.speaker, options.text]
-        rows = (row for path in files for row in _dialogue_rows(path, turns, options.dialogue, needed, dropping))
+        rows = (row for path in files for row in _dialogue_rows(path, turns, options.dialogue, needed, neither))
     else:
         rows = _rows(src, list(columns.values()), [c for c in optional.values() if c])
     for item in rows:
@@ -121,10 +122,11 @@ def read(src: str, options, dropped: Counter) -> Iterator[SourceDialogue | Corpu
             yield item
             continue
         line, row = item
+        path, place = row.get(MESSAGE_AT, (src, None))  # a dialogue's message: its file and its place there
         ident, who = row[columns["dialogue"]], row[columns["speaker"]]
         said = row.get(columns["text"])  # absent only from a message of neither side that --other drop drops
         if ident in (None, ""):
-            yield CorpusError(src, line, columns["dialogue"], "empty dialogue id")
+            yield CorpusError(path, line, columns["dialogue"], "empty dialogue id")
             continue
         side = sides.get(str(who).strip())
         if side is None:
@@ -132,16 +134,15 @@ def read(src: str, options, dropped: Counter) -> Iterator[SourceDialogue | Corpu
                 dropped[f"speaker {who}"] += 1
                 continue
             known = ", ".join(f"{v} ({s})" for v, s in sorted(sides.items()))
-            yield CorpusError(
-                src, line, columns["speaker"], f"unknown speaker {who!r} (known: {known}; or --other drop)"
-            )
+            field = f"{place}.{columns['speaker']}" if place else columns["speaker"]
+            yield CorpusError(path, line, field, f"unknown speaker {who!r} (known: {known}; or --other drop)")
             continue
         if said is not None and not isinstance(said, str):
             said = str(said)
         location, label = (row.get(optional[k]) if optional[k] else None for k in ("location", "gold"))
         ident = str(ident)
         if ident not in dialogues:
-            dialogues[ident] = SourceDialogue(ident, [], {}, (src, line))
+            dialogues[ident] = SourceDialogue(ident, [], {}, (path, line))
         dialogues[ident].messages.append(
             Message(side, said, str(label) if label not in (None, "") else None, location or None)
         )
@@ -223,7 +224,8 @@ def _csv_rows(src: str, needed: list[str], delimiter: str):
             yield start, dict(zip(header, values))
 
 
-DIALOGUE_PLACE = "(dialogue)"  # the row key of a dialogue's id where --turns reads dialogues without --dialogue
+DIALOGUE_PLACE = "(dialogue)"  # the row key of a message's dialogue id where --turns reads dialogues
+MESSAGE_AT = "(at)"  # the row key of (file, place in it) of a message --turns read from a dialogue
 
 
 def _dialogue_files(folder: str) -> list[str]:
@@ -235,10 +237,10 @@ def _dialogue_files(folder: str) -> list[str]:
     return [os.path.join(folder, n) for n in sorted(names, key=by_value)]
 
 
-def _dialogue_rows(src: str, turns: str, dialogue: str | None, needed: list[str], dropped=None):
+def _dialogue_rows(src: str, turns: str, dialogue: str | None, needed: list[str], neither=None):
     """(line, row) per message of a JSON/JSONL file of dialogues, each row naming its dialogue's id.
 
-    ``dropped(message)``: the message will be dropped, so only its speaker is needed.
+    ``neither(message)``: the message is of neither side, so only its speaker is needed (the rest is not read).
     """
     name = src.lower()
     if name.endswith((".jsonl", ".ndjson")):
@@ -259,15 +261,22 @@ def _dialogue_rows(src: str, turns: str, dialogue: str | None, needed: list[str]
             yield CorpusError(src, line, f"{place}.{dialogue}", f"missing (the dialogue has: {', '.join(record)})")
             continue
         ident = record[dialogue] if dialogue is not None else place.strip("[]")
+        if ident in (None, "") or isinstance(ident, (dict, list)):
+            yield CorpusError(src, line, f"{place}.{dialogue}", "the dialogue id must be a plain, non-empty value")
+            continue
         messages = record.get(turns)
         if not isinstance(messages, list):
             found = "missing" if turns not in record else f"not a list but {type(messages).__name__}"
             yield CorpusError(src, line, f"{place}.{turns}", f"{found}: --turns names the dialogue's list of messages")
             continue
         for j, message in enumerate(messages):
-            asked = needed[:1] if dropped is not None and isinstance(message, dict) and dropped(message) else needed
-            checked = _record(src, line, message, asked, f"{place}.{turns}[{j}]", nested=True)
-            yield checked if isinstance(checked, CorpusError) else (line, {**message, DIALOGUE_PLACE: ident})
+            asked = needed[:1] if neither is not None and isinstance(message, dict) and neither(message) else needed
+            at = f"{place}.{turns}[{j}]"
+            checked = _record(src, line, message, asked, at, nested=True)
+            if isinstance(checked, CorpusError):
+                yield checked
+            else:
+                yield line, {**message, DIALOGUE_PLACE: ident, MESSAGE_AT: (src, at)}
 
 
 def _jsonl_dialogues(src: str):

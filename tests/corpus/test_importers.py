@@ -246,6 +246,9 @@ def test_table_folder_of_one_dialogue_files_in_order_of_their_numbers(tmp_path):
     assert done.returncode == 0, done.stderr
     assert "dropped: 2 speaker DATABASE" in done.stdout
     assert [(i.id, i.turns[0].text) for i in read_corpus(str(out))] == [("2", "hello"), ("10", "i need a taxi")]
+    done = cuecard("corpus", "import", "table", str(folder), *NESTED, "-o", str(out))  # the event is an error now
+    assert done.returncode == 1, done.stderr
+    assert "2.json:1: field '2.turns[2].speaker': unknown speaker 'DATABASE'" in done.stderr
 
 
 def test_table_dialogue_errors_name_file_line_and_the_messages_place(tmp_path):
