@@ -233,8 +233,12 @@ def _dialogue_files(folder: str) -> list[str]:
     names = [n for n in os.listdir(folder) if n.lower().endswith((".json", ".jsonl", ".ndjson"))]
     if not names:
         raise CorpusError(folder, 1, None, "the folder holds no .json, .jsonl or .ndjson file")
-    by_value = lambda name: [(0, int(p), "") if p.isdigit() else (1, 0, p) for p in re.split(r"(\d+)", name)]  # noqa: E731
-    return [os.path.join(folder, n) for n in sorted(names, key=by_value)]
+    return [os.path.join(folder, n) for n in sorted(names, key=_by_value)]
+
+
+def _by_value(name: str) -> list:
+    """A sort key that puts "2.json" before "10.json": runs of digits compare as numbers."""
+    return [(0, int(part), "") if part.isdigit() else (1, 0, part) for part in re.split(r"(\d+)", name)]
 
 
 def _dialogue_rows(src: str, turns: str, dialogue: str | None, needed: list[str], neither=None):
@@ -262,7 +266,8 @@ def _dialogue_rows(src: str, turns: str, dialogue: str | None, needed: list[str]
             continue
         ident = record[dialogue] if dialogue is not None else place.strip("[]")
         if ident in (None, "") or isinstance(ident, (dict, list)):
-            yield CorpusError(src, line, f"{place}.{dialogue}", "the dialogue id must be a plain, non-empty value")
+            field = f"{place}.{dialogue}" if dialogue is not None else place  # else the id is the object's own key
+            yield CorpusError(src, line, field, "the dialogue id must be a plain, non-empty value")
             continue
         messages = record.get(turns)
         if not isinstance(messages, list):
