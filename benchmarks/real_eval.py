@@ -49,9 +49,10 @@ VARIANTS = {
     "both": {"topic_words": False, "max_assign_distance": 0.8},
     "after rules": {"after_rules": True},
     "both and after rules": {"topic_words": False, "max_assign_distance": 0.8, "after_rules": True},
+    "after rules, product choice": {"after_rules": True, "after_choice": "product"},
     "answer families": {"answer_families": True},
     "topic rule check": {"topic_rule_check": True},
-    "--preset human (all five)": HUMAN_CORPUS,
+    "--preset human (all six)": HUMAN_CORPUS,
 }
 VARIANT_CONDITIONS = ("nearest-neighbour", "without-state", "proposed")
 

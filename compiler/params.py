@@ -21,6 +21,7 @@ SEEDINGS = ("modularity", "communities", "components")
 PAIRS = ("agent", "all")
 RULES = ("smoothed", "argmax")
 EXAMPLES = ("typical", "covering")
+AFTER_CHOICES = ("counts", "product")
 REPRESENTATIONS = ("ngram", "embedding", "ngram+embedding")
 CUTS = ("dynamic", "height")
 # SpeechClusteringParams.cut_height per representation of the clustered vectors: the middle of the heights at which
@@ -140,6 +141,10 @@ class CompileParams:
     # also a rule conditioned on the agent's previous action, where the replies after it differ (stages.rules); a
     # departure for human corpora, where what the agent asked last decides the answer to "yes"; False: the thesis
     after_rules: bool = False
+    # how an after rule's answer is chosen: "counts", the replies seen after the pair (customer action, previous
+    # action) alone, or "product", the customer action's and the previous action's replies combined and the pair's
+    # own over them (compiler.after_choice): most pairs of a large human corpus are seen once or twice
+    after_choice: str = "counts"
     # agent actions of one topic (or none) that are one template with other values ("it will be sunny ... in detroit",
     # "it will be raining ... in chicago": what a database said) count together when a rule is chosen
     # (compiler.answer_families), with at most this share of their words different; False: the thesis
@@ -178,6 +183,9 @@ class CompileParams:
             self.representation,
             " or ".join(map(repr, REPRESENTATIONS)),
         )
+        _check(
+            self.after_choice in AFTER_CHOICES, "after_choice", self.after_choice, " or ".join(map(repr, AFTER_CHOICES))
+        )
         _check(self.examples in EXAMPLES, "examples", self.examples, " or ".join(map(repr, EXAMPLES)))
         _check(0 < self.family_distance < 1, "family_distance", self.family_distance, "a share of words in (0, 1)")
         _check(self.max_examples >= 1, "max_examples", self.max_examples, ">= 1")
@@ -193,6 +201,8 @@ class CompileParams:
             del out["word_odds"]
         if not self.after_rules:
             del out["after_rules"]
+        if self.after_choice == "counts":
+            del out["after_choice"]
         if not self.answer_families:
             del out["answer_families"], out["family_distance"]
         if not self.topic_rule_check:
@@ -204,13 +214,15 @@ class CompileParams:
 
 # The departures measured on human corpora (README, "On real corpora"), as flat options: a person's name or an
 # account number is no topic word, long and varied human turns are placed farther from their cluster, "yes"
-# answers what the agent asked last, a reply carrying what a database said is one answer, and a topic found in
-# the phases and names of human talk answers only where the runtime's own topic state bears it out.  Not the defaults:
-# the defaults are the thesis's, measured on the simulated shops, where the product names carry the topic.
+# answers what the agent asked last (chosen from what answers the customer action and what follows the agent's
+# action, where the pair is seen too rarely to say), a reply carrying what a database said is one answer, and a
+# topic found in the phases and names of human talk answers only where the runtime's own topic state bears it out.
+# Not the defaults: the defaults are the thesis's, measured on the simulated shops, where product names carry topics.
 HUMAN_CORPUS = {
     "topic_words": False,
     "max_assign_distance": 0.8,
     "after_rules": True,
+    "after_choice": "product",
     "answer_families": True,
     "topic_rule_check": True,
 }

@@ -215,8 +215,8 @@ def _add_tuning(p):
         "--preset",
         choices=tuple(PRESETS),
         help="'human': the departures measured on human corpora (--no-topic-words --max-assign-distance 0.8 "
-        "--after-rules --answer-families --topic-rule-check; a value given too, such as --max-assign-distance, "
-        "wins); 'thesis' (default): the thesis's method",
+        "--after-rules --after-choice product --answer-families --topic-rule-check; a value given too, such as "
+        "--max-assign-distance, wins); 'thesis' (default): the thesis's method",
     )
     tuning.add_argument(
         "--min-cluster-size",
@@ -293,6 +293,14 @@ def _add_tuning(p):
         default=None,
         help="also rules conditioned on the agent's previous action where the replies after it differ "
         "(IF customer yes, after shall_i_book_it THEN ...); not in the thesis",
+    )
+    tuning.add_argument(
+        "--after-choice",
+        dest="after_choice",
+        choices=("counts", "product"),
+        help="how an after rule's answer is chosen: from the replies seen after the pair alone (counts, the "
+        "default), or from the customer action's and the previous action's replies combined, the pair's own "
+        "over them (product); with --after-rules",
     )
     tuning.add_argument(
         "--answer-families",
@@ -598,6 +606,7 @@ COMPILE_OPTIONS = (
     "theta5_customer",
     "topic_words",
     "after_rules",
+    "after_choice",
     "answer_families",
     "family_distance",
     "topic_rule_check",

@@ -43,6 +43,7 @@ from cuecard.runtime.rule_index import SILENCE, UNKNOWN, customer_key
 from cuecard.runtime.text import stem_word
 from cuecard.runtime.vectorizer import UtteranceVectorizer
 
+from ..after_choice import product_choices
 from ..answer_families import answer_families
 from ..example_cleaning import clean_examples
 from ..replay import EstimatorTracker, RuleChoice, decide, replies_counted
@@ -115,9 +116,13 @@ def _with_after_rules(found: list[Rule], counts, params, families=None) -> list[
     the rule set's actions) can have said it.
     """
     base = {customer_key(r): r.says for r in found if r.condition("topic") is None}
+    product = product_choices(counts, params, families) if params.after_choice == "product" else None
     candidates = []
     for (key, previous), seen in counts.by_previous.items():
-        choice = decide(seen, params, families) if previous is not None else None
+        if product is not None:
+            choice = product.get((key, previous))
+        else:
+            choice = decide(seen, params, families) if previous is not None else None
         if choice is not None and choice.action != base.get(key):
             evidence = counts.evidence_by_previous.get((key, previous)) or counts.evidence[key]
             candidates.append(_rule(key, None, choice, evidence, after=previous))
