@@ -36,6 +36,7 @@ compiled:
     topic_actions: true
     rules: smoothed
     after_rules: true
+    after_choice: product
     answer_families: true
     family_distance: 0.3
     topic_rule_check: true
@@ -53,7 +54,7 @@ compiled:
     customer_clustered: 0.9974
     agent_clustered: 0.9909
     topics: 10
-    rules: 299
+    rules: 850
 matcher:
   threshold: 0.2
   keyword_weight: 0.5
@@ -737,6 +738,16 @@ actions:
       - No, that will be all. Thanks!
       - That will be all. Thank you very much!
       - No, that will be all. Thank you and goodbye!
+  i_want_to_find_a_restaurant_that_serves:
+    role: customer
+    says: I want to find a restaurant that serves european food and I don't care about the price range.
+    size: 13
+    examples:
+      - I want to find a restaurant that serves european food and I don't care about the price range.
+      - I want a restaurant serving mediterranean food and I don't care about the price range.
+      - I want to find a restaurant serving basque food. I don't care about the price range
+      - I don't care about the price range.
+      - I want portuguese food and I don't care about the price range. What is the address and phone number?
   any_price_range_will_be_fine:
     role: customer
     says: Any price range will be fine.
@@ -869,7 +880,6 @@ actions:
     size: 11
     examples:
       - Great, thank you!
-      - Great! Thank you. Good Bye.
       - Nandos sounds great. Thank you.
   i_do_not_have_a_preference:
     role: customer
@@ -1016,7 +1026,6 @@ actions:
     says: No, thank you. Good bye.
     size: 10
     examples:
-      - No, thank you. Good bye.
       - No, thank you. That is good. Good bye.
   good_bye:
     role: customer
@@ -1140,6 +1149,12 @@ actions:
     size: 9
     examples:
       - I need an expensive restaurant
+  what_part_of_town:
+    role: customer
+    says: What part of town is that in?
+    size: 9
+    examples:
+      - What part of town is that in?
   i_am_looking_for_a_cheap_restaurant_3:
     role: customer
     says: I am looking for a cheap restaurant in the east part of town.
@@ -1281,6 +1296,15 @@ actions:
     examples:
       - I want something cheap in the west part of town.
       - I'm looking for something cheap in the south part of town.
+  that_sounds_good_thank:
+    role: customer
+    says: That sounds good. Thank you.
+    size: 8
+    examples:
+      - That sounds good. Thank you.
+      - That sounds good. Thank you for your help.
+      - Okay, that sounds good. Thank you for your help.
+      - Thank you. That sounds good.
   that_sounds_good_what_is_their_phone_number:
     role: customer
     says: That sounds good. What is their phone number?
@@ -1538,6 +1562,14 @@ actions:
     size: 6
     examples:
       - is there another one as well?
+  what_kind_of_food_do_they_serve:
+    role: customer
+    says: What kind of food do they serve?
+    size: 6
+    examples:
+      - What kind of food do they serve?
+      - Yes. What kind of food do they serve?
+      - I do not care what kind of food.
   can_i_please_have_their_address_and_phone:
     role: customer
     says: Can I please have their address and phone number?
@@ -1555,6 +1587,20 @@ actions:
       - yes, and the address and postcode please.
       - address and postcode please
       - What are the address and postcode, please?
+  can_you_tell_me_what_type_of_food:
+    role: customer
+    says: Can you tell me what type of food they serve?
+    size: 6
+    examples:
+      - Can you tell me what type of food they serve?
+      - can you tell me what type of food they serve and give me the phone number?
+      - Can you tell me what kind of food they serve?
+  'no':
+    role: customer
+    says: No.
+    size: 5
+    examples:
+      - 'no'
   thanks_goodbye:
     role: customer
     says: Thanks, goodbye.
@@ -1582,6 +1628,22 @@ actions:
     size: 5
     examples:
       - Thank you for all your help, and have a nice evening.
+  okay_i_think_that_does_it_thanks:
+    role: customer
+    says: Okay, I think that does it. Thanks for that.
+    size: 5
+    examples:
+      - Okay, I think that does it. Thanks for that.
+      - No, I think that does it. Thank you for the info.
+  i_do_not_have_a_preference_please_make:
+    role: customer
+    says: I do not have a preference, please make a suggestion.
+    size: 5
+    examples:
+      - I do not have a preference, please make a suggestion.
+      - I don't have a preference, please make a suggestion.
+      - I have no preference, please make a suggestion.
+      - I do not have a preference of area as long as it's cheap. Please make a suggestion.
   any_type_of_food_will_be_fine:
     role: customer
     says: any type of food will be fine as long as it's moderately priced and in the north part of town.
@@ -1591,6 +1653,13 @@ actions:
       - any type of food will be fine as long as it is moderately priced and in the west part of town.
       - Any kind of food will be fine as long as it is moderately priced and in the north part of town.
       - I don't have a preference as long as it's moderately priced and in the west part of town.
+  can_you_find_me_a_corsica_restaurant:
+    role: customer
+    says: Can you find me a corsica restaurant?
+    size: 5
+    examples:
+      - Can you find me a corsica restaurant?
+      - Please find me a corsica restaurant.
   how_about_french_food:
     role: customer
     says: How about french food?
@@ -1644,6 +1713,15 @@ actions:
       - Yes, I will need their address and phone number.
       - Yes, also I will need their address.
       - I need their address and phone number please
+  that_sounds_great_may_i_have_their_address:
+    role: customer
+    says: That sounds great! May I have their address and postcode, please?
+    size: 5
+    examples:
+      - That sounds great! May I have their address and postcode, please?
+      - That sounds great. May I have their address please?
+      - That sounds great! May I have their phone number please?
+      - That sounds good. may I have their address and postcode, please?
   could_i_have_their_phone_number_and_address:
     role: customer
     says: Could I have their phone number and address?
@@ -1668,6 +1746,13 @@ actions:
     size: 5
     examples:
       - What ids the address and phone number?
+  please_provide_a_phone_number_for_one:
+    role: customer
+    says: Please provide a phone number for one of the restaurants.
+    size: 5
+    examples:
+      - Please provide a phone number for one of the restaurants.
+      - Could I have the phone number for one of the restaurants?
   thank_you_goodbye_2:
     role: agent
     says: Thank you, goodbye.
@@ -2327,6 +2412,18 @@ actions:
       - restaurant alimentum is a moderately price restaurant in the south area of town. their phone number is 01223 413000 and their address is 152 - 154 Hills Road.
       - The phone number for Restaurant Alimentum is 01223 413000 and the address is 152 - 154 Hills Road. Anything else I can help you find today?
       - Their phone number is 01223413000 and they are located at 152-154 Hills Road.
+  you_re_welcome_have_a_good_day:
+    role: agent
+    says: you're welcome, have a good day.
+    size: 13
+    examples:
+      - You're welcome. Have a good day!
+      - Your welcome, Have a good day
+      - Have a good day.
+      - Thank you, have a good day!
+      - Have a good day! Goodbye.
+      - Thank you, and have a good day.
+      - You're very welcome. Thank you and have a good day. Goodbye.
   thank_you_for_choosing_our_system_good_bye:
     role: agent
     says: Thank you for choosing our system. Good bye
@@ -2539,6 +2636,13 @@ actions:
       - The lucky star is located at Cambridge Leisure Park Clifton Way Cherry Hinton. Can I help you with anything else?
       - Nandos is located at Cambridge Leisure Park Clifton Way. Is there anything else I can help you with today?
       - Their address is Cambridge Leisure Park Clifton Way Cherry Hinton. Can I help you with anything else?
+  which_area_would:
+    role: agent
+    says: which area would you like?
+    size: 11
+    examples:
+      - which area would you like?
+      - In which area would you like to look?
   there_are_two_restaurants_in_the_cheap_category:
     role: agent
     says: There are two restaurants in the cheap category in that area. Would you prefer Italian or Indian?
@@ -2740,6 +2844,13 @@ actions:
     examples:
       - What type of cuisine would you prefer?
       - What type of cuisine or price range would you prefer?
+  curry_prince_is_an_indian_restaurant_2:
+    role: agent
+    says: Curry prince is an indian restaurant, in the moderate price range and in the east. Do you want the address and phone number?
+    size: 9
+    examples:
+      - Curry prince is an indian restaurant, in the moderate price range and in the east. Do you want the address and phone number?
+      - Kohinoor is an indian restaurant, in the cheap price range and in the centre. Do you want the address and phone number?
   i_have_found_two_they_are_da_vinci:
     role: agent
     says: I have found two. They are Da Vinci pizzeria and Royal Spice.
@@ -2820,6 +2931,12 @@ actions:
     examples:
       - Their number is 01223 400170. Is there anything else I can do for you?
       - Is there anything else I can do for you?
+  their_number_is_01223_311911_will:
+    role: agent
+    says: Their number is 01223 311911. Will that be all today?
+    size: 9
+    examples:
+      - Their number is 01223 311911. Will that be all today?
   there_is_restaurant_alimentum_which_is_a_modern:
     role: agent
     says: There is restaurant alimentum which is a modern european restaurant located in the south part of town and is in the moderate price range.
@@ -2828,6 +2945,24 @@ actions:
       - There is restaurant alimentum which is a modern european restaurant located in the south part of town and is in the moderate price range.
       - Restaurant Alimentum serves modern European food and is located in the south part of town and is in the moderate price range.
       - Restaurant Alimentum is also located in the south part of town and is in the moderate price range.
+  thank_you_have_a_nice_day:
+    role: agent
+    says: Thank you, have a nice day!
+    size: 8
+    examples:
+      - Thank you, have a nice day!
+  thank_you_and_goodbye_2:
+    role: agent
+    says: Thank you and goodbye!
+    size: 8
+    examples:
+      - You're welcome. Thank you and goodbye.
+  sitar_tandoori_is_an_expensive_indian_restaurant:
+    role: agent
+    says: Sitar Tandoori is an expensive indian restaurant in the east part of town.
+    size: 8
+    examples:
+      - Sitar Tandoori is an expensive indian restaurant in the east part of town.
   there_are_three_restaurants_that_serve_chinese:
     role: agent
     says: There are three restaurants that serve Chinese food in the south part of town. What price range would you like?
@@ -2883,6 +3018,20 @@ actions:
       - Golden wok is a chinese restaurant in the north part of town in the moderate price range.
       - Golden Wok is a moderately priced Chinese food restaurant in the north part of town. Their number is 01223 350688.
       - Golden Wok is a moderately priced Chinese restaurant in North.
+  the_lucky_star_serves_chinese_food_is_located:
+    role: agent
+    says: the lucky star serves chinese food, is located in the south part of town and is in the cheap price range. Would you like more information for them?
+    size: 8
+    examples:
+      - the lucky star serves chinese food, is located in the south part of town and is in the cheap price range. Would you like more information for them?
+      - Yes, the lucky star serves chinese food, is located in the south part of town and is in the cheap price range. Would you like their location?
+      - la raza serves spanish food, is located in the centre part of town and is in the cheap price range. Would you like more information for them?
+  restaurant_two_two_s_address_is_22_chesterton:
+    role: agent
+    says: restaurant two two's Address is 22 Chesterton Road Chesterton, their postcode is C.B 4, 3 A.X
+    size: 8
+    examples:
+      - restaurant two two's Address is 22 Chesterton Road Chesterton, their postcode is C.B 4, 3 A.X
   little_seoul_is_a_korean_restaurant:
     role: agent
     says: Little Seoul is a Korean restaurant in the epensive price range. It is located in the centre area.
@@ -2948,6 +3097,30 @@ actions:
       - Cambridge Leisure Park Clifton Way Cherry Hinton
       - The address is Cambridge Leisure Park Clifton Way.
       - Cambridge Leisure Park Clifton Way Cherry Hinton 01223 244277
+  thank_you_for_using_our_system:
+    role: agent
+    says: Thank you for using our system! Have a great day!
+    size: 7
+    examples:
+      - Thank you for using our system! Have a great day!
+      - Thank you for using our system and have a great day!
+      - Thank you for using our service. Have a great day!
+      - Have a great day. Thank you for using the services
+  have_a_good_evening:
+    role: agent
+    says: Have a good evening.
+    size: 7
+    examples:
+      - Have a good evening.
+      - Thank you, and have a good evening!
+  thank_you_for_using_the_cambridge_restaurant_3:
+    role: agent
+    says: Thank you for using the Cambridge Restaurant Phone System. Enjoy your meal!
+    size: 7
+    examples:
+      - Thank you for using the Cambridge Restaurant Phone System. Enjoy your meal!
+      - Thank you for using Cambridge restaurant system. Enjoy your meal!
+      - Thank you for using the Cambridge Restaurant System Phone Line. Enjoy your meal!
   there_is_not_a_caribbean_restaurant:
     role: agent
     says: There is not a Caribbean restaurant in the moderate price range. Would you like a different restaurant?
@@ -2988,6 +3161,12 @@ actions:
       - There are three cheap Indian restaurants in the centre part of town, or Royal spice is a cheap Indian restaurant in the north. Do any of these interest you?
       - Royal Spice is a cheap Indian restaurant in the north. It's phone number is 017-335-3355
       - May I suggest Royal Spice, a cheap Indian restaurant in the north?
+  anatolia_is_in_the_moderate_price_range:
+    role: agent
+    says: Anatolia is in the moderate price range.
+    size: 7
+    examples:
+      - Anatolia is in the moderate price range
   chiquito_restaurant_bar_serves_mexican_food:
     role: agent
     says: chiquito restaurant bar serves mexican food, in the expensive price range and in the south part of town
@@ -3013,6 +3192,24 @@ actions:
     examples:
       - Ali baba is a lebanese restaurant in the moderate price range in the Centre part of town.
       - There is a Lebanese restaurant in the centre of town called Ali Baba. Would you like their address?
+  the_phone_number_is_01223_312598_and_postcode:
+    role: agent
+    says: the phone number is 01223 312598 and postcode is C.B 2, 1 A.B
+    size: 7
+    examples:
+      - the phone number is 01223 312598 and postcode is C.B 2, 1 A.B
+      - phone number is 01223 312598, postcode is C.B 2, 1 A.B.
+      - 'Postcode: C.B 2, 1 A.B, phone number is 01223 312598'
+      - Gourmet Burger Kitchen's phone number is 01223 312598 and the postcode is C.B 2, 1 A.B. May I help you with anything else?
+  backstreet_bistro_is_at_2_sturton_street_city:
+    role: agent
+    says: Backstreet Bistro is at 2 Sturton Street City Centre, post code C.B 1, 2 Q.A. The phone number is 01223 306306.
+    size: 7
+    examples:
+      - Backstreet Bistro is at 2 Sturton Street City Centre, post code C.B 1, 2 Q.A. The phone number is 01223 306306.
+      - Backstreet Bistro is located at 2 Sturton Street City Centre and their phone number is 01223 306306.
+      - The Backstreet Bistro's address is 2 Sturton Street City Centre, postcode is C.B 1, 2 Q.A and the phone number is 01223 306306. Anything else I can help you with?
+      - The address is 2 Sturton street city centre , C.B 1,2 Q.A.
   the_phone_number_is_01223_362456:
     role: agent
     says: The phone number is 01223 362456.
@@ -3029,6 +3226,13 @@ actions:
       - Sala thong is an expensive restaurant located at 35 Newnham Road Newnham. The phone number is 01223 323178.
       - Sala Thong is located at 35 Newnham Road Newnham and their phone number is 01223 323178. Is there anything else I can do for you today?
       - Sala Thong is quite expensive. The address is 35 Newnham Road Newnham and phone number is 01223 323178. Can I help you with anything else?
+  enjoy:
+    role: agent
+    says: enjoy!
+    size: 6
+    examples:
+      - Enjoy!
+      - Thanks, enjoy!
   have_a_great_day_and_enjoy_your_food:
     role: agent
     says: Have a great day and enjoy your food.
@@ -3063,6 +3267,16 @@ actions:
     size: 6
     examples:
       - The Missing Sock fits your criteria. It is on Finders Corner Newmarket Road, Postode isC.B 25, 9 A.Q
+  saint_johns_chop_house_is_a_british_restaurant:
+    role: agent
+    says: Saint Johns Chop House is a British restaurant located at 21 - 24 Northampton Street.
+    size: 6
+    examples:
+      - Saint Johns Chop House is a British restaurant located at 21 - 24 Northampton Street.
+      - saint johns chop house phone number is 01223 353110 and is located at 21 - 24 Northampton Street
+      - Saint Johns Chop House is a British restaurant in the west which is moderately priced.
+      - saint johns chop house is located at 21-24 northampton street. Its phone number is 01223 353110 and the postcode is CB30AD, Is there anything else I can help you with?
+      - Saint johns chop house serves british food, is located in the west part of town and is in the moderate price range. their phone number is 01223 353110 and they are located at 21 - 24 Northampton Street
   their_address_is_59_hills_road_city_centre:
     role: agent
     says: Their address is 59 Hills Road City Centre and their phone number is 01462 432565.
@@ -3084,6 +3298,31 @@ actions:
       - Cocum is located at 71 Castle Street City Centre and their phone number is 01223 366668. Their price range is expensive.
       - Cocum is an Indian restaurant located at 71 Castle Street City Centre, and it's phone number is 01223 366668.
       - cocum serves indian food. its address is 71 castle street city centre and the phone number is 01223 366668, is there anything else I can help you with?
+  nandos_s_address_is_cambridge_leisure_park:
+    role: agent
+    says: Nandos's address is Cambridge Leisure Park Clifton Way C.B 1, 7 D.Y
+    size: 6
+    examples:
+      - Nandos's address is Cambridge Leisure Park Clifton Way C.B 1, 7 D.Y
+      - The address is Cambridge Leisure Park Clifton Way, C.B 1, 7 D.Y.
+      - Nandos address is Cambridge Leisure Park Clifton Way and thier post code is C.B 1, 7 D.Y
+      - Post code is C.B 1, 7 D.Y , phone number is 01223 323737, and address is G4 Cambridge Leisure Park Clifton Way Cherry Hinton.
+      - Pizza hut cherry hinton is located at G4 Cambridge Leisure Park Clifton Way Cherry Hinton, postcode C.B 1, 7 D.Y.
+  the_phone_number_is_01223_566388:
+    role: agent
+    says: The phone number is 01223 566388.
+    size: 6
+    examples:
+      - The phone number is 01223 566388.
+      - Their phone number is 01223 566388.
+      - The phone number is 01223 566388 and the postcode is CB58JJ.
+      - The phone number for Curry Prince is 01223 566388.
+  yu_garden_s_address_is_529_newmarket_road:
+    role: agent
+    says: Yu Garden's address is 529 Newmarket Road Fen Ditton. Is there anything else I can help you with today?
+    size: 6
+    examples:
+      - Yu Garden's address is 529 Newmarket Road Fen Ditton. Is there anything else I can help you with today?
   the_phone_number_for_kymmoy_is_01223_311911:
     role: agent
     says: The phone number for Kymmoy is 01223 311911. Would you like any additional information?
@@ -3112,12 +3351,41 @@ actions:
       - The address is Hotel Felix Whitehouse Lane Huntingdon Road, and the phone number is 01223 277977. Can I find any further information for you?
       - Certainly. The phone number for Graffiti is 01223 277977 and address is hotel felix whitehouse lane huntingdon road .
       - Graffiti is located at Hotel Felix Whitehouse Lane Huntingdon Road, and you can phone them at 01223 277977. Do you need additional information?
+  thank_you_have_a_wonderful_day:
+    role: agent
+    says: Thank you, have a wonderful day!
+    size: 5
+    examples:
+      - Thank you, have a wonderful day!
+      - Thank you and have a wonderful day!
+      - Have a wonderful day! Good bye!
+  you_re_welcome_have_a_good_evening:
+    role: agent
+    says: You're welcome. Have a good evening.
+    size: 5
+    examples:
+      - You're welcome. Have a good evening.
+      - You're welcome. Have a good evening and enjoy.
+      - You're very welcome. Have a good evening.
+  good_day:
+    role: agent
+    says: Good day!
+    size: 5
+    examples:
+      - Good day!
+      - Thank you. Good day!
   thank_you_for_using_our_system_goodbye:
     role: agent
     says: Thank you for using our system. Goodbye.
     size: 5
     examples:
       - Thank you for using our system. Goodbye.
+  my_pleasure_goodbye:
+    role: agent
+    says: My pleasure. Goodbye.
+    size: 5
+    examples:
+      - My pleasure. Goodbye.
   what_about_la_margherita_they_serve_italian:
     role: agent
     says: What about La Margherita? They serve Italian.
@@ -3163,6 +3431,13 @@ actions:
       - bloomsbury restaurant serves international food and is located at Crowne Plaza Hotel 20 Downing Street. Their phone number is 0871 942 9180. Can I help you with anything else?
       - The address for Bloomsbury restaurant is Crowne Plaza Hotel 20 Downing Street and the phone number is 0871 942 9180. Can I help you with anything else?
       - Bloomsbury restaurant address is Crowne Plaza Hotel 20 Downing Street.
+  prezzo_is_a_moderately_priced_italian_restaurant:
+    role: agent
+    says: Prezzo is a moderately priced Italian restaurant in the west side of town. The phone number is 01799 521260.
+    size: 5
+    examples:
+      - Prezzo is a moderately priced Italian restaurant in the west side of town. The phone number is 01799 521260.
+      - Prezzo is an Italian restaurant in the west part of town, their phone number is 01799 521260.
   the_address_is_3_34_saint_andrews_street:
     role: agent
     says: The address is 3-34 Saint Andrews Street, and the phone number is 01223 327908. Do you need anything else?
@@ -3183,6 +3458,12 @@ actions:
     size: 5
     examples:
       - their address is Quayside Off Bridge Street and their phone number is 01223 307030
+  the_address_is_regent_street_city_centre:
+    role: agent
+    says: The address is Regent Street City Centre, postcode C.B 2, 1 D.B, and the phone number is 01223 361763
+    size: 5
+    examples:
+      - The address is Regent Street City Centre, postcode C.B 2, 1 D.B, and the phone number is 01223 361763
   golden_wok_s_phone_number_is_01223_350688:
     role: agent
     says: golden wok's phone number is 01223 350688
@@ -3241,6 +3522,8 @@ topics:
       - curry_prince_is_an_indian_restaurant
       - curry_prince_is_a_moderately_priced_restaurant
       - i_m_looking_for_a_moderately_priced_restaurant
+      - the_phone_number_is_01223_566388
+      - yu_garden_s_address_is_529_newmarket_road
       - yu_garden_is_a_chinese_restaurant
       - their_address_is_529_newmarket_road_fen_ditton
       - there_are_three_moderately_priced_restaurants
@@ -3250,6 +3533,7 @@ topics:
       - there_is_pizza_hut_fen_ditton_their_phone
       - the_missing_sock_is_a_cheap_restaurant
       - the_address_for_the_missing_sock_is_finders
+      - their_number_is_01223_311911_will
     triggers:
       - the_grafton_hotel_restaurant_serves_british_food
       - curry_prince_is_located_at_451_newmarket_road
@@ -3261,8 +3545,11 @@ topics:
       - their_address_is_thompsons_lane_fen_ditton
       - their_address_is_529_newmarket_road_fen_ditton
       - there_is_pizza_hut_fen_ditton_their_phone
+      - their_number_is_01223_311911_will
       - there_are_three_moderately_priced_restaurants
       - curry_prince_is_a_moderately_priced_restaurant
+      - the_phone_number_is_01223_566388
+      - yu_garden_s_address_is_529_newmarket_road
   chiquito:
     actions:
       - chiquito_restaurant_bar_is_located_at_2g
@@ -3279,6 +3566,7 @@ topics:
       - their_address_is_g4_cambridge_leisure_park
       - i_am_looking_for_a_moderately_priced_restaurant
       - would_you_prefer_italian_or_modern_european_food
+      - nandos_s_address_is_cambridge_leisure_park
       - the_cow_pizza_kitchen_and_bar
       - the_cambridge_lodge_restaurant_serves_european
       - there_are_two_restaurants_pizza_hut_cherry
@@ -3286,6 +3574,7 @@ topics:
       - the_river_bar_steakhouse_and_grill
       - darrys_cookhouse_and_wine_shop
       - the_address_is_cambridge_lodge_hotel_139
+      - you_re_welcome_have_a_good_evening
       - their_address_is_quayside_off_bridge_street
     triggers:
       - pizza_hut_cherry_hinton_is_in_the_south
@@ -3297,7 +3586,9 @@ topics:
       - the_cow_pizza_kitchen_and_bar
       - the_river_bar_steakhouse_and_grill
       - would_you_prefer_italian_or_modern_european_food
+      - nandos_s_address_is_cambridge_leisure_park
       - their_address_is_g4_cambridge_leisure_park
+      - you_re_welcome_have_a_good_evening
       - there_are_two_restaurants_pizza_hut_cherry
       - their_address_is_quayside_off_bridge_street
   lucky:
@@ -3356,9 +3647,11 @@ topics:
     actions:
       - saint_johns_chop_house_serves_british_food
       - prezzo_s_address_is_21_24_northampton_road
+      - saint_johns_chop_house_is_a_british_restaurant
       - meghna_is_an_indian_restaurant_in_the_west
       - their_address_is_36_saint_andrews_street
       - the_address_is_3_34_saint_andrews_street
+      - prezzo_is_a_moderately_priced_italian_restaurant
       - the_phone_number_for_meghna_is_01223_727410
     triggers:
       - meghna_is_an_indian_restaurant_in_the_west
@@ -3366,6 +3659,8 @@ topics:
       - prezzo_s_address_is_21_24_northampton_road
       - saint_johns_chop_house_serves_british_food
       - their_address_is_36_saint_andrews_street
+      - saint_johns_chop_house_is_a_british_restaurant
+      - prezzo_is_a_moderately_priced_italian_restaurant
       - the_address_is_3_34_saint_andrews_street
 rules:
   - rule: IF customer thank_you_goodbye THEN say thank_you_for_using_the_cambridge_restaurant
@@ -3379,136 +3674,811 @@ rules:
       - camrest-train-7#3
       - camrest-train-11#4
       - camrest-train-12#4
-  - rule: IF customer thank_you_goodbye, after it_is_located_in_the_north_part THEN say have_a_nice_day
-    support: 2
-    probability: 1.0
+  - rule: IF customer thank_you_goodbye, after the_phone_number_is_01223_566388 THEN say you_re_welcome_goodbye
+    support: 21
+    probability: 0.5909
+    alternatives:
+      you_re_welcome_have_a_good_evening: 0.1838
+    source: compiled
+    evidence:
+      - camrest-train-7#3
+      - camrest-train-269#3
+  - rule: IF customer thank_you_goodbye, after meghna_is_an_indian_restaurant_in_the_west THEN say goodbye_2
+    support: 32
+    probability: 0.3772
+    alternatives:
+      enjoy_your_meal: 0.1496
+      have_a_good_evening: 0.1441
+      you_re_welcome_good_bye: 0.1414
+    source: compiled
+    evidence:
+      - camrest-train-11#4
+  - rule: IF customer thank_you_goodbye, after curry_prince_is_an_indian_restaurant_2 THEN say have_a_nice_day
+    support: 12
+    probability: 0.3758
+    alternatives:
+      thank_you_goodbye_2: 0.3245
+    source: compiled
+    evidence:
+      - camrest-train-12#4
+  - rule: IF customer thank_you_goodbye, after the_phone_number_is_01223_312598_and_postcode THEN say thank_you_for_using_our_system_good_bye
+    support: 47
+    probability: 0.5044
+    alternatives:
+      you_re_welcome_goodbye: 0.2161
+      thank_2: 0.1033
+    source: compiled
+    evidence:
+      - camrest-train-15#3
+  - rule: IF customer thank_you_goodbye, after their_address_is_529_newmarket_road_fen_ditton THEN say you_re_welcome_goodbye
+    support: 23
+    probability: 0.2761
+    alternatives:
+      thank_you_goodbye_2: 0.2077
+      good_bye_2: 0.1539
+      thank_you_for_using_the_cambridge_restaurant: 0.1436
+    source: compiled
+    evidence:
+      - camrest-train-16#3
+      - camrest-train-161#3
+      - camrest-train-252#3
+  - rule: IF customer thank_you_goodbye, after it_is_located_in_the_north_part THEN say goodbye_2
+    support: 33
+    probability: 0.3185
+    alternatives:
+      have_a_nice_day: 0.3088
+      thank_you_goodbye_2: 0.2527
     source: compiled
     evidence:
       - camrest-train-19#6
       - camrest-train-88#3
       - camrest-train-242#5
   - rule: IF customer thank_you_goodbye, after little_seoul_is_located_at_108_regent_street THEN say have_a_nice_day
-    support: 2
-    probability: 1.0
+    support: 12
+    probability: 0.2186
+    alternatives:
+      enjoy: 0.1388
+      thank_you_goodbye_2: 0.1178
+      you_re_welcome_goodbye: 0.1165
     source: compiled
     evidence:
       - camrest-train-20#3
       - camrest-train-42#3
       - camrest-train-191#2
+  - rule: IF customer thank_you_goodbye, after the_address_is_15_magdalene_street_city_centre THEN say thank_you_goodbye_2
+    support: 37
+    probability: 0.3197
+    alternatives:
+      thank_you_for_using_our_system: 0.2058
+      goodbye_2: 0.1539
+      thank_2: 0.1183
+    source: compiled
+    evidence:
+      - camrest-train-23#3
+      - camrest-train-165#2
+      - camrest-train-338#1
   - rule: IF customer thank_you_goodbye, after bangkok_city_is_located_in_24_green_street THEN say thank_you_for_using_our_system_good_bye
-    support: 2
-    probability: 1.0
+    support: 47
+    probability: 0.2874
+    alternatives:
+      enjoy: 0.1434
+      thank_you_and_have_a_great_day: 0.1227
+      thank_you_goodbye_2: 0.1212
     source: compiled
     evidence:
       - camrest-train-25#2
       - camrest-train-154#2
       - camrest-train-280#2
   - rule: IF customer thank_you_goodbye, after da_vinci_pizzeria_is_located_at_20_milton THEN say thank_you_for_using_our_system_good_bye
-    support: 3
-    probability: 1.0
+    support: 47
+    probability: 0.3387
+    alternatives:
+      enjoy_your_meal: 0.1393
+      thank_you_goodbye_2: 0.1245
+      goodbye_2: 0.1009
     source: compiled
     evidence:
       - camrest-train-26#3
       - camrest-train-31#1
       - camrest-train-36#2
   - rule: IF customer thank_you_goodbye, after the_address_is_cambridge_leisure_park_clifton THEN say you_re_welcome_goodbye
-    support: 2
-    probability: 1.0
+    support: 21
+    probability: 0.3445
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.1814
+      thank_you_goodbye_2: 0.1791
+      goodbye_2: 0.1708
     source: compiled
     evidence:
       - camrest-train-27#3
       - camrest-train-92#4
       - camrest-train-184#2
-  - rule: IF customer thank_you_goodbye, after the_phone_number_is_01223_244955 THEN say you_re_welcome_good_bye
-    support: 3
-    probability: 0.6
+  - rule: IF customer thank_you_goodbye, after it_is_located_in_the_centre_part THEN say thank_you_and_good_bye
+    support: 9
+    probability: 0.3145
     alternatives:
-      thank_you_for_using_the_cambridge_restaurant: 0.4
+      thank_you_for_using_our_system_good_bye: 0.2511
+      you_re_welcome: 0.2189
     source: compiled
     evidence:
-      - camrest-train-28#5
-      - camrest-train-50#4
-      - camrest-train-59#5
+      - camrest-train-29#2
+      - camrest-val-518#6
+  - rule: IF customer thank_you_goodbye, after yu_garden_s_address_is_529_newmarket_road THEN say goodbye_2
+    support: 31
+    probability: 0.4215
+    alternatives:
+      thank_you_for_using_the_cambridge_restaurant: 0.2351
+      thank_you_and_good_bye: 0.2221
+    source: compiled
+    evidence:
+      - camrest-train-33#3
+      - camrest-train-43#3
+      - camrest-train-383#3
+  - rule: IF customer thank_you_goodbye, after their_phone_number_is_01223_368786_may THEN say thank_you_good_bye_2
+    support: 15
+    probability: 0.1626
+    alternatives:
+      have_a_nice_day: 0.161
+      you_re_welcome_have_a_good_day: 0.1529
+      enjoy: 0.1298
+    source: compiled
+    evidence:
+      - camrest-train-34#3
+      - camrest-train-202#2
+      - camrest-train-265#3
+  - rule: IF customer thank_you_goodbye, after their_address_is_thompsons_lane_fen_ditton THEN say thank_you_for_using_this_system_goodbye
+    support: 48
+    probability: 0.3375
+    alternatives:
+      you_re_welcome_goodbye: 0.3337
+    source: compiled
+    evidence:
+      - camrest-train-37#2
+      - camrest-train-70#3
+      - camrest-test-557#3
+  - rule: IF customer thank_you_goodbye, after anatolia_is_in_the_moderate_price_range THEN say thank_you_and_have_a_great_day
+    support: 14
+    probability: 0.2777
+    alternatives:
+      thank_you_and_good_bye: 0.2612
+      goodbye_2: 0.2585
+    source: compiled
+    evidence:
+      - camrest-train-44#3
+      - camrest-train-107#5
+      - camrest-train-207#5
   - rule: IF customer thank_you_goodbye, after sala_thong_is_an_expensive_restaurant_located THEN say thank_you_for_using_our_system_good_bye
-    support: 2
-    probability: 1.0
+    support: 46
+    probability: 0.3887
+    alternatives:
+      enjoy_your_meal: 0.2223
+      thank_you_and_good_bye: 0.1949
     source: compiled
     evidence:
       - camrest-train-51#3
       - camrest-train-186#5
       - camrest-val-498#3
+  - rule: IF customer thank_you_goodbye, after the_cow_pizza_kitchen_and_bar THEN say thank_you_and_good_bye
+    support: 9
+    probability: 0.1802
+    alternatives:
+      goodbye_2: 0.1787
+      have_a_nice_day: 0.1731
+      good_day: 0.1656
+    source: compiled
+    evidence:
+      - camrest-train-54#3
+      - camrest-train-401#4
+      - camrest-val-532#4
+  - rule: IF customer thank_you_goodbye, after da_vinci_pizzeria_is_in_the_north_part THEN say thank_you_goodbye_2
+    support: 36
+    probability: 0.3546
+    alternatives:
+      you_re_welcome_thank_you_for_calling_goodbye: 0.2421
+      thank_you_and_have_a_great_day: 0.1485
+      you_re_welcome_goodbye: 0.1418
+    source: compiled
+    evidence:
+      - camrest-train-61#1
+      - camrest-train-229#3
+  - rule: IF customer thank_you_goodbye, after saint_johns_chop_house_is_a_british_restaurant THEN say thank_you_goodbye_2
+    support: 35
+    probability: 0.2544
+    alternatives:
+      you_re_welcome_goodbye: 0.2506
+      thank_you_and_have_a_great_day: 0.1751
+      thank_you_for_using_our_system_good_bye: 0.1746
+    source: compiled
+    evidence:
+      - camrest-train-67#2
+      - camrest-test-629#4
   - rule: IF customer thank_you_goodbye, after the_lucky_star_is_located_at_cambridge_leisure THEN say thank_you_for_choosing_our_system_good_bye
-    support: 2
-    probability: 1.0
+    support: 48
+    probability: 0.3587
+    alternatives:
+      thank_you_goodbye_2: 0.1847
+      enjoy_your_meal: 0.124
+      you_re_welcome_good_bye: 0.1208
     source: compiled
     evidence:
       - camrest-train-73#4
       - camrest-train-169#2
       - camrest-val-429#4
+  - rule: IF customer thank_you_goodbye, after cote_is_located_on_bridge_street_city_centre THEN say you_re_welcome_goodbye
+    support: 22
+    probability: 0.1973
+    alternatives:
+      goodbye_2: 0.1879
+      thank_you_for_using_the_cambridge_restaurant: 0.1399
+      you_re_welcome_have_a_good_day: 0.1246
+    source: compiled
+    evidence:
+      - camrest-train-77#2
+      - camrest-train-98#3
+      - camrest-train-404#3
+  - rule: IF customer thank_you_goodbye, after the_address_is_14_16_bridge_street THEN say thank_you_for_choosing_our_system_good_bye
+    support: 47
+    probability: 0.2857
+    alternatives:
+      thank_you_goodbye_2: 0.1885
+      you_are_welcome_goodbye: 0.1593
+      you_re_welcome_goodbye: 0.1091
+    source: compiled
+    evidence:
+      - camrest-train-82#3
+      - camrest-train-157#4
+      - camrest-train-382#3
+  - rule: IF customer thank_you_goodbye, after the_address_is_cambridge_leisure_park_clifton_2 THEN say thank_you_for_choosing_our_system_good_bye
+    support: 46
+    probability: 0.4721
+    alternatives:
+      you_re_welcome_goodbye: 0.2432
+      thank_you_good_bye_2: 0.1522
+    source: compiled
+    evidence:
+      - camrest-train-87#4
+      - camrest-val-453#3
+      - camrest-val-504#4
   - rule: IF customer thank_you_goodbye, after anatolia_is_located_at_30_bridge_street_city THEN say you_re_welcome_goodbye
-    support: 2
-    probability: 1.0
+    support: 21
+    probability: 0.3294
+    alternatives:
+      thank_you_goodbye_2: 0.2572
+      thank_you_good_bye_2: 0.1603
+      thank_you_for_using_our_system_good_bye: 0.1014
     source: compiled
     evidence:
       - camrest-train-91#2
       - camrest-train-230#2
       - camrest-train-292#4
   - rule: IF customer thank_you_goodbye, after they_serve_italian_food THEN say thank_you_for_choosing_our_system_good_bye
-    support: 3
-    probability: 1.0
+    support: 47
+    probability: 0.3855
+    alternatives:
+      goodbye_2: 0.113
+      you_re_welcome_good_bye: 0.109
+      my_pleasure_goodbye: 0.1064
     source: compiled
     evidence:
       - camrest-train-93#3
       - camrest-train-139#5
       - camrest-train-284#5
+  - rule: IF customer thank_you_goodbye, after prezzo_is_a_moderately_priced_italian_restaurant THEN say thank_you_goodbye_2
+    support: 35
+    probability: 0.3646
+    alternatives:
+      thank_you_good_bye_2: 0.3478
+      you_re_welcome_goodbye: 0.1876
+    source: compiled
+    evidence:
+      - camrest-train-102#1
+      - camrest-train-323#3
+      - camrest-train-388#5
+  - rule: IF customer thank_you_goodbye, after there_are_two_restaurants_serving_portuguese THEN say thank_you_goodbye_2
+    support: 35
+    probability: 0.4148
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.3306
+    source: compiled
+    evidence:
+      - camrest-train-105#2
+  - rule: IF customer thank_you_goodbye, after their_number_is_01223_311911_will THEN say thank_you_have_a_nice_day
+    support: 15
+    probability: 0.3223
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.2169
+      you_re_welcome: 0.1243
+      thank_you_good_bye_2: 0.1038
+    source: compiled
+    evidence:
+      - camrest-train-109#2
+  - rule: IF customer thank_you_goodbye, after grafton_hotel_619_newmarket_road_fen_ditton THEN say you_re_welcome_goodbye
+    support: 22
+    probability: 0.1988
+    alternatives:
+      thank_you_for_using_our_system: 0.1701
+      have_a_nice_day: 0.131
+      you_are_welcome_goodbye: 0.1215
+    source: compiled
+    evidence:
+      - camrest-train-111#2
+      - camrest-train-214#4
+      - camrest-train-259#3
+  - rule: IF customer thank_you_goodbye, after restaurant_alimentum_is_located_at_152_154_hills THEN say thank_you_goodbye_2
+    support: 36
+    probability: 0.2224
+    alternatives:
+      you_re_welcome_thank_you_for_calling_goodbye: 0.1561
+      thank_you_and_have_a_great_day: 0.15
+      you_re_welcome_have_a_good_evening: 0.132
+    source: compiled
+    evidence:
+      - camrest-train-115#3
+      - camrest-train-205#1
+      - camrest-train-319#2
+  - rule: IF customer thank_you_goodbye, after bloomsbury_restaurant_is_located_at_crowne_plaza THEN say thank_you_have_a_wonderful_day
+    support: 14
+    probability: 0.2835
+    alternatives:
+      you_re_welcome_good_bye: 0.2501
+      thank_2: 0.1712
+      you_re_welcome: 0.1112
+    source: compiled
+    evidence:
+      - camrest-train-134#3
+      - camrest-train-294#4
+      - camrest-val-500#2
   - rule: IF customer thank_you_goodbye, after thank_2 THEN say thank_you_good_bye_2
-    support: 2
-    probability: 1.0
+    support: 15
+    probability: 0.305
+    alternatives:
+      thank_you_for_using_the_cambridge_restaurant_2: 0.1658
+      goodbye_2: 0.1514
+      good_day: 0.1411
     source: compiled
     evidence:
       - camrest-train-134#4
       - camrest-train-325#5
       - camrest-train-333#4
+  - rule: IF customer thank_you_goodbye, after backstreet_bistro_is_at_2_sturton_street_city THEN say thank_you_for_using_the_cambridge_restaurant_3
+    support: 5
+    probability: 0.3251
+    alternatives:
+      goodbye_2: 0.2373
+      thank_you_for_using_our_system_good_bye: 0.1696
+      have_a_nice_day: 0.146
+    source: compiled
+    evidence:
+      - camrest-train-140#3
+      - camrest-test-653#2
   - rule: IF customer thank_you_goodbye, after the_nirala_is_a_moderately_priced_restaurant THEN say thank_you_goodbye_2
-    support: 2
-    probability: 1.0
+    support: 35
+    probability: 0.7152
     source: compiled
     evidence:
       - camrest-train-141#2
       - camrest-train-307#2
   - rule: IF customer thank_you_goodbye, after chiquito_restaurant_bar_is_located_at_2g THEN say you_re_welcome_good_bye
-    support: 2
-    probability: 1.0
+    support: 14
+    probability: 0.2079
+    alternatives:
+      you_re_welcome_thank_you_for_calling_goodbye: 0.1694
+      thank_you_goodbye_2: 0.1123
+      goodbye_2: 0.1086
     source: compiled
     evidence:
       - camrest-train-148#2
       - camrest-train-210#3
       - camrest-train-246#2
-  - rule: IF customer thank_you_goodbye, after darrys_cookhouse_and_wine_shop THEN say the_phone_number_is_01223_244955
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camrest-train-193#3
-      - camrest-val-499#4
-  - rule: IF customer thank_you_goodbye, after the_cambridge_lodge_restaurant_is_located THEN say have_a_great_day_and_enjoy_your_food
-    support: 2
-    probability: 0.5
+  - rule: IF customer thank_you_goodbye, after the_royal_standard_is_located_at_290_mill THEN say thank_you_have_a_wonderful_day
+    support: 15
+    probability: 0.5155
     alternatives:
-      thank_you_for_using_the_cambridge_restaurant: 0.5
+      goodbye_2: 0.2838
     source: compiled
     evidence:
-      - camrest-train-295#4
-      - camrest-train-381#2
-      - camrest-val-420#4
+      - camrest-train-150#2
+      - camrest-val-458#1
+  - rule: IF customer thank_you_goodbye, after nandos_is_located_in_the_south_area_address THEN say you_re_welcome_goodbye
+    support: 22
+    probability: 0.1376
+    alternatives:
+      goodbye_2: 0.1315
+      thank_you_and_have_a_great_day: 0.1003
+      thank_you_for_using_our_system_good_bye: 0.1001
+    source: compiled
+    evidence:
+      - camrest-train-153#2
+      - camrest-train-315#1
+      - camrest-train-364#3
+  - rule: IF customer thank_you_goodbye, after their_postcode THEN say thank_you_goodbye_2
+    support: 37
+    probability: 0.3141
+    alternatives:
+      thank_you_good_bye_2: 0.227
+      you_re_welcome_thank_you_for_calling_goodbye: 0.1856
+      you_re_welcome_goodbye: 0.1615
+    source: compiled
+    evidence:
+      - camrest-train-156#4
+      - camrest-val-457#4
+      - camrest-test-660#2
+  - rule: IF customer thank_you_goodbye, after the_phone_number_for_the_nirala_is_01223 THEN say enjoy_your_meal
+    support: 13
+    probability: 0.2037
+    alternatives:
+      goodbye_2: 0.2013
+      thank_you_for_using_our_system_good_bye: 0.1947
+      thank_you_for_using_the_cambridge_restaurant_3: 0.1041
+    source: compiled
+    evidence:
+      - camrest-train-160#4
+      - camrest-val-449#4
+      - camrest-test-603#4
+  - rule: IF customer thank_you_goodbye, after the_address_for_saigon_city_is_169_high THEN say thank_you_for_using_the_cambridge_restaurant_3
+    support: 5
+    probability: 0.2462
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.2176
+      you_re_welcome_thank_you_for_calling_goodbye: 0.2042
+      thank_you_and_good_bye: 0.1862
+    source: compiled
+    evidence:
+      - camrest-train-173#3
+      - camrest-train-225#3
+      - camrest-test-619#3
+  - rule: IF customer thank_you_goodbye, after ali_baba_is_a_lebanese_restaurant THEN say you_re_welcome
+    support: 8
+    probability: 0.3534
+    alternatives:
+      the_phone_number_is_01223_244955: 0.1488
+    source: compiled
+    evidence:
+      - camrest-train-179#1
+  - rule: IF customer thank_you_goodbye, after you_re_welcome THEN say goodbye_2
+    support: 32
+    probability: 0.4448
+    alternatives:
+      thank_you_goodbye_2: 0.2914
+    source: compiled
+    evidence:
+      - camrest-train-179#2
+      - camrest-train-274#4
+  - rule: IF customer thank_you_goodbye, after you_re_welcome_enjoy_your_food THEN say thank_you_for_choosing_our_system_good_bye
+    support: 46
+    probability: 0.7292
+    source: compiled
+    evidence:
+      - camrest-train-182#4
+      - camrest-test-661#3
+  - rule: IF customer thank_you_goodbye, after they_are_in_the_cheap_price_range THEN say you_re_welcome_thank_you_for_calling_goodbye
+    support: 12
+    probability: 0.317
+    alternatives:
+      thank_you_for_choosing_our_system_good_bye: 0.3012
+      thank_you_and_good_bye: 0.2006
+    source: compiled
+    evidence:
+      - camrest-train-185#6
+      - camrest-val-423#5
+  - rule: IF customer thank_you_goodbye, after thank_you_and_have_a_great_day THEN say goodbye_2
+    support: 31
+    probability: 0.3827
+    alternatives:
+      good_bye_2: 0.1863
+      thank_2: 0.1472
+    source: compiled
+    evidence:
+      - camrest-train-194#5
+  - rule: IF customer thank_you_goodbye, after you_are_welcome_goodbye THEN say you_are_welcome_goodbye
+    support: 5
+    probability: 0.4658
+    source: compiled
+    evidence:
+      - camrest-train-196#6
+  - rule: IF customer thank_you_goodbye, after prezzo_s_address_is_21_24_northampton_road THEN say thank_you_for_using_our_system_good_bye
+    support: 48
+    probability: 0.3774
+    alternatives:
+      thank_you_goodbye_2: 0.1839
+      enjoy_your_meal: 0.1735
+      saint_johns_chop_house_serves_british_food: 0.1178
+    source: compiled
+    evidence:
+      - camrest-train-208#3
+      - camrest-val-441#4
+      - camrest-test-625#5
+  - rule: IF customer thank_you_goodbye, after the_gardenia_is_located_at_2_rose_crescent THEN say thank_you_for_using_this_system_goodbye
+    support: 48
+    probability: 0.3312
+    alternatives:
+      good_bye_2: 0.185
+      you_re_welcome_goodbye: 0.1754
+      you_re_welcome_good_bye: 0.1571
+    source: compiled
+    evidence:
+      - camrest-train-220#2
+      - camrest-train-267#3
+      - camrest-val-484#3
+  - rule: IF customer thank_you_goodbye, after frankie_and_bennys_is_an_expensive_italian THEN say good_bye_2
+    support: 7
+    probability: 0.4128
+    source: compiled
+    evidence:
+      - camrest-train-222#3
+  - rule: IF customer thank_you_goodbye, after the_address_is_3_34_saint_andrews_street THEN say thank_you_for_using_our_system_good_bye
+    support: 47
+    probability: 0.4108
+    alternatives:
+      thank_you_and_have_a_great_day: 0.1751
+      you_re_welcome_goodbye: 0.1672
+      have_a_great_day_and_enjoy_your_food: 0.1162
+    source: compiled
+    evidence:
+      - camrest-train-232#3
+  - rule: IF customer thank_you_goodbye, after cote_is_a_french_restaurant_in_the_city THEN say goodbye_2
+    support: 31
+    probability: 0.3249
+    alternatives:
+      you_re_welcome_goodbye: 0.247
+      you_re_welcome_have_a_good_day: 0.2005
+    source: compiled
+    evidence:
+      - camrest-train-248#3
+  - rule: IF customer thank_you_goodbye, after their_address_is_36_saint_andrews_street THEN say goodbye_2
+    support: 32
+    probability: 0.2785
+    alternatives:
+      you_re_welcome: 0.1452
+      thank_you_for_using_our_system_good_bye: 0.1147
+      you_re_welcome_goodbye: 0.1099
+    source: compiled
+    evidence:
+      - camrest-train-264#1
+      - camrest-train-345#2
+  - rule: IF customer thank_you_goodbye, after the_address_is_cambridge_lodge_hotel_139 THEN say thank_you_have_a_nice_day
+    support: 15
+    probability: 0.1764
+    alternatives:
+      thank_you_goodbye_2: 0.1695
+      you_re_welcome_thank_you_for_calling_goodbye: 0.1268
+      you_re_welcome_goodbye: 0.1204
+    source: compiled
+    evidence:
+      - camrest-train-289#5
+      - camrest-train-347#4
+      - camrest-val-445#6
+  - rule: IF customer thank_you_goodbye, after pizza_hut_cherry_hinton_is_at_g4_cambridge THEN say thank_you_goodbye_2
+    support: 35
+    probability: 0.3294
+    alternatives:
+      thank_you_have_a_wonderful_day: 0.174
+      thank_you_and_good_bye: 0.1651
+      have_a_nice_day: 0.1587
+    source: compiled
+    evidence:
+      - camrest-train-303#2
+      - camrest-val-451#2
+      - camrest-test-567#4
+  - rule: IF customer thank_you_goodbye, after curry_prince_is_located_at_451_newmarket_road THEN say thank_you_goodbye_2
+    support: 37
+    probability: 0.1655
+    alternatives:
+      goodbye_2: 0.1577
+    source: compiled
+    evidence:
+      - camrest-train-308#3
+      - camrest-train-365#6
+      - camrest-val-422#4
+  - rule: IF customer thank_you_goodbye, after gourmet_burger_kitchen_is_a_restaurant_serving THEN say thank_you_for_using_the_cambridge_restaurant_3
+    support: 5
+    probability: 0.373
+    alternatives:
+      you_re_welcome_good_bye: 0.2541
+      thank_you_for_using_our_system_good_bye: 0.2032
+    source: compiled
+    evidence:
+      - camrest-train-309#1
+      - camrest-val-529#2
+  - rule: IF customer thank_you_goodbye, after royal_spice_is_an_indian_restaurant THEN say you_re_welcome_good_bye
+    support: 14
+    probability: 0.367
+    alternatives:
+      thank_you_and_good_bye: 0.3024
+    source: compiled
+    evidence:
+      - camrest-train-314#2
+  - rule: IF customer thank_you_goodbye, after thanh_binh_is_a_vietnamese_restaurant THEN say goodbye_2
+    support: 31
+    probability: 0.3599
+    alternatives:
+      have_a_good_evening: 0.3445
+    source: compiled
+    evidence:
+      - camrest-train-317#1
+      - camrest-val-510#3
+  - rule: IF customer thank_you_goodbye, after it_s_address_is_victoria_avenue_chesterton THEN say thank_you_for_using_the_cambridge_restaurant_3
+    support: 5
+    probability: 0.2158
+    alternatives:
+      thank_you_goodbye_2: 0.1703
+      good_bye_2: 0.1372
+      enjoy: 0.1234
+    source: compiled
+    evidence:
+      - camrest-train-324#5
+      - camrest-val-406#4
   - rule: IF customer thank_you_goodbye, after the_postcode THEN say thank_you_good_bye_2
-    support: 2
-    probability: 1.0
+    support: 15
+    probability: 0.1769
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.1587
+      goodbye_2: 0.1214
+      thank_you_for_using_our_system: 0.1107
     source: compiled
     evidence:
       - camrest-train-325#4
       - camrest-train-335#4
       - camrest-train-341#4
+  - rule: IF customer thank_you_goodbye, after there_are_three_restaurants_serving_turkish_food THEN say thank_you_for_using_the_cambridge_restaurant_2
+    support: 46
+    probability: 0.5628
+    source: compiled
+    evidence:
+      - camrest-train-363#5
+  - rule: IF customer thank_you_goodbye, after their_number_is_01223_400170_is_there_anything THEN say thank_you_for_using_our_system_good_bye
+    support: 47
+    probability: 0.4117
+    alternatives:
+      you_re_welcome: 0.1785
+    source: compiled
+    evidence:
+      - camrest-train-371#2
+      - camrest-train-387#5
+      - camrest-val-512#2
+  - rule: IF customer thank_you_goodbye, after thank_you_for_using_our_system_good_bye THEN say thank_you_for_using_our_system
+    support: 5
+    probability: 0.3574
+    alternatives:
+      goodbye_2: 0.3182
+      have_a_nice_day: 0.1608
+    source: compiled
+    evidence:
+      - camrest-train-393#3
+  - rule: IF customer thank_you_goodbye, after you_re_welcome_goodbye THEN say good_day
+    support: 2
+    probability: 0.2501
+    alternatives:
+      good_bye_2: 0.2263
+      enjoy_your_meal: 0.1776
+    source: compiled
+    evidence:
+      - camrest-val-418#2
+  - rule: IF customer thank_you_goodbye, after thank_you_for_using_this_system_goodbye THEN say goodbye_2
+    support: 31
+    probability: 0.3565
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.2927
+      thank_2: 0.134
+    source: compiled
+    evidence:
+      - camrest-val-443#5
+  - rule: IF customer thank_you_goodbye, after the_phone_number_is_01223_362456 THEN say have_a_nice_day
+    support: 12
+    probability: 0.2482
+    alternatives:
+      my_pleasure_goodbye: 0.236
+      thank_you_for_using_our_system_good_bye: 0.1916
+      thank_you_goodbye_2: 0.1877
+    source: compiled
+    evidence:
+      - camrest-val-455#2
+      - camrest-val-488#3
+  - rule: IF customer thank_you_goodbye, after the_phone_number_for_kymmoy_is_01223_311911 THEN say you_re_welcome_thank_you_for_calling_goodbye
+    support: 13
+    probability: 0.4712
+    alternatives:
+      enjoy_your_meal: 0.2475
+      good_bye_2: 0.1069
+    source: compiled
+    evidence:
+      - camrest-val-466#3
+      - camrest-val-509#4
+  - rule: IF customer thank_you_goodbye, after their_address_is_quayside_off_bridge_street THEN say enjoy_your_meal
+    support: 12
+    probability: 0.2668
+    alternatives:
+      you_re_welcome_good_bye: 0.1663
+      my_pleasure_goodbye: 0.1577
+      you_re_welcome_have_a_good_evening: 0.1577
+    source: compiled
+    evidence:
+      - camrest-val-477#3
+  - rule: IF customer thank_you_goodbye, after the_missing_sock_fits_your_criteria THEN say good_bye_2
+    support: 7
+    probability: 0.2424
+    alternatives:
+      you_re_welcome: 0.2311
+      thank_2: 0.2076
+    source: compiled
+    evidence:
+      - camrest-val-480#1
+      - camrest-test-569#1
+      - camrest-test-575#1
+  - rule: IF customer thank_you_goodbye, after saint_johns_chop_house_serves_british_food THEN say thank_you_for_using_this_system_goodbye
+    support: 46
+    probability: 0.5673
+    source: compiled
+    evidence:
+      - camrest-val-485#3
+  - rule: IF customer thank_you_goodbye, after da_vinci_pizzeria_serves_italian_food THEN say enjoy
+    support: 4
+    probability: 0.4565
+    alternatives:
+      you_re_welcome_goodbye: 0.2636
+    source: compiled
+    evidence:
+      - camrest-val-495#1
+  - rule: IF customer thank_you_goodbye, after the_address_is_regent_street_city_centre THEN say enjoy_your_meal
+    support: 12
+    probability: 0.2749
+    alternatives:
+      thank_you_goodbye_2: 0.2027
+      thank_2: 0.1833
+      you_re_welcome_good_bye: 0.1739
+    source: compiled
+    evidence:
+      - camrest-val-524#3
+  - rule: IF customer thank_you_goodbye, after the_address_is_hotel_felix_whitehouse_lane THEN say you_re_welcome_goodbye
+    support: 21
+    probability: 0.2839
+    alternatives:
+      goodbye_2: 0.273
+      thank_you_good_bye_2: 0.2664
+    source: compiled
+    evidence:
+      - camrest-val-525#5
+      - camrest-test-545#5
+      - camrest-test-555#3
+  - rule: IF customer thank_you_goodbye, after thank_you_good_bye_2 THEN say thank_you_goodbye_2
+    support: 35
+    probability: 0.2848
+    alternatives:
+      you_re_welcome: 0.1943
+      goodbye_2: 0.1865
+      enjoy_your_meal: 0.1828
+    source: compiled
+    evidence:
+      - camrest-val-526#2
+      - camrest-test-548#4
+  - rule: IF customer thank_you_goodbye, after i_am_sorry_there_is_no_restaurant_serving THEN say you_are_welcome_goodbye
+    support: 5
+    probability: 0.4603
+    source: compiled
+    evidence:
+      - camrest-test-583#1
+  - rule: IF customer thank_you_goodbye, after the_river_bar_steakhouse_and_grill THEN say you_re_welcome
+    support: 8
+    probability: 0.399
+    source: compiled
+    evidence:
+      - camrest-test-638#3
+  - rule: IF customer thank_you_goodbye, after pizza_hut_cherry_hinton_is_in_the_south THEN say goodbye_2
+    support: 31
+    probability: 0.5253
+    source: compiled
+    evidence:
+      - camrest-test-643#2
+  - rule: IF customer thank_you_goodbye, after peking_restaurant_is_a_chinese_food_restaurant THEN say thank_you_have_a_wonderful_day
+    support: 14
+    probability: 0.2232
+    alternatives:
+      thank_you_goodbye_2: 0.1293
+      you_re_welcome_goodbye: 0.1264
+      thank_you_and_good_bye: 0.1215
+    source: compiled
+    evidence:
+      - camrest-test-649#1
   - rule: IF customer i_don_t_care THEN say chiquito_restaurant_bar_is_a_mexican_restaurant
     support: 5
     probability: 0.1042
@@ -3517,32 +4487,107 @@ rules:
       - camrest-train-0#1
       - camrest-train-7#1
       - camrest-train-19#1
-  - rule: IF customer i_don_t_care, after there_are_several_restaurants_in_the_east_part THEN say cote_is_a_french_restaurant_in_the_city
+  - rule: IF customer i_don_t_care, after there_are_several_chinese_restaurants_in_town THEN say the_phone_number_for_dojo_noodle_bar
     support: 2
-    probability: 1.0
+    probability: 0.1595
+    alternatives:
+      the_golden_wok_is_in_the_north_part: 0.1506
+      graffiti_is_an_expensive_british_restaurant: 0.1422
+      the_grafton_hotel_restaurant_serves_british_food: 0.1064
     source: compiled
     evidence:
-      - camrest-train-0#1
-      - camrest-train-60#1
-      - camrest-train-135#2
-  - rule: IF customer i_don_t_care, after what_type_of_food_are_you_looking THEN say the_grafton_hotel_restaurant_serves_british_food
-    support: 2
-    probability: 0.5
+      - camrest-train-28#2
+      - camrest-train-186#1
+      - camrest-val-460#3
+  - rule: IF customer i_don_t_care, after anatolia_is_in_the_moderate_price_range THEN say the_phone_number_is_01223_244955
+    support: 4
+    probability: 0.4342
+    source: compiled
+    evidence:
+      - camrest-train-44#1
+  - rule: IF customer i_don_t_care, after restaurant_two_two_serves_french_food THEN say restaurant_two_two_s_address_is_22_chesterton
+    support: 6
+    probability: 0.7588
+    source: compiled
+    evidence:
+      - camrest-train-52#3
+  - rule: IF customer i_don_t_care, after there_are_two_moderately_priced_restaurants THEN say bloomsbury_restaurant_is_an_international
+    support: 3
+    probability: 0.3952
     alternatives:
-      what_price_range_are_you_looking: 0.5
+      the_golden_wok_is_in_the_north_part: 0.1438
+      the_golden_wok_is_located_at_191_histon: 0.1338
+    source: compiled
+    evidence:
+      - camrest-train-78#2
+  - rule: IF customer i_don_t_care, after do_you_have_a_preference_on_the_price THEN say the_cambridge_lodge_restaurant_is_located
+    support: 4
+    probability: 0.2136
+    alternatives:
+      darrys_cookhouse_and_wine_shop: 0.1907
+      curry_prince_is_an_indian_restaurant_2: 0.1856
+      do_you_have_a_preference_on_the_price: 0.1064
+    source: compiled
+    evidence:
+      - camrest-train-84#2
+      - camrest-train-84#3
+      - camrest-train-213#1
+  - rule: IF customer i_don_t_care, after what_type_of_food_are_you_looking THEN say the_grafton_hotel_restaurant_serves_british_food
+    support: 4
+    probability: 0.1934
+    alternatives:
+      what_price_range_are_you_looking: 0.1375
+      chiquito_restaurant_bar_is_a_mexican_restaurant: 0.1275
+      how_about_caffe_uno: 0.101
     source: compiled
     evidence:
       - camrest-train-86#1
       - camrest-train-139#1
       - camrest-train-234#1
+  - rule: IF customer i_don_t_care, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_serves_thai_food_in_the_centre
+    support: 5
+    probability: 0.7286
+    source: compiled
+    evidence:
+      - camrest-train-196#2
   - rule: IF customer i_don_t_care, after there_are_two_restaurants_in_the_cheap_category THEN say they_serve_italian_food
-    support: 2
-    probability: 1.0
+    support: 3
+    probability: 0.3484
+    alternatives:
+      the_golden_wok_is_located_at_191_histon: 0.1163
     source: compiled
     evidence:
       - camrest-train-229#1
       - camrest-train-231#1
       - camrest-train-268#1
+  - rule: IF customer i_don_t_care, after there_are_no_restaurants_matching_your_request THEN say frankie_and_bennys_is_an_expensive_italian
+    support: 2
+    probability: 0.2577
+    alternatives:
+      the_phone_number_for_dojo_noodle_bar: 0.1204
+      sitar_tandoori_is_an_expensive_indian_restaurant: 0.1044
+    source: compiled
+    evidence:
+      - camrest-train-285#1
+  - rule: IF customer i_don_t_care, after which_area_would THEN say bloomsbury_restaurant_is_an_international
+    support: 3
+    probability: 0.3889
+    alternatives:
+      there_are_two_restaurants_serving_portuguese: 0.1812
+      i_am_sorry_there_is_no_restaurant_serving: 0.1221
+    source: compiled
+    evidence:
+      - camrest-train-294#2
+  - rule: IF customer i_don_t_care, after what_area_would THEN say the_cambridge_lodge_restaurant_is_located
+    support: 3
+    probability: 0.3269
+    alternatives:
+      i_am_sorry_there_is_no_restaurant_serving: 0.1832
+      the_golden_wok_is_in_the_north_part: 0.1151
+    source: compiled
+    evidence:
+      - camrest-train-295#2
+      - camrest-train-367#1
   - rule: IF customer i_don_t_care, topic bangkok THEN say bangkok_city_serves_thai_food_in_the_centre
     support: 11
     probability: 0.6871
@@ -3574,6 +4619,295 @@ rules:
       - camrest-train-5#3
       - camrest-train-10#5
       - camrest-train-14#3
+  - rule: IF customer thank_you_good_bye, after the_phone_number_for_dojo_noodle_bar THEN say good_bye_2
+    support: 4
+    probability: 0.2636
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.1689
+      you_re_welcome_goodbye: 0.1671
+      thank_you_goodbye_2: 0.1179
+    source: compiled
+    evidence:
+      - camrest-train-5#3
+  - rule: IF customer thank_you_good_bye, after the_address_is_14_16_bridge_street THEN say you_re_welcome_goodbye
+    support: 7
+    probability: 0.2659
+    alternatives:
+      you_are_welcome_goodbye: 0.2369
+      thank_you_for_using_our_system_good_bye: 0.1769
+      thank_you_goodbye_2: 0.1235
+    source: compiled
+    evidence:
+      - camrest-train-14#3
+  - rule: IF customer thank_you_good_bye, after you_re_welcome_good_bye THEN say thank_you_goodbye_2
+    support: 10
+    probability: 0.3863
+    alternatives:
+      good_bye_2: 0.3087
+      enjoy_your_meal: 0.1068
+    source: compiled
+    evidence:
+      - camrest-train-38#3
+  - rule: IF customer thank_you_good_bye, after their_address_is_36_saint_andrews_street THEN say you_are_welcome_goodbye
+    support: 3
+    probability: 0.2925
+    alternatives:
+      you_re_welcome_goodbye: 0.2362
+      you_re_welcome_have_a_good_day: 0.1554
+    source: compiled
+    evidence:
+      - camrest-train-56#2
+      - camrest-train-60#4
+      - camrest-val-492#2
+  - rule: IF customer thank_you_good_bye, after the_address_is_regent_street_city_centre THEN say thank_2
+    support: 7
+    probability: 0.5179
+    alternatives:
+      thank_you_goodbye_2: 0.1455
+      enjoy_your_meal: 0.1443
+    source: compiled
+    evidence:
+      - camrest-train-57#2
+  - rule: IF customer thank_you_good_bye, after the_phone_number_is_01223_244955 THEN say thank_you_goodbye_2
+    support: 11
+    probability: 0.2845
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.2164
+      you_are_welcome_goodbye: 0.1028
+    source: compiled
+    evidence:
+      - camrest-train-80#3
+  - rule: IF customer thank_you_good_bye, after the_phone_number_is_01223_362456 THEN say thank_you_goodbye_2
+    support: 8
+    probability: 0.397
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.2392
+      have_a_nice_day: 0.1013
+    source: compiled
+    evidence:
+      - camrest-train-100#3
+  - rule: IF customer thank_you_good_bye, after it_s_address_is_victoria_avenue_chesterton THEN say you_re_welcome_goodbye
+    support: 7
+    probability: 0.242
+    alternatives:
+      thank_you_goodbye_2: 0.1994
+      thank_2: 0.1615
+      good_bye_2: 0.1561
+    source: compiled
+    evidence:
+      - camrest-train-104#2
+  - rule: IF customer thank_you_good_bye, after thank_you_for_using_this_system_goodbye THEN say thank_2
+    support: 6
+    probability: 0.4836
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.2025
+      goodbye_2: 0.1044
+    source: compiled
+    evidence:
+      - camrest-train-119#3
+  - rule: IF customer thank_you_good_bye, after it_is_located_in_the_centre_part THEN say thank_you_for_using_this_system_goodbye
+    support: 8
+    probability: 0.326
+    alternatives:
+      what_area_would: 0.193
+      thank_you_and_good_bye: 0.1444
+    source: compiled
+    evidence:
+      - camrest-train-121#5
+      - camrest-val-521#4
+  - rule: IF customer thank_you_good_bye, after the_lucky_star_is_located_at_cambridge_leisure THEN say thank_you_goodbye_2
+    support: 9
+    probability: 0.2463
+    alternatives:
+      thank_2: 0.2437
+      thank_you_for_using_our_system_good_bye: 0.2271
+    source: compiled
+    evidence:
+      - camrest-train-138#2
+  - rule: IF customer thank_you_good_bye, after da_vinci_pizzeria_is_located_at_20_milton THEN say thank_you_goodbye_2
+    support: 10
+    probability: 0.2211
+    alternatives:
+      enjoy_your_meal: 0.1786
+      you_re_welcome_goodbye: 0.1515
+      thank_you_for_using_our_system_good_bye: 0.1438
+    source: compiled
+    evidence:
+      - camrest-train-198#3
+      - camrest-train-296#3
+      - camrest-train-394#3
+  - rule: IF customer thank_you_good_bye, after their_phone_number_is_01223_302010 THEN say thank_you_goodbye_2
+    support: 10
+    probability: 0.3353
+    alternatives:
+      thank_you_good_bye_2: 0.2071
+      you_re_welcome_goodbye: 0.1263
+    source: compiled
+    evidence:
+      - camrest-train-203#2
+  - rule: IF customer thank_you_good_bye, after their_number_is_01223_311911_will THEN say thank_you_and_have_a_great_day
+    support: 4
+    probability: 0.2945
+    alternatives:
+      thank_you_good_bye_2: 0.2529
+      thank_2: 0.165
+      thank_you_for_using_our_system_good_bye: 0.1559
+    source: compiled
+    evidence:
+      - camrest-train-223#3
+  - rule: IF customer thank_you_good_bye, after their_address_is_529_newmarket_road_fen_ditton THEN say you_re_welcome_goodbye
+    support: 9
+    probability: 0.394
+    alternatives:
+      good_bye_2: 0.2157
+      thank_you_goodbye_2: 0.1408
+      thank_2: 0.1141
+    source: compiled
+    evidence:
+      - camrest-train-233#3
+  - rule: IF customer thank_you_good_bye, after bangkok_city_is_located_in_24_green_street THEN say thank_you_for_using_our_system_goodbye
+    support: 10
+    probability: 0.3423
+    alternatives:
+      you_are_welcome_goodbye: 0.2314
+      thank_you_goodbye_2: 0.1207
+      thank_you_and_have_a_great_day: 0.1158
+    source: compiled
+    evidence:
+      - camrest-train-239#2
+  - rule: IF customer thank_you_good_bye, after their_address_is_quayside_off_bridge_street THEN say you_re_welcome_have_a_good_evening
+    support: 2
+    probability: 0.5622
+    alternatives:
+      enjoy_your_meal: 0.1332
+      you_re_welcome_enjoy_your_food: 0.1012
+    source: compiled
+    evidence:
+      - camrest-train-271#2
+  - rule: IF customer thank_you_good_bye, after thanh_binh_s_address_is_17_magdalene_street THEN say you_are_welcome_goodbye
+    support: 3
+    probability: 0.2556
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.2119
+      thank_you_goodbye_2: 0.168
+    source: compiled
+    evidence:
+      - camrest-train-272#4
+      - camrest-test-616#3
+  - rule: IF customer thank_you_good_bye, after the_phone_number_for_the_nirala_is_01223 THEN say enjoy_your_meal
+    support: 4
+    probability: 0.314
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.2403
+      you_re_very_welcome_good_bye: 0.1146
+    source: compiled
+    evidence:
+      - camrest-train-366#2
+  - rule: IF customer thank_you_good_bye, after their_address_is_thompsons_lane_fen_ditton THEN say thank_you_for_using_our_system_good_bye
+    support: 10
+    probability: 0.3253
+    alternatives:
+      you_re_welcome_goodbye: 0.3063
+      thank_you_goodbye_2: 0.1125
+    source: compiled
+    evidence:
+      - camrest-train-393#2
+  - rule: IF customer thank_you_good_bye, after yu_garden_is_a_chinese_restaurant THEN say thank_2
+    support: 6
+    probability: 0.6018
+    source: compiled
+    evidence:
+      - camrest-val-428#3
+  - rule: IF customer thank_you_good_bye, after the_golden_wok_is_located_at_191_histon THEN say you_re_welcome_goodbye
+    support: 8
+    probability: 0.2627
+    alternatives:
+      good_bye_2: 0.1769
+      thank_you_good_bye_2: 0.1586
+      you_re_welcome_good_bye: 0.1488
+    source: compiled
+    evidence:
+      - camrest-val-437#2
+      - camrest-val-527#2
+      - camrest-test-604#1
+  - rule: IF customer thank_you_good_bye, after it_is_located_in_the_north_part THEN say thank_2
+    support: 6
+    probability: 0.32
+    alternatives:
+      thank_you_goodbye_2: 0.2828
+      goodbye_2: 0.1676
+    source: compiled
+    evidence:
+      - camrest-val-474#6
+  - rule: IF customer thank_you_good_bye, after thank_you_and_have_a_great_day THEN say good_bye_2
+    support: 4
+    probability: 0.4036
+    alternatives:
+      thank_2: 0.3236
+    source: compiled
+    evidence:
+      - camrest-val-483#6
+  - rule: IF customer thank_you_good_bye, after peking_restaurant_is_a_chinese_food_restaurant THEN say enjoy_your_meal
+    support: 3
+    probability: 0.1946
+    alternatives:
+      thank_2: 0.1586
+      you_re_welcome_goodbye: 0.1483
+      thank_you_goodbye_2: 0.1046
+    source: compiled
+    evidence:
+      - camrest-val-503#4
+  - rule: IF customer thank_you_good_bye, after gourmet_burger_kitchen_is_a_restaurant_serving THEN say thank_you_for_using_the_cambridge_restaurant
+    support: 8
+    probability: 0.392
+    alternatives:
+      you_re_welcome_good_bye: 0.2093
+    source: compiled
+    evidence:
+      - camrest-test-580#4
+  - rule: IF customer thank_you_good_bye, after i_have_found_two_they_are_da_vinci THEN say thank_2
+    support: 6
+    probability: 0.6141
+    source: compiled
+    evidence:
+      - camrest-test-590#3
+  - rule: IF customer thank_you_good_bye, after da_vinci_pizzeria_is_in_the_north_part THEN say you_re_welcome_goodbye
+    support: 7
+    probability: 0.3259
+    alternatives:
+      thank_you_goodbye_2: 0.3101
+      thank_you_and_have_a_great_day: 0.1591
+    source: compiled
+    evidence:
+      - camrest-test-614#3
+  - rule: IF customer thank_you_good_bye, after anatolia_is_located_at_30_bridge_street_city THEN say thank_you_goodbye_2
+    support: 9
+    probability: 0.2432
+    alternatives:
+      thank_2: 0.2389
+      you_re_welcome_goodbye: 0.2216
+      thank_you_good_bye_2: 0.1891
+    source: compiled
+    evidence:
+      - camrest-test-634#6
+  - rule: IF customer thank_you_good_bye, after the_phone_number_is_01223_312598_and_postcode THEN say thank_2
+    support: 6
+    probability: 0.3297
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.3161
+      you_re_welcome_goodbye: 0.2304
+    source: compiled
+    evidence:
+      - camrest-test-635#3
+      - camrest-test-664#5
+  - rule: IF customer thank_you_good_bye, after golden_wok_s_phone_number_is_01223_350688 THEN say thank_you_for_using_the_cambridge_restaurant
+    support: 8
+    probability: 0.3512
+    alternatives:
+      enjoy_your_meal: 0.3302
+    source: compiled
+    evidence:
+      - camrest-test-657#3
   - rule: IF customer is_there_anything_else THEN say the_lucky_star_is_also_a_cheap_restaurant
     support: 4
     probability: 0.16
@@ -3586,21 +4920,105 @@ rules:
       - camrest-train-26#1
       - camrest-train-28#4
       - camrest-train-65#1
-  - rule: IF customer is_there_anything_else, after the_golden_wok_is_in_the_north_part THEN say the_nirala_is_a_moderately_priced_restaurant
+  - rule: IF customer is_there_anything_else, after royal_spice_is_a_cheap_indian_restaurant THEN say da_vinci_pizzeria_serves_italian_food
+    support: 3
+    probability: 0.454
+    alternatives:
+      it_is_located_in_the_north_part: 0.1794
+      the_phone_number_is_01223_244955: 0.1282
+    source: compiled
+    evidence:
+      - camrest-train-26#1
+      - camrest-val-412#4
+  - rule: IF customer is_there_anything_else, after there_is_restaurant_alimentum_which_is_a_modern THEN say pizza_hut_cherry_hinton_is_at_g4_cambridge
     support: 2
-    probability: 1.0
+    probability: 0.4947
+    alternatives:
+      peking_restaurant_is_a_chinese_food_restaurant: 0.2205
+    source: compiled
+    evidence:
+      - camrest-train-69#2
+  - rule: IF customer is_there_anything_else, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say peking_restaurant_is_a_chinese_food_restaurant
+    support: 3
+    probability: 0.2959
+    alternatives:
+      the_lucky_star_is_also_a_cheap_restaurant: 0.2279
+      the_lucky_star_serves_chinese_food_is_located: 0.1896
+      there_are_two_portuguese_restaurants_would: 0.1548
+    source: compiled
+    evidence:
+      - camrest-train-73#2
+      - camrest-val-448#1
+  - rule: IF customer is_there_anything_else, after grafton_hotel_619_newmarket_road_fen_ditton THEN say the_grafton_hotel_restaurant_serves_british_food
+    support: 3
+    probability: 0.5746
+    source: compiled
+    evidence:
+      - camrest-train-75#2
+  - rule: IF customer is_there_anything_else, after la_mimosa_is_an_expensive_mediterranean THEN say their_number_is_01223_311911_will
+    support: 2
+    probability: 0.5004
+    alternatives:
+      la_mimosa_is_an_expensive_mediterranean: 0.2936
+    source: compiled
+    evidence:
+      - camrest-train-109#1
+      - camrest-train-258#1
+  - rule: IF customer is_there_anything_else, after the_phone_number_for_dojo_noodle_bar THEN say enjoy_your_meal
+    support: 2
+    probability: 0.4349
+    source: compiled
+    evidence:
+      - camrest-train-128#3
+  - rule: IF customer is_there_anything_else, after da_vinci_pizzeria_serves_italian_food THEN say royal_spice_is_an_indian_restaurant
+    support: 3
+    probability: 0.6216
+    alternatives:
+      the_golden_wok_is_in_the_north_part: 0.1609
+    source: compiled
+    evidence:
+      - camrest-train-188#1
+      - camrest-train-310#1
+  - rule: IF customer is_there_anything_else, after the_golden_wok_is_in_the_north_part THEN say the_nirala_is_a_moderately_priced_restaurant
+    support: 5
+    probability: 0.6354
+    alternatives:
+      royal_spice_is_an_indian_restaurant: 0.1362
+      restaurant_two_two_serves_french_food: 0.1019
     source: compiled
     evidence:
       - camrest-train-188#2
       - camrest-val-449#2
       - camrest-test-612#1
   - rule: IF customer is_there_anything_else, after royal_spice_is_an_indian_restaurant THEN say da_vinci_pizzeria_serves_italian_food
-    support: 2
-    probability: 1.0
+    support: 4
+    probability: 0.6908
+    alternatives:
+      royal_spice_is_an_indian_restaurant: 0.1812
     source: compiled
     evidence:
       - camrest-train-198#1
       - camrest-test-614#1
+  - rule: IF customer is_there_anything_else, after meghna_is_an_indian_restaurant_in_the_west THEN say the_phone_number_for_meghna_is_01223_727410
+    support: 10
+    probability: 0.6618
+    source: compiled
+    evidence:
+      - camrest-val-441#1
+  - rule: IF customer is_there_anything_else, after the_phone_number_is_01223_566388 THEN say their_number_is_01223_311911_will
+    support: 2
+    probability: 0.7025
+    source: compiled
+    evidence:
+      - camrest-val-482#2
+  - rule: IF customer is_there_anything_else, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_serves_thai_food_in_the_centre
+    support: 3
+    probability: 0.5282
+    alternatives:
+      it_is_located_in_the_centre_part: 0.1133
+    source: compiled
+    evidence:
+      - camrest-val-498#1
   - rule: IF customer is_there_anything_else, topic pizzeria THEN say da_vinci_pizzeria_serves_italian_food
     support: 8
     probability: 0.1867
@@ -3649,21 +5067,189 @@ rules:
       - camrest-train-0#4
       - camrest-train-17#2
       - camrest-train-17#3
-  - rule: IF customer thank, after anatolia_is_located_at_30_bridge_street_city THEN say thank_2
+  - rule: IF customer thank, after they_serve_italian_food THEN say have_a_nice_day
+    support: 3
+    probability: 0.2042
+    alternatives:
+      thank_you_goodbye_2: 0.1906
+      thank_you_for_using_the_cambridge_restaurant_2: 0.1849
+      the_phone_number_is_01223_244955: 0.1166
+    source: compiled
+    evidence:
+      - camrest-train-0#4
+      - camrest-train-213#4
+      - camrest-val-436#3
+  - rule: IF customer thank, after the_gardenia_s_phone_number_is_01223_356354 THEN say you_re_welcome
+    support: 9
+    probability: 0.3877
+    alternatives:
+      have_a_great_day_and_enjoy_your_food: 0.2484
+      have_a_nice_day: 0.1463
+      thank_you_for_using_the_cambridge_restaurant: 0.1419
+    source: compiled
+    evidence:
+      - camrest-train-17#2
+      - camrest-train-249#2
+      - camrest-train-274#3
+  - rule: IF customer thank, after have_a_great_day_and_enjoy_your_food THEN say you_re_welcome_enjoy_your_food
     support: 2
-    probability: 1.0
+    probability: 0.6748
+    source: compiled
+    evidence:
+      - camrest-train-17#3
+  - rule: IF customer thank, after prezzo_s_address_is_21_24_northampton_road THEN say the_phone_number_is_01223_244955
+    support: 5
+    probability: 0.3011
+    alternatives:
+      thank_you_goodbye_2: 0.2049
+      thank_2: 0.1854
+      thank_you_for_using_our_system_good_bye: 0.1484
+    source: compiled
+    evidence:
+      - camrest-train-30#2
+  - rule: IF customer thank, after restaurant_two_two_s_address_is_22_chesterton THEN say thank_you_good_bye_2
+    support: 5
+    probability: 0.4757
+    alternatives:
+      good_bye_2: 0.1411
+      you_are_welcome_goodbye: 0.1239
+    source: compiled
+    evidence:
+      - camrest-train-52#4
+  - rule: IF customer thank, after their_address_is_thompsons_lane_fen_ditton THEN say the_phone_number_is_01223_244955
+    support: 5
+    probability: 0.2883
+    alternatives:
+      thank_you_goodbye_2: 0.2831
+      thank_you_for_using_our_system_good_bye: 0.1447
+      you_re_welcome_have_a_good_day: 0.1242
+    source: compiled
+    evidence:
+      - camrest-train-59#4
+      - camrest-train-266#2
+  - rule: IF customer thank, after cocum_is_located_at_71_castle_street_city THEN say you_re_welcome
+    support: 9
+    probability: 0.61
+    alternatives:
+      thank_you_goodbye_2: 0.2182
+    source: compiled
+    evidence:
+      - camrest-train-94#4
+  - rule: IF customer thank, after their_number_is_01223_311911_will THEN say you_re_welcome
+    support: 10
+    probability: 0.5843
+    alternatives:
+      thank_you_good_bye_2: 0.1837
+    source: compiled
+    evidence:
+      - camrest-train-132#3
+      - camrest-train-351#3
+  - rule: IF customer thank, after restaurant_alimentum_is_located_at_152_154_hills THEN say you_re_very_welcome_good_bye
+    support: 2
+    probability: 0.314
+    alternatives:
+      thank_you_goodbye_2: 0.2377
+      you_re_welcome_enjoy_your_food: 0.1687
+      the_phone_number_is_01223_244955: 0.1304
+    source: compiled
+    evidence:
+      - camrest-train-172#3
+  - rule: IF customer thank, after the_cow_pizza_kitchen_and_bar THEN say you_re_welcome
+    support: 9
+    probability: 0.3222
+    alternatives:
+      the_cow_pizza_kitchen_and_bar: 0.1991
+      the_phone_number_is_01223_244955: 0.1863
+    source: compiled
+    evidence:
+      - camrest-train-204#3
+      - camrest-val-414#1
+  - rule: IF customer thank, after anatolia_is_located_at_30_bridge_street_city THEN say thank_2
+    support: 4
+    probability: 0.4377
+    alternatives:
+      thank_you_goodbye_2: 0.2894
+      thank_you_good_bye_2: 0.1436
     source: compiled
     evidence:
       - camrest-train-221#3
       - camrest-test-593#3
   - rule: IF customer thank, after the_golden_wok_is_located_at_191_histon THEN say you_re_welcome
-    support: 2
-    probability: 1.0
+    support: 11
+    probability: 0.6333
+    alternatives:
+      you_re_welcome_enjoy_your_food: 0.1466
     source: compiled
     evidence:
       - camrest-train-231#2
       - camrest-train-262#2
       - camrest-test-661#2
+  - rule: IF customer thank, after royal_spice_is_an_indian_restaurant THEN say thank_you_and_good_bye
+    support: 2
+    probability: 0.4712
+    alternatives:
+      you_re_welcome_good_bye: 0.1166
+    source: compiled
+    evidence:
+      - camrest-train-310#2
+  - rule: IF customer thank, after the_address_is_15_magdalene_street_city_centre THEN say you_re_welcome
+    support: 9
+    probability: 0.41
+    alternatives:
+      thank_you_goodbye_2: 0.3676
+      thank_2: 0.1213
+    source: compiled
+    evidence:
+      - camrest-train-360#3
+  - rule: IF customer thank, after the_address_is_cambridge_leisure_park_clifton THEN say you_re_welcome
+    support: 9
+    probability: 0.597
+    alternatives:
+      thank_you_goodbye_2: 0.2127
+    source: compiled
+    evidence:
+      - camrest-train-395#2
+  - rule: IF customer thank, after little_seoul_is_located_at_108_regent_street THEN say thank_you_good_bye_2
+    support: 5
+    probability: 0.3895
+    alternatives:
+      have_a_nice_day: 0.186
+      thank_you_goodbye_2: 0.166
+      you_re_welcome_have_a_good_day: 0.1032
+    source: compiled
+    evidence:
+      - camrest-val-526#1
+  - rule: IF customer thank, after thank_you_goodbye_2 THEN say you_re_welcome
+    support: 9
+    probability: 0.7781
+    source: compiled
+    evidence:
+      - camrest-test-562#4
+  - rule: IF customer thank, after the_address_for_the_missing_sock_is_finders THEN say thank_2
+    support: 4
+    probability: 0.3891
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.2386
+    source: compiled
+    evidence:
+      - camrest-test-570#4
+  - rule: IF customer thank, after the_address_is_cambridge_leisure_park_clifton_2 THEN say thank_you_good_bye_2
+    support: 4
+    probability: 0.4834
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.2106
+    source: compiled
+    evidence:
+      - camrest-test-592#3
+  - rule: IF customer thank, after curry_prince_is_located_at_451_newmarket_road THEN say the_phone_number_is_01223_244955
+    support: 6
+    probability: 0.2707
+    alternatives:
+      thank_you_goodbye_2: 0.2489
+      thank_you_good_bye_2: 0.1633
+    source: compiled
+    evidence:
+      - camrest-test-622#3
   - rule: IF customer what_is_the_address_and_phone_number THEN say bangkok_city_is_located_in_24_green_street
     support: 4
     probability: 0.1429
@@ -3675,41 +5261,160 @@ rules:
       - camrest-train-5#2
       - camrest-train-9#2
       - camrest-train-18#1
+  - rule: IF customer what_is_the_address_and_phone_number, after curry_prince_is_an_indian_restaurant THEN say curry_prince_is_located_at_451_newmarket_road
+    support: 8
+    probability: 0.5582
+    alternatives:
+      the_phone_number_is_01223_566388: 0.3462
+    source: compiled
+    evidence:
+      - camrest-train-18#1
+      - camrest-val-482#1
   - rule: IF customer what_is_the_address_and_phone_number, after pizza_hut_cherry_hinton_is_in_the_south THEN say their_address_is_g4_cambridge_leisure_park
-    support: 2
-    probability: 1.0
+    support: 4
+    probability: 0.7273
+    alternatives:
+      pizza_hut_cherry_hinton_is_at_g4_cambridge: 0.165
     source: compiled
     evidence:
       - camrest-train-19#4
       - camrest-train-254#3
   - rule: IF customer what_is_the_address_and_phone_number, after da_vinci_pizzeria_serves_italian_food THEN say da_vinci_pizzeria_is_located_at_20_milton
-    support: 2
-    probability: 1.0
+    support: 10
+    probability: 0.9387
     source: compiled
     evidence:
       - camrest-train-26#2
       - camrest-train-211#3
-  - rule: IF customer what_is_the_address_and_phone_number, after the_missing_sock_is_a_cheap_restaurant THEN say the_address_for_the_missing_sock_is_finders
+  - rule: IF customer what_is_the_address_and_phone_number, after the_cow_pizza_kitchen_and_bar THEN say the_cow_pizza_kitchen_and_bar
+    support: 3
+    probability: 0.7468
+    source: compiled
+    evidence:
+      - camrest-train-54#2
+  - rule: IF customer what_is_the_address_and_phone_number, after the_grafton_hotel_restaurant_serves_british_food THEN say it_is_at_20_milton_road_chesterton
     support: 2
-    probability: 1.0
+    probability: 0.4904
+    alternatives:
+      curry_prince_is_located_at_451_newmarket_road: 0.3341
+    source: compiled
+    evidence:
+      - camrest-train-75#3
+      - camrest-train-361#3
+  - rule: IF customer what_is_the_address_and_phone_number, after cote_is_a_french_restaurant_in_the_city THEN say cote_is_located_on_bridge_street_city_centre
+    support: 4
+    probability: 0.8201
+    source: compiled
+    evidence:
+      - camrest-train-77#1
+  - rule: IF customer what_is_the_address_and_phone_number, after the_missing_sock_is_a_cheap_restaurant THEN say the_address_for_the_missing_sock_is_finders
+    support: 10
+    probability: 0.9515
     source: compiled
     evidence:
       - camrest-train-106#1
       - camrest-train-336#1
+  - rule: IF customer what_is_the_address_and_phone_number, after royal_spice_is_a_cheap_indian_restaurant THEN say it_s_address_is_victoria_avenue_chesterton
+    support: 3
+    probability: 0.5006
+    alternatives:
+      it_is_at_20_milton_road_chesterton: 0.3963
+    source: compiled
+    evidence:
+      - camrest-train-142#2
+      - camrest-test-650#2
+  - rule: IF customer what_is_the_address_and_phone_number, after the_cambridge_lodge_restaurant_serves_european THEN say the_cambridge_lodge_restaurant_is_located
+    support: 3
+    probability: 0.7532
+    source: compiled
+    evidence:
+      - camrest-train-181#2
+  - rule: IF customer what_is_the_address_and_phone_number, after royal_spice_is_an_indian_restaurant THEN say it_s_address_is_victoria_avenue_chesterton
+    support: 7
+    probability: 0.9385
+    source: compiled
+    evidence:
+      - camrest-train-188#3
+  - rule: IF customer what_is_the_address_and_phone_number, after it_is_located_in_the_centre_part THEN say their_address_is_36_saint_andrews_street
+    support: 4
+    probability: 0.4756
+    alternatives:
+      bangkok_city_is_located_in_24_green_street: 0.2501
+      cote_is_located_on_bridge_street_city_centre: 0.1178
+    source: compiled
+    evidence:
+      - camrest-train-217#1
   - rule: IF customer what_is_the_address_and_phone_number, after thanh_binh_is_a_vietnamese_restaurant THEN say thanh_binh_s_address_is_17_magdalene_street
-    support: 2
-    probability: 1.0
+    support: 7
+    probability: 0.9254
     source: compiled
     evidence:
       - camrest-train-247#2
       - camrest-val-490#1
-  - rule: IF customer what_is_the_address_and_phone_number, after ali_baba_is_a_lebanese_restaurant THEN say their_address_is_59_hills_road_city_centre
+  - rule: IF customer what_is_the_address_and_phone_number, after la_mimosa_is_an_expensive_mediterranean THEN say cote_is_located_on_bridge_street_city_centre
     support: 2
-    probability: 1.0
+    probability: 0.6307
+    source: compiled
+    evidence:
+      - camrest-train-258#2
+  - rule: IF customer what_is_the_address_and_phone_number, after there_are_three_mediterranean_restaurants THEN say the_gardenia_is_located_at_2_rose_crescent
+    support: 2
+    probability: 0.7284
+    source: compiled
+    evidence:
+      - camrest-train-267#2
+  - rule: IF customer what_is_the_address_and_phone_number, after the_river_bar_steakhouse_and_grill THEN say their_address_is_quayside_off_bridge_street
+    support: 5
+    probability: 0.7751
+    alternatives:
+      curry_prince_is_located_at_451_newmarket_road: 0.1065
+    source: compiled
+    evidence:
+      - camrest-train-271#1
+  - rule: IF customer what_is_the_address_and_phone_number, after i_have_found_two_they_are_da_vinci THEN say it_s_address_is_victoria_avenue_chesterton
+    support: 3
+    probability: 0.4773
+    alternatives:
+      it_is_at_20_milton_road_chesterton: 0.2898
+      da_vinci_pizzeria_is_located_at_20_milton: 0.1397
+    source: compiled
+    evidence:
+      - camrest-train-301#3
+  - rule: IF customer what_is_the_address_and_phone_number, after ali_baba_is_a_lebanese_restaurant THEN say their_address_is_59_hills_road_city_centre
+    support: 4
+    probability: 0.9499
     source: compiled
     evidence:
       - camrest-train-400#1
       - camrest-test-601#1
+  - rule: IF customer what_is_the_address_and_phone_number, after saint_johns_chop_house_serves_british_food THEN say prezzo_s_address_is_21_24_northampton_road
+    support: 3
+    probability: 0.7759
+    source: compiled
+    evidence:
+      - camrest-val-441#3
+  - rule: IF customer what_is_the_address_and_phone_number, after curry_prince_is_a_moderately_priced_restaurant THEN say curry_prince_is_located_at_451_newmarket_road
+    support: 6
+    probability: 0.6318
+    alternatives:
+      the_phone_number_is_01223_566388: 0.299
+    source: compiled
+    evidence:
+      - camrest-val-471#2
+  - rule: IF customer what_is_the_address_and_phone_number, after there_is_pizza_hut_fen_ditton_their_phone THEN say there_is_pizza_hut_fen_ditton_their_phone
+    support: 3
+    probability: 0.577
+    alternatives:
+      curry_prince_is_located_at_451_newmarket_road: 0.2732
+    source: compiled
+    evidence:
+      - camrest-test-553#3
+  - rule: IF customer what_is_the_address_and_phone_number, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say chiquito_restaurant_bar_is_located_at_2g
+    support: 7
+    probability: 0.8828
+    source: compiled
+    evidence:
+      - camrest-test-630#2
   - rule: IF customer what_is_the_address_and_phone_number, topic pizzeria THEN say da_vinci_pizzeria_is_located_at_20_milton
     support: 21
     probability: 0.2405
@@ -3764,21 +5469,116 @@ rules:
       - camrest-train-6#2
       - camrest-train-50#3
       - camrest-train-119#1
-  - rule: IF customer what_is_the_phone_number, after i_have_found_two_they_are_da_vinci THEN say i_have_found_two_they_are_da_vinci
+  - rule: IF customer what_is_the_phone_number, after da_vinci_pizzeria_is_in_the_north_part THEN say da_vinci_pizzeria_serves_italian_food
     support: 2
-    probability: 1.0
+    probability: 0.606
+    source: compiled
+    evidence:
+      - camrest-train-6#2
+  - rule: IF customer what_is_the_phone_number, after meghna_is_an_indian_restaurant_in_the_west THEN say the_phone_number_for_meghna_is_01223_727410
+    support: 10
+    probability: 0.5387
+    alternatives:
+      prezzo_is_a_moderately_priced_italian_restaurant: 0.3868
+    source: compiled
+    evidence:
+      - camrest-train-119#1
+      - camrest-train-388#4
+  - rule: IF customer what_is_the_phone_number, after da_vinci_pizzeria_is_located_at_20_milton THEN say da_vinci_pizzeria_serves_italian_food
+    support: 2
+    probability: 0.4378
+    alternatives:
+      the_phone_number_is_01223_244955: 0.265
+    source: compiled
+    evidence:
+      - camrest-train-139#2
+  - rule: IF customer what_is_the_phone_number, after i_have_found_two_they_are_da_vinci THEN say i_have_found_two_they_are_da_vinci
+    support: 4
+    probability: 0.9345
     source: compiled
     evidence:
       - camrest-train-185#3
       - camrest-test-590#2
-  - rule: IF customer what_is_the_phone_number, after dojo_noodle_bar_is_an_asian_oriental_restaurant THEN say the_phone_number_for_dojo_noodle_bar
+  - rule: IF customer what_is_the_phone_number, after the_address_is_cambridge_leisure_park_clifton_2 THEN say the_phone_number_for_the_lucky_star
+    support: 2
+    probability: 0.8518
+    source: compiled
+    evidence:
+      - camrest-train-195#3
+  - rule: IF customer what_is_the_phone_number, after they_serve_italian_food THEN say the_phone_number_is_01223_244955
     support: 3
-    probability: 1.0
+    probability: 0.395
+    alternatives:
+      the_golden_wok_is_located_at_191_histon: 0.2358
+    source: compiled
+    evidence:
+      - camrest-train-253#3
+  - rule: IF customer what_is_the_phone_number, after darrys_cookhouse_and_wine_shop THEN say their_phone_number_is_01223_368786_may
+    support: 2
+    probability: 0.4057
+    alternatives:
+      the_phone_number_is_01223_244955: 0.3074
+      the_address_is_cambridge_lodge_hotel_139: 0.139
+    source: compiled
+    evidence:
+      - camrest-train-276#2
+  - rule: IF customer what_is_the_phone_number, after sitar_tandoori_is_an_expensive_indian_restaurant THEN say sitar_tandoori_is_an_expensive_indian_restaurant
+    support: 2
+    probability: 0.7814
+    source: compiled
+    evidence:
+      - camrest-train-304#2
+  - rule: IF customer what_is_the_phone_number, after dojo_noodle_bar_is_an_asian_oriental_restaurant THEN say the_phone_number_for_dojo_noodle_bar
+    support: 5
+    probability: 0.9505
     source: compiled
     evidence:
       - camrest-train-306#2
       - camrest-test-546#3
       - camrest-test-581#2
+  - rule: IF customer what_is_the_phone_number, after la_margherita_is_an_italian_restaurant THEN say prezzo_is_a_moderately_priced_italian_restaurant
+    support: 3
+    probability: 0.6072
+    alternatives:
+      the_address_is_15_magdalene_street_city_centre: 0.2503
+    source: compiled
+    evidence:
+      - camrest-train-323#2
+      - camrest-train-360#2
+  - rule: IF customer what_is_the_phone_number, after nandos_is_a_cheap_restaurant_in_the_south THEN say nandos_is_located_in_the_south_area_address
+    support: 4
+    probability: 0.7437
+    alternatives:
+      the_lucky_star_is_also_a_cheap_restaurant: 0.1196
+    source: compiled
+    evidence:
+      - camrest-train-364#2
+  - rule: IF customer what_is_the_phone_number, after the_golden_wok_is_in_the_north_part THEN say golden_wok_s_phone_number_is_01223_350688
+    support: 2
+    probability: 0.4471
+    alternatives:
+      their_phone_number_is_01223_302010: 0.3736
+      the_golden_wok_is_located_at_191_histon: 0.1105
+    source: compiled
+    evidence:
+      - camrest-train-374#2
+      - camrest-val-518#4
+  - rule: IF customer what_is_the_phone_number, after the_lucky_star_is_also_a_cheap_restaurant THEN say the_phone_number_for_the_lucky_star
+    support: 2
+    probability: 0.6759
+    alternatives:
+      the_lucky_star_is_also_a_cheap_restaurant: 0.2004
+    source: compiled
+    evidence:
+      - camrest-val-459#3
+  - rule: IF customer what_is_the_phone_number, after it_is_located_in_the_north_part THEN say sitar_tandoori_is_an_expensive_indian_restaurant
+    support: 2
+    probability: 0.6543
+    alternatives:
+      the_phone_number_for_the_nirala_is_01223: 0.1552
+    source: compiled
+    evidence:
+      - camrest-val-528#2
   - rule: IF customer what_is_the_phone_number, topic pizzeria THEN say da_vinci_pizzeria_serves_italian_food
     support: 6
     probability: 0.1549
@@ -3827,6 +5627,119 @@ rules:
       - camrest-train-10#2
       - camrest-train-20#2
       - camrest-train-47#3
+  - rule: IF customer can_i_get_the_address_and_phone_number, after little_seoul_is_an_expensive_restaurant THEN say little_seoul_is_located_at_108_regent_street
+    support: 6
+    probability: 0.7737
+    alternatives:
+      little_seoul_is_an_expensive_restaurant: 0.1002
+    source: compiled
+    evidence:
+      - camrest-train-20#2
+  - rule: IF customer can_i_get_the_address_and_phone_number, after restaurant_two_two_serves_french_food THEN say restaurant_two_two_serves_french_food
+    support: 2
+    probability: 0.542
+    alternatives:
+      their_phone_number_is_01223_302010: 0.2013
+    source: compiled
+    evidence:
+      - camrest-train-47#3
+  - rule: IF customer can_i_get_the_address_and_phone_number, after bloomsbury_restaurant_is_an_international THEN say the_gardenia_s_phone_number_is_01223_356354
+    support: 2
+    probability: 0.5595
+    alternatives:
+      their_address_is_36_saint_andrews_street: 0.2973
+    source: compiled
+    evidence:
+      - camrest-train-60#3
+      - camrest-train-263#3
+  - rule: IF customer can_i_get_the_address_and_phone_number, after the_grafton_hotel_restaurant_serves_british_food THEN say grafton_hotel_619_newmarket_road_fen_ditton
+    support: 12
+    probability: 0.835
+    source: compiled
+    evidence:
+      - camrest-train-120#2
+  - rule: IF customer can_i_get_the_address_and_phone_number, after anatolia_is_in_the_moderate_price_range THEN say the_gardenia_s_phone_number_is_01223_356354
+    support: 2
+    probability: 0.7928
+    source: compiled
+    evidence:
+      - camrest-train-187#4
+  - rule: IF customer can_i_get_the_address_and_phone_number, after little_seoul_is_located_at_108_regent_street THEN say little_seoul_is_located_at_108_regent_street
+    support: 2
+    probability: 0.4168
+    alternatives:
+      the_address_is_regent_street_city_centre: 0.4164
+    source: compiled
+    evidence:
+      - camrest-train-191#1
+  - rule: IF customer can_i_get_the_address_and_phone_number, after meghna_is_an_indian_restaurant_in_the_west THEN say prezzo_s_address_is_21_24_northampton_road
+    support: 3
+    probability: 0.6058
+    alternatives:
+      saint_johns_chop_house_serves_british_food: 0.1906
+    source: compiled
+    evidence:
+      - camrest-train-208#2
+  - rule: IF customer can_i_get_the_address_and_phone_number, after thanh_binh_is_a_vietnamese_restaurant THEN say their_phone_number_is_01223_368786_may
+    support: 2
+    probability: 0.6766
+    source: compiled
+    evidence:
+      - camrest-train-318#3
+  - rule: IF customer can_i_get_the_address_and_phone_number, after the_river_bar_steakhouse_and_grill THEN say their_address_is_quayside_off_bridge_street
+    support: 5
+    probability: 0.8659
+    source: compiled
+    evidence:
+      - camrest-train-370#3
+  - rule: IF customer can_i_get_the_address_and_phone_number, after there_is_pizza_hut_fen_ditton_their_phone THEN say curry_prince_is_located_at_451_newmarket_road
+    support: 2
+    probability: 0.6103
+    source: compiled
+    evidence:
+      - camrest-val-517#3
+  - rule: IF customer can_i_get_the_address_and_phone_number, after restaurant_alimentum_is_located_at_152_154_hills THEN say restaurant_alimentum_is_located_at_152_154_hills
+    support: 2
+    probability: 0.5235
+    alternatives:
+      pizza_hut_cherry_hinton_is_at_g4_cambridge: 0.2351
+    source: compiled
+    evidence:
+      - camrest-test-552#3
+  - rule: IF customer can_i_get_the_address_and_phone_number, after pizza_hut_cherry_hinton_is_in_the_south THEN say pizza_hut_cherry_hinton_is_at_g4_cambridge
+    support: 5
+    probability: 0.8373
+    source: compiled
+    evidence:
+      - camrest-test-567#3
+  - rule: IF customer can_i_get_the_address_and_phone_number, after the_missing_sock_is_a_cheap_restaurant THEN say the_address_for_the_missing_sock_is_finders
+    support: 10
+    probability: 0.8055
+    alternatives:
+      their_phone_number_is_01223_302010: 0.127
+    source: compiled
+    evidence:
+      - camrest-test-570#3
+  - rule: IF customer can_i_get_the_address_and_phone_number, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_is_located_in_24_green_street
+    support: 9
+    probability: 0.6948
+    alternatives:
+      the_gardenia_s_phone_number_is_01223_356354: 0.2333
+    source: compiled
+    evidence:
+      - camrest-test-598#3
+  - rule: IF customer can_i_get_the_address_and_phone_number, after prezzo_s_address_is_21_24_northampton_road THEN say saint_johns_chop_house_serves_british_food
+    support: 2
+    probability: 0.7465
+    source: compiled
+    evidence:
+      - camrest-test-629#2
+  - rule: IF customer can_i_get_the_address_and_phone_number, after curry_prince_is_an_indian_restaurant THEN say curry_prince_is_located_at_451_newmarket_road
+    support: 7
+    probability: 0.8228
+    source: compiled
+    evidence:
+      - camrest-test-632#1
   - rule: IF customer can_i_get_the_address_and_phone_number, topic bangkok THEN say bangkok_city_is_located_in_24_green_street
     support: 15
     probability: 0.6247
@@ -3859,21 +5772,118 @@ rules:
       - camrest-train-4#2
       - camrest-train-13#2
       - camrest-train-40#2
+  - rule: IF customer what_is_the_address, after thanh_binh_serves_vietnamese_food_and_is_located THEN say thanh_binh_s_address_is_17_magdalene_street
+    support: 4
+    probability: 0.8683
+    source: compiled
+    evidence:
+      - camrest-train-13#2
+  - rule: IF customer what_is_the_address, after what_area_would THEN say bangkok_city_is_located_in_24_green_street
+    support: 2
+    probability: 0.419
+    alternatives:
+      their_postcode: 0.2091
+      anatolia_is_located_at_30_bridge_street_city: 0.1311
+    source: compiled
+    evidence:
+      - camrest-train-80#1
+  - rule: IF customer what_is_the_address, after which_area_would THEN say bangkok_city_is_located_in_24_green_street
+    support: 2
+    probability: 0.4817
+    alternatives:
+      the_golden_wok_is_located_at_191_histon: 0.1647
+      anatolia_is_located_at_30_bridge_street_city: 0.1561
+    source: compiled
+    evidence:
+      - camrest-train-121#2
   - rule: IF customer what_is_the_address, after the_grafton_hotel_restaurant_serves_british_food THEN say grafton_hotel_619_newmarket_road_fen_ditton
-    support: 3
-    probability: 1.0
+    support: 12
+    probability: 0.9361
     source: compiled
     evidence:
       - camrest-train-176#2
       - camrest-train-260#3
       - camrest-train-330#2
   - rule: IF customer what_is_the_address, after the_missing_sock_is_a_cheap_restaurant THEN say the_address_for_the_missing_sock_is_finders
-    support: 2
-    probability: 1.0
+    support: 11
+    probability: 0.9648
     source: compiled
     evidence:
       - camrest-train-180#1
       - camrest-val-468#2
+  - rule: IF customer what_is_the_address, after the_address_for_the_missing_sock_is_finders THEN say the_address_for_the_missing_sock_is_finders
+    support: 4
+    probability: 0.7856
+    source: compiled
+    evidence:
+      - camrest-train-180#2
+  - rule: IF customer what_is_the_address, after the_lucky_star_is_also_a_cheap_restaurant THEN say the_address_is_cambridge_leisure_park_clifton_2
+    support: 7
+    probability: 0.681
+    alternatives:
+      the_lucky_star_is_located_at_cambridge_leisure: 0.2977
+    source: compiled
+    evidence:
+      - camrest-train-195#2
+      - camrest-val-536#3
+  - rule: IF customer what_is_the_address, after yu_garden_is_a_chinese_restaurant THEN say yu_garden_s_address_is_529_newmarket_road
+    support: 3
+    probability: 0.8705
+    source: compiled
+    evidence:
+      - camrest-train-216#2
+  - rule: IF customer what_is_the_address, after la_margherita_is_an_italian_restaurant THEN say prezzo_s_address_is_21_24_northampton_road
+    support: 2
+    probability: 0.7222
+    source: compiled
+    evidence:
+      - camrest-train-256#2
+  - rule: IF customer what_is_the_address, after the_phone_number_is_01223_566388 THEN say curry_prince_is_located_at_451_newmarket_road
+    support: 2
+    probability: 0.628
+    source: compiled
+    evidence:
+      - camrest-train-365#5
+  - rule: IF customer what_is_the_address, after la_raza_is_a_spanish_restaurant THEN say the_gardenia_is_located_at_2_rose_crescent
+    support: 5
+    probability: 0.8914
+    source: compiled
+    evidence:
+      - camrest-train-369#1
+  - rule: IF customer what_is_the_address, after restaurant_two_two_serves_french_food THEN say restaurant_two_two_s_address_is_22_chesterton
+    support: 6
+    probability: 0.9128
+    source: compiled
+    evidence:
+      - camrest-train-373#2
+  - rule: IF customer what_is_the_address, after darrys_cookhouse_and_wine_shop THEN say darrys_cookhouse_and_wine_shop
+    support: 3
+    probability: 0.6766
+    alternatives:
+      the_phone_number_is_01223_244955: 0.1339
+    source: compiled
+    evidence:
+      - camrest-val-440#2
+  - rule: IF customer what_is_the_address, after there_is_pizza_hut_fen_ditton_their_phone THEN say there_is_pizza_hut_fen_ditton_their_phone
+    support: 3
+    probability: 0.7158
+    alternatives:
+      curry_prince_is_located_at_451_newmarket_road: 0.1199
+    source: compiled
+    evidence:
+      - camrest-val-464#2
+  - rule: IF customer what_is_the_address, after there_is_restaurant_alimentum_which_is_a_modern THEN say restaurant_alimentum_is_located_at_152_154_hills
+    support: 5
+    probability: 0.8495
+    source: compiled
+    evidence:
+      - camrest-test-552#2
+  - rule: IF customer what_is_the_address, after thanh_binh_is_a_vietnamese_restaurant THEN say thanh_binh_s_address_is_17_magdalene_street
+    support: 8
+    probability: 0.9319
+    source: compiled
+    evidence:
+      - camrest-test-616#2
   - rule: IF customer what_is_the_address, topic curry THEN say curry_prince_is_located_at_451_newmarket_road
     support: 15
     probability: 0.1534
@@ -3931,6 +5941,61 @@ rules:
       - camrest-train-14#1
       - camrest-train-48#2
       - camrest-train-90#3
+  - rule: IF customer are_there_any_other_restaurants, after bangkok_city_serves_thai_food_in_the_centre THEN say sala_thong_is_an_expensive_restaurant_located
+    support: 4
+    probability: 0.887
+    source: compiled
+    evidence:
+      - camrest-train-48#2
+  - rule: IF customer are_there_any_other_restaurants, after pizza_hut_cherry_hinton_is_in_the_south THEN say there_is_restaurant_alimentum_which_is_a_modern
+    support: 2
+    probability: 0.7622
+    source: compiled
+    evidence:
+      - camrest-train-172#1
+  - rule: IF customer are_there_any_other_restaurants, after meghna_is_an_indian_restaurant_in_the_west THEN say saint_johns_chop_house_serves_british_food
+    support: 2
+    probability: 0.5059
+    alternatives:
+      curry_prince_is_an_indian_restaurant_2: 0.2318
+    source: compiled
+    evidence:
+      - camrest-train-194#2
+  - rule: IF customer are_there_any_other_restaurants, after the_phone_number_for_meghna_is_01223_727410 THEN say saint_johns_chop_house_serves_british_food
+    support: 2
+    probability: 0.6789
+    source: compiled
+    evidence:
+      - camrest-val-441#2
+  - rule: IF customer are_there_any_other_restaurants, after curry_prince_is_an_indian_restaurant THEN say there_is_pizza_hut_fen_ditton_their_phone
+    support: 2
+    probability: 0.5909
+    alternatives:
+      what_type_of_food_would: 0.199
+    source: compiled
+    evidence:
+      - camrest-val-464#1
+  - rule: IF customer are_there_any_other_restaurants, after there_are_three_restaurants_serving_turkish_food THEN say anatolia_is_in_the_moderate_price_range
+    support: 2
+    probability: 0.7446
+    source: compiled
+    evidence:
+      - camrest-val-508#2
+  - rule: IF customer are_there_any_other_restaurants, after da_vinci_pizzeria_serves_italian_food THEN say royal_spice_is_an_indian_restaurant
+    support: 2
+    probability: 0.6857
+    source: compiled
+    evidence:
+      - camrest-test-561#2
+  - rule: IF customer are_there_any_other_restaurants, after the_golden_wok_is_in_the_north_part THEN say the_nirala_is_a_moderately_priced_restaurant
+    support: 4
+    probability: 0.6194
+    alternatives:
+      restaurant_two_two_serves_french_food: 0.1917
+      royal_spice_is_an_indian_restaurant: 0.1041
+    source: compiled
+    evidence:
+      - camrest-test-603#2
   - rule: IF customer hello_i_am_looking_for_a_restaurant THEN say i_m_sorry_there_are_no_restaurants_matching
     support: 4
     probability: 0.2222
@@ -3955,14 +6020,110 @@ rules:
       - camrest-train-41#2
       - camrest-train-76#2
       - camrest-train-81#3
+  - rule: IF customer no_thank_you_goodbye, after cocum_is_located_at_71_castle_street_city THEN say you_re_welcome_good_bye
+    support: 3
+    probability: 0.4722
+    alternatives:
+      thank_you_goodbye_2: 0.3289
+    source: compiled
+    evidence:
+      - camrest-train-41#2
+      - camrest-train-167#3
+  - rule: IF customer no_thank_you_goodbye, after i_m_sorry_there_are_no_expensive_restaurants THEN say you_re_welcome_good_bye
+    support: 3
+    probability: 0.6207
+    source: compiled
+    evidence:
+      - camrest-train-76#2
+  - rule: IF customer no_thank_you_goodbye, after the_gardenia_is_located_at_2_rose_crescent THEN say you_re_welcome_goodbye
+    support: 4
+    probability: 0.3561
+    alternatives:
+      you_re_welcome_good_bye: 0.1804
+      good_bye_2: 0.1657
+      thank_you_for_using_our_system_good_bye: 0.1251
+    source: compiled
+    evidence:
+      - camrest-train-81#3
   - rule: IF customer no_thank_you_goodbye, after the_phone_number_is_01223_244955 THEN say have_a_nice_day
-    support: 2
-    probability: 1.0
+    support: 3
+    probability: 0.2579
+    alternatives:
+      thank_you_goodbye_2: 0.1891
+      you_re_welcome_good_bye: 0.1546
+      you_re_welcome_goodbye: 0.1078
     source: compiled
     evidence:
       - camrest-train-83#2
       - camrest-train-83#3
       - camrest-train-193#4
+  - rule: IF customer no_thank_you_goodbye, after prezzo_s_address_is_21_24_northampton_road THEN say thank_2
+    support: 2
+    probability: 0.2583
+    alternatives:
+      enjoy_your_meal: 0.216
+      thank_you_for_using_our_system_good_bye: 0.1811
+      thank_you_goodbye_2: 0.165
+    source: compiled
+    evidence:
+      - camrest-train-149#3
+  - rule: IF customer no_thank_you_goodbye, after it_is_at_20_milton_road_chesterton THEN say thank_you_have_a_nice_day
+    support: 2
+    probability: 0.3342
+    alternatives:
+      enjoy_your_meal: 0.2592
+      goodbye_2: 0.24
+    source: compiled
+    evidence:
+      - camrest-train-166#4
+      - camrest-train-361#4
+  - rule: IF customer no_thank_you_goodbye, after the_phone_number_for_meghna_is_01223_727410 THEN say goodbye_2
+    support: 4
+    probability: 0.2135
+    alternatives:
+      thank_you_and_goodbye_2: 0.1806
+      you_re_welcome_good_bye: 0.1308
+      enjoy_your_meal: 0.1081
+    source: compiled
+    evidence:
+      - camrest-train-178#3
+  - rule: IF customer no_thank_you_goodbye, after the_address_is_3_34_saint_andrews_street THEN say have_a_great_day_and_enjoy_your_food
+    support: 2
+    probability: 0.6712
+    alternatives:
+      you_re_welcome_goodbye: 0.1222
+    source: compiled
+    evidence:
+      - camrest-train-352#2
+  - rule: IF customer no_thank_you_goodbye, after the_golden_wok_is_located_at_191_histon THEN say have_a_great_day_and_enjoy_your_food
+    support: 2
+    probability: 0.4473
+    alternatives:
+      you_re_welcome_goodbye: 0.2305
+      you_re_welcome_good_bye: 0.1941
+    source: compiled
+    evidence:
+      - camrest-train-372#4
+      - camrest-val-505#3
+  - rule: IF customer no_thank_you_goodbye, after the_phone_number_for_dojo_noodle_bar THEN say goodbye_2
+    support: 4
+    probability: 0.2573
+    alternatives:
+      thank_you_for_using_the_cambridge_restaurant_2: 0.1718
+      enjoy_your_meal: 0.1534
+      you_re_welcome_goodbye: 0.142
+    source: compiled
+    evidence:
+      - camrest-val-460#6
+      - camrest-test-594#3
+  - rule: IF customer no_thank_you_goodbye, after sala_thong_is_an_expensive_restaurant_located THEN say enjoy_your_meal
+    support: 3
+    probability: 0.6465
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.1642
+    source: compiled
+    evidence:
+      - camrest-test-644#2
   - rule: IF customer i_am_looking_for_a_cheap_restaurant THEN say there_are_two_restaurants_in_the_cheap_category
     support: 3
     probability: 0.2308
@@ -3995,6 +6156,90 @@ rules:
       - camrest-train-1#4
       - camrest-train-47#5
       - camrest-train-49#2
+  - rule: IF customer thank_you_for_your_help, after it_is_located_in_the_north_part THEN say thank_you_goodbye_2
+    support: 5
+    probability: 0.4583
+    alternatives:
+      goodbye_2: 0.381
+    source: compiled
+    evidence:
+      - camrest-train-1#4
+      - camrest-train-47#5
+  - rule: IF customer thank_you_for_your_help, after the_gardenia_is_located_at_2_rose_crescent THEN say thank_you_for_using_our_system_goodbye
+    support: 6
+    probability: 0.596
+    alternatives:
+      thank_you_goodbye_2: 0.241
+    source: compiled
+    evidence:
+      - camrest-train-49#2
+  - rule: IF customer thank_you_for_your_help, after grafton_hotel_619_newmarket_road_fen_ditton THEN say you_re_welcome_enjoy_your_food
+    support: 3
+    probability: 0.3454
+    alternatives:
+      you_re_welcome_have_a_good_day: 0.2432
+      thank_you_for_using_our_system: 0.1529
+      goodbye_2: 0.11
+    source: compiled
+    evidence:
+      - camrest-train-86#3
+      - camrest-train-176#3
+      - camrest-val-456#2
+  - rule: IF customer thank_you_for_your_help, after the_royal_standard_is_located_at_290_mill THEN say thank_you_and_have_a_great_day
+    support: 2
+    probability: 0.5273
+    alternatives:
+      goodbye_2: 0.1858
+    source: compiled
+    evidence:
+      - camrest-train-131#1
+  - rule: IF customer thank_you_for_your_help, after their_postcode THEN say thank_you_goodbye_2
+    support: 6
+    probability: 0.4527
+    alternatives:
+      you_re_welcome_thank_you_for_calling_goodbye: 0.2953
+      you_re_welcome: 0.1606
+    source: compiled
+    evidence:
+      - camrest-train-175#4
+      - camrest-train-238#5
+  - rule: IF customer thank_you_for_your_help, after their_address_is_quayside_off_bridge_street THEN say you_re_welcome_enjoy_your_food
+    support: 3
+    probability: 0.5097
+    alternatives:
+      my_pleasure_goodbye: 0.4207
+    source: compiled
+    evidence:
+      - camrest-train-255#4
+      - camrest-test-662#3
+  - rule: IF customer thank_you_for_your_help, after da_vinci_pizzeria_is_located_at_20_milton THEN say you_re_welcome_enjoy_your_food
+    support: 4
+    probability: 0.4988
+    alternatives:
+      thank_you_goodbye_2: 0.2149
+      thank_you_for_using_our_system_good_bye: 0.1321
+      thank_you_and_goodbye_2: 0.105
+    source: compiled
+    evidence:
+      - camrest-train-389#3
+      - camrest-val-425#4
+  - rule: IF customer thank_you_for_your_help, after the_address_for_the_missing_sock_is_finders THEN say thank_you_for_using_the_cambridge_restaurant_2
+    support: 6
+    probability: 0.3903
+    alternatives:
+      thank_you_and_goodbye_2: 0.3124
+      you_re_welcome_thank_you_for_calling_goodbye: 0.1147
+    source: compiled
+    evidence:
+      - camrest-val-435#2
+  - rule: IF customer thank_you_for_your_help, after what_area_would THEN say you_re_welcome
+    support: 2
+    probability: 0.4415
+    alternatives:
+      you_re_welcome_thank_you_for_calling_goodbye: 0.2361
+    source: compiled
+    evidence:
+      - camrest-test-550#3
   - rule: IF customer how_about_chinese_food THEN say there_are_three_restaurants_that_serve_chinese
     support: 4
     probability: 0.25
@@ -4007,6 +6252,44 @@ rules:
       - camrest-train-1#1
       - camrest-train-16#1
       - camrest-train-43#1
+  - rule: IF customer how_about_chinese_food, after curry_prince_is_an_indian_restaurant THEN say yu_garden_is_a_chinese_restaurant
+    support: 4
+    probability: 0.7723
+    source: compiled
+    evidence:
+      - camrest-train-216#1
+  - rule: IF customer how_about_chinese_food, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say peking_restaurant_is_a_chinese_food_restaurant
+    support: 4
+    probability: 0.8126
+    source: compiled
+    evidence:
+      - camrest-train-328#1
+  - rule: IF customer how_about_chinese_food, after meghna_is_an_indian_restaurant_in_the_west THEN say cote_is_a_french_restaurant_in_the_city
+    support: 2
+    probability: 0.5666
+    source: compiled
+    evidence:
+      - camrest-train-353#1
+  - rule: IF customer how_about_chinese_food, after there_are_no_restaurants_matching_your_request THEN say yu_garden_is_a_chinese_restaurant
+    support: 5
+    probability: 0.7191
+    source: compiled
+    evidence:
+      - camrest-val-463#2
+  - rule: IF customer how_about_chinese_food, after the_phone_number_is_01223_244955 THEN say there_are_several_chinese_restaurants_in_town
+    support: 2
+    probability: 0.5557
+    source: compiled
+    evidence:
+      - camrest-val-504#1
+  - rule: IF customer how_about_chinese_food, after there_are_two_restaurants THEN say the_phone_number_for_the_lucky_star
+    support: 2
+    probability: 0.7987
+    alternatives:
+      the_lucky_star_is_also_a_cheap_restaurant: 0.1229
+    source: compiled
+    evidence:
+      - camrest-test-573#1
   - rule: IF customer how_about_chinese_food, topic curry THEN say yu_garden_is_a_chinese_restaurant
     support: 7
     probability: 0.1781
@@ -4041,6 +6324,72 @@ rules:
       - camrest-train-7#2
       - camrest-train-11#2
       - camrest-train-22#3
+  - rule: IF customer can_you_please_give_me_the_address, after curry_prince_is_a_moderately_priced_restaurant THEN say the_phone_number_is_01223_566388
+    support: 2
+    probability: 0.8227
+    source: compiled
+    evidence:
+      - camrest-train-7#2
+  - rule: IF customer can_you_please_give_me_the_address, after they_serve_italian_food THEN say cocum_is_located_at_71_castle_street_city
+    support: 3
+    probability: 0.6273
+    alternatives:
+      the_phone_number_is_01223_244955: 0.1677
+    source: compiled
+    evidence:
+      - camrest-train-22#5
+  - rule: IF customer can_you_please_give_me_the_address, after backstreet_bistro_is_at_2_sturton_street_city THEN say backstreet_bistro_is_at_2_sturton_street_city
+    support: 2
+    probability: 0.8678
+    source: compiled
+    evidence:
+      - camrest-train-287#1
+  - rule: IF customer can_you_please_give_me_the_address, after da_vinci_pizzeria_serves_italian_food THEN say da_vinci_pizzeria_is_located_at_20_milton
+    support: 10
+    probability: 0.9252
+    source: compiled
+    evidence:
+      - camrest-train-296#2
+  - rule: IF customer can_you_please_give_me_the_address, after frankie_and_bennys_is_an_expensive_italian THEN say the_address_is_cambridge_leisure_park_clifton
+    support: 5
+    probability: 0.9351
+    source: compiled
+    evidence:
+      - camrest-train-380#3
+  - rule: IF customer can_you_please_give_me_the_address, after the_phone_number_for_the_lucky_star THEN say the_lucky_star_is_located_at_cambridge_leisure
+    support: 2
+    probability: 0.8102
+    source: compiled
+    evidence:
+      - camrest-val-444#2
+  - rule: IF customer can_you_please_give_me_the_address, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_is_located_in_24_green_street
+    support: 9
+    probability: 0.9264
+    source: compiled
+    evidence:
+      - camrest-val-497#2
+  - rule: IF customer can_you_please_give_me_the_address, after la_raza_is_a_spanish_restaurant THEN say the_gardenia_is_located_at_2_rose_crescent
+    support: 5
+    probability: 0.9291
+    source: compiled
+    evidence:
+      - camrest-val-521#2
+  - rule: IF customer can_you_please_give_me_the_address, after the_cow_pizza_kitchen_and_bar THEN say the_cow_pizza_kitchen_and_bar
+    support: 3
+    probability: 0.5536
+    alternatives:
+      backstreet_bistro_is_at_2_sturton_street_city: 0.2634
+    source: compiled
+    evidence:
+      - camrest-test-558#2
+  - rule: IF customer can_you_please_give_me_the_address, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say chiquito_restaurant_bar_is_located_at_2g
+    support: 6
+    probability: 0.7826
+    alternatives:
+      the_phone_number_is_01223_244955: 0.1087
+    source: compiled
+    evidence:
+      - camrest-test-605#2
   - rule: IF customer can_you_please_give_me_the_address, topic pizzeria THEN say da_vinci_pizzeria_is_located_at_20_milton
     support: 8
     probability: 0.2335
@@ -4088,13 +6437,37 @@ rules:
       - camrest-train-217#2
       - camrest-train-253#5
   - rule: IF customer goodbye, after you_re_welcome_goodbye THEN say good_bye_2
-    support: 2
-    probability: 1.0
+    support: 4
+    probability: 0.4267
+    alternatives:
+      good_day: 0.1805
+      you_re_welcome_enjoy_your_food: 0.1438
+      enjoy_your_meal: 0.1349
     source: compiled
     evidence:
       - camrest-train-388#6
       - camrest-train-392#2
       - camrest-val-431#3
+  - rule: IF customer goodbye, after thank_2 THEN say good_day
+    support: 2
+    probability: 0.3718
+    alternatives:
+      goodbye_2: 0.2416
+      good_bye_2: 0.2408
+      enjoy_your_meal: 0.1329
+    source: compiled
+    evidence:
+      - camrest-train-405#4
+      - camrest-test-597#4
+      - camrest-test-607#4
+  - rule: IF customer goodbye, after goodbye_2 THEN say good_bye_2
+    support: 4
+    probability: 0.5853
+    alternatives:
+      goodbye_2: 0.3525
+    source: compiled
+    evidence:
+      - camrest-val-475#3
   - rule: IF customer no_thank_you_that_is_all_i_need THEN say thank_2
     support: 4
     probability: 0.3077
@@ -4107,6 +6480,41 @@ rules:
       - camrest-train-22#6
       - camrest-train-46#4
       - camrest-train-63#3
+  - rule: IF customer no_thank_you_that_is_all_i_need, after you_re_welcome_good_bye THEN say good_bye_2
+    support: 3
+    probability: 0.4684
+    alternatives:
+      thank_you_goodbye_2: 0.276
+      you_re_welcome_have_a_good_day: 0.1818
+    source: compiled
+    evidence:
+      - camrest-train-169#3
+  - rule: IF customer no_thank_you_that_is_all_i_need, after curry_prince_is_an_indian_restaurant_2 THEN say thank_you_goodbye_2
+    support: 3
+    probability: 0.5213
+    source: compiled
+    evidence:
+      - camrest-train-216#4
+  - rule: IF customer no_thank_you_that_is_all_i_need, after the_phone_number_is_01223_244955 THEN say thank_you_for_using_the_cambridge_restaurant_2
+    support: 7
+    probability: 0.2543
+    alternatives:
+      thank_you_goodbye_2: 0.2105
+      thank_2: 0.1533
+      you_re_welcome_good_bye: 0.1216
+    source: compiled
+    evidence:
+      - camrest-train-253#4
+  - rule: IF customer no_thank_you_that_is_all_i_need, after their_address_is_529_newmarket_road_fen_ditton THEN say good_bye_2
+    support: 3
+    probability: 0.3755
+    alternatives:
+      thank_2: 0.1996
+      thank_you_goodbye_2: 0.142
+      you_re_welcome_goodbye: 0.1212
+    source: compiled
+    evidence:
+      - camrest-val-439#4
   - rule: IF customer looking_for_a_restaurant_in_the_moderate_price THEN say do_you_have_a_preference_on_the_price
     support: 3
     probability: 0.6
@@ -4117,6 +6525,14 @@ rules:
       - camrest-train-60#0
       - camrest-train-60#2
       - camrest-train-146#0
+  - rule: IF customer looking_for_a_restaurant_in_the_moderate_price, after there_are_three_restaurants_serving_turkish_food THEN say anatolia_and_efes_restaurant_are_moderately
+    support: 2
+    probability: 0.4723
+    alternatives:
+      anatolia_is_in_the_moderate_price_range: 0.3814
+    source: compiled
+    evidence:
+      - camrest-train-363#2
   - rule: IF customer i_m_looking_for_a_cheap_restaurant THEN say there_are_two_restaurants
     support: 4
     probability: 0.3636
@@ -4129,6 +6545,20 @@ rules:
       - camrest-train-35#0
       - camrest-train-87#0
       - camrest-train-129#0
+  - rule: IF customer i_m_looking_for_a_cheap_restaurant, after the_lucky_star_is_also_a_cheap_restaurant THEN say the_lucky_star_is_also_a_cheap_restaurant
+    support: 3
+    probability: 0.6159
+    alternatives:
+      nandos_is_a_cheap_restaurant_in_the_south: 0.2878
+    source: compiled
+    evidence:
+      - camrest-train-195#1
+  - rule: IF customer i_m_looking_for_a_cheap_restaurant, after there_are_several_chinese_restaurants_in_town THEN say the_lucky_star_is_also_a_cheap_restaurant
+    support: 3
+    probability: 0.7096
+    source: compiled
+    evidence:
+      - camrest-val-453#1
   - rule: IF customer i_m_looking_for_a_cheap_restaurant, topic lucky THEN say the_lucky_star_is_also_a_cheap_restaurant
     support: 4
     probability: 0.3786
@@ -4152,6 +6582,12 @@ rules:
       - camrest-train-69#0
       - camrest-train-88#0
       - camrest-train-145#0
+  - rule: IF customer i_am_looking_for_a_moderately_priced_restaurant, after royal_spice_is_an_indian_restaurant THEN say da_vinci_pizzeria_serves_italian_food
+    support: 3
+    probability: 0.7615
+    source: compiled
+    evidence:
+      - camrest-train-211#2
   - rule: IF customer i_am_looking_for_a_moderately_priced_restaurant, topic pizzeria THEN say da_vinci_pizzeria_serves_italian_food
     support: 3
     probability: 0.2442
@@ -4186,6 +6622,43 @@ rules:
       - camrest-train-32#3
       - camrest-train-39#1
       - camrest-train-53#2
+  - rule: IF customer no_thank, after the_phone_number_for_meghna_is_01223_727410 THEN say goodbye_2
+    support: 4
+    probability: 0.3317
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.1781
+      enjoy_your_meal: 0.1088
+      thank_you_and_have_a_great_day: 0.1054
+    source: compiled
+    evidence:
+      - camrest-train-32#3
+  - rule: IF customer no_thank, after restaurant_two_two_s_address_is_22_chesterton THEN say thank_you_good_bye_2
+    support: 2
+    probability: 0.4324
+    alternatives:
+      enjoy_your_meal: 0.2203
+      thank_you_for_using_our_system_good_bye: 0.1352
+    source: compiled
+    evidence:
+      - camrest-train-137#5
+  - rule: IF customer no_thank, after the_gardenia_is_located_at_2_rose_crescent THEN say thank_you_for_using_our_system_good_bye
+    support: 4
+    probability: 0.5076
+    alternatives:
+      you_re_welcome_good_bye: 0.2087
+    source: compiled
+    evidence:
+      - camrest-train-369#2
+  - rule: IF customer no_thank, after thanh_binh_s_address_is_17_magdalene_street THEN say goodbye_2
+    support: 3
+    probability: 0.2921
+    alternatives:
+      you_re_welcome_thank_you_for_calling_goodbye: 0.204
+      thank_you_for_using_our_system_good_bye: 0.1919
+      you_re_welcome_good_bye: 0.1398
+    source: compiled
+    evidence:
+      - camrest-val-475#2
   - rule: IF customer i_am_looking_for_an_expensive_restaurant THEN say the_grafton_hotel_restaurant_serves_british_food
     support: 5
     probability: 0.4167
@@ -4210,6 +6683,33 @@ rules:
       - camrest-train-41#1
       - camrest-train-118#1
       - camrest-train-141#1
+  - rule: IF customer how_about_indian_food, after i_m_sorry_there_are_no_restaurants_matching THEN say they_serve_italian_food
+    support: 2
+    probability: 0.3092
+    alternatives:
+      sitar_tandoori_is_an_expensive_indian_restaurant: 0.2661
+      anatolia_is_located_at_30_bridge_street_city: 0.2413
+    source: compiled
+    evidence:
+      - camrest-train-167#1
+  - rule: IF customer how_about_indian_food, after there_are_two_restaurants_in_the_cheap_category THEN say royal_spice_is_a_cheap_indian_restaurant
+    support: 2
+    probability: 0.3982
+    alternatives:
+      royal_spice_is_an_indian_restaurant: 0.3408
+      they_serve_italian_food: 0.2242
+    source: compiled
+    evidence:
+      - camrest-train-211#1
+      - camrest-val-412#3
+  - rule: IF customer how_about_indian_food, after curry_prince_is_an_indian_restaurant_2 THEN say curry_prince_is_an_indian_restaurant
+    support: 2
+    probability: 0.6225
+    alternatives:
+      meghna_is_an_indian_restaurant_in_the_west: 0.178
+    source: compiled
+    evidence:
+      - camrest-train-403#2
   - rule: IF customer how_about_asian_oriental_food THEN say dojo_noodle_bar_is_an_asian_oriental_restaurant
     support: 7
     probability: 0.5
@@ -4230,6 +6730,76 @@ rules:
       - camrest-train-75#1
       - camrest-train-96#2
       - camrest-train-99#2
+  - rule: IF customer yes_please, after the_grafton_hotel_restaurant_serves_british_food THEN say grafton_hotel_619_newmarket_road_fen_ditton
+    support: 12
+    probability: 0.7556
+    alternatives:
+      it_is_at_20_milton_road_chesterton: 0.2061
+    source: compiled
+    evidence:
+      - camrest-train-75#1
+  - rule: IF customer yes_please, after which_area_would THEN say the_golden_wok_is_located_at_191_histon
+    support: 2
+    probability: 0.7274
+    source: compiled
+    evidence:
+      - camrest-train-96#2
+  - rule: IF customer yes_please, after meghna_is_an_indian_restaurant_in_the_west THEN say meghna_is_an_indian_restaurant_in_the_west
+    support: 3
+    probability: 0.4132
+    alternatives:
+      curry_prince_is_an_indian_restaurant_2: 0.3443
+    source: compiled
+    evidence:
+      - camrest-train-116#3
+  - rule: IF customer yes_please, after i_have_found_two_they_are_da_vinci THEN say i_have_found_two_they_are_da_vinci
+    support: 4
+    probability: 0.5851
+    alternatives:
+      it_is_at_20_milton_road_chesterton: 0.2783
+    source: compiled
+    evidence:
+      - camrest-train-185#2
+  - rule: IF customer yes_please, after cote_is_a_french_restaurant_in_the_city THEN say peking_restaurant_is_a_chinese_food_restaurant
+    support: 2
+    probability: 0.4653
+    alternatives:
+      their_phone_number_is_01223_302010: 0.4237
+    source: compiled
+    evidence:
+      - camrest-train-209#3
+  - rule: IF customer yes_please, after la_raza_is_a_spanish_restaurant THEN say the_gardenia_is_located_at_2_rose_crescent
+    support: 5
+    probability: 0.9347
+    source: compiled
+    evidence:
+      - camrest-train-220#1
+  - rule: IF customer yes_please, after pizza_hut_cherry_hinton_is_in_the_south THEN say pizza_hut_cherry_hinton_is_at_g4_cambridge
+    support: 5
+    probability: 0.8864
+    source: compiled
+    evidence:
+      - camrest-train-245#3
+  - rule: IF customer yes_please, after there_are_several_chinese_restaurants_in_town THEN say the_lucky_star_is_also_a_cheap_restaurant
+    support: 2
+    probability: 0.7121
+    source: compiled
+    evidence:
+      - camrest-train-375#3
+  - rule: IF customer yes_please, after da_vinci_pizzeria_serves_italian_food THEN say da_vinci_pizzeria_is_located_at_20_milton
+    support: 10
+    probability: 0.9299
+    source: compiled
+    evidence:
+      - camrest-test-642#1
+  - rule: IF customer yes_please, after the_golden_wok_is_in_the_north_part THEN say the_golden_wok_is_located_at_191_histon
+    support: 3
+    probability: 0.6981
+    alternatives:
+      their_phone_number_is_01223_302010: 0.1657
+    source: compiled
+    evidence:
+      - camrest-test-657#1
   - rule: IF customer yes_please, topic pizzeria THEN say da_vinci_pizzeria_is_located_at_20_milton
     support: 6
     probability: 0.1664
@@ -4275,13 +6845,91 @@ rules:
       - camrest-train-4#3
       - camrest-train-21#5
       - camrest-train-84#4
+  - rule: IF customer no_thank_you_that_s_all_i_need, after the_golden_wok_is_located_at_191_histon THEN say you_re_welcome
+    support: 5
+    probability: 0.616
+    alternatives:
+      you_re_welcome_goodbye: 0.1807
+      thank_you_for_using_our_system_good_bye: 0.1332
+    source: compiled
+    evidence:
+      - camrest-train-4#3
+  - rule: IF customer no_thank_you_that_s_all_i_need, after cote_is_located_on_bridge_street_city_centre THEN say goodbye_2
+    support: 4
+    probability: 0.2642
+    alternatives:
+      you_re_welcome_goodbye: 0.1837
+      you_re_welcome_have_a_good_day: 0.1599
+      you_re_welcome: 0.1391
+    source: compiled
+    evidence:
+      - camrest-train-84#4
+  - rule: IF customer no_thank_you_that_s_all_i_need, after the_address_for_the_missing_sock_is_finders THEN say thank_you_for_using_our_system_good_bye
+    support: 8
+    probability: 0.4287
+    alternatives:
+      you_re_welcome_thank_you_for_calling_goodbye: 0.2615
+      you_re_welcome_goodbye: 0.1748
+    source: compiled
+    evidence:
+      - camrest-train-106#2
+      - camrest-train-336#2
+  - rule: IF customer no_thank_you_that_s_all_i_need, after their_postcode THEN say you_re_welcome_thank_you_for_calling_goodbye
+    support: 4
+    probability: 0.6691
+    alternatives:
+      you_re_welcome: 0.1501
+      you_re_welcome_goodbye: 0.1032
+    source: compiled
+    evidence:
+      - camrest-train-268#4
+  - rule: IF customer no_thank_you_that_s_all_i_need, after the_phone_number_for_kymmoy_is_01223_311911 THEN say you_re_welcome_thank_you_for_calling_goodbye
+    support: 4
+    probability: 0.8876
+    source: compiled
+    evidence:
+      - camrest-train-355#3
+  - rule: IF customer no_thank_you_that_s_all_i_need, after thank_2 THEN say goodbye_2
+    support: 4
+    probability: 0.514
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.3307
+    source: compiled
+    evidence:
+      - camrest-val-428#4
+  - rule: IF customer no_thank_you_that_s_all_i_need, after the_cow_pizza_kitchen_and_bar THEN say you_re_welcome_thank_you_for_calling_goodbye
+    support: 3
+    probability: 0.4744
+    alternatives:
+      you_re_welcome: 0.1951
+      goodbye_2: 0.1295
+      have_a_nice_day: 0.1064
+    source: compiled
+    evidence:
+      - camrest-val-442#2
   - rule: IF customer no_thank_you_that_s_all_i_need, after the_phone_number_for_the_nirala_is_01223 THEN say thank_you_for_choosing_our_system_good_bye
-    support: 2
-    probability: 1.0
+    support: 7
+    probability: 0.5049
+    alternatives:
+      goodbye_2: 0.1623
+      you_re_welcome_have_a_good_day: 0.1498
+      you_re_welcome: 0.1303
     source: compiled
     evidence:
       - camrest-val-462#2
       - camrest-test-612#3
+  - rule: IF customer no_thank_you_that_s_all_i_need, after meghna_is_an_indian_restaurant_in_the_west THEN say goodbye_2
+    support: 4
+    probability: 0.5632
+    source: compiled
+    evidence:
+      - camrest-val-491#4
+  - rule: IF customer no_thank_you_that_s_all_i_need, after their_address_is_59_hills_road_city_centre THEN say thank_you_for_using_the_cambridge_restaurant_2
+    support: 6
+    probability: 0.7079
+    source: compiled
+    evidence:
+      - camrest-test-663#3
   - rule: IF customer that_is_all_thank_you_goodbye THEN say goodbye_2
     support: 3
     probability: 0.3333
@@ -4294,6 +6942,60 @@ rules:
       - camrest-train-79#4
       - camrest-train-117#3
       - camrest-train-121#6
+  - rule: IF customer that_is_all_thank_you_goodbye, after bloomsbury_restaurant_is_located_at_crowne_plaza THEN say you_re_welcome
+    support: 2
+    probability: 0.4583
+    alternatives:
+      thank_you_and_have_a_great_day: 0.2004
+      you_re_welcome_good_bye: 0.1696
+    source: compiled
+    evidence:
+      - camrest-train-187#6
+  - rule: IF customer that_is_all_thank_you_goodbye, after nandos_is_located_in_the_south_area_address THEN say have_a_nice_day
+    support: 3
+    probability: 0.3812
+    alternatives:
+      goodbye_2: 0.1745
+    source: compiled
+    evidence:
+      - camrest-train-337#2
+  - rule: IF customer that_is_all_thank_you_goodbye, after chiquito_restaurant_bar_is_located_at_2g THEN say you_re_welcome
+    support: 3
+    probability: 0.3314
+    alternatives:
+      you_re_welcome_thank_you_for_calling_goodbye: 0.163
+      you_are_welcome_goodbye: 0.1324
+      you_re_welcome_good_bye: 0.1106
+    source: compiled
+    evidence:
+      - camrest-train-377#2
+  - rule: IF customer that_is_all_thank_you_goodbye, after sitar_tandoori_is_an_expensive_indian_restaurant THEN say thank_you_for_using_the_cambridge_restaurant
+    support: 3
+    probability: 0.4925
+    alternatives:
+      thank_you_goodbye_2: 0.1473
+    source: compiled
+    evidence:
+      - camrest-val-528#3
+  - rule: IF customer that_is_all_thank_you_goodbye, after backstreet_bistro_is_at_2_sturton_street_city THEN say have_a_nice_day
+    support: 2
+    probability: 0.4764
+    alternatives:
+      goodbye_2: 0.2407
+      thank_you_for_using_our_system_good_bye: 0.1252
+    source: compiled
+    evidence:
+      - camrest-test-617#5
+  - rule: IF customer that_is_all_thank_you_goodbye, after thanh_binh_s_address_is_17_magdalene_street THEN say thank_you_and_good_bye
+    support: 2
+    probability: 0.3282
+    alternatives:
+      you_are_welcome_goodbye: 0.1689
+      you_re_welcome_thank_you_for_calling_goodbye: 0.1062
+      goodbye_2: 0.1047
+    source: compiled
+    evidence:
+      - camrest-test-631#5
   - rule: IF customer i_do_not_care_about_the_price_range THEN say bloomsbury_restaurant_is_an_international
     support: 2
     probability: 1.0
@@ -4302,6 +7004,15 @@ rules:
       - camrest-train-3#1
       - camrest-train-21#2
       - camrest-train-46#1
+  - rule: IF customer i_do_not_care_about_the_price_range, after there_are_three_restaurants_serving_turkish_food THEN say anatolia_is_in_the_moderate_price_range
+    support: 2
+    probability: 0.5568
+    alternatives:
+      anatolia_is_located_at_30_bridge_street_city: 0.3663
+    source: compiled
+    evidence:
+      - camrest-train-91#1
+      - camrest-train-292#2
   - rule: IF customer i_am_looking_for_a_cheap_restaurant_2 THEN say there_are_no_matching_records_found
     support: 2
     probability: 0.3333
@@ -4313,6 +7024,12 @@ rules:
       - camrest-train-128#2
       - camrest-train-147#0
       - camrest-train-235#0
+  - rule: IF customer i_am_looking_for_a_cheap_restaurant_2, after the_phone_number_for_dojo_noodle_bar THEN say the_phone_number_for_dojo_noodle_bar
+    support: 3
+    probability: 0.8179
+    source: compiled
+    evidence:
+      - camrest-train-128#2
   - rule: IF customer hello_i_am_looking_for_a_moderately_priced THEN say curry_prince_is_an_indian_restaurant
     support: 2
     probability: 0.5
@@ -4345,6 +7062,47 @@ rules:
       - camrest-train-51#2
       - camrest-train-78#3
       - camrest-train-80#2
+  - rule: IF customer what_is_the_address_phone_number_and_price, after bangkok_city_is_located_in_24_green_street THEN say the_phone_number_is_01223_244955
+    support: 2
+    probability: 0.5508
+    source: compiled
+    evidence:
+      - camrest-train-80#2
+  - rule: IF customer what_is_the_address_phone_number_and_price, after the_grafton_hotel_restaurant_serves_british_food THEN say grafton_hotel_619_newmarket_road_fen_ditton
+    support: 12
+    probability: 0.8741
+    source: compiled
+    evidence:
+      - camrest-train-111#1
+  - rule: IF customer what_is_the_address_phone_number_and_price, after sitar_tandoori_is_an_expensive_indian_restaurant THEN say chiquito_restaurant_bar_is_located_at_2g
+    support: 2
+    probability: 0.7523
+    source: compiled
+    evidence:
+      - camrest-train-246#1
+  - rule: IF customer what_is_the_address_phone_number_and_price, after royal_spice_is_an_indian_restaurant THEN say it_s_address_is_victoria_avenue_chesterton
+    support: 6
+    probability: 0.7665
+    alternatives:
+      royal_spice_is_an_indian_restaurant: 0.1323
+    source: compiled
+    evidence:
+      - camrest-train-314#1
+      - camrest-train-324#4
+  - rule: IF customer what_is_the_address_phone_number_and_price, after little_seoul_is_an_expensive_restaurant THEN say little_seoul_is_located_at_108_regent_street
+    support: 5
+    probability: 0.9177
+    source: compiled
+    evidence:
+      - camrest-train-391#2
+  - rule: IF customer what_is_the_address_phone_number_and_price, after restaurant_two_two_serves_french_food THEN say restaurant_two_two_s_address_is_22_chesterton
+    support: 6
+    probability: 0.8437
+    alternatives:
+      their_number_is_01223_400170_is_there_anything: 0.1133
+    source: compiled
+    evidence:
+      - camrest-test-549#1
   - rule: IF customer what_is_the_address_phone_number_and_price, topic hut THEN say the_address_is_cambridge_lodge_hotel_139
     support: 6
     probability: 0.1797
@@ -4374,6 +7132,12 @@ rules:
       - camrest-train-18#0
       - camrest-train-59#0
       - camrest-train-89#0
+  - rule: IF customer i_m_looking_for_a_moderately_priced_restaurant, after cocum_is_located_at_71_castle_street_city THEN say meghna_is_an_indian_restaurant_in_the_west
+    support: 2
+    probability: 0.6878
+    source: compiled
+    evidence:
+      - camrest-train-118#3
   - rule: IF customer what_is_the_address_phone_number_and_postcode THEN say their_address_is_529_newmarket_road_fen_ditton
     support: 5
     probability: 0.5556
@@ -4386,12 +7150,44 @@ rules:
       - camrest-train-15#2
       - camrest-train-38#1
   - rule: IF customer what_is_the_address_phone_number_and_postcode, after yes_la_tasca_is_a_nice_spanish_restaurant THEN say the_address_is_14_16_bridge_street
-    support: 2
-    probability: 1.0
+    support: 6
+    probability: 0.9762
     source: compiled
     evidence:
       - camrest-train-14#2
       - camrest-train-82#2
+  - rule: IF customer what_is_the_address_phone_number_and_postcode, after gourmet_burger_kitchen_is_a_restaurant_serving THEN say the_phone_number_is_01223_312598_and_postcode
+    support: 4
+    probability: 0.942
+    source: compiled
+    evidence:
+      - camrest-train-15#2
+  - rule: IF customer what_is_the_address_phone_number_and_postcode, after it_is_located_in_the_centre_part THEN say their_address_is_36_saint_andrews_street
+    support: 5
+    probability: 0.8267
+    alternatives:
+      the_address_is_14_16_bridge_street: 0.1408
+    source: compiled
+    evidence:
+      - camrest-train-38#1
+  - rule: IF customer what_is_the_address_phone_number_and_postcode, after saint_johns_chop_house_serves_british_food THEN say saint_johns_chop_house_is_a_british_restaurant
+    support: 3
+    probability: 0.9343
+    source: compiled
+    evidence:
+      - camrest-train-194#3
+  - rule: IF customer what_is_the_address_phone_number_and_postcode, after little_seoul_is_a_korean_restaurant THEN say the_address_is_regent_street_city_centre
+    support: 2
+    probability: 0.9163
+    source: compiled
+    evidence:
+      - camrest-val-478#1
+  - rule: IF customer what_is_the_address_phone_number_and_postcode, after curry_prince_is_a_moderately_priced_restaurant THEN say curry_prince_is_located_at_451_newmarket_road
+    support: 4
+    probability: 0.8684
+    source: compiled
+    evidence:
+      - camrest-test-622#2
   - rule: IF customer what_is_the_address_phone_number_and_postcode, topic chiquito THEN say chiquito_restaurant_bar_is_located_at_2g
     support: 7
     probability: 0.6961
@@ -4410,6 +7206,53 @@ rules:
       - camrest-train-45#2
       - camrest-train-62#1
       - camrest-train-97#3
+  - rule: IF customer i_would_like_the_phone_number_and_postcode, after there_are_three_mediterranean_restaurants THEN say the_gardenia_s_phone_number_is_01223_356354
+    support: 3
+    probability: 0.7606
+    alternatives:
+      their_address_is_thompsons_lane_fen_ditton: 0.1995
+    source: compiled
+    evidence:
+      - camrest-train-97#3
+      - camrest-train-228#3
+  - rule: IF customer i_would_like_the_phone_number_and_postcode, after thanh_binh_is_a_vietnamese_restaurant THEN say the_phone_number_is_01223_362456
+    support: 3
+    probability: 0.9057
+    source: compiled
+    evidence:
+      - camrest-train-100#2
+  - rule: IF customer i_would_like_the_phone_number_and_postcode, after yes_la_tasca_is_a_nice_spanish_restaurant THEN say the_address_is_14_16_bridge_street
+    support: 6
+    probability: 0.947
+    source: compiled
+    evidence:
+      - camrest-train-157#3
+  - rule: IF customer i_would_like_the_phone_number_and_postcode, after the_phone_number_for_dojo_noodle_bar THEN say the_phone_number_for_dojo_noodle_bar
+    support: 3
+    probability: 0.5169
+    alternatives:
+      the_postcode: 0.4021
+    source: compiled
+    evidence:
+      - camrest-train-197#3
+  - rule: IF customer i_would_like_the_phone_number_and_postcode, after bangkok_city_serves_thai_food_in_the_centre THEN say the_gardenia_s_phone_number_is_01223_356354
+    support: 2
+    probability: 0.8237
+    source: compiled
+    evidence:
+      - camrest-test-578#1
+  - rule: IF customer i_would_like_the_phone_number_and_postcode, after yu_garden_is_a_chinese_restaurant THEN say their_address_is_529_newmarket_road_fen_ditton
+    support: 7
+    probability: 0.946
+    source: compiled
+    evidence:
+      - camrest-test-597#2
+  - rule: IF customer i_would_like_the_phone_number_and_postcode, after the_nirala_is_a_moderately_priced_restaurant THEN say the_phone_number_for_the_nirala_is_01223
+    support: 6
+    probability: 0.9242
+    source: compiled
+    evidence:
+      - camrest-test-612#2
   - rule: IF customer i_would_like_the_phone_number_and_postcode, topic binh THEN say the_phone_number_is_01223_362456
     support: 4
     probability: 0.3296
@@ -4440,13 +7283,45 @@ rules:
       - camrest-train-1#3
       - camrest-train-19#5
       - camrest-train-47#4
+  - rule: IF customer what_is_the_phone_number_and_area, after the_phone_number_is_01223_362456 THEN say it_is_located_in_the_centre_part
+    support: 6
+    probability: 0.8956
+    source: compiled
+    evidence:
+      - camrest-train-121#4
   - rule: IF customer what_is_the_phone_number_and_area, after dojo_noodle_bar_is_an_asian_oriental_restaurant THEN say the_phone_number_for_kymmoy_is_01223_311911
     support: 2
-    probability: 1.0
+    probability: 0.9503
     source: compiled
     evidence:
       - camrest-train-355#2
       - camrest-val-466#2
+  - rule: IF customer what_is_the_phone_number_and_area, after they_are_in_the_cheap_price_range THEN say their_number_is_01223_400170_is_there_anything
+    support: 2
+    probability: 0.5407
+    alternatives:
+      nandos_is_located_in_the_south_area_address: 0.3849
+    source: compiled
+    evidence:
+      - camrest-val-483#4
+  - rule: IF customer what_is_the_phone_number_and_area, after the_gardenia_is_located_at_2_rose_crescent THEN say it_is_located_in_the_centre_part
+    support: 6
+    probability: 0.8733
+    source: compiled
+    evidence:
+      - camrest-val-521#3
+  - rule: IF customer what_is_the_phone_number_and_area, after yes_la_tasca_is_a_nice_spanish_restaurant THEN say the_address_is_14_16_bridge_street
+    support: 6
+    probability: 0.9472
+    source: compiled
+    evidence:
+      - camrest-test-618#1
+  - rule: IF customer what_is_the_phone_number_and_area, after la_margherita_is_an_italian_restaurant THEN say prezzo_s_address_is_21_24_northampton_road
+    support: 2
+    probability: 0.8188
+    source: compiled
+    evidence:
+      - camrest-test-669#4
   - rule: IF customer can_you_give_me_the_address_and_phone THEN say little_seoul_is_located_at_108_regent_street
     support: 2
     probability: 0.5
@@ -4457,6 +7332,41 @@ rules:
       - camrest-train-6#1
       - camrest-train-9#1
       - camrest-train-12#2
+  - rule: IF customer can_you_give_me_the_address_and_phone, after do_you_have_a_preference_on_the_price THEN say curry_prince_is_an_indian_restaurant_2
+    support: 2
+    probability: 0.6443
+    alternatives:
+      thanh_binh_is_a_vietnamese_restaurant: 0.1826
+    source: compiled
+    evidence:
+      - camrest-train-12#2
+  - rule: IF customer can_you_give_me_the_address_and_phone, after there_are_three_restaurants_serving_turkish_food THEN say anatolia_is_located_at_30_bridge_street_city
+    support: 3
+    probability: 0.5453
+    alternatives:
+      i_m_sorry_there_are_no_expensive_restaurants: 0.3345
+    source: compiled
+    evidence:
+      - camrest-train-76#1
+      - camrest-train-107#3
+  - rule: IF customer can_you_give_me_the_address_and_phone, after the_lucky_star_is_also_a_cheap_restaurant THEN say the_lucky_star_is_located_at_cambridge_leisure
+    support: 4
+    probability: 0.8871
+    source: compiled
+    evidence:
+      - camrest-val-417#2
+  - rule: IF customer can_you_give_me_the_address_and_phone, after curry_prince_is_a_moderately_priced_restaurant THEN say curry_prince_is_located_at_451_newmarket_road
+    support: 4
+    probability: 0.8678
+    source: compiled
+    evidence:
+      - camrest-val-519#1
+  - rule: IF customer can_you_give_me_the_address_and_phone, after their_phone_number_is_01223_368786_may THEN say thanh_binh_s_address_is_17_magdalene_street
+    support: 2
+    probability: 0.7555
+    source: compiled
+    evidence:
+      - camrest-val-530#2
   - rule: IF customer can_you_give_me_the_address_and_phone, topic curry THEN say curry_prince_is_located_at_451_newmarket_road
     support: 6
     probability: 0.1463
@@ -4498,6 +7408,33 @@ rules:
       - camrest-train-48#3
       - camrest-train-58#1
       - camrest-train-71#2
+  - rule: IF customer thank_you_very_much, after sala_thong_is_an_expensive_restaurant_located THEN say enjoy_your_meal
+    support: 2
+    probability: 0.4048
+    alternatives:
+      you_are_welcome_goodbye: 0.3062
+      thank_you_for_using_our_system_good_bye: 0.181
+    source: compiled
+    evidence:
+      - camrest-train-48#3
+  - rule: IF customer thank_you_very_much, after restaurant_alimentum_is_located_at_152_154_hills THEN say you_re_very_welcome_good_bye
+    support: 3
+    probability: 0.7043
+    alternatives:
+      thank_you_goodbye_2: 0.1494
+      you_are_welcome_goodbye: 0.102
+    source: compiled
+    evidence:
+      - camrest-train-103#2
+  - rule: IF customer thank_you_very_much, after their_number_is_01223_311911_will THEN say thank_you_for_using_the_cambridge_restaurant
+    support: 3
+    probability: 0.3815
+    alternatives:
+      thank_you_good_bye_2: 0.2066
+      thank_2: 0.2017
+    source: compiled
+    evidence:
+      - camrest-train-234#3
   - rule: IF customer is_that_in_the_east_part_of_town THEN say there_are_several_restaurants_in_the_east_part
     support: 2
     probability: 0.3333
@@ -4509,6 +7446,12 @@ rules:
       - camrest-train-161#1
       - camrest-train-176#0
       - camrest-train-297#0
+  - rule: IF customer is_that_in_the_east_part_of_town, after their_address_is_529_newmarket_road_fen_ditton THEN say yu_garden_is_a_chinese_restaurant
+    support: 2
+    probability: 0.7966
+    source: compiled
+    evidence:
+      - camrest-val-428#2
   - rule: IF customer how_about_italian_food THEN say frankie_and_bennys_is_an_expensive_italian
     support: 3
     probability: 0.3
@@ -4521,6 +7464,15 @@ rules:
       - camrest-train-295#1
       - camrest-train-325#2
       - camrest-train-335#2
+  - rule: IF customer how_about_italian_food, after there_are_no_cheap_belgian_restaurants_would THEN say la_margherita_is_an_italian_restaurant
+    support: 3
+    probability: 0.4439
+    alternatives:
+      frankie_and_bennys_is_an_expensive_italian: 0.3874
+      da_vinci_pizzeria_serves_italian_food: 0.1331
+    source: compiled
+    evidence:
+      - camrest-val-540#1
   - rule: IF customer how_about_italian_food, topic hut THEN say pizza_hut_cherry_hinton_is_in_the_south
     support: 2
     probability: 0.1529
@@ -4539,6 +7491,24 @@ rules:
       - camrest-train-4#1
       - camrest-train-62#2
       - camrest-train-66#3
+  - rule: IF customer what_type_of_food_do_they_serve, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say chiquito_restaurant_bar_is_located_at_2g
+    support: 6
+    probability: 0.8877
+    source: compiled
+    evidence:
+      - camrest-train-377#1
+  - rule: IF customer what_type_of_food_do_they_serve, after saint_johns_chop_house_serves_british_food THEN say saint_johns_chop_house_is_a_british_restaurant
+    support: 3
+    probability: 0.937
+    source: compiled
+    evidence:
+      - camrest-test-629#3
+  - rule: IF customer what_type_of_food_do_they_serve, after pizza_hut_cherry_hinton_is_in_the_south THEN say their_address_is_g4_cambridge_leisure_park
+    support: 4
+    probability: 0.9366
+    source: compiled
+    evidence:
+      - camrest-test-640#1
   - rule: IF customer may_i_have_the_address_and_phone_number THEN say da_vinci_pizzeria_is_located_at_20_milton
     support: 3
     probability: 0.6
@@ -4549,6 +7519,58 @@ rules:
       - camrest-train-36#1
       - camrest-train-85#2
       - camrest-train-192#3
+  - rule: IF customer may_i_have_the_address_and_phone_number, after they_are_in_the_cheap_price_range THEN say nandos_is_located_in_the_south_area_address
+    support: 3
+    probability: 0.52
+    alternatives:
+      da_vinci_pizzeria_is_located_at_20_milton: 0.4049
+    source: compiled
+    evidence:
+      - camrest-train-85#2
+  - rule: IF customer may_i_have_the_address_and_phone_number, after la_raza_is_a_spanish_restaurant THEN say the_gardenia_s_phone_number_is_01223_356354
+    support: 2
+    probability: 0.8842
+    source: compiled
+    evidence:
+      - camrest-train-192#3
+  - rule: IF customer may_i_have_the_address_and_phone_number, after i_have_found_two_they_are_da_vinci THEN say i_have_found_two_they_are_da_vinci
+    support: 4
+    probability: 0.5603
+    alternatives:
+      it_is_at_20_milton_road_chesterton: 0.2187
+      da_vinci_pizzeria_is_located_at_20_milton: 0.1933
+    source: compiled
+    evidence:
+      - camrest-train-301#2
+      - camrest-train-327#2
+  - rule: IF customer may_i_have_the_address_and_phone_number, after la_margherita_is_an_italian_restaurant THEN say the_address_is_15_magdalene_street_city_centre
+    support: 3
+    probability: 0.5761
+    alternatives:
+      prezzo_s_address_is_21_24_northampton_road: 0.3532
+    source: compiled
+    evidence:
+      - camrest-train-316#1
+  - rule: IF customer may_i_have_the_address_and_phone_number, after the_grafton_hotel_restaurant_serves_british_food THEN say grafton_hotel_619_newmarket_road_fen_ditton
+    support: 12
+    probability: 0.8083
+    alternatives:
+      it_is_at_20_milton_road_chesterton: 0.1121
+    source: compiled
+    evidence:
+      - camrest-train-321#2
+  - rule: IF customer may_i_have_the_address_and_phone_number, after curry_prince_is_an_indian_restaurant THEN say curry_prince_is_located_at_451_newmarket_road
+    support: 6
+    probability: 0.8733
+    source: compiled
+    evidence:
+      - camrest-test-611#2
+  - rule: IF customer may_i_have_the_address_and_phone_number, after there_is_restaurant_alimentum_which_is_a_modern THEN say pizza_hut_cherry_hinton_is_at_g4_cambridge
+    support: 3
+    probability: 0.8994
+    source: compiled
+    evidence:
+      - camrest-test-668#1
   - rule: IF customer may_i_have_the_address_and_phone_number, topic curry THEN say curry_prince_is_located_at_451_newmarket_road
     support: 8
     probability: 0.1596
@@ -4570,6 +7592,14 @@ rules:
       - camrest-train-29#0
       - camrest-train-81#0
       - camrest-train-82#1
+  - rule: IF customer i_m_looking_for_a_restaurant_the_serves, after it_is_located_in_the_centre_part THEN say la_raza_is_a_spanish_restaurant
+    support: 4
+    probability: 0.6469
+    alternatives:
+      the_address_is_14_16_bridge_street: 0.2423
+    source: compiled
+    evidence:
+      - camrest-val-484#1
   - rule: IF customer how_about_a_restaurant_that_serves_european_food THEN say the_cow_pizza_kitchen_and_bar
     support: 2
     probability: 0.5
@@ -4580,6 +7610,20 @@ rules:
       - camrest-train-49#1
       - camrest-train-54#1
       - camrest-train-85#1
+  - rule: IF customer how_about_a_restaurant_that_serves_european_food, after there_are_no_cheap_belgian_restaurants_would THEN say the_river_bar_steakhouse_and_grill
+    support: 2
+    probability: 0.7456
+    alternatives:
+      do_you_have_a_preference_on_the_price: 0.1345
+    source: compiled
+    evidence:
+      - camrest-train-123#1
+  - rule: IF customer how_about_a_restaurant_that_serves_european_food, after there_are_no_jamaican_restaurants_would_you_care THEN say the_river_bar_steakhouse_and_grill
+    support: 2
+    probability: 0.8362
+    source: compiled
+    evidence:
+      - camrest-train-370#2
   - rule: IF customer i_need_the_address_and_phone_number THEN say the_address_is_hotel_felix_whitehouse_lane
     support: 2
     probability: 1.0
@@ -4588,6 +7632,32 @@ rules:
       - camrest-train-19#0
       - camrest-train-32#2
       - camrest-train-73#3
+  - rule: IF customer i_need_the_address_and_phone_number, after meghna_is_an_indian_restaurant_in_the_west THEN say the_phone_number_for_meghna_is_01223_727410
+    support: 10
+    probability: 0.7262
+    alternatives:
+      prezzo_is_a_moderately_priced_italian_restaurant: 0.2127
+    source: compiled
+    evidence:
+      - camrest-train-32#2
+  - rule: IF customer i_need_the_address_and_phone_number, after their_phone_number_is_01223_368786_may THEN say thanh_binh_s_address_is_17_magdalene_street
+    support: 2
+    probability: 0.7687
+    source: compiled
+    evidence:
+      - camrest-train-136#3
+  - rule: IF customer i_need_the_address_and_phone_number, after the_cambridge_lodge_restaurant_serves_european THEN say the_address_is_cambridge_lodge_hotel_139
+    support: 7
+    probability: 0.9282
+    source: compiled
+    evidence:
+      - camrest-train-343#3
+  - rule: IF customer i_need_the_address_and_phone_number, after peking_restaurant_is_a_chinese_food_restaurant THEN say peking_restaurant_is_a_chinese_food_restaurant
+    support: 2
+    probability: 0.8157
+    source: compiled
+    evidence:
+      - camrest-val-448#2
   - rule: IF customer i_need_the_address_and_phone_number, topic hut THEN say the_address_is_cambridge_lodge_hotel_139
     support: 4
     probability: 0.1324
@@ -4629,6 +7699,56 @@ rules:
       - camrest-train-87#3
       - camrest-train-177#1
       - camrest-train-183#1
+  - rule: IF customer can_i_have_the_address_and_phone_number, after the_lucky_star_is_also_a_cheap_restaurant THEN say the_address_is_cambridge_leisure_park_clifton_2
+    support: 5
+    probability: 0.9423
+    source: compiled
+    evidence:
+      - camrest-train-87#3
+  - rule: IF customer can_i_have_the_address_and_phone_number, after the_cambridge_lodge_restaurant_is_located THEN say the_cambridge_lodge_restaurant_is_located
+    support: 2
+    probability: 0.6628
+    alternatives:
+      the_address_is_cambridge_lodge_hotel_139: 0.2149
+    source: compiled
+    evidence:
+      - camrest-train-213#2
+  - rule: IF customer can_i_have_the_address_and_phone_number, after the_missing_sock_is_a_cheap_restaurant THEN say the_address_for_the_missing_sock_is_finders
+    support: 10
+    probability: 0.7415
+    alternatives:
+      the_phone_number_is_01223_244955: 0.1321
+      their_number_is_01223_400170_is_there_anything: 0.1029
+    source: compiled
+    evidence:
+      - camrest-val-435#1
+      - camrest-test-610#2
+  - rule: IF customer can_i_have_the_address_and_phone_number, after the_cambridge_lodge_restaurant_serves_european THEN say the_address_is_cambridge_lodge_hotel_139
+    support: 7
+    probability: 0.6411
+    alternatives:
+      the_cambridge_lodge_restaurant_is_located: 0.3201
+    source: compiled
+    evidence:
+      - camrest-val-445#5
+  - rule: IF customer can_i_have_the_address_and_phone_number, after curry_prince_is_a_moderately_priced_restaurant THEN say the_phone_number_is_01223_566388
+    support: 2
+    probability: 0.9134
+    source: compiled
+    evidence:
+      - camrest-test-582#3
+  - rule: IF customer can_i_have_the_address_and_phone_number, after ali_baba_is_a_lebanese_restaurant THEN say the_phone_number_is_01223_244955
+    support: 3
+    probability: 0.7793
+    source: compiled
+    evidence:
+      - camrest-test-609#1
+  - rule: IF customer can_i_have_the_address_and_phone_number, after backstreet_bistro_is_at_2_sturton_street_city THEN say backstreet_bistro_is_at_2_sturton_street_city
+    support: 2
+    probability: 0.8992
+    source: compiled
+    evidence:
+      - camrest-test-653#1
   - rule: IF customer can_i_have_the_address_and_phone_number, topic hut THEN say the_address_is_cambridge_lodge_hotel_139
     support: 5
     probability: 0.165
@@ -4650,6 +7770,64 @@ rules:
       - camrest-train-81#2
       - camrest-train-98#2
       - camrest-train-137#4
+  - rule: IF customer yes_i_would_like_the_address_and_phone, after it_is_located_in_the_centre_part THEN say the_gardenia_is_located_at_2_rose_crescent
+    support: 2
+    probability: 0.6757
+    alternatives:
+      cote_is_located_on_bridge_street_city_centre: 0.2003
+    source: compiled
+    evidence:
+      - camrest-train-81#2
+  - rule: IF customer yes_i_would_like_the_address_and_phone, after restaurant_two_two_serves_french_food THEN say restaurant_two_two_s_address_is_22_chesterton
+    support: 6
+    probability: 0.953
+    source: compiled
+    evidence:
+      - camrest-train-137#4
+  - rule: IF customer yes_i_would_like_the_address_and_phone, after saint_johns_chop_house_serves_british_food THEN say saint_johns_chop_house_is_a_british_restaurant
+    support: 3
+    probability: 0.9399
+    source: compiled
+    evidence:
+      - camrest-train-146#3
+  - rule: IF customer yes_i_would_like_the_address_and_phone, after there_are_two_moderately_priced_restaurants THEN say the_phone_number_for_the_nirala_is_01223
+    support: 3
+    probability: 0.3707
+    alternatives:
+      the_golden_wok_is_located_at_191_histon: 0.254
+      saint_johns_chop_house_is_a_british_restaurant: 0.236
+    source: compiled
+    evidence:
+      - camrest-train-175#1
+      - camrest-train-262#1
+  - rule: IF customer yes_i_would_like_the_address_and_phone, after darrys_cookhouse_and_wine_shop THEN say darrys_cookhouse_and_wine_shop
+    support: 3
+    probability: 0.4868
+    alternatives:
+      the_address_is_cambridge_lodge_hotel_139: 0.3187
+      their_phone_number_is_01223_368786_may: 0.1366
+    source: compiled
+    evidence:
+      - camrest-train-193#2
+      - camrest-test-541#2
+  - rule: IF customer yes_i_would_like_the_address_and_phone, after la_raza_is_a_spanish_restaurant THEN say the_gardenia_is_located_at_2_rose_crescent
+    support: 6
+    probability: 0.9754
+    source: compiled
+    evidence:
+      - camrest-train-356#1
+  - rule: IF customer yes_i_would_like_the_address_and_phone, after pizza_hut_cherry_hinton_is_in_the_south THEN say pizza_hut_cherry_hinton_is_at_g4_cambridge
+    support: 5
+    probability: 0.9036
+    source: compiled
+    evidence:
+      - camrest-test-577#1
+  - rule: IF customer yes_i_would_like_the_address_and_phone, after ali_baba_is_a_lebanese_restaurant THEN say their_address_is_59_hills_road_city_centre
+    support: 4
+    probability: 0.9589
+    source: compiled
+    evidence:
+      - camrest-test-663#2
   - rule: IF customer yes_i_would_like_the_address_and_phone, topic chiquito THEN say chiquito_restaurant_bar_is_located_at_2g
     support: 7
     probability: 0.7561
@@ -4678,6 +7856,56 @@ rules:
       - camrest-train-56#1
       - camrest-train-118#2
       - camrest-train-149#2
+  - rule: IF customer what_is_their_address_and_phone_number, after it_is_located_in_the_centre_part THEN say their_address_is_36_saint_andrews_street
+    support: 4
+    probability: 0.9201
+    source: compiled
+    evidence:
+      - camrest-train-56#1
+  - rule: IF customer what_is_their_address_and_phone_number, after they_serve_italian_food THEN say cocum_is_located_at_71_castle_street_city
+    support: 3
+    probability: 0.7696
+    source: compiled
+    evidence:
+      - camrest-train-118#2
+  - rule: IF customer what_is_their_address_and_phone_number, after saint_johns_chop_house_serves_british_food THEN say prezzo_s_address_is_21_24_northampton_road
+    support: 3
+    probability: 0.8967
+    source: compiled
+    evidence:
+      - camrest-train-149#2
+  - rule: IF customer what_is_their_address_and_phone_number, after bloomsbury_restaurant_is_an_international THEN say bloomsbury_restaurant_is_located_at_crowne_plaza
+    support: 3
+    probability: 0.7473
+    alternatives:
+      their_address_is_36_saint_andrews_street: 0.1241
+    source: compiled
+    evidence:
+      - camrest-train-187#2
+  - rule: IF customer what_is_their_address_and_phone_number, after thanh_binh_is_a_vietnamese_restaurant THEN say thanh_binh_s_address_is_17_magdalene_street
+    support: 7
+    probability: 0.9311
+    source: compiled
+    evidence:
+      - camrest-train-386#1
+  - rule: IF customer what_is_their_address_and_phone_number, after curry_prince_is_a_moderately_priced_restaurant THEN say curry_prince_is_located_at_451_newmarket_road
+    support: 4
+    probability: 0.8798
+    source: compiled
+    evidence:
+      - camrest-val-422#3
+  - rule: IF customer what_is_their_address_and_phone_number, after da_vinci_pizzeria_serves_italian_food THEN say da_vinci_pizzeria_is_located_at_20_milton
+    support: 10
+    probability: 0.9422
+    source: compiled
+    evidence:
+      - camrest-val-425#3
+  - rule: IF customer what_is_their_address_and_phone_number, after little_seoul_is_a_korean_restaurant THEN say little_seoul_is_located_at_108_regent_street
+    support: 3
+    probability: 0.8815
+    source: compiled
+    evidence:
+      - camrest-val-433#1
   - rule: IF customer what_is_their_address_and_phone_number, topic pizzeria THEN say da_vinci_pizzeria_is_located_at_20_milton
     support: 7
     probability: 0.2549
@@ -4722,12 +7950,46 @@ rules:
       - camrest-train-41#0
       - camrest-train-42#1
   - rule: IF customer what_is_their_phone_number, after the_nirala_is_a_moderately_priced_restaurant THEN say the_phone_number_for_the_nirala_is_01223
-    support: 2
-    probability: 1.0
+    support: 6
+    probability: 0.9685
     source: compiled
     evidence:
       - camrest-train-65#3
       - camrest-val-449#3
+  - rule: IF customer what_is_their_phone_number, after restaurant_two_two_serves_french_food THEN say their_number_is_01223_400170_is_there_anything
+    support: 2
+    probability: 0.8395
+    source: compiled
+    evidence:
+      - camrest-train-342#2
+  - rule: IF customer what_is_their_phone_number, after it_is_located_in_the_north_part THEN say their_number_is_01223_400170_is_there_anything
+    support: 2
+    probability: 0.5981
+    alternatives:
+      the_phone_number_for_the_nirala_is_01223: 0.3093
+    source: compiled
+    evidence:
+      - camrest-train-387#4
+  - rule: IF customer what_is_their_phone_number, after the_lucky_star_is_also_a_cheap_restaurant THEN say the_address_is_cambridge_leisure_park_clifton_2
+    support: 5
+    probability: 0.8102
+    alternatives:
+      the_address_is_cambridge_leisure_park_clifton: 0.1455
+    source: compiled
+    evidence:
+      - camrest-val-453#2
+  - rule: IF customer what_is_their_phone_number, after frankie_and_bennys_is_an_expensive_italian THEN say the_address_is_cambridge_leisure_park_clifton
+    support: 5
+    probability: 0.9519
+    source: compiled
+    evidence:
+      - camrest-val-523#2
+  - rule: IF customer what_is_their_phone_number, after gourmet_burger_kitchen_is_a_restaurant_serving THEN say the_phone_number_is_01223_312598_and_postcode
+    support: 4
+    probability: 0.9471
+    source: compiled
+    evidence:
+      - camrest-test-664#2
   - rule: IF customer what_is_their_phone_number, topic bennys THEN say the_address_is_cambridge_leisure_park_clifton
     support: 4
     probability: 0.4273
@@ -4760,6 +8022,64 @@ rules:
       - camrest-train-55#3
       - camrest-train-125#4
       - camrest-train-133#3
+  - rule: IF customer that_s_it_thank_you_goodbye, after their_number_is_01223_311911_will THEN say thank_you_for_using_the_cambridge_restaurant_2
+    support: 6
+    probability: 0.5218
+    alternatives:
+      you_re_welcome_good_bye: 0.3825
+    source: compiled
+    evidence:
+      - camrest-train-133#3
+  - rule: IF customer that_s_it_thank_you_goodbye, after their_address_is_thompsons_lane_fen_ditton THEN say thank_you_for_using_the_cambridge_restaurant_2
+    support: 7
+    probability: 0.517
+    alternatives:
+      you_re_welcome_good_bye: 0.26
+      you_re_welcome_goodbye: 0.1346
+    source: compiled
+    evidence:
+      - camrest-train-158#4
+  - rule: IF customer that_s_it_thank_you_goodbye, after the_address_is_cambridge_lodge_hotel_139 THEN say you_re_welcome_good_bye
+    support: 3
+    probability: 0.4356
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.2118
+      thank_you_goodbye_2: 0.1127
+    source: compiled
+    evidence:
+      - camrest-train-273#2
+  - rule: IF customer that_s_it_thank_you_goodbye, after cote_is_located_on_bridge_street_city_centre THEN say you_are_welcome_goodbye
+    support: 2
+    probability: 0.3847
+    alternatives:
+      you_re_welcome_good_bye: 0.1892
+      you_re_welcome_goodbye: 0.1812
+      thank_you_for_using_our_system_good_bye: 0.1163
+    source: compiled
+    evidence:
+      - camrest-train-291#5
+      - camrest-train-305#2
+  - rule: IF customer that_s_it_thank_you_goodbye, after their_address_is_quayside_off_bridge_street THEN say you_re_welcome_good_bye
+    support: 3
+    probability: 0.7846
+    source: compiled
+    evidence:
+      - camrest-train-370#4
+  - rule: IF customer that_s_it_thank_you_goodbye, after curry_prince_is_located_at_451_newmarket_road THEN say goodbye_2
+    support: 3
+    probability: 0.3179
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.2792
+      thank_you_goodbye_2: 0.2177
+    source: compiled
+    evidence:
+      - camrest-test-611#3
+  - rule: IF customer that_s_it_thank_you_goodbye, after prezzo_s_address_is_21_24_northampton_road THEN say thank_you_for_using_our_system_good_bye
+    support: 7
+    probability: 0.8067
+    source: compiled
+    evidence:
+      - camrest-test-666#2
   - rule: IF customer i_am_looking_for_a_restaurant THEN say nandos_is_a_cheap_restaurant_in_the_south
     support: 2
     probability: 0.3333
@@ -4771,6 +8091,21 @@ rules:
       - camrest-train-27#0
       - camrest-train-87#2
       - camrest-train-98#0
+  - rule: IF customer i_am_looking_for_a_restaurant, after do_you_have_a_preference_on_the_price THEN say the_lucky_star_is_also_a_cheap_restaurant
+    support: 2
+    probability: 0.439
+    alternatives:
+      there_are_no_danish_restaurants_in_the_south: 0.2877
+      there_are_several_restaurants_in_the_east_part: 0.1184
+    source: compiled
+    evidence:
+      - camrest-train-87#2
+  - rule: IF customer i_am_looking_for_a_restaurant, after there_are_three_restaurants_that_serve_chinese THEN say the_lucky_star_is_also_a_cheap_restaurant
+    support: 2
+    probability: 0.8297
+    source: compiled
+    evidence:
+      - camrest-val-429#2
   - rule: IF customer i_want_to_find_a_restaurant THEN say i_m_sorry_there_are_no_restaurants_matching
     support: 2
     probability: 0.3333
@@ -4804,6 +8139,44 @@ rules:
       - camrest-train-57#1
       - camrest-train-69#3
       - camrest-train-156#3
+  - rule: IF customer what_is_the_postcode, after anatolia_is_located_at_30_bridge_street_city THEN say their_postcode
+    support: 6
+    probability: 0.9447
+    source: compiled
+    evidence:
+      - camrest-train-156#3
+  - rule: IF customer what_is_the_postcode, after the_grafton_hotel_restaurant_serves_british_food THEN say their_postcode
+    support: 6
+    probability: 0.9222
+    source: compiled
+    evidence:
+      - camrest-train-166#1
+  - rule: IF customer what_is_the_postcode, after their_phone_number_is_01223_368786_may THEN say their_postcode
+    support: 6
+    probability: 0.9424
+    source: compiled
+    evidence:
+      - camrest-train-175#3
+  - rule: IF customer what_is_the_postcode, after i_have_found_two_they_are_da_vinci THEN say their_postcode
+    support: 6
+    probability: 0.9539
+    source: compiled
+    evidence:
+      - camrest-train-185#4
+  - rule: IF customer what_is_the_postcode, after sala_thong_is_an_expensive_restaurant_located THEN say their_postcode
+    support: 6
+    probability: 0.9589
+    source: compiled
+    evidence:
+      - camrest-train-201#3
+  - rule: IF customer what_is_the_postcode, after the_address_is_cambridge_leisure_park_clifton_2 THEN say their_postcode
+    support: 6
+    probability: 0.7663
+    alternatives:
+      nandos_s_address_is_cambridge_leisure_park: 0.2061
+    source: compiled
+    evidence:
+      - camrest-train-218#3
   - rule: IF customer what_is_the_price_range THEN say they_are_in_the_cheap_price_range
     support: 5
     probability: 0.7143
@@ -4814,6 +8187,35 @@ rules:
       - camrest-train-19#3
       - camrest-train-21#4
       - camrest-train-62#3
+  - rule: IF customer what_is_the_price_range, after the_address_is_hotel_felix_whitehouse_lane THEN say cote_is_a_french_restaurant_in_the_city
+    support: 2
+    probability: 0.7797
+    source: compiled
+    evidence:
+      - camrest-train-21#4
+  - rule: IF customer what_is_the_price_range, after there_are_three_restaurants_serving_turkish_food THEN say anatolia_and_efes_restaurant_are_moderately
+    support: 2
+    probability: 0.5165
+    alternatives:
+      anatolia_is_in_the_moderate_price_range: 0.4256
+    source: compiled
+    evidence:
+      - camrest-train-143#3
+  - rule: IF customer what_is_the_price_range, after anatolia_is_located_at_30_bridge_street_city THEN say anatolia_is_in_the_moderate_price_range
+    support: 2
+    probability: 0.611
+    alternatives:
+      it_is_at_20_milton_road_chesterton: 0.3165
+    source: compiled
+    evidence:
+      - camrest-train-207#4
+      - camrest-val-415#3
+  - rule: IF customer what_is_the_price_range, after have_a_nice_day THEN say cote_is_a_french_restaurant_in_the_city
+    support: 2
+    probability: 0.8348
+    source: compiled
+    evidence:
+      - camrest-train-248#2
   - rule: IF customer i_would_like_a_cheap_restaurant_that_serves THEN say da_vinci_pizzeria_serves_italian_food
     support: 3
     probability: 0.5
@@ -4835,13 +8237,66 @@ rules:
       - camrest-train-6#3
       - camrest-train-18#2
       - camrest-train-129#2
+  - rule: IF customer that_will_be_all_thank, after curry_prince_is_located_at_451_newmarket_road THEN say thank_you_good_bye_2
+    support: 2
+    probability: 0.3117
+    alternatives:
+      thank_you_and_have_a_great_day: 0.2691
+      thank_you_goodbye_2: 0.1612
+      thank_you_for_using_our_system_good_bye: 0.1272
+    source: compiled
+    evidence:
+      - camrest-train-18#2
+  - rule: IF customer that_will_be_all_thank, after peking_restaurant_is_a_chinese_food_restaurant THEN say thank_you_and_good_bye
+    support: 2
+    probability: 0.4773
+    alternatives:
+      thank_you_and_have_a_great_day: 0.2729
+    source: compiled
+    evidence:
+      - camrest-train-240#4
   - rule: IF customer that_will_be_all_thank, after the_postcode THEN say thank_you_and_have_a_great_day
     support: 2
-    probability: 1.0
+    probability: 0.5117
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.223
+      thank_you_good_bye_2: 0.1452
     source: compiled
     evidence:
       - camrest-train-245#5
       - camrest-train-359#6
+  - rule: IF customer that_will_be_all_thank, after da_vinci_pizzeria_is_located_at_20_milton THEN say thank_you_for_using_the_cambridge_restaurant
+    support: 6
+    probability: 0.3873
+    alternatives:
+      thank_you_and_goodbye_2: 0.3093
+      thank_you_goodbye_2: 0.1074
+    source: compiled
+    evidence:
+      - camrest-train-261#2
+  - rule: IF customer that_will_be_all_thank, after their_number_is_01223_400170_is_there_anything THEN say you_re_welcome
+    support: 2
+    probability: 0.3378
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.3308
+      thank_you_and_have_a_great_day: 0.2625
+    source: compiled
+    evidence:
+      - camrest-train-311#2
+  - rule: IF customer that_will_be_all_thank, after thank_you_for_choosing_our_system_good_bye THEN say thank_you_and_good_bye
+    support: 2
+    probability: 0.8234
+    source: compiled
+    evidence:
+      - camrest-train-368#3
+  - rule: IF customer that_will_be_all_thank, after the_gardenia_s_phone_number_is_01223_356354 THEN say thank_you_for_using_this_system_goodbye
+    support: 4
+    probability: 0.5521
+    alternatives:
+      you_re_welcome: 0.2573
+    source: compiled
+    evidence:
+      - camrest-test-578#2
   - rule: IF customer any_price_range_will_be_fine THEN say da_vinci_pizzeria_serves_italian_food
     support: 2
     probability: 1.0
@@ -4849,6 +8304,12 @@ rules:
     evidence:
       - camrest-train-158#1
       - camrest-train-209#1
+      - camrest-train-385#3
+  - rule: IF customer any_price_range_will_be_fine, after chiquito_restaurant_bar_is_located_at_2g THEN say you_re_welcome_goodbye
+    support: 2
+    probability: 0.523
+    source: compiled
+    evidence:
       - camrest-train-385#3
   - rule: IF customer i_am_looking_for_a_japanese_restaurant THEN say it_is_located_in_the_centre_part
     support: 2
@@ -4870,6 +8331,14 @@ rules:
       - camrest-train-11#0
       - camrest-train-11#3
       - camrest-train-119#0
+  - rule: IF customer i_would_like_a_moderately_priced_restaurant_2, after do_you_have_a_preference_on_the_price THEN say do_you_have_a_preference_on_the_price
+    support: 2
+    probability: 0.3933
+    alternatives:
+      saint_johns_chop_house_serves_british_food: 0.38
+    source: compiled
+    evidence:
+      - camrest-train-146#1
   - rule: IF customer yes_please_give_me_their_address_and_phone THEN say thanh_binh_s_address_is_17_magdalene_street
     support: 2
     probability: 1.0
@@ -4878,6 +8347,52 @@ rules:
       - camrest-train-127#0
       - camrest-train-257#1
       - camrest-train-259#2
+  - rule: IF customer yes_please_give_me_their_address_and_phone, after the_grafton_hotel_restaurant_serves_british_food THEN say grafton_hotel_619_newmarket_road_fen_ditton
+    support: 12
+    probability: 0.9581
+    source: compiled
+    evidence:
+      - camrest-train-259#2
+  - rule: IF customer yes_please_give_me_their_address_and_phone, after there_is_restaurant_alimentum_which_is_a_modern THEN say restaurant_alimentum_is_located_at_152_154_hills
+    support: 5
+    probability: 0.9313
+    source: compiled
+    evidence:
+      - camrest-train-319#1
+  - rule: IF customer yes_please_give_me_their_address_and_phone, after yu_garden_is_a_chinese_restaurant THEN say yu_garden_s_address_is_529_newmarket_road
+    support: 3
+    probability: 0.9316
+    source: compiled
+    evidence:
+      - camrest-train-383#2
+  - rule: IF customer yes_please_give_me_their_address_and_phone, after the_golden_wok_is_in_the_north_part THEN say the_golden_wok_is_located_at_191_histon
+    support: 2
+    probability: 0.5726
+    alternatives:
+      their_phone_number_is_01223_302010: 0.2589
+    source: compiled
+    evidence:
+      - camrest-val-506#1
+  - rule: IF customer yes_please_give_me_their_address_and_phone, after graffiti_is_an_expensive_british_restaurant THEN say the_address_is_hotel_felix_whitehouse_lane
+    support: 5
+    probability: 0.9466
+    source: compiled
+    evidence:
+      - camrest-val-525#3
+  - rule: IF customer yes_please_give_me_their_address_and_phone, after cote_is_a_french_restaurant_in_the_city THEN say cote_is_located_on_bridge_street_city_centre
+    support: 3
+    probability: 0.5211
+    alternatives:
+      their_phone_number_is_01223_302010: 0.4042
+    source: compiled
+    evidence:
+      - camrest-test-559#2
+  - rule: IF customer yes_please_give_me_their_address_and_phone, after nandos_is_located_in_the_south_area_address THEN say the_phone_number_is_01223_244955
+    support: 2
+    probability: 0.5648
+    source: compiled
+    evidence:
+      - camrest-test-620#4
   - rule: IF customer yes_please_give_me_their_address_and_phone, topic nirala THEN say the_golden_wok_is_located_at_191_histon
     support: 5
     probability: 0.2032
@@ -4944,6 +8459,56 @@ rules:
       - camrest-train-0#2
       - camrest-train-16#2
       - camrest-train-134#2
+  - rule: IF customer what_is_their_address, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say chiquito_restaurant_bar_is_located_at_2g
+    support: 6
+    probability: 0.855
+    source: compiled
+    evidence:
+      - camrest-train-0#2
+  - rule: IF customer what_is_their_address, after yu_garden_is_a_chinese_restaurant THEN say their_address_is_529_newmarket_road_fen_ditton
+    support: 7
+    probability: 0.9574
+    source: compiled
+    evidence:
+      - camrest-train-16#2
+  - rule: IF customer what_is_their_address, after bloomsbury_restaurant_is_an_international THEN say bloomsbury_restaurant_is_located_at_crowne_plaza
+    support: 3
+    probability: 0.9519
+    source: compiled
+    evidence:
+      - camrest-train-134#2
+  - rule: IF customer what_is_their_address, after the_lucky_star_is_also_a_cheap_restaurant THEN say the_address_is_cambridge_leisure_park_clifton_2
+    support: 5
+    probability: 0.6652
+    alternatives:
+      the_lucky_star_is_located_at_cambridge_leisure: 0.3093
+    source: compiled
+    evidence:
+      - camrest-train-218#2
+  - rule: IF customer what_is_their_address, after little_seoul_is_a_korean_restaurant THEN say little_seoul_is_located_at_108_regent_street
+    support: 3
+    probability: 0.831
+    source: compiled
+    evidence:
+      - camrest-train-250#2
+  - rule: IF customer what_is_their_address, after the_phone_number_for_dojo_noodle_bar THEN say the_phone_number_for_dojo_noodle_bar
+    support: 3
+    probability: 0.8542
+    source: compiled
+    evidence:
+      - camrest-train-359#4
+  - rule: IF customer what_is_their_address, after meghna_is_an_indian_restaurant_in_the_west THEN say prezzo_s_address_is_21_24_northampton_road
+    support: 3
+    probability: 0.819
+    source: compiled
+    evidence:
+      - camrest-train-397#1
+  - rule: IF customer what_is_their_address, after there_is_pizza_hut_fen_ditton_their_phone THEN say there_is_pizza_hut_fen_ditton_their_phone
+    support: 3
+    probability: 0.9052
+    source: compiled
+    evidence:
+      - camrest-test-554#1
   - rule: IF customer what_is_their_address, topic chiquito THEN say chiquito_restaurant_bar_is_located_at_2g
     support: 6
     probability: 0.7425
@@ -4970,6 +8535,30 @@ rules:
       - camrest-train-33#0
       - camrest-train-55#2
       - camrest-train-92#3
+  - rule: IF customer could_you_tell_me_the_address_and_phone, after ali_baba_is_a_lebanese_restaurant THEN say their_address_is_59_hills_road_city_centre
+    support: 4
+    probability: 0.9659
+    source: compiled
+    evidence:
+      - camrest-test-544#1
+  - rule: IF customer could_you_tell_me_the_address_and_phone, after graffiti_is_an_expensive_british_restaurant THEN say the_address_is_hotel_felix_whitehouse_lane
+    support: 5
+    probability: 0.9724
+    source: compiled
+    evidence:
+      - camrest-test-555#2
+  - rule: IF customer could_you_tell_me_the_address_and_phone, after there_are_three_mediterranean_restaurants THEN say the_gardenia_is_located_at_2_rose_crescent
+    support: 2
+    probability: 0.8973
+    source: compiled
+    evidence:
+      - camrest-test-564#1
+  - rule: IF customer could_you_tell_me_the_address_and_phone, after the_missing_sock_is_a_cheap_restaurant THEN say the_address_for_the_missing_sock_is_finders
+    support: 10
+    probability: 0.9643
+    source: compiled
+    evidence:
+      - camrest-test-665#1
   - rule: IF customer i_want_a_restaurant_in_the_north_part THEN say there_are_no_restaurants_matching_your_request
     support: 3
     probability: 0.0223
@@ -4988,6 +8577,18 @@ rules:
       - camrest-train-3#3
       - camrest-train-108#2
       - camrest-train-166#3
+  - rule: IF customer great_thank, after da_vinci_pizzeria_serves_italian_food THEN say da_vinci_pizzeria_is_located_at_20_milton
+    support: 10
+    probability: 0.8983
+    source: compiled
+    evidence:
+      - camrest-test-562#2
+  - rule: IF customer great_thank, after restaurant_two_two_serves_french_food THEN say restaurant_two_two_serves_french_food
+    support: 2
+    probability: 0.7997
+    source: compiled
+    evidence:
+      - camrest-test-659#2
   - rule: IF customer i_do_not_have_a_preference THEN say the_grafton_hotel_restaurant_serves_british_food
     support: 2
     probability: 1.0
@@ -4996,6 +8597,21 @@ rules:
       - camrest-train-87#1
       - camrest-train-235#2
       - camrest-train-256#1
+  - rule: IF customer i_do_not_have_a_preference, after do_you_have_a_preference_on_the_price THEN say la_margherita_is_an_italian_restaurant
+    support: 2
+    probability: 0.4917
+    alternatives:
+      do_you_have_a_preference_on_the_price: 0.1765
+      the_cambridge_lodge_restaurant_serves_european: 0.1506
+    source: compiled
+    evidence:
+      - camrest-train-256#1
+  - rule: IF customer i_do_not_have_a_preference, after there_are_two_restaurants THEN say the_phone_number_for_the_lucky_star
+    support: 2
+    probability: 0.9443
+    source: compiled
+    evidence:
+      - camrest-val-444#1
   - rule: IF customer i_do_not_have_a_preference, topic hut THEN say the_cambridge_lodge_restaurant_serves_european
     support: 2
     probability: 0.1505
@@ -5015,6 +8631,12 @@ rules:
       - camrest-train-13#1
       - camrest-train-63#0
       - camrest-train-121#1
+  - rule: IF customer is_there_any_restaurants_that_serve_british_food, after there_is_not_a_caribbean_restaurant THEN say what_area_would
+    support: 2
+    probability: 0.7743
+    source: compiled
+    evidence:
+      - camrest-train-235#1
   - rule: IF customer how_about_mediterranean_food THEN say la_mimosa_is_an_expensive_mediterranean
     support: 6
     probability: 0.75
@@ -5024,6 +8646,12 @@ rules:
     evidence:
       - camrest-train-37#0
       - camrest-train-70#1
+      - camrest-train-97#2
+  - rule: IF customer how_about_mediterranean_food, after there_are_no_jamaican_restaurants_would_you_care THEN say there_are_three_mediterranean_restaurants
+    support: 2
+    probability: 0.9266
+    source: compiled
+    evidence:
       - camrest-train-97#2
   - rule: IF customer hi_can_you_help_me_find_an_inexpensive THEN say there_are_no_restaurants_serving_vegetarian_food
     support: 2
@@ -5088,6 +8716,20 @@ rules:
       - camrest-train-15#1
       - camrest-train-51#1
       - camrest-train-186#3
+  - rule: IF customer how_about_thai_food, after there_are_no_restaurants_serving_vegetarian_food THEN say gourmet_burger_kitchen_is_a_restaurant_serving
+    support: 4
+    probability: 0.6877
+    alternatives:
+      bangkok_city_serves_thai_food_in_the_centre: 0.2753
+    source: compiled
+    evidence:
+      - camrest-train-15#1
+  - rule: IF customer how_about_thai_food, after the_phone_number_is_01223_244955 THEN say gourmet_burger_kitchen_is_a_restaurant_serving
+    support: 4
+    probability: 0.8561
+    source: compiled
+    evidence:
+      - camrest-test-633#1
   - rule: IF customer how_about_turkish_food THEN say anatolia_and_efes_restaurant_are_moderately
     support: 2
     probability: 0.5
@@ -5098,6 +8740,22 @@ rules:
       - camrest-train-44#2
       - camrest-train-143#0
       - camrest-train-155#1
+  - rule: IF customer how_about_turkish_food, after i_m_sorry_there_are_no_restaurants_matching THEN say there_are_three_restaurants_serving_turkish_food
+    support: 2
+    probability: 0.3213
+    alternatives:
+      anatolia_is_located_at_30_bridge_street_city: 0.2964
+      there_are_several_chinese_restaurants_in_town: 0.213
+    source: compiled
+    evidence:
+      - camrest-train-207#1
+      - camrest-val-415#2
+  - rule: IF customer how_about_turkish_food, after there_are_no_restaurants_serving_vegetarian_food THEN say there_are_three_restaurants_serving_turkish_food
+    support: 3
+    probability: 0.7865
+    source: compiled
+    evidence:
+      - camrest-train-292#1
   - rule: IF customer how_about_portuguese_food THEN say there_are_two_restaurants_serving_portuguese
     support: 3
     probability: 0.6
@@ -5108,6 +8766,12 @@ rules:
       - camrest-train-213#0
       - camrest-train-364#1
       - camrest-train-399#1
+  - rule: IF customer how_about_portuguese_food, after i_m_sorry_there_are_no_expensive_restaurants THEN say nandos_is_a_cheap_restaurant_in_the_south
+    support: 2
+    probability: 0.7704
+    source: compiled
+    evidence:
+      - camrest-train-364#1
   - rule: IF customer can_i_have_the_phone_number_and_address THEN say the_cambridge_lodge_restaurant_is_located
     support: 2
     probability: 1.0
@@ -5116,6 +8780,48 @@ rules:
       - camrest-train-23#2
       - camrest-train-25#1
       - camrest-train-101#1
+  - rule: IF customer can_i_have_the_phone_number_and_address, after thanh_binh_serves_vietnamese_food_and_is_located THEN say the_address_is_15_magdalene_street_city_centre
+    support: 2
+    probability: 0.8798
+    source: compiled
+    evidence:
+      - camrest-train-23#2
+  - rule: IF customer can_i_have_the_phone_number_and_address, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_is_located_in_24_green_street
+    support: 9
+    probability: 0.9512
+    source: compiled
+    evidence:
+      - camrest-train-25#1
+  - rule: IF customer can_i_have_the_phone_number_and_address, after the_missing_sock_is_a_cheap_restaurant THEN say the_address_for_the_missing_sock_is_finders
+    support: 10
+    probability: 0.9663
+    source: compiled
+    evidence:
+      - camrest-train-101#1
+  - rule: IF customer can_i_have_the_phone_number_and_address, after pizza_hut_cherry_hinton_is_in_the_south THEN say their_address_is_g4_cambridge_leisure_park
+    support: 4
+    probability: 0.9475
+    source: compiled
+    evidence:
+      - camrest-train-145#1
+  - rule: IF customer can_i_have_the_phone_number_and_address, after cote_is_a_french_restaurant_in_the_city THEN say cote_is_located_on_bridge_street_city_centre
+    support: 3
+    probability: 0.8541
+    source: compiled
+    evidence:
+      - camrest-train-333#2
+  - rule: IF customer can_i_have_the_phone_number_and_address, after meghna_is_an_indian_restaurant_in_the_west THEN say the_phone_number_for_meghna_is_01223_727410
+    support: 10
+    probability: 0.9249
+    source: compiled
+    evidence:
+      - camrest-test-595#2
+  - rule: IF customer can_i_have_the_phone_number_and_address, after sitar_tandoori_is_an_expensive_indian_restaurant THEN say chiquito_restaurant_bar_is_located_at_2g
+    support: 2
+    probability: 0.8112
+    source: compiled
+    evidence:
+      - camrest-test-602#2
   - rule: IF customer can_i_have_the_phone_number_and_address, topic bangkok THEN say bangkok_city_is_located_in_24_green_street
     support: 6
     probability: 0.6333
@@ -5152,6 +8858,34 @@ rules:
       - camrest-train-240#3
       - camrest-train-261#1
       - camrest-train-300#3
+  - rule: IF customer what_is_the_address_and_phone_number_2, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say peking_restaurant_is_a_chinese_food_restaurant
+    support: 3
+    probability: 0.7322
+    alternatives:
+      their_phone_number_is_01223_302010: 0.165
+    source: compiled
+    evidence:
+      - camrest-train-240#3
+  - rule: IF customer what_is_the_address_and_phone_number_2, after thanh_binh_serves_vietnamese_food_and_is_located THEN say the_address_is_15_magdalene_street_city_centre
+    support: 2
+    probability: 0.8797
+    source: compiled
+    evidence:
+      - camrest-train-300#3
+  - rule: IF customer what_is_the_address_and_phone_number_2, after la_margherita_is_an_italian_restaurant THEN say prezzo_is_a_moderately_priced_italian_restaurant
+    support: 2
+    probability: 0.6243
+    alternatives:
+      the_address_is_15_magdalene_street_city_centre: 0.3385
+    source: compiled
+    evidence:
+      - camrest-val-540#2
+  - rule: IF customer what_is_the_address_and_phone_number_2, after la_mimosa_is_an_expensive_mediterranean THEN say their_address_is_thompsons_lane_fen_ditton
+    support: 4
+    probability: 0.9309
+    source: compiled
+    evidence:
+      - camrest-test-557#2
   - rule: IF customer what_is_the_address_and_phone_number_2, topic pizzeria THEN say da_vinci_pizzeria_is_located_at_20_milton
     support: 4
     probability: 0.2093
@@ -5181,6 +8915,32 @@ rules:
       - camrest-train-33#2
       - camrest-train-86#2
       - camrest-train-158#3
+  - rule: IF customer what_is_their_phone_number_and_post_code, after la_mimosa_is_an_expensive_mediterranean THEN say their_address_is_thompsons_lane_fen_ditton
+    support: 4
+    probability: 0.9313
+    source: compiled
+    evidence:
+      - camrest-train-158#3
+  - rule: IF customer what_is_their_phone_number_and_post_code, after yes_la_tasca_is_a_nice_spanish_restaurant THEN say the_address_is_14_16_bridge_street
+    support: 6
+    probability: 0.9651
+    source: compiled
+    evidence:
+      - camrest-train-348#2
+  - rule: IF customer what_is_their_phone_number_and_post_code, after la_raza_is_a_spanish_restaurant THEN say the_gardenia_is_located_at_2_rose_crescent
+    support: 5
+    probability: 0.9619
+    source: compiled
+    evidence:
+      - camrest-val-484#2
+  - rule: IF customer what_is_their_phone_number_and_post_code, after yu_garden_is_a_chinese_restaurant THEN say their_address_is_529_newmarket_road_fen_ditton
+    support: 8
+    probability: 0.7359
+    alternatives:
+      yu_garden_s_address_is_529_newmarket_road: 0.2538
+    source: compiled
+    evidence:
+      - camrest-test-551#3
   - rule: IF customer no_thank_you_good_bye THEN say thank_you_for_using_our_system_good_bye
     support: 5
     probability: 1.0
@@ -5189,6 +8949,38 @@ rules:
       - camrest-train-75#4
       - camrest-train-177#2
       - camrest-train-201#4
+  - rule: IF customer no_thank_you_good_bye, after curry_prince_is_located_at_451_newmarket_road THEN say thank_you_goodbye_2
+    support: 3
+    probability: 0.2734
+    alternatives:
+      thank_you_good_bye_2: 0.25
+      thank_you_for_using_our_system_good_bye: 0.234
+      thank_2: 0.1259
+    source: compiled
+    evidence:
+      - camrest-train-75#4
+  - rule: IF customer no_thank_you_good_bye, after the_lucky_star_is_located_at_cambridge_leisure THEN say thank_you_for_choosing_our_system_good_bye
+    support: 8
+    probability: 0.6899
+    alternatives:
+      thank_2: 0.1784
+    source: compiled
+    evidence:
+      - camrest-val-444#3
+  - rule: IF customer no_thank_you_good_bye, after the_phone_number_for_dojo_noodle_bar THEN say thank_you_for_using_this_system_goodbye
+    support: 6
+    probability: 0.727
+    source: compiled
+    evidence:
+      - camrest-test-581#3
+  - rule: IF customer no_thank_you_good_bye, after little_seoul_is_located_at_108_regent_street THEN say thank_you_good_bye_2
+    support: 2
+    probability: 0.4477
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.334
+    source: compiled
+    evidence:
+      - camrest-test-667#3
   - rule: IF customer good_bye THEN say good_bye_2
     support: 2
     probability: 0.5
@@ -5199,6 +8991,23 @@ rules:
       - camrest-train-65#5
       - camrest-train-71#3
       - camrest-train-71#4
+  - rule: IF customer good_bye, after thank_you_for_using_our_system_good_bye THEN say goodbye_2
+    support: 3
+    probability: 0.568
+    alternatives:
+      have_a_nice_day: 0.3064
+    source: compiled
+    evidence:
+      - camrest-train-65#5
+  - rule: IF customer good_bye, after thank_2 THEN say good_day
+    support: 2
+    probability: 0.5958
+    alternatives:
+      good_bye_2: 0.2949
+    source: compiled
+    evidence:
+      - camrest-train-71#3
+      - camrest-train-365#7
   - rule: IF customer i_dont_care THEN say meghna_is_an_indian_restaurant_in_the_west
     support: 2
     probability: 0.5
@@ -5209,6 +9018,12 @@ rules:
       - camrest-train-30#1
       - camrest-train-32#1
       - camrest-train-88#1
+  - rule: IF customer i_dont_care, after there_are_three_restaurants_that_serve_chinese THEN say there_is_restaurant_alimentum_which_is_a_modern
+    support: 2
+    probability: 0.9177
+    source: compiled
+    evidence:
+      - camrest-val-503#2
   - rule: IF customer i_would_like_an_expensive_restaurant_that_serves THEN say there_are_no_restaurants_matching_your_request
     support: 3
     probability: 0.0251
@@ -5253,6 +9068,18 @@ rules:
       - camrest-train-20#1
       - camrest-train-46#2
       - camrest-train-99#1
+  - rule: IF customer how_about_korean_food, after there_are_several_restaurants_in_the_east_part THEN say little_seoul_is_an_expensive_restaurant
+    support: 4
+    probability: 0.9054
+    source: compiled
+    evidence:
+      - camrest-train-20#1
+  - rule: IF customer how_about_korean_food, after there_are_no_restaurants_serving_vegetarian_food THEN say little_seoul_is_an_expensive_restaurant
+    support: 4
+    probability: 0.9339
+    source: compiled
+    evidence:
+      - camrest-train-398#1
   - rule: IF customer how_about_british_food THEN say graffiti_is_an_expensive_british_restaurant
     support: 2
     probability: 1.0
@@ -5282,11 +9109,59 @@ rules:
       - camrest-train-133#1
   - rule: IF customer what_is_the_phone_number_and_postcode, after the_address_for_the_missing_sock_is_finders THEN say the_missing_sock_fits_your_criteria
     support: 2
-    probability: 1.0
+    probability: 0.8582
+    alternatives:
+      the_postcode: 0.1083
     source: compiled
     evidence:
       - camrest-train-133#1
       - camrest-train-390#1
+  - rule: IF customer what_is_the_phone_number_and_postcode, after curry_prince_is_an_indian_restaurant THEN say the_phone_number_is_01223_566388
+    support: 3
+    probability: 0.6321
+    alternatives:
+      curry_prince_is_located_at_451_newmarket_road: 0.3338
+    source: compiled
+    evidence:
+      - camrest-train-269#2
+  - rule: IF customer what_is_the_phone_number_and_postcode, after frankie_and_bennys_is_an_expensive_italian THEN say the_postcode
+    support: 4
+    probability: 0.9246
+    source: compiled
+    evidence:
+      - camrest-train-335#3
+  - rule: IF customer what_is_the_phone_number_and_postcode, after la_mimosa_is_an_expensive_mediterranean THEN say their_address_is_thompsons_lane_fen_ditton
+    support: 4
+    probability: 0.9355
+    source: compiled
+    evidence:
+      - camrest-train-393#1
+  - rule: IF customer what_is_the_phone_number_and_postcode, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say the_postcode
+    support: 2
+    probability: 0.7291
+    source: compiled
+    evidence:
+      - camrest-val-534#2
+  - rule: IF customer what_is_the_phone_number_and_postcode, after restaurant_two_two_serves_french_food THEN say restaurant_two_two_s_address_is_22_chesterton
+    support: 6
+    probability: 0.9632
+    source: compiled
+    evidence:
+      - camrest-test-571#2
+  - rule: IF customer i_have_no_preference, after there_are_several_chinese_restaurants_in_town THEN say it_is_located_in_the_centre_part
+    support: 2
+    probability: 0.5568
+    alternatives:
+      there_are_three_restaurants_serving_turkish_food: 0.1993
+    source: compiled
+    evidence:
+      - camrest-train-81#1
+  - rule: IF customer i_have_no_preference, after there_are_three_restaurants_serving_turkish_food THEN say there_are_three_restaurants_serving_turkish_food
+    support: 2
+    probability: 0.6689
+    source: compiled
+    evidence:
+      - camrest-train-207#2
   - rule: IF customer i_have_no_preference, topic pizzeria THEN say da_vinci_pizzeria_is_located_at_20_milton
     support: 2
     probability: 0.1611
@@ -5315,6 +9190,25 @@ rules:
       - camrest-train-157#5
       - camrest-train-178#4
       - camrest-train-330#4
+  - rule: IF customer bye, after nandos_is_located_in_the_south_area_address THEN say goodbye_2
+    support: 2
+    probability: 0.2324
+    alternatives:
+      you_re_welcome_thank_you_for_calling_goodbye: 0.2105
+      enjoy_your_meal: 0.1759
+      thank_you_and_have_a_great_day: 0.1705
+    source: compiled
+    evidence:
+      - camrest-val-533#2
+  - rule: IF customer i_don_t_care_either_one_is_fine, after there_are_several_restaurants_in_the_east_part THEN say chiquito_restaurant_bar_is_a_mexican_restaurant
+    support: 2
+    probability: 0.517
+    alternatives:
+      the_phone_number_for_meghna_is_01223_727410: 0.3035
+    source: compiled
+    evidence:
+      - camrest-train-73#1
+      - camrest-train-127#1
   - rule: IF customer i_don_t_care_either_one_is_fine, topic curry THEN say curry_prince_is_located_at_451_newmarket_road
     support: 2
     probability: 0.1066
@@ -5353,6 +9247,12 @@ rules:
       - camrest-train-10#1
       - camrest-train-22#2
       - camrest-train-176#1
+  - rule: IF customer i_need_an_expensive_restaurant, after meghna_is_an_indian_restaurant_in_the_west THEN say meghna_is_an_indian_restaurant_in_the_west
+    support: 3
+    probability: 0.6613
+    source: compiled
+    evidence:
+      - camrest-train-22#2
   - rule: IF customer i_need_an_expensive_restaurant, topic chop THEN say meghna_is_an_indian_restaurant_in_the_west
     support: 2
     probability: 0.7387
@@ -5421,6 +9321,48 @@ rules:
       - camrest-train-21#3
       - camrest-train-27#2
       - camrest-train-66#2
+  - rule: IF customer address_and_phone_number_please, after graffiti_is_an_expensive_british_restaurant THEN say the_address_is_hotel_felix_whitehouse_lane
+    support: 5
+    probability: 0.9781
+    source: compiled
+    evidence:
+      - camrest-train-21#3
+  - rule: IF customer address_and_phone_number_please, after frankie_and_bennys_is_an_expensive_italian THEN say the_address_is_cambridge_leisure_park_clifton
+    support: 5
+    probability: 0.9663
+    source: compiled
+    evidence:
+      - camrest-train-27#2
+  - rule: IF customer address_and_phone_number_please, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_is_located_in_24_green_street
+    support: 9
+    probability: 0.9558
+    source: compiled
+    evidence:
+      - camrest-train-66#2
+  - rule: IF customer address_and_phone_number_please, after the_cambridge_lodge_restaurant_is_located THEN say the_cambridge_lodge_restaurant_is_located
+    support: 2
+    probability: 0.8652
+    source: compiled
+    evidence:
+      - camrest-train-295#3
+  - rule: IF customer address_and_phone_number_please, after da_vinci_pizzeria_serves_italian_food THEN say da_vinci_pizzeria_is_located_at_20_milton
+    support: 10
+    probability: 0.9572
+    source: compiled
+    evidence:
+      - camrest-train-394#2
+  - rule: IF customer address_and_phone_number_please, after the_grafton_hotel_restaurant_serves_british_food THEN say grafton_hotel_619_newmarket_road_fen_ditton
+    support: 12
+    probability: 0.9175
+    source: compiled
+    evidence:
+      - camrest-val-431#1
+  - rule: IF customer address_and_phone_number_please, after the_missing_sock_is_a_cheap_restaurant THEN say the_address_for_the_missing_sock_is_finders
+    support: 10
+    probability: 0.9706
+    source: compiled
+    evidence:
+      - camrest-test-652#1
   - rule: IF customer address_and_phone_number_please, topic pizzeria THEN say da_vinci_pizzeria_is_located_at_20_milton
     support: 4
     probability: 0.2255
@@ -5455,6 +9397,39 @@ rules:
       - camrest-train-123#2
       - camrest-train-124#2
       - camrest-train-219#2
+  - rule: IF customer can_i_have_the_address_please, after thanh_binh_is_a_vietnamese_restaurant THEN say thanh_binh_s_address_is_17_magdalene_street
+    support: 7
+    probability: 0.9497
+    source: compiled
+    evidence:
+      - camrest-train-124#2
+  - rule: IF customer can_i_have_the_address_please, after the_lucky_star_is_also_a_cheap_restaurant THEN say the_address_is_cambridge_leisure_park_clifton_2
+    support: 5
+    probability: 0.6128
+    alternatives:
+      the_lucky_star_is_located_at_cambridge_leisure: 0.3685
+    source: compiled
+    evidence:
+      - camrest-train-219#2
+      - camrest-test-592#2
+  - rule: IF customer can_i_have_the_address_please, after bloomsbury_restaurant_is_an_international THEN say bloomsbury_restaurant_is_located_at_crowne_plaza
+    support: 3
+    probability: 0.9597
+    source: compiled
+    evidence:
+      - camrest-train-294#3
+  - rule: IF customer can_i_have_the_address_please, after little_seoul_is_an_expensive_restaurant THEN say little_seoul_is_located_at_108_regent_street
+    support: 5
+    probability: 0.9512
+    source: compiled
+    evidence:
+      - camrest-train-398#3
+  - rule: IF customer can_i_have_the_address_please, after the_cambridge_lodge_restaurant_serves_european THEN say the_address_is_cambridge_lodge_hotel_139
+    support: 7
+    probability: 0.9467
+    source: compiled
+    evidence:
+      - camrest-test-646#1
   - rule: IF customer can_i_have_the_address_please, topic hut THEN say the_address_is_cambridge_lodge_hotel_139
     support: 4
     probability: 0.1855
@@ -5509,6 +9484,21 @@ rules:
       - camrest-train-40#3
       - camrest-train-69#4
       - camrest-train-226#5
+  - rule: IF customer no_that_is_it_thank, after their_postcode THEN say thank_you_good_bye_2
+    support: 2
+    probability: 0.7068
+    source: compiled
+    evidence:
+      - camrest-train-40#3
+  - rule: IF customer no_that_is_it_thank, after it_is_at_20_milton_road_chesterton THEN say thank_you_have_a_nice_day
+    support: 2
+    probability: 0.5802
+    alternatives:
+      thank_you_good_bye_2: 0.2072
+      goodbye_2: 0.111
+    source: compiled
+    evidence:
+      - camrest-val-415#4
   - rule: IF customer thank_you_that_is_all_i_needed THEN say thank_you_for_using_our_system_good_bye
     support: 3
     probability: 0.4286
@@ -5520,6 +9510,42 @@ rules:
       - camrest-train-200#2
       - camrest-train-256#3
       - camrest-train-287#2
+  - rule: IF customer thank_you_that_is_all_i_needed, after prezzo_s_address_is_21_24_northampton_road THEN say thank_you_for_using_the_cambridge_restaurant_2
+    support: 5
+    probability: 0.5955
+    alternatives:
+      thank_2: 0.3206
+    source: compiled
+    evidence:
+      - camrest-train-256#3
+  - rule: IF customer thank_you_that_is_all_i_needed, after their_number_is_01223_311911_will THEN say thank_2
+    support: 2
+    probability: 0.364
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.2956
+      you_re_welcome_good_bye: 0.2872
+    source: compiled
+    evidence:
+      - camrest-val-482#3
+  - rule: IF customer thank_you_that_is_all_i_needed, after cote_is_located_on_bridge_street_city_centre THEN say you_re_welcome_good_bye
+    support: 2
+    probability: 0.3643
+    alternatives:
+      thank_2: 0.26
+      thank_you_for_using_our_system_good_bye: 0.1535
+      goodbye_2: 0.1383
+    source: compiled
+    evidence:
+      - camrest-test-559#3
+  - rule: IF customer thank_you_that_is_all_i_needed, after the_lucky_star_is_located_at_cambridge_leisure THEN say thank_2
+    support: 3
+    probability: 0.426
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.3576
+      you_re_welcome_good_bye: 0.182
+    source: compiled
+    evidence:
+      - camrest-test-607#3
   - rule: IF customer i_d_like_to_find_an_expensive_restaurant THEN say there_are_no_restaurants_matching_your_request
     support: 2
     probability: 0.0218
@@ -5570,6 +9596,32 @@ rules:
       - camrest-train-3#2
       - camrest-train-135#3
       - camrest-train-146#2
+  - rule: IF customer that_sounds_good_what_is_their_phone_number, after cote_is_a_french_restaurant_in_the_city THEN say their_phone_number_is_01223_302010
+    support: 3
+    probability: 0.8652
+    source: compiled
+    evidence:
+      - camrest-train-3#2
+  - rule: IF customer that_sounds_good_what_is_their_phone_number, after there_are_three_mediterranean_restaurants THEN say the_gardenia_s_phone_number_is_01223_356354
+    support: 2
+    probability: 0.9379
+    source: compiled
+    evidence:
+      - camrest-train-274#2
+  - rule: IF customer that_sounds_good_what_is_their_phone_number, after curry_prince_is_an_indian_restaurant THEN say curry_prince_is_located_at_451_newmarket_road
+    support: 6
+    probability: 0.7829
+    alternatives:
+      their_phone_number_is_01223_302010: 0.1465
+    source: compiled
+    evidence:
+      - camrest-train-379#3
+  - rule: IF customer that_sounds_good_what_is_their_phone_number, after la_margherita_is_an_italian_restaurant THEN say the_address_is_15_magdalene_street_city_centre
+    support: 3
+    probability: 0.9104
+    source: compiled
+    evidence:
+      - camrest-val-520#2
   - rule: IF customer that_sounds_good_what_is_their_phone_number, topic curry THEN say curry_prince_is_located_at_451_newmarket_road
     support: 3
     probability: 0.1518
@@ -5588,6 +9640,12 @@ rules:
       - camrest-train-37#1
       - camrest-train-184#1
       - camrest-train-281#1
+  - rule: IF customer yes_i_d_like_the_address_and_phone, after la_mimosa_is_an_expensive_mediterranean THEN say their_address_is_thompsons_lane_fen_ditton
+    support: 4
+    probability: 0.9437
+    source: compiled
+    evidence:
+      - camrest-train-37#1
   - rule: IF customer could_you_give_me_the_phone_number THEN say the_phone_number_for_meghna_is_01223_727410
     support: 2
     probability: 0.0406
@@ -5596,6 +9654,36 @@ rules:
       - camrest-train-79#3
       - camrest-train-83#1
       - camrest-train-214#3
+  - rule: IF customer could_you_give_me_the_phone_number, after ali_baba_is_a_lebanese_restaurant THEN say the_phone_number_is_01223_244955
+    support: 2
+    probability: 0.7508
+    source: compiled
+    evidence:
+      - camrest-train-83#1
+  - rule: IF customer could_you_give_me_the_phone_number, after the_grafton_hotel_restaurant_serves_british_food THEN say grafton_hotel_619_newmarket_road_fen_ditton
+    support: 12
+    probability: 0.9696
+    source: compiled
+    evidence:
+      - camrest-train-214#3
+  - rule: IF customer could_you_give_me_the_phone_number, after there_are_two_moderately_priced_restaurants THEN say the_phone_number_for_the_nirala_is_01223
+    support: 3
+    probability: 0.8907
+    source: compiled
+    evidence:
+      - camrest-train-242#3
+  - rule: IF customer could_you_give_me_the_phone_number, after saint_johns_chop_house_serves_british_food THEN say prezzo_s_address_is_21_24_northampton_road
+    support: 3
+    probability: 0.9367
+    source: compiled
+    evidence:
+      - camrest-test-629#1
+  - rule: IF customer could_you_give_me_the_phone_number, after gourmet_burger_kitchen_is_a_restaurant_serving THEN say the_phone_number_is_01223_312598_and_postcode
+    support: 4
+    probability: 0.9681
+    source: compiled
+    evidence:
+      - camrest-test-664#4
   - rule: IF customer could_you_give_me_the_phone_number, topic nirala THEN say the_phone_number_for_the_nirala_is_01223
     support: 3
     probability: 0.2616
@@ -5615,6 +9703,18 @@ rules:
       - camrest-train-63#2
       - camrest-train-130#1
       - camrest-train-154#1
+  - rule: IF customer of_course, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_is_located_in_24_green_street
+    support: 9
+    probability: 0.9584
+    source: compiled
+    evidence:
+      - camrest-train-154#1
+  - rule: IF customer of_course, after royal_spice_is_an_indian_restaurant THEN say it_s_address_is_victoria_avenue_chesterton
+    support: 5
+    probability: 0.9569
+    source: compiled
+    evidence:
+      - camrest-train-281#2
   - rule: IF customer of_course, topic bangkok THEN say bangkok_city_is_located_in_24_green_street
     support: 3
     probability: 0.6403
@@ -5631,6 +9731,16 @@ rules:
       - camrest-train-190#4
       - camrest-train-206#2
       - camrest-train-306#3
+  - rule: IF customer thank_you_for_the_information_goodbye, after the_phone_number_for_meghna_is_01223_727410 THEN say thank_you_for_choosing_our_system_good_bye
+    support: 3
+    probability: 0.2419
+    alternatives:
+      you_re_welcome_goodbye: 0.2065
+      enjoy_your_meal: 0.1691
+      thank_you_and_have_a_great_day: 0.1638
+    source: compiled
+    evidence:
+      - camrest-val-467#2
   - rule: IF customer which_part_of_town THEN say it_is_located_in_the_north_part
     support: 5
     probability: 1.0
@@ -5639,6 +9749,12 @@ rules:
       - camrest-train-52#1
       - camrest-train-88#2
       - camrest-train-242#4
+  - rule: IF customer which_part_of_town, after their_phone_number_is_01223_302010 THEN say it_is_located_in_the_centre_part
+    support: 5
+    probability: 0.8754
+    source: compiled
+    evidence:
+      - camrest-val-518#5
   - rule: IF customer i_am_looking_for_a_restaurant_3 THEN say there_are_no_restaurants_matching_your_request
     support: 2
     probability: 0.0241
@@ -5664,6 +9780,12 @@ rules:
       - camrest-train-52#0
       - camrest-train-95#0
       - camrest-train-189#1
+  - rule: IF customer i_am_looking_for_an_expensive_french_restaurant, after i_m_sorry_there_are_no_expensive_restaurants THEN say cote_is_a_french_restaurant_in_the_city
+    support: 2
+    probability: 0.7998
+    source: compiled
+    evidence:
+      - camrest-test-559#1
   - rule: IF customer how_about_european_food_instead THEN say the_river_bar_steakhouse_and_grill
     support: 2
     probability: 0.0407
@@ -5681,6 +9803,14 @@ rules:
     evidence:
       - camrest-train-135#1
       - camrest-train-193#1
+      - camrest-train-255#1
+  - rule: IF customer how_about_modern_european_food, after there_are_no_restaurants_matching_your_request THEN say there_are_several_restaurants_in_the_east_part
+    support: 2
+    probability: 0.6042
+    alternatives:
+      the_phone_number_is_01223_244955: 0.1565
+    source: compiled
+    evidence:
       - camrest-train-255#1
   - rule: IF customer what_is_the_food_type_of_that_restaurant THEN say they_serve_italian_food
     support: 5
@@ -5706,6 +9836,12 @@ rules:
       - camrest-train-107#4
       - camrest-train-143#5
       - camrest-train-156#2
+  - rule: IF customer may_i_have_the_address_for_anatolia, after anatolia_is_located_at_30_bridge_street_city THEN say anatolia_is_in_the_moderate_price_range
+    support: 2
+    probability: 0.9136
+    source: compiled
+    evidence:
+      - camrest-train-107#4
   - rule: IF customer may_i_have_the_phone_number THEN say the_phone_number_is_01223_244955
     support: 2
     probability: 1.0
@@ -5714,6 +9850,23 @@ rules:
       - camrest-train-12#3
       - camrest-train-226#3
       - camrest-train-365#4
+  - rule: IF customer may_i_have_the_phone_number, after curry_prince_is_an_indian_restaurant THEN say the_phone_number_is_01223_566388
+    support: 3
+    probability: 0.7396
+    alternatives:
+      the_phone_number_is_01223_244955: 0.2192
+    source: compiled
+    evidence:
+      - camrest-train-365#4
+      - camrest-train-403#3
+  - rule: IF customer may_i_have_the_phone_number, after darrys_cookhouse_and_wine_shop THEN say darrys_cookhouse_and_wine_shop
+    support: 3
+    probability: 0.6855
+    alternatives:
+      the_phone_number_is_01223_244955: 0.2623
+    source: compiled
+    evidence:
+      - camrest-val-443#3
   - rule: IF customer may_i_have_the_phone_number, topic lucky THEN say nandos_is_located_in_the_south_area_address
     support: 2
     probability: 0.2705
@@ -5732,6 +9885,18 @@ rules:
       - camrest-train-90#1
       - camrest-train-115#2
       - camrest-train-117#2
+  - rule: IF customer may_i_have_their_address_and_phone_number, after there_is_restaurant_alimentum_which_is_a_modern THEN say restaurant_alimentum_is_located_at_152_154_hills
+    support: 5
+    probability: 0.956
+    source: compiled
+    evidence:
+      - camrest-train-115#2
+  - rule: IF customer may_i_have_their_address_and_phone_number, after the_cambridge_lodge_restaurant_serves_european THEN say the_address_is_cambridge_lodge_hotel_139
+    support: 7
+    probability: 0.9529
+    source: compiled
+    evidence:
+      - camrest-train-347#3
   - rule: IF customer may_i_have_their_address_and_phone_number, topic chiquito THEN say chiquito_restaurant_bar_is_located_at_2g
     support: 3
     probability: 0.6264
@@ -5759,6 +9924,18 @@ rules:
       - camrest-train-1#2
       - camrest-train-189#2
       - camrest-train-341#2
+  - rule: IF customer phone_number_please, after pizza_hut_cherry_hinton_is_in_the_south THEN say pizza_hut_cherry_hinton_is_at_g4_cambridge
+    support: 5
+    probability: 0.9319
+    source: compiled
+    evidence:
+      - camrest-test-587#1
+  - rule: IF customer phone_number_please, after meghna_is_an_indian_restaurant_in_the_west THEN say the_phone_number_for_meghna_is_01223_727410
+    support: 10
+    probability: 0.9344
+    source: compiled
+    evidence:
+      - camrest-test-641#2
   - rule: IF customer phone_number_please, topic chop THEN say the_phone_number_for_meghna_is_01223_727410
     support: 3
     probability: 0.2432
@@ -5777,6 +9954,36 @@ rules:
       - camrest-train-95#3
       - camrest-val-410#2
       - camrest-val-423#2
+  - rule: IF customer could_i_have_the_address_and_phone_number, after cote_is_a_french_restaurant_in_the_city THEN say their_phone_number_is_01223_302010
+    support: 3
+    probability: 0.8713
+    source: compiled
+    evidence:
+      - camrest-train-95#3
+  - rule: IF customer could_i_have_the_address_and_phone_number, after pizza_hut_cherry_hinton_is_in_the_south THEN say pizza_hut_cherry_hinton_is_at_g4_cambridge
+    support: 5
+    probability: 0.844
+    alternatives:
+      the_postcode: 0.1023
+    source: compiled
+    evidence:
+      - camrest-val-410#2
+  - rule: IF customer could_i_have_the_address_and_phone_number, after thanh_binh_is_a_vietnamese_restaurant THEN say the_phone_number_is_01223_362456
+    support: 3
+    probability: 0.515
+    alternatives:
+      thanh_binh_s_address_is_17_magdalene_street: 0.4683
+    source: compiled
+    evidence:
+      - camrest-val-488#2
+  - rule: IF customer could_i_have_the_address_and_phone_number, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say chiquito_restaurant_bar_is_located_at_2g
+    support: 6
+    probability: 0.7325
+    alternatives:
+      their_phone_number_is_01223_302010: 0.1227
+    source: compiled
+    evidence:
+      - camrest-test-566#1
   - rule: IF customer could_i_have_the_address_and_phone_number, topic chiquito THEN say chiquito_restaurant_bar_is_located_at_2g
     support: 3
     probability: 0.7067
@@ -5792,6 +9999,24 @@ rules:
     evidence:
       - camrest-train-46#3
       - camrest-train-238#3
+      - camrest-train-284#3
+  - rule: IF customer yes_i_would_like_their_address_and_phone, after little_seoul_is_a_korean_restaurant THEN say the_address_is_regent_street_city_centre
+    support: 2
+    probability: 0.9522
+    source: compiled
+    evidence:
+      - camrest-train-46#3
+  - rule: IF customer yes_i_would_like_their_address_and_phone, after thanh_binh_serves_vietnamese_food_and_is_located THEN say thanh_binh_s_address_is_17_magdalene_street
+    support: 3
+    probability: 0.9319
+    source: compiled
+    evidence:
+      - camrest-train-238#3
+  - rule: IF customer yes_i_would_like_their_address_and_phone, after peking_restaurant_is_a_chinese_food_restaurant THEN say peking_restaurant_is_a_chinese_food_restaurant
+    support: 2
+    probability: 0.87
+    source: compiled
+    evidence:
       - camrest-train-284#3
   - rule: IF customer yes_i_would_like_their_address_and_phone, topic binh THEN say thanh_binh_s_address_is_17_magdalene_street
     support: 3
@@ -5820,6 +10045,12 @@ rules:
       - camrest-train-35#2
       - camrest-train-165#1
       - camrest-train-282#2
+  - rule: IF customer i_would_like_to_know_one, after the_lucky_star_is_also_a_cheap_restaurant THEN say the_lucky_star_is_located_at_cambridge_leisure
+    support: 4
+    probability: 0.9268
+    source: compiled
+    evidence:
+      - camrest-val-429#3
   - rule: IF customer i_would_like_to_know_one, topic lucky THEN say the_lucky_star_is_located_at_cambridge_leisure
     support: 3
     probability: 0.2984
@@ -5840,6 +10071,18 @@ rules:
       - camrest-train-174#1
       - camrest-train-224#1
       - camrest-train-238#4
+  - rule: IF customer and_also_postcode_please, after thanh_binh_s_address_is_17_magdalene_street THEN say their_postcode
+    support: 2
+    probability: 0.8648
+    source: compiled
+    evidence:
+      - camrest-train-238#4
+  - rule: IF customer and_also_postcode_please, after the_golden_wok_is_located_at_191_histon THEN say their_postcode
+    support: 2
+    probability: 0.8403
+    source: compiled
+    evidence:
+      - camrest-train-268#3
   - rule: IF customer european_please THEN say darrys_cookhouse_and_wine_shop
     support: 2
     probability: 1.0
@@ -5864,6 +10107,12 @@ rules:
       - camrest-train-263#4
       - camrest-train-299#5
       - camrest-val-410#3
+  - rule: IF customer thank_you_bye_bye, after the_gardenia_s_phone_number_is_01223_356354 THEN say have_a_nice_day
+    support: 2
+    probability: 0.7979
+    source: compiled
+    evidence:
+      - camrest-train-263#4
   - rule: IF customer ok_thank_you_and_good_bye THEN say thank_you_for_using_the_cambridge_restaurant
     support: 2
     probability: 0.5
@@ -5874,6 +10123,29 @@ rules:
       - camrest-train-199#3
       - camrest-train-209#4
       - camrest-train-219#3
+  - rule: IF customer ok_thank_you_and_good_bye, after curry_prince_is_located_at_451_newmarket_road THEN say goodbye_2
+    support: 3
+    probability: 0.4862
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.2057
+    source: compiled
+    evidence:
+      - camrest-train-199#3
+  - rule: IF customer ok_thank_you_and_good_bye, after peking_restaurant_is_a_chinese_food_restaurant THEN say you_re_welcome_goodbye
+    support: 2
+    probability: 0.6711
+    source: compiled
+    evidence:
+      - camrest-train-209#4
+  - rule: IF customer ok_thank_you_and_good_bye, after grafton_hotel_619_newmarket_road_fen_ditton THEN say you_re_welcome_goodbye
+    support: 3
+    probability: 0.5456
+    alternatives:
+      you_re_welcome_good_bye: 0.2449
+    source: compiled
+    evidence:
+      - camrest-train-330#3
+      - camrest-val-431#2
   - rule: IF customer thank_you_and_goodbye THEN say goodbye_2
     support: 3
     probability: 0.6
@@ -5884,6 +10156,20 @@ rules:
       - camrest-train-96#3
       - camrest-train-316#2
       - camrest-train-343#4
+  - rule: IF customer thank_you_and_goodbye, after the_golden_wok_is_located_at_191_histon THEN say you_re_welcome
+    support: 4
+    probability: 0.749
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.1153
+    source: compiled
+    evidence:
+      - camrest-train-96#3
+  - rule: IF customer thank_you_and_goodbye, after the_address_for_saigon_city_is_169_high THEN say thank_you_for_using_this_system_goodbye
+    support: 3
+    probability: 0.7079
+    source: compiled
+    evidence:
+      - camrest-test-596#3
   - rule: IF customer you_too THEN say goodbye_2
     support: 3
     probability: 0.0164
@@ -5940,6 +10226,12 @@ rules:
       - camrest-train-204#2
       - camrest-train-345#1
       - camrest-val-512#1
+  - rule: IF customer can_i_please_have_their_address_and_phone, after it_is_located_in_the_centre_part THEN say their_address_is_36_saint_andrews_street
+    support: 4
+    probability: 0.9493
+    source: compiled
+    evidence:
+      - camrest-train-345#1
   - rule: IF customer yes_and_the_address_and_postcode_please THEN say the_postcode
     support: 2
     probability: 0.029
@@ -5948,6 +10240,24 @@ rules:
       - camrest-train-378#1
       - camrest-val-467#1
       - camrest-val-537#1
+  - rule: IF customer yes_and_the_address_and_postcode_please, after yes_la_tasca_is_a_nice_spanish_restaurant THEN say the_address_is_14_16_bridge_street
+    support: 6
+    probability: 0.9804
+    source: compiled
+    evidence:
+      - camrest-train-378#1
+  - rule: IF customer yes_and_the_address_and_postcode_please, after meghna_is_an_indian_restaurant_in_the_west THEN say the_phone_number_for_meghna_is_01223_727410
+    support: 10
+    probability: 0.8769
+    source: compiled
+    evidence:
+      - camrest-val-467#1
+  - rule: IF customer yes_and_the_address_and_postcode_please, after dojo_noodle_bar_is_an_asian_oriental_restaurant THEN say the_phone_number_for_dojo_noodle_bar
+    support: 5
+    probability: 0.9561
+    source: compiled
+    evidence:
+      - camrest-test-594#2
   - rule: IF customer yes_and_the_address_and_postcode_please, topic chop THEN say the_phone_number_for_meghna_is_01223_727410
     support: 2
     probability: 0.2285
@@ -5966,6 +10276,16 @@ rules:
       - camrest-train-2#3
       - camrest-train-35#3
       - camrest-train-189#3
+  - rule: IF customer thanks_goodbye, after the_gardenia_is_located_at_2_rose_crescent THEN say you_re_welcome_goodbye
+    support: 2
+    probability: 0.3793
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.2108
+      you_re_welcome_good_bye: 0.1936
+      thank_you_goodbye_2: 0.1823
+    source: compiled
+    evidence:
+      - camrest-train-392#1
   - rule: IF customer ok_thank THEN say goodbye_2
     support: 3
     probability: 0.0833
@@ -5974,6 +10294,14 @@ rules:
       - camrest-train-151#1
       - camrest-train-183#2
       - camrest-train-357#1
+  - rule: IF customer ok_thank, after nandos_is_located_in_the_south_area_address THEN say the_phone_number_is_01223_244955
+    support: 2
+    probability: 0.5197
+    alternatives:
+      goodbye_2: 0.2501
+    source: compiled
+    evidence:
+      - camrest-train-151#1
   - rule: IF customer thanks_again THEN say goodbye_2
     support: 3
     probability: 1.0
@@ -6010,6 +10338,14 @@ rules:
       - camrest-train-47#2
       - camrest-train-137#1
       - camrest-train-312#1
+  - rule: IF customer how_about_french_food, after i_m_sorry_there_are_no_restaurants_matching THEN say restaurant_two_two_serves_french_food
+    support: 2
+    probability: 0.6643
+    alternatives:
+      there_are_several_restaurants_in_the_east_part: 0.1825
+    source: compiled
+    evidence:
+      - camrest-train-47#2
   - rule: IF customer what_is_the_food_type_they_serve THEN say they_serve_italian_food
     support: 3
     probability: 1.0
@@ -6026,6 +10362,18 @@ rules:
       - camrest-train-166#2
       - camrest-train-172#2
       - camrest-train-223#2
+  - rule: IF customer what_is_the_address_phone_number_and_type, after there_is_restaurant_alimentum_which_is_a_modern THEN say restaurant_alimentum_is_located_at_152_154_hills
+    support: 5
+    probability: 0.9645
+    source: compiled
+    evidence:
+      - camrest-train-172#2
+  - rule: IF customer what_is_the_address_phone_number_and_type, after the_missing_sock_is_a_cheap_restaurant THEN say the_address_for_the_missing_sock_is_finders
+    support: 10
+    probability: 0.9795
+    source: compiled
+    evidence:
+      - camrest-train-384#1
   - rule: IF customer yes_please_and_the_address THEN say thanh_binh_s_address_is_17_magdalene_street
     support: 3
     probability: 0.0468
@@ -6034,6 +10382,24 @@ rules:
       - camrest-train-43#2
       - camrest-train-215#2
       - camrest-train-243#4
+  - rule: IF customer yes_please_and_the_address, after yu_garden_is_a_chinese_restaurant THEN say yu_garden_s_address_is_529_newmarket_road
+    support: 3
+    probability: 0.9554
+    source: compiled
+    evidence:
+      - camrest-train-43#2
+  - rule: IF customer yes_please_and_the_address, after meghna_is_an_indian_restaurant_in_the_west THEN say the_phone_number_for_meghna_is_01223_727410
+    support: 10
+    probability: 0.9394
+    source: compiled
+    evidence:
+      - camrest-train-215#2
+  - rule: IF customer yes_please_and_the_address, after the_cambridge_lodge_restaurant_serves_european THEN say the_address_is_cambridge_lodge_hotel_139
+    support: 7
+    probability: 0.9594
+    source: compiled
+    evidence:
+      - camrest-val-489#3
   - rule: IF customer yes_please_and_the_address, topic hut THEN say the_address_is_cambridge_lodge_hotel_139
     support: 3
     probability: 0.1974
@@ -6062,6 +10428,18 @@ rules:
       - camrest-train-89#1
       - camrest-train-292#3
       - camrest-train-353#2
+  - rule: IF customer address_please, after cote_is_a_french_restaurant_in_the_city THEN say peking_restaurant_is_a_chinese_food_restaurant
+    support: 2
+    probability: 0.8642
+    source: compiled
+    evidence:
+      - camrest-train-353#2
+  - rule: IF customer address_please, after the_phone_number_for_the_lucky_star THEN say the_lucky_star_is_located_at_cambridge_leisure
+    support: 2
+    probability: 0.9339
+    source: compiled
+    evidence:
+      - camrest-test-573#2
   - rule: IF customer address_please, topic lucky THEN say the_lucky_star_is_located_at_cambridge_leisure
     support: 2
     probability: 0.3061
@@ -6079,6 +10457,24 @@ rules:
       - camrest-train-180#3
       - camrest-train-265#2
       - camrest-train-385#2
+  - rule: IF customer can_i_have_the_address_and_telephone_number, after the_address_for_the_missing_sock_is_finders THEN say the_address_for_the_missing_sock_is_finders
+    support: 2
+    probability: 0.8439
+    source: compiled
+    evidence:
+      - camrest-train-180#3
+  - rule: IF customer can_i_have_the_address_and_telephone_number, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say chiquito_restaurant_bar_is_located_at_2g
+    support: 6
+    probability: 0.9316
+    source: compiled
+    evidence:
+      - camrest-train-385#2
+  - rule: IF customer can_i_have_the_address_and_telephone_number, after bangkok_city_serves_thai_food_in_the_centre THEN say sala_thong_is_an_expensive_restaurant_located
+    support: 4
+    probability: 0.9477
+    source: compiled
+    evidence:
+      - camrest-val-498#2
   - rule: IF customer can_i_have_the_address_and_telephone_number, topic chiquito THEN say chiquito_restaurant_bar_is_located_at_2g
     support: 3
     probability: 0.7498
@@ -6093,6 +10489,18 @@ rules:
       - camrest-train-196#4
       - camrest-train-235#3
       - camrest-val-522#0
+  - rule: IF customer yes_i_will_need_their_address_and_phone, after the_phone_number_is_01223_566388 THEN say curry_prince_is_located_at_451_newmarket_road
+    support: 2
+    probability: 0.8861
+    source: compiled
+    evidence:
+      - camrest-test-582#4
+  - rule: IF customer yes_i_will_need_their_address_and_phone, after nandos_is_a_cheap_restaurant_in_the_south THEN say nandos_is_located_in_the_south_area_address
+    support: 3
+    probability: 0.8981
+    source: compiled
+    evidence:
+      - camrest-test-620#3
   - rule: IF customer yes_i_will_need_their_address_and_phone, topic curry THEN say curry_prince_is_located_at_451_newmarket_road
     support: 3
     probability: 0.1651
@@ -6121,6 +10529,12 @@ rules:
       - camrest-train-74#1
       - camrest-train-182#2
       - camrest-train-290#1
+  - rule: IF customer could_i_have_their_phone_number_and_address, after the_cambridge_lodge_restaurant_serves_european THEN say the_cambridge_lodge_restaurant_is_located
+    support: 3
+    probability: 0.9124
+    source: compiled
+    evidence:
+      - camrest-test-647#2
   - rule: IF customer yes_i_would_like_their_phone_number THEN say the_phone_number_for_the_nirala_is_01223
     support: 2
     probability: 0.0759
@@ -6129,6 +10543,30 @@ rules:
       - camrest-train-28#3
       - camrest-val-406#3
       - camrest-val-463#3
+  - rule: IF customer yes_i_would_like_their_phone_number, after the_golden_wok_is_in_the_north_part THEN say golden_wok_s_phone_number_is_01223_350688
+    support: 2
+    probability: 0.9339
+    source: compiled
+    evidence:
+      - camrest-train-28#3
+  - rule: IF customer yes_i_would_like_their_phone_number, after royal_spice_is_an_indian_restaurant THEN say it_s_address_is_victoria_avenue_chesterton
+    support: 5
+    probability: 0.9651
+    source: compiled
+    evidence:
+      - camrest-val-406#3
+  - rule: IF customer yes_i_would_like_their_phone_number, after yu_garden_is_a_chinese_restaurant THEN say their_address_is_529_newmarket_road_fen_ditton
+    support: 7
+    probability: 0.9746
+    source: compiled
+    evidence:
+      - camrest-val-463#3
+  - rule: IF customer yes_i_would_like_their_phone_number, after gourmet_burger_kitchen_is_a_restaurant_serving THEN say the_phone_number_is_01223_312598_and_postcode
+    support: 4
+    probability: 0.9738
+    source: compiled
+    evidence:
+      - camrest-test-633#2
   - rule: IF customer what_ids_the_address_and_phone_number THEN say the_phone_number_for_the_nirala_is_01223
     support: 2
     probability: 0.0537
@@ -6136,6 +10574,18 @@ rules:
     evidence:
       - camrest-train-71#1
       - camrest-train-404#2
+      - camrest-test-545#4
+  - rule: IF customer what_ids_the_address_and_phone_number, after the_cambridge_lodge_restaurant_serves_european THEN say the_address_is_cambridge_lodge_hotel_139
+    support: 7
+    probability: 0.9593
+    source: compiled
+    evidence:
+      - camrest-train-71#1
+  - rule: IF customer what_ids_the_address_and_phone_number, after graffiti_is_an_expensive_british_restaurant THEN say the_address_is_hotel_felix_whitehouse_lane
+    support: 5
+    probability: 0.9858
+    source: compiled
+    evidence:
       - camrest-test-545#4
   - rule: IF customer what_ids_the_address_and_phone_number, topic hut THEN say the_address_is_cambridge_lodge_hotel_139
     support: 3
@@ -6155,3 +10605,160 @@ rules:
       - camrest-train-54#0
       - camrest-train-118#4
       - camrest-train-375#2
+  - rule: IF unknown, after the_cow_pizza_kitchen_and_bar THEN say the_cow_pizza_kitchen_and_bar
+    support: 3
+    probability: 0.9089
+    source: compiled
+    evidence:
+      - camrest-val-442#1
+  - rule: IF unknown, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_serves_thai_food_in_the_centre
+    support: 3
+    probability: 0.8121
+    source: compiled
+    evidence:
+      - camrest-test-588#2
+  - rule: IF customer no, after curry_prince_is_located_at_451_newmarket_road THEN say thank_you_goodbye_2
+    support: 3
+    probability: 0.5227
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.1278
+    source: compiled
+    evidence:
+      - camrest-train-8#3
+  - rule: IF customer no, after the_phone_number_is_01223_244955 THEN say thank_you_for_using_the_cambridge_restaurant_2
+    support: 6
+    probability: 0.4214
+    alternatives:
+      thank_you_goodbye_2: 0.2848
+    source: compiled
+    evidence:
+      - camrest-test-599#3
+  - rule: IF customer i_want_to_find_a_restaurant_that_serves, after there_are_no_matching_records_found THEN say which_area_would
+    support: 2
+    probability: 0.4098
+    alternatives:
+      thanh_binh_is_a_vietnamese_restaurant: 0.3007
+      there_are_three_restaurants_serving_turkish_food: 0.1364
+    source: compiled
+    evidence:
+      - camrest-train-79#1
+  - rule: IF customer i_want_to_find_a_restaurant_that_serves, after there_are_three_restaurants_serving_turkish_food THEN say there_are_three_restaurants_serving_turkish_food
+    support: 2
+    probability: 0.6048
+    alternatives:
+      thank_you_for_using_our_system_good_bye: 0.1026
+    source: compiled
+    evidence:
+      - camrest-train-107#2
+  - rule: IF customer i_want_to_find_a_restaurant_that_serves, after you_re_welcome_good_bye THEN say thank_you_goodbye_2
+    support: 3
+    probability: 0.6301
+    source: compiled
+    evidence:
+      - camrest-train-267#4
+  - rule: IF customer what_part_of_town, after da_vinci_pizzeria_serves_italian_food THEN say da_vinci_pizzeria_is_in_the_north_part
+    support: 3
+    probability: 0.9082
+    source: compiled
+    evidence:
+      - camrest-train-93#1
+  - rule: IF customer what_part_of_town, after frankie_and_bennys_is_an_expensive_italian THEN say the_address_is_cambridge_leisure_park_clifton
+    support: 5
+    probability: 0.9664
+    source: compiled
+    evidence:
+      - camrest-train-395#1
+  - rule: IF customer what_part_of_town, after do_you_have_a_preference_on_the_price THEN say the_cambridge_lodge_restaurant_is_located
+    support: 2
+    probability: 0.7795
+    source: compiled
+    evidence:
+      - camrest-val-539#1
+  - rule: IF customer what_part_of_town, after little_seoul_is_an_expensive_restaurant THEN say little_seoul_is_located_at_108_regent_street
+    support: 5
+    probability: 0.7706
+    alternatives:
+      little_seoul_is_an_expensive_restaurant: 0.1972
+    source: compiled
+    evidence:
+      - camrest-test-579#2
+  - rule: IF customer okay_i_think_that_does_it_thanks, after their_phone_number_is_01223_302010 THEN say thank_you_goodbye_2
+    support: 3
+    probability: 0.6273
+    source: compiled
+    evidence:
+      - camrest-train-95#4
+  - rule: IF customer what_kind_of_food_do_they_serve, after there_is_restaurant_alimentum_which_is_a_modern THEN say restaurant_alimentum_is_located_at_152_154_hills
+    support: 5
+    probability: 0.9601
+    source: compiled
+    evidence:
+      - camrest-train-227#1
+  - rule: IF customer i_do_not_have_a_preference_please_make, after do_you_have_a_preference_on_the_price THEN say la_margherita_is_an_italian_restaurant
+    support: 2
+    probability: 0.8009
+    source: compiled
+    evidence:
+      - camrest-train-251#2
+  - rule: IF customer can_you_tell_me_what_type_of_food, after frankie_and_bennys_is_an_expensive_italian THEN say the_address_is_cambridge_leisure_park_clifton
+    support: 5
+    probability: 0.9738
+    source: compiled
+    evidence:
+      - camrest-train-285#2
+  - rule: IF customer can_you_tell_me_what_type_of_food, after restaurant_alimentum_is_located_at_152_154_hills THEN say restaurant_alimentum_is_located_at_152_154_hills
+    support: 2
+    probability: 0.8454
+    source: compiled
+    evidence:
+      - camrest-test-654#1
+  - rule: IF customer that_sounds_great_may_i_have_their_address, after restaurant_two_two_serves_french_food THEN say restaurant_two_two_s_address_is_22_chesterton
+    support: 6
+    probability: 0.9736
+    source: compiled
+    evidence:
+      - camrest-train-291#3
+  - rule: IF customer that_sounds_great_may_i_have_their_address, after thanh_binh_is_a_vietnamese_restaurant THEN say the_phone_number_is_01223_362456
+    support: 3
+    probability: 0.7324
+    alternatives:
+      their_phone_number_is_01223_368786_may: 0.2346
+    source: compiled
+    evidence:
+      - camrest-train-350#2
+  - rule: IF customer that_sounds_great_may_i_have_their_address, after the_river_bar_steakhouse_and_grill THEN say their_address_is_quayside_off_bridge_street
+    support: 5
+    probability: 0.985
+    source: compiled
+    evidence:
+      - camrest-val-477#2
+  - rule: IF customer that_sounds_great_may_i_have_their_address, after royal_spice_is_an_indian_restaurant THEN say it_s_address_is_victoria_avenue_chesterton
+    support: 5
+    probability: 0.8122
+    alternatives:
+      restaurant_two_two_s_address_is_22_chesterton: 0.1638
+    source: compiled
+    evidence:
+      - camrest-test-561#3
+  - rule: IF customer please_provide_a_phone_number_for_one, after there_are_several_chinese_restaurants_in_town THEN say it_is_located_in_the_north_part
+    support: 2
+    probability: 0.6081
+    alternatives:
+      the_phone_number_is_01223_244955: 0.1831
+    source: compiled
+    evidence:
+      - camrest-train-387#3
+  - rule: IF customer that_sounds_good_thank, after the_gardenia_is_located_at_2_rose_crescent THEN say good_bye_2
+    support: 2
+    probability: 0.5915
+    alternatives:
+      you_re_welcome_good_bye: 0.1893
+    source: compiled
+    evidence:
+      - camrest-test-564#2
+  - rule: IF customer can_you_find_me_a_corsica_restaurant, after cote_is_a_french_restaurant_in_the_city THEN say restaurant_two_two_serves_french_food
+    support: 3
+    probability: 0.8968
+    source: compiled
+    evidence:
+      - camrest-test-571#1

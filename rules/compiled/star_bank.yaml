@@ -36,6 +36,7 @@ compiled:
     topic_actions: true
     rules: smoothed
     after_rules: true
+    after_choice: product
     answer_families: true
     family_distance: 0.3
     topic_rule_check: true
@@ -53,7 +54,7 @@ compiled:
     customer_clustered: 0.8638
     agent_clustered: 0.9796
     topics: 3
-    rules: 283
+    rules: 421
 matcher:
   threshold: 0.2
   keyword_weight: 0.5
@@ -1690,6 +1691,32 @@ actions:
       - Okay, great. Have a good day.
       - You're welcome, have a good day.
       - Sorry I am not able to help with the information provided. Have a good day
+  unfortunately_i_cannot_find_your_account:
+    role: agent
+    says: Unfortunately I cannot find your account.
+    size: 12
+    examples:
+      - Unfortunately I cannot find your account.
+      - Unfortunately I cannot find a balance for your account.
+  i_need_information_to_verify_your_identity:
+    role: agent
+    says: I need information to verify your identity.
+    size: 10
+    examples:
+      - I need information to verify your identity.
+      - I need to verify your identity
+  i_m_sorry_i_m_only_able:
+    role: agent
+    says: I'm sorry. I'm only able to file a fraud report.
+    size: 10
+    examples:
+      - I'm sorry. I'm only able to file a fraud report.
+  i_m_sorry_i_cannot_do_more_without:
+    role: agent
+    says: I'm sorry, I cannot do more without more information.
+    size: 10
+    examples:
+      - I'm sorry, I cannot do more without more information.
   i_am_the_customer_service_ai:
     role: agent
     says: I am the customer service AI of the international banking system, i can issue fraud reports.
@@ -1698,6 +1725,19 @@ actions:
       - I am the customer service AI of the international banking system, i can issue fraud reports.
       - I am the customer service AI of the international banking system.
       - Im a customer service AI of the international banking system. I am only able to help you issue fraud reports.
+  you_stated_you_lost_your_debit_card:
+    role: agent
+    says: You stated you lost your debit card.
+    size: 7
+    examples:
+      - You stated you lost your debit card.
+      - You said you lost your debit card Mr. White
+  can_you_try_to_remember_your_birthday:
+    role: agent
+    says: Can you try to remember your birthday?
+    size: 6
+    examples:
+      - Can you try to remember your birthday?
   you_re_welcome_goodbye:
     role: agent
     says: You're welcome. Goodbye.
@@ -1705,6 +1745,10 @@ actions:
     examples:
       - You're welcome. Goodbye.
       - You're welcome.
+  you_too:
+    role: agent
+    says: You too.
+    size: 6
   wait:
     role: agent
     says: ''
@@ -1715,8 +1759,12 @@ topics:
       - your_report_has_been_successfully_submitted
       - is_there_anything_else_that_i_can
       - thank_you_and_goodbye
+      - unfortunately_i_cannot_find_your_account
+      - i_m_sorry_i_m_only_able
+      - i_m_sorry_i_cannot_do_more_without
       - have_a_good_day
       - you_re_welcome_goodbye
+      - you_too
       - '3941'
       - ok_can_you_confirm_the_report_was_submitted
       - i_hate_banks
@@ -1813,7 +1861,11 @@ topics:
       - your_report_has_been_successfully_submitted
       - is_there_anything_else_that_i_can
       - have_a_good_day
+      - unfortunately_i_cannot_find_your_account
+      - i_m_sorry_i_m_only_able
+      - i_m_sorry_i_cannot_do_more_without
       - you_re_welcome_goodbye
+      - you_too
   pet:
     actions:
       - my_mother_s_maiden_name_is_cooper
@@ -1909,12 +1961,15 @@ topics:
       - could_you_provide_your_date_of_birth_please
       - what_was_your_mother_s_maiden_name
       - i_am_the_customer_service_ai
+      - i_need_information_to_verify_your_identity
       - could_you_provide_a_detailed_fraud_report_now
       - date_of_birth_and_answer_to_your_security
       - i_am_sorry_but_i_cannot_authenticate
+      - can_you_try_to_remember_your_birthday
       - and_what_was_the_name_of_the_pet
       - i_need_it_to_authenticate_your_account
       - may_i_have_your_date_of_birth
+      - you_stated_you_lost_your_debit_card
     triggers:
       - hello
       - jane_doe
@@ -1956,7 +2011,10 @@ topics:
       - full_name_account_number_and_pin
       - i_need_it_to_authenticate_your_account
       - can_i_get_your_full_name_account_number
+      - i_need_information_to_verify_your_identity
       - i_am_the_customer_service_ai
+      - you_stated_you_lost_your_debit_card
+      - can_you_try_to_remember_your_birthday
 rules:
   - rule: IF customer i_can_t_remember THEN say could_you_provide_your_date_of_birth_please
     support: 24
@@ -1969,25 +2027,67 @@ rules:
       - star-648#2
       - star-718#2
   - rule: IF customer i_can_t_remember, after what_was_your_mother_s_maiden_name THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 3
-    probability: 1.0
+    support: 32
+    probability: 0.3697
+    alternatives:
+      and_what_was_the_name_of_the_pet: 0.227
+      could_you_provide_your_date_of_birth_please: 0.1496
     source: compiled
     evidence:
       - star-648#2
       - star-1311#5
       - star-1931#4
   - rule: IF customer i_can_t_remember, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 11
-    probability: 0.6111
+    support: 82
+    probability: 0.52
     alternatives:
-      is_there_anything_else_that_i_can: 0.1667
-      and_what_was_the_name_of_the_pet: 0.1111
-      what_was_your_mother_s_maiden_name: 0.1111
+      what_was_your_mother_s_maiden_name: 0.1202
+      is_there_anything_else_that_i_can: 0.1028
     source: compiled
     evidence:
       - star-749#4
       - star-864#3
       - star-1045#3
+  - rule: IF customer i_can_t_remember, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 116
+    probability: 0.6444
+    alternatives:
+      you_too: 0.1184
+    source: compiled
+    evidence:
+      - star-825#5
+      - star-3069#5
+  - rule: IF customer i_can_t_remember, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 43
+    probability: 0.4131
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.1209
+      could_you_provide_your_date_of_birth_please: 0.1125
+      i_am_sorry_i_don_t_quite_understand: 0.1041
+    source: compiled
+    evidence:
+      - star-1397#6
+      - star-2385#4
+      - star-2583#4
+  - rule: IF customer i_can_t_remember, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 140
+    probability: 0.4194
+    alternatives:
+      i_m_sorry_i_cannot_do_more_without: 0.1358
+      could_you_provide_your_date_of_birth_please: 0.1092
+    source: compiled
+    evidence:
+      - star-3346#5
+  - rule: IF customer i_can_t_remember, after and_what_was_the_name_of_the_pet THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 40
+    probability: 0.48
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.1706
+      could_you_provide_your_date_of_birth_please: 0.1265
+    source: compiled
+    evidence:
+      - star-3717#2
+      - star-3843#3
   - rule: IF customer thank THEN say thank_you_and_goodbye
     support: 39
     probability: 0.629
@@ -1998,29 +2098,11 @@ rules:
       - star-591#6
       - star-614#7
       - star-664#7
-  - rule: IF customer thank, after i_am_sorry_but_i_cannot_authenticate THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 0.5
-    alternatives:
-      thank_you_and_goodbye: 0.5
-    source: compiled
-    evidence:
-      - star-1110#8
-      - star-1772#8
-      - star-3150#8
-  - rule: IF customer thank, after i_am_sorry_i_don_t_quite_understand THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-1494#6
-      - star-3160#8
-      - star-4249#7
   - rule: IF customer thank, after your_current_balance_is_660_in_credit THEN say is_there_anything_else_that_i_can
-    support: 4
-    probability: 0.5714
+    support: 39
+    probability: 0.5756
     alternatives:
-      thank_you_and_goodbye: 0.4286
+      thank_you_and_goodbye: 0.4211
     source: compiled
     evidence:
       - star-1980#6
@@ -2037,17 +2119,34 @@ rules:
       - star-579#5
       - star-607#0
       - star-677#5
-  - rule: IF customer i_lost_my_debit_card_and_before, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
-    support: 9
-    probability: 0.6923
+  - rule: IF customer i_lost_my_debit_card_and_before, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 112
+    probability: 0.3348
     alternatives:
-      can_you_tell_me_your_account_number_please: 0.1538
-      i_am_sorry_but_i_cannot_authenticate: 0.1538
+      your_report_has_been_successfully_submitted: 0.3043
+      i_am_sorry_i_don_t_quite_understand: 0.1876
+    source: compiled
+    evidence:
+      - star-579#5
+      - star-1086#5
+      - star-3154#10
+  - rule: IF customer i_lost_my_debit_card_and_before, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
+    support: 75
+    probability: 0.6487
     source: compiled
     evidence:
       - star-677#5
       - star-923#5
       - star-991#5
+  - rule: IF customer i_lost_my_debit_card_and_before, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 39
+    probability: 0.3691
+    alternatives:
+      you_stated_you_lost_your_debit_card: 0.1558
+      your_report_has_been_successfully_submitted: 0.1127
+    source: compiled
+    evidence:
+      - star-1179#7
   - rule: IF customer tyler_jones THEN say can_you_tell_me_your_account_number_please
     support: 46
     probability: 0.7931
@@ -2057,8 +2156,8 @@ rules:
       - star-648#1
       - star-680#1
   - rule: IF customer tyler_jones, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
-    support: 2
-    probability: 1.0
+    support: 87
+    probability: 0.8723
     source: compiled
     evidence:
       - star-1331#8
@@ -2072,13 +2171,19 @@ rules:
       - star-713#1
       - star-801#1
   - rule: IF customer john_smith, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
-    support: 4
-    probability: 1.0
+    support: 85
+    probability: 0.8076
     source: compiled
     evidence:
       - star-1262#5
       - star-1805#6
       - star-2577#4
+  - rule: IF customer john_smith, after can_you_tell_me_your_account_number_please THEN say right_and_your_pin_as_well_please
+    support: 155
+    probability: 0.696
+    source: compiled
+    evidence:
+      - star-2600#3
   - rule: IF customer hello THEN say hello_how_can_i_help
     support: 48
     probability: 0.8276
@@ -2089,6 +2194,15 @@ rules:
       - star-591#0
       - star-688#0
       - star-757#0
+  - rule: IF customer hello, after could_you_provide_your_date_of_birth_please THEN say could_you_provide_your_date_of_birth_please
+    support: 45
+    probability: 0.3093
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.1344
+      i_am_sorry_but_i_cannot_authenticate: 0.1244
+    source: compiled
+    evidence:
+      - star-1430#3
   - rule: IF customer jane_doe THEN say can_you_tell_me_your_account_number_please
     support: 42
     probability: 0.7636
@@ -2126,30 +2240,67 @@ rules:
       - star-607#3
       - star-607#6
       - star-607#8
+  - rule: IF customer i_don_t_know_what, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 147
+    probability: 0.6948
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1538
+    source: compiled
+    evidence:
+      - star-851#5
+      - star-948#8
+      - star-1076#6
   - rule: IF customer i_don_t_know_what, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
-    support: 3
-    probability: 1.0
+    support: 95
+    probability: 0.6243
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.1285
     source: compiled
     evidence:
       - star-1129#4
       - star-1161#3
       - star-4368#4
+  - rule: IF customer i_don_t_know_what, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 40
+    probability: 0.3082
+    alternatives:
+      thank_you_and_goodbye: 0.222
+      i_am_sorry_but_i_cannot_authenticate: 0.1663
+      is_there_anything_else_that_i_can: 0.1537
+    source: compiled
+    evidence:
+      - star-1275#5
+      - star-4467#4
   - rule: IF customer i_don_t_know_what, after can_you_tell_me_your_account_number_please THEN say right_and_your_pin_as_well_please
-    support: 2
-    probability: 1.0
+    support: 153
+    probability: 0.4209
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.337
+      i_am_sorry_but_i_cannot_authenticate: 0.159
     source: compiled
     evidence:
       - star-1500#2
       - star-2449#6
       - star-3492#2
   - rule: IF customer i_don_t_know_what, after thank_you_and_goodbye THEN say thank_you_and_goodbye
-    support: 3
-    probability: 1.0
+    support: 104
+    probability: 0.7879
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.1001
     source: compiled
     evidence:
       - star-3492#7
       - star-3538#7
       - star-4273#7
+  - rule: IF customer i_don_t_know_what, after your_report_has_been_successfully_submitted THEN say thank_you_and_goodbye
+    support: 97
+    probability: 0.5205
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3074
+      i_am_sorry_i_don_t_quite_understand: 0.1084
+    source: compiled
+    evidence:
+      - star-4695#5
   - rule: IF customer i_don_t_know_what, topic closing THEN say thank_you_and_goodbye
     support: 9
     probability: 0.2929
@@ -2182,38 +2333,55 @@ rules:
       - star-725#8
       - star-938#3
   - rule: IF customer i_don_t_remember, after and_what_was_the_name_of_the_pet THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 3
-    probability: 1.0
+    support: 32
+    probability: 0.5029
+    alternatives:
+      could_you_provide_a_detailed_fraud_report_now: 0.1065
     source: compiled
     evidence:
       - star-646#3
       - star-1787#3
       - star-2810#7
   - rule: IF customer i_don_t_remember, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 6
-    probability: 0.75
+    support: 81
+    probability: 0.504
     alternatives:
-      what_was_your_mother_s_maiden_name: 0.25
+      what_was_your_mother_s_maiden_name: 0.2058
+      could_you_provide_your_date_of_birth_please: 0.1359
     source: compiled
     evidence:
       - star-1107#8
       - star-1772#4
       - star-2112#4
   - rule: IF customer i_don_t_remember, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 2
-    probability: 1.0
+    support: 140
+    probability: 0.6146
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1806
     source: compiled
     evidence:
       - star-1511#8
       - star-3943#6
   - rule: IF customer i_don_t_remember, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 2
-    probability: 1.0
+    support: 36
+    probability: 0.5033
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1844
+      could_you_provide_your_date_of_birth_please: 0.1144
     source: compiled
     evidence:
       - star-2137#3
       - star-3160#4
       - star-3186#7
+  - rule: IF customer i_don_t_remember, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
+    support: 87
+    probability: 0.5238
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.2394
+      could_you_provide_your_date_of_birth_please: 0.112
+    source: compiled
+    evidence:
+      - star-3052#8
   - rule: IF customer katarina_miller THEN say can_you_tell_me_your_account_number_please
     support: 34
     probability: 0.8293
@@ -2233,8 +2401,10 @@ rules:
       - star-808#1
       - star-821#0
   - rule: IF customer somebody_has_transferred_500_from_my_account, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
-    support: 8
-    probability: 1.0
+    support: 73
+    probability: 0.7751
+    alternatives:
+      could_i_get_your_full_name_please: 0.1021
     source: compiled
     evidence:
       - star-821#5
@@ -2251,16 +2421,25 @@ rules:
       - star-648#8
       - star-664#6
   - rule: IF customer thanks, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
-    support: 10
-    probability: 0.5556
+    support: 117
+    probability: 0.5877
     alternatives:
-      thank_you_and_goodbye: 0.3333
-      have_a_good_day: 0.1111
+      thank_you_and_goodbye: 0.3302
     source: compiled
     evidence:
       - star-664#6
       - star-718#4
       - star-821#6
+  - rule: IF customer thanks, after your_current_balance_is_660_in_credit THEN say is_there_anything_else_that_i_can
+    support: 36
+    probability: 0.5813
+    alternatives:
+      thank_you_and_goodbye: 0.4167
+    source: compiled
+    evidence:
+      - star-2294#4
+      - star-2343#4
+      - star-3829#3
   - rule: IF customer my_mother_s_maiden_name_is_cooper THEN say and_what_was_the_name_of_the_pet
     support: 13
     probability: 0.4062
@@ -2273,22 +2452,67 @@ rules:
       - star-646#2
       - star-664#3
       - star-784#2
+  - rule: IF customer my_mother_s_maiden_name_is_cooper, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
+    support: 96
+    probability: 0.4977
+    alternatives:
+      and_what_was_the_name_of_the_pet: 0.2615
+      your_report_has_been_successfully_submitted: 0.1035
+    source: compiled
+    evidence:
+      - star-664#3
+      - star-2610#3
+  - rule: IF customer my_mother_s_maiden_name_is_cooper, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
+    support: 77
+    probability: 0.8719
+    source: compiled
+    evidence:
+      - star-1019#5
+  - rule: IF customer my_mother_s_maiden_name_is_cooper, after may_i_have_your_date_of_birth THEN say may_i_have_your_date_of_birth
+    support: 5
+    probability: 0.3337
+    alternatives:
+      and_what_was_the_name_of_the_pet: 0.264
+      could_you_provide_your_date_of_birth_please: 0.2302
+      i_am_sorry_but_i_cannot_authenticate: 0.1209
+    source: compiled
+    evidence:
+      - star-1069#2
+      - star-1285#2
+      - star-3727#2
   - rule: IF customer my_mother_s_maiden_name_is_cooper, after and_what_was_the_name_of_the_pet THEN say your_report_has_been_successfully_submitted
-    support: 2
-    probability: 1.0
+    support: 34
+    probability: 0.3323
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.2239
+      and_what_was_the_name_of_the_pet: 0.1807
+      your_current_balance_is_660_in_credit: 0.1235
     source: compiled
     evidence:
       - star-1129#8
       - star-2135#3
       - star-3265#1
   - rule: IF customer my_mother_s_maiden_name_is_cooper, after could_i_get_your_full_name_please THEN say could_you_provide_your_date_of_birth_please
-    support: 2
-    probability: 1.0
+    support: 49
+    probability: 0.5678
+    alternatives:
+      and_what_was_the_name_of_the_pet: 0.1644
+      can_you_tell_me_your_account_number_please: 0.1497
     source: compiled
     evidence:
       - star-2135#1
       - star-3749#1
       - star-3843#1
+  - rule: IF customer my_mother_s_maiden_name_is_cooper, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 28
+    probability: 0.348
+    alternatives:
+      and_what_was_the_name_of_the_pet: 0.1438
+      your_report_has_been_successfully_submitted: 0.135
+      could_you_provide_your_date_of_birth_please: 0.1347
+    source: compiled
+    evidence:
+      - star-4831#3
   - rule: IF customer there_has_been_suspicious_behavior_on_my_account THEN say could_i_get_your_full_name_please
     support: 22
     probability: 0.6667
@@ -2301,20 +2525,28 @@ rules:
       - star-718#1
       - star-741#0
   - rule: IF customer there_has_been_suspicious_behavior_on_my_account, after could_i_get_your_full_name_please THEN say can_you_tell_me_your_account_number_please
-    support: 2
-    probability: 1.0
+    support: 252
+    probability: 0.924
     source: compiled
     evidence:
       - star-718#1
       - star-3351#1
   - rule: IF customer there_has_been_suspicious_behavior_on_my_account, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
-    support: 6
-    probability: 1.0
+    support: 74
+    probability: 0.8265
     source: compiled
     evidence:
       - star-1036#7
       - star-1876#6
       - star-3436#1
+  - rule: IF customer there_has_been_suspicious_behavior_on_my_account, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 112
+    probability: 0.5264
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.334
+    source: compiled
+    evidence:
+      - star-2264#5
   - rule: IF customer goodbye THEN say thank_you_and_goodbye
     support: 28
     probability: 0.9333
@@ -2335,13 +2567,26 @@ rules:
       - star-749#0
       - star-756#1
   - rule: IF customer i_need_to_file_a_fraud_report, after i_am_sorry_i_don_t_quite_understand THEN say is_there_anything_else_that_i_can
-    support: 3
-    probability: 1.0
+    support: 22
+    probability: 0.2999
+    alternatives:
+      you_stated_you_lost_your_debit_card: 0.1654
+      i_am_sorry_i_don_t_quite_understand: 0.1639
+      could_you_provide_a_detailed_fraud_report_now: 0.1281
     source: compiled
     evidence:
       - star-1076#5
       - star-1268#4
       - star-1447#7
+  - rule: IF customer i_need_to_file_a_fraud_report, after could_you_provide_a_detailed_fraud_report_now THEN say could_you_provide_a_detailed_fraud_report_now
+    support: 10
+    probability: 0.4188
+    alternatives:
+      could_i_get_your_full_name_please: 0.2552
+      your_report_has_been_successfully_submitted: 0.1304
+    source: compiled
+    evidence:
+      - star-3557#6
   - rule: IF customer i_lost_my_debit_card_and_someone_withdrew THEN say could_i_get_your_full_name_please
     support: 22
     probability: 0.8462
@@ -2351,13 +2596,24 @@ rules:
       - star-1064#0
       - star-1129#1
   - rule: IF customer i_lost_my_debit_card_and_someone_withdrew, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
-    support: 2
-    probability: 1.0
+    support: 73
+    probability: 0.5336
+    alternatives:
+      could_i_get_your_full_name_please: 0.2516
     source: compiled
     evidence:
       - star-1215#5
       - star-1804#1
       - star-4411#3
+  - rule: IF customer i_lost_my_debit_card_and_someone_withdrew, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_i_don_t_quite_understand
+    support: 26
+    probability: 0.3271
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.1946
+      your_report_has_been_successfully_submitted: 0.1522
+    source: compiled
+    evidence:
+      - star-3884#5
   - rule: IF customer i_forgot THEN say could_you_provide_your_date_of_birth_please
     support: 15
     probability: 0.6
@@ -2370,6 +2626,14 @@ rules:
       - star-649#3
       - star-713#3
       - star-725#7
+  - rule: IF customer i_forgot, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
+    support: 85
+    probability: 0.4921
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.2602
+    source: compiled
+    evidence:
+      - star-3367#5
   - rule: IF customer someone_transferred_500_from_my_account THEN say could_i_get_your_full_name_please
     support: 14
     probability: 0.5385
@@ -2381,16 +2645,29 @@ rules:
       - star-913#2
       - star-948#0
   - rule: IF customer someone_transferred_500_from_my_account, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 1.0
+    support: 112
+    probability: 0.5997
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.1898
+      i_am_sorry_i_don_t_quite_understand: 0.1329
     source: compiled
     evidence:
       - star-1285#5
       - star-1342#5
       - star-1537#6
+  - rule: IF customer someone_transferred_500_from_my_account, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 26
+    probability: 0.309
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2177
+      your_report_has_been_successfully_submitted: 0.1752
+      i_am_sorry_i_don_t_quite_understand: 0.1488
+    source: compiled
+    evidence:
+      - star-2420#3
   - rule: IF customer someone_transferred_500_from_my_account, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
-    support: 3
-    probability: 1.0
+    support: 74
+    probability: 0.8015
     source: compiled
     evidence:
       - star-3695#6
@@ -2418,13 +2695,54 @@ rules:
       - star-648#4
       - star-704#6
   - rule: IF customer why_are_you_contacting, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 4
-    probability: 1.0
+    support: 76
+    probability: 0.5248
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1583
     source: compiled
     evidence:
       - star-601#4
       - star-851#3
       - star-2505#3
+  - rule: IF customer why_are_you_contacting, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 114
+    probability: 0.4558
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.3144
+      thank_you_and_goodbye: 0.114
+    source: compiled
+    evidence:
+      - star-704#6
+      - star-784#5
+      - star-2062#5
+  - rule: IF customer why_are_you_contacting, after can_you_tell_me_your_account_number_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 17
+    probability: 0.2721
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.2242
+      i_am_sorry_i_don_t_quite_understand: 0.1528
+      right_and_your_pin_as_well_please: 0.1052
+    source: compiled
+    evidence:
+      - star-725#3
+      - star-1331#3
+  - rule: IF customer why_are_you_contacting, after what_was_your_mother_s_maiden_name THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 21
+    probability: 0.4321
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2084
+    source: compiled
+    evidence:
+      - star-776#4
+  - rule: IF customer why_are_you_contacting, after thank_you_and_goodbye THEN say thank_you_and_goodbye
+    support: 100
+    probability: 0.5293
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2439
+      i_am_sorry_but_i_cannot_authenticate: 0.105
+    source: compiled
+    evidence:
+      - star-3492#6
   - rule: IF customer i_am_93_years_old_and_i_forget THEN say i_am_sorry_but_i_cannot_authenticate
     support: 9
     probability: 0.3913
@@ -2438,8 +2756,10 @@ rules:
       - star-648#3
       - star-719#4
   - rule: IF customer i_am_93_years_old_and_i_forget, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
-    support: 2
-    probability: 1.0
+    support: 116
+    probability: 0.5928
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.2053
     source: compiled
     evidence:
       - star-741#3
@@ -2458,29 +2778,43 @@ rules:
       - star-1060#0
       - star-1214#1
   - rule: IF customer i_need_help, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_i_don_t_quite_understand
-    support: 3
-    probability: 1.0
+    support: 26
+    probability: 0.3908
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1526
+      i_am_sorry_but_i_cannot_authenticate: 0.1266
     source: compiled
     evidence:
       - star-802#6
       - star-1311#6
       - star-2028#3
-  - rule: IF customer i_need_help, after i_am_sorry_i_don_t_quite_understand THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 1.0
+  - rule: IF customer i_need_help, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 141
+    probability: 0.5433
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1824
+      hello_how_can_i_help: 0.1032
     source: compiled
     evidence:
-      - star-1311#7
-      - star-1390#8
-      - star-3503#8
-  - rule: IF customer i_need_help, after your_report_has_been_successfully_submitted THEN say your_report_has_been_successfully_submitted
-    support: 2
-    probability: 1.0
+      - star-2126#7
+  - rule: IF customer i_need_help, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 114
+    probability: 0.5306
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.1987
+      thank_you_and_goodbye: 0.1365
+      i_am_sorry_i_don_t_quite_understand: 0.1117
     source: compiled
     evidence:
       - star-2693#5
       - star-4021#5
       - star-4831#6
+  - rule: IF customer i_need_help, after i_m_sorry_i_cannot_do_more_without THEN say unfortunately_i_cannot_find_your_account
+    support: 2
+    probability: 0.6768
+    source: compiled
+    evidence:
+      - star-3083#6
   - rule: IF customer i_need_help, topic closing THEN say thank_you_and_goodbye
     support: 4
     probability: 0.2606
@@ -2505,6 +2839,28 @@ rules:
       - star-749#6
       - star-808#6
       - star-1772#7
+  - rule: IF customer charlie, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 28
+    probability: 0.3364
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1332
+      what_was_your_mother_s_maiden_name: 0.1237
+      your_report_has_been_successfully_submitted: 0.1111
+    source: compiled
+    evidence:
+      - star-1772#7
+      - star-2385#2
+      - star-4560#5
+  - rule: IF customer charlie, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
+    support: 85
+    probability: 0.3862
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.1442
+      could_you_provide_your_date_of_birth_please: 0.1281
+    source: compiled
+    evidence:
+      - star-3054#8
+      - star-4383#6
   - rule: IF customer i_want_to_report_fraud_on_my_account THEN say could_i_get_your_full_name_please
     support: 18
     probability: 0.8571
@@ -2515,6 +2871,16 @@ rules:
       - star-618#0
       - star-732#0
       - star-747#0
+  - rule: IF customer i_want_to_report_fraud_on_my_account, after i_am_sorry_i_don_t_quite_understand THEN say thank_you_and_goodbye
+    support: 40
+    probability: 0.313
+    alternatives:
+      can_you_tell_me_your_account_number_please: 0.2
+      could_i_get_your_full_name_please: 0.1233
+    source: compiled
+    evidence:
+      - star-3325#7
+      - star-3503#5
   - rule: IF customer there_have_been_frequent_money_transfers_of_10 THEN say could_i_get_your_full_name_please
     support: 8
     probability: 0.4
@@ -2528,13 +2894,30 @@ rules:
       - star-757#5
       - star-938#5
   - rule: IF customer there_have_been_frequent_money_transfers_of_10, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
-    support: 7
-    probability: 1.0
+    support: 73
+    probability: 0.7274
     source: compiled
     evidence:
       - star-757#5
       - star-938#5
       - star-1199#5
+  - rule: IF customer there_have_been_frequent_money_transfers_of_10, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 112
+    probability: 0.524
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.3321
+    source: compiled
+    evidence:
+      - star-3653#6
+  - rule: IF customer there_have_been_frequent_money_transfers_of_10, after can_you_tell_me_your_account_number_please THEN say right_and_your_pin_as_well_please
+    support: 151
+    probability: 0.4671
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1903
+      could_i_get_your_full_name_please: 0.1696
+    source: compiled
+    evidence:
+      - star-4068#2
   - rule: IF customer i_lost_my_debit_card_and_someone_took THEN say could_i_get_your_full_name_please
     support: 16
     probability: 0.7273
@@ -2546,8 +2929,8 @@ rules:
       - star-890#1
       - star-1111#0
   - rule: IF customer i_lost_my_debit_card_and_someone_took, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
-    support: 4
-    probability: 1.0
+    support: 73
+    probability: 0.7957
     source: compiled
     evidence:
       - star-1503#8
@@ -2563,9 +2946,19 @@ rules:
       - star-815#8
       - star-1185#10
       - star-1199#6
+  - rule: IF customer thank_you_so_much, after date_of_birth_and_answer_to_your_security THEN say is_there_anything_else_that_i_can
+    support: 11
+    probability: 0.48
+    alternatives:
+      thank_you_and_goodbye: 0.2974
+    source: compiled
+    evidence:
+      - star-1320#8
   - rule: IF customer thank_you_so_much, after your_current_balance_is_660_in_credit THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 1.0
+    support: 31
+    probability: 0.7204
+    alternatives:
+      thank_you_and_goodbye: 0.2773
     source: compiled
     evidence:
       - star-2102#2
@@ -2582,6 +2975,27 @@ rules:
       - star-649#0
       - star-756#6
       - star-757#7
+  - rule: IF customer no, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
+    support: 113
+    probability: 0.4595
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1443
+      right_and_your_pin_as_well_please: 0.107
+    source: compiled
+    evidence:
+      - star-1420#8
+      - star-1805#3
+  - rule: IF customer no, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 75
+    probability: 0.3278
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.2517
+      i_am_sorry_i_don_t_quite_understand: 0.1714
+    source: compiled
+    evidence:
+      - star-2147#3
+      - star-2953#3
+      - star-4665#4
   - rule: IF customer no, topic opening THEN say could_you_provide_your_date_of_birth_please
     support: 4
     probability: 0.1905
@@ -2606,6 +3020,25 @@ rules:
       - star-1384#6
       - star-1503#7
       - star-1801#6
+  - rule: IF customer nemo, after may_i_have_your_date_of_birth THEN say may_i_have_your_date_of_birth
+    support: 4
+    probability: 0.3473
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.1815
+      your_current_balance_is_660_in_credit: 0.1555
+      could_you_provide_your_date_of_birth_please: 0.1243
+    source: compiled
+    evidence:
+      - star-2491#6
+  - rule: IF customer nemo, after date_of_birth_and_answer_to_your_security THEN say date_of_birth_and_answer_to_your_security
+    support: 3
+    probability: 0.3306
+    alternatives:
+      your_current_balance_is_660_in_credit: 0.2535
+      could_you_provide_a_detailed_fraud_report_now: 0.1734
+    source: compiled
+    evidence:
+      - star-4324#5
   - rule: IF customer hello_someone_has_transferred_500 THEN say could_i_get_your_full_name_please
     support: 16
     probability: 0.7619
@@ -2617,8 +3050,10 @@ rules:
       - star-784#0
       - star-1268#5
   - rule: IF customer hello_someone_has_transferred_500, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
-    support: 3
-    probability: 1.0
+    support: 73
+    probability: 0.7999
+    alternatives:
+      could_i_get_your_full_name_please: 0.1361
     source: compiled
     evidence:
       - star-1785#7
@@ -2654,6 +3089,18 @@ rules:
       - star-885#5
       - star-982#3
       - star-1044#4
+  - rule: IF customer what_am_i_doing_on_this_chat, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
+    support: 81
+    probability: 0.2401
+    alternatives:
+      i_need_information_to_verify_your_identity: 0.1661
+      i_am_sorry_i_don_t_quite_understand: 0.1186
+      and_what_was_the_name_of_the_pet: 0.1107
+    source: compiled
+    evidence:
+      - star-1216#3
+      - star-1275#3
+      - star-2548#3
   - rule: IF customer what_am_i_doing_on_this_chat, topic closing THEN say your_report_has_been_successfully_submitted
     support: 3
     probability: 0.3276
@@ -2678,26 +3125,56 @@ rules:
       - star-649#7
       - star-815#4
       - star-1110#6
+  - rule: IF customer poppy, after thank_you_and_goodbye THEN say your_report_has_been_successfully_submitted
+    support: 13
+    probability: 0.4228
+    alternatives:
+      thank_you_and_goodbye: 0.3002
+      could_you_provide_a_detailed_fraud_report_now: 0.1275
+    source: compiled
+    evidence:
+      - star-649#7
   - rule: IF customer poppy, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
-    support: 2
-    probability: 1.0
+    support: 85
+    probability: 0.6037
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1234
     source: compiled
     evidence:
       - star-815#4
       - star-1268#6
       - star-4114#4
   - rule: IF customer poppy, after and_what_was_the_name_of_the_pet THEN say your_current_balance_is_660_in_credit
-    support: 4
-    probability: 0.3077
+    support: 23
+    probability: 0.3686
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.2308
-      what_was_your_mother_s_maiden_name: 0.2308
-      your_report_has_been_successfully_submitted: 0.2308
+      could_you_provide_a_detailed_fraud_report_now: 0.2003
+      your_report_has_been_successfully_submitted: 0.1884
+      what_was_your_mother_s_maiden_name: 0.163
     source: compiled
     evidence:
       - star-1110#6
       - star-1266#2
       - star-1320#6
+  - rule: IF customer poppy, after could_i_get_your_full_name_please THEN say can_you_tell_me_your_account_number_please
+    support: 250
+    probability: 0.5123
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.2106
+      your_current_balance_is_660_in_credit: 0.1072
+    source: compiled
+    evidence:
+      - star-3186#1
+  - rule: IF customer poppy, after i_need_it_to_authenticate_your_account THEN say what_was_your_mother_s_maiden_name
+    support: 5
+    probability: 0.3959
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.1966
+      could_you_provide_your_date_of_birth_please: 0.1649
+      and_what_was_the_name_of_the_pet: 0.1021
+    source: compiled
+    evidence:
+      - star-3243#4
   - rule: IF customer poppy, topic closing THEN say your_report_has_been_successfully_submitted
     support: 8
     probability: 0.9113
@@ -2729,6 +3206,35 @@ rules:
       - star-607#2
       - star-784#1
       - star-1000#3
+  - rule: IF customer i_forgot_2, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 38
+    probability: 0.292
+    alternatives:
+      thank_you_and_goodbye: 0.2499
+      could_you_provide_your_date_of_birth_please: 0.2303
+    source: compiled
+    evidence:
+      - star-1494#8
+      - star-1787#6
+  - rule: IF customer i_forgot_2, after what_was_your_mother_s_maiden_name THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 18
+    probability: 0.2863
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.2802
+      unfortunately_i_cannot_find_your_account: 0.1255
+    source: compiled
+    evidence:
+      - star-1772#6
+  - rule: IF customer i_forgot_2, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 76
+    probability: 0.3257
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.3007
+      what_was_your_mother_s_maiden_name: 0.1175
+    source: compiled
+    evidence:
+      - star-3186#6
+      - star-3196#5
   - rule: IF customer i_forgot_2, topic closing THEN say thank_you_and_goodbye
     support: 2
     probability: 0.3266
@@ -2753,12 +3259,36 @@ rules:
       - star-1342#4
       - star-1390#6
   - rule: IF customer i_m_sorry_i_do_not_remember, after i_need_it_to_authenticate_your_account THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 1.0
+    support: 3
+    probability: 0.3288
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.2039
+      and_what_was_the_name_of_the_pet: 0.1276
+      i_am_sorry_but_i_cannot_authenticate: 0.121
     source: compiled
     evidence:
       - star-851#8
       - star-1390#6
+  - rule: IF customer i_m_sorry_i_do_not_remember, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 39
+    probability: 0.383
+    alternatives:
+      thank_you_and_goodbye: 0.1661
+      is_there_anything_else_that_i_can: 0.1357
+    source: compiled
+    evidence:
+      - star-1452#8
+      - star-1511#6
+  - rule: IF customer i_m_sorry_i_do_not_remember, after i_am_sorry_but_i_cannot_authenticate THEN say i_need_it_to_authenticate_your_account
+    support: 4
+    probability: 0.218
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1756
+      i_am_sorry_but_i_cannot_authenticate: 0.1421
+      is_there_anything_else_that_i_can: 0.1419
+    source: compiled
+    evidence:
+      - star-3380#5
   - rule: IF customer i_m_sorry_i_do_not_remember, topic closing THEN say thank_you_and_goodbye
     support: 2
     probability: 0.2507
@@ -2783,6 +3313,25 @@ rules:
       - star-1011#3
       - star-1129#6
       - star-2343#0
+  - rule: IF customer hi_i_would_like_to_check_my_bank, after what_was_your_mother_s_maiden_name THEN say i_am_sorry_i_don_t_quite_understand
+    support: 7
+    probability: 0.2279
+    alternatives:
+      and_what_was_the_name_of_the_pet: 0.1959
+      i_am_sorry_but_i_cannot_authenticate: 0.169
+      your_current_balance_is_660_in_credit: 0.1125
+    source: compiled
+    evidence:
+      - star-1129#6
+  - rule: IF customer hi_i_would_like_to_check_my_bank, after your_report_has_been_successfully_submitted THEN say i_am_sorry_i_don_t_quite_understand
+    support: 22
+    probability: 0.4921
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2219
+      thank_you_and_goodbye: 0.1792
+    source: compiled
+    evidence:
+      - star-2420#5
   - rule: IF customer 9931939443153 THEN say right_and_your_pin_as_well_please
     support: 17
     probability: 0.8095
@@ -2821,6 +3370,15 @@ rules:
       - star-648#0
       - star-704#0
       - star-725#0
+  - rule: IF customer hi, after may_i_have_your_date_of_birth THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 6
+    probability: 0.39
+    alternatives:
+      hello_how_can_i_help: 0.149
+      i_am_sorry_i_don_t_quite_understand: 0.1244
+    source: compiled
+    evidence:
+      - star-3439#9
   - rule: IF customer what_information_do_you_need THEN say i_need_it_to_authenticate_your_account
     support: 4
     probability: 0.25
@@ -2833,6 +3391,26 @@ rules:
       - star-718#6
       - star-1076#7
       - star-1320#7
+  - rule: IF customer what_information_do_you_need, after i_am_sorry_i_don_t_quite_understand THEN say may_i_have_your_date_of_birth
+    support: 5
+    probability: 0.2926
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1706
+      i_need_it_to_authenticate_your_account: 0.1687
+      thank_you_and_goodbye: 0.1497
+    source: compiled
+    evidence:
+      - star-1076#7
+      - star-3439#6
+  - rule: IF customer what_information_do_you_need, after what_was_your_mother_s_maiden_name THEN say date_of_birth_and_answer_to_your_security
+    support: 4
+    probability: 0.2658
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.1956
+      i_need_it_to_authenticate_your_account: 0.189
+    source: compiled
+    evidence:
+      - star-2731#2
   - rule: IF customer what_information_do_you_need, topic closing THEN say thank_you_and_goodbye
     support: 3
     probability: 0.2791
@@ -2864,6 +3442,14 @@ rules:
       - star-614#4
       - star-1023#4
       - star-1086#4
+  - rule: IF customer 5380, after can_you_tell_me_your_account_number_please THEN say right_and_your_pin_as_well_please
+    support: 151
+    probability: 0.446
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.2965
+    source: compiled
+    evidence:
+      - star-4273#2
   - rule: IF customer i_can_t_remember_but_my_childhood_pets THEN say what_was_your_mother_s_maiden_name
     support: 5
     probability: 0.3125
@@ -2876,40 +3462,47 @@ rules:
       - star-618#2
       - star-680#4
       - star-1045#4
-  - rule: IF customer i_can_t_remember_but_my_childhood_pets, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 2
-    probability: 0.5
+  - rule: IF customer i_can_t_remember_but_my_childhood_pets, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
+    support: 85
+    probability: 0.3744
     alternatives:
-      what_was_your_mother_s_maiden_name: 0.5
-    source: compiled
-    evidence:
-      - star-618#2
-      - star-1215#2
-      - star-1410#3
-  - rule: IF customer i_can_t_remember_but_my_childhood_pets, after what_was_your_mother_s_maiden_name THEN say could_you_provide_a_detailed_fraud_report_now
-    support: 2
-    probability: 1.0
+      could_you_provide_a_detailed_fraud_report_now: 0.2254
+      what_was_your_mother_s_maiden_name: 0.1647
+      i_am_sorry_but_i_cannot_authenticate: 0.1106
     source: compiled
     evidence:
       - star-680#4
       - star-1045#4
       - star-2202#4
   - rule: IF customer i_can_t_remember_but_my_childhood_pets, after may_i_have_your_date_of_birth THEN say could_you_provide_your_date_of_birth_please
-    support: 2
-    probability: 1.0
+    support: 8
+    probability: 0.2831
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.2763
+      what_was_your_mother_s_maiden_name: 0.2717
     source: compiled
     evidence:
       - star-1069#3
       - star-2196#2
       - star-3426#2
   - rule: IF customer i_can_t_remember_but_my_childhood_pets, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
-    support: 2
-    probability: 1.0
+    support: 38
+    probability: 0.5149
     source: compiled
     evidence:
       - star-1470#4
       - star-3160#6
       - star-3160#7
+  - rule: IF customer i_can_t_remember_but_my_childhood_pets, after i_am_sorry_but_i_cannot_authenticate THEN say can_you_try_to_remember_your_birthday
+    support: 2
+    probability: 0.245
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.1886
+      i_am_sorry_i_don_t_quite_understand: 0.1621
+      what_was_your_mother_s_maiden_name: 0.1449
+    source: compiled
+    evidence:
+      - star-2603#4
   - rule: IF customer someone_took_500_from_my_account THEN say could_i_get_your_full_name_please
     support: 10
     probability: 0.6667
@@ -2922,13 +3515,19 @@ rules:
       - star-664#5
       - star-808#7
   - rule: IF customer someone_took_500_from_my_account, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
-    support: 3
-    probability: 1.0
+    support: 73
+    probability: 0.8282
     source: compiled
     evidence:
       - star-664#5
       - star-808#7
       - star-4433#5
+  - rule: IF customer someone_took_500_from_my_account, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 38
+    probability: 0.5154
+    source: compiled
+    evidence:
+      - star-3160#5
   - rule: IF customer molly THEN say could_you_provide_your_date_of_birth_please
     support: 5
     probability: 0.3571
@@ -2941,13 +3540,21 @@ rules:
       - star-1185#8
       - star-1331#9
       - star-1397#8
-  - rule: IF customer molly, after and_what_was_the_name_of_the_pet THEN say your_current_balance_is_660_in_credit
-    support: 4
-    probability: 0.3636
+  - rule: IF customer molly, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
+    support: 85
+    probability: 0.5302
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2727
-      what_was_your_mother_s_maiden_name: 0.1818
-      your_report_has_been_successfully_submitted: 0.1818
+      could_you_provide_your_date_of_birth_please: 0.1015
+    source: compiled
+    evidence:
+      - star-1185#8
+  - rule: IF customer molly, after and_what_was_the_name_of_the_pet THEN say your_current_balance_is_660_in_credit
+    support: 23
+    probability: 0.4107
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1501
+      your_report_has_been_successfully_submitted: 0.1253
+      what_was_your_mother_s_maiden_name: 0.1184
     source: compiled
     evidence:
       - star-1331#9
@@ -2963,6 +3570,20 @@ rules:
       - star-614#6
       - star-649#4
       - star-1023#5
+  - rule: IF customer oh_great_thank, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 146
+    probability: 0.9458
+    source: compiled
+    evidence:
+      - star-1023#9
+  - rule: IF customer oh_great_thank, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 74
+    probability: 0.4429
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2025
+    source: compiled
+    evidence:
+      - star-4503#5
   - rule: IF customer someone_stole_my_debit_card_and_stole THEN say could_i_get_your_full_name_please
     support: 11
     probability: 0.7857
@@ -2974,8 +3595,8 @@ rules:
       - star-646#5
       - star-681#0
   - rule: IF customer someone_stole_my_debit_card_and_stole, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
-    support: 3
-    probability: 1.0
+    support: 73
+    probability: 0.78
     source: compiled
     evidence:
       - star-646#5
@@ -2991,13 +3612,6 @@ rules:
       - star-991#2
       - star-1133#2
       - star-1276#2
-  - rule: IF customer 153531981, after could_i_get_your_full_name_please THEN say could_you_provide_your_date_of_birth_please
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-4249#1
-      - star-4831#1
   - rule: IF customer 95381901 THEN say right_and_your_pin_as_well_please
     support: 16
     probability: 0.8889
@@ -3026,6 +3640,15 @@ rules:
       - star-825#4
       - star-885#4
       - star-1111#4
+  - rule: IF customer wait_i_think_i_remember_my_pin, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 38
+    probability: 0.4129
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.2362
+      could_you_provide_a_detailed_fraud_report_now: 0.1612
+    source: compiled
+    evidence:
+      - star-2126#4
   - rule: IF customer omg_i_lost_my_debit_card_and_need THEN say could_i_get_your_full_name_please
     support: 8
     probability: 0.7273
@@ -3036,6 +3659,51 @@ rules:
       - star-825#6
       - star-991#0
       - star-1045#0
+  - rule: IF customer omg_i_lost_my_debit_card_and_need, after is_there_anything_else_that_i_can THEN say i_am_sorry_i_don_t_quite_understand
+    support: 18
+    probability: 0.4667
+    alternatives:
+      thank_you_and_goodbye: 0.2353
+      i_m_sorry_i_m_only_able: 0.1215
+    source: compiled
+    evidence:
+      - star-825#6
+  - rule: IF customer omg_i_lost_my_debit_card_and_need, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 40
+    probability: 0.492
+    alternatives:
+      you_stated_you_lost_your_debit_card: 0.1552
+      i_m_sorry_i_m_only_able: 0.1094
+    source: compiled
+    evidence:
+      - star-1179#5
+  - rule: IF customer omg_i_lost_my_debit_card_and_need, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
+    support: 112
+    probability: 0.3435
+    alternatives:
+      could_i_get_your_full_name_please: 0.2252
+      right_and_your_pin_as_well_please: 0.1186
+      i_m_sorry_i_m_only_able: 0.1131
+    source: compiled
+    evidence:
+      - star-2170#2
+  - rule: IF customer omg_i_lost_my_debit_card_and_need, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_i_don_t_quite_understand
+    support: 28
+    probability: 0.4457
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1123
+      you_stated_you_lost_your_debit_card: 0.1005
+    source: compiled
+    evidence:
+      - star-2170#8
+  - rule: IF customer omg_i_lost_my_debit_card_and_need, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 112
+    probability: 0.5629
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2934
+    source: compiled
+    evidence:
+      - star-3804#5
   - rule: IF customer someone_took_500_out_of_my_account THEN say could_i_get_your_full_name_please
     support: 12
     probability: 1.0
@@ -3044,6 +3712,12 @@ rules:
       - star-601#1
       - star-1035#0
       - star-1336#0
+  - rule: IF customer someone_took_500_out_of_my_account, after could_i_get_your_full_name_please THEN say can_you_tell_me_your_account_number_please
+    support: 250
+    probability: 0.8108
+    source: compiled
+    evidence:
+      - star-3243#1
   - rule: IF customer thanks_again THEN say thank_you_and_goodbye
     support: 12
     probability: 0.8571
@@ -3076,6 +3750,15 @@ rules:
       - star-1187#3
       - star-1262#7
       - star-1430#5
+  - rule: IF customer ok, after could_you_provide_your_date_of_birth_please THEN say could_you_provide_your_date_of_birth_please
+    support: 47
+    probability: 0.3221
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.2604
+      i_am_sorry_i_don_t_quite_understand: 0.1195
+    source: compiled
+    evidence:
+      - star-2669#2
   - rule: IF customer ok, topic opening THEN say could_you_provide_your_date_of_birth_please
     support: 4
     probability: 0.2125
@@ -3101,8 +3784,11 @@ rules:
       - star-991#4
       - star-1107#3
   - rule: IF customer 7402, after i_am_sorry_but_i_cannot_authenticate THEN say your_report_has_been_successfully_submitted
-    support: 2
-    probability: 1.0
+    support: 17
+    probability: 0.4021
+    alternatives:
+      could_you_provide_a_detailed_fraud_report_now: 0.1578
+      could_you_provide_your_date_of_birth_please: 0.153
     source: compiled
     evidence:
       - star-2849#4
@@ -3128,16 +3814,15 @@ rules:
       - star-649#5
       - star-718#0
       - star-1179#3
-  - rule: IF customer i_d_like_to_check_my_balance_please, after hello_how_can_i_help THEN say can_you_tell_me_your_account_number_please
-    support: 2
-    probability: 0.5
+  - rule: IF customer i_d_like_to_check_my_balance_please, after i_need_information_to_verify_your_identity THEN say i_am_sorry_i_don_t_quite_understand
+    support: 4
+    probability: 0.5421
     alternatives:
-      could_i_get_your_full_name_please: 0.5
+      could_i_get_your_full_name_please: 0.1243
+      could_you_provide_your_date_of_birth_please: 0.106
     source: compiled
     evidence:
-      - star-2294#1
-      - star-2754#1
-      - star-2987#1
+      - star-2170#4
   - rule: IF customer i_d_like_to_check_my_balance_please, topic closing THEN say your_report_has_been_successfully_submitted
     support: 4
     probability: 0.7741
@@ -3156,14 +3841,6 @@ rules:
       - star-1133#4
       - star-1224#4
       - star-1261#4
-  - rule: IF customer i_think_my_pin_is_either_0314, after right_and_your_pin_as_well_please THEN say could_you_provide_a_detailed_fraud_report_now
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-1394#4
-      - star-2600#4
-      - star-2631#2
   - rule: IF customer that_s_all_thank THEN say thank_you_and_goodbye
     support: 17
     probability: 1.0
@@ -3206,16 +3883,21 @@ rules:
       - star-806#2
       - star-948#3
   - rule: IF customer i_don_t_know, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 2
-    probability: 1.0
+    support: 76
+    probability: 0.5632
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1409
+      i_m_sorry_i_cannot_do_more_without: 0.1297
     source: compiled
     evidence:
       - star-747#2
       - star-806#2
       - star-4467#2
   - rule: IF customer i_don_t_know, after can_you_tell_me_your_account_number_please THEN say right_and_your_pin_as_well_please
-    support: 2
-    probability: 1.0
+    support: 151
+    probability: 0.4476
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.333
     source: compiled
     evidence:
       - star-948#3
@@ -3232,14 +3914,6 @@ rules:
       - star-828#8
       - star-943#5
       - star-1176#8
-  - rule: IF customer okay_thank_you_for_your_help, after is_there_anything_else_that_i_can THEN say you_re_welcome_goodbye
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-828#8
-      - star-1950#8
-      - star-3117#6
   - rule: IF customer miller THEN say and_what_was_the_name_of_the_pet
     support: 11
     probability: 0.7333
@@ -3264,22 +3938,33 @@ rules:
       - star-1035#2
       - star-1111#3
   - rule: IF customer yeah_i_don_t_give_that_out, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
-    support: 3
-    probability: 0.6
+    support: 81
+    probability: 0.4554
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.4
+      could_you_provide_your_date_of_birth_please: 0.1893
+      i_am_sorry_but_i_cannot_authenticate: 0.1767
     source: compiled
     evidence:
       - star-1035#2
       - star-1111#3
       - star-1176#2
   - rule: IF customer yeah_i_don_t_give_that_out, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 2
-    probability: 1.0
+    support: 140
+    probability: 0.8032
     source: compiled
     evidence:
       - star-1537#7
       - star-2824#7
+  - rule: IF customer yeah_i_don_t_give_that_out, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 26
+    probability: 0.3319
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.2154
+      thank_you_and_goodbye: 0.1537
+      could_you_provide_your_date_of_birth_please: 0.1258
+    source: compiled
+    evidence:
+      - star-4347#7
   - rule: IF customer yeah_i_don_t_give_that_out, topic closing THEN say thank_you_and_goodbye
     support: 3
     probability: 0.3039
@@ -3312,6 +3997,16 @@ rules:
       - star-776#6
       - star-1262#6
       - star-1336#5
+  - rule: IF customer buddy, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
+    support: 113
+    probability: 0.4571
+    alternatives:
+      your_current_balance_is_660_in_credit: 0.129
+      what_was_your_mother_s_maiden_name: 0.1046
+      right_and_your_pin_as_well_please: 0.1041
+    source: compiled
+    evidence:
+      - star-3503#2
   - rule: IF customer 351531510 THEN say right_and_your_pin_as_well_please
     support: 13
     probability: 1.0
@@ -3330,6 +4025,33 @@ rules:
       - star-1064#2
       - star-1110#1
       - star-1298#1
+  - rule: IF customer my_name_is_sarah_brown, after could_you_provide_your_date_of_birth_please THEN say could_you_provide_your_date_of_birth_please
+    support: 48
+    probability: 0.3313
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.2677
+      your_report_has_been_successfully_submitted: 0.2111
+    source: compiled
+    evidence:
+      - star-2868#4
+      - star-4383#3
+  - rule: IF customer my_name_is_sarah_brown, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
+    support: 115
+    probability: 0.5666
+    alternatives:
+      right_and_your_pin_as_well_please: 0.3185
+    source: compiled
+    evidence:
+      - star-3367#3
+  - rule: IF customer my_name_is_sarah_brown, after i_am_sorry_but_i_cannot_authenticate THEN say is_there_anything_else_that_i_can
+    support: 27
+    probability: 0.2682
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1634
+      can_you_tell_me_your_account_number_please: 0.142
+    source: compiled
+    evidence:
+      - star-4500#6
   - rule: IF customer sanchez THEN say and_what_was_the_name_of_the_pet
     support: 10
     probability: 0.8333
@@ -3363,22 +4085,35 @@ rules:
       - star-1309#5
       - star-1363#4
       - star-1363#5
-  - rule: IF customer my_pin_is_1596, after right_and_your_pin_as_well_please THEN say can_you_tell_me_your_account_number_please
+  - rule: IF customer my_pin_is_1596, after i_am_sorry_i_don_t_quite_understand THEN say i_am_the_customer_service_ai
     support: 2
-    probability: 1.0
+    probability: 0.3875
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1332
+      could_you_provide_a_detailed_fraud_report_now: 0.1141
     source: compiled
     evidence:
-      - star-3154#6
-      - star-4164#2
-      - star-4464#8
-  - rule: IF customer my_pin_is_1596, after can_you_tell_me_your_account_number_please THEN say your_report_has_been_successfully_submitted
-    support: 2
-    probability: 1.0
+      - star-1309#5
+  - rule: IF customer my_pin_is_1596, after and_what_was_the_name_of_the_pet THEN say could_you_provide_a_detailed_fraud_report_now
+    support: 21
+    probability: 0.3783
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.2809
+      and_what_was_the_name_of_the_pet: 0.1584
     source: compiled
     evidence:
-      - star-4068#8
-      - star-4288#2
-      - star-4535#1
+      - star-1363#4
+      - star-1363#5
+  - rule: IF customer my_pin_is_1596, after could_you_provide_your_date_of_birth_please THEN say your_report_has_been_successfully_submitted
+    support: 60
+    probability: 0.3308
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1932
+      i_am_the_customer_service_ai: 0.135
+      could_you_provide_a_detailed_fraud_report_now: 0.1153
+    source: compiled
+    evidence:
+      - star-2175#4
   - rule: IF customer 9503 THEN say your_report_has_been_successfully_submitted
     support: 7
     probability: 0.5833
@@ -3390,6 +4125,14 @@ rules:
       - star-646#4
       - star-704#4
       - star-749#3
+  - rule: IF customer 9503, after could_i_get_your_full_name_please THEN say can_you_tell_me_your_account_number_please
+    support: 250
+    probability: 0.6583
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1585
+    source: compiled
+    evidence:
+      - star-4331#1
   - rule: IF customer my_name_is_tyler_jones_and_i_want THEN say can_you_tell_me_your_account_number_please
     support: 5
     probability: 0.4545
@@ -3401,9 +4144,21 @@ rules:
       - star-1176#5
       - star-2041#0
       - star-2098#1
-  - rule: IF customer my_name_is_tyler_jones_and_i_want, after hello_how_can_i_help THEN say could_i_get_your_full_name_please
+  - rule: IF customer my_name_is_tyler_jones_and_i_want, after i_am_sorry_i_don_t_quite_understand THEN say you_stated_you_lost_your_debit_card
     support: 2
-    probability: 1.0
+    probability: 0.4317
+    alternatives:
+      can_you_tell_me_your_account_number_please: 0.1338
+      could_you_provide_a_detailed_fraud_report_now: 0.115
+    source: compiled
+    evidence:
+      - star-1176#5
+  - rule: IF customer my_name_is_tyler_jones_and_i_want, after hello_how_can_i_help THEN say could_i_get_your_full_name_please
+    support: 56
+    probability: 0.4626
+    alternatives:
+      can_you_tell_me_your_account_number_please: 0.1545
+      can_i_get_your_full_name_account_number: 0.1231
     source: compiled
     evidence:
       - star-2098#1
@@ -3420,6 +4175,31 @@ rules:
       - star-923#7
       - star-991#6
       - star-1172#0
+  - rule: IF customer that_s_all_thanks_for_your_help, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 114
+    probability: 0.5756
+    alternatives:
+      thank_you_and_goodbye: 0.3638
+    source: compiled
+    evidence:
+      - star-991#6
+  - rule: IF customer that_s_all_thanks_for_your_help, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
+    support: 113
+    probability: 0.6149
+    alternatives:
+      right_and_your_pin_as_well_please: 0.149
+    source: compiled
+    evidence:
+      - star-2583#6
+  - rule: IF customer that_s_all_thanks_for_your_help, after your_current_balance_is_660_in_credit THEN say is_there_anything_else_that_i_can
+    support: 24
+    probability: 0.5383
+    alternatives:
+      thank_you_and_goodbye: 0.4374
+    source: compiled
+    evidence:
+      - star-2613#5
+      - star-2680#2
   - rule: IF customer that_s_all_thanks_for_your_help, topic opening THEN say could_you_provide_your_date_of_birth_please
     support: 2
     probability: 0.218
@@ -3442,6 +4222,27 @@ rules:
       - star-1041#4
       - star-1214#5
       - star-1298#4
+  - rule: IF customer my_pin_is_3100, after could_you_provide_your_date_of_birth_please THEN say your_report_has_been_successfully_submitted
+    support: 62
+    probability: 0.3308
+    alternatives:
+      could_you_provide_a_detailed_fraud_report_now: 0.2608
+      i_am_sorry_but_i_cannot_authenticate: 0.1893
+      what_was_your_mother_s_maiden_name: 0.1392
+    source: compiled
+    evidence:
+      - star-1214#5
+      - star-1298#4
+      - star-1452#3
+  - rule: IF customer my_pin_is_3100, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
+    support: 112
+    probability: 0.4265
+    alternatives:
+      right_and_your_pin_as_well_please: 0.1576
+      could_you_provide_a_detailed_fraud_report_now: 0.1386
+    source: compiled
+    evidence:
+      - star-1488#2
   - rule: IF customer 3941 THEN say your_report_has_been_successfully_submitted
     support: 5
     probability: 0.4167
@@ -3453,9 +4254,21 @@ rules:
       - star-579#4
       - star-1435#4
       - star-1918#4
+  - rule: IF customer 3941, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
+    support: 114
+    probability: 0.6254
+    alternatives:
+      your_current_balance_is_660_in_credit: 0.1351
+      right_and_your_pin_as_well_please: 0.109
+    source: compiled
+    evidence:
+      - star-2572#2
   - rule: IF customer 3941, after right_and_your_pin_as_well_please THEN say your_current_balance_is_660_in_credit
-    support: 3
-    probability: 1.0
+    support: 18
+    probability: 0.5006
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.2156
+      your_report_has_been_successfully_submitted: 0.13
     source: compiled
     evidence:
       - star-2617#3
@@ -3471,6 +4284,40 @@ rules:
       - star-591#1
       - star-1259#5
       - star-1293#5
+  - rule: IF customer i_hate_banks, after hello_how_can_i_help THEN say could_i_get_your_full_name_please
+    support: 54
+    probability: 0.6104
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1526
+    source: compiled
+    evidence:
+      - star-591#1
+  - rule: IF customer i_hate_banks, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 74
+    probability: 0.3603
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1805
+      could_you_provide_your_date_of_birth_please: 0.1048
+    source: compiled
+    evidence:
+      - star-2091#3
+  - rule: IF customer i_hate_banks, after could_you_provide_a_detailed_fraud_report_now THEN say could_you_provide_a_detailed_fraud_report_now
+    support: 7
+    probability: 0.2595
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.2401
+      i_am_sorry_i_don_t_quite_understand: 0.237
+    source: compiled
+    evidence:
+      - star-4074#5
+  - rule: IF customer i_hate_banks, after is_there_anything_else_that_i_can THEN say i_am_sorry_i_don_t_quite_understand
+    support: 18
+    probability: 0.5479
+    alternatives:
+      thank_you_and_goodbye: 0.2861
+    source: compiled
+    evidence:
+      - star-4768#6
   - rule: IF customer i_hate_banks, topic opening THEN say could_you_provide_your_date_of_birth_please
     support: 2
     probability: 0.1757
@@ -3503,6 +4350,18 @@ rules:
       - star-1246#7
       - star-1275#4
       - star-2155#4
+  - rule: IF customer why_am_i_talking, after could_you_provide_your_date_of_birth_please THEN say i_am_the_customer_service_ai
+    support: 4
+    probability: 0.2474
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2123
+      i_am_sorry_but_i_cannot_authenticate: 0.1785
+      could_you_provide_your_date_of_birth_please: 0.1076
+    source: compiled
+    evidence:
+      - star-2306#3
+      - star-2449#4
+      - star-3186#3
   - rule: IF customer yes THEN say your_report_has_been_successfully_submitted
     support: 5
     probability: 0.5556
@@ -3515,8 +4374,12 @@ rules:
       - star-982#1
       - star-1261#5
   - rule: IF customer yes, after is_there_anything_else_that_i_can THEN say i_am_sorry_i_don_t_quite_understand
-    support: 2
-    probability: 1.0
+    support: 16
+    probability: 0.3568
+    alternatives:
+      thank_you_and_goodbye: 0.1839
+      can_you_try_to_remember_your_birthday: 0.1565
+      your_report_has_been_successfully_submitted: 0.1258
     source: compiled
     evidence:
       - star-1447#6
@@ -3560,6 +4423,16 @@ rules:
       - star-913#6
       - star-1331#4
       - star-2229#1
+  - rule: IF customer i_don_t_remember_my_account_number, after and_what_was_the_name_of_the_pet THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 22
+    probability: 0.275
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.163
+      date_of_birth_and_answer_to_your_security: 0.1565
+      what_was_your_mother_s_maiden_name: 0.1065
+    source: compiled
+    evidence:
+      - star-913#6
   - rule: IF customer someone_stole_500 THEN say could_i_get_your_full_name_please
     support: 7
     probability: 0.7778
@@ -3570,14 +4443,6 @@ rules:
       - star-725#6
       - star-736#0
       - star-771#1
-  - rule: IF customer someone_stole_500, after hello_how_can_i_help THEN say can_i_get_your_full_name_account_number
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-771#1
-      - star-1259#1
-      - star-1333#1
   - rule: IF customer that_is_all_thank THEN say thank_you_and_goodbye
     support: 13
     probability: 1.0
@@ -3597,6 +4462,15 @@ rules:
       - star-815#3
       - star-1111#2
       - star-1311#2
+  - rule: IF customer i_don, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 75
+    probability: 0.3227
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.2919
+      could_you_provide_your_date_of_birth_please: 0.1496
+    source: compiled
+    evidence:
+      - star-4368#7
   - rule: IF customer hi_i_need_help_with_my_account THEN say could_i_get_your_full_name_please
     support: 7
     probability: 0.7
@@ -3647,8 +4521,10 @@ rules:
       - star-1185#6
       - star-2214#2
   - rule: IF customer i_don_t_have_that_either, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 3
-    probability: 1.0
+    support: 74
+    probability: 0.5274
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.2785
     source: compiled
     evidence:
       - star-732#6
@@ -3674,13 +4550,32 @@ rules:
       - star-828#2
       - star-1086#2
   - rule: IF customer i_have_no_idea_i_never_use, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
-    support: 2
-    probability: 1.0
+    support: 85
+    probability: 0.6482
+    alternatives:
+      unfortunately_i_cannot_find_your_account: 0.1401
     source: compiled
     evidence:
       - star-1107#5
       - star-3489#7
       - star-4444#6
+  - rule: IF customer i_have_no_idea_i_never_use, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 76
+    probability: 0.4886
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1392
+    source: compiled
+    evidence:
+      - star-1390#3
+  - rule: IF customer i_have_no_idea_i_never_use, after may_i_have_your_date_of_birth THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 8
+    probability: 0.4745
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.2627
+      and_what_was_the_name_of_the_pet: 0.1289
+    source: compiled
+    evidence:
+      - star-2921#3
   - rule: IF customer wait_i_think_my_pin_is_either_9503 THEN say your_report_has_been_successfully_submitted
     support: 8
     probability: 0.8
@@ -3721,6 +4616,15 @@ rules:
       - star-736#4
       - star-1036#6
       - star-1161#4
+  - rule: IF customer actually_i_think_my_pin_might_be_1596, after right_and_your_pin_as_well_please THEN say could_you_provide_a_detailed_fraud_report_now
+    support: 21
+    probability: 0.4186
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.3407
+      could_you_provide_your_date_of_birth_please: 0.1794
+    source: compiled
+    evidence:
+      - star-1036#6
   - rule: IF customer thank_you_have_a_nice_day THEN say thank_you_and_goodbye
     support: 8
     probability: 1.0
@@ -3739,6 +4643,24 @@ rules:
       - star-1487#4
       - star-1876#1
       - star-2147#2
+  - rule: IF customer i_can_not_remember_i_am_sorry, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 112
+    probability: 0.6437
+    alternatives:
+      thank_you_and_goodbye: 0.263
+    source: compiled
+    evidence:
+      - star-3204#5
+  - rule: IF customer i_can_not_remember_i_am_sorry, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
+    support: 81
+    probability: 0.4252
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.2525
+      i_am_sorry_but_i_cannot_authenticate: 0.236
+    source: compiled
+    evidence:
+      - star-3367#4
+      - star-3380#4
   - rule: IF customer i_don_t_remember_it_i_m_sorry THEN say could_you_provide_your_date_of_birth_please
     support: 5
     probability: 1.0
@@ -3747,6 +4669,26 @@ rules:
       - star-1035#5
       - star-1298#5
       - star-1336#3
+  - rule: IF customer i_don_t_remember_it_i_m_sorry, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_i_don_t_quite_understand
+    support: 26
+    probability: 0.2793
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.2663
+      thank_you_and_goodbye: 0.1147
+    source: compiled
+    evidence:
+      - star-1035#5
+      - star-4313#7
+  - rule: IF customer i_don_t_remember_it_i_m_sorry, after could_you_provide_a_detailed_fraud_report_now THEN say could_you_provide_a_detailed_fraud_report_now
+    support: 7
+    probability: 0.2835
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.2744
+      date_of_birth_and_answer_to_your_security: 0.1091
+      i_am_sorry_i_don_t_quite_understand: 0.1033
+    source: compiled
+    evidence:
+      - star-1298#5
   - rule: IF customer i_am_missing_money THEN say your_report_has_been_successfully_submitted
     support: 3
     probability: 0.4286
@@ -3758,6 +4700,18 @@ rules:
       - star-591#5
       - star-736#5
       - star-1161#0
+  - rule: IF customer i_am_missing_money, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 38
+    probability: 0.3478
+    alternatives:
+      thank_you_and_goodbye: 0.2072
+      can_you_tell_me_your_account_number_please: 0.1177
+      could_you_provide_your_date_of_birth_please: 0.1047
+    source: compiled
+    evidence:
+      - star-1185#5
+      - star-1331#5
+      - star-3054#6
   - rule: IF customer hello_i_need_some_help THEN say could_i_get_your_full_name_please
     support: 3
     probability: 0.4286
@@ -3769,6 +4723,22 @@ rules:
       - star-601#0
       - star-732#4
       - star-1285#0
+  - rule: IF customer hello_i_need_some_help, after i_am_sorry_but_i_cannot_authenticate THEN say i_need_it_to_authenticate_your_account
+    support: 4
+    probability: 0.3033
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2455
+      i_am_sorry_but_i_cannot_authenticate: 0.2216
+    source: compiled
+    evidence:
+      - star-732#4
+      - star-3367#7
+  - rule: IF customer hello_i_need_some_help, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 113
+    probability: 0.8424
+    source: compiled
+    evidence:
+      - star-2849#5
   - rule: IF customer hello_i_need_some_help, topic closing THEN say is_there_anything_else_that_i_can
     support: 2
     probability: 0.2641
@@ -3791,6 +4761,26 @@ rules:
       - star-732#5
       - star-1107#6
       - star-1898#4
+  - rule: IF customer cooper_and_my_pet_s_name_is_buddy, after and_what_was_the_name_of_the_pet THEN say your_current_balance_is_660_in_credit
+    support: 24
+    probability: 0.492
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.2744
+      could_you_provide_your_date_of_birth_please: 0.1302
+    source: compiled
+    evidence:
+      - star-1107#6
+      - star-2597#4
+      - star-4844#6
+  - rule: IF customer cooper_and_my_pet_s_name_is_buddy, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 76
+    probability: 0.4997
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.1981
+      could_you_provide_your_date_of_birth_please: 0.1431
+    source: compiled
+    evidence:
+      - star-1950#6
   - rule: IF customer oh_i_m_93_i_forgot_what THEN say may_i_have_your_date_of_birth
     support: 3
     probability: 0.6
@@ -3801,6 +4791,24 @@ rules:
       - star-1023#8
       - star-1950#4
       - star-2229#4
+  - rule: IF customer oh_i_m_93_i_forgot_what, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 113
+    probability: 0.7515
+    alternatives:
+      thank_you_and_goodbye: 0.1783
+    source: compiled
+    evidence:
+      - star-1023#8
+  - rule: IF customer oh_i_m_93_i_forgot_what, after could_you_provide_your_date_of_birth_please THEN say i_need_information_to_verify_your_identity
+    support: 6
+    probability: 0.3944
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1775
+      date_of_birth_and_answer_to_your_security: 0.1634
+    source: compiled
+    evidence:
+      - star-1950#4
+      - star-2572#3
   - rule: IF customer oh_i_m_93_i_forgot_what, topic closing THEN say thank_you_and_goodbye
     support: 2
     probability: 0.3128
@@ -3824,15 +4832,20 @@ rules:
       - star-1045#8
       - star-1336#7
   - rule: IF customer ok_i_will_try_again_later_when, after i_am_sorry_i_don_t_quite_understand THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 1.0
+    support: 24
+    probability: 0.4763
+    alternatives:
+      thank_you_and_goodbye: 0.4031
     source: compiled
     evidence:
       - star-1045#8
       - star-1447#8
   - rule: IF customer ok_i_will_try_again_later_when, after i_am_sorry_but_i_cannot_authenticate THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 1.0
+    support: 29
+    probability: 0.4367
+    alternatives:
+      thank_you_and_goodbye: 0.3225
+      i_am_sorry_but_i_cannot_authenticate: 0.1601
     source: compiled
     evidence:
       - star-1336#7
@@ -3857,8 +4870,8 @@ rules:
       - star-749#7
       - star-1488#8
   - rule: IF customer thanks_for_all_of_your_help, after thank_you_and_goodbye THEN say thank_you_and_goodbye
-    support: 2
-    probability: 1.0
+    support: 101
+    probability: 0.869
     source: compiled
     evidence:
       - star-2655#7
@@ -3891,9 +4904,20 @@ rules:
       - star-680#2
       - star-680#5
       - star-901#1
+  - rule: IF customer i_don_t_recall, after what_was_your_mother_s_maiden_name THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 18
+    probability: 0.4266
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.251
+      and_what_was_the_name_of_the_pet: 0.1521
+    source: compiled
+    evidence:
+      - star-680#5
   - rule: IF customer i_don_t_recall, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 2
-    probability: 1.0
+    support: 75
+    probability: 0.5638
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.2569
     source: compiled
     evidence:
       - star-1285#3
@@ -3916,13 +4940,6 @@ rules:
       - star-1110#2
       - star-2017#3
       - star-2091#1
-  - rule: IF customer i_can_t_remember_my_account_number, after could_i_get_your_full_name_please THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-2385#1
-      - star-2420#1
   - rule: IF customer i_am_just_so_upset_i_cannot_remember THEN say could_you_provide_your_date_of_birth_please
     support: 4
     probability: 1.0
@@ -3931,6 +4948,33 @@ rules:
       - star-1035#1
       - star-1187#2
       - star-1214#4
+  - rule: IF customer i_am_just_so_upset_i_cannot_remember, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
+    support: 80
+    probability: 0.3229
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.2219
+      could_you_provide_a_detailed_fraud_report_now: 0.1545
+      your_report_has_been_successfully_submitted: 0.1143
+    source: compiled
+    evidence:
+      - star-2976#4
+      - star-4257#3
+  - rule: IF customer i_am_just_so_upset_i_cannot_remember, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
+    support: 85
+    probability: 0.6523
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1063
+    source: compiled
+    evidence:
+      - star-3154#4
+  - rule: IF customer i_am_just_so_upset_i_cannot_remember, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 38
+    probability: 0.4825
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1564
+    source: compiled
+    evidence:
+      - star-3273#7
   - rule: IF customer 31_06_1996 THEN say what_was_your_mother_s_maiden_name
     support: 7
     probability: 0.7778
@@ -3959,6 +5003,14 @@ rules:
       - star-719#7
       - star-1069#7
       - star-1492#7
+  - rule: IF customer thanks_have_a_great_day, after your_current_balance_is_660_in_credit THEN say is_there_anything_else_that_i_can
+    support: 23
+    probability: 0.5844
+    alternatives:
+      thank_you_and_goodbye: 0.3854
+    source: compiled
+    evidence:
+      - star-2731#4
   - rule: IF customer alright_thank_you_very_much THEN say thank_you_and_goodbye
     support: 4
     probability: 0.5714
@@ -3970,15 +5022,25 @@ rules:
       - star-1832#7
       - star-2055#4
   - rule: IF customer alright_thank_you_very_much, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 0.5
+    support: 113
+    probability: 0.5975
     alternatives:
-      thank_you_and_goodbye: 0.5
+      thank_you_and_goodbye: 0.3819
     source: compiled
     evidence:
       - star-1429#8
       - star-1832#7
       - star-2189#6
+  - rule: IF customer alright_thank_you_very_much, after your_current_balance_is_660_in_credit THEN say is_there_anything_else_that_i_can
+    support: 24
+    probability: 0.5703
+    alternatives:
+      thank_you_and_goodbye: 0.4228
+    source: compiled
+    evidence:
+      - star-2055#4
+      - star-3790#3
+      - star-4016#7
   - rule: IF customer my_name_is_brian_white_my_pin THEN say could_you_provide_your_date_of_birth_please
     support: 5
     probability: 0.7143
@@ -3989,6 +5051,26 @@ rules:
       - star-806#1
       - star-1176#1
       - star-2556#1
+  - rule: IF customer my_name_is_brian_white_my_pin, after hello_how_can_i_help THEN say can_you_tell_me_your_account_number_please
+    support: 12
+    probability: 0.3735
+    alternatives:
+      could_i_get_your_full_name_please: 0.2814
+      could_you_provide_your_date_of_birth_please: 0.1652
+    source: compiled
+    evidence:
+      - star-806#1
+      - star-4458#1
+  - rule: IF customer my_name_is_brian_white_my_pin, after could_i_get_your_full_name_please THEN say can_you_tell_me_your_account_number_please
+    support: 251
+    probability: 0.5264
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.4356
+    source: compiled
+    evidence:
+      - star-1176#1
+      - star-2702#1
+      - star-3069#1
   - rule: IF customer my_pin_is_7402 THEN say could_you_provide_your_date_of_birth_please
     support: 3
     probability: 0.3333
@@ -4001,6 +5083,26 @@ rules:
       - star-718#7
       - star-776#2
       - star-1388#6
+  - rule: IF customer my_pin_is_7402, after could_you_provide_your_date_of_birth_please THEN say your_report_has_been_successfully_submitted
+    support: 59
+    probability: 0.3308
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.303
+      could_you_provide_a_detailed_fraud_report_now: 0.1682
+    source: compiled
+    evidence:
+      - star-1522#4
+      - star-1950#5
+  - rule: IF customer my_pin_is_7402, after i_am_sorry_i_don_t_quite_understand THEN say could_you_provide_a_detailed_fraud_report_now
+    support: 6
+    probability: 0.2983
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1886
+      thank_you_and_goodbye: 0.122
+      i_am_sorry_i_don_t_quite_understand: 0.1147
+    source: compiled
+    evidence:
+      - star-3749#4
   - rule: IF customer i_remember_my_pin_again_maybe THEN say your_report_has_been_successfully_submitted
     support: 4
     probability: 0.6667
@@ -4011,6 +5113,15 @@ rules:
       - star-913#7
       - star-1309#7
       - star-2030#4
+  - rule: IF customer i_remember_my_pin_again_maybe, after i_am_sorry_but_i_cannot_authenticate THEN say could_you_provide_a_detailed_fraud_report_now
+    support: 9
+    probability: 0.2712
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.269
+      i_am_sorry_but_i_cannot_authenticate: 0.1883
+    source: compiled
+    evidence:
+      - star-913#7
   - rule: IF customer i_don_t_remember_my_pin THEN say what_was_your_mother_s_maiden_name
     support: 4
     probability: 0.6667
@@ -4021,9 +5132,19 @@ rules:
       - star-1156#2
       - star-1161#5
       - star-1801#3
+  - rule: IF customer i_don_t_remember_my_pin, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 112
+    probability: 0.7434
+    alternatives:
+      thank_you_and_goodbye: 0.1251
+    source: compiled
+    evidence:
+      - star-1161#5
   - rule: IF customer i_don_t_remember_my_pin, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
-    support: 2
-    probability: 1.0
+    support: 89
+    probability: 0.4255
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.3227
     source: compiled
     evidence:
       - star-1932#2
@@ -4039,6 +5160,15 @@ rules:
       - star-2055#0
       - star-2134#0
       - star-2572#6
+  - rule: IF customer my_name_is_john_smith_and_i_want, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
+    support: 89
+    probability: 0.4807
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.1672
+      i_am_sorry_but_i_cannot_authenticate: 0.1133
+    source: compiled
+    evidence:
+      - star-3351#5
   - rule: IF customer 300_was_debited_from_my_account THEN say your_report_has_been_successfully_submitted
     support: 4
     probability: 0.5714
@@ -4049,6 +5179,12 @@ rules:
       - star-704#1
       - star-704#5
       - star-864#5
+  - rule: IF customer 300_was_debited_from_my_account, after hello_how_can_i_help THEN say could_i_get_your_full_name_please
+    support: 56
+    probability: 0.8525
+    source: compiled
+    evidence:
+      - star-704#1
   - rule: IF customer okay_bye_now THEN say thank_you_and_goodbye
     support: 7
     probability: 1.0
@@ -4057,6 +5193,16 @@ rules:
       - star-1011#8
       - star-1224#6
       - star-2041#5
+  - rule: IF customer okay_bye_now, after could_you_provide_your_date_of_birth_please THEN say could_you_provide_your_date_of_birth_please
+    support: 45
+    probability: 0.3247
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.1438
+      i_am_sorry_but_i_cannot_authenticate: 0.1332
+      your_report_has_been_successfully_submitted: 0.1047
+    source: compiled
+    evidence:
+      - star-4560#3
   - rule: IF customer i_think_my_pin_is_either_3100 THEN say your_report_has_been_successfully_submitted
     support: 5
     probability: 0.7143
@@ -4067,14 +5213,6 @@ rules:
       - star-986#4
       - star-1787#4
       - star-1932#4
-  - rule: IF customer i_think_my_pin_is_either_3100, after could_you_provide_your_date_of_birth_please THEN say could_you_provide_a_detailed_fraud_report_now
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-986#4
-      - star-2907#4
-      - star-3439#4
   - rule: IF customer thanks_for_the_help THEN say thank_you_and_goodbye
     support: 5
     probability: 0.625
@@ -4086,12 +5224,23 @@ rules:
       - star-1833#8
       - star-1898#5
   - rule: IF customer thanks_for_the_help, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 1.0
+    support: 113
+    probability: 0.6619
+    alternatives:
+      thank_you_and_goodbye: 0.316
     source: compiled
     evidence:
       - star-1036#8
       - star-4575#3
+  - rule: IF customer thanks_for_the_help, after i_am_sorry_but_i_cannot_authenticate THEN say is_there_anything_else_that_i_can
+    support: 29
+    probability: 0.432
+    alternatives:
+      thank_you_and_goodbye: 0.413
+    source: compiled
+    evidence:
+      - star-1898#5
+      - star-2603#7
   - rule: IF customer no_goodbye THEN say thank_you_and_goodbye
     support: 8
     probability: 1.0
@@ -4110,16 +5259,6 @@ rules:
       - star-913#1
       - star-1036#1
       - star-1785#1
-  - rule: IF customer sure_my_account_number_is_351531510, after could_i_get_your_full_name_please THEN say could_you_provide_your_date_of_birth_please
-    support: 2
-    probability: 0.5
-    alternatives:
-      right_and_your_pin_as_well_please: 0.5
-    source: compiled
-    evidence:
-      - star-913#1
-      - star-1036#1
-      - star-1785#1
   - rule: IF customer i_remember_now_my_pin_is_either_1596 THEN say your_report_has_been_successfully_submitted
     support: 3
     probability: 0.6
@@ -4130,16 +5269,6 @@ rules:
       - star-913#4
       - star-938#4
       - star-1064#4
-  - rule: IF customer i_remember_now_my_pin_is_either_1596, after could_you_provide_your_date_of_birth_please THEN say could_you_provide_a_detailed_fraud_report_now
-    support: 2
-    probability: 0.5
-    alternatives:
-      your_report_has_been_successfully_submitted: 0.5
-    source: compiled
-    evidence:
-      - star-938#4
-      - star-1064#4
-      - star-1190#4
   - rule: IF customer i_don_t_understand THEN say is_there_anything_else_that_i_can
     support: 3
     probability: 0.6
@@ -4150,6 +5279,15 @@ rules:
       - star-680#6
       - star-2214#3
       - star-2439#6
+  - rule: IF customer i_don_t_understand, after could_you_provide_your_date_of_birth_please THEN say i_m_sorry_i_cannot_do_more_without
+    support: 2
+    probability: 0.277
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2002
+      what_was_your_mother_s_maiden_name: 0.1035
+    source: compiled
+    evidence:
+      - star-4450#2
   - rule: IF customer that_s_it_you_ve_been_helpful THEN say thank_you_and_goodbye
     support: 6
     probability: 1.0
@@ -4166,6 +5304,24 @@ rules:
       - star-1199#3
       - star-1215#1
       - star-1492#5
+  - rule: IF customer i_dont_remember_the_pin, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 112
+    probability: 0.6854
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.141
+      thank_you_and_goodbye: 0.114
+    source: compiled
+    evidence:
+      - star-1492#5
+  - rule: IF customer i_dont_remember_the_pin, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_i_don_t_quite_understand
+    support: 26
+    probability: 0.33
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1984
+      could_you_provide_your_date_of_birth_please: 0.1829
+    source: compiled
+    evidence:
+      - star-4313#5
   - rule: IF customer 29_02_1980 THEN say what_was_your_mother_s_maiden_name
     support: 3
     probability: 0.6
@@ -4186,14 +5342,6 @@ rules:
       - star-1862#3
       - star-2118#1
       - star-2249#3
-  - rule: IF customer i_forgot_it_my_mother_s_maiden, after right_and_your_pin_as_well_please THEN say and_what_was_the_name_of_the_pet
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-1862#3
-      - star-2249#3
-      - star-2276#3
   - rule: IF customer my_name_is_jane_doe THEN say can_you_tell_me_your_account_number_please
     support: 5
     probability: 1.0
@@ -4202,6 +5350,14 @@ rules:
       - star-1394#1
       - star-1452#1
       - star-1772#1
+  - rule: IF customer my_name_is_jane_doe, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
+    support: 112
+    probability: 0.5549
+    alternatives:
+      right_and_your_pin_as_well_please: 0.2178
+    source: compiled
+    evidence:
+      - star-1833#1
   - rule: IF customer i_just_remembered_my_pin_is_3941 THEN say could_you_provide_your_date_of_birth_please
     support: 3
     probability: 0.6
@@ -4212,6 +5368,26 @@ rules:
       - star-1268#2
       - star-1772#2
       - star-1984#4
+  - rule: IF customer i_just_remembered_my_pin_is_3941, after date_of_birth_and_answer_to_your_security THEN say your_report_has_been_successfully_submitted
+    support: 7
+    probability: 0.4058
+    alternatives:
+      could_you_provide_a_detailed_fraud_report_now: 0.1928
+      what_was_your_mother_s_maiden_name: 0.1422
+      could_you_provide_your_date_of_birth_please: 0.1417
+    source: compiled
+    evidence:
+      - star-1984#4
+  - rule: IF customer i_just_remembered_my_pin_is_3941, after could_you_provide_your_date_of_birth_please THEN say your_report_has_been_successfully_submitted
+    support: 59
+    probability: 0.2931
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.2695
+      what_was_your_mother_s_maiden_name: 0.2578
+    source: compiled
+    evidence:
+      - star-2249#4
+      - star-3475#4
   - rule: IF customer my_pin_is_either_7402_or_3941 THEN say your_report_has_been_successfully_submitted
     support: 6
     probability: 1.0
@@ -4230,6 +5406,27 @@ rules:
       - star-1276#4
       - star-2360#5
       - star-2601#2
+  - rule: IF customer 1596, after could_you_provide_your_date_of_birth_please THEN say your_report_has_been_successfully_submitted
+    support: 59
+    probability: 0.3434
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.2504
+      could_you_provide_a_detailed_fraud_report_now: 0.1716
+    source: compiled
+    evidence:
+      - star-1276#4
+  - rule: IF customer 1596, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
+    support: 89
+    probability: 0.2429
+    alternatives:
+      could_you_provide_a_detailed_fraud_report_now: 0.2338
+      your_current_balance_is_660_in_credit: 0.2101
+      your_report_has_been_successfully_submitted: 0.1757
+    source: compiled
+    evidence:
+      - star-2601#2
+      - star-3452#3
+      - star-4257#2
   - rule: IF customer you_too_goodbye THEN say thank_you_and_goodbye
     support: 3
     probability: 1.0
@@ -4248,6 +5445,24 @@ rules:
       - star-1023#2
       - star-1511#2
       - star-2189#2
+  - rule: IF customer i_can_t_remember_it_too_many_numbers, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 75
+    probability: 0.4688
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.194
+      right_and_your_pin_as_well_please: 0.106
+    source: compiled
+    evidence:
+      - star-2189#2
+      - star-2583#7
+  - rule: IF customer i_can_t_remember_it_too_many_numbers, after i_need_it_to_authenticate_your_account THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 3
+    probability: 0.4212
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.3011
+    source: compiled
+    evidence:
+      - star-3083#4
   - rule: IF customer i_don_t_have_my_account_number THEN say could_you_provide_your_date_of_birth_please
     support: 3
     probability: 1.0
@@ -4266,6 +5481,14 @@ rules:
       - star-1840#0
       - star-1876#0
       - star-2461#0
+  - rule: IF customer my_name_is_sarah_brown_and_i_would, after hello_how_can_i_help THEN say could_i_get_your_full_name_please
+    support: 55
+    probability: 0.6788
+    alternatives:
+      can_you_tell_me_your_account_number_please: 0.2244
+    source: compiled
+    evidence:
+      - star-4801#1
   - rule: IF customer hi_i_lost_my_debit_card_and_someone THEN say could_i_get_your_full_name_please
     support: 5
     probability: 1.0
@@ -4274,6 +5497,14 @@ rules:
       - star-1320#1
       - star-2505#0
       - star-2603#0
+  - rule: IF customer hi_i_lost_my_debit_card_and_someone, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
+    support: 73
+    probability: 0.7522
+    alternatives:
+      could_i_get_your_full_name_please: 0.1274
+    source: compiled
+    evidence:
+      - star-4714#7
   - rule: IF customer i_have_noticed_suspicious_activity_on_my_account THEN say your_report_has_been_successfully_submitted
     support: 6
     probability: 1.0
@@ -4290,6 +5521,12 @@ rules:
       - star-1036#0
       - star-1388#8
       - star-2734#0
+  - rule: IF customer someone_transferred_money_out_of_my_account, after i_am_sorry_but_i_cannot_authenticate THEN say is_there_anything_else_that_i_can
+    support: 27
+    probability: 0.4063
+    source: compiled
+    evidence:
+      - star-1388#8
   - rule: IF customer i_m_so_confused THEN say thank_you_and_goodbye
     support: 2
     probability: 1.0
@@ -4298,6 +5535,14 @@ rules:
       - star-725#5
       - star-1309#8
       - star-1420#7
+  - rule: IF customer i_m_so_confused, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
+    support: 80
+    probability: 0.3843
+    alternatives:
+      i_need_information_to_verify_your_identity: 0.3041
+    source: compiled
+    evidence:
+      - star-3154#3
   - rule: IF customer okay_thank THEN say thank_you_and_goodbye
     support: 5
     probability: 0.7143
@@ -4316,6 +5561,14 @@ rules:
       - star-901#8
       - star-1320#9
       - star-1971#7
+  - rule: IF customer no_that_will_be_all_thank, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 74
+    probability: 0.5522
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.1104
+    source: compiled
+    evidence:
+      - star-2603#6
   - rule: IF customer i_ve_forgotten THEN say could_you_provide_your_date_of_birth_please
     support: 3
     probability: 1.0
@@ -4340,6 +5593,15 @@ rules:
       - star-1019#0
       - star-1971#5
       - star-2577#0
+  - rule: IF customer there_have_been_several_10_transfers_out, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
+    support: 73
+    probability: 0.6959
+    alternatives:
+      could_i_get_your_full_name_please: 0.1166
+      full_name_account_number_and_pin: 0.1058
+    source: compiled
+    evidence:
+      - star-1971#5
   - rule: IF customer my_name_is_john_smith THEN say can_you_tell_me_your_account_number_please
     support: 4
     probability: 1.0
@@ -4366,6 +5628,34 @@ rules:
       - star-1341#5
       - star-1363#3
       - star-1832#5
+  - rule: IF customer cooper, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 25
+    probability: 0.3336
+    alternatives:
+      could_you_provide_a_detailed_fraud_report_now: 0.2324
+      and_what_was_the_name_of_the_pet: 0.1097
+    source: compiled
+    evidence:
+      - star-2420#2
+  - rule: IF customer cooper, after date_of_birth_and_answer_to_your_security THEN say could_you_provide_a_detailed_fraud_report_now
+    support: 4
+    probability: 0.4534
+    alternatives:
+      and_what_was_the_name_of_the_pet: 0.3037
+    source: compiled
+    evidence:
+      - star-3328#3
+  - rule: IF customer my_pin_is_9431, after right_and_your_pin_as_well_please THEN say your_current_balance_is_660_in_credit
+    support: 17
+    probability: 0.2814
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.2434
+      can_you_try_to_remember_your_birthday: 0.197
+      could_you_provide_a_detailed_fraud_report_now: 0.124
+    source: compiled
+    evidence:
+      - star-1035#7
+      - star-3790#2
   - rule: IF customer my_pin_is_9431, topic closing THEN say your_report_has_been_successfully_submitted
     support: 2
     probability: 0.9487
@@ -4406,6 +5696,29 @@ rules:
       - star-614#3
       - star-1363#2
       - star-1814#5
+  - rule: IF customer i_cannot_remember_it_for_the_life, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 112
+    probability: 0.6343
+    alternatives:
+      thank_you_and_goodbye: 0.2585
+    source: compiled
+    evidence:
+      - star-1814#5
+  - rule: IF customer i_cannot_remember_it_for_the_life, after and_what_was_the_name_of_the_pet THEN say date_of_birth_and_answer_to_your_security
+    support: 3
+    probability: 0.3383
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.1684
+      could_you_provide_your_date_of_birth_please: 0.1441
+    source: compiled
+    evidence:
+      - star-3489#3
+  - rule: IF customer i_cannot_remember_it_for_the_life, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 140
+    probability: 0.8419
+    source: compiled
+    evidence:
+      - star-4355#9
   - rule: IF customer katarina_miller_i_can_t_remember_my_account THEN say could_you_provide_your_date_of_birth_please
     support: 4
     probability: 1.0
@@ -4424,9 +5737,19 @@ rules:
       - star-815#1
       - star-1069#6
       - star-1185#1
+  - rule: IF customer i_have_noticed_a_lot_of_money_transfers, after i_am_sorry_i_don_t_quite_understand THEN say is_there_anything_else_that_i_can
+    support: 22
+    probability: 0.4128
+    alternatives:
+      thank_you_and_goodbye: 0.1394
+      i_am_sorry_i_don_t_quite_understand: 0.131
+      your_report_has_been_successfully_submitted: 0.1075
+    source: compiled
+    evidence:
+      - star-1069#6
   - rule: IF customer i_have_noticed_a_lot_of_money_transfers, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
-    support: 2
-    probability: 1.0
+    support: 73
+    probability: 0.8847
     source: compiled
     evidence:
       - star-2461#5
@@ -4450,8 +5773,10 @@ rules:
       - star-2137#7
       - star-2449#8
   - rule: IF customer thank_you_so_much_i_really_appreciate, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 1.0
+    support: 112
+    probability: 0.6253
+    alternatives:
+      thank_you_and_goodbye: 0.3454
     source: compiled
     evidence:
       - star-2509#7
@@ -4482,6 +5807,12 @@ rules:
       - star-1224#5
       - star-1291#4
       - star-1291#5
+  - rule: IF customer i_like_chicken, after i_am_the_customer_service_ai THEN say i_am_the_customer_service_ai
+    support: 3
+    probability: 0.9741
+    source: compiled
+    evidence:
+      - star-1291#6
   - rule: IF customer jane_doe_account_number_is_9931939443153_and_pin THEN say right_and_your_pin_as_well_please
     support: 2
     probability: 0.5
@@ -4502,6 +5833,12 @@ rules:
       - star-825#3
       - star-2318#5
       - star-2530#5
+  - rule: IF customer great_that_s_more_than_i_thought_thanks, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
+    support: 89
+    probability: 0.6818
+    source: compiled
+    evidence:
+      - star-825#3
   - rule: IF customer wow_that_was_fast THEN say is_there_anything_else_that_i_can
     support: 2
     probability: 0.5
@@ -4512,6 +5849,12 @@ rules:
       - star-719#2
       - star-943#7
       - star-1266#5
+  - rule: IF customer wow_that_was_fast, after thank_you_and_goodbye THEN say thank_you_and_goodbye
+    support: 100
+    probability: 0.8189
+    source: compiled
+    evidence:
+      - star-2276#7
   - rule: IF customer yes_it_is_jane_doe_my_account_number THEN say could_you_provide_your_date_of_birth_please
     support: 2
     probability: 1.0
@@ -4540,105 +5883,193 @@ rules:
       - star-579#3
       - star-579#7
   - rule: IF unknown, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
-    support: 5
-    probability: 0.5556
+    support: 120
+    probability: 0.3484
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.2222
-      what_was_your_mother_s_maiden_name: 0.2222
+      what_was_your_mother_s_maiden_name: 0.1409
+      i_am_sorry_i_don_t_quite_understand: 0.1257
     source: compiled
     evidence:
       - star-579#3
       - star-741#2
       - star-1331#6
   - rule: IF unknown, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 13
-    probability: 0.4483
+    support: 192
+    probability: 0.4217
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.3103
-      your_report_has_been_successfully_submitted: 0.1034
+      i_am_sorry_i_don_t_quite_understand: 0.2555
     source: compiled
     evidence:
       - star-579#7
       - star-719#6
       - star-828#6
-  - rule: IF unknown, after i_am_sorry_but_i_cannot_authenticate THEN say thank_you_and_goodbye
-    support: 14
-    probability: 0.2188
+  - rule: IF unknown, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
+    support: 147
+    probability: 0.2006
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1562
-      is_there_anything_else_that_i_can: 0.1562
-      i_am_sorry_but_i_cannot_authenticate: 0.1406
+      i_am_sorry_i_don_t_quite_understand: 0.1754
+    source: compiled
+    evidence:
+      - star-601#5
+      - star-1045#7
+      - star-1185#3
+  - rule: IF unknown, after thank_you_and_goodbye THEN say thank_you_and_goodbye
+    support: 159
+    probability: 0.2951
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1742
+      i_am_sorry_but_i_cannot_authenticate: 0.1209
+    source: compiled
+    evidence:
+      - star-601#7
+      - star-648#6
+      - star-718#5
+  - rule: IF unknown, after i_am_sorry_but_i_cannot_authenticate THEN say thank_you_and_goodbye
+    support: 83
+    probability: 0.189
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1658
+      is_there_anything_else_that_i_can: 0.1488
+      i_am_sorry_but_i_cannot_authenticate: 0.1283
     source: compiled
     evidence:
       - star-607#4
       - star-607#7
       - star-680#8
-  - rule: IF unknown, after could_you_provide_your_date_of_birth_please THEN say could_you_provide_your_date_of_birth_please
-    support: 17
-    probability: 0.2833
+  - rule: IF unknown, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
+    support: 92
+    probability: 0.2367
     alternatives:
-      what_was_your_mother_s_maiden_name: 0.2667
-      i_am_sorry_but_i_cannot_authenticate: 0.2
-      i_am_sorry_i_don_t_quite_understand: 0.1167
+      could_you_provide_your_date_of_birth_please: 0.2302
+      i_am_sorry_but_i_cannot_authenticate: 0.1879
+      i_am_sorry_i_don_t_quite_understand: 0.1083
     source: compiled
     evidence:
       - star-618#4
       - star-681#3
       - star-747#4
   - rule: IF unknown, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
-    support: 32
-    probability: 0.4571
+    support: 141
+    probability: 0.4658
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1857
-      thank_you_and_goodbye: 0.1714
-      your_report_has_been_successfully_submitted: 0.1571
+      i_am_sorry_i_don_t_quite_understand: 0.1847
+      thank_you_and_goodbye: 0.1762
+      your_report_has_been_successfully_submitted: 0.1425
     source: compiled
     evidence:
       - star-646#6
       - star-681#6
       - star-713#5
   - rule: IF unknown, after and_what_was_the_name_of_the_pet THEN say and_what_was_the_name_of_the_pet
-    support: 4
-    probability: 0.3333
+    support: 24
+    probability: 0.1899
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.1667
-      could_you_provide_your_date_of_birth_please: 0.1667
-      i_am_sorry_but_i_cannot_authenticate: 0.1667
+      i_am_sorry_but_i_cannot_authenticate: 0.1888
+      your_report_has_been_successfully_submitted: 0.1699
+      could_you_provide_a_detailed_fraud_report_now: 0.1216
     source: compiled
     evidence:
       - star-677#4
       - star-815#5
       - star-815#6
   - rule: IF unknown, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
-    support: 13
-    probability: 0.5652
+    support: 94
+    probability: 0.5078
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1304
-      what_was_your_mother_s_maiden_name: 0.1304
+      i_am_sorry_i_don_t_quite_understand: 0.1171
     source: compiled
     evidence:
       - star-749#5
       - star-808#5
       - star-1320#5
-  - rule: IF unknown, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
-    support: 4
-    probability: 0.4444
+  - rule: IF unknown, after date_of_birth_and_answer_to_your_security THEN say date_of_birth_and_answer_to_your_security
+    support: 6
+    probability: 0.1253
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.3333
-      could_you_provide_a_detailed_fraud_report_now: 0.2222
+      your_report_has_been_successfully_submitted: 0.1113
+      could_you_provide_a_detailed_fraud_report_now: 0.1044
+      could_you_provide_your_date_of_birth_please: 0.103
+    source: compiled
+    evidence:
+      - star-828#4
+      - star-1336#4
+      - star-2509#5
+  - rule: IF unknown, after hello_how_can_i_help THEN say could_i_get_your_full_name_please
+    support: 65
+    probability: 0.3014
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1547
+      full_name_account_number_and_pin: 0.1204
+    source: compiled
+    evidence:
+      - star-828#7
+      - star-1246#4
+      - star-2126#1
+  - rule: IF unknown, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
+    support: 103
+    probability: 0.4918
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2389
+      could_you_provide_a_detailed_fraud_report_now: 0.1196
     source: compiled
     evidence:
       - star-1172#5
       - star-1190#5
       - star-1215#3
+  - rule: IF unknown, after you_stated_you_lost_your_debit_card THEN say is_there_anything_else_that_i_can
+    support: 61
+    probability: 0.2613
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.2068
+    source: compiled
+    evidence:
+      - star-1216#4
+      - star-2170#7
+      - star-4464#7
+  - rule: IF unknown, after i_need_it_to_authenticate_your_account THEN say is_there_anything_else_that_i_can
+    support: 63
+    probability: 0.261
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1995
+      your_report_has_been_successfully_submitted: 0.1332
+    source: compiled
+    evidence:
+      - star-1805#8
+      - star-2647#7
+      - star-3414#7
+  - rule: IF unknown, after i_m_sorry_i_cannot_do_more_without THEN say thank_you_and_goodbye
+    support: 67
+    probability: 0.3465
+    alternatives:
+      i_m_sorry_i_cannot_do_more_without: 0.1219
+      wait: 0.1097
+      is_there_anything_else_that_i_can: 0.1094
+    source: compiled
+    evidence:
+      - star-2234#8
+      - star-2655#6
+      - star-3380#7
   - rule: IF unknown, after your_current_balance_is_660_in_credit THEN say is_there_anything_else_that_i_can
-    support: 3
-    probability: 1.0
+    support: 80
+    probability: 0.6221
+    alternatives:
+      thank_you_and_goodbye: 0.2412
+      i_am_sorry_i_don_t_quite_understand: 0.1084
     source: compiled
     evidence:
       - star-2574#6
       - star-2824#5
       - star-2953#6
+  - rule: IF unknown, after unfortunately_i_cannot_find_your_account THEN say thank_you_and_goodbye
+    support: 68
+    probability: 0.3776
+    alternatives:
+      is_there_anything_else_that_i_can: 0.265
+    source: compiled
+    evidence:
+      - star-3083#7
+      - star-4222#7
+      - star-4560#8
   - rule: IF unknown, topic closing THEN say thank_you_and_goodbye
     support: 104
     probability: 0.2723

@@ -36,6 +36,7 @@ compiled:
     topic_actions: true
     rules: smoothed
     after_rules: true
+    after_choice: product
     answer_families: true
     family_distance: 0.3
     topic_rule_check: true
@@ -53,7 +54,7 @@ compiled:
     customer_clustered: 0.9145
     agent_clustered: 0.9963
     topics: 5
-    rules: 463
+    rules: 1079
 matcher:
   threshold: 0.2
   keyword_weight: 0.5
@@ -1477,6 +1478,12 @@ actions:
     size: 9
     examples:
       - Ah, yes from May 14th to 17th
+  why:
+    role: customer
+    says: Why
+    size: 8
+    examples:
+      - Why
   hello_can_you_help_me_find_a_hotel:
     role: customer
     says: Hello, can you help me find a hotel?
@@ -1871,6 +1878,12 @@ actions:
     examples:
       - That's it! I appreciate it.
       - Yes. I appreciate it.
+  that_s_fine_i_ve_just_read:
+    role: customer
+    says: That's fine, I've just read on a blog that Shayside Inn is the place to stay! I want to stay there on the same dates.
+    size: 5
+    examples:
+      - That's fine, I've just read on a blog that Shayside Inn is the place to stay! I want to stay there on the same dates.
   may_5th_actually_a_friend_recommended:
     role: customer
     says: May 5th. Actually a friend recommended the Shadyside Inn, let me do that one instead.
@@ -2152,6 +2165,12 @@ actions:
     size: 23
     examples:
       - The 'Hyatt Hotel' has an average rating of 2
+  the_shadyside_inn_has_an_average_rating_4:
+    role: agent
+    says: The 'Shadyside Inn' has an average rating of 1
+    size: 23
+    examples:
+      - The 'Shadyside Inn' has an average rating of 1
   the_hilton_hotel_has_an_average_rating_4:
     role: agent
     says: The 'Hilton Hotel' has an average rating of 2
@@ -2276,6 +2295,12 @@ actions:
       - OK, I have found the 'Hilton Hotel', located North. It is in the Cheap price category and has an average rating of 1.
       - OK, I have found the 'Hilton Hotel', located North. It is in the Cheap price category and has an average rating of 2.
       - OK, I have found the 'Hilton Hotel', located North. It is in the Cheap price category and has an average rating of 3.
+  the_shadyside_inn_has_an_average_rating_5:
+    role: agent
+    says: The 'Shadyside Inn' has an average rating of 4
+    size: 17
+    examples:
+      - The 'Shadyside Inn' has an average rating of 4
   ok_i_have_found_the_hyatt_hotel_located_3:
     role: agent
     says: OK, I have found the 'Hyatt Hotel', located South. It is in the Cheap price category and has an average rating of 3.
@@ -2290,6 +2315,27 @@ actions:
       - OK, I have found the 'Hilton Hotel', located South. It is in the Cheap price category and has an average rating of 1.
       - OK, I have found the 'Hilton Hotel', located South. It is in the Cheap price category and has an average rating of 2.
       - OK, I have found the 'Hilton Hotel', located South. It is in the Cheap price category and has an average rating of 4.
+  the_hyatt_has_a_rating:
+    role: agent
+    says: The Hyatt has a rating of 4.
+    size: 16
+    examples:
+      - The Hyatt has a rating of 4.
+      - Hyatt has a rating of 1
+  the_hyatt_in_the_east_is_rated:
+    role: agent
+    says: The Hyatt in the East is rated a 4
+    size: 16
+    examples:
+      - The Hyatt in the East is rated a 4
+      - The Shadyside Inn in the East is rated a 5
+      - Hyatt in the East is rated on average a 5.
+  unfortunately_there_are_no_hotels_that_match:
+    role: agent
+    says: Unfortunately there are no hotels that match your search. Would you like to change any of your criteria?
+    size: 15
+    examples:
+      - Unfortunately there are no hotels that match your search. Would you like to change any of your criteria?
   ok_i_have_found_the_hyatt_hotel_located_4:
     role: agent
     says: OK, I have found the 'Hyatt Hotel', located Center. It is in the Expensive price category and has an average rating of 4.
@@ -2331,6 +2377,16 @@ actions:
       - OK, can I have your name please?
       - Sure, can I have your name please?
       - Hi, Can I have your name please?
+  any_special_requests:
+    role: agent
+    says: Any special requests?
+    size: 14
+    examples:
+      - Any special requests?
+      - Any special request ?
+      - special request?
+      - Are there any special requests?
+      - Would you like to add any special requests
   ok_i_have_found_the_hyatt_hotel_located_5:
     role: agent
     says: OK, I have found the 'Hyatt Hotel', located East. It is in the Moderate price category and has an average rating of 2.
@@ -2404,6 +2460,28 @@ actions:
       - Your request has been submitted successfully. A member of the service team will knock on the door of room 450 at 2 am!
       - Your request has been submitted successfully. A member of the service team will knock on the door of room 450 at 6 am!
       - Your request has been submitted successfully. A member of the service team will knock on the door of room 450 at 9 am!
+  that_sounds_fun_enjoy:
+    role: agent
+    says: that sounds fun, enjoy!
+    size: 12
+    examples:
+      - that sounds fun, enjoy!
+      - That sounds fun!
+      - Sounds fun! Enjoy it.
+  do_you_have_any_special_requests_2:
+    role: agent
+    says: Do you have any special requests that you want to let the hotel know about?
+    size: 12
+    examples:
+      - Do you have any special requests that you want to let the hotel know about?
+  you_re_welcome_can_i_help:
+    role: agent
+    says: You're welcome. Can I help you with anything else?
+    size: 12
+    examples:
+      - You're welcome. Can I help you with anything else?
+      - Can I help you with anything else?
+      - Reservation confirmed. Can I help you with anything else?
   ok_i_have_found_the_hilton_hotel_located_3:
     role: agent
     says: OK, I have found the 'Hilton Hotel', located East. It is in the Expensive price category and has an average rating of 3.
@@ -2416,6 +2494,13 @@ actions:
       - OK, I have found the 'Hyatt Hotel', located East. It is in the Expensive price category and has an average rating of 3.
       - OK, I have found the 'Hyatt Hotel', located East. It is in the Expensive price category and has an average rating of 1.
       - OK, I have found the 'Hyatt Hotel', located East. It is in the Expensive price category and has an average rating of 4.
+  yes_what_dates_do_you_want_to_book:
+    role: agent
+    says: Yes, what dates do you want to book?
+    size: 11
+    examples:
+      - Yes, what dates do you want to book?
+      - Hyatt is available for those dates, do you want to book?
   do_you_have_any_customer_requests:
     role: agent
     says: Do you have any customer requests?
@@ -2425,6 +2510,14 @@ actions:
       - Do you have any customer requests?
       - Do you have any particular customer requests?
       - Do you have any specific customer requests?
+  the_hyatt_is_available_then_should_i_book:
+    role: agent
+    says: The Hyatt is available then. Should I book it for you?
+    size: 11
+    examples:
+      - The Hyatt is available then. Should I book it for you?
+      - Shadyside Inn is available to book, should I book it for you?
+      - It is available should I book it?
   ok_i_have_found_the_shadyside_inn_located:
     role: agent
     says: OK, I have found the 'Shadyside Inn', located East. It is in the Cheap price category and has an average rating of 2.
@@ -2473,12 +2566,44 @@ actions:
       - OK, I have found the 'Old Town Inn', located North. It is in the Expensive price category and has an average rating of 2.
       - OK, I have found the 'Old Town Inn', located North. It is in the Expensive price category and has an average rating of 1.
       - OK, I have found the 'Old Town Inn', located North. It is in the Expensive price category and has an average rating of 3.
+  you_re_welcome_have_a_good_day_goodbye:
+    role: agent
+    says: You're welcome. Have a good day. Goodbye.
+    size: 10
+    examples:
+      - You're welcome. Have a good day. Goodbye.
+      - You're welcome. Have a good trip. Goodbye.
+      - You're welcome. Have a great day
+  start_and_end_dates:
+    role: agent
+    says: start and end dates
+    size: 10
+    examples:
+      - Start and end date?
+      - start and end dates
+      - Start and end day
+      - Start and end day please
   could_you_provide_your_room_number_please:
     role: agent
     says: Could you provide your room number, please?
     size: 10
     examples:
       - Could you provide your room number, please?
+  do_you_have_any_preferences_ratingwise:
+    role: agent
+    says: Do you have any preferences ratingwise?
+    size: 10
+    examples:
+      - Do you have any preferences ratingwise?
+  the_old_town_inn_is_in_the_cheap:
+    role: agent
+    says: The 'Old Town Inn' is in the Cheap price range
+    size: 10
+    examples:
+      - The 'Old Town Inn' is in the Cheap price range
+      - The 'Shadyside Inn' is in the Cheap price range
+      - The 'Old Town Inn' is in the Cheap price range, and has an average rating of 1.
+      - The 'Hilton Hotel' is in the Cheap price range
   ok_i_have_found_the_shadyside_inn_located_3:
     role: agent
     says: OK, I have found the 'Shadyside Inn', located Center. It is in the Expensive price category and has an average rating of 4.
@@ -2539,6 +2664,15 @@ actions:
       - Would you like to try a different location?
       - Would you like me to try a different time?
       - Would you like to try different dates?
+  the_old_town_inn_is_in_the_moderate:
+    role: agent
+    says: The 'Old Town Inn' is in the Moderate price range
+    size: 9
+    examples:
+      - The 'Old Town Inn' is in the Moderate price range
+      - The 'Shadyside Inn' is in the Moderate price range
+      - The 'Hilton Hotel' is in the Moderate price range
+      - The 'Hyatt Hotel' is in the Moderate price range
   ok_i_have_found_the_hyatt_hotel_located_8:
     role: agent
     says: OK, I have found the 'Hyatt Hotel', located West. It is in the Moderate price category and has an average rating of 2.
@@ -2594,14 +2728,14 @@ actions:
       - OK, I have found the 'Shadyside Inn', located Center. It is in the Moderate price category and has an average rating of 4.
       - OK, I have found the 'Shadyside Inn', located Center. It is in the Moderate price category and has an average rating of 5.
       - OK, I have found the 'Shadyside Inn', located Center. It is in the Moderate price category and has an average rating of 2.
-  do_you_have_any_other_requests:
+  the_hyatt_hotel_is_in_the_expensive_price:
     role: agent
-    says: Do you have any other requests?
+    says: The 'Hyatt Hotel' is in the Expensive price range
     size: 8
     examples:
-      - Do you have any other requests?
-      - Any other requests?
-      - Of course. Do you have any other requests?
+      - The 'Hyatt Hotel' is in the Expensive price range
+      - The 'Hilton Hotel' is in the Expensive price range
+      - The 'Old Town Inn' is in the Expensive price range
   ok_i_have_found_the_hilton_hotel_located_5:
     role: agent
     says: OK, I have found the 'Hilton Hotel', located West. It is in the Cheap price category and has an average rating of 3.
@@ -2686,6 +2820,19 @@ actions:
       - OK, I have found the 'Old Town Inn', located North. It is in the Cheap price category and has an average rating of 5.
       - OK, I have found the 'Old Town Inn', located North. It is in the Cheap price category and has an average rating of 1.
       - OK, I have found the 'Old Town Inn', located North. It is in the Cheap price category and has an average rating of 4.
+  the_hyatt_in_the_north_has_an_average:
+    role: agent
+    says: The Hyatt in the north has an average rating of 1. Can I look up anything else?
+    size: 8
+    examples:
+      - The Hyatt in the north has an average rating of 1. Can I look up anything else?
+  the_hyatt_hotel_in_the_center_of_town:
+    role: agent
+    says: The Hyatt Hotel in the center of town has a rating of 5
+    size: 8
+    examples:
+      - The Hyatt Hotel in the center of town has a rating of 5
+      - The rating of the Hyatt Hotel in the Center of town is a 5 also.
   hi_what_is_your_name:
     role: agent
     says: Hi, What is your name?
@@ -2693,6 +2840,15 @@ actions:
     examples:
       - Hi, What is your name?
       - Hello, What is your name?
+  ok_i_have_found_the_shadyside_inn_located_10:
+    role: agent
+    says: OK, I have found the 'Shadyside Inn', located East. It is in the Expensive price category and has an average rating of 1.
+    size: 7
+    examples:
+      - OK, I have found the 'Shadyside Inn', located East. It is in the Expensive price category and has an average rating of 1.
+      - OK, I have found the 'Shadyside Inn', located East. It is in the Expensive price category and has an average rating of 5.
+      - OK, I have found the 'Old Town Inn', located East. It is in the Expensive price category and has an average rating of 1.
+      - OK, I have found the 'Old Town Inn', located East. It is in the Expensive price category and has an average rating of 5.
   ok_i_have_found_the_old_town_inn_3:
     role: agent
     says: OK, I have found the 'Old Town Inn', located Center. It is in the Cheap price category and has an average rating of 2.
@@ -2703,6 +2859,20 @@ actions:
       - OK, I have found the 'Shadyside Inn', located Center. It is in the Cheap price category and has an average rating of 2.
       - OK, I have found the 'Shadyside Inn', located Center. It is in the Cheap price category and has an average rating of 4.
       - OK, I have found the 'Shadyside Inn', located Center. It is in the Cheap price category and has an average rating of 3.
+  the_hyatt_hotel_in_the_west:
+    role: agent
+    says: The Hyatt Hotel in the West has an average rating of 5.
+    size: 7
+    examples:
+      - The Hyatt Hotel in the West has an average rating of 5.
+      - The Hyatt Hotel in the West has a 5 rating.
+      - The Hyatt West has an average rating of 5.
+  name_location_cost_rating:
+    role: agent
+    says: Name, location cost rating?
+    size: 7
+    examples:
+      - Name, location cost rating?
   there_are_a_lot_of_great_amenities:
     role: agent
     says: There are a lot of great amenities in the area.
@@ -2717,12 +2887,47 @@ actions:
       - Good bye.
       - Good bye and thank you
       - You're welcome. Good bye.
+  reservation_confirmed_with_a_request_for_extra:
+    role: agent
+    says: Reservation confirmed with a request for extra towels. I hope you have a pleasant stay.
+    size: 6
+    examples:
+      - Reservation confirmed with a request for extra towels. I hope you have a pleasant stay.
+      - Sounds interesting. Reservation confirmed. I hope you have a pleasant stay.
   unfortunately_there_are_no_services_available:
     role: agent
     says: Unfortunately there are no services available that match your search. Would you like to change any of your criteria?
     size: 6
     examples:
       - Unfortunately there are no services available that match your search. Would you like to change any of your criteria?
+  hello_those_dates_are_available_shall_i_book:
+    role: agent
+    says: Hello. Those dates are available. Shall I book this for you?
+    size: 6
+    examples:
+      - Hello. Those dates are available. Shall I book this for you?
+      - Those dates are available at Old Town Inn. Shall I book this for you?
+      - Great, those dates are available. Shall I book the reservation for you?
+      - Shall I book this?
+  the_hilton_is_available_for_those_dates:
+    role: agent
+    says: The Hilton is available for those dates
+    size: 6
+    examples:
+      - The Hilton is available for those dates
+      - The Hilton is available for those dates. Can I book that for you?
+  the_hotel_is_called_old_town_inn:
+    role: agent
+    says: The hotel is called 'Old Town Inn'.
+    size: 5
+    examples:
+      - The hotel is called 'Old Town Inn'.
+      - The hotel is called 'Shadyside Inn'.
+      - The hotel is called 'Hyatt Hotel'.
+  wait:
+    role: agent
+    says: ''
+    motion: wait
 topics:
   rated:
     actions:
@@ -2740,6 +2945,8 @@ topics:
       - the_hilton_hotel_has_an_average_rating_5
       - the_hyatt_hotel_has_an_average_rating_3
       - the_old_town_inn_has_an_average_rating_5
+      - the_hyatt_has_a_rating
+      - the_hyatt_in_the_east_is_rated
       - thank_you_for_your_help_goodbye
       - what_s_it_s_rating
       - thanks_so_much
@@ -2758,8 +2965,11 @@ topics:
       - thanks_for_all_the_help_that_s_all
       - no_that_s_all_i_needed
       - what_is_the_rating_of_the_hyatt_hotel
+      - the_shadyside_inn_has_an_average_rating_5
       - my_partner_doesn_t_like_the_franchise
       - i_just_remembered_my_friend_stayed
+      - the_shadyside_inn_has_an_average_rating_4
+      - the_old_town_inn_is_in_the_moderate
       - what_is_the_rating_of_old_town_inn
       - the_old_town_inn_has_an_average_rating_2
       - please_compare_the_rating_of_the_shadyside_inn
@@ -2784,10 +2994,14 @@ topics:
       - my_partner_actually_doesn_t_like_hilton_what
       - thank_you_for_your_help
       - thanks_so_much_for_your_help
+      - the_hyatt_hotel_in_the_west
+      - that_sounds_fun_enjoy
       - is_there_a_shadyside_inn_in_the_east
       - i_just_remembered_that_the_west_part
       - now_can_you_get_the_rating
+      - the_hyatt_hotel_is_in_the_expensive_price
       - there_are_a_lot_of_great_amenities
+      - the_hyatt_hotel_in_the_center_of_town
     triggers:
       - goodbye_2
       - the_old_town_inn_has_an_average_rating
@@ -2803,13 +3017,22 @@ topics:
       - the_shadyside_inn_has_an_average_rating_3
       - the_hilton_hotel_has_an_average_rating_3
       - the_hyatt_hotel_has_an_average_rating_2
+      - the_shadyside_inn_has_an_average_rating_4
       - the_hilton_hotel_has_an_average_rating_4
       - the_hyatt_hotel_has_an_average_rating_3
       - the_hyatt_hotel_has_an_average_rating_4
       - the_hilton_hotel_has_an_average_rating_5
       - the_hyatt_hotel_has_an_average_rating_5
       - the_old_town_inn_has_an_average_rating_5
+      - the_shadyside_inn_has_an_average_rating_5
+      - the_hyatt_has_a_rating
+      - the_hyatt_in_the_east_is_rated
       - the_hotel_is_south
+      - that_sounds_fun_enjoy
+      - the_old_town_inn_is_in_the_moderate
+      - the_hyatt_hotel_is_in_the_expensive_price
+      - the_hyatt_hotel_in_the_center_of_town
+      - the_hyatt_hotel_in_the_west
       - there_are_a_lot_of_great_amenities
   closing:
     actions:
@@ -2824,6 +3047,8 @@ topics:
       - i_m_very_sorry_but_there_is_no_4
       - is_there_anything_else_i_can
       - i_am_sorry_i_don_t_quite_understand_2
+      - unfortunately_there_are_no_hotels_that_match
+      - do_you_have_any_special_requests_2
       - would_you_like_to_try_a_different_hotel
       - actually_it_was_an_old_town
       - that_s_okay_thanks_for_trying_goodbye
@@ -2884,6 +3109,10 @@ topics:
       - perfect_thanks
       - ok_then_nevermind_good_bye
       - the_room_is_available_would
+      - hello_those_dates_are_available_shall_i_book
+      - the_hyatt_is_available_then_should_i_book
+      - reservation_confirmed_with_a_request_for_extra
+      - you_re_welcome_can_i_help
       - good_bye
     triggers:
       - well_now_i_just_got_a_text
@@ -2913,11 +3142,17 @@ topics:
       - the_room_is_available_would
       - i_am_sorry_i_don_t_quite_understand_2
       - is_there_anything_else_i_can
+      - unfortunately_there_are_no_hotels_that_match
       - your_request_has_been_submitted_successfully
       - your_request_has_been_submitted_successfully_2
+      - do_you_have_any_special_requests_2
+      - you_re_welcome_can_i_help
+      - the_hyatt_is_available_then_should_i_book
       - your_request_has_been_submitted_successfully_4
       - would_you_like_to_try_a_different_hotel
       - good_bye
+      - reservation_confirmed_with_a_request_for_extra
+      - hello_those_dates_are_available_shall_i_book
   opening:
     actions:
       - may_i_have_your_name_please
@@ -2958,10 +3193,11 @@ topics:
       - hi_i_need_to_find_a_moderate_hotel
       - may_5th_actually_a_friend_recommended
       - hi_what_is_your_name
-      - do_you_have_any_other_requests
       - do_you_have_any_customer_requests
       - hello_can_i_have_your_name_please
+      - start_and_end_dates
       - ok_i_have_found_the_shadyside_inn_located_6
+      - the_hotel_is_called_old_town_inn
     triggers:
       - hello
       - hi_i_need_a_hotel_reservation
@@ -2981,9 +3217,10 @@ topics:
       - hello_can_i_have_your_name_please
       - do_you_have_any_requests
       - do_you_have_any_customer_requests
-      - do_you_have_any_other_requests
+      - start_and_end_dates
       - ok_i_have_found_the_shadyside_inn_located_6
       - hi_what_is_your_name
+      - the_hotel_is_called_old_town_inn
   category:
     actions:
       - ok_i_have_found_the_hyatt_hotel_located_2
@@ -3062,69 +3299,135 @@ rules:
       - star-594#6
       - star-651#6
   - rule: IF customer yes_i_don_t_really_want_to_go, after i_m_very_sorry_but_there_is_no_4 THEN say thank_you_and_goodbye
-    support: 2
-    probability: 1.0
+    support: 33
+    probability: 0.3037
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2119
+      i_am_sorry_i_don_t_quite_understand_2: 0.135
+      alright_the_hilton_hotel_ticks_all: 0.1077
     source: compiled
     evidence:
       - star-587#6
       - star-958#6
       - star-1136#6
   - rule: IF customer yes_i_don_t_really_want_to_go, after when_are_you_arriving THEN say alright_the_hilton_hotel_ticks_all
-    support: 2
-    probability: 1.0
+    support: 27
+    probability: 0.4633
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1488
     source: compiled
     evidence:
       - star-594#6
       - star-1400#6
   - rule: IF customer yes_i_don_t_really_want_to_go, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
-    support: 8
-    probability: 0.7273
+    support: 65
+    probability: 0.4462
     alternatives:
-      is_there_anything_else_that_i_can: 0.2727
+      is_there_anything_else_that_i_can: 0.1458
+      ok_i_ve_successfully_completed_this_hotel: 0.1122
     source: compiled
     evidence:
       - star-651#6
       - star-716#6
       - star-859#6
   - rule: IF customer yes_i_don_t_really_want_to_go, after alright_the_old_town_inn_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
-    support: 4
-    probability: 0.6667
+    support: 23
+    probability: 0.4396
     alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.3333
+      ok_i_ve_successfully_completed_this_hotel: 0.4166
     source: compiled
     evidence:
       - star-734#6
       - star-2040#6
       - star-3558#6
   - rule: IF customer yes_i_don_t_really_want_to_go, after alright_the_shadyside_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 4
-    probability: 1.0
+    support: 39
+    probability: 0.5705
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.2414
     source: compiled
     evidence:
       - star-925#6
       - star-1247#6
       - star-2160#6
-  - rule: IF customer yes_i_don_t_really_want_to_go, after alright_the_hilton_hotel_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
-    support: 3
-    probability: 0.4286
+  - rule: IF customer yes_i_don_t_really_want_to_go, after the_hilton_is_available_for_those_dates THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 20
+    probability: 0.5317
     alternatives:
-      alright_the_hilton_hotel_ticks_all: 0.2857
-      ok_i_ve_successfully_completed_this_hotel: 0.2857
+      the_hilton_is_available_for_those_dates: 0.2066
+      alright_the_old_town_inn_ticks_all: 0.1298
+    source: compiled
+    evidence:
+      - star-927#6
+      - star-4366#7
+  - rule: IF customer yes_i_don_t_really_want_to_go, after alright_the_hilton_hotel_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
+    support: 25
+    probability: 0.3895
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.384
+      alright_the_hilton_hotel_ticks_all: 0.1704
     source: compiled
     evidence:
       - star-971#6
       - star-971#7
       - star-1289#6
   - rule: IF customer yes_i_don_t_really_want_to_go, after alright_the_hyatt_hotel_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 4
-    probability: 0.6667
+    support: 34
+    probability: 0.4496
     alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.3333
+      i_m_sorry_but_your_booking_request_failed: 0.2827
+      alright_the_hyatt_hotel_ticks_all: 0.106
     source: compiled
     evidence:
       - star-1153#6
       - star-1533#6
       - star-2058#6
+  - rule: IF customer yes_i_don_t_really_want_to_go, after i_m_sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
+    support: 47
+    probability: 0.331
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.1618
+      is_there_anything_else_that_i_can: 0.1391
+      ok_i_ve_successfully_completed_this_hotel: 0.1272
+    source: compiled
+    evidence:
+      - star-1891#6
+      - star-3876#7
+      - star-4508#7
+  - rule: IF customer yes_i_don_t_really_want_to_go, after ok_i_have_found_the_shadyside_inn_located_8 THEN say i_am_sorry_i_don_t_quite_understand
+    support: 2
+    probability: 0.3084
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.1595
+    source: compiled
+    evidence:
+      - star-3491#5
+  - rule: IF customer yes_i_don_t_really_want_to_go, after ok_i_have_found_the_shadyside_inn_located_3 THEN say would_you_like_to_search_for_any_more
+    support: 4
+    probability: 0.3407
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2749
+    source: compiled
+    evidence:
+      - star-3756#5
+  - rule: IF customer yes_i_don_t_really_want_to_go, after the_hyatt_is_available_then_should_i_book THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 20
+    probability: 0.3508
+    alternatives:
+      do_you_have_any_special_requests_2: 0.1373
+      you_re_welcome_can_i_help: 0.1373
+      alright_the_old_town_inn_ticks_all: 0.1198
+    source: compiled
+    evidence:
+      - star-3937#6
+  - rule: IF customer yes_i_don_t_really_want_to_go, after ok_i_have_found_the_shadyside_inn_located_6 THEN say would_you_like_to_search_for_any_more
+    support: 4
+    probability: 0.412
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1045
+    source: compiled
+    evidence:
+      - star-4040#5
   - rule: IF customer yes_i_don_t_really_want_to_go, topic closing THEN say ok_i_ve_successfully_completed_this_hotel
     support: 36
     probability: 0.1282
@@ -3158,53 +3461,114 @@ rules:
       - star-587#4
       - star-651#4
   - rule: IF customer there_is_this_great_travel_blog, after alright_the_hyatt_hotel_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
-    support: 3
-    probability: 0.6
+    support: 28
+    probability: 0.2562
     alternatives:
-      i_am_sorry_i_don_t_quite_understand_2: 0.4
+      i_am_sorry_i_don_t_quite_understand_2: 0.2241
+      ok_i_ve_successfully_completed_this_hotel: 0.1565
+      i_m_sorry_but_your_booking_request_failed: 0.1219
     source: compiled
     evidence:
       - star-583#5
       - star-716#4
       - star-1163#4
   - rule: IF customer there_is_this_great_travel_blog, after alright_the_hilton_hotel_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
-    support: 4
-    probability: 0.3333
+    support: 18
+    probability: 0.2806
     alternatives:
-      is_there_anything_else_that_i_can: 0.25
-      the_room_is_available_would: 0.25
-      alright_the_hilton_hotel_ticks_all: 0.1667
+      the_room_is_available_would: 0.1882
+      alright_the_hilton_hotel_ticks_all: 0.1631
+      is_there_anything_else_that_i_can: 0.1456
     source: compiled
     evidence:
       - star-587#4
       - star-958#4
       - star-971#4
   - rule: IF customer there_is_this_great_travel_blog, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 3
-    probability: 0.4286
+    support: 19
+    probability: 0.2344
     alternatives:
-      i_am_sorry_i_don_t_quite_understand_2: 0.2857
-      is_there_anything_else_that_i_can: 0.2857
+      is_there_anything_else_that_i_can: 0.2042
+      i_am_sorry_i_don_t_quite_understand_2: 0.187
     source: compiled
     evidence:
       - star-651#4
       - star-1021#4
       - star-1147#4
   - rule: IF customer there_is_this_great_travel_blog, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 2
-    probability: 1.0
+    support: 28
+    probability: 0.5233
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.1734
     source: compiled
     evidence:
       - star-989#4
       - star-1418#4
+  - rule: IF customer there_is_this_great_travel_blog, after may_i_have_your_name_please THEN say alright_the_hyatt_hotel_ticks_all
+    support: 57
+    probability: 0.4156
+    alternatives:
+      what_hotel_would_you_like_to_stay: 0.1952
+      when_are_you_arriving: 0.1644
+    source: compiled
+    evidence:
+      - star-1196#4
   - rule: IF customer there_is_this_great_travel_blog, after alright_the_shadyside_inn_ticks_all THEN say alright_the_shadyside_inn_ticks_all
-    support: 2
-    probability: 1.0
+    support: 30
+    probability: 0.3017
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.2434
+      ok_i_ve_successfully_completed_this_hotel: 0.2023
+      that_sounds_fun_enjoy: 0.1172
     source: compiled
     evidence:
       - star-1277#4
       - star-1794#4
       - star-4508#6
+  - rule: IF customer there_is_this_great_travel_blog, after when_will_you_be_leaving_again THEN say alright_the_hyatt_hotel_ticks_all
+    support: 20
+    probability: 0.2447
+    alternatives:
+      the_room_is_available_would: 0.2094
+      do_you_have_any_special_requests: 0.183
+      when_are_you_arriving: 0.1043
+    source: compiled
+    evidence:
+      - star-1308#4
+      - star-1378#4
+      - star-3030#5
+  - rule: IF customer there_is_this_great_travel_blog, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 28
+    probability: 0.2747
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.2176
+      alright_the_old_town_inn_ticks_all: 0.156
+      is_there_anything_else_that_i_can: 0.1425
+    source: compiled
+    evidence:
+      - star-1800#4
+      - star-2064#4
+      - star-2177#4
+  - rule: IF customer there_is_this_great_travel_blog, after the_hilton_is_available_for_those_dates THEN say alright_the_hilton_hotel_ticks_all
+    support: 15
+    probability: 0.5486
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.2495
+    source: compiled
+    evidence:
+      - star-2312#4
+      - star-4827#4
+  - rule: IF customer there_is_this_great_travel_blog, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.2461
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2245
+      do_you_have_any_special_requests: 0.1276
+      the_room_is_available_would: 0.1016
+    source: compiled
+    evidence:
+      - star-3142#4
+      - star-4778#4
   - rule: IF customer there_is_this_great_travel_blog, topic opening THEN say when_are_you_arriving
     support: 11
     probability: 0.1621
@@ -3227,35 +3591,95 @@ rules:
       - star-583#6
       - star-651#5
       - star-716#5
-  - rule: IF customer well_now_i_just_got_a_text, after is_there_anything_else_that_i_can THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 3
-    probability: 0.4286
+  - rule: IF customer well_now_i_just_got_a_text, after is_there_anything_else_that_i_can THEN say i_m_very_sorry_but_there_is_no
+    support: 36
+    probability: 0.3396
     alternatives:
-      alright_the_hilton_hotel_ticks_all: 0.2857
-      i_m_very_sorry_but_there_is_no: 0.2857
+      alright_the_hilton_hotel_ticks_all: 0.247
+      ok_i_ve_successfully_completed_this_hotel: 0.2001
     source: compiled
     evidence:
       - star-651#5
       - star-859#5
       - star-1358#5
-  - rule: IF customer well_now_i_just_got_a_text, after i_m_sorry_but_your_booking_request_failed THEN say i_m_very_sorry_but_there_is_no_3
-    support: 3
-    probability: 0.6
+  - rule: IF customer well_now_i_just_got_a_text, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 22
+    probability: 0.4136
     alternatives:
-      alright_the_hyatt_hotel_ticks_all: 0.4
+      i_m_very_sorry_but_there_is_no: 0.1545
+      alright_the_old_town_inn_ticks_all: 0.1269
+    source: compiled
+    evidence:
+      - star-716#5
+  - rule: IF customer well_now_i_just_got_a_text, after i_m_sorry_but_your_booking_request_failed THEN say i_m_very_sorry_but_there_is_no_3
+    support: 26
+    probability: 0.3923
+    alternatives:
+      alright_the_hyatt_hotel_ticks_all: 0.232
+      ok_i_ve_successfully_completed_this_hotel: 0.1292
+      unfortunately_there_are_no_hotels_that_match: 0.121
     source: compiled
     evidence:
       - star-965#5
       - star-1247#5
       - star-1401#5
   - rule: IF customer well_now_i_just_got_a_text, after alright_the_shadyside_inn_ticks_all THEN say i_m_very_sorry_but_there_is_no_3
-    support: 3
-    probability: 1.0
+    support: 25
+    probability: 0.3773
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.2869
+      alright_the_old_town_inn_ticks_all: 0.184
     source: compiled
     evidence:
       - star-1211#5
       - star-1277#5
       - star-2984#5
+  - rule: IF customer well_now_i_just_got_a_text, after when_are_you_arriving THEN say alright_the_hilton_hotel_ticks_all
+    support: 32
+    probability: 0.3898
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.3594
+    source: compiled
+    evidence:
+      - star-1418#5
+  - rule: IF customer well_now_i_just_got_a_text, after the_hyatt_is_available_then_should_i_book THEN say alright_the_old_town_inn_ticks_all
+    support: 14
+    probability: 0.4031
+    alternatives:
+      do_you_have_any_special_requests_2: 0.2508
+      ok_i_ve_successfully_completed_this_hotel: 0.1926
+    source: compiled
+    evidence:
+      - star-1769#5
+  - rule: IF customer well_now_i_just_got_a_text, after what_hotel_would_you_like_to_stay THEN say i_m_very_sorry_but_there_is_no
+    support: 23
+    probability: 0.3656
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2318
+      ok_i_ve_successfully_completed_this_hotel: 0.1684
+    source: compiled
+    evidence:
+      - star-1853#5
+      - star-3572#5
+  - rule: IF customer well_now_i_just_got_a_text, after i_m_very_sorry_but_there_is_no THEN say alright_the_old_town_inn_ticks_all
+    support: 28
+    probability: 0.4556
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.3572
+    source: compiled
+    evidence:
+      - star-2040#5
+  - rule: IF customer well_now_i_just_got_a_text, after the_room_is_available_would THEN say the_hilton_is_available_for_those_dates
+    support: 2
+    probability: 0.2597
+    alternatives:
+      alright_the_shadyside_inn_ticks_all: 0.2526
+      i_m_very_sorry_but_there_is_no: 0.1544
+    source: compiled
+    evidence:
+      - star-2848#5
+      - star-3798#5
+      - star-4144#5
   - rule: IF customer well_now_i_just_got_a_text, topic opening THEN say may_i_have_your_name_please
     support: 9
     probability: 0.17
@@ -3278,8 +3702,10 @@ rules:
       - star-226#5
       - star-399#4
   - rule: IF customer yes_please, after at_what_time_would THEN say your_request_has_been_submitted_successfully_2
-    support: 2
-    probability: 1.0
+    support: 18
+    probability: 0.7677
+    alternatives:
+      unfortunately_there_are_no_services_available: 0.1573
     source: compiled
     evidence:
       - star-70#4
@@ -3297,18 +3723,69 @@ rules:
       - star-194#5
       - star-289#7
   - rule: IF customer no, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 5
-    probability: 0.625
+    support: 63
+    probability: 0.4539
     alternatives:
-      goodbye_2: 0.375
+      goodbye_2: 0.3345
     source: compiled
     evidence:
       - star-194#5
       - star-289#7
       - star-763#7
-  - rule: IF customer no, after would_you_like_to_search_for_any_more THEN say goodbye_2
+  - rule: IF customer no, after i_am_sorry_to_inform THEN say would_you_like_to_try_a_different_hotel
     support: 2
-    probability: 1.0
+    probability: 0.5212
+    alternatives:
+      thank_you_and_goodbye: 0.1607
+      is_there_anything_else_that_i_can: 0.1474
+    source: compiled
+    evidence:
+      - star-434#5
+      - star-2954#7
+  - rule: IF customer no, after ok_i_have_found_the_hilton_hotel_located THEN say ok_i_have_found_the_hyatt_hotel_located
+    support: 10
+    probability: 0.4998
+    alternatives:
+      goodbye_2: 0.3063
+    source: compiled
+    evidence:
+      - star-1438#3
+  - rule: IF customer no, after ok_i_have_found_the_hyatt_hotel_located THEN say ok_i_have_found_the_hyatt_hotel_located
+    support: 9
+    probability: 0.4919
+    alternatives:
+      goodbye_2: 0.1354
+    source: compiled
+    evidence:
+      - star-1438#4
+  - rule: IF customer no, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say ok_i_have_found_the_hilton_hotel_located_6
+    support: 11
+    probability: 0.601
+    alternatives:
+      goodbye_2: 0.1248
+    source: compiled
+    evidence:
+      - star-2684#1
+  - rule: IF customer no, after any_particular_location_you_would_like_to_stay THEN say ok_i_have_found_the_shadyside_inn_located
+    support: 9
+    probability: 0.4208
+    alternatives:
+      ok_i_have_found_the_shadyside_inn_located_6: 0.3895
+    source: compiled
+    evidence:
+      - star-2732#2
+      - star-3220#2
+  - rule: IF customer no, after what_price_range_are_you_looking THEN say ok_i_have_found_the_old_town_inn_2
+    support: 9
+    probability: 0.664
+    source: compiled
+    evidence:
+      - star-4089#4
+  - rule: IF customer no, after would_you_like_to_search_for_any_more THEN say goodbye_2
+    support: 18
+    probability: 0.5672
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.2562
     source: compiled
     evidence:
       - star-4235#2
@@ -3340,21 +3817,54 @@ rules:
       - star-68#4
       - star-160#5
       - star-216#5
+  - rule: IF customer thank, after your_request_has_been_submitted_successfully_3 THEN say thank_you_and_goodbye
+    support: 14
+    probability: 0.5783
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3104
+    source: compiled
+    evidence:
+      - star-216#5
   - rule: IF customer thank, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
-    support: 5
-    probability: 1.0
+    support: 60
+    probability: 0.6338
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1633
     source: compiled
     evidence:
       - star-456#6
       - star-461#5
       - star-1277#9
-  - rule: IF customer thank, after your_request_has_been_submitted_successfully THEN say thank_you_and_goodbye
-    support: 2
-    probability: 1.0
+  - rule: IF customer thank, after your_request_has_been_submitted_successfully_2 THEN say thank_you_and_goodbye
+    support: 16
+    probability: 0.5266
+    alternatives:
+      is_there_anything_else_that_i_can: 0.4307
     source: compiled
     evidence:
-      - star-537#5
-      - star-544#5
+      - star-539#5
+      - star-1828#2
+      - star-3656#6
+  - rule: IF customer thank, after alright_the_hyatt_hotel_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
+    support: 13
+    probability: 0.2561
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1764
+      ok_i_ve_successfully_completed_this_hotel: 0.1487
+      i_m_very_sorry_but_there_is_no: 0.1192
+    source: compiled
+    evidence:
+      - star-843#7
+  - rule: IF customer thank, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 23
+    probability: 0.2433
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.1429
+      is_there_anything_else_that_i_can: 0.1418
+      do_you_have_any_special_requests_2: 0.1391
+    source: compiled
+    evidence:
+      - star-3572#2
   - rule: IF customer what_about_the_old_town_inn THEN say the_old_town_inn_has_an_average_rating
     support: 17
     probability: 0.6538
@@ -3366,21 +3876,109 @@ rules:
       - star-127#3
       - star-220#3
       - star-626#6
-  - rule: IF customer what_about_the_old_town_inn, after the_hilton_hotel_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_4
+  - rule: IF customer what_about_the_old_town_inn, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
+    support: 27
+    probability: 0.2523
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2325
+      when_will_you_be_leaving_again: 0.1257
+      what_hotel_would_you_like_to_stay: 0.1004
+    source: compiled
+    evidence:
+      - star-127#3
+      - star-220#3
+      - star-1404#7
+  - rule: IF customer what_about_the_old_town_inn, after do_you_have_any_customer_requests THEN say do_you_have_any_customer_requests
     support: 2
-    probability: 1.0
+    probability: 0.3545
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.197
+      the_old_town_inn_has_an_average_rating: 0.1523
+      i_m_very_sorry_but_there_is_no: 0.1062
+    source: compiled
+    evidence:
+      - star-675#3
+  - rule: IF customer what_about_the_old_town_inn, after ok_i_have_found_the_hyatt_hotel_located_3 THEN say the_old_town_inn_has_an_average_rating_2
+    support: 17
+    probability: 0.3022
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.2412
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1807
+      ok_i_have_found_the_hilton_hotel_located: 0.1483
+    source: compiled
+    evidence:
+      - star-699#4
+  - rule: IF customer what_about_the_old_town_inn, after the_hilton_hotel_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_4
+    support: 28
+    probability: 0.7961
     source: compiled
     evidence:
       - star-1228#4
       - star-3364#4
-  - rule: IF customer what_about_the_old_town_inn, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_old_town_inn_2
-    support: 2
-    probability: 1.0
+  - rule: IF customer what_about_the_old_town_inn, after i_m_sorry_but_your_booking_request_failed THEN say i_m_sorry_but_your_booking_request_failed
+    support: 5
+    probability: 0.2743
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1557
+      alright_the_old_town_inn_ticks_all: 0.1125
+      thank_you_and_goodbye: 0.1101
+    source: compiled
+    evidence:
+      - star-1404#3
+  - rule: IF customer what_about_the_old_town_inn, after would_you_like_to_search_for_any_more THEN say the_old_town_inn_has_an_average_rating_2
+    support: 35
+    probability: 0.3156
+    alternatives:
+      ok_i_have_found_the_shadyside_inn_located_9: 0.2319
+      ok_i_have_found_the_old_town_inn_2: 0.2298
+      any_particular_location_you_would_like_to_stay: 0.1076
     source: compiled
     evidence:
       - star-1471#7
       - star-2684#6
       - star-4003#2
+  - rule: IF customer what_about_the_old_town_inn, after i_m_very_sorry_but_there_is_no_3 THEN say i_m_very_sorry_but_there_is_no
+    support: 12
+    probability: 0.2717
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.1488
+    source: compiled
+    evidence:
+      - star-1539#4
+  - rule: IF customer what_about_the_old_town_inn, after the_hilton_hotel_has_an_average_rating_2 THEN say the_old_town_inn_has_an_average_rating_2
+    support: 26
+    probability: 0.8241
+    source: compiled
+    evidence:
+      - star-1802#4
+  - rule: IF customer what_about_the_old_town_inn, after at_what_hotel_are_you_currently_staying THEN say could_you_provide_your_room_number_please
+    support: 3
+    probability: 0.3104
+    alternatives:
+      at_what_time_would: 0.2837
+      could_i_get_your_name_please: 0.2834
+    source: compiled
+    evidence:
+      - star-2807#3
+      - star-2901#5
+      - star-2954#1
+  - rule: IF customer what_about_the_old_town_inn, after the_old_town_inn_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_5
+    support: 34
+    probability: 0.6967
+    alternatives:
+      the_hotel_is_south: 0.1438
+    source: compiled
+    evidence:
+      - star-4300#3
+  - rule: IF customer what_about_the_old_town_inn, after ok_i_have_found_the_shadyside_inn_located_3 THEN say ok_i_have_found_the_shadyside_inn_located_3
+    support: 7
+    probability: 0.487
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2272
+      the_old_town_inn_has_an_average_rating: 0.1041
+    source: compiled
+    evidence:
+      - star-4476#4
   - rule: IF customer what_about_the_old_town_inn, topic door THEN say at_what_time_would
     support: 4
     probability: 0.3044
@@ -3404,36 +4002,91 @@ rules:
       - star-652#6
       - star-766#7
   - rule: IF customer oh_i_remebered_a_friend_stayed, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating
-    support: 7
-    probability: 1.0
+    support: 82
+    probability: 0.6252
     source: compiled
     evidence:
       - star-650#6
       - star-766#7
       - star-974#6
-  - rule: IF customer oh_i_remebered_a_friend_stayed, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_hyatt_hotel_located_6
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-652#6
-      - star-3192#7
-      - star-3621#6
   - rule: IF customer oh_i_remebered_a_friend_stayed, after goodbye_2 THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 2
-    probability: 1.0
+    support: 24
+    probability: 0.9163
     source: compiled
     evidence:
       - star-1101#6
       - star-1764#6
-  - rule: IF customer oh_i_remebered_a_friend_stayed, after i_am_sorry_i_don_t_quite_understand THEN say the_hilton_hotel_has_an_average_rating
+  - rule: IF customer oh_i_remebered_a_friend_stayed, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 15
+    probability: 0.2443
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand_2: 0.2041
+      the_old_town_inn_has_an_average_rating_2: 0.1647
+      is_there_anything_else_that_i_can: 0.142
+    source: compiled
+    evidence:
+      - star-1147#3
+      - star-2494#6
+  - rule: IF customer oh_i_remebered_a_friend_stayed, after the_shadyside_inn_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating_3
+    support: 28
+    probability: 0.7976
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1137
+    source: compiled
+    evidence:
+      - star-1446#4
+  - rule: IF customer oh_i_remebered_a_friend_stayed, after i_m_sorry_but_your_booking_request_failed THEN say i_am_sorry_i_don_t_quite_understand_2
     support: 2
-    probability: 1.0
+    probability: 0.2859
+    alternatives:
+      is_there_anything_else_that_i_can: 0.259
+      alright_the_old_town_inn_ticks_all: 0.1258
+      ok_i_ve_successfully_completed_this_hotel: 0.1239
+    source: compiled
+    evidence:
+      - star-1778#3
+  - rule: IF customer oh_i_remebered_a_friend_stayed, after i_am_sorry_i_don_t_quite_understand THEN say the_hilton_hotel_has_an_average_rating
+    support: 28
+    probability: 0.4974
+    alternatives:
+      the_hyatt_hotel_is_in_the_expensive_price: 0.2601
     source: compiled
     evidence:
       - star-2065#6
       - star-3170#6
       - star-3517#6
+  - rule: IF customer oh_i_remebered_a_friend_stayed, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
+    support: 27
+    probability: 0.3339
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.3301
+      the_old_town_inn_is_in_the_moderate: 0.1034
+    source: compiled
+    evidence:
+      - star-2279#1
+  - rule: IF customer oh_i_remebered_a_friend_stayed, after alright_the_shadyside_inn_ticks_all THEN say alright_the_old_town_inn_ticks_all
+    support: 19
+    probability: 0.4089
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.4045
+    source: compiled
+    evidence:
+      - star-3618#4
+  - rule: IF customer oh_i_remebered_a_friend_stayed, after you_re_welcome_can_i_help THEN say the_shadyside_inn_has_an_average_rating
+    support: 19
+    probability: 0.6915
+    source: compiled
+    evidence:
+      - star-3989#6
+  - rule: IF customer oh_i_remebered_a_friend_stayed, after ok_i_have_found_the_hilton_hotel_located_4 THEN say ok_i_have_found_the_shadyside_inn_located_10
+    support: 6
+    probability: 0.5437
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1641
+      is_there_anything_else_that_i_can: 0.1228
+    source: compiled
+    evidence:
+      - star-4166#6
   - rule: IF customer oh_i_remebered_a_friend_stayed, topic opening THEN say when_are_you_arriving
     support: 4
     probability: 0.1574
@@ -3456,36 +4109,138 @@ rules:
       - star-974#4
       - star-998#2
   - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after the_old_town_inn_has_an_average_rating THEN say the_shadyside_inn_has_an_average_rating_3
-    support: 3
-    probability: 1.0
+    support: 34
+    probability: 0.8836
     source: compiled
     evidence:
       - star-974#4
       - star-1112#4
       - star-4387#4
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_hyatt_hotel_has_an_average_rating_5
+    support: 27
+    probability: 0.5067
+    alternatives:
+      the_hotel_is_called_old_town_inn: 0.4389
+    source: compiled
+    evidence:
+      - star-998#2
   - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after is_there_anything_else_that_i_can THEN say the_old_town_inn_has_an_average_rating_4
-    support: 3
-    probability: 1.0
+    support: 87
+    probability: 0.6998
+    alternatives:
+      ok_i_have_found_the_shadyside_inn_located_4: 0.1344
     source: compiled
     evidence:
       - star-1271#6
       - star-2563#2
       - star-3484#4
   - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after the_shadyside_inn_has_an_average_rating_3 THEN say the_old_town_inn_has_an_average_rating_5
-    support: 2
-    probability: 1.0
+    support: 28
+    probability: 0.9303
     source: compiled
     evidence:
       - star-1273#4
       - star-2065#2
-  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after hello_how_can_i_help THEN say ok_i_have_found_the_hilton_hotel_located
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after what_hotel_would_you_like_to_stay THEN say the_hotel_is_called_old_town_inn
     support: 2
-    probability: 1.0
+    probability: 0.3384
+    alternatives:
+      when_are_you_arriving: 0.2522
+      the_old_town_inn_has_an_average_rating: 0.2417
+    source: compiled
+    evidence:
+      - star-1289#2
+      - star-3924#1
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after ok_i_have_found_the_shadyside_inn_located_6 THEN say ok_i_have_found_the_shadyside_inn_located_3
+    support: 7
+    probability: 0.4621
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2253
+      would_you_like_to_search_for_any_more: 0.1365
+      the_old_town_inn_has_an_average_rating: 0.1149
+    source: compiled
+    evidence:
+      - star-1330#3
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after the_hyatt_hotel_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_4
+    support: 27
+    probability: 0.734
+    alternatives:
+      yes_what_dates_do_you_want_to_book: 0.1572
+    source: compiled
+    evidence:
+      - star-1764#3
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after ok_i_have_found_the_hyatt_hotel_located THEN say the_old_town_inn_has_an_average_rating_2
+    support: 22
+    probability: 0.5033
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.2976
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1121
+    source: compiled
+    evidence:
+      - star-1808#3
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after any_particular_location_you_would_like_to_stay THEN say the_hotel_is_called_old_town_inn
+    support: 2
+    probability: 0.3501
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located: 0.2394
+      the_hyatt_hotel_has_an_average_rating_3: 0.2015
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1108
+    source: compiled
+    evidence:
+      - star-2421#3
+      - star-4015#1
+      - star-4854#2
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after i_am_sorry_i_don_t_quite_understand THEN say the_shadyside_inn_has_an_average_rating_4
+    support: 30
+    probability: 0.6535
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located: 0.1353
+      ok_i_have_found_the_hyatt_hotel_located: 0.1208
+    source: compiled
+    evidence:
+      - star-2494#4
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after hello_how_can_i_help THEN say ok_i_have_found_the_hilton_hotel_located
+    support: 6
+    probability: 0.3552
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.3081
     source: compiled
     evidence:
       - star-2553#1
       - star-2806#1
       - star-3756#1
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after the_shadyside_inn_has_an_average_rating_4 THEN say the_hyatt_hotel_has_an_average_rating
+    support: 28
+    probability: 0.8581
+    source: compiled
+    evidence:
+      - star-3386#3
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after goodbye_2 THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 26
+    probability: 0.5925
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located: 0.1764
+      yes_what_dates_do_you_want_to_book: 0.1368
+    source: compiled
+    evidence:
+      - star-3484#2
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after ok_i_have_found_the_old_town_inn_2 THEN say ok_i_have_found_the_hilton_hotel_located
+    support: 4
+    probability: 0.6471
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1174
+    source: compiled
+    evidence:
+      - star-4003#3
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after ok_i_have_found_the_hilton_hotel_located THEN say ok_i_have_found_the_shadyside_inn_located_4
+    support: 10
+    probability: 0.4654
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2483
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2276
+    source: compiled
+    evidence:
+      - star-4003#4
   - rule: IF customer what_is_the_rating_of_the_shadyside_inn, topic category THEN say ok_i_have_found_the_hilton_hotel_located_2
     support: 6
     probability: 0.1784
@@ -3510,20 +4265,141 @@ rules:
       - star-739#3
       - star-836#3
   - rule: IF customer i_read_in_a_blog_the_west, after the_shadyside_inn_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating
-    support: 3
-    probability: 1.0
+    support: 23
+    probability: 0.6047
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1363
+      the_hyatt_hotel_in_the_center_of_town: 0.1354
     source: compiled
     evidence:
       - star-711#3
       - star-2494#3
       - star-2782#3
+  - rule: IF customer i_read_in_a_blog_the_west, after the_shadyside_inn_has_an_average_rating_4 THEN say the_shadyside_inn_has_an_average_rating_4
+    support: 24
+    probability: 0.6947
+    alternatives:
+      the_hotel_is_south: 0.1428
+      ok_i_have_found_the_hyatt_hotel_located: 0.1122
+    source: compiled
+    evidence:
+      - star-739#3
   - rule: IF customer i_read_in_a_blog_the_west, after the_old_town_inn_has_an_average_rating_4 THEN say the_old_town_inn_has_an_average_rating_2
-    support: 2
-    probability: 1.0
+    support: 23
+    probability: 0.8966
     source: compiled
     evidence:
       - star-836#3
       - star-1301#3
+  - rule: IF customer i_read_in_a_blog_the_west, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say ok_i_have_found_the_hilton_hotel_located_4
+    support: 16
+    probability: 0.7899
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1634
+    source: compiled
+    evidence:
+      - star-1126#3
+  - rule: IF customer i_read_in_a_blog_the_west, after the_hilton_hotel_has_an_average_rating_4 THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 27
+    probability: 0.921
+    source: compiled
+    evidence:
+      - star-1141#3
+  - rule: IF customer i_read_in_a_blog_the_west, after the_old_town_inn_has_an_average_rating_2 THEN say the_old_town_inn_has_an_average_rating_4
+    support: 30
+    probability: 0.7761
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1454
+    source: compiled
+    evidence:
+      - star-1279#3
+  - rule: IF customer i_read_in_a_blog_the_west, after the_hilton_hotel_has_an_average_rating THEN say the_hilton_hotel_has_an_average_rating
+    support: 27
+    probability: 0.7367
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1672
+    source: compiled
+    evidence:
+      - star-1303#3
+  - rule: IF customer i_read_in_a_blog_the_west, after the_hyatt_hotel_has_an_average_rating_5 THEN say the_hyatt_hotel_has_an_average_rating
+    support: 23
+    probability: 0.6228
+    alternatives:
+      the_hyatt_hotel_in_the_center_of_town: 0.3092
+    source: compiled
+    evidence:
+      - star-1407#3
+      - star-2179#3
+  - rule: IF customer i_read_in_a_blog_the_west, after the_old_town_inn_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_4
+    support: 32
+    probability: 0.6861
+    source: compiled
+    evidence:
+      - star-1874#3
+  - rule: IF customer i_read_in_a_blog_the_west, after ok_i_have_found_the_hyatt_hotel_located_6 THEN say ok_i_have_found_the_hilton_hotel_located_5
+    support: 12
+    probability: 0.4654
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1961
+      ok_i_have_found_the_hilton_hotel_located: 0.181
+      the_old_town_inn_has_an_average_rating: 0.1234
+    source: compiled
+    evidence:
+      - star-2803#3
+      - star-3170#3
+  - rule: IF customer i_read_in_a_blog_the_west, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_shadyside_inn_located_4
+    support: 22
+    probability: 0.3702
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.3279
+      the_old_town_inn_has_an_average_rating: 0.2658
+    source: compiled
+    evidence:
+      - star-3192#4
+  - rule: IF customer i_read_in_a_blog_the_west, after ok_i_have_found_the_hyatt_hotel_located_9 THEN say ok_i_have_found_the_hyatt_hotel_located_6
+    support: 12
+    probability: 0.8084
+    source: compiled
+    evidence:
+      - star-3500#3
+  - rule: IF customer i_read_in_a_blog_the_west, after ok_i_have_found_the_shadyside_inn_located_5 THEN say ok_i_have_found_the_shadyside_inn_located_7
+    support: 12
+    probability: 0.8095
+    source: compiled
+    evidence:
+      - star-3621#3
+  - rule: IF customer i_read_in_a_blog_the_west, after the_old_town_inn_has_an_average_rating_5 THEN say the_old_town_inn_has_an_average_rating_5
+    support: 23
+    probability: 0.708
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1671
+    source: compiled
+    evidence:
+      - star-3802#3
+  - rule: IF customer i_read_in_a_blog_the_west, after ok_i_have_found_the_shadyside_inn_located_7 THEN say ok_i_have_found_the_shadyside_inn_located
+    support: 13
+    probability: 0.5673
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.3596
+    source: compiled
+    evidence:
+      - star-3865#3
+  - rule: IF customer i_read_in_a_blog_the_west, after ok_i_have_found_the_hilton_hotel_located_6 THEN say ok_i_have_found_the_hyatt_hotel_located_7
+    support: 11
+    probability: 0.4527
+    alternatives:
+      the_hyatt_hotel_in_the_center_of_town: 0.4135
+    source: compiled
+    evidence:
+      - star-4490#3
+  - rule: IF customer i_read_in_a_blog_the_west, after ok_i_have_found_the_shadyside_inn_located_3 THEN say ok_i_have_found_the_shadyside_inn_located
+    support: 13
+    probability: 0.6711
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2281
+    source: compiled
+    evidence:
+      - star-4509#3
   - rule: IF customer no_omg_i_just_got_a_text THEN say i_m_very_sorry_but_there_is_no_4
     support: 13
     probability: 0.4483
@@ -3535,31 +4411,95 @@ rules:
       - star-594#5
       - star-772#5
       - star-958#5
-  - rule: IF customer no_omg_i_just_got_a_text, after i_m_sorry_but_your_booking_request_failed THEN say alright_the_hilton_hotel_ticks_all
-    support: 2
-    probability: 0.5
+  - rule: IF customer no_omg_i_just_got_a_text, after alright_the_shadyside_inn_ticks_all THEN say alright_the_hilton_hotel_ticks_all
+    support: 28
+    probability: 0.3486
     alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.5
+      ok_i_ve_successfully_completed_this_hotel: 0.3081
+      i_m_very_sorry_but_there_is_no_3: 0.264
     source: compiled
     evidence:
-      - star-1093#5
-      - star-2473#5
-      - star-2936#5
+      - star-772#5
+      - star-1032#3
   - rule: IF customer no_omg_i_just_got_a_text, after alright_the_hyatt_hotel_ticks_all THEN say i_m_very_sorry_but_there_is_no_2
-    support: 2
-    probability: 1.0
+    support: 25
+    probability: 0.3894
+    alternatives:
+      alright_the_hyatt_hotel_ticks_all: 0.3129
+      ok_i_ve_successfully_completed_this_hotel: 0.2274
     source: compiled
     evidence:
       - star-1196#5
       - star-1378#5
       - star-3812#5
+  - rule: IF customer no_omg_i_just_got_a_text, after do_you_have_any_customer_requests THEN say alright_the_shadyside_inn_ticks_all
+    support: 16
+    probability: 0.6228
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.3395
+    source: compiled
+    evidence:
+      - star-1451#5
+  - rule: IF customer no_omg_i_just_got_a_text, after you_re_welcome_can_i_help THEN say i_m_very_sorry_but_there_is_no
+    support: 14
+    probability: 0.6255
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.2045
+    source: compiled
+    evidence:
+      - star-1483#5
+  - rule: IF customer no_omg_i_just_got_a_text, after i_m_very_sorry_but_there_is_no_4 THEN say alright_the_hilton_hotel_ticks_all
+    support: 20
+    probability: 0.4288
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.3682
+    source: compiled
+    evidence:
+      - star-2082#5
+  - rule: IF customer no_omg_i_just_got_a_text, after ok_i_have_found_the_hyatt_hotel_located_3 THEN say is_there_anything_else_that_i_can
+    support: 3
+    probability: 0.2676
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2045
+      alright_the_old_town_inn_ticks_all: 0.1741
+    source: compiled
+    evidence:
+      - star-2520#5
   - rule: IF customer no_omg_i_just_got_a_text, after ok_i_ve_successfully_completed_this_hotel THEN say i_m_very_sorry_but_there_is_no_2
-    support: 2
-    probability: 1.0
+    support: 17
+    probability: 0.3492
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.3319
+      alright_the_old_town_inn_ticks_all: 0.1752
     source: compiled
     evidence:
       - star-2665#5
       - star-3359#5
+  - rule: IF customer no_omg_i_just_got_a_text, after that_sounds_fun_enjoy THEN say alright_the_shadyside_inn_ticks_all
+    support: 12
+    probability: 0.5757
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.2229
+    source: compiled
+    evidence:
+      - star-4667#5
+  - rule: IF customer no_omg_i_just_got_a_text, after i_m_very_sorry_but_there_is_no_2 THEN say i_m_very_sorry_but_there_is_no_2
+    support: 26
+    probability: 0.5614
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2274
+    source: compiled
+    evidence:
+      - star-4707#4
+  - rule: IF customer no_omg_i_just_got_a_text, after alright_the_hilton_hotel_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 24
+    probability: 0.3727
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2635
+      i_m_very_sorry_but_there_is_no: 0.2264
+    source: compiled
+    evidence:
+      - star-4827#5
   - rule: IF customer mark THEN say alright_the_hilton_hotel_ticks_all
     support: 7
     probability: 0.25
@@ -3572,11 +4512,24 @@ rules:
       - star-220#2
       - star-262#2
       - star-434#4
-  - rule: IF customer mark, after could_i_get_your_name_please THEN say at_what_hotel_are_you_currently_staying
-    support: 3
-    probability: 0.6
+  - rule: IF customer mark, after may_i_have_your_name_please THEN say when_are_you_arriving
+    support: 40
+    probability: 0.2519
     alternatives:
-      i_am_sorry_to_inform: 0.4
+      alright_the_hilton_hotel_ticks_all: 0.2468
+      what_hotel_would_you_like_to_stay: 0.2169
+      i_m_very_sorry_but_there_is_no: 0.1179
+    source: compiled
+    evidence:
+      - star-220#2
+      - star-461#2
+      - star-594#2
+  - rule: IF customer mark, after could_i_get_your_name_please THEN say at_what_hotel_are_you_currently_staying
+    support: 14
+    probability: 0.5997
+    alternatives:
+      i_am_sorry_to_inform: 0.1747
+      unfortunately_there_are_no_services_available: 0.1082
     source: compiled
     evidence:
       - star-262#2
@@ -3612,6 +4565,14 @@ rules:
       - star-216#1
       - star-364#1
       - star-456#1
+  - rule: IF customer hi_i_need_to_make_a_reservation, after could_you_provide_your_room_number_please THEN say your_request_has_been_submitted_successfully_3
+    support: 2
+    probability: 0.473
+    alternatives:
+      may_i_have_your_name_please: 0.2231
+    source: compiled
+    evidence:
+      - star-216#1
   - rule: IF customer i_would_like_to_request_extra_towels_please THEN say alright_the_old_town_inn_ticks_all
     support: 10
     probability: 0.4762
@@ -3623,28 +4584,57 @@ rules:
       - star-190#4
       - star-194#3
       - star-216#2
-  - rule: IF customer i_would_like_to_request_extra_towels_please, after when_will_you_be_leaving_again THEN say i_m_very_sorry_but_there_is_no_2
-    support: 2
-    probability: 1.0
+  - rule: IF customer i_would_like_to_request_extra_towels_please, after when_will_you_be_leaving_again THEN say alright_the_shadyside_inn_ticks_all
+    support: 16
+    probability: 0.3172
+    alternatives:
+      i_m_very_sorry_but_there_is_no_2: 0.2977
+      unfortunately_there_are_no_hotels_that_match: 0.1378
     source: compiled
     evidence:
       - star-232#4
       - star-419#4
       - star-3697#2
   - rule: IF customer i_would_like_to_request_extra_towels_please, after do_you_have_any_requests THEN say alright_the_hilton_hotel_ticks_all
-    support: 2
-    probability: 1.0
+    support: 16
+    probability: 0.6877
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1324
     source: compiled
     evidence:
       - star-456#4
       - star-2665#2
+  - rule: IF customer i_would_like_to_request_extra_towels_please, after alright_the_hilton_hotel_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
+    support: 26
+    probability: 0.365
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.2441
+      i_m_very_sorry_but_there_is_no: 0.1265
+      is_there_anything_else_i_can: 0.112
+    source: compiled
+    evidence:
+      - star-1477#4
+      - star-2508#2
   - rule: IF customer i_would_like_to_request_extra_towels_please, after may_i_have_your_name_please THEN say alright_the_hilton_hotel_ticks_all
-    support: 2
-    probability: 1.0
+    support: 52
+    probability: 0.4983
+    alternatives:
+      what_hotel_would_you_like_to_stay: 0.1872
+      i_m_very_sorry_but_there_is_no: 0.1809
     source: compiled
     evidence:
       - star-1778#1
       - star-4470#3
+  - rule: IF customer i_would_like_to_request_extra_towels_please, after alright_the_old_town_inn_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
+    support: 16
+    probability: 0.3581
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2732
+      i_m_very_sorry_but_there_is_no: 0.1243
+      ok_i_ve_successfully_completed_this_hotel: 0.1021
+    source: compiled
+    evidence:
+      - star-2625#1
   - rule: IF customer i_want_to_reserve_a_room THEN say may_i_have_your_name_please
     support: 17
     probability: 0.5484
@@ -3656,13 +4646,41 @@ rules:
       - star-129#1
       - star-362#1
       - star-641#5
+  - rule: IF customer i_want_to_reserve_a_room, after alright_the_hilton_hotel_ticks_all THEN say alright_the_shadyside_inn_ticks_all
+    support: 21
+    probability: 0.5761
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2884
+    source: compiled
+    evidence:
+      - star-651#1
   - rule: IF customer i_want_to_reserve_a_room, after may_i_have_your_name_please THEN say do_you_have_any_special_requests
-    support: 2
-    probability: 1.0
+    support: 8
+    probability: 0.2552
+    alternatives:
+      may_i_have_your_name_please: 0.2445
+      alright_the_old_town_inn_ticks_all: 0.1825
+      when_are_you_arriving: 0.1685
     source: compiled
     evidence:
       - star-772#1
       - star-791#1
+  - rule: IF customer i_want_to_reserve_a_room, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
+    support: 28
+    probability: 0.4589
+    alternatives:
+      may_i_have_your_name_please: 0.2545
+    source: compiled
+    evidence:
+      - star-3599#3
+  - rule: IF customer i_want_to_reserve_a_room, after i_m_sorry_but_your_booking_request_failed THEN say i_m_very_sorry_but_there_is_no
+    support: 14
+    probability: 0.4444
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.3121
+    source: compiled
+    evidence:
+      - star-4841#3
   - rule: IF customer i_want_to_reserve_a_room, topic closing THEN say i_m_very_sorry_but_there_is_no
     support: 9
     probability: 0.1269
@@ -3685,20 +4703,142 @@ rules:
       - star-626#2
       - star-626#3
       - star-690#1
+  - rule: IF customer what_about_the_one_in_the_east, after the_hilton_hotel_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 29
+    probability: 0.8066
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1099
+    source: compiled
+    evidence:
+      - star-626#2
   - rule: IF customer what_about_the_one_in_the_east, after the_hilton_hotel_has_an_average_rating_5 THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 2
-    probability: 1.0
+    support: 26
+    probability: 0.8854
     source: compiled
     evidence:
       - star-626#3
       - star-4278#2
+  - rule: IF customer what_about_the_one_in_the_east, after ok_i_have_found_the_shadyside_inn_located_7 THEN say ok_i_have_found_the_shadyside_inn_located_3
+    support: 9
+    probability: 0.6805
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1557
+      the_old_town_inn_has_an_average_rating: 0.1234
+    source: compiled
+    evidence:
+      - star-690#1
+  - rule: IF customer what_about_the_one_in_the_east, after ok_i_have_found_the_shadyside_inn_located_8 THEN say ok_i_have_found_the_shadyside_inn_located
+    support: 7
+    probability: 0.3936
+    alternatives:
+      ok_i_have_found_the_shadyside_inn_located_2: 0.3113
+      i_am_sorry_i_don_t_quite_understand: 0.1422
+      the_old_town_inn_has_an_average_rating: 0.1222
+    source: compiled
+    evidence:
+      - star-690#3
+      - star-2203#3
+  - rule: IF customer what_about_the_one_in_the_east, after ok_i_have_found_the_shadyside_inn_located_4 THEN say ok_i_have_found_the_shadyside_inn_located_3
+    support: 8
+    probability: 0.5768
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1546
+      the_old_town_inn_has_an_average_rating: 0.1328
+    source: compiled
+    evidence:
+      - star-855#3
+  - rule: IF customer what_about_the_one_in_the_east, after the_old_town_inn_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_5
+    support: 37
+    probability: 0.8007
+    source: compiled
+    evidence:
+      - star-897#2
+  - rule: IF customer what_about_the_one_in_the_east, after the_hotel_is_south THEN say the_old_town_inn_has_an_average_rating
+    support: 24
+    probability: 0.8315
+    source: compiled
+    evidence:
+      - star-974#3
+  - rule: IF customer what_about_the_one_in_the_east, after the_hyatt_hotel_has_an_average_rating_5 THEN say the_hyatt_hotel_has_an_average_rating_4
+    support: 28
+    probability: 0.9418
+    source: compiled
+    evidence:
+      - star-998#3
   - rule: IF customer what_about_the_one_in_the_east, after the_old_town_inn_has_an_average_rating_5 THEN say the_old_town_inn_has_an_average_rating
-    support: 2
-    probability: 1.0
+    support: 27
+    probability: 0.875
     source: compiled
     evidence:
       - star-1112#1
       - star-1127#4
+  - rule: IF customer what_about_the_one_in_the_east, after the_shadyside_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating_5
+    support: 30
+    probability: 0.8636
+    source: compiled
+    evidence:
+      - star-1186#3
+  - rule: IF customer what_about_the_one_in_the_east, after the_shadyside_inn_has_an_average_rating THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 27
+    probability: 0.5697
+    alternatives:
+      the_hotel_is_south: 0.2962
+    source: compiled
+    evidence:
+      - star-1273#3
+      - star-4496#3
+  - rule: IF customer what_about_the_one_in_the_east, after the_shadyside_inn_has_an_average_rating_4 THEN say the_hyatt_hotel_has_an_average_rating
+    support: 27
+    probability: 0.8182
+    alternatives:
+      the_hotel_is_south: 0.1053
+    source: compiled
+    evidence:
+      - star-1456#4
+      - star-4476#2
+      - star-4632#3
+  - rule: IF customer what_about_the_one_in_the_east, after ok_i_have_found_the_hilton_hotel_located_6 THEN say ok_i_have_found_the_hilton_hotel_located_3
+    support: 7
+    probability: 0.6529
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2212
+    source: compiled
+    evidence:
+      - star-1471#3
+  - rule: IF customer what_about_the_one_in_the_east, after is_there_anything_else_that_i_can THEN say the_old_town_inn_has_an_average_rating_3
+    support: 90
+    probability: 0.7915
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1075
+    source: compiled
+    evidence:
+      - star-1863#2
+  - rule: IF customer what_about_the_one_in_the_east, after any_particular_location_you_would_like_to_stay THEN say ok_i_have_found_the_old_town_inn_2
+    support: 10
+    probability: 0.3399
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.3048
+      ok_i_have_found_the_hilton_hotel_located: 0.1899
+      the_hotel_is_south: 0.1252
+    source: compiled
+    evidence:
+      - star-2005#1
+  - rule: IF customer what_about_the_one_in_the_east, after the_shadyside_inn_has_an_average_rating_5 THEN say the_shadyside_inn_has_an_average_rating
+    support: 25
+    probability: 0.8404
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1032
+    source: compiled
+    evidence:
+      - star-4378#3
+  - rule: IF customer what_about_the_one_in_the_east, after what_hotel_would_you_like_to_stay THEN say the_hilton_hotel_has_an_average_rating
+    support: 28
+    probability: 0.6654
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1402
+    source: compiled
+    evidence:
+      - star-4496#6
   - rule: IF customer what_about_the_one_in_the_east, topic category THEN say ok_i_have_found_the_shadyside_inn_located_2
     support: 7
     probability: 0.1816
@@ -3724,28 +4864,76 @@ rules:
       - star-430#3
       - star-539#2
   - rule: IF customer hyatt, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 5
-    probability: 1.0
+    support: 27
+    probability: 0.5092
     source: compiled
     evidence:
       - star-190#2
       - star-430#3
       - star-843#4
+  - rule: IF customer hyatt, after at_what_hotel_are_you_currently_staying THEN say could_you_provide_your_room_number_please
+    support: 3
+    probability: 0.2666
+    alternatives:
+      at_what_time_would: 0.2449
+      could_i_get_your_name_please: 0.2446
+    source: compiled
+    evidence:
+      - star-539#2
+      - star-2823#1
+      - star-2989#1
   - rule: IF customer hyatt, after the_shadyside_inn_has_an_average_rating_3 THEN say the_hyatt_hotel_has_an_average_rating_2
-    support: 2
-    probability: 1.0
+    support: 14
+    probability: 0.4515
+    alternatives:
+      the_hyatt_hotel_in_the_center_of_town: 0.2738
+      the_hotel_is_south: 0.1707
     source: compiled
     evidence:
       - star-698#4
       - star-740#4
+  - rule: IF customer hyatt, after the_shadyside_inn_has_an_average_rating_4 THEN say the_shadyside_inn_has_an_average_rating_4
+    support: 14
+    probability: 0.5067
+    alternatives:
+      the_hotel_is_south: 0.2725
+    source: compiled
+    evidence:
+      - star-740#2
   - rule: IF customer hyatt, after would_you_like_to_search_for_any_more THEN say yes_2
     support: 2
-    probability: 1.0
+    probability: 0.3444
+    alternatives:
+      the_hyatt_hotel_has_an_average_rating_5: 0.2157
+      ok_i_have_found_the_hyatt_hotel_located: 0.2052
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1054
     source: compiled
     evidence:
       - star-855#6
       - star-2413#3
       - star-2684#3
+  - rule: IF customer hyatt, after alright_the_hilton_hotel_ticks_all THEN say i_m_very_sorry_but_there_is_no_2
+    support: 15
+    probability: 0.56
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2034
+    source: compiled
+    evidence:
+      - star-1167#3
+  - rule: IF customer hyatt, after unfortunately_there_are_no_hotels_that_match THEN say i_m_very_sorry_but_there_is_no_2
+    support: 7
+    probability: 0.5856
+    source: compiled
+    evidence:
+      - star-1915#4
+  - rule: IF customer hyatt, after ok_i_have_found_the_hyatt_hotel_located_5 THEN say ok_i_have_found_the_hyatt_hotel_located_5
+    support: 4
+    probability: 0.4153
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1709
+    source: compiled
+    evidence:
+      - star-2565#4
   - rule: IF customer hyatt, topic closing THEN say i_m_very_sorry_but_there_is_no_2
     support: 7
     probability: 0.107
@@ -3799,21 +4987,100 @@ rules:
       - star-597#5
       - star-652#1
       - star-699#3
+  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after i_can_narrow_the_search_down_by_name THEN say ok_i_have_found_the_hyatt_hotel_located_3
+    support: 20
+    probability: 0.7243
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located: 0.1403
+      the_old_town_inn_has_an_average_rating: 0.1162
+    source: compiled
+    evidence:
+      - star-652#1
+  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after ok_i_have_found_the_hyatt_hotel_located_5 THEN say ok_i_have_found_the_hyatt_hotel_located_3
+    support: 10
+    probability: 0.3858
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located: 0.353
+      is_there_anything_else_that_i_can: 0.1188
+      the_old_town_inn_has_an_average_rating: 0.1034
+    source: compiled
+    evidence:
+      - star-699#3
+  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after ok_i_have_found_the_hyatt_hotel_located_9 THEN say ok_i_have_found_the_hyatt_hotel_located_6
+    support: 11
+    probability: 0.5504
+    alternatives:
+      the_old_town_inn_is_in_the_cheap: 0.3248
+    source: compiled
+    evidence:
+      - star-766#4
+  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after ok_i_have_found_the_hyatt_hotel_located_3 THEN say ok_i_have_found_the_hyatt_hotel_located_3
+    support: 11
+    probability: 0.4346
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located: 0.2919
+      is_there_anything_else_that_i_can: 0.1453
+    source: compiled
+    evidence:
+      - star-766#6
+      - star-1236#4
   - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_4
-    support: 4
-    probability: 1.0
+    support: 77
+    probability: 0.6953
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1801
     source: compiled
     evidence:
       - star-952#2
       - star-1043#6
       - star-1141#2
+  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after any_particular_location_you_would_like_to_stay THEN say ok_i_have_found_the_shadyside_inn_located_6
+    support: 5
+    probability: 0.4718
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located_6: 0.34
+      the_old_town_inn_has_an_average_rating: 0.1096
+    source: compiled
+    evidence:
+      - star-1096#2
+      - star-1471#2
+  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after ok_i_have_found_the_shadyside_inn_located_10 THEN say ok_i_have_found_the_shadyside_inn_located_6
+    support: 3
+    probability: 0.5414
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.2107
+      i_am_sorry_i_don_t_quite_understand: 0.1166
+    source: compiled
+    evidence:
+      - star-1330#2
+  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after the_shadyside_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating_4
+    support: 20
+    probability: 0.6765
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1651
+    source: compiled
+    evidence:
+      - star-1456#3
   - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say ok_i_have_found_the_hyatt_hotel_located_6
-    support: 2
-    probability: 1.0
+    support: 14
+    probability: 0.8142
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1141
     source: compiled
     evidence:
       - star-3170#2
       - star-4158#2
+  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after hello_how_can_i_help THEN say any_particular_location_you_would_like_to_stay
+    support: 7
+    probability: 0.225
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located: 0.2084
+      the_old_town_inn_has_an_average_rating: 0.1728
+      what_price_range_are_you_looking: 0.1412
+    source: compiled
+    evidence:
+      - star-3220#1
+      - star-3530#1
   - rule: IF customer alexis THEN say alright_the_old_town_inn_ticks_all
     support: 8
     probability: 0.3333
@@ -3826,17 +5093,32 @@ rules:
       - star-424#1
       - star-430#2
   - rule: IF customer alexis, after may_i_have_your_name_please THEN say when_are_you_arriving
-    support: 6
-    probability: 0.375
+    support: 41
+    probability: 0.3552
     alternatives:
-      alright_the_shadyside_inn_ticks_all: 0.3125
-      i_m_very_sorry_but_there_is_no: 0.1875
-      what_hotel_would_you_like_to_stay: 0.125
+      alright_the_shadyside_inn_ticks_all: 0.2476
+      i_m_very_sorry_but_there_is_no: 0.1304
+      what_hotel_would_you_like_to_stay: 0.1216
     source: compiled
     evidence:
       - star-373#1
       - star-430#2
       - star-583#1
+  - rule: IF customer alexis, after could_i_get_your_name_please THEN say could_you_provide_your_room_number_please
+    support: 3
+    probability: 0.5157
+    alternatives:
+      your_request_has_been_submitted_successfully: 0.3406
+    source: compiled
+    evidence:
+      - star-539#3
+      - star-3765#4
+  - rule: IF customer alexis, after at_what_time_would THEN say your_request_has_been_submitted_successfully
+    support: 19
+    probability: 0.9147
+    source: compiled
+    evidence:
+      - star-2635#3
   - rule: IF customer okay_thanks_for_your_help THEN say goodbye_2
     support: 14
     probability: 0.5185
@@ -3849,20 +5131,43 @@ rules:
       - star-430#7
       - star-650#7
   - rule: IF customer okay_thanks_for_your_help, after i_m_very_sorry_but_there_is_no THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 1.0
+    support: 29
+    probability: 0.6375
+    alternatives:
+      thank_you_and_goodbye: 0.2997
     source: compiled
     evidence:
       - star-129#4
       - star-3129#2
   - rule: IF customer okay_thanks_for_your_help, after i_m_sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
-    support: 2
-    probability: 1.0
+    support: 33
+    probability: 0.5477
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3049
+      unfortunately_there_are_no_hotels_that_match: 0.1106
     source: compiled
     evidence:
       - star-430#7
       - star-975#7
       - star-2286#7
+  - rule: IF customer okay_thanks_for_your_help, after i_m_very_sorry_but_there_is_no_3 THEN say is_there_anything_else_that_i_can
+    support: 23
+    probability: 0.5171
+    alternatives:
+      thank_you_and_goodbye: 0.2543
+      unfortunately_there_are_no_hotels_that_match: 0.1488
+    source: compiled
+    evidence:
+      - star-958#2
+      - star-2728#3
+  - rule: IF customer okay_thanks_for_your_help, after i_m_very_sorry_but_there_is_no_4 THEN say thank_you_and_goodbye
+    support: 21
+    probability: 0.5408
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3916
+    source: compiled
+    evidence:
+      - star-4050#2
   - rule: IF customer okay_thanks_for_your_help, topic closing THEN say thank_you_and_goodbye
     support: 21
     probability: 0.4505
@@ -3885,32 +5190,74 @@ rules:
       - star-641#4
       - star-651#3
       - star-716#3
+  - rule: IF customer no_wait_i_remember_my_friend_stayed, after alright_the_hilton_hotel_ticks_all THEN say alright_the_shadyside_inn_ticks_all
+    support: 28
+    probability: 0.4202
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.3238
+      i_m_very_sorry_but_there_is_no: 0.1629
+    source: compiled
+    evidence:
+      - star-641#4
   - rule: IF customer no_wait_i_remember_my_friend_stayed, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 3
-    probability: 1.0
+    support: 17
+    probability: 0.4584
+    alternatives:
+      i_m_very_sorry_but_there_is_no_4: 0.1557
+      alright_the_old_town_inn_ticks_all: 0.1484
     source: compiled
     evidence:
       - star-651#3
       - star-859#3
       - star-978#4
   - rule: IF customer no_wait_i_remember_my_friend_stayed, after i_m_very_sorry_but_there_is_no_3 THEN say alright_the_hyatt_hotel_ticks_all
-    support: 3
-    probability: 0.6
+    support: 19
+    probability: 0.4599
     alternatives:
-      i_m_very_sorry_but_there_is_no_2: 0.4
+      i_m_very_sorry_but_there_is_no_2: 0.3485
+      hello_those_dates_are_available_shall_i_book: 0.1022
     source: compiled
     evidence:
       - star-716#3
       - star-1234#4
       - star-3725#3
-  - rule: IF customer no_wait_i_remember_my_friend_stayed, after alright_the_hyatt_hotel_ticks_all THEN say i_m_very_sorry_but_there_is_no
-    support: 2
-    probability: 1.0
+  - rule: IF customer no_wait_i_remember_my_friend_stayed, after i_m_sorry_but_your_booking_request_failed THEN say alright_the_shadyside_inn_ticks_all
+    support: 19
+    probability: 0.3197
+    alternatives:
+      i_m_very_sorry_but_there_is_no_3: 0.3057
+      ok_i_ve_successfully_completed_this_hotel: 0.2776
     source: compiled
     evidence:
-      - star-787#3
-      - star-2040#3
-      - star-3642#3
+      - star-1401#3
+      - star-1486#3
+      - star-3798#3
+  - rule: IF customer no_wait_i_remember_my_friend_stayed, after do_you_have_any_special_requests THEN say alright_the_shadyside_inn_ticks_all
+    support: 20
+    probability: 0.5085
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.4729
+    source: compiled
+    evidence:
+      - star-2984#4
+      - star-4628#3
+  - rule: IF customer no_wait_i_remember_my_friend_stayed, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.3873
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.3519
+      i_m_very_sorry_but_there_is_no: 0.2084
+    source: compiled
+    evidence:
+      - star-3030#4
+  - rule: IF customer no_wait_i_remember_my_friend_stayed, after is_there_anything_else_that_i_can THEN say i_m_very_sorry_but_there_is_no_2
+    support: 27
+    probability: 0.3876
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.3643
+    source: compiled
+    evidence:
+      - star-4045#3
   - rule: IF customer ben THEN say what_hotel_would_you_like_to_stay
     support: 6
     probability: 0.25
@@ -3924,8 +5271,10 @@ rules:
       - star-289#2
       - star-675#1
   - rule: IF customer ben, after could_i_get_your_name_please THEN say at_what_hotel_are_you_currently_staying
-    support: 3
-    probability: 1.0
+    support: 12
+    probability: 0.7363
+    alternatives:
+      at_what_time_would: 0.1774
     source: compiled
     evidence:
       - star-289#2
@@ -3964,28 +5313,80 @@ rules:
       - star-961#0
       - star-1301#6
   - rule: IF customer can_you_tell_me_the_rating, after the_hilton_hotel_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating
-    support: 2
-    probability: 1.0
+    support: 27
+    probability: 0.944
     source: compiled
     evidence:
       - star-626#4
       - star-4390#2
   - rule: IF customer can_you_tell_me_the_rating, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating
-    support: 3
-    probability: 1.0
+    support: 87
+    probability: 0.8366
     source: compiled
     evidence:
       - star-1301#6
       - star-2716#6
       - star-4133#6
+  - rule: IF customer can_you_tell_me_the_rating, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating_5
+    support: 27
+    probability: 0.9389
+    source: compiled
+    evidence:
+      - star-2421#4
+  - rule: IF customer can_you_tell_me_the_rating, after the_shadyside_inn_has_an_average_rating_4 THEN say the_shadyside_inn_has_an_average_rating_4
+    support: 28
+    probability: 0.9431
+    source: compiled
+    evidence:
+      - star-3016#1
+  - rule: IF customer can_you_tell_me_the_rating, after the_shadyside_inn_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_5
+    support: 26
+    probability: 0.702
+    alternatives:
+      the_hyatt_has_a_rating: 0.2297
+    source: compiled
+    evidence:
+      - star-3016#4
+  - rule: IF customer can_you_tell_me_the_rating, after the_hyatt_is_available_then_should_i_book THEN say the_hyatt_is_available_then_should_i_book
+    support: 2
+    probability: 0.7142
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2189
+    source: compiled
+    evidence:
+      - star-3029#6
+  - rule: IF customer can_you_tell_me_the_rating, after the_hilton_hotel_has_an_average_rating_5 THEN say the_hilton_hotel_has_an_average_rating_4
+    support: 26
+    probability: 0.9382
+    source: compiled
+    evidence:
+      - star-3038#3
+  - rule: IF customer can_you_tell_me_the_rating, after there_are_a_lot_of_great_amenities THEN say the_hyatt_hotel_has_an_average_rating
+    support: 21
+    probability: 0.9191
+    source: compiled
+    evidence:
+      - star-3386#6
   - rule: IF customer can_you_tell_me_the_rating, after hello_how_can_i_help THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 3
-    probability: 1.0
+    support: 38
+    probability: 0.6249
+    alternatives:
+      may_i_have_your_name_please: 0.17
+      the_hyatt_has_a_rating: 0.1303
     source: compiled
     evidence:
       - star-3389#1
       - star-4278#1
       - star-4300#1
+  - rule: IF customer can_you_tell_me_the_rating, after ok_i_have_found_the_hilton_hotel_located_3 THEN say the_hyatt_has_a_rating
+    support: 2
+    probability: 0.5251
+    alternatives:
+      the_hyatt_in_the_east_is_rated: 0.2193
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.114
+    source: compiled
+    evidence:
+      - star-3779#5
   - rule: IF customer can_you_tell_me_the_rating, topic category THEN say ok_i_have_found_the_hyatt_hotel_located_2
     support: 5
     probability: 0.1869
@@ -4006,14 +5407,66 @@ rules:
       - star-587#5
       - star-641#6
       - star-734#5
-  - rule: IF customer i_would_like_to_change_my_reservation, after ok_i_ve_successfully_completed_this_hotel THEN say alright_the_old_town_inn_ticks_all
-    support: 2
-    probability: 1.0
+  - rule: IF customer i_would_like_to_change_my_reservation, after the_room_is_available_would THEN say i_m_very_sorry_but_there_is_no
+    support: 16
+    probability: 0.4456
+    alternatives:
+      you_re_welcome_is_there_anything_else: 0.2127
+      what_hotel_would_you_like_to_stay: 0.1515
+      alright_the_old_town_inn_ticks_all: 0.1067
+    source: compiled
+    evidence:
+      - star-587#5
+      - star-2743#5
+      - star-3151#5
+  - rule: IF customer i_would_like_to_change_my_reservation, after alright_the_hyatt_hotel_ticks_all THEN say i_m_very_sorry_but_there_is_no_2
+    support: 27
+    probability: 0.5202
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.1894
+      ok_i_ve_successfully_completed_this_hotel: 0.1628
+    source: compiled
+    evidence:
+      - star-1134#7
+  - rule: IF customer i_would_like_to_change_my_reservation, after alright_the_hilton_hotel_ticks_all THEN say i_m_very_sorry_but_there_is_no_4
+    support: 25
+    probability: 0.5016
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2105
+      ok_i_ve_successfully_completed_this_hotel: 0.2009
+    source: compiled
+    evidence:
+      - star-1519#5
+  - rule: IF customer i_would_like_to_change_my_reservation, after ok_i_ve_successfully_completed_this_hotel THEN say i_m_very_sorry_but_there_is_no
+    support: 19
+    probability: 0.311
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2528
+      ok_i_ve_successfully_completed_this_hotel: 0.1672
+      you_re_welcome_is_there_anything_else: 0.1172
     source: compiled
     evidence:
       - star-2785#5
       - star-3558#5
       - star-4526#5
+  - rule: IF customer i_would_like_to_change_my_reservation, after i_am_sorry_i_don_t_quite_understand_2 THEN say i_m_very_sorry_but_there_is_no
+    support: 17
+    probability: 0.6097
+    alternatives:
+      you_re_welcome_is_there_anything_else: 0.2769
+    source: compiled
+    evidence:
+      - star-3546#6
+      - star-4694#5
+  - rule: IF customer i_would_like_to_change_my_reservation, after i_m_very_sorry_but_there_is_no_2 THEN say i_m_very_sorry_but_there_is_no_2
+    support: 27
+    probability: 0.6269
+    alternatives:
+      yes_2: 0.119
+      alright_the_old_town_inn_ticks_all: 0.1141
+    source: compiled
+    evidence:
+      - star-4707#5
   - rule: IF customer ok_thanks_anyway THEN say thank_you_and_goodbye
     support: 14
     probability: 0.56
@@ -4025,24 +5478,37 @@ rules:
       - star-75#8
       - star-194#4
   - rule: IF customer ok_thanks_anyway, after i_am_sorry_to_inform THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 1.0
+    support: 13
+    probability: 0.4854
+    alternatives:
+      thank_you_and_goodbye: 0.4755
     source: compiled
     evidence:
       - star-7#6
       - star-194#4
       - star-3775#3
   - rule: IF customer ok_thanks_anyway, after i_m_very_sorry_but_there_is_no_2 THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 1.0
+    support: 32
+    probability: 0.4756
+    alternatives:
+      thank_you_and_goodbye: 0.3963
+      you_re_welcome_can_i_help: 0.106
     source: compiled
     evidence:
       - star-1072#5
       - star-2269#4
       - star-2945#6
+  - rule: IF customer ok_thanks_anyway, after the_shadyside_inn_has_an_average_rating_4 THEN say is_there_anything_else_that_i_can
+    support: 14
+    probability: 0.7958
+    source: compiled
+    evidence:
+      - star-1350#5
   - rule: IF customer ok_thanks_anyway, after i_m_very_sorry_but_there_is_no THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 1.0
+    support: 33
+    probability: 0.5207
+    alternatives:
+      thank_you_and_goodbye: 0.4205
     source: compiled
     evidence:
       - star-2674#2
@@ -4059,6 +5525,42 @@ rules:
       - star-729#3
       - star-958#3
       - star-971#3
+  - rule: IF customer it_s_alright_i_read_on_a_blog, after when_will_you_be_leaving_again THEN say when_will_you_be_leaving_again
+    support: 5
+    probability: 0.3655
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.3318
+      i_m_very_sorry_but_there_is_no: 0.1907
+    source: compiled
+    evidence:
+      - star-729#3
+  - rule: IF customer it_s_alright_i_read_on_a_blog, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 29
+    probability: 0.5814
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.1874
+      when_are_you_arriving: 0.1193
+    source: compiled
+    evidence:
+      - star-1343#4
+      - star-3142#3
+  - rule: IF customer it_s_alright_i_read_on_a_blog, after i_m_very_sorry_but_there_is_no_4 THEN say alright_the_hyatt_hotel_ticks_all
+    support: 20
+    probability: 0.5208
+    alternatives:
+      i_m_very_sorry_but_there_is_no_4: 0.3106
+    source: compiled
+    evidence:
+      - star-2082#4
+      - star-2945#3
+  - rule: IF customer it_s_alright_i_read_on_a_blog, after thank_you_and_goodbye THEN say alright_the_hyatt_hotel_ticks_all
+    support: 12
+    probability: 0.5017
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.3343
+    source: compiled
+    evidence:
+      - star-4682#3
   - rule: IF customer i_just_remembered_the_north_is_noisy THEN say the_hyatt_hotel_has_an_average_rating_5
     support: 13
     probability: 0.5417
@@ -4070,23 +5572,90 @@ rules:
       - star-690#2
       - star-711#2
       - star-760#2
-  - rule: IF customer i_just_remembered_the_north_is_noisy, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_hyatt_hotel_located_3
-    support: 2
-    probability: 0.5
+  - rule: IF customer i_just_remembered_the_north_is_noisy, after would_you_like_to_search_for_any_more THEN say the_hilton_hotel_has_an_average_rating
+    support: 30
+    probability: 0.342
     alternatives:
-      the_hilton_hotel_has_an_average_rating: 0.5
+      ok_i_have_found_the_hilton_hotel_located_2: 0.3091
+      ok_i_have_found_the_hyatt_hotel_located_3: 0.2591
     source: compiled
     evidence:
       - star-760#2
       - star-1303#2
       - star-2889#2
+  - rule: IF customer i_just_remembered_the_north_is_noisy, after the_old_town_inn_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_4
+    support: 30
+    probability: 0.7675
+    source: compiled
+    evidence:
+      - star-836#2
+  - rule: IF customer i_just_remembered_the_north_is_noisy, after the_old_town_inn_has_an_average_rating_3 THEN say the_old_town_inn_has_an_average_rating
+    support: 23
+    probability: 0.7659
+    source: compiled
+    evidence:
+      - star-879#2
   - rule: IF customer i_just_remembered_the_north_is_noisy, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_3
-    support: 2
-    probability: 1.0
+    support: 82
+    probability: 0.751
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.114
     source: compiled
     evidence:
       - star-1207#2
       - star-2179#2
+  - rule: IF customer i_just_remembered_the_north_is_noisy, after ok_i_have_found_the_hyatt_hotel_located_8 THEN say ok_i_have_found_the_hyatt_hotel_located_2
+    support: 5
+    probability: 0.5204
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.1955
+      ok_i_have_found_the_hyatt_hotel_located: 0.1933
+    source: compiled
+    evidence:
+      - star-1236#2
+  - rule: IF customer i_just_remembered_the_north_is_noisy, after goodbye_2 THEN say the_hyatt_hotel_has_an_average_rating
+    support: 20
+    probability: 0.9138
+    source: compiled
+    evidence:
+      - star-1764#2
+  - rule: IF customer i_just_remembered_the_north_is_noisy, after ok_i_have_found_the_old_town_inn_2 THEN say ok_i_have_found_the_old_town_inn
+    support: 4
+    probability: 0.4104
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.2792
+      ok_i_have_found_the_hyatt_hotel_located: 0.1545
+    source: compiled
+    evidence:
+      - star-2005#2
+  - rule: IF customer i_just_remembered_the_north_is_noisy, after the_shadyside_inn_has_an_average_rating_5 THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 17
+    probability: 0.6799
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.1625
+    source: compiled
+    evidence:
+      - star-2494#2
+      - star-2782#2
+  - rule: IF customer i_just_remembered_the_north_is_noisy, after ok_i_have_found_the_hilton_hotel_located_6 THEN say would_you_like_to_search_for_any_more
+    support: 3
+    probability: 0.4385
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.3437
+      the_old_town_inn_has_an_average_rating: 0.1064
+    source: compiled
+    evidence:
+      - star-2684#2
+  - rule: IF customer i_just_remembered_the_north_is_noisy, after ok_i_have_found_the_hyatt_hotel_located_7 THEN say ok_i_have_found_the_hyatt_hotel_located_5
+    support: 8
+    probability: 0.4674
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2317
+      the_old_town_inn_has_an_average_rating: 0.1583
+      would_you_like_to_search_for_any_more: 0.106
+    source: compiled
+    evidence:
+      - star-4343#2
   - rule: IF customer please_compare_the_rating_of_the_shadyside_inn THEN say the_hyatt_hotel_has_an_average_rating
     support: 14
     probability: 0.6087
@@ -4098,23 +5667,86 @@ rules:
       - star-754#6
       - star-760#6
   - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after is_there_anything_else_that_i_can THEN say the_shadyside_inn_has_an_average_rating
-    support: 5
-    probability: 0.7143
+    support: 80
+    probability: 0.5691
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located_6: 0.2857
+      ok_i_have_found_the_hilton_hotel_located_6: 0.158
+      the_hyatt_has_a_rating: 0.1074
     source: compiled
     evidence:
       - star-699#6
       - star-754#6
       - star-889#6
-  - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after would_you_like_to_search_for_any_more THEN say the_old_town_inn_has_an_average_rating_4
+  - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after ok_i_have_found_the_hilton_hotel_located_5 THEN say ok_i_have_found_the_shadyside_inn_located_4
+    support: 6
+    probability: 0.4371
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2938
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2046
+    source: compiled
+    evidence:
+      - star-760#6
+  - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after the_old_town_inn_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 24
+    probability: 0.5983
+    alternatives:
+      the_hyatt_in_the_east_is_rated: 0.1899
+      i_am_sorry_i_don_t_quite_understand: 0.134
+    source: compiled
+    evidence:
+      - star-998#6
+  - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after you_re_welcome_is_there_anything_else THEN say the_hyatt_in_the_east_is_rated
     support: 2
-    probability: 1.0
+    probability: 0.474
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located_5: 0.3334
+      the_old_town_inn_has_an_average_rating: 0.1473
+    source: compiled
+    evidence:
+      - star-1236#6
+      - star-4003#6
+  - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after there_are_a_lot_of_great_amenities THEN say the_shadyside_inn_has_an_average_rating_5
+    support: 16
+    probability: 0.8697
+    source: compiled
+    evidence:
+      - star-2519#6
+  - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after would_you_like_to_search_for_any_more THEN say the_old_town_inn_has_an_average_rating_4
+    support: 31
+    probability: 0.4793
+    alternatives:
+      the_hyatt_has_a_rating: 0.2199
+      ok_i_have_found_the_hyatt_hotel_located: 0.1875
     source: compiled
     evidence:
       - star-2553#6
       - star-4278#6
       - star-4314#6
+  - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after that_sounds_fun_enjoy THEN say the_old_town_inn_has_an_average_rating
+    support: 19
+    probability: 0.6088
+    alternatives:
+      the_hyatt_in_the_east_is_rated: 0.3397
+    source: compiled
+    evidence:
+      - star-2604#6
+  - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after the_hilton_hotel_has_an_average_rating THEN say the_shadyside_inn_has_an_average_rating_4
+    support: 26
+    probability: 0.6616
+    alternatives:
+      the_hyatt_has_a_rating: 0.1823
+    source: compiled
+    evidence:
+      - star-3911#6
+  - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after yes_2 THEN say the_hyatt_in_the_east_is_rated
+    support: 2
+    probability: 0.5001
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.3421
+      ok_i_have_found_the_hyatt_hotel_located: 0.1018
+    source: compiled
+    evidence:
+      - star-4632#6
   - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, topic category THEN say ok_i_have_found_the_hyatt_hotel_located_2
     support: 5
     probability: 0.1868
@@ -4136,13 +5768,48 @@ rules:
       - star-419#2
       - star-760#1
       - star-855#7
+  - rule: IF customer that_sounds_good, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
+    support: 27
+    probability: 0.6852
+    source: compiled
+    evidence:
+      - star-419#2
   - rule: IF customer that_sounds_good, after ok_i_have_found_the_hyatt_hotel_located_2 THEN say would_you_like_to_search_for_any_more
-    support: 2
-    probability: 1.0
+    support: 6
+    probability: 0.6285
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1276
+      is_there_anything_else_that_i_can: 0.1049
     source: compiled
     evidence:
       - star-760#1
       - star-4854#3
+  - rule: IF customer that_sounds_good, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 24
+    probability: 0.5154
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.2165
+      is_there_anything_else_that_i_can: 0.1494
+    source: compiled
+    evidence:
+      - star-1993#2
+  - rule: IF customer that_sounds_good, after ok_i_have_found_the_shadyside_inn_located_2 THEN say would_you_like_to_search_for_any_more
+    support: 5
+    probability: 0.4814
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2952
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1168
+    source: compiled
+    evidence:
+      - star-3621#1
+  - rule: IF customer that_sounds_good, after alright_the_shadyside_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 24
+    probability: 0.6396
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.2402
+    source: compiled
+    evidence:
+      - star-4367#3
   - rule: IF customer oh_okay_can_you_also_search THEN say the_shadyside_inn_has_an_average_rating
     support: 9
     probability: 0.5294
@@ -4154,6 +5821,85 @@ rules:
       - star-650#0
       - star-650#2
       - star-698#0
+  - rule: IF customer oh_okay_can_you_also_search, after the_shadyside_inn_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 19
+    probability: 0.8652
+    source: compiled
+    evidence:
+      - star-698#2
+  - rule: IF customer oh_okay_can_you_also_search, after ok_i_have_found_the_shadyside_inn_located_6 THEN say ok_i_have_found_the_shadyside_inn_located_4
+    support: 6
+    probability: 0.4689
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.3749
+    source: compiled
+    evidence:
+      - star-950#2
+  - rule: IF customer oh_okay_can_you_also_search, after the_hilton_hotel_has_an_average_rating THEN say the_hilton_hotel_has_an_average_rating_2
+    support: 21
+    probability: 0.7835
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.121
+    source: compiled
+    evidence:
+      - star-961#3
+  - rule: IF customer oh_okay_can_you_also_search, after ok_i_have_found_the_hyatt_hotel_located_8 THEN say ok_i_have_found_the_old_town_inn
+    support: 5
+    probability: 0.6567
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.2063
+    source: compiled
+    evidence:
+      - star-1150#4
+  - rule: IF customer oh_okay_can_you_also_search, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_old_town_inn
+    support: 13
+    probability: 0.4074
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1968
+      ok_i_have_found_the_hyatt_hotel_located: 0.1395
+    source: compiled
+    evidence:
+      - star-1150#6
+  - rule: IF customer oh_okay_can_you_also_search, after i_am_sorry_i_don_t_quite_understand THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 20
+    probability: 0.4016
+    alternatives:
+      ok_i_have_found_the_old_town_inn: 0.169
+      the_old_town_inn_is_in_the_moderate: 0.1469
+      ok_i_have_found_the_hyatt_hotel_located: 0.1128
+    source: compiled
+    evidence:
+      - star-2260#6
+      - star-4766#6
+  - rule: IF customer oh_okay_can_you_also_search, after ok_i_have_found_the_old_town_inn THEN say ok_i_have_found_the_old_town_inn
+    support: 5
+    probability: 0.7194
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1581
+    source: compiled
+    evidence:
+      - star-2317#4
+  - rule: IF customer oh_okay_can_you_also_search, after may_i_have_your_name_please THEN say when_are_you_arriving
+    support: 40
+    probability: 0.6236
+    source: compiled
+    evidence:
+      - star-3142#2
+  - rule: IF customer oh_okay_can_you_also_search, after ok_i_have_found_the_hyatt_hotel_located THEN say the_old_town_inn_has_an_average_rating_3
+    support: 12
+    probability: 0.3768
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.3405
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2095
+    source: compiled
+    evidence:
+      - star-3158#2
+  - rule: IF customer oh_okay_can_you_also_search, after the_hilton_hotel_has_an_average_rating_4 THEN say the_hilton_hotel_has_an_average_rating
+    support: 21
+    probability: 0.8963
+    source: compiled
+    evidence:
+      - star-3364#2
   - rule: IF customer oh_okay_can_you_also_search, topic opening THEN say when_are_you_arriving
     support: 2
     probability: 0.1588
@@ -4190,21 +5936,100 @@ rules:
       - star-75#3
       - star-122#2
   - rule: IF customer i_am_in_the_shadyside_inn, after at_what_hotel_are_you_currently_staying THEN say could_i_get_your_name_please
-    support: 2
-    probability: 1.0
+    support: 8
+    probability: 0.4364
+    alternatives:
+      right_please_let_us_know_your_request_now: 0.2867
+      at_what_time_would: 0.2213
     source: compiled
     evidence:
       - star-35#2
       - star-160#2
       - star-288#2
   - rule: IF customer i_am_in_the_shadyside_inn, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 2
-    probability: 1.0
+    support: 27
+    probability: 0.4977
+    alternatives:
+      what_price_range_are_you_looking: 0.1521
+      when_will_you_be_leaving_again: 0.1078
     source: compiled
     evidence:
       - star-75#3
       - star-122#2
       - star-1186#1
+  - rule: IF customer i_am_in_the_shadyside_inn, after i_m_very_sorry_but_there_is_no_4 THEN say alright_the_shadyside_inn_ticks_all
+    support: 11
+    probability: 0.3064
+    alternatives:
+      i_m_very_sorry_but_there_is_no_3: 0.2894
+      is_there_anything_else_that_i_can: 0.1822
+    source: compiled
+    evidence:
+      - star-734#1
+      - star-772#3
+  - rule: IF customer i_am_in_the_shadyside_inn, after is_there_anything_else_that_i_can THEN say the_shadyside_inn_has_an_average_rating_4
+    support: 73
+    probability: 0.3425
+    alternatives:
+      the_hyatt_has_a_rating: 0.174
+      ok_i_have_found_the_shadyside_inn_located_10: 0.1605
+    source: compiled
+    evidence:
+      - star-1141#6
+      - star-2565#6
+      - star-3406#6
+  - rule: IF customer i_am_in_the_shadyside_inn, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 28
+    probability: 0.6344
+    alternatives:
+      do_you_have_any_special_requests: 0.1131
+      when_are_you_arriving: 0.1092
+    source: compiled
+    evidence:
+      - star-1451#3
+  - rule: IF customer i_am_in_the_shadyside_inn, after i_m_sorry_but_your_booking_request_failed THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 8
+    probability: 0.2456
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2179
+      is_there_anything_else_that_i_can: 0.1897
+      alright_the_old_town_inn_ticks_all: 0.157
+    source: compiled
+    evidence:
+      - star-2085#2
+  - rule: IF customer i_am_in_the_shadyside_inn, after alright_the_hyatt_hotel_ticks_all THEN say alright_the_shadyside_inn_ticks_all
+    support: 18
+    probability: 0.3529
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.2764
+      i_m_very_sorry_but_there_is_no: 0.2216
+    source: compiled
+    evidence:
+      - star-3781#1
+  - rule: IF customer i_am_in_the_shadyside_inn, after would_you_like_to_try_a_different_hotel THEN say i_m_very_sorry_but_there_is_no_3
+    support: 4
+    probability: 0.4671
+    source: compiled
+    evidence:
+      - star-3899#3
+  - rule: IF customer i_am_in_the_shadyside_inn, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_shadyside_inn_located_2
+    support: 10
+    probability: 0.267
+    alternatives:
+      what_price_range_are_you_looking: 0.1755
+      the_old_town_inn_has_an_average_rating: 0.1555
+      ok_i_have_found_the_hyatt_hotel_located: 0.1552
+    source: compiled
+    evidence:
+      - star-4158#6
+  - rule: IF customer i_am_in_the_shadyside_inn, after the_old_town_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 18
+    probability: 0.6355
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1098
+    source: compiled
+    evidence:
+      - star-4776#7
   - rule: IF customer i_am_in_the_shadyside_inn, topic closing THEN say alright_the_shadyside_inn_ticks_all
     support: 5
     probability: 0.0916
@@ -4237,20 +6062,35 @@ rules:
       - star-487#4
       - star-597#1
   - rule: IF customer thanks, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
-    support: 3
-    probability: 1.0
+    support: 55
+    probability: 0.5259
+    alternatives:
+      you_re_welcome_have_a_good_day_goodbye: 0.2078
+      is_there_anything_else_that_i_can: 0.1715
     source: compiled
     evidence:
       - star-1247#7
       - star-2508#7
       - star-4472#5
-  - rule: IF customer thanks, after the_shadyside_inn_has_an_average_rating THEN say would_you_like_to_search_for_any_more
+  - rule: IF customer thanks, after ok_i_have_found_the_hilton_hotel_located THEN say you_re_welcome_have_a_good_day_goodbye
     support: 2
-    probability: 1.0
+    probability: 0.5802
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2053
+      goodbye_2: 0.1472
     source: compiled
     evidence:
-      - star-1505#7
-      - star-2604#1
+      - star-3865#1
+  - rule: IF customer thanks, after do_you_have_any_special_requests THEN say do_you_have_any_special_requests
+    support: 2
+    probability: 0.4467
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1442
+      is_there_anything_else_that_i_can: 0.133
+      alright_the_old_town_inn_ticks_all: 0.1094
+    source: compiled
+    evidence:
+      - star-4243#1
   - rule: IF customer thanks, topic closing THEN say thank_you_and_goodbye
     support: 14
     probability: 0.4083
@@ -4274,6 +6114,52 @@ rules:
       - star-122#4
       - star-220#5
       - star-373#5
+  - rule: IF customer i_would_love_to_have_a_balcony_please, after when_will_you_be_leaving_again THEN say alright_the_shadyside_inn_ticks_all
+    support: 14
+    probability: 0.3544
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1734
+      do_you_have_any_special_requests: 0.1479
+      the_room_is_available_would: 0.1156
+    source: compiled
+    evidence:
+      - star-122#4
+  - rule: IF customer i_would_love_to_have_a_balcony_please, after ok_i_ve_successfully_completed_this_hotel THEN say yes_2
+    support: 3
+    probability: 0.3505
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2281
+      i_m_sorry_but_your_booking_request_failed: 0.1324
+      i_m_very_sorry_but_there_is_no: 0.1297
+    source: compiled
+    evidence:
+      - star-373#5
+  - rule: IF customer i_would_love_to_have_a_balcony_please, after i_am_sorry_i_don_t_quite_understand_2 THEN say i_m_sorry_but_your_booking_request_failed
+    support: 4
+    probability: 0.4367
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.3817
+    source: compiled
+    evidence:
+      - star-430#6
+  - rule: IF customer i_would_love_to_have_a_balcony_please, after alright_the_hilton_hotel_ticks_all THEN say alright_the_shadyside_inn_ticks_all
+    support: 24
+    probability: 0.4447
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.2579
+      i_m_very_sorry_but_there_is_no: 0.1659
+    source: compiled
+    evidence:
+      - star-859#1
+  - rule: IF customer i_would_love_to_have_a_balcony_please, after do_you_have_any_customer_requests THEN say alright_the_shadyside_inn_ticks_all
+    support: 13
+    probability: 0.6433
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1924
+      do_you_have_any_special_requests: 0.1224
+    source: compiled
+    evidence:
+      - star-1032#2
   - rule: IF customer i_would_love_to_have_a_balcony_please, topic closing THEN say i_m_very_sorry_but_there_is_no
     support: 8
     probability: 0.0954
@@ -4294,6 +6180,16 @@ rules:
       - star-115#2
       - star-166#3
       - star-459#2
+  - rule: IF customer angela, after could_i_get_your_name_please THEN say at_what_hotel_are_you_currently_staying
+    support: 12
+    probability: 0.494
+    alternatives:
+      at_what_time_would: 0.2068
+      do_you_have_any_preferences_ratingwise: 0.1392
+    source: compiled
+    evidence:
+      - star-166#3
+      - star-535#2
   - rule: IF customer angela, topic door THEN say at_what_hotel_are_you_currently_staying
     support: 4
     probability: 0.2152
@@ -4316,24 +6212,66 @@ rules:
       - star-430#5
       - star-641#3
       - star-1234#1
-  - rule: IF customer ben_you_know_what_i_just_remembered, after may_i_have_your_name_please THEN say do_you_have_any_customer_requests
-    support: 2
-    probability: 0.5
+  - rule: IF customer ben_you_know_what_i_just_remembered, after alright_the_hyatt_hotel_ticks_all THEN say alright_the_hilton_hotel_ticks_all
+    support: 24
+    probability: 0.4452
     alternatives:
-      i_m_very_sorry_but_there_is_no_4: 0.5
+      i_m_very_sorry_but_there_is_no: 0.2704
+      i_am_sorry_i_don_t_quite_understand_2: 0.2365
+    source: compiled
+    evidence:
+      - star-430#5
+      - star-1277#2
+  - rule: IF customer ben_you_know_what_i_just_remembered, after alright_the_old_town_inn_ticks_all THEN say alright_the_hilton_hotel_ticks_all
+    support: 21
+    probability: 0.4915
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2661
+      i_am_sorry_i_don_t_quite_understand: 0.1149
+    source: compiled
+    evidence:
+      - star-641#3
+      - star-1247#2
+  - rule: IF customer ben_you_know_what_i_just_remembered, after may_i_have_your_name_please THEN say i_m_very_sorry_but_there_is_no_4
+    support: 43
+    probability: 0.3203
+    alternatives:
+      alright_the_hyatt_hotel_ticks_all: 0.3125
+      do_you_have_any_customer_requests: 0.1776
     source: compiled
     evidence:
       - star-1234#1
       - star-3655#1
       - star-3737#1
-  - rule: IF customer ben_you_know_what_i_just_remembered, after alright_the_hilton_hotel_ticks_all THEN say i_m_very_sorry_but_there_is_no
-    support: 2
-    probability: 1.0
+  - rule: IF customer ben_you_know_what_i_just_remembered, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.3154
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.1866
+      do_you_have_any_special_requests: 0.182
+      i_m_very_sorry_but_there_is_no: 0.1437
     source: compiled
     evidence:
-      - star-1277#3
-      - star-2473#3
-      - star-4716#2
+      - star-2414#2
+      - star-2473#1
+  - rule: IF customer ben_you_know_what_i_just_remembered, after i_m_very_sorry_but_there_is_no_3 THEN say i_m_very_sorry_but_there_is_no_4
+    support: 18
+    probability: 0.3812
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.36
+    source: compiled
+    evidence:
+      - star-3982#1
+      - star-4804#1
+  - rule: IF customer ben_you_know_what_i_just_remembered, after i_m_very_sorry_but_there_is_no_4 THEN say i_m_very_sorry_but_there_is_no_3
+    support: 15
+    probability: 0.3833
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.3584
+      i_am_sorry_i_don_t_quite_understand_2: 0.1278
+    source: compiled
+    evidence:
+      - star-4045#1
   - rule: IF customer hi_i_need_a_hotel_reservation THEN say may_i_have_your_name_please
     support: 11
     probability: 0.5789
@@ -4355,14 +6293,80 @@ rules:
       - star-699#2
       - star-840#2
       - star-855#4
-  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after is_there_anything_else_that_i_can THEN say ok_i_have_found_the_hyatt_hotel_located_5
-    support: 2
-    probability: 1.0
+  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after is_there_anything_else_that_i_can THEN say the_hyatt_hotel_has_an_average_rating_5
+    support: 83
+    probability: 0.6067
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_5: 0.2572
     source: compiled
     evidence:
       - star-699#2
       - star-889#2
       - star-2993#2
+  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after ok_i_have_found_the_shadyside_inn_located_3 THEN say ok_i_have_found_the_hyatt_hotel_located_7
+    support: 8
+    probability: 0.7236
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1042
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1036
+    source: compiled
+    evidence:
+      - star-855#4
+  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after the_hyatt_hotel_has_an_average_rating_5 THEN say the_hyatt_hotel_has_an_average_rating_2
+    support: 21
+    probability: 0.9221
+    source: compiled
+    evidence:
+      - star-889#3
+  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after the_old_town_inn_has_an_average_rating_2 THEN say the_old_town_inn_has_an_average_rating_2
+    support: 28
+    probability: 0.8659
+    source: compiled
+    evidence:
+      - star-1279#2
+  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after at_what_time_would THEN say your_request_has_been_submitted_successfully_4
+    support: 18
+    probability: 0.8833
+    source: compiled
+    evidence:
+      - star-1777#4
+  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after goodbye_2 THEN say the_hilton_hotel_has_an_average_rating_4
+    support: 20
+    probability: 0.9279
+    source: compiled
+    evidence:
+      - star-2481#6
+  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after ok_i_have_found_the_hyatt_hotel_located_7 THEN say ok_i_have_found_the_hilton_hotel_located_3
+    support: 8
+    probability: 0.6285
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.226
+    source: compiled
+    evidence:
+      - star-2993#3
+  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after at_what_hotel_are_you_currently_staying THEN say ok_i_have_found_the_shadyside_inn_located
+    support: 5
+    probability: 0.2922
+    alternatives:
+      your_request_has_been_submitted_successfully: 0.2415
+      the_old_town_inn_has_an_average_rating: 0.1113
+    source: compiled
+    evidence:
+      - star-4193#1
+  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after any_particular_location_you_would_like_to_stay THEN say the_shadyside_inn_has_an_average_rating_5
+    support: 16
+    probability: 0.4878
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.4123
+    source: compiled
+    evidence:
+      - star-4378#2
+  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after the_hilton_hotel_has_an_average_rating_5 THEN say the_hyatt_hotel_has_an_average_rating_2
+    support: 20
+    probability: 0.9094
+    source: compiled
+    evidence:
+      - star-4390#4
   - rule: IF customer the_hilton_hotel THEN say when_are_you_arriving
     support: 5
     probability: 0.3571
@@ -4376,12 +6380,67 @@ rules:
       - star-812#2
       - star-1026#3
   - rule: IF customer the_hilton_hotel, after i_m_very_sorry_but_there_is_no_2 THEN say i_m_very_sorry_but_there_is_no_4
-    support: 2
-    probability: 1.0
+    support: 15
+    probability: 0.4955
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2028
+      alright_the_old_town_inn_ticks_all: 0.132
     source: compiled
     evidence:
       - star-1026#3
       - star-2064#2
+  - rule: IF customer the_hilton_hotel, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_2
+    support: 74
+    probability: 0.4727
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1344
+    source: compiled
+    evidence:
+      - star-1375#4
+  - rule: IF customer the_hilton_hotel, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 23
+    probability: 0.4269
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2166
+      alright_the_old_town_inn_ticks_all: 0.2067
+    source: compiled
+    evidence:
+      - star-1421#3
+  - rule: IF customer the_hilton_hotel, after i_m_very_sorry_but_there_is_no THEN say alright_the_hilton_hotel_ticks_all
+    support: 17
+    probability: 0.3598
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2713
+      is_there_anything_else_that_i_can: 0.2205
+    source: compiled
+    evidence:
+      - star-1519#4
+  - rule: IF customer the_hilton_hotel, after would_you_like_to_search_for_any_more THEN say the_hilton_hotel_has_an_average_rating_2
+    support: 22
+    probability: 0.3894
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2651
+      any_particular_location_you_would_like_to_stay: 0.1863
+    source: compiled
+    evidence:
+      - star-1532#6
+  - rule: IF customer the_hilton_hotel, after ok_i_have_found_the_hilton_hotel_located_6 THEN say would_you_like_to_search_for_any_more
+    support: 2
+    probability: 0.4568
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1283
+    source: compiled
+    evidence:
+      - star-2337#1
+  - rule: IF customer the_hilton_hotel, after the_old_town_inn_has_an_average_rating_5 THEN say the_hilton_hotel_has_an_average_rating_4
+    support: 12
+    probability: 0.6184
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1133
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1029
+    source: compiled
+    evidence:
+      - star-4300#4
   - rule: IF customer the_hilton_hotel, topic rated THEN say the_hilton_hotel_has_an_average_rating_2
     support: 5
     probability: 0.0453
@@ -4419,20 +6478,115 @@ rules:
       - star-652#4
       - star-766#5
       - star-961#4
+  - rule: IF customer my_partner_is_not_a_fan, after the_room_is_available_would THEN say ok_i_have_found_the_shadyside_inn_located_2
+    support: 3
+    probability: 0.4427
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2715
+    source: compiled
+    evidence:
+      - star-652#4
   - rule: IF customer my_partner_is_not_a_fan, after ok_i_have_found_the_hyatt_hotel_located_6 THEN say ok_i_have_found_the_hyatt_hotel_located_3
-    support: 2
-    probability: 1.0
+    support: 7
+    probability: 0.5038
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.172
+      ok_i_have_found_the_hilton_hotel_located: 0.1411
+      the_old_town_inn_has_an_average_rating: 0.1327
     source: compiled
     evidence:
       - star-766#5
       - star-3500#4
+  - rule: IF customer my_partner_is_not_a_fan, after the_hilton_hotel_has_an_average_rating_2 THEN say the_hyatt_hotel_has_an_average_rating
+    support: 20
+    probability: 0.7173
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1706
+    source: compiled
+    evidence:
+      - star-961#4
   - rule: IF customer my_partner_is_not_a_fan, after the_hyatt_hotel_has_an_average_rating_4 THEN say the_old_town_inn_has_an_average_rating_3
-    support: 2
-    probability: 1.0
+    support: 14
+    probability: 0.6377
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.2419
     source: compiled
     evidence:
       - star-998#4
       - star-1764#4
+  - rule: IF customer my_partner_is_not_a_fan, after ok_i_have_found_the_hilton_hotel_located_4 THEN say ok_i_have_found_the_shadyside_inn_located_10
+    support: 8
+    probability: 0.6059
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located: 0.2156
+    source: compiled
+    evidence:
+      - star-1126#4
+  - rule: IF customer my_partner_is_not_a_fan, after the_old_town_inn_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 26
+    probability: 0.8094
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1251
+    source: compiled
+    evidence:
+      - star-1808#4
+  - rule: IF customer my_partner_is_not_a_fan, after the_old_town_inn_has_an_average_rating_4 THEN say the_hyatt_hotel_has_an_average_rating_2
+    support: 20
+    probability: 0.8422
+    source: compiled
+    evidence:
+      - star-1874#4
+  - rule: IF customer my_partner_is_not_a_fan, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 19
+    probability: 0.7818
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1432
+    source: compiled
+    evidence:
+      - star-1994#5
+      - star-3406#5
+  - rule: IF customer my_partner_is_not_a_fan, after ok_i_have_found_the_hilton_hotel_located_5 THEN say ok_i_have_found_the_old_town_inn
+    support: 4
+    probability: 0.5067
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.2948
+      the_old_town_inn_has_an_average_rating: 0.1672
+    source: compiled
+    evidence:
+      - star-2803#4
+  - rule: IF customer my_partner_is_not_a_fan, after the_old_town_inn_has_an_average_rating_5 THEN say the_shadyside_inn_has_an_average_rating_5
+    support: 19
+    probability: 0.7531
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1462
+    source: compiled
+    evidence:
+      - star-3802#4
+  - rule: IF customer my_partner_is_not_a_fan, after ok_i_have_found_the_shadyside_inn_located THEN say ok_i_have_found_the_shadyside_inn_located
+    support: 9
+    probability: 0.652
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2722
+    source: compiled
+    evidence:
+      - star-3865#4
+  - rule: IF customer my_partner_is_not_a_fan, after i_can_narrow_the_search_down_by_name THEN say ok_i_have_found_the_hilton_hotel_located_4
+    support: 17
+    probability: 0.6737
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1728
+    source: compiled
+    evidence:
+      - star-4166#5
+  - rule: IF customer my_partner_is_not_a_fan, after the_hyatt_hotel_has_an_average_rating_2 THEN say the_old_town_inn_has_an_average_rating_4
+    support: 13
+    probability: 0.4193
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.3762
+      is_there_anything_else_that_i_can: 0.1418
+    source: compiled
+    evidence:
+      - star-4318#4
   - rule: IF customer my_partner_is_not_a_fan, topic category THEN say ok_i_have_found_the_shadyside_inn_located_2
     support: 5
     probability: 0.1752
@@ -4457,6 +6611,46 @@ rules:
       - star-262#9
       - star-373#7
       - star-459#3
+  - rule: IF customer no_thank_you_goodbye, after i_m_very_sorry_but_there_is_no_3 THEN say would_you_like_to_try_a_different_hotel
+    support: 4
+    probability: 0.6481
+    alternatives:
+      thank_you_and_goodbye: 0.1925
+      is_there_anything_else_that_i_can: 0.108
+    source: compiled
+    evidence:
+      - star-459#3
+  - rule: IF customer no_thank_you_goodbye, after ok_i_have_found_the_hilton_hotel_located THEN say goodbye_2
+    support: 7
+    probability: 0.4478
+    alternatives:
+      you_re_welcome_have_a_good_day_goodbye: 0.3683
+    source: compiled
+    evidence:
+      - star-1456#9
+  - rule: IF customer no_thank_you_goodbye, after the_hyatt_hotel_has_an_average_rating THEN say goodbye_2
+    support: 10
+    probability: 0.5834
+    alternatives:
+      you_re_welcome_have_a_good_day_goodbye: 0.2631
+    source: compiled
+    evidence:
+      - star-2993#7
+  - rule: IF customer no_thank_you_goodbye, after i_m_very_sorry_but_there_is_no THEN say would_you_like_to_try_a_different_hotel
+    support: 4
+    probability: 0.5154
+    alternatives:
+      thank_you_and_goodbye: 0.3319
+      is_there_anything_else_that_i_can: 0.1154
+    source: compiled
+    evidence:
+      - star-3508#6
+  - rule: IF customer no_thank_you_goodbye, after would_you_like_to_search_for_any_more THEN say goodbye_2
+    support: 18
+    probability: 0.8377
+    source: compiled
+    evidence:
+      - star-4193#4
   - rule: IF customer no_thank_you_goodbye, topic rated THEN say goodbye_2
     support: 13
     probability: 0.6052
@@ -4479,6 +6673,63 @@ rules:
       - star-965#1
       - star-1421#4
       - star-1486#2
+  - rule: IF customer actually_my_friend_recommended_the_hyatt_book, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.2722
+    alternatives:
+      i_m_very_sorry_but_there_is_no_3: 0.1939
+      when_are_you_arriving: 0.1846
+      do_you_have_any_special_requests: 0.1501
+    source: compiled
+    evidence:
+      - star-965#1
+      - star-2848#1
+      - star-3590#1
+  - rule: IF customer actually_my_friend_recommended_the_hyatt_book, after may_i_have_your_name_please THEN say when_are_you_arriving
+    support: 42
+    probability: 0.3432
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2395
+      alright_the_hilton_hotel_ticks_all: 0.2373
+      may_i_have_your_name_please: 0.1117
+    source: compiled
+    evidence:
+      - star-2936#2
+      - star-2961#1
+      - star-4841#1
+  - rule: IF customer actually_my_friend_recommended_the_hyatt_book, after i_m_very_sorry_but_there_is_no_3 THEN say i_m_very_sorry_but_there_is_no_4
+    support: 18
+    probability: 0.5653
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2305
+    source: compiled
+    evidence:
+      - star-2945#2
+  - rule: IF customer actually_my_friend_recommended_the_hyatt_book, after alright_the_old_town_inn_ticks_all THEN say i_m_very_sorry_but_there_is_no_3
+    support: 16
+    probability: 0.4247
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2679
+      i_m_sorry_but_your_booking_request_failed: 0.2222
+    source: compiled
+    evidence:
+      - star-3682#3
+  - rule: IF customer actually_my_friend_recommended_the_hyatt_book, after i_m_very_sorry_but_there_is_no_2 THEN say i_m_very_sorry_but_there_is_no_4
+    support: 20
+    probability: 0.647
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.1878
+    source: compiled
+    evidence:
+      - star-3937#3
+  - rule: IF customer actually_my_friend_recommended_the_hyatt_book, after i_m_very_sorry_but_there_is_no THEN say alright_the_shadyside_inn_ticks_all
+    support: 19
+    probability: 0.4433
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.4226
+    source: compiled
+    evidence:
+      - star-4366#3
   - rule: IF customer actually_my_friend_recommended_the_hyatt_book, topic opening THEN say may_i_have_your_name_please
     support: 5
     probability: 0.1758
@@ -4510,21 +6761,64 @@ rules:
       - star-663#6
       - star-772#6
       - star-787#6
+  - rule: IF customer that_s_too_bad_i_don_t_even, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 26
+    probability: 0.4877
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.2845
+      is_there_anything_else_that_i_can: 0.1062
+    source: compiled
+    evidence:
+      - star-663#6
+      - star-3535#6
+      - star-4628#6
+  - rule: IF customer that_s_too_bad_i_don_t_even, after do_you_have_any_requests THEN say alright_the_hyatt_hotel_ticks_all
+    support: 8
+    probability: 0.398
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2177
+      i_m_sorry_but_your_booking_request_failed: 0.2071
+    source: compiled
+    evidence:
+      - star-1343#6
+  - rule: IF customer that_s_too_bad_i_don_t_even, after alright_the_hyatt_hotel_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 21
+    probability: 0.4082
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.1945
+      i_am_sorry_i_don_t_quite_understand_2: 0.1302
+    source: compiled
+    evidence:
+      - star-1859#6
+      - star-2414#7
   - rule: IF customer that_s_too_bad_i_don_t_even, after i_m_very_sorry_but_there_is_no_4 THEN say thank_you_and_goodbye
-    support: 3
-    probability: 1.0
+    support: 16
+    probability: 0.3983
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2528
     source: compiled
     evidence:
       - star-1913#6
       - star-3359#6
       - star-3697#6
   - rule: IF customer that_s_too_bad_i_don_t_even, after alright_the_hilton_hotel_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 2
-    probability: 1.0
+    support: 22
+    probability: 0.5533
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.2403
     source: compiled
     evidence:
       - star-3378#6
       - star-3952#6
+  - rule: IF customer that_s_too_bad_i_don_t_even, after what_hotel_would_you_like_to_stay THEN say i_m_very_sorry_but_there_is_no_4
+    support: 7
+    probability: 0.2252
+    alternatives:
+      you_re_welcome_is_there_anything_else: 0.2049
+      ok_i_ve_successfully_completed_this_hotel: 0.16
+    source: compiled
+    evidence:
+      - star-4144#6
   - rule: IF customer hi_what_is_the_rating_of_the_old THEN say the_old_town_inn_has_an_average_rating_2
     support: 13
     probability: 0.8125
@@ -4536,13 +6830,31 @@ rules:
       - star-1126#7
       - star-1188#7
   - rule: IF customer hi_what_is_the_rating_of_the_old, after is_there_anything_else_that_i_can THEN say the_hyatt_hotel_has_an_average_rating_2
-    support: 3
-    probability: 1.0
+    support: 81
+    probability: 0.8339
     source: compiled
     evidence:
       - star-1207#6
       - star-1350#6
       - star-3386#2
+  - rule: IF customer hi_what_is_the_rating_of_the_old, after the_shadyside_inn_has_an_average_rating_3 THEN say the_hilton_hotel_has_an_average_rating_2
+    support: 23
+    probability: 0.9064
+    source: compiled
+    evidence:
+      - star-2782#4
+  - rule: IF customer hi_what_is_the_rating_of_the_old, after the_hyatt_hotel_has_an_average_rating THEN say the_shadyside_inn_has_an_average_rating
+    support: 21
+    probability: 0.8501
+    source: compiled
+    evidence:
+      - star-3517#1
+  - rule: IF customer hi_what_is_the_rating_of_the_old, after the_old_town_inn_has_an_average_rating_3 THEN say the_old_town_inn_has_an_average_rating
+    support: 23
+    probability: 0.8149
+    source: compiled
+    evidence:
+      - star-4176#4
   - rule: IF customer that_is_all_thanks THEN say goodbye_2
     support: 7
     probability: 0.4118
@@ -4555,15 +6867,38 @@ rules:
       - star-266#5
       - star-288#6
   - rule: IF customer that_is_all_thanks, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 6
-    probability: 0.6667
+    support: 63
+    probability: 0.5646
     alternatives:
-      goodbye_2: 0.3333
+      goodbye_2: 0.3956
     source: compiled
     evidence:
       - star-7#7
       - star-266#5
       - star-288#6
+  - rule: IF customer that_is_all_thanks, after the_old_town_inn_has_an_average_rating THEN say is_there_anything_else_that_i_can
+    support: 10
+    probability: 0.4869
+    alternatives:
+      goodbye_2: 0.2315
+      the_old_town_inn_has_an_average_rating: 0.1077
+    source: compiled
+    evidence:
+      - star-754#1
+  - rule: IF customer that_is_all_thanks, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
+    support: 60
+    probability: 0.8457
+    source: compiled
+    evidence:
+      - star-1343#8
+  - rule: IF customer that_is_all_thanks, after i_m_very_sorry_but_there_is_no_3 THEN say is_there_anything_else_that_i_can
+    support: 19
+    probability: 0.4756
+    alternatives:
+      thank_you_and_goodbye: 0.3811
+    source: compiled
+    evidence:
+      - star-4045#2
   - rule: IF customer that_is_all_thanks, topic closing THEN say thank_you_and_goodbye
     support: 14
     probability: 0.4811
@@ -4587,9 +6922,27 @@ rules:
       - star-122#7
       - star-226#8
       - star-434#6
-  - rule: IF customer no_thank, after would_you_like_to_search_for_any_more THEN say goodbye_2
+  - rule: IF customer no_thank, after would_you_like_to_try_a_different_hotel THEN say i_am_sorry_to_inform
     support: 3
-    probability: 1.0
+    probability: 0.6282
+    alternatives:
+      thank_you_and_goodbye: 0.2961
+    source: compiled
+    evidence:
+      - star-226#8
+      - star-434#6
+  - rule: IF customer no_thank, after do_you_have_any_customer_requests THEN say alright_the_shadyside_inn_ticks_all
+    support: 7
+    probability: 0.5992
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1594
+      thank_you_and_goodbye: 0.1078
+    source: compiled
+    evidence:
+      - star-1234#2
+  - rule: IF customer no_thank, after would_you_like_to_search_for_any_more THEN say goodbye_2
+    support: 17
+    probability: 0.8805
     source: compiled
     evidence:
       - star-2684#8
@@ -4616,6 +6969,46 @@ rules:
       - star-78#5
       - star-399#5
       - star-641#7
+  - rule: IF customer thank_you_so_much, after ok_i_have_found_the_hilton_hotel_located_4 THEN say goodbye_2
+    support: 4
+    probability: 0.4585
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3529
+      thank_you_and_goodbye: 0.1054
+    source: compiled
+    evidence:
+      - star-946#7
+  - rule: IF customer thank_you_so_much, after the_hyatt_hotel_has_an_average_rating_4 THEN say goodbye_2
+    support: 6
+    probability: 0.5186
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3053
+    source: compiled
+    evidence:
+      - star-1303#7
+  - rule: IF customer thank_you_so_much, after ok_i_have_found_the_hyatt_hotel_located_9 THEN say is_there_anything_else_that_i_can
+    support: 5
+    probability: 0.3996
+    alternatives:
+      goodbye_2: 0.3011
+      thank_you_and_goodbye: 0.1572
+    source: compiled
+    evidence:
+      - star-2369#2
+  - rule: IF customer thank_you_so_much, after ok_i_have_found_the_old_town_inn_2 THEN say is_there_anything_else_that_i_can
+    support: 6
+    probability: 0.6234
+    alternatives:
+      thank_you_and_goodbye: 0.1591
+    source: compiled
+    evidence:
+      - star-2472#7
+  - rule: IF customer thank_you_so_much, after ok_i_have_found_the_hyatt_hotel_located_5 THEN say is_there_anything_else_that_i_can
+    support: 9
+    probability: 0.7704
+    source: compiled
+    evidence:
+      - star-3158#7
   - rule: IF customer thank_you_so_much, topic rated THEN say goodbye_2
     support: 12
     probability: 0.5548
@@ -4639,15 +7032,48 @@ rules:
       - star-868#1
       - star-868#3
   - rule: IF customer i_ve_changed_my_mind_and_want, after is_there_anything_else_that_i_can THEN say i_m_very_sorry_but_there_is_no_3
-    support: 3
-    probability: 0.6
+    support: 25
+    probability: 0.4859
     alternatives:
-      alright_the_hilton_hotel_ticks_all: 0.4
+      alright_the_hilton_hotel_ticks_all: 0.2861
+      the_old_town_inn_has_an_average_rating: 0.1159
     source: compiled
     evidence:
       - star-587#3
       - star-925#3
       - star-2058#3
+  - rule: IF customer i_ve_changed_my_mind_and_want, after i_m_very_sorry_but_there_is_no THEN say i_m_very_sorry_but_there_is_no_3
+    support: 18
+    probability: 0.5164
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.3836
+    source: compiled
+    evidence:
+      - star-868#3
+  - rule: IF customer i_ve_changed_my_mind_and_want, after the_old_town_inn_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_3
+    support: 18
+    probability: 0.5891
+    source: compiled
+    evidence:
+      - star-879#3
+  - rule: IF customer i_ve_changed_my_mind_and_want, after alright_the_old_town_inn_ticks_all THEN say i_m_very_sorry_but_there_is_no_2
+    support: 17
+    probability: 0.4707
+    alternatives:
+      alright_the_shadyside_inn_ticks_all: 0.4196
+    source: compiled
+    evidence:
+      - star-925#1
+      - star-1136#1
+  - rule: IF customer i_ve_changed_my_mind_and_want, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
+    support: 28
+    probability: 0.5273
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1604
+      alright_the_old_town_inn_ticks_all: 0.1163
+    source: compiled
+    evidence:
+      - star-3876#2
   - rule: IF customer i_ve_changed_my_mind_and_want, topic opening THEN say when_are_you_arriving
     support: 7
     probability: 0.1604
@@ -4671,6 +7097,43 @@ rules:
       - star-594#3
       - star-594#4
       - star-663#2
+  - rule: IF customer i_want_to_stay_at_the_hilton_instead, after the_hilton_hotel_has_an_average_rating_4 THEN say is_there_anything_else_that_i_can
+    support: 7
+    probability: 0.5952
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1559
+    source: compiled
+    evidence:
+      - star-711#5
+  - rule: IF customer i_want_to_stay_at_the_hilton_instead, after the_shadyside_inn_has_an_average_rating THEN say is_there_anything_else_that_i_can
+    support: 9
+    probability: 0.6229
+    source: compiled
+    evidence:
+      - star-754#5
+  - rule: IF customer i_want_to_stay_at_the_hilton_instead, after i_m_very_sorry_but_there_is_no_3 THEN say i_m_very_sorry_but_there_is_no_4
+    support: 15
+    probability: 0.2903
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2081
+      is_there_anything_else_that_i_can: 0.205
+      the_room_is_available_would: 0.101
+    source: compiled
+    evidence:
+      - star-843#3
+      - star-1859#1
+  - rule: IF customer i_want_to_stay_at_the_hilton_instead, after i_m_very_sorry_but_there_is_no_4 THEN say alright_the_shadyside_inn_ticks_all
+    support: 14
+    probability: 0.2827
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.232
+      is_there_anything_else_that_i_can: 0.1794
+      the_room_is_available_would: 0.1768
+    source: compiled
+    evidence:
+      - star-1794#3
+      - star-3151#1
+      - star-4144#4
   - rule: IF customer hi_i_would_like_to_book_a_room THEN say may_i_have_your_name_please
     support: 8
     probability: 0.6667
@@ -4683,8 +7146,10 @@ rules:
       - star-989#6
       - star-1418#2
   - rule: IF customer hi_i_would_like_to_book_a_room, after do_you_have_any_requests THEN say alright_the_old_town_inn_ticks_all
-    support: 2
-    probability: 1.0
+    support: 8
+    probability: 0.6033
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1799
     source: compiled
     evidence:
       - star-989#6
@@ -4707,16 +7172,23 @@ rules:
       - star-597#7
       - star-840#8
       - star-961#8
-  - rule: IF customer no_thanks_bye, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 3
-    probability: 0.6
+  - rule: IF customer no_thanks_bye, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
+    support: 58
+    probability: 0.6593
     alternatives:
-      goodbye_2: 0.4
+      you_re_welcome_have_a_good_day_goodbye: 0.1017
     source: compiled
     evidence:
-      - star-961#8
-      - star-1234#8
-      - star-1800#7
+      - star-989#8
+  - rule: IF customer no_thanks_bye, after i_m_very_sorry_but_there_is_no_2 THEN say thank_you_and_goodbye
+    support: 18
+    probability: 0.5667
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1629
+      you_re_welcome_have_a_good_day_goodbye: 0.1624
+    source: compiled
+    evidence:
+      - star-1526#6
   - rule: IF customer no_thanks_bye, topic closing THEN say thank_you_and_goodbye
     support: 11
     probability: 0.4605
@@ -4748,26 +7220,56 @@ rules:
       - star-535#6
       - star-626#5
   - rule: IF customer thanks_so_much, after your_request_has_been_submitted_successfully_4 THEN say thank_you_and_goodbye
-    support: 2
-    probability: 1.0
+    support: 7
+    probability: 0.6566
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2997
     source: compiled
     evidence:
       - star-166#5
       - star-535#6
   - rule: IF customer thanks_so_much, after the_hyatt_hotel_has_an_average_rating THEN say goodbye_2
-    support: 2
-    probability: 1.0
+    support: 9
+    probability: 0.7055
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2204
     source: compiled
     evidence:
       - star-836#7
       - star-3386#7
-  - rule: IF customer thanks_so_much, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
+  - rule: IF customer thanks_so_much, after alright_the_old_town_inn_ticks_all THEN say you_re_welcome_can_i_help
     support: 2
-    probability: 1.0
+    probability: 0.5029
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1897
+    source: compiled
+    evidence:
+      - star-1483#4
+  - rule: IF customer thanks_so_much, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
+    support: 56
+    probability: 0.6601
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1765
     source: compiled
     evidence:
       - star-2160#7
       - star-4226#4
+  - rule: IF customer thanks_so_much, after the_shadyside_inn_has_an_average_rating_3 THEN say goodbye_2
+    support: 9
+    probability: 0.6368
+    alternatives:
+      is_there_anything_else_that_i_can: 0.266
+    source: compiled
+    evidence:
+      - star-4300#7
+  - rule: IF customer thanks_so_much, after ok_i_have_found_the_hilton_hotel_located THEN say goodbye_2
+    support: 7
+    probability: 0.5924
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2803
+    source: compiled
+    evidence:
+      - star-4343#7
   - rule: IF customer thanks_so_much, topic closing THEN say thank_you_and_goodbye
     support: 12
     probability: 0.4236
@@ -4792,15 +7294,25 @@ rules:
       - star-2208#0
       - star-2558#1
   - rule: IF customer hi_i_need_to_find_a_moderate_hotel, after hello_how_can_i_help THEN say any_particular_location_you_would_like_to_stay
-    support: 2
-    probability: 0.5
+    support: 8
+    probability: 0.4295
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located: 0.5
+      ok_i_have_found_the_hilton_hotel_located: 0.3294
     source: compiled
     evidence:
       - star-1938#1
       - star-2558#1
       - star-2732#1
+  - rule: IF customer hi_i_need_to_find_a_moderate_hotel, after i_can_narrow_the_search_down_by_name THEN say ok_i_have_found_the_hyatt_hotel_located_8
+    support: 13
+    probability: 0.4706
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located: 0.2538
+      i_can_narrow_the_search_down_by_name: 0.2343
+    source: compiled
+    evidence:
+      - star-3206#1
+      - star-4099#1
   - rule: IF customer i_d_like_to_order_a_medium_rare THEN say your_request_has_been_submitted_successfully_5
     support: 6
     probability: 0.4286
@@ -4813,25 +7325,25 @@ rules:
       - star-7#4
       - star-39#1
       - star-205#2
-  - rule: IF customer i_d_like_to_order_a_medium_rare, after right_please_let_us_know_your_request_now THEN say at_what_time_would
-    support: 3
-    probability: 0.375
-    alternatives:
-      your_request_has_been_submitted_successfully_5: 0.375
-      unfortunately_there_are_no_services_available: 0.25
-    source: compiled
-    evidence:
-      - star-7#4
-      - star-205#2
-      - star-262#4
   - rule: IF customer i_d_like_to_order_a_medium_rare, after hello_how_can_i_help THEN say at_what_hotel_are_you_currently_staying
-    support: 2
-    probability: 1.0
+    support: 13
+    probability: 0.4333
+    alternatives:
+      your_request_has_been_submitted_successfully_2: 0.2128
+      could_i_get_your_name_please: 0.1608
     source: compiled
     evidence:
       - star-39#1
       - star-539#1
       - star-2807#1
+  - rule: IF customer i_d_like_to_order_a_medium_rare, after at_what_time_would THEN say your_request_has_been_submitted_successfully_3
+    support: 23
+    probability: 0.7295
+    alternatives:
+      unfortunately_there_are_no_services_available: 0.1137
+    source: compiled
+    evidence:
+      - star-3930#3
   - rule: IF customer i_d_like_to_reserve_a_room THEN say may_i_have_your_name_please
     support: 9
     probability: 0.6429
@@ -4854,6 +7366,94 @@ rules:
       - star-652#2
       - star-739#2
       - star-787#2
+  - rule: IF customer actually_now_that_i_think_about, after ok_i_have_found_the_hyatt_hotel_located_3 THEN say ok_i_have_found_the_hilton_hotel_located_4
+    support: 4
+    probability: 0.3883
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1475
+      goodbye_2: 0.134
+      the_old_town_inn_has_an_average_rating: 0.1289
+    source: compiled
+    evidence:
+      - star-652#2
+  - rule: IF customer actually_now_that_i_think_about, after do_you_have_any_customer_requests THEN say alright_the_hyatt_hotel_ticks_all
+    support: 8
+    probability: 0.5586
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.3283
+    source: compiled
+    evidence:
+      - star-787#2
+  - rule: IF customer actually_now_that_i_think_about, after the_hilton_hotel_has_an_average_rating_5 THEN say the_old_town_inn_has_an_average_rating_3
+    support: 11
+    probability: 0.678
+    alternatives:
+      goodbye_2: 0.116
+    source: compiled
+    evidence:
+      - star-902#4
+  - rule: IF customer actually_now_that_i_think_about, after is_there_anything_else_that_i_can THEN say the_old_town_inn_has_an_average_rating_4
+    support: 74
+    probability: 0.3905
+    alternatives:
+      goodbye_2: 0.216
+      i_m_very_sorry_but_there_is_no: 0.1401
+    source: compiled
+    evidence:
+      - star-950#8
+      - star-1301#2
+  - rule: IF customer actually_now_that_i_think_about, after may_i_have_your_name_please THEN say i_m_very_sorry_but_there_is_no_2
+    support: 41
+    probability: 0.4013
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2704
+      when_are_you_arriving: 0.2125
+    source: compiled
+    evidence:
+      - star-1853#2
+  - rule: IF customer actually_now_that_i_think_about, after alright_the_shadyside_inn_ticks_all THEN say alright_the_old_town_inn_ticks_all
+    support: 20
+    probability: 0.3722
+    alternatives:
+      do_you_have_any_special_requests_2: 0.3198
+      i_m_very_sorry_but_there_is_no: 0.2165
+    source: compiled
+    evidence:
+      - star-2286#3
+      - star-3781#2
+  - rule: IF customer actually_now_that_i_think_about, after the_old_town_inn_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating
+    support: 21
+    probability: 0.7276
+    source: compiled
+    evidence:
+      - star-2305#2
+  - rule: IF customer actually_now_that_i_think_about, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
+    support: 27
+    probability: 0.4389
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1249
+      the_old_town_inn_has_an_average_rating: 0.1177
+      do_you_have_any_special_requests_2: 0.1119
+    source: compiled
+    evidence:
+      - star-2725#2
+  - rule: IF customer actually_now_that_i_think_about, after you_re_welcome_is_there_anything_else THEN say ok_i_have_found_the_shadyside_inn_located_7
+    support: 4
+    probability: 0.4253
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.195
+      the_old_town_inn_has_an_average_rating: 0.145
+    source: compiled
+    evidence:
+      - star-3500#6
+  - rule: IF customer actually_now_that_i_think_about, after i_m_very_sorry_but_there_is_no_4 THEN say i_m_very_sorry_but_there_is_no_3
+    support: 12
+    probability: 0.4721
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.318
+    source: compiled
+    evidence:
+      - star-4178#2
   - rule: IF customer actually_now_that_i_think_about, topic rated THEN say the_old_town_inn_has_an_average_rating
     support: 4
     probability: 0.0515
@@ -4884,6 +7484,54 @@ rules:
       - star-597#6
       - star-626#1
       - star-698#6
+  - rule: IF customer what_s_the_rating_for_the_hilton, after there_are_a_lot_of_great_amenities THEN say the_hilton_hotel_has_an_average_rating_2
+    support: 11
+    probability: 0.8494
+    source: compiled
+    evidence:
+      - star-597#6
+  - rule: IF customer what_s_the_rating_for_the_hilton, after what_hotel_would_you_like_to_stay THEN say the_hilton_hotel_has_an_average_rating_2
+    support: 17
+    probability: 0.4321
+    alternatives:
+      the_old_town_inn_is_in_the_moderate: 0.2066
+      ok_i_have_found_the_hyatt_hotel_located: 0.1214
+    source: compiled
+    evidence:
+      - star-626#1
+  - rule: IF customer what_s_the_rating_for_the_hilton, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_4
+    support: 79
+    probability: 0.5282
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_4: 0.1778
+      the_old_town_inn_is_in_the_moderate: 0.15
+    source: compiled
+    evidence:
+      - star-1101#2
+      - star-3779#2
+      - star-4476#6
+  - rule: IF customer what_s_the_rating_for_the_hilton, after the_old_town_inn_has_an_average_rating THEN say the_hilton_hotel_has_an_average_rating_3
+    support: 26
+    probability: 0.8516
+    source: compiled
+    evidence:
+      - star-1552#2
+  - rule: IF customer what_s_the_rating_for_the_hilton, after would_you_like_to_search_for_any_more THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 27
+    probability: 0.4387
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.2519
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2353
+    source: compiled
+    evidence:
+      - star-2999#6
+      - star-4318#6
+  - rule: IF customer what_s_the_rating_for_the_hilton, after the_hyatt_hotel_has_an_average_rating THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 17
+    probability: 0.8114
+    source: compiled
+    evidence:
+      - star-3386#4
   - rule: IF customer what_s_the_rating_for_the_hilton, topic category THEN say ok_i_have_found_the_hyatt_hotel_located_2
     support: 4
     probability: 0.2306
@@ -4905,13 +7553,61 @@ rules:
       - star-739#6
       - star-879#6
   - rule: IF customer i_just_remembered_my_friend_stayed, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_3
-    support: 4
-    probability: 1.0
+    support: 79
+    probability: 0.8115
     source: compiled
     evidence:
       - star-711#6
       - star-879#6
       - star-1446#6
+  - rule: IF customer i_just_remembered_my_friend_stayed, after i_can_narrow_the_search_down_by_name THEN say ok_i_have_found_the_hyatt_hotel_located
+    support: 13
+    probability: 0.5509
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.409
+    source: compiled
+    evidence:
+      - star-739#6
+  - rule: IF customer i_just_remembered_my_friend_stayed, after alright_the_shadyside_inn_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
+    support: 18
+    probability: 0.4599
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2124
+      ok_i_ve_successfully_completed_this_hotel: 0.1303
+    source: compiled
+    evidence:
+      - star-1875#4
+  - rule: IF customer i_just_remembered_my_friend_stayed, after hello_how_can_i_help THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 33
+    probability: 0.5465
+    alternatives:
+      the_hyatt_in_the_north_has_an_average: 0.2
+    source: compiled
+    evidence:
+      - star-1994#7
+  - rule: IF customer i_just_remembered_my_friend_stayed, after alright_the_old_town_inn_ticks_all THEN say i_m_very_sorry_but_there_is_no_2
+    support: 10
+    probability: 0.2742
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2493
+      the_old_town_inn_has_an_average_rating: 0.1566
+      ok_i_ve_successfully_completed_this_hotel: 0.1125
+    source: compiled
+    evidence:
+      - star-2141#3
+  - rule: IF customer i_just_remembered_my_friend_stayed, after that_sounds_fun_enjoy THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 16
+    probability: 0.9018
+    source: compiled
+    evidence:
+      - star-2363#6
+      - star-4267#6
+  - rule: IF customer i_just_remembered_my_friend_stayed, after the_hilton_hotel_has_an_average_rating_3 THEN say the_hyatt_hotel_has_an_average_rating_2
+    support: 22
+    probability: 0.8837
+    source: compiled
+    evidence:
+      - star-4176#7
   - rule: IF customer and_the_hilton_in_the_east THEN say the_hilton_hotel_has_an_average_rating_2
     support: 7
     probability: 0.5833
@@ -4922,6 +7618,63 @@ rules:
       - star-640#2
       - star-740#6
       - star-760#3
+  - rule: IF customer and_the_hilton_in_the_east, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_3
+    support: 77
+    probability: 0.5699
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1694
+      start_and_end_dates: 0.1285
+    source: compiled
+    evidence:
+      - star-740#6
+      - star-3376#6
+  - rule: IF customer and_the_hilton_in_the_east, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_hilton_hotel_located_4
+    support: 17
+    probability: 0.4499
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.3253
+      yes_2: 0.1692
+    source: compiled
+    evidence:
+      - star-760#3
+  - rule: IF customer and_the_hilton_in_the_east, after the_old_town_inn_has_an_average_rating_5 THEN say the_old_town_inn_has_an_average_rating_4
+    support: 15
+    probability: 0.8699
+    source: compiled
+    evidence:
+      - star-897#3
+  - rule: IF customer and_the_hilton_in_the_east, after i_can_narrow_the_search_down_by_name THEN say ok_i_have_found_the_hilton_hotel_located_4
+    support: 15
+    probability: 0.8226
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1519
+    source: compiled
+    evidence:
+      - star-946#6
+      - star-1438#1
+  - rule: IF customer and_the_hilton_in_the_east, after the_old_town_inn_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating_3
+    support: 22
+    probability: 0.7858
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1549
+    source: compiled
+    evidence:
+      - star-1964#4
+  - rule: IF customer and_the_hilton_in_the_east, after the_hyatt_hotel_has_an_average_rating_5 THEN say the_hyatt_hotel_has_an_average_rating
+    support: 15
+    probability: 0.8705
+    source: compiled
+    evidence:
+      - star-2363#3
+  - rule: IF customer and_the_hilton_in_the_east, after the_hilton_hotel_has_an_average_rating THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 19
+    probability: 0.6808
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_5: 0.2458
+    source: compiled
+    evidence:
+      - star-2565#3
+      - star-4390#3
   - rule: IF customer i_need_to_make_a_service_request THEN say could_i_get_your_name_please
     support: 5
     probability: 0.7143
@@ -4932,6 +7685,21 @@ rules:
       - star-7#1
       - star-289#1
       - star-517#2
+  - rule: IF customer i_need_to_make_a_service_request, after do_you_have_any_requests THEN say i_m_very_sorry_but_there_is_no
+    support: 3
+    probability: 0.3797
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.1968
+      could_i_get_your_name_please: 0.1183
+    source: compiled
+    evidence:
+      - star-2231#1
+  - rule: IF customer i_need_to_make_a_service_request, after i_am_sorry_i_don_t_quite_understand THEN say right_please_let_us_know_your_request_now
+    support: 2
+    probability: 0.6047
+    source: compiled
+    evidence:
+      - star-3921#2
   - rule: IF customer my_name_is_ben_i_want_to_reserve THEN say may_i_have_your_name_please
     support: 6
     probability: 0.4
@@ -4955,15 +7723,30 @@ rules:
       - star-690#8
       - star-772#7
   - rule: IF customer no_that_s_it_thanks, after is_there_anything_else_that_i_can THEN say goodbye_2
-    support: 5
-    probability: 0.7143
+    support: 41
+    probability: 0.4917
     alternatives:
-      thank_you_and_goodbye: 0.2857
+      thank_you_and_goodbye: 0.4066
     source: compiled
     evidence:
       - star-640#7
       - star-1072#6
       - star-1126#8
+  - rule: IF customer no_that_s_it_thanks, after would_you_like_to_search_for_any_more THEN say goodbye_2
+    support: 19
+    probability: 0.8679
+    source: compiled
+    evidence:
+      - star-690#8
+  - rule: IF customer no_that_s_it_thanks, after do_you_have_any_requests THEN say alright_the_shadyside_inn_ticks_all
+    support: 8
+    probability: 0.5481
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.1627
+      thank_you_and_goodbye: 0.1271
+    source: compiled
+    evidence:
+      - star-4131#3
   - rule: IF customer no_that_s_it_thanks, topic rated THEN say goodbye_2
     support: 12
     probability: 0.6431
@@ -4992,6 +7775,23 @@ rules:
       - star-897#5
       - star-950#0
       - star-1188#0
+  - rule: IF customer hi_there_i_am_looking_for_a_hilton, after what_price_range_are_you_looking THEN say do_you_have_any_preferences_ratingwise
+    support: 3
+    probability: 0.6686
+    alternatives:
+      wait: 0.1589
+      ok_i_have_found_the_hyatt_hotel_located: 0.1085
+    source: compiled
+    evidence:
+      - star-4267#1
+  - rule: IF customer hi_there_i_am_looking_for_a_hilton, after the_shadyside_inn_has_an_average_rating_2 THEN say would_you_like_to_search_for_any_more
+    support: 2
+    probability: 0.3349
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.3109
+    source: compiled
+    evidence:
+      - star-4278#5
   - rule: IF customer ah_i_just_remembered_west_is_a_bit THEN say the_hilton_hotel_has_an_average_rating_4
     support: 7
     probability: 0.5385
@@ -5004,13 +7804,44 @@ rules:
       - star-1026#5
       - star-1126#2
   - rule: IF customer ah_i_just_remembered_west_is_a_bit, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating
-    support: 4
-    probability: 1.0
+    support: 74
+    probability: 0.5906
+    alternatives:
+      ok_i_have_found_the_shadyside_inn_located_4: 0.1586
+      i_m_very_sorry_but_there_is_no_4: 0.1138
     source: compiled
     evidence:
       - star-855#2
       - star-1026#5
       - star-1375#2
+  - rule: IF customer ah_i_just_remembered_west_is_a_bit, after i_am_sorry_i_don_t_quite_understand_2 THEN say i_m_very_sorry_but_there_is_no
+    support: 5
+    probability: 0.4602
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2619
+    source: compiled
+    evidence:
+      - star-1778#4
+  - rule: IF customer ah_i_just_remembered_west_is_a_bit, after goodbye_2 THEN say the_old_town_inn_has_an_average_rating
+    support: 14
+    probability: 0.8769
+    source: compiled
+    evidence:
+      - star-1874#2
+  - rule: IF customer ah_i_just_remembered_west_is_a_bit, after the_shadyside_inn_has_an_average_rating_4 THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 16
+    probability: 0.7922
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1109
+    source: compiled
+    evidence:
+      - star-3016#2
+  - rule: IF customer ah_i_just_remembered_west_is_a_bit, after the_hyatt_is_available_then_should_i_book THEN say the_hyatt_is_available_then_should_i_book
+    support: 2
+    probability: 0.8162
+    source: compiled
+    evidence:
+      - star-3389#4
   - rule: IF customer ah_i_just_remembered_west_is_a_bit, topic closing THEN say i_m_very_sorry_but_there_is_no
     support: 2
     probability: 0.1333
@@ -5055,12 +7886,18 @@ rules:
       - star-698#7
       - star-1127#9
   - rule: IF customer that_s_all_thanks, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
-    support: 2
-    probability: 1.0
+    support: 58
+    probability: 0.7993
     source: compiled
     evidence:
       - star-1400#8
       - star-1872#7
+  - rule: IF customer that_s_all_thanks, after your_request_has_been_submitted_successfully_2 THEN say thank_you_and_goodbye
+    support: 11
+    probability: 0.8559
+    source: compiled
+    evidence:
+      - star-2605#5
   - rule: IF customer that_s_all_thanks, topic closing THEN say thank_you_and_goodbye
     support: 12
     probability: 0.4937
@@ -5082,13 +7919,48 @@ rules:
       - star-122#6
       - star-698#1
       - star-711#0
+  - rule: IF customer what_s_it_s_rating, after i_m_sorry_but_your_booking_request_failed THEN say unfortunately_there_are_no_hotels_that_match
+    support: 3
+    probability: 0.6477
+    alternatives:
+      thank_you_and_goodbye: 0.1034
+    source: compiled
+    evidence:
+      - star-122#6
   - rule: IF customer what_s_it_s_rating, after yes_2 THEN say the_hilton_hotel_has_an_average_rating
-    support: 2
-    probability: 1.0
+    support: 12
+    probability: 0.7835
     source: compiled
     evidence:
       - star-698#1
       - star-2452#2
+  - rule: IF customer what_s_it_s_rating, after is_there_anything_else_that_i_can THEN say the_old_town_inn_has_an_average_rating_4
+    support: 81
+    probability: 0.8109
+    source: compiled
+    evidence:
+      - star-840#6
+  - rule: IF customer what_s_it_s_rating, after any_particular_location_you_would_like_to_stay THEN say ok_i_have_found_the_hilton_hotel_located
+    support: 3
+    probability: 0.4608
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.3349
+      ok_i_have_found_the_hyatt_hotel_located: 0.1757
+    source: compiled
+    evidence:
+      - star-2074#2
+  - rule: IF customer what_s_it_s_rating, after the_shadyside_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating_4
+    support: 21
+    probability: 0.902
+    source: compiled
+    evidence:
+      - star-2481#3
+  - rule: IF customer what_s_it_s_rating, after the_hyatt_in_the_north_has_an_average THEN say the_old_town_inn_has_an_average_rating_3
+    support: 13
+    probability: 0.8795
+    source: compiled
+    evidence:
+      - star-4176#3
   - rule: IF customer i_want_to_know_the_rating THEN say the_old_town_inn_has_an_average_rating
     support: 9
     probability: 0.6923
@@ -5100,14 +7972,44 @@ rules:
       - star-739#1
       - star-1112#3
       - star-1186#2
+  - rule: IF customer i_want_to_know_the_rating, after i_can_narrow_the_search_down_by_name THEN say ok_i_have_found_the_shadyside_inn_located
+    support: 13
+    probability: 0.3754
+    alternatives:
+      name_location_cost_rating: 0.3102
+      the_old_town_inn_has_an_average_rating: 0.1929
+      i_can_narrow_the_search_down_by_name: 0.1072
+    source: compiled
+    evidence:
+      - star-739#1
+  - rule: IF customer i_want_to_know_the_rating, after what_price_range_are_you_looking THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 10
+    probability: 0.5697
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.3253
+    source: compiled
+    evidence:
+      - star-1186#2
+      - star-1983#2
   - rule: IF customer i_want_to_know_the_rating, after hello_how_can_i_help THEN say any_particular_location_you_would_like_to_stay
-    support: 2
-    probability: 1.0
+    support: 7
+    probability: 0.5325
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2116
+      i_can_narrow_the_search_down_by_name: 0.1245
     source: compiled
     evidence:
       - star-1471#1
       - star-4141#1
       - star-4378#1
+  - rule: IF customer i_want_to_know_the_rating, after the_old_town_inn_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_5
+    support: 26
+    probability: 0.7283
+    alternatives:
+      any_particular_location_you_would_like_to_stay: 0.2019
+    source: compiled
+    evidence:
+      - star-1757#3
   - rule: IF customer check_whether_there_is_a_shadyside_inn THEN say the_hilton_hotel_has_an_average_rating_2
     support: 8
     probability: 0.5714
@@ -5119,23 +8021,60 @@ rules:
       - star-754#2
       - star-1405#2
       - star-1405#3
+  - rule: IF customer check_whether_there_is_a_shadyside_inn, after is_there_anything_else_that_i_can THEN say the_old_town_inn_has_an_average_rating_4
+    support: 78
+    probability: 0.7052
+    source: compiled
+    evidence:
+      - star-754#2
   - rule: IF customer check_whether_there_is_a_shadyside_inn, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_shadyside_inn_located_8
-    support: 2
-    probability: 0.5
+    support: 12
+    probability: 0.5235
     alternatives:
-      the_hyatt_hotel_has_an_average_rating_5: 0.5
+      the_hyatt_hotel_has_an_average_rating_5: 0.3551
     source: compiled
     evidence:
       - star-1405#2
       - star-2519#2
       - star-2604#2
   - rule: IF customer check_whether_there_is_a_shadyside_inn, after ok_i_have_found_the_shadyside_inn_located_8 THEN say ok_i_have_found_the_shadyside_inn_located_2
-    support: 2
-    probability: 1.0
+    support: 5
+    probability: 0.8129
     source: compiled
     evidence:
       - star-1405#3
       - star-4379#3
+  - rule: IF customer check_whether_there_is_a_shadyside_inn, after the_shadyside_inn_has_an_average_rating_5 THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 13
+    probability: 0.6873
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.156
+    source: compiled
+    evidence:
+      - star-1446#2
+  - rule: IF customer check_whether_there_is_a_shadyside_inn, after the_hyatt_hotel_has_an_average_rating_5 THEN say the_hyatt_hotel_has_an_average_rating_4
+    support: 16
+    probability: 0.8937
+    source: compiled
+    evidence:
+      - star-2519#3
+  - rule: IF customer check_whether_there_is_a_shadyside_inn, after the_shadyside_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating
+    support: 18
+    probability: 0.6574
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1848
+    source: compiled
+    evidence:
+      - star-2604#3
+  - rule: IF customer check_whether_there_is_a_shadyside_inn, after i_can_narrow_the_search_down_by_name THEN say ok_i_have_found_the_shadyside_inn_located_7
+    support: 13
+    probability: 0.5127
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2564
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2097
+    source: compiled
+    evidence:
+      - star-4141#2
   - rule: IF customer check_whether_there_is_a_shadyside_inn, topic category THEN say ok_i_have_found_the_shadyside_inn_located_2
     support: 5
     probability: 0.1946
@@ -5158,6 +8097,17 @@ rules:
       - star-699#0
       - star-760#0
       - star-1174#0
+  - rule: IF customer search_for_hyatt_hotel_near_the_west_part, after hello_how_can_i_help THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 26
+    probability: 0.2665
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_8: 0.1743
+      the_old_town_inn_is_in_the_cheap: 0.1447
+      what_price_range_are_you_looking: 0.1157
+    source: compiled
+    evidence:
+      - star-3396#1
+      - star-4040#1
   - rule: IF customer yes_please_book THEN say ok_i_ve_successfully_completed_this_hotel
     support: 10
     probability: 0.8333
@@ -5180,16 +8130,28 @@ rules:
       - star-86#2
       - star-321#2
       - star-663#1
-  - rule: IF customer my_name_is_ben, after may_i_have_your_name_please THEN say i_m_very_sorry_but_there_is_no_2
-    support: 2
-    probability: 0.5
+  - rule: IF customer my_name_is_ben, after may_i_have_your_name_please THEN say when_are_you_arriving
+    support: 41
+    probability: 0.3463
     alternatives:
-      when_are_you_arriving: 0.5
+      i_m_very_sorry_but_there_is_no_2: 0.1793
+      what_hotel_would_you_like_to_stay: 0.1549
+      alright_the_old_town_inn_ticks_all: 0.1326
     source: compiled
     evidence:
       - star-86#2
       - star-663#1
       - star-716#2
+  - rule: IF customer my_name_is_ben, after when_will_you_be_leaving_again THEN say may_i_have_your_name_please
+    support: 7
+    probability: 0.2466
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.216
+      alright_the_old_town_inn_ticks_all: 0.2114
+      when_are_you_arriving: 0.2077
+    source: compiled
+    evidence:
+      - star-729#4
   - rule: IF customer my_name_is_ben, topic opening THEN say when_are_you_arriving
     support: 6
     probability: 0.1698
@@ -5213,9 +8175,33 @@ rules:
       - star-763#6
       - star-1147#6
       - star-1196#6
+  - rule: IF customer great_i_really_don_t_wont_to_go, after i_m_very_sorry_but_there_is_no_3 THEN say is_there_anything_else_that_i_can
+    support: 19
+    probability: 0.377
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand_2: 0.1612
+      i_m_sorry_but_your_booking_request_failed: 0.1502
+      thank_you_and_goodbye: 0.1287
+    source: compiled
+    evidence:
+      - star-763#6
+  - rule: IF customer great_i_really_don_t_wont_to_go, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
+    support: 56
+    probability: 0.4438
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.1658
+      is_there_anything_else_that_i_can: 0.1606
+      i_m_sorry_but_your_booking_request_failed: 0.1185
+    source: compiled
+    evidence:
+      - star-1358#6
+      - star-1477#6
   - rule: IF customer great_i_really_don_t_wont_to_go, after i_m_very_sorry_but_there_is_no_2 THEN say thank_you_and_goodbye
-    support: 2
-    probability: 1.0
+    support: 15
+    probability: 0.3555
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3431
+      i_am_sorry_i_don_t_quite_understand_2: 0.1116
     source: compiled
     evidence:
       - star-1378#6
@@ -5232,6 +8218,16 @@ rules:
       - star-652#0
       - star-690#5
       - star-739#0
+  - rule: IF customer i_need_to_find_a_hotel_can, after hello_how_can_i_help THEN say what_hotel_would_you_like_to_stay
+    support: 8
+    probability: 0.2481
+    alternatives:
+      i_can_narrow_the_search_down_by_name: 0.1647
+      what_price_range_are_you_looking: 0.1373
+      ok_i_have_found_the_hyatt_hotel_located: 0.1079
+    source: compiled
+    evidence:
+      - star-4490#1
   - rule: IF customer i_need_to_find_a_hotel_can, topic opening THEN say what_hotel_would_you_like_to_stay
     support: 3
     probability: 0.1336
@@ -5254,6 +8250,31 @@ rules:
       - star-772#2
       - star-1147#1
       - star-1913#5
+  - rule: IF customer actually_i_need_to_change, after do_you_have_any_special_requests THEN say i_m_very_sorry_but_there_is_no_4
+    support: 18
+    probability: 0.7969
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.1687
+    source: compiled
+    evidence:
+      - star-772#2
+  - rule: IF customer actually_i_need_to_change, after thank_you_and_goodbye THEN say i_m_very_sorry_but_there_is_no_4
+    support: 9
+    probability: 0.6885
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.1331
+    source: compiled
+    evidence:
+      - star-1913#5
+  - rule: IF customer actually_i_need_to_change, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say the_hilton_hotel_has_an_average_rating
+    support: 2
+    probability: 0.2612
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1861
+      ok_i_have_found_the_hyatt_hotel_located: 0.1834
+    source: compiled
+    evidence:
+      - star-2565#2
   - rule: IF customer what_about_the_shadyside_inn_in_the_center THEN say the_hyatt_hotel_has_an_average_rating_2
     support: 9
     probability: 0.6429
@@ -5265,6 +8286,70 @@ rules:
       - star-584#4
       - star-710#3
       - star-843#6
+  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after i_m_very_sorry_but_there_is_no_4 THEN say i_m_very_sorry_but_there_is_no_3
+    support: 10
+    probability: 0.3809
+    alternatives:
+      alright_the_hyatt_hotel_ticks_all: 0.2706
+      the_old_town_inn_has_an_average_rating: 0.1243
+    source: compiled
+    evidence:
+      - star-843#6
+      - star-975#3
+  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after ok_i_have_found_the_old_town_inn_3 THEN say ok_i_have_found_the_shadyside_inn_located_3
+    support: 5
+    probability: 0.7147
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1527
+    source: compiled
+    evidence:
+      - star-950#4
+  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after i_m_very_sorry_but_there_is_no_2 THEN say i_m_very_sorry_but_there_is_no_4
+    support: 15
+    probability: 0.492
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.133
+      the_old_town_inn_has_an_average_rating: 0.1093
+      is_there_anything_else_that_i_can: 0.1039
+    source: compiled
+    evidence:
+      - star-975#2
+  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say ok_i_have_found_the_old_town_inn_3
+    support: 9
+    probability: 0.6689
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2615
+    source: compiled
+    evidence:
+      - star-2472#4
+  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after i_am_sorry_to_inform THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 9
+    probability: 0.4539
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.2257
+    source: compiled
+    evidence:
+      - star-2490#6
+  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after you_re_welcome_can_i_help THEN say the_shadyside_inn_has_an_average_rating
+    support: 10
+    probability: 0.6434
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2085
+    source: compiled
+    evidence:
+      - star-3511#4
+  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after the_hilton_hotel_has_an_average_rating_4 THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 21
+    probability: 0.9313
+    source: compiled
+    evidence:
+      - star-4278#4
+  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after the_shadyside_inn_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating_4
+    support: 19
+    probability: 0.9033
+    source: compiled
+    evidence:
+      - star-4632#2
   - rule: IF customer what_about_the_shadyside_inn_in_the_center, topic closing THEN say i_m_very_sorry_but_there_is_no_3
     support: 2
     probability: 0.1271
@@ -5288,8 +8373,8 @@ rules:
       - star-1897#5
       - star-1934#3
   - rule: IF customer no_that_will_be_all, after would_you_like_to_search_for_any_more THEN say goodbye_2
-    support: 2
-    probability: 1.0
+    support: 16
+    probability: 0.834
     source: compiled
     evidence:
       - star-2895#4
@@ -5314,6 +8399,47 @@ rules:
       - star-971#8
       - star-1135#6
       - star-1167#5
+  - rule: IF customer okay, after i_m_sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
+    support: 31
+    probability: 0.5259
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3359
+    source: compiled
+    evidence:
+      - star-971#8
+      - star-1135#6
+      - star-2040#7
+  - rule: IF customer okay, after i_m_very_sorry_but_there_is_no_2 THEN say thank_you_and_goodbye
+    support: 17
+    probability: 0.3101
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3059
+      i_m_very_sorry_but_there_is_no_2: 0.1419
+      alright_the_hyatt_hotel_ticks_all: 0.1141
+    source: compiled
+    evidence:
+      - star-1167#5
+      - star-1167#6
+      - star-4385#3
+  - rule: IF customer okay, after i_am_sorry_i_don_t_quite_understand_2 THEN say thank_you_and_goodbye
+    support: 7
+    probability: 0.4941
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.2113
+      i_m_very_sorry_but_there_is_no: 0.1133
+      is_there_anything_else_that_i_can: 0.1061
+    source: compiled
+    evidence:
+      - star-2177#7
+  - rule: IF customer okay, after alright_the_shadyside_inn_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
+    support: 12
+    probability: 0.4933
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2285
+      i_m_very_sorry_but_there_is_no: 0.1315
+    source: compiled
+    evidence:
+      - star-2961#7
   - rule: IF customer okay, topic closing THEN say thank_you_and_goodbye
     support: 7
     probability: 0.1616
@@ -5333,12 +8459,63 @@ rules:
       - star-754#4
       - star-760#5
   - rule: IF customer my_partner_doesn_t_like_the_franchise, after the_old_town_inn_has_an_average_rating_2 THEN say the_hyatt_hotel_has_an_average_rating_2
-    support: 2
-    probability: 1.0
+    support: 23
+    probability: 0.9167
     source: compiled
     evidence:
       - star-754#4
       - star-2305#4
+  - rule: IF customer my_partner_doesn_t_like_the_franchise, after the_hilton_hotel_has_an_average_rating_4 THEN say the_hyatt_hotel_has_an_average_rating_5
+    support: 21
+    probability: 0.9369
+    source: compiled
+    evidence:
+      - star-840#4
+  - rule: IF customer my_partner_doesn_t_like_the_franchise, after the_old_town_inn_has_an_average_rating_3 THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 19
+    probability: 0.8775
+    source: compiled
+    evidence:
+      - star-879#4
+  - rule: IF customer my_partner_doesn_t_like_the_franchise, after ok_i_have_found_the_hyatt_hotel_located_2 THEN say ok_i_have_found_the_shadyside_inn_located_2
+    support: 3
+    probability: 0.5762
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.194
+    source: compiled
+    evidence:
+      - star-1271#4
+  - rule: IF customer my_partner_doesn_t_like_the_franchise, after the_hilton_hotel_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_4
+    support: 21
+    probability: 0.7471
+    alternatives:
+      the_hyatt_has_a_rating: 0.1608
+    source: compiled
+    evidence:
+      - star-1303#4
+  - rule: IF customer my_partner_doesn_t_like_the_franchise, after ok_i_have_found_the_shadyside_inn_located_2 THEN say ok_i_have_found_the_hilton_hotel_located_2
+    support: 3
+    probability: 0.5258
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.3445
+    source: compiled
+    evidence:
+      - star-1405#4
+  - rule: IF customer my_partner_doesn_t_like_the_franchise, after the_hilton_hotel_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating_5
+    support: 18
+    probability: 0.8658
+    source: compiled
+    evidence:
+      - star-4314#4
+  - rule: IF customer my_partner_doesn_t_like_the_franchise, after ok_i_have_found_the_hyatt_hotel_located_7 THEN say the_old_town_inn_has_an_average_rating_3
+    support: 9
+    probability: 0.3756
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.3011
+      ok_i_have_found_the_hyatt_hotel_located: 0.2311
+    source: compiled
+    evidence:
+      - star-4490#4
   - rule: IF customer my_partner_doesn_t_like_the_franchise, topic category THEN say ok_i_have_found_the_hilton_hotel_located_2
     support: 3
     probability: 0.207
@@ -5362,13 +8539,35 @@ rules:
       - star-289#5
       - star-289#6
   - rule: IF customer i_need_more_towels_please, after right_please_let_us_know_your_request_now THEN say your_request_has_been_submitted_successfully
-    support: 2
-    probability: 1.0
+    support: 9
+    probability: 0.4767
+    alternatives:
+      at_what_time_would: 0.1843
+      i_am_sorry_to_inform: 0.1487
     source: compiled
     evidence:
       - star-35#4
       - star-289#5
       - star-2247#4
+  - rule: IF customer i_need_more_towels_please, after could_you_provide_your_room_number_please THEN say at_what_time_would
+    support: 5
+    probability: 0.5578
+    alternatives:
+      your_request_has_been_submitted_successfully: 0.2173
+      at_what_hotel_are_you_currently_staying: 0.1019
+    source: compiled
+    evidence:
+      - star-1914#2
+  - rule: IF customer i_need_more_towels_please, after hello_how_can_i_help THEN say at_what_hotel_are_you_currently_staying
+    support: 13
+    probability: 0.354
+    alternatives:
+      may_i_have_your_name_please: 0.1707
+      what_hotel_would_you_like_to_stay: 0.1283
+    source: compiled
+    evidence:
+      - star-2635#1
+      - star-4167#1
   - rule: IF customer rating_of_hilton_hotel_in_the_center_part THEN say the_hilton_hotel_has_an_average_rating_3
     support: 8
     probability: 0.6667
@@ -5379,6 +8578,62 @@ rules:
       - star-584#6
       - star-640#5
       - star-889#4
+  - rule: IF customer rating_of_hilton_hotel_in_the_center_part, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_4
+    support: 78
+    probability: 0.7062
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1535
+    source: compiled
+    evidence:
+      - star-584#6
+  - rule: IF customer rating_of_hilton_hotel_in_the_center_part, after the_hyatt_hotel_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating_2
+    support: 10
+    probability: 0.4053
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.3304
+      i_am_sorry_i_don_t_quite_understand: 0.1543
+    source: compiled
+    evidence:
+      - star-889#4
+  - rule: IF customer rating_of_hilton_hotel_in_the_center_part, after the_hilton_hotel_has_an_average_rating_3 THEN say the_hilton_hotel_has_an_average_rating
+    support: 18
+    probability: 0.7837
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1582
+    source: compiled
+    evidence:
+      - star-1228#3
+  - rule: IF customer rating_of_hilton_hotel_in_the_center_part, after ok_i_have_found_the_shadyside_inn_located_3 THEN say ok_i_have_found_the_hyatt_hotel_located_4
+    support: 7
+    probability: 0.8083
+    source: compiled
+    evidence:
+      - star-1330#4
+  - rule: IF customer rating_of_hilton_hotel_in_the_center_part, after i_can_narrow_the_search_down_by_name THEN say ok_i_have_found_the_hyatt_hotel_located
+    support: 15
+    probability: 0.6951
+    alternatives:
+      the_hilton_hotel_has_an_average_rating_3: 0.2811
+    source: compiled
+    evidence:
+      - star-3158#1
+      - star-4595#1
+  - rule: IF customer rating_of_hilton_hotel_in_the_center_part, after ok_i_have_found_the_hyatt_hotel_located_2 THEN say ok_i_have_found_the_hyatt_hotel_located
+    support: 7
+    probability: 0.54
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.3143
+    source: compiled
+    evidence:
+      - star-3756#3
+  - rule: IF customer rating_of_hilton_hotel_in_the_center_part, after any_particular_location_you_would_like_to_stay THEN say ok_i_have_found_the_hyatt_hotel_located_4
+    support: 8
+    probability: 0.5715
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.3617
+    source: compiled
+    evidence:
+      - star-3756#7
   - rule: IF customer i_need_to_make_a_reservation THEN say may_i_have_your_name_please
     support: 8
     probability: 1.0
@@ -5387,6 +8642,14 @@ rules:
       - star-86#1
       - star-122#0
       - star-190#1
+  - rule: IF customer i_need_to_make_a_reservation, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 15
+    probability: 0.4312
+    alternatives:
+      thank_you_and_goodbye: 0.1964
+    source: compiled
+    evidence:
+      - star-1118#5
   - rule: IF customer i_need_to_make_a_reservation, topic closing THEN say i_m_very_sorry_but_there_is_no
     support: 3
     probability: 0.1088
@@ -5410,6 +8673,16 @@ rules:
       - star-86#3
       - star-220#4
       - star-364#3
+  - rule: IF customer may_3rd_to_16th, after may_i_have_your_name_please THEN say i_m_very_sorry_but_there_is_no
+    support: 40
+    probability: 0.2853
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2195
+      when_are_you_arriving: 0.1725
+      any_special_requests: 0.1275
+    source: compiled
+    evidence:
+      - star-1400#1
   - rule: IF customer what_about_in_the_north_i_hear THEN say the_hyatt_hotel_has_an_average_rating_3
     support: 5
     probability: 0.5
@@ -5421,13 +8694,44 @@ rules:
       - star-1186#4
       - star-1863#3
       - star-1994#4
+  - rule: IF customer what_about_in_the_north_i_hear, after the_shadyside_inn_has_an_average_rating_5 THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 10
+    probability: 0.6221
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1396
+      goodbye_2: 0.1123
+    source: compiled
+    evidence:
+      - star-1186#4
+  - rule: IF customer what_about_in_the_north_i_hear, after the_old_town_inn_has_an_average_rating_3 THEN say the_old_town_inn_has_an_average_rating
+    support: 15
+    probability: 0.7111
+    source: compiled
+    evidence:
+      - star-1863#3
   - rule: IF customer what_about_in_the_north_i_hear, after ok_i_have_found_the_hilton_hotel_located_3 THEN say ok_i_have_found_the_hyatt_hotel_located_3
-    support: 2
-    probability: 1.0
+    support: 8
+    probability: 0.6508
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2765
     source: compiled
     evidence:
       - star-2277#3
       - star-4026#3
+  - rule: IF customer what_about_in_the_north_i_hear, after alright_the_old_town_inn_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
+    support: 14
+    probability: 0.6127
+    source: compiled
+    evidence:
+      - star-2874#8
+  - rule: IF customer what_about_in_the_north_i_hear, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_hyatt_hotel_has_an_average_rating_4
+    support: 13
+    probability: 0.7057
+    alternatives:
+      goodbye_2: 0.1703
+    source: compiled
+    evidence:
+      - star-3189#3
   - rule: IF customer what_is_the_rating_for_hyatt_hotel_near THEN say the_hilton_hotel_has_an_average_rating_2
     support: 6
     probability: 0.6667
@@ -5438,6 +8742,26 @@ rules:
       - star-840#0
       - star-889#0
       - star-1112#0
+  - rule: IF customer what_is_the_rating_for_hyatt_hotel_near, after the_hilton_hotel_has_an_average_rating_5 THEN say the_old_town_inn_has_an_average_rating
+    support: 13
+    probability: 0.8405
+    source: compiled
+    evidence:
+      - star-1552#1
+  - rule: IF customer what_is_the_rating_for_hyatt_hotel_near, after ok_i_have_found_the_shadyside_inn_located_7 THEN say ok_i_have_found_the_hilton_hotel_located_2
+    support: 4
+    probability: 0.817
+    source: compiled
+    evidence:
+      - star-4141#3
+  - rule: IF customer what_is_the_rating_for_hyatt_hotel_near, after ok_i_have_found_the_hilton_hotel_located_2 THEN say ok_i_have_found_the_hyatt_hotel_located_2
+    support: 5
+    probability: 0.7082
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2122
+    source: compiled
+    evidence:
+      - star-4141#4
   - rule: IF customer what_is_the_rating_for_hyatt_hotel_near, topic category THEN say ok_i_have_found_the_hilton_hotel_located_2
     support: 4
     probability: 0.2149
@@ -5460,14 +8784,41 @@ rules:
       - star-663#3
       - star-946#4
       - star-1800#2
+  - rule: IF customer ok_can_we_try_old_town_inn_instead, after ok_i_have_found_the_hilton_hotel_located_3 THEN say ok_i_have_found_the_shadyside_inn_located_5
+    support: 7
+    probability: 0.6744
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.1267
+      i_m_very_sorry_but_there_is_no: 0.1093
+    source: compiled
+    evidence:
+      - star-946#4
+  - rule: IF customer ok_can_we_try_old_town_inn_instead, after i_m_sorry_but_your_booking_request_failed THEN say alright_the_hilton_hotel_ticks_all
+    support: 14
+    probability: 0.4354
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.4145
+    source: compiled
+    evidence:
+      - star-1800#2
   - rule: IF customer ok_can_we_try_old_town_inn_instead, after i_m_very_sorry_but_there_is_no_2 THEN say i_m_very_sorry_but_there_is_no
-    support: 3
-    probability: 1.0
+    support: 17
+    probability: 0.6349
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2658
     source: compiled
     evidence:
       - star-2742#4
       - star-2820#3
       - star-4809#2
+  - rule: IF customer ok_can_we_try_old_town_inn_instead, after i_m_very_sorry_but_there_is_no THEN say alright_the_hilton_hotel_ticks_all
+    support: 22
+    probability: 0.5994
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.3132
+    source: compiled
+    evidence:
+      - star-4809#3
   - rule: IF customer ok_great_thanks THEN say is_there_anything_else_that_i_can
     support: 7
     probability: 0.6364
@@ -5480,12 +8831,39 @@ rules:
       - star-584#7
       - star-2129#4
   - rule: IF customer ok_great_thanks, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
-    support: 2
-    probability: 1.0
+    support: 54
+    probability: 0.6083
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2935
     source: compiled
     evidence:
       - star-127#7
       - star-3378#7
+  - rule: IF customer ok_great_thanks, after ok_i_have_found_the_old_town_inn_2 THEN say would_you_like_to_search_for_any_more
+    support: 3
+    probability: 0.5058
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3979
+    source: compiled
+    evidence:
+      - star-2999#1
+  - rule: IF customer ok_great_thanks, after would_you_like_to_search_for_any_more THEN say goodbye_2
+    support: 14
+    probability: 0.5077
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.1232
+      the_old_town_inn_has_an_average_rating: 0.1037
+    source: compiled
+    evidence:
+      - star-3924#3
+  - rule: IF customer ok_great_thanks, after ok_i_have_found_the_shadyside_inn_located_6 THEN say would_you_like_to_search_for_any_more
+    support: 3
+    probability: 0.6973
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1009
+    source: compiled
+    evidence:
+      - star-4166#1
   - rule: IF customer great_thanks_for_all_your_help THEN say goodbye_2
     support: 5
     probability: 0.5556
@@ -5496,6 +8874,24 @@ rules:
       - star-927#7
       - star-927#8
       - star-1271#7
+  - rule: IF customer great_thanks_for_all_your_help, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say is_there_anything_else_that_i_can
+    support: 5
+    probability: 0.3138
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.2945
+      goodbye_2: 0.2622
+    source: compiled
+    evidence:
+      - star-1330#7
+      - star-3756#8
+  - rule: IF customer great_thanks_for_all_your_help, after the_shadyside_inn_has_an_average_rating_2 THEN say is_there_anything_else_that_i_can
+    support: 12
+    probability: 0.4299
+    alternatives:
+      goodbye_2: 0.424
+    source: compiled
+    evidence:
+      - star-4776#8
   - rule: IF customer great_thanks_for_all_your_help, topic closing THEN say thank_you_and_goodbye
     support: 8
     probability: 0.4273
@@ -5517,12 +8913,26 @@ rules:
       - star-1350#2
       - star-1350#3
   - rule: IF customer hi_is_there_an_old_town_inn, after the_old_town_inn_has_an_average_rating_2 THEN say the_old_town_inn_has_an_average_rating
-    support: 2
-    probability: 1.0
+    support: 23
+    probability: 0.9004
     source: compiled
     evidence:
       - star-1350#3
       - star-2716#3
+  - rule: IF customer hi_is_there_an_old_town_inn, after the_old_town_inn_has_an_average_rating_4 THEN say the_old_town_inn_has_an_average_rating
+    support: 18
+    probability: 0.9026
+    source: compiled
+    evidence:
+      - star-1362#3
+  - rule: IF customer hi_is_there_an_old_town_inn, after ok_i_have_found_the_shadyside_inn_located_5 THEN say ok_i_have_found_the_old_town_inn_3
+    support: 4
+    probability: 0.6479
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1964
+    source: compiled
+    evidence:
+      - star-2490#3
   - rule: IF customer that_s_too_bad_thanks_anyways THEN say is_there_anything_else_that_i_can
     support: 5
     probability: 0.5556
@@ -5534,6 +8944,42 @@ rules:
       - star-362#3
       - star-650#5
       - star-961#5
+  - rule: IF customer that_s_too_bad_thanks_anyways, after i_m_very_sorry_but_there_is_no_3 THEN say would_you_like_to_try_a_different_hotel
+    support: 4
+    probability: 0.5387
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2774
+    source: compiled
+    evidence:
+      - star-362#3
+      - star-1211#6
+      - star-2473#4
+  - rule: IF customer that_s_too_bad_thanks_anyways, after ok_i_have_found_the_hyatt_hotel_located_5 THEN say would_you_like_to_search_for_any_more
+    support: 4
+    probability: 0.4935
+    alternatives:
+      is_there_anything_else_that_i_can: 0.4278
+    source: compiled
+    evidence:
+      - star-1150#1
+  - rule: IF customer that_s_too_bad_thanks_anyways, after the_old_town_inn_has_an_average_rating_4 THEN say would_you_like_to_search_for_any_more
+    support: 5
+    probability: 0.5038
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3929
+    source: compiled
+    evidence:
+      - star-1303#5
+  - rule: IF customer that_s_too_bad_thanks_anyways, after i_m_very_sorry_but_there_is_no THEN say would_you_like_to_try_a_different_hotel
+    support: 4
+    probability: 0.5274
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2703
+      thank_you_and_goodbye: 0.1328
+    source: compiled
+    evidence:
+      - star-2607#2
+      - star-3546#7
   - rule: IF customer is_there_a_shadyside_inn_in_the_east THEN say ok_i_have_found_the_shadyside_inn_located_5
     support: 5
     probability: 0.5556
@@ -5544,6 +8990,50 @@ rules:
       - star-1894#2
       - star-1983#3
       - star-1996#0
+  - rule: IF customer is_there_a_shadyside_inn_in_the_east, after the_old_town_inn_has_an_average_rating_5 THEN say the_old_town_inn_has_an_average_rating_3
+    support: 12
+    probability: 0.7344
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1382
+    source: compiled
+    evidence:
+      - star-1894#2
+  - rule: IF customer is_there_a_shadyside_inn_in_the_east, after the_shadyside_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating
+    support: 14
+    probability: 0.6525
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2129
+    source: compiled
+    evidence:
+      - star-1983#3
+  - rule: IF customer is_there_a_shadyside_inn_in_the_east, after the_hotel_is_south THEN say the_hyatt_hotel_has_an_average_rating_4
+    support: 8
+    probability: 0.7048
+    source: compiled
+    evidence:
+      - star-2065#4
+  - rule: IF customer is_there_a_shadyside_inn_in_the_east, after ok_i_have_found_the_hilton_hotel_located_3 THEN say ok_i_have_found_the_shadyside_inn_located
+    support: 11
+    probability: 0.721
+    alternatives:
+      the_hyatt_in_the_east_is_rated: 0.2237
+    source: compiled
+    evidence:
+      - star-3158#4
+  - rule: IF customer is_there_a_shadyside_inn_in_the_east, after ok_i_have_found_the_hyatt_hotel_located_2 THEN say ok_i_have_found_the_hilton_hotel_located_3
+    support: 8
+    probability: 0.7888
+    source: compiled
+    evidence:
+      - star-4026#2
+  - rule: IF customer is_there_a_shadyside_inn_in_the_east, after ok_i_have_found_the_shadyside_inn_located THEN say ok_i_have_found_the_hilton_hotel_located_5
+    support: 8
+    probability: 0.7502
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1517
+    source: compiled
+    evidence:
+      - star-4193#2
   - rule: IF customer is_there_a_shadyside_inn_in_the_east, topic rated THEN say the_old_town_inn_has_an_average_rating
     support: 3
     probability: 0.0474
@@ -5560,6 +9050,15 @@ rules:
       - star-640#0
       - star-710#6
       - star-840#1
+  - rule: IF customer what_can_you_tell_me_about_the_old, after hello_how_can_i_help THEN say the_shadyside_inn_has_an_average_rating_4
+    support: 26
+    probability: 0.395
+    alternatives:
+      the_old_town_inn_is_in_the_moderate: 0.134
+      i_can_narrow_the_search_down_by_name: 0.1168
+    source: compiled
+    evidence:
+      - star-4408#1
   - rule: IF customer what_can_you_tell_me_about_the_old, topic category THEN say ok_i_have_found_the_shadyside_inn_located_2
     support: 2
     probability: 0.1797
@@ -5594,13 +9093,33 @@ rules:
       - star-75#5
       - star-399#1
   - rule: IF customer i_d_like_to_book_a_room, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 2
-    probability: 1.0
+    support: 27
+    probability: 0.4325
+    alternatives:
+      do_you_have_any_customer_requests: 0.303
+      alright_the_shadyside_inn_ticks_all: 0.1165
     source: compiled
     evidence:
       - star-75#4
       - star-75#5
       - star-1134#2
+  - rule: IF customer i_d_like_to_book_a_room, after alright_the_hyatt_hotel_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
+    support: 19
+    probability: 0.6211
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1832
+    source: compiled
+    evidence:
+      - star-2156#5
+  - rule: IF customer i_d_like_to_book_a_room, after may_i_have_your_name_please THEN say alright_the_hyatt_hotel_ticks_all
+    support: 46
+    probability: 0.3296
+    alternatives:
+      do_you_have_any_special_requests: 0.2441
+      when_are_you_arriving: 0.1876
+    source: compiled
+    evidence:
+      - star-3340#2
   - rule: IF customer ok_thats_fine_goodbye THEN say is_there_anything_else_that_i_can
     support: 6
     probability: 0.6
@@ -5612,13 +9131,23 @@ rules:
       - star-409#2
       - star-1940#6
   - rule: IF customer ok_thats_fine_goodbye, after i_m_sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
-    support: 2
-    probability: 1.0
+    support: 31
+    probability: 0.547
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3648
     source: compiled
     evidence:
       - star-2625#2
       - star-3533#4
       - star-4667#7
+  - rule: IF customer ok_thats_fine_goodbye, after what_price_range_are_you_looking THEN say ok_i_have_found_the_hyatt_hotel_located_7
+    support: 5
+    probability: 0.5271
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1135
+    source: compiled
+    evidence:
+      - star-4343#1
   - rule: IF customer it_s_ben_i_would_like_to_stay THEN say i_m_very_sorry_but_there_is_no_4
     support: 3
     probability: 0.3
@@ -5632,13 +9161,46 @@ rules:
       - star-812#1
       - star-1308#1
   - rule: IF customer it_s_ben_i_would_like_to_stay, after hello_how_can_i_help THEN say may_i_have_your_name_please
-    support: 2
-    probability: 1.0
+    support: 63
+    probability: 0.6492
+    alternatives:
+      what_hotel_would_you_like_to_stay: 0.1278
     source: compiled
     evidence:
       - star-226#1
       - star-812#1
       - star-1308#1
+  - rule: IF customer it_s_ben_i_would_like_to_stay, after when_are_you_arriving THEN say do_you_have_any_special_requests
+    support: 15
+    probability: 0.2851
+    alternatives:
+      when_are_you_arriving: 0.2781
+      i_m_very_sorry_but_there_is_no: 0.141
+      may_i_have_your_name_please: 0.1315
+    source: compiled
+    evidence:
+      - star-2820#1
+      - star-3876#3
+  - rule: IF customer it_s_ben_i_would_like_to_stay, after may_i_have_your_name_please THEN say when_are_you_arriving
+    support: 41
+    probability: 0.371
+    alternatives:
+      what_hotel_would_you_like_to_stay: 0.1733
+      i_m_very_sorry_but_there_is_no: 0.169
+      alright_the_old_town_inn_ticks_all: 0.1345
+    source: compiled
+    evidence:
+      - star-4707#1
+  - rule: IF customer it_s_ben_i_would_like_to_stay, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 15
+    probability: 0.3761
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1726
+      thank_you_and_goodbye: 0.1646
+      alright_the_old_town_inn_ticks_all: 0.1376
+    source: compiled
+    evidence:
+      - star-4787#3
   - rule: IF customer i_would_like_to_search_for_hyatt_hotel THEN say the_hyatt_hotel_has_an_average_rating_3
     support: 6
     probability: 0.5455
@@ -5651,10 +9213,11 @@ rules:
       - star-2352#0
       - star-2395#1
   - rule: IF customer i_would_like_to_search_for_hyatt_hotel, after hello_how_can_i_help THEN say the_hilton_hotel_has_an_average_rating_3
-    support: 4
-    probability: 0.6667
+    support: 24
+    probability: 0.4165
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.3333
+      what_price_range_are_you_looking: 0.1922
+      ok_i_have_found_the_hyatt_hotel_located: 0.1762
     source: compiled
     evidence:
       - star-584#1
@@ -5668,6 +9231,33 @@ rules:
       - star-216#0
       - star-373#6
       - star-787#1
+  - rule: IF customer i_want_to_book_a_room, after yes_2 THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 2
+    probability: 0.3558
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1596
+      may_i_have_your_name_please: 0.1224
+    source: compiled
+    evidence:
+      - star-373#6
+  - rule: IF customer i_want_to_book_a_room, after the_shadyside_inn_has_an_average_rating_2 THEN say is_there_anything_else_that_i_can
+    support: 9
+    probability: 0.5147
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1549
+    source: compiled
+    evidence:
+      - star-1552#7
+  - rule: IF customer i_want_to_book_a_room, after is_there_anything_else_that_i_can THEN say alright_the_shadyside_inn_ticks_all
+    support: 17
+    probability: 0.2183
+    alternatives:
+      may_i_have_your_name_please: 0.198
+      the_old_town_inn_has_an_average_rating: 0.1469
+      thank_you_and_goodbye: 0.1278
+    source: compiled
+    evidence:
+      - star-2160#5
   - rule: IF customer ugh_ok_my_boyfriend_just_told THEN say the_shadyside_inn_has_an_average_rating_2
     support: 6
     probability: 0.75
@@ -5678,6 +9268,45 @@ rules:
       - star-958#1
       - star-1186#5
       - star-1207#4
+  - rule: IF customer ugh_ok_my_boyfriend_just_told, after may_i_have_your_name_please THEN say i_m_very_sorry_but_there_is_no_3
+    support: 39
+    probability: 0.4592
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2421
+    source: compiled
+    evidence:
+      - star-958#1
+  - rule: IF customer ugh_ok_my_boyfriend_just_told, after the_shadyside_inn_has_an_average_rating_3 THEN say the_hilton_hotel_has_an_average_rating
+    support: 16
+    probability: 0.6775
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2294
+    source: compiled
+    evidence:
+      - star-1186#5
+  - rule: IF customer ugh_ok_my_boyfriend_just_told, after i_m_very_sorry_but_there_is_no THEN say i_m_very_sorry_but_there_is_no
+    support: 12
+    probability: 0.4267
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2748
+      is_there_anything_else_that_i_can: 0.1146
+    source: compiled
+    evidence:
+      - star-1778#5
+  - rule: IF customer ugh_ok_my_boyfriend_just_told, after the_shadyside_inn_has_an_average_rating THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 13
+    probability: 0.7205
+    source: compiled
+    evidence:
+      - star-1983#4
+  - rule: IF customer ugh_ok_my_boyfriend_just_told, after the_hotel_is_south THEN say the_old_town_inn_has_an_average_rating_3
+    support: 10
+    probability: 0.6401
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2265
+    source: compiled
+    evidence:
+      - star-4496#4
   - rule: IF customer ugh_ok_my_boyfriend_just_told, topic closing THEN say i_m_very_sorry_but_there_is_no
     support: 2
     probability: 0.1056
@@ -5697,6 +9326,51 @@ rules:
       - star-950#6
       - star-1188#1
       - star-1871#2
+  - rule: IF customer oh_wow_ok_is_there_any_other_hilton, after do_you_have_any_preferences_ratingwise THEN say ok_i_have_found_the_hyatt_hotel_located_6
+    support: 8
+    probability: 0.8574
+    source: compiled
+    evidence:
+      - star-1871#2
+  - rule: IF customer oh_wow_ok_is_there_any_other_hilton, after what_price_range_are_you_looking THEN say ok_i_have_found_the_hyatt_hotel_located_3
+    support: 9
+    probability: 0.506
+    alternatives:
+      the_hyatt_hotel_in_the_center_of_town: 0.3984
+    source: compiled
+    evidence:
+      - star-1969#3
+  - rule: IF customer oh_wow_ok_is_there_any_other_hilton, after the_shadyside_inn_has_an_average_rating THEN say would_you_like_to_search_for_any_more
+    support: 5
+    probability: 0.5433
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.229
+      the_old_town_inn_has_an_average_rating: 0.1147
+    source: compiled
+    evidence:
+      - star-2413#2
+  - rule: IF customer oh_wow_ok_is_there_any_other_hilton, after ok_i_have_found_the_shadyside_inn_located_6 THEN say ok_i_have_found_the_hilton_hotel_located_6
+    support: 7
+    probability: 0.5882
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.3493
+    source: compiled
+    evidence:
+      - star-2806#2
+  - rule: IF customer oh_wow_ok_is_there_any_other_hilton, after the_hyatt_hotel_has_an_average_rating_4 THEN say there_are_a_lot_of_great_amenities
+    support: 2
+    probability: 0.7552
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1129
+    source: compiled
+    evidence:
+      - star-4430#3
+  - rule: IF customer oh_wow_ok_is_there_any_other_hilton, after there_are_a_lot_of_great_amenities THEN say there_are_a_lot_of_great_amenities
+    support: 2
+    probability: 0.9346
+    source: compiled
+    evidence:
+      - star-4430#4
   - rule: IF customer i_heard_the_west_part_of_town THEN say the_hilton_hotel_has_an_average_rating
     support: 7
     probability: 0.7
@@ -5707,6 +9381,56 @@ rules:
       - star-640#3
       - star-1101#3
       - star-1150#3
+  - rule: IF customer i_heard_the_west_part_of_town, after the_hilton_hotel_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating_3
+    support: 16
+    probability: 0.773
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1476
+    source: compiled
+    evidence:
+      - star-640#3
+  - rule: IF customer i_heard_the_west_part_of_town, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say ok_i_have_found_the_hyatt_hotel_located_8
+    support: 9
+    probability: 0.714
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2234
+    source: compiled
+    evidence:
+      - star-1150#3
+  - rule: IF customer i_heard_the_west_part_of_town, after the_shadyside_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 17
+    probability: 0.8541
+    source: compiled
+    evidence:
+      - star-1446#3
+  - rule: IF customer i_heard_the_west_part_of_town, after ok_i_have_found_the_hilton_hotel_located_4 THEN say ok_i_have_found_the_hyatt_hotel_located_3
+    support: 5
+    probability: 0.733
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1246
+    source: compiled
+    evidence:
+      - star-2520#3
+  - rule: IF customer i_heard_the_west_part_of_town, after ok_i_have_found_the_shadyside_inn_located_8 THEN say ok_i_have_found_the_shadyside_inn_located_10
+    support: 4
+    probability: 0.6653
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1605
+    source: compiled
+    evidence:
+      - star-2553#3
+  - rule: IF customer i_heard_the_west_part_of_town, after the_old_town_inn_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_3
+    support: 24
+    probability: 0.8719
+    source: compiled
+    evidence:
+      - star-2889#3
+  - rule: IF customer i_heard_the_west_part_of_town, after the_hyatt_in_the_north_has_an_average THEN say the_hyatt_hotel_has_an_average_rating_5
+    support: 9
+    probability: 0.815
+    source: compiled
+    evidence:
+      - star-3989#3
   - rule: IF customer what_is_the_rating_of_old_town_inn THEN say the_old_town_inn_has_an_average_rating
     support: 9
     probability: 1.0
@@ -5726,13 +9450,28 @@ rules:
       - star-246#1
       - star-247#1
   - rule: IF customer i_would_like_to_order_a_cheeseburger_fries, after right_please_let_us_know_your_request_now THEN say your_request_has_been_submitted_successfully_4
-    support: 2
-    probability: 1.0
+    support: 12
+    probability: 0.5123
+    alternatives:
+      unfortunately_there_are_no_services_available: 0.2921
+      could_i_get_your_name_please: 0.1013
     source: compiled
     evidence:
       - star-160#3
       - star-434#3
       - star-1897#3
+  - rule: IF customer i_would_like_to_order_a_cheeseburger_fries, after hello_how_can_i_help THEN say could_i_get_your_name_please
+    support: 9
+    probability: 0.2761
+    alternatives:
+      your_request_has_been_submitted_successfully_4: 0.2356
+      may_i_have_your_name_please: 0.2139
+      could_you_provide_your_room_number_please: 0.1073
+    source: compiled
+    evidence:
+      - star-246#1
+      - star-247#1
+      - star-262#1
   - rule: IF customer i_need_to_reserve_a_room THEN say may_i_have_your_name_please
     support: 9
     probability: 1.0
@@ -5751,6 +9490,12 @@ rules:
       - star-122#1
       - star-471#2
       - star-1358#1
+  - rule: IF customer my_name_is_angela, after could_i_get_your_name_please THEN say could_you_provide_your_room_number_please
+    support: 3
+    probability: 0.784
+    source: compiled
+    evidence:
+      - star-1914#1
   - rule: IF customer okay_thank THEN say is_there_anything_else_that_i_can
     support: 5
     probability: 0.5556
@@ -5762,6 +9507,23 @@ rules:
       - star-710#7
       - star-2201#4
       - star-2889#1
+  - rule: IF customer okay_thank, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say would_you_like_to_search_for_any_more
+    support: 3
+    probability: 0.4864
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2771
+      goodbye_2: 0.1093
+    source: compiled
+    evidence:
+      - star-4499#1
+  - rule: IF customer okay_thank, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
+    support: 54
+    probability: 0.483
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3334
+    source: compiled
+    evidence:
+      - star-4530#4
   - rule: IF customer i_would_like_to_change THEN say alright_the_old_town_inn_ticks_all
     support: 5
     probability: 0.5556
@@ -5773,6 +9535,35 @@ rules:
       - star-763#3
       - star-791#2
       - star-1118#2
+  - rule: IF customer i_would_like_to_change, after do_you_have_any_special_requests THEN say alright_the_hilton_hotel_ticks_all
+    support: 13
+    probability: 0.5745
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2891
+      do_you_have_any_special_requests: 0.1135
+    source: compiled
+    evidence:
+      - star-791#2
+  - rule: IF customer i_would_like_to_change, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.4356
+    alternatives:
+      do_you_have_any_requests: 0.2263
+      alright_the_old_town_inn_ticks_all: 0.1819
+    source: compiled
+    evidence:
+      - star-1872#2
+      - star-3952#1
+  - rule: IF customer i_would_like_to_change, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 15
+    probability: 0.3449
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2763
+      thank_you_and_goodbye: 0.1465
+      i_m_very_sorry_but_there_is_no: 0.1082
+    source: compiled
+    evidence:
+      - star-2785#3
   - rule: IF customer i_m_not_the_biggest_fan_of_hilton THEN say ok_i_have_found_the_hyatt_hotel_located_4
     support: 5
     probability: 0.5556
@@ -5783,6 +9574,61 @@ rules:
       - star-584#2
       - star-1271#2
       - star-2044#4
+  - rule: IF customer i_m_not_the_biggest_fan_of_hilton, after the_hyatt_hotel_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_4
+    support: 12
+    probability: 0.4886
+    alternatives:
+      the_hyatt_in_the_east_is_rated: 0.2863
+      ok_i_have_found_the_hyatt_hotel_located: 0.141
+    source: compiled
+    evidence:
+      - star-584#2
+  - rule: IF customer i_m_not_the_biggest_fan_of_hilton, after the_hyatt_hotel_has_an_average_rating_4 THEN say ok_i_have_found_the_hyatt_hotel_located_7
+    support: 6
+    probability: 0.485
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.3641
+    source: compiled
+    evidence:
+      - star-1271#2
+  - rule: IF customer i_m_not_the_biggest_fan_of_hilton, after the_hilton_hotel_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_5
+    support: 16
+    probability: 0.6455
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.2483
+    source: compiled
+    evidence:
+      - star-2044#4
+  - rule: IF customer i_m_not_the_biggest_fan_of_hilton, after the_room_is_available_would THEN say the_hilton_hotel_has_an_average_rating
+    support: 4
+    probability: 0.3368
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1093
+    source: compiled
+    evidence:
+      - star-2344#1
+  - rule: IF customer i_m_not_the_biggest_fan_of_hilton, after you_re_welcome_is_there_anything_else THEN say ok_i_have_found_the_hilton_hotel_located_6
+    support: 7
+    probability: 0.519
+    alternatives:
+      the_hyatt_in_the_east_is_rated: 0.3378
+    source: compiled
+    evidence:
+      - star-3376#2
+  - rule: IF customer i_m_not_the_biggest_fan_of_hilton, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_hyatt_hotel_has_an_average_rating_3
+    support: 12
+    probability: 0.7886
+    source: compiled
+    evidence:
+      - star-3517#3
+  - rule: IF customer i_m_not_the_biggest_fan_of_hilton, after the_hyatt_hotel_has_an_average_rating_2 THEN say ok_i_have_found_the_hyatt_hotel_located_8
+    support: 7
+    probability: 0.617
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2179
+    source: compiled
+    evidence:
+      - star-3890#3
   - rule: IF customer i_m_not_the_biggest_fan_of_hilton, topic rated THEN say the_old_town_inn_has_an_average_rating
     support: 2
     probability: 0.044
@@ -5803,12 +9649,34 @@ rules:
       - star-86#5
       - star-965#2
   - rule: IF customer yes_i_would_like_two_beds_please, after do_you_have_any_special_requests THEN say i_m_very_sorry_but_there_is_no
-    support: 2
-    probability: 1.0
+    support: 14
+    probability: 0.6306
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.3433
     source: compiled
     evidence:
       - star-965#2
       - star-3378#2
+  - rule: IF customer yes_i_would_like_two_beds_please, after alright_the_hyatt_hotel_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
+    support: 20
+    probability: 0.3717
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand_2: 0.3167
+      i_m_very_sorry_but_there_is_no: 0.2445
+    source: compiled
+    evidence:
+      - star-1765#2
+      - star-3737#2
+  - rule: IF customer yes_i_would_like_two_beds_please, after when_will_you_be_leaving_again THEN say may_i_have_your_name_please
+    support: 8
+    probability: 0.2685
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2545
+      alright_the_old_town_inn_ticks_all: 0.2486
+      any_special_requests: 0.1698
+    source: compiled
+    evidence:
+      - star-3590#2
   - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn THEN say the_hyatt_hotel_has_an_average_rating_5
     support: 6
     probability: 0.6667
@@ -5820,12 +9688,46 @@ rules:
       - star-690#4
       - star-1043#4
   - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn, after the_hilton_hotel_has_an_average_rating_3 THEN say the_old_town_inn_has_an_average_rating_4
-    support: 2
-    probability: 1.0
+    support: 15
+    probability: 0.8492
     source: compiled
     evidence:
       - star-640#4
       - star-1316#4
+  - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn, after ok_i_have_found_the_shadyside_inn_located_2 THEN say ok_i_have_found_the_hyatt_hotel_located_2
+    support: 4
+    probability: 0.6706
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2139
+    source: compiled
+    evidence:
+      - star-690#4
+  - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn, after what_price_range_are_you_looking THEN say wait
+    support: 2
+    probability: 0.3733
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.3235
+      the_old_town_inn_has_an_average_rating: 0.1645
+      ok_i_have_found_the_hyatt_hotel_located: 0.1079
+    source: compiled
+    evidence:
+      - star-1174#1
+  - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn, after the_old_town_inn_has_an_average_rating THEN say the_shadyside_inn_has_an_average_rating_4
+    support: 23
+    probability: 0.7721
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1364
+    source: compiled
+    evidence:
+      - star-1350#4
+  - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn, after ok_i_have_found_the_hilton_hotel_located_2 THEN say ok_i_have_found_the_hyatt_hotel_located_2
+    support: 5
+    probability: 0.702
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2101
+    source: compiled
+    evidence:
+      - star-1471#5
   - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn, topic category THEN say ok_i_have_found_the_hyatt_hotel_located_2
     support: 5
     probability: 0.2507
@@ -5848,6 +9750,17 @@ rules:
       - star-83#1
       - star-1308#5
       - star-1856#0
+  - rule: IF customer my_name_is_mark_i_want_to_reserve, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.4401
+    alternatives:
+      may_i_have_your_name_please: 0.1729
+      do_you_have_any_special_requests: 0.1474
+    source: compiled
+    evidence:
+      - star-1308#5
+      - star-4226#1
+      - star-4508#4
   - rule: IF customer okay_what_about_the_15th_to_the_23rd THEN say alright_the_hilton_hotel_ticks_all
     support: 6
     probability: 0.6
@@ -5859,9 +9772,22 @@ rules:
       - star-127#4
       - star-925#5
       - star-1153#1
+  - rule: IF customer okay_what_about_the_15th_to_the_23rd, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.4182
+    alternatives:
+      alright_the_shadyside_inn_ticks_all: 0.2859
+      may_i_have_your_name_please: 0.1396
+    source: compiled
+    evidence:
+      - star-1153#1
+      - star-2176#2
+      - star-4327#2
   - rule: IF customer okay_what_about_the_15th_to_the_23rd, after i_m_very_sorry_but_there_is_no THEN say alright_the_old_town_inn_ticks_all
-    support: 2
-    probability: 1.0
+    support: 20
+    probability: 0.7312
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1499
     source: compiled
     evidence:
       - star-1539#5
@@ -5874,20 +9800,44 @@ rules:
       - star-597#3
       - star-690#6
       - star-961#2
+  - rule: IF customer north_part_of_town_is_noisy_what_about, after the_hyatt_hotel_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_4
+    support: 16
+    probability: 0.8641
+    source: compiled
+    evidence:
+      - star-597#3
   - rule: IF customer north_part_of_town_is_noisy_what_about, after would_you_like_to_search_for_any_more THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 2
-    probability: 1.0
+    support: 25
+    probability: 0.6222
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2173
+      ok_i_have_found_the_hyatt_hotel_located: 0.1072
     source: compiled
     evidence:
       - star-1505#2
       - star-4776#2
   - rule: IF customer north_part_of_town_is_noisy_what_about, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_5
-    support: 2
-    probability: 1.0
+    support: 77
+    probability: 0.807
     source: compiled
     evidence:
       - star-3038#2
       - star-3802#2
+  - rule: IF customer north_part_of_town_is_noisy_what_about, after the_shadyside_inn_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_3
+    support: 15
+    probability: 0.7869
+    source: compiled
+    evidence:
+      - star-3517#2
+  - rule: IF customer north_part_of_town_is_noisy_what_about, after ok_i_have_found_the_hilton_hotel_located THEN say ok_i_have_found_the_hyatt_hotel_located_2
+    support: 2
+    probability: 0.3239
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.3176
+      ok_i_have_found_the_hyatt_hotel_located: 0.2625
+    source: compiled
+    evidence:
+      - star-3756#2
   - rule: IF customer my_name_is_mark THEN say when_are_you_arriving
     support: 5
     probability: 0.5
@@ -5900,8 +9850,8 @@ rules:
       - star-129#2
       - star-364#2
   - rule: IF customer my_name_is_mark, after could_i_get_your_name_please THEN say at_what_hotel_are_you_currently_staying
-    support: 2
-    probability: 1.0
+    support: 13
+    probability: 0.9665
     source: compiled
     evidence:
       - star-537#2
@@ -5937,6 +9887,24 @@ rules:
       - star-75#7
       - star-226#4
       - star-461#3
+  - rule: IF customer nope_thank, after do_you_have_any_requests THEN say alright_the_hilton_hotel_ticks_all
+    support: 9
+    probability: 0.7195
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1501
+    source: compiled
+    evidence:
+      - star-461#3
+  - rule: IF customer nope_thank, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 62
+    probability: 0.4614
+    alternatives:
+      goodbye_2: 0.4482
+    source: compiled
+    evidence:
+      - star-1273#8
+      - star-2178#3
+      - star-2725#8
   - rule: IF customer nope_thank, topic closing THEN say thank_you_and_goodbye
     support: 7
     probability: 0.2392
@@ -5955,6 +9923,15 @@ rules:
       - star-787#7
       - star-1108#8
       - star-1996#7
+  - rule: IF customer thank_you_have_a_great_day, after the_hyatt_in_the_north_has_an_average THEN say is_there_anything_else_that_i_can
+    support: 3
+    probability: 0.4047
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.2749
+      thank_you_and_goodbye: 0.1199
+    source: compiled
+    evidence:
+      - star-4379#7
   - rule: IF customer thanks_so_much_for_your_help THEN say goodbye_2
     support: 7
     probability: 0.7778
@@ -5965,6 +9942,24 @@ rules:
       - star-902#5
       - star-1350#7
       - star-1471#8
+  - rule: IF customer thanks_so_much_for_your_help, after your_request_has_been_submitted_successfully_2 THEN say thank_you_and_goodbye
+    support: 6
+    probability: 0.5006
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3167
+      goodbye_2: 0.116
+    source: compiled
+    evidence:
+      - star-2901#7
+  - rule: IF customer thanks_so_much_for_your_help, after ok_i_have_found_the_hyatt_hotel_located_6 THEN say would_you_like_to_search_for_any_more
+    support: 3
+    probability: 0.5805
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1981
+      goodbye_2: 0.1026
+    source: compiled
+    evidence:
+      - star-3621#7
   - rule: IF customer thank_you_for_your_help THEN say goodbye_2
     support: 5
     probability: 0.5
@@ -5975,13 +9970,29 @@ rules:
       - star-86#6
       - star-1279#7
       - star-1316#7
+  - rule: IF customer thank_you_for_your_help, after i_m_very_sorry_but_there_is_no_2 THEN say is_there_anything_else_that_i_can
+    support: 27
+    probability: 0.7636
+    alternatives:
+      thank_you_and_goodbye: 0.1285
+    source: compiled
+    evidence:
+      - star-86#6
   - rule: IF customer thank_you_for_your_help, after ok_i_ve_successfully_completed_this_hotel THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 1.0
+    support: 17
+    probability: 0.4698
+    alternatives:
+      thank_you_and_goodbye: 0.3565
     source: compiled
     evidence:
       - star-1934#2
       - star-4069#4
+  - rule: IF customer thank_you_for_your_help, after yes_2 THEN say is_there_anything_else_that_i_can
+    support: 6
+    probability: 0.6507
+    source: compiled
+    evidence:
+      - star-2413#4
   - rule: IF customer thank_you_for_your_help, topic closing THEN say thank_you_and_goodbye
     support: 7
     probability: 0.4446
@@ -6003,6 +10014,33 @@ rules:
       - star-266#4
       - star-1167#7
       - star-1308#6
+  - rule: IF customer perfect_thanks, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
+    support: 55
+    probability: 0.5771
+    alternatives:
+      is_there_anything_else_that_i_can: 0.236
+      ok_i_ve_successfully_completed_this_hotel: 0.1194
+    source: compiled
+    evidence:
+      - star-1308#6
+  - rule: IF customer perfect_thanks, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 23
+    probability: 0.5444
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1393
+      the_room_is_available_would: 0.1119
+    source: compiled
+    evidence:
+      - star-1539#6
+  - rule: IF customer perfect_thanks, after ok_i_have_found_the_hyatt_hotel_located_8 THEN say would_you_like_to_search_for_any_more
+    support: 2
+    probability: 0.4543
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2853
+      goodbye_2: 0.1054
+    source: compiled
+    evidence:
+      - star-3206#2
   - rule: IF customer perfect_thanks, topic closing THEN say thank_you_and_goodbye
     support: 6
     probability: 0.2686
@@ -6025,13 +10063,33 @@ rules:
       - star-2005#6
       - star-3121#2
       - star-3434#2
+  - rule: IF customer try_to_find_another_hotel_in_the_same, after is_there_anything_else_that_i_can THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 74
+    probability: 0.5356
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1582
+      the_old_town_inn_is_in_the_moderate: 0.1496
+    source: compiled
+    evidence:
+      - star-2005#6
   - rule: IF customer try_to_find_another_hotel_in_the_same, after ok_i_have_found_the_hyatt_hotel_located THEN say ok_i_have_found_the_hyatt_hotel_located
-    support: 2
-    probability: 1.0
+    support: 6
+    probability: 0.6404
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2501
     source: compiled
     evidence:
       - star-3121#2
       - star-4089#1
+  - rule: IF customer try_to_find_another_hotel_in_the_same, after would_you_like_to_search_for_any_more THEN say what_price_range_are_you_looking
+    support: 3
+    probability: 0.3357
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.3118
+      the_old_town_inn_has_an_average_rating: 0.2765
+    source: compiled
+    evidence:
+      - star-4089#3
   - rule: IF customer i_am_at_the_hilton_in_room_301 THEN say right_please_let_us_know_your_request_now
     support: 3
     probability: 0.4286
@@ -6054,6 +10112,14 @@ rules:
       - star-160#0
       - star-675#0
       - star-766#0
+  - rule: IF customer hi_i_need_help_looking_for_a_hotel, after at_what_time_would THEN say your_request_has_been_submitted_successfully_2
+    support: 18
+    probability: 0.6064
+    alternatives:
+      could_i_get_your_name_please: 0.3078
+    source: compiled
+    evidence:
+      - star-1828#1
   - rule: IF customer hi_i_need_help_looking_for_a_hotel, topic opening THEN say may_i_have_your_name_please
     support: 2
     probability: 0.1637
@@ -6086,6 +10152,28 @@ rules:
       - star-1090#1
       - star-1421#0
       - star-1483#1
+  - rule: IF customer i_want_a_room_at_the_hilton, after ok_i_have_found_the_hyatt_hotel_located_8 THEN say ok_i_have_found_the_old_town_inn_3
+    support: 2
+    probability: 0.4214
+    alternatives:
+      may_i_have_your_name_please: 0.133
+    source: compiled
+    evidence:
+      - star-2240#1
+  - rule: IF customer i_want_a_room_at_the_hilton, after may_i_have_your_name_please THEN say when_are_you_arriving
+    support: 42
+    probability: 0.6735
+    alternatives:
+      may_i_have_your_name_please: 0.143
+    source: compiled
+    evidence:
+      - star-2414#1
+  - rule: IF customer i_want_a_room_at_the_hilton, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
+    support: 29
+    probability: 0.7703
+    source: compiled
+    evidence:
+      - star-3077#2
   - rule: IF customer the_ac_isn_t_working_in_my_room THEN say at_what_hotel_are_you_currently_staying
     support: 3
     probability: 0.375
@@ -6097,6 +10185,26 @@ rules:
       - star-7#5
       - star-68#2
       - star-166#1
+  - rule: IF customer the_ac_isn_t_working_in_my_room, after i_am_sorry_to_inform THEN say at_what_time_would
+    support: 4
+    probability: 0.4168
+    alternatives:
+      i_am_sorry_to_inform: 0.2711
+      at_what_hotel_are_you_currently_staying: 0.1404
+      your_request_has_been_submitted_successfully: 0.136
+    source: compiled
+    evidence:
+      - star-68#2
+  - rule: IF customer the_ac_isn_t_working_in_my_room, after right_please_let_us_know_your_request_now THEN say at_what_time_would
+    support: 6
+    probability: 0.408
+    alternatives:
+      your_request_has_been_submitted_successfully: 0.3498
+      at_what_hotel_are_you_currently_staying: 0.1378
+    source: compiled
+    evidence:
+      - star-535#4
+      - star-2129#3
   - rule: IF customer sure_it_s_mark THEN say ok_i_ve_successfully_completed_this_hotel
     support: 3
     probability: 0.6
@@ -6108,8 +10216,11 @@ rules:
       - star-399#3
       - star-1136#2
   - rule: IF customer sure_it_s_mark, after may_i_have_your_name_please THEN say alright_the_old_town_inn_ticks_all
-    support: 2
-    probability: 1.0
+    support: 44
+    probability: 0.3064
+    alternatives:
+      what_hotel_would_you_like_to_stay: 0.2821
+      when_are_you_arriving: 0.2537
     source: compiled
     evidence:
       - star-232#2
@@ -6143,6 +10254,22 @@ rules:
       - star-83#3
       - star-974#5
       - star-1401#4
+  - rule: IF customer awesome_thanks, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
+    support: 54
+    probability: 0.5022
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2852
+    source: compiled
+    evidence:
+      - star-83#3
+  - rule: IF customer awesome_thanks, after alright_the_shadyside_inn_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
+    support: 12
+    probability: 0.5727
+    alternatives:
+      the_room_is_available_would: 0.1477
+    source: compiled
+    evidence:
+      - star-1401#4
   - rule: IF customer i_would_like_to_request_a_rating THEN say ok_i_have_found_the_hyatt_hotel_located_3
     support: 5
     probability: 0.5
@@ -6154,6 +10281,47 @@ rules:
       - star-950#1
       - star-1236#3
       - star-1757#5
+  - rule: IF customer i_would_like_to_request_a_rating, after what_hotel_would_you_like_to_stay THEN say ok_i_have_found_the_shadyside_inn_located_6
+    support: 2
+    probability: 0.2905
+    alternatives:
+      the_hyatt_hotel_has_an_average_rating_2: 0.2652
+      ok_i_have_found_the_hyatt_hotel_located: 0.2114
+    source: compiled
+    evidence:
+      - star-950#1
+      - star-4766#1
+  - rule: IF customer i_would_like_to_request_a_rating, after is_there_anything_else_that_i_can THEN say the_shadyside_inn_has_an_average_rating
+    support: 73
+    probability: 0.4079
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.3204
+    source: compiled
+    evidence:
+      - star-1757#5
+      - star-4496#2
+  - rule: IF customer i_would_like_to_request_a_rating, after the_shadyside_inn_has_an_average_rating THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 10
+    probability: 0.4684
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.34
+    source: compiled
+    evidence:
+      - star-2481#2
+  - rule: IF customer i_would_like_to_request_a_rating, after ok_i_have_found_the_hyatt_hotel_located_9 THEN say ok_i_have_found_the_hilton_hotel_located_5
+    support: 7
+    probability: 0.8508
+    source: compiled
+    evidence:
+      - star-4766#3
+  - rule: IF customer i_would_like_to_request_a_rating, after the_hyatt_hotel_has_an_average_rating_2 THEN say ok_i_have_found_the_hyatt_hotel_located_6
+    support: 7
+    probability: 0.6456
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1803
+    source: compiled
+    evidence:
+      - star-4776#3
   - rule: IF customer can_you_compare_the_shadyside_inn THEN say the_shadyside_inn_has_an_average_rating_2
     support: 7
     probability: 1.0
@@ -6162,6 +10330,24 @@ rules:
       - star-836#6
       - star-1188#6
       - star-1802#6
+  - rule: IF customer can_you_compare_the_shadyside_inn, after would_you_like_to_search_for_any_more THEN say the_hyatt_hotel_has_an_average_rating
+    support: 25
+    probability: 0.5071
+    alternatives:
+      what_price_range_are_you_looking: 0.3112
+      ok_i_have_found_the_hyatt_hotel_located: 0.1128
+    source: compiled
+    evidence:
+      - star-836#6
+      - star-3389#6
+  - rule: IF customer can_you_compare_the_shadyside_inn, after that_sounds_fun_enjoy THEN say the_hilton_hotel_has_an_average_rating_4
+    support: 12
+    probability: 0.611
+    alternatives:
+      the_hyatt_in_the_east_is_rated: 0.3302
+    source: compiled
+    evidence:
+      - star-3016#6
   - rule: IF customer i_m_at_the_shadyside_inn_room_359 THEN say at_what_time_would
     support: 2
     probability: 0.3333
@@ -6174,13 +10360,33 @@ rules:
       - star-160#1
       - star-160#4
   - rule: IF customer i_m_at_the_shadyside_inn_room_359, after at_what_hotel_are_you_currently_staying THEN say right_please_let_us_know_your_request_now
-    support: 2
-    probability: 1.0
+    support: 9
+    probability: 0.3885
+    alternatives:
+      at_what_time_would: 0.1765
+      could_you_provide_your_room_number_please: 0.1686
+      could_i_get_your_name_please: 0.1567
     source: compiled
     evidence:
       - star-39#2
       - star-2014#2
       - star-2129#2
+  - rule: IF customer i_m_at_the_shadyside_inn_room_359, after could_i_get_your_name_please THEN say at_what_hotel_are_you_currently_staying
+    support: 12
+    probability: 0.329
+    alternatives:
+      could_you_provide_your_room_number_please: 0.2401
+      your_request_has_been_submitted_successfully: 0.1429
+      at_what_time_would: 0.14
+    source: compiled
+    evidence:
+      - star-160#1
+  - rule: IF customer i_m_at_the_shadyside_inn_room_359, after your_request_has_been_submitted_successfully_5 THEN say your_request_has_been_submitted_successfully_5
+    support: 3
+    probability: 0.7956
+    source: compiled
+    evidence:
+      - star-160#4
   - rule: IF customer hi_i_m_looking_for_a_moderate_hotel THEN say what_hotel_would_you_like_to_stay
     support: 2
     probability: 1.0
@@ -6189,6 +10395,32 @@ rules:
       - star-626#0
       - star-1813#1
       - star-2005#0
+  - rule: IF customer hi_i_m_looking_for_a_moderate_hotel, after hello_how_can_i_help THEN say the_hyatt_in_the_north_has_an_average
+    support: 2
+    probability: 0.1986
+    alternatives:
+      any_particular_location_you_would_like_to_stay: 0.1913
+      reservation_confirmed_with_a_request_for_extra: 0.158
+      at_what_hotel_are_you_currently_staying: 0.145
+    source: compiled
+    evidence:
+      - star-1813#1
+      - star-3522#1
+      - star-4869#1
+  - rule: IF customer hi_i_m_looking_for_a_moderate_hotel, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 23
+    probability: 0.6001
+    source: compiled
+    evidence:
+      - star-2673#6
+  - rule: IF customer hi_i_m_looking_for_a_moderate_hotel, after the_hyatt_in_the_east_is_rated THEN say i_am_sorry_i_don_t_quite_understand
+    support: 2
+    probability: 0.6085
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1494
+    source: compiled
+    evidence:
+      - star-3522#5
   - rule: IF customer hi_i_need_a_room_at_the_hyatt THEN say may_i_have_your_name_please
     support: 6
     probability: 1.0
@@ -6197,6 +10429,33 @@ rules:
       - star-971#0
       - star-1234#0
       - star-1301#7
+  - rule: IF customer hi_i_need_a_room_at_the_hyatt, after the_hilton_hotel_has_an_average_rating THEN say is_there_anything_else_that_i_can
+    support: 8
+    probability: 0.3795
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.3532
+      ok_i_have_found_the_hyatt_hotel_located: 0.1078
+    source: compiled
+    evidence:
+      - star-1301#7
+  - rule: IF customer hi_i_need_a_room_at_the_hyatt, after at_what_time_would THEN say could_i_get_your_name_please
+    support: 3
+    probability: 0.5853
+    alternatives:
+      may_i_have_your_name_please: 0.1817
+      your_request_has_been_submitted_successfully: 0.1139
+    source: compiled
+    evidence:
+      - star-2823#2
+  - rule: IF customer hi_i_need_a_room_at_the_hyatt, after ok_i_have_found_the_old_town_inn_3 THEN say ok_i_have_found_the_hyatt_hotel_located_7
+    support: 3
+    probability: 0.4813
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2086
+      may_i_have_your_name_please: 0.16
+    source: compiled
+    evidence:
+      - star-4031#3
   - rule: IF customer hi_i_need_a_room_at_the_hyatt, topic door THEN say could_i_get_your_name_please
     support: 3
     probability: 0.3547
@@ -6218,10 +10477,10 @@ rules:
       - star-266#3
       - star-1897#2
   - rule: IF customer 5_pm_please, after at_what_time_would THEN say your_request_has_been_submitted_successfully_4
-    support: 5
-    probability: 0.7143
+    support: 19
+    probability: 0.7374
     alternatives:
-      right_please_let_us_know_your_request_now: 0.2857
+      right_please_let_us_know_your_request_now: 0.1734
     source: compiled
     evidence:
       - star-166#4
@@ -6235,6 +10494,15 @@ rules:
       - star-589#3
       - star-589#4
       - star-1769#4
+  - rule: IF customer well_i_follow_this_dope_travel_blog, after i_m_very_sorry_but_there_is_no_4 THEN say is_there_anything_else_that_i_can
+    support: 15
+    probability: 0.4492
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2348
+      thank_you_and_goodbye: 0.1122
+    source: compiled
+    evidence:
+      - star-3952#4
   - rule: IF customer well_i_follow_this_dope_travel_blog, topic closing THEN say i_m_very_sorry_but_there_is_no_2
     support: 3
     probability: 0.1169
@@ -6255,6 +10523,24 @@ rules:
       - star-861#2
       - star-1343#2
       - star-1483#3
+  - rule: IF customer sorry_i_changed_my_mind_get_me_hilton, after the_hilton_is_available_for_those_dates THEN say alright_the_old_town_inn_ticks_all
+    support: 6
+    probability: 0.8101
+    source: compiled
+    evidence:
+      - star-1483#3
+  - rule: IF customer sorry_i_changed_my_mind_get_me_hilton, after when_are_you_arriving THEN say do_you_have_any_special_requests
+    support: 15
+    probability: 0.281
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2115
+      when_are_you_arriving: 0.1824
+      hi_what_is_your_name: 0.1797
+    source: compiled
+    evidence:
+      - star-2984#3
+      - star-3962#2
+      - star-4508#3
   - rule: IF customer my_partner_actually_doesn_t_like_hilton_what THEN say the_hyatt_hotel_has_an_average_rating_2
     support: 4
     probability: 0.6667
@@ -6265,6 +10551,49 @@ rules:
       - star-1141#5
       - star-1279#4
       - star-1505#4
+  - rule: IF customer my_partner_actually_doesn_t_like_hilton_what, after the_hyatt_hotel_has_an_average_rating_2 THEN say is_there_anything_else_that_i_can
+    support: 8
+    probability: 0.3671
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.2654
+      the_old_town_inn_has_an_average_rating: 0.255
+    source: compiled
+    evidence:
+      - star-1141#5
+  - rule: IF customer my_partner_actually_doesn_t_like_hilton_what, after the_hilton_hotel_has_an_average_rating_4 THEN say the_old_town_inn_has_an_average_rating
+    support: 16
+    probability: 0.7988
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1318
+    source: compiled
+    evidence:
+      - star-1505#4
+  - rule: IF customer my_partner_actually_doesn_t_like_hilton_what, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_old_town_inn_has_an_average_rating_3
+    support: 12
+    probability: 0.7345
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1382
+    source: compiled
+    evidence:
+      - star-3517#4
+  - rule: IF customer my_partner_actually_doesn_t_like_hilton_what, after ok_i_have_found_the_hyatt_hotel_located THEN say ok_i_have_found_the_shadyside_inn_located_3
+    support: 6
+    probability: 0.4685
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.287
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1162
+    source: compiled
+    evidence:
+      - star-3756#4
+  - rule: IF customer my_partner_actually_doesn_t_like_hilton_what, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_old_town_inn
+    support: 10
+    probability: 0.3508
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2926
+      ok_i_have_found_the_hyatt_hotel_located: 0.229
+    source: compiled
+    evidence:
+      - star-4499#4
   - rule: IF customer now_can_you_get_the_rating THEN say the_old_town_inn_has_an_average_rating_3
     support: 5
     probability: 1.0
@@ -6274,12 +10603,29 @@ rules:
       - star-2481#0
       - star-3911#1
   - rule: IF customer now_can_you_get_the_rating, after the_old_town_inn_has_an_average_rating_3 THEN say the_old_town_inn_has_an_average_rating_2
-    support: 2
-    probability: 1.0
+    support: 14
+    probability: 0.7504
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1434
     source: compiled
     evidence:
       - star-3911#2
       - star-3911#3
+  - rule: IF customer now_can_you_get_the_rating, after the_old_town_inn_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 20
+    probability: 0.8159
+    source: compiled
+    evidence:
+      - star-3911#4
+  - rule: IF customer now_can_you_get_the_rating, after the_hyatt_hotel_has_an_average_rating_2 THEN say is_there_anything_else_that_i_can
+    support: 8
+    probability: 0.3873
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.3327
+      ok_i_have_found_the_hyatt_hotel_located: 0.1594
+    source: compiled
+    evidence:
+      - star-4390#5
   - rule: IF customer can_i_get_the_rating_of_the_shadyside THEN say the_old_town_inn_has_an_average_rating
     support: 4
     probability: 0.5
@@ -6291,9 +10637,26 @@ rules:
       - star-597#4
       - star-740#3
       - star-746#2
+  - rule: IF customer can_i_get_the_rating_of_the_shadyside, after the_hyatt_hotel_has_an_average_rating_4 THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 8
+    probability: 0.5675
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.2223
+    source: compiled
+    evidence:
+      - star-597#4
+  - rule: IF customer can_i_get_the_rating_of_the_shadyside, after the_shadyside_inn_has_an_average_rating_4 THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 13
+    probability: 0.7653
+    source: compiled
+    evidence:
+      - star-740#3
   - rule: IF customer can_i_get_the_rating_of_the_shadyside, after ok_i_have_found_the_hilton_hotel_located_3 THEN say ok_i_have_found_the_hilton_hotel_located_3
-    support: 2
-    probability: 1.0
+    support: 7
+    probability: 0.467
+    alternatives:
+      the_hyatt_has_a_rating: 0.2475
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2471
     source: compiled
     evidence:
       - star-746#2
@@ -6306,6 +10669,41 @@ rules:
       - star-288#1
       - star-772#0
       - star-2082#3
+  - rule: IF customer my_name_is_ben_i_would, after right_please_let_us_know_your_request_now THEN say at_what_hotel_are_you_currently_staying
+    support: 2
+    probability: 0.4263
+    alternatives:
+      could_i_get_your_name_please: 0.227
+      i_m_very_sorry_but_there_is_no: 0.1348
+    source: compiled
+    evidence:
+      - star-288#1
+  - rule: IF customer my_name_is_ben_i_would, after alright_the_hyatt_hotel_ticks_all THEN say i_m_very_sorry_but_there_is_no_4
+    support: 17
+    probability: 0.5778
+    alternatives:
+      alright_the_hyatt_hotel_ticks_all: 0.2679
+    source: compiled
+    evidence:
+      - star-2082#3
+      - star-3340#3
+  - rule: IF customer my_name_is_ben_i_would, after may_i_have_your_name_please THEN say what_hotel_would_you_like_to_stay
+    support: 33
+    probability: 0.348
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.3249
+      alright_the_old_town_inn_ticks_all: 0.116
+    source: compiled
+    evidence:
+      - star-3032#1
+  - rule: IF customer my_name_is_ben_i_would, after i_m_very_sorry_but_there_is_no_3 THEN say i_m_very_sorry_but_there_is_no_3
+    support: 15
+    probability: 0.6046
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.1331
+    source: compiled
+    evidence:
+      - star-3662#2
   - rule: IF customer my_name_is_ben_i_would, topic door THEN say at_what_hotel_are_you_currently_staying
     support: 2
     probability: 0.193
@@ -6327,6 +10725,37 @@ rules:
       - star-39#0
       - star-68#1
       - star-443#1
+  - rule: IF customer my_name_is_angela_and_i_am_staying, after hello_how_can_i_help THEN say at_what_hotel_are_you_currently_staying
+    support: 12
+    probability: 0.2308
+    alternatives:
+      your_request_has_been_submitted_successfully: 0.1868
+      could_i_get_your_name_please: 0.1371
+      i_am_sorry_to_inform: 0.1273
+    source: compiled
+    evidence:
+      - star-68#1
+      - star-443#1
+      - star-2291#1
+  - rule: IF customer my_name_is_angela_and_i_am_staying, after could_you_provide_your_room_number_please THEN say at_what_time_would
+    support: 5
+    probability: 0.4816
+    alternatives:
+      could_i_get_your_name_please: 0.1987
+      your_request_has_been_submitted_successfully: 0.1854
+    source: compiled
+    evidence:
+      - star-544#2
+      - star-2954#2
+  - rule: IF customer my_name_is_angela_and_i_am_staying, after at_what_hotel_are_you_currently_staying THEN say at_what_time_would
+    support: 10
+    probability: 0.4483
+    alternatives:
+      right_please_let_us_know_your_request_now: 0.2623
+      could_i_get_your_name_please: 0.1824
+    source: compiled
+    evidence:
+      - star-3765#2
   - rule: IF customer may_12th_and_leaving_on_may_20th THEN say do_you_have_any_requests
     support: 2
     probability: 0.5
@@ -6337,14 +10766,28 @@ rules:
       - star-127#5
       - star-232#3
       - star-456#3
-  - rule: IF customer may_12th_and_leaving_on_may_20th, after when_are_you_arriving THEN say i_m_very_sorry_but_there_is_no
-    support: 2
-    probability: 1.0
+  - rule: IF customer may_12th_and_leaving_on_may_20th, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.3481
+    alternatives:
+      do_you_have_any_requests: 0.2874
+      i_m_very_sorry_but_there_is_no: 0.1895
+      alright_the_old_town_inn_ticks_all: 0.1041
     source: compiled
     evidence:
       - star-127#5
       - star-232#3
       - star-456#3
+  - rule: IF customer may_12th_and_leaving_on_may_20th, after when_will_you_be_leaving_again THEN say do_you_have_any_special_requests
+    support: 7
+    probability: 0.478
+    alternatives:
+      when_will_you_be_leaving_again: 0.1382
+      unfortunately_there_are_no_hotels_that_match: 0.1193
+      i_m_very_sorry_but_there_is_no: 0.1039
+    source: compiled
+    evidence:
+      - star-4327#3
   - rule: IF customer actually_it_was_an_old_town THEN say alright_the_hyatt_hotel_ticks_all
     support: 6
     probability: 1.0
@@ -6353,6 +10796,23 @@ rules:
       - star-35#5
       - star-262#6
       - star-583#4
+  - rule: IF customer actually_it_was_an_old_town, after is_there_anything_else_that_i_can THEN say alright_the_old_town_inn_ticks_all
+    support: 22
+    probability: 0.4711
+    alternatives:
+      i_m_very_sorry_but_there_is_no_4: 0.1841
+    source: compiled
+    evidence:
+      - star-1277#7
+      - star-2019#3
+  - rule: IF customer actually_it_was_an_old_town, after alright_the_hyatt_hotel_ticks_all THEN say alright_the_hilton_hotel_ticks_all
+    support: 22
+    probability: 0.6309
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.213
+    source: compiled
+    evidence:
+      - star-1400#3
   - rule: IF customer i_wanna_book_a_hotel_please THEN say may_i_have_your_name_please
     support: 5
     probability: 1.0
@@ -6360,6 +10820,12 @@ rules:
     evidence:
       - star-589#1
       - star-989#2
+      - star-2203#2
+  - rule: IF customer i_wanna_book_a_hotel_please, after what_price_range_are_you_looking THEN say ok_i_have_found_the_shadyside_inn_located_8
+    support: 2
+    probability: 0.5416
+    source: compiled
+    evidence:
       - star-2203#2
   - rule: IF customer okay_great THEN say is_there_anything_else_that_i_can
     support: 5
@@ -6371,6 +10837,31 @@ rules:
       - star-889#7
       - star-952#1
       - star-1405#5
+  - rule: IF customer okay_great, after alright_the_hilton_hotel_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 20
+    probability: 0.5975
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1787
+    source: compiled
+    evidence:
+      - star-2785#2
+  - rule: IF customer okay_great, after ok_i_have_found_the_shadyside_inn_located_10 THEN say would_you_like_to_search_for_any_more
+    support: 4
+    probability: 0.749
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1832
+    source: compiled
+    evidence:
+      - star-4379#1
+  - rule: IF customer okay_great, after the_hyatt_hotel_has_an_average_rating_4 THEN say would_you_like_to_search_for_any_more
+    support: 3
+    probability: 0.3604
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3452
+      goodbye_2: 0.1832
+    source: compiled
+    evidence:
+      - star-4776#1
   - rule: IF customer hi_can_you_help_me_reserve_a_room THEN say may_i_have_your_name_please
     support: 2
     probability: 0.5
@@ -6391,6 +10882,31 @@ rules:
       - star-487#5
       - star-1983#7
       - star-2065#7
+  - rule: IF customer thanks_have_a_good_day, after the_hyatt_hotel_has_an_average_rating_3 THEN say goodbye_2
+    support: 6
+    probability: 0.7418
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1015
+    source: compiled
+    evidence:
+      - star-1983#7
+  - rule: IF customer thanks_have_a_good_day, after the_hilton_hotel_has_an_average_rating THEN say goodbye_2
+    support: 5
+    probability: 0.6138
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1512
+    source: compiled
+    evidence:
+      - star-2065#7
+  - rule: IF customer thanks_have_a_good_day, after ok_i_have_found_the_shadyside_inn_located_7 THEN say goodbye_2
+    support: 3
+    probability: 0.599
+    alternatives:
+      thank_you_and_goodbye: 0.1799
+      ok_i_have_found_the_hyatt_hotel_located: 0.1214
+    source: compiled
+    evidence:
+      - star-2520#7
   - rule: IF customer thanks_have_a_good_day, topic rated THEN say goodbye_2
     support: 7
     probability: 0.6366
@@ -6411,6 +10927,16 @@ rules:
       - star-594#8
       - star-652#7
       - star-766#9
+  - rule: IF customer thanks_for_all_the_help_that_s_all, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
+    support: 54
+    probability: 0.5189
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2487
+      goodbye_2: 0.1251
+    source: compiled
+    evidence:
+      - star-594#8
+      - star-2312#8
   - rule: IF customer thanks_for_all_the_help_that_s_all, topic closing THEN say thank_you_and_goodbye
     support: 6
     probability: 0.4716
@@ -6429,6 +10955,37 @@ rules:
       - star-583#3
       - star-978#3
       - star-1108#1
+  - rule: IF customer actually_i_just_remembered_my_friend_was_raving, after i_m_very_sorry_but_there_is_no_4 THEN say alright_the_shadyside_inn_ticks_all
+    support: 11
+    probability: 0.4933
+    alternatives:
+      thank_you_and_goodbye: 0.1029
+    source: compiled
+    evidence:
+      - star-583#3
+  - rule: IF customer actually_i_just_remembered_my_friend_was_raving, after when_are_you_arriving THEN say when_are_you_arriving
+    support: 15
+    probability: 0.3603
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2941
+      may_i_have_your_name_please: 0.1324
+    source: compiled
+    evidence:
+      - star-1196#1
+  - rule: IF customer actually_i_just_remembered_my_friend_was_raving, after the_hyatt_hotel_has_an_average_rating_4 THEN say the_hilton_hotel_has_an_average_rating_3
+    support: 5
+    probability: 0.3695
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.2055
+    source: compiled
+    evidence:
+      - star-3189#4
+  - rule: IF customer actually_i_just_remembered_my_friend_was_raving, after ok_i_have_found_the_shadyside_inn_located_7 THEN say ok_i_have_found_the_hyatt_hotel_located_6
+    support: 4
+    probability: 0.6175
+    source: compiled
+    evidence:
+      - star-3621#4
   - rule: IF customer shadyside_inn_near_the_south_part_of_town THEN say the_hyatt_hotel_has_an_average_rating_4
     support: 4
     probability: 0.5714
@@ -6439,6 +10996,31 @@ rules:
       - star-766#1
       - star-766#3
       - star-1127#7
+  - rule: IF customer shadyside_inn_near_the_south_part_of_town, after ok_i_have_found_the_hilton_hotel_located_3 THEN say ok_i_have_found_the_hyatt_hotel_located_9
+    support: 9
+    probability: 0.7412
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1935
+    source: compiled
+    evidence:
+      - star-766#3
+  - rule: IF customer shadyside_inn_near_the_south_part_of_town, after is_there_anything_else_that_i_can THEN say the_shadyside_inn_has_an_average_rating_5
+    support: 74
+    probability: 0.5524
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_3: 0.2502
+    source: compiled
+    evidence:
+      - star-1127#7
+      - star-3169#6
+  - rule: IF customer shadyside_inn_near_the_south_part_of_town, after the_shadyside_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 14
+    probability: 0.7174
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1012
+    source: compiled
+    evidence:
+      - star-3396#2
   - rule: IF customer i_would_like_to_search_for_hilton_hotel THEN say ok_i_have_found_the_hilton_hotel_located_4
     support: 2
     probability: 0.5
@@ -6449,6 +11031,24 @@ rules:
       - star-1096#1
       - star-1141#0
       - star-1279#0
+  - rule: IF customer i_would_like_to_search_for_hilton_hotel, after hello_how_can_i_help THEN say any_particular_location_you_would_like_to_stay
+    support: 7
+    probability: 0.3814
+    alternatives:
+      what_price_range_are_you_looking: 0.2051
+    source: compiled
+    evidence:
+      - star-1096#1
+      - star-1983#1
+  - rule: IF customer i_would_like_to_search_for_hilton_hotel, after i_can_narrow_the_search_down_by_name THEN say ok_i_have_found_the_hyatt_hotel_located_9
+    support: 13
+    probability: 0.6443
+    alternatives:
+      i_can_narrow_the_search_down_by_name: 0.2085
+      the_old_town_inn_has_an_average_rating: 0.1029
+    source: compiled
+    evidence:
+      - star-2369#1
   - rule: IF customer hi_my_name_is_ben THEN say right_please_let_us_know_your_request_now
     support: 3
     probability: 0.4286
@@ -6460,6 +11060,14 @@ rules:
       - star-262#3
       - star-321#3
       - star-434#2
+  - rule: IF customer hi_my_name_is_ben, after could_you_provide_your_room_number_please THEN say at_what_time_would
+    support: 5
+    probability: 0.7558
+    alternatives:
+      your_request_has_been_submitted_successfully: 0.2088
+    source: compiled
+    evidence:
+      - star-2014#3
   - rule: IF customer that_won_t_do_i_ve_heard_good THEN say would_you_like_to_search_for_any_more
     support: 3
     probability: 0.4286
@@ -6471,6 +11079,55 @@ rules:
       - star-791#3
       - star-946#3
       - star-1477#3
+  - rule: IF customer that_won_t_do_i_ve_heard_good, after alright_the_hilton_hotel_ticks_all THEN say i_m_very_sorry_but_there_is_no_3
+    support: 13
+    probability: 0.4598
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2945
+    source: compiled
+    evidence:
+      - star-791#3
+  - rule: IF customer that_won_t_do_i_ve_heard_good, after ok_i_have_found_the_hilton_hotel_located THEN say ok_i_have_found_the_hilton_hotel_located_3
+    support: 6
+    probability: 0.552
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1706
+    source: compiled
+    evidence:
+      - star-946#3
+  - rule: IF customer that_won_t_do_i_ve_heard_good, after alright_the_old_town_inn_ticks_all THEN say alright_the_hilton_hotel_ticks_all
+    support: 14
+    probability: 0.3411
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.3175
+      ok_i_ve_successfully_completed_this_hotel: 0.1129
+    source: compiled
+    evidence:
+      - star-1477#3
+  - rule: IF customer that_won_t_do_i_ve_heard_good, after what_hotel_would_you_like_to_stay THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 10
+    probability: 0.2902
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2018
+      when_are_you_arriving: 0.1366
+      alright_the_old_town_inn_ticks_all: 0.1328
+    source: compiled
+    evidence:
+      - star-2065#1
+  - rule: IF customer that_won_t_do_i_ve_heard_good, after the_hyatt_hotel_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_3
+    support: 10
+    probability: 0.6355
+    source: compiled
+    evidence:
+      - star-2260#3
+  - rule: IF customer that_won_t_do_i_ve_heard_good, after i_m_very_sorry_but_there_is_no_3 THEN say i_m_very_sorry_but_there_is_no_4
+    support: 13
+    probability: 0.5161
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2028
+    source: compiled
+    evidence:
+      - star-2874#3
   - rule: IF customer may_30th THEN say alright_the_hilton_hotel_ticks_all
     support: 4
     probability: 0.5714
@@ -6482,8 +11139,11 @@ rules:
       - star-734#3
       - star-1032#5
   - rule: IF customer may_30th, after when_will_you_be_leaving_again THEN say i_m_very_sorry_but_there_is_no
-    support: 3
-    probability: 1.0
+    support: 7
+    probability: 0.3645
+    alternatives:
+      alright_the_hilton_hotel_ticks_all: 0.2616
+      hi_what_is_your_name: 0.2551
     source: compiled
     evidence:
       - star-734#3
@@ -6499,6 +11159,33 @@ rules:
       - star-417#3
       - star-843#5
       - star-1821#2
+  - rule: IF customer ah_yes_from_may_14th_to_17th, after when_are_you_arriving THEN say do_you_have_any_customer_requests
+    support: 15
+    probability: 0.3586
+    alternatives:
+      may_i_have_your_name_please: 0.2044
+      i_m_very_sorry_but_there_is_no: 0.1968
+      alright_the_old_town_inn_ticks_all: 0.1693
+    source: compiled
+    evidence:
+      - star-417#3
+      - star-2141#2
+      - star-4676#2
+  - rule: IF customer ah_yes_from_may_14th_to_17th, after you_re_welcome_is_there_anything_else THEN say i_m_very_sorry_but_there_is_no_4
+    support: 3
+    probability: 0.4518
+    source: compiled
+    evidence:
+      - star-843#5
+  - rule: IF customer ah_yes_from_may_14th_to_17th, after i_m_sorry_but_your_booking_request_failed THEN say i_m_very_sorry_but_there_is_no_3
+    support: 13
+    probability: 0.5411
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.1328
+      thank_you_and_goodbye: 0.13
+    source: compiled
+    evidence:
+      - star-3590#5
   - rule: IF customer hello_can_you_help_me_find_a_hotel THEN say hello_how_can_i_help
     support: 3
     probability: 0.6
@@ -6519,6 +11206,14 @@ rules:
       - star-1032#6
       - star-1093#4
       - star-1418#6
+  - rule: IF customer yeah_i_don_t_even_wanna_go, after do_you_have_any_special_requests THEN say alright_the_old_town_inn_ticks_all
+    support: 9
+    probability: 0.6264
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1976
+    source: compiled
+    evidence:
+      - star-2828#6
   - rule: IF customer thank_you_that_s_all_i_needed_goodbye THEN say goodbye_2
     support: 3
     probability: 0.375
@@ -6531,12 +11226,20 @@ rules:
       - star-1043#7
       - star-1533#7
   - rule: IF customer thank_you_that_s_all_i_needed_goodbye, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
-    support: 2
-    probability: 1.0
+    support: 55
+    probability: 0.803
     source: compiled
     evidence:
       - star-1533#7
       - star-3952#7
+  - rule: IF customer thank_you_that_s_all_i_needed_goodbye, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 64
+    probability: 0.5006
+    alternatives:
+      goodbye_2: 0.3841
+    source: compiled
+    evidence:
+      - star-3385#5
   - rule: IF customer thank_you_that_s_all_i_needed_goodbye, topic closing THEN say thank_you_and_goodbye
     support: 6
     probability: 0.4742
@@ -6578,6 +11281,30 @@ rules:
       - star-362#4
       - star-517#4
       - star-594#9
+  - rule: IF customer thanks_and_goodbye, after the_hilton_hotel_has_an_average_rating THEN say is_there_anything_else_that_i_can
+    support: 8
+    probability: 0.3904
+    alternatives:
+      goodbye_2: 0.3421
+      the_old_town_inn_has_an_average_rating: 0.1435
+    source: compiled
+    evidence:
+      - star-1273#7
+  - rule: IF customer thanks_and_goodbye, after ok_i_have_found_the_hyatt_hotel_located_2 THEN say goodbye_2
+    support: 3
+    probability: 0.5236
+    source: compiled
+    evidence:
+      - star-1405#7
+  - rule: IF customer thanks_and_goodbye, after the_hilton_hotel_has_an_average_rating_3 THEN say goodbye_2
+    support: 4
+    probability: 0.545
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1625
+      is_there_anything_else_that_i_can: 0.1142
+    source: compiled
+    evidence:
+      - star-4387#7
   - rule: IF customer thanks_and_goodbye, topic rated THEN say goodbye_2
     support: 6
     probability: 0.5991
@@ -6599,13 +11326,43 @@ rules:
       - star-729#8
       - star-760#7
       - star-961#7
+  - rule: IF customer great_thanks_a_lot, after ok_i_have_found_the_shadyside_inn_located_4 THEN say is_there_anything_else_that_i_can
+    support: 3
+    probability: 0.543
+    alternatives:
+      thank_you_and_goodbye: 0.108
+      ok_i_have_found_the_hyatt_hotel_located: 0.1061
+    source: compiled
+    evidence:
+      - star-760#7
+  - rule: IF customer great_thanks_a_lot, after the_shadyside_inn_has_an_average_rating THEN say is_there_anything_else_that_i_can
+    support: 8
+    probability: 0.3333
+    alternatives:
+      goodbye_2: 0.2989
+      would_you_like_to_search_for_any_more: 0.2584
+    source: compiled
+    evidence:
+      - star-961#7
   - rule: IF customer great_thanks_a_lot, after the_shadyside_inn_has_an_average_rating_3 THEN say goodbye_2
-    support: 2
-    probability: 1.0
+    support: 5
+    probability: 0.6362
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1755
+      the_old_town_inn_has_an_average_rating: 0.1037
     source: compiled
     evidence:
       - star-2260#7
       - star-2490#7
+  - rule: IF customer great_thanks_a_lot, after the_old_town_inn_has_an_average_rating_4 THEN say would_you_like_to_search_for_any_more
+    support: 4
+    probability: 0.4094
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2585
+      goodbye_2: 0.2273
+    source: compiled
+    evidence:
+      - star-4278#7
   - rule: IF customer great_thanks_a_lot, topic rated THEN say goodbye_2
     support: 5
     probability: 0.5493
@@ -6627,12 +11384,26 @@ rules:
       - star-1186#8
       - star-1236#7
   - rule: IF customer thanks_for_the_help_bye, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
-    support: 2
-    probability: 1.0
+    support: 55
+    probability: 0.834
     source: compiled
     evidence:
       - star-1153#7
       - star-4146#3
+  - rule: IF customer thanks_for_the_help_bye, after ok_i_have_found_the_hilton_hotel_located_5 THEN say would_you_like_to_search_for_any_more
+    support: 2
+    probability: 0.6445
+    source: compiled
+    evidence:
+      - star-4193#3
+  - rule: IF customer thanks_for_the_help_bye, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 64
+    probability: 0.499
+    alternatives:
+      goodbye_2: 0.3826
+    source: compiled
+    evidence:
+      - star-4694#7
   - rule: IF customer thanks_for_the_help_bye, topic closing THEN say thank_you_and_goodbye
     support: 6
     probability: 0.4814
@@ -6654,14 +11425,25 @@ rules:
       - star-812#3
       - star-1026#1
       - star-1404#1
-  - rule: IF customer actually_i_change_my_mind_i_want, after may_i_have_your_name_please THEN say hello_can_i_have_your_name_please
-    support: 2
-    probability: 1.0
+  - rule: IF customer actually_i_change_my_mind_i_want, after i_m_very_sorry_but_there_is_no_2 THEN say alright_the_shadyside_inn_ticks_all
+    support: 10
+    probability: 0.4228
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2377
+      is_there_anything_else_that_i_can: 0.1063
     source: compiled
     evidence:
-      - star-1026#1
-      - star-1821#3
-      - star-4787#1
+      - star-1404#1
+  - rule: IF customer actually_i_change_my_mind_i_want, after thank_you_and_goodbye THEN say alright_the_old_town_inn_ticks_all
+    support: 4
+    probability: 0.4284
+    alternatives:
+      i_m_very_sorry_but_there_is_no_2: 0.2873
+      ok_i_ve_successfully_completed_this_hotel: 0.1225
+    source: compiled
+    evidence:
+      - star-3151#3
+      - star-4526#3
   - rule: IF customer actually_i_change_my_mind_i_want, topic opening THEN say may_i_have_your_name_please
     support: 2
     probability: 0.1777
@@ -6683,6 +11465,40 @@ rules:
       - star-902#2
       - star-1438#2
       - star-1994#2
+  - rule: IF customer i_just_remembered_that_center_is_kind, after do_you_have_any_special_requests THEN say the_hyatt_hotel_has_an_average_rating_3
+    support: 3
+    probability: 0.3084
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2893
+      alright_the_old_town_inn_ticks_all: 0.2194
+    source: compiled
+    evidence:
+      - star-1994#2
+  - rule: IF customer i_just_remembered_that_center_is_kind, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating
+    support: 11
+    probability: 0.6945
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1652
+    source: compiled
+    evidence:
+      - star-1996#2
+  - rule: IF customer i_just_remembered_that_center_is_kind, after ok_i_have_found_the_old_town_inn THEN say is_there_anything_else_that_i_can
+    support: 3
+    probability: 0.4367
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2783
+    source: compiled
+    evidence:
+      - star-2803#5
+  - rule: IF customer i_just_remembered_that_center_is_kind, after would_you_like_to_search_for_any_more THEN say what_price_range_are_you_looking
+    support: 3
+    probability: 0.3654
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2433
+      ok_i_have_found_the_hyatt_hotel_located: 0.2427
+    source: compiled
+    evidence:
+      - star-3406#2
   - rule: IF customer what_part_of_town THEN say the_hotel_is_south
     support: 5
     probability: 1.0
@@ -6712,6 +11528,12 @@ rules:
       - star-950#3
       - star-1407#0
       - star-1994#0
+  - rule: IF customer i_m_looking_for_the_hyatt_hotel_near, after ok_i_have_found_the_shadyside_inn_located_4 THEN say ok_i_have_found_the_old_town_inn_3
+    support: 6
+    probability: 0.8363
+    source: compiled
+    evidence:
+      - star-950#3
   - rule: IF customer hey_i_need_a_rating_for_a_hotel THEN say what_hotel_would_you_like_to_stay
     support: 5
     probability: 1.0
@@ -6730,6 +11552,32 @@ rules:
       - star-729#1
       - star-971#2
       - star-1093#1
+  - rule: IF customer wait_i_just_remembered_a_friend_recommended, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
+    support: 28
+    probability: 0.6977
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.1318
+    source: compiled
+    evidence:
+      - star-729#1
+  - rule: IF customer wait_i_just_remembered_a_friend_recommended, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.4978
+    alternatives:
+      when_are_you_arriving: 0.2457
+      alright_the_old_town_inn_ticks_all: 0.1743
+    source: compiled
+    evidence:
+      - star-1093#1
+      - star-3030#3
+  - rule: IF customer wait_i_just_remembered_a_friend_recommended, after alright_the_old_town_inn_ticks_all THEN say alright_the_hilton_hotel_ticks_all
+    support: 17
+    probability: 0.6081
+    alternatives:
+      unfortunately_there_are_no_hotels_that_match: 0.1697
+    source: compiled
+    evidence:
+      - star-1118#3
   - rule: IF customer wait_i_just_remembered_a_friend_recommended, topic opening THEN say when_are_you_arriving
     support: 4
     probability: 0.179
@@ -6749,6 +11597,41 @@ rules:
       - star-692#4
       - star-836#4
       - star-1127#5
+  - rule: IF customer actually_my_wife_hates_old_town_inns_how, after the_old_town_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating_4
+    support: 21
+    probability: 0.8129
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located_4: 0.1285
+    source: compiled
+    evidence:
+      - star-692#4
+      - star-836#4
+  - rule: IF customer actually_my_wife_hates_old_town_inns_how, after the_old_town_inn_has_an_average_rating_5 THEN say the_hyatt_hotel_in_the_west
+    support: 14
+    probability: 0.9017
+    source: compiled
+    evidence:
+      - star-1532#4
+  - rule: IF customer actually_my_wife_hates_old_town_inns_how, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 14
+    probability: 0.8805
+    source: compiled
+    evidence:
+      - star-2260#4
+  - rule: IF customer actually_my_wife_hates_old_town_inns_how, after the_hyatt_hotel_has_an_average_rating_5 THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 14
+    probability: 0.658
+    alternatives:
+      the_hyatt_has_a_rating: 0.2854
+    source: compiled
+    evidence:
+      - star-2352#4
+  - rule: IF customer actually_my_wife_hates_old_town_inns_how, after the_old_town_inn_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating
+    support: 16
+    probability: 0.8492
+    source: compiled
+    evidence:
+      - star-2889#4
   - rule: IF customer hilton_hotel_near_the_east_part_of_town THEN say the_hyatt_hotel_has_an_average_rating_3
     support: 5
     probability: 0.7143
@@ -6759,6 +11642,39 @@ rules:
       - star-766#2
       - star-998#1
       - star-1126#1
+  - rule: IF customer hilton_hotel_near_the_east_part_of_town, after ok_i_have_found_the_hilton_hotel_located_5 THEN say ok_i_have_found_the_hilton_hotel_located_2
+    support: 2
+    probability: 0.4694
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.276
+      the_old_town_inn_has_an_average_rating: 0.2094
+    source: compiled
+    evidence:
+      - star-1188#2
+  - rule: IF customer hilton_hotel_near_the_east_part_of_town, after the_hotel_is_south THEN say the_old_town_inn_has_an_average_rating_2
+    support: 9
+    probability: 0.8328
+    source: compiled
+    evidence:
+      - star-1279#1
+  - rule: IF customer hilton_hotel_near_the_east_part_of_town, after what_price_range_are_you_looking THEN say ok_i_have_found_the_hilton_hotel_located_3
+    support: 6
+    probability: 0.4547
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2637
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.215
+    source: compiled
+    evidence:
+      - star-2472#1
+  - rule: IF customer hilton_hotel_near_the_east_part_of_town, after what_hotel_would_you_like_to_stay THEN say the_hilton_hotel_has_an_average_rating_4
+    support: 13
+    probability: 0.5112
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1359
+      when_are_you_arriving: 0.1349
+    source: compiled
+    evidence:
+      - star-4133#1
   - rule: IF customer i_just_remembered_that_the_west_part THEN say the_hyatt_hotel_has_an_average_rating
     support: 4
     probability: 1.0
@@ -6767,6 +11683,26 @@ rules:
       - star-710#2
       - star-2085#3
       - star-2260#5
+  - rule: IF customer i_just_remembered_that_the_west_part, after the_shadyside_inn_has_an_average_rating_5 THEN say the_shadyside_inn_has_an_average_rating_5
+    support: 9
+    probability: 0.7419
+    source: compiled
+    evidence:
+      - star-710#2
+  - rule: IF customer i_just_remembered_that_the_west_part, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 15
+    probability: 0.4864
+    alternatives:
+      thank_you_and_goodbye: 0.2282
+    source: compiled
+    evidence:
+      - star-2085#3
+  - rule: IF customer i_just_remembered_that_the_west_part, after the_hyatt_hotel_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_2
+    support: 12
+    probability: 0.7824
+    source: compiled
+    evidence:
+      - star-4318#3
   - rule: IF customer hi_i_d_like_to_reserve_a_room THEN say do_you_have_any_special_requests
     support: 3
     probability: 0.6
@@ -6787,6 +11723,36 @@ rules:
       - star-122#3
       - star-1292#5
       - star-1404#0
+  - rule: IF customer starting_on_may_6th_to_the_29th, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.4709
+    alternatives:
+      do_you_have_any_special_requests: 0.2368
+      alright_the_hilton_hotel_ticks_all: 0.2049
+    source: compiled
+    evidence:
+      - star-122#3
+      - star-2936#3
+      - star-3378#1
+  - rule: IF customer starting_on_may_6th_to_the_29th, after i_m_sorry_but_your_booking_request_failed THEN say i_m_sorry_but_your_booking_request_failed
+    support: 6
+    probability: 0.3666
+    alternatives:
+      alright_the_hilton_hotel_ticks_all: 0.3071
+      i_m_very_sorry_but_there_is_no: 0.1268
+    source: compiled
+    evidence:
+      - star-1292#5
+      - star-4809#5
+  - rule: IF customer starting_on_may_6th_to_the_29th, after when_will_you_be_leaving_again THEN say alright_the_shadyside_inn_ticks_all
+    support: 9
+    probability: 0.3005
+    alternatives:
+      do_you_have_any_special_requests: 0.2911
+      when_will_you_be_leaving_again: 0.2009
+    source: compiled
+    evidence:
+      - star-1872#3
   - rule: IF customer yes_go_ahead THEN say i_m_sorry_but_your_booking_request_failed
     support: 3
     probability: 0.5
@@ -6797,6 +11763,32 @@ rules:
       - star-122#5
       - star-651#2
       - star-1400#7
+  - rule: IF customer yes_go_ahead, after alright_the_shadyside_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 25
+    probability: 0.5138
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.4445
+    source: compiled
+    evidence:
+      - star-122#5
+      - star-651#2
+  - rule: IF customer yes_go_ahead, after the_shadyside_inn_has_an_average_rating_2 THEN say is_there_anything_else_that_i_can
+    support: 9
+    probability: 0.5616
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.172
+    source: compiled
+    evidence:
+      - star-1808#7
+  - rule: IF customer yes_go_ahead, after what_hotel_would_you_like_to_stay THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 4
+    probability: 0.3157
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.1839
+      when_are_you_arriving: 0.1678
+    source: compiled
+    evidence:
+      - star-4487#2
   - rule: IF customer yes_perfect_that_would_be_great THEN say is_there_anything_else_that_i_can
     support: 2
     probability: 0.5
@@ -6807,6 +11799,29 @@ rules:
       - star-472#2
       - star-965#4
       - star-2312#7
+  - rule: IF customer yes_perfect_that_would_be_great, after alright_the_shadyside_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 24
+    probability: 0.6069
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.3125
+    source: compiled
+    evidence:
+      - star-965#4
+      - star-4338#2
+  - rule: IF customer yes_perfect_that_would_be_great, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 24
+    probability: 0.6074
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.2634
+    source: compiled
+    evidence:
+      - star-2312#7
+  - rule: IF customer yes_perfect_that_would_be_great, after at_what_time_would THEN say your_request_has_been_submitted_successfully_5
+    support: 18
+    probability: 0.9129
+    source: compiled
+    evidence:
+      - star-3997#3
   - rule: IF customer yes_perfect_that_would_be_great, topic closing THEN say ok_i_ve_successfully_completed_this_hotel
     support: 3
     probability: 0.1644
@@ -6827,6 +11842,18 @@ rules:
       - star-1982#1
       - star-2040#1
       - star-2745#1
+  - rule: IF customer my_name_is_alexis, after may_i_have_your_name_please THEN say when_are_you_arriving
+    support: 41
+    probability: 0.333
+    alternatives:
+      i_m_very_sorry_but_there_is_no_4: 0.2465
+      what_hotel_would_you_like_to_stay: 0.2314
+      alright_the_hilton_hotel_ticks_all: 0.141
+    source: compiled
+    evidence:
+      - star-1982#1
+      - star-2040#1
+      - star-2745#1
   - rule: IF customer my_name_is_john THEN say what_hotel_would_you_like_to_stay
     support: 2
     probability: 0.5
@@ -6837,6 +11864,15 @@ rules:
       - star-35#3
       - star-419#1
       - star-1421#1
+  - rule: IF customer my_name_is_john, after hello_how_can_i_help THEN say at_what_hotel_are_you_currently_staying
+    support: 12
+    probability: 0.3518
+    alternatives:
+      right_please_let_us_know_your_request_now: 0.1863
+      what_hotel_would_you_like_to_stay: 0.161
+    source: compiled
+    evidence:
+      - star-3656#1
   - rule: IF customer my_name_is_angela_i_will THEN say alright_the_hyatt_hotel_ticks_all
     support: 2
     probability: 1.0
@@ -6845,6 +11881,27 @@ rules:
       - star-729#2
       - star-1526#0
       - star-3662#1
+  - rule: IF customer my_name_is_angela_i_will, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.5123
+    alternatives:
+      do_you_have_any_special_requests: 0.1741
+      do_you_have_any_special_requests_2: 0.1352
+    source: compiled
+    evidence:
+      - star-729#2
+      - star-4386#1
+  - rule: IF customer my_name_is_angela_i_will, after may_i_have_your_name_please THEN say alright_the_old_town_inn_ticks_all
+    support: 45
+    probability: 0.3801
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1521
+      wait: 0.119
+      do_you_have_any_special_requests: 0.1134
+    source: compiled
+    evidence:
+      - star-4145#1
+      - star-4528#1
   - rule: IF customer thank_you_for_your_help_goodbye THEN say goodbye_2
     support: 5
     probability: 1.0
@@ -6853,6 +11910,23 @@ rules:
       - star-70#5
       - star-190#5
       - star-754#7
+  - rule: IF customer thank_you_for_your_help_goodbye, after your_request_has_been_submitted_successfully_2 THEN say thank_you_and_goodbye
+    support: 6
+    probability: 0.6022
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2319
+      goodbye_2: 0.1047
+    source: compiled
+    evidence:
+      - star-70#5
+  - rule: IF customer thank_you_for_your_help_goodbye, after i_m_very_sorry_but_there_is_no_2 THEN say is_there_anything_else_that_i_can
+    support: 23
+    probability: 0.4792
+    alternatives:
+      thank_you_and_goodbye: 0.283
+    source: compiled
+    evidence:
+      - star-190#5
   - rule: IF customer thank_you_for_your_help_goodbye, topic closing THEN say thank_you_and_goodbye
     support: 5
     probability: 0.4809
@@ -6873,6 +11947,15 @@ rules:
       - star-626#7
       - star-746#7
       - star-1032#7
+  - rule: IF customer thanks_so_much_take_care, after the_old_town_inn_has_an_average_rating_3 THEN say goodbye_2
+    support: 4
+    probability: 0.5495
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1642
+      is_there_anything_else_that_i_can: 0.1046
+    source: compiled
+    evidence:
+      - star-626#7
   - rule: IF customer thanks_so_much_take_care, topic rated THEN say goodbye_2
     support: 6
     probability: 0.6458
@@ -6893,6 +11976,16 @@ rules:
       - star-692#1
       - star-1757#0
       - star-2074#0
+  - rule: IF customer i_m_trying_to_find_the_rating, after hello_how_can_i_help THEN say i_can_narrow_the_search_down_by_name
+    support: 3
+    probability: 0.3153
+    alternatives:
+      the_shadyside_inn_has_an_average_rating_5: 0.2809
+      what_hotel_would_you_like_to_stay: 0.1162
+    source: compiled
+    evidence:
+      - star-692#1
+      - star-2782#1
   - rule: IF customer my_name_s_angela_but_you_know_what THEN say alright_the_shadyside_inn_ticks_all
     support: 3
     probability: 0.6
@@ -6903,6 +11996,45 @@ rules:
       - star-1757#6
       - star-2673#3
       - star-2961#6
+  - rule: IF customer my_name_s_angela_but_you_know_what, after ok_i_have_found_the_hyatt_hotel_located THEN say the_hyatt_hotel_has_an_average_rating
+    support: 4
+    probability: 0.3476
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.262
+      ok_i_have_found_the_hyatt_hotel_located: 0.1141
+    source: compiled
+    evidence:
+      - star-1757#6
+  - rule: IF customer my_name_s_angela_but_you_know_what, after i_m_very_sorry_but_there_is_no_2 THEN say alright_the_old_town_inn_ticks_all
+    support: 10
+    probability: 0.4436
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2526
+      is_there_anything_else_that_i_can: 0.113
+    source: compiled
+    evidence:
+      - star-2673#3
+  - rule: IF customer my_name_s_angela_but_you_know_what, after may_i_have_your_name_please THEN say when_are_you_arriving
+    support: 41
+    probability: 0.4477
+    alternatives:
+      alright_the_shadyside_inn_ticks_all: 0.3295
+      i_m_very_sorry_but_there_is_no_3: 0.1682
+    source: compiled
+    evidence:
+      - star-3590#3
+      - star-4676#3
+      - star-4694#1
+  - rule: IF customer my_name_s_angela_but_you_know_what, after hello_how_can_i_help THEN say when_are_you_arriving
+    support: 4
+    probability: 0.2136
+    alternatives:
+      may_i_have_your_name_please: 0.1713
+      the_old_town_inn_has_an_average_rating: 0.1591
+      alright_the_old_town_inn_ticks_all: 0.1292
+    source: compiled
+    evidence:
+      - star-4676#1
   - rule: IF customer my_name_s_angela_but_you_know_what, topic opening THEN say when_are_you_arriving
     support: 3
     probability: 0.1815
@@ -6931,6 +12063,24 @@ rules:
       - star-424#3
       - star-711#7
       - star-1401#7
+  - rule: IF customer no_thank_you_have_a_nice_day, after the_hyatt_hotel_has_an_average_rating THEN say goodbye_2
+    support: 6
+    probability: 0.5634
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1583
+      the_old_town_inn_has_an_average_rating: 0.132
+    source: compiled
+    evidence:
+      - star-711#7
+  - rule: IF customer no_thank_you_have_a_nice_day, after the_old_town_inn_has_an_average_rating_3 THEN say is_there_anything_else_that_i_can
+    support: 7
+    probability: 0.4531
+    alternatives:
+      goodbye_2: 0.1779
+      the_old_town_inn_has_an_average_rating: 0.1681
+    source: compiled
+    evidence:
+      - star-1757#1
   - rule: IF customer no_thank_you_have_a_nice_day, topic rated THEN say goodbye_2
     support: 4
     probability: 0.5777
@@ -6958,6 +12108,16 @@ rules:
       - star-1093#2
       - star-1796#2
       - star-3618#3
+  - rule: IF customer may_5th_and_i_ll_be_staying_till, after when_will_you_be_leaving_again THEN say the_room_is_available_would
+    support: 2
+    probability: 0.2865
+    alternatives:
+      do_you_have_any_special_requests: 0.2503
+      alright_the_old_town_inn_ticks_all: 0.2334
+      any_special_requests: 0.1593
+    source: compiled
+    evidence:
+      - star-1093#2
   - rule: IF customer yo THEN say hello_how_can_i_help
     support: 5
     probability: 1.0
@@ -6990,6 +12150,12 @@ rules:
       - star-663#7
       - star-840#7
       - star-1964#7
+  - rule: IF customer no_that_s_all_i_needed, after i_m_sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
+    support: 29
+    probability: 0.681
+    source: compiled
+    evidence:
+      - star-663#7
   - rule: IF customer no_that_s_all_i_needed, topic closing THEN say thank_you_and_goodbye
     support: 5
     probability: 0.5467
@@ -7016,6 +12182,14 @@ rules:
       - star-1813#2
       - star-2895#3
       - star-2999#7
+  - rule: IF customer okay_great_thanks_for_your_help, after your_request_has_been_submitted_successfully_4 THEN say thank_you_and_goodbye
+    support: 5
+    probability: 0.6655
+    alternatives:
+      is_there_anything_else_that_i_can: 0.219
+    source: compiled
+    evidence:
+      - star-3905#4
   - rule: IF customer okay_great_thanks_for_your_help, topic closing THEN say thank_you_and_goodbye
     support: 3
     probability: 0.4384
@@ -7060,6 +12234,47 @@ rules:
       - star-902#3
       - star-1505#3
       - star-1532#3
+  - rule: IF customer actually_the_west_of_town_is_trendy_search, after the_hilton_hotel_has_an_average_rating_3 THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 14
+    probability: 0.7621
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1517
+    source: compiled
+    evidence:
+      - star-902#3
+  - rule: IF customer actually_the_west_of_town_is_trendy_search, after the_old_town_inn_has_an_average_rating_2 THEN say the_old_town_inn_has_an_average_rating_5
+    support: 19
+    probability: 0.8098
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1137
+    source: compiled
+    evidence:
+      - star-1532#3
+  - rule: IF customer actually_the_west_of_town_is_trendy_search, after the_hyatt_hotel_has_an_average_rating_2 THEN say the_hyatt_hotel_has_an_average_rating_5
+    support: 6
+    probability: 0.4298
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.3526
+      is_there_anything_else_that_i_can: 0.1085
+    source: compiled
+    evidence:
+      - star-2352#3
+  - rule: IF customer actually_the_west_of_town_is_trendy_search, after ok_i_have_found_the_hyatt_hotel_located_7 THEN say ok_i_have_found_the_hyatt_hotel_located_3
+    support: 5
+    probability: 0.6875
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1981
+    source: compiled
+    evidence:
+      - star-4040#3
+  - rule: IF customer actually_the_west_of_town_is_trendy_search, after ok_i_have_found_the_hilton_hotel_located THEN say ok_i_have_found_the_shadyside_inn_located
+    support: 7
+    probability: 0.67
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2107
+    source: compiled
+    evidence:
+      - star-4166#3
   - rule: IF customer oh_man_i_just_remember_from_a_previous THEN say ok_i_have_found_the_hyatt_hotel_located_7
     support: 3
     probability: 0.6
@@ -7070,6 +12285,36 @@ rules:
       - star-1802#2
       - star-3029#2
       - star-3500#2
+  - rule: IF customer oh_man_i_just_remember_from_a_previous, after the_hotel_is_called_old_town_inn THEN say the_hilton_hotel_has_an_average_rating_2
+    support: 4
+    probability: 0.7275
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1391
+    source: compiled
+    evidence:
+      - star-1802#2
+  - rule: IF customer oh_man_i_just_remember_from_a_previous, after ok_i_have_found_the_hyatt_hotel_located_7 THEN say ok_i_have_found_the_hyatt_hotel_located_9
+    support: 6
+    probability: 0.7987
+    source: compiled
+    evidence:
+      - star-3500#2
+  - rule: IF customer oh_man_i_just_remember_from_a_previous, after the_hilton_hotel_has_an_average_rating_3 THEN say the_hilton_hotel_has_an_average_rating_2
+    support: 12
+    probability: 0.5907
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.2858
+    source: compiled
+    evidence:
+      - star-4314#2
+  - rule: IF customer oh_man_i_just_remember_from_a_previous, after what_price_range_are_you_looking THEN say ok_i_have_found_the_shadyside_inn_located_3
+    support: 7
+    probability: 0.7348
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1518
+    source: compiled
+    evidence:
+      - star-4509#2
   - rule: IF customer i_would_like_to_search_for_shadyside_inn THEN say the_hyatt_hotel_has_an_average_rating_4
     support: 3
     probability: 1.0
@@ -7079,8 +12324,10 @@ rules:
       - star-1894#1
       - star-3162#1
   - rule: IF customer i_would_like_to_search_for_shadyside_inn, after hello_how_can_i_help THEN say the_old_town_inn_has_an_average_rating_5
-    support: 2
-    probability: 1.0
+    support: 23
+    probability: 0.3476
+    alternatives:
+      what_price_range_are_you_looking: 0.2665
     source: compiled
     evidence:
       - star-710#1
@@ -7094,6 +12341,20 @@ rules:
       - star-897#6
       - star-1456#8
       - star-1863#6
+  - rule: IF customer can_you_give_me_rating_of_hilton_hotel, after that_sounds_fun_enjoy THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 8
+    probability: 0.8126
+    source: compiled
+    evidence:
+      - star-1863#6
+  - rule: IF customer can_you_give_me_rating_of_hilton_hotel, after ok_i_have_found_the_hilton_hotel_located_2 THEN say ok_i_have_found_the_hilton_hotel_located_2
+    support: 3
+    probability: 0.5897
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2671
+    source: compiled
+    evidence:
+      - star-2074#4
   - rule: IF customer hi_i_m_looking_for_the_rating THEN say the_old_town_inn_has_an_average_rating_4
     support: 2
     probability: 1.0
@@ -7122,6 +12383,23 @@ rules:
       - star-127#2
       - star-1072#1
       - star-2738#0
+  - rule: IF customer my_name_is_john_i_want_a_reservation, after may_i_have_your_name_please THEN say what_hotel_would_you_like_to_stay
+    support: 34
+    probability: 0.5323
+    alternatives:
+      when_are_you_arriving: 0.2004
+      alright_the_old_town_inn_ticks_all: 0.1798
+    source: compiled
+    evidence:
+      - star-127#2
+  - rule: IF customer my_name_is_john_i_want_a_reservation, after hello_how_can_i_help THEN say may_i_have_your_name_please
+    support: 62
+    probability: 0.5214
+    alternatives:
+      what_hotel_would_you_like_to_stay: 0.2162
+    source: compiled
+    evidence:
+      - star-1072#1
   - rule: IF customer ok_then_nevermind_good_bye THEN say thank_you_and_goodbye
     support: 5
     probability: 1.0
@@ -7165,6 +12443,12 @@ rules:
       - star-226#7
       - star-855#8
       - star-2369#3
+  - rule: IF customer no_thanks_goodbye, after i_m_very_sorry_but_there_is_no THEN say would_you_like_to_try_a_different_hotel
+    support: 3
+    probability: 0.7838
+    source: compiled
+    evidence:
+      - star-226#7
   - rule: IF customer oh_that_s_bad_thank_you_for_all THEN say goodbye_2
     support: 3
     probability: 1.0
@@ -7173,6 +12457,14 @@ rules:
       - star-1289#9
       - star-3189#7
       - star-3802#7
+  - rule: IF customer oh_that_s_bad_thank_you_for_all, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
+    support: 54
+    probability: 0.6528
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1252
+    source: compiled
+    evidence:
+      - star-1289#9
   - rule: IF customer oh_that_s_bad_thank_you_for_all, topic closing THEN say thank_you_and_goodbye
     support: 4
     probability: 0.4764
@@ -7190,6 +12482,20 @@ rules:
       - star-1108#7
       - star-2803#7
       - star-3634#3
+  - rule: IF customer that_s_it_i_appreciate, after alright_the_hyatt_hotel_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 18
+    probability: 0.633
+    source: compiled
+    evidence:
+      - star-1108#7
+  - rule: IF customer that_s_it_i_appreciate, after the_shadyside_inn_has_an_average_rating_5 THEN say goodbye_2
+    support: 2
+    probability: 0.4265
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1809
+    source: compiled
+    evidence:
+      - star-2803#7
   - rule: IF customer that_s_it_i_appreciate, topic rated THEN say goodbye_2
     support: 2
     probability: 0.1351
@@ -7205,11 +12511,30 @@ rules:
       - star-2871#3
       - star-3697#1
       - star-3725#1
+  - rule: IF customer may_5th_actually_a_friend_recommended, after alright_the_shadyside_inn_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
+    support: 18
+    probability: 0.5783
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.1721
+    source: compiled
+    evidence:
+      - star-2871#3
   - rule: IF customer old_town_inn_room_351 THEN say at_what_time_would
     support: 2
     probability: 0.5
     alternatives:
       right_please_let_us_know_your_request_now: 0.5
+    source: compiled
+    evidence:
+      - star-537#3
+      - star-2201#2
+      - star-2247#2
+  - rule: IF customer old_town_inn_room_351, after at_what_hotel_are_you_currently_staying THEN say right_please_let_us_know_your_request_now
+    support: 9
+    probability: 0.4547
+    alternatives:
+      at_what_time_would: 0.3556
+      could_i_get_your_name_please: 0.1801
     source: compiled
     evidence:
       - star-537#3
@@ -7225,6 +12550,14 @@ rules:
       - star-710#4
       - star-2179#4
       - star-3010#4
+  - rule: IF customer 4_okay_nice_i_just_remembered_my_partner, after the_hyatt_hotel_has_an_average_rating THEN say the_hilton_hotel_has_an_average_rating_2
+    support: 10
+    probability: 0.4095
+    alternatives:
+      the_hyatt_in_the_east_is_rated: 0.4029
+    source: compiled
+    evidence:
+      - star-2179#4
   - rule: IF customer i_m_looking_for_a_hilton_hotel THEN say the_hilton_hotel_has_an_average_rating_2
     support: 4
     probability: 1.0
@@ -7233,6 +12566,22 @@ rules:
       - star-1150#0
       - star-1802#0
       - star-2413#1
+  - rule: IF customer i_m_looking_for_a_hilton_hotel, after what_hotel_would_you_like_to_stay THEN say the_shadyside_inn_has_an_average_rating
+    support: 12
+    probability: 0.4995
+    alternatives:
+      when_are_you_arriving: 0.1594
+    source: compiled
+    evidence:
+      - star-2413#1
+  - rule: IF customer i_m_looking_for_a_hilton_hotel, after hello_how_can_i_help THEN say the_hyatt_hotel_has_an_average_rating_2
+    support: 25
+    probability: 0.5044
+    alternatives:
+      may_i_have_your_name_please: 0.1576
+    source: compiled
+    evidence:
+      - star-3434#1
   - rule: IF customer let_s_move_to_to_june_4th THEN say i_m_very_sorry_but_there_is_no
     support: 2
     probability: 1.0
@@ -7241,6 +12590,17 @@ rules:
       - star-78#3
       - star-641#1
       - star-2231#2
+  - rule: IF customer let_s_move_to_to_june_4th, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.5055
+    alternatives:
+      do_you_have_any_special_requests: 0.2509
+      may_i_have_your_name_please: 0.1211
+    source: compiled
+    evidence:
+      - star-78#3
+      - star-641#1
+      - star-2828#5
   - rule: IF customer may_23rd THEN say i_m_sorry_but_your_booking_request_failed
     support: 2
     probability: 0.5
@@ -7251,6 +12611,15 @@ rules:
       - star-115#5
       - star-1211#3
       - star-1292#4
+  - rule: IF customer may_23rd, after when_will_you_be_leaving_again THEN say do_you_have_any_special_requests
+    support: 6
+    probability: 0.4903
+    alternatives:
+      i_m_very_sorry_but_there_is_no_3: 0.2943
+    source: compiled
+    evidence:
+      - star-115#5
+      - star-3725#2
   - rule: IF unknown THEN say is_there_anything_else_that_i_can
     support: 59
     probability: 0.1891
@@ -7259,160 +12628,481 @@ rules:
       - star-35#6
       - star-75#6
       - star-78#4
-  - rule: IF unknown, after when_will_you_be_leaving_again THEN say may_i_have_your_name_please
-    support: 3
-    probability: 0.4286
+  - rule: IF unknown, after would_you_like_to_try_a_different_hotel THEN say i_am_sorry_to_inform
+    support: 9
+    probability: 0.4499
     alternatives:
-      do_you_have_any_customer_requests: 0.2857
-      ok_i_ve_successfully_completed_this_hotel: 0.2857
+      i_m_very_sorry_but_there_is_no: 0.3292
+    source: compiled
+    evidence:
+      - star-35#6
+      - star-787#5
+      - star-2607#3
+  - rule: IF unknown, after when_will_you_be_leaving_again THEN say may_i_have_your_name_please
+    support: 11
+    probability: 0.1716
+    alternatives:
+      do_you_have_any_customer_requests: 0.159
+      i_m_very_sorry_but_there_is_no_2: 0.1398
+      when_will_you_be_leaving_again: 0.1365
     source: compiled
     evidence:
       - star-75#6
       - star-78#4
       - star-373#4
   - rule: IF unknown, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 2
-    probability: 1.0
+    support: 31
+    probability: 0.2738
+    alternatives:
+      when_will_you_be_leaving_again: 0.1424
+      alright_the_old_town_inn_ticks_all: 0.1227
     source: compiled
     evidence:
       - star-115#3
       - star-226#3
       - star-373#3
   - rule: IF unknown, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 7
-    probability: 0.3684
+    support: 30
+    probability: 0.3782
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.3158
-      alright_the_hilton_hotel_ticks_all: 0.1053
-      do_you_have_any_other_requests: 0.1053
+      i_m_very_sorry_but_there_is_no: 0.2356
+      alright_the_hilton_hotel_ticks_all: 0.1003
     source: compiled
     evidence:
       - star-115#4
       - star-373#2
       - star-419#3
+  - rule: IF unknown, after at_what_hotel_are_you_currently_staying THEN say i_m_very_sorry_but_there_is_no
+    support: 33
+    probability: 0.2163
+    alternatives:
+      could_i_get_your_name_please: 0.1821
+      right_please_let_us_know_your_request_now: 0.1335
+      your_request_has_been_submitted_successfully: 0.1117
+    source: compiled
+    evidence:
+      - star-129#3
   - rule: IF unknown, after i_am_sorry_to_inform THEN say i_am_sorry_to_inform
-    support: 2
-    probability: 1.0
+    support: 9
+    probability: 0.3975
+    alternatives:
+      is_there_anything_else_that_i_can: 0.179
+      yes_what_dates_do_you_want_to_book: 0.1529
+      your_request_has_been_submitted_successfully_4: 0.1429
     source: compiled
     evidence:
       - star-205#3
       - star-3792#3
       - star-3905#2
   - rule: IF unknown, after at_what_time_would THEN say your_request_has_been_submitted_successfully_2
-    support: 5
-    probability: 0.7143
+    support: 22
+    probability: 0.4854
     alternatives:
-      could_i_get_your_name_please: 0.2857
+      i_am_sorry_to_inform: 0.1162
+      could_i_get_your_name_please: 0.1092
     source: compiled
     evidence:
       - star-216#3
       - star-262#5
       - star-262#7
+  - rule: IF unknown, after could_i_get_your_name_please THEN say your_request_has_been_submitted_successfully
+    support: 13
+    probability: 0.3774
+    alternatives:
+      i_am_sorry_to_inform: 0.2796
+    source: compiled
+    evidence:
+      - star-288#3
+  - rule: IF unknown, after ok_i_have_found_the_shadyside_inn_located_2 THEN say would_you_like_to_search_for_any_more
+    support: 26
+    probability: 0.423
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3015
+    source: compiled
+    evidence:
+      - star-652#5
+      - star-1271#5
+  - rule: IF unknown, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 30
+    probability: 0.19
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.1748
+      i_m_very_sorry_but_there_is_no_2: 0.1742
+      i_m_sorry_but_your_booking_request_failed: 0.1438
+    source: compiled
+    evidence:
+      - star-663#4
+      - star-989#7
+      - star-1982#4
+  - rule: IF unknown, after do_you_have_any_customer_requests THEN say i_m_very_sorry_but_there_is_no_2
+    support: 33
+    probability: 0.2997
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2969
+      do_you_have_any_customer_requests: 0.1949
+    source: compiled
+    evidence:
+      - star-675#4
+      - star-675#5
   - rule: IF unknown, after is_there_anything_else_that_i_can THEN say the_hyatt_hotel_has_an_average_rating_3
-    support: 2
-    probability: 1.0
+    support: 89
+    probability: 0.2875
+    alternatives:
+      i_m_very_sorry_but_there_is_no_3: 0.1778
+      alright_the_hilton_hotel_ticks_all: 0.1373
+      thank_you_and_goodbye: 0.1227
     source: compiled
     evidence:
       - star-692#6
       - star-902#6
       - star-971#5
-  - rule: IF unknown, after the_old_town_inn_has_an_average_rating_4 THEN say the_hyatt_hotel_has_an_average_rating_4
-    support: 2
-    probability: 1.0
+  - rule: IF unknown, after the_shadyside_inn_has_an_average_rating_5 THEN say would_you_like_to_search_for_any_more
+    support: 25
+    probability: 0.3526
+    alternatives:
+      is_there_anything_else_i_can: 0.181
+      is_there_anything_else_that_i_can: 0.1347
     source: compiled
     evidence:
-      - star-754#3
-      - star-897#4
-      - star-1764#5
+      - star-711#1
+      - star-2421#5
+      - star-3802#5
+  - rule: IF unknown, after ok_i_have_found_the_hyatt_hotel_located THEN say i_am_sorry_i_don_t_quite_understand
+    support: 16
+    probability: 0.2127
+    alternatives:
+      is_there_anything_else_i_can: 0.1781
+      ok_i_have_found_the_hilton_hotel_located_3: 0.118
+      would_you_like_to_search_for_any_more: 0.1069
+    source: compiled
+    evidence:
+      - star-739#7
+      - star-746#1
+      - star-1996#5
+  - rule: IF unknown, after the_hyatt_hotel_has_an_average_rating_4 THEN say i_am_sorry_i_don_t_quite_understand
+    support: 17
+    probability: 0.3467
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2601
+      would_you_like_to_search_for_any_more: 0.1019
+    source: compiled
+    evidence:
+      - star-740#5
+      - star-2065#5
   - rule: IF unknown, after alright_the_shadyside_inn_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
-    support: 2
-    probability: 1.0
+    support: 39
+    probability: 0.2898
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.2063
+      i_m_very_sorry_but_there_is_no_3: 0.1884
     source: compiled
     evidence:
       - star-772#4
       - star-1891#3
       - star-2742#7
-  - rule: IF unknown, after the_hyatt_hotel_has_an_average_rating_3 THEN say goodbye_2
-    support: 2
-    probability: 1.0
+  - rule: IF unknown, after ok_i_have_found_the_hyatt_hotel_located_7 THEN say would_you_like_to_search_for_any_more
+    support: 25
+    probability: 0.3373
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1774
+      good_bye: 0.1149
     source: compiled
     evidence:
-      - star-974#7
-      - star-2352#1
-      - star-2481#5
+      - star-855#5
+  - rule: IF unknown, after alright_the_hilton_hotel_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
+    support: 39
+    probability: 0.2269
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2241
+      ok_i_ve_successfully_completed_this_hotel: 0.2002
+    source: compiled
+    evidence:
+      - star-861#3
+      - star-1134#5
+      - star-4819#4
+  - rule: IF unknown, after thank_you_and_goodbye THEN say i_m_very_sorry_but_there_is_no
+    support: 33
+    probability: 0.3107
+    alternatives:
+      thank_you_and_goodbye: 0.2186
+      alright_the_old_town_inn_ticks_all: 0.1166
+      good_bye: 0.1056
+    source: compiled
+    evidence:
+      - star-861#5
+      - star-2014#11
+  - rule: IF unknown, after ok_i_have_found_the_shadyside_inn_located_3 THEN say would_you_like_to_search_for_any_more
+    support: 26
+    probability: 0.4657
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1441
+      when_are_you_arriving: 0.1168
+    source: compiled
+    evidence:
+      - star-950#5
+      - star-3010#1
+  - rule: IF unknown, after would_you_like_to_search_for_any_more THEN say the_hilton_hotel_has_an_average_rating
+    support: 38
+    probability: 0.302
+    alternatives:
+      goodbye_2: 0.1782
+      ok_i_have_found_the_hyatt_hotel_located: 0.1026
+    source: compiled
+    evidence:
+      - star-952#4
   - rule: IF unknown, after hello_how_can_i_help THEN say hello_how_can_i_help
-    support: 2
-    probability: 1.0
+    support: 8
+    probability: 0.1767
+    alternatives:
+      may_i_have_your_name_please: 0.1537
     source: compiled
     evidence:
       - star-989#1
       - star-1418#1
   - rule: IF unknown, after the_old_town_inn_has_an_average_rating_3 THEN say i_am_sorry_i_don_t_quite_understand
-    support: 2
-    probability: 1.0
+    support: 17
+    probability: 0.3333
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2662
+      the_old_town_inn_has_an_average_rating_3: 0.135
+      would_you_like_to_search_for_any_more: 0.1166
     source: compiled
     evidence:
       - star-998#5
       - star-1301#1
       - star-1350#1
   - rule: IF unknown, after alright_the_hyatt_hotel_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
-    support: 2
-    probability: 1.0
+    support: 38
+    probability: 0.3058
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1732
+      ok_i_ve_successfully_completed_this_hotel: 0.1125
     source: compiled
     evidence:
       - star-1108#4
       - star-1134#6
       - star-1875#5
+  - rule: IF unknown, after the_shadyside_inn_has_an_average_rating_3 THEN say i_am_sorry_i_don_t_quite_understand
+    support: 17
+    probability: 0.3578
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2675
+      the_old_town_inn_has_an_average_rating: 0.1421
+    source: compiled
+    evidence:
+      - star-1112#5
+      - star-2352#5
+  - rule: IF unknown, after ok_i_have_found_the_old_town_inn THEN say would_you_like_to_search_for_any_more
+    support: 26
+    probability: 0.3876
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2762
+      the_hyatt_is_available_then_should_i_book: 0.1649
+    source: compiled
+    evidence:
+      - star-1150#5
+      - star-2317#5
   - rule: IF unknown, after ok_i_have_found_the_hyatt_hotel_located_3 THEN say you_re_welcome_is_there_anything_else
-    support: 2
-    probability: 1.0
+    support: 3
+    probability: 0.3096
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2094
+      would_you_like_to_search_for_any_more: 0.1208
     source: compiled
     evidence:
       - star-1236#5
       - star-3500#5
       - star-4026#4
-  - rule: IF unknown, after the_old_town_inn_has_an_average_rating THEN say i_am_sorry_i_don_t_quite_understand
-    support: 2
-    probability: 1.0
+  - rule: IF unknown, after the_room_is_available_would THEN say i_m_very_sorry_but_there_is_no_4
+    support: 34
+    probability: 0.2333
+    alternatives:
+      alright_the_shadyside_inn_ticks_all: 0.1906
+      you_re_welcome_is_there_anything_else: 0.155
     source: compiled
     evidence:
-      - star-1456#7
-      - star-2519#5
-      - star-3170#5
+      - star-1400#5
+      - star-3599#5
+      - star-3952#3
+  - rule: IF unknown, after ok_i_have_found_the_hyatt_hotel_located_6 THEN say would_you_like_to_search_for_any_more
+    support: 27
+    probability: 0.5151
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2712
+    source: compiled
+    evidence:
+      - star-1407#5
+      - star-3621#5
   - rule: IF unknown, after ok_i_have_found_the_hyatt_hotel_located_2 THEN say would_you_like_to_search_for_any_more
-    support: 2
-    probability: 1.0
+    support: 27
+    probability: 0.4507
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2826
     source: compiled
     evidence:
       - star-1471#6
       - star-2999#5
       - star-4141#5
-  - rule: IF unknown, after ok_i_ve_successfully_completed_this_hotel THEN say i_m_very_sorry_but_there_is_no
-    support: 2
-    probability: 0.5
+  - rule: IF unknown, after unfortunately_there_are_no_hotels_that_match THEN say i_m_very_sorry_but_there_is_no
+    support: 33
+    probability: 0.4104
     alternatives:
-      is_there_anything_else_that_i_can: 0.5
+      thank_you_and_goodbye: 0.1947
+      is_there_anything_else_that_i_can: 0.142
     source: compiled
     evidence:
-      - star-1486#4
-      - star-1800#5
-      - star-1892#5
-  - rule: IF unknown, after may_i_have_your_name_please THEN say hello_can_i_have_your_name_please
-    support: 2
-    probability: 1.0
+      - star-1526#5
+      - star-1940#5
+      - star-4589#6
+  - rule: IF unknown, after the_hyatt_in_the_north_has_an_average THEN say would_you_like_to_search_for_any_more
+    support: 25
+    probability: 0.3443
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3108
+      the_old_town_inn_has_an_average_rating: 0.1061
+    source: compiled
+    evidence:
+      - star-1532#1
+  - rule: IF unknown, after the_hyatt_hotel_in_the_west THEN say would_you_like_to_search_for_any_more
+    support: 25
+    probability: 0.3341
+    alternatives:
+      is_there_anything_else_that_i_can: 0.175
+      the_hyatt_hotel_is_in_the_expensive_price: 0.1702
+    source: compiled
+    evidence:
+      - star-1532#5
+  - rule: IF unknown, after may_i_have_your_name_please THEN say i_m_very_sorry_but_there_is_no_4
+    support: 68
+    probability: 0.2365
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.146
+      hello_can_i_have_your_name_please: 0.144
+      what_hotel_would_you_like_to_stay: 0.1165
     source: compiled
     evidence:
       - star-1769#1
       - star-2492#1
       - star-3005#3
-  - rule: IF unknown, after ok_i_have_found_the_hilton_hotel_located_2 THEN say would_you_like_to_search_for_any_more
+  - rule: IF unknown, after goodbye_2 THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 27
+    probability: 0.3342
+    alternatives:
+      yes_what_dates_do_you_want_to_book: 0.2498
+    source: compiled
+    evidence:
+      - star-1874#6
+  - rule: IF unknown, after the_hilton_hotel_has_an_average_rating_3 THEN say that_sounds_fun_enjoy
+    support: 8
+    probability: 0.2622
+    alternatives:
+      is_there_anything_else_i_can: 0.1758
+      the_old_town_inn_has_an_average_rating: 0.1326
+      is_there_anything_else_that_i_can: 0.1216
+    source: compiled
+    evidence:
+      - star-1964#5
+      - star-3189#5
+      - star-4031#2
+  - rule: IF unknown, after do_you_have_any_preferences_ratingwise THEN say what_price_range_are_you_looking
     support: 2
-    probability: 1.0
+    probability: 0.3119
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_5: 0.2433
+    source: compiled
+    evidence:
+      - star-1969#2
+      - star-2203#1
+      - star-3903#3
+  - rule: IF unknown, after ok_i_have_found_the_hilton_hotel_located_2 THEN say would_you_like_to_search_for_any_more
+    support: 25
+    probability: 0.4105
+    alternatives:
+      is_there_anything_else_that_i_can: 0.378
     source: compiled
     evidence:
       - star-2005#5
       - star-2074#5
       - star-4003#1
+  - rule: IF unknown, after your_request_has_been_submitted_successfully_3 THEN say i_am_sorry_to_inform
+    support: 8
+    probability: 0.3246
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2649
+      thank_you_and_goodbye: 0.1048
+      your_request_has_been_submitted_successfully: 0.1001
+    source: compiled
+    evidence:
+      - star-2014#8
+  - rule: IF unknown, after ok_i_have_found_the_shadyside_inn_located_8 THEN say i_am_sorry_to_inform
+    support: 8
+    probability: 0.2749
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.2603
+      i_am_sorry_i_don_t_quite_understand: 0.2338
+    source: compiled
+    evidence:
+      - star-2490#1
+      - star-4026#5
+  - rule: IF unknown, after ok_i_have_found_the_shadyside_inn_located_10 THEN say would_you_like_to_search_for_any_more
+    support: 26
+    probability: 0.3832
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2021
+      is_there_anything_else_i_can: 0.1527
+      is_there_anything_else_that_i_can: 0.1102
+    source: compiled
+    evidence:
+      - star-2684#7
+  - rule: IF unknown, after what_price_range_are_you_looking THEN say do_you_have_any_preferences_ratingwise
+    support: 3
+    probability: 0.3895
+    alternatives:
+      the_hyatt_hotel_is_in_the_expensive_price: 0.1747
+      the_hyatt_hotel_in_the_west: 0.1332
+    source: compiled
+    evidence:
+      - star-3029#1
+      - star-3389#7
+      - star-3903#2
+  - rule: IF unknown, after ok_i_have_found_the_shadyside_inn_located THEN say i_am_sorry_i_don_t_quite_understand
+    support: 16
+    probability: 0.3055
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.2516
+      is_there_anything_else_that_i_can: 0.1211
+    source: compiled
+    evidence:
+      - star-3158#5
+      - star-3865#5
+  - rule: IF unknown, after ok_i_have_found_the_shadyside_inn_located_4 THEN say i_am_sorry_i_don_t_quite_understand
+    support: 16
+    probability: 0.2882
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2732
+      you_re_welcome_is_there_anything_else: 0.181
+    source: compiled
+    evidence:
+      - star-3484#5
+      - star-4003#5
+      - star-4766#5
+  - rule: IF unknown, after ok_i_have_found_the_hilton_hotel_located_3 THEN say would_you_like_to_search_for_any_more
+    support: 25
+    probability: 0.4002
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.186
+    source: compiled
+    evidence:
+      - star-4235#1
+  - rule: IF unknown, after ok_i_have_found_the_hilton_hotel_located THEN say that_sounds_fun_enjoy
+    support: 8
+    probability: 0.3515
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1841
+      is_there_anything_else_that_i_can: 0.171
+    source: compiled
+    evidence:
+      - star-4267#5
   - rule: IF unknown, topic opening THEN say may_i_have_your_name_please
     support: 27
     probability: 0.1466
@@ -7423,3 +13113,33 @@ rules:
       - star-75#6
       - star-86#0
       - star-115#3
+  - rule: IF customer why, after i_m_very_sorry_but_there_is_no_3 THEN say would_you_like_to_try_a_different_hotel
+    support: 3
+    probability: 0.63
+    alternatives:
+      alright_the_hilton_hotel_ticks_all: 0.1612
+    source: compiled
+    evidence:
+      - star-787#4
+      - star-1167#2
+  - rule: IF customer why, after i_m_sorry_but_your_booking_request_failed THEN say i_m_very_sorry_but_there_is_no
+    support: 11
+    probability: 0.2951
+    alternatives:
+      what_hotel_would_you_like_to_stay: 0.1974
+      alright_the_old_town_inn_ticks_all: 0.1531
+      thank_you_and_goodbye: 0.1498
+    source: compiled
+    evidence:
+      - star-1404#6
+      - star-1404#9
+  - rule: IF customer that_s_fine_i_ve_just_read, after i_m_very_sorry_but_there_is_no THEN say alright_the_hyatt_hotel_ticks_all
+    support: 16
+    probability: 0.3957
+    alternatives:
+      i_m_very_sorry_but_there_is_no_3: 0.3045
+      is_there_anything_else_that_i_can: 0.1303
+    source: compiled
+    evidence:
+      - star-2082#2
+      - star-2160#3

@@ -36,6 +36,7 @@ compiled:
     topic_actions: true
     rules: smoothed
     after_rules: true
+    after_choice: product
     answer_families: true
     family_distance: 0.3
     topic_rule_check: true
@@ -52,8 +53,8 @@ compiled:
     agent_clusters: 69
     customer_clustered: 0.9227
     agent_clustered: 0.9753
-    topics: 3
-    rules: 115
+    topics: 5
+    rules: 321
 matcher:
   threshold: 0.2
   keyword_weight: 0.5
@@ -940,6 +941,43 @@ actions:
       - It will be Raining all day on Tuesday in Detroit, with temperatures of around 20 degrees celsius.
       - It will be Raining all day on Saturday in Detroit, with temperatures of around 20 degrees celsius.
       - It will be Raining all day on Wednesday in Los Angeles, with temperatures of around 20 degrees celsius.
+  it_will_be_sunny_all_day_on_sunday_4:
+    role: agent
+    says: It will be Sunny all day on Sunday in Pittsburgh, with temperatures of around 17 degrees celsius.
+    size: 12
+    examples:
+      - It will be Sunny all day on Sunday in Pittsburgh, with temperatures of around 17 degrees celsius.
+      - It will be Sunny all day on Monday in Pittsburgh, with temperatures of around 17 degrees celsius.
+      - It will be Partly Cloudy all day on Sunday in Chicago, with temperatures of around 17 degrees celsius.
+      - It will be Cloudy all day on Sunday in Los Angeles, with temperatures of around 17 degrees celsius.
+      - It will be Snowing all day on Thursday in Pittsburgh, with temperatures of around 17 degrees celsius.
+      - It will be Partly Cloudy all day on Sunday in Los Angeles, with temperatures of around 17 degrees celsius.
+      - It will be Sunny all day on Friday in San Francisco, with temperatures of around 17 degrees celsius.
+      - It will be Cloudy all day on Tuesday in San Francisco, with temperatures of around 17 degrees celsius.
+      - It will be Raining all day on Saturday in San Francisco, with temperatures of around 17 degrees celsius.
+  it_will_be_sunny_all_day_on_thursday:
+    role: agent
+    says: It will be Sunny all day on Thursday in Los Angeles, with temperatures of around 28 degrees celsius.
+    size: 12
+    examples:
+      - It will be Sunny all day on Thursday in Los Angeles, with temperatures of around 28 degrees celsius.
+      - It will be Snowing all day on Sunday in Los Angeles, with temperatures of around 28 degrees celsius.
+      - It will be Partly Cloudy all day on Sunday in Los Angeles, with temperatures of around 28 degrees celsius.
+      - It will be Sunny all day on Sunday in Detroit, with temperatures of around 28 degrees celsius.
+      - It will be Raining all day on Tuesday in Detroit, with temperatures of around 28 degrees celsius.
+  it_will_be_sunny_all_day_on_friday_3:
+    role: agent
+    says: It will be Sunny all day on Friday in Detroit, with temperatures of around 16 degrees celsius.
+    size: 12
+    examples:
+      - It will be Sunny all day on Friday in Detroit, with temperatures of around 16 degrees celsius.
+      - It will be Partly Cloudy all day on Friday in Detroit, with temperatures of around 16 degrees celsius.
+      - It will be Sunny all day on Friday in Chicago, with temperatures of around 16 degrees celsius.
+      - It will be Sunny all day on Friday in Pittsburgh, with temperatures of around 16 degrees celsius.
+      - It will be Sunny all day on Saturday in Detroit, with temperatures of around 16 degrees celsius.
+      - It will be Snowing all day on Friday in Pittsburgh, with temperatures of around 16 degrees celsius.
+      - It will be Cloudy all day on Friday in New York City, with temperatures of around 16 degrees celsius.
+      - It will be Partly Cloudy all day on Tuesday in Pittsburgh, with temperatures of around 16 degrees celsius.
   it_will_be_sunny_all_day_on_tuesday_2:
     role: agent
     says: It will be Sunny all day on Tuesday in Los Angeles, with temperatures of around 12 degrees celsius.
@@ -1013,6 +1051,16 @@ actions:
       - It will be Sunny all day on Saturday in Los Angeles, with temperatures of around 26 degrees celsius.
       - It will be Snowing all day on Thursday in Chicago, with temperatures of around 26 degrees celsius.
       - It will be Raining all day on Sunday in Los Angeles, with temperatures of around 26 degrees celsius.
+  it_will_be_sunny_all_day_on_monday_2:
+    role: agent
+    says: It will be Sunny all day on Monday in Pittsburgh, with temperatures of around -3 degrees celsius.
+    size: 11
+    examples:
+      - It will be Sunny all day on Monday in Pittsburgh, with temperatures of around -3 degrees celsius.
+      - It will be Sunny all day on Thursday in Pittsburgh, with temperatures of around -3 degrees celsius.
+      - It will be Cloudy all day on Sunday in Pittsburgh, with temperatures of around -3 degrees celsius.
+      - It will be Raining all day on Wednesday in Pittsburgh, with temperatures of around 3 degrees celsius.
+      - It will be Partly Cloudy all day on Sunday in Pittsburgh, with temperatures of around -3 degrees celsius.
   it_will_be_cloudy_all_day_on_thursday:
     role: agent
     says: It will be Cloudy all day on Thursday in Chicago, with temperatures of around 8 degrees celsius.
@@ -1079,6 +1127,16 @@ actions:
       - It will be Cloudy all day on Monday in Chicago, with temperatures of around 5 degrees celsius.
       - It will be Raining all day on Thursday in Los Angeles, with temperatures of around -5 degrees celsius.
       - It will be Cloudy all day on Monday in San Francisco, with temperatures of around 5 degrees celsius.
+  it_will_be_sunny_all_day_on_thursday_2:
+    role: agent
+    says: It will be Sunny all day on Thursday in San Francisco, with temperatures of around 1 degrees celsius.
+    size: 10
+    examples:
+      - It will be Sunny all day on Thursday in San Francisco, with temperatures of around 1 degrees celsius.
+      - It will be Sunny all day on Monday in San Francisco, with temperatures of around 1 degrees celsius.
+      - It will be Sunny all day on Sunday in San Francisco, with temperatures of around 1 degrees celsius.
+      - It will be Cloudy all day on Wednesday in San Francisco, with temperatures of around 1 degrees celsius.
+      - It will be Partly Cloudy all day on Tuesday in San Francisco, with temperatures of around 1 degrees celsius.
   it_will_be_partly_cloudy_all_day_2:
     role: agent
     says: It will be Partly Cloudy all day on Thursday in San Francisco, with temperatures of around 11 degrees celsius.
@@ -1091,6 +1149,16 @@ actions:
       - It will be Raining all day on Saturday in San Francisco, with temperatures of around 11 degrees celsius.
       - It will be Partly Cloudy all day on Friday in Detroit, with temperatures of around 11 degrees celsius.
       - It will be Sunny all day on Thursday in Detroit, with temperatures of around 11 degrees celsius.
+  it_will_be_sunny_all_day_on_sunday_5:
+    role: agent
+    says: It will be Sunny all day on Sunday in San Francisco, with temperatures of around 8 degrees celsius.
+    size: 10
+    examples:
+      - It will be Sunny all day on Sunday in San Francisco, with temperatures of around 8 degrees celsius.
+      - It will be Raining all day on Wednesday in San Francisco, with temperatures of around 8 degrees celsius.
+      - It will be Sunny all day on Sunday in San Francisco, with temperatures of around 9 degrees celsius.
+      - It will be Cloudy all day on Sunday in San Francisco, with temperatures of around 9 degrees celsius.
+      - It will be Raining all day on Sunday in San Francisco, with temperatures of around 25 degrees celsius.
   it_will_be_cloudy_all_day_on_friday_2:
     role: agent
     says: It will be Cloudy all day on Friday in Los Angeles, with temperatures of around 11 degrees celsius.
@@ -1112,6 +1180,19 @@ actions:
       - It will be Sunny all day on Wednesday in New York City, with temperatures of around 6 degrees celsius.
       - It will be Raining all day on Monday in New York City, with temperatures of around -1 degrees celsius.
       - It will be Cloudy all day on Sunday in New York City, with temperatures of around 1 degrees celsius.
+  it_will_be_raining_all_day_on_tuesday_2:
+    role: agent
+    says: It will be Raining all day on Tuesday in New York City, with temperatures of around 19 degrees celsius.
+    size: 9
+    examples:
+      - It will be Raining all day on Tuesday in New York City, with temperatures of around 19 degrees celsius.
+      - It will be Raining all day on Sunday in New York City, with temperatures of around 19 degrees celsius.
+      - It will be Raining all day on Tuesday in New York City, with temperatures of around 17 degrees celsius.
+      - It will be Sunny all day on Tuesday in New York City, with temperatures of around -3 degrees celsius.
+      - It will be Sunny all day on Tuesday in New York City, with temperatures of around 11 degrees celsius.
+      - It will be Cloudy all day on Tuesday in New York City, with temperatures of around 6 degrees celsius.
+      - It will be Partly Cloudy all day on Tuesday in New York City, with temperatures of around -3 degrees celsius.
+      - It will be Raining all day on Sunday in New York City, with temperatures of around 6 degrees celsius.
   it_will_be_sunny_all_day_on_monday_3:
     role: agent
     says: It will be Sunny all day on Monday in Chicago, with temperatures of around 6 degrees celsius.
@@ -1121,6 +1202,32 @@ actions:
       - It will be Sunny all day on Monday in Chicago, with temperatures of around 23 degrees celsius.
       - It will be Cloudy all day on Monday in Chicago, with temperatures of around -4 degrees celsius.
       - It will be Raining all day on Monday in Chicago, with temperatures of around -4 degrees celsius.
+  it_will_be_sunny_all_day_on_wednesday_3:
+    role: agent
+    says: It will be Sunny all day on Wednesday in Detroit, with temperatures of around 22 degrees celsius.
+    size: 9
+    examples:
+      - It will be Sunny all day on Wednesday in Detroit, with temperatures of around 22 degrees celsius.
+      - It will be Sunny all day on Wednesday in Pittsburgh, with temperatures of around 22 degrees celsius.
+      - It will be Sunny all day on Wednesday in New York City, with temperatures of around 22 degrees celsius.
+      - It will be Raining all day on Wednesday in Los Angeles, with temperatures of around 22 degrees celsius.
+      - It will be Sunny all day on Friday in Chicago, with temperatures of around 22 degrees celsius.
+      - It will be Sunny all day on Monday in Los Angeles, with temperatures of around 22 degrees celsius.
+      - It will be Snowing all day on Tuesday in Pittsburgh, with temperatures of around 22 degrees celsius.
+      - It will be Snowing all day on Friday in Los Angeles, with temperatures of around 22 degrees celsius.
+  you_re_welcome_have_a_good_day_goodbye:
+    role: agent
+    says: You're welcome. Have a good day. Goodbye.
+    size: 8
+    examples:
+      - You're welcome. Have a good day. Goodbye.
+  yes_that_will_be_a_great_idea:
+    role: agent
+    says: Yes, that will be a great idea. Is there anything else I can help you with?
+    size: 8
+    examples:
+      - Yes, that will be a great idea. Is there anything else I can help you with?
+      - Is there anything else I can help you with?
   it_will_be_snowing_all_day_on_sunday_2:
     role: agent
     says: It will be Snowing all day on Sunday in Pittsburgh, with temperatures of around 6 degrees celsius.
@@ -1145,6 +1252,15 @@ actions:
       - It will be Snowing all day on Thursday in Pittsburgh, with temperatures of around 23 degrees celsius.
       - It will be Snowing all day on Tuesday in Los Angeles, with temperatures of around 23 degrees celsius.
       - It will be Raining all day on Saturday in Detroit, with temperatures of around 23 degrees celsius.
+  it_will_be_sunny_all_day_on_sunday_6:
+    role: agent
+    says: It will be Sunny all day on Sunday in Chicago, with temperatures of around 5 degrees celsius.
+    size: 8
+    examples:
+      - It will be Sunny all day on Sunday in Chicago, with temperatures of around 5 degrees celsius.
+      - It will be Sunny all day on Saturday in Chicago, with temperatures of around 5 degrees celsius.
+      - It will be Sunny all day on Wednesday in Chicago, with temperatures of around -5 degrees celsius.
+      - It will be Raining all day on Friday in Chicago, with temperatures of around 5 degrees celsius.
   it_will_be_raining_all_day_on_monday:
     role: agent
     says: It will be Raining all day on Monday in San Francisco, with temperatures of around -4 degrees celsius.
@@ -1157,6 +1273,19 @@ actions:
       - It will be Raining all day on Thursday in San Francisco, with temperatures of around 4 degrees celsius.
       - It will be Snowing all day on Monday in San Francisco, with temperatures of around -2 degrees celsius.
       - It will be Snowing all day on Monday in San Francisco, with temperatures of around 11 degrees celsius.
+  it_will_be_snowing_all_day_on_tuesday_2:
+    role: agent
+    says: It will be Snowing all day on Tuesday in Detroit, with temperatures of around 4 degrees celsius.
+    size: 8
+    examples:
+      - It will be Snowing all day on Tuesday in Detroit, with temperatures of around 4 degrees celsius.
+      - It will be Partly Cloudy all day on Tuesday in Detroit, with temperatures of around -4 degrees celsius.
+      - It will be Snowing all day on Friday in Detroit, with temperatures of around -4 degrees celsius.
+      - It will be Snowing all day on Saturday in Detroit, with temperatures of around -4 degrees celsius.
+      - It will be Snowing all day on Friday in Pittsburgh, with temperatures of around -4 degrees celsius.
+      - It will be Sunny all day on Wednesday in Detroit, with temperatures of around -4 degrees celsius.
+      - It will be Sunny all day on Thursday in Detroit, with temperatures of around 4 degrees celsius.
+      - It will be Partly Cloudy all day on Wednesday in Detroit, with temperatures of around 4 degrees celsius.
   it_will_be_sunny_all_day_on_sunday_7:
     role: agent
     says: It will be Sunny all day on Sunday in San Francisco, with temperatures of around 29 degrees celsius.
@@ -1170,6 +1299,18 @@ actions:
       - It will be Sunny all day on Monday in Detroit, with temperatures of around 29 degrees celsius.
       - It will be Sunny all day on Monday in Pittsburgh, with temperatures of around 29 degrees celsius.
       - It will be Cloudy all day on Friday in Chicago, with temperatures of around 29 degrees celsius.
+  it_will_be_snowing_all_day_on_wednesday:
+    role: agent
+    says: It will be Snowing all day on Wednesday in New York City, with temperatures of around 14 degrees celsius.
+    size: 7
+    examples:
+      - It will be Snowing all day on Wednesday in New York City, with temperatures of around 14 degrees celsius.
+      - It will be Snowing all day on Tuesday in New York City, with temperatures of around 14 degrees celsius.
+      - It will be Snowing all day on Wednesday in New York City, with temperatures of around 23 degrees celsius.
+      - It will be Snowing all day on Wednesday in New York City, with temperatures of around 29 degrees celsius.
+      - It will be Snowing all day on Monday in New York City, with temperatures of around 15 degrees celsius.
+      - It will be Snowing all day on Tuesday in New York City, with temperatures of around 20 degrees celsius.
+      - It will be Snowing all day on Monday in New York City, with temperatures of around 7 degrees celsius.
   it_will_be_partly_cloudy_all_day_3:
     role: agent
     says: It will be Partly Cloudy all day on Friday in Los Angeles, with temperatures of around 9 degrees celsius.
@@ -1201,6 +1342,16 @@ actions:
       - It will be Partly Cloudy all day on Tuesday in Los Angeles, with temperatures of around 21 degrees celsius.
       - It will be Partly Cloudy all day on Saturday in Los Angeles, with temperatures of around -4 degrees celsius.
       - It will be Partly Cloudy all day on Saturday in Los Angeles, with temperatures of around 16 degrees celsius.
+  it_will_be_raining_all_day_on_monday_2:
+    role: agent
+    says: It will be Raining all day on Monday in Detroit, with temperatures of around 16 degrees celsius.
+    size: 7
+    examples:
+      - It will be Raining all day on Monday in Detroit, with temperatures of around 16 degrees celsius.
+      - It will be Partly Cloudy all day on Monday in Detroit, with temperatures of around 16 degrees celsius.
+      - It will be Raining all day on Monday in Chicago, with temperatures of around 16 degrees celsius.
+      - It will be Raining all day on Monday in Pittsburgh, with temperatures of around 16 degrees celsius.
+      - It will be Raining all day on Monday in Los Angeles, with temperatures of around 16 degrees celsius.
   it_will_be_partly_cloudy_all_day_6:
     role: agent
     says: It will be Partly Cloudy all day on Wednesday in Detroit, with temperatures of around 26 degrees celsius.
@@ -1235,6 +1386,18 @@ actions:
       - It will be Raining all day on Tuesday in Pittsburgh, with temperatures of around -4 degrees celsius.
       - It will be Raining all day on Wednesday in Pittsburgh, with temperatures of around 4 degrees celsius.
       - It will be Snowing all day on Sunday in Pittsburgh, with temperatures of around 4 degrees celsius.
+  it_will_be_sunny_all_day_on_sunday_8:
+    role: agent
+    says: It will be Sunny all day on Sunday in Chicago, with temperatures of around 7 degrees celsius.
+    size: 7
+    examples:
+      - It will be Sunny all day on Sunday in Chicago, with temperatures of around 7 degrees celsius.
+      - It will be Sunny all day on Sunday in Pittsburgh, with temperatures of around 7 degrees celsius.
+      - It will be Sunny all day on Friday in San Francisco, with temperatures of around 7 degrees celsius.
+      - It will be Sunny all day on Thursday in San Francisco, with temperatures of around 7 degrees celsius.
+      - It will be Cloudy all day on Monday in Detroit, with temperatures of around 7 degrees celsius.
+      - It will be Snowing all day on Friday in Detroit, with temperatures of around 7 degrees celsius.
+      - It will be Snowing all day on Saturday in Los Angeles, with temperatures of around 7 degrees celsius.
   it_will_be_snowing_all_day_on_sunday_3:
     role: agent
     says: It will be Snowing all day on Sunday in New York City, with temperatures of around 24 degrees celsius.
@@ -1245,6 +1408,17 @@ actions:
       - It will be Cloudy all day on Thursday in New York City, with temperatures of around 24 degrees celsius.
       - It will be Partly Cloudy all day on Tuesday in New York City, with temperatures of around 24 degrees celsius.
       - It will be Sunny all day on Sunday in Los Angeles, with temperatures of around 24 degrees celsius.
+  it_will_be_snowing_all_day_on_saturday:
+    role: agent
+    says: It will be Snowing all day on Saturday in Los Angeles, with temperatures of around 2 degrees celsius.
+    size: 6
+    examples:
+      - It will be Snowing all day on Saturday in Los Angeles, with temperatures of around 2 degrees celsius.
+      - It will be Raining all day on Saturday in Los Angeles, with temperatures of around 2 degrees celsius.
+      - It will be Snowing all day on Friday in Los Angeles, with temperatures of around -2 degrees celsius.
+      - It will be Sunny all day on Sunday in Los Angeles, with temperatures of around -2 degrees celsius.
+      - It will be Cloudy all day on Wednesday in Los Angeles, with temperatures of around 2 degrees celsius.
+      - It will be Partly Cloudy all day on Tuesday in Los Angeles, with temperatures of around -2 degrees celsius.
   it_will_be_raining_all_day_on_sunday_2:
     role: agent
     says: It will be Raining all day on Sunday in Chicago, with temperatures of around 2 degrees celsius.
@@ -1255,6 +1429,27 @@ actions:
       - It will be Raining all day on Monday in Chicago, with temperatures of around 2 degrees celsius.
       - It will be Raining all day on Saturday in Chicago, with temperatures of around 2 degrees celsius.
       - It will be Cloudy all day on Friday in Chicago, with temperatures of around 2 degrees celsius.
+  it_will_be_sunny_all_day_on_thursday_3:
+    role: agent
+    says: It will be Sunny all day on Thursday in Pittsburgh, with temperatures of around -2 degrees celsius.
+    size: 6
+    examples:
+      - It will be Sunny all day on Thursday in Pittsburgh, with temperatures of around -2 degrees celsius.
+      - It will be Partly Cloudy all day on Thursday in Pittsburgh, with temperatures of around 2 degrees celsius.
+      - It will be Partly Cloudy all day on Monday in Pittsburgh, with temperatures of around 2 degrees celsius.
+      - It will be Sunny all day on Monday in Detroit, with temperatures of around -2 degrees celsius.
+      - It will be Sunny all day on Tuesday in Detroit, with temperatures of around -2 degrees celsius.
+  it_will_be_partly_cloudy_all_day_7:
+    role: agent
+    says: It will be Partly Cloudy all day on Friday in San Francisco, with temperatures of around 22 degrees celsius.
+    size: 6
+    examples:
+      - It will be Partly Cloudy all day on Friday in San Francisco, with temperatures of around 22 degrees celsius.
+      - It will be Sunny all day on Friday in San Francisco, with temperatures of around 22 degrees celsius.
+      - It will be Partly Cloudy all day on Sunday in San Francisco, with temperatures of around 22 degrees celsius.
+      - It will be Raining all day on Saturday in San Francisco, with temperatures of around 22 degrees celsius.
+      - It will be Partly Cloudy all day on Monday in Detroit, with temperatures of around 22 degrees celsius.
+      - It will be Raining all day on Thursday in San Francisco, with temperatures of around 22 degrees celsius.
   it_will_be_partly_cloudy_all_day_8:
     role: agent
     says: It will be Partly Cloudy all day on Tuesday in Pittsburgh, with temperatures of around 10 degrees celsius.
@@ -1263,6 +1458,10 @@ actions:
       - It will be Partly Cloudy all day on Tuesday in Pittsburgh, with temperatures of around 10 degrees celsius.
       - It will be Cloudy all day on Monday in Pittsburgh, with temperatures of around 10 degrees celsius.
       - It will be Cloudy all day on Tuesday in Los Angeles, with temperatures of around 10 degrees celsius.
+  wait:
+    role: agent
+    says: ''
+    motion: wait
 topics:
   opening:
     actions:
@@ -1288,21 +1487,38 @@ topics:
       - it_will_be_cloudy_all_day_on_thursday_2
   able:
     actions:
+      - it_will_be_snowing_all_day_on_saturday
       - it_will_be_sunny_all_day_on_tuesday_4
       - could_you_compare_the_weather_in_chicago
       - how_does_tomorrow_s_weather_compare_to_san
     triggers:
       - it_will_be_sunny_all_day_on_tuesday_4
+      - it_will_be_snowing_all_day_on_saturday
+  anything:
+    actions:
+      - it_will_be_raining_all_day_on_monday_2
+      - alright_when_will_it_rain
+      - it_will_be_partly_cloudy_all_day_7
+    triggers:
+      - it_will_be_raining_all_day_on_monday_2
+      - it_will_be_partly_cloudy_all_day_7
+  opening_3:
+    actions:
+      - it_will_be_raining_all_day_on_tuesday_2
+    triggers:
+      - it_will_be_raining_all_day_on_tuesday_2
   opening_2:
     actions:
       - it_will_be_partly_cloudy_all_day
       - it_will_be_sunny_all_day_on_sunday_3
       - it_will_be_partly_cloudy_all_day_2
+      - you_re_welcome_have_a_good_day_goodbye
       - it_will_be_partly_cloudy_all_day_8
     triggers:
       - it_will_be_sunny_all_day_on_sunday_3
       - it_will_be_partly_cloudy_all_day
       - it_will_be_partly_cloudy_all_day_2
+      - you_re_welcome_have_a_good_day_goodbye
       - it_will_be_partly_cloudy_all_day_8
 rules:
   - rule: IF customer when_will_it_be_nice_again THEN say it_will_be_sunny_all_day_on_sunday
@@ -1314,26 +1530,155 @@ rules:
       - star-276#2
       - star-323#1
   - rule: IF customer when_will_it_be_nice_again, after it_will_be_cloudy_all_day_on_tuesday THEN say it_will_be_cloudy_all_day_on_sunday
-    support: 2
-    probability: 1.0
+    support: 32
+    probability: 0.7689
     source: compiled
     evidence:
       - star-276#2
       - star-523#1
   - rule: IF customer when_will_it_be_nice_again, after it_will_be_partly_cloudy_all_day_6 THEN say it_will_be_cloudy_all_day_on_tuesday
-    support: 2
-    probability: 1.0
+    support: 29
+    probability: 0.6077
+    alternatives:
+      unfortunately_there_are_no_forecasts_that_match: 0.1744
+      is_there_anything_else_that_i_can: 0.1392
     source: compiled
     evidence:
       - star-323#1
       - star-497#2
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_sunday_3 THEN say it_will_be_sunny_all_day_on_sunday_2
+    support: 32
+    probability: 0.5993
+    alternatives:
+      it_will_be_partly_cloudy_all_day_7: 0.2192
+    source: compiled
+    evidence:
+      - star-327#5
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_snowing_all_day_on_tuesday_2 THEN say it_will_be_sunny_all_day_on_friday
+    support: 30
+    probability: 0.8008
+    source: compiled
+    evidence:
+      - star-530#2
+      - star-1479#1
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_tuesday THEN say it_will_be_sunny_all_day_on_monday
+    support: 32
+    probability: 0.554
+    alternatives:
+      it_will_be_sunny_all_day_on_tuesday_4: 0.1423
+      it_will_be_partly_cloudy_all_day: 0.1051
+    source: compiled
+    evidence:
+      - star-627#1
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_raining_all_day_on_monday THEN say it_will_be_sunny_all_day_on_friday_2
+    support: 30
+    probability: 0.6087
+    alternatives:
+      unfortunately_there_are_no_forecasts_that_match: 0.2048
+    source: compiled
+    evidence:
+      - star-1999#1
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_thursday THEN say it_will_be_snowing_all_day_on_friday
+    support: 33
+    probability: 0.6141
+    alternatives:
+      you_re_welcome_have_a_good_day_goodbye: 0.2339
+    source: compiled
+    evidence:
+      - star-2194#2
+      - star-2869#2
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_raining_all_day_on_wednesday THEN say it_will_be_sunny_all_day_on_sunday_2
+    support: 35
+    probability: 0.7705
+    source: compiled
+    evidence:
+      - star-2623#1
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_sunday_6 THEN say it_will_be_cloudy_all_day_on_tuesday
+    support: 30
+    probability: 0.4977
+    alternatives:
+      unfortunately_there_are_no_forecasts_that_match: 0.2472
+    source: compiled
+    evidence:
+      - star-2666#1
+      - star-4697#1
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_monday THEN say it_will_be_sunny_all_day_on_friday_2
+    support: 32
+    probability: 0.6787
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1258
+      it_will_be_cloudy_all_day_on_wednesday: 0.1131
+    source: compiled
+    evidence:
+      - star-2859#1
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_wednesday_3
+    support: 36
+    probability: 0.821
+    source: compiled
+    evidence:
+      - star-2894#1
   - rule: IF customer when_will_it_be_nice_again, after it_will_be_cloudy_all_day_on_monday THEN say it_will_be_cloudy_all_day_on_saturday
-    support: 2
-    probability: 1.0
+    support: 32
+    probability: 0.7563
     source: compiled
     evidence:
       - star-3288#1
       - star-3581#1
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_raining_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_sunday_7
+    support: 34
+    probability: 0.6031
+    alternatives:
+      it_will_be_partly_cloudy_all_day_7: 0.1671
+    source: compiled
+    evidence:
+      - star-3412#1
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_snowing_all_day_on_saturday THEN say it_will_be_sunny_all_day_on_friday
+    support: 30
+    probability: 0.729
+    alternatives:
+      is_there_anything_else_that_i_can: 0.115
+    source: compiled
+    evidence:
+      - star-3822#4
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_cloudy_all_day_on_friday THEN say it_will_be_cloudy_all_day_on_sunday
+    support: 31
+    probability: 0.7296
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1279
+    source: compiled
+    evidence:
+      - star-3932#2
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_cloudy_all_day_on_saturday_2 THEN say it_will_be_sunny_all_day_on_sunday_4
+    support: 34
+    probability: 0.7475
+    alternatives:
+      unfortunately_there_are_no_forecasts_that_match: 0.1332
+    source: compiled
+    evidence:
+      - star-4539#1
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_monday_2 THEN say it_will_be_sunny_all_day_on_monday_2
+    support: 31
+    probability: 0.5665
+    alternatives:
+      wait: 0.2906
+    source: compiled
+    evidence:
+      - star-4660#1
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_friday_2 THEN say it_will_be_sunny_all_day_on_tuesday
+    support: 32
+    probability: 0.6707
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1241
+      it_will_be_cloudy_all_day_on_wednesday: 0.1115
+    source: compiled
+    evidence:
+      - star-4688#1
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_raining_all_day_on_tuesday THEN say it_will_be_cloudy_all_day_on_saturday_2
+    support: 34
+    probability: 0.8117
+    source: compiled
+    evidence:
+      - star-4811#1
   - rule: IF customer hello THEN say hello_how_can_i_help
     support: 36
     probability: 0.8372
@@ -1352,28 +1697,141 @@ rules:
       - star-25#1
       - star-51#2
       - star-55#2
-  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_partly_cloudy_all_day THEN say it_will_be_snowing_all_day_on_sunday_3
-    support: 2
-    probability: 1.0
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_thursday THEN say it_will_be_sunny_all_day_on_sunday
+    support: 30
+    probability: 0.8655
     source: compiled
     evidence:
-      - star-55#2
-      - star-4645#1
+      - star-25#1
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_monday_3
+    support: 33
+    probability: 0.8541
+    source: compiled
+    evidence:
+      - star-51#2
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_cloudy_all_day_on_saturday_2 THEN say it_will_be_sunny_all_day_on_sunday_2
+    support: 31
+    probability: 0.7705
+    alternatives:
+      unfortunately_there_are_no_forecasts_that_match: 0.1526
+    source: compiled
+    evidence:
+      - star-274#2
   - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_tuesday THEN say it_will_be_snowing_all_day_on_sunday_2
-    support: 2
-    probability: 1.0
+    support: 28
+    probability: 0.5475
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday_3: 0.1758
+      it_will_be_sunny_all_day_on_tuesday_4: 0.1338
     source: compiled
     evidence:
       - star-1105#4
       - star-2955#2
       - star-3651#1
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_snowing_all_day_on_tuesday THEN say it_will_be_partly_cloudy_all_day_3
+    support: 28
+    probability: 0.8224
+    source: compiled
+    evidence:
+      - star-2131#1
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_monday_3 THEN say it_will_be_sunny_all_day_on_sunday_7
+    support: 29
+    probability: 0.7589
+    alternatives:
+      it_will_be_partly_cloudy_all_day: 0.1678
+    source: compiled
+    evidence:
+      - star-2219#1
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_snowing_all_day_on_sunday THEN say it_will_be_snowing_all_day_on_sunday
+    support: 29
+    probability: 0.8676
+    source: compiled
+    evidence:
+      - star-2524#3
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_cloudy_all_day_on_thursday_2 THEN say it_will_be_sunny_all_day_on_friday_2
+    support: 28
+    probability: 0.7233
+    alternatives:
+      it_will_be_partly_cloudy_all_day: 0.1893
+    source: compiled
+    evidence:
+      - star-2524#5
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_snowing_all_day_on_friday THEN say it_will_be_sunny_all_day_on_sunday_4
+    support: 27
+    probability: 0.6701
+    alternatives:
+      it_will_be_partly_cloudy_all_day: 0.2145
+    source: compiled
+    evidence:
+      - star-2794#1
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_raining_all_day_on_monday THEN say it_will_be_sunny_all_day_on_thursday_2
+    support: 27
+    probability: 0.5931
+    alternatives:
+      unfortunately_there_are_no_forecasts_that_match: 0.2197
+    source: compiled
+    evidence:
+      - star-2948#1
   - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_sunday_2 THEN say it_will_be_sunny_all_day_on_friday
-    support: 2
-    probability: 1.0
+    support: 29
+    probability: 0.6215
+    alternatives:
+      it_will_be_partly_cloudy_all_day_7: 0.1869
     source: compiled
     evidence:
       - star-3333#3
       - star-3768#1
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_cloudy_all_day_on_saturday THEN say it_will_be_sunny_all_day_on_sunday_5
+    support: 29
+    probability: 0.6725
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday_3: 0.2313
+    source: compiled
+    evidence:
+      - star-3677#1
+      - star-4717#1
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_sunday_3 THEN say it_will_be_cloudy_all_day_on_tuesday
+    support: 29
+    probability: 0.552
+    alternatives:
+      it_will_be_partly_cloudy_all_day_7: 0.2236
+      i_am_sorry_i_don_t_quite_understand: 0.1429
+    source: compiled
+    evidence:
+      - star-3746#1
+      - star-4626#1
+  - rule: IF customer can_you_tell_me_when_it_will, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_sunny_all_day_on_friday_2
+    support: 43
+    probability: 0.7864
+    source: compiled
+    evidence:
+      - star-3746#2
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_partly_cloudy_all_day_3 THEN say it_will_be_cloudy_all_day_on_saturday_2
+    support: 29
+    probability: 0.9051
+    source: compiled
+    evidence:
+      - star-3766#1
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_sunday_7 THEN say it_will_be_snowing_all_day_on_tuesday_2
+    support: 28
+    probability: 0.7733
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1034
+    source: compiled
+    evidence:
+      - star-3768#4
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_monday_4 THEN say it_will_be_sunny_all_day_on_monday_4
+    support: 28
+    probability: 0.8523
+    source: compiled
+    evidence:
+      - star-3881#1
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_sunday_5 THEN say it_will_be_raining_all_day_on_monday
+    support: 29
+    probability: 0.8643
+    source: compiled
+    evidence:
+      - star-4039#1
   - rule: IF customer when_will_it_be_sunny THEN say it_will_be_cloudy_all_day_on_friday_2
     support: 16
     probability: 0.5714
@@ -1385,13 +1843,130 @@ rules:
       - star-258#4
       - star-281#2
       - star-283#2
+  - rule: IF customer when_will_it_be_sunny, after it_will_be_snowing_all_day_on_sunday_2 THEN say it_will_be_sunny_all_day_on_monday_2
+    support: 18
+    probability: 0.6111
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2274
+    source: compiled
+    evidence:
+      - star-325#3
+  - rule: IF customer when_will_it_be_sunny, after it_will_be_cloudy_all_day_on_wednesday THEN say it_will_be_sunny_all_day_on_saturday
+    support: 17
+    probability: 0.5556
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.2534
+      is_there_anything_else_that_i_can: 0.1191
+    source: compiled
+    evidence:
+      - star-335#3
+      - star-526#3
+      - star-848#2
+  - rule: IF customer when_will_it_be_sunny, after it_will_be_sunny_all_day_on_sunday_8 THEN say it_will_be_raining_all_day_on_sunday
+    support: 16
+    probability: 0.3943
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.2531
+      is_there_anything_else_that_i_can: 0.1343
+      i_am_sorry_i_don_t_quite_understand: 0.1155
+    source: compiled
+    evidence:
+      - star-520#3
   - rule: IF customer when_will_it_be_sunny, after it_will_be_cloudy_all_day_on_sunday THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 1.0
+    support: 9
+    probability: 0.4973
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.2628
+      it_will_be_sunny_all_day_on_tuesday_4: 0.1649
     source: compiled
     evidence:
       - star-523#2
       - star-1459#2
+  - rule: IF customer when_will_it_be_sunny, after you_re_welcome_have_a_good_day_goodbye THEN say you_re_welcome_have_a_good_day_goodbye
+    support: 2
+    probability: 0.5736
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.2954
+    source: compiled
+    evidence:
+      - star-526#6
+  - rule: IF customer when_will_it_be_sunny, after it_will_be_sunny_all_day_on_tuesday_2 THEN say it_will_be_sunny_all_day_on_sunday_7
+    support: 18
+    probability: 0.4691
+    alternatives:
+      is_there_anything_else_that_i_can: 0.4136
+    source: compiled
+    evidence:
+      - star-529#2
+  - rule: IF customer when_will_it_be_sunny, after it_will_be_cloudy_all_day_on_thursday THEN say it_will_be_sunny_all_day_on_friday_3
+    support: 19
+    probability: 0.4913
+    alternatives:
+      it_will_be_sunny_all_day_on_tuesday_4: 0.2108
+      is_there_anything_else_that_i_can: 0.202
+    source: compiled
+    evidence:
+      - star-723#1
+  - rule: IF customer when_will_it_be_sunny, after it_will_be_cloudy_all_day_on_friday_2 THEN say it_will_be_sunny_all_day_on_friday
+    support: 19
+    probability: 0.6184
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1208
+      i_am_sorry_i_don_t_quite_understand: 0.1039
+    source: compiled
+    evidence:
+      - star-945#1
+  - rule: IF customer when_will_it_be_sunny, after it_will_be_cloudy_all_day_on_saturday_2 THEN say it_will_be_sunny_all_day_on_monday_4
+    support: 21
+    probability: 0.7332
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1113
+    source: compiled
+    evidence:
+      - star-1758#1
+  - rule: IF customer when_will_it_be_sunny, after it_will_be_cloudy_all_day_on_saturday THEN say it_will_be_sunny_all_day_on_friday_2
+    support: 19
+    probability: 0.5524
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2964
+    source: compiled
+    evidence:
+      - star-1951#1
+  - rule: IF customer when_will_it_be_sunny, after it_will_be_snowing_all_day_on_saturday THEN say it_will_be_sunny_all_day_on_sunday_7
+    support: 17
+    probability: 0.5074
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2252
+      i_am_sorry_i_don_t_quite_understand: 0.121
+    source: compiled
+    evidence:
+      - star-1976#1
+  - rule: IF customer when_will_it_be_sunny, after it_will_be_sunny_all_day_on_sunday_7 THEN say it_will_be_sunny_all_day_on_thursday_2
+    support: 18
+    probability: 0.4985
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.2096
+      is_there_anything_else_that_i_can: 0.1112
+    source: compiled
+    evidence:
+      - star-2219#2
+  - rule: IF customer when_will_it_be_sunny, after it_will_be_snowing_all_day_on_friday THEN say it_will_be_sunny_all_day_on_thursday
+    support: 17
+    probability: 0.5058
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3086
+    source: compiled
+    evidence:
+      - star-2869#1
+  - rule: IF customer when_will_it_be_sunny, after it_will_be_snowing_all_day_on_sunday THEN say it_will_be_cloudy_all_day_on_sunday
+    support: 19
+    probability: 0.4389
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.2715
+      yes_that_will_be_a_great_idea: 0.1964
+    source: compiled
+    evidence:
+      - star-3668#1
   - rule: IF customer thanks THEN say is_there_anything_else_that_i_can
     support: 19
     probability: 0.6552
@@ -1402,13 +1977,45 @@ rules:
       - star-28#3
       - star-335#5
       - star-526#2
+  - rule: IF customer thanks, after it_will_be_sunny_all_day_on_monday_2 THEN say thank_you_and_goodbye
+    support: 12
+    probability: 0.5253
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3974
+    source: compiled
+    evidence:
+      - star-945#4
+  - rule: IF customer thanks, after it_will_be_cloudy_all_day_on_friday_2 THEN say thank_you_and_goodbye
+    support: 12
+    probability: 0.5212
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3936
+    source: compiled
+    evidence:
+      - star-1286#5
+  - rule: IF customer thanks, after it_will_be_partly_cloudy_all_day_5 THEN say thank_you_and_goodbye
+    support: 13
+    probability: 0.7399
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1867
+    source: compiled
+    evidence:
+      - star-1999#4
   - rule: IF customer thanks, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 2
-    probability: 1.0
+    support: 47
+    probability: 0.8355
     source: compiled
     evidence:
       - star-3679#2
       - star-4791#4
+  - rule: IF customer thanks, after it_will_be_snowing_all_day_on_tuesday_2 THEN say thank_you_and_goodbye
+    support: 13
+    probability: 0.587
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3582
+    source: compiled
+    evidence:
+      - star-4645#4
   - rule: IF customer can_you_tell_me_what_the_weather_will THEN say it_will_be_raining_all_day_on_sunday
     support: 20
     probability: 0.6897
@@ -1420,12 +2027,47 @@ rules:
       - star-51#0
       - star-281#0
   - rule: IF customer can_you_tell_me_what_the_weather_will, after is_there_anything_else_that_i_can THEN say it_will_be_cloudy_all_day_on_friday
-    support: 2
-    probability: 1.0
+    support: 67
+    probability: 0.7797
     source: compiled
     evidence:
       - star-1758#3
       - star-2894#3
+  - rule: IF customer can_you_tell_me_what_the_weather_will, after thank_you_and_goodbye THEN say it_will_be_cloudy_all_day_on_saturday
+    support: 23
+    probability: 0.8313
+    source: compiled
+    evidence:
+      - star-2194#4
+  - rule: IF customer can_you_tell_me_what_the_weather_will, after it_will_be_cloudy_all_day_on_saturday_2 THEN say it_will_be_sunny_all_day_on_sunday_2
+    support: 25
+    probability: 0.8135
+    source: compiled
+    evidence:
+      - star-2524#1
+  - rule: IF customer can_you_tell_me_what_the_weather_will, after it_will_be_sunny_all_day_on_monday_3 THEN say it_will_be_snowing_all_day_on_wednesday
+    support: 23
+    probability: 0.6677
+    alternatives:
+      it_will_be_partly_cloudy_all_day: 0.184
+    source: compiled
+    evidence:
+      - star-2524#7
+  - rule: IF customer can_you_tell_me_what_the_weather_will, after it_will_be_partly_cloudy_all_day_4 THEN say it_will_be_sunny_all_day_on_tuesday
+    support: 21
+    probability: 0.5807
+    alternatives:
+      it_will_be_sunny_all_day_on_tuesday_4: 0.1622
+      is_there_anything_else_that_i_can: 0.124
+    source: compiled
+    evidence:
+      - star-3847#4
+  - rule: IF customer can_you_tell_me_what_the_weather_will, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_snowing_all_day_on_sunday_3
+    support: 37
+    probability: 0.8125
+    source: compiled
+    evidence:
+      - star-4746#3
   - rule: IF customer what_will_the_weather_be_like_tomorrow THEN say it_will_be_sunny_all_day_on_sunday_2
     support: 18
     probability: 0.72
@@ -1436,6 +2078,26 @@ rules:
       - star-276#3
       - star-285#1
       - star-285#4
+  - rule: IF customer what_will_the_weather_be_like_tomorrow, after it_will_be_sunny_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_sunday_5
+    support: 25
+    probability: 0.8218
+    source: compiled
+    evidence:
+      - star-276#3
+  - rule: IF customer what_will_the_weather_be_like_tomorrow, after it_will_be_sunny_all_day_on_sunday_2 THEN say it_will_be_snowing_all_day_on_sunday
+    support: 22
+    probability: 0.669
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.1023
+    source: compiled
+    evidence:
+      - star-2524#2
+  - rule: IF customer what_will_the_weather_be_like_tomorrow, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_partly_cloudy_all_day_4
+    support: 35
+    probability: 0.832
+    source: compiled
+    evidence:
+      - star-3832#3
   - rule: IF customer that_is_all_thanks THEN say thank_you_and_goodbye
     support: 21
     probability: 0.913
@@ -1444,6 +2106,22 @@ rules:
       - star-4#3
       - star-55#5
       - star-250#4
+  - rule: IF customer that_is_all_thanks, after it_will_be_partly_cloudy_all_day_4 THEN say you_re_welcome_have_a_good_day_goodbye
+    support: 2
+    probability: 0.5295
+    alternatives:
+      thank_you_and_goodbye: 0.3941
+    source: compiled
+    evidence:
+      - star-250#4
+  - rule: IF customer that_is_all_thanks, after it_will_be_partly_cloudy_all_day_2 THEN say you_re_welcome_have_a_good_day_goodbye
+    support: 2
+    probability: 0.6414
+    alternatives:
+      thank_you_and_goodbye: 0.2114
+    source: compiled
+    evidence:
+      - star-526#8
   - rule: IF customer yes_what_will_the_weather THEN say it_will_be_sunny_all_day_on_wednesday
     support: 17
     probability: 0.7727
@@ -1455,29 +2133,73 @@ rules:
       - star-307#9
       - star-327#2
   - rule: IF customer yes_what_will_the_weather, after is_there_anything_else_that_i_can THEN say it_will_be_cloudy_all_day_on_friday
-    support: 5
-    probability: 1.0
+    support: 61
+    probability: 0.7962
     source: compiled
     evidence:
       - star-28#4
       - star-1951#3
       - star-2729#3
+  - rule: IF customer yes_what_will_the_weather, after it_will_be_cloudy_all_day_on_tuesday THEN say it_will_be_sunny_all_day_on_friday_3
+    support: 21
+    probability: 0.8323
+    source: compiled
+    evidence:
+      - star-307#9
   - rule: IF customer yes_what_will_the_weather, after for_what_location_would_you_like_the_weather THEN say it_will_be_snowing_all_day_on_sunday_3
-    support: 2
-    probability: 1.0
+    support: 28
+    probability: 0.6005
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.1788
+      it_will_be_partly_cloudy_all_day: 0.1404
     source: compiled
     evidence:
       - star-327#2
       - star-2105#2
       - star-2569#1
   - rule: IF customer yes_what_will_the_weather, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_sunny_all_day_on_saturday
-    support: 3
-    probability: 1.0
+    support: 32
+    probability: 0.8528
     source: compiled
     evidence:
       - star-1165#3
       - star-1286#1
       - star-1286#3
+  - rule: IF customer yes_what_will_the_weather, after for_what_day_would_you_like_the_weather THEN say it_will_be_raining_all_day_on_tuesday
+    support: 35
+    probability: 0.7223
+    alternatives:
+      it_will_be_partly_cloudy_all_day: 0.1255
+      for_what_day_would_you_like_the_weather: 0.1062
+    source: compiled
+    evidence:
+      - star-1242#1
+  - rule: IF customer yes_what_will_the_weather, after it_will_be_sunny_all_day_on_saturday THEN say it_will_be_cloudy_all_day_on_friday_2
+    support: 23
+    probability: 0.8712
+    source: compiled
+    evidence:
+      - star-1286#4
+  - rule: IF customer yes_what_will_the_weather, after unfortunately_there_are_no_forecasts_that_match THEN say it_will_be_sunny_all_day_on_friday
+    support: 17
+    probability: 0.4808
+    alternatives:
+      it_will_be_partly_cloudy_all_day: 0.2779
+    source: compiled
+    evidence:
+      - star-2666#2
+  - rule: IF customer yes_what_will_the_weather, after it_will_be_raining_all_day_on_tuesday THEN say it_will_be_sunny_all_day_on_sunday_6
+    support: 22
+    probability: 0.849
+    source: compiled
+    evidence:
+      - star-2968#3
+  - rule: IF customer yes_what_will_the_weather, after it_will_be_sunny_all_day_on_friday_2 THEN say it_will_be_sunny_all_day_on_saturday
+    support: 20
+    probability: 0.7342
+    source: compiled
+    evidence:
+      - star-3746#3
   - rule: IF customer what_will_the_weather_be_like_tomorrow_2 THEN say it_will_be_sunny_all_day_on_friday_2
     support: 16
     probability: 0.8421
@@ -1488,6 +2210,23 @@ rules:
       - star-25#3
       - star-276#0
       - star-323#0
+  - rule: IF customer what_will_the_weather_be_like_tomorrow_2, after unfortunately_there_are_no_forecasts_that_match THEN say unfortunately_there_are_no_forecasts_that_match
+    support: 2
+    probability: 0.5212
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.2477
+    source: compiled
+    evidence:
+      - star-325#6
+  - rule: IF customer what_will_the_weather_be_like_tomorrow_2, after hello_how_can_i_help THEN say it_will_be_snowing_all_day_on_tuesday_2
+    support: 44
+    probability: 0.5043
+    alternatives:
+      for_what_location_would_you_like_the_weather: 0.3843
+    source: compiled
+    evidence:
+      - star-819#1
+      - star-4791#1
   - rule: IF customer when_will_the_weather_be_nice THEN say it_will_be_raining_all_day_on_tuesday
     support: 16
     probability: 0.8889
@@ -1498,13 +2237,88 @@ rules:
       - star-285#2
       - star-939#1
       - star-1386#1
+  - rule: IF customer when_will_the_weather_be_nice, after it_will_be_cloudy_all_day_on_saturday_2 THEN say it_will_be_sunny_all_day_on_sunday_7
+    support: 21
+    probability: 0.8526
+    source: compiled
+    evidence:
+      - star-1889#2
+  - rule: IF customer when_will_the_weather_be_nice, after it_will_be_partly_cloudy_all_day_3 THEN say it_will_be_sunny_all_day_on_sunday_6
+    support: 19
+    probability: 0.8722
+    source: compiled
+    evidence:
+      - star-2131#2
+  - rule: IF customer when_will_the_weather_be_nice, after it_will_be_sunny_all_day_on_friday_3 THEN say it_will_be_cloudy_all_day_on_saturday
+    support: 20
+    probability: 0.6807
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.2006
+    source: compiled
+    evidence:
+      - star-2225#2
+      - star-4678#2
+  - rule: IF customer when_will_the_weather_be_nice, after it_will_be_sunny_all_day_on_sunday_5 THEN say it_will_be_sunny_all_day_on_saturday
+    support: 19
+    probability: 0.8154
+    source: compiled
+    evidence:
+      - star-2358#1
   - rule: IF customer when_will_the_weather_be_nice, after it_will_be_sunny_all_day_on_friday THEN say it_will_be_partly_cloudy_all_day_3
-    support: 2
-    probability: 1.0
+    support: 22
+    probability: 0.7757
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.1527
     source: compiled
     evidence:
       - star-2729#1
       - star-3718#1
+  - rule: IF customer when_will_the_weather_be_nice, after it_will_be_snowing_all_day_on_tuesday THEN say it_will_be_cloudy_all_day_on_friday_2
+    support: 18
+    probability: 0.6788
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.1597
+    source: compiled
+    evidence:
+      - star-2975#2
+  - rule: IF customer when_will_the_weather_be_nice, after it_will_be_sunny_all_day_on_thursday_2 THEN say it_will_be_snowing_all_day_on_friday
+    support: 19
+    probability: 0.751
+    source: compiled
+    evidence:
+      - star-3563#1
+  - rule: IF customer when_will_the_weather_be_nice, after it_will_be_snowing_all_day_on_wednesday THEN say it_will_be_sunny_all_day_on_saturday
+    support: 17
+    probability: 0.6044
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.1725
+      it_will_be_partly_cloudy_all_day: 0.1099
+    source: compiled
+    evidence:
+      - star-3942#1
+  - rule: IF customer when_will_the_weather_be_nice, after it_will_be_raining_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_thursday_3
+    support: 21
+    probability: 0.6219
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2197
+    source: compiled
+    evidence:
+      - star-4705#1
+  - rule: IF customer when_will_the_weather_be_nice, after it_will_be_cloudy_all_day_on_monday THEN say it_will_be_sunny_all_day_on_thursday_3
+    support: 20
+    probability: 0.8253
+    source: compiled
+    evidence:
+      - star-4829#4
+  - rule: IF customer when_will_the_weather_be_nice, after it_will_be_partly_cloudy_all_day_2 THEN say it_will_be_sunny_all_day_on_thursday_2
+    support: 19
+    probability: 0.5129
+    alternatives:
+      yes_that_will_be_a_great_idea: 0.2381
+      it_will_be_partly_cloudy_all_day: 0.1127
+    source: compiled
+    evidence:
+      - star-4839#1
   - rule: IF customer thank THEN say is_there_anything_else_that_i_can
     support: 11
     probability: 0.5789
@@ -1516,12 +2330,29 @@ rules:
       - star-621#4
       - star-1105#6
   - rule: IF customer thank, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 2
-    probability: 1.0
+    support: 45
+    probability: 0.8741
     source: compiled
     evidence:
       - star-1105#6
       - star-4137#3
+  - rule: IF customer thank, after it_will_be_sunny_all_day_on_monday_3 THEN say thank_you_and_goodbye
+    support: 9
+    probability: 0.509
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3802
+    source: compiled
+    evidence:
+      - star-2835#4
+  - rule: IF customer thank, after it_will_be_sunny_all_day_on_tuesday THEN say thank_you_and_goodbye
+    support: 10
+    probability: 0.4221
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3536
+      i_am_sorry_i_don_t_quite_understand: 0.1434
+    source: compiled
+    evidence:
+      - star-3581#4
   - rule: IF customer no_thanks_again_have_a_good_day THEN say thank_you_and_goodbye
     support: 13
     probability: 0.8125
@@ -1542,6 +2373,22 @@ rules:
       - star-916#2
       - star-1299#6
       - star-1386#4
+  - rule: IF customer thanks_that_s_all_i_needed, after it_will_be_partly_cloudy_all_day_6 THEN say is_there_anything_else_that_i_can
+    support: 8
+    probability: 0.6862
+    alternatives:
+      thank_you_and_goodbye: 0.2352
+    source: compiled
+    evidence:
+      - star-1299#6
+  - rule: IF customer thanks_that_s_all_i_needed, after it_will_be_cloudy_all_day_on_thursday_2 THEN say is_there_anything_else_that_i_can
+    support: 7
+    probability: 0.6113
+    alternatives:
+      thank_you_and_goodbye: 0.2617
+    source: compiled
+    evidence:
+      - star-4137#2
   - rule: IF customer what_is_the_weather_like_tomorrow THEN say it_will_be_partly_cloudy_all_day_3
     support: 12
     probability: 0.6316
@@ -1554,9 +2401,19 @@ rules:
       - star-526#7
       - star-615#4
       - star-753#3
+  - rule: IF customer what_is_the_weather_like_tomorrow, after it_will_be_cloudy_all_day_on_thursday THEN say it_will_be_sunny_all_day_on_tuesday
+    support: 15
+    probability: 0.7376
+    source: compiled
+    evidence:
+      - star-753#3
   - rule: IF customer what_is_the_weather_like_tomorrow, after hello_how_can_i_help THEN say it_will_be_cloudy_all_day_on_friday
-    support: 3
-    probability: 1.0
+    support: 38
+    probability: 0.5159
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.1908
+      it_will_be_sunny_all_day_on_tuesday_3: 0.1598
+      it_will_be_partly_cloudy_all_day: 0.1304
     source: compiled
     evidence:
       - star-1812#1
@@ -1583,20 +2440,46 @@ rules:
       - star-51#1
       - star-52#3
       - star-250#3
+  - rule: IF customer what_s_the_weather_in_chicago_tomorrow, after it_will_be_sunny_all_day_on_sunday THEN say it_will_be_cloudy_all_day_on_thursday
+    support: 22
+    probability: 0.7457
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1568
+    source: compiled
+    evidence:
+      - star-52#3
+  - rule: IF customer what_s_the_weather_in_chicago_tomorrow, after it_will_be_sunny_all_day_on_sunday_2 THEN say it_will_be_partly_cloudy_all_day_4
+    support: 19
+    probability: 0.6659
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1949
+    source: compiled
+    evidence:
+      - star-250#3
   - rule: IF customer what_s_the_weather_in_chicago_tomorrow, after is_there_anything_else_that_i_can THEN say it_will_be_snowing_all_day_on_sunday
-    support: 2
-    probability: 1.0
+    support: 62
+    probability: 0.715
+    alternatives:
+      it_will_be_raining_all_day_on_monday_2: 0.1322
+      thank_you_and_goodbye: 0.1281
     source: compiled
     evidence:
       - star-1173#4
       - star-1479#3
-  - rule: IF customer what_s_the_weather_in_chicago_tomorrow, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
-    support: 2
-    probability: 1.0
+  - rule: IF customer what_s_the_weather_in_chicago_tomorrow, after hello_how_can_i_help THEN say it_will_be_sunny_all_day_on_friday
+    support: 43
+    probability: 0.8982
     source: compiled
     evidence:
-      - star-3805#6
-      - star-3805#7
+      - star-2495#1
+  - rule: IF customer what_s_the_weather_in_chicago_tomorrow, after it_will_be_cloudy_all_day_on_friday_2 THEN say it_will_be_raining_all_day_on_sunday_2
+    support: 18
+    probability: 0.6412
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2166
+    source: compiled
+    evidence:
+      - star-2975#3
   - rule: IF customer alright_thanks_for_your_help_goodbye THEN say thank_you_and_goodbye
     support: 15
     probability: 0.8824
@@ -1619,13 +2502,31 @@ rules:
       - star-261#1
       - star-335#1
   - rule: IF customer can_you_tell_me_the_weather_tomorrow_please, after is_there_anything_else_that_i_can THEN say it_will_be_cloudy_all_day_on_friday
-    support: 2
-    probability: 1.0
+    support: 58
+    probability: 0.5721
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.1539
+      it_will_be_snowing_all_day_on_saturday: 0.1092
     source: compiled
     evidence:
       - star-335#1
       - star-1082#3
       - star-1387#3
+  - rule: IF customer can_you_tell_me_the_weather_tomorrow_please, after it_will_be_raining_all_day_on_tuesday THEN say it_will_be_sunny_all_day_on_wednesday
+    support: 16
+    probability: 0.7724
+    source: compiled
+    evidence:
+      - star-2756#1
+  - rule: IF customer can_you_tell_me_the_weather_tomorrow_please, after unfortunately_there_are_no_forecasts_that_match THEN say unfortunately_there_are_no_forecasts_that_match
+    support: 2
+    probability: 0.5301
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.1834
+      it_will_be_cloudy_all_day_on_wednesday: 0.1114
+    source: compiled
+    evidence:
+      - star-3805#4
   - rule: IF customer what_s_the_weather_going THEN say it_will_be_snowing_all_day_on_friday
     support: 11
     probability: 0.7333
@@ -1637,14 +2538,53 @@ rules:
       - star-30#0
       - star-30#5
       - star-34#1
+  - rule: IF customer what_s_the_weather_going, after it_will_be_sunny_all_day_on_sunday_4 THEN say it_will_be_sunny_all_day_on_thursday_3
+    support: 16
+    probability: 0.4764
+    alternatives:
+      it_will_be_raining_all_day_on_monday_2: 0.3453
+      is_there_anything_else_that_i_can: 0.1181
+    source: compiled
+    evidence:
+      - star-30#5
+      - star-2358#4
+  - rule: IF customer what_s_the_weather_going, after hello_how_can_i_help THEN say it_will_be_snowing_all_day_on_sunday_2
+    support: 39
+    probability: 0.8624
+    source: compiled
+    evidence:
+      - star-34#1
   - rule: IF customer what_s_the_weather_going, after is_there_anything_else_that_i_can THEN say it_will_be_sunny_all_day_on_friday_2
-    support: 2
-    probability: 1.0
+    support: 58
+    probability: 0.5515
+    alternatives:
+      thank_you_and_goodbye: 0.2673
+      it_will_be_raining_all_day_on_monday_2: 0.1248
     source: compiled
     evidence:
       - star-723#3
       - star-1299#3
       - star-1493#5
+  - rule: IF customer what_s_the_weather_going, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_sunny_all_day_on_sunday_2
+    support: 28
+    probability: 0.8396
+    source: compiled
+    evidence:
+      - star-1386#3
+  - rule: IF customer what_s_the_weather_going, after you_re_welcome_have_a_good_day_goodbye THEN say it_will_be_sunny_all_day_on_saturday
+    support: 12
+    probability: 0.7459
+    source: compiled
+    evidence:
+      - star-2869#3
+  - rule: IF customer what_s_the_weather_going, after it_will_be_sunny_all_day_on_tuesday_2 THEN say is_there_anything_else_that_i_can
+    support: 7
+    probability: 0.4574
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.4257
+    source: compiled
+    evidence:
+      - star-3440#2
   - rule: IF customer hi THEN say hello_how_can_i_help
     support: 12
     probability: 0.75
@@ -1656,6 +2596,14 @@ rules:
       - star-309#0
       - star-520#0
       - star-529#0
+  - rule: IF customer hi, after it_will_be_sunny_all_day_on_wednesday THEN say i_am_sorry_i_don_t_quite_understand
+    support: 2
+    probability: 0.4594
+    alternatives:
+      hello_how_can_i_help: 0.2376
+    source: compiled
+    evidence:
+      - star-1286#2
   - rule: IF customer can_you_check_the_weather_tomorrow THEN say it_will_be_sunny_all_day_on_tuesday
     support: 11
     probability: 0.6875
@@ -1666,14 +2614,26 @@ rules:
       - star-252#1
       - star-258#1
       - star-615#0
-  - rule: IF customer can_you_check_the_weather_tomorrow, after hello_how_can_i_help THEN say it_will_be_cloudy_all_day_on_friday_2
-    support: 2
-    probability: 1.0
+  - rule: IF customer can_you_check_the_weather_tomorrow, after hello_how_can_i_help THEN say for_what_location_would_you_like_the_weather
+    support: 17
+    probability: 0.477
+    alternatives:
+      it_will_be_cloudy_all_day_on_friday_2: 0.3972
+      it_will_be_cloudy_all_day_on_thursday_2: 0.1158
     source: compiled
     evidence:
       - star-252#1
       - star-258#1
       - star-621#1
+  - rule: IF customer can_you_check_the_weather_tomorrow, after it_will_be_sunny_all_day_on_tuesday_2 THEN say it_will_be_sunny_all_day_on_saturday
+    support: 13
+    probability: 0.6912
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1285
+      for_what_day_would_you_like_the_weather: 0.101
+    source: compiled
+    evidence:
+      - star-4802#3
   - rule: IF customer i_d_like_to_know_what_the_weather THEN say it_will_be_cloudy_all_day_on_sunday
     support: 9
     probability: 0.6
@@ -1685,6 +2645,20 @@ rules:
       - star-28#1
       - star-298#5
       - star-303#3
+  - rule: IF customer i_d_like_to_know_what_the_weather, after it_will_be_sunny_all_day_on_sunday THEN say yes_that_will_be_a_great_idea
+    support: 2
+    probability: 0.4832
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.3582
+    source: compiled
+    evidence:
+      - star-303#3
+  - rule: IF customer i_d_like_to_know_what_the_weather, after it_will_be_sunny_all_day_on_friday THEN say it_will_be_sunny_all_day_on_friday_3
+    support: 16
+    probability: 0.7819
+    source: compiled
+    evidence:
+      - star-2225#1
   - rule: IF customer hi_what_s_the_weather_in_pittsburgh_friday THEN say it_will_be_sunny_all_day_on_friday_2
     support: 12
     probability: 0.8571
@@ -1695,17 +2669,41 @@ rules:
       - star-30#3
       - star-305#4
       - star-325#2
+  - rule: IF customer hi_what_s_the_weather_in_pittsburgh_friday, after it_will_be_sunny_all_day_on_sunday_5 THEN say it_will_be_snowing_all_day_on_sunday_2
+    support: 15
+    probability: 0.788
+    source: compiled
+    evidence:
+      - star-325#2
   - rule: IF customer hi_what_s_the_weather_in_pittsburgh_friday, after is_there_anything_else_that_i_can THEN say it_will_be_cloudy_all_day_on_saturday_2
-    support: 4
-    probability: 1.0
+    support: 57
+    probability: 0.6796
+    alternatives:
+      it_will_be_raining_all_day_on_monday_2: 0.1872
     source: compiled
     evidence:
       - star-502#3
       - star-682#3
       - star-945#3
+  - rule: IF customer hi_what_s_the_weather_in_pittsburgh_friday, after it_will_be_sunny_all_day_on_thursday_2 THEN say it_will_be_sunny_all_day_on_sunday_8
+    support: 15
+    probability: 0.6619
+    alternatives:
+      it_will_be_partly_cloudy_all_day: 0.1954
+    source: compiled
+    evidence:
+      - star-2595#3
+  - rule: IF customer hi_what_s_the_weather_in_pittsburgh_friday, after it_will_be_partly_cloudy_all_day_3 THEN say it_will_be_sunny_all_day_on_wednesday_3
+    support: 15
+    probability: 0.8567
+    source: compiled
+    evidence:
+      - star-3805#1
   - rule: IF customer hi_what_s_the_weather_in_pittsburgh_friday, after for_what_location_would_you_like_the_weather THEN say it_will_be_cloudy_all_day_on_friday
-    support: 3
-    probability: 1.0
+    support: 22
+    probability: 0.7673
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.1212
     source: compiled
     evidence:
       - star-3847#1
@@ -1719,13 +2717,69 @@ rules:
       - star-52#4
       - star-254#3
       - star-309#2
+  - rule: IF customer i_need_the_weather_in_san_francisco_please, after it_will_be_cloudy_all_day_on_thursday THEN say it_will_be_sunny_all_day_on_sunday_5
+    support: 17
+    probability: 0.7977
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1428
+    source: compiled
+    evidence:
+      - star-52#4
+  - rule: IF customer i_need_the_weather_in_san_francisco_please, after it_will_be_partly_cloudy_all_day_4 THEN say it_will_be_sunny_all_day_on_tuesday_2
+    support: 15
+    probability: 0.7684
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1467
+    source: compiled
+    evidence:
+      - star-254#3
+  - rule: IF customer i_need_the_weather_in_san_francisco_please, after for_what_day_would_you_like_the_weather THEN say it_will_be_sunny_all_day_on_sunday_5
+    support: 32
+    probability: 0.9395
+    source: compiled
+    evidence:
+      - star-309#2
+  - rule: IF customer i_need_the_weather_in_san_francisco_please, after it_will_be_sunny_all_day_on_saturday THEN say it_will_be_cloudy_all_day_on_tuesday
+    support: 20
+    probability: 0.877
+    source: compiled
+    evidence:
+      - star-335#4
+  - rule: IF customer i_need_the_weather_in_san_francisco_please, after it_will_be_cloudy_all_day_on_friday THEN say it_will_be_raining_all_day_on_wednesday
+    support: 16
+    probability: 0.7568
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1604
+    source: compiled
+    evidence:
+      - star-615#1
+  - rule: IF customer i_need_the_weather_in_san_francisco_please, after it_will_be_sunny_all_day_on_wednesday_3 THEN say it_will_be_raining_all_day_on_monday
+    support: 15
+    probability: 0.7486
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1424
+    source: compiled
+    evidence:
+      - star-1242#4
   - rule: IF customer i_need_the_weather_in_san_francisco_please, after is_there_anything_else_that_i_can THEN say it_will_be_raining_all_day_on_wednesday
-    support: 2
-    probability: 1.0
+    support: 61
+    probability: 0.8846
     source: compiled
     evidence:
       - star-3607#3
       - star-4839#3
+  - rule: IF customer i_need_the_weather_in_san_francisco_please, after hello_how_can_i_help THEN say it_will_be_sunny_all_day_on_thursday_2
+    support: 42
+    probability: 0.9028
+    source: compiled
+    evidence:
+      - star-3744#3
+  - rule: IF customer i_need_the_weather_in_san_francisco_please, after it_will_be_partly_cloudy_all_day_2 THEN say it_will_be_raining_all_day_on_monday
+    support: 17
+    probability: 0.8406
+    source: compiled
+    evidence:
+      - star-4746#1
   - rule: IF customer gross_do_you_know_when_the_weather_will THEN say it_will_be_cloudy_all_day_on_saturday_2
     support: 7
     probability: 0.7778
@@ -1736,6 +2790,34 @@ rules:
       - star-254#1
       - star-254#2
       - star-298#3
+  - rule: IF customer gross_do_you_know_when_the_weather_will, after it_will_be_cloudy_all_day_on_saturday_2 THEN say it_will_be_partly_cloudy_all_day_4
+    support: 12
+    probability: 0.5506
+    alternatives:
+      unfortunately_there_are_no_forecasts_that_match: 0.316
+    source: compiled
+    evidence:
+      - star-254#2
+  - rule: IF customer gross_do_you_know_when_the_weather_will, after it_will_be_snowing_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_sunday
+    support: 10
+    probability: 0.7188
+    source: compiled
+    evidence:
+      - star-2934#2
+  - rule: IF customer gross_do_you_know_when_the_weather_will, after it_will_be_sunny_all_day_on_sunday_4 THEN say it_will_be_sunny_all_day_on_tuesday
+    support: 12
+    probability: 0.7638
+    source: compiled
+    evidence:
+      - star-3774#1
+  - rule: IF customer gross_do_you_know_when_the_weather_will, after it_will_be_partly_cloudy_all_day_2 THEN say it_will_be_partly_cloudy_all_day_2
+    support: 3
+    probability: 0.4758
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.3963
+    source: compiled
+    evidence:
+      - star-3974#1
   - rule: IF customer and_when_is_it_going_to_be_sunny THEN say it_will_be_raining_all_day_on_monday
     support: 9
     probability: 0.8182
@@ -1746,13 +2828,61 @@ rules:
       - star-252#2
       - star-283#4
       - star-298#2
+  - rule: IF customer and_when_is_it_going_to_be_sunny, after it_will_be_cloudy_all_day_on_friday_2 THEN say it_will_be_cloudy_all_day_on_monday
+    support: 12
+    probability: 0.7148
+    source: compiled
+    evidence:
+      - star-252#2
+  - rule: IF customer and_when_is_it_going_to_be_sunny, after it_will_be_raining_all_day_on_tuesday THEN say it_will_be_cloudy_all_day_on_friday_2
+    support: 14
+    probability: 0.7321
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1417
+    source: compiled
+    evidence:
+      - star-283#4
+  - rule: IF customer and_when_is_it_going_to_be_sunny, after it_will_be_raining_all_day_on_wednesday THEN say it_will_be_raining_all_day_on_wednesday
+    support: 15
+    probability: 0.7407
+    alternatives:
+      is_there_anything_else_that_i_can: 0.128
+    source: compiled
+    evidence:
+      - star-305#3
   - rule: IF customer and_when_is_it_going_to_be_sunny, after it_will_be_sunny_all_day_on_friday THEN say it_will_be_cloudy_all_day_on_saturday
-    support: 2
-    probability: 1.0
+    support: 15
+    probability: 0.6454
+    alternatives:
+      it_will_be_sunny_all_day_on_tuesday_4: 0.2491
     source: compiled
     evidence:
       - star-1137#4
       - star-3440#1
+  - rule: IF customer and_when_is_it_going_to_be_sunny, after it_will_be_partly_cloudy_all_day_4 THEN say it_will_be_sunny_all_day_on_tuesday_4
+    support: 2
+    probability: 0.499
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.3236
+      is_there_anything_else_that_i_can: 0.1013
+    source: compiled
+    evidence:
+      - star-1357#2
+  - rule: IF customer and_when_is_it_going_to_be_sunny, after it_will_be_cloudy_all_day_on_sunday THEN say it_will_be_cloudy_all_day_on_friday
+    support: 11
+    probability: 0.4005
+    alternatives:
+      it_will_be_sunny_all_day_on_tuesday_4: 0.3155
+      is_there_anything_else_that_i_can: 0.2255
+    source: compiled
+    evidence:
+      - star-1868#1
+  - rule: IF customer and_when_is_it_going_to_be_sunny, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_sunny_all_day_on_sunday
+    support: 26
+    probability: 0.8251
+    source: compiled
+    evidence:
+      - star-4792#3
   - rule: IF customer no_thanks THEN say thank_you_and_goodbye
     support: 11
     probability: 0.8462
@@ -1772,13 +2902,44 @@ rules:
       - star-261#3
       - star-274#1
   - rule: IF customer nice_can_you_tell_me_tomorrows_weather, after hello_how_can_i_help THEN say it_will_be_cloudy_all_day_on_saturday_2
-    support: 3
-    probability: 1.0
+    support: 36
+    probability: 0.7889
+    alternatives:
+      it_will_be_partly_cloudy_all_day_7: 0.1224
     source: compiled
     evidence:
       - star-56#1
       - star-274#1
       - star-530#1
+  - rule: IF customer nice_can_you_tell_me_tomorrows_weather, after it_will_be_sunny_all_day_on_saturday THEN say it_will_be_sunny_all_day_on_thursday_2
+    support: 16
+    probability: 0.8192
+    source: compiled
+    evidence:
+      - star-261#3
+  - rule: IF customer nice_can_you_tell_me_tomorrows_weather, after it_will_be_sunny_all_day_on_friday THEN say it_will_be_partly_cloudy_all_day_6
+    support: 17
+    probability: 0.7673
+    alternatives:
+      is_there_anything_else_that_i_can: 0.134
+    source: compiled
+    evidence:
+      - star-530#3
+      - star-945#2
+  - rule: IF customer nice_can_you_tell_me_tomorrows_weather, after it_will_be_sunny_all_day_on_thursday_2 THEN say it_will_be_sunny_all_day_on_tuesday_2
+    support: 13
+    probability: 0.4632
+    alternatives:
+      it_will_be_partly_cloudy_all_day_7: 0.4102
+    source: compiled
+    evidence:
+      - star-2219#3
+  - rule: IF customer nice_can_you_tell_me_tomorrows_weather, after thank_you_and_goodbye THEN say it_will_be_sunny_all_day_on_sunday_5
+    support: 13
+    probability: 0.8749
+    source: compiled
+    evidence:
+      - star-4717#3
   - rule: IF customer i_would_like_to_know_the_weather THEN say it_will_be_cloudy_all_day_on_monday
     support: 7
     probability: 0.7778
@@ -1789,11 +2950,11 @@ rules:
       - star-298#1
       - star-307#1
       - star-523#0
-  - rule: IF customer i_would_like_to_know_the_weather, after hello_how_can_i_help THEN say for_what_day_would_you_like_the_weather
-    support: 2
-    probability: 0.5
+  - rule: IF customer i_would_like_to_know_the_weather, after hello_how_can_i_help THEN say it_will_be_raining_all_day_on_sunday
+    support: 34
+    probability: 0.4559
     alternatives:
-      it_will_be_raining_all_day_on_sunday: 0.5
+      for_what_day_would_you_like_the_weather: 0.4484
     source: compiled
     evidence:
       - star-298#1
@@ -1809,6 +2970,48 @@ rules:
       - star-307#6
       - star-501#3
       - star-753#1
+  - rule: IF customer monday, after it_will_be_raining_all_day_on_sunday_2 THEN say it_will_be_sunny_all_day_on_monday_3
+    support: 9
+    probability: 0.7177
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.1224
+    source: compiled
+    evidence:
+      - star-307#6
+  - rule: IF customer monday, after it_will_be_cloudy_all_day_on_wednesday THEN say it_will_be_cloudy_all_day_on_wednesday
+    support: 5
+    probability: 0.5841
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.3198
+    source: compiled
+    evidence:
+      - star-753#1
+  - rule: IF customer monday, after it_will_be_sunny_all_day_on_sunday_3 THEN say it_will_be_snowing_all_day_on_wednesday
+    support: 10
+    probability: 0.5645
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1844
+    source: compiled
+    evidence:
+      - star-1173#1
+  - rule: IF customer monday, after it_will_be_sunny_all_day_on_monday THEN say it_will_be_sunny_all_day_on_monday
+    support: 10
+    probability: 0.4129
+    alternatives:
+      it_will_be_cloudy_all_day_on_thursday_2: 0.3644
+      i_am_sorry_i_don_t_quite_understand: 0.1283
+    source: compiled
+    evidence:
+      - star-1493#2
+      - star-1493#3
+  - rule: IF customer monday, after it_will_be_snowing_all_day_on_sunday THEN say it_will_be_cloudy_all_day_on_thursday_2
+    support: 5
+    probability: 0.6041
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.3328
+    source: compiled
+    evidence:
+      - star-2524#4
   - rule: IF customer what_s_the_weather_tomorrow THEN say it_will_be_cloudy_all_day_on_monday
     support: 7
     probability: 0.7778
@@ -1820,13 +3023,29 @@ rules:
       - star-305#1
       - star-520#1
   - rule: IF customer what_s_the_weather_tomorrow, after hello_how_can_i_help THEN say for_what_day_would_you_like_the_weather
-    support: 2
-    probability: 1.0
+    support: 13
+    probability: 0.4809
+    alternatives:
+      it_will_be_cloudy_all_day_on_monday: 0.412
     source: compiled
     evidence:
       - star-305#1
       - star-520#1
       - star-1966#1
+  - rule: IF customer what_s_the_weather_tomorrow, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_sunny_all_day_on_thursday_2
+    support: 24
+    probability: 0.7838
+    source: compiled
+    evidence:
+      - star-2595#2
+  - rule: IF customer what_s_the_weather_tomorrow, after for_what_day_would_you_like_the_weather THEN say it_will_be_sunny_all_day_on_saturday
+    support: 25
+    probability: 0.6713
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.2036
+    source: compiled
+    evidence:
+      - star-3333#1
   - rule: IF customer what_will_the_weather_be_like_tomorrow_3 THEN say it_will_be_cloudy_all_day_on_saturday_2
     support: 8
     probability: 1.0
@@ -1835,6 +3054,23 @@ rules:
       - star-52#1
       - star-1103#3
       - star-1761#3
+  - rule: IF customer what_will_the_weather_be_like_tomorrow_3, after hello_how_can_i_help THEN say it_will_be_sunny_all_day_on_sunday_4
+    support: 36
+    probability: 0.5044
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.201
+      it_will_be_partly_cloudy_all_day_7: 0.1085
+    source: compiled
+    evidence:
+      - star-52#1
+  - rule: IF customer what_will_the_weather_be_like_tomorrow_3, after it_will_be_sunny_all_day_on_sunday_6 THEN say it_will_be_sunny_all_day_on_wednesday
+    support: 9
+    probability: 0.591
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.1678
+    source: compiled
+    evidence:
+      - star-2968#4
   - rule: IF customer ok_thank THEN say is_there_anything_else_that_i_can
     support: 6
     probability: 0.5455
@@ -1845,6 +3081,33 @@ rules:
       - star-261#4
       - star-327#7
       - star-502#4
+  - rule: IF customer ok_thank, after it_will_be_sunny_all_day_on_thursday_2 THEN say thank_you_and_goodbye
+    support: 6
+    probability: 0.4158
+    alternatives:
+      is_there_anything_else_that_i_can: 0.4115
+      it_will_be_sunny_all_day_on_sunday: 0.1386
+    source: compiled
+    evidence:
+      - star-261#4
+  - rule: IF customer ok_thank, after it_will_be_partly_cloudy_all_day_5 THEN say thank_you_and_goodbye
+    support: 8
+    probability: 0.7486
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1199
+      it_will_be_sunny_all_day_on_sunday: 0.1101
+    source: compiled
+    evidence:
+      - star-2623#4
+  - rule: IF customer ok_thank, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_raining_all_day_on_wednesday
+    support: 18
+    probability: 0.4411
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3197
+      thank_you_and_goodbye: 0.1605
+    source: compiled
+    evidence:
+      - star-3805#8
   - rule: IF customer great_thank THEN say is_there_anything_else_that_i_can
     support: 8
     probability: 0.6667
@@ -1855,6 +3118,15 @@ rules:
       - star-283#5
       - star-309#4
       - star-323#4
+  - rule: IF customer great_thank, after it_will_be_cloudy_all_day_on_friday_2 THEN say thank_you_and_goodbye
+    support: 6
+    probability: 0.4925
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3665
+      it_will_be_sunny_all_day_on_sunday: 0.1048
+    source: compiled
+    evidence:
+      - star-283#5
   - rule: IF customer please_find_the_weather_for_saturday THEN say it_will_be_cloudy_all_day_on_monday
     support: 10
     probability: 1.0
@@ -1864,13 +3136,23 @@ rules:
       - star-1889#1
       - star-1909#0
   - rule: IF customer please_find_the_weather_for_saturday, after hello_how_can_i_help THEN say it_will_be_cloudy_all_day_on_saturday_2
-    support: 3
-    probability: 1.0
+    support: 36
+    probability: 0.8188
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.1109
     source: compiled
     evidence:
       - star-1889#1
       - star-2844#1
       - star-4297#1
+  - rule: IF customer please_find_the_weather_for_saturday, after it_will_be_sunny_all_day_on_friday_2 THEN say it_will_be_snowing_all_day_on_sunday
+    support: 13
+    probability: 0.6872
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.1121
+    source: compiled
+    evidence:
+      - star-1999#2
   - rule: IF customer can_you_compare_tomorrows_weather_in_la THEN say it_will_be_cloudy_all_day_on_sunday
     support: 8
     probability: 0.8
@@ -1881,14 +3163,38 @@ rules:
       - star-325#5
       - star-329#4
       - star-823#3
+  - rule: IF customer can_you_compare_tomorrows_weather_in_la, after yes_that_will_be_a_great_idea THEN say unfortunately_there_are_no_forecasts_that_match
+    support: 2
+    probability: 0.4913
+    alternatives:
+      it_will_be_raining_all_day_on_monday_2: 0.2847
+      it_will_be_sunny_all_day_on_sunday: 0.1695
+    source: compiled
+    evidence:
+      - star-325#5
   - rule: IF customer can_you_compare_tomorrows_weather_in_la, after is_there_anything_else_that_i_can THEN say it_will_be_raining_all_day_on_sunday_2
-    support: 4
-    probability: 1.0
+    support: 53
+    probability: 0.5532
+    alternatives:
+      it_will_be_raining_all_day_on_monday_2: 0.1856
+      unfortunately_there_are_no_forecasts_that_match: 0.1153
     source: compiled
     evidence:
       - star-329#4
       - star-823#3
       - star-3766#3
+  - rule: IF customer can_you_compare_tomorrows_weather_in_la, after it_will_be_sunny_all_day_on_friday THEN say it_will_be_sunny_all_day_on_sunday
+    support: 15
+    probability: 0.8154
+    source: compiled
+    evidence:
+      - star-3333#4
+  - rule: IF customer can_you_compare_tomorrows_weather_in_la, after thank_you_and_goodbye THEN say it_will_be_cloudy_all_day_on_tuesday
+    support: 11
+    probability: 0.8423
+    source: compiled
+    evidence:
+      - star-3867#3
   - rule: IF customer good_idea THEN say is_there_anything_else_that_i_can
     support: 5
     probability: 0.5
@@ -1900,6 +3206,16 @@ rules:
       - star-250#1
       - star-298#4
       - star-305#0
+  - rule: IF customer good_idea, after it_will_be_sunny_all_day_on_sunday_7 THEN say thank_you_and_goodbye
+    support: 4
+    probability: 0.359
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2764
+      it_will_be_sunny_all_day_on_sunday: 0.193
+      it_will_be_cloudy_all_day_on_wednesday: 0.1253
+    source: compiled
+    evidence:
+      - star-2358#6
   - rule: IF customer okay_thank THEN say thank_you_and_goodbye
     support: 6
     probability: 0.6
@@ -1910,9 +3226,29 @@ rules:
       - star-580#4
       - star-1462#5
       - star-2194#5
+  - rule: IF customer okay_thank, after it_will_be_cloudy_all_day_on_saturday THEN say is_there_anything_else_that_i_can
+    support: 7
+    probability: 0.4959
+    alternatives:
+      thank_you_and_goodbye: 0.3954
+    source: compiled
+    evidence:
+      - star-2194#5
+      - star-2677#3
+  - rule: IF customer okay_thank, after it_will_be_sunny_all_day_on_sunday_4 THEN say is_there_anything_else_that_i_can
+    support: 6
+    probability: 0.5521
+    alternatives:
+      thank_you_and_goodbye: 0.2824
+      it_will_be_sunny_all_day_on_sunday: 0.147
+    source: compiled
+    evidence:
+      - star-2794#2
   - rule: IF customer okay_thank, after it_will_be_cloudy_all_day_on_thursday THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 1.0
+    support: 5
+    probability: 0.5377
+    alternatives:
+      thank_you_and_goodbye: 0.3573
     source: compiled
     evidence:
       - star-4639#4
@@ -1928,8 +3264,8 @@ rules:
       - star-2756#3
       - star-2794#3
   - rule: IF customer show_me_tomorrows_weather_for_detroit, after is_there_anything_else_that_i_can THEN say it_will_be_snowing_all_day_on_sunday
-    support: 5
-    probability: 1.0
+    support: 51
+    probability: 0.7747
     source: compiled
     evidence:
       - star-2756#3
@@ -1945,6 +3281,41 @@ rules:
       - star-30#2
       - star-55#3
       - star-258#2
+  - rule: IF customer what_about_friday, after it_will_be_sunny_all_day_on_saturday THEN say it_will_be_snowing_all_day_on_tuesday_2
+    support: 13
+    probability: 0.7989
+    source: compiled
+    evidence:
+      - star-55#3
+  - rule: IF customer what_about_friday, after it_will_be_cloudy_all_day_on_thursday_2 THEN say it_will_be_partly_cloudy_all_day_3
+    support: 9
+    probability: 0.556
+    alternatives:
+      it_will_be_partly_cloudy_all_day: 0.2926
+    source: compiled
+    evidence:
+      - star-258#2
+  - rule: IF customer what_about_friday, after it_will_be_raining_all_day_on_sunday THEN say it_will_be_raining_all_day_on_sunday_2
+    support: 12
+    probability: 0.4553
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2981
+      it_will_be_partly_cloudy_all_day: 0.1456
+    source: compiled
+    evidence:
+      - star-307#5
+  - rule: IF customer what_about_friday, after it_will_be_cloudy_all_day_on_wednesday THEN say it_will_be_cloudy_all_day_on_thursday
+    support: 10
+    probability: 0.6922
+    source: compiled
+    evidence:
+      - star-753#2
+  - rule: IF customer what_about_friday, after it_will_be_cloudy_all_day_on_monday THEN say it_will_be_sunny_all_day_on_monday_3
+    support: 11
+    probability: 0.7427
+    source: compiled
+    evidence:
+      - star-4744#2
   - rule: IF customer what_about_tuesday THEN say it_will_be_cloudy_all_day_on_tuesday
     support: 5
     probability: 1.0
@@ -1953,6 +3324,40 @@ rules:
       - star-307#7
       - star-615#2
       - star-621#3
+  - rule: IF customer what_about_tuesday, after it_will_be_raining_all_day_on_wednesday THEN say it_will_be_sunny_all_day_on_thursday
+    support: 11
+    probability: 0.6196
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1619
+      it_will_be_cloudy_all_day_on_wednesday: 0.1135
+    source: compiled
+    evidence:
+      - star-615#2
+  - rule: IF customer what_about_tuesday, after for_what_day_would_you_like_the_weather THEN say it_will_be_sunny_all_day_on_friday_3
+    support: 23
+    probability: 0.7115
+    alternatives:
+      it_will_be_snowing_all_day_on_tuesday: 0.1892
+    source: compiled
+    evidence:
+      - star-621#3
+      - star-2430#1
+  - rule: IF customer what_about_tuesday, after it_will_be_raining_all_day_on_tuesday THEN say it_will_be_snowing_all_day_on_wednesday
+    support: 10
+    probability: 0.6547
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1937
+    source: compiled
+    evidence:
+      - star-1242#2
+  - rule: IF customer what_about_tuesday, after it_will_be_sunny_all_day_on_saturday THEN say it_will_be_sunny_all_day_on_sunday_2
+    support: 11
+    probability: 0.4941
+    alternatives:
+      it_will_be_raining_all_day_on_tuesday_2: 0.3474
+    source: compiled
+    evidence:
+      - star-3333#2
   - rule: IF customer i_need_to_know_the_weather_tomorrow THEN say for_what_location_would_you_like_the_weather
     support: 4
     probability: 0.5
@@ -1964,6 +3369,25 @@ rules:
       - star-283#0
       - star-309#1
       - star-327#1
+  - rule: IF customer i_need_to_know_the_weather_tomorrow, after it_will_be_raining_all_day_on_sunday THEN say i_am_sorry_i_don_t_quite_understand
+    support: 3
+    probability: 0.4043
+    alternatives:
+      it_will_be_sunny_all_day_on_wednesday_3: 0.2629
+      is_there_anything_else_that_i_can: 0.2152
+    source: compiled
+    evidence:
+      - star-520#4
+      - star-4451#2
+  - rule: IF customer i_need_to_know_the_weather_tomorrow, after it_will_be_sunny_all_day_on_sunday THEN say yes_that_will_be_a_great_idea
+    support: 2
+    probability: 0.5553
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.1594
+      is_there_anything_else_that_i_can: 0.1537
+    source: compiled
+    evidence:
+      - star-2934#4
   - rule: IF customer when_will_the_weather_be_bad THEN say it_will_be_cloudy_all_day_on_sunday
     support: 7
     probability: 1.0
@@ -1972,6 +3396,49 @@ rules:
       - star-28#2
       - star-250#2
       - star-278#1
+  - rule: IF customer when_will_the_weather_be_bad, after it_will_be_sunny_all_day_on_sunday_4 THEN say it_will_be_snowing_all_day_on_friday
+    support: 12
+    probability: 0.795
+    source: compiled
+    evidence:
+      - star-28#2
+  - rule: IF customer when_will_the_weather_be_bad, after it_will_be_sunny_all_day_on_monday_4 THEN say it_will_be_sunny_all_day_on_sunday_2
+    support: 9
+    probability: 0.7352
+    source: compiled
+    evidence:
+      - star-250#2
+  - rule: IF customer when_will_the_weather_be_bad, after it_will_be_cloudy_all_day_on_tuesday THEN say it_will_be_partly_cloudy_all_day_6
+    support: 11
+    probability: 0.7562
+    source: compiled
+    evidence:
+      - star-497#1
+  - rule: IF customer when_will_the_weather_be_bad, after it_will_be_sunny_all_day_on_thursday_3 THEN say it_will_be_raining_all_day_on_sunday
+    support: 7
+    probability: 0.504
+    alternatives:
+      it_will_be_sunny_all_day_on_tuesday_3: 0.2859
+    source: compiled
+    evidence:
+      - star-823#1
+      - star-4548#1
+  - rule: IF customer when_will_the_weather_be_bad, after it_will_be_cloudy_all_day_on_thursday_2 THEN say it_will_be_raining_all_day_on_tuesday
+    support: 9
+    probability: 0.6489
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.1677
+    source: compiled
+    evidence:
+      - star-2918#1
+  - rule: IF customer when_will_the_weather_be_bad, after it_will_be_sunny_all_day_on_tuesday_2 THEN say it_will_be_sunny_all_day_on_sunday
+    support: 9
+    probability: 0.6777
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1802
+    source: compiled
+    evidence:
+      - star-4792#1
   - rule: IF customer can_you_compare_tomorrows_weather_in_san THEN say it_will_be_cloudy_all_day_on_friday
     support: 7
     probability: 1.0
@@ -1981,12 +3448,28 @@ rules:
       - star-1966#3
       - star-1999#3
   - rule: IF customer can_you_compare_tomorrows_weather_in_san, after is_there_anything_else_that_i_can THEN say it_will_be_cloudy_all_day_on_thursday
-    support: 2
-    probability: 1.0
+    support: 54
+    probability: 0.7168
+    alternatives:
+      thank_you_and_goodbye: 0.1026
     source: compiled
     evidence:
       - star-1459#3
       - star-2918#3
+  - rule: IF customer can_you_compare_tomorrows_weather_in_san, after it_will_be_sunny_all_day_on_tuesday_4 THEN say it_will_be_raining_all_day_on_tuesday
+    support: 9
+    probability: 0.81
+    source: compiled
+    evidence:
+      - star-1966#3
+  - rule: IF customer can_you_compare_tomorrows_weather_in_san, after it_will_be_snowing_all_day_on_sunday THEN say it_will_be_partly_cloudy_all_day_5
+    support: 10
+    probability: 0.6457
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.2499
+    source: compiled
+    evidence:
+      - star-1999#3
   - rule: IF customer tomorrow_please THEN say it_will_be_cloudy_all_day_on_friday_2
     support: 4
     probability: 1.0
@@ -1996,8 +3479,10 @@ rules:
       - star-327#3
       - star-945#0
   - rule: IF customer tomorrow_please, after for_what_day_would_you_like_the_weather THEN say it_will_be_cloudy_all_day_on_saturday
-    support: 3
-    probability: 1.0
+    support: 20
+    probability: 0.6137
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.1862
     source: compiled
     evidence:
       - star-298#6
@@ -2012,13 +3497,21 @@ rules:
       - star-332#3
       - star-1137#3
   - rule: IF customer can_you_compare_the_weather_tomorrow_in_detroit, after is_there_anything_else_that_i_can THEN say it_will_be_snowing_all_day_on_friday
-    support: 3
-    probability: 1.0
+    support: 54
+    probability: 0.8436
+    alternatives:
+      thank_you_and_goodbye: 0.1031
     source: compiled
     evidence:
       - star-278#3
       - star-332#3
       - star-3677#3
+  - rule: IF customer can_you_compare_the_weather_tomorrow_in_detroit, after you_re_welcome_have_a_good_day_goodbye THEN say it_will_be_partly_cloudy_all_day_6
+    support: 9
+    probability: 0.8484
+    source: compiled
+    evidence:
+      - star-4664#3
   - rule: IF customer ok_thanks_and_goodbye THEN say thank_you_and_goodbye
     support: 6
     probability: 1.0
@@ -2043,6 +3536,44 @@ rules:
       - star-307#8
       - star-507#1
       - star-615#3
+  - rule: IF customer what_about_wednesday, after it_will_be_partly_cloudy_all_day_5 THEN say it_will_be_sunny_all_day_on_friday
+    support: 7
+    probability: 0.6848
+    alternatives:
+      thank_you_and_goodbye: 0.1803
+    source: compiled
+    evidence:
+      - star-507#1
+  - rule: IF customer what_about_wednesday, after it_will_be_sunny_all_day_on_thursday THEN say it_will_be_sunny_all_day_on_tuesday
+    support: 10
+    probability: 0.7379
+    source: compiled
+    evidence:
+      - star-615#3
+  - rule: IF customer what_about_wednesday, after for_what_day_would_you_like_the_weather THEN say it_will_be_raining_all_day_on_wednesday
+    support: 24
+    probability: 0.7194
+    alternatives:
+      for_what_location_would_you_like_the_weather: 0.2216
+    source: compiled
+    evidence:
+      - star-1105#2
+      - star-3657#1
+  - rule: IF customer what_about_wednesday, after it_will_be_snowing_all_day_on_wednesday THEN say it_will_be_sunny_all_day_on_wednesday_3
+    support: 7
+    probability: 0.6623
+    source: compiled
+    evidence:
+      - star-1242#3
+  - rule: IF customer what_about_wednesday, after it_will_be_sunny_all_day_on_friday_2 THEN say it_will_be_sunny_all_day_on_monday_3
+    support: 9
+    probability: 0.6564
+    alternatives:
+      thank_you_and_goodbye: 0.141
+      is_there_anything_else_that_i_can: 0.1144
+    source: compiled
+    evidence:
+      - star-2524#6
   - rule: IF customer hey_can_you_get_me_the_weather_forecast THEN say it_will_be_cloudy_all_day_on_friday
     support: 4
     probability: 0.6667
@@ -2053,6 +3584,15 @@ rules:
       - star-55#0
       - star-1357#0
       - star-1386#0
+  - rule: IF customer hey_can_you_get_me_the_weather_forecast, after it_will_be_snowing_all_day_on_tuesday THEN say it_will_be_sunny_all_day_on_monday_4
+    support: 6
+    probability: 0.507
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.1832
+      is_there_anything_else_that_i_can: 0.1326
+    source: compiled
+    evidence:
+      - star-2910#3
   - rule: IF customer i_want_tomorrows_weather_in_san_fran THEN say it_will_be_partly_cloudy_all_day_3
     support: 6
     probability: 1.0
@@ -2061,6 +3601,39 @@ rules:
       - star-303#1
       - star-303#2
       - star-1462#4
+  - rule: IF customer i_want_tomorrows_weather_in_san_fran, after it_will_be_sunny_all_day_on_wednesday THEN say it_will_be_sunny_all_day_on_sunday_4
+    support: 6
+    probability: 0.562
+    alternatives:
+      thank_you_and_goodbye: 0.1085
+      is_there_anything_else_that_i_can: 0.1052
+    source: compiled
+    evidence:
+      - star-303#1
+  - rule: IF customer i_want_tomorrows_weather_in_san_fran, after it_will_be_sunny_all_day_on_sunday_4 THEN say it_will_be_sunny_all_day_on_sunday
+    support: 11
+    probability: 0.7942
+    source: compiled
+    evidence:
+      - star-303#2
+  - rule: IF customer i_want_tomorrows_weather_in_san_fran, after it_will_be_cloudy_all_day_on_sunday THEN say it_will_be_partly_cloudy_all_day_5
+    support: 8
+    probability: 0.6188
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2092
+    source: compiled
+    evidence:
+      - star-1462#4
+  - rule: IF customer i_want_tomorrows_weather_in_san_fran, after is_there_anything_else_that_i_can THEN say it_will_be_sunny_all_day_on_monday_3
+    support: 54
+    probability: 0.6485
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.1799
+      thank_you_and_goodbye: 0.1183
+    source: compiled
+    evidence:
+      - star-2061#3
+      - star-2835#3
   - rule: IF customer alright_when_will_it_rain THEN say it_will_be_partly_cloudy_all_day_5
     support: 5
     probability: 1.0
@@ -2069,9 +3642,20 @@ rules:
       - star-252#3
       - star-507#0
       - star-534#3
+  - rule: IF customer alright_when_will_it_rain, after it_will_be_cloudy_all_day_on_monday THEN say it_will_be_cloudy_all_day_on_monday
+    support: 9
+    probability: 0.6089
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2026
+      thank_you_and_goodbye: 0.1416
+    source: compiled
+    evidence:
+      - star-252#3
   - rule: IF customer alright_when_will_it_rain, after it_will_be_sunny_all_day_on_sunday THEN say it_will_be_cloudy_all_day_on_thursday
-    support: 2
-    probability: 1.0
+    support: 11
+    probability: 0.6872
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1831
     source: compiled
     evidence:
       - star-534#3
@@ -2084,6 +3668,15 @@ rules:
       - star-501#4
       - star-529#3
       - star-621#2
+  - rule: IF customer hi_what_s_the_weather_like_tomorrow_sat, after for_what_day_would_you_like_the_weather THEN say it_will_be_sunny_all_day_on_sunday_4
+    support: 23
+    probability: 0.6982
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.1503
+      it_will_be_cloudy_all_day_on_wednesday: 0.1024
+    source: compiled
+    evidence:
+      - star-2940#1
   - rule: IF customer detroit_please THEN say it_will_be_partly_cloudy_all_day_6
     support: 5
     probability: 1.0
@@ -2093,13 +3686,25 @@ rules:
       - star-520#2
       - star-1105#1
   - rule: IF customer detroit_please, after for_what_location_would_you_like_the_weather THEN say it_will_be_raining_all_day_on_wednesday
-    support: 3
-    probability: 1.0
+    support: 15
+    probability: 0.5962
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.2032
+      it_will_be_cloudy_all_day_on_wednesday: 0.17
     source: compiled
     evidence:
       - star-305#2
       - star-1105#1
       - star-3657#2
+  - rule: IF customer detroit_please, after for_what_day_would_you_like_the_weather THEN say it_will_be_sunny_all_day_on_sunday_8
+    support: 23
+    probability: 0.6982
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.1503
+      it_will_be_cloudy_all_day_on_wednesday: 0.1024
+    source: compiled
+    evidence:
+      - star-520#2
   - rule: IF customer i_need_the_weather_forecast_for_monday THEN say it_will_be_raining_all_day_on_tuesday
     support: 4
     probability: 0.6667
@@ -2110,14 +3715,35 @@ rules:
       - star-55#1
       - star-1930#1
       - star-1930#4
-  - rule: IF customer i_need_the_weather_forecast_for_monday, after hello_how_can_i_help THEN say it_will_be_partly_cloudy_all_day
-    support: 2
-    probability: 1.0
+  - rule: IF customer i_need_the_weather_forecast_for_monday, after hello_how_can_i_help THEN say it_will_be_sunny_all_day_on_tuesday
+    support: 32
+    probability: 0.3428
+    alternatives:
+      it_will_be_partly_cloudy_all_day: 0.3272
+      it_will_be_partly_cloudy_all_day_7: 0.1884
+      it_will_be_cloudy_all_day_on_wednesday: 0.1006
     source: compiled
     evidence:
       - star-55#1
       - star-1930#1
       - star-2839#1
+  - rule: IF customer i_need_the_weather_forecast_for_monday, after is_there_anything_else_that_i_can THEN say it_will_be_sunny_all_day_on_friday_3
+    support: 52
+    probability: 0.6083
+    alternatives:
+      thank_you_and_goodbye: 0.1431
+      it_will_be_cloudy_all_day_on_wednesday: 0.1169
+    source: compiled
+    evidence:
+      - star-1930#4
+  - rule: IF customer i_need_the_weather_forecast_for_monday, after it_will_be_sunny_all_day_on_monday_2 THEN say it_will_be_snowing_all_day_on_sunday_2
+    support: 6
+    probability: 0.5918
+    alternatives:
+      thank_you_and_goodbye: 0.1282
+    source: compiled
+    evidence:
+      - star-3847#2
   - rule: IF customer what_would_the_weather_be_like_in_los THEN say it_will_be_sunny_all_day_on_tuesday_2
     support: 6
     probability: 0.75
@@ -2128,6 +3754,29 @@ rules:
       - star-659#4
       - star-1295#1
       - star-1774#0
+  - rule: IF customer what_would_the_weather_be_like_in_los, after is_there_anything_else_that_i_can THEN say it_will_be_cloudy_all_day_on_thursday
+    support: 54
+    probability: 0.6646
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.1773
+      thank_you_and_goodbye: 0.1201
+    source: compiled
+    evidence:
+      - star-659#4
+  - rule: IF customer what_would_the_weather_be_like_in_los, after it_will_be_sunny_all_day_on_sunday_8 THEN say it_will_be_snowing_all_day_on_tuesday
+    support: 2
+    probability: 0.4547
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.3724
+    source: compiled
+    evidence:
+      - star-2975#1
+  - rule: IF customer what_would_the_weather_be_like_in_los, after it_will_be_sunny_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_sunday_6
+    support: 13
+    probability: 0.7839
+    source: compiled
+    evidence:
+      - star-4829#1
   - rule: IF customer thanks_have_a_great_day THEN say thank_you_and_goodbye
     support: 4
     probability: 0.5714
@@ -2146,6 +3795,30 @@ rules:
       - star-307#2
       - star-307#3
       - star-309#3
+  - rule: IF customer oh_wow_what_about_in_chicago, after it_will_be_raining_all_day_on_sunday THEN say i_am_sorry_i_don_t_quite_understand
+    support: 3
+    probability: 0.4642
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.2583
+    source: compiled
+    evidence:
+      - star-307#2
+  - rule: IF customer oh_wow_what_about_in_chicago, after it_will_be_sunny_all_day_on_sunday_5 THEN say it_will_be_sunny_all_day_on_sunday_2
+    support: 6
+    probability: 0.5401
+    alternatives:
+      thank_you_and_goodbye: 0.2691
+    source: compiled
+    evidence:
+      - star-309#3
+  - rule: IF customer oh_wow_what_about_in_chicago, after it_will_be_sunny_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_sunday
+    support: 10
+    probability: 0.5529
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1934
+    source: compiled
+    evidence:
+      - star-2934#3
   - rule: IF customer i_want_to_know_the_weather_in_detroit THEN say for_what_location_would_you_like_the_weather
     support: 3
     probability: 1.0
@@ -2163,13 +3836,29 @@ rules:
       - star-916#3
       - star-1462#3
   - rule: IF customer could_you_compare_the_weather_in_chicago, after is_there_anything_else_that_i_can THEN say it_will_be_cloudy_all_day_on_sunday
-    support: 3
-    probability: 1.0
+    support: 52
+    probability: 0.8147
+    alternatives:
+      thank_you_and_goodbye: 0.1222
     source: compiled
     evidence:
       - star-916#3
       - star-1462#3
       - star-4639#3
+  - rule: IF customer could_you_compare_the_weather_in_chicago, after thank_you_and_goodbye THEN say it_will_be_cloudy_all_day_on_tuesday
+    support: 9
+    probability: 0.8829
+    source: compiled
+    evidence:
+      - star-2540#3
+  - rule: IF customer could_you_compare_the_weather_in_chicago, after it_will_be_sunny_all_day_on_monday THEN say it_will_be_cloudy_all_day_on_saturday_2
+    support: 9
+    probability: 0.6166
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2669
+    source: compiled
+    evidence:
+      - star-2771#3
   - rule: IF customer how_does_tomorrow_s_weather_compare_to_san THEN say it_will_be_sunny_all_day_on_sunday_7
     support: 6
     probability: 1.0
@@ -2179,8 +3868,11 @@ rules:
       - star-3288#3
       - star-3592#3
   - rule: IF customer how_does_tomorrow_s_weather_compare_to_san, after is_there_anything_else_that_i_can THEN say it_will_be_sunny_all_day_on_monday
-    support: 2
-    probability: 1.0
+    support: 53
+    probability: 0.6883
+    alternatives:
+      it_will_be_sunny_all_day_on_tuesday_4: 0.1526
+      thank_you_and_goodbye: 0.1118
     source: compiled
     evidence:
       - star-3592#3
@@ -2196,6 +3888,22 @@ rules:
       - star-258#3
       - star-329#0
       - star-823#0
+  - rule: IF customer what_will_the_weather_be_there_on_thursday, after it_will_be_partly_cloudy_all_day_3 THEN say it_will_be_raining_all_day_on_sunday
+    support: 6
+    probability: 0.7231
+    source: compiled
+    evidence:
+      - star-258#3
+  - rule: IF customer what_will_the_weather_be_there_on_thursday, after it_will_be_sunny_all_day_on_friday_2 THEN say it_will_be_cloudy_all_day_on_thursday_2
+    support: 2
+    probability: 0.3616
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.3401
+      thank_you_and_goodbye: 0.1336
+      is_there_anything_else_that_i_can: 0.1084
+    source: compiled
+    evidence:
+      - star-4864#2
   - rule: IF customer hello_what_is_the_weather_going THEN say it_will_be_cloudy_all_day_on_monday
     support: 4
     probability: 0.6667
@@ -2206,6 +3914,24 @@ rules:
       - star-323#3
       - star-580#3
       - star-1462#0
+  - rule: IF customer hello_what_is_the_weather_going, after is_there_anything_else_that_i_can THEN say it_will_be_snowing_all_day_on_tuesday_2
+    support: 52
+    probability: 0.4667
+    alternatives:
+      it_will_be_raining_all_day_on_monday_2: 0.2508
+      it_will_be_cloudy_all_day_on_wednesday: 0.1535
+      thank_you_and_goodbye: 0.1039
+    source: compiled
+    evidence:
+      - star-580#3
+  - rule: IF customer hello_what_is_the_weather_going, after hello_how_can_i_help THEN say it_will_be_snowing_all_day_on_friday
+    support: 32
+    probability: 0.5684
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.32
+    source: compiled
+    evidence:
+      - star-4711#1
   - rule: IF customer omg_pittsburgh_rules_ok_thats_it_for_now THEN say thank_you_and_goodbye
     support: 3
     probability: 0.6
@@ -2216,6 +3942,24 @@ rules:
       - star-278#4
       - star-303#4
       - star-529#4
+  - rule: IF customer omg_pittsburgh_rules_ok_thats_it_for_now, after it_will_be_snowing_all_day_on_tuesday THEN say is_there_anything_else_that_i_can
+    support: 5
+    probability: 0.5167
+    alternatives:
+      thank_you_and_goodbye: 0.3132
+      it_will_be_sunny_all_day_on_sunday: 0.1185
+    source: compiled
+    evidence:
+      - star-529#4
+  - rule: IF customer omg_pittsburgh_rules_ok_thats_it_for_now, after it_will_be_partly_cloudy_all_day_4 THEN say is_there_anything_else_that_i_can
+    support: 3
+    probability: 0.4534
+    alternatives:
+      thank_you_and_goodbye: 0.2969
+      it_will_be_sunny_all_day_on_sunday: 0.1428
+    source: compiled
+    evidence:
+      - star-644#4
   - rule: IF customer damn_it_thank_you_for_your_help THEN say is_there_anything_else_that_i_can
     support: 3
     probability: 0.5
@@ -2226,6 +3970,32 @@ rules:
       - star-848#4
       - star-1930#5
       - star-2115#5
+  - rule: IF customer damn_it_thank_you_for_your_help, after it_will_be_sunny_all_day_on_friday_3 THEN say thank_you_and_goodbye
+    support: 6
+    probability: 0.5518
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2847
+      it_will_be_sunny_all_day_on_sunday: 0.1396
+    source: compiled
+    evidence:
+      - star-1930#5
+  - rule: IF customer damn_it_thank_you_for_your_help, after unfortunately_there_are_no_forecasts_that_match THEN say thank_you_and_goodbye
+    support: 5
+    probability: 0.5553
+    alternatives:
+      is_there_anything_else_that_i_can: 0.227
+    source: compiled
+    evidence:
+      - star-2115#5
+  - rule: IF customer damn_it_thank_you_for_your_help, after it_will_be_snowing_all_day_on_tuesday_2 THEN say thank_you_and_goodbye
+    support: 6
+    probability: 0.6574
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2186
+      it_will_be_sunny_all_day_on_sunday: 0.124
+    source: compiled
+    evidence:
+      - star-3768#5
   - rule: IF customer thank_you_very_much THEN say is_there_anything_else_that_i_can
     support: 3
     probability: 0.5
@@ -2236,6 +4006,14 @@ rules:
       - star-25#4
       - star-497#4
       - star-523#4
+  - rule: IF customer thank_you_very_much, after it_will_be_sunny_all_day_on_friday_2 THEN say thank_you_and_goodbye
+    support: 7
+    probability: 0.5133
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3775
+    source: compiled
+    evidence:
+      - star-25#4
   - rule: IF customer no_thank_you_have_a_nice_day THEN say thank_you_and_goodbye
     support: 4
     probability: 1.0
@@ -2252,6 +4030,48 @@ rules:
       - star-534#2
       - star-1082#1
       - star-1387#1
+  - rule: IF customer oh_my_god_that_s_awful_can, after it_will_be_raining_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_sunday
+    support: 9
+    probability: 0.5679
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2422
+    source: compiled
+    evidence:
+      - star-534#2
+  - rule: IF customer oh_my_god_that_s_awful_can, after it_will_be_sunny_all_day_on_monday THEN say it_will_be_sunny_all_day_on_friday_3
+    support: 7
+    probability: 0.5396
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3011
+    source: compiled
+    evidence:
+      - star-1387#1
+  - rule: IF customer oh_my_god_that_s_awful_can, after it_will_be_sunny_all_day_on_tuesday THEN say it_will_be_snowing_all_day_on_saturday
+    support: 2
+    probability: 0.5032
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.2672
+      is_there_anything_else_that_i_can: 0.1024
+    source: compiled
+    evidence:
+      - star-1516#1
+  - rule: IF customer oh_my_god_that_s_awful_can, after it_will_be_partly_cloudy_all_day_2 THEN say it_will_be_sunny_all_day_on_friday
+    support: 7
+    probability: 0.6531
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1345
+    source: compiled
+    evidence:
+      - star-3633#3
+  - rule: IF customer oh_my_god_that_s_awful_can, after it_will_be_cloudy_all_day_on_sunday THEN say is_there_anything_else_that_i_can
+    support: 7
+    probability: 0.4364
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.2629
+      it_will_be_sunny_all_day_on_tuesday_4: 0.2514
+    source: compiled
+    evidence:
+      - star-3668#2
   - rule: IF customer los_angeles_on_friday_please THEN say it_will_be_cloudy_all_day_on_friday_2
     support: 4
     probability: 1.0
@@ -2260,6 +4080,29 @@ rules:
       - star-285#3
       - star-325#1
       - star-327#4
+  - rule: IF customer los_angeles_on_friday_please, after it_will_be_sunny_all_day_on_friday_3 THEN say it_will_be_sunny_all_day_on_sunday_5
+    support: 8
+    probability: 0.6823
+    alternatives:
+      thank_you_and_goodbye: 0.1387
+    source: compiled
+    evidence:
+      - star-325#1
+  - rule: IF customer los_angeles_on_friday_please, after for_what_day_would_you_like_the_weather THEN say it_will_be_sunny_all_day_on_sunday_8
+    support: 22
+    probability: 0.6925
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday_3: 0.223
+    source: compiled
+    evidence:
+      - star-327#4
+      - star-4798#1
+  - rule: IF customer los_angeles_on_friday_please, after it_will_be_sunny_all_day_on_saturday THEN say it_will_be_sunny_all_day_on_thursday_3
+    support: 10
+    probability: 0.7699
+    source: compiled
+    evidence:
+      - star-4802#4
   - rule: IF customer when_is_the_weather_supposed_to_be_nice THEN say it_will_be_cloudy_all_day_on_sunday
     support: 4
     probability: 0.6667
@@ -2270,6 +4113,32 @@ rules:
       - star-819#2
       - star-1082#2
       - star-1516#4
+  - rule: IF customer when_is_the_weather_supposed_to_be_nice, after it_will_be_snowing_all_day_on_tuesday_2 THEN say it_will_be_raining_all_day_on_sunday
+    support: 6
+    probability: 0.6013
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2331
+      thank_you_and_goodbye: 0.1656
+    source: compiled
+    evidence:
+      - star-819#2
+  - rule: IF customer when_is_the_weather_supposed_to_be_nice, after it_will_be_raining_all_day_on_wednesday THEN say it_will_be_sunny_all_day_on_sunday_6
+    support: 10
+    probability: 0.5549
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3519
+    source: compiled
+    evidence:
+      - star-1082#2
+      - star-4859#1
+  - rule: IF customer when_is_the_weather_supposed_to_be_nice, after hello_how_can_i_help THEN say it_will_be_sunny_all_day_on_tuesday_2
+    support: 32
+    probability: 0.7777
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.1038
+    source: compiled
+    evidence:
+      - star-4843#1
   - rule: IF customer thanks_thats_everything THEN say thank_you_and_goodbye
     support: 5
     probability: 1.0
@@ -2298,20 +4167,40 @@ rules:
       - star-30#1
       - star-55#4
   - rule: IF unknown, after for_what_day_would_you_like_the_weather THEN say it_will_be_raining_all_day_on_sunday
-    support: 3
-    probability: 1.0
+    support: 30
+    probability: 0.6913
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1147
     source: compiled
     evidence:
       - star-276#1
       - star-307#4
       - star-4678#4
-  - rule: IF unknown, after it_will_be_sunny_all_day_on_tuesday THEN say i_am_sorry_i_don_t_quite_understand
-    support: 2
-    probability: 0.5
+  - rule: IF unknown, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 9
+    probability: 0.328
     alternatives:
-      is_there_anything_else_that_i_can: 0.5
+      is_there_anything_else_that_i_can: 0.2975
+      it_will_be_sunny_all_day_on_saturday: 0.2869
     source: compiled
     evidence:
-      - star-3607#2
-      - star-3774#2
-      - star-3847#5
+      - star-507#5
+      - star-1516#3
+      - star-4688#3
+  - rule: IF unknown, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 44
+    probability: 0.4059
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.3286
+    source: compiled
+    evidence:
+      - star-1761#5
+  - rule: IF unknown, after it_will_be_partly_cloudy_all_day_5 THEN say it_will_be_sunny_all_day_on_sunday_4
+    support: 15
+    probability: 0.2946
+    alternatives:
+      thank_you_and_goodbye: 0.2832
+      is_there_anything_else_that_i_can: 0.2552
+    source: compiled
+    evidence:
+      - star-2358#3
