@@ -99,6 +99,10 @@ def product_choices(counts, params, families: dict | None = None) -> dict:
             for f in ranked[1 : 1 + params.max_alternatives]
             if score[f] >= params.min_alternative
         )
+        if params.plugin_alternatives:  # the rarer answers too, for a scoring plugin to choose from (as replay.decide)
+            listed = {best} | {families.get(a, a) for a, _ in alternatives}
+            extra = tuple((_said_most(f, seen, members), round(score[f], 4)) for f in ranked[1:] if f not in listed)
+            alternatives += extra[: max(0, params.plugin_alternatives - len(alternatives))]
         out[(key, previous)] = RuleChoice(_said_most(best, seen, members), support, round(score[best], 4), alternatives)
     return out
 

@@ -40,6 +40,13 @@ def test_a_pair_seen_once_is_answered_by_what_both_halves_say():
     assert 0 < choice.probability <= 1 and sum(p for _, p in choice.alternatives) + choice.probability <= 1 + 1e-9
 
 
+def test_a_scoring_plugin_gets_the_rarer_answers_too():
+    plain = product_choices(_counts(BANK), CompileParams(min_alternative=0.5))[("a_number", "ask_account")]
+    wide = product_choices(_counts(BANK), CompileParams(min_alternative=0.5, plugin_alternatives=3))
+    listed = [a for a, _ in wide[("a_number", "ask_account")].alternatives]
+    assert plain.alternatives == () and "ask_date_of_birth" in listed and "ask_pin" not in listed
+
+
 def test_a_pair_seen_often_keeps_its_own_answer():
     pairs = dict(BANK)
     pairs[("a_number", "ask_account")] = {"ask_date_of_birth": 40}
