@@ -78,8 +78,10 @@ PARAMETERS = (
     "max_mean_distance",
     "sample_size",
     "representation",
+    "after_choice",
+    "count_as",
 )
-TEXT_PARAMETERS = ("pairs", "examples", "rules", "seeding", "representation", "cut")
+TEXT_PARAMETERS = ("pairs", "examples", "rules", "seeding", "representation", "cut", "after_choice", "count_as")
 SWITCHES = ("after_rules", "answer_families", "topic_rule_check")  # departures that are off by default
 
 

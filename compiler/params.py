@@ -22,6 +22,7 @@ PAIRS = ("agent", "all")
 RULES = ("smoothed", "argmax")
 EXAMPLES = ("typical", "covering")
 AFTER_CHOICES = ("counts", "product")
+COUNT_AS = ("clusters", "heard")
 REPRESENTATIONS = ("ngram", "embedding", "ngram+embedding")
 CUTS = ("dynamic", "height")
 # SpeechClusteringParams.cut_height per representation of the clustered vectors: the middle of the heights at which
@@ -145,6 +146,10 @@ class CompileParams:
     # action) alone, or "product", the customer action's and the previous action's replies combined and the pair's
     # own over them (compiler.after_choice): most pairs of a large human corpus are seen once or twice
     after_choice: str = "counts"
+    # which customer action a training turn's reply counts under when the rules are counted: the speech cluster the
+    # turn was put in ("clusters", the thesis), or the action the rule set's own matcher places it on ("heard"), as
+    # the runtime will place a turn like it (stages.rules); on STAR's bank domain the two agree on 76% of the turns
+    count_as: str = "clusters"
     # agent actions of one topic (or none) that are one template with other values ("it will be sunny ... in detroit",
     # "it will be raining ... in chicago": what a database said) count together when a rule is chosen
     # (compiler.answer_families), with at most this share of their words different; False: the thesis
@@ -186,6 +191,7 @@ class CompileParams:
         _check(
             self.after_choice in AFTER_CHOICES, "after_choice", self.after_choice, " or ".join(map(repr, AFTER_CHOICES))
         )
+        _check(self.count_as in COUNT_AS, "count_as", self.count_as, " or ".join(map(repr, COUNT_AS)))
         _check(self.examples in EXAMPLES, "examples", self.examples, " or ".join(map(repr, EXAMPLES)))
         _check(0 < self.family_distance < 1, "family_distance", self.family_distance, "a share of words in (0, 1)")
         _check(self.max_examples >= 1, "max_examples", self.max_examples, ">= 1")
@@ -203,6 +209,8 @@ class CompileParams:
             del out["after_rules"]
         if self.after_choice == "counts":
             del out["after_choice"]
+        if self.count_as == "clusters":
+            del out["count_as"]
         if not self.answer_families:
             del out["answer_families"], out["family_distance"]
         if not self.topic_rule_check:
@@ -223,6 +231,7 @@ HUMAN_CORPUS = {
     "max_assign_distance": 0.8,
     "after_rules": True,
     "after_choice": "product",
+    "count_as": "heard",
     "answer_families": True,
     "topic_rule_check": True,
 }

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from collections import Counter, defaultdict
 from collections.abc import Iterator
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Protocol
 
 from .params import CompileParams
@@ -93,6 +93,27 @@ class ReplyCounts:
     # or a reply in no speech cluster), as the runtime has it after ``agent_did(None)``
     by_previous: dict = field(default_factory=lambda: defaultdict(Counter))
     evidence_by_previous: dict = field(default_factory=lambda: defaultdict(list))
+
+
+def heard_sequences(sequences, interpreter, unknown: str) -> list[Sequence]:
+    """``sequences`` with each spoken customer turn's action the one ``interpreter``'s matcher places it on
+    (``unknown``: none is similar enough), not its speech cluster.
+
+    The rules are counted from the corpus and applied to what the runtime's matcher makes of a turn; the matcher
+    (nearest centroid of the kept examples) and the clustering (average linkage over a sample, the rest assigned)
+    do not always agree: on STAR's bank domain with ``--preset human`` on 76% of the customer turns.  Counted as
+    heard, a rule's replies are those its condition will meet.
+    """
+    out = []
+    for seq in sequences:
+        exchanges = []
+        for ex in seq.exchanges:
+            if ex.text:
+                hearing = interpreter.hearing(ex.text)
+                ex = replace(ex, customer=hearing.ranked[0][0] if hearing.understood else unknown)
+            exchanges.append(ex)
+        out.append(replace(seq, exchanges=tuple(exchanges)))
+    return out
 
 
 def replies_counted(workers, sequences, tracker: TopicTracker, evidence: int = 0) -> ReplyCounts:

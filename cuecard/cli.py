@@ -215,8 +215,8 @@ def _add_tuning(p):
         "--preset",
         choices=tuple(PRESETS),
         help="'human': the departures measured on human corpora (--no-topic-words --max-assign-distance 0.8 "
-        "--after-rules --after-choice product --answer-families --topic-rule-check; a value given too, such as "
-        "--max-assign-distance, wins); 'thesis' (default): the thesis's method",
+        "--after-rules --after-choice product --count-as heard --answer-families --topic-rule-check; a value given "
+        "too, such as --max-assign-distance, wins); 'thesis' (default): the thesis's method",
     )
     tuning.add_argument(
         "--min-cluster-size",
@@ -301,6 +301,13 @@ def _add_tuning(p):
         help="how an after rule's answer is chosen: from the replies seen after the pair alone (counts, the "
         "default), or from the customer action's and the previous action's replies combined, the pair's own "
         "over them (product); with --after-rules",
+    )
+    tuning.add_argument(
+        "--count-as",
+        dest="count_as",
+        choices=("clusters", "heard"),
+        help="which customer action a training turn's reply counts under: its speech cluster (clusters, the "
+        "default, the thesis) or the action the rule set's matcher places it on, as the runtime will (heard)",
     )
     tuning.add_argument(
         "--answer-families",
@@ -607,6 +614,7 @@ COMPILE_OPTIONS = (
     "topic_words",
     "after_rules",
     "after_choice",
+    "count_as",
     "answer_families",
     "family_distance",
     "topic_rule_check",

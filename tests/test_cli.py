@@ -213,7 +213,7 @@ def test_compile_preset_human_writes_the_departures_for_human_corpora(tmp_path):
     assert result.returncode == 0, result.stderr
     params = dict(load(str(out)).compiled)["params"]
     assert params["topic_words"] is False and params["after_rules"] is True and params["answer_families"] is True
-    assert params["after_choice"] == "product"
+    assert params["after_choice"] == "product" and params["count_as"] == "heard"
     assert params["speech"]["max_assign_distance"] == 0.7 != HUMAN_CORPUS["max_assign_distance"]  # given: it wins
     assert any(r.condition("after") for r in load(str(out)).rules)
     bad = cuecard("compile", sample, "-o", str(tmp_path / "b.yaml"), "--preset", "people")

@@ -15,6 +15,10 @@ estimator's mistakes out of what the rules learn.  Measured
 topic's own answer 60% -> 70% and 54% -> 67%; oracle-topic on ambiguous turns
 31% -> 35%.
 
+With ``count_as="heard"`` (a departure for human corpora) a training turn counts under the customer action the
+rule set's own matcher places it on rather than its speech cluster: the runtime applies the rules to what the
+matcher makes of a turn, and on long, varied human turns the two often differ (:func:`..replay.heard_sequences`).
+
 So a topic's rule says one of the topic's own actions, or there is none (the
 rule without the topic answers).  With ``topic_rule_check`` (a departure for
 human corpora) it is also kept only where, replayed without hindsight, under
@@ -46,7 +50,7 @@ from cuecard.runtime.vectorizer import UtteranceVectorizer
 from ..after_choice import product_choices
 from ..answer_families import answer_families
 from ..example_cleaning import clean_examples
-from ..replay import EstimatorTracker, RuleChoice, decide, replies_counted
+from ..replay import EstimatorTracker, RuleChoice, decide, heard_sequences, replies_counted
 from ..reply_model import ReplyModel
 from ..state import CompileState
 
@@ -56,7 +60,10 @@ def rules(state: CompileState) -> CompileState:
     members = {a: t.id for t in draft.topics for a in t.actions}
     interpreter = Interpreter(draft, scorers=[], fitted=fit_ruleset(draft, like=state.fitted))
     tracker = EstimatorTracker(interpreter, hindsight=members)
-    counts = replies_counted(state.workers, state.sequences, tracker, evidence=params.evidence)
+    sequences = state.sequences
+    if params.count_as == "heard":
+        sequences = heard_sequences(sequences, interpreter, UNKNOWN)
+    counts = replies_counted(state.workers, sequences, tracker, evidence=params.evidence)
     model = ReplyModel.fit(counts.by_topic, answer_contexts(state), members) if params.rules == "smoothed" else None
     found = []
     families = None
@@ -66,7 +73,7 @@ def rules(state: CompileState) -> CompileState:
     # the replies under the topic the runtime would have been in (no hindsight): what a topic's rule must beat
     as_heard = None
     if params.topic_rule_check:
-        as_heard = replies_counted(state.workers, state.sequences, EstimatorTracker(interpreter)).by_topic
+        as_heard = replies_counted(state.workers, sequences, EstimatorTracker(interpreter)).by_topic
     keys = [a.id for a in draft.actions if a.role == "customer"] + [SILENCE, UNKNOWN]
     for key in keys:
         base = decide(counts.overall.get(key, {}), params, families)
