@@ -37,6 +37,7 @@ compiled:
     rules: smoothed
     after_rules: true
     after_choice: product
+    count_as: heard
     answer_families: true
     family_distance: 0.3
     topic_rule_check: true
@@ -54,7 +55,7 @@ compiled:
     customer_clustered: 0.9974
     agent_clustered: 0.9909
     topics: 10
-    rules: 850
+    rules: 849
 matcher:
   threshold: 0.2
   keyword_weight: 0.5
@@ -910,16 +911,6 @@ actions:
     examples:
       - Hi. Can you help me find an inexpensive restaurant on the West side of town?
       - Hi Can you help me find a restauant in the west side of the city?>
-  i_m_looking_for_a_restaurant_that_serves:
-    role: customer
-    says: I'm looking for a restaurant that serves international food.
-    size: 11
-    examples:
-      - I'm looking for a restaurant that serves international food.
-      - I am looking for a restaurant that serves international food!
-      - Hello, I am looking for a restaurant that serves international food.
-      - Find me expensive restaurant that serves international food.
-      - Is there a restaurant that serves international food? Can you give me the address?
   looking_for_a_restaurant_in_the_expensive_price:
     role: customer
     says: looking for a restaurant in the expensive price range
@@ -957,12 +948,6 @@ actions:
       - I want to find an expensive restaurant in the south part of town. What is the address and phone number?
       - I would like to find an expensive restaurant in the south part of town.
       - I want to find an expensive restaurant serving christmas food.
-  i_m_looking_for_an_austrian_restaurant:
-    role: customer
-    says: I'm looking for an austrian restaurant.
-    size: 11
-    examples:
-      - I'm looking for an austrian restaurant.
   how_about_thai_food:
     role: customer
     says: How about thai food?
@@ -1143,18 +1128,15 @@ actions:
       - I don't care. Either one is fine.
       - Either one is fine.
       - I don't have a preference. Either one is fine.
-  i_need_an_expensive_restaurant:
+  i_am_looking_for_a_restaurant_2:
     role: customer
-    says: I need an expensive restaurant
+    says: I am looking for a restaurant in the south part of town that serves Jamaican food.
     size: 9
     examples:
-      - I need an expensive restaurant
-  what_part_of_town:
-    role: customer
-    says: What part of town is that in?
-    size: 9
-    examples:
-      - What part of town is that in?
+      - I am looking for a restaurant in the south part of town that serves Jamaican food.
+      - I would like a restaurant in the south part of town that serves jamaican food
+      - I am looking for a restaurant in the south part of town that serves Portuguese food.
+      - I would like a restaurant in the south part of town that serves italian food
   i_am_looking_for_a_cheap_restaurant_3:
     role: customer
     says: I am looking for a cheap restaurant in the east part of town.
@@ -1289,13 +1271,6 @@ actions:
       - I would like a cheap restaurant in the west part of town
       - I would like a restaurant in the west part of town that serves international food
       - I would like a European restaurant in the west part of town, please.
-  i_want_something_cheap_in_the_west_part:
-    role: customer
-    says: I want something cheap in the west part of town.
-    size: 8
-    examples:
-      - I want something cheap in the west part of town.
-      - I'm looking for something cheap in the south part of town.
   that_sounds_good_thank:
     role: customer
     says: That sounds good. Thank you.
@@ -1355,6 +1330,14 @@ actions:
     size: 7
     examples:
       - Which part of town it is in ?
+  hi_i_m_trying_to_find_a_restaurant:
+    role: customer
+    says: Hi. I'm trying to find a restaurant that serves Welsh food. Can you help me?
+    size: 7
+    examples:
+      - Hi. I'm trying to find a restaurant that serves Welsh food. Can you help me?
+      - Hi. I'm trying to find a restaurant that serves Danish food.
+      - Hello. I'm trying to find an inexpensive restaurant that serves Moroccan food. Can you help me?
   i_am_looking_for_a_restaurant_3:
     role: customer
     says: I am looking for a restaurant in the west side of town.
@@ -1474,12 +1457,6 @@ actions:
     size: 7
     examples:
       - and also postcode please?
-  european_please:
-    role: customer
-    says: European, please.
-    size: 7
-    examples:
-      - European, please.
   nope_that_ll_do_it_thank:
     role: customer
     says: Nope, that'll do it, thank you for your help.
@@ -1522,6 +1499,15 @@ actions:
     examples:
       - You too!
       - Thanks! You too!
+  no_any_price_range_is_fine:
+    role: customer
+    says: No, any price range is fine.
+    size: 6
+    examples:
+      - No, any price range is fine.
+      - Any price range is fine.
+      - No, any price range is fine. Can you recommend one of the restaurants?
+      - No, any price range is fine. I would just like to know the address and price range of one of the restaurants.
   i_would_like_a_restaurant_that_serves_brazilian:
     role: customer
     says: I would like a restaurant that serves brazilian food
@@ -1531,13 +1517,6 @@ actions:
       - I would like a moderately priced restaurant that serves brazilian food
       - I am looking for a restaurant in the north part of town that serves brazilian food.
       - Hello, I am looking for a restaurant in the centre of town that serves Brazilian food.
-  i_want_an_expensive_restaurant_and_serves:
-    role: customer
-    says: I want an expensive restaurant and serves european food. What is the phone number?
-    size: 6
-    examples:
-      - I want an expensive restaurant and serves european food. What is the phone number?
-      - I want an expensive restaurant and serves danish food.
   i_m_looking_for_a_moderately_priced_restaurant_2:
     role: customer
     says: I'm looking for a moderately priced restaurant.
@@ -1549,13 +1528,6 @@ actions:
       - I'm looking for a moderately priced restaurant serving cuban food.
       - I'm looking for a moderately priced Japanese restaurant.
       - I'm looking for a moderately priced polish food restaurant.
-  could_you_recommend_an_indian_restaurant:
-    role: customer
-    says: Could you recommend an Indian restaurant in the same price range?
-    size: 6
-    examples:
-      - Could you recommend an Indian restaurant in the same price range?
-      - Is there any other indian restaurants in the same price range?
   is_there_another_one:
     role: customer
     says: is there another one as well?
@@ -1595,12 +1567,6 @@ actions:
       - Can you tell me what type of food they serve?
       - can you tell me what type of food they serve and give me the phone number?
       - Can you tell me what kind of food they serve?
-  'no':
-    role: customer
-    says: No.
-    size: 5
-    examples:
-      - 'no'
   thanks_goodbye:
     role: customer
     says: Thanks, goodbye.
@@ -1746,13 +1712,6 @@ actions:
     size: 5
     examples:
       - What ids the address and phone number?
-  please_provide_a_phone_number_for_one:
-    role: customer
-    says: Please provide a phone number for one of the restaurants.
-    size: 5
-    examples:
-      - Please provide a phone number for one of the restaurants.
-      - Could I have the phone number for one of the restaurants?
   thank_you_goodbye_2:
     role: agent
     says: Thank you, goodbye.
@@ -2038,14 +1997,6 @@ actions:
       - chiquito restaurant bar is an expensive restaurant on the south part of town, their address is 2G Cambridge Leisure Park Cherry Hinton Road Cherry Hinton
       - chiquito restaurant bar serves mexican food in the expensive price range and in south. it is located at 2G cambridge leisure park cherry hinton road cherry hinton. Is there anything else I can help you with?
       - There address is 2G Cambridge Leisure Park Cherry Hinton Road Cherry Hinton, it there anything else I can help you with?
-  there_are_no_caribbean_restaurants_would:
-    role: agent
-    says: There are no Caribbean restaurants. Would you like something else?
-    size: 17
-    examples:
-      - There are no Caribbean restaurants. Would you like something else?
-      - There are no Caribbean restaurants in the south of town. Would you like something else?
-      - There are no moderately priced Caribbean restaurants. Would you like something different?
   da_vinci_pizzeria_is_located_at_20_milton:
     role: agent
     says: da vinci pizzeria is located at 20 milton road chesterton and the phone number is 01223 351707.
@@ -2431,6 +2382,12 @@ actions:
     examples:
       - Thank you for choosing our system. Good bye
       - Thank you for choosing our system. Goodbye
+  i_m_sorry_there_are_no_restaurants:
+    role: agent
+    says: I'm sorry. There are no restaurants that serve fusion food in your area.
+    size: 13
+    examples:
+      - I'm sorry. There are no restaurants that serve fusion food in your area.
   yu_garden_is_a_chinese_restaurant:
     role: agent
     says: Yu Garden is a Chinese restaurant in the east part of town.
@@ -2550,18 +2507,6 @@ actions:
     examples:
       - There are two restaurants serving Italian food in the south of town. What price range would you like?
       - There are two restaurants serving Indian food in the North part of town. What price range do you want?
-  what_area_are_you_looking:
-    role: agent
-    says: What area are you looking for?
-    size: 12
-    examples:
-      - What area are you looking for?
-      - What area of town are you looking for?
-      - There are multiple gastropub restaurants. What area are you looking for?
-      - What area are you interested in?
-      - There are five restaurants in the cheap price range that serve Italian food. What area are you looking for?
-      - What area were you looking for?
-      - What area are you interested in today?
   their_address_is_thompsons_lane_fen_ditton:
     role: agent
     says: Their address is Thompsons Lane Fen Ditton and their phone number is 01223 362525.
@@ -2824,12 +2769,6 @@ actions:
     size: 9
     examples:
       - I am sorry, there is no restaurant serving fusion food in the moderate price range. Would you like any other type of food or different price range?
-  there_are_no_restaurants_matching_your_criteria:
-    role: agent
-    says: There are no restaurants matching your criteria. Would you like to search for something else?
-    size: 9
-    examples:
-      - There are no restaurants matching your criteria. Would you like to search for something else?
   there_are_no_danish_restaurants_in_the_south:
     role: agent
     says: There are no Danish restaurants in the south.
@@ -2937,6 +2876,13 @@ actions:
     size: 9
     examples:
       - Their number is 01223 311911. Will that be all today?
+  there_are_a_lot_of_restaurants_that_serve:
+    role: agent
+    says: There are a lot of restaurants that serve British food. Do you have a specific area or price range in mind?
+    size: 9
+    examples:
+      - There are a lot of restaurants that serve British food. Do you have a specific area or price range in mind?
+      - I found 10 restaurants. Do you have a specific area or price range in mind?
   there_is_restaurant_alimentum_which_is_a_modern:
     role: agent
     says: There is restaurant alimentum which is a modern european restaurant located in the south part of town and is in the moderate price range.
@@ -2957,6 +2903,12 @@ actions:
     size: 8
     examples:
       - You're welcome. Thank you and goodbye.
+  unfortunately_there_are_no_persian_restaurants:
+    role: agent
+    says: Unfortunately there are no Persian restaurants in the city. Would you like to try a different cuisine?
+    size: 8
+    examples:
+      - Unfortunately there are no Persian restaurants in the city. Would you like to try a different cuisine?
   sitar_tandoori_is_an_expensive_indian_restaurant:
     role: agent
     says: Sitar Tandoori is an expensive indian restaurant in the east part of town.
@@ -2972,6 +2924,12 @@ actions:
       - There are three restaurants in the south part of town that serve Chinese food. What price range would you like?
       - There are three Chinese restaurants in the north part of town. What price range would you like?
       - There are three restaurants that serve Chinese food in the north part of town. Would you like me to list them?
+  there_are_two_spanish_restaurants_in_total_what:
+    role: agent
+    says: there are two spanish restaurants in total, what price range do you want ?
+    size: 8
+    examples:
+      - there are two spanish restaurants in total, what price range do you want ?
   da_vinci_pizzeria_is_in_the_north_part:
     role: agent
     says: Da Vinci Pizzeria is in the north part of town. The address is 20 Milton Road Chesterton.
@@ -3078,6 +3036,13 @@ actions:
     examples:
       - It is at 20 Milton Road Chesterton. Do you need any other information.
       - Royal spice is located at Victoria Avenue Chesterton. Do you need any other information?
+  fitzbillies_restaurant_serves_british_food:
+    role: agent
+    says: fitzbillies restaurant serves British food, is located in the centre of town and is in the expensive price range.
+    size: 8
+    examples:
+      - fitzbillies restaurant serves British food, is located in the centre of town and is in the expensive price range.
+      - Fitzbillies restaurant serves British food, is located in the center of town and is in the expensive price range.
   nandos_is_a_portuguese_restaurant_in_the_south:
     role: agent
     says: Nandos is a Portuguese restaurant in the south part of town.
@@ -3127,6 +3092,13 @@ actions:
     size: 7
     examples:
       - There is not a Caribbean restaurant in the moderate price range. Would you like a different restaurant?
+  what_is_the_price_range_you_would_prefer:
+    role: agent
+    says: What is the price range you would prefer today?
+    size: 7
+    examples:
+      - What is the price range you would prefer today?
+      - what is the price range you are looking for?
   la_raza_is_a_spanish_restaurant:
     role: agent
     says: la raza is a Spanish restaurant in the city centre that is in the cheap price range.
@@ -3241,6 +3213,12 @@ actions:
       - Have a great day and enjoy your food.
       - Thank you, have a great day and enjoy your food.
       - Have a wonderful day and enjoy your food.
+  i_found_several_restaurants_meeting:
+    role: agent
+    says: I found several restaurants meeting your criteria. Would you prefer indian, italian or british food?
+    size: 6
+    examples:
+      - I found several restaurants meeting your criteria. Would you prefer indian, italian or british food?
   thanh_binh_serves_vietnamese_food_and_is_located:
     role: agent
     says: Thanh Binh serves Vietnamese food and is located in the west part of town. Would you like more info on it?
@@ -3261,6 +3239,13 @@ actions:
     size: 6
     examples:
       - There are two restaurants serving portuguese food. Nandos in the South and Nandos in City Center. Would you like further information on either of those?
+  does_the_price_range_matter:
+    role: agent
+    says: Does the price range matter to you?
+    size: 6
+    examples:
+      - Does the price range matter to you?
+      - Does the price range matter?
   the_missing_sock_fits_your_criteria:
     role: agent
     says: The Missing Sock fits your criteria. It is on Finders Corner Newmarket Road, Postode isC.B 25, 9 A.Q
@@ -3298,6 +3283,13 @@ actions:
       - Cocum is located at 71 Castle Street City Centre and their phone number is 01223 366668. Their price range is expensive.
       - Cocum is an Indian restaurant located at 71 Castle Street City Centre, and it's phone number is 01223 366668.
       - cocum serves indian food. its address is 71 castle street city centre and the phone number is 01223 366668, is there anything else I can help you with?
+  the_address_is_40428_king_street_city_centre:
+    role: agent
+    says: The address is 40428 King Street City Centre and the phone number is 01223 518111.
+    size: 6
+    examples:
+      - The address is 40428 King Street City Centre and the phone number is 01223 518111.
+      - Yippee Noodle Bar's phone number is 01223 518111. Their address is 40428 King Street City Centre
   nandos_s_address_is_cambridge_leisure_park:
     role: agent
     says: Nandos's address is Cambridge Leisure Park Clifton Way C.B 1, 7 D.Y
@@ -3393,6 +3385,15 @@ actions:
     examples:
       - What about La Margherita? They serve Italian.
       - How about La Margherita?
+  what_part_of_town_would:
+    role: agent
+    says: What part of town would you like?
+    size: 5
+    examples:
+      - what part of town would you like?
+      - In what part of town?
+      - What part of town would you like to dine in?
+      - There are four restaurants that serve European food. What part of town would you like?
   do_you_have_any_particular_food_type:
     role: agent
     says: Do you have any particular food type in mind ?
@@ -3406,14 +3407,6 @@ actions:
     size: 5
     examples:
       - There are three Mediterranean restaurants in the centre of town. Would you prefer an expensive or a cheap restaurant?
-  there_are_two_restaurants_pizza_hut_cherry:
-    role: agent
-    says: 'There are two restaurants: Pizza Hut Cherry Hinton and Restaurant Alimentum.'
-    size: 5
-    examples:
-      - 'There are two restaurants: Pizza Hut Cherry Hinton and Restaurant Alimentum.'
-      - I have two restaurants. They are Pizza Hut Cherry Hinton and Restaurant Alimentum.
-      - There are two restaurants in the south area, Pizza Hut cherry hinton and Restaurant Alimentum which serves modern European. Would you like more information?
   the_phone_number_for_the_lucky_star:
     role: agent
     says: The phone number for The Lucky Star is 01223 244277. May I help you with anything else?
@@ -3569,7 +3562,6 @@ topics:
       - nandos_s_address_is_cambridge_leisure_park
       - the_cow_pizza_kitchen_and_bar
       - the_cambridge_lodge_restaurant_serves_european
-      - there_are_two_restaurants_pizza_hut_cherry
       - restaurant_alimentum_is_located_at_152_154_hills
       - the_river_bar_steakhouse_and_grill
       - darrys_cookhouse_and_wine_shop
@@ -3589,7 +3581,6 @@ topics:
       - nandos_s_address_is_cambridge_leisure_park
       - their_address_is_g4_cambridge_leisure_park
       - you_re_welcome_have_a_good_evening
-      - there_are_two_restaurants_pizza_hut_cherry
       - their_address_is_quayside_off_bridge_street
   lucky:
     actions:
@@ -3664,11 +3655,11 @@ topics:
       - the_address_is_3_34_saint_andrews_street
 rules:
   - rule: IF customer thank_you_goodbye THEN say thank_you_for_using_the_cambridge_restaurant
-    support: 46
-    probability: 0.1603
+    support: 45
+    probability: 0.1573
     alternatives:
-      thank_you_goodbye_2: 0.122
-      goodbye_2: 0.108
+      thank_you_goodbye_2: 0.1224
+      goodbye_2: 0.1084
     source: compiled
     evidence:
       - camrest-train-7#3
@@ -3676,47 +3667,59 @@ rules:
       - camrest-train-12#4
   - rule: IF customer thank_you_goodbye, after the_phone_number_is_01223_566388 THEN say you_re_welcome_goodbye
     support: 21
-    probability: 0.5909
+    probability: 0.5913
     alternatives:
-      you_re_welcome_have_a_good_evening: 0.1838
+      you_re_welcome_have_a_good_evening: 0.184
     source: compiled
     evidence:
       - camrest-train-7#3
       - camrest-train-269#3
   - rule: IF customer thank_you_goodbye, after meghna_is_an_indian_restaurant_in_the_west THEN say goodbye_2
     support: 32
-    probability: 0.3772
+    probability: 0.3774
     alternatives:
-      enjoy_your_meal: 0.1496
-      have_a_good_evening: 0.1441
-      you_re_welcome_good_bye: 0.1414
+      enjoy_your_meal: 0.1497
+      have_a_good_evening: 0.1442
+      you_re_welcome_good_bye: 0.1415
     source: compiled
     evidence:
       - camrest-train-11#4
   - rule: IF customer thank_you_goodbye, after curry_prince_is_an_indian_restaurant_2 THEN say have_a_nice_day
     support: 12
-    probability: 0.3758
+    probability: 0.3762
     alternatives:
-      thank_you_goodbye_2: 0.3245
+      thank_you_goodbye_2: 0.3249
     source: compiled
     evidence:
       - camrest-train-12#4
-  - rule: IF customer thank_you_goodbye, after the_phone_number_is_01223_312598_and_postcode THEN say thank_you_for_using_our_system_good_bye
-    support: 47
-    probability: 0.5044
+  - rule: IF customer thank_you_goodbye, after thanh_binh_s_address_is_17_magdalene_street THEN say thank_you_goodbye_2
+    support: 36
+    probability: 0.1995
     alternatives:
-      you_re_welcome_goodbye: 0.2161
-      thank_2: 0.1033
+      thank_you_for_using_the_cambridge_restaurant: 0.1967
+      you_re_welcome_thank_you_for_calling_goodbye: 0.1464
+      thank_you_and_good_bye: 0.1264
+    source: compiled
+    evidence:
+      - camrest-train-13#3
+      - camrest-train-247#3
+      - camrest-val-490#2
+  - rule: IF customer thank_you_goodbye, after the_phone_number_is_01223_312598_and_postcode THEN say thank_you_for_using_our_system_good_bye
+    support: 46
+    probability: 0.4995
+    alternatives:
+      you_re_welcome_goodbye: 0.2183
+      thank_2: 0.1043
     source: compiled
     evidence:
       - camrest-train-15#3
   - rule: IF customer thank_you_goodbye, after their_address_is_529_newmarket_road_fen_ditton THEN say you_re_welcome_goodbye
     support: 23
-    probability: 0.2761
+    probability: 0.2767
     alternatives:
-      thank_you_goodbye_2: 0.2077
-      good_bye_2: 0.1539
-      thank_you_for_using_the_cambridge_restaurant: 0.1436
+      thank_you_goodbye_2: 0.2081
+      good_bye_2: 0.1541
+      thank_you_for_using_the_cambridge_restaurant: 0.1422
     source: compiled
     evidence:
       - camrest-train-16#3
@@ -3724,10 +3727,10 @@ rules:
       - camrest-train-252#3
   - rule: IF customer thank_you_goodbye, after it_is_located_in_the_north_part THEN say goodbye_2
     support: 33
-    probability: 0.3185
+    probability: 0.3186
     alternatives:
-      have_a_nice_day: 0.3088
-      thank_you_goodbye_2: 0.2527
+      have_a_nice_day: 0.3089
+      thank_you_goodbye_2: 0.2528
     source: compiled
     evidence:
       - camrest-train-19#6
@@ -3735,11 +3738,11 @@ rules:
       - camrest-train-242#5
   - rule: IF customer thank_you_goodbye, after little_seoul_is_located_at_108_regent_street THEN say have_a_nice_day
     support: 12
-    probability: 0.2186
+    probability: 0.2188
     alternatives:
-      enjoy: 0.1388
-      thank_you_goodbye_2: 0.1178
-      you_re_welcome_goodbye: 0.1165
+      enjoy: 0.139
+      thank_you_goodbye_2: 0.1179
+      you_re_welcome_goodbye: 0.1166
     source: compiled
     evidence:
       - camrest-train-20#3
@@ -3747,10 +3750,10 @@ rules:
       - camrest-train-191#2
   - rule: IF customer thank_you_goodbye, after the_address_is_15_magdalene_street_city_centre THEN say thank_you_goodbye_2
     support: 37
-    probability: 0.3197
+    probability: 0.3198
     alternatives:
-      thank_you_for_using_our_system: 0.2058
-      goodbye_2: 0.1539
+      thank_you_for_using_our_system: 0.2059
+      goodbye_2: 0.154
       thank_2: 0.1183
     source: compiled
     evidence:
@@ -3758,24 +3761,24 @@ rules:
       - camrest-train-165#2
       - camrest-train-338#1
   - rule: IF customer thank_you_goodbye, after bangkok_city_is_located_in_24_green_street THEN say thank_you_for_using_our_system_good_bye
-    support: 47
-    probability: 0.2874
+    support: 46
+    probability: 0.2857
     alternatives:
-      enjoy: 0.1434
-      thank_you_and_have_a_great_day: 0.1227
-      thank_you_goodbye_2: 0.1212
+      enjoy: 0.1444
+      thank_you_and_have_a_great_day: 0.1235
+      thank_you_goodbye_2: 0.1219
     source: compiled
     evidence:
       - camrest-train-25#2
       - camrest-train-154#2
       - camrest-train-280#2
   - rule: IF customer thank_you_goodbye, after da_vinci_pizzeria_is_located_at_20_milton THEN say thank_you_for_using_our_system_good_bye
-    support: 47
-    probability: 0.3387
+    support: 46
+    probability: 0.3368
     alternatives:
-      enjoy_your_meal: 0.1393
-      thank_you_goodbye_2: 0.1245
-      goodbye_2: 0.1009
+      enjoy_your_meal: 0.1401
+      thank_you_goodbye_2: 0.1258
+      goodbye_2: 0.1013
     source: compiled
     evidence:
       - camrest-train-26#3
@@ -3783,11 +3786,11 @@ rules:
       - camrest-train-36#2
   - rule: IF customer thank_you_goodbye, after the_address_is_cambridge_leisure_park_clifton THEN say you_re_welcome_goodbye
     support: 21
-    probability: 0.3445
+    probability: 0.3453
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.1814
-      thank_you_goodbye_2: 0.1791
-      goodbye_2: 0.1708
+      thank_you_goodbye_2: 0.1796
+      thank_you_for_using_our_system_good_bye: 0.1794
+      goodbye_2: 0.1712
     source: compiled
     evidence:
       - camrest-train-27#3
@@ -3795,20 +3798,20 @@ rules:
       - camrest-train-184#2
   - rule: IF customer thank_you_goodbye, after it_is_located_in_the_centre_part THEN say thank_you_and_good_bye
     support: 9
-    probability: 0.3145
+    probability: 0.3161
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.2511
-      you_re_welcome: 0.2189
+      thank_you_for_using_our_system_good_bye: 0.2473
+      you_re_welcome: 0.2198
     source: compiled
     evidence:
       - camrest-train-29#2
       - camrest-val-518#6
   - rule: IF customer thank_you_goodbye, after yu_garden_s_address_is_529_newmarket_road THEN say goodbye_2
     support: 31
-    probability: 0.4215
+    probability: 0.4229
     alternatives:
-      thank_you_for_using_the_cambridge_restaurant: 0.2351
-      thank_you_and_good_bye: 0.2221
+      thank_you_for_using_the_cambridge_restaurant: 0.2324
+      thank_you_and_good_bye: 0.2229
     source: compiled
     evidence:
       - camrest-train-33#3
@@ -3816,21 +3819,21 @@ rules:
       - camrest-train-383#3
   - rule: IF customer thank_you_goodbye, after their_phone_number_is_01223_368786_may THEN say thank_you_good_bye_2
     support: 15
-    probability: 0.1626
+    probability: 0.1628
     alternatives:
-      have_a_nice_day: 0.161
-      you_re_welcome_have_a_good_day: 0.1529
-      enjoy: 0.1298
+      have_a_nice_day: 0.1612
+      you_re_welcome_have_a_good_day: 0.1531
+      enjoy: 0.1301
     source: compiled
     evidence:
       - camrest-train-34#3
       - camrest-train-202#2
       - camrest-train-265#3
-  - rule: IF customer thank_you_goodbye, after their_address_is_thompsons_lane_fen_ditton THEN say thank_you_for_using_this_system_goodbye
-    support: 48
-    probability: 0.3375
+  - rule: IF customer thank_you_goodbye, after their_address_is_thompsons_lane_fen_ditton THEN say you_re_welcome_goodbye
+    support: 21
+    probability: 0.3361
     alternatives:
-      you_re_welcome_goodbye: 0.3337
+      thank_you_for_using_this_system_goodbye: 0.3354
     source: compiled
     evidence:
       - camrest-train-37#2
@@ -3838,21 +3841,21 @@ rules:
       - camrest-test-557#3
   - rule: IF customer thank_you_goodbye, after anatolia_is_in_the_moderate_price_range THEN say thank_you_and_have_a_great_day
     support: 14
-    probability: 0.2777
+    probability: 0.2804
     alternatives:
-      thank_you_and_good_bye: 0.2612
-      goodbye_2: 0.2585
+      thank_you_and_good_bye: 0.2637
+      goodbye_2: 0.261
     source: compiled
     evidence:
       - camrest-train-44#3
       - camrest-train-107#5
       - camrest-train-207#5
   - rule: IF customer thank_you_goodbye, after sala_thong_is_an_expensive_restaurant_located THEN say thank_you_for_using_our_system_good_bye
-    support: 46
-    probability: 0.3887
+    support: 45
+    probability: 0.3851
     alternatives:
-      enjoy_your_meal: 0.2223
-      thank_you_and_good_bye: 0.1949
+      enjoy_your_meal: 0.2238
+      thank_you_and_good_bye: 0.1957
     source: compiled
     evidence:
       - camrest-train-51#3
@@ -3860,11 +3863,11 @@ rules:
       - camrest-val-498#3
   - rule: IF customer thank_you_goodbye, after the_cow_pizza_kitchen_and_bar THEN say thank_you_and_good_bye
     support: 9
-    probability: 0.1802
+    probability: 0.1812
     alternatives:
-      goodbye_2: 0.1787
-      have_a_nice_day: 0.1731
-      good_day: 0.1656
+      goodbye_2: 0.1796
+      have_a_nice_day: 0.174
+      good_day: 0.1664
     source: compiled
     evidence:
       - camrest-train-54#3
@@ -3872,33 +3875,33 @@ rules:
       - camrest-val-532#4
   - rule: IF customer thank_you_goodbye, after da_vinci_pizzeria_is_in_the_north_part THEN say thank_you_goodbye_2
     support: 36
-    probability: 0.3546
+    probability: 0.3548
     alternatives:
-      you_re_welcome_thank_you_for_calling_goodbye: 0.2421
-      thank_you_and_have_a_great_day: 0.1485
-      you_re_welcome_goodbye: 0.1418
+      you_re_welcome_thank_you_for_calling_goodbye: 0.2422
+      thank_you_and_have_a_great_day: 0.1486
+      you_re_welcome_goodbye: 0.1419
     source: compiled
     evidence:
       - camrest-train-61#1
       - camrest-train-229#3
   - rule: IF customer thank_you_goodbye, after saint_johns_chop_house_is_a_british_restaurant THEN say thank_you_goodbye_2
     support: 35
-    probability: 0.2544
+    probability: 0.2552
     alternatives:
-      you_re_welcome_goodbye: 0.2506
-      thank_you_and_have_a_great_day: 0.1751
-      thank_you_for_using_our_system_good_bye: 0.1746
+      you_re_welcome_goodbye: 0.2513
+      thank_you_and_have_a_great_day: 0.1759
+      thank_you_for_using_our_system_good_bye: 0.1716
     source: compiled
     evidence:
       - camrest-train-67#2
       - camrest-test-629#4
   - rule: IF customer thank_you_goodbye, after the_lucky_star_is_located_at_cambridge_leisure THEN say thank_you_for_choosing_our_system_good_bye
-    support: 48
-    probability: 0.3587
+    support: 47
+    probability: 0.3555
     alternatives:
-      thank_you_goodbye_2: 0.1847
-      enjoy_your_meal: 0.124
-      you_re_welcome_good_bye: 0.1208
+      thank_you_goodbye_2: 0.1856
+      enjoy_your_meal: 0.1244
+      you_re_welcome_good_bye: 0.1212
     source: compiled
     evidence:
       - camrest-train-73#4
@@ -3906,58 +3909,46 @@ rules:
       - camrest-val-429#4
   - rule: IF customer thank_you_goodbye, after cote_is_located_on_bridge_street_city_centre THEN say you_re_welcome_goodbye
     support: 22
-    probability: 0.1973
+    probability: 0.1976
     alternatives:
-      goodbye_2: 0.1879
-      thank_you_for_using_the_cambridge_restaurant: 0.1399
-      you_re_welcome_have_a_good_day: 0.1246
+      goodbye_2: 0.1882
+      thank_you_for_using_the_cambridge_restaurant: 0.1385
+      you_re_welcome_have_a_good_day: 0.1248
     source: compiled
     evidence:
       - camrest-train-77#2
       - camrest-train-98#3
       - camrest-train-404#3
   - rule: IF customer thank_you_goodbye, after the_address_is_14_16_bridge_street THEN say thank_you_for_choosing_our_system_good_bye
-    support: 47
-    probability: 0.2857
+    support: 46
+    probability: 0.2823
     alternatives:
-      thank_you_goodbye_2: 0.1885
-      you_are_welcome_goodbye: 0.1593
-      you_re_welcome_goodbye: 0.1091
+      thank_you_goodbye_2: 0.1892
+      you_are_welcome_goodbye: 0.1598
+      you_re_welcome_goodbye: 0.1097
     source: compiled
     evidence:
       - camrest-train-82#3
       - camrest-train-157#4
       - camrest-train-382#3
-  - rule: IF customer thank_you_goodbye, after the_address_is_cambridge_leisure_park_clifton_2 THEN say thank_you_for_choosing_our_system_good_bye
-    support: 46
-    probability: 0.4721
-    alternatives:
-      you_re_welcome_goodbye: 0.2432
-      thank_you_good_bye_2: 0.1522
-    source: compiled
-    evidence:
-      - camrest-train-87#4
-      - camrest-val-453#3
-      - camrest-val-504#4
   - rule: IF customer thank_you_goodbye, after anatolia_is_located_at_30_bridge_street_city THEN say you_re_welcome_goodbye
     support: 21
-    probability: 0.3294
+    probability: 0.3299
     alternatives:
-      thank_you_goodbye_2: 0.2572
-      thank_you_good_bye_2: 0.1603
-      thank_you_for_using_our_system_good_bye: 0.1014
+      thank_you_goodbye_2: 0.2578
+      thank_you_good_bye_2: 0.1606
     source: compiled
     evidence:
       - camrest-train-91#2
       - camrest-train-230#2
       - camrest-train-292#4
   - rule: IF customer thank_you_goodbye, after they_serve_italian_food THEN say thank_you_for_choosing_our_system_good_bye
-    support: 47
-    probability: 0.3855
+    support: 46
+    probability: 0.3836
     alternatives:
-      goodbye_2: 0.113
-      you_re_welcome_good_bye: 0.109
-      my_pleasure_goodbye: 0.1064
+      goodbye_2: 0.1137
+      you_re_welcome_good_bye: 0.1097
+      my_pleasure_goodbye: 0.107
     source: compiled
     evidence:
       - camrest-train-93#3
@@ -3965,10 +3956,10 @@ rules:
       - camrest-train-284#5
   - rule: IF customer thank_you_goodbye, after prezzo_is_a_moderately_priced_italian_restaurant THEN say thank_you_goodbye_2
     support: 35
-    probability: 0.3646
+    probability: 0.3648
     alternatives:
-      thank_you_good_bye_2: 0.3478
-      you_re_welcome_goodbye: 0.1876
+      thank_you_good_bye_2: 0.348
+      you_re_welcome_goodbye: 0.1877
     source: compiled
     evidence:
       - camrest-train-102#1
@@ -3976,29 +3967,29 @@ rules:
       - camrest-train-388#5
   - rule: IF customer thank_you_goodbye, after there_are_two_restaurants_serving_portuguese THEN say thank_you_goodbye_2
     support: 35
-    probability: 0.4148
+    probability: 0.4174
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.3306
+      thank_you_for_using_our_system_good_bye: 0.326
     source: compiled
     evidence:
       - camrest-train-105#2
   - rule: IF customer thank_you_goodbye, after their_number_is_01223_311911_will THEN say thank_you_have_a_nice_day
     support: 15
-    probability: 0.3223
+    probability: 0.3235
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.2169
-      you_re_welcome: 0.1243
-      thank_you_good_bye_2: 0.1038
+      thank_you_for_using_our_system_good_bye: 0.2133
+      you_re_welcome: 0.125
+      thank_you_good_bye_2: 0.1043
     source: compiled
     evidence:
       - camrest-train-109#2
   - rule: IF customer thank_you_goodbye, after grafton_hotel_619_newmarket_road_fen_ditton THEN say you_re_welcome_goodbye
     support: 22
-    probability: 0.1988
+    probability: 0.1989
     alternatives:
-      thank_you_for_using_our_system: 0.1701
+      thank_you_for_using_our_system: 0.1702
       have_a_nice_day: 0.131
-      you_are_welcome_goodbye: 0.1215
+      you_are_welcome_goodbye: 0.1216
     source: compiled
     evidence:
       - camrest-train-111#2
@@ -4006,11 +3997,11 @@ rules:
       - camrest-train-259#3
   - rule: IF customer thank_you_goodbye, after restaurant_alimentum_is_located_at_152_154_hills THEN say thank_you_goodbye_2
     support: 36
-    probability: 0.2224
+    probability: 0.2235
     alternatives:
-      you_re_welcome_thank_you_for_calling_goodbye: 0.1561
-      thank_you_and_have_a_great_day: 0.15
-      you_re_welcome_have_a_good_evening: 0.132
+      you_re_welcome_thank_you_for_calling_goodbye: 0.1567
+      thank_you_and_have_a_great_day: 0.1506
+      you_re_welcome_have_a_good_evening: 0.1325
     source: compiled
     evidence:
       - camrest-train-115#3
@@ -4018,11 +4009,11 @@ rules:
       - camrest-train-319#2
   - rule: IF customer thank_you_goodbye, after bloomsbury_restaurant_is_located_at_crowne_plaza THEN say thank_you_have_a_wonderful_day
     support: 14
-    probability: 0.2835
+    probability: 0.2837
     alternatives:
-      you_re_welcome_good_bye: 0.2501
-      thank_2: 0.1712
-      you_re_welcome: 0.1112
+      you_re_welcome_good_bye: 0.2502
+      thank_2: 0.1713
+      you_re_welcome: 0.1113
     source: compiled
     evidence:
       - camrest-train-134#3
@@ -4030,11 +4021,11 @@ rules:
       - camrest-val-500#2
   - rule: IF customer thank_you_goodbye, after thank_2 THEN say thank_you_good_bye_2
     support: 15
-    probability: 0.305
+    probability: 0.3053
     alternatives:
-      thank_you_for_using_the_cambridge_restaurant_2: 0.1658
-      goodbye_2: 0.1514
-      good_day: 0.1411
+      thank_you_for_using_the_cambridge_restaurant_2: 0.1641
+      goodbye_2: 0.1518
+      good_day: 0.1415
     source: compiled
     evidence:
       - camrest-train-134#4
@@ -4042,18 +4033,18 @@ rules:
       - camrest-train-333#4
   - rule: IF customer thank_you_goodbye, after backstreet_bistro_is_at_2_sturton_street_city THEN say thank_you_for_using_the_cambridge_restaurant_3
     support: 5
-    probability: 0.3251
+    probability: 0.3262
     alternatives:
-      goodbye_2: 0.2373
-      thank_you_for_using_our_system_good_bye: 0.1696
-      have_a_nice_day: 0.146
+      goodbye_2: 0.2379
+      thank_you_for_using_our_system_good_bye: 0.1667
+      have_a_nice_day: 0.1466
     source: compiled
     evidence:
       - camrest-train-140#3
       - camrest-test-653#2
   - rule: IF customer thank_you_goodbye, after the_nirala_is_a_moderately_priced_restaurant THEN say thank_you_goodbye_2
     support: 35
-    probability: 0.7152
+    probability: 0.7159
     source: compiled
     evidence:
       - camrest-train-141#2
@@ -4064,7 +4055,7 @@ rules:
     alternatives:
       you_re_welcome_thank_you_for_calling_goodbye: 0.1694
       thank_you_goodbye_2: 0.1123
-      goodbye_2: 0.1086
+      goodbye_2: 0.1087
     source: compiled
     evidence:
       - camrest-train-148#2
@@ -4072,20 +4063,20 @@ rules:
       - camrest-train-246#2
   - rule: IF customer thank_you_goodbye, after the_royal_standard_is_located_at_290_mill THEN say thank_you_have_a_wonderful_day
     support: 15
-    probability: 0.5155
+    probability: 0.5159
     alternatives:
-      goodbye_2: 0.2838
+      goodbye_2: 0.284
     source: compiled
     evidence:
       - camrest-train-150#2
       - camrest-val-458#1
   - rule: IF customer thank_you_goodbye, after nandos_is_located_in_the_south_area_address THEN say you_re_welcome_goodbye
     support: 22
-    probability: 0.1376
+    probability: 0.1465
     alternatives:
-      goodbye_2: 0.1315
-      thank_you_and_have_a_great_day: 0.1003
-      thank_you_for_using_our_system_good_bye: 0.1001
+      goodbye_2: 0.1399
+      thank_you_and_have_a_great_day: 0.1066
+      thank_you_for_using_our_system_good_bye: 0.1054
     source: compiled
     evidence:
       - camrest-train-153#2
@@ -4093,11 +4084,11 @@ rules:
       - camrest-train-364#3
   - rule: IF customer thank_you_goodbye, after their_postcode THEN say thank_you_goodbye_2
     support: 37
-    probability: 0.3141
+    probability: 0.3142
     alternatives:
-      thank_you_good_bye_2: 0.227
-      you_re_welcome_thank_you_for_calling_goodbye: 0.1856
-      you_re_welcome_goodbye: 0.1615
+      thank_you_good_bye_2: 0.2271
+      you_re_welcome_thank_you_for_calling_goodbye: 0.1857
+      you_re_welcome_goodbye: 0.1616
     source: compiled
     evidence:
       - camrest-train-156#4
@@ -4105,11 +4096,11 @@ rules:
       - camrest-test-660#2
   - rule: IF customer thank_you_goodbye, after the_phone_number_for_the_nirala_is_01223 THEN say enjoy_your_meal
     support: 13
-    probability: 0.2037
+    probability: 0.2044
     alternatives:
-      goodbye_2: 0.2013
-      thank_you_for_using_our_system_good_bye: 0.1947
-      thank_you_for_using_the_cambridge_restaurant_3: 0.1041
+      goodbye_2: 0.202
+      thank_you_for_using_our_system_good_bye: 0.1916
+      thank_you_for_using_the_cambridge_restaurant_3: 0.1047
     source: compiled
     evidence:
       - camrest-train-160#4
@@ -4117,11 +4108,11 @@ rules:
       - camrest-test-603#4
   - rule: IF customer thank_you_goodbye, after the_address_for_saigon_city_is_169_high THEN say thank_you_for_using_the_cambridge_restaurant_3
     support: 5
-    probability: 0.2462
+    probability: 0.2472
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.2176
-      you_re_welcome_thank_you_for_calling_goodbye: 0.2042
-      thank_you_and_good_bye: 0.1862
+      thank_you_for_using_our_system_good_bye: 0.2142
+      you_re_welcome_thank_you_for_calling_goodbye: 0.205
+      thank_you_and_good_bye: 0.1869
     source: compiled
     evidence:
       - camrest-train-173#3
@@ -4129,72 +4120,84 @@ rules:
       - camrest-test-619#3
   - rule: IF customer thank_you_goodbye, after ali_baba_is_a_lebanese_restaurant THEN say you_re_welcome
     support: 8
-    probability: 0.3534
+    probability: 0.3682
     alternatives:
-      the_phone_number_is_01223_244955: 0.1488
+      the_phone_number_is_01223_244955: 0.106
     source: compiled
     evidence:
       - camrest-train-179#1
   - rule: IF customer thank_you_goodbye, after you_re_welcome THEN say goodbye_2
     support: 32
-    probability: 0.4448
+    probability: 0.4451
     alternatives:
-      thank_you_goodbye_2: 0.2914
+      thank_you_goodbye_2: 0.2916
     source: compiled
     evidence:
       - camrest-train-179#2
       - camrest-train-274#4
   - rule: IF customer thank_you_goodbye, after you_re_welcome_enjoy_your_food THEN say thank_you_for_choosing_our_system_good_bye
-    support: 46
-    probability: 0.7292
+    support: 45
+    probability: 0.7252
     source: compiled
     evidence:
       - camrest-train-182#4
       - camrest-test-661#3
   - rule: IF customer thank_you_goodbye, after they_are_in_the_cheap_price_range THEN say you_re_welcome_thank_you_for_calling_goodbye
     support: 12
-    probability: 0.317
+    probability: 0.3183
     alternatives:
-      thank_you_for_choosing_our_system_good_bye: 0.3012
-      thank_you_and_good_bye: 0.2006
+      thank_you_for_choosing_our_system_good_bye: 0.2977
+      thank_you_and_good_bye: 0.2017
     source: compiled
     evidence:
       - camrest-train-185#6
       - camrest-val-423#5
+  - rule: IF customer thank_you_goodbye, after it_s_address_is_victoria_avenue_chesterton THEN say thank_you_goodbye_2
+    support: 36
+    probability: 0.2342
+    alternatives:
+      thank_you_for_using_the_cambridge_restaurant_3: 0.1992
+      good_bye_2: 0.1266
+      enjoy: 0.114
+    source: compiled
+    evidence:
+      - camrest-train-188#4
+      - camrest-train-324#5
+      - camrest-val-406#4
   - rule: IF customer thank_you_goodbye, after thank_you_and_have_a_great_day THEN say goodbye_2
     support: 31
-    probability: 0.3827
+    probability: 0.3831
     alternatives:
-      good_bye_2: 0.1863
-      thank_2: 0.1472
+      good_bye_2: 0.1866
+      thank_2: 0.1474
     source: compiled
     evidence:
       - camrest-train-194#5
   - rule: IF customer thank_you_goodbye, after you_are_welcome_goodbye THEN say you_are_welcome_goodbye
     support: 5
-    probability: 0.4658
+    probability: 0.4665
     source: compiled
     evidence:
       - camrest-train-196#6
   - rule: IF customer thank_you_goodbye, after prezzo_s_address_is_21_24_northampton_road THEN say thank_you_for_using_our_system_good_bye
-    support: 48
-    probability: 0.3774
+    support: 47
+    probability: 0.376
     alternatives:
-      thank_you_goodbye_2: 0.1839
-      enjoy_your_meal: 0.1735
-      saint_johns_chop_house_serves_british_food: 0.1178
+      thank_you_goodbye_2: 0.1858
+      enjoy_your_meal: 0.1753
+      saint_johns_chop_house_serves_british_food: 0.1186
     source: compiled
     evidence:
       - camrest-train-208#3
       - camrest-val-441#4
       - camrest-test-625#5
   - rule: IF customer thank_you_goodbye, after the_gardenia_is_located_at_2_rose_crescent THEN say thank_you_for_using_this_system_goodbye
-    support: 48
-    probability: 0.3312
+    support: 47
+    probability: 0.3275
     alternatives:
-      good_bye_2: 0.185
-      you_re_welcome_goodbye: 0.1754
-      you_re_welcome_good_bye: 0.1571
+      good_bye_2: 0.1858
+      you_re_welcome_goodbye: 0.1767
+      you_re_welcome_good_bye: 0.1577
     source: compiled
     evidence:
       - camrest-train-220#2
@@ -4202,135 +4205,139 @@ rules:
       - camrest-val-484#3
   - rule: IF customer thank_you_goodbye, after frankie_and_bennys_is_an_expensive_italian THEN say good_bye_2
     support: 7
-    probability: 0.4128
+    probability: 0.4135
     source: compiled
     evidence:
       - camrest-train-222#3
-  - rule: IF customer thank_you_goodbye, after the_address_is_3_34_saint_andrews_street THEN say thank_you_for_using_our_system_good_bye
-    support: 47
-    probability: 0.4108
-    alternatives:
-      thank_you_and_have_a_great_day: 0.1751
-      you_re_welcome_goodbye: 0.1672
-      have_a_great_day_and_enjoy_your_food: 0.1162
-    source: compiled
-    evidence:
-      - camrest-train-232#3
   - rule: IF customer thank_you_goodbye, after cote_is_a_french_restaurant_in_the_city THEN say goodbye_2
     support: 31
-    probability: 0.3249
+    probability: 0.3251
     alternatives:
-      you_re_welcome_goodbye: 0.247
-      you_re_welcome_have_a_good_day: 0.2005
+      you_re_welcome_goodbye: 0.2473
+      you_re_welcome_have_a_good_day: 0.2007
     source: compiled
     evidence:
       - camrest-train-248#3
   - rule: IF customer thank_you_goodbye, after their_address_is_36_saint_andrews_street THEN say goodbye_2
     support: 32
-    probability: 0.2785
+    probability: 0.2804
     alternatives:
-      you_re_welcome: 0.1452
-      thank_you_for_using_our_system_good_bye: 0.1147
-      you_re_welcome_goodbye: 0.1099
+      you_re_welcome: 0.1458
+      thank_you_for_using_our_system_good_bye: 0.1133
+      you_re_welcome_goodbye: 0.1109
     source: compiled
     evidence:
       - camrest-train-264#1
       - camrest-train-345#2
+  - rule: IF customer thank_you_goodbye, after the_address_is_40428_king_street_city_centre THEN say thank_you_for_using_our_system
+    support: 5
+    probability: 0.3046
+    alternatives:
+      you_re_welcome_thank_you_for_calling_goodbye: 0.2482
+      you_re_welcome: 0.1632
+      thank_you_for_using_our_system_good_bye: 0.1563
+    source: compiled
+    evidence:
+      - camrest-train-270#3
+      - camrest-val-508#4
+      - camrest-val-516#1
   - rule: IF customer thank_you_goodbye, after the_address_is_cambridge_lodge_hotel_139 THEN say thank_you_have_a_nice_day
     support: 15
-    probability: 0.1764
+    probability: 0.1766
     alternatives:
-      thank_you_goodbye_2: 0.1695
-      you_re_welcome_thank_you_for_calling_goodbye: 0.1268
-      you_re_welcome_goodbye: 0.1204
+      thank_you_goodbye_2: 0.1696
+      you_re_welcome_thank_you_for_calling_goodbye: 0.1269
+      you_re_welcome_goodbye: 0.1205
     source: compiled
     evidence:
       - camrest-train-289#5
       - camrest-train-347#4
       - camrest-val-445#6
+  - rule: IF customer thank_you_goodbye, after the_cambridge_lodge_restaurant_is_located THEN say have_a_great_day_and_enjoy_your_food
+    support: 3
+    probability: 0.3267
+    alternatives:
+      thank_you_for_using_the_cambridge_restaurant: 0.3081
+      thank_you_and_have_a_great_day: 0.1645
+    source: compiled
+    evidence:
+      - camrest-train-295#4
+      - camrest-train-381#2
+      - camrest-val-420#4
   - rule: IF customer thank_you_goodbye, after pizza_hut_cherry_hinton_is_at_g4_cambridge THEN say thank_you_goodbye_2
     support: 35
-    probability: 0.3294
+    probability: 0.3295
     alternatives:
       thank_you_have_a_wonderful_day: 0.174
-      thank_you_and_good_bye: 0.1651
+      thank_you_and_good_bye: 0.1652
       have_a_nice_day: 0.1587
     source: compiled
     evidence:
       - camrest-train-303#2
       - camrest-val-451#2
       - camrest-test-567#4
-  - rule: IF customer thank_you_goodbye, after curry_prince_is_located_at_451_newmarket_road THEN say thank_you_goodbye_2
-    support: 37
-    probability: 0.1655
-    alternatives:
-      goodbye_2: 0.1577
-    source: compiled
-    evidence:
-      - camrest-train-308#3
-      - camrest-train-365#6
-      - camrest-val-422#4
   - rule: IF customer thank_you_goodbye, after gourmet_burger_kitchen_is_a_restaurant_serving THEN say thank_you_for_using_the_cambridge_restaurant_3
     support: 5
-    probability: 0.373
+    probability: 0.3745
     alternatives:
-      you_re_welcome_good_bye: 0.2541
-      thank_you_for_using_our_system_good_bye: 0.2032
+      you_re_welcome_good_bye: 0.255
+      thank_you_for_using_our_system_good_bye: 0.1998
     source: compiled
     evidence:
       - camrest-train-309#1
       - camrest-val-529#2
   - rule: IF customer thank_you_goodbye, after royal_spice_is_an_indian_restaurant THEN say you_re_welcome_good_bye
     support: 14
-    probability: 0.367
+    probability: 0.3674
     alternatives:
-      thank_you_and_good_bye: 0.3024
+      thank_you_and_good_bye: 0.3028
     source: compiled
     evidence:
       - camrest-train-314#2
   - rule: IF customer thank_you_goodbye, after thanh_binh_is_a_vietnamese_restaurant THEN say goodbye_2
     support: 31
-    probability: 0.3599
+    probability: 0.3603
     alternatives:
-      have_a_good_evening: 0.3445
+      have_a_good_evening: 0.3448
     source: compiled
     evidence:
       - camrest-train-317#1
       - camrest-val-510#3
-  - rule: IF customer thank_you_goodbye, after it_s_address_is_victoria_avenue_chesterton THEN say thank_you_for_using_the_cambridge_restaurant_3
-    support: 5
-    probability: 0.2158
-    alternatives:
-      thank_you_goodbye_2: 0.1703
-      good_bye_2: 0.1372
-      enjoy: 0.1234
-    source: compiled
-    evidence:
-      - camrest-train-324#5
-      - camrest-val-406#4
   - rule: IF customer thank_you_goodbye, after the_postcode THEN say thank_you_good_bye_2
     support: 15
-    probability: 0.1769
+    probability: 0.1756
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.1587
-      goodbye_2: 0.1214
-      thank_you_for_using_our_system: 0.1107
+      thank_you_for_using_our_system_good_bye: 0.1546
+      goodbye_2: 0.1202
+      thank_you_for_using_our_system: 0.1097
     source: compiled
     evidence:
       - camrest-train-325#4
       - camrest-train-335#4
       - camrest-train-341#4
   - rule: IF customer thank_you_goodbye, after there_are_three_restaurants_serving_turkish_food THEN say thank_you_for_using_the_cambridge_restaurant_2
-    support: 46
-    probability: 0.5628
+    support: 45
+    probability: 0.5578
     source: compiled
     evidence:
       - camrest-train-363#5
-  - rule: IF customer thank_you_goodbye, after their_number_is_01223_400170_is_there_anything THEN say thank_you_for_using_our_system_good_bye
-    support: 47
-    probability: 0.4117
+  - rule: IF customer thank_you_goodbye, after curry_prince_is_located_at_451_newmarket_road THEN say thank_you_goodbye_2
+    support: 37
+    probability: 0.1762
     alternatives:
-      you_re_welcome: 0.1785
+      goodbye_2: 0.168
+      you_re_welcome_thank_you_for_calling_goodbye: 0.1057
+      thank_you_have_a_nice_day: 0.1027
+    source: compiled
+    evidence:
+      - camrest-train-365#6
+      - camrest-val-422#4
+      - camrest-val-452#4
+  - rule: IF customer thank_you_goodbye, after their_number_is_01223_400170_is_there_anything THEN say thank_you_for_using_our_system_good_bye
+    support: 46
+    probability: 0.408
+    alternatives:
+      you_re_welcome: 0.1793
     source: compiled
     evidence:
       - camrest-train-371#2
@@ -4338,103 +4345,103 @@ rules:
       - camrest-val-512#2
   - rule: IF customer thank_you_goodbye, after thank_you_for_using_our_system_good_bye THEN say thank_you_for_using_our_system
     support: 5
-    probability: 0.3574
+    probability: 0.3576
     alternatives:
-      goodbye_2: 0.3182
-      have_a_nice_day: 0.1608
+      goodbye_2: 0.3184
+      have_a_nice_day: 0.1609
     source: compiled
     evidence:
       - camrest-train-393#3
   - rule: IF customer thank_you_goodbye, after you_re_welcome_goodbye THEN say good_day
     support: 2
-    probability: 0.2501
+    probability: 0.2502
     alternatives:
-      good_bye_2: 0.2263
-      enjoy_your_meal: 0.1776
+      good_bye_2: 0.2265
+      enjoy_your_meal: 0.1777
     source: compiled
     evidence:
       - camrest-val-418#2
   - rule: IF customer thank_you_goodbye, after thank_you_for_using_this_system_goodbye THEN say goodbye_2
     support: 31
-    probability: 0.3565
+    probability: 0.3584
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.2927
-      thank_2: 0.134
+      thank_you_for_using_our_system_good_bye: 0.2884
+      thank_2: 0.1349
     source: compiled
     evidence:
       - camrest-val-443#5
   - rule: IF customer thank_you_goodbye, after the_phone_number_is_01223_362456 THEN say have_a_nice_day
     support: 12
-    probability: 0.2482
+    probability: 0.249
     alternatives:
-      my_pleasure_goodbye: 0.236
-      thank_you_for_using_our_system_good_bye: 0.1916
-      thank_you_goodbye_2: 0.1877
+      my_pleasure_goodbye: 0.2368
+      thank_you_goodbye_2: 0.1887
+      thank_you_for_using_our_system_good_bye: 0.1884
     source: compiled
     evidence:
       - camrest-val-455#2
       - camrest-val-488#3
   - rule: IF customer thank_you_goodbye, after the_phone_number_for_kymmoy_is_01223_311911 THEN say you_re_welcome_thank_you_for_calling_goodbye
     support: 13
-    probability: 0.4712
+    probability: 0.4715
     alternatives:
-      enjoy_your_meal: 0.2475
-      good_bye_2: 0.1069
+      enjoy_your_meal: 0.2476
+      good_bye_2: 0.107
     source: compiled
     evidence:
       - camrest-val-466#3
       - camrest-val-509#4
   - rule: IF customer thank_you_goodbye, after their_address_is_quayside_off_bridge_street THEN say enjoy_your_meal
     support: 12
-    probability: 0.2668
+    probability: 0.267
     alternatives:
-      you_re_welcome_good_bye: 0.1663
-      my_pleasure_goodbye: 0.1577
-      you_re_welcome_have_a_good_evening: 0.1577
+      you_re_welcome_good_bye: 0.1664
+      my_pleasure_goodbye: 0.1578
+      you_re_welcome_have_a_good_evening: 0.1578
     source: compiled
     evidence:
       - camrest-val-477#3
   - rule: IF customer thank_you_goodbye, after the_missing_sock_fits_your_criteria THEN say good_bye_2
     support: 7
-    probability: 0.2424
+    probability: 0.2456
     alternatives:
-      you_re_welcome: 0.2311
-      thank_2: 0.2076
+      you_re_welcome: 0.2341
+      thank_2: 0.2102
     source: compiled
     evidence:
       - camrest-val-480#1
       - camrest-test-569#1
       - camrest-test-575#1
   - rule: IF customer thank_you_goodbye, after saint_johns_chop_house_serves_british_food THEN say thank_you_for_using_this_system_goodbye
-    support: 46
-    probability: 0.5673
+    support: 45
+    probability: 0.5624
     source: compiled
     evidence:
       - camrest-val-485#3
   - rule: IF customer thank_you_goodbye, after da_vinci_pizzeria_serves_italian_food THEN say enjoy
     support: 4
-    probability: 0.4565
+    probability: 0.4569
     alternatives:
-      you_re_welcome_goodbye: 0.2636
+      you_re_welcome_goodbye: 0.2639
     source: compiled
     evidence:
       - camrest-val-495#1
   - rule: IF customer thank_you_goodbye, after the_address_is_regent_street_city_centre THEN say enjoy_your_meal
     support: 12
-    probability: 0.2749
+    probability: 0.275
     alternatives:
-      thank_you_goodbye_2: 0.2027
-      thank_2: 0.1833
-      you_re_welcome_good_bye: 0.1739
+      thank_you_goodbye_2: 0.2028
+      thank_2: 0.1835
+      you_re_welcome_good_bye: 0.174
     source: compiled
     evidence:
       - camrest-val-524#3
   - rule: IF customer thank_you_goodbye, after the_address_is_hotel_felix_whitehouse_lane THEN say you_re_welcome_goodbye
     support: 21
-    probability: 0.2839
+    probability: 0.2841
     alternatives:
-      goodbye_2: 0.273
-      thank_you_good_bye_2: 0.2664
+      goodbye_2: 0.2732
+      thank_you_good_bye_2: 0.2666
     source: compiled
     evidence:
       - camrest-val-525#5
@@ -4442,36 +4449,36 @@ rules:
       - camrest-test-555#3
   - rule: IF customer thank_you_goodbye, after thank_you_good_bye_2 THEN say thank_you_goodbye_2
     support: 35
-    probability: 0.2848
+    probability: 0.2849
     alternatives:
-      you_re_welcome: 0.1943
-      goodbye_2: 0.1865
-      enjoy_your_meal: 0.1828
+      you_re_welcome: 0.1944
+      goodbye_2: 0.1867
+      enjoy_your_meal: 0.183
     source: compiled
     evidence:
       - camrest-val-526#2
       - camrest-test-548#4
   - rule: IF customer thank_you_goodbye, after i_am_sorry_there_is_no_restaurant_serving THEN say you_are_welcome_goodbye
     support: 5
-    probability: 0.4603
+    probability: 0.4611
     source: compiled
     evidence:
       - camrest-test-583#1
   - rule: IF customer thank_you_goodbye, after the_river_bar_steakhouse_and_grill THEN say you_re_welcome
     support: 8
-    probability: 0.399
+    probability: 0.3997
     source: compiled
     evidence:
       - camrest-test-638#3
   - rule: IF customer thank_you_goodbye, after pizza_hut_cherry_hinton_is_in_the_south THEN say goodbye_2
     support: 31
-    probability: 0.5253
+    probability: 0.5261
     source: compiled
     evidence:
       - camrest-test-643#2
   - rule: IF customer thank_you_goodbye, after peking_restaurant_is_a_chinese_food_restaurant THEN say thank_you_have_a_wonderful_day
     support: 14
-    probability: 0.2232
+    probability: 0.2233
     alternatives:
       thank_you_goodbye_2: 0.1293
       you_re_welcome_goodbye: 0.1264
@@ -4480,8 +4487,8 @@ rules:
     evidence:
       - camrest-test-649#1
   - rule: IF customer i_don_t_care THEN say chiquito_restaurant_bar_is_a_mexican_restaurant
-    support: 5
-    probability: 0.1042
+    support: 6
+    probability: 0.1132
     source: compiled
     evidence:
       - camrest-train-0#1
@@ -4489,11 +4496,11 @@ rules:
       - camrest-train-19#1
   - rule: IF customer i_don_t_care, after there_are_several_chinese_restaurants_in_town THEN say the_phone_number_for_dojo_noodle_bar
     support: 2
-    probability: 0.1595
+    probability: 0.1591
     alternatives:
-      the_golden_wok_is_in_the_north_part: 0.1506
-      graffiti_is_an_expensive_british_restaurant: 0.1422
-      the_grafton_hotel_restaurant_serves_british_food: 0.1064
+      the_golden_wok_is_in_the_north_part: 0.1502
+      graffiti_is_an_expensive_british_restaurant: 0.1415
+      the_grafton_hotel_restaurant_serves_british_food: 0.1058
     source: compiled
     evidence:
       - camrest-train-28#2
@@ -4501,32 +4508,43 @@ rules:
       - camrest-val-460#3
   - rule: IF customer i_don_t_care, after anatolia_is_in_the_moderate_price_range THEN say the_phone_number_is_01223_244955
     support: 4
-    probability: 0.4342
+    probability: 0.4254
     source: compiled
     evidence:
       - camrest-train-44#1
+  - rule: IF customer i_don_t_care, after what_is_the_price_range_you_would_prefer THEN say bangkok_city_serves_thai_food_in_the_centre
+    support: 3
+    probability: 0.2664
+    alternatives:
+      i_m_sorry_there_are_no_restaurants: 0.174
+      the_postcode: 0.1416
+    source: compiled
+    evidence:
+      - camrest-train-45#1
+      - camrest-train-405#1
+      - camrest-test-598#2
   - rule: IF customer i_don_t_care, after restaurant_two_two_serves_french_food THEN say restaurant_two_two_s_address_is_22_chesterton
-    support: 6
-    probability: 0.7588
+    support: 7
+    probability: 0.8577
     source: compiled
     evidence:
       - camrest-train-52#3
   - rule: IF customer i_don_t_care, after there_are_two_moderately_priced_restaurants THEN say bloomsbury_restaurant_is_an_international
     support: 3
-    probability: 0.3952
+    probability: 0.3925
     alternatives:
-      the_golden_wok_is_in_the_north_part: 0.1438
-      the_golden_wok_is_located_at_191_histon: 0.1338
+      the_golden_wok_is_in_the_north_part: 0.1426
+      the_golden_wok_is_located_at_191_histon: 0.1327
     source: compiled
     evidence:
       - camrest-train-78#2
   - rule: IF customer i_don_t_care, after do_you_have_a_preference_on_the_price THEN say the_cambridge_lodge_restaurant_is_located
     support: 4
-    probability: 0.2136
+    probability: 0.1933
     alternatives:
-      darrys_cookhouse_and_wine_shop: 0.1907
-      curry_prince_is_an_indian_restaurant_2: 0.1856
-      do_you_have_a_preference_on_the_price: 0.1064
+      darrys_cookhouse_and_wine_shop: 0.1729
+      curry_prince_is_an_indian_restaurant_2: 0.1683
+      restaurant_two_two_s_address_is_22_chesterton: 0.1208
     source: compiled
     evidence:
       - camrest-train-84#2
@@ -4534,74 +4552,86 @@ rules:
       - camrest-train-213#1
   - rule: IF customer i_don_t_care, after what_type_of_food_are_you_looking THEN say the_grafton_hotel_restaurant_serves_british_food
     support: 4
-    probability: 0.1934
+    probability: 0.1899
     alternatives:
-      what_price_range_are_you_looking: 0.1375
-      chiquito_restaurant_bar_is_a_mexican_restaurant: 0.1275
-      how_about_caffe_uno: 0.101
+      chiquito_restaurant_bar_is_a_mexican_restaurant: 0.1401
+      what_price_range_are_you_looking: 0.136
     source: compiled
     evidence:
       - camrest-train-86#1
       - camrest-train-139#1
       - camrest-train-234#1
+  - rule: IF customer i_don_t_care, after what_price_range_are_you_looking THEN say la_raza_is_a_spanish_restaurant
+    support: 3
+    probability: 0.2069
+    alternatives:
+      sitar_tandoori_is_an_expensive_indian_restaurant: 0.1882
+      there_are_no_danish_restaurants_in_the_south: 0.1762
+      the_golden_wok_is_in_the_north_part: 0.1145
+    source: compiled
+    evidence:
+      - camrest-train-190#1
+      - camrest-train-192#2
+      - camrest-test-602#1
   - rule: IF customer i_don_t_care, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_serves_thai_food_in_the_centre
     support: 5
-    probability: 0.7286
+    probability: 0.7215
     source: compiled
     evidence:
       - camrest-train-196#2
-  - rule: IF customer i_don_t_care, after there_are_two_restaurants_in_the_cheap_category THEN say they_serve_italian_food
-    support: 3
-    probability: 0.3484
-    alternatives:
-      the_golden_wok_is_located_at_191_histon: 0.1163
-    source: compiled
-    evidence:
-      - camrest-train-229#1
-      - camrest-train-231#1
-      - camrest-train-268#1
   - rule: IF customer i_don_t_care, after there_are_no_restaurants_matching_your_request THEN say frankie_and_bennys_is_an_expensive_italian
     support: 2
-    probability: 0.2577
+    probability: 0.2566
     alternatives:
-      the_phone_number_for_dojo_noodle_bar: 0.1204
-      sitar_tandoori_is_an_expensive_indian_restaurant: 0.1044
+      the_phone_number_for_dojo_noodle_bar: 0.1197
+      sitar_tandoori_is_an_expensive_indian_restaurant: 0.1038
     source: compiled
     evidence:
       - camrest-train-285#1
   - rule: IF customer i_don_t_care, after which_area_would THEN say bloomsbury_restaurant_is_an_international
     support: 3
-    probability: 0.3889
+    probability: 0.3863
     alternatives:
-      there_are_two_restaurants_serving_portuguese: 0.1812
-      i_am_sorry_there_is_no_restaurant_serving: 0.1221
+      there_are_two_restaurants_serving_portuguese: 0.1797
+      i_am_sorry_there_is_no_restaurant_serving: 0.1211
     source: compiled
     evidence:
       - camrest-train-294#2
   - rule: IF customer i_don_t_care, after what_area_would THEN say the_cambridge_lodge_restaurant_is_located
     support: 3
-    probability: 0.3269
+    probability: 0.325
     alternatives:
-      i_am_sorry_there_is_no_restaurant_serving: 0.1832
-      the_golden_wok_is_in_the_north_part: 0.1151
+      i_am_sorry_there_is_no_restaurant_serving: 0.1824
+      the_golden_wok_is_in_the_north_part: 0.1143
     source: compiled
     evidence:
       - camrest-train-295#2
       - camrest-train-367#1
+  - rule: IF customer i_don_t_care, after there_are_three_moderately_priced_restaurants THEN say they_serve_italian_food
+    support: 3
+    probability: 0.238
+    alternatives:
+      curry_prince_is_an_indian_restaurant: 0.1904
+      there_is_pizza_hut_fen_ditton_their_phone: 0.1738
+    source: compiled
+    evidence:
+      - camrest-train-322#1
+      - camrest-train-351#1
+      - camrest-train-379#2
   - rule: IF customer i_don_t_care, topic bangkok THEN say bangkok_city_serves_thai_food_in_the_centre
     support: 11
-    probability: 0.6871
+    probability: 0.6833
     alternatives:
-      bangkok_city_is_located_in_24_green_street: 0.186
-      sala_thong_is_an_expensive_restaurant_located: 0.1268
+      bangkok_city_is_located_in_24_green_street: 0.1868
+      sala_thong_is_an_expensive_restaurant_located: 0.1299
     source: compiled
     evidence:
       - camrest-train-48#1
       - camrest-train-196#2
       - camrest-test-598#2
   - rule: IF customer i_don_t_care, topic curry THEN say the_grafton_hotel_restaurant_serves_british_food
-    support: 17
-    probability: 0.1091
+    support: 18
+    probability: 0.1082
     source: compiled
     evidence:
       - camrest-train-7#1
@@ -4612,48 +4642,58 @@ rules:
     probability: 0.1552
     alternatives:
       thank_you_for_using_our_system_good_bye: 0.1379
-      thank_you_goodbye_2: 0.1379
-      you_re_welcome_goodbye: 0.1207
+      you_re_welcome_goodbye: 0.1379
+      thank_you_goodbye_2: 0.1207
     source: compiled
     evidence:
+      - camrest-train-3#3
       - camrest-train-5#3
       - camrest-train-10#5
-      - camrest-train-14#3
+  - rule: IF customer thank_you_good_bye, after their_phone_number_is_01223_302010 THEN say thank_you_goodbye_2
+    support: 9
+    probability: 0.2828
+    alternatives:
+      you_re_welcome_goodbye: 0.2175
+      thank_you_good_bye_2: 0.1927
+    source: compiled
+    evidence:
+      - camrest-train-3#3
+      - camrest-train-203#2
   - rule: IF customer thank_you_good_bye, after the_phone_number_for_dojo_noodle_bar THEN say good_bye_2
     support: 4
-    probability: 0.2636
+    probability: 0.2623
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.1689
-      you_re_welcome_goodbye: 0.1671
-      thank_you_goodbye_2: 0.1179
+      you_re_welcome_goodbye: 0.1892
+      thank_you_for_using_our_system_good_bye: 0.1676
+      enjoy_your_meal: 0.116
     source: compiled
     evidence:
       - camrest-train-5#3
   - rule: IF customer thank_you_good_bye, after the_address_is_14_16_bridge_street THEN say you_re_welcome_goodbye
-    support: 7
-    probability: 0.2659
+    support: 8
+    probability: 0.289
     alternatives:
-      you_are_welcome_goodbye: 0.2369
-      thank_you_for_using_our_system_good_bye: 0.1769
-      thank_you_goodbye_2: 0.1235
+      you_are_welcome_goodbye: 0.2349
+      thank_you_for_using_our_system_good_bye: 0.1754
+      thank_you_goodbye_2: 0.1075
     source: compiled
     evidence:
       - camrest-train-14#3
   - rule: IF customer thank_you_good_bye, after you_re_welcome_good_bye THEN say thank_you_goodbye_2
-    support: 10
-    probability: 0.3863
+    support: 9
+    probability: 0.3608
     alternatives:
-      good_bye_2: 0.3087
-      enjoy_your_meal: 0.1068
+      good_bye_2: 0.3216
+      enjoy_your_meal: 0.1113
     source: compiled
     evidence:
       - camrest-train-38#3
   - rule: IF customer thank_you_good_bye, after their_address_is_36_saint_andrews_street THEN say you_are_welcome_goodbye
     support: 3
-    probability: 0.2925
+    probability: 0.2874
     alternatives:
-      you_re_welcome_goodbye: 0.2362
-      you_re_welcome_have_a_good_day: 0.1554
+      you_re_welcome_goodbye: 0.2544
+      you_re_welcome_have_a_good_day: 0.1535
     source: compiled
     evidence:
       - camrest-train-56#2
@@ -4661,170 +4701,125 @@ rules:
       - camrest-val-492#2
   - rule: IF customer thank_you_good_bye, after the_address_is_regent_street_city_centre THEN say thank_2
     support: 7
-    probability: 0.5179
+    probability: 0.5265
     alternatives:
-      thank_you_goodbye_2: 0.1455
-      enjoy_your_meal: 0.1443
+      enjoy_your_meal: 0.1472
+      thank_you_goodbye_2: 0.1302
     source: compiled
     evidence:
       - camrest-train-57#2
-  - rule: IF customer thank_you_good_bye, after the_phone_number_is_01223_244955 THEN say thank_you_goodbye_2
-    support: 11
-    probability: 0.2845
-    alternatives:
-      thank_you_for_using_our_system_good_bye: 0.2164
-      you_are_welcome_goodbye: 0.1028
-    source: compiled
-    evidence:
-      - camrest-train-80#3
   - rule: IF customer thank_you_good_bye, after the_phone_number_is_01223_362456 THEN say thank_you_goodbye_2
-    support: 8
-    probability: 0.397
+    support: 7
+    probability: 0.3711
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.2392
-      have_a_nice_day: 0.1013
+      thank_you_for_using_our_system_good_bye: 0.2495
+      have_a_nice_day: 0.1057
     source: compiled
     evidence:
       - camrest-train-100#3
   - rule: IF customer thank_you_good_bye, after it_s_address_is_victoria_avenue_chesterton THEN say you_re_welcome_goodbye
-    support: 7
-    probability: 0.242
+    support: 8
+    probability: 0.2642
     alternatives:
-      thank_you_goodbye_2: 0.1994
-      thank_2: 0.1615
-      good_bye_2: 0.1561
+      thank_you_goodbye_2: 0.1759
+      thank_2: 0.1624
+      good_bye_2: 0.157
     source: compiled
     evidence:
       - camrest-train-104#2
   - rule: IF customer thank_you_good_bye, after thank_you_for_using_this_system_goodbye THEN say thank_2
     support: 6
-    probability: 0.4836
+    probability: 0.4855
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.2025
-      goodbye_2: 0.1044
+      thank_you_for_using_our_system_good_bye: 0.2034
+      goodbye_2: 0.1049
     source: compiled
     evidence:
       - camrest-train-119#3
-  - rule: IF customer thank_you_good_bye, after it_is_located_in_the_centre_part THEN say thank_you_for_using_this_system_goodbye
-    support: 8
-    probability: 0.326
-    alternatives:
-      what_area_would: 0.193
-      thank_you_and_good_bye: 0.1444
-    source: compiled
-    evidence:
-      - camrest-train-121#5
-      - camrest-val-521#4
-  - rule: IF customer thank_you_good_bye, after the_lucky_star_is_located_at_cambridge_leisure THEN say thank_you_goodbye_2
-    support: 9
-    probability: 0.2463
-    alternatives:
-      thank_2: 0.2437
-      thank_you_for_using_our_system_good_bye: 0.2271
-    source: compiled
-    evidence:
-      - camrest-train-138#2
   - rule: IF customer thank_you_good_bye, after da_vinci_pizzeria_is_located_at_20_milton THEN say thank_you_goodbye_2
-    support: 10
-    probability: 0.2211
+    support: 9
+    probability: 0.2047
     alternatives:
-      enjoy_your_meal: 0.1786
-      you_re_welcome_goodbye: 0.1515
-      thank_you_for_using_our_system_good_bye: 0.1438
+      enjoy_your_meal: 0.1797
+      you_re_welcome_goodbye: 0.1629
+      thank_you_for_using_our_system_good_bye: 0.1453
     source: compiled
     evidence:
       - camrest-train-198#3
       - camrest-train-296#3
       - camrest-train-394#3
-  - rule: IF customer thank_you_good_bye, after their_phone_number_is_01223_302010 THEN say thank_you_goodbye_2
-    support: 10
-    probability: 0.3353
-    alternatives:
-      thank_you_good_bye_2: 0.2071
-      you_re_welcome_goodbye: 0.1263
-    source: compiled
-    evidence:
-      - camrest-train-203#2
   - rule: IF customer thank_you_good_bye, after their_number_is_01223_311911_will THEN say thank_you_and_have_a_great_day
     support: 4
-    probability: 0.2945
+    probability: 0.295
     alternatives:
-      thank_you_good_bye_2: 0.2529
-      thank_2: 0.165
-      thank_you_for_using_our_system_good_bye: 0.1559
+      thank_you_good_bye_2: 0.2534
+      thank_2: 0.1653
+      thank_you_for_using_our_system_good_bye: 0.1562
     source: compiled
     evidence:
       - camrest-train-223#3
   - rule: IF customer thank_you_good_bye, after their_address_is_529_newmarket_road_fen_ditton THEN say you_re_welcome_goodbye
-    support: 9
-    probability: 0.394
+    support: 10
+    probability: 0.4278
     alternatives:
-      good_bye_2: 0.2157
-      thank_you_goodbye_2: 0.1408
-      thank_2: 0.1141
+      good_bye_2: 0.2101
+      thank_you_goodbye_2: 0.1203
+      thank_2: 0.1111
     source: compiled
     evidence:
       - camrest-train-233#3
   - rule: IF customer thank_you_good_bye, after bangkok_city_is_located_in_24_green_street THEN say thank_you_for_using_our_system_goodbye
     support: 10
-    probability: 0.3423
+    probability: 0.3464
     alternatives:
-      you_are_welcome_goodbye: 0.2314
-      thank_you_goodbye_2: 0.1207
-      thank_you_and_have_a_great_day: 0.1158
+      you_are_welcome_goodbye: 0.2353
+      thank_you_and_have_a_great_day: 0.1177
+      thank_you_goodbye_2: 0.1076
     source: compiled
     evidence:
       - camrest-train-239#2
   - rule: IF customer thank_you_good_bye, after their_address_is_quayside_off_bridge_street THEN say you_re_welcome_have_a_good_evening
     support: 2
-    probability: 0.5622
+    probability: 0.5633
     alternatives:
-      enjoy_your_meal: 0.1332
-      you_re_welcome_enjoy_your_food: 0.1012
+      enjoy_your_meal: 0.1335
+      you_re_welcome_enjoy_your_food: 0.1014
     source: compiled
     evidence:
       - camrest-train-271#2
   - rule: IF customer thank_you_good_bye, after thanh_binh_s_address_is_17_magdalene_street THEN say you_are_welcome_goodbye
     support: 3
-    probability: 0.2556
+    probability: 0.2599
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.2119
-      thank_you_goodbye_2: 0.168
+      thank_you_for_using_our_system_good_bye: 0.2152
+      thank_you_goodbye_2: 0.1511
+      thank_you_and_goodbye_2: 0.1025
     source: compiled
     evidence:
       - camrest-train-272#4
       - camrest-test-616#3
   - rule: IF customer thank_you_good_bye, after the_phone_number_for_the_nirala_is_01223 THEN say enjoy_your_meal
     support: 4
-    probability: 0.314
+    probability: 0.3145
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.2403
-      you_re_very_welcome_good_bye: 0.1146
+      thank_you_for_using_our_system_good_bye: 0.2408
+      you_re_very_welcome_good_bye: 0.1148
     source: compiled
     evidence:
       - camrest-train-366#2
-  - rule: IF customer thank_you_good_bye, after their_address_is_thompsons_lane_fen_ditton THEN say thank_you_for_using_our_system_good_bye
-    support: 10
-    probability: 0.3253
-    alternatives:
-      you_re_welcome_goodbye: 0.3063
-      thank_you_goodbye_2: 0.1125
-    source: compiled
-    evidence:
-      - camrest-train-393#2
   - rule: IF customer thank_you_good_bye, after yu_garden_is_a_chinese_restaurant THEN say thank_2
     support: 6
-    probability: 0.6018
+    probability: 0.605
     source: compiled
     evidence:
       - camrest-val-428#3
   - rule: IF customer thank_you_good_bye, after the_golden_wok_is_located_at_191_histon THEN say you_re_welcome_goodbye
-    support: 8
-    probability: 0.2627
+    support: 9
+    probability: 0.2825
     alternatives:
-      good_bye_2: 0.1769
-      thank_you_good_bye_2: 0.1586
-      you_re_welcome_good_bye: 0.1488
+      good_bye_2: 0.1739
+      thank_you_good_bye_2: 0.1538
+      you_re_welcome_good_bye: 0.1467
     source: compiled
     evidence:
       - camrest-val-437#2
@@ -4832,159 +4827,147 @@ rules:
       - camrest-test-604#1
   - rule: IF customer thank_you_good_bye, after it_is_located_in_the_north_part THEN say thank_2
     support: 6
-    probability: 0.32
+    probability: 0.3291
     alternatives:
-      thank_you_goodbye_2: 0.2828
-      goodbye_2: 0.1676
+      thank_you_goodbye_2: 0.2579
+      goodbye_2: 0.1743
+      have_a_nice_day: 0.1014
     source: compiled
     evidence:
       - camrest-val-474#6
   - rule: IF customer thank_you_good_bye, after thank_you_and_have_a_great_day THEN say good_bye_2
     support: 4
-    probability: 0.4036
+    probability: 0.4049
     alternatives:
-      thank_2: 0.3236
+      thank_2: 0.3249
     source: compiled
     evidence:
       - camrest-val-483#6
   - rule: IF customer thank_you_good_bye, after peking_restaurant_is_a_chinese_food_restaurant THEN say enjoy_your_meal
     support: 3
-    probability: 0.1946
+    probability: 0.1939
     alternatives:
-      thank_2: 0.1586
-      you_re_welcome_goodbye: 0.1483
-      thank_you_goodbye_2: 0.1046
+      you_re_welcome_goodbye: 0.168
+      thank_2: 0.1575
+      you_re_very_welcome_good_bye: 0.1032
     source: compiled
     evidence:
       - camrest-val-503#4
+  - rule: IF customer thank_you_good_bye, after it_is_located_in_the_centre_part THEN say thank_you_for_using_this_system_goodbye
+    support: 8
+    probability: 0.3935
+    alternatives:
+      thank_you_and_good_bye: 0.1801
+    source: compiled
+    evidence:
+      - camrest-val-521#4
   - rule: IF customer thank_you_good_bye, after gourmet_burger_kitchen_is_a_restaurant_serving THEN say thank_you_for_using_the_cambridge_restaurant
     support: 8
-    probability: 0.392
+    probability: 0.3942
     alternatives:
-      you_re_welcome_good_bye: 0.2093
+      you_re_welcome_good_bye: 0.2108
     source: compiled
     evidence:
       - camrest-test-580#4
   - rule: IF customer thank_you_good_bye, after i_have_found_two_they_are_da_vinci THEN say thank_2
     support: 6
-    probability: 0.6141
+    probability: 0.6174
     source: compiled
     evidence:
       - camrest-test-590#3
   - rule: IF customer thank_you_good_bye, after da_vinci_pizzeria_is_in_the_north_part THEN say you_re_welcome_goodbye
-    support: 7
-    probability: 0.3259
+    support: 8
+    probability: 0.3613
     alternatives:
-      thank_you_goodbye_2: 0.3101
-      thank_you_and_have_a_great_day: 0.1591
+      thank_you_goodbye_2: 0.2744
+      thank_you_and_have_a_great_day: 0.1604
     source: compiled
     evidence:
       - camrest-test-614#3
-  - rule: IF customer thank_you_good_bye, after anatolia_is_located_at_30_bridge_street_city THEN say thank_you_goodbye_2
-    support: 9
-    probability: 0.2432
-    alternatives:
-      thank_2: 0.2389
-      you_re_welcome_goodbye: 0.2216
-      thank_you_good_bye_2: 0.1891
-    source: compiled
-    evidence:
-      - camrest-test-634#6
   - rule: IF customer thank_you_good_bye, after the_phone_number_is_01223_312598_and_postcode THEN say thank_2
     support: 6
-    probability: 0.3297
+    probability: 0.3219
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.3161
-      you_re_welcome_goodbye: 0.2304
+      thank_you_for_using_our_system_good_bye: 0.3088
+      you_re_welcome_goodbye: 0.2546
     source: compiled
     evidence:
       - camrest-test-635#3
       - camrest-test-664#5
   - rule: IF customer thank_you_good_bye, after golden_wok_s_phone_number_is_01223_350688 THEN say thank_you_for_using_the_cambridge_restaurant
     support: 8
-    probability: 0.3512
+    probability: 0.3528
     alternatives:
-      enjoy_your_meal: 0.3302
+      enjoy_your_meal: 0.3323
     source: compiled
     evidence:
       - camrest-test-657#3
   - rule: IF customer is_there_anything_else THEN say the_lucky_star_is_also_a_cheap_restaurant
     support: 4
-    probability: 0.16
+    probability: 0.1818
     alternatives:
-      da_vinci_pizzeria_serves_italian_food: 0.12
-      the_grafton_hotel_restaurant_serves_british_food: 0.12
-      the_nirala_is_a_moderately_priced_restaurant: 0.12
+      the_grafton_hotel_restaurant_serves_british_food: 0.1364
+      the_nirala_is_a_moderately_priced_restaurant: 0.1364
     source: compiled
     evidence:
       - camrest-train-26#1
-      - camrest-train-28#4
       - camrest-train-65#1
-  - rule: IF customer is_there_anything_else, after royal_spice_is_a_cheap_indian_restaurant THEN say da_vinci_pizzeria_serves_italian_food
-    support: 3
-    probability: 0.454
-    alternatives:
-      it_is_located_in_the_north_part: 0.1794
-      the_phone_number_is_01223_244955: 0.1282
-    source: compiled
-    evidence:
-      - camrest-train-26#1
-      - camrest-val-412#4
+      - camrest-train-69#2
   - rule: IF customer is_there_anything_else, after there_is_restaurant_alimentum_which_is_a_modern THEN say pizza_hut_cherry_hinton_is_at_g4_cambridge
     support: 2
-    probability: 0.4947
+    probability: 0.4967
     alternatives:
-      peking_restaurant_is_a_chinese_food_restaurant: 0.2205
+      peking_restaurant_is_a_chinese_food_restaurant: 0.2216
     source: compiled
     evidence:
       - camrest-train-69#2
   - rule: IF customer is_there_anything_else, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say peking_restaurant_is_a_chinese_food_restaurant
     support: 3
-    probability: 0.2959
+    probability: 0.3016
     alternatives:
-      the_lucky_star_is_also_a_cheap_restaurant: 0.2279
-      the_lucky_star_serves_chinese_food_is_located: 0.1896
-      there_are_two_portuguese_restaurants_would: 0.1548
+      the_lucky_star_is_also_a_cheap_restaurant: 0.234
+      the_lucky_star_serves_chinese_food_is_located: 0.1925
+      there_are_two_portuguese_restaurants_would: 0.1589
     source: compiled
     evidence:
       - camrest-train-73#2
       - camrest-val-448#1
   - rule: IF customer is_there_anything_else, after grafton_hotel_619_newmarket_road_fen_ditton THEN say the_grafton_hotel_restaurant_serves_british_food
     support: 3
-    probability: 0.5746
+    probability: 0.5777
     source: compiled
     evidence:
       - camrest-train-75#2
   - rule: IF customer is_there_anything_else, after la_mimosa_is_an_expensive_mediterranean THEN say their_number_is_01223_311911_will
     support: 2
-    probability: 0.5004
+    probability: 0.502
     alternatives:
-      la_mimosa_is_an_expensive_mediterranean: 0.2936
+      la_mimosa_is_an_expensive_mediterranean: 0.2944
     source: compiled
     evidence:
       - camrest-train-109#1
       - camrest-train-258#1
   - rule: IF customer is_there_anything_else, after the_phone_number_for_dojo_noodle_bar THEN say enjoy_your_meal
     support: 2
-    probability: 0.4349
+    probability: 0.4379
     source: compiled
     evidence:
       - camrest-train-128#3
   - rule: IF customer is_there_anything_else, after da_vinci_pizzeria_serves_italian_food THEN say royal_spice_is_an_indian_restaurant
     support: 3
-    probability: 0.6216
+    probability: 0.6236
     alternatives:
-      the_golden_wok_is_in_the_north_part: 0.1609
+      the_golden_wok_is_in_the_north_part: 0.1612
     source: compiled
     evidence:
       - camrest-train-188#1
       - camrest-train-310#1
   - rule: IF customer is_there_anything_else, after the_golden_wok_is_in_the_north_part THEN say the_nirala_is_a_moderately_priced_restaurant
     support: 5
-    probability: 0.6354
+    probability: 0.6359
     alternatives:
       royal_spice_is_an_indian_restaurant: 0.1362
-      restaurant_two_two_serves_french_food: 0.1019
+      restaurant_two_two_serves_french_food: 0.102
     source: compiled
     evidence:
       - camrest-train-188#2
@@ -4992,40 +4975,48 @@ rules:
       - camrest-test-612#1
   - rule: IF customer is_there_anything_else, after royal_spice_is_an_indian_restaurant THEN say da_vinci_pizzeria_serves_italian_food
     support: 4
-    probability: 0.6908
+    probability: 0.5745
     alternatives:
-      royal_spice_is_an_indian_restaurant: 0.1812
+      royal_spice_is_an_indian_restaurant: 0.2492
     source: compiled
     evidence:
       - camrest-train-198#1
-      - camrest-test-614#1
+  - rule: IF customer is_there_anything_else, after what_type_of_food_would THEN say the_grafton_hotel_restaurant_serves_british_food
+    support: 3
+    probability: 0.3006
+    alternatives:
+      unfortunately_there_are_no_persian_restaurants: 0.1877
+      i_have_found_two_they_are_da_vinci: 0.1674
+    source: compiled
+    evidence:
+      - camrest-train-260#2
   - rule: IF customer is_there_anything_else, after meghna_is_an_indian_restaurant_in_the_west THEN say the_phone_number_for_meghna_is_01223_727410
     support: 10
-    probability: 0.6618
+    probability: 0.6628
     source: compiled
     evidence:
       - camrest-val-441#1
   - rule: IF customer is_there_anything_else, after the_phone_number_is_01223_566388 THEN say their_number_is_01223_311911_will
     support: 2
-    probability: 0.7025
+    probability: 0.7057
     source: compiled
     evidence:
       - camrest-val-482#2
   - rule: IF customer is_there_anything_else, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_serves_thai_food_in_the_centre
     support: 3
-    probability: 0.5282
+    probability: 0.5305
     alternatives:
-      it_is_located_in_the_centre_part: 0.1133
+      it_is_located_in_the_centre_part: 0.114
     source: compiled
     evidence:
       - camrest-val-498#1
   - rule: IF customer is_there_anything_else, topic pizzeria THEN say da_vinci_pizzeria_serves_italian_food
-    support: 8
-    probability: 0.1867
+    support: 7
+    probability: 0.1795
     alternatives:
-      royal_spice_is_an_indian_restaurant: 0.1376
-      i_have_found_two_they_are_da_vinci: 0.1161
-      da_vinci_pizzeria_is_located_at_20_milton: 0.1037
+      royal_spice_is_an_indian_restaurant: 0.1417
+      i_have_found_two_they_are_da_vinci: 0.1159
+      da_vinci_pizzeria_is_located_at_20_milton: 0.1041
     source: compiled
     evidence:
       - camrest-train-26#1
@@ -5033,16 +5024,16 @@ rules:
       - camrest-train-188#2
   - rule: IF customer is_there_anything_else, topic bangkok THEN say bangkok_city_serves_thai_food_in_the_centre
     support: 4
-    probability: 0.5531
+    probability: 0.5656
     alternatives:
-      bangkok_city_is_located_in_24_green_street: 0.2247
-      sala_thong_is_an_expensive_restaurant_located: 0.1756
+      bangkok_city_is_located_in_24_green_street: 0.2199
+      sala_thong_is_an_expensive_restaurant_located: 0.1725
     source: compiled
     evidence:
       - camrest-val-498#1
   - rule: IF customer is_there_anything_else, topic curry THEN say the_grafton_hotel_restaurant_serves_british_food
-    support: 7
-    probability: 0.0888
+    support: 8
+    probability: 0.0913
     source: compiled
     evidence:
       - camrest-train-75#2
@@ -5050,143 +5041,161 @@ rules:
       - camrest-train-199#1
   - rule: IF customer is_there_anything_else, topic hut THEN say pizza_hut_cherry_hinton_is_in_the_south
     support: 8
-    probability: 0.1042
+    probability: 0.1076
     source: compiled
     evidence:
       - camrest-train-69#2
       - camrest-train-181#1
       - camrest-val-409#2
   - rule: IF customer thank THEN say thank_you_goodbye_2
-    support: 9
-    probability: 0.2143
+    support: 10
+    probability: 0.2174
     alternatives:
-      you_re_welcome: 0.2143
-      the_phone_number_is_01223_244955: 0.119
+      you_re_welcome: 0.1957
+      the_phone_number_is_01223_244955: 0.1304
+      thank_you_good_bye_2: 0.1087
     source: compiled
     evidence:
-      - camrest-train-0#4
-      - camrest-train-17#2
       - camrest-train-17#3
-  - rule: IF customer thank, after they_serve_italian_food THEN say have_a_nice_day
-    support: 3
-    probability: 0.2042
-    alternatives:
-      thank_you_goodbye_2: 0.1906
-      thank_you_for_using_the_cambridge_restaurant_2: 0.1849
-      the_phone_number_is_01223_244955: 0.1166
-    source: compiled
-    evidence:
-      - camrest-train-0#4
-      - camrest-train-213#4
-      - camrest-val-436#3
-  - rule: IF customer thank, after the_gardenia_s_phone_number_is_01223_356354 THEN say you_re_welcome
-    support: 9
-    probability: 0.3877
-    alternatives:
-      have_a_great_day_and_enjoy_your_food: 0.2484
-      have_a_nice_day: 0.1463
-      thank_you_for_using_the_cambridge_restaurant: 0.1419
-    source: compiled
-    evidence:
-      - camrest-train-17#2
-      - camrest-train-249#2
-      - camrest-train-274#3
+      - camrest-train-30#2
+      - camrest-train-38#2
   - rule: IF customer thank, after have_a_great_day_and_enjoy_your_food THEN say you_re_welcome_enjoy_your_food
     support: 2
-    probability: 0.6748
+    probability: 0.675
     source: compiled
     evidence:
       - camrest-train-17#3
   - rule: IF customer thank, after prezzo_s_address_is_21_24_northampton_road THEN say the_phone_number_is_01223_244955
-    support: 5
-    probability: 0.3011
+    support: 6
+    probability: 0.3386
     alternatives:
-      thank_you_goodbye_2: 0.2049
-      thank_2: 0.1854
-      thank_you_for_using_our_system_good_bye: 0.1484
+      thank_you_goodbye_2: 0.2238
+      thank_2: 0.1825
+      thank_you_for_using_our_system_good_bye: 0.1004
     source: compiled
     evidence:
       - camrest-train-30#2
   - rule: IF customer thank, after restaurant_two_two_s_address_is_22_chesterton THEN say thank_you_good_bye_2
-    support: 5
-    probability: 0.4757
+    support: 6
+    probability: 0.5332
     alternatives:
-      good_bye_2: 0.1411
-      you_are_welcome_goodbye: 0.1239
+      good_bye_2: 0.1302
+      you_are_welcome_goodbye: 0.1143
     source: compiled
     evidence:
       - camrest-train-52#4
   - rule: IF customer thank, after their_address_is_thompsons_lane_fen_ditton THEN say the_phone_number_is_01223_244955
-    support: 5
-    probability: 0.2883
+    support: 6
+    probability: 0.295
     alternatives:
-      thank_you_goodbye_2: 0.2831
-      thank_you_for_using_our_system_good_bye: 0.1447
-      you_re_welcome_have_a_good_day: 0.1242
+      thank_you_goodbye_2: 0.2746
+      you_re_welcome_have_a_good_day: 0.2118
     source: compiled
     evidence:
       - camrest-train-59#4
       - camrest-train-266#2
   - rule: IF customer thank, after cocum_is_located_at_71_castle_street_city THEN say you_re_welcome
     support: 9
-    probability: 0.61
+    probability: 0.5985
     alternatives:
-      thank_you_goodbye_2: 0.2182
+      thank_you_goodbye_2: 0.2366
     source: compiled
     evidence:
       - camrest-train-94#4
   - rule: IF customer thank, after their_number_is_01223_311911_will THEN say you_re_welcome
     support: 10
-    probability: 0.5843
+    probability: 0.5796
     alternatives:
-      thank_you_good_bye_2: 0.1837
+      thank_you_good_bye_2: 0.2072
     source: compiled
     evidence:
       - camrest-train-132#3
       - camrest-train-351#3
+  - rule: IF customer thank, after peking_restaurant_is_a_chinese_food_restaurant THEN say you_re_welcome_have_a_good_day
+    support: 2
+    probability: 0.2835
+    alternatives:
+      thank_you_goodbye_2: 0.1739
+      thank_2: 0.1419
+      you_re_very_welcome_good_bye: 0.1387
+    source: compiled
+    evidence:
+      - camrest-train-162#2
   - rule: IF customer thank, after restaurant_alimentum_is_located_at_152_154_hills THEN say you_re_very_welcome_good_bye
     support: 2
-    probability: 0.314
+    probability: 0.3028
     alternatives:
-      thank_you_goodbye_2: 0.2377
-      you_re_welcome_enjoy_your_food: 0.1687
-      the_phone_number_is_01223_244955: 0.1304
+      thank_you_goodbye_2: 0.2505
+      you_re_welcome_enjoy_your_food: 0.1602
+      the_phone_number_is_01223_244955: 0.1482
     source: compiled
     evidence:
       - camrest-train-172#3
   - rule: IF customer thank, after the_cow_pizza_kitchen_and_bar THEN say you_re_welcome
     support: 9
-    probability: 0.3222
+    probability: 0.3856
     alternatives:
-      the_cow_pizza_kitchen_and_bar: 0.1991
-      the_phone_number_is_01223_244955: 0.1863
+      the_phone_number_is_01223_244955: 0.2393
+      their_number_is_01223_311911_will: 0.1124
+      thank_you_and_good_bye: 0.1033
     source: compiled
     evidence:
       - camrest-train-204#3
       - camrest-val-414#1
+  - rule: IF customer thank, after they_serve_italian_food THEN say have_a_nice_day
+    support: 3
+    probability: 0.2213
+    alternatives:
+      thank_you_goodbye_2: 0.2199
+      the_phone_number_is_01223_244955: 0.1512
+      thank_2: 0.1114
+    source: compiled
+    evidence:
+      - camrest-train-213#4
+      - camrest-val-436#3
   - rule: IF customer thank, after anatolia_is_located_at_30_bridge_street_city THEN say thank_2
     support: 4
-    probability: 0.4377
+    probability: 0.422
     alternatives:
-      thank_you_goodbye_2: 0.2894
-      thank_you_good_bye_2: 0.1436
+      thank_you_goodbye_2: 0.3023
+      thank_you_good_bye_2: 0.1685
     source: compiled
     evidence:
       - camrest-train-221#3
       - camrest-test-593#3
   - rule: IF customer thank, after the_golden_wok_is_located_at_191_histon THEN say you_re_welcome
     support: 11
-    probability: 0.6333
+    probability: 0.6738
     alternatives:
-      you_re_welcome_enjoy_your_food: 0.1466
+      you_re_welcome_enjoy_your_food: 0.1525
     source: compiled
     evidence:
       - camrest-train-231#2
       - camrest-train-262#2
       - camrest-test-661#2
+  - rule: IF customer thank, after the_gardenia_s_phone_number_is_01223_356354 THEN say you_re_welcome
+    support: 9
+    probability: 0.5276
+    alternatives:
+      have_a_nice_day: 0.2092
+      thank_you_for_using_the_cambridge_restaurant: 0.1472
+    source: compiled
+    evidence:
+      - camrest-train-249#2
+      - camrest-train-274#3
+  - rule: IF customer thank, after curry_prince_is_located_at_451_newmarket_road THEN say the_phone_number_is_01223_244955
+    support: 6
+    probability: 0.3366
+    alternatives:
+      thank_you_goodbye_2: 0.218
+      thank_you_good_bye_2: 0.1607
+    source: compiled
+    evidence:
+      - camrest-train-308#3
+      - camrest-test-622#3
   - rule: IF customer thank, after royal_spice_is_an_indian_restaurant THEN say thank_you_and_good_bye
     support: 2
-    probability: 0.4712
+    probability: 0.4714
     alternatives:
       you_re_welcome_good_bye: 0.1166
     source: compiled
@@ -5194,276 +5203,255 @@ rules:
       - camrest-train-310#2
   - rule: IF customer thank, after the_address_is_15_magdalene_street_city_centre THEN say you_re_welcome
     support: 9
-    probability: 0.41
+    probability: 0.3972
     alternatives:
-      thank_you_goodbye_2: 0.3676
-      thank_2: 0.1213
+      thank_you_goodbye_2: 0.3913
+      thank_2: 0.1165
     source: compiled
     evidence:
       - camrest-train-360#3
   - rule: IF customer thank, after the_address_is_cambridge_leisure_park_clifton THEN say you_re_welcome
     support: 9
-    probability: 0.597
+    probability: 0.5943
     alternatives:
-      thank_you_goodbye_2: 0.2127
+      thank_you_goodbye_2: 0.2346
     source: compiled
     evidence:
       - camrest-train-395#2
-  - rule: IF customer thank, after little_seoul_is_located_at_108_regent_street THEN say thank_you_good_bye_2
-    support: 5
-    probability: 0.3895
+  - rule: IF customer thank, after grafton_hotel_619_newmarket_road_fen_ditton THEN say you_re_welcome_have_a_good_day
+    support: 2
+    probability: 0.2832
     alternatives:
-      have_a_nice_day: 0.186
-      thank_you_goodbye_2: 0.166
-      you_re_welcome_have_a_good_day: 0.1032
+      you_re_welcome_enjoy_your_food: 0.2078
+      thank_you_goodbye_2: 0.1737
+    source: compiled
+    evidence:
+      - camrest-val-456#2
+  - rule: IF customer thank, after little_seoul_is_located_at_108_regent_street THEN say thank_you_good_bye_2
+    support: 6
+    probability: 0.4033
+    alternatives:
+      you_re_welcome_have_a_good_day: 0.1713
+      have_a_nice_day: 0.1562
+      thank_you_goodbye_2: 0.1547
     source: compiled
     evidence:
       - camrest-val-526#1
   - rule: IF customer thank, after thank_you_goodbye_2 THEN say you_re_welcome
     support: 9
-    probability: 0.7781
+    probability: 0.7783
     source: compiled
     evidence:
       - camrest-test-562#4
   - rule: IF customer thank, after the_address_for_the_missing_sock_is_finders THEN say thank_2
     support: 4
-    probability: 0.3891
+    probability: 0.414
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.2386
+      thank_you_for_using_our_system_good_bye: 0.1778
     source: compiled
     evidence:
       - camrest-test-570#4
   - rule: IF customer thank, after the_address_is_cambridge_leisure_park_clifton_2 THEN say thank_you_good_bye_2
-    support: 4
-    probability: 0.4834
+    support: 5
+    probability: 0.5641
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.2106
+      thank_you_for_using_our_system_good_bye: 0.1401
     source: compiled
     evidence:
       - camrest-test-592#3
-  - rule: IF customer thank, after curry_prince_is_located_at_451_newmarket_road THEN say the_phone_number_is_01223_244955
-    support: 6
-    probability: 0.2707
-    alternatives:
-      thank_you_goodbye_2: 0.2489
-      thank_you_good_bye_2: 0.1633
-    source: compiled
-    evidence:
-      - camrest-test-622#3
   - rule: IF customer what_is_the_address_and_phone_number THEN say bangkok_city_is_located_in_24_green_street
     support: 4
-    probability: 0.1429
-    alternatives:
-      curry_prince_is_located_at_451_newmarket_road: 0.1071
-      it_s_address_is_victoria_avenue_chesterton: 0.1071
+    probability: 0.1818
     source: compiled
     evidence:
       - camrest-train-5#2
-      - camrest-train-9#2
-      - camrest-train-18#1
-  - rule: IF customer what_is_the_address_and_phone_number, after curry_prince_is_an_indian_restaurant THEN say curry_prince_is_located_at_451_newmarket_road
-    support: 8
-    probability: 0.5582
-    alternatives:
-      the_phone_number_is_01223_566388: 0.3462
-    source: compiled
-    evidence:
-      - camrest-train-18#1
-      - camrest-val-482#1
-  - rule: IF customer what_is_the_address_and_phone_number, after pizza_hut_cherry_hinton_is_in_the_south THEN say their_address_is_g4_cambridge_leisure_park
-    support: 4
-    probability: 0.7273
-    alternatives:
-      pizza_hut_cherry_hinton_is_at_g4_cambridge: 0.165
-    source: compiled
-    evidence:
-      - camrest-train-19#4
-      - camrest-train-254#3
+      - camrest-train-26#2
+      - camrest-train-54#2
   - rule: IF customer what_is_the_address_and_phone_number, after da_vinci_pizzeria_serves_italian_food THEN say da_vinci_pizzeria_is_located_at_20_milton
     support: 10
-    probability: 0.9387
+    probability: 0.9443
     source: compiled
     evidence:
       - camrest-train-26#2
       - camrest-train-211#3
   - rule: IF customer what_is_the_address_and_phone_number, after the_cow_pizza_kitchen_and_bar THEN say the_cow_pizza_kitchen_and_bar
     support: 3
-    probability: 0.7468
+    probability: 0.7644
     source: compiled
     evidence:
       - camrest-train-54#2
-  - rule: IF customer what_is_the_address_and_phone_number, after the_grafton_hotel_restaurant_serves_british_food THEN say it_is_at_20_milton_road_chesterton
+  - rule: IF customer what_is_the_address_and_phone_number, after it_is_located_in_the_north_part THEN say the_phone_number_for_the_nirala_is_01223
     support: 2
-    probability: 0.4904
-    alternatives:
-      curry_prince_is_located_at_451_newmarket_road: 0.3341
+    probability: 0.6336
+    source: compiled
+    evidence:
+      - camrest-train-68#1
+  - rule: IF customer what_is_the_address_and_phone_number, after the_grafton_hotel_restaurant_serves_british_food THEN say curry_prince_is_located_at_451_newmarket_road
+    support: 2
+    probability: 0.5398
     source: compiled
     evidence:
       - camrest-train-75#3
-      - camrest-train-361#3
   - rule: IF customer what_is_the_address_and_phone_number, after cote_is_a_french_restaurant_in_the_city THEN say cote_is_located_on_bridge_street_city_centre
     support: 4
-    probability: 0.8201
+    probability: 0.8336
     source: compiled
     evidence:
       - camrest-train-77#1
   - rule: IF customer what_is_the_address_and_phone_number, after the_missing_sock_is_a_cheap_restaurant THEN say the_address_for_the_missing_sock_is_finders
     support: 10
-    probability: 0.9515
+    probability: 0.9563
     source: compiled
     evidence:
       - camrest-train-106#1
       - camrest-train-336#1
-  - rule: IF customer what_is_the_address_and_phone_number, after royal_spice_is_a_cheap_indian_restaurant THEN say it_s_address_is_victoria_avenue_chesterton
-    support: 3
-    probability: 0.5006
-    alternatives:
-      it_is_at_20_milton_road_chesterton: 0.3963
-    source: compiled
-    evidence:
-      - camrest-train-142#2
-      - camrest-test-650#2
-  - rule: IF customer what_is_the_address_and_phone_number, after the_cambridge_lodge_restaurant_serves_european THEN say the_cambridge_lodge_restaurant_is_located
-    support: 3
-    probability: 0.7532
-    source: compiled
-    evidence:
-      - camrest-train-181#2
-  - rule: IF customer what_is_the_address_and_phone_number, after royal_spice_is_an_indian_restaurant THEN say it_s_address_is_victoria_avenue_chesterton
-    support: 7
-    probability: 0.9385
-    source: compiled
-    evidence:
-      - camrest-train-188#3
   - rule: IF customer what_is_the_address_and_phone_number, after it_is_located_in_the_centre_part THEN say their_address_is_36_saint_andrews_street
     support: 4
-    probability: 0.4756
+    probability: 0.479
     alternatives:
-      bangkok_city_is_located_in_24_green_street: 0.2501
-      cote_is_located_on_bridge_street_city_centre: 0.1178
+      bangkok_city_is_located_in_24_green_street: 0.2523
+      cote_is_located_on_bridge_street_city_centre: 0.1188
     source: compiled
     evidence:
       - camrest-train-217#1
   - rule: IF customer what_is_the_address_and_phone_number, after thanh_binh_is_a_vietnamese_restaurant THEN say thanh_binh_s_address_is_17_magdalene_street
     support: 7
-    probability: 0.9254
+    probability: 0.9322
     source: compiled
     evidence:
       - camrest-train-247#2
       - camrest-val-490#1
+  - rule: IF customer what_is_the_address_and_phone_number, after pizza_hut_cherry_hinton_is_in_the_south THEN say their_address_is_g4_cambridge_leisure_park
+    support: 4
+    probability: 0.6226
+    alternatives:
+      pizza_hut_cherry_hinton_is_at_g4_cambridge: 0.3112
+    source: compiled
+    evidence:
+      - camrest-train-254#3
   - rule: IF customer what_is_the_address_and_phone_number, after la_mimosa_is_an_expensive_mediterranean THEN say cote_is_located_on_bridge_street_city_centre
     support: 2
-    probability: 0.6307
+    probability: 0.6531
     source: compiled
     evidence:
       - camrest-train-258#2
   - rule: IF customer what_is_the_address_and_phone_number, after there_are_three_mediterranean_restaurants THEN say the_gardenia_is_located_at_2_rose_crescent
     support: 2
-    probability: 0.7284
+    probability: 0.7493
     source: compiled
     evidence:
       - camrest-train-267#2
+  - rule: IF customer what_is_the_address_and_phone_number, after dojo_noodle_bar_is_an_asian_oriental_restaurant THEN say the_address_is_40428_king_street_city_centre
+    support: 2
+    probability: 0.4841
+    alternatives:
+      the_phone_number_for_dojo_noodle_bar: 0.4272
+    source: compiled
+    evidence:
+      - camrest-train-270#2
   - rule: IF customer what_is_the_address_and_phone_number, after the_river_bar_steakhouse_and_grill THEN say their_address_is_quayside_off_bridge_street
     support: 5
-    probability: 0.7751
-    alternatives:
-      curry_prince_is_located_at_451_newmarket_road: 0.1065
+    probability: 0.8613
     source: compiled
     evidence:
       - camrest-train-271#1
-  - rule: IF customer what_is_the_address_and_phone_number, after i_have_found_two_they_are_da_vinci THEN say it_s_address_is_victoria_avenue_chesterton
-    support: 3
-    probability: 0.4773
-    alternatives:
-      it_is_at_20_milton_road_chesterton: 0.2898
-      da_vinci_pizzeria_is_located_at_20_milton: 0.1397
+  - rule: IF customer what_is_the_address_and_phone_number, after frankie_and_bennys_is_an_expensive_italian THEN say the_address_is_cambridge_leisure_park_clifton
+    support: 5
+    probability: 0.8961
     source: compiled
     evidence:
-      - camrest-train-301#3
+      - camrest-train-395#1
   - rule: IF customer what_is_the_address_and_phone_number, after ali_baba_is_a_lebanese_restaurant THEN say their_address_is_59_hills_road_city_centre
     support: 4
-    probability: 0.9499
+    probability: 0.9551
     source: compiled
     evidence:
       - camrest-train-400#1
       - camrest-test-601#1
   - rule: IF customer what_is_the_address_and_phone_number, after saint_johns_chop_house_serves_british_food THEN say prezzo_s_address_is_21_24_northampton_road
     support: 3
-    probability: 0.7759
+    probability: 0.7935
     source: compiled
     evidence:
       - camrest-val-441#3
-  - rule: IF customer what_is_the_address_and_phone_number, after curry_prince_is_a_moderately_priced_restaurant THEN say curry_prince_is_located_at_451_newmarket_road
-    support: 6
-    probability: 0.6318
-    alternatives:
-      the_phone_number_is_01223_566388: 0.299
+  - rule: IF customer what_is_the_address_and_phone_number, after graffiti_is_an_expensive_british_restaurant THEN say the_address_is_hotel_felix_whitehouse_lane
+    support: 5
+    probability: 0.9227
     source: compiled
     evidence:
-      - camrest-val-471#2
-  - rule: IF customer what_is_the_address_and_phone_number, after there_is_pizza_hut_fen_ditton_their_phone THEN say there_is_pizza_hut_fen_ditton_their_phone
-    support: 3
-    probability: 0.577
+      - camrest-test-545#4
+  - rule: IF customer what_is_the_address_and_phone_number, after there_are_two_moderately_priced_restaurants THEN say the_phone_number_for_the_nirala_is_01223
+    support: 4
+    probability: 0.6811
     alternatives:
-      curry_prince_is_located_at_451_newmarket_road: 0.2732
+      cote_is_located_on_bridge_street_city_centre: 0.2003
     source: compiled
     evidence:
-      - camrest-test-553#3
+      - camrest-test-613#1
   - rule: IF customer what_is_the_address_and_phone_number, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say chiquito_restaurant_bar_is_located_at_2g
     support: 7
-    probability: 0.8828
+    probability: 0.8923
     source: compiled
     evidence:
       - camrest-test-630#2
   - rule: IF customer what_is_the_address_and_phone_number, topic pizzeria THEN say da_vinci_pizzeria_is_located_at_20_milton
-    support: 21
-    probability: 0.2405
+    support: 20
+    probability: 0.2589
     alternatives:
-      it_s_address_is_victoria_avenue_chesterton: 0.1792
-      bloomsbury_restaurant_is_located_at_crowne_plaza: 0.1709
-      da_vinci_pizzeria_is_in_the_north_part: 0.139
+      it_s_address_is_victoria_avenue_chesterton: 0.1875
+      bloomsbury_restaurant_is_located_at_crowne_plaza: 0.1834
+      da_vinci_pizzeria_is_in_the_north_part: 0.1487
     source: compiled
     evidence:
       - camrest-train-26#2
-      - camrest-train-142#2
       - camrest-train-187#5
-  - rule: IF customer what_is_the_address_and_phone_number, topic curry THEN say curry_prince_is_located_at_451_newmarket_road
-    support: 23
-    probability: 0.1618
+      - camrest-train-211#3
+  - rule: IF customer what_is_the_address_and_phone_number, topic bennys THEN say the_address_is_cambridge_leisure_park_clifton
+    support: 13
+    probability: 0.7652
     alternatives:
-      the_address_for_the_missing_sock_is_finders: 0.1557
-      grafton_hotel_619_newmarket_road_fen_ditton: 0.151
-      their_address_is_thompsons_lane_fen_ditton: 0.1261
+      the_postcode: 0.2348
     source: compiled
     evidence:
-      - camrest-train-18#1
+      - camrest-train-395#1
+  - rule: IF customer what_is_the_address_and_phone_number, topic curry THEN say curry_prince_is_located_at_451_newmarket_road
+    support: 22
+    probability: 0.1626
+    alternatives:
+      the_address_for_the_missing_sock_is_finders: 0.1563
+      grafton_hotel_619_newmarket_road_fen_ditton: 0.1516
+      their_address_is_thompsons_lane_fen_ditton: 0.1274
+    source: compiled
+    evidence:
       - camrest-train-75#3
       - camrest-train-106#1
+      - camrest-train-336#1
   - rule: IF customer what_is_the_address_and_phone_number, topic chiquito THEN say chiquito_restaurant_bar_is_located_at_2g
-    support: 22
-    probability: 0.7794
+    support: 21
+    probability: 0.7788
     alternatives:
-      peking_restaurant_is_a_chinese_food_restaurant: 0.1076
+      peking_restaurant_is_a_chinese_food_restaurant: 0.1042
     source: compiled
     evidence:
       - camrest-train-279#2
       - camrest-test-630#2
   - rule: IF customer what_is_the_address_and_phone_number, topic binh THEN say thanh_binh_s_address_is_17_magdalene_street
-    support: 21
-    probability: 0.4081
+    support: 20
+    probability: 0.4065
     alternatives:
-      the_address_is_15_magdalene_street_city_centre: 0.3503
-      the_phone_number_is_01223_362456: 0.2155
+      the_address_is_15_magdalene_street_city_centre: 0.3496
+      the_phone_number_is_01223_362456: 0.2173
     source: compiled
     evidence:
       - camrest-train-247#2
       - camrest-val-490#1
   - rule: IF customer what_is_the_phone_number THEN say their_phone_number_is_01223_302010
     support: 5
-    probability: 0.2
+    probability: 0.1852
     alternatives:
-      the_phone_number_for_dojo_noodle_bar: 0.12
-      the_phone_number_is_01223_244955: 0.12
+      sitar_tandoori_is_an_expensive_indian_restaurant: 0.1111
+      the_phone_number_for_dojo_noodle_bar: 0.1111
+      the_phone_number_is_01223_244955: 0.1111
     source: compiled
     evidence:
       - camrest-train-6#2
@@ -5471,66 +5459,93 @@ rules:
       - camrest-train-119#1
   - rule: IF customer what_is_the_phone_number, after da_vinci_pizzeria_is_in_the_north_part THEN say da_vinci_pizzeria_serves_italian_food
     support: 2
-    probability: 0.606
+    probability: 0.5863
     source: compiled
     evidence:
       - camrest-train-6#2
+  - rule: IF customer what_is_the_phone_number, after curry_prince_is_an_indian_restaurant THEN say the_phone_number_is_01223_566388
+    support: 4
+    probability: 0.5229
+    alternatives:
+      their_phone_number_is_01223_302010: 0.2199
+      the_phone_number_is_01223_244955: 0.1457
+    source: compiled
+    evidence:
+      - camrest-train-50#3
+      - camrest-train-362#2
+      - camrest-val-482#1
   - rule: IF customer what_is_the_phone_number, after meghna_is_an_indian_restaurant_in_the_west THEN say the_phone_number_for_meghna_is_01223_727410
     support: 10
-    probability: 0.5387
+    probability: 0.5357
     alternatives:
-      prezzo_is_a_moderately_priced_italian_restaurant: 0.3868
+      prezzo_is_a_moderately_priced_italian_restaurant: 0.3848
     source: compiled
     evidence:
       - camrest-train-119#1
       - camrest-train-388#4
+  - rule: IF customer what_is_the_phone_number, after i_m_sorry_there_are_no_restaurants_matching THEN say sitar_tandoori_is_an_expensive_indian_restaurant
+    support: 3
+    probability: 0.6771
+    alternatives:
+      da_vinci_pizzeria_serves_italian_food: 0.1619
+    source: compiled
+    evidence:
+      - camrest-train-130#1
   - rule: IF customer what_is_the_phone_number, after da_vinci_pizzeria_is_located_at_20_milton THEN say da_vinci_pizzeria_serves_italian_food
     support: 2
-    probability: 0.4378
+    probability: 0.4287
     alternatives:
-      the_phone_number_is_01223_244955: 0.265
+      the_phone_number_is_01223_244955: 0.2581
     source: compiled
     evidence:
       - camrest-train-139#2
   - rule: IF customer what_is_the_phone_number, after i_have_found_two_they_are_da_vinci THEN say i_have_found_two_they_are_da_vinci
     support: 4
-    probability: 0.9345
+    probability: 0.7115
+    alternatives:
+      it_is_at_20_milton_road_chesterton: 0.1761
     source: compiled
     evidence:
       - camrest-train-185#3
-      - camrest-test-590#2
   - rule: IF customer what_is_the_phone_number, after the_address_is_cambridge_leisure_park_clifton_2 THEN say the_phone_number_for_the_lucky_star
     support: 2
-    probability: 0.8518
+    probability: 0.8403
     source: compiled
     evidence:
       - camrest-train-195#3
+  - rule: IF customer what_is_the_phone_number, after yu_garden_is_a_chinese_restaurant THEN say their_phone_number_is_01223_368786_may
+    support: 3
+    probability: 0.7406
+    source: compiled
+    evidence:
+      - camrest-train-236#4
   - rule: IF customer what_is_the_phone_number, after they_serve_italian_food THEN say the_phone_number_is_01223_244955
     support: 3
-    probability: 0.395
+    probability: 0.2948
     alternatives:
-      the_golden_wok_is_located_at_191_histon: 0.2358
+      their_number_is_01223_311911_will: 0.2902
+      the_golden_wok_is_located_at_191_histon: 0.1581
     source: compiled
     evidence:
       - camrest-train-253#3
   - rule: IF customer what_is_the_phone_number, after darrys_cookhouse_and_wine_shop THEN say their_phone_number_is_01223_368786_may
-    support: 2
-    probability: 0.4057
+    support: 3
+    probability: 0.4211
     alternatives:
-      the_phone_number_is_01223_244955: 0.3074
-      the_address_is_cambridge_lodge_hotel_139: 0.139
+      the_phone_number_is_01223_244955: 0.2158
+      their_number_is_01223_400170_is_there_anything: 0.1592
     source: compiled
     evidence:
       - camrest-train-276#2
   - rule: IF customer what_is_the_phone_number, after sitar_tandoori_is_an_expensive_indian_restaurant THEN say sitar_tandoori_is_an_expensive_indian_restaurant
-    support: 2
-    probability: 0.7814
+    support: 3
+    probability: 0.8323
     source: compiled
     evidence:
       - camrest-train-304#2
   - rule: IF customer what_is_the_phone_number, after dojo_noodle_bar_is_an_asian_oriental_restaurant THEN say the_phone_number_for_dojo_noodle_bar
     support: 5
-    probability: 0.9505
+    probability: 0.8839
     source: compiled
     evidence:
       - camrest-train-306#2
@@ -5538,78 +5553,91 @@ rules:
       - camrest-test-581#2
   - rule: IF customer what_is_the_phone_number, after la_margherita_is_an_italian_restaurant THEN say prezzo_is_a_moderately_priced_italian_restaurant
     support: 3
-    probability: 0.6072
+    probability: 0.6042
     alternatives:
-      the_address_is_15_magdalene_street_city_centre: 0.2503
+      the_address_is_15_magdalene_street_city_centre: 0.2494
     source: compiled
     evidence:
       - camrest-train-323#2
       - camrest-train-360#2
   - rule: IF customer what_is_the_phone_number, after nandos_is_a_cheap_restaurant_in_the_south THEN say nandos_is_located_in_the_south_area_address
     support: 4
-    probability: 0.7437
+    probability: 0.7348
     alternatives:
-      the_lucky_star_is_also_a_cheap_restaurant: 0.1196
+      the_lucky_star_is_also_a_cheap_restaurant: 0.118
     source: compiled
     evidence:
       - camrest-train-364#2
   - rule: IF customer what_is_the_phone_number, after the_golden_wok_is_in_the_north_part THEN say golden_wok_s_phone_number_is_01223_350688
     support: 2
-    probability: 0.4471
+    probability: 0.4442
     alternatives:
-      their_phone_number_is_01223_302010: 0.3736
-      the_golden_wok_is_located_at_191_histon: 0.1105
+      their_phone_number_is_01223_302010: 0.3713
+      the_golden_wok_is_located_at_191_histon: 0.1097
     source: compiled
     evidence:
       - camrest-train-374#2
       - camrest-val-518#4
   - rule: IF customer what_is_the_phone_number, after the_lucky_star_is_also_a_cheap_restaurant THEN say the_phone_number_for_the_lucky_star
     support: 2
-    probability: 0.6759
+    probability: 0.6691
     alternatives:
-      the_lucky_star_is_also_a_cheap_restaurant: 0.2004
+      the_lucky_star_is_also_a_cheap_restaurant: 0.198
     source: compiled
     evidence:
       - camrest-val-459#3
   - rule: IF customer what_is_the_phone_number, after it_is_located_in_the_north_part THEN say sitar_tandoori_is_an_expensive_indian_restaurant
-    support: 2
-    probability: 0.6543
+    support: 3
+    probability: 0.6209
     alternatives:
-      the_phone_number_for_the_nirala_is_01223: 0.1552
+      their_number_is_01223_400170_is_there_anything: 0.1592
     source: compiled
     evidence:
       - camrest-val-528#2
-  - rule: IF customer what_is_the_phone_number, topic pizzeria THEN say da_vinci_pizzeria_serves_italian_food
-    support: 6
-    probability: 0.1549
+  - rule: IF customer what_is_the_phone_number, after nandos_is_a_portuguese_restaurant_in_the_south THEN say nandos_is_located_in_the_south_area_address
+    support: 2
+    probability: 0.5075
     alternatives:
-      da_vinci_pizzeria_is_located_at_20_milton: 0.1545
-      i_have_found_two_they_are_da_vinci: 0.1292
-      it_s_address_is_victoria_avenue_chesterton: 0.1072
+      the_lucky_star_is_also_a_cheap_restaurant: 0.2246
     source: compiled
     evidence:
-      - camrest-train-6#2
-      - camrest-train-139#2
-      - camrest-train-185#3
-  - rule: IF customer what_is_the_phone_number, topic lucky THEN say nandos_is_located_in_the_south_area_address
-    support: 11
-    probability: 0.2481
+      - camrest-val-533#1
+  - rule: IF customer what_is_the_phone_number, after curry_prince_is_located_at_451_newmarket_road THEN say the_phone_number_is_01223_566388
+    support: 2
+    probability: 0.4634
     alternatives:
-      the_lucky_star_is_located_at_cambridge_leisure: 0.18
-      the_address_is_cambridge_leisure_park_clifton_2: 0.1764
-      the_phone_number_for_the_lucky_star: 0.1605
+      their_phone_number_is_01223_368786_may: 0.2618
+      the_phone_number_is_01223_244955: 0.1711
+    source: compiled
+    evidence:
+      - camrest-test-568#2
+  - rule: IF customer what_is_the_phone_number, after their_phone_number_is_01223_302010 THEN say their_phone_number_is_01223_368786_may
+    support: 3
+    probability: 0.4827
+    alternatives:
+      the_phone_number_for_dojo_noodle_bar: 0.3647
+    source: compiled
+    evidence:
+      - camrest-test-615#3
+  - rule: IF customer what_is_the_phone_number, topic lucky THEN say nandos_is_located_in_the_south_area_address
+    support: 12
+    probability: 0.2512
+    alternatives:
+      the_lucky_star_is_located_at_cambridge_leisure: 0.1818
+      the_address_is_cambridge_leisure_park_clifton_2: 0.1778
+      the_phone_number_for_the_lucky_star: 0.1626
     source: compiled
     evidence:
       - camrest-train-195#3
       - camrest-train-218#1
       - camrest-train-364#2
   - rule: IF customer what_is_the_phone_number, topic chop THEN say the_phone_number_for_meghna_is_01223_727410
-    support: 11
-    probability: 0.215
+    support: 12
+    probability: 0.2154
     alternatives:
-      their_address_is_36_saint_andrews_street: 0.1752
-      prezzo_s_address_is_21_24_northampton_road: 0.1627
-      the_address_is_3_34_saint_andrews_street: 0.1354
+      their_address_is_36_saint_andrews_street: 0.1759
+      prezzo_s_address_is_21_24_northampton_road: 0.1631
+      the_address_is_3_34_saint_andrews_street: 0.136
     source: compiled
     evidence:
       - camrest-train-119#1
@@ -5617,15 +5645,15 @@ rules:
       - camrest-train-388#4
   - rule: IF customer can_i_get_the_address_and_phone_number THEN say cote_is_located_on_bridge_street_city_centre
     support: 3
-    probability: 0.2727
+    probability: 0.3333
     alternatives:
-      curry_prince_is_located_at_451_newmarket_road: 0.1818
-      how_about_caffe_uno: 0.1818
-      little_seoul_is_located_at_108_regent_street: 0.1818
+      how_about_caffe_uno: 0.2222
+      little_seoul_is_located_at_108_regent_street: 0.2222
+      the_gardenia_s_phone_number_is_01223_356354: 0.2222
     source: compiled
     evidence:
-      - camrest-train-10#2
       - camrest-train-20#2
+      - camrest-train-41#0
       - camrest-train-47#3
   - rule: IF customer can_i_get_the_address_and_phone_number, after little_seoul_is_an_expensive_restaurant THEN say little_seoul_is_located_at_108_regent_street
     support: 6
@@ -5637,84 +5665,90 @@ rules:
       - camrest-train-20#2
   - rule: IF customer can_i_get_the_address_and_phone_number, after restaurant_two_two_serves_french_food THEN say restaurant_two_two_serves_french_food
     support: 2
-    probability: 0.542
+    probability: 0.5418
     alternatives:
-      their_phone_number_is_01223_302010: 0.2013
+      their_phone_number_is_01223_302010: 0.2012
     source: compiled
     evidence:
       - camrest-train-47#3
   - rule: IF customer can_i_get_the_address_and_phone_number, after bloomsbury_restaurant_is_an_international THEN say the_gardenia_s_phone_number_is_01223_356354
     support: 2
-    probability: 0.5595
+    probability: 0.5594
     alternatives:
-      their_address_is_36_saint_andrews_street: 0.2973
+      their_address_is_36_saint_andrews_street: 0.2972
     source: compiled
     evidence:
       - camrest-train-60#3
       - camrest-train-263#3
   - rule: IF customer can_i_get_the_address_and_phone_number, after the_grafton_hotel_restaurant_serves_british_food THEN say grafton_hotel_619_newmarket_road_fen_ditton
     support: 12
-    probability: 0.835
+    probability: 0.8059
     source: compiled
     evidence:
       - camrest-train-120#2
   - rule: IF customer can_i_get_the_address_and_phone_number, after anatolia_is_in_the_moderate_price_range THEN say the_gardenia_s_phone_number_is_01223_356354
     support: 2
-    probability: 0.7928
+    probability: 0.7926
     source: compiled
     evidence:
       - camrest-train-187#4
   - rule: IF customer can_i_get_the_address_and_phone_number, after little_seoul_is_located_at_108_regent_street THEN say little_seoul_is_located_at_108_regent_street
     support: 2
-    probability: 0.4168
-    alternatives:
-      the_address_is_regent_street_city_centre: 0.4164
+    probability: 0.6828
     source: compiled
     evidence:
       - camrest-train-191#1
   - rule: IF customer can_i_get_the_address_and_phone_number, after meghna_is_an_indian_restaurant_in_the_west THEN say prezzo_s_address_is_21_24_northampton_road
     support: 3
-    probability: 0.6058
+    probability: 0.5585
     alternatives:
-      saint_johns_chop_house_serves_british_food: 0.1906
+      saint_johns_chop_house_serves_british_food: 0.1731
     source: compiled
     evidence:
       - camrest-train-208#2
+  - rule: IF customer can_i_get_the_address_and_phone_number, after pizza_hut_cherry_hinton_is_at_g4_cambridge THEN say the_postcode
+    support: 3
+    probability: 0.5469
+    alternatives:
+      restaurant_alimentum_is_located_at_152_154_hills: 0.2177
+    source: compiled
+    evidence:
+      - camrest-train-245#4
   - rule: IF customer can_i_get_the_address_and_phone_number, after thanh_binh_is_a_vietnamese_restaurant THEN say their_phone_number_is_01223_368786_may
     support: 2
-    probability: 0.6766
+    probability: 0.6764
     source: compiled
     evidence:
       - camrest-train-318#3
   - rule: IF customer can_i_get_the_address_and_phone_number, after the_river_bar_steakhouse_and_grill THEN say their_address_is_quayside_off_bridge_street
     support: 5
-    probability: 0.8659
+    probability: 0.8999
     source: compiled
     evidence:
       - camrest-train-370#3
-  - rule: IF customer can_i_get_the_address_and_phone_number, after there_is_pizza_hut_fen_ditton_their_phone THEN say curry_prince_is_located_at_451_newmarket_road
-    support: 2
-    probability: 0.6103
+  - rule: IF customer can_i_get_the_address_and_phone_number, after yu_garden_is_a_chinese_restaurant THEN say their_address_is_529_newmarket_road_fen_ditton
+    support: 7
+    probability: 0.8263
     source: compiled
     evidence:
-      - camrest-val-517#3
+      - camrest-val-439#3
   - rule: IF customer can_i_get_the_address_and_phone_number, after restaurant_alimentum_is_located_at_152_154_hills THEN say restaurant_alimentum_is_located_at_152_154_hills
     support: 2
-    probability: 0.5235
+    probability: 0.5234
     alternatives:
-      pizza_hut_cherry_hinton_is_at_g4_cambridge: 0.2351
+      pizza_hut_cherry_hinton_is_at_g4_cambridge: 0.235
     source: compiled
     evidence:
       - camrest-test-552#3
   - rule: IF customer can_i_get_the_address_and_phone_number, after pizza_hut_cherry_hinton_is_in_the_south THEN say pizza_hut_cherry_hinton_is_at_g4_cambridge
     support: 5
-    probability: 0.8373
+    probability: 0.767
     source: compiled
     evidence:
       - camrest-test-567#3
   - rule: IF customer can_i_get_the_address_and_phone_number, after the_missing_sock_is_a_cheap_restaurant THEN say the_address_for_the_missing_sock_is_finders
     support: 10
-    probability: 0.8055
+    probability: 0.8054
     alternatives:
       their_phone_number_is_01223_302010: 0.127
     source: compiled
@@ -5722,7 +5756,7 @@ rules:
       - camrest-test-570#3
   - rule: IF customer can_i_get_the_address_and_phone_number, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_is_located_in_24_green_street
     support: 9
-    probability: 0.6948
+    probability: 0.6947
     alternatives:
       the_gardenia_s_phone_number_is_01223_356354: 0.2333
     source: compiled
@@ -5730,291 +5764,373 @@ rules:
       - camrest-test-598#3
   - rule: IF customer can_i_get_the_address_and_phone_number, after prezzo_s_address_is_21_24_northampton_road THEN say saint_johns_chop_house_serves_british_food
     support: 2
-    probability: 0.7465
+    probability: 0.7463
     source: compiled
     evidence:
       - camrest-test-629#2
   - rule: IF customer can_i_get_the_address_and_phone_number, after curry_prince_is_an_indian_restaurant THEN say curry_prince_is_located_at_451_newmarket_road
-    support: 7
-    probability: 0.8228
+    support: 6
+    probability: 0.7044
+    alternatives:
+      their_phone_number_is_01223_302010: 0.1299
     source: compiled
     evidence:
       - camrest-test-632#1
   - rule: IF customer can_i_get_the_address_and_phone_number, topic bangkok THEN say bangkok_city_is_located_in_24_green_street
-    support: 15
-    probability: 0.6247
+    support: 14
+    probability: 0.6207
     alternatives:
-      sala_thong_is_an_expensive_restaurant_located: 0.3753
+      sala_thong_is_an_expensive_restaurant_located: 0.3793
     source: compiled
     evidence:
       - camrest-test-598#3
   - rule: IF customer can_i_get_the_address_and_phone_number, topic curry THEN say curry_prince_is_located_at_451_newmarket_road
-    support: 16
-    probability: 0.16
+    support: 14
+    probability: 0.1588
     alternatives:
-      the_address_for_the_missing_sock_is_finders: 0.1536
-      grafton_hotel_619_newmarket_road_fen_ditton: 0.1503
-      their_address_is_thompsons_lane_fen_ditton: 0.1262
+      the_address_for_the_missing_sock_is_finders: 0.1524
+      grafton_hotel_619_newmarket_road_fen_ditton: 0.1496
+      their_address_is_thompsons_lane_fen_ditton: 0.1265
     source: compiled
     evidence:
-      - camrest-train-10#2
       - camrest-train-120#2
-      - camrest-val-517#3
+      - camrest-val-439#3
+      - camrest-test-570#3
   - rule: IF customer what_is_the_address THEN say da_vinci_pizzeria_is_in_the_north_part
     support: 3
-    probability: 0.1667
+    probability: 0.1429
     alternatives:
-      grafton_hotel_619_newmarket_road_fen_ditton: 0.1667
-      the_address_for_the_missing_sock_is_finders: 0.1667
-      the_address_is_cambridge_leisure_park_clifton_2: 0.1667
+      grafton_hotel_619_newmarket_road_fen_ditton: 0.1429
+      the_address_is_cambridge_leisure_park_clifton_2: 0.1429
     source: compiled
     evidence:
       - camrest-train-4#2
       - camrest-train-13#2
-      - camrest-train-40#2
+      - camrest-train-19#4
   - rule: IF customer what_is_the_address, after thanh_binh_serves_vietnamese_food_and_is_located THEN say thanh_binh_s_address_is_17_magdalene_street
     support: 4
-    probability: 0.8683
+    probability: 0.8566
     source: compiled
     evidence:
       - camrest-train-13#2
+  - rule: IF customer what_is_the_address, after pizza_hut_cherry_hinton_is_in_the_south THEN say their_address_is_g4_cambridge_leisure_park
+    support: 4
+    probability: 0.7128
+    alternatives:
+      nandos_s_address_is_cambridge_leisure_park: 0.1568
+    source: compiled
+    evidence:
+      - camrest-train-19#4
   - rule: IF customer what_is_the_address, after what_area_would THEN say bangkok_city_is_located_in_24_green_street
     support: 2
-    probability: 0.419
+    probability: 0.433
     alternatives:
-      their_postcode: 0.2091
-      anatolia_is_located_at_30_bridge_street_city: 0.1311
+      their_postcode: 0.2181
+      anatolia_is_located_at_30_bridge_street_city: 0.1367
     source: compiled
     evidence:
       - camrest-train-80#1
   - rule: IF customer what_is_the_address, after which_area_would THEN say bangkok_city_is_located_in_24_green_street
     support: 2
-    probability: 0.4817
+    probability: 0.3834
     alternatives:
-      the_golden_wok_is_located_at_191_histon: 0.1647
-      anatolia_is_located_at_30_bridge_street_city: 0.1561
+      the_golden_wok_is_located_at_191_histon: 0.2428
+      anatolia_is_located_at_30_bridge_street_city: 0.1168
+      da_vinci_pizzeria_serves_italian_food: 0.1059
     source: compiled
     evidence:
       - camrest-train-121#2
   - rule: IF customer what_is_the_address, after the_grafton_hotel_restaurant_serves_british_food THEN say grafton_hotel_619_newmarket_road_fen_ditton
     support: 12
-    probability: 0.9361
+    probability: 0.9025
     source: compiled
     evidence:
       - camrest-train-176#2
       - camrest-train-260#3
       - camrest-train-330#2
-  - rule: IF customer what_is_the_address, after the_missing_sock_is_a_cheap_restaurant THEN say the_address_for_the_missing_sock_is_finders
-    support: 11
-    probability: 0.9648
-    source: compiled
-    evidence:
-      - camrest-train-180#1
-      - camrest-val-468#2
   - rule: IF customer what_is_the_address, after the_address_for_the_missing_sock_is_finders THEN say the_address_for_the_missing_sock_is_finders
-    support: 4
-    probability: 0.7856
+    support: 3
+    probability: 0.7001
+    alternatives:
+      the_postcode: 0.1117
     source: compiled
     evidence:
       - camrest-train-180#2
   - rule: IF customer what_is_the_address, after the_lucky_star_is_also_a_cheap_restaurant THEN say the_address_is_cambridge_leisure_park_clifton_2
     support: 7
-    probability: 0.681
+    probability: 0.6793
     alternatives:
-      the_lucky_star_is_located_at_cambridge_leisure: 0.2977
+      the_lucky_star_is_located_at_cambridge_leisure: 0.2971
     source: compiled
     evidence:
       - camrest-train-195#2
       - camrest-val-536#3
+  - rule: IF customer what_is_the_address, after royal_spice_is_an_indian_restaurant THEN say da_vinci_pizzeria_serves_italian_food
+    support: 3
+    probability: 0.4735
+    alternatives:
+      restaurant_two_two_s_address_is_22_chesterton: 0.3128
+    source: compiled
+    evidence:
+      - camrest-train-211#2
   - rule: IF customer what_is_the_address, after yu_garden_is_a_chinese_restaurant THEN say yu_garden_s_address_is_529_newmarket_road
     support: 3
-    probability: 0.8705
+    probability: 0.861
     source: compiled
     evidence:
       - camrest-train-216#2
   - rule: IF customer what_is_the_address, after la_margherita_is_an_italian_restaurant THEN say prezzo_s_address_is_21_24_northampton_road
-    support: 2
-    probability: 0.7222
+    support: 3
+    probability: 0.8258
     source: compiled
     evidence:
       - camrest-train-256#2
+  - rule: IF customer what_is_the_address, after nandos_is_a_portuguese_restaurant_in_the_south THEN say the_address_is_cambridge_leisure_park_clifton_2
+    support: 3
+    probability: 0.4826
+    alternatives:
+      the_lucky_star_is_located_at_cambridge_leisure: 0.4391
+    source: compiled
+    evidence:
+      - camrest-train-286#2
+      - camrest-val-434#2
   - rule: IF customer what_is_the_address, after the_phone_number_is_01223_566388 THEN say curry_prince_is_located_at_451_newmarket_road
     support: 2
-    probability: 0.628
+    probability: 0.6068
     source: compiled
     evidence:
       - camrest-train-365#5
   - rule: IF customer what_is_the_address, after la_raza_is_a_spanish_restaurant THEN say the_gardenia_is_located_at_2_rose_crescent
     support: 5
-    probability: 0.8914
+    probability: 0.8815
     source: compiled
     evidence:
       - camrest-train-369#1
   - rule: IF customer what_is_the_address, after restaurant_two_two_serves_french_food THEN say restaurant_two_two_s_address_is_22_chesterton
     support: 6
-    probability: 0.9128
+    probability: 0.9057
     source: compiled
     evidence:
       - camrest-train-373#2
   - rule: IF customer what_is_the_address, after darrys_cookhouse_and_wine_shop THEN say darrys_cookhouse_and_wine_shop
     support: 3
-    probability: 0.6766
-    alternatives:
-      the_phone_number_is_01223_244955: 0.1339
+    probability: 0.7503
     source: compiled
     evidence:
       - camrest-val-440#2
   - rule: IF customer what_is_the_address, after there_is_pizza_hut_fen_ditton_their_phone THEN say there_is_pizza_hut_fen_ditton_their_phone
     support: 3
-    probability: 0.7158
+    probability: 0.7048
     alternatives:
-      curry_prince_is_located_at_451_newmarket_road: 0.1199
+      curry_prince_is_located_at_451_newmarket_road: 0.1178
     source: compiled
     evidence:
       - camrest-val-464#2
+  - rule: IF customer what_is_the_address, after the_missing_sock_is_a_cheap_restaurant THEN say the_address_for_the_missing_sock_is_finders
+    support: 11
+    probability: 0.9522
+    source: compiled
+    evidence:
+      - camrest-val-468#2
   - rule: IF customer what_is_the_address, after there_is_restaurant_alimentum_which_is_a_modern THEN say restaurant_alimentum_is_located_at_152_154_hills
     support: 5
-    probability: 0.8495
+    probability: 0.635
+    alternatives:
+      their_address_is_g4_cambridge_leisure_park: 0.2517
     source: compiled
     evidence:
       - camrest-test-552#2
   - rule: IF customer what_is_the_address, after thanh_binh_is_a_vietnamese_restaurant THEN say thanh_binh_s_address_is_17_magdalene_street
     support: 8
-    probability: 0.9319
+    probability: 0.9259
     source: compiled
     evidence:
       - camrest-test-616#2
-  - rule: IF customer what_is_the_address, topic curry THEN say curry_prince_is_located_at_451_newmarket_road
-    support: 15
-    probability: 0.1534
+  - rule: IF customer what_is_the_address, after saint_johns_chop_house_serves_british_food THEN say prezzo_s_address_is_21_24_northampton_road
+    support: 4
+    probability: 0.8845
+    source: compiled
+    evidence:
+      - camrest-test-629#1
+  - rule: IF customer what_is_the_address, after there_are_two_moderately_priced_restaurants THEN say the_golden_wok_is_located_at_191_histon
+    support: 3
+    probability: 0.6594
     alternatives:
-      the_address_for_the_missing_sock_is_finders: 0.1504
-      grafton_hotel_619_newmarket_road_fen_ditton: 0.1474
-      their_address_is_thompsons_lane_fen_ditton: 0.1188
+      anatolia_is_located_at_30_bridge_street_city: 0.1389
+    source: compiled
+    evidence:
+      - camrest-test-661#1
+  - rule: IF customer what_is_the_address, topic curry THEN say curry_prince_is_located_at_451_newmarket_road
+    support: 16
+    probability: 0.1531
+    alternatives:
+      the_address_for_the_missing_sock_is_finders: 0.1498
+      grafton_hotel_619_newmarket_road_fen_ditton: 0.1472
+      their_address_is_thompsons_lane_fen_ditton: 0.1187
     source: compiled
     evidence:
       - camrest-train-176#2
-      - camrest-train-180#1
       - camrest-train-180#2
+      - camrest-train-216#2
   - rule: IF customer what_is_the_address, topic lucky THEN say the_lucky_star_is_located_at_cambridge_leisure
     support: 14
-    probability: 0.3003
+    probability: 0.301
     alternatives:
-      the_address_is_cambridge_leisure_park_clifton_2: 0.2768
-      nandos_is_located_in_the_south_area_address: 0.2711
-      the_phone_number_for_the_lucky_star: 0.1124
+      the_address_is_cambridge_leisure_park_clifton_2: 0.2766
+      nandos_is_located_in_the_south_area_address: 0.2716
+      the_phone_number_for_the_lucky_star: 0.1113
     source: compiled
     evidence:
       - camrest-train-195#2
       - camrest-train-286#2
       - camrest-val-434#2
   - rule: IF customer what_is_the_address, topic binh THEN say thanh_binh_s_address_is_17_magdalene_street
-    support: 15
-    probability: 0.4235
+    support: 16
+    probability: 0.4214
     alternatives:
-      the_address_is_15_magdalene_street_city_centre: 0.3419
-      the_phone_number_is_01223_362456: 0.2088
+      the_address_is_15_magdalene_street_city_centre: 0.3394
+      the_phone_number_is_01223_362456: 0.2059
     source: compiled
     evidence:
       - camrest-train-13#2
       - camrest-train-42#2
       - camrest-test-616#2
   - rule: IF customer what_is_the_address, topic nirala THEN say the_golden_wok_is_located_at_191_histon
-    support: 12
-    probability: 0.2678
+    support: 14
+    probability: 0.2468
     alternatives:
-      the_phone_number_for_the_nirala_is_01223: 0.228
-      golden_wok_is_in_the_north_area: 0.2074
-      golden_wok_s_phone_number_is_01223_350688: 0.1469
+      the_phone_number_for_the_nirala_is_01223: 0.2045
+      golden_wok_is_in_the_north_area: 0.1878
+      golden_wok_s_phone_number_is_01223_350688: 0.1316
     source: compiled
     evidence:
       - camrest-train-4#2
-  - rule: IF customer are_there_any_other_restaurants THEN say restaurant_two_two_serves_french_food
+      - camrest-test-661#1
+  - rule: IF customer are_there_any_other_restaurants THEN say da_vinci_pizzeria_serves_italian_food
     support: 2
-    probability: 0.25
+    probability: 0.2
     alternatives:
-      saint_johns_chop_house_serves_british_food: 0.25
-      there_is_pizza_hut_fen_ditton_their_phone: 0.25
-      what_type_of_cuisine_would_you_prefer: 0.25
+      restaurant_two_two_serves_french_food: 0.2
+      saint_johns_chop_house_serves_british_food: 0.2
+      there_is_pizza_hut_fen_ditton_their_phone: 0.2
     source: compiled
     evidence:
+      - camrest-train-11#3
       - camrest-train-14#1
       - camrest-train-48#2
-      - camrest-train-90#3
+  - rule: IF customer are_there_any_other_restaurants, after the_phone_number_for_meghna_is_01223_727410 THEN say saint_johns_chop_house_serves_british_food
+    support: 2
+    probability: 0.5561
+    alternatives:
+      meghna_is_an_indian_restaurant_in_the_west: 0.1687
+    source: compiled
+    evidence:
+      - camrest-train-11#3
+      - camrest-val-441#2
   - rule: IF customer are_there_any_other_restaurants, after bangkok_city_serves_thai_food_in_the_centre THEN say sala_thong_is_an_expensive_restaurant_located
     support: 4
-    probability: 0.887
+    probability: 0.8737
     source: compiled
     evidence:
       - camrest-train-48#2
+  - rule: IF customer are_there_any_other_restaurants, after cote_is_a_french_restaurant_in_the_city THEN say restaurant_two_two_serves_french_food
+    support: 3
+    probability: 0.8649
+    source: compiled
+    evidence:
+      - camrest-train-137#3
+      - camrest-train-291#2
   - rule: IF customer are_there_any_other_restaurants, after pizza_hut_cherry_hinton_is_in_the_south THEN say there_is_restaurant_alimentum_which_is_a_modern
     support: 2
-    probability: 0.7622
+    probability: 0.7384
     source: compiled
     evidence:
       - camrest-train-172#1
   - rule: IF customer are_there_any_other_restaurants, after meghna_is_an_indian_restaurant_in_the_west THEN say saint_johns_chop_house_serves_british_food
     support: 2
-    probability: 0.5059
+    probability: 0.4237
     alternatives:
-      curry_prince_is_an_indian_restaurant_2: 0.2318
+      curry_prince_is_an_indian_restaurant_2: 0.1859
+      meghna_is_an_indian_restaurant_in_the_west: 0.174
     source: compiled
     evidence:
       - camrest-train-194#2
-  - rule: IF customer are_there_any_other_restaurants, after the_phone_number_for_meghna_is_01223_727410 THEN say saint_johns_chop_house_serves_british_food
-    support: 2
-    probability: 0.6789
-    source: compiled
-    evidence:
-      - camrest-val-441#2
   - rule: IF customer are_there_any_other_restaurants, after curry_prince_is_an_indian_restaurant THEN say there_is_pizza_hut_fen_ditton_their_phone
     support: 2
-    probability: 0.5909
+    probability: 0.5748
     alternatives:
-      what_type_of_food_would: 0.199
+      what_type_of_food_would: 0.1926
     source: compiled
     evidence:
       - camrest-val-464#1
   - rule: IF customer are_there_any_other_restaurants, after there_are_three_restaurants_serving_turkish_food THEN say anatolia_is_in_the_moderate_price_range
     support: 2
-    probability: 0.7446
+    probability: 0.7269
     source: compiled
     evidence:
       - camrest-val-508#2
+  - rule: IF customer are_there_any_other_restaurants, after what_type_of_cuisine_would_you_prefer THEN say there_is_pizza_hut_fen_ditton_their_phone
+    support: 2
+    probability: 0.5661
+    alternatives:
+      chiquito_restaurant_bar_is_a_mexican_restaurant: 0.1586
+    source: compiled
+    evidence:
+      - camrest-test-553#2
   - rule: IF customer are_there_any_other_restaurants, after da_vinci_pizzeria_serves_italian_food THEN say royal_spice_is_an_indian_restaurant
     support: 2
-    probability: 0.6857
+    probability: 0.6594
     source: compiled
     evidence:
       - camrest-test-561#2
   - rule: IF customer are_there_any_other_restaurants, after the_golden_wok_is_in_the_north_part THEN say the_nirala_is_a_moderately_priced_restaurant
     support: 4
-    probability: 0.6194
+    probability: 0.611
     alternatives:
-      restaurant_two_two_serves_french_food: 0.1917
-      royal_spice_is_an_indian_restaurant: 0.1041
+      restaurant_two_two_serves_french_food: 0.1886
+      royal_spice_is_an_indian_restaurant: 0.1025
     source: compiled
     evidence:
       - camrest-test-603#2
-  - rule: IF customer hello_i_am_looking_for_a_restaurant THEN say i_m_sorry_there_are_no_restaurants_matching
-    support: 4
-    probability: 0.2222
+  - rule: IF customer are_there_any_other_restaurants, after i_m_sorry_there_are_no_expensive_restaurants THEN say what_type_of_food_would
+    support: 2
+    probability: 0.3451
     alternatives:
-      there_are_no_caribbean_restaurants_would: 0.1667
-      there_are_no_restaurants_matching_your_request: 0.1667
-      there_are_no_restaurants_serving_vegetarian_food: 0.1667
+      nandos_is_a_cheap_restaurant_in_the_south: 0.1751
+      meghna_is_an_indian_restaurant_in_the_west: 0.1265
+      you_re_welcome_good_bye: 0.1103
     source: compiled
     evidence:
-      - camrest-train-14#0
+      - camrest-test-669#2
+  - rule: IF customer are_there_any_other_restaurants, topic chop THEN say meghna_is_an_indian_restaurant_in_the_west
+    support: 5
+    probability: 0.3417
+    alternatives:
+      saint_johns_chop_house_serves_british_food: 0.1924
+    source: compiled
+    evidence:
+      - camrest-train-11#3
+      - camrest-train-194#2
+      - camrest-val-441#2
+  - rule: IF customer hello_i_am_looking_for_a_restaurant THEN say i_m_sorry_there_are_no_restaurants_matching
+    support: 3
+    probability: 0.2
+    alternatives:
+      there_are_no_restaurants_serving_vegetarian_food: 0.2
+      what_area_would: 0.2
+      chiquito_restaurant_bar_serves_mexican_food: 0.1333
+    source: compiled
+    evidence:
       - camrest-train-15#0
       - camrest-train-47#1
-  - rule: IF customer no_thank_you_goodbye THEN say thank_you_goodbye_2
-    support: 4
-    probability: 0.1667
+      - camrest-train-48#0
+  - rule: IF customer no_thank_you_goodbye THEN say goodbye_2
+    support: 3
+    probability: 0.1304
     alternatives:
-      goodbye_2: 0.125
-      have_a_nice_day: 0.125
-      you_re_welcome_good_bye: 0.125
+      have_a_nice_day: 0.1304
+      thank_you_goodbye_2: 0.1304
+      you_re_welcome_good_bye: 0.1304
     source: compiled
     evidence:
       - camrest-train-41#2
@@ -6022,36 +6138,36 @@ rules:
       - camrest-train-81#3
   - rule: IF customer no_thank_you_goodbye, after cocum_is_located_at_71_castle_street_city THEN say you_re_welcome_good_bye
     support: 3
-    probability: 0.4722
+    probability: 0.5019
     alternatives:
-      thank_you_goodbye_2: 0.3289
+      thank_you_goodbye_2: 0.284
     source: compiled
     evidence:
       - camrest-train-41#2
       - camrest-train-167#3
   - rule: IF customer no_thank_you_goodbye, after i_m_sorry_there_are_no_expensive_restaurants THEN say you_re_welcome_good_bye
     support: 3
-    probability: 0.6207
+    probability: 0.6269
     source: compiled
     evidence:
       - camrest-train-76#2
   - rule: IF customer no_thank_you_goodbye, after the_gardenia_is_located_at_2_rose_crescent THEN say you_re_welcome_goodbye
     support: 4
-    probability: 0.3561
+    probability: 0.3644
     alternatives:
-      you_re_welcome_good_bye: 0.1804
-      good_bye_2: 0.1657
-      thank_you_for_using_our_system_good_bye: 0.1251
+      you_re_welcome_good_bye: 0.186
+      good_bye_2: 0.1709
+      thank_you_for_using_our_system_good_bye: 0.129
     source: compiled
     evidence:
       - camrest-train-81#3
   - rule: IF customer no_thank_you_goodbye, after the_phone_number_is_01223_244955 THEN say have_a_nice_day
     support: 3
-    probability: 0.2579
+    probability: 0.2637
     alternatives:
-      thank_you_goodbye_2: 0.1891
-      you_re_welcome_good_bye: 0.1546
-      you_re_welcome_goodbye: 0.1078
+      thank_you_goodbye_2: 0.1639
+      you_re_welcome_good_bye: 0.1618
+      you_re_welcome_goodbye: 0.1097
     source: compiled
     evidence:
       - camrest-train-83#2
@@ -6059,98 +6175,96 @@ rules:
       - camrest-train-193#4
   - rule: IF customer no_thank_you_goodbye, after prezzo_s_address_is_21_24_northampton_road THEN say thank_2
     support: 2
-    probability: 0.2583
+    probability: 0.2659
     alternatives:
-      enjoy_your_meal: 0.216
-      thank_you_for_using_our_system_good_bye: 0.1811
-      thank_you_goodbye_2: 0.165
+      enjoy_your_meal: 0.2259
+      thank_you_for_using_our_system_good_bye: 0.1894
+      thank_you_goodbye_2: 0.131
     source: compiled
     evidence:
       - camrest-train-149#3
   - rule: IF customer no_thank_you_goodbye, after it_is_at_20_milton_road_chesterton THEN say thank_you_have_a_nice_day
     support: 2
-    probability: 0.3342
+    probability: 0.3361
     alternatives:
-      enjoy_your_meal: 0.2592
-      goodbye_2: 0.24
+      enjoy_your_meal: 0.2611
+      goodbye_2: 0.2412
     source: compiled
     evidence:
       - camrest-train-166#4
       - camrest-train-361#4
-  - rule: IF customer no_thank_you_goodbye, after the_phone_number_for_meghna_is_01223_727410 THEN say goodbye_2
-    support: 4
-    probability: 0.2135
+  - rule: IF customer no_thank_you_goodbye, after peking_restaurant_is_a_chinese_food_restaurant THEN say thank_you_goodbye_2
+    support: 3
+    probability: 0.2129
     alternatives:
-      thank_you_and_goodbye_2: 0.1806
-      you_re_welcome_good_bye: 0.1308
-      enjoy_your_meal: 0.1081
+      enjoy_your_meal: 0.2104
+      you_re_welcome_goodbye: 0.1949
+      thank_2: 0.1631
     source: compiled
     evidence:
-      - camrest-train-178#3
-  - rule: IF customer no_thank_you_goodbye, after the_address_is_3_34_saint_andrews_street THEN say have_a_great_day_and_enjoy_your_food
-    support: 2
-    probability: 0.6712
-    alternatives:
-      you_re_welcome_goodbye: 0.1222
-    source: compiled
-    evidence:
-      - camrest-train-352#2
+      - camrest-train-353#3
   - rule: IF customer no_thank_you_goodbye, after the_golden_wok_is_located_at_191_histon THEN say have_a_great_day_and_enjoy_your_food
     support: 2
-    probability: 0.4473
+    probability: 0.4482
     alternatives:
-      you_re_welcome_goodbye: 0.2305
-      you_re_welcome_good_bye: 0.1941
+      you_re_welcome_goodbye: 0.2309
+      you_re_welcome_good_bye: 0.1946
     source: compiled
     evidence:
       - camrest-train-372#4
       - camrest-val-505#3
-  - rule: IF customer no_thank_you_goodbye, after the_phone_number_for_dojo_noodle_bar THEN say goodbye_2
-    support: 4
-    probability: 0.2573
-    alternatives:
-      thank_you_for_using_the_cambridge_restaurant_2: 0.1718
-      enjoy_your_meal: 0.1534
-      you_re_welcome_goodbye: 0.142
-    source: compiled
-    evidence:
-      - camrest-val-460#6
-      - camrest-test-594#3
   - rule: IF customer no_thank_you_goodbye, after sala_thong_is_an_expensive_restaurant_located THEN say enjoy_your_meal
     support: 3
-    probability: 0.6465
+    probability: 0.6507
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.1642
+      thank_you_for_using_our_system_good_bye: 0.1654
     source: compiled
     evidence:
       - camrest-test-644#2
-  - rule: IF customer i_am_looking_for_a_cheap_restaurant THEN say there_are_two_restaurants_in_the_cheap_category
-    support: 3
-    probability: 0.2308
+  - rule: IF customer i_am_looking_for_a_cheap_restaurant THEN say da_vinci_pizzeria_serves_italian_food
+    support: 4
+    probability: 0.16
     alternatives:
-      da_vinci_pizzeria_serves_italian_food: 0.1538
-      restaurant_two_two_serves_french_food: 0.1538
-      there_are_no_danish_restaurants_in_the_south: 0.1538
+      there_are_two_restaurants_in_the_cheap_category: 0.16
+      royal_spice_is_an_indian_restaurant: 0.12
     source: compiled
     evidence:
       - camrest-train-6#0
       - camrest-train-10#4
       - camrest-train-26#0
-  - rule: IF customer it_doesn_t_matter THEN say do_you_have_a_preference_on_the_price
-    support: 3
-    probability: 0.0164
+  - rule: IF customer i_am_looking_for_a_cheap_restaurant, after i_have_found_two_they_are_da_vinci THEN say i_have_found_two_they_are_da_vinci
+    support: 5
+    probability: 0.7676
+    alternatives:
+      it_is_at_20_milton_road_chesterton: 0.1812
     source: compiled
     evidence:
-      - camrest-train-34#1
+      - camrest-train-301#2
+      - camrest-train-327#2
+  - rule: IF customer i_am_looking_for_a_cheap_restaurant, after there_are_no_matching_records_found THEN say royal_spice_is_an_indian_restaurant
+    support: 3
+    probability: 0.5273
+    alternatives:
+      what_price_range_are_you_looking: 0.1512
+      there_are_three_restaurants_serving_turkish_food: 0.1213
+    source: compiled
+    evidence:
+      - camrest-val-406#2
+  - rule: IF customer it_doesn_t_matter THEN say do_you_have_a_preference_on_the_price
+    support: 3
+    probability: 0.016
+    source: compiled
+    evidence:
       - camrest-train-94#2
       - camrest-train-115#1
+      - camrest-train-214#2
   - rule: IF customer thank_you_for_your_help THEN say thank_you_for_using_our_system_good_bye
     support: 4
-    probability: 0.2353
+    probability: 0.2857
     alternatives:
-      thank_you_goodbye_2: 0.2353
-      you_re_welcome_enjoy_your_food: 0.1765
-      goodbye_2: 0.1176
+      thank_you_goodbye_2: 0.2857
+      goodbye_2: 0.1429
+      you_re_welcome: 0.1429
     source: compiled
     evidence:
       - camrest-train-1#4
@@ -6158,291 +6272,241 @@ rules:
       - camrest-train-49#2
   - rule: IF customer thank_you_for_your_help, after it_is_located_in_the_north_part THEN say thank_you_goodbye_2
     support: 5
-    probability: 0.4583
+    probability: 0.4671
     alternatives:
-      goodbye_2: 0.381
+      goodbye_2: 0.388
     source: compiled
     evidence:
       - camrest-train-1#4
       - camrest-train-47#5
   - rule: IF customer thank_you_for_your_help, after the_gardenia_is_located_at_2_rose_crescent THEN say thank_you_for_using_our_system_goodbye
     support: 6
-    probability: 0.596
+    probability: 0.6091
     alternatives:
-      thank_you_goodbye_2: 0.241
+      thank_you_goodbye_2: 0.2473
     source: compiled
     evidence:
       - camrest-train-49#2
-  - rule: IF customer thank_you_for_your_help, after grafton_hotel_619_newmarket_road_fen_ditton THEN say you_re_welcome_enjoy_your_food
-    support: 3
-    probability: 0.3454
-    alternatives:
-      you_re_welcome_have_a_good_day: 0.2432
-      thank_you_for_using_our_system: 0.1529
-      goodbye_2: 0.11
-    source: compiled
-    evidence:
-      - camrest-train-86#3
-      - camrest-train-176#3
-      - camrest-val-456#2
-  - rule: IF customer thank_you_for_your_help, after the_royal_standard_is_located_at_290_mill THEN say thank_you_and_have_a_great_day
-    support: 2
-    probability: 0.5273
-    alternatives:
-      goodbye_2: 0.1858
-    source: compiled
-    evidence:
-      - camrest-train-131#1
   - rule: IF customer thank_you_for_your_help, after their_postcode THEN say thank_you_goodbye_2
     support: 6
-    probability: 0.4527
+    probability: 0.4585
     alternatives:
-      you_re_welcome_thank_you_for_calling_goodbye: 0.2953
-      you_re_welcome: 0.1606
+      you_re_welcome_thank_you_for_calling_goodbye: 0.2986
+      you_re_welcome: 0.1631
     source: compiled
     evidence:
       - camrest-train-175#4
       - camrest-train-238#5
-  - rule: IF customer thank_you_for_your_help, after their_address_is_quayside_off_bridge_street THEN say you_re_welcome_enjoy_your_food
-    support: 3
-    probability: 0.5097
-    alternatives:
-      my_pleasure_goodbye: 0.4207
-    source: compiled
-    evidence:
-      - camrest-train-255#4
-      - camrest-test-662#3
   - rule: IF customer thank_you_for_your_help, after da_vinci_pizzeria_is_located_at_20_milton THEN say you_re_welcome_enjoy_your_food
-    support: 4
-    probability: 0.4988
+    support: 3
+    probability: 0.4177
     alternatives:
-      thank_you_goodbye_2: 0.2149
-      thank_you_for_using_our_system_good_bye: 0.1321
-      thank_you_and_goodbye_2: 0.105
+      thank_you_goodbye_2: 0.2416
+      thank_you_for_using_our_system_good_bye: 0.1589
+      thank_you_and_goodbye_2: 0.1263
     source: compiled
     evidence:
       - camrest-train-389#3
       - camrest-val-425#4
   - rule: IF customer thank_you_for_your_help, after the_address_for_the_missing_sock_is_finders THEN say thank_you_for_using_the_cambridge_restaurant_2
     support: 6
-    probability: 0.3903
+    probability: 0.3949
     alternatives:
-      thank_you_and_goodbye_2: 0.3124
-      you_re_welcome_thank_you_for_calling_goodbye: 0.1147
+      thank_you_and_goodbye_2: 0.3172
+      you_re_welcome_thank_you_for_calling_goodbye: 0.1164
     source: compiled
     evidence:
       - camrest-val-435#2
   - rule: IF customer thank_you_for_your_help, after what_area_would THEN say you_re_welcome
     support: 2
-    probability: 0.4415
+    probability: 0.4527
     alternatives:
-      you_re_welcome_thank_you_for_calling_goodbye: 0.2361
+      you_re_welcome_thank_you_for_calling_goodbye: 0.2436
     source: compiled
     evidence:
       - camrest-test-550#3
-  - rule: IF customer how_about_chinese_food THEN say there_are_three_restaurants_that_serve_chinese
+  - rule: IF customer how_about_chinese_food THEN say yu_garden_is_a_chinese_restaurant
     support: 4
-    probability: 0.25
+    probability: 0.3077
     alternatives:
-      yu_garden_is_a_chinese_restaurant: 0.25
-      cote_is_a_french_restaurant_in_the_city: 0.125
-      peking_restaurant_is_a_chinese_food_restaurant: 0.125
+      there_are_three_restaurants_that_serve_chinese: 0.2308
+      cote_is_a_french_restaurant_in_the_city: 0.1538
+      there_are_several_chinese_restaurants_in_town: 0.1538
     source: compiled
     evidence:
       - camrest-train-1#1
       - camrest-train-16#1
       - camrest-train-43#1
-  - rule: IF customer how_about_chinese_food, after curry_prince_is_an_indian_restaurant THEN say yu_garden_is_a_chinese_restaurant
-    support: 4
-    probability: 0.7723
-    source: compiled
-    evidence:
-      - camrest-train-216#1
-  - rule: IF customer how_about_chinese_food, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say peking_restaurant_is_a_chinese_food_restaurant
-    support: 4
-    probability: 0.8126
-    source: compiled
-    evidence:
-      - camrest-train-328#1
   - rule: IF customer how_about_chinese_food, after meghna_is_an_indian_restaurant_in_the_west THEN say cote_is_a_french_restaurant_in_the_city
     support: 2
-    probability: 0.5666
+    probability: 0.5807
     source: compiled
     evidence:
       - camrest-train-353#1
-  - rule: IF customer how_about_chinese_food, after there_are_no_restaurants_matching_your_request THEN say yu_garden_is_a_chinese_restaurant
-    support: 5
-    probability: 0.7191
-    source: compiled
-    evidence:
-      - camrest-val-463#2
   - rule: IF customer how_about_chinese_food, after the_phone_number_is_01223_244955 THEN say there_are_several_chinese_restaurants_in_town
     support: 2
-    probability: 0.5557
+    probability: 0.5673
     source: compiled
     evidence:
       - camrest-val-504#1
   - rule: IF customer how_about_chinese_food, after there_are_two_restaurants THEN say the_phone_number_for_the_lucky_star
     support: 2
-    probability: 0.7987
+    probability: 0.8063
     alternatives:
-      the_lucky_star_is_also_a_cheap_restaurant: 0.1229
+      the_lucky_star_is_also_a_cheap_restaurant: 0.1242
     source: compiled
     evidence:
       - camrest-test-573#1
-  - rule: IF customer how_about_chinese_food, topic curry THEN say yu_garden_is_a_chinese_restaurant
-    support: 7
-    probability: 0.1781
-    alternatives:
-      the_missing_sock_is_a_cheap_restaurant: 0.1132
-      curry_prince_is_an_indian_restaurant: 0.113
-      curry_prince_is_a_moderately_priced_restaurant: 0.1062
-    source: compiled
-    evidence:
-      - camrest-train-16#1
-      - camrest-train-43#1
-      - camrest-train-216#1
   - rule: IF customer i_would_like_a_moderately_priced_restaurant THEN say there_are_two_moderately_priced_restaurants
     support: 5
-    probability: 0.3571
+    probability: 0.2632
     alternatives:
-      there_are_two_restaurants_in_the_cheap_category: 0.2857
-      the_golden_wok_is_in_the_north_part: 0.2143
-      golden_wok_is_a_moderately_priced_restaurant: 0.1429
+      there_are_two_restaurants_in_the_cheap_category: 0.2105
+      golden_wok_is_a_moderately_priced_restaurant: 0.1579
+      the_golden_wok_is_in_the_north_part: 0.1579
     source: compiled
     evidence:
       - camrest-train-4#0
       - camrest-train-65#0
       - camrest-train-68#0
+  - rule: IF customer i_would_like_a_moderately_priced_restaurant, after the_golden_wok_is_in_the_north_part THEN say the_nirala_is_a_moderately_priced_restaurant
+    support: 5
+    probability: 0.442
+    alternatives:
+      the_golden_wok_is_in_the_north_part: 0.198
+      golden_wok_s_phone_number_is_01223_350688: 0.1793
+      the_golden_wok_is_located_at_191_histon: 0.1073
+    source: compiled
+    evidence:
+      - camrest-train-160#2
+      - camrest-val-449#1
   - rule: IF customer can_you_please_give_me_the_address THEN say the_phone_number_for_meghna_is_01223_727410
     support: 3
-    probability: 0.6
+    probability: 0.4286
     alternatives:
-      the_phone_number_is_01223_244955: 0.4
+      the_gardenia_is_located_at_2_rose_crescent: 0.2857
+      the_phone_number_is_01223_244955: 0.2857
     source: compiled
     evidence:
-      - camrest-train-7#2
       - camrest-train-11#2
       - camrest-train-22#3
-  - rule: IF customer can_you_please_give_me_the_address, after curry_prince_is_a_moderately_priced_restaurant THEN say the_phone_number_is_01223_566388
-    support: 2
-    probability: 0.8227
-    source: compiled
-    evidence:
-      - camrest-train-7#2
+      - camrest-train-22#5
   - rule: IF customer can_you_please_give_me_the_address, after they_serve_italian_food THEN say cocum_is_located_at_71_castle_street_city
     support: 3
-    probability: 0.6273
+    probability: 0.6307
     alternatives:
-      the_phone_number_is_01223_244955: 0.1677
+      the_phone_number_is_01223_244955: 0.1688
     source: compiled
     evidence:
       - camrest-train-22#5
-  - rule: IF customer can_you_please_give_me_the_address, after backstreet_bistro_is_at_2_sturton_street_city THEN say backstreet_bistro_is_at_2_sturton_street_city
-    support: 2
-    probability: 0.8678
-    source: compiled
-    evidence:
-      - camrest-train-287#1
   - rule: IF customer can_you_please_give_me_the_address, after da_vinci_pizzeria_serves_italian_food THEN say da_vinci_pizzeria_is_located_at_20_milton
     support: 10
-    probability: 0.9252
+    probability: 0.9276
     source: compiled
     evidence:
       - camrest-train-296#2
+  - rule: IF customer can_you_please_give_me_the_address, after la_raza_is_a_spanish_restaurant THEN say the_gardenia_is_located_at_2_rose_crescent
+    support: 5
+    probability: 0.9687
+    source: compiled
+    evidence:
+      - camrest-train-356#1
+      - camrest-val-521#2
   - rule: IF customer can_you_please_give_me_the_address, after frankie_and_bennys_is_an_expensive_italian THEN say the_address_is_cambridge_leisure_park_clifton
     support: 5
-    probability: 0.9351
+    probability: 0.9374
     source: compiled
     evidence:
       - camrest-train-380#3
   - rule: IF customer can_you_please_give_me_the_address, after the_phone_number_for_the_lucky_star THEN say the_lucky_star_is_located_at_cambridge_leisure
     support: 2
-    probability: 0.8102
+    probability: 0.8164
     source: compiled
     evidence:
       - camrest-val-444#2
   - rule: IF customer can_you_please_give_me_the_address, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_is_located_in_24_green_street
     support: 9
-    probability: 0.9264
+    probability: 0.9286
     source: compiled
     evidence:
       - camrest-val-497#2
-  - rule: IF customer can_you_please_give_me_the_address, after la_raza_is_a_spanish_restaurant THEN say the_gardenia_is_located_at_2_rose_crescent
-    support: 5
-    probability: 0.9291
-    source: compiled
-    evidence:
-      - camrest-val-521#2
   - rule: IF customer can_you_please_give_me_the_address, after the_cow_pizza_kitchen_and_bar THEN say the_cow_pizza_kitchen_and_bar
     support: 3
-    probability: 0.5536
+    probability: 0.7391
     alternatives:
-      backstreet_bistro_is_at_2_sturton_street_city: 0.2634
+      the_phone_number_is_01223_244955: 0.1371
     source: compiled
     evidence:
       - camrest-test-558#2
   - rule: IF customer can_you_please_give_me_the_address, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say chiquito_restaurant_bar_is_located_at_2g
     support: 6
-    probability: 0.7826
+    probability: 0.7855
     alternatives:
-      the_phone_number_is_01223_244955: 0.1087
+      the_phone_number_is_01223_244955: 0.1092
     source: compiled
     evidence:
       - camrest-test-605#2
   - rule: IF customer can_you_please_give_me_the_address, topic pizzeria THEN say da_vinci_pizzeria_is_located_at_20_milton
     support: 8
-    probability: 0.2335
+    probability: 0.2343
     alternatives:
-      it_s_address_is_victoria_avenue_chesterton: 0.1648
-      bloomsbury_restaurant_is_located_at_crowne_plaza: 0.1613
-      da_vinci_pizzeria_is_in_the_north_part: 0.1332
+      it_s_address_is_victoria_avenue_chesterton: 0.1655
+      bloomsbury_restaurant_is_located_at_crowne_plaza: 0.162
+      da_vinci_pizzeria_is_in_the_north_part: 0.1353
     source: compiled
     evidence:
       - camrest-train-296#2
   - rule: IF customer can_you_please_give_me_the_address, topic bangkok THEN say bangkok_city_is_located_in_24_green_street
     support: 9
-    probability: 0.6214
+    probability: 0.6239
     alternatives:
-      sala_thong_is_an_expensive_restaurant_located: 0.3786
+      sala_thong_is_an_expensive_restaurant_located: 0.3761
     source: compiled
     evidence:
       - camrest-val-497#2
   - rule: IF customer can_you_please_give_me_the_address, topic bennys THEN say the_address_is_cambridge_leisure_park_clifton
     support: 7
-    probability: 0.7684
+    probability: 0.7759
     alternatives:
-      the_postcode: 0.2316
+      the_postcode: 0.2241
     source: compiled
     evidence:
       - camrest-train-380#3
   - rule: IF customer can_you_please_give_me_the_address, topic chiquito THEN say chiquito_restaurant_bar_is_located_at_2g
     support: 9
-    probability: 0.7506
+    probability: 0.7555
     alternatives:
-      peking_restaurant_is_a_chinese_food_restaurant: 0.1094
+      peking_restaurant_is_a_chinese_food_restaurant: 0.1132
     source: compiled
     evidence:
       - camrest-test-605#2
   - rule: IF customer goodbye THEN say goodbye_2
     support: 8
-    probability: 0.5
+    probability: 0.4444
     alternatives:
-      good_bye_2: 0.25
-      enjoy_your_meal: 0.125
-      have_a_nice_day: 0.125
+      good_bye_2: 0.2222
+      enjoy_your_meal: 0.1111
+      have_a_nice_day: 0.1111
     source: compiled
     evidence:
       - camrest-train-90#4
       - camrest-train-217#2
-      - camrest-train-253#5
+      - camrest-train-239#3
+  - rule: IF customer goodbye, after thank_you_for_using_our_system_goodbye THEN say thank_2
+    support: 2
+    probability: 0.6482
+    alternatives:
+      goodbye_2: 0.1398
+    source: compiled
+    evidence:
+      - camrest-train-239#3
   - rule: IF customer goodbye, after you_re_welcome_goodbye THEN say good_bye_2
     support: 4
-    probability: 0.4267
+    probability: 0.4159
     alternatives:
-      good_day: 0.1805
-      you_re_welcome_enjoy_your_food: 0.1438
-      enjoy_your_meal: 0.1349
+      good_day: 0.1738
+      you_re_welcome_enjoy_your_food: 0.1409
+      enjoy_your_meal: 0.1324
     source: compiled
     evidence:
       - camrest-train-388#6
@@ -6450,10 +6514,10 @@ rules:
       - camrest-val-431#3
   - rule: IF customer goodbye, after thank_2 THEN say good_day
     support: 2
-    probability: 0.3718
+    probability: 0.3713
     alternatives:
-      goodbye_2: 0.2416
-      good_bye_2: 0.2408
+      goodbye_2: 0.2413
+      good_bye_2: 0.2404
       enjoy_your_meal: 0.1329
     source: compiled
     evidence:
@@ -6462,19 +6526,19 @@ rules:
       - camrest-test-607#4
   - rule: IF customer goodbye, after goodbye_2 THEN say good_bye_2
     support: 4
-    probability: 0.5853
+    probability: 0.5824
     alternatives:
-      goodbye_2: 0.3525
+      goodbye_2: 0.3504
     source: compiled
     evidence:
       - camrest-val-475#3
   - rule: IF customer no_thank_you_that_is_all_i_need THEN say thank_2
-    support: 4
-    probability: 0.3077
+    support: 3
+    probability: 0.3
     alternatives:
-      thank_you_goodbye_2: 0.2308
-      good_bye_2: 0.1538
-      goodbye_2: 0.1538
+      thank_you_goodbye_2: 0.3
+      good_bye_2: 0.2
+      thank_you_for_using_our_system_good_bye: 0.2
     source: compiled
     evidence:
       - camrest-train-22#6
@@ -6482,39 +6546,59 @@ rules:
       - camrest-train-63#3
   - rule: IF customer no_thank_you_that_is_all_i_need, after you_re_welcome_good_bye THEN say good_bye_2
     support: 3
-    probability: 0.4684
+    probability: 0.4701
     alternatives:
-      thank_you_goodbye_2: 0.276
-      you_re_welcome_have_a_good_day: 0.1818
+      thank_you_goodbye_2: 0.2772
+      you_re_welcome_have_a_good_day: 0.1826
     source: compiled
     evidence:
       - camrest-train-169#3
   - rule: IF customer no_thank_you_that_is_all_i_need, after curry_prince_is_an_indian_restaurant_2 THEN say thank_you_goodbye_2
     support: 3
-    probability: 0.5213
+    probability: 0.5297
     source: compiled
     evidence:
       - camrest-train-216#4
   - rule: IF customer no_thank_you_that_is_all_i_need, after the_phone_number_is_01223_244955 THEN say thank_you_for_using_the_cambridge_restaurant_2
     support: 7
-    probability: 0.2543
+    probability: 0.2719
     alternatives:
-      thank_you_goodbye_2: 0.2105
-      thank_2: 0.1533
-      you_re_welcome_good_bye: 0.1216
+      thank_you_goodbye_2: 0.2332
+      you_re_welcome_good_bye: 0.1348
+      thank_2: 0.1281
     source: compiled
     evidence:
       - camrest-train-253#4
   - rule: IF customer no_thank_you_that_is_all_i_need, after their_address_is_529_newmarket_road_fen_ditton THEN say good_bye_2
     support: 3
-    probability: 0.3755
+    probability: 0.3917
     alternatives:
-      thank_2: 0.1996
-      thank_you_goodbye_2: 0.142
-      you_re_welcome_goodbye: 0.1212
+      thank_2: 0.1591
+      thank_you_goodbye_2: 0.1501
+      you_re_welcome_goodbye: 0.1282
     source: compiled
     evidence:
       - camrest-val-439#4
+  - rule: IF customer no_thank_you_that_is_all_i_need, after cote_is_located_on_bridge_street_city_centre THEN say thank_you_goodbye_2
+    support: 3
+    probability: 0.1734
+    alternatives:
+      thank_2: 0.1635
+      you_re_welcome_enjoy_your_food: 0.1607
+      you_re_welcome_have_a_good_day: 0.1489
+    source: compiled
+    evidence:
+      - camrest-val-538#3
+  - rule: IF customer no_thank_you_that_is_all_i_need, after their_number_is_01223_311911_will THEN say you_re_welcome
+    support: 2
+    probability: 0.3305
+    alternatives:
+      thank_2: 0.3025
+      thank_you_for_using_our_system_good_bye: 0.1518
+      you_re_welcome_good_bye: 0.1106
+    source: compiled
+    evidence:
+      - camrest-test-628#2
   - rule: IF customer looking_for_a_restaurant_in_the_moderate_price THEN say do_you_have_a_preference_on_the_price
     support: 3
     probability: 0.6
@@ -6522,162 +6606,169 @@ rules:
       i_m_sorry_there_are_no_restaurants_matching: 0.4
     source: compiled
     evidence:
+      - camrest-train-14#0
       - camrest-train-60#0
-      - camrest-train-60#2
-      - camrest-train-146#0
+      - camrest-train-116#0
   - rule: IF customer looking_for_a_restaurant_in_the_moderate_price, after there_are_three_restaurants_serving_turkish_food THEN say anatolia_and_efes_restaurant_are_moderately
     support: 2
-    probability: 0.4723
+    probability: 0.4734
     alternatives:
-      anatolia_is_in_the_moderate_price_range: 0.3814
+      anatolia_is_in_the_moderate_price_range: 0.3825
     source: compiled
     evidence:
       - camrest-train-363#2
-  - rule: IF customer i_m_looking_for_a_cheap_restaurant THEN say there_are_two_restaurants
+  - rule: IF customer i_m_looking_for_a_cheap_restaurant THEN say nandos_is_a_portuguese_restaurant_in_the_south
     support: 4
-    probability: 0.3636
+    probability: 0.3333
     alternatives:
-      nandos_is_a_portuguese_restaurant_in_the_south: 0.2727
-      chiquito_restaurant_bar_is_a_mexican_restaurant: 0.1818
-      the_lucky_star_is_also_a_cheap_restaurant: 0.1818
+      there_are_two_restaurants: 0.3333
+      chiquito_restaurant_bar_is_a_mexican_restaurant: 0.1667
+      the_lucky_star_is_also_a_cheap_restaurant: 0.1667
     source: compiled
     evidence:
       - camrest-train-35#0
       - camrest-train-87#0
-      - camrest-train-129#0
+      - camrest-train-170#1
   - rule: IF customer i_m_looking_for_a_cheap_restaurant, after the_lucky_star_is_also_a_cheap_restaurant THEN say the_lucky_star_is_also_a_cheap_restaurant
     support: 3
-    probability: 0.6159
+    probability: 0.5629
     alternatives:
-      nandos_is_a_cheap_restaurant_in_the_south: 0.2878
+      nandos_is_a_cheap_restaurant_in_the_south: 0.344
     source: compiled
     evidence:
       - camrest-train-195#1
   - rule: IF customer i_m_looking_for_a_cheap_restaurant, after there_are_several_chinese_restaurants_in_town THEN say the_lucky_star_is_also_a_cheap_restaurant
     support: 3
-    probability: 0.7096
+    probability: 0.701
     source: compiled
     evidence:
       - camrest-val-453#1
+  - rule: IF customer i_m_looking_for_a_cheap_restaurant, after the_phone_number_is_01223_244955 THEN say there_are_two_restaurants
+    support: 4
+    probability: 0.873
+    source: compiled
+    evidence:
+      - camrest-val-470#2
   - rule: IF customer i_m_looking_for_a_cheap_restaurant, topic lucky THEN say the_lucky_star_is_also_a_cheap_restaurant
     support: 4
-    probability: 0.3786
+    probability: 0.3539
     alternatives:
-      nandos_is_a_portuguese_restaurant_in_the_south: 0.3016
-      nandos_is_a_cheap_restaurant_in_the_south: 0.2323
+      nandos_is_a_portuguese_restaurant_in_the_south: 0.2902
+      nandos_is_a_cheap_restaurant_in_the_south: 0.2615
     source: compiled
     evidence:
       - camrest-train-195#1
       - camrest-train-219#0
-      - camrest-train-352#0
+      - camrest-train-337#0
   - rule: IF customer i_am_looking_for_a_moderately_priced_restaurant THEN say pizza_hut_cherry_hinton_is_in_the_south
     support: 5
-    probability: 0.4167
+    probability: 0.2778
     alternatives:
-      there_are_no_danish_restaurants_in_the_south: 0.25
-      there_are_two_restaurants_pizza_hut_cherry: 0.1667
-      would_you_prefer_italian_or_modern_european_food: 0.1667
+      would_you_prefer_italian_or_modern_european_food: 0.2778
+      restaurant_alimentum_is_located_at_152_154_hills: 0.1111
+      there_are_no_danish_restaurants_in_the_south: 0.1111
     source: compiled
     evidence:
       - camrest-train-69#0
       - camrest-train-88#0
-      - camrest-train-145#0
-  - rule: IF customer i_am_looking_for_a_moderately_priced_restaurant, after royal_spice_is_an_indian_restaurant THEN say da_vinci_pizzeria_serves_italian_food
-    support: 3
-    probability: 0.7615
-    source: compiled
-    evidence:
-      - camrest-train-211#2
-  - rule: IF customer i_am_looking_for_a_moderately_priced_restaurant, topic pizzeria THEN say da_vinci_pizzeria_serves_italian_food
-    support: 3
-    probability: 0.2442
-    alternatives:
-      royal_spice_is_an_indian_restaurant: 0.18
-      royal_spice_is_a_cheap_indian_restaurant: 0.1289
-      i_have_found_two_they_are_da_vinci: 0.1252
-    source: compiled
-    evidence:
-      - camrest-train-211#2
+      - camrest-train-115#0
   - rule: IF customer i_am_looking_for_a_german_restaurant THEN say la_margherita_is_an_italian_restaurant
     support: 3
-    probability: 0.3333
+    probability: 0.6
     alternatives:
-      the_address_is_15_magdalene_street_city_centre: 0.2222
-      the_cambridge_lodge_restaurant_serves_european: 0.2222
-      there_are_no_cheap_belgian_restaurants_would: 0.2222
+      there_are_no_cheap_belgian_restaurants_would: 0.4
     source: compiled
     evidence:
-      - camrest-train-24#0
       - camrest-train-30#0
       - camrest-train-32#0
+      - camrest-train-39#0
   - rule: IF customer no_thank THEN say thank_2
     support: 4
-    probability: 0.3636
+    probability: 0.3333
     alternatives:
-      goodbye_2: 0.2727
-      thank_you_for_using_our_system_good_bye: 0.1818
-      you_re_welcome: 0.1818
+      goodbye_2: 0.25
+      thank_you_for_using_our_system_good_bye: 0.25
+      you_re_welcome: 0.1667
     source: compiled
     evidence:
+      - camrest-train-8#3
       - camrest-train-32#3
       - camrest-train-39#1
-      - camrest-train-53#2
   - rule: IF customer no_thank, after the_phone_number_for_meghna_is_01223_727410 THEN say goodbye_2
     support: 4
-    probability: 0.3317
+    probability: 0.3026
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.1781
-      enjoy_your_meal: 0.1088
-      thank_you_and_have_a_great_day: 0.1054
+      thank_you_for_using_our_system_good_bye: 0.2276
     source: compiled
     evidence:
       - camrest-train-32#3
+  - rule: IF customer no_thank, after the_phone_number_is_01223_244955 THEN say thank_you_for_using_our_system_good_bye
+    support: 7
+    probability: 0.2656
+    alternatives:
+      thank_you_for_using_our_system: 0.1732
+      goodbye_2: 0.1598
+      you_re_welcome: 0.1176
+    source: compiled
+    evidence:
+      - camrest-train-53#2
+      - camrest-train-72#2
+      - camrest-train-204#4
   - rule: IF customer no_thank, after restaurant_two_two_s_address_is_22_chesterton THEN say thank_you_good_bye_2
     support: 2
-    probability: 0.4324
+    probability: 0.4035
     alternatives:
-      enjoy_your_meal: 0.2203
-      thank_you_for_using_our_system_good_bye: 0.1352
+      enjoy_your_meal: 0.2017
+      thank_you_for_using_our_system_good_bye: 0.1801
     source: compiled
     evidence:
       - camrest-train-137#5
   - rule: IF customer no_thank, after the_gardenia_is_located_at_2_rose_crescent THEN say thank_you_for_using_our_system_good_bye
-    support: 4
-    probability: 0.5076
+    support: 5
+    probability: 0.5492
     alternatives:
-      you_re_welcome_good_bye: 0.2087
+      you_re_welcome_good_bye: 0.1578
     source: compiled
     evidence:
       - camrest-train-369#2
-  - rule: IF customer no_thank, after thanh_binh_s_address_is_17_magdalene_street THEN say goodbye_2
-    support: 3
-    probability: 0.2921
+  - rule: IF customer no_thank, after thanh_binh_s_address_is_17_magdalene_street THEN say thank_you_and_good_bye
+    support: 2
+    probability: 0.3284
     alternatives:
-      you_re_welcome_thank_you_for_calling_goodbye: 0.204
-      thank_you_for_using_our_system_good_bye: 0.1919
-      you_re_welcome_good_bye: 0.1398
+      goodbye_2: 0.1915
+      thank_you_for_using_our_system_good_bye: 0.15
+      you_re_welcome_thank_you_for_calling_goodbye: 0.1096
     source: compiled
     evidence:
       - camrest-val-475#2
-  - rule: IF customer i_am_looking_for_an_expensive_restaurant THEN say the_grafton_hotel_restaurant_serves_british_food
-    support: 5
-    probability: 0.4167
+      - camrest-test-631#5
+  - rule: IF customer no_thank, after chiquito_restaurant_bar_is_located_at_2g THEN say you_re_welcome_thank_you_for_calling_goodbye
+    support: 2
+    probability: 0.2662
     alternatives:
-      would_you_prefer_british_indian_or_italian_food: 0.25
-      the_missing_sock_is_a_cheap_restaurant: 0.1667
-      the_royal_standard_is_located_at_290_mill: 0.1667
+      you_re_welcome: 0.2586
+      you_re_welcome_good_bye: 0.1189
+      thank_you_and_good_bye: 0.1018
     source: compiled
     evidence:
-      - camrest-train-75#0
-      - camrest-train-90#0
-      - camrest-train-111#0
-  - rule: IF customer how_about_indian_food THEN say royal_spice_is_an_indian_restaurant
-    support: 3
-    probability: 0.2727
+      - camrest-val-479#2
+  - rule: IF customer i_am_looking_for_an_expensive_restaurant THEN say the_grafton_hotel_restaurant_serves_british_food
+    support: 5
+    probability: 0.5556
     alternatives:
-      cocum_is_located_at_71_castle_street_city: 0.1818
-      curry_prince_is_an_indian_restaurant: 0.1818
-      royal_spice_is_a_cheap_indian_restaurant: 0.1818
+      would_you_prefer_british_indian_or_italian_food: 0.4444
+    source: compiled
+    evidence:
+      - camrest-train-10#1
+      - camrest-train-75#0
+      - camrest-train-111#0
+  - rule: IF customer how_about_indian_food THEN say cocum_is_located_at_71_castle_street_city
+    support: 2
+    probability: 0.2
+    alternatives:
+      curry_prince_is_an_indian_restaurant: 0.2
+      royal_spice_is_a_cheap_indian_restaurant: 0.2
+      royal_spice_is_an_indian_restaurant: 0.2
     source: compiled
     evidence:
       - camrest-train-41#1
@@ -6688,73 +6779,62 @@ rules:
     probability: 0.3092
     alternatives:
       sitar_tandoori_is_an_expensive_indian_restaurant: 0.2661
-      anatolia_is_located_at_30_bridge_street_city: 0.2413
+      anatolia_is_located_at_30_bridge_street_city: 0.2412
     source: compiled
     evidence:
       - camrest-train-167#1
-  - rule: IF customer how_about_indian_food, after there_are_two_restaurants_in_the_cheap_category THEN say royal_spice_is_a_cheap_indian_restaurant
-    support: 2
-    probability: 0.3982
-    alternatives:
-      royal_spice_is_an_indian_restaurant: 0.3408
-      they_serve_italian_food: 0.2242
-    source: compiled
-    evidence:
-      - camrest-train-211#1
-      - camrest-val-412#3
   - rule: IF customer how_about_indian_food, after curry_prince_is_an_indian_restaurant_2 THEN say curry_prince_is_an_indian_restaurant
     support: 2
-    probability: 0.6225
+    probability: 0.6224
     alternatives:
       meghna_is_an_indian_restaurant_in_the_west: 0.178
     source: compiled
     evidence:
       - camrest-train-403#2
   - rule: IF customer how_about_asian_oriental_food THEN say dojo_noodle_bar_is_an_asian_oriental_restaurant
-    support: 7
-    probability: 0.5
+    support: 8
+    probability: 0.4444
     alternatives:
-      saigon_city_serves_asian_oriental_food: 0.5
+      saigon_city_serves_asian_oriental_food: 0.4444
+      the_phone_number_for_dojo_noodle_bar: 0.1111
     source: compiled
     evidence:
       - camrest-train-5#1
       - camrest-train-55#1
       - camrest-train-128#1
+  - rule: IF customer how_about_asian_oriental_food, after cote_is_located_on_bridge_street_city_centre THEN say the_phone_number_for_dojo_noodle_bar
+    support: 2
+    probability: 0.7248
+    source: compiled
+    evidence:
+      - camrest-train-243#3
   - rule: IF customer yes_please THEN say it_is_at_20_milton_road_chesterton
     support: 2
-    probability: 0.5
-    alternatives:
-      the_golden_wok_is_located_at_191_histon: 0.5
+    probability: 1.0
     source: compiled
     evidence:
       - camrest-train-75#1
-      - camrest-train-96#2
       - camrest-train-99#2
+      - camrest-train-116#3
   - rule: IF customer yes_please, after the_grafton_hotel_restaurant_serves_british_food THEN say grafton_hotel_619_newmarket_road_fen_ditton
     support: 12
-    probability: 0.7556
+    probability: 0.7555
     alternatives:
       it_is_at_20_milton_road_chesterton: 0.2061
     source: compiled
     evidence:
       - camrest-train-75#1
-  - rule: IF customer yes_please, after which_area_would THEN say the_golden_wok_is_located_at_191_histon
-    support: 2
-    probability: 0.7274
-    source: compiled
-    evidence:
-      - camrest-train-96#2
   - rule: IF customer yes_please, after meghna_is_an_indian_restaurant_in_the_west THEN say meghna_is_an_indian_restaurant_in_the_west
     support: 3
-    probability: 0.4132
+    probability: 0.4944
     alternatives:
-      curry_prince_is_an_indian_restaurant_2: 0.3443
+      bangkok_city_serves_thai_food_in_the_centre: 0.2018
     source: compiled
     evidence:
       - camrest-train-116#3
   - rule: IF customer yes_please, after i_have_found_two_they_are_da_vinci THEN say i_have_found_two_they_are_da_vinci
     support: 4
-    probability: 0.5851
+    probability: 0.585
     alternatives:
       it_is_at_20_milton_road_chesterton: 0.2783
     source: compiled
@@ -6762,51 +6842,61 @@ rules:
       - camrest-train-185#2
   - rule: IF customer yes_please, after cote_is_a_french_restaurant_in_the_city THEN say peking_restaurant_is_a_chinese_food_restaurant
     support: 2
-    probability: 0.4653
+    probability: 0.4652
     alternatives:
-      their_phone_number_is_01223_302010: 0.4237
+      their_phone_number_is_01223_302010: 0.4236
     source: compiled
     evidence:
       - camrest-train-209#3
   - rule: IF customer yes_please, after la_raza_is_a_spanish_restaurant THEN say the_gardenia_is_located_at_2_rose_crescent
     support: 5
-    probability: 0.9347
+    probability: 0.9345
     source: compiled
     evidence:
       - camrest-train-220#1
   - rule: IF customer yes_please, after pizza_hut_cherry_hinton_is_in_the_south THEN say pizza_hut_cherry_hinton_is_at_g4_cambridge
     support: 5
-    probability: 0.8864
+    probability: 0.8861
     source: compiled
     evidence:
       - camrest-train-245#3
   - rule: IF customer yes_please, after there_are_several_chinese_restaurants_in_town THEN say the_lucky_star_is_also_a_cheap_restaurant
     support: 2
-    probability: 0.7121
+    probability: 0.5985
+    alternatives:
+      the_grafton_hotel_restaurant_serves_british_food: 0.1798
     source: compiled
     evidence:
       - camrest-train-375#3
+  - rule: IF customer yes_please, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_serves_thai_food_in_the_centre
+    support: 3
+    probability: 0.6633
+    alternatives:
+      thank_2: 0.1121
+    source: compiled
+    evidence:
+      - camrest-test-588#2
   - rule: IF customer yes_please, after da_vinci_pizzeria_serves_italian_food THEN say da_vinci_pizzeria_is_located_at_20_milton
     support: 10
-    probability: 0.9299
+    probability: 0.9297
     source: compiled
     evidence:
       - camrest-test-642#1
   - rule: IF customer yes_please, after the_golden_wok_is_in_the_north_part THEN say the_golden_wok_is_located_at_191_histon
-    support: 3
-    probability: 0.6981
+    support: 2
+    probability: 0.5465
     alternatives:
-      their_phone_number_is_01223_302010: 0.1657
+      their_phone_number_is_01223_302010: 0.2449
     source: compiled
     evidence:
       - camrest-test-657#1
   - rule: IF customer yes_please, topic pizzeria THEN say da_vinci_pizzeria_is_located_at_20_milton
-    support: 6
-    probability: 0.1664
+    support: 5
+    probability: 0.1625
     alternatives:
-      it_s_address_is_victoria_avenue_chesterton: 0.1202
-      i_have_found_two_they_are_da_vinci: 0.1119
-      bloomsbury_restaurant_is_located_at_crowne_plaza: 0.1118
+      it_s_address_is_victoria_avenue_chesterton: 0.1164
+      i_have_found_two_they_are_da_vinci: 0.1131
+      da_vinci_pizzeria_serves_italian_food: 0.1097
     source: compiled
     evidence:
       - camrest-train-185#2
@@ -6814,24 +6904,22 @@ rules:
       - camrest-test-642#1
   - rule: IF customer yes_please, topic chiquito THEN say chiquito_restaurant_bar_is_located_at_2g
     support: 6
-    probability: 0.4518
+    probability: 0.4106
     alternatives:
-      chiquito_restaurant_bar_is_a_mexican_restaurant: 0.1899
-      chiquito_restaurant_bar_serves_mexican_food: 0.1169
-      peking_restaurant_is_a_chinese_food_restaurant: 0.105
+      chiquito_restaurant_bar_is_a_mexican_restaurant: 0.2261
+      chiquito_restaurant_bar_serves_mexican_food: 0.1353
     source: compiled
     evidence:
       - camrest-train-170#2
       - camrest-train-170#3
   - rule: IF customer yes_please, topic nirala THEN say the_golden_wok_is_located_at_191_histon
-    support: 6
-    probability: 0.1749
+    support: 5
+    probability: 0.1665
     alternatives:
-      the_phone_number_for_the_nirala_is_01223: 0.1443
-      golden_wok_is_in_the_north_area: 0.128
+      the_phone_number_for_the_nirala_is_01223: 0.1418
+      golden_wok_is_in_the_north_area: 0.1249
     source: compiled
     evidence:
-      - camrest-train-96#2
       - camrest-test-657#1
   - rule: IF customer no_thank_you_that_s_all_i_need THEN say thank_you_for_using_this_system_goodbye
     support: 6
@@ -6843,90 +6931,91 @@ rules:
     source: compiled
     evidence:
       - camrest-train-4#3
-      - camrest-train-21#5
+      - camrest-train-80#3
       - camrest-train-84#4
   - rule: IF customer no_thank_you_that_s_all_i_need, after the_golden_wok_is_located_at_191_histon THEN say you_re_welcome
     support: 5
-    probability: 0.616
+    probability: 0.6178
     alternatives:
-      you_re_welcome_goodbye: 0.1807
-      thank_you_for_using_our_system_good_bye: 0.1332
+      you_re_welcome_goodbye: 0.1813
+      thank_you_for_using_our_system_good_bye: 0.1337
     source: compiled
     evidence:
       - camrest-train-4#3
   - rule: IF customer no_thank_you_that_s_all_i_need, after cote_is_located_on_bridge_street_city_centre THEN say goodbye_2
     support: 4
-    probability: 0.2642
+    probability: 0.2936
     alternatives:
-      you_re_welcome_goodbye: 0.1837
-      you_re_welcome_have_a_good_day: 0.1599
-      you_re_welcome: 0.1391
+      you_re_welcome_goodbye: 0.2148
+      you_re_welcome: 0.1627
+      thank_you_for_using_our_system_good_bye: 0.1584
     source: compiled
     evidence:
       - camrest-train-84#4
   - rule: IF customer no_thank_you_that_s_all_i_need, after the_address_for_the_missing_sock_is_finders THEN say thank_you_for_using_our_system_good_bye
     support: 8
-    probability: 0.4287
+    probability: 0.43
     alternatives:
-      you_re_welcome_thank_you_for_calling_goodbye: 0.2615
-      you_re_welcome_goodbye: 0.1748
+      you_re_welcome_thank_you_for_calling_goodbye: 0.2625
+      you_re_welcome_goodbye: 0.1752
     source: compiled
     evidence:
       - camrest-train-106#2
       - camrest-train-336#2
   - rule: IF customer no_thank_you_that_s_all_i_need, after their_postcode THEN say you_re_welcome_thank_you_for_calling_goodbye
     support: 4
-    probability: 0.6691
+    probability: 0.625
     alternatives:
-      you_re_welcome: 0.1501
-      you_re_welcome_goodbye: 0.1032
+      you_re_welcome: 0.1387
     source: compiled
     evidence:
       - camrest-train-268#4
   - rule: IF customer no_thank_you_that_s_all_i_need, after the_phone_number_for_kymmoy_is_01223_311911 THEN say you_re_welcome_thank_you_for_calling_goodbye
     support: 4
-    probability: 0.8876
+    probability: 0.8918
     source: compiled
     evidence:
       - camrest-train-355#3
-  - rule: IF customer no_thank_you_that_s_all_i_need, after thank_2 THEN say goodbye_2
-    support: 4
-    probability: 0.514
-    alternatives:
-      thank_you_for_using_our_system_good_bye: 0.3307
-    source: compiled
-    evidence:
-      - camrest-val-428#4
   - rule: IF customer no_thank_you_that_s_all_i_need, after the_cow_pizza_kitchen_and_bar THEN say you_re_welcome_thank_you_for_calling_goodbye
     support: 3
-    probability: 0.4744
+    probability: 0.4763
     alternatives:
-      you_re_welcome: 0.1951
-      goodbye_2: 0.1295
-      have_a_nice_day: 0.1064
+      you_re_welcome: 0.1961
+      goodbye_2: 0.1302
+      have_a_nice_day: 0.1069
     source: compiled
     evidence:
       - camrest-val-442#2
   - rule: IF customer no_thank_you_that_s_all_i_need, after the_phone_number_for_the_nirala_is_01223 THEN say thank_you_for_choosing_our_system_good_bye
     support: 7
-    probability: 0.5049
+    probability: 0.5766
     alternatives:
-      goodbye_2: 0.1623
-      you_re_welcome_have_a_good_day: 0.1498
-      you_re_welcome: 0.1303
+      goodbye_2: 0.1967
+      you_re_welcome: 0.1579
     source: compiled
     evidence:
       - camrest-val-462#2
       - camrest-test-612#3
   - rule: IF customer no_thank_you_that_s_all_i_need, after meghna_is_an_indian_restaurant_in_the_west THEN say goodbye_2
     support: 4
-    probability: 0.5632
+    probability: 0.5679
+    alternatives:
+      the_phone_number_for_meghna_is_01223_727410: 0.1007
     source: compiled
     evidence:
       - camrest-val-491#4
+  - rule: IF customer no_thank_you_that_s_all_i_need, after the_address_is_15_magdalene_street_city_centre THEN say goodbye_2
+    support: 4
+    probability: 0.427
+    alternatives:
+      you_re_welcome: 0.2697
+      thank_you_goodbye_2: 0.1718
+    source: compiled
+    evidence:
+      - camrest-val-520#3
   - rule: IF customer no_thank_you_that_s_all_i_need, after their_address_is_59_hills_road_city_centre THEN say thank_you_for_using_the_cambridge_restaurant_2
     support: 6
-    probability: 0.7079
+    probability: 0.7181
     source: compiled
     evidence:
       - camrest-test-663#3
@@ -6944,58 +7033,48 @@ rules:
       - camrest-train-121#6
   - rule: IF customer that_is_all_thank_you_goodbye, after bloomsbury_restaurant_is_located_at_crowne_plaza THEN say you_re_welcome
     support: 2
-    probability: 0.4583
+    probability: 0.4665
     alternatives:
-      thank_you_and_have_a_great_day: 0.2004
-      you_re_welcome_good_bye: 0.1696
+      thank_you_and_have_a_great_day: 0.2049
+      you_re_welcome_good_bye: 0.1733
     source: compiled
     evidence:
       - camrest-train-187#6
   - rule: IF customer that_is_all_thank_you_goodbye, after nandos_is_located_in_the_south_area_address THEN say have_a_nice_day
     support: 3
-    probability: 0.3812
+    probability: 0.3836
     alternatives:
-      goodbye_2: 0.1745
+      goodbye_2: 0.1759
     source: compiled
     evidence:
       - camrest-train-337#2
   - rule: IF customer that_is_all_thank_you_goodbye, after chiquito_restaurant_bar_is_located_at_2g THEN say you_re_welcome
     support: 3
-    probability: 0.3314
+    probability: 0.3593
     alternatives:
-      you_re_welcome_thank_you_for_calling_goodbye: 0.163
-      you_are_welcome_goodbye: 0.1324
-      you_re_welcome_good_bye: 0.1106
+      you_re_welcome_thank_you_for_calling_goodbye: 0.182
+      you_are_welcome_goodbye: 0.1478
+      you_re_welcome_good_bye: 0.1234
     source: compiled
     evidence:
       - camrest-train-377#2
   - rule: IF customer that_is_all_thank_you_goodbye, after sitar_tandoori_is_an_expensive_indian_restaurant THEN say thank_you_for_using_the_cambridge_restaurant
     support: 3
-    probability: 0.4925
+    probability: 0.5082
     alternatives:
-      thank_you_goodbye_2: 0.1473
+      thank_you_goodbye_2: 0.1531
     source: compiled
     evidence:
       - camrest-val-528#3
   - rule: IF customer that_is_all_thank_you_goodbye, after backstreet_bistro_is_at_2_sturton_street_city THEN say have_a_nice_day
     support: 2
-    probability: 0.4764
+    probability: 0.4848
     alternatives:
-      goodbye_2: 0.2407
-      thank_you_for_using_our_system_good_bye: 0.1252
+      goodbye_2: 0.246
+      thank_you_for_using_our_system_good_bye: 0.128
     source: compiled
     evidence:
       - camrest-test-617#5
-  - rule: IF customer that_is_all_thank_you_goodbye, after thanh_binh_s_address_is_17_magdalene_street THEN say thank_you_and_good_bye
-    support: 2
-    probability: 0.3282
-    alternatives:
-      you_are_welcome_goodbye: 0.1689
-      you_re_welcome_thank_you_for_calling_goodbye: 0.1062
-      goodbye_2: 0.1047
-    source: compiled
-    evidence:
-      - camrest-test-631#5
   - rule: IF customer i_do_not_care_about_the_price_range THEN say bloomsbury_restaurant_is_an_international
     support: 2
     probability: 1.0
@@ -7006,57 +7085,67 @@ rules:
       - camrest-train-46#1
   - rule: IF customer i_do_not_care_about_the_price_range, after there_are_three_restaurants_serving_turkish_food THEN say anatolia_is_in_the_moderate_price_range
     support: 2
-    probability: 0.5568
+    probability: 0.5551
     alternatives:
-      anatolia_is_located_at_30_bridge_street_city: 0.3663
+      anatolia_is_located_at_30_bridge_street_city: 0.3653
     source: compiled
     evidence:
       - camrest-train-91#1
       - camrest-train-292#2
-  - rule: IF customer i_am_looking_for_a_cheap_restaurant_2 THEN say there_are_no_matching_records_found
-    support: 2
-    probability: 0.3333
+  - rule: IF customer i_do_not_care_about_the_price_range, topic hut THEN say the_cambridge_lodge_restaurant_serves_european
+    support: 3
+    probability: 0.1378
     alternatives:
-      there_are_no_restaurants_matching_your_criteria: 0.3333
-      what_area_are_you_looking: 0.3333
+      pizza_hut_cherry_hinton_is_in_the_south: 0.131
+      would_you_prefer_italian_or_modern_european_food: 0.1097
+      the_river_bar_steakhouse_and_grill: 0.1027
     source: compiled
     evidence:
+      - camrest-val-409#1
+      - camrest-val-445#4
+  - rule: IF customer i_am_looking_for_a_cheap_restaurant_2 THEN say there_is_not_a_caribbean_restaurant
+    support: 2
+    probability: 0.5
+    alternatives:
+      what_type_of_cuisine_would_you_prefer: 0.5
+    source: compiled
+    evidence:
+      - camrest-train-54#0
+      - camrest-train-97#0
       - camrest-train-128#2
-      - camrest-train-147#0
-      - camrest-train-235#0
   - rule: IF customer i_am_looking_for_a_cheap_restaurant_2, after the_phone_number_for_dojo_noodle_bar THEN say the_phone_number_for_dojo_noodle_bar
     support: 3
-    probability: 0.8179
+    probability: 0.8227
     source: compiled
     evidence:
       - camrest-train-128#2
   - rule: IF customer hello_i_am_looking_for_a_moderately_priced THEN say curry_prince_is_an_indian_restaurant
-    support: 2
-    probability: 0.5
+    support: 3
+    probability: 0.4286
     alternatives:
-      there_are_several_restaurants_in_the_east_part: 0.5
+      golden_wok_is_a_moderately_priced_restaurant: 0.2857
+      there_are_several_restaurants_in_the_east_part: 0.2857
     source: compiled
     evidence:
-      - camrest-train-47#0
       - camrest-train-50#2
       - camrest-train-166#0
+      - camrest-train-189#0
   - rule: IF customer hello_i_am_looking_for_an_expensive_restaurant THEN say i_m_sorry_there_are_no_expensive_restaurants
-    support: 2
-    probability: 0.3333
+    support: 3
+    probability: 0.4286
     alternatives:
-      there_are_no_restaurants_matching_your_request: 0.3333
-      there_are_two_portuguese_restaurants_would: 0.3333
+      i_m_sorry_there_are_no_restaurants_matching: 0.2857
+      there_are_no_restaurants_matching_your_request: 0.2857
     source: compiled
     evidence:
       - camrest-train-2#0
       - camrest-train-46#0
-      - camrest-train-48#0
+      - camrest-train-66#0
   - rule: IF customer what_is_the_address_phone_number_and_price THEN say sala_thong_is_an_expensive_restaurant_located
-    support: 3
-    probability: 0.4286
+    support: 4
+    probability: 0.6667
     alternatives:
-      it_s_address_is_victoria_avenue_chesterton: 0.2857
-      the_phone_number_is_01223_244955: 0.2857
+      the_phone_number_is_01223_244955: 0.3333
     source: compiled
     evidence:
       - camrest-train-51#2
@@ -7074,17 +7163,27 @@ rules:
     source: compiled
     evidence:
       - camrest-train-111#1
+  - rule: IF customer what_is_the_address_phone_number_and_price, after the_missing_sock_is_a_cheap_restaurant THEN say their_phone_number_is_01223_302010
+    support: 2
+    probability: 0.4336
+    alternatives:
+      their_number_is_01223_400170_is_there_anything: 0.3014
+      the_phone_number_is_01223_244955: 0.1429
+    source: compiled
+    evidence:
+      - camrest-train-203#1
   - rule: IF customer what_is_the_address_phone_number_and_price, after sitar_tandoori_is_an_expensive_indian_restaurant THEN say chiquito_restaurant_bar_is_located_at_2g
     support: 2
-    probability: 0.7523
+    probability: 0.7524
     source: compiled
     evidence:
       - camrest-train-246#1
   - rule: IF customer what_is_the_address_phone_number_and_price, after royal_spice_is_an_indian_restaurant THEN say it_s_address_is_victoria_avenue_chesterton
-    support: 6
-    probability: 0.7665
+    support: 5
+    probability: 0.6623
     alternatives:
-      royal_spice_is_an_indian_restaurant: 0.1323
+      royal_spice_is_an_indian_restaurant: 0.1657
+      restaurant_two_two_s_address_is_22_chesterton: 0.1315
     source: compiled
     evidence:
       - camrest-train-314#1
@@ -7097,22 +7196,12 @@ rules:
       - camrest-train-391#2
   - rule: IF customer what_is_the_address_phone_number_and_price, after restaurant_two_two_serves_french_food THEN say restaurant_two_two_s_address_is_22_chesterton
     support: 6
-    probability: 0.8437
+    probability: 0.796
     alternatives:
-      their_number_is_01223_400170_is_there_anything: 0.1133
+      their_number_is_01223_400170_is_there_anything: 0.1061
     source: compiled
     evidence:
       - camrest-test-549#1
-  - rule: IF customer what_is_the_address_phone_number_and_price, topic hut THEN say the_address_is_cambridge_lodge_hotel_139
-    support: 6
-    probability: 0.1797
-    alternatives:
-      pizza_hut_cherry_hinton_is_at_g4_cambridge: 0.1643
-      restaurant_alimentum_is_located_at_152_154_hills: 0.1384
-      their_address_is_g4_cambridge_leisure_park: 0.116
-    source: compiled
-    evidence:
-      - camrest-test-646#2
   - rule: IF customer i_am_looking_for_a_restaurant_in_any THEN say ali_baba_is_a_lebanese_restaurant
     support: 3
     probability: 1.0
@@ -7121,163 +7210,119 @@ rules:
       - camrest-train-79#2
       - camrest-train-83#0
       - camrest-train-136#0
-  - rule: IF customer i_m_looking_for_a_moderately_priced_restaurant THEN say curry_prince_is_a_moderately_priced_restaurant
-    support: 3
-    probability: 0.3333
+  - rule: IF customer i_m_looking_for_a_moderately_priced_restaurant THEN say there_are_three_moderately_priced_restaurants
+    support: 4
+    probability: 0.4444
     alternatives:
       curry_prince_is_an_indian_restaurant: 0.3333
-      there_are_three_moderately_priced_restaurants: 0.3333
+      curry_prince_is_a_moderately_priced_restaurant: 0.2222
     source: compiled
     evidence:
       - camrest-train-18#0
-      - camrest-train-59#0
       - camrest-train-89#0
-  - rule: IF customer i_m_looking_for_a_moderately_priced_restaurant, after cocum_is_located_at_71_castle_street_city THEN say meghna_is_an_indian_restaurant_in_the_west
-    support: 2
-    probability: 0.6878
-    source: compiled
-    evidence:
-      - camrest-train-118#3
+      - camrest-train-199#0
   - rule: IF customer what_is_the_address_phone_number_and_postcode THEN say their_address_is_529_newmarket_road_fen_ditton
-    support: 5
-    probability: 0.5556
+    support: 4
+    probability: 0.5
     alternatives:
-      the_address_is_14_16_bridge_street: 0.2222
-      their_address_is_36_saint_andrews_street: 0.2222
+      the_address_is_14_16_bridge_street: 0.25
+      the_phone_number_is_01223_312598_and_postcode: 0.25
     source: compiled
     evidence:
       - camrest-train-14#2
+      - camrest-train-15#1
       - camrest-train-15#2
-      - camrest-train-38#1
   - rule: IF customer what_is_the_address_phone_number_and_postcode, after yes_la_tasca_is_a_nice_spanish_restaurant THEN say the_address_is_14_16_bridge_street
     support: 6
-    probability: 0.9762
+    probability: 0.9806
     source: compiled
     evidence:
       - camrest-train-14#2
       - camrest-train-82#2
   - rule: IF customer what_is_the_address_phone_number_and_postcode, after gourmet_burger_kitchen_is_a_restaurant_serving THEN say the_phone_number_is_01223_312598_and_postcode
-    support: 4
-    probability: 0.942
+    support: 5
+    probability: 0.8996
     source: compiled
     evidence:
       - camrest-train-15#2
   - rule: IF customer what_is_the_address_phone_number_and_postcode, after it_is_located_in_the_centre_part THEN say their_address_is_36_saint_andrews_street
-    support: 5
-    probability: 0.8267
+    support: 4
+    probability: 0.714
     alternatives:
-      the_address_is_14_16_bridge_street: 0.1408
+      the_address_is_14_16_bridge_street: 0.2365
     source: compiled
     evidence:
       - camrest-train-38#1
   - rule: IF customer what_is_the_address_phone_number_and_postcode, after saint_johns_chop_house_serves_british_food THEN say saint_johns_chop_house_is_a_british_restaurant
     support: 3
-    probability: 0.9343
+    probability: 0.9431
     source: compiled
     evidence:
       - camrest-train-194#3
   - rule: IF customer what_is_the_address_phone_number_and_postcode, after little_seoul_is_a_korean_restaurant THEN say the_address_is_regent_street_city_centre
     support: 2
-    probability: 0.9163
+    probability: 0.9268
     source: compiled
     evidence:
       - camrest-val-478#1
-  - rule: IF customer what_is_the_address_phone_number_and_postcode, after curry_prince_is_a_moderately_priced_restaurant THEN say curry_prince_is_located_at_451_newmarket_road
-    support: 4
-    probability: 0.8684
-    source: compiled
-    evidence:
-      - camrest-test-622#2
   - rule: IF customer what_is_the_address_phone_number_and_postcode, topic chiquito THEN say chiquito_restaurant_bar_is_located_at_2g
-    support: 7
-    probability: 0.6961
+    support: 5
+    probability: 0.694
     alternatives:
-      the_postcode: 0.1522
+      the_postcode: 0.1563
     source: compiled
     evidence:
       - camrest-train-340#1
   - rule: IF customer i_would_like_the_phone_number_and_postcode THEN say the_postcode
     support: 4
-    probability: 0.6667
-    alternatives:
-      the_gardenia_s_phone_number_is_01223_356354: 0.3333
+    probability: 1.0
     source: compiled
     evidence:
-      - camrest-train-45#2
       - camrest-train-62#1
-      - camrest-train-97#3
-  - rule: IF customer i_would_like_the_phone_number_and_postcode, after there_are_three_mediterranean_restaurants THEN say the_gardenia_s_phone_number_is_01223_356354
-    support: 3
-    probability: 0.7606
-    alternatives:
-      their_address_is_thompsons_lane_fen_ditton: 0.1995
-    source: compiled
-    evidence:
-      - camrest-train-97#3
-      - camrest-train-228#3
+      - camrest-train-100#2
+      - camrest-train-325#3
   - rule: IF customer i_would_like_the_phone_number_and_postcode, after thanh_binh_is_a_vietnamese_restaurant THEN say the_phone_number_is_01223_362456
     support: 3
-    probability: 0.9057
+    probability: 0.9315
     source: compiled
     evidence:
       - camrest-train-100#2
-  - rule: IF customer i_would_like_the_phone_number_and_postcode, after yes_la_tasca_is_a_nice_spanish_restaurant THEN say the_address_is_14_16_bridge_street
-    support: 6
-    probability: 0.947
-    source: compiled
-    evidence:
-      - camrest-train-157#3
-  - rule: IF customer i_would_like_the_phone_number_and_postcode, after the_phone_number_for_dojo_noodle_bar THEN say the_phone_number_for_dojo_noodle_bar
-    support: 3
-    probability: 0.5169
-    alternatives:
-      the_postcode: 0.4021
-    source: compiled
-    evidence:
-      - camrest-train-197#3
-  - rule: IF customer i_would_like_the_phone_number_and_postcode, after bangkok_city_serves_thai_food_in_the_centre THEN say the_gardenia_s_phone_number_is_01223_356354
-    support: 2
-    probability: 0.8237
-    source: compiled
-    evidence:
-      - camrest-test-578#1
   - rule: IF customer i_would_like_the_phone_number_and_postcode, after yu_garden_is_a_chinese_restaurant THEN say their_address_is_529_newmarket_road_fen_ditton
     support: 7
-    probability: 0.946
+    probability: 0.9649
     source: compiled
     evidence:
       - camrest-test-597#2
   - rule: IF customer i_would_like_the_phone_number_and_postcode, after the_nirala_is_a_moderately_priced_restaurant THEN say the_phone_number_for_the_nirala_is_01223
     support: 6
-    probability: 0.9242
+    probability: 0.9528
     source: compiled
     evidence:
       - camrest-test-612#2
   - rule: IF customer i_would_like_the_phone_number_and_postcode, topic binh THEN say the_phone_number_is_01223_362456
-    support: 4
-    probability: 0.3296
+    support: 3
+    probability: 0.3651
     alternatives:
-      the_address_is_15_magdalene_street_city_centre: 0.3271
-      thanh_binh_s_address_is_17_magdalene_street: 0.3071
+      the_address_is_15_magdalene_street_city_centre: 0.3152
+      thanh_binh_s_address_is_17_magdalene_street: 0.2858
     source: compiled
     evidence:
       - camrest-train-100#2
   - rule: IF customer i_would_like_the_phone_number_and_postcode, topic nirala THEN say the_phone_number_for_the_nirala_is_01223
-    support: 5
-    probability: 0.2896
+    support: 3
+    probability: 0.301
     alternatives:
-      the_golden_wok_is_located_at_191_histon: 0.2376
-      golden_wok_is_in_the_north_area: 0.1883
-      golden_wok_s_phone_number_is_01223_350688: 0.1835
+      the_golden_wok_is_located_at_191_histon: 0.2188
+      golden_wok_s_phone_number_is_01223_350688: 0.185
+      golden_wok_is_in_the_north_area: 0.1766
     source: compiled
     evidence:
       - camrest-test-612#2
   - rule: IF customer what_is_the_phone_number_and_area THEN say it_is_located_in_the_north_part
     support: 6
-    probability: 0.6
+    probability: 0.75
     alternatives:
-      the_phone_number_for_kymmoy_is_01223_311911: 0.2
-      their_number_is_01223_400170_is_there_anything: 0.2
+      the_phone_number_for_kymmoy_is_01223_311911: 0.25
     source: compiled
     evidence:
       - camrest-train-1#3
@@ -7285,48 +7330,47 @@ rules:
       - camrest-train-47#4
   - rule: IF customer what_is_the_phone_number_and_area, after the_phone_number_is_01223_362456 THEN say it_is_located_in_the_centre_part
     support: 6
-    probability: 0.8956
+    probability: 0.907
     source: compiled
     evidence:
       - camrest-train-121#4
+  - rule: IF customer what_is_the_phone_number_and_area, after the_cambridge_lodge_restaurant_serves_european THEN say the_cambridge_lodge_restaurant_is_located
+    support: 3
+    probability: 0.8659
+    source: compiled
+    evidence:
+      - camrest-train-181#2
   - rule: IF customer what_is_the_phone_number_and_area, after dojo_noodle_bar_is_an_asian_oriental_restaurant THEN say the_phone_number_for_kymmoy_is_01223_311911
     support: 2
-    probability: 0.9503
+    probability: 0.9543
     source: compiled
     evidence:
       - camrest-train-355#2
       - camrest-val-466#2
-  - rule: IF customer what_is_the_phone_number_and_area, after they_are_in_the_cheap_price_range THEN say their_number_is_01223_400170_is_there_anything
-    support: 2
-    probability: 0.5407
-    alternatives:
-      nandos_is_located_in_the_south_area_address: 0.3849
-    source: compiled
-    evidence:
-      - camrest-val-483#4
   - rule: IF customer what_is_the_phone_number_and_area, after the_gardenia_is_located_at_2_rose_crescent THEN say it_is_located_in_the_centre_part
     support: 6
-    probability: 0.8733
+    probability: 0.8841
     source: compiled
     evidence:
       - camrest-val-521#3
   - rule: IF customer what_is_the_phone_number_and_area, after yes_la_tasca_is_a_nice_spanish_restaurant THEN say the_address_is_14_16_bridge_street
     support: 6
-    probability: 0.9472
+    probability: 0.9531
     source: compiled
     evidence:
       - camrest-test-618#1
   - rule: IF customer what_is_the_phone_number_and_area, after la_margherita_is_an_italian_restaurant THEN say prezzo_s_address_is_21_24_northampton_road
     support: 2
-    probability: 0.8188
+    probability: 0.8306
     source: compiled
     evidence:
       - camrest-test-669#4
-  - rule: IF customer can_you_give_me_the_address_and_phone THEN say little_seoul_is_located_at_108_regent_street
+  - rule: IF customer can_you_give_me_the_address_and_phone THEN say curry_prince_is_located_at_451_newmarket_road
     support: 2
-    probability: 0.5
+    probability: 0.3333
     alternatives:
-      their_phone_number_is_01223_368786_may: 0.5
+      the_lucky_star_is_located_at_cambridge_leisure: 0.3333
+      their_phone_number_is_01223_368786_may: 0.3333
     source: compiled
     evidence:
       - camrest-train-6#1
@@ -7334,104 +7378,105 @@ rules:
       - camrest-train-12#2
   - rule: IF customer can_you_give_me_the_address_and_phone, after do_you_have_a_preference_on_the_price THEN say curry_prince_is_an_indian_restaurant_2
     support: 2
-    probability: 0.6443
+    probability: 0.6388
     alternatives:
-      thanh_binh_is_a_vietnamese_restaurant: 0.1826
+      thanh_binh_is_a_vietnamese_restaurant: 0.1808
     source: compiled
     evidence:
       - camrest-train-12#2
   - rule: IF customer can_you_give_me_the_address_and_phone, after there_are_three_restaurants_serving_turkish_food THEN say anatolia_is_located_at_30_bridge_street_city
     support: 3
-    probability: 0.5453
+    probability: 0.5399
     alternatives:
-      i_m_sorry_there_are_no_expensive_restaurants: 0.3345
+      i_m_sorry_there_are_no_expensive_restaurants: 0.3315
     source: compiled
     evidence:
       - camrest-train-76#1
       - camrest-train-107#3
   - rule: IF customer can_you_give_me_the_address_and_phone, after the_lucky_star_is_also_a_cheap_restaurant THEN say the_lucky_star_is_located_at_cambridge_leisure
     support: 4
-    probability: 0.8871
+    probability: 0.9422
     source: compiled
     evidence:
+      - camrest-train-219#2
       - camrest-val-417#2
-  - rule: IF customer can_you_give_me_the_address_and_phone, after curry_prince_is_a_moderately_priced_restaurant THEN say curry_prince_is_located_at_451_newmarket_road
-    support: 4
-    probability: 0.8678
-    source: compiled
-    evidence:
-      - camrest-val-519#1
   - rule: IF customer can_you_give_me_the_address_and_phone, after their_phone_number_is_01223_368786_may THEN say thanh_binh_s_address_is_17_magdalene_street
     support: 2
-    probability: 0.7555
+    probability: 0.7427
     source: compiled
     evidence:
       - camrest-val-530#2
-  - rule: IF customer can_you_give_me_the_address_and_phone, topic curry THEN say curry_prince_is_located_at_451_newmarket_road
-    support: 6
-    probability: 0.1463
-    alternatives:
-      the_address_for_the_missing_sock_is_finders: 0.1416
-      grafton_hotel_619_newmarket_road_fen_ditton: 0.1384
-      their_address_is_thompsons_lane_fen_ditton: 0.1145
+  - rule: IF customer can_you_give_me_the_address_and_phone, after little_seoul_is_a_korean_restaurant THEN say little_seoul_is_located_at_108_regent_street
+    support: 3
+    probability: 0.8606
     source: compiled
     evidence:
-      - camrest-val-519#1
+      - camrest-test-667#2
   - rule: IF customer can_you_give_me_the_address_and_phone, topic lucky THEN say the_lucky_star_is_located_at_cambridge_leisure
-    support: 5
-    probability: 0.2846
+    support: 6
+    probability: 0.2563
     alternatives:
-      nandos_is_located_in_the_south_area_address: 0.2597
-      the_address_is_cambridge_leisure_park_clifton_2: 0.2482
-      the_phone_number_for_the_lucky_star: 0.1069
+      nandos_is_located_in_the_south_area_address: 0.2302
+      the_address_is_cambridge_leisure_park_clifton_2: 0.2192
     source: compiled
     evidence:
+      - camrest-train-219#2
       - camrest-val-417#2
   - rule: IF customer can_you_give_me_the_address_and_phone, topic nirala THEN say the_golden_wok_is_located_at_191_histon
-    support: 5
-    probability: 0.2047
+    support: 6
+    probability: 0.1943
     alternatives:
-      the_phone_number_for_the_nirala_is_01223: 0.1716
-      golden_wok_is_in_the_north_area: 0.1554
-      golden_wok_s_phone_number_is_01223_350688: 0.1129
+      the_phone_number_for_the_nirala_is_01223: 0.1616
+      golden_wok_is_in_the_north_area: 0.1474
+      golden_wok_s_phone_number_is_01223_350688: 0.1079
     source: compiled
     evidence:
       - camrest-train-9#1
   - rule: IF customer thank_you_very_much THEN say thank_you_goodbye_2
-    support: 4
-    probability: 0.5
+    support: 5
+    probability: 0.5556
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.25
-      you_re_very_welcome_good_bye: 0.25
+      thank_you_for_using_our_system_good_bye: 0.2222
+      you_re_very_welcome_good_bye: 0.2222
     source: compiled
     evidence:
+      - camrest-train-9#2
+      - camrest-train-18#2
       - camrest-train-48#3
-      - camrest-train-58#1
-      - camrest-train-71#2
+  - rule: IF customer thank_you_very_much, after the_golden_wok_is_located_at_191_histon THEN say you_re_welcome_good_bye
+    support: 2
+    probability: 0.4277
+    alternatives:
+      thank_you_good_bye_2: 0.1694
+      thank_you_for_using_our_system_good_bye: 0.13
+    source: compiled
+    evidence:
+      - camrest-train-9#2
   - rule: IF customer thank_you_very_much, after sala_thong_is_an_expensive_restaurant_located THEN say enjoy_your_meal
     support: 2
-    probability: 0.4048
+    probability: 0.3995
     alternatives:
-      you_are_welcome_goodbye: 0.3062
-      thank_you_for_using_our_system_good_bye: 0.181
+      you_are_welcome_goodbye: 0.3011
+      thank_you_for_using_our_system_good_bye: 0.178
     source: compiled
     evidence:
       - camrest-train-48#3
   - rule: IF customer thank_you_very_much, after restaurant_alimentum_is_located_at_152_154_hills THEN say you_re_very_welcome_good_bye
     support: 3
-    probability: 0.7043
+    probability: 0.6227
     alternatives:
-      thank_you_goodbye_2: 0.1494
-      you_are_welcome_goodbye: 0.102
+      thank_you_goodbye_2: 0.2464
     source: compiled
     evidence:
       - camrest-train-103#2
+      - camrest-val-515#3
   - rule: IF customer thank_you_very_much, after their_number_is_01223_311911_will THEN say thank_you_for_using_the_cambridge_restaurant
     support: 3
-    probability: 0.3815
+    probability: 0.3268
     alternatives:
-      thank_you_good_bye_2: 0.2066
-      thank_2: 0.2017
+      you_re_welcome_good_bye: 0.1719
+      thank_you_good_bye_2: 0.1677
+      thank_2: 0.1637
     source: compiled
     evidence:
       - camrest-train-234#3
@@ -7443,43 +7488,48 @@ rules:
       yu_garden_is_a_chinese_restaurant: 0.3333
     source: compiled
     evidence:
+      - camrest-train-118#3
       - camrest-train-161#1
       - camrest-train-176#0
-      - camrest-train-297#0
+  - rule: IF customer is_that_in_the_east_part_of_town, after cocum_is_located_at_71_castle_street_city THEN say meghna_is_an_indian_restaurant_in_the_west
+    support: 2
+    probability: 0.6574
+    source: compiled
+    evidence:
+      - camrest-train-118#3
   - rule: IF customer is_that_in_the_east_part_of_town, after their_address_is_529_newmarket_road_fen_ditton THEN say yu_garden_is_a_chinese_restaurant
     support: 2
-    probability: 0.7966
+    probability: 0.7714
     source: compiled
     evidence:
       - camrest-val-428#2
   - rule: IF customer how_about_italian_food THEN say frankie_and_bennys_is_an_expensive_italian
-    support: 3
-    probability: 0.3
+    support: 4
+    probability: 0.3333
     alternatives:
-      la_margherita_is_an_italian_restaurant: 0.3
-      da_vinci_pizzeria_serves_italian_food: 0.2
-      what_area_would: 0.2
+      da_vinci_pizzeria_serves_italian_food: 0.25
+      la_margherita_is_an_italian_restaurant: 0.25
+      what_area_would: 0.1667
     source: compiled
     evidence:
-      - camrest-train-295#1
-      - camrest-train-325#2
-      - camrest-train-335#2
-  - rule: IF customer how_about_italian_food, after there_are_no_cheap_belgian_restaurants_would THEN say la_margherita_is_an_italian_restaurant
+      - camrest-train-27#1
+      - camrest-train-45#2
+      - camrest-train-147#2
+  - rule: IF customer how_about_italian_food, after what_type_of_food_would THEN say la_margherita_is_an_italian_restaurant
     support: 3
-    probability: 0.4439
+    probability: 0.7141
     alternatives:
-      frankie_and_bennys_is_an_expensive_italian: 0.3874
-      da_vinci_pizzeria_serves_italian_food: 0.1331
+      what_area_would: 0.1773
     source: compiled
     evidence:
-      - camrest-val-540#1
+      - camrest-test-669#3
   - rule: IF customer how_about_italian_food, topic hut THEN say pizza_hut_cherry_hinton_is_in_the_south
-    support: 2
-    probability: 0.1529
+    support: 3
+    probability: 0.1499
     alternatives:
-      the_cambridge_lodge_restaurant_serves_european: 0.1233
-      would_you_prefer_italian_or_modern_european_food: 0.1189
-      the_river_bar_steakhouse_and_grill: 0.1067
+      the_cambridge_lodge_restaurant_serves_european: 0.1215
+      would_you_prefer_italian_or_modern_european_food: 0.1158
+      the_river_bar_steakhouse_and_grill: 0.1054
     source: compiled
     evidence:
       - camrest-test-567#1
@@ -7491,29 +7541,47 @@ rules:
       - camrest-train-4#1
       - camrest-train-62#2
       - camrest-train-66#3
+  - rule: IF customer what_type_of_food_do_they_serve, after there_are_several_restaurants_in_the_east_part THEN say chiquito_restaurant_bar_is_a_mexican_restaurant
+    support: 2
+    probability: 0.4009
+    alternatives:
+      fitzbillies_restaurant_serves_british_food: 0.3237
+      the_golden_wok_is_in_the_north_part: 0.1143
+    source: compiled
+    evidence:
+      - camrest-train-73#1
+  - rule: IF customer what_type_of_food_do_they_serve, after the_missing_sock_is_a_cheap_restaurant THEN say the_address_for_the_missing_sock_is_finders
+    support: 10
+    probability: 0.9515
+    source: compiled
+    evidence:
+      - camrest-train-180#1
   - rule: IF customer what_type_of_food_do_they_serve, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say chiquito_restaurant_bar_is_located_at_2g
     support: 6
-    probability: 0.8877
+    probability: 0.8801
     source: compiled
     evidence:
       - camrest-train-377#1
   - rule: IF customer what_type_of_food_do_they_serve, after saint_johns_chop_house_serves_british_food THEN say saint_johns_chop_house_is_a_british_restaurant
     support: 3
-    probability: 0.937
+    probability: 0.9311
     source: compiled
     evidence:
       - camrest-test-629#3
-  - rule: IF customer what_type_of_food_do_they_serve, after pizza_hut_cherry_hinton_is_in_the_south THEN say their_address_is_g4_cambridge_leisure_park
-    support: 4
-    probability: 0.9366
+  - rule: IF customer what_type_of_food_do_they_serve, topic bangkok THEN say bangkok_city_serves_thai_food_in_the_centre
+    support: 2
+    probability: 0.6137
+    alternatives:
+      bangkok_city_is_located_in_24_green_street: 0.2364
+      sala_thong_is_an_expensive_restaurant_located: 0.1498
     source: compiled
     evidence:
-      - camrest-test-640#1
+      - camrest-train-66#3
   - rule: IF customer may_i_have_the_address_and_phone_number THEN say da_vinci_pizzeria_is_located_at_20_milton
-    support: 3
-    probability: 0.6
+    support: 2
+    probability: 0.5
     alternatives:
-      pizza_hut_cherry_hinton_is_at_g4_cambridge: 0.4
+      pizza_hut_cherry_hinton_is_at_g4_cambridge: 0.5
     source: compiled
     evidence:
       - camrest-train-36#1
@@ -7521,86 +7589,78 @@ rules:
       - camrest-train-192#3
   - rule: IF customer may_i_have_the_address_and_phone_number, after they_are_in_the_cheap_price_range THEN say nandos_is_located_in_the_south_area_address
     support: 3
-    probability: 0.52
+    probability: 0.5967
     alternatives:
-      da_vinci_pizzeria_is_located_at_20_milton: 0.4049
+      da_vinci_pizzeria_is_located_at_20_milton: 0.3197
     source: compiled
     evidence:
       - camrest-train-85#2
   - rule: IF customer may_i_have_the_address_and_phone_number, after la_raza_is_a_spanish_restaurant THEN say the_gardenia_s_phone_number_is_01223_356354
     support: 2
-    probability: 0.8842
+    probability: 0.8945
     source: compiled
     evidence:
       - camrest-train-192#3
-  - rule: IF customer may_i_have_the_address_and_phone_number, after i_have_found_two_they_are_da_vinci THEN say i_have_found_two_they_are_da_vinci
-    support: 4
-    probability: 0.5603
-    alternatives:
-      it_is_at_20_milton_road_chesterton: 0.2187
-      da_vinci_pizzeria_is_located_at_20_milton: 0.1933
-    source: compiled
-    evidence:
-      - camrest-train-301#2
-      - camrest-train-327#2
   - rule: IF customer may_i_have_the_address_and_phone_number, after la_margherita_is_an_italian_restaurant THEN say the_address_is_15_magdalene_street_city_centre
     support: 3
-    probability: 0.5761
-    alternatives:
-      prezzo_s_address_is_21_24_northampton_road: 0.3532
+    probability: 0.8795
     source: compiled
     evidence:
       - camrest-train-316#1
   - rule: IF customer may_i_have_the_address_and_phone_number, after the_grafton_hotel_restaurant_serves_british_food THEN say grafton_hotel_619_newmarket_road_fen_ditton
     support: 12
-    probability: 0.8083
-    alternatives:
-      it_is_at_20_milton_road_chesterton: 0.1121
+    probability: 0.9092
     source: compiled
     evidence:
       - camrest-train-321#2
+  - rule: IF customer may_i_have_the_address_and_phone_number, after bangkok_city_serves_thai_food_in_the_centre THEN say sala_thong_is_an_expensive_restaurant_located
+    support: 4
+    probability: 0.7874
+    alternatives:
+      the_gardenia_s_phone_number_is_01223_356354: 0.1544
+    source: compiled
+    evidence:
+      - camrest-val-498#2
   - rule: IF customer may_i_have_the_address_and_phone_number, after curry_prince_is_an_indian_restaurant THEN say curry_prince_is_located_at_451_newmarket_road
     support: 6
-    probability: 0.8733
+    probability: 0.8815
     source: compiled
     evidence:
       - camrest-test-611#2
   - rule: IF customer may_i_have_the_address_and_phone_number, after there_is_restaurant_alimentum_which_is_a_modern THEN say pizza_hut_cherry_hinton_is_at_g4_cambridge
     support: 3
-    probability: 0.8994
+    probability: 0.9081
     source: compiled
     evidence:
       - camrest-test-668#1
   - rule: IF customer may_i_have_the_address_and_phone_number, topic curry THEN say curry_prince_is_located_at_451_newmarket_road
-    support: 8
-    probability: 0.1596
+    support: 7
+    probability: 0.1601
     alternatives:
       the_address_for_the_missing_sock_is_finders: 0.1531
-      grafton_hotel_619_newmarket_road_fen_ditton: 0.1503
-      their_address_is_thompsons_lane_fen_ditton: 0.1266
+      grafton_hotel_619_newmarket_road_fen_ditton: 0.1509
+      their_address_is_thompsons_lane_fen_ditton: 0.1274
     source: compiled
     evidence:
       - camrest-train-321#2
       - camrest-test-611#2
-  - rule: IF customer i_m_looking_for_a_restaurant_the_serves THEN say yes_la_tasca_is_a_nice_spanish_restaurant
-    support: 5
-    probability: 0.5556
-    alternatives:
-      la_raza_is_a_spanish_restaurant: 0.4444
-    source: compiled
-    evidence:
-      - camrest-train-29#0
-      - camrest-train-81#0
-      - camrest-train-82#1
-  - rule: IF customer i_m_looking_for_a_restaurant_the_serves, after it_is_located_in_the_centre_part THEN say la_raza_is_a_spanish_restaurant
+  - rule: IF customer i_m_looking_for_a_restaurant_the_serves THEN say la_raza_is_a_spanish_restaurant
     support: 4
-    probability: 0.6469
+    probability: 0.5
     alternatives:
-      the_address_is_14_16_bridge_street: 0.2423
+      yes_la_tasca_is_a_nice_spanish_restaurant: 0.5
     source: compiled
     evidence:
-      - camrest-val-484#1
-  - rule: IF customer how_about_a_restaurant_that_serves_european_food THEN say the_cow_pizza_kitchen_and_bar
+      - camrest-train-17#0
+      - camrest-train-81#0
+      - camrest-train-157#2
+  - rule: IF customer i_m_looking_for_a_restaurant_the_serves, after i_m_sorry_there_are_no_restaurants_matching THEN say yes_la_tasca_is_a_nice_spanish_restaurant
+    support: 4
+    probability: 0.8287
+    source: compiled
+    evidence:
+      - camrest-train-157#2
+  - rule: IF customer how_about_a_restaurant_that_serves_european_food THEN say the_cambridge_lodge_restaurant_serves_european
     support: 2
     probability: 0.5
     alternatives:
@@ -7608,22 +7668,16 @@ rules:
     source: compiled
     evidence:
       - camrest-train-49#1
-      - camrest-train-54#1
       - camrest-train-85#1
+      - camrest-train-113#2
   - rule: IF customer how_about_a_restaurant_that_serves_european_food, after there_are_no_cheap_belgian_restaurants_would THEN say the_river_bar_steakhouse_and_grill
     support: 2
-    probability: 0.7456
+    probability: 0.7499
     alternatives:
-      do_you_have_a_preference_on_the_price: 0.1345
+      do_you_have_a_preference_on_the_price: 0.1354
     source: compiled
     evidence:
       - camrest-train-123#1
-  - rule: IF customer how_about_a_restaurant_that_serves_european_food, after there_are_no_jamaican_restaurants_would_you_care THEN say the_river_bar_steakhouse_and_grill
-    support: 2
-    probability: 0.8362
-    source: compiled
-    evidence:
-      - camrest-train-370#2
   - rule: IF customer i_need_the_address_and_phone_number THEN say the_address_is_hotel_felix_whitehouse_lane
     support: 2
     probability: 1.0
@@ -7634,215 +7688,240 @@ rules:
       - camrest-train-73#3
   - rule: IF customer i_need_the_address_and_phone_number, after meghna_is_an_indian_restaurant_in_the_west THEN say the_phone_number_for_meghna_is_01223_727410
     support: 10
-    probability: 0.7262
-    alternatives:
-      prezzo_is_a_moderately_priced_italian_restaurant: 0.2127
+    probability: 0.9133
     source: compiled
     evidence:
       - camrest-train-32#2
   - rule: IF customer i_need_the_address_and_phone_number, after their_phone_number_is_01223_368786_may THEN say thanh_binh_s_address_is_17_magdalene_street
     support: 2
-    probability: 0.7687
+    probability: 0.7619
     source: compiled
     evidence:
       - camrest-train-136#3
   - rule: IF customer i_need_the_address_and_phone_number, after the_cambridge_lodge_restaurant_serves_european THEN say the_address_is_cambridge_lodge_hotel_139
     support: 7
-    probability: 0.9282
+    probability: 0.9251
     source: compiled
     evidence:
       - camrest-train-343#3
   - rule: IF customer i_need_the_address_and_phone_number, after peking_restaurant_is_a_chinese_food_restaurant THEN say peking_restaurant_is_a_chinese_food_restaurant
     support: 2
-    probability: 0.8157
+    probability: 0.8094
     source: compiled
     evidence:
       - camrest-val-448#2
   - rule: IF customer i_need_the_address_and_phone_number, topic hut THEN say the_address_is_cambridge_lodge_hotel_139
-    support: 4
-    probability: 0.1324
+    support: 5
+    probability: 0.135
     alternatives:
-      pizza_hut_cherry_hinton_is_at_g4_cambridge: 0.1215
-      restaurant_alimentum_is_located_at_152_154_hills: 0.1043
+      pizza_hut_cherry_hinton_is_at_g4_cambridge: 0.1242
+      restaurant_alimentum_is_located_at_152_154_hills: 0.1064
     source: compiled
     evidence:
       - camrest-train-343#3
       - camrest-val-414#0
   - rule: IF customer i_need_the_address_and_phone_number, topic binh THEN say thanh_binh_s_address_is_17_magdalene_street
-    support: 4
-    probability: 0.3129
+    support: 5
+    probability: 0.4065
     alternatives:
-      the_address_is_15_magdalene_street_city_centre: 0.2642
-      the_phone_number_is_01223_362456: 0.1715
-      thanh_binh_is_a_vietnamese_restaurant: 0.1258
+      the_address_is_15_magdalene_street_city_centre: 0.3405
+      the_phone_number_is_01223_362456: 0.2163
     source: compiled
     evidence:
       - camrest-train-136#3
   - rule: IF customer i_need_the_address_and_phone_number, topic chop THEN say the_phone_number_for_meghna_is_01223_727410
-    support: 4
-    probability: 0.197
+    support: 5
+    probability: 0.198
     alternatives:
-      their_address_is_36_saint_andrews_street: 0.1646
-      prezzo_s_address_is_21_24_northampton_road: 0.1536
-      the_address_is_3_34_saint_andrews_street: 0.1309
+      their_address_is_36_saint_andrews_street: 0.1745
+      prezzo_s_address_is_21_24_northampton_road: 0.1617
+      the_address_is_3_34_saint_andrews_street: 0.1375
     source: compiled
     evidence:
       - camrest-train-32#2
-      - camrest-train-102#0
-  - rule: IF customer can_i_have_the_address_and_phone_number THEN say the_address_is_3_34_saint_andrews_street
+      - camrest-train-264#0
+  - rule: IF customer can_i_have_the_address_and_phone_number THEN say the_phone_number_is_01223_244955
     support: 2
-    probability: 0.5
-    alternatives:
-      the_phone_number_is_01223_244955: 0.5
+    probability: 1.0
     source: compiled
     evidence:
       - camrest-train-87#3
-      - camrest-train-177#1
       - camrest-train-183#1
+      - camrest-train-213#2
   - rule: IF customer can_i_have_the_address_and_phone_number, after the_lucky_star_is_also_a_cheap_restaurant THEN say the_address_is_cambridge_leisure_park_clifton_2
     support: 5
-    probability: 0.9423
+    probability: 0.9399
     source: compiled
     evidence:
       - camrest-train-87#3
   - rule: IF customer can_i_have_the_address_and_phone_number, after the_cambridge_lodge_restaurant_is_located THEN say the_cambridge_lodge_restaurant_is_located
     support: 2
-    probability: 0.6628
+    probability: 0.6591
     alternatives:
-      the_address_is_cambridge_lodge_hotel_139: 0.2149
+      the_address_is_cambridge_lodge_hotel_139: 0.2135
     source: compiled
     evidence:
       - camrest-train-213#2
   - rule: IF customer can_i_have_the_address_and_phone_number, after the_missing_sock_is_a_cheap_restaurant THEN say the_address_for_the_missing_sock_is_finders
     support: 10
-    probability: 0.7415
+    probability: 0.7401
     alternatives:
-      the_phone_number_is_01223_244955: 0.1321
-      their_number_is_01223_400170_is_there_anything: 0.1029
+      the_phone_number_is_01223_244955: 0.132
+      their_number_is_01223_400170_is_there_anything: 0.1027
     source: compiled
     evidence:
       - camrest-val-435#1
       - camrest-test-610#2
   - rule: IF customer can_i_have_the_address_and_phone_number, after the_cambridge_lodge_restaurant_serves_european THEN say the_address_is_cambridge_lodge_hotel_139
     support: 7
-    probability: 0.6411
+    probability: 0.6398
     alternatives:
-      the_cambridge_lodge_restaurant_is_located: 0.3201
+      the_cambridge_lodge_restaurant_is_located: 0.3194
     source: compiled
     evidence:
       - camrest-val-445#5
-  - rule: IF customer can_i_have_the_address_and_phone_number, after curry_prince_is_a_moderately_priced_restaurant THEN say the_phone_number_is_01223_566388
-    support: 2
-    probability: 0.9134
-    source: compiled
-    evidence:
-      - camrest-test-582#3
-  - rule: IF customer can_i_have_the_address_and_phone_number, after ali_baba_is_a_lebanese_restaurant THEN say the_phone_number_is_01223_244955
+  - rule: IF customer can_i_have_the_address_and_phone_number, after royal_spice_is_an_indian_restaurant THEN say da_vinci_pizzeria_serves_italian_food
     support: 3
-    probability: 0.7793
+    probability: 0.791
     source: compiled
     evidence:
-      - camrest-test-609#1
+      - camrest-test-614#1
   - rule: IF customer can_i_have_the_address_and_phone_number, after backstreet_bistro_is_at_2_sturton_street_city THEN say backstreet_bistro_is_at_2_sturton_street_city
     support: 2
-    probability: 0.8992
+    probability: 0.8944
     source: compiled
     evidence:
       - camrest-test-653#1
   - rule: IF customer can_i_have_the_address_and_phone_number, topic hut THEN say the_address_is_cambridge_lodge_hotel_139
     support: 5
-    probability: 0.165
+    probability: 0.1618
     alternatives:
-      pizza_hut_cherry_hinton_is_at_g4_cambridge: 0.1506
-      restaurant_alimentum_is_located_at_152_154_hills: 0.125
-      the_cow_pizza_kitchen_and_bar: 0.11
+      pizza_hut_cherry_hinton_is_at_g4_cambridge: 0.1481
+      restaurant_alimentum_is_located_at_152_154_hills: 0.123
+      the_cow_pizza_kitchen_and_bar: 0.1073
     source: compiled
     evidence:
       - camrest-train-401#3
       - camrest-val-445#5
-  - rule: IF customer yes_i_would_like_the_address_and_phone THEN say the_address_is_cambridge_lodge_hotel_139
+  - rule: IF customer yes_i_would_like_the_address_and_phone THEN say pizza_hut_cherry_hinton_is_at_g4_cambridge
     support: 2
-    probability: 0.5
+    probability: 0.25
     alternatives:
-      the_gardenia_is_located_at_2_rose_crescent: 0.5
+      the_address_is_cambridge_lodge_hotel_139: 0.25
+      the_gardenia_is_located_at_2_rose_crescent: 0.25
+      their_phone_number_is_01223_368786_may: 0.25
     source: compiled
     evidence:
+      - camrest-train-8#2
+      - camrest-train-23#2
       - camrest-train-81#2
-      - camrest-train-98#2
-      - camrest-train-137#4
+  - rule: IF customer yes_i_would_like_the_address_and_phone, after thanh_binh_serves_vietnamese_food_and_is_located THEN say the_address_is_15_magdalene_street_city_centre
+    support: 2
+    probability: 0.788
+    source: compiled
+    evidence:
+      - camrest-train-23#2
   - rule: IF customer yes_i_would_like_the_address_and_phone, after it_is_located_in_the_centre_part THEN say the_gardenia_is_located_at_2_rose_crescent
     support: 2
-    probability: 0.6757
-    alternatives:
-      cote_is_located_on_bridge_street_city_centre: 0.2003
+    probability: 0.7789
     source: compiled
     evidence:
       - camrest-train-81#2
+  - rule: IF customer yes_i_would_like_the_address_and_phone, after thanh_binh_is_a_vietnamese_restaurant THEN say their_phone_number_is_01223_368786_may
+    support: 3
+    probability: 0.8435
+    source: compiled
+    evidence:
+      - camrest-train-136#2
   - rule: IF customer yes_i_would_like_the_address_and_phone, after restaurant_two_two_serves_french_food THEN say restaurant_two_two_s_address_is_22_chesterton
     support: 6
-    probability: 0.953
+    probability: 0.9334
     source: compiled
     evidence:
       - camrest-train-137#4
   - rule: IF customer yes_i_would_like_the_address_and_phone, after saint_johns_chop_house_serves_british_food THEN say saint_johns_chop_house_is_a_british_restaurant
     support: 3
-    probability: 0.9399
+    probability: 0.9116
     source: compiled
     evidence:
       - camrest-train-146#3
   - rule: IF customer yes_i_would_like_the_address_and_phone, after there_are_two_moderately_priced_restaurants THEN say the_phone_number_for_the_nirala_is_01223
     support: 3
-    probability: 0.3707
+    probability: 0.3955
     alternatives:
-      the_golden_wok_is_located_at_191_histon: 0.254
-      saint_johns_chop_house_is_a_british_restaurant: 0.236
+      the_golden_wok_is_located_at_191_histon: 0.2688
+      saint_johns_chop_house_is_a_british_restaurant: 0.2565
     source: compiled
     evidence:
       - camrest-train-175#1
       - camrest-train-262#1
+  - rule: IF customer yes_i_would_like_the_address_and_phone, after the_phone_number_for_the_nirala_is_01223 THEN say their_phone_number_is_01223_368786_may
+    support: 2
+    probability: 0.5804
+    alternatives:
+      the_phone_number_for_the_nirala_is_01223: 0.2162
+    source: compiled
+    evidence:
+      - camrest-train-175#2
   - rule: IF customer yes_i_would_like_the_address_and_phone, after darrys_cookhouse_and_wine_shop THEN say darrys_cookhouse_and_wine_shop
     support: 3
-    probability: 0.4868
+    probability: 0.4212
     alternatives:
-      the_address_is_cambridge_lodge_hotel_139: 0.3187
-      their_phone_number_is_01223_368786_may: 0.1366
+      the_address_is_cambridge_lodge_hotel_139: 0.2804
+      their_phone_number_is_01223_368786_may: 0.2261
     source: compiled
     evidence:
       - camrest-train-193#2
       - camrest-test-541#2
+  - rule: IF customer yes_i_would_like_the_address_and_phone, after da_vinci_pizzeria_serves_italian_food THEN say da_vinci_pizzeria_is_located_at_20_milton
+    support: 10
+    probability: 0.9184
+    source: compiled
+    evidence:
+      - camrest-train-198#2
+  - rule: IF customer yes_i_would_like_the_address_and_phone, after curry_prince_is_an_indian_restaurant_2 THEN say the_address_is_cambridge_lodge_hotel_139
+    support: 2
+    probability: 0.7306
+    source: compiled
+    evidence:
+      - camrest-train-289#4
   - rule: IF customer yes_i_would_like_the_address_and_phone, after la_raza_is_a_spanish_restaurant THEN say the_gardenia_is_located_at_2_rose_crescent
     support: 6
-    probability: 0.9754
+    probability: 0.9598
     source: compiled
     evidence:
-      - camrest-train-356#1
-  - rule: IF customer yes_i_would_like_the_address_and_phone, after pizza_hut_cherry_hinton_is_in_the_south THEN say pizza_hut_cherry_hinton_is_at_g4_cambridge
-    support: 5
-    probability: 0.9036
-    source: compiled
-    evidence:
-      - camrest-test-577#1
+      - camrest-val-484#2
   - rule: IF customer yes_i_would_like_the_address_and_phone, after ali_baba_is_a_lebanese_restaurant THEN say their_address_is_59_hills_road_city_centre
     support: 4
-    probability: 0.9589
+    probability: 0.9365
     source: compiled
     evidence:
       - camrest-test-663#2
-  - rule: IF customer yes_i_would_like_the_address_and_phone, topic chiquito THEN say chiquito_restaurant_bar_is_located_at_2g
-    support: 7
-    probability: 0.7561
+  - rule: IF customer yes_i_would_like_the_address_and_phone, topic pizzeria THEN say da_vinci_pizzeria_is_located_at_20_milton
+    support: 10
+    probability: 0.222
     alternatives:
-      peking_restaurant_is_a_chinese_food_restaurant: 0.1137
+      it_s_address_is_victoria_avenue_chesterton: 0.1572
+      bloomsbury_restaurant_is_located_at_crowne_plaza: 0.1516
+      da_vinci_pizzeria_is_in_the_north_part: 0.1252
+    source: compiled
+    evidence:
+      - camrest-train-198#2
+  - rule: IF customer yes_i_would_like_the_address_and_phone, topic chiquito THEN say chiquito_restaurant_bar_is_located_at_2g
+    support: 11
+    probability: 0.754
+    alternatives:
+      peking_restaurant_is_a_chinese_food_restaurant: 0.1136
     source: compiled
     evidence:
       - camrest-test-626#2
   - rule: IF customer yes_i_would_like_the_address_and_phone, topic nirala THEN say the_golden_wok_is_located_at_191_histon
-    support: 6
-    probability: 0.2572
+    support: 8
+    probability: 0.2521
     alternatives:
-      the_phone_number_for_the_nirala_is_01223: 0.2504
-      golden_wok_is_in_the_north_area: 0.2053
-      golden_wok_s_phone_number_is_01223_350688: 0.1649
+      the_phone_number_for_the_nirala_is_01223: 0.25
+      golden_wok_is_in_the_north_area: 0.2056
+      golden_wok_s_phone_number_is_01223_350688: 0.1667
     source: compiled
     evidence:
       - camrest-train-175#1
@@ -7858,155 +7937,137 @@ rules:
       - camrest-train-149#2
   - rule: IF customer what_is_their_address_and_phone_number, after it_is_located_in_the_centre_part THEN say their_address_is_36_saint_andrews_street
     support: 4
-    probability: 0.9201
+    probability: 0.9264
     source: compiled
     evidence:
       - camrest-train-56#1
   - rule: IF customer what_is_their_address_and_phone_number, after they_serve_italian_food THEN say cocum_is_located_at_71_castle_street_city
     support: 3
-    probability: 0.7696
+    probability: 0.7807
     source: compiled
     evidence:
       - camrest-train-118#2
   - rule: IF customer what_is_their_address_and_phone_number, after saint_johns_chop_house_serves_british_food THEN say prezzo_s_address_is_21_24_northampton_road
     support: 3
-    probability: 0.8967
+    probability: 0.9063
     source: compiled
     evidence:
       - camrest-train-149#2
   - rule: IF customer what_is_their_address_and_phone_number, after bloomsbury_restaurant_is_an_international THEN say bloomsbury_restaurant_is_located_at_crowne_plaza
     support: 3
-    probability: 0.7473
+    probability: 0.7502
     alternatives:
-      their_address_is_36_saint_andrews_street: 0.1241
+      their_address_is_36_saint_andrews_street: 0.1246
     source: compiled
     evidence:
       - camrest-train-187#2
   - rule: IF customer what_is_their_address_and_phone_number, after thanh_binh_is_a_vietnamese_restaurant THEN say thanh_binh_s_address_is_17_magdalene_street
     support: 7
-    probability: 0.9311
+    probability: 0.9372
     source: compiled
     evidence:
       - camrest-train-386#1
-  - rule: IF customer what_is_their_address_and_phone_number, after curry_prince_is_a_moderately_priced_restaurant THEN say curry_prince_is_located_at_451_newmarket_road
-    support: 4
-    probability: 0.8798
-    source: compiled
-    evidence:
-      - camrest-val-422#3
   - rule: IF customer what_is_their_address_and_phone_number, after da_vinci_pizzeria_serves_italian_food THEN say da_vinci_pizzeria_is_located_at_20_milton
     support: 10
-    probability: 0.9422
+    probability: 0.9472
     source: compiled
     evidence:
       - camrest-val-425#3
   - rule: IF customer what_is_their_address_and_phone_number, after little_seoul_is_a_korean_restaurant THEN say little_seoul_is_located_at_108_regent_street
     support: 3
-    probability: 0.8815
+    probability: 0.8925
     source: compiled
     evidence:
       - camrest-val-433#1
   - rule: IF customer what_is_their_address_and_phone_number, topic pizzeria THEN say da_vinci_pizzeria_is_located_at_20_milton
-    support: 7
-    probability: 0.2549
+    support: 6
+    probability: 0.2573
     alternatives:
-      bloomsbury_restaurant_is_located_at_crowne_plaza: 0.1856
-      it_s_address_is_victoria_avenue_chesterton: 0.1809
-      da_vinci_pizzeria_is_in_the_north_part: 0.1498
+      bloomsbury_restaurant_is_located_at_crowne_plaza: 0.1887
+      it_s_address_is_victoria_avenue_chesterton: 0.1818
+      da_vinci_pizzeria_is_in_the_north_part: 0.1519
     source: compiled
     evidence:
       - camrest-train-187#2
       - camrest-val-425#3
   - rule: IF customer what_is_their_address_and_phone_number, topic curry THEN say curry_prince_is_located_at_451_newmarket_road
-    support: 8
-    probability: 0.1605
+    support: 7
+    probability: 0.1613
     alternatives:
-      the_address_for_the_missing_sock_is_finders: 0.1534
-      grafton_hotel_619_newmarket_road_fen_ditton: 0.1495
-      their_address_is_thompsons_lane_fen_ditton: 0.1297
+      the_address_for_the_missing_sock_is_finders: 0.1541
+      grafton_hotel_619_newmarket_road_fen_ditton: 0.1501
+      their_address_is_thompsons_lane_fen_ditton: 0.1295
     source: compiled
     evidence:
       - camrest-val-422#3
       - camrest-val-494#1
   - rule: IF customer what_is_their_address_and_phone_number, topic binh THEN say thanh_binh_s_address_is_17_magdalene_street
-    support: 7
-    probability: 0.3957
+    support: 6
+    probability: 0.4102
     alternatives:
-      the_address_is_15_magdalene_street_city_centre: 0.3549
-      the_phone_number_is_01223_362456: 0.2237
+      the_address_is_15_magdalene_street_city_centre: 0.3488
+      the_phone_number_is_01223_362456: 0.2157
     source: compiled
     evidence:
       - camrest-train-386#1
-      - camrest-train-402#2
-  - rule: IF customer what_is_their_phone_number THEN say the_address_is_14_16_bridge_street
-    support: 2
-    probability: 0.3333
+  - rule: IF customer what_is_their_phone_number THEN say their_number_is_01223_400170_is_there_anything
+    support: 3
+    probability: 0.6
     alternatives:
-      the_phone_number_for_the_nirala_is_01223: 0.3333
-      their_number_is_01223_400170_is_there_anything: 0.3333
+      the_phone_number_for_the_nirala_is_01223: 0.4
     source: compiled
     evidence:
-      - camrest-train-27#1
-      - camrest-train-41#0
       - camrest-train-42#1
+      - camrest-train-65#3
+      - camrest-train-112#1
   - rule: IF customer what_is_their_phone_number, after the_nirala_is_a_moderately_priced_restaurant THEN say the_phone_number_for_the_nirala_is_01223
     support: 6
-    probability: 0.9685
+    probability: 0.972
     source: compiled
     evidence:
       - camrest-train-65#3
       - camrest-val-449#3
-  - rule: IF customer what_is_their_phone_number, after restaurant_two_two_serves_french_food THEN say their_number_is_01223_400170_is_there_anything
-    support: 2
-    probability: 0.8395
-    source: compiled
-    evidence:
-      - camrest-train-342#2
-  - rule: IF customer what_is_their_phone_number, after it_is_located_in_the_north_part THEN say their_number_is_01223_400170_is_there_anything
-    support: 2
-    probability: 0.5981
-    alternatives:
-      the_phone_number_for_the_nirala_is_01223: 0.3093
-    source: compiled
-    evidence:
-      - camrest-train-387#4
   - rule: IF customer what_is_their_phone_number, after the_lucky_star_is_also_a_cheap_restaurant THEN say the_address_is_cambridge_leisure_park_clifton_2
     support: 5
-    probability: 0.8102
+    probability: 0.8135
     alternatives:
-      the_address_is_cambridge_leisure_park_clifton: 0.1455
+      the_address_is_cambridge_leisure_park_clifton: 0.1462
     source: compiled
     evidence:
       - camrest-val-453#2
   - rule: IF customer what_is_their_phone_number, after frankie_and_bennys_is_an_expensive_italian THEN say the_address_is_cambridge_leisure_park_clifton
     support: 5
-    probability: 0.9519
+    probability: 0.9566
     source: compiled
     evidence:
       - camrest-val-523#2
+  - rule: IF customer what_is_their_phone_number, after i_have_found_two_they_are_da_vinci THEN say i_have_found_two_they_are_da_vinci
+    support: 4
+    probability: 0.9403
+    source: compiled
+    evidence:
+      - camrest-test-590#2
   - rule: IF customer what_is_their_phone_number, after gourmet_burger_kitchen_is_a_restaurant_serving THEN say the_phone_number_is_01223_312598_and_postcode
     support: 4
-    probability: 0.9471
+    probability: 0.9522
     source: compiled
     evidence:
       - camrest-test-664#2
   - rule: IF customer what_is_their_phone_number, topic bennys THEN say the_address_is_cambridge_leisure_park_clifton
     support: 4
-    probability: 0.4273
+    probability: 0.6902
     alternatives:
-      frankie_and_bennys_is_an_expensive_italian: 0.3684
-      the_postcode: 0.2043
+      the_postcode: 0.3098
     source: compiled
     evidence:
-      - camrest-train-27#1
       - camrest-val-523#2
   - rule: IF customer what_is_their_phone_number, topic nirala THEN say the_phone_number_for_the_nirala_is_01223
-    support: 5
-    probability: 0.2597
+    support: 6
+    probability: 0.2884
     alternatives:
-      the_golden_wok_is_located_at_191_histon: 0.2084
-      golden_wok_is_in_the_north_area: 0.1719
-      golden_wok_s_phone_number_is_01223_350688: 0.1665
+      the_golden_wok_is_located_at_191_histon: 0.2178
+      golden_wok_s_phone_number_is_01223_350688: 0.1857
+      golden_wok_is_in_the_north_area: 0.184
     source: compiled
     evidence:
       - camrest-train-65#3
@@ -8024,106 +8085,99 @@ rules:
       - camrest-train-133#3
   - rule: IF customer that_s_it_thank_you_goodbye, after their_number_is_01223_311911_will THEN say thank_you_for_using_the_cambridge_restaurant_2
     support: 6
-    probability: 0.5218
+    probability: 0.5182
     alternatives:
-      you_re_welcome_good_bye: 0.3825
+      you_re_welcome_good_bye: 0.3793
     source: compiled
     evidence:
       - camrest-train-133#3
   - rule: IF customer that_s_it_thank_you_goodbye, after their_address_is_thompsons_lane_fen_ditton THEN say thank_you_for_using_the_cambridge_restaurant_2
     support: 7
-    probability: 0.517
+    probability: 0.5145
     alternatives:
-      you_re_welcome_good_bye: 0.26
-      you_re_welcome_goodbye: 0.1346
+      you_re_welcome_good_bye: 0.2585
+      you_re_welcome_goodbye: 0.1338
     source: compiled
     evidence:
       - camrest-train-158#4
   - rule: IF customer that_s_it_thank_you_goodbye, after the_address_is_cambridge_lodge_hotel_139 THEN say you_re_welcome_good_bye
     support: 3
-    probability: 0.4356
+    probability: 0.433
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.2118
-      thank_you_goodbye_2: 0.1127
+      thank_you_for_using_our_system_good_bye: 0.2102
+      thank_you_goodbye_2: 0.1119
     source: compiled
     evidence:
       - camrest-train-273#2
   - rule: IF customer that_s_it_thank_you_goodbye, after cote_is_located_on_bridge_street_city_centre THEN say you_are_welcome_goodbye
     support: 2
-    probability: 0.3847
+    probability: 0.3833
     alternatives:
-      you_re_welcome_good_bye: 0.1892
-      you_re_welcome_goodbye: 0.1812
-      thank_you_for_using_our_system_good_bye: 0.1163
+      you_re_welcome_good_bye: 0.1883
+      you_re_welcome_goodbye: 0.1808
+      thank_you_for_using_our_system_good_bye: 0.1157
     source: compiled
     evidence:
       - camrest-train-291#5
       - camrest-train-305#2
   - rule: IF customer that_s_it_thank_you_goodbye, after their_address_is_quayside_off_bridge_street THEN say you_re_welcome_good_bye
     support: 3
-    probability: 0.7846
+    probability: 0.7741
     source: compiled
     evidence:
       - camrest-train-370#4
   - rule: IF customer that_s_it_thank_you_goodbye, after curry_prince_is_located_at_451_newmarket_road THEN say goodbye_2
     support: 3
-    probability: 0.3179
+    probability: 0.3157
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.2792
-      thank_you_goodbye_2: 0.2177
+      thank_you_for_using_our_system_good_bye: 0.2764
+      thank_you_goodbye_2: 0.2155
     source: compiled
     evidence:
       - camrest-test-611#3
   - rule: IF customer that_s_it_thank_you_goodbye, after prezzo_s_address_is_21_24_northampton_road THEN say thank_you_for_using_our_system_good_bye
     support: 7
-    probability: 0.8067
+    probability: 0.7998
     source: compiled
     evidence:
       - camrest-test-666#2
-  - rule: IF customer i_am_looking_for_a_restaurant THEN say nandos_is_a_cheap_restaurant_in_the_south
+  - rule: IF customer i_am_looking_for_a_restaurant THEN say royal_spice_is_an_indian_restaurant
     support: 2
-    probability: 0.3333
+    probability: 0.5
     alternatives:
-      royal_spice_is_an_indian_restaurant: 0.3333
-      the_lucky_star_is_also_a_cheap_restaurant: 0.3333
+      the_lucky_star_is_also_a_cheap_restaurant: 0.5
     source: compiled
     evidence:
-      - camrest-train-27#0
       - camrest-train-87#2
       - camrest-train-98#0
+      - camrest-train-253#0
   - rule: IF customer i_am_looking_for_a_restaurant, after do_you_have_a_preference_on_the_price THEN say the_lucky_star_is_also_a_cheap_restaurant
     support: 2
-    probability: 0.439
+    probability: 0.4407
     alternatives:
-      there_are_no_danish_restaurants_in_the_south: 0.2877
-      there_are_several_restaurants_in_the_east_part: 0.1184
+      there_are_no_danish_restaurants_in_the_south: 0.2892
+      there_are_several_restaurants_in_the_east_part: 0.119
     source: compiled
     evidence:
       - camrest-train-87#2
-  - rule: IF customer i_am_looking_for_a_restaurant, after there_are_three_restaurants_that_serve_chinese THEN say the_lucky_star_is_also_a_cheap_restaurant
-    support: 2
-    probability: 0.8297
-    source: compiled
-    evidence:
-      - camrest-val-429#2
   - rule: IF customer i_want_to_find_a_restaurant THEN say i_m_sorry_there_are_no_restaurants_matching
-    support: 2
-    probability: 0.3333
+    support: 3
+    probability: 0.375
     alternatives:
-      there_are_no_restaurants_serving_vegetarian_food: 0.3333
-      there_are_three_restaurants_serving_turkish_food: 0.3333
+      there_are_no_restaurants_serving_vegetarian_food: 0.375
+      there_are_three_restaurants_serving_turkish_food: 0.25
     source: compiled
     evidence:
-      - camrest-train-53#0
+      - camrest-train-47#0
       - camrest-train-76#0
       - camrest-train-91#0
   - rule: IF customer i_would_like_an_expensive_restaurant THEN say chiquito_restaurant_bar_is_a_mexican_restaurant
     support: 3
-    probability: 0.3333
+    probability: 0.2308
     alternatives:
-      do_you_have_any_particular_food_type: 0.2222
-      what_type_of_food_are_you_looking: 0.2222
-      would_you_prefer_british_indian_or_italian_food: 0.2222
+      do_you_have_any_particular_food_type: 0.2308
+      the_royal_standard_is_located_at_290_mill: 0.2308
+      what_type_of_food_are_you_looking: 0.1538
     source: compiled
     evidence:
       - camrest-train-73#0
@@ -8186,117 +8240,132 @@ rules:
     evidence:
       - camrest-train-19#3
       - camrest-train-21#4
-      - camrest-train-62#3
+      - camrest-train-34#1
   - rule: IF customer what_is_the_price_range, after the_address_is_hotel_felix_whitehouse_lane THEN say cote_is_a_french_restaurant_in_the_city
     support: 2
-    probability: 0.7797
+    probability: 0.7702
     source: compiled
     evidence:
       - camrest-train-21#4
   - rule: IF customer what_is_the_price_range, after there_are_three_restaurants_serving_turkish_food THEN say anatolia_and_efes_restaurant_are_moderately
     support: 2
-    probability: 0.5165
+    probability: 0.5152
     alternatives:
-      anatolia_is_in_the_moderate_price_range: 0.4256
+      anatolia_is_in_the_moderate_price_range: 0.4243
     source: compiled
     evidence:
       - camrest-train-143#3
   - rule: IF customer what_is_the_price_range, after anatolia_is_located_at_30_bridge_street_city THEN say anatolia_is_in_the_moderate_price_range
     support: 2
-    probability: 0.611
+    probability: 0.6088
     alternatives:
-      it_is_at_20_milton_road_chesterton: 0.3165
+      it_is_at_20_milton_road_chesterton: 0.3156
     source: compiled
     evidence:
       - camrest-train-207#4
       - camrest-val-415#3
   - rule: IF customer what_is_the_price_range, after have_a_nice_day THEN say cote_is_a_french_restaurant_in_the_city
     support: 2
-    probability: 0.8348
+    probability: 0.8237
     source: compiled
     evidence:
       - camrest-train-248#2
-  - rule: IF customer i_would_like_a_cheap_restaurant_that_serves THEN say da_vinci_pizzeria_serves_italian_food
-    support: 3
+  - rule: IF customer i_would_like_a_cheap_restaurant_that_serves THEN say i_m_sorry_there_are_no_restaurants_matching
+    support: 2
     probability: 0.5
     alternatives:
-      what_type_of_cuisine_would_you_prefer: 0.5
+      what_part_of_town_would: 0.5
     source: compiled
     evidence:
       - camrest-train-93#0
-      - camrest-train-97#0
-      - camrest-train-147#2
-  - rule: IF customer that_will_be_all_thank THEN say thank_you_for_using_our_system_good_bye
+      - camrest-train-157#1
+      - camrest-train-220#0
+  - rule: IF customer that_will_be_all_thank THEN say thank_you_and_good_bye
     support: 3
-    probability: 0.4286
+    probability: 0.375
     alternatives:
-      thank_you_and_good_bye: 0.2857
-      thank_you_and_have_a_great_day: 0.2857
+      thank_you_for_using_our_system_good_bye: 0.375
+      thank_you_and_have_a_great_day: 0.25
     source: compiled
     evidence:
       - camrest-train-6#3
-      - camrest-train-18#2
+      - camrest-train-127#2
       - camrest-train-129#2
-  - rule: IF customer that_will_be_all_thank, after curry_prince_is_located_at_451_newmarket_road THEN say thank_you_good_bye_2
-    support: 2
-    probability: 0.3117
+  - rule: IF customer that_will_be_all_thank, after sitar_tandoori_is_an_expensive_indian_restaurant THEN say thank_you_for_using_our_system_good_bye
+    support: 4
+    probability: 0.6277
     alternatives:
-      thank_you_and_have_a_great_day: 0.2691
-      thank_you_goodbye_2: 0.1612
-      thank_you_for_using_our_system_good_bye: 0.1272
+      thank_you_goodbye_2: 0.1354
     source: compiled
     evidence:
-      - camrest-train-18#2
-  - rule: IF customer that_will_be_all_thank, after peking_restaurant_is_a_chinese_food_restaurant THEN say thank_you_and_good_bye
-    support: 2
-    probability: 0.4773
-    alternatives:
-      thank_you_and_have_a_great_day: 0.2729
-    source: compiled
-    evidence:
-      - camrest-train-240#4
+      - camrest-train-130#2
   - rule: IF customer that_will_be_all_thank, after the_postcode THEN say thank_you_and_have_a_great_day
     support: 2
-    probability: 0.5117
+    probability: 0.5414
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.223
-      thank_you_good_bye_2: 0.1452
+      thank_you_for_using_our_system_good_bye: 0.2422
     source: compiled
     evidence:
       - camrest-train-245#5
       - camrest-train-359#6
   - rule: IF customer that_will_be_all_thank, after da_vinci_pizzeria_is_located_at_20_milton THEN say thank_you_for_using_the_cambridge_restaurant
     support: 6
-    probability: 0.3873
+    probability: 0.3979
     alternatives:
-      thank_you_and_goodbye_2: 0.3093
-      thank_you_goodbye_2: 0.1074
+      thank_you_and_goodbye_2: 0.3203
+      thank_you_goodbye_2: 0.1112
     source: compiled
     evidence:
       - camrest-train-261#2
   - rule: IF customer that_will_be_all_thank, after their_number_is_01223_400170_is_there_anything THEN say you_re_welcome
     support: 2
-    probability: 0.3378
+    probability: 0.3245
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.3308
-      thank_you_and_have_a_great_day: 0.2625
+      thank_you_for_using_our_system_good_bye: 0.313
+      thank_you_and_have_a_great_day: 0.2484
     source: compiled
     evidence:
       - camrest-train-311#2
-  - rule: IF customer that_will_be_all_thank, after thank_you_for_choosing_our_system_good_bye THEN say thank_you_and_good_bye
-    support: 2
-    probability: 0.8234
-    source: compiled
-    evidence:
-      - camrest-train-368#3
   - rule: IF customer that_will_be_all_thank, after the_gardenia_s_phone_number_is_01223_356354 THEN say thank_you_for_using_this_system_goodbye
     support: 4
-    probability: 0.5521
+    probability: 0.5452
     alternatives:
-      you_re_welcome: 0.2573
+      you_re_welcome: 0.2534
     source: compiled
     evidence:
       - camrest-test-578#2
+  - rule: IF customer i_want_to_find_a_restaurant_that_serves THEN say the_cambridge_lodge_restaurant_serves_european
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camrest-train-71#0
+      - camrest-train-79#1
+      - camrest-train-107#2
+  - rule: IF customer i_want_to_find_a_restaurant_that_serves, after there_are_no_matching_records_found THEN say which_area_would
+    support: 2
+    probability: 0.358
+    alternatives:
+      thanh_binh_is_a_vietnamese_restaurant: 0.2519
+      what_price_range_are_you_looking: 0.1416
+      there_are_three_restaurants_serving_turkish_food: 0.1143
+    source: compiled
+    evidence:
+      - camrest-train-79#1
+  - rule: IF customer i_want_to_find_a_restaurant_that_serves, after there_are_three_restaurants_serving_turkish_food THEN say there_are_three_restaurants_serving_turkish_food
+    support: 2
+    probability: 0.4644
+    alternatives:
+      what_price_range_are_you_looking: 0.2381
+    source: compiled
+    evidence:
+      - camrest-train-107#2
+  - rule: IF customer i_want_to_find_a_restaurant_that_serves, after you_re_welcome_good_bye THEN say thank_you_goodbye_2
+    support: 3
+    probability: 0.5925
+    source: compiled
+    evidence:
+      - camrest-train-267#4
   - rule: IF customer any_price_range_will_be_fine THEN say da_vinci_pizzeria_serves_italian_food
     support: 2
     probability: 1.0
@@ -8304,102 +8373,92 @@ rules:
     evidence:
       - camrest-train-158#1
       - camrest-train-209#1
-      - camrest-train-385#3
+      - camrest-train-289#2
   - rule: IF customer any_price_range_will_be_fine, after chiquito_restaurant_bar_is_located_at_2g THEN say you_re_welcome_goodbye
     support: 2
-    probability: 0.523
+    probability: 0.5151
     source: compiled
     evidence:
       - camrest-train-385#3
   - rule: IF customer i_am_looking_for_a_japanese_restaurant THEN say it_is_located_in_the_centre_part
     support: 2
-    probability: 0.5
-    alternatives:
-      there_are_no_restaurants_matching_your_request: 0.5
-    source: compiled
-    evidence:
-      - camrest-train-17#0
-      - camrest-train-56#0
-      - camrest-train-107#0
-  - rule: IF customer i_would_like_a_moderately_priced_restaurant_2 THEN say meghna_is_an_indian_restaurant_in_the_west
-    support: 3
-    probability: 0.6
-    alternatives:
-      what_type_of_food_would: 0.4
-    source: compiled
-    evidence:
-      - camrest-train-11#0
-      - camrest-train-11#3
-      - camrest-train-119#0
-  - rule: IF customer i_would_like_a_moderately_priced_restaurant_2, after do_you_have_a_preference_on_the_price THEN say do_you_have_a_preference_on_the_price
-    support: 2
-    probability: 0.3933
-    alternatives:
-      saint_johns_chop_house_serves_british_food: 0.38
-    source: compiled
-    evidence:
-      - camrest-train-146#1
-  - rule: IF customer yes_please_give_me_their_address_and_phone THEN say thanh_binh_s_address_is_17_magdalene_street
-    support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camrest-train-20#0
+      - camrest-train-56#0
+      - camrest-train-191#0
+  - rule: IF customer i_would_like_a_moderately_priced_restaurant_2 THEN say i_found_several_restaurants_meeting
+    support: 2
+    probability: 0.5
+    alternatives:
+      meghna_is_an_indian_restaurant_in_the_west: 0.5
+    source: compiled
+    evidence:
+      - camrest-train-11#0
+      - camrest-train-119#0
+      - camrest-train-174#0
+  - rule: IF customer yes_please_give_me_their_address_and_phone THEN say thanh_binh_s_address_is_17_magdalene_street
+    support: 2
+    probability: 0.5
+    alternatives:
+      their_phone_number_is_01223_302010: 0.5
+    source: compiled
+    evidence:
       - camrest-train-127#0
-      - camrest-train-257#1
+      - camrest-train-164#0
       - camrest-train-259#2
   - rule: IF customer yes_please_give_me_their_address_and_phone, after the_grafton_hotel_restaurant_serves_british_food THEN say grafton_hotel_619_newmarket_road_fen_ditton
     support: 12
-    probability: 0.9581
+    probability: 0.9543
     source: compiled
     evidence:
       - camrest-train-259#2
   - rule: IF customer yes_please_give_me_their_address_and_phone, after there_is_restaurant_alimentum_which_is_a_modern THEN say restaurant_alimentum_is_located_at_152_154_hills
     support: 5
-    probability: 0.9313
+    probability: 0.9235
     source: compiled
     evidence:
       - camrest-train-319#1
   - rule: IF customer yes_please_give_me_their_address_and_phone, after yu_garden_is_a_chinese_restaurant THEN say yu_garden_s_address_is_529_newmarket_road
     support: 3
-    probability: 0.9316
+    probability: 0.9259
     source: compiled
     evidence:
       - camrest-train-383#2
+  - rule: IF customer yes_please_give_me_their_address_and_phone, after the_phone_number_for_dojo_noodle_bar THEN say their_phone_number_is_01223_302010
+    support: 2
+    probability: 0.7489
+    source: compiled
+    evidence:
+      - camrest-val-460#4
   - rule: IF customer yes_please_give_me_their_address_and_phone, after the_golden_wok_is_in_the_north_part THEN say the_golden_wok_is_located_at_191_histon
     support: 2
-    probability: 0.5726
+    probability: 0.4658
     alternatives:
-      their_phone_number_is_01223_302010: 0.2589
+      their_phone_number_is_01223_302010: 0.3973
     source: compiled
     evidence:
       - camrest-val-506#1
   - rule: IF customer yes_please_give_me_their_address_and_phone, after graffiti_is_an_expensive_british_restaurant THEN say the_address_is_hotel_felix_whitehouse_lane
     support: 5
-    probability: 0.9466
+    probability: 0.943
     source: compiled
     evidence:
       - camrest-val-525#3
-  - rule: IF customer yes_please_give_me_their_address_and_phone, after cote_is_a_french_restaurant_in_the_city THEN say cote_is_located_on_bridge_street_city_centre
-    support: 3
-    probability: 0.5211
-    alternatives:
-      their_phone_number_is_01223_302010: 0.4042
-    source: compiled
-    evidence:
-      - camrest-test-559#2
   - rule: IF customer yes_please_give_me_their_address_and_phone, after nandos_is_located_in_the_south_area_address THEN say the_phone_number_is_01223_244955
     support: 2
-    probability: 0.5648
+    probability: 0.5484
     source: compiled
     evidence:
       - camrest-test-620#4
   - rule: IF customer yes_please_give_me_their_address_and_phone, topic nirala THEN say the_golden_wok_is_located_at_191_histon
     support: 5
-    probability: 0.2032
+    probability: 0.2011
     alternatives:
-      the_phone_number_for_the_nirala_is_01223: 0.1795
-      golden_wok_is_in_the_north_area: 0.1577
-      golden_wok_s_phone_number_is_01223_350688: 0.1253
+      the_phone_number_for_the_nirala_is_01223: 0.1831
+      golden_wok_is_in_the_north_area: 0.1568
+      golden_wok_s_phone_number_is_01223_350688: 0.1282
     source: compiled
     evidence:
       - camrest-val-506#1
@@ -8413,21 +8472,30 @@ rules:
       - camrest-train-11#1
       - camrest-train-22#1
       - camrest-train-67#1
-  - rule: IF customer i_would_like_a_restaurant_in_the_centre THEN say there_are_three_restaurants_serving_turkish_food
-    support: 3
-    probability: 0.6
-    alternatives:
-      bangkok_city_serves_thai_food_in_the_centre: 0.4
+  - rule: IF customer is_it_in_the_west_part_of_town, after do_you_have_a_preference_on_the_price THEN say do_you_have_a_preference_on_the_price
+    support: 2
+    probability: 0.5857
     source: compiled
     evidence:
-      - camrest-train-20#0
-      - camrest-train-25#0
-      - camrest-train-78#1
-  - rule: IF customer i_want_to_find_a_cheap_restaurant THEN say da_vinci_pizzeria_serves_italian_food
-    support: 2
-    probability: 0.5
+      - camrest-train-146#1
+  - rule: IF customer i_would_like_a_restaurant_in_the_centre THEN say there_are_three_restaurants_serving_turkish_food
+    support: 3
+    probability: 0.4286
     alternatives:
-      the_missing_sock_fits_your_criteria: 0.5
+      bangkok_city_serves_thai_food_in_the_centre: 0.2857
+      there_are_no_restaurants_matching_your_request: 0.2857
+    source: compiled
+    evidence:
+      - camrest-train-25#0
+      - camrest-train-80#0
+      - camrest-train-107#0
+  - rule: IF customer i_want_to_find_a_cheap_restaurant THEN say da_vinci_pizzeria_is_located_at_20_milton
+    support: 2
+    probability: 0.25
+    alternatives:
+      da_vinci_pizzeria_serves_italian_food: 0.25
+      the_address_is_15_magdalene_street_city_centre: 0.25
+      the_missing_sock_fits_your_criteria: 0.25
     source: compiled
     evidence:
       - camrest-train-31#0
@@ -8439,156 +8507,183 @@ rules:
     source: compiled
     evidence:
       - camrest-train-173#0
-      - camrest-train-186#2
       - camrest-train-242#0
+      - camrest-train-324#2
   - rule: IF customer how_about_vietnamese_food THEN say thanh_binh_is_a_vietnamese_restaurant
-    support: 6
-    probability: 0.75
+    support: 5
+    probability: 0.5556
     alternatives:
-      thanh_binh_serves_vietnamese_food_and_is_located: 0.25
+      thanh_binh_s_address_is_17_magdalene_street: 0.2222
+      thanh_binh_serves_vietnamese_food_and_is_located: 0.2222
     source: compiled
     evidence:
       - camrest-train-100#1
       - camrest-train-124#1
       - camrest-train-238#2
-  - rule: IF customer what_is_their_address THEN say the_lucky_star_is_located_at_cambridge_leisure
-    support: 5
-    probability: 0.0303
+  - rule: IF customer what_is_their_address THEN say da_vinci_pizzeria_is_located_at_20_milton
+    support: 4
+    probability: 0.0319
     source: compiled
     evidence:
       - camrest-train-0#2
       - camrest-train-16#2
-      - camrest-train-134#2
+      - camrest-train-93#1
   - rule: IF customer what_is_their_address, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say chiquito_restaurant_bar_is_located_at_2g
     support: 6
-    probability: 0.855
+    probability: 0.8516
     source: compiled
     evidence:
       - camrest-train-0#2
   - rule: IF customer what_is_their_address, after yu_garden_is_a_chinese_restaurant THEN say their_address_is_529_newmarket_road_fen_ditton
     support: 7
-    probability: 0.9574
+    probability: 0.955
     source: compiled
     evidence:
       - camrest-train-16#2
+  - rule: IF customer what_is_their_address, after da_vinci_pizzeria_serves_italian_food THEN say da_vinci_pizzeria_is_in_the_north_part
+    support: 3
+    probability: 0.8938
+    source: compiled
+    evidence:
+      - camrest-train-93#1
   - rule: IF customer what_is_their_address, after bloomsbury_restaurant_is_an_international THEN say bloomsbury_restaurant_is_located_at_crowne_plaza
     support: 3
-    probability: 0.9519
+    probability: 0.9494
     source: compiled
     evidence:
       - camrest-train-134#2
+  - rule: IF customer what_is_their_address, after nandos_is_a_portuguese_restaurant_in_the_south THEN say the_lucky_star_is_located_at_cambridge_leisure
+    support: 2
+    probability: 0.3857
+    alternatives:
+      the_address_is_3_34_saint_andrews_street: 0.3487
+      the_address_is_cambridge_leisure_park_clifton_2: 0.2203
+    source: compiled
+    evidence:
+      - camrest-train-169#1
   - rule: IF customer what_is_their_address, after the_lucky_star_is_also_a_cheap_restaurant THEN say the_address_is_cambridge_leisure_park_clifton_2
     support: 5
-    probability: 0.6652
+    probability: 0.6641
     alternatives:
-      the_lucky_star_is_located_at_cambridge_leisure: 0.3093
+      the_lucky_star_is_located_at_cambridge_leisure: 0.3087
     source: compiled
     evidence:
       - camrest-train-218#2
   - rule: IF customer what_is_their_address, after little_seoul_is_a_korean_restaurant THEN say little_seoul_is_located_at_108_regent_street
     support: 3
-    probability: 0.831
+    probability: 0.8263
     source: compiled
     evidence:
       - camrest-train-250#2
-  - rule: IF customer what_is_their_address, after the_phone_number_for_dojo_noodle_bar THEN say the_phone_number_for_dojo_noodle_bar
-    support: 3
-    probability: 0.8542
-    source: compiled
-    evidence:
-      - camrest-train-359#4
-  - rule: IF customer what_is_their_address, after meghna_is_an_indian_restaurant_in_the_west THEN say prezzo_s_address_is_21_24_northampton_road
-    support: 3
-    probability: 0.819
-    source: compiled
-    evidence:
-      - camrest-train-397#1
   - rule: IF customer what_is_their_address, after there_is_pizza_hut_fen_ditton_their_phone THEN say there_is_pizza_hut_fen_ditton_their_phone
     support: 3
-    probability: 0.9052
+    probability: 0.9004
     source: compiled
     evidence:
       - camrest-test-554#1
+  - rule: IF customer what_is_their_address, after pizza_hut_cherry_hinton_is_in_the_south THEN say their_address_is_g4_cambridge_leisure_park
+    support: 4
+    probability: 0.943
+    source: compiled
+    evidence:
+      - camrest-test-640#1
   - rule: IF customer what_is_their_address, topic chiquito THEN say chiquito_restaurant_bar_is_located_at_2g
     support: 6
-    probability: 0.7425
+    probability: 0.7705
     alternatives:
-      peking_restaurant_is_a_chinese_food_restaurant: 0.1116
+      peking_restaurant_is_a_chinese_food_restaurant: 0.1208
     source: compiled
     evidence:
       - camrest-train-0#2
+  - rule: IF customer what_is_their_address, topic lucky THEN say the_lucky_star_is_located_at_cambridge_leisure
+    support: 5
+    probability: 0.3062
+    alternatives:
+      the_address_is_cambridge_leisure_park_clifton_2: 0.2797
+      nandos_is_located_in_the_south_area_address: 0.2717
+      the_phone_number_for_the_lucky_star: 0.1069
+    source: compiled
+    evidence:
+      - camrest-train-169#1
+      - camrest-train-218#2
   - rule: IF customer what_is_their_address, topic nirala THEN say the_golden_wok_is_located_at_191_histon
     support: 5
-    probability: 0.2736
+    probability: 0.2781
     alternatives:
-      the_phone_number_for_the_nirala_is_01223: 0.2362
-      golden_wok_is_in_the_north_area: 0.2115
-      golden_wok_s_phone_number_is_01223_350688: 0.1512
+      the_phone_number_for_the_nirala_is_01223: 0.2299
+      golden_wok_is_in_the_north_area: 0.2119
+      golden_wok_s_phone_number_is_01223_350688: 0.1471
     source: compiled
     evidence:
       - camrest-val-527#1
-  - rule: IF customer could_you_tell_me_the_address_and_phone THEN say the_phone_number_for_the_nirala_is_01223
+  - rule: IF customer could_you_tell_me_the_address_and_phone THEN say the_address_for_saigon_city_is_169_high
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      the_phone_number_for_the_nirala_is_01223: 0.5
     source: compiled
     evidence:
       - camrest-train-33#0
       - camrest-train-55#2
-      - camrest-train-92#3
+      - camrest-train-92#2
   - rule: IF customer could_you_tell_me_the_address_and_phone, after ali_baba_is_a_lebanese_restaurant THEN say their_address_is_59_hills_road_city_centre
     support: 4
-    probability: 0.9659
+    probability: 0.9613
     source: compiled
     evidence:
       - camrest-test-544#1
   - rule: IF customer could_you_tell_me_the_address_and_phone, after graffiti_is_an_expensive_british_restaurant THEN say the_address_is_hotel_felix_whitehouse_lane
     support: 5
-    probability: 0.9724
+    probability: 0.9687
     source: compiled
     evidence:
       - camrest-test-555#2
   - rule: IF customer could_you_tell_me_the_address_and_phone, after there_are_three_mediterranean_restaurants THEN say the_gardenia_is_located_at_2_rose_crescent
     support: 2
-    probability: 0.8973
+    probability: 0.8846
     source: compiled
     evidence:
       - camrest-test-564#1
+  - rule: IF customer could_you_tell_me_the_address_and_phone, after there_are_no_restaurants_matching_your_request THEN say the_phone_number_for_the_nirala_is_01223
+    support: 2
+    probability: 0.7252
+    source: compiled
+    evidence:
+      - camrest-test-584#3
+  - rule: IF customer could_you_tell_me_the_address_and_phone, after little_seoul_is_an_expensive_restaurant THEN say little_seoul_is_located_at_108_regent_street
+    support: 5
+    probability: 0.9324
+    source: compiled
+    evidence:
+      - camrest-test-623#1
   - rule: IF customer could_you_tell_me_the_address_and_phone, after the_missing_sock_is_a_cheap_restaurant THEN say the_address_for_the_missing_sock_is_finders
     support: 10
-    probability: 0.9643
+    probability: 0.96
     source: compiled
     evidence:
       - camrest-test-665#1
   - rule: IF customer i_want_a_restaurant_in_the_north_part THEN say there_are_no_restaurants_matching_your_request
     support: 3
-    probability: 0.0223
+    probability: 0.022
     source: compiled
     evidence:
-      - camrest-train-45#0
       - camrest-train-49#0
+      - camrest-train-53#0
       - camrest-train-62#0
   - rule: IF customer great_thank THEN say thank_you_and_have_a_great_day
     support: 2
-    probability: 0.5
-    alternatives:
-      you_re_welcome_goodbye: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camrest-train-3#3
       - camrest-train-108#2
       - camrest-train-166#3
+      - camrest-train-235#4
   - rule: IF customer great_thank, after da_vinci_pizzeria_serves_italian_food THEN say da_vinci_pizzeria_is_located_at_20_milton
     support: 10
-    probability: 0.8983
+    probability: 0.9312
     source: compiled
     evidence:
       - camrest-test-562#2
-  - rule: IF customer great_thank, after restaurant_two_two_serves_french_food THEN say restaurant_two_two_serves_french_food
-    support: 2
-    probability: 0.7997
-    source: compiled
-    evidence:
-      - camrest-test-659#2
   - rule: IF customer i_do_not_have_a_preference THEN say the_grafton_hotel_restaurant_serves_british_food
     support: 2
     probability: 1.0
@@ -8599,193 +8694,164 @@ rules:
       - camrest-train-256#1
   - rule: IF customer i_do_not_have_a_preference, after do_you_have_a_preference_on_the_price THEN say la_margherita_is_an_italian_restaurant
     support: 2
-    probability: 0.4917
+    probability: 0.5713
     alternatives:
-      do_you_have_a_preference_on_the_price: 0.1765
-      the_cambridge_lodge_restaurant_serves_european: 0.1506
+      do_you_have_a_preference_on_the_price: 0.2116
     source: compiled
     evidence:
       - camrest-train-256#1
   - rule: IF customer i_do_not_have_a_preference, after there_are_two_restaurants THEN say the_phone_number_for_the_lucky_star
     support: 2
-    probability: 0.9443
+    probability: 0.9518
     source: compiled
     evidence:
       - camrest-val-444#1
-  - rule: IF customer i_do_not_have_a_preference, topic hut THEN say the_cambridge_lodge_restaurant_serves_european
+  - rule: IF customer is_there_any_restaurants_that_serve_british_food THEN say gourmet_burger_kitchen_is_a_restaurant_serving
     support: 2
-    probability: 0.1505
+    probability: 0.2
     alternatives:
-      pizza_hut_cherry_hinton_is_in_the_south: 0.1181
-      the_river_bar_steakhouse_and_grill: 0.1061
-    source: compiled
-    evidence:
-      - camrest-val-445#4
-  - rule: IF customer is_there_any_restaurants_that_serve_british_food THEN say there_are_no_jamaican_restaurants_would_you_care
-    support: 2
-    probability: 0.5
-    alternatives:
-      what_area_would: 0.5
+      there_are_a_lot_of_restaurants_that_serve: 0.2
+      there_are_no_jamaican_restaurants_would_you_care: 0.2
+      what_area_would: 0.2
     source: compiled
     evidence:
       - camrest-train-13#1
-      - camrest-train-63#0
-      - camrest-train-121#1
+      - camrest-train-21#1
+      - camrest-train-28#4
+  - rule: IF customer is_there_any_restaurants_that_serve_british_food, after do_you_have_a_preference_on_the_price THEN say there_are_a_lot_of_restaurants_that_serve
+    support: 2
+    probability: 0.5461
+    alternatives:
+      do_you_have_a_preference_on_the_price: 0.1649
+      thanh_binh_is_a_vietnamese_restaurant: 0.1502
+    source: compiled
+    evidence:
+      - camrest-train-21#1
+  - rule: IF customer is_there_any_restaurants_that_serve_british_food, after there_are_three_restaurants_serving_turkish_food THEN say what_price_range_are_you_looking
+    support: 2
+    probability: 0.6378
+    source: compiled
+    evidence:
+      - camrest-train-192#1
   - rule: IF customer is_there_any_restaurants_that_serve_british_food, after there_is_not_a_caribbean_restaurant THEN say what_area_would
     support: 2
-    probability: 0.7743
+    probability: 0.4372
+    alternatives:
+      the_missing_sock_is_a_cheap_restaurant: 0.396
     source: compiled
     evidence:
       - camrest-train-235#1
+      - camrest-test-610#1
   - rule: IF customer how_about_mediterranean_food THEN say la_mimosa_is_an_expensive_mediterranean
-    support: 6
-    probability: 0.75
+    support: 3
+    probability: 0.5
     alternatives:
-      there_are_three_mediterranean_restaurants: 0.25
+      there_are_three_mediterranean_restaurants: 0.5
     source: compiled
     evidence:
       - camrest-train-37#0
       - camrest-train-70#1
       - camrest-train-97#2
-  - rule: IF customer how_about_mediterranean_food, after there_are_no_jamaican_restaurants_would_you_care THEN say there_are_three_mediterranean_restaurants
-    support: 2
-    probability: 0.9266
+  - rule: IF customer how_about_mediterranean_food, after bloomsbury_restaurant_is_an_international THEN say there_are_three_mediterranean_restaurants
+    support: 3
+    probability: 0.9597
     source: compiled
     evidence:
-      - camrest-train-97#2
-  - rule: IF customer hi_can_you_help_me_find_an_inexpensive THEN say there_are_no_restaurants_serving_vegetarian_food
-    support: 2
-    probability: 0.3333
-    alternatives:
-      there_is_restaurant_alimentum_which_is_a_modern: 0.3333
-      what_type_of_cuisine_would_you_prefer: 0.3333
-    source: compiled
-    evidence:
-      - camrest-train-57#0
-      - camrest-train-178#0
-      - camrest-train-227#0
-  - rule: IF customer i_m_looking_for_a_restaurant_that_serves THEN say bloomsbury_restaurant_is_an_international
+      - camrest-train-228#2
+  - rule: IF customer hi_can_you_help_me_find_an_inexpensive THEN say what_type_of_cuisine_would_you_prefer
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camrest-train-134#1
-      - camrest-train-187#0
-      - camrest-train-263#1
+      - camrest-train-178#0
+      - camrest-train-252#0
+      - camrest-train-252#1
   - rule: IF customer looking_for_a_restaurant_in_the_expensive_price THEN say there_are_no_restaurants_matching_your_request
     support: 2
-    probability: 0.0226
+    probability: 0.0218
     source: compiled
     evidence:
+      - camrest-train-27#0
+      - camrest-train-59#0
       - camrest-train-70#0
-      - camrest-train-70#2
-      - camrest-train-99#0
-  - rule: IF customer i_want_to_find_a_cheap_restaurant_serving THEN say there_are_no_restaurants_matching_your_request
+  - rule: IF customer i_want_to_find_a_cheap_restaurant_serving THEN say there_are_no_matching_records_found
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camrest-train-5#0
-      - camrest-train-125#0
-      - camrest-train-135#0
+      - camrest-train-142#0
+      - camrest-train-147#0
   - rule: IF customer i_want_to_find_an_expensive_restaurant THEN say what_type_of_food_are_you_looking
     support: 2
     probability: 1.0
     source: compiled
     evidence:
+      - camrest-train-0#0
       - camrest-train-170#0
-      - camrest-train-234#0
-      - camrest-train-257#0
-  - rule: IF customer i_m_looking_for_an_austrian_restaurant THEN say i_m_sorry_there_are_no_restaurants_matching
-    support: 2
-    probability: 0.5
-    alternatives:
-      there_are_no_restaurants_matching_your_request: 0.5
-    source: compiled
-    evidence:
-      - camrest-train-374#0
-      - camrest-train-388#0
-      - camrest-val-509#0
+      - camrest-train-213#0
   - rule: IF customer how_about_thai_food THEN say bangkok_city_serves_thai_food_in_the_centre
     support: 4
-    probability: 0.5
+    probability: 0.6667
     alternatives:
-      gourmet_burger_kitchen_is_a_restaurant_serving: 0.5
+      gourmet_burger_kitchen_is_a_restaurant_serving: 0.3333
     source: compiled
     evidence:
-      - camrest-train-15#1
       - camrest-train-51#1
+      - camrest-train-54#1
       - camrest-train-186#3
-  - rule: IF customer how_about_thai_food, after there_are_no_restaurants_serving_vegetarian_food THEN say gourmet_burger_kitchen_is_a_restaurant_serving
-    support: 4
-    probability: 0.6877
-    alternatives:
-      bangkok_city_serves_thai_food_in_the_centre: 0.2753
-    source: compiled
-    evidence:
-      - camrest-train-15#1
   - rule: IF customer how_about_thai_food, after the_phone_number_is_01223_244955 THEN say gourmet_burger_kitchen_is_a_restaurant_serving
-    support: 4
-    probability: 0.8561
+    support: 2
+    probability: 0.7444
     source: compiled
     evidence:
       - camrest-test-633#1
   - rule: IF customer how_about_turkish_food THEN say anatolia_and_efes_restaurant_are_moderately
-    support: 2
-    probability: 0.5
+    support: 3
+    probability: 0.6
     alternatives:
-      there_are_three_restaurants_serving_turkish_food: 0.5
+      there_are_three_restaurants_serving_turkish_food: 0.4
     source: compiled
     evidence:
       - camrest-train-44#2
       - camrest-train-143#0
-      - camrest-train-155#1
+      - camrest-train-207#1
   - rule: IF customer how_about_turkish_food, after i_m_sorry_there_are_no_restaurants_matching THEN say there_are_three_restaurants_serving_turkish_food
     support: 2
-    probability: 0.3213
+    probability: 0.3963
     alternatives:
-      anatolia_is_located_at_30_bridge_street_city: 0.2964
-      there_are_several_chinese_restaurants_in_town: 0.213
+      anatolia_is_located_at_30_bridge_street_city: 0.3635
     source: compiled
     evidence:
       - camrest-train-207#1
       - camrest-val-415#2
-  - rule: IF customer how_about_turkish_food, after there_are_no_restaurants_serving_vegetarian_food THEN say there_are_three_restaurants_serving_turkish_food
-    support: 3
-    probability: 0.7865
-    source: compiled
-    evidence:
-      - camrest-train-292#1
   - rule: IF customer how_about_portuguese_food THEN say there_are_two_restaurants_serving_portuguese
     support: 3
-    probability: 0.6
+    probability: 0.4286
     alternatives:
-      nandos_is_a_cheap_restaurant_in_the_south: 0.4
+      nandos_is_a_cheap_restaurant_in_the_south: 0.2857
+      there_are_two_portuguese_restaurants_would: 0.2857
     source: compiled
     evidence:
-      - camrest-train-213#0
+      - camrest-train-286#0
       - camrest-train-364#1
       - camrest-train-399#1
   - rule: IF customer how_about_portuguese_food, after i_m_sorry_there_are_no_expensive_restaurants THEN say nandos_is_a_cheap_restaurant_in_the_south
     support: 2
-    probability: 0.7704
+    probability: 0.7615
     source: compiled
     evidence:
       - camrest-train-364#1
   - rule: IF customer can_i_have_the_phone_number_and_address THEN say the_cambridge_lodge_restaurant_is_located
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      the_lucky_star_is_located_at_cambridge_leisure: 0.5
     source: compiled
     evidence:
-      - camrest-train-23#2
       - camrest-train-25#1
       - camrest-train-101#1
-  - rule: IF customer can_i_have_the_phone_number_and_address, after thanh_binh_serves_vietnamese_food_and_is_located THEN say the_address_is_15_magdalene_street_city_centre
-    support: 2
-    probability: 0.8798
-    source: compiled
-    evidence:
-      - camrest-train-23#2
+      - camrest-train-145#1
   - rule: IF customer can_i_have_the_phone_number_and_address, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_is_located_in_24_green_street
     support: 9
     probability: 0.9512
@@ -8794,117 +8860,153 @@ rules:
       - camrest-train-25#1
   - rule: IF customer can_i_have_the_phone_number_and_address, after the_missing_sock_is_a_cheap_restaurant THEN say the_address_for_the_missing_sock_is_finders
     support: 10
-    probability: 0.9663
+    probability: 0.9664
     source: compiled
     evidence:
       - camrest-train-101#1
   - rule: IF customer can_i_have_the_phone_number_and_address, after pizza_hut_cherry_hinton_is_in_the_south THEN say their_address_is_g4_cambridge_leisure_park
     support: 4
-    probability: 0.9475
+    probability: 0.9476
     source: compiled
     evidence:
       - camrest-train-145#1
   - rule: IF customer can_i_have_the_phone_number_and_address, after cote_is_a_french_restaurant_in_the_city THEN say cote_is_located_on_bridge_street_city_centre
     support: 3
-    probability: 0.8541
+    probability: 0.8543
     source: compiled
     evidence:
       - camrest-train-333#2
+  - rule: IF customer can_i_have_the_phone_number_and_address, after there_are_two_restaurants_serving_portuguese THEN say the_lucky_star_is_located_at_cambridge_leisure
+    support: 2
+    probability: 0.8773
+    source: compiled
+    evidence:
+      - camrest-val-450#2
   - rule: IF customer can_i_have_the_phone_number_and_address, after meghna_is_an_indian_restaurant_in_the_west THEN say the_phone_number_for_meghna_is_01223_727410
     support: 10
-    probability: 0.9249
+    probability: 0.925
     source: compiled
     evidence:
       - camrest-test-595#2
   - rule: IF customer can_i_have_the_phone_number_and_address, after sitar_tandoori_is_an_expensive_indian_restaurant THEN say chiquito_restaurant_bar_is_located_at_2g
     support: 2
-    probability: 0.8112
+    probability: 0.8114
     source: compiled
     evidence:
       - camrest-test-602#2
+  - rule: IF customer can_i_have_the_phone_number_and_address, after nandos_is_a_cheap_restaurant_in_the_south THEN say the_lucky_star_is_located_at_cambridge_leisure
+    support: 2
+    probability: 0.8369
+    source: compiled
+    evidence:
+      - camrest-test-607#2
   - rule: IF customer can_i_have_the_phone_number_and_address, topic bangkok THEN say bangkok_city_is_located_in_24_green_street
     support: 6
-    probability: 0.6333
+    probability: 0.6338
     alternatives:
-      sala_thong_is_an_expensive_restaurant_located: 0.3667
+      sala_thong_is_an_expensive_restaurant_located: 0.3662
     source: compiled
     evidence:
       - camrest-train-25#1
   - rule: IF customer can_i_have_the_phone_number_and_address, topic lucky THEN say the_lucky_star_is_located_at_cambridge_leisure
-    support: 4
-    probability: 0.2989
+    support: 5
+    probability: 0.3128
     alternatives:
-      nandos_is_located_in_the_south_area_address: 0.2913
-      the_address_is_cambridge_leisure_park_clifton_2: 0.2618
-      the_phone_number_for_the_lucky_star: 0.1188
+      nandos_is_located_in_the_south_area_address: 0.2826
+      the_address_is_cambridge_leisure_park_clifton_2: 0.2662
+      the_phone_number_for_the_lucky_star: 0.1113
     source: compiled
     evidence:
+      - camrest-val-450#2
       - camrest-test-607#2
   - rule: IF customer can_i_have_the_phone_number_and_address, topic chop THEN say the_phone_number_for_meghna_is_01223_727410
     support: 5
-    probability: 0.2249
+    probability: 0.2243
     alternatives:
-      their_address_is_36_saint_andrews_street: 0.1994
-      prezzo_s_address_is_21_24_northampton_road: 0.193
-      the_address_is_3_34_saint_andrews_street: 0.1622
+      their_address_is_36_saint_andrews_street: 0.2004
+      prezzo_s_address_is_21_24_northampton_road: 0.1947
+      the_address_is_3_34_saint_andrews_street: 0.1631
     source: compiled
     evidence:
       - camrest-test-595#2
-  - rule: IF customer what_is_the_address_and_phone_number_2 THEN say the_phone_number_for_meghna_is_01223_727410
-    support: 4
-    probability: 0.0353
+  - rule: IF customer what_is_the_address_and_phone_number_2 THEN say curry_prince_is_located_at_451_newmarket_road
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - camrest-train-240#3
       - camrest-train-261#1
-      - camrest-train-300#3
+      - camrest-train-293#1
   - rule: IF customer what_is_the_address_and_phone_number_2, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say peking_restaurant_is_a_chinese_food_restaurant
     support: 3
-    probability: 0.7322
-    alternatives:
-      their_phone_number_is_01223_302010: 0.165
+    probability: 0.855
     source: compiled
     evidence:
       - camrest-train-240#3
+  - rule: IF customer what_is_the_address_and_phone_number_2, after the_cambridge_lodge_restaurant_serves_european THEN say the_address_is_cambridge_lodge_hotel_139
+    support: 7
+    probability: 0.9341
+    source: compiled
+    evidence:
+      - camrest-train-293#1
   - rule: IF customer what_is_the_address_and_phone_number_2, after thanh_binh_serves_vietnamese_food_and_is_located THEN say the_address_is_15_magdalene_street_city_centre
     support: 2
-    probability: 0.8797
+    probability: 0.865
     source: compiled
     evidence:
       - camrest-train-300#3
+  - rule: IF customer what_is_the_address_and_phone_number_2, after there_are_several_chinese_restaurants_in_town THEN say it_is_located_in_the_north_part
+    support: 2
+    probability: 0.645
+    source: compiled
+    evidence:
+      - camrest-train-387#3
   - rule: IF customer what_is_the_address_and_phone_number_2, after la_margherita_is_an_italian_restaurant THEN say prezzo_is_a_moderately_priced_italian_restaurant
     support: 2
-    probability: 0.6243
+    probability: 0.6214
     alternatives:
-      the_address_is_15_magdalene_street_city_centre: 0.3385
+      the_address_is_15_magdalene_street_city_centre: 0.3367
     source: compiled
     evidence:
       - camrest-val-540#2
   - rule: IF customer what_is_the_address_and_phone_number_2, after la_mimosa_is_an_expensive_mediterranean THEN say their_address_is_thompsons_lane_fen_ditton
     support: 4
-    probability: 0.9309
+    probability: 0.9224
     source: compiled
     evidence:
       - camrest-test-557#2
   - rule: IF customer what_is_the_address_and_phone_number_2, topic pizzeria THEN say da_vinci_pizzeria_is_located_at_20_milton
-    support: 4
-    probability: 0.2093
+    support: 5
+    probability: 0.2144
     alternatives:
-      it_s_address_is_victoria_avenue_chesterton: 0.1443
-      bloomsbury_restaurant_is_located_at_crowne_plaza: 0.1378
-      da_vinci_pizzeria_is_in_the_north_part: 0.1187
+      it_s_address_is_victoria_avenue_chesterton: 0.1481
+      bloomsbury_restaurant_is_located_at_crowne_plaza: 0.1426
+      da_vinci_pizzeria_is_in_the_north_part: 0.1218
     source: compiled
     evidence:
       - camrest-train-261#1
-  - rule: IF customer what_is_the_address_and_phone_number_2, topic binh THEN say the_address_is_15_magdalene_street_city_centre
-    support: 5
-    probability: 0.3615
+  - rule: IF customer what_is_the_address_and_phone_number_2, topic hut THEN say the_address_is_cambridge_lodge_hotel_139
+    support: 6
+    probability: 0.1837
     alternatives:
-      thanh_binh_s_address_is_17_magdalene_street: 0.3509
-      the_phone_number_is_01223_362456: 0.2452
+      pizza_hut_cherry_hinton_is_at_g4_cambridge: 0.1737
+      restaurant_alimentum_is_located_at_152_154_hills: 0.1325
+      their_address_is_g4_cambridge_leisure_park: 0.1117
     source: compiled
     evidence:
-      - camrest-train-300#3
+      - camrest-train-293#1
+      - camrest-train-303#1
+  - rule: IF customer what_is_the_address_and_phone_number_2, topic chop THEN say the_phone_number_for_meghna_is_01223_727410
+    support: 5
+    probability: 0.2248
+    alternatives:
+      their_address_is_36_saint_andrews_street: 0.1929
+      prezzo_s_address_is_21_24_northampton_road: 0.183
+      the_address_is_3_34_saint_andrews_street: 0.1531
+    source: compiled
+    evidence:
+      - camrest-train-344#1
+      - camrest-val-540#2
   - rule: IF customer what_is_their_phone_number_and_post_code THEN say grafton_hotel_619_newmarket_road_fen_ditton
     support: 2
     probability: 0.5
@@ -8913,8 +9015,8 @@ rules:
     source: compiled
     evidence:
       - camrest-train-33#2
+      - camrest-train-35#1
       - camrest-train-86#2
-      - camrest-train-158#3
   - rule: IF customer what_is_their_phone_number_and_post_code, after la_mimosa_is_an_expensive_mediterranean THEN say their_address_is_thompsons_lane_fen_ditton
     support: 4
     probability: 0.9313
@@ -8927,12 +9029,6 @@ rules:
     source: compiled
     evidence:
       - camrest-train-348#2
-  - rule: IF customer what_is_their_phone_number_and_post_code, after la_raza_is_a_spanish_restaurant THEN say the_gardenia_is_located_at_2_rose_crescent
-    support: 5
-    probability: 0.9619
-    source: compiled
-    evidence:
-      - camrest-val-484#2
   - rule: IF customer what_is_their_phone_number_and_post_code, after yu_garden_is_a_chinese_restaurant THEN say their_address_is_529_newmarket_road_fen_ditton
     support: 8
     probability: 0.7359
@@ -8993,76 +9089,90 @@ rules:
       - camrest-train-71#4
   - rule: IF customer good_bye, after thank_you_for_using_our_system_good_bye THEN say goodbye_2
     support: 3
-    probability: 0.568
+    probability: 0.5525
     alternatives:
-      have_a_nice_day: 0.3064
+      have_a_nice_day: 0.2965
     source: compiled
     evidence:
       - camrest-train-65#5
   - rule: IF customer good_bye, after thank_2 THEN say good_day
     support: 2
-    probability: 0.5958
+    probability: 0.5929
     alternatives:
-      good_bye_2: 0.2949
+      good_bye_2: 0.2937
     source: compiled
     evidence:
       - camrest-train-71#3
       - camrest-train-365#7
+  - rule: IF customer good_bye, after the_royal_standard_is_located_at_290_mill THEN say thank_you_and_have_a_great_day
+    support: 2
+    probability: 0.5923
+    alternatives:
+      goodbye_2: 0.2135
+    source: compiled
+    evidence:
+      - camrest-train-131#1
   - rule: IF customer i_dont_care THEN say meghna_is_an_indian_restaurant_in_the_west
     support: 2
-    probability: 0.5
-    alternatives:
-      there_is_restaurant_alimentum_which_is_a_modern: 0.5
+    probability: 1.0
     source: compiled
     evidence:
       - camrest-train-30#1
       - camrest-train-32#1
-      - camrest-train-88#1
-  - rule: IF customer i_dont_care, after there_are_three_restaurants_that_serve_chinese THEN say there_is_restaurant_alimentum_which_is_a_modern
-    support: 2
-    probability: 0.9177
-    source: compiled
-    evidence:
-      - camrest-val-503#2
+      - camrest-train-162#1
   - rule: IF customer i_would_like_an_expensive_restaurant_that_serves THEN say there_are_no_restaurants_matching_your_request
     support: 3
-    probability: 0.0251
+    probability: 0.0245
     source: compiled
     evidence:
       - camrest-train-156#0
       - camrest-train-193#0
-      - camrest-train-212#0
+      - camrest-train-334#0
   - rule: IF customer hello_i_am_looking_for_a_cheap_restaurant THEN say there_are_no_restaurants_matching_your_request
     support: 2
-    probability: 0.0214
+    probability: 0.021
     source: compiled
     evidence:
       - camrest-train-208#0
-      - camrest-train-260#0
       - camrest-train-284#0
-  - rule: IF customer i_am_looking_for_an_expensive_restaurant_2, topic chiquito THEN say chiquito_restaurant_bar_is_a_mexican_restaurant
-    support: 2
-    probability: 0.4812
-    alternatives:
-      chiquito_restaurant_bar_is_located_at_2g: 0.2222
-      chiquito_restaurant_bar_serves_mexican_food: 0.2159
+      - camrest-train-395#0
+  - rule: IF customer i_am_looking_for_an_expensive_restaurant_2 THEN say there_are_no_restaurants_matching_your_request
+    support: 3
+    probability: 0.021
     source: compiled
     evidence:
-      - camrest-train-368#0
-      - camrest-test-566#0
+      - camrest-train-22#2
+      - camrest-train-137#0
+      - camrest-train-155#0
+  - rule: IF customer i_am_looking_for_an_expensive_restaurant_2, after meghna_is_an_indian_restaurant_in_the_west THEN say meghna_is_an_indian_restaurant_in_the_west
+    support: 3
+    probability: 0.6257
+    source: compiled
+    evidence:
+      - camrest-train-22#2
+  - rule: IF customer i_am_looking_for_an_expensive_restaurant_2, topic chop THEN say meghna_is_an_indian_restaurant_in_the_west
+    support: 3
+    probability: 0.3031
+    alternatives:
+      the_phone_number_for_meghna_is_01223_727410: 0.1294
+      saint_johns_chop_house_serves_british_food: 0.1136
+      their_address_is_36_saint_andrews_street: 0.1065
+    source: compiled
+    evidence:
+      - camrest-train-22#2
   - rule: IF customer i_would_like_a_moderately_priced_restaurant_3 THEN say there_are_no_cheap_belgian_restaurants_would
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camrest-train-12#0
-      - camrest-train-21#1
       - camrest-train-40#0
+      - camrest-train-82#1
   - rule: IF customer how_about_korean_food THEN say little_seoul_is_a_korean_restaurant
-    support: 5
-    probability: 0.5556
+    support: 4
+    probability: 0.5
     alternatives:
-      little_seoul_is_an_expensive_restaurant: 0.4444
+      little_seoul_is_an_expensive_restaurant: 0.5
     source: compiled
     evidence:
       - camrest-train-20#1
@@ -9070,16 +9180,10 @@ rules:
       - camrest-train-99#1
   - rule: IF customer how_about_korean_food, after there_are_several_restaurants_in_the_east_part THEN say little_seoul_is_an_expensive_restaurant
     support: 4
-    probability: 0.9054
+    probability: 0.9114
     source: compiled
     evidence:
       - camrest-train-20#1
-  - rule: IF customer how_about_korean_food, after there_are_no_restaurants_serving_vegetarian_food THEN say little_seoul_is_an_expensive_restaurant
-    support: 4
-    probability: 0.9339
-    source: compiled
-    evidence:
-      - camrest-train-398#1
   - rule: IF customer how_about_british_food THEN say graffiti_is_an_expensive_british_restaurant
     support: 2
     probability: 1.0
@@ -9095,7 +9199,7 @@ rules:
     evidence:
       - camrest-train-10#0
       - camrest-train-105#0
-      - camrest-train-222#0
+      - camrest-train-298#0
   - rule: IF customer what_is_the_phone_number_and_postcode THEN say the_gardenia_s_phone_number_is_01223_356354
     support: 2
     probability: 0.3333
@@ -9104,47 +9208,45 @@ rules:
       the_postcode: 0.3333
     source: compiled
     evidence:
-      - camrest-train-8#2
       - camrest-train-17#1
       - camrest-train-133#1
+      - camrest-train-249#1
   - rule: IF customer what_is_the_phone_number_and_postcode, after the_address_for_the_missing_sock_is_finders THEN say the_missing_sock_fits_your_criteria
     support: 2
-    probability: 0.8582
+    probability: 0.8598
     alternatives:
-      the_postcode: 0.1083
+      the_postcode: 0.1086
     source: compiled
     evidence:
       - camrest-train-133#1
       - camrest-train-390#1
   - rule: IF customer what_is_the_phone_number_and_postcode, after curry_prince_is_an_indian_restaurant THEN say the_phone_number_is_01223_566388
     support: 3
-    probability: 0.6321
-    alternatives:
-      curry_prince_is_located_at_451_newmarket_road: 0.3338
+    probability: 0.9288
     source: compiled
     evidence:
       - camrest-train-269#2
   - rule: IF customer what_is_the_phone_number_and_postcode, after frankie_and_bennys_is_an_expensive_italian THEN say the_postcode
     support: 4
-    probability: 0.9246
+    probability: 0.9294
     source: compiled
     evidence:
       - camrest-train-335#3
   - rule: IF customer what_is_the_phone_number_and_postcode, after la_mimosa_is_an_expensive_mediterranean THEN say their_address_is_thompsons_lane_fen_ditton
     support: 4
-    probability: 0.9355
+    probability: 0.9399
     source: compiled
     evidence:
       - camrest-train-393#1
   - rule: IF customer what_is_the_phone_number_and_postcode, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say the_postcode
     support: 2
-    probability: 0.7291
+    probability: 0.7373
     source: compiled
     evidence:
       - camrest-val-534#2
   - rule: IF customer what_is_the_phone_number_and_postcode, after restaurant_two_two_serves_french_food THEN say restaurant_two_two_s_address_is_22_chesterton
     support: 6
-    probability: 0.9632
+    probability: 0.9653
     source: compiled
     evidence:
       - camrest-test-571#2
@@ -9182,87 +9284,26 @@ rules:
     evidence:
       - camrest-train-122#1
       - camrest-train-254#2
-  - rule: IF customer bye THEN say thank_you_for_using_the_cambridge_restaurant_2
+  - rule: IF customer bye THEN say goodbye_2
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      thank_you_for_using_the_cambridge_restaurant_2: 0.5
     source: compiled
     evidence:
       - camrest-train-157#5
       - camrest-train-178#4
       - camrest-train-330#4
-  - rule: IF customer bye, after nandos_is_located_in_the_south_area_address THEN say goodbye_2
+  - rule: IF customer i_am_looking_for_a_restaurant_2 THEN say there_are_no_restaurants_matching_your_request
     support: 2
-    probability: 0.2324
-    alternatives:
-      you_re_welcome_thank_you_for_calling_goodbye: 0.2105
-      enjoy_your_meal: 0.1759
-      thank_you_and_have_a_great_day: 0.1705
+    probability: 0.0204
     source: compiled
     evidence:
-      - camrest-val-533#2
-  - rule: IF customer i_don_t_care_either_one_is_fine, after there_are_several_restaurants_in_the_east_part THEN say chiquito_restaurant_bar_is_a_mexican_restaurant
-    support: 2
-    probability: 0.517
-    alternatives:
-      the_phone_number_for_meghna_is_01223_727410: 0.3035
-    source: compiled
-    evidence:
-      - camrest-train-73#1
-      - camrest-train-127#1
-  - rule: IF customer i_don_t_care_either_one_is_fine, topic curry THEN say curry_prince_is_located_at_451_newmarket_road
-    support: 2
-    probability: 0.1066
-    alternatives:
-      the_address_for_the_missing_sock_is_finders: 0.1041
-      grafton_hotel_619_newmarket_road_fen_ditton: 0.1025
-    source: compiled
-    evidence:
-      - camrest-train-234#2
-      - camrest-val-447#1
-  - rule: IF customer i_don_t_care_either_one_is_fine, topic lucky THEN say the_lucky_star_is_located_at_cambridge_leisure
-    support: 2
-    probability: 0.2239
-    alternatives:
-      nandos_is_located_in_the_south_area_address: 0.2101
-      the_address_is_cambridge_leisure_park_clifton_2: 0.1888
-      the_lucky_star_is_also_a_cheap_restaurant: 0.1034
-    source: compiled
-    evidence:
-      - camrest-train-138#1
-  - rule: IF customer i_don_t_care_either_one_is_fine, topic chop THEN say the_phone_number_for_meghna_is_01223_727410
-    support: 2
-    probability: 0.1935
-    alternatives:
-      their_address_is_36_saint_andrews_street: 0.1619
-      prezzo_s_address_is_21_24_northampton_road: 0.1525
-      the_address_is_3_34_saint_andrews_street: 0.1288
-    source: compiled
-    evidence:
-      - camrest-train-127#1
-  - rule: IF customer i_need_an_expensive_restaurant THEN say the_grafton_hotel_restaurant_serves_british_food
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camrest-train-10#1
-      - camrest-train-22#2
-      - camrest-train-176#1
-  - rule: IF customer i_need_an_expensive_restaurant, after meghna_is_an_indian_restaurant_in_the_west THEN say meghna_is_an_indian_restaurant_in_the_west
-    support: 3
-    probability: 0.6613
-    source: compiled
-    evidence:
-      - camrest-train-22#2
-  - rule: IF customer i_need_an_expensive_restaurant, topic chop THEN say meghna_is_an_indian_restaurant_in_the_west
-    support: 2
-    probability: 0.7387
-    alternatives:
-      saint_johns_chop_house_serves_british_food: 0.2613
-    source: compiled
-    evidence:
-      - camrest-train-22#2
+      - camrest-train-97#1
+      - camrest-train-151#0
+      - camrest-train-152#0
   - rule: IF customer i_am_looking_for_a_cheap_restaurant_3 THEN say the_missing_sock_is_a_cheap_restaurant
-    support: 6
+    support: 7
     probability: 1.0
     source: compiled
     evidence:
@@ -9271,38 +9312,46 @@ rules:
       - camrest-train-133#0
   - rule: IF customer i_want_a_moderately_priced_restaurant THEN say curry_prince_is_an_indian_restaurant
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      there_are_several_restaurants_in_the_east_part: 0.5
     source: compiled
     evidence:
       - camrest-train-28#0
-      - camrest-train-178#1
-      - camrest-train-254#0
+      - camrest-train-29#0
+      - camrest-train-99#0
+  - rule: IF customer i_want_a_moderately_priced_restaurant, after what_price_range_are_you_looking THEN say there_are_several_restaurants_in_the_east_part
+    support: 2
+    probability: 0.5352
+    alternatives:
+      i_m_sorry_there_are_no_restaurants_matching: 0.2466
+    source: compiled
+    evidence:
+      - camrest-test-625#2
   - rule: IF customer i_d_like_to_find_a_moderately_priced THEN say the_golden_wok_is_in_the_north_part
     support: 3
-    probability: 0.6
-    alternatives:
-      golden_wok_is_a_moderately_priced_restaurant: 0.4
+    probability: 1.0
     source: compiled
     evidence:
       - camrest-train-9#0
-      - camrest-train-50#0
-      - camrest-train-74#0
-  - rule: IF customer can_you_find_me_a_restaurant THEN say the_address_for_saigon_city_is_169_high
+      - camrest-train-374#1
+      - camrest-val-506#0
+  - rule: IF customer can_you_find_me_a_restaurant THEN say there_are_two_spanish_restaurants_in_total_what
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camrest-train-0#0
       - camrest-train-55#0
-      - camrest-train-216#0
+      - camrest-train-158#2
+      - camrest-train-372#0
   - rule: IF customer can_i_have_a_thai_restaurant_instead THEN say bangkok_city_serves_thai_food_in_the_centre
-    support: 4
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
       - camrest-train-66#1
-      - camrest-train-136#1
       - camrest-train-212#1
+      - camrest-train-343#2
   - rule: IF customer is_there_a_chinese_restaurant_in_the_south THEN say yu_garden_is_a_chinese_restaurant
     support: 3
     probability: 0.6
@@ -9312,170 +9361,163 @@ rules:
     evidence:
       - camrest-train-28#1
       - camrest-train-233#1
-      - camrest-val-416#1
-  - rule: IF customer address_and_phone_number_please THEN say curry_prince_is_located_at_451_newmarket_road
-    support: 5
-    probability: 0.0468
+      - camrest-train-274#0
+  - rule: IF customer address_and_phone_number_please THEN say bangkok_city_is_located_in_24_green_street
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
+      - camrest-train-10#2
       - camrest-train-21#3
       - camrest-train-27#2
-      - camrest-train-66#2
   - rule: IF customer address_and_phone_number_please, after graffiti_is_an_expensive_british_restaurant THEN say the_address_is_hotel_felix_whitehouse_lane
     support: 5
-    probability: 0.9781
+    probability: 0.9667
     source: compiled
     evidence:
       - camrest-train-21#3
   - rule: IF customer address_and_phone_number_please, after frankie_and_bennys_is_an_expensive_italian THEN say the_address_is_cambridge_leisure_park_clifton
     support: 5
-    probability: 0.9663
+    probability: 0.9517
     source: compiled
     evidence:
       - camrest-train-27#2
-  - rule: IF customer address_and_phone_number_please, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_is_located_in_24_green_street
-    support: 9
-    probability: 0.9558
+  - rule: IF customer address_and_phone_number_please, after anatolia_and_efes_restaurant_are_moderately THEN say anatolia_is_located_at_30_bridge_street_city
+    support: 4
+    probability: 0.8896
     source: compiled
     evidence:
-      - camrest-train-66#2
+      - camrest-train-156#2
+  - rule: IF customer address_and_phone_number_please, after royal_spice_is_an_indian_restaurant THEN say it_s_address_is_victoria_avenue_chesterton
+    support: 5
+    probability: 0.9381
+    source: compiled
+    evidence:
+      - camrest-train-188#3
+  - rule: IF customer address_and_phone_number_please, after curry_prince_is_an_indian_restaurant THEN say curry_prince_is_located_at_451_newmarket_road
+    support: 6
+    probability: 0.8772
+    source: compiled
+    evidence:
+      - camrest-train-199#2
   - rule: IF customer address_and_phone_number_please, after the_cambridge_lodge_restaurant_is_located THEN say the_cambridge_lodge_restaurant_is_located
     support: 2
-    probability: 0.8652
+    probability: 0.8277
     source: compiled
     evidence:
       - camrest-train-295#3
   - rule: IF customer address_and_phone_number_please, after da_vinci_pizzeria_serves_italian_food THEN say da_vinci_pizzeria_is_located_at_20_milton
     support: 10
-    probability: 0.9572
+    probability: 0.9422
     source: compiled
     evidence:
       - camrest-train-394#2
   - rule: IF customer address_and_phone_number_please, after the_grafton_hotel_restaurant_serves_british_food THEN say grafton_hotel_619_newmarket_road_fen_ditton
     support: 12
-    probability: 0.9175
+    probability: 0.9074
     source: compiled
     evidence:
       - camrest-val-431#1
   - rule: IF customer address_and_phone_number_please, after the_missing_sock_is_a_cheap_restaurant THEN say the_address_for_the_missing_sock_is_finders
     support: 10
-    probability: 0.9706
+    probability: 0.9578
     source: compiled
     evidence:
       - camrest-test-652#1
   - rule: IF customer address_and_phone_number_please, topic pizzeria THEN say da_vinci_pizzeria_is_located_at_20_milton
-    support: 4
-    probability: 0.2255
+    support: 7
+    probability: 0.2251
     alternatives:
-      it_s_address_is_victoria_avenue_chesterton: 0.157
-      bloomsbury_restaurant_is_located_at_crowne_plaza: 0.154
-      da_vinci_pizzeria_is_in_the_north_part: 0.1295
+      it_s_address_is_victoria_avenue_chesterton: 0.1688
+      bloomsbury_restaurant_is_located_at_crowne_plaza: 0.1564
+      da_vinci_pizzeria_is_in_the_north_part: 0.1298
     source: compiled
     evidence:
+      - camrest-train-188#3
       - camrest-train-394#2
-  - rule: IF customer address_and_phone_number_please, topic bangkok THEN say bangkok_city_is_located_in_24_green_street
-    support: 5
-    probability: 0.6417
-    alternatives:
-      sala_thong_is_an_expensive_restaurant_located: 0.3583
-    source: compiled
-    evidence:
-      - camrest-train-66#2
   - rule: IF customer address_and_phone_number_please, topic bennys THEN say the_address_is_cambridge_leisure_park_clifton
-    support: 3
-    probability: 0.8081
+    support: 5
+    probability: 0.7928
     alternatives:
-      the_postcode: 0.1919
+      the_postcode: 0.2072
     source: compiled
     evidence:
       - camrest-train-27#2
-  - rule: IF customer can_i_have_the_address_please THEN say the_lucky_star_is_located_at_cambridge_leisure
-    support: 4
-    probability: 0.0395
+  - rule: IF customer address_and_phone_number_please, topic curry THEN say curry_prince_is_located_at_451_newmarket_road
+    support: 7
+    probability: 0.1624
+    alternatives:
+      the_address_for_the_missing_sock_is_finders: 0.1564
+      grafton_hotel_619_newmarket_road_fen_ditton: 0.1527
+      their_address_is_thompsons_lane_fen_ditton: 0.1256
     source: compiled
     evidence:
-      - camrest-train-123#2
+      - camrest-train-10#2
+      - camrest-train-199#2
+      - camrest-val-431#1
+  - rule: IF customer can_i_have_the_address_please THEN say the_address_is_cambridge_lodge_hotel_139
+    support: 5
+    probability: 0.0202
+    source: compiled
+    evidence:
       - camrest-train-124#2
-      - camrest-train-219#2
+      - camrest-train-177#1
+      - camrest-train-226#4
   - rule: IF customer can_i_have_the_address_please, after thanh_binh_is_a_vietnamese_restaurant THEN say thanh_binh_s_address_is_17_magdalene_street
     support: 7
-    probability: 0.9497
+    probability: 0.9435
     source: compiled
     evidence:
       - camrest-train-124#2
-  - rule: IF customer can_i_have_the_address_please, after the_lucky_star_is_also_a_cheap_restaurant THEN say the_address_is_cambridge_leisure_park_clifton_2
-    support: 5
-    probability: 0.6128
-    alternatives:
-      the_lucky_star_is_located_at_cambridge_leisure: 0.3685
-    source: compiled
-    evidence:
-      - camrest-train-219#2
-      - camrest-test-592#2
   - rule: IF customer can_i_have_the_address_please, after bloomsbury_restaurant_is_an_international THEN say bloomsbury_restaurant_is_located_at_crowne_plaza
     support: 3
-    probability: 0.9597
+    probability: 0.9546
     source: compiled
     evidence:
       - camrest-train-294#3
   - rule: IF customer can_i_have_the_address_please, after little_seoul_is_an_expensive_restaurant THEN say little_seoul_is_located_at_108_regent_street
     support: 5
-    probability: 0.9512
+    probability: 0.9435
     source: compiled
     evidence:
       - camrest-train-398#3
-  - rule: IF customer can_i_have_the_address_please, after the_cambridge_lodge_restaurant_serves_european THEN say the_address_is_cambridge_lodge_hotel_139
-    support: 7
-    probability: 0.9467
+  - rule: IF customer can_i_have_the_address_please, after there_is_pizza_hut_fen_ditton_their_phone THEN say there_is_pizza_hut_fen_ditton_their_phone
+    support: 3
+    probability: 0.9106
     source: compiled
     evidence:
-      - camrest-test-646#1
-  - rule: IF customer can_i_have_the_address_please, topic hut THEN say the_address_is_cambridge_lodge_hotel_139
-    support: 4
-    probability: 0.1855
-    alternatives:
-      pizza_hut_cherry_hinton_is_at_g4_cambridge: 0.1674
-      restaurant_alimentum_is_located_at_152_154_hills: 0.1387
-      their_address_is_g4_cambridge_leisure_park: 0.1199
+      - camrest-test-553#3
+  - rule: IF customer can_i_have_the_address_please, after the_lucky_star_is_also_a_cheap_restaurant THEN say the_address_is_cambridge_leisure_park_clifton_2
+    support: 5
+    probability: 0.952
     source: compiled
     evidence:
-      - camrest-train-123#2
-      - camrest-test-646#1
+      - camrest-test-592#2
   - rule: IF customer can_i_have_the_address_please, topic binh THEN say thanh_binh_s_address_is_17_magdalene_street
-    support: 4
-    probability: 0.4198
+    support: 5
+    probability: 0.4219
     alternatives:
-      the_address_is_15_magdalene_street_city_centre: 0.3387
-      the_phone_number_is_01223_362456: 0.2184
+      the_address_is_15_magdalene_street_city_centre: 0.3429
+      the_phone_number_is_01223_362456: 0.2121
     source: compiled
     evidence:
       - camrest-train-124#2
-  - rule: IF customer do_you_have_a_phone_number THEN say the_phone_number_for_dojo_noodle_bar
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camrest-train-59#1
-      - camrest-train-97#1
-      - camrest-train-197#2
-  - rule: IF customer do_you_have_a_phone_number, topic nirala THEN say the_phone_number_for_the_nirala_is_01223
-    support: 3
-    probability: 0.1886
-    alternatives:
-      the_golden_wok_is_located_at_191_histon: 0.1557
-      golden_wok_s_phone_number_is_01223_350688: 0.1243
-      golden_wok_is_in_the_north_area: 0.1239
-    source: compiled
-    evidence:
-      - camrest-train-366#1
   - rule: IF customer thanks_so_much THEN say thank_you_good_bye_2
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      the_phone_number_is_01223_244955: 0.5
     source: compiled
     evidence:
       - camrest-train-72#1
       - camrest-train-120#4
       - camrest-train-125#3
+  - rule: IF customer thanks_so_much, after the_missing_sock_fits_your_criteria THEN say the_phone_number_is_01223_244955
+    support: 2
+    probability: 0.7631
+    source: compiled
+    evidence:
+      - camrest-train-72#1
   - rule: IF customer no_that_is_it_thank THEN say thank_you_for_choosing_our_system_good_bye
     support: 2
     probability: 1.0
@@ -9483,85 +9525,89 @@ rules:
     evidence:
       - camrest-train-40#3
       - camrest-train-69#4
-      - camrest-train-226#5
+      - camrest-train-155#2
   - rule: IF customer no_that_is_it_thank, after their_postcode THEN say thank_you_good_bye_2
     support: 2
-    probability: 0.7068
+    probability: 0.7084
     source: compiled
     evidence:
       - camrest-train-40#3
   - rule: IF customer no_that_is_it_thank, after it_is_at_20_milton_road_chesterton THEN say thank_you_have_a_nice_day
     support: 2
-    probability: 0.5802
+    probability: 0.6307
     alternatives:
-      thank_you_good_bye_2: 0.2072
-      goodbye_2: 0.111
+      thank_you_good_bye_2: 0.2286
     source: compiled
     evidence:
       - camrest-val-415#4
   - rule: IF customer thank_you_that_is_all_i_needed THEN say thank_you_for_using_our_system_good_bye
-    support: 3
-    probability: 0.4286
+    support: 4
+    probability: 0.3636
     alternatives:
-      thank_2: 0.2857
-      you_re_welcome_good_bye: 0.2857
+      you_re_welcome_good_bye: 0.2727
+      goodbye_2: 0.1818
+      thank_2: 0.1818
     source: compiled
     evidence:
+      - camrest-train-21#5
+      - camrest-train-57#0
       - camrest-train-200#2
-      - camrest-train-256#3
-      - camrest-train-287#2
+  - rule: IF customer thank_you_that_is_all_i_needed, after the_address_is_40428_king_street_city_centre THEN say thank_you_for_using_our_system_goodbye
+    support: 4
+    probability: 0.639
+    source: compiled
+    evidence:
+      - camrest-train-243#5
   - rule: IF customer thank_you_that_is_all_i_needed, after prezzo_s_address_is_21_24_northampton_road THEN say thank_you_for_using_the_cambridge_restaurant_2
-    support: 5
-    probability: 0.5955
+    support: 6
+    probability: 0.6251
     alternatives:
-      thank_2: 0.3206
+      thank_2: 0.2585
     source: compiled
     evidence:
       - camrest-train-256#3
-  - rule: IF customer thank_you_that_is_all_i_needed, after their_number_is_01223_311911_will THEN say thank_2
-    support: 2
-    probability: 0.364
+  - rule: IF customer thank_you_that_is_all_i_needed, after meghna_is_an_indian_restaurant_in_the_west THEN say you_re_welcome_good_bye
+    support: 3
+    probability: 0.4753
     alternatives:
-      thank_you_for_using_our_system_good_bye: 0.2956
-      you_re_welcome_good_bye: 0.2872
+      goodbye_2: 0.2457
     source: compiled
     evidence:
-      - camrest-val-482#3
-  - rule: IF customer thank_you_that_is_all_i_needed, after cote_is_located_on_bridge_street_city_centre THEN say you_re_welcome_good_bye
-    support: 2
-    probability: 0.3643
+      - camrest-val-408#3
+  - rule: IF customer thank_you_that_is_all_i_needed, after thank_2 THEN say goodbye_2
+    support: 3
+    probability: 0.489
     alternatives:
-      thank_2: 0.26
-      thank_you_for_using_our_system_good_bye: 0.1535
-      goodbye_2: 0.1383
+      thank_you_for_using_our_system_good_bye: 0.3092
+    source: compiled
+    evidence:
+      - camrest-val-428#4
+  - rule: IF customer thank_you_that_is_all_i_needed, after cote_is_located_on_bridge_street_city_centre THEN say you_re_welcome_good_bye
+    support: 3
+    probability: 0.3247
+    alternatives:
+      you_re_welcome_have_a_good_day: 0.2023
+      thank_2: 0.1497
+      goodbye_2: 0.1494
     source: compiled
     evidence:
       - camrest-test-559#3
-  - rule: IF customer thank_you_that_is_all_i_needed, after the_lucky_star_is_located_at_cambridge_leisure THEN say thank_2
-    support: 3
-    probability: 0.426
-    alternatives:
-      thank_you_for_using_our_system_good_bye: 0.3576
-      you_re_welcome_good_bye: 0.182
-    source: compiled
-    evidence:
-      - camrest-test-607#3
   - rule: IF customer i_d_like_to_find_an_expensive_restaurant THEN say there_are_no_restaurants_matching_your_request
     support: 2
-    probability: 0.0218
+    probability: 0.0231
     source: compiled
     evidence:
+      - camrest-train-13#0
       - camrest-train-16#0
       - camrest-train-128#0
-      - camrest-train-132#0
   - rule: IF customer i_would_like_a_restaurant_that_serves_portuguese THEN say nandos_is_a_cheap_restaurant_in_the_south
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camrest-train-13#0
-      - camrest-train-144#0
       - camrest-train-169#0
+      - camrest-train-177#0
+      - camrest-val-423#0
   - rule: IF customer i_want_a_restaurant_that_is_moderately_priced THEN say the_golden_wok_is_in_the_north_part
     support: 2
     probability: 1.0
@@ -9572,22 +9618,40 @@ rules:
       - camrest-train-67#0
   - rule: IF customer i_would_like_a_restaurant_in_the_west, topic hut THEN say the_cambridge_lodge_restaurant_serves_european
     support: 2
-    probability: 0.1615
+    probability: 0.1641
     alternatives:
-      pizza_hut_cherry_hinton_is_in_the_south: 0.1282
-      would_you_prefer_italian_or_modern_european_food: 0.1112
-      the_river_bar_steakhouse_and_grill: 0.103
+      pizza_hut_cherry_hinton_is_in_the_south: 0.1355
+      would_you_prefer_italian_or_modern_european_food: 0.1175
+      the_river_bar_steakhouse_and_grill: 0.102
     source: compiled
     evidence:
       - camrest-train-381#0
-  - rule: IF customer i_want_something_cheap_in_the_west_part THEN say there_are_no_restaurants_matching_your_request
-    support: 2
-    probability: 0.0229
+  - rule: IF customer i_would_like_a_restaurant_in_the_west, topic chop THEN say meghna_is_an_indian_restaurant_in_the_west
+    support: 3
+    probability: 0.4188
+    alternatives:
+      saint_johns_chop_house_serves_british_food: 0.1621
+      the_phone_number_for_meghna_is_01223_727410: 0.1053
     source: compiled
     evidence:
-      - camrest-train-23#0
-      - camrest-train-138#0
-      - camrest-train-160#0
+      - camrest-train-102#0
+      - camrest-train-397#0
+  - rule: IF customer that_sounds_good_thank THEN say what_area_would
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - camrest-train-78#4
+      - camrest-train-121#5
+      - camrest-train-228#4
+  - rule: IF customer that_sounds_good_thank, after the_gardenia_is_located_at_2_rose_crescent THEN say good_bye_2
+    support: 2
+    probability: 0.5916
+    alternatives:
+      you_re_welcome_good_bye: 0.1893
+    source: compiled
+    evidence:
+      - camrest-test-564#2
   - rule: IF customer that_sounds_good_what_is_their_phone_number THEN say the_phone_number_for_the_nirala_is_01223
     support: 2
     probability: 1.0
@@ -9634,7 +9698,7 @@ rules:
       - camrest-train-379#3
   - rule: IF customer yes_i_d_like_the_address_and_phone THEN say curry_prince_is_located_at_451_newmarket_road
     support: 3
-    probability: 0.0327
+    probability: 0.0242
     source: compiled
     evidence:
       - camrest-train-37#1
@@ -9642,84 +9706,67 @@ rules:
       - camrest-train-281#1
   - rule: IF customer yes_i_d_like_the_address_and_phone, after la_mimosa_is_an_expensive_mediterranean THEN say their_address_is_thompsons_lane_fen_ditton
     support: 4
-    probability: 0.9437
+    probability: 0.9394
     source: compiled
     evidence:
       - camrest-train-37#1
-  - rule: IF customer could_you_give_me_the_phone_number THEN say the_phone_number_for_meghna_is_01223_727410
-    support: 2
-    probability: 0.0406
+  - rule: IF customer could_you_give_me_the_phone_number THEN say the_phone_number_for_the_nirala_is_01223
+    support: 4
+    probability: 0.0257
     source: compiled
     evidence:
+      - camrest-train-7#2
       - camrest-train-79#3
       - camrest-train-83#1
-      - camrest-train-214#3
   - rule: IF customer could_you_give_me_the_phone_number, after ali_baba_is_a_lebanese_restaurant THEN say the_phone_number_is_01223_244955
     support: 2
-    probability: 0.7508
+    probability: 0.6773
     source: compiled
     evidence:
       - camrest-train-83#1
   - rule: IF customer could_you_give_me_the_phone_number, after the_grafton_hotel_restaurant_serves_british_food THEN say grafton_hotel_619_newmarket_road_fen_ditton
     support: 12
-    probability: 0.9696
+    probability: 0.96
     source: compiled
     evidence:
       - camrest-train-214#3
-  - rule: IF customer could_you_give_me_the_phone_number, after there_are_two_moderately_priced_restaurants THEN say the_phone_number_for_the_nirala_is_01223
-    support: 3
-    probability: 0.8907
+  - rule: IF customer could_you_give_me_the_phone_number, after restaurant_two_two_serves_french_food THEN say restaurant_two_two_serves_french_food
+    support: 2
+    probability: 0.7943
     source: compiled
     evidence:
-      - camrest-train-242#3
-  - rule: IF customer could_you_give_me_the_phone_number, after saint_johns_chop_house_serves_british_food THEN say prezzo_s_address_is_21_24_northampton_road
-    support: 3
-    probability: 0.9367
-    source: compiled
-    evidence:
-      - camrest-test-629#1
+      - camrest-test-659#2
   - rule: IF customer could_you_give_me_the_phone_number, after gourmet_burger_kitchen_is_a_restaurant_serving THEN say the_phone_number_is_01223_312598_and_postcode
     support: 4
-    probability: 0.9681
+    probability: 0.9546
     source: compiled
     evidence:
       - camrest-test-664#4
-  - rule: IF customer could_you_give_me_the_phone_number, topic nirala THEN say the_phone_number_for_the_nirala_is_01223
-    support: 3
-    probability: 0.2616
-    alternatives:
-      the_golden_wok_is_located_at_191_histon: 0.2338
-      golden_wok_is_in_the_north_area: 0.2118
-      golden_wok_s_phone_number_is_01223_350688: 0.1696
-    source: compiled
-    evidence:
-      - camrest-train-242#3
-      - camrest-val-465#2
   - rule: IF customer of_course THEN say their_address_is_quayside_off_bridge_street
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camrest-train-63#2
-      - camrest-train-130#1
       - camrest-train-154#1
+      - camrest-train-173#2
   - rule: IF customer of_course, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_is_located_in_24_green_street
     support: 9
-    probability: 0.9584
+    probability: 0.9607
     source: compiled
     evidence:
       - camrest-train-154#1
   - rule: IF customer of_course, after royal_spice_is_an_indian_restaurant THEN say it_s_address_is_victoria_avenue_chesterton
     support: 5
-    probability: 0.9569
+    probability: 0.9597
     source: compiled
     evidence:
       - camrest-train-281#2
   - rule: IF customer of_course, topic bangkok THEN say bangkok_city_is_located_in_24_green_street
     support: 3
-    probability: 0.6403
+    probability: 0.6404
     alternatives:
-      sala_thong_is_an_expensive_restaurant_located: 0.3597
+      sala_thong_is_an_expensive_restaurant_located: 0.3596
     source: compiled
     evidence:
       - camrest-train-154#1
@@ -9755,23 +9802,30 @@ rules:
     source: compiled
     evidence:
       - camrest-val-518#5
+  - rule: IF customer hi_i_m_trying_to_find_a_restaurant THEN say there_are_no_restaurants_matching_your_request
+    support: 3
+    probability: 0.0251
+    source: compiled
+    evidence:
+      - camrest-train-79#0
+      - camrest-train-196#0
+      - camrest-train-212#0
   - rule: IF customer i_am_looking_for_a_restaurant_3 THEN say there_are_no_restaurants_matching_your_request
     support: 2
-    probability: 0.0241
+    probability: 0.0236
     source: compiled
     evidence:
       - camrest-train-22#0
       - camrest-train-94#1
       - camrest-train-272#0
-  - rule: IF customer i_want_to_find_a_moderately_priced_restaurant, topic hut THEN say restaurant_alimentum_is_located_at_152_154_hills
+  - rule: IF customer i_want_to_find_a_moderately_priced_restaurant THEN say there_are_no_restaurants_matching_your_request
     support: 2
-    probability: 0.1178
-    alternatives:
-      pizza_hut_cherry_hinton_is_in_the_south: 0.1117
+    probability: 0.0161
     source: compiled
     evidence:
-      - camrest-train-103#0
-      - camrest-train-205#0
+      - camrest-train-7#0
+      - camrest-train-50#0
+      - camrest-train-64#0
   - rule: IF customer i_am_looking_for_an_expensive_french_restaurant THEN say restaurant_two_two_serves_french_food
     support: 2
     probability: 1.0
@@ -9779,39 +9833,33 @@ rules:
     evidence:
       - camrest-train-52#0
       - camrest-train-95#0
-      - camrest-train-189#1
-  - rule: IF customer i_am_looking_for_an_expensive_french_restaurant, after i_m_sorry_there_are_no_expensive_restaurants THEN say cote_is_a_french_restaurant_in_the_city
-    support: 2
-    probability: 0.7998
-    source: compiled
-    evidence:
-      - camrest-test-559#1
+      - camrest-train-291#0
   - rule: IF customer how_about_european_food_instead THEN say the_river_bar_steakhouse_and_grill
     support: 2
-    probability: 0.0407
+    probability: 0.0467
     source: compiled
     evidence:
       - camrest-train-313#1
       - camrest-train-347#1
       - camrest-val-443#1
+  - rule: IF customer how_about_european_food_instead, after do_you_have_a_preference_on_the_price THEN say darrys_cookhouse_and_wine_shop
+    support: 2
+    probability: 0.3978
+    alternatives:
+      there_are_a_lot_of_restaurants_that_serve: 0.2211
+      do_you_have_a_preference_on_the_price: 0.1589
+      the_cambridge_lodge_restaurant_serves_european: 0.1355
+    source: compiled
+    evidence:
+      - camrest-test-541#1
   - rule: IF customer how_about_modern_european_food THEN say darrys_cookhouse_and_wine_shop
     support: 2
-    probability: 0.5
-    alternatives:
-      there_are_several_restaurants_in_the_east_part: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - camrest-train-135#1
       - camrest-train-193#1
       - camrest-train-255#1
-  - rule: IF customer how_about_modern_european_food, after there_are_no_restaurants_matching_your_request THEN say there_are_several_restaurants_in_the_east_part
-    support: 2
-    probability: 0.6042
-    alternatives:
-      the_phone_number_is_01223_244955: 0.1565
-    source: compiled
-    evidence:
-      - camrest-train-255#1
+      - camrest-train-276#1
   - rule: IF customer what_is_the_food_type_of_that_restaurant THEN say they_serve_italian_food
     support: 5
     probability: 1.0
@@ -9829,51 +9877,58 @@ rules:
     evidence:
       - camrest-val-423#3
   - rule: IF customer may_i_have_the_address_for_anatolia THEN say anatolia_is_located_at_30_bridge_street_city
-    support: 6
+    support: 5
     probability: 1.0
     source: compiled
     evidence:
-      - camrest-train-107#4
       - camrest-train-143#5
-      - camrest-train-156#2
-  - rule: IF customer may_i_have_the_address_for_anatolia, after anatolia_is_located_at_30_bridge_street_city THEN say anatolia_is_in_the_moderate_price_range
-    support: 2
-    probability: 0.9136
-    source: compiled
-    evidence:
-      - camrest-train-107#4
+      - camrest-train-207#3
+      - camrest-train-230#1
   - rule: IF customer may_i_have_the_phone_number THEN say the_phone_number_is_01223_244955
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - camrest-train-12#3
-      - camrest-train-226#3
-      - camrest-train-365#4
+      - camrest-train-180#3
+      - camrest-train-197#3
+  - rule: IF customer may_i_have_the_phone_number, after the_address_for_the_missing_sock_is_finders THEN say the_address_for_the_missing_sock_is_finders
+    support: 2
+    probability: 0.8062
+    source: compiled
+    evidence:
+      - camrest-train-180#3
+  - rule: IF customer may_i_have_the_phone_number, after the_phone_number_for_dojo_noodle_bar THEN say the_phone_number_for_dojo_noodle_bar
+    support: 3
+    probability: 0.8654
+    source: compiled
+    evidence:
+      - camrest-train-197#3
   - rule: IF customer may_i_have_the_phone_number, after curry_prince_is_an_indian_restaurant THEN say the_phone_number_is_01223_566388
     support: 3
-    probability: 0.7396
+    probability: 0.6389
     alternatives:
-      the_phone_number_is_01223_244955: 0.2192
+      the_phone_number_is_01223_244955: 0.1984
+      their_number_is_01223_311911_will: 0.1257
     source: compiled
     evidence:
       - camrest-train-365#4
       - camrest-train-403#3
   - rule: IF customer may_i_have_the_phone_number, after darrys_cookhouse_and_wine_shop THEN say darrys_cookhouse_and_wine_shop
     support: 3
-    probability: 0.6855
+    probability: 0.6764
     alternatives:
-      the_phone_number_is_01223_244955: 0.2623
+      the_phone_number_is_01223_244955: 0.2583
     source: compiled
     evidence:
       - camrest-val-443#3
   - rule: IF customer may_i_have_the_phone_number, topic lucky THEN say nandos_is_located_in_the_south_area_address
-    support: 2
-    probability: 0.2705
+    support: 3
+    probability: 0.2715
     alternatives:
-      the_lucky_star_is_located_at_cambridge_leisure: 0.2017
-      the_address_is_cambridge_leisure_park_clifton_2: 0.1971
-      the_phone_number_for_the_lucky_star: 0.1364
+      the_lucky_star_is_located_at_cambridge_leisure: 0.2156
+      the_address_is_cambridge_leisure_park_clifton_2: 0.2099
+      the_phone_number_for_the_lucky_star: 0.1365
     source: compiled
     evidence:
       - camrest-test-608#2
@@ -9923,72 +9978,90 @@ rules:
     evidence:
       - camrest-train-1#2
       - camrest-train-189#2
-      - camrest-train-341#2
+      - camrest-train-287#1
+  - rule: IF customer phone_number_please, after backstreet_bistro_is_at_2_sturton_street_city THEN say backstreet_bistro_is_at_2_sturton_street_city
+    support: 2
+    probability: 0.9329
+    source: compiled
+    evidence:
+      - camrest-train-287#1
   - rule: IF customer phone_number_please, after pizza_hut_cherry_hinton_is_in_the_south THEN say pizza_hut_cherry_hinton_is_at_g4_cambridge
     support: 5
-    probability: 0.9319
+    probability: 0.9283
     source: compiled
     evidence:
       - camrest-test-587#1
   - rule: IF customer phone_number_please, after meghna_is_an_indian_restaurant_in_the_west THEN say the_phone_number_for_meghna_is_01223_727410
     support: 10
-    probability: 0.9344
+    probability: 0.932
     source: compiled
     evidence:
       - camrest-test-641#2
   - rule: IF customer phone_number_please, topic chop THEN say the_phone_number_for_meghna_is_01223_727410
     support: 3
-    probability: 0.2432
+    probability: 0.2426
     alternatives:
-      their_address_is_36_saint_andrews_street: 0.1846
-      prezzo_s_address_is_21_24_northampton_road: 0.1657
-      the_address_is_3_34_saint_andrews_street: 0.1467
+      their_address_is_36_saint_andrews_street: 0.1856
+      prezzo_s_address_is_21_24_northampton_road: 0.1671
+      the_address_is_3_34_saint_andrews_street: 0.1483
     source: compiled
     evidence:
       - camrest-test-641#2
-  - rule: IF customer could_i_have_the_address_and_phone_number THEN say thanh_binh_s_address_is_17_magdalene_street
-    support: 3
-    probability: 0.0757
+  - rule: IF customer could_i_have_the_address_and_phone_number THEN say the_phone_number_is_01223_362456
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - camrest-train-95#3
+      - camrest-train-157#3
       - camrest-val-410#2
-      - camrest-val-423#2
   - rule: IF customer could_i_have_the_address_and_phone_number, after cote_is_a_french_restaurant_in_the_city THEN say their_phone_number_is_01223_302010
     support: 3
-    probability: 0.8713
+    probability: 0.8404
     source: compiled
     evidence:
       - camrest-train-95#3
+  - rule: IF customer could_i_have_the_address_and_phone_number, after yes_la_tasca_is_a_nice_spanish_restaurant THEN say the_address_is_14_16_bridge_street
+    support: 6
+    probability: 0.9617
+    source: compiled
+    evidence:
+      - camrest-train-157#3
   - rule: IF customer could_i_have_the_address_and_phone_number, after pizza_hut_cherry_hinton_is_in_the_south THEN say pizza_hut_cherry_hinton_is_at_g4_cambridge
     support: 5
-    probability: 0.844
+    probability: 0.8295
     alternatives:
-      the_postcode: 0.1023
+      the_postcode: 0.1003
     source: compiled
     evidence:
       - camrest-val-410#2
-  - rule: IF customer could_i_have_the_address_and_phone_number, after thanh_binh_is_a_vietnamese_restaurant THEN say the_phone_number_is_01223_362456
+  - rule: IF customer could_i_have_the_address_and_phone_number, after thanh_binh_serves_vietnamese_food_and_is_located THEN say thanh_binh_s_address_is_17_magdalene_street
     support: 3
-    probability: 0.515
-    alternatives:
-      thanh_binh_s_address_is_17_magdalene_street: 0.4683
+    probability: 0.8978
     source: compiled
     evidence:
-      - camrest-val-488#2
+      - camrest-val-423#2
   - rule: IF customer could_i_have_the_address_and_phone_number, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say chiquito_restaurant_bar_is_located_at_2g
     support: 6
-    probability: 0.7325
+    probability: 0.7205
     alternatives:
-      their_phone_number_is_01223_302010: 0.1227
+      their_phone_number_is_01223_302010: 0.1204
     source: compiled
     evidence:
       - camrest-test-566#1
-  - rule: IF customer could_i_have_the_address_and_phone_number, topic chiquito THEN say chiquito_restaurant_bar_is_located_at_2g
-    support: 3
-    probability: 0.7067
+  - rule: IF customer could_i_have_the_address_and_phone_number, topic curry THEN say curry_prince_is_located_at_451_newmarket_road
+    support: 5
+    probability: 0.1564
     alternatives:
-      the_postcode: 0.1046
+      the_address_for_the_missing_sock_is_finders: 0.1496
+      grafton_hotel_619_newmarket_road_fen_ditton: 0.1481
+      their_address_is_thompsons_lane_fen_ditton: 0.1273
+    source: compiled
+    evidence:
+      - camrest-test-622#2
+  - rule: IF customer could_i_have_the_address_and_phone_number, topic chiquito THEN say chiquito_restaurant_bar_is_located_at_2g
+    support: 5
+    probability: 0.7194
     source: compiled
     evidence:
       - camrest-test-566#1
@@ -9998,107 +10071,101 @@ rules:
     source: compiled
     evidence:
       - camrest-train-46#3
+      - camrest-train-98#2
       - camrest-train-238#3
-      - camrest-train-284#3
   - rule: IF customer yes_i_would_like_their_address_and_phone, after little_seoul_is_a_korean_restaurant THEN say the_address_is_regent_street_city_centre
     support: 2
-    probability: 0.9522
+    probability: 0.6473
+    alternatives:
+      little_seoul_is_located_at_108_regent_street: 0.3268
     source: compiled
     evidence:
       - camrest-train-46#3
   - rule: IF customer yes_i_would_like_their_address_and_phone, after thanh_binh_serves_vietnamese_food_and_is_located THEN say thanh_binh_s_address_is_17_magdalene_street
     support: 3
-    probability: 0.9319
+    probability: 0.918
     source: compiled
     evidence:
       - camrest-train-238#3
   - rule: IF customer yes_i_would_like_their_address_and_phone, after peking_restaurant_is_a_chinese_food_restaurant THEN say peking_restaurant_is_a_chinese_food_restaurant
     support: 2
-    probability: 0.87
+    probability: 0.8557
     source: compiled
     evidence:
       - camrest-train-284#3
+  - rule: IF customer yes_i_would_like_their_address_and_phone, after little_seoul_is_an_expensive_restaurant THEN say little_seoul_is_located_at_108_regent_street
+    support: 5
+    probability: 0.9511
+    source: compiled
+    evidence:
+      - camrest-test-579#2
   - rule: IF customer yes_i_would_like_their_address_and_phone, topic binh THEN say thanh_binh_s_address_is_17_magdalene_street
-    support: 3
-    probability: 0.4152
+    support: 4
+    probability: 0.4181
     alternatives:
-      the_address_is_15_magdalene_street_city_centre: 0.34
-      the_phone_number_is_01223_362456: 0.2199
+      the_address_is_15_magdalene_street_city_centre: 0.3437
+      the_phone_number_is_01223_362456: 0.2138
     source: compiled
     evidence:
       - camrest-train-238#3
   - rule: IF customer yes_i_would_like_their_address_and_phone, topic nirala THEN say the_golden_wok_is_located_at_191_histon
-    support: 3
-    probability: 0.2988
+    support: 4
+    probability: 0.2759
     alternatives:
-      the_phone_number_for_the_nirala_is_01223: 0.2572
-      golden_wok_is_in_the_north_area: 0.2228
-      golden_wok_s_phone_number_is_01223_350688: 0.1741
+      the_phone_number_for_the_nirala_is_01223: 0.2362
+      golden_wok_is_in_the_north_area: 0.2113
+      golden_wok_s_phone_number_is_01223_350688: 0.1595
     source: compiled
     evidence:
       - camrest-val-505#2
   - rule: IF customer i_would_like_to_know_one THEN say curry_prince_is_located_at_451_newmarket_road
     support: 4
-    probability: 0.0546
+    probability: 0.0554
     source: compiled
     evidence:
       - camrest-train-35#2
+      - camrest-train-104#1
       - camrest-train-165#1
-      - camrest-train-282#2
   - rule: IF customer i_would_like_to_know_one, after the_lucky_star_is_also_a_cheap_restaurant THEN say the_lucky_star_is_located_at_cambridge_leisure
     support: 4
-    probability: 0.9268
+    probability: 0.9186
     source: compiled
     evidence:
       - camrest-val-429#3
   - rule: IF customer i_would_like_to_know_one, topic lucky THEN say the_lucky_star_is_located_at_cambridge_leisure
     support: 3
-    probability: 0.2984
+    probability: 0.2922
     alternatives:
-      nandos_is_located_in_the_south_area_address: 0.2844
-      the_address_is_cambridge_leisure_park_clifton_2: 0.2549
-      the_phone_number_for_the_lucky_star: 0.1205
+      nandos_is_located_in_the_south_area_address: 0.2856
+      the_address_is_cambridge_leisure_park_clifton_2: 0.2517
+      the_phone_number_for_the_lucky_star: 0.1259
     source: compiled
     evidence:
       - camrest-val-429#3
-  - rule: IF customer and_also_postcode_please THEN say the_postcode
-    support: 2
-    probability: 0.5
-    alternatives:
-      their_postcode: 0.5
-    source: compiled
-    evidence:
-      - camrest-train-174#1
-      - camrest-train-224#1
-      - camrest-train-238#4
-  - rule: IF customer and_also_postcode_please, after thanh_binh_s_address_is_17_magdalene_street THEN say their_postcode
-    support: 2
-    probability: 0.8648
-    source: compiled
-    evidence:
-      - camrest-train-238#4
-  - rule: IF customer and_also_postcode_please, after the_golden_wok_is_located_at_191_histon THEN say their_postcode
-    support: 2
-    probability: 0.8403
-    source: compiled
-    evidence:
-      - camrest-train-268#3
-  - rule: IF customer european_please THEN say darrys_cookhouse_and_wine_shop
+  - rule: IF customer and_also_postcode_please THEN say their_postcode
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camrest-train-181#0
-      - camrest-val-420#2
-      - camrest-val-445#3
-  - rule: IF customer nope_that_ll_do_it_thank THEN say goodbye_2
-    support: 5
-    probability: 0.0542
+      - camrest-train-238#4
+      - camrest-train-268#3
+      - camrest-val-446#3
+  - rule: IF customer nope_that_ll_do_it_thank THEN say thank_you_for_using_our_system_good_bye
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
+      - camrest-train-0#4
       - camrest-train-122#2
-      - camrest-train-127#2
-      - camrest-train-159#2
+      - camrest-train-194#4
+  - rule: IF customer nope_that_ll_do_it_thank, after they_serve_italian_food THEN say thank_you_for_using_the_cambridge_restaurant_2
+    support: 5
+    probability: 0.5004
+    alternatives:
+      have_a_nice_day: 0.3602
+    source: compiled
+    evidence:
+      - camrest-train-0#4
   - rule: IF customer thank_you_bye_bye THEN say you_re_welcome_goodbye
     support: 2
     probability: 1.0
@@ -10172,12 +10239,20 @@ rules:
       - camrest-test-596#3
   - rule: IF customer you_too THEN say goodbye_2
     support: 3
-    probability: 0.0164
+    probability: 0.0314
     source: compiled
     evidence:
       - camrest-train-166#5
+      - camrest-train-359#4
       - camrest-train-359#7
-      - camrest-train-374#4
+  - rule: IF customer you_too, after the_phone_number_for_dojo_noodle_bar THEN say the_phone_number_for_dojo_noodle_bar
+    support: 3
+    probability: 0.7309
+    alternatives:
+      good_bye_2: 0.1263
+    source: compiled
+    evidence:
+      - camrest-train-359#4
   - rule: IF customer i_would_like_a_restaurant_that_serves_brazilian THEN say there_are_no_restaurants_matching_your_request
     support: 3
     probability: 0.0259
@@ -10186,85 +10261,69 @@ rules:
       - camrest-train-84#0
       - camrest-train-140#0
       - camrest-train-265#0
-  - rule: IF customer i_want_an_expensive_restaurant_and_serves THEN say the_cambridge_lodge_restaurant_serves_european
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camrest-train-163#0
-      - camrest-train-293#0
-      - camrest-val-466#0
   - rule: IF customer i_m_looking_for_a_moderately_priced_restaurant_2 THEN say i_am_sorry_there_is_no_restaurant_serving
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      there_are_no_restaurants_matching_your_request: 0.5
     source: compiled
     evidence:
       - camrest-train-182#0
       - camrest-train-221#0
-      - camrest-val-465#0
-  - rule: IF customer could_you_recommend_an_indian_restaurant THEN say curry_prince_is_an_indian_restaurant
-    support: 2
-    probability: 0.0463
-    source: compiled
-    evidence:
-      - camrest-train-246#0
-      - camrest-train-362#1
-      - camrest-train-379#1
-  - rule: IF customer is_there_another_one THEN say the_nirala_is_a_moderately_priced_restaurant
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camrest-train-160#2
-      - camrest-train-236#3
-      - camrest-train-242#2
+      - camrest-train-348#0
   - rule: IF customer can_i_please_have_their_address_and_phone THEN say the_phone_number_for_meghna_is_01223_727410
     support: 3
-    probability: 0.1051
+    probability: 0.1382
     source: compiled
     evidence:
-      - camrest-train-204#2
+      - camrest-train-58#0
       - camrest-train-345#1
       - camrest-val-512#1
   - rule: IF customer can_i_please_have_their_address_and_phone, after it_is_located_in_the_centre_part THEN say their_address_is_36_saint_andrews_street
     support: 4
-    probability: 0.9493
+    probability: 0.9526
     source: compiled
     evidence:
       - camrest-train-345#1
   - rule: IF customer yes_and_the_address_and_postcode_please THEN say the_postcode
-    support: 2
-    probability: 0.029
+    support: 3
+    probability: 0.0341
     source: compiled
     evidence:
+      - camrest-train-97#3
+      - camrest-train-123#2
       - camrest-train-378#1
-      - camrest-val-467#1
-      - camrest-val-537#1
+  - rule: IF customer yes_and_the_address_and_postcode_please, after there_are_three_mediterranean_restaurants THEN say the_gardenia_s_phone_number_is_01223_356354
+    support: 2
+    probability: 0.9379
+    source: compiled
+    evidence:
+      - camrest-train-97#3
   - rule: IF customer yes_and_the_address_and_postcode_please, after yes_la_tasca_is_a_nice_spanish_restaurant THEN say the_address_is_14_16_bridge_street
     support: 6
-    probability: 0.9804
+    probability: 0.9742
     source: compiled
     evidence:
       - camrest-train-378#1
   - rule: IF customer yes_and_the_address_and_postcode_please, after meghna_is_an_indian_restaurant_in_the_west THEN say the_phone_number_for_meghna_is_01223_727410
     support: 10
-    probability: 0.8769
+    probability: 0.8727
     source: compiled
     evidence:
       - camrest-val-467#1
   - rule: IF customer yes_and_the_address_and_postcode_please, after dojo_noodle_bar_is_an_asian_oriental_restaurant THEN say the_phone_number_for_dojo_noodle_bar
     support: 5
-    probability: 0.9561
+    probability: 0.9478
     source: compiled
     evidence:
       - camrest-test-594#2
   - rule: IF customer yes_and_the_address_and_postcode_please, topic chop THEN say the_phone_number_for_meghna_is_01223_727410
-    support: 2
-    probability: 0.2285
+    support: 3
+    probability: 0.2254
     alternatives:
-      their_address_is_36_saint_andrews_street: 0.1933
-      prezzo_s_address_is_21_24_northampton_road: 0.1775
-      the_address_is_3_34_saint_andrews_street: 0.1462
+      their_address_is_36_saint_andrews_street: 0.1946
+      prezzo_s_address_is_21_24_northampton_road: 0.1752
+      the_address_is_3_34_saint_andrews_street: 0.146
     source: compiled
     evidence:
       - camrest-val-467#1
@@ -10311,13 +10370,27 @@ rules:
       - camrest-train-192#5
       - camrest-test-576#5
   - rule: IF customer thank_you_for_all_your_help THEN say goodbye_2
-    support: 4
-    probability: 0.0502
+    support: 3
+    probability: 0.1075
     source: compiled
     evidence:
       - camrest-train-145#2
-      - camrest-train-243#5
       - camrest-train-379#5
+      - camrest-test-572#3
+  - rule: IF customer okay_i_think_that_does_it_thanks THEN say thank_you_goodbye_2
+    support: 3
+    probability: 0.0254
+    source: compiled
+    evidence:
+      - camrest-train-95#4
+      - camrest-train-253#1
+      - camrest-train-260#4
+  - rule: IF customer okay_i_think_that_does_it_thanks, after the_address_is_cambridge_leisure_park_clifton_2 THEN say thank_you_for_choosing_our_system_good_bye
+    support: 2
+    probability: 0.577
+    source: compiled
+    evidence:
+      - camrest-val-453#3
   - rule: IF customer any_type_of_food_will_be_fine THEN say meghna_is_an_indian_restaurant_in_the_west
     support: 2
     probability: 0.5
@@ -10326,23 +10399,23 @@ rules:
     source: compiled
     evidence:
       - camrest-train-160#1
-      - camrest-train-347#2
       - camrest-val-454#3
+      - camrest-test-585#1
   - rule: IF customer how_about_french_food THEN say cote_is_a_french_restaurant_in_the_city
-    support: 2
-    probability: 0.5
+    support: 3
+    probability: 0.6
     alternatives:
-      restaurant_two_two_serves_french_food: 0.5
+      restaurant_two_two_serves_french_food: 0.4
     source: compiled
     evidence:
       - camrest-train-47#2
       - camrest-train-137#1
-      - camrest-train-312#1
+      - camrest-train-189#1
   - rule: IF customer how_about_french_food, after i_m_sorry_there_are_no_restaurants_matching THEN say restaurant_two_two_serves_french_food
     support: 2
-    probability: 0.6643
+    probability: 0.651
     alternatives:
-      there_are_several_restaurants_in_the_east_part: 0.1825
+      there_are_several_restaurants_in_the_east_part: 0.1783
     source: compiled
     evidence:
       - camrest-train-47#2
@@ -10364,19 +10437,19 @@ rules:
       - camrest-train-223#2
   - rule: IF customer what_is_the_address_phone_number_and_type, after there_is_restaurant_alimentum_which_is_a_modern THEN say restaurant_alimentum_is_located_at_152_154_hills
     support: 5
-    probability: 0.9645
+    probability: 0.9602
     source: compiled
     evidence:
       - camrest-train-172#2
   - rule: IF customer what_is_the_address_phone_number_and_type, after the_missing_sock_is_a_cheap_restaurant THEN say the_address_for_the_missing_sock_is_finders
     support: 10
-    probability: 0.9795
+    probability: 0.9773
     source: compiled
     evidence:
       - camrest-train-384#1
-  - rule: IF customer yes_please_and_the_address THEN say thanh_binh_s_address_is_17_magdalene_street
+  - rule: IF customer yes_please_and_the_address THEN say the_phone_number_for_meghna_is_01223_727410
     support: 3
-    probability: 0.0468
+    probability: 0.0623
     source: compiled
     evidence:
       - camrest-train-43#2
@@ -10384,42 +10457,41 @@ rules:
       - camrest-train-243#4
   - rule: IF customer yes_please_and_the_address, after yu_garden_is_a_chinese_restaurant THEN say yu_garden_s_address_is_529_newmarket_road
     support: 3
-    probability: 0.9554
+    probability: 0.9524
     source: compiled
     evidence:
       - camrest-train-43#2
-  - rule: IF customer yes_please_and_the_address, after meghna_is_an_indian_restaurant_in_the_west THEN say the_phone_number_for_meghna_is_01223_727410
-    support: 10
-    probability: 0.9394
+  - rule: IF customer yes_please_and_the_address, after thanh_binh_is_a_vietnamese_restaurant THEN say thanh_binh_s_address_is_17_magdalene_street
+    support: 7
+    probability: 0.9592
     source: compiled
     evidence:
-      - camrest-train-215#2
+      - camrest-train-272#3
   - rule: IF customer yes_please_and_the_address, after the_cambridge_lodge_restaurant_serves_european THEN say the_address_is_cambridge_lodge_hotel_139
     support: 7
-    probability: 0.9594
+    probability: 0.9561
     source: compiled
     evidence:
       - camrest-val-489#3
   - rule: IF customer yes_please_and_the_address, topic hut THEN say the_address_is_cambridge_lodge_hotel_139
     support: 3
-    probability: 0.1974
+    probability: 0.1945
     alternatives:
-      pizza_hut_cherry_hinton_is_at_g4_cambridge: 0.1781
-      restaurant_alimentum_is_located_at_152_154_hills: 0.139
-      their_address_is_g4_cambridge_leisure_park: 0.1195
+      pizza_hut_cherry_hinton_is_at_g4_cambridge: 0.1753
+      restaurant_alimentum_is_located_at_152_154_hills: 0.1387
+      their_address_is_g4_cambridge_leisure_park: 0.1206
     source: compiled
     evidence:
       - camrest-val-489#3
-  - rule: IF customer yes_please_and_the_address, topic chop THEN say the_phone_number_for_meghna_is_01223_727410
+  - rule: IF customer yes_please_and_the_address, topic binh THEN say thanh_binh_s_address_is_17_magdalene_street
     support: 3
-    probability: 0.2303
+    probability: 0.4191
     alternatives:
-      their_address_is_36_saint_andrews_street: 0.1973
-      prezzo_s_address_is_21_24_northampton_road: 0.1895
-      the_address_is_3_34_saint_andrews_street: 0.1586
+      the_address_is_15_magdalene_street_city_centre: 0.3442
+      the_phone_number_is_01223_362456: 0.2126
     source: compiled
     evidence:
-      - camrest-train-215#2
+      - camrest-train-272#3
   - rule: IF customer address_please THEN say curry_prince_is_located_at_451_newmarket_road
     support: 2
     probability: 0.054
@@ -10449,38 +10521,6 @@ rules:
     source: compiled
     evidence:
       - camrest-test-573#2
-  - rule: IF customer can_i_have_the_address_and_telephone_number THEN say their_phone_number_is_01223_368786_may
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - camrest-train-180#3
-      - camrest-train-265#2
-      - camrest-train-385#2
-  - rule: IF customer can_i_have_the_address_and_telephone_number, after the_address_for_the_missing_sock_is_finders THEN say the_address_for_the_missing_sock_is_finders
-    support: 2
-    probability: 0.8439
-    source: compiled
-    evidence:
-      - camrest-train-180#3
-  - rule: IF customer can_i_have_the_address_and_telephone_number, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say chiquito_restaurant_bar_is_located_at_2g
-    support: 6
-    probability: 0.9316
-    source: compiled
-    evidence:
-      - camrest-train-385#2
-  - rule: IF customer can_i_have_the_address_and_telephone_number, after bangkok_city_serves_thai_food_in_the_centre THEN say sala_thong_is_an_expensive_restaurant_located
-    support: 4
-    probability: 0.9477
-    source: compiled
-    evidence:
-      - camrest-val-498#2
-  - rule: IF customer can_i_have_the_address_and_telephone_number, topic chiquito THEN say chiquito_restaurant_bar_is_located_at_2g
-    support: 3
-    probability: 0.7498
-    source: compiled
-    evidence:
-      - camrest-train-385#2
   - rule: IF customer yes_i_will_need_their_address_and_phone THEN say bangkok_city_is_located_in_24_green_street
     support: 3
     probability: 0.035
@@ -10536,8 +10576,8 @@ rules:
     evidence:
       - camrest-test-647#2
   - rule: IF customer yes_i_would_like_their_phone_number THEN say the_phone_number_for_the_nirala_is_01223
-    support: 2
-    probability: 0.0759
+    support: 3
+    probability: 0.0625
     source: compiled
     evidence:
       - camrest-train-28#3
@@ -10545,152 +10585,83 @@ rules:
       - camrest-val-463#3
   - rule: IF customer yes_i_would_like_their_phone_number, after the_golden_wok_is_in_the_north_part THEN say golden_wok_s_phone_number_is_01223_350688
     support: 2
-    probability: 0.9339
+    probability: 0.9303
     source: compiled
     evidence:
       - camrest-train-28#3
   - rule: IF customer yes_i_would_like_their_phone_number, after royal_spice_is_an_indian_restaurant THEN say it_s_address_is_victoria_avenue_chesterton
     support: 5
-    probability: 0.9651
+    probability: 0.9623
     source: compiled
     evidence:
       - camrest-val-406#3
   - rule: IF customer yes_i_would_like_their_phone_number, after yu_garden_is_a_chinese_restaurant THEN say their_address_is_529_newmarket_road_fen_ditton
     support: 7
-    probability: 0.9746
+    probability: 0.9721
     source: compiled
     evidence:
       - camrest-val-463#3
   - rule: IF customer yes_i_would_like_their_phone_number, after gourmet_burger_kitchen_is_a_restaurant_serving THEN say the_phone_number_is_01223_312598_and_postcode
     support: 4
-    probability: 0.9738
+    probability: 0.971
     source: compiled
     evidence:
       - camrest-test-633#2
-  - rule: IF customer what_ids_the_address_and_phone_number THEN say the_phone_number_for_the_nirala_is_01223
+  - rule: IF customer yes_i_would_like_their_phone_number, topic hut THEN say the_address_is_cambridge_lodge_hotel_139
     support: 2
-    probability: 0.0537
-    source: compiled
-    evidence:
-      - camrest-train-71#1
-      - camrest-train-404#2
-      - camrest-test-545#4
-  - rule: IF customer what_ids_the_address_and_phone_number, after the_cambridge_lodge_restaurant_serves_european THEN say the_address_is_cambridge_lodge_hotel_139
-    support: 7
-    probability: 0.9593
-    source: compiled
-    evidence:
-      - camrest-train-71#1
-  - rule: IF customer what_ids_the_address_and_phone_number, after graffiti_is_an_expensive_british_restaurant THEN say the_address_is_hotel_felix_whitehouse_lane
-    support: 5
-    probability: 0.9858
-    source: compiled
-    evidence:
-      - camrest-test-545#4
-  - rule: IF customer what_ids_the_address_and_phone_number, topic hut THEN say the_address_is_cambridge_lodge_hotel_139
-    support: 3
-    probability: 0.1975
+    probability: 0.187
     alternatives:
-      pizza_hut_cherry_hinton_is_at_g4_cambridge: 0.1795
-      restaurant_alimentum_is_located_at_152_154_hills: 0.14
-      their_address_is_g4_cambridge_leisure_park: 0.1177
+      pizza_hut_cherry_hinton_is_at_g4_cambridge: 0.1716
+      restaurant_alimentum_is_located_at_152_154_hills: 0.1321
+      their_address_is_g4_cambridge_leisure_park: 0.1128
     source: compiled
     evidence:
-      - camrest-train-71#1
-  - rule: IF unknown THEN say there_is_not_a_caribbean_restaurant
+      - camrest-test-646#2
+  - rule: IF unknown THEN say what_is_the_price_range_you_would_prefer
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - camrest-train-54#0
+      - camrest-train-45#0
+      - camrest-train-96#2
       - camrest-train-118#4
-      - camrest-train-375#2
   - rule: IF unknown, after the_cow_pizza_kitchen_and_bar THEN say the_cow_pizza_kitchen_and_bar
     support: 3
-    probability: 0.9089
+    probability: 0.8879
     source: compiled
     evidence:
       - camrest-val-442#1
-  - rule: IF unknown, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_serves_thai_food_in_the_centre
-    support: 3
-    probability: 0.8121
+  - rule: IF customer what_ids_the_address_and_phone_number, after the_cambridge_lodge_restaurant_serves_european THEN say the_address_is_cambridge_lodge_hotel_139
+    support: 7
+    probability: 0.9725
     source: compiled
     evidence:
-      - camrest-test-588#2
-  - rule: IF customer no, after curry_prince_is_located_at_451_newmarket_road THEN say thank_you_goodbye_2
-    support: 3
-    probability: 0.5227
-    alternatives:
-      thank_you_for_using_our_system_good_bye: 0.1278
-    source: compiled
-    evidence:
-      - camrest-train-8#3
-  - rule: IF customer no, after the_phone_number_is_01223_244955 THEN say thank_you_for_using_the_cambridge_restaurant_2
-    support: 6
-    probability: 0.4214
-    alternatives:
-      thank_you_goodbye_2: 0.2848
-    source: compiled
-    evidence:
-      - camrest-test-599#3
-  - rule: IF customer i_want_to_find_a_restaurant_that_serves, after there_are_no_matching_records_found THEN say which_area_would
+      - camrest-train-71#1
+  - rule: IF customer no_any_price_range_is_fine, after anatolia_is_located_at_30_bridge_street_city THEN say anatolia_is_in_the_moderate_price_range
     support: 2
-    probability: 0.4098
-    alternatives:
-      thanh_binh_is_a_vietnamese_restaurant: 0.3007
-      there_are_three_restaurants_serving_turkish_food: 0.1364
-    source: compiled
-    evidence:
-      - camrest-train-79#1
-  - rule: IF customer i_want_to_find_a_restaurant_that_serves, after there_are_three_restaurants_serving_turkish_food THEN say there_are_three_restaurants_serving_turkish_food
-    support: 2
-    probability: 0.6048
-    alternatives:
-      thank_you_for_using_our_system_good_bye: 0.1026
-    source: compiled
-    evidence:
-      - camrest-train-107#2
-  - rule: IF customer i_want_to_find_a_restaurant_that_serves, after you_re_welcome_good_bye THEN say thank_you_goodbye_2
-    support: 3
-    probability: 0.6301
-    source: compiled
-    evidence:
-      - camrest-train-267#4
-  - rule: IF customer what_part_of_town, after da_vinci_pizzeria_serves_italian_food THEN say da_vinci_pizzeria_is_in_the_north_part
-    support: 3
     probability: 0.9082
     source: compiled
     evidence:
-      - camrest-train-93#1
-  - rule: IF customer what_part_of_town, after frankie_and_bennys_is_an_expensive_italian THEN say the_address_is_cambridge_leisure_park_clifton
-    support: 5
-    probability: 0.9664
-    source: compiled
-    evidence:
-      - camrest-train-395#1
-  - rule: IF customer what_part_of_town, after do_you_have_a_preference_on_the_price THEN say the_cambridge_lodge_restaurant_is_located
+      - camrest-train-107#4
+  - rule: IF customer no_any_price_range_is_fine, after do_you_have_a_preference_on_the_price THEN say the_cambridge_lodge_restaurant_is_located
     support: 2
-    probability: 0.7795
+    probability: 0.6365
+    alternatives:
+      the_cambridge_lodge_restaurant_serves_european: 0.205
     source: compiled
     evidence:
       - camrest-val-539#1
-  - rule: IF customer what_part_of_town, after little_seoul_is_an_expensive_restaurant THEN say little_seoul_is_located_at_108_regent_street
+  - rule: IF customer do_you_have_a_phone_number, after dojo_noodle_bar_is_an_asian_oriental_restaurant THEN say the_phone_number_for_dojo_noodle_bar
     support: 5
-    probability: 0.7706
+    probability: 0.6956
     alternatives:
-      little_seoul_is_an_expensive_restaurant: 0.1972
+      does_the_price_range_matter: 0.2798
     source: compiled
     evidence:
-      - camrest-test-579#2
-  - rule: IF customer okay_i_think_that_does_it_thanks, after their_phone_number_is_01223_302010 THEN say thank_you_goodbye_2
-    support: 3
-    probability: 0.6273
-    source: compiled
-    evidence:
-      - camrest-train-95#4
+      - camrest-train-197#2
   - rule: IF customer what_kind_of_food_do_they_serve, after there_is_restaurant_alimentum_which_is_a_modern THEN say restaurant_alimentum_is_located_at_152_154_hills
     support: 5
-    probability: 0.9601
+    probability: 0.9687
     source: compiled
     evidence:
       - camrest-train-227#1
@@ -10702,13 +10673,13 @@ rules:
       - camrest-train-251#2
   - rule: IF customer can_you_tell_me_what_type_of_food, after frankie_and_bennys_is_an_expensive_italian THEN say the_address_is_cambridge_leisure_park_clifton
     support: 5
-    probability: 0.9738
+    probability: 0.9764
     source: compiled
     evidence:
       - camrest-train-285#2
   - rule: IF customer can_you_tell_me_what_type_of_food, after restaurant_alimentum_is_located_at_152_154_hills THEN say restaurant_alimentum_is_located_at_152_154_hills
     support: 2
-    probability: 0.8454
+    probability: 0.8534
     source: compiled
     evidence:
       - camrest-test-654#1
@@ -10740,25 +10711,27 @@ rules:
     source: compiled
     evidence:
       - camrest-test-561#3
-  - rule: IF customer please_provide_a_phone_number_for_one, after there_are_several_chinese_restaurants_in_town THEN say it_is_located_in_the_north_part
-    support: 2
-    probability: 0.6081
-    alternatives:
-      the_phone_number_is_01223_244955: 0.1831
+  - rule: IF customer can_i_have_the_address_and_telephone_number, after chiquito_restaurant_bar_is_a_mexican_restaurant THEN say chiquito_restaurant_bar_is_located_at_2g
+    support: 6
+    probability: 0.9443
     source: compiled
     evidence:
-      - camrest-train-387#3
-  - rule: IF customer that_sounds_good_thank, after the_gardenia_is_located_at_2_rose_crescent THEN say good_bye_2
+      - camrest-train-385#2
+  - rule: IF customer i_don_t_care_either_one_is_fine, after there_are_three_moderately_priced_restaurants THEN say curry_prince_is_an_indian_restaurant
     support: 2
-    probability: 0.5915
-    alternatives:
-      you_re_welcome_good_bye: 0.1893
+    probability: 0.8907
     source: compiled
     evidence:
-      - camrest-test-564#2
+      - camrest-val-447#1
+  - rule: IF customer is_there_another_one, after pizza_hut_cherry_hinton_is_in_the_south THEN say there_is_restaurant_alimentum_which_is_a_modern
+    support: 2
+    probability: 0.8769
+    source: compiled
+    evidence:
+      - camrest-test-552#1
   - rule: IF customer can_you_find_me_a_corsica_restaurant, after cote_is_a_french_restaurant_in_the_city THEN say restaurant_two_two_serves_french_food
     support: 3
-    probability: 0.8968
+    probability: 0.9028
     source: compiled
     evidence:
       - camrest-test-571#1

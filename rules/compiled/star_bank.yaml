@@ -37,6 +37,7 @@ compiled:
     rules: smoothed
     after_rules: true
     after_choice: product
+    count_as: heard
     answer_families: true
     family_distance: 0.3
     topic_rule_check: true
@@ -54,7 +55,7 @@ compiled:
     customer_clustered: 0.8638
     agent_clustered: 0.9796
     topics: 3
-    rules: 421
+    rules: 457
 matcher:
   threshold: 0.2
   keyword_weight: 0.5
@@ -1217,13 +1218,6 @@ actions:
       - Sure, my account number is 93418043810.
       - Jane Doe and my account number is 351531510
       - Katarina Miller and my account number is 351531510.
-  i_remember_now_my_pin_is_either_1596:
-    role: customer
-    says: I remember now my pin is either 1596 or 9431
-    size: 8
-    examples:
-      - I remember now my pin is either 1596 or 9431
-      - I remember now. My pin is 3100
   i_don_t_understand:
     role: customer
     says: I don't understand
@@ -1660,18 +1654,6 @@ actions:
       - I need it to authenticate your account.
       - to authenticate your account
       - I need that to authenticate your account.
-  may_i_have_your_full_name_account_number:
-    role: agent
-    says: May I have your full name, account number and PIN please?
-    size: 15
-    examples:
-      - May I have your full name, account number and PIN please?
-      - May I have your full name, account number and PIN?
-      - Hello, may I have your full name, account number and PIN?
-      - May I have your account number and PIN, please?
-      - May I have your full name, your account number and your PIN please?
-      - Hello, Can I have your full name, account number, and PIN?
-      - May I have your account number and PIN number, please?
   can_i_get_your_full_name_account_number:
     role: agent
     says: Can I get your full name, account number and PIN please?
@@ -1717,6 +1699,12 @@ actions:
     size: 10
     examples:
       - I'm sorry, I cannot do more without more information.
+  what_is_your_pin_number:
+    role: agent
+    says: What is your PIN number?
+    size: 9
+    examples:
+      - What is your PIN number?
   i_am_the_customer_service_ai:
     role: agent
     says: I am the customer service AI of the international banking system, i can issue fraud reports.
@@ -1745,10 +1733,22 @@ actions:
     examples:
       - You're welcome. Goodbye.
       - You're welcome.
+  please_end_the_chat:
+    role: agent
+    says: Please end the chat.
+    size: 6
+    examples:
+      - Please end the chat.
   you_too:
     role: agent
     says: You too.
     size: 6
+  i_used_to_collect_stamps_would:
+    role: agent
+    says: I used to collect stamps. Would you like to file the fraud report?
+    size: 5
+    examples:
+      - I used to collect stamps. Would you like to file the fraud report?
   wait:
     role: agent
     says: ''
@@ -1763,8 +1763,10 @@ topics:
       - i_m_sorry_i_m_only_able
       - i_m_sorry_i_cannot_do_more_without
       - have_a_good_day
+      - i_used_to_collect_stamps_would
       - you_re_welcome_goodbye
       - you_too
+      - please_end_the_chat
       - '3941'
       - ok_can_you_confirm_the_report_was_submitted
       - i_hate_banks
@@ -1865,7 +1867,9 @@ topics:
       - i_m_sorry_i_m_only_able
       - i_m_sorry_i_cannot_do_more_without
       - you_re_welcome_goodbye
+      - please_end_the_chat
       - you_too
+      - i_used_to_collect_stamps_would
   pet:
     actions:
       - my_mother_s_maiden_name_is_cooper
@@ -1909,6 +1913,7 @@ topics:
       - could_i_get_your_full_name_please
       - hello_how_can_i_help
       - full_name_account_number_and_pin
+      - what_is_your_pin_number
       - can_i_get_your_full_name_account_number
       - katarina_miller
       - '85731890'
@@ -2012,159 +2017,205 @@ topics:
       - i_need_it_to_authenticate_your_account
       - can_i_get_your_full_name_account_number
       - i_need_information_to_verify_your_identity
+      - what_is_your_pin_number
       - i_am_the_customer_service_ai
       - you_stated_you_lost_your_debit_card
       - can_you_try_to_remember_your_birthday
 rules:
   - rule: IF customer i_can_t_remember THEN say could_you_provide_your_date_of_birth_please
     support: 24
-    probability: 0.3582
+    probability: 0.3333
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.2836
+      i_am_sorry_but_i_cannot_authenticate: 0.25
     source: compiled
     evidence:
       - star-601#3
       - star-648#2
-      - star-718#2
+      - star-680#5
   - rule: IF customer i_can_t_remember, after what_was_your_mother_s_maiden_name THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 32
-    probability: 0.3697
+    support: 30
+    probability: 0.3828
     alternatives:
-      and_what_was_the_name_of_the_pet: 0.227
-      could_you_provide_your_date_of_birth_please: 0.1496
+      and_what_was_the_name_of_the_pet: 0.2545
+      could_you_provide_your_date_of_birth_please: 0.1332
     source: compiled
     evidence:
       - star-648#2
+      - star-680#5
       - star-1311#5
-      - star-1931#4
   - rule: IF customer i_can_t_remember, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 82
-    probability: 0.52
+    support: 83
+    probability: 0.4871
     alternatives:
-      what_was_your_mother_s_maiden_name: 0.1202
-      is_there_anything_else_that_i_can: 0.1028
+      what_was_your_mother_s_maiden_name: 0.1415
     source: compiled
     evidence:
       - star-749#4
       - star-864#3
       - star-1045#3
-  - rule: IF customer i_can_t_remember, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
-    support: 116
-    probability: 0.6444
+  - rule: IF customer i_can_t_remember, after and_what_was_the_name_of_the_pet THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 39
+    probability: 0.4456
     alternatives:
-      you_too: 0.1184
+      your_report_has_been_successfully_submitted: 0.1431
+      could_you_provide_your_date_of_birth_please: 0.1241
+      and_what_was_the_name_of_the_pet: 0.1107
+    source: compiled
+    evidence:
+      - star-815#5
+      - star-3717#2
+      - star-3843#3
+  - rule: IF customer i_can_t_remember, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 115
+    probability: 0.58
+    alternatives:
+      thank_you_and_goodbye: 0.2101
     source: compiled
     evidence:
       - star-825#5
-      - star-3069#5
-  - rule: IF customer i_can_t_remember, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 43
-    probability: 0.4131
+      - star-890#5
+      - star-1276#5
+  - rule: IF customer i_can_t_remember, after date_of_birth_and_answer_to_your_security THEN say what_was_your_mother_s_maiden_name
+    support: 8
+    probability: 0.2121
     alternatives:
-      what_was_your_mother_s_maiden_name: 0.1209
-      could_you_provide_your_date_of_birth_please: 0.1125
-      i_am_sorry_i_don_t_quite_understand: 0.1041
+      could_you_provide_your_date_of_birth_please: 0.1768
+      i_am_sorry_but_i_cannot_authenticate: 0.1258
+      could_you_provide_a_detailed_fraud_report_now: 0.118
     source: compiled
     evidence:
-      - star-1397#6
-      - star-2385#4
-      - star-2583#4
-  - rule: IF customer i_can_t_remember, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 140
-    probability: 0.4194
-    alternatives:
-      i_m_sorry_i_cannot_do_more_without: 0.1358
-      could_you_provide_your_date_of_birth_please: 0.1092
-    source: compiled
-    evidence:
-      - star-3346#5
-  - rule: IF customer i_can_t_remember, after and_what_was_the_name_of_the_pet THEN say i_am_sorry_but_i_cannot_authenticate
+      - star-1336#5
+      - star-2509#5
+  - rule: IF customer i_can_t_remember, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
     support: 40
-    probability: 0.48
+    probability: 0.2895
     alternatives:
-      your_report_has_been_successfully_submitted: 0.1706
-      could_you_provide_your_date_of_birth_please: 0.1265
+      i_am_sorry_but_i_cannot_authenticate: 0.1757
+      is_there_anything_else_that_i_can: 0.1697
+      could_you_provide_your_date_of_birth_please: 0.1637
     source: compiled
     evidence:
-      - star-3717#2
-      - star-3843#3
-  - rule: IF customer thank THEN say thank_you_and_goodbye
-    support: 39
-    probability: 0.629
+      - star-1342#6
+  - rule: IF customer i_can_t_remember, after may_i_have_your_date_of_birth THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 23
+    probability: 0.4798
     alternatives:
-      is_there_anything_else_that_i_can: 0.3387
+      could_you_provide_your_date_of_birth_please: 0.3319
+    source: compiled
+    evidence:
+      - star-3439#9
+  - rule: IF customer i_can_t_remember, topic closing THEN say thank_you_and_goodbye
+    support: 7
+    probability: 0.2338
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2146
+      your_report_has_been_successfully_submitted: 0.1916
+      you_re_welcome_goodbye: 0.1376
+    source: compiled
+    evidence:
+      - star-825#5
+      - star-828#5
+      - star-890#5
+  - rule: IF customer thank THEN say thank_you_and_goodbye
+    support: 29
+    probability: 0.5088
+    alternatives:
+      is_there_anything_else_that_i_can: 0.4035
     source: compiled
     evidence:
       - star-591#6
-      - star-614#7
-      - star-664#7
-  - rule: IF customer thank, after your_current_balance_is_660_in_credit THEN say is_there_anything_else_that_i_can
-    support: 39
-    probability: 0.5756
+      - star-681#6
+      - star-725#4
+  - rule: IF customer thank, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 122
+    probability: 0.4734
     alternatives:
-      thank_you_and_goodbye: 0.4211
+      thank_you_and_goodbye: 0.44
     source: compiled
     evidence:
-      - star-1980#6
+      - star-591#6
+      - star-681#6
+      - star-986#5
+  - rule: IF customer thank, after i_am_sorry_but_i_cannot_authenticate THEN say is_there_anything_else_that_i_can
+    support: 48
+    probability: 0.535
+    alternatives:
+      thank_you_and_goodbye: 0.2677
+    source: compiled
+    evidence:
+      - star-725#4
+      - star-3150#8
+      - star-4360#7
+  - rule: IF customer thank, after i_am_sorry_i_don_t_quite_understand THEN say is_there_anything_else_that_i_can
+    support: 44
+    probability: 0.4214
+    alternatives:
+      thank_you_and_goodbye: 0.3618
+      i_am_sorry_i_don_t_quite_understand: 0.1905
+    source: compiled
+    evidence:
+      - star-1179#5
+      - star-4249#7
+  - rule: IF customer thank, after your_current_balance_is_660_in_credit THEN say is_there_anything_else_that_i_can
+    support: 40
+    probability: 0.6846
+    alternatives:
+      thank_you_and_goodbye: 0.3095
+    source: compiled
+    evidence:
       - star-2134#6
       - star-2183#5
+      - star-2953#6
   - rule: IF customer i_lost_my_debit_card_and_before THEN say could_i_get_your_full_name_please
-    support: 29
-    probability: 0.5273
+    support: 23
+    probability: 0.5897
     alternatives:
-      your_report_has_been_successfully_submitted: 0.2
-      can_you_tell_me_your_account_number_please: 0.1091
+      your_report_has_been_successfully_submitted: 0.2308
+      can_you_tell_me_your_account_number_please: 0.1282
     source: compiled
     evidence:
       - star-579#5
       - star-607#0
-      - star-677#5
-  - rule: IF customer i_lost_my_debit_card_and_before, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
-    support: 112
-    probability: 0.3348
-    alternatives:
-      your_report_has_been_successfully_submitted: 0.3043
-      i_am_sorry_i_don_t_quite_understand: 0.1876
-    source: compiled
-    evidence:
-      - star-579#5
-      - star-1086#5
-      - star-3154#10
+      - star-713#0
   - rule: IF customer i_lost_my_debit_card_and_before, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
     support: 75
-    probability: 0.6487
-    source: compiled
-    evidence:
-      - star-677#5
-      - star-923#5
-      - star-991#5
-  - rule: IF customer i_lost_my_debit_card_and_before, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
-    support: 39
-    probability: 0.3691
+    probability: 0.6844
     alternatives:
-      you_stated_you_lost_your_debit_card: 0.1558
-      your_report_has_been_successfully_submitted: 0.1127
+      can_you_tell_me_your_account_number_please: 0.104
     source: compiled
     evidence:
-      - star-1179#7
+      - star-1363#6
+      - star-1840#4
+      - star-3212#6
+  - rule: IF customer i_lost_my_debit_card_and_before, after can_you_tell_me_your_account_number_please THEN say right_and_your_pin_as_well_please
+    support: 151
+    probability: 0.3618
+    alternatives:
+      could_i_get_your_full_name_please: 0.3372
+      could_you_provide_your_date_of_birth_please: 0.137
+    source: compiled
+    evidence:
+      - star-4873#3
   - rule: IF customer tyler_jones THEN say can_you_tell_me_your_account_number_please
     support: 46
-    probability: 0.7931
+    probability: 0.7419
     source: compiled
     evidence:
       - star-614#1
-      - star-648#1
       - star-680#1
+      - star-736#1
   - rule: IF customer tyler_jones, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
     support: 87
-    probability: 0.8723
+    probability: 0.8759
     source: compiled
     evidence:
       - star-1331#8
       - star-1429#6
   - rule: IF customer john_smith THEN say can_you_tell_me_your_account_number_please
     support: 39
-    probability: 0.7222
+    probability: 0.78
+    alternatives:
+      right_and_your_pin_as_well_please: 0.1
     source: compiled
     evidence:
       - star-677#1
@@ -2172,23 +2223,17 @@ rules:
       - star-801#1
   - rule: IF customer john_smith, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
     support: 85
-    probability: 0.8076
+    probability: 0.8862
     source: compiled
     evidence:
       - star-1262#5
       - star-1805#6
       - star-2577#4
-  - rule: IF customer john_smith, after can_you_tell_me_your_account_number_please THEN say right_and_your_pin_as_well_please
-    support: 155
-    probability: 0.696
-    source: compiled
-    evidence:
-      - star-2600#3
   - rule: IF customer hello THEN say hello_how_can_i_help
-    support: 48
-    probability: 0.8276
+    support: 47
+    probability: 0.8545
     alternatives:
-      wait: 0.1034
+      wait: 0.1091
     source: compiled
     evidence:
       - star-591#0
@@ -2196,257 +2241,257 @@ rules:
       - star-757#0
   - rule: IF customer hello, after could_you_provide_your_date_of_birth_please THEN say could_you_provide_your_date_of_birth_please
     support: 45
-    probability: 0.3093
+    probability: 0.2852
     alternatives:
-      what_was_your_mother_s_maiden_name: 0.1344
-      i_am_sorry_but_i_cannot_authenticate: 0.1244
+      i_am_sorry_i_don_t_quite_understand: 0.1277
+      what_was_your_mother_s_maiden_name: 0.1195
+      i_am_sorry_but_i_cannot_authenticate: 0.1107
     source: compiled
     evidence:
       - star-1430#3
   - rule: IF customer jane_doe THEN say can_you_tell_me_your_account_number_please
     support: 42
-    probability: 0.7636
+    probability: 0.8077
     alternatives:
-      right_and_your_pin_as_well_please: 0.1636
+      right_and_your_pin_as_well_please: 0.1538
     source: compiled
     evidence:
       - star-591#2
       - star-607#1
       - star-649#2
   - rule: IF customer bye THEN say thank_you_and_goodbye
-    support: 48
-    probability: 0.96
+    support: 44
+    probability: 0.9565
     source: compiled
     evidence:
-      - star-601#8
       - star-713#7
       - star-725#9
+      - star-756#7
   - rule: IF customer brian_white THEN say can_you_tell_me_your_account_number_please
-    support: 43
-    probability: 0.8269
+    support: 44
+    probability: 0.8627
     source: compiled
     evidence:
       - star-851#1
       - star-885#1
       - star-1041#1
   - rule: IF customer i_don_t_know_what THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 15
-    probability: 0.3409
+    support: 17
+    probability: 0.3269
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2045
-      thank_you_and_goodbye: 0.1818
+      could_you_provide_your_date_of_birth_please: 0.1731
+      i_am_sorry_i_don_t_quite_understand: 0.1538
     source: compiled
     evidence:
       - star-607#3
       - star-607#6
       - star-607#8
-  - rule: IF customer i_don_t_know_what, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 147
-    probability: 0.6948
+  - rule: IF customer i_don_t_know_what, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
+    support: 120
+    probability: 0.3534
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1538
+      right_and_your_pin_as_well_please: 0.2943
+      i_am_sorry_but_i_cannot_authenticate: 0.1736
     source: compiled
     evidence:
-      - star-851#5
-      - star-948#8
-      - star-1076#6
+      - star-1045#7
+      - star-1500#2
+      - star-2449#6
   - rule: IF customer i_don_t_know_what, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
     support: 95
-    probability: 0.6243
+    probability: 0.6323
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.1285
+      i_am_sorry_but_i_cannot_authenticate: 0.1423
     source: compiled
     evidence:
       - star-1129#4
       - star-1161#3
-      - star-4368#4
+      - star-4550#3
   - rule: IF customer i_don_t_know_what, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
-    support: 40
-    probability: 0.3082
+    support: 43
+    probability: 0.5711
     alternatives:
-      thank_you_and_goodbye: 0.222
-      i_am_sorry_but_i_cannot_authenticate: 0.1663
-      is_there_anything_else_that_i_can: 0.1537
+      i_am_sorry_but_i_cannot_authenticate: 0.1172
+      is_there_anything_else_that_i_can: 0.1153
     source: compiled
     evidence:
       - star-1275#5
-      - star-4467#4
-  - rule: IF customer i_don_t_know_what, after can_you_tell_me_your_account_number_please THEN say right_and_your_pin_as_well_please
-    support: 153
-    probability: 0.4209
+      - star-1494#7
+      - star-2000#5
+  - rule: IF customer i_don_t_know_what, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
+    support: 74
+    probability: 0.4381
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.337
-      i_am_sorry_but_i_cannot_authenticate: 0.159
+      i_am_sorry_but_i_cannot_authenticate: 0.2126
+      i_am_sorry_i_don_t_quite_understand: 0.1507
     source: compiled
     evidence:
-      - star-1500#2
-      - star-2449#6
-      - star-3492#2
+      - star-2907#5
   - rule: IF customer i_don_t_know_what, after thank_you_and_goodbye THEN say thank_you_and_goodbye
-    support: 104
-    probability: 0.7879
+    support: 103
+    probability: 0.4546
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.1001
+      have_a_good_day: 0.2434
+      i_am_sorry_but_i_cannot_authenticate: 0.1154
     source: compiled
     evidence:
       - star-3492#7
-      - star-3538#7
-      - star-4273#7
+      - star-4818#7
   - rule: IF customer i_don_t_know_what, after your_report_has_been_successfully_submitted THEN say thank_you_and_goodbye
-    support: 97
-    probability: 0.5205
+    support: 94
+    probability: 0.3214
     alternatives:
-      is_there_anything_else_that_i_can: 0.3074
-      i_am_sorry_i_don_t_quite_understand: 0.1084
+      i_am_sorry_i_don_t_quite_understand: 0.3172
+      is_there_anything_else_that_i_can: 0.2604
     source: compiled
     evidence:
+      - star-4288#3
       - star-4695#5
   - rule: IF customer i_don_t_know_what, topic closing THEN say thank_you_and_goodbye
-    support: 9
-    probability: 0.2929
+    support: 7
+    probability: 0.2554
     alternatives:
-      is_there_anything_else_that_i_can: 0.2292
-      you_re_welcome_goodbye: 0.1534
-      have_a_good_day: 0.1501
+      is_there_anything_else_that_i_can: 0.2085
+      your_report_has_been_successfully_submitted: 0.143
+      you_re_welcome_goodbye: 0.1375
     source: compiled
     evidence:
       - star-607#8
-      - star-948#8
       - star-1076#6
+      - star-1235#3
   - rule: IF customer sarah_brown THEN say can_you_tell_me_your_account_number_please
-    support: 39
-    probability: 0.8298
+    support: 40
+    probability: 0.8696
     source: compiled
     evidence:
       - star-815#2
       - star-986#1
       - star-1004#1
   - rule: IF customer i_don_t_remember THEN say could_you_provide_your_date_of_birth_please
-    support: 16
-    probability: 0.381
+    support: 19
+    probability: 0.4222
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.3095
-      what_was_your_mother_s_maiden_name: 0.119
+      i_am_sorry_but_i_cannot_authenticate: 0.2444
+      what_was_your_mother_s_maiden_name: 0.1556
     source: compiled
     evidence:
       - star-646#3
+      - star-677#2
       - star-725#8
-      - star-938#3
   - rule: IF customer i_don_t_remember, after and_what_was_the_name_of_the_pet THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 32
-    probability: 0.5029
+    support: 29
+    probability: 0.4736
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.1065
+      could_you_provide_a_detailed_fraud_report_now: 0.1316
+      could_you_provide_your_date_of_birth_please: 0.1034
     source: compiled
     evidence:
       - star-646#3
+      - star-913#6
       - star-1787#3
-      - star-2810#7
   - rule: IF customer i_don_t_remember, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 81
-    probability: 0.504
+    support: 80
+    probability: 0.4119
     alternatives:
-      what_was_your_mother_s_maiden_name: 0.2058
-      could_you_provide_your_date_of_birth_please: 0.1359
+      what_was_your_mother_s_maiden_name: 0.3337
+      could_you_provide_your_date_of_birth_please: 0.1454
     source: compiled
     evidence:
-      - star-1107#8
       - star-1772#4
-      - star-2112#4
-  - rule: IF customer i_don_t_remember, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 140
-    probability: 0.6146
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1806
-    source: compiled
-    evidence:
-      - star-1511#8
-      - star-3943#6
-  - rule: IF customer i_don_t_remember, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 36
-    probability: 0.5033
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1844
-      could_you_provide_your_date_of_birth_please: 0.1144
-    source: compiled
-    evidence:
-      - star-2137#3
-      - star-3160#4
-      - star-3186#7
+      - star-2137#2
+      - star-2155#6
   - rule: IF customer i_don_t_remember, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
     support: 87
-    probability: 0.5238
+    probability: 0.5167
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.2394
-      could_you_provide_your_date_of_birth_please: 0.112
+      i_am_sorry_but_i_cannot_authenticate: 0.2
+      could_you_provide_your_date_of_birth_please: 0.1301
     source: compiled
     evidence:
       - star-3052#8
+  - rule: IF customer i_don_t_remember, after thank_you_and_goodbye THEN say thank_you_and_goodbye
+    support: 99
+    probability: 0.4438
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.2425
+      i_am_sorry_i_don_t_quite_understand: 0.1232
+    source: compiled
+    evidence:
+      - star-3538#7
   - rule: IF customer katarina_miller THEN say can_you_tell_me_your_account_number_please
-    support: 34
-    probability: 0.8293
+    support: 35
+    probability: 0.8333
     source: compiled
     evidence:
       - star-579#1
       - star-601#2
       - star-681#1
   - rule: IF customer somebody_has_transferred_500_from_my_account THEN say could_i_get_your_full_name_please
-    support: 23
-    probability: 0.6765
+    support: 17
+    probability: 0.7083
     alternatives:
-      your_report_has_been_successfully_submitted: 0.2353
+      your_report_has_been_successfully_submitted: 0.2917
     source: compiled
     evidence:
-      - star-680#7
+      - star-806#1
       - star-808#1
       - star-821#0
   - rule: IF customer somebody_has_transferred_500_from_my_account, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
     support: 73
-    probability: 0.7751
+    probability: 0.8183
     alternatives:
-      could_i_get_your_full_name_please: 0.1021
+      could_i_get_your_full_name_please: 0.1052
     source: compiled
     evidence:
       - star-821#5
       - star-913#8
       - star-1000#5
   - rule: IF customer thanks THEN say thank_you_and_goodbye
-    support: 20
-    probability: 0.5405
+    support: 19
+    probability: 0.5588
     alternatives:
-      is_there_anything_else_that_i_can: 0.4054
+      is_there_anything_else_that_i_can: 0.4412
     source: compiled
     evidence:
       - star-618#7
       - star-648#8
-      - star-664#6
-  - rule: IF customer thanks, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
-    support: 117
-    probability: 0.5877
+      - star-664#7
+  - rule: IF customer thanks, after i_am_sorry_but_i_cannot_authenticate THEN say is_there_anything_else_that_i_can
+    support: 41
+    probability: 0.5448
     alternatives:
-      thank_you_and_goodbye: 0.3302
+      thank_you_and_goodbye: 0.4105
     source: compiled
     evidence:
-      - star-664#6
-      - star-718#4
+      - star-732#7
+      - star-1931#8
+  - rule: IF customer thanks, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 115
+    probability: 0.6656
+    alternatives:
+      thank_you_and_goodbye: 0.292
+    source: compiled
+    evidence:
       - star-821#6
+      - star-864#6
+      - star-913#9
   - rule: IF customer thanks, after your_current_balance_is_660_in_credit THEN say is_there_anything_else_that_i_can
     support: 36
-    probability: 0.5813
+    probability: 0.5479
     alternatives:
-      thank_you_and_goodbye: 0.4167
+      thank_you_and_goodbye: 0.4507
     source: compiled
     evidence:
+      - star-1980#6
       - star-2294#4
       - star-2343#4
-      - star-3829#3
   - rule: IF customer my_mother_s_maiden_name_is_cooper THEN say and_what_was_the_name_of_the_pet
-    support: 13
-    probability: 0.4062
+    support: 11
+    probability: 0.3929
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.25
-      your_report_has_been_successfully_submitted: 0.1562
-      i_am_sorry_but_i_cannot_authenticate: 0.125
+      could_you_provide_your_date_of_birth_please: 0.2857
+      i_am_sorry_but_i_cannot_authenticate: 0.1429
+      your_report_has_been_successfully_submitted: 0.1071
     source: compiled
     evidence:
       - star-646#2
@@ -2454,86 +2499,74 @@ rules:
       - star-784#2
   - rule: IF customer my_mother_s_maiden_name_is_cooper, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
     support: 96
-    probability: 0.4977
+    probability: 0.5329
     alternatives:
-      and_what_was_the_name_of_the_pet: 0.2615
-      your_report_has_been_successfully_submitted: 0.1035
+      and_what_was_the_name_of_the_pet: 0.2473
     source: compiled
     evidence:
       - star-664#3
       - star-2610#3
-  - rule: IF customer my_mother_s_maiden_name_is_cooper, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
-    support: 77
-    probability: 0.8719
-    source: compiled
-    evidence:
-      - star-1019#5
-  - rule: IF customer my_mother_s_maiden_name_is_cooper, after may_i_have_your_date_of_birth THEN say may_i_have_your_date_of_birth
-    support: 5
-    probability: 0.3337
+  - rule: IF customer my_mother_s_maiden_name_is_cooper, after may_i_have_your_date_of_birth THEN say could_you_provide_your_date_of_birth_please
+    support: 12
+    probability: 0.3395
     alternatives:
-      and_what_was_the_name_of_the_pet: 0.264
-      could_you_provide_your_date_of_birth_please: 0.2302
-      i_am_sorry_but_i_cannot_authenticate: 0.1209
+      may_i_have_your_date_of_birth: 0.3005
+      and_what_was_the_name_of_the_pet: 0.2112
+      i_am_sorry_but_i_cannot_authenticate: 0.1101
     source: compiled
     evidence:
       - star-1069#2
       - star-1285#2
-      - star-3727#2
-  - rule: IF customer my_mother_s_maiden_name_is_cooper, after and_what_was_the_name_of_the_pet THEN say your_report_has_been_successfully_submitted
-    support: 34
-    probability: 0.3323
-    alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.2239
-      and_what_was_the_name_of_the_pet: 0.1807
-      your_current_balance_is_660_in_credit: 0.1235
-    source: compiled
-    evidence:
-      - star-1129#8
-      - star-2135#3
-      - star-3265#1
+      - star-3439#3
   - rule: IF customer my_mother_s_maiden_name_is_cooper, after could_i_get_your_full_name_please THEN say could_you_provide_your_date_of_birth_please
-    support: 49
-    probability: 0.5678
+    support: 50
+    probability: 0.5933
     alternatives:
-      and_what_was_the_name_of_the_pet: 0.1644
-      can_you_tell_me_your_account_number_please: 0.1497
+      can_you_tell_me_your_account_number_please: 0.1817
     source: compiled
     evidence:
       - star-2135#1
-      - star-3749#1
-      - star-3843#1
+  - rule: IF customer my_mother_s_maiden_name_is_cooper, after and_what_was_the_name_of_the_pet THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 25
+    probability: 0.2645
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.2221
+      and_what_was_the_name_of_the_pet: 0.1891
+      your_current_balance_is_660_in_credit: 0.1522
+    source: compiled
+    evidence:
+      - star-2135#3
+      - star-3265#1
   - rule: IF customer my_mother_s_maiden_name_is_cooper, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_but_i_cannot_authenticate
     support: 28
-    probability: 0.348
+    probability: 0.37
     alternatives:
-      and_what_was_the_name_of_the_pet: 0.1438
-      your_report_has_been_successfully_submitted: 0.135
-      could_you_provide_your_date_of_birth_please: 0.1347
+      could_you_provide_your_date_of_birth_please: 0.1462
+      and_what_was_the_name_of_the_pet: 0.1325
     source: compiled
     evidence:
       - star-4831#3
   - rule: IF customer there_has_been_suspicious_behavior_on_my_account THEN say could_i_get_your_full_name_please
-    support: 22
-    probability: 0.6667
+    support: 17
+    probability: 0.6296
     alternatives:
-      your_report_has_been_successfully_submitted: 0.2121
-      can_you_tell_me_your_account_number_please: 0.1212
+      your_report_has_been_successfully_submitted: 0.2593
+      can_you_tell_me_your_account_number_please: 0.1111
     source: compiled
     evidence:
-      - star-614#0
       - star-718#1
       - star-741#0
+      - star-757#1
   - rule: IF customer there_has_been_suspicious_behavior_on_my_account, after could_i_get_your_full_name_please THEN say can_you_tell_me_your_account_number_please
-    support: 252
-    probability: 0.924
+    support: 251
+    probability: 0.9068
     source: compiled
     evidence:
       - star-718#1
       - star-3351#1
   - rule: IF customer there_has_been_suspicious_behavior_on_my_account, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
     support: 74
-    probability: 0.8265
+    probability: 0.8429
     source: compiled
     evidence:
       - star-1036#7
@@ -2541,353 +2574,403 @@ rules:
       - star-3436#1
   - rule: IF customer there_has_been_suspicious_behavior_on_my_account, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
     support: 112
-    probability: 0.5264
+    probability: 0.5291
     alternatives:
-      your_report_has_been_successfully_submitted: 0.334
+      your_report_has_been_successfully_submitted: 0.336
     source: compiled
     evidence:
       - star-2264#5
   - rule: IF customer goodbye THEN say thank_you_and_goodbye
-    support: 28
-    probability: 0.9333
+    support: 30
+    probability: 0.9375
     source: compiled
     evidence:
       - star-618#6
       - star-618#8
       - star-719#8
   - rule: IF customer i_need_to_file_a_fraud_report THEN say could_i_get_your_full_name_please
-    support: 16
-    probability: 0.64
+    support: 17
+    probability: 0.6071
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.16
-      is_there_anything_else_that_i_can: 0.12
+      i_am_sorry_i_don_t_quite_understand: 0.1071
+      is_there_anything_else_that_i_can: 0.1071
+      your_report_has_been_successfully_submitted: 0.1071
     source: compiled
     evidence:
       - star-677#0
+      - star-725#1
       - star-749#0
-      - star-756#1
-  - rule: IF customer i_need_to_file_a_fraud_report, after i_am_sorry_i_don_t_quite_understand THEN say is_there_anything_else_that_i_can
-    support: 22
-    probability: 0.2999
+  - rule: IF customer i_need_to_file_a_fraud_report, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 38
+    probability: 0.353
     alternatives:
-      you_stated_you_lost_your_debit_card: 0.1654
-      i_am_sorry_i_don_t_quite_understand: 0.1639
-      could_you_provide_a_detailed_fraud_report_now: 0.1281
+      is_there_anything_else_that_i_can: 0.1927
+      you_stated_you_lost_your_debit_card: 0.1281
+      your_report_has_been_successfully_submitted: 0.1216
     source: compiled
     evidence:
-      - star-1076#5
+      - star-1176#5
       - star-1268#4
       - star-1447#7
-  - rule: IF customer i_need_to_file_a_fraud_report, after could_you_provide_a_detailed_fraud_report_now THEN say could_you_provide_a_detailed_fraud_report_now
-    support: 10
-    probability: 0.4188
+  - rule: IF customer i_need_to_file_a_fraud_report, topic closing THEN say your_report_has_been_successfully_submitted
+    support: 8
+    probability: 0.5218
     alternatives:
-      could_i_get_your_full_name_please: 0.2552
-      your_report_has_been_successfully_submitted: 0.1304
+      is_there_anything_else_that_i_can: 0.3157
+      i_am_sorry_i_don_t_quite_understand: 0.1156
     source: compiled
     evidence:
-      - star-3557#6
+      - star-1111#7
+      - star-1268#4
+      - star-1447#4
   - rule: IF customer i_lost_my_debit_card_and_someone_withdrew THEN say could_i_get_your_full_name_please
-    support: 22
-    probability: 0.8462
+    support: 21
+    probability: 0.6774
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.129
     source: compiled
     evidence:
-      - star-885#0
-      - star-1064#0
-      - star-1129#1
+      - star-923#5
+      - star-991#5
+      - star-1060#1
   - rule: IF customer i_lost_my_debit_card_and_someone_withdrew, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
     support: 73
-    probability: 0.5336
+    probability: 0.675
     alternatives:
-      could_i_get_your_full_name_please: 0.2516
+      could_i_get_your_full_name_please: 0.1649
     source: compiled
     evidence:
+      - star-923#5
+      - star-991#5
       - star-1215#5
-      - star-1804#1
-      - star-4411#3
-  - rule: IF customer i_lost_my_debit_card_and_someone_withdrew, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_i_don_t_quite_understand
-    support: 26
-    probability: 0.3271
+  - rule: IF customer i_lost_my_debit_card_and_someone_withdrew, after could_i_get_your_full_name_please THEN say can_you_tell_me_your_account_number_please
+    support: 251
+    probability: 0.7025
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.1946
-      your_report_has_been_successfully_submitted: 0.1522
+      full_name_account_number_and_pin: 0.1069
     source: compiled
     evidence:
-      - star-3884#5
+      - star-1060#1
+  - rule: IF customer i_lost_my_debit_card_and_someone_withdrew, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 38
+    probability: 0.4151
+    alternatives:
+      can_i_get_your_full_name_account_number: 0.1183
+      could_i_get_your_full_name_please: 0.1011
+    source: compiled
+    evidence:
+      - star-2126#4
   - rule: IF customer i_forgot THEN say could_you_provide_your_date_of_birth_please
-    support: 15
-    probability: 0.6
+    support: 16
+    probability: 0.6154
     alternatives:
-      right_and_your_pin_as_well_please: 0.16
-      could_i_get_your_full_name_please: 0.12
-      what_was_your_mother_s_maiden_name: 0.12
+      right_and_your_pin_as_well_please: 0.1538
+      could_i_get_your_full_name_please: 0.1154
+      what_was_your_mother_s_maiden_name: 0.1154
     source: compiled
     evidence:
-      - star-649#3
       - star-713#3
       - star-725#7
-  - rule: IF customer i_forgot, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
-    support: 85
-    probability: 0.4921
-    alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2602
-    source: compiled
-    evidence:
-      - star-3367#5
+      - star-736#3
   - rule: IF customer someone_transferred_500_from_my_account THEN say could_i_get_your_full_name_please
-    support: 14
-    probability: 0.5385
+    support: 20
+    probability: 0.6452
     alternatives:
-      your_report_has_been_successfully_submitted: 0.1538
+      your_report_has_been_successfully_submitted: 0.1613
     source: compiled
     evidence:
       - star-776#0
       - star-913#2
-      - star-948#0
-  - rule: IF customer someone_transferred_500_from_my_account, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
-    support: 112
-    probability: 0.5997
+      - star-986#0
+  - rule: IF customer someone_transferred_500_from_my_account, after your_report_has_been_successfully_submitted THEN say your_report_has_been_successfully_submitted
+    support: 24
+    probability: 0.4331
     alternatives:
-      your_report_has_been_successfully_submitted: 0.1898
-      i_am_sorry_i_don_t_quite_understand: 0.1329
+      i_am_sorry_i_don_t_quite_understand: 0.2314
+      is_there_anything_else_that_i_can: 0.1483
+      thank_you_and_goodbye: 0.1198
     source: compiled
     evidence:
-      - star-1285#5
       - star-1342#5
-      - star-1537#6
+      - star-2100#4
+  - rule: IF customer someone_transferred_500_from_my_account, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
+    support: 74
+    probability: 0.8185
+    source: compiled
+    evidence:
+      - star-2186#9
+      - star-3695#6
+      - star-4189#10
   - rule: IF customer someone_transferred_500_from_my_account, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_but_i_cannot_authenticate
     support: 26
-    probability: 0.309
+    probability: 0.3423
     alternatives:
-      is_there_anything_else_that_i_can: 0.2177
-      your_report_has_been_successfully_submitted: 0.1752
-      i_am_sorry_i_don_t_quite_understand: 0.1488
+      your_report_has_been_successfully_submitted: 0.2476
+      i_am_sorry_i_don_t_quite_understand: 0.1715
     source: compiled
     evidence:
       - star-2420#3
-  - rule: IF customer someone_transferred_500_from_my_account, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
-    support: 74
-    probability: 0.8015
-    source: compiled
-    evidence:
-      - star-3695#6
-      - star-4189#10
-      - star-4586#5
   - rule: IF customer someone_transferred_500_from_my_account, topic closing THEN say your_report_has_been_successfully_submitted
-    support: 8
-    probability: 0.6292
+    support: 10
+    probability: 0.8866
     alternatives:
-      is_there_anything_else_that_i_can: 0.281
+      i_am_sorry_i_don_t_quite_understand: 0.1134
     source: compiled
     evidence:
-      - star-1285#5
       - star-1342#5
-      - star-1537#6
+      - star-2100#4
+      - star-2186#9
   - rule: IF customer why_are_you_contacting THEN say i_am_sorry_i_don_t_quite_understand
-    support: 8
-    probability: 0.381
+    support: 12
+    probability: 0.375
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.2857
-      is_there_anything_else_that_i_can: 0.1429
+      i_am_sorry_but_i_cannot_authenticate: 0.1875
+      could_you_provide_your_date_of_birth_please: 0.125
     source: compiled
     evidence:
       - star-601#4
+      - star-601#7
       - star-648#4
-      - star-704#6
   - rule: IF customer why_are_you_contacting, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 76
-    probability: 0.5248
+    support: 77
+    probability: 0.3333
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1583
+      i_am_sorry_i_don_t_quite_understand: 0.2488
+      i_need_information_to_verify_your_identity: 0.2422
     source: compiled
     evidence:
       - star-601#4
-      - star-851#3
-      - star-2505#3
-  - rule: IF customer why_are_you_contacting, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
-    support: 114
-    probability: 0.4558
+      - star-1291#3
+      - star-2000#3
+  - rule: IF customer why_are_you_contacting, after thank_you_and_goodbye THEN say please_end_the_chat
+    support: 3
+    probability: 0.2736
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.3144
-      thank_you_and_goodbye: 0.114
+      thank_you_and_goodbye: 0.2175
+      i_am_sorry_i_don_t_quite_understand: 0.1798
+      i_used_to_collect_stamps_would: 0.1558
     source: compiled
     evidence:
-      - star-704#6
-      - star-784#5
-      - star-2062#5
-  - rule: IF customer why_are_you_contacting, after can_you_tell_me_your_account_number_please THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 17
-    probability: 0.2721
-    alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2242
-      i_am_sorry_i_don_t_quite_understand: 0.1528
-      right_and_your_pin_as_well_please: 0.1052
-    source: compiled
-    evidence:
-      - star-725#3
-      - star-1331#3
+      - star-601#7
+      - star-2147#6
+      - star-2445#8
   - rule: IF customer why_are_you_contacting, after what_was_your_mother_s_maiden_name THEN say i_am_sorry_but_i_cannot_authenticate
     support: 21
-    probability: 0.4321
+    probability: 0.3777
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.2084
+      i_am_sorry_i_don_t_quite_understand: 0.3505
     source: compiled
     evidence:
       - star-776#4
-  - rule: IF customer why_are_you_contacting, after thank_you_and_goodbye THEN say thank_you_and_goodbye
-    support: 100
-    probability: 0.5293
+      - star-4203#4
+  - rule: IF customer why_are_you_contacting, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
+    support: 92
+    probability: 0.4578
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.2439
-      i_am_sorry_but_i_cannot_authenticate: 0.105
+      i_am_sorry_i_don_t_quite_understand: 0.2917
+      i_am_sorry_but_i_cannot_authenticate: 0.1032
     source: compiled
     evidence:
-      - star-3492#6
+      - star-3196#3
+      - star-3492#3
+      - star-4273#3
+  - rule: IF customer why_are_you_contacting, topic closing THEN say thank_you_and_goodbye
+    support: 4
+    probability: 0.2536
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2197
+      i_am_sorry_i_don_t_quite_understand: 0.1546
+      you_re_welcome_goodbye: 0.1434
+    source: compiled
+    evidence:
+      - star-601#7
+      - star-648#4
+      - star-1452#4
   - rule: IF customer i_am_93_years_old_and_i_forget THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 9
-    probability: 0.3913
+    support: 12
+    probability: 0.3077
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2609
-      i_am_sorry_i_don_t_quite_understand: 0.1304
-      what_was_your_mother_s_maiden_name: 0.1304
+      could_you_provide_your_date_of_birth_please: 0.2308
+      what_was_your_mother_s_maiden_name: 0.1282
+      i_am_sorry_i_don_t_quite_understand: 0.1026
     source: compiled
     evidence:
-      - star-618#3
+      - star-579#3
       - star-648#3
       - star-719#4
-  - rule: IF customer i_am_93_years_old_and_i_forget, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
-    support: 116
-    probability: 0.5928
+  - rule: IF customer i_am_93_years_old_and_i_forget, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
+    support: 95
+    probability: 0.5695
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.2053
+      what_was_your_mother_s_maiden_name: 0.1753
+    source: compiled
+    evidence:
+      - star-579#3
+      - star-2647#3
+      - star-3117#3
+  - rule: IF customer i_am_93_years_old_and_i_forget, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
+    support: 119
+    probability: 0.4859
+    alternatives:
+      right_and_your_pin_as_well_please: 0.2633
     source: compiled
     evidence:
       - star-741#3
       - star-1804#4
-      - star-3445#4
+      - star-4520#2
+  - rule: IF customer i_am_93_years_old_and_i_forget, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
+    support: 74
+    probability: 0.5145
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.1843
+    source: compiled
+    evidence:
+      - star-1394#5
+  - rule: IF customer i_am_93_years_old_and_i_forget, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
+    support: 87
+    probability: 0.3756
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.2246
+    source: compiled
+    evidence:
+      - star-1429#4
+      - star-2603#3
+      - star-3154#11
+  - rule: IF customer i_am_93_years_old_and_i_forget, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 140
+    probability: 0.3852
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2481
+      i_m_sorry_i_cannot_do_more_without: 0.1217
+    source: compiled
+    evidence:
+      - star-1492#6
+  - rule: IF customer i_am_93_years_old_and_i_forget, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 113
+    probability: 0.489
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1838
+      thank_you_and_goodbye: 0.1074
+    source: compiled
+    evidence:
+      - star-2130#5
   - rule: IF customer i_need_help THEN say could_i_get_your_full_name_please
-    support: 8
-    probability: 0.3333
+    support: 10
+    probability: 0.4167
     alternatives:
       hello_how_can_i_help: 0.1667
       i_am_sorry_i_don_t_quite_understand: 0.125
       is_there_anything_else_that_i_can: 0.125
     source: compiled
     evidence:
+      - star-771#5
       - star-802#6
-      - star-1060#0
-      - star-1214#1
+      - star-885#0
   - rule: IF customer i_need_help, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_i_don_t_quite_understand
     support: 26
-    probability: 0.3908
+    probability: 0.3525
     alternatives:
-      is_there_anything_else_that_i_can: 0.1526
-      i_am_sorry_but_i_cannot_authenticate: 0.1266
+      is_there_anything_else_that_i_can: 0.1996
+      i_am_sorry_but_i_cannot_authenticate: 0.1142
     source: compiled
     evidence:
       - star-802#6
       - star-1311#6
-      - star-2028#3
-  - rule: IF customer i_need_help, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 141
-    probability: 0.5433
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1824
-      hello_how_can_i_help: 0.1032
-    source: compiled
-    evidence:
-      - star-2126#7
-  - rule: IF customer i_need_help, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
-    support: 114
-    probability: 0.5306
-    alternatives:
-      your_report_has_been_successfully_submitted: 0.1987
-      thank_you_and_goodbye: 0.1365
-      i_am_sorry_i_don_t_quite_understand: 0.1117
-    source: compiled
-    evidence:
-      - star-2693#5
-      - star-4021#5
-      - star-4831#6
+      - star-1500#8
   - rule: IF customer i_need_help, after i_m_sorry_i_cannot_do_more_without THEN say unfortunately_i_cannot_find_your_account
     support: 2
-    probability: 0.6768
+    probability: 0.6732
     source: compiled
     evidence:
       - star-3083#6
-  - rule: IF customer i_need_help, topic closing THEN say thank_you_and_goodbye
-    support: 4
-    probability: 0.2606
+  - rule: IF customer i_need_help, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 114
+    probability: 0.5837
     alternatives:
-      is_there_anything_else_that_i_can: 0.2307
-      you_re_welcome_goodbye: 0.1499
-      have_a_good_day: 0.1339
+      thank_you_and_goodbye: 0.1505
+      i_am_sorry_i_don_t_quite_understand: 0.1232
+      your_report_has_been_successfully_submitted: 0.1124
     source: compiled
     evidence:
-      - star-1311#7
-      - star-1390#8
-      - star-2126#7
-  - rule: IF customer charlie THEN say your_current_balance_is_660_in_credit
-    support: 5
-    probability: 0.1923
+      - star-4831#5
+      - star-4831#6
+  - rule: IF customer i_need_help, topic closing THEN say thank_you_and_goodbye
+    support: 4
+    probability: 0.2692
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.1538
-      what_was_your_mother_s_maiden_name: 0.1538
-      your_report_has_been_successfully_submitted: 0.1538
+      is_there_anything_else_that_i_can: 0.2385
+      you_re_welcome_goodbye: 0.1551
+      have_a_good_day: 0.1384
+    source: compiled
+    evidence:
+      - star-1500#8
+      - star-2574#6
+      - star-3083#6
+  - rule: IF customer charlie THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 5
+    probability: 0.2273
+    alternatives:
+      your_current_balance_is_660_in_credit: 0.2273
+      your_report_has_been_successfully_submitted: 0.1818
+      could_you_provide_a_detailed_fraud_report_now: 0.1364
     source: compiled
     evidence:
       - star-749#6
       - star-808#6
-      - star-1772#7
-  - rule: IF customer charlie, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 28
-    probability: 0.3364
+      - star-1176#3
+  - rule: IF customer charlie, after and_what_was_the_name_of_the_pet THEN say your_current_balance_is_660_in_credit
+    support: 23
+    probability: 0.3513
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1332
-      what_was_your_mother_s_maiden_name: 0.1237
-      your_report_has_been_successfully_submitted: 0.1111
+      i_am_sorry_but_i_cannot_authenticate: 0.1614
+      could_you_provide_a_detailed_fraud_report_now: 0.1589
+      your_report_has_been_successfully_submitted: 0.1507
     source: compiled
     evidence:
-      - star-1772#7
-      - star-2385#2
-      - star-4560#5
+      - star-749#6
+      - star-808#6
+      - star-1840#3
   - rule: IF customer charlie, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
     support: 85
-    probability: 0.3862
+    probability: 0.3947
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.1442
-      could_you_provide_your_date_of_birth_please: 0.1281
+      i_am_sorry_but_i_cannot_authenticate: 0.2662
     source: compiled
     evidence:
+      - star-1176#3
       - star-3054#8
-      - star-4383#6
   - rule: IF customer i_want_to_report_fraud_on_my_account THEN say could_i_get_your_full_name_please
-    support: 18
-    probability: 0.8571
-    alternatives:
-      can_you_tell_me_your_account_number_please: 0.1429
+    support: 21
+    probability: 0.6
     source: compiled
     evidence:
+      - star-601#5
       - star-618#0
-      - star-732#0
-      - star-747#0
-  - rule: IF customer i_want_to_report_fraud_on_my_account, after i_am_sorry_i_don_t_quite_understand THEN say thank_you_and_goodbye
-    support: 40
-    probability: 0.313
+      - star-680#7
+  - rule: IF customer i_want_to_report_fraud_on_my_account, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 76
+    probability: 0.4488
     alternatives:
-      can_you_tell_me_your_account_number_please: 0.2
-      could_i_get_your_full_name_please: 0.1233
+      could_you_provide_your_date_of_birth_please: 0.1751
     source: compiled
     evidence:
-      - star-3325#7
-      - star-3503#5
-  - rule: IF customer there_have_been_frequent_money_transfers_of_10 THEN say could_i_get_your_full_name_please
-    support: 8
-    probability: 0.4
+      - star-1035#3
+      - star-4068#4
+  - rule: IF customer i_want_to_report_fraud_on_my_account, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 113
+    probability: 0.6718
     alternatives:
-      your_report_has_been_successfully_submitted: 0.35
-      can_you_tell_me_your_account_number_please: 0.15
-      could_you_provide_a_detailed_fraud_report_now: 0.1
+      thank_you_and_goodbye: 0.152
+    source: compiled
+    evidence:
+      - star-1497#5
+      - star-2577#8
+  - rule: IF customer there_have_been_frequent_money_transfers_of_10 THEN say could_i_get_your_full_name_please
+    support: 11
+    probability: 0.4231
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.3846
+      can_you_tell_me_your_account_number_please: 0.1154
     source: compiled
     evidence:
       - star-649#1
@@ -2895,250 +2978,315 @@ rules:
       - star-938#5
   - rule: IF customer there_have_been_frequent_money_transfers_of_10, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
     support: 73
-    probability: 0.7274
+    probability: 0.7839
     source: compiled
     evidence:
       - star-757#5
       - star-938#5
-      - star-1199#5
+      - star-1298#6
   - rule: IF customer there_have_been_frequent_money_transfers_of_10, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
     support: 112
-    probability: 0.524
+    probability: 0.4673
     alternatives:
-      your_report_has_been_successfully_submitted: 0.3321
+      your_report_has_been_successfully_submitted: 0.4053
     source: compiled
     evidence:
       - star-3653#6
   - rule: IF customer there_have_been_frequent_money_transfers_of_10, after can_you_tell_me_your_account_number_please THEN say right_and_your_pin_as_well_please
     support: 151
-    probability: 0.4671
+    probability: 0.4372
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1903
-      could_i_get_your_full_name_please: 0.1696
+      could_i_get_your_full_name_please: 0.2111
+      could_you_provide_your_date_of_birth_please: 0.1752
     source: compiled
     evidence:
       - star-4068#2
   - rule: IF customer i_lost_my_debit_card_and_someone_took THEN say could_i_get_your_full_name_please
-    support: 16
-    probability: 0.7273
+    support: 22
+    probability: 0.7333
     alternatives:
-      your_report_has_been_successfully_submitted: 0.1818
+      your_report_has_been_successfully_submitted: 0.1333
     source: compiled
     evidence:
       - star-825#0
       - star-890#1
-      - star-1111#0
+      - star-1045#5
   - rule: IF customer i_lost_my_debit_card_and_someone_took, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
     support: 73
-    probability: 0.7957
+    probability: 0.7029
+    alternatives:
+      could_i_get_your_full_name_please: 0.11
     source: compiled
     evidence:
+      - star-1045#5
       - star-1503#8
       - star-3328#4
-      - star-3943#4
+  - rule: IF customer i_lost_my_debit_card_and_someone_took, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 113
+    probability: 0.6721
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.1506
+    source: compiled
+    evidence:
+      - star-1086#5
+  - rule: IF customer i_lost_my_debit_card_and_someone_took, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_i_don_t_quite_understand
+    support: 26
+    probability: 0.2474
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2289
+      your_report_has_been_successfully_submitted: 0.1842
+      i_am_sorry_but_i_cannot_authenticate: 0.1289
+    source: compiled
+    evidence:
+      - star-2170#8
   - rule: IF customer thank_you_so_much THEN say thank_you_and_goodbye
     support: 14
-    probability: 0.56
+    probability: 0.5385
     alternatives:
-      is_there_anything_else_that_i_can: 0.44
+      is_there_anything_else_that_i_can: 0.4615
     source: compiled
     evidence:
       - star-815#8
+      - star-851#7
       - star-1185#10
-      - star-1199#6
-  - rule: IF customer thank_you_so_much, after date_of_birth_and_answer_to_your_security THEN say is_there_anything_else_that_i_can
-    support: 11
-    probability: 0.48
-    alternatives:
-      thank_you_and_goodbye: 0.2974
-    source: compiled
-    evidence:
-      - star-1320#8
   - rule: IF customer thank_you_so_much, after your_current_balance_is_660_in_credit THEN say is_there_anything_else_that_i_can
     support: 31
-    probability: 0.7204
+    probability: 0.7558
     alternatives:
-      thank_you_and_goodbye: 0.2773
+      thank_you_and_goodbye: 0.2416
     source: compiled
     evidence:
       - star-2102#2
+      - star-4658#7
       - star-4844#7
   - rule: IF customer no THEN say thank_you_and_goodbye
-    support: 12
-    probability: 0.6316
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1579
-      could_you_provide_your_date_of_birth_please: 0.1053
-      i_am_sorry_but_i_cannot_authenticate: 0.1053
+    support: 15
+    probability: 0.6522
     source: compiled
     evidence:
       - star-649#0
+      - star-649#5
       - star-756#6
-      - star-757#7
   - rule: IF customer no, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
     support: 113
-    probability: 0.4595
+    probability: 0.4373
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1443
-      right_and_your_pin_as_well_please: 0.107
+      i_am_sorry_but_i_cannot_authenticate: 0.149
+      right_and_your_pin_as_well_please: 0.1007
     source: compiled
     evidence:
-      - star-1420#8
       - star-1805#3
+      - star-2572#6
   - rule: IF customer no, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
     support: 75
-    probability: 0.3278
+    probability: 0.2896
     alternatives:
-      what_was_your_mother_s_maiden_name: 0.2517
-      i_am_sorry_i_don_t_quite_understand: 0.1714
+      what_was_your_mother_s_maiden_name: 0.2235
+      could_you_provide_a_detailed_fraud_report_now: 0.1166
+      and_what_was_the_name_of_the_pet: 0.1095
     source: compiled
     evidence:
-      - star-2147#3
-      - star-2953#3
-      - star-4665#4
+      - star-3538#3
+      - star-3863#3
+      - star-4257#3
   - rule: IF customer no, topic opening THEN say could_you_provide_your_date_of_birth_please
     support: 4
-    probability: 0.1905
+    probability: 0.1772
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.1601
-      what_was_your_mother_s_maiden_name: 0.1409
-      could_i_get_your_full_name_please: 0.101
+      i_am_sorry_but_i_cannot_authenticate: 0.1438
+      what_was_your_mother_s_maiden_name: 0.1306
+      could_i_get_your_full_name_please: 0.1175
     source: compiled
     evidence:
       - star-649#0
-      - star-1420#8
       - star-1805#3
+      - star-2000#4
   - rule: IF customer nemo THEN say your_current_balance_is_660_in_credit
     support: 5
-    probability: 0.2381
+    probability: 0.25
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.1905
-      could_you_provide_your_date_of_birth_please: 0.1429
-      i_am_sorry_but_i_cannot_authenticate: 0.1429
+      could_you_provide_a_detailed_fraud_report_now: 0.2
+      could_you_provide_your_date_of_birth_please: 0.15
+      i_am_sorry_but_i_cannot_authenticate: 0.15
     source: compiled
     evidence:
       - star-1384#6
       - star-1503#7
       - star-1801#6
+  - rule: IF customer nemo, after what_was_your_mother_s_maiden_name THEN say what_was_your_mother_s_maiden_name
+    support: 9
+    probability: 0.167
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.1605
+      could_you_provide_a_detailed_fraud_report_now: 0.1577
+      could_you_provide_your_date_of_birth_please: 0.1483
+    source: compiled
+    evidence:
+      - star-1801#6
+      - star-3525#3
   - rule: IF customer nemo, after may_i_have_your_date_of_birth THEN say may_i_have_your_date_of_birth
     support: 4
-    probability: 0.3473
+    probability: 0.3396
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.1815
-      your_current_balance_is_660_in_credit: 0.1555
-      could_you_provide_your_date_of_birth_please: 0.1243
+      i_am_sorry_but_i_cannot_authenticate: 0.176
+      your_current_balance_is_660_in_credit: 0.1508
+      could_you_provide_your_date_of_birth_please: 0.1205
     source: compiled
     evidence:
       - star-2491#6
-  - rule: IF customer nemo, after date_of_birth_and_answer_to_your_security THEN say date_of_birth_and_answer_to_your_security
-    support: 3
-    probability: 0.3306
+  - rule: IF customer nemo, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
+    support: 82
+    probability: 0.3478
     alternatives:
-      your_current_balance_is_660_in_credit: 0.2535
-      could_you_provide_a_detailed_fraud_report_now: 0.1734
+      i_am_sorry_but_i_cannot_authenticate: 0.2087
+      could_you_provide_your_date_of_birth_please: 0.1564
+      could_you_provide_a_detailed_fraud_report_now: 0.1077
     source: compiled
     evidence:
-      - star-4324#5
+      - star-3524#3
+      - star-3525#4
   - rule: IF customer hello_someone_has_transferred_500 THEN say could_i_get_your_full_name_please
-    support: 16
-    probability: 0.7619
+    support: 11
+    probability: 0.7857
     alternatives:
-      your_report_has_been_successfully_submitted: 0.1429
+      your_report_has_been_successfully_submitted: 0.2143
     source: compiled
     evidence:
-      - star-725#1
       - star-784#0
+      - star-1190#6
       - star-1268#5
   - rule: IF customer hello_someone_has_transferred_500, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
     support: 73
-    probability: 0.7999
-    alternatives:
-      could_i_get_your_full_name_please: 0.1361
+    probability: 0.8089
     source: compiled
     evidence:
+      - star-1190#6
       - star-1785#7
       - star-2098#4
-      - star-2186#9
   - rule: IF customer i_forgot_my_account_number THEN say could_you_provide_your_date_of_birth_please
-    support: 15
-    probability: 0.8824
-    alternatives:
-      could_i_get_your_full_name_please: 0.1176
+    support: 19
+    probability: 0.9048
     source: compiled
     evidence:
       - star-719#1
       - star-732#1
-      - star-808#3
+      - star-741#5
+  - rule: IF customer i_forgot_my_account_number, after hello_how_can_i_help THEN say could_i_get_your_full_name_please
+    support: 55
+    probability: 0.6586
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1201
+    source: compiled
+    evidence:
+      - star-2987#1
+  - rule: IF customer i_forgot_my_account_number, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 140
+    probability: 0.6777
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1553
+    source: compiled
+    evidence:
+      - star-3525#8
   - rule: IF customer 68318931 THEN say right_and_your_pin_as_well_please
-    support: 20
+    support: 19
     probability: 1.0
     source: compiled
     evidence:
       - star-736#2
-      - star-1111#1
       - star-1172#2
+      - star-1199#2
   - rule: IF customer what_am_i_doing_on_this_chat THEN say could_you_provide_your_date_of_birth_please
-    support: 4
+    support: 6
+    probability: 0.1765
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1471
+      is_there_anything_else_that_i_can: 0.1176
+      thank_you_and_goodbye: 0.1176
+    source: compiled
+    evidence:
+      - star-618#4
+      - star-741#7
+      - star-851#4
+  - rule: IF customer what_am_i_doing_on_this_chat, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_i_don_t_quite_understand
+    support: 18
+    probability: 0.191
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.1466
+      what_was_your_mother_s_maiden_name: 0.1346
+      could_you_provide_your_date_of_birth_please: 0.1125
+    source: compiled
+    evidence:
+      - star-618#4
+      - star-948#4
+      - star-1110#3
+  - rule: IF customer what_am_i_doing_on_this_chat, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_i_don_t_quite_understand
+    support: 30
+    probability: 0.173
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1416
+      is_there_anything_else_that_i_can: 0.1311
+      i_need_it_to_authenticate_your_account: 0.1273
+    source: compiled
+    evidence:
+      - star-741#7
+      - star-851#4
+      - star-1410#6
+  - rule: IF customer what_am_i_doing_on_this_chat, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 143
+    probability: 0.5734
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.183
+      your_report_has_been_successfully_submitted: 0.1139
+    source: compiled
+    evidence:
+      - star-2135#6
+      - star-3346#5
+  - rule: IF customer what_am_i_doing_on_this_chat, after thank_you_and_goodbye THEN say thank_you_and_goodbye
+    support: 102
+    probability: 0.679
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.119
+    source: compiled
+    evidence:
+      - star-2306#6
+  - rule: IF customer what_am_i_doing_on_this_chat, after may_i_have_your_date_of_birth THEN say may_i_have_your_date_of_birth
+    support: 6
+    probability: 0.5616
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1444
+      i_am_sorry_but_i_cannot_authenticate: 0.1141
+    source: compiled
+    evidence:
+      - star-2491#3
+  - rule: IF customer what_am_i_doing_on_this_chat, topic closing THEN say thank_you_and_goodbye
+    support: 6
     probability: 0.2667
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.2
-      and_what_was_the_name_of_the_pet: 0.1333
-      could_i_get_your_full_name_please: 0.1333
+      is_there_anything_else_that_i_can: 0.2281
+      you_re_welcome_goodbye: 0.1495
+      have_a_good_day: 0.137
     source: compiled
     evidence:
-      - star-885#5
-      - star-982#3
-      - star-1044#4
-  - rule: IF customer what_am_i_doing_on_this_chat, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
-    support: 81
-    probability: 0.2401
-    alternatives:
-      i_need_information_to_verify_your_identity: 0.1661
-      i_am_sorry_i_don_t_quite_understand: 0.1186
-      and_what_was_the_name_of_the_pet: 0.1107
-    source: compiled
-    evidence:
-      - star-1216#3
-      - star-1275#3
-      - star-2548#3
-  - rule: IF customer what_am_i_doing_on_this_chat, topic closing THEN say your_report_has_been_successfully_submitted
-    support: 3
-    probability: 0.3276
-    alternatives:
-      is_there_anything_else_that_i_can: 0.1993
-      thank_you_and_goodbye: 0.1891
-      i_am_sorry_i_don_t_quite_understand: 0.1602
-    source: compiled
-    evidence:
-      - star-885#5
-      - star-982#3
-      - star-1044#4
+      - star-618#4
+      - star-741#7
+      - star-851#4
   - rule: IF customer poppy THEN say could_you_provide_your_date_of_birth_please
-    support: 4
-    probability: 0.1905
+    support: 5
+    probability: 0.2381
     alternatives:
       what_was_your_mother_s_maiden_name: 0.1905
       your_current_balance_is_660_in_credit: 0.1905
-      your_report_has_been_successfully_submitted: 0.1905
+      could_you_provide_a_detailed_fraud_report_now: 0.1429
     source: compiled
     evidence:
-      - star-649#7
       - star-815#4
       - star-1110#6
-  - rule: IF customer poppy, after thank_you_and_goodbye THEN say your_report_has_been_successfully_submitted
-    support: 13
-    probability: 0.4228
-    alternatives:
-      thank_you_and_goodbye: 0.3002
-      could_you_provide_a_detailed_fraud_report_now: 0.1275
-    source: compiled
-    evidence:
-      - star-649#7
+      - star-1266#2
   - rule: IF customer poppy, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
     support: 85
-    probability: 0.6037
+    probability: 0.6089
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1234
+      could_you_provide_your_date_of_birth_please: 0.1343
     source: compiled
     evidence:
       - star-815#4
@@ -3146,168 +3294,199 @@ rules:
       - star-4114#4
   - rule: IF customer poppy, after and_what_was_the_name_of_the_pet THEN say your_current_balance_is_660_in_credit
     support: 23
-    probability: 0.3686
+    probability: 0.374
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.2003
-      your_report_has_been_successfully_submitted: 0.1884
-      what_was_your_mother_s_maiden_name: 0.163
+      could_you_provide_a_detailed_fraud_report_now: 0.2024
+      your_report_has_been_successfully_submitted: 0.1754
+      what_was_your_mother_s_maiden_name: 0.164
     source: compiled
     evidence:
       - star-1110#6
       - star-1266#2
       - star-1320#6
-  - rule: IF customer poppy, after could_i_get_your_full_name_please THEN say can_you_tell_me_your_account_number_please
-    support: 250
-    probability: 0.5123
-    alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2106
-      your_current_balance_is_660_in_credit: 0.1072
-    source: compiled
-    evidence:
-      - star-3186#1
   - rule: IF customer poppy, after i_need_it_to_authenticate_your_account THEN say what_was_your_mother_s_maiden_name
     support: 5
-    probability: 0.3959
+    probability: 0.4027
     alternatives:
-      your_report_has_been_successfully_submitted: 0.1966
-      could_you_provide_your_date_of_birth_please: 0.1649
-      and_what_was_the_name_of_the_pet: 0.1021
+      could_you_provide_your_date_of_birth_please: 0.2057
+      your_report_has_been_successfully_submitted: 0.1555
+      and_what_was_the_name_of_the_pet: 0.1044
     source: compiled
     evidence:
       - star-3243#4
-  - rule: IF customer poppy, topic closing THEN say your_report_has_been_successfully_submitted
-    support: 8
-    probability: 0.9113
-    source: compiled
-    evidence:
-      - star-649#7
-      - star-1320#6
-      - star-1429#7
   - rule: IF customer i_need_to_check_my_bank_balance THEN say could_i_get_your_full_name_please
-    support: 14
-    probability: 0.7
+    support: 15
+    probability: 0.6
     alternatives:
-      can_you_tell_me_your_account_number_please: 0.1
-      full_name_account_number_and_pin: 0.1
-      may_i_have_your_full_name_account_number: 0.1
+      can_you_tell_me_your_account_number_please: 0.12
+      is_there_anything_else_that_i_can: 0.12
     source: compiled
     evidence:
-      - star-1331#0
-      - star-1830#0
-      - star-2183#1
-  - rule: IF customer i_forgot_2 THEN say could_you_provide_your_date_of_birth_please
-    support: 12
-    probability: 0.7059
+      - star-991#0
+      - star-1076#7
+      - star-1216#4
+  - rule: IF customer i_need_to_check_my_bank_balance, after i_am_sorry_i_don_t_quite_understand THEN say is_there_anything_else_that_i_can
+    support: 24
+    probability: 0.3857
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.1765
-      thank_you_and_goodbye: 0.1176
+      i_am_sorry_i_don_t_quite_understand: 0.2509
+    source: compiled
+    evidence:
+      - star-1076#7
+  - rule: IF customer i_need_to_check_my_bank_balance, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 114
+    probability: 0.8343
+    source: compiled
+    evidence:
+      - star-2135#5
+  - rule: IF customer i_need_to_check_my_bank_balance, topic closing THEN say is_there_anything_else_that_i_can
+    support: 3
+    probability: 0.2696
+    alternatives:
+      thank_you_and_goodbye: 0.2616
+      your_report_has_been_successfully_submitted: 0.2446
+      you_re_welcome_goodbye: 0.1691
+    source: compiled
+    evidence:
+      - star-1076#7
+      - star-1216#4
+      - star-2135#5
+  - rule: IF customer i_forgot_2 THEN say could_you_provide_your_date_of_birth_please
+    support: 10
+    probability: 0.5556
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.1667
+      thank_you_and_goodbye: 0.1667
+      what_was_your_mother_s_maiden_name: 0.1111
     source: compiled
     evidence:
       - star-607#2
-      - star-784#1
       - star-1000#3
-  - rule: IF customer i_forgot_2, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
-    support: 38
-    probability: 0.292
+      - star-1216#2
+  - rule: IF customer i_forgot_2, after i_am_sorry_i_don_t_quite_understand THEN say thank_you_and_goodbye
+    support: 42
+    probability: 0.2828
     alternatives:
-      thank_you_and_goodbye: 0.2499
-      could_you_provide_your_date_of_birth_please: 0.2303
+      i_am_sorry_i_don_t_quite_understand: 0.2653
+      could_you_provide_your_date_of_birth_please: 0.1687
     source: compiled
     evidence:
       - star-1494#8
       - star-1787#6
-  - rule: IF customer i_forgot_2, after what_was_your_mother_s_maiden_name THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 18
-    probability: 0.2863
-    alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2802
-      unfortunately_i_cannot_find_your_account: 0.1255
-    source: compiled
-    evidence:
-      - star-1772#6
   - rule: IF customer i_forgot_2, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
     support: 76
-    probability: 0.3257
+    probability: 0.3131
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.3007
-      what_was_your_mother_s_maiden_name: 0.1175
+      could_you_provide_your_date_of_birth_please: 0.2396
+      what_was_your_mother_s_maiden_name: 0.2012
     source: compiled
     evidence:
       - star-3186#6
       - star-3196#5
   - rule: IF customer i_forgot_2, topic closing THEN say thank_you_and_goodbye
-    support: 2
-    probability: 0.3266
+    support: 3
+    probability: 0.3179
     alternatives:
-      your_report_has_been_successfully_submitted: 0.2571
-      is_there_anything_else_that_i_can: 0.2513
+      is_there_anything_else_that_i_can: 0.2388
+      your_report_has_been_successfully_submitted: 0.1669
+      have_a_good_day: 0.1628
     source: compiled
     evidence:
       - star-1787#6
       - star-2548#7
       - star-3196#5
   - rule: IF customer i_m_sorry_i_do_not_remember THEN say could_you_provide_your_date_of_birth_please
-    support: 6
-    probability: 0.4
+    support: 8
+    probability: 0.2581
     alternatives:
-      and_what_was_the_name_of_the_pet: 0.2
-      i_am_sorry_but_i_cannot_authenticate: 0.1333
-      i_am_sorry_i_don_t_quite_understand: 0.1333
+      and_what_was_the_name_of_the_pet: 0.129
+      i_am_sorry_but_i_cannot_authenticate: 0.129
+      i_am_sorry_i_don_t_quite_understand: 0.129
     source: compiled
     evidence:
+      - star-579#7
+      - star-601#8
       - star-851#8
-      - star-1342#4
-      - star-1390#6
-  - rule: IF customer i_m_sorry_i_do_not_remember, after i_need_it_to_authenticate_your_account THEN say is_there_anything_else_that_i_can
-    support: 3
-    probability: 0.3288
+  - rule: IF customer i_m_sorry_i_do_not_remember, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 143
+    probability: 0.5885
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2039
-      and_what_was_the_name_of_the_pet: 0.1276
-      i_am_sorry_but_i_cannot_authenticate: 0.121
+      i_am_sorry_i_don_t_quite_understand: 0.1545
+      hello_how_can_i_help: 0.1114
     source: compiled
     evidence:
-      - star-851#8
-      - star-1390#6
-  - rule: IF customer i_m_sorry_i_do_not_remember, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
-    support: 39
-    probability: 0.383
-    alternatives:
-      thank_you_and_goodbye: 0.1661
-      is_there_anything_else_that_i_can: 0.1357
-    source: compiled
-    evidence:
-      - star-1452#8
-      - star-1511#6
-  - rule: IF customer i_m_sorry_i_do_not_remember, after i_am_sorry_but_i_cannot_authenticate THEN say i_need_it_to_authenticate_your_account
+      - star-579#7
+      - star-3843#5
+      - star-4355#7
+  - rule: IF customer i_m_sorry_i_do_not_remember, after please_end_the_chat THEN say thank_you_and_goodbye
     support: 4
-    probability: 0.218
+    probability: 0.3202
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1756
-      i_am_sorry_but_i_cannot_authenticate: 0.1421
-      is_there_anything_else_that_i_can: 0.1419
+      could_you_provide_your_date_of_birth_please: 0.1688
     source: compiled
     evidence:
-      - star-3380#5
-  - rule: IF customer i_m_sorry_i_do_not_remember, topic closing THEN say thank_you_and_goodbye
-    support: 2
-    probability: 0.2507
+      - star-601#8
+  - rule: IF customer i_m_sorry_i_do_not_remember, after i_need_it_to_authenticate_your_account THEN say is_there_anything_else_that_i_can
+    support: 4
+    probability: 0.3226
     alternatives:
-      is_there_anything_else_that_i_can: 0.2284
-      your_report_has_been_successfully_submitted: 0.1631
-      you_re_welcome_goodbye: 0.1471
+      could_you_provide_your_date_of_birth_please: 0.1787
+      i_am_sorry_but_i_cannot_authenticate: 0.1524
+      and_what_was_the_name_of_the_pet: 0.1124
     source: compiled
     evidence:
       - star-851#8
-      - star-1342#4
       - star-1390#6
+  - rule: IF customer i_m_sorry_i_do_not_remember, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 77
+    probability: 0.2838
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1904
+      could_you_provide_your_date_of_birth_please: 0.1406
+      and_what_was_the_name_of_the_pet: 0.1374
+    source: compiled
+    evidence:
+      - star-1336#3
+      - star-1430#7
+      - star-1971#3
+  - rule: IF customer i_m_sorry_i_do_not_remember, after can_you_try_to_remember_your_birthday THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 4
+    probability: 0.287
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.2478
+      i_am_sorry_i_don_t_quite_understand: 0.2266
+    source: compiled
+    evidence:
+      - star-1833#6
+  - rule: IF customer i_m_sorry_i_do_not_remember, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
+    support: 88
+    probability: 0.5863
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.1461
+    source: compiled
+    evidence:
+      - star-3367#5
+      - star-3426#5
+      - star-4360#2
+  - rule: IF customer i_m_sorry_i_do_not_remember, topic closing THEN say thank_you_and_goodbye
+    support: 6
+    probability: 0.2845
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2379
+      you_re_welcome_goodbye: 0.1568
+      have_a_good_day: 0.1461
+    source: compiled
+    evidence:
+      - star-579#7
+      - star-601#8
+      - star-851#8
   - rule: IF customer hi_i_would_like_to_check_my_bank THEN say could_i_get_your_full_name_please
     support: 8
-    probability: 0.4211
+    probability: 0.4444
     alternatives:
-      can_you_tell_me_your_account_number_please: 0.3684
-      i_am_sorry_i_don_t_quite_understand: 0.1053
-      your_current_balance_is_660_in_credit: 0.1053
+      can_you_tell_me_your_account_number_please: 0.3333
+      i_am_sorry_i_don_t_quite_understand: 0.1111
+      your_current_balance_is_660_in_credit: 0.1111
     source: compiled
     evidence:
       - star-1011#3
@@ -3315,43 +3494,44 @@ rules:
       - star-2343#0
   - rule: IF customer hi_i_would_like_to_check_my_bank, after what_was_your_mother_s_maiden_name THEN say i_am_sorry_i_don_t_quite_understand
     support: 7
-    probability: 0.2279
+    probability: 0.229
     alternatives:
-      and_what_was_the_name_of_the_pet: 0.1959
-      i_am_sorry_but_i_cannot_authenticate: 0.169
-      your_current_balance_is_660_in_credit: 0.1125
+      and_what_was_the_name_of_the_pet: 0.1973
+      i_am_sorry_but_i_cannot_authenticate: 0.1703
+      your_current_balance_is_660_in_credit: 0.1134
     source: compiled
     evidence:
       - star-1129#6
   - rule: IF customer hi_i_would_like_to_check_my_bank, after your_report_has_been_successfully_submitted THEN say i_am_sorry_i_don_t_quite_understand
     support: 22
-    probability: 0.4921
+    probability: 0.493
     alternatives:
-      is_there_anything_else_that_i_can: 0.2219
-      thank_you_and_goodbye: 0.1792
+      is_there_anything_else_that_i_can: 0.2224
+      thank_you_and_goodbye: 0.1796
     source: compiled
     evidence:
       - star-2420#5
   - rule: IF customer 9931939443153 THEN say right_and_your_pin_as_well_please
     support: 17
-    probability: 0.8095
+    probability: 0.85
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1905
+      could_you_provide_your_date_of_birth_please: 0.15
     source: compiled
     evidence:
       - star-681#2
       - star-757#3
       - star-821#3
   - rule: IF customer i_forgot_my_pin THEN say could_you_provide_your_date_of_birth_please
-    support: 15
-    probability: 0.8824
+    support: 16
+    probability: 0.8
     alternatives:
-      what_was_your_mother_s_maiden_name: 0.1176
+      may_i_have_your_date_of_birth: 0.1
+      what_was_your_mother_s_maiden_name: 0.1
     source: compiled
     evidence:
       - star-801#3
       - star-1004#3
-      - star-1190#3
+      - star-1060#8
   - rule: IF customer 84318931431 THEN say right_and_your_pin_as_well_please
     support: 18
     probability: 1.0
@@ -3370,124 +3550,113 @@ rules:
       - star-648#0
       - star-704#0
       - star-725#0
-  - rule: IF customer hi, after may_i_have_your_date_of_birth THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 6
-    probability: 0.39
+  - rule: IF customer what_information_do_you_need THEN say i_am_sorry_i_don_t_quite_understand
+    support: 7
+    probability: 0.35
     alternatives:
-      hello_how_can_i_help: 0.149
-      i_am_sorry_i_don_t_quite_understand: 0.1244
-    source: compiled
-    evidence:
-      - star-3439#9
-  - rule: IF customer what_information_do_you_need THEN say i_need_it_to_authenticate_your_account
-    support: 4
-    probability: 0.25
-    alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.1875
-      may_i_have_your_date_of_birth: 0.1875
-      date_of_birth_and_answer_to_your_security: 0.125
+      i_am_sorry_but_i_cannot_authenticate: 0.15
+      i_need_it_to_authenticate_your_account: 0.15
+      may_i_have_your_date_of_birth: 0.15
     source: compiled
     evidence:
       - star-718#6
-      - star-1076#7
+      - star-1185#4
       - star-1320#7
-  - rule: IF customer what_information_do_you_need, after i_am_sorry_i_don_t_quite_understand THEN say may_i_have_your_date_of_birth
+  - rule: IF customer what_information_do_you_need, after could_you_provide_your_date_of_birth_please THEN say i_need_it_to_authenticate_your_account
     support: 5
-    probability: 0.2926
+    probability: 0.278
     alternatives:
-      is_there_anything_else_that_i_can: 0.1706
-      i_need_it_to_authenticate_your_account: 0.1687
-      thank_you_and_goodbye: 0.1497
+      i_am_sorry_but_i_cannot_authenticate: 0.2159
+      could_you_provide_a_detailed_fraud_report_now: 0.1293
+      i_am_sorry_i_don_t_quite_understand: 0.1266
     source: compiled
     evidence:
-      - star-1076#7
-      - star-3439#6
-  - rule: IF customer what_information_do_you_need, after what_was_your_mother_s_maiden_name THEN say date_of_birth_and_answer_to_your_security
+      - star-2647#6
+      - star-3054#4
+      - star-3243#3
+  - rule: IF customer what_information_do_you_need, after right_and_your_pin_as_well_please THEN say i_need_it_to_authenticate_your_account
     support: 4
-    probability: 0.2658
+    probability: 0.2965
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.1956
-      i_need_it_to_authenticate_your_account: 0.189
+      could_you_provide_a_detailed_fraud_report_now: 0.1853
+      i_am_sorry_i_don_t_quite_understand: 0.1234
     source: compiled
     evidence:
-      - star-2731#2
-  - rule: IF customer what_information_do_you_need, topic closing THEN say thank_you_and_goodbye
-    support: 3
-    probability: 0.2791
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2273
-      you_re_welcome_goodbye: 0.1505
-      have_a_good_day: 0.1431
-    source: compiled
-    evidence:
-      - star-1076#7
-      - star-2147#5
-      - star-2458#8
+      - star-3052#3
   - rule: IF customer wong THEN say and_what_was_the_name_of_the_pet
     support: 18
     probability: 1.0
     source: compiled
     evidence:
       - star-1019#2
+      - star-1019#3
       - star-1410#4
-      - star-1487#7
   - rule: IF customer 5380 THEN say your_report_has_been_successfully_submitted
-    support: 9
+    support: 3
     probability: 0.6
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.2667
-      could_you_provide_your_date_of_birth_please: 0.1333
+      could_you_provide_your_date_of_birth_please: 0.4
     source: compiled
     evidence:
-      - star-614#4
       - star-1023#4
-      - star-1086#4
+      - star-1500#5
+      - star-2460#2
+  - rule: IF customer 5380, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
+    support: 90
+    probability: 0.3454
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.2811
+      your_current_balance_is_660_in_credit: 0.2041
+    source: compiled
+    evidence:
+      - star-1023#4
+      - star-1500#5
+      - star-3089#4
   - rule: IF customer 5380, after can_you_tell_me_your_account_number_please THEN say right_and_your_pin_as_well_please
     support: 151
-    probability: 0.446
+    probability: 0.5057
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2965
+      could_you_provide_your_date_of_birth_please: 0.3463
     source: compiled
     evidence:
       - star-4273#2
-  - rule: IF customer i_can_t_remember_but_my_childhood_pets THEN say what_was_your_mother_s_maiden_name
-    support: 5
-    probability: 0.3125
+  - rule: IF customer i_can_t_remember_but_my_childhood_pets THEN say could_you_provide_your_date_of_birth_please
+    support: 3
+    probability: 0.2727
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.1875
-      could_you_provide_your_date_of_birth_please: 0.1875
-      i_am_sorry_but_i_cannot_authenticate: 0.1875
+      could_you_provide_a_detailed_fraud_report_now: 0.1818
+      i_am_sorry_but_i_cannot_authenticate: 0.1818
+      i_am_sorry_i_don_t_quite_understand: 0.1818
     source: compiled
     evidence:
       - star-618#2
       - star-680#4
       - star-1045#4
+  - rule: IF customer i_can_t_remember_but_my_childhood_pets, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 74
+    probability: 0.3107
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.2828
+      could_you_provide_your_date_of_birth_please: 0.1559
+    source: compiled
+    evidence:
+      - star-618#2
+      - star-1511#3
+      - star-1804#5
   - rule: IF customer i_can_t_remember_but_my_childhood_pets, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
     support: 85
-    probability: 0.3744
+    probability: 0.4314
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.2254
-      what_was_your_mother_s_maiden_name: 0.1647
-      i_am_sorry_but_i_cannot_authenticate: 0.1106
+      could_you_provide_a_detailed_fraud_report_now: 0.2099
+      what_was_your_mother_s_maiden_name: 0.1188
     source: compiled
     evidence:
       - star-680#4
       - star-1045#4
       - star-2202#4
-  - rule: IF customer i_can_t_remember_but_my_childhood_pets, after may_i_have_your_date_of_birth THEN say could_you_provide_your_date_of_birth_please
-    support: 8
-    probability: 0.2831
-    alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.2763
-      what_was_your_mother_s_maiden_name: 0.2717
-    source: compiled
-    evidence:
-      - star-1069#3
-      - star-2196#2
-      - star-3426#2
   - rule: IF customer i_can_t_remember_but_my_childhood_pets, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
     support: 38
-    probability: 0.5149
+    probability: 0.5576
     source: compiled
     evidence:
       - star-1470#4
@@ -3495,20 +3664,19 @@ rules:
       - star-3160#7
   - rule: IF customer i_can_t_remember_but_my_childhood_pets, after i_am_sorry_but_i_cannot_authenticate THEN say can_you_try_to_remember_your_birthday
     support: 2
-    probability: 0.245
+    probability: 0.2802
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.1886
-      i_am_sorry_i_don_t_quite_understand: 0.1621
-      what_was_your_mother_s_maiden_name: 0.1449
+      i_am_sorry_i_don_t_quite_understand: 0.1991
+      i_am_sorry_but_i_cannot_authenticate: 0.1611
     source: compiled
     evidence:
       - star-2603#4
   - rule: IF customer someone_took_500_from_my_account THEN say could_i_get_your_full_name_please
-    support: 10
-    probability: 0.6667
+    support: 11
+    probability: 0.6875
     alternatives:
-      your_report_has_been_successfully_submitted: 0.2
-      may_i_have_your_full_name_account_number: 0.1333
+      your_report_has_been_successfully_submitted: 0.1875
+      can_you_tell_me_your_account_number_please: 0.125
     source: compiled
     evidence:
       - star-664#0
@@ -3516,7 +3684,7 @@ rules:
       - star-808#7
   - rule: IF customer someone_took_500_from_my_account, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
     support: 73
-    probability: 0.8282
+    probability: 0.8143
     source: compiled
     evidence:
       - star-664#5
@@ -3524,99 +3692,101 @@ rules:
       - star-4433#5
   - rule: IF customer someone_took_500_from_my_account, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
     support: 38
-    probability: 0.5154
+    probability: 0.4998
     source: compiled
     evidence:
-      - star-3160#5
-  - rule: IF customer molly THEN say could_you_provide_your_date_of_birth_please
-    support: 5
-    probability: 0.3571
+      - star-2597#7
+  - rule: IF customer molly THEN say your_current_balance_is_660_in_credit
+    support: 4
+    probability: 0.2857
     alternatives:
-      your_current_balance_is_660_in_credit: 0.2857
+      could_you_provide_your_date_of_birth_please: 0.2143
       what_was_your_mother_s_maiden_name: 0.2143
-      your_report_has_been_successfully_submitted: 0.1429
+      i_am_sorry_but_i_cannot_authenticate: 0.1429
     source: compiled
     evidence:
+      - star-1107#6
       - star-1185#8
       - star-1331#9
-      - star-1397#8
   - rule: IF customer molly, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
     support: 85
-    probability: 0.5302
+    probability: 0.5026
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1015
+      i_am_sorry_but_i_cannot_authenticate: 0.1045
     source: compiled
     evidence:
       - star-1185#8
-  - rule: IF customer molly, after and_what_was_the_name_of_the_pet THEN say your_current_balance_is_660_in_credit
-    support: 23
-    probability: 0.4107
-    alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1501
-      your_report_has_been_successfully_submitted: 0.1253
-      what_was_your_mother_s_maiden_name: 0.1184
-    source: compiled
-    evidence:
-      - star-1331#9
-      - star-1397#8
-      - star-1876#4
   - rule: IF customer oh_great_thank THEN say is_there_anything_else_that_i_can
-    support: 11
-    probability: 0.6111
+    support: 14
+    probability: 0.6667
     alternatives:
-      thank_you_and_goodbye: 0.3889
+      thank_you_and_goodbye: 0.3333
     source: compiled
     evidence:
       - star-614#6
       - star-649#4
-      - star-1023#5
+      - star-885#5
   - rule: IF customer oh_great_thank, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
     support: 146
-    probability: 0.9458
+    probability: 0.9085
     source: compiled
     evidence:
       - star-1023#9
-  - rule: IF customer oh_great_thank, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 74
-    probability: 0.4429
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2025
-    source: compiled
-    evidence:
-      - star-4503#5
   - rule: IF customer someone_stole_my_debit_card_and_stole THEN say could_i_get_your_full_name_please
-    support: 11
-    probability: 0.7857
+    support: 7
+    probability: 0.5385
     alternatives:
-      your_report_has_been_successfully_submitted: 0.2143
+      i_am_sorry_but_i_cannot_authenticate: 0.1538
+      is_there_anything_else_that_i_can: 0.1538
+      your_report_has_been_successfully_submitted: 0.1538
     source: compiled
     evidence:
       - star-646#0
       - star-646#5
-      - star-681#0
+      - star-681#5
   - rule: IF customer someone_stole_my_debit_card_and_stole, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
     support: 73
-    probability: 0.78
+    probability: 0.728
     source: compiled
     evidence:
       - star-646#5
       - star-681#5
       - star-732#2
+  - rule: IF customer someone_stole_my_debit_card_and_stole, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 113
+    probability: 0.7876
+    source: compiled
+    evidence:
+      - star-736#6
+  - rule: IF customer someone_stole_my_debit_card_and_stole, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 75
+    probability: 0.4639
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.2115
+      what_is_your_pin_number: 0.1001
+    source: compiled
+    evidence:
+      - star-1107#8
+  - rule: IF customer someone_stole_my_debit_card_and_stole, after i_am_sorry_i_don_t_quite_understand THEN say is_there_anything_else_that_i_can
+    support: 23
+    probability: 0.414
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.2001
+    source: compiled
+    evidence:
+      - star-1523#6
+      - star-3346#7
   - rule: IF customer 153531981 THEN say right_and_your_pin_as_well_please
     support: 16
-    probability: 0.8889
-    alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1111
+    probability: 1.0
     source: compiled
     evidence:
       - star-991#2
       - star-1133#2
       - star-1276#2
   - rule: IF customer 95381901 THEN say right_and_your_pin_as_well_please
-    support: 16
-    probability: 0.8889
-    alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1111
+    support: 15
+    probability: 1.0
     source: compiled
     evidence:
       - star-591#3
@@ -3631,295 +3801,358 @@ rules:
       - star-713#2
       - star-938#2
   - rule: IF customer wait_i_think_i_remember_my_pin THEN say your_report_has_been_successfully_submitted
-    support: 11
-    probability: 0.7857
+    support: 19
+    probability: 0.76
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.2143
+      could_you_provide_a_detailed_fraud_report_now: 0.24
     source: compiled
     evidence:
+      - star-614#4
       - star-825#4
       - star-885#4
-      - star-1111#4
-  - rule: IF customer wait_i_think_i_remember_my_pin, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
-    support: 38
-    probability: 0.4129
+  - rule: IF customer wait_i_think_i_remember_my_pin, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 140
+    probability: 0.4869
     alternatives:
-      your_report_has_been_successfully_submitted: 0.2362
-      could_you_provide_a_detailed_fraud_report_now: 0.1612
+      your_report_has_been_successfully_submitted: 0.3914
     source: compiled
     evidence:
-      - star-2126#4
+      - star-1470#6
   - rule: IF customer omg_i_lost_my_debit_card_and_need THEN say could_i_get_your_full_name_please
     support: 8
-    probability: 0.7273
+    probability: 0.8
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.2727
+      i_am_sorry_i_don_t_quite_understand: 0.2
     source: compiled
     evidence:
       - star-825#6
-      - star-991#0
+      - star-901#0
       - star-1045#0
   - rule: IF customer omg_i_lost_my_debit_card_and_need, after is_there_anything_else_that_i_can THEN say i_am_sorry_i_don_t_quite_understand
-    support: 18
-    probability: 0.4667
+    support: 17
+    probability: 0.3963
     alternatives:
-      thank_you_and_goodbye: 0.2353
-      i_m_sorry_i_m_only_able: 0.1215
+      thank_you_and_goodbye: 0.2767
+      i_m_sorry_i_m_only_able: 0.1429
+      could_i_get_your_full_name_please: 0.1135
     source: compiled
     evidence:
       - star-825#6
-  - rule: IF customer omg_i_lost_my_debit_card_and_need, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
-    support: 40
-    probability: 0.492
-    alternatives:
-      you_stated_you_lost_your_debit_card: 0.1552
-      i_m_sorry_i_m_only_able: 0.1094
-    source: compiled
-    evidence:
-      - star-1179#5
-  - rule: IF customer omg_i_lost_my_debit_card_and_need, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
-    support: 112
-    probability: 0.3435
-    alternatives:
-      could_i_get_your_full_name_please: 0.2252
-      right_and_your_pin_as_well_please: 0.1186
-      i_m_sorry_i_m_only_able: 0.1131
-    source: compiled
-    evidence:
-      - star-2170#2
   - rule: IF customer omg_i_lost_my_debit_card_and_need, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_i_don_t_quite_understand
-    support: 28
-    probability: 0.4457
+    support: 27
+    probability: 0.5098
     alternatives:
-      is_there_anything_else_that_i_can: 0.1123
-      you_stated_you_lost_your_debit_card: 0.1005
+      i_m_sorry_i_m_only_able: 0.1213
     source: compiled
     evidence:
-      - star-2170#8
-  - rule: IF customer omg_i_lost_my_debit_card_and_need, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
-    support: 112
-    probability: 0.5629
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.2934
-    source: compiled
-    evidence:
-      - star-3804#5
+      - star-3884#5
   - rule: IF customer someone_took_500_out_of_my_account THEN say could_i_get_your_full_name_please
-    support: 12
+    support: 10
     probability: 1.0
     source: compiled
     evidence:
-      - star-601#1
       - star-1035#0
       - star-1336#0
+      - star-1341#1
+  - rule: IF customer someone_took_500_out_of_my_account, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 140
+    probability: 0.7091
+    alternatives:
+      could_i_get_your_full_name_please: 0.1262
+    source: compiled
+    evidence:
+      - star-2645#8
   - rule: IF customer someone_took_500_out_of_my_account, after could_i_get_your_full_name_please THEN say can_you_tell_me_your_account_number_please
     support: 250
-    probability: 0.8108
+    probability: 0.7675
     source: compiled
     evidence:
       - star-3243#1
   - rule: IF customer thanks_again THEN say thank_you_and_goodbye
-    support: 12
-    probability: 0.8571
+    support: 11
+    probability: 0.7857
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1429
+      could_you_provide_your_date_of_birth_please: 0.2143
     source: compiled
     evidence:
       - star-591#7
       - star-649#6
       - star-802#5
-  - rule: IF customer thanks_again, topic opening THEN say could_you_provide_your_date_of_birth_please
-    support: 3
-    probability: 0.568
+  - rule: IF customer thanks_again, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
+    support: 114
+    probability: 0.5102
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.432
+      i_m_sorry_i_m_only_able: 0.1612
+    source: compiled
+    evidence:
+      - star-1447#3
+      - star-1804#3
+      - star-4125#3
+  - rule: IF customer thanks_again, after could_you_provide_your_date_of_birth_please THEN say could_you_provide_your_date_of_birth_please
+    support: 47
+    probability: 0.2532
+    alternatives:
+      i_need_information_to_verify_your_identity: 0.2438
+      i_am_sorry_but_i_cannot_authenticate: 0.1898
+      i_am_sorry_i_don_t_quite_understand: 0.1318
+    source: compiled
+    evidence:
+      - star-4355#3
+      - star-4464#3
+  - rule: IF customer thanks_again, topic opening THEN say could_you_provide_your_date_of_birth_please
+    support: 4
+    probability: 0.2495
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.1855
+      what_was_your_mother_s_maiden_name: 0.1619
+      may_i_have_your_date_of_birth: 0.113
     source: compiled
     evidence:
       - star-802#5
       - star-1804#3
-      - star-2234#4
+      - star-3538#5
   - rule: IF customer ok THEN say is_there_anything_else_that_i_can
     support: 6
-    probability: 0.4
+    probability: 0.3529
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2
-      i_am_sorry_i_don_t_quite_understand: 0.1333
-      thank_you_and_goodbye: 0.1333
+      thank_you_and_goodbye: 0.2941
+      could_you_provide_your_date_of_birth_please: 0.1765
+      i_am_sorry_i_don_t_quite_understand: 0.1765
     source: compiled
     evidence:
-      - star-1187#3
+      - star-718#4
+      - star-828#6
       - star-1262#7
-      - star-1430#5
   - rule: IF customer ok, after could_you_provide_your_date_of_birth_please THEN say could_you_provide_your_date_of_birth_please
     support: 47
-    probability: 0.3221
+    probability: 0.3388
     alternatives:
-      your_report_has_been_successfully_submitted: 0.2604
-      i_am_sorry_i_don_t_quite_understand: 0.1195
+      i_am_sorry_i_don_t_quite_understand: 0.1856
+      your_report_has_been_successfully_submitted: 0.1638
     source: compiled
     evidence:
       - star-2669#2
-  - rule: IF customer ok, topic opening THEN say could_you_provide_your_date_of_birth_please
+  - rule: IF customer ok, after date_of_birth_and_answer_to_your_security THEN say could_you_provide_your_date_of_birth_please
     support: 4
-    probability: 0.2125
+    probability: 0.2249
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.1432
-      what_was_your_mother_s_maiden_name: 0.1378
-      could_you_provide_a_detailed_fraud_report_now: 0.1017
+      is_there_anything_else_that_i_can: 0.213
+      your_report_has_been_successfully_submitted: 0.1746
+      i_am_sorry_i_don_t_quite_understand: 0.1369
     source: compiled
     evidence:
-      - star-1430#5
-      - star-1482#5
+      - star-2710#4
+  - rule: IF customer ok, topic opening THEN say could_you_provide_your_date_of_birth_please
+    support: 4
+    probability: 0.2273
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.1608
+      what_was_your_mother_s_maiden_name: 0.1483
+      could_you_provide_a_detailed_fraud_report_now: 0.1031
+    source: compiled
+    evidence:
+      - star-828#6
+      - star-1494#5
       - star-2175#3
   - rule: IF customer 7402 THEN say your_current_balance_is_660_in_credit
     support: 5
-    probability: 0.2941
+    probability: 0.3333
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2353
-      your_report_has_been_successfully_submitted: 0.2353
-      can_you_tell_me_your_account_number_please: 0.1176
+      could_you_provide_your_date_of_birth_please: 0.2667
+      your_report_has_been_successfully_submitted: 0.2667
+      can_you_tell_me_your_account_number_please: 0.1333
     source: compiled
     evidence:
       - star-802#2
-      - star-991#4
       - star-1107#3
+      - star-1214#5
+  - rule: IF customer 7402, after could_you_provide_your_date_of_birth_please THEN say your_report_has_been_successfully_submitted
+    support: 61
+    probability: 0.4739
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.2387
+    source: compiled
+    evidence:
+      - star-1214#5
   - rule: IF customer 7402, after i_am_sorry_but_i_cannot_authenticate THEN say your_report_has_been_successfully_submitted
     support: 17
-    probability: 0.4021
+    probability: 0.4247
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.1578
-      could_you_provide_your_date_of_birth_please: 0.153
+      could_you_provide_your_date_of_birth_please: 0.1677
     source: compiled
     evidence:
+      - star-1435#4
       - star-2849#4
-      - star-4641#5
   - rule: IF customer i_can_t_remember_it_right_now THEN say could_you_provide_your_date_of_birth_please
     support: 9
-    probability: 0.8182
+    probability: 0.5294
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1818
+      is_there_anything_else_that_i_can: 0.2353
+      i_am_sorry_but_i_cannot_authenticate: 0.1176
+      your_report_has_been_successfully_submitted: 0.1176
     source: compiled
     evidence:
+      - star-719#5
       - star-784#3
-      - star-890#3
-      - star-923#3
+      - star-828#7
+  - rule: IF customer i_can_t_remember_it_right_now, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
+    support: 74
+    probability: 0.7547
+    source: compiled
+    evidence:
+      - star-1019#5
+  - rule: IF customer i_can_t_remember_it_right_now, after i_am_sorry_but_i_cannot_authenticate THEN say is_there_anything_else_that_i_can
+    support: 30
+    probability: 0.3984
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1812
+      i_am_sorry_but_i_cannot_authenticate: 0.1651
+    source: compiled
+    evidence:
+      - star-1388#8
+  - rule: IF customer i_can_t_remember_it_right_now, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 115
+    probability: 0.7457
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.1337
+    source: compiled
+    evidence:
+      - star-2308#5
+      - star-3117#5
   - rule: IF customer i_d_like_to_check_my_balance_please THEN say could_i_get_your_full_name_please
+    support: 6
+    probability: 0.6667
+    alternatives:
+      can_you_tell_me_your_account_number_please: 0.3333
+    source: compiled
+    evidence:
+      - star-718#0
+      - star-1179#3
+      - star-2102#1
+  - rule: IF customer i_d_like_to_check_my_balance_please, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_i_don_t_quite_understand
+    support: 16
+    probability: 0.223
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.201
+      what_was_your_mother_s_maiden_name: 0.1237
+      i_am_sorry_but_i_cannot_authenticate: 0.1145
+    source: compiled
+    evidence:
+      - star-1179#3
+  - rule: IF customer i_think_my_pin_is_either_0314 THEN say your_report_has_been_successfully_submitted
     support: 8
     probability: 0.6154
     alternatives:
-      can_you_tell_me_your_account_number_please: 0.2308
-      i_am_sorry_i_don_t_quite_understand: 0.1538
+      could_you_provide_a_detailed_fraud_report_now: 0.2308
+      can_you_tell_me_your_account_number_please: 0.1538
     source: compiled
     evidence:
-      - star-649#5
-      - star-718#0
-      - star-1179#3
-  - rule: IF customer i_d_like_to_check_my_balance_please, after i_need_information_to_verify_your_identity THEN say i_am_sorry_i_don_t_quite_understand
-    support: 4
-    probability: 0.5421
-    alternatives:
-      could_i_get_your_full_name_please: 0.1243
-      could_you_provide_your_date_of_birth_please: 0.106
-    source: compiled
-    evidence:
-      - star-2170#4
-  - rule: IF customer i_d_like_to_check_my_balance_please, topic closing THEN say your_report_has_been_successfully_submitted
-    support: 4
-    probability: 0.7741
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.2259
-    source: compiled
-    evidence:
-      - star-649#5
-  - rule: IF customer i_think_my_pin_is_either_0314 THEN say your_report_has_been_successfully_submitted
-    support: 13
-    probability: 0.8125
-    alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.1875
-    source: compiled
-    evidence:
+      - star-741#2
       - star-1133#4
-      - star-1224#4
       - star-1261#4
+  - rule: IF customer i_think_my_pin_is_either_0314, after right_and_your_pin_as_well_please THEN say could_you_provide_a_detailed_fraud_report_now
+    support: 18
+    probability: 0.3293
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.2963
+      your_current_balance_is_660_in_credit: 0.1485
+      can_you_tell_me_your_account_number_please: 0.1439
+    source: compiled
+    evidence:
+      - star-741#2
+      - star-1394#4
+      - star-2600#4
   - rule: IF customer that_s_all_thank THEN say thank_you_and_goodbye
-    support: 17
-    probability: 1.0
+    support: 20
+    probability: 0.9091
     source: compiled
     evidence:
       - star-736#7
+      - star-771#7
       - star-825#7
-      - star-986#6
   - rule: IF customer 93418043810 THEN say right_and_your_pin_as_well_please
-    support: 12
-    probability: 0.75
+    support: 13
+    probability: 0.7647
     alternatives:
-      could_i_get_your_full_name_please: 0.125
-      could_you_provide_your_date_of_birth_please: 0.125
+      could_i_get_your_full_name_please: 0.1176
+      could_you_provide_your_date_of_birth_please: 0.1176
     source: compiled
     evidence:
       - star-923#2
       - star-999#2
       - star-1086#3
   - rule: IF customer 06_08_1985 THEN say what_was_your_mother_s_maiden_name
-    support: 10
-    probability: 0.7143
+    support: 9
+    probability: 0.8182
     alternatives:
-      can_you_tell_me_your_account_number_please: 0.1429
-      date_of_birth_and_answer_to_your_security: 0.1429
+      date_of_birth_and_answer_to_your_security: 0.1818
     source: compiled
     evidence:
       - star-1487#5
-      - star-2062#3
-      - star-2091#6
+      - star-2234#5
+      - star-2461#2
   - rule: IF customer i_don_t_know THEN say could_you_provide_your_date_of_birth_please
-    support: 4
-    probability: 0.4
+    support: 5
+    probability: 0.3125
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.4
-      right_and_your_pin_as_well_please: 0.2
+      i_am_sorry_but_i_cannot_authenticate: 0.3125
+      and_what_was_the_name_of_the_pet: 0.125
+      i_am_sorry_i_don_t_quite_understand: 0.125
     source: compiled
     evidence:
+      - star-741#6
       - star-747#2
-      - star-806#2
-      - star-948#3
-  - rule: IF customer i_don_t_know, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 76
-    probability: 0.5632
+      - star-776#5
+  - rule: IF customer i_don_t_know, after can_you_tell_me_your_account_number_please THEN say right_and_your_pin_as_well_please
+    support: 151
+    probability: 0.3551
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1409
-      i_m_sorry_i_cannot_do_more_without: 0.1297
+      could_you_provide_your_date_of_birth_please: 0.3043
+      i_am_sorry_but_i_cannot_authenticate: 0.1071
+    source: compiled
+    evidence:
+      - star-741#6
+      - star-948#3
+      - star-1235#6
+  - rule: IF customer i_don_t_know, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 77
+    probability: 0.5065
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1201
+      i_m_sorry_i_cannot_do_more_without: 0.1138
+      what_was_your_mother_s_maiden_name: 0.1063
     source: compiled
     evidence:
       - star-747#2
       - star-806#2
       - star-4467#2
-  - rule: IF customer i_don_t_know, after can_you_tell_me_your_account_number_please THEN say right_and_your_pin_as_well_please
-    support: 151
-    probability: 0.4476
+  - rule: IF customer i_don_t_know, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 39
+    probability: 0.5035
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.333
+      i_am_sorry_but_i_cannot_authenticate: 0.1527
+      could_you_provide_your_date_of_birth_please: 0.1111
+      is_there_anything_else_that_i_can: 0.106
     source: compiled
     evidence:
-      - star-948#3
-      - star-1235#6
-      - star-4331#2
+      - star-3579#6
   - rule: IF customer okay_thank_you_for_your_help THEN say thank_you_and_goodbye
-    support: 11
-    probability: 0.7333
+    support: 12
+    probability: 0.6667
     alternatives:
-      is_there_anything_else_that_i_can: 0.1333
-      you_re_welcome_goodbye: 0.1333
+      is_there_anything_else_that_i_can: 0.2222
+      you_re_welcome_goodbye: 0.1111
     source: compiled
     evidence:
       - star-828#8
       - star-943#5
       - star-1176#8
   - rule: IF customer miller THEN say and_what_was_the_name_of_the_pet
-    support: 11
-    probability: 0.7333
+    support: 10
+    probability: 0.7143
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1333
-      your_report_has_been_successfully_submitted: 0.1333
+      could_you_provide_your_date_of_birth_please: 0.1429
+      your_report_has_been_successfully_submitted: 0.1429
     source: compiled
     evidence:
       - star-913#5
@@ -3927,88 +4160,75 @@ rules:
       - star-2574#4
   - rule: IF customer yeah_i_don_t_give_that_out THEN say could_you_provide_your_date_of_birth_please
     support: 4
-    probability: 0.3333
+    probability: 0.3636
     alternatives:
-      what_was_your_mother_s_maiden_name: 0.3333
-      i_am_sorry_but_i_cannot_authenticate: 0.1667
-      thank_you_and_goodbye: 0.1667
+      what_was_your_mother_s_maiden_name: 0.2727
+      can_you_tell_me_your_account_number_please: 0.1818
+      i_am_sorry_but_i_cannot_authenticate: 0.1818
     source: compiled
     evidence:
-      - star-677#2
       - star-1035#2
-      - star-1111#3
+      - star-1045#6
+      - star-1069#4
   - rule: IF customer yeah_i_don_t_give_that_out, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
-    support: 81
-    probability: 0.4554
+    support: 80
+    probability: 0.3925
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1893
-      i_am_sorry_but_i_cannot_authenticate: 0.1767
+      could_you_provide_your_date_of_birth_please: 0.1911
+      i_am_sorry_but_i_cannot_authenticate: 0.1795
     source: compiled
     evidence:
       - star-1035#2
       - star-1111#3
       - star-1176#2
-  - rule: IF customer yeah_i_don_t_give_that_out, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 140
-    probability: 0.8032
-    source: compiled
-    evidence:
-      - star-1537#7
-      - star-2824#7
   - rule: IF customer yeah_i_don_t_give_that_out, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_but_i_cannot_authenticate
     support: 26
-    probability: 0.3319
+    probability: 0.2735
     alternatives:
-      what_was_your_mother_s_maiden_name: 0.2154
-      thank_you_and_goodbye: 0.1537
-      could_you_provide_your_date_of_birth_please: 0.1258
+      what_was_your_mother_s_maiden_name: 0.1343
+      your_report_has_been_successfully_submitted: 0.1276
+      can_you_tell_me_your_account_number_please: 0.1266
     source: compiled
     evidence:
+      - star-1045#6
+      - star-1069#4
       - star-4347#7
-  - rule: IF customer yeah_i_don_t_give_that_out, topic closing THEN say thank_you_and_goodbye
-    support: 3
-    probability: 0.3039
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2245
-      have_a_good_day: 0.1586
-      you_re_welcome_goodbye: 0.1521
+  - rule: IF customer yeah_i_don_t_give_that_out, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 140
+    probability: 0.6748
     source: compiled
     evidence:
-      - star-1537#7
       - star-2824#7
-      - star-3083#2
   - rule: IF customer sanders THEN say and_what_was_the_name_of_the_pet
-    support: 12
+    support: 13
     probability: 1.0
     source: compiled
     evidence:
       - star-1156#3
-      - star-1176#3
       - star-1840#2
+      - star-2134#3
   - rule: IF customer buddy THEN say your_current_balance_is_660_in_credit
     support: 4
-    probability: 0.3077
+    probability: 0.4
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.2308
-      could_you_provide_your_date_of_birth_please: 0.1538
-      what_was_your_mother_s_maiden_name: 0.1538
+      i_am_sorry_but_i_cannot_authenticate: 0.3
+      your_report_has_been_successfully_submitted: 0.3
     source: compiled
     evidence:
       - star-776#6
       - star-1262#6
-      - star-1336#5
-  - rule: IF customer buddy, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
-    support: 113
-    probability: 0.4571
+      - star-1488#6
+  - rule: IF customer buddy, after thank_you_and_goodbye THEN say thank_you_and_goodbye
+    support: 99
+    probability: 0.5933
     alternatives:
-      your_current_balance_is_660_in_credit: 0.129
-      what_was_your_mother_s_maiden_name: 0.1046
-      right_and_your_pin_as_well_please: 0.1041
+      your_report_has_been_successfully_submitted: 0.1732
+      i_am_sorry_but_i_cannot_authenticate: 0.1005
     source: compiled
     evidence:
-      - star-3503#2
+      - star-3492#6
   - rule: IF customer 351531510 THEN say right_and_your_pin_as_well_please
-    support: 13
+    support: 14
     probability: 1.0
     source: compiled
     evidence:
@@ -4017,41 +4237,22 @@ rules:
       - star-1830#2
   - rule: IF customer my_name_is_sarah_brown THEN say can_you_tell_me_your_account_number_please
     support: 4
-    probability: 0.5
+    probability: 0.5714
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.5
+      could_you_provide_your_date_of_birth_please: 0.4286
     source: compiled
     evidence:
       - star-1064#2
       - star-1110#1
       - star-1298#1
-  - rule: IF customer my_name_is_sarah_brown, after could_you_provide_your_date_of_birth_please THEN say could_you_provide_your_date_of_birth_please
-    support: 48
-    probability: 0.3313
+  - rule: IF customer my_name_is_sarah_brown, after full_name_account_number_and_pin THEN say could_you_provide_your_date_of_birth_please
+    support: 9
+    probability: 0.6483
     alternatives:
-      what_was_your_mother_s_maiden_name: 0.2677
-      your_report_has_been_successfully_submitted: 0.2111
+      can_you_tell_me_your_account_number_please: 0.149
     source: compiled
     evidence:
-      - star-2868#4
-      - star-4383#3
-  - rule: IF customer my_name_is_sarah_brown, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
-    support: 115
-    probability: 0.5666
-    alternatives:
-      right_and_your_pin_as_well_please: 0.3185
-    source: compiled
-    evidence:
-      - star-3367#3
-  - rule: IF customer my_name_is_sarah_brown, after i_am_sorry_but_i_cannot_authenticate THEN say is_there_anything_else_that_i_can
-    support: 27
-    probability: 0.2682
-    alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1634
-      can_you_tell_me_your_account_number_please: 0.142
-    source: compiled
-    evidence:
-      - star-4500#6
+      - star-3723#2
   - rule: IF customer sanchez THEN say and_what_was_the_name_of_the_pet
     support: 10
     probability: 0.8333
@@ -4063,16 +4264,29 @@ rules:
       - star-1129#7
       - star-1785#3
   - rule: IF customer 9431 THEN say your_report_has_been_successfully_submitted
-    support: 6
-    probability: 0.6
+    support: 3
+    probability: 0.3333
     alternatives:
-      can_you_tell_me_your_account_number_please: 0.2
-      your_current_balance_is_660_in_credit: 0.2
+      can_you_tell_me_your_account_number_please: 0.2222
+      what_was_your_mother_s_maiden_name: 0.2222
+      your_current_balance_is_660_in_credit: 0.2222
     source: compiled
     evidence:
       - star-591#4
       - star-999#4
-      - star-1266#4
+      - star-1397#3
+  - rule: IF customer 9431, after right_and_your_pin_as_well_please THEN say your_current_balance_is_660_in_credit
+    support: 17
+    probability: 0.2663
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.2482
+      could_you_provide_your_date_of_birth_please: 0.1558
+      what_was_your_mother_s_maiden_name: 0.1326
+    source: compiled
+    evidence:
+      - star-591#4
+      - star-999#4
+      - star-1397#3
   - rule: IF customer my_pin_is_1596 THEN say could_you_provide_your_date_of_birth_please
     support: 4
     probability: 0.3077
@@ -4082,331 +4296,292 @@ rules:
       can_you_tell_me_your_account_number_please: 0.1538
     source: compiled
     evidence:
-      - star-1309#5
+      - star-901#1
       - star-1363#4
       - star-1363#5
-  - rule: IF customer my_pin_is_1596, after i_am_sorry_i_don_t_quite_understand THEN say i_am_the_customer_service_ai
-    support: 2
-    probability: 0.3875
-    alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1332
-      could_you_provide_a_detailed_fraud_report_now: 0.1141
-    source: compiled
-    evidence:
-      - star-1309#5
   - rule: IF customer my_pin_is_1596, after and_what_was_the_name_of_the_pet THEN say could_you_provide_a_detailed_fraud_report_now
     support: 21
-    probability: 0.3783
+    probability: 0.3496
     alternatives:
-      your_report_has_been_successfully_submitted: 0.2809
-      and_what_was_the_name_of_the_pet: 0.1584
+      your_report_has_been_successfully_submitted: 0.2535
+      and_what_was_the_name_of_the_pet: 0.1511
     source: compiled
     evidence:
       - star-1363#4
       - star-1363#5
   - rule: IF customer my_pin_is_1596, after could_you_provide_your_date_of_birth_please THEN say your_report_has_been_successfully_submitted
     support: 60
-    probability: 0.3308
+    probability: 0.3479
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1932
-      i_am_the_customer_service_ai: 0.135
-      could_you_provide_a_detailed_fraud_report_now: 0.1153
+      could_you_provide_your_date_of_birth_please: 0.207
+      could_you_provide_a_detailed_fraud_report_now: 0.1236
+      and_what_was_the_name_of_the_pet: 0.1025
     source: compiled
     evidence:
       - star-2175#4
   - rule: IF customer 9503 THEN say your_report_has_been_successfully_submitted
-    support: 7
-    probability: 0.5833
+    support: 6
+    probability: 0.6667
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.25
-      could_you_provide_your_date_of_birth_please: 0.1667
+      could_you_provide_a_detailed_fraud_report_now: 0.3333
     source: compiled
     evidence:
       - star-646#4
       - star-704#4
       - star-749#3
-  - rule: IF customer 9503, after could_i_get_your_full_name_please THEN say can_you_tell_me_your_account_number_please
-    support: 250
-    probability: 0.6583
+  - rule: IF customer 9503, after and_what_was_the_name_of_the_pet THEN say could_you_provide_a_detailed_fraud_report_now
+    support: 22
+    probability: 0.3683
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1585
+      your_report_has_been_successfully_submitted: 0.3391
+      your_current_balance_is_660_in_credit: 0.1981
     source: compiled
     evidence:
-      - star-4331#1
-  - rule: IF customer my_name_is_tyler_jones_and_i_want THEN say can_you_tell_me_your_account_number_please
+      - star-864#4
+  - rule: IF customer my_name_is_tyler_jones_and_i_want THEN say could_i_get_your_full_name_please
     support: 5
-    probability: 0.4545
+    probability: 0.3333
     alternatives:
-      could_i_get_your_full_name_please: 0.3636
-      could_you_provide_a_detailed_fraud_report_now: 0.1818
+      can_you_tell_me_your_account_number_please: 0.2667
+      can_i_get_your_full_name_account_number: 0.1333
+      could_you_provide_a_detailed_fraud_report_now: 0.1333
     source: compiled
     evidence:
-      - star-1176#5
       - star-2041#0
       - star-2098#1
-  - rule: IF customer my_name_is_tyler_jones_and_i_want, after i_am_sorry_i_don_t_quite_understand THEN say you_stated_you_lost_your_debit_card
-    support: 2
-    probability: 0.4317
-    alternatives:
-      can_you_tell_me_your_account_number_please: 0.1338
-      could_you_provide_a_detailed_fraud_report_now: 0.115
-    source: compiled
-    evidence:
-      - star-1176#5
-  - rule: IF customer my_name_is_tyler_jones_and_i_want, after hello_how_can_i_help THEN say could_i_get_your_full_name_please
-    support: 56
-    probability: 0.4626
-    alternatives:
-      can_you_tell_me_your_account_number_please: 0.1545
-      can_i_get_your_full_name_account_number: 0.1231
-    source: compiled
-    evidence:
-      - star-2098#1
-      - star-4344#1
-      - star-4529#1
+      - star-2173#0
   - rule: IF customer that_s_all_thanks_for_your_help THEN say thank_you_and_goodbye
-    support: 6
-    probability: 0.5455
+    support: 9
+    probability: 0.75
     alternatives:
-      is_there_anything_else_that_i_can: 0.2727
-      could_you_provide_your_date_of_birth_please: 0.1818
+      is_there_anything_else_that_i_can: 0.25
     source: compiled
     evidence:
       - star-923#7
       - star-991#6
-      - star-1172#0
+      - star-2202#6
   - rule: IF customer that_s_all_thanks_for_your_help, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
     support: 114
-    probability: 0.5756
+    probability: 0.517
     alternatives:
-      thank_you_and_goodbye: 0.3638
+      thank_you_and_goodbye: 0.4636
     source: compiled
     evidence:
       - star-991#6
-  - rule: IF customer that_s_all_thanks_for_your_help, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
-    support: 113
-    probability: 0.6149
-    alternatives:
-      right_and_your_pin_as_well_please: 0.149
-    source: compiled
-    evidence:
-      - star-2583#6
-  - rule: IF customer that_s_all_thanks_for_your_help, after your_current_balance_is_660_in_credit THEN say is_there_anything_else_that_i_can
-    support: 24
-    probability: 0.5383
-    alternatives:
-      thank_you_and_goodbye: 0.4374
-    source: compiled
-    evidence:
-      - star-2613#5
-      - star-2680#2
-  - rule: IF customer that_s_all_thanks_for_your_help, topic opening THEN say could_you_provide_your_date_of_birth_please
-    support: 2
-    probability: 0.218
-    alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.1507
-      could_i_get_your_full_name_please: 0.1437
-      what_was_your_mother_s_maiden_name: 0.1414
-    source: compiled
-    evidence:
-      - star-1172#0
-      - star-2583#6
-      - star-3186#5
   - rule: IF customer my_pin_is_3100 THEN say could_you_provide_a_detailed_fraud_report_now
-    support: 5
-    probability: 0.5
+    support: 4
+    probability: 0.4
     alternatives:
-      your_report_has_been_successfully_submitted: 0.5
+      your_report_has_been_successfully_submitted: 0.4
+      can_you_tell_me_your_account_number_please: 0.2
     source: compiled
     evidence:
       - star-1041#4
-      - star-1214#5
-      - star-1298#4
-  - rule: IF customer my_pin_is_3100, after could_you_provide_your_date_of_birth_please THEN say your_report_has_been_successfully_submitted
-    support: 62
-    probability: 0.3308
-    alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.2608
-      i_am_sorry_but_i_cannot_authenticate: 0.1893
-      what_was_your_mother_s_maiden_name: 0.1392
-    source: compiled
-    evidence:
-      - star-1214#5
-      - star-1298#4
       - star-1452#3
-  - rule: IF customer my_pin_is_3100, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
-    support: 112
-    probability: 0.4265
-    alternatives:
-      right_and_your_pin_as_well_please: 0.1576
-      could_you_provide_a_detailed_fraud_report_now: 0.1386
-    source: compiled
-    evidence:
-      - star-1488#2
-  - rule: IF customer 3941 THEN say your_report_has_been_successfully_submitted
-    support: 5
-    probability: 0.4167
-    alternatives:
-      your_current_balance_is_660_in_credit: 0.3333
-      could_you_provide_your_date_of_birth_please: 0.25
-    source: compiled
-    evidence:
-      - star-579#4
-      - star-1435#4
-      - star-1918#4
-  - rule: IF customer 3941, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
-    support: 114
-    probability: 0.6254
-    alternatives:
-      your_current_balance_is_660_in_credit: 0.1351
-      right_and_your_pin_as_well_please: 0.109
-    source: compiled
-    evidence:
-      - star-2572#2
-  - rule: IF customer 3941, after right_and_your_pin_as_well_please THEN say your_current_balance_is_660_in_credit
-    support: 18
-    probability: 0.5006
-    alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2156
-      your_report_has_been_successfully_submitted: 0.13
-    source: compiled
-    evidence:
-      - star-2617#3
-      - star-2824#4
-      - star-3445#2
-  - rule: IF customer i_hate_banks THEN say is_there_anything_else_that_i_can
-    support: 6
+      - star-1862#4
+  - rule: IF customer 3941 THEN say your_current_balance_is_660_in_credit
+    support: 4
     probability: 0.6667
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.3333
+      could_you_provide_your_date_of_birth_please: 0.3333
+    source: compiled
+    evidence:
+      - star-2118#6
+      - star-2420#4
+      - star-2617#3
+  - rule: IF customer 3941, after i_am_sorry_but_i_cannot_authenticate THEN say could_you_provide_a_detailed_fraud_report_now
+    support: 8
+    probability: 0.2241
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.2087
+      could_you_provide_your_date_of_birth_please: 0.142
+    source: compiled
+    evidence:
+      - star-2118#6
+      - star-2420#4
+  - rule: IF customer 3941, after could_you_provide_your_date_of_birth_please THEN say could_you_provide_your_date_of_birth_please
+    support: 46
+    probability: 0.3216
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.2125
+      could_you_provide_a_detailed_fraud_report_now: 0.1323
+    source: compiled
+    evidence:
+      - star-4189#4
+  - rule: IF customer 3941, topic closing THEN say your_report_has_been_successfully_submitted
+    support: 3
+    probability: 0.9711
+    source: compiled
+    evidence:
+      - star-2420#4
+  - rule: IF customer i_hate_banks THEN say is_there_anything_else_that_i_can
+    support: 6
+    probability: 0.5455
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2727
+      could_you_provide_a_detailed_fraud_report_now: 0.1818
     source: compiled
     evidence:
       - star-591#1
+      - star-1190#5
       - star-1259#5
-      - star-1293#5
   - rule: IF customer i_hate_banks, after hello_how_can_i_help THEN say could_i_get_your_full_name_please
     support: 54
-    probability: 0.6104
+    probability: 0.5915
     alternatives:
-      is_there_anything_else_that_i_can: 0.1526
+      is_there_anything_else_that_i_can: 0.1471
     source: compiled
     evidence:
       - star-591#1
-  - rule: IF customer i_hate_banks, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 74
-    probability: 0.3603
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1805
-      could_you_provide_your_date_of_birth_please: 0.1048
-    source: compiled
-    evidence:
-      - star-2091#3
   - rule: IF customer i_hate_banks, after could_you_provide_a_detailed_fraud_report_now THEN say could_you_provide_a_detailed_fraud_report_now
     support: 7
-    probability: 0.2595
+    probability: 0.4183
     alternatives:
-      your_report_has_been_successfully_submitted: 0.2401
-      i_am_sorry_i_don_t_quite_understand: 0.237
+      your_report_has_been_successfully_submitted: 0.1926
+      i_am_sorry_i_don_t_quite_understand: 0.1901
     source: compiled
     evidence:
+      - star-1190#5
       - star-4074#5
+  - rule: IF customer i_hate_banks, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 74
+    probability: 0.3553
+    alternatives:
+      could_you_provide_a_detailed_fraud_report_now: 0.1812
+      i_am_sorry_i_don_t_quite_understand: 0.1772
+    source: compiled
+    evidence:
+      - star-2186#5
   - rule: IF customer i_hate_banks, after is_there_anything_else_that_i_can THEN say i_am_sorry_i_don_t_quite_understand
     support: 18
-    probability: 0.5479
+    probability: 0.5454
     alternatives:
-      thank_you_and_goodbye: 0.2861
+      thank_you_and_goodbye: 0.2845
     source: compiled
     evidence:
       - star-4768#6
-  - rule: IF customer i_hate_banks, topic opening THEN say could_you_provide_your_date_of_birth_please
-    support: 2
-    probability: 0.1757
-    alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.149
-      what_was_your_mother_s_maiden_name: 0.1231
-      could_i_get_your_full_name_please: 0.1159
-    source: compiled
-    evidence:
-      - star-591#1
-      - star-2091#3
-      - star-4074#5
   - rule: IF customer there_has_been_suspicious_activity_in_my_account THEN say could_i_get_your_full_name_please
-    support: 10
-    probability: 0.8333
+    support: 12
+    probability: 0.7059
     alternatives:
-      can_you_tell_me_your_account_number_please: 0.1667
+      i_am_sorry_i_don_t_quite_understand: 0.1765
+      i_am_sorry_but_i_cannot_authenticate: 0.1176
     source: compiled
     evidence:
-      - star-1179#0
-      - star-1199#0
-      - star-1246#1
+      - star-614#0
+      - star-982#5
+      - star-1019#0
+  - rule: IF customer there_has_been_suspicious_activity_in_my_account, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 40
+    probability: 0.5676
+    alternatives:
+      i_m_sorry_i_m_only_able: 0.2153
+    source: compiled
+    evidence:
+      - star-982#5
+      - star-1179#6
+  - rule: IF customer there_has_been_suspicious_activity_in_my_account, after is_there_anything_else_that_i_can THEN say i_am_sorry_i_don_t_quite_understand
+    support: 17
+    probability: 0.4792
+    alternatives:
+      thank_you_and_goodbye: 0.1956
+      could_i_get_your_full_name_please: 0.1179
+      i_m_sorry_i_m_only_able: 0.101
+    source: compiled
+    evidence:
+      - star-1390#7
+      - star-3804#6
+  - rule: IF customer there_has_been_suspicious_activity_in_my_account, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 75
+    probability: 0.5699
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1805
+    source: compiled
+    evidence:
+      - star-1494#3
   - rule: IF customer why_am_i_talking THEN say i_am_sorry_i_don_t_quite_understand
     support: 6
-    probability: 0.75
+    probability: 0.6
     alternatives:
-      i_am_the_customer_service_ai: 0.25
+      could_you_provide_your_date_of_birth_please: 0.2
+      i_am_sorry_but_i_cannot_authenticate: 0.2
     source: compiled
     evidence:
-      - star-1246#7
+      - star-784#5
+      - star-1110#8
       - star-1275#4
-      - star-2155#4
-  - rule: IF customer why_am_i_talking, after could_you_provide_your_date_of_birth_please THEN say i_am_the_customer_service_ai
-    support: 4
-    probability: 0.2474
+  - rule: IF customer why_am_i_talking, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 75
+    probability: 0.267
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.2123
-      i_am_sorry_but_i_cannot_authenticate: 0.1785
-      could_you_provide_your_date_of_birth_please: 0.1076
+      could_you_provide_your_date_of_birth_please: 0.2056
+      i_am_the_customer_service_ai: 0.157
+      i_am_sorry_i_don_t_quite_understand: 0.1455
     source: compiled
     evidence:
-      - star-2306#3
+      - star-2112#4
       - star-2449#4
       - star-3186#3
-  - rule: IF customer yes THEN say your_report_has_been_successfully_submitted
-    support: 5
-    probability: 0.5556
+  - rule: IF customer yes THEN say could_you_provide_your_date_of_birth_please
+    support: 3
+    probability: 0.375
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2222
-      i_am_sorry_i_don_t_quite_understand: 0.2222
+      your_report_has_been_successfully_submitted: 0.375
+      i_am_sorry_i_don_t_quite_understand: 0.25
     source: compiled
     evidence:
-      - star-614#5
       - star-982#1
       - star-1261#5
+      - star-1447#6
   - rule: IF customer yes, after is_there_anything_else_that_i_can THEN say i_am_sorry_i_don_t_quite_understand
-    support: 16
-    probability: 0.3568
+    support: 17
+    probability: 0.3173
     alternatives:
-      thank_you_and_goodbye: 0.1839
-      can_you_try_to_remember_your_birthday: 0.1565
-      your_report_has_been_successfully_submitted: 0.1258
+      thank_you_and_goodbye: 0.2121
+      can_you_try_to_remember_your_birthday: 0.1805
+      hello_how_can_i_help: 0.1359
     source: compiled
     evidence:
       - star-1447#6
-      - star-2537#6
       - star-3843#6
-  - rule: IF customer 15_09_1940 THEN say what_was_your_mother_s_maiden_name
-    support: 6
-    probability: 0.5
+  - rule: IF customer yes, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 39
+    probability: 0.6475
+    source: compiled
+    evidence:
+      - star-3196#7
+  - rule: IF customer yes, topic closing THEN say your_report_has_been_successfully_submitted
+    support: 4
+    probability: 0.7964
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.1667
-      your_current_balance_is_660_in_credit: 0.1667
-      your_report_has_been_successfully_submitted: 0.1667
+      i_am_sorry_i_don_t_quite_understand: 0.1744
+    source: compiled
+    evidence:
+      - star-1261#5
+      - star-1447#6
+      - star-3196#7
+  - rule: IF customer 15_09_1940 THEN say what_was_your_mother_s_maiden_name
+    support: 7
+    probability: 0.5385
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.1538
+      your_current_balance_is_660_in_credit: 0.1538
+      your_report_has_been_successfully_submitted: 0.1538
     source: compiled
     evidence:
       - star-718#3
       - star-1129#5
       - star-1840#5
   - rule: IF customer thanks_goodbye THEN say thank_you_and_goodbye
-    support: 13
+    support: 16
     probability: 1.0
     source: compiled
     evidence:
       - star-648#7
       - star-649#8
-      - star-2175#5
+      - star-1397#9
   - rule: IF customer no_thank THEN say thank_you_and_goodbye
-    support: 13
+    support: 16
     probability: 1.0
     source: compiled
     evidence:
@@ -4414,86 +4589,156 @@ rules:
       - star-648#5
       - star-704#7
   - rule: IF customer i_don_t_remember_my_account_number THEN say could_you_provide_your_date_of_birth_please
-    support: 4
-    probability: 0.6667
+    support: 5
+    probability: 0.7143
     alternatives:
-      could_i_get_your_full_name_please: 0.3333
+      could_i_get_your_full_name_please: 0.2857
     source: compiled
     evidence:
-      - star-913#6
       - star-1331#4
       - star-2229#1
-  - rule: IF customer i_don_t_remember_my_account_number, after and_what_was_the_name_of_the_pet THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 22
-    probability: 0.275
+      - star-2713#0
+  - rule: IF customer someone_stole_500 THEN say could_i_get_your_full_name_please
+    support: 10
+    probability: 0.6667
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.163
-      date_of_birth_and_answer_to_your_security: 0.1565
-      what_was_your_mother_s_maiden_name: 0.1065
+      i_am_sorry_i_don_t_quite_understand: 0.2
+      can_i_get_your_full_name_account_number: 0.1333
     source: compiled
     evidence:
-      - star-913#6
-  - rule: IF customer someone_stole_500 THEN say could_i_get_your_full_name_please
-    support: 7
-    probability: 0.7778
+      - star-681#0
+      - star-725#6
+      - star-736#0
+  - rule: IF customer someone_stole_500, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
+    support: 73
+    probability: 0.5353
     alternatives:
-      can_i_get_your_full_name_account_number: 0.2222
+      could_i_get_your_full_name_please: 0.1659
+      i_am_sorry_i_don_t_quite_understand: 0.1314
+      can_you_tell_me_your_account_number_please: 0.1127
     source: compiled
     evidence:
       - star-725#6
-      - star-736#0
-      - star-771#1
+      - star-1537#5
+  - rule: IF customer someone_stole_500, after i_need_it_to_authenticate_your_account THEN say i_am_sorry_i_don_t_quite_understand
+    support: 3
+    probability: 0.3596
+    alternatives:
+      could_i_get_your_full_name_please: 0.1655
+      your_report_has_been_successfully_submitted: 0.1291
+    source: compiled
+    evidence:
+      - star-2647#7
+  - rule: IF customer someone_stole_500, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 40
+    probability: 0.6037
+    alternatives:
+      i_m_sorry_i_m_only_able: 0.1398
+    source: compiled
+    evidence:
+      - star-3160#5
   - rule: IF customer that_is_all_thank THEN say thank_you_and_goodbye
-    support: 13
-    probability: 1.0
+    support: 15
+    probability: 0.8824
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1176
     source: compiled
     evidence:
       - star-771#8
       - star-938#7
       - star-1045#9
-  - rule: IF customer i_don THEN say could_you_provide_your_date_of_birth_please
-    support: 4
-    probability: 0.5
+  - rule: IF customer that_is_all_thank, after what_was_your_mother_s_maiden_name THEN say date_of_birth_and_answer_to_your_security
+    support: 3
+    probability: 0.2767
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.25
-      what_was_your_mother_s_maiden_name: 0.25
+      thank_you_and_goodbye: 0.2357
+      and_what_was_the_name_of_the_pet: 0.185
+      i_am_sorry_i_don_t_quite_understand: 0.1294
+    source: compiled
+    evidence:
+      - star-2731#2
+  - rule: IF customer i_don THEN say could_you_provide_your_date_of_birth_please
+    support: 6
+    probability: 0.4615
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.2308
+      could_i_get_your_full_name_please: 0.1538
+      what_was_your_mother_s_maiden_name: 0.1538
     source: compiled
     evidence:
       - star-815#3
       - star-1111#2
       - star-1311#2
-  - rule: IF customer i_don, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 75
-    probability: 0.3227
+  - rule: IF customer i_don, after and_what_was_the_name_of_the_pet THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 24
+    probability: 0.3816
     alternatives:
-      what_was_your_mother_s_maiden_name: 0.2919
-      could_you_provide_your_date_of_birth_please: 0.1496
+      could_you_provide_your_date_of_birth_please: 0.1451
+      your_report_has_been_successfully_submitted: 0.1205
+      what_was_your_mother_s_maiden_name: 0.1189
+    source: compiled
+    evidence:
+      - star-2585#5
+  - rule: IF customer i_don, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 76
+    probability: 0.3381
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.2232
+      could_you_provide_your_date_of_birth_please: 0.1648
+      your_report_has_been_successfully_submitted: 0.1423
     source: compiled
     evidence:
       - star-4368#7
+      - star-4768#4
   - rule: IF customer hi_i_need_help_with_my_account THEN say could_i_get_your_full_name_please
-    support: 7
-    probability: 0.7
+    support: 10
+    probability: 0.7143
     alternatives:
-      hello_how_can_i_help: 0.3
+      hello_how_can_i_help: 0.1429
+      is_there_anything_else_that_i_can: 0.1429
     source: compiled
     evidence:
       - star-680#0
-      - star-1298#0
-      - star-1342#0
-  - rule: IF customer i_can_t_remember_today_s_date_much THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 5
-    probability: 0.5556
+      - star-1011#6
+      - star-1172#0
+  - rule: IF customer hi_i_need_help_with_my_account, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 38
+    probability: 0.2535
     alternatives:
-      and_what_was_the_name_of_the_pet: 0.2222
-      what_was_your_mother_s_maiden_name: 0.2222
+      is_there_anything_else_that_i_can: 0.2217
+      i_m_sorry_i_m_only_able: 0.2031
+      i_am_the_customer_service_ai: 0.1571
+    source: compiled
+    evidence:
+      - star-1011#6
+      - star-1224#6
+      - star-1311#7
+  - rule: IF customer hi_i_need_help_with_my_account, after i_am_the_customer_service_ai THEN say i_am_the_customer_service_ai
+    support: 2
+    probability: 0.8787
+    source: compiled
+    evidence:
+      - star-1291#7
+  - rule: IF customer i_can_t_remember_today_s_date_much THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 7
+    probability: 0.7
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.3
     source: compiled
     evidence:
       - star-741#4
       - star-1041#3
       - star-1110#5
+  - rule: IF customer i_can_t_remember_today_s_date_much, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 140
+    probability: 0.6871
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1465
+    source: compiled
+    evidence:
+      - star-3204#6
   - rule: IF customer i_m_good THEN say thank_you_and_goodbye
-    support: 9
+    support: 11
     probability: 1.0
     source: compiled
     evidence:
@@ -4522,9 +4767,9 @@ rules:
       - star-2214#2
   - rule: IF customer i_don_t_have_that_either, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
     support: 74
-    probability: 0.5274
+    probability: 0.5115
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2785
+      could_you_provide_your_date_of_birth_please: 0.2682
     source: compiled
     evidence:
       - star-732#6
@@ -4540,20 +4785,22 @@ rules:
       - star-1262#4
   - rule: IF customer i_have_no_idea_i_never_use THEN say could_you_provide_your_date_of_birth_please
     support: 3
-    probability: 0.375
+    probability: 0.3
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.375
-      and_what_was_the_name_of_the_pet: 0.25
+      i_am_sorry_but_i_cannot_authenticate: 0.3
+      and_what_was_the_name_of_the_pet: 0.2
+      can_you_tell_me_your_account_number_please: 0.2
     source: compiled
     evidence:
+      - star-579#0
       - star-802#4
       - star-828#2
-      - star-1086#2
   - rule: IF customer i_have_no_idea_i_never_use, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
     support: 85
-    probability: 0.6482
+    probability: 0.6585
     alternatives:
-      unfortunately_i_cannot_find_your_account: 0.1401
+      unfortunately_i_cannot_find_your_account: 0.1414
+      i_am_sorry_but_i_cannot_authenticate: 0.1004
     source: compiled
     evidence:
       - star-1107#5
@@ -4561,67 +4808,73 @@ rules:
       - star-4444#6
   - rule: IF customer i_have_no_idea_i_never_use, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
     support: 76
-    probability: 0.4886
+    probability: 0.5148
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1392
+      could_you_provide_your_date_of_birth_please: 0.1484
     source: compiled
     evidence:
       - star-1390#3
   - rule: IF customer i_have_no_idea_i_never_use, after may_i_have_your_date_of_birth THEN say i_am_sorry_but_i_cannot_authenticate
     support: 8
-    probability: 0.4745
+    probability: 0.4742
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2627
-      and_what_was_the_name_of_the_pet: 0.1289
+      could_you_provide_your_date_of_birth_please: 0.2625
+      and_what_was_the_name_of_the_pet: 0.1288
     source: compiled
     evidence:
       - star-2921#3
   - rule: IF customer wait_i_think_my_pin_is_either_9503 THEN say your_report_has_been_successfully_submitted
-    support: 8
-    probability: 0.8
+    support: 13
+    probability: 0.7222
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.2
+      could_you_provide_a_detailed_fraud_report_now: 0.1667
+      and_what_was_the_name_of_the_pet: 0.1111
     source: compiled
     evidence:
-      - star-681#4
       - star-801#4
       - star-806#4
-  - rule: IF customer wait_i_think_my_pin_is_either_9503, topic opening THEN say could_you_provide_your_date_of_birth_please
-    support: 3
-    probability: 0.2097
+      - star-890#4
+  - rule: IF customer wait_i_think_my_pin_is_either_9503, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
+    support: 86
+    probability: 0.6134
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.1689
-      what_was_your_mother_s_maiden_name: 0.1467
-      i_am_sorry_but_i_cannot_authenticate: 0.1315
+      your_report_has_been_successfully_submitted: 0.2739
     source: compiled
     evidence:
-      - star-681#4
-      - star-2645#4
-      - star-2767#5
+      - star-2142#7
   - rule: IF customer good_bye THEN say thank_you_and_goodbye
-    support: 10
+    support: 13
     probability: 1.0
     source: compiled
     evidence:
       - star-776#8
       - star-890#7
-      - star-1215#8
+      - star-943#7
   - rule: IF customer actually_i_think_my_pin_might_be_1596 THEN say your_report_has_been_successfully_submitted
-    support: 7
-    probability: 0.6364
+    support: 5
+    probability: 0.5556
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.3636
+      could_you_provide_a_detailed_fraud_report_now: 0.4444
     source: compiled
     evidence:
       - star-736#4
+      - star-991#4
       - star-1036#6
-      - star-1161#4
+  - rule: IF customer actually_i_think_my_pin_might_be_1596, after and_what_was_the_name_of_the_pet THEN say could_you_provide_a_detailed_fraud_report_now
+    support: 23
+    probability: 0.4714
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.3876
+    source: compiled
+    evidence:
+      - star-991#4
+      - star-2976#6
   - rule: IF customer actually_i_think_my_pin_might_be_1596, after right_and_your_pin_as_well_please THEN say could_you_provide_a_detailed_fraud_report_now
     support: 21
-    probability: 0.4186
+    probability: 0.4455
     alternatives:
-      your_report_has_been_successfully_submitted: 0.3407
-      could_you_provide_your_date_of_birth_please: 0.1794
+      your_report_has_been_successfully_submitted: 0.2693
+      could_you_provide_your_date_of_birth_please: 0.1942
     source: compiled
     evidence:
       - star-1036#6
@@ -4630,229 +4883,265 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
-      - star-1470#5
       - star-1470#7
       - star-1932#7
+      - star-2126#5
+  - rule: IF customer thank_you_have_a_nice_day, after could_you_provide_your_date_of_birth_please THEN say could_you_provide_your_date_of_birth_please
+    support: 45
+    probability: 0.322
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.1422
+      i_am_sorry_but_i_cannot_authenticate: 0.1316
+      your_report_has_been_successfully_submitted: 0.1035
+    source: compiled
+    evidence:
+      - star-3196#4
   - rule: IF customer i_can_not_remember_i_am_sorry THEN say could_you_provide_your_date_of_birth_please
-    support: 6
-    probability: 0.75
+    support: 5
+    probability: 0.5
     alternatives:
-      what_was_your_mother_s_maiden_name: 0.25
+      what_was_your_mother_s_maiden_name: 0.3
+      is_there_anything_else_that_i_can: 0.2
     source: compiled
     evidence:
+      - star-1215#3
+      - star-1482#5
       - star-1487#4
-      - star-1876#1
-      - star-2147#2
-  - rule: IF customer i_can_not_remember_i_am_sorry, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
-    support: 112
-    probability: 0.6437
+  - rule: IF customer i_can_not_remember_i_am_sorry, after i_need_it_to_authenticate_your_account THEN say is_there_anything_else_that_i_can
+    support: 4
+    probability: 0.3093
     alternatives:
-      thank_you_and_goodbye: 0.263
+      what_was_your_mother_s_maiden_name: 0.2694
+      could_you_provide_your_date_of_birth_please: 0.2326
     source: compiled
     evidence:
-      - star-3204#5
+      - star-1805#8
   - rule: IF customer i_can_not_remember_i_am_sorry, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
     support: 81
-    probability: 0.4252
+    probability: 0.4746
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2525
-      i_am_sorry_but_i_cannot_authenticate: 0.236
+      i_am_sorry_but_i_cannot_authenticate: 0.1738
+      could_you_provide_your_date_of_birth_please: 0.1435
+      date_of_birth_and_answer_to_your_security: 0.1406
     source: compiled
     evidence:
+      - star-2614#3
       - star-3367#4
       - star-3380#4
   - rule: IF customer i_don_t_remember_it_i_m_sorry THEN say could_you_provide_your_date_of_birth_please
-    support: 5
-    probability: 1.0
+    support: 4
+    probability: 0.6667
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.3333
     source: compiled
     evidence:
       - star-1035#5
-      - star-1298#5
-      - star-1336#3
-  - rule: IF customer i_don_t_remember_it_i_m_sorry, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_i_don_t_quite_understand
-    support: 26
-    probability: 0.2793
-    alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2663
-      thank_you_and_goodbye: 0.1147
-    source: compiled
-    evidence:
-      - star-1035#5
-      - star-4313#7
-  - rule: IF customer i_don_t_remember_it_i_m_sorry, after could_you_provide_a_detailed_fraud_report_now THEN say could_you_provide_a_detailed_fraud_report_now
-    support: 7
-    probability: 0.2835
-    alternatives:
-      your_report_has_been_successfully_submitted: 0.2744
-      date_of_birth_and_answer_to_your_security: 0.1091
-      i_am_sorry_i_don_t_quite_understand: 0.1033
-    source: compiled
-    evidence:
-      - star-1298#5
-  - rule: IF customer i_am_missing_money THEN say your_report_has_been_successfully_submitted
+      - star-1268#7
+      - star-1435#3
+  - rule: IF customer i_don_t_remember_it_i_m_sorry, after i_need_it_to_authenticate_your_account THEN say what_was_your_mother_s_maiden_name
     support: 3
-    probability: 0.4286
+    probability: 0.333
     alternatives:
-      can_you_tell_me_your_account_number_please: 0.2857
-      right_and_your_pin_as_well_please: 0.2857
+      could_you_provide_your_date_of_birth_please: 0.2477
+      is_there_anything_else_that_i_can: 0.1611
+      i_am_sorry_but_i_cannot_authenticate: 0.1191
+    source: compiled
+    evidence:
+      - star-3426#4
+  - rule: IF customer i_don_t_remember_it_i_m_sorry, after i_am_sorry_i_don_t_quite_understand THEN say thank_you_and_goodbye
+    support: 40
+    probability: 0.3163
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2098
+      could_you_provide_your_date_of_birth_please: 0.1801
+    source: compiled
+    evidence:
+      - star-3763#6
+  - rule: IF customer i_am_missing_money THEN say i_am_sorry_i_don_t_quite_understand
+    support: 4
+    probability: 0.2667
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.2
+      could_i_get_your_full_name_please: 0.1333
+      could_you_provide_your_date_of_birth_please: 0.1333
     source: compiled
     evidence:
       - star-591#5
       - star-736#5
-      - star-1161#0
-  - rule: IF customer i_am_missing_money, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
-    support: 38
-    probability: 0.3478
-    alternatives:
-      thank_you_and_goodbye: 0.2072
-      can_you_tell_me_your_account_number_please: 0.1177
-      could_you_provide_your_date_of_birth_please: 0.1047
+      - star-784#6
+  - rule: IF customer i_am_missing_money, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
+    support: 73
+    probability: 0.7501
     source: compiled
     evidence:
-      - star-1185#5
-      - star-1331#5
-      - star-3054#6
-  - rule: IF customer hello_i_need_some_help THEN say could_i_get_your_full_name_please
+      - star-591#5
+      - star-736#5
+      - star-1500#4
+  - rule: IF customer hello_i_need_some_help THEN say hello_how_can_i_help
     support: 3
-    probability: 0.4286
+    probability: 0.25
     alternatives:
-      hello_how_can_i_help: 0.2857
-      is_there_anything_else_that_i_can: 0.2857
+      is_there_anything_else_that_i_can: 0.25
+      could_i_get_your_full_name_please: 0.1667
+      could_you_provide_a_detailed_fraud_report_now: 0.1667
     source: compiled
     evidence:
       - star-601#0
       - star-732#4
-      - star-1285#0
-  - rule: IF customer hello_i_need_some_help, after i_am_sorry_but_i_cannot_authenticate THEN say i_need_it_to_authenticate_your_account
-    support: 4
-    probability: 0.3033
+      - star-1044#6
+  - rule: IF customer hello_i_need_some_help, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_i_don_t_quite_understand
+    support: 27
+    probability: 0.2331
     alternatives:
-      is_there_anything_else_that_i_can: 0.2455
-      i_am_sorry_but_i_cannot_authenticate: 0.2216
+      i_need_it_to_authenticate_your_account: 0.1885
+      is_there_anything_else_that_i_can: 0.1871
+      i_am_sorry_but_i_cannot_authenticate: 0.145
     source: compiled
     evidence:
       - star-732#4
-      - star-3367#7
+      - star-1044#6
+      - star-2583#5
+  - rule: IF customer hello_i_need_some_help, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 39
+    probability: 0.4157
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2156
+      could_you_provide_a_detailed_fraud_report_now: 0.1462
+    source: compiled
+    evidence:
+      - star-1044#7
+      - star-3325#4
   - rule: IF customer hello_i_need_some_help, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
     support: 113
-    probability: 0.8424
+    probability: 0.7223
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.1099
     source: compiled
     evidence:
+      - star-1537#6
       - star-2849#5
+      - star-4021#5
   - rule: IF customer hello_i_need_some_help, topic closing THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 0.2641
+    support: 3
+    probability: 0.2391
     alternatives:
-      thank_you_and_goodbye: 0.2597
-      you_re_welcome_goodbye: 0.167
-      your_report_has_been_successfully_submitted: 0.1358
+      thank_you_and_goodbye: 0.2349
+      your_report_has_been_successfully_submitted: 0.1613
+      you_re_welcome_goodbye: 0.1509
     source: compiled
     evidence:
       - star-601#0
+      - star-1537#6
       - star-2849#5
   - rule: IF customer cooper_and_my_pet_s_name_is_buddy THEN say could_you_provide_your_date_of_birth_please
-    support: 3
+    support: 6
     probability: 0.375
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.375
-      your_current_balance_is_660_in_credit: 0.25
+      what_was_your_mother_s_maiden_name: 0.25
+      could_you_provide_a_detailed_fraud_report_now: 0.125
+      date_of_birth_and_answer_to_your_security: 0.125
     source: compiled
     evidence:
       - star-732#5
-      - star-1107#6
-      - star-1898#4
+      - star-1215#2
+      - star-1772#3
+  - rule: IF customer cooper_and_my_pet_s_name_is_buddy, after what_was_your_mother_s_maiden_name THEN say what_was_your_mother_s_maiden_name
+    support: 10
+    probability: 0.2089
+    alternatives:
+      date_of_birth_and_answer_to_your_security: 0.1646
+      could_you_provide_your_date_of_birth_please: 0.1376
+      your_current_balance_is_660_in_credit: 0.1313
+    source: compiled
+    evidence:
+      - star-2234#6
+      - star-2343#3
+  - rule: IF customer cooper_and_my_pet_s_name_is_buddy, after date_of_birth_and_answer_to_your_security THEN say date_of_birth_and_answer_to_your_security
+    support: 3
+    probability: 0.3531
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.2176
+      could_you_provide_a_detailed_fraud_report_now: 0.1807
+      your_current_balance_is_660_in_credit: 0.1199
+    source: compiled
+    evidence:
+      - star-2445#2
+      - star-3328#3
+      - star-4324#5
   - rule: IF customer cooper_and_my_pet_s_name_is_buddy, after and_what_was_the_name_of_the_pet THEN say your_current_balance_is_660_in_credit
     support: 24
-    probability: 0.492
+    probability: 0.336
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.2744
-      could_you_provide_your_date_of_birth_please: 0.1302
+      what_was_your_mother_s_maiden_name: 0.1688
+      date_of_birth_and_answer_to_your_security: 0.1536
+      could_you_provide_your_date_of_birth_please: 0.1342
     source: compiled
     evidence:
-      - star-1107#6
+      - star-2505#6
       - star-2597#4
-      - star-4844#6
-  - rule: IF customer cooper_and_my_pet_s_name_is_buddy, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 76
-    probability: 0.4997
+      - star-3061#4
+  - rule: IF customer oh_i_m_93_i_forgot_what THEN say could_you_provide_your_date_of_birth_please
+    support: 5
+    probability: 0.4545
     alternatives:
-      what_was_your_mother_s_maiden_name: 0.1981
-      could_you_provide_your_date_of_birth_please: 0.1431
+      is_there_anything_else_that_i_can: 0.3636
+      may_i_have_your_date_of_birth: 0.1818
     source: compiled
     evidence:
-      - star-1950#6
-  - rule: IF customer oh_i_m_93_i_forgot_what THEN say may_i_have_your_date_of_birth
-    support: 3
-    probability: 0.6
-    alternatives:
-      is_there_anything_else_that_i_can: 0.4
-    source: compiled
-    evidence:
+      - star-618#3
+      - star-664#6
       - star-1023#8
-      - star-1950#4
-      - star-2229#4
   - rule: IF customer oh_i_m_93_i_forgot_what, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
     support: 113
-    probability: 0.7515
-    alternatives:
-      thank_you_and_goodbye: 0.1783
+    probability: 0.8686
     source: compiled
     evidence:
+      - star-664#6
       - star-1023#8
-  - rule: IF customer oh_i_m_93_i_forgot_what, after could_you_provide_your_date_of_birth_please THEN say i_need_information_to_verify_your_identity
-    support: 6
-    probability: 0.3944
+      - star-4728#5
+  - rule: IF customer oh_i_m_93_i_forgot_what, after hello_how_can_i_help THEN say could_i_get_your_full_name_please
+    support: 54
+    probability: 0.5738
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1775
-      date_of_birth_and_answer_to_your_security: 0.1634
+      is_there_anything_else_that_i_can: 0.1818
     source: compiled
     evidence:
-      - star-1950#4
-      - star-2572#3
+      - star-2126#1
+      - star-4355#8
   - rule: IF customer oh_i_m_93_i_forgot_what, topic closing THEN say thank_you_and_goodbye
-    support: 2
-    probability: 0.3128
+    support: 3
+    probability: 0.2915
     alternatives:
-      is_there_anything_else_that_i_can: 0.2784
-      you_re_welcome_goodbye: 0.1818
-      have_a_good_day: 0.1607
+      is_there_anything_else_that_i_can: 0.273
+      you_re_welcome_goodbye: 0.1761
+      have_a_good_day: 0.1502
     source: compiled
     evidence:
+      - star-664#6
       - star-1023#8
       - star-2445#7
-      - star-4355#8
   - rule: IF customer ok_i_will_try_again_later_when THEN say thank_you_and_goodbye
-    support: 6
-    probability: 0.6
+    support: 7
+    probability: 0.6364
     alternatives:
-      is_there_anything_else_that_i_can: 0.4
+      is_there_anything_else_that_i_can: 0.3636
     source: compiled
     evidence:
-      - star-802#8
       - star-1045#8
       - star-1336#7
+      - star-1447#8
   - rule: IF customer ok_i_will_try_again_later_when, after i_am_sorry_i_don_t_quite_understand THEN say is_there_anything_else_that_i_can
     support: 24
-    probability: 0.4763
+    probability: 0.4106
     alternatives:
-      thank_you_and_goodbye: 0.4031
+      thank_you_and_goodbye: 0.3651
+      i_am_sorry_i_don_t_quite_understand: 0.1595
     source: compiled
     evidence:
       - star-1045#8
       - star-1447#8
-  - rule: IF customer ok_i_will_try_again_later_when, after i_am_sorry_but_i_cannot_authenticate THEN say is_there_anything_else_that_i_can
-    support: 29
-    probability: 0.4367
-    alternatives:
-      thank_you_and_goodbye: 0.3225
-      i_am_sorry_but_i_cannot_authenticate: 0.1601
-    source: compiled
-    evidence:
-      - star-1336#7
-      - star-3052#10
-      - star-4324#8
   - rule: IF customer thanks_again_have_a_good_day THEN say thank_you_and_goodbye
-    support: 10
+    support: 11
     probability: 1.0
     source: compiled
     evidence:
@@ -4871,13 +5160,13 @@ rules:
       - star-1488#8
   - rule: IF customer thanks_for_all_of_your_help, after thank_you_and_goodbye THEN say thank_you_and_goodbye
     support: 101
-    probability: 0.869
+    probability: 0.8363
     source: compiled
     evidence:
       - star-2655#7
       - star-3524#8
   - rule: IF customer no_thank_you_goodbye THEN say thank_you_and_goodbye
-    support: 9
+    support: 10
     probability: 1.0
     source: compiled
     evidence:
@@ -4886,95 +5175,87 @@ rules:
       - star-1298#9
   - rule: IF customer katarina_miller_account_number_is_85731890 THEN say right_and_your_pin_as_well_please
     support: 3
-    probability: 0.6
+    probability: 0.2727
     alternatives:
-      your_current_balance_is_660_in_credit: 0.4
+      could_you_provide_a_detailed_fraud_report_now: 0.1818
+      could_you_provide_your_date_of_birth_please: 0.1818
+      may_i_have_your_date_of_birth: 0.1818
     source: compiled
     evidence:
       - star-1069#1
       - star-1224#2
-      - star-1537#1
+      - star-1341#3
+  - rule: IF customer katarina_miller_account_number_is_85731890, after full_name_account_number_and_pin THEN say could_you_provide_your_date_of_birth_please
+    support: 8
+    probability: 0.4441
+    alternatives:
+      your_current_balance_is_660_in_credit: 0.2529
+      right_and_your_pin_as_well_please: 0.1382
+    source: compiled
+    evidence:
+      - star-1341#3
   - rule: IF customer i_don_t_recall THEN say could_you_provide_your_date_of_birth_please
-    support: 6
-    probability: 0.6667
-    alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.3333
-    source: compiled
-    evidence:
-      - star-680#2
-      - star-680#5
-      - star-901#1
-  - rule: IF customer i_don_t_recall, after what_was_your_mother_s_maiden_name THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 18
-    probability: 0.4266
-    alternatives:
-      could_you_provide_your_date_of_birth_please: 0.251
-      and_what_was_the_name_of_the_pet: 0.1521
-    source: compiled
-    evidence:
-      - star-680#5
-  - rule: IF customer i_don_t_recall, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 75
-    probability: 0.5638
-    alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2569
-    source: compiled
-    evidence:
-      - star-1285#3
-      - star-1388#7
-  - rule: IF customer ok_can_you_confirm_the_report_was_submitted THEN say your_report_has_been_successfully_submitted
-    support: 7
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
-      - star-579#6
-      - star-1766#6
-      - star-1785#6
-  - rule: IF customer i_can_t_remember_my_account_number THEN say could_you_provide_your_date_of_birth_please
-    support: 5
-    probability: 0.7143
+      - star-1285#3
+      - star-1537#2
+      - star-2439#4
+  - rule: IF customer i_don_t_recall, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 74
+    probability: 0.389
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.2857
+      could_you_provide_your_date_of_birth_please: 0.2668
+      your_report_has_been_successfully_submitted: 0.1763
     source: compiled
     evidence:
-      - star-1110#2
-      - star-2017#3
-      - star-2091#1
-  - rule: IF customer i_am_just_so_upset_i_cannot_remember THEN say could_you_provide_your_date_of_birth_please
+      - star-1285#3
+  - rule: IF customer ok_can_you_confirm_the_report_was_submitted THEN say your_report_has_been_successfully_submitted
     support: 4
     probability: 1.0
     source: compiled
     evidence:
-      - star-1035#1
-      - star-1187#2
+      - star-1785#6
+      - star-2537#7
+      - star-3579#7
+  - rule: IF customer i_can_t_remember_my_account_number THEN say could_you_provide_your_date_of_birth_please
+    support: 7
+    probability: 0.7
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.3
+    source: compiled
+    evidence:
+      - star-648#1
+      - star-680#2
+      - star-1110#2
+  - rule: IF customer i_am_just_so_upset_i_cannot_remember THEN say i_am_sorry_i_don_t_quite_understand
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
       - star-1214#4
-  - rule: IF customer i_am_just_so_upset_i_cannot_remember, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
-    support: 80
-    probability: 0.3229
+      - star-1214#6
+      - star-1766#5
+  - rule: IF customer i_am_just_so_upset_i_cannot_remember, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
+    support: 89
+    probability: 0.5549
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2219
-      could_you_provide_a_detailed_fraud_report_now: 0.1545
-      your_report_has_been_successfully_submitted: 0.1143
+      your_report_has_been_successfully_submitted: 0.1684
     source: compiled
     evidence:
-      - star-2976#4
-      - star-4257#3
-  - rule: IF customer i_am_just_so_upset_i_cannot_remember, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
-    support: 85
-    probability: 0.6523
+      - star-1214#4
+  - rule: IF customer i_am_just_so_upset_i_cannot_remember, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 112
+    probability: 0.4653
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1063
+      i_am_sorry_i_don_t_quite_understand: 0.2406
+      your_report_has_been_successfully_submitted: 0.1292
     source: compiled
     evidence:
-      - star-3154#4
-  - rule: IF customer i_am_just_so_upset_i_cannot_remember, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
-    support: 38
-    probability: 0.4825
-    alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1564
-    source: compiled
-    evidence:
-      - star-3273#7
+      - star-1214#6
+      - star-1766#5
+      - star-3834#5
   - rule: IF customer 31_06_1996 THEN say what_was_your_mother_s_maiden_name
     support: 7
     probability: 0.7778
@@ -4990,259 +5271,284 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
-      - star-1950#0
       - star-1980#3
       - star-2772#2
+      - star-2843#2
   - rule: IF customer thanks_have_a_great_day THEN say thank_you_and_goodbye
-    support: 4
-    probability: 0.6667
-    alternatives:
-      is_there_anything_else_that_i_can: 0.3333
-    source: compiled
-    evidence:
-      - star-719#7
-      - star-1069#7
-      - star-1492#7
-  - rule: IF customer thanks_have_a_great_day, after your_current_balance_is_660_in_credit THEN say is_there_anything_else_that_i_can
-    support: 23
-    probability: 0.5844
-    alternatives:
-      thank_you_and_goodbye: 0.3854
-    source: compiled
-    evidence:
-      - star-2731#4
-  - rule: IF customer alright_thank_you_very_much THEN say thank_you_and_goodbye
     support: 4
     probability: 0.5714
     alternatives:
       is_there_anything_else_that_i_can: 0.4286
     source: compiled
     evidence:
-      - star-1429#8
-      - star-1832#7
-      - star-2055#4
-  - rule: IF customer alright_thank_you_very_much, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
-    support: 113
-    probability: 0.5975
+      - star-719#7
+      - star-1069#7
+      - star-1275#7
+  - rule: IF customer thanks_have_a_great_day, after i_am_sorry_but_i_cannot_authenticate THEN say is_there_anything_else_that_i_can
+    support: 29
+    probability: 0.3717
     alternatives:
-      thank_you_and_goodbye: 0.3819
+      thank_you_and_goodbye: 0.308
+      i_am_sorry_but_i_cannot_authenticate: 0.1133
     source: compiled
     evidence:
-      - star-1429#8
-      - star-1832#7
-      - star-2189#6
-  - rule: IF customer alright_thank_you_very_much, after your_current_balance_is_660_in_credit THEN say is_there_anything_else_that_i_can
+      - star-2710#8
+      - star-3525#7
+  - rule: IF customer thanks_have_a_great_day, after your_current_balance_is_660_in_credit THEN say is_there_anything_else_that_i_can
     support: 24
-    probability: 0.5703
+    probability: 0.6657
     alternatives:
-      thank_you_and_goodbye: 0.4228
+      thank_you_and_goodbye: 0.3133
     source: compiled
     evidence:
-      - star-2055#4
-      - star-3790#3
-      - star-4016#7
+      - star-2731#4
+  - rule: IF customer thanks_have_a_great_day, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 74
+    probability: 0.4215
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1285
+      unfortunately_i_cannot_find_your_account: 0.119
+    source: compiled
+    evidence:
+      - star-4503#5
+  - rule: IF customer alright_thank_you_very_much THEN say is_there_anything_else_that_i_can
+    support: 4
+    probability: 0.5714
+    alternatives:
+      thank_you_and_goodbye: 0.4286
+    source: compiled
+    evidence:
+      - star-1235#5
+      - star-1429#8
+      - star-1470#5
   - rule: IF customer my_name_is_brian_white_my_pin THEN say could_you_provide_your_date_of_birth_please
-    support: 5
-    probability: 0.7143
+    support: 4
+    probability: 0.6667
     alternatives:
-      can_you_tell_me_your_account_number_please: 0.2857
+      can_you_tell_me_your_account_number_please: 0.3333
     source: compiled
     evidence:
-      - star-806#1
       - star-1176#1
       - star-2556#1
-  - rule: IF customer my_name_is_brian_white_my_pin, after hello_how_can_i_help THEN say can_you_tell_me_your_account_number_please
-    support: 12
-    probability: 0.3735
-    alternatives:
-      could_i_get_your_full_name_please: 0.2814
-      could_you_provide_your_date_of_birth_please: 0.1652
-    source: compiled
-    evidence:
-      - star-806#1
-      - star-4458#1
+      - star-2702#1
   - rule: IF customer my_name_is_brian_white_my_pin, after could_i_get_your_full_name_please THEN say can_you_tell_me_your_account_number_please
     support: 251
-    probability: 0.5264
+    probability: 0.5158
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.4356
+      could_you_provide_your_date_of_birth_please: 0.4019
     source: compiled
     evidence:
       - star-1176#1
       - star-2702#1
       - star-3069#1
-  - rule: IF customer my_pin_is_7402 THEN say could_you_provide_your_date_of_birth_please
-    support: 3
-    probability: 0.3333
+  - rule: IF customer my_name_is_brian_white_my_pin, after hello_how_can_i_help THEN say can_you_tell_me_your_account_number_please
+    support: 12
+    probability: 0.3655
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.2222
-      your_current_balance_is_660_in_credit: 0.2222
-      your_report_has_been_successfully_submitted: 0.2222
+      could_i_get_your_full_name_please: 0.2737
+      right_and_your_pin_as_well_please: 0.1322
+    source: compiled
+    evidence:
+      - star-4458#1
+      - star-4607#1
+  - rule: IF customer my_pin_is_7402 THEN say your_report_has_been_successfully_submitted
+    support: 5
+    probability: 0.3846
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.2308
+      your_current_balance_is_660_in_credit: 0.2308
+      could_you_provide_a_detailed_fraud_report_now: 0.1538
+    source: compiled
+    evidence:
+      - star-649#3
+      - star-718#7
+      - star-776#2
+  - rule: IF customer my_pin_is_7402, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
+    support: 114
+    probability: 0.4567
+    alternatives:
+      your_current_balance_is_660_in_credit: 0.145
+      your_report_has_been_successfully_submitted: 0.1012
+      could_you_provide_a_detailed_fraud_report_now: 0.1004
+    source: compiled
+    evidence:
+      - star-649#3
+      - star-1388#6
+      - star-2680#1
+  - rule: IF customer my_pin_is_7402, after right_and_your_pin_as_well_please THEN say your_current_balance_is_660_in_credit
+    support: 19
+    probability: 0.3123
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.2953
+      could_you_provide_your_date_of_birth_please: 0.2346
     source: compiled
     evidence:
       - star-718#7
+      - star-3104#3
+      - star-3659#3
+  - rule: IF customer my_pin_is_7402, after full_name_account_number_and_pin THEN say could_you_provide_your_date_of_birth_please
+    support: 9
+    probability: 0.4177
+    alternatives:
+      your_current_balance_is_660_in_credit: 0.3373
+      your_report_has_been_successfully_submitted: 0.1238
+    source: compiled
+    evidence:
       - star-776#2
-      - star-1388#6
-  - rule: IF customer my_pin_is_7402, after could_you_provide_your_date_of_birth_please THEN say your_report_has_been_successfully_submitted
-    support: 59
-    probability: 0.3308
+      - star-4806#1
+  - rule: IF customer my_pin_is_7402, after i_am_sorry_i_don_t_quite_understand THEN say i_am_the_customer_service_ai
+    support: 2
+    probability: 0.3191
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.303
-      could_you_provide_a_detailed_fraud_report_now: 0.1682
+      could_you_provide_a_detailed_fraud_report_now: 0.1741
+      may_i_have_your_date_of_birth: 0.1012
     source: compiled
     evidence:
-      - star-1522#4
-      - star-1950#5
-  - rule: IF customer my_pin_is_7402, after i_am_sorry_i_don_t_quite_understand THEN say could_you_provide_a_detailed_fraud_report_now
-    support: 6
-    probability: 0.2983
-    alternatives:
-      could_you_provide_your_date_of_birth_please: 0.1886
-      thank_you_and_goodbye: 0.122
-      i_am_sorry_i_don_t_quite_understand: 0.1147
-    source: compiled
-    evidence:
+      - star-1309#5
       - star-3749#4
   - rule: IF customer i_remember_my_pin_again_maybe THEN say your_report_has_been_successfully_submitted
-    support: 4
-    probability: 0.6667
+    support: 6
+    probability: 0.75
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.3333
+      could_you_provide_a_detailed_fraud_report_now: 0.25
     source: compiled
     evidence:
       - star-913#7
-      - star-1309#7
-      - star-2030#4
-  - rule: IF customer i_remember_my_pin_again_maybe, after i_am_sorry_but_i_cannot_authenticate THEN say could_you_provide_a_detailed_fraud_report_now
-    support: 9
-    probability: 0.2712
-    alternatives:
-      your_report_has_been_successfully_submitted: 0.269
-      i_am_sorry_but_i_cannot_authenticate: 0.1883
-    source: compiled
-    evidence:
-      - star-913#7
+      - star-1064#4
+      - star-1224#4
   - rule: IF customer i_don_t_remember_my_pin THEN say what_was_your_mother_s_maiden_name
     support: 4
-    probability: 0.6667
+    probability: 0.5714
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.3333
+      could_you_provide_your_date_of_birth_please: 0.4286
     source: compiled
     evidence:
       - star-1156#2
       - star-1161#5
-      - star-1801#3
+      - star-1266#4
+  - rule: IF customer i_don_t_remember_my_pin, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
+    support: 114
+    probability: 0.4929
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.3152
+    source: compiled
+    evidence:
+      - star-1156#2
+      - star-2597#2
+      - star-2849#2
   - rule: IF customer i_don_t_remember_my_pin, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
     support: 112
-    probability: 0.7434
+    probability: 0.6963
     alternatives:
-      thank_you_and_goodbye: 0.1251
+      thank_you_and_goodbye: 0.1161
     source: compiled
     evidence:
       - star-1161#5
+  - rule: IF customer i_don_t_remember_my_pin, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
+    support: 73
+    probability: 0.6593
+    source: compiled
+    evidence:
+      - star-1266#4
   - rule: IF customer i_don_t_remember_my_pin, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
-    support: 89
-    probability: 0.4255
+    support: 90
+    probability: 0.387
     alternatives:
-      what_was_your_mother_s_maiden_name: 0.3227
+      what_was_your_mother_s_maiden_name: 0.2921
+      your_current_balance_is_660_in_credit: 0.1552
     source: compiled
     evidence:
       - star-1932#2
-      - star-2959#3
-      - star-4016#3
+      - star-2360#3
+      - star-2908#4
   - rule: IF customer my_name_is_john_smith_and_i_want THEN say can_you_tell_me_your_account_number_please
     support: 2
     probability: 0.5
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.5
+      could_i_get_your_full_name_please: 0.5
     source: compiled
     evidence:
       - star-2055#0
       - star-2134#0
-      - star-2572#6
-  - rule: IF customer my_name_is_john_smith_and_i_want, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
-    support: 89
-    probability: 0.4807
-    alternatives:
-      what_was_your_mother_s_maiden_name: 0.1672
-      i_am_sorry_but_i_cannot_authenticate: 0.1133
-    source: compiled
-    evidence:
-      - star-3351#5
+      - star-2731#1
   - rule: IF customer 300_was_debited_from_my_account THEN say your_report_has_been_successfully_submitted
-    support: 4
-    probability: 0.5714
-    alternatives:
-      could_i_get_your_full_name_please: 0.4286
-    source: compiled
-    evidence:
-      - star-704#1
-      - star-704#5
-      - star-864#5
-  - rule: IF customer 300_was_debited_from_my_account, after hello_how_can_i_help THEN say could_i_get_your_full_name_please
-    support: 56
-    probability: 0.8525
-    source: compiled
-    evidence:
-      - star-704#1
-  - rule: IF customer okay_bye_now THEN say thank_you_and_goodbye
-    support: 7
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
-      - star-1011#8
-      - star-1224#6
-      - star-2041#5
-  - rule: IF customer okay_bye_now, after could_you_provide_your_date_of_birth_please THEN say could_you_provide_your_date_of_birth_please
-    support: 45
-    probability: 0.3247
+      - star-704#5
+      - star-864#5
+      - star-1041#5
+  - rule: IF customer okay_bye_now THEN say thank_you_and_goodbye
+    support: 9
+    probability: 0.8182
     alternatives:
-      what_was_your_mother_s_maiden_name: 0.1438
-      i_am_sorry_but_i_cannot_authenticate: 0.1332
-      your_report_has_been_successfully_submitted: 0.1047
+      could_you_provide_your_date_of_birth_please: 0.1818
     source: compiled
     evidence:
+      - star-719#6
+      - star-1309#3
+      - star-1410#7
+  - rule: IF customer okay_bye_now, after could_you_provide_your_date_of_birth_please THEN say could_you_provide_your_date_of_birth_please
+    support: 45
+    probability: 0.4642
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.1109
+      i_am_sorry_but_i_cannot_authenticate: 0.1027
+    source: compiled
+    evidence:
+      - star-1309#3
+      - star-4560#3
+  - rule: IF customer okay_bye_now, topic opening THEN say could_you_provide_your_date_of_birth_please
+    support: 2
+    probability: 0.6038
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.3962
+    source: compiled
+    evidence:
+      - star-1309#3
       - star-4560#3
   - rule: IF customer i_think_my_pin_is_either_3100 THEN say your_report_has_been_successfully_submitted
-    support: 5
-    probability: 0.7143
+    support: 7
+    probability: 0.7778
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.2857
+      could_you_provide_a_detailed_fraud_report_now: 0.2222
     source: compiled
     evidence:
       - star-986#4
+      - star-1086#4
       - star-1787#4
-      - star-1932#4
   - rule: IF customer thanks_for_the_help THEN say thank_you_and_goodbye
-    support: 5
-    probability: 0.625
+    support: 7
+    probability: 0.6364
     alternatives:
-      is_there_anything_else_that_i_can: 0.375
+      is_there_anything_else_that_i_can: 0.3636
     source: compiled
     evidence:
+      - star-614#7
+      - star-776#7
       - star-1036#8
-      - star-1833#8
-      - star-1898#5
   - rule: IF customer thanks_for_the_help, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
-    support: 113
-    probability: 0.6619
+    support: 114
+    probability: 0.6577
     alternatives:
-      thank_you_and_goodbye: 0.316
+      thank_you_and_goodbye: 0.3255
     source: compiled
     evidence:
       - star-1036#8
       - star-4575#3
   - rule: IF customer thanks_for_the_help, after i_am_sorry_but_i_cannot_authenticate THEN say is_there_anything_else_that_i_can
     support: 29
-    probability: 0.432
+    probability: 0.4849
     alternatives:
-      thank_you_and_goodbye: 0.413
+      thank_you_and_goodbye: 0.4021
     source: compiled
     evidence:
       - star-1898#5
       - star-2603#7
+      - star-4500#6
   - rule: IF customer no_goodbye THEN say thank_you_and_goodbye
-    support: 8
+    support: 7
     probability: 1.0
     source: compiled
     evidence:
@@ -5257,93 +5563,142 @@ rules:
     source: compiled
     evidence:
       - star-913#1
+      - star-1019#1
       - star-1036#1
-      - star-1785#1
-  - rule: IF customer i_remember_now_my_pin_is_either_1596 THEN say your_report_has_been_successfully_submitted
+  - rule: IF customer i_don_t_understand THEN say i_am_sorry_i_don_t_quite_understand
     support: 3
-    probability: 0.6
+    probability: 0.5
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.4
-    source: compiled
-    evidence:
-      - star-913#4
-      - star-938#4
-      - star-1064#4
-  - rule: IF customer i_don_t_understand THEN say is_there_anything_else_that_i_can
-    support: 3
-    probability: 0.6
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.4
+      is_there_anything_else_that_i_can: 0.5
     source: compiled
     evidence:
       - star-680#6
-      - star-2214#3
+      - star-1420#4
+      - star-2170#5
+  - rule: IF customer i_don_t_understand, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 113
+    probability: 0.6936
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1297
+    source: compiled
+    evidence:
       - star-2439#6
+      - star-2537#5
   - rule: IF customer i_don_t_understand, after could_you_provide_your_date_of_birth_please THEN say i_m_sorry_i_cannot_do_more_without
     support: 2
-    probability: 0.277
+    probability: 0.2406
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.2002
-      what_was_your_mother_s_maiden_name: 0.1035
+      i_am_sorry_i_don_t_quite_understand: 0.2331
+      you_stated_you_lost_your_debit_card: 0.1068
     source: compiled
     evidence:
       - star-4450#2
   - rule: IF customer that_s_it_you_ve_been_helpful THEN say thank_you_and_goodbye
-    support: 6
+    support: 8
     probability: 1.0
     source: compiled
     evidence:
-      - star-885#7
+      - star-802#7
       - star-991#7
       - star-1268#3
   - rule: IF customer i_dont_remember_the_pin THEN say could_you_provide_your_date_of_birth_please
     support: 4
-    probability: 1.0
+    probability: 0.3333
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.3333
+      could_i_get_your_full_name_please: 0.1667
+      your_report_has_been_successfully_submitted: 0.1667
     source: compiled
     evidence:
       - star-1199#3
-      - star-1215#1
-      - star-1492#5
+      - star-1410#2
+      - star-1410#3
+  - rule: IF customer i_dont_remember_the_pin, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 76
+    probability: 0.4855
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.2001
+      could_you_provide_your_date_of_birth_please: 0.1141
+      your_report_has_been_successfully_submitted: 0.1003
+    source: compiled
+    evidence:
+      - star-1410#3
+      - star-3400#6
+      - star-4360#6
+  - rule: IF customer i_dont_remember_the_pin, after and_what_was_the_name_of_the_pet THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 25
+    probability: 0.3953
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.1691
+      could_you_provide_a_detailed_fraud_report_now: 0.1349
+      right_and_your_pin_as_well_please: 0.112
+    source: compiled
+    evidence:
+      - star-1410#5
+      - star-3351#4
   - rule: IF customer i_dont_remember_the_pin, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
     support: 112
-    probability: 0.6854
+    probability: 0.4896
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.141
-      thank_you_and_goodbye: 0.114
+      thank_you_and_goodbye: 0.1932
+      your_report_has_been_successfully_submitted: 0.1849
     source: compiled
     evidence:
-      - star-1492#5
-  - rule: IF customer i_dont_remember_the_pin, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_i_don_t_quite_understand
-    support: 26
-    probability: 0.33
+      - star-2276#5
+      - star-3204#5
+  - rule: IF customer i_dont_remember_the_pin, topic closing THEN say your_report_has_been_successfully_submitted
+    support: 5
+    probability: 0.2633
     alternatives:
-      is_there_anything_else_that_i_can: 0.1984
-      could_you_provide_your_date_of_birth_please: 0.1829
+      thank_you_and_goodbye: 0.2115
+      is_there_anything_else_that_i_can: 0.1864
+      you_re_welcome_goodbye: 0.1198
     source: compiled
     evidence:
-      - star-4313#5
+      - star-2276#5
+      - star-2572#7
+      - star-2572#8
   - rule: IF customer 29_02_1980 THEN say what_was_your_mother_s_maiden_name
-    support: 3
-    probability: 0.6
+    support: 6
+    probability: 0.75
     alternatives:
-      right_and_your_pin_as_well_please: 0.4
+      right_and_your_pin_as_well_please: 0.25
     source: compiled
     evidence:
       - star-913#3
-      - star-2318#2
-      - star-3265#0
-  - rule: IF customer i_forgot_it_my_mother_s_maiden THEN say could_you_provide_your_date_of_birth_please
-    support: 3
-    probability: 0.6
+      - star-1185#7
+      - star-1320#4
+  - rule: IF customer i_forgot_it_my_mother_s_maiden THEN say and_what_was_the_name_of_the_pet
+    support: 4
+    probability: 0.5714
     alternatives:
-      and_what_was_the_name_of_the_pet: 0.4
+      could_you_provide_your_date_of_birth_please: 0.4286
     source: compiled
     evidence:
       - star-1862#3
       - star-2118#1
       - star-2249#3
+  - rule: IF customer i_forgot_it_my_mother_s_maiden, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
+    support: 91
+    probability: 0.5737
+    alternatives:
+      and_what_was_the_name_of_the_pet: 0.3179
+    source: compiled
+    evidence:
+      - star-1862#3
+      - star-2249#3
+      - star-3475#2
+  - rule: IF customer i_forgot_it_my_mother_s_maiden, after i_am_sorry_i_don_t_quite_understand THEN say could_you_provide_your_date_of_birth_please
+    support: 11
+    probability: 0.3309
+    alternatives:
+      thank_you_and_goodbye: 0.1553
+      i_am_sorry_i_don_t_quite_understand: 0.146
+    source: compiled
+    evidence:
+      - star-4801#6
   - rule: IF customer my_name_is_jane_doe THEN say can_you_tell_me_your_account_number_please
-    support: 5
+    support: 6
     probability: 1.0
     source: compiled
     evidence:
@@ -5352,89 +5707,63 @@ rules:
       - star-1772#1
   - rule: IF customer my_name_is_jane_doe, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
     support: 112
-    probability: 0.5549
+    probability: 0.528
     alternatives:
-      right_and_your_pin_as_well_please: 0.2178
+      right_and_your_pin_as_well_please: 0.2052
     source: compiled
     evidence:
       - star-1833#1
-  - rule: IF customer i_just_remembered_my_pin_is_3941 THEN say could_you_provide_your_date_of_birth_please
+  - rule: IF customer my_name_is_jane_doe, after full_name_account_number_and_pin THEN say date_of_birth_and_answer_to_your_security
     support: 3
-    probability: 0.6
+    probability: 0.6672
     alternatives:
-      your_report_has_been_successfully_submitted: 0.4
+      could_you_provide_your_date_of_birth_please: 0.1454
+      can_you_tell_me_your_account_number_please: 0.1291
     source: compiled
     evidence:
-      - star-1268#2
-      - star-1772#2
-      - star-1984#4
-  - rule: IF customer i_just_remembered_my_pin_is_3941, after date_of_birth_and_answer_to_your_security THEN say your_report_has_been_successfully_submitted
-    support: 7
-    probability: 0.4058
-    alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.1928
-      what_was_your_mother_s_maiden_name: 0.1422
-      could_you_provide_your_date_of_birth_please: 0.1417
-    source: compiled
-    evidence:
-      - star-1984#4
-  - rule: IF customer i_just_remembered_my_pin_is_3941, after could_you_provide_your_date_of_birth_please THEN say your_report_has_been_successfully_submitted
-    support: 59
-    probability: 0.2931
-    alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2695
-      what_was_your_mother_s_maiden_name: 0.2578
-    source: compiled
-    evidence:
-      - star-2249#4
-      - star-3475#4
-  - rule: IF customer my_pin_is_either_7402_or_3941 THEN say your_report_has_been_successfully_submitted
-    support: 6
+      - star-4510#2
+  - rule: IF customer i_just_remembered_my_pin_is_3941 THEN say your_report_has_been_successfully_submitted
+    support: 4
     probability: 1.0
     source: compiled
     evidence:
+      - star-1984#4
+      - star-2249#4
+      - star-2610#4
+  - rule: IF customer my_pin_is_either_7402_or_3941 THEN say your_report_has_been_successfully_submitted
+    support: 8
+    probability: 1.0
+    source: compiled
+    evidence:
+      - star-579#4
       - star-713#4
       - star-1000#4
-      - star-1187#4
   - rule: IF customer 1596 THEN say could_you_provide_a_detailed_fraud_report_now
-    support: 2
+    support: 3
     probability: 0.5
     alternatives:
       your_report_has_been_successfully_submitted: 0.5
     source: compiled
     evidence:
-      - star-1276#4
+      - star-677#4
+      - star-1918#4
       - star-2360#5
-      - star-2601#2
   - rule: IF customer 1596, after could_you_provide_your_date_of_birth_please THEN say your_report_has_been_successfully_submitted
-    support: 59
-    probability: 0.3434
+    support: 60
+    probability: 0.4522
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.2504
-      could_you_provide_a_detailed_fraud_report_now: 0.1716
+      could_you_provide_a_detailed_fraud_report_now: 0.2541
     source: compiled
     evidence:
-      - star-1276#4
-  - rule: IF customer 1596, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
-    support: 89
-    probability: 0.2429
-    alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.2338
-      your_current_balance_is_660_in_credit: 0.2101
-      your_report_has_been_successfully_submitted: 0.1757
-    source: compiled
-    evidence:
-      - star-2601#2
-      - star-3452#3
-      - star-4257#2
+      - star-1918#4
   - rule: IF customer you_too_goodbye THEN say thank_you_and_goodbye
-    support: 3
+    support: 4
     probability: 1.0
     source: compiled
     evidence:
       - star-680#9
-      - star-1069#4
-      - star-2868#7
+      - star-718#5
+      - star-802#3
   - rule: IF customer i_can_t_remember_it_too_many_numbers THEN say could_you_provide_your_date_of_birth_please
     support: 3
     probability: 0.6
@@ -5447,182 +5776,241 @@ rules:
       - star-2189#2
   - rule: IF customer i_can_t_remember_it_too_many_numbers, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
     support: 75
-    probability: 0.4688
+    probability: 0.5079
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.194
-      right_and_your_pin_as_well_please: 0.106
+      could_you_provide_your_date_of_birth_please: 0.2137
+      right_and_your_pin_as_well_please: 0.1082
     source: compiled
     evidence:
       - star-2189#2
       - star-2583#7
   - rule: IF customer i_can_t_remember_it_too_many_numbers, after i_need_it_to_authenticate_your_account THEN say i_am_sorry_but_i_cannot_authenticate
     support: 3
-    probability: 0.4212
+    probability: 0.428
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.3011
+      could_you_provide_your_date_of_birth_please: 0.3073
     source: compiled
     evidence:
       - star-3083#4
   - rule: IF customer i_don_t_have_my_account_number THEN say could_you_provide_your_date_of_birth_please
-    support: 3
+    support: 5
     probability: 1.0
     source: compiled
     evidence:
       - star-1805#2
       - star-1980#2
-      - star-2296#1
+      - star-2196#1
   - rule: IF customer my_name_is_sarah_brown_and_i_would THEN say can_you_tell_me_your_account_number_please
     support: 4
-    probability: 0.6667
-    alternatives:
-      could_i_get_your_full_name_please: 0.3333
+    probability: 1.0
     source: compiled
     evidence:
       - star-1840#0
       - star-1876#0
       - star-2461#0
-  - rule: IF customer my_name_is_sarah_brown_and_i_would, after hello_how_can_i_help THEN say could_i_get_your_full_name_please
-    support: 55
-    probability: 0.6788
-    alternatives:
-      can_you_tell_me_your_account_number_please: 0.2244
-    source: compiled
-    evidence:
-      - star-4801#1
   - rule: IF customer hi_i_lost_my_debit_card_and_someone THEN say could_i_get_your_full_name_please
-    support: 5
-    probability: 1.0
+    support: 7
+    probability: 0.7
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.3
     source: compiled
     evidence:
+      - star-677#5
       - star-1320#1
       - star-2505#0
-      - star-2603#0
   - rule: IF customer hi_i_lost_my_debit_card_and_someone, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
     support: 73
-    probability: 0.7522
+    probability: 0.7033
     alternatives:
-      could_i_get_your_full_name_please: 0.1274
+      could_you_provide_a_detailed_fraud_report_now: 0.1098
     source: compiled
     evidence:
-      - star-4714#7
-  - rule: IF customer i_have_noticed_suspicious_activity_on_my_account THEN say your_report_has_been_successfully_submitted
+      - star-677#5
+      - star-3557#5
+      - star-3749#5
+  - rule: IF customer hi_i_lost_my_debit_card_and_someone, after your_report_has_been_successfully_submitted THEN say thank_you_and_goodbye
+    support: 90
+    probability: 0.4597
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.274
+      is_there_anything_else_that_i_can: 0.1841
+    source: compiled
+    evidence:
+      - star-3104#4
+  - rule: IF customer i_have_noticed_suspicious_activity_on_my_account THEN say could_i_get_your_full_name_please
     support: 6
     probability: 1.0
     source: compiled
     evidence:
-      - star-1298#6
-      - star-2509#6
-      - star-3069#0
+      - star-1179#0
+      - star-1246#1
+      - star-2017#1
+  - rule: IF customer i_have_noticed_suspicious_activity_on_my_account, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
+    support: 73
+    probability: 0.7339
+    alternatives:
+      could_i_get_your_full_name_please: 0.1463
+    source: compiled
+    evidence:
+      - star-3531#4
   - rule: IF customer someone_transferred_money_out_of_my_account THEN say could_i_get_your_full_name_please
-    support: 3
+    support: 4
     probability: 1.0
     source: compiled
     evidence:
-      - star-1036#0
-      - star-1388#8
+      - star-1430#0
       - star-2734#0
-  - rule: IF customer someone_transferred_money_out_of_my_account, after i_am_sorry_but_i_cannot_authenticate THEN say is_there_anything_else_that_i_can
-    support: 27
-    probability: 0.4063
+      - star-3328#0
+  - rule: IF customer someone_transferred_money_out_of_my_account, after i_am_sorry_i_don_t_quite_understand THEN say could_you_provide_your_date_of_birth_please
+    support: 9
+    probability: 0.2115
+    alternatives:
+      thank_you_and_goodbye: 0.1795
+      i_am_sorry_i_don_t_quite_understand: 0.1688
     source: compiled
     evidence:
-      - star-1388#8
-  - rule: IF customer i_m_so_confused THEN say thank_you_and_goodbye
+      - star-4347#5
+  - rule: IF customer i_m_so_confused THEN say i_am_sorry_but_i_cannot_authenticate
     support: 2
-    probability: 1.0
+    probability: 0.3333
+    alternatives:
+      thank_you_and_goodbye: 0.3333
+      what_was_your_mother_s_maiden_name: 0.3333
     source: compiled
     evidence:
       - star-725#5
       - star-1309#8
-      - star-1420#7
+      - star-1342#4
   - rule: IF customer i_m_so_confused, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
     support: 80
-    probability: 0.3843
+    probability: 0.3959
     alternatives:
-      i_need_information_to_verify_your_identity: 0.3041
+      i_am_sorry_but_i_cannot_authenticate: 0.2691
+      i_need_information_to_verify_your_identity: 0.1388
     source: compiled
     evidence:
+      - star-2017#4
+      - star-2583#3
       - star-3154#3
-  - rule: IF customer okay_thank THEN say thank_you_and_goodbye
-    support: 5
-    probability: 0.7143
+  - rule: IF customer i_m_so_confused, after thank_you_and_goodbye THEN say thank_you_and_goodbye
+    support: 100
+    probability: 0.7866
+    source: compiled
+    evidence:
+      - star-3445#8
+  - rule: IF customer i_m_so_confused, topic closing THEN say thank_you_and_goodbye
+    support: 2
+    probability: 0.2897
     alternatives:
-      is_there_anything_else_that_i_can: 0.2857
+      is_there_anything_else_that_i_can: 0.2138
+      your_report_has_been_successfully_submitted: 0.1634
+      have_a_good_day: 0.148
+    source: compiled
+    evidence:
+      - star-1309#8
+      - star-1342#4
+      - star-3445#8
+  - rule: IF customer okay_thank THEN say thank_you_and_goodbye
+    support: 6
+    probability: 0.6667
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3333
     source: compiled
     evidence:
       - star-808#8
+      - star-1787#5
       - star-2030#6
-      - star-3273#5
-  - rule: IF customer no_that_will_be_all_thank THEN say thank_you_and_goodbye
-    support: 6
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-901#8
-      - star-1320#9
-      - star-1971#7
-  - rule: IF customer no_that_will_be_all_thank, after could_you_provide_your_date_of_birth_please THEN say i_am_sorry_but_i_cannot_authenticate
-    support: 74
-    probability: 0.5522
+  - rule: IF customer okay_thank, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 113
+    probability: 0.4896
     alternatives:
-      what_was_your_mother_s_maiden_name: 0.1104
+      thank_you_and_goodbye: 0.4007
+      i_am_sorry_i_don_t_quite_understand: 0.1001
     source: compiled
     evidence:
-      - star-2603#6
+      - star-808#8
+      - star-1787#5
+      - star-3273#5
+  - rule: IF customer okay_thank, after your_current_balance_is_660_in_credit THEN say is_there_anything_else_that_i_can
+    support: 24
+    probability: 0.5019
+    alternatives:
+      thank_you_and_goodbye: 0.4845
+    source: compiled
+    evidence:
+      - star-3601#6
+      - star-4679#7
+      - star-4745#6
+  - rule: IF customer no_that_will_be_all_thank THEN say thank_you_and_goodbye
+    support: 9
+    probability: 0.6429
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.2143
+      i_am_sorry_i_don_t_quite_understand: 0.1429
+    source: compiled
+    evidence:
+      - star-649#7
+      - star-901#8
+      - star-943#6
   - rule: IF customer i_ve_forgotten THEN say could_you_provide_your_date_of_birth_please
     support: 3
     probability: 1.0
     source: compiled
     evidence:
       - star-802#1
-      - star-1984#2
-      - star-2021#3
+      - star-1086#0
+      - star-1172#5
+  - rule: IF customer i_ve_forgotten, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
+    support: 73
+    probability: 0.663
+    alternatives:
+      could_you_provide_a_detailed_fraud_report_now: 0.1183
+    source: compiled
+    evidence:
+      - star-1172#5
+  - rule: IF customer i_ve_forgotten, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 38
+    probability: 0.497
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1264
+    source: compiled
+    evidence:
+      - star-3503#7
   - rule: IF customer that_is_all_for_today_thanks THEN say thank_you_and_goodbye
-    support: 7
+    support: 6
     probability: 1.0
     source: compiled
     evidence:
       - star-890#6
       - star-1830#4
       - star-2028#6
-  - rule: IF customer there_have_been_several_10_transfers_out THEN say could_i_get_your_full_name_please
-    support: 5
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-1019#0
-      - star-1971#5
-      - star-2577#0
-  - rule: IF customer there_have_been_several_10_transfers_out, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
-    support: 73
-    probability: 0.6959
-    alternatives:
-      could_i_get_your_full_name_please: 0.1166
-      full_name_account_number_and_pin: 0.1058
-    source: compiled
-    evidence:
-      - star-1971#5
-  - rule: IF customer my_name_is_john_smith THEN say can_you_tell_me_your_account_number_please
+  - rule: IF customer there_have_been_several_10_transfers_out THEN say your_report_has_been_successfully_submitted
     support: 4
     probability: 1.0
     source: compiled
     evidence:
+      - star-614#5
+      - star-1199#5
+      - star-1971#5
+  - rule: IF customer my_name_is_john_smith THEN say can_you_tell_me_your_account_number_please
+    support: 5
+    probability: 1.0
+    source: compiled
+    evidence:
       - star-2000#1
+      - star-2270#2
       - star-3259#1
-      - star-3492#1
   - rule: IF customer have_a_good_one THEN say thank_you_and_goodbye
     support: 4
     probability: 1.0
     source: compiled
     evidence:
       - star-681#7
-      - star-1045#6
       - star-1503#9
+      - star-3289#6
   - rule: IF customer cooper THEN say and_what_was_the_name_of_the_pet
     support: 3
-    probability: 0.6
-    alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.4
+    probability: 1.0
     source: compiled
     evidence:
       - star-1341#5
@@ -5630,199 +6018,268 @@ rules:
       - star-1832#5
   - rule: IF customer cooper, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_but_i_cannot_authenticate
     support: 25
-    probability: 0.3336
+    probability: 0.3662
     alternatives:
-      could_you_provide_a_detailed_fraud_report_now: 0.2324
-      and_what_was_the_name_of_the_pet: 0.1097
+      could_you_provide_a_detailed_fraud_report_now: 0.1417
+      and_what_was_the_name_of_the_pet: 0.1245
     source: compiled
     evidence:
       - star-2420#2
-  - rule: IF customer cooper, after date_of_birth_and_answer_to_your_security THEN say could_you_provide_a_detailed_fraud_report_now
-    support: 4
-    probability: 0.4534
-    alternatives:
-      and_what_was_the_name_of_the_pet: 0.3037
+  - rule: IF customer my_pin_is_9431 THEN say could_you_provide_a_detailed_fraud_report_now
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
-      - star-3328#3
+      - star-681#4
+      - star-1035#7
+      - star-1036#5
   - rule: IF customer my_pin_is_9431, after right_and_your_pin_as_well_please THEN say your_current_balance_is_660_in_credit
     support: 17
-    probability: 0.2814
+    probability: 0.257
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2434
-      can_you_try_to_remember_your_birthday: 0.197
-      could_you_provide_a_detailed_fraud_report_now: 0.124
+      could_you_provide_your_date_of_birth_please: 0.2134
+      could_you_provide_a_detailed_fraud_report_now: 0.2024
+      can_you_try_to_remember_your_birthday: 0.183
     source: compiled
     evidence:
       - star-1035#7
       - star-3790#2
-  - rule: IF customer my_pin_is_9431, topic closing THEN say your_report_has_been_successfully_submitted
-    support: 2
-    probability: 0.9487
-    source: compiled
-    evidence:
-      - star-4186#6
   - rule: IF customer wait_it_was_either_9431_or_3100 THEN say your_report_has_been_successfully_submitted
-    support: 4
+    support: 6
     probability: 1.0
     source: compiled
     evidence:
       - star-756#4
       - star-943#4
-      - star-3557#4
+      - star-1492#4
   - rule: IF customer oh_i_remember_my_pin_its_either_3941 THEN say could_you_provide_a_detailed_fraud_report_now
     support: 3
-    probability: 0.6
-    alternatives:
-      your_report_has_been_successfully_submitted: 0.4
-    source: compiled
-    evidence:
-      - star-664#4
-      - star-821#4
-      - star-1497#4
-  - rule: IF customer i_don_t_know_it_off_the_top THEN say right_and_your_pin_as_well_please
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-2112#2
-      - star-2458#2
-      - star-2645#6
-  - rule: IF customer i_cannot_remember_it_for_the_life THEN say could_you_provide_your_date_of_birth_please
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-614#3
-      - star-1363#2
-      - star-1814#5
-  - rule: IF customer i_cannot_remember_it_for_the_life, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
-    support: 112
-    probability: 0.6343
-    alternatives:
-      thank_you_and_goodbye: 0.2585
-    source: compiled
-    evidence:
-      - star-1814#5
-  - rule: IF customer i_cannot_remember_it_for_the_life, after and_what_was_the_name_of_the_pet THEN say date_of_birth_and_answer_to_your_security
-    support: 3
-    probability: 0.3383
-    alternatives:
-      what_was_your_mother_s_maiden_name: 0.1684
-      could_you_provide_your_date_of_birth_please: 0.1441
-    source: compiled
-    evidence:
-      - star-3489#3
-  - rule: IF customer i_cannot_remember_it_for_the_life, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 140
-    probability: 0.8419
-    source: compiled
-    evidence:
-      - star-4355#9
-  - rule: IF customer katarina_miller_i_can_t_remember_my_account THEN say could_you_provide_your_date_of_birth_please
-    support: 4
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-618#1
-      - star-741#1
-      - star-747#1
-  - rule: IF customer i_have_noticed_a_lot_of_money_transfers THEN say could_i_get_your_full_name_please
-    support: 2
     probability: 0.5
     alternatives:
       your_report_has_been_successfully_submitted: 0.5
     source: compiled
     evidence:
-      - star-815#1
-      - star-1069#6
-      - star-1185#1
-  - rule: IF customer i_have_noticed_a_lot_of_money_transfers, after i_am_sorry_i_don_t_quite_understand THEN say is_there_anything_else_that_i_can
-    support: 22
-    probability: 0.4128
+      - star-664#4
+      - star-821#4
+      - star-1497#4
+  - rule: IF customer oh_i_remember_my_pin_its_either_3941, after could_you_provide_your_date_of_birth_please THEN say your_report_has_been_successfully_submitted
+    support: 60
+    probability: 0.3748
     alternatives:
-      thank_you_and_goodbye: 0.1394
-      i_am_sorry_i_don_t_quite_understand: 0.131
-      your_report_has_been_successfully_submitted: 0.1075
+      could_you_provide_a_detailed_fraud_report_now: 0.2883
+      i_am_sorry_but_i_cannot_authenticate: 0.2044
     source: compiled
     evidence:
-      - star-1069#6
-  - rule: IF customer i_have_noticed_a_lot_of_money_transfers, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
-    support: 73
-    probability: 0.8847
+      - star-664#4
+      - star-4607#4
+  - rule: IF customer i_don_t_know_it_off_the_top THEN say could_you_provide_your_date_of_birth_please
+    support: 2
+    probability: 0.5
+    alternatives:
+      right_and_your_pin_as_well_please: 0.5
     source: compiled
     evidence:
-      - star-2461#5
-      - star-3239#6
-  - rule: IF customer someone_keeps_taking_10_00_out THEN say could_i_get_your_full_name_please
-    support: 5
+      - star-1110#4
+      - star-2112#2
+      - star-2458#2
+  - rule: IF customer i_don_t_know_it_off_the_top, after can_you_tell_me_your_account_number_please THEN say right_and_your_pin_as_well_please
+    support: 151
+    probability: 0.5038
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.2422
+      what_is_your_pin_number: 0.1457
+    source: compiled
+    evidence:
+      - star-2112#2
+      - star-2458#2
+      - star-3196#2
+  - rule: IF customer i_cannot_remember_it_for_the_life THEN say could_you_provide_your_date_of_birth_please
+    support: 3
+    probability: 0.6
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.4
+    source: compiled
+    evidence:
+      - star-614#3
+      - star-1187#2
+      - star-1363#2
+  - rule: IF customer i_cannot_remember_it_for_the_life, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
+    support: 112
+    probability: 0.6902
+    alternatives:
+      thank_you_and_goodbye: 0.1149
+    source: compiled
+    evidence:
+      - star-1814#5
+  - rule: IF customer i_cannot_remember_it_for_the_life, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
+    support: 81
+    probability: 0.48
+    alternatives:
+      could_you_provide_your_date_of_birth_please: 0.1555
+      date_of_birth_and_answer_to_your_security: 0.1173
+      your_report_has_been_successfully_submitted: 0.1027
+    source: compiled
+    evidence:
+      - star-2976#4
+  - rule: IF customer i_cannot_remember_it_for_the_life, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
+    support: 85
+    probability: 0.6397
+    source: compiled
+    evidence:
+      - star-3154#4
+  - rule: IF customer i_cannot_remember_it_for_the_life, after and_what_was_the_name_of_the_pet THEN say date_of_birth_and_answer_to_your_security
+    support: 3
+    probability: 0.251
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.1996
+      what_was_your_mother_s_maiden_name: 0.1969
+      could_you_provide_your_date_of_birth_please: 0.13
+    source: compiled
+    evidence:
+      - star-3489#3
+  - rule: IF customer katarina_miller_i_can_t_remember_my_account THEN say could_you_provide_your_date_of_birth_please
+    support: 10
     probability: 1.0
     source: compiled
     evidence:
-      - star-1309#0
-      - star-1331#1
-      - star-1487#1
-  - rule: IF customer thank_you_so_much_i_really_appreciate THEN say thank_you_and_goodbye
-    support: 4
-    probability: 0.6667
-    alternatives:
-      is_there_anything_else_that_i_can: 0.3333
+      - star-618#1
+      - star-704#2
+      - star-741#1
+  - rule: IF customer i_have_noticed_a_lot_of_money_transfers THEN say could_i_get_your_full_name_please
+    support: 3
+    probability: 1.0
     source: compiled
     evidence:
-      - star-1276#6
-      - star-2137#7
-      - star-2449#8
+      - star-815#1
+      - star-1185#1
+      - star-2577#0
+  - rule: IF customer i_have_noticed_a_lot_of_money_transfers, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
+    support: 73
+    probability: 0.8112
+    source: compiled
+    evidence:
+      - star-3239#6
+  - rule: IF customer someone_keeps_taking_10_00_out THEN say could_i_get_your_full_name_please
+    support: 6
+    probability: 0.75
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.25
+    source: compiled
+    evidence:
+      - star-601#1
+      - star-901#4
+      - star-901#6
+  - rule: IF customer someone_keeps_taking_10_00_out, after i_am_sorry_but_i_cannot_authenticate THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 25
+    probability: 0.2487
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1915
+      your_report_has_been_successfully_submitted: 0.1233
+      thank_you_and_goodbye: 0.112
+    source: compiled
+    evidence:
+      - star-901#4
+  - rule: IF customer someone_keeps_taking_10_00_out, after thank_you_and_goodbye THEN say you_too
+    support: 3
+    probability: 0.4438
+    alternatives:
+      thank_you_and_goodbye: 0.3309
+      i_am_sorry_i_don_t_quite_understand: 0.1107
+    source: compiled
+    evidence:
+      - star-2445#6
+      - star-2986#7
+      - star-4728#7
+  - rule: IF customer someone_keeps_taking_10_00_out, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
+    support: 74
+    probability: 0.7029
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.1002
+    source: compiled
+    evidence:
+      - star-4520#4
+      - star-4684#6
+  - rule: IF customer someone_keeps_taking_10_00_out, topic closing THEN say your_report_has_been_successfully_submitted
+    support: 4
+    probability: 0.4137
+    alternatives:
+      thank_you_and_goodbye: 0.246
+      is_there_anything_else_that_i_can: 0.1958
+    source: compiled
+    evidence:
+      - star-1086#6
+      - star-1285#6
+      - star-2445#6
+  - rule: IF customer thank_you_so_much_i_really_appreciate THEN say thank_you_and_goodbye
+    support: 3
+    probability: 0.6
+    alternatives:
+      is_there_anything_else_that_i_can: 0.4
+    source: compiled
+    evidence:
+      - star-2021#5
+      - star-2030#5
+      - star-2509#7
   - rule: IF customer thank_you_so_much_i_really_appreciate, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
     support: 112
-    probability: 0.6253
+    probability: 0.5737
     alternatives:
-      thank_you_and_goodbye: 0.3454
+      thank_you_and_goodbye: 0.398
     source: compiled
     evidence:
+      - star-2021#5
+      - star-2030#5
       - star-2509#7
-      - star-4818#5
+  - rule: IF customer thank_you_so_much_i_really_appreciate, after could_you_provide_your_date_of_birth_please THEN say could_you_provide_your_date_of_birth_please
+    support: 45
+    probability: 0.3269
+    alternatives:
+      what_was_your_mother_s_maiden_name: 0.1452
+      i_am_sorry_but_i_cannot_authenticate: 0.1344
+      your_report_has_been_successfully_submitted: 0.1057
+    source: compiled
+    evidence:
+      - star-4503#3
   - rule: IF customer wait_my_pin_was_either_5380_or_3100 THEN say your_report_has_been_successfully_submitted
-    support: 4
+    support: 7
     probability: 1.0
     source: compiled
     evidence:
       - star-784#4
-      - star-1019#4
+      - star-1161#4
       - star-1285#4
   - rule: IF customer 25_03_1998 THEN say what_was_your_mother_s_maiden_name
     support: 3
     probability: 1.0
     source: compiled
     evidence:
-      - star-815#7
       - star-1347#5
       - star-1832#3
+      - star-2556#2
   - rule: IF customer i_like_chicken THEN say i_am_sorry_i_don_t_quite_understand
-    support: 3
-    probability: 0.6
+    support: 4
+    probability: 0.6667
     alternatives:
-      i_am_the_customer_service_ai: 0.4
+      i_am_the_customer_service_ai: 0.3333
     source: compiled
     evidence:
+      - star-1011#5
       - star-1224#5
       - star-1291#4
-      - star-1291#5
   - rule: IF customer i_like_chicken, after i_am_the_customer_service_ai THEN say i_am_the_customer_service_ai
     support: 3
-    probability: 0.9741
+    probability: 0.9717
     source: compiled
     evidence:
       - star-1291#6
   - rule: IF customer jane_doe_account_number_is_9931939443153_and_pin THEN say right_and_your_pin_as_well_please
     support: 2
-    probability: 0.5
-    alternatives:
-      your_current_balance_is_660_in_credit: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - star-2102#1
       - star-3475#1
       - star-3531#2
+      - star-3556#1
   - rule: IF customer great_that_s_more_than_i_thought_thanks THEN say is_there_anything_else_that_i_can
     support: 2
     probability: 0.5
@@ -5830,33 +6287,27 @@ rules:
       thank_you_and_goodbye: 0.5
     source: compiled
     evidence:
-      - star-825#3
+      - star-2296#3
       - star-2318#5
-      - star-2530#5
-  - rule: IF customer great_that_s_more_than_i_thought_thanks, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
-    support: 89
-    probability: 0.6818
-    source: compiled
-    evidence:
-      - star-825#3
+      - star-2617#4
   - rule: IF customer wow_that_was_fast THEN say is_there_anything_else_that_i_can
-    support: 2
-    probability: 0.5
-    alternatives:
-      thank_you_and_goodbye: 0.5
+    support: 3
+    probability: 1.0
     source: compiled
     evidence:
+      - star-579#6
       - star-719#2
-      - star-943#7
-      - star-1266#5
+      - star-1076#4
   - rule: IF customer wow_that_was_fast, after thank_you_and_goodbye THEN say thank_you_and_goodbye
-    support: 100
-    probability: 0.8189
+    support: 99
+    probability: 0.6714
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1076
     source: compiled
     evidence:
       - star-2276#7
   - rule: IF customer yes_it_is_jane_doe_my_account_number THEN say could_you_provide_your_date_of_birth_please
-    support: 2
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
@@ -5871,214 +6322,154 @@ rules:
       - star-2100#0
       - star-3471#1
       - star-3486#0
-  - rule: IF unknown THEN say i_am_sorry_i_don_t_quite_understand
-    support: 82
-    probability: 0.1798
+  - rule: IF unknown THEN say is_there_anything_else_that_i_can
+    support: 29
+    probability: 0.1495
     alternatives:
-      thank_you_and_goodbye: 0.1425
-      is_there_anything_else_that_i_can: 0.1338
+      thank_you_and_goodbye: 0.1495
+      i_am_sorry_i_don_t_quite_understand: 0.134
     source: compiled
     evidence:
-      - star-579#0
-      - star-579#3
-      - star-579#7
-  - rule: IF unknown, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
-    support: 120
-    probability: 0.3484
-    alternatives:
-      what_was_your_mother_s_maiden_name: 0.1409
-      i_am_sorry_i_don_t_quite_understand: 0.1257
-    source: compiled
-    evidence:
-      - star-579#3
-      - star-741#2
-      - star-1331#6
-  - rule: IF unknown, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 192
-    probability: 0.4217
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.2555
-    source: compiled
-    evidence:
-      - star-579#7
-      - star-719#6
-      - star-828#6
-  - rule: IF unknown, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
-    support: 147
-    probability: 0.2006
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1754
-    source: compiled
-    evidence:
-      - star-601#5
-      - star-1045#7
-      - star-1185#3
-  - rule: IF unknown, after thank_you_and_goodbye THEN say thank_you_and_goodbye
-    support: 159
-    probability: 0.2951
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1742
-      i_am_sorry_but_i_cannot_authenticate: 0.1209
-    source: compiled
-    evidence:
-      - star-601#7
-      - star-648#6
-      - star-718#5
+      - star-607#4
+      - star-607#7
+      - star-646#6
   - rule: IF unknown, after i_am_sorry_but_i_cannot_authenticate THEN say thank_you_and_goodbye
-    support: 83
-    probability: 0.189
+    support: 53
+    probability: 0.2237
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1658
+      i_am_sorry_but_i_cannot_authenticate: 0.1752
+      i_am_sorry_i_don_t_quite_understand: 0.1562
       is_there_anything_else_that_i_can: 0.1488
-      i_am_sorry_but_i_cannot_authenticate: 0.1283
     source: compiled
     evidence:
       - star-607#4
       - star-607#7
       - star-680#8
-  - rule: IF unknown, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
-    support: 92
-    probability: 0.2367
+  - rule: IF unknown, after thank_you_and_goodbye THEN say thank_you_and_goodbye
+    support: 124
+    probability: 0.5187
     alternatives:
-      could_you_provide_your_date_of_birth_please: 0.2302
-      i_am_sorry_but_i_cannot_authenticate: 0.1879
-      i_am_sorry_i_don_t_quite_understand: 0.1083
+      i_am_sorry_i_don_t_quite_understand: 0.2072
     source: compiled
     evidence:
-      - star-618#4
+      - star-648#6
+      - star-747#7
+      - star-802#8
+  - rule: IF unknown, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
+    support: 89
+    probability: 0.3434
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.139
+      i_am_sorry_but_i_cannot_authenticate: 0.1318
+    source: compiled
+    evidence:
       - star-681#3
       - star-747#4
-  - rule: IF unknown, after your_report_has_been_successfully_submitted THEN say is_there_anything_else_that_i_can
-    support: 141
-    probability: 0.4658
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1847
-      thank_you_and_goodbye: 0.1762
-      your_report_has_been_successfully_submitted: 0.1425
-    source: compiled
-    evidence:
-      - star-646#6
-      - star-681#6
-      - star-713#5
-  - rule: IF unknown, after and_what_was_the_name_of_the_pet THEN say and_what_was_the_name_of_the_pet
-    support: 24
-    probability: 0.1899
-    alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.1888
-      your_report_has_been_successfully_submitted: 0.1699
-      could_you_provide_a_detailed_fraud_report_now: 0.1216
-    source: compiled
-    evidence:
-      - star-677#4
-      - star-815#5
-      - star-815#6
+      - star-776#3
   - rule: IF unknown, after what_was_your_mother_s_maiden_name THEN say and_what_was_the_name_of_the_pet
-    support: 94
-    probability: 0.5078
+    support: 89
+    probability: 0.6009
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1171
+      what_was_your_mother_s_maiden_name: 0.1257
     source: compiled
     evidence:
       - star-749#5
       - star-808#5
       - star-1320#5
-  - rule: IF unknown, after date_of_birth_and_answer_to_your_security THEN say date_of_birth_and_answer_to_your_security
-    support: 6
-    probability: 0.1253
+  - rule: IF unknown, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 60
+    probability: 0.3243
     alternatives:
-      your_report_has_been_successfully_submitted: 0.1113
-      could_you_provide_a_detailed_fraud_report_now: 0.1044
-      could_you_provide_your_date_of_birth_please: 0.103
+      thank_you_and_goodbye: 0.2284
+      is_there_anything_else_that_i_can: 0.2004
+    source: compiled
+    evidence:
+      - star-771#4
+      - star-885#6
+      - star-1044#8
+  - rule: IF unknown, after and_what_was_the_name_of_the_pet THEN say your_report_has_been_successfully_submitted
+    support: 48
+    probability: 0.2633
+    alternatives:
+      i_am_sorry_but_i_cannot_authenticate: 0.1271
+      could_you_provide_a_detailed_fraud_report_now: 0.1231
+      and_what_was_the_name_of_the_pet: 0.1062
+    source: compiled
+    evidence:
+      - star-815#6
+      - star-1129#8
+      - star-1156#5
+  - rule: IF unknown, after date_of_birth_and_answer_to_your_security THEN say date_of_birth_and_answer_to_your_security
+    support: 4
+    probability: 0.1705
+    alternatives:
+      your_report_has_been_successfully_submitted: 0.1548
+      you_re_welcome_goodbye: 0.1455
+      what_was_your_mother_s_maiden_name: 0.1352
     source: compiled
     evidence:
       - star-828#4
       - star-1336#4
-      - star-2509#5
-  - rule: IF unknown, after hello_how_can_i_help THEN say could_i_get_your_full_name_please
-    support: 65
-    probability: 0.3014
+  - rule: IF unknown, after may_i_have_your_date_of_birth THEN say i_am_sorry_but_i_cannot_authenticate
+    support: 21
+    probability: 0.2957
     alternatives:
-      is_there_anything_else_that_i_can: 0.1547
-      full_name_account_number_and_pin: 0.1204
+      what_was_your_mother_s_maiden_name: 0.2353
+      i_am_sorry_i_don_t_quite_understand: 0.1612
+      and_what_was_the_name_of_the_pet: 0.1025
     source: compiled
     evidence:
-      - star-828#7
-      - star-1246#4
-      - star-2126#1
-  - rule: IF unknown, after could_you_provide_a_detailed_fraud_report_now THEN say your_report_has_been_successfully_submitted
-    support: 103
-    probability: 0.4918
+      - star-1069#3
+      - star-2270#3
+      - star-2491#7
+  - rule: IF unknown, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 164
+    probability: 0.5328
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.2389
-      could_you_provide_a_detailed_fraud_report_now: 0.1196
+      i_am_sorry_i_don_t_quite_understand: 0.2774
     source: compiled
     evidence:
-      - star-1172#5
-      - star-1190#5
-      - star-1215#3
-  - rule: IF unknown, after you_stated_you_lost_your_debit_card THEN say is_there_anything_else_that_i_can
-    support: 61
-    probability: 0.2613
+      - star-1076#8
+      - star-1235#4
+      - star-1235#7
+  - rule: IF unknown, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
+    support: 120
+    probability: 0.253
     alternatives:
-      i_am_sorry_but_i_cannot_authenticate: 0.2068
+      i_am_sorry_i_don_t_quite_understand: 0.1319
+      what_was_your_mother_s_maiden_name: 0.1217
     source: compiled
     evidence:
-      - star-1216#4
-      - star-2170#7
-      - star-4464#7
-  - rule: IF unknown, after i_need_it_to_authenticate_your_account THEN say is_there_anything_else_that_i_can
-    support: 63
-    probability: 0.261
+      - star-1185#3
+      - star-1246#3
+      - star-1246#6
+  - rule: IF unknown, after hello_how_can_i_help THEN say full_name_account_number_and_pin
+    support: 3
+    probability: 0.1557
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1995
-      your_report_has_been_successfully_submitted: 0.1332
-    source: compiled
-    evidence:
-      - star-1805#8
-      - star-2647#7
-      - star-3414#7
-  - rule: IF unknown, after i_m_sorry_i_cannot_do_more_without THEN say thank_you_and_goodbye
-    support: 67
-    probability: 0.3465
-    alternatives:
-      i_m_sorry_i_cannot_do_more_without: 0.1219
-      wait: 0.1097
+      could_i_get_your_full_name_please: 0.133
       is_there_anything_else_that_i_can: 0.1094
+      thank_you_and_goodbye: 0.1034
     source: compiled
     evidence:
-      - star-2234#8
-      - star-2655#6
-      - star-3380#7
-  - rule: IF unknown, after your_current_balance_is_660_in_credit THEN say is_there_anything_else_that_i_can
-    support: 80
-    probability: 0.6221
-    alternatives:
-      thank_you_and_goodbye: 0.2412
-      i_am_sorry_i_don_t_quite_understand: 0.1084
-    source: compiled
-    evidence:
-      - star-2574#6
-      - star-2824#5
-      - star-2953#6
+      - star-1246#4
   - rule: IF unknown, after unfortunately_i_cannot_find_your_account THEN say thank_you_and_goodbye
-    support: 68
-    probability: 0.3776
+    support: 33
+    probability: 0.3719
     alternatives:
-      is_there_anything_else_that_i_can: 0.265
+      is_there_anything_else_that_i_can: 0.335
     source: compiled
     evidence:
       - star-3083#7
-      - star-4222#7
       - star-4560#8
-  - rule: IF unknown, topic closing THEN say thank_you_and_goodbye
-    support: 104
-    probability: 0.2723
+  - rule: IF unknown, topic opening THEN say could_you_provide_your_date_of_birth_please
+    support: 36
+    probability: 0.1497
     alternatives:
-      is_there_anything_else_that_i_can: 0.2298
-      you_re_welcome_goodbye: 0.1514
-      have_a_good_day: 0.14
+      i_am_sorry_but_i_cannot_authenticate: 0.1227
+      what_was_your_mother_s_maiden_name: 0.1187
     source: compiled
     evidence:
-      - star-579#7
-      - star-601#5
-      - star-601#7
+      - star-607#4
+      - star-607#7
+      - star-680#8

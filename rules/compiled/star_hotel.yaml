@@ -37,6 +37,7 @@ compiled:
     rules: smoothed
     after_rules: true
     after_choice: product
+    count_as: heard
     answer_families: true
     family_distance: 0.3
     topic_rule_check: true
@@ -54,7 +55,7 @@ compiled:
     customer_clustered: 0.9145
     agent_clustered: 0.9963
     topics: 5
-    rules: 1079
+    rules: 1129
 matcher:
   threshold: 0.2
   keyword_weight: 0.5
@@ -2728,14 +2729,14 @@ actions:
       - OK, I have found the 'Shadyside Inn', located Center. It is in the Moderate price category and has an average rating of 4.
       - OK, I have found the 'Shadyside Inn', located Center. It is in the Moderate price category and has an average rating of 5.
       - OK, I have found the 'Shadyside Inn', located Center. It is in the Moderate price category and has an average rating of 2.
-  the_hyatt_hotel_is_in_the_expensive_price:
+  do_you_have_any_other_requests:
     role: agent
-    says: The 'Hyatt Hotel' is in the Expensive price range
+    says: Do you have any other requests?
     size: 8
     examples:
-      - The 'Hyatt Hotel' is in the Expensive price range
-      - The 'Hilton Hotel' is in the Expensive price range
-      - The 'Old Town Inn' is in the Expensive price range
+      - Do you have any other requests?
+      - Any other requests?
+      - Of course. Do you have any other requests?
   ok_i_have_found_the_hilton_hotel_located_5:
     role: agent
     says: OK, I have found the 'Hilton Hotel', located West. It is in the Cheap price category and has an average rating of 3.
@@ -2887,13 +2888,6 @@ actions:
       - Good bye.
       - Good bye and thank you
       - You're welcome. Good bye.
-  reservation_confirmed_with_a_request_for_extra:
-    role: agent
-    says: Reservation confirmed with a request for extra towels. I hope you have a pleasant stay.
-    size: 6
-    examples:
-      - Reservation confirmed with a request for extra towels. I hope you have a pleasant stay.
-      - Sounds interesting. Reservation confirmed. I hope you have a pleasant stay.
   unfortunately_there_are_no_services_available:
     role: agent
     says: Unfortunately there are no services available that match your search. Would you like to change any of your criteria?
@@ -2916,6 +2910,12 @@ actions:
     examples:
       - The Hilton is available for those dates
       - The Hilton is available for those dates. Can I book that for you?
+  the_old_town_inn_is_available:
+    role: agent
+    says: The Old Town Inn is available for the updated dates. Sould i go ahead and book?
+    size: 5
+    examples:
+      - The Old Town Inn is available for the updated dates. Sould i go ahead and book?
   the_hotel_is_called_old_town_inn:
     role: agent
     says: The hotel is called 'Old Town Inn'.
@@ -2999,7 +2999,6 @@ topics:
       - is_there_a_shadyside_inn_in_the_east
       - i_just_remembered_that_the_west_part
       - now_can_you_get_the_rating
-      - the_hyatt_hotel_is_in_the_expensive_price
       - there_are_a_lot_of_great_amenities
       - the_hyatt_hotel_in_the_center_of_town
     triggers:
@@ -3030,7 +3029,6 @@ topics:
       - the_hotel_is_south
       - that_sounds_fun_enjoy
       - the_old_town_inn_is_in_the_moderate
-      - the_hyatt_hotel_is_in_the_expensive_price
       - the_hyatt_hotel_in_the_center_of_town
       - the_hyatt_hotel_in_the_west
       - there_are_a_lot_of_great_amenities
@@ -3111,8 +3109,8 @@ topics:
       - the_room_is_available_would
       - hello_those_dates_are_available_shall_i_book
       - the_hyatt_is_available_then_should_i_book
-      - reservation_confirmed_with_a_request_for_extra
       - you_re_welcome_can_i_help
+      - the_old_town_inn_is_available
       - good_bye
     triggers:
       - well_now_i_just_got_a_text
@@ -3151,8 +3149,8 @@ topics:
       - your_request_has_been_submitted_successfully_4
       - would_you_like_to_try_a_different_hotel
       - good_bye
-      - reservation_confirmed_with_a_request_for_extra
       - hello_those_dates_are_available_shall_i_book
+      - the_old_town_inn_is_available
   opening:
     actions:
       - may_i_have_your_name_please
@@ -3193,6 +3191,7 @@ topics:
       - hi_i_need_to_find_a_moderate_hotel
       - may_5th_actually_a_friend_recommended
       - hi_what_is_your_name
+      - do_you_have_any_other_requests
       - do_you_have_any_customer_requests
       - hello_can_i_have_your_name_please
       - start_and_end_dates
@@ -3218,6 +3217,7 @@ topics:
       - do_you_have_any_requests
       - do_you_have_any_customer_requests
       - start_and_end_dates
+      - do_you_have_any_other_requests
       - ok_i_have_found_the_shadyside_inn_located_6
       - hi_what_is_your_name
       - the_hotel_is_called_old_town_inn
@@ -3286,25 +3286,34 @@ rules:
       - star-7#0
       - star-35#0
       - star-68#0
-  - rule: IF customer yes_i_don_t_really_want_to_go THEN say is_there_anything_else_that_i_can
-    support: 21
-    probability: 0.2079
+  - rule: IF customer yes_i_don_t_really_want_to_go THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 25
+    probability: 0.2101
     alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.198
-      thank_you_and_goodbye: 0.1881
-      i_m_sorry_but_your_booking_request_failed: 0.1287
+      is_there_anything_else_that_i_can: 0.1933
+      thank_you_and_goodbye: 0.1681
+      i_m_sorry_but_your_booking_request_failed: 0.1176
     source: compiled
     evidence:
+      - star-584#5
       - star-587#6
       - star-594#6
-      - star-651#6
-  - rule: IF customer yes_i_don_t_really_want_to_go, after i_m_very_sorry_but_there_is_no_4 THEN say thank_you_and_goodbye
-    support: 33
-    probability: 0.3037
+  - rule: IF customer yes_i_don_t_really_want_to_go, after the_shadyside_inn_has_an_average_rating_4 THEN say is_there_anything_else_that_i_can
+    support: 26
+    probability: 0.4808
     alternatives:
-      is_there_anything_else_that_i_can: 0.2119
-      i_am_sorry_i_don_t_quite_understand_2: 0.135
-      alright_the_hilton_hotel_ticks_all: 0.1077
+      ok_i_ve_successfully_completed_this_hotel: 0.247
+      would_you_like_to_search_for_any_more: 0.1249
+    source: compiled
+    evidence:
+      - star-584#5
+  - rule: IF customer yes_i_don_t_really_want_to_go, after i_m_very_sorry_but_there_is_no_4 THEN say thank_you_and_goodbye
+    support: 34
+    probability: 0.3085
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1569
+      i_am_sorry_i_don_t_quite_understand_2: 0.134
+      alright_the_hilton_hotel_ticks_all: 0.1083
     source: compiled
     evidence:
       - star-587#6
@@ -3312,1121 +3321,1194 @@ rules:
       - star-1136#6
   - rule: IF customer yes_i_don_t_really_want_to_go, after when_are_you_arriving THEN say alright_the_hilton_hotel_ticks_all
     support: 27
-    probability: 0.4633
+    probability: 0.4036
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1488
+      i_m_very_sorry_but_there_is_no: 0.1631
     source: compiled
     evidence:
       - star-594#6
       - star-1400#6
-  - rule: IF customer yes_i_don_t_really_want_to_go, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
-    support: 65
-    probability: 0.4462
+  - rule: IF customer yes_i_don_t_really_want_to_go, after ok_i_have_found_the_shadyside_inn_located_2 THEN say would_you_like_to_search_for_any_more
+    support: 8
+    probability: 0.4378
     alternatives:
-      is_there_anything_else_that_i_can: 0.1458
-      ok_i_ve_successfully_completed_this_hotel: 0.1122
+      is_there_anything_else_that_i_can: 0.3105
     source: compiled
     evidence:
-      - star-651#6
+      - star-652#5
+  - rule: IF customer yes_i_don_t_really_want_to_go, after i_m_very_sorry_but_there_is_no_2 THEN say is_there_anything_else_that_i_can
+    support: 41
+    probability: 0.3744
+    alternatives:
+      thank_you_and_goodbye: 0.2812
+    source: compiled
+    evidence:
+      - star-675#6
+      - star-1134#8
+      - star-1163#6
+  - rule: IF customer yes_i_don_t_really_want_to_go, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
+    support: 67
+    probability: 0.3991
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1818
+      ok_i_ve_successfully_completed_this_hotel: 0.1202
+    source: compiled
+    evidence:
       - star-716#6
       - star-859#6
-  - rule: IF customer yes_i_don_t_really_want_to_go, after alright_the_old_town_inn_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
-    support: 23
-    probability: 0.4396
-    alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.4166
-    source: compiled
-    evidence:
-      - star-734#6
-      - star-2040#6
-      - star-3558#6
-  - rule: IF customer yes_i_don_t_really_want_to_go, after alright_the_shadyside_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 39
-    probability: 0.5705
-    alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.2414
-    source: compiled
-    evidence:
-      - star-925#6
-      - star-1247#6
-      - star-2160#6
-  - rule: IF customer yes_i_don_t_really_want_to_go, after the_hilton_is_available_for_those_dates THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 20
-    probability: 0.5317
-    alternatives:
-      the_hilton_is_available_for_those_dates: 0.2066
-      alright_the_old_town_inn_ticks_all: 0.1298
-    source: compiled
-    evidence:
-      - star-927#6
-      - star-4366#7
-  - rule: IF customer yes_i_don_t_really_want_to_go, after alright_the_hilton_hotel_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
+      - star-978#6
+  - rule: IF customer yes_i_don_t_really_want_to_go, after the_hyatt_hotel_has_an_average_rating_4 THEN say is_there_anything_else_that_i_can
     support: 25
-    probability: 0.3895
+    probability: 0.4443
     alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.384
-      alright_the_hilton_hotel_ticks_all: 0.1704
+      unfortunately_there_are_no_hotels_that_match: 0.1956
+      would_you_like_to_search_for_any_more: 0.1463
     source: compiled
     evidence:
-      - star-971#6
-      - star-971#7
-      - star-1289#6
-  - rule: IF customer yes_i_don_t_really_want_to_go, after alright_the_hyatt_hotel_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 34
-    probability: 0.4496
+      - star-740#5
+  - rule: IF customer yes_i_don_t_really_want_to_go, after i_m_very_sorry_but_there_is_no_3 THEN say is_there_anything_else_that_i_can
+    support: 35
+    probability: 0.3565
     alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.2827
-      alright_the_hyatt_hotel_ticks_all: 0.106
+      i_am_sorry_i_don_t_quite_understand_2: 0.143
+      thank_you_and_goodbye: 0.1427
+      is_there_anything_else_i_can: 0.1004
     source: compiled
     evidence:
-      - star-1153#6
-      - star-1533#6
-      - star-2058#6
+      - star-763#6
+      - star-772#6
+      - star-787#6
+  - rule: IF customer yes_i_don_t_really_want_to_go, after ok_i_have_found_the_hyatt_hotel_located_7 THEN say would_you_like_to_search_for_any_more
+    support: 7
+    probability: 0.2838
+    alternatives:
+      unfortunately_there_are_no_hotels_that_match: 0.258
+      is_there_anything_else_that_i_can: 0.1935
+    source: compiled
+    evidence:
+      - star-855#5
   - rule: IF customer yes_i_don_t_really_want_to_go, after i_m_sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
     support: 47
-    probability: 0.331
+    probability: 0.3446
     alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.1618
-      is_there_anything_else_that_i_can: 0.1391
-      ok_i_ve_successfully_completed_this_hotel: 0.1272
+      i_m_sorry_but_your_booking_request_failed: 0.2056
+      ok_i_ve_successfully_completed_this_hotel: 0.1255
+      is_there_anything_else_that_i_can: 0.1202
     source: compiled
     evidence:
+      - star-1021#6
       - star-1891#6
-      - star-3876#7
-      - star-4508#7
-  - rule: IF customer yes_i_don_t_really_want_to_go, after ok_i_have_found_the_shadyside_inn_located_8 THEN say i_am_sorry_i_don_t_quite_understand
-    support: 2
-    probability: 0.3084
+      - star-3876#6
+  - rule: IF customer yes_i_don_t_really_want_to_go, after i_m_very_sorry_but_there_is_no THEN say is_there_anything_else_that_i_can
+    support: 44
+    probability: 0.3111
     alternatives:
-      would_you_like_to_search_for_any_more: 0.1595
+      thank_you_and_goodbye: 0.2518
+      ok_i_ve_successfully_completed_this_hotel: 0.1307
     source: compiled
     evidence:
-      - star-3491#5
-  - rule: IF customer yes_i_don_t_really_want_to_go, after ok_i_have_found_the_shadyside_inn_located_3 THEN say would_you_like_to_search_for_any_more
-    support: 4
-    probability: 0.3407
+      - star-1483#6
+      - star-1486#6
+      - star-1778#6
+  - rule: IF customer yes_i_don_t_really_want_to_go, after ok_i_have_found_the_old_town_inn_2 THEN say is_there_anything_else_i_can
+    support: 3
+    probability: 0.3315
     alternatives:
-      is_there_anything_else_that_i_can: 0.2749
+      would_you_like_to_search_for_any_more: 0.2596
+      is_there_anything_else_that_i_can: 0.2324
+    source: compiled
+    evidence:
+      - star-2277#5
+  - rule: IF customer yes_i_don_t_really_want_to_go, after ok_i_have_found_the_hyatt_hotel_located_5 THEN say is_there_anything_else_that_i_can
+    support: 27
+    probability: 0.4488
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.2636
+      is_there_anything_else_i_can: 0.1655
+    source: compiled
+    evidence:
+      - star-2565#5
+  - rule: IF customer yes_i_don_t_really_want_to_go, after ok_i_have_found_the_shadyside_inn_located_3 THEN say would_you_like_to_search_for_any_more
+    support: 8
+    probability: 0.4879
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2085
     source: compiled
     evidence:
       - star-3756#5
-  - rule: IF customer yes_i_don_t_really_want_to_go, after the_hyatt_is_available_then_should_i_book THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 20
-    probability: 0.3508
+  - rule: IF customer yes_i_don_t_really_want_to_go, after ok_i_have_found_the_shadyside_inn_located_8 THEN say would_you_like_to_search_for_any_more
+    support: 7
+    probability: 0.4311
     alternatives:
-      do_you_have_any_special_requests_2: 0.1373
-      you_re_welcome_can_i_help: 0.1373
-      alright_the_old_town_inn_ticks_all: 0.1198
+      ok_i_ve_successfully_completed_this_hotel: 0.1086
+      is_there_anything_else_that_i_can: 0.1009
     source: compiled
     evidence:
-      - star-3937#6
+      - star-4026#5
   - rule: IF customer yes_i_don_t_really_want_to_go, after ok_i_have_found_the_shadyside_inn_located_6 THEN say would_you_like_to_search_for_any_more
-    support: 4
-    probability: 0.412
-    alternatives:
-      is_there_anything_else_that_i_can: 0.1045
+    support: 8
+    probability: 0.5788
     source: compiled
     evidence:
       - star-4040#5
-  - rule: IF customer yes_i_don_t_really_want_to_go, topic closing THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 36
-    probability: 0.1282
+  - rule: IF customer yes_i_don_t_really_want_to_go, after the_shadyside_inn_has_an_average_rating_5 THEN say would_you_like_to_search_for_any_more
+    support: 8
+    probability: 0.3463
     alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.1219
+      is_there_anything_else_i_can: 0.2367
+      is_there_anything_else_that_i_can: 0.2285
     source: compiled
     evidence:
-      - star-587#6
-      - star-594#6
-      - star-651#6
+      - star-4314#5
   - rule: IF customer yes_i_don_t_really_want_to_go, topic opening THEN say may_i_have_your_name_please
-    support: 6
-    probability: 0.217
+    support: 7
+    probability: 0.1994
     alternatives:
-      when_are_you_arriving: 0.1992
-      what_hotel_would_you_like_to_stay: 0.1578
-      do_you_have_any_special_requests: 0.1226
+      when_are_you_arriving: 0.1882
+      what_hotel_would_you_like_to_stay: 0.1465
+      do_you_have_any_special_requests: 0.1134
     source: compiled
     evidence:
       - star-812#6
-      - star-1483#2
+      - star-1400#5
       - star-3151#6
   - rule: IF customer there_is_this_great_travel_blog THEN say is_there_anything_else_that_i_can
     support: 20
-    probability: 0.274
+    probability: 0.2299
     alternatives:
-      alright_the_hyatt_hotel_ticks_all: 0.1918
+      alright_the_hyatt_hotel_ticks_all: 0.1839
     source: compiled
     evidence:
       - star-583#5
       - star-587#4
       - star-651#4
   - rule: IF customer there_is_this_great_travel_blog, after alright_the_hyatt_hotel_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
-    support: 28
-    probability: 0.2562
+    support: 30
+    probability: 0.2528
     alternatives:
-      i_am_sorry_i_don_t_quite_understand_2: 0.2241
-      ok_i_ve_successfully_completed_this_hotel: 0.1565
-      i_m_sorry_but_your_booking_request_failed: 0.1219
+      ok_i_ve_successfully_completed_this_hotel: 0.2086
+      i_am_sorry_i_don_t_quite_understand_2: 0.1374
+      i_m_sorry_but_your_booking_request_failed: 0.1119
     source: compiled
     evidence:
       - star-583#5
       - star-716#4
-      - star-1163#4
+      - star-1108#4
   - rule: IF customer there_is_this_great_travel_blog, after alright_the_hilton_hotel_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
     support: 18
-    probability: 0.2806
+    probability: 0.2667
     alternatives:
-      the_room_is_available_would: 0.1882
+      the_room_is_available_would: 0.2025
       alright_the_hilton_hotel_ticks_all: 0.1631
-      is_there_anything_else_that_i_can: 0.1456
+      is_there_anything_else_that_i_can: 0.1431
     source: compiled
     evidence:
       - star-587#4
       - star-958#4
       - star-971#4
   - rule: IF customer there_is_this_great_travel_blog, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 19
-    probability: 0.2344
+    support: 20
+    probability: 0.2516
     alternatives:
-      is_there_anything_else_that_i_can: 0.2042
-      i_am_sorry_i_don_t_quite_understand_2: 0.187
+      i_am_sorry_i_don_t_quite_understand_2: 0.1731
+      is_there_anything_else_that_i_can: 0.1542
+      thank_you_and_goodbye: 0.1082
     source: compiled
     evidence:
       - star-651#4
       - star-1021#4
       - star-1147#4
+  - rule: IF customer there_is_this_great_travel_blog, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 29
+    probability: 0.2453
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.1763
+      alright_the_old_town_inn_ticks_all: 0.1392
+      is_there_anything_else_that_i_can: 0.1245
+    source: compiled
+    evidence:
+      - star-663#4
+      - star-1800#4
+      - star-2064#4
+  - rule: IF customer there_is_this_great_travel_blog, after alright_the_shadyside_inn_ticks_all THEN say alright_the_shadyside_inn_ticks_all
+    support: 31
+    probability: 0.3222
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.1905
+      ok_i_ve_successfully_completed_this_hotel: 0.1716
+      that_sounds_fun_enjoy: 0.1079
+    source: compiled
+    evidence:
+      - star-772#4
+      - star-1277#4
+      - star-1794#4
   - rule: IF customer there_is_this_great_travel_blog, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
     support: 28
-    probability: 0.5233
+    probability: 0.4507
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.1734
+      alright_the_old_town_inn_ticks_all: 0.1573
     source: compiled
     evidence:
       - star-989#4
       - star-1418#4
   - rule: IF customer there_is_this_great_travel_blog, after may_i_have_your_name_please THEN say alright_the_hyatt_hotel_ticks_all
-    support: 57
-    probability: 0.4156
+    support: 59
+    probability: 0.4093
     alternatives:
-      what_hotel_would_you_like_to_stay: 0.1952
-      when_are_you_arriving: 0.1644
+      what_hotel_would_you_like_to_stay: 0.1681
+      when_are_you_arriving: 0.1415
     source: compiled
     evidence:
       - star-1196#4
-  - rule: IF customer there_is_this_great_travel_blog, after alright_the_shadyside_inn_ticks_all THEN say alright_the_shadyside_inn_ticks_all
-    support: 30
-    probability: 0.3017
-    alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.2434
-      ok_i_ve_successfully_completed_this_hotel: 0.2023
-      that_sounds_fun_enjoy: 0.1172
-    source: compiled
-    evidence:
-      - star-1277#4
-      - star-1794#4
-      - star-4508#6
   - rule: IF customer there_is_this_great_travel_blog, after when_will_you_be_leaving_again THEN say alright_the_hyatt_hotel_ticks_all
-    support: 20
-    probability: 0.2447
+    support: 22
+    probability: 0.2042
     alternatives:
-      the_room_is_available_would: 0.2094
-      do_you_have_any_special_requests: 0.183
-      when_are_you_arriving: 0.1043
+      the_room_is_available_would: 0.2034
+      do_you_have_any_special_requests: 0.1451
+      hi_what_is_your_name: 0.1191
     source: compiled
     evidence:
       - star-1308#4
       - star-1378#4
-      - star-3030#5
-  - rule: IF customer there_is_this_great_travel_blog, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 28
-    probability: 0.2747
+      - star-2414#5
+  - rule: IF customer there_is_this_great_travel_blog, after the_hyatt_is_available_then_should_i_book THEN say alright_the_shadyside_inn_ticks_all
+    support: 17
+    probability: 0.3938
     alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.2176
-      alright_the_old_town_inn_ticks_all: 0.156
-      is_there_anything_else_that_i_can: 0.1425
+      do_you_have_any_special_requests_2: 0.1989
+      ok_i_ve_successfully_completed_this_hotel: 0.1527
     source: compiled
     evidence:
-      - star-1800#4
-      - star-2064#4
-      - star-2177#4
-  - rule: IF customer there_is_this_great_travel_blog, after the_hilton_is_available_for_those_dates THEN say alright_the_hilton_hotel_ticks_all
-    support: 15
-    probability: 0.5486
-    alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.2495
-    source: compiled
-    evidence:
-      - star-2312#4
-      - star-4827#4
+      - star-2742#6
   - rule: IF customer there_is_this_great_travel_blog, after when_are_you_arriving THEN say when_will_you_be_leaving_again
     support: 27
-    probability: 0.2461
+    probability: 0.3654
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2245
-      do_you_have_any_special_requests: 0.1276
-      the_room_is_available_would: 0.1016
+      alright_the_old_town_inn_ticks_all: 0.1703
     source: compiled
     evidence:
       - star-3142#4
+      - star-3876#4
       - star-4778#4
-  - rule: IF customer there_is_this_great_travel_blog, topic opening THEN say when_are_you_arriving
-    support: 11
-    probability: 0.1621
+  - rule: IF customer there_is_this_great_travel_blog, topic opening THEN say may_i_have_your_name_please
+    support: 8
+    probability: 0.1554
     alternatives:
-      may_i_have_your_name_please: 0.1609
-      what_hotel_would_you_like_to_stay: 0.1261
+      when_are_you_arriving: 0.1549
+      what_hotel_would_you_like_to_stay: 0.1191
     source: compiled
     evidence:
       - star-925#4
       - star-989#4
       - star-1308#4
   - rule: IF customer well_now_i_just_got_a_text THEN say i_m_very_sorry_but_there_is_no_2
-    support: 18
-    probability: 0.3913
+    support: 16
+    probability: 0.3404
     alternatives:
-      alright_the_shadyside_inn_ticks_all: 0.2826
-      ok_i_ve_successfully_completed_this_hotel: 0.1739
+      alright_the_shadyside_inn_ticks_all: 0.3191
+      ok_i_ve_successfully_completed_this_hotel: 0.1915
     source: compiled
     evidence:
       - star-583#6
       - star-651#5
       - star-716#5
-  - rule: IF customer well_now_i_just_got_a_text, after is_there_anything_else_that_i_can THEN say i_m_very_sorry_but_there_is_no
-    support: 36
-    probability: 0.3396
+  - rule: IF customer well_now_i_just_got_a_text, after is_there_anything_else_that_i_can THEN say alright_the_hilton_hotel_ticks_all
+    support: 28
+    probability: 0.3404
     alternatives:
-      alright_the_hilton_hotel_ticks_all: 0.247
-      ok_i_ve_successfully_completed_this_hotel: 0.2001
+      i_m_very_sorry_but_there_is_no: 0.335
+      ok_i_ve_successfully_completed_this_hotel: 0.1865
     source: compiled
     evidence:
       - star-651#5
       - star-859#5
-      - star-1358#5
+      - star-958#5
   - rule: IF customer well_now_i_just_got_a_text, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 22
-    probability: 0.4136
+    support: 23
+    probability: 0.4341
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1545
-      alright_the_old_town_inn_ticks_all: 0.1269
+      i_m_very_sorry_but_there_is_no: 0.2168
+      alright_the_old_town_inn_ticks_all: 0.1414
     source: compiled
     evidence:
       - star-716#5
-  - rule: IF customer well_now_i_just_got_a_text, after i_m_sorry_but_your_booking_request_failed THEN say i_m_very_sorry_but_there_is_no_3
-    support: 26
-    probability: 0.3923
+      - star-2785#5
+  - rule: IF customer well_now_i_just_got_a_text, after alright_the_shadyside_inn_ticks_all THEN say i_m_very_sorry_but_there_is_no_3
+    support: 23
+    probability: 0.3599
     alternatives:
-      alright_the_hyatt_hotel_ticks_all: 0.232
-      ok_i_ve_successfully_completed_this_hotel: 0.1292
-      unfortunately_there_are_no_hotels_that_match: 0.121
+      ok_i_ve_successfully_completed_this_hotel: 0.3183
+      alright_the_old_town_inn_ticks_all: 0.2092
+    source: compiled
+    evidence:
+      - star-772#5
+      - star-1277#5
+      - star-2984#5
+  - rule: IF customer well_now_i_just_got_a_text, after i_m_sorry_but_your_booking_request_failed THEN say i_m_very_sorry_but_there_is_no_3
+    support: 25
+    probability: 0.3344
+    alternatives:
+      alright_the_hyatt_hotel_ticks_all: 0.2689
+      ok_i_ve_successfully_completed_this_hotel: 0.1597
+      unfortunately_there_are_no_hotels_that_match: 0.1311
     source: compiled
     evidence:
       - star-965#5
       - star-1247#5
-      - star-1401#5
-  - rule: IF customer well_now_i_just_got_a_text, after alright_the_shadyside_inn_ticks_all THEN say i_m_very_sorry_but_there_is_no_3
-    support: 25
-    probability: 0.3773
+      - star-2141#5
+  - rule: IF customer well_now_i_just_got_a_text, after alright_the_hilton_hotel_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 28
+    probability: 0.3903
     alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.2869
-      alright_the_old_town_inn_ticks_all: 0.184
+      alright_the_hilton_hotel_ticks_all: 0.3024
+      i_m_very_sorry_but_there_is_no: 0.1705
+      i_m_sorry_but_your_booking_request_failed: 0.1281
     source: compiled
     evidence:
-      - star-1211#5
-      - star-1277#5
-      - star-2984#5
-  - rule: IF customer well_now_i_just_got_a_text, after when_are_you_arriving THEN say alright_the_hilton_hotel_ticks_all
-    support: 32
-    probability: 0.3898
+      - star-1289#5
+      - star-4827#5
+  - rule: IF customer well_now_i_just_got_a_text, after is_there_anything_else_i_can THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 10
+    probability: 0.4235
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.3594
+      alright_the_old_town_inn_ticks_all: 0.3003
+      i_m_very_sorry_but_there_is_no: 0.1895
     source: compiled
     evidence:
-      - star-1418#5
+      - star-1477#5
   - rule: IF customer well_now_i_just_got_a_text, after the_hyatt_is_available_then_should_i_book THEN say alright_the_old_town_inn_ticks_all
-    support: 14
-    probability: 0.4031
+    support: 16
+    probability: 0.5434
     alternatives:
-      do_you_have_any_special_requests_2: 0.2508
-      ok_i_ve_successfully_completed_this_hotel: 0.1926
+      ok_i_ve_successfully_completed_this_hotel: 0.2726
     source: compiled
     evidence:
       - star-1769#5
   - rule: IF customer well_now_i_just_got_a_text, after what_hotel_would_you_like_to_stay THEN say i_m_very_sorry_but_there_is_no
-    support: 23
-    probability: 0.3656
+    support: 21
+    probability: 0.3495
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2318
-      ok_i_ve_successfully_completed_this_hotel: 0.1684
+      alright_the_old_town_inn_ticks_all: 0.282
+      ok_i_ve_successfully_completed_this_hotel: 0.1843
     source: compiled
     evidence:
       - star-1853#5
       - star-3572#5
   - rule: IF customer well_now_i_just_got_a_text, after i_m_very_sorry_but_there_is_no THEN say alright_the_old_town_inn_ticks_all
-    support: 28
-    probability: 0.4556
+    support: 30
+    probability: 0.5116
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.3572
+      i_m_very_sorry_but_there_is_no: 0.3194
     source: compiled
     evidence:
       - star-2040#5
-  - rule: IF customer well_now_i_just_got_a_text, after the_room_is_available_would THEN say the_hilton_is_available_for_those_dates
-    support: 2
-    probability: 0.2597
-    alternatives:
-      alright_the_shadyside_inn_ticks_all: 0.2526
-      i_m_very_sorry_but_there_is_no: 0.1544
-    source: compiled
-    evidence:
-      - star-2848#5
-      - star-3798#5
-      - star-4144#5
   - rule: IF customer well_now_i_just_got_a_text, topic opening THEN say may_i_have_your_name_please
     support: 9
-    probability: 0.17
+    probability: 0.166
     alternatives:
-      when_are_you_arriving: 0.1554
-      what_hotel_would_you_like_to_stay: 0.1148
+      when_are_you_arriving: 0.1526
+      what_hotel_would_you_like_to_stay: 0.1122
     source: compiled
     evidence:
       - star-729#5
       - star-812#5
       - star-1343#5
   - rule: IF customer yes_please THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 26
-    probability: 0.619
+    support: 24
+    probability: 0.5854
     alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.2857
+      i_m_sorry_but_your_booking_request_failed: 0.2927
     source: compiled
     evidence:
       - star-70#4
       - star-226#5
       - star-399#4
-  - rule: IF customer yes_please, after at_what_time_would THEN say your_request_has_been_submitted_successfully_2
+  - rule: IF customer yes_please, after at_what_time_would THEN say your_request_has_been_submitted_successfully
     support: 18
-    probability: 0.7677
+    probability: 0.8403
     alternatives:
-      unfortunately_there_are_no_services_available: 0.1573
+      unfortunately_there_are_no_services_available: 0.1077
     source: compiled
     evidence:
       - star-70#4
       - star-535#5
-  - rule: IF customer no THEN say i_m_very_sorry_but_there_is_no
-    support: 11
-    probability: 0.2973
+      - star-2635#3
+  - rule: IF customer yes_please, after is_there_anything_else_that_i_can THEN say the_hyatt_hotel_has_an_average_rating_3
+    support: 71
+    probability: 0.3164
     alternatives:
-      goodbye_2: 0.1622
-      thank_you_and_goodbye: 0.1622
-      ok_i_have_found_the_hyatt_hotel_located: 0.1351
+      ok_i_ve_successfully_completed_this_hotel: 0.2681
+      i_m_sorry_but_your_booking_request_failed: 0.2169
     source: compiled
     evidence:
+      - star-1375#6
+      - star-1996#1
+  - rule: IF customer no THEN say i_m_very_sorry_but_there_is_no
+    support: 9
+    probability: 0.2368
+    alternatives:
+      thank_you_and_goodbye: 0.2105
+      goodbye_2: 0.1316
+      is_there_anything_else_that_i_can: 0.1053
+    source: compiled
+    evidence:
+      - star-35#5
       - star-115#6
       - star-194#5
-      - star-289#7
-  - rule: IF customer no, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 63
-    probability: 0.4539
+  - rule: IF customer no, after i_am_sorry_i_don_t_quite_understand THEN say would_you_like_to_try_a_different_hotel
+    support: 3
+    probability: 0.5111
     alternatives:
-      goodbye_2: 0.3345
+      goodbye_2: 0.1234
+      ok_i_have_found_the_hyatt_hotel_located: 0.1084
+    source: compiled
+    evidence:
+      - star-35#5
+  - rule: IF customer no, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 65
+    probability: 0.51
+    alternatives:
+      goodbye_2: 0.3078
     source: compiled
     evidence:
       - star-194#5
       - star-289#7
       - star-763#7
   - rule: IF customer no, after i_am_sorry_to_inform THEN say would_you_like_to_try_a_different_hotel
-    support: 2
-    probability: 0.5212
+    support: 3
+    probability: 0.567
     alternatives:
-      thank_you_and_goodbye: 0.1607
-      is_there_anything_else_that_i_can: 0.1474
+      is_there_anything_else_that_i_can: 0.1697
+      thank_you_and_goodbye: 0.156
     source: compiled
     evidence:
       - star-434#5
       - star-2954#7
-  - rule: IF customer no, after ok_i_have_found_the_hilton_hotel_located THEN say ok_i_have_found_the_hyatt_hotel_located
-    support: 10
-    probability: 0.4998
+  - rule: IF customer no, after the_shadyside_inn_has_an_average_rating_2 THEN say is_there_anything_else_that_i_can
+    support: 12
+    probability: 0.3777
     alternatives:
-      goodbye_2: 0.3063
+      goodbye_2: 0.3587
     source: compiled
     evidence:
-      - star-1438#3
-  - rule: IF customer no, after ok_i_have_found_the_hyatt_hotel_located THEN say ok_i_have_found_the_hyatt_hotel_located
-    support: 9
-    probability: 0.4919
-    alternatives:
-      goodbye_2: 0.1354
+      - star-1802#7
+  - rule: IF customer no, after do_you_have_any_preferences_ratingwise THEN say ok_i_have_found_the_hyatt_hotel_located_6
+    support: 7
+    probability: 0.6147
     source: compiled
     evidence:
-      - star-1438#4
+      - star-1871#2
   - rule: IF customer no, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say ok_i_have_found_the_hilton_hotel_located_6
-    support: 11
-    probability: 0.601
+    support: 10
+    probability: 0.5442
     alternatives:
-      goodbye_2: 0.1248
+      goodbye_2: 0.1149
+      is_there_anything_else_that_i_can: 0.101
     source: compiled
     evidence:
       - star-2684#1
-  - rule: IF customer no, after any_particular_location_you_would_like_to_stay THEN say ok_i_have_found_the_shadyside_inn_located
-    support: 9
-    probability: 0.4208
+  - rule: IF customer no, after any_particular_location_you_would_like_to_stay THEN say ok_i_have_found_the_shadyside_inn_located_6
+    support: 3
+    probability: 0.4155
     alternatives:
-      ok_i_have_found_the_shadyside_inn_located_6: 0.3895
+      ok_i_have_found_the_shadyside_inn_located: 0.3801
     source: compiled
     evidence:
       - star-2732#2
       - star-3220#2
+  - rule: IF customer no, after unfortunately_there_are_no_hotels_that_match THEN say thank_you_and_goodbye
+    support: 12
+    probability: 0.3987
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2484
+      unfortunately_there_are_no_hotels_that_match: 0.122
+    source: compiled
+    evidence:
+      - star-2984#7
+  - rule: IF customer no, after i_m_sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
+    support: 36
+    probability: 0.4769
+    alternatives:
+      unfortunately_there_are_no_hotels_that_match: 0.1673
+      i_m_very_sorry_but_there_is_no: 0.15
+      is_there_anything_else_that_i_can: 0.1031
+    source: compiled
+    evidence:
+      - star-3077#5
+      - star-3241#2
+  - rule: IF customer no, after i_m_very_sorry_but_there_is_no_2 THEN say would_you_like_to_try_a_different_hotel
+    support: 3
+    probability: 0.2603
+    alternatives:
+      thank_you_and_goodbye: 0.2352
+      i_m_very_sorry_but_there_is_no: 0.2319
+      is_there_anything_else_that_i_can: 0.1604
+    source: compiled
+    evidence:
+      - star-3899#2
   - rule: IF customer no, after what_price_range_are_you_looking THEN say ok_i_have_found_the_old_town_inn_2
-    support: 9
-    probability: 0.664
+    support: 8
+    probability: 0.6198
     source: compiled
     evidence:
       - star-4089#4
   - rule: IF customer no, after would_you_like_to_search_for_any_more THEN say goodbye_2
     support: 18
-    probability: 0.5672
+    probability: 0.5179
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.2562
+      ok_i_have_found_the_hyatt_hotel_located: 0.2637
     source: compiled
     evidence:
       - star-4235#2
-      - star-4854#4
-  - rule: IF customer no, topic rated THEN say goodbye_2
-    support: 12
-    probability: 0.09
+  - rule: IF customer no, after is_there_anything_else_i_can THEN say thank_you_and_goodbye
+    support: 11
+    probability: 0.4583
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.173
+      i_m_very_sorry_but_there_is_no: 0.1149
     source: compiled
     evidence:
-      - star-698#3
+      - star-4869#6
+  - rule: IF customer no, topic rated THEN say goodbye_2
+    support: 14
+    probability: 0.1274
+    source: compiled
+    evidence:
       - star-998#8
+      - star-1141#4
       - star-1303#1
   - rule: IF customer no, topic closing THEN say thank_you_and_goodbye
-    support: 13
-    probability: 0.0915
+    support: 15
+    probability: 0.1175
     source: compiled
     evidence:
+      - star-35#5
       - star-115#6
       - star-194#5
-      - star-289#7
   - rule: IF customer thank THEN say is_there_anything_else_that_i_can
-    support: 16
-    probability: 0.4706
+    support: 12
+    probability: 0.3529
     alternatives:
       thank_you_and_goodbye: 0.3235
-      goodbye_2: 0.1471
+      goodbye_2: 0.2059
     source: compiled
     evidence:
       - star-68#4
       - star-160#5
       - star-216#5
+  - rule: IF customer thank, after your_request_has_been_submitted_successfully_5 THEN say thank_you_and_goodbye
+    support: 13
+    probability: 0.4447
+    alternatives:
+      is_there_anything_else_that_i_can: 0.4032
+    source: compiled
+    evidence:
+      - star-160#5
+      - star-2626#3
   - rule: IF customer thank, after your_request_has_been_submitted_successfully_3 THEN say thank_you_and_goodbye
     support: 14
-    probability: 0.5783
+    probability: 0.6184
     alternatives:
-      is_there_anything_else_that_i_can: 0.3104
+      is_there_anything_else_that_i_can: 0.2541
     source: compiled
     evidence:
       - star-216#5
   - rule: IF customer thank, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
     support: 60
-    probability: 0.6338
+    probability: 0.6387
     alternatives:
-      is_there_anything_else_that_i_can: 0.1633
+      is_there_anything_else_that_i_can: 0.1381
     source: compiled
     evidence:
       - star-456#6
       - star-461#5
       - star-1277#9
+  - rule: IF customer thank, after your_request_has_been_submitted_successfully THEN say thank_you_and_goodbye
+    support: 13
+    probability: 0.4992
+    alternatives:
+      is_there_anything_else_that_i_can: 0.425
+    source: compiled
+    evidence:
+      - star-537#5
+      - star-544#5
   - rule: IF customer thank, after your_request_has_been_submitted_successfully_2 THEN say thank_you_and_goodbye
     support: 16
-    probability: 0.5266
+    probability: 0.6142
     alternatives:
-      is_there_anything_else_that_i_can: 0.4307
+      is_there_anything_else_that_i_can: 0.3305
     source: compiled
     evidence:
       - star-539#5
-      - star-1828#2
       - star-3656#6
-  - rule: IF customer thank, after alright_the_hyatt_hotel_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
-    support: 13
-    probability: 0.2561
+  - rule: IF customer thank, after the_old_town_inn_has_an_average_rating_2 THEN say goodbye_2
+    support: 12
+    probability: 0.5202
     alternatives:
-      is_there_anything_else_that_i_can: 0.1764
-      ok_i_ve_successfully_completed_this_hotel: 0.1487
-      i_m_very_sorry_but_there_is_no: 0.1192
+      is_there_anything_else_that_i_can: 0.3628
     source: compiled
     evidence:
-      - star-843#7
+      - star-1362#1
+      - star-2494#7
+  - rule: IF customer thank, after the_shadyside_inn_has_an_average_rating_4 THEN say goodbye_2
+    support: 9
+    probability: 0.4151
+    alternatives:
+      is_there_anything_else_that_i_can: 0.4006
+    source: compiled
+    evidence:
+      - star-1362#7
+  - rule: IF customer thank, after the_hyatt_hotel_has_an_average_rating_3 THEN say goodbye_2
+    support: 10
+    probability: 0.4887
+    alternatives:
+      is_there_anything_else_that_i_can: 0.375
+    source: compiled
+    evidence:
+      - star-2481#5
+  - rule: IF customer thank, after ok_i_have_found_the_shadyside_inn_located_2 THEN say goodbye_2
+    support: 8
+    probability: 0.4285
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3312
+      would_you_like_to_search_for_any_more: 0.108
+    source: compiled
+    evidence:
+      - star-3484#1
   - rule: IF customer thank, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
     support: 23
-    probability: 0.2433
+    probability: 0.3993
     alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.1429
-      is_there_anything_else_that_i_can: 0.1418
-      do_you_have_any_special_requests_2: 0.1391
+      i_m_sorry_but_your_booking_request_failed: 0.1187
+      do_you_have_any_special_requests_2: 0.1155
+      you_re_welcome_can_i_help: 0.1155
     source: compiled
     evidence:
       - star-3572#2
+      - star-4069#3
+  - rule: IF customer thank, after i_am_sorry_i_don_t_quite_understand THEN say goodbye_2
+    support: 9
+    probability: 0.4551
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3482
+    source: compiled
+    evidence:
+      - star-4079#4
+  - rule: IF customer thank, topic rated THEN say goodbye_2
+    support: 21
+    probability: 0.5304
+    alternatives:
+      is_there_anything_else_that_i_can: 0.389
+    source: compiled
+    evidence:
+      - star-1362#1
+      - star-1362#7
+      - star-1874#1
+  - rule: IF customer thank, topic closing THEN say thank_you_and_goodbye
+    support: 24
+    probability: 0.2279
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1109
+    source: compiled
+    evidence:
+      - star-160#5
+      - star-216#5
+      - star-456#6
   - rule: IF customer what_about_the_old_town_inn THEN say the_old_town_inn_has_an_average_rating
-    support: 17
-    probability: 0.6538
+    support: 15
+    probability: 0.5
     alternatives:
-      ok_i_have_found_the_old_town_inn_2: 0.1538
-      ok_i_have_found_the_hilton_hotel_located_2: 0.1154
+      ok_i_have_found_the_shadyside_inn_located_3: 0.2
+      alright_the_old_town_inn_ticks_all: 0.1667
     source: compiled
     evidence:
       - star-127#3
-      - star-220#3
-      - star-626#6
-  - rule: IF customer what_about_the_old_town_inn, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 27
-    probability: 0.2523
+      - star-692#2
+      - star-746#4
+  - rule: IF customer what_about_the_old_town_inn, after the_hyatt_hotel_has_an_average_rating_4 THEN say the_old_town_inn_has_an_average_rating_3
+    support: 19
+    probability: 0.62
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2325
-      when_will_you_be_leaving_again: 0.1257
-      what_hotel_would_you_like_to_stay: 0.1004
+      ok_i_have_found_the_hyatt_hotel_located: 0.2022
     source: compiled
     evidence:
-      - star-127#3
-      - star-220#3
-      - star-1404#7
-  - rule: IF customer what_about_the_old_town_inn, after do_you_have_any_customer_requests THEN say do_you_have_any_customer_requests
-    support: 2
-    probability: 0.3545
+      - star-998#4
+  - rule: IF customer what_about_the_old_town_inn, after do_you_have_any_customer_requests THEN say alright_the_old_town_inn_ticks_all
+    support: 10
+    probability: 0.7154
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.197
-      the_old_town_inn_has_an_average_rating: 0.1523
-      i_m_very_sorry_but_there_is_no: 0.1062
+      the_old_town_inn_has_an_average_rating: 0.1103
     source: compiled
     evidence:
-      - star-675#3
-  - rule: IF customer what_about_the_old_town_inn, after ok_i_have_found_the_hyatt_hotel_located_3 THEN say the_old_town_inn_has_an_average_rating_2
-    support: 17
-    probability: 0.3022
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.2412
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1807
-      ok_i_have_found_the_hilton_hotel_located: 0.1483
-    source: compiled
-    evidence:
-      - star-699#4
+      - star-1134#3
   - rule: IF customer what_about_the_old_town_inn, after the_hilton_hotel_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_4
-    support: 28
-    probability: 0.7961
+    support: 26
+    probability: 0.715
     source: compiled
     evidence:
       - star-1228#4
-      - star-3364#4
-  - rule: IF customer what_about_the_old_town_inn, after i_m_sorry_but_your_booking_request_failed THEN say i_m_sorry_but_your_booking_request_failed
-    support: 5
-    probability: 0.2743
+      - star-1303#4
+  - rule: IF customer what_about_the_old_town_inn, after would_you_like_to_search_for_any_more THEN say the_old_town_inn_has_an_average_rating_4
+    support: 33
+    probability: 0.3457
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1557
-      alright_the_old_town_inn_ticks_all: 0.1125
-      thank_you_and_goodbye: 0.1101
-    source: compiled
-    evidence:
-      - star-1404#3
-  - rule: IF customer what_about_the_old_town_inn, after would_you_like_to_search_for_any_more THEN say the_old_town_inn_has_an_average_rating_2
-    support: 35
-    probability: 0.3156
-    alternatives:
-      ok_i_have_found_the_shadyside_inn_located_9: 0.2319
-      ok_i_have_found_the_old_town_inn_2: 0.2298
-      any_particular_location_you_would_like_to_stay: 0.1076
+      ok_i_have_found_the_old_town_inn_2: 0.3188
+      ok_i_have_found_the_shadyside_inn_located_9: 0.2102
     source: compiled
     evidence:
       - star-1471#7
       - star-2684#6
       - star-4003#2
-  - rule: IF customer what_about_the_old_town_inn, after i_m_very_sorry_but_there_is_no_3 THEN say i_m_very_sorry_but_there_is_no
-    support: 12
-    probability: 0.2717
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.1488
-    source: compiled
-    evidence:
-      - star-1539#4
   - rule: IF customer what_about_the_old_town_inn, after the_hilton_hotel_has_an_average_rating_2 THEN say the_old_town_inn_has_an_average_rating_2
-    support: 26
-    probability: 0.8241
+    support: 24
+    probability: 0.7179
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1271
+      is_there_anything_else_that_i_can: 0.1036
     source: compiled
     evidence:
       - star-1802#4
-  - rule: IF customer what_about_the_old_town_inn, after at_what_hotel_are_you_currently_staying THEN say could_you_provide_your_room_number_please
-    support: 3
-    probability: 0.3104
+  - rule: IF customer what_about_the_old_town_inn, after ok_i_have_found_the_shadyside_inn_located_10 THEN say ok_i_have_found_the_shadyside_inn_located_5
+    support: 6
+    probability: 0.4498
     alternatives:
-      at_what_time_would: 0.2837
-      could_i_get_your_name_please: 0.2834
+      the_old_town_inn_has_an_average_rating: 0.1913
+      is_there_anything_else_that_i_can: 0.1
+    source: compiled
+    evidence:
+      - star-2553#4
+  - rule: IF customer what_about_the_old_town_inn, after i_m_very_sorry_but_there_is_no_2 THEN say alright_the_old_town_inn_ticks_all
+    support: 12
+    probability: 0.3622
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3148
+    source: compiled
+    evidence:
+      - star-2673#3
+  - rule: IF customer what_about_the_old_town_inn, after at_what_hotel_are_you_currently_staying THEN say at_what_time_would
+    support: 9
+    probability: 0.4064
+    alternatives:
+      could_i_get_your_name_please: 0.4059
     source: compiled
     evidence:
       - star-2807#3
       - star-2901#5
-      - star-2954#1
-  - rule: IF customer what_about_the_old_town_inn, after the_old_town_inn_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_5
-    support: 34
-    probability: 0.6967
+  - rule: IF customer what_about_the_old_town_inn, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_old_town_inn_has_an_average_rating_3
+    support: 23
+    probability: 0.8245
+    source: compiled
+    evidence:
+      - star-3517#4
+  - rule: IF customer what_about_the_old_town_inn, after ok_i_have_found_the_hyatt_hotel_located THEN say ok_i_have_found_the_shadyside_inn_located_3
+    support: 10
+    probability: 0.4557
     alternatives:
-      the_hotel_is_south: 0.1438
+      the_old_town_inn_has_an_average_rating: 0.3384
+    source: compiled
+    evidence:
+      - star-3756#4
+  - rule: IF customer what_about_the_old_town_inn, after i_m_very_sorry_but_there_is_no_3 THEN say alright_the_old_town_inn_ticks_all
+    support: 13
+    probability: 0.5244
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2494
+    source: compiled
+    evidence:
+      - star-4144#2
+      - star-4178#3
+  - rule: IF customer what_about_the_old_town_inn, after the_old_town_inn_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_5
+    support: 32
+    probability: 0.8007
     source: compiled
     evidence:
       - star-4300#3
-  - rule: IF customer what_about_the_old_town_inn, after ok_i_have_found_the_shadyside_inn_located_3 THEN say ok_i_have_found_the_shadyside_inn_located_3
-    support: 7
-    probability: 0.487
+  - rule: IF customer what_about_the_old_town_inn, after is_there_anything_else_that_i_can THEN say the_old_town_inn_has_an_average_rating_4
+    support: 85
+    probability: 0.6607
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.2272
-      the_old_town_inn_has_an_average_rating: 0.1041
+      ok_i_have_found_the_hyatt_hotel_located: 0.1153
+    source: compiled
+    evidence:
+      - star-4387#2
+  - rule: IF customer what_about_the_old_town_inn, after ok_i_have_found_the_shadyside_inn_located_3 THEN say ok_i_have_found_the_shadyside_inn_located_3
+    support: 9
+    probability: 0.6282
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1419
     source: compiled
     evidence:
       - star-4476#4
-  - rule: IF customer what_about_the_old_town_inn, topic door THEN say at_what_time_would
-    support: 4
-    probability: 0.3044
+  - rule: IF customer what_about_the_old_town_inn, after ok_i_have_found_the_hilton_hotel_located_5 THEN say ok_i_have_found_the_shadyside_inn_located_4
+    support: 7
+    probability: 0.3855
     alternatives:
-      could_i_get_your_name_please: 0.2579
-      right_please_let_us_know_your_request_now: 0.2579
-      could_you_provide_your_room_number_please: 0.1798
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.281
+      the_old_town_inn_has_an_average_rating: 0.2245
+    source: compiled
+    evidence:
+      - star-4766#4
+  - rule: IF customer what_about_the_old_town_inn, topic closing THEN say alright_the_old_town_inn_ticks_all
+    support: 9
+    probability: 0.1506
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1457
+      alright_the_shadyside_inn_ticks_all: 0.1081
+      i_m_very_sorry_but_there_is_no_3: 0.1056
+    source: compiled
+    evidence:
+      - star-1126#7
+      - star-1134#3
+      - star-2673#3
+  - rule: IF customer what_about_the_old_town_inn, topic category THEN say ok_i_have_found_the_shadyside_inn_located_2
+    support: 7
+    probability: 0.1799
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located_2: 0.1655
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1433
+      ok_i_have_found_the_shadyside_inn_located_9: 0.1351
+    source: compiled
+    evidence:
+      - star-692#2
+      - star-1471#7
+      - star-2553#4
+  - rule: IF customer what_about_the_old_town_inn, topic door THEN say at_what_time_would
+    support: 3
+    probability: 0.3027
+    alternatives:
+      could_i_get_your_name_please: 0.2665
+      right_please_let_us_know_your_request_now: 0.2526
+      could_you_provide_your_room_number_please: 0.1656
     source: compiled
     evidence:
       - star-2807#3
       - star-2901#5
-      - star-2954#1
-  - rule: IF customer oh_i_remebered_a_friend_stayed THEN say the_old_town_inn_has_an_average_rating_2
-    support: 18
-    probability: 0.6429
+  - rule: IF customer oh_i_remebered_a_friend_stayed THEN say the_hyatt_hotel_has_an_average_rating
+    support: 6
+    probability: 0.75
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_4: 0.1429
-    source: compiled
-    evidence:
-      - star-650#6
-      - star-652#6
-      - star-766#7
-  - rule: IF customer oh_i_remebered_a_friend_stayed, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating
-    support: 82
-    probability: 0.6252
-    source: compiled
-    evidence:
-      - star-650#6
-      - star-766#7
-      - star-974#6
-  - rule: IF customer oh_i_remebered_a_friend_stayed, after goodbye_2 THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 24
-    probability: 0.9163
+      ok_i_have_found_the_shadyside_inn_located_10: 0.25
     source: compiled
     evidence:
       - star-1101#6
-      - star-1764#6
-  - rule: IF customer oh_i_remebered_a_friend_stayed, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 15
-    probability: 0.2443
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand_2: 0.2041
-      the_old_town_inn_has_an_average_rating_2: 0.1647
-      is_there_anything_else_that_i_can: 0.142
+      - star-1150#7
+      - star-2565#6
+  - rule: IF customer oh_i_remebered_a_friend_stayed, after goodbye_2 THEN say the_old_town_inn_has_an_average_rating_5
+    support: 13
+    probability: 0.9
     source: compiled
     evidence:
-      - star-1147#3
-      - star-2494#6
-  - rule: IF customer oh_i_remebered_a_friend_stayed, after the_shadyside_inn_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating_3
-    support: 28
-    probability: 0.7976
+      - star-1101#6
+  - rule: IF customer oh_i_remebered_a_friend_stayed, after is_there_anything_else_that_i_can THEN say the_old_town_inn_has_an_average_rating_2
+    support: 76
+    probability: 0.5926
     alternatives:
-      is_there_anything_else_that_i_can: 0.1137
+      ok_i_have_found_the_shadyside_inn_located_10: 0.1659
+      the_hyatt_in_the_east_is_rated: 0.1119
     source: compiled
     evidence:
-      - star-1446#4
-  - rule: IF customer oh_i_remebered_a_friend_stayed, after i_m_sorry_but_your_booking_request_failed THEN say i_am_sorry_i_don_t_quite_understand_2
-    support: 2
-    probability: 0.2859
+      - star-2565#6
+      - star-3010#6
+      - star-3779#7
+  - rule: IF customer oh_i_remebered_a_friend_stayed, after is_there_anything_else_i_can THEN say the_old_town_inn_has_an_average_rating_2
+    support: 9
+    probability: 0.5804
     alternatives:
-      is_there_anything_else_that_i_can: 0.259
-      alright_the_old_town_inn_ticks_all: 0.1258
-      ok_i_ve_successfully_completed_this_hotel: 0.1239
+      ok_i_have_found_the_hyatt_hotel_located: 0.2793
     source: compiled
     evidence:
-      - star-1778#3
-  - rule: IF customer oh_i_remebered_a_friend_stayed, after i_am_sorry_i_don_t_quite_understand THEN say the_hilton_hotel_has_an_average_rating
-    support: 28
-    probability: 0.4974
-    alternatives:
-      the_hyatt_hotel_is_in_the_expensive_price: 0.2601
-    source: compiled
-    evidence:
-      - star-2065#6
-      - star-3170#6
-      - star-3517#6
-  - rule: IF customer oh_i_remebered_a_friend_stayed, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 27
-    probability: 0.3339
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.3301
-      the_old_town_inn_is_in_the_moderate: 0.1034
-    source: compiled
-    evidence:
-      - star-2279#1
-  - rule: IF customer oh_i_remebered_a_friend_stayed, after alright_the_shadyside_inn_ticks_all THEN say alright_the_old_town_inn_ticks_all
-    support: 19
-    probability: 0.4089
-    alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.4045
-    source: compiled
-    evidence:
-      - star-3618#4
+      - star-3189#6
   - rule: IF customer oh_i_remebered_a_friend_stayed, after you_re_welcome_can_i_help THEN say the_shadyside_inn_has_an_average_rating
-    support: 19
-    probability: 0.6915
+    support: 7
+    probability: 0.6775
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1032
     source: compiled
     evidence:
       - star-3989#6
   - rule: IF customer oh_i_remebered_a_friend_stayed, after ok_i_have_found_the_hilton_hotel_located_4 THEN say ok_i_have_found_the_shadyside_inn_located_10
-    support: 6
-    probability: 0.5437
+    support: 4
+    probability: 0.6146
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1641
-      is_there_anything_else_that_i_can: 0.1228
+      is_there_anything_else_that_i_can: 0.1567
+      the_old_town_inn_has_an_average_rating: 0.1272
     source: compiled
     evidence:
       - star-4166#6
-  - rule: IF customer oh_i_remebered_a_friend_stayed, topic opening THEN say when_are_you_arriving
-    support: 4
-    probability: 0.1574
-    alternatives:
-      may_i_have_your_name_please: 0.1457
-      what_hotel_would_you_like_to_stay: 0.1065
-    source: compiled
-    evidence:
-      - star-1330#6
-      - star-2279#1
-      - star-3756#6
   - rule: IF customer what_is_the_rating_of_the_shadyside_inn THEN say the_old_town_inn_has_an_average_rating
-    support: 19
-    probability: 0.5938
+    support: 12
+    probability: 0.5455
     alternatives:
-      ok_i_have_found_the_shadyside_inn_located_4: 0.1562
+      ok_i_have_found_the_shadyside_inn_located_4: 0.2727
+      ok_i_have_found_the_hilton_hotel_located: 0.1818
     source: compiled
     evidence:
-      - star-690#0
-      - star-974#4
-      - star-998#2
-  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after the_old_town_inn_has_an_average_rating THEN say the_shadyside_inn_has_an_average_rating_3
-    support: 34
-    probability: 0.8836
-    source: compiled
-    evidence:
-      - star-974#4
-      - star-1112#4
-      - star-4387#4
-  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_hyatt_hotel_has_an_average_rating_5
-    support: 27
-    probability: 0.5067
+      - star-626#6
+      - star-855#2
+      - star-1273#4
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after is_there_anything_else_that_i_can THEN say the_old_town_inn_has_an_average_rating_3
+    support: 81
+    probability: 0.6294
     alternatives:
-      the_hotel_is_called_old_town_inn: 0.4389
+      ok_i_have_found_the_shadyside_inn_located_4: 0.2647
     source: compiled
     evidence:
-      - star-998#2
-  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after is_there_anything_else_that_i_can THEN say the_old_town_inn_has_an_average_rating_4
-    support: 87
-    probability: 0.6998
-    alternatives:
-      ok_i_have_found_the_shadyside_inn_located_4: 0.1344
-    source: compiled
-    evidence:
-      - star-1271#6
+      - star-626#6
+      - star-855#2
       - star-2563#2
-      - star-3484#4
   - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after the_shadyside_inn_has_an_average_rating_3 THEN say the_old_town_inn_has_an_average_rating_5
-    support: 28
-    probability: 0.9303
+    support: 21
+    probability: 0.9119
     source: compiled
     evidence:
       - star-1273#4
       - star-2065#2
-  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after what_hotel_would_you_like_to_stay THEN say the_hotel_is_called_old_town_inn
-    support: 2
-    probability: 0.3384
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after any_particular_location_you_would_like_to_stay THEN say ok_i_have_found_the_hilton_hotel_located
+    support: 6
+    probability: 0.4922
     alternatives:
-      when_are_you_arriving: 0.2522
-      the_old_town_inn_has_an_average_rating: 0.2417
+      the_hyatt_hotel_has_an_average_rating_3: 0.1864
+      the_hotel_is_called_old_town_inn: 0.176
+      ok_i_have_found_the_hyatt_hotel_located: 0.1374
     source: compiled
     evidence:
-      - star-1289#2
-      - star-3924#1
-  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after ok_i_have_found_the_shadyside_inn_located_6 THEN say ok_i_have_found_the_shadyside_inn_located_3
-    support: 7
-    probability: 0.4621
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.2253
-      would_you_like_to_search_for_any_more: 0.1365
-      the_old_town_inn_has_an_average_rating: 0.1149
-    source: compiled
-    evidence:
-      - star-1330#3
-  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after the_hyatt_hotel_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_4
-    support: 27
-    probability: 0.734
-    alternatives:
-      yes_what_dates_do_you_want_to_book: 0.1572
-    source: compiled
-    evidence:
-      - star-1764#3
-  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after ok_i_have_found_the_hyatt_hotel_located THEN say the_old_town_inn_has_an_average_rating_2
-    support: 22
-    probability: 0.5033
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.2976
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1121
-    source: compiled
-    evidence:
-      - star-1808#3
-  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after any_particular_location_you_would_like_to_stay THEN say the_hotel_is_called_old_town_inn
-    support: 2
-    probability: 0.3501
-    alternatives:
-      ok_i_have_found_the_hilton_hotel_located: 0.2394
-      the_hyatt_hotel_has_an_average_rating_3: 0.2015
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1108
-    source: compiled
-    evidence:
+      - star-2074#2
       - star-2421#3
-      - star-4015#1
-      - star-4854#2
   - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after i_am_sorry_i_don_t_quite_understand THEN say the_shadyside_inn_has_an_average_rating_4
-    support: 30
-    probability: 0.6535
+    support: 23
+    probability: 0.5512
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located: 0.1353
-      ok_i_have_found_the_hyatt_hotel_located: 0.1208
+      ok_i_have_found_the_hilton_hotel_located: 0.2286
+      ok_i_have_found_the_hyatt_hotel_located: 0.1827
     source: compiled
     evidence:
       - star-2494#4
-  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after hello_how_can_i_help THEN say ok_i_have_found_the_hilton_hotel_located
-    support: 6
-    probability: 0.3552
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_shadyside_inn_located_4
+    support: 18
+    probability: 0.416
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.3081
+      the_old_town_inn_has_an_average_rating: 0.4096
+      ok_i_have_found_the_hilton_hotel_located: 0.1309
     source: compiled
     evidence:
-      - star-2553#1
-      - star-2806#1
-      - star-3756#1
-  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after the_shadyside_inn_has_an_average_rating_4 THEN say the_hyatt_hotel_has_an_average_rating
-    support: 28
-    probability: 0.8581
+      - star-3192#4
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after the_hyatt_is_available_then_should_i_book THEN say the_hyatt_is_available_then_should_i_book
+    support: 2
+    probability: 0.7555
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1502
     source: compiled
     evidence:
-      - star-3386#3
+      - star-3389#4
   - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after goodbye_2 THEN say the_shadyside_inn_has_an_average_rating_2
-    support: 26
-    probability: 0.5925
+    support: 19
+    probability: 0.4997
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located: 0.1764
-      yes_what_dates_do_you_want_to_book: 0.1368
+      ok_i_have_found_the_hilton_hotel_located: 0.297
+      yes_what_dates_do_you_want_to_book: 0.1732
     source: compiled
     evidence:
       - star-3484#2
-  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after ok_i_have_found_the_old_town_inn_2 THEN say ok_i_have_found_the_hilton_hotel_located
-    support: 4
-    probability: 0.6471
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after hello_how_can_i_help THEN say ok_i_have_found_the_hilton_hotel_located
+    support: 8
+    probability: 0.494
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1174
+      the_old_town_inn_has_an_average_rating: 0.2985
+    source: compiled
+    evidence:
+      - star-3756#1
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after ok_i_have_found_the_old_town_inn_2 THEN say ok_i_have_found_the_hilton_hotel_located
+    support: 5
+    probability: 0.8405
     source: compiled
     evidence:
       - star-4003#3
   - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after ok_i_have_found_the_hilton_hotel_located THEN say ok_i_have_found_the_shadyside_inn_located_4
-    support: 10
-    probability: 0.4654
+    support: 11
+    probability: 0.7042
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2483
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.2276
+      the_old_town_inn_has_an_average_rating: 0.22
     source: compiled
     evidence:
       - star-4003#4
-  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, topic category THEN say ok_i_have_found_the_hilton_hotel_located_2
-    support: 6
-    probability: 0.1784
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after the_hilton_hotel_has_an_average_rating_4 THEN say the_hilton_hotel_has_an_average_rating_4
+    support: 24
+    probability: 0.766
     alternatives:
-      ok_i_have_found_the_shadyside_inn_located_2: 0.1777
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1657
-      ok_i_have_found_the_shadyside_inn_located_9: 0.124
+      the_hyatt_is_available_then_should_i_book: 0.1812
     source: compiled
     evidence:
-      - star-1271#6
-      - star-2553#1
-      - star-4854#2
-  - rule: IF customer i_read_in_a_blog_the_west THEN say the_hilton_hotel_has_an_average_rating_3
-    support: 15
-    probability: 0.5
+      - star-4133#2
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, after the_old_town_inn_has_an_average_rating THEN say the_shadyside_inn_has_an_average_rating
+    support: 29
+    probability: 0.8806
+    source: compiled
+    evidence:
+      - star-4387#4
+  - rule: IF customer what_is_the_rating_of_the_shadyside_inn, topic opening THEN say ok_i_have_found_the_hilton_hotel_located
+    support: 9
+    probability: 0.2006
     alternatives:
-      ok_i_have_found_the_shadyside_inn_located: 0.3333
-      ok_i_have_found_the_hilton_hotel_located_2: 0.1667
+      when_are_you_arriving: 0.1597
+      any_particular_location_you_would_like_to_stay: 0.1053
+    source: compiled
+    evidence:
+      - star-2074#2
+      - star-3756#1
+      - star-3865#0
+  - rule: IF customer i_read_in_a_blog_the_west THEN say the_hilton_hotel_has_an_average_rating_3
+    support: 13
+    probability: 0.619
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located_4: 0.2857
     source: compiled
     evidence:
       - star-711#3
-      - star-739#3
-      - star-836#3
+      - star-812#4
+      - star-840#3
   - rule: IF customer i_read_in_a_blog_the_west, after the_shadyside_inn_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating
-    support: 23
-    probability: 0.6047
+    support: 21
+    probability: 0.6376
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1363
-      the_hyatt_hotel_in_the_center_of_town: 0.1354
+      the_hyatt_hotel_in_the_center_of_town: 0.1683
+      i_am_sorry_i_don_t_quite_understand: 0.152
     source: compiled
     evidence:
       - star-711#3
       - star-2494#3
       - star-2782#3
-  - rule: IF customer i_read_in_a_blog_the_west, after the_shadyside_inn_has_an_average_rating_4 THEN say the_shadyside_inn_has_an_average_rating_4
+  - rule: IF customer i_read_in_a_blog_the_west, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.6331
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.1241
+    source: compiled
+    evidence:
+      - star-812#4
+  - rule: IF customer i_read_in_a_blog_the_west, after the_hilton_hotel_has_an_average_rating THEN say the_hilton_hotel_has_an_average_rating
     support: 24
-    probability: 0.6947
+    probability: 0.7862
     alternatives:
-      the_hotel_is_south: 0.1428
-      ok_i_have_found_the_hyatt_hotel_located: 0.1122
+      ok_i_have_found_the_hyatt_hotel_located: 0.1123
     source: compiled
     evidence:
-      - star-739#3
-  - rule: IF customer i_read_in_a_blog_the_west, after the_old_town_inn_has_an_average_rating_4 THEN say the_old_town_inn_has_an_average_rating_2
-    support: 23
-    probability: 0.8966
-    source: compiled
-    evidence:
-      - star-836#3
-      - star-1301#3
+      - star-840#3
+      - star-1303#3
   - rule: IF customer i_read_in_a_blog_the_west, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say ok_i_have_found_the_hilton_hotel_located_4
-    support: 16
-    probability: 0.7899
+    support: 12
+    probability: 0.7259
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1634
+      the_old_town_inn_has_an_average_rating: 0.212
     source: compiled
     evidence:
       - star-1126#3
+  - rule: IF customer i_read_in_a_blog_the_west, after alright_the_old_town_inn_ticks_all THEN say you_re_welcome_can_i_help
+    support: 2
+    probability: 0.3139
+    alternatives:
+      alright_the_hilton_hotel_ticks_all: 0.3135
+    source: compiled
+    evidence:
+      - star-1134#4
+      - star-1153#4
+      - star-1483#4
   - rule: IF customer i_read_in_a_blog_the_west, after the_hilton_hotel_has_an_average_rating_4 THEN say the_hilton_hotel_has_an_average_rating_5
-    support: 27
-    probability: 0.921
+    support: 25
+    probability: 0.9261
     source: compiled
     evidence:
       - star-1141#3
-  - rule: IF customer i_read_in_a_blog_the_west, after the_old_town_inn_has_an_average_rating_2 THEN say the_old_town_inn_has_an_average_rating_4
-    support: 30
-    probability: 0.7761
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1454
+  - rule: IF customer i_read_in_a_blog_the_west, after the_old_town_inn_has_an_average_rating_4 THEN say the_old_town_inn_has_an_average_rating_5
+    support: 22
+    probability: 0.8912
     source: compiled
     evidence:
-      - star-1279#3
-  - rule: IF customer i_read_in_a_blog_the_west, after the_hilton_hotel_has_an_average_rating THEN say the_hilton_hotel_has_an_average_rating
-    support: 27
-    probability: 0.7367
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1672
-    source: compiled
-    evidence:
-      - star-1303#3
+      - star-1301#3
   - rule: IF customer i_read_in_a_blog_the_west, after the_hyatt_hotel_has_an_average_rating_5 THEN say the_hyatt_hotel_has_an_average_rating
-    support: 23
-    probability: 0.6228
+    support: 21
+    probability: 0.6056
     alternatives:
-      the_hyatt_hotel_in_the_center_of_town: 0.3092
+      the_hyatt_hotel_in_the_center_of_town: 0.3341
     source: compiled
     evidence:
       - star-1407#3
       - star-2179#3
-  - rule: IF customer i_read_in_a_blog_the_west, after the_old_town_inn_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_4
-    support: 32
-    probability: 0.6861
+  - rule: IF customer i_read_in_a_blog_the_west, after yes_2 THEN say the_hyatt_hotel_has_an_average_rating_3
+    support: 15
+    probability: 0.6251
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.203
     source: compiled
     evidence:
-      - star-1874#3
+      - star-1994#4
   - rule: IF customer i_read_in_a_blog_the_west, after ok_i_have_found_the_hyatt_hotel_located_6 THEN say ok_i_have_found_the_hilton_hotel_located_5
-    support: 12
-    probability: 0.4654
+    support: 8
+    probability: 0.4566
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1961
-      ok_i_have_found_the_hilton_hotel_located: 0.181
-      the_old_town_inn_has_an_average_rating: 0.1234
+      ok_i_have_found_the_hilton_hotel_located: 0.2396
+      the_old_town_inn_has_an_average_rating: 0.1722
     source: compiled
     evidence:
       - star-2803#3
       - star-3170#3
-  - rule: IF customer i_read_in_a_blog_the_west, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_shadyside_inn_located_4
-    support: 22
-    probability: 0.3702
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.3279
-      the_old_town_inn_has_an_average_rating: 0.2658
-    source: compiled
-    evidence:
-      - star-3192#4
-  - rule: IF customer i_read_in_a_blog_the_west, after ok_i_have_found_the_hyatt_hotel_located_9 THEN say ok_i_have_found_the_hyatt_hotel_located_6
-    support: 12
-    probability: 0.8084
-    source: compiled
-    evidence:
-      - star-3500#3
   - rule: IF customer i_read_in_a_blog_the_west, after ok_i_have_found_the_shadyside_inn_located_5 THEN say ok_i_have_found_the_shadyside_inn_located_7
-    support: 12
-    probability: 0.8095
+    support: 8
+    probability: 0.7487
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1188
     source: compiled
     evidence:
       - star-3621#3
   - rule: IF customer i_read_in_a_blog_the_west, after the_old_town_inn_has_an_average_rating_5 THEN say the_old_town_inn_has_an_average_rating_5
-    support: 23
-    probability: 0.708
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1671
+    support: 21
+    probability: 0.7963
     source: compiled
     evidence:
       - star-3802#3
   - rule: IF customer i_read_in_a_blog_the_west, after ok_i_have_found_the_shadyside_inn_located_7 THEN say ok_i_have_found_the_shadyside_inn_located
-    support: 13
-    probability: 0.5673
+    support: 9
+    probability: 0.6905
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.3596
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1584
     source: compiled
     evidence:
       - star-3865#3
-  - rule: IF customer i_read_in_a_blog_the_west, after ok_i_have_found_the_hilton_hotel_located_6 THEN say ok_i_have_found_the_hyatt_hotel_located_7
+  - rule: IF customer i_read_in_a_blog_the_west, topic closing THEN say alright_the_hyatt_hotel_ticks_all
+    support: 3
+    probability: 0.0988
+    source: compiled
+    evidence:
+      - star-1134#4
+      - star-1153#4
+      - star-1483#4
+  - rule: IF customer no_omg_i_just_got_a_text THEN say alright_the_hilton_hotel_ticks_all
     support: 11
-    probability: 0.4527
+    probability: 0.4783
     alternatives:
-      the_hyatt_hotel_in_the_center_of_town: 0.4135
-    source: compiled
-    evidence:
-      - star-4490#3
-  - rule: IF customer i_read_in_a_blog_the_west, after ok_i_have_found_the_shadyside_inn_located_3 THEN say ok_i_have_found_the_shadyside_inn_located
-    support: 13
-    probability: 0.6711
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.2281
-    source: compiled
-    evidence:
-      - star-4509#3
-  - rule: IF customer no_omg_i_just_got_a_text THEN say i_m_very_sorry_but_there_is_no_4
-    support: 13
-    probability: 0.4483
-    alternatives:
-      alright_the_hilton_hotel_ticks_all: 0.3793
-      ok_i_ve_successfully_completed_this_hotel: 0.1724
+      i_m_very_sorry_but_there_is_no_4: 0.4348
     source: compiled
     evidence:
       - star-594#5
-      - star-772#5
-      - star-958#5
-  - rule: IF customer no_omg_i_just_got_a_text, after alright_the_shadyside_inn_ticks_all THEN say alright_the_hilton_hotel_ticks_all
+      - star-975#5
+      - star-1032#3
+  - rule: IF customer no_omg_i_just_got_a_text, after is_there_anything_else_that_i_can THEN say i_m_very_sorry_but_there_is_no_3
     support: 28
-    probability: 0.3486
+    probability: 0.3734
     alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.3081
-      i_m_very_sorry_but_there_is_no_3: 0.264
+      alright_the_old_town_inn_ticks_all: 0.2188
+      the_hilton_hotel_has_an_average_rating: 0.1452
     source: compiled
     evidence:
-      - star-772#5
-      - star-1032#3
+      - star-594#5
+      - star-1186#7
+      - star-1234#6
   - rule: IF customer no_omg_i_just_got_a_text, after alright_the_hyatt_hotel_ticks_all THEN say i_m_very_sorry_but_there_is_no_2
-    support: 25
-    probability: 0.3894
+    support: 22
+    probability: 0.3688
     alternatives:
-      alright_the_hyatt_hotel_ticks_all: 0.3129
-      ok_i_ve_successfully_completed_this_hotel: 0.2274
+      alright_the_hyatt_hotel_ticks_all: 0.3546
+      ok_i_ve_successfully_completed_this_hotel: 0.113
     source: compiled
     evidence:
       - star-1196#5
@@ -4434,72 +4516,48 @@ rules:
       - star-3812#5
   - rule: IF customer no_omg_i_just_got_a_text, after do_you_have_any_customer_requests THEN say alright_the_shadyside_inn_ticks_all
     support: 16
-    probability: 0.6228
+    probability: 0.675
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.3395
+      i_m_very_sorry_but_there_is_no: 0.2892
     source: compiled
     evidence:
       - star-1451#5
   - rule: IF customer no_omg_i_just_got_a_text, after you_re_welcome_can_i_help THEN say i_m_very_sorry_but_there_is_no
-    support: 14
-    probability: 0.6255
+    support: 11
+    probability: 0.6436
     alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.2045
+      ok_i_ve_successfully_completed_this_hotel: 0.1151
     source: compiled
     evidence:
       - star-1483#5
-  - rule: IF customer no_omg_i_just_got_a_text, after i_m_very_sorry_but_there_is_no_4 THEN say alright_the_hilton_hotel_ticks_all
-    support: 20
-    probability: 0.4288
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.3682
-    source: compiled
-    evidence:
-      - star-2082#5
-  - rule: IF customer no_omg_i_just_got_a_text, after ok_i_have_found_the_hyatt_hotel_located_3 THEN say is_there_anything_else_that_i_can
-    support: 3
-    probability: 0.2676
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2045
-      alright_the_old_town_inn_ticks_all: 0.1741
-    source: compiled
-    evidence:
-      - star-2520#5
   - rule: IF customer no_omg_i_just_got_a_text, after ok_i_ve_successfully_completed_this_hotel THEN say i_m_very_sorry_but_there_is_no_2
-    support: 17
-    probability: 0.3492
+    support: 15
+    probability: 0.247
     alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.3319
-      alright_the_old_town_inn_ticks_all: 0.1752
+      ok_i_ve_successfully_completed_this_hotel: 0.2453
+      alright_the_old_town_inn_ticks_all: 0.2025
+      i_am_sorry_i_don_t_quite_understand_2: 0.1117
     source: compiled
     evidence:
+      - star-1892#5
       - star-2665#5
-      - star-3359#5
-  - rule: IF customer no_omg_i_just_got_a_text, after that_sounds_fun_enjoy THEN say alright_the_shadyside_inn_ticks_all
+  - rule: IF customer no_omg_i_just_got_a_text, after is_there_anything_else_i_can THEN say alright_the_old_town_inn_ticks_all
     support: 12
-    probability: 0.5757
+    probability: 0.4915
     alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.2229
+      i_m_very_sorry_but_there_is_no: 0.2164
+      ok_i_ve_successfully_completed_this_hotel: 0.143
     source: compiled
     evidence:
-      - star-4667#5
-  - rule: IF customer no_omg_i_just_got_a_text, after i_m_very_sorry_but_there_is_no_2 THEN say i_m_very_sorry_but_there_is_no_2
-    support: 26
-    probability: 0.5614
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2274
+      - star-4628#5
+  - rule: IF customer no_omg_i_just_got_a_text, topic closing THEN say i_m_very_sorry_but_there_is_no_2
+    support: 10
+    probability: 0.0913
     source: compiled
     evidence:
-      - star-4707#4
-  - rule: IF customer no_omg_i_just_got_a_text, after alright_the_hilton_hotel_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 24
-    probability: 0.3727
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2635
-      i_m_very_sorry_but_there_is_no: 0.2264
-    source: compiled
-    evidence:
-      - star-4827#5
+      - star-975#5
+      - star-1032#3
+      - star-1163#5
   - rule: IF customer mark THEN say alright_the_hilton_hotel_ticks_all
     support: 7
     probability: 0.25
@@ -4517,8 +4575,8 @@ rules:
     probability: 0.2519
     alternatives:
       alright_the_hilton_hotel_ticks_all: 0.2468
-      what_hotel_would_you_like_to_stay: 0.2169
-      i_m_very_sorry_but_there_is_no: 0.1179
+      what_hotel_would_you_like_to_stay: 0.2168
+      i_m_very_sorry_but_there_is_no: 0.1178
     source: compiled
     evidence:
       - star-220#2
@@ -4526,10 +4584,10 @@ rules:
       - star-594#2
   - rule: IF customer mark, after could_i_get_your_name_please THEN say at_what_hotel_are_you_currently_staying
     support: 14
-    probability: 0.5997
+    probability: 0.5503
     alternatives:
-      i_am_sorry_to_inform: 0.1747
-      unfortunately_there_are_no_services_available: 0.1082
+      i_am_sorry_to_inform: 0.1629
+      unfortunately_there_are_no_services_available: 0.1003
     source: compiled
     evidence:
       - star-262#2
@@ -4537,11 +4595,11 @@ rules:
       - star-544#4
   - rule: IF customer mark, topic door THEN say at_what_hotel_are_you_currently_staying
     support: 9
-    probability: 0.2164
+    probability: 0.2016
     alternatives:
-      at_what_time_would: 0.1118
-      your_request_has_been_submitted_successfully: 0.1074
-      right_please_let_us_know_your_request_now: 0.1054
+      at_what_time_would: 0.1093
+      right_please_let_us_know_your_request_now: 0.1064
+      your_request_has_been_submitted_successfully: 0.1007
     source: compiled
     evidence:
       - star-262#2
@@ -4549,315 +4607,298 @@ rules:
       - star-544#4
   - rule: IF customer hi THEN say hello_how_can_i_help
     support: 25
-    probability: 0.8621
+    probability: 1.0
     source: compiled
     evidence:
       - star-75#0
       - star-129#0
       - star-232#0
   - rule: IF customer hi_i_need_to_make_a_reservation THEN say may_i_have_your_name_please
-    support: 17
-    probability: 0.6538
+    support: 16
+    probability: 0.6667
     alternatives:
-      when_are_you_arriving: 0.1923
+      when_are_you_arriving: 0.25
     source: compiled
     evidence:
-      - star-216#1
       - star-364#1
       - star-456#1
-  - rule: IF customer hi_i_need_to_make_a_reservation, after could_you_provide_your_room_number_please THEN say your_request_has_been_submitted_successfully_3
-    support: 2
-    probability: 0.473
-    alternatives:
-      may_i_have_your_name_please: 0.2231
-    source: compiled
-    evidence:
-      - star-216#1
+      - star-965#0
   - rule: IF customer i_would_like_to_request_extra_towels_please THEN say alright_the_old_town_inn_ticks_all
     support: 10
-    probability: 0.4762
+    probability: 0.5882
     alternatives:
-      i_m_very_sorry_but_there_is_no_2: 0.2857
-      i_m_sorry_but_your_booking_request_failed: 0.1429
+      i_m_very_sorry_but_there_is_no_2: 0.2353
+      i_m_sorry_but_your_booking_request_failed: 0.1765
     source: compiled
     evidence:
       - star-190#4
       - star-194#3
-      - star-216#2
+      - star-232#4
   - rule: IF customer i_would_like_to_request_extra_towels_please, after when_will_you_be_leaving_again THEN say alright_the_shadyside_inn_ticks_all
     support: 16
-    probability: 0.3172
+    probability: 0.3631
     alternatives:
-      i_m_very_sorry_but_there_is_no_2: 0.2977
-      unfortunately_there_are_no_hotels_that_match: 0.1378
+      i_m_very_sorry_but_there_is_no_2: 0.2007
+      unfortunately_there_are_no_hotels_that_match: 0.1542
+      the_room_is_available_would: 0.1013
     source: compiled
     evidence:
       - star-232#4
-      - star-419#4
       - star-3697#2
-  - rule: IF customer i_would_like_to_request_extra_towels_please, after do_you_have_any_requests THEN say alright_the_hilton_hotel_ticks_all
-    support: 16
-    probability: 0.6877
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1324
-    source: compiled
-    evidence:
-      - star-456#4
-      - star-2665#2
+      - star-4589#5
   - rule: IF customer i_would_like_to_request_extra_towels_please, after alright_the_hilton_hotel_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
     support: 26
-    probability: 0.365
+    probability: 0.38
     alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.2441
-      i_m_very_sorry_but_there_is_no: 0.1265
-      is_there_anything_else_i_can: 0.112
+      i_m_sorry_but_your_booking_request_failed: 0.2571
+      is_there_anything_else_i_can: 0.1135
     source: compiled
     evidence:
       - star-1477#4
       - star-2508#2
   - rule: IF customer i_would_like_to_request_extra_towels_please, after may_i_have_your_name_please THEN say alright_the_hilton_hotel_ticks_all
     support: 52
-    probability: 0.4983
+    probability: 0.6385
     alternatives:
-      what_hotel_would_you_like_to_stay: 0.1872
-      i_m_very_sorry_but_there_is_no: 0.1809
+      i_m_very_sorry_but_there_is_no: 0.1767
     source: compiled
     evidence:
       - star-1778#1
       - star-4470#3
   - rule: IF customer i_would_like_to_request_extra_towels_please, after alright_the_old_town_inn_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
     support: 16
-    probability: 0.3581
+    probability: 0.3755
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2732
-      i_m_very_sorry_but_there_is_no: 0.1243
-      ok_i_ve_successfully_completed_this_hotel: 0.1021
+      alright_the_old_town_inn_ticks_all: 0.291
+      ok_i_ve_successfully_completed_this_hotel: 0.1088
     source: compiled
     evidence:
       - star-2625#1
   - rule: IF customer i_want_to_reserve_a_room THEN say may_i_have_your_name_please
-    support: 17
-    probability: 0.5484
+    support: 18
+    probability: 0.5625
     alternatives:
-      alright_the_hyatt_hotel_ticks_all: 0.1613
-      i_m_very_sorry_but_there_is_no_3: 0.129
+      alright_the_old_town_inn_ticks_all: 0.1562
+      i_m_very_sorry_but_there_is_no_3: 0.125
     source: compiled
     evidence:
       - star-129#1
       - star-362#1
-      - star-641#5
-  - rule: IF customer i_want_to_reserve_a_room, after alright_the_hilton_hotel_ticks_all THEN say alright_the_shadyside_inn_ticks_all
-    support: 21
-    probability: 0.5761
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2884
-    source: compiled
-    evidence:
-      - star-651#1
-  - rule: IF customer i_want_to_reserve_a_room, after may_i_have_your_name_please THEN say do_you_have_any_special_requests
-    support: 8
-    probability: 0.2552
-    alternatives:
-      may_i_have_your_name_please: 0.2445
-      alright_the_old_town_inn_ticks_all: 0.1825
-      when_are_you_arriving: 0.1685
-    source: compiled
-    evidence:
-      - star-772#1
-      - star-791#1
-  - rule: IF customer i_want_to_reserve_a_room, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 28
-    probability: 0.4589
-    alternatives:
-      may_i_have_your_name_please: 0.2545
-    source: compiled
-    evidence:
-      - star-3599#3
-  - rule: IF customer i_want_to_reserve_a_room, after i_m_sorry_but_your_booking_request_failed THEN say i_m_very_sorry_but_there_is_no
-    support: 14
-    probability: 0.4444
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.3121
-    source: compiled
-    evidence:
-      - star-4841#3
-  - rule: IF customer i_want_to_reserve_a_room, topic closing THEN say i_m_very_sorry_but_there_is_no
-    support: 9
-    probability: 0.1269
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.1215
-      i_m_very_sorry_but_there_is_no_3: 0.1193
-      i_m_very_sorry_but_there_is_no_2: 0.1169
-    source: compiled
-    evidence:
-      - star-641#5
-      - star-651#1
-      - star-925#0
+      - star-471#1
   - rule: IF customer what_about_the_one_in_the_east THEN say the_hilton_hotel_has_an_average_rating_4
-    support: 20
-    probability: 0.7692
+    support: 22
+    probability: 0.6471
     alternatives:
-      ok_i_have_found_the_shadyside_inn_located_3: 0.2308
+      ok_i_have_found_the_shadyside_inn_located_3: 0.1176
     source: compiled
     evidence:
       - star-626#2
       - star-626#3
       - star-690#1
   - rule: IF customer what_about_the_one_in_the_east, after the_hilton_hotel_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating_5
-    support: 29
-    probability: 0.8066
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1099
+    support: 31
+    probability: 0.8067
     source: compiled
     evidence:
       - star-626#2
   - rule: IF customer what_about_the_one_in_the_east, after the_hilton_hotel_has_an_average_rating_5 THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 26
-    probability: 0.8854
+    support: 28
+    probability: 0.866
     source: compiled
     evidence:
       - star-626#3
       - star-4278#2
   - rule: IF customer what_about_the_one_in_the_east, after ok_i_have_found_the_shadyside_inn_located_7 THEN say ok_i_have_found_the_shadyside_inn_located_3
-    support: 9
-    probability: 0.6805
+    support: 7
+    probability: 0.4801
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1557
-      the_old_town_inn_has_an_average_rating: 0.1234
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2898
+      the_old_town_inn_has_an_average_rating: 0.1312
     source: compiled
     evidence:
       - star-690#1
-  - rule: IF customer what_about_the_one_in_the_east, after ok_i_have_found_the_shadyside_inn_located_8 THEN say ok_i_have_found_the_shadyside_inn_located
-    support: 7
-    probability: 0.3936
+  - rule: IF customer what_about_the_one_in_the_east, after ok_i_have_found_the_shadyside_inn_located_8 THEN say ok_i_have_found_the_shadyside_inn_located_2
+    support: 4
+    probability: 0.4462
     alternatives:
-      ok_i_have_found_the_shadyside_inn_located_2: 0.3113
-      i_am_sorry_i_don_t_quite_understand: 0.1422
-      the_old_town_inn_has_an_average_rating: 0.1222
+      ok_i_have_found_the_shadyside_inn_located: 0.2585
+      i_am_sorry_i_don_t_quite_understand: 0.1178
+      the_old_town_inn_has_an_average_rating: 0.1111
     source: compiled
     evidence:
       - star-690#3
       - star-2203#3
-  - rule: IF customer what_about_the_one_in_the_east, after ok_i_have_found_the_shadyside_inn_located_4 THEN say ok_i_have_found_the_shadyside_inn_located_3
-    support: 8
-    probability: 0.5768
+  - rule: IF customer what_about_the_one_in_the_east, after the_old_town_inn_has_an_average_rating_4 THEN say the_old_town_inn_has_an_average_rating_2
+    support: 31
+    probability: 0.8978
+    source: compiled
+    evidence:
+      - star-754#3
+  - rule: IF customer what_about_the_one_in_the_east, after ok_i_have_found_the_hilton_hotel_located_4 THEN say ok_i_have_found_the_hilton_hotel_located
+    support: 2
+    probability: 0.447
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1546
-      the_old_town_inn_has_an_average_rating: 0.1328
+      ok_i_have_found_the_hyatt_hotel_located: 0.2945
+      the_old_town_inn_has_an_average_rating: 0.1296
+    source: compiled
+    evidence:
+      - star-760#4
+  - rule: IF customer what_about_the_one_in_the_east, after i_m_very_sorry_but_there_is_no_4 THEN say alright_the_hyatt_hotel_ticks_all
+    support: 11
+    probability: 0.305
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1977
+      the_old_town_inn_has_an_average_rating: 0.1939
+      is_there_anything_else_that_i_can: 0.1748
+    source: compiled
+    evidence:
+      - star-843#6
+  - rule: IF customer what_about_the_one_in_the_east, after ok_i_have_found_the_shadyside_inn_located_4 THEN say ok_i_have_found_the_shadyside_inn_located_3
+    support: 6
+    probability: 0.4148
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.164
+      i_am_sorry_i_don_t_quite_understand: 0.1513
+      the_old_town_inn_has_an_average_rating: 0.1426
     source: compiled
     evidence:
       - star-855#3
+  - rule: IF customer what_about_the_one_in_the_east, after is_there_anything_else_that_i_can THEN say the_hyatt_hotel_has_an_average_rating_5
+    support: 90
+    probability: 0.8167
+    source: compiled
+    evidence:
+      - star-879#6
+      - star-1407#6
+      - star-1863#2
   - rule: IF customer what_about_the_one_in_the_east, after the_old_town_inn_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_5
-    support: 37
-    probability: 0.8007
+    support: 39
+    probability: 0.8411
     source: compiled
     evidence:
       - star-897#2
   - rule: IF customer what_about_the_one_in_the_east, after the_hotel_is_south THEN say the_old_town_inn_has_an_average_rating
-    support: 24
-    probability: 0.8315
+    support: 26
+    probability: 0.8157
     source: compiled
     evidence:
       - star-974#3
   - rule: IF customer what_about_the_one_in_the_east, after the_hyatt_hotel_has_an_average_rating_5 THEN say the_hyatt_hotel_has_an_average_rating_4
-    support: 28
-    probability: 0.9418
+    support: 30
+    probability: 0.743
+    alternatives:
+      the_hyatt_hotel_in_the_center_of_town: 0.1886
     source: compiled
     evidence:
       - star-998#3
   - rule: IF customer what_about_the_one_in_the_east, after the_old_town_inn_has_an_average_rating_5 THEN say the_old_town_inn_has_an_average_rating
-    support: 27
-    probability: 0.875
+    support: 29
+    probability: 0.7726
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located_2: 0.1244
     source: compiled
     evidence:
       - star-1112#1
       - star-1127#4
+      - star-2005#4
+  - rule: IF customer what_about_the_one_in_the_east, after alright_the_hyatt_hotel_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
+    support: 18
+    probability: 0.3715
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2374
+      yes_2: 0.1607
+    source: compiled
+    evidence:
+      - star-1134#6
+  - rule: IF customer what_about_the_one_in_the_east, after i_m_very_sorry_but_there_is_no_2 THEN say i_m_very_sorry_but_there_is_no_2
+    support: 15
+    probability: 0.2764
+    alternatives:
+      yes_2: 0.249
+      is_there_anything_else_that_i_can: 0.1625
+      the_old_town_inn_has_an_average_rating: 0.1186
+    source: compiled
+    evidence:
+      - star-1167#4
   - rule: IF customer what_about_the_one_in_the_east, after the_shadyside_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating_5
-    support: 30
-    probability: 0.8636
+    support: 32
+    probability: 0.8135
     source: compiled
     evidence:
       - star-1186#3
-  - rule: IF customer what_about_the_one_in_the_east, after the_shadyside_inn_has_an_average_rating THEN say the_shadyside_inn_has_an_average_rating_3
-    support: 27
-    probability: 0.5697
+  - rule: IF customer what_about_the_one_in_the_east, after ok_i_have_found_the_hyatt_hotel_located_5 THEN say ok_i_have_found_the_hilton_hotel_located
+    support: 2
+    probability: 0.3897
     alternatives:
-      the_hotel_is_south: 0.2962
+      the_old_town_inn_has_an_average_rating: 0.2778
+      ok_i_have_found_the_hyatt_hotel_located: 0.1715
     source: compiled
     evidence:
-      - star-1273#3
-      - star-4496#3
-  - rule: IF customer what_about_the_one_in_the_east, after the_shadyside_inn_has_an_average_rating_4 THEN say the_hyatt_hotel_has_an_average_rating
-    support: 27
-    probability: 0.8182
+      - star-1438#2
+  - rule: IF customer what_about_the_one_in_the_east, after ok_i_have_found_the_hilton_hotel_located THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 23
+    probability: 0.3834
     alternatives:
-      the_hotel_is_south: 0.1053
+      ok_i_have_found_the_hyatt_hotel_located: 0.3101
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1573
+    source: compiled
+    evidence:
+      - star-1456#2
+  - rule: IF customer what_about_the_one_in_the_east, after the_shadyside_inn_has_an_average_rating_4 THEN say the_hyatt_hotel_has_an_average_rating
+    support: 29
+    probability: 0.9006
     source: compiled
     evidence:
       - star-1456#4
       - star-4476#2
       - star-4632#3
-  - rule: IF customer what_about_the_one_in_the_east, after ok_i_have_found_the_hilton_hotel_located_6 THEN say ok_i_have_found_the_hilton_hotel_located_3
-    support: 7
-    probability: 0.6529
+  - rule: IF customer what_about_the_one_in_the_east, after any_particular_location_you_would_like_to_stay THEN say the_shadyside_inn_has_an_average_rating_5
+    support: 25
+    probability: 0.3728
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2212
-    source: compiled
-    evidence:
-      - star-1471#3
-  - rule: IF customer what_about_the_one_in_the_east, after is_there_anything_else_that_i_can THEN say the_old_town_inn_has_an_average_rating_3
-    support: 90
-    probability: 0.7915
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1075
-    source: compiled
-    evidence:
-      - star-1863#2
-  - rule: IF customer what_about_the_one_in_the_east, after any_particular_location_you_would_like_to_stay THEN say ok_i_have_found_the_old_town_inn_2
-    support: 10
-    probability: 0.3399
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.3048
-      ok_i_have_found_the_hilton_hotel_located: 0.1899
-      the_hotel_is_south: 0.1252
+      ok_i_have_found_the_hilton_hotel_located: 0.3234
+      ok_i_have_found_the_old_town_inn_2: 0.2302
     source: compiled
     evidence:
       - star-2005#1
+      - star-4378#2
   - rule: IF customer what_about_the_one_in_the_east, after the_shadyside_inn_has_an_average_rating_5 THEN say the_shadyside_inn_has_an_average_rating
-    support: 25
-    probability: 0.8404
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1032
+    support: 27
+    probability: 0.8406
     source: compiled
     evidence:
       - star-4378#3
-  - rule: IF customer what_about_the_one_in_the_east, after what_hotel_would_you_like_to_stay THEN say the_hilton_hotel_has_an_average_rating
-    support: 28
-    probability: 0.6654
+  - rule: IF customer what_about_the_one_in_the_east, topic closing THEN say i_m_very_sorry_but_there_is_no_2
+    support: 4
+    probability: 0.1195
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1402
+      alright_the_hyatt_hotel_ticks_all: 0.1177
+      i_m_very_sorry_but_there_is_no: 0.115
+      alright_the_old_town_inn_ticks_all: 0.1087
     source: compiled
     evidence:
-      - star-4496#6
-  - rule: IF customer what_about_the_one_in_the_east, topic category THEN say ok_i_have_found_the_shadyside_inn_located_2
-    support: 7
-    probability: 0.1816
+      - star-843#6
+      - star-1134#6
+      - star-1167#4
+  - rule: IF customer what_about_the_one_in_the_east, topic category THEN say ok_i_have_found_the_hilton_hotel_located_2
+    support: 6
+    probability: 0.184
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located_2: 0.1795
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1659
-      ok_i_have_found_the_shadyside_inn_located_9: 0.1246
+      ok_i_have_found_the_shadyside_inn_located_2: 0.179
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1654
+      ok_i_have_found_the_shadyside_inn_located_9: 0.1233
     source: compiled
     evidence:
       - star-690#3
       - star-855#3
-      - star-2203#3
-  - rule: IF customer hyatt THEN say the_hyatt_hotel_has_an_average_rating
+      - star-2005#4
+  - rule: IF customer hyatt THEN say i_m_very_sorry_but_there_is_no_2
     support: 5
-    probability: 0.2632
+    probability: 0.2083
     alternatives:
-      when_are_you_arriving: 0.2632
-      i_m_very_sorry_but_there_is_no_2: 0.2105
-      ok_i_have_found_the_hilton_hotel_located_3: 0.1579
+      when_are_you_arriving: 0.2083
+      alright_the_hyatt_hotel_ticks_all: 0.1667
+      ok_i_have_found_the_hilton_hotel_located_6: 0.1667
     source: compiled
     evidence:
       - star-190#2
@@ -4865,266 +4906,278 @@ rules:
       - star-539#2
   - rule: IF customer hyatt, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
     support: 27
-    probability: 0.5092
+    probability: 0.5232
     source: compiled
     evidence:
       - star-190#2
       - star-430#3
-      - star-843#4
-  - rule: IF customer hyatt, after at_what_hotel_are_you_currently_staying THEN say could_you_provide_your_room_number_please
-    support: 3
-    probability: 0.2666
+      - star-927#1
+  - rule: IF customer hyatt, after at_what_hotel_are_you_currently_staying THEN say at_what_time_would
+    support: 9
+    probability: 0.5095
     alternatives:
-      at_what_time_would: 0.2449
-      could_i_get_your_name_please: 0.2446
+      could_i_get_your_name_please: 0.2585
     source: compiled
     evidence:
       - star-539#2
       - star-2823#1
-      - star-2989#1
-  - rule: IF customer hyatt, after the_shadyside_inn_has_an_average_rating_3 THEN say the_hyatt_hotel_has_an_average_rating_2
-    support: 14
-    probability: 0.4515
+      - star-3765#2
+  - rule: IF customer hyatt, after do_you_have_any_customer_requests THEN say do_you_have_any_customer_requests
+    support: 3
+    probability: 0.3524
     alternatives:
-      the_hyatt_hotel_in_the_center_of_town: 0.2738
-      the_hotel_is_south: 0.1707
+      alright_the_old_town_inn_ticks_all: 0.3196
+      i_m_very_sorry_but_there_is_no: 0.2128
     source: compiled
     evidence:
-      - star-698#4
+      - star-675#4
+  - rule: IF customer hyatt, after the_shadyside_inn_has_an_average_rating_3 THEN say the_hyatt_hotel_has_an_average_rating_4
+    support: 12
+    probability: 0.3698
+    alternatives:
+      the_hotel_is_south: 0.3568
+    source: compiled
+    evidence:
       - star-740#4
-  - rule: IF customer hyatt, after the_shadyside_inn_has_an_average_rating_4 THEN say the_shadyside_inn_has_an_average_rating_4
-    support: 14
-    probability: 0.5067
+  - rule: IF customer hyatt, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_hyatt_hotel_located
+    support: 16
+    probability: 0.3313
     alternatives:
-      the_hotel_is_south: 0.2725
-    source: compiled
-    evidence:
-      - star-740#2
-  - rule: IF customer hyatt, after would_you_like_to_search_for_any_more THEN say yes_2
-    support: 2
-    probability: 0.3444
-    alternatives:
-      the_hyatt_hotel_has_an_average_rating_5: 0.2157
-      ok_i_have_found_the_hyatt_hotel_located: 0.2052
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1054
+      yes_2: 0.2276
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1496
+      the_hyatt_has_a_rating: 0.1179
     source: compiled
     evidence:
       - star-855#6
-      - star-2413#3
       - star-2684#3
-  - rule: IF customer hyatt, after alright_the_hilton_hotel_ticks_all THEN say i_m_very_sorry_but_there_is_no_2
-    support: 15
-    probability: 0.56
+  - rule: IF customer hyatt, after ok_i_have_found_the_shadyside_inn_located_9 THEN say ok_i_have_found_the_hilton_hotel_located_2
+    support: 3
+    probability: 0.3353
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2034
+      the_hyatt_has_a_rating: 0.3178
+      ok_i_have_found_the_hyatt_hotel_located: 0.1268
     source: compiled
     evidence:
-      - star-1167#3
-  - rule: IF customer hyatt, after unfortunately_there_are_no_hotels_that_match THEN say i_m_very_sorry_but_there_is_no_2
-    support: 7
-    probability: 0.5856
+      - star-1096#4
+  - rule: IF customer hyatt, after alright_the_shadyside_inn_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
+    support: 21
+    probability: 0.4802
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2767
+      yes_2: 0.1147
     source: compiled
     evidence:
-      - star-1915#4
+      - star-1891#3
+  - rule: IF customer hyatt, after i_m_very_sorry_but_there_is_no THEN say alright_the_hyatt_hotel_ticks_all
+    support: 19
+    probability: 0.4079
+    alternatives:
+      i_m_very_sorry_but_there_is_no_2: 0.3671
+    source: compiled
+    evidence:
+      - star-2082#2
+      - star-4716#3
   - rule: IF customer hyatt, after ok_i_have_found_the_hyatt_hotel_located_5 THEN say ok_i_have_found_the_hyatt_hotel_located_5
-    support: 4
-    probability: 0.4153
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1709
+    support: 5
+    probability: 0.4777
     source: compiled
     evidence:
       - star-2565#4
-  - rule: IF customer hyatt, topic closing THEN say i_m_very_sorry_but_there_is_no_2
-    support: 7
-    probability: 0.107
+  - rule: IF customer hyatt, after when_are_you_arriving THEN say do_you_have_any_special_requests
+    support: 16
+    probability: 0.3349
+    alternatives:
+      when_are_you_arriving: 0.2918
+      i_m_very_sorry_but_there_is_no: 0.1405
+      alright_the_old_town_inn_ticks_all: 0.1309
     source: compiled
     evidence:
-      - star-1167#3
-      - star-1915#4
-      - star-1915#6
-  - rule: IF customer hyatt, topic opening THEN say when_are_you_arriving
+      - star-2820#1
+  - rule: IF customer hyatt, after you_re_welcome_is_there_anything_else THEN say ok_i_have_found_the_hilton_hotel_located_6
+    support: 6
+    probability: 0.5148
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1615
+    source: compiled
+    evidence:
+      - star-3376#2
+  - rule: IF customer hyatt, after what_price_range_are_you_looking THEN say ok_i_have_found_the_hyatt_hotel_located_7
     support: 8
-    probability: 0.1577
+    probability: 0.5566
     alternatives:
-      may_i_have_your_name_please: 0.1442
-      what_hotel_would_you_like_to_stay: 0.1165
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1464
     source: compiled
     evidence:
-      - star-190#2
-      - star-430#3
-      - star-843#4
-  - rule: IF customer hyatt, topic category THEN say ok_i_have_found_the_hilton_hotel_located_2
+      - star-4343#1
+  - rule: IF customer hyatt, topic rated THEN say the_old_town_inn_has_an_average_rating
     support: 3
-    probability: 0.2008
+    probability: 0.0454
+    source: compiled
+    evidence:
+      - star-740#4
+      - star-2565#4
+      - star-3779#5
+  - rule: IF customer hyatt, topic category THEN say ok_i_have_found_the_hyatt_hotel_located_2
+    support: 3
+    probability: 0.2074
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.2001
-      ok_i_have_found_the_shadyside_inn_located_2: 0.1716
-      ok_i_have_found_the_shadyside_inn_located_9: 0.119
+      ok_i_have_found_the_hilton_hotel_located_2: 0.2036
+      ok_i_have_found_the_shadyside_inn_located_2: 0.1674
+      ok_i_have_found_the_shadyside_inn_located_9: 0.1164
     source: compiled
     evidence:
       - star-855#6
       - star-1096#4
+      - star-3376#2
   - rule: IF customer hyatt, topic door THEN say at_what_time_would
-    support: 3
-    probability: 0.1868
+    support: 5
+    probability: 0.1999
     alternatives:
-      at_what_hotel_are_you_currently_staying: 0.1779
-      right_please_let_us_know_your_request_now: 0.1638
-      could_i_get_your_name_please: 0.1512
+      at_what_hotel_are_you_currently_staying: 0.174
+      right_please_let_us_know_your_request_now: 0.1664
+      could_i_get_your_name_please: 0.1489
     source: compiled
     evidence:
       - star-539#2
       - star-2823#1
-      - star-2989#1
+      - star-3765#2
   - rule: IF customer what_about_the_rating_of_the_hilton_hotel THEN say the_hilton_hotel_has_an_average_rating
-    support: 10
-    probability: 0.4167
+    support: 17
+    probability: 0.4722
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_3: 0.375
-      ok_i_have_found_the_shadyside_inn_located_6: 0.125
+      ok_i_have_found_the_hyatt_hotel_located_3: 0.3333
     source: compiled
     evidence:
-      - star-597#5
       - star-652#1
+      - star-652#2
       - star-699#3
   - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after i_can_narrow_the_search_down_by_name THEN say ok_i_have_found_the_hyatt_hotel_located_3
-    support: 20
-    probability: 0.7243
+    support: 22
+    probability: 0.7444
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located: 0.1403
-      the_old_town_inn_has_an_average_rating: 0.1162
+      the_old_town_inn_has_an_average_rating: 0.1327
     source: compiled
     evidence:
       - star-652#1
-  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after ok_i_have_found_the_hyatt_hotel_located_5 THEN say ok_i_have_found_the_hyatt_hotel_located_3
-    support: 10
-    probability: 0.3858
+      - star-2369#1
+  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after ok_i_have_found_the_hyatt_hotel_located_3 THEN say ok_i_have_found_the_hilton_hotel_located_4
+    support: 13
+    probability: 0.4614
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located: 0.353
-      is_there_anything_else_that_i_can: 0.1188
-      the_old_town_inn_has_an_average_rating: 0.1034
+      ok_i_have_found_the_hilton_hotel_located: 0.2
+      the_old_town_inn_has_an_average_rating_2: 0.1686
+      is_there_anything_else_that_i_can: 0.1139
+    source: compiled
+    evidence:
+      - star-652#2
+      - star-699#4
+      - star-766#6
+  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after ok_i_have_found_the_hyatt_hotel_located_5 THEN say ok_i_have_found_the_hyatt_hotel_located_3
+    support: 13
+    probability: 0.4205
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located: 0.298
+      the_old_town_inn_has_an_average_rating: 0.1447
+      is_there_anything_else_that_i_can: 0.1003
     source: compiled
     evidence:
       - star-699#3
   - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after ok_i_have_found_the_hyatt_hotel_located_9 THEN say ok_i_have_found_the_hyatt_hotel_located_6
-    support: 11
-    probability: 0.5504
+    support: 13
+    probability: 0.6312
     alternatives:
-      the_old_town_inn_is_in_the_cheap: 0.3248
+      the_old_town_inn_is_in_the_cheap: 0.2481
     source: compiled
     evidence:
       - star-766#4
-  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after ok_i_have_found_the_hyatt_hotel_located_3 THEN say ok_i_have_found_the_hyatt_hotel_located_3
-    support: 11
-    probability: 0.4346
+      - star-3500#3
+  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after is_there_anything_else_that_i_can THEN say the_hyatt_hotel_has_an_average_rating_3
+    support: 84
+    probability: 0.7457
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located: 0.2919
-      is_there_anything_else_that_i_can: 0.1453
-    source: compiled
-    evidence:
-      - star-766#6
-      - star-1236#4
-  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_4
-    support: 77
-    probability: 0.6953
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1801
+      ok_i_have_found_the_hyatt_hotel_located: 0.1615
     source: compiled
     evidence:
       - star-952#2
+      - star-974#6
       - star-1043#6
-      - star-1141#2
+  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after the_old_town_inn_has_an_average_rating_2 THEN say the_old_town_inn_has_an_average_rating_3
+    support: 31
+    probability: 0.7752
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1368
+    source: compiled
+    evidence:
+      - star-1043#3
+      - star-1279#3
   - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after any_particular_location_you_would_like_to_stay THEN say ok_i_have_found_the_shadyside_inn_located_6
     support: 5
-    probability: 0.4718
+    probability: 0.3876
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located_6: 0.34
-      the_old_town_inn_has_an_average_rating: 0.1096
+      ok_i_have_found_the_hilton_hotel_located_6: 0.3494
+      the_old_town_inn_has_an_average_rating: 0.1422
     source: compiled
     evidence:
       - star-1096#2
       - star-1471#2
-  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after ok_i_have_found_the_shadyside_inn_located_10 THEN say ok_i_have_found_the_shadyside_inn_located_6
-    support: 3
-    probability: 0.5414
+  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after would_you_like_to_search_for_any_more THEN say the_old_town_inn_has_an_average_rating_2
+    support: 35
+    probability: 0.3329
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.2107
-      i_am_sorry_i_don_t_quite_understand: 0.1166
+      ok_i_have_found_the_hyatt_hotel_located: 0.2778
+      ok_i_have_found_the_shadyside_inn_located_8: 0.1417
+      what_price_range_are_you_looking: 0.1149
     source: compiled
     evidence:
-      - star-1330#2
-  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after the_shadyside_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating_4
-    support: 20
-    probability: 0.6765
-    alternatives:
-      is_there_anything_else_that_i_can: 0.1651
-    source: compiled
-    evidence:
-      - star-1456#3
-  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say ok_i_have_found_the_hyatt_hotel_located_6
-    support: 14
-    probability: 0.8142
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1141
-    source: compiled
-    evidence:
-      - star-3170#2
-      - star-4158#2
-  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after hello_how_can_i_help THEN say any_particular_location_you_would_like_to_stay
+      - star-1532#2
+      - star-4379#2
+  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after hello_how_can_i_help THEN say ok_i_have_found_the_shadyside_inn_located_6
     support: 7
-    probability: 0.225
+    probability: 0.231
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located: 0.2084
-      the_old_town_inn_has_an_average_rating: 0.1728
-      what_price_range_are_you_looking: 0.1412
+      the_old_town_inn_has_an_average_rating: 0.2117
+      any_particular_location_you_would_like_to_stay: 0.1817
+      what_price_range_are_you_looking: 0.1615
     source: compiled
     evidence:
+      - star-2806#1
       - star-3220#1
       - star-3530#1
-  - rule: IF customer alexis THEN say alright_the_old_town_inn_ticks_all
-    support: 8
-    probability: 0.3333
+  - rule: IF customer what_about_the_rating_of_the_hilton_hotel, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say ok_i_have_found_the_hyatt_hotel_located_6
+    support: 18
+    probability: 0.7862
     alternatives:
-      when_are_you_arriving: 0.2917
-      i_m_very_sorry_but_there_is_no: 0.125
+      the_old_town_inn_has_an_average_rating: 0.1534
     source: compiled
     evidence:
-      - star-373#1
-      - star-424#1
-      - star-430#2
-  - rule: IF customer alexis, after may_i_have_your_name_please THEN say when_are_you_arriving
-    support: 41
-    probability: 0.3552
+      - star-4158#2
+  - rule: IF customer alexis THEN say when_are_you_arriving
+    support: 7
+    probability: 0.4118
     alternatives:
-      alright_the_shadyside_inn_ticks_all: 0.2476
-      i_m_very_sorry_but_there_is_no: 0.1304
-      what_hotel_would_you_like_to_stay: 0.1216
+      alright_the_shadyside_inn_ticks_all: 0.2941
+      i_m_very_sorry_but_there_is_no: 0.1765
+      what_hotel_would_you_like_to_stay: 0.1176
     source: compiled
     evidence:
       - star-373#1
       - star-430#2
-      - star-583#1
+      - star-539#3
   - rule: IF customer alexis, after could_i_get_your_name_please THEN say could_you_provide_your_room_number_please
     support: 3
-    probability: 0.5157
+    probability: 0.5998
     alternatives:
-      your_request_has_been_submitted_successfully: 0.3406
+      your_request_has_been_submitted_successfully: 0.2426
     source: compiled
     evidence:
       - star-539#3
       - star-3765#4
-  - rule: IF customer alexis, after at_what_time_would THEN say your_request_has_been_submitted_successfully
-    support: 19
-    probability: 0.9147
-    source: compiled
-    evidence:
-      - star-2635#3
   - rule: IF customer okay_thanks_for_your_help THEN say goodbye_2
-    support: 14
-    probability: 0.5185
+    support: 15
+    probability: 0.5769
     alternatives:
-      is_there_anything_else_that_i_can: 0.2593
-      thank_you_and_goodbye: 0.2222
+      is_there_anything_else_that_i_can: 0.2308
+      thank_you_and_goodbye: 0.1923
     source: compiled
     evidence:
       - star-129#4
@@ -5132,166 +5185,213 @@ rules:
       - star-650#7
   - rule: IF customer okay_thanks_for_your_help, after i_m_very_sorry_but_there_is_no THEN say is_there_anything_else_that_i_can
     support: 29
-    probability: 0.6375
+    probability: 0.6027
     alternatives:
-      thank_you_and_goodbye: 0.2997
+      thank_you_and_goodbye: 0.3171
     source: compiled
     evidence:
       - star-129#4
-      - star-3129#2
   - rule: IF customer okay_thanks_for_your_help, after i_m_sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
-    support: 33
-    probability: 0.5477
+    support: 32
+    probability: 0.5749
     alternatives:
-      is_there_anything_else_that_i_can: 0.3049
-      unfortunately_there_are_no_hotels_that_match: 0.1106
+      is_there_anything_else_that_i_can: 0.2428
+      unfortunately_there_are_no_hotels_that_match: 0.1361
     source: compiled
     evidence:
       - star-430#7
       - star-975#7
-      - star-2286#7
-  - rule: IF customer okay_thanks_for_your_help, after i_m_very_sorry_but_there_is_no_3 THEN say is_there_anything_else_that_i_can
-    support: 23
-    probability: 0.5171
-    alternatives:
-      thank_you_and_goodbye: 0.2543
-      unfortunately_there_are_no_hotels_that_match: 0.1488
-    source: compiled
-    evidence:
-      - star-958#2
-      - star-2728#3
   - rule: IF customer okay_thanks_for_your_help, after i_m_very_sorry_but_there_is_no_4 THEN say thank_you_and_goodbye
-    support: 21
-    probability: 0.5408
+    support: 20
+    probability: 0.4846
     alternatives:
-      is_there_anything_else_that_i_can: 0.3916
+      is_there_anything_else_that_i_can: 0.4422
     source: compiled
     evidence:
+      - star-1026#6
       - star-4050#2
-  - rule: IF customer okay_thanks_for_your_help, topic closing THEN say thank_you_and_goodbye
-    support: 21
-    probability: 0.4505
+  - rule: IF customer okay_thanks_for_your_help, after the_old_town_inn_has_an_average_rating_3 THEN say is_there_anything_else_that_i_can
+    support: 11
+    probability: 0.4874
     alternatives:
-      is_there_anything_else_that_i_can: 0.2009
-      good_bye: 0.1162
+      goodbye_2: 0.4347
+    source: compiled
+    evidence:
+      - star-1438#8
+      - star-4133#7
+  - rule: IF customer okay_thanks_for_your_help, topic closing THEN say thank_you_and_goodbye
+    support: 20
+    probability: 0.4525
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1982
+      good_bye: 0.1169
     source: compiled
     evidence:
       - star-129#4
       - star-430#7
-      - star-958#2
-  - rule: IF customer no_wait_i_remember_my_friend_stayed THEN say alright_the_hilton_hotel_ticks_all
-    support: 12
-    probability: 0.48
+      - star-975#7
+  - rule: IF customer no_wait_i_remember_my_friend_stayed THEN say alright_the_hyatt_hotel_ticks_all
+    support: 17
+    probability: 0.425
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.32
-      ok_i_ve_successfully_completed_this_hotel: 0.2
+      i_m_very_sorry_but_there_is_no_3: 0.375
     source: compiled
     evidence:
+      - star-583#4
       - star-641#4
-      - star-651#3
       - star-716#3
   - rule: IF customer no_wait_i_remember_my_friend_stayed, after alright_the_hilton_hotel_ticks_all THEN say alright_the_shadyside_inn_ticks_all
-    support: 28
-    probability: 0.4202
+    support: 32
+    probability: 0.4348
     alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.3238
-      i_m_very_sorry_but_there_is_no: 0.1629
+      i_m_very_sorry_but_there_is_no_3: 0.3317
+      ok_i_ve_successfully_completed_this_hotel: 0.1257
+      i_m_sorry_but_your_booking_request_failed: 0.1027
     source: compiled
     evidence:
       - star-641#4
-  - rule: IF customer no_wait_i_remember_my_friend_stayed, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 17
-    probability: 0.4584
+      - star-791#3
+      - star-1277#3
+  - rule: IF customer no_wait_i_remember_my_friend_stayed, after i_m_very_sorry_but_there_is_no_4 THEN say alright_the_shadyside_inn_ticks_all
+    support: 26
+    probability: 0.5039
     alternatives:
-      i_m_very_sorry_but_there_is_no_4: 0.1557
-      alright_the_old_town_inn_ticks_all: 0.1484
+      i_m_very_sorry_but_there_is_no: 0.3388
     source: compiled
     evidence:
-      - star-651#3
+      - star-772#3
+  - rule: IF customer no_wait_i_remember_my_friend_stayed, after alright_the_hyatt_hotel_ticks_all THEN say i_m_very_sorry_but_there_is_no
+    support: 27
+    probability: 0.3441
+    alternatives:
+      alright_the_hilton_hotel_ticks_all: 0.3393
+      i_m_sorry_but_your_booking_request_failed: 0.1531
+      ok_i_ve_successfully_completed_this_hotel: 0.1039
+    source: compiled
+    evidence:
+      - star-787#3
+      - star-2040#3
+      - star-2871#4
+  - rule: IF customer no_wait_i_remember_my_friend_stayed, after ok_i_ve_successfully_completed_this_hotel THEN say i_m_very_sorry_but_there_is_no_3
+    support: 19
+    probability: 0.2843
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.2801
+      alright_the_old_town_inn_ticks_all: 0.1925
+      i_m_sorry_but_your_booking_request_failed: 0.1206
+    source: compiled
+    evidence:
       - star-859#3
       - star-978#4
-  - rule: IF customer no_wait_i_remember_my_friend_stayed, after i_m_very_sorry_but_there_is_no_3 THEN say alright_the_hyatt_hotel_ticks_all
-    support: 19
-    probability: 0.4599
+      - star-1021#3
+  - rule: IF customer no_wait_i_remember_my_friend_stayed, after i_m_very_sorry_but_there_is_no_2 THEN say alright_the_hilton_hotel_ticks_all
+    support: 23
+    probability: 0.4418
     alternatives:
-      i_m_very_sorry_but_there_is_no_2: 0.3485
-      hello_those_dates_are_available_shall_i_book: 0.1022
+      i_m_very_sorry_but_there_is_no: 0.4285
     source: compiled
     evidence:
-      - star-716#3
-      - star-1234#4
-      - star-3725#3
-  - rule: IF customer no_wait_i_remember_my_friend_stayed, after i_m_sorry_but_your_booking_request_failed THEN say alright_the_shadyside_inn_ticks_all
-    support: 19
-    probability: 0.3197
+      - star-965#3
+      - star-4819#3
+  - rule: IF customer no_wait_i_remember_my_friend_stayed, after i_am_sorry_i_don_t_quite_understand THEN say i_m_very_sorry_but_there_is_no_3
+    support: 15
+    probability: 0.5277
     alternatives:
-      i_m_very_sorry_but_there_is_no_3: 0.3057
-      ok_i_ve_successfully_completed_this_hotel: 0.2776
+      alright_the_old_town_inn_ticks_all: 0.1356
     source: compiled
     evidence:
-      - star-1401#3
+      - star-1247#3
+  - rule: IF customer no_wait_i_remember_my_friend_stayed, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 28
+    probability: 0.5677
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2304
+      i_m_very_sorry_but_there_is_no: 0.1784
+    source: compiled
+    evidence:
+      - star-1343#4
+      - star-3030#4
+  - rule: IF customer no_wait_i_remember_my_friend_stayed, after i_m_sorry_but_your_booking_request_failed THEN say i_m_very_sorry_but_there_is_no_3
+    support: 25
+    probability: 0.3729
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2401
+      ok_i_ve_successfully_completed_this_hotel: 0.1639
+      i_am_sorry_i_don_t_quite_understand_2: 0.1281
+    source: compiled
+    evidence:
       - star-1486#3
+      - star-1778#3
       - star-3798#3
-  - rule: IF customer no_wait_i_remember_my_friend_stayed, after do_you_have_any_special_requests THEN say alright_the_shadyside_inn_ticks_all
-    support: 20
-    probability: 0.5085
+  - rule: IF customer no_wait_i_remember_my_friend_stayed, after is_there_anything_else_that_i_can THEN say i_m_very_sorry_but_there_is_no_2
+    support: 33
+    probability: 0.4701
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.4729
+      alright_the_hyatt_hotel_ticks_all: 0.3739
+    source: compiled
+    evidence:
+      - star-2674#3
+      - star-3982#3
+      - star-4045#3
+  - rule: IF customer no_wait_i_remember_my_friend_stayed, after do_you_have_any_special_requests THEN say i_m_very_sorry_but_there_is_no
+    support: 26
+    probability: 0.5312
+    alternatives:
+      alright_the_shadyside_inn_ticks_all: 0.4572
     source: compiled
     evidence:
       - star-2984#4
       - star-4628#3
-  - rule: IF customer no_wait_i_remember_my_friend_stayed, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 27
-    probability: 0.3873
+  - rule: IF customer no_wait_i_remember_my_friend_stayed, after do_you_have_any_other_requests THEN say i_m_very_sorry_but_there_is_no
+    support: 19
+    probability: 0.7706
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.3519
-      i_m_very_sorry_but_there_is_no: 0.2084
+      alright_the_old_town_inn_ticks_all: 0.1931
     source: compiled
     evidence:
-      - star-3030#4
-  - rule: IF customer no_wait_i_remember_my_friend_stayed, after is_there_anything_else_that_i_can THEN say i_m_very_sorry_but_there_is_no_2
-    support: 27
-    probability: 0.3876
+      - star-3546#3
+  - rule: IF customer no_wait_i_remember_my_friend_stayed, after i_m_very_sorry_but_there_is_no THEN say alright_the_hilton_hotel_ticks_all
+    support: 32
+    probability: 0.5869
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.3643
+      i_m_very_sorry_but_there_is_no: 0.3129
     source: compiled
     evidence:
-      - star-4045#3
+      - star-3812#3
   - rule: IF customer ben THEN say what_hotel_would_you_like_to_stay
     support: 6
     probability: 0.25
     alternatives:
       alright_the_hyatt_hotel_ticks_all: 0.2083
-      i_m_very_sorry_but_there_is_no_2: 0.2083
-      at_what_hotel_are_you_currently_staying: 0.125
+      at_what_hotel_are_you_currently_staying: 0.1667
+      i_m_very_sorry_but_there_is_no_2: 0.1667
     source: compiled
     evidence:
       - star-75#2
+      - star-160#1
       - star-289#2
-      - star-675#1
   - rule: IF customer ben, after could_i_get_your_name_please THEN say at_what_hotel_are_you_currently_staying
     support: 12
-    probability: 0.7363
+    probability: 0.7902
     alternatives:
-      at_what_time_would: 0.1774
+      at_what_time_would: 0.1467
     source: compiled
     evidence:
+      - star-160#1
       - star-289#2
       - star-1777#1
-      - star-3930#1
   - rule: IF customer ben, topic door THEN say at_what_hotel_are_you_currently_staying
-    support: 7
-    probability: 0.2212
+    support: 8
+    probability: 0.2303
     alternatives:
-      at_what_time_would: 0.1506
-      right_please_let_us_know_your_request_now: 0.1257
-      your_request_has_been_submitted_successfully: 0.1026
+      at_what_time_would: 0.1467
+      right_please_let_us_know_your_request_now: 0.1232
+      your_request_has_been_submitted_successfully: 0.1031
     source: compiled
     evidence:
+      - star-160#1
       - star-289#2
       - star-1777#1
-      - star-3921#5
   - rule: IF customer john THEN say what_hotel_would_you_like_to_stay
     support: 6
     probability: 0.3158
@@ -5302,1728 +5402,1744 @@ rules:
     source: compiled
     evidence:
       - star-7#2
-      - star-70#3
       - star-83#2
-  - rule: IF customer can_you_tell_me_the_rating THEN say the_hyatt_hotel_has_an_average_rating_2
-    support: 19
-    probability: 0.9048
+      - star-194#2
+  - rule: IF customer can_you_tell_me_the_rating THEN say the_hilton_hotel_has_an_average_rating
+    support: 21
+    probability: 0.8077
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_8: 0.1154
     source: compiled
     evidence:
       - star-626#4
       - star-961#0
-      - star-1301#6
-  - rule: IF customer can_you_tell_me_the_rating, after the_hilton_hotel_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating
-    support: 27
-    probability: 0.944
+      - star-1101#0
+  - rule: IF customer can_you_tell_me_the_rating, after the_hilton_hotel_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating
+    support: 31
+    probability: 0.7572
+    alternatives:
+      the_hyatt_hotel_in_the_center_of_town: 0.167
     source: compiled
     evidence:
-      - star-626#4
-      - star-4390#2
-  - rule: IF customer can_you_tell_me_the_rating, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating
-    support: 87
-    probability: 0.8366
+      - star-1101#4
+  - rule: IF customer can_you_tell_me_the_rating, after i_can_narrow_the_search_down_by_name THEN say the_hilton_hotel_has_an_average_rating_2
+    support: 24
+    probability: 0.3724
+    alternatives:
+      ok_i_have_found_the_shadyside_inn_located_7: 0.3568
+      name_location_cost_rating: 0.2071
     source: compiled
     evidence:
-      - star-1301#6
-      - star-2716#6
-      - star-4133#6
-  - rule: IF customer can_you_tell_me_the_rating, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating_5
-    support: 27
-    probability: 0.9389
+      - star-1126#1
+      - star-4141#2
+  - rule: IF customer can_you_tell_me_the_rating, after ok_i_have_found_the_hilton_hotel_located_5 THEN say ok_i_have_found_the_hilton_hotel_located_2
+    support: 3
+    probability: 0.4108
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.3536
+      ok_i_have_found_the_hyatt_hotel_located: 0.175
     source: compiled
     evidence:
-      - star-2421#4
+      - star-1188#2
+  - rule: IF customer can_you_tell_me_the_rating, after hello_how_can_i_help THEN say the_hilton_hotel_has_an_average_rating_2
+    support: 40
+    probability: 0.5889
+    alternatives:
+      may_i_have_your_name_please: 0.1461
+      ok_i_have_found_the_hyatt_hotel_located_8: 0.1052
+    source: compiled
+    evidence:
+      - star-1236#1
+      - star-3389#1
+      - star-4278#1
   - rule: IF customer can_you_tell_me_the_rating, after the_shadyside_inn_has_an_average_rating_4 THEN say the_shadyside_inn_has_an_average_rating_4
-    support: 28
-    probability: 0.9431
+    support: 30
+    probability: 0.9175
     source: compiled
     evidence:
       - star-3016#1
   - rule: IF customer can_you_tell_me_the_rating, after the_shadyside_inn_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_5
-    support: 26
-    probability: 0.702
+    support: 28
+    probability: 0.7577
     alternatives:
-      the_hyatt_has_a_rating: 0.2297
+      the_hyatt_has_a_rating: 0.1149
     source: compiled
     evidence:
       - star-3016#4
   - rule: IF customer can_you_tell_me_the_rating, after the_hyatt_is_available_then_should_i_book THEN say the_hyatt_is_available_then_should_i_book
     support: 2
-    probability: 0.7142
+    probability: 0.6901
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2189
+      the_old_town_inn_has_an_average_rating: 0.2318
     source: compiled
     evidence:
       - star-3029#6
   - rule: IF customer can_you_tell_me_the_rating, after the_hilton_hotel_has_an_average_rating_5 THEN say the_hilton_hotel_has_an_average_rating_4
-    support: 26
-    probability: 0.9382
+    support: 28
+    probability: 0.9346
     source: compiled
     evidence:
       - star-3038#3
   - rule: IF customer can_you_tell_me_the_rating, after there_are_a_lot_of_great_amenities THEN say the_hyatt_hotel_has_an_average_rating
-    support: 21
-    probability: 0.9191
+    support: 23
+    probability: 0.906
     source: compiled
     evidence:
       - star-3386#6
-  - rule: IF customer can_you_tell_me_the_rating, after hello_how_can_i_help THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 38
-    probability: 0.6249
+  - rule: IF customer can_you_tell_me_the_rating, after ok_i_have_found_the_shadyside_inn_located THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 22
+    probability: 0.6137
     alternatives:
-      may_i_have_your_name_please: 0.17
-      the_hyatt_has_a_rating: 0.1303
+      ok_i_have_found_the_hyatt_hotel_located: 0.3025
     source: compiled
     evidence:
-      - star-3389#1
-      - star-4278#1
-      - star-4300#1
-  - rule: IF customer can_you_tell_me_the_rating, after ok_i_have_found_the_hilton_hotel_located_3 THEN say the_hyatt_has_a_rating
-    support: 2
-    probability: 0.5251
+      - star-4509#4
+  - rule: IF customer can_you_tell_me_the_rating, topic category THEN say ok_i_have_found_the_hilton_hotel_located_2
+    support: 6
+    probability: 0.1922
     alternatives:
-      the_hyatt_in_the_east_is_rated: 0.2193
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.114
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1835
+      ok_i_have_found_the_shadyside_inn_located_2: 0.1748
+      ok_i_have_found_the_shadyside_inn_located_9: 0.131
     source: compiled
     evidence:
-      - star-3779#5
-  - rule: IF customer can_you_tell_me_the_rating, topic category THEN say ok_i_have_found_the_hyatt_hotel_located_2
-    support: 5
-    probability: 0.1869
-    alternatives:
-      ok_i_have_found_the_hilton_hotel_located_2: 0.1833
-      ok_i_have_found_the_shadyside_inn_located_2: 0.1751
-      ok_i_have_found_the_shadyside_inn_located_9: 0.1345
-    source: compiled
-    evidence:
+      - star-1188#2
       - star-2074#6
+      - star-2472#6
   - rule: IF customer i_would_like_to_change_my_reservation THEN say i_m_very_sorry_but_there_is_no_3
-    support: 14
-    probability: 0.6087
+    support: 15
+    probability: 0.5769
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2174
+      alright_the_old_town_inn_ticks_all: 0.2308
+      ok_i_ve_successfully_completed_this_hotel: 0.1154
     source: compiled
     evidence:
       - star-587#5
       - star-641#6
       - star-734#5
-  - rule: IF customer i_would_like_to_change_my_reservation, after the_room_is_available_would THEN say i_m_very_sorry_but_there_is_no
-    support: 16
-    probability: 0.4456
-    alternatives:
-      you_re_welcome_is_there_anything_else: 0.2127
-      what_hotel_would_you_like_to_stay: 0.1515
-      alright_the_old_town_inn_ticks_all: 0.1067
-    source: compiled
-    evidence:
-      - star-587#5
-      - star-2743#5
-      - star-3151#5
   - rule: IF customer i_would_like_to_change_my_reservation, after alright_the_hyatt_hotel_ticks_all THEN say i_m_very_sorry_but_there_is_no_2
     support: 27
-    probability: 0.5202
+    probability: 0.5316
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.1894
-      ok_i_ve_successfully_completed_this_hotel: 0.1628
+      ok_i_ve_successfully_completed_this_hotel: 0.1885
+      alright_the_old_town_inn_ticks_all: 0.1785
     source: compiled
     evidence:
       - star-1134#7
+      - star-4682#5
   - rule: IF customer i_would_like_to_change_my_reservation, after alright_the_hilton_hotel_ticks_all THEN say i_m_very_sorry_but_there_is_no_4
-    support: 25
-    probability: 0.5016
+    support: 26
+    probability: 0.4647
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2105
-      ok_i_ve_successfully_completed_this_hotel: 0.2009
+      ok_i_ve_successfully_completed_this_hotel: 0.2489
+      alright_the_old_town_inn_ticks_all: 0.2123
     source: compiled
     evidence:
       - star-1519#5
-  - rule: IF customer i_would_like_to_change_my_reservation, after ok_i_ve_successfully_completed_this_hotel THEN say i_m_very_sorry_but_there_is_no
-    support: 19
-    probability: 0.311
+  - rule: IF customer i_would_like_to_change_my_reservation, after ok_i_ve_successfully_completed_this_hotel THEN say alright_the_old_town_inn_ticks_all
+    support: 11
+    probability: 0.2777
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2528
-      ok_i_ve_successfully_completed_this_hotel: 0.1672
-      you_re_welcome_is_there_anything_else: 0.1172
+      i_m_very_sorry_but_there_is_no: 0.2371
+      ok_i_ve_successfully_completed_this_hotel: 0.2305
+      you_re_welcome_is_there_anything_else: 0.111
     source: compiled
     evidence:
-      - star-2785#5
       - star-3558#5
       - star-4526#5
-  - rule: IF customer i_would_like_to_change_my_reservation, after i_am_sorry_i_don_t_quite_understand_2 THEN say i_m_very_sorry_but_there_is_no
-    support: 17
-    probability: 0.6097
-    alternatives:
-      you_re_welcome_is_there_anything_else: 0.2769
-    source: compiled
-    evidence:
-      - star-3546#6
-      - star-4694#5
-  - rule: IF customer i_would_like_to_change_my_reservation, after i_m_very_sorry_but_there_is_no_2 THEN say i_m_very_sorry_but_there_is_no_2
-    support: 27
-    probability: 0.6269
-    alternatives:
-      yes_2: 0.119
-      alright_the_old_town_inn_ticks_all: 0.1141
-    source: compiled
-    evidence:
-      - star-4707#5
-  - rule: IF customer ok_thanks_anyway THEN say thank_you_and_goodbye
+  - rule: IF customer ok_thanks_anyway THEN say is_there_anything_else_that_i_can
     support: 14
-    probability: 0.56
-    alternatives:
-      is_there_anything_else_that_i_can: 0.44
-    source: compiled
-    evidence:
-      - star-7#6
-      - star-75#8
-      - star-194#4
-  - rule: IF customer ok_thanks_anyway, after i_am_sorry_to_inform THEN say is_there_anything_else_that_i_can
-    support: 13
-    probability: 0.4854
-    alternatives:
-      thank_you_and_goodbye: 0.4755
-    source: compiled
-    evidence:
-      - star-7#6
-      - star-194#4
-      - star-3775#3
-  - rule: IF customer ok_thanks_anyway, after i_m_very_sorry_but_there_is_no_2 THEN say is_there_anything_else_that_i_can
-    support: 32
-    probability: 0.4756
-    alternatives:
-      thank_you_and_goodbye: 0.3963
-      you_re_welcome_can_i_help: 0.106
-    source: compiled
-    evidence:
-      - star-1072#5
-      - star-2269#4
-      - star-2945#6
-  - rule: IF customer ok_thanks_anyway, after the_shadyside_inn_has_an_average_rating_4 THEN say is_there_anything_else_that_i_can
-    support: 14
-    probability: 0.7958
-    source: compiled
-    evidence:
-      - star-1350#5
-  - rule: IF customer ok_thanks_anyway, after i_m_very_sorry_but_there_is_no THEN say is_there_anything_else_that_i_can
-    support: 33
-    probability: 0.5207
-    alternatives:
-      thank_you_and_goodbye: 0.4205
-    source: compiled
-    evidence:
-      - star-2674#2
-      - star-2745#4
-      - star-3165#3
-  - rule: IF customer it_s_alright_i_read_on_a_blog THEN say alright_the_hilton_hotel_ticks_all
-    support: 11
     probability: 0.5
     alternatives:
-      i_m_very_sorry_but_there_is_no_4: 0.2727
-      when_will_you_be_leaving_again: 0.1364
+      thank_you_and_goodbye: 0.5
     source: compiled
     evidence:
-      - star-729#3
+      - star-7#6
+      - star-122#7
+      - star-194#4
+  - rule: IF customer ok_thanks_anyway, after unfortunately_there_are_no_hotels_that_match THEN say thank_you_and_goodbye
+    support: 18
+    probability: 0.813
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1522
+    source: compiled
+    evidence:
+      - star-122#7
+  - rule: IF customer ok_thanks_anyway, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 75
+    probability: 0.9096
+    source: compiled
+    evidence:
+      - star-589#7
+  - rule: IF customer ok_thanks_anyway, after i_m_sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
+    support: 39
+    probability: 0.5853
+    alternatives:
+      is_there_anything_else_that_i_can: 0.4026
+    source: compiled
+    evidence:
+      - star-843#8
+      - star-1090#6
+      - star-1451#7
+  - rule: IF customer ok_thanks_anyway, after i_m_very_sorry_but_there_is_no_4 THEN say thank_you_and_goodbye
+    support: 27
+    probability: 0.639
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3051
+    source: compiled
+    evidence:
+      - star-2936#6
+      - star-3005#5
+      - star-4682#2
+  - rule: IF customer ok_thanks_anyway, topic closing THEN say thank_you_and_goodbye
+    support: 23
+    probability: 0.4255
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2174
+      good_bye: 0.1083
+    source: compiled
+    evidence:
+      - star-7#6
+      - star-122#7
+      - star-194#4
+  - rule: IF customer it_s_alright_i_read_on_a_blog THEN say alright_the_hilton_hotel_ticks_all
+    support: 6
+    probability: 0.4286
+    alternatives:
+      i_m_very_sorry_but_there_is_no_4: 0.2143
+      ok_i_ve_successfully_completed_this_hotel: 0.2143
+      the_hilton_hotel_has_an_average_rating: 0.1429
+    source: compiled
+    evidence:
+      - star-651#3
+      - star-952#4
       - star-958#3
-      - star-971#3
-  - rule: IF customer it_s_alright_i_read_on_a_blog, after when_will_you_be_leaving_again THEN say when_will_you_be_leaving_again
-    support: 5
-    probability: 0.3655
+  - rule: IF customer it_s_alright_i_read_on_a_blog, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 17
+    probability: 0.5186
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.3318
-      i_m_very_sorry_but_there_is_no: 0.1907
+      alright_the_old_town_inn_ticks_all: 0.206
     source: compiled
     evidence:
-      - star-729#3
-  - rule: IF customer it_s_alright_i_read_on_a_blog, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 29
-    probability: 0.5814
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.1874
-      when_are_you_arriving: 0.1193
-    source: compiled
-    evidence:
-      - star-1343#4
-      - star-3142#3
-  - rule: IF customer it_s_alright_i_read_on_a_blog, after i_m_very_sorry_but_there_is_no_4 THEN say alright_the_hyatt_hotel_ticks_all
+      - star-651#3
+  - rule: IF customer it_s_alright_i_read_on_a_blog, after would_you_like_to_search_for_any_more THEN say the_hilton_hotel_has_an_average_rating
     support: 20
-    probability: 0.5208
-    alternatives:
-      i_m_very_sorry_but_there_is_no_4: 0.3106
+    probability: 0.5283
     source: compiled
     evidence:
-      - star-2082#4
-      - star-2945#3
-  - rule: IF customer it_s_alright_i_read_on_a_blog, after thank_you_and_goodbye THEN say alright_the_hyatt_hotel_ticks_all
-    support: 12
-    probability: 0.5017
+      - star-952#4
+  - rule: IF customer it_s_alright_i_read_on_a_blog, after is_there_anything_else_that_i_can THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 72
+    probability: 0.3269
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.3343
+      alright_the_hilton_hotel_ticks_all: 0.3199
+      i_m_very_sorry_but_there_is_no: 0.1506
+    source: compiled
+    evidence:
+      - star-958#3
+      - star-1552#6
+  - rule: IF customer it_s_alright_i_read_on_a_blog, after i_m_sorry_but_your_booking_request_failed THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 10
+    probability: 0.3702
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2833
+      i_m_very_sorry_but_there_is_no: 0.2088
+    source: compiled
+    evidence:
+      - star-1913#3
+  - rule: IF customer it_s_alright_i_read_on_a_blog, after i_m_very_sorry_but_there_is_no_3 THEN say i_m_very_sorry_but_there_is_no_4
+    support: 13
+    probability: 0.4153
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.3841
+    source: compiled
+    evidence:
+      - star-2874#3
+      - star-3682#4
+  - rule: IF customer it_s_alright_i_read_on_a_blog, after thank_you_and_goodbye THEN say alright_the_hyatt_hotel_ticks_all
+    support: 7
+    probability: 0.4391
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2676
+      ok_i_ve_successfully_completed_this_hotel: 0.1755
     source: compiled
     evidence:
       - star-4682#3
-  - rule: IF customer i_just_remembered_the_north_is_noisy THEN say the_hyatt_hotel_has_an_average_rating_5
-    support: 13
-    probability: 0.5417
-    alternatives:
-      ok_i_have_found_the_hilton_hotel_located_6: 0.2083
-      ok_i_have_found_the_hilton_hotel_located_2: 0.1667
+  - rule: IF customer it_s_alright_i_read_on_a_blog, topic rated THEN say the_hilton_hotel_has_an_average_rating
+    support: 3
+    probability: 0.0478
     source: compiled
     evidence:
-      - star-690#2
+      - star-952#4
+      - star-1505#7
+      - star-1552#6
+  - rule: IF customer it_s_alright_i_read_on_a_blog, topic opening THEN say when_are_you_arriving
+    support: 4
+    probability: 0.161
+    alternatives:
+      may_i_have_your_name_please: 0.1533
+      what_hotel_would_you_like_to_stay: 0.1121
+    source: compiled
+    evidence:
+      - star-1378#3
+      - star-3142#3
+      - star-4827#3
+  - rule: IF customer i_just_remembered_the_north_is_noisy THEN say the_hilton_hotel_has_an_average_rating_3
+    support: 16
+    probability: 0.5714
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.2857
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1429
+    source: compiled
+    evidence:
+      - star-698#4
       - star-711#2
       - star-760#2
-  - rule: IF customer i_just_remembered_the_north_is_noisy, after would_you_like_to_search_for_any_more THEN say the_hilton_hotel_has_an_average_rating
-    support: 30
-    probability: 0.342
+  - rule: IF customer i_just_remembered_the_north_is_noisy, after the_shadyside_inn_has_an_average_rating_3 THEN say the_hyatt_hotel_has_an_average_rating_2
+    support: 26
+    probability: 0.9196
+    source: compiled
+    evidence:
+      - star-698#4
+  - rule: IF customer i_just_remembered_the_north_is_noisy, after the_hyatt_in_the_east_is_rated THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 16
+    probability: 0.4166
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located_2: 0.3091
-      ok_i_have_found_the_hyatt_hotel_located_3: 0.2591
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.3908
+    source: compiled
+    evidence:
+      - star-711#2
+  - rule: IF customer i_just_remembered_the_north_is_noisy, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_hyatt_hotel_located_3
+    support: 19
+    probability: 0.3182
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2991
+      ok_i_have_found_the_hilton_hotel_located_2: 0.2832
     source: compiled
     evidence:
       - star-760#2
-      - star-1303#2
       - star-2889#2
-  - rule: IF customer i_just_remembered_the_north_is_noisy, after the_old_town_inn_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_4
-    support: 30
-    probability: 0.7675
-    source: compiled
-    evidence:
-      - star-836#2
+      - star-2999#2
   - rule: IF customer i_just_remembered_the_north_is_noisy, after the_old_town_inn_has_an_average_rating_3 THEN say the_old_town_inn_has_an_average_rating
-    support: 23
-    probability: 0.7659
+    support: 26
+    probability: 0.8228
     source: compiled
     evidence:
       - star-879#2
-  - rule: IF customer i_just_remembered_the_north_is_noisy, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_3
-    support: 82
-    probability: 0.751
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.114
-    source: compiled
-    evidence:
-      - star-1207#2
-      - star-2179#2
   - rule: IF customer i_just_remembered_the_north_is_noisy, after ok_i_have_found_the_hyatt_hotel_located_8 THEN say ok_i_have_found_the_hyatt_hotel_located_2
     support: 5
-    probability: 0.5204
+    probability: 0.5093
     alternatives:
-      would_you_like_to_search_for_any_more: 0.1955
-      ok_i_have_found_the_hyatt_hotel_located: 0.1933
+      ok_i_have_found_the_hyatt_hotel_located: 0.2954
     source: compiled
     evidence:
       - star-1236#2
+  - rule: IF customer i_just_remembered_the_north_is_noisy, after ok_i_have_found_the_hyatt_hotel_located_7 THEN say ok_i_have_found_the_hyatt_hotel_located_5
+    support: 11
+    probability: 0.5302
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2586
+      the_old_town_inn_has_an_average_rating: 0.1461
+    source: compiled
+    evidence:
+      - star-1271#3
+      - star-4343#2
+  - rule: IF customer i_just_remembered_the_north_is_noisy, after ok_i_have_found_the_hilton_hotel_located THEN say ok_i_have_found_the_hyatt_hotel_located
+    support: 13
+    probability: 0.5612
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2412
+      the_old_town_inn_has_an_average_rating: 0.1684
+    source: compiled
+    evidence:
+      - star-1438#3
+  - rule: IF customer i_just_remembered_the_north_is_noisy, after the_shadyside_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating_4
+    support: 26
+    probability: 0.7689
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1149
+    source: compiled
+    evidence:
+      - star-1456#3
   - rule: IF customer i_just_remembered_the_north_is_noisy, after goodbye_2 THEN say the_hyatt_hotel_has_an_average_rating
-    support: 20
-    probability: 0.9138
+    support: 23
+    probability: 0.8301
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located: 0.1046
     source: compiled
     evidence:
       - star-1764#2
+  - rule: IF customer i_just_remembered_the_north_is_noisy, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating
+    support: 24
+    probability: 0.879
+    source: compiled
+    evidence:
+      - star-1996#2
   - rule: IF customer i_just_remembered_the_north_is_noisy, after ok_i_have_found_the_old_town_inn_2 THEN say ok_i_have_found_the_old_town_inn
     support: 4
-    probability: 0.4104
+    probability: 0.3271
     alternatives:
-      would_you_like_to_search_for_any_more: 0.2792
-      ok_i_have_found_the_hyatt_hotel_located: 0.1545
+      ok_i_have_found_the_hilton_hotel_located: 0.288
+      ok_i_have_found_the_hyatt_hotel_located: 0.1792
+      would_you_like_to_search_for_any_more: 0.1081
     source: compiled
     evidence:
       - star-2005#2
-  - rule: IF customer i_just_remembered_the_north_is_noisy, after the_shadyside_inn_has_an_average_rating_5 THEN say the_shadyside_inn_has_an_average_rating_3
-    support: 17
-    probability: 0.6799
+  - rule: IF customer i_just_remembered_the_north_is_noisy, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say ok_i_have_found_the_hyatt_hotel_located_6
+    support: 13
+    probability: 0.7362
     alternatives:
-      would_you_like_to_search_for_any_more: 0.1625
+      the_old_town_inn_has_an_average_rating: 0.1759
+    source: compiled
+    evidence:
+      - star-2277#4
+      - star-3170#2
+  - rule: IF customer i_just_remembered_the_north_is_noisy, after the_hyatt_hotel_has_an_average_rating_5 THEN say the_hyatt_hotel_has_an_average_rating_5
+    support: 24
+    probability: 0.9166
+    source: compiled
+    evidence:
+      - star-2363#2
+  - rule: IF customer i_just_remembered_the_north_is_noisy, after the_shadyside_inn_has_an_average_rating_5 THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 20
+    probability: 0.7423
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1297
     source: compiled
     evidence:
       - star-2494#2
       - star-2782#2
-  - rule: IF customer i_just_remembered_the_north_is_noisy, after ok_i_have_found_the_hilton_hotel_located_6 THEN say would_you_like_to_search_for_any_more
-    support: 3
-    probability: 0.4385
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.3437
-      the_old_town_inn_has_an_average_rating: 0.1064
-    source: compiled
-    evidence:
-      - star-2684#2
-  - rule: IF customer i_just_remembered_the_north_is_noisy, after ok_i_have_found_the_hyatt_hotel_located_7 THEN say ok_i_have_found_the_hyatt_hotel_located_5
-    support: 8
-    probability: 0.4674
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.2317
-      the_old_town_inn_has_an_average_rating: 0.1583
-      would_you_like_to_search_for_any_more: 0.106
-    source: compiled
-    evidence:
-      - star-4343#2
   - rule: IF customer please_compare_the_rating_of_the_shadyside_inn THEN say the_hyatt_hotel_has_an_average_rating
-    support: 14
-    probability: 0.6087
+    support: 17
+    probability: 0.6071
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located_5: 0.2174
+      ok_i_have_found_the_hilton_hotel_located_5: 0.2143
+      the_hyatt_in_the_east_is_rated: 0.1071
     source: compiled
     evidence:
       - star-699#6
       - star-754#6
       - star-760#6
-  - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after is_there_anything_else_that_i_can THEN say the_shadyside_inn_has_an_average_rating
-    support: 80
-    probability: 0.5691
+  - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_3
+    support: 82
+    probability: 0.5981
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located_6: 0.158
-      the_hyatt_has_a_rating: 0.1074
+      ok_i_have_found_the_hilton_hotel_located_6: 0.1513
     source: compiled
     evidence:
       - star-699#6
       - star-754#6
       - star-889#6
   - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after ok_i_have_found_the_hilton_hotel_located_5 THEN say ok_i_have_found_the_shadyside_inn_located_4
-    support: 6
-    probability: 0.4371
+    support: 7
+    probability: 0.45
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2938
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.2046
+      the_old_town_inn_has_an_average_rating: 0.3086
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1784
     source: compiled
     evidence:
       - star-760#6
   - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after the_old_town_inn_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating_3
-    support: 24
-    probability: 0.5983
+    support: 27
+    probability: 0.5889
     alternatives:
-      the_hyatt_in_the_east_is_rated: 0.1899
-      i_am_sorry_i_don_t_quite_understand: 0.134
+      the_hyatt_in_the_east_is_rated: 0.2313
+      i_am_sorry_i_don_t_quite_understand: 0.1092
     source: compiled
     evidence:
       - star-998#6
-  - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after you_re_welcome_is_there_anything_else THEN say the_hyatt_in_the_east_is_rated
-    support: 2
-    probability: 0.474
+  - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after is_there_anything_else_i_can THEN say the_old_town_inn_has_an_average_rating_3
+    support: 20
+    probability: 0.5627
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located_5: 0.3334
-      the_old_town_inn_has_an_average_rating: 0.1473
+      ok_i_have_found_the_shadyside_inn_located_5: 0.3677
+    source: compiled
+    evidence:
+      - star-1126#6
+      - star-2421#6
+  - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after you_re_welcome_is_there_anything_else THEN say the_hyatt_in_the_east_is_rated
+    support: 3
+    probability: 0.524
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located_5: 0.3078
+      the_old_town_inn_has_an_average_rating: 0.1339
     source: compiled
     evidence:
       - star-1236#6
       - star-4003#6
   - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after there_are_a_lot_of_great_amenities THEN say the_shadyside_inn_has_an_average_rating_5
-    support: 16
-    probability: 0.8697
+    support: 19
+    probability: 0.8753
     source: compiled
     evidence:
       - star-2519#6
-  - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after would_you_like_to_search_for_any_more THEN say the_old_town_inn_has_an_average_rating_4
-    support: 31
-    probability: 0.4793
+  - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after would_you_like_to_search_for_any_more THEN say the_old_town_inn_has_an_average_rating_2
+    support: 34
+    probability: 0.4997
     alternatives:
-      the_hyatt_has_a_rating: 0.2199
-      ok_i_have_found_the_hyatt_hotel_located: 0.1875
+      the_hyatt_has_a_rating: 0.203
+      ok_i_have_found_the_hyatt_hotel_located: 0.1967
     source: compiled
     evidence:
       - star-2553#6
-      - star-4278#6
+      - star-4026#6
       - star-4314#6
-  - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after that_sounds_fun_enjoy THEN say the_old_town_inn_has_an_average_rating
-    support: 19
-    probability: 0.6088
-    alternatives:
-      the_hyatt_in_the_east_is_rated: 0.3397
-    source: compiled
-    evidence:
-      - star-2604#6
   - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after the_hilton_hotel_has_an_average_rating THEN say the_shadyside_inn_has_an_average_rating_4
-    support: 26
-    probability: 0.6616
+    support: 29
+    probability: 0.6901
     alternatives:
-      the_hyatt_has_a_rating: 0.1823
+      the_hyatt_has_a_rating: 0.1588
     source: compiled
     evidence:
       - star-3911#6
   - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, after yes_2 THEN say the_hyatt_in_the_east_is_rated
-    support: 2
-    probability: 0.5001
+    support: 3
+    probability: 0.5539
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.3421
-      ok_i_have_found_the_hyatt_hotel_located: 0.1018
+      the_old_town_inn_has_an_average_rating: 0.312
     source: compiled
     evidence:
       - star-4632#6
-  - rule: IF customer please_compare_the_rating_of_the_shadyside_inn, topic category THEN say ok_i_have_found_the_hyatt_hotel_located_2
-    support: 5
-    probability: 0.1868
-    alternatives:
-      ok_i_have_found_the_hilton_hotel_located_2: 0.1811
-      ok_i_have_found_the_shadyside_inn_located_2: 0.1802
-      ok_i_have_found_the_shadyside_inn_located_9: 0.128
-    source: compiled
-    evidence:
-      - star-1405#6
   - rule: IF customer that_sounds_good THEN say is_there_anything_else_that_i_can
     support: 11
-    probability: 0.6471
+    probability: 0.5789
     alternatives:
-      would_you_like_to_search_for_any_more: 0.2353
-      ok_i_ve_successfully_completed_this_hotel: 0.1176
+      would_you_like_to_search_for_any_more: 0.3158
+      goodbye_2: 0.1053
     source: compiled
     evidence:
+      - star-86#0
       - star-419#2
       - star-760#1
-      - star-855#7
   - rule: IF customer that_sounds_good, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
     support: 27
-    probability: 0.6852
+    probability: 0.6486
     source: compiled
     evidence:
       - star-419#2
   - rule: IF customer that_sounds_good, after ok_i_have_found_the_hyatt_hotel_located_2 THEN say would_you_like_to_search_for_any_more
-    support: 6
-    probability: 0.6285
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1276
-      is_there_anything_else_that_i_can: 0.1049
+    support: 8
+    probability: 0.6867
     source: compiled
     evidence:
       - star-760#1
       - star-4854#3
-  - rule: IF customer that_sounds_good, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 24
-    probability: 0.5154
+  - rule: IF customer that_sounds_good, after is_there_anything_else_that_i_can THEN say goodbye_2
+    support: 41
+    probability: 0.3982
     alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.2165
-      is_there_anything_else_that_i_can: 0.1494
+      thank_you_and_goodbye: 0.1899
+      the_old_town_inn_has_an_average_rating: 0.1384
+    source: compiled
+    evidence:
+      - star-950#8
+  - rule: IF customer that_sounds_good, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 23
+    probability: 0.4397
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2257
+      alright_the_old_town_inn_ticks_all: 0.1247
     source: compiled
     evidence:
       - star-1993#2
   - rule: IF customer that_sounds_good, after ok_i_have_found_the_shadyside_inn_located_2 THEN say would_you_like_to_search_for_any_more
-    support: 5
-    probability: 0.4814
+    support: 7
+    probability: 0.5382
     alternatives:
-      is_there_anything_else_that_i_can: 0.2952
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1168
+      is_there_anything_else_that_i_can: 0.2272
     source: compiled
     evidence:
       - star-3621#1
-  - rule: IF customer that_sounds_good, after alright_the_shadyside_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 24
-    probability: 0.6396
+  - rule: IF customer that_sounds_good, after the_shadyside_inn_has_an_average_rating_5 THEN say would_you_like_to_search_for_any_more
+    support: 7
+    probability: 0.4863
     alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.2402
+      is_there_anything_else_that_i_can: 0.2009
+      is_there_anything_else_i_can: 0.1443
     source: compiled
     evidence:
-      - star-4367#3
-  - rule: IF customer oh_okay_can_you_also_search THEN say the_shadyside_inn_has_an_average_rating
-    support: 9
-    probability: 0.5294
+      - star-3802#5
+  - rule: IF customer that_sounds_good, topic closing THEN say thank_you_and_goodbye
+    support: 10
+    probability: 0.1913
     alternatives:
-      ok_i_have_found_the_old_town_inn: 0.2353
-      ok_i_have_found_the_shadyside_inn_located_4: 0.2353
+      is_there_anything_else_that_i_can: 0.144
+    source: compiled
+    evidence:
+      - star-1993#2
+      - star-2989#5
+      - star-4178#5
+  - rule: IF customer oh_okay_can_you_also_search THEN say the_shadyside_inn_has_an_average_rating
+    support: 7
+    probability: 0.7
+    alternatives:
+      ok_i_have_found_the_old_town_inn: 0.3
     source: compiled
     evidence:
       - star-650#0
       - star-650#2
       - star-698#0
-  - rule: IF customer oh_okay_can_you_also_search, after the_shadyside_inn_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating_2
-    support: 19
-    probability: 0.8652
-    source: compiled
-    evidence:
-      - star-698#2
-  - rule: IF customer oh_okay_can_you_also_search, after ok_i_have_found_the_shadyside_inn_located_6 THEN say ok_i_have_found_the_shadyside_inn_located_4
-    support: 6
-    probability: 0.4689
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.3749
-    source: compiled
-    evidence:
-      - star-950#2
-  - rule: IF customer oh_okay_can_you_also_search, after the_hilton_hotel_has_an_average_rating THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 21
-    probability: 0.7835
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.121
-    source: compiled
-    evidence:
-      - star-961#3
   - rule: IF customer oh_okay_can_you_also_search, after ok_i_have_found_the_hyatt_hotel_located_8 THEN say ok_i_have_found_the_old_town_inn
-    support: 5
-    probability: 0.6567
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.2063
+    support: 4
+    probability: 0.7282
     source: compiled
     evidence:
       - star-1150#4
   - rule: IF customer oh_okay_can_you_also_search, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_old_town_inn
-    support: 13
-    probability: 0.4074
+    support: 12
+    probability: 0.4041
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1968
-      ok_i_have_found_the_hyatt_hotel_located: 0.1395
+      the_old_town_inn_has_an_average_rating: 0.2044
+      what_price_range_are_you_looking: 0.1099
+      yes_2: 0.1063
     source: compiled
     evidence:
       - star-1150#6
   - rule: IF customer oh_okay_can_you_also_search, after i_am_sorry_i_don_t_quite_understand THEN say the_shadyside_inn_has_an_average_rating_3
-    support: 20
-    probability: 0.4016
+    support: 18
+    probability: 0.4402
     alternatives:
-      ok_i_have_found_the_old_town_inn: 0.169
-      the_old_town_inn_is_in_the_moderate: 0.1469
-      ok_i_have_found_the_hyatt_hotel_located: 0.1128
+      the_old_town_inn_is_in_the_moderate: 0.2079
+      ok_i_have_found_the_old_town_inn: 0.1749
     source: compiled
     evidence:
       - star-2260#6
       - star-4766#6
-  - rule: IF customer oh_okay_can_you_also_search, after ok_i_have_found_the_old_town_inn THEN say ok_i_have_found_the_old_town_inn
-    support: 5
-    probability: 0.7194
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1581
-    source: compiled
-    evidence:
-      - star-2317#4
-  - rule: IF customer oh_okay_can_you_also_search, after may_i_have_your_name_please THEN say when_are_you_arriving
-    support: 40
-    probability: 0.6236
-    source: compiled
-    evidence:
-      - star-3142#2
   - rule: IF customer oh_okay_can_you_also_search, after ok_i_have_found_the_hyatt_hotel_located THEN say the_old_town_inn_has_an_average_rating_3
-    support: 12
-    probability: 0.3768
+    support: 10
+    probability: 0.4613
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.3405
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.2095
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2587
+      ok_i_have_found_the_hyatt_hotel_located: 0.1657
     source: compiled
     evidence:
       - star-3158#2
   - rule: IF customer oh_okay_can_you_also_search, after the_hilton_hotel_has_an_average_rating_4 THEN say the_hilton_hotel_has_an_average_rating
-    support: 21
-    probability: 0.8963
+    support: 19
+    probability: 0.8934
     source: compiled
     evidence:
       - star-3364#2
-  - rule: IF customer oh_okay_can_you_also_search, topic opening THEN say when_are_you_arriving
-    support: 2
-    probability: 0.1588
-    alternatives:
-      may_i_have_your_name_please: 0.1454
-      what_hotel_would_you_like_to_stay: 0.1079
-    source: compiled
-    evidence:
-      - star-950#2
-      - star-1273#1
-      - star-1871#1
   - rule: IF customer oh_okay_can_you_also_search, topic category THEN say ok_i_have_found_the_old_town_inn
-    support: 7
-    probability: 0.1855
+    support: 5
+    probability: 0.1884
     alternatives:
-      ok_i_have_found_the_shadyside_inn_located_2: 0.1711
-      ok_i_have_found_the_hilton_hotel_located_2: 0.1622
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1496
+      ok_i_have_found_the_shadyside_inn_located_2: 0.1699
+      ok_i_have_found_the_hilton_hotel_located_2: 0.1628
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1501
     source: compiled
     evidence:
       - star-1150#4
       - star-1150#6
-      - star-2317#4
-  - rule: IF customer i_am_in_the_shadyside_inn THEN say the_old_town_inn_has_an_average_rating_3
+      - star-4766#6
+  - rule: IF customer i_am_in_the_shadyside_inn THEN say at_what_time_would
     support: 3
-    probability: 0.2
+    probability: 0.2143
     alternatives:
-      alright_the_shadyside_inn_ticks_all: 0.1333
-      could_i_get_your_name_please: 0.1333
-      i_m_very_sorry_but_there_is_no_3: 0.1333
+      is_there_anything_else_that_i_can: 0.2143
+      could_i_get_your_name_please: 0.1429
+      i_m_very_sorry_but_there_is_no_3: 0.1429
     source: compiled
     evidence:
       - star-35#2
       - star-75#3
       - star-122#2
-  - rule: IF customer i_am_in_the_shadyside_inn, after at_what_hotel_are_you_currently_staying THEN say could_i_get_your_name_please
-    support: 8
-    probability: 0.4364
-    alternatives:
-      right_please_let_us_know_your_request_now: 0.2867
-      at_what_time_would: 0.2213
-    source: compiled
-    evidence:
-      - star-35#2
-      - star-160#2
-      - star-288#2
   - rule: IF customer i_am_in_the_shadyside_inn, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
     support: 27
-    probability: 0.4977
-    alternatives:
-      what_price_range_are_you_looking: 0.1521
-      when_will_you_be_leaving_again: 0.1078
+    probability: 0.647
     source: compiled
     evidence:
       - star-75#3
       - star-122#2
-      - star-1186#1
-  - rule: IF customer i_am_in_the_shadyside_inn, after i_m_very_sorry_but_there_is_no_4 THEN say alright_the_shadyside_inn_ticks_all
+  - rule: IF customer i_am_in_the_shadyside_inn, after alright_the_shadyside_inn_ticks_all THEN say i_m_very_sorry_but_there_is_no_3
     support: 11
-    probability: 0.3064
+    probability: 0.4976
     alternatives:
-      i_m_very_sorry_but_there_is_no_3: 0.2894
-      is_there_anything_else_that_i_can: 0.1822
+      ok_i_ve_successfully_completed_this_hotel: 0.1446
+      alright_the_old_town_inn_ticks_all: 0.1146
     source: compiled
     evidence:
-      - star-734#1
-      - star-772#3
-  - rule: IF customer i_am_in_the_shadyside_inn, after is_there_anything_else_that_i_can THEN say the_shadyside_inn_has_an_average_rating_4
-    support: 73
-    probability: 0.3425
-    alternatives:
-      the_hyatt_has_a_rating: 0.174
-      ok_i_have_found_the_shadyside_inn_located_10: 0.1605
-    source: compiled
-    evidence:
-      - star-1141#6
-      - star-2565#6
-      - star-3406#6
-  - rule: IF customer i_am_in_the_shadyside_inn, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 28
-    probability: 0.6344
-    alternatives:
-      do_you_have_any_special_requests: 0.1131
-      when_are_you_arriving: 0.1092
-    source: compiled
-    evidence:
-      - star-1451#3
-  - rule: IF customer i_am_in_the_shadyside_inn, after i_m_sorry_but_your_booking_request_failed THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 8
-    probability: 0.2456
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2179
-      is_there_anything_else_that_i_can: 0.1897
-      alright_the_old_town_inn_ticks_all: 0.157
-    source: compiled
-    evidence:
-      - star-2085#2
-  - rule: IF customer i_am_in_the_shadyside_inn, after alright_the_hyatt_hotel_ticks_all THEN say alright_the_shadyside_inn_ticks_all
-    support: 18
-    probability: 0.3529
-    alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.2764
-      i_m_very_sorry_but_there_is_no: 0.2216
-    source: compiled
-    evidence:
-      - star-3781#1
-  - rule: IF customer i_am_in_the_shadyside_inn, after would_you_like_to_try_a_different_hotel THEN say i_m_very_sorry_but_there_is_no_3
-    support: 4
-    probability: 0.4671
-    source: compiled
-    evidence:
-      - star-3899#3
-  - rule: IF customer i_am_in_the_shadyside_inn, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_shadyside_inn_located_2
-    support: 10
-    probability: 0.267
-    alternatives:
-      what_price_range_are_you_looking: 0.1755
-      the_old_town_inn_has_an_average_rating: 0.1555
-      ok_i_have_found_the_hyatt_hotel_located: 0.1552
-    source: compiled
-    evidence:
-      - star-4158#6
+      - star-641#5
   - rule: IF customer i_am_in_the_shadyside_inn, after the_old_town_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating_2
-    support: 18
-    probability: 0.6355
+    support: 16
+    probability: 0.4167
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1098
+      is_there_anything_else_that_i_can: 0.3657
     source: compiled
     evidence:
+      - star-699#5
       - star-4776#7
-  - rule: IF customer i_am_in_the_shadyside_inn, topic closing THEN say alright_the_shadyside_inn_ticks_all
-    support: 5
-    probability: 0.0916
+  - rule: IF customer i_am_in_the_shadyside_inn, after at_what_time_would THEN say your_request_has_been_submitted_successfully_3
+    support: 18
+    probability: 0.5712
+    alternatives:
+      at_what_time_would: 0.1918
+      could_i_get_your_name_please: 0.1291
     source: compiled
     evidence:
-      - star-734#1
-      - star-772#3
-      - star-1126#6
-  - rule: IF customer i_am_in_the_shadyside_inn, topic door THEN say at_what_time_would
+      - star-2014#4
+      - star-3921#6
+      - star-3946#5
+  - rule: IF customer i_am_in_the_shadyside_inn, after ok_i_have_found_the_shadyside_inn_located_4 THEN say is_there_anything_else_that_i_can
+    support: 4
+    probability: 0.4812
+    source: compiled
+    evidence:
+      - star-3484#5
+  - rule: IF customer i_am_in_the_shadyside_inn, after what_price_range_are_you_looking THEN say do_you_have_any_preferences_ratingwise
     support: 3
-    probability: 0.1662
-    alternatives:
-      could_i_get_your_name_please: 0.166
-      right_please_let_us_know_your_request_now: 0.1623
-      at_what_hotel_are_you_currently_staying: 0.1299
+    probability: 0.8642
     source: compiled
     evidence:
-      - star-35#2
-      - star-160#2
-      - star-288#2
-  - rule: IF customer thanks THEN say is_there_anything_else_that_i_can
-    support: 11
-    probability: 0.5
+      - star-4267#1
+  - rule: IF customer i_am_in_the_shadyside_inn, after the_shadyside_inn_has_an_average_rating THEN say is_there_anything_else_that_i_can
+    support: 9
+    probability: 0.5634
     alternatives:
-      thank_you_and_goodbye: 0.1818
-      goodbye_2: 0.1364
+      the_old_town_inn_has_an_average_rating: 0.1726
+    source: compiled
+    evidence:
+      - star-4387#5
+  - rule: IF customer i_am_in_the_shadyside_inn, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.5225
+    alternatives:
+      do_you_have_any_special_requests: 0.1752
+      when_are_you_arriving: 0.1691
+    source: compiled
+    evidence:
+      - star-4589#4
+  - rule: IF customer i_am_in_the_shadyside_inn, topic closing THEN say i_m_very_sorry_but_there_is_no_3
+    support: 4
+    probability: 0.0899
+    source: compiled
+    evidence:
+      - star-641#5
+      - star-734#1
+  - rule: IF customer thanks THEN say is_there_anything_else_that_i_can
+    support: 9
+    probability: 0.6429
+    alternatives:
+      thank_you_and_goodbye: 0.2143
+      goodbye_2: 0.1429
     source: compiled
     evidence:
       - star-321#5
-      - star-487#4
       - star-597#1
+      - star-699#7
   - rule: IF customer thanks, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
-    support: 55
-    probability: 0.5259
+    support: 56
+    probability: 0.4966
     alternatives:
-      you_re_welcome_have_a_good_day_goodbye: 0.2078
-      is_there_anything_else_that_i_can: 0.1715
+      is_there_anything_else_that_i_can: 0.244
+      you_re_welcome_have_a_good_day_goodbye: 0.2016
     source: compiled
     evidence:
-      - star-1247#7
       - star-2508#7
-      - star-4472#5
-  - rule: IF customer thanks, after ok_i_have_found_the_hilton_hotel_located THEN say you_re_welcome_have_a_good_day_goodbye
-    support: 2
-    probability: 0.5802
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2053
-      goodbye_2: 0.1472
-    source: compiled
-    evidence:
-      - star-3865#1
+      - star-4827#7
   - rule: IF customer thanks, after do_you_have_any_special_requests THEN say do_you_have_any_special_requests
     support: 2
-    probability: 0.4467
+    probability: 0.4818
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1442
-      is_there_anything_else_that_i_can: 0.133
-      alright_the_old_town_inn_ticks_all: 0.1094
+      i_m_very_sorry_but_there_is_no: 0.1584
+      is_there_anything_else_that_i_can: 0.1206
+      alright_the_old_town_inn_ticks_all: 0.1202
     source: compiled
     evidence:
       - star-4243#1
-  - rule: IF customer thanks, topic closing THEN say thank_you_and_goodbye
-    support: 14
-    probability: 0.4083
-    alternatives:
-      is_there_anything_else_that_i_can: 0.244
-      good_bye: 0.1051
-    source: compiled
-    evidence:
-      - star-487#4
-      - star-1247#7
-      - star-1416#7
   - rule: IF customer i_would_love_to_have_a_balcony_please THEN say alright_the_hyatt_hotel_ticks_all
-    support: 8
-    probability: 0.4
+    support: 7
+    probability: 0.5
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.25
-      yes_2: 0.15
-      i_m_sorry_but_your_booking_request_failed: 0.1
+      i_m_very_sorry_but_there_is_no: 0.2143
+      i_m_sorry_but_your_booking_request_failed: 0.1429
+      yes_2: 0.1429
     source: compiled
     evidence:
-      - star-122#4
       - star-220#5
       - star-373#5
-  - rule: IF customer i_would_love_to_have_a_balcony_please, after when_will_you_be_leaving_again THEN say alright_the_shadyside_inn_ticks_all
-    support: 14
-    probability: 0.3544
+      - star-409#1
+  - rule: IF customer i_would_love_to_have_a_balcony_please, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
+    support: 54
+    probability: 0.3504
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1734
-      do_you_have_any_special_requests: 0.1479
-      the_room_is_available_would: 0.1156
-    source: compiled
-    evidence:
-      - star-122#4
-  - rule: IF customer i_would_love_to_have_a_balcony_please, after ok_i_ve_successfully_completed_this_hotel THEN say yes_2
-    support: 3
-    probability: 0.3505
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2281
-      i_m_sorry_but_your_booking_request_failed: 0.1324
-      i_m_very_sorry_but_there_is_no: 0.1297
+      yes_2: 0.2314
+      alright_the_old_town_inn_ticks_all: 0.1714
+      i_m_sorry_but_your_booking_request_failed: 0.113
     source: compiled
     evidence:
       - star-373#5
-  - rule: IF customer i_would_love_to_have_a_balcony_please, after i_am_sorry_i_don_t_quite_understand_2 THEN say i_m_sorry_but_your_booking_request_failed
-    support: 4
-    probability: 0.4367
+      - star-1247#7
+  - rule: IF customer i_would_love_to_have_a_balcony_please, after do_you_have_any_other_requests THEN say i_m_very_sorry_but_there_is_no
+    support: 7
+    probability: 0.6093
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.3817
+      alright_the_old_town_inn_ticks_all: 0.2849
     source: compiled
     evidence:
-      - star-430#6
-  - rule: IF customer i_would_love_to_have_a_balcony_please, after alright_the_hilton_hotel_ticks_all THEN say alright_the_shadyside_inn_ticks_all
-    support: 24
-    probability: 0.4447
-    alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.2579
-      i_m_very_sorry_but_there_is_no: 0.1659
-    source: compiled
-    evidence:
-      - star-859#1
+      - star-409#1
   - rule: IF customer i_would_love_to_have_a_balcony_please, after do_you_have_any_customer_requests THEN say alright_the_shadyside_inn_ticks_all
-    support: 13
-    probability: 0.6433
+    support: 12
+    probability: 0.7758
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1924
-      do_you_have_any_special_requests: 0.1224
+      i_m_very_sorry_but_there_is_no: 0.1701
     source: compiled
     evidence:
       - star-1032#2
-  - rule: IF customer i_would_love_to_have_a_balcony_please, topic closing THEN say i_m_very_sorry_but_there_is_no
-    support: 8
-    probability: 0.0954
-    source: compiled
-    evidence:
-      - star-122#4
-      - star-220#5
-      - star-373#5
   - rule: IF customer angela THEN say i_m_very_sorry_but_there_is_no_2
-    support: 6
-    probability: 0.3333
+    support: 5
+    probability: 0.2778
     alternatives:
       what_hotel_would_you_like_to_stay: 0.2222
+      when_are_you_arriving: 0.2222
       alright_the_shadyside_inn_ticks_all: 0.1667
-      when_are_you_arriving: 0.1667
     source: compiled
     evidence:
       - star-115#2
       - star-166#3
+      - star-232#2
+  - rule: IF customer angela, after may_i_have_your_name_please THEN say what_hotel_would_you_like_to_stay
+    support: 33
+    probability: 0.2518
+    alternatives:
+      when_are_you_arriving: 0.2327
+      i_m_very_sorry_but_there_is_no_2: 0.2161
+      alright_the_shadyside_inn_ticks_all: 0.1351
+    source: compiled
+    evidence:
+      - star-115#2
+      - star-232#2
       - star-459#2
   - rule: IF customer angela, after could_i_get_your_name_please THEN say at_what_hotel_are_you_currently_staying
     support: 12
-    probability: 0.494
+    probability: 0.4963
     alternatives:
-      at_what_time_would: 0.2068
-      do_you_have_any_preferences_ratingwise: 0.1392
+      at_what_time_would: 0.2075
+      do_you_have_any_preferences_ratingwise: 0.14
     source: compiled
     evidence:
       - star-166#3
       - star-535#2
   - rule: IF customer angela, topic door THEN say at_what_hotel_are_you_currently_staying
     support: 4
-    probability: 0.2152
+    probability: 0.2304
     alternatives:
-      at_what_time_would: 0.1631
-      right_please_let_us_know_your_request_now: 0.1391
-      could_i_get_your_name_please: 0.1104
+      at_what_time_would: 0.1746
+      right_please_let_us_know_your_request_now: 0.1495
+      could_i_get_your_name_please: 0.1194
     source: compiled
     evidence:
       - star-166#3
       - star-535#2
   - rule: IF customer ben_you_know_what_i_just_remembered THEN say alright_the_shadyside_inn_ticks_all
-    support: 8
-    probability: 0.4706
+    support: 9
+    probability: 0.4737
     alternatives:
-      i_m_very_sorry_but_there_is_no_3: 0.4118
-      do_you_have_any_customer_requests: 0.1176
+      i_m_very_sorry_but_there_is_no_3: 0.3684
+      do_you_have_any_special_requests: 0.1579
     source: compiled
     evidence:
       - star-430#5
       - star-641#3
-      - star-1234#1
+      - star-859#1
   - rule: IF customer ben_you_know_what_i_just_remembered, after alright_the_hyatt_hotel_ticks_all THEN say alright_the_hilton_hotel_ticks_all
-    support: 24
-    probability: 0.4452
+    support: 25
+    probability: 0.4669
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2704
-      i_am_sorry_i_don_t_quite_understand_2: 0.2365
+      i_m_very_sorry_but_there_is_no: 0.2561
+      i_am_sorry_i_don_t_quite_understand_2: 0.2284
     source: compiled
     evidence:
       - star-430#5
       - star-1277#2
   - rule: IF customer ben_you_know_what_i_just_remembered, after alright_the_old_town_inn_ticks_all THEN say alright_the_hilton_hotel_ticks_all
-    support: 21
-    probability: 0.4915
+    support: 22
+    probability: 0.5106
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2661
-      i_am_sorry_i_don_t_quite_understand: 0.1149
+      i_m_very_sorry_but_there_is_no: 0.2488
+      i_am_sorry_i_don_t_quite_understand: 0.1129
     source: compiled
     evidence:
       - star-641#3
       - star-1247#2
-  - rule: IF customer ben_you_know_what_i_just_remembered, after may_i_have_your_name_please THEN say i_m_very_sorry_but_there_is_no_4
-    support: 43
-    probability: 0.3203
+  - rule: IF customer ben_you_know_what_i_just_remembered, after when_are_you_arriving THEN say do_you_have_any_special_requests
+    support: 17
+    probability: 0.2925
     alternatives:
-      alright_the_hyatt_hotel_ticks_all: 0.3125
-      do_you_have_any_customer_requests: 0.1776
+      when_will_you_be_leaving_again: 0.2624
+      alright_the_old_town_inn_ticks_all: 0.1669
+      when_are_you_arriving: 0.1158
+    source: compiled
+    evidence:
+      - star-965#1
+      - star-1196#1
+      - star-2473#1
+  - rule: IF customer ben_you_know_what_i_just_remembered, after may_i_have_your_name_please THEN say i_m_very_sorry_but_there_is_no_4
+    support: 42
+    probability: 0.3233
+    alternatives:
+      alright_the_hyatt_hotel_ticks_all: 0.2799
+      do_you_have_any_customer_requests: 0.1736
     source: compiled
     evidence:
       - star-1234#1
-      - star-3655#1
-      - star-3737#1
-  - rule: IF customer ben_you_know_what_i_just_remembered, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 27
-    probability: 0.3154
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.1866
-      do_you_have_any_special_requests: 0.182
-      i_m_very_sorry_but_there_is_no: 0.1437
-    source: compiled
-    evidence:
-      - star-2414#2
-      - star-2473#1
-  - rule: IF customer ben_you_know_what_i_just_remembered, after i_m_very_sorry_but_there_is_no_3 THEN say i_m_very_sorry_but_there_is_no_4
+      - star-1343#2
+      - star-2874#2
+  - rule: IF customer ben_you_know_what_i_just_remembered, after i_m_very_sorry_but_there_is_no_3 THEN say alright_the_old_town_inn_ticks_all
     support: 18
-    probability: 0.3812
+    probability: 0.374
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.36
+      i_m_very_sorry_but_there_is_no_4: 0.363
     source: compiled
     evidence:
       - star-3982#1
       - star-4804#1
-  - rule: IF customer ben_you_know_what_i_just_remembered, after i_m_very_sorry_but_there_is_no_4 THEN say i_m_very_sorry_but_there_is_no_3
-    support: 15
-    probability: 0.3833
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.3584
-      i_am_sorry_i_don_t_quite_understand_2: 0.1278
-    source: compiled
-    evidence:
-      - star-4045#1
   - rule: IF customer hi_i_need_a_hotel_reservation THEN say may_i_have_your_name_please
-    support: 11
-    probability: 0.5789
+    support: 10
+    probability: 0.4545
     alternatives:
-      what_hotel_would_you_like_to_stay: 0.2632
-      i_can_narrow_the_search_down_by_name: 0.1579
+      what_hotel_would_you_like_to_stay: 0.2273
+      i_can_narrow_the_search_down_by_name: 0.1364
     source: compiled
     evidence:
-      - star-232#1
+      - star-160#0
       - star-430#1
-      - star-729#0
-  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel THEN say the_hyatt_hotel_has_an_average_rating_3
-    support: 13
-    probability: 0.7222
+      - star-998#0
+  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel THEN say the_hyatt_hotel_has_an_average_rating_2
+    support: 10
+    probability: 0.5556
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_7: 0.2778
+      ok_i_have_found_the_hyatt_hotel_located_5: 0.3333
+      the_hyatt_in_the_east_is_rated: 0.1111
     source: compiled
     evidence:
       - star-699#2
-      - star-840#2
       - star-855#4
+      - star-889#2
   - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after is_there_anything_else_that_i_can THEN say the_hyatt_hotel_has_an_average_rating_5
-    support: 83
-    probability: 0.6067
+    support: 80
+    probability: 0.569
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_5: 0.2572
+      ok_i_have_found_the_hyatt_hotel_located_5: 0.3002
     source: compiled
     evidence:
       - star-699#2
       - star-889#2
       - star-2993#2
   - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after ok_i_have_found_the_shadyside_inn_located_3 THEN say ok_i_have_found_the_hyatt_hotel_located_7
-    support: 8
-    probability: 0.7236
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1042
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1036
+    support: 9
+    probability: 0.7766
     source: compiled
     evidence:
       - star-855#4
-  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after the_hyatt_hotel_has_an_average_rating_5 THEN say the_hyatt_hotel_has_an_average_rating_2
-    support: 21
-    probability: 0.9221
-    source: compiled
-    evidence:
-      - star-889#3
   - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after the_old_town_inn_has_an_average_rating_2 THEN say the_old_town_inn_has_an_average_rating_2
-    support: 28
-    probability: 0.8659
+    support: 25
+    probability: 0.8192
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1387
     source: compiled
     evidence:
       - star-1279#2
-  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after at_what_time_would THEN say your_request_has_been_submitted_successfully_4
-    support: 18
-    probability: 0.8833
+  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after the_shadyside_inn_has_an_average_rating THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 16
+    probability: 0.7074
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1983
     source: compiled
     evidence:
-      - star-1777#4
+      - star-1983#4
+      - star-2604#4
+  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after ok_i_have_found_the_hyatt_hotel_located_2 THEN say ok_i_have_found_the_hyatt_hotel_located_4
+    support: 9
+    probability: 0.6919
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1588
+    source: compiled
+    evidence:
+      - star-2472#3
+  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after the_shadyside_inn_has_an_average_rating_4 THEN say the_hyatt_hotel_has_an_average_rating_3
+    support: 19
+    probability: 0.8168
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.121
+    source: compiled
+    evidence:
+      - star-2481#4
   - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after goodbye_2 THEN say the_hilton_hotel_has_an_average_rating_4
-    support: 20
-    probability: 0.9279
+    support: 17
+    probability: 0.9101
     source: compiled
     evidence:
       - star-2481#6
   - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after ok_i_have_found_the_hyatt_hotel_located_7 THEN say ok_i_have_found_the_hilton_hotel_located_3
-    support: 8
-    probability: 0.6285
+    support: 9
+    probability: 0.7001
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.226
+      the_old_town_inn_has_an_average_rating: 0.1679
     source: compiled
     evidence:
       - star-2993#3
-  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after at_what_hotel_are_you_currently_staying THEN say ok_i_have_found_the_shadyside_inn_located
-    support: 5
-    probability: 0.2922
+  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_hyatt_hotel_located_5
+    support: 18
+    probability: 0.4443
     alternatives:
-      your_request_has_been_submitted_successfully: 0.2415
-      the_old_town_inn_has_an_average_rating: 0.1113
+      the_old_town_inn_has_an_average_rating: 0.3748
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1452
     source: compiled
     evidence:
-      - star-4193#1
-  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after any_particular_location_you_would_like_to_stay THEN say the_shadyside_inn_has_an_average_rating_5
-    support: 16
-    probability: 0.4878
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.4123
+      - star-3158#6
+  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after the_hyatt_hotel_in_the_west THEN say the_hyatt_in_the_east_is_rated
+    support: 2
+    probability: 0.8183
     source: compiled
     evidence:
-      - star-4378#2
-  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel, after the_hilton_hotel_has_an_average_rating_5 THEN say the_hyatt_hotel_has_an_average_rating_2
-    support: 20
-    probability: 0.9094
-    source: compiled
-    evidence:
-      - star-4390#4
+      - star-3522#3
   - rule: IF customer the_hilton_hotel THEN say when_are_you_arriving
-    support: 5
-    probability: 0.3571
+    support: 6
+    probability: 0.3333
     alternatives:
-      the_hilton_hotel_has_an_average_rating_2: 0.2857
-      i_m_very_sorry_but_there_is_no_4: 0.2143
-      alright_the_hilton_hotel_ticks_all: 0.1429
+      i_m_very_sorry_but_there_is_no_4: 0.2778
+      the_hilton_hotel_has_an_average_rating: 0.1667
+      alright_the_hilton_hotel_ticks_all: 0.1111
     source: compiled
     evidence:
+      - star-424#1
+      - star-487#4
       - star-663#0
-      - star-812#2
-      - star-1026#3
-  - rule: IF customer the_hilton_hotel, after i_m_very_sorry_but_there_is_no_2 THEN say i_m_very_sorry_but_there_is_no_4
-    support: 15
-    probability: 0.4955
+  - rule: IF customer the_hilton_hotel, after hello_how_can_i_help THEN say do_you_have_any_other_requests
+    support: 7
+    probability: 0.1985
     alternatives:
-      is_there_anything_else_that_i_can: 0.2028
-      alright_the_old_town_inn_ticks_all: 0.132
+      any_particular_location_you_would_like_to_stay: 0.1911
+      may_i_have_your_name_please: 0.178
+    source: compiled
+    evidence:
+      - star-424#1
+  - rule: IF customer the_hilton_hotel, after do_you_have_any_special_requests THEN say i_m_very_sorry_but_there_is_no_4
+    support: 16
+    probability: 0.5938
+    alternatives:
+      do_you_have_any_special_requests: 0.1686
+      alright_the_old_town_inn_ticks_all: 0.1649
+    source: compiled
+    evidence:
+      - star-772#2
+  - rule: IF customer the_hilton_hotel, after i_m_very_sorry_but_there_is_no_2 THEN say i_m_very_sorry_but_there_is_no_4
+    support: 17
+    probability: 0.5949
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1659
+      alright_the_old_town_inn_ticks_all: 0.108
     source: compiled
     evidence:
       - star-1026#3
       - star-2064#2
-  - rule: IF customer the_hilton_hotel, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 74
-    probability: 0.4727
+  - rule: IF customer the_hilton_hotel, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_4
+    support: 73
+    probability: 0.3939
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1344
+      i_m_very_sorry_but_there_is_no: 0.2164
     source: compiled
     evidence:
-      - star-1375#4
-  - rule: IF customer the_hilton_hotel, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 23
-    probability: 0.4269
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2166
-      alright_the_old_town_inn_ticks_all: 0.2067
-    source: compiled
-    evidence:
-      - star-1421#3
-  - rule: IF customer the_hilton_hotel, after i_m_very_sorry_but_there_is_no THEN say alright_the_hilton_hotel_ticks_all
-    support: 17
-    probability: 0.3598
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2713
-      is_there_anything_else_that_i_can: 0.2205
-    source: compiled
-    evidence:
-      - star-1519#4
+      - star-1141#2
   - rule: IF customer the_hilton_hotel, after would_you_like_to_search_for_any_more THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 22
-    probability: 0.3894
+    support: 21
+    probability: 0.3361
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.2651
-      any_particular_location_you_would_like_to_stay: 0.1863
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2775
+      any_particular_location_you_would_like_to_stay: 0.1951
     source: compiled
     evidence:
       - star-1532#6
-  - rule: IF customer the_hilton_hotel, after ok_i_have_found_the_hilton_hotel_located_6 THEN say would_you_like_to_search_for_any_more
-    support: 2
-    probability: 0.4568
-    alternatives:
-      is_there_anything_else_that_i_can: 0.1283
-    source: compiled
-    evidence:
-      - star-2337#1
-  - rule: IF customer the_hilton_hotel, after the_old_town_inn_has_an_average_rating_5 THEN say the_hilton_hotel_has_an_average_rating_4
-    support: 12
-    probability: 0.6184
-    alternatives:
-      is_there_anything_else_that_i_can: 0.1133
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1029
-    source: compiled
-    evidence:
-      - star-4300#4
-  - rule: IF customer the_hilton_hotel, topic rated THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 5
-    probability: 0.0453
-    source: compiled
-    evidence:
-      - star-1375#4
-      - star-1532#6
-      - star-3098#2
-  - rule: IF customer the_hilton_hotel, topic closing THEN say alright_the_hilton_hotel_ticks_all
-    support: 6
-    probability: 0.0954
-    source: compiled
-    evidence:
-      - star-1026#3
-      - star-1421#3
-      - star-1519#4
-  - rule: IF customer the_hilton_hotel, topic category THEN say ok_i_have_found_the_hyatt_hotel_located_2
+  - rule: IF customer the_hilton_hotel, after ok_i_have_found_the_shadyside_inn_located_9 THEN say ok_i_have_found_the_hyatt_hotel_located_2
     support: 3
-    probability: 0.2333
-    alternatives:
-      ok_i_have_found_the_hilton_hotel_located_2: 0.1894
-      ok_i_have_found_the_shadyside_inn_located_2: 0.1636
-      ok_i_have_found_the_shadyside_inn_located_9: 0.1142
+    probability: 0.5734
     source: compiled
     evidence:
       - star-2203#6
-  - rule: IF customer my_partner_is_not_a_fan THEN say the_old_town_inn_has_an_average_rating
-    support: 11
-    probability: 0.55
+  - rule: IF customer the_hilton_hotel, after ok_i_have_found_the_hilton_hotel_located_6 THEN say would_you_like_to_search_for_any_more
+    support: 2
+    probability: 0.4281
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_3: 0.3
-      ok_i_have_found_the_old_town_inn: 0.15
+      is_there_anything_else_that_i_can: 0.1182
     source: compiled
     evidence:
-      - star-652#4
-      - star-766#5
-      - star-961#4
-  - rule: IF customer my_partner_is_not_a_fan, after the_room_is_available_would THEN say ok_i_have_found_the_shadyside_inn_located_2
+      - star-2337#1
+  - rule: IF customer the_hilton_hotel, after at_what_hotel_are_you_currently_staying THEN say at_what_time_would
+    support: 9
+    probability: 0.6262
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1237
+      when_are_you_arriving: 0.12
+    source: compiled
+    evidence:
+      - star-3930#2
+  - rule: IF customer the_hilton_hotel, after alright_the_old_town_inn_ticks_all THEN say i_m_very_sorry_but_there_is_no_4
+    support: 14
+    probability: 0.5026
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2467
+    source: compiled
+    evidence:
+      - star-4144#3
+  - rule: IF customer the_hilton_hotel, topic rated THEN say the_hilton_hotel_has_an_average_rating
+    support: 4
+    probability: 0.0454
+    source: compiled
+    evidence:
+      - star-1141#2
+      - star-1532#6
+      - star-3098#2
+  - rule: IF customer the_hilton_hotel, topic closing THEN say i_m_very_sorry_but_there_is_no_4
+    support: 9
+    probability: 0.1046
+    alternatives:
+      alright_the_hilton_hotel_ticks_all: 0.1029
+    source: compiled
+    evidence:
+      - star-487#4
+      - star-772#2
+      - star-859#0
+  - rule: IF customer the_hilton_hotel, topic category THEN say ok_i_have_found_the_hyatt_hotel_located_2
     support: 3
-    probability: 0.4427
+    probability: 0.2539
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2715
+      ok_i_have_found_the_hilton_hotel_located_2: 0.2023
+      ok_i_have_found_the_shadyside_inn_located_2: 0.1746
+      ok_i_have_found_the_shadyside_inn_located_9: 0.1215
+    source: compiled
+    evidence:
+      - star-2203#6
+  - rule: IF customer the_hilton_hotel, topic door THEN say at_what_time_would
+    support: 3
+    probability: 0.2045
+    alternatives:
+      at_what_hotel_are_you_currently_staying: 0.2027
+      right_please_let_us_know_your_request_now: 0.1869
+      could_i_get_your_name_please: 0.1453
+    source: compiled
+    evidence:
+      - star-3930#2
+  - rule: IF customer my_partner_is_not_a_fan THEN say the_old_town_inn_has_an_average_rating
+    support: 13
+    probability: 0.4643
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_3: 0.2857
+      ok_i_have_found_the_old_town_inn: 0.1786
     source: compiled
     evidence:
       - star-652#4
-  - rule: IF customer my_partner_is_not_a_fan, after ok_i_have_found_the_hyatt_hotel_located_6 THEN say ok_i_have_found_the_hyatt_hotel_located_3
-    support: 7
-    probability: 0.5038
+      - star-760#5
+      - star-766#5
+  - rule: IF customer my_partner_is_not_a_fan, after ok_i_have_found_the_hilton_hotel_located THEN say ok_i_have_found_the_hilton_hotel_located_5
+    support: 13
+    probability: 0.4887
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.172
-      ok_i_have_found_the_hilton_hotel_located: 0.1411
-      the_old_town_inn_has_an_average_rating: 0.1327
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2588
+      the_old_town_inn_has_an_average_rating: 0.2023
+    source: compiled
+    evidence:
+      - star-760#5
+      - star-3170#4
+  - rule: IF customer my_partner_is_not_a_fan, after ok_i_have_found_the_hyatt_hotel_located_6 THEN say ok_i_have_found_the_hyatt_hotel_located_3
+    support: 9
+    probability: 0.5
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2125
+      the_old_town_inn_has_an_average_rating: 0.1166
+      ok_i_have_found_the_hilton_hotel_located: 0.1058
     source: compiled
     evidence:
       - star-766#5
       - star-3500#4
+  - rule: IF customer my_partner_is_not_a_fan, after the_hilton_hotel_has_an_average_rating_4 THEN say the_hyatt_hotel_has_an_average_rating_5
+    support: 25
+    probability: 0.8608
+    source: compiled
+    evidence:
+      - star-840#4
   - rule: IF customer my_partner_is_not_a_fan, after the_hilton_hotel_has_an_average_rating_2 THEN say the_hyatt_hotel_has_an_average_rating
-    support: 20
-    probability: 0.7173
+    support: 21
+    probability: 0.7019
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1706
+      ok_i_have_found_the_hyatt_hotel_located: 0.164
+      is_there_anything_else_that_i_can: 0.1014
     source: compiled
     evidence:
       - star-961#4
-  - rule: IF customer my_partner_is_not_a_fan, after the_hyatt_hotel_has_an_average_rating_4 THEN say the_old_town_inn_has_an_average_rating_3
-    support: 14
-    probability: 0.6377
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.2419
-    source: compiled
-    evidence:
-      - star-998#4
-      - star-1764#4
+      - star-4314#4
   - rule: IF customer my_partner_is_not_a_fan, after ok_i_have_found_the_hilton_hotel_located_4 THEN say ok_i_have_found_the_shadyside_inn_located_10
-    support: 8
-    probability: 0.6059
+    support: 10
+    probability: 0.625
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located: 0.2156
+      ok_i_have_found_the_hilton_hotel_located: 0.1695
     source: compiled
     evidence:
       - star-1126#4
-  - rule: IF customer my_partner_is_not_a_fan, after the_old_town_inn_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating_5
-    support: 26
-    probability: 0.8094
+  - rule: IF customer my_partner_is_not_a_fan, after the_hyatt_hotel_has_an_average_rating_2 THEN say the_old_town_inn_has_an_average_rating_4
+    support: 15
+    probability: 0.3489
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1251
+      ok_i_have_found_the_hyatt_hotel_located: 0.3425
+      is_there_anything_else_that_i_can: 0.2502
+    source: compiled
+    evidence:
+      - star-1141#5
+      - star-4318#4
+  - rule: IF customer my_partner_is_not_a_fan, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_2
+    support: 83
+    probability: 0.5922
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_8: 0.2391
+    source: compiled
+    evidence:
+      - star-1375#4
+      - star-4343#4
+  - rule: IF customer my_partner_is_not_a_fan, after ok_i_have_found_the_shadyside_inn_located_2 THEN say ok_i_have_found_the_hilton_hotel_located_2
+    support: 6
+    probability: 0.5558
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2138
+      ok_i_have_found_the_hyatt_hotel_located: 0.1477
+    source: compiled
+    evidence:
+      - star-1405#4
+  - rule: IF customer my_partner_is_not_a_fan, after the_shadyside_inn_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating_3
+    support: 23
+    probability: 0.6708
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1492
+      is_there_anything_else_that_i_can: 0.1275
+    source: compiled
+    evidence:
+      - star-1446#4
+  - rule: IF customer my_partner_is_not_a_fan, after the_hyatt_hotel_has_an_average_rating_4 THEN say the_old_town_inn_has_an_average_rating_4
+    support: 17
+    probability: 0.5691
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.2764
+    source: compiled
+    evidence:
+      - star-1764#4
+  - rule: IF customer my_partner_is_not_a_fan, after the_old_town_inn_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 28
+    probability: 0.7817
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1354
     source: compiled
     evidence:
       - star-1808#4
   - rule: IF customer my_partner_is_not_a_fan, after the_old_town_inn_has_an_average_rating_4 THEN say the_hyatt_hotel_has_an_average_rating_2
-    support: 20
-    probability: 0.8422
+    support: 22
+    probability: 0.8037
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1169
     source: compiled
     evidence:
       - star-1874#4
   - rule: IF customer my_partner_is_not_a_fan, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating_2
-    support: 19
-    probability: 0.7818
+    support: 21
+    probability: 0.7513
     alternatives:
-      is_there_anything_else_that_i_can: 0.1432
+      is_there_anything_else_that_i_can: 0.1665
     source: compiled
     evidence:
       - star-1994#5
       - star-3406#5
-  - rule: IF customer my_partner_is_not_a_fan, after ok_i_have_found_the_hilton_hotel_located_5 THEN say ok_i_have_found_the_old_town_inn
-    support: 4
-    probability: 0.5067
+  - rule: IF customer my_partner_is_not_a_fan, after ok_i_have_found_the_old_town_inn THEN say ok_i_have_found_the_old_town_inn
+    support: 6
+    probability: 0.6703
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.2948
-      the_old_town_inn_has_an_average_rating: 0.1672
+      the_old_town_inn_has_an_average_rating: 0.1656
+    source: compiled
+    evidence:
+      - star-2317#4
+  - rule: IF customer my_partner_is_not_a_fan, after would_you_like_to_try_a_different_hotel THEN say i_m_very_sorry_but_there_is_no
+    support: 3
+    probability: 0.3233
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2576
+      ok_i_have_found_the_hyatt_hotel_located: 0.1562
+    source: compiled
+    evidence:
+      - star-2607#3
+  - rule: IF customer my_partner_is_not_a_fan, after ok_i_have_found_the_hilton_hotel_located_5 THEN say ok_i_have_found_the_old_town_inn
+    support: 6
+    probability: 0.5627
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.2677
+      the_old_town_inn_has_an_average_rating: 0.1349
     source: compiled
     evidence:
       - star-2803#4
-  - rule: IF customer my_partner_is_not_a_fan, after the_old_town_inn_has_an_average_rating_5 THEN say the_shadyside_inn_has_an_average_rating_5
-    support: 19
-    probability: 0.7531
+  - rule: IF customer my_partner_is_not_a_fan, after ok_i_have_found_the_shadyside_inn_located_7 THEN say ok_i_have_found_the_shadyside_inn_located_8
+    support: 6
+    probability: 0.4889
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1462
+      ok_i_have_found_the_hyatt_hotel_located: 0.4246
+    source: compiled
+    evidence:
+      - star-3491#4
+  - rule: IF customer my_partner_is_not_a_fan, after the_old_town_inn_has_an_average_rating_5 THEN say the_shadyside_inn_has_an_average_rating_5
+    support: 21
+    probability: 0.6917
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1866
     source: compiled
     evidence:
       - star-3802#4
   - rule: IF customer my_partner_is_not_a_fan, after ok_i_have_found_the_shadyside_inn_located THEN say ok_i_have_found_the_shadyside_inn_located
-    support: 9
-    probability: 0.652
+    support: 11
+    probability: 0.6615
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2722
+      the_old_town_inn_has_an_average_rating: 0.2459
     source: compiled
     evidence:
       - star-3865#4
   - rule: IF customer my_partner_is_not_a_fan, after i_can_narrow_the_search_down_by_name THEN say ok_i_have_found_the_hilton_hotel_located_4
-    support: 17
-    probability: 0.6737
+    support: 19
+    probability: 0.6815
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1728
+      the_old_town_inn_has_an_average_rating: 0.1556
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1004
     source: compiled
     evidence:
       - star-4166#5
-  - rule: IF customer my_partner_is_not_a_fan, after the_hyatt_hotel_has_an_average_rating_2 THEN say the_old_town_inn_has_an_average_rating_4
-    support: 13
-    probability: 0.4193
+  - rule: IF customer my_partner_is_not_a_fan, topic closing THEN say i_m_very_sorry_but_there_is_no
+    support: 3
+    probability: 0.1227
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.3762
-      is_there_anything_else_that_i_can: 0.1418
+      alright_the_old_town_inn_ticks_all: 0.116
+      i_m_very_sorry_but_there_is_no_2: 0.1045
+      alright_the_shadyside_inn_ticks_all: 0.104
     source: compiled
     evidence:
-      - star-4318#4
-  - rule: IF customer my_partner_is_not_a_fan, topic category THEN say ok_i_have_found_the_shadyside_inn_located_2
+      - star-2607#3
+  - rule: IF customer my_partner_is_not_a_fan, topic category THEN say ok_i_have_found_the_hilton_hotel_located_2
     support: 5
-    probability: 0.1752
+    probability: 0.1739
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located_2: 0.1621
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1478
-      ok_i_have_found_the_shadyside_inn_located_8: 0.1213
+      ok_i_have_found_the_shadyside_inn_located_2: 0.1699
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1556
+      ok_i_have_found_the_old_town_inn: 0.1144
     source: compiled
     evidence:
       - star-652#4
-      - star-2803#4
-      - star-3491#4
+      - star-1405#4
+      - star-2317#4
   - rule: IF customer no_thank_you_goodbye THEN say thank_you_and_goodbye
-    support: 9
-    probability: 0.5
+    support: 8
+    probability: 0.6154
     alternatives:
-      goodbye_2: 0.2778
-      is_there_anything_else_that_i_can: 0.1111
-      would_you_like_to_try_a_different_hotel: 0.1111
+      goodbye_2: 0.3846
     source: compiled
     evidence:
       - star-262#9
       - star-373#7
       - star-459#3
   - rule: IF customer no_thank_you_goodbye, after i_m_very_sorry_but_there_is_no_3 THEN say would_you_like_to_try_a_different_hotel
-    support: 4
-    probability: 0.6481
+    support: 3
+    probability: 0.5404
     alternatives:
-      thank_you_and_goodbye: 0.1925
-      is_there_anything_else_that_i_can: 0.108
+      thank_you_and_goodbye: 0.2756
+      is_there_anything_else_that_i_can: 0.1017
     source: compiled
     evidence:
       - star-459#3
   - rule: IF customer no_thank_you_goodbye, after ok_i_have_found_the_hilton_hotel_located THEN say goodbye_2
     support: 7
-    probability: 0.4478
+    probability: 0.4627
     alternatives:
-      you_re_welcome_have_a_good_day_goodbye: 0.3683
+      you_re_welcome_have_a_good_day_goodbye: 0.3836
     source: compiled
     evidence:
       - star-1456#9
   - rule: IF customer no_thank_you_goodbye, after the_hyatt_hotel_has_an_average_rating THEN say goodbye_2
     support: 10
-    probability: 0.5834
+    probability: 0.6024
     alternatives:
-      you_re_welcome_have_a_good_day_goodbye: 0.2631
+      you_re_welcome_have_a_good_day_goodbye: 0.2732
     source: compiled
     evidence:
       - star-2993#7
-  - rule: IF customer no_thank_you_goodbye, after i_m_very_sorry_but_there_is_no THEN say would_you_like_to_try_a_different_hotel
-    support: 4
-    probability: 0.5154
-    alternatives:
-      thank_you_and_goodbye: 0.3319
-      is_there_anything_else_that_i_can: 0.1154
-    source: compiled
-    evidence:
-      - star-3508#6
   - rule: IF customer no_thank_you_goodbye, after would_you_like_to_search_for_any_more THEN say goodbye_2
     support: 18
-    probability: 0.8377
+    probability: 0.8432
     source: compiled
     evidence:
       - star-4193#4
   - rule: IF customer no_thank_you_goodbye, topic rated THEN say goodbye_2
-    support: 13
-    probability: 0.6052
+    support: 12
+    probability: 0.6207
     alternatives:
-      is_there_anything_else_that_i_can: 0.3261
+      is_there_anything_else_that_i_can: 0.3118
     source: compiled
     evidence:
       - star-1456#9
       - star-2208#2
       - star-2993#7
-  - rule: IF customer actually_my_friend_recommended_the_hyatt_book THEN say i_m_very_sorry_but_there_is_no_2
-    support: 7
-    probability: 0.4375
+  - rule: IF customer actually_my_friend_recommended_the_hyatt_book THEN say i_m_very_sorry_but_there_is_no_3
+    support: 8
+    probability: 0.4
     alternatives:
       alright_the_hilton_hotel_ticks_all: 0.25
-      when_are_you_arriving: 0.1875
-      may_i_have_your_name_please: 0.125
+      when_are_you_arriving: 0.15
+      do_you_have_any_customer_requests: 0.1
     source: compiled
     evidence:
-      - star-965#1
-      - star-1421#4
-      - star-1486#2
+      - star-675#3
+      - star-1093#1
+      - star-1211#1
   - rule: IF customer actually_my_friend_recommended_the_hyatt_book, after when_are_you_arriving THEN say when_will_you_be_leaving_again
     support: 27
-    probability: 0.2722
+    probability: 0.2414
     alternatives:
-      i_m_very_sorry_but_there_is_no_3: 0.1939
-      when_are_you_arriving: 0.1846
-      do_you_have_any_special_requests: 0.1501
+      when_are_you_arriving: 0.2336
+      i_m_very_sorry_but_there_is_no_3: 0.1895
+      do_you_have_any_special_requests: 0.137
     source: compiled
     evidence:
-      - star-965#1
+      - star-1093#1
+      - star-2414#2
       - star-2848#1
-      - star-3590#1
-  - rule: IF customer actually_my_friend_recommended_the_hyatt_book, after may_i_have_your_name_please THEN say when_are_you_arriving
-    support: 42
-    probability: 0.3432
+  - rule: IF customer actually_my_friend_recommended_the_hyatt_book, after ok_i_ve_successfully_completed_this_hotel THEN say alright_the_hilton_hotel_ticks_all
+    support: 11
+    probability: 0.2577
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2395
-      alright_the_hilton_hotel_ticks_all: 0.2373
-      may_i_have_your_name_please: 0.1117
+      i_m_very_sorry_but_there_is_no: 0.2404
+      i_m_sorry_but_your_booking_request_failed: 0.1665
+      ok_i_ve_successfully_completed_this_hotel: 0.1602
     source: compiled
     evidence:
-      - star-2936#2
-      - star-2961#1
-      - star-4841#1
-  - rule: IF customer actually_my_friend_recommended_the_hyatt_book, after i_m_very_sorry_but_there_is_no_3 THEN say i_m_very_sorry_but_there_is_no_4
-    support: 18
-    probability: 0.5653
+      - star-1421#4
+      - star-1486#2
+  - rule: IF customer actually_my_friend_recommended_the_hyatt_book, after alright_the_hilton_hotel_ticks_all THEN say alright_the_old_town_inn_ticks_all
+    support: 21
+    probability: 0.363
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2305
+      i_m_very_sorry_but_there_is_no: 0.3094
+      i_m_sorry_but_your_booking_request_failed: 0.1629
+      ok_i_ve_successfully_completed_this_hotel: 0.1413
+    source: compiled
+    evidence:
+      - star-1892#1
+  - rule: IF customer actually_my_friend_recommended_the_hyatt_book, after alright_the_shadyside_inn_ticks_all THEN say i_m_very_sorry_but_there_is_no_2
+    support: 17
+    probability: 0.3189
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2529
+      the_old_town_inn_is_available: 0.1546
+      ok_i_ve_successfully_completed_this_hotel: 0.1426
+    source: compiled
+    evidence:
+      - star-2269#3
+  - rule: IF customer actually_my_friend_recommended_the_hyatt_book, after i_m_very_sorry_but_there_is_no_2 THEN say i_m_very_sorry_but_there_is_no_4
+    support: 21
+    probability: 0.5861
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.1836
+    source: compiled
+    evidence:
+      - star-2312#2
+      - star-3937#3
+  - rule: IF customer actually_my_friend_recommended_the_hyatt_book, after i_m_very_sorry_but_there_is_no_3 THEN say i_m_very_sorry_but_there_is_no_4
+    support: 19
+    probability: 0.5485
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2404
     source: compiled
     evidence:
       - star-2945#2
-  - rule: IF customer actually_my_friend_recommended_the_hyatt_book, after alright_the_old_town_inn_ticks_all THEN say i_m_very_sorry_but_there_is_no_3
-    support: 16
-    probability: 0.4247
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2679
-      i_m_sorry_but_your_booking_request_failed: 0.2222
-    source: compiled
-    evidence:
-      - star-3682#3
-  - rule: IF customer actually_my_friend_recommended_the_hyatt_book, after i_m_very_sorry_but_there_is_no_2 THEN say i_m_very_sorry_but_there_is_no_4
-    support: 20
-    probability: 0.647
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.1878
-    source: compiled
-    evidence:
-      - star-3937#3
   - rule: IF customer actually_my_friend_recommended_the_hyatt_book, after i_m_very_sorry_but_there_is_no THEN say alright_the_shadyside_inn_ticks_all
-    support: 19
-    probability: 0.4433
+    support: 20
+    probability: 0.4574
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.4226
+      i_m_very_sorry_but_there_is_no: 0.4065
     source: compiled
     evidence:
       - star-4366#3
-  - rule: IF customer actually_my_friend_recommended_the_hyatt_book, topic opening THEN say may_i_have_your_name_please
-    support: 5
-    probability: 0.1758
-    alternatives:
-      when_are_you_arriving: 0.1607
-      what_hotel_would_you_like_to_stay: 0.1086
-    source: compiled
-    evidence:
-      - star-965#1
-      - star-2156#1
-      - star-2848#1
   - rule: IF customer hi_i_would_like_to_make_a_reservation THEN say may_i_have_your_name_please
-    support: 15
-    probability: 1.0
+    support: 16
+    probability: 0.8
+    alternatives:
+      alright_the_hilton_hotel_ticks_all: 0.1
+      could_i_get_your_name_please: 0.1
     source: compiled
     evidence:
       - star-127#1
       - star-220#1
-      - star-975#0
-  - rule: IF customer that_s_too_bad_i_don_t_even THEN say is_there_anything_else_that_i_can
-    support: 4
-    probability: 0.2667
+      - star-262#1
+  - rule: IF customer that_s_too_bad_i_don_t_even THEN say i_m_very_sorry_but_there_is_no_4
+    support: 3
+    probability: 0.2727
     alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.2667
-      thank_you_and_goodbye: 0.2
-      i_m_sorry_but_your_booking_request_failed: 0.1333
+      is_there_anything_else_that_i_can: 0.2727
+      ok_i_ve_successfully_completed_this_hotel: 0.2727
+      thank_you_and_goodbye: 0.1818
     source: compiled
     evidence:
-      - star-663#6
-      - star-772#6
-      - star-787#6
-  - rule: IF customer that_s_too_bad_i_don_t_even, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 26
-    probability: 0.4877
-    alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.2845
-      is_there_anything_else_that_i_can: 0.1062
-    source: compiled
-    evidence:
-      - star-663#6
-      - star-3535#6
-      - star-4628#6
-  - rule: IF customer that_s_too_bad_i_don_t_even, after do_you_have_any_requests THEN say alright_the_hyatt_hotel_ticks_all
-    support: 8
-    probability: 0.398
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2177
-      i_m_sorry_but_your_booking_request_failed: 0.2071
-    source: compiled
-    evidence:
-      - star-1343#6
-  - rule: IF customer that_s_too_bad_i_don_t_even, after alright_the_hyatt_hotel_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 21
-    probability: 0.4082
-    alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.1945
-      i_am_sorry_i_don_t_quite_understand_2: 0.1302
-    source: compiled
-    evidence:
+      - star-1277#6
       - star-1859#6
-      - star-2414#7
+      - star-2742#7
+  - rule: IF customer that_s_too_bad_i_don_t_even, after i_m_very_sorry_but_there_is_no_3 THEN say is_there_anything_else_that_i_can
+    support: 19
+    probability: 0.4421
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2736
+      thank_you_and_goodbye: 0.1106
+    source: compiled
+    evidence:
+      - star-1277#6
   - rule: IF customer that_s_too_bad_i_don_t_even, after i_m_very_sorry_but_there_is_no_4 THEN say thank_you_and_goodbye
     support: 16
-    probability: 0.3983
+    probability: 0.3799
     alternatives:
-      is_there_anything_else_that_i_can: 0.2528
+      is_there_anything_else_that_i_can: 0.3233
+      i_m_very_sorry_but_there_is_no: 0.1643
     source: compiled
     evidence:
-      - star-1913#6
       - star-3359#6
       - star-3697#6
+      - star-3812#6
   - rule: IF customer that_s_too_bad_i_don_t_even, after alright_the_hilton_hotel_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 22
-    probability: 0.5533
+    support: 21
+    probability: 0.5989
     alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.2403
+      i_m_sorry_but_your_booking_request_failed: 0.1862
+      i_m_very_sorry_but_there_is_no: 0.1426
     source: compiled
     evidence:
       - star-3378#6
       - star-3952#6
-  - rule: IF customer that_s_too_bad_i_don_t_even, after what_hotel_would_you_like_to_stay THEN say i_m_very_sorry_but_there_is_no_4
-    support: 7
-    probability: 0.2252
+  - rule: IF customer that_s_too_bad_i_don_t_even, after i_m_very_sorry_but_there_is_no THEN say is_there_anything_else_that_i_can
+    support: 26
+    probability: 0.4694
     alternatives:
-      you_re_welcome_is_there_anything_else: 0.2049
-      ok_i_ve_successfully_completed_this_hotel: 0.16
+      i_m_very_sorry_but_there_is_no: 0.1934
+      thank_you_and_goodbye: 0.1925
     source: compiled
     evidence:
-      - star-4144#6
-  - rule: IF customer hi_what_is_the_rating_of_the_old THEN say the_old_town_inn_has_an_average_rating_2
+      - star-3725#6
+  - rule: IF customer that_s_too_bad_i_don_t_even, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 25
+    probability: 0.6042
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.1798
+      i_m_very_sorry_but_there_is_no: 0.1236
+    source: compiled
+    evidence:
+      - star-4628#6
+  - rule: IF customer that_s_too_bad_i_don_t_even, topic closing THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 4
+    probability: 0.1162
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.1096
+    source: compiled
+    evidence:
+      - star-1277#6
+      - star-2742#7
+      - star-3359#6
+  - rule: IF customer hi_what_is_the_rating_of_the_old THEN say the_old_town_inn_has_an_average_rating
     support: 13
     probability: 0.8125
     alternatives:
-      ok_i_have_found_the_old_town_inn_2: 0.1875
+      ok_i_have_found_the_hyatt_hotel_located: 0.1875
     source: compiled
     evidence:
       - star-766#8
-      - star-1126#7
       - star-1188#7
-  - rule: IF customer hi_what_is_the_rating_of_the_old, after is_there_anything_else_that_i_can THEN say the_hyatt_hotel_has_an_average_rating_2
-    support: 81
-    probability: 0.8339
+      - star-1207#0
+  - rule: IF customer hi_what_is_the_rating_of_the_old, after is_there_anything_else_that_i_can THEN say the_old_town_inn_has_an_average_rating_2
+    support: 82
+    probability: 0.822
     source: compiled
     evidence:
       - star-1207#6
-      - star-1350#6
       - star-3386#2
-  - rule: IF customer hi_what_is_the_rating_of_the_old, after the_shadyside_inn_has_an_average_rating_3 THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 23
-    probability: 0.9064
+  - rule: IF customer hi_what_is_the_rating_of_the_old, after the_old_town_inn_has_an_average_rating_2 THEN say the_old_town_inn_has_an_average_rating_2
+    support: 27
+    probability: 0.8905
     source: compiled
     evidence:
-      - star-2782#4
+      - star-1964#3
+      - star-4026#7
   - rule: IF customer hi_what_is_the_rating_of_the_old, after the_hyatt_hotel_has_an_average_rating THEN say the_shadyside_inn_has_an_average_rating
     support: 21
-    probability: 0.8501
+    probability: 0.8763
     source: compiled
     evidence:
       - star-3517#1
-  - rule: IF customer hi_what_is_the_rating_of_the_old, after the_old_town_inn_has_an_average_rating_3 THEN say the_old_town_inn_has_an_average_rating
-    support: 23
-    probability: 0.8149
+  - rule: IF customer hi_what_is_the_rating_of_the_old, after would_you_like_to_search_for_any_more THEN say the_old_town_inn_has_an_average_rating_2
+    support: 31
+    probability: 0.6004
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1955
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.154
     source: compiled
     evidence:
-      - star-4176#4
-  - rule: IF customer that_is_all_thanks THEN say goodbye_2
+      - star-4776#6
+  - rule: IF customer that_is_all_thanks THEN say thank_you_and_goodbye
+    support: 9
+    probability: 0.6
+    alternatives:
+      goodbye_2: 0.4
+    source: compiled
+    evidence:
+      - star-7#7
+      - star-266#5
+      - star-288#6
+  - rule: IF customer that_is_all_thanks, after would_you_like_to_search_for_any_more THEN say goodbye_2
+    support: 19
+    probability: 0.8484
+    source: compiled
+    evidence:
+      - star-1871#4
+  - rule: IF customer that_is_all_thanks, after ok_i_have_found_the_hyatt_hotel_located_3 THEN say goodbye_2
+    support: 7
+    probability: 0.6243
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.1037
+    source: compiled
+    evidence:
+      - star-3169#7
+  - rule: IF customer that_is_all_thanks, after ok_i_have_found_the_shadyside_inn_located_2 THEN say goodbye_2
+    support: 7
+    probability: 0.6066
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.1916
+    source: compiled
+    evidence:
+      - star-4158#7
+  - rule: IF customer that_is_all_thanks, topic rated THEN say goodbye_2
+    support: 13
+    probability: 0.6153
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3098
+    source: compiled
+    evidence:
+      - star-952#3
+      - star-1871#4
+      - star-2305#8
+  - rule: IF customer no_thank THEN say goodbye_2
     support: 7
     probability: 0.4118
     alternatives:
-      thank_you_and_goodbye: 0.4118
-      is_there_anything_else_that_i_can: 0.1765
+      thank_you_and_goodbye: 0.3529
+      alright_the_shadyside_inn_ticks_all: 0.1176
+      i_am_sorry_to_inform: 0.1176
     source: compiled
     evidence:
-      - star-7#7
-      - star-266#5
-      - star-288#6
-  - rule: IF customer that_is_all_thanks, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 63
-    probability: 0.5646
-    alternatives:
-      goodbye_2: 0.3956
-    source: compiled
-    evidence:
-      - star-7#7
-      - star-266#5
-      - star-288#6
-  - rule: IF customer that_is_all_thanks, after the_old_town_inn_has_an_average_rating THEN say is_there_anything_else_that_i_can
-    support: 10
-    probability: 0.4869
-    alternatives:
-      goodbye_2: 0.2315
-      the_old_town_inn_has_an_average_rating: 0.1077
-    source: compiled
-    evidence:
-      - star-754#1
-  - rule: IF customer that_is_all_thanks, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
-    support: 60
-    probability: 0.8457
-    source: compiled
-    evidence:
-      - star-1343#8
-  - rule: IF customer that_is_all_thanks, after i_m_very_sorry_but_there_is_no_3 THEN say is_there_anything_else_that_i_can
-    support: 19
-    probability: 0.4756
-    alternatives:
-      thank_you_and_goodbye: 0.3811
-    source: compiled
-    evidence:
-      - star-4045#2
-  - rule: IF customer that_is_all_thanks, topic closing THEN say thank_you_and_goodbye
-    support: 14
-    probability: 0.4811
-    alternatives:
-      is_there_anything_else_that_i_can: 0.194
-      good_bye: 0.1236
-    source: compiled
-    evidence:
-      - star-7#7
-      - star-266#5
-      - star-288#6
-  - rule: IF customer no_thank THEN say thank_you_and_goodbye
-    support: 8
-    probability: 0.4444
-    alternatives:
-      goodbye_2: 0.3333
-      alright_the_shadyside_inn_ticks_all: 0.1111
-      i_am_sorry_to_inform: 0.1111
-    source: compiled
-    evidence:
-      - star-122#7
       - star-226#8
       - star-434#6
+      - star-539#6
   - rule: IF customer no_thank, after would_you_like_to_try_a_different_hotel THEN say i_am_sorry_to_inform
     support: 3
-    probability: 0.6282
+    probability: 0.6611
     alternatives:
-      thank_you_and_goodbye: 0.2961
+      thank_you_and_goodbye: 0.2548
     source: compiled
     evidence:
       - star-226#8
       - star-434#6
+  - rule: IF customer no_thank, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 63
+    probability: 0.5126
+    alternatives:
+      goodbye_2: 0.4264
+    source: compiled
+    evidence:
+      - star-539#6
+      - star-1112#8
+      - star-2945#7
   - rule: IF customer no_thank, after do_you_have_any_customer_requests THEN say alright_the_shadyside_inn_ticks_all
     support: 7
-    probability: 0.5992
+    probability: 0.6065
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1594
-      thank_you_and_goodbye: 0.1078
+      i_m_very_sorry_but_there_is_no: 0.1617
     source: compiled
     evidence:
       - star-1234#2
-  - rule: IF customer no_thank, after would_you_like_to_search_for_any_more THEN say goodbye_2
-    support: 17
-    probability: 0.8805
+  - rule: IF customer no_thank, topic closing THEN say thank_you_and_goodbye
+    support: 11
+    probability: 0.3061
     source: compiled
     evidence:
-      - star-2684#8
-      - star-3121#4
-      - star-3206#3
-  - rule: IF customer no_thank, topic rated THEN say goodbye_2
-    support: 12
-    probability: 0.6427
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2931
-    source: compiled
-    evidence:
-      - star-1112#8
-      - star-2684#8
-      - star-3121#4
+      - star-434#6
+      - star-539#6
+      - star-1234#2
   - rule: IF customer thank_you_so_much THEN say thank_you_and_goodbye
     support: 9
-    probability: 0.5294
+    probability: 0.4091
     alternatives:
-      is_there_anything_else_that_i_can: 0.2941
-      goodbye_2: 0.1765
+      goodbye_2: 0.2727
+      is_there_anything_else_that_i_can: 0.2273
     source: compiled
     evidence:
       - star-78#5
       - star-399#5
-      - star-641#7
+      - star-487#3
   - rule: IF customer thank_you_so_much, after ok_i_have_found_the_hilton_hotel_located_4 THEN say goodbye_2
-    support: 4
-    probability: 0.4585
+    support: 7
+    probability: 0.5966
     alternatives:
-      is_there_anything_else_that_i_can: 0.3529
-      thank_you_and_goodbye: 0.1054
+      is_there_anything_else_that_i_can: 0.2514
     source: compiled
     evidence:
       - star-946#7
   - rule: IF customer thank_you_so_much, after the_hyatt_hotel_has_an_average_rating_4 THEN say goodbye_2
-    support: 6
-    probability: 0.5186
+    support: 9
+    probability: 0.6587
     alternatives:
-      is_there_anything_else_that_i_can: 0.3053
+      is_there_anything_else_that_i_can: 0.2098
     source: compiled
     evidence:
       - star-1303#7
-  - rule: IF customer thank_you_so_much, after ok_i_have_found_the_hyatt_hotel_located_9 THEN say is_there_anything_else_that_i_can
-    support: 5
-    probability: 0.3996
-    alternatives:
-      goodbye_2: 0.3011
-      thank_you_and_goodbye: 0.1572
-    source: compiled
-    evidence:
-      - star-2369#2
   - rule: IF customer thank_you_so_much, after ok_i_have_found_the_old_town_inn_2 THEN say is_there_anything_else_that_i_can
     support: 6
-    probability: 0.6234
+    probability: 0.5762
     alternatives:
-      thank_you_and_goodbye: 0.1591
+      thank_you_and_goodbye: 0.145
     source: compiled
     evidence:
       - star-2472#7
+  - rule: IF customer thank_you_so_much, after the_shadyside_inn_has_an_average_rating_5 THEN say goodbye_2
+    support: 7
+    probability: 0.5602
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2333
+    source: compiled
+    evidence:
+      - star-2803#7
   - rule: IF customer thank_you_so_much, after ok_i_have_found_the_hyatt_hotel_located_5 THEN say is_there_anything_else_that_i_can
     support: 9
-    probability: 0.7704
+    probability: 0.7346
     source: compiled
     evidence:
       - star-3158#7
-  - rule: IF customer thank_you_so_much, topic rated THEN say goodbye_2
-    support: 12
-    probability: 0.5548
+  - rule: IF customer thank_you_so_much, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 23
+    probability: 0.5434
     alternatives:
-      is_there_anything_else_that_i_can: 0.3725
+      is_there_anything_else_that_i_can: 0.139
+      thank_you_and_goodbye: 0.1183
+    source: compiled
+    evidence:
+      - star-3507#4
+  - rule: IF customer thank_you_so_much, topic rated THEN say goodbye_2
+    support: 15
+    probability: 0.5756
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3533
     source: compiled
     evidence:
       - star-946#7
       - star-1303#7
       - star-1552#8
   - rule: IF customer i_ve_changed_my_mind_and_want THEN say i_m_very_sorry_but_there_is_no
-    support: 8
-    probability: 0.4706
+    support: 7
+    probability: 0.4118
     alternatives:
-      alright_the_hilton_hotel_ticks_all: 0.2941
+      alright_the_hilton_hotel_ticks_all: 0.3529
       do_you_have_any_special_requests: 0.1176
       when_are_you_arriving: 0.1176
     source: compiled
@@ -7033,286 +7149,359 @@ rules:
       - star-868#3
   - rule: IF customer i_ve_changed_my_mind_and_want, after is_there_anything_else_that_i_can THEN say i_m_very_sorry_but_there_is_no_3
     support: 25
-    probability: 0.4859
+    probability: 0.4479
     alternatives:
-      alright_the_hilton_hotel_ticks_all: 0.2861
-      the_old_town_inn_has_an_average_rating: 0.1159
+      alright_the_hilton_hotel_ticks_all: 0.3622
     source: compiled
     evidence:
       - star-587#3
       - star-925#3
       - star-2058#3
   - rule: IF customer i_ve_changed_my_mind_and_want, after i_m_very_sorry_but_there_is_no THEN say i_m_very_sorry_but_there_is_no_3
-    support: 18
-    probability: 0.5164
+    support: 17
+    probability: 0.4592
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.3836
+      alright_the_old_town_inn_ticks_all: 0.447
     source: compiled
     evidence:
       - star-868#3
-  - rule: IF customer i_ve_changed_my_mind_and_want, after the_old_town_inn_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_3
-    support: 18
-    probability: 0.5891
-    source: compiled
-    evidence:
-      - star-879#3
-  - rule: IF customer i_ve_changed_my_mind_and_want, after alright_the_old_town_inn_ticks_all THEN say i_m_very_sorry_but_there_is_no_2
-    support: 17
-    probability: 0.4707
+  - rule: IF customer i_ve_changed_my_mind_and_want, after alright_the_old_town_inn_ticks_all THEN say alright_the_shadyside_inn_ticks_all
+    support: 19
+    probability: 0.4772
     alternatives:
-      alright_the_shadyside_inn_ticks_all: 0.4196
+      i_m_very_sorry_but_there_is_no_2: 0.4204
     source: compiled
     evidence:
       - star-925#1
       - star-1136#1
+  - rule: IF customer i_ve_changed_my_mind_and_want, after ok_i_ve_successfully_completed_this_hotel THEN say alright_the_hilton_hotel_ticks_all
+    support: 12
+    probability: 0.3965
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.3131
+      thank_you_and_goodbye: 0.1367
+    source: compiled
+    evidence:
+      - star-1136#3
+  - rule: IF customer i_ve_changed_my_mind_and_want, after may_i_have_your_name_please THEN say when_are_you_arriving
+    support: 41
+    probability: 0.3135
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2933
+      alright_the_old_town_inn_ticks_all: 0.2859
+    source: compiled
+    evidence:
+      - star-1533#1
+  - rule: IF customer i_ve_changed_my_mind_and_want, after alright_the_hilton_hotel_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
+    support: 22
+    probability: 0.4966
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.4325
+    source: compiled
+    evidence:
+      - star-2058#1
+      - star-2665#3
   - rule: IF customer i_ve_changed_my_mind_and_want, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
     support: 28
-    probability: 0.5273
+    probability: 0.5701
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1604
-      alright_the_old_town_inn_ticks_all: 0.1163
+      i_m_very_sorry_but_there_is_no: 0.1552
+      alright_the_old_town_inn_ticks_all: 0.1515
     source: compiled
     evidence:
       - star-3876#2
   - rule: IF customer i_ve_changed_my_mind_and_want, topic opening THEN say when_are_you_arriving
     support: 7
-    probability: 0.1604
+    probability: 0.1673
     alternatives:
-      may_i_have_your_name_please: 0.1589
-      what_hotel_would_you_like_to_stay: 0.1079
+      may_i_have_your_name_please: 0.1646
+      what_hotel_would_you_like_to_stay: 0.1129
     source: compiled
     evidence:
       - star-868#1
       - star-1533#1
-      - star-2414#4
-  - rule: IF customer i_want_to_stay_at_the_hilton_instead THEN say alright_the_hyatt_hotel_ticks_all
-    support: 5
-    probability: 0.3571
+      - star-2743#1
+  - rule: IF customer i_want_to_stay_at_the_hilton_instead THEN say i_m_very_sorry_but_there_is_no
+    support: 6
+    probability: 0.2308
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2857
-      is_there_anything_else_that_i_can: 0.2143
-      the_room_is_available_would: 0.1429
+      alright_the_hilton_hotel_ticks_all: 0.1538
+      is_there_anything_else_that_i_can: 0.1154
+      may_i_have_your_name_please: 0.1154
     source: compiled
     evidence:
-      - star-594#3
       - star-594#4
       - star-663#2
+      - star-711#5
+  - rule: IF customer i_want_to_stay_at_the_hilton_instead, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 28
+    probability: 0.3818
+    alternatives:
+      do_you_have_any_requests: 0.1962
+      may_i_have_your_name_please: 0.1135
+      when_are_you_arriving: 0.1048
+    source: compiled
+    evidence:
+      - star-663#2
+      - star-3590#1
+      - star-3876#3
   - rule: IF customer i_want_to_stay_at_the_hilton_instead, after the_hilton_hotel_has_an_average_rating_4 THEN say is_there_anything_else_that_i_can
     support: 7
-    probability: 0.5952
+    probability: 0.497
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1559
+      the_old_town_inn_has_an_average_rating: 0.1255
+      goodbye_2: 0.1134
     source: compiled
     evidence:
       - star-711#5
-  - rule: IF customer i_want_to_stay_at_the_hilton_instead, after the_shadyside_inn_has_an_average_rating THEN say is_there_anything_else_that_i_can
-    support: 9
-    probability: 0.6229
+  - rule: IF customer i_want_to_stay_at_the_hilton_instead, after is_there_anything_else_i_can THEN say alright_the_hilton_hotel_ticks_all
+    support: 5
+    probability: 0.3205
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.2126
+      i_m_very_sorry_but_there_is_no: 0.1978
     source: compiled
     evidence:
-      - star-754#5
-  - rule: IF customer i_want_to_stay_at_the_hilton_instead, after i_m_very_sorry_but_there_is_no_3 THEN say i_m_very_sorry_but_there_is_no_4
-    support: 15
-    probability: 0.2903
+      - star-818#2
+  - rule: IF customer i_want_to_stay_at_the_hilton_instead, after alright_the_hilton_hotel_ticks_all THEN say i_m_very_sorry_but_there_is_no_3
+    support: 17
+    probability: 0.3018
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2081
-      is_there_anything_else_that_i_can: 0.205
-      the_room_is_available_would: 0.101
+      ok_i_ve_successfully_completed_this_hotel: 0.2325
+      the_room_is_available_would: 0.2078
+      alright_the_old_town_inn_ticks_all: 0.1984
+    source: compiled
+    evidence:
+      - star-818#3
+  - rule: IF customer i_want_to_stay_at_the_hilton_instead, after i_m_very_sorry_but_there_is_no_3 THEN say i_m_very_sorry_but_there_is_no_4
+    support: 17
+    probability: 0.3451
+    alternatives:
+      is_there_anything_else_that_i_can: 0.178
+      alright_the_old_town_inn_ticks_all: 0.1471
     source: compiled
     evidence:
       - star-843#3
       - star-1859#1
-  - rule: IF customer i_want_to_stay_at_the_hilton_instead, after i_m_very_sorry_but_there_is_no_4 THEN say alright_the_shadyside_inn_ticks_all
-    support: 14
-    probability: 0.2827
+  - rule: IF customer i_want_to_stay_at_the_hilton_instead, after hello_how_can_i_help THEN say may_i_have_your_name_please
+    support: 64
+    probability: 0.3897
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.232
-      is_there_anything_else_that_i_can: 0.1794
-      the_room_is_available_would: 0.1768
+      any_particular_location_you_would_like_to_stay: 0.3369
     source: compiled
     evidence:
-      - star-1794#3
-      - star-3151#1
-      - star-4144#4
-  - rule: IF customer hi_i_would_like_to_book_a_room THEN say may_i_have_your_name_please
-    support: 8
-    probability: 0.6667
+      - star-1096#1
+      - star-3508#1
+  - rule: IF customer i_want_to_stay_at_the_hilton_instead, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 16
+    probability: 0.3591
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.1667
-      i_m_very_sorry_but_there_is_no: 0.1667
+      is_there_anything_else_that_i_can: 0.1819
+      i_m_very_sorry_but_there_is_no: 0.1666
+      alright_the_old_town_inn_ticks_all: 0.1292
     source: compiled
     evidence:
-      - star-413#1
-      - star-989#6
-      - star-1418#2
-  - rule: IF customer hi_i_would_like_to_book_a_room, after do_you_have_any_requests THEN say alright_the_old_town_inn_ticks_all
-    support: 8
-    probability: 0.6033
+      - star-1147#3
+  - rule: IF customer i_want_to_stay_at_the_hilton_instead, after is_there_anything_else_that_i_can THEN say i_m_very_sorry_but_there_is_no_2
+    support: 25
+    probability: 0.3316
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1799
+      goodbye_2: 0.1613
+      alright_the_old_town_inn_ticks_all: 0.1418
+      the_room_is_available_would: 0.1338
     source: compiled
     evidence:
-      - star-989#6
-      - star-1769#3
-  - rule: IF customer hi_i_would_like_to_book_a_room, topic closing THEN say i_m_very_sorry_but_there_is_no
-    support: 5
-    probability: 0.1004
+      - star-1859#3
+      - star-3558#3
+  - rule: IF customer i_want_to_stay_at_the_hilton_instead, after the_old_town_inn_has_an_average_rating THEN say any_particular_location_you_would_like_to_stay
+    support: 2
+    probability: 0.4621
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2877
     source: compiled
     evidence:
-      - star-989#6
-      - star-1539#3
-      - star-1769#3
-  - rule: IF customer no_thanks_bye THEN say goodbye_2
+      - star-4378#5
+  - rule: IF customer i_want_to_stay_at_the_hilton_instead, topic opening THEN say may_i_have_your_name_please
     support: 7
-    probability: 0.5833
+    probability: 0.1724
     alternatives:
-      thank_you_and_goodbye: 0.4167
+      when_are_you_arriving: 0.1436
+      what_hotel_would_you_like_to_stay: 0.1038
     source: compiled
     evidence:
-      - star-597#7
-      - star-840#8
-      - star-961#8
-  - rule: IF customer no_thanks_bye, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
-    support: 58
-    probability: 0.6593
-    alternatives:
-      you_re_welcome_have_a_good_day_goodbye: 0.1017
-    source: compiled
-    evidence:
-      - star-989#8
-  - rule: IF customer no_thanks_bye, after i_m_very_sorry_but_there_is_no_2 THEN say thank_you_and_goodbye
-    support: 18
-    probability: 0.5667
-    alternatives:
-      is_there_anything_else_that_i_can: 0.1629
-      you_re_welcome_have_a_good_day_goodbye: 0.1624
-    source: compiled
-    evidence:
-      - star-1526#6
-  - rule: IF customer no_thanks_bye, topic closing THEN say thank_you_and_goodbye
-    support: 11
-    probability: 0.4605
-    alternatives:
-      is_there_anything_else_that_i_can: 0.1657
-      good_bye: 0.1218
-    source: compiled
-    evidence:
-      - star-989#8
-      - star-1026#6
-      - star-1234#8
-  - rule: IF customer goodbye THEN say thank_you_and_goodbye
-    support: 14
+      - star-663#2
+      - star-791#1
+      - star-843#3
+  - rule: IF customer hi_i_would_like_to_book_a_room THEN say may_i_have_your_name_please
+    support: 10
     probability: 1.0
     source: compiled
     evidence:
-      - star-129#5
-      - star-166#6
-      - star-226#6
-  - rule: IF customer thanks_so_much THEN say is_there_anything_else_that_i_can
-    support: 7
-    probability: 0.4375
+      - star-413#1
+      - star-1308#1
+      - star-1418#2
+  - rule: IF customer hi_i_would_like_to_book_a_room, after ok_i_ve_successfully_completed_this_hotel THEN say i_m_sorry_but_your_booking_request_failed
+    support: 5
+    probability: 0.2956
     alternatives:
-      goodbye_2: 0.3125
-      thank_you_and_goodbye: 0.25
+      thank_you_and_goodbye: 0.2276
+      alright_the_old_town_inn_ticks_all: 0.1106
     source: compiled
     evidence:
-      - star-166#5
-      - star-535#6
-      - star-626#5
-  - rule: IF customer thanks_so_much, after your_request_has_been_submitted_successfully_4 THEN say thank_you_and_goodbye
-    support: 7
-    probability: 0.6566
+      - star-2414#8
+  - rule: IF customer hi_i_would_like_to_book_a_room, topic closing THEN say i_m_very_sorry_but_there_is_no
+    support: 4
+    probability: 0.12
     alternatives:
-      is_there_anything_else_that_i_can: 0.2997
+      alright_the_old_town_inn_ticks_all: 0.1139
+      i_m_very_sorry_but_there_is_no_2: 0.1046
+      i_m_very_sorry_but_there_is_no_3: 0.1002
     source: compiled
     evidence:
-      - star-166#5
-      - star-535#6
-  - rule: IF customer thanks_so_much, after the_hyatt_hotel_has_an_average_rating THEN say goodbye_2
+      - star-1769#3
+      - star-1769#6
+      - star-2414#8
+  - rule: IF customer no_thanks_bye THEN say thank_you_and_goodbye
+    support: 6
+    probability: 0.6
+    alternatives:
+      goodbye_2: 0.4
+    source: compiled
+    evidence:
+      - star-86#7
+      - star-840#8
+      - star-989#8
+  - rule: IF customer no_thanks_bye, after the_shadyside_inn_has_an_average_rating THEN say goodbye_2
+    support: 8
+    probability: 0.7605
+    source: compiled
+    evidence:
+      - star-1375#7
+  - rule: IF customer no_thanks_bye, topic rated THEN say goodbye_2
     support: 9
-    probability: 0.7055
+    probability: 0.6401
     alternatives:
-      is_there_anything_else_that_i_can: 0.2204
+      is_there_anything_else_that_i_can: 0.2931
     source: compiled
     evidence:
-      - star-836#7
-      - star-3386#7
-  - rule: IF customer thanks_so_much, after alright_the_old_town_inn_ticks_all THEN say you_re_welcome_can_i_help
-    support: 2
-    probability: 0.5029
-    alternatives:
-      is_there_anything_else_that_i_can: 0.1897
-    source: compiled
-    evidence:
-      - star-1483#4
-  - rule: IF customer thanks_so_much, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
-    support: 56
-    probability: 0.6601
+      - star-840#8
+      - star-1188#9
+      - star-1375#7
+  - rule: IF customer goodbye THEN say thank_you_and_goodbye
+    support: 14
+    probability: 0.8235
     alternatives:
       is_there_anything_else_that_i_can: 0.1765
     source: compiled
     evidence:
-      - star-2160#7
-      - star-4226#4
-  - rule: IF customer thanks_so_much, after the_shadyside_inn_has_an_average_rating_3 THEN say goodbye_2
-    support: 9
-    probability: 0.6368
+      - star-166#6
+      - star-220#6
+      - star-226#6
+  - rule: IF customer thanks_so_much THEN say goodbye_2
+    support: 5
+    probability: 0.3571
     alternatives:
-      is_there_anything_else_that_i_can: 0.266
-    source: compiled
-    evidence:
-      - star-4300#7
-  - rule: IF customer thanks_so_much, after ok_i_have_found_the_hilton_hotel_located THEN say goodbye_2
-    support: 7
-    probability: 0.5924
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2803
-    source: compiled
-    evidence:
-      - star-4343#7
-  - rule: IF customer thanks_so_much, topic closing THEN say thank_you_and_goodbye
-    support: 12
-    probability: 0.4236
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2182
-      good_bye: 0.1084
+      is_there_anything_else_that_i_can: 0.3571
+      thank_you_and_goodbye: 0.2857
     source: compiled
     evidence:
       - star-166#5
       - star-535#6
-      - star-1483#4
+      - star-836#7
+  - rule: IF customer thanks_so_much, after your_request_has_been_submitted_successfully_4 THEN say thank_you_and_goodbye
+    support: 7
+    probability: 0.7092
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2424
+    source: compiled
+    evidence:
+      - star-166#5
+      - star-535#6
+  - rule: IF customer thanks_so_much, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
+    support: 56
+    probability: 0.7567
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1541
+    source: compiled
+    evidence:
+      - star-2160#7
+      - star-4226#4
+  - rule: IF customer thanks_so_much, after the_shadyside_inn_has_an_average_rating_2 THEN say is_there_anything_else_that_i_can
+    support: 13
+    probability: 0.4227
+    alternatives:
+      goodbye_2: 0.3384
+      that_sounds_fun_enjoy: 0.1804
+    source: compiled
+    evidence:
+      - star-2305#7
+  - rule: IF customer thanks_so_much, after ok_i_have_found_the_hilton_hotel_located_6 THEN say is_there_anything_else_that_i_can
+    support: 6
+    probability: 0.6801
+    source: compiled
+    evidence:
+      - star-2806#3
+  - rule: IF customer thanks_so_much, after the_old_town_inn_has_an_average_rating THEN say is_there_anything_else_that_i_can
+    support: 12
+    probability: 0.6645
+    alternatives:
+      goodbye_2: 0.1529
+    source: compiled
+    evidence:
+      - star-3038#7
+  - rule: IF customer thanks_so_much, after the_hilton_hotel_has_an_average_rating THEN say is_there_anything_else_that_i_can
+    support: 12
+    probability: 0.56
+    alternatives:
+      goodbye_2: 0.3302
+    source: compiled
+    evidence:
+      - star-4496#7
+  - rule: IF customer thanks_so_much, topic closing THEN say thank_you_and_goodbye
+    support: 10
+    probability: 0.4606
+    alternatives:
+      is_there_anything_else_that_i_can: 0.221
+      good_bye: 0.1183
+    source: compiled
+    evidence:
+      - star-166#5
+      - star-535#6
+      - star-2160#7
   - rule: IF customer hi_i_need_to_find_a_moderate_hotel THEN say ok_i_have_found_the_hilton_hotel_located
     support: 4
     probability: 0.3077
     alternatives:
-      any_particular_location_you_would_like_to_stay: 0.2308
+      ok_i_have_found_the_hilton_hotel_located_6: 0.3077
       i_can_narrow_the_search_down_by_name: 0.2308
-      ok_i_have_found_the_hyatt_hotel_located_8: 0.2308
-    source: compiled
-    evidence:
-      - star-1938#1
-      - star-2208#0
-      - star-2558#1
-  - rule: IF customer hi_i_need_to_find_a_moderate_hotel, after hello_how_can_i_help THEN say any_particular_location_you_would_like_to_stay
-    support: 8
-    probability: 0.4295
-    alternatives:
-      ok_i_have_found_the_hilton_hotel_located: 0.3294
+      any_particular_location_you_would_like_to_stay: 0.1538
     source: compiled
     evidence:
       - star-1938#1
       - star-2558#1
-      - star-2732#1
+      - star-2558#3
+  - rule: IF customer hi_i_need_to_find_a_moderate_hotel, after ok_i_have_found_the_shadyside_inn_located_6 THEN say ok_i_have_found_the_hilton_hotel_located_6
+    support: 6
+    probability: 0.7933
+    source: compiled
+    evidence:
+      - star-2806#2
   - rule: IF customer hi_i_need_to_find_a_moderate_hotel, after i_can_narrow_the_search_down_by_name THEN say ok_i_have_found_the_hyatt_hotel_located_8
-    support: 13
-    probability: 0.4706
+    support: 14
+    probability: 0.5262
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located: 0.2538
-      i_can_narrow_the_search_down_by_name: 0.2343
+      ok_i_have_found_the_hilton_hotel_located: 0.2299
+      i_can_narrow_the_search_down_by_name: 0.2123
     source: compiled
     evidence:
       - star-3206#1
       - star-4099#1
+  - rule: IF customer hi_i_need_to_find_a_moderate_hotel, after do_you_have_any_preferences_ratingwise THEN say ok_i_have_found_the_hyatt_hotel_located_5
+    support: 7
+    probability: 0.8047
+    source: compiled
+    evidence:
+      - star-4869#4
   - rule: IF customer i_d_like_to_order_a_medium_rare THEN say your_request_has_been_submitted_successfully_5
     support: 6
     probability: 0.4286
@@ -7327,353 +7516,418 @@ rules:
       - star-205#2
   - rule: IF customer i_d_like_to_order_a_medium_rare, after hello_how_can_i_help THEN say at_what_hotel_are_you_currently_staying
     support: 13
-    probability: 0.4333
+    probability: 0.4296
     alternatives:
-      your_request_has_been_submitted_successfully_2: 0.2128
-      could_i_get_your_name_please: 0.1608
+      your_request_has_been_submitted_successfully_2: 0.2111
+      could_i_get_your_name_please: 0.1597
     source: compiled
     evidence:
       - star-39#1
       - star-539#1
       - star-2807#1
+  - rule: IF customer i_d_like_to_order_a_medium_rare, after ok_i_have_found_the_old_town_inn THEN say would_you_like_to_search_for_any_more
+    support: 2
+    probability: 0.5352
+    alternatives:
+      your_request_has_been_submitted_successfully: 0.1157
+    source: compiled
+    evidence:
+      - star-1150#5
   - rule: IF customer i_d_like_to_order_a_medium_rare, after at_what_time_would THEN say your_request_has_been_submitted_successfully_3
     support: 23
-    probability: 0.7295
+    probability: 0.7292
     alternatives:
       unfortunately_there_are_no_services_available: 0.1137
     source: compiled
     evidence:
       - star-3930#3
   - rule: IF customer i_d_like_to_reserve_a_room THEN say may_i_have_your_name_please
-    support: 9
-    probability: 0.6429
+    support: 10
+    probability: 0.625
     alternatives:
-      when_are_you_arriving: 0.3571
+      when_are_you_arriving: 0.25
+      i_m_very_sorry_but_there_is_no_3: 0.125
     source: compiled
     evidence:
       - star-78#1
       - star-417#1
       - star-459#1
-  - rule: IF customer actually_now_that_i_think_about THEN say i_m_very_sorry_but_there_is_no
-    support: 4
-    probability: 0.3077
+  - rule: IF customer i_d_like_to_reserve_a_room, after at_what_time_would THEN say your_request_has_been_submitted_successfully_4
+    support: 18
+    probability: 0.5604
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.3077
-      alright_the_hyatt_hotel_ticks_all: 0.2308
-      ok_i_have_found_the_hilton_hotel_located_4: 0.1538
+      could_i_get_your_name_please: 0.2286
     source: compiled
     evidence:
-      - star-652#2
+      - star-1777#4
+      - star-3765#3
+  - rule: IF customer i_d_like_to_reserve_a_room, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
+    support: 30
+    probability: 0.7438
+    alternatives:
+      may_i_have_your_name_please: 0.1392
+    source: compiled
+    evidence:
+      - star-2279#1
+  - rule: IF customer i_d_like_to_reserve_a_room, topic closing THEN say i_m_very_sorry_but_there_is_no
+    support: 5
+    probability: 0.1245
+    alternatives:
+      i_m_very_sorry_but_there_is_no_3: 0.1209
+      alright_the_old_town_inn_ticks_all: 0.1192
+      alright_the_shadyside_inn_ticks_all: 0.1159
+    source: compiled
+    evidence:
+      - star-3662#2
+      - star-3982#0
+      - star-4367#1
+  - rule: IF customer i_d_like_to_reserve_a_room, topic door THEN say could_i_get_your_name_please
+    support: 5
+    probability: 0.195
+    alternatives:
+      at_what_time_would: 0.1823
+      right_please_let_us_know_your_request_now: 0.1773
+      at_what_hotel_are_you_currently_staying: 0.1485
+    source: compiled
+    evidence:
+      - star-1777#4
+      - star-1821#1
+      - star-3765#3
+  - rule: IF customer actually_now_that_i_think_about THEN say alright_the_old_town_inn_ticks_all
+    support: 6
+    probability: 0.4286
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.3571
+      the_old_town_inn_has_an_average_rating_3: 0.2143
+    source: compiled
+    evidence:
       - star-739#2
-      - star-787#2
-  - rule: IF customer actually_now_that_i_think_about, after ok_i_have_found_the_hyatt_hotel_located_3 THEN say ok_i_have_found_the_hilton_hotel_located_4
-    support: 4
-    probability: 0.3883
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1475
-      goodbye_2: 0.134
-      the_old_town_inn_has_an_average_rating: 0.1289
-    source: compiled
-    evidence:
-      - star-652#2
-  - rule: IF customer actually_now_that_i_think_about, after do_you_have_any_customer_requests THEN say alright_the_hyatt_hotel_ticks_all
-    support: 8
-    probability: 0.5586
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.3283
-    source: compiled
-    evidence:
-      - star-787#2
+      - star-902#4
+      - star-927#3
   - rule: IF customer actually_now_that_i_think_about, after the_hilton_hotel_has_an_average_rating_5 THEN say the_old_town_inn_has_an_average_rating_3
-    support: 11
-    probability: 0.678
+    support: 10
+    probability: 0.5255
     alternatives:
-      goodbye_2: 0.116
+      i_am_sorry_i_don_t_quite_understand: 0.2133
     source: compiled
     evidence:
       - star-902#4
-  - rule: IF customer actually_now_that_i_think_about, after is_there_anything_else_that_i_can THEN say the_old_town_inn_has_an_average_rating_4
-    support: 74
-    probability: 0.3905
-    alternatives:
-      goodbye_2: 0.216
-      i_m_very_sorry_but_there_is_no: 0.1401
-    source: compiled
-    evidence:
-      - star-950#8
-      - star-1301#2
-  - rule: IF customer actually_now_that_i_think_about, after may_i_have_your_name_please THEN say i_m_very_sorry_but_there_is_no_2
-    support: 41
-    probability: 0.4013
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2704
-      when_are_you_arriving: 0.2125
-    source: compiled
-    evidence:
-      - star-1853#2
-  - rule: IF customer actually_now_that_i_think_about, after alright_the_shadyside_inn_ticks_all THEN say alright_the_old_town_inn_ticks_all
-    support: 20
-    probability: 0.3722
-    alternatives:
-      do_you_have_any_special_requests_2: 0.3198
-      i_m_very_sorry_but_there_is_no: 0.2165
-    source: compiled
-    evidence:
-      - star-2286#3
-      - star-3781#2
-  - rule: IF customer actually_now_that_i_think_about, after the_old_town_inn_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating
-    support: 21
-    probability: 0.7276
-    source: compiled
-    evidence:
-      - star-2305#2
   - rule: IF customer actually_now_that_i_think_about, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
     support: 27
-    probability: 0.4389
+    probability: 0.4093
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1249
-      the_old_town_inn_has_an_average_rating: 0.1177
-      do_you_have_any_special_requests_2: 0.1119
+      alright_the_old_town_inn_ticks_all: 0.188
+      i_m_very_sorry_but_there_is_no: 0.1404
+      do_you_have_any_special_requests_2: 0.1023
     source: compiled
     evidence:
-      - star-2725#2
-  - rule: IF customer actually_now_that_i_think_about, after you_re_welcome_is_there_anything_else THEN say ok_i_have_found_the_shadyside_inn_located_7
-    support: 4
-    probability: 0.4253
+      - star-1289#2
+  - rule: IF customer actually_now_that_i_think_about, after i_m_very_sorry_but_there_is_no_2 THEN say i_m_very_sorry_but_there_is_no
+    support: 18
+    probability: 0.4088
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.195
-      the_old_town_inn_has_an_average_rating: 0.145
+      alright_the_old_town_inn_ticks_all: 0.3029
+      you_re_welcome_can_i_help: 0.1053
+    source: compiled
+    evidence:
+      - star-1853#3
+      - star-1982#3
+  - rule: IF customer actually_now_that_i_think_about, after you_re_welcome_is_there_anything_else THEN say ok_i_have_found_the_shadyside_inn_located_7
+    support: 3
+    probability: 0.287
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.251
+      thank_you_and_goodbye: 0.1202
+      the_old_town_inn_has_an_average_rating: 0.1192
     source: compiled
     evidence:
       - star-3500#6
-  - rule: IF customer actually_now_that_i_think_about, after i_m_very_sorry_but_there_is_no_4 THEN say i_m_very_sorry_but_there_is_no_3
-    support: 12
-    probability: 0.4721
+  - rule: IF customer actually_now_that_i_think_about, after ok_i_have_found_the_hyatt_hotel_located_2 THEN say i_am_sorry_i_don_t_quite_understand
+    support: 2
+    probability: 0.4361
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.318
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1913
+      ok_i_have_found_the_hyatt_hotel_located: 0.1469
+    source: compiled
+    evidence:
+      - star-4141#5
+  - rule: IF customer actually_now_that_i_think_about, after i_m_very_sorry_but_there_is_no_4 THEN say i_m_very_sorry_but_there_is_no_3
+    support: 13
+    probability: 0.3457
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.3263
+      you_re_welcome_can_i_help: 0.1264
+      thank_you_and_goodbye: 0.1257
     source: compiled
     evidence:
       - star-4178#2
+  - rule: IF customer actually_now_that_i_think_about, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
+    support: 54
+    probability: 0.3771
+    alternatives:
+      you_re_welcome_can_i_help: 0.1716
+      alright_the_old_town_inn_ticks_all: 0.1588
+      i_m_very_sorry_but_there_is_no: 0.1186
+    source: compiled
+    evidence:
+      - star-4472#5
   - rule: IF customer actually_now_that_i_think_about, topic rated THEN say the_old_town_inn_has_an_average_rating
     support: 4
-    probability: 0.0515
+    probability: 0.0521
     source: compiled
     evidence:
       - star-739#2
       - star-902#4
-      - star-950#8
+      - star-1301#2
   - rule: IF customer i_want_to_make_a_reservation_at_old THEN say may_i_have_your_name_please
-    support: 8
-    probability: 0.5
+    support: 10
+    probability: 0.5263
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.25
-      i_m_very_sorry_but_there_is_no: 0.125
-      when_are_you_arriving: 0.125
+      alright_the_old_town_inn_ticks_all: 0.2632
+      i_m_very_sorry_but_there_is_no: 0.2105
     source: compiled
     evidence:
+      - star-194#1
       - star-472#1
       - star-641#0
-      - star-1026#0
-  - rule: IF customer what_s_the_rating_for_the_hilton THEN say the_hilton_hotel_has_an_average_rating
+  - rule: IF customer what_s_the_rating_for_the_hilton THEN say the_hilton_hotel_has_an_average_rating_2
     support: 9
-    probability: 0.6923
+    probability: 0.75
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located_5: 0.3077
-    source: compiled
-    evidence:
-      - star-597#6
-      - star-626#1
-      - star-698#6
-  - rule: IF customer what_s_the_rating_for_the_hilton, after there_are_a_lot_of_great_amenities THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 11
-    probability: 0.8494
-    source: compiled
-    evidence:
-      - star-597#6
-  - rule: IF customer what_s_the_rating_for_the_hilton, after what_hotel_would_you_like_to_stay THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 17
-    probability: 0.4321
-    alternatives:
-      the_old_town_inn_is_in_the_moderate: 0.2066
-      ok_i_have_found_the_hyatt_hotel_located: 0.1214
+      ok_i_have_found_the_hilton_hotel_located_5: 0.25
     source: compiled
     evidence:
       - star-626#1
-  - rule: IF customer what_s_the_rating_for_the_hilton, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_4
+      - star-690#4
+      - star-946#2
+  - rule: IF customer what_s_the_rating_for_the_hilton, after ok_i_have_found_the_shadyside_inn_located_6 THEN say ok_i_have_found_the_shadyside_inn_located_4
+    support: 5
+    probability: 0.6024
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1762
+      the_old_town_inn_has_an_average_rating: 0.1252
+    source: compiled
+    evidence:
+      - star-950#2
+  - rule: IF customer what_s_the_rating_for_the_hilton, after is_there_anything_else_that_i_can THEN say the_shadyside_inn_has_an_average_rating_4
     support: 79
-    probability: 0.5282
+    probability: 0.6249
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_4: 0.1778
-      the_old_town_inn_is_in_the_moderate: 0.15
+      ok_i_have_found_the_hyatt_hotel_located_4: 0.1761
     source: compiled
     evidence:
-      - star-1101#2
-      - star-3779#2
+      - star-1141#6
       - star-4476#6
-  - rule: IF customer what_s_the_rating_for_the_hilton, after the_old_town_inn_has_an_average_rating THEN say the_hilton_hotel_has_an_average_rating_3
-    support: 26
-    probability: 0.8516
-    source: compiled
-    evidence:
-      - star-1552#2
-  - rule: IF customer what_s_the_rating_for_the_hilton, after would_you_like_to_search_for_any_more THEN say the_hilton_hotel_has_an_average_rating_5
-    support: 27
-    probability: 0.4387
+  - rule: IF customer what_s_the_rating_for_the_hilton, after i_am_sorry_i_don_t_quite_understand THEN say the_hilton_hotel_has_an_average_rating
+    support: 20
+    probability: 0.6551
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.2519
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.2353
+      ok_i_have_found_the_hyatt_hotel_located: 0.1532
     source: compiled
     evidence:
-      - star-2999#6
-      - star-4318#6
+      - star-1273#6
+  - rule: IF customer what_s_the_rating_for_the_hilton, after the_hyatt_is_available_then_should_i_book THEN say the_hilton_hotel_has_an_average_rating_4
+    support: 9
+    probability: 0.6113
+    source: compiled
+    evidence:
+      - star-2317#6
+  - rule: IF customer what_s_the_rating_for_the_hilton, after the_shadyside_inn_has_an_average_rating_4 THEN say the_hyatt_hotel_has_an_average_rating
+    support: 18
+    probability: 0.8462
+    source: compiled
+    evidence:
+      - star-3386#3
   - rule: IF customer what_s_the_rating_for_the_hilton, after the_hyatt_hotel_has_an_average_rating THEN say the_hilton_hotel_has_an_average_rating_5
     support: 17
-    probability: 0.8114
+    probability: 0.8261
     source: compiled
     evidence:
       - star-3386#4
+  - rule: IF customer what_s_the_rating_for_the_hilton, after the_hyatt_in_the_north_has_an_average THEN say the_hyatt_hotel_in_the_west
+    support: 11
+    probability: 0.8124
+    source: compiled
+    evidence:
+      - star-3522#2
   - rule: IF customer what_s_the_rating_for_the_hilton, topic category THEN say ok_i_have_found_the_hyatt_hotel_located_2
     support: 4
-    probability: 0.2306
+    probability: 0.2153
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located_2: 0.2029
-      ok_i_have_found_the_shadyside_inn_located_2: 0.1733
-      ok_i_have_found_the_shadyside_inn_located_9: 0.1185
+      ok_i_have_found_the_hilton_hotel_located_2: 0.191
+      ok_i_have_found_the_shadyside_inn_located_2: 0.1744
+      ok_i_have_found_the_shadyside_inn_located_9: 0.1204
     source: compiled
     evidence:
-      - star-2999#6
+      - star-690#4
   - rule: IF customer i_just_remembered_my_friend_stayed THEN say the_hyatt_hotel_has_an_average_rating
     support: 12
-    probability: 0.8571
+    probability: 0.6316
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located_4: 0.1429
+      ok_i_have_found_the_hilton_hotel_located_4: 0.2632
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1053
     source: compiled
     evidence:
-      - star-711#6
-      - star-739#6
-      - star-879#6
-  - rule: IF customer i_just_remembered_my_friend_stayed, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_3
-    support: 79
-    probability: 0.8115
+      - star-597#2
+      - star-652#6
+      - star-690#6
+  - rule: IF customer i_just_remembered_my_friend_stayed, after would_you_like_to_search_for_any_more THEN say the_hyatt_hotel_has_an_average_rating_3
+    support: 28
+    probability: 0.4511
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2901
+      ok_i_have_found_the_hyatt_hotel_located_8: 0.2384
     source: compiled
     evidence:
-      - star-711#6
-      - star-879#6
-      - star-1446#6
+      - star-652#6
+      - star-1303#6
+      - star-2889#6
   - rule: IF customer i_just_remembered_my_friend_stayed, after i_can_narrow_the_search_down_by_name THEN say ok_i_have_found_the_hyatt_hotel_located
-    support: 13
-    probability: 0.5509
+    support: 16
+    probability: 0.5511
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.409
+      name_location_cost_rating: 0.2163
+      the_old_town_inn_has_an_average_rating: 0.1763
     source: compiled
     evidence:
       - star-739#6
-  - rule: IF customer i_just_remembered_my_friend_stayed, after alright_the_shadyside_inn_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
-    support: 18
-    probability: 0.4599
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2124
-      ok_i_ve_successfully_completed_this_hotel: 0.1303
+  - rule: IF customer i_just_remembered_my_friend_stayed, after goodbye_2 THEN say the_hilton_hotel_has_an_average_rating_2
+    support: 19
+    probability: 0.9277
     source: compiled
     evidence:
-      - star-1875#4
+      - star-1764#6
   - rule: IF customer i_just_remembered_my_friend_stayed, after hello_how_can_i_help THEN say the_hilton_hotel_has_an_average_rating_5
     support: 33
-    probability: 0.5465
+    probability: 0.6238
     alternatives:
-      the_hyatt_in_the_north_has_an_average: 0.2
+      ok_i_have_found_the_hyatt_hotel_located: 0.1457
     source: compiled
     evidence:
       - star-1994#7
-  - rule: IF customer i_just_remembered_my_friend_stayed, after alright_the_old_town_inn_ticks_all THEN say i_m_very_sorry_but_there_is_no_2
-    support: 10
-    probability: 0.2742
+  - rule: IF customer i_just_remembered_my_friend_stayed, after ok_i_have_found_the_hilton_hotel_located_2 THEN say the_hyatt_hotel_has_an_average_rating_3
+    support: 14
+    probability: 0.4545
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2493
-      the_old_town_inn_has_an_average_rating: 0.1566
-      ok_i_ve_successfully_completed_this_hotel: 0.1125
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.3757
+      ok_i_have_found_the_hyatt_hotel_located: 0.1253
     source: compiled
     evidence:
-      - star-2141#3
-  - rule: IF customer i_just_remembered_my_friend_stayed, after that_sounds_fun_enjoy THEN say the_shadyside_inn_has_an_average_rating_2
-    support: 16
-    probability: 0.9018
+      - star-3406#4
+  - rule: IF customer i_just_remembered_my_friend_stayed, after ok_i_have_found_the_shadyside_inn_located_7 THEN say ok_i_have_found_the_hyatt_hotel_located_6
+    support: 8
+    probability: 0.596
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.3048
     source: compiled
     evidence:
-      - star-2363#6
-      - star-4267#6
+      - star-3621#4
   - rule: IF customer i_just_remembered_my_friend_stayed, after the_hilton_hotel_has_an_average_rating_3 THEN say the_hyatt_hotel_has_an_average_rating_2
     support: 22
-    probability: 0.8837
+    probability: 0.8162
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1397
     source: compiled
     evidence:
       - star-4176#7
-  - rule: IF customer and_the_hilton_in_the_east THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 7
-    probability: 0.5833
+  - rule: IF customer i_just_remembered_my_friend_stayed, topic category THEN say ok_i_have_found_the_hyatt_hotel_located_2
+    support: 6
+    probability: 0.2357
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_5: 0.4167
+      ok_i_have_found_the_hilton_hotel_located_2: 0.19
+      ok_i_have_found_the_shadyside_inn_located_2: 0.1718
+      ok_i_have_found_the_shadyside_inn_located_9: 0.118
+    source: compiled
+    evidence:
+      - star-652#6
+      - star-2999#6
+      - star-3621#4
+  - rule: IF customer and_the_hilton_in_the_east THEN say the_hilton_hotel_has_an_average_rating_2
+    support: 10
+    probability: 0.5
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_5: 0.4
+      the_hyatt_in_the_east_is_rated: 0.1
     source: compiled
     evidence:
       - star-640#2
+      - star-740#3
       - star-740#6
-      - star-760#3
+  - rule: IF customer and_the_hilton_in_the_east, after the_shadyside_inn_has_an_average_rating_4 THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 19
+    probability: 0.7813
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1518
+    source: compiled
+    evidence:
+      - star-740#3
   - rule: IF customer and_the_hilton_in_the_east, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_3
-    support: 77
-    probability: 0.5699
+    support: 80
+    probability: 0.5306
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1694
-      start_and_end_dates: 0.1285
+      ok_i_have_found_the_hyatt_hotel_located_6: 0.2549
+      start_and_end_dates: 0.1071
     source: compiled
     evidence:
       - star-740#6
+      - star-2803#2
       - star-3376#6
-  - rule: IF customer and_the_hilton_in_the_east, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_hilton_hotel_located_4
+  - rule: IF customer and_the_hilton_in_the_east, after the_old_town_inn_has_an_average_rating_5 THEN say the_hilton_hotel_has_an_average_rating_4
     support: 17
-    probability: 0.4499
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.3253
-      yes_2: 0.1692
-    source: compiled
-    evidence:
-      - star-760#3
-  - rule: IF customer and_the_hilton_in_the_east, after the_old_town_inn_has_an_average_rating_5 THEN say the_old_town_inn_has_an_average_rating_4
-    support: 15
-    probability: 0.8699
+    probability: 0.8945
     source: compiled
     evidence:
       - star-897#3
-  - rule: IF customer and_the_hilton_in_the_east, after i_can_narrow_the_search_down_by_name THEN say ok_i_have_found_the_hilton_hotel_located_4
-    support: 15
-    probability: 0.8226
+      - star-4300#4
+  - rule: IF customer and_the_hilton_in_the_east, after ok_i_have_found_the_hilton_hotel_located THEN say ok_i_have_found_the_hilton_hotel_located_3
+    support: 13
+    probability: 0.7837
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1519
+      the_old_town_inn_has_an_average_rating: 0.1587
+    source: compiled
+    evidence:
+      - star-946#3
+  - rule: IF customer and_the_hilton_in_the_east, after i_can_narrow_the_search_down_by_name THEN say ok_i_have_found_the_hilton_hotel_located_4
+    support: 18
+    probability: 0.8425
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1389
     source: compiled
     evidence:
       - star-946#6
       - star-1438#1
-  - rule: IF customer and_the_hilton_in_the_east, after the_old_town_inn_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating_3
-    support: 22
-    probability: 0.7858
+  - rule: IF customer and_the_hilton_in_the_east, after would_you_like_to_search_for_any_more THEN say the_hilton_hotel_has_an_average_rating
+    support: 28
+    probability: 0.4223
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1549
+      ok_i_have_found_the_hyatt_hotel_located: 0.4121
+      yes_2: 0.1238
+    source: compiled
+    evidence:
+      - star-1303#2
+  - rule: IF customer and_the_hilton_in_the_east, after the_old_town_inn_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating_3
+    support: 25
+    probability: 0.7817
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1735
     source: compiled
     evidence:
       - star-1964#4
   - rule: IF customer and_the_hilton_in_the_east, after the_hyatt_hotel_has_an_average_rating_5 THEN say the_hyatt_hotel_has_an_average_rating
-    support: 15
-    probability: 0.8705
+    support: 18
+    probability: 0.8853
     source: compiled
     evidence:
       - star-2363#3
   - rule: IF customer and_the_hilton_in_the_east, after the_hilton_hotel_has_an_average_rating THEN say the_hilton_hotel_has_an_average_rating_5
-    support: 19
-    probability: 0.6808
+    support: 22
+    probability: 0.6267
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_5: 0.2458
+      ok_i_have_found_the_hyatt_hotel_located: 0.3224
     source: compiled
     evidence:
       - star-2565#3
+      - star-3511#2
       - star-4390#3
   - rule: IF customer i_need_to_make_a_service_request THEN say could_i_get_your_name_please
     support: 5
@@ -7684,1128 +7938,1182 @@ rules:
     evidence:
       - star-7#1
       - star-289#1
-      - star-517#2
-  - rule: IF customer i_need_to_make_a_service_request, after do_you_have_any_requests THEN say i_m_very_sorry_but_there_is_no
-    support: 3
-    probability: 0.3797
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.1968
-      could_i_get_your_name_please: 0.1183
-    source: compiled
-    evidence:
-      - star-2231#1
+      - star-535#1
   - rule: IF customer i_need_to_make_a_service_request, after i_am_sorry_i_don_t_quite_understand THEN say right_please_let_us_know_your_request_now
     support: 2
-    probability: 0.6047
+    probability: 0.6362
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1027
     source: compiled
     evidence:
       - star-3921#2
-  - rule: IF customer my_name_is_ben_i_want_to_reserve THEN say may_i_have_your_name_please
-    support: 6
-    probability: 0.4
+  - rule: IF customer my_name_is_ben_i_want_to_reserve THEN say i_m_very_sorry_but_there_is_no_4
+    support: 5
+    probability: 0.3846
     alternatives:
-      i_m_very_sorry_but_there_is_no_4: 0.3333
-      alright_the_hilton_hotel_ticks_all: 0.1333
-      do_you_have_any_requests: 0.1333
+      may_i_have_your_name_please: 0.3077
+      alright_the_hyatt_hotel_ticks_all: 0.1538
+      do_you_have_any_requests: 0.1538
     source: compiled
     evidence:
       - star-461#1
-      - star-818#0
       - star-868#0
-  - rule: IF customer no_that_s_it_thanks THEN say thank_you_and_goodbye
-    support: 8
-    probability: 0.5714
-    alternatives:
-      goodbye_2: 0.4286
+      - star-1800#0
+  - rule: IF customer my_name_is_ben_i_want_to_reserve, after hello_how_can_i_help THEN say may_i_have_your_name_please
+    support: 62
+    probability: 0.7634
     source: compiled
     evidence:
-      - star-640#7
-      - star-690#8
-      - star-772#7
+      - star-461#1
+      - star-2086#1
+      - star-2966#1
+  - rule: IF customer my_name_is_ben_i_want_to_reserve, topic opening THEN say may_i_have_your_name_please
+    support: 6
+    probability: 0.1973
+    alternatives:
+      when_are_you_arriving: 0.1398
+    source: compiled
+    evidence:
+      - star-461#1
+      - star-868#0
+      - star-1800#0
+  - rule: IF customer no_that_s_it_thanks THEN say thank_you_and_goodbye
+    support: 9
+    probability: 0.5
+    alternatives:
+      goodbye_2: 0.3889
+      i_m_very_sorry_but_there_is_no_4: 0.1111
+    source: compiled
+    evidence:
+      - star-399#2
+      - star-413#2
+      - star-417#6
+  - rule: IF customer no_that_s_it_thanks, after do_you_have_any_other_requests THEN say i_m_very_sorry_but_there_is_no_4
+    support: 5
+    probability: 0.5646
+    alternatives:
+      may_i_have_your_name_please: 0.1483
+      thank_you_and_goodbye: 0.1133
+    source: compiled
+    evidence:
+      - star-399#2
+      - star-413#2
+      - star-424#2
   - rule: IF customer no_that_s_it_thanks, after is_there_anything_else_that_i_can THEN say goodbye_2
     support: 41
-    probability: 0.4917
+    probability: 0.5173
     alternatives:
-      thank_you_and_goodbye: 0.4066
+      thank_you_and_goodbye: 0.3738
     source: compiled
     evidence:
+      - star-417#6
       - star-640#7
-      - star-1072#6
-      - star-1126#8
+      - star-961#8
   - rule: IF customer no_that_s_it_thanks, after would_you_like_to_search_for_any_more THEN say goodbye_2
-    support: 19
-    probability: 0.8679
+    support: 20
+    probability: 0.8699
     source: compiled
     evidence:
       - star-690#8
-  - rule: IF customer no_that_s_it_thanks, after do_you_have_any_requests THEN say alright_the_shadyside_inn_ticks_all
-    support: 8
-    probability: 0.5481
-    alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.1627
-      thank_you_and_goodbye: 0.1271
-    source: compiled
-    evidence:
-      - star-4131#3
   - rule: IF customer no_that_s_it_thanks, topic rated THEN say goodbye_2
-    support: 12
-    probability: 0.6431
+    support: 14
+    probability: 0.6419
     alternatives:
-      is_there_anything_else_that_i_can: 0.2931
+      is_there_anything_else_that_i_can: 0.2936
     source: compiled
     evidence:
       - star-640#7
       - star-690#8
-      - star-1126#8
+      - star-961#8
   - rule: IF customer i_see THEN say is_there_anything_else_that_i_can
-    support: 11
-    probability: 0.8462
+    support: 16
+    probability: 0.7619
     alternatives:
-      is_there_anything_else_i_can: 0.1538
+      would_you_like_to_search_for_any_more: 0.1429
     source: compiled
     evidence:
       - star-288#5
       - star-587#2
       - star-818#1
-  - rule: IF customer hi_there_i_am_looking_for_a_hilton THEN say ok_i_have_found_the_hyatt_hotel_located
+  - rule: IF customer i_see, after what_price_range_are_you_looking THEN say ok_i_have_found_the_hilton_hotel_located_2
     support: 2
-    probability: 1.0
+    probability: 0.4291
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2132
     source: compiled
     evidence:
-      - star-897#5
+      - star-3406#3
+  - rule: IF customer hi_there_i_am_looking_for_a_hilton THEN say i_can_narrow_the_search_down_by_name
+    support: 2
+    probability: 0.0325
+    source: compiled
+    evidence:
       - star-950#0
       - star-1188#0
-  - rule: IF customer hi_there_i_am_looking_for_a_hilton, after what_price_range_are_you_looking THEN say do_you_have_any_preferences_ratingwise
-    support: 3
-    probability: 0.6686
+      - star-1316#1
+  - rule: IF customer hi_there_i_am_looking_for_a_hilton, after hello_how_can_i_help THEN say the_hyatt_in_the_north_has_an_average
+    support: 2
+    probability: 0.1566
     alternatives:
-      wait: 0.1589
-      ok_i_have_found_the_hyatt_hotel_located: 0.1085
+      the_old_town_inn_is_in_the_cheap: 0.1398
+      any_particular_location_you_would_like_to_stay: 0.134
+      may_i_have_your_name_please: 0.1248
     source: compiled
     evidence:
-      - star-4267#1
+      - star-1316#1
+      - star-2363#1
+      - star-2553#1
+  - rule: IF customer hi_there_i_am_looking_for_a_hilton, after the_old_town_inn_has_an_average_rating THEN say i_am_sorry_i_don_t_quite_understand
+    support: 2
+    probability: 0.315
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.227
+      any_particular_location_you_would_like_to_stay: 0.2134
+    source: compiled
+    evidence:
+      - star-1456#7
   - rule: IF customer hi_there_i_am_looking_for_a_hilton, after the_shadyside_inn_has_an_average_rating_2 THEN say would_you_like_to_search_for_any_more
     support: 2
-    probability: 0.3349
+    probability: 0.269
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.3109
+      the_old_town_inn_has_an_average_rating: 0.2269
+      i_am_sorry_i_don_t_quite_understand: 0.1833
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1035
     source: compiled
     evidence:
       - star-4278#5
-  - rule: IF customer ah_i_just_remembered_west_is_a_bit THEN say the_hilton_hotel_has_an_average_rating_4
-    support: 7
-    probability: 0.5385
+  - rule: IF customer ah_i_just_remembered_west_is_a_bit THEN say the_hilton_hotel_has_an_average_rating_3
+    support: 3
+    probability: 0.6
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_4: 0.3077
-      i_m_very_sorry_but_there_is_no: 0.1538
+      ok_i_have_found_the_hilton_hotel_located_3: 0.4
     source: compiled
     evidence:
-      - star-855#2
-      - star-1026#5
+      - star-879#3
       - star-1126#2
-  - rule: IF customer ah_i_just_remembered_west_is_a_bit, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating
-    support: 74
-    probability: 0.5906
+      - star-1446#6
+  - rule: IF customer ah_i_just_remembered_west_is_a_bit, after the_old_town_inn_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_3
+    support: 20
+    probability: 0.7886
+    source: compiled
+    evidence:
+      - star-879#3
+  - rule: IF customer ah_i_just_remembered_west_is_a_bit, after ok_i_have_found_the_hilton_hotel_located_6 THEN say ok_i_have_found_the_hilton_hotel_located_3
+    support: 3
+    probability: 0.6377
     alternatives:
-      ok_i_have_found_the_shadyside_inn_located_4: 0.1586
-      i_m_very_sorry_but_there_is_no_4: 0.1138
+      the_old_town_inn_has_an_average_rating: 0.1049
     source: compiled
     evidence:
-      - star-855#2
-      - star-1026#5
-      - star-1375#2
-  - rule: IF customer ah_i_just_remembered_west_is_a_bit, after i_am_sorry_i_don_t_quite_understand_2 THEN say i_m_very_sorry_but_there_is_no
-    support: 5
-    probability: 0.4602
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2619
-    source: compiled
-    evidence:
-      - star-1778#4
-  - rule: IF customer ah_i_just_remembered_west_is_a_bit, after goodbye_2 THEN say the_old_town_inn_has_an_average_rating
-    support: 14
-    probability: 0.8769
-    source: compiled
-    evidence:
-      - star-1874#2
-  - rule: IF customer ah_i_just_remembered_west_is_a_bit, after the_shadyside_inn_has_an_average_rating_4 THEN say the_shadyside_inn_has_an_average_rating_3
-    support: 16
-    probability: 0.7922
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1109
-    source: compiled
-    evidence:
-      - star-3016#2
-  - rule: IF customer ah_i_just_remembered_west_is_a_bit, after the_hyatt_is_available_then_should_i_book THEN say the_hyatt_is_available_then_should_i_book
-    support: 2
-    probability: 0.8162
-    source: compiled
-    evidence:
-      - star-3389#4
-  - rule: IF customer ah_i_just_remembered_west_is_a_bit, topic closing THEN say i_m_very_sorry_but_there_is_no
-    support: 2
-    probability: 0.1333
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.1245
-      i_m_very_sorry_but_there_is_no_4: 0.1205
-      alright_the_hilton_hotel_ticks_all: 0.1185
-    source: compiled
-    evidence:
-      - star-1026#5
-      - star-1778#4
-      - star-3389#4
-  - rule: IF customer ah_i_just_remembered_west_is_a_bit, topic category THEN say ok_i_have_found_the_hilton_hotel_located_2
-    support: 2
-    probability: 0.1715
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1677
-      ok_i_have_found_the_shadyside_inn_located_2: 0.1672
-      ok_i_have_found_the_shadyside_inn_located_9: 0.1162
-    source: compiled
-    evidence:
-      - star-855#2
-      - star-2553#2
+      - star-1471#3
   - rule: IF customer yes THEN say i_m_sorry_but_your_booking_request_failed
-    support: 6
-    probability: 0.5455
+    support: 7
+    probability: 0.4667
     alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.4545
+      ok_i_ve_successfully_completed_this_hotel: 0.4
+      your_request_has_been_submitted_successfully_3: 0.1333
     source: compiled
     evidence:
       - star-127#6
+      - star-160#4
       - star-262#8
-      - star-975#6
-  - rule: IF customer that_s_all_thanks THEN say goodbye_2
-    support: 7
-    probability: 0.5385
+  - rule: IF customer yes, after your_request_has_been_submitted_successfully_5 THEN say your_request_has_been_submitted_successfully_5
+    support: 3
+    probability: 0.6724
     alternatives:
-      thank_you_and_goodbye: 0.4615
+      thank_you_and_goodbye: 0.1366
+    source: compiled
+    evidence:
+      - star-160#4
+  - rule: IF customer yes, after alright_the_shadyside_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 28
+    probability: 0.4483
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.4437
+    source: compiled
+    evidence:
+      - star-975#6
+      - star-4367#3
+  - rule: IF customer that_s_all_thanks THEN say goodbye_2
+    support: 8
+    probability: 0.5714
+    alternatives:
+      thank_you_and_goodbye: 0.4286
     source: compiled
     evidence:
       - star-584#8
-      - star-698#7
       - star-1127#9
+      - star-1134#9
   - rule: IF customer that_s_all_thanks, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
     support: 58
-    probability: 0.7993
+    probability: 0.7946
     source: compiled
     evidence:
       - star-1400#8
       - star-1872#7
-  - rule: IF customer that_s_all_thanks, after your_request_has_been_submitted_successfully_2 THEN say thank_you_and_goodbye
-    support: 11
-    probability: 0.8559
-    source: compiled
-    evidence:
-      - star-2605#5
   - rule: IF customer that_s_all_thanks, topic closing THEN say thank_you_and_goodbye
-    support: 12
+    support: 13
     probability: 0.4937
     alternatives:
-      is_there_anything_else_that_i_can: 0.1756
-      good_bye: 0.1273
+      is_there_anything_else_that_i_can: 0.1758
+      good_bye: 0.1274
     source: compiled
     evidence:
       - star-1134#9
       - star-1400#8
-      - star-1401#6
+      - star-1872#7
   - rule: IF customer what_s_it_s_rating THEN say the_hyatt_hotel_has_an_average_rating_4
-    support: 11
-    probability: 0.8462
+    support: 10
+    probability: 0.8333
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located_4: 0.1538
+      ok_i_have_found_the_hilton_hotel_located_4: 0.1667
     source: compiled
     evidence:
       - star-122#6
       - star-698#1
-      - star-711#0
+      - star-1271#1
   - rule: IF customer what_s_it_s_rating, after i_m_sorry_but_your_booking_request_failed THEN say unfortunately_there_are_no_hotels_that_match
     support: 3
-    probability: 0.6477
+    probability: 0.6521
     alternatives:
-      thank_you_and_goodbye: 0.1034
+      thank_you_and_goodbye: 0.1043
     source: compiled
     evidence:
       - star-122#6
   - rule: IF customer what_s_it_s_rating, after yes_2 THEN say the_hilton_hotel_has_an_average_rating
-    support: 12
-    probability: 0.7835
+    support: 11
+    probability: 0.7764
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1076
     source: compiled
     evidence:
       - star-698#1
       - star-2452#2
-  - rule: IF customer what_s_it_s_rating, after is_there_anything_else_that_i_can THEN say the_old_town_inn_has_an_average_rating_4
-    support: 81
-    probability: 0.8109
-    source: compiled
-    evidence:
-      - star-840#6
-  - rule: IF customer what_s_it_s_rating, after any_particular_location_you_would_like_to_stay THEN say ok_i_have_found_the_hilton_hotel_located
-    support: 3
-    probability: 0.4608
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.3349
-      ok_i_have_found_the_hyatt_hotel_located: 0.1757
-    source: compiled
-    evidence:
-      - star-2074#2
-  - rule: IF customer what_s_it_s_rating, after the_shadyside_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating_4
-    support: 21
-    probability: 0.902
-    source: compiled
-    evidence:
-      - star-2481#3
-  - rule: IF customer what_s_it_s_rating, after the_hyatt_in_the_north_has_an_average THEN say the_old_town_inn_has_an_average_rating_3
+  - rule: IF customer what_s_it_s_rating, after the_old_town_inn_is_in_the_cheap THEN say the_old_town_inn_has_an_average_rating
     support: 13
-    probability: 0.8795
+    probability: 0.9284
+    source: compiled
+    evidence:
+      - star-1456#6
+      - star-2481#1
+  - rule: IF customer what_s_it_s_rating, after the_hyatt_in_the_north_has_an_average THEN say the_old_town_inn_has_an_average_rating_3
+    support: 12
+    probability: 0.8814
     source: compiled
     evidence:
       - star-4176#3
   - rule: IF customer i_want_to_know_the_rating THEN say the_old_town_inn_has_an_average_rating
-    support: 9
-    probability: 0.6923
+    support: 10
+    probability: 0.8333
     alternatives:
-      any_particular_location_you_would_like_to_stay: 0.1538
-      ok_i_have_found_the_hyatt_hotel_located_9: 0.1538
+      any_particular_location_you_would_like_to_stay: 0.1667
     source: compiled
     evidence:
-      - star-739#1
+      - star-1112#0
       - star-1112#3
       - star-1186#2
-  - rule: IF customer i_want_to_know_the_rating, after i_can_narrow_the_search_down_by_name THEN say ok_i_have_found_the_shadyside_inn_located
-    support: 13
-    probability: 0.3754
-    alternatives:
-      name_location_cost_rating: 0.3102
-      the_old_town_inn_has_an_average_rating: 0.1929
-      i_can_narrow_the_search_down_by_name: 0.1072
-    source: compiled
-    evidence:
-      - star-739#1
   - rule: IF customer i_want_to_know_the_rating, after what_price_range_are_you_looking THEN say the_shadyside_inn_has_an_average_rating_2
-    support: 10
-    probability: 0.5697
+    support: 11
+    probability: 0.6783
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.3253
+      ok_i_have_found_the_hyatt_hotel_located: 0.2095
     source: compiled
     evidence:
       - star-1186#2
       - star-1983#2
+  - rule: IF customer i_want_to_know_the_rating, after the_old_town_inn_is_in_the_cheap THEN say the_hilton_hotel_has_an_average_rating
+    support: 14
+    probability: 0.9136
+    source: compiled
+    evidence:
+      - star-1228#1
   - rule: IF customer i_want_to_know_the_rating, after hello_how_can_i_help THEN say any_particular_location_you_would_like_to_stay
     support: 7
-    probability: 0.5325
+    probability: 0.5291
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2116
-      i_can_narrow_the_search_down_by_name: 0.1245
+      the_old_town_inn_has_an_average_rating: 0.2314
+      i_can_narrow_the_search_down_by_name: 0.1241
     source: compiled
     evidence:
       - star-1471#1
       - star-4141#1
       - star-4378#1
   - rule: IF customer i_want_to_know_the_rating, after the_old_town_inn_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_5
-    support: 26
-    probability: 0.7283
+    support: 27
+    probability: 0.7556
     alternatives:
-      any_particular_location_you_would_like_to_stay: 0.2019
+      any_particular_location_you_would_like_to_stay: 0.1907
     source: compiled
     evidence:
       - star-1757#3
-  - rule: IF customer check_whether_there_is_a_shadyside_inn THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 8
-    probability: 0.5714
+  - rule: IF customer i_want_to_know_the_rating, after do_you_have_any_preferences_ratingwise THEN say the_old_town_inn_has_an_average_rating_2
+    support: 10
+    probability: 0.5376
     alternatives:
-      ok_i_have_found_the_shadyside_inn_located_2: 0.2857
-      ok_i_have_found_the_shadyside_inn_located_7: 0.1429
+      ok_i_have_found_the_hyatt_hotel_located: 0.3286
+    source: compiled
+    evidence:
+      - star-1808#1
+  - rule: IF customer check_whether_there_is_a_shadyside_inn THEN say the_hilton_hotel_has_an_average_rating_2
+    support: 7
+    probability: 0.7
+    alternatives:
+      ok_i_have_found_the_shadyside_inn_located_2: 0.3
     source: compiled
     evidence:
       - star-754#2
       - star-1405#2
       - star-1405#3
   - rule: IF customer check_whether_there_is_a_shadyside_inn, after is_there_anything_else_that_i_can THEN say the_old_town_inn_has_an_average_rating_4
-    support: 78
-    probability: 0.7052
+    support: 77
+    probability: 0.7303
     source: compiled
     evidence:
       - star-754#2
   - rule: IF customer check_whether_there_is_a_shadyside_inn, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_shadyside_inn_located_8
     support: 12
-    probability: 0.5235
+    probability: 0.4803
     alternatives:
-      the_hyatt_hotel_has_an_average_rating_5: 0.3551
+      the_hyatt_hotel_has_an_average_rating_5: 0.4171
     source: compiled
     evidence:
       - star-1405#2
       - star-2519#2
       - star-2604#2
   - rule: IF customer check_whether_there_is_a_shadyside_inn, after ok_i_have_found_the_shadyside_inn_located_8 THEN say ok_i_have_found_the_shadyside_inn_located_2
-    support: 5
-    probability: 0.8129
+    support: 4
+    probability: 0.8634
     source: compiled
     evidence:
       - star-1405#3
       - star-4379#3
-  - rule: IF customer check_whether_there_is_a_shadyside_inn, after the_shadyside_inn_has_an_average_rating_5 THEN say the_shadyside_inn_has_an_average_rating_2
-    support: 13
-    probability: 0.6873
-    alternatives:
-      would_you_like_to_search_for_any_more: 0.156
-    source: compiled
-    evidence:
-      - star-1446#2
   - rule: IF customer check_whether_there_is_a_shadyside_inn, after the_hyatt_hotel_has_an_average_rating_5 THEN say the_hyatt_hotel_has_an_average_rating_4
-    support: 16
-    probability: 0.8937
+    support: 15
+    probability: 0.9007
     source: compiled
     evidence:
       - star-2519#3
   - rule: IF customer check_whether_there_is_a_shadyside_inn, after the_shadyside_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating
-    support: 18
-    probability: 0.6574
+    support: 17
+    probability: 0.7254
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1848
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1768
     source: compiled
     evidence:
       - star-2604#3
-  - rule: IF customer check_whether_there_is_a_shadyside_inn, after i_can_narrow_the_search_down_by_name THEN say ok_i_have_found_the_shadyside_inn_located_7
-    support: 13
-    probability: 0.5127
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2564
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.2097
-    source: compiled
-    evidence:
-      - star-4141#2
   - rule: IF customer check_whether_there_is_a_shadyside_inn, topic category THEN say ok_i_have_found_the_shadyside_inn_located_2
-    support: 5
-    probability: 0.1946
+    support: 4
+    probability: 0.2092
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located_2: 0.1666
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1497
-      ok_i_have_found_the_shadyside_inn_located_8: 0.1399
+      ok_i_have_found_the_hilton_hotel_located_2: 0.1819
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1653
+      ok_i_have_found_the_shadyside_inn_located_9: 0.1276
     source: compiled
     evidence:
       - star-1405#2
       - star-1405#3
       - star-3491#3
-  - rule: IF customer search_for_hyatt_hotel_near_the_west_part THEN say the_hilton_hotel_has_an_average_rating
+  - rule: IF customer search_for_hyatt_hotel_near_the_west_part THEN say the_hilton_hotel_has_an_average_rating_3
     support: 5
-    probability: 0.5556
+    probability: 0.625
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_8: 0.4444
+      ok_i_have_found_the_hyatt_hotel_located_8: 0.375
     source: compiled
     evidence:
       - star-699#0
       - star-760#0
-      - star-1174#0
+      - star-1228#0
   - rule: IF customer search_for_hyatt_hotel_near_the_west_part, after hello_how_can_i_help THEN say the_shadyside_inn_has_an_average_rating_2
     support: 26
-    probability: 0.2665
+    probability: 0.3017
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_8: 0.1743
-      the_old_town_inn_is_in_the_cheap: 0.1447
-      what_price_range_are_you_looking: 0.1157
+      the_old_town_inn_is_in_the_cheap: 0.1725
+      ok_i_have_found_the_hyatt_hotel_located_8: 0.1664
     source: compiled
     evidence:
       - star-3396#1
       - star-4040#1
   - rule: IF customer yes_please_book THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 10
-    probability: 0.8333
+    support: 11
+    probability: 0.6875
     alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.1667
+      i_m_sorry_but_your_booking_request_failed: 0.3125
     source: compiled
     evidence:
       - star-364#5
       - star-812#8
       - star-859#2
-  - rule: IF customer my_name_is_ben THEN say at_what_hotel_are_you_currently_staying
-    support: 3
-    probability: 0.3
+  - rule: IF customer my_name_is_ben THEN say when_are_you_arriving
+    support: 4
+    probability: 0.3636
     alternatives:
-      when_are_you_arriving: 0.3
-      alright_the_old_town_inn_ticks_all: 0.2
-      i_m_very_sorry_but_there_is_no_2: 0.2
+      at_what_hotel_are_you_currently_staying: 0.2727
+      alright_the_old_town_inn_ticks_all: 0.1818
+      i_m_very_sorry_but_there_is_no_2: 0.1818
     source: compiled
     evidence:
       - star-86#2
       - star-321#2
       - star-663#1
-  - rule: IF customer my_name_is_ben, after may_i_have_your_name_please THEN say when_are_you_arriving
-    support: 41
-    probability: 0.3463
+  - rule: IF customer my_name_is_ben, after could_i_get_your_name_please THEN say at_what_hotel_are_you_currently_staying
+    support: 13
+    probability: 0.615
     alternatives:
-      i_m_very_sorry_but_there_is_no_2: 0.1793
-      what_hotel_would_you_like_to_stay: 0.1549
-      alright_the_old_town_inn_ticks_all: 0.1326
+      could_you_provide_your_room_number_please: 0.2358
+      your_request_has_been_submitted_successfully_2: 0.1221
+    source: compiled
+    evidence:
+      - star-321#2
+      - star-2014#1
+      - star-2901#6
+  - rule: IF customer my_name_is_ben, topic door THEN say at_what_hotel_are_you_currently_staying
+    support: 5
+    probability: 0.2299
+    alternatives:
+      at_what_time_would: 0.1228
+      right_please_let_us_know_your_request_now: 0.1169
+      your_request_has_been_submitted_successfully: 0.1032
     source: compiled
     evidence:
       - star-86#2
-      - star-663#1
-      - star-716#2
-  - rule: IF customer my_name_is_ben, after when_will_you_be_leaving_again THEN say may_i_have_your_name_please
-    support: 7
-    probability: 0.2466
+      - star-321#2
+      - star-2014#1
+  - rule: IF customer great_i_really_don_t_wont_to_go THEN say is_there_anything_else_that_i_can
+    support: 3
+    probability: 0.4286
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.216
-      alright_the_old_town_inn_ticks_all: 0.2114
-      when_are_you_arriving: 0.2077
+      i_m_sorry_but_your_booking_request_failed: 0.2857
+      thank_you_and_goodbye: 0.2857
     source: compiled
     evidence:
-      - star-729#4
-  - rule: IF customer my_name_is_ben, topic opening THEN say when_are_you_arriving
-    support: 6
-    probability: 0.1698
-    alternatives:
-      may_i_have_your_name_please: 0.1601
-      what_hotel_would_you_like_to_stay: 0.1312
-    source: compiled
-    evidence:
-      - star-663#1
-      - star-729#4
-      - star-2728#1
-  - rule: IF customer great_i_really_don_t_wont_to_go THEN say i_m_sorry_but_your_booking_request_failed
-    support: 4
-    probability: 0.3077
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2308
-      ok_i_ve_successfully_completed_this_hotel: 0.2308
-      thank_you_and_goodbye: 0.2308
-    source: compiled
-    evidence:
-      - star-763#6
-      - star-1147#6
-      - star-1196#6
-  - rule: IF customer great_i_really_don_t_wont_to_go, after i_m_very_sorry_but_there_is_no_3 THEN say is_there_anything_else_that_i_can
-    support: 19
-    probability: 0.377
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand_2: 0.1612
-      i_m_sorry_but_your_booking_request_failed: 0.1502
-      thank_you_and_goodbye: 0.1287
-    source: compiled
-    evidence:
-      - star-763#6
-  - rule: IF customer great_i_really_don_t_wont_to_go, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
-    support: 56
-    probability: 0.4438
-    alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.1658
-      is_there_anything_else_that_i_can: 0.1606
-      i_m_sorry_but_your_booking_request_failed: 0.1185
-    source: compiled
-    evidence:
-      - star-1358#6
-      - star-1477#6
-  - rule: IF customer great_i_really_don_t_wont_to_go, after i_m_very_sorry_but_there_is_no_2 THEN say thank_you_and_goodbye
-    support: 15
-    probability: 0.3555
-    alternatives:
-      is_there_anything_else_that_i_can: 0.3431
-      i_am_sorry_i_don_t_quite_understand_2: 0.1116
-    source: compiled
-    evidence:
+      - star-1108#6
       - star-1378#6
-      - star-2665#6
-      - star-3982#7
+      - star-1451#6
+  - rule: IF customer great_i_really_don_t_wont_to_go, after alright_the_shadyside_inn_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
+    support: 13
+    probability: 0.6886
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.1791
+    source: compiled
+    evidence:
+      - star-1451#6
+  - rule: IF customer great_i_really_don_t_wont_to_go, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
+    support: 55
+    probability: 0.5372
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand_2: 0.139
+      is_there_anything_else_that_i_can: 0.1367
+      i_m_sorry_but_your_booking_request_failed: 0.1078
+    source: compiled
+    evidence:
+      - star-1477#6
+  - rule: IF customer great_i_really_don_t_wont_to_go, after what_hotel_would_you_like_to_stay THEN say i_m_sorry_but_your_booking_request_failed
+    support: 2
+    probability: 0.2335
+    alternatives:
+      when_are_you_arriving: 0.1916
+      alright_the_old_town_inn_ticks_all: 0.1863
+    source: compiled
+    evidence:
+      - star-3854#6
+  - rule: IF customer great_i_really_don_t_wont_to_go, after the_old_town_inn_has_an_average_rating_4 THEN say would_you_like_to_search_for_any_more
+    support: 4
+    probability: 0.4373
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3974
+    source: compiled
+    evidence:
+      - star-4318#5
   - rule: IF customer i_need_to_find_a_hotel_can THEN say ok_i_have_found_the_hyatt_hotel_located_5
     support: 4
-    probability: 0.5
+    probability: 0.25
     alternatives:
-      i_can_narrow_the_search_down_by_name: 0.25
-      what_hotel_would_you_like_to_stay: 0.25
+      i_am_sorry_i_don_t_quite_understand: 0.1875
+      i_can_narrow_the_search_down_by_name: 0.1875
+      do_you_have_any_preferences_ratingwise: 0.125
     source: compiled
     evidence:
       - star-652#0
       - star-690#5
       - star-739#0
+  - rule: IF customer i_need_to_find_a_hotel_can, after ok_i_have_found_the_hyatt_hotel_located_2 THEN say i_am_sorry_i_don_t_quite_understand
+    support: 4
+    probability: 0.5807
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.2403
+    source: compiled
+    evidence:
+      - star-690#5
+  - rule: IF customer i_need_to_find_a_hotel_can, after the_old_town_inn_is_in_the_cheap THEN say i_am_sorry_i_don_t_quite_understand
+    support: 4
+    probability: 0.7717
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1153
+    source: compiled
+    evidence:
+      - star-746#5
   - rule: IF customer i_need_to_find_a_hotel_can, after hello_how_can_i_help THEN say what_hotel_would_you_like_to_stay
     support: 8
-    probability: 0.2481
+    probability: 0.242
     alternatives:
-      i_can_narrow_the_search_down_by_name: 0.1647
-      what_price_range_are_you_looking: 0.1373
-      ok_i_have_found_the_hyatt_hotel_located: 0.1079
+      i_can_narrow_the_search_down_by_name: 0.2363
+      ok_i_have_found_the_hyatt_hotel_located: 0.1036
     source: compiled
     evidence:
       - star-4490#1
+  - rule: IF customer i_need_to_find_a_hotel_can, after what_hotel_would_you_like_to_stay THEN say do_you_have_any_preferences_ratingwise
+    support: 2
+    probability: 0.4602
+    alternatives:
+      what_hotel_would_you_like_to_stay: 0.1478
+      ok_i_have_found_the_hyatt_hotel_located: 0.1211
+    source: compiled
+    evidence:
+      - star-4869#3
   - rule: IF customer i_need_to_find_a_hotel_can, topic opening THEN say what_hotel_would_you_like_to_stay
     support: 3
-    probability: 0.1336
+    probability: 0.1394
     alternatives:
-      when_are_you_arriving: 0.1205
-      may_i_have_your_name_please: 0.1168
+      when_are_you_arriving: 0.126
+      may_i_have_your_name_please: 0.1237
     source: compiled
     evidence:
       - star-1127#0
+      - star-3098#0
       - star-4490#1
-      - star-4869#3
   - rule: IF customer actually_i_need_to_change THEN say i_m_very_sorry_but_there_is_no_2
-    support: 7
-    probability: 0.6364
+    support: 10
+    probability: 0.5263
     alternatives:
-      alright_the_hyatt_hotel_ticks_all: 0.1818
-      may_i_have_your_name_please: 0.1818
+      alright_the_hyatt_hotel_ticks_all: 0.2632
+      may_i_have_your_name_please: 0.1053
+      ok_i_ve_successfully_completed_this_hotel: 0.1053
     source: compiled
     evidence:
-      - star-772#2
+      - star-791#5
+      - star-1093#5
       - star-1147#1
-      - star-1913#5
-  - rule: IF customer actually_i_need_to_change, after do_you_have_any_special_requests THEN say i_m_very_sorry_but_there_is_no_4
-    support: 18
-    probability: 0.7969
+  - rule: IF customer actually_i_need_to_change, after i_m_very_sorry_but_there_is_no_3 THEN say i_m_very_sorry_but_there_is_no_3
+    support: 21
+    probability: 0.5366
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.1687
+      alright_the_old_town_inn_ticks_all: 0.189
+      hello_those_dates_are_available_shall_i_book: 0.1709
     source: compiled
     evidence:
-      - star-772#2
+      - star-791#5
   - rule: IF customer actually_i_need_to_change, after thank_you_and_goodbye THEN say i_m_very_sorry_but_there_is_no_4
-    support: 9
-    probability: 0.6885
+    support: 12
+    probability: 0.6424
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.1331
+      alright_the_old_town_inn_ticks_all: 0.197
     source: compiled
     evidence:
       - star-1913#5
+  - rule: IF customer actually_i_need_to_change, after alright_the_old_town_inn_ticks_all THEN say i_m_very_sorry_but_there_is_no
+    support: 19
+    probability: 0.3402
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.2314
+      alright_the_old_town_inn_ticks_all: 0.1747
+      i_m_sorry_but_your_booking_request_failed: 0.118
+    source: compiled
+    evidence:
+      - star-1982#5
+  - rule: IF customer actually_i_need_to_change, after alright_the_hyatt_hotel_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
+    support: 20
+    probability: 0.3698
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.3323
+      ok_i_ve_successfully_completed_this_hotel: 0.1747
+      i_m_sorry_but_your_booking_request_failed: 0.1055
+    source: compiled
+    evidence:
+      - star-2156#5
+      - star-4363#5
   - rule: IF customer actually_i_need_to_change, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say the_hilton_hotel_has_an_average_rating
     support: 2
-    probability: 0.2612
+    probability: 0.2299
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1861
-      ok_i_have_found_the_hyatt_hotel_located: 0.1834
+      i_m_very_sorry_but_there_is_no: 0.2136
+      ok_i_have_found_the_hyatt_hotel_located: 0.1497
+      alright_the_old_town_inn_ticks_all: 0.1109
     source: compiled
     evidence:
       - star-2565#2
-  - rule: IF customer what_about_the_shadyside_inn_in_the_center THEN say the_hyatt_hotel_has_an_average_rating_2
-    support: 9
-    probability: 0.6429
+  - rule: IF customer actually_i_need_to_change, after alright_the_shadyside_inn_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
+    support: 22
+    probability: 0.3394
     alternatives:
-      ok_i_have_found_the_old_town_inn_3: 0.2143
-      i_m_very_sorry_but_there_is_no_3: 0.1429
+      i_m_very_sorry_but_there_is_no: 0.2775
+      ok_i_ve_successfully_completed_this_hotel: 0.2576
+      i_m_sorry_but_your_booking_request_failed: 0.1128
+    source: compiled
+    evidence:
+      - star-2871#3
+  - rule: IF customer actually_i_need_to_change, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 16
+    probability: 0.2822
+    alternatives:
+      hello_those_dates_are_available_shall_i_book: 0.2329
+      i_m_very_sorry_but_there_is_no: 0.2011
+      alright_the_old_town_inn_ticks_all: 0.1177
+    source: compiled
+    evidence:
+      - star-2978#5
+      - star-3359#3
+  - rule: IF customer what_about_the_shadyside_inn_in_the_center THEN say the_hyatt_hotel_has_an_average_rating_2
+    support: 14
+    probability: 0.7778
+    alternatives:
+      ok_i_have_found_the_old_town_inn_3: 0.2222
     source: compiled
     evidence:
       - star-584#4
-      - star-710#3
-      - star-843#6
-  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after i_m_very_sorry_but_there_is_no_4 THEN say i_m_very_sorry_but_there_is_no_3
-    support: 10
-    probability: 0.3809
-    alternatives:
-      alright_the_hyatt_hotel_ticks_all: 0.2706
-      the_old_town_inn_has_an_average_rating: 0.1243
+      - star-584#6
+      - star-597#3
+  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_4
+    support: 82
+    probability: 0.8056
     source: compiled
     evidence:
-      - star-843#6
-      - star-975#3
-  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after ok_i_have_found_the_old_town_inn_3 THEN say ok_i_have_found_the_shadyside_inn_located_3
-    support: 5
-    probability: 0.7147
+      - star-584#4
+      - star-584#6
+      - star-3890#2
+  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after the_hyatt_hotel_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_4
+    support: 22
+    probability: 0.8357
+    source: compiled
+    evidence:
+      - star-597#3
+  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after the_shadyside_inn_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 23
+    probability: 0.7273
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1527
+      the_hyatt_hotel_in_the_center_of_town: 0.2077
+    source: compiled
+    evidence:
+      - star-698#2
+      - star-4632#2
+  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after ok_i_have_found_the_old_town_inn_3 THEN say ok_i_have_found_the_shadyside_inn_located_3
+    support: 6
+    probability: 0.5861
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.141
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1306
     source: compiled
     evidence:
       - star-950#4
-  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after i_m_very_sorry_but_there_is_no_2 THEN say i_m_very_sorry_but_there_is_no_4
-    support: 15
-    probability: 0.492
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.133
-      the_old_town_inn_has_an_average_rating: 0.1093
-      is_there_anything_else_that_i_can: 0.1039
+  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after the_old_town_inn_has_an_average_rating THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 31
+    probability: 0.8604
     source: compiled
     evidence:
-      - star-975#2
-  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say ok_i_have_found_the_old_town_inn_3
-    support: 9
-    probability: 0.6689
+      - star-1112#4
+  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.7084
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2615
+      the_hyatt_hotel_in_the_center_of_town: 0.1108
+    source: compiled
+    evidence:
+      - star-1451#3
+  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating_5
+    support: 22
+    probability: 0.8775
+    source: compiled
+    evidence:
+      - star-2421#4
+  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say ok_i_have_found_the_old_town_inn_3
+    support: 10
+    probability: 0.6278
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2825
     source: compiled
     evidence:
       - star-2472#4
   - rule: IF customer what_about_the_shadyside_inn_in_the_center, after i_am_sorry_to_inform THEN say the_shadyside_inn_has_an_average_rating_3
-    support: 9
-    probability: 0.4539
+    support: 14
+    probability: 0.4585
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.2257
+      ok_i_have_found_the_hyatt_hotel_located: 0.1965
+      is_there_anything_else_that_i_can: 0.1469
     source: compiled
     evidence:
       - star-2490#6
   - rule: IF customer what_about_the_shadyside_inn_in_the_center, after you_re_welcome_can_i_help THEN say the_shadyside_inn_has_an_average_rating
-    support: 10
-    probability: 0.6434
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2085
+    support: 15
+    probability: 0.7149
     source: compiled
     evidence:
       - star-3511#4
-  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after the_hilton_hotel_has_an_average_rating_4 THEN say the_shadyside_inn_has_an_average_rating_2
+  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after the_shadyside_inn_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_3
     support: 21
-    probability: 0.9313
+    probability: 0.733
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1166
+    source: compiled
+    evidence:
+      - star-3517#2
+  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after the_hilton_hotel_has_an_average_rating_4 THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 26
+    probability: 0.9116
     source: compiled
     evidence:
       - star-4278#4
-  - rule: IF customer what_about_the_shadyside_inn_in_the_center, after the_shadyside_inn_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating_4
-    support: 19
-    probability: 0.9033
-    source: compiled
-    evidence:
-      - star-4632#2
-  - rule: IF customer what_about_the_shadyside_inn_in_the_center, topic closing THEN say i_m_very_sorry_but_there_is_no_3
-    support: 2
-    probability: 0.1271
-    alternatives:
-      alright_the_hyatt_hotel_ticks_all: 0.1265
-      i_m_very_sorry_but_there_is_no_2: 0.1255
-      alright_the_shadyside_inn_ticks_all: 0.1238
-    source: compiled
-    evidence:
-      - star-843#6
-      - star-975#2
-      - star-975#3
   - rule: IF customer no_that_will_be_all THEN say thank_you_and_goodbye
-    support: 10
-    probability: 0.7143
+    support: 9
+    probability: 0.6923
     alternatives:
-      goodbye_2: 0.2857
+      goodbye_2: 0.3077
     source: compiled
     evidence:
       - star-205#4
-      - star-1897#5
-      - star-1934#3
+      - star-897#5
+      - star-1112#5
   - rule: IF customer no_that_will_be_all, after would_you_like_to_search_for_any_more THEN say goodbye_2
     support: 16
-    probability: 0.834
+    probability: 0.7461
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1318
     source: compiled
     evidence:
       - star-2895#4
       - star-4509#8
+  - rule: IF customer no_that_will_be_all, after when_are_you_arriving THEN say alright_the_hilton_hotel_ticks_all
+    support: 20
+    probability: 0.4419
+    alternatives:
+      when_will_you_be_leaving_again: 0.1303
+    source: compiled
+    evidence:
+      - star-3077#3
   - rule: IF customer no_that_will_be_all, topic rated THEN say goodbye_2
     support: 11
-    probability: 0.6318
+    probability: 0.578
     alternatives:
-      is_there_anything_else_that_i_can: 0.3046
+      is_there_anything_else_that_i_can: 0.3014
     source: compiled
     evidence:
+      - star-897#5
+      - star-1112#5
       - star-1938#3
-      - star-2472#8
-      - star-2895#4
   - rule: IF customer okay THEN say is_there_anything_else_that_i_can
-    support: 4
-    probability: 0.5
-    alternatives:
-      thank_you_and_goodbye: 0.5
-    source: compiled
-    evidence:
-      - star-971#8
-      - star-1135#6
-      - star-1167#5
-  - rule: IF customer okay, after i_m_sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
-    support: 31
-    probability: 0.5259
-    alternatives:
-      is_there_anything_else_that_i_can: 0.3359
-    source: compiled
-    evidence:
-      - star-971#8
-      - star-1135#6
-      - star-2040#7
-  - rule: IF customer okay, after i_m_very_sorry_but_there_is_no_2 THEN say thank_you_and_goodbye
-    support: 17
-    probability: 0.3101
-    alternatives:
-      is_there_anything_else_that_i_can: 0.3059
-      i_m_very_sorry_but_there_is_no_2: 0.1419
-      alright_the_hyatt_hotel_ticks_all: 0.1141
-    source: compiled
-    evidence:
-      - star-1167#5
-      - star-1167#6
-      - star-4385#3
-  - rule: IF customer okay, after i_am_sorry_i_don_t_quite_understand_2 THEN say thank_you_and_goodbye
     support: 7
-    probability: 0.4941
+    probability: 0.7778
     alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.2113
-      i_m_very_sorry_but_there_is_no: 0.1133
-      is_there_anything_else_that_i_can: 0.1061
+      thank_you_and_goodbye: 0.2222
     source: compiled
     evidence:
-      - star-2177#7
+      - star-1135#6
+      - star-1757#4
+      - star-1765#4
   - rule: IF customer okay, after alright_the_shadyside_inn_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
     support: 12
-    probability: 0.4933
+    probability: 0.507
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2285
-      i_m_very_sorry_but_there_is_no: 0.1315
+      that_sounds_fun_enjoy: 0.2378
     source: compiled
     evidence:
       - star-2961#7
-  - rule: IF customer okay, topic closing THEN say thank_you_and_goodbye
-    support: 7
-    probability: 0.1616
-    source: compiled
-    evidence:
-      - star-971#8
-      - star-1135#6
-      - star-1167#5
   - rule: IF customer my_partner_doesn_t_like_the_franchise THEN say the_hilton_hotel_has_an_average_rating_4
-    support: 9
-    probability: 0.8182
-    alternatives:
-      ok_i_have_found_the_hilton_hotel_located_2: 0.1818
+    support: 6
+    probability: 1.0
     source: compiled
     evidence:
+      - star-640#4
       - star-711#4
-      - star-754#4
-      - star-760#5
-  - rule: IF customer my_partner_doesn_t_like_the_franchise, after the_old_town_inn_has_an_average_rating_2 THEN say the_hyatt_hotel_has_an_average_rating_2
-    support: 23
-    probability: 0.9167
+      - star-879#4
+  - rule: IF customer my_partner_doesn_t_like_the_franchise, after the_hilton_hotel_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 16
+    probability: 0.8449
     source: compiled
     evidence:
-      - star-754#4
-      - star-2305#4
-  - rule: IF customer my_partner_doesn_t_like_the_franchise, after the_hilton_hotel_has_an_average_rating_4 THEN say the_hyatt_hotel_has_an_average_rating_5
-    support: 21
-    probability: 0.9369
-    source: compiled
-    evidence:
-      - star-840#4
+      - star-640#4
   - rule: IF customer my_partner_doesn_t_like_the_franchise, after the_old_town_inn_has_an_average_rating_3 THEN say the_hilton_hotel_has_an_average_rating_5
-    support: 19
-    probability: 0.8775
+    support: 16
+    probability: 0.8374
     source: compiled
     evidence:
       - star-879#4
   - rule: IF customer my_partner_doesn_t_like_the_franchise, after ok_i_have_found_the_hyatt_hotel_located_2 THEN say ok_i_have_found_the_shadyside_inn_located_2
-    support: 3
-    probability: 0.5762
+    support: 2
+    probability: 0.4458
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.194
+      ok_i_have_found_the_hyatt_hotel_located: 0.2724
     source: compiled
     evidence:
       - star-1271#4
-  - rule: IF customer my_partner_doesn_t_like_the_franchise, after the_hilton_hotel_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_4
+  - rule: IF customer my_partner_doesn_t_like_the_franchise, after the_old_town_inn_has_an_average_rating_2 THEN say the_hyatt_hotel_has_an_average_rating_2
     support: 21
-    probability: 0.7471
-    alternatives:
-      the_hyatt_has_a_rating: 0.1608
+    probability: 0.8777
     source: compiled
     evidence:
-      - star-1303#4
-  - rule: IF customer my_partner_doesn_t_like_the_franchise, after ok_i_have_found_the_shadyside_inn_located_2 THEN say ok_i_have_found_the_hilton_hotel_located_2
+      - star-2305#4
+  - rule: IF customer my_partner_doesn_t_like_the_franchise, after ok_i_have_found_the_shadyside_inn_located_4 THEN say ok_i_have_found_the_hilton_hotel_located_5
     support: 3
-    probability: 0.5258
+    probability: 0.4128
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.3445
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2852
+      the_old_town_inn_has_an_average_rating: 0.1397
     source: compiled
     evidence:
-      - star-1405#4
-  - rule: IF customer my_partner_doesn_t_like_the_franchise, after the_hilton_hotel_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating_5
-    support: 18
-    probability: 0.8658
-    source: compiled
-    evidence:
-      - star-4314#4
+      - star-3192#5
   - rule: IF customer my_partner_doesn_t_like_the_franchise, after ok_i_have_found_the_hyatt_hotel_located_7 THEN say the_old_town_inn_has_an_average_rating_3
-    support: 9
-    probability: 0.3756
+    support: 6
+    probability: 0.3545
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.3011
-      ok_i_have_found_the_hyatt_hotel_located: 0.2311
+      ok_i_have_found_the_hyatt_hotel_located: 0.3107
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2108
     source: compiled
     evidence:
       - star-4490#4
-  - rule: IF customer my_partner_doesn_t_like_the_franchise, topic category THEN say ok_i_have_found_the_hilton_hotel_located_2
-    support: 3
-    probability: 0.207
+  - rule: IF customer my_partner_doesn_t_like_the_franchise, topic category THEN say ok_i_have_found_the_shadyside_inn_located_2
+    support: 2
+    probability: 0.1976
     alternatives:
-      ok_i_have_found_the_shadyside_inn_located_2: 0.1923
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1796
-      ok_i_have_found_the_shadyside_inn_located_9: 0.1263
+      ok_i_have_found_the_hilton_hotel_located_2: 0.1925
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1867
+      ok_i_have_found_the_shadyside_inn_located_9: 0.1273
     source: compiled
     evidence:
       - star-1271#4
-      - star-1405#4
   - rule: IF customer i_need_more_towels_please THEN say your_request_has_been_submitted_successfully_4
-    support: 3
-    probability: 0.4286
+    support: 5
+    probability: 0.5
     alternatives:
-      at_what_hotel_are_you_currently_staying: 0.2857
-      at_what_time_would: 0.2857
+      at_what_hotel_are_you_currently_staying: 0.3
+      at_what_time_would: 0.2
     source: compiled
     evidence:
       - star-35#4
       - star-289#5
       - star-289#6
   - rule: IF customer i_need_more_towels_please, after right_please_let_us_know_your_request_now THEN say your_request_has_been_submitted_successfully
-    support: 9
-    probability: 0.4767
+    support: 11
+    probability: 0.5482
     alternatives:
-      at_what_time_would: 0.1843
-      i_am_sorry_to_inform: 0.1487
+      at_what_time_would: 0.1356
+      i_am_sorry_to_inform: 0.1283
     source: compiled
     evidence:
       - star-35#4
       - star-289#5
       - star-2247#4
+  - rule: IF customer i_need_more_towels_please, after ok_i_have_found_the_hyatt_hotel_located THEN say ok_i_have_found_the_hilton_hotel_located_3
+    support: 5
+    probability: 0.3635
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2654
+    source: compiled
+    evidence:
+      - star-746#1
+  - rule: IF customer i_need_more_towels_please, after at_what_time_would THEN say your_request_has_been_submitted_successfully_2
+    support: 21
+    probability: 0.7912
+    alternatives:
+      at_what_time_would: 0.1251
+    source: compiled
+    evidence:
+      - star-1828#1
+      - star-2014#5
+      - star-3634#2
   - rule: IF customer i_need_more_towels_please, after could_you_provide_your_room_number_please THEN say at_what_time_would
     support: 5
-    probability: 0.5578
+    probability: 0.4756
     alternatives:
-      your_request_has_been_submitted_successfully: 0.2173
-      at_what_hotel_are_you_currently_staying: 0.1019
+      your_request_has_been_submitted_successfully: 0.2955
+      at_what_hotel_are_you_currently_staying: 0.1248
     source: compiled
     evidence:
       - star-1914#2
   - rule: IF customer i_need_more_towels_please, after hello_how_can_i_help THEN say at_what_hotel_are_you_currently_staying
-    support: 13
-    probability: 0.354
+    support: 14
+    probability: 0.4047
     alternatives:
-      may_i_have_your_name_please: 0.1707
-      what_hotel_would_you_like_to_stay: 0.1283
+      may_i_have_your_name_please: 0.1364
+      your_request_has_been_submitted_successfully: 0.1307
+      what_hotel_would_you_like_to_stay: 0.1193
     source: compiled
     evidence:
       - star-2635#1
       - star-4167#1
   - rule: IF customer rating_of_hilton_hotel_in_the_center_part THEN say the_hilton_hotel_has_an_average_rating_3
     support: 8
-    probability: 0.6667
+    probability: 0.5714
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.3333
+      ok_i_have_found_the_hyatt_hotel_located: 0.2857
+      there_are_a_lot_of_great_amenities: 0.1429
     source: compiled
     evidence:
-      - star-584#6
+      - star-584#2
       - star-640#5
       - star-889#4
-  - rule: IF customer rating_of_hilton_hotel_in_the_center_part, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_4
-    support: 78
-    probability: 0.7062
+  - rule: IF customer rating_of_hilton_hotel_in_the_center_part, after the_hyatt_hotel_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_4
+    support: 16
+    probability: 0.7894
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1535
+      ok_i_have_found_the_hyatt_hotel_located: 0.1078
     source: compiled
     evidence:
-      - star-584#6
+      - star-584#2
   - rule: IF customer rating_of_hilton_hotel_in_the_center_part, after the_hyatt_hotel_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating_2
     support: 10
-    probability: 0.4053
+    probability: 0.3987
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.3304
-      i_am_sorry_i_don_t_quite_understand: 0.1543
+      ok_i_have_found_the_hyatt_hotel_located: 0.3235
+      i_am_sorry_i_don_t_quite_understand: 0.1511
     source: compiled
     evidence:
       - star-889#4
   - rule: IF customer rating_of_hilton_hotel_in_the_center_part, after the_hilton_hotel_has_an_average_rating_3 THEN say the_hilton_hotel_has_an_average_rating
     support: 18
-    probability: 0.7837
+    probability: 0.7736
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1582
+      ok_i_have_found_the_hyatt_hotel_located: 0.1559
     source: compiled
     evidence:
       - star-1228#3
   - rule: IF customer rating_of_hilton_hotel_in_the_center_part, after ok_i_have_found_the_shadyside_inn_located_3 THEN say ok_i_have_found_the_hyatt_hotel_located_4
     support: 7
-    probability: 0.8083
+    probability: 0.7837
     source: compiled
     evidence:
       - star-1330#4
   - rule: IF customer rating_of_hilton_hotel_in_the_center_part, after i_can_narrow_the_search_down_by_name THEN say ok_i_have_found_the_hyatt_hotel_located
     support: 15
-    probability: 0.6951
+    probability: 0.6882
     alternatives:
-      the_hilton_hotel_has_an_average_rating_3: 0.2811
+      the_hilton_hotel_has_an_average_rating_3: 0.2789
     source: compiled
     evidence:
       - star-3158#1
       - star-4595#1
   - rule: IF customer rating_of_hilton_hotel_in_the_center_part, after ok_i_have_found_the_hyatt_hotel_located_2 THEN say ok_i_have_found_the_hyatt_hotel_located
     support: 7
-    probability: 0.54
+    probability: 0.5302
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.3143
+      i_am_sorry_i_don_t_quite_understand: 0.3074
     source: compiled
     evidence:
       - star-3756#3
   - rule: IF customer rating_of_hilton_hotel_in_the_center_part, after any_particular_location_you_would_like_to_stay THEN say ok_i_have_found_the_hyatt_hotel_located_4
     support: 8
-    probability: 0.5715
+    probability: 0.435
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.3617
+      the_old_town_inn_has_an_average_rating: 0.259
+      the_hotel_is_south: 0.2541
     source: compiled
     evidence:
       - star-3756#7
+  - rule: IF customer rating_of_hilton_hotel_in_the_center_part, after the_hyatt_hotel_has_an_average_rating_4 THEN say there_are_a_lot_of_great_amenities
+    support: 2
+    probability: 0.6381
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1599
+    source: compiled
+    evidence:
+      - star-4430#3
+  - rule: IF customer rating_of_hilton_hotel_in_the_center_part, after there_are_a_lot_of_great_amenities THEN say there_are_a_lot_of_great_amenities
+    support: 2
+    probability: 0.834
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1402
+    source: compiled
+    evidence:
+      - star-4430#4
   - rule: IF customer i_need_to_make_a_reservation THEN say may_i_have_your_name_please
-    support: 8
+    support: 10
     probability: 1.0
     source: compiled
     evidence:
       - star-86#1
       - star-122#0
       - star-190#1
-  - rule: IF customer i_need_to_make_a_reservation, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 15
-    probability: 0.4312
+  - rule: IF customer i_need_to_make_a_reservation, after ok_i_have_found_the_hyatt_hotel_located_2 THEN say goodbye_2
+    support: 2
+    probability: 0.3301
     alternatives:
-      thank_you_and_goodbye: 0.1964
+      may_i_have_your_name_please: 0.1995
     source: compiled
     evidence:
-      - star-1118#5
+      - star-652#7
+  - rule: IF customer i_need_to_make_a_reservation, after alright_the_old_town_inn_ticks_all THEN say i_m_very_sorry_but_there_is_no
+    support: 10
+    probability: 0.3328
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.1484
+    source: compiled
+    evidence:
+      - star-2312#5
   - rule: IF customer i_need_to_make_a_reservation, topic closing THEN say i_m_very_sorry_but_there_is_no
-    support: 3
-    probability: 0.1088
+    support: 4
+    probability: 0.1288
     alternatives:
-      i_m_very_sorry_but_there_is_no_2: 0.1048
-      alright_the_hyatt_hotel_ticks_all: 0.1017
-      alright_the_old_town_inn_ticks_all: 0.1004
+      alright_the_old_town_inn_ticks_all: 0.1203
+      i_m_very_sorry_but_there_is_no_2: 0.1157
+      alright_the_shadyside_inn_ticks_all: 0.1117
     source: compiled
     evidence:
-      - star-1118#5
-      - star-1859#5
-      - star-4153#7
-  - rule: IF customer may_3rd_to_16th THEN say may_i_have_your_name_please
-    support: 4
-    probability: 0.4
+      - star-2312#5
+  - rule: IF customer may_3rd_to_16th THEN say alright_the_hyatt_hotel_ticks_all
+    support: 5
+    probability: 0.4545
     alternatives:
-      alright_the_hyatt_hotel_ticks_all: 0.3
-      i_m_very_sorry_but_there_is_no: 0.3
+      i_m_very_sorry_but_there_is_no: 0.2727
+      may_i_have_your_name_please: 0.2727
     source: compiled
     evidence:
       - star-86#3
       - star-220#4
       - star-364#3
-  - rule: IF customer may_3rd_to_16th, after may_i_have_your_name_please THEN say i_m_very_sorry_but_there_is_no
-    support: 40
-    probability: 0.2853
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2195
-      when_are_you_arriving: 0.1725
-      any_special_requests: 0.1275
-    source: compiled
-    evidence:
-      - star-1400#1
-  - rule: IF customer what_about_in_the_north_i_hear THEN say the_hyatt_hotel_has_an_average_rating_3
-    support: 5
-    probability: 0.5
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_3: 0.3
-      ok_i_have_found_the_old_town_inn: 0.2
-    source: compiled
-    evidence:
-      - star-1186#4
-      - star-1863#3
-      - star-1994#4
-  - rule: IF customer what_about_in_the_north_i_hear, after the_shadyside_inn_has_an_average_rating_5 THEN say the_shadyside_inn_has_an_average_rating_3
+  - rule: IF customer may_3rd_to_16th, after what_hotel_would_you_like_to_stay THEN say alright_the_old_town_inn_ticks_all
     support: 10
-    probability: 0.6221
+    probability: 0.2837
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1396
-      goodbye_2: 0.1123
+      when_are_you_arriving: 0.2827
+      i_m_very_sorry_but_there_is_no: 0.1497
+      may_i_have_your_name_please: 0.1407
     source: compiled
     evidence:
+      - star-220#4
+      - star-1163#2
+      - star-1875#1
+  - rule: IF customer what_about_in_the_north_i_hear THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 9
+    probability: 0.6
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_3: 0.2667
+      ok_i_have_found_the_old_town_inn: 0.1333
+    source: compiled
+    evidence:
+      - star-902#3
+      - star-998#2
       - star-1186#4
+  - rule: IF customer what_about_in_the_north_i_hear, after the_hilton_hotel_has_an_average_rating_3 THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 19
+    probability: 0.5646
+    alternatives:
+      the_hyatt_hotel_in_the_center_of_town: 0.2665
+    source: compiled
+    evidence:
+      - star-902#3
+  - rule: IF customer what_about_in_the_north_i_hear, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_hyatt_hotel_has_an_average_rating_4
+    support: 16
+    probability: 0.8216
+    alternatives:
+      goodbye_2: 0.1062
+    source: compiled
+    evidence:
+      - star-998#2
+      - star-3189#3
   - rule: IF customer what_about_in_the_north_i_hear, after the_old_town_inn_has_an_average_rating_3 THEN say the_old_town_inn_has_an_average_rating
-    support: 15
-    probability: 0.7111
+    support: 19
+    probability: 0.7971
     source: compiled
     evidence:
       - star-1863#3
   - rule: IF customer what_about_in_the_north_i_hear, after ok_i_have_found_the_hilton_hotel_located_3 THEN say ok_i_have_found_the_hyatt_hotel_located_3
-    support: 8
-    probability: 0.6508
+    support: 9
+    probability: 0.6979
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.2765
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2324
     source: compiled
     evidence:
       - star-2277#3
       - star-4026#3
-  - rule: IF customer what_about_in_the_north_i_hear, after alright_the_old_town_inn_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
-    support: 14
-    probability: 0.6127
+  - rule: IF customer what_about_in_the_north_i_hear, after the_old_town_inn_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_2
+    support: 26
+    probability: 0.8169
     source: compiled
     evidence:
-      - star-2874#8
-  - rule: IF customer what_about_in_the_north_i_hear, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_hyatt_hotel_has_an_average_rating_4
-    support: 13
-    probability: 0.7057
+      - star-2305#3
+  - rule: IF customer what_about_in_the_north_i_hear, after ok_i_have_found_the_hyatt_hotel_located_7 THEN say ok_i_have_found_the_hyatt_hotel_located_3
+    support: 7
+    probability: 0.56
     alternatives:
-      goodbye_2: 0.1703
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1819
+      the_old_town_inn_has_an_average_rating: 0.172
     source: compiled
     evidence:
-      - star-3189#3
-  - rule: IF customer what_is_the_rating_for_hyatt_hotel_near THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 6
-    probability: 0.6667
+      - star-4040#3
+  - rule: IF customer what_is_the_rating_for_hyatt_hotel_near THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 7
+    probability: 0.7
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located_2: 0.3333
+      ok_i_have_found_the_shadyside_inn_located_2: 0.3
     source: compiled
     evidence:
       - star-840#0
       - star-889#0
-      - star-1112#0
+      - star-1301#4
+  - rule: IF customer what_is_the_rating_for_hyatt_hotel_near, after the_old_town_inn_has_an_average_rating_5 THEN say the_hilton_hotel_has_an_average_rating_2
+    support: 15
+    probability: 0.715
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2099
+    source: compiled
+    evidence:
+      - star-1301#4
   - rule: IF customer what_is_the_rating_for_hyatt_hotel_near, after the_hilton_hotel_has_an_average_rating_5 THEN say the_old_town_inn_has_an_average_rating
-    support: 13
-    probability: 0.8405
+    support: 14
+    probability: 0.8581
     source: compiled
     evidence:
       - star-1552#1
-  - rule: IF customer what_is_the_rating_for_hyatt_hotel_near, after ok_i_have_found_the_shadyside_inn_located_7 THEN say ok_i_have_found_the_hilton_hotel_located_2
-    support: 4
-    probability: 0.817
-    source: compiled
-    evidence:
-      - star-4141#3
   - rule: IF customer what_is_the_rating_for_hyatt_hotel_near, after ok_i_have_found_the_hilton_hotel_located_2 THEN say ok_i_have_found_the_hyatt_hotel_located_2
     support: 5
-    probability: 0.7082
+    probability: 0.6873
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2122
+      the_old_town_inn_has_an_average_rating: 0.2359
     source: compiled
     evidence:
       - star-4141#4
-  - rule: IF customer what_is_the_rating_for_hyatt_hotel_near, topic category THEN say ok_i_have_found_the_hilton_hotel_located_2
+  - rule: IF customer what_is_the_rating_for_hyatt_hotel_near, topic category THEN say ok_i_have_found_the_hyatt_hotel_located_2
     support: 4
-    probability: 0.2149
+    probability: 0.2057
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.2077
-      ok_i_have_found_the_shadyside_inn_located_2: 0.1962
-      ok_i_have_found_the_shadyside_inn_located_9: 0.1261
+      ok_i_have_found_the_shadyside_inn_located_2: 0.205
+      ok_i_have_found_the_hilton_hotel_located_2: 0.2
+      ok_i_have_found_the_shadyside_inn_located_9: 0.1272
     source: compiled
     evidence:
       - star-3484#0
-      - star-4141#3
+      - star-3491#2
       - star-4141#4
   - rule: IF customer ok_can_we_try_old_town_inn_instead THEN say alright_the_old_town_inn_ticks_all
     support: 7
-    probability: 0.5385
+    probability: 0.6364
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.4615
+      i_m_very_sorry_but_there_is_no: 0.3636
     source: compiled
     evidence:
       - star-663#3
       - star-946#4
-      - star-1800#2
+      - star-1277#7
   - rule: IF customer ok_can_we_try_old_town_inn_instead, after ok_i_have_found_the_hilton_hotel_located_3 THEN say ok_i_have_found_the_shadyside_inn_located_5
     support: 7
-    probability: 0.6744
+    probability: 0.6547
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.1267
-      i_m_very_sorry_but_there_is_no: 0.1093
+      alright_the_old_town_inn_ticks_all: 0.1224
     source: compiled
     evidence:
       - star-946#4
-  - rule: IF customer ok_can_we_try_old_town_inn_instead, after i_m_sorry_but_your_booking_request_failed THEN say alright_the_hilton_hotel_ticks_all
-    support: 14
-    probability: 0.4354
+  - rule: IF customer ok_can_we_try_old_town_inn_instead, after yes_2 THEN say alright_the_hyatt_hotel_ticks_all
+    support: 7
+    probability: 0.3628
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.4145
+      i_m_very_sorry_but_there_is_no: 0.2835
+      ok_i_ve_successfully_completed_this_hotel: 0.1399
     source: compiled
     evidence:
-      - star-1800#2
+      - star-1533#5
   - rule: IF customer ok_can_we_try_old_town_inn_instead, after i_m_very_sorry_but_there_is_no_2 THEN say i_m_very_sorry_but_there_is_no
-    support: 17
-    probability: 0.6349
+    support: 15
+    probability: 0.506
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2658
+      alright_the_old_town_inn_ticks_all: 0.2637
+      the_hyatt_is_available_then_should_i_book: 0.119
     source: compiled
     evidence:
       - star-2742#4
@@ -8813,637 +9121,681 @@ rules:
       - star-4809#2
   - rule: IF customer ok_can_we_try_old_town_inn_instead, after i_m_very_sorry_but_there_is_no THEN say alright_the_hilton_hotel_ticks_all
     support: 22
-    probability: 0.5994
+    probability: 0.5786
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.3132
+      i_m_very_sorry_but_there_is_no: 0.2061
+      the_hyatt_is_available_then_should_i_book: 0.1126
     source: compiled
     evidence:
       - star-4809#3
   - rule: IF customer ok_great_thanks THEN say is_there_anything_else_that_i_can
-    support: 7
-    probability: 0.6364
+    support: 8
+    probability: 0.6667
     alternatives:
-      thank_you_and_goodbye: 0.1818
-      would_you_like_to_search_for_any_more: 0.1818
+      thank_you_and_goodbye: 0.1667
+      would_you_like_to_search_for_any_more: 0.1667
     source: compiled
     evidence:
       - star-127#7
       - star-584#7
-      - star-2129#4
+      - star-1757#1
   - rule: IF customer ok_great_thanks, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
     support: 54
-    probability: 0.6083
+    probability: 0.5309
     alternatives:
-      is_there_anything_else_that_i_can: 0.2935
+      is_there_anything_else_that_i_can: 0.2747
+      you_re_welcome_is_there_anything_else: 0.1153
     source: compiled
     evidence:
       - star-127#7
       - star-3378#7
   - rule: IF customer ok_great_thanks, after ok_i_have_found_the_old_town_inn_2 THEN say would_you_like_to_search_for_any_more
     support: 3
-    probability: 0.5058
+    probability: 0.4789
     alternatives:
-      is_there_anything_else_that_i_can: 0.3979
+      is_there_anything_else_that_i_can: 0.4223
     source: compiled
     evidence:
       - star-2999#1
+  - rule: IF customer ok_great_thanks, after ok_i_have_found_the_hyatt_hotel_located_3 THEN say you_re_welcome_is_there_anything_else
+    support: 2
+    probability: 0.5557
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2627
+    source: compiled
+    evidence:
+      - star-3500#5
   - rule: IF customer ok_great_thanks, after would_you_like_to_search_for_any_more THEN say goodbye_2
     support: 14
-    probability: 0.5077
+    probability: 0.5028
     alternatives:
-      would_you_like_to_search_for_any_more: 0.1232
-      the_old_town_inn_has_an_average_rating: 0.1037
+      would_you_like_to_search_for_any_more: 0.1218
+      the_old_town_inn_has_an_average_rating: 0.1025
     source: compiled
     evidence:
       - star-3924#3
   - rule: IF customer ok_great_thanks, after ok_i_have_found_the_shadyside_inn_located_6 THEN say would_you_like_to_search_for_any_more
     support: 3
-    probability: 0.6973
+    probability: 0.6795
     alternatives:
-      is_there_anything_else_that_i_can: 0.1009
+      is_there_anything_else_that_i_can: 0.1112
     source: compiled
     evidence:
       - star-4166#1
   - rule: IF customer great_thanks_for_all_your_help THEN say goodbye_2
     support: 5
-    probability: 0.5556
+    probability: 0.4167
     alternatives:
-      is_there_anything_else_that_i_can: 0.4444
+      is_there_anything_else_that_i_can: 0.4167
+      thank_you_and_goodbye: 0.1667
     source: compiled
     evidence:
       - star-927#7
       - star-927#8
       - star-1271#7
-  - rule: IF customer great_thanks_for_all_your_help, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say is_there_anything_else_that_i_can
+  - rule: IF customer great_thanks_for_all_your_help, after is_there_anything_else_i_can THEN say thank_you_and_goodbye
     support: 5
-    probability: 0.3138
+    probability: 0.56
+    source: compiled
+    evidence:
+      - star-927#8
+  - rule: IF customer great_thanks_for_all_your_help, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say is_there_anything_else_that_i_can
+    support: 6
+    probability: 0.3466
     alternatives:
-      would_you_like_to_search_for_any_more: 0.2945
-      goodbye_2: 0.2622
+      would_you_like_to_search_for_any_more: 0.2801
+      goodbye_2: 0.2443
     source: compiled
     evidence:
       - star-1330#7
       - star-3756#8
-  - rule: IF customer great_thanks_for_all_your_help, after the_shadyside_inn_has_an_average_rating_2 THEN say is_there_anything_else_that_i_can
-    support: 12
-    probability: 0.4299
+  - rule: IF customer great_thanks_for_all_your_help, after the_old_town_inn_has_an_average_rating_5 THEN say is_there_anything_else_that_i_can
+    support: 8
+    probability: 0.496
     alternatives:
-      goodbye_2: 0.424
+      goodbye_2: 0.3744
+    source: compiled
+    evidence:
+      - star-2344#7
+  - rule: IF customer great_thanks_for_all_your_help, after your_request_has_been_submitted_successfully_2 THEN say thank_you_and_goodbye
+    support: 7
+    probability: 0.4961
+    alternatives:
+      is_there_anything_else_that_i_can: 0.4004
+    source: compiled
+    evidence:
+      - star-2901#7
+  - rule: IF customer great_thanks_for_all_your_help, after the_hilton_hotel_has_an_average_rating_5 THEN say is_there_anything_else_that_i_can
+    support: 7
+    probability: 0.4089
+    alternatives:
+      goodbye_2: 0.3799
+    source: compiled
+    evidence:
+      - star-4318#7
+  - rule: IF customer great_thanks_for_all_your_help, after the_shadyside_inn_has_an_average_rating_2 THEN say is_there_anything_else_that_i_can
+    support: 13
+    probability: 0.4729
+    alternatives:
+      goodbye_2: 0.3896
     source: compiled
     evidence:
       - star-4776#8
   - rule: IF customer great_thanks_for_all_your_help, topic closing THEN say thank_you_and_goodbye
-    support: 8
-    probability: 0.4273
+    support: 9
+    probability: 0.43
     alternatives:
-      is_there_anything_else_that_i_can: 0.2282
-      good_bye: 0.1112
+      is_there_anything_else_that_i_can: 0.2277
+      good_bye: 0.1114
     source: compiled
     evidence:
       - star-927#7
       - star-927#8
+      - star-2901#7
   - rule: IF customer hi_is_there_an_old_town_inn THEN say the_old_town_inn_has_an_average_rating_2
-    support: 9
-    probability: 0.8182
-    alternatives:
-      ok_i_have_found_the_old_town_inn_3: 0.1818
+    support: 11
+    probability: 1.0
     source: compiled
     evidence:
       - star-692#3
+      - star-861#3
       - star-1350#2
-      - star-1350#3
+  - rule: IF customer hi_is_there_an_old_town_inn, after alright_the_hilton_hotel_ticks_all THEN say i_m_very_sorry_but_there_is_no
+    support: 12
+    probability: 0.4206
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.1476
+      alright_the_old_town_inn_ticks_all: 0.1271
+      i_m_sorry_but_your_booking_request_failed: 0.1105
+    source: compiled
+    evidence:
+      - star-861#3
   - rule: IF customer hi_is_there_an_old_town_inn, after the_old_town_inn_has_an_average_rating_2 THEN say the_old_town_inn_has_an_average_rating
-    support: 23
-    probability: 0.9004
+    support: 25
+    probability: 0.9269
     source: compiled
     evidence:
       - star-1350#3
       - star-2716#3
   - rule: IF customer hi_is_there_an_old_town_inn, after the_old_town_inn_has_an_average_rating_4 THEN say the_old_town_inn_has_an_average_rating
-    support: 18
-    probability: 0.9026
+    support: 20
+    probability: 0.9085
     source: compiled
     evidence:
       - star-1362#3
+  - rule: IF customer hi_is_there_an_old_town_inn, after the_shadyside_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating_4
+    support: 21
+    probability: 0.857
+    source: compiled
+    evidence:
+      - star-2481#3
   - rule: IF customer hi_is_there_an_old_town_inn, after ok_i_have_found_the_shadyside_inn_located_5 THEN say ok_i_have_found_the_old_town_inn_3
-    support: 4
-    probability: 0.6479
+    support: 3
+    probability: 0.457
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1964
+      the_old_town_inn_has_an_average_rating: 0.2783
     source: compiled
     evidence:
       - star-2490#3
+  - rule: IF customer hi_is_there_an_old_town_inn, topic closing THEN say i_m_very_sorry_but_there_is_no
+    support: 3
+    probability: 0.4574
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.4406
+    source: compiled
+    evidence:
+      - star-861#3
   - rule: IF customer that_s_too_bad_thanks_anyways THEN say is_there_anything_else_that_i_can
     support: 5
-    probability: 0.5556
+    probability: 0.625
     alternatives:
-      would_you_like_to_search_for_any_more: 0.2222
-      would_you_like_to_try_a_different_hotel: 0.2222
+      would_you_like_to_search_for_any_more: 0.375
     source: compiled
     evidence:
       - star-362#3
       - star-650#5
-      - star-961#5
-  - rule: IF customer that_s_too_bad_thanks_anyways, after i_m_very_sorry_but_there_is_no_3 THEN say would_you_like_to_try_a_different_hotel
-    support: 4
-    probability: 0.5387
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2774
-    source: compiled
-    evidence:
-      - star-362#3
-      - star-1211#6
-      - star-2473#4
+      - star-740#2
   - rule: IF customer that_s_too_bad_thanks_anyways, after ok_i_have_found_the_hyatt_hotel_located_5 THEN say would_you_like_to_search_for_any_more
-    support: 4
-    probability: 0.4935
+    support: 5
+    probability: 0.5747
     alternatives:
-      is_there_anything_else_that_i_can: 0.4278
+      is_there_anything_else_that_i_can: 0.3482
     source: compiled
     evidence:
       - star-1150#1
   - rule: IF customer that_s_too_bad_thanks_anyways, after the_old_town_inn_has_an_average_rating_4 THEN say would_you_like_to_search_for_any_more
-    support: 5
-    probability: 0.5038
+    support: 6
+    probability: 0.5588
     alternatives:
-      is_there_anything_else_that_i_can: 0.3929
+      is_there_anything_else_that_i_can: 0.3016
     source: compiled
     evidence:
       - star-1303#5
-  - rule: IF customer that_s_too_bad_thanks_anyways, after i_m_very_sorry_but_there_is_no THEN say would_you_like_to_try_a_different_hotel
-    support: 4
-    probability: 0.5274
+  - rule: IF customer that_s_too_bad_thanks_anyways, after the_hyatt_in_the_north_has_an_average THEN say would_you_like_to_search_for_any_more
+    support: 3
+    probability: 0.463
     alternatives:
-      is_there_anything_else_that_i_can: 0.2703
-      thank_you_and_goodbye: 0.1328
+      is_there_anything_else_that_i_can: 0.3373
+      the_old_town_inn_has_an_average_rating: 0.1005
     source: compiled
     evidence:
-      - star-2607#2
-      - star-3546#7
-  - rule: IF customer is_there_a_shadyside_inn_in_the_east THEN say ok_i_have_found_the_shadyside_inn_located_5
-    support: 5
-    probability: 0.5556
+      - star-1532#1
+  - rule: IF customer is_there_a_shadyside_inn_in_the_east THEN say ok_i_have_found_the_shadyside_inn_located
+    support: 9
+    probability: 0.4737
     alternatives:
-      the_hyatt_hotel_has_an_average_rating_4: 0.4444
+      the_shadyside_inn_has_an_average_rating: 0.4211
+      the_old_town_inn_is_in_the_cheap: 0.1053
     source: compiled
     evidence:
-      - star-1894#2
-      - star-1983#3
-      - star-1996#0
+      - star-739#1
+      - star-754#4
+      - star-760#3
+  - rule: IF customer is_there_a_shadyside_inn_in_the_east, after the_old_town_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating
+    support: 23
+    probability: 0.7076
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.2139
+    source: compiled
+    evidence:
+      - star-754#4
+  - rule: IF customer is_there_a_shadyside_inn_in_the_east, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_hilton_hotel_located_4
+    support: 20
+    probability: 0.5395
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2172
+      the_old_town_inn_is_in_the_cheap: 0.1291
+    source: compiled
+    evidence:
+      - star-760#3
+      - star-3621#2
+  - rule: IF customer is_there_a_shadyside_inn_in_the_east, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_4
+    support: 77
+    probability: 0.5913
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.23
+    source: compiled
+    evidence:
+      - star-1101#2
+      - star-4300#6
   - rule: IF customer is_there_a_shadyside_inn_in_the_east, after the_old_town_inn_has_an_average_rating_5 THEN say the_old_town_inn_has_an_average_rating_3
-    support: 12
-    probability: 0.7344
-    alternatives:
-      is_there_anything_else_that_i_can: 0.1382
+    support: 16
+    probability: 0.8078
     source: compiled
     evidence:
       - star-1894#2
   - rule: IF customer is_there_a_shadyside_inn_in_the_east, after the_shadyside_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating
-    support: 14
-    probability: 0.6525
+    support: 18
+    probability: 0.7541
     alternatives:
-      is_there_anything_else_that_i_can: 0.2129
+      is_there_anything_else_that_i_can: 0.1351
     source: compiled
     evidence:
       - star-1983#3
   - rule: IF customer is_there_a_shadyside_inn_in_the_east, after the_hotel_is_south THEN say the_hyatt_hotel_has_an_average_rating_4
-    support: 8
-    probability: 0.7048
+    support: 12
+    probability: 0.7705
     source: compiled
     evidence:
       - star-2065#4
-  - rule: IF customer is_there_a_shadyside_inn_in_the_east, after ok_i_have_found_the_hilton_hotel_located_3 THEN say ok_i_have_found_the_shadyside_inn_located
-    support: 11
-    probability: 0.721
+  - rule: IF customer is_there_a_shadyside_inn_in_the_east, after do_you_have_any_preferences_ratingwise THEN say the_old_town_inn_is_in_the_cheap
+    support: 2
+    probability: 0.5187
     alternatives:
-      the_hyatt_in_the_east_is_rated: 0.2237
+      ok_i_have_found_the_hyatt_hotel_located: 0.3975
     source: compiled
     evidence:
-      - star-3158#4
+      - star-3098#1
   - rule: IF customer is_there_a_shadyside_inn_in_the_east, after ok_i_have_found_the_hyatt_hotel_located_2 THEN say ok_i_have_found_the_hilton_hotel_located_3
-    support: 8
-    probability: 0.7888
+    support: 12
+    probability: 0.8402
     source: compiled
     evidence:
       - star-4026#2
   - rule: IF customer is_there_a_shadyside_inn_in_the_east, after ok_i_have_found_the_shadyside_inn_located THEN say ok_i_have_found_the_hilton_hotel_located_5
-    support: 8
-    probability: 0.7502
+    support: 12
+    probability: 0.7683
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1517
+      the_old_town_inn_has_an_average_rating: 0.165
     source: compiled
     evidence:
       - star-4193#2
-  - rule: IF customer is_there_a_shadyside_inn_in_the_east, topic rated THEN say the_old_town_inn_has_an_average_rating
-    support: 3
-    probability: 0.0474
+  - rule: IF customer is_there_a_shadyside_inn_in_the_east, after what_hotel_would_you_like_to_stay THEN say the_hilton_hotel_has_an_average_rating
+    support: 16
+    probability: 0.4308
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.293
     source: compiled
     evidence:
-      - star-1894#2
-      - star-1983#3
-      - star-2065#4
+      - star-4496#6
+  - rule: IF customer is_there_a_shadyside_inn_in_the_east, topic rated THEN say the_old_town_inn_has_an_average_rating
+    support: 6
+    probability: 0.0472
+    source: compiled
+    evidence:
+      - star-754#4
+      - star-974#2
+      - star-1101#2
   - rule: IF customer what_can_you_tell_me_about_the_old THEN say the_old_town_inn_has_an_average_rating
-    support: 5
-    probability: 1.0
+    support: 6
+    probability: 0.75
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.25
     source: compiled
     evidence:
       - star-640#0
+      - star-710#4
       - star-710#6
-      - star-840#1
-  - rule: IF customer what_can_you_tell_me_about_the_old, after hello_how_can_i_help THEN say the_shadyside_inn_has_an_average_rating_4
-    support: 26
-    probability: 0.395
+  - rule: IF customer what_can_you_tell_me_about_the_old, after ok_i_have_found_the_shadyside_inn_located THEN say ok_i_have_found_the_hyatt_hotel_located
+    support: 4
+    probability: 0.4286
     alternatives:
-      the_old_town_inn_is_in_the_moderate: 0.134
-      i_can_narrow_the_search_down_by_name: 0.1168
+      i_can_narrow_the_search_down_by_name: 0.2835
+      the_old_town_inn_has_an_average_rating: 0.2002
+    source: compiled
+    evidence:
+      - star-710#4
+      - star-2203#4
+  - rule: IF customer what_can_you_tell_me_about_the_old, after hello_how_can_i_help THEN say the_shadyside_inn_has_an_average_rating_4
+    support: 27
+    probability: 0.3237
+    alternatives:
+      the_old_town_inn_is_in_the_cheap: 0.1562
+      the_hilton_is_available_for_those_dates: 0.1297
     source: compiled
     evidence:
       - star-4408#1
   - rule: IF customer what_can_you_tell_me_about_the_old, topic category THEN say ok_i_have_found_the_shadyside_inn_located_2
-    support: 2
-    probability: 0.1797
+    support: 3
+    probability: 0.1808
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located_2: 0.1764
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.161
-      ok_i_have_found_the_shadyside_inn_located_9: 0.1526
+      ok_i_have_found_the_hilton_hotel_located_2: 0.177
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1635
+      ok_i_have_found_the_shadyside_inn_located_9: 0.1484
     source: compiled
     evidence:
       - star-2203#4
       - star-2203#5
   - rule: IF customer i_want_to_make_a_reservation_at_shadyside THEN say may_i_have_your_name_please
-    support: 8
-    probability: 0.8
+    support: 7
+    probability: 0.7778
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2
+      i_m_very_sorry_but_there_is_no_2: 0.2222
     source: compiled
     evidence:
-      - star-194#1
-      - star-471#1
-      - star-1032#0
+      - star-127#4
+      - star-1477#1
+      - star-1853#1
   - rule: IF customer i_d_like_to_book_a_room THEN say do_you_have_any_customer_requests
-    support: 4
-    probability: 0.3636
+    support: 2
+    probability: 0.5
     alternatives:
-      alright_the_hyatt_hotel_ticks_all: 0.2727
-      may_i_have_your_name_please: 0.1818
-      when_will_you_be_leaving_again: 0.1818
+      i_m_very_sorry_but_there_is_no: 0.5
     source: compiled
     evidence:
-      - star-75#4
-      - star-75#5
+      - star-75#6
       - star-399#1
-  - rule: IF customer i_d_like_to_book_a_room, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 27
-    probability: 0.4325
-    alternatives:
-      do_you_have_any_customer_requests: 0.303
-      alright_the_shadyside_inn_ticks_all: 0.1165
-    source: compiled
-    evidence:
-      - star-75#4
-      - star-75#5
-      - star-1134#2
-  - rule: IF customer i_d_like_to_book_a_room, after alright_the_hyatt_hotel_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
-    support: 19
-    probability: 0.6211
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1832
-    source: compiled
-    evidence:
-      - star-2156#5
-  - rule: IF customer i_d_like_to_book_a_room, after may_i_have_your_name_please THEN say alright_the_hyatt_hotel_ticks_all
-    support: 46
-    probability: 0.3296
-    alternatives:
-      do_you_have_any_special_requests: 0.2441
-      when_are_you_arriving: 0.1876
-    source: compiled
-    evidence:
-      - star-3340#2
-  - rule: IF customer ok_thats_fine_goodbye THEN say is_there_anything_else_that_i_can
+      - star-1108#0
+  - rule: IF customer ok_thats_fine_goodbye THEN say thank_you_and_goodbye
     support: 6
-    probability: 0.6
+    probability: 0.4615
     alternatives:
-      thank_you_and_goodbye: 0.4
+      is_there_anything_else_that_i_can: 0.3846
+      your_request_has_been_submitted_successfully_3: 0.1538
     source: compiled
     evidence:
       - star-216#4
       - star-409#2
       - star-1940#6
-  - rule: IF customer ok_thats_fine_goodbye, after i_m_sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
-    support: 31
-    probability: 0.547
+  - rule: IF customer ok_thats_fine_goodbye, after i_m_very_sorry_but_there_is_no THEN say is_there_anything_else_that_i_can
+    support: 27
+    probability: 0.4397
     alternatives:
-      is_there_anything_else_that_i_can: 0.3648
+      thank_you_and_goodbye: 0.4003
     source: compiled
     evidence:
-      - star-2625#2
-      - star-3533#4
-      - star-4667#7
-  - rule: IF customer ok_thats_fine_goodbye, after what_price_range_are_you_looking THEN say ok_i_have_found_the_hyatt_hotel_located_7
-    support: 5
-    probability: 0.5271
+      - star-409#2
+      - star-1940#6
+      - star-3536#2
+  - rule: IF customer ok_thats_fine_goodbye, after i_m_very_sorry_but_there_is_no_3 THEN say is_there_anything_else_that_i_can
+    support: 21
+    probability: 0.5581
     alternatives:
-      is_there_anything_else_that_i_can: 0.1135
+      thank_you_and_goodbye: 0.2521
     source: compiled
     evidence:
-      - star-4343#1
-  - rule: IF customer it_s_ben_i_would_like_to_stay THEN say i_m_very_sorry_but_there_is_no_4
-    support: 3
-    probability: 0.3
+      - star-2019#2
+  - rule: IF customer ok_thats_fine_goodbye, after i_m_very_sorry_but_there_is_no_2 THEN say is_there_anything_else_that_i_can
+    support: 27
+    probability: 0.4945
     alternatives:
-      may_i_have_your_name_please: 0.3
-      alright_the_hilton_hotel_ticks_all: 0.2
-      when_are_you_arriving: 0.2
+      thank_you_and_goodbye: 0.3668
+    source: compiled
+    evidence:
+      - star-3854#4
+  - rule: IF customer ok_thats_fine_goodbye, after ok_i_have_found_the_hyatt_hotel_located_5 THEN say is_there_anything_else_that_i_can
+    support: 9
+    probability: 0.7902
+    source: compiled
+    evidence:
+      - star-4343#3
+  - rule: IF customer ok_thats_fine_goodbye, topic door THEN say your_request_has_been_submitted_successfully_3
+    support: 2
+    probability: 0.7509
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2491
+    source: compiled
+    evidence:
+      - star-216#4
+      - star-4043#4
+  - rule: IF customer it_s_ben_i_would_like_to_stay THEN say i_m_very_sorry_but_there_is_no_2
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - star-226#1
+      - star-640#1
       - star-812#1
-      - star-1308#1
   - rule: IF customer it_s_ben_i_would_like_to_stay, after hello_how_can_i_help THEN say may_i_have_your_name_please
-    support: 63
-    probability: 0.6492
+    support: 62
+    probability: 0.5045
     alternatives:
-      what_hotel_would_you_like_to_stay: 0.1278
+      what_hotel_would_you_like_to_stay: 0.1943
     source: compiled
     evidence:
       - star-226#1
       - star-812#1
-      - star-1308#1
-  - rule: IF customer it_s_ben_i_would_like_to_stay, after when_are_you_arriving THEN say do_you_have_any_special_requests
-    support: 15
-    probability: 0.2851
+  - rule: IF customer it_s_ben_i_would_like_to_stay, after do_you_have_any_customer_requests THEN say i_m_very_sorry_but_there_is_no_4
+    support: 4
+    probability: 0.6352
     alternatives:
-      when_are_you_arriving: 0.2781
-      i_m_very_sorry_but_there_is_no: 0.141
-      may_i_have_your_name_please: 0.1315
+      alright_the_old_town_inn_ticks_all: 0.1637
     source: compiled
     evidence:
-      - star-2820#1
-      - star-3876#3
+      - star-4526#1
   - rule: IF customer it_s_ben_i_would_like_to_stay, after may_i_have_your_name_please THEN say when_are_you_arriving
-    support: 41
-    probability: 0.371
+    support: 40
+    probability: 0.3521
     alternatives:
-      what_hotel_would_you_like_to_stay: 0.1733
-      i_m_very_sorry_but_there_is_no: 0.169
-      alright_the_old_town_inn_ticks_all: 0.1345
+      what_hotel_would_you_like_to_stay: 0.3018
+      i_m_very_sorry_but_there_is_no: 0.2072
     source: compiled
     evidence:
       - star-4707#1
   - rule: IF customer it_s_ben_i_would_like_to_stay, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
     support: 15
-    probability: 0.3761
+    probability: 0.4443
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1726
-      thank_you_and_goodbye: 0.1646
-      alright_the_old_town_inn_ticks_all: 0.1376
+      thank_you_and_goodbye: 0.2039
+      i_m_very_sorry_but_there_is_no: 0.1505
     source: compiled
     evidence:
       - star-4787#3
   - rule: IF customer i_would_like_to_search_for_hyatt_hotel THEN say the_hyatt_hotel_has_an_average_rating_3
-    support: 6
-    probability: 0.5455
+    support: 7
+    probability: 0.5385
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.2727
-      what_price_range_are_you_looking: 0.1818
+      ok_i_have_found_the_hyatt_hotel_located: 0.3077
+      what_price_range_are_you_looking: 0.1538
     source: compiled
     evidence:
       - star-584#1
+      - star-1994#0
       - star-2352#0
-      - star-2395#1
   - rule: IF customer i_would_like_to_search_for_hyatt_hotel, after hello_how_can_i_help THEN say the_hilton_hotel_has_an_average_rating_3
-    support: 24
-    probability: 0.4165
+    support: 25
+    probability: 0.433
     alternatives:
-      what_price_range_are_you_looking: 0.1922
-      ok_i_have_found_the_hyatt_hotel_located: 0.1762
+      ok_i_have_found_the_hyatt_hotel_located: 0.1901
+      what_price_range_are_you_looking: 0.1823
     source: compiled
     evidence:
       - star-584#1
       - star-2395#1
       - star-3121#1
   - rule: IF customer i_want_to_book_a_room THEN say may_i_have_your_name_please
-    support: 6
-    probability: 1.0
+    support: 7
+    probability: 0.7778
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2222
     source: compiled
     evidence:
       - star-216#0
-      - star-373#6
       - star-787#1
-  - rule: IF customer i_want_to_book_a_room, after yes_2 THEN say ok_i_ve_successfully_completed_this_hotel
+      - star-1093#0
+  - rule: IF customer i_want_to_book_a_room, after the_hyatt_hotel_in_the_west THEN say is_there_anything_else_that_i_can
     support: 2
-    probability: 0.3558
+    probability: 0.3761
     alternatives:
-      is_there_anything_else_that_i_can: 0.1596
-      may_i_have_your_name_please: 0.1224
+      may_i_have_your_name_please: 0.2536
     source: compiled
     evidence:
-      - star-373#6
+      - star-1552#5
   - rule: IF customer i_want_to_book_a_room, after the_shadyside_inn_has_an_average_rating_2 THEN say is_there_anything_else_that_i_can
-    support: 9
-    probability: 0.5147
+    support: 10
+    probability: 0.6443
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1549
+      the_old_town_inn_has_an_average_rating: 0.1187
     source: compiled
     evidence:
       - star-1552#7
-  - rule: IF customer i_want_to_book_a_room, after is_there_anything_else_that_i_can THEN say alright_the_shadyside_inn_ticks_all
-    support: 17
-    probability: 0.2183
-    alternatives:
-      may_i_have_your_name_please: 0.198
-      the_old_town_inn_has_an_average_rating: 0.1469
-      thank_you_and_goodbye: 0.1278
-    source: compiled
-    evidence:
-      - star-2160#5
   - rule: IF customer ugh_ok_my_boyfriend_just_told THEN say the_shadyside_inn_has_an_average_rating_2
-    support: 6
-    probability: 0.75
+    support: 3
+    probability: 0.6
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.25
+      ok_i_have_found_the_hilton_hotel_located_2: 0.4
     source: compiled
     evidence:
-      - star-958#1
       - star-1186#5
       - star-1207#4
-  - rule: IF customer ugh_ok_my_boyfriend_just_told, after may_i_have_your_name_please THEN say i_m_very_sorry_but_there_is_no_3
-    support: 39
-    probability: 0.4592
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2421
-    source: compiled
-    evidence:
-      - star-958#1
+      - star-1271#6
   - rule: IF customer ugh_ok_my_boyfriend_just_told, after the_shadyside_inn_has_an_average_rating_3 THEN say the_hilton_hotel_has_an_average_rating
-    support: 16
-    probability: 0.6775
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.2294
+    support: 13
+    probability: 0.8006
     source: compiled
     evidence:
       - star-1186#5
-  - rule: IF customer ugh_ok_my_boyfriend_just_told, after i_m_very_sorry_but_there_is_no THEN say i_m_very_sorry_but_there_is_no
-    support: 12
-    probability: 0.4267
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2748
-      is_there_anything_else_that_i_can: 0.1146
+  - rule: IF customer ugh_ok_my_boyfriend_just_told, after ok_i_have_found_the_hyatt_hotel_located_2 THEN say ok_i_have_found_the_shadyside_inn_located_9
+    support: 3
+    probability: 0.7182
     source: compiled
     evidence:
-      - star-1778#5
-  - rule: IF customer ugh_ok_my_boyfriend_just_told, after the_shadyside_inn_has_an_average_rating THEN say the_hilton_hotel_has_an_average_rating_5
-    support: 13
-    probability: 0.7205
-    source: compiled
-    evidence:
-      - star-1983#4
-  - rule: IF customer ugh_ok_my_boyfriend_just_told, after the_hotel_is_south THEN say the_old_town_inn_has_an_average_rating_3
-    support: 10
-    probability: 0.6401
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.2265
-    source: compiled
-    evidence:
-      - star-4496#4
-  - rule: IF customer ugh_ok_my_boyfriend_just_told, topic closing THEN say i_m_very_sorry_but_there_is_no
-    support: 2
-    probability: 0.1056
-    source: compiled
-    evidence:
-      - star-958#1
-      - star-1778#5
-      - star-4819#5
+      - star-3029#4
   - rule: IF customer oh_wow_ok_is_there_any_other_hilton THEN say ok_i_have_found_the_hilton_hotel_located_5
-    support: 5
-    probability: 0.5556
+    support: 2
+    probability: 0.5
     alternatives:
-      there_are_a_lot_of_great_amenities: 0.2222
-      would_you_like_to_search_for_any_more: 0.2222
+      would_you_like_to_search_for_any_more: 0.5
     source: compiled
     evidence:
       - star-950#6
       - star-1188#1
-      - star-1871#2
-  - rule: IF customer oh_wow_ok_is_there_any_other_hilton, after do_you_have_any_preferences_ratingwise THEN say ok_i_have_found_the_hyatt_hotel_located_6
-    support: 8
-    probability: 0.8574
-    source: compiled
-    evidence:
-      - star-1871#2
-  - rule: IF customer oh_wow_ok_is_there_any_other_hilton, after what_price_range_are_you_looking THEN say ok_i_have_found_the_hyatt_hotel_located_3
-    support: 9
-    probability: 0.506
-    alternatives:
-      the_hyatt_hotel_in_the_center_of_town: 0.3984
-    source: compiled
-    evidence:
-      - star-1969#3
+      - star-1894#5
   - rule: IF customer oh_wow_ok_is_there_any_other_hilton, after the_shadyside_inn_has_an_average_rating THEN say would_you_like_to_search_for_any_more
     support: 5
-    probability: 0.5433
+    probability: 0.6141
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.229
-      the_old_town_inn_has_an_average_rating: 0.1147
+      the_old_town_inn_has_an_average_rating: 0.1326
+      ok_i_have_found_the_hyatt_hotel_located: 0.1141
     source: compiled
     evidence:
       - star-2413#2
-  - rule: IF customer oh_wow_ok_is_there_any_other_hilton, after ok_i_have_found_the_shadyside_inn_located_6 THEN say ok_i_have_found_the_hilton_hotel_located_6
-    support: 7
-    probability: 0.5882
-    alternatives:
-      would_you_like_to_search_for_any_more: 0.3493
-    source: compiled
-    evidence:
-      - star-2806#2
-  - rule: IF customer oh_wow_ok_is_there_any_other_hilton, after the_hyatt_hotel_has_an_average_rating_4 THEN say there_are_a_lot_of_great_amenities
-    support: 2
-    probability: 0.7552
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1129
-    source: compiled
-    evidence:
-      - star-4430#3
-  - rule: IF customer oh_wow_ok_is_there_any_other_hilton, after there_are_a_lot_of_great_amenities THEN say there_are_a_lot_of_great_amenities
-    support: 2
-    probability: 0.9346
-    source: compiled
-    evidence:
-      - star-4430#4
   - rule: IF customer i_heard_the_west_part_of_town THEN say the_hilton_hotel_has_an_average_rating
-    support: 7
-    probability: 0.7
+    support: 10
+    probability: 0.7692
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_3: 0.3
+      ok_i_have_found_the_hyatt_hotel_located_3: 0.2308
     source: compiled
     evidence:
       - star-640#3
-      - star-1101#3
-      - star-1150#3
+      - star-739#3
+      - star-754#1
   - rule: IF customer i_heard_the_west_part_of_town, after the_hilton_hotel_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating_3
-    support: 16
-    probability: 0.773
+    support: 19
+    probability: 0.7665
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1476
+      ok_i_have_found_the_hyatt_hotel_located: 0.105
     source: compiled
     evidence:
       - star-640#3
+  - rule: IF customer i_heard_the_west_part_of_town, after the_shadyside_inn_has_an_average_rating_4 THEN say the_shadyside_inn_has_an_average_rating_4
+    support: 19
+    probability: 0.7959
+    source: compiled
+    evidence:
+      - star-739#3
+  - rule: IF customer i_heard_the_west_part_of_town, after the_old_town_inn_has_an_average_rating_4 THEN say the_old_town_inn_has_an_average_rating_2
+    support: 19
+    probability: 0.7238
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.1639
+    source: compiled
+    evidence:
+      - star-836#3
   - rule: IF customer i_heard_the_west_part_of_town, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say ok_i_have_found_the_hyatt_hotel_located_8
     support: 9
-    probability: 0.714
+    probability: 0.5673
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2234
+      the_old_town_inn_has_an_average_rating: 0.2379
+      would_you_like_to_search_for_any_more: 0.127
     source: compiled
     evidence:
       - star-1150#3
   - rule: IF customer i_heard_the_west_part_of_town, after the_shadyside_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating_2
-    support: 17
-    probability: 0.8541
+    support: 20
+    probability: 0.7573
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1102
     source: compiled
     evidence:
       - star-1446#3
+  - rule: IF customer i_heard_the_west_part_of_town, after the_hyatt_hotel_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_4
+    support: 18
+    probability: 0.6285
+    alternatives:
+      the_hyatt_is_available_then_should_i_book: 0.2425
+    source: compiled
+    evidence:
+      - star-1764#3
   - rule: IF customer i_heard_the_west_part_of_town, after ok_i_have_found_the_hilton_hotel_located_4 THEN say ok_i_have_found_the_hyatt_hotel_located_3
     support: 5
-    probability: 0.733
+    probability: 0.6365
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1246
+      the_old_town_inn_has_an_average_rating: 0.1474
+      is_there_anything_else_that_i_can: 0.1133
     source: compiled
     evidence:
       - star-2520#3
   - rule: IF customer i_heard_the_west_part_of_town, after ok_i_have_found_the_shadyside_inn_located_8 THEN say ok_i_have_found_the_shadyside_inn_located_10
     support: 4
-    probability: 0.6653
+    probability: 0.5136
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1605
+      would_you_like_to_search_for_any_more: 0.1888
+      the_old_town_inn_has_an_average_rating: 0.1645
     source: compiled
     evidence:
       - star-2553#3
-  - rule: IF customer i_heard_the_west_part_of_town, after the_old_town_inn_has_an_average_rating THEN say the_old_town_inn_has_an_average_rating_3
-    support: 24
-    probability: 0.8719
-    source: compiled
-    evidence:
-      - star-2889#3
   - rule: IF customer i_heard_the_west_part_of_town, after the_hyatt_in_the_north_has_an_average THEN say the_hyatt_hotel_has_an_average_rating_5
-    support: 9
-    probability: 0.815
+    support: 12
+    probability: 0.712
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.126
     source: compiled
     evidence:
       - star-3989#3
-  - rule: IF customer what_is_the_rating_of_old_town_inn THEN say the_old_town_inn_has_an_average_rating
-    support: 9
-    probability: 1.0
+  - rule: IF customer what_is_the_rating_of_old_town_inn THEN say the_old_town_inn_has_an_average_rating_3
+    support: 8
+    probability: 0.8
+    alternatives:
+      what_price_range_are_you_looking: 0.2
     source: compiled
     evidence:
       - star-754#0
       - star-879#1
       - star-897#1
+  - rule: IF customer what_is_the_rating_of_old_town_inn, after hello_how_can_i_help THEN say the_old_town_inn_has_an_average_rating
+    support: 28
+    probability: 0.3583
+    alternatives:
+      what_price_range_are_you_looking: 0.2471
+      may_i_have_your_name_please: 0.2027
+      wait: 0.1172
+    source: compiled
+    evidence:
+      - star-879#1
+      - star-897#1
+      - star-979#1
+  - rule: IF customer what_is_the_rating_of_old_town_inn, after what_hotel_would_you_like_to_stay THEN say what_price_range_are_you_looking
+    support: 3
+    probability: 0.4848
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.3074
+    source: compiled
+    evidence:
+      - star-4117#1
   - rule: IF customer i_would_like_to_order_a_cheeseburger_fries THEN say your_request_has_been_submitted_successfully
     support: 6
-    probability: 0.75
-    alternatives:
-      could_i_get_your_name_please: 0.25
+    probability: 1.0
     source: compiled
     evidence:
       - star-160#3
@@ -9451,29 +9803,28 @@ rules:
       - star-247#1
   - rule: IF customer i_would_like_to_order_a_cheeseburger_fries, after right_please_let_us_know_your_request_now THEN say your_request_has_been_submitted_successfully_4
     support: 12
-    probability: 0.5123
+    probability: 0.52
     alternatives:
-      unfortunately_there_are_no_services_available: 0.2921
-      could_i_get_your_name_please: 0.1013
+      unfortunately_there_are_no_services_available: 0.2967
     source: compiled
     evidence:
       - star-160#3
       - star-434#3
       - star-1897#3
-  - rule: IF customer i_would_like_to_order_a_cheeseburger_fries, after hello_how_can_i_help THEN say could_i_get_your_name_please
+  - rule: IF customer i_would_like_to_order_a_cheeseburger_fries, after hello_how_can_i_help THEN say your_request_has_been_submitted_successfully_4
     support: 9
-    probability: 0.2761
+    probability: 0.2854
     alternatives:
-      your_request_has_been_submitted_successfully_4: 0.2356
-      may_i_have_your_name_please: 0.2139
-      could_you_provide_your_room_number_please: 0.1073
+      may_i_have_your_name_please: 0.2579
+      could_i_get_your_name_please: 0.1352
+      could_you_provide_your_room_number_please: 0.1229
     source: compiled
     evidence:
       - star-246#1
       - star-247#1
-      - star-262#1
+      - star-266#1
   - rule: IF customer i_need_to_reserve_a_room THEN say may_i_have_your_name_please
-    support: 9
+    support: 11
     probability: 1.0
     source: compiled
     evidence:
@@ -9482,9 +9833,23 @@ rules:
       - star-662#0
   - rule: IF customer my_name_is_angela THEN say i_m_very_sorry_but_there_is_no
     support: 5
-    probability: 0.7143
+    probability: 0.3333
     alternatives:
-      what_hotel_would_you_like_to_stay: 0.2857
+      what_hotel_would_you_like_to_stay: 0.3333
+      alright_the_shadyside_inn_ticks_all: 0.2
+      when_are_you_arriving: 0.1333
+    source: compiled
+    evidence:
+      - star-122#1
+      - star-471#2
+      - star-1358#1
+  - rule: IF customer my_name_is_angela, after may_i_have_your_name_please THEN say what_hotel_would_you_like_to_stay
+    support: 35
+    probability: 0.4042
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.3354
+      when_are_you_arriving: 0.1389
+      alright_the_shadyside_inn_ticks_all: 0.1105
     source: compiled
     evidence:
       - star-122#1
@@ -9492,150 +9857,107 @@ rules:
       - star-1358#1
   - rule: IF customer my_name_is_angela, after could_i_get_your_name_please THEN say could_you_provide_your_room_number_please
     support: 3
-    probability: 0.784
+    probability: 0.7135
+    alternatives:
+      what_hotel_would_you_like_to_stay: 0.1437
     source: compiled
     evidence:
       - star-1914#1
   - rule: IF customer okay_thank THEN say is_there_anything_else_that_i_can
-    support: 5
-    probability: 0.5556
+    support: 6
+    probability: 0.4615
     alternatives:
-      goodbye_2: 0.2222
-      would_you_like_to_search_for_any_more: 0.2222
+      would_you_like_to_search_for_any_more: 0.2308
+      goodbye_2: 0.1538
+      thank_you_and_goodbye: 0.1538
     source: compiled
     evidence:
       - star-710#7
+      - star-879#7
       - star-2201#4
-      - star-2889#1
   - rule: IF customer okay_thank, after ok_i_have_found_the_hyatt_hotel_located_4 THEN say would_you_like_to_search_for_any_more
-    support: 3
-    probability: 0.4864
+    support: 4
+    probability: 0.5495
     alternatives:
-      is_there_anything_else_that_i_can: 0.2771
-      goodbye_2: 0.1093
+      is_there_anything_else_that_i_can: 0.2578
     source: compiled
     evidence:
       - star-4499#1
   - rule: IF customer okay_thank, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
-    support: 54
-    probability: 0.483
+    support: 55
+    probability: 0.5837
     alternatives:
-      is_there_anything_else_that_i_can: 0.3334
+      is_there_anything_else_that_i_can: 0.2833
     source: compiled
     evidence:
       - star-4530#4
+  - rule: IF customer okay_thank, topic closing THEN say thank_you_and_goodbye
+    support: 8
+    probability: 0.4255
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2691
+      good_bye: 0.1094
+    source: compiled
+    evidence:
+      - star-3854#7
+      - star-4144#8
+      - star-4530#4
   - rule: IF customer i_would_like_to_change THEN say alright_the_old_town_inn_ticks_all
     support: 5
-    probability: 0.5556
+    probability: 0.5
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2222
-      may_i_have_your_name_please: 0.2222
+      i_m_very_sorry_but_there_is_no: 0.3
+      may_i_have_your_name_please: 0.2
     source: compiled
     evidence:
       - star-763#3
-      - star-791#2
       - star-1118#2
-  - rule: IF customer i_would_like_to_change, after do_you_have_any_special_requests THEN say alright_the_hilton_hotel_ticks_all
-    support: 13
-    probability: 0.5745
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2891
-      do_you_have_any_special_requests: 0.1135
-    source: compiled
-    evidence:
-      - star-791#2
+      - star-1477#2
   - rule: IF customer i_would_like_to_change, after when_are_you_arriving THEN say when_will_you_be_leaving_again
     support: 27
-    probability: 0.4356
+    probability: 0.4232
     alternatives:
-      do_you_have_any_requests: 0.2263
-      alright_the_old_town_inn_ticks_all: 0.1819
+      do_you_have_any_requests: 0.2213
+      alright_the_old_town_inn_ticks_all: 0.1755
     source: compiled
     evidence:
       - star-1872#2
       - star-3952#1
+  - rule: IF customer i_would_like_to_change, after i_m_sorry_but_your_booking_request_failed THEN say alright_the_hilton_hotel_ticks_all
+    support: 12
+    probability: 0.3734
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.3368
+      ok_i_ve_successfully_completed_this_hotel: 0.1266
+    source: compiled
+    evidence:
+      - star-2785#1
+      - star-4841#3
   - rule: IF customer i_would_like_to_change, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
     support: 15
-    probability: 0.3449
+    probability: 0.3128
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2763
-      thank_you_and_goodbye: 0.1465
-      i_m_very_sorry_but_there_is_no: 0.1082
+      alright_the_old_town_inn_ticks_all: 0.2414
+      i_m_very_sorry_but_there_is_no: 0.1343
+      thank_you_and_goodbye: 0.1281
     source: compiled
     evidence:
       - star-2785#3
-  - rule: IF customer i_m_not_the_biggest_fan_of_hilton THEN say ok_i_have_found_the_hyatt_hotel_located_4
-    support: 5
-    probability: 0.5556
-    alternatives:
-      the_hilton_hotel_has_an_average_rating: 0.4444
-    source: compiled
-    evidence:
-      - star-584#2
-      - star-1271#2
-      - star-2044#4
-  - rule: IF customer i_m_not_the_biggest_fan_of_hilton, after the_hyatt_hotel_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_4
-    support: 12
-    probability: 0.4886
-    alternatives:
-      the_hyatt_in_the_east_is_rated: 0.2863
-      ok_i_have_found_the_hyatt_hotel_located: 0.141
-    source: compiled
-    evidence:
-      - star-584#2
-  - rule: IF customer i_m_not_the_biggest_fan_of_hilton, after the_hyatt_hotel_has_an_average_rating_4 THEN say ok_i_have_found_the_hyatt_hotel_located_7
-    support: 6
-    probability: 0.485
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.3641
-    source: compiled
-    evidence:
-      - star-1271#2
-  - rule: IF customer i_m_not_the_biggest_fan_of_hilton, after the_hilton_hotel_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_5
-    support: 16
-    probability: 0.6455
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.2483
-    source: compiled
-    evidence:
-      - star-2044#4
-  - rule: IF customer i_m_not_the_biggest_fan_of_hilton, after the_room_is_available_would THEN say the_hilton_hotel_has_an_average_rating
-    support: 4
-    probability: 0.3368
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1093
-    source: compiled
-    evidence:
-      - star-2344#1
-  - rule: IF customer i_m_not_the_biggest_fan_of_hilton, after you_re_welcome_is_there_anything_else THEN say ok_i_have_found_the_hilton_hotel_located_6
-    support: 7
-    probability: 0.519
-    alternatives:
-      the_hyatt_in_the_east_is_rated: 0.3378
-    source: compiled
-    evidence:
-      - star-3376#2
-  - rule: IF customer i_m_not_the_biggest_fan_of_hilton, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_hyatt_hotel_has_an_average_rating_3
-    support: 12
-    probability: 0.7886
-    source: compiled
-    evidence:
-      - star-3517#3
-  - rule: IF customer i_m_not_the_biggest_fan_of_hilton, after the_hyatt_hotel_has_an_average_rating_2 THEN say ok_i_have_found_the_hyatt_hotel_located_8
-    support: 7
-    probability: 0.617
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2179
-    source: compiled
-    evidence:
-      - star-3890#3
-  - rule: IF customer i_m_not_the_biggest_fan_of_hilton, topic rated THEN say the_old_town_inn_has_an_average_rating
+  - rule: IF customer i_m_not_the_biggest_fan_of_hilton THEN say the_hyatt_hotel_has_an_average_rating_4
     support: 2
-    probability: 0.044
+    probability: 1.0
     source: compiled
     evidence:
-      - star-584#2
-      - star-1271#2
+      - star-692#5
+      - star-897#4
+      - star-1150#2
+  - rule: IF customer i_m_not_the_biggest_fan_of_hilton, after the_hilton_hotel_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_5
+    support: 14
+    probability: 0.5781
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2475
+    source: compiled
+    evidence:
       - star-2044#4
   - rule: IF customer yes_i_would_like_two_beds_please THEN say alright_the_hilton_hotel_ticks_all
     support: 4
@@ -9678,166 +10000,222 @@ rules:
     evidence:
       - star-3590#2
   - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn THEN say the_hyatt_hotel_has_an_average_rating_5
-    support: 6
-    probability: 0.6667
+    support: 5
+    probability: 0.7143
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.3333
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2857
     source: compiled
     evidence:
-      - star-640#4
-      - star-690#4
       - star-1043#4
+      - star-1316#4
+      - star-1456#5
   - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn, after the_hilton_hotel_has_an_average_rating_3 THEN say the_old_town_inn_has_an_average_rating_4
     support: 15
-    probability: 0.8492
+    probability: 0.8758
     source: compiled
     evidence:
-      - star-640#4
       - star-1316#4
-  - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn, after ok_i_have_found_the_shadyside_inn_located_2 THEN say ok_i_have_found_the_hyatt_hotel_located_2
-    support: 4
-    probability: 0.6706
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2139
-    source: compiled
-    evidence:
-      - star-690#4
-  - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn, after what_price_range_are_you_looking THEN say wait
-    support: 2
-    probability: 0.3733
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.3235
-      the_old_town_inn_has_an_average_rating: 0.1645
-      ok_i_have_found_the_hyatt_hotel_located: 0.1079
-    source: compiled
-    evidence:
-      - star-1174#1
-  - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn, after the_old_town_inn_has_an_average_rating THEN say the_shadyside_inn_has_an_average_rating_4
-    support: 23
-    probability: 0.7721
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1364
-    source: compiled
-    evidence:
-      - star-1350#4
   - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn, after ok_i_have_found_the_hilton_hotel_located_2 THEN say ok_i_have_found_the_hyatt_hotel_located_2
-    support: 5
-    probability: 0.702
+    support: 4
+    probability: 0.6709
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2101
+      the_old_town_inn_has_an_average_rating: 0.2505
     source: compiled
     evidence:
       - star-1471#5
-  - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn, topic category THEN say ok_i_have_found_the_hyatt_hotel_located_2
-    support: 5
-    probability: 0.2507
-    alternatives:
-      ok_i_have_found_the_hilton_hotel_located_2: 0.1906
-      ok_i_have_found_the_shadyside_inn_located_2: 0.1797
-      ok_i_have_found_the_shadyside_inn_located_9: 0.1188
+  - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn, after ok_i_have_found_the_shadyside_inn_located_9 THEN say ok_i_have_found_the_hyatt_hotel_located_2
+    support: 4
+    probability: 0.8714
     source: compiled
     evidence:
-      - star-690#4
+      - star-2999#4
+  - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn, after the_hilton_hotel_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_2
+    support: 17
+    probability: 0.8632
+    source: compiled
+    evidence:
+      - star-4133#4
+  - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn, topic category THEN say ok_i_have_found_the_hyatt_hotel_located_2
+    support: 3
+    probability: 0.258
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located_2: 0.1939
+      ok_i_have_found_the_shadyside_inn_located_2: 0.1765
+      ok_i_have_found_the_shadyside_inn_located_9: 0.1169
+    source: compiled
+    evidence:
       - star-1471#5
       - star-2999#4
   - rule: IF customer my_name_is_mark_i_want_to_reserve THEN say may_i_have_your_name_please
-    support: 3
-    probability: 0.6
-    alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.4
-    source: compiled
-    evidence:
-      - star-83#1
-      - star-1308#5
-      - star-1856#0
-  - rule: IF customer my_name_is_mark_i_want_to_reserve, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 27
-    probability: 0.4401
-    alternatives:
-      may_i_have_your_name_please: 0.1729
-      do_you_have_any_special_requests: 0.1474
-    source: compiled
-    evidence:
-      - star-1308#5
-      - star-4226#1
-      - star-4508#4
-  - rule: IF customer okay_what_about_the_15th_to_the_23rd THEN say alright_the_hilton_hotel_ticks_all
-    support: 6
-    probability: 0.6
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2
-      may_i_have_your_name_please: 0.2
-    source: compiled
-    evidence:
-      - star-127#4
-      - star-925#5
-      - star-1153#1
-  - rule: IF customer okay_what_about_the_15th_to_the_23rd, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 27
-    probability: 0.4182
-    alternatives:
-      alright_the_shadyside_inn_ticks_all: 0.2859
-      may_i_have_your_name_please: 0.1396
-    source: compiled
-    evidence:
-      - star-1153#1
-      - star-2176#2
-      - star-4327#2
-  - rule: IF customer okay_what_about_the_15th_to_the_23rd, after i_m_very_sorry_but_there_is_no THEN say alright_the_old_town_inn_ticks_all
-    support: 20
-    probability: 0.7312
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1499
-    source: compiled
-    evidence:
-      - star-1539#5
-      - star-2725#5
-  - rule: IF customer north_part_of_town_is_noisy_what_about THEN say the_hilton_hotel_has_an_average_rating
-    support: 8
+    support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - star-597#3
-      - star-690#6
-      - star-961#2
-  - rule: IF customer north_part_of_town_is_noisy_what_about, after the_hyatt_hotel_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_4
-    support: 16
-    probability: 0.8641
+      - star-83#1
+      - star-1856#0
+      - star-2820#0
+  - rule: IF customer my_name_is_mark_i_want_to_reserve, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.4823
+    alternatives:
+      do_you_have_any_special_requests: 0.1619
+      may_i_have_your_name_please: 0.1566
     source: compiled
     evidence:
-      - star-597#3
-  - rule: IF customer north_part_of_town_is_noisy_what_about, after would_you_like_to_search_for_any_more THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 25
-    probability: 0.6222
+      - star-4226#1
+      - star-4508#4
+  - rule: IF customer okay_what_about_the_15th_to_the_23rd THEN say alright_the_hilton_hotel_ticks_all
+    support: 7
+    probability: 0.5
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.2173
-      ok_i_have_found_the_hyatt_hotel_located: 0.1072
+      i_m_very_sorry_but_there_is_no: 0.5
+    source: compiled
+    evidence:
+      - star-640#6
+      - star-663#5
+      - star-975#2
+  - rule: IF customer okay_what_about_the_15th_to_the_23rd, after i_m_very_sorry_but_there_is_no_2 THEN say i_m_very_sorry_but_there_is_no_2
+    support: 19
+    probability: 0.5278
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2053
+      i_am_sorry_i_don_t_quite_understand_2: 0.1029
+      is_there_anything_else_that_i_can: 0.102
+    source: compiled
+    evidence:
+      - star-975#2
+      - star-1167#5
+  - rule: IF customer okay_what_about_the_15th_to_the_23rd, after the_shadyside_inn_has_an_average_rating THEN say goodbye_2
+    support: 5
+    probability: 0.3661
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2383
+    source: compiled
+    evidence:
+      - star-1101#5
+  - rule: IF customer okay_what_about_the_15th_to_the_23rd, after ok_i_ve_successfully_completed_this_hotel THEN say i_m_very_sorry_but_there_is_no
+    support: 12
+    probability: 0.2504
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.2098
+      alright_the_old_town_inn_ticks_all: 0.1887
+      i_am_sorry_i_don_t_quite_understand_2: 0.1604
+    source: compiled
+    evidence:
+      - star-1118#5
+      - star-1800#5
+  - rule: IF customer okay_what_about_the_15th_to_the_23rd, after unfortunately_there_are_no_hotels_that_match THEN say i_m_very_sorry_but_there_is_no_2
+    support: 10
+    probability: 0.6552
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.1744
+    source: compiled
+    evidence:
+      - star-1526#5
+  - rule: IF customer okay_what_about_the_15th_to_the_23rd, after i_m_very_sorry_but_there_is_no THEN say alright_the_old_town_inn_ticks_all
+    support: 22
+    probability: 0.4326
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2434
+      that_sounds_fun_enjoy: 0.1439
+    source: compiled
+    evidence:
+      - star-1539#5
+  - rule: IF customer okay_what_about_the_15th_to_the_23rd, after alright_the_hyatt_hotel_ticks_all THEN say i_m_very_sorry_but_there_is_no_2
+    support: 20
+    probability: 0.3667
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.325
+      i_am_sorry_i_don_t_quite_understand_2: 0.1562
+      ok_i_ve_successfully_completed_this_hotel: 0.1109
+    source: compiled
+    evidence:
+      - star-1875#6
+  - rule: IF customer okay_what_about_the_15th_to_the_23rd, after is_there_anything_else_that_i_can THEN say i_m_very_sorry_but_there_is_no
+    support: 26
+    probability: 0.3533
+    alternatives:
+      alright_the_hilton_hotel_ticks_all: 0.3078
+      goodbye_2: 0.1516
+    source: compiled
+    evidence:
+      - star-2820#5
+      - star-3952#5
+  - rule: IF customer okay_what_about_the_15th_to_the_23rd, after alright_the_shadyside_inn_ticks_all THEN say alright_the_shadyside_inn_ticks_all
+    support: 24
+    probability: 0.4945
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2337
+      ok_i_ve_successfully_completed_this_hotel: 0.166
+    source: compiled
+    evidence:
+      - star-2961#6
+  - rule: IF customer okay_what_about_the_15th_to_the_23rd, topic opening THEN say may_i_have_your_name_please
+    support: 4
+    probability: 0.1529
+    alternatives:
+      when_are_you_arriving: 0.137
+    source: compiled
+    evidence:
+      - star-1153#1
+      - star-1994#6
+      - star-2857#4
+  - rule: IF customer north_part_of_town_is_noisy_what_about THEN say the_hilton_hotel_has_an_average_rating
+    support: 11
+    probability: 1.0
+    source: compiled
+    evidence:
+      - star-650#3
+      - star-840#2
+      - star-961#2
+  - rule: IF customer north_part_of_town_is_noisy_what_about, after the_shadyside_inn_has_an_average_rating THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 18
+    probability: 0.5034
+    alternatives:
+      the_hotel_is_south: 0.4093
+    source: compiled
+    evidence:
+      - star-650#3
+      - star-2065#3
+  - rule: IF customer north_part_of_town_is_noisy_what_about, after the_old_town_inn_is_in_the_cheap THEN say the_shadyside_inn_has_an_average_rating
+    support: 15
+    probability: 0.6333
+    alternatives:
+      the_hotel_is_south: 0.325
+    source: compiled
+    evidence:
+      - star-1273#2
+  - rule: IF customer north_part_of_town_is_noisy_what_about, after would_you_like_to_search_for_any_more THEN say the_hilton_hotel_has_an_average_rating_2
+    support: 28
+    probability: 0.6824
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1827
     source: compiled
     evidence:
       - star-1505#2
       - star-4776#2
-  - rule: IF customer north_part_of_town_is_noisy_what_about, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_5
-    support: 77
-    probability: 0.807
+  - rule: IF customer north_part_of_town_is_noisy_what_about, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating_4
+    support: 79
+    probability: 0.8367
     source: compiled
     evidence:
+      - star-2044#2
       - star-3038#2
       - star-3802#2
-  - rule: IF customer north_part_of_town_is_noisy_what_about, after the_shadyside_inn_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_3
-    support: 15
-    probability: 0.7869
-    source: compiled
-    evidence:
-      - star-3517#2
-  - rule: IF customer north_part_of_town_is_noisy_what_about, after ok_i_have_found_the_hilton_hotel_located THEN say ok_i_have_found_the_hyatt_hotel_located_2
-    support: 2
-    probability: 0.3239
+  - rule: IF customer north_part_of_town_is_noisy_what_about, after the_shadyside_inn_has_an_average_rating_4 THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 20
+    probability: 0.7327
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.3176
-      ok_i_have_found_the_hyatt_hotel_located: 0.2625
+      the_hotel_is_south: 0.2039
     source: compiled
     evidence:
-      - star-3756#2
+      - star-3016#2
+  - rule: IF customer north_part_of_town_is_noisy_what_about, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_hyatt_hotel_has_an_average_rating_3
+    support: 19
+    probability: 0.9186
+    source: compiled
+    evidence:
+      - star-3189#2
   - rule: IF customer my_name_is_mark THEN say when_are_you_arriving
     support: 5
     probability: 0.5
@@ -9851,117 +10229,79 @@ rules:
       - star-364#2
   - rule: IF customer my_name_is_mark, after could_i_get_your_name_please THEN say at_what_hotel_are_you_currently_staying
     support: 13
-    probability: 0.9665
+    probability: 0.8965
     source: compiled
     evidence:
       - star-537#2
       - star-2807#2
   - rule: IF customer my_name_is_mark, topic door THEN say at_what_hotel_are_you_currently_staying
-    support: 4
-    probability: 0.2658
+    support: 5
+    probability: 0.2254
     alternatives:
-      at_what_time_would: 0.1338
-      right_please_let_us_know_your_request_now: 0.1283
-      your_request_has_been_submitted_successfully: 0.112
+      at_what_time_would: 0.1139
+      right_please_let_us_know_your_request_now: 0.1091
     source: compiled
     evidence:
       - star-129#2
       - star-537#2
-      - star-2807#2
+      - star-2372#0
   - rule: IF customer ok THEN say is_there_anything_else_that_i_can
-    support: 10
+    support: 9
     probability: 1.0
     source: compiled
     evidence:
-      - star-583#7
       - star-584#3
       - star-855#1
-  - rule: IF customer nope_thank THEN say goodbye_2
-    support: 4
-    probability: 0.4
+      - star-1207#5
+  - rule: IF customer nope_thank THEN say thank_you_and_goodbye
+    support: 5
+    probability: 0.4545
     alternatives:
-      thank_you_and_goodbye: 0.4
-      alright_the_hilton_hotel_ticks_all: 0.2
+      goodbye_2: 0.3636
+      alright_the_hilton_hotel_ticks_all: 0.1818
     source: compiled
     evidence:
       - star-75#7
+      - star-129#5
       - star-226#4
-      - star-461#3
-  - rule: IF customer nope_thank, after do_you_have_any_requests THEN say alright_the_hilton_hotel_ticks_all
-    support: 9
-    probability: 0.7195
+  - rule: IF customer nope_thank, topic rated THEN say goodbye_2
+    support: 8
+    probability: 0.6432
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1501
-    source: compiled
-    evidence:
-      - star-461#3
-  - rule: IF customer nope_thank, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 62
-    probability: 0.4614
-    alternatives:
-      goodbye_2: 0.4482
+      is_there_anything_else_that_i_can: 0.2924
     source: compiled
     evidence:
       - star-1273#8
-      - star-2178#3
-      - star-2725#8
-  - rule: IF customer nope_thank, topic closing THEN say thank_you_and_goodbye
-    support: 7
-    probability: 0.2392
-    source: compiled
-    evidence:
-      - star-75#7
-      - star-226#4
-      - star-461#3
+      - star-3010#8
+      - star-4089#6
   - rule: IF customer thank_you_have_a_great_day THEN say thank_you_and_goodbye
-    support: 5
-    probability: 0.7143
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2857
+    support: 7
+    probability: 1.0
     source: compiled
     evidence:
+      - star-651#6
       - star-787#7
       - star-1108#8
-      - star-1996#7
-  - rule: IF customer thank_you_have_a_great_day, after the_hyatt_in_the_north_has_an_average THEN say is_there_anything_else_that_i_can
-    support: 3
-    probability: 0.4047
-    alternatives:
-      would_you_like_to_search_for_any_more: 0.2749
-      thank_you_and_goodbye: 0.1199
-    source: compiled
-    evidence:
-      - star-4379#7
   - rule: IF customer thanks_so_much_for_your_help THEN say goodbye_2
-    support: 7
-    probability: 0.7778
+    support: 6
+    probability: 0.75
     alternatives:
-      is_there_anything_else_that_i_can: 0.2222
+      is_there_anything_else_that_i_can: 0.25
     source: compiled
     evidence:
-      - star-902#5
       - star-1350#7
       - star-1471#8
-  - rule: IF customer thanks_so_much_for_your_help, after your_request_has_been_submitted_successfully_2 THEN say thank_you_and_goodbye
-    support: 6
-    probability: 0.5006
-    alternatives:
-      is_there_anything_else_that_i_can: 0.3167
-      goodbye_2: 0.116
-    source: compiled
-    evidence:
-      - star-2901#7
+      - star-1938#2
   - rule: IF customer thanks_so_much_for_your_help, after ok_i_have_found_the_hyatt_hotel_located_6 THEN say would_you_like_to_search_for_any_more
     support: 3
-    probability: 0.5805
+    probability: 0.599
     alternatives:
-      is_there_anything_else_that_i_can: 0.1981
-      goodbye_2: 0.1026
+      is_there_anything_else_that_i_can: 0.2056
     source: compiled
     evidence:
       - star-3621#7
   - rule: IF customer thank_you_for_your_help THEN say goodbye_2
-    support: 5
+    support: 7
     probability: 0.5
     alternatives:
       is_there_anything_else_that_i_can: 0.5
@@ -9971,93 +10311,102 @@ rules:
       - star-1279#7
       - star-1316#7
   - rule: IF customer thank_you_for_your_help, after i_m_very_sorry_but_there_is_no_2 THEN say is_there_anything_else_that_i_can
-    support: 27
-    probability: 0.7636
-    alternatives:
-      thank_you_and_goodbye: 0.1285
+    support: 29
+    probability: 0.8615
     source: compiled
     evidence:
       - star-86#6
   - rule: IF customer thank_you_for_your_help, after ok_i_ve_successfully_completed_this_hotel THEN say is_there_anything_else_that_i_can
-    support: 17
-    probability: 0.4698
+    support: 19
+    probability: 0.6093
     alternatives:
-      thank_you_and_goodbye: 0.3565
+      goodbye_2: 0.1267
     source: compiled
     evidence:
       - star-1934#2
       - star-4069#4
+  - rule: IF customer thank_you_for_your_help, after i_m_very_sorry_but_there_is_no_3 THEN say is_there_anything_else_that_i_can
+    support: 23
+    probability: 0.8217
+    source: compiled
+    evidence:
+      - star-2049#4
   - rule: IF customer thank_you_for_your_help, after yes_2 THEN say is_there_anything_else_that_i_can
-    support: 6
-    probability: 0.6507
+    support: 8
+    probability: 0.6979
+    alternatives:
+      goodbye_2: 0.1025
     source: compiled
     evidence:
       - star-2413#4
-  - rule: IF customer thank_you_for_your_help, topic closing THEN say thank_you_and_goodbye
-    support: 7
-    probability: 0.4446
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2454
-      good_bye: 0.1145
+  - rule: IF customer thank_you_for_your_help, after i_m_sorry_but_your_booking_request_failed THEN say is_there_anything_else_that_i_can
+    support: 24
+    probability: 0.7544
     source: compiled
     evidence:
-      - star-86#6
-      - star-1934#2
-      - star-4069#4
+      - star-3018#2
   - rule: IF customer perfect_thanks THEN say is_there_anything_else_that_i_can
-    support: 5
-    probability: 0.7143
-    alternatives:
-      thank_you_and_goodbye: 0.2857
+    support: 4
+    probability: 1.0
     source: compiled
     evidence:
       - star-266#4
-      - star-1167#7
-      - star-1308#6
-  - rule: IF customer perfect_thanks, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
-    support: 55
-    probability: 0.5771
+      - star-517#4
+      - star-544#3
+  - rule: IF customer perfect_thanks, after at_what_time_would THEN say could_i_get_your_name_please
+    support: 3
+    probability: 0.636
     alternatives:
-      is_there_anything_else_that_i_can: 0.236
-      ok_i_ve_successfully_completed_this_hotel: 0.1194
+      your_request_has_been_submitted_successfully: 0.1255
+      is_there_anything_else_that_i_can: 0.1038
     source: compiled
     evidence:
-      - star-1308#6
+      - star-544#3
   - rule: IF customer perfect_thanks, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
     support: 23
-    probability: 0.5444
+    probability: 0.5251
     alternatives:
-      is_there_anything_else_that_i_can: 0.1393
-      the_room_is_available_would: 0.1119
+      is_there_anything_else_that_i_can: 0.1087
+      the_room_is_available_would: 0.1072
     source: compiled
     evidence:
       - star-1539#6
   - rule: IF customer perfect_thanks, after ok_i_have_found_the_hyatt_hotel_located_8 THEN say would_you_like_to_search_for_any_more
     support: 2
-    probability: 0.4543
+    probability: 0.3594
     alternatives:
-      is_there_anything_else_that_i_can: 0.2853
-      goodbye_2: 0.1054
+      i_am_sorry_i_don_t_quite_understand: 0.2763
+      is_there_anything_else_that_i_can: 0.1719
     source: compiled
     evidence:
       - star-3206#2
-  - rule: IF customer perfect_thanks, topic closing THEN say thank_you_and_goodbye
-    support: 6
-    probability: 0.2686
+  - rule: IF customer perfect_thanks, after the_hyatt_hotel_has_an_average_rating_4 THEN say i_am_sorry_i_don_t_quite_understand
+    support: 2
+    probability: 0.4069
     alternatives:
-      is_there_anything_else_that_i_can: 0.1647
-      ok_i_ve_successfully_completed_this_hotel: 0.1127
-      i_m_sorry_but_your_booking_request_failed: 0.1085
+      is_there_anything_else_that_i_can: 0.242
+      goodbye_2: 0.1575
     source: compiled
     evidence:
+      - star-4582#5
+  - rule: IF customer perfect_thanks, topic closing THEN say thank_you_and_goodbye
+    support: 5
+    probability: 0.2298
+    alternatives:
+      is_there_anything_else_that_i_can: 0.144
+      ok_i_ve_successfully_completed_this_hotel: 0.1139
+      i_m_sorry_but_your_booking_request_failed: 0.1093
+    source: compiled
+    evidence:
+      - star-517#4
       - star-1167#7
-      - star-1308#6
       - star-1539#6
   - rule: IF customer try_to_find_another_hotel_in_the_same THEN say the_hyatt_hotel_has_an_average_rating_4
     support: 4
-    probability: 0.5714
+    probability: 0.4444
     alternatives:
-      ok_i_have_found_the_old_town_inn_2: 0.4286
+      ok_i_have_found_the_hyatt_hotel_located: 0.3333
+      what_price_range_are_you_looking: 0.2222
     source: compiled
     evidence:
       - star-2005#6
@@ -10065,31 +10414,45 @@ rules:
       - star-3434#2
   - rule: IF customer try_to_find_another_hotel_in_the_same, after is_there_anything_else_that_i_can THEN say the_shadyside_inn_has_an_average_rating_2
     support: 74
-    probability: 0.5356
+    probability: 0.5351
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1582
-      the_old_town_inn_is_in_the_moderate: 0.1496
+      ok_i_have_found_the_hyatt_hotel_located: 0.158
+      the_old_town_inn_is_in_the_moderate: 0.1495
     source: compiled
     evidence:
       - star-2005#6
   - rule: IF customer try_to_find_another_hotel_in_the_same, after ok_i_have_found_the_hyatt_hotel_located THEN say ok_i_have_found_the_hyatt_hotel_located
     support: 6
-    probability: 0.6404
+    probability: 0.6362
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2501
+      the_old_town_inn_has_an_average_rating: 0.2478
     source: compiled
     evidence:
       - star-3121#2
       - star-4089#1
+  - rule: IF customer try_to_find_another_hotel_in_the_same, after ok_i_have_found_the_shadyside_inn_located_5 THEN say ok_i_have_found_the_hyatt_hotel_located_5
+    support: 5
+    probability: 0.7463
+    source: compiled
+    evidence:
+      - star-3458#1
   - rule: IF customer try_to_find_another_hotel_in_the_same, after would_you_like_to_search_for_any_more THEN say what_price_range_are_you_looking
-    support: 3
-    probability: 0.3357
+    support: 4
+    probability: 0.474
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.3118
-      the_old_town_inn_has_an_average_rating: 0.2765
+      ok_i_have_found_the_hyatt_hotel_located: 0.2469
+      the_old_town_inn_has_an_average_rating: 0.219
     source: compiled
     evidence:
       - star-4089#3
+  - rule: IF customer try_to_find_another_hotel_in_the_same, after the_shadyside_inn_has_an_average_rating_5 THEN say what_price_range_are_you_looking
+    support: 2
+    probability: 0.5679
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2723
+    source: compiled
+    evidence:
+      - star-4582#2
   - rule: IF customer i_am_at_the_hilton_in_room_301 THEN say right_please_let_us_know_your_request_now
     support: 3
     probability: 0.4286
@@ -10103,149 +10466,151 @@ rules:
       - star-166#2
   - rule: IF customer hi_i_need_help_looking_for_a_hotel THEN say any_particular_location_you_would_like_to_stay
     support: 2
-    probability: 0.3333
+    probability: 0.5
     alternatives:
-      could_i_get_your_name_please: 0.3333
-      hi_what_is_your_name: 0.3333
-    source: compiled
-    evidence:
-      - star-160#0
-      - star-675#0
-      - star-766#0
-  - rule: IF customer hi_i_need_help_looking_for_a_hotel, after at_what_time_would THEN say your_request_has_been_submitted_successfully_2
-    support: 18
-    probability: 0.6064
-    alternatives:
-      could_i_get_your_name_please: 0.3078
-    source: compiled
-    evidence:
-      - star-1828#1
-  - rule: IF customer hi_i_need_help_looking_for_a_hotel, topic opening THEN say may_i_have_your_name_please
-    support: 2
-    probability: 0.1637
-    alternatives:
-      when_are_you_arriving: 0.1222
-      what_hotel_would_you_like_to_stay: 0.1108
+      hi_what_is_your_name: 0.5
     source: compiled
     evidence:
       - star-675#0
       - star-766#0
       - star-3169#0
   - rule: IF customer i_would_like_to_make_a_service_request THEN say at_what_hotel_are_you_currently_staying
-    support: 4
-    probability: 0.5
+    support: 6
+    probability: 0.4
     alternatives:
-      could_i_get_your_name_please: 0.25
-      right_please_let_us_know_your_request_now: 0.25
+      could_i_get_your_name_please: 0.2667
+      your_request_has_been_submitted_successfully_3: 0.2
+      right_please_let_us_know_your_request_now: 0.1333
     source: compiled
     evidence:
       - star-35#1
       - star-70#1
       - star-205#1
   - rule: IF customer i_want_a_room_at_the_hilton THEN say may_i_have_your_name_please
-    support: 4
-    probability: 0.5714
+    support: 5
+    probability: 0.625
     alternatives:
-      when_are_you_arriving: 0.4286
+      when_are_you_arriving: 0.375
     source: compiled
     evidence:
+      - star-1072#1
       - star-1090#1
       - star-1421#0
-      - star-1483#1
+  - rule: IF customer i_want_a_room_at_the_hilton, after may_i_have_your_name_please THEN say when_are_you_arriving
+    support: 42
+    probability: 0.5975
+    alternatives:
+      alright_the_hyatt_hotel_ticks_all: 0.1813
+      may_i_have_your_name_please: 0.1557
+    source: compiled
+    evidence:
+      - star-2156#4
+      - star-2414#1
   - rule: IF customer i_want_a_room_at_the_hilton, after ok_i_have_found_the_hyatt_hotel_located_8 THEN say ok_i_have_found_the_old_town_inn_3
     support: 2
-    probability: 0.4214
+    probability: 0.4322
     alternatives:
-      may_i_have_your_name_please: 0.133
+      may_i_have_your_name_please: 0.1694
+      when_are_you_arriving: 0.1012
     source: compiled
     evidence:
       - star-2240#1
-  - rule: IF customer i_want_a_room_at_the_hilton, after may_i_have_your_name_please THEN say when_are_you_arriving
-    support: 42
-    probability: 0.6735
+  - rule: IF customer i_want_a_room_at_the_hilton, after when_are_you_arriving THEN say when_are_you_arriving
+    support: 17
+    probability: 0.5033
     alternatives:
-      may_i_have_your_name_please: 0.143
+      may_i_have_your_name_please: 0.3059
     source: compiled
     evidence:
-      - star-2414#1
-  - rule: IF customer i_want_a_room_at_the_hilton, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 29
-    probability: 0.7703
-    source: compiled
-    evidence:
-      - star-3077#2
-  - rule: IF customer the_ac_isn_t_working_in_my_room THEN say at_what_hotel_are_you_currently_staying
+      - star-2961#3
+  - rule: IF customer the_ac_isn_t_working_in_my_room THEN say at_what_time_would
     support: 3
-    probability: 0.375
+    probability: 0.4286
     alternatives:
-      at_what_time_would: 0.375
-      your_request_has_been_submitted_successfully: 0.25
+      at_what_hotel_are_you_currently_staying: 0.2857
+      your_request_has_been_submitted_successfully: 0.2857
     source: compiled
     evidence:
       - star-7#5
       - star-68#2
-      - star-166#1
-  - rule: IF customer the_ac_isn_t_working_in_my_room, after i_am_sorry_to_inform THEN say at_what_time_would
-    support: 4
-    probability: 0.4168
+      - star-321#4
+  - rule: IF customer the_ac_isn_t_working_in_my_room, after hello_how_can_i_help THEN say at_what_hotel_are_you_currently_staying
+    support: 13
+    probability: 0.379
     alternatives:
-      i_am_sorry_to_inform: 0.2711
-      at_what_hotel_are_you_currently_staying: 0.1404
-      your_request_has_been_submitted_successfully: 0.136
+      may_i_have_your_name_please: 0.1865
+      at_what_time_would: 0.1329
+      the_room_is_available_would: 0.1065
     source: compiled
     evidence:
-      - star-68#2
-  - rule: IF customer the_ac_isn_t_working_in_my_room, after right_please_let_us_know_your_request_now THEN say at_what_time_would
-    support: 6
-    probability: 0.408
-    alternatives:
-      your_request_has_been_submitted_successfully: 0.3498
-      at_what_hotel_are_you_currently_staying: 0.1378
+      - star-487#2
+      - star-3765#1
+  - rule: IF customer sure_it_s_mark THEN say alright_the_old_town_inn_ticks_all
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
-      - star-535#4
-      - star-2129#3
-  - rule: IF customer sure_it_s_mark THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 3
-    probability: 0.6
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.4
-    source: compiled
-    evidence:
-      - star-232#2
       - star-399#3
       - star-1136#2
-  - rule: IF customer sure_it_s_mark, after may_i_have_your_name_please THEN say alright_the_old_town_inn_ticks_all
-    support: 44
-    probability: 0.3064
+      - star-2674#4
+  - rule: IF customer sure_it_s_mark, after alright_the_shadyside_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 23
+    probability: 0.4024
     alternatives:
-      what_hotel_would_you_like_to_stay: 0.2821
-      when_are_you_arriving: 0.2537
+      i_m_sorry_but_your_booking_request_failed: 0.2507
+      alright_the_old_town_inn_ticks_all: 0.2449
     source: compiled
     evidence:
-      - star-232#2
+      - star-1136#2
+  - rule: IF customer sure_it_s_mark, after alright_the_hyatt_hotel_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
+    support: 13
+    probability: 0.3288
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.2142
+      alright_the_old_town_inn_ticks_all: 0.203
+      you_re_welcome_can_i_help: 0.1256
+    source: compiled
+    evidence:
+      - star-2674#4
+  - rule: IF customer sure_it_s_mark, after alright_the_old_town_inn_ticks_all THEN say you_re_welcome_can_i_help
+    support: 2
+    probability: 0.3022
+    alternatives:
+      ok_i_ve_successfully_completed_this_hotel: 0.2315
+      i_m_sorry_but_your_booking_request_failed: 0.217
+      alright_the_old_town_inn_ticks_all: 0.1424
+    source: compiled
+    evidence:
+      - star-3043#2
+  - rule: IF customer sure_it_s_mark, topic closing THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 2
+    probability: 0.1193
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.113
+    source: compiled
+    evidence:
       - star-399#3
-      - star-4131#1
-  - rule: IF customer sure_it_s_mark, topic opening THEN say when_are_you_arriving
-    support: 3
-    probability: 0.1866
-    alternatives:
-      may_i_have_your_name_please: 0.1677
-      what_hotel_would_you_like_to_stay: 0.1514
-    source: compiled
-    evidence:
-      - star-232#2
-      - star-4131#1
+      - star-1136#2
+      - star-2674#4
   - rule: IF customer that_s_okay_thanks_for_trying_goodbye THEN say thank_you_and_goodbye
-    support: 8
-    probability: 0.8
+    support: 9
+    probability: 0.6923
     alternatives:
-      is_there_anything_else_that_i_can: 0.2
+      is_there_anything_else_that_i_can: 0.3077
     source: compiled
     evidence:
       - star-35#7
       - star-115#7
-      - star-413#3
+      - star-246#3
+  - rule: IF customer that_s_okay_thanks_for_trying_goodbye, after i_m_very_sorry_but_there_is_no_3 THEN say is_there_anything_else_that_i_can
+    support: 19
+    probability: 0.515
+    alternatives:
+      thank_you_and_goodbye: 0.3398
+    source: compiled
+    evidence:
+      - star-1769#8
+      - star-4676#4
   - rule: IF customer awesome_thanks THEN say is_there_anything_else_that_i_can
     support: 4
     probability: 1.0
@@ -10256,377 +10621,395 @@ rules:
       - star-1401#4
   - rule: IF customer awesome_thanks, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
     support: 54
-    probability: 0.5022
+    probability: 0.5031
     alternatives:
-      is_there_anything_else_that_i_can: 0.2852
+      is_there_anything_else_that_i_can: 0.2858
     source: compiled
     evidence:
       - star-83#3
   - rule: IF customer awesome_thanks, after alright_the_shadyside_inn_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
     support: 12
-    probability: 0.5727
+    probability: 0.663
     alternatives:
-      the_room_is_available_would: 0.1477
+      ok_i_ve_successfully_completed_this_hotel: 0.1147
     source: compiled
     evidence:
       - star-1401#4
-  - rule: IF customer i_would_like_to_request_a_rating THEN say ok_i_have_found_the_hyatt_hotel_located_3
-    support: 5
-    probability: 0.5
+  - rule: IF customer i_would_like_to_request_a_rating THEN say the_hyatt_hotel_has_an_average_rating_2
+    support: 4
+    probability: 0.4444
     alternatives:
-      the_hyatt_hotel_has_an_average_rating_2: 0.3
-      ok_i_have_found_the_hilton_hotel_located: 0.2
+      ok_i_have_found_the_hyatt_hotel_located_3: 0.3333
+      ok_i_have_found_the_hilton_hotel_located: 0.2222
     source: compiled
     evidence:
       - star-950#1
       - star-1236#3
       - star-1757#5
-  - rule: IF customer i_would_like_to_request_a_rating, after what_hotel_would_you_like_to_stay THEN say ok_i_have_found_the_shadyside_inn_located_6
-    support: 2
-    probability: 0.2905
-    alternatives:
-      the_hyatt_hotel_has_an_average_rating_2: 0.2652
-      ok_i_have_found_the_hyatt_hotel_located: 0.2114
+  - rule: IF customer i_would_like_to_request_a_rating, after ok_i_have_found_the_hyatt_hotel_located_2 THEN say ok_i_have_found_the_hyatt_hotel_located_3
+    support: 6
+    probability: 0.7223
     source: compiled
     evidence:
-      - star-950#1
-      - star-4766#1
+      - star-1236#3
   - rule: IF customer i_would_like_to_request_a_rating, after is_there_anything_else_that_i_can THEN say the_shadyside_inn_has_an_average_rating
-    support: 73
-    probability: 0.4079
+    support: 74
+    probability: 0.4467
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.3204
+      ok_i_have_found_the_hyatt_hotel_located: 0.2126
+      the_hyatt_has_a_rating: 0.1042
     source: compiled
     evidence:
       - star-1757#5
       - star-4496#2
   - rule: IF customer i_would_like_to_request_a_rating, after the_shadyside_inn_has_an_average_rating THEN say the_shadyside_inn_has_an_average_rating_2
-    support: 10
-    probability: 0.4684
+    support: 11
+    probability: 0.4374
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.34
+      the_hyatt_has_a_rating: 0.2783
+      ok_i_have_found_the_hyatt_hotel_located: 0.152
     source: compiled
     evidence:
       - star-2481#2
-  - rule: IF customer i_would_like_to_request_a_rating, after ok_i_have_found_the_hyatt_hotel_located_9 THEN say ok_i_have_found_the_hilton_hotel_located_5
-    support: 7
-    probability: 0.8508
-    source: compiled
-    evidence:
-      - star-4766#3
-  - rule: IF customer i_would_like_to_request_a_rating, after the_hyatt_hotel_has_an_average_rating_2 THEN say ok_i_have_found_the_hyatt_hotel_located_6
-    support: 7
-    probability: 0.6456
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1803
-    source: compiled
-    evidence:
-      - star-4776#3
   - rule: IF customer can_you_compare_the_shadyside_inn THEN say the_shadyside_inn_has_an_average_rating_2
-    support: 7
-    probability: 1.0
+    support: 10
+    probability: 0.8333
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_3: 0.1667
     source: compiled
     evidence:
+      - star-766#7
       - star-836#6
       - star-1188#6
-      - star-1802#6
-  - rule: IF customer can_you_compare_the_shadyside_inn, after would_you_like_to_search_for_any_more THEN say the_hyatt_hotel_has_an_average_rating
-    support: 25
-    probability: 0.5071
+  - rule: IF customer can_you_compare_the_shadyside_inn, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating
+    support: 76
+    probability: 0.6632
     alternatives:
-      what_price_range_are_you_looking: 0.3112
-      ok_i_have_found_the_hyatt_hotel_located: 0.1128
+      the_old_town_inn_is_in_the_moderate: 0.113
+      the_hyatt_has_a_rating: 0.105
+    source: compiled
+    evidence:
+      - star-766#7
+      - star-1808#6
+      - star-2179#6
+  - rule: IF customer can_you_compare_the_shadyside_inn, after would_you_like_to_search_for_any_more THEN say the_hyatt_hotel_has_an_average_rating
+    support: 28
+    probability: 0.4351
+    alternatives:
+      what_price_range_are_you_looking: 0.2152
+      ok_i_have_found_the_hyatt_hotel_located_6: 0.1992
+      the_hyatt_has_a_rating: 0.1093
     source: compiled
     evidence:
       - star-836#6
       - star-3389#6
-  - rule: IF customer can_you_compare_the_shadyside_inn, after that_sounds_fun_enjoy THEN say the_hilton_hotel_has_an_average_rating_4
-    support: 12
-    probability: 0.611
+      - star-3621#6
+  - rule: IF customer can_you_compare_the_shadyside_inn, after alright_the_shadyside_inn_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
+    support: 18
+    probability: 0.5317
     alternatives:
-      the_hyatt_in_the_east_is_rated: 0.3302
+      ok_i_ve_successfully_completed_this_hotel: 0.1556
     source: compiled
     evidence:
-      - star-3016#6
-  - rule: IF customer i_m_at_the_shadyside_inn_room_359 THEN say at_what_time_would
+      - star-1875#4
+  - rule: IF customer i_m_at_the_shadyside_inn_room_359 THEN say i_m_very_sorry_but_there_is_no_2
     support: 2
-    probability: 0.3333
+    probability: 0.25
     alternatives:
-      right_please_let_us_know_your_request_now: 0.3333
-      your_request_has_been_submitted_successfully: 0.3333
+      right_please_let_us_know_your_request_now: 0.25
+      when_are_you_arriving: 0.25
+      your_request_has_been_submitted_successfully: 0.25
     source: compiled
     evidence:
       - star-39#2
-      - star-160#1
-      - star-160#4
+      - star-1451#4
+      - star-1828#0
   - rule: IF customer i_m_at_the_shadyside_inn_room_359, after at_what_hotel_are_you_currently_staying THEN say right_please_let_us_know_your_request_now
     support: 9
-    probability: 0.3885
+    probability: 0.4239
     alternatives:
-      at_what_time_would: 0.1765
-      could_you_provide_your_room_number_please: 0.1686
-      could_i_get_your_name_please: 0.1567
+      could_you_provide_your_room_number_please: 0.1827
+      could_i_get_your_name_please: 0.1693
+      at_what_time_would: 0.1027
     source: compiled
     evidence:
       - star-39#2
       - star-2014#2
       - star-2129#2
-  - rule: IF customer i_m_at_the_shadyside_inn_room_359, after could_i_get_your_name_please THEN say at_what_hotel_are_you_currently_staying
-    support: 12
-    probability: 0.329
+  - rule: IF customer i_m_at_the_shadyside_inn_room_359, after when_will_you_be_leaving_again THEN say do_you_have_any_customer_requests
+    support: 6
+    probability: 0.4723
     alternatives:
-      could_you_provide_your_room_number_please: 0.2401
-      your_request_has_been_submitted_successfully: 0.1429
-      at_what_time_would: 0.14
+      i_m_very_sorry_but_there_is_no: 0.1977
+      when_are_you_arriving: 0.1298
     source: compiled
     evidence:
-      - star-160#1
-  - rule: IF customer i_m_at_the_shadyside_inn_room_359, after your_request_has_been_submitted_successfully_5 THEN say your_request_has_been_submitted_successfully_5
-    support: 3
-    probability: 0.7956
+      - star-1451#4
+  - rule: IF customer i_m_at_the_shadyside_inn_room_359, after alright_the_shadyside_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 23
+    probability: 0.5948
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2287
     source: compiled
     evidence:
-      - star-160#4
+      - star-2176#3
+  - rule: IF customer i_m_at_the_shadyside_inn_room_359, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
+    support: 27
+    probability: 0.7665
+    source: compiled
+    evidence:
+      - star-2725#2
+      - star-3599#3
+  - rule: IF customer i_m_at_the_shadyside_inn_room_359, after would_you_like_to_try_a_different_hotel THEN say i_m_very_sorry_but_there_is_no_3
+    support: 4
+    probability: 0.5797
+    source: compiled
+    evidence:
+      - star-3899#3
+  - rule: IF customer i_m_at_the_shadyside_inn_room_359, topic opening THEN say when_are_you_arriving
+    support: 4
+    probability: 0.1664
+    alternatives:
+      may_i_have_your_name_please: 0.1616
+      what_hotel_would_you_like_to_stay: 0.1161
+    source: compiled
+    evidence:
+      - star-1451#4
+      - star-2725#2
+      - star-3599#3
+  - rule: IF customer i_m_at_the_shadyside_inn_room_359, topic door THEN say right_please_let_us_know_your_request_now
+    support: 4
+    probability: 0.1392
+    alternatives:
+      at_what_time_would: 0.1391
+      at_what_hotel_are_you_currently_staying: 0.1244
+      could_i_get_your_name_please: 0.1157
+    source: compiled
+    evidence:
+      - star-39#2
+      - star-1828#0
+      - star-2014#2
   - rule: IF customer hi_i_m_looking_for_a_moderate_hotel THEN say what_hotel_would_you_like_to_stay
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - star-626#0
-      - star-1813#1
-      - star-2005#0
-  - rule: IF customer hi_i_m_looking_for_a_moderate_hotel, after hello_how_can_i_help THEN say the_hyatt_in_the_north_has_an_average
-    support: 2
-    probability: 0.1986
-    alternatives:
-      any_particular_location_you_would_like_to_stay: 0.1913
-      reservation_confirmed_with_a_request_for_extra: 0.158
-      at_what_hotel_are_you_currently_staying: 0.145
-    source: compiled
-    evidence:
-      - star-1813#1
-      - star-3522#1
-      - star-4869#1
-  - rule: IF customer hi_i_m_looking_for_a_moderate_hotel, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 23
-    probability: 0.6001
-    source: compiled
-    evidence:
-      - star-2673#6
-  - rule: IF customer hi_i_m_looking_for_a_moderate_hotel, after the_hyatt_in_the_east_is_rated THEN say i_am_sorry_i_don_t_quite_understand
-    support: 2
-    probability: 0.6085
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1494
-    source: compiled
-    evidence:
-      - star-3522#5
+      - star-2065#0
+      - star-3621#0
   - rule: IF customer hi_i_need_a_room_at_the_hyatt THEN say may_i_have_your_name_please
-    support: 6
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-971#0
-      - star-1234#0
-      - star-1301#7
-  - rule: IF customer hi_i_need_a_room_at_the_hyatt, after the_hilton_hotel_has_an_average_rating THEN say is_there_anything_else_that_i_can
-    support: 8
-    probability: 0.3795
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.3532
-      ok_i_have_found_the_hyatt_hotel_located: 0.1078
-    source: compiled
-    evidence:
-      - star-1301#7
-  - rule: IF customer hi_i_need_a_room_at_the_hyatt, after at_what_time_would THEN say could_i_get_your_name_please
-    support: 3
-    probability: 0.5853
-    alternatives:
-      may_i_have_your_name_please: 0.1817
-      your_request_has_been_submitted_successfully: 0.1139
-    source: compiled
-    evidence:
-      - star-2823#2
-  - rule: IF customer hi_i_need_a_room_at_the_hyatt, after ok_i_have_found_the_old_town_inn_3 THEN say ok_i_have_found_the_hyatt_hotel_located_7
-    support: 3
-    probability: 0.4813
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2086
-      may_i_have_your_name_please: 0.16
-    source: compiled
-    evidence:
-      - star-4031#3
-  - rule: IF customer hi_i_need_a_room_at_the_hyatt, topic door THEN say could_i_get_your_name_please
-    support: 3
-    probability: 0.3547
-    alternatives:
-      right_please_let_us_know_your_request_now: 0.257
-      at_what_time_would: 0.2305
-      could_you_provide_your_room_number_please: 0.1407
-    source: compiled
-    evidence:
-      - star-2823#2
-  - rule: IF customer 5_pm_please THEN say your_request_has_been_submitted_successfully_2
-    support: 6
-    probability: 0.75
-    alternatives:
-      right_please_let_us_know_your_request_now: 0.25
-    source: compiled
-    evidence:
-      - star-166#4
-      - star-266#3
-      - star-1897#2
-  - rule: IF customer 5_pm_please, after at_what_time_would THEN say your_request_has_been_submitted_successfully_4
-    support: 19
-    probability: 0.7374
-    alternatives:
-      right_please_let_us_know_your_request_now: 0.1734
-    source: compiled
-    evidence:
-      - star-166#4
-      - star-266#3
-      - star-1897#2
-  - rule: IF customer well_i_follow_this_dope_travel_blog THEN say when_are_you_arriving
-    support: 6
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-589#3
-      - star-589#4
-      - star-1769#4
-  - rule: IF customer well_i_follow_this_dope_travel_blog, after i_m_very_sorry_but_there_is_no_4 THEN say is_there_anything_else_that_i_can
-    support: 15
-    probability: 0.4492
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2348
-      thank_you_and_goodbye: 0.1122
-    source: compiled
-    evidence:
-      - star-3952#4
-  - rule: IF customer well_i_follow_this_dope_travel_blog, topic closing THEN say i_m_very_sorry_but_there_is_no_2
-    support: 3
-    probability: 0.1169
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1153
-      alright_the_shadyside_inn_ticks_all: 0.112
-      alright_the_old_town_inn_ticks_all: 0.1107
-    source: compiled
-    evidence:
-      - star-1769#4
-      - star-3508#4
-      - star-3952#4
-  - rule: IF customer sorry_i_changed_my_mind_get_me_hilton THEN say alright_the_hilton_hotel_ticks_all
-    support: 4
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-861#2
-      - star-1343#2
-      - star-1483#3
-  - rule: IF customer sorry_i_changed_my_mind_get_me_hilton, after the_hilton_is_available_for_those_dates THEN say alright_the_old_town_inn_ticks_all
-    support: 6
-    probability: 0.8101
-    source: compiled
-    evidence:
-      - star-1483#3
-  - rule: IF customer sorry_i_changed_my_mind_get_me_hilton, after when_are_you_arriving THEN say do_you_have_any_special_requests
-    support: 15
-    probability: 0.281
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2115
-      when_are_you_arriving: 0.1824
-      hi_what_is_your_name: 0.1797
-    source: compiled
-    evidence:
-      - star-2984#3
-      - star-3962#2
-      - star-4508#3
-  - rule: IF customer my_partner_actually_doesn_t_like_hilton_what THEN say the_hyatt_hotel_has_an_average_rating_2
-    support: 4
-    probability: 0.6667
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.3333
-    source: compiled
-    evidence:
-      - star-1141#5
-      - star-1279#4
-      - star-1505#4
-  - rule: IF customer my_partner_actually_doesn_t_like_hilton_what, after the_hyatt_hotel_has_an_average_rating_2 THEN say is_there_anything_else_that_i_can
-    support: 8
-    probability: 0.3671
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.2654
-      the_old_town_inn_has_an_average_rating: 0.255
-    source: compiled
-    evidence:
-      - star-1141#5
-  - rule: IF customer my_partner_actually_doesn_t_like_hilton_what, after the_hilton_hotel_has_an_average_rating_4 THEN say the_old_town_inn_has_an_average_rating
-    support: 16
-    probability: 0.7988
-    alternatives:
-      is_there_anything_else_that_i_can: 0.1318
-    source: compiled
-    evidence:
-      - star-1505#4
-  - rule: IF customer my_partner_actually_doesn_t_like_hilton_what, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_old_town_inn_has_an_average_rating_3
-    support: 12
-    probability: 0.7345
-    alternatives:
-      is_there_anything_else_that_i_can: 0.1382
-    source: compiled
-    evidence:
-      - star-3517#4
-  - rule: IF customer my_partner_actually_doesn_t_like_hilton_what, after ok_i_have_found_the_hyatt_hotel_located THEN say ok_i_have_found_the_shadyside_inn_located_3
-    support: 6
-    probability: 0.4685
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.287
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1162
-    source: compiled
-    evidence:
-      - star-3756#4
-  - rule: IF customer my_partner_actually_doesn_t_like_hilton_what, after would_you_like_to_search_for_any_more THEN say ok_i_have_found_the_old_town_inn
-    support: 10
-    probability: 0.3508
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2926
-      ok_i_have_found_the_hyatt_hotel_located: 0.229
-    source: compiled
-    evidence:
-      - star-4499#4
-  - rule: IF customer now_can_you_get_the_rating THEN say the_old_town_inn_has_an_average_rating_3
     support: 5
     probability: 1.0
     source: compiled
     evidence:
-      - star-746#0
-      - star-2481#0
-      - star-3911#1
-  - rule: IF customer now_can_you_get_the_rating, after the_old_town_inn_has_an_average_rating_3 THEN say the_old_town_inn_has_an_average_rating_2
-    support: 14
-    probability: 0.7504
+      - star-958#0
+      - star-971#0
+      - star-1234#0
+  - rule: IF customer 5_pm_please THEN say your_request_has_been_submitted_successfully_2
+    support: 5
+    probability: 0.7143
     alternatives:
-      is_there_anything_else_that_i_can: 0.1434
+      right_please_let_us_know_your_request_now: 0.2857
     source: compiled
     evidence:
-      - star-3911#2
-      - star-3911#3
-  - rule: IF customer now_can_you_get_the_rating, after the_old_town_inn_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating_5
+      - star-166#4
+      - star-1897#2
+      - star-2247#3
+  - rule: IF customer 5_pm_please, after at_what_time_would THEN say your_request_has_been_submitted_successfully_4
+    support: 19
+    probability: 0.6447
+    alternatives:
+      right_please_let_us_know_your_request_now: 0.1796
+    source: compiled
+    evidence:
+      - star-166#4
+      - star-1897#2
+      - star-2247#3
+  - rule: IF customer 5_pm_please, after ok_i_have_found_the_old_town_inn_3 THEN say ok_i_have_found_the_hyatt_hotel_located_7
+    support: 3
+    probability: 0.5153
+    alternatives:
+      your_request_has_been_submitted_successfully: 0.1407
+    source: compiled
+    evidence:
+      - star-4031#3
+  - rule: IF customer well_i_follow_this_dope_travel_blog THEN say is_there_anything_else_that_i_can
+    support: 8
+    probability: 0.4444
+    alternatives:
+      when_are_you_arriving: 0.2778
+      i_am_sorry_i_don_t_quite_understand: 0.1667
+      ok_i_have_found_the_hyatt_hotel_located: 0.1111
+    source: compiled
+    evidence:
+      - star-589#3
+      - star-589#4
+      - star-650#4
+  - rule: IF customer well_i_follow_this_dope_travel_blog, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
+    support: 30
+    probability: 0.7704
+    alternatives:
+      when_will_you_be_leaving_again: 0.1183
+    source: compiled
+    evidence:
+      - star-589#3
+      - star-2828#3
+      - star-2857#3
+  - rule: IF customer well_i_follow_this_dope_travel_blog, after when_are_you_arriving THEN say when_are_you_arriving
+    support: 18
+    probability: 0.5027
+    alternatives:
+      when_will_you_be_leaving_again: 0.3583
+    source: compiled
+    evidence:
+      - star-589#4
+      - star-3999#4
+  - rule: IF customer well_i_follow_this_dope_travel_blog, after the_hyatt_in_the_east_is_rated THEN say i_am_sorry_i_don_t_quite_understand
+    support: 3
+    probability: 0.4465
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3521
+      that_sounds_fun_enjoy: 0.1413
+    source: compiled
+    evidence:
+      - star-2993#5
+      - star-3010#5
+      - star-3522#5
+  - rule: IF customer well_i_follow_this_dope_travel_blog, after ok_i_have_found_the_shadyside_inn_located_7 THEN say ok_i_have_found_the_hyatt_hotel_located_3
+    support: 5
+    probability: 0.4534
+    alternatives:
+      is_there_anything_else_that_i_can: 0.289
+    source: compiled
+    evidence:
+      - star-3169#4
+  - rule: IF customer well_i_follow_this_dope_travel_blog, after ok_i_have_found_the_shadyside_inn_located_4 THEN say i_am_sorry_i_don_t_quite_understand
+    support: 3
+    probability: 0.3991
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2137
+      i_am_sorry_i_don_t_quite_understand_2: 0.1783
+      ok_i_have_found_the_hyatt_hotel_located: 0.1205
+    source: compiled
+    evidence:
+      - star-4766#5
+  - rule: IF customer well_i_follow_this_dope_travel_blog, after at_what_hotel_are_you_currently_staying THEN say when_are_you_arriving
+    support: 5
+    probability: 0.3773
+    source: compiled
+    evidence:
+      - star-4778#3
+  - rule: IF customer well_i_follow_this_dope_travel_blog, after alright_the_hilton_hotel_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
     support: 20
-    probability: 0.8159
+    probability: 0.3115
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.2544
+      is_there_anything_else_that_i_can: 0.1209
+      alright_the_old_town_inn_ticks_all: 0.1095
+    source: compiled
+    evidence:
+      - star-4819#4
+  - rule: IF customer well_i_follow_this_dope_travel_blog, topic opening THEN say when_are_you_arriving
+    support: 6
+    probability: 0.1671
+    alternatives:
+      may_i_have_your_name_please: 0.1469
+      what_hotel_would_you_like_to_stay: 0.1129
+    source: compiled
+    evidence:
+      - star-589#3
+      - star-589#4
+      - star-2828#3
+  - rule: IF customer sorry_i_changed_my_mind_get_me_hilton THEN say alright_the_hilton_hotel_ticks_all
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence:
+      - star-861#2
+      - star-2231#3
+      - star-4040#8
+  - rule: IF customer sorry_i_changed_my_mind_get_me_hilton, after ok_i_have_found_the_old_town_inn_2 THEN say ok_i_have_found_the_shadyside_inn_located_6
+    support: 2
+    probability: 0.871
+    source: compiled
+    evidence:
+      - star-4040#8
+  - rule: IF customer my_partner_actually_doesn_t_like_hilton_what THEN say the_old_town_inn_has_an_average_rating
+    support: 5
+    probability: 1.0
+    source: compiled
+    evidence:
+      - star-1539#4
+      - star-1863#4
+      - star-1996#4
+  - rule: IF customer my_partner_actually_doesn_t_like_hilton_what, after i_m_very_sorry_but_there_is_no_3 THEN say i_m_very_sorry_but_there_is_no
+    support: 12
+    probability: 0.4636
+    alternatives:
+      is_there_anything_else_that_i_can: 0.144
+    source: compiled
+    evidence:
+      - star-1539#4
+  - rule: IF customer my_partner_actually_doesn_t_like_hilton_what, after the_old_town_inn_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_2
+    support: 21
+    probability: 0.7155
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1578
+    source: compiled
+    evidence:
+      - star-1863#4
+      - star-2889#3
+  - rule: IF customer my_partner_actually_doesn_t_like_hilton_what, after the_hotel_is_south THEN say the_old_town_inn_has_an_average_rating_3
+    support: 9
+    probability: 0.62
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2568
+    source: compiled
+    evidence:
+      - star-4496#4
+  - rule: IF customer now_can_you_get_the_rating THEN say the_old_town_inn_has_an_average_rating_2
+    support: 7
+    probability: 1.0
+    source: compiled
+    evidence:
+      - star-262#6
+      - star-746#0
+      - star-974#0
+  - rule: IF customer now_can_you_get_the_rating, after i_am_sorry_to_inform THEN say at_what_time_would
+    support: 2
+    probability: 0.5519
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1915
+    source: compiled
+    evidence:
+      - star-262#6
+  - rule: IF customer now_can_you_get_the_rating, after i_m_sorry_but_your_booking_request_failed THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 8
+    probability: 0.4123
+    alternatives:
+      thank_you_and_goodbye: 0.1857
+      is_there_anything_else_that_i_can: 0.1166
+    source: compiled
+    evidence:
+      - star-1289#8
+  - rule: IF customer now_can_you_get_the_rating, after hello_how_can_i_help THEN say the_old_town_inn_has_an_average_rating_3
+    support: 27
+    probability: 0.4006
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located: 0.219
+      wait: 0.1333
+    source: compiled
+    evidence:
+      - star-1456#1
+      - star-3911#1
+      - star-4303#1
+  - rule: IF customer now_can_you_get_the_rating, after the_old_town_inn_has_an_average_rating_2 THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 22
+    probability: 0.8846
     source: compiled
     evidence:
       - star-3911#4
-  - rule: IF customer now_can_you_get_the_rating, after the_hyatt_hotel_has_an_average_rating_2 THEN say is_there_anything_else_that_i_can
-    support: 8
-    probability: 0.3873
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.3327
-      ok_i_have_found_the_hyatt_hotel_located: 0.1594
-    source: compiled
-    evidence:
-      - star-4390#5
-  - rule: IF customer can_i_get_the_rating_of_the_shadyside THEN say the_old_town_inn_has_an_average_rating
+  - rule: IF customer can_i_get_the_rating_of_the_shadyside THEN say the_hilton_hotel_has_an_average_rating_2
     support: 4
     probability: 0.5
     alternatives:
@@ -10635,585 +11018,527 @@ rules:
     source: compiled
     evidence:
       - star-597#4
-      - star-740#3
-      - star-746#2
+      - star-597#6
+      - star-698#5
   - rule: IF customer can_i_get_the_rating_of_the_shadyside, after the_hyatt_hotel_has_an_average_rating_4 THEN say the_shadyside_inn_has_an_average_rating_3
     support: 8
-    probability: 0.5675
+    probability: 0.3895
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.2223
+      i_am_sorry_i_don_t_quite_understand: 0.3446
+      ok_i_have_found_the_hyatt_hotel_located: 0.1392
     source: compiled
     evidence:
       - star-597#4
-  - rule: IF customer can_i_get_the_rating_of_the_shadyside, after the_shadyside_inn_has_an_average_rating_4 THEN say the_shadyside_inn_has_an_average_rating_3
-    support: 13
-    probability: 0.7653
-    source: compiled
-    evidence:
-      - star-740#3
   - rule: IF customer can_i_get_the_rating_of_the_shadyside, after ok_i_have_found_the_hilton_hotel_located_3 THEN say ok_i_have_found_the_hilton_hotel_located_3
     support: 7
-    probability: 0.467
+    probability: 0.4628
     alternatives:
-      the_hyatt_has_a_rating: 0.2475
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.2471
+      the_hyatt_has_a_rating: 0.244
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2436
     source: compiled
     evidence:
       - star-746#2
       - star-746#3
+  - rule: IF customer can_i_get_the_rating_of_the_shadyside, after is_there_anything_else_that_i_can THEN say the_shadyside_inn_has_an_average_rating_2
+    support: 74
+    probability: 0.3575
+    alternatives:
+      the_hyatt_has_a_rating: 0.1535
+      i_m_very_sorry_but_there_is_no_4: 0.1125
+      ok_i_have_found_the_hilton_hotel_located_2: 0.1124
+    source: compiled
+    evidence:
+      - star-1026#5
+      - star-1096#6
+      - star-1416#2
   - rule: IF customer my_name_is_ben_i_would THEN say i_m_very_sorry_but_there_is_no
     support: 4
     probability: 1.0
     source: compiled
     evidence:
-      - star-288#1
-      - star-772#0
+      - star-1289#3
       - star-2082#3
-  - rule: IF customer my_name_is_ben_i_would, after right_please_let_us_know_your_request_now THEN say at_what_hotel_are_you_currently_staying
-    support: 2
-    probability: 0.4263
-    alternatives:
-      could_i_get_your_name_please: 0.227
-      i_m_very_sorry_but_there_is_no: 0.1348
-    source: compiled
-    evidence:
-      - star-288#1
+      - star-3032#1
   - rule: IF customer my_name_is_ben_i_would, after alright_the_hyatt_hotel_ticks_all THEN say i_m_very_sorry_but_there_is_no_4
     support: 17
-    probability: 0.5778
-    alternatives:
-      alright_the_hyatt_hotel_ticks_all: 0.2679
+    probability: 0.742
     source: compiled
     evidence:
       - star-2082#3
-      - star-3340#3
   - rule: IF customer my_name_is_ben_i_would, after may_i_have_your_name_please THEN say what_hotel_would_you_like_to_stay
     support: 33
-    probability: 0.348
+    probability: 0.4029
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.3249
-      alright_the_old_town_inn_ticks_all: 0.116
+      i_m_very_sorry_but_there_is_no: 0.3944
     source: compiled
     evidence:
       - star-3032#1
-  - rule: IF customer my_name_is_ben_i_would, after i_m_very_sorry_but_there_is_no_3 THEN say i_m_very_sorry_but_there_is_no_3
-    support: 15
-    probability: 0.6046
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.1331
-    source: compiled
-    evidence:
-      - star-3662#2
-  - rule: IF customer my_name_is_ben_i_would, topic door THEN say at_what_hotel_are_you_currently_staying
+  - rule: IF customer my_name_is_angela_and_i_am_staying THEN say at_what_hotel_are_you_currently_staying
     support: 2
-    probability: 0.193
+    probability: 0.5
     alternatives:
-      could_i_get_your_name_please: 0.1339
-      right_please_let_us_know_your_request_now: 0.1241
-      at_what_time_would: 0.1239
-    source: compiled
-    evidence:
-      - star-288#1
-      - star-2247#0
-  - rule: IF customer my_name_is_angela_and_i_am_staying THEN say your_request_has_been_submitted_successfully
-    support: 3
-    probability: 0.6
-    alternatives:
-      at_what_time_would: 0.4
+      your_request_has_been_submitted_successfully: 0.5
     source: compiled
     evidence:
       - star-39#0
       - star-68#1
       - star-443#1
-  - rule: IF customer my_name_is_angela_and_i_am_staying, after hello_how_can_i_help THEN say at_what_hotel_are_you_currently_staying
-    support: 12
-    probability: 0.2308
+  - rule: IF customer my_name_is_angela_and_i_am_staying, after at_what_hotel_are_you_currently_staying THEN say could_you_provide_your_room_number_please
+    support: 3
+    probability: 0.4095
     alternatives:
-      your_request_has_been_submitted_successfully: 0.1868
-      could_i_get_your_name_please: 0.1371
-      i_am_sorry_to_inform: 0.1273
+      right_please_let_us_know_your_request_now: 0.4051
     source: compiled
     evidence:
-      - star-68#1
-      - star-443#1
-      - star-2291#1
-  - rule: IF customer my_name_is_angela_and_i_am_staying, after could_you_provide_your_room_number_please THEN say at_what_time_would
-    support: 5
-    probability: 0.4816
+      - star-2989#1
+  - rule: IF customer may_12th_and_leaving_on_may_20th THEN say alright_the_old_town_inn_ticks_all
+    support: 4
+    probability: 0.3333
     alternatives:
-      could_i_get_your_name_please: 0.1987
-      your_request_has_been_submitted_successfully: 0.1854
-    source: compiled
-    evidence:
-      - star-544#2
-      - star-2954#2
-  - rule: IF customer my_name_is_angela_and_i_am_staying, after at_what_hotel_are_you_currently_staying THEN say at_what_time_would
-    support: 10
-    probability: 0.4483
-    alternatives:
-      right_please_let_us_know_your_request_now: 0.2623
-      could_i_get_your_name_please: 0.1824
-    source: compiled
-    evidence:
-      - star-3765#2
-  - rule: IF customer may_12th_and_leaving_on_may_20th THEN say do_you_have_any_requests
-    support: 2
-    probability: 0.5
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.5
+      i_m_very_sorry_but_there_is_no: 0.25
+      when_will_you_be_leaving_again: 0.25
+      do_you_have_any_requests: 0.1667
     source: compiled
     evidence:
       - star-127#5
       - star-232#3
-      - star-456#3
+      - star-419#3
   - rule: IF customer may_12th_and_leaving_on_may_20th, after when_are_you_arriving THEN say when_will_you_be_leaving_again
     support: 27
-    probability: 0.3481
+    probability: 0.4627
     alternatives:
-      do_you_have_any_requests: 0.2874
-      i_m_very_sorry_but_there_is_no: 0.1895
-      alright_the_old_town_inn_ticks_all: 0.1041
+      alright_the_old_town_inn_ticks_all: 0.2453
+      do_you_have_any_requests: 0.1345
+      i_m_very_sorry_but_there_is_no: 0.1306
     source: compiled
     evidence:
       - star-127#5
       - star-232#3
-      - star-456#3
+      - star-419#3
   - rule: IF customer may_12th_and_leaving_on_may_20th, after when_will_you_be_leaving_again THEN say do_you_have_any_special_requests
     support: 7
-    probability: 0.478
+    probability: 0.324
     alternatives:
-      when_will_you_be_leaving_again: 0.1382
-      unfortunately_there_are_no_hotels_that_match: 0.1193
-      i_m_very_sorry_but_there_is_no: 0.1039
+      when_will_you_be_leaving_again: 0.2494
+      i_m_very_sorry_but_there_is_no_2: 0.1751
+      alright_the_old_town_inn_ticks_all: 0.1161
     source: compiled
     evidence:
+      - star-419#4
       - star-4327#3
-  - rule: IF customer actually_it_was_an_old_town THEN say alright_the_hyatt_hotel_ticks_all
-    support: 6
+  - rule: IF customer actually_it_was_an_old_town THEN say alright_the_hilton_hotel_ticks_all
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
-      - star-35#5
-      - star-262#6
-      - star-583#4
-  - rule: IF customer actually_it_was_an_old_town, after is_there_anything_else_that_i_can THEN say alright_the_old_town_inn_ticks_all
-    support: 22
-    probability: 0.4711
-    alternatives:
-      i_m_very_sorry_but_there_is_no_4: 0.1841
-    source: compiled
-    evidence:
-      - star-1277#7
-      - star-2019#3
-  - rule: IF customer actually_it_was_an_old_town, after alright_the_hyatt_hotel_ticks_all THEN say alright_the_hilton_hotel_ticks_all
-    support: 22
-    probability: 0.6309
-    alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.213
-    source: compiled
-    evidence:
+      - star-1163#3
       - star-1400#3
+      - star-2064#3
+  - rule: IF customer actually_it_was_an_old_town, after alright_the_old_town_inn_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
+    support: 16
+    probability: 0.442
+    alternatives:
+      the_hyatt_is_available_then_should_i_book: 0.2057
+      i_m_very_sorry_but_there_is_no_2: 0.1915
+    source: compiled
+    evidence:
+      - star-1163#3
+      - star-3618#5
+  - rule: IF customer actually_it_was_an_old_town, after i_m_very_sorry_but_there_is_no_4 THEN say alright_the_old_town_inn_ticks_all
+    support: 12
+    probability: 0.5794
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1843
+    source: compiled
+    evidence:
+      - star-2064#3
   - rule: IF customer i_wanna_book_a_hotel_please THEN say may_i_have_your_name_please
-    support: 5
+    support: 4
     probability: 1.0
     source: compiled
     evidence:
       - star-589#1
       - star-989#2
-      - star-2203#2
-  - rule: IF customer i_wanna_book_a_hotel_please, after what_price_range_are_you_looking THEN say ok_i_have_found_the_shadyside_inn_located_8
-    support: 2
-    probability: 0.5416
-    source: compiled
-    evidence:
-      - star-2203#2
+      - star-2414#0
   - rule: IF customer okay_great THEN say is_there_anything_else_that_i_can
-    support: 5
-    probability: 0.625
+    support: 6
+    probability: 0.5455
     alternatives:
-      would_you_like_to_search_for_any_more: 0.375
+      would_you_like_to_search_for_any_more: 0.2727
+      ok_i_ve_successfully_completed_this_hotel: 0.1818
     source: compiled
     evidence:
+      - star-373#6
       - star-889#7
       - star-952#1
-      - star-1405#5
   - rule: IF customer okay_great, after alright_the_hilton_hotel_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 20
-    probability: 0.5975
+    support: 21
+    probability: 0.7065
     alternatives:
-      is_there_anything_else_that_i_can: 0.1787
+      is_there_anything_else_that_i_can: 0.1399
     source: compiled
     evidence:
       - star-2785#2
   - rule: IF customer okay_great, after ok_i_have_found_the_shadyside_inn_located_10 THEN say would_you_like_to_search_for_any_more
     support: 4
-    probability: 0.749
+    probability: 0.5921
     alternatives:
-      is_there_anything_else_that_i_can: 0.1832
+      i_am_sorry_i_don_t_quite_understand: 0.1829
+      is_there_anything_else_that_i_can: 0.1653
     source: compiled
     evidence:
       - star-4379#1
-  - rule: IF customer okay_great, after the_hyatt_hotel_has_an_average_rating_4 THEN say would_you_like_to_search_for_any_more
-    support: 3
-    probability: 0.3604
-    alternatives:
-      is_there_anything_else_that_i_can: 0.3452
-      goodbye_2: 0.1832
-    source: compiled
-    evidence:
-      - star-4776#1
   - rule: IF customer hi_can_you_help_me_reserve_a_room THEN say may_i_have_your_name_please
-    support: 2
+    support: 3
     probability: 0.5
     alternatives:
       what_hotel_would_you_like_to_stay: 0.5
     source: compiled
     evidence:
+      - star-232#1
       - star-288#0
       - star-594#1
-      - star-927#0
   - rule: IF customer thanks_have_a_good_day THEN say thank_you_and_goodbye
     support: 6
-    probability: 0.6667
+    probability: 0.5
     alternatives:
       goodbye_2: 0.3333
+      would_you_like_to_search_for_any_more: 0.1667
     source: compiled
     evidence:
       - star-487#5
+      - star-1874#6
       - star-1983#7
-      - star-2065#7
   - rule: IF customer thanks_have_a_good_day, after the_hyatt_hotel_has_an_average_rating_3 THEN say goodbye_2
-    support: 6
-    probability: 0.7418
+    support: 7
+    probability: 0.6032
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1015
+      the_old_town_inn_has_an_average_rating: 0.1557
+      would_you_like_to_search_for_any_more: 0.1475
     source: compiled
     evidence:
       - star-1983#7
-  - rule: IF customer thanks_have_a_good_day, after the_hilton_hotel_has_an_average_rating THEN say goodbye_2
-    support: 5
-    probability: 0.6138
+  - rule: IF customer thanks_have_a_good_day, after the_shadyside_inn_has_an_average_rating_2 THEN say goodbye_2
+    support: 8
+    probability: 0.5565
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1512
+      would_you_like_to_search_for_any_more: 0.2071
+      the_old_town_inn_has_an_average_rating: 0.1381
+    source: compiled
+    evidence:
+      - star-2044#7
+  - rule: IF customer thanks_have_a_good_day, after the_hilton_hotel_has_an_average_rating THEN say goodbye_2
+    support: 6
+    probability: 0.4892
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2244
+      would_you_like_to_search_for_any_more: 0.1503
     source: compiled
     evidence:
       - star-2065#7
   - rule: IF customer thanks_have_a_good_day, after ok_i_have_found_the_shadyside_inn_located_7 THEN say goodbye_2
-    support: 3
-    probability: 0.599
+    support: 4
+    probability: 0.5943
     alternatives:
-      thank_you_and_goodbye: 0.1799
-      ok_i_have_found_the_hyatt_hotel_located: 0.1214
+      thank_you_and_goodbye: 0.136
     source: compiled
     evidence:
       - star-2520#7
+  - rule: IF customer thanks_have_a_good_day, after ok_i_have_found_the_hyatt_hotel_located_5 THEN say would_you_like_to_search_for_any_more
+    support: 4
+    probability: 0.746
+    source: compiled
+    evidence:
+      - star-2684#5
+  - rule: IF customer thanks_have_a_good_day, after ok_i_have_found_the_hyatt_hotel_located_9 THEN say would_you_like_to_search_for_any_more
+    support: 2
+    probability: 0.4304
+    alternatives:
+      goodbye_2: 0.3407
+    source: compiled
+    evidence:
+      - star-4509#7
   - rule: IF customer thanks_have_a_good_day, topic rated THEN say goodbye_2
-    support: 7
-    probability: 0.6366
+    support: 9
+    probability: 0.566
     alternatives:
-      is_there_anything_else_that_i_can: 0.2999
+      is_there_anything_else_that_i_can: 0.2794
     source: compiled
     evidence:
+      - star-1874#6
       - star-1983#7
-      - star-2065#7
-      - star-2520#7
+      - star-2044#7
   - rule: IF customer thanks_for_all_the_help_that_s_all THEN say goodbye_2
     support: 6
-    probability: 0.75
+    probability: 0.5455
     alternatives:
-      is_there_anything_else_that_i_can: 0.25
+      thank_you_and_goodbye: 0.2727
+      is_there_anything_else_that_i_can: 0.1818
     source: compiled
     evidence:
       - star-594#8
-      - star-652#7
       - star-766#9
+      - star-1289#9
   - rule: IF customer thanks_for_all_the_help_that_s_all, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
-    support: 54
-    probability: 0.5189
+    support: 55
+    probability: 0.656
     alternatives:
-      is_there_anything_else_that_i_can: 0.2487
-      goodbye_2: 0.1251
+      is_there_anything_else_that_i_can: 0.1531
     source: compiled
     evidence:
       - star-594#8
+      - star-1289#9
       - star-2312#8
   - rule: IF customer thanks_for_all_the_help_that_s_all, topic closing THEN say thank_you_and_goodbye
-    support: 6
-    probability: 0.4716
+    support: 8
+    probability: 0.4599
     alternatives:
-      is_there_anything_else_that_i_can: 0.2098
-      good_bye: 0.122
+      is_there_anything_else_that_i_can: 0.1907
+      good_bye: 0.1189
     source: compiled
     evidence:
       - star-594#8
-      - star-2312#8
-  - rule: IF customer actually_i_just_remembered_my_friend_was_raving THEN say alright_the_old_town_inn_ticks_all
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-583#3
-      - star-978#3
-      - star-1108#1
-  - rule: IF customer actually_i_just_remembered_my_friend_was_raving, after i_m_very_sorry_but_there_is_no_4 THEN say alright_the_shadyside_inn_ticks_all
-    support: 11
-    probability: 0.4933
-    alternatives:
-      thank_you_and_goodbye: 0.1029
-    source: compiled
-    evidence:
-      - star-583#3
-  - rule: IF customer actually_i_just_remembered_my_friend_was_raving, after when_are_you_arriving THEN say when_are_you_arriving
-    support: 15
-    probability: 0.3603
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2941
-      may_i_have_your_name_please: 0.1324
-    source: compiled
-    evidence:
-      - star-1196#1
-  - rule: IF customer actually_i_just_remembered_my_friend_was_raving, after the_hyatt_hotel_has_an_average_rating_4 THEN say the_hilton_hotel_has_an_average_rating_3
-    support: 5
-    probability: 0.3695
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.2055
-    source: compiled
-    evidence:
-      - star-3189#4
-  - rule: IF customer actually_i_just_remembered_my_friend_was_raving, after ok_i_have_found_the_shadyside_inn_located_7 THEN say ok_i_have_found_the_hyatt_hotel_located_6
-    support: 4
-    probability: 0.6175
-    source: compiled
-    evidence:
-      - star-3621#4
+      - star-1289#9
+      - star-1996#5
   - rule: IF customer shadyside_inn_near_the_south_part_of_town THEN say the_hyatt_hotel_has_an_average_rating_4
-    support: 4
-    probability: 0.5714
+    support: 5
+    probability: 0.5556
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_3: 0.4286
+      ok_i_have_found_the_hyatt_hotel_located_3: 0.4444
     source: compiled
     evidence:
       - star-766#1
       - star-766#3
       - star-1127#7
   - rule: IF customer shadyside_inn_near_the_south_part_of_town, after ok_i_have_found_the_hilton_hotel_located_3 THEN say ok_i_have_found_the_hyatt_hotel_located_9
-    support: 9
-    probability: 0.7412
+    support: 10
+    probability: 0.773
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1935
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1554
     source: compiled
     evidence:
       - star-766#3
   - rule: IF customer shadyside_inn_near_the_south_part_of_town, after is_there_anything_else_that_i_can THEN say the_shadyside_inn_has_an_average_rating_5
-    support: 74
-    probability: 0.5524
+    support: 75
+    probability: 0.5179
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_3: 0.2502
+      ok_i_have_found_the_hyatt_hotel_located_3: 0.2494
     source: compiled
     evidence:
       - star-1127#7
       - star-3169#6
-  - rule: IF customer shadyside_inn_near_the_south_part_of_town, after the_shadyside_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating_3
-    support: 14
-    probability: 0.7174
+  - rule: IF customer shadyside_inn_near_the_south_part_of_town, after i_m_sorry_but_your_booking_request_failed THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 8
+    probability: 0.4124
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.1012
+      thank_you_and_goodbye: 0.1857
+      is_there_anything_else_that_i_can: 0.1166
+    source: compiled
+    evidence:
+      - star-2674#5
+  - rule: IF customer shadyside_inn_near_the_south_part_of_town, after the_shadyside_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 15
+    probability: 0.7391
     source: compiled
     evidence:
       - star-3396#2
-  - rule: IF customer i_would_like_to_search_for_hilton_hotel THEN say ok_i_have_found_the_hilton_hotel_located_4
-    support: 2
-    probability: 0.5
-    alternatives:
-      the_old_town_inn_has_an_average_rating_4: 0.5
-    source: compiled
-    evidence:
-      - star-1096#1
-      - star-1141#0
-      - star-1279#0
-  - rule: IF customer i_would_like_to_search_for_hilton_hotel, after hello_how_can_i_help THEN say any_particular_location_you_would_like_to_stay
-    support: 7
-    probability: 0.3814
-    alternatives:
-      what_price_range_are_you_looking: 0.2051
-    source: compiled
-    evidence:
-      - star-1096#1
-      - star-1983#1
-  - rule: IF customer i_would_like_to_search_for_hilton_hotel, after i_can_narrow_the_search_down_by_name THEN say ok_i_have_found_the_hyatt_hotel_located_9
-    support: 13
-    probability: 0.6443
-    alternatives:
-      i_can_narrow_the_search_down_by_name: 0.2085
-      the_old_town_inn_has_an_average_rating: 0.1029
-    source: compiled
-    evidence:
-      - star-2369#1
-  - rule: IF customer hi_my_name_is_ben THEN say right_please_let_us_know_your_request_now
+  - rule: IF customer i_would_like_to_search_for_hilton_hotel THEN say the_hilton_hotel_has_an_average_rating
     support: 3
-    probability: 0.4286
+    probability: 0.6
     alternatives:
-      at_what_time_would: 0.2857
-      your_request_has_been_submitted_successfully_3: 0.2857
+      ok_i_have_found_the_hilton_hotel_located_3: 0.4
+    source: compiled
+    evidence:
+      - star-692#6
+      - star-1141#0
+      - star-1416#0
+  - rule: IF customer i_would_like_to_search_for_hilton_hotel, after is_there_anything_else_that_i_can THEN say the_hyatt_hotel_has_an_average_rating_3
+    support: 73
+    probability: 0.4914
+    alternatives:
+      the_hyatt_has_a_rating: 0.1464
+      ok_i_have_found_the_hyatt_hotel_located: 0.1261
+    source: compiled
+    evidence:
+      - star-692#6
+  - rule: IF customer i_would_like_to_search_for_hilton_hotel, after the_shadyside_inn_has_an_average_rating THEN say the_hotel_is_south
+    support: 2
+    probability: 0.5166
+    alternatives:
+      the_hyatt_has_a_rating: 0.1757
+      the_old_town_inn_has_an_average_rating: 0.1717
+    source: compiled
+    evidence:
+      - star-4496#3
+  - rule: IF customer hi_my_name_is_ben THEN say right_please_let_us_know_your_request_now
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - star-262#3
       - star-321#3
-      - star-434#2
+      - star-487#1
   - rule: IF customer hi_my_name_is_ben, after could_you_provide_your_room_number_please THEN say at_what_time_would
-    support: 5
-    probability: 0.7558
+    support: 4
+    probability: 0.7348
     alternatives:
-      your_request_has_been_submitted_successfully: 0.2088
+      your_request_has_been_submitted_successfully: 0.205
     source: compiled
     evidence:
       - star-2014#3
-  - rule: IF customer that_won_t_do_i_ve_heard_good THEN say would_you_like_to_search_for_any_more
-    support: 3
-    probability: 0.4286
+  - rule: IF customer that_won_t_do_i_ve_heard_good THEN say the_shadyside_inn_has_an_average_rating_3
+    support: 4
+    probability: 0.5714
     alternatives:
-      i_m_very_sorry_but_there_is_no_3: 0.2857
-      the_hyatt_hotel_has_an_average_rating_3: 0.2857
+      would_you_like_to_search_for_any_more: 0.4286
     source: compiled
     evidence:
-      - star-791#3
-      - star-946#3
+      - star-698#3
+      - star-946#1
       - star-1477#3
-  - rule: IF customer that_won_t_do_i_ve_heard_good, after alright_the_hilton_hotel_ticks_all THEN say i_m_very_sorry_but_there_is_no_3
-    support: 13
-    probability: 0.4598
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2945
-    source: compiled
-    evidence:
-      - star-791#3
-  - rule: IF customer that_won_t_do_i_ve_heard_good, after ok_i_have_found_the_hilton_hotel_located THEN say ok_i_have_found_the_hilton_hotel_located_3
-    support: 6
-    probability: 0.552
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1706
-    source: compiled
-    evidence:
-      - star-946#3
   - rule: IF customer that_won_t_do_i_ve_heard_good, after alright_the_old_town_inn_ticks_all THEN say alright_the_hilton_hotel_ticks_all
     support: 14
-    probability: 0.3411
+    probability: 0.3775
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.3175
-      ok_i_ve_successfully_completed_this_hotel: 0.1129
+      i_am_sorry_i_don_t_quite_understand: 0.1339
+      ok_i_ve_successfully_completed_this_hotel: 0.1293
     source: compiled
     evidence:
       - star-1477#3
-  - rule: IF customer that_won_t_do_i_ve_heard_good, after what_hotel_would_you_like_to_stay THEN say the_shadyside_inn_has_an_average_rating_3
-    support: 10
-    probability: 0.2902
+  - rule: IF customer that_won_t_do_i_ve_heard_good, after ok_i_have_found_the_hyatt_hotel_located_6 THEN say would_you_like_to_search_for_any_more
+    support: 5
+    probability: 0.7483
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2018
-      when_are_you_arriving: 0.1366
-      alright_the_old_town_inn_ticks_all: 0.1328
+      ok_i_have_found_the_hyatt_hotel_located: 0.1036
     source: compiled
     evidence:
-      - star-2065#1
+      - star-1871#3
   - rule: IF customer that_won_t_do_i_ve_heard_good, after the_hyatt_hotel_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_3
-    support: 10
-    probability: 0.6355
+    support: 12
+    probability: 0.7375
     source: compiled
     evidence:
       - star-2260#3
-  - rule: IF customer that_won_t_do_i_ve_heard_good, after i_m_very_sorry_but_there_is_no_3 THEN say i_m_very_sorry_but_there_is_no_4
-    support: 13
-    probability: 0.5161
+  - rule: IF customer that_won_t_do_i_ve_heard_good, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_hilton_hotel_has_an_average_rating_5
+    support: 12
+    probability: 0.4392
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2028
+      yes_2: 0.3062
+      would_you_like_to_search_for_any_more: 0.1725
     source: compiled
     evidence:
-      - star-2874#3
-  - rule: IF customer may_30th THEN say alright_the_hilton_hotel_ticks_all
+      - star-2260#4
+  - rule: IF customer that_won_t_do_i_ve_heard_good, after would_you_like_to_search_for_any_more THEN say yes_2
+    support: 2
+    probability: 0.3133
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2597
+      the_hyatt_has_a_rating: 0.1817
+      ok_i_have_found_the_hyatt_hotel_located: 0.1138
+    source: compiled
+    evidence:
+      - star-2413#3
+  - rule: IF customer that_won_t_do_i_ve_heard_good, after the_shadyside_inn_has_an_average_rating THEN say would_you_like_to_search_for_any_more
+    support: 6
+    probability: 0.5193
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2078
+      the_hyatt_has_a_rating: 0.1669
+    source: compiled
+    evidence:
+      - star-2889#5
+  - rule: IF customer that_won_t_do_i_ve_heard_good, after ok_i_have_found_the_old_town_inn THEN say would_you_like_to_search_for_any_more
     support: 4
-    probability: 0.5714
+    probability: 0.7487
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.4286
+      the_old_town_inn_has_an_average_rating: 0.1185
     source: compiled
     evidence:
+      - star-4499#5
+  - rule: IF customer may_30th THEN say i_m_very_sorry_but_there_is_no
+    support: 4
+    probability: 0.6667
+    alternatives:
+      alright_the_hilton_hotel_ticks_all: 0.3333
+    source: compiled
+    evidence:
+      - star-129#3
       - star-190#3
-      - star-734#3
-      - star-1032#5
-  - rule: IF customer may_30th, after when_will_you_be_leaving_again THEN say i_m_very_sorry_but_there_is_no
-    support: 7
-    probability: 0.3645
+      - star-843#2
+  - rule: IF customer may_30th, after when_are_you_arriving THEN say i_m_very_sorry_but_there_is_no_3
+    support: 20
+    probability: 0.4066
     alternatives:
-      alright_the_hilton_hotel_ticks_all: 0.2616
-      hi_what_is_your_name: 0.2551
+      alright_the_hilton_hotel_ticks_all: 0.2847
+      hi_what_is_your_name: 0.1798
     source: compiled
     evidence:
-      - star-734#3
-      - star-2473#2
-      - star-3142#5
-  - rule: IF customer ah_yes_from_may_14th_to_17th THEN say i_m_very_sorry_but_there_is_no_2
+      - star-843#2
+      - star-1090#4
+  - rule: IF customer ah_yes_from_may_14th_to_17th THEN say do_you_have_any_customer_requests
     support: 3
-    probability: 0.6
+    probability: 0.4286
     alternatives:
-      may_i_have_your_name_please: 0.4
+      i_m_very_sorry_but_there_is_no: 0.2857
+      may_i_have_your_name_please: 0.2857
     source: compiled
     evidence:
       - star-417#3
-      - star-843#5
+      - star-1533#2
       - star-1821#2
-  - rule: IF customer ah_yes_from_may_14th_to_17th, after when_are_you_arriving THEN say do_you_have_any_customer_requests
-    support: 15
-    probability: 0.3586
+  - rule: IF customer ah_yes_from_may_14th_to_17th, after at_what_hotel_are_you_currently_staying THEN say i_m_very_sorry_but_there_is_no_2
+    support: 4
+    probability: 0.3487
     alternatives:
-      may_i_have_your_name_please: 0.2044
-      i_m_very_sorry_but_there_is_no: 0.1968
-      alright_the_old_town_inn_ticks_all: 0.1693
+      may_i_have_your_name_please: 0.1271
+      at_what_time_would: 0.1098
+      right_please_let_us_know_your_request_now: 0.1096
     source: compiled
     evidence:
-      - star-417#3
-      - star-2141#2
-      - star-4676#2
-  - rule: IF customer ah_yes_from_may_14th_to_17th, after you_re_welcome_is_there_anything_else THEN say i_m_very_sorry_but_there_is_no_4
-    support: 3
-    probability: 0.4518
-    source: compiled
-    evidence:
-      - star-843#5
-  - rule: IF customer ah_yes_from_may_14th_to_17th, after i_m_sorry_but_your_booking_request_failed THEN say i_m_very_sorry_but_there_is_no_3
-    support: 13
-    probability: 0.5411
+      - star-2742#3
+  - rule: IF customer ah_yes_from_may_14th_to_17th, after when_will_you_be_leaving_again THEN say do_you_have_any_special_requests
+    support: 8
+    probability: 0.6074
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.1328
-      thank_you_and_goodbye: 0.13
+      the_room_is_available_would: 0.1409
+      may_i_have_your_name_please: 0.1201
     source: compiled
     evidence:
-      - star-3590#5
+      - star-4628#2
   - rule: IF customer hello_can_you_help_me_find_a_hotel THEN say hello_how_can_i_help
     support: 3
-    probability: 0.6
-    alternatives:
-      what_hotel_would_you_like_to_stay: 0.4
+    probability: 1.0
     source: compiled
     evidence:
       - star-246#0
-      - star-791#0
       - star-2661#0
+      - star-2673#0
   - rule: IF customer yeah_i_don_t_even_wanna_go THEN say ok_i_ve_successfully_completed_this_hotel
     support: 4
-    probability: 0.5714
-    alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.4286
+    probability: 1.0
     source: compiled
     evidence:
-      - star-1032#6
-      - star-1093#4
+      - star-1118#6
       - star-1418#6
+      - star-2828#6
   - rule: IF customer yeah_i_don_t_even_wanna_go, after do_you_have_any_special_requests THEN say alright_the_old_town_inn_ticks_all
     support: 9
-    probability: 0.6264
+    probability: 0.6233
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1976
+      i_m_very_sorry_but_there_is_no: 0.1965
     source: compiled
     evidence:
       - star-2828#6
+  - rule: IF customer yeah_i_don_t_even_wanna_go, after i_m_very_sorry_but_there_is_no THEN say would_you_like_to_try_a_different_hotel
+    support: 3
+    probability: 0.5314
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2254
+      alright_the_old_town_inn_ticks_all: 0.1007
+    source: compiled
+    evidence:
+      - star-3508#6
+      - star-3781#6
   - rule: IF customer thank_you_that_s_all_i_needed_goodbye THEN say goodbye_2
     support: 3
     probability: 0.375
@@ -11253,63 +11578,61 @@ rules:
       - star-3952#7
   - rule: IF customer no_that_s_all_thanks THEN say thank_you_and_goodbye
     support: 4
-    probability: 0.5714
-    alternatives:
-      goodbye_2: 0.4286
-    source: compiled
-    evidence:
-      - star-39#4
-      - star-1316#8
-      - star-1330#8
-  - rule: IF customer no_that_s_all_thanks, topic rated THEN say goodbye_2
-    support: 6
-    probability: 0.6459
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2895
-    source: compiled
-    evidence:
-      - star-1316#8
-      - star-1330#8
-      - star-4176#9
-  - rule: IF customer thanks_and_goodbye THEN say thank_you_and_goodbye
-    support: 4
     probability: 0.6667
     alternatives:
       goodbye_2: 0.3333
     source: compiled
     evidence:
-      - star-362#4
-      - star-517#4
-      - star-594#9
-  - rule: IF customer thanks_and_goodbye, after the_hilton_hotel_has_an_average_rating THEN say is_there_anything_else_that_i_can
-    support: 8
-    probability: 0.3904
+      - star-39#4
+      - star-1330#8
+      - star-1358#7
+  - rule: IF customer no_that_s_all_thanks, topic rated THEN say goodbye_2
+    support: 5
+    probability: 0.6371
     alternatives:
-      goodbye_2: 0.3421
-      the_old_town_inn_has_an_average_rating: 0.1435
+      is_there_anything_else_that_i_can: 0.298
     source: compiled
     evidence:
-      - star-1273#7
+      - star-1330#8
+      - star-4176#9
+  - rule: IF customer thanks_and_goodbye THEN say thank_you_and_goodbye
+    support: 4
+    probability: 0.5714
+    alternatives:
+      goodbye_2: 0.4286
+    source: compiled
+    evidence:
+      - star-362#4
+      - star-594#9
+      - star-861#6
   - rule: IF customer thanks_and_goodbye, after ok_i_have_found_the_hyatt_hotel_located_2 THEN say goodbye_2
-    support: 3
-    probability: 0.5236
+    support: 4
+    probability: 0.617
     source: compiled
     evidence:
       - star-1405#7
   - rule: IF customer thanks_and_goodbye, after the_hilton_hotel_has_an_average_rating_3 THEN say goodbye_2
-    support: 4
-    probability: 0.545
+    support: 5
+    probability: 0.6355
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1625
-      is_there_anything_else_that_i_can: 0.1142
+      the_old_town_inn_has_an_average_rating: 0.1344
     source: compiled
     evidence:
       - star-4387#7
+  - rule: IF customer thanks_and_goodbye, after the_old_town_inn_has_an_average_rating_2 THEN say goodbye_2
+    support: 8
+    probability: 0.7211
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1151
+      is_there_anything_else_that_i_can: 0.1033
+    source: compiled
+    evidence:
+      - star-4390#7
   - rule: IF customer thanks_and_goodbye, topic rated THEN say goodbye_2
     support: 6
-    probability: 0.5991
+    probability: 0.613
     alternatives:
-      is_there_anything_else_that_i_can: 0.3297
+      is_there_anything_else_that_i_can: 0.3199
     source: compiled
     evidence:
       - star-1273#7
@@ -11317,10 +11640,9 @@ rules:
       - star-4387#7
   - rule: IF customer great_thanks_a_lot THEN say thank_you_and_goodbye
     support: 3
-    probability: 0.4286
+    probability: 0.6
     alternatives:
-      goodbye_2: 0.2857
-      is_there_anything_else_that_i_can: 0.2857
+      is_there_anything_else_that_i_can: 0.4
     source: compiled
     evidence:
       - star-729#8
@@ -11328,407 +11650,491 @@ rules:
       - star-961#7
   - rule: IF customer great_thanks_a_lot, after ok_i_have_found_the_shadyside_inn_located_4 THEN say is_there_anything_else_that_i_can
     support: 3
-    probability: 0.543
+    probability: 0.5428
     alternatives:
-      thank_you_and_goodbye: 0.108
-      ok_i_have_found_the_hyatt_hotel_located: 0.1061
+      thank_you_and_goodbye: 0.1079
+      ok_i_have_found_the_hyatt_hotel_located: 0.106
     source: compiled
     evidence:
       - star-760#7
   - rule: IF customer great_thanks_a_lot, after the_shadyside_inn_has_an_average_rating THEN say is_there_anything_else_that_i_can
     support: 8
-    probability: 0.3333
+    probability: 0.3733
     alternatives:
-      goodbye_2: 0.2989
-      would_you_like_to_search_for_any_more: 0.2584
+      would_you_like_to_search_for_any_more: 0.301
+      goodbye_2: 0.1914
     source: compiled
     evidence:
       - star-961#7
   - rule: IF customer great_thanks_a_lot, after the_shadyside_inn_has_an_average_rating_3 THEN say goodbye_2
     support: 5
-    probability: 0.6362
+    probability: 0.4627
     alternatives:
-      is_there_anything_else_that_i_can: 0.1755
-      the_old_town_inn_has_an_average_rating: 0.1037
+      is_there_anything_else_that_i_can: 0.2529
+      the_old_town_inn_has_an_average_rating: 0.1494
     source: compiled
     evidence:
       - star-2260#7
-      - star-2490#7
   - rule: IF customer great_thanks_a_lot, after the_old_town_inn_has_an_average_rating_4 THEN say would_you_like_to_search_for_any_more
     support: 4
-    probability: 0.4094
+    probability: 0.4467
     alternatives:
-      is_there_anything_else_that_i_can: 0.2585
-      goodbye_2: 0.2273
+      is_there_anything_else_that_i_can: 0.2888
+      goodbye_2: 0.1395
     source: compiled
     evidence:
       - star-4278#7
   - rule: IF customer great_thanks_a_lot, topic rated THEN say goodbye_2
     support: 5
-    probability: 0.5493
+    probability: 0.5228
     alternatives:
-      is_there_anything_else_that_i_can: 0.3586
+      is_there_anything_else_that_i_can: 0.3806
     source: compiled
     evidence:
       - star-961#7
       - star-2260#7
-      - star-2490#7
+      - star-4278#7
   - rule: IF customer thanks_for_the_help_bye THEN say goodbye_2
-    support: 3
-    probability: 0.5
+    support: 4
+    probability: 0.5714
     alternatives:
-      thank_you_and_goodbye: 0.5
+      thank_you_and_goodbye: 0.4286
     source: compiled
     evidence:
+      - star-597#7
       - star-1153#7
       - star-1186#8
-      - star-1236#7
   - rule: IF customer thanks_for_the_help_bye, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
     support: 55
-    probability: 0.834
+    probability: 0.8243
     source: compiled
     evidence:
       - star-1153#7
       - star-4146#3
   - rule: IF customer thanks_for_the_help_bye, after ok_i_have_found_the_hilton_hotel_located_5 THEN say would_you_like_to_search_for_any_more
     support: 2
-    probability: 0.6445
+    probability: 0.6304
     source: compiled
     evidence:
       - star-4193#3
   - rule: IF customer thanks_for_the_help_bye, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
     support: 64
-    probability: 0.499
+    probability: 0.4518
     alternatives:
-      goodbye_2: 0.3826
+      goodbye_2: 0.4435
     source: compiled
     evidence:
       - star-4694#7
   - rule: IF customer thanks_for_the_help_bye, topic closing THEN say thank_you_and_goodbye
-    support: 6
-    probability: 0.4814
+    support: 7
+    probability: 0.4826
     alternatives:
-      is_there_anything_else_that_i_can: 0.1935
-      good_bye: 0.1239
+      is_there_anything_else_that_i_can: 0.192
+      good_bye: 0.1244
     source: compiled
     evidence:
       - star-1153#7
       - star-4146#3
       - star-4485#1
   - rule: IF customer actually_i_change_my_mind_i_want THEN say alright_the_hyatt_hotel_ticks_all
-    support: 3
-    probability: 0.6
+    support: 7
+    probability: 0.5
     alternatives:
-      hello_can_i_have_your_name_please: 0.4
+      i_m_very_sorry_but_there_is_no_2: 0.2143
+      hello_can_i_have_your_name_please: 0.1429
+      when_are_you_arriving: 0.1429
     source: compiled
     evidence:
+      - star-594#3
+      - star-651#1
       - star-812#3
-      - star-1026#1
-      - star-1404#1
+  - rule: IF customer actually_i_change_my_mind_i_want, after alright_the_hilton_hotel_ticks_all THEN say alright_the_shadyside_inn_ticks_all
+    support: 23
+    probability: 0.4574
+    alternatives:
+      i_m_very_sorry_but_there_is_no_2: 0.2042
+      yes_what_dates_do_you_want_to_book: 0.1597
+      ok_i_ve_successfully_completed_this_hotel: 0.144
+    source: compiled
+    evidence:
+      - star-651#1
+      - star-1526#3
+      - star-4363#3
   - rule: IF customer actually_i_change_my_mind_i_want, after i_m_very_sorry_but_there_is_no_2 THEN say alright_the_shadyside_inn_ticks_all
-    support: 10
-    probability: 0.4228
+    support: 14
+    probability: 0.4229
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2377
-      is_there_anything_else_that_i_can: 0.1063
+      i_m_very_sorry_but_there_is_no: 0.2673
+      yes_what_dates_do_you_want_to_book: 0.1498
     source: compiled
     evidence:
       - star-1404#1
-  - rule: IF customer actually_i_change_my_mind_i_want, after thank_you_and_goodbye THEN say alright_the_old_town_inn_ticks_all
-    support: 4
-    probability: 0.4284
+  - rule: IF customer actually_i_change_my_mind_i_want, after i_m_very_sorry_but_there_is_no THEN say alright_the_hilton_hotel_ticks_all
+    support: 22
+    probability: 0.6756
     alternatives:
-      i_m_very_sorry_but_there_is_no_2: 0.2873
-      ok_i_ve_successfully_completed_this_hotel: 0.1225
+      i_m_very_sorry_but_there_is_no: 0.1907
     source: compiled
     evidence:
-      - star-3151#3
-      - star-4526#3
-  - rule: IF customer actually_i_change_my_mind_i_want, topic opening THEN say may_i_have_your_name_please
-    support: 2
-    probability: 0.1777
-    alternatives:
-      when_are_you_arriving: 0.1517
-      what_hotel_would_you_like_to_stay: 0.1054
-    source: compiled
-    evidence:
-      - star-812#3
-      - star-1026#1
-      - star-1821#3
-  - rule: IF customer i_just_remembered_that_center_is_kind THEN say the_hilton_hotel_has_an_average_rating_3
+      - star-3378#3
+  - rule: IF customer i_just_remembered_that_center_is_kind THEN say ok_i_have_found_the_hilton_hotel_located_3
     support: 3
     probability: 0.6
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_6: 0.4
+      the_hyatt_hotel_has_an_average_rating_3: 0.4
     source: compiled
     evidence:
-      - star-902#2
-      - star-1438#2
+      - star-1271#2
       - star-1994#2
-  - rule: IF customer i_just_remembered_that_center_is_kind, after do_you_have_any_special_requests THEN say the_hyatt_hotel_has_an_average_rating_3
+      - star-2277#2
+  - rule: IF customer i_just_remembered_that_center_is_kind, after ok_i_have_found_the_shadyside_inn_located_9 THEN say ok_i_have_found_the_old_town_inn_3
     support: 3
-    probability: 0.3084
+    probability: 0.6002
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2893
-      alright_the_old_town_inn_ticks_all: 0.2194
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1027
     source: compiled
     evidence:
-      - star-1994#2
-  - rule: IF customer i_just_remembered_that_center_is_kind, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating
-    support: 11
-    probability: 0.6945
-    alternatives:
-      is_there_anything_else_that_i_can: 0.1652
-    source: compiled
-    evidence:
-      - star-1996#2
-  - rule: IF customer i_just_remembered_that_center_is_kind, after ok_i_have_found_the_old_town_inn THEN say is_there_anything_else_that_i_can
-    support: 3
-    probability: 0.4367
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2783
-    source: compiled
-    evidence:
-      - star-2803#5
+      - star-2317#2
   - rule: IF customer i_just_remembered_that_center_is_kind, after would_you_like_to_search_for_any_more THEN say what_price_range_are_you_looking
     support: 3
-    probability: 0.3654
+    probability: 0.374
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2433
-      ok_i_have_found_the_hyatt_hotel_located: 0.2427
+      ok_i_have_found_the_hyatt_hotel_located: 0.3606
+      the_old_town_inn_has_an_average_rating: 0.1821
     source: compiled
     evidence:
       - star-3406#2
+  - rule: IF customer i_just_remembered_that_center_is_kind, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_hyatt_hotel_has_an_average_rating_3
+    support: 10
+    probability: 0.7151
+    source: compiled
+    evidence:
+      - star-3517#3
   - rule: IF customer what_part_of_town THEN say the_hotel_is_south
     support: 5
     probability: 1.0
     source: compiled
     evidence:
-      - star-2421#2
       - star-2661#3
       - star-2793#3
+      - star-2895#2
   - rule: IF customer i_m_staying_in_room_450_at_old THEN say at_what_time_would
     support: 3
-    probability: 0.4286
+    probability: 0.6
     alternatives:
-      could_i_get_your_name_please: 0.2857
-      your_request_has_been_submitted_successfully_2: 0.2857
+      could_i_get_your_name_please: 0.4
     source: compiled
     evidence:
       - star-70#2
       - star-539#4
       - star-2178#0
-  - rule: IF customer i_m_looking_for_the_hyatt_hotel_near THEN say ok_i_have_found_the_hyatt_hotel_located_4
-    support: 4
-    probability: 0.6667
-    alternatives:
-      the_hilton_hotel_has_an_average_rating: 0.3333
-    source: compiled
-    evidence:
-      - star-950#3
-      - star-1407#0
-      - star-1994#0
-  - rule: IF customer i_m_looking_for_the_hyatt_hotel_near, after ok_i_have_found_the_shadyside_inn_located_4 THEN say ok_i_have_found_the_old_town_inn_3
+  - rule: IF customer i_m_looking_for_the_hyatt_hotel_near THEN say ok_i_have_found_the_shadyside_inn_located_3
     support: 6
-    probability: 0.8363
-    source: compiled
-    evidence:
-      - star-950#3
-  - rule: IF customer hey_i_need_a_rating_for_a_hotel THEN say what_hotel_would_you_like_to_stay
-    support: 5
     probability: 1.0
     source: compiled
     evidence:
-      - star-902#0
-      - star-1186#0
-      - star-2203#0
+      - star-597#0
+      - star-950#3
+      - star-1330#3
+  - rule: IF customer i_m_looking_for_the_hyatt_hotel_near, after ok_i_have_found_the_shadyside_inn_located_4 THEN say ok_i_have_found_the_old_town_inn_3
+    support: 8
+    probability: 0.7822
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1242
+    source: compiled
+    evidence:
+      - star-950#3
+  - rule: IF customer i_m_looking_for_the_hyatt_hotel_near, after hello_how_can_i_help THEN say ok_i_have_found_the_hyatt_hotel_located_4
+    support: 10
+    probability: 0.3105
+    alternatives:
+      any_particular_location_you_would_like_to_stay: 0.3052
+      what_price_range_are_you_looking: 0.1247
+    source: compiled
+    evidence:
+      - star-1813#1
+      - star-3170#1
+  - rule: IF customer hey_i_need_a_rating_for_a_hotel THEN say what_hotel_would_you_like_to_stay
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - star-2413#0
+      - star-2684#0
+      - star-2886#0
   - rule: IF customer wait_i_just_remembered_a_friend_recommended THEN say alright_the_old_town_inn_ticks_all
-    support: 4
-    probability: 0.6667
+    support: 5
+    probability: 0.5
     alternatives:
-      when_are_you_arriving: 0.3333
+      when_are_you_arriving: 0.3
+      is_there_anything_else_that_i_can: 0.2
     source: compiled
     evidence:
       - star-729#1
-      - star-971#2
-      - star-1093#1
+      - star-889#5
+      - star-1093#3
   - rule: IF customer wait_i_just_remembered_a_friend_recommended, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 28
-    probability: 0.6977
+    support: 29
+    probability: 0.7683
     alternatives:
-      alright_the_old_town_inn_ticks_all: 0.1318
+      alright_the_old_town_inn_ticks_all: 0.1233
     source: compiled
     evidence:
       - star-729#1
-  - rule: IF customer wait_i_just_remembered_a_friend_recommended, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 27
-    probability: 0.4978
+  - rule: IF customer wait_i_just_remembered_a_friend_recommended, after the_hilton_hotel_has_an_average_rating_2 THEN say is_there_anything_else_that_i_can
+    support: 8
+    probability: 0.6017
     alternatives:
-      when_are_you_arriving: 0.2457
-      alright_the_old_town_inn_ticks_all: 0.1743
+      the_old_town_inn_has_an_average_rating: 0.1271
     source: compiled
     evidence:
-      - star-1093#1
-      - star-3030#3
+      - star-889#5
   - rule: IF customer wait_i_just_remembered_a_friend_recommended, after alright_the_old_town_inn_ticks_all THEN say alright_the_hilton_hotel_ticks_all
-    support: 17
-    probability: 0.6081
+    support: 18
+    probability: 0.3458
     alternatives:
-      unfortunately_there_are_no_hotels_that_match: 0.1697
+      ok_i_ve_successfully_completed_this_hotel: 0.1836
+      i_m_sorry_but_your_booking_request_failed: 0.1722
+      hello_those_dates_are_available_shall_i_book: 0.1664
     source: compiled
     evidence:
       - star-1118#3
-  - rule: IF customer wait_i_just_remembered_a_friend_recommended, topic opening THEN say when_are_you_arriving
-    support: 4
-    probability: 0.179
+  - rule: IF customer wait_i_just_remembered_a_friend_recommended, after may_i_have_your_name_please THEN say when_are_you_arriving
+    support: 42
+    probability: 0.5036
     alternatives:
-      may_i_have_your_name_please: 0.164
-      what_hotel_would_you_like_to_stay: 0.1174
+      alright_the_old_town_inn_ticks_all: 0.3108
+      hello_can_i_have_your_name_please: 0.1141
+    source: compiled
+    evidence:
+      - star-1769#1
+      - star-3142#2
+  - rule: IF customer wait_i_just_remembered_a_friend_recommended, after i_m_very_sorry_but_there_is_no_4 THEN say alright_the_shadyside_inn_ticks_all
+    support: 14
+    probability: 0.5302
+    alternatives:
+      is_there_anything_else_that_i_can: 0.271
+    source: compiled
+    evidence:
+      - star-1794#3
+  - rule: IF customer wait_i_just_remembered_a_friend_recommended, after the_old_town_inn_has_an_average_rating_2 THEN say is_there_anything_else_that_i_can
+    support: 5
+    probability: 0.4319
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.2228
+    source: compiled
+    evidence:
+      - star-1802#5
+  - rule: IF customer wait_i_just_remembered_a_friend_recommended, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 15
+    probability: 0.2268
+    alternatives:
+      hello_those_dates_are_available_shall_i_book: 0.1984
+      i_m_sorry_but_your_booking_request_failed: 0.1578
+      alright_the_old_town_inn_ticks_all: 0.1561
+    source: compiled
+    evidence:
+      - star-2085#3
+      - star-3572#3
+  - rule: IF customer wait_i_just_remembered_a_friend_recommended, after when_are_you_arriving THEN say when_are_you_arriving
+    support: 17
+    probability: 0.4492
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.3225
+    source: compiled
+    evidence:
+      - star-3030#3
+  - rule: IF customer wait_i_just_remembered_a_friend_recommended, topic opening THEN say when_are_you_arriving
+    support: 5
+    probability: 0.1682
+    alternatives:
+      may_i_have_your_name_please: 0.1562
+      what_hotel_would_you_like_to_stay: 0.1152
     source: compiled
     evidence:
       - star-729#1
-      - star-1093#1
+      - star-1769#1
       - star-3030#3
   - rule: IF customer actually_my_wife_hates_old_town_inns_how THEN say the_hilton_hotel_has_an_average_rating_4
-    support: 6
-    probability: 1.0
+    support: 5
+    probability: 0.7143
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located_4: 0.2857
     source: compiled
     evidence:
       - star-692#4
       - star-836#4
       - star-1127#5
   - rule: IF customer actually_my_wife_hates_old_town_inns_how, after the_old_town_inn_has_an_average_rating_2 THEN say the_shadyside_inn_has_an_average_rating_4
-    support: 21
-    probability: 0.8129
+    support: 20
+    probability: 0.7677
     alternatives:
-      ok_i_have_found_the_hilton_hotel_located_4: 0.1285
+      ok_i_have_found_the_hilton_hotel_located_4: 0.1724
     source: compiled
     evidence:
       - star-692#4
       - star-836#4
   - rule: IF customer actually_my_wife_hates_old_town_inns_how, after the_old_town_inn_has_an_average_rating_5 THEN say the_hyatt_hotel_in_the_west
-    support: 14
-    probability: 0.9017
+    support: 13
+    probability: 0.8866
     source: compiled
     evidence:
       - star-1532#4
-  - rule: IF customer actually_my_wife_hates_old_town_inns_how, after the_hyatt_hotel_has_an_average_rating_3 THEN say the_hilton_hotel_has_an_average_rating_5
-    support: 14
-    probability: 0.8805
-    source: compiled
-    evidence:
-      - star-2260#4
   - rule: IF customer actually_my_wife_hates_old_town_inns_how, after the_hyatt_hotel_has_an_average_rating_5 THEN say the_shadyside_inn_has_an_average_rating_3
-    support: 14
-    probability: 0.658
-    alternatives:
-      the_hyatt_has_a_rating: 0.2854
+    support: 13
+    probability: 0.8874
     source: compiled
     evidence:
       - star-2352#4
+  - rule: IF customer actually_my_wife_hates_old_town_inns_how, after ok_i_have_found_the_old_town_inn_3 THEN say ok_i_have_found_the_hyatt_hotel_located_4
+    support: 4
+    probability: 0.7522
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1364
+    source: compiled
+    evidence:
+      - star-2490#4
   - rule: IF customer actually_my_wife_hates_old_town_inns_how, after the_old_town_inn_has_an_average_rating_3 THEN say the_shadyside_inn_has_an_average_rating
-    support: 16
-    probability: 0.8492
+    support: 15
+    probability: 0.8068
     source: compiled
     evidence:
       - star-2889#4
-  - rule: IF customer hilton_hotel_near_the_east_part_of_town THEN say the_hyatt_hotel_has_an_average_rating_3
-    support: 5
-    probability: 0.7143
-    alternatives:
-      ok_i_have_found_the_hilton_hotel_located_3: 0.2857
+  - rule: IF customer hilton_hotel_near_the_east_part_of_town THEN say the_hilton_hotel_has_an_average_rating_4
+    support: 3
+    probability: 1.0
     source: compiled
     evidence:
-      - star-766#2
       - star-998#1
-      - star-1126#1
-  - rule: IF customer hilton_hotel_near_the_east_part_of_town, after ok_i_have_found_the_hilton_hotel_located_5 THEN say ok_i_have_found_the_hilton_hotel_located_2
-    support: 2
-    probability: 0.4694
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.276
-      the_old_town_inn_has_an_average_rating: 0.2094
-    source: compiled
-    evidence:
-      - star-1188#2
+      - star-1279#1
+      - star-2472#1
   - rule: IF customer hilton_hotel_near_the_east_part_of_town, after the_hotel_is_south THEN say the_old_town_inn_has_an_average_rating_2
-    support: 9
-    probability: 0.8328
+    support: 7
+    probability: 0.7991
     source: compiled
     evidence:
       - star-1279#1
   - rule: IF customer hilton_hotel_near_the_east_part_of_town, after what_price_range_are_you_looking THEN say ok_i_have_found_the_hilton_hotel_located_3
-    support: 6
-    probability: 0.4547
+    support: 5
+    probability: 0.4953
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2637
-      ok_i_have_found_the_hyatt_hotel_located_2: 0.215
+      the_old_town_inn_has_an_average_rating: 0.3381
     source: compiled
     evidence:
       - star-2472#1
-  - rule: IF customer hilton_hotel_near_the_east_part_of_town, after what_hotel_would_you_like_to_stay THEN say the_hilton_hotel_has_an_average_rating_4
-    support: 13
-    probability: 0.5112
+  - rule: IF customer i_just_remembered_that_the_west_part THEN say the_hyatt_hotel_has_an_average_rating_2
+    support: 8
+    probability: 0.8
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1359
-      when_are_you_arriving: 0.1349
+      ok_i_have_found_the_shadyside_inn_located_8: 0.2
     source: compiled
     evidence:
-      - star-4133#1
-  - rule: IF customer i_just_remembered_that_the_west_part THEN say the_hyatt_hotel_has_an_average_rating
-    support: 4
-    probability: 1.0
-    source: compiled
-    evidence:
+      - star-690#2
       - star-710#2
-      - star-2085#3
-      - star-2260#5
-  - rule: IF customer i_just_remembered_that_the_west_part, after the_shadyside_inn_has_an_average_rating_5 THEN say the_shadyside_inn_has_an_average_rating_5
-    support: 9
-    probability: 0.7419
-    source: compiled
-    evidence:
-      - star-710#2
-  - rule: IF customer i_just_remembered_that_the_west_part, after ok_i_ve_successfully_completed_this_hotel THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 15
-    probability: 0.4864
+      - star-1316#2
+  - rule: IF customer i_just_remembered_that_the_west_part, after ok_i_have_found_the_shadyside_inn_located_3 THEN say ok_i_have_found_the_shadyside_inn_located_8
+    support: 2
+    probability: 0.3768
     alternatives:
-      thank_you_and_goodbye: 0.2282
+      would_you_like_to_search_for_any_more: 0.2561
+      ok_i_have_found_the_hyatt_hotel_located: 0.2194
     source: compiled
     evidence:
-      - star-2085#3
-  - rule: IF customer i_just_remembered_that_the_west_part, after the_hyatt_hotel_has_an_average_rating THEN say the_hyatt_hotel_has_an_average_rating_2
+      - star-690#2
+  - rule: IF customer i_just_remembered_that_the_west_part, after the_shadyside_inn_has_an_average_rating_5 THEN say the_shadyside_inn_has_an_average_rating_2
     support: 12
-    probability: 0.7824
+    probability: 0.7371
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.1492
     source: compiled
     evidence:
-      - star-4318#3
-  - rule: IF customer hi_i_d_like_to_reserve_a_room THEN say do_you_have_any_special_requests
+      - star-710#2
+      - star-1446#2
+  - rule: IF customer i_just_remembered_that_the_west_part, after the_old_town_inn_is_in_the_cheap THEN say the_hilton_hotel_has_an_average_rating_3
+    support: 12
+    probability: 0.8851
+    source: compiled
+    evidence:
+      - star-1316#2
+  - rule: IF customer i_just_remembered_that_the_west_part, after is_there_anything_else_that_i_can THEN say the_hilton_hotel_has_an_average_rating
+    support: 77
+    probability: 0.7845
+    source: compiled
+    evidence:
+      - star-2352#2
+      - star-3647#2
+  - rule: IF customer i_just_remembered_that_the_west_part, after ok_i_have_found_the_old_town_inn THEN say ok_i_have_found_the_shadyside_inn_located_8
+    support: 3
+    probability: 0.536
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.2077
+      the_old_town_inn_has_an_average_rating: 0.1964
+    source: compiled
+    evidence:
+      - star-2553#2
+  - rule: IF customer i_just_remembered_that_the_west_part, after ok_i_have_found_the_hilton_hotel_located_6 THEN say would_you_like_to_search_for_any_more
+    support: 2
+    probability: 0.5138
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1927
+      the_old_town_inn_has_an_average_rating: 0.1566
+    source: compiled
+    evidence:
+      - star-2684#2
+  - rule: IF customer i_just_remembered_that_the_west_part, after the_hyatt_hotel_has_an_average_rating_5 THEN say the_hyatt_hotel_has_an_average_rating
+    support: 16
+    probability: 0.9047
+    source: compiled
+    evidence:
+      - star-4318#2
+  - rule: IF customer i_just_remembered_that_the_west_part, topic category THEN say ok_i_have_found_the_hyatt_hotel_located_2
+    support: 2
+    probability: 0.1685
+    alternatives:
+      ok_i_have_found_the_hilton_hotel_located_2: 0.16
+      ok_i_have_found_the_shadyside_inn_located_2: 0.1598
+      ok_i_have_found_the_shadyside_inn_located_8: 0.1413
+    source: compiled
+    evidence:
+      - star-690#2
+      - star-2553#2
+  - rule: IF customer hi_i_d_like_to_reserve_a_room THEN say may_i_have_your_name_please
     support: 3
     probability: 0.6
     alternatives:
-      may_i_have_your_name_please: 0.4
+      do_you_have_any_special_requests: 0.4
     source: compiled
     evidence:
+      - star-78#3
       - star-587#0
-      - star-1486#0
-      - star-1937#1
-  - rule: IF customer starting_on_may_6th_to_the_29th THEN say alright_the_hilton_hotel_ticks_all
-    support: 3
-    probability: 0.6
+      - star-641#1
+  - rule: IF customer hi_i_d_like_to_reserve_a_room, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.3911
     alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.4
+      do_you_have_any_special_requests: 0.3233
+      may_i_have_your_name_please: 0.16
+    source: compiled
+    evidence:
+      - star-78#3
+      - star-641#1
+      - star-2279#2
+  - rule: IF customer starting_on_may_6th_to_the_29th THEN say alright_the_hilton_hotel_ticks_all
+    support: 2
+    probability: 0.5
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.5
     source: compiled
     evidence:
       - star-122#3
+      - star-226#3
       - star-1292#5
-      - star-1404#0
   - rule: IF customer starting_on_may_6th_to_the_29th, after when_are_you_arriving THEN say when_will_you_be_leaving_again
     support: 27
-    probability: 0.4709
+    probability: 0.4835
     alternatives:
-      do_you_have_any_special_requests: 0.2368
-      alright_the_hilton_hotel_ticks_all: 0.2049
+      do_you_have_any_special_requests: 0.242
+      alright_the_hilton_hotel_ticks_all: 0.17
     source: compiled
     evidence:
       - star-122#3
@@ -11736,23 +12142,23 @@ rules:
       - star-3378#1
   - rule: IF customer starting_on_may_6th_to_the_29th, after i_m_sorry_but_your_booking_request_failed THEN say i_m_sorry_but_your_booking_request_failed
     support: 6
-    probability: 0.3666
+    probability: 0.4705
     alternatives:
-      alright_the_hilton_hotel_ticks_all: 0.3071
-      i_m_very_sorry_but_there_is_no: 0.1268
+      alright_the_old_town_inn_ticks_all: 0.2113
+      thank_you_and_goodbye: 0.1202
     source: compiled
     evidence:
       - star-1292#5
-      - star-4809#5
-  - rule: IF customer starting_on_may_6th_to_the_29th, after when_will_you_be_leaving_again THEN say alright_the_shadyside_inn_ticks_all
-    support: 9
-    probability: 0.3005
+  - rule: IF customer starting_on_may_6th_to_the_29th, after is_there_anything_else_that_i_can THEN say i_m_sorry_but_your_booking_request_failed
+    support: 5
+    probability: 0.248
     alternatives:
-      do_you_have_any_special_requests: 0.2911
-      when_will_you_be_leaving_again: 0.2009
+      alright_the_old_town_inn_ticks_all: 0.2254
+      the_old_town_inn_has_an_average_rating: 0.1511
+      thank_you_and_goodbye: 0.1315
     source: compiled
     evidence:
-      - star-1872#3
+      - star-3340#6
   - rule: IF customer yes_go_ahead THEN say i_m_sorry_but_your_booking_request_failed
     support: 3
     probability: 0.5
@@ -11791,120 +12197,103 @@ rules:
       - star-4487#2
   - rule: IF customer yes_perfect_that_would_be_great THEN say is_there_anything_else_that_i_can
     support: 2
-    probability: 0.5
+    probability: 0.3333
     alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.5
+      ok_i_ve_successfully_completed_this_hotel: 0.3333
+      your_request_has_been_submitted_successfully_5: 0.3333
     source: compiled
     evidence:
-      - star-472#2
+      - star-266#3
       - star-965#4
-      - star-2312#7
+      - star-2044#0
+  - rule: IF customer yes_perfect_that_would_be_great, after at_what_time_would THEN say your_request_has_been_submitted_successfully_5
+    support: 18
+    probability: 0.9561
+    source: compiled
+    evidence:
+      - star-266#3
+      - star-3997#3
   - rule: IF customer yes_perfect_that_would_be_great, after alright_the_shadyside_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
     support: 24
-    probability: 0.6069
+    probability: 0.6052
     alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.3125
+      i_m_sorry_but_your_booking_request_failed: 0.3118
     source: compiled
     evidence:
       - star-965#4
       - star-4338#2
   - rule: IF customer yes_perfect_that_would_be_great, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
     support: 24
-    probability: 0.6074
+    probability: 0.6079
     alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.2634
+      i_m_sorry_but_your_booking_request_failed: 0.2637
     source: compiled
     evidence:
       - star-2312#7
-  - rule: IF customer yes_perfect_that_would_be_great, after at_what_time_would THEN say your_request_has_been_submitted_successfully_5
-    support: 18
-    probability: 0.9129
-    source: compiled
-    evidence:
-      - star-3997#3
   - rule: IF customer yes_perfect_that_would_be_great, topic closing THEN say ok_i_ve_successfully_completed_this_hotel
     support: 3
-    probability: 0.1644
+    probability: 0.1791
     alternatives:
-      i_m_sorry_but_your_booking_request_failed: 0.1555
+      i_m_sorry_but_your_booking_request_failed: 0.1691
     source: compiled
     evidence:
-      - star-472#2
       - star-965#4
       - star-2312#7
-  - rule: IF customer my_name_is_alexis THEN say i_m_very_sorry_but_there_is_no_4
+      - star-4338#2
+  - rule: IF customer yes_perfect_that_would_be_great, topic door THEN say your_request_has_been_submitted_successfully_5
     support: 2
+    probability: 0.2797
+    alternatives:
+      at_what_hotel_are_you_currently_staying: 0.1305
+      unfortunately_there_are_no_services_available: 0.1199
+    source: compiled
+    evidence:
+      - star-266#3
+      - star-3997#3
+  - rule: IF customer my_name_is_alexis THEN say when_are_you_arriving
+    support: 4
     probability: 0.5
     alternatives:
-      when_are_you_arriving: 0.5
+      i_m_very_sorry_but_there_is_no_4: 0.25
+      what_hotel_would_you_like_to_stay: 0.25
     source: compiled
     evidence:
+      - star-1526#0
       - star-1982#1
       - star-2040#1
-      - star-2745#1
-  - rule: IF customer my_name_is_alexis, after may_i_have_your_name_please THEN say when_are_you_arriving
-    support: 41
-    probability: 0.333
+  - rule: IF customer my_name_is_alexis, after could_i_get_your_name_please THEN say what_hotel_would_you_like_to_stay
+    support: 2
+    probability: 0.3945
     alternatives:
-      i_m_very_sorry_but_there_is_no_4: 0.2465
-      what_hotel_would_you_like_to_stay: 0.2314
-      alright_the_hilton_hotel_ticks_all: 0.141
+      at_what_hotel_are_you_currently_staying: 0.1639
+      i_m_very_sorry_but_there_is_no: 0.1178
     source: compiled
     evidence:
-      - star-1982#1
-      - star-2040#1
-      - star-2745#1
+      - star-3507#2
   - rule: IF customer my_name_is_john THEN say what_hotel_would_you_like_to_stay
-    support: 2
-    probability: 0.5
+    support: 3
+    probability: 0.6
     alternatives:
-      when_are_you_arriving: 0.5
+      when_are_you_arriving: 0.4
     source: compiled
     evidence:
       - star-35#3
-      - star-419#1
-      - star-1421#1
+      - star-70#3
+      - star-127#2
   - rule: IF customer my_name_is_john, after hello_how_can_i_help THEN say at_what_hotel_are_you_currently_staying
     support: 12
-    probability: 0.3518
+    probability: 0.3106
     alternatives:
-      right_please_let_us_know_your_request_now: 0.1863
-      what_hotel_would_you_like_to_stay: 0.161
+      what_hotel_would_you_like_to_stay: 0.2
+      right_please_let_us_know_your_request_now: 0.1569
     source: compiled
     evidence:
       - star-3656#1
-  - rule: IF customer my_name_is_angela_i_will THEN say alright_the_hyatt_hotel_ticks_all
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-729#2
-      - star-1526#0
-      - star-3662#1
-  - rule: IF customer my_name_is_angela_i_will, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 27
-    probability: 0.5123
-    alternatives:
-      do_you_have_any_special_requests: 0.1741
-      do_you_have_any_special_requests_2: 0.1352
-    source: compiled
-    evidence:
-      - star-729#2
-      - star-4386#1
-  - rule: IF customer my_name_is_angela_i_will, after may_i_have_your_name_please THEN say alright_the_old_town_inn_ticks_all
-    support: 45
-    probability: 0.3801
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1521
-      wait: 0.119
-      do_you_have_any_special_requests: 0.1134
-    source: compiled
-    evidence:
-      - star-4145#1
-      - star-4528#1
   - rule: IF customer thank_you_for_your_help_goodbye THEN say goodbye_2
     support: 5
-    probability: 1.0
+    probability: 0.7143
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2857
     source: compiled
     evidence:
       - star-70#5
@@ -11912,290 +12301,338 @@ rules:
       - star-754#7
   - rule: IF customer thank_you_for_your_help_goodbye, after your_request_has_been_submitted_successfully_2 THEN say thank_you_and_goodbye
     support: 6
-    probability: 0.6022
+    probability: 0.5244
     alternatives:
-      is_there_anything_else_that_i_can: 0.2319
-      goodbye_2: 0.1047
+      is_there_anything_else_that_i_can: 0.335
     source: compiled
     evidence:
       - star-70#5
   - rule: IF customer thank_you_for_your_help_goodbye, after i_m_very_sorry_but_there_is_no_2 THEN say is_there_anything_else_that_i_can
-    support: 23
-    probability: 0.4792
+    support: 24
+    probability: 0.5996
     alternatives:
-      thank_you_and_goodbye: 0.283
+      thank_you_and_goodbye: 0.2176
     source: compiled
     evidence:
       - star-190#5
-  - rule: IF customer thank_you_for_your_help_goodbye, topic closing THEN say thank_you_and_goodbye
-    support: 5
-    probability: 0.4809
+  - rule: IF customer thank_you_for_your_help_goodbye, after i_m_very_sorry_but_there_is_no THEN say is_there_anything_else_that_i_can
+    support: 25
+    probability: 0.6132
     alternatives:
-      is_there_anything_else_that_i_can: 0.1962
-      good_bye: 0.1245
+      thank_you_and_goodbye: 0.2142
+    source: compiled
+    evidence:
+      - star-3129#2
+  - rule: IF customer thank_you_for_your_help_goodbye, topic closing THEN say thank_you_and_goodbye
+    support: 6
+    probability: 0.4691
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2134
+      good_bye: 0.1212
     source: compiled
     evidence:
       - star-70#5
       - star-190#5
+      - star-3129#2
   - rule: IF customer thanks_so_much_take_care THEN say thank_you_and_goodbye
-    support: 4
-    probability: 0.5714
+    support: 3
+    probability: 0.6
     alternatives:
-      goodbye_2: 0.4286
+      goodbye_2: 0.4
     source: compiled
     evidence:
       - star-626#7
       - star-746#7
       - star-1032#7
   - rule: IF customer thanks_so_much_take_care, after the_old_town_inn_has_an_average_rating_3 THEN say goodbye_2
-    support: 4
-    probability: 0.5495
+    support: 3
+    probability: 0.4582
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1642
-      is_there_anything_else_that_i_can: 0.1046
+      the_old_town_inn_has_an_average_rating: 0.1907
+      is_there_anything_else_that_i_can: 0.1215
     source: compiled
     evidence:
       - star-626#7
-  - rule: IF customer thanks_so_much_take_care, topic rated THEN say goodbye_2
-    support: 6
-    probability: 0.6458
+  - rule: IF customer thanks_so_much_take_care, after ok_i_have_found_the_hyatt_hotel_located_3 THEN say you_re_welcome_is_there_anything_else
+    support: 2
+    probability: 0.777
     alternatives:
-      is_there_anything_else_that_i_can: 0.2908
+      goodbye_2: 0.1268
+    source: compiled
+    evidence:
+      - star-1236#5
+  - rule: IF customer thanks_so_much_take_care, after alright_the_old_town_inn_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
+    support: 14
+    probability: 0.6529
+    source: compiled
+    evidence:
+      - star-2874#8
+  - rule: IF customer thanks_so_much_take_care, topic rated THEN say goodbye_2
+    support: 4
+    probability: 0.6319
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3042
     source: compiled
     evidence:
       - star-626#7
       - star-746#7
-      - star-2074#7
-  - rule: IF customer i_m_trying_to_find_the_rating THEN say the_old_town_inn_has_an_average_rating_2
-    support: 3
-    probability: 0.6
-    alternatives:
-      i_can_narrow_the_search_down_by_name: 0.4
-    source: compiled
-    evidence:
-      - star-692#1
-      - star-1757#0
-      - star-2074#0
-  - rule: IF customer i_m_trying_to_find_the_rating, after hello_how_can_i_help THEN say i_can_narrow_the_search_down_by_name
-    support: 3
-    probability: 0.3153
-    alternatives:
-      the_shadyside_inn_has_an_average_rating_5: 0.2809
-      what_hotel_would_you_like_to_stay: 0.1162
-    source: compiled
-    evidence:
-      - star-692#1
-      - star-2782#1
-  - rule: IF customer my_name_s_angela_but_you_know_what THEN say alright_the_shadyside_inn_ticks_all
-    support: 3
-    probability: 0.6
-    alternatives:
-      when_are_you_arriving: 0.4
+  - rule: IF customer my_name_s_angela_but_you_know_what THEN say when_are_you_arriving
+    support: 2
+    probability: 1.0
     source: compiled
     evidence:
       - star-1757#6
-      - star-2673#3
-      - star-2961#6
-  - rule: IF customer my_name_s_angela_but_you_know_what, after ok_i_have_found_the_hyatt_hotel_located THEN say the_hyatt_hotel_has_an_average_rating
-    support: 4
-    probability: 0.3476
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.262
-      ok_i_have_found_the_hyatt_hotel_located: 0.1141
-    source: compiled
-    evidence:
-      - star-1757#6
-  - rule: IF customer my_name_s_angela_but_you_know_what, after i_m_very_sorry_but_there_is_no_2 THEN say alright_the_old_town_inn_ticks_all
-    support: 10
-    probability: 0.4436
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2526
-      is_there_anything_else_that_i_can: 0.113
-    source: compiled
-    evidence:
-      - star-2673#3
-  - rule: IF customer my_name_s_angela_but_you_know_what, after may_i_have_your_name_please THEN say when_are_you_arriving
-    support: 41
-    probability: 0.4477
-    alternatives:
-      alright_the_shadyside_inn_ticks_all: 0.3295
-      i_m_very_sorry_but_there_is_no_3: 0.1682
-    source: compiled
-    evidence:
-      - star-3590#3
-      - star-4676#3
-      - star-4694#1
-  - rule: IF customer my_name_s_angela_but_you_know_what, after hello_how_can_i_help THEN say when_are_you_arriving
-    support: 4
-    probability: 0.2136
-    alternatives:
-      may_i_have_your_name_please: 0.1713
-      the_old_town_inn_has_an_average_rating: 0.1591
-      alright_the_old_town_inn_ticks_all: 0.1292
-    source: compiled
-    evidence:
-      - star-4676#1
-  - rule: IF customer my_name_s_angela_but_you_know_what, topic opening THEN say when_are_you_arriving
-    support: 3
-    probability: 0.1815
-    alternatives:
-      may_i_have_your_name_please: 0.1578
-      what_hotel_would_you_like_to_stay: 0.1214
-    source: compiled
-    evidence:
-      - star-4676#1
-      - star-4694#1
+      - star-2490#2
+      - star-2961#1
   - rule: IF customer i_need_to_search_for_a_hilton THEN say the_hilton_hotel_has_an_average_rating_5
     support: 4
-    probability: 0.6667
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.3333
+    probability: 1.0
     source: compiled
     evidence:
+      - star-698#6
       - star-740#1
-      - star-1552#0
-      - star-1969#0
+      - star-946#0
+  - rule: IF customer i_need_to_search_for_a_hilton, after ok_i_have_found_the_shadyside_inn_located_7 THEN say ok_i_have_found_the_hilton_hotel_located_2
+    support: 2
+    probability: 0.5084
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.3205
+    source: compiled
+    evidence:
+      - star-4141#3
   - rule: IF customer no_thank_you_have_a_nice_day THEN say thank_you_and_goodbye
     support: 4
-    probability: 1.0
+    probability: 0.3636
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.2727
+      is_there_anything_else_i_can: 0.1818
+      is_there_anything_else_that_i_can: 0.1818
     source: compiled
     evidence:
       - star-424#3
+      - star-652#3
       - star-711#7
-      - star-1401#7
-  - rule: IF customer no_thank_you_have_a_nice_day, after the_hyatt_hotel_has_an_average_rating THEN say goodbye_2
-    support: 6
-    probability: 0.5634
+  - rule: IF customer no_thank_you_have_a_nice_day, after the_hyatt_hotel_has_an_average_rating_5 THEN say is_there_anything_else_that_i_can
+    support: 5
+    probability: 0.4464
     alternatives:
-      is_there_anything_else_that_i_can: 0.1583
-      the_old_town_inn_has_an_average_rating: 0.132
+      goodbye_2: 0.172
+      the_old_town_inn_has_an_average_rating: 0.1346
     source: compiled
     evidence:
-      - star-711#7
-  - rule: IF customer no_thank_you_have_a_nice_day, after the_old_town_inn_has_an_average_rating_3 THEN say is_there_anything_else_that_i_can
-    support: 7
-    probability: 0.4531
+      - star-840#5
+  - rule: IF customer no_thank_you_have_a_nice_day, after the_old_town_inn_has_an_average_rating_3 THEN say i_am_sorry_i_don_t_quite_understand
+    support: 3
+    probability: 0.4328
     alternatives:
-      goodbye_2: 0.1779
-      the_old_town_inn_has_an_average_rating: 0.1681
+      is_there_anything_else_that_i_can: 0.2089
+      would_you_like_to_search_for_any_more: 0.1684
     source: compiled
     evidence:
-      - star-1757#1
-  - rule: IF customer no_thank_you_have_a_nice_day, topic rated THEN say goodbye_2
+      - star-1350#1
+  - rule: IF customer no_thank_you_have_a_nice_day, after the_hyatt_hotel_in_the_west THEN say would_you_like_to_search_for_any_more
+    support: 3
+    probability: 0.5412
+    alternatives:
+      goodbye_2: 0.161
+      is_there_anything_else_that_i_can: 0.1069
+    source: compiled
+    evidence:
+      - star-1532#5
+  - rule: IF customer no_thank_you_have_a_nice_day, after the_shadyside_inn_has_an_average_rating_5 THEN say is_there_anything_else_i_can
+    support: 2
+    probability: 0.5034
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.2903
+    source: compiled
+    evidence:
+      - star-2421#5
+  - rule: IF customer no_thank_you_have_a_nice_day, after ok_i_have_found_the_hilton_hotel_located_5 THEN say would_you_like_to_search_for_any_more
     support: 4
-    probability: 0.5777
+    probability: 0.6304
     alternatives:
-      is_there_anything_else_that_i_can: 0.3474
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2135
+    source: compiled
+    evidence:
+      - star-3192#6
+  - rule: IF customer no_thank_you_have_a_nice_day, after ok_i_have_found_the_hilton_hotel_located_3 THEN say would_you_like_to_search_for_any_more
+    support: 3
+    probability: 0.4642
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.2821
+    source: compiled
+    evidence:
+      - star-4235#1
+  - rule: IF customer no_thank_you_have_a_nice_day, topic rated THEN say goodbye_2
+    support: 6
+    probability: 0.4547
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3368
     source: compiled
     evidence:
       - star-711#7
-      - star-1757#1
+      - star-840#5
+      - star-1350#1
   - rule: IF customer thats_okay_thanks_anyway_goodbye THEN say thank_you_and_goodbye
+    support: 8
+    probability: 0.7273
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2727
+    source: compiled
+    evidence:
+      - star-75#8
+      - star-419#5
+      - star-1821#7
+  - rule: IF customer may_5th_and_i_ll_be_staying_till THEN say alright_the_shadyside_inn_ticks_all
     support: 5
     probability: 0.7143
     alternatives:
-      is_there_anything_else_that_i_can: 0.2857
+      when_will_you_be_leaving_again: 0.2857
     source: compiled
     evidence:
-      - star-419#5
-      - star-1821#7
-      - star-2543#2
-  - rule: IF customer may_5th_and_i_ll_be_staying_till THEN say alright_the_old_town_inn_ticks_all
-    support: 4
-    probability: 1.0
-    source: compiled
-    evidence:
+      - star-75#4
+      - star-75#5
       - star-1093#2
-      - star-1796#2
-      - star-3618#3
-  - rule: IF customer may_5th_and_i_ll_be_staying_till, after when_will_you_be_leaving_again THEN say the_room_is_available_would
-    support: 2
-    probability: 0.2865
+  - rule: IF customer may_5th_and_i_ll_be_staying_till, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.4567
     alternatives:
-      do_you_have_any_special_requests: 0.2503
-      alright_the_old_town_inn_ticks_all: 0.2334
-      any_special_requests: 0.1593
+      alright_the_shadyside_inn_ticks_all: 0.2074
+      do_you_have_any_special_requests: 0.1294
     source: compiled
     evidence:
-      - star-1093#2
+      - star-75#4
+      - star-75#5
+      - star-2269#2
+  - rule: IF customer may_5th_and_i_ll_be_staying_till, after may_i_have_your_name_please THEN say alright_the_hyatt_hotel_ticks_all
+    support: 48
+    probability: 0.4633
+    alternatives:
+      when_are_you_arriving: 0.184
+      any_special_requests: 0.136
+    source: compiled
+    evidence:
+      - star-3340#2
+  - rule: IF customer may_5th_and_i_ll_be_staying_till, after alright_the_old_town_inn_ticks_all THEN say alright_the_old_town_inn_ticks_all
+    support: 18
+    probability: 0.5922
+    alternatives:
+      any_special_requests: 0.1431
+    source: compiled
+    evidence:
+      - star-4153#5
   - rule: IF customer yo THEN say hello_how_can_i_help
     support: 5
     probability: 1.0
     source: compiled
     evidence:
-      - star-597#0
       - star-989#0
       - star-2828#0
+      - star-2857#0
   - rule: IF customer no_2 THEN say thank_you_and_goodbye
-    support: 5
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
-      - star-86#7
       - star-456#7
-      - star-4133#8
-  - rule: IF customer no_2, topic rated THEN say goodbye_2
-    support: 5
-    probability: 0.6195
+      - star-3005#3
+      - star-4386#4
+  - rule: IF customer no_2, after may_i_have_your_name_please THEN say may_i_have_your_name_please
+    support: 13
+    probability: 0.3095
     alternatives:
-      is_there_anything_else_that_i_can: 0.3167
+      alright_the_old_town_inn_ticks_all: 0.1591
+      when_are_you_arriving: 0.1439
+      i_m_very_sorry_but_there_is_no: 0.1375
     source: compiled
     evidence:
-      - star-4133#8
+      - star-3005#3
   - rule: IF customer no_that_s_all_i_needed THEN say goodbye_2
-    support: 5
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-663#7
-      - star-840#7
-      - star-1964#7
-  - rule: IF customer no_that_s_all_i_needed, after i_m_sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
-    support: 29
-    probability: 0.681
-    source: compiled
-    evidence:
-      - star-663#7
-  - rule: IF customer no_that_s_all_i_needed, topic closing THEN say thank_you_and_goodbye
-    support: 5
-    probability: 0.5467
+    support: 6
+    probability: 0.75
     alternatives:
-      is_there_anything_else_that_i_can: 0.1907
-      good_bye: 0.1418
-      would_you_like_to_try_a_different_hotel: 0.1092
+      thank_you_and_goodbye: 0.25
     source: compiled
     evidence:
       - star-663#7
+      - star-690#7
+      - star-840#7
+  - rule: IF customer no_that_s_all_i_needed, after i_m_sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
+    support: 30
+    probability: 0.7803
+    source: compiled
+    evidence:
+      - star-663#7
+  - rule: IF customer no_that_s_all_i_needed, after your_request_has_been_submitted_successfully_2 THEN say thank_you_and_goodbye
+    support: 7
+    probability: 0.7855
+    source: compiled
+    evidence:
+      - star-2605#5
+  - rule: IF customer no_that_s_all_i_needed, topic closing THEN say thank_you_and_goodbye
+    support: 7
+    probability: 0.4921
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1788
+      good_bye: 0.1275
+    source: compiled
+    evidence:
+      - star-663#7
+      - star-2605#5
   - rule: IF customer thank_you_very_much THEN say is_there_anything_else_that_i_can
     support: 4
     probability: 1.0
     source: compiled
     evidence:
       - star-39#3
-      - star-2178#2
-      - star-3429#4
-  - rule: IF customer okay_great_thanks_for_your_help THEN say would_you_like_to_search_for_any_more
+      - star-216#2
+      - star-998#5
+  - rule: IF customer okay_great_thanks_for_your_help THEN say goodbye_2
     support: 3
-    probability: 1.0
+    probability: 0.5
+    alternatives:
+      would_you_like_to_search_for_any_more: 0.5
     source: compiled
     evidence:
+      - star-698#7
       - star-1813#2
+      - star-2421#7
+  - rule: IF customer okay_great_thanks_for_your_help, after the_hotel_is_south THEN say would_you_like_to_search_for_any_more
+    support: 4
+    probability: 0.6243
+    alternatives:
+      goodbye_2: 0.2636
+    source: compiled
+    evidence:
       - star-2895#3
-      - star-2999#7
+  - rule: IF customer okay_great_thanks_for_your_help, after ok_i_have_found_the_old_town_inn_2 THEN say would_you_like_to_search_for_any_more
+    support: 4
+    probability: 0.8035
+    source: compiled
+    evidence:
+      - star-3121#3
   - rule: IF customer okay_great_thanks_for_your_help, after your_request_has_been_submitted_successfully_4 THEN say thank_you_and_goodbye
     support: 5
-    probability: 0.6655
+    probability: 0.6335
     alternatives:
-      is_there_anything_else_that_i_can: 0.219
+      is_there_anything_else_that_i_can: 0.2068
     source: compiled
     evidence:
       - star-3905#4
-  - rule: IF customer okay_great_thanks_for_your_help, topic closing THEN say thank_you_and_goodbye
-    support: 3
-    probability: 0.4384
+  - rule: IF customer okay_great_thanks_for_your_help, after ok_i_have_found_the_hyatt_hotel_located_8 THEN say would_you_like_to_search_for_any_more
+    support: 4
+    probability: 0.7193
     alternatives:
-      is_there_anything_else_that_i_can: 0.2526
-      good_bye: 0.1138
+      goodbye_2: 0.1706
+    source: compiled
+    evidence:
+      - star-4499#7
+  - rule: IF customer okay_great_thanks_for_your_help, topic closing THEN say thank_you_and_goodbye
+    support: 4
+    probability: 0.4548
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2305
+      good_bye: 0.1182
     source: compiled
     evidence:
       - star-3905#4
@@ -12204,74 +12641,80 @@ rules:
     probability: 1.0
     source: compiled
     evidence:
+      - star-597#5
       - star-1207#7
       - star-1505#1
-      - star-2352#7
   - rule: IF customer okay_cool_thanks_for_the_help, topic closing THEN say thank_you_and_goodbye
     support: 4
-    probability: 0.4286
+    probability: 0.4022
     alternatives:
-      is_there_anything_else_that_i_can: 0.2666
-      good_bye: 0.11
+      is_there_anything_else_that_i_can: 0.2513
+      good_bye: 0.1033
     source: compiled
     evidence:
       - star-2954#9
   - rule: IF customer alright_thanks THEN say is_there_anything_else_that_i_can
     support: 3
-    probability: 1.0
+    probability: 0.6
+    alternatives:
+      thank_you_and_goodbye: 0.4
     source: compiled
     evidence:
-      - star-690#7
       - star-861#4
       - star-2179#1
-  - rule: IF customer actually_the_west_of_town_is_trendy_search THEN say the_hilton_hotel_has_an_average_rating_4
-    support: 4
-    probability: 0.6667
+      - star-2179#7
+  - rule: IF customer alright_thanks, after i_m_very_sorry_but_there_is_no_4 THEN say thank_you_and_goodbye
+    support: 17
+    probability: 0.4766
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_3: 0.3333
+      is_there_anything_else_that_i_can: 0.4203
     source: compiled
     evidence:
-      - star-902#3
+      - star-3375#2
+  - rule: IF customer alright_thanks, topic closing THEN say thank_you_and_goodbye
+    support: 4
+    probability: 0.4168
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2352
+      good_bye: 0.1061
+    source: compiled
+    evidence:
+      - star-861#4
+      - star-2247#5
+      - star-3375#2
+  - rule: IF customer actually_the_west_of_town_is_trendy_search THEN say the_hilton_hotel_has_an_average_rating_4
+    support: 3
+    probability: 0.6
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located_6: 0.4
+    source: compiled
+    evidence:
       - star-1505#3
       - star-1532#3
-  - rule: IF customer actually_the_west_of_town_is_trendy_search, after the_hilton_hotel_has_an_average_rating_3 THEN say the_hilton_hotel_has_an_average_rating_5
-    support: 14
-    probability: 0.7621
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1517
-    source: compiled
-    evidence:
-      - star-902#3
+      - star-2352#3
   - rule: IF customer actually_the_west_of_town_is_trendy_search, after the_old_town_inn_has_an_average_rating_2 THEN say the_old_town_inn_has_an_average_rating_5
-    support: 19
-    probability: 0.8098
+    support: 18
+    probability: 0.7707
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1137
+      ok_i_have_found_the_hyatt_hotel_located: 0.137
     source: compiled
     evidence:
       - star-1532#3
-  - rule: IF customer actually_the_west_of_town_is_trendy_search, after the_hyatt_hotel_has_an_average_rating_2 THEN say the_hyatt_hotel_has_an_average_rating_5
-    support: 6
-    probability: 0.4298
+  - rule: IF customer actually_the_west_of_town_is_trendy_search, after the_hyatt_hotel_has_an_average_rating_2 THEN say ok_i_have_found_the_hyatt_hotel_located_6
+    support: 4
+    probability: 0.4347
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.3526
-      is_there_anything_else_that_i_can: 0.1085
+      the_hyatt_hotel_has_an_average_rating_5: 0.3483
+      is_there_anything_else_that_i_can: 0.1082
     source: compiled
     evidence:
       - star-2352#3
-  - rule: IF customer actually_the_west_of_town_is_trendy_search, after ok_i_have_found_the_hyatt_hotel_located_7 THEN say ok_i_have_found_the_hyatt_hotel_located_3
-    support: 5
-    probability: 0.6875
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1981
-    source: compiled
-    evidence:
-      - star-4040#3
+      - star-4776#3
   - rule: IF customer actually_the_west_of_town_is_trendy_search, after ok_i_have_found_the_hilton_hotel_located THEN say ok_i_have_found_the_shadyside_inn_located
     support: 7
-    probability: 0.67
+    probability: 0.7005
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2107
+      the_old_town_inn_has_an_average_rating: 0.174
     source: compiled
     evidence:
       - star-4166#3
@@ -12283,123 +12726,118 @@ rules:
     source: compiled
     evidence:
       - star-1802#2
-      - star-3029#2
       - star-3500#2
+      - star-4267#2
   - rule: IF customer oh_man_i_just_remember_from_a_previous, after the_hotel_is_called_old_town_inn THEN say the_hilton_hotel_has_an_average_rating_2
     support: 4
-    probability: 0.7275
+    probability: 0.7594
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.1391
+      ok_i_have_found_the_hyatt_hotel_located: 0.1461
     source: compiled
     evidence:
       - star-1802#2
   - rule: IF customer oh_man_i_just_remember_from_a_previous, after ok_i_have_found_the_hyatt_hotel_located_7 THEN say ok_i_have_found_the_hyatt_hotel_located_9
     support: 6
-    probability: 0.7987
+    probability: 0.8098
     source: compiled
     evidence:
       - star-3500#2
   - rule: IF customer oh_man_i_just_remember_from_a_previous, after the_hilton_hotel_has_an_average_rating_3 THEN say the_hilton_hotel_has_an_average_rating_2
     support: 12
-    probability: 0.5907
+    probability: 0.5966
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.2858
+      ok_i_have_found_the_hyatt_hotel_located: 0.2892
     source: compiled
     evidence:
       - star-4314#2
   - rule: IF customer oh_man_i_just_remember_from_a_previous, after what_price_range_are_you_looking THEN say ok_i_have_found_the_shadyside_inn_located_3
     support: 7
-    probability: 0.7348
+    probability: 0.7422
     alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1518
+      the_old_town_inn_has_an_average_rating: 0.1536
     source: compiled
     evidence:
       - star-4509#2
-  - rule: IF customer i_would_like_to_search_for_shadyside_inn THEN say the_hyatt_hotel_has_an_average_rating_4
-    support: 3
+  - rule: IF customer i_would_like_to_search_for_shadyside_inn THEN say the_shadyside_inn_has_an_average_rating_5
+    support: 5
     probability: 1.0
     source: compiled
     evidence:
       - star-710#1
+      - star-711#0
       - star-1894#1
-      - star-3162#1
-  - rule: IF customer i_would_like_to_search_for_shadyside_inn, after hello_how_can_i_help THEN say the_old_town_inn_has_an_average_rating_5
-    support: 23
-    probability: 0.3476
-    alternatives:
-      what_price_range_are_you_looking: 0.2665
+  - rule: IF customer can_you_give_me_rating_of_hilton_hotel THEN say the_hilton_hotel_has_an_average_rating
+    support: 5
+    probability: 1.0
     source: compiled
     evidence:
-      - star-710#1
-      - star-1894#1
-      - star-3868#1
-  - rule: IF customer can_you_give_me_rating_of_hilton_hotel THEN say the_hilton_hotel_has_an_average_rating_3
-    support: 3
-    probability: 1.0
+      - star-840#6
+      - star-897#6
+      - star-1456#8
+  - rule: IF customer can_you_give_me_rating_of_hilton_hotel, after is_there_anything_else_that_i_can THEN say the_old_town_inn_has_an_average_rating_4
+    support: 75
+    probability: 0.7579
+    source: compiled
+    evidence:
+      - star-840#6
+  - rule: IF customer can_you_give_me_rating_of_hilton_hotel, after ok_i_have_found_the_hyatt_hotel_located THEN say the_hilton_hotel_has_an_average_rating_3
+    support: 8
+    probability: 0.7218
     source: compiled
     evidence:
       - star-897#6
-      - star-1456#8
-      - star-1863#6
-  - rule: IF customer can_you_give_me_rating_of_hilton_hotel, after that_sounds_fun_enjoy THEN say the_hilton_hotel_has_an_average_rating_5
-    support: 8
-    probability: 0.8126
-    source: compiled
-    evidence:
-      - star-1863#6
-  - rule: IF customer can_you_give_me_rating_of_hilton_hotel, after ok_i_have_found_the_hilton_hotel_located_2 THEN say ok_i_have_found_the_hilton_hotel_located_2
-    support: 3
-    probability: 0.5897
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.2671
-    source: compiled
-    evidence:
-      - star-2074#4
-  - rule: IF customer hi_i_m_looking_for_the_rating THEN say the_old_town_inn_has_an_average_rating_4
+  - rule: IF customer hi_i_m_looking_for_the_rating THEN say the_hyatt_hotel_has_an_average_rating_2
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - star-952#0
+      - star-1279#4
       - star-3135#0
-      - star-3169#1
-  - rule: IF customer hello_my_name_is_angela_and_i_would THEN say do_you_have_any_requests
-    support: 3
-    probability: 0.6
+  - rule: IF customer hi_i_m_looking_for_the_rating, after hello_how_can_i_help THEN say any_particular_location_you_would_like_to_stay
+    support: 7
+    probability: 0.4798
     alternatives:
-      alright_the_hilton_hotel_ticks_all: 0.4
+      the_old_town_inn_has_an_average_rating: 0.1178
+    source: compiled
+    evidence:
+      - star-4854#1
+  - rule: IF customer hello_my_name_is_angela_and_i_would THEN say alright_the_hilton_hotel_ticks_all
+    support: 2
+    probability: 0.3333
+    alternatives:
+      do_you_have_any_other_requests: 0.3333
+      i_m_sorry_but_your_booking_request_failed: 0.3333
     source: compiled
     evidence:
       - star-409#0
       - star-651#0
-      - star-2543#0
+      - star-734#0
+  - rule: IF customer hello_my_name_is_angela_and_i_would, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.4942
+    alternatives:
+      do_you_have_any_special_requests: 0.3162
+    source: compiled
+    evidence:
+      - star-1196#2
   - rule: IF customer my_name_is_john_i_want_a_reservation THEN say alright_the_hilton_hotel_ticks_all
     support: 2
-    probability: 0.5
-    alternatives:
-      what_hotel_would_you_like_to_stay: 0.5
+    probability: 1.0
     source: compiled
     evidence:
-      - star-127#2
-      - star-1072#1
-      - star-2738#0
-  - rule: IF customer my_name_is_john_i_want_a_reservation, after may_i_have_your_name_please THEN say what_hotel_would_you_like_to_stay
-    support: 34
-    probability: 0.5323
+      - star-1796#2
+      - star-3899#0
+      - star-4385#2
+  - rule: IF customer my_name_is_john_i_want_a_reservation, after when_are_you_arriving THEN say alright_the_old_town_inn_ticks_all
+    support: 21
+    probability: 0.4704
     alternatives:
-      when_are_you_arriving: 0.2004
-      alright_the_old_town_inn_ticks_all: 0.1798
+      i_m_very_sorry_but_there_is_no_2: 0.2789
     source: compiled
     evidence:
-      - star-127#2
-  - rule: IF customer my_name_is_john_i_want_a_reservation, after hello_how_can_i_help THEN say may_i_have_your_name_please
-    support: 62
-    probability: 0.5214
-    alternatives:
-      what_hotel_would_you_like_to_stay: 0.2162
-    source: compiled
-    evidence:
-      - star-1072#1
+      - star-1796#2
+      - star-4385#2
   - rule: IF customer ok_then_nevermind_good_bye THEN say thank_you_and_goodbye
     support: 5
     probability: 1.0
@@ -12410,31 +12848,51 @@ rules:
       - star-3044#2
   - rule: IF customer ah_good_thats_it_for_now_thanks THEN say goodbye_2
     support: 2
-    probability: 0.5
+    probability: 0.3333
     alternatives:
-      is_there_anything_else_that_i_can: 0.5
+      is_there_anything_else_that_i_can: 0.3333
+      thank_you_and_goodbye: 0.3333
     source: compiled
     evidence:
       - star-692#7
+      - star-971#8
       - star-998#7
-      - star-1127#8
-  - rule: IF customer ah_good_thats_it_for_now_thanks, topic closing THEN say thank_you_and_goodbye
-    support: 4
-    probability: 0.4532
+  - rule: IF customer ah_good_thats_it_for_now_thanks, after i_m_sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
+    support: 30
+    probability: 0.6185
     alternatives:
-      is_there_anything_else_that_i_can: 0.231
-      good_bye: 0.1165
+      is_there_anything_else_that_i_can: 0.2706
+    source: compiled
+    evidence:
+      - star-971#8
+  - rule: IF customer ah_good_thats_it_for_now_thanks, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 63
+    probability: 0.4686
+    alternatives:
+      goodbye_2: 0.3489
     source: compiled
     evidence:
       - star-2247#6
-  - rule: IF customer hi_can_you_help_me_make_a_reservation THEN say when_are_you_arriving
-    support: 2
-    probability: 1.0
+  - rule: IF customer ah_good_thats_it_for_now_thanks, topic closing THEN say thank_you_and_goodbye
+    support: 5
+    probability: 0.4641
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2151
+      good_bye: 0.1191
     source: compiled
     evidence:
+      - star-971#8
+      - star-2247#6
+  - rule: IF customer hi_can_you_help_me_make_a_reservation THEN say may_i_have_your_name_please
+    support: 2
+    probability: 0.5
+    alternatives:
+      when_are_you_arriving: 0.5
+    source: compiled
+    evidence:
+      - star-791#0
       - star-1153#0
       - star-2064#0
-      - star-2473#0
   - rule: IF customer no_thanks_goodbye THEN say goodbye_2
     support: 4
     probability: 1.0
@@ -12450,669 +12908,619 @@ rules:
     evidence:
       - star-226#7
   - rule: IF customer oh_that_s_bad_thank_you_for_all THEN say goodbye_2
-    support: 3
-    probability: 1.0
+    support: 2
+    probability: 0.5
+    alternatives:
+      is_there_anything_else_that_i_can: 0.5
     source: compiled
     evidence:
-      - star-1289#9
+      - star-1211#6
       - star-3189#7
-      - star-3802#7
-  - rule: IF customer oh_that_s_bad_thank_you_for_all, after ok_i_ve_successfully_completed_this_hotel THEN say thank_you_and_goodbye
-    support: 54
-    probability: 0.6528
+      - star-3192#8
+  - rule: IF customer oh_that_s_bad_thank_you_for_all, after i_m_very_sorry_but_there_is_no_3 THEN say would_you_like_to_try_a_different_hotel
+    support: 3
+    probability: 0.6686
     alternatives:
-      is_there_anything_else_that_i_can: 0.1252
+      is_there_anything_else_that_i_can: 0.2227
     source: compiled
     evidence:
-      - star-1289#9
-  - rule: IF customer oh_that_s_bad_thank_you_for_all, topic closing THEN say thank_you_and_goodbye
-    support: 4
-    probability: 0.4764
+      - star-1211#6
+  - rule: IF customer oh_that_s_bad_thank_you_for_all, after the_old_town_inn_is_in_the_cheap THEN say is_there_anything_else_that_i_can
+    support: 3
+    probability: 0.5807
     alternatives:
-      is_there_anything_else_that_i_can: 0.2025
-      good_bye: 0.1229
+      the_old_town_inn_has_an_average_rating: 0.1982
     source: compiled
     evidence:
-      - star-1289#9
+      - star-3192#8
   - rule: IF customer that_s_it_i_appreciate THEN say thank_you_and_goodbye
     support: 2
     probability: 1.0
     source: compiled
     evidence:
       - star-1108#7
-      - star-2803#7
       - star-3634#3
+      - star-3921#7
   - rule: IF customer that_s_it_i_appreciate, after alright_the_hyatt_hotel_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
     support: 18
-    probability: 0.633
+    probability: 0.6365
     source: compiled
     evidence:
       - star-1108#7
-  - rule: IF customer that_s_it_i_appreciate, after the_shadyside_inn_has_an_average_rating_5 THEN say goodbye_2
+  - rule: IF customer that_s_fine_i_ve_just_read THEN say i_m_very_sorry_but_there_is_no
     support: 2
-    probability: 0.4265
-    alternatives:
-      the_old_town_inn_has_an_average_rating: 0.1809
-    source: compiled
-    evidence:
-      - star-2803#7
-  - rule: IF customer that_s_it_i_appreciate, topic rated THEN say goodbye_2
-    support: 2
-    probability: 0.1351
-    source: compiled
-    evidence:
-      - star-2803#7
-      - star-4007#2
-  - rule: IF customer may_5th_actually_a_friend_recommended THEN say when_will_you_be_leaving_again
-    support: 4
     probability: 1.0
     source: compiled
     evidence:
-      - star-2871#3
-      - star-3697#1
-      - star-3725#1
-  - rule: IF customer may_5th_actually_a_friend_recommended, after alright_the_shadyside_inn_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
-    support: 18
-    probability: 0.5783
+      - star-843#4
+      - star-1358#4
+      - star-1769#4
+  - rule: IF customer that_s_fine_i_ve_just_read, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
+    support: 27
+    probability: 0.5033
     alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.1721
+      you_re_welcome_is_there_anything_else: 0.2083
     source: compiled
     evidence:
-      - star-2871#3
-  - rule: IF customer old_town_inn_room_351 THEN say at_what_time_would
+      - star-843#4
+      - star-3999#3
+  - rule: IF customer that_s_fine_i_ve_just_read, after i_m_very_sorry_but_there_is_no THEN say i_m_very_sorry_but_there_is_no_3
+    support: 12
+    probability: 0.2957
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2364
+      the_hyatt_is_available_then_should_i_book: 0.206
+      alright_the_old_town_inn_ticks_all: 0.1676
+    source: compiled
+    evidence:
+      - star-2160#3
+  - rule: IF customer that_s_fine_i_ve_just_read, topic opening THEN say may_i_have_your_name_please
     support: 2
-    probability: 0.5
+    probability: 0.1748
     alternatives:
-      right_please_let_us_know_your_request_now: 0.5
+      when_are_you_arriving: 0.1498
     source: compiled
     evidence:
-      - star-537#3
-      - star-2201#2
-      - star-2247#2
+      - star-843#4
+      - star-3999#3
+      - star-4259#3
+  - rule: IF customer may_5th_actually_a_friend_recommended THEN say when_will_you_be_leaving_again
+    support: 5
+    probability: 1.0
+    source: compiled
+    evidence:
+      - star-729#3
+      - star-971#2
+      - star-2473#3
+  - rule: IF customer old_town_inn_room_351 THEN say at_what_time_would
+    support: 4
+    probability: 0.3333
+    alternatives:
+      right_please_let_us_know_your_request_now: 0.25
+      when_are_you_arriving: 0.25
+      could_i_get_your_name_please: 0.1667
+    source: compiled
+    evidence:
+      - star-115#3
+      - star-220#3
+      - star-266#2
+  - rule: IF customer old_town_inn_room_351, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
+    support: 27
+    probability: 0.6585
+    alternatives:
+      when_will_you_be_leaving_again: 0.1142
+    source: compiled
+    evidence:
+      - star-115#3
+      - star-220#3
+      - star-373#3
   - rule: IF customer old_town_inn_room_351, after at_what_hotel_are_you_currently_staying THEN say right_please_let_us_know_your_request_now
     support: 9
-    probability: 0.4547
+    probability: 0.3726
     alternatives:
-      at_what_time_would: 0.3556
-      could_i_get_your_name_please: 0.1801
+      at_what_time_would: 0.3555
+      could_i_get_your_name_please: 0.1511
+      could_you_provide_your_room_number_please: 0.1107
     source: compiled
     evidence:
+      - star-289#3
+      - star-434#2
       - star-537#3
-      - star-2201#2
-      - star-2247#2
-  - rule: IF customer 4_okay_nice_i_just_remembered_my_partner THEN say ok_i_have_found_the_hyatt_hotel_located_5
+  - rule: IF customer old_town_inn_room_351, after i_m_sorry_but_your_booking_request_failed THEN say i_m_sorry_but_your_booking_request_failed
+    support: 5
+    probability: 0.326
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.1442
+      thank_you_and_goodbye: 0.1411
+      what_hotel_would_you_like_to_stay: 0.1075
+    source: compiled
+    evidence:
+      - star-1404#3
+  - rule: IF customer old_town_inn_room_351, topic opening THEN say when_are_you_arriving
+    support: 6
+    probability: 0.1663
+    alternatives:
+      may_i_have_your_name_please: 0.1607
+      what_hotel_would_you_like_to_stay: 0.1232
+    source: compiled
+    evidence:
+      - star-115#3
+      - star-220#3
+      - star-373#3
+  - rule: IF customer 4_okay_nice_i_just_remembered_my_partner THEN say the_hilton_hotel_has_an_average_rating_2
     support: 2
-    probability: 0.5
-    alternatives:
-      the_hilton_hotel_has_an_average_rating_2: 0.5
-    source: compiled
-    evidence:
-      - star-710#4
-      - star-2179#4
-      - star-3010#4
-  - rule: IF customer 4_okay_nice_i_just_remembered_my_partner, after the_hyatt_hotel_has_an_average_rating THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 10
-    probability: 0.4095
-    alternatives:
-      the_hyatt_in_the_east_is_rated: 0.4029
-    source: compiled
-    evidence:
-      - star-2179#4
-  - rule: IF customer i_m_looking_for_a_hilton_hotel THEN say the_hilton_hotel_has_an_average_rating_2
-    support: 4
     probability: 1.0
     source: compiled
     evidence:
+      - star-2074#4
+      - star-2179#4
+      - star-3010#4
+  - rule: IF customer 4_okay_nice_i_just_remembered_my_partner, after ok_i_have_found_the_hilton_hotel_located_2 THEN say ok_i_have_found_the_hilton_hotel_located_2
+    support: 3
+    probability: 0.6044
+    alternatives:
+      the_old_town_inn_has_an_average_rating: 0.1995
+    source: compiled
+    evidence:
+      - star-2074#4
+  - rule: IF customer 4_okay_nice_i_just_remembered_my_partner, after the_hyatt_hotel_has_an_average_rating_4 THEN say the_hilton_hotel_has_an_average_rating_3
+    support: 6
+    probability: 0.5145
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1943
+    source: compiled
+    evidence:
+      - star-3189#4
+  - rule: IF customer i_m_looking_for_a_hilton_hotel THEN say the_hilton_hotel_has_an_average_rating_2
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence:
+      - star-739#5
       - star-1150#0
-      - star-1802#0
-      - star-2413#1
+      - star-1894#3
+  - rule: IF customer i_m_looking_for_a_hilton_hotel, after the_old_town_inn_has_an_average_rating_3 THEN say the_old_town_inn_has_an_average_rating
+    support: 13
+    probability: 0.7581
+    source: compiled
+    evidence:
+      - star-1894#3
   - rule: IF customer i_m_looking_for_a_hilton_hotel, after what_hotel_would_you_like_to_stay THEN say the_shadyside_inn_has_an_average_rating
-    support: 12
-    probability: 0.4995
+    support: 11
+    probability: 0.4433
     alternatives:
-      when_are_you_arriving: 0.1594
+      when_are_you_arriving: 0.1752
     source: compiled
     evidence:
       - star-2413#1
-  - rule: IF customer i_m_looking_for_a_hilton_hotel, after hello_how_can_i_help THEN say the_hyatt_hotel_has_an_average_rating_2
-    support: 25
-    probability: 0.5044
-    alternatives:
-      may_i_have_your_name_please: 0.1576
-    source: compiled
-    evidence:
-      - star-3434#1
   - rule: IF customer let_s_move_to_to_june_4th THEN say i_m_very_sorry_but_there_is_no
     support: 2
     probability: 1.0
     source: compiled
     evidence:
-      - star-78#3
-      - star-641#1
-      - star-2231#2
-  - rule: IF customer let_s_move_to_to_june_4th, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 27
-    probability: 0.5055
-    alternatives:
-      do_you_have_any_special_requests: 0.2509
-      may_i_have_your_name_please: 0.1211
-    source: compiled
-    evidence:
-      - star-78#3
-      - star-641#1
+      - star-1915#6
       - star-2828#5
-  - rule: IF customer may_23rd THEN say i_m_sorry_but_your_booking_request_failed
-    support: 2
-    probability: 0.5
+      - star-3508#5
+  - rule: IF customer let_s_move_to_to_june_4th, after is_there_anything_else_that_i_can THEN say i_m_very_sorry_but_there_is_no_2
+    support: 21
+    probability: 0.4
     alternatives:
-      i_m_very_sorry_but_there_is_no_3: 0.5
+      the_old_town_inn_has_an_average_rating: 0.1728
+      thank_you_and_goodbye: 0.1504
     source: compiled
     evidence:
+      - star-1915#6
+  - rule: IF customer let_s_move_to_to_june_4th, after when_are_you_arriving THEN say do_you_have_any_special_requests
+    support: 15
+    probability: 0.5741
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2377
+    source: compiled
+    evidence:
+      - star-2828#5
+  - rule: IF customer may_23rd THEN say may_i_have_your_name_please
+    support: 3
+    probability: 0.3333
+    alternatives:
+      i_m_sorry_but_your_booking_request_failed: 0.2222
+      i_m_very_sorry_but_there_is_no_3: 0.2222
+      ok_i_ve_successfully_completed_this_hotel: 0.2222
+    source: compiled
+    evidence:
+      - star-78#4
       - star-115#5
-      - star-1211#3
-      - star-1292#4
+      - star-122#4
   - rule: IF customer may_23rd, after when_will_you_be_leaving_again THEN say do_you_have_any_special_requests
     support: 6
-    probability: 0.4903
+    probability: 0.2468
     alternatives:
-      i_m_very_sorry_but_there_is_no_3: 0.2943
+      may_i_have_your_name_please: 0.2391
+      ok_i_ve_successfully_completed_this_hotel: 0.1764
+      i_m_very_sorry_but_there_is_no_3: 0.158
     source: compiled
     evidence:
+      - star-78#4
       - star-115#5
-      - star-3725#2
+      - star-122#4
+  - rule: IF customer may_23rd, after is_there_anything_else_that_i_can THEN say i_m_sorry_but_your_booking_request_failed
+    support: 5
+    probability: 0.2073
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.2002
+      the_old_town_inn_has_an_average_rating: 0.112
+    source: compiled
+    evidence:
+      - star-1404#5
   - rule: IF unknown THEN say is_there_anything_else_that_i_can
-    support: 59
-    probability: 0.1891
-    source: compiled
-    evidence:
-      - star-35#6
-      - star-75#6
-      - star-78#4
-  - rule: IF unknown, after would_you_like_to_try_a_different_hotel THEN say i_am_sorry_to_inform
-    support: 9
-    probability: 0.4499
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.3292
-    source: compiled
-    evidence:
-      - star-35#6
-      - star-787#5
-      - star-2607#3
-  - rule: IF unknown, after when_will_you_be_leaving_again THEN say may_i_have_your_name_please
-    support: 11
-    probability: 0.1716
-    alternatives:
-      do_you_have_any_customer_requests: 0.159
-      i_m_very_sorry_but_there_is_no_2: 0.1398
-      when_will_you_be_leaving_again: 0.1365
-    source: compiled
-    evidence:
-      - star-75#6
-      - star-78#4
-      - star-373#4
-  - rule: IF unknown, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
     support: 31
-    probability: 0.2738
+    probability: 0.246
     alternatives:
-      when_will_you_be_leaving_again: 0.1424
-      alright_the_old_town_inn_ticks_all: 0.1227
+      i_m_very_sorry_but_there_is_no_2: 0.119
     source: compiled
     evidence:
-      - star-115#3
-      - star-226#3
-      - star-373#3
+      - star-115#4
+      - star-166#1
+      - star-205#3
   - rule: IF unknown, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 30
-    probability: 0.3782
+    support: 28
+    probability: 0.3127
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2356
-      alright_the_hilton_hotel_ticks_all: 0.1003
+      i_m_very_sorry_but_there_is_no_2: 0.1975
+      do_you_have_any_other_requests: 0.1884
     source: compiled
     evidence:
       - star-115#4
       - star-373#2
-      - star-419#3
-  - rule: IF unknown, after at_what_hotel_are_you_currently_staying THEN say i_m_very_sorry_but_there_is_no
-    support: 33
-    probability: 0.2163
-    alternatives:
-      could_i_get_your_name_please: 0.1821
-      right_please_let_us_know_your_request_now: 0.1335
-      your_request_has_been_submitted_successfully: 0.1117
-    source: compiled
-    evidence:
-      - star-129#3
+      - star-589#5
   - rule: IF unknown, after i_am_sorry_to_inform THEN say i_am_sorry_to_inform
-    support: 9
-    probability: 0.3975
+    support: 6
+    probability: 0.5131
     alternatives:
-      is_there_anything_else_that_i_can: 0.179
-      yes_what_dates_do_you_want_to_book: 0.1529
-      your_request_has_been_submitted_successfully_4: 0.1429
+      is_there_anything_else_that_i_can: 0.2055
     source: compiled
     evidence:
       - star-205#3
-      - star-3792#3
       - star-3905#2
   - rule: IF unknown, after at_what_time_would THEN say your_request_has_been_submitted_successfully_2
-    support: 22
-    probability: 0.4854
+    support: 20
+    probability: 0.5539
     alternatives:
-      i_am_sorry_to_inform: 0.1162
-      could_i_get_your_name_please: 0.1092
+      i_am_sorry_to_inform: 0.1749
+      yes_what_dates_do_you_want_to_book: 0.1055
     source: compiled
     evidence:
-      - star-216#3
       - star-262#5
       - star-262#7
+      - star-289#4
   - rule: IF unknown, after could_i_get_your_name_please THEN say your_request_has_been_submitted_successfully
-    support: 13
-    probability: 0.3774
+    support: 9
+    probability: 0.3178
     alternatives:
-      i_am_sorry_to_inform: 0.2796
+      i_am_sorry_to_inform: 0.2479
+      at_what_hotel_are_you_currently_staying: 0.1546
+      do_you_have_any_preferences_ratingwise: 0.1042
     source: compiled
     evidence:
       - star-288#3
-  - rule: IF unknown, after ok_i_have_found_the_shadyside_inn_located_2 THEN say would_you_like_to_search_for_any_more
-    support: 26
-    probability: 0.423
+  - rule: IF unknown, after is_there_anything_else_that_i_can THEN say alright_the_hyatt_hotel_ticks_all
+    support: 24
+    probability: 0.2248
     alternatives:
-      is_there_anything_else_that_i_can: 0.3015
+      i_m_very_sorry_but_there_is_no: 0.14
+      is_there_anything_else_that_i_can: 0.1075
+      thank_you_and_goodbye: 0.1062
     source: compiled
     evidence:
-      - star-652#5
-      - star-1271#5
-  - rule: IF unknown, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
-    support: 30
-    probability: 0.19
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.1748
-      i_m_very_sorry_but_there_is_no_2: 0.1742
-      i_m_sorry_but_your_booking_request_failed: 0.1438
-    source: compiled
-    evidence:
-      - star-663#4
-      - star-989#7
-      - star-1982#4
+      - star-650#6
+      - star-2160#5
+      - star-4716#5
   - rule: IF unknown, after do_you_have_any_customer_requests THEN say i_m_very_sorry_but_there_is_no_2
-    support: 33
-    probability: 0.2997
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.2969
-      do_you_have_any_customer_requests: 0.1949
-    source: compiled
-    evidence:
-      - star-675#4
-      - star-675#5
-  - rule: IF unknown, after is_there_anything_else_that_i_can THEN say the_hyatt_hotel_has_an_average_rating_3
-    support: 89
-    probability: 0.2875
-    alternatives:
-      i_m_very_sorry_but_there_is_no_3: 0.1778
-      alright_the_hilton_hotel_ticks_all: 0.1373
-      thank_you_and_goodbye: 0.1227
-    source: compiled
-    evidence:
-      - star-692#6
-      - star-902#6
-      - star-971#5
-  - rule: IF unknown, after the_shadyside_inn_has_an_average_rating_5 THEN say would_you_like_to_search_for_any_more
-    support: 25
-    probability: 0.3526
-    alternatives:
-      is_there_anything_else_i_can: 0.181
-      is_there_anything_else_that_i_can: 0.1347
-    source: compiled
-    evidence:
-      - star-711#1
-      - star-2421#5
-      - star-3802#5
-  - rule: IF unknown, after ok_i_have_found_the_hyatt_hotel_located THEN say i_am_sorry_i_don_t_quite_understand
-    support: 16
-    probability: 0.2127
-    alternatives:
-      is_there_anything_else_i_can: 0.1781
-      ok_i_have_found_the_hilton_hotel_located_3: 0.118
-      would_you_like_to_search_for_any_more: 0.1069
-    source: compiled
-    evidence:
-      - star-739#7
-      - star-746#1
-      - star-1996#5
-  - rule: IF unknown, after the_hyatt_hotel_has_an_average_rating_4 THEN say i_am_sorry_i_don_t_quite_understand
     support: 17
-    probability: 0.3467
+    probability: 0.3432
     alternatives:
-      is_there_anything_else_that_i_can: 0.2601
-      would_you_like_to_search_for_any_more: 0.1019
+      alright_the_old_town_inn_ticks_all: 0.2835
+      do_you_have_any_special_requests: 0.1607
     source: compiled
     evidence:
-      - star-740#5
-      - star-2065#5
-  - rule: IF unknown, after alright_the_shadyside_inn_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
-    support: 39
-    probability: 0.2898
+      - star-675#5
+  - rule: IF unknown, after when_will_you_be_leaving_again THEN say may_i_have_your_name_please
+    support: 7
+    probability: 0.2445
     alternatives:
-      ok_i_ve_successfully_completed_this_hotel: 0.2063
-      i_m_very_sorry_but_there_is_no_3: 0.1884
+      i_m_very_sorry_but_there_is_no_2: 0.2222
+      do_you_have_any_special_requests: 0.133
+      the_room_is_available_would: 0.1029
     source: compiled
     evidence:
-      - star-772#4
-      - star-1891#3
-      - star-2742#7
-  - rule: IF unknown, after ok_i_have_found_the_hyatt_hotel_located_7 THEN say would_you_like_to_search_for_any_more
-    support: 25
-    probability: 0.3373
-    alternatives:
-      is_there_anything_else_that_i_can: 0.1774
-      good_bye: 0.1149
-    source: compiled
-    evidence:
-      - star-855#5
-  - rule: IF unknown, after alright_the_hilton_hotel_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
-    support: 39
-    probability: 0.2269
-    alternatives:
-      i_m_very_sorry_but_there_is_no: 0.2241
-      ok_i_ve_successfully_completed_this_hotel: 0.2002
-    source: compiled
-    evidence:
-      - star-861#3
-      - star-1134#5
-      - star-4819#4
+      - star-729#4
+      - star-2156#3
+      - star-2857#5
   - rule: IF unknown, after thank_you_and_goodbye THEN say i_m_very_sorry_but_there_is_no
-    support: 33
-    probability: 0.3107
+    support: 17
+    probability: 0.3032
     alternatives:
-      thank_you_and_goodbye: 0.2186
-      alright_the_old_town_inn_ticks_all: 0.1166
-      good_bye: 0.1056
+      good_bye: 0.2085
+      thank_you_and_goodbye: 0.1694
     source: compiled
     evidence:
       - star-861#5
       - star-2014#11
-  - rule: IF unknown, after ok_i_have_found_the_shadyside_inn_located_3 THEN say would_you_like_to_search_for_any_more
-    support: 26
-    probability: 0.4657
+  - rule: IF unknown, after alright_the_hilton_hotel_ticks_all THEN say i_m_sorry_but_your_booking_request_failed
+    support: 18
+    probability: 0.2443
     alternatives:
-      is_there_anything_else_that_i_can: 0.1441
-      when_are_you_arriving: 0.1168
+      alright_the_hilton_hotel_ticks_all: 0.2104
+      ok_i_ve_successfully_completed_this_hotel: 0.1649
+      i_m_very_sorry_but_there_is_no: 0.1523
     source: compiled
     evidence:
-      - star-950#5
-      - star-3010#1
-  - rule: IF unknown, after would_you_like_to_search_for_any_more THEN say the_hilton_hotel_has_an_average_rating
-    support: 38
-    probability: 0.302
-    alternatives:
-      goodbye_2: 0.1782
-      ok_i_have_found_the_hyatt_hotel_located: 0.1026
-    source: compiled
-    evidence:
-      - star-952#4
+      - star-971#7
+      - star-1032#5
   - rule: IF unknown, after hello_how_can_i_help THEN say hello_how_can_i_help
-    support: 8
-    probability: 0.1767
+    support: 5
+    probability: 0.1643
     alternatives:
-      may_i_have_your_name_please: 0.1537
+      may_i_have_your_name_please: 0.1394
+      the_hilton_is_available_for_those_dates: 0.1017
     source: compiled
     evidence:
       - star-989#1
       - star-1418#1
-  - rule: IF unknown, after the_old_town_inn_has_an_average_rating_3 THEN say i_am_sorry_i_don_t_quite_understand
-    support: 17
-    probability: 0.3333
+      - star-1483#2
+  - rule: IF unknown, after alright_the_old_town_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 27
+    probability: 0.2962
     alternatives:
-      is_there_anything_else_that_i_can: 0.2662
-      the_old_town_inn_has_an_average_rating_3: 0.135
-      would_you_like_to_search_for_any_more: 0.1166
+      i_m_sorry_but_your_booking_request_failed: 0.2523
+      i_m_very_sorry_but_there_is_no: 0.1435
+      alright_the_old_town_inn_ticks_all: 0.1182
     source: compiled
     evidence:
-      - star-998#5
-      - star-1301#1
-      - star-1350#1
-  - rule: IF unknown, after alright_the_hyatt_hotel_ticks_all THEN say alright_the_hyatt_hotel_ticks_all
-    support: 38
-    probability: 0.3058
+      - star-989#7
+      - star-2725#6
+  - rule: IF unknown, after is_there_anything_else_i_can THEN say thank_you_and_goodbye
+    support: 6
+    probability: 0.1936
     alternatives:
-      i_m_very_sorry_but_there_is_no: 0.1732
-      ok_i_ve_successfully_completed_this_hotel: 0.1125
+      ok_i_ve_successfully_completed_this_hotel: 0.1391
+      alright_the_old_town_inn_ticks_all: 0.1357
+      i_m_very_sorry_but_there_is_no: 0.1317
     source: compiled
     evidence:
-      - star-1108#4
-      - star-1134#6
-      - star-1875#5
-  - rule: IF unknown, after the_shadyside_inn_has_an_average_rating_3 THEN say i_am_sorry_i_don_t_quite_understand
-    support: 17
-    probability: 0.3578
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2675
-      the_old_town_inn_has_an_average_rating: 0.1421
-    source: compiled
-    evidence:
-      - star-1112#5
-      - star-2352#5
-  - rule: IF unknown, after ok_i_have_found_the_old_town_inn THEN say would_you_like_to_search_for_any_more
-    support: 26
-    probability: 0.3876
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2762
-      the_hyatt_is_available_then_should_i_book: 0.1649
-    source: compiled
-    evidence:
-      - star-1150#5
-      - star-2317#5
-  - rule: IF unknown, after ok_i_have_found_the_hyatt_hotel_located_3 THEN say you_re_welcome_is_there_anything_else
+      - star-1168#2
+  - rule: IF unknown, after what_price_range_are_you_looking THEN say do_you_have_any_preferences_ratingwise
     support: 3
-    probability: 0.3096
+    probability: 0.3792
     alternatives:
-      is_there_anything_else_that_i_can: 0.2094
-      would_you_like_to_search_for_any_more: 0.1208
+      the_hotel_is_called_old_town_inn: 0.1637
+      wait: 0.1336
     source: compiled
     evidence:
-      - star-1236#5
-      - star-3500#5
-      - star-4026#4
-  - rule: IF unknown, after the_room_is_available_would THEN say i_m_very_sorry_but_there_is_no_4
-    support: 34
-    probability: 0.2333
-    alternatives:
-      alright_the_shadyside_inn_ticks_all: 0.1906
-      you_re_welcome_is_there_anything_else: 0.155
-    source: compiled
-    evidence:
-      - star-1400#5
-      - star-3599#5
-      - star-3952#3
-  - rule: IF unknown, after ok_i_have_found_the_hyatt_hotel_located_6 THEN say would_you_like_to_search_for_any_more
-    support: 27
-    probability: 0.5151
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2712
-    source: compiled
-    evidence:
-      - star-1407#5
-      - star-3621#5
+      - star-1174#1
+      - star-2203#2
+      - star-3029#1
   - rule: IF unknown, after ok_i_have_found_the_hyatt_hotel_located_2 THEN say would_you_like_to_search_for_any_more
-    support: 27
-    probability: 0.4507
+    support: 11
+    probability: 0.4049
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.2826
+      i_am_sorry_i_don_t_quite_understand: 0.254
     source: compiled
     evidence:
       - star-1471#6
-      - star-2999#5
-      - star-4141#5
-  - rule: IF unknown, after unfortunately_there_are_no_hotels_that_match THEN say i_m_very_sorry_but_there_is_no
-    support: 33
-    probability: 0.4104
+  - rule: IF unknown, after the_hilton_hotel_has_an_average_rating_3 THEN say the_hotel_is_called_old_town_inn
+    support: 2
+    probability: 0.3349
     alternatives:
-      thank_you_and_goodbye: 0.1947
-      is_there_anything_else_that_i_can: 0.142
+      is_there_anything_else_that_i_can: 0.1503
+      is_there_anything_else_i_can: 0.1162
     source: compiled
     evidence:
-      - star-1526#5
-      - star-1940#5
-      - star-4589#6
-  - rule: IF unknown, after the_hyatt_in_the_north_has_an_average THEN say would_you_like_to_search_for_any_more
-    support: 25
-    probability: 0.3443
-    alternatives:
-      is_there_anything_else_that_i_can: 0.3108
-      the_old_town_inn_has_an_average_rating: 0.1061
-    source: compiled
-    evidence:
-      - star-1532#1
-  - rule: IF unknown, after the_hyatt_hotel_in_the_west THEN say would_you_like_to_search_for_any_more
-    support: 25
-    probability: 0.3341
-    alternatives:
-      is_there_anything_else_that_i_can: 0.175
-      the_hyatt_hotel_is_in_the_expensive_price: 0.1702
-    source: compiled
-    evidence:
-      - star-1532#5
-  - rule: IF unknown, after may_i_have_your_name_please THEN say i_m_very_sorry_but_there_is_no_4
-    support: 68
-    probability: 0.2365
-    alternatives:
-      alright_the_old_town_inn_ticks_all: 0.146
-      hello_can_i_have_your_name_please: 0.144
-      what_hotel_would_you_like_to_stay: 0.1165
-    source: compiled
-    evidence:
-      - star-1769#1
-      - star-2492#1
-      - star-3005#3
-  - rule: IF unknown, after goodbye_2 THEN say the_shadyside_inn_has_an_average_rating_2
-    support: 27
-    probability: 0.3342
-    alternatives:
-      yes_what_dates_do_you_want_to_book: 0.2498
-    source: compiled
-    evidence:
-      - star-1874#6
-  - rule: IF unknown, after the_hilton_hotel_has_an_average_rating_3 THEN say that_sounds_fun_enjoy
-    support: 8
-    probability: 0.2622
-    alternatives:
-      is_there_anything_else_i_can: 0.1758
-      the_old_town_inn_has_an_average_rating: 0.1326
-      is_there_anything_else_that_i_can: 0.1216
-    source: compiled
-    evidence:
-      - star-1964#5
+      - star-1802#1
       - star-3189#5
       - star-4031#2
+  - rule: IF unknown, after alright_the_hyatt_hotel_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
+    support: 22
+    probability: 0.2207
+    alternatives:
+      alright_the_hyatt_hotel_ticks_all: 0.2
+      i_m_very_sorry_but_there_is_no: 0.1712
+      i_m_sorry_but_your_booking_request_failed: 0.1352
+    source: compiled
+    evidence:
+      - star-1875#5
+      - star-2966#5
+      - star-2978#4
+  - rule: IF unknown, after unfortunately_there_are_no_hotels_that_match THEN say i_m_very_sorry_but_there_is_no
+    support: 18
+    probability: 0.4335
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2045
+      thank_you_and_goodbye: 0.1035
+    source: compiled
+    evidence:
+      - star-1940#5
   - rule: IF unknown, after do_you_have_any_preferences_ratingwise THEN say what_price_range_are_you_looking
     support: 2
-    probability: 0.3119
-    alternatives:
-      ok_i_have_found_the_hyatt_hotel_located_5: 0.2433
+    probability: 0.4778
     source: compiled
     evidence:
       - star-1969#2
       - star-2203#1
-      - star-3903#3
-  - rule: IF unknown, after ok_i_have_found_the_hilton_hotel_located_2 THEN say would_you_like_to_search_for_any_more
-    support: 25
-    probability: 0.4105
-    alternatives:
-      is_there_anything_else_that_i_can: 0.378
-    source: compiled
-    evidence:
-      - star-2005#5
-      - star-2074#5
-      - star-4003#1
   - rule: IF unknown, after your_request_has_been_submitted_successfully_3 THEN say i_am_sorry_to_inform
-    support: 8
-    probability: 0.3246
+    support: 5
+    probability: 0.3844
     alternatives:
-      is_there_anything_else_that_i_can: 0.2649
-      thank_you_and_goodbye: 0.1048
-      your_request_has_been_submitted_successfully: 0.1001
+      is_there_anything_else_that_i_can: 0.2809
+      your_request_has_been_submitted_successfully: 0.1123
     source: compiled
     evidence:
       - star-2014#8
-  - rule: IF unknown, after ok_i_have_found_the_shadyside_inn_located_8 THEN say i_am_sorry_to_inform
-    support: 8
-    probability: 0.2749
+  - rule: IF unknown, after the_hyatt_hotel_has_an_average_rating_4 THEN say i_am_sorry_i_don_t_quite_understand
+    support: 7
+    probability: 0.3622
     alternatives:
-      would_you_like_to_search_for_any_more: 0.2603
-      i_am_sorry_i_don_t_quite_understand: 0.2338
+      is_there_anything_else_that_i_can: 0.2554
     source: compiled
     evidence:
-      - star-2490#1
-      - star-4026#5
-  - rule: IF unknown, after ok_i_have_found_the_shadyside_inn_located_10 THEN say would_you_like_to_search_for_any_more
+      - star-2065#5
+  - rule: IF unknown, after alright_the_shadyside_inn_ticks_all THEN say ok_i_ve_successfully_completed_this_hotel
     support: 26
-    probability: 0.3832
+    probability: 0.4113
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.2021
-      is_there_anything_else_i_can: 0.1527
-      is_there_anything_else_that_i_can: 0.1102
+      alright_the_old_town_inn_ticks_all: 0.1736
+      i_m_sorry_but_your_booking_request_failed: 0.1666
+      i_m_very_sorry_but_there_is_no: 0.1649
+    source: compiled
+    evidence:
+      - star-2160#6
+      - star-4131#4
+  - rule: IF unknown, after ok_i_have_found_the_shadyside_inn_located_10 THEN say would_you_like_to_search_for_any_more
+    support: 9
+    probability: 0.3631
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2198
+      is_there_anything_else_that_i_can: 0.1681
     source: compiled
     evidence:
       - star-2684#7
-  - rule: IF unknown, after what_price_range_are_you_looking THEN say do_you_have_any_preferences_ratingwise
-    support: 3
-    probability: 0.3895
+  - rule: IF unknown, after ok_i_have_found_the_shadyside_inn_located_3 THEN say would_you_like_to_search_for_any_more
+    support: 9
+    probability: 0.419
     alternatives:
-      the_hyatt_hotel_is_in_the_expensive_price: 0.1747
-      the_hyatt_hotel_in_the_west: 0.1332
+      is_there_anything_else_that_i_can: 0.2026
     source: compiled
     evidence:
-      - star-3029#1
-      - star-3389#7
-      - star-3903#2
-  - rule: IF unknown, after ok_i_have_found_the_shadyside_inn_located THEN say i_am_sorry_i_don_t_quite_understand
-    support: 16
-    probability: 0.3055
+      - star-3010#1
+  - rule: IF unknown, after ok_i_have_found_the_shadyside_inn_located_8 THEN say i_am_sorry_i_don_t_quite_understand
+    support: 6
+    probability: 0.2887
     alternatives:
-      would_you_like_to_search_for_any_more: 0.2516
-      is_there_anything_else_that_i_can: 0.1211
+      i_am_sorry_to_inform: 0.2693
+      would_you_like_to_search_for_any_more: 0.1282
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1053
     source: compiled
     evidence:
-      - star-3158#5
-      - star-3865#5
-  - rule: IF unknown, after ok_i_have_found_the_shadyside_inn_located_4 THEN say i_am_sorry_i_don_t_quite_understand
-    support: 16
-    probability: 0.2882
+      - star-3491#5
+  - rule: IF unknown, after ok_i_have_found_the_hyatt_hotel_located_6 THEN say would_you_like_to_search_for_any_more
+    support: 10
+    probability: 0.472
     alternatives:
-      is_there_anything_else_that_i_can: 0.2732
-      you_re_welcome_is_there_anything_else: 0.181
+      is_there_anything_else_that_i_can: 0.2717
     source: compiled
     evidence:
-      - star-3484#5
-      - star-4003#5
-      - star-4766#5
-  - rule: IF unknown, after ok_i_have_found_the_hilton_hotel_located_3 THEN say would_you_like_to_search_for_any_more
-    support: 25
-    probability: 0.4002
+      - star-3621#5
+  - rule: IF unknown, after any_particular_location_you_would_like_to_stay THEN say the_hotel_is_called_old_town_inn
+    support: 2
+    probability: 0.4066
     alternatives:
-      ok_i_have_found_the_hyatt_hotel_located: 0.186
+      do_you_have_any_preferences_ratingwise: 0.1632
+      ok_i_have_found_the_old_town_inn_2: 0.1494
     source: compiled
     evidence:
-      - star-4235#1
-  - rule: IF unknown, after ok_i_have_found_the_hilton_hotel_located THEN say that_sounds_fun_enjoy
-    support: 8
-    probability: 0.3515
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1841
-      is_there_anything_else_that_i_can: 0.171
-    source: compiled
-    evidence:
-      - star-4267#5
+      - star-4015#1
+      - star-4040#7
   - rule: IF unknown, topic opening THEN say may_i_have_your_name_please
-    support: 27
-    probability: 0.1466
+    support: 12
+    probability: 0.1548
     alternatives:
-      when_are_you_arriving: 0.1351
+      when_are_you_arriving: 0.1394
+      what_hotel_would_you_like_to_stay: 0.1074
     source: compiled
     evidence:
-      - star-75#6
-      - star-86#0
-      - star-115#3
+      - star-115#4
+      - star-373#2
+      - star-729#4
+  - rule: IF unknown, topic door THEN say at_what_hotel_are_you_currently_staying
+    support: 6
+    probability: 0.1549
+    alternatives:
+      i_am_sorry_to_inform: 0.1408
+      at_what_time_would: 0.1381
+      right_please_let_us_know_your_request_now: 0.1256
+    source: compiled
+    evidence:
+      - star-166#1
+      - star-205#3
+      - star-262#5
+  - rule: IF customer actually_i_just_remembered_my_friend_was_raving, after would_you_like_to_try_a_different_hotel THEN say i_am_sorry_to_inform
+    support: 2
+    probability: 0.7843
+    alternatives:
+      i_m_very_sorry_but_there_is_no: 0.1119
+    source: compiled
+    evidence:
+      - star-35#6
+  - rule: IF customer actually_i_just_remembered_my_friend_was_raving, after i_m_very_sorry_but_there_is_no_4 THEN say alright_the_shadyside_inn_ticks_all
+    support: 10
+    probability: 0.2903
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2801
+      i_m_very_sorry_but_there_is_no: 0.1836
+    source: compiled
+    evidence:
+      - star-583#3
+  - rule: IF customer actually_i_just_remembered_my_friend_was_raving, after may_i_have_your_name_please THEN say i_m_very_sorry_but_there_is_no_3
+    support: 38
+    probability: 0.318
+    alternatives:
+      alright_the_old_town_inn_ticks_all: 0.2662
+      may_i_have_your_name_please: 0.1857
+    source: compiled
+    evidence:
+      - star-958#1
+      - star-1108#1
+  - rule: IF customer actually_i_just_remembered_my_friend_was_raving, after the_old_town_inn_has_an_average_rating THEN say the_shadyside_inn_has_an_average_rating_4
+    support: 18
+    probability: 0.4928
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2403
+      ok_i_have_found_the_hyatt_hotel_located_2: 0.1145
+    source: compiled
+    evidence:
+      - star-1350#4
+  - rule: IF customer actually_i_just_remembered_my_friend_was_raving, after ok_i_have_found_the_hilton_hotel_located_3 THEN say ok_i_have_found_the_hilton_hotel_located_2
+    support: 2
+    probability: 0.5962
+    alternatives:
+      ok_i_have_found_the_hyatt_hotel_located: 0.1411
+    source: compiled
+    evidence:
+      - star-1471#4
+  - rule: IF customer i_m_trying_to_find_the_rating, after hello_how_can_i_help THEN say i_can_narrow_the_search_down_by_name
+    support: 2
+    probability: 0.2657
+    alternatives:
+      what_hotel_would_you_like_to_stay: 0.1728
+      may_i_have_your_name_please: 0.1427
+      the_old_town_inn_has_an_average_rating: 0.1325
+    source: compiled
+    evidence:
+      - star-692#1
+  - rule: IF customer i_m_trying_to_find_the_rating, after ok_i_have_found_the_hyatt_hotel_located_2 THEN say would_you_like_to_search_for_any_more
+    support: 4
+    probability: 0.7017
+    source: compiled
+    evidence:
+      - star-2999#5
+  - rule: IF customer my_name_is_angela_i_will, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.6844
+    alternatives:
+      do_you_have_any_special_requests_2: 0.1559
+    source: compiled
+    evidence:
+      - star-729#2
+      - star-4386#1
+  - rule: IF customer my_name_is_angela_i_will, after may_i_have_your_name_please THEN say alright_the_old_town_inn_ticks_all
+    support: 44
+    probability: 0.3743
+    alternatives:
+      wait: 0.1435
+      do_you_have_any_special_requests_2: 0.1213
+    source: compiled
+    evidence:
+      - star-4145#1
+      - star-4528#1
   - rule: IF customer why, after i_m_very_sorry_but_there_is_no_3 THEN say would_you_like_to_try_a_different_hotel
     support: 3
     probability: 0.63
@@ -13133,13 +13541,3 @@ rules:
     evidence:
       - star-1404#6
       - star-1404#9
-  - rule: IF customer that_s_fine_i_ve_just_read, after i_m_very_sorry_but_there_is_no THEN say alright_the_hyatt_hotel_ticks_all
-    support: 16
-    probability: 0.3957
-    alternatives:
-      i_m_very_sorry_but_there_is_no_3: 0.3045
-      is_there_anything_else_that_i_can: 0.1303
-    source: compiled
-    evidence:
-      - star-2082#2
-      - star-2160#3

@@ -37,6 +37,7 @@ compiled:
     rules: smoothed
     after_rules: true
     after_choice: product
+    count_as: heard
     answer_families: true
     family_distance: 0.3
     topic_rule_check: true
@@ -54,7 +55,7 @@ compiled:
     customer_clustered: 0.9227
     agent_clustered: 0.9753
     topics: 5
-    rules: 321
+    rules: 351
 matcher:
   threshold: 0.2
   keyword_weight: 0.5
@@ -1202,6 +1203,16 @@ actions:
       - It will be Sunny all day on Monday in Chicago, with temperatures of around 23 degrees celsius.
       - It will be Cloudy all day on Monday in Chicago, with temperatures of around -4 degrees celsius.
       - It will be Raining all day on Monday in Chicago, with temperatures of around -4 degrees celsius.
+  it_will_be_sunny_all_day_on_wednesday_2:
+    role: agent
+    says: It will be Sunny all day on Wednesday in Los Angeles, with temperatures of around 3 degrees celsius.
+    size: 9
+    examples:
+      - It will be Sunny all day on Wednesday in Los Angeles, with temperatures of around 3 degrees celsius.
+      - It will be Partly Cloudy all day on Wednesday in Los Angeles, with temperatures of around -3 degrees celsius.
+      - It will be Sunny all day on Wednesday in Los Angeles, with temperatures of around 4 degrees celsius.
+      - It will be Raining all day on Monday in Los Angeles, with temperatures of around 3 degrees celsius.
+      - It will be Partly Cloudy all day on Wednesday in Los Angeles, with temperatures of around 14 degrees celsius.
   it_will_be_sunny_all_day_on_wednesday_3:
     role: agent
     says: It will be Sunny all day on Wednesday in Detroit, with temperatures of around 22 degrees celsius.
@@ -1458,6 +1469,15 @@ actions:
       - It will be Partly Cloudy all day on Tuesday in Pittsburgh, with temperatures of around 10 degrees celsius.
       - It will be Cloudy all day on Monday in Pittsburgh, with temperatures of around 10 degrees celsius.
       - It will be Cloudy all day on Tuesday in Los Angeles, with temperatures of around 10 degrees celsius.
+  it_will_be_sunny_all_day_on_tuesday_5:
+    role: agent
+    says: It will be Sunny all day on Tuesday in Los Angeles, with temperatures of around 19 degrees celsius.
+    size: 5
+    examples:
+      - It will be Sunny all day on Tuesday in Los Angeles, with temperatures of around 19 degrees celsius.
+      - It will be Raining all day on Monday in Los Angeles, with temperatures of around 19 degrees celsius.
+      - It will be Raining all day on Saturday in Los Angeles, with temperatures of around 19 degrees celsius.
+      - It will be Partly Cloudy all day on Saturday in Los Angeles, with temperatures of around 19 degrees celsius.
   wait:
     role: agent
     says: ''
@@ -1472,6 +1492,7 @@ topics:
       - it_will_be_cloudy_all_day_on_thursday_2
       - it_will_be_snowing_all_day_on_tuesday
       - it_will_be_cloudy_all_day_on_wednesday
+      - it_will_be_sunny_all_day_on_wednesday_2
       - hello
       - i_want_to_know_the_weather_in_detroit
       - hi
@@ -1485,15 +1506,18 @@ topics:
       - it_will_be_sunny_all_day_on_tuesday_3
       - it_will_be_snowing_all_day_on_tuesday
       - it_will_be_cloudy_all_day_on_thursday_2
+      - it_will_be_sunny_all_day_on_wednesday_2
   able:
     actions:
       - it_will_be_snowing_all_day_on_saturday
       - it_will_be_sunny_all_day_on_tuesday_4
+      - it_will_be_sunny_all_day_on_tuesday_5
       - could_you_compare_the_weather_in_chicago
       - how_does_tomorrow_s_weather_compare_to_san
     triggers:
       - it_will_be_sunny_all_day_on_tuesday_4
       - it_will_be_snowing_all_day_on_saturday
+      - it_will_be_sunny_all_day_on_tuesday_5
   anything:
     actions:
       - it_will_be_raining_all_day_on_monday_2
@@ -1522,166 +1546,169 @@ topics:
       - it_will_be_partly_cloudy_all_day_8
 rules:
   - rule: IF customer when_will_it_be_nice_again THEN say it_will_be_sunny_all_day_on_sunday
-    support: 29
-    probability: 0.7838
+    support: 33
+    probability: 0.8462
     source: compiled
     evidence:
+      - star-51#2
       - star-52#2
-      - star-276#2
-      - star-323#1
+      - star-52#4
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_monday_3
+    support: 39
+    probability: 0.8694
+    source: compiled
+    evidence:
+      - star-51#2
+      - star-2894#1
   - rule: IF customer when_will_it_be_nice_again, after it_will_be_cloudy_all_day_on_tuesday THEN say it_will_be_cloudy_all_day_on_sunday
-    support: 32
-    probability: 0.7689
+    support: 35
+    probability: 0.8245
     source: compiled
     evidence:
       - star-276#2
+      - star-497#1
       - star-523#1
-  - rule: IF customer when_will_it_be_nice_again, after it_will_be_partly_cloudy_all_day_6 THEN say it_will_be_cloudy_all_day_on_tuesday
-    support: 29
-    probability: 0.6077
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_wednesday THEN say it_will_be_sunny_all_day_on_sunday_4
+    support: 33
+    probability: 0.7163
     alternatives:
-      unfortunately_there_are_no_forecasts_that_match: 0.1744
-      is_there_anything_else_that_i_can: 0.1392
+      is_there_anything_else_that_i_can: 0.1309
+    source: compiled
+    evidence:
+      - star-303#1
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_partly_cloudy_all_day_6 THEN say it_will_be_cloudy_all_day_on_tuesday
+    support: 34
+    probability: 0.7436
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1826
     source: compiled
     evidence:
       - star-323#1
-      - star-497#2
   - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_sunday_3 THEN say it_will_be_sunny_all_day_on_sunday_2
-    support: 32
-    probability: 0.5993
+    support: 36
+    probability: 0.7982
     alternatives:
-      it_will_be_partly_cloudy_all_day_7: 0.2192
+      is_there_anything_else_that_i_can: 0.1054
     source: compiled
     evidence:
       - star-327#5
   - rule: IF customer when_will_it_be_nice_again, after it_will_be_snowing_all_day_on_tuesday_2 THEN say it_will_be_sunny_all_day_on_friday
-    support: 30
-    probability: 0.8008
+    support: 34
+    probability: 0.8516
     source: compiled
     evidence:
       - star-530#2
       - star-1479#1
   - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_tuesday THEN say it_will_be_sunny_all_day_on_monday
-    support: 32
-    probability: 0.554
+    support: 36
+    probability: 0.6236
     alternatives:
-      it_will_be_sunny_all_day_on_tuesday_4: 0.1423
-      it_will_be_partly_cloudy_all_day: 0.1051
+      it_will_be_sunny_all_day_on_tuesday_4: 0.1451
     source: compiled
     evidence:
       - star-627#1
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_wednesday_2 THEN say it_will_be_cloudy_all_day_on_sunday
+    support: 35
+    probability: 0.6712
+    source: compiled
+    evidence:
+      - star-1459#1
   - rule: IF customer when_will_it_be_nice_again, after it_will_be_raining_all_day_on_monday THEN say it_will_be_sunny_all_day_on_friday_2
-    support: 30
-    probability: 0.6087
-    alternatives:
-      unfortunately_there_are_no_forecasts_that_match: 0.2048
+    support: 34
+    probability: 0.8044
     source: compiled
     evidence:
       - star-1999#1
   - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_thursday THEN say it_will_be_snowing_all_day_on_friday
-    support: 33
-    probability: 0.6141
-    alternatives:
-      you_re_welcome_have_a_good_day_goodbye: 0.2339
+    support: 37
+    probability: 0.8316
     source: compiled
     evidence:
       - star-2194#2
-      - star-2869#2
   - rule: IF customer when_will_it_be_nice_again, after it_will_be_raining_all_day_on_wednesday THEN say it_will_be_sunny_all_day_on_sunday_2
-    support: 35
-    probability: 0.7705
+    support: 39
+    probability: 0.8265
     source: compiled
     evidence:
       - star-2623#1
-  - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_sunday_6 THEN say it_will_be_cloudy_all_day_on_tuesday
-    support: 30
-    probability: 0.4977
-    alternatives:
-      unfortunately_there_are_no_forecasts_that_match: 0.2472
-    source: compiled
-    evidence:
-      - star-2666#1
-      - star-4697#1
   - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_monday THEN say it_will_be_sunny_all_day_on_friday_2
-    support: 32
-    probability: 0.6787
+    support: 36
+    probability: 0.7448
     alternatives:
-      is_there_anything_else_that_i_can: 0.1258
-      it_will_be_cloudy_all_day_on_wednesday: 0.1131
+      is_there_anything_else_that_i_can: 0.124
     source: compiled
     evidence:
       - star-2859#1
-  - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_wednesday_3
-    support: 36
-    probability: 0.821
-    source: compiled
-    evidence:
-      - star-2894#1
   - rule: IF customer when_will_it_be_nice_again, after it_will_be_cloudy_all_day_on_monday THEN say it_will_be_cloudy_all_day_on_saturday
-    support: 32
-    probability: 0.7563
+    support: 36
+    probability: 0.7971
     source: compiled
     evidence:
       - star-3288#1
       - star-3581#1
   - rule: IF customer when_will_it_be_nice_again, after it_will_be_raining_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_sunday_7
-    support: 34
-    probability: 0.6031
-    alternatives:
-      it_will_be_partly_cloudy_all_day_7: 0.1671
+    support: 38
+    probability: 0.7723
     source: compiled
     evidence:
       - star-3412#1
   - rule: IF customer when_will_it_be_nice_again, after it_will_be_snowing_all_day_on_saturday THEN say it_will_be_sunny_all_day_on_friday
-    support: 30
-    probability: 0.729
+    support: 34
+    probability: 0.7901
     alternatives:
-      is_there_anything_else_that_i_can: 0.115
+      is_there_anything_else_that_i_can: 0.1117
     source: compiled
     evidence:
       - star-3822#4
   - rule: IF customer when_will_it_be_nice_again, after it_will_be_cloudy_all_day_on_friday THEN say it_will_be_cloudy_all_day_on_sunday
-    support: 31
-    probability: 0.7296
+    support: 35
+    probability: 0.7829
     alternatives:
-      is_there_anything_else_that_i_can: 0.1279
+      is_there_anything_else_that_i_can: 0.1229
     source: compiled
     evidence:
       - star-3932#2
   - rule: IF customer when_will_it_be_nice_again, after it_will_be_cloudy_all_day_on_saturday_2 THEN say it_will_be_sunny_all_day_on_sunday_4
-    support: 34
-    probability: 0.7475
-    alternatives:
-      unfortunately_there_are_no_forecasts_that_match: 0.1332
+    support: 38
+    probability: 0.8898
     source: compiled
     evidence:
       - star-4539#1
   - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_monday_2 THEN say it_will_be_sunny_all_day_on_monday_2
-    support: 31
-    probability: 0.5665
+    support: 35
+    probability: 0.6114
     alternatives:
-      wait: 0.2906
+      wait: 0.2819
     source: compiled
     evidence:
       - star-4660#1
   - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_friday_2 THEN say it_will_be_sunny_all_day_on_tuesday
-    support: 32
-    probability: 0.6707
+    support: 36
+    probability: 0.736
     alternatives:
-      is_there_anything_else_that_i_can: 0.1241
-      it_will_be_cloudy_all_day_on_wednesday: 0.1115
+      is_there_anything_else_that_i_can: 0.1224
     source: compiled
     evidence:
       - star-4688#1
-  - rule: IF customer when_will_it_be_nice_again, after it_will_be_raining_all_day_on_tuesday THEN say it_will_be_cloudy_all_day_on_saturday_2
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_sunny_all_day_on_sunday_6 THEN say it_will_be_cloudy_all_day_on_tuesday
     support: 34
-    probability: 0.8117
+    probability: 0.6967
+    alternatives:
+      it_will_be_sunny_all_day_on_tuesday_4: 0.1265
+    source: compiled
+    evidence:
+      - star-4697#1
+  - rule: IF customer when_will_it_be_nice_again, after it_will_be_raining_all_day_on_tuesday THEN say it_will_be_cloudy_all_day_on_saturday_2
+    support: 38
+    probability: 0.8533
     source: compiled
     evidence:
       - star-4811#1
   - rule: IF customer hello THEN say hello_how_can_i_help
     support: 36
-    probability: 0.8372
+    probability: 0.9
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.1
     source: compiled
     evidence:
       - star-4#0
@@ -1689,338 +1716,326 @@ rules:
       - star-34#0
   - rule: IF customer can_you_tell_me_when_it_will THEN say it_will_be_sunny_all_day_on_tuesday_2
     support: 26
-    probability: 0.8966
-    alternatives:
-      it_will_be_sunny_all_day_on_sunday_3: 0.1034
+    probability: 0.8667
     source: compiled
     evidence:
       - star-25#1
-      - star-51#2
-      - star-55#2
+      - star-261#2
+      - star-274#2
   - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_thursday THEN say it_will_be_sunny_all_day_on_sunday
     support: 30
-    probability: 0.8655
+    probability: 0.6783
+    alternatives:
+      you_re_welcome_have_a_good_day_goodbye: 0.1843
     source: compiled
     evidence:
       - star-25#1
-  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_monday_3
-    support: 33
-    probability: 0.8541
-    source: compiled
-    evidence:
-      - star-51#2
   - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_cloudy_all_day_on_saturday_2 THEN say it_will_be_sunny_all_day_on_sunday_2
     support: 31
-    probability: 0.7705
+    probability: 0.749
     alternatives:
-      unfortunately_there_are_no_forecasts_that_match: 0.1526
+      unfortunately_there_are_no_forecasts_that_match: 0.1477
     source: compiled
     evidence:
       - star-274#2
-  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_tuesday THEN say it_will_be_snowing_all_day_on_sunday_2
-    support: 28
-    probability: 0.5475
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_tuesday THEN say it_will_be_cloudy_all_day_on_sunday
+    support: 27
+    probability: 0.5441
     alternatives:
-      it_will_be_sunny_all_day_on_sunday_3: 0.1758
-      it_will_be_sunny_all_day_on_tuesday_4: 0.1338
+      i_am_sorry_i_don_t_quite_understand: 0.1495
+      it_will_be_sunny_all_day_on_sunday_3: 0.1283
+      it_will_be_sunny_all_day_on_tuesday_4: 0.1121
     source: compiled
     evidence:
       - star-1105#4
+      - star-1930#2
       - star-2955#2
-      - star-3651#1
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_monday THEN say it_will_be_sunny_all_day_on_friday_3
+    support: 29
+    probability: 0.6843
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1425
+    source: compiled
+    evidence:
+      - star-1387#1
   - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_snowing_all_day_on_tuesday THEN say it_will_be_partly_cloudy_all_day_3
     support: 28
-    probability: 0.8224
+    probability: 0.7497
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1161
     source: compiled
     evidence:
       - star-2131#1
-  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_monday_3 THEN say it_will_be_sunny_all_day_on_sunday_7
-    support: 29
-    probability: 0.7589
-    alternatives:
-      it_will_be_partly_cloudy_all_day: 0.1678
-    source: compiled
-    evidence:
-      - star-2219#1
-  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_snowing_all_day_on_sunday THEN say it_will_be_snowing_all_day_on_sunday
-    support: 29
-    probability: 0.8676
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_snowing_all_day_on_sunday THEN say it_will_be_cloudy_all_day_on_sunday
+    support: 28
+    probability: 0.851
     source: compiled
     evidence:
       - star-2524#3
+      - star-3668#1
   - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_cloudy_all_day_on_thursday_2 THEN say it_will_be_sunny_all_day_on_friday_2
     support: 28
-    probability: 0.7233
+    probability: 0.7079
     alternatives:
-      it_will_be_partly_cloudy_all_day: 0.1893
+      it_will_be_partly_cloudy_all_day: 0.1268
     source: compiled
     evidence:
       - star-2524#5
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_raining_all_day_on_tuesday THEN say it_will_be_sunny_all_day_on_wednesday
+    support: 31
+    probability: 0.756
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.1208
+    source: compiled
+    evidence:
+      - star-2756#1
   - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_snowing_all_day_on_friday THEN say it_will_be_sunny_all_day_on_sunday_4
     support: 27
-    probability: 0.6701
+    probability: 0.6542
     alternatives:
-      it_will_be_partly_cloudy_all_day: 0.2145
+      it_will_be_partly_cloudy_all_day: 0.1432
     source: compiled
     evidence:
       - star-2794#1
   - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_raining_all_day_on_monday THEN say it_will_be_sunny_all_day_on_thursday_2
     support: 27
-    probability: 0.5931
+    probability: 0.5358
     alternatives:
-      unfortunately_there_are_no_forecasts_that_match: 0.2197
+      unfortunately_there_are_no_forecasts_that_match: 0.1946
+      i_am_sorry_i_don_t_quite_understand: 0.1575
     source: compiled
     evidence:
       - star-2948#1
   - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_sunday_2 THEN say it_will_be_sunny_all_day_on_friday
     support: 29
-    probability: 0.6215
+    probability: 0.5989
     alternatives:
-      it_will_be_partly_cloudy_all_day_7: 0.1869
+      it_will_be_partly_cloudy_all_day_7: 0.1776
     source: compiled
     evidence:
       - star-3333#3
       - star-3768#1
   - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_cloudy_all_day_on_saturday THEN say it_will_be_sunny_all_day_on_sunday_5
     support: 29
-    probability: 0.6725
+    probability: 0.6527
     alternatives:
-      it_will_be_sunny_all_day_on_sunday_3: 0.2313
+      it_will_be_sunny_all_day_on_sunday_3: 0.1815
     source: compiled
     evidence:
       - star-3677#1
       - star-4717#1
+  - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_tuesday_4 THEN say it_will_be_sunny_all_day_on_sunday_2
+    support: 28
+    probability: 0.8282
+    source: compiled
+    evidence:
+      - star-3689#1
   - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_sunday_3 THEN say it_will_be_cloudy_all_day_on_tuesday
     support: 29
-    probability: 0.552
+    probability: 0.5054
     alternatives:
-      it_will_be_partly_cloudy_all_day_7: 0.2236
-      i_am_sorry_i_don_t_quite_understand: 0.1429
+      it_will_be_partly_cloudy_all_day_7: 0.2013
+      i_am_sorry_i_don_t_quite_understand: 0.1847
     source: compiled
     evidence:
       - star-3746#1
       - star-4626#1
-  - rule: IF customer can_you_tell_me_when_it_will, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_sunny_all_day_on_friday_2
-    support: 43
-    probability: 0.7864
-    source: compiled
-    evidence:
-      - star-3746#2
   - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_partly_cloudy_all_day_3 THEN say it_will_be_cloudy_all_day_on_saturday_2
     support: 29
-    probability: 0.9051
+    probability: 0.8721
     source: compiled
     evidence:
       - star-3766#1
   - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_sunday_7 THEN say it_will_be_snowing_all_day_on_tuesday_2
     support: 28
-    probability: 0.7733
+    probability: 0.6887
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1034
+      i_am_sorry_i_don_t_quite_understand: 0.1711
     source: compiled
     evidence:
       - star-3768#4
   - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_monday_4 THEN say it_will_be_sunny_all_day_on_monday_4
     support: 28
-    probability: 0.8523
+    probability: 0.7979
     source: compiled
     evidence:
       - star-3881#1
   - rule: IF customer can_you_tell_me_when_it_will, after it_will_be_sunny_all_day_on_sunday_5 THEN say it_will_be_raining_all_day_on_monday
     support: 29
-    probability: 0.8643
+    probability: 0.8168
     source: compiled
     evidence:
       - star-4039#1
   - rule: IF customer when_will_it_be_sunny THEN say it_will_be_cloudy_all_day_on_friday_2
-    support: 16
-    probability: 0.5714
+    support: 15
+    probability: 0.6
     alternatives:
-      is_there_anything_else_that_i_can: 0.1429
-      it_will_be_sunny_all_day_on_tuesday_3: 0.1429
+      it_will_be_sunny_all_day_on_tuesday_3: 0.2
+      is_there_anything_else_that_i_can: 0.12
     source: compiled
     evidence:
       - star-258#4
       - star-281#2
-      - star-283#2
+      - star-325#3
   - rule: IF customer when_will_it_be_sunny, after it_will_be_snowing_all_day_on_sunday_2 THEN say it_will_be_sunny_all_day_on_monday_2
-    support: 18
-    probability: 0.6111
+    support: 17
+    probability: 0.6192
     alternatives:
-      is_there_anything_else_that_i_can: 0.2274
+      is_there_anything_else_that_i_can: 0.1919
     source: compiled
     evidence:
       - star-325#3
-  - rule: IF customer when_will_it_be_sunny, after it_will_be_cloudy_all_day_on_wednesday THEN say it_will_be_sunny_all_day_on_saturday
-    support: 17
-    probability: 0.5556
-    alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.2534
-      is_there_anything_else_that_i_can: 0.1191
-    source: compiled
-    evidence:
-      - star-335#3
-      - star-526#3
-      - star-848#2
   - rule: IF customer when_will_it_be_sunny, after it_will_be_sunny_all_day_on_sunday_8 THEN say it_will_be_raining_all_day_on_sunday
-    support: 16
-    probability: 0.3943
+    support: 15
+    probability: 0.3726
     alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.2531
-      is_there_anything_else_that_i_can: 0.1343
-      i_am_sorry_i_don_t_quite_understand: 0.1155
+      it_will_be_cloudy_all_day_on_wednesday: 0.3073
+      i_am_sorry_i_don_t_quite_understand: 0.1135
+      is_there_anything_else_that_i_can: 0.1036
     source: compiled
     evidence:
       - star-520#3
-  - rule: IF customer when_will_it_be_sunny, after it_will_be_cloudy_all_day_on_sunday THEN say is_there_anything_else_that_i_can
-    support: 9
-    probability: 0.4973
-    alternatives:
-      it_will_be_sunny_all_day_on_sunday: 0.2628
-      it_will_be_sunny_all_day_on_tuesday_4: 0.1649
-    source: compiled
-    evidence:
-      - star-523#2
-      - star-1459#2
-  - rule: IF customer when_will_it_be_sunny, after you_re_welcome_have_a_good_day_goodbye THEN say you_re_welcome_have_a_good_day_goodbye
-    support: 2
-    probability: 0.5736
-    alternatives:
-      it_will_be_sunny_all_day_on_sunday: 0.2954
-    source: compiled
-    evidence:
-      - star-526#6
   - rule: IF customer when_will_it_be_sunny, after it_will_be_sunny_all_day_on_tuesday_2 THEN say it_will_be_sunny_all_day_on_sunday_7
-    support: 18
-    probability: 0.4691
+    support: 17
+    probability: 0.492
     alternatives:
-      is_there_anything_else_that_i_can: 0.4136
+      is_there_anything_else_that_i_can: 0.3646
     source: compiled
     evidence:
       - star-529#2
   - rule: IF customer when_will_it_be_sunny, after it_will_be_cloudy_all_day_on_thursday THEN say it_will_be_sunny_all_day_on_friday_3
-    support: 19
-    probability: 0.4913
+    support: 18
+    probability: 0.4942
     alternatives:
-      it_will_be_sunny_all_day_on_tuesday_4: 0.2108
-      is_there_anything_else_that_i_can: 0.202
+      it_will_be_sunny_all_day_on_tuesday_4: 0.2247
+      is_there_anything_else_that_i_can: 0.1691
     source: compiled
     evidence:
       - star-723#1
   - rule: IF customer when_will_it_be_sunny, after it_will_be_cloudy_all_day_on_friday_2 THEN say it_will_be_sunny_all_day_on_friday
-    support: 19
-    probability: 0.6184
+    support: 18
+    probability: 0.6139
     alternatives:
-      is_there_anything_else_that_i_can: 0.1208
-      i_am_sorry_i_don_t_quite_understand: 0.1039
+      i_am_sorry_i_don_t_quite_understand: 0.109
     source: compiled
     evidence:
       - star-945#1
-  - rule: IF customer when_will_it_be_sunny, after it_will_be_cloudy_all_day_on_saturday_2 THEN say it_will_be_sunny_all_day_on_monday_4
-    support: 21
-    probability: 0.7332
+  - rule: IF customer when_will_it_be_sunny, after it_will_be_cloudy_all_day_on_sunday THEN say is_there_anything_else_that_i_can
+    support: 9
+    probability: 0.4035
     alternatives:
-      is_there_anything_else_that_i_can: 0.1113
+      it_will_be_sunny_all_day_on_sunday: 0.299
+      it_will_be_sunny_all_day_on_tuesday_4: 0.1985
+    source: compiled
+    evidence:
+      - star-1459#2
+  - rule: IF customer when_will_it_be_sunny, after it_will_be_sunny_all_day_on_wednesday_2 THEN say it_will_be_sunny_all_day_on_tuesday
+    support: 17
+    probability: 0.3795
+    alternatives:
+      it_will_be_sunny_all_day_on_tuesday_5: 0.28
+      it_will_be_cloudy_all_day_on_wednesday: 0.1992
+    source: compiled
+    evidence:
+      - star-1462#1
+      - star-3607#1
+  - rule: IF customer when_will_it_be_sunny, after it_will_be_cloudy_all_day_on_saturday_2 THEN say it_will_be_sunny_all_day_on_monday_4
+    support: 20
+    probability: 0.6092
+    alternatives:
+      unfortunately_there_are_no_forecasts_that_match: 0.1907
     source: compiled
     evidence:
       - star-1758#1
-  - rule: IF customer when_will_it_be_sunny, after it_will_be_cloudy_all_day_on_saturday THEN say it_will_be_sunny_all_day_on_friday_2
-    support: 19
-    probability: 0.5524
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2964
-    source: compiled
-    evidence:
-      - star-1951#1
   - rule: IF customer when_will_it_be_sunny, after it_will_be_snowing_all_day_on_saturday THEN say it_will_be_sunny_all_day_on_sunday_7
-    support: 17
-    probability: 0.5074
+    support: 16
+    probability: 0.5108
     alternatives:
-      is_there_anything_else_that_i_can: 0.2252
-      i_am_sorry_i_don_t_quite_understand: 0.121
+      is_there_anything_else_that_i_can: 0.1887
+      i_am_sorry_i_don_t_quite_understand: 0.129
     source: compiled
     evidence:
       - star-1976#1
   - rule: IF customer when_will_it_be_sunny, after it_will_be_sunny_all_day_on_sunday_7 THEN say it_will_be_sunny_all_day_on_thursday_2
-    support: 18
-    probability: 0.4985
+    support: 17
+    probability: 0.474
     alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.2096
-      is_there_anything_else_that_i_can: 0.1112
+      it_will_be_cloudy_all_day_on_wednesday: 0.2576
     source: compiled
     evidence:
       - star-2219#2
   - rule: IF customer when_will_it_be_sunny, after it_will_be_snowing_all_day_on_friday THEN say it_will_be_sunny_all_day_on_thursday
-    support: 17
-    probability: 0.5058
+    support: 16
+    probability: 0.4486
     alternatives:
-      is_there_anything_else_that_i_can: 0.3086
+      is_there_anything_else_that_i_can: 0.2258
+      it_will_be_partly_cloudy_all_day_2: 0.1661
     source: compiled
     evidence:
       - star-2869#1
-  - rule: IF customer when_will_it_be_sunny, after it_will_be_snowing_all_day_on_sunday THEN say it_will_be_cloudy_all_day_on_sunday
-    support: 19
-    probability: 0.4389
+      - star-3563#2
+  - rule: IF customer when_will_it_be_sunny, after it_will_be_sunny_all_day_on_wednesday_3 THEN say it_will_be_sunny_all_day_on_wednesday_2
+    support: 5
+    probability: 0.3547
     alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.2715
-      yes_that_will_be_a_great_idea: 0.1964
+      it_will_be_sunny_all_day_on_sunday: 0.317
+      is_there_anything_else_that_i_can: 0.1425
     source: compiled
     evidence:
-      - star-3668#1
+      - star-3744#1
   - rule: IF customer thanks THEN say is_there_anything_else_that_i_can
-    support: 19
-    probability: 0.6552
+    support: 16
+    probability: 0.6667
     alternatives:
-      thank_you_and_goodbye: 0.3448
+      thank_you_and_goodbye: 0.3333
     source: compiled
     evidence:
-      - star-28#3
       - star-335#5
-      - star-526#2
+      - star-823#4
+      - star-945#4
   - rule: IF customer thanks, after it_will_be_sunny_all_day_on_monday_2 THEN say thank_you_and_goodbye
-    support: 12
-    probability: 0.5253
+    support: 10
+    probability: 0.5201
     alternatives:
-      is_there_anything_else_that_i_can: 0.3974
+      is_there_anything_else_that_i_can: 0.4088
     source: compiled
     evidence:
       - star-945#4
-  - rule: IF customer thanks, after it_will_be_cloudy_all_day_on_friday_2 THEN say thank_you_and_goodbye
-    support: 12
-    probability: 0.5212
-    alternatives:
-      is_there_anything_else_that_i_can: 0.3936
+  - rule: IF customer thanks, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 45
+    probability: 0.8692
     source: compiled
     evidence:
-      - star-1286#5
-  - rule: IF customer thanks, after it_will_be_partly_cloudy_all_day_5 THEN say thank_you_and_goodbye
-    support: 13
-    probability: 0.7399
+      - star-1761#5
+      - star-3679#2
+  - rule: IF customer thanks, after it_will_be_partly_cloudy_all_day_3 THEN say thank_you_and_goodbye
+    support: 8
+    probability: 0.5202
     alternatives:
-      is_there_anything_else_that_i_can: 0.1867
+      is_there_anything_else_that_i_can: 0.3495
+      it_will_be_sunny_all_day_on_sunday: 0.1304
+    source: compiled
+    evidence:
+      - star-1791#1
+  - rule: IF customer thanks, after it_will_be_partly_cloudy_all_day_5 THEN say thank_you_and_goodbye
+    support: 11
+    probability: 0.7418
+    alternatives:
+      is_there_anything_else_that_i_can: 0.195
     source: compiled
     evidence:
       - star-1999#4
-  - rule: IF customer thanks, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 47
-    probability: 0.8355
-    source: compiled
-    evidence:
-      - star-3679#2
-      - star-4791#4
   - rule: IF customer thanks, after it_will_be_snowing_all_day_on_tuesday_2 THEN say thank_you_and_goodbye
-    support: 13
-    probability: 0.587
+    support: 11
+    probability: 0.5835
     alternatives:
-      is_there_anything_else_that_i_can: 0.3582
+      is_there_anything_else_that_i_can: 0.3703
     source: compiled
     evidence:
       - star-4645#4
   - rule: IF customer can_you_tell_me_what_the_weather_will THEN say it_will_be_raining_all_day_on_sunday
     support: 20
-    probability: 0.6897
-    alternatives:
-      it_will_be_partly_cloudy_all_day: 0.1034
+    probability: 0.7692
     source: compiled
     evidence:
       - star-30#4
@@ -2028,873 +2043,881 @@ rules:
       - star-281#0
   - rule: IF customer can_you_tell_me_what_the_weather_will, after is_there_anything_else_that_i_can THEN say it_will_be_cloudy_all_day_on_friday
     support: 67
-    probability: 0.7797
+    probability: 0.7909
     source: compiled
     evidence:
       - star-1758#3
       - star-2894#3
-  - rule: IF customer can_you_tell_me_what_the_weather_will, after thank_you_and_goodbye THEN say it_will_be_cloudy_all_day_on_saturday
-    support: 23
-    probability: 0.8313
-    source: compiled
-    evidence:
-      - star-2194#4
   - rule: IF customer can_you_tell_me_what_the_weather_will, after it_will_be_cloudy_all_day_on_saturday_2 THEN say it_will_be_sunny_all_day_on_sunday_2
     support: 25
-    probability: 0.8135
+    probability: 0.8388
     source: compiled
     evidence:
       - star-2524#1
   - rule: IF customer can_you_tell_me_what_the_weather_will, after it_will_be_sunny_all_day_on_monday_3 THEN say it_will_be_snowing_all_day_on_wednesday
     support: 23
-    probability: 0.6677
+    probability: 0.724
     alternatives:
-      it_will_be_partly_cloudy_all_day: 0.184
+      it_will_be_partly_cloudy_all_day: 0.1387
     source: compiled
     evidence:
       - star-2524#7
-  - rule: IF customer can_you_tell_me_what_the_weather_will, after it_will_be_partly_cloudy_all_day_4 THEN say it_will_be_sunny_all_day_on_tuesday
-    support: 21
-    probability: 0.5807
-    alternatives:
-      it_will_be_sunny_all_day_on_tuesday_4: 0.1622
-      is_there_anything_else_that_i_can: 0.124
-    source: compiled
-    evidence:
-      - star-3847#4
   - rule: IF customer can_you_tell_me_what_the_weather_will, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_snowing_all_day_on_sunday_3
-    support: 37
-    probability: 0.8125
+    support: 36
+    probability: 0.8558
     source: compiled
     evidence:
+      - star-3746#2
       - star-4746#3
-  - rule: IF customer what_will_the_weather_be_like_tomorrow THEN say it_will_be_sunny_all_day_on_sunday_2
-    support: 18
-    probability: 0.72
+  - rule: IF customer what_will_the_weather_be_like_tomorrow THEN say it_will_be_cloudy_all_day_on_friday_2
+    support: 13
+    probability: 0.8125
     alternatives:
-      for_what_location_would_you_like_the_weather: 0.12
+      for_what_location_would_you_like_the_weather: 0.1875
     source: compiled
     evidence:
-      - star-276#3
-      - star-285#1
       - star-285#4
-  - rule: IF customer what_will_the_weather_be_like_tomorrow, after it_will_be_sunny_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_sunday_5
-    support: 25
-    probability: 0.8218
+      - star-303#0
+      - star-325#2
+  - rule: IF customer what_will_the_weather_be_like_tomorrow, after it_will_be_sunny_all_day_on_sunday_5 THEN say it_will_be_snowing_all_day_on_sunday_2
+    support: 16
+    probability: 0.7751
     source: compiled
     evidence:
-      - star-276#3
-  - rule: IF customer what_will_the_weather_be_like_tomorrow, after it_will_be_sunny_all_day_on_sunday_2 THEN say it_will_be_snowing_all_day_on_sunday
-    support: 22
-    probability: 0.669
+      - star-325#2
+  - rule: IF customer what_will_the_weather_be_like_tomorrow, after it_will_be_sunny_all_day_on_wednesday_2 THEN say it_will_be_raining_all_day_on_wednesday
+    support: 15
+    probability: 0.5788
     alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.1023
+      it_will_be_sunny_all_day_on_tuesday_4: 0.1906
     source: compiled
     evidence:
-      - star-2524#2
-  - rule: IF customer what_will_the_weather_be_like_tomorrow, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_partly_cloudy_all_day_4
-    support: 35
-    probability: 0.832
-    source: compiled
-    evidence:
-      - star-3832#3
+      - star-507#3
   - rule: IF customer that_is_all_thanks THEN say thank_you_and_goodbye
-    support: 21
-    probability: 0.913
+    support: 20
+    probability: 1.0
     source: compiled
     evidence:
       - star-4#3
       - star-55#5
-      - star-250#4
-  - rule: IF customer that_is_all_thanks, after it_will_be_partly_cloudy_all_day_4 THEN say you_re_welcome_have_a_good_day_goodbye
-    support: 2
-    probability: 0.5295
-    alternatives:
-      thank_you_and_goodbye: 0.3941
-    source: compiled
-    evidence:
-      - star-250#4
-  - rule: IF customer that_is_all_thanks, after it_will_be_partly_cloudy_all_day_2 THEN say you_re_welcome_have_a_good_day_goodbye
-    support: 2
-    probability: 0.6414
-    alternatives:
-      thank_you_and_goodbye: 0.2114
-    source: compiled
-    evidence:
-      - star-526#8
+      - star-252#5
   - rule: IF customer yes_what_will_the_weather THEN say it_will_be_sunny_all_day_on_wednesday
-    support: 17
-    probability: 0.7727
+    support: 15
+    probability: 0.7143
     alternatives:
-      it_will_be_partly_cloudy_all_day: 0.1364
+      it_will_be_partly_cloudy_all_day: 0.1905
     source: compiled
     evidence:
       - star-28#4
+      - star-303#4
       - star-307#9
-      - star-327#2
   - rule: IF customer yes_what_will_the_weather, after is_there_anything_else_that_i_can THEN say it_will_be_cloudy_all_day_on_friday
-    support: 61
-    probability: 0.7962
+    support: 59
+    probability: 0.8484
     source: compiled
     evidence:
       - star-28#4
       - star-1951#3
       - star-2729#3
   - rule: IF customer yes_what_will_the_weather, after it_will_be_cloudy_all_day_on_tuesday THEN say it_will_be_sunny_all_day_on_friday_3
-    support: 21
-    probability: 0.8323
+    support: 19
+    probability: 0.7982
     source: compiled
     evidence:
       - star-307#9
   - rule: IF customer yes_what_will_the_weather, after for_what_location_would_you_like_the_weather THEN say it_will_be_snowing_all_day_on_sunday_3
-    support: 28
-    probability: 0.6005
+    support: 26
+    probability: 0.605
     alternatives:
-      for_what_day_would_you_like_the_weather: 0.1788
-      it_will_be_partly_cloudy_all_day: 0.1404
+      for_what_day_would_you_like_the_weather: 0.1924
+      it_will_be_partly_cloudy_all_day: 0.1735
     source: compiled
     evidence:
       - star-327#2
       - star-2105#2
       - star-2569#1
-  - rule: IF customer yes_what_will_the_weather, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_sunny_all_day_on_saturday
-    support: 32
-    probability: 0.8528
+  - rule: IF customer yes_what_will_the_weather, after it_will_be_partly_cloudy_all_day_5 THEN say it_will_be_sunny_all_day_on_sunday_3
+    support: 4
+    probability: 0.4403
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.4384
     source: compiled
     evidence:
-      - star-1165#3
-      - star-1286#1
-      - star-1286#3
+      - star-534#4
   - rule: IF customer yes_what_will_the_weather, after for_what_day_would_you_like_the_weather THEN say it_will_be_raining_all_day_on_tuesday
-    support: 35
-    probability: 0.7223
+    support: 33
+    probability: 0.6906
     alternatives:
-      it_will_be_partly_cloudy_all_day: 0.1255
-      for_what_day_would_you_like_the_weather: 0.1062
+      it_will_be_partly_cloudy_all_day: 0.1747
+      for_what_day_would_you_like_the_weather: 0.1126
     source: compiled
     evidence:
       - star-1242#1
+  - rule: IF customer yes_what_will_the_weather, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_sunny_all_day_on_saturday
+    support: 32
+    probability: 0.7853
+    alternatives:
+      it_will_be_partly_cloudy_all_day: 0.1154
+    source: compiled
+    evidence:
+      - star-1286#3
   - rule: IF customer yes_what_will_the_weather, after it_will_be_sunny_all_day_on_saturday THEN say it_will_be_cloudy_all_day_on_friday_2
-    support: 23
-    probability: 0.8712
+    support: 21
+    probability: 0.6804
+    alternatives:
+      it_will_be_raining_all_day_on_tuesday_2: 0.2129
     source: compiled
     evidence:
       - star-1286#4
-  - rule: IF customer yes_what_will_the_weather, after unfortunately_there_are_no_forecasts_that_match THEN say it_will_be_sunny_all_day_on_friday
-    support: 17
-    probability: 0.4808
-    alternatives:
-      it_will_be_partly_cloudy_all_day: 0.2779
-    source: compiled
-    evidence:
-      - star-2666#2
   - rule: IF customer yes_what_will_the_weather, after it_will_be_raining_all_day_on_tuesday THEN say it_will_be_sunny_all_day_on_sunday_6
-    support: 22
-    probability: 0.849
+    support: 20
+    probability: 0.8175
     source: compiled
     evidence:
       - star-2968#3
   - rule: IF customer yes_what_will_the_weather, after it_will_be_sunny_all_day_on_friday_2 THEN say it_will_be_sunny_all_day_on_saturday
-    support: 20
-    probability: 0.7342
+    support: 18
+    probability: 0.7324
     source: compiled
     evidence:
       - star-3746#3
-  - rule: IF customer what_will_the_weather_be_like_tomorrow_2 THEN say it_will_be_sunny_all_day_on_friday_2
-    support: 16
-    probability: 0.8421
+  - rule: IF customer what_will_the_weather_be_like_tomorrow_2 THEN say it_will_be_cloudy_all_day_on_saturday
+    support: 12
+    probability: 0.8571
     alternatives:
-      for_what_day_would_you_like_the_weather: 0.1579
+      for_what_day_would_you_like_the_weather: 0.1429
     source: compiled
     evidence:
-      - star-25#3
       - star-276#0
+      - star-285#1
       - star-323#0
+  - rule: IF customer what_will_the_weather_be_like_tomorrow_2, after hello_how_can_i_help THEN say it_will_be_snowing_all_day_on_tuesday_2
+    support: 40
+    probability: 0.5373
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.2872
+      it_will_be_partly_cloudy_all_day: 0.1566
+    source: compiled
+    evidence:
+      - star-285#1
+      - star-819#1
   - rule: IF customer what_will_the_weather_be_like_tomorrow_2, after unfortunately_there_are_no_forecasts_that_match THEN say unfortunately_there_are_no_forecasts_that_match
     support: 2
-    probability: 0.5212
+    probability: 0.588
     alternatives:
-      it_will_be_sunny_all_day_on_sunday: 0.2477
+      it_will_be_sunny_all_day_on_sunday: 0.2233
     source: compiled
     evidence:
       - star-325#6
-  - rule: IF customer what_will_the_weather_be_like_tomorrow_2, after hello_how_can_i_help THEN say it_will_be_snowing_all_day_on_tuesday_2
-    support: 44
-    probability: 0.5043
-    alternatives:
-      for_what_location_would_you_like_the_weather: 0.3843
+  - rule: IF customer what_will_the_weather_be_like_tomorrow_2, after is_there_anything_else_that_i_can THEN say it_will_be_raining_all_day_on_sunday
+    support: 58
+    probability: 0.7886
     source: compiled
     evidence:
-      - star-819#1
-      - star-4791#1
-  - rule: IF customer when_will_the_weather_be_nice THEN say it_will_be_raining_all_day_on_tuesday
+      - star-3309#3
+      - star-3412#3
+      - star-4548#3
+  - rule: IF customer when_will_the_weather_be_nice THEN say it_will_be_sunny_all_day_on_saturday
+    support: 12
+    probability: 1.0
+    source: compiled
+    evidence:
+      - star-30#1
+      - star-285#2
+      - star-939#1
+  - rule: IF customer when_will_the_weather_be_nice, after it_will_be_partly_cloudy_all_day THEN say it_will_be_snowing_all_day_on_sunday
     support: 16
-    probability: 0.8889
+    probability: 0.6736
     alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.1111
+      is_there_anything_else_that_i_can: 0.1157
     source: compiled
     evidence:
       - star-285#2
-      - star-939#1
-      - star-1386#1
   - rule: IF customer when_will_the_weather_be_nice, after it_will_be_cloudy_all_day_on_saturday_2 THEN say it_will_be_sunny_all_day_on_sunday_7
-    support: 21
-    probability: 0.8526
+    support: 17
+    probability: 0.7927
     source: compiled
     evidence:
       - star-1889#2
   - rule: IF customer when_will_the_weather_be_nice, after it_will_be_partly_cloudy_all_day_3 THEN say it_will_be_sunny_all_day_on_sunday_6
-    support: 19
-    probability: 0.8722
+    support: 15
+    probability: 0.8175
     source: compiled
     evidence:
       - star-2131#2
   - rule: IF customer when_will_the_weather_be_nice, after it_will_be_sunny_all_day_on_friday_3 THEN say it_will_be_cloudy_all_day_on_saturday
-    support: 20
-    probability: 0.6807
-    alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.2006
+    support: 16
+    probability: 0.6962
     source: compiled
     evidence:
       - star-2225#2
-      - star-4678#2
-  - rule: IF customer when_will_the_weather_be_nice, after it_will_be_sunny_all_day_on_sunday_5 THEN say it_will_be_sunny_all_day_on_saturday
-    support: 19
-    probability: 0.8154
-    source: compiled
-    evidence:
-      - star-2358#1
   - rule: IF customer when_will_the_weather_be_nice, after it_will_be_sunny_all_day_on_friday THEN say it_will_be_partly_cloudy_all_day_3
-    support: 22
-    probability: 0.7757
+    support: 18
+    probability: 0.7001
     alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.1527
+      it_will_be_sunny_all_day_on_tuesday_4: 0.1139
     source: compiled
     evidence:
       - star-2729#1
       - star-3718#1
   - rule: IF customer when_will_the_weather_be_nice, after it_will_be_snowing_all_day_on_tuesday THEN say it_will_be_cloudy_all_day_on_friday_2
-    support: 18
-    probability: 0.6788
+    support: 14
+    probability: 0.6003
     alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.1597
+      is_there_anything_else_that_i_can: 0.1781
     source: compiled
     evidence:
       - star-2975#2
   - rule: IF customer when_will_the_weather_be_nice, after it_will_be_sunny_all_day_on_thursday_2 THEN say it_will_be_snowing_all_day_on_friday
-    support: 19
-    probability: 0.751
+    support: 15
+    probability: 0.6648
+    alternatives:
+      it_will_be_partly_cloudy_all_day: 0.1068
     source: compiled
     evidence:
       - star-3563#1
-  - rule: IF customer when_will_the_weather_be_nice, after it_will_be_snowing_all_day_on_wednesday THEN say it_will_be_sunny_all_day_on_saturday
-    support: 17
-    probability: 0.6044
-    alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.1725
-      it_will_be_partly_cloudy_all_day: 0.1099
-    source: compiled
-    evidence:
-      - star-3942#1
   - rule: IF customer when_will_the_weather_be_nice, after it_will_be_raining_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_thursday_3
-    support: 21
-    probability: 0.6219
+    support: 17
+    probability: 0.6604
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.2197
+      is_there_anything_else_that_i_can: 0.1264
     source: compiled
     evidence:
       - star-4705#1
   - rule: IF customer when_will_the_weather_be_nice, after it_will_be_cloudy_all_day_on_monday THEN say it_will_be_sunny_all_day_on_thursday_3
-    support: 20
-    probability: 0.8253
+    support: 16
+    probability: 0.6322
+    alternatives:
+      it_will_be_sunny_all_day_on_tuesday_4: 0.1636
+      is_there_anything_else_that_i_can: 0.1075
     source: compiled
     evidence:
       - star-4829#4
-  - rule: IF customer when_will_the_weather_be_nice, after it_will_be_partly_cloudy_all_day_2 THEN say it_will_be_sunny_all_day_on_thursday_2
-    support: 19
-    probability: 0.5129
-    alternatives:
-      yes_that_will_be_a_great_idea: 0.2381
-      it_will_be_partly_cloudy_all_day: 0.1127
-    source: compiled
-    evidence:
-      - star-4839#1
   - rule: IF customer thank THEN say is_there_anything_else_that_i_can
     support: 11
-    probability: 0.5789
+    probability: 0.6111
     alternatives:
-      thank_you_and_goodbye: 0.4211
+      thank_you_and_goodbye: 0.3889
     source: compiled
     evidence:
       - star-4#2
+      - star-252#4
       - star-621#4
-      - star-1105#6
-  - rule: IF customer thank, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 45
-    probability: 0.8741
-    source: compiled
-    evidence:
-      - star-1105#6
-      - star-4137#3
   - rule: IF customer thank, after it_will_be_sunny_all_day_on_monday_3 THEN say thank_you_and_goodbye
-    support: 9
-    probability: 0.509
+    support: 8
+    probability: 0.4885
     alternatives:
-      is_there_anything_else_that_i_can: 0.3802
+      is_there_anything_else_that_i_can: 0.4082
     source: compiled
     evidence:
       - star-2835#4
   - rule: IF customer thank, after it_will_be_sunny_all_day_on_tuesday THEN say thank_you_and_goodbye
-    support: 10
-    probability: 0.4221
+    support: 9
+    probability: 0.4494
     alternatives:
-      is_there_anything_else_that_i_can: 0.3536
-      i_am_sorry_i_don_t_quite_understand: 0.1434
+      is_there_anything_else_that_i_can: 0.4321
     source: compiled
     evidence:
       - star-3581#4
-  - rule: IF customer no_thanks_again_have_a_good_day THEN say thank_you_and_goodbye
-    support: 13
-    probability: 0.8125
-    alternatives:
-      is_there_anything_else_that_i_can: 0.1875
+  - rule: IF customer thank, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 45
+    probability: 0.8497
     source: compiled
     evidence:
+      - star-4791#4
+  - rule: IF customer no_thanks_again_have_a_good_day THEN say thank_you_and_goodbye
+    support: 15
+    probability: 0.7143
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1905
+    source: compiled
+    evidence:
+      - star-25#4
       - star-254#4
       - star-276#4
-      - star-332#4
-  - rule: IF customer thanks_that_s_all_i_needed THEN say thank_you_and_goodbye
-    support: 15
-    probability: 0.75
+  - rule: IF customer no_thanks_again_have_a_good_day, after it_will_be_raining_all_day_on_sunday THEN say i_am_sorry_i_don_t_quite_understand
+    support: 4
+    probability: 0.3952
     alternatives:
-      is_there_anything_else_that_i_can: 0.25
+      thank_you_and_goodbye: 0.3341
+      is_there_anything_else_that_i_can: 0.1892
     source: compiled
     evidence:
-      - star-916#2
-      - star-1299#6
-      - star-1386#4
-  - rule: IF customer thanks_that_s_all_i_needed, after it_will_be_partly_cloudy_all_day_6 THEN say is_there_anything_else_that_i_can
-    support: 8
-    probability: 0.6862
+      - star-307#2
+  - rule: IF customer thanks_that_s_all_i_needed THEN say thank_you_and_goodbye
+    support: 20
+    probability: 0.8696
     alternatives:
-      thank_you_and_goodbye: 0.2352
+      is_there_anything_else_that_i_can: 0.1304
+    source: compiled
+    evidence:
+      - star-250#4
+      - star-281#5
+      - star-621#1
+  - rule: IF customer thanks_that_s_all_i_needed, after hello_how_can_i_help THEN say for_what_location_would_you_like_the_weather
+    support: 13
+    probability: 0.5446
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.2024
+      thank_you_and_goodbye: 0.1345
+    source: compiled
+    evidence:
+      - star-621#1
+  - rule: IF customer thanks_that_s_all_i_needed, after it_will_be_partly_cloudy_all_day_6 THEN say is_there_anything_else_that_i_can
+    support: 6
+    probability: 0.5156
+    alternatives:
+      thank_you_and_goodbye: 0.3418
     source: compiled
     evidence:
       - star-1299#6
   - rule: IF customer thanks_that_s_all_i_needed, after it_will_be_cloudy_all_day_on_thursday_2 THEN say is_there_anything_else_that_i_can
-    support: 7
-    probability: 0.6113
+    support: 5
+    probability: 0.4191
     alternatives:
-      thank_you_and_goodbye: 0.2617
+      thank_you_and_goodbye: 0.3363
+      for_what_day_would_you_like_the_weather: 0.1057
     source: compiled
     evidence:
       - star-4137#2
-  - rule: IF customer what_is_the_weather_like_tomorrow THEN say it_will_be_partly_cloudy_all_day_3
-    support: 12
-    probability: 0.6316
+  - rule: IF customer what_is_the_weather_like_tomorrow THEN say it_will_be_sunny_all_day_on_friday_2
+    support: 14
+    probability: 0.7368
     alternatives:
       it_will_be_partly_cloudy_all_day_2: 0.1579
       for_what_day_would_you_like_the_weather: 0.1053
-      it_will_be_cloudy_all_day_on_wednesday: 0.1053
     source: compiled
     evidence:
-      - star-526#7
-      - star-615#4
-      - star-753#3
-  - rule: IF customer what_is_the_weather_like_tomorrow, after it_will_be_cloudy_all_day_on_thursday THEN say it_will_be_sunny_all_day_on_tuesday
-    support: 15
-    probability: 0.7376
-    source: compiled
-    evidence:
-      - star-753#3
-  - rule: IF customer what_is_the_weather_like_tomorrow, after hello_how_can_i_help THEN say it_will_be_cloudy_all_day_on_friday
-    support: 38
-    probability: 0.5159
-    alternatives:
-      for_what_day_would_you_like_the_weather: 0.1908
-      it_will_be_sunny_all_day_on_tuesday_3: 0.1598
-      it_will_be_partly_cloudy_all_day: 0.1304
-    source: compiled
-    evidence:
-      - star-1812#1
-      - star-2540#1
-      - star-2855#1
-  - rule: IF customer what_is_the_weather_like_tomorrow, topic opening_2 THEN say it_will_be_sunny_all_day_on_sunday_3
-    support: 4
-    probability: 0.2508
-    alternatives:
-      it_will_be_partly_cloudy_all_day_2: 0.2359
-      it_will_be_partly_cloudy_all_day: 0.2035
-    source: compiled
-    evidence:
+      - star-502#3
       - star-526#7
       - star-1173#0
-      - star-4823#0
+  - rule: IF customer what_is_the_weather_like_tomorrow, after hello_how_can_i_help THEN say it_will_be_snowing_all_day_on_friday
+    support: 41
+    probability: 0.5228
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.2046
+      it_will_be_partly_cloudy_all_day: 0.1399
+      it_will_be_sunny_all_day_on_tuesday_3: 0.1293
+    source: compiled
+    evidence:
+      - star-2540#1
+      - star-2855#1
+      - star-4492#1
   - rule: IF customer what_s_the_weather_in_chicago_tomorrow THEN say it_will_be_cloudy_all_day_on_monday
-    support: 15
-    probability: 0.8824
+    support: 11
+    probability: 0.8462
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1176
+      i_am_sorry_i_don_t_quite_understand: 0.1538
     source: compiled
     evidence:
-      - star-51#1
-      - star-52#3
       - star-250#3
-  - rule: IF customer what_s_the_weather_in_chicago_tomorrow, after it_will_be_sunny_all_day_on_sunday THEN say it_will_be_cloudy_all_day_on_thursday
-    support: 22
-    probability: 0.7457
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1568
-    source: compiled
-    evidence:
-      - star-52#3
+      - star-283#3
+      - star-307#3
   - rule: IF customer what_s_the_weather_in_chicago_tomorrow, after it_will_be_sunny_all_day_on_sunday_2 THEN say it_will_be_partly_cloudy_all_day_4
-    support: 19
-    probability: 0.6659
+    support: 14
+    probability: 0.6243
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1949
+      i_am_sorry_i_don_t_quite_understand: 0.2021
     source: compiled
     evidence:
       - star-250#3
+      - star-2524#2
+  - rule: IF customer what_s_the_weather_in_chicago_tomorrow, after it_will_be_raining_all_day_on_tuesday_2 THEN say it_will_be_raining_all_day_on_tuesday
+    support: 13
+    probability: 0.7278
+    source: compiled
+    evidence:
+      - star-283#3
   - rule: IF customer what_s_the_weather_in_chicago_tomorrow, after is_there_anything_else_that_i_can THEN say it_will_be_snowing_all_day_on_sunday
-    support: 62
-    probability: 0.715
+    support: 58
+    probability: 0.6328
     alternatives:
-      it_will_be_raining_all_day_on_monday_2: 0.1322
-      thank_you_and_goodbye: 0.1281
+      it_will_be_raining_all_day_on_monday_2: 0.2273
     source: compiled
     evidence:
       - star-1173#4
+      - star-1399#3
       - star-1479#3
+  - rule: IF customer what_s_the_weather_in_chicago_tomorrow, after it_will_be_partly_cloudy_all_day_8 THEN say it_will_be_raining_all_day_on_sunday_2
+    support: 12
+    probability: 0.67
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.1502
+    source: compiled
+    evidence:
+      - star-1295#3
   - rule: IF customer what_s_the_weather_in_chicago_tomorrow, after hello_how_can_i_help THEN say it_will_be_sunny_all_day_on_friday
-    support: 43
-    probability: 0.8982
+    support: 39
+    probability: 0.6589
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.2135
     source: compiled
     evidence:
       - star-2495#1
-  - rule: IF customer what_s_the_weather_in_chicago_tomorrow, after it_will_be_cloudy_all_day_on_friday_2 THEN say it_will_be_raining_all_day_on_sunday_2
-    support: 18
-    probability: 0.6412
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.2166
-    source: compiled
-    evidence:
-      - star-2975#3
   - rule: IF customer alright_thanks_for_your_help_goodbye THEN say thank_you_and_goodbye
-    support: 15
-    probability: 0.8824
+    support: 13
+    probability: 0.7647
     alternatives:
-      is_there_anything_else_that_i_can: 0.1176
+      is_there_anything_else_that_i_can: 0.2353
     source: compiled
     evidence:
       - star-30#6
       - star-281#4
       - star-520#5
-  - rule: IF customer can_you_tell_me_the_weather_tomorrow_please THEN say it_will_be_sunny_all_day_on_monday_3
-    support: 11
-    probability: 0.7333
+  - rule: IF customer alright_thanks_for_your_help_goodbye, after it_will_be_sunny_all_day_on_sunday_6 THEN say is_there_anything_else_that_i_can
+    support: 5
+    probability: 0.4944
     alternatives:
-      for_what_day_would_you_like_the_weather: 0.1333
-      it_will_be_cloudy_all_day_on_wednesday: 0.1333
+      thank_you_and_goodbye: 0.2959
+    source: compiled
+    evidence:
+      - star-281#4
+  - rule: IF customer alright_thanks_for_your_help_goodbye, after it_will_be_cloudy_all_day_on_thursday_2 THEN say is_there_anything_else_that_i_can
+    support: 6
+    probability: 0.5771
+    alternatives:
+      thank_you_and_goodbye: 0.2592
+    source: compiled
+    evidence:
+      - star-4791#3
+  - rule: IF customer can_you_tell_me_the_weather_tomorrow_please THEN say it_will_be_sunny_all_day_on_monday_3
+    support: 17
+    probability: 0.7727
+    alternatives:
+      it_will_be_sunny_all_day_on_tuesday_3: 0.1364
     source: compiled
     evidence:
       - star-34#3
       - star-261#1
       - star-335#1
   - rule: IF customer can_you_tell_me_the_weather_tomorrow_please, after is_there_anything_else_that_i_can THEN say it_will_be_cloudy_all_day_on_friday
-    support: 58
-    probability: 0.5721
+    support: 64
+    probability: 0.6149
     alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.1539
-      it_will_be_snowing_all_day_on_saturday: 0.1092
+      it_will_be_cloudy_all_day_on_wednesday: 0.1617
+      it_will_be_snowing_all_day_on_saturday: 0.1
     source: compiled
     evidence:
       - star-335#1
       - star-1082#3
       - star-1387#3
-  - rule: IF customer can_you_tell_me_the_weather_tomorrow_please, after it_will_be_raining_all_day_on_tuesday THEN say it_will_be_sunny_all_day_on_wednesday
-    support: 16
-    probability: 0.7724
+  - rule: IF customer can_you_tell_me_the_weather_tomorrow_please, after it_will_be_raining_all_day_on_tuesday_2 THEN say it_will_be_sunny_all_day_on_wednesday
+    support: 19
+    probability: 0.7072
+    alternatives:
+      it_will_be_partly_cloudy_all_day: 0.1011
     source: compiled
     evidence:
-      - star-2756#1
+      - star-580#1
+  - rule: IF customer can_you_tell_me_the_weather_tomorrow_please, after it_will_be_sunny_all_day_on_monday_3 THEN say it_will_be_sunny_all_day_on_sunday_7
+    support: 20
+    probability: 0.7591
+    source: compiled
+    evidence:
+      - star-2219#1
+  - rule: IF customer can_you_tell_me_the_weather_tomorrow_please, after it_will_be_snowing_all_day_on_tuesday THEN say it_will_be_sunny_all_day_on_monday_4
+    support: 19
+    probability: 0.6389
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.2041
+    source: compiled
+    evidence:
+      - star-2910#3
+  - rule: IF customer can_you_tell_me_the_weather_tomorrow_please, after it_will_be_partly_cloudy_all_day THEN say it_will_be_sunny_all_day_on_saturday
+    support: 21
+    probability: 0.7589
+    source: compiled
+    evidence:
+      - star-3702#1
   - rule: IF customer can_you_tell_me_the_weather_tomorrow_please, after unfortunately_there_are_no_forecasts_that_match THEN say unfortunately_there_are_no_forecasts_that_match
     support: 2
-    probability: 0.5301
+    probability: 0.4777
     alternatives:
-      it_will_be_sunny_all_day_on_sunday: 0.1834
-      it_will_be_cloudy_all_day_on_wednesday: 0.1114
+      it_will_be_sunny_all_day_on_sunday: 0.2349
+      it_will_be_cloudy_all_day_on_wednesday: 0.1419
     source: compiled
     evidence:
       - star-3805#4
-  - rule: IF customer what_s_the_weather_going THEN say it_will_be_snowing_all_day_on_friday
-    support: 11
-    probability: 0.7333
+  - rule: IF customer can_you_tell_me_the_weather_tomorrow_please, after it_will_be_partly_cloudy_all_day_4 THEN say it_will_be_sunny_all_day_on_tuesday
+    support: 18
+    probability: 0.6126
     alternatives:
-      is_there_anything_else_that_i_can: 0.1333
-      thank_you_and_goodbye: 0.1333
+      it_will_be_sunny_all_day_on_tuesday_4: 0.1997
+    source: compiled
+    evidence:
+      - star-3847#4
+  - rule: IF customer what_s_the_weather_going THEN say it_will_be_sunny_all_day_on_sunday
+    support: 15
+    probability: 0.75
+    alternatives:
+      is_there_anything_else_that_i_can: 0.15
+      thank_you_and_goodbye: 0.1
     source: compiled
     evidence:
       - star-30#0
       - star-30#5
       - star-34#1
   - rule: IF customer what_s_the_weather_going, after it_will_be_sunny_all_day_on_sunday_4 THEN say it_will_be_sunny_all_day_on_thursday_3
-    support: 16
-    probability: 0.4764
+    support: 20
+    probability: 0.5072
     alternatives:
-      it_will_be_raining_all_day_on_monday_2: 0.3453
-      is_there_anything_else_that_i_can: 0.1181
+      it_will_be_raining_all_day_on_monday_2: 0.3002
+      is_there_anything_else_that_i_can: 0.1345
     source: compiled
     evidence:
       - star-30#5
       - star-2358#4
   - rule: IF customer what_s_the_weather_going, after hello_how_can_i_help THEN say it_will_be_snowing_all_day_on_sunday_2
-    support: 39
-    probability: 0.8624
+    support: 43
+    probability: 0.6894
+    alternatives:
+      for_what_location_would_you_like_the_weather: 0.2582
     source: compiled
     evidence:
       - star-34#1
-  - rule: IF customer what_s_the_weather_going, after is_there_anything_else_that_i_can THEN say it_will_be_sunny_all_day_on_friday_2
-    support: 58
-    probability: 0.5515
+      - star-2105#1
+  - rule: IF customer what_s_the_weather_going, after it_will_be_sunny_all_day_on_sunday THEN say it_will_be_cloudy_all_day_on_thursday
+    support: 22
+    probability: 0.6435
     alternatives:
-      thank_you_and_goodbye: 0.2673
-      it_will_be_raining_all_day_on_monday_2: 0.1248
+      is_there_anything_else_that_i_can: 0.1819
+      thank_you_and_goodbye: 0.1287
+    source: compiled
+    evidence:
+      - star-52#3
+      - star-4792#4
+  - rule: IF customer what_s_the_weather_going, after it_will_be_cloudy_all_day_on_friday_2 THEN say it_will_be_cloudy_all_day_on_monday
+    support: 18
+    probability: 0.6628
+    alternatives:
+      thank_you_and_goodbye: 0.1632
+      is_there_anything_else_that_i_can: 0.1088
+    source: compiled
+    evidence:
+      - star-252#2
+  - rule: IF customer what_s_the_weather_going, after it_will_be_cloudy_all_day_on_sunday THEN say is_there_anything_else_that_i_can
+    support: 9
+    probability: 0.4434
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.3372
+      it_will_be_sunny_all_day_on_tuesday_4: 0.1164
+    source: compiled
+    evidence:
+      - star-278#2
+  - rule: IF customer what_s_the_weather_going, after is_there_anything_else_that_i_can THEN say it_will_be_sunny_all_day_on_friday_2
+    support: 62
+    probability: 0.5977
+    alternatives:
+      thank_you_and_goodbye: 0.24
+      it_will_be_raining_all_day_on_monday_2: 0.107
     source: compiled
     evidence:
       - star-723#3
       - star-1299#3
       - star-1493#5
   - rule: IF customer what_s_the_weather_going, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_sunny_all_day_on_sunday_2
-    support: 28
-    probability: 0.8396
+    support: 32
+    probability: 0.8338
     source: compiled
     evidence:
       - star-1386#3
-  - rule: IF customer what_s_the_weather_going, after you_re_welcome_have_a_good_day_goodbye THEN say it_will_be_sunny_all_day_on_saturday
-    support: 12
-    probability: 0.7459
-    source: compiled
-    evidence:
-      - star-2869#3
-  - rule: IF customer what_s_the_weather_going, after it_will_be_sunny_all_day_on_tuesday_2 THEN say is_there_anything_else_that_i_can
-    support: 7
-    probability: 0.4574
+  - rule: IF customer what_s_the_weather_going, after it_will_be_sunny_all_day_on_thursday_2 THEN say it_will_be_sunny_all_day_on_sunday_8
+    support: 18
+    probability: 0.6489
     alternatives:
-      it_will_be_sunny_all_day_on_sunday: 0.4257
+      is_there_anything_else_that_i_can: 0.1701
+      thank_you_and_goodbye: 0.1167
     source: compiled
     evidence:
-      - star-3440#2
+      - star-2595#3
   - rule: IF customer hi THEN say hello_how_can_i_help
     support: 12
-    probability: 0.75
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.125
-      it_will_be_sunny_all_day_on_tuesday_3: 0.125
+    probability: 1.0
     source: compiled
     evidence:
       - star-309#0
       - star-520#0
       - star-529#0
-  - rule: IF customer hi, after it_will_be_sunny_all_day_on_wednesday THEN say i_am_sorry_i_don_t_quite_understand
-    support: 2
-    probability: 0.4594
+  - rule: IF customer can_you_check_the_weather_tomorrow THEN say it_will_be_sunny_all_day_on_saturday
+    support: 10
+    probability: 0.8333
     alternatives:
-      hello_how_can_i_help: 0.2376
+      for_what_day_would_you_like_the_weather: 0.1667
     source: compiled
     evidence:
-      - star-1286#2
-  - rule: IF customer can_you_check_the_weather_tomorrow THEN say it_will_be_sunny_all_day_on_tuesday
-    support: 11
-    probability: 0.6875
+      - star-55#2
+      - star-252#1
+      - star-258#1
+  - rule: IF customer can_you_check_the_weather_tomorrow, after hello_how_can_i_help THEN say it_will_be_cloudy_all_day_on_friday_2
+    support: 37
+    probability: 0.5169
     alternatives:
-      for_what_location_would_you_like_the_weather: 0.3125
+      for_what_day_would_you_like_the_weather: 0.2673
+      it_will_be_cloudy_all_day_on_thursday_2: 0.1454
     source: compiled
     evidence:
       - star-252#1
       - star-258#1
-      - star-615#0
-  - rule: IF customer can_you_check_the_weather_tomorrow, after hello_how_can_i_help THEN say for_what_location_would_you_like_the_weather
-    support: 17
-    probability: 0.477
-    alternatives:
-      it_will_be_cloudy_all_day_on_friday_2: 0.3972
-      it_will_be_cloudy_all_day_on_thursday_2: 0.1158
+      - star-2934#1
+  - rule: IF customer can_you_check_the_weather_tomorrow, after is_there_anything_else_that_i_can THEN say it_will_be_sunny_all_day_on_monday
+    support: 58
+    probability: 0.7504
     source: compiled
     evidence:
-      - star-252#1
-      - star-258#1
-      - star-621#1
-  - rule: IF customer can_you_check_the_weather_tomorrow, after it_will_be_sunny_all_day_on_tuesday_2 THEN say it_will_be_sunny_all_day_on_saturday
-    support: 13
-    probability: 0.6912
-    alternatives:
-      is_there_anything_else_that_i_can: 0.1285
-      for_what_day_would_you_like_the_weather: 0.101
-    source: compiled
-    evidence:
-      - star-4802#3
-  - rule: IF customer i_d_like_to_know_what_the_weather THEN say it_will_be_cloudy_all_day_on_sunday
+      - star-916#3
+  - rule: IF customer i_d_like_to_know_what_the_weather THEN say it_will_be_cloudy_all_day_on_saturday
     support: 9
-    probability: 0.6
+    probability: 0.5
     alternatives:
-      for_what_day_would_you_like_the_weather: 0.2
-      it_will_be_partly_cloudy_all_day: 0.2
+      for_what_day_would_you_like_the_weather: 0.2222
+      it_will_be_partly_cloudy_all_day_8: 0.1667
+      it_will_be_sunny_all_day_on_tuesday_3: 0.1111
+    source: compiled
+    evidence:
+      - star-25#3
+      - star-28#1
+      - star-298#5
+  - rule: IF customer i_d_like_to_know_what_the_weather, after is_there_anything_else_that_i_can THEN say it_will_be_sunny_all_day_on_friday_2
+    support: 57
+    probability: 0.5895
+    alternatives:
+      it_will_be_sunny_all_day_on_wednesday_2: 0.1979
+    source: compiled
+    evidence:
+      - star-25#3
+      - star-523#3
+  - rule: IF customer i_d_like_to_know_what_the_weather, after hello_how_can_i_help THEN say for_what_location_would_you_like_the_weather
+    support: 16
+    probability: 0.3859
+    alternatives:
+      it_will_be_cloudy_all_day_on_sunday: 0.3497
+      it_will_be_partly_cloudy_all_day_8: 0.1848
     source: compiled
     evidence:
       - star-28#1
+      - star-501#1
+      - star-659#1
+  - rule: IF customer i_d_like_to_know_what_the_weather, after it_will_be_cloudy_all_day_on_thursday_2 THEN say for_what_day_would_you_like_the_weather
+    support: 4
+    probability: 0.3601
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.3175
+      it_will_be_partly_cloudy_all_day: 0.239
+    source: compiled
+    evidence:
       - star-298#5
-      - star-303#3
   - rule: IF customer i_d_like_to_know_what_the_weather, after it_will_be_sunny_all_day_on_sunday THEN say yes_that_will_be_a_great_idea
     support: 2
-    probability: 0.4832
+    probability: 0.501
     alternatives:
-      it_will_be_sunny_all_day_on_sunday: 0.3582
+      it_will_be_sunny_all_day_on_sunday: 0.3745
     source: compiled
     evidence:
       - star-303#3
-  - rule: IF customer i_d_like_to_know_what_the_weather, after it_will_be_sunny_all_day_on_friday THEN say it_will_be_sunny_all_day_on_friday_3
-    support: 16
-    probability: 0.7819
-    source: compiled
-    evidence:
-      - star-2225#1
-  - rule: IF customer hi_what_s_the_weather_in_pittsburgh_friday THEN say it_will_be_sunny_all_day_on_friday_2
-    support: 12
-    probability: 0.8571
+  - rule: IF customer hi_what_s_the_weather_in_pittsburgh_friday THEN say it_will_be_cloudy_all_day_on_friday
+    support: 4
+    probability: 0.6667
     alternatives:
-      it_will_be_partly_cloudy_all_day_8: 0.1429
+      it_will_be_partly_cloudy_all_day_8: 0.3333
     source: compiled
     evidence:
-      - star-30#3
-      - star-305#4
-      - star-325#2
-  - rule: IF customer hi_what_s_the_weather_in_pittsburgh_friday, after it_will_be_sunny_all_day_on_sunday_5 THEN say it_will_be_snowing_all_day_on_sunday_2
-    support: 15
-    probability: 0.788
-    source: compiled
-    evidence:
-      - star-325#2
-  - rule: IF customer hi_what_s_the_weather_in_pittsburgh_friday, after is_there_anything_else_that_i_can THEN say it_will_be_cloudy_all_day_on_saturday_2
-    support: 57
-    probability: 0.6796
-    alternatives:
-      it_will_be_raining_all_day_on_monday_2: 0.1872
-    source: compiled
-    evidence:
-      - star-502#3
-      - star-682#3
-      - star-945#3
-  - rule: IF customer hi_what_s_the_weather_in_pittsburgh_friday, after it_will_be_sunny_all_day_on_thursday_2 THEN say it_will_be_sunny_all_day_on_sunday_8
-    support: 15
-    probability: 0.6619
-    alternatives:
-      it_will_be_partly_cloudy_all_day: 0.1954
-    source: compiled
-    evidence:
-      - star-2595#3
-  - rule: IF customer hi_what_s_the_weather_in_pittsburgh_friday, after it_will_be_partly_cloudy_all_day_3 THEN say it_will_be_sunny_all_day_on_wednesday_3
-    support: 15
-    probability: 0.8567
-    source: compiled
-    evidence:
-      - star-3805#1
-  - rule: IF customer hi_what_s_the_weather_in_pittsburgh_friday, after for_what_location_would_you_like_the_weather THEN say it_will_be_cloudy_all_day_on_friday
-    support: 22
-    probability: 0.7673
-    alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.1212
-    source: compiled
-    evidence:
+      - star-1479#0
+      - star-3689#3
       - star-3847#1
-      - star-3932#1
-      - star-4864#1
-  - rule: IF customer i_need_the_weather_in_san_francisco_please THEN say it_will_be_partly_cloudy_all_day_4
-    support: 14
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-52#4
-      - star-254#3
-      - star-309#2
-  - rule: IF customer i_need_the_weather_in_san_francisco_please, after it_will_be_cloudy_all_day_on_thursday THEN say it_will_be_sunny_all_day_on_sunday_5
-    support: 17
-    probability: 0.7977
+  - rule: IF customer hi_what_s_the_weather_in_pittsburgh_friday, after unfortunately_there_are_no_forecasts_that_match THEN say it_will_be_partly_cloudy_all_day_8
+    support: 2
+    probability: 0.4728
     alternatives:
-      is_there_anything_else_that_i_can: 0.1428
+      it_will_be_sunny_all_day_on_sunday: 0.2524
+      thank_you_and_goodbye: 0.1048
     source: compiled
     evidence:
-      - star-52#4
-  - rule: IF customer i_need_the_weather_in_san_francisco_please, after it_will_be_partly_cloudy_all_day_4 THEN say it_will_be_sunny_all_day_on_tuesday_2
-    support: 15
-    probability: 0.7684
+      - star-4811#3
+  - rule: IF customer i_need_the_weather_in_san_francisco_please THEN say it_will_be_partly_cloudy_all_day
+    support: 2
+    probability: 0.5
     alternatives:
-      is_there_anything_else_that_i_can: 0.1467
+      it_will_be_partly_cloudy_all_day_4: 0.5
     source: compiled
     evidence:
-      - star-254#3
-  - rule: IF customer i_need_the_weather_in_san_francisco_please, after for_what_day_would_you_like_the_weather THEN say it_will_be_sunny_all_day_on_sunday_5
-    support: 32
-    probability: 0.9395
-    source: compiled
-    evidence:
-      - star-309#2
-  - rule: IF customer i_need_the_weather_in_san_francisco_please, after it_will_be_sunny_all_day_on_saturday THEN say it_will_be_cloudy_all_day_on_tuesday
-    support: 20
-    probability: 0.877
-    source: compiled
-    evidence:
-      - star-335#4
-  - rule: IF customer i_need_the_weather_in_san_francisco_please, after it_will_be_cloudy_all_day_on_friday THEN say it_will_be_raining_all_day_on_wednesday
-    support: 16
-    probability: 0.7568
+      - star-55#1
+      - star-2378#1
+      - star-2430#2
+  - rule: IF customer i_need_the_weather_in_san_francisco_please, after it_will_be_sunny_all_day_on_friday_3 THEN say it_will_be_partly_cloudy_all_day_4
+    support: 6
+    probability: 0.599
     alternatives:
-      is_there_anything_else_that_i_can: 0.1604
+      thank_you_and_goodbye: 0.1756
     source: compiled
     evidence:
-      - star-615#1
-  - rule: IF customer i_need_the_weather_in_san_francisco_please, after it_will_be_sunny_all_day_on_wednesday_3 THEN say it_will_be_raining_all_day_on_monday
-    support: 15
-    probability: 0.7486
+      - star-2430#2
+  - rule: IF customer i_need_the_weather_in_san_francisco_please, after it_will_be_sunny_all_day_on_monday_2 THEN say it_will_be_snowing_all_day_on_sunday_2
+    support: 4
+    probability: 0.5516
     alternatives:
-      is_there_anything_else_that_i_can: 0.1424
+      thank_you_and_goodbye: 0.1739
+      it_will_be_partly_cloudy_all_day: 0.1017
     source: compiled
     evidence:
-      - star-1242#4
-  - rule: IF customer i_need_the_weather_in_san_francisco_please, after is_there_anything_else_that_i_can THEN say it_will_be_raining_all_day_on_wednesday
-    support: 61
-    probability: 0.8846
-    source: compiled
-    evidence:
-      - star-3607#3
-      - star-4839#3
-  - rule: IF customer i_need_the_weather_in_san_francisco_please, after hello_how_can_i_help THEN say it_will_be_sunny_all_day_on_thursday_2
-    support: 42
-    probability: 0.9028
-    source: compiled
-    evidence:
-      - star-3744#3
-  - rule: IF customer i_need_the_weather_in_san_francisco_please, after it_will_be_partly_cloudy_all_day_2 THEN say it_will_be_raining_all_day_on_monday
-    support: 17
-    probability: 0.8406
-    source: compiled
-    evidence:
-      - star-4746#1
+      - star-3847#2
   - rule: IF customer gross_do_you_know_when_the_weather_will THEN say it_will_be_cloudy_all_day_on_saturday_2
-    support: 7
-    probability: 0.7778
+    support: 6
+    probability: 0.5
     alternatives:
-      it_will_be_partly_cloudy_all_day: 0.2222
+      is_there_anything_else_that_i_can: 0.1667
+      it_will_be_partly_cloudy_all_day: 0.1667
+      it_will_be_sunny_all_day_on_tuesday_5: 0.1667
     source: compiled
     evidence:
       - star-254#1
-      - star-254#2
-      - star-298#3
-  - rule: IF customer gross_do_you_know_when_the_weather_will, after it_will_be_cloudy_all_day_on_saturday_2 THEN say it_will_be_partly_cloudy_all_day_4
-    support: 12
-    probability: 0.5506
+      - star-1165#1
+      - star-1479#2
+  - rule: IF customer gross_do_you_know_when_the_weather_will, after it_will_be_sunny_all_day_on_sunday_6 THEN say it_will_be_sunny_all_day_on_tuesday_5
+    support: 2
+    probability: 0.4724
     alternatives:
-      unfortunately_there_are_no_forecasts_that_match: 0.316
+      it_will_be_sunny_all_day_on_sunday: 0.2216
+      is_there_anything_else_that_i_can: 0.1517
     source: compiled
     evidence:
-      - star-254#2
+      - star-2131#3
+  - rule: IF customer gross_do_you_know_when_the_weather_will, after it_will_be_partly_cloudy_all_day_8 THEN say it_will_be_sunny_all_day_on_monday_2
+    support: 7
+    probability: 0.4986
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1743
+      for_what_day_would_you_like_the_weather: 0.1701
+    source: compiled
+    evidence:
+      - star-2370#1
   - rule: IF customer gross_do_you_know_when_the_weather_will, after it_will_be_snowing_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_sunday
-    support: 10
-    probability: 0.7188
+    support: 9
+    probability: 0.6536
     source: compiled
     evidence:
       - star-2934#2
   - rule: IF customer gross_do_you_know_when_the_weather_will, after it_will_be_sunny_all_day_on_sunday_4 THEN say it_will_be_sunny_all_day_on_tuesday
-    support: 12
-    probability: 0.7638
+    support: 11
+    probability: 0.6088
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2503
     source: compiled
     evidence:
       - star-3774#1
   - rule: IF customer gross_do_you_know_when_the_weather_will, after it_will_be_partly_cloudy_all_day_2 THEN say it_will_be_partly_cloudy_all_day_2
     support: 3
-    probability: 0.4758
+    probability: 0.4623
     alternatives:
-      it_will_be_sunny_all_day_on_sunday: 0.3963
+      it_will_be_sunny_all_day_on_sunday: 0.3409
     source: compiled
     evidence:
       - star-3974#1
-  - rule: IF customer and_when_is_it_going_to_be_sunny THEN say it_will_be_raining_all_day_on_monday
-    support: 9
-    probability: 0.8182
+  - rule: IF customer gross_do_you_know_when_the_weather_will, after it_will_be_cloudy_all_day_on_thursday THEN say it_will_be_sunny_all_day_on_tuesday_5
+    support: 2
+    probability: 0.4362
     alternatives:
-      it_will_be_sunny_all_day_on_tuesday_4: 0.1818
+      it_will_be_sunny_all_day_on_sunday: 0.2958
+      is_there_anything_else_that_i_can: 0.1889
     source: compiled
     evidence:
-      - star-252#2
-      - star-283#4
-      - star-298#2
-  - rule: IF customer and_when_is_it_going_to_be_sunny, after it_will_be_cloudy_all_day_on_friday_2 THEN say it_will_be_cloudy_all_day_on_monday
+      - star-4802#1
+  - rule: IF customer and_when_is_it_going_to_be_sunny THEN say it_will_be_raining_all_day_on_wednesday
     support: 12
-    probability: 0.7148
-    source: compiled
-    evidence:
-      - star-252#2
-  - rule: IF customer and_when_is_it_going_to_be_sunny, after it_will_be_raining_all_day_on_tuesday THEN say it_will_be_cloudy_all_day_on_friday_2
-    support: 14
-    probability: 0.7321
+    probability: 0.8571
     alternatives:
-      is_there_anything_else_that_i_can: 0.1417
+      it_will_be_sunny_all_day_on_tuesday_4: 0.1429
     source: compiled
     evidence:
       - star-283#4
-  - rule: IF customer and_when_is_it_going_to_be_sunny, after it_will_be_raining_all_day_on_wednesday THEN say it_will_be_raining_all_day_on_wednesday
-    support: 15
-    probability: 0.7407
+      - star-305#3
+      - star-644#1
+  - rule: IF customer and_when_is_it_going_to_be_sunny, after it_will_be_raining_all_day_on_tuesday THEN say it_will_be_cloudy_all_day_on_friday_2
+    support: 17
+    probability: 0.7746
     alternatives:
-      is_there_anything_else_that_i_can: 0.128
+      is_there_anything_else_that_i_can: 0.1192
     source: compiled
     evidence:
-      - star-305#3
+      - star-283#4
   - rule: IF customer and_when_is_it_going_to_be_sunny, after it_will_be_sunny_all_day_on_friday THEN say it_will_be_cloudy_all_day_on_saturday
-    support: 15
-    probability: 0.6454
+    support: 18
+    probability: 0.6927
     alternatives:
-      it_will_be_sunny_all_day_on_tuesday_4: 0.2491
+      it_will_be_sunny_all_day_on_tuesday_4: 0.2159
     source: compiled
     evidence:
       - star-1137#4
       - star-3440#1
+  - rule: IF customer and_when_is_it_going_to_be_sunny, after it_will_be_raining_all_day_on_tuesday_2 THEN say it_will_be_partly_cloudy_all_day_6
+    support: 14
+    probability: 0.4795
+    alternatives:
+      it_will_be_raining_all_day_on_tuesday_2: 0.3004
+    source: compiled
+    evidence:
+      - star-1299#5
   - rule: IF customer and_when_is_it_going_to_be_sunny, after it_will_be_partly_cloudy_all_day_4 THEN say it_will_be_sunny_all_day_on_tuesday_4
     support: 2
-    probability: 0.499
+    probability: 0.4635
     alternatives:
-      it_will_be_sunny_all_day_on_sunday: 0.3236
-      is_there_anything_else_that_i_can: 0.1013
+      it_will_be_sunny_all_day_on_sunday: 0.3745
     source: compiled
     evidence:
       - star-1357#2
+  - rule: IF customer and_when_is_it_going_to_be_sunny, after it_will_be_cloudy_all_day_on_friday_2 THEN say it_will_be_sunny_all_day_on_tuesday_2
+    support: 15
+    probability: 0.759
+    source: compiled
+    evidence:
+      - star-1774#1
   - rule: IF customer and_when_is_it_going_to_be_sunny, after it_will_be_cloudy_all_day_on_sunday THEN say it_will_be_cloudy_all_day_on_friday
-    support: 11
-    probability: 0.4005
+    support: 14
+    probability: 0.4506
     alternatives:
-      it_will_be_sunny_all_day_on_tuesday_4: 0.3155
-      is_there_anything_else_that_i_can: 0.2255
+      it_will_be_sunny_all_day_on_tuesday_4: 0.2892
+      is_there_anything_else_that_i_can: 0.2067
     source: compiled
     evidence:
       - star-1868#1
+  - rule: IF customer and_when_is_it_going_to_be_sunny, after it_will_be_cloudy_all_day_on_saturday THEN say it_will_be_sunny_all_day_on_friday_2
+    support: 15
+    probability: 0.6393
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1609
+      it_will_be_partly_cloudy_all_day: 0.102
+    source: compiled
+    evidence:
+      - star-1951#1
+  - rule: IF customer and_when_is_it_going_to_be_sunny, after it_will_be_partly_cloudy_all_day_3 THEN say it_will_be_sunny_all_day_on_wednesday_3
+    support: 15
+    probability: 0.8525
+    source: compiled
+    evidence:
+      - star-3805#1
+  - rule: IF customer and_when_is_it_going_to_be_sunny, after it_will_be_sunny_all_day_on_tuesday_4 THEN say it_will_be_raining_all_day_on_monday
+    support: 14
+    probability: 0.7871
+    source: compiled
+    evidence:
+      - star-4441#1
   - rule: IF customer and_when_is_it_going_to_be_sunny, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_sunny_all_day_on_sunday
-    support: 26
-    probability: 0.8251
+    support: 29
+    probability: 0.8562
     source: compiled
     evidence:
       - star-4792#3
   - rule: IF customer no_thanks THEN say thank_you_and_goodbye
-    support: 11
-    probability: 0.8462
+    support: 12
+    probability: 0.8
     alternatives:
-      is_there_anything_else_that_i_can: 0.1538
+      is_there_anything_else_that_i_can: 0.2
     source: compiled
     evidence:
+      - star-501#6
+      - star-526#2
       - star-529#5
-      - star-644#5
-      - star-819#6
   - rule: IF customer nice_can_you_tell_me_tomorrows_weather THEN say it_will_be_cloudy_all_day_on_saturday
-    support: 10
+    support: 11
     probability: 1.0
     source: compiled
     evidence:
@@ -2902,175 +2925,232 @@ rules:
       - star-261#3
       - star-274#1
   - rule: IF customer nice_can_you_tell_me_tomorrows_weather, after hello_how_can_i_help THEN say it_will_be_cloudy_all_day_on_saturday_2
-    support: 36
-    probability: 0.7889
+    support: 37
+    probability: 0.8045
     alternatives:
-      it_will_be_partly_cloudy_all_day_7: 0.1224
+      it_will_be_partly_cloudy_all_day_7: 0.1163
     source: compiled
     evidence:
       - star-56#1
       - star-274#1
       - star-530#1
   - rule: IF customer nice_can_you_tell_me_tomorrows_weather, after it_will_be_sunny_all_day_on_saturday THEN say it_will_be_sunny_all_day_on_thursday_2
-    support: 16
-    probability: 0.8192
+    support: 17
+    probability: 0.8771
     source: compiled
     evidence:
       - star-261#3
   - rule: IF customer nice_can_you_tell_me_tomorrows_weather, after it_will_be_sunny_all_day_on_friday THEN say it_will_be_partly_cloudy_all_day_6
-    support: 17
-    probability: 0.7673
-    alternatives:
-      is_there_anything_else_that_i_can: 0.134
+    support: 18
+    probability: 0.8742
     source: compiled
     evidence:
       - star-530#3
-      - star-945#2
   - rule: IF customer nice_can_you_tell_me_tomorrows_weather, after it_will_be_sunny_all_day_on_thursday_2 THEN say it_will_be_sunny_all_day_on_tuesday_2
-    support: 13
-    probability: 0.4632
+    support: 14
+    probability: 0.4996
     alternatives:
-      it_will_be_partly_cloudy_all_day_7: 0.4102
+      it_will_be_partly_cloudy_all_day_7: 0.4163
     source: compiled
     evidence:
       - star-2219#3
-  - rule: IF customer nice_can_you_tell_me_tomorrows_weather, after thank_you_and_goodbye THEN say it_will_be_sunny_all_day_on_sunday_5
-    support: 13
-    probability: 0.8749
-    source: compiled
-    evidence:
-      - star-4717#3
   - rule: IF customer i_would_like_to_know_the_weather THEN say it_will_be_cloudy_all_day_on_monday
-    support: 7
-    probability: 0.7778
+    support: 9
+    probability: 0.8182
     alternatives:
-      for_what_day_would_you_like_the_weather: 0.2222
+      for_what_day_would_you_like_the_weather: 0.1818
     source: compiled
     evidence:
       - star-298#1
+      - star-298#2
       - star-307#1
-      - star-523#0
   - rule: IF customer i_would_like_to_know_the_weather, after hello_how_can_i_help THEN say it_will_be_raining_all_day_on_sunday
-    support: 34
-    probability: 0.4559
+    support: 36
+    probability: 0.4648
     alternatives:
-      for_what_day_would_you_like_the_weather: 0.4484
+      for_what_day_would_you_like_the_weather: 0.4011
     source: compiled
     evidence:
       - star-298#1
       - star-307#1
       - star-529#1
+  - rule: IF customer i_would_like_to_know_the_weather, after for_what_day_would_you_like_the_weather THEN say it_will_be_raining_all_day_on_monday
+    support: 27
+    probability: 0.6812
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.1702
+    source: compiled
+    evidence:
+      - star-298#2
+  - rule: IF customer i_would_like_to_know_the_weather, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_sunny_all_day_on_wednesday
+    support: 26
+    probability: 0.799
+    source: compiled
+    evidence:
+      - star-1286#1
   - rule: IF customer monday THEN say it_will_be_cloudy_all_day_on_monday
     support: 7
-    probability: 0.6364
+    probability: 0.7
     alternatives:
-      it_will_be_cloudy_all_day_on_thursday_2: 0.3636
+      it_will_be_cloudy_all_day_on_thursday_2: 0.3
     source: compiled
     evidence:
       - star-307#6
       - star-501#3
-      - star-753#1
+      - star-502#2
   - rule: IF customer monday, after it_will_be_raining_all_day_on_sunday_2 THEN say it_will_be_sunny_all_day_on_monday_3
     support: 9
-    probability: 0.7177
+    probability: 0.689
     alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.1224
+      is_there_anything_else_that_i_can: 0.115
     source: compiled
     evidence:
       - star-307#6
-  - rule: IF customer monday, after it_will_be_cloudy_all_day_on_wednesday THEN say it_will_be_cloudy_all_day_on_wednesday
-    support: 5
-    probability: 0.5841
-    alternatives:
-      it_will_be_sunny_all_day_on_sunday: 0.3198
-    source: compiled
-    evidence:
-      - star-753#1
   - rule: IF customer monday, after it_will_be_sunny_all_day_on_sunday_3 THEN say it_will_be_snowing_all_day_on_wednesday
     support: 10
-    probability: 0.5645
+    probability: 0.5249
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1844
+      i_am_sorry_i_don_t_quite_understand: 0.169
+      is_there_anything_else_that_i_can: 0.1543
     source: compiled
     evidence:
       - star-1173#1
   - rule: IF customer monday, after it_will_be_sunny_all_day_on_monday THEN say it_will_be_sunny_all_day_on_monday
     support: 10
-    probability: 0.4129
+    probability: 0.4039
     alternatives:
-      it_will_be_cloudy_all_day_on_thursday_2: 0.3644
-      i_am_sorry_i_don_t_quite_understand: 0.1283
+      it_will_be_cloudy_all_day_on_thursday_2: 0.2922
+      is_there_anything_else_that_i_can: 0.1451
+      i_am_sorry_i_don_t_quite_understand: 0.1248
     source: compiled
     evidence:
       - star-1493#2
       - star-1493#3
   - rule: IF customer monday, after it_will_be_snowing_all_day_on_sunday THEN say it_will_be_cloudy_all_day_on_thursday_2
-    support: 5
-    probability: 0.6041
+    support: 4
+    probability: 0.5313
     alternatives:
-      it_will_be_sunny_all_day_on_sunday: 0.3328
+      it_will_be_sunny_all_day_on_sunday: 0.3737
     source: compiled
     evidence:
       - star-2524#4
-  - rule: IF customer what_s_the_weather_tomorrow THEN say it_will_be_cloudy_all_day_on_monday
-    support: 7
-    probability: 0.7778
+  - rule: IF customer what_s_the_weather_tomorrow THEN say it_will_be_raining_all_day_on_sunday
+    support: 4
+    probability: 0.6667
     alternatives:
-      for_what_day_would_you_like_the_weather: 0.2222
+      for_what_day_would_you_like_the_weather: 0.3333
     source: compiled
     evidence:
-      - star-278#0
       - star-305#1
       - star-520#1
+      - star-1459#0
   - rule: IF customer what_s_the_weather_tomorrow, after hello_how_can_i_help THEN say for_what_day_would_you_like_the_weather
     support: 13
-    probability: 0.4809
+    probability: 0.5823
     alternatives:
-      it_will_be_cloudy_all_day_on_monday: 0.412
+      it_will_be_sunny_all_day_on_sunday: 0.2872
+      it_will_be_cloudy_all_day_on_wednesday: 0.1065
     source: compiled
     evidence:
       - star-305#1
       - star-520#1
-      - star-1966#1
   - rule: IF customer what_s_the_weather_tomorrow, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_sunny_all_day_on_thursday_2
-    support: 24
-    probability: 0.7838
+    support: 21
+    probability: 0.7305
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.1332
     source: compiled
     evidence:
       - star-2595#2
-  - rule: IF customer what_s_the_weather_tomorrow, after for_what_day_would_you_like_the_weather THEN say it_will_be_sunny_all_day_on_saturday
+  - rule: IF customer what_s_the_weather_tomorrow, topic opening THEN say for_what_day_would_you_like_the_weather
+    support: 3
+    probability: 0.1431
+    alternatives:
+      for_what_location_would_you_like_the_weather: 0.1336
+    source: compiled
+    evidence:
+      - star-305#1
+      - star-520#1
+      - star-1459#0
+  - rule: IF customer what_will_the_weather_be_like_tomorrow_3 THEN say it_will_be_sunny_all_day_on_sunday_5
+    support: 23
+    probability: 0.92
+    source: compiled
+    evidence:
+      - star-28#3
+      - star-52#1
+      - star-254#3
+  - rule: IF customer what_will_the_weather_be_like_tomorrow_3, after hello_how_can_i_help THEN say it_will_be_cloudy_all_day_on_monday
+    support: 49
+    probability: 0.7727
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.1067
+    source: compiled
+    evidence:
+      - star-52#1
+      - star-1966#1
+      - star-3744#3
+  - rule: IF customer what_will_the_weather_be_like_tomorrow_3, after it_will_be_partly_cloudy_all_day_4 THEN say it_will_be_sunny_all_day_on_tuesday_2
+    support: 24
+    probability: 0.7518
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1474
+    source: compiled
+    evidence:
+      - star-254#3
+  - rule: IF customer what_will_the_weather_be_like_tomorrow_3, after it_will_be_sunny_all_day_on_saturday THEN say it_will_be_cloudy_all_day_on_tuesday
+    support: 29
+    probability: 0.8667
+    source: compiled
+    evidence:
+      - star-335#4
+  - rule: IF customer what_will_the_weather_be_like_tomorrow_3, after it_will_be_partly_cloudy_all_day_6 THEN say it_will_be_snowing_all_day_on_sunday
+    support: 24
+    probability: 0.7033
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2392
+    source: compiled
+    evidence:
+      - star-497#2
+  - rule: IF customer what_will_the_weather_be_like_tomorrow_3, after it_will_be_cloudy_all_day_on_friday THEN say it_will_be_raining_all_day_on_wednesday
     support: 25
-    probability: 0.6713
+    probability: 0.7468
     alternatives:
-      for_what_day_would_you_like_the_weather: 0.2036
+      is_there_anything_else_that_i_can: 0.1627
     source: compiled
     evidence:
-      - star-3333#1
-  - rule: IF customer what_will_the_weather_be_like_tomorrow_3 THEN say it_will_be_cloudy_all_day_on_saturday_2
-    support: 8
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-52#1
-      - star-1103#3
-      - star-1761#3
-  - rule: IF customer what_will_the_weather_be_like_tomorrow_3, after hello_how_can_i_help THEN say it_will_be_sunny_all_day_on_sunday_4
-    support: 36
-    probability: 0.5044
+      - star-615#1
+  - rule: IF customer what_will_the_weather_be_like_tomorrow_3, after it_will_be_snowing_all_day_on_sunday_2 THEN say it_will_be_partly_cloudy_all_day_4
+    support: 25
+    probability: 0.8079
     alternatives:
-      for_what_day_would_you_like_the_weather: 0.201
-      it_will_be_partly_cloudy_all_day_7: 0.1085
+      is_there_anything_else_that_i_can: 0.1293
     source: compiled
     evidence:
-      - star-52#1
-  - rule: IF customer what_will_the_weather_be_like_tomorrow_3, after it_will_be_sunny_all_day_on_sunday_6 THEN say it_will_be_sunny_all_day_on_wednesday
-    support: 9
-    probability: 0.591
+      - star-644#3
+  - rule: IF customer what_will_the_weather_be_like_tomorrow_3, after it_will_be_cloudy_all_day_on_thursday THEN say it_will_be_sunny_all_day_on_tuesday
+    support: 26
+    probability: 0.7843
     alternatives:
-      for_what_day_would_you_like_the_weather: 0.1678
+      is_there_anything_else_that_i_can: 0.1443
     source: compiled
     evidence:
-      - star-2968#4
+      - star-753#3
+  - rule: IF customer what_will_the_weather_be_like_tomorrow_3, after is_there_anything_else_that_i_can THEN say it_will_be_raining_all_day_on_wednesday
+    support: 70
+    probability: 0.9005
+    source: compiled
+    evidence:
+      - star-3607#3
+      - star-4839#3
+  - rule: IF customer what_will_the_weather_be_like_tomorrow_3, after it_will_be_partly_cloudy_all_day_2 THEN say it_will_be_raining_all_day_on_monday
+    support: 26
+    probability: 0.7563
+    alternatives:
+      it_will_be_partly_cloudy_all_day: 0.1284
+    source: compiled
+    evidence:
+      - star-4746#1
   - rule: IF customer ok_thank THEN say is_there_anything_else_that_i_can
     support: 6
     probability: 0.5455
@@ -3109,37 +3189,58 @@ rules:
     evidence:
       - star-3805#8
   - rule: IF customer great_thank THEN say is_there_anything_else_that_i_can
-    support: 8
-    probability: 0.6667
+    support: 9
+    probability: 0.5625
     alternatives:
-      thank_you_and_goodbye: 0.3333
+      thank_you_and_goodbye: 0.4375
     source: compiled
     evidence:
+      - star-25#2
       - star-283#5
       - star-309#4
-      - star-323#4
   - rule: IF customer great_thank, after it_will_be_cloudy_all_day_on_friday_2 THEN say thank_you_and_goodbye
-    support: 6
-    probability: 0.4925
+    support: 9
+    probability: 0.5853
     alternatives:
-      is_there_anything_else_that_i_can: 0.3665
-      it_will_be_sunny_all_day_on_sunday: 0.1048
+      is_there_anything_else_that_i_can: 0.3083
     source: compiled
     evidence:
       - star-283#5
+  - rule: IF customer great_thank, after it_will_be_sunny_all_day_on_tuesday THEN say thank_you_and_goodbye
+    support: 9
+    probability: 0.4812
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3898
+    source: compiled
+    evidence:
+      - star-753#4
+  - rule: IF customer great_thank, after it_will_be_cloudy_all_day_on_friday THEN say thank_you_and_goodbye
+    support: 10
+    probability: 0.506
+    alternatives:
+      is_there_anything_else_that_i_can: 0.4501
+    source: compiled
+    evidence:
+      - star-1812#2
+  - rule: IF customer great_thank, after it_will_be_cloudy_all_day_on_tuesday THEN say thank_you_and_goodbye
+    support: 9
+    probability: 0.5018
+    alternatives:
+      is_there_anything_else_that_i_can: 0.4104
+    source: compiled
+    evidence:
+      - star-2540#4
   - rule: IF customer please_find_the_weather_for_saturday THEN say it_will_be_cloudy_all_day_on_monday
     support: 10
     probability: 1.0
     source: compiled
     evidence:
-      - star-753#0
+      - star-1868#0
       - star-1889#1
       - star-1909#0
   - rule: IF customer please_find_the_weather_for_saturday, after hello_how_can_i_help THEN say it_will_be_cloudy_all_day_on_saturday_2
     support: 36
-    probability: 0.8188
-    alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.1109
+    probability: 0.8966
     source: compiled
     evidence:
       - star-1889#1
@@ -3147,108 +3248,96 @@ rules:
       - star-4297#1
   - rule: IF customer please_find_the_weather_for_saturday, after it_will_be_sunny_all_day_on_friday_2 THEN say it_will_be_snowing_all_day_on_sunday
     support: 13
-    probability: 0.6872
+    probability: 0.7543
     alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.1121
+      thank_you_and_goodbye: 0.1112
     source: compiled
     evidence:
       - star-1999#2
-  - rule: IF customer can_you_compare_tomorrows_weather_in_la THEN say it_will_be_cloudy_all_day_on_sunday
-    support: 8
-    probability: 0.8
-    alternatives:
-      unfortunately_there_are_no_forecasts_that_match: 0.2
-    source: compiled
-    evidence:
-      - star-325#5
-      - star-329#4
-      - star-823#3
-  - rule: IF customer can_you_compare_tomorrows_weather_in_la, after yes_that_will_be_a_great_idea THEN say unfortunately_there_are_no_forecasts_that_match
-    support: 2
-    probability: 0.4913
-    alternatives:
-      it_will_be_raining_all_day_on_monday_2: 0.2847
-      it_will_be_sunny_all_day_on_sunday: 0.1695
-    source: compiled
-    evidence:
-      - star-325#5
-  - rule: IF customer can_you_compare_tomorrows_weather_in_la, after is_there_anything_else_that_i_can THEN say it_will_be_raining_all_day_on_sunday_2
-    support: 53
-    probability: 0.5532
-    alternatives:
-      it_will_be_raining_all_day_on_monday_2: 0.1856
-      unfortunately_there_are_no_forecasts_that_match: 0.1153
-    source: compiled
-    evidence:
-      - star-329#4
-      - star-823#3
-      - star-3766#3
-  - rule: IF customer can_you_compare_tomorrows_weather_in_la, after it_will_be_sunny_all_day_on_friday THEN say it_will_be_sunny_all_day_on_sunday
-    support: 15
-    probability: 0.8154
-    source: compiled
-    evidence:
-      - star-3333#4
-  - rule: IF customer can_you_compare_tomorrows_weather_in_la, after thank_you_and_goodbye THEN say it_will_be_cloudy_all_day_on_tuesday
+  - rule: IF customer can_you_compare_tomorrows_weather_in_la THEN say it_will_be_sunny_all_day_on_monday_2
     support: 11
-    probability: 0.8423
+    probability: 0.7333
+    alternatives:
+      it_will_be_raining_all_day_on_monday_2: 0.1333
+      unfortunately_there_are_no_forecasts_that_match: 0.1333
+    source: compiled
+    evidence:
+      - star-325#5
+      - star-332#3
+      - star-501#4
+  - rule: IF customer can_you_compare_tomorrows_weather_in_la, after yes_that_will_be_a_great_idea THEN say it_will_be_raining_all_day_on_monday_2
+    support: 2
+    probability: 0.4584
+    alternatives:
+      unfortunately_there_are_no_forecasts_that_match: 0.3512
+      it_will_be_sunny_all_day_on_sunday: 0.1467
+    source: compiled
+    evidence:
+      - star-325#5
+      - star-3906#3
+  - rule: IF customer can_you_compare_tomorrows_weather_in_la, after is_there_anything_else_that_i_can THEN say it_will_be_sunny_all_day_on_thursday
+    support: 55
+    probability: 0.5291
+    alternatives:
+      it_will_be_raining_all_day_on_monday_2: 0.2109
+    source: compiled
+    evidence:
+      - star-332#3
+      - star-682#3
+      - star-823#3
+  - rule: IF customer can_you_compare_tomorrows_weather_in_la, after thank_you_and_goodbye THEN say it_will_be_cloudy_all_day_on_tuesday
+    support: 14
+    probability: 0.8345
     source: compiled
     evidence:
       - star-3867#3
   - rule: IF customer good_idea THEN say is_there_anything_else_that_i_can
-    support: 5
-    probability: 0.5
+    support: 4
+    probability: 0.6667
     alternatives:
-      thank_you_and_goodbye: 0.3
-      it_will_be_sunny_all_day_on_monday_4: 0.2
+      thank_you_and_goodbye: 0.3333
+    source: compiled
+    evidence:
+      - star-298#4
+      - star-305#0
+      - star-329#3
+  - rule: IF customer good_idea, after it_will_be_sunny_all_day_on_sunday_7 THEN say thank_you_and_goodbye
+    support: 3
+    probability: 0.2581
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2574
+      is_there_anything_else_that_i_can: 0.2024
+      it_will_be_sunny_all_day_on_sunday: 0.1309
+    source: compiled
+    evidence:
+      - star-1976#2
+      - star-2358#6
+  - rule: IF customer okay_thank THEN say thank_you_and_goodbye
+    support: 7
+    probability: 0.6364
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3636
     source: compiled
     evidence:
       - star-250#1
-      - star-298#4
-      - star-305#0
-  - rule: IF customer good_idea, after it_will_be_sunny_all_day_on_sunday_7 THEN say thank_you_and_goodbye
-    support: 4
-    probability: 0.359
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2764
-      it_will_be_sunny_all_day_on_sunday: 0.193
-      it_will_be_cloudy_all_day_on_wednesday: 0.1253
-    source: compiled
-    evidence:
-      - star-2358#6
-  - rule: IF customer okay_thank THEN say thank_you_and_goodbye
-    support: 6
-    probability: 0.6
-    alternatives:
-      is_there_anything_else_that_i_can: 0.4
-    source: compiled
-    evidence:
       - star-580#4
       - star-1462#5
-      - star-2194#5
   - rule: IF customer okay_thank, after it_will_be_cloudy_all_day_on_saturday THEN say is_there_anything_else_that_i_can
     support: 7
-    probability: 0.4959
+    probability: 0.4592
     alternatives:
-      thank_you_and_goodbye: 0.3954
+      thank_you_and_goodbye: 0.4098
+      it_will_be_sunny_all_day_on_sunday: 0.1033
     source: compiled
     evidence:
       - star-2194#5
       - star-2677#3
-  - rule: IF customer okay_thank, after it_will_be_sunny_all_day_on_sunday_4 THEN say is_there_anything_else_that_i_can
-    support: 6
-    probability: 0.5521
-    alternatives:
-      thank_you_and_goodbye: 0.2824
-      it_will_be_sunny_all_day_on_sunday: 0.147
-    source: compiled
-    evidence:
-      - star-2794#2
   - rule: IF customer okay_thank, after it_will_be_cloudy_all_day_on_thursday THEN say is_there_anything_else_that_i_can
     support: 5
-    probability: 0.5377
+    probability: 0.5003
     alternatives:
-      thank_you_and_goodbye: 0.3573
+      thank_you_and_goodbye: 0.3689
+      it_will_be_sunny_all_day_on_sunday: 0.1167
     source: compiled
     evidence:
       - star-4639#4
@@ -3265,57 +3354,52 @@ rules:
       - star-2794#3
   - rule: IF customer show_me_tomorrows_weather_for_detroit, after is_there_anything_else_that_i_can THEN say it_will_be_snowing_all_day_on_sunday
     support: 51
-    probability: 0.7747
+    probability: 0.8138
     source: compiled
     evidence:
       - star-2756#3
       - star-2794#3
       - star-3651#3
-  - rule: IF customer what_about_friday THEN say it_will_be_snowing_all_day_on_sunday_3
-    support: 7
-    probability: 0.7778
-    alternatives:
-      it_will_be_partly_cloudy_all_day_8: 0.2222
+  - rule: IF customer what_about_friday THEN say it_will_be_sunny_all_day_on_friday_3
+    support: 6
+    probability: 1.0
     source: compiled
     evidence:
-      - star-30#2
-      - star-55#3
       - star-258#2
-  - rule: IF customer what_about_friday, after it_will_be_sunny_all_day_on_saturday THEN say it_will_be_snowing_all_day_on_tuesday_2
-    support: 13
-    probability: 0.7989
-    source: compiled
-    evidence:
-      - star-55#3
+      - star-307#5
+      - star-627#3
   - rule: IF customer what_about_friday, after it_will_be_cloudy_all_day_on_thursday_2 THEN say it_will_be_partly_cloudy_all_day_3
-    support: 9
-    probability: 0.556
+    support: 8
+    probability: 0.6254
     alternatives:
-      it_will_be_partly_cloudy_all_day: 0.2926
+      it_will_be_partly_cloudy_all_day: 0.2051
+      is_there_anything_else_that_i_can: 0.1012
     source: compiled
     evidence:
       - star-258#2
   - rule: IF customer what_about_friday, after it_will_be_raining_all_day_on_sunday THEN say it_will_be_raining_all_day_on_sunday_2
-    support: 12
-    probability: 0.4553
+    support: 11
+    probability: 0.6373
     alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.2981
-      it_will_be_partly_cloudy_all_day: 0.1456
+      it_will_be_partly_cloudy_all_day: 0.1331
     source: compiled
     evidence:
       - star-307#5
-  - rule: IF customer what_about_friday, after it_will_be_cloudy_all_day_on_wednesday THEN say it_will_be_cloudy_all_day_on_thursday
-    support: 10
-    probability: 0.6922
-    source: compiled
-    evidence:
-      - star-753#2
   - rule: IF customer what_about_friday, after it_will_be_cloudy_all_day_on_monday THEN say it_will_be_sunny_all_day_on_monday_3
-    support: 11
-    probability: 0.7427
+    support: 10
+    probability: 0.7541
     source: compiled
     evidence:
       - star-4744#2
+  - rule: IF customer what_about_friday, topic opening_2 THEN say it_will_be_sunny_all_day_on_sunday_3
+    support: 2
+    probability: 0.3315
+    alternatives:
+      it_will_be_partly_cloudy_all_day: 0.2064
+      it_will_be_partly_cloudy_all_day_2: 0.1746
+    source: compiled
+    evidence:
+      - star-1103#2
   - rule: IF customer what_about_tuesday THEN say it_will_be_cloudy_all_day_on_tuesday
     support: 5
     probability: 1.0
@@ -3326,70 +3410,98 @@ rules:
       - star-621#3
   - rule: IF customer what_about_tuesday, after it_will_be_raining_all_day_on_wednesday THEN say it_will_be_sunny_all_day_on_thursday
     support: 11
-    probability: 0.6196
+    probability: 0.5855
     alternatives:
-      is_there_anything_else_that_i_can: 0.1619
-      it_will_be_cloudy_all_day_on_wednesday: 0.1135
+      i_am_sorry_i_don_t_quite_understand: 0.1659
+      it_will_be_cloudy_all_day_on_wednesday: 0.1062
     source: compiled
     evidence:
       - star-615#2
   - rule: IF customer what_about_tuesday, after for_what_day_would_you_like_the_weather THEN say it_will_be_sunny_all_day_on_friday_3
     support: 23
-    probability: 0.7115
+    probability: 0.6504
     alternatives:
-      it_will_be_snowing_all_day_on_tuesday: 0.1892
+      it_will_be_snowing_all_day_on_tuesday: 0.1789
+      it_will_be_partly_cloudy_all_day: 0.112
     source: compiled
     evidence:
       - star-621#3
       - star-2430#1
   - rule: IF customer what_about_tuesday, after it_will_be_raining_all_day_on_tuesday THEN say it_will_be_snowing_all_day_on_wednesday
     support: 10
-    probability: 0.6547
+    probability: 0.6117
     alternatives:
-      is_there_anything_else_that_i_can: 0.1937
+      i_am_sorry_i_don_t_quite_understand: 0.196
     source: compiled
     evidence:
       - star-1242#2
   - rule: IF customer what_about_tuesday, after it_will_be_sunny_all_day_on_saturday THEN say it_will_be_sunny_all_day_on_sunday_2
     support: 11
-    probability: 0.4941
+    probability: 0.5112
     alternatives:
-      it_will_be_raining_all_day_on_tuesday_2: 0.3474
+      it_will_be_raining_all_day_on_tuesday_2: 0.3622
     source: compiled
     evidence:
       - star-3333#2
   - rule: IF customer i_need_to_know_the_weather_tomorrow THEN say for_what_location_would_you_like_the_weather
-    support: 4
-    probability: 0.5
+    support: 3
+    probability: 0.375
     alternatives:
+      it_will_be_partly_cloudy_all_day_4: 0.375
       is_there_anything_else_that_i_can: 0.25
-      it_will_be_raining_all_day_on_tuesday: 0.25
     source: compiled
     evidence:
+      - star-254#2
       - star-283#0
+      - star-305#6
+  - rule: IF customer i_need_to_know_the_weather_tomorrow, after it_will_be_cloudy_all_day_on_saturday_2 THEN say it_will_be_partly_cloudy_all_day_4
+    support: 8
+    probability: 0.5173
+    alternatives:
+      thank_you_and_goodbye: 0.1933
+      is_there_anything_else_that_i_can: 0.1473
+    source: compiled
+    evidence:
+      - star-254#2
+  - rule: IF customer i_need_to_know_the_weather_tomorrow, after hello_how_can_i_help THEN say for_what_day_would_you_like_the_weather
+    support: 14
+    probability: 0.7207
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.2219
+    source: compiled
+    evidence:
       - star-309#1
       - star-327#1
   - rule: IF customer i_need_to_know_the_weather_tomorrow, after it_will_be_raining_all_day_on_sunday THEN say i_am_sorry_i_don_t_quite_understand
     support: 3
-    probability: 0.4043
+    probability: 0.3783
     alternatives:
-      it_will_be_sunny_all_day_on_wednesday_3: 0.2629
-      is_there_anything_else_that_i_can: 0.2152
+      it_will_be_sunny_all_day_on_wednesday_3: 0.2875
+      is_there_anything_else_that_i_can: 0.1978
     source: compiled
     evidence:
       - star-520#4
       - star-4451#2
+  - rule: IF customer i_need_to_know_the_weather_tomorrow, after it_will_be_sunny_all_day_on_tuesday_5 THEN say is_there_anything_else_that_i_can
+    support: 3
+    probability: 0.3559
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2493
+      it_will_be_sunny_all_day_on_sunday: 0.2458
+    source: compiled
+    evidence:
+      - star-1462#2
   - rule: IF customer i_need_to_know_the_weather_tomorrow, after it_will_be_sunny_all_day_on_sunday THEN say yes_that_will_be_a_great_idea
     support: 2
-    probability: 0.5553
+    probability: 0.5317
     alternatives:
-      it_will_be_sunny_all_day_on_sunday: 0.1594
-      is_there_anything_else_that_i_can: 0.1537
+      it_will_be_sunny_all_day_on_sunday: 0.1872
+      is_there_anything_else_that_i_can: 0.1459
     source: compiled
     evidence:
       - star-2934#4
   - rule: IF customer when_will_the_weather_be_bad THEN say it_will_be_cloudy_all_day_on_sunday
-    support: 7
+    support: 6
     probability: 1.0
     source: compiled
     evidence:
@@ -3397,283 +3509,381 @@ rules:
       - star-250#2
       - star-278#1
   - rule: IF customer when_will_the_weather_be_bad, after it_will_be_sunny_all_day_on_sunday_4 THEN say it_will_be_snowing_all_day_on_friday
-    support: 12
-    probability: 0.795
+    support: 11
+    probability: 0.7762
     source: compiled
     evidence:
       - star-28#2
   - rule: IF customer when_will_the_weather_be_bad, after it_will_be_sunny_all_day_on_monday_4 THEN say it_will_be_sunny_all_day_on_sunday_2
-    support: 9
-    probability: 0.7352
+    support: 8
+    probability: 0.7131
     source: compiled
     evidence:
       - star-250#2
-  - rule: IF customer when_will_the_weather_be_bad, after it_will_be_cloudy_all_day_on_tuesday THEN say it_will_be_partly_cloudy_all_day_6
-    support: 11
-    probability: 0.7562
-    source: compiled
-    evidence:
-      - star-497#1
   - rule: IF customer when_will_the_weather_be_bad, after it_will_be_sunny_all_day_on_thursday_3 THEN say it_will_be_raining_all_day_on_sunday
-    support: 7
-    probability: 0.504
+    support: 6
+    probability: 0.4801
     alternatives:
-      it_will_be_sunny_all_day_on_tuesday_3: 0.2859
+      it_will_be_sunny_all_day_on_tuesday_3: 0.2977
     source: compiled
     evidence:
       - star-823#1
       - star-4548#1
   - rule: IF customer when_will_the_weather_be_bad, after it_will_be_cloudy_all_day_on_thursday_2 THEN say it_will_be_raining_all_day_on_tuesday
-    support: 9
-    probability: 0.6489
+    support: 8
+    probability: 0.6239
     alternatives:
-      for_what_day_would_you_like_the_weather: 0.1677
+      for_what_day_would_you_like_the_weather: 0.1797
+      is_there_anything_else_that_i_can: 0.1009
     source: compiled
     evidence:
       - star-2918#1
-  - rule: IF customer when_will_the_weather_be_bad, after it_will_be_sunny_all_day_on_tuesday_2 THEN say it_will_be_sunny_all_day_on_sunday
-    support: 9
-    probability: 0.6777
-    alternatives:
-      is_there_anything_else_that_i_can: 0.1802
+  - rule: IF customer when_will_the_weather_be_bad, after it_will_be_partly_cloudy_all_day THEN say it_will_be_snowing_all_day_on_sunday_3
+    support: 10
+    probability: 0.7142
     source: compiled
     evidence:
-      - star-4792#1
+      - star-4645#1
   - rule: IF customer can_you_compare_tomorrows_weather_in_san THEN say it_will_be_cloudy_all_day_on_friday
-    support: 7
+    support: 10
     probability: 1.0
     source: compiled
     evidence:
+      - star-329#4
       - star-1459#3
       - star-1966#3
-      - star-1999#3
   - rule: IF customer can_you_compare_tomorrows_weather_in_san, after is_there_anything_else_that_i_can THEN say it_will_be_cloudy_all_day_on_thursday
     support: 54
-    probability: 0.7168
-    alternatives:
-      thank_you_and_goodbye: 0.1026
+    probability: 0.8135
     source: compiled
     evidence:
+      - star-329#4
       - star-1459#3
-      - star-2918#3
+      - star-2835#3
   - rule: IF customer can_you_compare_tomorrows_weather_in_san, after it_will_be_sunny_all_day_on_tuesday_4 THEN say it_will_be_raining_all_day_on_tuesday
-    support: 9
-    probability: 0.81
+    support: 12
+    probability: 0.8489
     source: compiled
     evidence:
       - star-1966#3
   - rule: IF customer can_you_compare_tomorrows_weather_in_san, after it_will_be_snowing_all_day_on_sunday THEN say it_will_be_partly_cloudy_all_day_5
-    support: 10
-    probability: 0.6457
+    support: 13
+    probability: 0.7044
     alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.2499
+      it_will_be_cloudy_all_day_on_wednesday: 0.2085
     source: compiled
     evidence:
       - star-1999#3
   - rule: IF customer tomorrow_please THEN say it_will_be_cloudy_all_day_on_friday_2
-    support: 4
+    support: 6
     probability: 1.0
     source: compiled
     evidence:
+      - star-51#1
       - star-298#6
       - star-327#3
-      - star-945#0
-  - rule: IF customer tomorrow_please, after for_what_day_would_you_like_the_weather THEN say it_will_be_cloudy_all_day_on_saturday
-    support: 20
-    probability: 0.6137
+  - rule: IF customer tomorrow_please, after for_what_location_would_you_like_the_weather THEN say it_will_be_sunny_all_day_on_sunday
+    support: 18
+    probability: 0.6566
     alternatives:
-      for_what_day_would_you_like_the_weather: 0.1862
+      for_what_day_would_you_like_the_weather: 0.1714
+      i_am_sorry_i_don_t_quite_understand: 0.1009
+    source: compiled
+    evidence:
+      - star-51#1
+  - rule: IF customer tomorrow_please, after for_what_day_would_you_like_the_weather THEN say it_will_be_cloudy_all_day_on_saturday
+    support: 21
+    probability: 0.7674
+    alternatives:
+      for_what_day_would_you_like_the_weather: 0.1755
     source: compiled
     evidence:
       - star-298#6
       - star-327#3
       - star-1493#1
   - rule: IF customer can_you_compare_the_weather_tomorrow_in_detroit THEN say it_will_be_cloudy_all_day_on_saturday
-    support: 8
+    support: 5
     probability: 1.0
     source: compiled
     evidence:
+      - star-30#3
       - star-278#3
-      - star-332#3
       - star-1137#3
   - rule: IF customer can_you_compare_the_weather_tomorrow_in_detroit, after is_there_anything_else_that_i_can THEN say it_will_be_snowing_all_day_on_friday
-    support: 54
-    probability: 0.8436
+    support: 53
+    probability: 0.5093
     alternatives:
-      thank_you_and_goodbye: 0.1031
+      unfortunately_there_are_no_forecasts_that_match: 0.196
+      it_will_be_cloudy_all_day_on_thursday_2: 0.1611
+      thank_you_and_goodbye: 0.103
     source: compiled
     evidence:
       - star-278#3
-      - star-332#3
-      - star-3677#3
-  - rule: IF customer can_you_compare_the_weather_tomorrow_in_detroit, after you_re_welcome_have_a_good_day_goodbye THEN say it_will_be_partly_cloudy_all_day_6
-    support: 9
-    probability: 0.8484
+      - star-4735#3
+      - star-4753#3
+  - rule: IF customer can_you_compare_the_weather_tomorrow_in_detroit, after it_will_be_sunny_all_day_on_friday THEN say it_will_be_sunny_all_day_on_sunday
+    support: 12
+    probability: 0.6647
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.2008
     source: compiled
     evidence:
-      - star-4664#3
+      - star-3333#4
   - rule: IF customer ok_thanks_and_goodbye THEN say thank_you_and_goodbye
-    support: 6
+    support: 4
     probability: 1.0
     source: compiled
     evidence:
       - star-34#4
-      - star-501#6
+      - star-507#5
       - star-1479#4
   - rule: IF customer perfect_thanks_and_bye THEN say thank_you_and_goodbye
-    support: 8
-    probability: 1.0
+    support: 11
+    probability: 0.7857
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2143
     source: compiled
     evidence:
       - star-274#4
+      - star-530#4
       - star-723#4
-      - star-1173#5
-  - rule: IF customer what_about_wednesday THEN say it_will_be_cloudy_all_day_on_tuesday
+  - rule: IF customer perfect_thanks_and_bye, after it_will_be_partly_cloudy_all_day_6 THEN say is_there_anything_else_that_i_can
     support: 6
-    probability: 1.0
+    probability: 0.6386
+    alternatives:
+      thank_you_and_goodbye: 0.2496
+    source: compiled
+    evidence:
+      - star-530#4
+  - rule: IF customer perfect_thanks_and_bye, after it_will_be_sunny_all_day_on_sunday THEN say is_there_anything_else_that_i_can
+    support: 6
+    probability: 0.4426
+    alternatives:
+      thank_you_and_goodbye: 0.3749
+      it_will_be_sunny_all_day_on_sunday: 0.1393
+    source: compiled
+    evidence:
+      - star-4823#2
+  - rule: IF customer what_about_wednesday THEN say it_will_be_snowing_all_day_on_sunday_3
+    support: 10
+    probability: 0.7692
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.2308
+    source: compiled
+    evidence:
+      - star-30#2
+      - star-307#8
+      - star-507#1
+  - rule: IF customer what_about_wednesday, after it_will_be_cloudy_all_day_on_tuesday THEN say it_will_be_cloudy_all_day_on_tuesday
+    support: 14
+    probability: 0.7775
     source: compiled
     evidence:
       - star-307#8
-      - star-507#1
-      - star-615#3
   - rule: IF customer what_about_wednesday, after it_will_be_partly_cloudy_all_day_5 THEN say it_will_be_sunny_all_day_on_friday
-    support: 7
-    probability: 0.6848
+    support: 11
+    probability: 0.702
     alternatives:
-      thank_you_and_goodbye: 0.1803
+      thank_you_and_goodbye: 0.1248
     source: compiled
     evidence:
       - star-507#1
   - rule: IF customer what_about_wednesday, after it_will_be_sunny_all_day_on_thursday THEN say it_will_be_sunny_all_day_on_tuesday
-    support: 10
-    probability: 0.7379
+    support: 14
+    probability: 0.7649
     source: compiled
     evidence:
       - star-615#3
-  - rule: IF customer what_about_wednesday, after for_what_day_would_you_like_the_weather THEN say it_will_be_raining_all_day_on_wednesday
-    support: 24
-    probability: 0.7194
+  - rule: IF customer what_about_wednesday, after it_will_be_raining_all_day_on_wednesday THEN say it_will_be_sunny_all_day_on_tuesday
+    support: 16
+    probability: 0.6118
     alternatives:
-      for_what_location_would_you_like_the_weather: 0.2216
+      i_am_sorry_i_don_t_quite_understand: 0.2865
     source: compiled
     evidence:
-      - star-1105#2
-      - star-3657#1
+      - star-1105#3
   - rule: IF customer what_about_wednesday, after it_will_be_snowing_all_day_on_wednesday THEN say it_will_be_sunny_all_day_on_wednesday_3
-    support: 7
-    probability: 0.6623
+    support: 11
+    probability: 0.6858
     source: compiled
     evidence:
       - star-1242#3
-  - rule: IF customer what_about_wednesday, after it_will_be_sunny_all_day_on_friday_2 THEN say it_will_be_sunny_all_day_on_monday_3
-    support: 9
-    probability: 0.6564
+  - rule: IF customer what_about_wednesday, after it_will_be_sunny_all_day_on_wednesday THEN say i_am_sorry_i_don_t_quite_understand
+    support: 3
+    probability: 0.5492
     alternatives:
-      thank_you_and_goodbye: 0.141
-      is_there_anything_else_that_i_can: 0.1144
+      it_will_be_sunny_all_day_on_sunday: 0.2907
+    source: compiled
+    evidence:
+      - star-1286#2
+  - rule: IF customer what_about_wednesday, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_sunny_all_day_on_saturday
+    support: 27
+    probability: 0.5894
+    alternatives:
+      i_am_sorry_i_don_t_quite_understand: 0.347
+    source: compiled
+    evidence:
+      - star-1516#3
+  - rule: IF customer what_about_wednesday, after it_will_be_sunny_all_day_on_tuesday_5 THEN say i_am_sorry_i_don_t_quite_understand
+    support: 3
+    probability: 0.5436
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.3765
+    source: compiled
+    evidence:
+      - star-2131#4
+  - rule: IF customer what_about_wednesday, after it_will_be_sunny_all_day_on_friday_2 THEN say it_will_be_sunny_all_day_on_monday_3
+    support: 13
+    probability: 0.6981
+    alternatives:
+      thank_you_and_goodbye: 0.1018
     source: compiled
     evidence:
       - star-2524#6
-  - rule: IF customer hey_can_you_get_me_the_weather_forecast THEN say it_will_be_cloudy_all_day_on_friday
-    support: 4
-    probability: 0.6667
+  - rule: IF customer what_about_wednesday, after unfortunately_there_are_no_forecasts_that_match THEN say i_am_sorry_i_don_t_quite_understand
+    support: 3
+    probability: 0.5302
     alternatives:
-      hello_how_can_i_help: 0.3333
+      it_will_be_sunny_all_day_on_sunday: 0.2787
+    source: compiled
+    evidence:
+      - star-3805#5
+  - rule: IF customer what_about_wednesday, after it_will_be_snowing_all_day_on_sunday_2 THEN say it_will_be_partly_cloudy_all_day_4
+    support: 12
+    probability: 0.7688
+    source: compiled
+    evidence:
+      - star-3847#3
+  - rule: IF customer hey_can_you_get_me_the_weather_forecast THEN say hello_how_can_i_help
+    support: 3
+    probability: 1.0
     source: compiled
     evidence:
       - star-55#0
-      - star-1357#0
-      - star-1386#0
-  - rule: IF customer hey_can_you_get_me_the_weather_forecast, after it_will_be_snowing_all_day_on_tuesday THEN say it_will_be_sunny_all_day_on_monday_4
-    support: 6
-    probability: 0.507
+      - star-2495#0
+      - star-3744#2
+  - rule: IF customer hey_can_you_get_me_the_weather_forecast, after it_will_be_sunny_all_day_on_tuesday THEN say i_am_sorry_i_don_t_quite_understand
+    support: 2
+    probability: 0.4887
     alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.1832
-      is_there_anything_else_that_i_can: 0.1326
+      it_will_be_sunny_all_day_on_sunday: 0.1888
     source: compiled
     evidence:
-      - star-2910#3
+      - star-3774#2
   - rule: IF customer i_want_tomorrows_weather_in_san_fran THEN say it_will_be_partly_cloudy_all_day_3
-    support: 6
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
-      - star-303#1
-      - star-303#2
-      - star-1462#4
-  - rule: IF customer i_want_tomorrows_weather_in_san_fran, after it_will_be_sunny_all_day_on_wednesday THEN say it_will_be_sunny_all_day_on_sunday_4
-    support: 6
-    probability: 0.562
-    alternatives:
-      thank_you_and_goodbye: 0.1085
-      is_there_anything_else_that_i_can: 0.1052
-    source: compiled
-    evidence:
-      - star-303#1
-  - rule: IF customer i_want_tomorrows_weather_in_san_fran, after it_will_be_sunny_all_day_on_sunday_4 THEN say it_will_be_sunny_all_day_on_sunday
-    support: 11
-    probability: 0.7942
-    source: compiled
-    evidence:
-      - star-303#2
-  - rule: IF customer i_want_tomorrows_weather_in_san_fran, after it_will_be_cloudy_all_day_on_sunday THEN say it_will_be_partly_cloudy_all_day_5
-    support: 8
-    probability: 0.6188
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2092
-    source: compiled
-    evidence:
-      - star-1462#4
-  - rule: IF customer i_want_tomorrows_weather_in_san_fran, after is_there_anything_else_that_i_can THEN say it_will_be_sunny_all_day_on_monday_3
-    support: 54
-    probability: 0.6485
-    alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.1799
-      thank_you_and_goodbye: 0.1183
-    source: compiled
-    evidence:
-      - star-2061#3
-      - star-2835#3
+      - star-2623#0
+      - star-3333#0
+      - star-3766#0
   - rule: IF customer alright_when_will_it_rain THEN say it_will_be_partly_cloudy_all_day_5
-    support: 5
-    probability: 1.0
+    support: 8
+    probability: 0.6667
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1667
+      it_will_be_raining_all_day_on_tuesday_2: 0.1667
     source: compiled
     evidence:
       - star-252#3
       - star-507#0
       - star-534#3
   - rule: IF customer alright_when_will_it_rain, after it_will_be_cloudy_all_day_on_monday THEN say it_will_be_cloudy_all_day_on_monday
-    support: 9
-    probability: 0.6089
+    support: 12
+    probability: 0.6289
     alternatives:
-      is_there_anything_else_that_i_can: 0.2026
-      thank_you_and_goodbye: 0.1416
+      is_there_anything_else_that_i_can: 0.238
     source: compiled
     evidence:
       - star-252#3
   - rule: IF customer alright_when_will_it_rain, after it_will_be_sunny_all_day_on_sunday THEN say it_will_be_cloudy_all_day_on_thursday
-    support: 11
-    probability: 0.6872
+    support: 14
+    probability: 0.6398
     alternatives:
-      is_there_anything_else_that_i_can: 0.1831
+      is_there_anything_else_that_i_can: 0.1882
+      i_am_sorry_i_don_t_quite_understand: 0.1011
     source: compiled
     evidence:
       - star-534#3
       - star-4735#1
-  - rule: IF customer hi_what_s_the_weather_like_tomorrow_sat THEN say it_will_be_cloudy_all_day_on_saturday
-    support: 5
-    probability: 1.0
+  - rule: IF customer alright_when_will_it_rain, after it_will_be_raining_all_day_on_tuesday_2 THEN say it_will_be_raining_all_day_on_tuesday_2
+    support: 2
+    probability: 0.5931
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.2383
+      is_there_anything_else_that_i_can: 0.106
     source: compiled
     evidence:
-      - star-501#4
+      - star-682#1
+  - rule: IF customer alright_when_will_it_rain, after it_will_be_sunny_all_day_on_saturday THEN say it_will_be_raining_all_day_on_tuesday_2
+    support: 2
+    probability: 0.4706
+    alternatives:
+      it_will_be_partly_cloudy_all_day_5: 0.408
+    source: compiled
+    evidence:
+      - star-2358#2
+      - star-2869#4
+  - rule: IF customer alright_when_will_it_rain, after it_will_be_cloudy_all_day_on_saturday THEN say it_will_be_raining_all_day_on_tuesday
+    support: 11
+    probability: 0.5178
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2792
+    source: compiled
+    evidence:
+      - star-2968#2
+  - rule: IF customer alright_when_will_it_rain, after it_will_be_sunny_all_day_on_sunday_6 THEN say it_will_be_sunny_all_day_on_wednesday
+    support: 9
+    probability: 0.4381
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1911
+      i_am_sorry_i_don_t_quite_understand: 0.1798
+      for_what_day_would_you_like_the_weather: 0.1165
+    source: compiled
+    evidence:
+      - star-2968#4
+  - rule: IF customer alright_when_will_it_rain, after it_will_be_sunny_all_day_on_friday_3 THEN say it_will_be_raining_all_day_on_sunday
+    support: 12
+    probability: 0.6473
+    alternatives:
+      is_there_anything_else_that_i_can: 0.179
+    source: compiled
+    evidence:
+      - star-4451#1
+  - rule: IF customer alright_when_will_it_rain, topic opening_3 THEN say it_will_be_raining_all_day_on_tuesday_2
+    support: 3
+    probability: 0.8063
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1073
+    source: compiled
+    evidence:
+      - star-682#1
+      - star-2869#4
+  - rule: IF customer hi_what_s_the_weather_like_tomorrow_sat THEN say it_will_be_partly_cloudy_all_day_3
+    support: 6
+    probability: 0.6667
+    alternatives:
+      it_will_be_snowing_all_day_on_tuesday: 0.3333
+    source: compiled
+    evidence:
+      - star-278#0
       - star-529#3
       - star-621#2
-  - rule: IF customer hi_what_s_the_weather_like_tomorrow_sat, after for_what_day_would_you_like_the_weather THEN say it_will_be_sunny_all_day_on_sunday_4
-    support: 23
-    probability: 0.6982
+  - rule: IF customer hi_what_s_the_weather_like_tomorrow_sat, after it_will_be_sunny_all_day_on_sunday_7 THEN say it_will_be_snowing_all_day_on_tuesday
+    support: 3
+    probability: 0.4278
     alternatives:
-      for_what_day_would_you_like_the_weather: 0.1503
-      it_will_be_cloudy_all_day_on_wednesday: 0.1024
+      it_will_be_sunny_all_day_on_sunday: 0.3867
+    source: compiled
+    evidence:
+      - star-529#3
+  - rule: IF customer hi_what_s_the_weather_like_tomorrow_sat, after for_what_day_would_you_like_the_weather THEN say it_will_be_sunny_all_day_on_sunday_4
+    support: 24
+    probability: 0.6334
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.2101
+      for_what_day_would_you_like_the_weather: 0.1179
     source: compiled
     evidence:
       - star-2940#1
@@ -3687,10 +3897,9 @@ rules:
       - star-1105#1
   - rule: IF customer detroit_please, after for_what_location_would_you_like_the_weather THEN say it_will_be_raining_all_day_on_wednesday
     support: 15
-    probability: 0.5962
+    probability: 0.6871
     alternatives:
-      for_what_day_would_you_like_the_weather: 0.2032
-      it_will_be_cloudy_all_day_on_wednesday: 0.17
+      for_what_day_would_you_like_the_weather: 0.2345
     source: compiled
     evidence:
       - star-305#2
@@ -3698,304 +3907,402 @@ rules:
       - star-3657#2
   - rule: IF customer detroit_please, after for_what_day_would_you_like_the_weather THEN say it_will_be_sunny_all_day_on_sunday_8
     support: 23
-    probability: 0.6982
+    probability: 0.7589
     alternatives:
-      for_what_day_would_you_like_the_weather: 0.1503
-      it_will_be_cloudy_all_day_on_wednesday: 0.1024
+      for_what_day_would_you_like_the_weather: 0.1653
     source: compiled
     evidence:
       - star-520#2
   - rule: IF customer i_need_the_weather_forecast_for_monday THEN say it_will_be_raining_all_day_on_tuesday
-    support: 4
-    probability: 0.6667
-    alternatives:
-      it_will_be_partly_cloudy_all_day: 0.3333
+    support: 3
+    probability: 1.0
     source: compiled
     evidence:
-      - star-55#1
       - star-1930#1
       - star-1930#4
+      - star-2464#0
   - rule: IF customer i_need_the_weather_forecast_for_monday, after hello_how_can_i_help THEN say it_will_be_sunny_all_day_on_tuesday
-    support: 32
-    probability: 0.3428
+    support: 31
+    probability: 0.4236
     alternatives:
-      it_will_be_partly_cloudy_all_day: 0.3272
-      it_will_be_partly_cloudy_all_day_7: 0.1884
-      it_will_be_cloudy_all_day_on_wednesday: 0.1006
+      it_will_be_partly_cloudy_all_day_7: 0.2551
+      it_will_be_sunny_all_day_on_sunday_3: 0.2295
     source: compiled
     evidence:
-      - star-55#1
       - star-1930#1
       - star-2839#1
+      - star-3013#1
   - rule: IF customer i_need_the_weather_forecast_for_monday, after is_there_anything_else_that_i_can THEN say it_will_be_sunny_all_day_on_friday_3
-    support: 52
-    probability: 0.6083
+    support: 51
+    probability: 0.6628
     alternatives:
-      thank_you_and_goodbye: 0.1431
-      it_will_be_cloudy_all_day_on_wednesday: 0.1169
+      thank_you_and_goodbye: 0.1885
     source: compiled
     evidence:
       - star-1930#4
-  - rule: IF customer i_need_the_weather_forecast_for_monday, after it_will_be_sunny_all_day_on_monday_2 THEN say it_will_be_snowing_all_day_on_sunday_2
-    support: 6
-    probability: 0.5918
-    alternatives:
-      thank_you_and_goodbye: 0.1282
-    source: compiled
-    evidence:
-      - star-3847#2
-  - rule: IF customer what_would_the_weather_be_like_in_los THEN say it_will_be_sunny_all_day_on_tuesday_2
-    support: 6
-    probability: 0.75
-    alternatives:
-      it_will_be_snowing_all_day_on_tuesday: 0.25
-    source: compiled
-    evidence:
-      - star-659#4
-      - star-1295#1
-      - star-1774#0
-  - rule: IF customer what_would_the_weather_be_like_in_los, after is_there_anything_else_that_i_can THEN say it_will_be_cloudy_all_day_on_thursday
-    support: 54
-    probability: 0.6646
-    alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.1773
-      thank_you_and_goodbye: 0.1201
-    source: compiled
-    evidence:
-      - star-659#4
-  - rule: IF customer what_would_the_weather_be_like_in_los, after it_will_be_sunny_all_day_on_sunday_8 THEN say it_will_be_snowing_all_day_on_tuesday
-    support: 2
-    probability: 0.4547
-    alternatives:
-      it_will_be_sunny_all_day_on_sunday: 0.3724
-    source: compiled
-    evidence:
-      - star-2975#1
-  - rule: IF customer what_would_the_weather_be_like_in_los, after it_will_be_sunny_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_sunday_6
+  - rule: IF customer what_would_the_weather_be_like_in_los THEN say it_will_be_cloudy_all_day_on_friday
     support: 13
-    probability: 0.7839
-    source: compiled
-    evidence:
-      - star-4829#1
-  - rule: IF customer thanks_have_a_great_day THEN say thank_you_and_goodbye
-    support: 4
-    probability: 0.5714
+    probability: 0.8125
     alternatives:
-      is_there_anything_else_that_i_can: 0.4286
-    source: compiled
-    evidence:
-      - star-888#4
-      - star-1399#2
-      - star-1761#4
-  - rule: IF customer oh_wow_what_about_in_chicago THEN say it_will_be_cloudy_all_day_on_saturday_2
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-307#2
-      - star-307#3
-      - star-309#3
-  - rule: IF customer oh_wow_what_about_in_chicago, after it_will_be_raining_all_day_on_sunday THEN say i_am_sorry_i_don_t_quite_understand
-    support: 3
-    probability: 0.4642
-    alternatives:
-      it_will_be_sunny_all_day_on_sunday: 0.2583
-    source: compiled
-    evidence:
-      - star-307#2
-  - rule: IF customer oh_wow_what_about_in_chicago, after it_will_be_sunny_all_day_on_sunday_5 THEN say it_will_be_sunny_all_day_on_sunday_2
-    support: 6
-    probability: 0.5401
-    alternatives:
-      thank_you_and_goodbye: 0.2691
-    source: compiled
-    evidence:
-      - star-309#3
-  - rule: IF customer oh_wow_what_about_in_chicago, after it_will_be_sunny_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_sunday
-    support: 10
-    probability: 0.5529
-    alternatives:
-      i_am_sorry_i_don_t_quite_understand: 0.1934
-    source: compiled
-    evidence:
-      - star-2934#3
-  - rule: IF customer i_want_to_know_the_weather_in_detroit THEN say for_what_location_would_you_like_the_weather
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-4#1
-      - star-25#0
-      - star-1165#2
-  - rule: IF customer could_you_compare_the_weather_in_chicago THEN say it_will_be_cloudy_all_day_on_friday
-    support: 6
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-819#4
-      - star-916#3
-      - star-1462#3
-  - rule: IF customer could_you_compare_the_weather_in_chicago, after is_there_anything_else_that_i_can THEN say it_will_be_cloudy_all_day_on_sunday
-    support: 52
-    probability: 0.8147
-    alternatives:
-      thank_you_and_goodbye: 0.1222
-    source: compiled
-    evidence:
-      - star-916#3
-      - star-1462#3
-      - star-4639#3
-  - rule: IF customer could_you_compare_the_weather_in_chicago, after thank_you_and_goodbye THEN say it_will_be_cloudy_all_day_on_tuesday
-    support: 9
-    probability: 0.8829
-    source: compiled
-    evidence:
-      - star-2540#3
-  - rule: IF customer could_you_compare_the_weather_in_chicago, after it_will_be_sunny_all_day_on_monday THEN say it_will_be_cloudy_all_day_on_saturday_2
-    support: 9
-    probability: 0.6166
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2669
-    source: compiled
-    evidence:
-      - star-2771#3
-  - rule: IF customer how_does_tomorrow_s_weather_compare_to_san THEN say it_will_be_sunny_all_day_on_sunday_7
-    support: 6
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-2358#5
-      - star-3288#3
-      - star-3592#3
-  - rule: IF customer how_does_tomorrow_s_weather_compare_to_san, after is_there_anything_else_that_i_can THEN say it_will_be_sunny_all_day_on_monday
-    support: 53
-    probability: 0.6883
-    alternatives:
-      it_will_be_sunny_all_day_on_tuesday_4: 0.1526
-      thank_you_and_goodbye: 0.1118
-    source: compiled
-    evidence:
-      - star-3592#3
-      - star-3668#3
-      - star-4539#3
-  - rule: IF customer what_will_the_weather_be_there_on_thursday THEN say it_will_be_cloudy_all_day_on_tuesday
-    support: 3
-    probability: 0.6
-    alternatives:
-      it_will_be_cloudy_all_day_on_thursday_2: 0.4
-    source: compiled
-    evidence:
-      - star-258#3
-      - star-329#0
-      - star-823#0
-  - rule: IF customer what_will_the_weather_be_there_on_thursday, after it_will_be_partly_cloudy_all_day_3 THEN say it_will_be_raining_all_day_on_sunday
-    support: 6
-    probability: 0.7231
-    source: compiled
-    evidence:
-      - star-258#3
-  - rule: IF customer what_will_the_weather_be_there_on_thursday, after it_will_be_sunny_all_day_on_friday_2 THEN say it_will_be_cloudy_all_day_on_thursday_2
-    support: 2
-    probability: 0.3616
-    alternatives:
-      it_will_be_sunny_all_day_on_sunday: 0.3401
-      thank_you_and_goodbye: 0.1336
-      is_there_anything_else_that_i_can: 0.1084
-    source: compiled
-    evidence:
-      - star-4864#2
-  - rule: IF customer hello_what_is_the_weather_going THEN say it_will_be_cloudy_all_day_on_monday
-    support: 4
-    probability: 0.6667
-    alternatives:
-      it_will_be_snowing_all_day_on_tuesday: 0.3333
+      it_will_be_sunny_all_day_on_wednesday_2: 0.1875
     source: compiled
     evidence:
       - star-323#3
-      - star-580#3
-      - star-1462#0
-  - rule: IF customer hello_what_is_the_weather_going, after is_there_anything_else_that_i_can THEN say it_will_be_snowing_all_day_on_tuesday_2
-    support: 52
-    probability: 0.4667
-    alternatives:
-      it_will_be_raining_all_day_on_monday_2: 0.2508
-      it_will_be_cloudy_all_day_on_wednesday: 0.1535
-      thank_you_and_goodbye: 0.1039
+      - star-644#2
+      - star-659#4
+  - rule: IF customer what_would_the_weather_be_like_in_los, after it_will_be_partly_cloudy_all_day THEN say it_will_be_snowing_all_day_on_sunday_2
+    support: 17
+    probability: 0.8228
     source: compiled
     evidence:
-      - star-580#3
-  - rule: IF customer hello_what_is_the_weather_going, after hello_how_can_i_help THEN say it_will_be_snowing_all_day_on_friday
-    support: 32
-    probability: 0.5684
+      - star-644#2
+  - rule: IF customer what_would_the_weather_be_like_in_los, after is_there_anything_else_that_i_can THEN say it_will_be_cloudy_all_day_on_thursday
+    support: 61
+    probability: 0.7448
     alternatives:
-      it_will_be_cloudy_all_day_on_wednesday: 0.32
+      it_will_be_cloudy_all_day_on_wednesday: 0.1578
     source: compiled
     evidence:
-      - star-4711#1
-  - rule: IF customer omg_pittsburgh_rules_ok_thats_it_for_now THEN say thank_you_and_goodbye
+      - star-659#4
+  - rule: IF customer what_would_the_weather_be_like_in_los, after it_will_be_cloudy_all_day_on_saturday THEN say it_will_be_cloudy_all_day_on_monday
+    support: 16
+    probability: 0.7869
+    source: compiled
+    evidence:
+      - star-2225#3
+  - rule: IF customer what_would_the_weather_be_like_in_los, after it_will_be_partly_cloudy_all_day_5 THEN say it_will_be_sunny_all_day_on_sunday_4
+    support: 14
+    probability: 0.7812
+    alternatives:
+      thank_you_and_goodbye: 0.1132
+    source: compiled
+    evidence:
+      - star-2358#3
+  - rule: IF customer what_would_the_weather_be_like_in_los, after it_will_be_sunny_all_day_on_wednesday_3 THEN say it_will_be_sunny_all_day_on_tuesday_2
+    support: 14
+    probability: 0.5938
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.2927
+    source: compiled
+    evidence:
+      - star-3657#3
+  - rule: IF customer what_would_the_weather_be_like_in_los, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_partly_cloudy_all_day_4
+    support: 30
+    probability: 0.9154
+    source: compiled
+    evidence:
+      - star-3832#3
+  - rule: IF customer what_would_the_weather_be_like_in_los, after it_will_be_sunny_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_sunday_6
+    support: 20
+    probability: 0.8596
+    source: compiled
+    evidence:
+      - star-4829#1
+  - rule: IF customer thanks_have_a_great_day THEN say is_there_anything_else_that_i_can
+    support: 11
+    probability: 0.5789
+    alternatives:
+      thank_you_and_goodbye: 0.2105
+      i_am_sorry_i_don_t_quite_understand: 0.1053
+      it_will_be_cloudy_all_day_on_saturday: 0.1053
+    source: compiled
+    evidence:
+      - star-723#2
+      - star-888#4
+      - star-1387#2
+  - rule: IF customer thanks_have_a_great_day, after it_will_be_cloudy_all_day_on_saturday_2 THEN say thank_you_and_goodbye
+    support: 6
+    probability: 0.2938
+    alternatives:
+      unfortunately_there_are_no_forecasts_that_match: 0.2908
+      is_there_anything_else_that_i_can: 0.2586
+      it_will_be_sunny_all_day_on_sunday: 0.1381
+    source: compiled
+    evidence:
+      - star-888#4
+      - star-4811#2
+  - rule: IF customer thanks_have_a_great_day, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
+    support: 4
+    probability: 0.3648
+    alternatives:
+      is_there_anything_else_that_i_can: 0.2433
+      it_will_be_sunny_all_day_on_sunday: 0.1997
+      unfortunately_there_are_no_forecasts_that_match: 0.1219
+    source: compiled
+    evidence:
+      - star-4688#3
+  - rule: IF customer oh_wow_what_about_in_chicago THEN say it_will_be_cloudy_all_day_on_saturday_2
     support: 3
     probability: 0.6
     alternatives:
       is_there_anything_else_that_i_can: 0.4
     source: compiled
     evidence:
-      - star-278#4
-      - star-303#4
-      - star-529#4
-  - rule: IF customer omg_pittsburgh_rules_ok_thats_it_for_now, after it_will_be_snowing_all_day_on_tuesday THEN say is_there_anything_else_that_i_can
+      - star-309#3
+      - star-888#3
+      - star-916#2
+  - rule: IF customer oh_wow_what_about_in_chicago, after it_will_be_sunny_all_day_on_sunday_5 THEN say it_will_be_sunny_all_day_on_sunday_2
+    support: 6
+    probability: 0.5303
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3214
+      thank_you_and_goodbye: 0.1125
+    source: compiled
+    evidence:
+      - star-309#3
+  - rule: IF customer oh_wow_what_about_in_chicago, after it_will_be_sunny_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_sunday
+    support: 10
+    probability: 0.5381
+    alternatives:
+      is_there_anything_else_that_i_can: 0.3485
+    source: compiled
+    evidence:
+      - star-2934#3
+  - rule: IF customer oh_wow_what_about_in_chicago, after it_will_be_sunny_all_day_on_thursday_3 THEN say is_there_anything_else_that_i_can
+    support: 3
+    probability: 0.5243
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.3066
+    source: compiled
+    evidence:
+      - star-4705#2
+  - rule: IF customer i_want_to_know_the_weather_in_detroit THEN say it_will_be_cloudy_all_day_on_saturday
     support: 5
-    probability: 0.5167
+    probability: 0.3125
     alternatives:
-      thank_you_and_goodbye: 0.3132
-      it_will_be_sunny_all_day_on_sunday: 0.1185
+      for_what_day_would_you_like_the_weather: 0.25
+      is_there_anything_else_that_i_can: 0.1875
+      i_am_sorry_i_don_t_quite_understand: 0.125
     source: compiled
     evidence:
-      - star-529#4
-  - rule: IF customer omg_pittsburgh_rules_ok_thats_it_for_now, after it_will_be_partly_cloudy_all_day_4 THEN say is_there_anything_else_that_i_can
-    support: 3
-    probability: 0.4534
+      - star-4#1
+      - star-25#0
+      - star-303#2
+  - rule: IF customer i_want_to_know_the_weather_in_detroit, after hello_how_can_i_help THEN say for_what_location_would_you_like_the_weather
+    support: 15
+    probability: 0.5741
     alternatives:
-      thank_you_and_goodbye: 0.2969
-      it_will_be_sunny_all_day_on_sunday: 0.1428
+      it_will_be_sunny_all_day_on_tuesday_3: 0.1796
+      it_will_be_sunny_all_day_on_sunday: 0.1779
     source: compiled
     evidence:
-      - star-644#4
-  - rule: IF customer damn_it_thank_you_for_your_help THEN say is_there_anything_else_that_i_can
+      - star-4#1
+      - star-2997#1
+      - star-4791#1
+  - rule: IF customer i_want_to_know_the_weather_in_detroit, after it_will_be_sunny_all_day_on_sunday_4 THEN say it_will_be_sunny_all_day_on_sunday
+    support: 10
+    probability: 0.4992
+    alternatives:
+      is_there_anything_else_that_i_can: 0.309
+    source: compiled
+    evidence:
+      - star-303#2
+  - rule: IF customer i_want_to_know_the_weather_in_detroit, after it_will_be_cloudy_all_day_on_sunday THEN say is_there_anything_else_that_i_can
+    support: 8
+    probability: 0.6005
+    alternatives:
+      it_will_be_partly_cloudy_all_day_5: 0.256
+    source: compiled
+    evidence:
+      - star-523#2
+      - star-1462#4
+      - star-1930#3
+  - rule: IF customer i_want_to_know_the_weather_in_detroit, after it_will_be_partly_cloudy_all_day THEN say i_am_sorry_i_don_t_quite_understand
+    support: 2
+    probability: 0.3084
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.2689
+      is_there_anything_else_that_i_can: 0.2318
+    source: compiled
+    evidence:
+      - star-1165#2
+  - rule: IF customer i_want_to_know_the_weather_in_detroit, topic opening THEN say for_what_day_would_you_like_the_weather
+    support: 5
+    probability: 0.1314
+    alternatives:
+      for_what_location_would_you_like_the_weather: 0.1221
+    source: compiled
+    evidence:
+      - star-4#1
+      - star-1930#3
+      - star-2061#3
+  - rule: IF customer i_want_to_know_the_weather_in_detroit, topic opening_2 THEN say it_will_be_sunny_all_day_on_sunday_3
     support: 3
+    probability: 0.1965
+    alternatives:
+      it_will_be_partly_cloudy_all_day: 0.1542
+      it_will_be_partly_cloudy_all_day_2: 0.1448
+      is_there_anything_else_that_i_can: 0.1246
+    source: compiled
+    evidence:
+      - star-1165#2
+      - star-4753#1
+  - rule: IF customer could_you_compare_the_weather_in_chicago THEN say it_will_be_cloudy_all_day_on_friday
+    support: 7
+    probability: 1.0
+    source: compiled
+    evidence:
+      - star-819#4
+      - star-1462#3
+      - star-1976#3
+  - rule: IF customer could_you_compare_the_weather_in_chicago, after is_there_anything_else_that_i_can THEN say it_will_be_cloudy_all_day_on_sunday
+    support: 53
+    probability: 0.7758
+    alternatives:
+      thank_you_and_goodbye: 0.1017
+    source: compiled
+    evidence:
+      - star-1462#3
+      - star-3677#3
+      - star-4639#3
+  - rule: IF customer could_you_compare_the_weather_in_chicago, after thank_you_and_goodbye THEN say it_will_be_cloudy_all_day_on_tuesday
+    support: 10
+    probability: 0.8341
+    source: compiled
+    evidence:
+      - star-2540#3
+  - rule: IF customer could_you_compare_the_weather_in_chicago, after it_will_be_sunny_all_day_on_monday THEN say it_will_be_cloudy_all_day_on_saturday_2
+    support: 10
+    probability: 0.5046
+    alternatives:
+      is_there_anything_else_that_i_can: 0.1873
+      i_am_sorry_i_don_t_quite_understand: 0.1611
+      it_will_be_cloudy_all_day_on_wednesday: 0.1031
+    source: compiled
+    evidence:
+      - star-2771#3
+  - rule: IF customer how_does_tomorrow_s_weather_compare_to_san THEN say it_will_be_sunny_all_day_on_sunday_7
+    support: 7
+    probability: 1.0
+    source: compiled
+    evidence:
+      - star-2358#5
+      - star-2975#3
+      - star-3288#3
+  - rule: IF customer how_does_tomorrow_s_weather_compare_to_san, after it_will_be_cloudy_all_day_on_friday_2 THEN say it_will_be_raining_all_day_on_sunday_2
+    support: 10
+    probability: 0.7723
+    source: compiled
+    evidence:
+      - star-2975#3
+  - rule: IF customer how_does_tomorrow_s_weather_compare_to_san, after is_there_anything_else_that_i_can THEN say it_will_be_sunny_all_day_on_monday
+    support: 54
+    probability: 0.7066
+    alternatives:
+      it_will_be_sunny_all_day_on_tuesday_4: 0.1467
+      thank_you_and_goodbye: 0.1031
+    source: compiled
+    evidence:
+      - star-3592#3
+      - star-3668#3
+      - star-4539#3
+  - rule: IF customer what_will_the_weather_be_there_on_thursday THEN say it_will_be_raining_all_day_on_sunday
+    support: 4
+    probability: 0.5714
+    alternatives:
+      it_will_be_cloudy_all_day_on_thursday_2: 0.4286
+    source: compiled
+    evidence:
+      - star-55#3
+      - star-258#3
+      - star-2826#3
+  - rule: IF customer what_will_the_weather_be_there_on_thursday, after it_will_be_sunny_all_day_on_saturday THEN say it_will_be_snowing_all_day_on_tuesday_2
+    support: 10
+    probability: 0.7293
+    source: compiled
+    evidence:
+      - star-55#3
+  - rule: IF customer what_will_the_weather_be_there_on_thursday, after it_will_be_partly_cloudy_all_day_2 THEN say it_will_be_snowing_all_day_on_tuesday
+    support: 3
+    probability: 0.3873
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.3068
+      it_will_be_partly_cloudy_all_day: 0.2401
+    source: compiled
+    evidence:
+      - star-3563#3
+  - rule: IF customer what_will_the_weather_be_there_on_thursday, after it_will_be_sunny_all_day_on_friday_2 THEN say it_will_be_cloudy_all_day_on_thursday_2
+    support: 3
+    probability: 0.4247
+    alternatives:
+      it_will_be_sunny_all_day_on_sunday: 0.3455
+      thank_you_and_goodbye: 0.1138
+    source: compiled
+    evidence:
+      - star-4864#2
+  - rule: IF customer hello_what_is_the_weather_going THEN say it_will_be_cloudy_all_day_on_friday
+    support: 4
+    probability: 0.6667
+    alternatives:
+      it_will_be_snowing_all_day_on_tuesday: 0.3333
+    source: compiled
+    evidence:
+      - star-580#3
+      - star-916#4
+      - star-1462#0
+  - rule: IF customer hello_what_is_the_weather_going, after is_there_anything_else_that_i_can THEN say it_will_be_snowing_all_day_on_tuesday_2
+    support: 52
+    probability: 0.4649
+    alternatives:
+      it_will_be_raining_all_day_on_monday_2: 0.2496
+      it_will_be_cloudy_all_day_on_wednesday: 0.1527
+      thank_you_and_goodbye: 0.1034
+    source: compiled
+    evidence:
+      - star-580#3
+  - rule: IF customer omg_pittsburgh_rules_ok_thats_it_for_now THEN say is_there_anything_else_that_i_can
+    support: 2
     probability: 0.5
     alternatives:
       thank_you_and_goodbye: 0.5
     source: compiled
     evidence:
+      - star-278#4
+      - star-529#4
+      - star-644#4
+  - rule: IF customer damn_it_thank_you_for_your_help THEN say thank_you_and_goodbye
+    support: 6
+    probability: 0.5455
+    alternatives:
+      is_there_anything_else_that_i_can: 0.4545
+    source: compiled
+    evidence:
       - star-848#4
-      - star-1930#5
-      - star-2115#5
-  - rule: IF customer damn_it_thank_you_for_your_help, after it_will_be_sunny_all_day_on_friday_3 THEN say thank_you_and_goodbye
+      - star-916#5
+      - star-1105#0
+  - rule: IF customer damn_it_thank_you_for_your_help, after it_will_be_snowing_all_day_on_saturday THEN say is_there_anything_else_that_i_can
     support: 6
-    probability: 0.5518
+    probability: 0.5495
     alternatives:
-      is_there_anything_else_that_i_can: 0.2847
-      it_will_be_sunny_all_day_on_sunday: 0.1396
+      thank_you_and_goodbye: 0.3181
     source: compiled
     evidence:
-      - star-1930#5
-  - rule: IF customer damn_it_thank_you_for_your_help, after unfortunately_there_are_no_forecasts_that_match THEN say thank_you_and_goodbye
+      - star-848#4
+  - rule: IF customer damn_it_thank_you_for_your_help, after it_will_be_snowing_all_day_on_sunday_2 THEN say is_there_anything_else_that_i_can
+    support: 6
+    probability: 0.5508
+    alternatives:
+      thank_you_and_goodbye: 0.3189
+      it_will_be_sunny_all_day_on_sunday: 0.1054
+    source: compiled
+    evidence:
+      - star-1105#5
+  - rule: IF customer damn_it_thank_you_for_your_help, after it_will_be_sunny_all_day_on_monday THEN say is_there_anything_else_that_i_can
+    support: 8
+    probability: 0.5773
+    alternatives:
+      thank_you_and_goodbye: 0.303
+    source: compiled
+    evidence:
+      - star-2370#4
+  - rule: IF customer damn_it_thank_you_for_your_help, after it_will_be_snowing_all_day_on_wednesday THEN say is_there_anything_else_that_i_can
     support: 5
-    probability: 0.5553
+    probability: 0.4229
     alternatives:
-      is_there_anything_else_that_i_can: 0.227
+      thank_you_and_goodbye: 0.3688
     source: compiled
     evidence:
-      - star-2115#5
-  - rule: IF customer damn_it_thank_you_for_your_help, after it_will_be_snowing_all_day_on_tuesday_2 THEN say thank_you_and_goodbye
-    support: 6
-    probability: 0.6574
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2186
-      it_will_be_sunny_all_day_on_sunday: 0.124
-    source: compiled
-    evidence:
-      - star-3768#5
+      - star-3701#1
   - rule: IF customer thank_you_very_much THEN say is_there_anything_else_that_i_can
     support: 3
     probability: 0.5
@@ -4003,204 +4310,223 @@ rules:
       thank_you_and_goodbye: 0.5
     source: compiled
     evidence:
-      - star-25#4
       - star-497#4
       - star-523#4
-  - rule: IF customer thank_you_very_much, after it_will_be_sunny_all_day_on_friday_2 THEN say thank_you_and_goodbye
-    support: 7
-    probability: 0.5133
+      - star-526#5
+  - rule: IF customer thank_you_very_much, after it_will_be_sunny_all_day_on_wednesday_2 THEN say thank_you_and_goodbye
+    support: 4
+    probability: 0.5144
     alternatives:
-      is_there_anything_else_that_i_can: 0.3775
+      it_will_be_sunny_all_day_on_sunday: 0.1602
+      is_there_anything_else_that_i_can: 0.1125
     source: compiled
     evidence:
-      - star-25#4
+      - star-523#4
+  - rule: IF customer thank_you_very_much, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
+    support: 41
+    probability: 0.6423
+    alternatives:
+      you_re_welcome_have_a_good_day_goodbye: 0.1565
+      it_will_be_sunny_all_day_on_sunday: 0.1415
+    source: compiled
+    evidence:
+      - star-1105#6
   - rule: IF customer no_thank_you_have_a_nice_day THEN say thank_you_and_goodbye
-    support: 4
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
       - star-501#5
-      - star-1103#5
-      - star-1137#2
-  - rule: IF customer oh_my_god_that_s_awful_can THEN say it_will_be_raining_all_day_on_wednesday
+      - star-1299#7
+      - star-1386#2
+  - rule: IF customer no_thank_you_have_a_nice_day, after it_will_be_cloudy_all_day_on_saturday THEN say is_there_anything_else_that_i_can
     support: 4
+    probability: 0.384
+    alternatives:
+      thank_you_and_goodbye: 0.3453
+      it_will_be_sunny_all_day_on_sunday: 0.1557
+    source: compiled
+    evidence:
+      - star-501#5
+  - rule: IF customer oh_my_god_that_s_awful_can THEN say it_will_be_raining_all_day_on_wednesday
+    support: 3
     probability: 1.0
     source: compiled
     evidence:
       - star-534#2
       - star-1082#1
-      - star-1387#1
+      - star-1516#1
   - rule: IF customer oh_my_god_that_s_awful_can, after it_will_be_raining_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_sunday
-    support: 9
-    probability: 0.5679
+    support: 8
+    probability: 0.4914
     alternatives:
-      is_there_anything_else_that_i_can: 0.2422
+      is_there_anything_else_that_i_can: 0.2423
+      thank_you_and_goodbye: 0.1331
     source: compiled
     evidence:
       - star-534#2
-  - rule: IF customer oh_my_god_that_s_awful_can, after it_will_be_sunny_all_day_on_monday THEN say it_will_be_sunny_all_day_on_friday_3
-    support: 7
-    probability: 0.5396
-    alternatives:
-      is_there_anything_else_that_i_can: 0.3011
-    source: compiled
-    evidence:
-      - star-1387#1
   - rule: IF customer oh_my_god_that_s_awful_can, after it_will_be_sunny_all_day_on_tuesday THEN say it_will_be_snowing_all_day_on_saturday
     support: 2
-    probability: 0.5032
+    probability: 0.4884
     alternatives:
-      it_will_be_sunny_all_day_on_sunday: 0.2672
-      is_there_anything_else_that_i_can: 0.1024
+      it_will_be_sunny_all_day_on_sunday: 0.2161
+      thank_you_and_goodbye: 0.1295
     source: compiled
     evidence:
       - star-1516#1
   - rule: IF customer oh_my_god_that_s_awful_can, after it_will_be_partly_cloudy_all_day_2 THEN say it_will_be_sunny_all_day_on_friday
-    support: 7
-    probability: 0.6531
+    support: 6
+    probability: 0.5811
     alternatives:
-      is_there_anything_else_that_i_can: 0.1345
+      is_there_anything_else_that_i_can: 0.1398
     source: compiled
     evidence:
       - star-3633#3
   - rule: IF customer oh_my_god_that_s_awful_can, after it_will_be_cloudy_all_day_on_sunday THEN say is_there_anything_else_that_i_can
     support: 7
-    probability: 0.4364
+    probability: 0.4276
     alternatives:
-      it_will_be_sunny_all_day_on_sunday: 0.2629
-      it_will_be_sunny_all_day_on_tuesday_4: 0.2514
+      it_will_be_sunny_all_day_on_tuesday_4: 0.245
+      it_will_be_sunny_all_day_on_sunday: 0.2149
+      thank_you_and_goodbye: 0.1125
     source: compiled
     evidence:
       - star-3668#2
   - rule: IF customer los_angeles_on_friday_please THEN say it_will_be_cloudy_all_day_on_friday_2
-    support: 4
+    support: 5
     probability: 1.0
     source: compiled
     evidence:
-      - star-285#3
       - star-325#1
       - star-327#4
+      - star-659#2
   - rule: IF customer los_angeles_on_friday_please, after it_will_be_sunny_all_day_on_friday_3 THEN say it_will_be_sunny_all_day_on_sunday_5
-    support: 8
-    probability: 0.6823
+    support: 9
+    probability: 0.63
     alternatives:
-      thank_you_and_goodbye: 0.1387
+      it_will_be_cloudy_all_day_on_wednesday: 0.1478
+      thank_you_and_goodbye: 0.1089
     source: compiled
     evidence:
       - star-325#1
   - rule: IF customer los_angeles_on_friday_please, after for_what_day_would_you_like_the_weather THEN say it_will_be_sunny_all_day_on_sunday_8
-    support: 22
-    probability: 0.6925
+    support: 23
+    probability: 0.6565
     alternatives:
-      it_will_be_sunny_all_day_on_sunday_3: 0.223
+      it_will_be_sunny_all_day_on_sunday_3: 0.1966
     source: compiled
     evidence:
       - star-327#4
       - star-4798#1
-  - rule: IF customer los_angeles_on_friday_please, after it_will_be_sunny_all_day_on_saturday THEN say it_will_be_sunny_all_day_on_thursday_3
-    support: 10
-    probability: 0.7699
-    source: compiled
-    evidence:
-      - star-4802#4
-  - rule: IF customer when_is_the_weather_supposed_to_be_nice THEN say it_will_be_cloudy_all_day_on_sunday
-    support: 4
-    probability: 0.6667
+  - rule: IF customer los_angeles_on_friday_please, after it_will_be_cloudy_all_day_on_sunday THEN say it_will_be_sunny_all_day_on_sunday_2
+    support: 7
+    probability: 0.4433
     alternatives:
-      is_there_anything_else_that_i_can: 0.3333
+      it_will_be_sunny_all_day_on_tuesday_4: 0.2904
+      is_there_anything_else_that_i_can: 0.159
     source: compiled
     evidence:
+      - star-659#2
+  - rule: IF customer los_angeles_on_friday_please, after it_will_be_sunny_all_day_on_saturday THEN say it_will_be_sunny_all_day_on_thursday_3
+    support: 11
+    probability: 0.5654
+    alternatives:
+      it_will_be_snowing_all_day_on_saturday: 0.3081
+    source: compiled
+    evidence:
+      - star-848#3
+      - star-4802#4
+  - rule: IF customer when_is_the_weather_supposed_to_be_nice THEN say it_will_be_raining_all_day_on_sunday
+    support: 3
+    probability: 0.6
+    alternatives:
+      is_there_anything_else_that_i_can: 0.4
+    source: compiled
+    evidence:
+      - star-298#3
       - star-819#2
       - star-1082#2
-      - star-1516#4
-  - rule: IF customer when_is_the_weather_supposed_to_be_nice, after it_will_be_snowing_all_day_on_tuesday_2 THEN say it_will_be_raining_all_day_on_sunday
-    support: 6
-    probability: 0.6013
-    alternatives:
-      is_there_anything_else_that_i_can: 0.2331
-      thank_you_and_goodbye: 0.1656
-    source: compiled
-    evidence:
-      - star-819#2
   - rule: IF customer when_is_the_weather_supposed_to_be_nice, after it_will_be_raining_all_day_on_wednesday THEN say it_will_be_sunny_all_day_on_sunday_6
-    support: 10
-    probability: 0.5549
+    support: 9
+    probability: 0.508
     alternatives:
-      is_there_anything_else_that_i_can: 0.3519
+      is_there_anything_else_that_i_can: 0.3715
     source: compiled
     evidence:
       - star-1082#2
       - star-4859#1
   - rule: IF customer when_is_the_weather_supposed_to_be_nice, after hello_how_can_i_help THEN say it_will_be_sunny_all_day_on_tuesday_2
-    support: 32
-    probability: 0.7777
+    support: 31
+    probability: 0.7402
     alternatives:
-      for_what_day_would_you_like_the_weather: 0.1038
+      for_what_day_would_you_like_the_weather: 0.1169
     source: compiled
     evidence:
       - star-4843#1
   - rule: IF customer thanks_thats_everything THEN say thank_you_and_goodbye
-    support: 5
+    support: 4
     probability: 1.0
     source: compiled
     evidence:
       - star-1516#5
       - star-2794#4
       - star-3867#4
-  - rule: IF customer what_s_it_gonna_be_like_tomorrow THEN say it_will_be_cloudy_all_day_on_friday
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence:
-      - star-2131#0
-      - star-3440#3
-      - star-4124#0
   - rule: IF unknown THEN say is_there_anything_else_that_i_can
-    support: 38
-    probability: 0.5588
+    support: 16
+    probability: 0.4706
     alternatives:
-      it_will_be_raining_all_day_on_sunday: 0.2059
-      i_am_sorry_i_don_t_quite_understand: 0.1029
+      it_will_be_raining_all_day_on_sunday: 0.1765
     source: compiled
     evidence:
-      - star-25#2
-      - star-30#1
       - star-55#4
-  - rule: IF unknown, after for_what_day_would_you_like_the_weather THEN say it_will_be_raining_all_day_on_sunday
-    support: 30
-    probability: 0.6913
+      - star-56#2
+      - star-276#1
+  - rule: IF unknown, after it_will_be_sunny_all_day_on_monday_2 THEN say yes_that_will_be_a_great_idea
+    support: 2
+    probability: 0.3313
     alternatives:
-      is_there_anything_else_that_i_can: 0.1147
+      wait: 0.2799
+      is_there_anything_else_that_i_can: 0.1831
+    source: compiled
+    evidence:
+      - star-56#2
+      - star-325#4
+  - rule: IF unknown, after for_what_day_would_you_like_the_weather THEN say it_will_be_raining_all_day_on_sunday
+    support: 21
+    probability: 0.6341
+    alternatives:
+      it_will_be_cloudy_all_day_on_wednesday: 0.1349
     source: compiled
     evidence:
       - star-276#1
       - star-307#4
-      - star-4678#4
-  - rule: IF unknown, after i_am_sorry_i_don_t_quite_understand THEN say i_am_sorry_i_don_t_quite_understand
-    support: 9
-    probability: 0.328
+      - star-1105#2
+  - rule: IF unknown, after it_will_be_snowing_all_day_on_sunday THEN say yes_that_will_be_a_great_idea
+    support: 2
+    probability: 0.4406
     alternatives:
-      is_there_anything_else_that_i_can: 0.2975
-      it_will_be_sunny_all_day_on_saturday: 0.2869
+      it_will_be_cloudy_all_day_on_wednesday: 0.1881
+      it_will_be_sunny_all_day_on_sunday: 0.1423
+      is_there_anything_else_that_i_can: 0.1029
     source: compiled
     evidence:
-      - star-507#5
-      - star-1516#3
-      - star-4688#3
-  - rule: IF unknown, after is_there_anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 44
-    probability: 0.4059
+      - star-285#3
+  - rule: IF unknown, after for_what_location_would_you_like_the_weather THEN say it_will_be_cloudy_all_day_on_thursday_2
+    support: 5
+    probability: 0.4044
     alternatives:
-      it_will_be_sunny_all_day_on_sunday: 0.3286
+      it_will_be_sunny_all_day_on_sunday: 0.245
+      i_am_sorry_i_don_t_quite_understand: 0.1595
     source: compiled
     evidence:
-      - star-1761#5
-  - rule: IF unknown, after it_will_be_partly_cloudy_all_day_5 THEN say it_will_be_sunny_all_day_on_sunday_4
-    support: 15
-    probability: 0.2946
+      - star-2115#2
+      - star-2595#1
+      - star-4791#2
+  - rule: IF customer what_s_it_gonna_be_like_tomorrow, after i_am_sorry_i_don_t_quite_understand THEN say it_will_be_cloudy_all_day_on_friday
+    support: 18
+    probability: 0.6488
     alternatives:
-      thank_you_and_goodbye: 0.2832
-      is_there_anything_else_that_i_can: 0.2552
+      it_will_be_partly_cloudy_all_day: 0.1411
     source: compiled
     evidence:
-      - star-2358#3
+      - star-4451#3
