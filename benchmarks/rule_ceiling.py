@@ -48,30 +48,34 @@ from cuecard.compiler.params import PRESETS, params_from_options
 from cuecard.compiler.state import speech_id
 from cuecard.corpus.readers import read_corpus
 from cuecard.corpus.turn_taking import normalise_turns
+from cuecard.evaluation.conditions.proposed import RuleSetResponder
 from cuecard.evaluation.folds import interaction_folds
 from cuecard.evaluation.judge import is_correct
 from cuecard.evaluation.offline import fold_training
 from cuecard.runtime.agent_placing import AgentActionPlacer
-from cuecard.runtime.interpreter import Interpreter, Session
+from cuecard.runtime.interpreter import Interpreter
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 START = "<start>"  # no agent action before the turn
 ALPHA, BETA = 5.0, 10.0  # as compiler.after_choice smooths
 
 
-def replayed(interactions, interpreter, placer):
-    """One row per customer turn: what the runtime made of it, what came before, what the recorded agent did."""
+def replayed(interactions, responder: RuleSetResponder, placer: AgentActionPlacer):
+    """One row per customer turn: what the runtime made of it, what came before, what the recorded agent did.
+
+    ``responder`` answers as the evaluation's proposed condition does; the recorded reply, placed once, is then
+    what the agent did.
+    """
     rows = []
-    session = Session(interpreter)
     for interaction in interactions:
         dialogue = normalise_turns(interaction)
-        session.reset()
+        responder.reset()
         domain = "+".join((interaction.gold or {}).get("domains") or []) or None
         previous = START
         for k in range(0, len(dialogue.turns) - 1, 2):
             turn, reply = dialogue.turns[k], dialogue.turns[k + 1]
-            decision = session.say(turn.text, None) if turn.text else session.silence(None)
-            trace = decision.trace
+            responder.respond(turn.text, turn.location, None)
+            trace = responder.last_trace
             placed = placer.place(reply.text, reply.location) if reply.text else None
             rows.append(
                 {
@@ -80,13 +84,13 @@ def replayed(interactions, interpreter, placer):
                     "topic": trace.topic_for_reply,
                     "text": turn.text or "",
                     "domain": domain,
-                    "said": decision.action,
+                    "said": trace.action,
                     "target": placed,
                     "needs": (turn.gold or {}).get("needs"),
                 }
             )
             if reply.text:
-                session.agent_did(placed)
+                responder.session.agent_did(placed)
             previous = placed or "<none>"
     return rows
 
@@ -190,16 +194,16 @@ def main(argv=None) -> int:
     for f, (train_idx, test_idx) in enumerate(folds):
         started = time.perf_counter()
         training = fold_training([interactions[i] for i in train_idx], params)
-        interpreter = Interpreter(training.ruleset, scorers=[])
+        responder = RuleSetResponder(Interpreter(training.ruleset, scorers=[]), training.information)
         placer = AgentActionPlacer(training.ruleset)
-        train_rows = replayed([interactions[i] for i in train_idx], interpreter, placer)
+        train_rows = replayed([interactions[i] for i in train_idx], responder, placer)
         if params.answer_families:  # the replies one template with other values count as one, as the compiler counts
             members = {a: t.id for t in training.ruleset.topics for a in t.actions}
             agents = [a for a in training.ruleset.actions if a.role == "agent"]
             families = answer_families(agents, members, params.family_distance)
             for row in train_rows:
                 row["target"] = families.get(row["target"], row["target"])
-        test_rows = replayed([interactions[i] for i in test_idx], interpreter, placer)
+        test_rows = replayed([interactions[i] for i in test_idx], responder, placer)
         per_fold.append(fold_scores(train_rows, test_rows, training.information))
         print(f"  fold {f + 1} of {len(folds)}: {time.perf_counter() - started:.0f} s", file=sys.stderr, flush=True)
     judged = sum(f["judged"] for f in per_fold)
