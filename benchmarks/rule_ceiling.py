@@ -37,12 +37,12 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import os
 import sys
 import time
 from collections import Counter, defaultdict
 
+from cuecard.compiler.after_choice import product_scores
 from cuecard.compiler.answer_families import answer_families
 from cuecard.compiler.params import PRESETS, params_from_options
 from cuecard.compiler.state import speech_id
@@ -57,7 +57,6 @@ from cuecard.runtime.interpreter import Interpreter
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 START = "<start>"  # no agent action before the turn
-ALPHA, BETA = 5.0, 10.0  # as compiler.after_choice smooths
 
 
 def replayed(interactions, responder: RuleSetResponder, placer: AgentActionPlacer):
@@ -103,28 +102,24 @@ def majority(train, key):
 
 
 def product_model(train, half):
-    """The customer action's replies times ``half``'s (a row -> key), each smoothed, the pair's own over them."""
+    """The customer action's replies times ``half``'s (a row -> key), as ``--after-choice product`` scores them,
+    for every pair, seen in training or not."""
     overall = Counter(r["target"] for r in train)
     total = sum(overall.values())
+    prior = {a: n / total for a, n in overall.items()}
     by_c, by_h, by_pair = defaultdict(Counter), defaultdict(Counter), defaultdict(Counter)
     for r in train:
         by_c[r["customer"]][r["target"]] += 1
         by_h[half(r)][r["target"]] += 1
         by_pair[(r["customer"], half(r))][r["target"]] += 1
-
-    def share(seen, a):
-        return (seen.get(a, 0) + ALPHA * overall[a] / total) / (sum(seen.values()) + ALPHA)
+    empty = Counter()
 
     def predict(r):
-        c, h, pair = by_c.get(r["customer"], {}), by_h.get(half(r), {}), by_pair.get((r["customer"], half(r)), {})
-        candidates = set(c) | set(h)
-        if not candidates:
+        c, h = by_c.get(r["customer"], empty), by_h.get(half(r), empty)
+        if not c and not h:
             return overall.most_common(1)[0][0]
-        logs = {a: math.log(share(c, a)) + math.log(share(h, a)) - math.log(overall[a] / total) for a in candidates}
-        top = max(logs.values())
-        z = sum(math.exp(v - top) for v in logs.values())
-        n = sum(pair.values())
-        return max(sorted(candidates), key=lambda a: (pair.get(a, 0) + BETA * math.exp(logs[a] - top) / z) / (n + BETA))
+        score = product_scores(by_pair.get((r["customer"], half(r)), empty), c, h, prior)
+        return min(score, key=lambda a: (-score[a], a))
 
     return predict
 

@@ -70,9 +70,6 @@ def product_choices(counts, params, families: dict | None = None) -> dict:
         return {}
     prior = {f: n / total for f, n in overall.items()}
 
-    def share(seen: Counter, f) -> float:
-        return (seen.get(f, 0) + ALPHA * prior[f]) / (sum(seen.values()) + ALPHA)
-
     out = {}
     for (key, previous), seen in counts.by_previous.items():
         if previous is None:
@@ -81,13 +78,8 @@ def product_choices(counts, params, families: dict | None = None) -> dict:
         for action, n in seen.items():
             pair[family(action)] += n
         expert_c, expert_p = by_key[key], by_previous[previous]
-        candidates = sorted(set(expert_c) | set(expert_p) | set(pair))
-        logs = {f: math.log(share(expert_c, f)) + math.log(share(expert_p, f)) - math.log(prior[f]) for f in candidates}
-        top = max(logs.values())
-        z = sum(math.exp(v - top) for v in logs.values())
-        n = sum(pair.values())
-        score = {f: (pair.get(f, 0) + BETA * math.exp(logs[f] - top) / z) / (n + BETA) for f in candidates}
-        ranked = sorted(candidates, key=lambda f: (-score[f], f))
+        score = product_scores(pair, expert_c, expert_p, prior)
+        ranked = sorted(score, key=lambda f: (-score[f], f))
         best = ranked[0]
         if not pair.get(best):
             continue  # an answer never seen after the pair: the rule without it stands
@@ -105,6 +97,27 @@ def product_choices(counts, params, families: dict | None = None) -> dict:
             alternatives += extra[: max(0, params.plugin_alternatives - len(alternatives))]
         out[(key, previous)] = RuleChoice(_said_most(best, seen, members), support, round(score[best], 4), alternatives)
     return out
+
+
+def product_scores(pair: Counter, by_customer: Counter, by_previous: Counter, prior: dict) -> dict:
+    """Each answer either half has seen -> its score: the product of the two halves' smoothed shares over the
+    prior, normalised, with the pair's own replies over it as ``BETA`` turns (the module's formula).
+
+    ``prior``: answer -> its share of all replies (every answer the halves name has one).
+    """
+    c_total, p_total, n = sum(by_customer.values()), sum(by_previous.values()), sum(pair.values())
+
+    def log_share(seen: Counter, total: int, a) -> float:
+        return math.log((seen.get(a, 0) + ALPHA * prior[a]) / (total + ALPHA))
+
+    candidates = set(by_customer) | set(by_previous) | set(pair)
+    logs = {
+        a: log_share(by_customer, c_total, a) + log_share(by_previous, p_total, a) - math.log(prior[a])
+        for a in candidates
+    }
+    top = max(logs.values())
+    z = sum(math.exp(v - top) for v in logs.values())
+    return {a: (pair.get(a, 0) + BETA * math.exp(logs[a] - top) / z) / (n + BETA) for a in candidates}
 
 
 def _said_most(f, seen: Counter, members: dict) -> str:
