@@ -20,6 +20,16 @@ read in the order of their names::
     cuecard corpus import table DIALOGUES.json --turns turns --dialogue dialogue_id \\
         --speaker speaker --text utterance --customer USER --agent SYSTEM -o CORPUS.jsonl
 
+A log whose messages name no speaker, each side's turn following the
+other's (as many public corpora ship a dialogue: a list of texts, or of
+objects with a text), is read with ``--alternate customer`` (the first
+message is the customer's) or ``--alternate agent``, in place of
+``--speaker``, ``--customer`` and ``--agent``; with ``--turns`` a message
+may then be a plain string, and ``--text`` names the key of one that is an
+object::
+
+    cuecard corpus import table DIALOGUES.json --turns log --text text --alternate customer -o CORPUS.jsonl
+
 ``--location`` names a column with where the speaker was; ``--gold`` a
 column with a label: on agent rows the act the message carries, on customer
 rows the customer's intent (both optional, mapped as :mod:`.dialogue_gold`
@@ -54,12 +64,20 @@ MAX_FIELD = 1024 * 1024
 
 def add_arguments(parser) -> None:
     parser.add_argument("--dialogue", metavar="COLUMN", help="the column holding the dialogue id (required)")
-    parser.add_argument("--speaker", metavar="COLUMN", help="the column holding who spoke (required)")
+    parser.add_argument(
+        "--speaker", metavar="COLUMN", help="the column holding who spoke (required, unless --alternate)"
+    )
     parser.add_argument("--text", metavar="COLUMN", help="the column holding what was said (required)")
     parser.add_argument(
-        "--customer", metavar="VALUES", help="comma-separated speaker values of the customer (required)"
+        "--customer",
+        metavar="VALUES",
+        help="comma-separated speaker values of the customer (required, unless --alternate)",
     )
-    parser.add_argument("--agent", metavar="VALUES", help="comma-separated speaker values of the agent (required)")
+    parser.add_argument(
+        "--agent",
+        metavar="VALUES",
+        help="comma-separated speaker values of the agent (required, unless --alternate)",
+    )
     parser.add_argument("--location", metavar="COLUMN", help="a column with where the speaker was (optional)")
     parser.add_argument(
         "--gold", metavar="COLUMN", help="a column with labels: the agent's act, the customer's intent (optional)"
@@ -69,6 +87,12 @@ def add_arguments(parser) -> None:
         metavar="KEY",
         help="a JSON/JSONL file of dialogues: the key of each dialogue's list of messages (the other options then "
         "name keys of a message; --dialogue, optional, a key of the dialogue)",
+    )
+    parser.add_argument(
+        "--alternate",
+        choices=("customer", "agent"),
+        help="the messages name no speaker: they alternate, the first being this side's (instead of --speaker, "
+        "--customer and --agent)",
     )
     parser.add_argument(
         "--other",
@@ -82,14 +106,29 @@ def _values(text: str | None) -> set[str]:
     return {v.strip() for v in (text or "").split(",") if v.strip()}
 
 
+ALTERNATE_SIDES = {"customer": "customer", "agent": "agent"}  # the speaker values --alternate gives messages
+
+
 def _check_options(options, src: str) -> dict:
-    needed = ("speaker", "text", "customer", "agent")  # and a dialogue column, but where --turns reads dialogues
-    if not getattr(options, "turns", None):
-        needed = ("dialogue", *needed)
+    turns, alternate = getattr(options, "turns", None), getattr(options, "alternate", None)
+    if alternate:
+        given = [f"--{name}" for name in ("speaker", "customer", "agent") if getattr(options, name)]
+        if given:
+            raise CorpusError(
+                src, 1, None, f"--alternate gives each message its side by its place: leave out {', '.join(given)}"
+            )
+        # with --turns a message may be a plain string, so its text needs no key
+        needed = () if turns else ("dialogue", "text")
+    else:
+        needed = ("speaker", "text", "customer", "agent")  # and a dialogue column, but where --turns reads dialogues
+        if not turns:
+            needed = ("dialogue", *needed)
     missing = [f"--{name}" for name in needed if not getattr(options, name)]
     if missing:
         dialogues = " (for a JSON file of dialogues, --turns KEY instead)" if "--dialogue" in missing else ""
         raise CorpusError(src, 1, None, f"the table importer needs {', '.join(missing)}{dialogues}")
+    if alternate:
+        return ALTERNATE_SIDES
     customer, agent = _values(options.customer), _values(options.agent)
     both = customer & agent
     if both:
@@ -107,16 +146,23 @@ def read(src: str, options, dropped: Counter) -> Iterator[SourceDialogue | Corpu
         if os.path.getsize(path) > MAX_FILE:
             raise CorpusError(path, 1, None, f"file is over {MAX_FILE} bytes")
     dialogue = DIALOGUE_PLACE if turns else options.dialogue  # read from the dialogue, not a message, with --turns
-    columns = {"dialogue": dialogue, "speaker": options.speaker, "text": options.text}
+    alternate = getattr(options, "alternate", None)
+    speaker = SPEAKER_PLACE if alternate else options.speaker
+    columns = {"dialogue": dialogue, "speaker": speaker, "text": options.text or TEXT_PLACE}
     optional = {"location": options.location, "gold": options.gold}
     dialogues: dict[str, SourceDialogue] = {}
     if turns:
         # a message of neither side needs no text (an event: a database's reply): it is dropped or named as such
-        neither = lambda m: str(m.get(options.speaker)).strip() not in sides  # noqa: E731
-        needed = [options.speaker, options.text]
-        rows = (row for path in files for row in _dialogue_rows(path, turns, options.dialogue, needed, neither))
+        neither = lambda m: str(m.get(speaker)).strip() not in sides  # noqa: E731
+        needed = [speaker, columns["text"]]
+        rows = (
+            row for path in files for row in _dialogue_rows(path, turns, options.dialogue, needed, neither, alternate)
+        )
     else:
-        rows = _rows(src, list(columns.values()), [c for c in optional.values() if c])
+        asked = [c for c in columns.values() if c != SPEAKER_PLACE]
+        rows = _rows(src, asked, [c for c in optional.values() if c])
+        if alternate:
+            rows = _alternating(rows, columns["dialogue"], alternate)
     for item in rows:
         if isinstance(item, CorpusError):
             yield item
@@ -225,6 +271,27 @@ def _csv_rows(src: str, needed: list[str], delimiter: str):
 
 
 DIALOGUE_PLACE = "(dialogue)"  # the row key of a message's dialogue id where --turns reads dialogues
+SPEAKER_PLACE = "(speaker)"  # the row key of the side --alternate gives a message
+TEXT_PLACE = "(text)"  # the row key of a message that is a plain string, read with --turns and --alternate
+
+
+def _side_at(place: int, first: str) -> str:
+    """The side of a dialogue's message at ``place`` (0: the first), the sides taking turns from ``first``."""
+    return first if place % 2 == 0 else ("agent" if first == "customer" else "customer")
+
+
+def _alternating(rows, dialogue: str, first: str):
+    """Table rows, each given its side by its place among its dialogue's rows so far."""
+    seen: Counter = Counter()
+    for item in rows:
+        if not isinstance(item, CorpusError):
+            line, row = item
+            ident = row.get(dialogue)
+            item = line, {**row, SPEAKER_PLACE: _side_at(seen[ident], first)}
+            seen[ident] += 1
+        yield item
+
+
 MESSAGE_AT = "(at)"  # the row key of (file, place in it) of a message --turns read from a dialogue
 
 
@@ -241,10 +308,12 @@ def _by_value(name: str) -> list:
     return [(0, int(part), "") if part.isdigit() else (1, 0, part) for part in re.split(r"(\d+)", name)]
 
 
-def _dialogue_rows(src: str, turns: str, dialogue: str | None, needed: list[str], neither=None):
+def _dialogue_rows(src: str, turns: str, dialogue: str | None, needed: list[str], neither=None, alternate=None):
     """(line, row) per message of a JSON/JSONL file of dialogues, each row naming its dialogue's id.
 
     ``neither(message)``: the message is of neither side, so only its speaker is needed (the rest is not read).
+    ``alternate`` ("customer" or "agent"): the messages name no speaker; the first is this side's, the next the
+    other's, and so on, and a message may be a plain string (its text).
     """
     name = src.lower()
     if name.endswith((".jsonl", ".ndjson")):
@@ -275,13 +344,32 @@ def _dialogue_rows(src: str, turns: str, dialogue: str | None, needed: list[str]
             yield CorpusError(src, line, f"{place}.{turns}", f"{found}: --turns names the dialogue's list of messages")
             continue
         for j, message in enumerate(messages):
-            asked = needed[:1] if neither is not None and isinstance(message, dict) and neither(message) else needed
             at = f"{place}.{turns}[{j}]"
+            if alternate:
+                message = _taking_turns(message, j, alternate, needed[1])
+                if isinstance(message, str):
+                    yield CorpusError(src, line, at, message)
+                    continue
+            asked = needed[:1] if neither is not None and isinstance(message, dict) and neither(message) else needed
             checked = _record(src, line, message, asked, at, nested=True)
             if isinstance(checked, CorpusError):
                 yield checked
             else:
                 yield line, {**message, DIALOGUE_PLACE: ident, MESSAGE_AT: (src, at)}
+
+
+def _taking_turns(message, place: int, first: str, text: str) -> dict | str:
+    """A message read with ``--alternate``, given its side by its ``place``; a plain string is its ``text``.
+
+    Returns the message as a row, or what is wrong with it.
+    """
+    if isinstance(message, str):
+        message = {text: message}
+    if not isinstance(message, dict):
+        return f"a message is a string or an object, not {type(message).__name__}"
+    if text == TEXT_PLACE and TEXT_PLACE not in message:
+        return "the message is an object: --text names the key of its text"
+    return {**message, SPEAKER_PLACE: _side_at(place, first)}
 
 
 def _jsonl_dialogues(src: str):

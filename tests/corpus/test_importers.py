@@ -270,6 +270,56 @@ def test_table_dialogue_errors_name_file_line_and_the_messages_place(tmp_path):
     )
 
 
+def test_table_alternate_gives_messages_without_a_speaker_their_side_by_place(tmp_path):
+    # the shapes of public corpora that name no speaker: a dialogue's list of texts, or of objects with a text
+    texts, objects, out = tmp_path / "texts.jsonl", tmp_path / "objects.json", tmp_path / "c.jsonl"
+    texts.write_text(json.dumps({"dialog": ["hi", "hello, how can I help?", "a room", "how many nights?"]}) + "\n")
+    args = ["--turns", "dialog", "--alternate", "customer"]
+    done = cuecard("corpus", "import", "table", str(texts), *args, "-o", str(out))
+    assert done.returncode == 0, done.stderr
+    (dialogue,) = read_corpus(str(out))
+    assert [(t.speaker, t.text) for t in dialogue.turns] == [
+        ("customer", "hi"),
+        ("agent", "hello, how can I help?"),
+        ("customer", "a room"),
+        ("agent", "how many nights?"),
+    ]
+    log = {"SNG01.json": {"log": [{"text": "welcome", "metadata": {}}, {"text": "a taxi please", "metadata": {}}]}}
+    objects.write_text(json.dumps(log))
+    args = ["--turns", "log", "--text", "text", "--alternate", "agent"]
+    done = cuecard("corpus", "import", "table", str(objects), *args, "-o", str(out))
+    assert done.returncode == 0, done.stderr
+    (dialogue,) = read_corpus(str(out))
+    assert dialogue.id == "SNG01.json"
+    assert [(t.speaker, t.text) for t in dialogue.turns] == [("agent", "welcome"), ("customer", "a taxi please")]
+    # a table's rows take turns within their own dialogue, in file order
+    rows = tmp_path / "log.csv"
+    rows.write_text("conv,utt\n1,hi\n2,a taxi\n1,hello\n2,where to?\n1,a room\n")
+    done = cuecard(
+        "corpus", "import", "table", str(rows), "--dialogue", "conv", "--text", "utt", "--alternate", "customer",
+        "-o", str(out),
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    first, second = read_corpus(str(out))
+    assert [t.speaker for t in first.turns] == ["customer", "agent", "customer"]
+    assert [(t.speaker, t.text) for t in second.turns] == [("customer", "a taxi"), ("agent", "where to?")]
+
+
+@pytest.mark.parametrize(
+    "args, expected",
+    [
+        (["--turns", "log"], "log.json:1: field 'a.log[0]': the message is an object: --text names the key of"),
+        (["--turns", "log", "--text", "text", "--speaker", "s"], "log.json:1: --alternate gives each message its side"),
+        (["--turns", "odd"], "log.json:1: field 'b.odd[1]': a message is a string or an object, not int"),
+    ],
+)
+def test_table_alternate_errors(tmp_path, args, expected):
+    log, out = tmp_path / "log.json", tmp_path / "c.jsonl"
+    log.write_text(json.dumps({"a": {"log": [{"text": "hi"}], "odd": []}, "b": {"log": [], "odd": ["hi", 5]}}))
+    done = cuecard("corpus", "import", "table", str(log), *args, "--alternate", "customer", "-o", str(out))
+    assert done.returncode == 1 and expected in done.stderr and not out.exists(), done.stderr
+
+
 @pytest.mark.parametrize(
     "text, expected",
     [
