@@ -33,7 +33,8 @@ object::
 ``--location`` names a column with where the speaker was; ``--gold`` a
 column with a label: on agent rows the act the message carries, on customer
 rows the customer's intent (both optional, mapped as :mod:`.dialogue_gold`
-describes).  A speaker value that is
+describes).  Speaker values are matched
+in any case where no two of those named differ only in case.  A speaker value that is
 neither side's is an error, unless ``--other drop`` drops such rows (system
 events, say) and counts them.  The format is the file name's: ``.csv``,
 ``.tsv``, ``.json`` (a list of objects), ``.jsonl`` / ``.ndjson``.  A
@@ -138,6 +139,7 @@ def _check_options(options, src: str) -> dict:
 
 def read(src: str, options, dropped: Counter) -> Iterator[SourceDialogue | CorpusError]:
     sides = _check_options(options, src)
+    side_of = _side_lookup(sides)
     turns = getattr(options, "turns", None)
     files = _dialogue_files(src) if turns and os.path.isdir(src) else [src]
     for path in files:
@@ -153,7 +155,7 @@ def read(src: str, options, dropped: Counter) -> Iterator[SourceDialogue | Corpu
     dialogues: dict[str, SourceDialogue] = {}
     if turns:
         # a message of neither side needs no text (an event: a database's reply): it is dropped or named as such
-        neither = lambda m: str(m.get(speaker)).strip() not in sides  # noqa: E731
+        neither = lambda m: side_of(m.get(speaker)) is None  # noqa: E731
         needed = [speaker, columns["text"]]
         rows = (
             row for path in files for row in _dialogue_rows(path, turns, options.dialogue, needed, neither, alternate)
@@ -174,7 +176,7 @@ def read(src: str, options, dropped: Counter) -> Iterator[SourceDialogue | Corpu
         if ident in (None, ""):
             yield CorpusError(path, line, columns["dialogue"], "empty dialogue id")
             continue
-        side = sides.get(str(who).strip())
+        side = side_of(who)
         if side is None:
             if options.other == "drop":
                 dropped[f"speaker {who}"] += 1
@@ -193,6 +195,24 @@ def read(src: str, options, dropped: Counter) -> Iterator[SourceDialogue | Corpu
             Message(side, said, str(label) if label not in (None, "") else None, location or None)
         )
     yield from dialogues.values()
+
+
+def _side_lookup(sides: dict):
+    """The side of a speaker value: as named, else in another case ("USER" for --customer user).
+
+    Exports spell a role "User" in one file and "user" in the next; a value is read in another case only where
+    no two values the options name differ only in case.
+    """
+    folded: dict = {}
+    for value, side in sides.items():
+        folded.setdefault(value.casefold(), set()).add(side)
+    unique = {value: next(iter(found)) for value, found in folded.items() if len(found) == 1}
+
+    def side_of(who) -> str | None:
+        value = str(who).strip()
+        return sides.get(value) or unique.get(value.casefold())
+
+    return side_of
 
 
 def _rows(src: str, needed: list[str], optional: list[str]) -> Iterator[tuple[int, dict] | CorpusError]:

@@ -363,6 +363,19 @@ def test_table_unknown_speakers_dropped_or_skipped(tmp_path):
     assert missing.returncode == 1 and "needs --speaker, --text, --customer, --agent" in missing.stderr
 
 
+def test_table_speaker_values_in_another_case_count_unless_that_is_ambiguous(tmp_path):
+    log, out = tmp_path / "log.csv", tmp_path / "c.jsonl"
+    log.write_text("conv,who,utt\n1,USER,hi\n1, Clerk ,hello\n")
+    args = ["--dialogue", "conv", "--speaker", "who", "--text", "utt", "--customer", "user", "--agent", "clerk"]
+    done = cuecard("corpus", "import", "table", str(log), *args, "-o", str(out))
+    assert done.returncode == 0, done.stderr
+    assert [t.speaker for t in next(read_corpus(str(out))).turns] == ["customer", "agent"]
+    # "User" and "user" named for two sides: only the exact value says which
+    args = ["--dialogue", "conv", "--speaker", "who", "--text", "utt", "--customer", "User", "--agent", "user,clerk"]
+    done = cuecard("corpus", "import", "table", str(log), *args, "-o", str(out))
+    assert done.returncode == 1 and "log.csv:2: field 'who': unknown speaker 'USER'" in done.stderr, done.stderr
+
+
 def test_an_answer_that_depends_on_what_came_before_is_ambiguous(tmp_path):
     """'yes' after "want a room?" gets a booking, after "anything else?" a question: ambiguous; "bye" is not."""
     rows = ["conv,who,utt,label"]
