@@ -41,6 +41,39 @@ START = "<start>"  # the context of a dialogue's first customer turn
 FREE = "<free text>"  # the context after an agent turn with no label
 
 
+def acts_label(acts: dict) -> str:
+    """Dialogue acts ``{"inform": [["area", "south"], ...], "request": ...}`` as ``inform(area)+request(...)``.
+
+    Act types in order, each with its slot names; slot *values* are left out (a database's values: an answer
+    naming another restaurant is the same act).  An act whose value is not a list of [slot, value] pairs is its
+    type alone.
+    """
+    parts = []
+    for act in sorted(acts, key=str):
+        pairs = acts[act]
+        named = isinstance(pairs, list) and all(isinstance(p, list) and p and isinstance(p[0], str) for p in pairs)
+        slots = sorted({p[0] for p in pairs if p[0] not in ("none", "")}) if named else []
+        parts.append(f"{act}({','.join(slots)})" if slots else str(act))
+    return "+".join(parts)
+
+
+def label_of(value) -> str | None:
+    """A label column's value as one label: a plain value as written, a list of them joined (``inform+request``),
+    an object of dialogue acts as :func:`acts_label` writes it; None for no label.
+
+    Raises ValueError for other shapes (a list holding objects).
+    """
+    if value in (None, "", [], {}):
+        return None
+    if isinstance(value, dict):
+        return acts_label(value)
+    if isinstance(value, list):
+        if any(isinstance(v, (dict, list)) for v in value):
+            raise ValueError("a label is a plain value, a list of plain values or an object of act -> [slot, value]")
+        return "+".join(sorted({str(v) for v in value if v not in (None, "")})) or None
+    return str(value)
+
+
 @dataclass
 class Message:
     """One message of a source dialogue, before turns are formed: who, what, and its label if any."""

@@ -27,7 +27,7 @@ from collections.abc import Iterator
 
 from cuecard.runtime.errors import CorpusError
 
-from .dialogue_gold import Message, SourceDialogue
+from .dialogue_gold import Message, SourceDialogue, acts_label
 from .json_lines import array_item_lines, read_json
 
 NAME = "camrest676"
@@ -57,14 +57,10 @@ def act_label(acts, path: str, line: int, field: str) -> str | None:
         return None
     if not isinstance(acts, dict):
         raise CorpusError(path, line, field, "dialogue acts are an object of act type -> [slot, value] pairs")
-    parts = []
-    for act in sorted(acts):
-        pairs = acts[act]
+    for act, pairs in acts.items():
         if not isinstance(pairs, list) or not all(isinstance(p, list) and p and isinstance(p[0], str) for p in pairs):
             raise CorpusError(path, line, f"{field}.{act}", "each act holds a list of [slot, value] pairs")
-        slots = sorted({p[0] for p in pairs if p[0] not in ("none", "")})
-        parts.append(f"{act}({','.join(slots)})" if slots else act)
-    return "+".join(parts)
+    return acts_label(acts)
 
 
 def read(src: str, options, dropped: Counter) -> Iterator[SourceDialogue | CorpusError]:

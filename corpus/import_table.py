@@ -33,7 +33,8 @@ object::
 ``--location`` names a column with where the speaker was; ``--gold`` a
 column with a label: on agent rows the act the message carries, on customer
 rows the customer's intent (both optional, mapped as :mod:`.dialogue_gold`
-describes).  Speaker values are matched
+describes; a JSON label that is a list or an object of acts is made one label
+by :func:`.dialogue_gold.label_of`).  Speaker values are matched
 in any case where no two of those named differ only in case.  A speaker value that is
 neither side's is an error, unless ``--other drop`` drops such rows (system
 events, say) and counts them.  The format is the file name's: ``.csv``,
@@ -54,7 +55,7 @@ from collections.abc import Iterator
 
 from cuecard.runtime.errors import CorpusError
 
-from .dialogue_gold import Message, SourceDialogue
+from .dialogue_gold import Message, SourceDialogue, label_of
 from .json_lines import array_item_lines, read_json
 
 NAME = "table"
@@ -188,12 +189,15 @@ def read(src: str, options, dropped: Counter) -> Iterator[SourceDialogue | Corpu
         if said is not None and not isinstance(said, str):
             said = str(said)
         location, label = (row.get(optional[k]) if optional[k] else None for k in ("location", "gold"))
+        try:
+            label = label_of(label)
+        except ValueError as exc:
+            yield CorpusError(path, line, f"{place}.{options.gold}" if place else options.gold, str(exc))
+            continue
         ident = str(ident)
         if ident not in dialogues:
             dialogues[ident] = SourceDialogue(ident, [], {}, (path, line))
-        dialogues[ident].messages.append(
-            Message(side, said, str(label) if label not in (None, "") else None, location or None)
-        )
+        dialogues[ident].messages.append(Message(side, said, label, location or None))
     yield from dialogues.values()
 
 

@@ -363,6 +363,28 @@ def test_table_unknown_speakers_dropped_or_skipped(tmp_path):
     assert missing.returncode == 1 and "needs --speaker, --text, --customer, --agent" in missing.stderr
 
 
+def test_table_gold_that_is_a_list_or_an_object_of_acts_is_one_label(tmp_path):
+    # JSON logs label a message with several acts, or with acts and their slots (values left out, as CamRest676's)
+    messages = [
+        {"conv": "a", "who": "user", "utt": "a cheap hotel", "acts": ["inform", "request"]},
+        {"conv": "a", "who": "sys", "utt": "where?", "acts": {"Hotel-Request": [["Area", "?"]], "greet": []}},
+        {"conv": "a", "who": "user", "utt": "north", "acts": []},
+        {"conv": "a", "who": "sys", "utt": "the acorn", "acts": {"Hotel-Inform": [["Name", "acorn"], ["Price", "x"]]}},
+    ]
+    log, out = tmp_path / "log.jsonl", tmp_path / "c.jsonl"
+    log.write_text("".join(json.dumps(m) + "\n" for m in messages))
+    args = ["--dialogue", "conv", "--speaker", "who", "--text", "utt", "--customer", "user", "--agent", "sys"]
+    done = cuecard("corpus", "import", "table", str(log), *args, "--gold", "acts", "-o", str(out))
+    assert done.returncode == 0, done.stderr
+    turns = next(read_corpus(str(out))).turns
+    assert turns[0].gold["intent"] == "inform+request"
+    assert turns[1].gold["carries"] == {"act": "Hotel-Request(Area)+greet"}
+    assert turns[2].gold["needs"] == {"acts": ["Hotel-Inform(Name,Price)"]}
+    log.write_text(json.dumps({**messages[0], "acts": [{"act": "inform"}]}) + "\n")
+    done = cuecard("corpus", "import", "table", str(log), *args, "--gold", "acts", "-o", str(out))
+    assert done.returncode == 1 and "log.jsonl:1: field 'acts': a label is a plain value" in done.stderr, done.stderr
+
+
 def test_table_speaker_values_in_another_case_count_unless_that_is_ambiguous(tmp_path):
     log, out = tmp_path / "log.csv", tmp_path / "c.jsonl"
     log.write_text("conv,who,utt\n1,USER,hi\n1, Clerk ,hello\n")
