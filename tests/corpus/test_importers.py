@@ -458,3 +458,30 @@ def test_real_star_and_camrest676(tmp_path):
     assert done.returncode == 0 and "wrote 135 interactions" in done.stdout, done.stderr
     acts = {t.gold["carries"]["act"] for i in read_corpus(str(out)) for t in i.turns if t.speaker == "agent" and t.gold}
     assert any(a.startswith("inform(") for a in acts) and any("request(" in a for a in acts)
+
+
+@pytest.mark.skipif(not REAL_DATA, reason="set CUECARD_REAL_DATA to a folder holding camrest676/")
+def test_real_camrest676_as_an_alternating_log_imports_as_its_own_importer_does(tmp_path):
+    # the real dialogues reshaped as a log that names no speaker (each dialogue a list of messages, the user's
+    # first, each with its acts): the generic importer must give the turns and gold the CamRest676 importer gives
+    val = os.path.join(REAL_DATA, "camrest676", "val.json")
+    with open(val, encoding="utf-8") as fh:
+        dialogues = json.load(fh)
+    log = {
+        f"d{i}": {"log": [m for t in d["dial"] for m in (
+            {"text": t["usr"]["transcript"], "dialog_act": t["usr"].get("dialog_act")},
+            {"text": t["sys"]["sent"], "dialog_act": t["sys"].get("dialog_act")},
+        )]}
+        for i, d in enumerate(dialogues)
+    }  # fmt: skip
+    reshaped, table, own = tmp_path / "log.json", tmp_path / "table.jsonl", tmp_path / "own.jsonl"
+    reshaped.write_text(json.dumps(log))
+    args = ["--turns", "log", "--text", "text", "--gold", "dialog_act", "--alternate", "customer"]
+    done = cuecard("corpus", "import", "table", str(reshaped), *args, "-o", str(table))
+    assert done.returncode == 0, done.stderr
+    done = cuecard("corpus", "import", "camrest676", val, "-o", str(own))
+    assert done.returncode == 0, done.stderr
+    generic, dedicated = list(read_corpus(str(table))), list(read_corpus(str(own)))
+    assert len(generic) == len(dedicated) == 135
+    turns = lambda corpus: [[(t.speaker, t.text, t.gold) for t in i.turns] for i in corpus]  # noqa: E731
+    assert turns(generic) == turns(dedicated)
