@@ -1007,6 +1007,12 @@ def cmd_corpus_import(args) -> int:
     for error in report.skipped[1:]:
         _stderr(f"skipped: {error}")
     print(report.summary())
+    if report.interactions:
+        # what a person does next; an imported corpus is recorded talk, which the thesis's defaults compile poorly
+        hint = f"next: cuecard compile {args.output} --preset human (the departures for recorded human talk)"
+        if report.judged:
+            hint += f"; cuecard eval {args.output} --preset human cross-validates it against the recorded replies"
+        _stderr(hint)
     return 0
 
 

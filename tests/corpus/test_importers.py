@@ -154,6 +154,8 @@ def test_table_csv_as_the_issue_writes_it(tmp_path):
         "corpus", "import", "table", str(log), *args, "--location", "where", "--gold", "label", "-o", str(out)
     )
     assert done.returncode == 0, done.stderr
+    # what to do next: recorded talk compiles with the human preset, and a corpus with gold can be evaluated
+    assert f"next: cuecard compile {out} --preset human" in done.stderr and "cuecard eval" in done.stderr
     first, second = read_corpus(str(out))
     assert [(t.speaker, t.text, t.location) for t in first.turns][:2] == [
         ("customer", "hello", "door"),
