@@ -268,6 +268,12 @@ def _add_tuning(p):
         f"the thesis (default {topics.pairs}; 'all' where the agent's words do not tell the topics apart)",
     )
     tuning.add_argument(
+        "--resolution",
+        type=float,
+        help=f"Louvain resolution of the topic seeds: higher splits the agent's actions into more, smaller topics "
+        f"(default {topics.resolution:g}, chosen on the travel agent; another domain may want 1 to 1.2)",
+    )
+    tuning.add_argument(
         "--theta5-customer",
         type=float,
         help=f"P_trans for a customer action to be a topic trigger "
@@ -609,6 +615,7 @@ COMPILE_OPTIONS = (
     "theta3",
     "theta4",
     "pairs",
+    "resolution",
     "theta5",
     "theta5_customer",
     "topic_words",

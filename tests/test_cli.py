@@ -220,6 +220,18 @@ def test_compile_preset_human_writes_the_departures_for_human_corpora(tmp_path):
     assert bad.returncode == 2 and "invalid choice: 'people'" in bad.stderr
 
 
+def test_compile_resolution_sets_the_topic_seeds_louvain_resolution_and_is_checked(tmp_path):
+    from cuecard.runtime.loader import load
+
+    sample = os.path.join(ROOT, "examples", "travel_agent", "corpus.jsonl")
+    out = tmp_path / "r.yaml"
+    result = cuecard("compile", sample, "-o", str(out), "--no-cache", "--resolution", "1.4")
+    assert result.returncode == 0, result.stderr
+    assert dict(load(str(out)).compiled)["params"]["topics"]["resolution"] == 1.4
+    bad = cuecard("compile", sample, "-o", str(tmp_path / "b.yaml"), "--resolution", "0")
+    assert bad.returncode == 1 and "resolution must be > 0, not 0.0" in bad.stderr, bad.stderr
+
+
 def test_compile_cut_height_clusters_at_one_height_and_says_so_in_the_file(tmp_path):
     from cuecard.runtime.loader import load
 
