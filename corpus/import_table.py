@@ -14,7 +14,8 @@ than messages (each dialogue an object holding its list of messages, as many
 public corpora are) is read with ``--turns KEY``, the key of that list:
 ``--speaker`` and ``--text`` then name keys of a message, ``--dialogue`` a
 key of the dialogue (optional: else a JSON object's own key, or the
-dialogue's place in the file); the source may be a folder of such files,
+dialogue's place in the file; an object whose one list holds the dialogues
+is read from that list); the source may be a folder of such files,
 read in the order of their names::
 
     cuecard corpus import table DIALOGUES.json --turns turns --dialogue dialogue_id \\
@@ -357,7 +358,7 @@ def _dialogue_rows(src: str, turns: str, dialogue: str | None, needed: list[str]
         if dialogue is not None and dialogue not in record:
             yield CorpusError(src, line, f"{place}.{dialogue}", f"missing (the dialogue has: {', '.join(record)})")
             continue
-        ident = record[dialogue] if dialogue is not None else place.strip("[]")
+        ident = record[dialogue] if dialogue is not None else _place_id(place)
         if ident in (None, "") or isinstance(ident, (dict, list)):
             field = f"{place}.{dialogue}" if dialogue is not None else place  # else the id is the object's own key
             yield CorpusError(src, line, field, "the dialogue id must be a plain, non-empty value")
@@ -380,6 +381,25 @@ def _dialogue_rows(src: str, turns: str, dialogue: str | None, needed: list[str]
                 yield checked
             else:
                 yield line, {**message, DIALOGUE_PLACE: ident, MESSAGE_AT: (src, at)}
+
+
+def _wrapper_key(records: dict, turns: str) -> str | None:
+    """The key of an object's one list of dialogues (each an object holding ``turns``), where the object is such a
+    wrapper and not a map of dialogue ids to dialogues; else None."""
+    if any(isinstance(value, dict) and turns in value for value in records.values()):
+        return None
+    lists = [
+        key
+        for key, value in records.items()
+        if isinstance(value, list) and value and all(isinstance(d, dict) and turns in d for d in value)
+    ]
+    return lists[0] if len(lists) == 1 else None
+
+
+def _place_id(place: str) -> str:
+    """A dialogue's id from its place in the file: its number in a list (``[3]``, ``dialogues[3]``), else its key."""
+    numbered = re.fullmatch(r".*\[(\d+)\]", place)
+    return numbered.group(1) if numbered else place
 
 
 def _taking_turns(message, place: int, first: str, text: str) -> dict | str:
@@ -405,6 +425,12 @@ def _json_dialogues(src: str, turns: str):
     text, records = read_json(src, MAX_FILE)
     if isinstance(records, dict) and isinstance(records.get(turns), list):  # one dialogue: named by its file
         yield 1, os.path.splitext(os.path.basename(src))[0], records
+        return
+    wrapper = _wrapper_key(records, turns) if isinstance(records, dict) else None
+    if wrapper is not None:  # {"dialogues": [dialogue, ...]}: the list under its one key
+        lines = array_item_lines(text, wrapper)
+        for i, record in enumerate(records[wrapper]):
+            yield (lines[i] if i < len(lines) else 1), f"{wrapper}[{i + 1}]", record
         return
     if isinstance(records, dict):  # {"id": dialogue, ...}: its keys are the ids
         yield from ((1, str(key), record) for key, record in records.items())

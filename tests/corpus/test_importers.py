@@ -236,6 +236,21 @@ def test_table_dialogues_without_an_id_key_are_named_by_place_or_key(tmp_path, s
     assert ids == (["1", "2"] if shape == "jsonl" else ["taxi-1", "hi-2"])
 
 
+def test_table_dialogues_wrapped_in_an_object_are_read_from_its_list(tmp_path):
+    # {"version": ..., "dialogues": [...]}: the one list of dialogues under a key, not a map of ids to dialogues
+    log, out = tmp_path / "dialogues.json", tmp_path / "c.jsonl"
+    log.write_text(json.dumps({"version": 2, "dialogues": DIALOGUES}, indent=1))
+    done = cuecard("corpus", "import", "table", str(log), *NESTED, "--dialogue", "dialogue_id", "-o", str(out))
+    assert done.returncode == 0, done.stderr
+    assert [i.id for i in read_corpus(str(out))] == ["taxi-1", "hi-2"]
+    broken = json.loads(json.dumps(DIALOGUES))
+    del broken[1]["turns"][1]["utterance"]
+    log.write_text(json.dumps({"version": 2, "dialogues": broken}, indent=1))
+    done = cuecard("corpus", "import", "table", str(log), *NESTED, "-o", str(out))
+    assert done.returncode == 1, done.stderr
+    assert "dialogues.json:18: field 'dialogues[2].turns[1].utterance': missing" in done.stderr, done.stderr
+
+
 def test_table_folder_of_one_dialogue_files_in_order_of_their_numbers(tmp_path):
     # one dialogue per file, as STAR ships; an event of neither side (a database's reply) carries no text
     folder = tmp_path / "dialogues"
