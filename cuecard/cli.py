@@ -259,7 +259,7 @@ def _add_tuning(p):
         value = getattr(topics, name, None) if name != "theta5" else defaults.theta5
         shown = f"{value * 192:g}/192" if name in per_interaction else f"{value:g}"
         tuning.add_argument(f"--{name}", type=float, help=f"{what} (default {shown})")
-    from cuecard.compiler.params import PAIRS
+    from cuecard.compiler.params import AFTER_CHOICES, COUNT_AS, PAIRS
 
     tuning.add_argument(
         "--pairs",
@@ -303,7 +303,7 @@ def _add_tuning(p):
     tuning.add_argument(
         "--after-choice",
         dest="after_choice",
-        choices=("counts", "product"),
+        choices=AFTER_CHOICES,
         help="how an after rule's answer is chosen: from the replies seen after the pair alone (counts, the "
         "default), or from the customer action's and the previous action's replies combined, the pair's own "
         "over them (product); with --after-rules",
@@ -311,7 +311,7 @@ def _add_tuning(p):
     tuning.add_argument(
         "--count-as",
         dest="count_as",
-        choices=("clusters", "heard"),
+        choices=COUNT_AS,
         help="which customer action a training turn's reply counts under: its speech cluster (clusters, the "
         "default, the thesis) or the action the rule set's matcher places it on, as the runtime will (heard)",
     )
