@@ -7,7 +7,8 @@ The public API, re-exported from the packages that define it:
 - running them: :class:`Interpreter` (the pure step), :class:`Session` (the
   conversation state around it), :class:`Turn`, :class:`Decision`, :class:`Trace`;
 - checking them: :func:`lint_file`, :func:`lint_paths`, :func:`run_tests`,
-  :func:`load_tests`;
+  :func:`load_tests`; reading them: :func:`rules_table` (the rules per topic, as
+  ``cuecard show`` prints them), :func:`action_page` (one act);
 - plugins: :class:`Scorer` (the contract), :class:`ObservedTurn`,
   :class:`ConstantScorer`, :class:`MemoryScorer`, :class:`CuriosityScorer`,
   :func:`get_scorer`; training them: :class:`MemoryParams`,
@@ -59,6 +60,7 @@ from cuecard.runtime.loader import load, loads
 from cuecard.runtime.memory_plugin import MemoryScorer
 from cuecard.runtime.model import Action, Condition, Effect, Plugin, Rule, RuleSet, Topic
 from cuecard.runtime.plugins import ConstantScorer, ObservedTurn, Scorer, get_scorer
+from cuecard.runtime.show import action_page, rules_table
 from cuecard.runtime.writer import dump, format_source
 
 _LAZY = {
@@ -134,6 +136,7 @@ __all__ = [
     "Trace",
     "Turn",
     "__version__",
+    "action_page",
     "compile_corpus",
     "corpus_stats",
     "dask_workers",
@@ -150,6 +153,7 @@ __all__ = [
     "loads",
     "params_from_options",
     "read_corpus",
+    "rules_table",
     "run_tests",
     "simulate",
     "train_curiosity_plugin",

@@ -56,8 +56,9 @@ class Chat:
         json_mode=False,
         interactive=False,
         transcript=False,
+        seed=None,
     ):
-        self.session = Session(interpreter)
+        self.session = Session(interpreter, seed=seed)
         self.interpreter = interpreter
         self.out = out
         self.err = err
@@ -195,11 +196,25 @@ class Chat:
 
 
 def run(
-    interpreter: Interpreter, stdin=sys.stdin, out=sys.stdout, err=sys.stderr, *, json_mode=False, transcript=False
+    interpreter: Interpreter,
+    stdin=sys.stdin,
+    out=sys.stdout,
+    err=sys.stderr,
+    *,
+    json_mode=False,
+    transcript=False,
+    seed=None,
 ) -> int:
+    """Chat over ``stdin``; ``seed``: where each act's rotation of phrasings starts (None: its typical phrasing)."""
     interactive = stdin.isatty() and out.isatty() and not json_mode
     chat = Chat(
-        interpreter, out, err, json_mode=json_mode, interactive=interactive, transcript=transcript and not json_mode
+        interpreter,
+        out,
+        err,
+        json_mode=json_mode,
+        interactive=interactive,
+        transcript=transcript and not json_mode,
+        seed=seed,
     )
     if interactive:
         return _interactive(chat, interpreter)

@@ -41,6 +41,8 @@ _PLAIN_REST = r"(?:[^\n:#]|:(?=[^ \n])|(?<=[^ ])#)*(?<![ :])"
 # its first character: no indicator, but '-', '?' or ':' before a character that is not a space
 _PLAIN_FIRST = r"(?:[^-?:,\[\]{}#&*!|>'\"%@` \n]|[-?:](?=[^ \n]))"
 _PLAIN = re.compile(_PLAIN_FIRST + _PLAIN_REST + r"\Z")
+# an item of a one-line flow collection the writer emits: a word of id characters, '#' and '.', or a number
+_FLOW_WORD = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.#\-]*\Z")
 
 _IMPLICIT = dict(yaml.SafeLoader.yaml_implicit_resolvers)
 _RESOLVABLE = frozenset(_IMPLICIT)
@@ -95,6 +97,17 @@ def read_canonical(path: str, text: str) -> YamlDocument | None:
     except Declined:
         return None
     return doc
+
+
+def one_line_word(text: str) -> bool:
+    """Can ``text`` stand in a one-line flow collection this reader takes: one word of id characters, '#' and '.',
+    that reads back as the same string?  (The writer keeps the others in block style.)"""
+    if _FLOW_WORD.match(text) is None:
+        return False
+    try:
+        return _plain_value(text) == text
+    except Declined:
+        return False
 
 
 def _plain_value(value: str):
@@ -222,9 +235,45 @@ class _Reader:
                 return {}
             self.doc.items[path] = ItemNodes(self.lines, self.lengths, column)
             return []
+        if raw[0] == "[" or raw[0] == "{":
+            return self.flow(raw, path, line, column)
         data, node = self.scalar(raw, line, column)
         self.doc.nodes[path] = node
         return data
+
+    def flow(self, raw: str, path: tuple, line: int, column: int):
+        """A one-line flow sequence of plain words (``[a, b#2]``) or mapping of them (``{a: 0.5, b: 0.25}``): the
+        writer's rule evidence and alternatives.  Anything else in brackets is declined."""
+        closing = "]" if raw[0] == "[" else "}"
+        if raw[-1] != closing or "  " in raw:
+            raise Declined("a flow collection over more than one line, or spaced unusually")
+        start = (self.lengths[line] + line) + column
+        self.doc.nodes[path] = Node(line, column, start, start + 1, None)  # as the parser's start event: '[' alone
+        out: list | dict = [] if closing == "]" else {}
+        items = ItemNodes(self.lines, self.lengths, column) if closing == "]" else None
+        offset = 1
+        for part in raw[1:-1].split(", "):
+            if closing == "]":
+                if _FLOW_WORD.match(part) is None:
+                    raise Declined("a flow item that is not one plain word")
+                index = start + offset
+                items._entries.append(Node(line, column + offset, index, index + len(part), None))
+                out.append(_plain_value(part))
+            else:
+                key, sep, value = part.partition(": ")
+                if not sep or _FLOW_WORD.match(key) is None or _FLOW_WORD.match(value) is None or key in out:
+                    raise Declined("a flow pair that is not two plain words")
+                key_data, key_node = self.key(key, line, column + offset)
+                child = path + (key_data,)
+                self.doc.key_nodes[child] = key_node
+                at = column + offset + len(key) + 2
+                index = (self.lengths[line] + line) + at
+                self.doc.nodes[child] = Node(line, at, index, index + len(value), None)
+                out[key_data] = _plain_value(value)
+            offset += len(part) + 2
+        if items is not None:
+            self.doc.items[path] = items
+        return out
 
     def plain_run(self, frame: _Frame, i: int) -> int:
         """Read the items that are plain strings, from line ``i`` on, at once; the line after them (``i``: none)."""

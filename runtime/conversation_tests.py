@@ -45,15 +45,21 @@ class ExpectedTurn:
     says: str | None = None  # the reply must say this (compared by words) ...
     says_not: tuple[str, ...] = ()  # ... and none of these
 
-    def met_by(self, action: str | None, said: str | None, topic: str | None) -> bool:
-        """Does a reply (its action, what it said) and the topic after it meet this turn's expectations?"""
+    def met_by(self, action: str | None, said, topic: str | None) -> bool:
+        """Does a reply (its action, what it said) and the topic after it meet this turn's expectations?
+
+        ``said``: what the reply said, or every phrasing of its act.  The words are the act's, whichever phrasing
+        the rotation gave this time: one of its phrasings must say ``says``, and none may say a ``not``.
+        """
         if self.check_action and action != self.expect:
             return False
         if self.check_topic and topic != self.topic:
             return False
         if self.says is not None:
-            words = f" {normalised(said or '')} "
-            if f" {normalised(self.says)} " not in words or any(f" {normalised(n)} " in words for n in self.says_not):
+            phrasings = [f" {normalised(p)} " for p in ((said or "",) if isinstance(said, str | None) else said)]
+            if not any(f" {normalised(self.says)} " in words for words in phrasings):
+                return False
+            if any(f" {normalised(n)} " in words for n in self.says_not for words in phrasings):
                 return False
         return True
 
@@ -74,15 +80,17 @@ class TestFailure:
     got_topic: str | None
     trace: Trace
     explanation: str = ""  # the trace of the turn that went wrong, as `:why` shows it
+    got_phrasings: tuple[str, ...] = ()  # every phrasing of the act the reply said
 
     def summary(self) -> str:
         exp = self.expected_turn
         parts = []
         if exp.check_action and exp.expect != self.got_action:
             parts.append(f"expected {exp.expect or 'no reply'}, got {self.got_action or 'no reply'}")
-        if exp.says is not None and not exp.met_by(self.got_action, self.trace.says, self.got_topic):
+        if exp.says is not None and not exp.met_by(self.got_action, self.got_phrasings, self.got_topic):
             unless = f" and not {' or '.join(repr(n) for n in exp.says_not)}" if exp.says_not else ""
-            got = f"{self.got_action}: {self.trace.says!r}" if self.got_action else "no reply"
+            said = " / ".join(repr(p) for p in self.got_phrasings) or repr(self.trace.says)
+            got = f"{self.got_action}: {said}" if self.got_action else "no reply"
             parts.append(f"expected a reply saying {exp.says!r}{unless}, got {got}")
         if exp.check_topic and exp.topic != self.got_topic:
             parts.append(f"expected topic {exp.topic or 'none'}, got {self.got_topic or 'none'}")
@@ -241,7 +249,8 @@ def run_tests(interpreter: Interpreter, dialogues) -> TestReport:
             n_turns += 1
             decision = session.turn(expected.turn)
             topic = session.state.topic
-            if not expected.met_by(decision.action, decision.says, topic):
+            phrasings = interpreter.ruleset.action(decision.action).phrasings if decision.action else ()
+            if not expected.met_by(decision.action, phrasings, topic):
                 failures.append(
                     TestFailure(
                         dialogue,
@@ -251,6 +260,7 @@ def run_tests(interpreter: Interpreter, dialogues) -> TestReport:
                         topic,
                         decision.trace,
                         explain(interpreter, decision.trace),
+                        phrasings,
                     )
                 )
                 break  # later turns depend on this one; report the first divergence

@@ -47,7 +47,8 @@ def explain(interpreter: Interpreter, trace: Trace) -> str:
             lines.append(f"  candidate   {c.action} p={c.probability:.2f}{plugin} -> score {c.score:.2f}")
             lines.extend(f"              {note}" for note in notes)
     if trace.action is not None:
-        lines.append(f"  said        {trace.action}: {trace.says!r}")
+        turn = f" (phrasing {trace.phrasing + 1} of {trace.phrasings}, in turn)" if trace.phrasings > 1 else ""
+        lines.append(f"  said        {trace.action}: {trace.says!r}{turn}")
     for kind, notes in trace.plugin_notes:
         for n, note in enumerate(notes):
             lines.append(f"  {kind if n == 0 else '':<11} {note}" if len(kind) <= 11 else f"  {kind}: {note}")
@@ -106,6 +107,8 @@ def trace_dict(interpreter: Interpreter, trace: Trace) -> dict:
         ],
         "action": trace.action,
         "says": trace.says,
+        "phrasing": trace.phrasing,
+        "phrasings": trace.phrasings,
         "plugins": {kind: list(notes) for kind, notes in trace.plugin_notes},
         "near_misses": [
             {

@@ -44,6 +44,7 @@ Everything is recorded in a :class:`Trace`.
 
 from __future__ import annotations
 
+import zlib
 from collections import Counter
 from dataclasses import dataclass, field, replace
 
@@ -78,6 +79,9 @@ class State:
     topic_for_reply: str | None = None  # the topic the last reply was chosen under, before the reply moved it
     earlier_topic: str | None = None  # the topic the state was on before ``topic`` (the topic recall's)
     earlier_for_reply: str | None = None  # the one before ``topic_for_reply``
+    said: tuple[tuple[str, int], ...] = ()  # (agent act, times said) this conversation, in order of first saying
+    last_said: str | None = None  # the act the last turn's reply said (an override replaces it in ``said``)
+    seed: int | None = None  # where each act's rotation of phrasings starts (None: at its typical phrasing)
 
 
 @dataclass(frozen=True)
@@ -112,6 +116,8 @@ class Trace:
     action: str | None
     says: str | None
     previous_agent_action: str | None = None
+    phrasing: int | None = None  # which of the act's phrasings ``says`` is (0: the typical one)
+    phrasings: int = 0  # how many phrasings the act has
     plugin_notes: tuple[tuple[str, tuple[str, ...]], ...] = ()  # per plugin kind: what it remembers, in words
     plugin_memory: tuple = field(default=(), repr=False, compare=False)  # the plugins' memories the reply was scored on
 
@@ -267,9 +273,12 @@ class Interpreter:
 
     # -- the step -----------------------------------------------------------------
 
-    def initial_state(self) -> State:
-        """The state a conversation starts in: no topic, and every plugin's memory at its start."""
-        return State(plugin_memory=tuple(scorer.start() for _, scorer in self.scorers))
+    def initial_state(self, seed: int | None = None) -> State:
+        """The state a conversation starts in: no topic, nothing said, and every plugin's memory at its start.
+
+        ``seed`` sets where each act's rotation of phrasings starts (:func:`phrasing_of`); None: at the typical one.
+        """
+        return State(plugin_memory=tuple(scorer.start() for _, scorer in self.scorers), seed=seed)
 
     def step(self, state: State, turn: Turn) -> tuple[State, Decision]:
         """One customer turn: the new state and the agent's decision."""
@@ -332,7 +341,12 @@ class Interpreter:
             topic = self._move(moves, topic, rule.sets_topic.value, f"rule {_where(rule)}")
         visited.append(topic)
 
-        says = self.ruleset.action(chosen).says if chosen else None
+        phrasing, phrasings, says = None, 0, None
+        if chosen:
+            options = self.ruleset.action(chosen).phrasings
+            phrasings = len(options)
+            phrasing = phrasing_of(chosen, phrasings, _times_said(state.said, chosen), state.seed)
+            says = options[phrasing] if options else ""
         trace = Trace(
             turn=state.turn + 1,
             utterance=turn.text,
@@ -354,6 +368,8 @@ class Interpreter:
             action=chosen,
             says=says,
             previous_agent_action=previous,
+            phrasing=phrasing if phrasings else None,
+            phrasings=phrasings,
             plugin_notes=self._notes(memories),
             plugin_memory=memories,
         )
@@ -366,6 +382,9 @@ class Interpreter:
             topic_for_reply=topic_for_reply,
             earlier_topic=_earlier(visited, topic, state.earlier_topic),
             earlier_for_reply=earlier_for_reply,
+            said=_said_once_more(state.said, chosen),
+            last_said=chosen,
+            seed=state.seed,
         )
         return new_state, Decision(chosen, says, trace)
 
@@ -417,12 +436,20 @@ class Interpreter:
         before = state.topic_for_reply if state.turn else state.topic
         earlier = state.earlier_for_reply if state.turn else state.earlier_topic
         if action_id is None:
-            return replace(state, previous_agent_action=None, topic=before, earlier_topic=earlier)
+            said = _said_once_less(state.said, state.last_said)
+            return replace(
+                state, previous_agent_action=None, topic=before, earlier_topic=earlier, said=said, last_said=None
+            )
         if not self.ruleset.has_action(action_id) or self.ruleset.action(action_id).role != "agent":
             raise RuntimeStateError(f"unknown agent action {action_id!r}")
         topic = self.agent_topic.get(action_id, before)
         return replace(
-            state, previous_agent_action=action_id, topic=topic, earlier_topic=before if topic != before else earlier
+            state,
+            previous_agent_action=action_id,
+            topic=topic,
+            earlier_topic=before if topic != before else earlier,
+            said=_said_once_more(_said_once_less(state.said, state.last_said), action_id),
+            last_said=action_id,
         )
 
     @staticmethod
@@ -598,13 +625,15 @@ def _where(rule: Rule) -> str:
 class Session:
     """A conversation in progress: holds the state and the history of decisions."""
 
-    def __init__(self, interpreter: Interpreter):
+    def __init__(self, interpreter: Interpreter, *, seed: int | None = None):
+        """``seed``: where each act's rotation of phrasings starts, every conversation (None: its typical one)."""
         self.interpreter = interpreter
+        self.seed = seed
         self.reset()
 
     def reset(self) -> None:
-        """Start a new conversation: no topic, no decisions, every plugin's memory back at its start."""
-        self.state = self.interpreter.initial_state()
+        """Start a new conversation: no topic, no decisions, nothing said, every plugin's memory at its start."""
+        self.state = self.interpreter.initial_state(self.seed)
         self.decisions: list[Decision] = []
 
     def turn(self, turn: Turn) -> Decision:
@@ -696,3 +725,39 @@ def _word_meanings(ruleset: RuleSet, topic_words: dict) -> TopicWordMeanings | N
         return out
 
     return TopicWordMeanings(topic_words, customer_texts, agent_texts, shared_embedder(), threshold=threshold)
+
+
+def phrasing_of(action_id: str, phrasings: int, times_said: int, seed: int | None = None) -> int:
+    """Which of an act's ``phrasings`` a reply says, the act having been said ``times_said`` times before.
+
+    The rotation: the first time the typical phrasing (0), then the next one, round and round, so that the robot
+    does not say an act the same way twice running while it has other words for it.  With a ``seed`` each act's
+    rotation starts at a phrasing of its own (the same for the same seed), so robots of one rule set differ.
+
+    >>> [phrasing_of("goodbye", 3, n) for n in range(4)]
+    [0, 1, 2, 0]
+    >>> phrasing_of("goodbye", 3, 0, seed=7) == phrasing_of("goodbye", 3, 0, seed=7)
+    True
+    """
+    if phrasings <= 1:
+        return 0
+    start = 0 if seed is None else zlib.crc32(f"{seed}/{action_id}".encode()) % phrasings
+    return (start + times_said) % phrasings
+
+
+def _times_said(said: tuple, action_id: str) -> int:
+    return next((n for a, n in said if a == action_id), 0)
+
+
+def _said_once_more(said: tuple, action_id: str | None) -> tuple:
+    if action_id is None:
+        return said
+    if not any(a == action_id for a, _ in said):
+        return (*said, (action_id, 1))
+    return tuple((a, n + 1 if a == action_id else n) for a, n in said)
+
+
+def _said_once_less(said: tuple, action_id: str | None) -> tuple:
+    if action_id is None:
+        return said
+    return tuple((a, n - 1 if a == action_id else n) for a, n in said if not (a == action_id and n == 1))

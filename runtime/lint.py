@@ -34,6 +34,7 @@ from .lint_codes import CODES, severity
 from .loader import LoadResult, check_file
 from .memory_plugin import MANIFEST_FORMAT as MEMORY_FORMAT
 from .model import RuleSet
+from .names import misnamed, name_words
 from .plugins import get_scorer, plugin_path, sha256_of
 from .rule_index import UNKNOWN, customer_key, holds, index_rules
 
@@ -88,6 +89,7 @@ class _Checks:
             self.coverage,
             self.topic_flow,
             self.examples,
+            self.names,
             self.evidence,
             self.plugins,
         ):
@@ -235,6 +237,18 @@ class _Checks:
                 "CC401",
                 f"example {m.text!r} of {m.action!r} matches action {m.matched!r} instead (similarity "
                 f"{m.similarity:.2f})",
+            )
+
+    def names(self) -> None:
+        if not self.rs.compiled:
+            return  # a rule set written by hand names its acts as its author means them ("london_price")
+        for action, share in misnamed(self.rs):
+            words = ", ".join(name_words(action.id))
+            self.add(
+                self.doc.span(("actions", action.id), key=True),
+                "CC403",
+                f"action {action.id!r}: its name's words ({words}) are said by {share:.0%} of its utterances "
+                f"(what it says and its examples), under half; rename it after what they say",
             )
 
     def _example_span(self, action_id: str, index: int) -> Span:

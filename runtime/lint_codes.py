@@ -1,8 +1,8 @@
 """The lint codes, each documented as: what it finds, why it matters, an example.
 
 Families: CC1 the file (loader errors), CC2 rules that conflict or cannot
-fire, CC3 coverage of actions and topics, CC4 example utterances, CC5 compiled
-evidence, CC6 plugins.  ``cuecard lint --explain CODE`` prints an entry.
+fire, CC3 coverage of actions and topics, CC4 example utterances and names,
+CC5 compiled evidence, CC6 plugins.  ``cuecard lint --explain CODE`` prints an entry.
 """
 
 from __future__ import annotations
@@ -173,6 +173,21 @@ CODES: dict[str, LintCode] = {
             "The same example utterance (ignoring case and punctuation) is listed under two actions.",
             "The matcher cannot tell the two actions apart on it; one of the listings is wrong.",
             "hello: {examples: [hi there]}\nhi: {examples: [Hi there!]}   # CC402",
+        ),
+        LintCode(
+            "CC403",
+            "name-not-said",
+            "warning",
+            "In a compiled rule set (one with a `compiled` section), fewer than half of an action's utterances (what "
+            "it says and its examples) hold every content word of its name (little words such as 'the', 'is', 'it' "
+            "and a '_2' suffix left out, words compared by stem; a name 'a_or_b' by either), while some word is said "
+            "by half of them (where none is, the utterances share nothing a name could say: recognition noise).  A "
+            "rule set written by hand names its acts as its author means them ('london_price') and is not checked.",
+            "Rules are read by their actions' names: `IF customer how_much_is_it THEN say ten_days` misleads when "
+            "the action's examples ask how long, where or who.  The compiler names an act after the words most of "
+            "its utterances share; a hand edit that renames it, or changes its examples, is checked the same way.",
+            "ten_days: {role: agent, says: [fourteen nights, that is fourteen nights]}\n"
+            "# -> CC403 action 'ten_days': its name's words (ten, day) are said by 0% of its utterances",
         ),
         LintCode(
             "CC501",

@@ -115,6 +115,13 @@ def _dedupe(diags):
             yield d
 
 
+def _phrasings(says) -> tuple[str, ...]:
+    """An action's ``says``: one string, or a list of its phrasings (what is not a string the schema reported)."""
+    if isinstance(says, str):
+        return (says,)
+    return tuple(dict.fromkeys(t for t in _list(says) if isinstance(t, str)))
+
+
 def _strings(values) -> list:
     return [x for x in values if isinstance(x, str)]
 
@@ -196,11 +203,13 @@ class _Builder:
             examples = _list(entry.get("examples"))
             # nearly always all strings, seen at C speed; else the schema reported the others, which are dropped
             examples = tuple(examples if all(map(isinstance, examples, repeat(str))) else _strings(examples))
+            phrasings = _phrasings(entry.get("says"))
             out.append(
                 Action(
                     id=action_id,
                     role=role,
-                    says=entry.get("says") if isinstance(entry.get("says"), str) else "",
+                    says=phrasings[0] if phrasings else "",
+                    also_says=phrasings[1:],
                     examples=examples,
                     size=entry.get("size") if isinstance(entry.get("size"), int) else None,
                     motion=entry.get("motion") if isinstance(entry.get("motion"), str) else None,

@@ -31,13 +31,36 @@ def fit_matcher(actions, settings):
     (vectorizer, matcher, utterance vectors, the owning action of each vector):
     the interpreter also fits its topic estimator on the vectors; lint, the
     compiler's example check and the evaluation use the matcher alone.
+
+    An act of several phrasings ("hi", "hello", "good morning") gets a
+    centroid per phrasing, fit on the utterances nearest that phrasing, and an
+    utterance is as like the act as it is like its nearest phrasing: one
+    centroid for all would sit between the phrasings, like none of them.
     """
     owners = [a.id for a in actions for _ in a.utterances]
     vectorizer = vectorizer_for(settings)
     vectors = vectorizer.fit_transform([t for a in actions for t in a.utterances])
     matcher = NearestCentroidMatcher(prune=centroid_prune(settings))
-    matcher.fit_vectors(vectors, owners, [a.id for a in actions])
+    matcher.fit_vectors(vectors, owners, [a.id for a in actions], parts=_phrasing_parts(actions, vectors))
     return vectorizer, matcher, vectors, owners
+
+
+def _phrasing_parts(actions, vectors) -> np.ndarray | None:
+    """Per utterance row: the index of its action's phrasing it is most like (None: no action has two)."""
+    if all(len(a.phrasings) < 2 for a in actions):
+        return None
+    parts = np.zeros(vectors.shape[0], dtype=np.int64)
+    start = 0
+    for action in actions:
+        n, k = len(action.utterances), len(action.phrasings)
+        if k > 1 and n:
+            rows = vectors[start : start + n]
+            # the phrasings come first among an action's utterances (Action.utterances), each its own part
+            similarity = (rows @ rows[:k].T).toarray()
+            parts[start : start + n] = np.argmax(similarity, axis=1)
+            parts[start : start + k] = np.arange(k)
+        start += n
+    return parts
 
 
 class NearestCentroidMatcher:
@@ -62,28 +85,51 @@ class NearestCentroidMatcher:
         texts = [t for ts in examples_by_action.values() for t in ts]
         return self.fit_vectors(vectorizer.transform(texts), owners, tuple(examples_by_action))
 
-    def fit_vectors(self, vectors: sparse.csr_matrix, owners, action_ids=None) -> NearestCentroidMatcher:
-        """Fit from utterance vectors (rows) and the action each belongs to."""
+    def fit_vectors(self, vectors: sparse.csr_matrix, owners, action_ids=None, parts=None) -> NearestCentroidMatcher:
+        """Fit from utterance vectors (rows) and the action each belongs to.
+
+        ``parts`` (optional, per row): which of its action's centroids the row is fit into; an action's
+        similarity is that of its most similar centroid.  Without it, one centroid per action.
+        """
         if not 0.0 <= self.prune < 1.0:
             raise ParameterError(f"prune must be in [0, 1), not {self.prune!r}")
         self.action_ids_ = tuple(action_ids) if action_ids is not None else tuple(dict.fromkeys(owners))
         row_of = {a: i for i, a in enumerate(self.action_ids_)}
         groups = np.array([row_of[a] for a in owners], dtype=np.int64)
-        counts = np.bincount(groups, minlength=len(self.action_ids_)).astype(float)
+        if parts is not None:
+            # a centroid per (action, part) seen, in action order: an action's centroids are neighbours
+            seen = list(zip(groups.tolist(), np.asarray(parts, dtype=np.int64).tolist()))
+            pairs = sorted({(a, 0) for a in range(len(self.action_ids_))} | set(seen))
+            index = {pair: i for i, pair in enumerate(pairs)}
+            groups = np.array([index[pair] for pair in seen], dtype=np.int64)
+            self.row_actions_ = np.array([a for a, _ in pairs], dtype=np.int64)
+        else:
+            self.row_actions_ = None
+        n_rows = len(self.action_ids_) if self.row_actions_ is None else len(self.row_actions_)
+        counts = np.bincount(groups, minlength=n_rows).astype(float)
         counts[counts == 0] = 1.0
-        member = sparse.csr_matrix(
-            (1.0 / counts[groups], (groups, np.arange(len(owners)))), shape=(len(self.action_ids_), vectors.shape[0])
-        )
+        shape = (n_rows, vectors.shape[0])
+        member = sparse.csr_matrix((1.0 / counts[groups], (groups, np.arange(len(owners)))), shape=shape)
         centroids = sparse.csr_matrix(member @ vectors)
         centroids = _unit_rows(self._pruned(centroids) if self.prune > 0 else centroids)
         self.centroids_ = centroids
-        self._postings = PostingLists(centroids)
+        self._set_index()
         return self
+
+    def _set_index(self) -> None:
+        self._postings = PostingLists(self.centroids_)
+        # where each action's centroids begin, for the maximum over them (None: one centroid per action)
+        if self.row_actions_ is None:
+            self._starts = None
+        else:
+            self._starts = np.flatnonzero(np.r_[True, self.row_actions_[1:] != self.row_actions_[:-1]])
 
     def fitted_state(self) -> tuple[dict, dict]:
         """(parameters and action ids, arrays): what :meth:`from_fitted_state` rebuilds it from."""
         c = self.centroids_
         arrays = {"data": c.data, "indices": c.indices, "indptr": c.indptr, "shape": np.array(c.shape, dtype=np.int64)}
+        if self.row_actions_ is not None:
+            arrays["row_actions"] = self.row_actions_
         return {"prune": self.prune, "action_ids": list(self.action_ids_)}, arrays
 
     @classmethod
@@ -92,10 +138,11 @@ class NearestCentroidMatcher:
         out = cls(prune=float(plain["prune"]))
         out.action_ids_ = tuple(plain["action_ids"])
         rows, columns = (int(n) for n in arrays["shape"])
-        if rows != len(out.action_ids_):
+        out.row_actions_ = np.asarray(arrays["row_actions"], dtype=np.int64) if "row_actions" in arrays else None
+        if rows != (len(out.action_ids_) if out.row_actions_ is None else len(out.row_actions_)):
             raise ValueError("centroids and action ids differ in number")
         out.centroids_ = sparse.csr_matrix((arrays["data"], arrays["indices"], arrays["indptr"]), shape=(rows, columns))
-        out._postings = PostingLists(out.centroids_)
+        out._set_index()
         return out
 
     def _pruned(self, centroids: sparse.csr_matrix) -> sparse.csr_matrix:
@@ -107,8 +154,11 @@ class NearestCentroidMatcher:
         return sparse.csr_matrix((coo.data[keep], (coo.row[keep], coo.col[keep])), shape=centroids.shape)
 
     def similarities(self, indices: np.ndarray, weights: np.ndarray) -> np.ndarray:
-        """Cosine similarity of one unit vector to every centroid."""
-        return self._postings.dot(indices, weights)
+        """Cosine similarity of one unit vector to every action (to its most similar centroid)."""
+        sims = self._postings.dot(indices, weights)
+        if self._starts is None:
+            return sims
+        return np.maximum.reduceat(sims, self._starts) if len(sims) else np.zeros(len(self.action_ids_))
 
     def match(self, indices, weights, k: int = 4) -> list[tuple[str, float]]:
         """The ``k`` most similar actions, best first, as (action id, similarity)."""

@@ -24,7 +24,14 @@ def _nospan():
 
 @dataclass(frozen=True)
 class Action:
-    """A speech action: a cluster of utterances one role says."""
+    """An act one role performs: what it says (one phrasing or several), example utterances, its size.
+
+    ``says`` is the typical phrasing; ``also_says`` the act's other phrasings
+    (a file's ``says: [a, b, c]`` is ``says="a", also_says=("b", "c")``).  An
+    agent act says one of its phrasings per turn (the interpreter's rotation);
+    a customer act's phrasings are the ways customers put it, and the matcher
+    fits one centroid per phrasing (:func:`~cuecard.runtime.matcher.fit_matcher`).
+    """
 
     id: str
     role: str
@@ -33,15 +40,21 @@ class Action:
     size: int | None = None
     motion: str | None = None
     location: str | None = None
+    also_says: tuple[str, ...] = ()
     span: Span | None = _nospan()
 
     @property
+    def phrasings(self) -> tuple[str, ...]:
+        """Every phrasing of the act, the typical one first (none for an action that says nothing, ``wait``)."""
+        return tuple(t for t in (self.says, *self.also_says) if t)
+
+    @property
     def utterances(self) -> tuple[str, ...]:
-        """The utterances that stand for the action: its typical utterance, then its examples, once each.
+        """The utterances that stand for the action: its phrasings, then its examples, once each.
 
         The matcher's centroids and the topic estimator are fit on these.
         """
-        return tuple(dict.fromkeys(t for t in (self.says, *self.examples) if t))
+        return tuple(dict.fromkeys((*self.phrasings, *(t for t in self.examples if t))))
 
 
 @dataclass(frozen=True)

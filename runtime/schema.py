@@ -85,7 +85,7 @@ def _without_valid_entries(data):
 
 
 _KNOWN = frozenset(
-    "type enum pattern maxLength minLength minimum maximum required additionalProperties properties items "
+    "type enum pattern maxLength minLength minimum maximum minItems required additionalProperties properties items "
     "propertyNames $ref description".split()
 )
 _TYPES = {
@@ -160,6 +160,9 @@ def _acceptor(root: dict, node: dict, made: dict):
             return (smallest is None or v >= smallest) and (largest is None or v <= largest)
 
         checks.append(number)
+    if "minItems" in node:
+        least = node["minItems"]
+        checks.append(lambda v, least=least: type(v) is not list or len(v) >= least)
     if "items" in node:
         items = node["items"]
         if set(items) - {"type", "description"} == set() and items.get("type") == "string":
@@ -285,7 +288,7 @@ def diagnostics_of(doc: YamlDocument, error) -> list[Diagnostic]:
     elif validator in ("minimum", "maximum"):
         bound = "at least" if validator == "minimum" else "at most"
         message = f"{where} must be {bound} {error.validator_value}, not {error.instance!r}"
-    elif validator == "minLength":
+    elif validator in ("minLength", "minItems"):
         message = f"{where} must not be empty"
     else:
         message = f"{where}: {error.message}"

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import yaml
 
 from .atomic_files import atomic_write_text
+from .canonical_yaml import one_line_word
 from .errors import RuleSetError
 from .loader import check_text
 from .model import FORMAT_VERSION, MatcherSettings, Rule, RuleSet
@@ -53,17 +54,18 @@ def to_data(ruleset: RuleSet) -> dict:
                 out["matcher"]["representation"]["word_meaning"] = m.word_meaning
     if ruleset.locations:
         out["locations"] = list(ruleset.locations)
-    out["actions"] = {a.id: _action(a) for a in ruleset.actions}
     if ruleset.topics:
         out["topics"] = {t.id: _topic(t) for t in ruleset.topics}
     out["rules"] = [_rule(r) for r in ruleset.rules]
+    out["actions"] = {a.id: _action(a) for a in ruleset.actions}
     if ruleset.plugins:
         out["plugins"] = [_plugin(p) for p in ruleset.plugins]
     return out
 
 
 def _action(action) -> dict:
-    out = {"role": action.role, "says": action.says}
+    phrasings = action.phrasings
+    out = {"role": action.role, "says": list(phrasings) if len(phrasings) > 1 else action.says}
     if action.motion is not None:
         out["motion"] = action.motion
     if action.location is not None:
@@ -98,13 +100,23 @@ def _rule(rule: Rule):
     if rule.probability is not None:
         out["probability"] = rule.probability
     if rule.alternatives:
-        out["alternatives"] = dict(rule.alternatives)
+        alternatives = dict(rule.alternatives)
+        out["alternatives"] = _OneLineDict(alternatives) if all(map(one_line_word, alternatives)) else alternatives
     out["source"] = rule.source
     if rule.locked:
         out["locked"] = True
     if rule.evidence:
-        out["evidence"] = list(rule.evidence)
+        evidence = list(rule.evidence)
+        out["evidence"] = _OneLineList(evidence) if all(map(one_line_word, evidence)) else evidence
     return out
+
+
+class _OneLineList(list):
+    """Written on one line: a rule's evidence is a reference, not something to read item by item."""
+
+
+class _OneLineDict(dict):
+    """Written on one line: a rule's alternatives read as ``{other_act: 0.2, another: 0.1}``."""
 
 
 def _plugin(plugin) -> dict:
@@ -119,7 +131,7 @@ def _plugin(plugin) -> dict:
 
 
 class _Dumper(yaml.SafeDumper):
-    """Block style, no aliases, wide lines."""
+    """Block style, no aliases, wide lines; a rule's evidence and alternatives on one line each."""
 
     def ignore_aliases(self, data):
         return True
@@ -128,13 +140,74 @@ class _Dumper(yaml.SafeDumper):
         return super().increase_indent(flow, False)  # indent lists under their key
 
 
+_Dumper.add_representer(
+    _OneLineList, lambda dumper, data: dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=True)
+)
+_Dumper.add_representer(
+    _OneLineDict, lambda dumper, data: dumper.represent_mapping("tag:yaml.org,2002:map", data, flow_style=True)
+)
+
+
 def dump(ruleset: RuleSet, *, schema: str | None = None) -> str:
-    """The canonical YAML text of ``ruleset``; ``schema`` adds an editor modeline."""
+    """The canonical YAML text of ``ruleset``; ``schema`` adds an editor modeline.
+
+    A compiled rule set opens with a comment saying what it was compiled from and what it holds, and its rules
+    are headed by topic (the rules without a topic, then each topic's; the compiler writes them in that order).
+    The comments are made from the rule set itself, so loading and dumping again gives the same text.
+    """
     body = yaml.dump(
         to_data(ruleset), Dumper=_Dumper, sort_keys=False, allow_unicode=True, width=4096, default_flow_style=False
     )
     head = f"# yaml-language-server: $schema={schema}\n" if schema else ""
+    if ruleset.compiled:
+        head += "".join(f"# {line}\n" for line in _summary(ruleset))
+        body = _with_block_headings(body, ruleset)
     return head + body
+
+
+def _summary(ruleset: RuleSet) -> list[str]:
+    compiled = dict(ruleset.compiled)
+    counts = compiled.get("counts") if isinstance(compiled.get("counts"), dict) else {}
+    source = compiled.get("corpus") or "a corpus"
+    size = ""
+    if counts.get("interactions") is not None:
+        size = f" ({counts['interactions']} interactions, {counts.get('turns', '?')} turns)"
+    topics = ", ".join(t.id for t in ruleset.topics) or "none"
+    acts = f"{len(ruleset.actions_of('customer'))} customer acts, {len(ruleset.actions_of('agent'))} agent acts"
+    return [
+        f"{ruleset.name}: compiled by cuecard from {source}{size}.",
+        f"{len(ruleset.topics)} topics ({topics}), {acts}, {len(ruleset.rules)} rules.",
+        "Below: the topics (what moves the state to each: its triggers and words), the rules (those without a",
+        "topic, then each topic's), and the acts (what each says, its size, examples).",
+        "`cuecard show FILE` prints the rules as a table; `cuecard show FILE --action ACT` one act.",
+    ]
+
+
+def _with_block_headings(body: str, ruleset: RuleSet) -> str:
+    """``body`` with a comment line before the first rule of each block (no topic, then each topic)."""
+    lines = body.split("\n")
+    start = lines.index("rules:") + 1 if "rules:" in lines else len(lines)
+    words = {t.id: t.words for t in ruleset.topics}
+    out, k, block = lines[:start], 0, ()
+    for line in lines[start:]:
+        if line.startswith("  - ") and k < len(ruleset.rules):
+            topic = ruleset.rules[k].condition("topic")
+            here = (topic.value,) if topic is not None else ()
+            if k == 0 or here != block:
+                out.append(_heading(here, words))
+            block, k = here, k + 1
+        elif line and not line.startswith(" "):
+            k = len(ruleset.rules)  # the next section: no more rules
+        out.append(line)
+    return "\n".join(out)
+
+
+def _heading(block: tuple, words: dict) -> str:
+    if not block:
+        return "  # whatever the topic"
+    topic = block[0]
+    said = f" (its words: {', '.join(words[topic])})" if words.get(topic) else ""
+    return f"  # topic {topic or 'none'}{said}"
 
 
 _PLAIN_SAFE = re.compile(r"^[A-Za-z][A-Za-z0-9_, \-]*$")

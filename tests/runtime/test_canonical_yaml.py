@@ -110,8 +110,12 @@ def test_committed_compiled_rule_sets_take_the_short_way():
     "text",
     [
         "a: 1\na: 2\n",  # a duplicate key: the event reader reports it
-        "a: [1, 2]\n",
-        "a: {b: 1}\n",
+        "a: [1, [2]]\n",  # a one-line flow collection is read only when it holds plain words (evidence, alternatives)
+        "a: {b: {c: 1}}\n",
+        "a: [x, 'y']\n",
+        "a: [x,y]\n",
+        "a: [x, y\n",
+        "a: {b: 1, b: 2}\n",
         "a: |\n  text\n",
         "a: long\n  continued\n",
         "a:\n  - x\n   - y\n",
@@ -133,6 +137,13 @@ def test_committed_compiled_rule_sets_take_the_short_way():
 )
 def test_what_leaves_the_layout_is_declined(text):
     assert read_canonical("x.yaml", text) is None
+
+
+@pytest.mark.parametrize("text", ["a: [x, y#2, 3]\n", "a: {b: 0.25, c: 1.0e-05}\nd: 1\n", "r:\n  - e: [p#1]\n"])
+def test_one_line_flow_collections_of_words_read_as_their_events_do(text):
+    doc = read_canonical("x.yaml", text)
+    assert doc is not None
+    assert _observed(doc) == _observed(_events(text))
 
 
 def test_damaged_copies_are_declined_or_read_as_their_events_are():

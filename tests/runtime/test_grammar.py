@@ -130,7 +130,7 @@ COMMITTED = _committed_lines()
 
 
 def test_every_committed_rule_line_reads_as_the_grammar_reads_it():
-    assert len(COMMITTED) > 10000
+    assert len(COMMITTED) > 4000  # the committed rule sets over acts hold some 5,400 rule lines
     for line in COMMITTED:
         fast, grammar = _both(line)
         assert fast == grammar, line
