@@ -22,10 +22,17 @@ defaults (or the parameters given), and measures:
   utterance of an action the file keeps (what keeping few examples costs);
 - clustered actions in the right topic (thesis 90%), utterances clustered (82%);
 - the nonsense share of the file's example utterances (gold ``asr: nonsense``);
-- actions (customer, agent), rules, examples per action.
+- actions (customer, agent), rules, examples per action, and the lines of the written file;
+- what the names and examples say: the actions whose name's content words are said by at least half of
+  their utterances (lint CC403), and the actions whose utterances carry one gold intent (customer) or one
+  gold act, product and attribute (agent; an utterance's gold is the majority of the corpus turns saying it);
+- with ``--live N``: the compiled robot in closed loop with N of the scenario's simulated live customers
+  (``cuecard simulate --live``): unique agent utterances per interaction and the share of replies that gave
+  what the customer's turn needed.
 
     python benchmarks/compile_quality.py --seeds 0-4
     python benchmarks/compile_quality.py --seeds 0,3 --theta2 0.06 --scenario camera-shop --n 2000
+    python benchmarks/compile_quality.py --seeds 0-2 --live 150
 """
 
 from __future__ import annotations
@@ -39,17 +46,22 @@ import time
 from collections import Counter, defaultdict
 
 import numpy as np
+from results_file import write_results
 
 from cuecard.compiler.params import params_from_options
 from cuecard.compiler.pipeline import compile_corpus
 from cuecard.compiler.replay import EstimatorTracker, replay
 from cuecard.compiler.state import speech_id
 from cuecard.corpus.turn_taking import normalise_turns
+from cuecard.evaluation.curiosity_eval import closed_loop
 from cuecard.runtime.conversation_tests import load_tests, load_tests_text, run_tests
 from cuecard.runtime.interpreter import Interpreter, Session
 from cuecard.runtime.matcher import NearestCentroidMatcher
 from cuecard.runtime.model import ROLES
+from cuecard.runtime.names import SUPPORTED, support_of_names
 from cuecard.runtime.vectorizer import UtteranceVectorizer
+from cuecard.runtime.writer import dump
+from cuecard.simulation.live import LiveCustomer
 from cuecard.simulation.probes import probes_text
 from cuecard.simulation.scenario import load_scenario
 from cuecard.simulation.simulator import simulate
@@ -80,8 +92,27 @@ PARAMETERS = (
     "representation",
     "after_choice",
     "count_as",
+    "acts",
+    "act_answers",
+    "act_replies",
+    "act_topics",
+    "act_alpha",
+    "act_earlier_alpha",
+    "act_earlier",
+    "act_phrasing_share",
 )
-TEXT_PARAMETERS = ("pairs", "examples", "rules", "seeding", "representation", "cut", "after_choice", "count_as")
+TEXT_PARAMETERS = (
+    "pairs",
+    "examples",
+    "rules",
+    "seeding",
+    "representation",
+    "cut",
+    "after_choice",
+    "count_as",
+    "acts",
+    "act_earlier",
+)
 SWITCHES = ("after_rules", "answer_families", "topic_rule_check")  # departures that are off by default
 
 
@@ -101,7 +132,50 @@ def seeds_of(text: str) -> list[int]:
     return out
 
 
-def measure(scenario_name: str, n: int, seed: int, params) -> dict:
+def gold_of_texts(normal) -> dict:
+    """(role, text) -> the majority gold label of the corpus turns that say it: the intent of a customer turn,
+    (act, product, attribute) of an agent turn."""
+    votes: dict = defaultdict(Counter)
+    for interaction in normal:
+        for turn in interaction.turns:
+            if not turn.text:
+                continue
+            gold = turn.gold or {}
+            if turn.speaker == "customer":
+                votes[("customer", turn.text)][gold.get("intent")] += 1
+            else:
+                carries = gold.get("carries") or {}
+                votes[("agent", turn.text)][(carries.get("act"), carries.get("product"), carries.get("attribute"))] += 1
+    return {key: counter.most_common(1)[0][0] for key, counter in votes.items()}
+
+
+def file_measures(ruleset, normal) -> dict:
+    """What a person reads in the file: its lines, names its utterances say, actions of one gold label."""
+    gold = gold_of_texts(normal)
+    judged = [s for a, s in support_of_names(ruleset) if s is not None]
+    pure = {}
+    for role in ROLES:
+        labels = [
+            {gold[(role, t)] for t in a.utterances if (role, t) in gold} for a in ruleset.actions_of(role) if a.says
+        ]
+        labels = [found for found in labels if found]
+        pure[role] = sum(len(found) == 1 for found in labels) / max(len(labels), 1)
+    return {
+        "lines": len(dump(ruleset).splitlines()),
+        "names_supported": sum(s >= SUPPORTED for s in judged) / max(len(judged), 1),
+        "customer_one_intent": pure["customer"],
+        "agent_one_act": pure["agent"],
+    }
+
+
+def live_measures(scenario, ruleset, seed: int, n: int) -> dict:
+    """The compiled robot (no plugins) with ``n`` simulated live customers."""
+    session = Session(Interpreter(ruleset, scorers=[]))
+    found = closed_loop(list(LiveCustomer(scenario, seed=seed).conversations(session, n)))
+    return {"live_unique": found["unique_utterances_per_interaction"], "live_appropriate": found["appropriate_share"]}
+
+
+def measure(scenario_name: str, n: int, seed: int, params, live: int = 0) -> dict:
     scenario = load_scenario(scenario_name)
     corpus = list(simulate(scenario, n, seed=seed))
     start = time.perf_counter()
@@ -192,6 +266,8 @@ def measure(scenario_name: str, n: int, seed: int, params) -> dict:
         for t in examples
     )
     return {
+        **file_measures(ruleset, normal),
+        **(live_measures(scenario, ruleset, seed, live) if live else {"live_unique": None, "live_appropriate": None}),
         "seed": seed,
         "seconds": round(seconds, 1),
         "topics": [f"{t.id}={topic_gold[t.id]}" for t in ruleset.topics],
@@ -237,6 +313,12 @@ ROWS = [  # (key, label, format, thesis); a row whose values are None (no paraph
     ("agent_actions", "agent actions", "{:.0f}", "-"),
     ("rules", "rules", "{:.0f}", "-"),
     ("examples_per_action", "examples per action", "{:.1f}", "-"),
+    ("lines", "lines of the file", "{:.0f}", "-"),
+    ("names_supported", "names said by half the utterances", "{:.1%}", "-"),
+    ("customer_one_intent", "customer actions of one gold intent", "{:.1%}", "-"),
+    ("agent_one_act", "agent actions of one gold act", "{:.1%}", "-"),
+    ("live_unique", "live: unique agent utterances", "{:.2f}", "-"),
+    ("live_appropriate", "live: replies that gave what was needed", "{:.1f}%", "-"),
 ]
 
 
@@ -270,6 +352,8 @@ def main(argv=None) -> int:
         parser.add_argument("--" + name.replace("_", "-"), type=str if name in TEXT_PARAMETERS else float)
     for name in SWITCHES:
         parser.add_argument("--" + name.replace("_", "-"), action="store_true", default=None)
+    parser.add_argument("--live", type=int, default=0, help="closed loop: live customers per seed (default 0: none)")
+    parser.add_argument("--results", help="name of the table in benchmarks/results/ (default: by scenario and size)")
     parser.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "results", "compile_quality.json"))
     args = parser.parse_args(argv)
     options = {name: getattr(args, name) for name in PARAMETERS + SWITCHES}
@@ -279,9 +363,11 @@ def main(argv=None) -> int:
     results = []
     for seed in seeds_of(args.seeds):
         print(f"seed {seed} ...", file=sys.stderr, flush=True)
-        results.append(measure(args.scenario, args.n, seed, params))
-    print(f"{args.scenario}, {args.n} interactions per seed\n")
-    print(table(results))
+        results.append(measure(args.scenario, args.n, seed, params, args.live))
+    text = f"{args.scenario}, {args.n} interactions per seed\n\n" + table(results)
+    print(text)
+    name = args.results or f"compile_quality-{args.scenario}-{args.n}"
+    print(f"\ntable written to {write_results(name, 'Compile quality, ' + args.scenario, text)}")
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     with open(args.out, "w", encoding="utf-8") as fh:
         json.dump(

@@ -144,7 +144,9 @@ def one_seed(seed: int, n: int, params: MemoryParams, alternatives: int, log, we
     cut = int(0.75 * len(interactions))
     train, test = interactions[:cut], interactions[cut:]
     started = time.perf_counter()
-    ruleset, _ = compile_corpus(train, params_from_options(plugin_alternatives=alternatives), name="camera-shop")
+    ruleset, _ = compile_corpus(
+        train, params_from_options(plugin_alternatives=alternatives, act_earlier="apart"), name="camera-shop"
+    )
     compile_seconds = time.perf_counter() - started
     log(f"seed {seed}: compiled {len(train)} interactions in {compile_seconds:.0f} s")
     folder = tempfile.mkdtemp(prefix="cuecard-memory-eval-")

@@ -59,7 +59,9 @@ def main(argv=None) -> int:
     folder = tempfile.mkdtemp(prefix="cuecard-plugin-runtime-")
     rules, corpus = os.path.join(folder, "shop.yaml"), os.path.join(folder, "train.jsonl")
     write_corpus(interactions[:cut], corpus)
-    ruleset, _ = compile_corpus(interactions[:cut], params_from_options(plugin_alternatives=12), name="shop")
+    ruleset, _ = compile_corpus(
+        interactions[:cut], params_from_options(plugin_alternatives=12, act_earlier="apart"), name="shop"
+    )
     with open(rules, "w") as fh:
         fh.write(dump(ruleset))
     train_memory_plugin(rules, corpus, os.path.join(folder, "shop.memory.yaml"), MemoryParams(epochs=2), attach=True)

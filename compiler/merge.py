@@ -2,7 +2,8 @@
 
 A re-compile onto an existing file keeps every rule marked ``source: hand``
 or ``locked: true`` (a compiled rule with the same conditions gives way to
-it), the actions and topics those rules need, and the file's plugins; it
+it), the actions those rules name as the file has them (a phrasing added by
+hand, a merged act renamed), the topics they need, and the file's plugins; it
 reports which rules were added, removed and changed.  The old file is kept
 as ``FILE.bak`` and the new one replaces it atomically, only after the
 compile has succeeded.
@@ -57,11 +58,13 @@ def merge(compiled: RuleSet, previous: RuleSet | None) -> tuple[RuleSet, RuleDif
     actions = {a.id: a for a in compiled.actions}
     topics = {t.id: t for t in compiled.topics}
     for rule in kept:
+        # the act as the file has it, where a kept rule names it: a phrasing or an example added by hand stays, and
+        # a merged act renamed by hand keeps its new name and everything it holds
         for cond in rule.conditions:
-            if cond.kind in ("customer", "after") and cond.value not in actions and previous.has_action(cond.value):
+            if cond.kind in ("customer", "after") and previous.has_action(cond.value):
                 actions[cond.value] = previous.action(cond.value)
         for eff in rule.effects:
-            if eff.kind == "say" and eff.value not in actions and previous.has_action(eff.value):
+            if eff.kind == "say" and previous.has_action(eff.value):
                 actions[eff.value] = previous.action(eff.value)
         for name in [c.value for c in rule.conditions if c.kind == "topic"] + [
             e.value for e in rule.effects if e.kind == "topic"

@@ -25,6 +25,8 @@ AFTER_CHOICES = ("counts", "product")
 COUNT_AS = ("clusters", "heard")
 REPRESENTATIONS = ("ngram", "embedding", "ngram+embedding")
 CUTS = ("dynamic", "height")
+MERGES = ("both", "agent", "customer", "none")
+EARLIER = ("fold", "apart", "merge")
 # SpeechClusteringParams.cut_height per representation of the clustered vectors: the middle of the heights at which
 # the height cut found DSTC11's development intents best (README, "Benchmarks"); cosine distances between stem n-gram
 # vectors run higher than between sentence embeddings
@@ -119,9 +121,59 @@ class TopicParams:
 
 
 @dataclass(frozen=True)
+class ActParams:
+    """Which speech clusters become one act (:mod:`cuecard.compiler.interchangeable`, stages.acts).
+
+    Two clusters are one act when they are alike where a rule sees them -- the same answers, the same topics --
+    and no context of theirs tells them apart (a permutation test at level ``act_alpha``).
+    """
+
+    # whose clusters merge into acts: "both" roles, "agent" or "customer" only, or "none" (the thesis: every speech
+    # cluster is an action, named by its typical utterance)
+    acts: str = "both"
+    # alike: the cosine of what two agent clusters answer (the customer's words before them) at least this, of the
+    # acts that reply to two customer clusters at least act_replies ...
+    act_answers: float = 0.5
+    act_replies: float = 0.5
+    # ... and the cosine of the topics they were said under at least this
+    act_topics: float = 0.9
+    act_alpha: float = 0.01  # a context that tells two clusters apart at this level keeps them two acts
+    # an agent cluster the customer's words earlier in the interaction tell apart from the act it answers like, at
+    # this level: a phrasing that speaks to what the customer said of themselves ("... which is good value on a
+    # student budget", thesis chapter 2) ...
+    act_earlier_alpha: float = 0.05
+    # ... is "fold": part of that act, its utterances counted there, but not a phrasing the robot says in turn (it
+    # cannot know whom it fits); "apart": an act of its own (for a memory plugin, which can tell: compile --plugin
+    # memory); "merge": a phrasing like any other (the test is not made)
+    act_earlier: str = "fold"
+    act_permutations: int = 200  # of the permutation test
+    # an act's phrasings (and examples) are those of its clusters holding at least this share of its utterances
+    # (the largest always): a small cluster of an act is mostly recognition noise, which a robot must not say and
+    # a reader need not read; its utterances still count for the act
+    act_phrasing_share: float = 0.05
+
+    def __post_init__(self):
+        _check(self.acts in MERGES, "acts", self.acts, " or ".join(map(repr, MERGES)))
+        _check(0 <= self.act_answers <= 1, "act_answers", self.act_answers, "a cosine in [0, 1]")
+        _check(0 <= self.act_replies <= 1, "act_replies", self.act_replies, "a cosine in [0, 1]")
+        _check(0 <= self.act_topics <= 1, "act_topics", self.act_topics, "a cosine in [0, 1]")
+        _check(0 < self.act_alpha < 1, "act_alpha", self.act_alpha, "a level in (0, 1)")
+        _check(0 < self.act_earlier_alpha < 1, "act_earlier_alpha", self.act_earlier_alpha, "a level in (0, 1)")
+        _check(self.act_earlier in EARLIER, "act_earlier", self.act_earlier, " or ".join(map(repr, EARLIER)))
+        _check(
+            isinstance(self.act_permutations, int) and self.act_permutations >= 20,
+            "act_permutations",
+            self.act_permutations,
+            "an integer >= 20",
+        )
+        _check(0 <= self.act_phrasing_share <= 1, "act_phrasing_share", self.act_phrasing_share, "a share in [0, 1]")
+
+
+@dataclass(frozen=True)
 class CompileParams:
     speech: SpeechClusteringParams = field(default_factory=SpeechClusteringParams)
     topics: TopicParams = field(default_factory=TopicParams)
+    acts: ActParams = field(default_factory=ActParams)
     # the keyword block's weight beside the n-grams, in clustering and in the runtime's matcher alike
     keyword_weight: float = 0.5
     theta5: float = 0.6  # P_trans threshold for a topic trigger (agent actions, customer words)
@@ -163,7 +215,7 @@ class CompileParams:
     # similarity); the speech clustering stays on n-grams
     representation: str = "ngram"
     min_support: int = 2  # pairs seen once are pruned
-    max_examples: int = 20  # example utterances kept per action
+    max_examples: int = 8  # example utterances kept per action (beside its phrasings)
     # which: the most "typical" (nearest the cluster's centroid), or "covering" it (farthest-point sampling)
     examples: str = "typical"
     max_alternatives: int = 3
@@ -174,6 +226,9 @@ class CompileParams:
     # also lists up to this many of the answers its own action could have been, however improbable; 0: none
     plugin_alternatives: int = 0
     evidence: int = 3  # source turns named per rule
+    # a rule on a topic or a previous action that decides no turn of the corpus replayed through the rule set is not
+    # written (compiler.rule_use): counted in hindsight, it holds where the runtime's own state never goes
+    drop_undecided: bool = True
 
     def __post_init__(self):
         _check(0 <= self.keyword_weight <= 10, "keyword_weight", self.keyword_weight, "between 0 and 10")
@@ -220,13 +275,17 @@ class CompileParams:
         return out
 
 
-# The departures measured on human corpora (README, "On real corpora"), as flat options: a person's name or an
+# The departures measured on human corpora (README, "On real corpora"), as flat options: customer acts merged only
+# where their replies are nearly one act's, a person's name or an
 # account number is no topic word, long and varied human turns are placed farther from their cluster, "yes"
 # answers what the agent asked last (chosen from what answers the customer action and what follows the agent's
 # action, where the pair is seen too rarely to say), a reply carrying what a database said is one answer, and a
 # topic found in the phases and names of human talk answers only where the runtime's own topic state bears it out.
 # Not the defaults: the defaults are the thesis's, measured on the simulated shops, where product names carry topics.
 HUMAN_CORPUS = {
+    # two customer clusters are one act only where the acts replying to them are nearly the same: a human corpus's
+    # replies, merged into few acts, are alike for many requests (CamRest676, STAR: README, "On real corpora")
+    "act_replies": 0.85,
     "topic_words": False,
     "max_assign_distance": 0.8,
     "after_rules": True,
@@ -256,13 +315,18 @@ def params_from_options(preset: str | None = None, **options) -> CompileParams:
     defaults = CompileParams()
     speech = {k: given.pop(k) for k in list(given) if k in SpeechClusteringParams.__dataclass_fields__}
     topics = {k: given.pop(k) for k in list(given) if k in TopicParams.__dataclass_fields__}
+    acts = {k: given.pop(k) for k in list(given) if k in ActParams.__dataclass_fields__}
     if "cut_height" in speech and speech.get("cut", defaults.speech.cut) != "height":
         raise ParameterError("cut_height is the height cut's: give cut='height' with it (--cut height)")
     unknown = sorted(
-        set(given) - set(CompileParams.__dataclass_fields__) | {k for k in given if k in ("speech", "topics")}
+        set(given) - set(CompileParams.__dataclass_fields__) | {k for k in given if k in ("speech", "topics", "acts")}
     )
     if unknown:
         raise ParameterError(f"unknown compile parameter(s): {', '.join(unknown)}")
     return replace(
-        defaults, speech=replace(defaults.speech, **speech), topics=replace(defaults.topics, **topics), **given
+        defaults,
+        speech=replace(defaults.speech, **speech),
+        topics=replace(defaults.topics, **topics),
+        acts=replace(defaults.acts, **acts),
+        **given,
     )

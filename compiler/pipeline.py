@@ -7,6 +7,7 @@
     topics     support matrix, topic clustering (theta1..theta4)
     triggers   P_trans for actions and for the customer's words; the draft rule set
     topic actions  an agent speech action said in two topics split in two
+    acts       clusters the corpus uses interchangeably merged into one act with its phrasings; acts named
     rules      P(agent | customer, topic), smoothed over answers alike; pairs seen once pruned; fallbacks
 
 Every stage is a function of the :class:`~.state.CompileState`;
@@ -32,6 +33,7 @@ from cuecard.runtime.model import RuleSet
 
 from .params import CompileParams
 from .progress import Reporter, reporting
+from .stages.acts import acts
 from .stages.rules import rules
 from .stages.sequences import sequences
 from .stages.speech_actions import speech_actions
@@ -85,6 +87,11 @@ STAGES: tuple[Stage, ...] = (
         ),
     ),
     Stage("topic actions", topic_actions, lambda s: f"{len(s.actions['agent'].ids)} agent speech actions"),
+    Stage(
+        "acts",
+        acts,
+        lambda s: f"{len(s.actions['customer'].ids)} customer acts, {len(s.actions['agent'].ids)} agent acts",
+    ),
     Stage("rules", rules, lambda s: f"{len(s.ruleset.rules)} rules"),
 )
 

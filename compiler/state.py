@@ -64,7 +64,11 @@ class RoleVectors:
 
 @dataclass(frozen=True)
 class SpeechActions:
-    """One role's speech clusters: a label per utterance and, per cluster, its id, typical utterance, examples, size."""
+    """One role's speech clusters: a label per utterance and, per cluster, its id, typical utterance, examples, size.
+
+    After the acts stage a "cluster" is an act, several speech clusters the corpus uses interchangeably:
+    ``phrasings`` holds, per act, its phrasings after the typical one (empty: the typical utterance alone).
+    """
 
     labels: np.ndarray  # per utterance: cluster index, or UNCLUSTERED (-1)
     ids: tuple[str, ...]
@@ -72,6 +76,7 @@ class SpeechActions:
     examples: tuple[tuple[str, ...], ...]
     sizes: tuple[int, ...]
     share_clustered: float
+    also_says: tuple[tuple[str, ...], ...] = ()  # per cluster, when some has more than one phrasing
 
     def id_of(self, label: int) -> str | None:
         """The action id of a cluster label (None for an unclustered utterance)."""

@@ -34,6 +34,12 @@ def _add_chat(sub):
         action="store_true",
         help="load and fit the rule set afresh, neither reading nor writing the load cache (see README: load cache)",
     )
+    p.add_argument(
+        "--seed",
+        type=int,
+        help="where each act's rotation of phrasings starts, the same for the same seed (default: at its typical "
+        "phrasing); an act said again says its next phrasing either way",
+    )
     p.set_defaults(func=cmd_chat)
 
 
@@ -94,6 +100,22 @@ def _add_fmt(sub):
     p.add_argument("--check", action="store_true", help="change nothing; exit 1 if a file would change")
     p.add_argument("--no-backup", action="store_true", help="do not keep FILE.bak")
     p.set_defaults(func=cmd_fmt)
+
+
+def _add_show(sub):
+    p = sub.add_parser(
+        "show",
+        help="print a rule set's rules as a table, or one act's phrasings, examples and rules",
+        description="Print the rules as a table per topic (the rules without a topic first), the way the thesis's "
+        "Table 4.5 prints them: IF the customer's act | topic | THEN the agent's act | support | p. With --action, "
+        "one act: its phrasings, examples, topics and every rule that hears, says or lists it.",
+    )
+    p.add_argument("rules", help="rule-set YAML file")
+    which = p.add_mutually_exclusive_group()
+    which.add_argument("--topic", help="only this topic's rules ('none': the rules for before any topic)")
+    which.add_argument("--action", help="one act's page instead of the table")
+    p.add_argument("--width", type=int, help="the table's width in characters (default: the terminal's)")
+    p.set_defaults(func=cmd_show)
 
 
 def _add_schema(sub):
@@ -214,9 +236,10 @@ def _add_tuning(p):
     tuning.add_argument(
         "--preset",
         choices=tuple(PRESETS),
-        help="'human': the departures measured on human corpora (--no-topic-words --max-assign-distance 0.8 "
-        "--after-rules --after-choice product --count-as heard --answer-families --topic-rule-check; a value given "
-        "too, such as --max-assign-distance, wins); 'thesis' (default): the thesis's method",
+        help="'human': the departures measured on human corpora (--act-replies 0.85 --no-topic-words "
+        "--max-assign-distance 0.8 --after-rules --after-choice product --count-as heard --answer-families "
+        "--topic-rule-check; a value given too, such as --max-assign-distance, wins); 'thesis' (default): the "
+        "thesis's method",
     )
     tuning.add_argument(
         "--min-cluster-size",
@@ -344,7 +367,36 @@ def _add_tuning(p):
         f"(default {defaults.word_odds:g}; 0: no such test)",
     )
     tuning.add_argument(
-        "--max-examples", type=int, help=f"example utterances kept per action (default {defaults.max_examples})"
+        "--max-examples",
+        type=int,
+        help=f"example utterances kept per act beside its phrasings (default {defaults.max_examples})",
+    )
+    from cuecard.compiler.params import EARLIER, MERGES
+
+    acts = defaults.acts
+    tuning.add_argument(
+        "--acts",
+        choices=MERGES,
+        help="whose speech clusters the corpus uses interchangeably become one act with its phrasings: both roles' "
+        "(default), the agent's or the customer's only, or none (the thesis: every speech cluster is an action)",
+    )
+    tuning.add_argument(
+        "--act-alpha",
+        type=float,
+        help=f"the level at which a context tells two clusters apart: two acts (default {acts.act_alpha:g})",
+    )
+    tuning.add_argument(
+        "--act-replies",
+        type=float,
+        help="two customer clusters are one act where the acts replying to them have at least this cosine "
+        f"(default {acts.act_replies:g}; --preset human: 0.85)",
+    )
+    tuning.add_argument(
+        "--act-earlier",
+        choices=EARLIER,
+        help="an agent phrasing said after what the customer told of themselves (a memory-dependent one): part of "
+        "the act but not said in turn (fold, the default), an act of its own (apart; --plugin memory sets it), or a "
+        "phrasing like any other (merge)",
     )
     tuning.add_argument(
         "--plugin-alternatives",
@@ -629,6 +681,10 @@ COMPILE_OPTIONS = (
     "word_odds",
     "max_examples",
     "plugin_alternatives",
+    "acts",
+    "act_alpha",
+    "act_replies",
+    "act_earlier",
 )
 
 
@@ -645,6 +701,7 @@ def build_parser() -> argparse.ArgumentParser:
         _add_lint,
         _add_test,
         _add_fmt,
+        _add_show,
         _add_schema,
         _add_simulate,
         _add_corpus,
@@ -668,7 +725,7 @@ def cmd_chat(args) -> int:
     from cuecard.runtime.interpreter import Interpreter
 
     interpreter = Interpreter.from_file(args.rules, cache=not args.no_cache)
-    return run(interpreter, json_mode=args.json, transcript=args.transcript)
+    return run(interpreter, json_mode=args.json, transcript=args.transcript, seed=args.seed)
 
 
 def cmd_lint(args) -> int:
@@ -710,6 +767,21 @@ def cmd_fmt(args) -> int:
         if result.line():
             print(result.line())
     return 1 if args.check and changed else 0
+
+
+def cmd_show(args) -> int:
+    import shutil
+
+    from cuecard.runtime.loader import load
+    from cuecard.runtime.show import action_page, rules_table
+
+    ruleset = load(args.rules)
+    if args.action:
+        print(action_page(ruleset, args.action))
+        return 0
+    width = args.width or shutil.get_terminal_size((100, 24)).columns
+    print(rules_table(ruleset, topic=args.topic, width=max(60, width)))
+    return 0
 
 
 def cmd_schema(args) -> int:
@@ -843,6 +915,8 @@ def cmd_compile(args) -> int:
     if args.plugin and args.plugin_alternatives is None:
         # the memory plugin's answer is often a rare sibling of the plain one; curiosity explores the top k
         args.plugin_alternatives = 12 if args.plugin == "memory" else CURIOSITY_ALTERNATIVES
+    if args.plugin == "memory" and args.act_earlier is None:
+        args.act_earlier = "apart"  # the plugin chooses the memory-dependent phrasings: they must be acts it can pick
     params = compile_params(args)
     if args.plugin and len(args.corpus) > 1:
         raise CuecardError("--plugin trains on one corpus file; compile one, or train with cuecard train")

@@ -43,7 +43,8 @@ def test_readme_first_command_runs_and_rebuilds_the_committed_rules(tmp_path):
         stdin = open(os.path.join(ROOT, script.strip()), encoding="utf-8").read() if script else None
         result = cuecard(*words, stdin=stdin, cwd=tmp_path, timeout=600)
         assert result.returncode == 0, (step, result.stderr)
-    assert "agent> hi there how can i help you today" in result.stdout
+    greeting = re.search(r"customer> (?:hello|hi)\nagent> (.*)", result.stdout).group(1)
+    assert "how can i help" in greeting or "what can i do for you" in greeting
     committed = open(os.path.join(ROOT, "rules", "compiled", "travel_agent.yaml"), encoding="utf-8").read()
     assert (tmp_path / "build" / "travel_agent.yaml").read_text(encoding="utf-8") == committed
     # the chat, as the README shows it: committed, and answering each package's questions with that package's values

@@ -152,10 +152,10 @@ def test_the_curious_camera_shop_answers_the_same_okay_differently_once_it_learn
     okays = replies_to_okay(first)
     assert len(okays) == 3 and okays[0] != okays[1]  # the same "okay", another answer once the reaction was learned
     assert replies_to_okay(new_customer) == okays[:1]  # a new customer: learned nothing yet
-    assert "curiosity-mlp 0." in first and "the customer did 'okay'" in first  # :why and :curiosity
+    assert "curiosity-mlp 0." in first and "the customer did '" in first  # :why and :curiosity
     # the rules alone say the rule's own action to every "okay", and that is not what the curious robot said first
     session = Session(Interpreter(load(CAMERA_CURIOSITY), scorers=[]))
     session.say("hello")
     session.say("tell me about the nikon", "nikon")
-    plain = {session.say("okay", "nikon").says for _ in range(3)}
-    assert len(plain) == 1 and f"agent> {plain.pop()}" != okays[0]
+    plain = [session.say("okay", "nikon") for _ in range(3)]
+    assert len({d.action for d in plain}) == 1 and f"agent> {plain[0].says}" != okays[0]

@@ -52,7 +52,10 @@ from ..answer_families import answer_families
 from ..example_cleaning import clean_examples
 from ..replay import EstimatorTracker, RuleChoice, decide, heard_sequences, replies_counted
 from ..reply_model import ReplyModel
+from ..rule_use import undecided
 from ..state import CompileState
+
+UNDECIDED_BELOW = 2.5  # times min_support: a rule on a topic seen this often stays though no replayed turn needs it
 
 
 def rules(state: CompileState) -> CompileState:
@@ -98,7 +101,27 @@ def rules(state: CompileState) -> CompileState:
                 found.append(_rule(key, topic, choice, evidence))
     if params.after_rules:
         found = _with_after_rules(found, counts, params, families)
-    return replace(state, ruleset=_trimmed(draft, tuple(found)))
+    ruleset = _trimmed(draft, in_topic_blocks(found, [t.id for t in draft.topics]))
+    if params.drop_undecided:
+        dropped = set(undecided(ruleset, state.sequences, below=UNDECIDED_BELOW * params.min_support))
+        ruleset = replace(ruleset, rules=tuple(r for i, r in enumerate(ruleset.rules) if i not in dropped))
+    return replace(state, ruleset=ruleset)
+
+
+def in_topic_blocks(rules, topics) -> tuple[Rule, ...]:
+    """The rules without a topic first, then each topic's rules, the topics in their order, each block in the order
+    the rules were made: the file reads as one table per topic (thesis Table 4.5).
+
+    The order decides only between equally specific rules that can both hold, and a topic's rules hold under that
+    topic alone; the rules on the previous action, as specific as a topic's, stay before them (see
+    :func:`_with_after_rules`).
+    """
+    block = {t: k for k, t in enumerate(topics, start=1)}
+    keyed = [
+        (block.get(r.condition("topic").value, len(block) + 1) if r.condition("topic") else 0, i, r)
+        for i, r in enumerate(rules)
+    ]
+    return tuple(r for _, _, r in sorted(keyed, key=lambda x: (x[0], x[1])))
 
 
 def _said_more(seen, action: str, other: str, families=None) -> bool:

@@ -39,13 +39,14 @@ def _catalogue(state: CompileState, sequences) -> dict[str, Action]:
     """Every speech action, then every located agent action in order of first use, then ``wait``."""
     catalogue = {}
     for role, found in state.actions.items():
-        for aid, says, examples, size in zip(found.ids, found.says, found.examples, found.sizes):
-            catalogue[aid] = Action(aid, role, says, examples, size)
+        also = found.also_says or ((),) * len(found.ids)
+        for aid, says, examples, size, more in zip(found.ids, found.says, found.examples, found.sizes, also):
+            catalogue[aid] = Action(aid, role, says, examples, size, also_says=more)
     located = dict.fromkeys(ex.agent for seq in sequences for ex in seq.exchanges if ex.agent and AT in ex.agent)
     for combined in located:
         speech, location = combined.split(AT, 1)
         source = catalogue.get(speech) or Action(WAIT, "agent", "", (), None)
         motion = WAIT if speech == WAIT else None
-        catalogue[combined] = Action(combined, "agent", source.says, source.examples, source.size, motion, location)
+        catalogue[combined] = replace(source, id=combined, role="agent", motion=motion, location=location)
     catalogue.setdefault(WAIT, Action(WAIT, "agent", "", (), None, WAIT))
     return catalogue

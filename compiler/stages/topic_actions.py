@@ -44,7 +44,7 @@ def topic_actions(state: CompileState) -> CompileState:
     if not params.topic_actions:
         return state
     found = state.actions["agent"]
-    topic_at = _topic_at(state)
+    topic_at = topics_of_replies(state)
     under: dict[int, Counter] = defaultdict(Counter)
     for index, label in enumerate(found.labels):
         if label != UNCLUSTERED and index in topic_at:
@@ -137,18 +137,26 @@ def _split(state: CompileState, found: SpeechActions, parts: dict[int, list], to
     return split, topic_of
 
 
-def _topic_at(state: CompileState) -> dict[int, str]:
+def topics_of_replies(state: CompileState) -> dict[int, str]:
     """Agent utterance index -> the topic the replay said it under."""
     row = {(u.interaction, u.turn): i for i, u in enumerate(state.utterances["agent"])}
-    position = {seq.interaction: i for i, seq in enumerate(state.sequences)}
     out = {}
+    for (interaction, exchange), topic in topics_of_exchanges(state).items():
+        index = row.get((interaction, 2 * exchange + 1))
+        if index is not None:
+            out[index] = topic
+    return out
+
+
+def topics_of_exchanges(state: CompileState) -> dict[tuple[int, int], str | None]:
+    """(interaction's position in the corpus, exchange) -> the topic the replay chose the agent's reply under."""
+    position = {seq.interaction: i for i, seq in enumerate(state.sequences)}
     interpreter = Interpreter(state.draft, scorers=[], fitted=fit_ruleset(state.draft, like=state.fitted))
     tracker = EstimatorTracker(interpreter)
+    out = {}
     for part in state.workers.map(_topics_said, state.sequences, "replaying the corpus", tracker=tracker):
         for interaction, turn, topic in part:
-            index = row.get((position[interaction], 2 * turn + 1))
-            if index is not None:
-                out[index] = topic
+            out[(position[interaction], turn)] = topic
     return out
 
 

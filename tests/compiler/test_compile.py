@@ -44,6 +44,7 @@ def test_compiled_rule_set_runs_and_has_no_lint_errors(compiled, tmp_path):
         "topics",
         "triggers",
         "topic actions",
+        "acts",
         "rules",
     ]
     assert report.counts["rules"] == len(ruleset.rules) > 10
@@ -181,7 +182,9 @@ def test_the_bike_fixture_has_a_topic_per_bike(seed):
     ruleset, _ = compile_corpus(bike_corpus(seed))
     topics = {t.id: t for t in ruleset.topics}
     assert {"city", "e_bike"} <= set(topics)
-    assert "it_has_three_gears" in topics["city"].actions and "it_has_seven_gears" in topics["e_bike"].actions
+    saying = lambda words: {a.id for a in ruleset.actions if any(words in p for p in a.phrasings)}  # noqa: E731
+    assert saying("three gears") & set(topics["city"].actions)
+    assert saying("seven gears") & set(topics["e_bike"].actions)
     # a topic's rule says one of the topic's own actions (else recognition nonsense answered product questions)
     member_of = {a: t.id for t in ruleset.topics for a in t.actions}
     topic_rules = [r for r in ruleset.rules if r.condition("topic")]

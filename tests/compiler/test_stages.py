@@ -8,7 +8,7 @@ import pytest
 from helpers import ROOT
 
 from cuecard.compiler.answer_families import answer_families
-from cuecard.compiler.params import CompileParams, params_from_options
+from cuecard.compiler.params import ActParams, CompileParams, params_from_options
 from cuecard.compiler.pipeline import STAGES, compile_corpus
 from cuecard.compiler.replay import EstimatorTracker, count_replies, decide, replay
 from cuecard.compiler.reply_model import ReplyModel
@@ -131,8 +131,9 @@ def test_topic_actions_split_the_answers_two_packages_share_a_phrase_in():
     """ "That is three / eight thousand dollars which is good value on a student budget" cluster together by their
     long shared phrase; the topic actions stage gives each package its own action (the simulated travel agent)."""
     corpus = list(simulate(load_scenario("travel-agent"), 192, seed=0))
-    split, _ = compile_corpus(corpus)
-    mixed, _ = compile_corpus(corpus, CompileParams(topic_actions=False))
+    clusters = ActParams(acts="none")  # the speech clusters themselves, before they are merged into acts
+    split, _ = compile_corpus(corpus, CompileParams(acts=clusters))
+    mixed, _ = compile_corpus(corpus, CompileParams(topic_actions=False, acts=clusters))
     two_prices = [sum(len(prices) > 1 for prices in _prices_per_action(r)) for r in (mixed, split)]
     assert two_prices[0] >= 2 and two_prices[1] < two_prices[0], two_prices  # (a small three-way cluster stays mixed)
     # the question asked after every package ("is there anything else ...") is not split
@@ -365,7 +366,8 @@ def test_answer_families_answer_the_question_with_what_the_database_said(tmp_pat
     corpus = _weather_desk(tmp_path / "weather.jsonl")
     answers = {}
     for families in (False, True):
-        ruleset, _ = compile_corpus(corpus, CompileParams(answer_families=families))
+        # the speech clusters, not merged into acts (which count the forecasts together too: see tests/compiler/acts)
+        ruleset, _ = compile_corpus(corpus, CompileParams(answer_families=families, acts=ActParams(acts="none")))
         says = {a.id: a.says for a in ruleset.actions}
         asked = {a.id for a in ruleset.actions if a.role == "customer" and "weather" in a.says}
         # every rule for the question, with a topic or without: a topic's rule answers it in that topic

@@ -1,0 +1,45 @@
+"""Where a benchmark's table goes: ``benchmarks/results/NAME.md``, with the command, date and machine that made it.
+
+Every run writes its own file anew (atomically), so a table in ``benchmarks/results/`` is always what its
+command printed last; the README links to these files rather than copying their numbers.
+"""
+
+from __future__ import annotations
+
+import datetime
+import os
+import platform
+import shlex
+import subprocess
+import sys
+
+from cuecard.runtime.atomic_files import atomic_write_text
+
+RESULTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results")
+
+
+def _commit() -> str:
+    try:
+        out = subprocess.run(
+            ["git", "-C", RESULTS, "describe", "--always", "--dirty"], capture_output=True, text=True, check=True
+        )
+        return out.stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def write_results(name: str, title: str, table: str, argv=None) -> str:
+    """Write ``table`` (Markdown or preformatted text) as ``benchmarks/results/NAME.md``; returns the path."""
+    argv = sys.argv if argv is None else argv
+    command = "python " + " ".join(shlex.quote(a) for a in [os.path.relpath(argv[0]), *argv[1:]])
+    machine = f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}"
+    when = datetime.datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z")
+    body = (
+        f"# {title}\n\n"
+        f"- command: `{command}`\n- date: {when}\n- machine: {machine}\n- code: {_commit()}\n\n"
+        f"```\n{table.rstrip()}\n```\n"
+    )
+    os.makedirs(RESULTS, exist_ok=True)
+    path = os.path.join(RESULTS, name + ".md")
+    atomic_write_text(path, body)
+    return path
