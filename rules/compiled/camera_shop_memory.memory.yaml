@@ -8,28 +8,28 @@ description: 'The memory GRU (thesis sections 2.5.2-2.5.4): per customer turn, a
   agent actions.'
 weights:
   file: camera_shop_memory.memory.safetensors
-  sha256: 133dc3fa54f679f64459be63e22c1cf0d2bf5be4548664bd06d51acd40fc813c
+  sha256: c3bc9a986510a3b3fd1daf2be58363d6fb9b3b23d360b01463f2457eac714ae5
 trained_against:
   ruleset:
     file: camera_shop_memory.yaml
-    sha256: cbf237b68083f30704770e04294b2ac89688f18ac348ea1f4a160bd4cf875fc5
-    agent_actions: 516
+    sha256: bdc96fdb32791a480a21f508fc2be085b9da711a9f2c5cdfd36d65376465f100
+    agent_actions: 337
   corpus:
     file: camera-shop.jsonl
     sha256: 06191a779a21838e29d8ae5bf5cb3824682a1422b02223c9da729e89c7f8ea00
     interactions: 2000
     customer_turns: 26129
-    agent_turns_placed: 0.8583
+    agent_turns_placed: 0.8602
 network:
-  inputs: 1280
+  inputs: 664
   dense:
   - 256
   - 256
   - 256
   activation: leaky relu (slope 0.01)
   gru_units: 128
-  outputs: 516
-  parameters: 674308
+  outputs: 337
+  parameters: 493521
 training:
   loss: cross entropy, each action weighted inversely to its frequency
   optimiser: adam
@@ -53,768 +53,589 @@ training:
   recall: 5.0
   min_count: 2
   seed: 0
-  epochs_run: 48
-  best_epoch: 36
-  seconds: 280.6
+  epochs_run: 37
+  best_epoch: 25
+  seconds: 186.8
 metrics:
-  validation_accuracy: 0.3489
-  validation_turns: 2118
+  validation_accuracy: 0.5441
+  validation_turns: 2121
 annotations:
 - label: art_school
-  unit: 52
-  mi_bits: 0.1401
-  mean_mi_bits_all_units: 0.0481
+  unit: 3
+  mi_bits: 0.2545
+  mean_mi_bits_all_units: 0.0503
   activation:
-    set: -0.936
-    unset: -0.013
+    set: -0.783
+    unset: 0.462
   holds_when:
-    below: -0.3656
-    balanced_accuracy: 0.7484
+    below: -0.944
+    balanced_accuracy: 0.8872
   gates_binary:
-    update: 0.9398
-    reset: 0.7194
+    update: 0.8776
+    reset: 0.6269
   set_by:
-  - action: <silence>
-    says: (silence)
-    turns: 62
-  - action: i_m_studying_photography_at_art_school
-    says: i'm studying photography at art school
-    turns: 50
-  - action: i_go_to_art_school_and_need
-    says: i go to art school and need a camera for class
-    turns: 47
-- label: everyday_photos
-  unit: 105
-  mi_bits: 0.1078
-  mean_mi_bits_all_units: 0.0376
-  activation:
-    set: -0.246
-    unset: 0.195
-  holds_when:
-    below: 0.7633
-    balanced_accuracy: 0.6271
-  gates_binary:
-    update: 0.9211
-    reset: 0.8335
-  set_by:
-  - action: i_go_to_art_school_and_need
-    says: i go to art school and need a camera for class
-    turns: 49
-  - action: for_my_art_school_projects
-    says: for my art school projects
-    turns: 46
-  - action: nothing_fancy_just_everyday_photos
-    says: nothing fancy just everyday photos
-    turns: 45
-- label: expert_user
-  unit: 30
-  mi_bits: 0.1531
-  mean_mi_bits_all_units: 0.0442
-  activation:
-    set: -0.866
-    unset: 0.356
-  holds_when:
-    below: -0.5909
-    balanced_accuracy: 0.8355
-  gates_binary:
-    update: 0.8868
-    reset: 0.6736
-  set_by:
-  - action: i_ve_never_had_a_real_camera_before
-    says: i've never had a real camera before
-    turns: 34
-  - action: i_know_cameras_well_i_ve_shot
-    says: i know cameras well i've shot for years
-    turns: 33
-  - action: i_m_an_expert_user
-    says: i'm an expert user
-    turns: 31
-- label: family_and_friends
-  unit: 63
-  mi_bits: 0.0886
-  mean_mi_bits_all_units: 0.0383
-  activation:
-    set: -0.355
-    unset: -0.126
-  holds_when:
-    below: -0.0245
-    balanced_accuracy: 0.5813
-  gates_binary:
-    update: 0.8758
-    reset: 0.7567
-  set_by:
-  - action: <silence>
-    says: (silence)
-    turns: 299
-  - action: hi
-    says: hi
-    turns: 289
-  - action: excuse
-    says: excuse me
-    turns: 241
-- label: nighttime
-  unit: 118
-  mi_bits: 0.0755
-  mean_mi_bits_all_units: 0.0344
-  activation:
-    set: -0.426
-    unset: 0.189
-  holds_when:
-    below: -0.5451
-    balanced_accuracy: 0.6806
-  gates_binary:
-    update: 0.6901
-    reset: 0.6528
-  set_by:
-  - action: <silence>
-    says: (silence)
-    turns: 116
-  - action: i_m_looking_for_a_camera
-    says: i'm looking for a camera
-    turns: 111
-  - action: i_need_a_new_camera
+  - action: camera
     says: i need a new camera
-    turns: 61
-- label: novice_user
-  unit: 40
-  mi_bits: 0.12
-  mean_mi_bits_all_units: 0.0429
-  activation:
-    set: -0.787
-    unset: 0.24
-  holds_when:
-    below: -0.4688
-    balanced_accuracy: 0.7942
-  gates_binary:
-    update: 0.8504
-    reset: 0.7198
-  set_by:
-  - action: i_m_studying_photography_at_art_school
-    says: i'm studying photography at art school
-    turns: 52
-  - action: i_don_t_know_much_about_cameras
-    says: i don't know much about cameras
-    turns: 48
-  - action: i_go_to_art_school_and_need
-    says: i go to art school and need a camera for class
-    turns: 47
-- label: outdoors
-  unit: 26
-  mi_bits: 0.1116
-  mean_mi_bits_all_units: 0.0341
-  activation:
-    set: -0.814
-    unset: 0.249
-  holds_when:
-    below: -0.7284
-    balanced_accuracy: 0.8187
-  gates_binary:
-    update: 0.8553
-    reset: 0.7318
-  set_by:
-  - action: i_m_just_having_a_look_around
-    says: i'm just having a look around
-    turns: 59
-  - action: i_m_just_browsing
-    says: i'm just browsing
-    turns: 57
-  - action: i_m_studying_photography_at_art_school
-    says: i'm studying photography at art school
-    turns: 51
-- label: pets
-  unit: 59
-  mi_bits: 0.1518
-  mean_mi_bits_all_units: 0.0379
-  activation:
-    set: 0.809
-    unset: -0.297
-  holds_when:
-    above: 0.5434
-    balanced_accuracy: 0.8197
-  gates_binary:
-    update: 0.8286
-    reset: 0.7088
-  set_by:
-  - action: <silence>
-    says: (silence)
-    turns: 142
-  - action: mostly_photos_of_my_pets
-    says: mostly photos of my pets
-    turns: 44
-  - action: i_want_to_take_pictures_of_my_dog
-    says: i want to take pictures of my dog
-    turns: 40
-- label: sports
-  unit: 121
-  mi_bits: 0.1193
-  mean_mi_bits_all_units: 0.0384
-  activation:
-    set: 0.835
-    unset: -0.177
-  holds_when:
-    above: 0.5132
-    balanced_accuracy: 0.7845
-  gates_binary:
-    update: 0.8778
-    reset: 0.6658
-  set_by:
-  - action: i_just_want_to_take_simple_everyday_pictures
-    says: i just want to take simple everyday pictures
-    turns: 44
+    turns: 141
   - action: nothing_fancy_just_everyday_photos
     says: nothing fancy just everyday photos
-    turns: 44
-  - action: mostly_photos_of_my_pets
-    says: mostly photos of my pets
-    turns: 43
-- label: travel
-  unit: 112
-  mi_bits: 0.1385
-  mean_mi_bits_all_units: 0.0336
+    turns: 56
+  - action: <unknown>
+    says: for my art school projects
+    turns: 36
+- label: everyday_photos
+  unit: 12
+  mi_bits: 0.1181
+  mean_mi_bits_all_units: 0.0397
   activation:
-    set: 0.842
-    unset: -0.23
+    set: -0.659
+    unset: 0.168
   holds_when:
-    above: 0.7936
-    balanced_accuracy: 0.7958
+    below: -0.1893
+    balanced_accuracy: 0.7699
   gates_binary:
-    update: 0.8579
-    reset: 0.6553
+    update: 0.9016
+    reset: 0.6159
   set_by:
   - action: <silence>
     says: (silence)
-    turns: 160
-  - action: i_go_to_art_school_and_need
-    says: i go to art school and need a camera for class
-    turns: 45
-  - action: i_don_t_know_much_about_cameras
-    says: i don't know much about cameras
-    turns: 43
+    turns: 323
+  - action: look
+    says: i'm just browsing
+    turns: 149
+  - action: camera
+    says: i need a new camera
+    turns: 121
+- label: expert_user
+  unit: 105
+  mi_bits: 0.1603
+  mean_mi_bits_all_units: 0.0431
+  activation:
+    set: -0.763
+    unset: 0.39
+  holds_when:
+    below: -0.8442
+    balanced_accuracy: 0.8288
+  gates_binary:
+    update: 0.9019
+    reset: 0.6204
+  set_by:
+  - action: simple_or_no_idea_yet
+    says: no idea yet
+    turns: 75
+  - action: family_pictures_or_cats_are_my_favorite_subject
+    says: for family pictures
+    turns: 64
+  - action: thank_much_or_help_or_snapshots
+    says: help
+    turns: 39
+- label: family_and_friends
+  unit: 114
+  mi_bits: 0.1365
+  mean_mi_bits_all_units: 0.0395
+  activation:
+    set: -0.893
+    unset: -0.092
+  holds_when:
+    below: -0.9397
+    balanced_accuracy: 0.8094
+  gates_binary:
+    update: 0.8243
+    reset: 0.556
+  set_by:
+  - action: want_to_make_pictures_of_family
+    says: i don't know
+    turns: 82
+  - action: family_pictures_or_cats_are_my_favorite_subject
+    says: for family pictures
+    turns: 71
+  - action: simple_or_no_idea_yet
+    says: no idea yet
+    turns: 66
+- label: nighttime
+  unit: 75
+  mi_bits: 0.0748
+  mean_mi_bits_all_units: 0.0342
+  activation:
+    set: 0.252
+    unset: 0.495
+  holds_when:
+    below: 0.7526
+    balanced_accuracy: 0.5857
+  gates_binary:
+    update: 0.8908
+    reset: 0.7695
+  set_by:
+  - action: <silence>
+    says: (silence)
+    turns: 202
+  - action: look
+    says: i'm just browsing
+    turns: 151
+  - action: camera
+    says: i need a new camera
+    turns: 79
+- label: novice_user
+  unit: 90
+  mi_bits: 0.1207
+  mean_mi_bits_all_units: 0.0445
+  activation:
+    set: -0.219
+    unset: 0.263
+  holds_when:
+    below: -0.4654
+    balanced_accuracy: 0.643
+  gates_binary:
+    update: 0.8988
+    reset: 0.8744
+  set_by:
+  - action: simple_or_no_idea_yet
+    says: no idea yet
+    turns: 78
+  - action: family_pictures_or_cats_are_my_favorite_subject
+    says: for family pictures
+    turns: 62
+  - action: thank_much_or_help_or_snapshots
+    says: help
+    turns: 60
+- label: outdoors
+  unit: 10
+  mi_bits: 0.0944
+  mean_mi_bits_all_units: 0.0345
+  activation:
+    set: -0.767
+    unset: 0.267
+  holds_when:
+    below: -0.036
+    balanced_accuracy: 0.7784
+  gates_binary:
+    update: 0.9404
+    reset: 0.597
+  set_by:
+  - action: <silence>
+    says: (silence)
+    turns: 101
+  - action: want_to_make_pictures_of_family
+    says: i don't know
+    turns: 82
+  - action: family_pictures_or_cats_are_my_favorite_subject
+    says: for family pictures
+    turns: 71
+- label: pets
+  unit: 44
+  mi_bits: 0.1265
+  mean_mi_bits_all_units: 0.0375
+  activation:
+    set: 0.587
+    unset: -0.186
+  holds_when:
+    above: 0.7726
+    balanced_accuracy: 0.7683
+  gates_binary:
+    update: 0.8298
+    reset: 0.7009
+  set_by:
+  - action: look
+    says: i'm just browsing
+    turns: 119
+  - action: <silence>
+    says: (silence)
+    turns: 107
+  - action: want_to_make_pictures_of_family
+    says: i don't know
+    turns: 77
+- label: sports
+  unit: 103
+  mi_bits: 0.1434
+  mean_mi_bits_all_units: 0.0397
+  activation:
+    set: 0.894
+    unset: -0.273
+  holds_when:
+    above: 0.8853
+    balanced_accuracy: 0.8516
+  gates_binary:
+    update: 0.8809
+    reset: 0.696
+  set_by:
+  - action: <silence>
+    says: (silence)
+    turns: 41
+  - action: thank_much_or_help_or_snapshots
+    says: help
+    turns: 36
+  - action: <unknown>
+    says: mostly sports and action
+    turns: 35
+- label: travel
+  unit: 86
+  mi_bits: 0.1475
+  mean_mi_bits_all_units: 0.0351
+  activation:
+    set: -0.912
+    unset: 0.132
+  holds_when:
+    below: -0.8912
+    balanced_accuracy: 0.864
+  gates_binary:
+    update: 0.806
+    reset: 0.6746
+  set_by:
+  - action: thank_much_or_help_or_snapshots
+    says: help
+    turns: 56
+  - action: think_about
+    says: maybe i'll come back later
+    turns: 48
+  - action: simple_or_no_idea_yet
+    says: no idea yet
+    turns: 48
 gates:
   binary_share_all_units:
-    update: 0.786
-    reset: 0.6919
+    update: 0.7646
+    reset: 0.6667
   bar: a gate value within 0.1 of 0 or 1 counts as binary
   turns: 26129
 annotation_method: mutual information between each gold memory label and each GRU unit's activation, k-nearest-neighbour estimator
   (Ross 2014, k=3) on 8000 of 26129 training turns, in bits
 actions:
 - wait-at-counter
-- welcome_how_can_i_help-at-middle
-- over_here_we_have_the_nikon_the_sony-at-middle
-- the_canon_is_one_of_our_most_popular-at-canon
-- yes_it_is_equipped_with_many_autofocus_points-at-nikon
-- no_it_is_not_fully_manual-at-nikon
-- anything_else_i_can_help-at-nikon
-- yes_it_is_very_light-at-sony
-- no_problem_come_back_any_time-at-sony
 - how_can_i_help-at-middle
-- great_let_s_have_a_look-at-middle
-- yes_it_is_equipped_with_glamour_retouch_effects_2-at-nikon
+- nikon_the_sony_and_the_canon-at-middle
+- canon_2-at-canon
+- equipped_with_many_autofocus_points-at-nikon
+- no_not_fully_manual_if_you_want-at-nikon
+- anything_else-at-nikon
+- light-at-sony
+- time-at-sony
+- let-at-middle
+- equipped_with_glamour_retouch_effects_which_everyday-at-nikon
 - not_all_no-at-nikon
-- yeah_this_one_is_full_of_preset_modes_2-at-nikon
-- the_sony_is_one_of_our_most_popular-at-sony
+- full_which_makes_it_suitable_for_everyday-at-nikon
+- sony-at-sony
 - not_really_no-at-canon
-- thank_you_for_coming-at-canon
-- hi_are_you_looking_for_anything_in_particular-at-middle
-- sure_i_have_just_the_thing-at-middle
-- no_unfortunately_this_one_is_not_very_light-at-canon
-- yes_it_is_on_the_expensive_side-at-canon
-- yeah_this_one_is_a_point_and_shoot-at-nikon
-- thank_you_i_ll_get_one-at-nikon
-- have_a_nice_say-at-nikon
+- thanks_2-at-canon
+- able_to_do_long_exposures_one-at-sony
+- no_not_very_light-at-canon
+- expensive_side-at-canon
+- point_and_shoot_camera-at-nikon
+- counter-at-nikon
+- nice_say-at-nikon
 - not_all_no-at-middle
-- let_me_introduce_the_canon-at-canon
-- the_nikon_is_one_of_our_most_popular-at-nikon
-- great_i_ll_ring_you_up-at-nikon
-- thank_you_for_coming-at-nikon
-- good_afternoon_how_can_i_help_today-at-middle
-- what_will_you_mostly_use_the_camera-at-middle
-- okay_let_me_show-at-middle
-- yeah_this_one_is_equipped_with_many_autofocus-at-nikon
-- then_you_want_the_canon_it_is_able-at-sony
-- no_it_is_not_suitable_in_white-at-sony
-- thank_you_for_coming-at-sony
-- yes_it_is_able_to_do_long_exposures_5-at-sony
-- yes_it_is_fully_manual_if_you_want_3-at-sony
+- nikon-at-nikon
+- thanks_2-at-nikon
+- what-at-middle
+- want_the_canon_it_is_able-at-sony
+- not_suitable_in_white-at-sony
+- thanks_2-at-sony
+- able_to_do_long_exposures_which_makes_it_good_2-at-sony
+- available-at-sony
+- fully_manual_if_you_want_which_makes-at-sony
 - no_it_is_not_great_at_high_iso-at-sony
-- yes_it_is_equipped_with_many_autofocus_points-at-sony
-- it_is_available_in_black-at-sony
-- yes_it_is_very_light_which_makes-at-nikon
-- it_is_available_in_silver-at-nikon
-- no_unfortunately_this_one_is_not_fully_manual-at-nikon
-- no_problem_come_back_any_time-at-nikon
-- thanks_for_stopping-at-nikon
-- good_afternoon_shot_can_i_help_today-at-middle
-- one_nice_thing_is_that_it_is_able-at-canon
-- yeah_this_one_is_a_full_frame_camera-at-canon
-- it_is_a_mirrorless_camera-at-sony
-- thank_you_i_ll_get_one-at-sony
-- good_afternoon_how_can_i_help-at-middle
-- okay_let_me_show-at-counter
-- yes_it_is_full_of_preset_modes_which_4-at-sony
+- equipped_with_many_autofocus_points-at-sony
+- light_which_makes_it_good_for_the_outdoors-at-nikon
+- available_silver-at-nikon
+- time-at-nikon
+- one_nice_thing_is_that_it_is_able_to_do_long-at-canon
+- full_frame_camera-at-canon
+- mirrorless_camera-at-sony
+- counter-at-sony
+- let-at-counter
+- preset_modes_makes_it_great_for_family-at-sony
 - no_unfortunately_this_one_is_not_quite_heavy-at-sony
-- yeah_this_one_is_available_in_silver-at-sony
+- available_silver-at-sony
 - not_really_no-at-sony
-- no_it_is_not_available_in_lots-at-sony
-- then_you_want_the_canon_it_is_quite-at-canon
-- it_is_available_in_black-at-canon
-- no_unfortunately_this_one_is_not_a_point-at-canon
-- the_nikon_is_the_one_that_is_available-at-nikon
-- yes_it_is_equipped_with_glamour_retouch_effects_3-at-nikon
-- yes_it_is_equipped_with_many_autofocus_points_4-at-nikon
-- yes_it_is_full_of_preset_modes_which_4-at-nikon
-- this_camera_is_all_in_red-at-nikon
-- it_is_equipped_with_glamour_retouch_effects-at-nikon
-- yes_it_is_a_point_and_shoot_camera_5-at-nikon
-- yeah_this_one_is_available_in_silver-at-nikon
-- then_you_want_the_sony_it_is_fully-at-sony
-- this_is_the_canon_it_is_a_great-at-canon
-- no_it_is_not_equipped_with_glamour_retouch-at-canon
-- yeah_this_one_is_on_the_expensive_side-at-canon
-- yes_it_is_a_dslr-at-canon
+- no_not_available_in_lots_of_colors-at-sony
+- want_the_canon_available-at-canon
+- available-at-canon
+- no_it_is_not_a_point_and_shoot_camera-at-canon
+- how_can_i_help-at-canon
+- want_the_nikon_it_is_available-at-nikon
+- equipped_with_glamour_retouch_effects_which_family-at-nikon
+- equipped_with_many_autofocus_points_which_makes_family-at-nikon
+- preset_modes_makes_it_great_for_family-at-nikon
+- camera_is_all_in_red-at-nikon
+- equipped_with_glamour_retouch_effects-at-nikon
+- point_and_shoot_camera_which_makes_it_great-at-nikon
+- want_the_sony_it_is_fully_manual-at-sony
+- no_not_equipped_with_glamour_retouch_effects-at-canon
+- dslr_one-at-canon
 - no_it_is_not_available_in_red-at-canon
-- anything_else_i_can_help-at-canon
+- anything_else-at-canon
 - not_all_no-at-canon
-- no_it_is_not_available_in_purple-at-canon
-- is_there_anything_else-at-canon
-- yes_it_is_a_full_frame_camera-at-canon
+- no_it_is_not_available-at-canon
 - no_it_is_not_quite_heavy-at-nikon
-- it_is_available_in_purple-at-nikon
-- excellent_choice_let_s_go_to_the_counter-at-nikon
-- look_afternoon_how_an_i_her_today-at-middle
-- what_sort_of_pictures_do_you_take-at-middle
-- okay_2-at-middle
-- let_me_introduce_the_sony-at-sony
+- available_in_purple-at-nikon
+- okay-at-middle
 - no_unfortunately_this_one_is_not_2-at-sony
 - not_really_no-at-nikon
-- no_unfortunately_this_one_is_lot_quite_cheap-at-nikon
-- thank_you_i_ll_get_one-at-canon
-- have_a_nice_day-at-canon
-- no_problem_i_ll_be_at_the_counter-at-middle
-- what_sort_of_pictures_do_you_take-at-counter
-- okay_i_see-at-counter
-- it_is_available_in_white-at-sony
-- okay_i_see-at-middle
-- we_have_three_cameras_the_nikon_the_sony-at-middle
-- this_is_the_sony_it_is_a_great-at-sony
-- yes_it_as_available_in_black-at-sony
-- no_it_is_not_equipped_with_glamour_retouch-at-sony
-- any_other_questions-at-sony
+- nikon-at-canon
+- counter-at-canon
+- let_me_know-at-middle
+- what-at-counter
+- available_in_white-at-sony
+- available_black-at-sony
+- no_not_equipped_with_glamour_retouch_effects-at-sony
+- anything_else-at-sony
 - no_it_is_not_a_dslr-at-sony
-- no_unfortunately_this_one_is_not_available_3-at-canon
-- anything_else_i_can_help-at-sony
-- great_thanks_for_your_time_have_a_great-at-sony
+- no_not_available_in_lots_of_colors-at-canon
 - no_it_is_not_a_mirrorless_camera-at-canon
-- no_it_is_not_equipped_with_a_bulb-at-nikon
-- this_camera_is_available_in_silver-at-nikon
-- then_you_want_the_nikon_it_is_available-at-nikon
-- have_a_nice_day-at-nikon
-- no_unfortunately_this_one_is_not_great-at-sony
-- sure_take_your_time-at-sony
-- thanks_for_stopping-at-sony
-- hello_can_i_help-at-middle
-- yes_it_is_fully_manual_if_you_want_5-at-sony
+- no_it_is_not_equipped_with_a_bulb_mode-at-nikon
+- camera_is_available_in_silver-at-nikon
+- fully_manual_if_you_want_which_an_expert-at-sony
 - now_unfortunately_this_one_is_not_available-at-canon
-- thanks_for_stopping-at-canon
-- i_should_mention_it_is_a_dslr-at-canon
-- yeah_this_one_is_quite_heavy-at-canon
-- great_i_ll_ring_you_up-at-canon
-- yeah_this_one_is_very_light-at-nikon
+- should_mention_it_is_a_dslr-at-canon
+- quite_heavy-at-canon
+- one_is_very_light-at-nikon
 - no_it_is_not_great_at_high_iso-at-nikon
-- yes_it_is_able_to_do_long_exposures-at-sony
-- is_there_anything_else-at-sony
-- of_course-at-sony
-- sure_take_your_time_let_me_know-at-middle
-- yes_it_is_equipped_with_many_autofocus_points_4-at-sony
-- yeah_this_one_is_full_of_artistic_modes_2-at-sony
-- yes_it_is_fully_manual_if_you_want-at-sony
-- no_unfortunately_this_one_is_know_available-at-sony
-- yeah_this_one_is_quite_cheap-at-sony
-- yeah_this_one_is_available_in_white-at-sony
-- let_me_introduce_the_nikon-at-nikon
-- of_course-at-nikon
-- yes_it_is_great_at_high_iso-at-canon
-- the_sony_is_the_one_that_is_equipped-at-nikon
-- what_kind_of_photos-at-canon
-- sure_take_your_time-at-nikon
-- yes_it_is_quite_heavy-at-canon
-- i_should_mention_it_is_available_in_black-at-nikon
-- yes_it_is_quite_cheap-at-nikon
-- great_thanks_for_your_time_have_a_great-at-nikon
-- what_kind_of_photos-at-middle
-- this_is_the_nikon_it_is_a_great-at-nikon
-- yeah_this_one_is_equipped_with_glamour_retouch-at-nikon
-- yes_it_is_a_point_and_shoot_camera-at-nikon
-- any_other_questions-at-nikon
-- this_camera_is_available_in_black-at-nikon
-- yeah_this_one_is_available_in_black-at-nikon
-- no_it_is_not_available-at-canon
-- yeah_this_one_is_available_in_black-at-canon
-- not_beauty_no-at-sony
+- equipped_with_many_autofocus_points_which_makes_family-at-sony
+- full_of_artistic_modes_which_makes_it_great-at-sony
+- fully_manual_if_you_want-at-sony
+- no_it_is_not_available-at-sony
+- quite_cheap-at-sony
+- great_at_high_iso_which_makes_it_suitable-at-canon
+- equipped_with_many_autofocus_points_sony-at-nikon
+- what_kind_of_photos_do_you_like_to_take-at-canon
+- should_mention_it_is_available_in_black-at-nikon
+- quite_cheap-at-nikon
+- what_kind_of_photos_do_you_like_to_take-at-middle
+- equipped_with_glamour_retouch_effects_which-at-nikon
+- point_and_shoot_camera_which_makes_it_suitable-at-nikon
+- available-at-nikon
+- should_mention_it_is_available_in_purple-at-nikon
+- beauty_no-at-sony
 - no_it_is_not_available_in_pink-at-sony
-- one_nice_thing_is_that_it_is_available-at-sony
-- yes_it_is_quite_cheap-at-sony
-- it_is_very_light_which_makes_it_suitable-at-sony
-- the_canon_is_the_one_that_is_fully-at-canon
-- no_it_is_not_a_point_and_shoot-at-canon
-- sure_take_your_time-at-canon
-- sure_take_your_time_let_me_know-at-counter
-- great_thanks_for_your_time_have_a_great-at-canon
-- we_have_three_cameras_the_nikon_the_sony-at-counter
-- no_unfortunately_this_one_is_not_available_3-at-sony
-- then_you_want_the_canon-at-canon
-- not-at-canon
-- what_sort_of_pictures_do_you_take-at-canon
-- sure_i_have_just_the_thing-at-canon
-- yes_it_is_fully_manual_if_you_want-at-canon
-- no_unfortunately_this_one_is_not_quite_cheap-at-canon
-- no_problem_come_back_any_time-at-canon
-- sure-at-middle
-- yes_it_is_full_of_preset_modes_which-at-sony
-- not_really_now-at-nikon
-- yeah_this_one_is_available_in_red-at-nikon
-- great_let_s_have_a_look-at-counter
-- yes_it_is_fully_manual_if_you_want_3-at-canon
-- yeah_this_one_is_equipped_with_a_bulb-at-canon
-- it_is_a_point_and_shoot_camera-at-nikon
-- it_is_available_in_lots_of_colors-at-nikon
-- have_a_nice_day-at-sony
-- yeah_this_one_is_full_of_preset_modes_2-at-sony
-- yeah_this_one_is_fully_manual-at-sony
-- yeah_this_one_is_able_to_do_long-at-sony
-- no_it_is_not_a_point_and_shoot-at-sony
-- no_it_is_not_available_in_silver-at-canon
-- no_really_no-at-canon
-- yeah_this_one_is_quite_cheap_which-at-nikon
-- no_it_is_not_available_in_purple-at-sony
-- excellent_choice_let_s_go_to_the_counter-at-sony
-- get_ring_you_up_at_the_counter-at-sony
-- yes_it_is_full_of_preset_modes_which_2-at-sony
-- one_nice_thing_is_that_it_is_available_4-at-nikon
-- yes_it_is_quite_cheap_which_makes-at-nikon
-- it_is_available_in_black-at-nikon
+- light_which_makes_it_suitable_for_travel-at-sony
+- canon_fully_manual_if_you_want-at-canon
+- time-at-canon
+- let_me_know-at-counter
+- nikon_the_sony_and_the_canon-at-counter
+- want_the_canon-at-canon
+- what-at-canon
+- let-at-canon
+- great_at_high_iso_which_makes_it_suitable-at-nikon
+- fully_manual_if_you_want-at-canon
+- no_it_is_not_quite_cheap-at-canon
+- full_of_preset_modes_which_makes_it_great-at-sony
+- now-at-nikon
+- available_in_red-at-nikon
+- fully_manual_if_you_want_which_makes-at-canon
+- equipped-at-canon
+- available_in_lots_of_colors-at-nikon
+- full_which_makes_it_suitable_for_everyday-at-sony
+- no_it_is_not_a_point_and_shoot_camera-at-sony
+- no_not_available_in_silver-at-canon
+- one_is_quite_cheap_which_is_perfect-at-nikon
+- thing-at-middle
+- ring_you_up_at_the_counter-at-sony
+- full_of_preset_modes_which_is_perfect-at-sony
+- one_nice_thing_is_that_it_is_available_in_red-at-nikon
+- quite_cheap_which_makes_it_good_for_art-at-nikon
+- thanks_3-at-sony
 - thank_4-at-canon
 - no_it_is_not_full_of_artistic_modes-at-nikon
-- get_ring_you_up_at_the_counter-at-canon
-- yes_it_is_great_at_high_iso_which_3-at-canon
-- no_it_is_not_very_light-at-canon
-- yes_it_is_great_at_high_iso_which_2-at-canon
-- yes_it_is_fully_manual_if_you_want_5-at-canon
-- any_other_questions-at-canon
-- yes_it_is_a_full_frame_camera_which-at-canon
-- no_unfortunately_this_one_is_not_full_2-at-canon
-- this_camera_is_available_in_black-at-sony
-- it_is_available_in_silver-at-sony
-- yeah_this_one_is_full_of_preset_modes-at-canon
-- yes_it_is_able_to_do_long_exposures_5-at-canon
-- get_thanks_for_your_time_have_a_preset-at-nikon
-- sure_i_have_just_the_thing-at-counter
-- yes_it_is_able_to_do_long_exposures_2-at-sony
-- no_unfortunately_this_one_is_not_available_2-at-canon
-- yes_it_is_able_to_do_long_exposures_4-at-canon
-- no_it_is_not_full_of_artistic_modes-at-canon
-- okay_i_see-at-sony
-- no_unfortunately_this_one_is_not_available-at-nikon
-- no_unfortunately_this_one_is_not_able-at-nikon
-- yeah_this_one_his_able_in_purple-at-nikon
-- no_unfortunately_this_one_is_not_a_dslr-at-nikon
-- any_the_questions-at-canon
-- yes_it_is_very_light-at-nikon
-- this_camera_is_full_of_preset_modes-at-nikon
-- yes_it_is_able_to_do_long_exposures-at-canon
-- yes_it_is_able_to_do_long_which-at-canon
-- what_will_you_mostly_use_the_camera-at-canon
-- it_is_great_at_high_iso_which_makes-at-canon
-- yes_it_is_available_in_red-at-nikon
-- over_here_we_have_the_nikon_the_sony-at-counter
-- we_have_three_games_the_nikon_the_sony-at-middle
-- no_it_is_not_available_in_white-at-nikon
-- yeah_this_one_is_equipped_with_many_autofocus-at-sony
-- it_is_available-at-sony
-- no_it_is_not_on_the_expensive_side-at-sony
-- great_let-at-middle
-- this_camera_is_on_the_expensive_side-at-canon
-- no_unfortunately_this_one_is_not_available_5-at-sony
-- yes_it_is_full_of_preset_modes_which_3-at-nikon
-- no_it_is_not_a_dslr-at-nikon
-- okay_i_see-at-canon
-- yeah_this_one_is_fully_manual-at-canon
-- no_unfortunately_this_one_is_not_equipped_2-at-canon
-- excellent_choice_let_s_go_to_the_counter-at-canon
-- no_problem_i_ll_be_at_the_counter-at-counter
-- no_unfortunately_this_one_is_not_equipped-at-sony
-- yeah_this_one_is_a_mirrorless_camera-at-sony
-- this_camera_is_available_in_white-at-sony
-- yes_it_is_great_at_high_iso_which-at-canon
-- not_no-at-canon
-- yeah_this_one_is_a_dslr-at-canon
-- one_nice_thing_is_that_it_is_fully-at-canon
-- yes_it_is_full_of_preset_modes_which_3-at-sony
-- it_is_full_of_artistic_modes-at-sony
-- no_it_is_not_a_mirrorless_camera-at-nikon
-- one_nice_thing_is_that_it_is_available_3-at-nikon
-- yes_it_is_able_to_do_long_exposures_3-at-sony
-- yes_it_is_fully_manual_if_you_want_2-at-canon
-- what_will_you_mostly_use_the_camera-at-counter
-- yeah_this_one_is_full_of_preset_modes-at-nikon
-- yes_it_is_full_of_preset_modes-at-nikon
-- it_is_available_in_pink-at-nikon
-- yeah_this_one_is_full_of_preset_modes-at-sony
-- i_should_mention_it_is_available_in_silver-at-sony
-- thanks_for_stopping_2-at-nikon
-- one_nice_thing_is_that_it_is_available-at-canon
-- give_three_cameras_he_nikon_the_sony-at-middle
-- is_there_anything_else-at-nikon
-- one_nice_thing_is_that_it_is_available_2-at-nikon
-- no_unfortunately_this_one_is_not_a_full-at-nikon
-- no_come_back_any_time-at-sony
+- ring_you_up_at_the_counter-at-canon
+- great_at_high_iso_which_makes_it_good_2-at-canon
+- great_at_high_iso_which_an_expert_like_you_will-at-canon
+- fully_manual_if_you_want_which_an_expert-at-canon
+- frame_camera-at-canon
+- no_not_full_of_preset_modes-at-canon
+- camera_is_available_in_black-at-sony
+- able_to_do_long_exposures_which_makes_it_good_2-at-canon
+- thanks_for_your_time_have_a_preset_afternoon-at-nikon
+- able_to_do_long_exposures_which_makes-at-sony
 - no_it_is_not_available_in_pink-at-canon
-- yes_it_is_very_light-at-canon
-- yes_it_is_a_point_and_shoot_camera_4-at-nikon
-- yes-at-canon
-- no_it_is_not_equipped_with_many_autofocus-at-canon
-- i_should_mention_it_is_quite_heavy-at-canon
-- take_your_time-at-canon
-- this_camera_is_a_dslr-at-canon
-- great_let_s_have_a_look-at-canon
-- no_it_is_not_quite_cheap-at-canon
-- yes_it_is_a_point_and_shoot_camera_2-at-nikon
-- then_you_want_the_sony_it_is_available-at-sony
-- what_sort_of_pictures_do_you_take-at-sony
-- great_let_s_have_a_look-at-sony
-- okay_let_2-at-middle
-- no_unfortunately_this_one_is_not_a_mirrorless-at-nikon
-- one_nice_thing_2-at-canon
-- yes_it_is_full_of_artistic_modes_which-at-sony
-- yes_it_is_equipped_with_many_autofocus_points_5-at-sony
-- yes_it_is_equipped_with_glamour_retouch_effects-at-nikon
-- yes_it_is_equipped_with_many_autofocus_points_3-at-nikon
-- great_i_ll_ring_you_up-at-sony
-- have_the_nikon_the_sony_and_the_canon-at-counter
-- no_unfortunately_this_one_is_not_equipped-at-canon
+- able_to_do_long_exposures_which_an_expert-at-canon
+- no_it_is_not_full_of_artistic_modes-at-canon
+- let-at-sony
+- no_not_available_in_white-at-nikon
+- no_it_is_not_able_to_do_long_exposures-at-nikon
+- no_it_is_not_a_dslr-at-nikon
+- light-at-nikon
+- camera_is_full_of_preset_modes-at-nikon
+- able_to_do_long_exposures_one-at-canon
+- which_makes_it_good_or_art_school-at-canon
+- great_at_high_iso_which_makes_it_good-at-canon
+- no_it_is_not_on_the_expensive_side-at-sony
+- camera_is_on_the_expensive_side-at-canon
+- no_it_is_not_available_in_red-at-sony
+- able_to_do_long_exposures_one-at-nikon
+- full_of_preset_modes_which_makes_it_suitable-at-nikon
+- one_is_not_full_or_artistic_mode-at-nikon
+- no_it_is_not_equipped_with_many_autofocus_points-at-canon
+- camera_is_available_in_white-at-sony
+- one_nice_thing_is_that_it_is_fully_manual-at-canon
+- full_of_preset_modes_which_makes_it_suitable-at-sony
+- no_it_is_not_a_mirrorless_camera-at-nikon
+- one_nice_thing_is_that_it_is_available_in_pink-at-nikon
+- able_to_do_long_exposures_which_makes_it_good-at-sony
+- fully_manual_if_you_want_which_makes_it_good-at-canon
+- one_is_full_of_preset_modes-at-nikon
+- available_in_pink-at-nikon
+- one_is_full_of_preset_modes-at-sony
+- should_mention_it_is_available_in_silver-at-sony
+- sony-at-canon
+- one_nice_thing_is_that_it_is_available_in_black-at-canon
+- one_nice_thing_is_that_it_is_available_in_silver-at-nikon
+- no_not_a_full_frame_camera-at-nikon
+- light-at-canon
+- point_and_shoot_camera_which_makes_it_suitable_3-at-nikon
+- should_mention_it_is_quite_heavy-at-canon
+- camera_is_a_dslr-at-canon
+- point_and_shoot_camera_which_makes_it_suitable_2-at-nikon
+- sony_it_is_available_in_white-at-sony
+- what-at-sony
+- one_nice_thing_is_that_it_is_a_dslr-at-canon
+- equipped_with_many_autofocus_points_which_makes_great-at-sony
+- equipped_with_many_autofocus_points_which_makes_sports-at-nikon
 - no_unfortunately_this_one_is_not-at-sony
-- yeah_this_one_is_available_in_black-at-sony
-- not_no-at-sony
-- no_unfortunately_this_one_is_not_full-at-nikon
-- then_you_want_the_canon_2-at-canon
-- what_kind_of_photos-at-counter
-- of_course-at-canon
-- hi_are_about_looking_for_anything_in_particular-at-middle
-- no_it_is_not_able_to_do_long-at-nikon
-- yes_it_is_a_full_frame_camera_which_2-at-canon
-- yeah_this_one_is_great_at_high_iso_2-at-canon
-- okay_let_me_shot-at-middle
-- the_canon_is_the_one_that_is_quite-at-canon
+- want_the_canon_it_is_on_the_expensive_side-at-canon
+- what_kind_of_photos_do_you_like_to_take-at-counter
+- let_me_retouch-at-nikon
+- full_frame_camera_which_makes_it_good-at-canon
+- let_me_shot-at-middle
+- want_the_nikon_it_is_available-at-canon
 - lot_really_no-at-canon
-- this_camera_is_equipped_with_a_bulb_mode-at-canon
+- camera_is_equipped_with_a_bulb_mode-at-canon
 - one_nice_thing_is_that_it_is_equipped-at-canon
 - no_it_is_not_quite_heavy-at-sony
-- yeah_this_one_is_quite_cheap_which-at-sony
-- yeah_this_one_is_able_to_do_long-at-canon
+- one_is_quite_cheap_which_is_perfect-at-sony
 - no_unfortunately_this_one_is_not_quite_heavy-at-nikon
-- it_is_very_light_which_makes_it_suitable-at-nikon
-- no_unfortunately_this_one_is_not_great-at-nikon
-- yes_it_is_equipped_with_many_autofocus_points_3-at-sony
-- yeah_this_one_is_very_light-at-sony
-- yes_it_is_fully_manual_if_you_want_4-at-sony
-- yes_it_is_equipped_with_a_bulb_mode-at-canon
-- this_camera_is_able_to_do_long_exposures-at-canon
-- not_beauty_no-at-nikon
-- yeah_this_one_is_available_in_lots-at-nikon
-- no_problem_camera_back_any_time-at-nikon
-- yes_it_is_available_um_i_black-at-nikon
-- yes_it_is_able_to_do_long_exposures_4-at-sony
-- it_is_available-at-nikon
-- really_no-at-canon
-- yes_it_is_quite_cheap_which_makes-at-sony
-- one_nice_thing_is_that_it_is_available-at-nikon
-- no_it_is_not_a_full_frame_camera-at-nikon
-- what_sort_of_pictures_do_you_take-at-nikon
-- great_let_s_have_a_look-at-nikon
-- i_should_mention_it_is_available_in_lots-at-nikon
-- yeah_this_one_is_great_at_high_iso-at-canon
-- yes_it_is_equipped_with_many_autofocus_points_5-at-nikon
-- the_canon_is_the_one_that_is_great-at-canon
-- the_is_one_of_our_most_popular_models-at-sony
-- yes_it_is_full_of_preset_modes_which_7-at-sony
-- great_have_a_look-at-middle
-- have_the_nikon_the_sony_and_the_canon-at-middle
+- light_which_makes_it_suitable_for_travel-at-nikon
+- equipped_with_many_autofocus_points_which_makes_sports-at-sony
+- one_is_very_light-at-sony
+- fully_manual_if_you_want_which_makes_it_suitable-at-sony
+- camera_is_able_to_do_long_exposures-at-canon
+- sony-at-nikon
+- white_cheap-at-nikon
+- beauty_no-at-nikon
+- no_problem_camera_back_any-at-nikon
+- available_um_i_black-at-nikon
+- able_to_do_long_exposures_which_an_expert-at-sony
+- quite_cheap_which_makes_it_good_for_art-at-sony
+- one_nice_thing_is_that_it_is_available_in_black-at-nikon
+- what-at-nikon
+- let-at-nikon
+- should_mention_it_is_available_in_lots_of_colors-at-nikon
+- great_at_high_iso_which_makes_it_suitable_2-at-canon
+- equipped_with_many_autofocus_points_which_makes_great-at-nikon
+- canon_is_the_one_that_is_great_at_high_iso-at-canon
+- one_of_our_most_popular_models-at-sony
+- full_of_preset_modes_which_makes-at-sony
 - not_real_no-at-canon
-- no_unfortunately_this_one_is_not_a_full-at-sony
-- thanks_for_stopping_2-at-sony
-- okay_let_me_know_if_you_need_help-at-middle
-- no_it_is_not_a_full_frame_camera-at-sony
+- no_not_a_full_frame_camera-at-sony
 - take_your_fine-at-sony
-- okay_i_see-at-nikon
-- this_camera_is_available_in_black-at-canon
-- no_it_is_not_available_in_white-at-canon
-- what_kind_of_photos-at-nikon
-- yes_it_is_full_of_preset_modes_which_5-at-sony
-- yes_it_is_equipped_with_many_autofocus_points_2-at-nikon
-- yes_it_is_full_of_artistic_modes_which_3-at-sony
-- yes_it_is_full_of_preset_modes-at-sony
-- not_really_go-at-sony
-- this_camera_is_very_light-at-sony
-- i_should_mention_it_is_full_of_preset-at-nikon
+- camera_is_available_in_black-at-canon
+- no_not_available_in_white-at-canon
+- what_kind_of_photos_do_you_like_to_take-at-nikon
+- full_of_preset_modes_which_makes_it_good-at-sony
+- equipped_with_many_autofocus_points_which_makes-at-nikon
+- artistic_modes_which_makes_it_suitable-at-sony
+- camera_is_very_light-at-sony
+- should_mention_it_is_full_of_preset_modes-at-nikon
 - no_unfortunately_this_one_is_not-at-nikon
-- no_unfortunately_this_one_is_not_equipped_3-at-nikon
-- yes_it_is_full_of_preset_modes_which_6-at-sony
-- yes_it_is_full_of_preset_modes_which_6-at-nikon
-- sure_take-at-canon
-- yeah_this_one-at-sony
-- thanks_2-at-canon
-- no_unfortunately_this_one_is_not_full-at-canon
-- no_it_is_not_full_of_preset_modes-at-canon
-- take_your_time-at-nikon
-- hello_can_if_help-at-middle
-- yes_it_is_very_light_which_makes-at-sony
-- no_unfortunately_this_one_is_not_a_dslr-at-sony
-- yes_it_is_a_full_frame_camera_which_3-at-canon
-- yeah_this_one_is_available_in_pink-at-nikon
-- what_will_you_mostly_use_the_camera-at-nikon
-- okay_let_me_show-at-nikon
-- yes_it_is_fully_manual_if_you_want_2-at-sony
-- okay_let_me_know_if_you_need_help-at-counter
-- yeah_this_one_is_quite_cheap-at-nikon
-- no_unfortunately_this_one_is_not_available_4-at-sony
-- okay_pet_me_show-at-middle
-- no_unfortunately_this_one_is_not_available_6-at-canon
-- not_no-at-nikon
-- no_it_is_not_available_in_red-at-sony
-- the_sony_is_one_of_our_people-at-sony
-- the_sony_is_the_one-at-sony
-- the_nikon_is_the_one_that_is_equipped-at-nikon
-- this_is_the_nikon_it_is_a_great-at-sony
-- then_you_want_the_canon_it_is_able-at-canon
-- not_beauty_no-at-canon
-- yes_it_is_full_of_preset_modes_which_5-at-nikon
-- this_camera_is_available_in_red-at-nikon
-- no_unfortunately_this_one_is_not_a_mirrorless-at-canon
-- yes_it_is_on_the_expensive_side-at-sony
-- no_it_is_not_available_in_lots-at-canon
-- then_you_want_the_sony_it_is_full-at-sony
-- no_it_is_not_available-at-sony
-- no_unfortunately_this_one_is_not_a_point-at-sony
-- good_afternoon_how_cats_i_help_today-at-middle
-- yes_it_is_full_of_artistic_modes_which_2-at-sony
-- yes_it_is_equipped_with_glamour_retouch_effects_4-at-nikon
-- it_is_full_preset_modes-at-nikon
-- yes_it_is_a_point_and_shoot_camera_3-at-nikon
-- welcome_how_canon_i_help-at-middle
-- one_nice_thing_is_that_it_is_quite_2-at-canon
-- this_camera_is_full_of_preset_modes-at-sony
-- can_i_help-at-middle
-- no_it_is_not_on_the_excuse-at-sony
-- for_stopping-at-sony
-- this_camera_is_able_to_do_long_exposures-at-sony
-- sure_take-at-sony
-- no_come_back_any_time-at-canon
-- then_you_want_the_nikon_it_is_quite-at-nikon
-- yes_it_is_full_of_preset_modes_which_2-at-nikon
-- get_ring_you_up_at_the_counter-at-nikon
-- yes_it_is_a_dslr-at-sony
-- great_i_ll_ring-at-nikon
-- yes_it_is_full_of_preset_modes_which-at-nikon
-- the_sony_is_the_one_that_is_available-at-sony
-- no_unfortunately_this_one_is_not_equipped_3-at-sony
-- what_kind_of_photos-at-sony
-- okay_let_me_show-at-sony
-- unfortunately_this_come_is_not_available-at-canon
-- no_unfortunately_this_one_is_not_available_5-at-canon
-- no_it_is_not_suitable_in_white-at-nikon
-- this_is_the_sony_it_is_all_great-at-sony
-- have_a_nice_say-at-sony
-- no_it_is_not_bulb_of_preset_modes-at-canon
-- for_stopping-at-nikon
-- then_you_want_the_canon_it_is_fully-at-canon
-- okay_let_me_show-at-canon
-- no_it_is_not_equipped_with_a_bulb-at-sony
-- yes_it_is_manual_in_black-at-nikon
-- no_unfortunately_this_one_is_not_available_2-at-sony
-- this_camera_is_quite_great-at-nikon
-- yes_it_is_fully_manual_if_you_want_4-at-canon
-- thank_could_for_coming-at-canon
+- one_2-at-nikon
+- full_of_preset_modes_which_makes_it_good_2-at-sony
+- full_of_preset_modes_which_makes_it_good_2-at-nikon
+- one_2-at-sony
+- thanks_3-at-canon
+- help-at-middle
+- light_which_makes_it_good_for_the_outdoors-at-sony
+- full_frame_camera_which_makes_it_good_outdoors-at-canon
+- sony_is_the_one-at-sony
+- fully_manual_if_you_want_which_makes_it_good-at-sony
+- canon_2-at-nikon
+- nikon_is_the_one_that_is_equipped_with_glamour-at-nikon
+- nikon-at-sony
+- want_the_canon_it_is_able-at-canon
+- beauty_no-at-canon
+- full_of_preset_modes_which_makes_it_good-at-nikon
+- camera_is_available_in_red-at-nikon
+- expensive_side-at-sony
+- sony_full_modes-at-sony
+- no_it_is_not_full_of_artistic_modes-at-sony
+- how_cats_i_help-at-middle
+- full_of_artistic_modes_which_is_perfect-at-sony
+- equipped_with_glamour_retouch_effects_which_beginner-at-nikon
+- one_nice_thing_is_that_it_is_quite_heavy-at-canon
+- not_really_no-at-middle
+- camera_is_full_of_preset_modes-at-sony
+- no_it_is_not-at-sony
+- nice_say-at-sony
+- camera_is_able_to_do_long_exposures-at-sony
+- want_quite_cheap-at-nikon
+- full_of_preset_modes_which_is_perfect-at-nikon
+- ring_you_up_at_the_counter-at-nikon
+- dslr_one-at-sony
+- one_of_our_most_popular_models-at-canon
+- great_ring_you_but_at_the_counter-at-nikon
+- full_of_preset_modes_which_makes_it_great-at-nikon
+- no_it_is_not_equipped_with_a_bulb_mode-at-sony
+- what_kind_of_photos_do_you_like_to_take-at-sony
+- unfortunately_this_come_is_not-at-canon
+- not_suitable_in_white-at-nikon
+- no_not_equipped_with_glamour_retouch_effects-at-nikon
+- sony_is_the_one-at-nikon
+- manual_in_black-at-nikon
+- fully_manual_if_you_want-at-nikon
+- quite_great-at-nikon
+- fully_manual_if_you_want_which_makes_it_suitable-at-canon
+- could_for_coming-at-canon
 - lot_really_no-at-sony
-- any_the_questions-at-nikon
 - thank_4-at-sony
-- good_afternoon_how_can_hi_help_today-at-middle
-- are_you_looking_for_anything_in_particular-at-middle
-- no_it_is_not_suitable_in_white-at-canon
-- you_for_coming-at-nikon
-- then_you_want_the_canon_it_is_equipped-at-canon
-- yes_it_is_able_to_do_long_exposures_3-at-canon
-- the_is_one_of_our_most_popular_models-at-nikon
-- this_camera_is_very_light-at-nikon
-- what_will_you_mostly_use_the_camera-at-sony
-- we_have_three_cameras_the_nikon_the_sony_2-at-middle
-- hi_are_you_looking_for_anything_i_particular-at-middle
-- have_a_nice_way-at-canon
-- you_for_coming-at-canon
-- sure_take-at-nikon
-- not_really_now-at-sony
-- sure_i_just_the_thing-at-middle
-- not_easy_no-at-sony
-- no_unfortunately_this_one_is_not_available_4-at-canon
-- help_many_i_help-at-middle
-- for_stopping-at-canon
-- great_let_s_give_a_look-at-middle
+- thanks_for_your_time_have_a_preset_afternoon-at-canon
+- canon_2-at-sony
+- not_suitable_in_white-at-canon
+- coming-at-nikon
+- want_the_canon_it_is_equipped_with_a_bulb_mode-at-canon
+- able_to_do_long_exposures_which_makes_it_good-at-canon
+- one_of_our_most_popular_models-at-nikon
+- camera_is_very_light-at-nikon
+- counter_2-at-canon
+- no_problem_camera_back_any-at-canon
+- coming-at-canon
+- now-at-sony
+- thing_2-at-middle
+- no_it_is_not_a_point_and_shoot_camera-at-nikon
+- nice_say-at-canon
 - no_it_is_not_on_the_expensive_side-at-nikon
-- yes_it_is_available_fine_what-at-nikon
-- have_a_nice_say-at-canon
-- yes_it_is_available_fine_what-at-sony
-- great_i_ll_ring-at-canon
-- really_no-at-sony
-- yeah_this_one_is_full_of_artistic_modes-at-sony
-- yeah_this_one_is_available_in_purple-at-nikon
-- the_sony_is_the_one_that_is_fully-at-sony
-- no_it_is_not_full_of_preset_modes-at-nikon
-- thanks_for_stopping_2-at-canon
-- the_sony_is_the_one_that_is_equipped-at-sony
-- the_sony_is_the_one_that_is_full-at-sony
-- sure_i_have_just_the_thing-at-sony
-- not_easy_no-at-nikon
-- yes_it_is_on_the_expensive_side-at-nikon
-- the_nikon_is_the_one_that_is_full-at-nikon
-- yes_it_is_equipped_with_many_autofocus_points_2-at-sony
+- available_fine-at-nikon
+- available_fine-at-sony
+- no_not_equipped_which_glamour_retouch-at-sony
+- great_ring_you_but_at_the_counter-at-canon
+- coming-at-sony
+- no_not_full_of_preset_modes-at-nikon
+- equipped_with_many_autofocus_points_sony-at-sony
+- let_me_retouch-at-sony
+- nikon_the_long_and_the_canon-at-counter
+- expensive_side-at-nikon
+- one_that_is_full_of_preset_modes-at-nikon
+- equipped_with_many_autofocus_points_which_makes-at-sony
+- time-at-middle
 - let_s_have_a_look-at-middle
-- not-at-sony
-- no_it_is_not_equipped_which_many_autofocus-at-nikon
-- know_really_no-at-sony
-- the_nikon_is_the_one_that_is_full-at-sony
-- then_you_want_the_nikon-at-nikon
-- i_should_it_is_over_light-at-nikon
-- excellent_choice_let_s_go_the_counter-at-sony
-- welcome_how_i_help-at-middle
-- the_sony_is_one_of_our_most_popular-at-nikon
-- yes_it_iso_available_in_look-at-nikon
-- this_camera_is_equipped_with_glamour_retouch-at-nikon
-- no_unfortunately_this_one_is_not_available-at-canon
-- is_there_thing_else-at-sony
-- here_we_have_the_nikon_the_long-at-middle
-- sure_i_have_just_the_thing-at-nikon
-- yes_it_is_able_to_do_long_exposures_2-at-canon
-- not-at-nikon
-- now_really_no-at-canon
-- then_you_want_the_nikon_it_is_quite-at-sony
-- yes_it_is_available_um_i_black-at-sony
-- yeah_this_one_is_available_an_pink-at-nikon
-- this_one_is_experienced_with_many_autofocus-at-nikon
+- many_autofocus_points-at-nikon
+- fine_of_our_most_popular_models-at-canon
+- know-at-sony
+- one_that_is_full_of_preset_modes-at-sony
+- excellent_choice_let_s_go-at-sony
+- camera_is_equipped_with_glamour_retouch_effects-at-nikon
+- nikon_the_long_and_the_canon-at-middle
+- able_to_do_long_exposures_which_makes-at-canon
+- want_quite_cheap-at-sony
+- available_um_i_black-at-sony
+- available_an_pink-at-nikon
+- no_information_this_one_is_not-at-canon
+- no_problem_camera_back_any-at-sony
 - sure_i_have_just_the_think-at-middle
-- no_come_back_any_time-at-nikon
-- take_your_time-at-sony
-- really_no-at-nikon
-- the_is_one_of_our_most_popular_models-at-canon
-- yes_it_is_very_light-at-middle
-- this_one_is_experienced_with_many_autofocus-at-canon
-- great_let-at-counter
-- yes_if_its_full_of_pretty_models_which-at-sony
+- often_course-at-canon
+- light-at-middle
 - think_for_stopping-at-sony
-- let_me_introduce_the_canon-at-sony
-- then_you_want_the_sony_it_is_equipped-at-sony
-- anything_else_i_can_hello-at-canon
-- yes_it_is_able_to_do_long_which-at-sony
+- nice_day-at-nikon
+- no_it_is_not_great_at_high_iso-at-canon
+- which_makes_it_good_or_art_school-at-sony
 - thank_4-at-nikon
+- point_and_shoot_camera-at-sony
+- coming-at-middle
 locations:
 - canon
 - counter
@@ -824,771 +645,180 @@ locations:
 - sony
 customer_actions:
 - thank
-- thanks_bye
-- okay_thanks_for_the_information
-- hi
-- hello
-- thank_you_very_much
-- good_afternoon
-- hi_2
-- excuse
-- maybe_i_ll_come_back_later
-- i_ll_think_it_over
-- i_need_to_think_about
-- let_me_think_about
-- right
-- huh
-- i_need_a_new_camera
-- can_you_show_me_some_cameras
-- i_m_looking_for_a_camera
-- what_cameras
-- i_see
-- okay
-- uh_huh
-- okay_let_s_see
-- is_there_a_silver_one
-- is_there_a_pink_one
-- how_good_is_the_autofocus_on_this_one
-- i_m_just_browsing
-- can_i_control_everything_manually_on_this_one
-- no_idea_yet
-- for_family_pictures
-- are_there_scene_modes
 - nothing_fancy_just_everyday_photos
-- i_m_studying_photography_at_art_school
-- i_m_just_having_a_look_around
-- i_ve_never_had_a_real_camera_before
-- and_can_i_take_long_exposure_shots
-- mostly_sports_and_action
-- i_often_travel_between_tokyo_and_osaka
-- just_looking_thanks
-- i_m_a_beginner_with_cameras
-- not_sure
-- mostly_nighttime_photography
-- i_don_t_know_much_about_cameras
-- hmm_hard_to_say
-- my_cats_are_my_favorite_subject
-- i_go_to_art_school_and_need
-- mostly_photos_of_my_pets
-- how_is_the_iso_on_this_camera
-- for_my_art_school_projects
-- i_shoot_my_son_s_soccer_games
-- mostly_hiking_and_landscape_pictures
-- i_want_a_camera_for_my_trips
-- i_m_an_expert_user
-- i_love_outdoor_photography
-- i_just_want_to_take_simple_everyday_pictures
-- is_there_a_white_version_of_this_one
-- i_travel_a_lot_for_work
-- i_like_taking_pictures_at_night
-- excuse_2
-- i_shoot_a_lot_of_night_scenes
-- help
-- i_know_cameras_well_i_ve_shot
-- i_want_to_take_pictures_of_my_dog
-- i_want_to_take_pictures_of_my_family
-- can_you_tell_me_about_the_nikon_coolpix
-- is_this_expensive
-- i_ll_take_the_canon
-- are_there_art_filters
-- um_does_this_have_preset_modes
-- mostly_photos_of_my_kids_and_friends
-- i_want_to_photograph_sports
-- can_you_tell_me_about_the_sony
-- um_does_it_have_preset_modes
-- makes_snapshots
-- can_you_tell_me_about_the_canon_eos
-- can_you_tell_me_about_the_eos
-- tell_me_about_the_nikon
-- i_ll_take_the_coolpix
-- dslr_frame_which_art_hi
-- what_s_this_canon
-- i_take_a_lot_of_pictures_outdoors
-- i_want_to_buy_the_sony
-- okay_i_think_i_ll_buy_the_eos
-- and_are_there_scene_modes_on_that_camera
-- the_else_in_red
-- thank_2
-- what_about_the_eos
-- how_many_autofocus_points
-- um_is_it_cheap
-- does_this_have_retouch_effects
-- does_this_have_artistic_modes
-- mostly_simple_snapshots
-- i_want_to_buy_the_nikon_coolpix
-- tell_me_about_this_nikon
-- tell_me_about_the_canon_eos
-- what_about_this_nikon
-- is_it_easy_to_just_point_and_shoot
-- um_does_this_one_have_full_manual_control
-- is_that_camera_easy_to_just_point
-- um_can_this_do_long_exposure
-- and_can_i_control_everything_manually
-- does_that_one_have_artistic_modes
-- thank_could_very_much
-- how_is_the_iso_on_that_one
-- thank_would_very_much
-- tell_me_about
-- um_how_many_autofocus_points
-- and_is_this_easy_to_just_point
-- does_this_have_full_manual_control
-- i_m_a_pretty_experienced_photographer
-- its_unfortunately_quite
-- what_s_the_canon
-- is_it_a_point_and_shoot
-- is_this_one_of_those_mirrorless_cameras
-- i_ll_take_the_nikon_coolpix
-- can_this_camera_do_long_exposure
-- high
-- are_there_art_filters_2
-- are_there_scene_modes_on_the_canon
-- um_does_that_camera_have_preset_modes
-- and_does_this_weigh_a_lot
-- what_s_this_nikon
-- what_about_the_canon
-- can_this_do_beauty_retouching
-- um_does_it_have_full_manual_control
-- does_this_have_high_iso
-- and_are_there_scene_modes
-- tell_me_about_the_alpha
-- um_does_this_camera_have_preset_modes
-- i_want_to_buy_the_canon_eos
-- okay_i_think_i_ll_buy_this_nikon
-- okay_i_think_i_ll_buy_the_nikon
-- tell_me_about_the_eos
-- tell_me_about_the_nikon_coolpix
-- what_s_the_sony
-- is_this_pricey
-- and_can_i_control_everything_manually_2
-- what_about_the_alpha
-- yet_me_think_about
-- can_you_tell_me_about_this_nikon
-- tell_me_about_the_canon
-- tell_around_this_nikon
-- how_good_is_the_autofocus_on_that_one
-- um_is_that_one_a_point_and_shoot
-- i_ll_take_the_sony_alpha
-- can_this_one_do_beauty_retouching
-- um_does_this_one_have_preset_modes
-- what_about_the_nikon
-- some_osaka
-- i_don_t_know
-- okay_i_think_i_ll_buy_the_canon
-- what_s_the_sony_alpha
-- what_about_the_sony_alpha
-- and_is_this_camera_easy_to_just_point
-- um_is_this_camera_a_point_and_shoot
-- does_this_have_a_full_frame_sensor
-- are_there_scene_modes_on_that_one
-- and_are_there_scene_modes_on_this_one
-- what_s_the_eos
-- tell_me_about_the_sony
-- what_s_the_nikon
-- what_about_the_nikon_coolpix
-- can_i_get_it_in_purple
-- problem_so_nice
-- easy_there_know_scene
-- what_s_the_nikon_coolpix
-- what_s_the_coolpix
-- what_s_the_canon_eos
-- what_about_the_sony
-- and_how_much
-- how_good_is_the_autofocus_on_that_camera
-- is_this_mirrorless
-- and_can_i_take_long_exposure_shots_2
-- can_i_take_long_exposure_shots
-- um_does_that_one_have_full_manual_control
-- are_there_art_filters_on_the_sony_alpha
-- and_are_there_art_filters_on_that_camera
-- um_does_this_one_have_artistic_modes
-- what_s_sony_love
-- i_want_to_buy_the_eos
-- tell_me_about_the_coolpix
+- think_about
+- hi_or_hello
+- huh_or_see
+- camera
+- modes
+- hi
+- thank_much_or_help_or_snapshots
+- point_and_shoot
 - how_good_is_the_autofocus
-- um_how_is_the_iso_on_this_canon
-- um_does_this_in_purple
-- does_this_camera_have_retouch_effects
-- and_does_that_one_have_high_iso
-- are_there_art_filters_on_that_one
-- most_right_most_see_out
-- okay_i_think_i_ll_buy_the_sony
-- tell_me_about_this_canon
-- what_about_this_sony
-- what_about_the_canon_eos
-- and_how_heavy
-- is_this_a_dslr
-- i_ll_take_this_canon
-- um_does_the_canon_eos_come_in_white
-- does_that_camera_have_retouch_effects
-- um_is_that_camera_full_frame
-- um_is_this_full_frame
-- um_does_the_eos_have_full_manual_control
-- are_there_art_filters_on_the_nikon
-- are_there_art_filters_on_this_one
-- does_it_have_artistic_modes
-- okay_thanks
-- you_very_much
-- and_is_thing_one_pricey
-- okay_i_think_i_ll_buy_this_canon
-- okay_i_think_i_ll_buy_the_alpha
-- what_s_the_alpha
-- how_many_autofocus_points_does_that_one
-- how_much_is_that_camera
-- how_much
-- how_is_the_iso_on_that_camera
-- is_this_canon_easy_to_just_point
-- and_is_this_one_easy_to_just_point
-- and_is_this_a_proper_dslr_camera
-- is_this_light
-- does_mode_one_fine
-- his
-- can_that_one_do_beauty_retouching
-- and_can_that_camera_do_beauty_retouching
-- um_does_this_camera_have_artistic_modes
-- can_you_tell_me_about_the_coolpix
-- fancy_shoot
-- good
-- i_want_to_buy_the_alpha
-- i_want_to_buy_the_coolpix
-- okay_i_think_i_ll_buy_the_coolpix
-- tell_me_about_this_sony
-- what_about_this_canon
-- do_you_have_one_that_is_more
-- do_you_have_one_that_is_more_fully
-- is_this_one_heavy
-- how_many_autofocus_points_does_that_camera
-- uh_much
-- is_that_camera_a_point_and_shoot
-- is_that_camera_pricey
-- i_ll_take_this_sony
-- does_this_come_in_different_colors
-- um_does_this_sony_come_in_red
-- and_can_i_get_it_in_black
-- and_can_i_take_long_exposure_shots_3
-- um_can_that_one_do_long_exposure
-- and_can_it_do_beauty_retouching
-- um_is_this_one_full_frame
-- um_is_it_full_frame
-- and_are_there_scene_modes_on_the_sony
-- um_does_this_have_bulb_mode
-- um_does_that_camera_have_artistic_modes
-- tell_me_about_the_sony_alpha
-- how_is_the_iso
-- um_does_the_eos_come_in_white
-- i_ll_thing_it_over
-- what_s_this_sony
-- um_how_many_autofocus_points_does_this_camera
-- um_how_many_autofocus_points_does_this_one
-- um_how_is_the_iso_on_the_nikon
-- does_that_camera_come_in_purple
-- and_can_i_take_long_exposure_shots_4
-- can_i_take_long_exposure_shots_2
-- um_is_the_sony_full_frame
-- can_i_control_everything_manually_on_the_eos
-- does_this_camera_have_full_manual_control
-- does_this_camera_have_high_iso
-- does_it_have_high_iso
-- does_this_one_have_high_iso
-- um_does_that_one_have_preset_modes
-- i_ll_take_the_alpha
-- does_this_come_in_silver
-- and_can_i_get_that_one_in_red
-- never
-- instead_simple
-- um_does_that_camera_come_in_different_colors
-- i_want_to_buy_this_nikon
-- can_you_tell_me_about_the_alpha
-- how_is_the_iso_on_the_sony
-- um_how_is_the_iso_on_this_one
-- and_is_the_sony_easy_to_just_point
-- is_this_one_a_point_and_shoot
-- um_is_that_camera_light
-- is_it_light
-- um_is_that_camera_cheap
-- is_there_something_mirrorless_camera_instead
-- is_there_a_white_version_of_that_camera
-- and_what_colors_does_this_come
-- um_does_the_nikon_coolpix_come_in_red
-- can_the_eos_do_long_exposure
+- about
+- about_the_nikon
+- can_this_do_beauty_retouching
+- about_the_sony
+- artistic_modes
+- can_this_do_long_exposure
+- full_manual_control
+- cheap
+- iso
+- ll
+- purple
+- weigh_a_lot_or_expensive
+- ll_canon
+- how_heavy
+- look
+- full_frame
+- simple_or_no_idea_yet
+- buy
+- come_in_silver
+- family_pictures_or_cats_are_my_favorite_subject
+- red
+- come_in_white
+- camera_in_black
+- nikon_or_one
+- one_that_is_more_available
+- one_come_in_pink
+- mirrorless_cameras
+- high_iso
+- dslr_camera
+- one
+- can_exposure
+- come_in_different_colors
+- can_i_control_everything_manually
+- full_frame_or_art_modes
+- excuse
+- come_in_pink
+- camera_do_bulb
+- iso_on_the_nikon
+- tell_me_about
+- what_colors_does_this_come
+- what_colors_come
+- weigh_a_lot
+- one_of_those_mirrorless_cameras
+- camera_or_how_heavy_is_that_one
+- canon
+- tell_me_about_2
+- art_filters_on_the_canon
+- points_or_what_but_nikon
+- dslr
+- version_or_shoot_afternoon
+- canon_point_and_shoot
+- canon_have_high_iso
+- bulb_mode
+- modes_pricey
+- bulb
+- thank_2
+- camera_mirrorless
+- coolpix
+- can_i_get
+- much
+- white_version
+- canon_modes
+- want_to_make_pictures_of_family
 - can_the_canon_eos_do_beauty_retouching
-- um_does_this_one_have_retouch_effects
-- is_this_camera_full_frame
-- and_does_this_one_have_a_full_frame
-- um_does_this_come_in_purple
-- i_want_to_buy_this_canon
-- i_want_to_buy_this_sony
-- how_heavy_is_this_camera
-- and_how_heavy_is_that_camera
-- how_many_autofocus_points_does_the_canon
-- how_much_is_that_one
-- um_how_is_the_iso_on_the_canon
-- is_that_one_easy_to_just_point
-- is_the_nikon_a_point_and_shoot
-- is_that_one_expensive
-- is_that_one_cheap
-- is_this_cheap
-- is_there_something_dslr_instead
-- i_ll_take_this_nikon
-- does_that_one_come_in_red
-- um_does_this_come_in_red
-- can_this_one_do_bulb_exposures
-- can_this_do_bulb_exposures
-- can_this_one_do_long_exposure
-- can_it_do_long_exposure
-- is_that_one_full_frame
-- can_i_control_everything_manually_on_the_nikon
-- and_can_i_control_everything_manually_3
-- does_that_camera_have_full_manual_control
-- are_there_art_filters_on_the_canon
-- does_this_canon_have_artistic_modes
-- does_it_come_in_different_colors
-- does_this_canon_have_retouch_effects
-- does_this_sony_some_in_pink
-- how_good_is_the_autofocus_on_the_nikon
-- and_is_it_a_proper_dslr_camera
-- and_is_that_camera_one_of_those_mirrorless
-- is_that_camera_mirrorless
-- is_there_something_equipped_with_many_autofocus
-- is_there_something_available_in_white_instead
-- is_there_something_fully_manual_if_you_want
-- is_there_a_white_version
-- what_colors_does_it_come
-- um_does_this_camera_come_in_red
-- um_does_that_one_come_in_silver
-- and_can_this_camera_do_bulb_exposures
-- most_thank_exposure_exposure
-- and_can_this_camera_do_beauty_retouching
-- um_does_that_one_have_retouch_effects
-- does_it_have_retouch_effects
-- are_there_scene_modes_on_the_nikon
-- does_that_one_have_bulb_mode
-- um_does_the_eos_have_preset_modes
-- um_does_that_camera_in_black
+- much_is_the_nikon
+- one_have_a_full_frame_sensor
+- black
+- canon_a_dslr
+- much_2
 - thank_3
-- eh_come_available_tokyo
-- shoot_afternoon
-- okay_let
-- i_to_think_about
-- can_you_tell_me_about_this_canon
-- can_you_tell_me_about_this_sony
-- what_about_the_coolpix
-- do_you_have_one_that_is_more_equipped
-- do_you_have_one_that_is_more_available
-- do_you_have_one_that_is_more_quite
-- um_is_this_heavy
-- how_heavy_is_the_sony_alpha
-- and_how_heavy_2
-- how_much_is_the_sony
-- how_good_is_the_autofocus_on_this_nikon
-- is_this_a_point_and_shoot
-- is_this_camera_a_dslr
-- is_that_camera_a_dslr
-- is_this_camera_light
+- subject
+- can
+- come
+- sony_mirrorless
+- art_filters_on_the_sony_alpha
+- nikon_come_colors
+- come_in_pink_camera
+- point_and_shoot_sony
+- want_to_buy_the_eos
+- how_many_autofocus_points
+- one_dslr
+- thing_one_pricey
+- mode_one_fine
+- coolpix_a_dslr
+- one_that_is_more
+- one_that_is_more_fully_manual_if_you_want
+- sony_cheap
+- able_to_do_long_exposures
+- come_in_silver_camera
+- art_filters_on_the_nikon
+- control_manually_coolpix
 - um
-- is_the_eos_cheap
-- is_there_something_full_of_preset_modes_instead
-- is_there_something_great_at_high_iso_instead
-- i_ll_take_the_eos
-- what_colors_does_that_camera_come
-- does_the_sony_alpha_come_in_purple
-- does_it_come_in_white
-- does_this_camera_come_in_black
-- can_i_get_that_camera_in_black
-- can_i_get_this_camera_in_red
-- does_that_camera_have_a_full_frame_sensor
-- and_does_it_have_a_full_frame_sensor
-- and_does_the_alpha_have_high_iso
-- um_does_this_one_have_bulb_mode
-- does_this_nikon_have_artistic_modes
-- does_the_alpha_have_artistic_modes
-- does_that_camera_weigh_a_lot
-- good_a_often
-- about_subject
+- can_i_get_black
+- nikon_easy_to_just_point_and_shoot
+- something_available_in_black_instead
+- something_equipped_with_many_autofocus_points
+- something_fully_manual_if_you_want_instead
+- most_thank_exposure
+- canon_one_of_those_mirrorless_cameras
+- nikon_mirrorless
+- can_this_nikon_do_long_exposure
+- one_that_is_more_equipped
+- one_that_is_more_quite
+- something_full_of_preset_modes_instead
+- something_great_at_high_iso_instead
 - shot_photos_canon
-- is_the_canon_one_of_those_mirrorless_cameras
-- version
-- okay_for_the_information
-- bye
-- okay_i_think_i_ll_buy_this_sony
-- what_about_then_sony
-- do_you_have_one_that_is_more_available_2
-- um_is_that_camera_heavy
-- um_is_it_heavy
+- tell_he_about
+- one_expensive_side
+- camera_heavy
+- heavy
 - how_heavy_is_the_canon
-- and_how_heavy_is_the_nikon_coolpix
-- how_many_autofocus_points_does_the_sony_alpha
-- what_this_many
-- and_is_the_coolpix_easy_to_just_point
-- is_this_one_pricey
-- and_is_the_sony_a_proper_dslr_camera
-- is_this_one_expensive
-- um_is_it_expensive
-- is_this_one_cheap
-- um_does_the_nikon_come_in_different_colors
-- does_this_canon_come_in_pink
-- um_does_it_come_in_red
-- um_does_it_come_in_purple
-- does_this_one_come_in_red
-- and_can_i_get_the_nikon_in_black
-- and_can_i_take_long_exposure_shots_5
-- um_can_the_nikon_coolpix_do_long_exposure
-- can_the_nikon_coolpix_do_beauty_retouching
-- and_can_the_alpha_do_beauty_retouching
-- um_does_the_sony_alpha_have_retouch_effects
-- um_does_the_eos_have_retouch_effects
-- does_the_nikon_coolpix_have_a_full_frame
-- does_this_camera_have_a_full_frame_sensor
-- and_does_that_one_have_a_full_frame
-- can_i_control_everything_manually_on_that_one
-- um_does_the_sony_alpha_have_full_manual
-- does_the_coolpix_have_full_manual_control
-- does_the_sony_have_high_iso
-- are_there_scene_modes_on_the_eos
-- um_does_this_camera_have_bulb_mode
-- does_the_coolpix_have_preset_modes
-- how_heavy_is_this_one
-- um_is_the_nikon_heavy
-- um_how_many_autofocus_points_does_the_nikon
-- how_much_is_the_nikon
-- how_good_is_the_autofocus_on_the_canon
-- how_is_the_iso_on_this_nikon
-- is_the_nikon_easy_to_just_point
-- um_is_the_sony_alpha_a_point
-- um_is_the_nikon_coolpix_a_point
-- is_this_one_a_proper_dslr_camera
-- is_it_one_of_those_mirrorless_cameras
-- um_is_this_nikon_light
-- is_there_something_available_in_black_instead
-- um_does_the_sony_alpha_come_in_pink
-- um_does_it_come_in_pink
-- um_does_that_camera_come_in_pink
-- does_that_camera_come_in_white
-- um_does_this_come_in_pink
-- and_can_i_get_the_sony_alpha
-- can_i_get_that_one_in_black
-- can_i_get_this_sony_in_black
-- can_i_get_this_in_purple
-- and_can_i_get_this_camera_in_black
-- is_there_something_able_to_do_long_exposures
-- can_this_sony_do_long_exposure
-- um_can_the_sony_alpha_do_long_exposure
-- and_can_this_sony_do_beauty_retouching
-- um_does_the_sony_have_retouch_effects
-- does_this_canon_have_full_manual_control
-- and_does_that_camera_have_high_iso
-- does_the_nikon_coolpix_have_preset_modes
-- and_does_that_one_weigh_a_lot
-- can_i_get_this_one_in_black
-- does_the_canon_have_preset_modes
-- can_i_this_if_red
+- come_in_red
+- canon_weigh
+- purple_nikon
+- canon_have_bulb
+- thank_i_ll_buy
+- sony_come_in_white
+- nikon_bulb
+- sony_light
+- alpha
+- thank_which
 - thank_about
-- do_you_have_one_that_is_more_full
-- um_is_this_camera_heavy
-- how_much_is_this_one
-- how_much_2
-- how_is_the_iso_on_the_coolpix
-- and_is_the_canon_easy_to_just_point
-- and_is_it_pricey
-- is_the_nikon_coolpix_a_dslr
-- is_the_canon_a_dslr
-- is_that_camera_expensive
-- is_this_camera_mirrorless
-- um_is_this_one_mirrorless
-- is_it_mirrorless
-- um_is_that_one_light
-- um_is_this_sony_light
-- art_to_buy_the_canon_eos
-- is_the_alpha_expensive
-- is_the_alpha_light
-- and_what_colors_does_the_coolpix_come
-- um_does_this_nikon_come_in_silver
-- does_that_one_come_in_pink
-- does_that_one_come_in_black
-- um_does_this_one_come_in_black
-- tell_come
-- can_i_get_the_coolpix_in_black
-- can_i_get_this_nikon_in_black
-- and_can_i_get_this_nikon_in_red
-- can_i_get_this_in_red
-- can_that_one_do_bulb_exposures
-- can_i_take_long_exposure_shots_3
-- um_can_the_nikon_do_long_exposure
-- and_can_this_canon_do_beauty_retouching
-- is_this_canon_full_frame
-- and_does_this_sony_have_a_full_frame
-- and_does_the_eos_have_a_full_frame
-- um_does_the_nikon_have_full_manual_control
-- does_the_canon_have_high_iso
-- are_um_there_at_filters_on_this_one
-- and_are_there_scene_modes_on_the_coolpix
-- um_does_the_sony_alpha_have_bulb_mode
-- um_does_the_canon_eos_have_preset_modes
-- does_the_nikon_coolpix_have_artistic_modes
-- and_does_this_one_weigh_a_lot
-- does_it_weigh_a_lot
-- um_is_that_one_heavy
-- um_is_the_nikon_coolpix_full_frame
-- um_does_the_sony_alpha_have_preset_modes
-- it
-- and_how_heavy_is_that_one
-- how_good_is_the_autofocus_on_the_alpha
-- and_how_good_is_the_autofocus
-- um_is_this_canon_a_point_and_shoot
-- points
-- is_the_coolpix_mirrorless
-- um_is_that_one_a_dslr
-- is_this_one_a_dslr
-- is_that_camera_a_proper_dslr_camera
-- is_this_canon_a_proper_dslr_camera
-- and_is_the_canon_eos_a_proper_dslr
-- is_the_alpha_cheap
-- what_colors_does_this_one_come
-- what_colors_does_this_canon_come
-- um_does_the_canon_come_in_red
-- does_the_sony_come_in_pink
-- um_does_it_come_in_silver
-- um_does_this_camera_come_in_pink
-- um_does_that_camera_come_in_black
-- does_this_camera_come_in_white
-- does_that_one_come_in_purple
-- um_does_that_camera_come_in_silver
-- does_this_camera_come_in_silver
-- um_does_this_one_come_in_silver
-- um_does_this_come_in_white
-- and_can_i_get_the_canon_eos
-- and_can_i_get_the_eos_in_black
-- can_i_get_that_camera_in_red
-- and_can_i_get_this_canon_in_purple
-- and_can_i_get_this_one_in_red
-- can_i_get_this_camera_in_purple
-- and_can_it_do_bulb_exposures
-- and_can_the_nikon_do_beauty_retouching
-- um_does_the_alpha_have_retouch_effects
-- um_does_the_nikon_have_retouch_effects
-- and_does_the_nikon_have_a_full_frame
-- and_does_the_canon_have_a_full_frame
-- does_the_coolpix_have_high_iso
-- are_there_scene_modes_on_this_nikon
-- are_there_scene_modes_on_this_sony
-- does_that_camera_have_bulb_mode
-- um_does_this_nikon_have_preset_modes
-- does_the_eos_have_artistic_modes
-- and_does_the_nikon_coolpix_weigh_a_lot
-- um_is_the_canon_heavy
-- is_there_a_white_version_of_the_eos
-- if
+- one_that_is_more_full_modes
+- one_come_in_black
+- sony_have_a_full_frame_sensor
+- eos_have_a_full_frame_sensor
+- white_version_of_the_nikon
+- can_it_do_bulb_exposures
+- nikon_have_retouch_effects
+- coolpix_come
+- can_i_get_black_2
+- sony_black
+- full_frame_canon
 - you
-- thank_you_over_much
-- i_any_to_buy_the_nikon_coolpix
-- think
-- can_could_tell_me_about_the_coolpix
-- do_you_have_one_that_is_more_available_3
-- do_you_have_one_that_is_more_available_4
-- and_how_much_is_this_nikon
-- and_how_good_is_the_autofocus_2
-- how_is_the_iso_on_this_sony
-- is_this_nikon_easy_to_just_point
-- and_is_the_canon_eos_pricey
-- and_is_the_sony_pricey
-- is_the_nikon_coolpix_a_proper_dslr_camera
-- is_the_nikon_a_proper_dslr_camera
-- is_that_one_a_proper_dslr_camera
-- is_the_nikon_expensive
-- is_this_camera_one_of_those_mirrorless_cameras
-- and_is_that_one_one_of_those_mirrorless
-- um_is_this_one_light
-- is_there_something_equipped_with_glamour_retouch
-- is_there_something_quite_cheap_instead
-- and_is_there_a_white_version
-- and_what_colors_does_that_one_come
-- um_does_that_one_come_in_different_colors
-- does_the_canon_come_in_different_colors
-- does_the_nikon_coolpix_come_in_pink
-- does_the_coolpix_come_in_purple
-- does_this_one_come_in_pink
-- does_this_camera_come_in_purple
-- does_this_one_come_in_white
-- does_that_one_come_in_white
-- and_can_i_get_the_nikon_coolpix
-- and_can_i_get_it_in_red
-- and_can_i_get_this_canon_in_red
-- can_i_get_this_one_in_purple
-- can_that_camera_do_long_exposure
-- can_the_canon_do_long_exposure
-- does_the_canon_eos_have_retouch_effects
-- um_is_the_alpha_full_frame
-- is_the_nikon_full_frame
-- and_does_the_canon_eos_have_high_iso
+- canon_eos_pricey
+- something_equipped_with_glamour_retouch_effects
+- something_quite_cheap_instead
+- camera_do_long_exposure
 - and
-- and_are_there_scene_modes_on_this_canon
-- um_does_the_nikon_coolpix_have_bulb_mode
-- um_does_this_sony_have_preset_modes
-- um_does_the_sony_have_preset_modes
-- um_does_the_coolpix_have_artistic_modes
-- does_this_camera_weigh_a_lot
-- does_the_alpha_weigh_a_lot
-- and_does_this_canon_weigh_a_lot
-- the
 - say_
-- does_this_one_have_pet_modes
-- um_how_many_outdoors_points_does_this_sony
-- does_this_have_night_iso
-- he
-- okay_thanks_for_information
-- take_bye
-- she
-- tell_about_this_nikon
-- can_you_tell_he_about_the_sony
-- do_you_have_one_that_is_more_equipped_2
-- do_you_have_one_that_is_more_available_5
-- do_you_have_one_that_is_more_available_6
-- do_you_have_one_that_is_more_2
-- is_the_sony_heavy
-- how_heavy_is_this_nikon
-- um_how_many_autofocus_points_does_this_nikon
-- how_much_is_the_canon_eos
-- and_is_the_canon_eos_easy
-- and_is_they_sony_easy_to_out_points
-- um_is_the_sony_a_point_and_shoot
-- is_this_sony_a_point_and_shoot
-- is_the_alpha_a_point_and_shoot
-- and_is_this_to_just_point_and_shots
-- and_is_the_alpha_pricey
-- is_this_nikon_pricey
-- is_the_nikon_coolpix_mirrorless
-- is_the_nikon_coolpix_pricey
-- is_it_a_dslr
-- is_this_camera_a_proper_dslr_camera
-- is_this_one_one_of_those_mirrorless_cameras
-- is_this_nikon_mirrorless
-- is_this_canon_light
-- is_the_nikon_cheap
-- um_is_the_sony_cheap
-- um_is_this_camera_cheap
-- is_the_canon_eos_expensive
-- is_the_eos_mirrorless
-- is_there_something_available_in_purple_instead
-- is_there_a_white_version_of_the_canon
-- what_colors_does_the_alpha_come
-- um_does_this_one_come_in_different_colors
-- and_what_colors_does_the_eos_come
-- um_does_the_coolpix_come_in_black
-- does_the_nikon_come_in_red
-- does_this_nikon_come_in_purple
-- does_that_camera_come_in_red
-- does_this_come_in_black
-- can_i_get_the_alpha_in_red
-- can_the_sony_alpha_do_bulb_exposures
-- can_i_take_long_exposure_shots_4
-- do_you_have_one_that_is_more_able
-- um_can_this_canon_do_long_exposure
-- um_is_the_eos_full_frame
-- does_the_sony_alpha_have_a_full_frame
-- can_i_control_nothing_manually_on_this_one
-- um_does_this_sony_have_full_manual_control
-- does_the_sony_have_full_manual_control
-- and_does_the_sony_alpha_have_high_iso
-- does_the_nikon_have_high_iso
-- are_there_art_filters_on_this_canon
-- and_are_there_scene_modes_on_the_alpha
-- does_this_canon_have_bulb_mode
-- um_does_this_canon_have_preset_modes
-- um_does_this_sony_have_artistic_modes
-- um_is_the_sony_alpha_mirrorless
-- does_the_nikon_have_preset_modes
-- thank_you_very_which
+- many_outdoors_points
+- one_that_is_more_equipped_autofocus_points
+- nikon_come_in_red
+- camera_come_in_red
+- sony_have_full_manual_control
+- sony_retouch
 - thanks
 - i
 - i_2
-- okay_i_thank_i_ll_buy_this_canon
-- tell_me_about_then_nikon
-- can_you_tell_be_about_the_nikon
-- tell_me_about_his_sony
-- can_you_full_me_about_the_alpha
-- about_the_sony
-- what_but_nikon
-- do_you_have_one_that_is_more_available_7
-- how_many_autofocus_points_does_the_sony
-- how_many_autofocus_points_does_the_nikon
-- and_how_much_is_this_canon
-- how_good_its_the_autofocus_on_that_one
-- how_is_the_iso_on_the_alpha
-- is_the_nikon_coolpix_easy_to_just_point
-- is_the_sony_alpha_easy_to_just_point
-- is_this_nikon_a_point_and_shoot
-- is_it_a_point_any_shoot
-- um_is_the_nikon_coolpix_light
-- um_is_the_sony_alpha_a_dslr
-- is_this_sony_a_dslr
-- um_is_this_canon_expensive
-- and_is_the_nikon_one_of_those_mirrorless
-- um_is_that_one_mirrorless
-- um_is_this_nikon_cheap
-- um_is_the_canon_eos_light
-- um_is_the_sony_mirrorless
-- is_there_something_available_in_silver_instead
-- is_there_something_on_the_expensive_side_instead
-- and_is_there_a_white_version_2
-- is_there_a_white_version_of_this_nikon
-- i_ll_the_nikon
-- um_does_this_one_come_in_fine
-- and_what_colors_does_this_sony_come
-- does_this_sony_come_in_white
-- does_the_nikon_come_in_black
-- um_does_this_one_come_in_purple
-- can_i_get_the_canon_in_black
-- can_i_get_the_sony_in_black
-- and_can_the_nikon_coolpix_do_bulb_exposures
-- can_the_coolpix_do_long_exposure
-- can_this_do_dog_exposure
-- can_the_coolpix_do_beauty_retouching
-- does_the_coolpix_have_retouch_effects
-- does_this_nikon_have_high_iso
-- does_the_nikon_coolpix_have_high_iso
-- um_does_the_nikon_have_bulb_mode
-- um_does_it_have_bulb_mode
-- does_the_canon_eos_have_artistic_modes
-- is_that_camera_all_point_and_shoot
-- um_does_it_come_in_black
-- does_that_one_have_full_manual_colors
-- hello_me_about_the_eos
-- uh
+- one_come_in_fine
+- one_come_in_purple
+- bulb_mode_2
+- one_have_full_manual
 - this
-- thank_you_here_much
 - thank_you_everyday_much
-- and_is_this_one_a_proper_mostly_camera
-- i_want_to_make_pictures_of_family
-- i_ll_think_over
-- can_you_tell_come_about_the_and_coolpix
-- how_much_is_the_alpha
-- how_easy_is_the_sony
-- is_the_alpha_easy_to_just_point
-- um_is_the_eos_a_point_and_shoot
-- is_the_canon_eos_a_point_and_shoot
-- is_the_canon_a_point_and_shoot
-- is_the_easy_easy_so_out_point_around
-- and_is_the_eos_pricey
-- um_does_this_have_pricey_modes
-- is_the_coolpix_a_proper_dslr_camera
-- um_is_this_sony_expensive
-- um_is_the_nikon_coolpix_cheap
-- um_is_this_sony_cheap
-- tell_i_me_about_the_canon_eos
-- is_the_alpha_mirrorless
-- um_is_the_alpha_heavy
-- does_the_eos_come_in_different_colors
-- does_this_canon_come_in_silver
-- does_this_sony_come_in_black
-- um_does_the_nikon_come_in_purple
-- and_can_i_get_that_one_in_purple
-- can_the_canon_do_bulb_exposures
-- can_this_nikon_do_long_exposure
-- um_does_this_nikon_have_retouch_effects
-- is_the_canon_eos_full_frame
-- um_does_the_canon_have_full_manual_control
-- does_the_eos_have_high_iso
-- and_does_this_canon_have_high_iso
-- and_are_other_see_modes_on_this_canon
+- proper_mostly_camera
+- ll_think_over
+- how_easy
+- alpha_heavy
+- canon_come_in_silver
+- can_long_exposure
+- can_the_eos_do_long_exposure
+- alpha_have_preset_modes
+- how_good_is_the_autofocus_on_the_nikon
 customer_vocabulary:
 - a
 - able
@@ -1897,7 +1127,6 @@ customer_vocabulary:
 agent_vocabulary:
 - a
 - able
-- about
 - afternoon
 - all
 - an
@@ -1921,8 +1150,6 @@ agent_vocabulary:
 - but
 - by
 - camera
-- cameras
-- can
 - canon
 - cats
 - cheap
@@ -1936,7 +1163,6 @@ agent_vocabulary:
 - day
 - do
 - dslr
-- easy
 - effects
 - else
 - equipped
@@ -1944,7 +1170,6 @@ agent_vocabulary:
 - excellent
 - excuse
 - expensive
-- experienced
 - expert
 - exposures
 - family
@@ -1954,33 +1179,26 @@ agent_vocabulary:
 - friends
 - full
 - fully
-- games
 - get
-- give
 - glamour
 - go
 - good
 - great
 - have
-- he
 - heavy
-- hello
 - help
-- her
 - here
 - hi
 - high
-- his
 - how
 - i
 - i'll
 - if
 - in
-- introduce
+- information
 - is
 - iso
 - it
-- its
 - just
 - kind
 - know
@@ -2003,9 +1221,6 @@ agent_vocabulary:
 - models
 - modes
 - most
-- mostly
-- my
-- need
 - nice
 - night
 - nikon
@@ -2013,16 +1228,15 @@ agent_vocabulary:
 - not
 - now
 - of
+- often
 - okay
 - 'on'
 - one
 - or
-- other
 - our
 - outdoors
 - over
 - particular
-- people
 - perfect
 - pet
 - photos
@@ -2032,24 +1246,20 @@ agent_vocabulary:
 - points
 - popular
 - preset
-- pretty
 - problem
 - purple
-- questions
 - quite
 - real
 - really
 - red
 - retouch
 - ring
-- say
 - school
 - see
 - shoot
 - shot
 - shots
 - should
-- show
 - side
 - silver
 - sony
@@ -2063,13 +1273,11 @@ agent_vocabulary:
 - thanks
 - that
 - the
-- them
 - then
 - there
 - thing
 - think
 - this
-- three
 - time
 - to
 - today
@@ -2077,12 +1285,9 @@ agent_vocabulary:
 - um
 - unfortunately
 - up
-- use
 - very
 - want
-- way
 - we
-- welcome
 - what
 - which
 - white

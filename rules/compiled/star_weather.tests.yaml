@@ -5,12 +5,12 @@ cuecard-tests: 1
 dialogues:
   - name: a forecast asked for is answered with one (which one is the recording's, not a database's)
     turns:
-      - {customer: hello, expect: hello_how_can_i_help}
+      - {customer: hello, expect: {says: how can i help}}
       - {customer: what will the weather be like in denver on tuesday, expect: {says: all day on}}
-      - {customer: thanks a lot, expect: is_there_anything_else_that_i_can}
-      - {customer: no that is all, expect: thank_you_and_goodbye}
+      - {customer: thanks a lot, expect: {says: anything else}}
+      - {customer: no that is all, expect: {says: goodbye}}
 
   - name: a forecast in other words
     turns:
       - {customer: could you tell me the forecast for boston on friday, expect: {says: all day on}}
-      - {customer: great that's everything, expect: thank_you_and_goodbye}
+      - {customer: great that's everything, expect: {says: goodbye}}
