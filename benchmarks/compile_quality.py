@@ -17,7 +17,8 @@ defaults (or the parameters given), and measures:
 - topic-state accuracy: the rule set's estimator replayed over the corpus
   against each customer turn's gold topic (thesis 70.3%);
 - matching accuracy: 10-fold cross-validation of the nearest-centroid matcher
-  on the clustered customer utterances (thesis 91%); and the rule set's own
+  on the clustered customer utterances, a centroid per phrasing of an act as the
+  runtime fits them (thesis 91%); and the rule set's own
   matcher, fit on the file's examples only, on every clustered customer
   utterance of an action the file keeps (what keeping few examples costs);
 - clustered actions in the right topic (thesis 90%), utterances clustered (82%);
@@ -210,11 +211,14 @@ def measure(scenario_name: str, n: int, seed: int, params, live: int = 0) -> dic
     ]
     folds = np.random.default_rng(0).permutation(len(rows)) % 10
     matched = 0
+    phrasings = _phrasings_of(made.actions["customer"])
     for f in range(10):
         train = [rows[j] for j in np.flatnonzero(folds != f)]
         vectorizer = UtteranceVectorizer()
+        vectors = vectorizer.fit_transform([t for t, _ in train])
+        owners = [a for _, a in train]
         matcher = NearestCentroidMatcher(prune=0.2).fit_vectors(
-            vectorizer.fit_transform([t for t, _ in train]), [a for _, a in train]
+            vectors, owners, parts=_nearest_phrasings(vectorizer, vectors, owners, phrasings)
         )
         for j in np.flatnonzero(folds == f):
             text, action = rows[j]
@@ -290,6 +294,28 @@ def measure(scenario_name: str, n: int, seed: int, params, live: int = 0) -> dic
         "examples_per_action": len(examples) / max(len(ruleset.actions), 1),
         "failed_probes": sorted(failed),
     }
+
+
+def _phrasings_of(found) -> dict:
+    """Customer act id -> its phrasings, as the matcher fits a centroid for each (one: the typical utterance)."""
+    also = getattr(found, "also_says", ()) or ((),) * len(found.ids)
+    return {aid: (says, *more) for aid, says, more in zip(found.ids, found.says, also)}
+
+
+def _nearest_phrasings(vectorizer, vectors, owners, phrasings):
+    """Per training row, which of its act's phrasings it is nearest (the runtime matcher's parts), or None."""
+    if all(len(p) < 2 for p in phrasings.values()):
+        return None
+    parts = np.zeros(len(owners), dtype=np.int64)
+    by_act: dict = defaultdict(list)
+    for i, owner in enumerate(owners):
+        by_act[owner].append(i)
+    for owner, rows in by_act.items():
+        said = phrasings.get(owner, ())
+        if len(said) > 1:
+            similarity = (vectors[rows] @ vectorizer.transform(list(said)).T).toarray()
+            parts[rows] = similarity.argmax(axis=1)
+    return parts
 
 
 def _share(counts):

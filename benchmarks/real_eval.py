@@ -25,6 +25,7 @@ over every dialogue and are not printed here.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import platform
@@ -33,6 +34,8 @@ import subprocess
 import sys
 import tempfile
 import time
+
+from results_file import write_results
 
 from cuecard.compiler.params import HUMAN_CORPUS, PRESETS, params_from_options
 from cuecard.compiler.progress import reporting
@@ -237,5 +240,25 @@ def main() -> int:
     return 0
 
 
+class _Tee:
+    """What the script prints, kept for its results file too."""
+
+    def __init__(self, out):
+        self.out, self.kept = out, []
+
+    def write(self, text):
+        self.kept.append(text)
+        return self.out.write(text)
+
+    def flush(self):
+        self.out.flush()
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    tee = _Tee(sys.stdout)
+    with contextlib.redirect_stdout(tee):
+        code = main()
+    if code == 0:
+        preset = sys.argv[sys.argv.index("--preset") + 1] if "--preset" in sys.argv[:-1] else "thesis"
+        print(f"table written to {write_results(f'real_eval-{preset}', 'Real corpora', ''.join(tee.kept))}")
+    sys.exit(code)

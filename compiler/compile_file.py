@@ -47,11 +47,11 @@ class CompileResult:
         return "\n".join(lines)
 
     def summary(self, *, show_diff: bool = False) -> str:
-        """Clusters, topics (with their first actions and words), rules and what changed."""
+        """Acts, topics (with their first actions and words), rules and what changed."""
         c, merged = self.report.counts, self.ruleset
         lines = [
-            f"clusters: {c['customer_clusters']} customer ({100 * c['customer_clustered']:.0f}% of utterances "
-            f"clustered), {c['agent_clusters']} agent ({100 * c['agent_clustered']:.0f}%)",
+            f"acts: {c['customer_acts']} customer ({100 * c['customer_clustered']:.0f}% of utterances "
+            f"clustered), {c['agent_acts']} agent ({100 * c['agent_clustered']:.0f}%)",
             f"topics: {len(merged.topics)}",
         ]
         for t in merged.topics:

@@ -8,12 +8,13 @@ is where they are said, not what they say.  Two clusters are one act when
 1. they are **alike where a rule sees them**: what they answer (for an agent
    cluster the customer's words before it, for a customer cluster the acts that
    reply to it) has a cosine of at least ``act_answers``, and the topics they
-   were said under a cosine of at least ``act_topics``; and
+   were said under (and, for the agent, where it stood) a cosine of at least
+   ``act_topics``; and
 2. **no context tells them apart**: over each occurrence's contexts (for an
-   agent cluster the customer's words before and after it, its topic and the
-   agent's previous act; for a customer cluster the act that replied and the
-   agent's act before it, shuffled within the topic the reply was chosen
-   under), a permutation test of the largest standardised difference of a
+   agent cluster the customer's words before and after it, its topic, where
+   the agent stood and its previous act; for a customer cluster the act that
+   replied and the agent's act before it, shuffled within the topic the reply
+   was chosen under and where the customer stood), a permutation test of the largest standardised difference of a
    context's rate between the two (all contexts at once, so that testing many
    is not many chances) finds none at level ``act_alpha``; and, for agent
    clusters, the same test on the customer's words earlier in the interaction,

@@ -173,8 +173,9 @@ def compile_corpus(
     report.counts = {
         "interactions": len(state.turns),
         "turns": sum(len(i.turns) for i in state.turns) // 2,
-        "customer_clusters": len(state.actions["customer"].ids),
-        "agent_clusters": len(state.actions["agent"].ids),
+        # acts, once the acts stage has merged the speech clusters (with acts "none": the clusters themselves)
+        "customer_acts": len(state.actions["customer"].ids),
+        "agent_acts": len(state.actions["agent"].ids),
         "customer_clustered": round(state.actions["customer"].share_clustered, 4),
         "agent_clustered": round(state.actions["agent"].share_clustered, 4),
         "topics": len(found.topics),

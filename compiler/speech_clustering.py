@@ -44,7 +44,8 @@ class SpeechClusters:
         return float((self.labels != UNCLUSTERED).mean()) if len(self.labels) else 0.0
 
 
-def _unit_centroids(vectors: sparse.csr_matrix, labels: np.ndarray, k: int) -> sparse.csr_matrix:
+def unit_centroids(vectors: sparse.csr_matrix, labels: np.ndarray, k: int) -> sparse.csr_matrix:
+    """Each of ``k`` clusters' centroid (the mean of its members' rows), unit length."""
     rows = np.flatnonzero(labels >= 0)
     member = sparse.csr_matrix((np.ones(len(rows)), (labels[rows], rows)), shape=(k, vectors.shape[0]))
     sums = sparse.csr_matrix(member @ vectors)
@@ -164,7 +165,7 @@ def cluster_speech(
     remap = np.full(cut.max() + 2, UNCLUSTERED, dtype=np.int64)  # index -1 (unassigned) hits the last slot
     remap[np.array(keep, dtype=np.int64)] = np.arange(len(keep))
     sample_labels = remap[cut]
-    centroids = _unit_centroids(sub, sample_labels, len(keep))
+    centroids = unit_centroids(sub, sample_labels, len(keep))
     labels = np.full(n, UNCLUSTERED, dtype=np.int64)
     labels[sample] = sample_labels
     # everything not in a kept cluster: nearest remaining centroid, or unclustered
@@ -177,5 +178,5 @@ def cluster_speech(
         labels[todo] = np.concatenate(found) if found else np.empty(0, dtype=np.int64)
     else:
         labels[todo] = _nearest(vectors[todo], centroids, params.max_assign_distance)
-    centroids = _unit_centroids(vectors, labels, len(keep))
+    centroids = unit_centroids(vectors, labels, len(keep))
     return SpeechClusters(labels, centroids)

@@ -12,7 +12,9 @@ topic's word, and that is answered in more than one way under one topic (the
 replies other than each topic's most frequent more than 1 - :data:`ONE_ANSWER`
 of its answered turns), gives each member to the cluster naming no topic it is
 most like without the topics' words, where that one is within the speech
-clustering's own assignment distance; members like none stay.  Clusters held
+clustering's own assignment distance and the reply the member had is one of
+that cluster's usual ones (:data:`USUAL` of its replies: "can i get the sony
+alpha in purple" is no "can i get this in black"); members like none stay.  Clusters held
 together by a name and answered one way ("tell me about the boat cruise to
 antarctica") stay as they are: their name is what they say; and the topic's
 word still moves the topic state of a moved member ("how much is the boat
@@ -25,14 +27,15 @@ from collections import Counter
 from dataclasses import replace
 
 import numpy as np
-from scipy import sparse
 
 from cuecard.runtime.text import stem_word, tokens
 from cuecard.runtime.vectorizer import UtteranceVectorizer
 
+from .speech_clustering import unit_centroids
 from .state import CompileState, SpeechActions
 
 ONE_ANSWER = 2 / 3
+USUAL = 0.1  # a member moves only to a cluster this share of whose replies are the reply it had
 
 
 def regrouped(state: CompileState, replies: dict, topics: dict) -> SpeechActions:
@@ -48,8 +51,9 @@ def regrouped(state: CompileState, replies: dict, topics: dict) -> SpeechActions
     labels = found.labels
     n = len(found.ids)
     naming = _naming(labels, texts, plain, n)
-    centroids = _centroids(vectors, labels, n)
+    centroids = unit_centroids(vectors, labels, n)
     least = 1.0 - state.params.speech.max_assign_distance
+    answered = _answers(labels, replies, n)
     moved = labels.copy()
     for k in range(n):
         if naming[k] < 0.5 or not _mixed(labels, k, replies, topics):
@@ -57,13 +61,26 @@ def regrouped(state: CompileState, replies: dict, topics: dict) -> SpeechActions
         members = np.flatnonzero(labels == k)
         similarity = np.asarray((vectors[members] @ centroids.T).todense())
         similarity[:, naming >= 0.5] = -1.0  # to a cluster that names no topic: what is left is its question
-        best = similarity.argmax(axis=1)
-        go = similarity[np.arange(len(members)), best] >= least
-        moved[members[go]] = best[go]
+        for row, member in enumerate(members):
+            reply = replies.get(int(member))
+            # where its own reply is one of the usual ones: "can i get the sony in purple" is no "... in black"
+            usual = [c for c in np.argsort(-similarity[row]) if similarity[row, c] >= least]
+            usual = [c for c in usual if reply is not None and answered[c].get(reply, 0.0) >= USUAL]
+            if usual:
+                moved[member] = usual[0]
     if np.array_equal(moved, labels):
         return found
     sizes = np.bincount(moved[moved >= 0], minlength=n)
     return replace(found, labels=moved, sizes=tuple(int(n) for n in sizes))
+
+
+def _answers(labels: np.ndarray, replies: dict, n: int) -> list[dict]:
+    """Per cluster, each act's share of the replies to it."""
+    counts: list[Counter] = [Counter() for _ in range(n)]
+    for i, reply in replies.items():
+        if labels[i] >= 0:
+            counts[labels[i]][reply] += 1
+    return [{a: c / max(sum(said.values()), 1) for a, c in said.items()} for said in counts]
 
 
 def _naming(labels: np.ndarray, texts, plain, n: int) -> np.ndarray:
@@ -77,16 +94,6 @@ def _naming(labels: np.ndarray, texts, plain, n: int) -> np.ndarray:
 def _without(text: str, masked: frozenset) -> str:
     """``text`` without its topic words: what is left of "how much is the boat cruise to antarctica"."""
     return " ".join(w for w in tokens(text) if stem_word(w) not in masked)
-
-
-def _centroids(vectors, labels: np.ndarray, n: int) -> sparse.csr_matrix:
-    """Each cluster's unit centroid."""
-    rows = np.flatnonzero(labels >= 0)
-    member = sparse.csr_matrix((np.ones(len(rows)), (labels[rows], rows)), shape=(n, vectors.shape[0]))
-    sums = sparse.csr_matrix(member @ vectors)
-    norms = np.sqrt(np.asarray(sums.multiply(sums).sum(axis=1)).ravel())
-    norms[norms == 0] = 1.0
-    return sparse.csr_matrix(sparse.diags(1.0 / norms) @ sums)
 
 
 def _mixed(labels: np.ndarray, k: int, replies: dict, topics: dict) -> bool:

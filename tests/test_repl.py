@@ -125,7 +125,7 @@ def test_the_camera_shop_answers_from_what_the_customer_said_turns_earlier():
     # the customer who said what they are hears a type's phrase (the wrong type's: README, "The memory plugin") ...
     assert "agent> yes it is a point and shoot camera which makes it suitable for" in conversations[0]
     assert "agent> it is a point and shoot camera\n" in conversations[1]  # ... one who said nothing, none
-    assert "agent> yes it is a point and shoot camera which makes it great for family and friends" in conversations[3]
+    assert "agent> yes it is a point and shoot camera which makes it" in conversations[3]  # a type's phrase again
     # the rules alone answer the first customer as the second: the memory is the plugin's
     session = Session(Interpreter(load(CAMERA_MEMORY), scorers=[]))
     session.say("hello")
@@ -153,9 +153,12 @@ def test_the_curious_camera_shop_answers_the_same_okay_differently_once_it_learn
     assert len(okays) == 3 and okays[0] != okays[1]  # the same "okay", another answer once the reaction was learned
     assert replies_to_okay(new_customer) == okays[:1]  # a new customer: learned nothing yet
     assert "curiosity-mlp 0." in first and "the customer did '" in first  # :why and :curiosity
-    # the rules alone say the rule's own action to every "okay", and that is not what the curious robot said first
+    # the rules alone say the rule's own act to every "okay" (in its phrasings, in turn); the curious robot,
+    # once it has learned this customer's reply to it, asks something else
     session = Session(Interpreter(load(CAMERA_CURIOSITY), scorers=[]))
     session.say("hello")
     session.say("tell me about the nikon", "nikon")
     plain = [session.say("okay", "nikon") for _ in range(3)]
-    assert len({d.action for d in plain}) == 1 and f"agent> {plain[0].says}" != okays[0]
+    assert len({d.action for d in plain}) == 1
+    said_by_the_rule = set(load(CAMERA_CURIOSITY).action(plain[0].action).phrasings)
+    assert any(reply.removeprefix("agent> ") not in said_by_the_rule for reply in okays[1:])

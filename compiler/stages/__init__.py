@@ -10,5 +10,7 @@ own field filled in.
     sequences       each interaction as exchanges of actions, agent location folded in
     topics          support over windows of actions, topic clustering (theta1..theta4)
     triggers        P_trans: which actions and customer words move the topic state
-    rules           the corpus replayed: argmax P(agent | customer, topic), pruned, trimmed
+    topic_actions   an agent speech cluster said under two topics, each in its own words, split in two
+    acts            clusters used interchangeably merged into acts with their phrasings; acts named
+    rules           the corpus replayed: argmax P(agent | customer, topic), pruned, trimmed, by topic
 """

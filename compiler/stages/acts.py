@@ -61,7 +61,8 @@ def acts(state: CompileState) -> CompileState:
 
 def _groups(found: Occurrences, n: int, state: CompileState, *, earlier: bool = False) -> list[list[int]]:
     p = state.params.acts
-    least = {"answers": p.act_answers if found.strata is None else p.act_replies, "topics": p.act_topics}
+    answers = p.act_answers if found.strata is None else p.act_replies
+    least = {"answers": answers, "topics": p.act_topics, "places": p.act_topics}
     least = {name: bar for name, bar in least.items() if name in found.profiles}
     seed = state.params.speech.seed
     return interchangeable(
@@ -153,7 +154,7 @@ def _agent_occurrences(state: CompileState, topic_of: dict) -> Occurrences:
     agent_label = {(u.interaction, u.turn): int(k) for u, k in zip(state.utterances["agent"], labels)}
     customer_row = {(u.interaction, u.turn): i for i, u in enumerate(state.utterances["customer"])}
     customer_vectors = state.vectors["customer"].matrix
-    contexts, answered, topics, kept = _Contexts(), [], [], []
+    contexts, answered, topics, places, kept = _Contexts(), [], [], [], []
     said_earlier = _SaidEarlier(state)
     for u, label in zip(state.utterances["agent"], labels):
         if label == UNCLUSTERED:
@@ -163,22 +164,26 @@ def _agent_occurrences(state: CompileState, topic_of: dict) -> Occurrences:
         after = turns[u.turn + 1].text if u.turn + 1 < len(turns) else NONE
         topic = topic_of.get((u.interaction, u.turn // 2))
         previous = agent_label.get((u.interaction, u.turn - 2), NONE)
+        place = turns[u.turn].location or NONE
         contexts.add(
             [
                 *_words("before", before),
                 *_words("after", after),
                 ("topic", str(topic)),
+                ("at", place),
                 ("previous", str(previous)),
                 *said_earlier(u.interaction, u.turn - 1),
             ]
         )
         answered.append(customer_row.get((u.interaction, u.turn - 1), -1))
         topics.append(str(topic))
+        places.append(place)
         kept.append(int(label))
     features, families = contexts.matrix()
     rows = np.array(answered, dtype=np.int64)
     answers = sparse.vstack([customer_vectors, sparse.csr_matrix((1, customer_vectors.shape[1]))]).tocsr()[rows]
-    profiles = {"answers": answers, "topics": _one_hot(topics)}
+    # where the agent stood says which product a phrasing is about ("it is light" at the nikon), as a topic does
+    profiles = {"answers": answers, "topics": _one_hot(topics), "places": _one_hot(places)}
     return Occurrences(np.array(kept, dtype=np.int64), features, families, profiles)
 
 
@@ -208,7 +213,7 @@ def _customer_occurrences(
     one is said a little more often under london than the other is no difference of its own.
     """
     act = {(u.interaction, u.turn): int(k) for u, k in zip(state.utterances["agent"], agent.labels)}
-    contexts, replies, topics, kept = _Contexts(), [], [], []
+    contexts, replies, topics, places, kept = _Contexts(), [], [], [], []
     for u, label in zip(state.utterances["customer"], customer.labels):
         if label == UNCLUSTERED:
             continue
@@ -218,10 +223,12 @@ def _customer_occurrences(
         contexts.add([("reply", reply), ("previous", str(previous))])
         replies.append(reply)
         topics.append(str(topic_of.get((u.interaction, u.turn // 2))))
+        places.append(turns[u.turn].location or NONE)
         kept.append(int(label))
     features, families = contexts.matrix()
-    stratum = {t: i for i, t in enumerate(dict.fromkeys(topics))}
-    strata = np.array([stratum[t] for t in topics], dtype=np.int64)
+    # within a topic and where the customer stood: at the nikon "is it light" is answered about the nikon
+    stratum = {key: i for i, key in enumerate(dict.fromkeys(zip(topics, places)))}
+    strata = np.array([stratum[key] for key in zip(topics, places)], dtype=np.int64)
     profiles = {"answers": _one_hot(replies), "topics": _one_hot(topics)}
     return Occurrences(np.array(kept, dtype=np.int64), features, families, profiles, strata)
 

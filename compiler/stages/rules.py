@@ -1,4 +1,4 @@
-"""Stage 7: the rules, counted by replaying the corpus through the runtime's own topic estimator.
+"""Stage 9: the rules, counted by replaying the corpus through the runtime's own topic estimator.
 
 For each customer action (and ``<silence>``, ``<unknown>``) the most frequent
 reply becomes a rule (pairs seen once pruned); under each topic where the

@@ -1,5 +1,5 @@
 # camera-shop: compiled by cuecard from build/camera-shop.jsonl (2000 interactions, 26129 turns).
-# 8 topics (closing, opening, canon, nikon, sony, closing_3, closing_2, opening_2), 177 customer acts, 183 agent acts, 573 rules.
+# 8 topics (closing, opening, canon, nikon, sony, closing_3, closing_2, opening_2), 188 customer acts, 186 agent acts, 601 rules.
 # Below: the topics (what moves the state to each: its triggers and words), the rules (those without a
 # topic, then each topic's), and the acts (what each says, its size, examples).
 # `cuecard show FILE` prints the rules as a table; `cuecard show FILE --action ACT` one act.
@@ -60,12 +60,12 @@ compiled:
   counts:
     interactions: 2000
     turns: 26129
-    customer_clusters: 252
-    agent_clusters: 240
+    customer_acts: 210
+    agent_acts: 244
     customer_clustered: 0.9017
     agent_clustered: 0.8482
     topics: 8
-    rules: 573
+    rules: 601
 matcher:
   threshold: 0.4
   keyword_weight: 0.5
@@ -98,28 +98,24 @@ topics:
       - let-at-middle
       - what-at-middle
       - let_me_know-at-middle
-      - hi
+      - hi_or_hello
       - camera
-      - good_afternoon
       - family_pictures
-      - hi_2
       - come_tell
       - subject
       - what_but_nikon
       - about
-      - thank_much_or_excuse_or_help
+      - thank_much_or_excuse_or_snapshots
       - no_idea_yet_or_not_sure
       - look
-      - come
-      - help-at-middle
+      - mode_one_fine
+      - help_or_high_or_osaka
       - version_or_shoot_afternoon
-      - if
+      - points
       - let_me_know-at-counter
       - how_cats_i_help-at-middle
     triggers:
-      - hi_2
-      - good_afternoon
-      - hi
+      - hi_or_hello
       - look
       - family_pictures
       - how_can_i_help-at-middle
@@ -128,14 +124,13 @@ topics:
       - what-at-middle
       - let_me_know-at-middle
       - let_me_know-at-counter
-      - help-at-middle
       - how_cats_i_help-at-middle
   canon:
     actions:
       - not_really_no-at-canon
       - canon_2-at-canon
       - anything_else-at-canon
-      - great_at_high_iso_which_makes_it_suitable-at-canon
+      - great_at_high_iso-at-canon
       - equipped-at-canon
       - expensive_side-at-canon
       - fully_manual_if_you_want-at-canon
@@ -143,6 +138,7 @@ topics:
       - quite_heavy-at-canon
       - no_it_is_not_equipped_with_many_autofocus_points-at-canon
       - no_not_very_light-at-canon
+      - canon_eos
       - how_autofocus
       - dslr_camera
       - no_it_is_not_available_in_red-at-canon
@@ -159,20 +155,23 @@ topics:
       - come_in_silver
       - able_to_do_long_exposures_one-at-canon
       - dslr
-      - one
-      - preset_modes
+      - one_expensive
+      - modes
+      - camera_is_on_the_expensive_side-at-canon
       - no_not_equipped_with_glamour_retouch_effects-at-canon
-      - weigh_a_lot
+      - weigh_a_lot_2
+      - art_filters_on_that_one
       - artistic_modes
-      - come_in_white
-      - control_manually
+      - canon
+      - control_manually_on_this_one
+      - available_i_back-at-canon
       - heavy
-      - how_heavy
+      - light
       - no_it_is_not_available_in_pink-at-canon
       - no_it_is_not_a_mirrorless_camera-at-canon
       - camera_do_bulb
       - no_not_available_in_lots_of_colors-at-canon
-      - camera_in_black
+      - black
       - something_great_at_high_iso_instead
       - no_it_is_not_full_of_artistic_modes-at-canon
       - let-at-canon
@@ -182,16 +181,14 @@ topics:
       - now_unfortunately_this_one_is_not_available-at-canon
       - what_kind_of_photos_do_you_like_to_take-at-canon
       - what-at-canon
-      - ring_you_up_at_the_counter-at-canon
       - which_makes_it_good_or_art_school-at-canon
       - one_nice_thing_is_that_it_is_fully_manual-at-canon
-      - light_2-at-canon
       - lot_really_no-at-canon
       - no_not_available_in_white-at-canon
       - want_quite_cheap-at-nikon
       - not_suitable_in_white-at-canon
       - sony_full_modes-at-sony
-      - one_of_our_most_popular_models-at-canon
+      - one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon
       - thanks_3-at-canon
     triggers:
       - canon_2-at-canon
@@ -211,7 +208,7 @@ topics:
       - no_it_is_not_a_mirrorless_camera-at-canon
       - now_unfortunately_this_one_is_not_available-at-canon
       - quite_heavy-at-canon
-      - great_at_high_iso_which_makes_it_suitable-at-canon
+      - great_at_high_iso-at-canon
       - what_kind_of_photos_do_you_like_to_take-at-canon
       - what-at-canon
       - let-at-canon
@@ -219,38 +216,39 @@ topics:
       - no_it_is_not_quite_cheap-at-canon
       - equipped-at-canon
       - no_not_available_in_silver-at-canon
-      - ring_you_up_at_the_counter-at-canon
       - no_not_full_of_preset_modes-at-canon
       - able_to_do_long_exposures_one-at-canon
       - no_it_is_not_available_in_pink-at-canon
       - no_it_is_not_full_of_artistic_modes-at-canon
       - which_makes_it_good_or_art_school-at-canon
+      - camera_is_on_the_expensive_side-at-canon
       - no_it_is_not_equipped_with_many_autofocus_points-at-canon
       - one_nice_thing_is_that_it_is_fully_manual-at-canon
-      - light_2-at-canon
+      - available_i_back-at-canon
       - lot_really_no-at-canon
       - no_not_available_in_white-at-canon
       - thanks_3-at-canon
       - want_quite_cheap-at-nikon
       - not_suitable_in_white-at-canon
       - sony_full_modes-at-sony
-      - one_of_our_most_popular_models-at-canon
+      - one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon
     words:
       - canon
       - eos
   nikon:
     actions:
       - not_really_no-at-nikon
-      - nikon_2-at-nikon
+      - nikon_3-at-nikon
       - anything_else-at-nikon
       - light_2-at-nikon
       - one_of_those_mirrorless_cameras
       - available_in_red-at-nikon
       - about_the_nikon
+      - can_i_control_everything_manually
       - no_it_is_not_a_mirrorless_camera-at-nikon
       - want_the_nikon_it_is_available-at-nikon
       - available_in_lots_of_colors-at-nikon
-      - camera_or_one
+      - one
       - heavy_is_the_nikon
       - full_frame
       - equipped_with_glamour_retouch_effects-at-nikon
@@ -267,7 +265,7 @@ topics:
       - available_in_purple-at-nikon
       - no_it_is_not_equipped_with_a_bulb_mode-at-nikon
       - no_it_is_not_great_at_high_iso-at-nikon
-      - should_mention_it_is_available_in_black-at-nikon
+      - available_i_back-at-nikon
       - available-at-nikon
       - now-at-nikon
       - no_it_is_not_full_of_artistic_modes-at-nikon
@@ -277,28 +275,28 @@ topics:
       - no_not_a_full_frame_camera-at-nikon
       - sony_it_is_available_in_white-at-sony
       - no_unfortunately_this_one_is_not_quite_heavy-at-nikon
+      - available_fine-at-nikon
       - one_nice_thing_is_that_it_is_available_in_black-at-nikon
       - what-at-nikon
       - what_kind_of_photos_do_you_like_to_take-at-nikon
       - no_unfortunately_this_one_is_not-at-nikon
-      - ring_you_up_at_the_counter-at-nikon
       - manual_in_black-at-nikon
       - quite_great-at-nikon
       - coming-at-nikon
-      - one_of_our_most_popular_models-at-nikon
+      - one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-nikon
       - camera_is_very_light-at-nikon
       - no_it_is_not_on_the_expensive_side-at-nikon
       - equipped_with_many_autofocus_points_sony-at-sony
       - expensive_side-at-nikon
       - many_autofocus_points-at-nikon
-      - sony_2-at-nikon
+      - sony_3-at-nikon
       - camera_is_equipped_with_glamour_retouch_effects-at-nikon
       - available_an_pink-at-nikon
       - want_the_canon_it_is_able-at-sony
-      - want_the_canon_available-at-canon
+      - canon_is_the_one-at-canon
       - want_the_canon_it_is_on_the_expensive_side-at-canon
-      - want_the_nikon_it_is_available-at-canon
       - let-at-nikon
+      - not_suitable_in_white-at-nikon
       - want_the_sony_it_is_fully_manual-at-sony
     triggers:
       - about_the_nikon
@@ -309,11 +307,11 @@ topics:
       - not_all_no-at-nikon
       - one_is_full_of_preset_modes-at-nikon
       - point_and_shoot_camera-at-nikon
-      - nikon_2-at-nikon
+      - nikon_3-at-nikon
       - want_the_canon_it_is_able-at-sony
       - light_2-at-nikon
       - available_silver-at-nikon
-      - want_the_canon_available-at-canon
+      - canon_is_the_one-at-canon
       - want_the_nikon_it_is_available-at-nikon
       - camera_is_all_in_red-at-nikon
       - no_it_is_not_quite_heavy-at-nikon
@@ -321,7 +319,7 @@ topics:
       - not_really_no-at-nikon
       - no_it_is_not_equipped_with_a_bulb_mode-at-nikon
       - no_it_is_not_great_at_high_iso-at-nikon
-      - should_mention_it_is_available_in_black-at-nikon
+      - available_i_back-at-nikon
       - quite_cheap-at-nikon
       - available-at-nikon
       - now-at-nikon
@@ -336,25 +334,25 @@ topics:
       - no_not_a_full_frame_camera-at-nikon
       - sony_it_is_available_in_white-at-sony
       - want_the_canon_it_is_on_the_expensive_side-at-canon
-      - want_the_nikon_it_is_available-at-canon
       - no_unfortunately_this_one_is_not_quite_heavy-at-nikon
+      - available_fine-at-nikon
       - one_nice_thing_is_that_it_is_available_in_black-at-nikon
       - what-at-nikon
       - let-at-nikon
       - what_kind_of_photos_do_you_like_to_take-at-nikon
       - no_unfortunately_this_one_is_not-at-nikon
-      - ring_you_up_at_the_counter-at-nikon
+      - not_suitable_in_white-at-nikon
       - manual_in_black-at-nikon
       - quite_great-at-nikon
       - coming-at-nikon
-      - one_of_our_most_popular_models-at-nikon
+      - one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-nikon
       - camera_is_very_light-at-nikon
       - no_it_is_not_on_the_expensive_side-at-nikon
       - want_the_sony_it_is_fully_manual-at-sony
       - equipped_with_many_autofocus_points_sony-at-sony
       - expensive_side-at-nikon
       - many_autofocus_points-at-nikon
-      - sony_2-at-nikon
+      - sony_3-at-nikon
       - camera_is_equipped_with_glamour_retouch_effects-at-nikon
       - available_an_pink-at-nikon
     words:
@@ -364,12 +362,12 @@ topics:
   sony:
     actions:
       - not_really_no-at-sony
-      - sony_2-at-sony
+      - sony_3-at-sony
       - anything_else-at-sony
       - no_not_equipped_with_glamour_retouch_effects-at-sony
       - equipped_with_many_autofocus_points-at-sony
       - about_the_sony
-      - sony_retouch
+      - alpha
       - no_it_is_not_great_at_high_iso-at-sony
       - able_to_do_long_exposures_one-at-sony
       - point_and_shoot
@@ -379,9 +377,8 @@ topics:
       - tell_me_about_2
       - available_silver-at-sony
       - quite_cheap-at-sony
-      - can_this_do_beauty_retouching
+      - retouch
       - full_of_artistic_modes_which_makes_it_great-at-sony
-      - retouch_effects
       - no_it_is_not_a_dslr-at-sony
       - tell_he_about
       - purple
@@ -390,38 +387,42 @@ topics:
       - mirrorless_camera-at-sony
       - no_not_available_in_lots_of_colors-at-sony
       - available_in_white-at-sony
+      - no_know_available-at-sony
       - one_is_full_of_preset_modes-at-sony
       - no_it_is_not_a_point_and_shoot_camera-at-sony
-      - ring_you_up_at_the_counter-at-sony
       - no_it_is_not_on_the_expensive_side-at-sony
       - no_it_is_not_available_in_red-at-sony
       - what-at-sony
       - no_unfortunately_this_one_is_not-at-sony
       - no_it_is_not_quite_heavy-at-sony
-      - one_of_our_most_popular_models-at-sony
+      - one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-sony
       - full_of_preset_modes_which_makes-at-sony
       - no_not_a_full_frame_camera-at-sony
       - nikon_is_the_one_that_is_equipped_with_glamour-at-nikon
-      - nikon_2-at-sony
+      - nikon_3-at-sony
       - expensive_side-at-sony
+      - available_i_back-at-sony
       - no_it_is_not-at-sony
       - no_it_is_not_equipped_with_a_bulb_mode-at-sony
       - canon_fully_manual_if_you_want-at-canon
+      - now-at-sony
       - excellent_choice_let_s_go-at-sony
       - which_makes_it_good_or_art_school-at-sony
       - no_unfortunately_this_one_is_not_2-at-sony
       - available_black-at-sony
       - no_it_is_not_available_in_pink-at-sony
       - let-at-sony
-      - one_2-at-sony
+      - one_3-at-sony
       - want_the_canon_it_is_able-at-canon
+      - dslr_one-at-sony
       - what_kind_of_photos_do_you_like_to_take-at-sony
       - lot_really_no-at-sony
       - available_fine-at-sony
+      - take_your_fine-at-sony
     triggers:
       - about_the_sony
       - light_2-at-sony
-      - sony_2-at-sony
+      - sony_3-at-sony
       - able_to_do_long_exposures_one-at-sony
       - fully_manual_if_you_want-at-sony
       - no_it_is_not_great_at_high_iso-at-sony
@@ -440,30 +441,34 @@ topics:
       - anything_else-at-sony
       - no_it_is_not_a_dslr-at-sony
       - full_of_artistic_modes_which_makes_it_great-at-sony
-      - no_it_is_not_available-at-sony
+      - no_know_available-at-sony
       - quite_cheap-at-sony
       - no_it_is_not_available_in_pink-at-sony
       - canon_fully_manual_if_you_want-at-canon
       - no_it_is_not_a_point_and_shoot_camera-at-sony
-      - ring_you_up_at_the_counter-at-sony
+      - no_it_is_not_available-at-sony
       - let-at-sony
       - no_it_is_not_on_the_expensive_side-at-sony
       - no_it_is_not_available_in_red-at-sony
       - what-at-sony
       - no_unfortunately_this_one_is_not-at-sony
       - no_it_is_not_quite_heavy-at-sony
-      - one_of_our_most_popular_models-at-sony
+      - one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-sony
       - full_of_preset_modes_which_makes-at-sony
       - no_not_a_full_frame_camera-at-sony
-      - one_2-at-sony
+      - take_your_fine-at-sony
+      - one_3-at-sony
       - nikon_is_the_one_that_is_equipped_with_glamour-at-nikon
-      - nikon_2-at-sony
+      - nikon_3-at-sony
       - want_the_canon_it_is_able-at-canon
       - expensive_side-at-sony
+      - available_i_back-at-sony
       - no_it_is_not-at-sony
+      - dslr_one-at-sony
       - no_it_is_not_equipped_with_a_bulb_mode-at-sony
       - what_kind_of_photos_do_you_like_to_take-at-sony
       - lot_really_no-at-sony
+      - now-at-sony
       - available_fine-at-sony
       - excellent_choice_let_s_go-at-sony
       - which_makes_it_good_or_art_school-at-sony
@@ -510,9 +515,9 @@ topics:
 rules:
   # whatever the topic
   - rule: IF customer family_pictures THEN say let-at-middle
-    support: 685
-    probability: 0.5718
-    alternatives: {let-at-counter: 0.1578}
+    support: 683
+    probability: 0.5793
+    alternatives: {let-at-counter: 0.1603}
     source: compiled
     evidence: [camera-shop-0-000002#2, camera-shop-0-000004#3, camera-shop-0-000006#2]
   - rule: IF customer thank THEN say thanks_2-at-canon
@@ -521,10 +526,15 @@ rules:
     alternatives: {thanks_2-at-sony: 0.3166, thanks_2-at-nikon: 0.2993}
     source: compiled
     evidence: [camera-shop-0-000001#10, camera-shop-0-000002#11, camera-shop-0-000003#5]
+  - rule: IF customer hi_or_hello THEN say how_can_i_help-at-middle
+    support: 1069
+    probability: 0.9336
+    source: compiled
+    evidence: [camera-shop-0-000000#1, camera-shop-0-000001#1, camera-shop-0-000002#1]
   - rule: IF customer think_about THEN say time-at-canon
     support: 258
     probability: 0.3496
-    alternatives: {time-at-sony: 0.3184, time-at-nikon: 0.3103}
+    alternatives: {time-at-sony: 0.3144, time-at-nikon: 0.3089}
     source: compiled
     evidence: [camera-shop-0-000000#8, camera-shop-0-000001#3, camera-shop-0-000005#15]
   - rule: IF customer huh_or_see THEN say anything_else-at-canon
@@ -539,120 +549,92 @@ rules:
     alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.2285}
     source: compiled
     evidence: [camera-shop-0-000000#2, camera-shop-0-000002#3, camera-shop-0-000006#3]
-  - rule: IF customer good_afternoon THEN say how_can_i_help-at-middle
-    support: 407
-    probability: 0.9167
+  - rule: IF customer about_the_nikon THEN say nikon_3-at-nikon
+    support: 277
+    probability: 0.8549
     source: compiled
-    evidence: [camera-shop-0-000002#1, camera-shop-0-000009#1, camera-shop-0-000016#1]
-  - rule: IF customer hi THEN say how_can_i_help-at-middle
-    support: 407
-    probability: 0.9465
-    source: compiled
-    evidence: [camera-shop-0-000000#1, camera-shop-0-000001#1, camera-shop-0-000003#1]
-  - rule: IF customer thank_much_or_excuse_or_help THEN say how_can_i_help-at-middle
-    support: 50
-    probability: 0.1397
-    source: compiled
-    evidence: [camera-shop-0-000003#4, camera-shop-0-000004#1, camera-shop-0-000007#28]
+    evidence: [camera-shop-0-000003#3, camera-shop-0-000006#4, camera-shop-0-000017#1]
   - rule: IF customer about THEN say canon_2-at-canon
     support: 287
     probability: 0.8804
     source: compiled
     evidence: [camera-shop-0-000000#3, camera-shop-0-000028#15, camera-shop-0-000029#2]
-  - rule: IF customer about_the_nikon THEN say nikon_2-at-nikon
-    support: 280
-    probability: 0.8615
+  - rule: IF customer thank_much_or_excuse_or_snapshots THEN say how_can_i_help-at-middle
+    support: 32
+    probability: 0.1275
     source: compiled
-    evidence: [camera-shop-0-000003#3, camera-shop-0-000006#4, camera-shop-0-000017#1]
-  - rule: IF customer point_and_shoot THEN say point_and_shoot_camera-at-nikon
-    support: 73
-    probability: 0.2635
-    alternatives: {no_it_is_not_a_point_and_shoot_camera-at-sony: 0.2527, no_it_is_not_a_point_and_shoot_camera-at-canon: 0.1769, not_really_no-at-sony: 0.1516}
-    source: compiled
-    evidence: [camera-shop-0-000002#8, camera-shop-0-000007#9, camera-shop-0-000007#14]
-  - rule: IF customer about_the_sony THEN say sony_2-at-sony
+    evidence: [camera-shop-0-000003#4, camera-shop-0-000007#28, camera-shop-0-000015#1]
+  - rule: IF customer about_the_sony THEN say sony_3-at-sony
     support: 249
     probability: 0.8799
     source: compiled
     evidence: [camera-shop-0-000001#6, camera-shop-0-000004#8, camera-shop-0-000008#4]
+  - rule: IF customer point_and_shoot THEN say point_and_shoot_camera-at-nikon
+    support: 73
+    probability: 0.2684
+    alternatives: {no_it_is_not_a_point_and_shoot_camera-at-sony: 0.2537, no_it_is_not_a_point_and_shoot_camera-at-canon: 0.1728, not_really_no-at-sony: 0.1507}
+    source: compiled
+    evidence: [camera-shop-0-000002#8, camera-shop-0-000007#9, camera-shop-0-000007#14]
   - rule: IF customer how_autofocus THEN say equipped_with_many_autofocus_points-at-nikon
     support: 70
     probability: 0.2692
     alternatives: {equipped_with_many_autofocus_points-at-sony: 0.2615, no_it_is_not_equipped_with_many_autofocus_points-at-canon: 0.2385, not_really_no-at-canon: 0.1731}
     source: compiled
-    evidence: [camera-shop-0-000002#7, camera-shop-0-000004#4, camera-shop-0-000005#10]
-  - rule: IF customer hi_2 THEN say how_can_i_help-at-middle
-    support: 218
-    probability: 0.8617
+    evidence: [camera-shop-0-000004#4, camera-shop-0-000005#10, camera-shop-0-000007#13]
+  - rule: IF customer retouch THEN say equipped_with_glamour_retouch_effects-at-nikon
+    support: 64
+    probability: 0.2656
+    alternatives: {no_not_equipped_with_glamour_retouch_effects-at-sony: 0.2282, no_not_equipped_with_glamour_retouch_effects-at-canon: 0.2116, not_really_no-at-canon: 0.1286}
     source: compiled
-    evidence: [camera-shop-0-000010#1, camera-shop-0-000013#1, camera-shop-0-000014#1]
-  - rule: IF customer control_manually THEN say fully_manual_if_you_want-at-sony
-    support: 73
-    probability: 0.3067
-    alternatives: {fully_manual_if_you_want-at-canon: 0.2899, no_not_fully_manual_if_you_want-at-nikon: 0.2311, not_really_no-at-nikon: 0.1471}
-    source: compiled
-    evidence: [camera-shop-0-000005#6, camera-shop-0-000005#14, camera-shop-0-000013#4]
-  - rule: IF customer iso THEN say great_at_high_iso_which_makes_it_suitable-at-canon
+    evidence: [camera-shop-0-000007#22, camera-shop-0-000007#29, camera-shop-0-000007#35]
+  - rule: IF customer iso THEN say great_at_high_iso-at-canon
     support: 63
     probability: 0.352
     alternatives: {no_it_is_not_great_at_high_iso-at-sony: 0.2179, no_it_is_not_great_at_high_iso-at-nikon: 0.1676, not_really_no-at-sony: 0.1453}
     source: compiled
     evidence: [camera-shop-0-000012#5, camera-shop-0-000015#4, camera-shop-0-000016#18]
-  - rule: IF customer artistic_modes THEN say no_it_is_not_full_of_artistic_modes-at-nikon
-    support: 57
-    probability: 0.3257
-    alternatives: {no_it_is_not_full_of_artistic_modes-at-canon: 0.1771, full_of_artistic_modes_which_makes_it_great-at-sony: 0.1714, not_really_no-at-canon: 0.1486}
-    source: compiled
-    evidence: [camera-shop-0-000001#8, camera-shop-0-000007#34, camera-shop-0-000014#4]
   - rule: IF customer ll THEN say counter-at-nikon
-    support: 161
-    probability: 0.8994
+    support: 167
+    probability: 0.933
     source: compiled
     evidence: [camera-shop-0-000002#10, camera-shop-0-000021#12, camera-shop-0-000026#15]
-  - rule: IF customer cheap THEN say quite_cheap-at-sony
-    support: 43
-    probability: 0.2792
-    alternatives: {no_it_is_not_quite_cheap-at-canon: 0.2532, quite_cheap-at-nikon: 0.2338, not_really_no-at-canon: 0.1818}
+  - rule: IF customer artistic_modes THEN say no_it_is_not_full_of_artistic_modes-at-nikon
+    support: 53
+    probability: 0.3232
+    alternatives: {full_of_artistic_modes_which_makes_it_great-at-sony: 0.2134, no_it_is_not_full_of_artistic_modes-at-canon: 0.189, not_really_no-at-canon: 0.128}
     source: compiled
-    evidence: [camera-shop-0-000021#11, camera-shop-0-000022#25, camera-shop-0-000025#11]
-  - rule: IF customer purple THEN say available_in_purple-at-nikon
-    support: 38
-    probability: 0.2317
-    alternatives: {no_it_is_not_available-at-canon: 0.2317, no_it_is_not_available-at-sony: 0.2012, not_really_no-at-sony: 0.1159}
+    evidence: [camera-shop-0-000001#8, camera-shop-0-000007#34, camera-shop-0-000014#4]
+  - rule: IF customer one THEN say not_really_no-at-nikon
+    support: 39
+    probability: 0.4062
     source: compiled
-    evidence: [camera-shop-0-000007#36, camera-shop-0-000008#5, camera-shop-0-000018#3]
+    evidence: [camera-shop-0-000003#2, camera-shop-0-000022#13, camera-shop-0-000026#1]
+  - rule: IF customer can_long_exposure THEN say no_it_is_not_able_to_do_long_exposures-at-nikon
+    support: 56
+    probability: 0.3457
+    alternatives: {able_to_do_long_exposures_one-at-canon: 0.2716, able_to_do_long_exposures_one-at-sony: 0.2716}
+    source: compiled
+    evidence: [camera-shop-0-000028#9, camera-shop-0-000044#4, camera-shop-0-000058#9]
   - rule: IF customer ll_canon THEN say counter-at-canon
-    support: 141
-    probability: 0.8868
+    support: 145
+    probability: 0.9236
     source: compiled
     evidence: [camera-shop-0-000008#9, camera-shop-0-000009#12, camera-shop-0-000034#4]
-  - rule: IF customer weigh_a_lot_or_expensive THEN say not_really_no-at-sony
-    support: 23
-    probability: 0.1667
-    alternatives: {not_really_no-at-nikon: 0.1594}
-    source: compiled
-    evidence: [camera-shop-0-000031#7, camera-shop-0-000040#4, camera-shop-0-000045#11]
-  - rule: IF customer preset_modes THEN say no_not_full_of_preset_modes-at-canon
-    support: 42
-    probability: 0.2857
-    alternatives: {one_is_full_of_preset_modes-at-nikon: 0.2245, one_is_full_of_preset_modes-at-sony: 0.2245, not_really_no-at-canon: 0.2041}
-    source: compiled
-    evidence: [camera-shop-0-000001#5, camera-shop-0-000006#6, camera-shop-0-000007#20]
   - rule: IF customer look THEN say let_me_know-at-middle
     support: 105
     probability: 0.7095
     alternatives: {let_me_know-at-counter: 0.1554}
     source: compiled
     evidence: [camera-shop-0-000009#2, camera-shop-0-000012#3, camera-shop-0-000016#2]
-  - rule: IF customer modes THEN say one_is_full_of_preset_modes-at-nikon
-    support: 51
-    probability: 0.3592
-    alternatives: {one_is_full_of_preset_modes-at-sony: 0.3239, no_not_full_of_preset_modes-at-canon: 0.1761, not_really_no-at-canon: 0.1056}
+  - rule: IF customer purple THEN say available_in_purple-at-nikon
+    support: 38
+    probability: 0.2452
+    alternatives: {no_it_is_not_available-at-canon: 0.2452, no_it_is_not_available-at-sony: 0.2, not_really_no-at-sony: 0.1161}
     source: compiled
-    evidence: [camera-shop-0-000022#23, camera-shop-0-000026#5, camera-shop-0-000049#6]
+    evidence: [camera-shop-0-000007#36, camera-shop-0-000008#5, camera-shop-0-000018#3]
   - rule: IF customer buy THEN say counter-at-sony
-    support: 128
-    probability: 0.9143
+    support: 132
+    probability: 0.9362
     source: compiled
     evidence: [camera-shop-0-000006#11, camera-shop-0-000016#26, camera-shop-0-000051#9]
   - rule: IF customer no_idea_yet_or_not_sure THEN say let-at-middle
@@ -660,130 +642,155 @@ rules:
     probability: 0.3805
     source: compiled
     evidence: [camera-shop-0-000007#40, camera-shop-0-000067#2, camera-shop-0-000077#4]
-  - rule: IF customer come_in_silver THEN say available_silver-at-nikon
+  - rule: IF customer light THEN say light_2-at-sony
+    support: 39
+    probability: 0.3047
+    alternatives: {light_2-at-nikon: 0.25, no_not_very_light-at-canon: 0.2188, not_really_no-at-canon: 0.1641}
+    source: compiled
+    evidence: [camera-shop-0-000002#5, camera-shop-0-000022#28, camera-shop-0-000038#9]
+  - rule: IF customer preset_modes THEN say one_is_full_of_preset_modes-at-sony
     support: 45
-    probability: 0.3543
-    alternatives: {available_silver-at-sony: 0.315, no_not_available_in_silver-at-canon: 0.2283}
+    probability: 0.3571
+    alternatives: {one_is_full_of_preset_modes-at-nikon: 0.3413, not_really_no-at-canon: 0.1349, no_not_full_of_preset_modes-at-canon: 0.127}
     source: compiled
-    evidence: [camera-shop-0-000005#13, camera-shop-0-000007#8, camera-shop-0-000007#26]
-  - rule: IF customer can_this_do_beauty_retouching THEN say no_not_equipped_with_glamour_retouch_effects-at-sony
-    support: 28
-    probability: 0.2393
-    alternatives: {no_not_equipped_with_glamour_retouch_effects-at-canon: 0.2308, not_really_no-at-sony: 0.1709, equipped_with_glamour_retouch_effects-at-nikon: 0.1538}
+    evidence: [camera-shop-0-000006#6, camera-shop-0-000026#5, camera-shop-0-000049#6]
+  - rule: IF customer control_manually_on_this_one THEN say fully_manual_if_you_want-at-canon
+    support: 45
+    probability: 0.3169
+    alternatives: {no_not_fully_manual_if_you_want-at-nikon: 0.3099, fully_manual_if_you_want-at-sony: 0.2676}
     source: compiled
-    evidence: [camera-shop-0-000007#35, camera-shop-0-000026#10, camera-shop-0-000048#7]
-  - rule: IF customer retouch_effects THEN say equipped_with_glamour_retouch_effects-at-nikon
-    support: 46
-    probability: 0.377
-    alternatives: {no_not_equipped_with_glamour_retouch_effects-at-sony: 0.2295, no_not_equipped_with_glamour_retouch_effects-at-canon: 0.1967, not_really_no-at-canon: 0.1066}
+    evidence: [camera-shop-0-000005#14, camera-shop-0-000013#4, camera-shop-0-000016#10]
+  - rule: IF customer come_in_pink THEN say available_in_pink-at-nikon
+    support: 38
+    probability: 0.314
+    alternatives: {no_it_is_not_available_in_pink-at-canon: 0.2479, no_it_is_not_available_in_pink-at-sony: 0.1983, not_really_no-at-sony: 0.124}
     source: compiled
-    evidence: [camera-shop-0-000007#22, camera-shop-0-000007#29, camera-shop-0-000010#6]
-  - rule: IF customer red THEN say available_in_red-at-nikon
-    support: 28
-    probability: 0.2478
-    alternatives: {no_it_is_not_available_in_red-at-canon: 0.2389, no_it_is_not_available_in_red-at-sony: 0.2124, not_really_no-at-canon: 0.1327}
+    evidence: [camera-shop-0-000007#21, camera-shop-0-000029#9, camera-shop-0-000045#10]
+  - rule: IF customer scene_modes THEN say no_not_full_of_preset_modes-at-canon
+    support: 45
+    probability: 0.3659
+    alternatives: {one_is_full_of_preset_modes-at-sony: 0.2683, one_is_full_of_preset_modes-at-nikon: 0.2602}
+    source: compiled
+    evidence: [camera-shop-0-000007#20, camera-shop-0-000022#23, camera-shop-0-000028#5]
+  - rule: IF customer full_frame_sensor THEN say no_not_a_full_frame_camera-at-sony
+    support: 38
+    probability: 0.3519
+    alternatives: {full_frame_camera-at-canon: 0.2315, no_not_a_full_frame_camera-at-nikon: 0.213, not_really_no-at-sony: 0.1019}
+    source: compiled
+    evidence: [camera-shop-0-000029#4, camera-shop-0-000039#6, camera-shop-0-000049#16]
+  - rule: IF customer help_or_high_or_osaka THEN say how_can_i_help-at-middle
+    support: 22
+    probability: 0.2619
+    alternatives: {time-at-canon: 0.131}
+    source: compiled
+    evidence: [camera-shop-0-000004#1, camera-shop-0-000017#2, camera-shop-0-000049#9]
+  - rule: IF customer expensive_or_weigh_a_lot_or_pricey THEN say not_really_no-at-sony
+    support: 22
+    probability: 0.2529
+    alternatives: {not_really_no-at-nikon: 0.2184, expensive_side-at-canon: 0.1264}
+    source: compiled
+    evidence: [camera-shop-0-000012#6, camera-shop-0-000013#6, camera-shop-0-000022#17]
+  - rule: IF customer red THEN say no_it_is_not_available_in_red-at-canon
+    support: 27
+    probability: 0.25
+    alternatives: {available_in_red-at-nikon: 0.2222, no_it_is_not_available_in_red-at-sony: 0.2222, not_really_no-at-canon: 0.1389}
     source: compiled
     evidence: [camera-shop-0-000007#32, camera-shop-0-000042#17, camera-shop-0-000049#17]
-  - rule: IF customer camera_or_one THEN say not_really_no-at-nikon
-    support: 44
-    probability: 0.4272
+  - rule: IF customer come_in_silver THEN say available_silver-at-sony
+    support: 34
+    probability: 0.3469
+    alternatives: {available_silver-at-nikon: 0.3061, no_not_available_in_silver-at-canon: 0.2551}
     source: compiled
-    evidence: [camera-shop-0-000028#16, camera-shop-0-000048#5, camera-shop-0-000076#7]
+    evidence: [camera-shop-0-000007#8, camera-shop-0-000007#26, camera-shop-0-000022#21]
   - rule: IF customer come_in_white THEN say no_not_available_in_white-at-nikon
-    support: 33
-    probability: 0.3028
-    alternatives: {no_not_available_in_white-at-canon: 0.1835, available_in_white-at-sony: 0.156, not_really_no-at-canon: 0.156}
+    support: 32
+    probability: 0.3441
+    alternatives: {no_not_available_in_white-at-canon: 0.1935, available_in_white-at-sony: 0.172, not_really_no-at-canon: 0.1183}
     source: compiled
     evidence: [camera-shop-0-000029#11, camera-shop-0-000045#14, camera-shop-0-000108#3]
-  - rule: IF customer camera_in_black THEN say available-at-canon
+  - rule: IF customer can_i_control_everything_manually THEN say fully_manual_if_you_want-at-sony
+    support: 35
+    probability: 0.3646
+    alternatives: {fully_manual_if_you_want-at-canon: 0.25, not_really_no-at-nikon: 0.25, no_not_fully_manual_if_you_want-at-nikon: 0.1146}
+    source: compiled
+    evidence: [camera-shop-0-000005#6, camera-shop-0-000049#4, camera-shop-0-000091#6]
+  - rule: IF customer canon_eos THEN say expensive_side-at-canon
+    support: 12
+    probability: 0.3636
+    alternatives: {available-at-canon: 0.1515}
+    source: compiled
+    evidence: [camera-shop-0-000002#7, camera-shop-0-000094#10, camera-shop-0-000094#12]
+  - rule: IF customer modes THEN say not_really_no-at-canon
     support: 34
-    probability: 0.3579
-    alternatives: {available-at-nikon: 0.3158, available-at-sony: 0.2}
+    probability: 0.4359
+    alternatives: {one_is_full_of_preset_modes-at-nikon: 0.1795, one_is_full_of_preset_modes-at-sony: 0.1154, no_not_full_of_preset_modes-at-canon: 0.1026}
     source: compiled
-    evidence: [camera-shop-0-000007#12, camera-shop-0-000022#11, camera-shop-0-000022#16]
-  - rule: IF customer full_frame THEN say full_frame_camera-at-canon
-    support: 39
-    probability: 0.4105
-    alternatives: {no_not_a_full_frame_camera-at-nikon: 0.1895, no_not_a_full_frame_camera-at-sony: 0.1789, not_really_no-at-nikon: 0.1368}
+    evidence: [camera-shop-0-000001#5, camera-shop-0-000029#3, camera-shop-0-000077#16]
+  - rule: IF customer how_much THEN say quite_cheap-at-nikon
+    support: 21
+    probability: 0.3182
+    alternatives: {no_it_is_not_quite_cheap-at-canon: 0.2273, quite_cheap-at-sony: 0.2121, not_really_no-at-canon: 0.1818}
     source: compiled
-    evidence: [camera-shop-0-000007#38, camera-shop-0-000039#6, camera-shop-0-000086#4]
-  - rule: IF customer can_long_exposure THEN say able_to_do_long_exposures_one-at-canon
+    evidence: [camera-shop-0-000022#25, camera-shop-0-000031#8, camera-shop-0-000053#13]
+  - rule: IF customer dslr_camera THEN say no_it_is_not_a_dslr-at-sony
+    support: 18
+    probability: 0.2466
+    alternatives: {not_really_no-at-sony: 0.2192, dslr_one-at-canon: 0.1918, no_it_is_not_a_dslr-at-nikon: 0.1918}
+    source: compiled
+    evidence: [camera-shop-0-000007#31, camera-shop-0-000010#9, camera-shop-0-000052#8]
+  - rule: IF customer black THEN say available-at-canon
     support: 34
-    probability: 0.3434
-    alternatives: {able_to_do_long_exposures_one-at-sony: 0.2727, no_it_is_not_able_to_do_long_exposures-at-nikon: 0.2727}
+    probability: 0.425
+    alternatives: {available-at-nikon: 0.3625, available-at-sony: 0.1875}
     source: compiled
-    evidence: [camera-shop-0-000091#4, camera-shop-0-000094#7, camera-shop-0-000105#41]
-  - rule: IF customer full_frame_sensor THEN say no_not_a_full_frame_camera-at-sony
+    evidence: [camera-shop-0-000022#11, camera-shop-0-000022#16, camera-shop-0-000105#16]
+  - rule: IF customer alpha THEN say anything_else-at-sony
+    support: 3
+    probability: 0.1111
+    alternatives: {nikon_is_the_one_that_is_equipped_with_glamour-at-nikon: 0.1111, not_really_no-at-sony: 0.1111}
+    source: compiled
+    evidence: [camera-shop-0-000009#11, camera-shop-0-000010#5, camera-shop-0-000099#7]
+  - rule: IF customer one_2 THEN say quite_cheap-at-sony
     support: 29
-    probability: 0.3494
-    alternatives: {no_not_a_full_frame_camera-at-nikon: 0.2169, full_frame_camera-at-canon: 0.1687, not_really_no-at-sony: 0.1205}
+    probability: 0.3671
+    alternatives: {no_it_is_not_quite_cheap-at-canon: 0.2405, not_really_no-at-canon: 0.2025, quite_cheap-at-nikon: 0.1899}
     source: compiled
-    evidence: [camera-shop-0-000029#4, camera-shop-0-000049#16, camera-shop-0-000114#7]
-  - rule: IF customer come_in_pink THEN say available_in_pink-at-nikon
-    support: 29
-    probability: 0.3152
-    alternatives: {no_it_is_not_available_in_pink-at-sony: 0.25, no_it_is_not_available_in_pink-at-canon: 0.2391}
-    source: compiled
-    evidence: [camera-shop-0-000007#21, camera-shop-0-000029#9, camera-shop-0-000088#4]
-  - rule: IF customer how_heavy THEN say light_2-at-sony
-    support: 34
-    probability: 0.3864
-    alternatives: {light_2-at-nikon: 0.3068, not_really_no-at-canon: 0.1591, no_not_very_light-at-canon: 0.125}
-    source: compiled
-    evidence: [camera-shop-0-000022#28, camera-shop-0-000052#15, camera-shop-0-000062#11]
-  - rule: IF customer one_that_is_more_available THEN say want_the_nikon_it_is_available-at-nikon
-    support: 48
-    probability: 0.6234
-    alternatives: {sony_it_is_available_in_white-at-sony: 0.1558}
-    source: compiled
-    evidence: [camera-shop-0-000007#17, camera-shop-0-000011#9, camera-shop-0-000049#15]
-  - rule: IF customer can_this_do_long_exposure THEN say no_it_is_not_able_to_do_long_exposures-at-nikon
-    support: 38
-    probability: 0.4634
-    alternatives: {able_to_do_long_exposures_one-at-sony: 0.2073, not_really_no-at-nikon: 0.1707, able_to_do_long_exposures_one-at-canon: 0.122}
-    source: compiled
-    evidence: [camera-shop-0-000028#9, camera-shop-0-000044#4, camera-shop-0-000058#9]
+    evidence: [camera-shop-0-000021#11, camera-shop-0-000048#4, camera-shop-0-000079#14]
   - rule: IF customer mirrorless_cameras THEN say mirrorless_camera-at-sony
     support: 19
     probability: 0.2794
     alternatives: {no_it_is_not_a_mirrorless_camera-at-nikon: 0.2647, no_it_is_not_a_mirrorless_camera-at-canon: 0.2206, not_really_no-at-canon: 0.1765}
     source: compiled
     evidence: [camera-shop-0-000007#16, camera-shop-0-000016#14, camera-shop-0-000018#4]
-  - rule: IF customer high_iso THEN say no_it_is_not_great_at_high_iso-at-sony
-    support: 28
-    probability: 0.4118
-    alternatives: {not_really_no-at-sony: 0.1618, great_at_high_iso_which_makes_it_suitable-at-canon: 0.1324, no_it_is_not_great_at_high_iso-at-nikon: 0.1324}
+  - rule: IF customer one_expensive THEN say expensive_side-at-canon
+    support: 21
+    probability: 0.3231
+    alternatives: {no_it_is_not_on_the_expensive_side-at-nikon: 0.2, no_unfortunately_this_one_is_not-at-sony: 0.1385, no_it_is_not_on_the_expensive_side-at-sony: 0.1231}
     source: compiled
-    evidence: [camera-shop-0-000005#8, camera-shop-0-000007#7, camera-shop-0-000053#9]
+    evidence: [camera-shop-0-000007#30, camera-shop-0-000042#15, camera-shop-0-000077#14]
+  - rule: IF customer full_frame THEN say full_frame_camera-at-canon
+    support: 27
+    probability: 0.3971
+    alternatives: {no_not_a_full_frame_camera-at-nikon: 0.1912, not_really_no-at-nikon: 0.1912, no_not_a_full_frame_camera-at-sony: 0.1176}
+    source: compiled
+    evidence: [camera-shop-0-000007#38, camera-shop-0-000107#7, camera-shop-0-000184#10]
   - rule: IF customer control_manually_on_the_canon THEN say fully_manual_if_you_want-at-canon
     support: 40
-    probability: 0.7407
-    alternatives: {fully_manual_if_you_want-at-sony: 0.2222}
+    probability: 0.7547
+    alternatives: {fully_manual_if_you_want-at-sony: 0.2075}
     source: compiled
     evidence: [camera-shop-0-000025#9, camera-shop-0-000027#2, camera-shop-0-000037#7]
-  - rule: IF customer dslr_camera THEN say no_it_is_not_a_dslr-at-sony
-    support: 17
-    probability: 0.2881
-    alternatives: {not_really_no-at-sony: 0.2712, dslr_one-at-canon: 0.1864, no_it_is_not_a_dslr-at-nikon: 0.1695}
-    source: compiled
-    evidence: [camera-shop-0-000007#31, camera-shop-0-000010#9, camera-shop-0-000052#13]
-  - rule: IF customer art_filters THEN say no_it_is_not_full_of_artistic_modes-at-canon
-    support: 19
-    probability: 0.3016
-    alternatives: {full_of_artistic_modes_which_makes_it_great-at-sony: 0.2857, no_it_is_not_full_of_artistic_modes-at-nikon: 0.1429, not_really_no-at-canon: 0.127}
-    source: compiled
-    evidence: [camera-shop-0-000079#4, camera-shop-0-000130#5, camera-shop-0-000144#23]
-  - rule: IF customer one THEN say expensive_side-at-canon
-    support: 27
-    probability: 0.4219
-    alternatives: {no_it_is_not_on_the_expensive_side-at-nikon: 0.1406, no_unfortunately_this_one_is_not-at-sony: 0.125}
-    source: compiled
-    evidence: [camera-shop-0-000007#30, camera-shop-0-000012#6, camera-shop-0-000022#17]
   - rule: IF customer modes_on_the_nikon THEN say one_is_full_of_preset_modes-at-nikon
     support: 57
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000070#7, camera-shop-0-000071#7, camera-shop-0-000076#4]
+  - rule: IF customer high_iso THEN say no_it_is_not_great_at_high_iso-at-sony
+    support: 22
+    probability: 0.3729
+    alternatives: {not_really_no-at-sony: 0.1864, great_at_high_iso-at-canon: 0.1525, not_really_no-at-nikon: 0.1525}
+    source: compiled
+    evidence: [camera-shop-0-000005#8, camera-shop-0-000053#9, camera-shop-0-000082#5]
   - rule: IF customer come_in_different_colors THEN say available_in_lots_of_colors-at-nikon
     support: 22
     probability: 0.4231
@@ -800,22 +807,22 @@ rules:
     probability: 0.8545
     source: compiled
     evidence: [camera-shop-0-000069#4, camera-shop-0-000082#7, camera-shop-0-000137#2]
-  - rule: IF customer iso_on_this_canon THEN say great_at_high_iso_which_makes_it_suitable-at-canon
+  - rule: IF customer iso_on_this_canon THEN say great_at_high_iso-at-canon
     support: 48
     probability: 0.96
     source: compiled
     evidence: [camera-shop-0-000019#2, camera-shop-0-000039#3, camera-shop-0-000045#8]
-  - rule: IF customer light THEN say no_not_very_light-at-canon
-    support: 19
-    probability: 0.4634
-    alternatives: {not_really_no-at-canon: 0.2195, light_2-at-nikon: 0.1463, light_2-at-sony: 0.122}
-    source: compiled
-    evidence: [camera-shop-0-000002#5, camera-shop-0-000038#9, camera-shop-0-000061#3]
   - rule: IF customer can_long_exposure_canon THEN say able_to_do_long_exposures_one-at-canon
-    support: 40
-    probability: 0.8511
+    support: 39
+    probability: 0.8478
     source: compiled
     evidence: [camera-shop-0-000049#8, camera-shop-0-000102#6, camera-shop-0-000117#11]
+  - rule: IF customer art_filters_on_this_one THEN say no_it_is_not_full_of_artistic_modes-at-canon
+    support: 12
+    probability: 0.2667
+    alternatives: {full_of_artistic_modes_which_makes_it_great-at-sony: 0.2444, not_really_no-at-canon: 0.1778, no_it_is_not_full_of_artistic_modes-at-nikon: 0.1333}
+    source: compiled
+    evidence: [camera-shop-0-000079#4, camera-shop-0-000130#5, camera-shop-0-000187#16]
   - rule: IF customer camera_do_bulb THEN say equipped-at-canon
     support: 21
     probability: 0.42
@@ -828,91 +835,114 @@ rules:
     alternatives: {not_really_no-at-nikon: 0.2353}
     source: compiled
     evidence: [camera-shop-0-000008#7, camera-shop-0-000073#3, camera-shop-0-000103#8]
-  - rule: IF customer tell_me_about THEN say nikon_2-at-nikon
+  - rule: IF customer tell_me_about THEN say nikon_3-at-nikon
     support: 17
     probability: 0.5
-    alternatives: {canon_2-at-canon: 0.1765, sony_2-at-sony: 0.1471}
+    alternatives: {canon_2-at-canon: 0.1765, sony_3-at-sony: 0.1471}
     source: compiled
     evidence: [camera-shop-0-000028#12, camera-shop-0-000075#7, camera-shop-0-000180#2]
   - rule: IF customer can_it_do_long_exposure THEN say able_to_do_long_exposures_one-at-sony
-    support: 36
-    probability: 0.878
+    support: 35
+    probability: 0.875
     source: compiled
     evidence: [camera-shop-0-000002#4, camera-shop-0-000005#3, camera-shop-0-000097#5]
-  - rule: IF customer what_colors_come THEN say not_really_no-at-canon
-    support: 17
-    probability: 0.425
-    alternatives: {no_not_available_in_lots_of_colors-at-canon: 0.4, no_not_available_in_lots_of_colors-at-sony: 0.175}
+  - rule: IF customer black_2 THEN say available-at-sony
+    support: 18
+    probability: 0.5806
+    alternatives: {available-at-canon: 0.2258, available-at-nikon: 0.129}
     source: compiled
-    evidence: [camera-shop-0-000010#11, camera-shop-0-000027#4, camera-shop-0-000094#13]
-  - rule: IF customer what_colors_does_this_come THEN say no_not_available_in_lots_of_colors-at-sony
-    support: 13
-    probability: 0.3023
-    alternatives: {not_really_no-at-sony: 0.3023, available_in_lots_of_colors-at-nikon: 0.2093}
-    source: compiled
-    evidence: [camera-shop-0-000048#6, camera-shop-0-000088#15, camera-shop-0-000105#14]
-  - rule: IF customer come_in_pink_2 THEN say no_it_is_not_available_in_pink-at-sony
-    support: 11
-    probability: 0.3235
-    alternatives: {not_really_no-at-canon: 0.1765, not_really_no-at-sony: 0.1471, available_in_pink-at-nikon: 0.1176}
-    source: compiled
-    evidence: [camera-shop-0-000013#6, camera-shop-0-000173#3, camera-shop-0-000195#3]
-  - rule: IF customer weigh_a_lot THEN say quite_heavy-at-canon
-    support: 19
-    probability: 0.475
-    alternatives: {not_really_no-at-sony: 0.2, no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.175, no_it_is_not_quite_heavy-at-sony: 0.1}
-    source: compiled
-    evidence: [camera-shop-0-000004#7, camera-shop-0-000007#6, camera-shop-0-000014#8]
+    evidence: [camera-shop-0-000005#11, camera-shop-0-000031#10, camera-shop-0-000066#7]
   - rule: IF customer one_of_those_mirrorless_cameras THEN say mirrorless_camera-at-sony
     support: 17
     probability: 0.4722
     alternatives: {not_really_no-at-nikon: 0.3056, no_it_is_not_a_mirrorless_camera-at-nikon: 0.1389}
     source: compiled
     evidence: [camera-shop-0-000006#10, camera-shop-0-000009#8, camera-shop-0-000022#12]
-  - rule: IF customer nikon_retouching THEN say equipped_with_glamour_retouch_effects-at-nikon
-    support: 37
-    probability: 0.9487
+  - rule: IF customer weigh_a_lot THEN say no_it_is_not_quite_heavy-at-nikon
+    support: 10
+    probability: 0.2273
+    alternatives: {not_really_no-at-nikon: 0.2273, quite_heavy-at-canon: 0.2273, no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.1364}
     source: compiled
-    evidence: [camera-shop-0-000056#7, camera-shop-0-000197#12, camera-shop-0-000199#4]
+    evidence: [camera-shop-0-000105#42, camera-shop-0-000144#14, camera-shop-0-000238#27]
   - rule: IF customer how_autofocus_on_the_nikon THEN say equipped_with_many_autofocus_points-at-nikon
     support: 40
     probability: 0.9524
     source: compiled
     evidence: [camera-shop-0-000000#4, camera-shop-0-000115#4, camera-shop-0-000118#3]
-  - rule: IF customer tell_me_about_2 THEN say sony_2-at-sony
+  - rule: IF customer what_colors_does_this_come THEN say no_not_available_in_lots_of_colors-at-sony
+    support: 13
+    probability: 0.325
+    alternatives: {not_really_no-at-sony: 0.275, available_in_lots_of_colors-at-nikon: 0.225, no_not_available_in_lots_of_colors-at-canon: 0.1}
+    source: compiled
+    evidence: [camera-shop-0-000048#6, camera-shop-0-000088#15, camera-shop-0-000105#14]
+  - rule: IF customer alpha_2 THEN say full_of_artistic_modes_which_makes_it_great-at-sony
+    support: 28
+    probability: 0.9032
+    source: compiled
+    evidence: [camera-shop-0-000016#9, camera-shop-0-000086#5, camera-shop-0-000086#14]
+  - rule: IF customer something_camera_instead THEN say sony_it_is_available_in_white-at-sony
+    support: 20
+    probability: 0.5128
+    alternatives: {want_the_nikon_it_is_available-at-nikon: 0.2821}
+    source: compiled
+    evidence: [camera-shop-0-000025#4, camera-shop-0-000077#19, camera-shop-0-000223#4]
+  - rule: IF customer come_in_silver_2 THEN say no_not_available_in_silver-at-canon
+    support: 12
+    probability: 0.4286
+    alternatives: {available_silver-at-nikon: 0.2857}
+    source: compiled
+    evidence: [camera-shop-0-000028#16, camera-shop-0-000049#19, camera-shop-0-000187#6]
+  - rule: IF customer nikon_retouching THEN say equipped_with_glamour_retouch_effects-at-nikon
+    support: 35
+    probability: 0.9459
+    source: compiled
+    evidence: [camera-shop-0-000056#7, camera-shop-0-000197#12, camera-shop-0-000199#4]
+  - rule: IF customer full_frame_eos THEN say full_frame_camera-at-canon
+    support: 32
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000006#8, camera-shop-0-000033#1, camera-shop-0-000045#7]
+  - rule: IF customer tell_me_about_2 THEN say sony_3-at-sony
     support: 15
-    probability: 0.5357
-    alternatives: {canon_2-at-canon: 0.25, nikon_2-at-nikon: 0.2143}
+    probability: 0.5
+    alternatives: {canon_2-at-canon: 0.2333, nikon_3-at-nikon: 0.2}
     source: compiled
     evidence: [camera-shop-0-000067#3, camera-shop-0-000080#7, camera-shop-0-000148#4]
   - rule: IF customer art_filters_on_the_canon THEN say no_it_is_not_full_of_artistic_modes-at-canon
-    support: 30
-    probability: 0.8333
-    alternatives: {not_really_no-at-canon: 0.1667}
+    support: 29
+    probability: 0.8286
+    alternatives: {not_really_no-at-canon: 0.1714}
     source: compiled
     evidence: [camera-shop-0-000052#5, camera-shop-0-000151#5, camera-shop-0-000252#13]
-  - rule: IF customer come THEN say available_in_red-at-nikon
-    support: 4
-    probability: 0.3077
-    alternatives: {quite_cheap-at-nikon: 0.2308, anything_else-at-nikon: 0.1538, how_can_i_help-at-middle: 0.1538}
+  - rule: IF customer something_dslr_instead THEN say want_the_nikon_it_is_available-at-nikon
+    support: 14
+    probability: 0.5385
+    alternatives: {sony_is_the_one-at-sony: 0.1538, want_the_canon-at-canon: 0.1538}
     source: compiled
-    evidence: [camera-shop-0-000003#2, camera-shop-0-000022#13, camera-shop-0-000022#15]
+    evidence: [camera-shop-0-000011#9, camera-shop-0-000086#12, camera-shop-0-000161#7]
   - rule: IF customer nikon THEN say quite_cheap-at-nikon
     support: 26
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000081#3, camera-shop-0-000136#3, camera-shop-0-000158#4]
   - rule: IF customer version_or_shoot_afternoon THEN say how_can_i_help-at-middle
-    support: 15
-    probability: 0.6522
-    alternatives: {anything_else-at-sony: 0.1304, help-at-middle: 0.1304}
+    support: 18
+    probability: 0.7826
+    alternatives: {anything_else-at-sony: 0.1304}
     source: compiled
     evidence: [camera-shop-0-000075#8, camera-shop-0-000133#13, camera-shop-0-000159#1]
-  - rule: IF customer full_frame_canon THEN say full_frame_camera-at-canon
-    support: 32
-    probability: 1.0
+  - rule: IF customer can_i_get THEN say available-at-nikon
+    support: 8
+    probability: 0.25
+    alternatives: {available-at-canon: 0.1562, available-at-sony: 0.1562, available_in_red-at-nikon: 0.1562}
     source: compiled
-    evidence: [camera-shop-0-000006#8, camera-shop-0-000033#1, camera-shop-0-000045#7]
+    evidence: [camera-shop-0-000002#6, camera-shop-0-000007#12, camera-shop-0-000194#13]
+  - rule: IF customer thank_2 THEN say thanks_2-at-canon
+    support: 6
+    probability: 0.3
+    alternatives: {thanks_2-at-nikon: 0.3, thanks_2-at-sony: 0.25, how_can_i_help-at-middle: 0.15}
+    source: compiled
+    evidence: [camera-shop-0-000050#2, camera-shop-0-000177#22, camera-shop-0-000206#8]
   - rule: IF customer sony THEN say quite_cheap-at-sony
     support: 32
     probability: 1.0
@@ -924,18 +954,22 @@ rules:
     alternatives: {not_really_no-at-canon: 0.2857}
     source: compiled
     evidence: [camera-shop-0-000036#3, camera-shop-0-000111#3, camera-shop-0-000331#10]
-  - rule: IF customer white_version THEN say available_in_white-at-sony
-    support: 6
-    probability: 0.3333
-    alternatives: {no_not_available_in_white-at-canon: 0.2222, not_really_no-at-canon: 0.2222, no_not_available_in_white-at-nikon: 0.1111}
+  - rule: IF customer sony_2 THEN say light_2-at-sony
+    support: 25
+    probability: 0.9259
     source: compiled
-    evidence: [camera-shop-0-000076#8, camera-shop-0-000342#12, camera-shop-0-000362#14]
+    evidence: [camera-shop-0-000000#7, camera-shop-0-000054#4, camera-shop-0-000081#7]
   - rule: IF customer bulb_mode THEN say no_it_is_not_equipped_with_a_bulb_mode-at-nikon
     support: 8
     probability: 0.2857
     alternatives: {not_really_no-at-sony: 0.2143, equipped-at-canon: 0.1786, no_it_is_not_equipped_with_a_bulb_mode-at-sony: 0.1786}
     source: compiled
     evidence: [camera-shop-0-000027#3, camera-shop-0-000086#26, camera-shop-0-000105#10]
+  - rule: IF customer more_available THEN say want_the_nikon_it_is_available-at-nikon
+    support: 26
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000007#17, camera-shop-0-000049#15, camera-shop-0-000067#8]
   - rule: IF customer heavy_is_the_nikon THEN say light_2-at-nikon
     support: 25
     probability: 1.0
@@ -946,63 +980,33 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000040#7, camera-shop-0-000047#3, camera-shop-0-000108#10]
-  - rule: IF customer alpha THEN say full_of_artistic_modes_which_makes_it_great-at-sony
-    support: 26
-    probability: 0.8966
-    alternatives: {one_is_full_of_preset_modes-at-sony: 0.1034}
-    source: compiled
-    evidence: [camera-shop-0-000016#9, camera-shop-0-000086#14, camera-shop-0-000164#7]
-  - rule: IF customer glamour THEN say nikon_is_the_one_that_is_equipped_with_glamour-at-nikon
-    support: 3
-    probability: 0.3333
-    alternatives: {equipped_with_glamour_retouch_effects-at-nikon: 0.2222, full_of_artistic_modes_which_makes_it_great-at-sony: 0.2222, what_kind_of_photos_do_you_like_to_take-at-sony: 0.2222}
-    source: compiled
-    evidence: [camera-shop-0-000086#5, camera-shop-0-000099#7, camera-shop-0-000107#13]
-  - rule: IF customer thank_2 THEN say thanks_2-at-canon
-    support: 5
-    probability: 0.2778
-    alternatives: {thanks_2-at-nikon: 0.2778, thanks_2-at-sony: 0.2778, how_can_i_help-at-middle: 0.1667}
-    source: compiled
-    evidence: [camera-shop-0-000026#1, camera-shop-0-000050#2, camera-shop-0-000177#22]
   - rule: IF customer camera_mirrorless THEN say how_can_i_help-at-middle
     support: 6
     probability: 0.4
     alternatives: {not_really_no-at-nikon: 0.2, mirrorless_camera-at-sony: 0.1333, no_it_is_not_a_mirrorless_camera-at-canon: 0.1333}
     source: compiled
     evidence: [camera-shop-0-000038#5, camera-shop-0-000082#8, camera-shop-0-000138#1]
-  - rule: IF customer sony_light THEN say light_2-at-sony
-    support: 24
-    probability: 0.9231
-    source: compiled
-    evidence: [camera-shop-0-000000#7, camera-shop-0-000054#4, camera-shop-0-000081#7]
-  - rule: IF customer bulb THEN say no_it_is_not_equipped_with_a_bulb_mode-at-sony
-    support: 12
-    probability: 0.5455
-    alternatives: {equipped-at-canon: 0.3182, not_really_no-at-sony: 0.1364}
-    source: compiled
-    evidence: [camera-shop-0-000244#9, camera-shop-0-000245#5, camera-shop-0-000320#8]
-  - rule: IF customer can_i_get THEN say available-at-sony
-    support: 5
-    probability: 0.2273
-    alternatives: {available_in_red-at-nikon: 0.2273, available-at-canon: 0.1818, available-at-nikon: 0.1364}
-    source: compiled
-    evidence: [camera-shop-0-000002#6, camera-shop-0-000138#8, camera-shop-0-000194#13]
   - rule: IF customer much THEN say thanks_2-at-sony
     support: 13
     probability: 0.4815
     alternatives: {thanks_2-at-nikon: 0.3704, thanks_2-at-canon: 0.1481}
     source: compiled
     evidence: [camera-shop-0-000011#11, camera-shop-0-000160#12, camera-shop-0-000166#12]
-  - rule: IF customer modes_canon THEN say one_is_full_of_preset_modes-at-sony
-    support: 10
-    probability: 0.4348
-    alternatives: {not_really_no-at-canon: 0.2609, one_is_full_of_preset_modes-at-nikon: 0.2174}
-    source: compiled
-    evidence: [camera-shop-0-000105#12, camera-shop-0-000130#13, camera-shop-0-000144#8]
-  - rule: IF customer can_that_one_do_long_exposure THEN say able_to_do_long_exposures_one-at-sony
+  - rule: IF customer bulb THEN say no_it_is_not_equipped_with_a_bulb_mode-at-sony
     support: 12
-    probability: 0.5714
-    alternatives: {able_to_do_long_exposures_one-at-canon: 0.3333}
+    probability: 0.5455
+    alternatives: {equipped-at-canon: 0.3182, not_really_no-at-sony: 0.1364}
+    source: compiled
+    evidence: [camera-shop-0-000244#9, camera-shop-0-000245#5, camera-shop-0-000320#8]
+  - rule: IF customer canon THEN say quite_heavy-at-canon
+    support: 19
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000014#8, camera-shop-0-000098#6, camera-shop-0-000103#6]
+  - rule: IF customer can_that_one_do_long_exposure THEN say able_to_do_long_exposures_one-at-sony
+    support: 11
+    probability: 0.55
+    alternatives: {able_to_do_long_exposures_one-at-canon: 0.35, no_it_is_not_able_to_do_long_exposures-at-nikon: 0.1}
     source: compiled
     evidence: [camera-shop-0-000026#4, camera-shop-0-000054#6, camera-shop-0-000062#20]
   - rule: IF customer dslr THEN say dslr_one-at-canon
@@ -1011,41 +1015,35 @@ rules:
     alternatives: {no_it_is_not_a_dslr-at-sony: 0.2105, no_it_is_not_a_dslr-at-nikon: 0.1053, not_really_no-at-sony: 0.1053}
     source: compiled
     evidence: [camera-shop-0-000062#13, camera-shop-0-000083#5, camera-shop-0-000101#5]
-  - rule: IF customer come_in_pink_3 THEN say available_in_pink-at-nikon
-    support: 9
-    probability: 0.3913
-    alternatives: {no_it_is_not_available_in_pink-at-canon: 0.3478, not_really_no-at-canon: 0.1304, not_really_no-at-sony: 0.1304}
-    source: compiled
-    evidence: [camera-shop-0-000045#10, camera-shop-0-000184#17, camera-shop-0-000309#8]
-  - rule: IF customer canon THEN say expensive_side-at-canon
-    support: 18
-    probability: 0.9
-    alternatives: {quite_heavy-at-canon: 0.1}
-    source: compiled
-    evidence: [camera-shop-0-000083#4, camera-shop-0-000094#10, camera-shop-0-000098#6]
-  - rule: IF customer canon_modes THEN say no_not_full_of_preset_modes-at-canon
+  - rule: IF customer come_in_silver_3 THEN say available_silver-at-nikon
     support: 15
-    probability: 0.6818
-    alternatives: {not_really_no-at-canon: 0.2273}
+    probability: 0.6522
+    alternatives: {available_silver-at-sony: 0.2609}
     source: compiled
-    evidence: [camera-shop-0-000117#7, camera-shop-0-000140#7, camera-shop-0-000258#6]
+    evidence: [camera-shop-0-000005#13, camera-shop-0-000159#4, camera-shop-0-000185#8]
   - rule: IF customer can_the_canon_eos_do_beauty_retouching THEN say no_not_equipped_with_glamour_retouch_effects-at-canon
-    support: 17
-    probability: 0.7391
-    alternatives: {not_really_no-at-canon: 0.2609}
+    support: 16
+    probability: 0.7273
+    alternatives: {not_really_no-at-canon: 0.2727}
     source: compiled
     evidence: [camera-shop-0-000079#15, camera-shop-0-000245#2, camera-shop-0-000335#4]
-  - rule: IF customer black THEN say available-at-sony
-    support: 15
-    probability: 0.7143
-    alternatives: {available-at-canon: 0.1429, available-at-nikon: 0.1429}
+  - rule: IF customer modes_eos THEN say no_not_full_of_preset_modes-at-canon
+    support: 13
+    probability: 0.65
+    alternatives: {not_really_no-at-canon: 0.25, one_is_full_of_preset_modes-at-sony: 0.1}
     source: compiled
-    evidence: [camera-shop-0-000005#11, camera-shop-0-000031#10, camera-shop-0-000066#7]
+    evidence: [camera-shop-0-000117#7, camera-shop-0-000140#7, camera-shop-0-000258#6]
   - rule: IF customer canon_a_dslr THEN say dslr_one-at-canon
     support: 23
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000012#4, camera-shop-0-000053#3, camera-shop-0-000106#5]
+  - rule: IF customer weigh_a_lot_2 THEN say quite_heavy-at-canon
+    support: 9
+    probability: 0.4286
+    alternatives: {not_really_no-at-sony: 0.2857, no_it_is_not_quite_heavy-at-sony: 0.1429, no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.1429}
+    source: compiled
+    evidence: [camera-shop-0-000021#6, camera-shop-0-000123#9, camera-shop-0-000282#4]
   - rule: IF customer sony_full_manual_control THEN say fully_manual_if_you_want-at-sony
     support: 22
     probability: 1.0
@@ -1057,6 +1055,12 @@ rules:
     alternatives: {anything_else-at-nikon: 0.25, thanks_2-at-canon: 0.15, what-at-sony: 0.15}
     source: compiled
     evidence: [camera-shop-0-000007#25, camera-shop-0-000044#10, camera-shop-0-000236#11]
+  - rule: IF customer come_in_different_colors_2 THEN say not_really_no-at-canon
+    support: 8
+    probability: 0.4
+    alternatives: {no_not_available_in_lots_of_colors-at-canon: 0.3, no_not_available_in_lots_of_colors-at-sony: 0.3}
+    source: compiled
+    evidence: [camera-shop-0-000010#11, camera-shop-0-000027#4, camera-shop-0-000107#8]
   - rule: IF customer thank_3 THEN say thanks_2-at-nikon
     support: 12
     probability: 0.6
@@ -1070,51 +1074,80 @@ rules:
     source: compiled
     evidence: [camera-shop-0-000040#3, camera-shop-0-000160#6, camera-shop-0-000176#4]
   - rule: IF customer what_but_nikon THEN say how_can_i_help-at-middle
-    support: 9
-    probability: 0.8182
-    alternatives: {nikon_2-at-nikon: 0.1818}
+    support: 10
+    probability: 0.8333
+    alternatives: {nikon_3-at-nikon: 0.1667}
     source: compiled
     evidence: [camera-shop-0-000052#1, camera-shop-0-000106#1, camera-shop-0-000194#23]
+  - rule: IF customer nikon_come_in_red THEN say available_in_red-at-nikon
+    support: 13
+    probability: 0.7647
+    alternatives: {no_it_is_not_available_in_red-at-sony: 0.1176, not_really_no-at-sony: 0.1176}
+    source: compiled
+    evidence: [camera-shop-0-000042#6, camera-shop-0-000114#4, camera-shop-0-000176#3]
+  - rule: IF customer can_i_get_black THEN say available-at-nikon
+    support: 12
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000153#5, camera-shop-0-000160#3, camera-shop-0-000447#5]
   - rule: IF customer sony_mirrorless THEN say mirrorless_camera-at-sony
     support: 19
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000044#6, camera-shop-0-000190#12, camera-shop-0-000221#17]
+  - rule: IF customer come_in_pink_2 THEN say no_it_is_not_available_in_pink-at-sony
+    support: 9
+    probability: 0.6
+    alternatives: {available_in_pink-at-nikon: 0.2667, no_it_is_not_available_in_pink-at-canon: 0.1333}
+    source: compiled
+    evidence: [camera-shop-0-000128#3, camera-shop-0-000195#3, camera-shop-0-000390#4]
   - rule: IF customer nikon_come_colors THEN say available_in_lots_of_colors-at-nikon
-    support: 19
+    support: 18
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000049#3, camera-shop-0-000214#10, camera-shop-0-000288#7]
-  - rule: IF customer how_easy THEN say light_2-at-sony
-    support: 6
-    probability: 0.375
-    alternatives: {full_frame_camera-at-canon: 0.125, how_can_i_help-at-middle: 0.125, no_not_very_light-at-canon: 0.125}
-    source: compiled
-    evidence: [camera-shop-0-000247#11, camera-shop-0-000535#1, camera-shop-0-000564#4]
   - rule: IF customer want_to_buy_the_eos THEN say counter-at-canon
-    support: 9
-    probability: 0.75
-    alternatives: {counter-at-nikon: 0.25}
+    support: 10
+    probability: 0.7692
+    alternatives: {counter-at-nikon: 0.2308}
     source: compiled
     evidence: [camera-shop-0-000085#3, camera-shop-0-000115#11, camera-shop-0-000269#7]
-  - rule: IF customer one_dslr THEN say no_it_is_not_a_dslr-at-nikon
-    support: 5
-    probability: 0.3846
-    alternatives: {no_it_is_not_a_dslr-at-sony: 0.2308, not_really_no-at-sony: 0.2308, not_really_no-at-nikon: 0.1538}
+  - rule: IF customer art_filters_on_that_one THEN say no_it_is_not_full_of_artistic_modes-at-canon
+    support: 6
+    probability: 0.3
+    alternatives: {no_it_is_not_full_of_artistic_modes-at-nikon: 0.25, not_really_no-at-canon: 0.25, full_of_artistic_modes_which_makes_it_great-at-sony: 0.1}
     source: compiled
-    evidence: [camera-shop-0-000052#8, camera-shop-0-000197#4, camera-shop-0-000221#20]
+    evidence: [camera-shop-0-000140#4, camera-shop-0-000278#11, camera-shop-0-000390#12]
+  - rule: IF customer thank_i_ll_buy THEN say counter-at-canon
+    support: 4
+    probability: 0.3636
+    alternatives: {counter-at-sony: 0.3636, counter-at-nikon: 0.2727}
+    source: compiled
+    evidence: [camera-shop-0-000093#13, camera-shop-0-000107#12, camera-shop-0-000239#4]
+  - rule: IF customer sony_points_and_shoot THEN say no_it_is_not_a_point_and_shoot_camera-at-sony
+    support: 11
+    probability: 0.7857
+    alternatives: {not_really_no-at-sony: 0.2143}
+    source: compiled
+    evidence: [camera-shop-0-000230#2, camera-shop-0-000424#5, camera-shop-0-000605#10]
+  - rule: IF customer most_right_see_out THEN say how_can_i_help-at-middle
+    support: 3
+    probability: 0.2727
+    alternatives: {let-at-middle: 0.1818, nikon_3-at-nikon: 0.1818, nikon_the_sony_and_the_canon-at-middle: 0.1818}
+    source: compiled
+    evidence: [camera-shop-0-000114#10, camera-shop-0-000324#3, camera-shop-0-000362#16]
+  - rule: IF customer mode_one_fine THEN say how_can_i_help-at-middle
+    support: 2
+    probability: 0.5
+    alternatives: {not_suitable_in_white-at-nikon: 0.5}
+    source: compiled
+    evidence: [camera-shop-0-000022#15, camera-shop-0-000052#11, camera-shop-0-000128#1]
   - rule: IF customer coolpix_a_dslr THEN say no_it_is_not_a_dslr-at-nikon
     support: 13
     probability: 0.8667
     alternatives: {not_really_no-at-nikon: 0.1333}
     source: compiled
     evidence: [camera-shop-0-000057#8, camera-shop-0-000320#4, camera-shop-0-000425#6]
-  - rule: IF customer one_that_is_more THEN say sony_is_the_one-at-sony
-    support: 4
-    probability: 0.5
-    alternatives: {dslr_one-at-canon: 0.25, sony_is_the_one-at-nikon: 0.25}
-    source: compiled
-    evidence: [camera-shop-0-000161#7, camera-shop-0-000213#8, camera-shop-0-000519#6]
   - rule: IF customer one_that_is_more_fully_manual_if_you_want THEN say want_the_sony_it_is_fully_manual-at-sony
     support: 8
     probability: 0.5333
@@ -1127,40 +1160,47 @@ rules:
     alternatives: {want_the_canon_it_is_able-at-sony: 0.3846, able_to_do_long_exposures_one-at-sony: 0.2308}
     source: compiled
     evidence: [camera-shop-0-000004#6, camera-shop-0-000147#7, camera-shop-0-000187#13]
-  - rule: IF customer come_in_silver_camera THEN say available_silver-at-nikon
-    support: 7
-    probability: 0.5
-    alternatives: {no_not_available_in_silver-at-canon: 0.3571, available_silver-at-sony: 0.1429}
-    source: compiled
-    evidence: [camera-shop-0-000049#19, camera-shop-0-000526#24, camera-shop-0-000556#7]
-  - rule: IF customer art_filters_on_the_nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
-    support: 9
-    probability: 0.75
-    alternatives: {not_really_no-at-nikon: 0.25}
-    source: compiled
-    evidence: [camera-shop-0-000171#5, camera-shop-0-000178#4, camera-shop-0-000513#9]
-  - rule: IF customer control_manually_coolpix THEN say no_not_fully_manual_if_you_want-at-nikon
-    support: 10
-    probability: 0.8333
-    alternatives: {not_really_no-at-nikon: 0.1667}
-    source: compiled
-    evidence: [camera-shop-0-000246#4, camera-shop-0-000464#3, camera-shop-0-000504#5]
-  - rule: IF customer can_i_get_black THEN say available-at-nikon
-    support: 12
-    probability: 1.0
-    source: compiled
-    evidence: [camera-shop-0-000153#5, camera-shop-0-000160#3, camera-shop-0-000447#5]
-  - rule: IF customer something_available_in_black_instead THEN say sony_it_is_available_in_white-at-sony
-    support: 10
-    probability: 1.0
-    source: compiled
-    evidence: [camera-shop-0-000025#4, camera-shop-0-000081#4, camera-shop-0-000223#4]
-  - rule: IF customer come_tell THEN say how_can_i_help-at-middle
+  - rule: IF customer white_version THEN say available_in_white-at-sony
     support: 3
-    probability: 0.6
-    alternatives: {thanks_2-at-canon: 0.4}
+    probability: 0.375
+    alternatives: {no_not_available_in_white-at-canon: 0.375, no_not_available_in_white-at-nikon: 0.25}
     source: compiled
-    evidence: [camera-shop-0-000024#1, camera-shop-0-000368#5, camera-shop-0-000399#1]
+    evidence: [camera-shop-0-000076#8, camera-shop-0-000362#14, camera-shop-0-000439#11]
+  - rule: IF customer one_that_is_more_quite THEN say canon_is_the_one-at-canon
+    support: 9
+    probability: 0.6
+    alternatives: {want_quite_cheap-at-nikon: 0.2667, sony_is_the_one-at-sony: 0.1333}
+    source: compiled
+    evidence: [camera-shop-0-000094#8, camera-shop-0-000184#8, camera-shop-0-000213#13]
+  - rule: IF customer canon_one_of_those_mirrorless_cameras THEN say no_it_is_not_a_mirrorless_camera-at-canon
+    support: 7
+    probability: 0.7
+    alternatives: {not_really_no-at-canon: 0.3}
+    source: compiled
+    evidence: [camera-shop-0-000011#2, camera-shop-0-000110#2, camera-shop-0-000190#13]
+  - rule: IF customer points THEN say how_can_i_help-at-middle
+    support: 7
+    probability: 0.7778
+    alternatives: {thanks_2-at-sony: 0.2222}
+    source: compiled
+    evidence: [camera-shop-0-000006#1, camera-shop-0-000012#1, camera-shop-0-000030#1]
+  - rule: IF customer what_colors_does_this_canon_come THEN say no_not_available_in_lots_of_colors-at-canon
+    support: 9
+    probability: 0.6923
+    alternatives: {not_really_no-at-canon: 0.3077}
+    source: compiled
+    evidence: [camera-shop-0-000094#13, camera-shop-0-000192#8, camera-shop-0-000556#20]
+  - rule: IF customer sony_come THEN say available_in_white-at-sony
+    support: 10
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000009#6, camera-shop-0-000082#6, camera-shop-0-000088#8]
+  - rule: IF customer can_i_control_everything_manually_on_the_nikon THEN say no_not_fully_manual_if_you_want-at-nikon
+    support: 9
+    probability: 0.8182
+    alternatives: {not_really_no-at-nikon: 0.1818}
+    source: compiled
+    evidence: [camera-shop-0-000464#3, camera-shop-0-000504#5, camera-shop-0-000539#7]
   - rule: IF customer something_equipped_with_many_autofocus_points THEN say equipped_with_many_autofocus_points_sony-at-sony
     support: 5
     probability: 0.5
@@ -1175,39 +1215,26 @@ rules:
     evidence: [camera-shop-0-000147#6, camera-shop-0-000240#8, camera-shop-0-000412#7]
   - rule: IF customer most_thank_exposure THEN say nikon_the_sony_and_the_canon-at-counter
     support: 2
-    probability: 0.0444
+    probability: 0.0457
     source: compiled
     evidence: [camera-shop-0-000013#5, camera-shop-0-000552#15, camera-shop-0-000612#5]
-  - rule: IF customer canon_one_of_those_mirrorless_cameras THEN say no_it_is_not_a_mirrorless_camera-at-canon
-    support: 7
-    probability: 0.7
-    alternatives: {not_really_no-at-canon: 0.3}
+  - rule: IF customer come THEN say available_in_purple-at-nikon
+    support: 9
+    probability: 1.0
     source: compiled
-    evidence: [camera-shop-0-000011#2, camera-shop-0-000110#2, camera-shop-0-000190#13]
-  - rule: IF customer point_and_shoot_sony THEN say no_it_is_not_a_point_and_shoot_camera-at-sony
-    support: 10
-    probability: 0.8333
-    alternatives: {not_really_no-at-sony: 0.1667}
-    source: compiled
-    evidence: [camera-shop-0-000230#2, camera-shop-0-000605#10, camera-shop-0-000866#7]
-  - rule: IF customer nikon_mirrorless THEN say no_it_is_not_a_mirrorless_camera-at-nikon
-    support: 10
-    probability: 0.7143
-    alternatives: {not_really_no-at-nikon: 0.2857}
-    source: compiled
-    evidence: [camera-shop-0-000066#3, camera-shop-0-000082#9, camera-shop-0-000144#28]
+    evidence: [camera-shop-0-000007#41, camera-shop-0-000026#13, camera-shop-0-000112#3]
   - rule: IF customer one_that_is_more_equipped THEN say want_the_canon_it_is_equipped_with_a_bulb_mode-at-canon
     support: 4
     probability: 0.4444
     alternatives: {nikon_is_the_one_that_is_equipped_with_glamour-at-nikon: 0.3333, equipped_with_glamour_retouch_effects-at-nikon: 0.2222}
     source: compiled
     evidence: [camera-shop-0-000184#13, camera-shop-0-000213#7, camera-shop-0-000283#10]
-  - rule: IF customer one_that_is_more_quite THEN say want_quite_cheap-at-nikon
-    support: 4
-    probability: 0.3636
-    alternatives: {want_the_nikon_it_is_available-at-canon: 0.2727, sony_is_the_one-at-sony: 0.1818, want_the_canon_available-at-canon: 0.1818}
+  - rule: IF customer um THEN say light_2-at-sony
+    support: 3
+    probability: 0.4286
+    alternatives: {how_can_i_help-at-middle: 0.2857, not_really_no-at-sony: 0.2857}
     source: compiled
-    evidence: [camera-shop-0-000094#8, camera-shop-0-000184#8, camera-shop-0-000213#13]
+    evidence: [camera-shop-0-000247#11, camera-shop-0-000535#1, camera-shop-0-000598#33]
   - rule: IF customer something_full_of_preset_modes_instead THEN say sony_full_modes-at-sony
     support: 4
     probability: 0.4444
@@ -1217,19 +1244,31 @@ rules:
   - rule: IF customer something_great_at_high_iso_instead THEN say canon_is_the_one_that_is_great_at_high_iso-at-canon
     support: 6
     probability: 0.6667
-    alternatives: {great_at_high_iso_which_makes_it_suitable-at-canon: 0.3333}
+    alternatives: {great_at_high_iso-at-canon: 0.3333}
     source: compiled
     evidence: [camera-shop-0-000452#3, camera-shop-0-000455#4, camera-shop-0-000519#21]
-  - rule: IF customer shot_photos_canon THEN say sony_2-at-sony
+  - rule: IF customer nikon_have_artistic_modes THEN say no_it_is_not_full_of_artistic_modes-at-nikon
+    support: 8
+    probability: 0.8
+    alternatives: {not_really_no-at-nikon: 0.2}
+    source: compiled
+    evidence: [camera-shop-0-000171#5, camera-shop-0-000178#4, camera-shop-0-000513#9]
+  - rule: IF customer shot_photos_canon THEN say sony_3-at-sony
     support: 2
     probability: 0.5
     alternatives: {thanks_2-at-nikon: 0.5}
     source: compiled
     evidence: [camera-shop-0-000083#3, camera-shop-0-000239#1, camera-shop-0-000276#8]
-  - rule: IF customer tell_he_about THEN say sony_2-at-sony
+  - rule: IF customer nikon_2 THEN say no_it_is_not_on_the_expensive_side-at-nikon
+    support: 5
+    probability: 0.7143
+    alternatives: {no_unfortunately_this_one_is_not-at-nikon: 0.2857}
+    source: compiled
+    evidence: [camera-shop-0-000040#4, camera-shop-0-000257#14, camera-shop-0-000440#3]
+  - rule: IF customer tell_he_about THEN say sony_3-at-sony
     support: 5
     probability: 0.5556
-    alternatives: {nikon_2-at-nikon: 0.4444}
+    alternatives: {nikon_3-at-nikon: 0.4444}
     source: compiled
     evidence: [camera-shop-0-000569#3, camera-shop-0-000595#3, camera-shop-0-000657#4]
   - rule: IF customer one_expensive_side THEN say expensive_side-at-canon
@@ -1238,6 +1277,12 @@ rules:
     alternatives: {want_the_canon_it_is_on_the_expensive_side-at-canon: 0.5}
     source: compiled
     evidence: [camera-shop-0-000001#7, camera-shop-0-000088#21, camera-shop-0-000464#4]
+  - rule: IF customer nikon_mirrorless THEN say no_it_is_not_a_mirrorless_camera-at-nikon
+    support: 9
+    probability: 0.6923
+    alternatives: {not_really_no-at-nikon: 0.3077}
+    source: compiled
+    evidence: [camera-shop-0-000066#3, camera-shop-0-000082#9, camera-shop-0-000144#28]
   - rule: IF customer can_i_control_nothing_manually THEN say fully_manual_if_you_want-at-canon
     support: 3
     probability: 0.5
@@ -1262,55 +1307,46 @@ rules:
     alternatives: {not_really_no-at-canon: 0.25}
     source: compiled
     evidence: [camera-shop-0-000093#11, camera-shop-0-000338#19, camera-shop-0-000664#9]
-  - rule: IF customer come_in_red THEN say available_in_red-at-nikon
-    support: 4
-    probability: 0.5
-    alternatives: {no_it_is_not_available_in_red-at-sony: 0.25, not_really_no-at-sony: 0.25}
-    source: compiled
-    evidence: [camera-shop-0-000182#16, camera-shop-0-000204#13, camera-shop-0-000526#15]
-  - rule: IF customer later_exposure THEN say how_can_i_help-at-middle
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence: [camera-shop-0-000295#7, camera-shop-0-000315#1, camera-shop-0-000334#2]
-  - rule: IF customer purple_nikon THEN say available_in_purple-at-nikon
-    support: 8
-    probability: 1.0
-    source: compiled
-    evidence: [camera-shop-0-000007#41, camera-shop-0-000026#13, camera-shop-0-000112#3]
   - rule: IF customer canon_have_bulb THEN say equipped-at-canon
     support: 10
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000105#17, camera-shop-0-000194#4, camera-shop-0-000357#3]
-  - rule: IF customer thank_i_ll_buy THEN say counter-at-canon
-    support: 4
-    probability: 0.4444
-    alternatives: {counter-at-sony: 0.3333, counter-at-nikon: 0.2222}
-    source: compiled
-    evidence: [camera-shop-0-000093#13, camera-shop-0-000107#12, camera-shop-0-000239#4]
-  - rule: IF customer point_any_shoot THEN say point_and_shoot_camera-at-nikon
-    support: 4
-    probability: 0.6667
-    alternatives: {not_really_no-at-canon: 0.3333}
-    source: compiled
-    evidence: [camera-shop-0-000300#5, camera-shop-0-000432#11, camera-shop-0-000675#6]
-  - rule: IF customer sony_come_in_white THEN say available_in_white-at-sony
-    support: 9
-    probability: 1.0
-    source: compiled
-    evidence: [camera-shop-0-000009#6, camera-shop-0-000088#8, camera-shop-0-000146#3]
   - rule: IF customer nikon_bulb THEN say no_it_is_not_equipped_with_a_bulb_mode-at-nikon
     support: 8
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000250#5, camera-shop-0-000254#3, camera-shop-0-000319#3]
+  - rule: IF customer sony_retouch THEN say not_really_no-at-sony
+    support: 4
+    probability: 0.6667
+    alternatives: {no_not_equipped_with_glamour_retouch_effects-at-sony: 0.3333}
+    source: compiled
+    evidence: [camera-shop-0-000123#14, camera-shop-0-000205#5, camera-shop-0-000658#7]
+  - rule: IF customer one_a_proper_dslr_camera THEN say no_it_is_not_a_dslr-at-nikon
+    support: 3
+    probability: 0.375
+    alternatives: {not_really_no-at-sony: 0.375, no_it_is_not_a_dslr-at-sony: 0.25}
+    source: compiled
+    evidence: [camera-shop-0-000197#4, camera-shop-0-000221#20, camera-shop-0-000407#4]
+  - rule: IF customer come_tell THEN say how_can_i_help-at-middle
+    support: 3
+    probability: 0.6
+    alternatives: {thanks_2-at-canon: 0.4}
+    source: compiled
+    evidence: [camera-shop-0-000024#1, camera-shop-0-000399#1, camera-shop-0-000466#16]
   - rule: IF customer thank_which THEN say thanks_2-at-canon
     support: 6
     probability: 0.6
     alternatives: {thanks_2-at-sony: 0.4}
     source: compiled
     evidence: [camera-shop-0-000051#10, camera-shop-0-000355#9, camera-shop-0-000575#7]
+  - rule: IF customer can_long_exposure_2 THEN say no_it_is_not_able_to_do_long_exposures-at-nikon
+    support: 7
+    probability: 0.7
+    alternatives: {not_really_no-at-nikon: 0.3}
+    source: compiled
+    evidence: [camera-shop-0-000059#7, camera-shop-0-000448#11, camera-shop-0-000652#3]
   - rule: IF customer thank_about THEN say thanks_2-at-sony
     support: 2
     probability: 0.5
@@ -1322,77 +1358,77 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000194#12, camera-shop-0-000448#10, camera-shop-0-000581#18]
-  - rule: IF customer one_come_in_black THEN say available-at-canon
+  - rule: IF customer camera_expensive THEN say expensive_side-at-canon
     support: 6
-    probability: 0.75
-    alternatives: {available-at-nikon: 0.25}
+    probability: 1.0
     source: compiled
-    evidence: [camera-shop-0-000296#7, camera-shop-0-000581#10, camera-shop-0-000625#10]
+    evidence: [camera-shop-0-000061#5, camera-shop-0-000331#25, camera-shop-0-000404#17]
   - rule: IF customer sony_have_a_full_frame_sensor THEN say no_not_a_full_frame_camera-at-sony
     support: 7
     probability: 0.7778
     alternatives: {not_really_no-at-sony: 0.2222}
     source: compiled
     evidence: [camera-shop-0-000428#5, camera-shop-0-000546#3, camera-shop-0-000712#11]
-  - rule: IF customer points THEN say how_can_i_help-at-middle
-    support: 3
+  - rule: IF customer eos_cheap THEN say no_it_is_not_quite_cheap-at-canon
+    support: 5
     probability: 1.0
     source: compiled
-    evidence: [camera-shop-0-000006#1, camera-shop-0-000012#1, camera-shop-0-000030#1]
-  - rule: IF customer white_version_of_the_nikon THEN say no_not_available_in_white-at-nikon
-    support: 5
-    probability: 0.7143
-    alternatives: {not_really_no-at-nikon: 0.2857}
-    source: compiled
-    evidence: [camera-shop-0-000369#7, camera-shop-0-000651#5, camera-shop-0-000722#8]
+    evidence: [camera-shop-0-000025#11, camera-shop-0-000429#4, camera-shop-0-000682#8]
   - rule: IF customer can_it_do_bulb_exposures THEN say no_it_is_not_equipped_with_a_bulb_mode-at-sony
     support: 3
     probability: 0.4286
     alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-nikon: 0.2857, not_really_no-at-sony: 0.2857}
     source: compiled
     evidence: [camera-shop-0-000016#24, camera-shop-0-000080#8, camera-shop-0-000241#2]
+  - rule: IF customer white_version_of_the_eos THEN say available_in_white-at-sony
+    support: 3
+    probability: 0.6
+    alternatives: {not_really_no-at-canon: 0.4}
+    source: compiled
+    evidence: [camera-shop-0-000440#8, camera-shop-0-000819#18, camera-shop-0-001073#2]
   - rule: IF customer coolpix_come THEN say available_in_pink-at-nikon
     support: 8
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000067#12, camera-shop-0-000308#4, camera-shop-0-000404#3]
-  - rule: IF customer can_i_get_black_2 THEN say available-at-canon
-    support: 5
-    probability: 1.0
+  - rule: IF customer sony_heavy THEN say no_unfortunately_this_one_is_not_quite_heavy-at-sony
+    support: 4
+    probability: 0.6667
+    alternatives: {not_really_no-at-sony: 0.3333}
     source: compiled
-    evidence: [camera-shop-0-000251#2, camera-shop-0-001209#22, camera-shop-0-001348#25]
-  - rule: IF customer sony_black THEN say available-at-sony
-    support: 7
-    probability: 1.0
-    source: compiled
-    evidence: [camera-shop-0-000086#19, camera-shop-0-000134#2, camera-shop-0-000194#21]
-  - rule: IF customer if THEN say how_can_i_help-at-middle
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence: [camera-shop-0-000357#1, camera-shop-0-000462#5, camera-shop-0-000466#3]
+    evidence: [camera-shop-0-000004#7, camera-shop-0-000007#6, camera-shop-0-000105#4]
   - rule: IF customer you THEN say anything_else-at-nikon
     support: 2
     probability: 0.5
     alternatives: {thanks_2-at-nikon: 0.5}
     source: compiled
     evidence: [camera-shop-0-000508#1, camera-shop-0-001118#8, camera-shop-0-001132#8]
+  - rule: IF customer how_is_the_iso_on_this_sony THEN say no_it_is_not_great_at_high_iso-at-sony
+    support: 4
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000007#7, camera-shop-0-000223#19, camera-shop-0-000448#14]
+  - rule: IF customer canon_eos_pricey THEN say expensive_side-at-canon
+    support: 7
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000083#4, camera-shop-0-000105#21, camera-shop-0-000750#5]
   - rule: IF customer something_quite_cheap_instead THEN say want_quite_cheap-at-nikon
     support: 3
     probability: 0.6
     alternatives: {want_quite_cheap-at-sony: 0.4}
     source: compiled
     evidence: [camera-shop-0-000238#35, camera-shop-0-000445#17, camera-shop-0-000675#15]
+  - rule: IF customer white_version_of_the_nikon THEN say no_not_available_in_white-at-nikon
+    support: 4
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000369#7, camera-shop-0-000651#5, camera-shop-0-000722#8]
   - rule: IF customer and THEN say no_it_is_not_great_at_high_iso-at-sony
     support: 2
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000258#22, camera-shop-0-000388#16, camera-shop-0-000762#4]
-  - rule: IF customer canon_weigh_a_lot THEN say quite_heavy-at-canon
-    support: 7
-    probability: 1.0
-    source: compiled
-    evidence: [camera-shop-0-000789#6, camera-shop-0-000831#5, camera-shop-0-000920#9]
   - rule: IF customer say_ THEN say anything_else-at-nikon
     support: 2
     probability: 0.3333
@@ -1404,7 +1440,7 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000505#11, camera-shop-0-000581#17, camera-shop-0-000907#17]
-  - rule: IF customer night_iso THEN say great_at_high_iso_which_makes_it_suitable-at-canon
+  - rule: IF customer night_iso THEN say great_at_high_iso-at-canon
     support: 2
     probability: 1.0
     source: compiled
@@ -1420,14 +1456,14 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000038#8, camera-shop-0-000674#8, camera-shop-0-000995#12]
-  - rule: IF customer sony_retouch THEN say no_not_equipped_with_glamour_retouch_effects-at-sony
-    support: 3
+  - rule: IF customer canon_how THEN say not_really_no-at-canon
+    support: 5
     probability: 1.0
     source: compiled
-    evidence: [camera-shop-0-000009#11, camera-shop-0-000742#19, camera-shop-0-001195#4]
+    evidence: [camera-shop-0-000042#9, camera-shop-0-000849#5, camera-shop-0-001438#1]
   - rule: IF customer thanks THEN say thanks_2-at-sony
     support: 3
-    probability: 0.2034
+    probability: 0.2044
     source: compiled
     evidence: [camera-shop-0-000522#4, camera-shop-0-000580#15, camera-shop-0-000829#9]
   - rule: IF customer i THEN say anything_else-at-sony
@@ -1440,6 +1476,11 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000232#4, camera-shop-0-000526#13, camera-shop-0-001324#21]
+  - rule: IF customer point_any_shoot THEN say point_and_shoot_camera-at-nikon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000816#11, camera-shop-0-001520#20, camera-shop-0-001534#4]
   - rule: IF customer one_come_in_fine THEN say available_in_pink-at-nikon
     support: 2
     probability: 1.0
@@ -1467,6 +1508,11 @@ rules:
     alternatives: {no_not_fully_manual_if_you_want-at-nikon: 0.5}
     source: compiled
     evidence: [camera-shop-0-000238#40, camera-shop-0-000408#20, camera-shop-0-000511#40]
+  - rule: IF customer alpha_expensive THEN say no_it_is_not_on_the_expensive_side-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000394#6, camera-shop-0-000665#13, camera-shop-0-000848#15]
   - rule: IF customer uh THEN say anything_else-at-sony
     support: 3
     probability: 1.0
@@ -1492,6 +1538,11 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000028#17, camera-shop-0-000414#14, camera-shop-0-000588#13]
+  - rule: IF customer how_easy THEN say light_2-at-sony
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000564#4, camera-shop-0-000885#4, camera-shop-0-001631#6]
   - rule: IF customer alpha_heavy THEN say no_it_is_not_quite_heavy-at-sony
     support: 3
     probability: 1.0
@@ -1502,77 +1553,109 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000159#5, camera-shop-0-000466#4, camera-shop-0-000618#3]
+  - rule: IF customer sony_come_in_black THEN say available-at-sony
+    support: 5
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000086#19, camera-shop-0-000134#2, camera-shop-0-000194#21]
+  - rule: IF customer other_see_modes_on_this_canon THEN say not_really_no-at-canon
+    support: 2
+    probability: 0.5
+    alternatives: {one_is_full_of_preset_modes-at-sony: 0.5}
+    source: compiled
+    evidence: [camera-shop-0-000130#13, camera-shop-0-000144#8, camera-shop-0-000268#3]
+  - rule: IF customer coolpix_pricey THEN say no_unfortunately_this_one_is_not-at-nikon
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000231#1, camera-shop-0-001023#3, camera-shop-0-001864#3]
+  - rule: IF customer sony_have_high_iso THEN say know-at-sony
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000777#10, camera-shop-0-001592#11]
   - rule: IF silence THEN say wait-at-counter
     support: 4387
-    probability: 0.6737
+    probability: 0.6739
     source: compiled
     evidence: [camera-shop-0-000000#0, camera-shop-0-000000#10, camera-shop-0-000001#0]
   - rule: IF unknown THEN say let-at-middle
     support: 78
-    probability: 0.0513
+    probability: 0.0514
     source: compiled
     evidence: [camera-shop-0-000000#5, camera-shop-0-000007#5, camera-shop-0-000007#10]
   # topic closing
   - rule: IF customer thank, topic closing THEN say thanks_2-at-sony
     support: 1125
-    probability: 0.6496
-    alternatives: {think_for_stopping-at-sony: 0.332}
+    probability: 0.6504
+    alternatives: {think_for_stopping-at-sony: 0.3324}
     source: compiled
     evidence: [camera-shop-0-000004#11, camera-shop-0-000010#15, camera-shop-0-000012#8]
   - rule: IF customer think_about, topic closing THEN say time-at-sony
-    support: 720
+    support: 717
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000000#8, camera-shop-0-000010#14, camera-shop-0-000012#7]
-  - rule: IF customer thank_much_or_excuse_or_help, topic closing THEN say thanks_2-at-sony
-    support: 40
-    probability: 0.4076
-    alternatives: {time-at-sony: 0.2552, think_for_stopping-at-sony: 0.2083, counter-at-sony: 0.1163}
+  - rule: IF customer thank_much_or_excuse_or_snapshots, topic closing THEN say thanks_2-at-sony
+    support: 38
+    probability: 0.4862
+    alternatives: {think_for_stopping-at-sony: 0.2485, counter-at-sony: 0.1279, time-at-sony: 0.1237}
     source: compiled
-    evidence: [camera-shop-0-000244#12, camera-shop-0-000247#15, camera-shop-0-000393#7]
+    evidence: [camera-shop-0-000244#12, camera-shop-0-000393#7, camera-shop-0-000517#7]
   - rule: IF customer ll, topic closing THEN say counter-at-sony
-    support: 168
+    support: 171
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000408#28, camera-shop-0-000541#13, camera-shop-0-000955#11]
   - rule: IF customer ll_canon, topic closing THEN say counter-at-sony
-    support: 144
+    support: 145
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-001054#8, camera-shop-0-001172#4, camera-shop-0-001278#10]
-  - rule: IF customer weigh_a_lot_or_expensive, topic closing THEN say counter-at-sony
-    support: 6
-    probability: 0.9923
-    source: compiled
-    evidence: [camera-shop-0-000494#5, camera-shop-0-000710#9, camera-shop-0-000764#8]
   - rule: IF customer no_idea_yet_or_not_sure, topic closing THEN say thanks_2-at-sony
     support: 7
-    probability: 0.5899
-    alternatives: {counter-at-sony: 0.4101}
+    probability: 0.5817
+    alternatives: {counter-at-sony: 0.4183}
     source: compiled
     evidence: [camera-shop-0-000329#7, camera-shop-0-000458#9, camera-shop-0-000466#18]
+  - rule: IF customer help_or_high_or_osaka, topic closing THEN say time-at-sony
+    support: 17
+    probability: 0.7415
+    alternatives: {thanks_2-at-sony: 0.1416, counter-at-sony: 0.1149}
+    source: compiled
+    evidence: [camera-shop-0-000247#15, camera-shop-0-001846#12]
+  - rule: IF customer expensive_or_weigh_a_lot_or_pricey, topic closing THEN say counter-at-sony
+    support: 6
+    probability: 0.993
+    source: compiled
+    evidence: [camera-shop-0-000710#9, camera-shop-0-001827#4]
+  - rule: IF customer modes, topic closing THEN say counter-at-sony
+    support: 5
+    probability: 0.99
+    source: compiled
+    evidence: [camera-shop-0-001646#12]
   - rule: IF customer thank_2, topic closing THEN say thanks_2-at-sony
-    support: 15
-    probability: 0.6497
-    alternatives: {think_for_stopping-at-sony: 0.332}
+    support: 17
+    probability: 0.6505
+    alternatives: {think_for_stopping-at-sony: 0.3324}
     source: compiled
     evidence: [camera-shop-0-000462#4, camera-shop-0-000817#5, camera-shop-0-000957#9]
   - rule: IF customer camera_mirrorless, topic closing THEN say thanks_2-at-sony
     support: 2
-    probability: 0.6531
-    alternatives: {think_for_stopping-at-sony: 0.3336}
+    probability: 0.6539
+    alternatives: {think_for_stopping-at-sony: 0.334}
     source: compiled
     evidence: [camera-shop-0-000418#20]
   - rule: IF customer much_2, topic closing THEN say thanks_2-at-sony
     support: 11
-    probability: 0.6494
-    alternatives: {think_for_stopping-at-sony: 0.3317}
+    probability: 0.6503
+    alternatives: {think_for_stopping-at-sony: 0.3322}
     source: compiled
     evidence: [camera-shop-0-000007#25, camera-shop-0-000044#10, camera-shop-0-000236#11]
   - rule: IF customer thank_3, topic closing THEN say thanks_2-at-sony
     support: 20
-    probability: 0.6497
-    alternatives: {think_for_stopping-at-sony: 0.3319}
+    probability: 0.6506
+    alternatives: {think_for_stopping-at-sony: 0.3324}
     source: compiled
     evidence: [camera-shop-0-000847#9, camera-shop-0-001678#6, camera-shop-0-001778#16]
   - rule: IF customer want_to_buy_the_eos, topic closing THEN say counter-at-sony
@@ -1580,33 +1663,39 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000900#8]
-  - rule: IF customer shot_photos_canon, topic closing THEN say thanks_2-at-sony
-    support: 3
-    probability: 0.6494
-    alternatives: {think_for_stopping-at-sony: 0.3318}
-    source: compiled
-    evidence: [camera-shop-0-000083#3, camera-shop-0-000239#1, camera-shop-0-000276#8]
   - rule: IF customer thank_i_ll_buy, topic closing THEN say counter-at-sony
-    support: 9
+    support: 11
     probability: 1.0
     source: compiled
-    evidence: [camera-shop-0-000239#4, camera-shop-0-000577#4, camera-shop-0-001668#10]
+    evidence: [camera-shop-0-000239#4, camera-shop-0-000577#4, camera-shop-0-001449#4]
+  - rule: IF customer most_right_see_out, topic closing THEN say thanks_2-at-sony
+    support: 2
+    probability: 0.5006
+    alternatives: {think_for_stopping-at-sony: 0.2556, counter-at-sony: 0.2306}
+    source: compiled
+    evidence: [camera-shop-0-000362#16, camera-shop-0-001589#11]
+  - rule: IF customer points, topic closing THEN say thanks_2-at-sony
+    support: 2
+    probability: 0.6547
+    alternatives: {think_for_stopping-at-sony: 0.3344}
+    source: compiled
+    evidence: [camera-shop-0-000462#5, camera-shop-0-001688#22]
   - rule: IF customer thank_which, topic closing THEN say thanks_2-at-sony
     support: 10
-    probability: 0.6496
-    alternatives: {think_for_stopping-at-sony: 0.332}
+    probability: 0.6504
+    alternatives: {think_for_stopping-at-sony: 0.3325}
     source: compiled
     evidence: [camera-shop-0-000051#10, camera-shop-0-000355#9, camera-shop-0-000575#7]
   - rule: IF customer you, topic closing THEN say thanks_2-at-sony
     support: 3
-    probability: 0.6499
-    alternatives: {think_for_stopping-at-sony: 0.3319}
+    probability: 0.6508
+    alternatives: {think_for_stopping-at-sony: 0.3324}
     source: compiled
     evidence: [camera-shop-0-001132#8]
   - rule: IF customer thank_you_everyday_much, topic closing THEN say thanks_2-at-sony
     support: 3
-    probability: 0.6495
-    alternatives: {think_for_stopping-at-sony: 0.332}
+    probability: 0.6504
+    alternatives: {think_for_stopping-at-sony: 0.3324}
     source: compiled
     evidence: [camera-shop-0-000819#23]
   - rule: IF customer ll_think_over, topic closing THEN say time-at-sony
@@ -1616,338 +1705,331 @@ rules:
     evidence: [camera-shop-0-000588#13]
   - rule: IF unknown, topic closing THEN say thanks_2-at-sony
     support: 137
-    probability: 0.3555
-    alternatives: {time-at-sony: 0.2829, think_for_stopping-at-sony: 0.1816, counter-at-sony: 0.1691}
+    probability: 0.3579
+    alternatives: {time-at-sony: 0.272, think_for_stopping-at-sony: 0.1828, counter-at-sony: 0.177}
     source: compiled
     evidence: [camera-shop-0-000018#11, camera-shop-0-000029#13, camera-shop-0-000040#10]
   # topic opening
-  - rule: IF customer weigh_a_lot_or_expensive, topic opening THEN say how_can_i_help-at-middle
-    support: 5
-    probability: 1.0
-    source: compiled
-    evidence: [camera-shop-0-000150#2, camera-shop-0-000468#1, camera-shop-0-000533#2]
   - rule: IF customer thank_2, topic opening THEN say how_can_i_help-at-middle
     support: 3
-    probability: 0.5293
-    alternatives: {help-at-middle: 0.4674}
+    probability: 0.9937
     source: compiled
-    evidence: [camera-shop-0-000026#1, camera-shop-0-000050#2, camera-shop-0-000772#1]
+    evidence: [camera-shop-0-000050#2, camera-shop-0-000772#1, camera-shop-0-000950#2]
   - rule: IF customer subject, topic opening THEN say how_can_i_help-at-middle
     support: 2
-    probability: 0.1776
-    alternatives: {help-at-middle: 0.1572, let-at-middle: 0.1407}
+    probability: 0.2107
+    alternatives: {let-at-middle: 0.1669}
     source: compiled
     evidence: [camera-shop-0-000040#3, camera-shop-0-000257#1, camera-shop-0-000463#1]
-  - rule: IF customer how_easy, topic opening THEN say how_can_i_help-at-middle
-    support: 2
-    probability: 0.5295
-    alternatives: {help-at-middle: 0.4674}
-    source: compiled
-    evidence: [camera-shop-0-000535#1, camera-shop-0-001660#1]
   - rule: IF customer most_thank_exposure, topic opening THEN say nikon_the_sony_and_the_canon-at-middle
     support: 2
-    probability: 0.3114
-    alternatives: {how_can_i_help-at-middle: 0.2405, help-at-middle: 0.2124, what-at-middle: 0.1574}
+    probability: 0.3951
+    alternatives: {how_can_i_help-at-middle: 0.3051, what-at-middle: 0.1996}
     source: compiled
     evidence: [camera-shop-0-001294#1, camera-shop-0-001621#4]
   - rule: IF customer say_, topic opening THEN say how_can_i_help-at-middle
     support: 2
-    probability: 0.3961
-    alternatives: {help-at-middle: 0.3497, what-at-middle: 0.1295, how_cats_i_help-at-middle: 0.1224}
+    probability: 0.6082
+    alternatives: {what-at-middle: 0.1988, how_cats_i_help-at-middle: 0.1878}
     source: compiled
     evidence: [camera-shop-0-000363#1, camera-shop-0-001027#1]
   # topic canon (its words: canon, eos)
   - rule: IF customer family_pictures, topic canon THEN say let-at-canon
-    support: 539
+    support: 536
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000007#15, camera-shop-0-000025#7, camera-shop-0-000079#8]
   - rule: IF customer thank, topic canon THEN say thanks_3-at-canon
     support: 495
-    probability: 0.5431
-    alternatives: {how_can_i_help-at-canon: 0.1882, could_for_coming-at-canon: 0.1778}
+    probability: 0.5148
+    alternatives: {how_can_i_help-at-canon: 0.2267, could_for_coming-at-canon: 0.171}
     source: compiled
     evidence: [camera-shop-0-000019#4, camera-shop-0-000129#8, camera-shop-0-000149#8]
   - rule: IF customer think_about, topic canon THEN say what_kind_of_photos_do_you_like_to_take-at-canon
     support: 73
-    probability: 0.6319
-    alternatives: {counter_2-at-canon: 0.2108, often_course-at-canon: 0.1573}
+    probability: 0.6312
+    alternatives: {counter_2-at-canon: 0.2117, often_course-at-canon: 0.1571}
     source: compiled
     evidence: [camera-shop-0-000294#5, camera-shop-0-000411#18, camera-shop-0-000893#17]
-  - rule: IF customer thank_much_or_excuse_or_help, topic canon THEN say not_really_no-at-canon
-    support: 42
-    probability: 0.0929
-    source: compiled
-    evidence: [camera-shop-0-000007#28, camera-shop-0-000049#9, camera-shop-0-000049#12]
   - rule: IF customer about_the_nikon, topic canon THEN say canon_2-at-canon
-    support: 311
-    probability: 0.4143
-    alternatives: {one_of_our_most_popular_models-at-canon: 0.3222, not_suitable_in_white-at-canon: 0.1034}
+    support: 310
+    probability: 0.4228
+    alternatives: {one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon: 0.3067, not_suitable_in_white-at-canon: 0.1058}
     source: compiled
     evidence: [camera-shop-0-000266#3, camera-shop-0-000471#4, camera-shop-0-000536#9]
-  - rule: IF customer point_and_shoot, topic canon THEN say no_it_is_not_a_point_and_shoot_camera-at-canon
-    support: 210
-    probability: 0.4193
-    alternatives: {not_really_no-at-canon: 0.4071, not_all_no-at-canon: 0.146}
+  - rule: IF customer thank_much_or_excuse_or_snapshots, topic canon THEN say not_really_no-at-canon
+    support: 29
+    probability: 0.0934
     source: compiled
-    evidence: [camera-shop-0-000007#14, camera-shop-0-000025#10, camera-shop-0-000045#6]
+    evidence: [camera-shop-0-000007#28, camera-shop-0-000073#5, camera-shop-0-000107#11]
   - rule: IF customer about_the_sony, topic canon THEN say canon_2-at-canon
     support: 273
-    probability: 0.4131
-    alternatives: {one_of_our_most_popular_models-at-canon: 0.3213, not_suitable_in_white-at-canon: 0.1035}
+    probability: 0.4215
+    alternatives: {one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon: 0.306, not_suitable_in_white-at-canon: 0.1058}
     source: compiled
     evidence: [camera-shop-0-000302#7, camera-shop-0-001288#5]
+  - rule: IF customer point_and_shoot, topic canon THEN say no_it_is_not_a_point_and_shoot_camera-at-canon
+    support: 205
+    probability: 0.4145
+    alternatives: {not_really_no-at-canon: 0.4057, not_all_no-at-canon: 0.1458}
+    source: compiled
+    evidence: [camera-shop-0-000007#14, camera-shop-0-000025#10, camera-shop-0-000045#6]
   - rule: IF customer how_autofocus, topic canon THEN say not_really_no-at-canon
     support: 98
-    probability: 0.39
-    alternatives: {no_it_is_not_equipped_with_many_autofocus_points-at-canon: 0.3514, not_all_no-at-canon: 0.1495}
+    probability: 0.3897
+    alternatives: {no_it_is_not_equipped_with_many_autofocus_points-at-canon: 0.3518, not_all_no-at-canon: 0.1496}
     source: compiled
-    evidence: [camera-shop-0-000002#7, camera-shop-0-000007#13, camera-shop-0-000022#18]
-  - rule: IF customer control_manually, topic canon THEN say fully_manual_if_you_want-at-canon
-    support: 207
-    probability: 0.568
-    alternatives: {one_nice_thing_is_that_it_is_fully_manual-at-canon: 0.3228, not_really_no-at-canon: 0.1092}
+    evidence: [camera-shop-0-000007#13, camera-shop-0-000022#18, camera-shop-0-000025#5]
+  - rule: IF customer retouch, topic canon THEN say no_not_equipped_with_glamour_retouch_effects-at-canon
+    support: 179
+    probability: 0.3741
+    alternatives: {not_really_no-at-canon: 0.3573, lot_really_no-at-canon: 0.1341, not_all_no-at-canon: 0.1305}
     source: compiled
-    evidence: [camera-shop-0-000039#4, camera-shop-0-000058#7, camera-shop-0-000105#20]
+    evidence: [camera-shop-0-000007#29, camera-shop-0-000007#35, camera-shop-0-000058#13]
   - rule: IF customer artistic_modes, topic canon THEN say not_really_no-at-canon
-    support: 65
-    probability: 0.2991
-    alternatives: {no_it_is_not_full_of_artistic_modes-at-canon: 0.2666, no_not_full_of_preset_modes-at-canon: 0.1266, not_all_no-at-canon: 0.1208}
+    support: 59
+    probability: 0.2932
+    alternatives: {no_it_is_not_full_of_artistic_modes-at-canon: 0.2754, no_not_full_of_preset_modes-at-canon: 0.1251, not_all_no-at-canon: 0.1183}
     source: compiled
     evidence: [camera-shop-0-000001#8, camera-shop-0-000007#34, camera-shop-0-000014#4]
-  - rule: IF customer ll, topic canon THEN say ring_you_up_at_the_counter-at-canon
-    support: 127
+  - rule: IF customer one, topic canon THEN say not_really_no-at-canon
+    support: 27
+    probability: 0.1292
+    source: compiled
+    evidence: [camera-shop-0-000003#2, camera-shop-0-000077#18, camera-shop-0-000078#6]
+  - rule: IF customer can_long_exposure, topic canon THEN say able_to_do_long_exposures_one-at-canon
+    support: 148
+    probability: 0.8428
+    alternatives: {not_all_no-at-canon: 0.1209}
+    source: compiled
+    evidence: [camera-shop-0-000058#9, camera-shop-0-000192#11, camera-shop-0-000208#5]
+  - rule: IF customer ll_canon, topic canon THEN say not_suitable_in_white-at-canon
+    support: 18
     probability: 1.0
     source: compiled
-    evidence: [camera-shop-0-000002#10, camera-shop-0-000021#12, camera-shop-0-000026#15]
-  - rule: IF customer cheap, topic canon THEN say not_really_no-at-canon
-    support: 55
-    probability: 0.2928
-    alternatives: {no_it_is_not_quite_cheap-at-canon: 0.21, not_all_no-at-canon: 0.1035}
-    source: compiled
-    evidence: [camera-shop-0-000025#11, camera-shop-0-000079#14, camera-shop-0-000094#21]
+    evidence: [camera-shop-0-000356#4, camera-shop-0-000361#6, camera-shop-0-000385#4]
   - rule: IF customer purple, topic canon THEN say not_really_no-at-canon
-    support: 46
-    probability: 0.2207
-    alternatives: {no_it_is_not_available-at-canon: 0.1949, available-at-canon: 0.1145, no_it_is_not_available_in_red-at-canon: 0.1061}
+    support: 41
+    probability: 0.215
+    alternatives: {no_it_is_not_available-at-canon: 0.198, available-at-canon: 0.1167, no_it_is_not_available_in_red-at-canon: 0.1048}
     source: compiled
     evidence: [camera-shop-0-000007#36, camera-shop-0-000018#3, camera-shop-0-000053#4]
-  - rule: IF customer ll_canon, topic canon THEN say ring_you_up_at_the_counter-at-canon
-    support: 106
-    probability: 0.6529
-    alternatives: {not_suitable_in_white-at-canon: 0.3471}
-    source: compiled
-    evidence: [camera-shop-0-000361#6, camera-shop-0-000382#9, camera-shop-0-000385#4]
-  - rule: IF customer weigh_a_lot_or_expensive, topic canon THEN say not_really_no-at-canon
-    support: 32
-    probability: 0.1144
-    source: compiled
-    evidence: [camera-shop-0-000057#6, camera-shop-0-000250#12, camera-shop-0-000381#3]
-  - rule: IF customer preset_modes, topic canon THEN say not_really_no-at-canon
-    support: 62
-    probability: 0.2796
-    alternatives: {no_not_full_of_preset_modes-at-canon: 0.2259, not_all_no-at-canon: 0.1287, no_it_is_not_full_of_artistic_modes-at-canon: 0.1144}
-    source: compiled
-    evidence: [camera-shop-0-000006#6, camera-shop-0-000029#3, camera-shop-0-000040#6]
-  - rule: IF customer modes, topic canon THEN say not_really_no-at-canon
-    support: 50
-    probability: 0.2575
-    alternatives: {no_not_full_of_preset_modes-at-canon: 0.2502, not_all_no-at-canon: 0.1246, no_it_is_not_full_of_artistic_modes-at-canon: 0.1127}
-    source: compiled
-    evidence: [camera-shop-0-000062#9, camera-shop-0-000125#5, camera-shop-0-000151#8]
-  - rule: IF customer buy, topic canon THEN say ring_you_up_at_the_counter-at-canon
-    support: 104
-    probability: 1.0
-    source: compiled
-    evidence: [camera-shop-0-000006#11, camera-shop-0-000016#26, camera-shop-0-000051#9]
   - rule: IF customer no_idea_yet_or_not_sure, topic canon THEN say canon_2-at-canon
     support: 12
-    probability: 0.2417
-    alternatives: {not_really_no-at-canon: 0.2331, one_of_our_most_popular_models-at-canon: 0.2023, let-at-canon: 0.1763}
+    probability: 0.2428
+    alternatives: {not_really_no-at-canon: 0.2356, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon: 0.1947, let-at-canon: 0.178}
     source: compiled
     evidence: [camera-shop-0-000077#4, camera-shop-0-000079#3, camera-shop-0-000181#3]
-  - rule: IF customer come_in_silver, topic canon THEN say no_not_available_in_silver-at-canon
-    support: 109
-    probability: 0.3311
-    alternatives: {not_really_no-at-canon: 0.2734, no_it_is_not_available_in_pink-at-canon: 0.1125, no_it_is_not_available-at-canon: 0.1016}
+  - rule: IF customer light, topic canon THEN say not_really_no-at-canon
+    support: 40
+    probability: 0.2329
+    alternatives: {no_not_very_light-at-canon: 0.1894}
     source: compiled
-    evidence: [camera-shop-0-000077#17, camera-shop-0-000177#6, camera-shop-0-000238#13]
-  - rule: IF customer can_this_do_beauty_retouching, topic canon THEN say not_really_no-at-canon
-    support: 43
-    probability: 0.353
-    alternatives: {no_not_equipped_with_glamour_retouch_effects-at-canon: 0.3119, not_all_no-at-canon: 0.13, lot_really_no-at-canon: 0.1259}
+    evidence: [camera-shop-0-000002#5, camera-shop-0-000038#9, camera-shop-0-000061#3]
+  - rule: IF customer preset_modes, topic canon THEN say not_really_no-at-canon
+    support: 48
+    probability: 0.2655
+    alternatives: {no_not_full_of_preset_modes-at-canon: 0.2434, not_all_no-at-canon: 0.1267, no_it_is_not_full_of_artistic_modes-at-canon: 0.1081}
     source: compiled
-    evidence: [camera-shop-0-000007#35, camera-shop-0-000048#7, camera-shop-0-000062#12]
-  - rule: IF customer retouch_effects, topic canon THEN say no_not_equipped_with_glamour_retouch_effects-at-canon
-    support: 101
-    probability: 0.4059
-    alternatives: {not_really_no-at-canon: 0.3357, lot_really_no-at-canon: 0.1333, not_all_no-at-canon: 0.121}
-    source: compiled
-    evidence: [camera-shop-0-000007#29, camera-shop-0-000058#13, camera-shop-0-000088#5]
-  - rule: IF customer red, topic canon THEN say not_really_no-at-canon
+    evidence: [camera-shop-0-000006#6, camera-shop-0-000062#9, camera-shop-0-000151#8]
+  - rule: IF customer come_in_pink, topic canon THEN say not_really_no-at-canon
     support: 36
-    probability: 0.2534
-    alternatives: {no_it_is_not_available_in_red-at-canon: 0.1758, no_it_is_not_available-at-canon: 0.1274, available-at-canon: 0.117}
+    probability: 0.2638
+    alternatives: {no_it_is_not_available_in_pink-at-canon: 0.2409, now_unfortunately_this_one_is_not_available-at-canon: 0.1134, no_not_available_in_silver-at-canon: 0.1053}
+    source: compiled
+    evidence: [camera-shop-0-000088#4, camera-shop-0-000182#3, camera-shop-0-000184#17]
+  - rule: IF customer full_frame_sensor, topic canon THEN say full_frame_camera-at-canon
+    support: 88
+    probability: 0.6155
+    alternatives: {not_really_no-at-canon: 0.1775}
+    source: compiled
+    evidence: [camera-shop-0-000029#4, camera-shop-0-000039#6, camera-shop-0-000086#4]
+  - rule: IF customer help_or_high_or_osaka, topic canon THEN say not_really_no-at-canon
+    support: 14
+    probability: 0.1078
+    source: compiled
+    evidence: [camera-shop-0-000049#9, camera-shop-0-000049#12, camera-shop-0-000161#5]
+  - rule: IF customer expensive_or_weigh_a_lot_or_pricey, topic canon THEN say not_really_no-at-canon
+    support: 30
+    probability: 0.111
+    source: compiled
+    evidence: [camera-shop-0-000013#6, camera-shop-0-000022#17, camera-shop-0-000057#6]
+  - rule: IF customer red, topic canon THEN say not_really_no-at-canon
+    support: 35
+    probability: 0.2381
+    alternatives: {no_it_is_not_available_in_red-at-canon: 0.1632, available-at-canon: 0.1109, no_it_is_not_available-at-canon: 0.1108}
     source: compiled
     evidence: [camera-shop-0-000007#32, camera-shop-0-000042#17, camera-shop-0-000092#2]
-  - rule: IF customer camera_or_one, topic canon THEN say not_really_no-at-canon
-    support: 29
-    probability: 0.1453
+  - rule: IF customer come_in_silver, topic canon THEN say no_not_available_in_silver-at-canon
+    support: 85
+    probability: 0.3332
+    alternatives: {not_really_no-at-canon: 0.272, no_it_is_not_available_in_pink-at-canon: 0.1134}
     source: compiled
-    evidence: [camera-shop-0-000028#16, camera-shop-0-000077#18, camera-shop-0-000078#6]
+    evidence: [camera-shop-0-000077#17, camera-shop-0-000177#6, camera-shop-0-000238#13]
   - rule: IF customer come_in_white, topic canon THEN say not_really_no-at-canon
-    support: 36
-    probability: 0.219
-    alternatives: {no_not_available_in_white-at-canon: 0.1313}
+    support: 27
+    probability: 0.2264
+    alternatives: {no_not_available_in_white-at-canon: 0.1603, not_all_no-at-canon: 0.1071}
     source: compiled
-    evidence: [camera-shop-0-000130#16, camera-shop-0-000153#3, camera-shop-0-000203#2]
-  - rule: IF customer full_frame_sensor, topic canon THEN say full_frame_camera-at-canon
-    support: 65
-    probability: 0.5138
-    alternatives: {not_really_no-at-canon: 0.1719}
+    evidence: [camera-shop-0-000130#16, camera-shop-0-000203#2, camera-shop-0-000238#29]
+  - rule: IF customer can_i_control_everything_manually, topic canon THEN say fully_manual_if_you_want-at-canon
+    support: 77
+    probability: 0.5035
+    alternatives: {one_nice_thing_is_that_it_is_fully_manual-at-canon: 0.283, not_really_no-at-canon: 0.1344}
     source: compiled
-    evidence: [camera-shop-0-000029#4, camera-shop-0-000117#13, camera-shop-0-000278#13]
-  - rule: IF customer come_in_pink, topic canon THEN say no_it_is_not_available_in_pink-at-canon
-    support: 75
-    probability: 0.2552
-    alternatives: {not_really_no-at-canon: 0.2505, now_unfortunately_this_one_is_not_available-at-canon: 0.1192, no_not_available_in_silver-at-canon: 0.1049}
+    evidence: [camera-shop-0-000232#7, camera-shop-0-000384#11, camera-shop-0-000453#8]
+  - rule: IF customer canon_eos, topic canon THEN say not_really_no-at-canon
+    support: 10
+    probability: 0.1236
     source: compiled
-    evidence: [camera-shop-0-000088#4, camera-shop-0-000182#3, camera-shop-0-000229#9]
-  - rule: IF customer how_heavy, topic canon THEN say not_really_no-at-canon
-    support: 28
-    probability: 0.2727
-    alternatives: {no_not_very_light-at-canon: 0.2245, quite_heavy-at-canon: 0.1159, no_it_is_not_quite_cheap-at-canon: 0.1024}
+    evidence: [camera-shop-0-000002#7, camera-shop-0-000094#10, camera-shop-0-000094#12]
+  - rule: IF customer how_much, topic canon THEN say not_really_no-at-canon
+    support: 24
+    probability: 0.2925
+    alternatives: {no_it_is_not_quite_cheap-at-canon: 0.2085, not_all_no-at-canon: 0.1045}
     source: compiled
-    evidence: [camera-shop-0-000062#11, camera-shop-0-000070#5, camera-shop-0-000109#10]
-  - rule: IF customer one_that_is_more_available, topic canon THEN say want_quite_cheap-at-nikon
-    support: 19
-    probability: 0.3483
-    alternatives: {sony_full_modes-at-sony: 0.3029, sony_is_the_one-at-sony: 0.1496, sony_is_the_one-at-nikon: 0.142}
+    evidence: [camera-shop-0-000132#7, camera-shop-0-000220#7, camera-shop-0-000226#5]
+  - rule: IF customer dslr_camera, topic canon THEN say dslr_one-at-canon
+    support: 48
+    probability: 0.239
+    alternatives: {not_really_no-at-canon: 0.188}
     source: compiled
-    evidence: [camera-shop-0-000923#5, camera-shop-0-001009#18]
-  - rule: IF customer can_this_do_long_exposure, topic canon THEN say able_to_do_long_exposures_one-at-canon
-    support: 70
-    probability: 0.6261
-    alternatives: {not_really_no-at-canon: 0.1405, equipped-at-canon: 0.1108, not_all_no-at-canon: 0.1082}
+    evidence: [camera-shop-0-000007#31, camera-shop-0-000062#7, camera-shop-0-000133#7]
+  - rule: IF customer alpha, topic canon THEN say not_really_no-at-canon
+    support: 8
+    probability: 0.1071
     source: compiled
-    evidence: [camera-shop-0-000058#9, camera-shop-0-000229#24, camera-shop-0-000338#8]
+    evidence: [camera-shop-0-000009#11, camera-shop-0-000099#7, camera-shop-0-000782#9]
+  - rule: IF customer one_2, topic canon THEN say not_really_no-at-canon
+    support: 30
+    probability: 0.296
+    alternatives: {no_it_is_not_quite_cheap-at-canon: 0.2078, not_all_no-at-canon: 0.1046}
+    source: compiled
+    evidence: [camera-shop-0-000079#14, camera-shop-0-000094#21, camera-shop-0-000118#9]
   - rule: IF customer mirrorless_cameras, topic canon THEN say not_really_no-at-canon
     support: 21
-    probability: 0.2955
-    alternatives: {no_it_is_not_a_mirrorless_camera-at-canon: 0.2044, not_all_no-at-canon: 0.1121}
+    probability: 0.2933
+    alternatives: {no_it_is_not_a_mirrorless_camera-at-canon: 0.2045, not_all_no-at-canon: 0.1108}
     source: compiled
     evidence: [camera-shop-0-000007#16, camera-shop-0-000018#4, camera-shop-0-000049#11]
-  - rule: IF customer high_iso, topic canon THEN say great_at_high_iso_which_makes_it_suitable-at-canon
-    support: 52
-    probability: 0.4808
-    alternatives: {not_really_no-at-canon: 0.233, which_makes_it_good_or_art_school-at-canon: 0.1829}
-    source: compiled
-    evidence: [camera-shop-0-000140#6, camera-shop-0-000211#3, camera-shop-0-000221#4]
-  - rule: IF customer dslr_camera, topic canon THEN say dslr_one-at-canon
-    support: 40
-    probability: 0.2857
-    alternatives: {not_really_no-at-canon: 0.232}
-    source: compiled
-    evidence: [camera-shop-0-000007#31, camera-shop-0-000062#7, camera-shop-0-000238#24]
-  - rule: IF customer art_filters, topic canon THEN say not_really_no-at-canon
-    support: 23
-    probability: 0.2869
-    alternatives: {no_it_is_not_full_of_artistic_modes-at-canon: 0.2715, no_not_full_of_preset_modes-at-canon: 0.1375, not_all_no-at-canon: 0.1175}
-    source: compiled
-    evidence: [camera-shop-0-000079#4, camera-shop-0-000187#16, camera-shop-0-000287#24]
   - rule: IF customer modes_on_the_nikon, topic canon THEN say no_not_full_of_preset_modes-at-canon
     support: 56
-    probability: 0.2811
-    alternatives: {not_really_no-at-canon: 0.2304, not_all_no-at-canon: 0.1202, no_it_is_not_full_of_artistic_modes-at-canon: 0.1097}
+    probability: 0.2818
+    alternatives: {not_really_no-at-canon: 0.2318, not_all_no-at-canon: 0.1207, no_it_is_not_full_of_artistic_modes-at-canon: 0.1039}
     source: compiled
     evidence: [camera-shop-0-000070#7, camera-shop-0-000071#7, camera-shop-0-000076#4]
+  - rule: IF customer high_iso, topic canon THEN say great_at_high_iso-at-canon
+    support: 44
+    probability: 0.4381
+    alternatives: {not_really_no-at-canon: 0.2289, which_makes_it_good_or_art_school-at-canon: 0.1672}
+    source: compiled
+    evidence: [camera-shop-0-000140#6, camera-shop-0-000211#3, camera-shop-0-000221#4]
   - rule: IF customer come_in_different_colors, topic canon THEN say not_really_no-at-canon
     support: 15
-    probability: 0.2812
-    alternatives: {no_not_available_in_lots_of_colors-at-canon: 0.2407, no_it_is_not_available-at-canon: 0.1116, not_all_no-at-canon: 0.1032}
+    probability: 0.2804
+    alternatives: {no_not_available_in_lots_of_colors-at-canon: 0.2424, no_it_is_not_available-at-canon: 0.1088, not_all_no-at-canon: 0.1034}
     source: compiled
     evidence: [camera-shop-0-000120#6, camera-shop-0-000238#21, camera-shop-0-000353#4]
   - rule: IF customer nikon_a_point_and_shoot, topic canon THEN say no_it_is_not_a_point_and_shoot_camera-at-canon
     support: 55
-    probability: 0.6334
-    alternatives: {not_really_no-at-canon: 0.3255}
+    probability: 0.6238
+    alternatives: {not_really_no-at-canon: 0.3247}
     source: compiled
     evidence: [camera-shop-0-001503#13, camera-shop-0-001892#3]
   - rule: IF customer modes_on_the_sony, topic canon THEN say no_not_full_of_preset_modes-at-canon
     support: 52
-    probability: 0.265
-    alternatives: {not_really_no-at-canon: 0.2411, not_all_no-at-canon: 0.1212, no_it_is_not_full_of_artistic_modes-at-canon: 0.116}
+    probability: 0.2657
+    alternatives: {not_really_no-at-canon: 0.2425, not_all_no-at-canon: 0.1217, no_it_is_not_full_of_artistic_modes-at-canon: 0.1104}
     source: compiled
     evidence: [camera-shop-0-000510#8, camera-shop-0-000579#18]
-  - rule: IF customer light, topic canon THEN say not_really_no-at-canon
-    support: 15
-    probability: 0.2441
-    alternatives: {no_not_very_light-at-canon: 0.1777}
+  - rule: IF customer art_filters_on_this_one, topic canon THEN say not_really_no-at-canon
+    support: 18
+    probability: 0.2834
+    alternatives: {no_it_is_not_full_of_artistic_modes-at-canon: 0.2341, no_not_full_of_preset_modes-at-canon: 0.1326, not_all_no-at-canon: 0.1154}
     source: compiled
-    evidence: [camera-shop-0-000002#5, camera-shop-0-000038#9, camera-shop-0-000061#3]
-  - rule: IF customer iso_on_the_nikon, topic canon THEN say great_at_high_iso_which_makes_it_suitable-at-canon
+    evidence: [camera-shop-0-000079#4, camera-shop-0-000187#16, camera-shop-0-000473#5]
+  - rule: IF customer iso_on_the_nikon, topic canon THEN say great_at_high_iso-at-canon
     support: 41
-    probability: 0.5581
-    alternatives: {not_really_no-at-canon: 0.2149, which_makes_it_good_or_art_school-at-canon: 0.2111}
+    probability: 0.5589
+    alternatives: {not_really_no-at-canon: 0.2139, which_makes_it_good_or_art_school-at-canon: 0.2113}
     source: compiled
     evidence: [camera-shop-0-000008#7, camera-shop-0-000073#3, camera-shop-0-000103#8]
   - rule: IF customer tell_me_about, topic canon THEN say canon_2-at-canon
     support: 31
-    probability: 0.4108
-    alternatives: {one_of_our_most_popular_models-at-canon: 0.3201, not_suitable_in_white-at-canon: 0.1036}
+    probability: 0.4193
+    alternatives: {one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon: 0.3049, not_suitable_in_white-at-canon: 0.1058}
     source: compiled
     evidence: [camera-shop-0-000878#5, camera-shop-0-000892#3, camera-shop-0-001008#7]
   - rule: IF customer can_it_do_long_exposure, topic canon THEN say able_to_do_long_exposures_one-at-canon
     support: 41
-    probability: 0.8716
-    alternatives: {not_all_no-at-canon: 0.1082}
+    probability: 0.8566
+    alternatives: {not_all_no-at-canon: 0.1068}
     source: compiled
     evidence: [camera-shop-0-000510#7, camera-shop-0-000892#8]
-  - rule: IF customer what_colors_does_this_come, topic canon THEN say not_really_no-at-canon
-    support: 16
-    probability: 0.2185
-    alternatives: {no_not_available_in_lots_of_colors-at-canon: 0.1357}
+  - rule: IF customer black_2, topic canon THEN say available-at-canon
+    support: 30
+    probability: 0.3027
+    alternatives: {available_i_back-at-canon: 0.1849, not_really_no-at-canon: 0.1691, no_it_is_not_available-at-canon: 0.1359}
     source: compiled
-    evidence: [camera-shop-0-000117#9, camera-shop-0-000468#10, camera-shop-0-000469#8]
-  - rule: IF customer come_in_pink_2, topic canon THEN say not_really_no-at-canon
-    support: 12
-    probability: 0.2013
-    alternatives: {no_it_is_not_available_in_pink-at-canon: 0.1225}
-    source: compiled
-    evidence: [camera-shop-0-000013#6, camera-shop-0-000411#17, camera-shop-0-000582#6]
+    evidence: [camera-shop-0-000079#6, camera-shop-0-000109#11, camera-shop-0-000556#27]
   - rule: IF customer one_of_those_mirrorless_cameras, topic canon THEN say not_really_no-at-canon
     support: 11
-    probability: 0.175
+    probability: 0.1738
     alternatives: {no_it_is_not_a_mirrorless_camera-at-canon: 0.1037}
     source: compiled
     evidence: [camera-shop-0-000502#10, camera-shop-0-001164#12, camera-shop-0-001372#10]
-  - rule: IF customer nikon_retouching, topic canon THEN say no_not_equipped_with_glamour_retouch_effects-at-canon
-    support: 37
-    probability: 0.5778
-    alternatives: {not_really_no-at-canon: 0.2773, lot_really_no-at-canon: 0.14}
+  - rule: IF customer weigh_a_lot, topic canon THEN say quite_heavy-at-canon
+    support: 27
+    probability: 0.2208
+    alternatives: {not_really_no-at-canon: 0.1857, no_not_very_light-at-canon: 0.102}
     source: compiled
-    evidence: [camera-shop-0-000056#7, camera-shop-0-000197#12, camera-shop-0-000199#4]
+    evidence: [camera-shop-0-000238#27, camera-shop-0-000331#26, camera-shop-0-000626#4]
   - rule: IF customer how_autofocus_on_the_nikon, topic canon THEN say no_it_is_not_equipped_with_many_autofocus_points-at-canon
     support: 42
-    probability: 0.4525
-    alternatives: {not_really_no-at-canon: 0.3553, not_all_no-at-canon: 0.1357}
+    probability: 0.4518
+    alternatives: {not_really_no-at-canon: 0.3559, not_all_no-at-canon: 0.1359}
     source: compiled
     evidence: [camera-shop-0-001286#15]
+  - rule: IF customer what_colors_does_this_come, topic canon THEN say not_really_no-at-canon
+    support: 14
+    probability: 0.2372
+    alternatives: {no_not_available_in_lots_of_colors-at-canon: 0.1637}
+    source: compiled
+    evidence: [camera-shop-0-000117#9, camera-shop-0-000468#10, camera-shop-0-000469#8]
+  - rule: IF customer alpha_2, topic canon THEN say no_it_is_not_full_of_artistic_modes-at-canon
+    support: 27
+    probability: 0.3002
+    alternatives: {not_really_no-at-canon: 0.2309, no_not_full_of_preset_modes-at-canon: 0.1369}
+    source: compiled
+    evidence: [camera-shop-0-000086#5, camera-shop-0-000429#7]
+  - rule: IF customer something_camera_instead, topic canon THEN say want_quite_cheap-at-nikon
+    support: 9
+    probability: 0.396
+    alternatives: {sony_full_modes-at-sony: 0.3511, sony_is_the_one-at-sony: 0.1843}
+    source: compiled
+    evidence: [camera-shop-0-000923#5, camera-shop-0-001009#18]
+  - rule: IF customer nikon_retouching, topic canon THEN say no_not_equipped_with_glamour_retouch_effects-at-canon
+    support: 35
+    probability: 0.5771
+    alternatives: {not_really_no-at-canon: 0.2782, lot_really_no-at-canon: 0.1398}
+    source: compiled
+    evidence: [camera-shop-0-000056#7, camera-shop-0-000197#12, camera-shop-0-000199#4]
   - rule: IF customer tell_me_about_2, topic canon THEN say canon_2-at-canon
-    support: 30
-    probability: 0.4109
-    alternatives: {one_of_our_most_popular_models-at-canon: 0.3202, not_suitable_in_white-at-canon: 0.1036}
+    support: 28
+    probability: 0.4196
+    alternatives: {one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon: 0.305, not_suitable_in_white-at-canon: 0.1059}
     source: compiled
     evidence: [camera-shop-0-000080#7, camera-shop-0-000148#4, camera-shop-0-000224#3]
-  - rule: IF customer come, topic canon THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.0965
+  - rule: IF customer something_dslr_instead, topic canon THEN say dslr_one-at-canon
+    support: 3
+    probability: 0.3028
+    alternatives: {want_quite_cheap-at-nikon: 0.2834, sony_full_modes-at-sony: 0.2388, sony_is_the_one-at-sony: 0.1303}
     source: compiled
-    evidence: [camera-shop-0-000003#2, camera-shop-0-000022#15]
+    evidence: [camera-shop-0-000739#6, camera-shop-0-000968#6, camera-shop-0-001009#24]
   - rule: IF customer nikon, topic canon THEN say no_it_is_not_quite_cheap-at-canon
     support: 27
-    probability: 0.3984
-    alternatives: {not_really_no-at-canon: 0.3699, no_not_very_light-at-canon: 0.1675}
+    probability: 0.3989
+    alternatives: {not_really_no-at-canon: 0.3696, no_not_very_light-at-canon: 0.1672}
     source: compiled
     evidence: [camera-shop-0-000081#3, camera-shop-0-000136#3, camera-shop-0-000158#4]
   - rule: IF customer version_or_shoot_afternoon, topic canon THEN say anything_else-at-canon
@@ -1956,124 +2038,107 @@ rules:
     alternatives: {what-at-canon: 0.3518}
     source: compiled
     evidence: [camera-shop-0-000280#4, camera-shop-0-001413#4, camera-shop-0-001650#3]
+  - rule: IF customer can_i_get, topic canon THEN say available-at-canon
+    support: 21
+    probability: 0.2088
+    alternatives: {not_really_no-at-canon: 0.1612, no_it_is_not_available_in_red-at-canon: 0.1332, available_i_back-at-canon: 0.1268}
+    source: compiled
+    evidence: [camera-shop-0-000002#6, camera-shop-0-000007#12, camera-shop-0-000414#9]
+  - rule: IF customer thank_2, topic canon THEN say no_it_is_not_quite_cheap-at-canon
+    support: 2
+    probability: 0.6589
+    alternatives: {thanks_3-at-canon: 0.182}
+    source: compiled
+    evidence: [camera-shop-0-000444#10, camera-shop-0-000859#4, camera-shop-0-001105#19]
   - rule: IF customer sony, topic canon THEN say no_it_is_not_quite_cheap-at-canon
     support: 31
-    probability: 0.368
-    alternatives: {not_really_no-at-canon: 0.3096, no_not_very_light-at-canon: 0.1347, expensive_side-at-canon: 0.1294}
+    probability: 0.3684
+    alternatives: {not_really_no-at-canon: 0.3094, no_not_very_light-at-canon: 0.1344, expensive_side-at-canon: 0.1294}
     source: compiled
     evidence: [camera-shop-0-000016#19, camera-shop-0-000050#6, camera-shop-0-000103#10]
   - rule: IF customer canon_point_and_shoot, topic canon THEN say not_really_no-at-canon
     support: 14
-    probability: 0.4309
-    alternatives: {no_it_is_not_a_point_and_shoot_camera-at-canon: 0.3858, not_all_no-at-canon: 0.1566}
+    probability: 0.3867
+    alternatives: {no_it_is_not_a_point_and_shoot_camera-at-canon: 0.3433, not_all_no-at-canon: 0.1408, no_it_is_not_equipped_with_many_autofocus_points-at-canon: 0.1004}
     source: compiled
     evidence: [camera-shop-0-000036#3, camera-shop-0-000111#3, camera-shop-0-000331#10]
-  - rule: IF customer white_version, topic canon THEN say not_really_no-at-canon
-    support: 8
-    probability: 0.2229
-    alternatives: {no_not_available_in_white-at-canon: 0.1167}
+  - rule: IF customer sony_2, topic canon THEN say no_not_very_light-at-canon
+    support: 22
+    probability: 0.3057
+    alternatives: {not_really_no-at-canon: 0.2527, quite_heavy-at-canon: 0.151, no_it_is_not_quite_cheap-at-canon: 0.1133}
     source: compiled
-    evidence: [camera-shop-0-000342#12, camera-shop-0-000439#11, camera-shop-0-000500#10]
+    evidence: [camera-shop-0-000000#7, camera-shop-0-000054#4, camera-shop-0-000081#7]
   - rule: IF customer bulb_mode, topic canon THEN say equipped-at-canon
     support: 18
     probability: 0.2363
-    alternatives: {not_really_no-at-canon: 0.1927}
+    alternatives: {not_really_no-at-canon: 0.1913}
     source: compiled
     evidence: [camera-shop-0-000027#3, camera-shop-0-000404#14, camera-shop-0-000681#11]
+  - rule: IF customer more_available, topic canon THEN say want_quite_cheap-at-nikon
+    support: 7
+    probability: 0.4095
+    alternatives: {sony_full_modes-at-sony: 0.3601, sony_is_the_one-at-sony: 0.1626}
+    source: compiled
+    evidence: [camera-shop-0-000007#17, camera-shop-0-000049#15, camera-shop-0-000067#8]
   - rule: IF customer heavy_is_the_nikon, topic canon THEN say no_not_very_light-at-canon
     support: 23
-    probability: 0.3158
-    alternatives: {not_really_no-at-canon: 0.235, quite_heavy-at-canon: 0.1669, no_it_is_not_quite_cheap-at-canon: 0.1078}
+    probability: 0.317
+    alternatives: {not_really_no-at-canon: 0.2332, quite_heavy-at-canon: 0.1675, no_it_is_not_quite_cheap-at-canon: 0.1079}
     source: compiled
     evidence: [camera-shop-0-000005#12, camera-shop-0-000117#5, camera-shop-0-000147#9]
   - rule: IF customer how_autofocus_sony, topic canon THEN say no_it_is_not_equipped_with_many_autofocus_points-at-canon
     support: 27
-    probability: 0.5342
-    alternatives: {not_really_no-at-canon: 0.3988}
+    probability: 0.5333
+    alternatives: {not_really_no-at-canon: 0.3998}
     source: compiled
     evidence: [camera-shop-0-000040#7, camera-shop-0-000047#3, camera-shop-0-000108#10]
-  - rule: IF customer alpha, topic canon THEN say no_it_is_not_full_of_artistic_modes-at-canon
-    support: 25
-    probability: 0.3315
-    alternatives: {not_really_no-at-canon: 0.2419, no_not_full_of_preset_modes-at-canon: 0.1438, not_all_no-at-canon: 0.1024}
-    source: compiled
-    evidence: [camera-shop-0-000016#9, camera-shop-0-000086#14, camera-shop-0-000164#7]
-  - rule: IF customer glamour, topic canon THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.1122
-    source: compiled
-    evidence: [camera-shop-0-000086#5, camera-shop-0-000099#7, camera-shop-0-000429#7]
-  - rule: IF customer thank_2, topic canon THEN say thanks_3-at-canon
-    support: 7
-    probability: 0.5541
-    alternatives: {how_can_i_help-at-canon: 0.1856, could_for_coming-at-canon: 0.1715}
-    source: compiled
-    evidence: [camera-shop-0-000859#4, camera-shop-0-001105#19]
   - rule: IF customer camera_mirrorless, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.1112
+    probability: 0.1117
     source: compiled
     evidence: [camera-shop-0-000868#14, camera-shop-0-001039#8, camera-shop-0-001568#9]
-  - rule: IF customer sony_light, topic canon THEN say no_not_very_light-at-canon
-    support: 21
-    probability: 0.3047
-    alternatives: {not_really_no-at-canon: 0.2559, quite_heavy-at-canon: 0.1506, no_it_is_not_quite_cheap-at-canon: 0.1134}
-    source: compiled
-    evidence: [camera-shop-0-000000#7, camera-shop-0-000054#4, camera-shop-0-000081#7]
-  - rule: IF customer bulb, topic canon THEN say equipped-at-canon
-    support: 19
-    probability: 0.6061
-    alternatives: {not_really_no-at-canon: 0.2707, no_not_equipped_with_glamour_retouch_effects-at-canon: 0.1139}
-    source: compiled
-    evidence: [camera-shop-0-000338#13, camera-shop-0-000537#4, camera-shop-0-000625#6]
-  - rule: IF customer can_i_get, topic canon THEN say available-at-canon
-    support: 14
-    probability: 0.2052
-    alternatives: {not_really_no-at-canon: 0.1965, no_it_is_not_available_in_red-at-canon: 0.1593, no_it_is_not_available-at-canon: 0.1451}
-    source: compiled
-    evidence: [camera-shop-0-000002#6, camera-shop-0-000138#8, camera-shop-0-000414#9]
   - rule: IF customer much, topic canon THEN say thanks_3-at-canon
     support: 12
-    probability: 0.5399
-    alternatives: {could_for_coming-at-canon: 0.1833, how_can_i_help-at-canon: 0.1831}
+    probability: 0.5131
+    alternatives: {how_can_i_help-at-canon: 0.2204, could_for_coming-at-canon: 0.1763}
     source: compiled
     evidence: [camera-shop-0-000011#11, camera-shop-0-000160#12, camera-shop-0-000166#12]
-  - rule: IF customer modes_canon, topic canon THEN say not_really_no-at-canon
-    support: 11
-    probability: 0.2554
-    alternatives: {no_not_full_of_preset_modes-at-canon: 0.1886, not_all_no-at-canon: 0.1161}
+  - rule: IF customer bulb, topic canon THEN say equipped-at-canon
+    support: 19
+    probability: 0.6065
+    alternatives: {not_really_no-at-canon: 0.2699, no_not_equipped_with_glamour_retouch_effects-at-canon: 0.1143}
     source: compiled
-    evidence: [camera-shop-0-000130#13, camera-shop-0-000278#12, camera-shop-0-000388#4]
+    evidence: [camera-shop-0-000338#13, camera-shop-0-000537#4, camera-shop-0-000625#6]
   - rule: IF customer can_that_one_do_long_exposure, topic canon THEN say able_to_do_long_exposures_one-at-canon
     support: 21
-    probability: 0.8699
-    alternatives: {not_all_no-at-canon: 0.1099}
+    probability: 0.8561
+    alternatives: {not_all_no-at-canon: 0.1076}
     source: compiled
     evidence: [camera-shop-0-000147#12, camera-shop-0-000177#7, camera-shop-0-000464#5]
-  - rule: IF customer come_in_pink_3, topic canon THEN say not_really_no-at-canon
-    support: 7
-    probability: 0.2375
-    alternatives: {no_it_is_not_available_in_pink-at-canon: 0.2048}
+  - rule: IF customer come_in_silver_3, topic canon THEN say no_not_available_in_silver-at-canon
+    support: 20
+    probability: 0.3323
+    alternatives: {not_really_no-at-canon: 0.2759, no_it_is_not_available_in_pink-at-canon: 0.1119}
     source: compiled
-    evidence: [camera-shop-0-000184#17, camera-shop-0-000502#11, camera-shop-0-000682#16]
-  - rule: IF customer canon_modes, topic canon THEN say not_really_no-at-canon
-    support: 10
-    probability: 0.2688
-    alternatives: {no_not_full_of_preset_modes-at-canon: 0.2159, not_all_no-at-canon: 0.1234, no_it_is_not_full_of_artistic_modes-at-canon: 0.1148}
-    source: compiled
-    evidence: [camera-shop-0-000117#7, camera-shop-0-000140#7, camera-shop-0-000258#6]
+    evidence: [camera-shop-0-000737#5, camera-shop-0-000896#7]
   - rule: IF customer can_the_canon_eos_do_beauty_retouching, topic canon THEN say not_really_no-at-canon
-    support: 9
-    probability: 0.3693
-    alternatives: {no_not_equipped_with_glamour_retouch_effects-at-canon: 0.3559, lot_really_no-at-canon: 0.1358, not_all_no-at-canon: 0.1354}
+    support: 8
+    probability: 0.3372
+    alternatives: {no_not_equipped_with_glamour_retouch_effects-at-canon: 0.3162, not_all_no-at-canon: 0.1241, lot_really_no-at-canon: 0.1224}
     source: compiled
     evidence: [camera-shop-0-000079#15, camera-shop-0-000245#2, camera-shop-0-000335#4]
-  - rule: IF customer black, topic canon THEN say available-at-canon
-    support: 20
-    probability: 0.4316
-    alternatives: {no_it_is_not_available-at-canon: 0.1925, no_it_is_not_available_in_red-at-canon: 0.1848, not_really_no-at-canon: 0.1813}
+  - rule: IF customer modes_eos, topic canon THEN say not_really_no-at-canon
+    support: 9
+    probability: 0.2858
+    alternatives: {no_not_full_of_preset_modes-at-canon: 0.2226, not_all_no-at-canon: 0.1308, no_it_is_not_full_of_artistic_modes-at-canon: 0.107}
     source: compiled
-    evidence: [camera-shop-0-000079#6, camera-shop-0-000556#27, camera-shop-0-000782#13]
+    evidence: [camera-shop-0-000117#7, camera-shop-0-000140#7, camera-shop-0-000258#6]
+  - rule: IF customer weigh_a_lot_2, topic canon THEN say not_really_no-at-canon
+    support: 6
+    probability: 0.1969
+    alternatives: {quite_heavy-at-canon: 0.1905}
+    source: compiled
+    evidence: [camera-shop-0-000021#6, camera-shop-0-000123#9, camera-shop-0-000829#5]
   - rule: IF customer sony_full_manual_control, topic canon THEN say fully_manual_if_you_want-at-canon
     support: 22
     probability: 0.6397
@@ -2082,235 +2147,271 @@ rules:
     evidence: [camera-shop-0-000051#5, camera-shop-0-000052#20, camera-shop-0-000460#3]
   - rule: IF customer much_2, topic canon THEN say anything_else-at-canon
     support: 7
-    probability: 0.5895
-    alternatives: {what-at-canon: 0.3139}
+    probability: 0.5891
+    alternatives: {what-at-canon: 0.3137}
     source: compiled
     evidence: [camera-shop-0-000558#4, camera-shop-0-001426#9, camera-shop-0-001616#18]
   - rule: IF customer thank_3, topic canon THEN say thanks_3-at-canon
     support: 9
-    probability: 0.5541
-    alternatives: {how_can_i_help-at-canon: 0.1784, could_for_coming-at-canon: 0.1771}
+    probability: 0.5233
+    alternatives: {how_can_i_help-at-canon: 0.2168, could_for_coming-at-canon: 0.172}
     source: compiled
     evidence: [camera-shop-0-000031#12, camera-shop-0-000057#10, camera-shop-0-000119#13]
   - rule: IF customer subject, topic canon THEN say anything_else-at-canon
     support: 2
-    probability: 0.1977
-    alternatives: {what-at-canon: 0.1132, not_really_no-at-canon: 0.1018}
+    probability: 0.1986
+    alternatives: {what-at-canon: 0.1137, not_really_no-at-canon: 0.1013}
     source: compiled
     evidence: [camera-shop-0-000040#3, camera-shop-0-000160#6, camera-shop-0-000176#4]
   - rule: IF customer what_but_nikon, topic canon THEN say canon_2-at-canon
     support: 2
-    probability: 0.471
-    alternatives: {one_of_our_most_popular_models-at-canon: 0.3768}
+    probability: 0.4951
+    alternatives: {one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon: 0.373}
     source: compiled
     evidence: [camera-shop-0-000685#5, camera-shop-0-001266#8]
+  - rule: IF customer nikon_come_in_red, topic canon THEN say no_it_is_not_available_in_red-at-canon
+    support: 14
+    probability: 0.2265
+    alternatives: {not_really_no-at-canon: 0.2112, available-at-canon: 0.1421, no_it_is_not_available-at-canon: 0.1393}
+    source: compiled
+    evidence: [camera-shop-0-000042#6, camera-shop-0-000114#4, camera-shop-0-000176#3]
+  - rule: IF customer can_i_get_black, topic canon THEN say available-at-canon
+    support: 13
+    probability: 0.3228
+    alternatives: {available_i_back-at-canon: 0.2101, no_it_is_not_available_in_red-at-canon: 0.1409, no_it_is_not_available-at-canon: 0.1366}
+    source: compiled
+    evidence: [camera-shop-0-001384#20]
   - rule: IF customer sony_mirrorless, topic canon THEN say no_it_is_not_a_mirrorless_camera-at-canon
     support: 17
-    probability: 0.5727
-    alternatives: {not_really_no-at-canon: 0.4205}
+    probability: 0.5652
+    alternatives: {not_really_no-at-canon: 0.4134}
     source: compiled
     evidence: [camera-shop-0-001237#19]
+  - rule: IF customer come_in_pink_2, topic canon THEN say no_it_is_not_available_in_pink-at-canon
+    support: 14
+    probability: 0.3633
+    alternatives: {not_really_no-at-canon: 0.2049, now_unfortunately_this_one_is_not_available-at-canon: 0.1635, no_not_available_in_silver-at-canon: 0.1264}
+    source: compiled
+    evidence: [camera-shop-0-000411#17, camera-shop-0-000582#6, camera-shop-0-001105#25]
   - rule: IF customer nikon_come_colors, topic canon THEN say no_not_available_in_lots_of_colors-at-canon
-    support: 18
-    probability: 0.4843
-    alternatives: {not_really_no-at-canon: 0.3162, no_it_is_not_available-at-canon: 0.1685}
+    support: 17
+    probability: 0.4881
+    alternatives: {not_really_no-at-canon: 0.3153, no_it_is_not_available-at-canon: 0.1654}
     source: compiled
     evidence: [camera-shop-0-000049#3, camera-shop-0-000214#10, camera-shop-0-000288#7]
-  - rule: IF customer how_easy, topic canon THEN say not_really_no-at-canon
-    support: 4
-    probability: 0.1957
-    alternatives: {no_not_very_light-at-canon: 0.1416}
+  - rule: IF customer art_filters_on_that_one, topic canon THEN say not_really_no-at-canon
+    support: 9
+    probability: 0.3139
+    alternatives: {no_it_is_not_full_of_artistic_modes-at-canon: 0.2481, not_all_no-at-canon: 0.1245, no_not_full_of_preset_modes-at-canon: 0.1244}
     source: compiled
-    evidence: [camera-shop-0-000564#4, camera-shop-0-000596#3, camera-shop-0-000616#5]
-  - rule: IF customer want_to_buy_the_eos, topic canon THEN say ring_you_up_at_the_counter-at-canon
-    support: 10
-    probability: 0.725
-    alternatives: {not_suitable_in_white-at-canon: 0.275}
+    evidence: [camera-shop-0-000140#4, camera-shop-0-000278#11, camera-shop-0-000390#12]
+  - rule: IF customer sony_points_and_shoot, topic canon THEN say no_it_is_not_a_point_and_shoot_camera-at-canon
+    support: 13
+    probability: 0.4871
+    alternatives: {not_really_no-at-canon: 0.3849}
     source: compiled
-    evidence: [camera-shop-0-001747#26]
-  - rule: IF customer one_dslr, topic canon THEN say dslr_one-at-canon
-    support: 8
-    probability: 0.185
-    alternatives: {not_really_no-at-canon: 0.1675}
-    source: compiled
-    evidence: [camera-shop-0-001164#10, camera-shop-0-001209#16]
+    evidence: [camera-shop-0-001620#12]
   - rule: IF customer coolpix_a_dslr, topic canon THEN say dslr_one-at-canon
     support: 13
-    probability: 0.6859
-    alternatives: {not_really_no-at-canon: 0.2978}
+    probability: 0.6278
+    alternatives: {not_really_no-at-canon: 0.2702}
     source: compiled
     evidence: [camera-shop-0-000320#4]
-  - rule: IF customer one_that_is_more, topic canon THEN say dslr_one-at-canon
-    support: 2
-    probability: 0.2326
-    alternatives: {canon_2-at-canon: 0.1881, one_of_our_most_popular_models-at-canon: 0.1676, want_quite_cheap-at-nikon: 0.1237}
-    source: compiled
-    evidence: [camera-shop-0-000523#6, camera-shop-0-000616#8, camera-shop-0-000739#6]
   - rule: IF customer able_to_do_long_exposures, topic canon THEN say able_to_do_long_exposures_one-at-canon
     support: 5
-    probability: 0.6943
-    alternatives: {not_really_no-at-canon: 0.2613}
+    probability: 0.6957
+    alternatives: {not_really_no-at-canon: 0.2639}
     source: compiled
     evidence: [camera-shop-0-000870#32, camera-shop-0-001180#13, camera-shop-0-001341#16]
-  - rule: IF customer come_in_silver_camera, topic canon THEN say no_not_available_in_silver-at-canon
-    support: 14
-    probability: 0.379
-    alternatives: {not_really_no-at-canon: 0.2217, no_it_is_not_available_in_pink-at-canon: 0.119, no_it_is_not_available-at-canon: 0.1022}
+  - rule: IF customer white_version, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.2578
+    alternatives: {no_not_available_in_white-at-canon: 0.1812, not_all_no-at-canon: 0.1211}
     source: compiled
-    evidence: [camera-shop-0-000526#24, camera-shop-0-001192#14, camera-shop-0-001300#10]
-  - rule: IF customer art_filters_on_the_nikon, topic canon THEN say no_it_is_not_full_of_artistic_modes-at-canon
+    evidence: [camera-shop-0-000439#11, camera-shop-0-000750#12, camera-shop-0-001009#8]
+  - rule: IF customer one_that_is_more_quite, topic canon THEN say want_quite_cheap-at-nikon
     support: 9
-    probability: 0.2751
-    alternatives: {not_really_no-at-canon: 0.2576, no_not_full_of_preset_modes-at-canon: 0.1178, not_all_no-at-canon: 0.1065}
+    probability: 0.5691
+    alternatives: {sony_full_modes-at-sony: 0.26, sony_is_the_one-at-sony: 0.1323}
     source: compiled
-    evidence: [camera-shop-0-000171#5, camera-shop-0-000178#4, camera-shop-0-000513#9]
-  - rule: IF customer control_manually_coolpix, topic canon THEN say fully_manual_if_you_want-at-canon
-    support: 11
-    probability: 0.5561
-    alternatives: {one_nice_thing_is_that_it_is_fully_manual-at-canon: 0.3232, not_really_no-at-canon: 0.1207}
-    source: compiled
-    evidence: [camera-shop-0-000246#4, camera-shop-0-000464#3, camera-shop-0-000504#5]
-  - rule: IF customer can_i_get_black, topic canon THEN say available-at-canon
-    support: 11
-    probability: 0.5192
-    alternatives: {no_it_is_not_available-at-canon: 0.2379, no_it_is_not_available_in_red-at-canon: 0.2347}
-    source: compiled
-    evidence: [camera-shop-0-000153#5, camera-shop-0-000160#3, camera-shop-0-000447#5]
+    evidence: [camera-shop-0-000213#13, camera-shop-0-000225#13, camera-shop-0-000232#8]
   - rule: IF customer canon_one_of_those_mirrorless_cameras, topic canon THEN say not_really_no-at-canon
     support: 4
-    probability: 0.3261
-    alternatives: {no_it_is_not_a_mirrorless_camera-at-canon: 0.2085, not_all_no-at-canon: 0.1207}
+    probability: 0.2666
+    alternatives: {no_it_is_not_a_mirrorless_camera-at-canon: 0.1629}
     source: compiled
     evidence: [camera-shop-0-000011#2, camera-shop-0-000110#2, camera-shop-0-000190#13]
-  - rule: IF customer point_and_shoot_sony, topic canon THEN say no_it_is_not_a_point_and_shoot_camera-at-canon
-    support: 10
-    probability: 0.5602
-    alternatives: {not_really_no-at-canon: 0.4031}
+  - rule: IF customer what_colors_does_this_canon_come, topic canon THEN say not_really_no-at-canon
+    support: 5
+    probability: 0.2692
+    alternatives: {no_not_available_in_lots_of_colors-at-canon: 0.1832, not_all_no-at-canon: 0.1008}
     source: compiled
-    evidence: [camera-shop-0-000230#2, camera-shop-0-000605#10, camera-shop-0-000866#7]
+    evidence: [camera-shop-0-000094#13, camera-shop-0-000192#8, camera-shop-0-000611#5]
+  - rule: IF customer sony_come, topic canon THEN say no_not_available_in_white-at-canon
+    support: 9
+    probability: 0.2788
+    alternatives: {not_really_no-at-canon: 0.2204, now_unfortunately_this_one_is_not_available-at-canon: 0.1427, not_all_no-at-canon: 0.1241}
+    source: compiled
+    evidence: [camera-shop-0-000009#6, camera-shop-0-000082#6, camera-shop-0-000088#8]
+  - rule: IF customer can_i_control_everything_manually_on_the_nikon, topic canon THEN say fully_manual_if_you_want-at-canon
+    support: 9
+    probability: 0.55
+    alternatives: {one_nice_thing_is_that_it_is_fully_manual-at-canon: 0.3195, not_really_no-at-canon: 0.1305}
+    source: compiled
+    evidence: [camera-shop-0-000464#3, camera-shop-0-000504#5, camera-shop-0-000539#7]
+  - rule: IF customer come, topic canon THEN say no_it_is_not_available-at-canon
+    support: 9
+    probability: 0.2492
+    alternatives: {not_really_no-at-canon: 0.216, available-at-canon: 0.1465, no_it_is_not_available_in_red-at-canon: 0.1317}
+    source: compiled
+    evidence: [camera-shop-0-001892#9]
   - rule: IF customer one_that_is_more_equipped, topic canon THEN say no_not_equipped_with_glamour_retouch_effects-at-canon
     support: 2
-    probability: 0.2815
-    alternatives: {equipped-at-canon: 0.2501, not_really_no-at-canon: 0.2197}
+    probability: 0.286
+    alternatives: {equipped-at-canon: 0.2538, not_really_no-at-canon: 0.221}
     source: compiled
     evidence: [camera-shop-0-000345#6]
+  - rule: IF customer um, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.177
+    source: compiled
+    evidence: [camera-shop-0-000616#5, camera-shop-0-001641#4]
+  - rule: IF customer nikon_have_artistic_modes, topic canon THEN say no_it_is_not_full_of_artistic_modes-at-canon
+    support: 8
+    probability: 0.3093
+    alternatives: {not_really_no-at-canon: 0.2693, no_not_full_of_preset_modes-at-canon: 0.1219, not_all_no-at-canon: 0.1104}
+    source: compiled
+    evidence: [camera-shop-0-000171#5, camera-shop-0-000178#4, camera-shop-0-000513#9]
   - rule: IF customer shot_photos_canon, topic canon THEN say canon_2-at-canon
     support: 2
-    probability: 0.213
-    alternatives: {one_of_our_most_popular_models-at-canon: 0.1681, anything_else-at-canon: 0.1174, fully_manual_if_you_want-at-canon: 0.107}
+    probability: 0.2149
+    alternatives: {one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon: 0.159, anything_else-at-canon: 0.1186, fully_manual_if_you_want-at-canon: 0.1082}
     source: compiled
     evidence: [camera-shop-0-001034#6, camera-shop-0-001089#14]
+  - rule: IF customer nikon_2, topic canon THEN say expensive_side-at-canon
+    support: 6
+    probability: 0.3678
+    alternatives: {not_really_no-at-canon: 0.186, camera_is_on_the_expensive_side-at-canon: 0.1182}
+    source: compiled
+    evidence: [camera-shop-0-000040#4, camera-shop-0-000257#14, camera-shop-0-000440#3]
   - rule: IF customer tell_he_about, topic canon THEN say canon_2-at-canon
     support: 10
-    probability: 0.4148
-    alternatives: {one_of_our_most_popular_models-at-canon: 0.3224, not_suitable_in_white-at-canon: 0.1032}
+    probability: 0.4233
+    alternatives: {one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon: 0.3069, not_suitable_in_white-at-canon: 0.1056}
     source: compiled
     evidence: [camera-shop-0-001341#15]
+  - rule: IF customer nikon_mirrorless, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.2142
+    alternatives: {no_it_is_not_a_mirrorless_camera-at-canon: 0.1749}
+    source: compiled
+    evidence: [camera-shop-0-000066#3, camera-shop-0-000082#9, camera-shop-0-000144#28]
   - rule: IF customer how_heavy_is_the_canon, topic canon THEN say not_really_no-at-canon
     support: 3
-    probability: 0.2554
+    probability: 0.2544
     alternatives: {no_not_very_light-at-canon: 0.1898}
     source: compiled
     evidence: [camera-shop-0-000093#11, camera-shop-0-000338#19, camera-shop-0-000664#9]
-  - rule: IF customer purple_nikon, topic canon THEN say no_it_is_not_available-at-canon
-    support: 8
-    probability: 0.2723
-    alternatives: {not_really_no-at-canon: 0.2444, available-at-canon: 0.1467, no_it_is_not_available_in_red-at-canon: 0.1464}
-    source: compiled
-    evidence: [camera-shop-0-001892#9]
-  - rule: IF customer thank_i_ll_buy, topic canon THEN say ring_you_up_at_the_counter-at-canon
-    support: 6
-    probability: 1.0
-    source: compiled
-    evidence: [camera-shop-0-000093#13, camera-shop-0-000107#12, camera-shop-0-000239#4]
-  - rule: IF customer point_any_shoot, topic canon THEN say not_really_no-at-canon
-    support: 3
-    probability: 0.2859
-    alternatives: {no_it_is_not_a_point_and_shoot_camera-at-canon: 0.221, not_all_no-at-canon: 0.1054}
-    source: compiled
-    evidence: [camera-shop-0-000300#5, camera-shop-0-000675#6]
-  - rule: IF customer sony_come_in_white, topic canon THEN say no_not_available_in_white-at-canon
-    support: 8
-    probability: 0.3199
-    alternatives: {not_really_no-at-canon: 0.229, now_unfortunately_this_one_is_not_available-at-canon: 0.165, not_all_no-at-canon: 0.1346}
-    source: compiled
-    evidence: [camera-shop-0-000009#6, camera-shop-0-000088#8, camera-shop-0-000146#3]
   - rule: IF customer nikon_bulb, topic canon THEN say equipped-at-canon
     support: 7
-    probability: 0.5326
-    alternatives: {not_really_no-at-canon: 0.2221, able_to_do_long_exposures_one-at-canon: 0.1277, not_all_no-at-canon: 0.1062}
+    probability: 0.5336
+    alternatives: {not_really_no-at-canon: 0.2215, able_to_do_long_exposures_one-at-canon: 0.1275, not_all_no-at-canon: 0.106}
     source: compiled
     evidence: [camera-shop-0-000250#5, camera-shop-0-000254#3, camera-shop-0-000319#3]
+  - rule: IF customer one_a_proper_dslr_camera, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.1595
+    alternatives: {dslr_one-at-canon: 0.1553}
+    source: compiled
+    evidence: [camera-shop-0-001209#16]
   - rule: IF customer thank_which, topic canon THEN say thanks_3-at-canon
     support: 4
-    probability: 0.5409
-    alternatives: {how_can_i_help-at-canon: 0.189, could_for_coming-at-canon: 0.1796}
+    probability: 0.5132
+    alternatives: {how_can_i_help-at-canon: 0.2273, could_for_coming-at-canon: 0.1726}
     source: compiled
     evidence: [camera-shop-0-000051#10, camera-shop-0-000355#9, camera-shop-0-000575#7]
+  - rule: IF customer can_long_exposure_2, topic canon THEN say able_to_do_long_exposures_one-at-canon
+    support: 7
+    probability: 0.4447
+    alternatives: {not_really_no-at-canon: 0.1516}
+    source: compiled
+    evidence: [camera-shop-0-000059#7, camera-shop-0-000448#11, camera-shop-0-000652#3]
   - rule: IF customer sony_have_a_full_frame_sensor, topic canon THEN say full_frame_camera-at-canon
     support: 7
-    probability: 0.6444
-    alternatives: {not_really_no-at-canon: 0.2292, light_2-at-canon: 0.1014}
+    probability: 0.6342
+    alternatives: {not_really_no-at-canon: 0.2274}
     source: compiled
     evidence: [camera-shop-0-000428#5, camera-shop-0-000546#3, camera-shop-0-000712#11]
   - rule: IF customer can_it_do_bulb_exposures, topic canon THEN say equipped-at-canon
     support: 6
-    probability: 0.3741
-    alternatives: {not_really_no-at-canon: 0.2632, not_all_no-at-canon: 0.1111}
+    probability: 0.3752
+    alternatives: {not_really_no-at-canon: 0.262, not_all_no-at-canon: 0.1108}
     source: compiled
     evidence: [camera-shop-0-000080#8]
+  - rule: IF customer white_version_of_the_eos, topic canon THEN say not_really_no-at-canon
+    support: 3
+    probability: 0.2052
+    alternatives: {no_not_available_in_white-at-canon: 0.106}
+    source: compiled
+    evidence: [camera-shop-0-000819#18, camera-shop-0-001243#7, camera-shop-0-001494#11]
   - rule: IF customer coolpix_come, topic canon THEN say no_it_is_not_available_in_pink-at-canon
     support: 8
-    probability: 0.426
-    alternatives: {not_really_no-at-canon: 0.2224, now_unfortunately_this_one_is_not_available-at-canon: 0.1899, no_not_available_in_silver-at-canon: 0.1482}
+    probability: 0.4254
+    alternatives: {not_really_no-at-canon: 0.2198, now_unfortunately_this_one_is_not_available-at-canon: 0.1897, no_not_available_in_silver-at-canon: 0.1475}
     source: compiled
     evidence: [camera-shop-0-000067#12, camera-shop-0-000308#4, camera-shop-0-000404#3]
-  - rule: IF customer sony_black, topic canon THEN say available-at-canon
-    support: 6
-    probability: 0.3429
-    alternatives: {no_it_is_not_available-at-canon: 0.1833, not_really_no-at-canon: 0.1609, no_it_is_not_available_in_red-at-canon: 0.1517}
+  - rule: IF customer how_is_the_iso_on_this_sony, topic canon THEN say great_at_high_iso-at-canon
+    support: 5
+    probability: 0.5677
+    alternatives: {which_makes_it_good_or_art_school-at-canon: 0.2122, not_really_no-at-canon: 0.1507}
     source: compiled
-    evidence: [camera-shop-0-000086#19, camera-shop-0-000134#2, camera-shop-0-000194#21]
+    evidence: [camera-shop-0-000223#19]
+  - rule: IF customer white_version_of_the_nikon, topic canon THEN say no_not_available_in_white-at-canon
+    support: 5
+    probability: 0.2585
+    alternatives: {not_really_no-at-canon: 0.2469, now_unfortunately_this_one_is_not_available-at-canon: 0.133, not_all_no-at-canon: 0.1327}
+    source: compiled
+    evidence: [camera-shop-0-000369#7, camera-shop-0-000651#5, camera-shop-0-000722#8]
   - rule: IF customer say_, topic canon THEN say anything_else-at-canon
     support: 3
-    probability: 0.3351
-    alternatives: {canon_2-at-canon: 0.2087, what-at-canon: 0.1745, one_of_our_most_popular_models-at-canon: 0.1627}
+    probability: 0.3388
+    alternatives: {canon_2-at-canon: 0.2107, what-at-canon: 0.1765, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon: 0.1533}
     source: compiled
     evidence: [camera-shop-0-000703#14, camera-shop-0-001094#4]
   - rule: IF customer many_outdoors_points, topic canon THEN say no_it_is_not_equipped_with_many_autofocus_points-at-canon
     support: 4
-    probability: 0.2818
-    alternatives: {not_really_no-at-canon: 0.2477, great_at_high_iso_which_makes_it_suitable-at-canon: 0.1838}
+    probability: 0.2672
+    alternatives: {not_really_no-at-canon: 0.2354, great_at_high_iso-at-canon: 0.1742}
     source: compiled
     evidence: [camera-shop-0-000581#17, camera-shop-0-001237#14]
   - rule: IF customer one_that_is_more_equipped_autofocus_points, topic canon THEN say no_it_is_not_equipped_with_many_autofocus_points-at-canon
     support: 2
-    probability: 0.4324
-    alternatives: {not_really_no-at-canon: 0.3498, equipped_with_many_autofocus_points_sony-at-nikon: 0.1456}
+    probability: 0.4318
+    alternatives: {not_really_no-at-canon: 0.3507, equipped_with_many_autofocus_points_sony-at-nikon: 0.1453}
     source: compiled
     evidence: [camera-shop-0-000018#7]
-  - rule: IF customer sony_retouch, topic canon THEN say not_really_no-at-canon
-    support: 2
-    probability: 0.2788
-    alternatives: {no_not_equipped_with_glamour_retouch_effects-at-canon: 0.2125, not_all_no-at-canon: 0.1028}
-    source: compiled
-    evidence: [camera-shop-0-000009#11]
   - rule: IF customer i, topic canon THEN say anything_else-at-canon
     support: 4
-    probability: 0.6523
+    probability: 0.6522
     alternatives: {what-at-canon: 0.3405}
     source: compiled
     evidence: [camera-shop-0-000061#4]
   - rule: IF customer i_2, topic canon THEN say anything_else-at-canon
     support: 3
-    probability: 0.5636
-    alternatives: {what-at-canon: 0.2958, able_to_do_long_exposures_one-at-canon: 0.131}
+    probability: 0.5647
+    alternatives: {what-at-canon: 0.2964, able_to_do_long_exposures_one-at-canon: 0.1292}
     source: compiled
     evidence: [camera-shop-0-000232#4]
+  - rule: IF customer point_any_shoot, topic canon THEN say no_it_is_not_a_point_and_shoot_camera-at-canon
+    support: 3
+    probability: 0.6316
+    alternatives: {not_really_no-at-canon: 0.3162}
+    source: compiled
+    evidence: [camera-shop-0-000816#11, camera-shop-0-001520#20, camera-shop-0-001534#4]
   - rule: IF customer can_this_do_dog_exposure, topic canon THEN say able_to_do_long_exposures_one-at-canon
     support: 4
-    probability: 0.4806
-    alternatives: {not_really_no-at-canon: 0.2117, not_all_no-at-canon: 0.1209}
+    probability: 0.4746
+    alternatives: {not_really_no-at-canon: 0.2098, not_all_no-at-canon: 0.1193}
     source: compiled
     evidence: [camera-shop-0-000926#1]
   - rule: IF customer uh, topic canon THEN say anything_else-at-canon
@@ -2321,25 +2422,31 @@ rules:
     evidence: [camera-shop-0-000015#7, camera-shop-0-000016#12, camera-shop-0-000307#9]
   - rule: IF customer proper_mostly_camera, topic canon THEN say dslr_one-at-canon
     support: 3
-    probability: 0.6252
-    alternatives: {full_frame_camera-at-canon: 0.3489}
+    probability: 0.6245
+    alternatives: {full_frame_camera-at-canon: 0.341}
     source: compiled
     evidence: [camera-shop-0-000021#7, camera-shop-0-000897#13]
-  - rule: IF unknown, topic canon THEN say not_really_no-at-canon
-    support: 194
-    probability: 0.0945
+  - rule: IF customer how_easy, topic canon THEN say no_not_very_light-at-canon
+    support: 4
+    probability: 0.3225
+    alternatives: {not_really_no-at-canon: 0.2353, quite_heavy-at-canon: 0.1559, no_it_is_not_quite_cheap-at-canon: 0.1112}
     source: compiled
-    evidence: [camera-shop-0-000019#3, camera-shop-0-000022#30, camera-shop-0-000034#3]
+    evidence: [camera-shop-0-000564#4]
+  - rule: IF unknown, topic canon THEN say not_really_no-at-canon
+    support: 192
+    probability: 0.0948
+    source: compiled
+    evidence: [camera-shop-0-000008#8, camera-shop-0-000019#3, camera-shop-0-000022#30]
   # topic nikon (its words: nikon, coolpix, available)
   - rule: IF customer family_pictures, topic nikon THEN say let-at-nikon
-    support: 316
+    support: 315
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000032#8, camera-shop-0-000079#25, camera-shop-0-000080#5]
   - rule: IF customer thank, topic nikon THEN say coming-at-nikon
     support: 748
-    probability: 0.6937
-    alternatives: {full_frame_camera-at-nikon: 0.1705, coming-at-sony: 0.1358}
+    probability: 0.7251
+    alternatives: {coming-at-sony: 0.1427, full_frame_camera-at-nikon: 0.1322}
     source: compiled
     evidence: [camera-shop-0-000587#14, camera-shop-0-000615#11, camera-shop-0-000704#10]
   - rule: IF customer huh_or_see, topic nikon THEN say anything_else-at-nikon
@@ -2348,270 +2455,293 @@ rules:
     alternatives: {what_kind_of_photos_do_you_like_to_take-at-nikon: 0.271, what-at-nikon: 0.2103}
     source: compiled
     evidence: [camera-shop-0-000000#6, camera-shop-0-000022#8, camera-shop-0-000029#6]
-  - rule: IF customer thank_much_or_excuse_or_help, topic nikon THEN say not_really_no-at-nikon
-    support: 38
-    probability: 0.0732
-    source: compiled
-    evidence: [camera-shop-0-000026#9, camera-shop-0-000043#4, camera-shop-0-000072#4]
-  - rule: IF customer about, topic nikon THEN say nikon_2-at-nikon
+  - rule: IF customer about, topic nikon THEN say nikon_3-at-nikon
     support: 306
-    probability: 0.3451
-    alternatives: {one_of_our_most_popular_models-at-nikon: 0.3074, sony_2-at-nikon: 0.2844}
+    probability: 0.3473
+    alternatives: {one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-nikon: 0.3029, sony_3-at-nikon: 0.2862}
     source: compiled
     evidence: [camera-shop-0-000084#5, camera-shop-0-000662#15, camera-shop-0-000739#5]
-  - rule: IF customer about_the_sony, topic nikon THEN say nikon_2-at-nikon
-    support: 271
-    probability: 0.3453
-    alternatives: {one_of_our_most_popular_models-at-nikon: 0.3075, sony_2-at-nikon: 0.2846}
+  - rule: IF customer thank_much_or_excuse_or_snapshots, topic nikon THEN say not_really_no-at-nikon
+    support: 26
+    probability: 0.0716
+    source: compiled
+    evidence: [camera-shop-0-000026#9, camera-shop-0-000043#4, camera-shop-0-000072#4]
+  - rule: IF customer about_the_sony, topic nikon THEN say nikon_3-at-nikon
+    support: 270
+    probability: 0.3476
+    alternatives: {one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-nikon: 0.3029, sony_3-at-nikon: 0.2863}
     source: compiled
     evidence: [camera-shop-0-000456#7]
-  - rule: IF customer control_manually, topic nikon THEN say no_not_fully_manual_if_you_want-at-nikon
-    support: 204
-    probability: 0.4523
-    alternatives: {not_really_no-at-nikon: 0.4029, now-at-nikon: 0.1182}
-    source: compiled
-    evidence: [camera-shop-0-000005#14, camera-shop-0-000049#4, camera-shop-0-000091#6]
   - rule: IF customer iso, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 141
-    probability: 0.3554
-    alternatives: {not_really_no-at-nikon: 0.3481, now-at-nikon: 0.1007, not_all_no-at-nikon: 0.1005}
+    probability: 0.3557
+    alternatives: {not_really_no-at-nikon: 0.3479, now-at-nikon: 0.1009, not_all_no-at-nikon: 0.1004}
     source: compiled
     evidence: [camera-shop-0-000015#4, camera-shop-0-000049#18, camera-shop-0-000105#27]
-  - rule: IF customer ll, topic nikon THEN say ring_you_up_at_the_counter-at-nikon
-    support: 121
-    probability: 0.5655
-    alternatives: {expensive_side-at-nikon: 0.2125, great_ring_you_but_at_the_counter-at-nikon: 0.175}
-    source: compiled
-    evidence: [camera-shop-0-000214#19, camera-shop-0-000438#4, camera-shop-0-000635#8]
-  - rule: IF customer cheap, topic nikon THEN say quite_cheap-at-nikon
-    support: 125
-    probability: 0.3558
-    alternatives: {quite_great-at-nikon: 0.1914, not_really_no-at-nikon: 0.1775, light_2-at-nikon: 0.1157}
-    source: compiled
-    evidence: [camera-shop-0-000021#11, camera-shop-0-000031#8, camera-shop-0-000048#4]
-  - rule: IF customer ll_canon, topic nikon THEN say ring_you_up_at_the_counter-at-nikon
-    support: 93
-    probability: 0.6657
-    alternatives: {expensive_side-at-nikon: 0.2768}
+  - rule: IF customer ll_canon, topic nikon THEN say expensive_side-at-nikon
+    support: 16
+    probability: 0.7812
+    alternatives: {fine_of_our_most_popular_models-at-nikon: 0.2188}
     source: compiled
     evidence: [camera-shop-0-000008#9, camera-shop-0-000009#12, camera-shop-0-000034#4]
-  - rule: IF customer weigh_a_lot_or_expensive, topic nikon THEN say not_really_no-at-nikon
-    support: 45
-    probability: 0.1181
-    source: compiled
-    evidence: [camera-shop-0-000031#7, camera-shop-0-000040#4, camera-shop-0-000062#4]
-  - rule: IF customer preset_modes, topic nikon THEN say one_is_full_of_preset_modes-at-nikon
-    support: 119
-    probability: 0.4993
-    alternatives: {not_really_no-at-nikon: 0.1728, camera_is_all_in_red-at-nikon: 0.1631, no_it_is_not_full_of_artistic_modes-at-nikon: 0.1467}
-    source: compiled
-    evidence: [camera-shop-0-000001#5, camera-shop-0-000007#20, camera-shop-0-000144#20]
-  - rule: IF customer buy, topic nikon THEN say ring_you_up_at_the_counter-at-nikon
-    support: 98
-    probability: 0.545
-    alternatives: {great_ring_you_but_at_the_counter-at-nikon: 0.2083, expensive_side-at-nikon: 0.1921}
-    source: compiled
-    evidence: [camera-shop-0-000006#11, camera-shop-0-000016#26, camera-shop-0-000051#9]
-  - rule: IF customer no_idea_yet_or_not_sure, topic nikon THEN say nikon_2-at-nikon
+  - rule: IF customer no_idea_yet_or_not_sure, topic nikon THEN say nikon_3-at-nikon
     support: 12
-    probability: 0.2175
-    alternatives: {one_of_our_most_popular_models-at-nikon: 0.1958, sony_2-at-nikon: 0.1826, not_really_no-at-nikon: 0.1701}
+    probability: 0.2176
+    alternatives: {one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-nikon: 0.1912, sony_3-at-nikon: 0.1826, not_really_no-at-nikon: 0.1718}
     source: compiled
     evidence: [camera-shop-0-000007#40, camera-shop-0-000115#8, camera-shop-0-000183#4]
-  - rule: IF customer can_this_do_beauty_retouching, topic nikon THEN say equipped_with_glamour_retouch_effects-at-nikon
-    support: 80
-    probability: 0.3975
-    alternatives: {camera_is_equipped_with_glamour_retouch_effects-at-nikon: 0.1952, not_really_no-at-nikon: 0.1718}
+  - rule: IF customer light, topic nikon THEN say light_2-at-nikon
+    support: 98
+    probability: 0.3497
+    alternatives: {not_really_no-at-nikon: 0.2112, quite_cheap-at-nikon: 0.1353}
     source: compiled
-    evidence: [camera-shop-0-000026#10, camera-shop-0-000364#7, camera-shop-0-000595#4]
-  - rule: IF customer camera_in_black, topic nikon THEN say available-at-nikon
-    support: 87
-    probability: 0.2183
-    alternatives: {should_mention_it_is_available_in_black-at-nikon: 0.1654, manual_in_black-at-nikon: 0.1505, available_in_purple-at-nikon: 0.1082}
+    evidence: [camera-shop-0-000103#7, camera-shop-0-000182#11, camera-shop-0-000270#13]
+  - rule: IF customer preset_modes, topic nikon THEN say one_is_full_of_preset_modes-at-nikon
+    support: 113
+    probability: 0.5225
+    alternatives: {camera_is_all_in_red-at-nikon: 0.1682, not_really_no-at-nikon: 0.1495, no_it_is_not_full_of_artistic_modes-at-nikon: 0.1406}
     source: compiled
-    evidence: [camera-shop-0-000022#11, camera-shop-0-000170#5, camera-shop-0-000197#8]
-  - rule: IF customer full_frame, topic nikon THEN say not_really_no-at-nikon
-    support: 35
-    probability: 0.4458
-    alternatives: {no_not_a_full_frame_camera-at-nikon: 0.3883, not_all_no-at-nikon: 0.1286}
+    evidence: [camera-shop-0-000049#6, camera-shop-0-000067#11, camera-shop-0-000130#6]
+  - rule: IF customer control_manually_on_this_one, topic nikon THEN say no_not_fully_manual_if_you_want-at-nikon
+    support: 129
+    probability: 0.5439
+    alternatives: {not_really_no-at-nikon: 0.4234}
     source: compiled
-    evidence: [camera-shop-0-000198#9, camera-shop-0-000240#6, camera-shop-0-000328#10]
-  - rule: IF customer can_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long_exposures-at-nikon
-    support: 90
-    probability: 0.443
-    alternatives: {now-at-nikon: 0.2542, not_really_no-at-nikon: 0.2126}
+    evidence: [camera-shop-0-000005#14, camera-shop-0-000167#15, camera-shop-0-000184#4]
+  - rule: IF customer scene_modes, topic nikon THEN say one_is_full_of_preset_modes-at-nikon
+    support: 114
+    probability: 0.5451
+    alternatives: {camera_is_all_in_red-at-nikon: 0.172, no_it_is_not_full_of_artistic_modes-at-nikon: 0.1371, not_really_no-at-nikon: 0.1283}
     source: compiled
-    evidence: [camera-shop-0-000091#4, camera-shop-0-000094#7, camera-shop-0-000105#41]
+    evidence: [camera-shop-0-000007#20, camera-shop-0-000144#20, camera-shop-0-000147#10]
   - rule: IF customer full_frame_sensor, topic nikon THEN say not_really_no-at-nikon
-    support: 30
-    probability: 0.4098
-    alternatives: {no_not_a_full_frame_camera-at-nikon: 0.3589, not_all_no-at-nikon: 0.1197}
+    support: 36
+    probability: 0.4248
+    alternatives: {no_not_a_full_frame_camera-at-nikon: 0.4072, not_all_no-at-nikon: 0.125}
     source: compiled
     evidence: [camera-shop-0-000049#16, camera-shop-0-000114#7, camera-shop-0-000121#6]
-  - rule: IF customer how_heavy, topic nikon THEN say light_2-at-nikon
-    support: 71
-    probability: 0.3547
-    alternatives: {not_really_no-at-nikon: 0.2044, quite_cheap-at-nikon: 0.1377}
+  - rule: IF customer help_or_high_or_osaka, topic nikon THEN say not_really_no-at-nikon
+    support: 12
+    probability: 0.083
     source: compiled
-    evidence: [camera-shop-0-000103#7, camera-shop-0-000270#13, camera-shop-0-000288#8]
+    evidence: [camera-shop-0-000262#8, camera-shop-0-000490#14, camera-shop-0-000590#3]
+  - rule: IF customer expensive_or_weigh_a_lot_or_pricey, topic nikon THEN say not_really_no-at-nikon
+    support: 38
+    probability: 0.1104
+    source: compiled
+    evidence: [camera-shop-0-000254#14, camera-shop-0-000266#5, camera-shop-0-000485#6]
+  - rule: IF customer red, topic nikon THEN say available_in_red-at-nikon
+    support: 77
+    probability: 0.1831
+    alternatives: {available-at-nikon: 0.1345, available_in_purple-at-nikon: 0.1067, manual_in_black-at-nikon: 0.1007}
+    source: compiled
+    evidence: [camera-shop-0-000049#17, camera-shop-0-000094#6, camera-shop-0-000248#5]
+  - rule: IF customer come_in_silver, topic nikon THEN say available_silver-at-nikon
+    support: 85
+    probability: 0.5034
+    alternatives: {available_in_pink-at-nikon: 0.1532, available_an_pink-at-nikon: 0.1457, available_fine-at-nikon: 0.1113}
+    source: compiled
+    evidence: [camera-shop-0-000007#26, camera-shop-0-000031#9, camera-shop-0-000045#17]
+  - rule: IF customer can_i_control_everything_manually, topic nikon THEN say not_really_no-at-nikon
+    support: 44
+    probability: 0.3919
+    alternatives: {no_not_fully_manual_if_you_want-at-nikon: 0.3674, now-at-nikon: 0.1184, no_not_a_full_frame_camera-at-nikon: 0.1015}
+    source: compiled
+    evidence: [camera-shop-0-000049#4, camera-shop-0-000091#6, camera-shop-0-000115#5]
+  - rule: IF customer canon_eos, topic nikon THEN say not_really_no-at-nikon
+    support: 6
+    probability: 0.0729
+    source: compiled
+    evidence: [camera-shop-0-000002#7, camera-shop-0-000094#10, camera-shop-0-000094#12]
+  - rule: IF customer modes, topic nikon THEN say one_is_full_of_preset_modes-at-nikon
+    support: 41
+    probability: 0.1429
+    alternatives: {not_really_no-at-nikon: 0.1088}
+    source: compiled
+    evidence: [camera-shop-0-000001#5, camera-shop-0-000105#34, camera-shop-0-000224#9]
+  - rule: IF customer dslr_camera, topic nikon THEN say not_really_no-at-nikon
+    support: 24
+    probability: 0.2268
+    alternatives: {no_it_is_not_a_dslr-at-nikon: 0.1818}
+    source: compiled
+    evidence: [camera-shop-0-000052#8, camera-shop-0-000203#4, camera-shop-0-000217#8]
+  - rule: IF customer black, topic nikon THEN say available-at-nikon
+    support: 77
+    probability: 0.2451
+    alternatives: {available_i_back-at-nikon: 0.1917, manual_in_black-at-nikon: 0.1677, available_fine-at-nikon: 0.1253}
+    source: compiled
+    evidence: [camera-shop-0-000022#11, camera-shop-0-000170#5, camera-shop-0-000197#8]
+  - rule: IF customer alpha, topic nikon THEN say not_really_no-at-nikon
+    support: 6
+    probability: 0.066
+    source: compiled
+    evidence: [camera-shop-0-000144#16, camera-shop-0-001070#3, camera-shop-0-001735#6]
+  - rule: IF customer one_2, topic nikon THEN say quite_cheap-at-nikon
+    support: 65
+    probability: 0.3316
+    alternatives: {quite_great-at-nikon: 0.1782, not_really_no-at-nikon: 0.1691, light_2-at-nikon: 0.1108}
+    source: compiled
+    evidence: [camera-shop-0-000021#11, camera-shop-0-000048#4, camera-shop-0-000144#29]
   - rule: IF customer mirrorless_cameras, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
     support: 51
-    probability: 0.3808
-    alternatives: {not_really_no-at-nikon: 0.3584, not_all_no-at-nikon: 0.1363, quite_cheap-at-nikon: 0.1066}
+    probability: 0.3854
+    alternatives: {not_really_no-at-nikon: 0.3556, not_all_no-at-nikon: 0.1353, quite_cheap-at-nikon: 0.107}
     source: compiled
-    evidence: [camera-shop-0-000086#23, camera-shop-0-000105#31, camera-shop-0-000217#5]
-  - rule: IF customer high_iso, topic nikon THEN say not_really_no-at-nikon
-    support: 27
-    probability: 0.3569
-    alternatives: {no_it_is_not_great_at_high_iso-at-nikon: 0.3429, now-at-nikon: 0.1035, not_all_no-at-nikon: 0.1002}
+    evidence: [camera-shop-0-000086#23, camera-shop-0-000105#31, camera-shop-0-000252#7]
+  - rule: IF customer one_expensive, topic nikon THEN say not_really_no-at-nikon
+    support: 13
+    probability: 0.2872
+    alternatives: {no_it_is_not_on_the_expensive_side-at-nikon: 0.2692, no_unfortunately_this_one_is_not-at-nikon: 0.2257, light_2-at-nikon: 0.1107}
     source: compiled
-    evidence: [camera-shop-0-000114#9, camera-shop-0-000167#14, camera-shop-0-000184#7]
+    evidence: [camera-shop-0-000144#21, camera-shop-0-000341#5, camera-shop-0-000436#12]
+  - rule: IF customer full_frame, topic nikon THEN say not_really_no-at-nikon
+    support: 29
+    probability: 0.3447
+    alternatives: {no_not_a_full_frame_camera-at-nikon: 0.2662, no_not_fully_manual_if_you_want-at-nikon: 0.1049, no_it_is_not_great_at_high_iso-at-nikon: 0.1007}
+    source: compiled
+    evidence: [camera-shop-0-000198#9, camera-shop-0-000232#10, camera-shop-0-000240#6]
   - rule: IF customer control_manually_on_the_canon, topic nikon THEN say no_not_fully_manual_if_you_want-at-nikon
-    support: 52
-    probability: 0.5583
-    alternatives: {not_really_no-at-nikon: 0.4081}
+    support: 51
+    probability: 0.5608
+    alternatives: {not_really_no-at-nikon: 0.4053}
     source: compiled
     evidence: [camera-shop-0-000065#3, camera-shop-0-000430#3, camera-shop-0-000435#3]
-  - rule: IF customer dslr_camera, topic nikon THEN say not_really_no-at-nikon
-    support: 19
-    probability: 0.2533
-    alternatives: {no_it_is_not_a_dslr-at-nikon: 0.2117}
+  - rule: IF customer high_iso, topic nikon THEN say not_really_no-at-nikon
+    support: 25
+    probability: 0.3647
+    alternatives: {no_it_is_not_great_at_high_iso-at-nikon: 0.3322, now-at-nikon: 0.107, not_all_no-at-nikon: 0.1016}
     source: compiled
-    evidence: [camera-shop-0-000203#4, camera-shop-0-000217#8, camera-shop-0-000270#9]
-  - rule: IF customer art_filters, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
-    support: 47
-    probability: 0.3037
-    alternatives: {not_really_no-at-nikon: 0.2598, one_is_full_of_preset_modes-at-nikon: 0.1807}
-    source: compiled
-    evidence: [camera-shop-0-000130#5, camera-shop-0-000144#23, camera-shop-0-000204#12]
-  - rule: IF customer one, topic nikon THEN say not_really_no-at-nikon
-    support: 16
-    probability: 0.2808
-    alternatives: {no_it_is_not_on_the_expensive_side-at-nikon: 0.2181, no_unfortunately_this_one_is_not-at-nikon: 0.1839}
-    source: compiled
-    evidence: [camera-shop-0-000144#21, camera-shop-0-000436#12, camera-shop-0-000746#7]
+    evidence: [camera-shop-0-000114#9, camera-shop-0-000167#14, camera-shop-0-000184#7]
   - rule: IF customer modes_on_the_sony, topic nikon THEN say one_is_full_of_preset_modes-at-nikon
     support: 52
-    probability: 0.5426
-    alternatives: {camera_is_all_in_red-at-nikon: 0.1711, no_it_is_not_full_of_artistic_modes-at-nikon: 0.1403, not_really_no-at-nikon: 0.1296}
+    probability: 0.5414
+    alternatives: {camera_is_all_in_red-at-nikon: 0.1707, no_it_is_not_full_of_artistic_modes-at-nikon: 0.1393, not_really_no-at-nikon: 0.1291}
     source: compiled
     evidence: [camera-shop-0-000214#18, camera-shop-0-001348#7]
   - rule: IF customer iso_on_this_canon, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 49
-    probability: 0.4695
-    alternatives: {not_really_no-at-nikon: 0.3234}
+    probability: 0.4692
+    alternatives: {not_really_no-at-nikon: 0.3237}
     source: compiled
     evidence: [camera-shop-0-001933#34]
-  - rule: IF customer light, topic nikon THEN say light_2-at-nikon
-    support: 30
-    probability: 0.279
-    alternatives: {not_really_no-at-nikon: 0.1996, quite_cheap-at-nikon: 0.112}
-    source: compiled
-    evidence: [camera-shop-0-000182#11, camera-shop-0-000364#4, camera-shop-0-000536#3]
   - rule: IF customer can_long_exposure_canon, topic nikon THEN say no_it_is_not_able_to_do_long_exposures-at-nikon
     support: 44
-    probability: 0.4708
-    alternatives: {now-at-nikon: 0.2597, not_really_no-at-nikon: 0.1737}
+    probability: 0.4696
+    alternatives: {now-at-nikon: 0.259, not_really_no-at-nikon: 0.1732}
     source: compiled
     evidence: [camera-shop-0-000498#7, camera-shop-0-001761#4]
+  - rule: IF customer art_filters_on_this_one, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
+    support: 31
+    probability: 0.2799
+    alternatives: {not_really_no-at-nikon: 0.2649, one_is_full_of_preset_modes-at-nikon: 0.1928}
+    source: compiled
+    evidence: [camera-shop-0-000130#5, camera-shop-0-000204#12, camera-shop-0-000252#8]
   - rule: IF customer camera_do_bulb, topic nikon THEN say not_really_no-at-nikon
     support: 13
-    probability: 0.4343
-    alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-nikon: 0.3678, now-at-nikon: 0.1782}
+    probability: 0.4314
+    alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-nikon: 0.3656, now-at-nikon: 0.1776}
     source: compiled
     evidence: [camera-shop-0-000011#4, camera-shop-0-000144#26, camera-shop-0-000177#12]
   - rule: IF customer iso_on_the_nikon, topic nikon THEN say not_really_no-at-nikon
     support: 22
-    probability: 0.3552
-    alternatives: {no_it_is_not_great_at_high_iso-at-nikon: 0.3502, now-at-nikon: 0.1018}
+    probability: 0.3551
+    alternatives: {no_it_is_not_great_at_high_iso-at-nikon: 0.3503, now-at-nikon: 0.102}
     source: compiled
     evidence: [camera-shop-0-000008#7, camera-shop-0-000073#3, camera-shop-0-000103#8]
   - rule: IF customer can_it_do_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long_exposures-at-nikon
-    support: 41
-    probability: 0.4693
-    alternatives: {now-at-nikon: 0.2581, not_really_no-at-nikon: 0.1758}
+    support: 40
+    probability: 0.4671
+    alternatives: {now-at-nikon: 0.2574, not_really_no-at-nikon: 0.1767}
     source: compiled
     evidence: [camera-shop-0-000097#5, camera-shop-0-000818#5, camera-shop-0-000833#43]
-  - rule: IF customer what_colors_come, topic nikon THEN say available_in_lots_of_colors-at-nikon
-    support: 26
-    probability: 0.1234
-    source: compiled
-    evidence: [camera-shop-0-000524#4, camera-shop-0-000658#16, camera-shop-0-001869#5]
-  - rule: IF customer what_colors_does_this_come, topic nikon THEN say available_in_lots_of_colors-at-nikon
+  - rule: IF customer black_2, topic nikon THEN say available-at-nikon
     support: 29
-    probability: 0.1616
-    alternatives: {not_really_no-at-nikon: 0.1105}
+    probability: 0.2292
+    alternatives: {available_i_back-at-nikon: 0.1755, manual_in_black-at-nikon: 0.1592, available_fine-at-nikon: 0.1193}
     source: compiled
-    evidence: [camera-shop-0-000293#5, camera-shop-0-000482#4, camera-shop-0-000870#7]
-  - rule: IF customer come_in_pink_2, topic nikon THEN say available_in_pink-at-nikon
-    support: 20
-    probability: 0.1561
-    alternatives: {not_really_no-at-nikon: 0.1033}
-    source: compiled
-    evidence: [camera-shop-0-000566#3, camera-shop-0-000567#6, camera-shop-0-000742#7]
-  - rule: IF customer weigh_a_lot, topic nikon THEN say not_really_no-at-nikon
-    support: 11
-    probability: 0.2747
-    alternatives: {no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.174, no_it_is_not_quite_heavy-at-nikon: 0.1655, light_2-at-nikon: 0.1377}
-    source: compiled
-    evidence: [camera-shop-0-000103#6, camera-shop-0-001020#4, camera-shop-0-001609#8]
+    evidence: [camera-shop-0-000031#10, camera-shop-0-000334#9, camera-shop-0-000394#16]
   - rule: IF customer one_of_those_mirrorless_cameras, topic nikon THEN say not_really_no-at-nikon
     support: 17
-    probability: 0.1864
-    alternatives: {no_it_is_not_a_mirrorless_camera-at-nikon: 0.1243}
+    probability: 0.1862
+    alternatives: {no_it_is_not_a_mirrorless_camera-at-nikon: 0.1245}
     source: compiled
     evidence: [camera-shop-0-000022#12, camera-shop-0-000257#5, camera-shop-0-000283#8]
-  - rule: IF customer tell_me_about_2, topic nikon THEN say nikon_2-at-nikon
-    support: 30
-    probability: 0.3451
-    alternatives: {one_of_our_most_popular_models-at-nikon: 0.3073, sony_2-at-nikon: 0.2845}
+  - rule: IF customer weigh_a_lot, topic nikon THEN say not_really_no-at-nikon
+    support: 16
+    probability: 0.2169
+    alternatives: {no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.1225, no_it_is_not_quite_heavy-at-nikon: 0.1208}
+    source: compiled
+    evidence: [camera-shop-0-000105#42, camera-shop-0-000270#10, camera-shop-0-000288#10]
+  - rule: IF customer what_colors_does_this_come, topic nikon THEN say available_in_lots_of_colors-at-nikon
+    support: 28
+    probability: 0.2065
+    alternatives: {not_really_no-at-nikon: 0.123}
+    source: compiled
+    evidence: [camera-shop-0-000293#5, camera-shop-0-000482#4, camera-shop-0-000870#7]
+  - rule: IF customer alpha_2, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
+    support: 25
+    probability: 0.3336
+    alternatives: {not_really_no-at-nikon: 0.2097, one_is_full_of_preset_modes-at-nikon: 0.2072}
+    source: compiled
+    evidence: [camera-shop-0-000233#6]
+  - rule: IF customer come_in_silver_2, topic nikon THEN say available_silver-at-nikon
+    support: 22
+    probability: 0.3546
+    alternatives: {available_in_pink-at-nikon: 0.1235, not_really_no-at-nikon: 0.1222, available_an_pink-at-nikon: 0.1089}
+    source: compiled
+    evidence: [camera-shop-0-000049#19, camera-shop-0-000556#7, camera-shop-0-000589#5]
+  - rule: IF customer full_frame_eos, topic nikon THEN say no_not_a_full_frame_camera-at-nikon
+    support: 31
+    probability: 0.4676
+    alternatives: {not_really_no-at-nikon: 0.3641, not_all_no-at-nikon: 0.1153}
+    source: compiled
+    evidence: [camera-shop-0-000006#8, camera-shop-0-000033#1, camera-shop-0-000045#7]
+  - rule: IF customer tell_me_about_2, topic nikon THEN say nikon_3-at-nikon
+    support: 28
+    probability: 0.3475
+    alternatives: {one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-nikon: 0.3028, sony_3-at-nikon: 0.2863}
     source: compiled
     evidence: [camera-shop-0-000238#16, camera-shop-0-000831#8, camera-shop-0-001362#2]
   - rule: IF customer art_filters_on_the_canon, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
-    support: 30
-    probability: 0.3714
-    alternatives: {not_really_no-at-nikon: 0.259, one_is_full_of_preset_modes-at-nikon: 0.172}
+    support: 29
+    probability: 0.3683
+    alternatives: {not_really_no-at-nikon: 0.2595, one_is_full_of_preset_modes-at-nikon: 0.1677}
     source: compiled
     evidence: [camera-shop-0-000052#5, camera-shop-0-000151#5, camera-shop-0-000252#13]
-  - rule: IF customer come, topic nikon THEN say anything_else-at-nikon
-    support: 3
-    probability: 0.0719
-    source: compiled
-    evidence: [camera-shop-0-000022#13, camera-shop-0-000029#5, camera-shop-0-000042#6]
   - rule: IF customer version_or_shoot_afternoon, topic nikon THEN say anything_else-at-nikon
     support: 5
     probability: 0.4993
-    alternatives: {what_kind_of_photos_do_you_like_to_take-at-nikon: 0.265, what-at-nikon: 0.2357}
+    alternatives: {what_kind_of_photos_do_you_like_to_take-at-nikon: 0.2651, what-at-nikon: 0.2356}
     source: compiled
     evidence: [camera-shop-0-000075#8, camera-shop-0-000197#9, camera-shop-0-001829#5]
-  - rule: IF customer full_frame_canon, topic nikon THEN say no_not_a_full_frame_camera-at-nikon
-    support: 30
-    probability: 0.4701
-    alternatives: {not_really_no-at-nikon: 0.366, not_all_no-at-nikon: 0.1159}
+  - rule: IF customer thank_2, topic nikon THEN say quite_cheap-at-nikon
+    support: 2
+    probability: 0.7732
+    alternatives: {coming-at-nikon: 0.1696}
     source: compiled
-    evidence: [camera-shop-0-000006#8, camera-shop-0-000033#1, camera-shop-0-000045#7]
+    evidence: [camera-shop-0-001205#10, camera-shop-0-001813#11]
   - rule: IF customer sony, topic nikon THEN say quite_cheap-at-nikon
     support: 31
     probability: 0.4258
-    alternatives: {quite_great-at-nikon: 0.2327, not_really_no-at-nikon: 0.128, light_2-at-nikon: 0.114}
+    alternatives: {quite_great-at-nikon: 0.2327, not_really_no-at-nikon: 0.1279, light_2-at-nikon: 0.1141}
     source: compiled
     evidence: [camera-shop-0-000016#19, camera-shop-0-000050#6, camera-shop-0-000103#10]
   - rule: IF customer canon_point_and_shoot, topic nikon THEN say point_and_shoot_camera-at-nikon
     support: 26
-    probability: 0.5143
-    alternatives: {camera_is_very_light-at-nikon: 0.2405, not_really_no-at-nikon: 0.1479}
+    probability: 0.5172
+    alternatives: {camera_is_very_light-at-nikon: 0.2417, not_really_no-at-nikon: 0.147}
     source: compiled
     evidence: [camera-shop-0-000036#3, camera-shop-0-000111#3, camera-shop-0-000331#10]
-  - rule: IF customer white_version, topic nikon THEN say no_not_available_in_white-at-nikon
-    support: 13
-    probability: 0.1472
-    alternatives: {not_really_no-at-nikon: 0.1467}
+  - rule: IF customer sony_2, topic nikon THEN say light_2-at-nikon
+    support: 23
+    probability: 0.4892
+    alternatives: {not_really_no-at-nikon: 0.2195, quite_cheap-at-nikon: 0.1592, no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.117}
     source: compiled
-    evidence: [camera-shop-0-000076#8, camera-shop-0-001284#18, camera-shop-0-001503#6]
+    evidence: [camera-shop-0-000000#7, camera-shop-0-000054#4, camera-shop-0-000081#7]
   - rule: IF customer bulb_mode, topic nikon THEN say not_really_no-at-nikon
     support: 10
-    probability: 0.2154
-    alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-nikon: 0.1429}
+    probability: 0.2148
+    alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-nikon: 0.1426}
     source: compiled
     evidence: [camera-shop-0-000086#26, camera-shop-0-000236#14, camera-shop-0-000402#7]
   - rule: IF customer how_autofocus_sony, topic nikon THEN say equipped_with_many_autofocus_points-at-nikon
@@ -2620,667 +2750,638 @@ rules:
     alternatives: {many_autofocus_points-at-nikon: 0.4686}
     source: compiled
     evidence: [camera-shop-0-000040#7, camera-shop-0-000047#3, camera-shop-0-000108#10]
-  - rule: IF customer alpha, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
-    support: 23
-    probability: 0.3778
-    alternatives: {not_really_no-at-nikon: 0.2217, one_is_full_of_preset_modes-at-nikon: 0.2137}
-    source: compiled
-    evidence: [camera-shop-0-000016#9, camera-shop-0-000086#14, camera-shop-0-000164#7]
-  - rule: IF customer glamour, topic nikon THEN say not_really_no-at-nikon
-    support: 2
-    probability: 0.0865
-    source: compiled
-    evidence: [camera-shop-0-000144#16, camera-shop-0-000233#6, camera-shop-0-001735#6]
-  - rule: IF customer thank_2, topic nikon THEN say coming-at-nikon
-    support: 10
-    probability: 0.719
-    alternatives: {full_frame_camera-at-nikon: 0.1549, coming-at-sony: 0.1261}
-    source: compiled
-    evidence: [camera-shop-0-001205#10, camera-shop-0-001813#11]
   - rule: IF customer camera_mirrorless, topic nikon THEN say not_really_no-at-nikon
     support: 5
-    probability: 0.1136
+    probability: 0.1132
     source: compiled
     evidence: [camera-shop-0-000038#5, camera-shop-0-000082#8, camera-shop-0-000232#11]
-  - rule: IF customer sony_light, topic nikon THEN say light_2-at-nikon
-    support: 22
-    probability: 0.4879
-    alternatives: {not_really_no-at-nikon: 0.2199, quite_cheap-at-nikon: 0.159, no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.1169}
-    source: compiled
-    evidence: [camera-shop-0-000000#7, camera-shop-0-000054#4, camera-shop-0-000081#7]
-  - rule: IF customer bulb, topic nikon THEN say no_it_is_not_equipped_with_a_bulb_mode-at-nikon
-    support: 18
-    probability: 0.3483
-    alternatives: {not_really_no-at-nikon: 0.34, now-at-nikon: 0.1543, equipped_with_glamour_retouch_effects-at-nikon: 0.1394}
-    source: compiled
-    evidence: [camera-shop-0-000630#8, camera-shop-0-000774#10]
-  - rule: IF customer can_i_get, topic nikon THEN say available-at-nikon
-    support: 15
-    probability: 0.1588
-    alternatives: {available_in_red-at-nikon: 0.1208, manual_in_black-at-nikon: 0.113, should_mention_it_is_available_in_black-at-nikon: 0.1114}
-    source: compiled
-    evidence: [camera-shop-0-000318#13, camera-shop-0-000449#2, camera-shop-0-000932#10]
   - rule: IF customer much, topic nikon THEN say coming-at-nikon
     support: 18
-    probability: 0.6933
-    alternatives: {full_frame_camera-at-nikon: 0.1712, coming-at-sony: 0.1355}
+    probability: 0.7243
+    alternatives: {coming-at-sony: 0.1422, full_frame_camera-at-nikon: 0.1335}
     source: compiled
     evidence: [camera-shop-0-000011#11, camera-shop-0-000160#12, camera-shop-0-000166#12]
-  - rule: IF customer modes_canon, topic nikon THEN say one_is_full_of_preset_modes-at-nikon
-    support: 19
-    probability: 0.3943
-    alternatives: {not_really_no-at-nikon: 0.1525, camera_is_all_in_red-at-nikon: 0.1315, no_it_is_not_full_of_artistic_modes-at-nikon: 0.1201}
+  - rule: IF customer bulb, topic nikon THEN say no_it_is_not_equipped_with_a_bulb_mode-at-nikon
+    support: 18
+    probability: 0.3447
+    alternatives: {not_really_no-at-nikon: 0.3386, now-at-nikon: 0.155, equipped_with_glamour_retouch_effects-at-nikon: 0.1385}
     source: compiled
-    evidence: [camera-shop-0-000682#7, camera-shop-0-000951#5, camera-shop-0-001070#6]
+    evidence: [camera-shop-0-000630#8, camera-shop-0-000774#10]
+  - rule: IF customer canon, topic nikon THEN say not_really_no-at-nikon
+    support: 4
+    probability: 0.2454
+    alternatives: {no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.2301, no_it_is_not_quite_heavy-at-nikon: 0.2294, light_2-at-nikon: 0.1834}
+    source: compiled
+    evidence: [camera-shop-0-000103#6, camera-shop-0-001020#4, camera-shop-0-001100#8]
   - rule: IF customer can_that_one_do_long_exposure, topic nikon THEN say no_it_is_not_able_to_do_long_exposures-at-nikon
-    support: 21
-    probability: 0.4603
-    alternatives: {now-at-nikon: 0.2565, not_really_no-at-nikon: 0.1865}
+    support: 20
+    probability: 0.4593
+    alternatives: {now-at-nikon: 0.2559, not_really_no-at-nikon: 0.1864}
     source: compiled
     evidence: [camera-shop-0-000054#6, camera-shop-0-000371#23, camera-shop-0-001206#5]
   - rule: IF customer dslr, topic nikon THEN say no_it_is_not_a_dslr-at-nikon
     support: 17
-    probability: 0.4288
-    alternatives: {not_really_no-at-nikon: 0.4048, no_it_is_not_great_at_high_iso-at-nikon: 0.138}
+    probability: 0.4258
+    alternatives: {not_really_no-at-nikon: 0.4012, no_it_is_not_great_at_high_iso-at-nikon: 0.1373}
     source: compiled
     evidence: [camera-shop-0-000254#13, camera-shop-0-000907#9, camera-shop-0-001823#5]
-  - rule: IF customer canon, topic nikon THEN say not_really_no-at-nikon
-    support: 4
-    probability: 0.2665
-    alternatives: {no_it_is_not_on_the_expensive_side-at-nikon: 0.2586, no_unfortunately_this_one_is_not-at-nikon: 0.2176, light_2-at-nikon: 0.1139}
-    source: compiled
-    evidence: [camera-shop-0-000083#4, camera-shop-0-000094#10, camera-shop-0-000098#6]
-  - rule: IF customer canon_modes, topic nikon THEN say one_is_full_of_preset_modes-at-nikon
-    support: 18
-    probability: 0.4937
-    alternatives: {not_really_no-at-nikon: 0.1734, camera_is_all_in_red-at-nikon: 0.1611, no_it_is_not_full_of_artistic_modes-at-nikon: 0.1532}
-    source: compiled
-    evidence: [camera-shop-0-000117#7, camera-shop-0-000140#7, camera-shop-0-000258#6]
   - rule: IF customer can_the_canon_eos_do_beauty_retouching, topic nikon THEN say equipped_with_glamour_retouch_effects-at-nikon
-    support: 17
-    probability: 0.451
-    alternatives: {camera_is_equipped_with_glamour_retouch_effects-at-nikon: 0.2242, not_really_no-at-nikon: 0.1463}
+    support: 16
+    probability: 0.3988
+    alternatives: {camera_is_equipped_with_glamour_retouch_effects-at-nikon: 0.1982, not_really_no-at-nikon: 0.1328}
     source: compiled
     evidence: [camera-shop-0-000079#15, camera-shop-0-000245#2, camera-shop-0-000335#4]
-  - rule: IF customer black, topic nikon THEN say available-at-nikon
-    support: 20
-    probability: 0.2469
-    alternatives: {should_mention_it_is_available_in_black-at-nikon: 0.186, manual_in_black-at-nikon: 0.1685, available_in_purple-at-nikon: 0.1172}
+  - rule: IF customer modes_eos, topic nikon THEN say one_is_full_of_preset_modes-at-nikon
+    support: 17
+    probability: 0.4949
+    alternatives: {not_really_no-at-nikon: 0.1775, camera_is_all_in_red-at-nikon: 0.1623, no_it_is_not_full_of_artistic_modes-at-nikon: 0.1437}
     source: compiled
-    evidence: [camera-shop-0-000031#10, camera-shop-0-000334#9, camera-shop-0-000394#16]
+    evidence: [camera-shop-0-000117#7, camera-shop-0-000140#7, camera-shop-0-000258#6]
   - rule: IF customer canon_a_dslr, topic nikon THEN say no_it_is_not_a_dslr-at-nikon
     support: 21
-    probability: 0.6178
-    alternatives: {not_really_no-at-nikon: 0.343}
+    probability: 0.6103
+    alternatives: {not_really_no-at-nikon: 0.3398}
     source: compiled
     evidence: [camera-shop-0-000012#4, camera-shop-0-000053#3, camera-shop-0-000106#5]
+  - rule: IF customer weigh_a_lot_2, topic nikon THEN say not_really_no-at-nikon
+    support: 7
+    probability: 0.2124
+    alternatives: {no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.115, no_it_is_not_quite_heavy-at-nikon: 0.1067}
+    source: compiled
+    evidence: [camera-shop-0-001609#8]
   - rule: IF customer sony_full_manual_control, topic nikon THEN say no_not_fully_manual_if_you_want-at-nikon
     support: 22
-    probability: 0.5743
-    alternatives: {not_really_no-at-nikon: 0.3902}
+    probability: 0.5738
+    alternatives: {not_really_no-at-nikon: 0.3907}
     source: compiled
     evidence: [camera-shop-0-001194#5]
   - rule: IF customer much_2, topic nikon THEN say anything_else-at-nikon
     support: 7
-    probability: 0.4451
-    alternatives: {what_kind_of_photos_do_you_like_to_take-at-nikon: 0.2363, what-at-nikon: 0.1934}
+    probability: 0.4454
+    alternatives: {what_kind_of_photos_do_you_like_to_take-at-nikon: 0.2365, what-at-nikon: 0.1936}
     source: compiled
     evidence: [camera-shop-0-000007#25, camera-shop-0-000236#11, camera-shop-0-000929#4]
+  - rule: IF customer come_in_different_colors_2, topic nikon THEN say available_in_lots_of_colors-at-nikon
+    support: 14
+    probability: 0.1264
+    source: compiled
+    evidence: [camera-shop-0-000524#4, camera-shop-0-000658#16, camera-shop-0-001869#5]
   - rule: IF customer thank_3, topic nikon THEN say coming-at-nikon
     support: 13
-    probability: 0.6938
-    alternatives: {full_frame_camera-at-nikon: 0.1694, coming-at-sony: 0.1368}
+    probability: 0.7238
+    alternatives: {coming-at-sony: 0.144, full_frame_camera-at-nikon: 0.1322}
     source: compiled
     evidence: [camera-shop-0-000031#12, camera-shop-0-000057#10, camera-shop-0-000119#13]
-  - rule: IF customer what_but_nikon, topic nikon THEN say nikon_2-at-nikon
+  - rule: IF customer what_but_nikon, topic nikon THEN say nikon_3-at-nikon
     support: 2
-    probability: 0.2604
-    alternatives: {one_of_our_most_popular_models-at-nikon: 0.2338, sony_2-at-nikon: 0.2171, not_really_no-at-nikon: 0.1396}
+    probability: 0.2652
+    alternatives: {one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-nikon: 0.2327, sony_3-at-nikon: 0.221, not_really_no-at-nikon: 0.1425}
     source: compiled
     evidence: [camera-shop-0-000225#18, camera-shop-0-000394#14, camera-shop-0-001493#5]
   - rule: IF customer sony_mirrorless, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
     support: 18
-    probability: 0.5306
-    alternatives: {not_really_no-at-nikon: 0.3151, not_all_no-at-nikon: 0.1454}
+    probability: 0.5227
+    alternatives: {not_really_no-at-nikon: 0.3098, not_all_no-at-nikon: 0.1432}
     source: compiled
     evidence: [camera-shop-0-000044#6, camera-shop-0-000190#12, camera-shop-0-000221#17]
-  - rule: IF customer how_easy, topic nikon THEN say light_2-at-nikon
-    support: 9
-    probability: 0.2002
-    alternatives: {not_really_no-at-nikon: 0.1696, quite_cheap-at-nikon: 0.1171}
+  - rule: IF customer come_in_pink_2, topic nikon THEN say available_in_pink-at-nikon
+    support: 15
+    probability: 0.5344
+    alternatives: {available_silver-at-nikon: 0.1751, available_an_pink-at-nikon: 0.151, available_in_purple-at-nikon: 0.1394}
     source: compiled
-    evidence: [camera-shop-0-000774#14, camera-shop-0-001084#8]
-  - rule: IF customer want_to_buy_the_eos, topic nikon THEN say ring_you_up_at_the_counter-at-nikon
-    support: 9
-    probability: 0.6807
-    alternatives: {expensive_side-at-nikon: 0.2618}
+    evidence: [camera-shop-0-000566#3, camera-shop-0-000567#6, camera-shop-0-000742#7]
+  - rule: IF customer art_filters_on_that_one, topic nikon THEN say no_it_is_not_full_of_artistic_modes-at-nikon
+    support: 14
+    probability: 0.2766
+    alternatives: {not_really_no-at-nikon: 0.2725, one_is_full_of_preset_modes-at-nikon: 0.1421}
     source: compiled
-    evidence: [camera-shop-0-000085#3, camera-shop-0-000115#11, camera-shop-0-000269#7]
-  - rule: IF customer one_dslr, topic nikon THEN say not_really_no-at-nikon
-    support: 5
-    probability: 0.1769
-    alternatives: {no_it_is_not_a_dslr-at-nikon: 0.128}
+    evidence: [camera-shop-0-000492#5, camera-shop-0-000803#10, camera-shop-0-000870#3]
+  - rule: IF customer sony_points_and_shoot, topic nikon THEN say point_and_shoot_camera-at-nikon
+    support: 13
+    probability: 0.5461
+    alternatives: {camera_is_very_light-at-nikon: 0.257, not_really_no-at-nikon: 0.1241}
     source: compiled
-    evidence: [camera-shop-0-000052#8, camera-shop-0-000407#4, camera-shop-0-000485#12]
-  - rule: IF customer one_that_is_more, topic nikon THEN say want_the_nikon_it_is_available-at-nikon
-    support: 4
-    probability: 0.1864
-    alternatives: {sony_it_is_available_in_white-at-sony: 0.1551, want_the_nikon_it_is_available-at-canon: 0.1395, want_the_canon_available-at-canon: 0.1231}
+    evidence: [camera-shop-0-001557#6]
+  - rule: IF customer most_right_see_out, topic nikon THEN say nikon_3-at-nikon
+    support: 2
+    probability: 0.1108
+    alternatives: {not_really_no-at-nikon: 0.1095}
     source: compiled
-    evidence: [camera-shop-0-000161#7, camera-shop-0-000519#6, camera-shop-0-000742#27]
+    evidence: [camera-shop-0-000324#3, camera-shop-0-000767#3, camera-shop-0-001437#4]
   - rule: IF customer able_to_do_long_exposures, topic nikon THEN say no_it_is_not_able_to_do_long_exposures-at-nikon
     support: 5
-    probability: 0.1997
-    alternatives: {want_the_nikon_it_is_available-at-nikon: 0.1312, now-at-nikon: 0.1218, want_the_canon_it_is_able-at-sony: 0.1203}
+    probability: 0.2156
+    alternatives: {want_the_nikon_it_is_available-at-nikon: 0.1479, now-at-nikon: 0.1315, want_the_canon_it_is_able-at-sony: 0.1306}
     source: compiled
     evidence: [camera-shop-0-000004#6, camera-shop-0-000147#7, camera-shop-0-000690#15]
-  - rule: IF customer come_tell, topic nikon THEN say available_silver-at-nikon
-    support: 3
-    probability: 0.1185
-    source: compiled
-    evidence: [camera-shop-0-000727#4]
-  - rule: IF customer something_fully_manual_if_you_want_instead, topic nikon THEN say want_the_sony_it_is_fully_manual-at-sony
+  - rule: IF customer white_version, topic nikon THEN say no_not_available_in_white-at-nikon
     support: 8
-    probability: 0.2719
-    alternatives: {want_the_nikon_it_is_available-at-nikon: 0.1997, sony_it_is_available_in_white-at-sony: 0.1612, want_the_nikon_it_is_available-at-canon: 0.1605}
+    probability: 0.2385
+    alternatives: {not_really_no-at-nikon: 0.175, one_nice_thing_is_that_it_is_available_in_black-at-nikon: 0.1252}
     source: compiled
-    evidence: [camera-shop-0-000455#5, camera-shop-0-000588#4, camera-shop-0-001386#16]
+    evidence: [camera-shop-0-000076#8, camera-shop-0-001503#6, camera-shop-0-001893#4]
   - rule: IF customer canon_one_of_those_mirrorless_cameras, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
     support: 7
-    probability: 0.347
-    alternatives: {not_really_no-at-nikon: 0.3202, not_all_no-at-nikon: 0.1181, quite_cheap-at-nikon: 0.1078}
+    probability: 0.2673
+    alternatives: {not_really_no-at-nikon: 0.2594, quite_cheap-at-nikon: 0.1281}
     source: compiled
     evidence: [camera-shop-0-000011#2, camera-shop-0-000110#2, camera-shop-0-000190#13]
-  - rule: IF customer point_and_shoot_sony, topic nikon THEN say point_and_shoot_camera-at-nikon
+  - rule: IF customer what_colors_does_this_canon_come, topic nikon THEN say available_in_lots_of_colors-at-nikon
     support: 10
-    probability: 0.5822
-    alternatives: {camera_is_very_light-at-nikon: 0.2734, not_really_no-at-nikon: 0.1159}
+    probability: 0.2325
+    alternatives: {not_really_no-at-nikon: 0.1043}
     source: compiled
-    evidence: [camera-shop-0-000230#2, camera-shop-0-000605#10, camera-shop-0-000866#7]
-  - rule: IF customer nikon_mirrorless, topic nikon THEN say not_really_no-at-nikon
-    support: 6
-    probability: 0.2913
-    alternatives: {no_it_is_not_a_mirrorless_camera-at-nikon: 0.2434}
+    evidence: [camera-shop-0-000094#13, camera-shop-0-000192#8, camera-shop-0-000556#20]
+  - rule: IF customer sony_come, topic nikon THEN say no_not_available_in_white-at-nikon
+    support: 9
+    probability: 0.4257
+    alternatives: {one_nice_thing_is_that_it_is_available_in_black-at-nikon: 0.215, not_really_no-at-nikon: 0.1385, available_silver-at-nikon: 0.1201}
     source: compiled
-    evidence: [camera-shop-0-000066#3, camera-shop-0-000082#9, camera-shop-0-000144#28]
+    evidence: [camera-shop-0-000009#6, camera-shop-0-000082#6, camera-shop-0-000088#8]
+  - rule: IF customer something_fully_manual_if_you_want_instead, topic nikon THEN say want_the_sony_it_is_fully_manual-at-sony
+    support: 8
+    probability: 0.3077
+    alternatives: {want_the_nikon_it_is_available-at-nikon: 0.2367, canon_is_the_one-at-canon: 0.1991, sony_it_is_available_in_white-at-sony: 0.1875}
+    source: compiled
+    evidence: [camera-shop-0-000455#5, camera-shop-0-000588#4, camera-shop-0-001386#16]
   - rule: IF customer one_that_is_more_equipped, topic nikon THEN say equipped_with_glamour_retouch_effects-at-nikon
     support: 2
-    probability: 0.1779
-    alternatives: {want_the_nikon_it_is_available-at-nikon: 0.1375, sony_it_is_available_in_white-at-sony: 0.114, want_the_nikon_it_is_available-at-canon: 0.1029}
+    probability: 0.1911
+    alternatives: {want_the_nikon_it_is_available-at-nikon: 0.1557, sony_it_is_available_in_white-at-sony: 0.1273, canon_is_the_one-at-canon: 0.1235}
     source: compiled
     evidence: [camera-shop-0-000283#10, camera-shop-0-000354#4, camera-shop-0-000507#4]
-  - rule: IF customer one_that_is_more_quite, topic nikon THEN say want_the_nikon_it_is_available-at-nikon
-    support: 6
-    probability: 0.2279
-    alternatives: {sony_it_is_available_in_white-at-sony: 0.1866, want_the_nikon_it_is_available-at-canon: 0.1767, want_the_canon_available-at-canon: 0.1578}
+  - rule: IF customer um, topic nikon THEN say not_really_no-at-nikon
+    support: 2
+    probability: 0.1185
+    alternatives: {light_2-at-nikon: 0.1147}
     source: compiled
-    evidence: [camera-shop-0-000094#8, camera-shop-0-000184#8, camera-shop-0-000280#6]
+    evidence: [camera-shop-0-000774#14, camera-shop-0-001084#8]
   - rule: IF customer something_great_at_high_iso_instead, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 3
-    probability: 0.4084
-    alternatives: {not_really_no-at-nikon: 0.2906, canon_is_the_one_that_is_great_at_high_iso-at-canon: 0.2549}
+    probability: 0.405
+    alternatives: {not_really_no-at-nikon: 0.2884, canon_is_the_one_that_is_great_at_high_iso-at-canon: 0.2529}
     source: compiled
     evidence: [camera-shop-0-000703#21, camera-shop-0-001424#10]
-  - rule: IF customer shot_photos_canon, topic nikon THEN say nikon_2-at-nikon
+  - rule: IF customer nikon_2, topic nikon THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.1891
-    alternatives: {one_of_our_most_popular_models-at-nikon: 0.1695, sony_2-at-nikon: 0.1566, anything_else-at-nikon: 0.1052}
+    probability: 0.2389
+    alternatives: {no_it_is_not_on_the_expensive_side-at-nikon: 0.1866, no_unfortunately_this_one_is_not-at-nikon: 0.1594, no_it_is_not_a_mirrorless_camera-at-nikon: 0.1101}
     source: compiled
-    evidence: [camera-shop-0-001602#4, camera-shop-0-001635#3]
-  - rule: IF customer tell_he_about, topic nikon THEN say nikon_2-at-nikon
+    evidence: [camera-shop-0-000040#4, camera-shop-0-000440#3, camera-shop-0-000663#5]
+  - rule: IF customer tell_he_about, topic nikon THEN say nikon_3-at-nikon
     support: 10
-    probability: 0.3457
-    alternatives: {one_of_our_most_popular_models-at-nikon: 0.3079, sony_2-at-nikon: 0.2848}
+    probability: 0.3481
+    alternatives: {one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-nikon: 0.3033, sony_3-at-nikon: 0.2867}
     source: compiled
     evidence: [camera-shop-0-000595#3, camera-shop-0-000848#10, camera-shop-0-001740#2]
+  - rule: IF customer nikon_mirrorless, topic nikon THEN say not_really_no-at-nikon
+    support: 5
+    probability: 0.2423
+    alternatives: {no_it_is_not_a_mirrorless_camera-at-nikon: 0.1927}
+    source: compiled
+    evidence: [camera-shop-0-000066#3, camera-shop-0-000082#9, camera-shop-0-000144#28]
   - rule: IF customer can_i_control_nothing_manually, topic nikon THEN say no_not_fully_manual_if_you_want-at-nikon
     support: 3
-    probability: 0.4646
-    alternatives: {not_really_no-at-nikon: 0.3619, no_it_is_not_a_dslr-at-nikon: 0.1329}
+    probability: 0.4704
+    alternatives: {not_really_no-at-nikon: 0.367, no_it_is_not_a_dslr-at-nikon: 0.1346}
     source: compiled
     evidence: [camera-shop-0-000077#10, camera-shop-0-000221#11, camera-shop-0-001089#1]
   - rule: IF customer camera_heavy, topic nikon THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.1738
-    alternatives: {light_2-at-nikon: 0.1258, point_and_shoot_camera-at-nikon: 0.1093, no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.1011}
+    probability: 0.1737
+    alternatives: {light_2-at-nikon: 0.126, point_and_shoot_camera-at-nikon: 0.1095, no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.1012}
     source: compiled
     evidence: [camera-shop-0-001323#11, camera-shop-0-001531#22]
   - rule: IF customer heavy, topic nikon THEN say not_really_no-at-nikon
     support: 2
-    probability: 0.2855
-    alternatives: {no_it_is_not_quite_heavy-at-nikon: 0.2355, no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.2319, light_2-at-nikon: 0.1431}
+    probability: 0.2851
+    alternatives: {no_it_is_not_quite_heavy-at-nikon: 0.2355, no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.2319, light_2-at-nikon: 0.1433}
     source: compiled
     evidence: [camera-shop-0-000170#7, camera-shop-0-000746#17, camera-shop-0-001008#5]
   - rule: IF customer how_heavy_is_the_canon, topic nikon THEN say light_2-at-nikon
     support: 6
-    probability: 0.3153
-    alternatives: {not_really_no-at-nikon: 0.2143, quite_cheap-at-nikon: 0.1246}
+    probability: 0.3159
+    alternatives: {not_really_no-at-nikon: 0.2138, quite_cheap-at-nikon: 0.1248}
     source: compiled
     evidence: [camera-shop-0-000093#11, camera-shop-0-000338#19, camera-shop-0-000664#9]
   - rule: IF customer canon_have_bulb, topic nikon THEN say no_it_is_not_equipped_with_a_bulb_mode-at-nikon
     support: 9
-    probability: 0.5248
-    alternatives: {not_really_no-at-nikon: 0.2834, now-at-nikon: 0.1597}
+    probability: 0.5196
+    alternatives: {not_really_no-at-nikon: 0.281, now-at-nikon: 0.1586}
     source: compiled
     evidence: [camera-shop-0-000105#17, camera-shop-0-000194#4, camera-shop-0-000357#3]
-  - rule: IF customer thank_i_ll_buy, topic nikon THEN say ring_you_up_at_the_counter-at-nikon
-    support: 6
-    probability: 0.5624
-    alternatives: {expensive_side-at-nikon: 0.2088, great_ring_you_but_at_the_counter-at-nikon: 0.1783}
+  - rule: IF customer one_a_proper_dslr_camera, topic nikon THEN say not_really_no-at-nikon
+    support: 3
+    probability: 0.152
+    alternatives: {no_it_is_not_a_dslr-at-nikon: 0.1038}
     source: compiled
-    evidence: [camera-shop-0-000093#13, camera-shop-0-000107#12, camera-shop-0-000239#4]
-  - rule: IF customer sony_come_in_white, topic nikon THEN say no_not_available_in_white-at-nikon
-    support: 8
-    probability: 0.5519
-    alternatives: {one_nice_thing_is_that_it_is_available_in_black-at-nikon: 0.2744, available_silver-at-nikon: 0.1465}
-    source: compiled
-    evidence: [camera-shop-0-000009#6, camera-shop-0-000088#8, camera-shop-0-000146#3]
+    evidence: [camera-shop-0-000407#4, camera-shop-0-000485#12, camera-shop-0-000722#6]
   - rule: IF customer thank_which, topic nikon THEN say coming-at-nikon
     support: 7
-    probability: 0.6948
-    alternatives: {full_frame_camera-at-nikon: 0.1686, coming-at-sony: 0.1367}
+    probability: 0.7252
+    alternatives: {coming-at-sony: 0.1434, full_frame_camera-at-nikon: 0.1314}
     source: compiled
     evidence: [camera-shop-0-000051#10, camera-shop-0-000355#9, camera-shop-0-000575#7]
-  - rule: IF customer one_come_in_black, topic nikon THEN say available-at-nikon
-    support: 8
-    probability: 0.251
-    alternatives: {should_mention_it_is_available_in_black-at-nikon: 0.192, manual_in_black-at-nikon: 0.1704, available_in_purple-at-nikon: 0.1137}
+  - rule: IF customer sony_have_a_full_frame_sensor, topic nikon THEN say not_really_no-at-nikon
+    support: 3
+    probability: 0.4157
+    alternatives: {no_not_a_full_frame_camera-at-nikon: 0.4106, not_all_no-at-nikon: 0.1241}
     source: compiled
-    evidence: [camera-shop-0-000581#10, camera-shop-0-000801#4, camera-shop-0-001060#17]
+    evidence: [camera-shop-0-000428#5, camera-shop-0-000546#3, camera-shop-0-000712#11]
+  - rule: IF customer eos_cheap, topic nikon THEN say quite_cheap-at-nikon
+    support: 5
+    probability: 0.458
+    alternatives: {quite_great-at-nikon: 0.2458, not_really_no-at-nikon: 0.1413, light_2-at-nikon: 0.1232}
+    source: compiled
+    evidence: [camera-shop-0-000025#11, camera-shop-0-000429#4, camera-shop-0-000682#8]
   - rule: IF customer can_it_do_bulb_exposures, topic nikon THEN say not_really_no-at-nikon
     support: 3
-    probability: 0.366
-    alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-nikon: 0.263, now-at-nikon: 0.1423, no_it_is_not_great_at_high_iso-at-nikon: 0.1193}
+    probability: 0.3638
+    alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-nikon: 0.2617, now-at-nikon: 0.142, no_it_is_not_great_at_high_iso-at-nikon: 0.1193}
     source: compiled
     evidence: [camera-shop-0-000241#2, camera-shop-0-001671#9, camera-shop-0-001945#6]
-  - rule: IF customer can_i_get_black_2, topic nikon THEN say available-at-nikon
+  - rule: IF customer how_is_the_iso_on_this_sony, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 5
-    probability: 0.2415
-    alternatives: {should_mention_it_is_available_in_black-at-nikon: 0.1876, manual_in_black-at-nikon: 0.1647, available_in_purple-at-nikon: 0.1153}
+    probability: 0.4674
+    alternatives: {not_really_no-at-nikon: 0.3229}
     source: compiled
-    evidence: [camera-shop-0-000251#2, camera-shop-0-001209#22, camera-shop-0-001348#25]
-  - rule: IF customer sony_black, topic nikon THEN say available-at-nikon
+    evidence: [camera-shop-0-000448#14]
+  - rule: IF customer canon_eos_pricey, topic nikon THEN say no_it_is_not_on_the_expensive_side-at-nikon
     support: 6
-    probability: 0.219
-    alternatives: {should_mention_it_is_available_in_black-at-nikon: 0.1612, manual_in_black-at-nikon: 0.1525, available_in_purple-at-nikon: 0.1201}
+    probability: 0.3456
+    alternatives: {not_really_no-at-nikon: 0.2981, no_unfortunately_this_one_is_not-at-nikon: 0.2903}
     source: compiled
-    evidence: [camera-shop-0-000086#19, camera-shop-0-000134#2, camera-shop-0-000194#21]
-  - rule: IF customer canon_weigh_a_lot, topic nikon THEN say no_it_is_not_quite_heavy-at-nikon
-    support: 5
-    probability: 0.2854
-    alternatives: {no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.272, not_really_no-at-nikon: 0.24, light_2-at-nikon: 0.1728}
-    source: compiled
-    evidence: [camera-shop-0-001100#8]
+    evidence: [camera-shop-0-000083#4, camera-shop-0-000105#21, camera-shop-0-000750#5]
   - rule: IF customer night_iso, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 3
-    probability: 0.2585
-    alternatives: {anything_else-at-nikon: 0.1868, not_really_no-at-nikon: 0.1827, what-at-nikon: 0.1055}
+    probability: 0.259
+    alternatives: {anything_else-at-nikon: 0.1869, not_really_no-at-nikon: 0.1831, what-at-nikon: 0.1055}
     source: compiled
     evidence: [camera-shop-0-000905#3, camera-shop-0-001513#13]
   - rule: IF customer one_that_is_more_equipped_autofocus_points, topic nikon THEN say equipped_with_many_autofocus_points-at-nikon
     support: 2
-    probability: 0.2615
-    alternatives: {equipped_with_many_autofocus_points_sony-at-sony: 0.2537, many_autofocus_points-at-nikon: 0.2371, want_the_nikon_it_is_available-at-nikon: 0.1148}
+    probability: 0.2598
+    alternatives: {equipped_with_many_autofocus_points_sony-at-sony: 0.2527, many_autofocus_points-at-nikon: 0.2355, want_the_nikon_it_is_available-at-nikon: 0.1192}
     source: compiled
     evidence: [camera-shop-0-000411#13, camera-shop-0-000416#7, camera-shop-0-000630#11]
   - rule: IF customer camera_come_in_red, topic nikon THEN say available_in_red-at-nikon
     support: 3
-    probability: 0.2227
-    alternatives: {available-at-nikon: 0.1443, available_in_purple-at-nikon: 0.1209, not_really_no-at-nikon: 0.1091}
+    probability: 0.2159
+    alternatives: {available-at-nikon: 0.1382, available_in_purple-at-nikon: 0.1174, manual_in_black-at-nikon: 0.1045}
     source: compiled
     evidence: [camera-shop-0-000038#8, camera-shop-0-000674#8, camera-shop-0-000995#12]
   - rule: IF customer i, topic nikon THEN say anything_else-at-nikon
     support: 4
-    probability: 0.5127
-    alternatives: {what_kind_of_photos_do_you_like_to_take-at-nikon: 0.2726, what-at-nikon: 0.2077}
+    probability: 0.5126
+    alternatives: {what_kind_of_photos_do_you_like_to_take-at-nikon: 0.2725, what-at-nikon: 0.2078}
     source: compiled
     evidence: [camera-shop-0-000061#4, camera-shop-0-000248#3, camera-shop-0-000618#16]
   - rule: IF customer one_come_in_purple, topic nikon THEN say available_in_purple-at-nikon
     support: 4
     probability: 0.146
-    alternatives: {available-at-nikon: 0.1015}
     source: compiled
     evidence: [camera-shop-0-001970#6]
   - rule: IF customer can_this_do_dog_exposure, topic nikon THEN say no_it_is_not_able_to_do_long_exposures-at-nikon
     support: 4
-    probability: 0.3333
-    alternatives: {not_really_no-at-nikon: 0.2893, now-at-nikon: 0.2215}
+    probability: 0.3332
+    alternatives: {not_really_no-at-nikon: 0.2878, now-at-nikon: 0.2212}
     source: compiled
     evidence: [camera-shop-0-000556#8, camera-shop-0-001457#8]
   - rule: IF customer bulb_mode_2, topic nikon THEN say no_it_is_not_equipped_with_a_bulb_mode-at-nikon
     support: 4
-    probability: 0.2411
-    alternatives: {want_the_nikon_it_is_available-at-nikon: 0.1517, not_really_no-at-nikon: 0.1381, want_the_nikon_it_is_available-at-canon: 0.1251}
+    probability: 0.2473
+    alternatives: {want_the_nikon_it_is_available-at-nikon: 0.1844, canon_is_the_one-at-canon: 0.1614, sony_it_is_available_in_white-at-sony: 0.1478}
     source: compiled
-    evidence: [camera-shop-0-001332#14, camera-shop-0-001673#13]
+    evidence: [camera-shop-0-000526#12, camera-shop-0-001332#14, camera-shop-0-001673#13]
   - rule: IF customer one_have_full_manual, topic nikon THEN say no_not_fully_manual_if_you_want-at-nikon
     support: 4
     probability: 0.4344
-    alternatives: {not_really_no-at-nikon: 0.4182, now-at-nikon: 0.1225}
+    alternatives: {not_really_no-at-nikon: 0.418, now-at-nikon: 0.1227}
     source: compiled
     evidence: [camera-shop-0-000238#40, camera-shop-0-000748#14, camera-shop-0-001609#6]
   - rule: IF customer uh, topic nikon THEN say anything_else-at-nikon
     support: 3
     probability: 0.5098
-    alternatives: {what_kind_of_photos_do_you_like_to_take-at-nikon: 0.2718, what-at-nikon: 0.2073}
+    alternatives: {what_kind_of_photos_do_you_like_to_take-at-nikon: 0.2717, what-at-nikon: 0.2073}
     source: compiled
     evidence: [camera-shop-0-000015#7, camera-shop-0-000016#12, camera-shop-0-000307#9]
-  - rule: IF customer canon_come_in_silver, topic nikon THEN say available_silver-at-nikon
-    support: 4
-    probability: 0.3477
-    alternatives: {not_really_no-at-nikon: 0.1316, available_in_pink-at-nikon: 0.1114, available_an_pink-at-nikon: 0.1055}
-    source: compiled
-    evidence: [camera-shop-0-000159#5, camera-shop-0-000466#4, camera-shop-0-000618#3]
   - rule: IF unknown, topic nikon THEN say not_really_no-at-nikon
-    support: 185
-    probability: 0.0717
+    support: 183
+    probability: 0.0728
     source: compiled
     evidence: [camera-shop-0-000000#5, camera-shop-0-000007#11, camera-shop-0-000008#6]
   # topic sony (its words: sony, alpha)
   - rule: IF customer family_pictures, topic sony THEN say let-at-sony
-    support: 484
+    support: 482
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000029#12, camera-shop-0-000043#3, camera-shop-0-000045#9]
+  - rule: IF customer thank, topic sony THEN say take_your_fine-at-sony
+    support: 150
+    probability: 0.3225
+    alternatives: {dslr_one-at-sony: 0.2714, thanks_3-at-sony: 0.2597, coming-at-sony: 0.1464}
+    source: compiled
+    evidence: [camera-shop-0-000063#5, camera-shop-0-000565#5, camera-shop-0-000720#8]
   - rule: IF customer think_about, topic sony THEN say what-at-sony
     support: 104
-    probability: 0.8924
-    alternatives: {camera_its_a_fully_frame-at-sony: 0.1076}
+    probability: 0.5597
+    alternatives: {take_your_fine-at-sony: 0.375}
     source: compiled
     evidence: [camera-shop-0-000246#9, camera-shop-0-000314#5, camera-shop-0-000393#6]
   - rule: IF customer huh_or_see, topic sony THEN say anything_else-at-sony
     support: 559
-    probability: 0.6332
+    probability: 0.6331
     alternatives: {what_kind_of_photos_do_you_like_to_take-at-sony: 0.2214, what-at-sony: 0.1375}
     source: compiled
     evidence: [camera-shop-0-000010#7, camera-shop-0-000010#13, camera-shop-0-000016#17]
-  - rule: IF customer thank_much_or_excuse_or_help, topic sony THEN say not_really_no-at-sony
-    support: 39
-    probability: 0.0739
-    source: compiled
-    evidence: [camera-shop-0-000021#3, camera-shop-0-000062#17, camera-shop-0-000082#6]
-  - rule: IF customer about, topic sony THEN say sony_2-at-sony
+  - rule: IF customer about_the_nikon, topic sony THEN say sony_3-at-sony
     support: 313
-    probability: 0.334
-    alternatives: {one_of_our_most_popular_models-at-sony: 0.2942, nikon_2-at-sony: 0.29}
-    source: compiled
-    evidence: [camera-shop-0-000197#3, camera-shop-0-000252#2, camera-shop-0-000619#5]
-  - rule: IF customer about_the_nikon, topic sony THEN say sony_2-at-sony
-    support: 314
-    probability: 0.3341
-    alternatives: {one_of_our_most_popular_models-at-sony: 0.2941, nikon_2-at-sony: 0.2898}
+    probability: 0.3373
+    alternatives: {one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-sony: 0.3007, nikon_3-at-sony: 0.2793}
     source: compiled
     evidence: [camera-shop-0-000309#7, camera-shop-0-000532#9, camera-shop-0-000833#4]
+  - rule: IF customer about, topic sony THEN say sony_3-at-sony
+    support: 312
+    probability: 0.3371
+    alternatives: {one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-sony: 0.3007, nikon_3-at-sony: 0.2796}
+    source: compiled
+    evidence: [camera-shop-0-000197#3, camera-shop-0-000252#2, camera-shop-0-000619#5]
+  - rule: IF customer thank_much_or_excuse_or_snapshots, topic sony THEN say not_really_no-at-sony
+    support: 26
+    probability: 0.0726
+    source: compiled
+    evidence: [camera-shop-0-000021#3, camera-shop-0-000062#17, camera-shop-0-000105#7]
   - rule: IF customer point_and_shoot, topic sony THEN say no_it_is_not_a_point_and_shoot_camera-at-sony
-    support: 214
-    probability: 0.3888
-    alternatives: {not_really_no-at-sony: 0.386, expensive_side-at-sony: 0.1362}
+    support: 210
+    probability: 0.4105
+    alternatives: {not_really_no-at-sony: 0.4085, expensive_side-at-sony: 0.1448}
     source: compiled
     evidence: [camera-shop-0-000007#9, camera-shop-0-000022#26, camera-shop-0-000028#10]
   - rule: IF customer how_autofocus, topic sony THEN say equipped_with_many_autofocus_points-at-sony
     support: 219
-    probability: 0.6607
-    alternatives: {not_really_no-at-sony: 0.2167, expensive_side-at-sony: 0.1149}
+    probability: 0.6622
+    alternatives: {not_really_no-at-sony: 0.2154, expensive_side-at-sony: 0.1147}
     source: compiled
     evidence: [camera-shop-0-000005#10, camera-shop-0-000052#16, camera-shop-0-000071#5]
+  - rule: IF customer retouch, topic sony THEN say no_not_equipped_with_glamour_retouch_effects-at-sony
+    support: 179
+    probability: 0.5126
+    alternatives: {not_really_no-at-sony: 0.4567}
+    source: compiled
+    evidence: [camera-shop-0-000010#6, camera-shop-0-000025#2, camera-shop-0-000052#12]
   - rule: IF customer iso, topic sony THEN say not_really_no-at-sony
     support: 67
-    probability: 0.4372
-    alternatives: {no_it_is_not_great_at_high_iso-at-sony: 0.4187, no_unfortunately_this_one_is_not_2-at-sony: 0.1004}
+    probability: 0.4369
+    alternatives: {no_it_is_not_great_at_high_iso-at-sony: 0.4186, no_unfortunately_this_one_is_not_2-at-sony: 0.1007}
     source: compiled
     evidence: [camera-shop-0-000012#5, camera-shop-0-000016#18, camera-shop-0-000028#11]
-  - rule: IF customer artistic_modes, topic sony THEN say full_of_artistic_modes_which_makes_it_great-at-sony
-    support: 126
-    probability: 0.3659
-    alternatives: {one_is_full_of_preset_modes-at-sony: 0.2066, not_really_no-at-sony: 0.1968, full_of_preset_modes_which_makes-at-sony: 0.1572}
-    source: compiled
-    evidence: [camera-shop-0-000138#7, camera-shop-0-000196#6, camera-shop-0-000197#5]
-  - rule: IF customer ll, topic sony THEN say ring_you_up_at_the_counter-at-sony
-    support: 75
-    probability: 0.5026
-    alternatives: {excellent_choice_let_s_go-at-sony: 0.4974}
-    source: compiled
-    evidence: [camera-shop-0-000002#10, camera-shop-0-000021#12, camera-shop-0-000026#15]
-  - rule: IF customer purple, topic sony THEN say not_really_no-at-sony
-    support: 53
-    probability: 0.2132
-    alternatives: {no_it_is_not_available-at-sony: 0.184, available-at-sony: 0.1206, no_it_is_not_available_in_red-at-sony: 0.1094}
-    source: compiled
-    evidence: [camera-shop-0-000008#5, camera-shop-0-000032#5, camera-shop-0-000052#14]
-  - rule: IF customer ll_canon, topic sony THEN say ring_you_up_at_the_counter-at-sony
-    support: 67
-    probability: 0.5078
-    alternatives: {excellent_choice_let_s_go-at-sony: 0.4922}
-    source: compiled
-    evidence: [camera-shop-0-000008#9, camera-shop-0-000009#12, camera-shop-0-000034#4]
-  - rule: IF customer preset_modes, topic sony THEN say one_is_full_of_preset_modes-at-sony
-    support: 120
-    probability: 0.3903
-    alternatives: {full_of_preset_modes_which_makes-at-sony: 0.3336, not_really_no-at-sony: 0.1134, full_of_artistic_modes_which_makes_it_great-at-sony: 0.1127}
-    source: compiled
-    evidence: [camera-shop-0-000028#5, camera-shop-0-000076#9, camera-shop-0-000190#8]
-  - rule: IF customer modes, topic sony THEN say one_is_full_of_preset_modes-at-sony
-    support: 131
-    probability: 0.4284
-    alternatives: {full_of_preset_modes_which_makes-at-sony: 0.3675, full_of_artistic_modes_which_makes_it_great-at-sony: 0.1125}
-    source: compiled
-    evidence: [camera-shop-0-000022#23, camera-shop-0-000026#5, camera-shop-0-000062#19]
-  - rule: IF customer buy, topic sony THEN say ring_you_up_at_the_counter-at-sony
-    support: 60
-    probability: 0.5156
-    alternatives: {excellent_choice_let_s_go-at-sony: 0.4844}
-    source: compiled
-    evidence: [camera-shop-0-000016#26, camera-shop-0-000133#15, camera-shop-0-000193#5]
-  - rule: IF customer no_idea_yet_or_not_sure, topic sony THEN say sony_2-at-sony
-    support: 12
-    probability: 0.2193
-    alternatives: {one_of_our_most_popular_models-at-sony: 0.1984, nikon_2-at-sony: 0.191, not_really_no-at-sony: 0.1614}
-    source: compiled
-    evidence: [camera-shop-0-000190#11, camera-shop-0-000217#10, camera-shop-0-000935#8]
-  - rule: IF customer come_in_silver, topic sony THEN say available_silver-at-sony
-    support: 106
-    probability: 0.411
-    alternatives: {not_really_no-at-sony: 0.1385}
-    source: compiled
-    evidence: [camera-shop-0-000007#8, camera-shop-0-000022#21, camera-shop-0-000030#3]
-  - rule: IF customer can_this_do_beauty_retouching, topic sony THEN say not_really_no-at-sony
-    support: 46
-    probability: 0.3076
-    alternatives: {no_not_equipped_with_glamour_retouch_effects-at-sony: 0.2945}
-    source: compiled
-    evidence: [camera-shop-0-000052#12, camera-shop-0-000060#10, camera-shop-0-000088#9]
-  - rule: IF customer retouch_effects, topic sony THEN say no_not_equipped_with_glamour_retouch_effects-at-sony
-    support: 100
-    probability: 0.544
-    alternatives: {not_really_no-at-sony: 0.424}
-    source: compiled
-    evidence: [camera-shop-0-000010#6, camera-shop-0-000025#2, camera-shop-0-000194#20]
-  - rule: IF customer red, topic sony THEN say not_really_no-at-sony
-    support: 40
-    probability: 0.2641
-    alternatives: {no_it_is_not_available_in_red-at-sony: 0.1959, no_it_is_not_available-at-sony: 0.1388, available-at-sony: 0.1357}
-    source: compiled
-    evidence: [camera-shop-0-000113#5, camera-shop-0-000134#12, camera-shop-0-000213#10]
-  - rule: IF customer camera_or_one, topic sony THEN say not_really_no-at-sony
-    support: 38
-    probability: 0.1458
-    source: compiled
-    evidence: [camera-shop-0-000144#14, camera-shop-0-001043#19, camera-shop-0-001126#7]
-  - rule: IF customer come_in_white, topic sony THEN say available_in_white-at-sony
-    support: 73
-    probability: 0.1821
-    alternatives: {not_really_no-at-sony: 0.1603, one_2-at-sony: 0.1192}
-    source: compiled
-    evidence: [camera-shop-0-000029#11, camera-shop-0-000353#14, camera-shop-0-000444#15]
-  - rule: IF customer camera_in_black, topic sony THEN say available-at-sony
-    support: 84
-    probability: 0.2731
-    alternatives: {not_really_no-at-sony: 0.1416, no_it_is_not_available-at-sony: 0.1345, available_fine-at-sony: 0.1269}
-    source: compiled
-    evidence: [camera-shop-0-000105#16, camera-shop-0-000144#6, camera-shop-0-000257#12]
-  - rule: IF customer full_frame, topic sony THEN say no_not_a_full_frame_camera-at-sony
-    support: 75
-    probability: 0.3755
-    alternatives: {not_really_no-at-sony: 0.2712}
-    source: compiled
-    evidence: [camera-shop-0-000123#12, camera-shop-0-000184#10, camera-shop-0-000247#13]
-  - rule: IF customer can_long_exposure, topic sony THEN say able_to_do_long_exposures_one-at-sony
-    support: 91
-    probability: 0.6231
-    alternatives: {which_makes_it_good_or_art_school-at-sony: 0.1512, want_the_canon_it_is_able-at-canon: 0.113}
-    source: compiled
-    evidence: [camera-shop-0-000109#5, camera-shop-0-000147#8, camera-shop-0-000187#10]
-  - rule: IF customer come_in_pink, topic sony THEN say no_it_is_not_available_in_pink-at-sony
-    support: 75
-    probability: 0.3256
-    alternatives: {not_really_no-at-sony: 0.2778, available_silver-at-sony: 0.1154, no_it_is_not_available-at-sony: 0.1065}
-    source: compiled
-    evidence: [camera-shop-0-000029#9, camera-shop-0-000247#14, camera-shop-0-000287#12]
-  - rule: IF customer one_that_is_more_available, topic sony THEN say canon_fully_manual_if_you_want-at-canon
-    support: 13
-    probability: 0.3365
-    alternatives: {available_black-at-sony: 0.1517, nikon_is_the_one_that_is_equipped_with_glamour-at-nikon: 0.1467, want_the_canon-at-canon: 0.1429}
-    source: compiled
-    evidence: [camera-shop-0-000288#13, camera-shop-0-000332#7, camera-shop-0-000706#5]
-  - rule: IF customer can_this_do_long_exposure, topic sony THEN say able_to_do_long_exposures_one-at-sony
-    support: 69
-    probability: 0.5074
-    alternatives: {which_makes_it_good_or_art_school-at-sony: 0.1253, not_really_no-at-sony: 0.1117}
-    source: compiled
-    evidence: [camera-shop-0-000028#9, camera-shop-0-000044#4, camera-shop-0-000164#8]
-  - rule: IF customer high_iso, topic sony THEN say not_really_no-at-sony
-    support: 27
-    probability: 0.4448
-    alternatives: {no_it_is_not_great_at_high_iso-at-sony: 0.4086}
-    source: compiled
-    evidence: [camera-shop-0-000005#8, camera-shop-0-000007#7, camera-shop-0-000053#9]
-  - rule: IF customer control_manually_on_the_canon, topic sony THEN say fully_manual_if_you_want-at-sony
-    support: 53
+  - rule: IF customer ll, topic sony THEN say excellent_choice_let_s_go-at-sony
+    support: 156
     probability: 1.0
     source: compiled
-    evidence: [camera-shop-0-000285#15, camera-shop-0-000403#10, camera-shop-0-000598#26]
+    evidence: [camera-shop-0-000002#10, camera-shop-0-000021#12, camera-shop-0-000026#15]
+  - rule: IF customer artistic_modes, topic sony THEN say full_of_artistic_modes_which_makes_it_great-at-sony
+    support: 124
+    probability: 0.401
+    alternatives: {one_is_full_of_preset_modes-at-sony: 0.2198, not_really_no-at-sony: 0.1963, full_of_preset_modes_which_makes-at-sony: 0.1668}
+    source: compiled
+    evidence: [camera-shop-0-000138#7, camera-shop-0-000196#6, camera-shop-0-000197#5]
+  - rule: IF customer one, topic sony THEN say not_really_no-at-sony
+    support: 33
+    probability: 0.1374
+    source: compiled
+    evidence: [camera-shop-0-000309#16, camera-shop-0-000495#4, camera-shop-0-000511#44]
+  - rule: IF customer can_long_exposure, topic sony THEN say able_to_do_long_exposures_one-at-sony
+    support: 147
+    probability: 0.5637
+    alternatives: {which_makes_it_good_or_art_school-at-sony: 0.1347, want_the_canon_it_is_able-at-canon: 0.104}
+    source: compiled
+    evidence: [camera-shop-0-000028#9, camera-shop-0-000044#4, camera-shop-0-000109#5]
+  - rule: IF customer ll_canon, topic sony THEN say excellent_choice_let_s_go-at-sony
+    support: 137
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000008#9, camera-shop-0-000009#12, camera-shop-0-000034#4]
+  - rule: IF customer purple, topic sony THEN say not_really_no-at-sony
+    support: 49
+    probability: 0.1944
+    alternatives: {no_it_is_not_available-at-sony: 0.1679, available-at-sony: 0.1166, no_it_is_not_available_in_red-at-sony: 0.1027}
+    source: compiled
+    evidence: [camera-shop-0-000008#5, camera-shop-0-000032#5, camera-shop-0-000052#14]
+  - rule: IF customer buy, topic sony THEN say excellent_choice_let_s_go-at-sony
+    support: 116
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000016#26, camera-shop-0-000133#15, camera-shop-0-000529#5]
+  - rule: IF customer no_idea_yet_or_not_sure, topic sony THEN say sony_3-at-sony
+    support: 12
+    probability: 0.2199
+    alternatives: {one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-sony: 0.2008, nikon_3-at-sony: 0.1835, not_really_no-at-sony: 0.1634}
+    source: compiled
+    evidence: [camera-shop-0-000190#11, camera-shop-0-000217#10, camera-shop-0-000935#8]
+  - rule: IF customer control_manually_on_this_one, topic sony THEN say fully_manual_if_you_want-at-sony
+    support: 129
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000013#4, camera-shop-0-000016#10, camera-shop-0-000018#10]
+  - rule: IF customer come_in_pink, topic sony THEN say no_it_is_not_available_in_pink-at-sony
+    support: 94
+    probability: 0.307
+    alternatives: {not_really_no-at-sony: 0.2897, available_silver-at-sony: 0.1148, no_it_is_not_available-at-sony: 0.105}
+    source: compiled
+    evidence: [camera-shop-0-000029#9, camera-shop-0-000045#10, camera-shop-0-000247#14]
+  - rule: IF customer scene_modes, topic sony THEN say one_is_full_of_preset_modes-at-sony
+    support: 114
+    probability: 0.4706
+    alternatives: {full_of_preset_modes_which_makes-at-sony: 0.4041, full_of_artistic_modes_which_makes_it_great-at-sony: 0.1212}
+    source: compiled
+    evidence: [camera-shop-0-000022#23, camera-shop-0-000028#5, camera-shop-0-000076#9]
+  - rule: IF customer help_or_high_or_osaka, topic sony THEN say not_really_no-at-sony
+    support: 13
+    probability: 0.0886
+    source: compiled
+    evidence: [camera-shop-0-000202#7, camera-shop-0-000353#8, camera-shop-0-000598#32]
+  - rule: IF customer red, topic sony THEN say not_really_no-at-sony
+    support: 38
+    probability: 0.2308
+    alternatives: {no_it_is_not_available_in_red-at-sony: 0.1705, available-at-sony: 0.1226, no_it_is_not_available-at-sony: 0.1146}
+    source: compiled
+    evidence: [camera-shop-0-000113#5, camera-shop-0-000134#12, camera-shop-0-000213#10]
+  - rule: IF customer come_in_white, topic sony THEN say available_in_white-at-sony
+    support: 67
+    probability: 0.218
+    alternatives: {not_really_no-at-sony: 0.1565, one_3-at-sony: 0.1372}
+    source: compiled
+    evidence: [camera-shop-0-000029#11, camera-shop-0-000353#14, camera-shop-0-000444#15]
+  - rule: IF customer canon_eos, topic sony THEN say not_really_no-at-sony
+    support: 8
+    probability: 0.0925
+    source: compiled
+    evidence: [camera-shop-0-000665#7]
+  - rule: IF customer modes, topic sony THEN say one_is_full_of_preset_modes-at-sony
+    support: 42
+    probability: 0.161
+    alternatives: {full_of_preset_modes_which_makes-at-sony: 0.1355, not_really_no-at-sony: 0.1176}
+    source: compiled
+    evidence: [camera-shop-0-000202#12, camera-shop-0-000388#21, camera-shop-0-000491#12]
+  - rule: IF customer how_much, topic sony THEN say quite_cheap-at-sony
+    support: 54
+    probability: 0.4059
+    alternatives: {not_really_no-at-sony: 0.2031, light_2-at-sony: 0.1384}
+    source: compiled
+    evidence: [camera-shop-0-000022#25, camera-shop-0-000081#5, camera-shop-0-000144#15]
   - rule: IF customer dslr_camera, topic sony THEN say not_really_no-at-sony
-    support: 25
-    probability: 0.2622
-    alternatives: {no_it_is_not_a_dslr-at-sony: 0.1536}
+    support: 29
+    probability: 0.2536
+    alternatives: {no_it_is_not_a_dslr-at-sony: 0.1531}
     source: compiled
     evidence: [camera-shop-0-000010#9, camera-shop-0-000052#13, camera-shop-0-000204#6]
-  - rule: IF customer art_filters, topic sony THEN say full_of_artistic_modes_which_makes_it_great-at-sony
-    support: 49
-    probability: 0.3765
-    alternatives: {one_is_full_of_preset_modes-at-sony: 0.2445, full_of_preset_modes_which_makes-at-sony: 0.1902, not_really_no-at-sony: 0.1714}
+  - rule: IF customer black, topic sony THEN say available-at-sony
+    support: 74
+    probability: 0.2566
+    alternatives: {available_fine-at-sony: 0.1731, available_i_back-at-sony: 0.1476, no_it_is_not_available-at-sony: 0.1091}
     source: compiled
-    evidence: [camera-shop-0-000204#4, camera-shop-0-000223#12, camera-shop-0-000353#7]
-  - rule: IF customer one, topic sony THEN say not_really_no-at-sony
-    support: 17
-    probability: 0.1961
-    alternatives: {no_unfortunately_this_one_is_not-at-sony: 0.1842, no_it_is_not_on_the_expensive_side-at-sony: 0.1657, no_it_is_not-at-sony: 0.1057}
+    evidence: [camera-shop-0-000105#16, camera-shop-0-000144#6, camera-shop-0-000271#6]
+  - rule: IF customer alpha, topic sony THEN say not_really_no-at-sony
+    support: 9
+    probability: 0.0975
     source: compiled
-    evidence: [camera-shop-0-000012#6, camera-shop-0-000245#8, camera-shop-0-000309#13]
+    evidence: [camera-shop-0-000010#5, camera-shop-0-000149#3, camera-shop-0-000158#3]
+  - rule: IF customer one_expensive, topic sony THEN say no_unfortunately_this_one_is_not-at-sony
+    support: 47
+    probability: 0.1938
+    alternatives: {no_it_is_not_on_the_expensive_side-at-sony: 0.1763, not_really_no-at-sony: 0.1713, no_it_is_not-at-sony: 0.1128}
+    source: compiled
+    evidence: [camera-shop-0-000101#4, camera-shop-0-000245#8, camera-shop-0-000309#13]
+  - rule: IF customer full_frame, topic sony THEN say no_not_a_full_frame_camera-at-sony
+    support: 50
+    probability: 0.3193
+    alternatives: {not_really_no-at-sony: 0.2708}
+    source: compiled
+    evidence: [camera-shop-0-000184#10, camera-shop-0-000466#14, camera-shop-0-000541#12]
+  - rule: IF customer control_manually_on_the_canon, topic sony THEN say fully_manual_if_you_want-at-sony
+    support: 52
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000598#26, camera-shop-0-000676#6, camera-shop-0-000955#9]
   - rule: IF customer modes_on_the_nikon, topic sony THEN say one_is_full_of_preset_modes-at-sony
     support: 56
-    probability: 0.4744
-    alternatives: {full_of_preset_modes_which_makes-at-sony: 0.4083, full_of_artistic_modes_which_makes_it_great-at-sony: 0.1129}
+    probability: 0.4743
+    alternatives: {full_of_preset_modes_which_makes-at-sony: 0.4082, full_of_artistic_modes_which_makes_it_great-at-sony: 0.1131}
     source: compiled
     evidence: [camera-shop-0-000070#7, camera-shop-0-000071#7, camera-shop-0-000076#4]
+  - rule: IF customer high_iso, topic sony THEN say not_really_no-at-sony
+    support: 25
+    probability: 0.459
+    alternatives: {no_it_is_not_great_at_high_iso-at-sony: 0.395, no_unfortunately_this_one_is_not_2-at-sony: 0.1025}
+    source: compiled
+    evidence: [camera-shop-0-000005#8, camera-shop-0-000053#9, camera-shop-0-000082#5]
   - rule: IF customer come_in_different_colors, topic sony THEN say not_really_no-at-sony
     support: 15
-    probability: 0.283
-    alternatives: {no_not_available_in_lots_of_colors-at-sony: 0.2386, no_it_is_not_available-at-sony: 0.1409, available-at-sony: 0.1093}
+    probability: 0.2388
+    alternatives: {no_not_available_in_lots_of_colors-at-sony: 0.2048, no_it_is_not_available-at-sony: 0.1093}
     source: compiled
     evidence: [camera-shop-0-000025#3, camera-shop-0-000067#4, camera-shop-0-000098#5]
   - rule: IF customer nikon_a_point_and_shoot, topic sony THEN say no_it_is_not_a_point_and_shoot_camera-at-sony
-    support: 57
-    probability: 0.4974
-    alternatives: {not_really_no-at-sony: 0.3269, expensive_side-at-sony: 0.1388}
+    support: 56
+    probability: 0.4908
+    alternatives: {not_really_no-at-sony: 0.326, expensive_side-at-sony: 0.1381}
     source: compiled
     evidence: [camera-shop-0-000101#2, camera-shop-0-000452#2]
   - rule: IF customer iso_on_this_canon, topic sony THEN say no_it_is_not_great_at_high_iso-at-sony
     support: 49
-    probability: 0.5115
-    alternatives: {not_really_no-at-sony: 0.3488}
+    probability: 0.5106
+    alternatives: {not_really_no-at-sony: 0.3496}
     source: compiled
     evidence: [camera-shop-0-000332#5, camera-shop-0-000690#22, camera-shop-0-001791#7]
-  - rule: IF customer light, topic sony THEN say light_2-at-sony
-    support: 29
-    probability: 0.2931
-    alternatives: {not_really_no-at-sony: 0.1907, quite_cheap-at-sony: 0.1158, no_it_is_not_quite_heavy-at-sony: 0.1096}
-    source: compiled
-    evidence: [camera-shop-0-000466#13, camera-shop-0-000963#5, camera-shop-0-001064#7]
   - rule: IF customer can_long_exposure_canon, topic sony THEN say able_to_do_long_exposures_one-at-sony
-    support: 45
-    probability: 0.5833
-    alternatives: {which_makes_it_good_or_art_school-at-sony: 0.1404, want_the_canon_it_is_able-at-canon: 0.1058}
+    support: 44
+    probability: 0.58
+    alternatives: {which_makes_it_good_or_art_school-at-sony: 0.1371, want_the_canon_it_is_able-at-canon: 0.107}
     source: compiled
     evidence: [camera-shop-0-000320#6, camera-shop-0-001378#7, camera-shop-0-001799#4]
+  - rule: IF customer art_filters_on_this_one, topic sony THEN say full_of_artistic_modes_which_makes_it_great-at-sony
+    support: 32
+    probability: 0.324
+    alternatives: {one_is_full_of_preset_modes-at-sony: 0.2401, full_of_preset_modes_which_makes-at-sony: 0.1891, not_really_no-at-sony: 0.1814}
+    source: compiled
+    evidence: [camera-shop-0-000223#12, camera-shop-0-000353#7, camera-shop-0-000490#11]
   - rule: IF customer camera_do_bulb, topic sony THEN say not_really_no-at-sony
     support: 15
-    probability: 0.4603
-    alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-sony: 0.381, no_not_equipped_with_glamour_retouch_effects-at-sony: 0.1427}
+    probability: 0.4601
+    alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-sony: 0.3808, no_not_equipped_with_glamour_retouch_effects-at-sony: 0.1432}
     source: compiled
     evidence: [camera-shop-0-000371#15, camera-shop-0-000412#12, camera-shop-0-000422#13]
   - rule: IF customer iso_on_the_nikon, topic sony THEN say no_it_is_not_great_at_high_iso-at-sony
     support: 40
-    probability: 0.4552
-    alternatives: {not_really_no-at-sony: 0.4004}
+    probability: 0.4547
+    alternatives: {not_really_no-at-sony: 0.4006}
     source: compiled
     evidence: [camera-shop-0-000008#7, camera-shop-0-000073#3, camera-shop-0-000103#8]
-  - rule: IF customer tell_me_about, topic sony THEN say sony_2-at-sony
-    support: 32
-    probability: 0.3336
-    alternatives: {one_of_our_most_popular_models-at-sony: 0.294, nikon_2-at-sony: 0.2895}
+  - rule: IF customer tell_me_about, topic sony THEN say sony_3-at-sony
+    support: 31
+    probability: 0.3368
+    alternatives: {one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-sony: 0.3006, nikon_3-at-sony: 0.2791}
     source: compiled
     evidence: [camera-shop-0-000387#6, camera-shop-0-000520#2, camera-shop-0-000595#11]
-  - rule: IF customer what_colors_come, topic sony THEN say not_really_no-at-sony
-    support: 15
-    probability: 0.153
-    source: compiled
-    evidence: [camera-shop-0-000556#20, camera-shop-0-000587#11, camera-shop-0-001123#6]
-  - rule: IF customer what_colors_does_this_come, topic sony THEN say not_really_no-at-sony
-    support: 20
-    probability: 0.2074
-    alternatives: {no_not_available_in_lots_of_colors-at-sony: 0.1152}
-    source: compiled
-    evidence: [camera-shop-0-000048#6, camera-shop-0-000088#15, camera-shop-0-000105#14]
-  - rule: IF customer come_in_pink_2, topic sony THEN say not_really_no-at-sony
-    support: 12
-    probability: 0.1747
-    alternatives: {no_it_is_not_available_in_pink-at-sony: 0.1294}
-    source: compiled
-    evidence: [camera-shop-0-000173#3, camera-shop-0-000195#3, camera-shop-0-000285#6]
   - rule: IF customer weigh_a_lot, topic sony THEN say not_really_no-at-sony
-    support: 14
-    probability: 0.2424
-    alternatives: {no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.1418, no_it_is_not_quite_heavy-at-sony: 0.1207, light_2-at-sony: 0.1201}
+    support: 12
+    probability: 0.1934
+    alternatives: {no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.1118}
     source: compiled
-    evidence: [camera-shop-0-000004#7, camera-shop-0-000007#6, camera-shop-0-000167#17]
-  - rule: IF customer nikon_retouching, topic sony THEN say no_not_equipped_with_glamour_retouch_effects-at-sony
-    support: 36
-    probability: 0.635
-    alternatives: {not_really_no-at-sony: 0.3307}
-    source: compiled
-    evidence: [camera-shop-0-000556#17, camera-shop-0-000951#12]
+    evidence: [camera-shop-0-000144#14, camera-shop-0-001126#7, camera-shop-0-001129#9]
   - rule: IF customer how_autofocus_on_the_nikon, topic sony THEN say equipped_with_many_autofocus_points-at-sony
     support: 43
-    probability: 0.8746
-    alternatives: {expensive_side-at-sony: 0.1173}
+    probability: 0.8745
+    alternatives: {expensive_side-at-sony: 0.1175}
     source: compiled
     evidence: [camera-shop-0-000630#4, camera-shop-0-001042#7]
-  - rule: IF customer art_filters_on_the_canon, topic sony THEN say full_of_artistic_modes_which_makes_it_great-at-sony
+  - rule: IF customer what_colors_does_this_come, topic sony THEN say not_really_no-at-sony
+    support: 17
+    probability: 0.1923
+    alternatives: {no_not_available_in_lots_of_colors-at-sony: 0.1173}
+    source: compiled
+    evidence: [camera-shop-0-000048#6, camera-shop-0-000088#15, camera-shop-0-000105#14]
+  - rule: IF customer something_camera_instead, topic sony THEN say canon_fully_manual_if_you_want-at-canon
+    support: 6
+    probability: 0.3018
+    alternatives: {available_black-at-sony: 0.1833, want_the_canon-at-canon: 0.1545, nikon_is_the_one_that_is_equipped_with_glamour-at-nikon: 0.1376}
+    source: compiled
+    evidence: [camera-shop-0-000025#4, camera-shop-0-000288#13, camera-shop-0-000332#7]
+  - rule: IF customer come_in_silver_2, topic sony THEN say available_silver-at-sony
+    support: 19
+    probability: 0.3742
+    alternatives: {not_really_no-at-sony: 0.1516}
+    source: compiled
+    evidence: [camera-shop-0-000285#15, camera-shop-0-000403#10, camera-shop-0-001000#4]
+  - rule: IF customer nikon_retouching, topic sony THEN say no_not_equipped_with_glamour_retouch_effects-at-sony
+    support: 34
+    probability: 0.6331
+    alternatives: {not_really_no-at-sony: 0.3326}
+    source: compiled
+    evidence: [camera-shop-0-000556#17, camera-shop-0-000951#12]
+  - rule: IF customer full_frame_eos, topic sony THEN say no_not_a_full_frame_camera-at-sony
     support: 31
-    probability: 0.4305
-    alternatives: {one_is_full_of_preset_modes-at-sony: 0.2241, full_of_preset_modes_which_makes-at-sony: 0.1696, not_really_no-at-sony: 0.1559}
+    probability: 0.5353
+    alternatives: {not_really_no-at-sony: 0.2103, lot_really_no-at-sony: 0.1267}
+    source: compiled
+    evidence: [camera-shop-0-000006#8, camera-shop-0-000033#1, camera-shop-0-000045#7]
+  - rule: IF customer art_filters_on_the_canon, topic sony THEN say full_of_artistic_modes_which_makes_it_great-at-sony
+    support: 30
+    probability: 0.4375
+    alternatives: {one_is_full_of_preset_modes-at-sony: 0.2204, full_of_preset_modes_which_makes-at-sony: 0.166, not_really_no-at-sony: 0.1583}
     source: compiled
     evidence: [camera-shop-0-000052#5, camera-shop-0-000151#5, camera-shop-0-000252#13]
-  - rule: IF customer come, topic sony THEN say not_really_no-at-sony
-    support: 2
-    probability: 0.0813
+  - rule: IF customer something_dslr_instead, topic sony THEN say canon_fully_manual_if_you_want-at-canon
+    support: 4
+    probability: 0.2734
+    alternatives: {want_the_canon-at-canon: 0.1636, no_it_is_not_a_dslr-at-sony: 0.1445, nikon_is_the_one_that_is_equipped_with_glamour-at-nikon: 0.1199}
     source: compiled
-    evidence: [camera-shop-0-000321#5, camera-shop-0-000521#15, camera-shop-0-000872#13]
+    evidence: [camera-shop-0-000213#8, camera-shop-0-000809#12, camera-shop-0-001370#8]
   - rule: IF customer nikon, topic sony THEN say quite_cheap-at-sony
     support: 27
-    probability: 0.609
-    alternatives: {light_2-at-sony: 0.1958, not_really_no-at-sony: 0.1832}
+    probability: 0.6076
+    alternatives: {light_2-at-sony: 0.1955, not_really_no-at-sony: 0.1834}
     source: compiled
     evidence: [camera-shop-0-000194#19, camera-shop-0-001462#1]
   - rule: IF customer version_or_shoot_afternoon, topic sony THEN say anything_else-at-sony
@@ -3288,114 +3389,156 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000133#13, camera-shop-0-001252#20, camera-shop-0-001284#33]
-  - rule: IF customer full_frame_canon, topic sony THEN say no_not_a_full_frame_camera-at-sony
-    support: 31
-    probability: 0.536
-    alternatives: {not_really_no-at-sony: 0.2095, lot_really_no-at-sony: 0.1268}
+  - rule: IF customer can_i_get, topic sony THEN say available-at-sony
+    support: 21
+    probability: 0.1832
+    alternatives: {not_really_no-at-sony: 0.1404, available_fine-at-sony: 0.1275, no_it_is_not_available_in_red-at-sony: 0.1134}
     source: compiled
-    evidence: [camera-shop-0-000006#8, camera-shop-0-000033#1, camera-shop-0-000045#7]
+    evidence: [camera-shop-0-000194#13, camera-shop-0-000257#12, camera-shop-0-000428#6]
+  - rule: IF customer thank_2, topic sony THEN say quite_cheap-at-sony
+    support: 2
+    probability: 0.5304
+    alternatives: {what-at-sony: 0.2351}
+    source: compiled
+    evidence: [camera-shop-0-001348#12, camera-shop-0-001447#18, camera-shop-0-001456#4]
   - rule: IF customer canon_point_and_shoot, topic sony THEN say no_it_is_not_a_point_and_shoot_camera-at-sony
     support: 26
-    probability: 0.3369
-    alternatives: {not_really_no-at-sony: 0.3182, expensive_side-at-sony: 0.118}
+    probability: 0.3528
+    alternatives: {not_really_no-at-sony: 0.334, expensive_side-at-sony: 0.1243}
     source: compiled
     evidence: [camera-shop-0-000036#3, camera-shop-0-000111#3, camera-shop-0-000331#10]
   - rule: IF customer bulb_mode, topic sony THEN say not_really_no-at-sony
     support: 11
-    probability: 0.2423
-    alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-sony: 0.155}
+    probability: 0.2432
+    alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-sony: 0.1556}
     source: compiled
     evidence: [camera-shop-0-000105#10, camera-shop-0-000223#6, camera-shop-0-000309#14]
+  - rule: IF customer more_available, topic sony THEN say canon_fully_manual_if_you_want-at-canon
+    support: 5
+    probability: 0.371
+    alternatives: {nikon_is_the_one_that_is_equipped_with_glamour-at-nikon: 0.1561, available_black-at-sony: 0.1434, want_the_canon_it_is_able-at-canon: 0.1426}
+    source: compiled
+    evidence: [camera-shop-0-000007#17, camera-shop-0-000049#15, camera-shop-0-000067#8]
   - rule: IF customer heavy_is_the_nikon, topic sony THEN say light_2-at-sony
     support: 23
-    probability: 0.409
-    alternatives: {no_it_is_not_quite_heavy-at-sony: 0.147, not_really_no-at-sony: 0.1427, quite_cheap-at-sony: 0.1252}
+    probability: 0.4085
+    alternatives: {no_it_is_not_quite_heavy-at-sony: 0.1468, not_really_no-at-sony: 0.1427, quite_cheap-at-sony: 0.125}
     source: compiled
     evidence: [camera-shop-0-000005#12, camera-shop-0-000117#5, camera-shop-0-000147#9]
-  - rule: IF customer glamour, topic sony THEN say not_really_no-at-sony
-    support: 2
-    probability: 0.0877
-    source: compiled
-    evidence: [camera-shop-0-000158#3, camera-shop-0-000223#9, camera-shop-0-000258#21]
   - rule: IF customer camera_mirrorless, topic sony THEN say not_really_no-at-sony
-    support: 4
-    probability: 0.1022
+    support: 5
+    probability: 0.1024
     source: compiled
     evidence: [camera-shop-0-000511#33, camera-shop-0-001087#7, camera-shop-0-001519#4]
+  - rule: IF customer much, topic sony THEN say take_your_fine-at-sony
+    support: 3
+    probability: 0.315
+    alternatives: {thanks_3-at-sony: 0.2703, dslr_one-at-sony: 0.2605, coming-at-sony: 0.1542}
+    source: compiled
+    evidence: [camera-shop-0-000011#11, camera-shop-0-000160#12, camera-shop-0-000166#12]
+  - rule: IF customer canon, topic sony THEN say no_unfortunately_this_one_is_not_quite_heavy-at-sony
+    support: 18
+    probability: 0.2378
+    alternatives: {not_really_no-at-sony: 0.2186, light_2-at-sony: 0.2069, no_it_is_not_quite_heavy-at-sony: 0.2042}
+    source: compiled
+    evidence: [camera-shop-0-000641#8]
   - rule: IF customer dslr, topic sony THEN say not_really_no-at-sony
     support: 7
-    probability: 0.3436
-    alternatives: {no_it_is_not_a_dslr-at-sony: 0.278, no_unfortunately_this_one_is_not_2-at-sony: 0.1116, no_it_is_not_great_at_high_iso-at-sony: 0.1016}
+    probability: 0.3442
+    alternatives: {no_it_is_not_a_dslr-at-sony: 0.2787, no_unfortunately_this_one_is_not_2-at-sony: 0.1122, no_it_is_not_great_at_high_iso-at-sony: 0.1022}
     source: compiled
     evidence: [camera-shop-0-000101#5, camera-shop-0-000247#10, camera-shop-0-000440#5]
-  - rule: IF customer come_in_pink_3, topic sony THEN say not_really_no-at-sony
-    support: 8
-    probability: 0.2356
-    alternatives: {no_it_is_not_available_in_pink-at-sony: 0.2312}
+  - rule: IF customer come_in_silver_3, topic sony THEN say available_silver-at-sony
+    support: 19
+    probability: 0.5051
+    alternatives: {not_really_no-at-sony: 0.1693, one_3-at-sony: 0.1149, no_it_is_not_available_in_pink-at-sony: 0.1143}
     source: compiled
-    evidence: [camera-shop-0-000045#10, camera-shop-0-000309#8, camera-shop-0-000870#11]
-  - rule: IF customer canon, topic sony THEN say no_unfortunately_this_one_is_not-at-sony
-    support: 15
-    probability: 0.1889
-    alternatives: {no_it_is_not_on_the_expensive_side-at-sony: 0.1705, not_really_no-at-sony: 0.1602, no_it_is_not-at-sony: 0.1096}
-    source: compiled
-    evidence: [camera-shop-0-000083#4, camera-shop-0-000094#10, camera-shop-0-000098#6]
-  - rule: IF customer canon_modes, topic sony THEN say one_is_full_of_preset_modes-at-sony
-    support: 18
-    probability: 0.3873
-    alternatives: {full_of_preset_modes_which_makes-at-sony: 0.3305, full_of_artistic_modes_which_makes_it_great-at-sony: 0.1203, not_really_no-at-sony: 0.1125}
-    source: compiled
-    evidence: [camera-shop-0-000584#2, camera-shop-0-000665#7, camera-shop-0-000730#3]
+    evidence: [camera-shop-0-000229#16, camera-shop-0-000498#6, camera-shop-0-000582#10]
   - rule: IF customer can_the_canon_eos_do_beauty_retouching, topic sony THEN say no_not_equipped_with_glamour_retouch_effects-at-sony
-    support: 17
-    probability: 0.4689
-    alternatives: {not_really_no-at-sony: 0.3816, one_is_full_of_preset_modes-at-sony: 0.1198}
+    support: 16
+    probability: 0.463
+    alternatives: {not_really_no-at-sony: 0.3841, one_is_full_of_preset_modes-at-sony: 0.1236}
     source: compiled
     evidence: [camera-shop-0-000079#15, camera-shop-0-000245#2, camera-shop-0-000335#4]
+  - rule: IF customer modes_eos, topic sony THEN say one_is_full_of_preset_modes-at-sony
+    support: 17
+    probability: 0.3873
+    alternatives: {full_of_preset_modes_which_makes-at-sony: 0.331, not_really_no-at-sony: 0.1203, full_of_artistic_modes_which_makes_it_great-at-sony: 0.111}
+    source: compiled
+    evidence: [camera-shop-0-000584#2, camera-shop-0-000730#3]
   - rule: IF customer canon_a_dslr, topic sony THEN say no_it_is_not_a_dslr-at-sony
     support: 22
-    probability: 0.4228
-    alternatives: {not_really_no-at-sony: 0.295, no_unfortunately_this_one_is_not_2-at-sony: 0.1331}
+    probability: 0.4242
+    alternatives: {not_really_no-at-sony: 0.2972, no_unfortunately_this_one_is_not_2-at-sony: 0.1339, now-at-sony: 0.1002}
     source: compiled
     evidence: [camera-shop-0-000012#4, camera-shop-0-000053#3, camera-shop-0-000106#5]
+  - rule: IF customer weigh_a_lot_2, topic sony THEN say not_really_no-at-sony
+    support: 9
+    probability: 0.1998
+    source: compiled
+    evidence: [camera-shop-0-000282#4, camera-shop-0-000388#11, camera-shop-0-000394#4]
   - rule: IF customer much_2, topic sony THEN say anything_else-at-sony
     support: 7
-    probability: 0.5255
-    alternatives: {what_kind_of_photos_do_you_like_to_take-at-sony: 0.1861, what-at-sony: 0.1617}
+    probability: 0.5166
+    alternatives: {what_kind_of_photos_do_you_like_to_take-at-sony: 0.1829, what-at-sony: 0.1596}
     source: compiled
     evidence: [camera-shop-0-000742#20, camera-shop-0-000750#19, camera-shop-0-000911#12]
+  - rule: IF customer come_in_different_colors_2, topic sony THEN say not_really_no-at-sony
+    support: 8
+    probability: 0.1467
+    source: compiled
+    evidence: [camera-shop-0-000587#11, camera-shop-0-001123#6, camera-shop-0-001206#19]
+  - rule: IF customer thank_3, topic sony THEN say take_your_fine-at-sony
+    support: 2
+    probability: 0.3144
+    alternatives: {thanks_3-at-sony: 0.2674, dslr_one-at-sony: 0.2645, coming-at-sony: 0.1537}
+    source: compiled
+    evidence: [camera-shop-0-000031#12, camera-shop-0-000057#10, camera-shop-0-000119#13]
   - rule: IF customer subject, topic sony THEN say anything_else-at-sony
     support: 2
-    probability: 0.1658
+    probability: 0.1694
+    alternatives: {not_really_no-at-sony: 0.1021}
     source: compiled
     evidence: [camera-shop-0-001201#4, camera-shop-0-001322#4, camera-shop-0-001547#23]
-  - rule: IF customer what_but_nikon, topic sony THEN say sony_2-at-sony
+  - rule: IF customer what_but_nikon, topic sony THEN say sony_3-at-sony
     support: 2
-    probability: 0.3522
-    alternatives: {one_of_our_most_popular_models-at-sony: 0.3139, nikon_2-at-sony: 0.3066}
+    probability: 0.3566
+    alternatives: {one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-sony: 0.3213, nikon_3-at-sony: 0.2969}
     source: compiled
     evidence: [camera-shop-0-000052#1, camera-shop-0-000106#1, camera-shop-0-000194#23]
+  - rule: IF customer nikon_come_in_red, topic sony THEN say not_really_no-at-sony
+    support: 5
+    probability: 0.2084
+    alternatives: {no_it_is_not_available_in_red-at-sony: 0.2017, available-at-sony: 0.1349, no_it_is_not_available-at-sony: 0.1251}
+    source: compiled
+    evidence: [camera-shop-0-000182#16, camera-shop-0-000951#13, camera-shop-0-001245#7]
+  - rule: IF customer can_i_get_black, topic sony THEN say available-at-sony
+    support: 13
+    probability: 0.2523
+    alternatives: {available_fine-at-sony: 0.17, available_i_back-at-sony: 0.1499, no_it_is_not_available-at-sony: 0.1112}
+    source: compiled
+    evidence: [camera-shop-0-000153#5, camera-shop-0-000160#3, camera-shop-0-000447#5]
   - rule: IF customer nikon_come_colors, topic sony THEN say no_not_available_in_lots_of_colors-at-sony
-    support: 18
-    probability: 0.377
-    alternatives: {not_really_no-at-sony: 0.258, no_it_is_not_available-at-sony: 0.1713, available-at-sony: 0.1383}
+    support: 17
+    probability: 0.3366
+    alternatives: {not_really_no-at-sony: 0.2257, no_it_is_not_available-at-sony: 0.1365, no_know_available-at-sony: 0.1261}
     source: compiled
     evidence: [camera-shop-0-000049#3, camera-shop-0-000214#10, camera-shop-0-000288#7]
-  - rule: IF customer want_to_buy_the_eos, topic sony THEN say ring_you_up_at_the_counter-at-sony
-    support: 6
-    probability: 0.5047
-    alternatives: {excellent_choice_let_s_go-at-sony: 0.4953}
+  - rule: IF customer want_to_buy_the_eos, topic sony THEN say excellent_choice_let_s_go-at-sony
+    support: 12
+    probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000085#3, camera-shop-0-000115#11, camera-shop-0-000269#7]
-  - rule: IF customer one_dslr, topic sony THEN say not_really_no-at-sony
-    support: 6
-    probability: 0.1786
+  - rule: IF customer art_filters_on_that_one, topic sony THEN say full_of_artistic_modes_which_makes_it_great-at-sony
+    support: 14
+    probability: 0.312
+    alternatives: {not_really_no-at-sony: 0.1932, one_is_full_of_preset_modes-at-sony: 0.1816, full_of_preset_modes_which_makes-at-sony: 0.1383}
     source: compiled
-    evidence: [camera-shop-0-000197#4, camera-shop-0-000221#20, camera-shop-0-000418#16]
+    evidence: [camera-shop-0-000986#5, camera-shop-0-001252#13]
   - rule: IF customer coolpix_a_dslr, topic sony THEN say not_really_no-at-sony
     support: 4
-    probability: 0.3537
-    alternatives: {no_it_is_not_a_dslr-at-sony: 0.3298, no_unfortunately_this_one_is_not_2-at-sony: 0.1286}
+    probability: 0.3552
+    alternatives: {no_it_is_not_a_dslr-at-sony: 0.3311, no_unfortunately_this_one_is_not_2-at-sony: 0.1295}
     source: compiled
     evidence: [camera-shop-0-001586#21]
   - rule: IF customer one_that_is_more_fully_manual_if_you_want, topic sony THEN say canon_fully_manual_if_you_want-at-canon
@@ -3405,73 +3548,80 @@ rules:
     evidence: [camera-shop-0-000238#20, camera-shop-0-000506#14, camera-shop-0-000728#13]
   - rule: IF customer able_to_do_long_exposures, topic sony THEN say able_to_do_long_exposures_one-at-sony
     support: 6
-    probability: 0.6339
-    alternatives: {want_the_canon_it_is_able-at-canon: 0.3308}
+    probability: 0.6286
+    alternatives: {want_the_canon_it_is_able-at-canon: 0.33}
     source: compiled
     evidence: [camera-shop-0-000187#13, camera-shop-0-000311#7, camera-shop-0-000519#18]
-  - rule: IF customer come_in_silver_camera, topic sony THEN say available_silver-at-sony
-    support: 12
-    probability: 0.5318
-    alternatives: {not_really_no-at-sony: 0.1404, no_it_is_not_available_in_pink-at-sony: 0.1186, one_2-at-sony: 0.114}
-    source: compiled
-    evidence: [camera-shop-0-001000#4, camera-shop-0-001120#13]
-  - rule: IF customer art_filters_on_the_nikon, topic sony THEN say full_of_artistic_modes_which_makes_it_great-at-sony
-    support: 9
-    probability: 0.3499
-    alternatives: {one_is_full_of_preset_modes-at-sony: 0.1889, not_really_no-at-sony: 0.1684, full_of_preset_modes_which_makes-at-sony: 0.1431}
-    source: compiled
-    evidence: [camera-shop-0-000171#5, camera-shop-0-000178#4, camera-shop-0-000513#9]
-  - rule: IF customer control_manually_coolpix, topic sony THEN say fully_manual_if_you_want-at-sony
-    support: 11
-    probability: 0.7842
-    alternatives: {not_really_no-at-sony: 0.2158}
-    source: compiled
-    evidence: [camera-shop-0-000246#4, camera-shop-0-000464#3, camera-shop-0-000504#5]
-  - rule: IF customer can_i_get_black, topic sony THEN say available-at-sony
-    support: 11
-    probability: 0.3073
-    alternatives: {no_it_is_not_available-at-sony: 0.1444, available_fine-at-sony: 0.1415, not_really_no-at-sony: 0.1314}
-    source: compiled
-    evidence: [camera-shop-0-000153#5, camera-shop-0-000160#3, camera-shop-0-000447#5]
-  - rule: IF customer come_tell, topic sony THEN say available_silver-at-sony
+  - rule: IF customer one_that_is_more_quite, topic sony THEN say canon_fully_manual_if_you_want-at-canon
     support: 3
-    probability: 0.1415
+    probability: 0.3944
+    alternatives: {nikon_is_the_one_that_is_equipped_with_glamour-at-nikon: 0.1566, want_the_canon_it_is_able-at-canon: 0.1423}
     source: compiled
-    evidence: [camera-shop-0-000466#16, camera-shop-0-001261#9, camera-shop-0-001645#8]
+    evidence: [camera-shop-0-000094#8, camera-shop-0-000184#8, camera-shop-0-000213#13]
   - rule: IF customer canon_one_of_those_mirrorless_cameras, topic sony THEN say mirrorless_camera-at-sony
     support: 7
-    probability: 0.3474
-    alternatives: {not_really_no-at-sony: 0.2251}
+    probability: 0.2418
+    alternatives: {not_really_no-at-sony: 0.1663, quite_cheap-at-sony: 0.1002}
     source: compiled
     evidence: [camera-shop-0-000432#4]
-  - rule: IF customer nikon_mirrorless, topic sony THEN say mirrorless_camera-at-sony
-    support: 10
-    probability: 0.3405
-    alternatives: {not_really_no-at-sony: 0.199}
+  - rule: IF customer can_i_control_everything_manually_on_the_nikon, topic sony THEN say fully_manual_if_you_want-at-sony
+    support: 9
+    probability: 0.767
+    alternatives: {not_really_no-at-sony: 0.233}
     source: compiled
-    evidence: [camera-shop-0-000066#3, camera-shop-0-000082#9, camera-shop-0-000144#28]
+    evidence: [camera-shop-0-000464#3, camera-shop-0-000504#5, camera-shop-0-000539#7]
+  - rule: IF customer come, topic sony THEN say no_it_is_not_available-at-sony
+    support: 9
+    probability: 0.2003
+    alternatives: {not_really_no-at-sony: 0.1689, available-at-sony: 0.1366, no_it_is_not_available_in_red-at-sony: 0.1167}
+    source: compiled
+    evidence: [camera-shop-0-000007#41, camera-shop-0-000026#13, camera-shop-0-000112#3]
   - rule: IF customer one_that_is_more_equipped, topic sony THEN say no_not_equipped_with_glamour_retouch_effects-at-sony
     support: 2
-    probability: 0.2666
-    alternatives: {not_really_no-at-sony: 0.2047, nikon_is_the_one_that_is_equipped_with_glamour-at-nikon: 0.1912, want_the_canon_it_is_equipped_with_a_bulb_mode-at-canon: 0.1173}
+    probability: 0.2667
+    alternatives: {not_really_no-at-sony: 0.2051, nikon_is_the_one_that_is_equipped_with_glamour-at-nikon: 0.1906, want_the_canon_it_is_equipped_with_a_bulb_mode-at-canon: 0.1168}
     source: compiled
     evidence: [camera-shop-0-000184#13, camera-shop-0-000213#7, camera-shop-0-000424#6]
+  - rule: IF customer um, topic sony THEN say not_really_no-at-sony
+    support: 3
+    probability: 0.1347
+    alternatives: {light_2-at-sony: 0.1201}
+    source: compiled
+    evidence: [camera-shop-0-000247#11, camera-shop-0-000598#33, camera-shop-0-000843#15]
   - rule: IF customer something_great_at_high_iso_instead, topic sony THEN say no_it_is_not_great_at_high_iso-at-sony
     support: 3
-    probability: 0.3864
-    alternatives: {canon_is_the_one_that_is_great_at_high_iso-at-canon: 0.2849, not_really_no-at-sony: 0.2552}
+    probability: 0.3858
+    alternatives: {canon_is_the_one_that_is_great_at_high_iso-at-canon: 0.2846, not_really_no-at-sony: 0.256}
     source: compiled
     evidence: [camera-shop-0-000519#21, camera-shop-0-000961#9, camera-shop-0-001332#11]
+  - rule: IF customer nikon_have_artistic_modes, topic sony THEN say full_of_artistic_modes_which_makes_it_great-at-sony
+    support: 7
+    probability: 0.4296
+    alternatives: {one_is_full_of_preset_modes-at-sony: 0.2157, not_really_no-at-sony: 0.1775, full_of_preset_modes_which_makes-at-sony: 0.1619}
+    source: compiled
+    evidence: [camera-shop-0-000171#5, camera-shop-0-000178#4, camera-shop-0-000513#9]
+  - rule: IF customer nikon_2, topic sony THEN say no_unfortunately_this_one_is_not-at-sony
+    support: 5
+    probability: 0.1696
+    alternatives: {not_really_no-at-sony: 0.1583, no_it_is_not_on_the_expensive_side-at-sony: 0.1537, no_it_is_not-at-sony: 0.1004}
+    source: compiled
+    evidence: [camera-shop-0-000040#4, camera-shop-0-000257#14, camera-shop-0-000440#3]
   - rule: IF customer one_expensive_side, topic sony THEN say no_unfortunately_this_one_is_not-at-sony
     support: 5
-    probability: 0.2118
-    alternatives: {no_it_is_not_on_the_expensive_side-at-sony: 0.192, not_really_no-at-sony: 0.1737, no_it_is_not-at-sony: 0.122}
+    probability: 0.2116
+    alternatives: {no_it_is_not_on_the_expensive_side-at-sony: 0.1918, not_really_no-at-sony: 0.1739, no_it_is_not-at-sony: 0.1219}
     source: compiled
     evidence: [camera-shop-0-000001#7]
+  - rule: IF customer nikon_mirrorless, topic sony THEN say mirrorless_camera-at-sony
+    support: 9
+    probability: 0.2955
+    alternatives: {not_really_no-at-sony: 0.1829}
+    source: compiled
+    evidence: [camera-shop-0-000066#3, camera-shop-0-000082#9, camera-shop-0-000144#28]
   - rule: IF customer can_i_control_nothing_manually, topic sony THEN say fully_manual_if_you_want-at-sony
     support: 3
-    probability: 0.7002
-    alternatives: {not_really_no-at-sony: 0.1529, no_it_is_not_a_dslr-at-sony: 0.1018}
+    probability: 0.7249
+    alternatives: {not_really_no-at-sony: 0.158, no_it_is_not_a_dslr-at-sony: 0.1054}
     source: compiled
     evidence: [camera-shop-0-000077#10, camera-shop-0-000221#11, camera-shop-0-001089#1]
   - rule: IF customer camera_heavy, topic sony THEN say not_really_no-at-sony
@@ -3483,162 +3633,165 @@ rules:
   - rule: IF customer heavy, topic sony THEN say no_unfortunately_this_one_is_not_quite_heavy-at-sony
     support: 8
     probability: 0.2456
-    alternatives: {not_really_no-at-sony: 0.2449, no_it_is_not_quite_heavy-at-sony: 0.1927, light_2-at-sony: 0.1761}
+    alternatives: {not_really_no-at-sony: 0.245, no_it_is_not_quite_heavy-at-sony: 0.1928, light_2-at-sony: 0.1763}
     source: compiled
     evidence: [camera-shop-0-001819#8, camera-shop-0-001853#14]
   - rule: IF customer how_heavy_is_the_canon, topic sony THEN say light_2-at-sony
     support: 6
-    probability: 0.2882
-    alternatives: {not_really_no-at-sony: 0.1924, quite_cheap-at-sony: 0.114, no_it_is_not_quite_heavy-at-sony: 0.1095}
+    probability: 0.2881
+    alternatives: {not_really_no-at-sony: 0.1915, quite_cheap-at-sony: 0.114, no_it_is_not_quite_heavy-at-sony: 0.1094}
     source: compiled
     evidence: [camera-shop-0-000093#11, camera-shop-0-000338#19, camera-shop-0-000664#9]
-  - rule: IF customer come_in_red, topic sony THEN say not_really_no-at-sony
-    support: 3
-    probability: 0.2011
-    alternatives: {no_it_is_not_available_in_red-at-sony: 0.1483, no_it_is_not_available-at-sony: 0.1041, available-at-sony: 0.1009}
-    source: compiled
-    evidence: [camera-shop-0-000182#16, camera-shop-0-000951#13, camera-shop-0-001245#7]
-  - rule: IF customer purple_nikon, topic sony THEN say no_it_is_not_available-at-sony
-    support: 8
-    probability: 0.2436
-    alternatives: {not_really_no-at-sony: 0.2065, available-at-sony: 0.1464, no_it_is_not_available_in_red-at-sony: 0.1378}
-    source: compiled
-    evidence: [camera-shop-0-000007#41, camera-shop-0-000026#13, camera-shop-0-000112#3]
   - rule: IF customer canon_have_bulb, topic sony THEN say no_it_is_not_equipped_with_a_bulb_mode-at-sony
     support: 9
-    probability: 0.6672
-    alternatives: {not_really_no-at-sony: 0.3003}
+    probability: 0.6661
+    alternatives: {not_really_no-at-sony: 0.3016}
     source: compiled
     evidence: [camera-shop-0-000105#17, camera-shop-0-000194#4, camera-shop-0-000357#3]
-  - rule: IF customer thank_i_ll_buy, topic sony THEN say ring_you_up_at_the_counter-at-sony
-    support: 4
-    probability: 0.5053
-    alternatives: {excellent_choice_let_s_go-at-sony: 0.4947}
-    source: compiled
-    evidence: [camera-shop-0-000093#13, camera-shop-0-000107#12, camera-shop-0-000239#4]
   - rule: IF customer nikon_bulb, topic sony THEN say no_it_is_not_equipped_with_a_bulb_mode-at-sony
     support: 7
-    probability: 0.384
-    alternatives: {not_really_no-at-sony: 0.286, one_is_full_of_preset_modes-at-sony: 0.1581, able_to_do_long_exposures_one-at-sony: 0.1545}
+    probability: 0.3837
+    alternatives: {not_really_no-at-sony: 0.2864, one_is_full_of_preset_modes-at-sony: 0.1581, able_to_do_long_exposures_one-at-sony: 0.1545}
     source: compiled
     evidence: [camera-shop-0-000250#5, camera-shop-0-000254#3, camera-shop-0-000319#3]
-  - rule: IF customer one_come_in_black, topic sony THEN say available-at-sony
-    support: 8
-    probability: 0.3171
-    alternatives: {available_fine-at-sony: 0.1431, no_it_is_not_available-at-sony: 0.1384, not_really_no-at-sony: 0.1306}
+  - rule: IF customer one_a_proper_dslr_camera, topic sony THEN say not_really_no-at-sony
+    support: 4
+    probability: 0.1545
     source: compiled
-    evidence: [camera-shop-0-000296#7, camera-shop-0-000581#10, camera-shop-0-000625#10]
-  - rule: IF customer white_version_of_the_nikon, topic sony THEN say available_in_white-at-sony
-    support: 6
-    probability: 0.3635
-    alternatives: {not_really_no-at-sony: 0.2358, one_2-at-sony: 0.2192}
+    evidence: [camera-shop-0-000197#4, camera-shop-0-000221#20, camera-shop-0-000418#16]
+  - rule: IF customer come_tell, topic sony THEN say available_silver-at-sony
+    support: 3
+    probability: 0.2525
+    alternatives: {sony_3-at-sony: 0.135, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-sony: 0.1224, nikon_3-at-sony: 0.1126}
     source: compiled
-    evidence: [camera-shop-0-001901#9]
+    evidence: [camera-shop-0-000466#16, camera-shop-0-001261#9]
+  - rule: IF customer can_long_exposure_2, topic sony THEN say able_to_do_long_exposures_one-at-sony
+    support: 7
+    probability: 0.4213
+    alternatives: {not_really_no-at-sony: 0.1395, which_makes_it_good_or_art_school-at-sony: 0.1043}
+    source: compiled
+    evidence: [camera-shop-0-000059#7, camera-shop-0-000448#11, camera-shop-0-000652#3]
+  - rule: IF customer camera_expensive, topic sony THEN say not_really_no-at-sony
+    support: 2
+    probability: 0.2228
+    alternatives: {no_unfortunately_this_one_is_not-at-sony: 0.2133, no_it_is_not_on_the_expensive_side-at-sony: 0.1908, no_it_is_not-at-sony: 0.1224}
+    source: compiled
+    evidence: [camera-shop-0-000500#6, camera-shop-0-000723#9, camera-shop-0-001368#9]
+  - rule: IF customer eos_cheap, topic sony THEN say quite_cheap-at-sony
+    support: 5
+    probability: 0.6799
+    alternatives: {light_2-at-sony: 0.1927, no_unfortunately_this_one_is_not-at-sony: 0.1177}
+    source: compiled
+    evidence: [camera-shop-0-000025#11, camera-shop-0-000429#4, camera-shop-0-000682#8]
   - rule: IF customer can_it_do_bulb_exposures, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.3297
-    alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-sony: 0.2277}
+    probability: 0.354
+    alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-sony: 0.2446, no_not_equipped_with_glamour_retouch_effects-at-sony: 0.1058, no_it_is_not_great_at_high_iso-at-sony: 0.1028}
     source: compiled
     evidence: [camera-shop-0-000016#24, camera-shop-0-000359#7, camera-shop-0-000698#4]
   - rule: IF customer coolpix_come, topic sony THEN say no_it_is_not_available_in_pink-at-sony
     support: 8
-    probability: 0.6724
-    alternatives: {not_really_no-at-sony: 0.3276}
+    probability: 0.6733
+    alternatives: {not_really_no-at-sony: 0.3129}
     source: compiled
     evidence: [camera-shop-0-000067#12, camera-shop-0-000308#4, camera-shop-0-000404#3]
-  - rule: IF customer can_i_get_black_2, topic sony THEN say available-at-sony
-    support: 5
-    probability: 0.313
-    alternatives: {no_it_is_not_available-at-sony: 0.1458, available_fine-at-sony: 0.1417, not_really_no-at-sony: 0.1305}
+  - rule: IF customer sony_heavy, topic sony THEN say not_really_no-at-sony
+    support: 3
+    probability: 0.1966
     source: compiled
-    evidence: [camera-shop-0-000251#2, camera-shop-0-001209#22, camera-shop-0-001348#25]
-  - rule: IF customer canon_weigh_a_lot, topic sony THEN say no_unfortunately_this_one_is_not_quite_heavy-at-sony
+    evidence: [camera-shop-0-000004#7, camera-shop-0-000007#6, camera-shop-0-000105#4]
+  - rule: IF customer canon_eos_pricey, topic sony THEN say no_unfortunately_this_one_is_not-at-sony
     support: 6
-    probability: 0.2606
-    alternatives: {no_it_is_not_quite_heavy-at-sony: 0.2105, not_really_no-at-sony: 0.2032, light_2-at-sony: 0.1887}
+    probability: 0.2549
+    alternatives: {no_it_is_not_on_the_expensive_side-at-sony: 0.2318, not_really_no-at-sony: 0.1815, no_it_is_not-at-sony: 0.1486}
     source: compiled
-    evidence: [camera-shop-0-000789#6, camera-shop-0-000831#5, camera-shop-0-000920#9]
+    evidence: [camera-shop-0-000083#4, camera-shop-0-000105#21, camera-shop-0-000750#5]
+  - rule: IF customer white_version_of_the_nikon, topic sony THEN say available_in_white-at-sony
+    support: 5
+    probability: 0.4352
+    alternatives: {one_3-at-sony: 0.2517, not_really_no-at-sony: 0.2102}
+    source: compiled
+    evidence: [camera-shop-0-001901#9]
   - rule: IF customer say_, topic sony THEN say anything_else-at-sony
     support: 3
-    probability: 0.2737
-    alternatives: {sony_2-at-sony: 0.186, one_of_our_most_popular_models-at-sony: 0.1638, nikon_2-at-sony: 0.1617}
+    probability: 0.2751
+    alternatives: {sony_3-at-sony: 0.187, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-sony: 0.1667, nikon_3-at-sony: 0.1553}
     source: compiled
     evidence: [camera-shop-0-000221#14]
   - rule: IF customer night_iso, topic sony THEN say no_it_is_not_great_at_high_iso-at-sony
     support: 3
-    probability: 0.3056
-    alternatives: {not_really_no-at-sony: 0.2384, anything_else-at-sony: 0.2263, no_it_is_not_available_in_red-at-sony: 0.1025}
+    probability: 0.3054
+    alternatives: {not_really_no-at-sony: 0.2389, anything_else-at-sony: 0.2258, no_it_is_not_available_in_red-at-sony: 0.1029}
     source: compiled
     evidence: [camera-shop-0-000757#10]
-  - rule: IF customer sony_retouch, topic sony THEN say not_really_no-at-sony
-    support: 2
-    probability: 0.2624
-    alternatives: {no_not_equipped_with_glamour_retouch_effects-at-sony: 0.2286}
-    source: compiled
-    evidence: [camera-shop-0-000742#19, camera-shop-0-001195#4, camera-shop-0-001238#4]
   - rule: IF customer i_2, topic sony THEN say anything_else-at-sony
     support: 3
-    probability: 0.5352
-    alternatives: {what_kind_of_photos_do_you_like_to_take-at-sony: 0.188, able_to_do_long_exposures_one-at-sony: 0.1447, what-at-sony: 0.1202}
+    probability: 0.5347
+    alternatives: {what_kind_of_photos_do_you_like_to_take-at-sony: 0.1878, able_to_do_long_exposures_one-at-sony: 0.1435, what-at-sony: 0.1203}
     source: compiled
     evidence: [camera-shop-0-000232#4, camera-shop-0-000526#13, camera-shop-0-001324#21]
-  - rule: IF customer one_come_in_fine, topic sony THEN say no_it_is_not_available_in_pink-at-sony
-    support: 2
-    probability: 0.1524
-    alternatives: {not_really_no-at-sony: 0.1393, available-at-sony: 0.1289, no_it_is_not_available-at-sony: 0.123}
-    source: compiled
-    evidence: [camera-shop-0-000226#4]
   - rule: IF customer one_come_in_purple, topic sony THEN say not_really_no-at-sony
     support: 3
-    probability: 0.2087
-    alternatives: {no_it_is_not_available-at-sony: 0.1438}
+    probability: 0.1898
+    alternatives: {no_it_is_not_available-at-sony: 0.1267}
     source: compiled
     evidence: [camera-shop-0-000394#11, camera-shop-0-000754#12, camera-shop-0-001102#14]
   - rule: IF customer bulb_mode_2, topic sony THEN say no_it_is_not_equipped_with_a_bulb_mode-at-sony
     support: 4
-    probability: 0.6536
-    alternatives: {not_really_no-at-sony: 0.3069}
+    probability: 0.6505
+    alternatives: {not_really_no-at-sony: 0.3083}
     source: compiled
     evidence: [camera-shop-0-001529#10]
-  - rule: IF customer proper_mostly_camera, topic sony THEN say no_it_is_not_a_dslr-at-sony
+  - rule: IF customer other_see_modes_on_this_canon, topic sony THEN say one_is_full_of_preset_modes-at-sony
     support: 3
-    probability: 0.2857
-    alternatives: {not_really_no-at-sony: 0.2456, no_not_a_full_frame_camera-at-sony: 0.182, no_unfortunately_this_one_is_not_2-at-sony: 0.1063}
+    probability: 0.2032
+    alternatives: {full_of_preset_modes_which_makes-at-sony: 0.1717, not_really_no-at-sony: 0.1208}
     source: compiled
-    evidence: [camera-shop-0-000021#7, camera-shop-0-000836#6, camera-shop-0-000897#13]
+    evidence: [camera-shop-0-000144#8, camera-shop-0-000268#3]
   - rule: IF unknown, topic sony THEN say not_really_no-at-sony
-    support: 184
-    probability: 0.077
+    support: 183
+    probability: 0.0763
     source: compiled
     evidence: [camera-shop-0-000007#5, camera-shop-0-000007#10, camera-shop-0-000011#7]
   # topic closing_3
-  - rule: IF customer thank_much_or_excuse_or_help, topic closing_3 THEN say thanks_2-at-canon
-    support: 41
-    probability: 0.3491
-    alternatives: {coming-at-canon: 0.3004, time-at-canon: 0.2342, counter-at-canon: 0.1108}
+  - rule: IF customer thank_much_or_excuse_or_snapshots, topic closing_3 THEN say thanks_2-at-canon
+    support: 39
+    probability: 0.4104
+    alternatives: {coming-at-canon: 0.3508, counter-at-canon: 0.1174, time-at-canon: 0.115}
     source: compiled
-    evidence: [camera-shop-0-000129#7, camera-shop-0-000227#5, camera-shop-0-000299#10]
+    evidence: [camera-shop-0-000227#5, camera-shop-0-000313#8, camera-shop-0-000338#24]
   - rule: IF customer ll, topic closing_3 THEN say counter-at-canon
-    support: 170
+    support: 173
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000640#9, camera-shop-0-001315#12, camera-shop-0-001496#5]
-  - rule: IF customer weigh_a_lot_or_expensive, topic closing_3 THEN say counter-at-canon
-    support: 7
-    probability: 1.0
-    source: compiled
-    evidence: [camera-shop-0-000149#7, camera-shop-0-000653#12, camera-shop-0-001496#6]
   - rule: IF customer buy, topic closing_3 THEN say counter-at-canon
-    support: 128
+    support: 131
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000943#5, camera-shop-0-001388#16]
   - rule: IF customer no_idea_yet_or_not_sure, topic closing_3 THEN say thanks_2-at-canon
     support: 7
-    probability: 0.3839
-    alternatives: {coming-at-canon: 0.3303, counter-at-canon: 0.2858}
+    probability: 0.3807
+    alternatives: {coming-at-canon: 0.3276, counter-at-canon: 0.2917}
     source: compiled
     evidence: [camera-shop-0-000674#25, camera-shop-0-000735#12, camera-shop-0-000742#39]
+  - rule: IF customer help_or_high_or_osaka, topic closing_3 THEN say time-at-canon
+    support: 17
+    probability: 0.6676
+    alternatives: {thanks_2-at-canon: 0.1172, coming-at-canon: 0.1097, counter-at-canon: 0.104}
+    source: compiled
+    evidence: [camera-shop-0-000129#7, camera-shop-0-000295#7, camera-shop-0-000299#10]
+  - rule: IF customer expensive_or_weigh_a_lot_or_pricey, topic closing_3 THEN say counter-at-canon
+    support: 6
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000149#7, camera-shop-0-000653#12, camera-shop-0-001496#6]
+  - rule: IF customer modes, topic closing_3 THEN say counter-at-canon
+    support: 5
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000432#11, camera-shop-0-000789#9, camera-shop-0-001290#10]
   - rule: IF customer much, topic closing_3 THEN say thanks_2-at-canon
     support: 27
     probability: 0.5361
@@ -3657,22 +3810,22 @@ rules:
     alternatives: {coming-at-canon: 0.4556}
     source: compiled
     evidence: [camera-shop-0-000119#13, camera-shop-0-000430#15, camera-shop-0-000752#5]
-  - rule: IF customer come_tell, topic closing_3 THEN say thanks_2-at-canon
-    support: 2
-    probability: 0.5359
-    alternatives: {coming-at-canon: 0.4556}
-    source: compiled
-    evidence: [camera-shop-0-001010#5, camera-shop-0-001507#21]
   - rule: IF customer shot_photos_canon, topic closing_3 THEN say thanks_2-at-canon
     support: 3
     probability: 0.5359
     alternatives: {coming-at-canon: 0.4557}
     source: compiled
     evidence: [camera-shop-0-000276#8]
+  - rule: IF customer come_tell, topic closing_3 THEN say thanks_2-at-canon
+    support: 2
+    probability: 0.536
+    alternatives: {coming-at-canon: 0.4556}
+    source: compiled
+    evidence: [camera-shop-0-001010#5, camera-shop-0-001507#21]
   - rule: IF customer thank_about, topic closing_3 THEN say thanks_2-at-canon
     support: 4
-    probability: 0.3801
-    alternatives: {coming-at-canon: 0.3273, time-at-canon: 0.2867}
+    probability: 0.3794
+    alternatives: {coming-at-canon: 0.3267, time-at-canon: 0.2881}
     source: compiled
     evidence: [camera-shop-0-000414#15]
   - rule: IF customer you, topic closing_3 THEN say thanks_2-at-canon
@@ -3681,85 +3834,90 @@ rules:
     alternatives: {coming-at-canon: 0.4556}
     source: compiled
     evidence: [camera-shop-0-000508#1, camera-shop-0-001118#8, camera-shop-0-001132#8]
-  - rule: IF customer everything, topic closing_3 THEN say thanks_2-at-canon
-    support: 2
-    probability: 0.4203
-    alternatives: {coming-at-canon: 0.3603, time-at-canon: 0.2129}
-    source: compiled
-    evidence: [camera-shop-0-000255#9]
   - rule: IF unknown, topic closing_3 THEN say thanks_2-at-canon
     support: 137
-    probability: 0.3072
-    alternatives: {coming-at-canon: 0.2653, time-at-canon: 0.2613, counter-at-canon: 0.1615}
+    probability: 0.3073
+    alternatives: {coming-at-canon: 0.2654, time-at-canon: 0.2559, counter-at-canon: 0.1667}
     source: compiled
-    evidence: [camera-shop-0-000024#7, camera-shop-0-000033#3, camera-shop-0-000061#6]
+    evidence: [camera-shop-0-000024#7, camera-shop-0-000033#3, camera-shop-0-000036#4]
   # topic closing_2
   - rule: IF customer thank, topic closing_2 THEN say thanks_2-at-nikon
-    support: 1126
+    support: 1127
     probability: 0.6415
     alternatives: {thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.3451}
     source: compiled
     evidence: [camera-shop-0-000002#11, camera-shop-0-000003#5, camera-shop-0-000005#16]
   - rule: IF customer think_about, topic closing_2 THEN say time-at-nikon
-    support: 717
+    support: 715
     probability: 0.9979
     source: compiled
     evidence: [camera-shop-0-000005#15, camera-shop-0-000020#4, camera-shop-0-000045#20]
-  - rule: IF customer thank_much_or_excuse_or_help, topic closing_2 THEN say thanks_2-at-nikon
-    support: 41
-    probability: 0.4014
-    alternatives: {time-at-nikon: 0.246, thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.2164, counter-at-nikon: 0.1273}
+  - rule: IF customer thank_much_or_excuse_or_snapshots, topic closing_2 THEN say thanks_2-at-nikon
+    support: 39
+    probability: 0.4753
+    alternatives: {thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.2559, counter-at-nikon: 0.1366, time-at-nikon: 0.1221}
     source: compiled
-    evidence: [camera-shop-0-000003#4, camera-shop-0-000017#2, camera-shop-0-000456#10]
+    evidence: [camera-shop-0-000003#4, camera-shop-0-000456#10, camera-shop-0-000680#17]
   - rule: IF customer ll_canon, topic closing_2 THEN say counter-at-nikon
-    support: 151
+    support: 152
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000071#8, camera-shop-0-000569#6, camera-shop-0-000929#7]
-  - rule: IF customer weigh_a_lot_or_expensive, topic closing_2 THEN say counter-at-nikon
-    support: 6
-    probability: 1.0
-    source: compiled
-    evidence: [camera-shop-0-000615#10, camera-shop-0-000699#5, camera-shop-0-001171#11]
   - rule: IF customer buy, topic closing_2 THEN say counter-at-nikon
-    support: 132
+    support: 135
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-001375#10, camera-shop-0-001959#8]
   - rule: IF customer no_idea_yet_or_not_sure, topic closing_2 THEN say thanks_2-at-nikon
     support: 8
-    probability: 0.5768
-    alternatives: {counter-at-nikon: 0.4197}
+    probability: 0.5696
+    alternatives: {counter-at-nikon: 0.4269}
     source: compiled
     evidence: [camera-shop-0-000307#8, camera-shop-0-000678#6, camera-shop-0-000758#8]
+  - rule: IF customer help_or_high_or_osaka, topic closing_2 THEN say time-at-nikon
+    support: 17
+    probability: 0.7288
+    alternatives: {thanks_2-at-nikon: 0.1417, counter-at-nikon: 0.1262}
+    source: compiled
+    evidence: [camera-shop-0-000017#2, camera-shop-0-000631#3, camera-shop-0-000924#15]
+  - rule: IF customer expensive_or_weigh_a_lot_or_pricey, topic closing_2 THEN say counter-at-nikon
+    support: 6
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000615#10, camera-shop-0-001171#11]
   - rule: IF customer thank_2, topic closing_2 THEN say thanks_2-at-nikon
-    support: 15
+    support: 17
     probability: 0.6415
     alternatives: {thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.3451}
     source: compiled
-    evidence: [camera-shop-0-000177#22, camera-shop-0-001212#15, camera-shop-0-001331#9]
+    evidence: [camera-shop-0-000177#22, camera-shop-0-001192#38, camera-shop-0-001212#15]
   - rule: IF customer much, topic closing_2 THEN say thanks_2-at-nikon
     support: 27
     probability: 0.6415
     alternatives: {thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.3451}
     source: compiled
     evidence: [camera-shop-0-000011#11, camera-shop-0-000166#12, camera-shop-0-000225#21]
+  - rule: IF customer what_but_nikon, topic closing_2 THEN say counter-at-nikon
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000785#9]
   - rule: IF customer want_to_buy_the_eos, topic closing_2 THEN say counter-at-nikon
-    support: 13
+    support: 14
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000724#12, camera-shop-0-000977#7, camera-shop-0-001719#10]
+  - rule: IF customer thank_i_ll_buy, topic closing_2 THEN say counter-at-nikon
+    support: 11
+    probability: 1.0
+    source: compiled
+    evidence: [camera-shop-0-000964#5, camera-shop-0-001680#11, camera-shop-0-001735#10]
   - rule: IF customer shot_photos_canon, topic closing_2 THEN say thanks_2-at-nikon
     support: 3
     probability: 0.6416
-    alternatives: {thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.3451}
+    alternatives: {thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.345}
     source: compiled
     evidence: [camera-shop-0-000498#15, camera-shop-0-001719#11]
-  - rule: IF customer thank_i_ll_buy, topic closing_2 THEN say counter-at-nikon
-    support: 9
-    probability: 1.0
-    source: compiled
-    evidence: [camera-shop-0-001680#11, camera-shop-0-001735#10]
   - rule: IF customer thank_which, topic closing_2 THEN say thanks_2-at-nikon
     support: 10
     probability: 0.6416
@@ -3768,8 +3926,8 @@ rules:
     evidence: [camera-shop-0-000051#10, camera-shop-0-000355#9, camera-shop-0-000575#7]
   - rule: IF customer thank_about, topic closing_2 THEN say thanks_2-at-nikon
     support: 4
-    probability: 0.4431
-    alternatives: {time-at-nikon: 0.308, thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.239}
+    probability: 0.4432
+    alternatives: {time-at-nikon: 0.3078, thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.239}
     source: compiled
     evidence: [camera-shop-0-000070#8, camera-shop-0-000303#9, camera-shop-0-000513#13]
   - rule: IF customer you, topic closing_2 THEN say thanks_2-at-nikon
@@ -3778,12 +3936,6 @@ rules:
     alternatives: {thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.3451}
     source: compiled
     evidence: [camera-shop-0-001461#7, camera-shop-0-001847#10]
-  - rule: IF customer everything, topic closing_2 THEN say thanks_2-at-nikon
-    support: 2
-    probability: 0.495
-    alternatives: {thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.2666, time-at-nikon: 0.2277}
-    source: compiled
-    evidence: [camera-shop-0-001192#38]
   - rule: IF customer thanks, topic closing_2 THEN say thanks_2-at-nikon
     support: 3
     probability: 0.6413
@@ -3797,13 +3949,13 @@ rules:
     evidence: [camera-shop-0-000028#17, camera-shop-0-000414#14, camera-shop-0-000588#13]
   - rule: IF unknown, topic closing_2 THEN say thanks_2-at-nikon
     support: 137
-    probability: 0.3483
-    alternatives: {time-at-nikon: 0.2714, thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.1879, counter-at-nikon: 0.1845}
+    probability: 0.3488
+    alternatives: {time-at-nikon: 0.2643, counter-at-nikon: 0.1907, thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.1881}
     source: compiled
     evidence: [camera-shop-0-000007#42, camera-shop-0-000054#10, camera-shop-0-000071#9]
   # topic opening_2
   - rule: IF customer family_pictures, topic opening_2 THEN say let-at-counter
-    support: 831
+    support: 828
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000007#4, camera-shop-0-000009#5, camera-shop-0-000016#6]
@@ -3812,35 +3964,41 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000025#1, camera-shop-0-000036#1, camera-shop-0-000050#5]
-  - rule: IF customer thank_much_or_excuse_or_help, topic opening_2 THEN say let-at-counter
-    support: 34
-    probability: 0.7206
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.2794}
+  - rule: IF customer thank_much_or_excuse_or_snapshots, topic opening_2 THEN say let-at-counter
+    support: 27
+    probability: 0.7163
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.2837}
     source: compiled
-    evidence: [camera-shop-0-000155#3, camera-shop-0-000291#1, camera-shop-0-000309#6]
+    evidence: [camera-shop-0-000155#3, camera-shop-0-000309#6, camera-shop-0-000343#1]
   - rule: IF customer no_idea_yet_or_not_sure, topic opening_2 THEN say let-at-counter
     support: 51
     probability: 0.886
     alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.114}
     source: compiled
     evidence: [camera-shop-0-000067#2, camera-shop-0-000400#2, camera-shop-0-000545#2]
+  - rule: IF customer help_or_high_or_osaka, topic opening_2 THEN say let-at-counter
+    support: 7
+    probability: 0.6762
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3238}
+    source: compiled
+    evidence: [camera-shop-0-000291#1, camera-shop-0-000334#2]
   - rule: IF customer subject, topic opening_2 THEN say let-at-counter
     support: 2
-    probability: 0.6847
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3153}
+    probability: 0.6846
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3154}
     source: compiled
     evidence: [camera-shop-0-001645#7]
   - rule: IF unknown, topic opening_2 THEN say let-at-counter
     support: 117
-    probability: 0.6771
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3229}
+    probability: 0.6772
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3228}
     source: compiled
     evidence: [camera-shop-0-000037#6, camera-shop-0-000044#1, camera-shop-0-000050#4]
 actions:
   family_pictures:
     role: customer
     says: for family pictures
-    size: 1468
+    size: 1448
   thank:
     role: customer
     says:
@@ -3848,7 +4006,16 @@ actions:
       - thanks bye
       - okay thanks for the information
       - thank you very much
-    size: 1431
+    size: 1430
+  hi_or_hello:
+    role: customer
+    says:
+      - hi
+      - hello
+      - good afternoon
+      - hi there
+      - excuse me
+    size: 1391
   think_about:
     role: customer
     says:
@@ -3875,40 +4042,23 @@ actions:
       - i'm looking for a camera
       - what cameras do you have
     size: 621
-  good_afternoon:
+  about_the_nikon:
     role: customer
     says:
-      - hello
-      - good afternoon
-    size: 572
-  hi:
-    role: customer
-    says:
-      - hi there
-      - excuse me
-    size: 497
-  thank_much_or_excuse_or_help:
-    role: customer
-    says:
-      - excuse he
-      - help
-      - makes snapshots
-      - dslr frame which art hi
-      - the else in red
-      - high there
-      - thank could very much
-      - thank would very much
-      - its unfortunately quite
-      - some osaka
-    size: 482
-    examples:
-      - excuse
-      - get help
-      - snapshots
-      - high
-      - thank could very much so
-      - thank would very retouch
-      - osaka
+      - can you tell me about the nikon coolpix
+      - tell me about the nikon
+      - tell me about this nikon
+      - what about this nikon
+      - what's this nikon like
+      - tell me about the nikon coolpix
+      - can you tell me about this nikon
+      - what about the nikon
+      - what's the nikon like
+      - what about the nikon coolpix
+      - what's the nikon coolpix like
+      - what's the coolpix like
+      - tell me about the coolpix
+    size: 391
   about:
     role: customer
     says:
@@ -3926,41 +4076,27 @@ actions:
       - tell me about this canon
       - what about the canon eos
     size: 391
-  about_the_nikon:
+  thank_much_or_excuse_or_snapshots:
     role: customer
     says:
-      - can you tell me about the nikon coolpix
-      - tell me about the nikon
-      - tell me about this nikon
-      - what about this nikon
-      - what's this nikon like
-      - tell me about the nikon coolpix
-      - can you tell me about this nikon
-      - what about the nikon
-      - what about the nikon coolpix
-      - what's the nikon like
-      - what's the nikon coolpix like
-      - what's the coolpix like
-      - tell me about the coolpix
-    size: 390
-  point_and_shoot:
-    role: customer
-    says:
-      - and is this easy to just point and shoot
-      - is it a point and shoot
-      - is it easy to just point and shoot
-      - is that camera easy to just point and shoot
-      - um is that one a point and shoot
-      - and is this camera easy to just point and shoot
-      - um is this camera a point and shoot
-      - and is this one easy to just point and shoot
-      - is that camera a point and shoot
-    size: 354
+      - excuse he
+      - makes snapshots
+      - dslr frame which art hi
+      - the else in red
+      - thank could very much
+      - thank would very much
+      - its unfortunately quite
+      - problem so nice
+      - easy there know scene
+      - what's sony love
+      - fancy shoot
+    size: 348
     examples:
-      - and is it easy to just point and shoot
-      - is that one a point and shoot
-      - is this one easy to just point and shoot
-      - um is that camera a point and shoot
+      - excuse
+      - snapshots
+      - thank could very much so
+      - thank would very retouch
+      - fancy
   about_the_sony:
     role: customer
     says:
@@ -3977,6 +4113,26 @@ actions:
       - tell me about this sony
       - tell me about the sony alpha
     size: 347
+  point_and_shoot:
+    role: customer
+    says:
+      - and is this easy to just point and shoot
+      - is it a point and shoot
+      - is it easy to just point and shoot
+      - is that camera easy to just point and shoot
+      - um is that one a point and shoot
+      - and is this camera easy to just point and shoot
+      - um is this camera a point and shoot
+      - and is this one easy to just point and shoot
+      - is that camera a point and shoot
+      - is this one a point and shoot
+    size: 331
+    examples:
+      - and is it easy to just point and shoot
+      - is that one a point and shoot
+      - is this one easy to just point and shoot
+      - um is that camera a point and shoot
+      - um is this one a point and shoot
   how_autofocus:
     role: customer
     says:
@@ -3990,34 +4146,31 @@ actions:
       - how many autofocus points does that camera have
       - um how many autofocus points does this camera have
       - um how many autofocus points does this one have
-    size: 328
+    size: 320
     examples:
       - and how good is the autofocus on this one
       - how good is the autofocus on that cameras
       - and how good is the autofocus on it
       - um how many autofocus points does that camera have
       - how many autofocus points does this one have
-  hi_2:
-    role: customer
-    says: hi
-    size: 322
-  control_manually:
+  retouch:
     role: customer
     says:
-      - can i control everything manually on this one
-      - does this have full manual control
-      - um does this one have full manual control
-      - and can i control everything manually on it
-      - um does it have full manual control
-      - um does that one have full manual control
-      - does this camera have full manual control
-      - and can i control everything manually on that camera
-      - does that camera have full manual control
-    size: 286
+      - does this have retouch effects
+      - can this do beauty retouching
+      - does it have retouch effects
+      - can this one do beauty retouching
+      - does this camera have retouch effects
+      - does that camera have retouch effects
+      - can that one do beauty retouching
+      - and can that camera do beauty retouching
+      - and can it do beauty retouching
+      - um does this one have retouch effects
+    size: 295
     examples:
-      - can i control everything manually on it
-      - can i control everything manually on that camera
-      - does that cameras have full manual control
+      - and can this do beauty retouching
+      - um does it have retouch effects
+      - um does that camera have retouch effects
   iso:
     role: customer
     says:
@@ -4030,7 +4183,7 @@ actions:
       - does this camera have high iso
       - does this one have high iso
       - um how is the iso on this one
-    size: 245
+    size: 241
     examples:
       - does that one have high iso
       - is thing one pricey
@@ -4038,21 +4191,6 @@ actions:
       - um how is the iso on it
       - and does this camera have high iso
       - this one have high iso
-  artistic_modes:
-    role: customer
-    says:
-      - does this have artistic modes
-      - are there art filters on it
-      - are there art filters on this
-      - does that one have artistic modes
-      - are there art filters on that one
-      - does it have artistic modes
-      - um does this camera have artistic modes
-    size: 229
-    examples:
-      - and are there art filters on it
-      - does it have artistic mode
-      - um does this cameras have artistic modes
   ll:
     role: customer
     says:
@@ -4066,39 +4204,49 @@ actions:
       - i want to buy this nikon
       - i'll take this nikon
     size: 221
-  cheap:
+  artistic_modes:
     role: customer
     says:
-      - um is it cheap
-      - and how much is this
-      - how much is this
-      - is this one cheap
-      - how much is that camera
-      - um is that camera cheap
-      - how much is that one
-      - is that one cheap
-      - is this cheap
-    size: 217
+      - does this have artistic modes
+      - are there art filters on this
+      - are there art filters on it
+      - does that one have artistic modes
+      - and are there art filters on that camera
+      - does it have artistic modes
+      - um does this camera have artistic modes
+    size: 212
     examples:
-      - um is this one cheap
-      - and how much is that camera
-      - um is this cheap
-  purple:
+      - and are there art filters on it
+      - does it have artistic mode
+      - um does this cameras have artistic modes
+  one:
     role: customer
     says:
-      - can i get this in purple
-      - um does it come in purple
-      - um does this come in purple
-      - can i get it in purple
-      - um does this in purple
-      - does that camera come in purple
-    size: 209
+      - does that one have bulb mode
+      - does at games come white
+      - and does that one weigh a lot
+      - eh come available tokyo
+      - um is the nikon heavy
+    size: 212
     examples:
-      - and can i get this in purple
-      - does it come in purple
-      - does this come in purple
-      - and can i get it in purple
-      - um does it come purple
+      - um does that one have bulb mode
+      - does that one weigh a lot
+      - is the nikon heavy
+  can_long_exposure:
+    role: customer
+    says:
+      - and can i take long exposure shots with this one
+      - um can this do long exposure
+      - can i take long exposure shots with it
+      - can this camera do long exposure
+      - and can i take long exposure shots with that camera
+      - can this one do long exposure
+    size: 204
+    examples:
+      - can i take long exposure shots with this one
+      - and can i take long exposure shots with it
+      - can this cameras do long exposure
+      - um can this one do long exposure
   ll_canon:
     role: customer
     says:
@@ -4110,30 +4258,7 @@ actions:
       - okay i think i'll buy this canon
       - i want to buy this canon
       - i'll take the eos
-    size: 205
-  weigh_a_lot_or_expensive:
-    role: customer
-    says:
-      - is this expensive
-      - is this pricey
-      - and does this weigh a lot
-      - does at games come white
-      - um is it expensive
-      - and does that one weigh a lot
-      - are um there at filters on this one
-    size: 203
-    examples:
-      - does this weigh a lot
-      - is it expensive
-      - does that one weigh a lot
-      - are there at filters on this camera
-  preset_modes:
-    role: customer
-    says:
-      - are there scene modes on this
-      - um does this have preset modes
-      - um does that camera have preset modes
-    size: 201
+    size: 204
   look:
     role: customer
     says:
@@ -4141,17 +4266,22 @@ actions:
       - i'm just having a look around
       - just looking thanks
     size: 199
-  modes:
+  purple:
     role: customer
     says:
-      - um does it have preset modes
-      - and are there scene modes on that camera
-      - and are there scene modes on it
-      - um does this camera have preset modes
-      - are there scene modes on that one
-      - and are there scene modes on this one
-      - um does that one have preset modes
-    size: 188
+      - can i get this in purple
+      - um does it come in purple
+      - can i get it in purple
+      - um does this in purple
+      - um does this come in purple
+      - does that camera come in purple
+    size: 192
+    examples:
+      - and can i get this in purple
+      - does it come in purple
+      - and can i get it in purple
+      - does this come in purple
+      - um does it come purple
   buy:
     role: customer
     says:
@@ -4164,7 +4294,7 @@ actions:
       - i'll take the alpha
       - i want to buy this sony
       - okay i think i'll buy this sony
-    size: 177
+    size: 180
   no_idea_yet_or_not_sure:
     role: customer
     says:
@@ -4172,43 +4302,120 @@ actions:
       - not sure really
       - hmm hard to say
     size: 171
-  come_in_silver:
+  light:
     role: customer
     says:
-      - is there a silver one
-      - does this come in silver
-      - um does that one come in silver
-      - um does that camera come in silver
+      - is this light
+      - and how heavy is this
+      - um is that camera light
+      - is it light
+      - how heavy is this camera
+      - and how heavy is that camera
+      - and how heavy is it
+      - is this camera light
+      - how heavy is this one
+      - um is that one light
+    size: 166
+    examples:
+      - um is this light
+      - and how heavy is this camera
+      - um is that cameras light
+      - how heavy is this
+      - how heavy is it
+      - um is this camera light
+      - is that one light
+  preset_modes:
+    role: customer
+    says:
+      - um does it have preset modes
+      - and are there scene modes on that camera
+      - um does this one have preset modes
+      - um does this camera have preset modes
+      - and are there scene modes on this one
+      - um does that one have preset modes
     size: 165
-    examples:
-      - does that one come in silver
-      - does that camera come in silver
-  can_this_do_beauty_retouching:
+  control_manually_on_this_one:
     role: customer
     says:
-      - does this have retouch effects
-      - can this do beauty retouching
-      - can this one do beauty retouching
-    size: 163
-    examples:
-      - and can this do beauty retouching
-  retouch_effects:
+      - can i control everything manually on this one
+      - does this have full manual control
+      - um does this one have full manual control
+      - um does that one have full manual control
+    size: 160
+  come_in_pink:
     role: customer
     says:
-      - does this camera have retouch effects
-      - does that camera have retouch effects
-      - can that one do beauty retouching
-      - and can that camera do beauty retouching
-      - and can it do beauty retouching
-      - um does this one have retouch effects
-      - does it have retouch effects
-      - and can this camera do beauty retouching
-      - um does that one have retouch effects
-    size: 156
+      - is there a pink one
+      - um does it come in pink
+      - does that one come in pink
+      - um does that camera come in pink
+      - um does this camera come in pink
+      - does this one come in pink
+    size: 154
     examples:
-      - um does that camera have retouch effects
-      - um does it have retouch effects
-      - does that one have retouch effects
+      - does it come in pink
+      - um does that one come in pink
+      - does that camera come in pink
+      - um does this cameras come in pink
+      - um does this one come in pink
+  scene_modes:
+    role: customer
+    says:
+      - are there scene modes on this
+      - um does this have preset modes
+      - are there scene modes on that one
+    size: 149
+  full_frame_sensor:
+    role: customer
+    says:
+      - um is this full frame
+      - does this have a full frame sensor
+      - is this camera full frame
+      - and does this one have a full frame sensor
+      - does that camera have a full frame sensor
+      - and does it have a full frame sensor
+      - and does that one have a full frame sensor
+    size: 145
+    examples:
+      - is this full frame
+      - and does this have a full frame sensor
+      - um is this camera full frame
+      - does this one have a full frame sensor
+      - does it have a full frame sensor
+      - does that one have a full frame sensor
+  help_or_high_or_osaka:
+    role: customer
+    says:
+      - help
+      - high there
+      - some osaka
+      - good a often
+      - its that later exposure
+      - um does that come have buy mode
+      - can i this if red uh
+    size: 139
+    examples:
+      - get help
+      - high
+      - osaka
+      - later exposures
+      - um does that have buy mode
+  expensive_or_weigh_a_lot_or_pricey:
+    role: customer
+    says:
+      - is this expensive
+      - and does this weigh a lot
+      - and is it pricey
+      - does this sony some in pink
+      - um is it expensive
+      - are um there at filters on this one
+    size: 132
+    examples:
+      - does this weigh a lot
+      - is it pricey
+      - us does this sony some in red
+      - is it expensive
+      - are there at filters on this camera
   red:
     role: customer
     says:
@@ -4220,7 +4427,7 @@ actions:
       - does this one come in red
       - and can i get this one in red
       - and can i get it in red
-    size: 154
+    size: 130
     examples:
       - does this come in red
       - can i get that one in red
@@ -4229,32 +4436,16 @@ actions:
       - um does this one come in red
       - can i get this one in red
       - can i get it in red
-  camera_or_one:
+  come_in_silver:
     role: customer
     says:
-      - is this one heavy
-      - does that one have bulb mode
-      - is this camera a dslr
-      - does that camera weigh a lot
-      - um is the nikon heavy
-      - and does this one weigh a lot
-      - does it weigh a lot
-      - um does it come in silver
-      - and does the nikon have a full frame sensor
-      - is the nikon coolpix a proper dslr camera
-      - is the nikon a proper dslr camera
-      - is that one a proper dslr camera
-      - is the nikon full frame
-    size: 152
+      - is there a silver one
+      - um does that one come in silver
+      - um does that camera come in silver
+    size: 129
     examples:
-      - um does that one have bulb mode
-      - is this cameras a dslr
-      - that camera weigh a lot
-      - is the nikon heavy
-      - does this one weigh a lot
-      - and does it weigh a lot
-      - does it come in silver
-      - does the nikon have a full frame sensor
+      - does that one come in silver
+      - does that camera come in silver
   come_in_white:
     role: customer
     says:
@@ -4263,143 +4454,144 @@ actions:
       - is there a white version of that camera
       - does it come in white
       - does that camera come in white
-      - does this camera come in white
       - does this one come in white
       - does that one come in white
-    size: 149
+    size: 123
     examples:
       - does this come in white
       - and is there a white version of that camera
       - um does it come in white
       - um does that camera come in white
-      - um does this camera come in white
       - um does this one come in white
       - um does that one come in white
-      - um does this come in white oh
-  camera_in_black:
+  can_i_control_everything_manually:
+    role: customer
+    says:
+      - um does it have full manual control
+      - and can i control everything manually on it
+      - does this camera have full manual control
+      - and can i control everything manually on that camera
+      - does that camera have full manual control
+      - can i control everything manually on that one
+    size: 123
+    examples:
+      - can i control everything manually on it
+      - can i control everything manually on that camera
+      - does that cameras have full manual control
+      - and can i control everything manually on that one
+      - can i control everything manually on its
+  canon_eos:
+    role: customer
+    says:
+      - are there scene modes on the canon
+      - um does the canon eos come in white
+      - is the canon eos expensive
+    size: 122
+    examples:
+      - does the canon eos come in white
+      - um is the canon eos expensive
+      - does the canon eos come in
+      - um is the canon you eos expensive
+      - um does the canon eos come
+  modes:
+    role: customer
+    says:
+      - um does that camera have preset modes
+      - and are there scene modes on it
+      - does this camera come in white
+      - does thing have art modes
+      - does this one have pet modes
+      - is that camera all point and shoot
+    size: 110
+    examples:
+      - um does this camera come in white
+      - does this canon have art modes
+      - does that camera have pet modes
+      - is all point and shoot
+  how_much:
+    role: customer
+    says:
+      - um is it cheap
+      - how much is this
+      - how much is that camera
+      - um is that camera cheap
+      - how much is it
+      - um is this camera cheap
+    size: 108
+    examples:
+      - and how much is that camera
+      - and how much is it
+      - is this camera cheap
+  dslr_camera:
+    role: customer
+    says:
+      - and is this a proper dslr camera
+      - is this a dslr
+      - is this camera a dslr
+      - is that camera a dslr
+      - um is that one a dslr
+      - is this camera a proper dslr camera
+    size: 104
+    examples:
+      - um is this a dslr
+      - is this cameras a dslr
+      - um is that camera a dslr
+      - is that one a dslr
+      - this camera a proper dslr camera
+  black:
     role: customer
     says:
       - and can i get this camera in black
       - does this come in black
       - and can i get it in black
-      - um does that camera in black
-      - does this camera come in black
       - can i get that camera in black
       - does that one come in black
-      - um does that camera come in black
-    size: 143
+      - um does this one come in black
+    size: 100
     examples:
       - can i get this camera in black
       - um does this come in black
       - can i get it in black
-      - do that camera in black
-      - um does this camera come in black
       - and can i get that camera in black
       - um does that one come in black
-      - does that camera come in black
-  full_frame:
+      - does this one come in black
+      - and can i get this camera in simple
+  alpha:
     role: customer
     says:
-      - um is that camera full frame
-      - um is this one full frame
-      - um is it full frame
-      - is this camera full frame
-      - is that one full frame
-      - does that camera have a full frame sensor
-      - and does it have a full frame sensor
-      - does this camera have a full frame sensor
-    size: 125
+      - is there something equipped with glamour retouch effects instead of that camera
+      - is the alpha
+      - how is the iso on the sony
+      - can you tell me glamour this sony
+      - um is the sony full frame
+      - um is the sony alpha a point and shoot
+      - does the alpha come in red
+      - and can i get the sony alpha in black
+      - and is the alpha pricey
+    size: 100
     examples:
-      - is this one full frame
-      - um is this camera full frame
-      - does it have a full frame sensor
-      - and does this camera have a full frame sensor
-  can_long_exposure:
+      - is there something equipped with glamour retouch effects instead of that one
+      - um is the alpha
+      - um how is the iso on the sony
+      - can you tell me glamour the coolpix
+      - is the sony alpha a point and shoot
+      - um does the alpha come in red
+      - can i get the sony alpha in black
+      - is the alpha pricey
+  one_2:
     role: customer
     says:
-      - and can i take long exposure shots with this one
-      - can this camera do long exposure
-      - and can i take long exposure shots with that camera
-      - can this one do long exposure
-    size: 123
+      - and how much is this
+      - is this cheap
+      - how much is that one
+      - is that one cheap
+      - is this one cheap
+      - how much is this one
+    size: 95
     examples:
-      - can i take long exposure shots with this one
-      - can this cameras do long exposure
-      - um can this one do long exposure
-  full_frame_sensor:
-    role: customer
-    says:
-      - um is this full frame
-      - does this have a full frame sensor
-      - and does this one have a full frame sensor
-      - and does that one have a full frame sensor
-    size: 123
-    examples:
-      - is this full frame
-      - and does this have a full frame sensor
-      - does this one have a full frame sensor
-      - does that one have a full frame sensor
-  come_in_pink:
-    role: customer
-    says:
-      - is there a pink one
-      - does that one come in pink
-      - um does this camera come in pink
-    size: 118
-    examples:
-      - um does that one come in pink
-      - um does this cameras come in pink
-  how_heavy:
-    role: customer
-    says:
-      - and how heavy is this
-      - um is that camera light
-      - is it light
-      - how heavy is this camera
-      - and how heavy is that camera
-      - and how heavy is it
-      - um is that one light
-      - um is this one light
-    size: 115
-    examples:
-      - and how heavy is this camera
-      - um is that cameras light
-      - how heavy is this
-      - how heavy is it
-      - is that one light
-      - is this one light
-  one_that_is_more_available:
-    role: customer
-    says:
-      - is there something dslr instead of this
-      - is there something mirrorless camera instead of this one
-      - do you have one that is more available in black
-      - do you have one that is more available in purple
-      - do you have one that is more available in red
-      - do you have one that is more available in pink
-      - do you have one that is more available in lots of colors
-      - is there something available in purple instead of that camera
-      - do you have one that is more available in silver
-    size: 114
-    examples:
-      - is there something dslr instead of this one
-      - is there something mirrorless camera instead of
-      - do you have one that is more available in
-      - do you have it one that is more available in purple
-      - you have one that is more available in red
-      - that is more available in pink
-      - do your had one that is more available in lots of colors
-      - is there something available in purple instead of that one
-  can_this_do_long_exposure:
-    role: customer
-    says:
-      - um can this do long exposure
-      - can i take long exposure shots with it
-      - can the coolpix do long exposure
-    size: 112
-    examples:
-      - and can i take long exposure shots with it
-      - um can the coolpix do long exposure
+      - um is this cheap
+      - um is this one cheap
+      - and how much is this one
   mirrorless_cameras:
     role: customer
     says:
@@ -4408,23 +4600,38 @@ actions:
       - and is that camera one of those mirrorless cameras
       - is this camera mirrorless
       - is it mirrorless
-    size: 98
+    size: 94
     examples:
       - um is this mirrorless
       - and is this one of those mirrorless cameras
       - is that camera one of those mirrorless cameras
       - um is this camera mirrorless
       - um is it mirrorless
-  high_iso:
+  one_expensive:
     role: customer
     says:
-      - does this have high iso
-      - does it have high iso
-      - how is the iso on this sony
+      - is this pricey
+      - is that camera pricey
+      - is that one expensive
+      - is this one expensive
+      - is this one pricey
     size: 88
     examples:
-      - this have high iso
-      - um how is the iso on this sony
+      - um is that one expensive
+      - um is this one expensive
+      - and is this one pricey
+  full_frame:
+    role: customer
+    says:
+      - um is it full frame
+      - um is that camera full frame
+      - um is this one full frame
+      - is that one full frame
+      - does this camera have a full frame sensor
+    size: 87
+    examples:
+      - is this one full frame
+      - and does this camera have a full frame sensor
   control_manually_on_the_canon:
     role: customer
     says:
@@ -4432,54 +4639,14 @@ actions:
       - um does the eos have full manual control
       - can i control everything manually on the eos
       - does this canon have full manual control
-      - um does this camera have
       - um does the canon have full manual control
-    size: 86
+    size: 79
     examples:
       - can i control everything manually on the canon
       - um does the canon eos have full manual control
       - and can i control everything manually on the eos
       - um does this canon have full manual control
-      - does this camera have
       - does the canon have full manual control
-  dslr_camera:
-    role: customer
-    says:
-      - and is this a proper dslr camera
-      - is this a dslr
-      - is that camera a dslr
-      - is this camera a proper dslr camera
-    size: 86
-    examples:
-      - um is this a dslr
-      - um is that camera a dslr
-      - this camera a proper dslr camera
-  art_filters:
-    role: customer
-    says:
-      - and are there art filters on that camera
-      - um does this one have artistic modes
-      - are there art filters on this one
-      - um does that camera have artistic modes
-    size: 84
-    examples:
-      - and are there art filters on this one
-  one:
-    role: customer
-    says:
-      - is that camera pricey
-      - is that one expensive
-      - is this one pricey
-      - is this one expensive
-      - and is it pricey
-      - is that camera expensive
-    size: 77
-    examples:
-      - um is that one expensive
-      - and is this one pricey
-      - um is this one expensive
-      - is it pricey
-      - um is that camera expensive
   modes_on_the_nikon:
     role: customer
     says:
@@ -4498,6 +4665,14 @@ actions:
       - and are there scene modes on this nikon
       - does this nikon have preset modes
       - um does the nikon have preset modes
+  high_iso:
+    role: customer
+    says:
+      - does this have high iso
+      - does it have high iso
+    size: 71
+    examples:
+      - this have high iso
   come_in_different_colors:
     role: customer
     says:
@@ -4571,18 +4746,6 @@ actions:
       - and does the eos have high iso
       - does this canon have high iso
       - um how is the iso on the canon eos
-  light:
-    role: customer
-    says:
-      - is this light
-      - is this camera light
-      - how heavy is this one
-      - and how heavy is that one
-    size: 64
-    examples:
-      - um is this light
-      - um is this camera light
-      - how heavy is that one
   can_long_exposure_canon:
     role: customer
     says:
@@ -4600,6 +4763,15 @@ actions:
       - can this canon do long exposure
       - and can i take long exposure shots with the canon eos
       - can the canon eos do long exposure
+  art_filters_on_this_one:
+    role: customer
+    says:
+      - um does this one have artistic modes
+      - are there art filters on this one
+      - um does that camera have artistic modes
+    size: 61
+    examples:
+      - and are there art filters on this one
   camera_do_bulb:
     role: customer
     says:
@@ -4657,7 +4829,7 @@ actions:
       - um can the sony alpha do long exposure
       - can i take long exposure shots with the sony alpha
       - can i take long exposure shots with the alpha
-    size: 55
+    size: 56
     examples:
       - um can this sony do long exposure
       - can the sony alpha do long exposure
@@ -4665,58 +4837,22 @@ actions:
       - and can i take long exposure shots with the alpha
       - this sony do long exposure
       - the sony alpha do long exposure
-  what_colors_come:
+  black_2:
     role: customer
     says:
-      - does this come in different colors
-      - what colors does this canon come in
-      - and what colors does the eos come in
-      - and how much is this canon
-    size: 54
+      - um does that camera in black
+      - does this camera come in black
+      - can i get that one in black
+      - can i get this one in black
+      - um does it come in black
+    size: 55
     examples:
-      - um does this come in different colors
-      - and what colors does this canon come in
-      - what colors does the eos come in
-      - how much is this canon
-  what_colors_does_this_come:
-    role: customer
-    says:
-      - and what colors does this come in
-      - what colors does it come in
-      - and what colors does that one come in
-    size: 54
-    examples:
-      - what colors does this come in
-      - and what colors does it come in
-      - what colors does that one come in
-      - what colors does this come
-      - and what colors does this camera come in
-  come_in_pink_2:
-    role: customer
-    says:
-      - um does this come in pink
-      - does this sony some in pink
-      - is here a silver come
-    size: 54
-    examples:
-      - does this come in pink
-      - us does this sony some in red
-      - is here a silver on
-      - does come in pink
-      - um does come in pink
-  weigh_a_lot:
-    role: customer
-    says:
-      - um is this heavy
-      - um is this camera heavy
-      - does this camera weigh a lot
-      - does the alpha weigh a lot
-    size: 54
-    examples:
-      - is this heavy
-      - is this camera heavy
-      - and does this camera weigh a lot
-      - and does the alpha weigh a lot
+      - do that camera in black
+      - um does this camera come in black
+      - and can i get that one in black
+      - and can i get this one in black
+      - does it come in black
+      - um does that camera have
   one_of_those_mirrorless_cameras:
     role: customer
     says:
@@ -4735,26 +4871,20 @@ actions:
       - is that one one of those mirrorless cameras
       - and is this one one of those mirrorless cameras
       - his it one of those mirrorless cameras
-  nikon_retouching:
+  weigh_a_lot:
     role: customer
     says:
-      - can the nikon coolpix do beauty retouching
-      - and can the nikon do beauty retouching
-      - um does the nikon have retouch effects
-      - can the coolpix do beauty retouching
-      - does the coolpix have retouch effects
-      - um does the nikon coolpix have retouch effects
-      - um does this nikon have retouch effects
-    size: 52
+      - is this one heavy
+      - does that camera weigh a lot
+      - and does this one weigh a lot
+      - does it weigh a lot
+    size: 53
     examples:
-      - and can the nikon coolpix do beauty retouching
-      - can the nikon do beauty retouching
-      - does the nikon have retouch effects
-      - and can the coolpix do beauty retouching
-      - um does the coolpix have retouch effects
-      - does the nikon coolpix have retouch effects
-      - does this nikon have retouch effects
-      - and can the nikon coolpix do beauty
+      - that camera weigh a lot
+      - does this one weigh a lot
+      - and does it weigh a lot
+      - and does that camera weigh a lot
+      - one weigh a lot
   how_autofocus_on_the_nikon:
     role: customer
     says:
@@ -4772,12 +4902,103 @@ actions:
       - um how many autofocus points does the nikon have
       - how good is the autofocus on the nikon
       - um how many autofocus points does the coolpix have
+  what_colors_does_this_come:
+    role: customer
+    says:
+      - and what colors does this come in
+      - what colors does it come in
+      - and what colors does that one come in
+    size: 48
+    examples:
+      - what colors does this come in
+      - and what colors does it come in
+      - what colors does that one come in
+      - what colors does this come
+      - and what colors does this camera come in
+  alpha_2:
+    role: customer
+    says:
+      - are there art filters on the sony alpha
+      - does the alpha have artistic modes
+      - does have mode
+    size: 47
+    examples:
+      - and are there art filters on the sony alpha
+      - um does the alpha have artistic modes
+      - are there art filters on the sony
+  something_camera_instead:
+    role: customer
+    says:
+      - is there something mirrorless camera instead of this one
+      - do you have one that is more available in white
+      - do you have one that is more available in silver
+      - is there something available in silver instead of this
+    size: 47
+    examples:
+      - is there something mirrorless camera instead of
+      - is there something available in silver instead of this one
+      - is there something mirrorless camera instead of it
+      - is there something mirrorless camera instead of that one
+      - is there something camera instead of this one
+  come_in_silver_2:
+    role: customer
+    says:
+      - um does it come in silver
+      - and how heavy is that one
+      - does this camera come in silver
+      - um does this one come in silver
+      - um does this camera have
+    size: 47
+    examples:
+      - does it come in silver
+      - how heavy is that one
+      - um does this camera come in silver
+      - does this one come in silver
+      - does this camera have
+  nikon_retouching:
+    role: customer
+    says:
+      - can the nikon coolpix do beauty retouching
+      - and can the nikon do beauty retouching
+      - um does the nikon have retouch effects
+      - does the coolpix have retouch effects
+      - um does the nikon coolpix have retouch effects
+      - um does this nikon have retouch effects
+    size: 46
+    examples:
+      - and can the nikon coolpix do beauty retouching
+      - can the nikon do beauty retouching
+      - does the nikon have retouch effects
+      - um does the coolpix have retouch effects
+      - does the nikon coolpix have retouch effects
+      - does this nikon have retouch effects
+      - and can the nikon coolpix do beauty
+      - and can this nikon do beauty retouching
+  full_frame_eos:
+    role: customer
+    says:
+      - is this canon full frame
+      - and does the eos have a full frame sensor
+      - and does the canon have a full frame sensor
+      - um is the eos full frame
+      - is the canon eos full frame
+      - is this canon light
+    size: 44
+    examples:
+      - um is this canon full frame
+      - does the eos have a full frame sensor
+      - does the canon have a full frame sensor
+      - is the eos full frame
+      - um is the canon eos full frame
+      - um is this canon light
+      - is this canon full
+      - the eos have a full frame sensor
   tell_me_about_2:
     role: customer
     says:
       - tell me about the
       - what this many
-    size: 44
+    size: 43
     examples:
       - tell me about
       - what about this many
@@ -4788,24 +5009,26 @@ actions:
       - does this canon have artistic modes
       - are there art filters on this canon
       - does the canon eos have artistic modes
-    size: 44
+    size: 43
     examples:
       - and are there art filters on the canon
       - um does this canon have artistic modes
       - and are there art filters on this canon
       - are there art filters on the canon eos
       - and are there art filters on the canon eos
-  come:
+  something_dslr_instead:
     role: customer
     says:
-      - does mode one fine
-      - eh come available tokyo
-      - does the nikon come in red
-      - us is the coolpix cheap
+      - do you have one that is more very light
+      - is there something dslr instead of this
     size: 42
     examples:
-      - um does the nikon come in red
-      - is the coolpix cheap
+      - do you have one that is more
+      - is there something dslr instead of this one
+      - do you have one that is more dslr
+      - is there something dslr instead of it
+      - is there something dslr instead of that one
+      - is other something dslr instead of this camera
   nikon:
     role: customer
     says:
@@ -4839,24 +5062,28 @@ actions:
       - is she
       - good version
       - version maybe
-  full_frame_canon:
+  can_i_get:
     role: customer
     says:
-      - is this canon full frame
-      - and does the eos have a full frame sensor
-      - and does the canon have a full frame sensor
-      - um is the eos full frame
-      - is the canon eos full frame
-    size: 41
+      - can i get this in red
+      - um does that camera come in black
+    size: 40
     examples:
-      - um is this canon full frame
-      - does the eos have a full frame sensor
-      - does the canon have a full frame sensor
-      - is the eos full frame
-      - um is the canon eos full frame
-      - is this canon full
-      - the eos have a full frame sensor
-      - and does this canon have a full frame sensor
+      - and can i get this in red
+      - does that camera come in black
+      - can i get this in black
+      - um does that camera come and in black
+      - and can i get this in black
+      - can i get this in friends
+  thank_2:
+    role: customer
+    says:
+      - thank
+      - everything
+    size: 39
+    examples:
+      - thanks
+      - okay everything
   sony:
     role: customer
     says:
@@ -4884,19 +5111,22 @@ actions:
       - is the canon easy to just point and shoot
       - is this canon a point and shoot
       - is this canon a point and
-  white_version:
+  sony_2:
     role: customer
     says:
-      - is there a white version of it
-      - is there a white version of the eos
-      - does thing have art modes
-    size: 38
+      - how heavy is the sony alpha
+      - um is this sony light
+      - is the alpha light
+      - um does this sony come in red
+    size: 37
     examples:
-      - and is there a white version of it
-      - and is there a white version of the eos
-      - does this canon have art modes
-      - is there a white version of
-      - is there a white version of the alpha
+      - and how heavy is the sony alpha
+      - is this sony light
+      - is the sony alpha light
+      - does this sony come in red
+      - and how heavy is the sony
+      - um is the sony light
+      - the sony alpha light
   bulb_mode:
     role: customer
     says:
@@ -4906,6 +5136,23 @@ actions:
     examples:
       - does this have bulb mode
       - does this one have bulb mode
+  more_available:
+    role: customer
+    says:
+      - do you have one that is more available in purple
+      - do you have one that is more available in red
+      - do you have one that is more available in pink
+      - do you have one that is more available in lots of colors
+      - is there something available in purple instead of that camera
+    size: 37
+    examples:
+      - do you have it one that is more available in purple
+      - you have one that is more available in red
+      - that is more available in pink
+      - do your had one that is more available in lots of colors
+      - is there something available in purple instead of that one
+      - do um you have is more available in pink
+      - is the there something available in purple instead of that camera
   heavy_is_the_nikon:
     role: customer
     says:
@@ -4938,35 +5185,6 @@ actions:
       - um how many autofocus points does the sony alpha have it
       - and how good is the autofocus on the sony
       - how many autofocus points does the alpha have
-  alpha:
-    role: customer
-    says:
-      - are there art filters on the sony alpha
-      - does the alpha have artistic modes
-    size: 35
-    examples:
-      - and are there art filters on the sony alpha
-      - um does the alpha have artistic modes
-      - are there art filters on the sony
-  glamour:
-    role: customer
-    says:
-      - does have mode
-      - is there something equipped with glamour retouch effects instead of that camera
-      - is the alpha
-      - can you tell me glamour this sony
-    size: 34
-    examples:
-      - is there something equipped with glamour retouch effects instead of that one
-      - um is the alpha
-      - can you tell me glamour the coolpix
-      - is there something equipped with glamour retouch effects instead of this camera
-  thank_2:
-    role: customer
-    says: thank
-    size: 33
-    examples:
-      - thanks
   camera_mirrorless:
     role: customer
     says:
@@ -4977,53 +5195,38 @@ actions:
       - his there
       - is that cameras mirrorless
       - um is that camera mirrorless
-  sony_light:
-    role: customer
-    says:
-      - how heavy is the sony alpha
-      - um is this sony light
-      - is the alpha light
-    size: 33
-    examples:
-      - and how heavy is the sony alpha
-      - is this sony light
-      - is the sony alpha light
-      - and how heavy is the sony
-      - um is the sony light
-      - the sony alpha light
-  bulb:
-    role: customer
-    says:
-      - can this one do bulb exposures
-      - um does the sony alpha have bulb mode
-    size: 32
-    examples:
-      - and can this one do bulb exposures
-      - does the sony alpha have bulb mode
-      - and one do bulb exposures
-      - um does the alpha have bulb mode
-      - and can this one do bulb i exposures um
-  can_i_get:
-    role: customer
-    says: can i get this in red
-    size: 32
-    examples:
-      - and can i get this in red
-      - can i get this in black
-      - and can i get this in black
-      - can i get this in friends
   much:
     role: customer
     says:
       - you very much
       - okay for the information
     size: 31
-  modes_canon:
+  bulb:
     role: customer
     says:
-      - um does this one have preset modes
-      - and are other see modes on this canon
-    size: 30
+      - can this one do bulb exposures
+      - um does the sony alpha have bulb mode
+    size: 31
+    examples:
+      - and can this one do bulb exposures
+      - does the sony alpha have bulb mode
+      - and one do bulb exposures
+      - um does the alpha have bulb mode
+      - and can this one do bulb i exposures um
+      - does the alpha have bulb mode
+  canon:
+    role: customer
+    says:
+      - um is this heavy
+      - and does this canon weigh a lot
+      - um is the canon heavy
+    size: 31
+    examples:
+      - is this heavy
+      - does this canon weigh a lot
+      - is the canon heavy you
+      - and does this canon weigh
+      - um is the canon
   can_that_one_do_long_exposure:
     role: customer
     says:
@@ -5046,69 +5249,30 @@ actions:
       - um is it a dslr
       - one a dslr
       - um is it a
-  come_in_pink_3:
+  come_in_silver_3:
     role: customer
-    says:
-      - um does it come in pink
-      - um does that camera come in pink
-      - does this one come in pink
-    size: 30
-    examples:
-      - does it come in pink
-      - does that camera come in pink
-      - um does this one come in pink
-      - um does one come in pink
-  canon:
-    role: customer
-    says:
-      - and is the canon eos pricey
-      - is the canon eos expensive
-      - um is this canon expensive
-      - and is the eos pricey
-      - um is the canon heavy
-    size: 30
-    examples:
-      - is the canon eos pricey
-      - um is the canon eos expensive
-      - is this canon expensive
-      - is the eos pricey
-      - is the canon heavy you
-      - and is the canon pricey
-      - um is the canon you eos expensive
-      - is the canon expensive
-  canon_modes:
-    role: customer
-    says:
-      - are there scene modes on the eos
-      - um does the canon eos have preset modes
-      - are there scene modes on the canon
-      - does the canon have preset modes
-    size: 29
-    examples:
-      - and are there scene modes on the eos
-      - does the canon eos have preset modes
-      - um does the canon have preset modes
-      - are there scene modes on the
+    says: does this come in silver
+    size: 28
   can_the_canon_eos_do_beauty_retouching:
     role: customer
     says:
       - can the canon eos do beauty retouching
       - um does the eos have retouch effects
-    size: 29
-    examples:
-      - and can the canon eos do beauty retouching
-  black:
-    role: customer
-    says:
-      - can i get that one in black
-      - can i get this one in black
-      - um does it come in black
     size: 28
     examples:
-      - and can i get that one in black
-      - and can i get this one in black
-      - does it come in black
-      - um dog it come in black
+      - and can the canon eos do beauty retouching
+  modes_eos:
+    role: customer
+    says:
+      - are there scene modes on the eos
+      - um does the canon eos have preset modes
+      - does the canon have preset modes
+    size: 28
+    examples:
+      - and are there scene modes on the eos
+      - does the canon eos have preset modes
+      - um does the canon have preset modes
+      - are there scene modes on the
   canon_a_dslr:
     role: customer
     says:
@@ -5125,6 +5289,19 @@ actions:
       - and is the eos a proper dslr camera
       - is the canon eos a dslr
       - is the canon a proper dslr camera
+  weigh_a_lot_2:
+    role: customer
+    says:
+      - um is this camera heavy
+      - does this camera weigh a lot
+      - does the alpha weigh a lot
+    size: 27
+    examples:
+      - is this camera heavy
+      - and does this camera weigh a lot
+      - and does the alpha weigh a lot
+      - does this camera weigh a long
+      - does the sony alpha weigh a lot
   sony_full_manual_control:
     role: customer
     says:
@@ -5148,6 +5325,12 @@ actions:
     examples:
       - much
       - would very uh much
+  come_in_different_colors_2:
+    role: customer
+    says: does this come in different colors
+    size: 25
+    examples:
+      - um does this come in different colors
   thank_3:
     role: customer
     says:
@@ -5173,6 +5356,30 @@ actions:
     size: 24
     examples:
       - what but the nikon
+  nikon_come_in_red:
+    role: customer
+    says:
+      - um does it come in red
+      - does the nikon come in red
+    size: 24
+    examples:
+      - does it come in red
+      - um does the nikon come in red
+      - this nikon come in red
+  can_i_get_black:
+    role: customer
+    says:
+      - can i get this nikon in black
+      - does the nikon come in black
+      - and can i get the nikon in black
+      - can i get the coolpix in black
+    size: 24
+    examples:
+      - and can i get this nikon in black
+      - um does the nikon come in black
+      - can i get the nikon in black
+      - and can i get the coolpix in black
+      - and can i get the nikon in black oh
   sony_mirrorless:
     role: customer
     says:
@@ -5188,12 +5395,20 @@ actions:
       - um is the alpha mirrorless
       - um oh is the sony alpha mirrorless
       - is uh the sony mirrorless
+  come_in_pink_2:
+    role: customer
+    says: um does this come in pink
+    size: 23
+    examples:
+      - does this come in pink
+      - does come in pink
+      - um does come in pink
   nikon_come_colors:
     role: customer
     says:
       - um does the nikon come in different colors
       - and what colors does the coolpix come in
-    size: 23
+    size: 22
     examples:
       - does the nikon come in different colors
       - what colors does the coolpix come in
@@ -5201,31 +5416,49 @@ actions:
       - and what colors does the nikon coolpix come in
       - um does this nikon come in different colors
       - and what colors does the nikon come in
-  how_easy:
-    role: customer
-    says:
-      - um is this
-      - how easy is the sony
-    size: 22
-    examples:
-      - um is
-      - and how easy is the canon eos
-      - is this
-      - and how easy is this
   want_to_buy_the_eos:
     role: customer
     says: i want to buy the eos
     size: 21
-  one_dslr:
+  art_filters_on_that_one:
+    role: customer
+    says: are there art filters on that one
+    size: 21
+  thank_i_ll_buy:
     role: customer
     says:
-      - is this one a proper dslr camera
-      - um is that one a dslr
-    size: 20
+      - is the that one a colors
+      - okay i thank i'll buy this canon
+      - i'll the nikon
+    size: 21
     examples:
-      - and is this one a proper dslr camera
-      - is that one a dslr
-      - up is that one a dslr
+      - um is that one a colors
+      - okay i thank i'll buy this nikon
+      - okay i thank i'll buy sony
+  sony_points_and_shoot:
+    role: customer
+    says:
+      - and is they sony easy to out points and shoot
+      - is this sony a point and shoot
+      - is the alpha a point and shoot
+    size: 21
+    examples:
+      - and is this sony easy to out point shoot
+      - um is this sony a point and shoot
+      - um is the alpha a point and shoot
+      - is the sony alpha easy to out point and shoot
+      - this sony a point and shoot
+      - um its the alpha a point and shoot
+      - hard is this you sony easy to out point and shoot
+      - its this sony a point and shoot
+  most_right_see_out:
+    role: customer
+    says: most right most see out of
+    size: 20
+  mode_one_fine:
+    role: customer
+    says: does mode one fine
+    size: 19
   coolpix_a_dslr:
     role: customer
     says:
@@ -5236,13 +5469,6 @@ actions:
       - um is the nikon coolpix a dslr
       - and is that camera a proper dslr camera
       - is the coolpix a dslr
-  one_that_is_more:
-    role: customer
-    says: do you have one that is more very light
-    size: 18
-    examples:
-      - do you have one that is more
-      - do you have one that is more dslr
   one_that_is_more_fully_manual_if_you_want:
     role: customer
     says: do you have one that is more fully manual if you want
@@ -5261,61 +5487,69 @@ actions:
       - is there something able to do long exposures instead of this camera
       - do about have one that is able to do long excuse
       - is there something able to do long exposures instead of that one
-  come_in_silver_camera:
+  white_version:
     role: customer
-    says:
-      - does this camera come in silver
-      - um does this one come in silver
-    size: 18
-    examples:
-      - um does this camera come in silver
-      - does this one come in silver
-  art_filters_on_the_nikon:
-    role: customer
-    says:
-      - does this nikon have artistic modes
-      - are there art filters on the nikon
+    says: is there a white version of it
     size: 17
     examples:
-      - um does this nikon have artistic modes
-      - and are there art filters on the nikon
-      - are there art filters on the nikon coolpix
-  control_manually_coolpix:
+      - and is there a white version of it
+      - is there a white version of
+  one_that_is_more_quite:
+    role: customer
+    says: do you have one that is more quite cheap
+    size: 17
+    examples:
+      - do you have one that is more quite heavy
+  canon_one_of_those_mirrorless_cameras:
     role: customer
     says:
-      - can i control everything manually on the nikon coolpix
-      - does the coolpix have full manual control
+      - is the canon one of those mirrorless cameras
+      - is the eos heavy
     size: 17
+    examples:
+      - and is the canon one of those mirrorless cameras
+      - is the canon eos heavy
+      - is this canon one of those mirrorless cameras
+  points:
+    role: customer
+    says:
+      - points
+      - if
+    size: 17
+    examples:
+      - point
+  what_colors_does_this_canon_come:
+    role: customer
+    says:
+      - what colors does this canon come in
+      - and what colors does the eos come in
+    size: 16
+    examples:
+      - and what colors does this canon come in
+      - what colors does the eos come in
+      - what colors does the canon come in
+      - and what colors does the canon come in
+  sony_come:
+    role: customer
+    says:
+      - and is there a white version of the sony
+      - does this sony come in white
+      - does the sony come in pink
+    size: 16
+    examples:
+      - is there a white version of the sony
+      - does the sony come in white
+      - um does the sony come in pink
+      - um dog this sony come in white
+      - does the sony come in red
+      - us does sony come in white
+  can_i_control_everything_manually_on_the_nikon:
+    role: customer
+    says: can i control everything manually on the nikon coolpix
+    size: 15
     examples:
       - and can i control everything manually on the nikon coolpix
-      - um does the coolpix have full manual control
       - can i control everything manually on the nikon
-  can_i_get_black:
-    role: customer
-    says:
-      - can i get this nikon in black
-      - does the nikon come in black
-      - can i get the coolpix in black
-    size: 17
-    examples:
-      - and can i get this nikon in black
-      - um does the nikon come in black
-      - and can i get the coolpix in black
-  something_available_in_black_instead:
-    role: customer
-    says:
-      - do you have one that is more available in white
-      - is there something available in black instead of this
-    size: 15
-    examples:
-      - is there something available in black instead of this camera
-      - is there something available in black instead of this one
-  come_tell:
-    role: customer
-    says: tell come the
-    size: 15
-    examples:
-      - come the
   something_equipped_with_many_autofocus_points:
     role: customer
     says: is there something equipped with many autofocus points instead of this one
@@ -5342,43 +5576,17 @@ actions:
     role: customer
     says: most thank exposure exposure
     size: 14
-  canon_one_of_those_mirrorless_cameras:
+  come:
     role: customer
     says:
-      - is the canon one of those mirrorless cameras
-      - is the eos mirrorless
+      - does this nikon come in purple
+      - and can i get that one in purple
+      - um does the coolpix come in black
     size: 14
     examples:
-      - and is the canon one of those mirrorless cameras
-      - um is the canon eos mirrorless
-      - is this canon one of those mirrorless cameras
-  point_and_shoot_sony:
-    role: customer
-    says:
-      - is this sony a point and shoot
-      - is the alpha a point and shoot
-    size: 14
-    examples:
-      - um is this sony a point and shoot
-      - um is the alpha a point and shoot
-      - this sony a point and shoot
-      - um its the alpha a point and shoot
-      - its this sony a point and shoot
-  nikon_mirrorless:
-    role: customer
-    says:
-      - is this nikon mirrorless
-      - and is the nikon one of those mirrorless cameras
-      - is the nikon coolpix mirrorless
-    size: 14
-    examples:
-      - um is this nikon mirrorless
-      - is the nikon one of those mirrorless cameras
-      - um is the nikon coolpix mirrorless
-      - is this nikon mirrorless oh
-      - is this nikon one of those mirrorless cameras
-      - is the nikon mirrorless
-      - um is the nikon mirrorless
+      - um does this nikon come in purple
+      - can i get that one in purple
+      - does the coolpix come in black
   one_that_is_more_equipped:
     role: customer
     says: do you have one that is more equipped with bulb mode
@@ -5386,12 +5594,13 @@ actions:
     examples:
       - do you have one that is more equipped cameras
       - do you have one that is more equipped with glamour retouch effects
-  one_that_is_more_quite:
+  um:
     role: customer
-    says: do you have one that is more quite cheap
+    says: um is this
     size: 13
     examples:
-      - do you have one that is more quite heavy
+      - um is
+      - is this
   something_full_of_preset_modes_instead:
     role: customer
     says: is there something full of preset modes instead of this camera
@@ -5412,10 +5621,29 @@ actions:
       - is other something great at high iso instead of this camera
       - is there something great at high is instead of this one
       - is there something great you at high iso and instead of that one
+  nikon_have_artistic_modes:
+    role: customer
+    says: does this nikon have artistic modes
+    size: 13
+    examples:
+      - um does this nikon have artistic modes
   shot_photos_canon:
     role: customer
     says: shot photos canon
     size: 13
+  nikon_2:
+    role: customer
+    says:
+      - is the nikon coolpix mirrorless
+      - is the nikon expensive
+      - is this nikon pricey
+    size: 13
+    examples:
+      - um is the nikon coolpix mirrorless
+      - um is the nikon expensive
+      - is the nikon pricey
+      - but as the nikon coolpix mirrorless
+      - is this nikon expensive
   tell_he_about:
     role: customer
     says:
@@ -5440,6 +5668,19 @@ actions:
       - is there something on the expensive side instead of it
       - is there something on the expensive side instead of that one
       - his her something on them expensive side instead of that one
+  nikon_mirrorless:
+    role: customer
+    says:
+      - is this nikon mirrorless
+      - and is the nikon one of those mirrorless cameras
+    size: 13
+    examples:
+      - um is this nikon mirrorless
+      - is the nikon one of those mirrorless cameras
+      - is this nikon mirrorless oh
+      - is this nikon one of those mirrorless cameras
+      - is the nikon mirrorless
+      - um is the nikon mirrorless
   can_i_control_nothing_manually:
     role: customer
     says:
@@ -5470,27 +5711,6 @@ actions:
       - and how heavy is the canon
       - how heavy is the canon eos
       - and how heavy is the canon eos
-  come_in_red:
-    role: customer
-    says: um does it come in red
-    size: 12
-    examples:
-      - does it come in red
-  later_exposure:
-    role: customer
-    says: its that later exposure
-    size: 12
-    examples:
-      - later exposures
-  purple_nikon:
-    role: customer
-    says:
-      - does this nikon come in purple
-      - and can i get that one in purple
-    size: 12
-    examples:
-      - um does this nikon come in purple
-      - can i get that one in purple
   canon_have_bulb:
     role: customer
     says:
@@ -5505,38 +5725,6 @@ actions:
       - does the canon have bulb mode
       - and can this canon do bulb exposures
       - does them canon have bulb mode
-  thank_i_ll_buy:
-    role: customer
-    says:
-      - okay i thank i'll buy this canon
-      - i'll the nikon
-    size: 12
-    examples:
-      - okay i thank i'll buy this nikon
-      - okay i thank i'll buy sony
-      - okay i thanks i'll buy eos
-      - day i thank i'll buy the canon
-  point_any_shoot:
-    role: customer
-    says:
-      - is it a point any shoot
-      - is that camera all point and shoot
-    size: 12
-    examples:
-      - as canon the a point any shoot
-      - is all point and shoot
-      - um is this fine a point any shoot
-  sony_come_in_white:
-    role: customer
-    says:
-      - and is there a white version of the sony
-      - does this sony come in white
-    size: 12
-    examples:
-      - is there a white version of the sony
-      - does the sony come in white
-      - um dog this sony come in white
-      - us does sony come in white
   nikon_bulb:
     role: customer
     says:
@@ -5551,12 +5739,47 @@ actions:
       - and can the nikon do bulb exposures
       - does this nikon have bulb mode
       - do these nikon have bulb mode
+  sony_retouch:
+    role: customer
+    says:
+      - um does the sony alpha have retouch effects
+      - and is the sony pricey
+    size: 11
+    examples:
+      - does the sony alpha have retouch effects
+      - is the sony pricey
+      - does the sony alpha have retouch perfect
+      - and is this sony pricey
+      - modes the sony alpha have retouch you effects
+  one_a_proper_dslr_camera:
+    role: customer
+    says: is this one a proper dslr camera
+    size: 11
+    examples:
+      - and is this one a proper dslr camera
+  come_tell:
+    role: customer
+    says: tell come the
+    size: 11
+    examples:
+      - come the
   thank_which:
     role: customer
     says:
       - thank you very which
       - thank you here much
     size: 11
+  can_long_exposure_2:
+    role: customer
+    says:
+      - can the coolpix do long exposure
+      - can this nikon do long exposure
+    size: 11
+    examples:
+      - um can the coolpix do long exposure
+      - um can this nikon do long exposure
+      - the coolpix do long exposure
+      - can this nikon do exposures
   thank_about:
     role: customer
     says: thank about
@@ -5573,13 +5796,14 @@ actions:
       - do you have one that is more full of preset
       - do you have one that is more full of preset modes
       - do about have one that is more full of preset modes
-  one_come_in_black:
+  camera_expensive:
     role: customer
-    says: um does this one come in black
+    says: is that camera expensive
     size: 10
     examples:
-      - does this one come in black
-      - um does this one come in black you
+      - um is that camera expensive
+      - that camera expensive
+      - is this camera expensive
   sony_have_a_full_frame_sensor:
     role: customer
     says: and does this sony have a full frame sensor
@@ -5587,30 +5811,27 @@ actions:
     examples:
       - does this sony have a full frame sensor
       - and does the sony have a full frame sensor
-  points:
+  eos_cheap:
     role: customer
-    says: points
-    size: 10
-    examples:
-      - point
-  white_version_of_the_nikon:
-    role: customer
-    says:
-      - and is there a white version of the nikon coolpix
-      - um does the nikon coolpix come in red
+    says: is the eos cheap
     size: 9
     examples:
-      - is there a white version of the nikon
-      - does the nikon coolpix come in red
-      - and is there a white version of the nikon stopping
-      - white version of the nikon
-      - hard is there white version of the nikon coolpix
+      - um is the eos cheap
+      - as the eos cheap
   can_it_do_bulb_exposures:
     role: customer
     says: and can it do bulb exposures
     size: 9
     examples:
       - can it do bulb exposures
+  white_version_of_the_eos:
+    role: customer
+    says: is there a white version of the eos
+    size: 9
+    examples:
+      - and is there a white version of the eos
+      - is there a white version of the alpha
+      - any is there a white version of the eos i
   coolpix_come:
     role: customer
     says:
@@ -5620,40 +5841,35 @@ actions:
     examples:
       - um does the nikon coolpix come in pink
       - um does the coolpix come in purple
-  can_i_get_black_2:
+  sony_heavy:
     role: customer
     says:
-      - can i get the canon in black
-      - does this canon come in pink
-      - and can i get the nikon in black
-    size: 8
+      - is the sony heavy
+      - um is this sony heavy
+    size: 9
     examples:
-      - and can i get the canon in black
-      - does this canon come in
-      - can i get the nikon in black
-      - can i get the canon in purple
-  sony_black:
-    role: customer
-    says:
-      - does this sony come in black
-      - and can i get the sony alpha in black
-      - can i get the sony in black
-    size: 8
-    examples:
-      - the sony come in black
-      - can i get the sony alpha in black
-      - and can i get the sony in black
-      - um does the sony come in black
-      - and can i get the sony alpha in purple
-      - um does these sony come in black
-  if:
-    role: customer
-    says: if
-    size: 8
+      - um is the sony heavy
+      - is this sony heavy
+      - does the sony heavy high iso
+      - heavy is this sony
   you:
     role: customer
     says: you
     size: 8
+  how_is_the_iso_on_this_sony:
+    role: customer
+    says: how is the iso on this sony
+    size: 8
+    examples:
+      - um how is the iso on this sony
+      - know as the iso on this sony
+  canon_eos_pricey:
+    role: customer
+    says: and is the canon eos pricey
+    size: 8
+    examples:
+      - is the canon eos pricey
+      - and is the canon pricey
   something_quite_cheap_instead:
     role: customer
     says: is there something quite cheap instead of this
@@ -5664,20 +5880,19 @@ actions:
       - iso there something quite cheap instead of this
       - is there something quite cheap instead of that one
       - is there something quite cheap instead it
+  white_version_of_the_nikon:
+    role: customer
+    says: and is there a white version of the nikon coolpix
+    size: 8
+    examples:
+      - is there a white version of the nikon
+      - and is there a white version of the nikon stopping
+      - white version of the nikon
+      - hard is there white version of the nikon coolpix
   and:
     role: customer
     says: and
     size: 8
-  canon_weigh_a_lot:
-    role: customer
-    says: and does this canon weigh a lot
-    size: 8
-    examples:
-      - does this canon weigh a lot
-      - and does this canon weigh
-      - and does the canon weigh a lot
-      - does the canon weigh a lot
-      - does this canon weigh lot
   say_:
     role: customer
     says: say okay
@@ -5715,24 +5930,15 @@ actions:
     examples:
       - um does that camera come in red
       - do his camera come in red
-  everything:
-    role: customer
-    says: everything
-    size: 7
-    examples:
-      - okay everything
-  sony_retouch:
+  canon_how:
     role: customer
     says:
-      - um does the sony alpha have retouch effects
-      - and can this sony do beauty retouching
-    size: 6
+      - and how much is this canon
+      - is the canon a point and shoot
+    size: 7
     examples:
-      - does the sony alpha have retouch effects
-      - can this sony do beauty retouching
-      - does the sony alpha have retouch perfect
-      - and can the sony do beauty retouching
-      - modes the sony alpha have retouch you effects
+      - how much is this canon
+      - um the canon a point and shoot
   thanks:
     role: customer
     says: thanks be
@@ -5750,6 +5956,13 @@ actions:
     size: 6
     examples:
       - here
+  point_any_shoot:
+    role: customer
+    says: is it a point any shoot
+    size: 6
+    examples:
+      - as canon the a point any shoot
+      - um is this fine a point any shoot
   one_come_in_fine:
     role: customer
     says: um does this one come in fine
@@ -5781,6 +5994,13 @@ actions:
     examples:
       - does that one have full
       - um does that one have full manual oh control
+  alpha_expensive:
+    role: customer
+    says: is the alpha expensive
+    size: 5
+    examples:
+      - um is the alpha expensive
+      - is the sony alpha expensive
   uh:
     role: customer
     says: uh
@@ -5808,6 +6028,14 @@ actions:
     role: customer
     says: i'll think over
     size: 5
+  how_easy:
+    role: customer
+    says: how easy is the sony
+    size: 5
+    examples:
+      - and how easy is the canon eos
+      - and how easy is this
+      - how easy is this long
   alpha_heavy:
     role: customer
     says: um is the alpha heavy
@@ -5821,6 +6049,34 @@ actions:
     examples:
       - um does this canon come in silver
       - does the canon come in silver
+  sony_come_in_black:
+    role: customer
+    says: does this sony come in black
+    size: 5
+    examples:
+      - the sony come in black
+      - um does the sony come in black
+      - um does these sony come in black
+  other_see_modes_on_this_canon:
+    role: customer
+    says: and are other see modes on this canon
+    size: 5
+  coolpix_pricey:
+    role: customer
+    says: is the nikon coolpix pricey
+    size: 4
+    examples:
+      - and is the nikon coolpix pricey
+      - is the coolpix pricey
+      - and is the coolpix pricey
+  sony_have_high_iso:
+    role: customer
+    says: does the sony have high iso
+    size: 3
+    examples:
+      - and does the sony have high iso
+      - does this sony have high iso
+      - does sony have high iso
   wait-at-counter:
     role: agent
     says: ''
@@ -5834,7 +6090,7 @@ actions:
       - welcome how can i help
       - good afternoon how can i help today
     location: middle
-    size: 1287
+    size: 1345
   nikon_the_sony_and_the_canon-at-middle:
     role: agent
     says:
@@ -5884,7 +6140,7 @@ actions:
       - no problem come back any time
       - sure take your time
     location: sony
-    size: 931
+    size: 914
   let-at-middle:
     role: agent
     says:
@@ -5896,9 +6152,14 @@ actions:
     size: 1320
   equipped_with_glamour_retouch_effects-at-nikon:
     role: agent
-    says: it is equipped with glamour retouch effects
+    says:
+      - it is equipped with glamour retouch effects
+      - yeah this one is equipped with glamour retouch effects
+      - yes it is equipped with glamour retouch effects which makes it great for pet pictures
     location: nikon
     size: 141
+    examples:
+      - it is equipped with glamour retouch effects which makes it great for pet pictures
   not_all_no-at-nikon:
     role: agent
     says: not all no
@@ -5913,7 +6174,7 @@ actions:
     size: 445
     examples:
       - yeah this one is full of preset mode
-  sony_2-at-sony:
+  sony_3-at-sony:
     role: agent
     says:
       - the sony is one of our most popular models
@@ -5925,7 +6186,7 @@ actions:
     role: agent
     says: not really no
     location: canon
-    size: 1302
+    size: 1293
   thanks_2-at-canon:
     role: agent
     says:
@@ -5935,13 +6196,6 @@ actions:
       - thanks for stopping by
     location: canon
     size: 1480
-  able_to_do_long_exposures_one-at-sony:
-    role: agent
-    says:
-      - yes it is able to do long exposures
-      - yeah this one is able to do long exposures
-    location: sony
-    size: 284
   no_not_very_light-at-canon:
     role: agent
     says:
@@ -5973,7 +6227,7 @@ actions:
       - great i'll ring you up at the counter
       - thank you i'll get one for you
     location: nikon
-    size: 608
+    size: 636
   thanks_2-at-nikon:
     role: agent
     says:
@@ -5983,14 +6237,14 @@ actions:
       - thanks for stopping by
     location: nikon
     size: 1480
-  nikon_2-at-nikon:
+  nikon_3-at-nikon:
     role: agent
     says:
       - this is the nikon it is a great camera
       - the nikon is one of our most popular models
       - let me introduce the nikon
     location: nikon
-    size: 404
+    size: 397
   what-at-middle:
     role: agent
     says:
@@ -6016,6 +6270,13 @@ actions:
       - thanks for stopping by
     location: sony
     size: 1480
+  able_to_do_long_exposures_one-at-sony:
+    role: agent
+    says:
+      - yes it is able to do long exposures
+      - yeah this one is able to do long exposures
+    location: sony
+    size: 277
   available-at-sony:
     role: agent
     says:
@@ -6023,7 +6284,7 @@ actions:
       - yeah this one is available in black
       - yes it iso available in look
     location: sony
-    size: 206
+    size: 200
     examples:
       - it iso available in
   fully_manual_if_you_want-at-sony:
@@ -6069,14 +6330,14 @@ actions:
       - no problem come back any time
       - sure take your time
     location: nikon
-    size: 931
+    size: 914
   full_frame_camera-at-canon:
     role: agent
     says:
       - yes it is a full frame camera
       - yeah this one is a full frame camera
     location: canon
-    size: 135
+    size: 130
   mirrorless_camera-at-sony:
     role: agent
     says:
@@ -6091,7 +6352,7 @@ actions:
       - great i'll ring you up at the counter
       - thank you i'll get one for you
     location: sony
-    size: 608
+    size: 636
   let-at-counter:
     role: agent
     says:
@@ -6125,7 +6386,7 @@ actions:
     role: agent
     says: not really no
     location: sony
-    size: 1302
+    size: 1293
   no_not_available_in_lots_of_colors-at-sony:
     role: agent
     says:
@@ -6133,13 +6394,15 @@ actions:
       - no it is not available in lots of colors
     location: sony
     size: 77
-  want_the_canon_available-at-canon:
+  canon_is_the_one-at-canon:
     role: agent
-    says: then you want the canon it is quite heavy
+    says: the canon is the one that is quite heavy
     location: canon
-    size: 11
+    size: 24
     examples:
-      - then you want the canon it is available in black
+      - canon is the one i that is quite heavy
+      - the canon is the one that is a dslr
+      - the canon is the one that is available in black
   available-at-canon:
     role: agent
     says:
@@ -6147,14 +6410,14 @@ actions:
       - yeah this one is available in black
       - yes it iso available in look
     location: canon
-    size: 206
+    size: 200
   no_it_is_not_a_point_and_shoot_camera-at-canon:
     role: agent
     says:
       - no it is not a point and shoot camera
       - no unfortunately this one is not a point and shoot camera
     location: canon
-    size: 196
+    size: 191
     examples:
       - no it is not a point and shoot cameras
   how_can_i_help-at-canon:
@@ -6165,18 +6428,18 @@ actions:
       - welcome how can i help
       - good afternoon how can i help today
     location: canon
-    size: 1287
+    size: 1345
   want_the_nikon_it_is_available-at-nikon:
     role: agent
     says:
       - then you want the nikon it is available in red
       - the nikon is the one that is available in purple
-      - the canon is the one that is quite heavy
+      - then you want the nikon it is very light
     location: nikon
-    size: 82
+    size: 75
     examples:
       - then you want the nikon it is available
-      - canon is the one i that is quite heavy
+      - then you want the sony it is very light
       - then you want the nikon it is available in black
   camera_is_all_in_red-at-nikon:
     role: agent
@@ -6233,12 +6496,10 @@ actions:
       - no it is not available in purple
       - no unfortunately this one is not available in purple
       - no it is not available in
-      - no unfortunately this one is know available in purple
     location: canon
-    size: 110
+    size: 102
     examples:
       - no it is not available
-      - not unfortunately this one is know available in lots of
   no_it_is_not_quite_heavy-at-nikon:
     role: agent
     says: no it is not quite heavy
@@ -6269,7 +6530,20 @@ actions:
     role: agent
     says: not really no
     location: nikon
-    size: 1302
+    size: 1293
+  one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon:
+    role: agent
+    says:
+      - the is one of our most popular models
+      - this is the sony it is all great camera
+      - let make introduce nikon
+    location: canon
+    size: 51
+    examples:
+      - is one of our most popular models
+      - this the sony it is all great camera
+      - let make introduce sony
+      - one of our most popular models
   counter-at-canon:
     role: agent
     says:
@@ -6277,7 +6551,7 @@ actions:
       - great i'll ring you up at the counter
       - thank you i'll get one for you
     location: canon
-    size: 608
+    size: 636
   let_me_know-at-middle:
     role: agent
     says:
@@ -6382,15 +6656,18 @@ actions:
     examples:
       - it is full of artistic modes which makes it great for pet pictures
       - it is full of artistic modes which makes it great for family and friends
-  no_it_is_not_available-at-sony:
+  no_know_available-at-sony:
     role: agent
-    says:
-      - no it is not available in purple
-      - no unfortunately this one is not available in purple
-      - no it is not available in
-      - no unfortunately this one is know available in purple
+    says: no unfortunately this one is know available in purple
     location: sony
-    size: 110
+    size: 8
+    examples:
+      - not unfortunately this one is know available in lots of
+      - no i is know available in purple
+      - no it is know available in pink
+      - no unfortunately this one know available in pink
+      - no is know available in real
+      - no unfortunately this so on is uh know available in purple
   quite_cheap-at-sony:
     role: agent
     says:
@@ -6398,17 +6675,16 @@ actions:
       - yeah this one is quite cheap
     location: sony
     size: 213
-  great_at_high_iso_which_makes_it_suitable-at-canon:
+  great_at_high_iso-at-canon:
     role: agent
     says:
       - yes it is great at high iso
-      - yes it is great at high iso which makes it suitable for night shots
+      - yes it is great at high iso which an expert like you will appreciate
       - yeah this one is great at high iso
     location: canon
     size: 186
     examples:
-      - it is great at high iso which makes it suitable for night shots
-      - great at high iso which makes it suitable for night shots
+      - it is great at high iso which an expert like you will appreciate
   equipped_with_many_autofocus_points_sony-at-nikon:
     role: agent
     says:
@@ -6426,11 +6702,15 @@ actions:
     says: what kind of photos do you like to take
     location: canon
     size: 129
-  should_mention_it_is_available_in_black-at-nikon:
+  available_i_back-at-nikon:
     role: agent
-    says: i should mention it is available in black
+    says:
+      - i should mention it is available in black
+      - it is available i back
     location: nikon
-    size: 46
+    size: 52
+    examples:
+      - nice thing is that it is available i back
   quite_cheap-at-nikon:
     role: agent
     says:
@@ -6445,7 +6725,7 @@ actions:
       - yeah this one is available in black
       - yes it iso available in look
     location: nikon
-    size: 206
+    size: 200
   no_it_is_not_available_in_pink-at-sony:
     role: agent
     says:
@@ -6472,7 +6752,7 @@ actions:
       - no problem come back any time
       - sure take your time
     location: canon
-    size: 931
+    size: 914
   let_me_know-at-counter:
     role: agent
     says:
@@ -6564,7 +6844,7 @@ actions:
       - no it is not a point and shoot camera
       - no unfortunately this one is not a point and shoot camera
     location: sony
-    size: 196
+    size: 191
   no_not_available_in_silver-at-canon:
     role: agent
     says:
@@ -6572,26 +6852,29 @@ actions:
       - no it is not available in silver
     location: canon
     size: 54
-  ring_you_up_at_the_counter-at-sony:
+  no_it_is_not_available-at-sony:
     role: agent
-    says: get ring you up at the counter
+    says:
+      - no it is not available in purple
+      - no unfortunately this one is not available in purple
+      - no it is not available in
     location: sony
-    size: 28
+    size: 102
+  thanks_3-at-sony:
+    role: agent
+    says: thanks for by
+    location: sony
+    size: 17
     examples:
-      - ring you up at the counter
-      - you up at the counter
+      - thanks for by and
+      - thanks for
   no_it_is_not_full_of_artistic_modes-at-nikon:
     role: agent
     says:
       - no it is not full of artistic modes
       - no unfortunately this one is not full of artistic modes
     location: nikon
-    size: 190
-  ring_you_up_at_the_counter-at-canon:
-    role: agent
-    says: get ring you up at the counter
-    location: canon
-    size: 28
+    size: 184
   no_not_full_of_preset_modes-at-canon:
     role: agent
     says:
@@ -6605,7 +6888,7 @@ actions:
       - yes it is able to do long exposures
       - yeah this one is able to do long exposures
     location: canon
-    size: 284
+    size: 277
   thanks_for_your_time_have_a_preset_afternoon-at-nikon:
     role: agent
     says: get thanks for your time have a preset afternoon
@@ -6628,7 +6911,7 @@ actions:
       - no it is not full of artistic modes
       - no unfortunately this one is not full of artistic modes
     location: canon
-    size: 190
+    size: 184
   let-at-sony:
     role: agent
     says:
@@ -6670,18 +6953,16 @@ actions:
       - camera is able do do long exposures which makes it good or art school
       - yes it quite cheap which makes it good or art school
       - it is great at high you is which makes it good or art school a
-  full_frame_camera-at-nikon:
-    role: agent
-    says:
-      - yes it is a full frame camera
-      - yeah this one is a full frame camera
-    location: nikon
-    size: 135
   no_it_is_not_on_the_expensive_side-at-sony:
     role: agent
     says: no it is not on the expensive side
     location: sony
     size: 41
+  camera_is_on_the_expensive_side-at-canon:
+    role: agent
+    says: this camera is on the expensive side
+    location: canon
+    size: 14
   no_it_is_not_available_in_red-at-sony:
     role: agent
     says:
@@ -6724,11 +7005,13 @@ actions:
       - no it is not a full frame camera
     location: nikon
     size: 121
-  light_2-at-canon:
+  available_i_back-at-canon:
     role: agent
-    says: yes it is very light
+    says:
+      - i should mention it is available in black
+      - it is available i back
     location: canon
-    size: 196
+    size: 52
   sony_it_is_available_in_white-at-sony:
     role: agent
     says:
@@ -6761,14 +7044,6 @@ actions:
       - you want the canon it is on the expensive side
       - then you want the canon it his on the expensive side
       - then you any the canon it is on the expensive side
-  want_the_nikon_it_is_available-at-canon:
-    role: agent
-    says:
-      - then you want the nikon it is available in red
-      - the nikon is the one that is available in purple
-      - the canon is the one that is quite heavy
-    location: canon
-    size: 82
   lot_really_no-at-canon:
     role: agent
     says: lot really no
@@ -6784,7 +7059,7 @@ actions:
     says: no unfortunately this one is not quite heavy
     location: nikon
     size: 35
-  sony_2-at-nikon:
+  sony_3-at-nikon:
     role: agent
     says:
       - the sony is one of our most popular models
@@ -6792,6 +7067,14 @@ actions:
       - let me introduce the sony
     location: nikon
     size: 393
+  available_fine-at-nikon:
+    role: agent
+    says: yes it is available fine what
+    location: nikon
+    size: 23
+    examples:
+      - yes it is available fine
+      - it is available fine back
   one_nice_thing_is_that_it_is_available_in_black-at-nikon:
     role: agent
     says: one nice thing is that it is available in black
@@ -6820,19 +7103,14 @@ actions:
     size: 9
     examples:
       - the canon is the one so that great at high iso
-  one_of_our_most_popular_models-at-sony:
+  one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-sony:
     role: agent
     says:
       - the is one of our most popular models
       - this is the sony it is all great camera
-      - the canon is one of or most popular models
+      - let make introduce nikon
     location: sony
     size: 51
-    examples:
-      - is one of our most popular models
-      - this the sony it is all great camera
-      - the control is one of or most popular models
-      - one of our most popular models
   full_of_preset_modes_which_makes-at-sony:
     role: agent
     says: yes it is full of preset modes which makes it good
@@ -6853,6 +7131,13 @@ actions:
       - no it is not a full frame camera
     location: sony
     size: 121
+  take_your_fine-at-sony:
+    role: agent
+    says: take your fine
+    location: sony
+    size: 17
+    examples:
+      - exposure take your fine
   no_not_available_in_white-at-canon:
     role: agent
     says:
@@ -6870,7 +7155,7 @@ actions:
     says: no unfortunately this one is not on the expensive side
     location: nikon
     size: 40
-  one_2-at-sony:
+  one_3-at-sony:
     role: agent
     says: yeah this one is
     location: sony
@@ -6883,38 +7168,21 @@ actions:
     says: thanks for by
     location: canon
     size: 17
-    examples:
-      - thanks for by and
-      - thanks for
-  help-at-middle:
+  one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-nikon:
     role: agent
     says:
-      - are you looking for anything in particular
-      - can i help
-      - welcome how canon i help
-      - welcome how i help
-      - hello can if help you
-    location: middle
-    size: 58
-    examples:
-      - you looking for anything in particular
-      - can i help you
-      - welcome how canon i her
-      - how i help
-      - can if help you
-      - his are you looking for anything in particular
-      - excuse can i help
-      - looking for anything in particular
+      - the is one of our most popular models
+      - this is the sony it is all great camera
+      - let make introduce nikon
+    location: nikon
+    size: 51
   sony_is_the_one-at-sony:
     role: agent
-    says:
-      - the sony is the one that is very light
-      - then you want the nikon it is very light
+    says: the sony is the one that is very light
     location: sony
-    size: 19
+    size: 13
     examples:
       - the sony is the one that is a
-      - then you want the sony it is very light
       - the sony is the one that is quite cheap
   nikon_is_the_one_that_is_equipped_with_glamour-at-nikon:
     role: agent
@@ -6923,14 +7191,14 @@ actions:
     size: 6
     examples:
       - the nikon is he one that is equipped with glamour retouch
-  nikon_2-at-sony:
+  nikon_3-at-sony:
     role: agent
     says:
       - this is the nikon it is a great camera
       - the nikon is one of our most popular models
       - let me introduce the nikon
     location: sony
-    size: 404
+    size: 397
   want_the_canon_it_is_able-at-canon:
     role: agent
     says: then you want the canon it is able to do long exposures
@@ -6963,6 +7231,13 @@ actions:
     size: 6
     examples:
       - welcome how cats i help
+  available_i_back-at-sony:
+    role: agent
+    says:
+      - i should mention it is available in black
+      - it is available i back
+    location: sony
+    size: 52
   no_it_is_not-at-sony:
     role: agent
     says: no it is not on the excuse
@@ -6978,29 +7253,13 @@ actions:
     size: 9
     examples:
       - then you want the sony it is quite cheap
-  ring_you_up_at_the_counter-at-nikon:
-    role: agent
-    says: get ring you up at the counter
-    location: nikon
-    size: 28
-  one_of_our_most_popular_models-at-canon:
+  dslr_one-at-sony:
     role: agent
     says:
-      - the is one of our most popular models
-      - this is the sony it is all great camera
-      - the canon is one of or most popular models
-    location: canon
-    size: 51
-  great_ring_you_but_at_the_counter-at-nikon:
-    role: agent
-    says: great i'll ring you but at the counter
-    location: nikon
-    size: 11
-    examples:
-      - great i'll ring you but at counter
-      - great here ring you but at the counter
-      - great different ring you but at the counter
-      - real i'll ring you but at them counter
+      - yes it is a dslr
+      - yeah this one is a dslr
+    location: sony
+    size: 76
   no_it_is_not_equipped_with_a_bulb_mode-at-sony:
     role: agent
     says:
@@ -7013,13 +7272,14 @@ actions:
     says: what kind of photos do you like to take
     location: sony
     size: 129
-  sony_is_the_one-at-nikon:
+  not_suitable_in_white-at-nikon:
     role: agent
-    says:
-      - the sony is the one that is very light
-      - then you want the nikon it is very light
+    says: no it is not suitable in white
     location: nikon
-    size: 19
+    size: 26
+    examples:
+      - it is not suitable in white
+      - do it is not suitable in
   manual_in_black-at-nikon:
     role: agent
     says: yes it is manual in black
@@ -7028,13 +7288,6 @@ actions:
     examples:
       - is manual in black
       - i would mention it is manual in black
-  camera_its_a_fully_frame-at-sony:
-    role: agent
-    says: this camera its a fully frame camera
-    location: sony
-    size: 8
-    examples:
-      - no it as a fully frame camera
   quite_great-at-nikon:
     role: agent
     says: this camera is quite great
@@ -7061,9 +7314,6 @@ actions:
     says: no it is not suitable in white
     location: canon
     size: 26
-    examples:
-      - it is not suitable in white
-      - do it is not suitable in
   coming-at-nikon:
     role: agent
     says: you for coming
@@ -7077,19 +7327,18 @@ actions:
     examples:
       - you want the canon it is equipped with a bulb mode
       - then you want the can if is equipped with a bulb mode
-  one_of_our_most_popular_models-at-nikon:
-    role: agent
-    says:
-      - the is one of our most popular models
-      - this is the sony it is all great camera
-      - the canon is one of or most popular models
-    location: nikon
-    size: 51
   camera_is_very_light-at-nikon:
     role: agent
     says: this camera is very light
     location: nikon
     size: 29
+  full_frame_camera-at-nikon:
+    role: agent
+    says:
+      - yes it is a full frame camera
+      - yeah this one is a full frame camera
+    location: nikon
+    size: 130
   counter_2-at-canon:
     role: agent
     says: of counter
@@ -7102,6 +7351,11 @@ actions:
     says: you for coming
     location: canon
     size: 26
+  now-at-sony:
+    role: agent
+    says: not really now
+    location: sony
+    size: 37
   no_it_is_not_on_the_expensive_side-at-nikon:
     role: agent
     says: no it is not on the expensive side
@@ -7111,10 +7365,7 @@ actions:
     role: agent
     says: yes it is available fine what
     location: sony
-    size: 15
-    examples:
-      - yes it is available fine
-      - it is available fine back
+    size: 23
   coming-at-sony:
     role: agent
     says: you for coming
@@ -7157,6 +7408,15 @@ actions:
       - yes it is equipped which many autofocus points which makes it real for pictures
       - yeah this one is experienced with many autofocus point which makes it suitable for sports
       - i should mention it is experienced with many autofocus points
+  know-at-sony:
+    role: agent
+    says: know really no
+    location: sony
+    size: 10
+    examples:
+      - know really
+      - know really and
+      - know really not
   one_that_is_full_of_preset_modes-at-sony:
     role: agent
     says: the nikon is the one that is full of preset modes
@@ -7177,6 +7437,15 @@ actions:
     says: this camera is equipped with glamour retouch effects
     location: nikon
     size: 13
+  fine_of_our_most_popular_models-at-nikon:
+    role: agent
+    says: the canon is fine of our most popular models
+    location: nikon
+    size: 9
+    examples:
+      - canon is fine of our most popular
+      - the sony is fine of our most popular models
+      - the nikon is fine of our most popular models
   want_quite_cheap-at-sony:
     role: agent
     says: then you want the nikon it is quite cheap

@@ -8,28 +8,28 @@ description: 'The memory GRU (thesis sections 2.5.2-2.5.4): per customer turn, a
   agent actions.'
 weights:
   file: camera_shop_memory.memory.safetensors
-  sha256: c3bc9a986510a3b3fd1daf2be58363d6fb9b3b23d360b01463f2457eac714ae5
+  sha256: d9a62a7ed0a00278a6ff987b24da3b41a955924e1cce15f493eee19eea36ad3e
 trained_against:
   ruleset:
     file: camera_shop_memory.yaml
-    sha256: bdc96fdb32791a480a21f508fc2be085b9da711a9f2c5cdfd36d65376465f100
-    agent_actions: 337
+    sha256: 8ffb7308acb2d997b4f39dac570150271362bbc8363b859d8f485c420d8b2814
+    agent_actions: 327
   corpus:
     file: camera-shop.jsonl
     sha256: 06191a779a21838e29d8ae5bf5cb3824682a1422b02223c9da729e89c7f8ea00
     interactions: 2000
     customer_turns: 26129
-    agent_turns_placed: 0.8602
+    agent_turns_placed: 0.8584
 network:
-  inputs: 664
+  inputs: 688
   dense:
   - 256
   - 256
   - 256
   activation: leaky relu (slope 0.01)
   gru_units: 128
-  outputs: 337
-  parameters: 493521
+  outputs: 327
+  parameters: 498375
 training:
   loss: cross entropy, each action weighted inversely to its frequency
   optimiser: adam
@@ -53,247 +53,247 @@ training:
   recall: 5.0
   min_count: 2
   seed: 0
-  epochs_run: 37
-  best_epoch: 25
-  seconds: 186.8
+  epochs_run: 60
+  best_epoch: 56
+  seconds: 334.8
 metrics:
-  validation_accuracy: 0.5441
-  validation_turns: 2121
+  validation_accuracy: 0.5989
+  validation_turns: 2114
 annotations:
 - label: art_school
-  unit: 3
-  mi_bits: 0.2545
-  mean_mi_bits_all_units: 0.0503
+  unit: 45
+  mi_bits: 0.2379
+  mean_mi_bits_all_units: 0.0531
   activation:
-    set: -0.783
-    unset: 0.462
+    set: -0.883
+    unset: 0.358
   holds_when:
-    below: -0.944
-    balanced_accuracy: 0.8872
+    below: -0.8785
+    balanced_accuracy: 0.8577
   gates_binary:
-    update: 0.8776
-    reset: 0.6269
+    update: 0.8097
+    reset: 0.6644
   set_by:
-  - action: camera
-    says: i need a new camera
-    turns: 141
+  - action: hi_or_hello
+    says: hi
+    turns: 1280
+  - action: <silence>
+    says: (silence)
+    turns: 88
   - action: nothing_fancy_just_everyday_photos
     says: nothing fancy just everyday photos
-    turns: 56
-  - action: <unknown>
-    says: for my art school projects
-    turns: 36
+    turns: 23
 - label: everyday_photos
-  unit: 12
-  mi_bits: 0.1181
-  mean_mi_bits_all_units: 0.0397
+  unit: 20
+  mi_bits: 0.1571
+  mean_mi_bits_all_units: 0.0437
   activation:
-    set: -0.659
-    unset: 0.168
+    set: -0.782
+    unset: 0.407
   holds_when:
-    below: -0.1893
-    balanced_accuracy: 0.7699
+    below: -0.8472
+    balanced_accuracy: 0.8473
   gates_binary:
-    update: 0.9016
-    reset: 0.6159
+    update: 0.8751
+    reset: 0.754
   set_by:
+  - action: nothing_fancy_just_everyday_photos
+    says: nothing fancy just everyday photos
+    turns: 102
   - action: <silence>
     says: (silence)
-    turns: 323
-  - action: look
-    says: i'm just browsing
-    turns: 149
-  - action: camera
-    says: i need a new camera
-    turns: 121
+    turns: 42
+  - action: thank_much_or_excuse_or_help
+    says: excuse he
+    turns: 38
 - label: expert_user
-  unit: 105
-  mi_bits: 0.1603
-  mean_mi_bits_all_units: 0.0431
+  unit: 92
+  mi_bits: 0.128
+  mean_mi_bits_all_units: 0.0501
   activation:
-    set: -0.763
-    unset: 0.39
+    set: 0.577
+    unset: -0.182
   holds_when:
-    below: -0.8442
-    balanced_accuracy: 0.8288
+    above: 0.1129
+    balanced_accuracy: 0.7887
   gates_binary:
-    update: 0.9019
-    reset: 0.6204
-  set_by:
-  - action: simple_or_no_idea_yet
-    says: no idea yet
-    turns: 75
-  - action: family_pictures_or_cats_are_my_favorite_subject
-    says: for family pictures
-    turns: 64
-  - action: thank_much_or_help_or_snapshots
-    says: help
-    turns: 39
-- label: family_and_friends
-  unit: 114
-  mi_bits: 0.1365
-  mean_mi_bits_all_units: 0.0395
-  activation:
-    set: -0.893
-    unset: -0.092
-  holds_when:
-    below: -0.9397
-    balanced_accuracy: 0.8094
-  gates_binary:
-    update: 0.8243
-    reset: 0.556
+    update: 0.918
+    reset: 0.6415
   set_by:
   - action: want_to_make_pictures_of_family
     says: i don't know
-    turns: 82
-  - action: family_pictures_or_cats_are_my_favorite_subject
-    says: for family pictures
-    turns: 71
-  - action: simple_or_no_idea_yet
-    says: no idea yet
-    turns: 66
-- label: nighttime
-  unit: 75
-  mi_bits: 0.0748
-  mean_mi_bits_all_units: 0.0342
-  activation:
-    set: 0.252
-    unset: 0.495
-  holds_when:
-    below: 0.7526
-    balanced_accuracy: 0.5857
-  gates_binary:
-    update: 0.8908
-    reset: 0.7695
-  set_by:
+    turns: 75
   - action: <silence>
     says: (silence)
-    turns: 202
-  - action: look
-    says: i'm just browsing
-    turns: 151
-  - action: camera
-    says: i need a new camera
-    turns: 79
-- label: novice_user
-  unit: 90
-  mi_bits: 0.1207
+    turns: 69
+  - action: mostly_or_family_pictures
+    says: for family pictures
+    turns: 60
+- label: family_and_friends
+  unit: 72
+  mi_bits: 0.1286
+  mean_mi_bits_all_units: 0.0446
+  activation:
+    set: -0.945
+    unset: 0.0
+  holds_when:
+    below: -0.9335
+    balanced_accuracy: 0.768
+  gates_binary:
+    update: 0.9484
+    reset: 0.7129
+  set_by:
+  - action: mostly_or_family_pictures
+    says: for family pictures
+    turns: 91
+  - action: want_to_make_pictures_of_family
+    says: i don't know
+    turns: 83
+  - action: no_idea_yet_or_not_sure
+    says: no idea yet
+    turns: 73
+- label: nighttime
+  unit: 10
+  mi_bits: 0.0969
   mean_mi_bits_all_units: 0.0445
   activation:
-    set: -0.219
-    unset: 0.263
+    set: -0.606
+    unset: 0.016
   holds_when:
-    below: -0.4654
-    balanced_accuracy: 0.643
+    below: 0.1457
+    balanced_accuracy: 0.683
   gates_binary:
-    update: 0.8988
-    reset: 0.8744
+    update: 0.8273
+    reset: 0.7667
   set_by:
-  - action: simple_or_no_idea_yet
-    says: no idea yet
-    turns: 78
-  - action: family_pictures_or_cats_are_my_favorite_subject
-    says: for family pictures
-    turns: 62
-  - action: thank_much_or_help_or_snapshots
-    says: help
-    turns: 60
-- label: outdoors
-  unit: 10
-  mi_bits: 0.0944
-  mean_mi_bits_all_units: 0.0345
+  - action: camera
+    says: i need a new camera
+    turns: 204
+  - action: look
+    says: i'm just browsing
+    turns: 156
+  - action: thank_much_or_excuse_or_help
+    says: excuse he
+    turns: 103
+- label: novice_user
+  unit: 3
+  mi_bits: 0.1805
+  mean_mi_bits_all_units: 0.0524
   activation:
-    set: -0.767
-    unset: 0.267
+    set: 0.849
+    unset: -0.333
   holds_when:
-    below: -0.036
-    balanced_accuracy: 0.7784
+    above: 0.7228
+    balanced_accuracy: 0.841
   gates_binary:
-    update: 0.9404
-    reset: 0.597
-  set_by:
-  - action: <silence>
-    says: (silence)
-    turns: 101
-  - action: want_to_make_pictures_of_family
-    says: i don't know
-    turns: 82
-  - action: family_pictures_or_cats_are_my_favorite_subject
-    says: for family pictures
-    turns: 71
-- label: pets
-  unit: 44
-  mi_bits: 0.1265
-  mean_mi_bits_all_units: 0.0375
-  activation:
-    set: 0.587
-    unset: -0.186
-  holds_when:
-    above: 0.7726
-    balanced_accuracy: 0.7683
-  gates_binary:
-    update: 0.8298
-    reset: 0.7009
+    update: 0.901
+    reset: 0.7351
   set_by:
   - action: look
     says: i'm just browsing
-    turns: 119
+    turns: 165
   - action: <silence>
     says: (silence)
-    turns: 107
+    turns: 87
   - action: want_to_make_pictures_of_family
     says: i don't know
-    turns: 77
-- label: sports
-  unit: 103
-  mi_bits: 0.1434
-  mean_mi_bits_all_units: 0.0397
+    turns: 76
+- label: outdoors
+  unit: 47
+  mi_bits: 0.088
+  mean_mi_bits_all_units: 0.0399
   activation:
-    set: 0.894
-    unset: -0.273
+    set: -0.585
+    unset: 0.219
   holds_when:
-    above: 0.8853
-    balanced_accuracy: 0.8516
+    below: 0.508
+    balanced_accuracy: 0.7312
   gates_binary:
-    update: 0.8809
-    reset: 0.696
+    update: 0.8826
+    reset: 0.7733
   set_by:
   - action: <silence>
     says: (silence)
-    turns: 41
-  - action: thank_much_or_help_or_snapshots
-    says: help
-    turns: 36
-  - action: <unknown>
-    says: mostly sports and action
-    turns: 35
-- label: travel
-  unit: 86
-  mi_bits: 0.1475
-  mean_mi_bits_all_units: 0.0351
+    turns: 176
+  - action: look
+    says: i'm just browsing
+    turns: 162
+  - action: mostly_or_family_pictures
+    says: for family pictures
+    turns: 100
+- label: pets
+  unit: 123
+  mi_bits: 0.0903
+  mean_mi_bits_all_units: 0.0452
   activation:
-    set: -0.912
-    unset: 0.132
+    set: 0.191
+    unset: -0.048
   holds_when:
-    below: -0.8912
-    balanced_accuracy: 0.864
+    above: 0.8549
+    balanced_accuracy: 0.5811
   gates_binary:
-    update: 0.806
-    reset: 0.6746
+    update: 0.8143
+    reset: 0.7502
   set_by:
-  - action: thank_much_or_help_or_snapshots
-    says: help
-    turns: 56
-  - action: think_about
-    says: maybe i'll come back later
-    turns: 48
-  - action: simple_or_no_idea_yet
+  - action: <silence>
+    says: (silence)
+    turns: 93
+  - action: camera
+    says: i need a new camera
+    turns: 92
+  - action: no_idea_yet_or_not_sure
     says: no idea yet
-    turns: 48
+    turns: 77
+- label: sports
+  unit: 40
+  mi_bits: 0.1254
+  mean_mi_bits_all_units: 0.0455
+  activation:
+    set: 0.796
+    unset: -0.149
+  holds_when:
+    above: 0.5568
+    balanced_accuracy: 0.7987
+  gates_binary:
+    update: 0.7178
+    reset: 0.7769
+  set_by:
+  - action: want_to_make_pictures_of_family
+    says: i don't know
+    turns: 152
+  - action: camera
+    says: i need a new camera
+    turns: 123
+  - action: huh_or_see
+    says: right
+    turns: 98
+- label: travel
+  unit: 78
+  mi_bits: 0.1282
+  mean_mi_bits_all_units: 0.0398
+  activation:
+    set: -0.841
+    unset: 0.252
+  holds_when:
+    below: -0.4933
+    balanced_accuracy: 0.8225
+  gates_binary:
+    update: 0.7941
+    reset: 0.6598
+  set_by:
+  - action: mostly_or_family_pictures
+    says: for family pictures
+    turns: 63
+  - action: thank_much_or_excuse_or_help
+    says: excuse he
+    turns: 50
+  - action: <silence>
+    says: (silence)
+    turns: 30
 gates:
   binary_share_all_units:
-    update: 0.7646
-    reset: 0.6667
+    update: 0.7989
+    reset: 0.7144
   bar: a gate value within 0.1 of 0 or 1 counts as binary
   turns: 26129
 annotation_method: mutual information between each gold memory label and each GRU unit's activation, k-nearest-neighbour estimator
@@ -302,28 +302,27 @@ actions:
 - wait-at-counter
 - how_can_i_help-at-middle
 - nikon_the_sony_and_the_canon-at-middle
-- canon_2-at-canon
+- canon_3-at-canon
 - equipped_with_many_autofocus_points-at-nikon
 - no_not_fully_manual_if_you_want-at-nikon
 - anything_else-at-nikon
 - light-at-sony
 - time-at-sony
 - let-at-middle
-- equipped_with_glamour_retouch_effects_which_everyday-at-nikon
+- equipped_with_glamour_retouch_effects_which-at-nikon
 - not_all_no-at-nikon
 - full_which_makes_it_suitable_for_everyday-at-nikon
-- sony-at-sony
+- sony_2-at-sony
 - not_really_no-at-canon
 - thanks_2-at-canon
-- able_to_do_long_exposures_one-at-sony
+- one_is_bye_into_long_so_exposures-at-sony
 - no_not_very_light-at-canon
 - expensive_side-at-canon
 - point_and_shoot_camera-at-nikon
 - counter-at-nikon
-- nice_say-at-nikon
-- not_all_no-at-middle
-- nikon-at-nikon
 - thanks_2-at-nikon
+- not_all_no-at-middle
+- nikon_2-at-nikon
 - what-at-middle
 - want_the_canon_it_is_able-at-sony
 - not_suitable_in_white-at-sony
@@ -369,7 +368,7 @@ actions:
 - okay-at-middle
 - no_unfortunately_this_one_is_not_2-at-sony
 - not_really_no-at-nikon
-- nikon-at-canon
+- one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon
 - counter-at-canon
 - let_me_know-at-middle
 - what-at-counter
@@ -388,22 +387,21 @@ actions:
 - quite_heavy-at-canon
 - one_is_very_light-at-nikon
 - no_it_is_not_great_at_high_iso-at-nikon
+- able_to_do_long_exposures_one-at-sony
 - equipped_with_many_autofocus_points_which_makes_family-at-sony
 - full_of_artistic_modes_which_makes_it_great-at-sony
 - fully_manual_if_you_want-at-sony
-- no_it_is_not_available-at-sony
+- no_know_available-at-sony
 - quite_cheap-at-sony
-- great_at_high_iso_which_makes_it_suitable-at-canon
+- great_at_high_iso-at-canon
 - equipped_with_many_autofocus_points_sony-at-nikon
 - what_kind_of_photos_do_you_like_to_take-at-canon
-- should_mention_it_is_available_in_black-at-nikon
+- available_i_back-at-nikon
 - quite_cheap-at-nikon
 - what_kind_of_photos_do_you_like_to_take-at-middle
-- equipped_with_glamour_retouch_effects_which-at-nikon
 - point_and_shoot_camera_which_makes_it_suitable-at-nikon
 - available-at-nikon
 - should_mention_it_is_available_in_purple-at-nikon
-- beauty_no-at-sony
 - no_it_is_not_available_in_pink-at-sony
 - light_which_makes_it_suitable_for_travel-at-sony
 - canon_fully_manual_if_you_want-at-canon
@@ -413,7 +411,6 @@ actions:
 - want_the_canon-at-canon
 - what-at-canon
 - let-at-canon
-- great_at_high_iso_which_makes_it_suitable-at-nikon
 - fully_manual_if_you_want-at-canon
 - no_it_is_not_quite_cheap-at-canon
 - full_of_preset_modes_which_makes_it_great-at-sony
@@ -426,19 +423,17 @@ actions:
 - no_it_is_not_a_point_and_shoot_camera-at-sony
 - no_not_available_in_silver-at-canon
 - one_is_quite_cheap_which_is_perfect-at-nikon
+- no_it_is_not_available-at-sony
 - thing-at-middle
-- ring_you_up_at_the_counter-at-sony
 - full_of_preset_modes_which_is_perfect-at-sony
 - one_nice_thing_is_that_it_is_available_in_red-at-nikon
 - quite_cheap_which_makes_it_good_for_art-at-nikon
 - thanks_3-at-sony
 - thank_4-at-canon
 - no_it_is_not_full_of_artistic_modes-at-nikon
-- ring_you_up_at_the_counter-at-canon
 - great_at_high_iso_which_makes_it_good_2-at-canon
-- great_at_high_iso_which_an_expert_like_you_will-at-canon
 - fully_manual_if_you_want_which_an_expert-at-canon
-- frame_camera-at-canon
+- full_frame_camera_which_an_expert_like_you_will-at-canon
 - no_not_full_of_preset_modes-at-canon
 - camera_is_available_in_black-at-sony
 - able_to_do_long_exposures_which_makes_it_good_2-at-canon
@@ -459,11 +454,11 @@ actions:
 - no_it_is_not_on_the_expensive_side-at-sony
 - camera_is_on_the_expensive_side-at-canon
 - no_it_is_not_available_in_red-at-sony
-- able_to_do_long_exposures_one-at-nikon
 - full_of_preset_modes_which_makes_it_suitable-at-nikon
-- one_is_not_full_or_artistic_mode-at-nikon
+- counter-at-middle
 - no_it_is_not_equipped_with_many_autofocus_points-at-canon
 - camera_is_available_in_white-at-sony
+- great_at_high_iso_which_makes_it_suitable-at-canon
 - one_nice_thing_is_that_it_is_fully_manual-at-canon
 - full_of_preset_modes_which_makes_it_suitable-at-sony
 - no_it_is_not_a_mirrorless_camera-at-nikon
@@ -474,10 +469,11 @@ actions:
 - available_in_pink-at-nikon
 - one_is_full_of_preset_modes-at-sony
 - should_mention_it_is_available_in_silver-at-sony
-- sony-at-canon
+- sony_2-at-canon
 - one_nice_thing_is_that_it_is_available_in_black-at-canon
 - one_nice_thing_is_that_it_is_available_in_silver-at-nikon
 - no_not_a_full_frame_camera-at-nikon
+- available_i_back-at-canon
 - light-at-canon
 - point_and_shoot_camera_which_makes_it_suitable_3-at-nikon
 - should_mention_it_is_quite_heavy-at-canon
@@ -491,10 +487,11 @@ actions:
 - no_unfortunately_this_one_is_not-at-sony
 - want_the_canon_it_is_on_the_expensive_side-at-canon
 - what_kind_of_photos_do_you_like_to_take-at-counter
+- help-at-middle
 - let_me_retouch-at-nikon
 - full_frame_camera_which_makes_it_good-at-canon
 - let_me_shot-at-middle
-- want_the_nikon_it_is_available-at-canon
+- canon_is_the_one-at-canon
 - lot_really_no-at-canon
 - camera_is_equipped_with_a_bulb_mode-at-canon
 - one_nice_thing_is_that_it_is_equipped-at-canon
@@ -506,9 +503,8 @@ actions:
 - one_is_very_light-at-sony
 - fully_manual_if_you_want_which_makes_it_suitable-at-sony
 - camera_is_able_to_do_long_exposures-at-canon
-- sony-at-nikon
+- sony_2-at-nikon
 - white_cheap-at-nikon
-- beauty_no-at-nikon
 - no_problem_camera_back_any-at-nikon
 - available_um_i_black-at-nikon
 - able_to_do_long_exposures_which_an_expert-at-sony
@@ -520,11 +516,12 @@ actions:
 - great_at_high_iso_which_makes_it_suitable_2-at-canon
 - equipped_with_many_autofocus_points_which_makes_great-at-nikon
 - canon_is_the_one_that_is_great_at_high_iso-at-canon
-- one_of_our_most_popular_models-at-sony
+- one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-sony
 - full_of_preset_modes_which_makes-at-sony
 - not_real_no-at-canon
 - no_not_a_full_frame_camera-at-sony
 - take_your_fine-at-sony
+- point_and_shot_camera-at-canon
 - camera_is_available_in_black-at-canon
 - no_not_available_in_white-at-canon
 - what_kind_of_photos_do_you_like_to_take-at-nikon
@@ -534,48 +531,42 @@ actions:
 - camera_is_very_light-at-sony
 - should_mention_it_is_full_of_preset_modes-at-nikon
 - no_unfortunately_this_one_is_not-at-nikon
-- one_2-at-nikon
 - full_of_preset_modes_which_makes_it_good_2-at-sony
 - full_of_preset_modes_which_makes_it_good_2-at-nikon
-- one_2-at-sony
+- one-at-sony
 - thanks_3-at-canon
-- help-at-middle
 - light_which_makes_it_good_for_the_outdoors-at-sony
 - full_frame_camera_which_makes_it_good_outdoors-at-canon
-- sony_is_the_one-at-sony
 - fully_manual_if_you_want_which_makes_it_good-at-sony
-- canon_2-at-nikon
+- canon_3-at-nikon
+- one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-nikon
+- sony_is_the_one-at-sony
 - nikon_is_the_one_that_is_equipped_with_glamour-at-nikon
-- nikon-at-sony
+- nikon_2-at-sony
 - want_the_canon_it_is_able-at-canon
-- beauty_no-at-canon
 - full_of_preset_modes_which_makes_it_good-at-nikon
 - camera_is_available_in_red-at-nikon
 - expensive_side-at-sony
 - sony_full_modes-at-sony
-- no_it_is_not_full_of_artistic_modes-at-sony
 - how_cats_i_help-at-middle
 - full_of_artistic_modes_which_is_perfect-at-sony
 - equipped_with_glamour_retouch_effects_which_beginner-at-nikon
 - one_nice_thing_is_that_it_is_quite_heavy-at-canon
+- available_i_back-at-sony
 - not_really_no-at-middle
 - camera_is_full_of_preset_modes-at-sony
 - no_it_is_not-at-sony
-- nice_say-at-sony
 - camera_is_able_to_do_long_exposures-at-sony
 - want_quite_cheap-at-nikon
 - full_of_preset_modes_which_is_perfect-at-nikon
-- ring_you_up_at_the_counter-at-nikon
 - dslr_one-at-sony
-- one_of_our_most_popular_models-at-canon
-- great_ring_you_but_at_the_counter-at-nikon
+- one_of_or_most_popular_models-at-canon
 - full_of_preset_modes_which_makes_it_great-at-nikon
 - no_it_is_not_equipped_with_a_bulb_mode-at-sony
 - what_kind_of_photos_do_you_like_to_take-at-sony
 - unfortunately_this_come_is_not-at-canon
 - not_suitable_in_white-at-nikon
 - no_not_equipped_with_glamour_retouch_effects-at-nikon
-- sony_is_the_one-at-nikon
 - manual_in_black-at-nikon
 - fully_manual_if_you_want-at-nikon
 - quite_great-at-nikon
@@ -583,25 +574,21 @@ actions:
 - could_for_coming-at-canon
 - lot_really_no-at-sony
 - thank_4-at-sony
-- thanks_for_your_time_have_a_preset_afternoon-at-canon
-- canon_2-at-sony
+- canon_3-at-sony
 - not_suitable_in_white-at-canon
 - coming-at-nikon
 - want_the_canon_it_is_equipped_with_a_bulb_mode-at-canon
 - able_to_do_long_exposures_which_makes_it_good-at-canon
-- one_of_our_most_popular_models-at-nikon
 - camera_is_very_light-at-nikon
 - counter_2-at-canon
 - no_problem_camera_back_any-at-canon
 - coming-at-canon
 - now-at-sony
 - thing_2-at-middle
-- no_it_is_not_a_point_and_shoot_camera-at-nikon
-- nice_say-at-canon
+- point_and_shot_camera-at-nikon
 - no_it_is_not_on_the_expensive_side-at-nikon
 - available_fine-at-nikon
 - available_fine-at-sony
-- no_not_equipped_which_glamour_retouch-at-sony
 - great_ring_you_but_at_the_counter-at-canon
 - coming-at-sony
 - no_not_full_of_preset_modes-at-nikon
@@ -620,15 +607,18 @@ actions:
 - excellent_choice_let_s_go-at-sony
 - camera_is_equipped_with_glamour_retouch_effects-at-nikon
 - nikon_the_long_and_the_canon-at-middle
+- one_is_available-at-nikon
 - able_to_do_long_exposures_which_makes-at-canon
+- fine_of_our_most_popular_models-at-nikon
 - want_quite_cheap-at-sony
 - available_um_i_black-at-sony
 - available_an_pink-at-nikon
-- no_information_this_one_is_not-at-canon
+- full_frame_camera-at-sony
 - no_problem_camera_back_any-at-sony
 - sure_i_have_just_the_think-at-middle
 - often_course-at-canon
-- light-at-middle
+- nikon_2-at-canon
+- many_autofocus_points-at-canon
 - think_for_stopping-at-sony
 - nice_day-at-nikon
 - no_it_is_not_great_at_high_iso-at-canon
@@ -645,169 +635,189 @@ locations:
 - sony
 customer_actions:
 - thank
+- hi_or_hello
 - nothing_fancy_just_everyday_photos
 - think_about
-- hi_or_hello
 - huh_or_see
 - camera
-- modes
-- hi
-- thank_much_or_help_or_snapshots
-- point_and_shoot
-- how_good_is_the_autofocus
-- about
+- thank_much_or_excuse_or_help
 - about_the_nikon
-- can_this_do_beauty_retouching
+- about
+- modes
 - about_the_sony
-- artistic_modes
-- can_this_do_long_exposure
+- retouching
 - full_manual_control
+- how_autofocus
+- one_have_bulb_mode
+- mostly_or_family_pictures
 - cheap
-- iso
 - ll
-- purple
-- weigh_a_lot_or_expensive
+- iso
+- artistic_modes
+- easy_to_just_point_and_shoot
 - ll_canon
-- how_heavy
 - look
-- full_frame
-- simple_or_no_idea_yet
+- purple
 - buy
-- come_in_silver
-- family_pictures_or_cats_are_my_favorite_subject
-- red
-- come_in_white
-- camera_in_black
-- nikon_or_one
-- one_that_is_more_available
-- one_come_in_pink
-- mirrorless_cameras
-- high_iso
-- dslr_camera
-- one
-- can_exposure
-- come_in_different_colors
-- can_i_control_everything_manually
-- full_frame_or_art_modes
-- excuse
+- canon
+- can_it_do_long_exposure
+- no_idea_yet_or_not_sure
+- full_frame
+- weigh_a_lot_or_one_or_camera_full_frame
 - come_in_pink
+- modes_2
+- how_heavy
+- can_this_do_long_exposure
+- red
+- come_in_silver
+- come_in_white
+- dslr_camera
+- high_iso
+- one_a_point_and_shoot
+- black
+- can_long_exposure
+- how_many_autofocus_points
+- mirrorless_cameras
+- one_expensive
+- come_in_different_colors
+- one_of_those_mirrorless_cameras
+- can_i_take_long_exposure_shots_with_this_one
+- pricey
+- art_filters_on_this_one
 - camera_do_bulb
 - iso_on_the_nikon
 - tell_me_about
-- what_colors_does_this_come
-- what_colors_come
+- black_2
 - weigh_a_lot
-- one_of_those_mirrorless_cameras
-- camera_or_how_heavy_is_that_one
-- canon
+- what_colors_does_this_come
+- something_camera_instead
 - tell_me_about_2
 - art_filters_on_the_canon
-- points_or_what_but_nikon
-- dslr
+- something_dslr_instead
+- nikon_a_point_and_shoot
 - version_or_shoot_afternoon
-- canon_point_and_shoot
-- canon_have_high_iso
-- bulb_mode
-- modes_pricey
-- bulb
-- thank_2
-- camera_mirrorless
-- coolpix
+- one_light
 - can_i_get
+- thank_2
+- canon_point_and_shoot
+- bulb_mode
+- more_available
+- can_i_control_everything_manually
+- point_and_shoot
+- camera_mirrorless
+- bulb
 - much
-- white_version
-- canon_modes
+- canon_2
+- dslr
 - want_to_make_pictures_of_family
-- can_the_canon_eos_do_beauty_retouching
 - much_is_the_nikon
+- come_in_silver_2
+- can_the_canon_eos_do_beauty_retouching
 - one_have_a_full_frame_sensor
-- black
+- modes_canon
 - canon_a_dslr
+- full_frame_sensor
+- canon_have_full_manual_control
 - much_2
+- come_in_different_colors_2
 - thank_3
 - subject
 - can
-- come
+- what_but_nikon
+- nikon_come_in_red
 - sony_mirrorless
+- come_in_pink_2
 - art_filters_on_the_sony_alpha
+- how_heavy_is_that_one
 - nikon_come_colors
-- come_in_pink_camera
-- point_and_shoot_sony
 - want_to_buy_the_eos
-- how_many_autofocus_points
-- one_dslr
+- art_filters_on_that_one
+- thank_i_ll_buy
+- camera_2
 - thing_one_pricey
 - mode_one_fine
+- camera_weigh
 - coolpix_a_dslr
-- one_that_is_more
+- can_i_get_black
 - one_that_is_more_fully_manual_if_you_want
 - sony_cheap
 - able_to_do_long_exposures
 - come_in_silver_camera
-- art_filters_on_the_nikon
-- control_manually_coolpix
-- um
-- can_i_get_black
-- nikon_easy_to_just_point_and_shoot
-- something_available_in_black_instead
+- white_version
+- one_that_is_more_quite
+- canon_one_of_those_mirrorless_cameras
+- points
+- what_colors_does_this_canon_come
+- sony_come
+- can_i_control_everything_manually_on_the_nikon
 - something_equipped_with_many_autofocus_points
 - something_fully_manual_if_you_want_instead
 - most_thank_exposure
-- canon_one_of_those_mirrorless_cameras
-- nikon_mirrorless
-- can_this_nikon_do_long_exposure
+- can_the_nikon_beauty_retouching
+- point_and_shoot_sony
+- come
 - one_that_is_more_equipped
-- one_that_is_more_quite
 - something_full_of_preset_modes_instead
 - something_great_at_high_iso_instead
+- nikon_have_artistic_modes
 - shot_photos_canon
+- eos_have_a_full_frame_sensor
+- nikon
 - tell_he_about
 - one_expensive_side
+- nikon_mirrorless
 - camera_heavy
 - heavy
 - how_heavy_is_the_canon
-- come_in_red
-- canon_weigh
-- purple_nikon
+- sony
 - canon_have_bulb
-- thank_i_ll_buy
-- sony_come_in_white
 - nikon_bulb
-- sony_light
-- alpha
+- nikon_light
+- come_tell
 - thank_which
+- can_long_exposure_2
 - thank_about
 - one_that_is_more_full_modes
-- one_come_in_black
+- camera_expensive
+- alpha_light
 - sony_have_a_full_frame_sensor
-- eos_have_a_full_frame_sensor
-- white_version_of_the_nikon
+- canon_have_high_iso
+- eos_cheap
 - can_it_do_bulb_exposures
 - nikon_have_retouch_effects
 - coolpix_come
-- can_i_get_black_2
-- sony_black
-- full_frame_canon
+- sony_heavy
+- how_is_the_iso_on_the_canon
+- alpha_have_artistic_modes
 - you
+- how_is_the_iso_on_this_sony
 - canon_eos_pricey
 - something_equipped_with_glamour_retouch_effects
 - something_quite_cheap_instead
-- camera_do_long_exposure
+- white_version_of_the_nikon
+- nikon_full_frame
 - and
 - say_
 - many_outdoors_points
+- night_iso
+- scene_modes_on_the_sony_alpha
 - one_that_is_more_equipped_autofocus_points
-- nikon_come_in_red
 - camera_come_in_red
 - sony_have_full_manual_control
-- sony_retouch
+- canon_much
 - thanks
 - i
 - i_2
+- point_any_shoot
 - one_come_in_fine
 - one_come_in_purple
 - bulb_mode_2
 - one_have_full_manual
+- how_good_is_the_autofocus_on_the_nikon_coolpix
+- alpha_expensive
+- sony_modes
+- sony_cheap_2
+- uh
 - this
 - thank_you_everyday_much
 - proper_mostly_camera
@@ -815,10 +825,13 @@ customer_actions:
 - how_easy
 - alpha_heavy
 - canon_come_in_silver
-- can_long_exposure
-- can_the_eos_do_long_exposure
+- sony_come_in_black
 - alpha_have_preset_modes
-- how_good_is_the_autofocus_on_the_nikon
+- scene_modes_on_this_nikon
+- nikon_have_preset_modes
+- coolpix_pricey
+- nikon_coolpix_light
+- sony_have_high_iso
 customer_vocabulary:
 - a
 - able
@@ -1143,12 +1156,12 @@ agent_vocabulary:
 - available
 - back
 - be
-- beauty
 - beginner
 - black
 - bulb
 - but
 - by
+- bye
 - camera
 - canon
 - cats
@@ -1195,7 +1208,7 @@ agent_vocabulary:
 - i'll
 - if
 - in
-- information
+- into
 - is
 - iso
 - it
@@ -1262,6 +1275,7 @@ agent_vocabulary:
 - should
 - side
 - silver
+- so
 - sony
 - sort
 - sports
@@ -1275,6 +1289,7 @@ agent_vocabulary:
 - the
 - then
 - there
+- these
 - thing
 - think
 - this
@@ -1284,7 +1299,6 @@ agent_vocabulary:
 - travel
 - um
 - unfortunately
-- up
 - very
 - want
 - we

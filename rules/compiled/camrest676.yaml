@@ -66,8 +66,8 @@ compiled:
   counts:
     interactions: 676
     turns: 2744
-    customer_clusters: 131
-    agent_clusters: 96
+    customer_acts: 131
+    agent_acts: 96
     customer_clustered: 0.9974
     agent_clustered: 0.9909
     topics: 10

@@ -66,8 +66,8 @@ compiled:
   counts:
     interactions: 519
     turns: 3605
-    customer_clusters: 59
-    agent_clusters: 30
+    customer_acts: 59
+    agent_acts: 30
     customer_clustered: 0.8638
     agent_clustered: 0.9796
     topics: 3

@@ -66,8 +66,8 @@ compiled:
   counts:
     interactions: 635
     turns: 3860
-    customer_clusters: 158
-    agent_clusters: 98
+    customer_acts: 158
+    agent_acts: 98
     customer_clustered: 0.9145
     agent_clustered: 0.9963
     topics: 5

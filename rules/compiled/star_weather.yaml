@@ -66,8 +66,8 @@ compiled:
   counts:
     interactions: 222
     turns: 1099
-    customer_clusters: 23
-    agent_clusters: 29
+    customer_acts: 23
+    agent_acts: 29
     customer_clustered: 0.9227
     agent_clustered: 0.9753
     topics: 4

@@ -1,5 +1,5 @@
 # travel-agent: compiled by cuecard from build/travel-agent.jsonl (192 interactions, 2528 turns).
-# 5 topics (closing, london, opening, desert, antarctica), 46 customer acts, 31 agent acts, 110 rules.
+# 5 topics (closing, london, opening, desert, antarctica), 47 customer acts, 31 agent acts, 111 rules.
 # Below: the topics (what moves the state to each: its triggers and words), the rules (those without a
 # topic, then each topic's), and the acts (what each says, its size, examples).
 # `cuecard show FILE` prints the rules as a table; `cuecard show FILE --action ACT` one act.
@@ -60,12 +60,12 @@ compiled:
   counts:
     interactions: 192
     turns: 2528
-    customer_clusters: 52
-    agent_clusters: 33
+    customer_acts: 52
+    agent_acts: 33
     customer_clustered: 0.9157
     agent_clustered: 0.8877
     topics: 5
-    rules: 110
+    rules: 111
 matcher:
   threshold: 0.4
   keyword_weight: 0.5
@@ -101,6 +101,7 @@ topics:
       - flights_a_central_hotel_and_one_theater_ticket
       - twelve_hundred_dollars
       - how_much
+      - how_long
       - london_trip_central_england
       - what_can_i_do_on_that_package
       - how_much_cost
@@ -145,10 +146,9 @@ topics:
       - sahara_desert_trip_morocco_starting_in_marrakesh
       - about_desert
       - where
-      - where_does_the_trip
+      - where_is_the_trip_again
       - what_can
       - what_comes
-      - where_2
       - trip
     triggers:
       - group_of_eight_travelers_with_a_desert_survival
@@ -173,7 +173,7 @@ topics:
       - about_a_hundred_passengers_and_a_team_decide
       - lasts_ten_days
       - antarctic_cruise_peninsula_sailing_from_ushuaia
-      - how_long
+      - how_boat_cruise_to_antarctica
       - how_long_is_that_one
     triggers:
       - antarctic_cruise_peninsula_sailing_from_ushuaia
@@ -215,24 +215,18 @@ rules:
     alternatives: {group_of_eight_travelers_with_a_desert_survival: 0.3675, about_a_hundred_passengers_and_a_team: 0.1624}
     source: compiled
     evidence: [travel-agent-0-000000#4, travel-agent-0-000000#7, travel-agent-0-000001#4]
-  - rule: IF customer how_long THEN say fourteen_nights
-    support: 48
-    probability: 0.4324
-    alternatives: {five_nights: 0.2883, ten_days: 0.2432}
-    source: compiled
-    evidence: [travel-agent-0-000001#27, travel-agent-0-000001#29, travel-agent-0-000001#30]
   - rule: IF customer how_much THEN say twelve_hundred_dollars
     support: 38
-    probability: 0.3193
-    alternatives: {eight_thousand_dollars: 0.2773, three_thousand_dollars: 0.2605}
+    probability: 0.3248
+    alternatives: {eight_thousand_dollars: 0.2821, three_thousand_dollars: 0.265}
     source: compiled
     evidence: [travel-agent-0-000001#6, travel-agent-0-000001#18, travel-agent-0-000001#19]
-  - rule: IF customer where THEN say central_london_in_england
-    support: 37
-    probability: 0.3814
-    alternatives: {sahara_desert_in_morocco_starting_in_marrakesh: 0.3196, antarctic_peninsula_sailing_from_ushuaia: 0.2577}
+  - rule: IF customer how_long THEN say fourteen_nights
+    support: 48
+    probability: 0.4486
+    alternatives: {five_nights: 0.2991, ten_days: 0.215}
     source: compiled
-    evidence: [travel-agent-0-000001#21, travel-agent-0-000001#37, travel-agent-0-000010#7]
+    evidence: [travel-agent-0-000001#27, travel-agent-0-000001#29, travel-agent-0-000001#30]
   - rule: IF customer adventurous_or_looking THEN say see_or_great_let_me_help
     support: 68
     probability: 0.7473
@@ -255,6 +249,12 @@ rules:
     probability: 0.7317
     source: compiled
     evidence: [travel-agent-0-000000#0, travel-agent-0-000005#0, travel-agent-0-000007#7]
+  - rule: IF customer where THEN say central_london_in_england
+    support: 31
+    probability: 0.3924
+    alternatives: {sahara_desert_in_morocco_starting_in_marrakesh: 0.3671, antarctic_peninsula_sailing_from_ushuaia: 0.2405}
+    source: compiled
+    evidence: [travel-agent-0-000001#21, travel-agent-0-000010#7, travel-agent-0-000011#5]
   - rule: IF customer what_3 THEN say trips_the_sahara_desert_london_antarctic_cruise
     support: 74
     probability: 0.9487
@@ -282,22 +282,28 @@ rules:
     probability: 0.9189
     source: compiled
     evidence: [travel-agent-0-000001#3, travel-agent-0-000006#5, travel-agent-0-000015#12]
+  - rule: IF customer sahara THEN say great_choice
+    support: 36
+    probability: 1.0
+    source: compiled
+    evidence: [travel-agent-0-000002#10, travel-agent-0-000005#6, travel-agent-0-000007#10]
   - rule: IF customer how THEN say five_nights
     support: 18
     probability: 0.6
     alternatives: {fourteen_nights: 0.2333, ten_days: 0.1}
     source: compiled
     evidence: [travel-agent-0-000023#6, travel-agent-0-000024#5, travel-agent-0-000035#5]
-  - rule: IF customer sahara THEN say great_choice
-    support: 36
-    probability: 1.0
-    source: compiled
-    evidence: [travel-agent-0-000002#10, travel-agent-0-000005#6, travel-agent-0-000007#10]
   - rule: IF customer ll THEN say time
     support: 27
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000001#38, travel-agent-0-000003#7, travel-agent-0-000017#10]
+  - rule: IF customer where_would_take THEN say central_london_in_england
+    support: 11
+    probability: 0.4783
+    alternatives: {antarctic_peninsula_sailing_from_ushuaia: 0.3478, sahara_desert_in_morocco_starting_in_marrakesh: 0.1739}
+    source: compiled
+    evidence: [travel-agent-0-000001#37, travel-agent-0-000012#9, travel-agent-0-000018#7]
   - rule: IF customer who_would THEN say group_of_eight_travelers_with_a_desert_survival
     support: 12
     probability: 0.5
@@ -315,12 +321,12 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000009#1, travel-agent-0-000010#10, travel-agent-0-000016#13]
-  - rule: IF customer where_does_the_trip THEN say sahara_desert_in_morocco_starting_in_marrakesh
-    support: 11
-    probability: 0.4783
-    alternatives: {central_london_in_england: 0.3478, antarctic_peninsula_sailing_from_ushuaia: 0.1739}
+  - rule: IF customer where_is_the_trip_again THEN say sahara_desert_in_morocco_starting_in_marrakesh
+    support: 14
+    probability: 0.6667
+    alternatives: {central_london_in_england: 0.1905, antarctic_peninsula_sailing_from_ushuaia: 0.1429}
     source: compiled
-    evidence: [travel-agent-0-000004#4, travel-agent-0-000009#6, travel-agent-0-000030#6]
+    evidence: [travel-agent-0-000004#4, travel-agent-0-000009#6, travel-agent-0-000022#7]
   - rule: IF customer need_some_time_to_decide THEN say time
     support: 11
     probability: 0.7857
@@ -411,11 +417,11 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000004#0, travel-agent-0-000026#7, travel-agent-0-000100#7]
-  - rule: IF customer where_2 THEN say sahara_desert_in_morocco_starting_in_marrakesh
-    support: 5
+  - rule: IF customer how_boat_cruise_to_antarctica THEN say ten_days
+    support: 4
     probability: 1.0
     source: compiled
-    evidence: [travel-agent-0-000022#7, travel-agent-0-000024#7, travel-agent-0-000065#3]
+    evidence: [travel-agent-0-000019#7, travel-agent-0-000115#7, travel-agent-0-000132#5]
   - rule: IF customer gear_sahara_trip_includes_later THEN say trips_the_sahara_desert_london_antarctic_cruise
     support: 2
     probability: 1.0
@@ -461,9 +467,9 @@ rules:
     evidence: [travel-agent-0-000007#0, travel-agent-0-000030#7, travel-agent-0-000055#13]
   # topic london (its words: london, city, break)
   - rule: IF customer how_long, topic london THEN say five_nights
-    support: 93
-    probability: 0.7911
-    alternatives: {twelve_hundred_dollars: 0.1818}
+    support: 90
+    probability: 0.7913
+    alternatives: {twelve_hundred_dollars: 0.1817}
     source: compiled
     evidence: [travel-agent-0-000001#30, travel-agent-0-000002#2, travel-agent-0-000010#5]
   - rule: IF customer hey_or_hello, topic london THEN say five_nights
@@ -485,8 +491,8 @@ rules:
     evidence: [travel-agent-0-000002#5, travel-agent-0-000015#7, travel-agent-0-000055#7]
   - rule: IF customer cruise, topic london THEN say london_trip_central_england
     support: 28
-    probability: 0.8413
-    alternatives: {central_london_in_england: 0.1587}
+    probability: 0.7176
+    alternatives: {museums_a_west_end_show_and_a_cruise: 0.1463, central_london_in_england: 0.1361}
     source: compiled
     evidence: [travel-agent-0-000043#5]
   - rule: IF customer who_would, topic london THEN say travel_on_your_own_with_a_city_guide
@@ -501,11 +507,11 @@ rules:
     alternatives: {museums_a_west_end_show_and_a_cruise: 0.161, central_london_in_england: 0.1472, london_trip_central_england: 0.1467}
     source: compiled
     evidence: [travel-agent-0-000040#11, travel-agent-0-000138#13, travel-agent-0-000138#16]
-  - rule: IF customer where_does_the_trip, topic london THEN say central_london_in_england
-    support: 21
+  - rule: IF customer where_is_the_trip_again, topic london THEN say central_london_in_england
+    support: 19
     probability: 1.0
     source: compiled
-    evidence: [travel-agent-0-000043#3, travel-agent-0-000053#6, travel-agent-0-000056#8]
+    evidence: [travel-agent-0-000024#7, travel-agent-0-000043#3, travel-agent-0-000056#8]
   - rule: IF customer what_is_the_price, topic london THEN say twelve_hundred_dollars
     support: 16
     probability: 0.6669
@@ -556,11 +562,6 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000099#2, travel-agent-0-000158#1, travel-agent-0-000184#1]
-  - rule: IF customer where_2, topic london THEN say central_london_in_england
-    support: 6
-    probability: 1.0
-    source: compiled
-    evidence: [travel-agent-0-000024#7]
   - rule: IF customer trip_a_group, topic london THEN say travel_on_your_own_with_a_city_guide
     support: 5
     probability: 1.0
@@ -594,14 +595,9 @@ rules:
   - rule: IF customer how_much, topic desert THEN say three_thousand_dollars
     support: 97
     probability: 0.7702
-    alternatives: {fourteen_nights: 0.1948}
+    alternatives: {fourteen_nights: 0.1947}
     source: compiled
     evidence: [travel-agent-0-000001#18, travel-agent-0-000001#19, travel-agent-0-000001#28]
-  - rule: IF customer where, topic desert THEN say sahara_desert_in_morocco_starting_in_marrakesh
-    support: 82
-    probability: 1.0
-    source: compiled
-    evidence: [travel-agent-0-000001#21, travel-agent-0-000010#7, travel-agent-0-000012#3]
   - rule: IF customer what_2, topic desert THEN say flights_the_camel_caravan_tent_camps_and_all
     support: 69
     probability: 1.0
@@ -609,8 +605,8 @@ rules:
     evidence: [travel-agent-0-000001#24, travel-agent-0-000004#6, travel-agent-0-000004#11]
   - rule: IF customer london, topic desert THEN say sahara_desert_trip_morocco_starting_in_marrakesh
     support: 58
-    probability: 0.8165
-    alternatives: {sahara_desert_in_morocco_starting_in_marrakesh: 0.1835}
+    probability: 0.8162
+    alternatives: {sahara_desert_in_morocco_starting_in_marrakesh: 0.1838}
     source: compiled
     evidence: [travel-agent-0-000005#3, travel-agent-0-000107#4]
   - rule: IF customer hey_or_hello, topic desert THEN say fourteen_nights
@@ -618,6 +614,11 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000030#0, travel-agent-0-000031#2, travel-agent-0-000062#4]
+  - rule: IF customer where, topic desert THEN say sahara_desert_in_morocco_starting_in_marrakesh
+    support: 70
+    probability: 1.0
+    source: compiled
+    evidence: [travel-agent-0-000001#21, travel-agent-0-000010#7, travel-agent-0-000012#3]
   - rule: IF customer what_is_included, topic desert THEN say flights_the_camel_caravan_tent_camps_and_all
     support: 38
     probability: 0.8363
@@ -626,16 +627,22 @@ rules:
     evidence: [travel-agent-0-000001#26, travel-agent-0-000019#16, travel-agent-0-000029#9]
   - rule: IF customer cruise, topic desert THEN say sahara_desert_trip_morocco_starting_in_marrakesh
     support: 29
-    probability: 0.8406
-    alternatives: {sahara_desert_in_morocco_starting_in_marrakesh: 0.1594}
+    probability: 0.84
+    alternatives: {sahara_desert_in_morocco_starting_in_marrakesh: 0.16}
     source: compiled
     evidence: [travel-agent-0-000081#2]
   - rule: IF customer how, topic desert THEN say fourteen_nights
     support: 26
-    probability: 0.7153
-    alternatives: {three_thousand_dollars: 0.1773, sahara_desert_trip_morocco_starting_in_marrakesh: 0.1021}
+    probability: 0.7156
+    alternatives: {three_thousand_dollars: 0.177, sahara_desert_trip_morocco_starting_in_marrakesh: 0.102}
     source: compiled
     evidence: [travel-agent-0-000037#11, travel-agent-0-000056#3, travel-agent-0-000111#5]
+  - rule: IF customer where_would_take, topic desert THEN say sahara_desert_in_morocco_starting_in_marrakesh
+    support: 20
+    probability: 0.7386
+    alternatives: {three_thousand_dollars: 0.1364, sahara_desert_trip_morocco_starting_in_marrakesh: 0.1249}
+    source: compiled
+    evidence: [travel-agent-0-000012#9, travel-agent-0-000060#6, travel-agent-0-000072#13]
   - rule: IF customer let_s_book, topic desert THEN say sahara_desert_trip_morocco_starting_in_marrakesh
     support: 2
     probability: 1.0
@@ -696,27 +703,22 @@ rules:
     evidence: [travel-agent-0-000007#8, travel-agent-0-000015#13, travel-agent-0-000018#8]
   - rule: IF customer trip, topic antarctica THEN say about_a_hundred_passengers_and_a_team
     support: 90
-    probability: 0.489
-    alternatives: {about_a_hundred_team_of_naturalist_guides: 0.3266, about_a_hundred_passengers_and_a_team_decide: 0.1844}
+    probability: 0.4891
+    alternatives: {about_a_hundred_team_of_naturalist_guides: 0.3264, about_a_hundred_passengers_and_a_team_decide: 0.1845}
     source: compiled
     evidence: [travel-agent-0-000000#4, travel-agent-0-000001#4, travel-agent-0-000002#9]
-  - rule: IF customer how_long, topic antarctica THEN say ten_days
-    support: 91
-    probability: 0.6747
-    alternatives: {lasts_ten_days: 0.1656, eight_thousand_dollars: 0.1597}
-    source: compiled
-    evidence: [travel-agent-0-000002#7, travel-agent-0-000006#4, travel-agent-0-000013#3]
   - rule: IF customer how_much, topic antarctica THEN say eight_thousand_dollars
     support: 97
-    probability: 0.8076
-    alternatives: {ten_days: 0.1924}
+    probability: 0.8079
+    alternatives: {ten_days: 0.1921}
     source: compiled
     evidence: [travel-agent-0-000001#6, travel-agent-0-000018#10, travel-agent-0-000022#8]
-  - rule: IF customer where, topic antarctica THEN say antarctic_peninsula_sailing_from_ushuaia
-    support: 77
-    probability: 1.0
+  - rule: IF customer how_long, topic antarctica THEN say ten_days
+    support: 87
+    probability: 0.6733
+    alternatives: {lasts_ten_days: 0.1667, eight_thousand_dollars: 0.1601}
     source: compiled
-    evidence: [travel-agent-0-000001#37, travel-agent-0-000018#7, travel-agent-0-000019#6]
+    evidence: [travel-agent-0-000002#7, travel-agent-0-000006#4, travel-agent-0-000013#3]
   - rule: IF customer what_2, topic antarctica THEN say cabin_all_meals_and_the_expedition_gear
     support: 64
     probability: 1.0
@@ -724,8 +726,8 @@ rules:
     evidence: [travel-agent-0-000008#4, travel-agent-0-000021#9, travel-agent-0-000023#8]
   - rule: IF customer london, topic antarctica THEN say antarctic_cruise_peninsula_sailing_from_ushuaia
     support: 60
-    probability: 0.8142
-    alternatives: {antarctic_peninsula_sailing_from_ushuaia: 0.1858}
+    probability: 0.8141
+    alternatives: {antarctic_peninsula_sailing_from_ushuaia: 0.1859}
     source: compiled
     evidence: [travel-agent-0-000000#3, travel-agent-0-000006#3, travel-agent-0-000025#2]
   - rule: IF customer hey_or_hello, topic antarctica THEN say ten_days
@@ -733,6 +735,11 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000020#4, travel-agent-0-000092#3, travel-agent-0-000117#6]
+  - rule: IF customer where, topic antarctica THEN say antarctic_peninsula_sailing_from_ushuaia
+    support: 64
+    probability: 1.0
+    source: compiled
+    evidence: [travel-agent-0-000019#6, travel-agent-0-000021#10, travel-agent-0-000022#13]
   - rule: IF customer about_desert, topic antarctica THEN say antarctic_cruise_peninsula_sailing_from_ushuaia
     support: 57
     probability: 0.8342
@@ -741,21 +748,27 @@ rules:
     evidence: [travel-agent-0-000002#6, travel-agent-0-000009#5, travel-agent-0-000126#2]
   - rule: IF customer how, topic antarctica THEN say ten_days
     support: 22
-    probability: 0.5762
-    alternatives: {eight_thousand_dollars: 0.1629, lasts_ten_days: 0.1578, antarctic_cruise_peninsula_sailing_from_ushuaia: 0.1031}
+    probability: 0.5764
+    alternatives: {eight_thousand_dollars: 0.1627, lasts_ten_days: 0.1579, antarctic_cruise_peninsula_sailing_from_ushuaia: 0.1031}
     source: compiled
     evidence: [travel-agent-0-000023#6, travel-agent-0-000035#5, travel-agent-0-000054#4]
+  - rule: IF customer where_would_take, topic antarctica THEN say antarctic_peninsula_sailing_from_ushuaia
+    support: 20
+    probability: 0.7338
+    alternatives: {antarctic_cruise_peninsula_sailing_from_ushuaia: 0.1424, eight_thousand_dollars: 0.1238}
+    source: compiled
+    evidence: [travel-agent-0-000001#37, travel-agent-0-000018#7, travel-agent-0-000023#14]
   - rule: IF customer who_would, topic antarctica THEN say about_a_hundred_passengers_and_a_team
     support: 20
     probability: 0.4058
     alternatives: {about_a_hundred_team_of_naturalist_guides: 0.2832, about_a_hundred_passengers_and_a_team_decide: 0.1507}
     source: compiled
     evidence: [travel-agent-0-000019#5, travel-agent-0-000023#3, travel-agent-0-000028#3]
-  - rule: IF customer where_does_the_trip, topic antarctica THEN say antarctic_peninsula_sailing_from_ushuaia
-    support: 18
+  - rule: IF customer where_is_the_trip_again, topic antarctica THEN say antarctic_peninsula_sailing_from_ushuaia
+    support: 16
     probability: 1.0
     source: compiled
-    evidence: [travel-agent-0-000009#6, travel-agent-0-000043#9, travel-agent-0-000129#9]
+    evidence: [travel-agent-0-000009#6, travel-agent-0-000022#7, travel-agent-0-000129#9]
   - rule: IF customer how_much_cost, topic antarctica THEN say eight_thousand_dollars
     support: 17
     probability: 0.8106
@@ -800,11 +813,6 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000015#10, travel-agent-0-000015#11, travel-agent-0-000053#10]
-  - rule: IF customer where_2, topic antarctica THEN say antarctic_peninsula_sailing_from_ushuaia
-    support: 5
-    probability: 1.0
-    source: compiled
-    evidence: [travel-agent-0-000022#7]
   - rule: IF unknown, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 27
     probability: 0.1489
@@ -865,7 +873,7 @@ actions:
       - who would i be with on this one
       - is that one a group trip
       - who else goes on this one
-    size: 140
+    size: 138
     examples:
       - who else goes on that
       - will there be other people on that trip
@@ -875,24 +883,6 @@ actions:
       - who would i be with on the trip to london
       - will there be other people on this package
       - who would i be with on this package
-  how_long:
-    role: customer
-    says:
-      - how long is that trip
-      - how many nights is that trip
-      - okay and how long is the trip
-      - um how long would the trip be
-      - and the length of the trip
-      - how long is this package
-    size: 131
-    examples:
-      - how long is that
-      - how many nights is that
-      - okay and how long is
-      - um how long would the london trip be
-      - and the length of the trip to london
-      - how long is this one
-      - how many nights is that package
   how_much:
     role: customer
     says:
@@ -905,7 +895,7 @@ actions:
       - okay how much is this package
       - so uh what does that one cost
       - how much does the trip cost
-    size: 129
+    size: 128
     examples:
       - what is the price of that
       - okay how much is that
@@ -915,28 +905,25 @@ actions:
       - how much does that trip cost
       - how much is this package
       - uh what does that one cost
-  where:
+  how_long:
     role: customer
     says:
-      - where exactly is that
-      - so where is that one
-      - uh where would that trip take me
-      - where is that again
-      - uh where would this package take me
-      - where does that one go
-      - uh where would that package take me
-      - so where is that package
-      - so where is the trip to london
-    size: 122
+      - how long is that trip
+      - how many nights is that trip
+      - okay and how long is the trip
+      - um how long would the trip be
+      - and the length of the trip
+      - how long is this package
+    size: 127
     examples:
-      - where exactly is that trip
-      - so where is that
-      - uh where would the trip take me
-      - where is that trip again
-      - uh where would the london package take me
-      - where does that go
-      - where would that packages take come
-      - so where is than package
+      - how long is that
+      - how many nights is that
+      - okay and how long is
+      - um how long would the london trip be
+      - and the length of the trip to london
+      - how long is this one
+      - how many nights is that package
+      - okay and how long is the desert
   adventurous_or_looking:
     role: customer
     says:
@@ -979,21 +966,21 @@ actions:
       - what about the city break in london
       - tell me about london
       - i'm interested in london
-      - i'm interested in the london package
       - what about the trip to london
+      - i'm interested in the london package
       - so um the london trip what is that like
       - what about the london package
       - so um the city break in london what is that like
       - what about london
-    size: 97
+    size: 98
     examples:
       - tell me about the london package
       - can you tell me more about antarctica
       - what about the city break in
       - tell me about antarctica
       - i'm interested in
-      - interested in the london package
       - tell me about the trip to london
+      - interested in the london package
       - so um then london trip what is that
   hey_or_hello:
     role: customer
@@ -1002,6 +989,26 @@ actions:
       - hello
       - good morning
     size: 96
+  where:
+    role: customer
+    says:
+      - where exactly is that
+      - so where is that one
+      - where is that again
+      - where does that one go
+      - where does the trip go
+      - uh where would that package take me
+      - so where is that package
+    size: 96
+    examples:
+      - where exactly is that trip
+      - so where is that
+      - where is that trip again
+      - where does that go
+      - where does the trip go uh
+      - where would that packages take come
+      - so where is than package
+      - so where is that trip
   what_3:
     role: customer
     says:
@@ -1060,7 +1067,7 @@ actions:
       - what about the antarctica trip
       - so um the antarctic cruise what is that like
       - can you tell me more about the antarctica trip
-    size: 49
+    size: 51
     examples:
       - what about the antarctic cruise
       - tell me about the boat cruise to antarctica
@@ -1069,19 +1076,6 @@ actions:
       - so um the antarctic cruise what is
       - can you tell me more about the antarctica oh price
       - interested in the boat cruise to antarctica
-  how:
-    role: customer
-    says:
-      - and the length of that one
-      - um how long would that one be
-      - okay and how is that
-    size: 45
-    examples:
-      - and the length of that
-      - um long would that one be
-      - how is that
-      - and the length of that trip
-      - um how long would that be
   sahara:
     role: customer
     says:
@@ -1094,12 +1088,41 @@ actions:
       - okay i guess i'll go with the sahara
       - i'd like to book
       - i'd like to book the sahara
+  how:
+    role: customer
+    says:
+      - and the length of that one
+      - um how long would that one be
+      - okay and how is that
+    size: 42
+    examples:
+      - and the length of that
+      - um long would that one be
+      - how is that
+      - and the length of that trip
+      - um how long would that be
   ll:
     role: customer
     says:
       - i'll come back later
       - i'll think about it
     size: 38
+  where_would_take:
+    role: customer
+    says:
+      - uh where would that trip take me
+      - uh where would this package take me
+      - so where is the trip to london
+    size: 37
+    examples:
+      - uh where would the trip take me
+      - uh where would the london package take me
+      - so where is the trip
+      - uh where would that take me
+      - eh where would it this package take me
+      - where is the trip to london kayaking
+      - much where would that trip take make
+      - uh where would the antarctica trip take me
   who_would:
     role: customer
     says:
@@ -1132,17 +1155,15 @@ actions:
       - i think i'll take
       - let's book the desert trip
       - let's book the antarctica trip
-  where_does_the_trip:
+  where_is_the_trip_again:
     role: customer
     says:
-      - where does the trip go
       - where is the trip again
+      - so where is it
       - where does it go
-    size: 28
+    size: 23
     examples:
-      - where does the trip go uh
       - where is the desert trip again
-      - where does the london trip go
       - where is the london trip again
   need_some_time_to_decide:
     role: customer
@@ -1278,10 +1299,13 @@ actions:
     role: customer
     says: sure kind or cabin him
     size: 7
-  where_2:
+  how_boat_cruise_to_antarctica:
     role: customer
-    says: so where is it
-    size: 7
+    says: how much is the boat cruise to antarctica
+    size: 6
+    examples:
+      - how many nights is the boat cruise to antarctica
+      - where is the boat cruise to antarctica again
   gear_sahara_trip_includes_later:
     role: customer
     says: gear sahara trip includes later

@@ -1,5 +1,5 @@
 # travel-agent-meaning: compiled by cuecard from build/travel-agent.jsonl (192 interactions, 2528 turns).
-# 5 topics (closing, london, opening, desert, antarctica), 44 customer acts, 33 agent acts, 111 rules.
+# 5 topics (closing, london, opening, desert, antarctica), 45 customer acts, 33 agent acts, 112 rules.
 # Below: the topics (what moves the state to each: its triggers and words), the rules (those without a
 # topic, then each topic's), and the acts (what each says, its size, examples).
 # `cuecard show FILE` prints the rules as a table; `cuecard show FILE --action ACT` one act.
@@ -61,12 +61,12 @@ compiled:
   counts:
     interactions: 192
     turns: 2528
-    customer_clusters: 50
-    agent_clusters: 35
+    customer_acts: 50
+    agent_acts: 35
     customer_clustered: 0.9157
     agent_clustered: 0.8877
     topics: 5
-    rules: 111
+    rules: 112
 matcher:
   threshold: 0.4
   keyword_weight: 0.5
@@ -105,6 +105,7 @@ topics:
       - flights_a_central_hotel_and_one_theater_ticket
       - twelve_hundred_dollars
       - how_much
+      - how_long
       - london_trip_central_england
       - what_can_i_do_on_that_package
       - how_much_cost
@@ -154,7 +155,7 @@ topics:
       - what_can
       - what_comes
       - sahara_morocco_starting_in_marrakesh
-      - who
+      - trip
     triggers:
       - group_of_eight_travelers_with_a_desert_survival
       - sahara_desert_trip_morocco_starting_in_marrakesh
@@ -179,7 +180,8 @@ topics:
       - about_a_hundred_passengers_and_a_team_decide
       - lasts_ten_days
       - antarctic_cruise_peninsula_sailing_from_ushuaia
-      - how_long
+      - how_boat_cruise_to_antarctica
+      - how_long_is_that_one
     triggers:
       - antarctic_cruise_peninsula_sailing_from_ushuaia
       - about_a_hundred_passengers_and_a_team
@@ -214,6 +216,12 @@ rules:
     probability: 0.7717
     source: compiled
     evidence: [travel-agent-0-000001#13, travel-agent-0-000001#17, travel-agent-0-000001#22]
+  - rule: IF customer trip THEN say travel_on_your_own_with_a_city_guide
+    support: 47
+    probability: 0.4017
+    alternatives: {group_of_eight_travelers_with_a_desert_survival: 0.3675, about_a_hundred_passengers_and_a_team: 0.1624}
+    source: compiled
+    evidence: [travel-agent-0-000000#4, travel-agent-0-000000#7, travel-agent-0-000001#4]
   - rule: IF customer adventurous_or_looking_or_collecting_some THEN say understand_or_see
     support: 73
     probability: 0.7019
@@ -221,22 +229,16 @@ rules:
     evidence: [travel-agent-0-000000#1, travel-agent-0-000001#1, travel-agent-0-000001#15]
   - rule: IF customer how_much THEN say twelve_hundred_dollars
     support: 38
-    probability: 0.3193
-    alternatives: {eight_thousand_dollars: 0.2773, three_thousand_dollars: 0.2605}
+    probability: 0.3248
+    alternatives: {eight_thousand_dollars: 0.2821, three_thousand_dollars: 0.265}
     source: compiled
     evidence: [travel-agent-0-000001#6, travel-agent-0-000001#18, travel-agent-0-000001#19]
   - rule: IF customer how_long THEN say fourteen_nights
-    support: 43
-    probability: 0.4019
-    alternatives: {ten_days: 0.2897, five_nights: 0.271}
+    support: 48
+    probability: 0.4486
+    alternatives: {five_nights: 0.2991, ten_days: 0.215}
     source: compiled
     evidence: [travel-agent-0-000001#27, travel-agent-0-000001#29, travel-agent-0-000001#30]
-  - rule: IF customer who THEN say travel_on_your_own_with_a_city_guide
-    support: 43
-    probability: 0.4135
-    alternatives: {group_of_eight_travelers_with_a_desert_survival: 0.3558, about_a_hundred_passengers_and_a_team: 0.1731}
-    source: compiled
-    evidence: [travel-agent-0-000000#4, travel-agent-0-000000#7, travel-agent-0-000001#25]
   - rule: IF customer where THEN say central_london_in_england
     support: 34
     probability: 0.3617
@@ -276,12 +278,6 @@ rules:
     alternatives: {london_trip_central_england: 0.1039}
     source: compiled
     evidence: [travel-agent-0-000000#5, travel-agent-0-000001#8, travel-agent-0-000001#12]
-  - rule: IF customer trip THEN say group_of_eight_travelers_with_a_desert_survival
-    support: 21
-    probability: 0.5
-    alternatives: {travel_on_your_own_with_a_city_guide: 0.2143, about_a_hundred_passengers_and_a_team: 0.1667}
-    source: compiled
-    evidence: [travel-agent-0-000001#4, travel-agent-0-000001#11, travel-agent-0-000001#23]
   - rule: IF customer what_is_included THEN say cabin_all_meals_and_the_expedition_gear
     support: 19
     probability: 0.3958
@@ -293,17 +289,17 @@ rules:
     probability: 0.9189
     source: compiled
     evidence: [travel-agent-0-000001#3, travel-agent-0-000006#5, travel-agent-0-000015#12]
+  - rule: IF customer guess_i_ll_go_with_the_sahara THEN say great_choice
+    support: 36
+    probability: 1.0
+    source: compiled
+    evidence: [travel-agent-0-000002#10, travel-agent-0-000005#6, travel-agent-0-000007#10]
   - rule: IF customer how THEN say five_nights
     support: 18
     probability: 0.6
     alternatives: {fourteen_nights: 0.2333, ten_days: 0.1}
     source: compiled
     evidence: [travel-agent-0-000023#6, travel-agent-0-000024#5, travel-agent-0-000035#5]
-  - rule: IF customer guess_i_ll_go_with_the_sahara THEN say great_choice
-    support: 36
-    probability: 1.0
-    source: compiled
-    evidence: [travel-agent-0-000002#10, travel-agent-0-000005#6, travel-agent-0-000007#10]
   - rule: IF customer where_would_take THEN say antarctic_peninsula_sailing_from_ushuaia
     support: 11
     probability: 0.4583
@@ -315,6 +311,12 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000001#38, travel-agent-0-000003#7, travel-agent-0-000017#10]
+  - rule: IF customer who_would THEN say group_of_eight_travelers_with_a_desert_survival
+    support: 12
+    probability: 0.5
+    alternatives: {about_a_hundred_passengers_and_a_team: 0.25, about_a_hundred_team_of_naturalist_guides: 0.125, travel_on_your_own_with_a_city_guide: 0.125}
+    source: compiled
+    evidence: [travel-agent-0-000001#11, travel-agent-0-000001#23, travel-agent-0-000007#4]
   - rule: IF customer let_s_book THEN say great_choice
     support: 19
     probability: 1.0
@@ -366,17 +368,17 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000004#7, travel-agent-0-000007#9, travel-agent-0-000010#9]
-  - rule: IF customer length_of_the_trip THEN say fourteen_nights
-    support: 7
-    probability: 0.6364
-    alternatives: {five_nights: 0.3636}
-    source: compiled
-    evidence: [travel-agent-0-000008#7, travel-agent-0-000060#8, travel-agent-0-000072#12]
   - rule: IF customer what_comes THEN say flights_caravan_tent_camps_and_all_meals
     support: 11
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000014#4, travel-agent-0-000021#14, travel-agent-0-000045#1]
+  - rule: IF customer how_long_is_that_one THEN say ten_days
+    support: 6
+    probability: 0.5
+    alternatives: {fourteen_nights: 0.3333, five_nights: 0.1667}
+    source: compiled
+    evidence: [travel-agent-0-000022#14, travel-agent-0-000036#5, travel-agent-0-000037#3]
   - rule: IF customer how_which_does_these_one_cost THEN say three_thousand_dollars
     support: 2
     probability: 1.0
@@ -410,6 +412,11 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000004#0, travel-agent-0-000026#7, travel-agent-0-000100#7]
+  - rule: IF customer how_boat_cruise_to_antarctica THEN say ten_days
+    support: 4
+    probability: 1.0
+    source: compiled
+    evidence: [travel-agent-0-000019#7, travel-agent-0-000115#7, travel-agent-0-000132#5]
   - rule: IF customer gear_sahara_trip_includes_later THEN say trips_the_sahara_desert_london_antarctic_cruise
     support: 2
     probability: 1.0
@@ -420,16 +427,17 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000089#1, travel-agent-0-000105#6, travel-agent-0-000113#0]
+  - rule: IF customer trip_a_group THEN say group_of_eight_travelers_with_a_desert_survival
+    support: 3
+    probability: 0.6
+    alternatives: {travel_on_your_own_with_a_city_guide: 0.4}
+    source: compiled
+    evidence: [travel-agent-0-000052#8, travel-agent-0-000086#3, travel-agent-0-000125#5]
   - rule: IF customer um THEN say how_can_i_help
     support: 2
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000022#0, travel-agent-0-000051#10, travel-agent-0-000055#14]
-  - rule: IF customer how_long_would THEN say fourteen_nights
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence: [travel-agent-0-000070#6, travel-agent-0-000097#8, travel-agent-0-000144#12]
   - rule: IF customer what_is_her_to_no_on_this_one THEN say museums_a_west_end_show_and_a_cruise
     support: 3
     probability: 1.0
@@ -459,9 +467,9 @@ rules:
     source: compiled
     evidence: [travel-agent-0-000007#6, travel-agent-0-000024#8, travel-agent-0-000029#4]
   - rule: IF customer how_long, topic london THEN say five_nights
-    support: 89
-    probability: 0.7901
-    alternatives: {twelve_hundred_dollars: 0.1827}
+    support: 90
+    probability: 0.7913
+    alternatives: {twelve_hundred_dollars: 0.1817}
     source: compiled
     evidence: [travel-agent-0-000001#30, travel-agent-0-000002#2, travel-agent-0-000010#5]
   - rule: IF customer hey_or_hello, topic london THEN say five_nights
@@ -475,12 +483,6 @@ rules:
     alternatives: {central_london_in_england: 0.1669}
     source: compiled
     evidence: [travel-agent-0-000004#13, travel-agent-0-000026#8, travel-agent-0-000060#4]
-  - rule: IF customer trip, topic london THEN say travel_on_your_own_with_a_city_guide
-    support: 34
-    probability: 0.8389
-    alternatives: {museums_a_west_end_show_and_a_cruise: 0.1611}
-    source: compiled
-    evidence: [travel-agent-0-000040#8, travel-agent-0-000054#3, travel-agent-0-000083#7]
   - rule: IF customer what_is_included, topic london THEN say flights_a_central_hotel_and_one_theater_ticket
     support: 39
     probability: 0.8185
@@ -489,8 +491,8 @@ rules:
     evidence: [travel-agent-0-000002#5, travel-agent-0-000015#7, travel-agent-0-000055#7]
   - rule: IF customer cruise, topic london THEN say london_trip_central_england
     support: 28
-    probability: 0.8359
-    alternatives: {central_london_in_england: 0.1641}
+    probability: 0.7137
+    alternatives: {museums_a_west_end_show_and_a_cruise: 0.1455, central_london_in_england: 0.1408}
     source: compiled
     evidence: [travel-agent-0-000043#5]
   - rule: IF customer where_would_take, topic london THEN say central_london_in_england
@@ -499,6 +501,12 @@ rules:
     alternatives: {would_be_in_central_london_in_england: 0.3302}
     source: compiled
     evidence: [travel-agent-0-000021#5, travel-agent-0-000040#6, travel-agent-0-000051#5]
+  - rule: IF customer who_would, topic london THEN say travel_on_your_own_with_a_city_guide
+    support: 19
+    probability: 0.7317
+    alternatives: {museums_a_west_end_show_and_a_cruise: 0.162, five_nights: 0.1062}
+    source: compiled
+    evidence: [travel-agent-0-000040#8, travel-agent-0-000054#3, travel-agent-0-000083#7]
   - rule: IF customer where_is_the_trip_again, topic london THEN say central_london_in_england
     support: 18
     probability: 0.6385
@@ -522,17 +530,17 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000176#19]
-  - rule: IF customer length_of_the_trip, topic london THEN say five_nights
-    support: 11
-    probability: 0.8007
-    alternatives: {twelve_hundred_dollars: 0.1737}
-    source: compiled
-    evidence: [travel-agent-0-000115#3, travel-agent-0-000120#14, travel-agent-0-000150#6]
   - rule: IF customer what_comes, topic london THEN say flights_a_central_hotel_and_one_theater_ticket
     support: 11
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000014#4]
+  - rule: IF customer how_long_is_that_one, topic london THEN say five_nights
+    support: 10
+    probability: 0.7949
+    alternatives: {twelve_hundred_dollars: 0.1785}
+    source: compiled
+    evidence: [travel-agent-0-000036#5, travel-agent-0-000097#8]
   - rule: IF customer how_much_is_the_desert, topic london THEN say twelve_hundred_dollars
     support: 5
     probability: 0.682
@@ -550,6 +558,11 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000099#2, travel-agent-0-000158#1, travel-agent-0-000184#1]
+  - rule: IF customer trip_a_group, topic london THEN say travel_on_your_own_with_a_city_guide
+    support: 5
+    probability: 1.0
+    source: compiled
+    evidence: [travel-agent-0-000086#3, travel-agent-0-000129#17]
   - rule: IF unknown, topic london THEN say museums_a_west_end_show_and_a_cruise
     support: 28
     probability: 0.1766
@@ -575,6 +588,11 @@ rules:
     alternatives: {flights_caravan_tent_camps_and_all_meals: 0.1695}
     source: compiled
     evidence: [travel-agent-0-000008#5, travel-agent-0-000012#11, travel-agent-0-000016#10]
+  - rule: IF customer trip, topic desert THEN say group_of_eight_travelers_with_a_desert_survival
+    support: 101
+    probability: 1.0
+    source: compiled
+    evidence: [travel-agent-0-000001#25, travel-agent-0-000006#2, travel-agent-0-000012#7]
   - rule: IF customer adventurous_or_looking_or_collecting_some, topic desert THEN say sahara_desert_trip_morocco_starting_in_marrakesh
     support: 7
     probability: 1.0
@@ -583,14 +601,9 @@ rules:
   - rule: IF customer how_much, topic desert THEN say three_thousand_dollars
     support: 97
     probability: 0.7703
-    alternatives: {fourteen_nights: 0.1947}
+    alternatives: {fourteen_nights: 0.1946}
     source: compiled
     evidence: [travel-agent-0-000001#18, travel-agent-0-000001#19, travel-agent-0-000001#28]
-  - rule: IF customer who, topic desert THEN say group_of_eight_travelers_with_a_desert_survival
-    support: 91
-    probability: 1.0
-    source: compiled
-    evidence: [travel-agent-0-000001#25, travel-agent-0-000006#2, travel-agent-0-000012#7]
   - rule: IF customer where, topic desert THEN say sahara_desert_in_morocco_starting_in_marrakesh
     support: 77
     probability: 0.6501
@@ -604,8 +617,8 @@ rules:
     evidence: [travel-agent-0-000001#24, travel-agent-0-000004#6, travel-agent-0-000004#11]
   - rule: IF customer about_the_london, topic desert THEN say sahara_desert_trip_morocco_starting_in_marrakesh
     support: 58
-    probability: 0.816
-    alternatives: {sahara_desert_in_morocco_starting_in_marrakesh: 0.184}
+    probability: 0.8157
+    alternatives: {sahara_desert_in_morocco_starting_in_marrakesh: 0.1843}
     source: compiled
     evidence: [travel-agent-0-000005#3, travel-agent-0-000107#4]
   - rule: IF customer hey_or_hello, topic desert THEN say fourteen_nights
@@ -621,14 +634,14 @@ rules:
     evidence: [travel-agent-0-000001#26, travel-agent-0-000019#16, travel-agent-0-000029#9]
   - rule: IF customer cruise, topic desert THEN say sahara_desert_trip_morocco_starting_in_marrakesh
     support: 29
-    probability: 0.8372
-    alternatives: {sahara_desert_in_morocco_starting_in_marrakesh: 0.1628}
+    probability: 0.8366
+    alternatives: {sahara_desert_in_morocco_starting_in_marrakesh: 0.1634}
     source: compiled
     evidence: [travel-agent-0-000081#2]
   - rule: IF customer how, topic desert THEN say fourteen_nights
     support: 26
-    probability: 0.7152
-    alternatives: {three_thousand_dollars: 0.1773, sahara_desert_trip_morocco_starting_in_marrakesh: 0.1021}
+    probability: 0.7156
+    alternatives: {three_thousand_dollars: 0.1771, sahara_desert_trip_morocco_starting_in_marrakesh: 0.102}
     source: compiled
     evidence: [travel-agent-0-000037#11, travel-agent-0-000056#3, travel-agent-0-000111#5]
   - rule: IF customer where_would_take, topic desert THEN say sahara_desert_in_morocco_starting_in_marrakesh
@@ -654,6 +667,12 @@ rules:
     alternatives: {flights_caravan_tent_camps_and_all_meals: 0.1811, three_thousand_dollars: 0.1639, group_of_eight_travelers_with_a_desert_survival: 0.1592}
     source: compiled
     evidence: [travel-agent-0-000011#4, travel-agent-0-000101#9]
+  - rule: IF customer how_long_is_that_one, topic desert THEN say fourteen_nights
+    support: 11
+    probability: 0.8197
+    alternatives: {three_thousand_dollars: 0.1755}
+    source: compiled
+    evidence: [travel-agent-0-000070#6, travel-agent-0-000078#20, travel-agent-0-000144#12]
   - rule: IF customer how_which_does_these_one_cost, topic desert THEN say flights_caravan_tent_camps_and_all_meals
     support: 2
     probability: 0.2276
@@ -690,24 +709,24 @@ rules:
     alternatives: {about_a_hundred_passengers_and_a_team: 0.1611}
     source: compiled
     evidence: [travel-agent-0-000007#8, travel-agent-0-000015#13, travel-agent-0-000018#8]
+  - rule: IF customer trip, topic antarctica THEN say about_a_hundred_passengers_and_a_team
+    support: 90
+    probability: 0.4891
+    alternatives: {about_a_hundred_team_of_naturalist_guides: 0.3264, about_a_hundred_passengers_and_a_team_decide: 0.1845}
+    source: compiled
+    evidence: [travel-agent-0-000000#4, travel-agent-0-000001#4, travel-agent-0-000002#9]
   - rule: IF customer how_much, topic antarctica THEN say eight_thousand_dollars
     support: 97
-    probability: 0.8077
-    alternatives: {ten_days: 0.1923}
+    probability: 0.8079
+    alternatives: {ten_days: 0.1921}
     source: compiled
     evidence: [travel-agent-0-000001#6, travel-agent-0-000018#10, travel-agent-0-000022#8]
   - rule: IF customer how_long, topic antarctica THEN say ten_days
-    support: 88
-    probability: 0.6762
-    alternatives: {lasts_ten_days: 0.1643, eight_thousand_dollars: 0.1595}
+    support: 87
+    probability: 0.6732
+    alternatives: {lasts_ten_days: 0.1666, eight_thousand_dollars: 0.1601}
     source: compiled
     evidence: [travel-agent-0-000002#7, travel-agent-0-000006#4, travel-agent-0-000013#3]
-  - rule: IF customer who, topic antarctica THEN say about_a_hundred_passengers_and_a_team
-    support: 81
-    probability: 0.4888
-    alternatives: {about_a_hundred_team_of_naturalist_guides: 0.3264, about_a_hundred_passengers_and_a_team_decide: 0.1848}
-    source: compiled
-    evidence: [travel-agent-0-000000#4, travel-agent-0-000002#9, travel-agent-0-000015#14]
   - rule: IF customer where, topic antarctica THEN say antarctic_peninsula_sailing_from_ushuaia
     support: 72
     probability: 1.0
@@ -720,8 +739,8 @@ rules:
     evidence: [travel-agent-0-000008#4, travel-agent-0-000021#9, travel-agent-0-000023#8]
   - rule: IF customer about_the_london, topic antarctica THEN say antarctic_cruise_peninsula_sailing_from_ushuaia
     support: 60
-    probability: 0.8123
-    alternatives: {antarctic_peninsula_sailing_from_ushuaia: 0.1877}
+    probability: 0.8122
+    alternatives: {antarctic_peninsula_sailing_from_ushuaia: 0.1878}
     source: compiled
     evidence: [travel-agent-0-000000#3, travel-agent-0-000006#3, travel-agent-0-000025#2]
   - rule: IF customer hey_or_hello, topic antarctica THEN say ten_days
@@ -735,18 +754,18 @@ rules:
     alternatives: {antarctic_peninsula_sailing_from_ushuaia: 0.1682}
     source: compiled
     evidence: [travel-agent-0-000002#6, travel-agent-0-000009#5, travel-agent-0-000126#2]
-  - rule: IF customer trip, topic antarctica THEN say about_a_hundred_passengers_and_a_team
-    support: 33
-    probability: 0.4862
-    alternatives: {about_a_hundred_team_of_naturalist_guides: 0.3336, about_a_hundred_passengers_and_a_team_decide: 0.1803}
-    source: compiled
-    evidence: [travel-agent-0-000001#4, travel-agent-0-000019#5, travel-agent-0-000023#3]
   - rule: IF customer how, topic antarctica THEN say ten_days
     support: 22
-    probability: 0.5762
-    alternatives: {eight_thousand_dollars: 0.163, lasts_ten_days: 0.1578, antarctic_cruise_peninsula_sailing_from_ushuaia: 0.103}
+    probability: 0.5764
+    alternatives: {eight_thousand_dollars: 0.1628, lasts_ten_days: 0.1578, antarctic_cruise_peninsula_sailing_from_ushuaia: 0.103}
     source: compiled
     evidence: [travel-agent-0-000023#6, travel-agent-0-000035#5, travel-agent-0-000054#4]
+  - rule: IF customer who_would, topic antarctica THEN say about_a_hundred_passengers_and_a_team
+    support: 20
+    probability: 0.4058
+    alternatives: {about_a_hundred_team_of_naturalist_guides: 0.2832, about_a_hundred_passengers_and_a_team_decide: 0.1507}
+    source: compiled
+    evidence: [travel-agent-0-000019#5, travel-agent-0-000023#3, travel-agent-0-000028#3]
   - rule: IF customer where_is_the_trip_again, topic antarctica THEN say antarctic_peninsula_sailing_from_ushuaia
     support: 16
     probability: 1.0
@@ -775,12 +794,6 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000007#9]
-  - rule: IF customer length_of_the_trip, topic antarctica THEN say ten_days
-    support: 10
-    probability: 0.6765
-    alternatives: {lasts_ten_days: 0.1666, eight_thousand_dollars: 0.1569}
-    source: compiled
-    evidence: [travel-agent-0-000095#3]
   - rule: IF customer what_comes, topic antarctica THEN say cabin_all_meals_and_the_expedition_gear
     support: 10
     probability: 1.0
@@ -814,12 +827,6 @@ rules:
     alternatives: {eight_thousand_dollars: 0.1906, cabin_all_meals_and_the_expedition_gear: 0.174, anything_else: 0.1397}
     source: compiled
     evidence: [travel-agent-0-000100#7]
-  - rule: IF customer how_long_would, topic antarctica THEN say ten_days
-    support: 3
-    probability: 0.6843
-    alternatives: {lasts_ten_days: 0.1612, eight_thousand_dollars: 0.1545}
-    source: compiled
-    evidence: [travel-agent-0-000151#17]
   - rule: IF unknown, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 27
     probability: 0.1487
@@ -867,6 +874,29 @@ actions:
       - hmm okay
       - okay
     size: 154
+  trip:
+    role: customer
+    says:
+      - who else goes on that one
+      - will there be other people on that
+      - will there be other people on the trip
+      - is it a group trip
+      - who else goes on the trip
+      - who would i be with on the trip
+      - will there be other people on this one
+      - who would i be with on this one
+      - is that one a group trip
+      - who else goes on this one
+    size: 138
+    examples:
+      - who else goes on that
+      - will there be other people on that trip
+      - will there be other people on the trip to london
+      - a group trip
+      - who else goes on the trip to london
+      - who would i be with on the trip to london
+      - will there be other people on this package
+      - who would i be with on this package
   adventurous_or_looking_or_collecting_some:
     role: customer
     says:
@@ -895,7 +925,7 @@ actions:
       - okay how much is this package
       - so uh what does that one cost
       - how much does the trip cost
-    size: 129
+    size: 128
     examples:
       - what is the price of that
       - okay how much is that
@@ -912,40 +942,18 @@ actions:
       - how many nights is that trip
       - okay and how long is the trip
       - um how long would the trip be
+      - and the length of the trip
       - how long is this package
-      - how long is that one
-    size: 125
+    size: 127
     examples:
       - how long is that
       - how many nights is that
       - okay and how long is
       - um how long would the london trip be
+      - and the length of the trip to london
       - how long is this one
-      - and how long is that one
       - how many nights is that package
       - okay and how long is the desert
-  who:
-    role: customer
-    says:
-      - who else goes on that one
-      - will there be other people on that
-      - is it a group trip
-      - who else goes on the trip
-      - who would i be with on the trip
-      - will there be other people on this one
-      - who would i be with on this one
-      - is that one a group trip
-      - who else goes on this one
-    size: 125
-    examples:
-      - who else goes on that
-      - will there be other people on that trip
-      - a group trip
-      - who else goes on the trip to london
-      - who would i be with on the trip to london
-      - will there be other people on this package
-      - who would i be with on this package
-      - is one a group trip
   where:
     role: customer
     says:
@@ -958,7 +966,7 @@ actions:
       - uh where would that package take me
       - so where is that package
       - so where is the trip to london
-    size: 117
+    size: 116
     examples:
       - where exactly is that trip
       - so where is that
@@ -996,19 +1004,19 @@ actions:
       - what about the city break in london
       - tell me about london
       - i'm interested in london
-      - i'm interested in the london package
       - what about the trip to london
+      - i'm interested in the london package
       - so um the london trip what is that like
       - what about the london package
       - so um the city break in london what is that like
       - what about london
-    size: 97
+    size: 98
     examples:
       - tell me about the london package
       - what about the city break in
       - i'm interested in
-      - interested in the london package
       - tell me about the trip to london
+      - interested in the london package
       - so um then london trip what is that
   hey_or_hello:
     role: customer
@@ -1051,19 +1059,6 @@ actions:
       - what about the sahara desert trip
       - tell me about the desert package
       - can you tell me more about the desert trip
-  trip:
-    role: customer
-    says:
-      - who would i be with on that
-      - will there be other people on the trip
-      - is that package a group trip
-      - is the trip a group trip
-    size: 57
-    examples:
-      - who would i be with on that trip
-      - will there be other people on the trip to london
-      - is the sahara desert trip a group trip
-      - will there be other people on the london trip
   what_is_included:
     role: customer
     says:
@@ -1087,7 +1082,7 @@ actions:
       - what about the antarctica trip
       - so um the antarctic cruise what is that like
       - can you tell me more about the antarctica trip
-    size: 49
+    size: 51
     examples:
       - what about the antarctic cruise
       - tell me about the boat cruise to antarctica
@@ -1096,18 +1091,6 @@ actions:
       - so um the antarctic cruise what is
       - can you tell me more about the antarctica oh price
       - interested in the boat cruise to antarctica
-  how:
-    role: customer
-    says:
-      - and the length of that one
-      - um how long would that one be
-      - okay and how is that
-    size: 45
-    examples:
-      - and the length of that
-      - um long would that one be
-      - how is that
-      - um how long would that be
   guess_i_ll_go_with_the_sahara:
     role: customer
     says:
@@ -1119,6 +1102,18 @@ actions:
       - i'd like to book the london trip
       - okay i guess i'll go with the sahara
       - i'd like to book
+  how:
+    role: customer
+    says:
+      - and the length of that one
+      - um how long would that one be
+      - okay and how is that
+    size: 42
+    examples:
+      - and the length of that
+      - um long would that one be
+      - how is that
+      - um how long would that be
   where_would_take:
     role: customer
     says:
@@ -1137,6 +1132,14 @@ actions:
       - i'll come back later
       - i'll think about it
     size: 38
+  who_would:
+    role: customer
+    says:
+      - who would i be with on that
+      - is that package a group trip
+    size: 36
+    examples:
+      - who would i be with on that trip
   let_s_book:
     role: customer
     says:
@@ -1216,12 +1219,6 @@ actions:
       - what can i do on this package
       - so what would i do on this one
       - what can i do on this package uh
-  length_of_the_trip:
-    role: customer
-    says: and the length of the trip
-    size: 15
-    examples:
-      - and the length of the trip to london
   what_comes:
     role: customer
     says:
@@ -1234,6 +1231,17 @@ actions:
       - what comes with the desert trip
       - does the sahara include meals
       - what comes with the cruise
+  how_long_is_that_one:
+    role: customer
+    says:
+      - how long is that one
+      - um how long would this package be
+    size: 14
+    examples:
+      - and how long is that one
+      - um how long would this one
+      - okay and how long is that one
+      - how long would this one be
   how_which_does_these_one_cost:
     role: customer
     says: how which does these one cost
@@ -1275,6 +1283,13 @@ actions:
     role: customer
     says: sure kind or cabin him
     size: 7
+  how_boat_cruise_to_antarctica:
+    role: customer
+    says: how much is the boat cruise to antarctica
+    size: 6
+    examples:
+      - how many nights is the boat cruise to antarctica
+      - where is the boat cruise to antarctica again
   gear_sahara_trip_includes_later:
     role: customer
     says: gear sahara trip includes later
@@ -1283,17 +1298,16 @@ actions:
     role: customer
     says: the plenty of it
     size: 6
+  trip_a_group:
+    role: customer
+    says: is the trip a group trip
+    size: 6
+    examples:
+      - is the sahara desert trip a group trip
   um:
     role: customer
     says: um
     size: 6
-  how_long_would:
-    role: customer
-    says: um how long would this package be
-    size: 5
-    examples:
-      - um how long would this one
-      - how long would this one be
   what_is_her_to_no_on_this_one:
     role: customer
     says: what is her to no on this one
