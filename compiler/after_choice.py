@@ -18,7 +18,11 @@ own replies speak over it, as ``beta`` turns' worth of prior:
 It is a naive-Bayes combination: a log-linear model of two features (the
 customer action, the previous action), the simplest one that reads both
 without needing them seen together.  A rule is written only for an answer said
-after the pair at least once.  Measured with ``--preset human`` (README, "On
+after the pair at least once, and, where it was said after the pair fewer than
+``min_support`` times (the pruning of every other rule), only where it usually
+follows the previous action (:data:`FOLLOWS` of what follows it): a pair seen
+once whose answer neither half bears out adds a rule that says what one turn
+said.  Measured with ``--preset human`` (README, "On
 real corpora"): all of STAR 45.6% -> 47.5% right, STAR hotel 45.5% -> 47.0%,
 bank 56.4% -> 57.6%; CamRest676 16.3% -> 15.7% and weather 74.7% -> 74.5%,
 whose pairs are few; the rule sets grow with the after rules (CamRest676 299
@@ -36,6 +40,9 @@ from .replay import RuleChoice
 ALPHA = 5.0
 # the pair's own replies count against the product as this many turns (more: the product decides more)
 BETA = 10.0
+# a rule after a pair seen fewer than min_support times with its answer is written only where that answer follows
+# the previous action this often (its usual follower): otherwise the pair's one reply is all it rests on
+FOLLOWS = 0.5
 
 
 def product_choices(counts, params, families: dict | None = None) -> dict:
@@ -83,6 +90,8 @@ def product_choices(counts, params, families: dict | None = None) -> dict:
         best = ranked[0]
         if not pair.get(best):
             continue  # an answer never seen after the pair: the rule without it stands
+        if pair[best] < params.min_support and not _follows(best, expert_p, params.min_support):
+            continue  # the pair too rarely seen, and what follows the previous action no help: the rule without it
         support = expert_c.get(best, 0) + expert_p.get(best, 0) - pair.get(best, 0)
         if support < params.min_support:
             continue
@@ -97,6 +106,12 @@ def product_choices(counts, params, families: dict | None = None) -> dict:
             alternatives += extra[: max(0, params.plugin_alternatives - len(alternatives))]
         out[(key, previous)] = RuleChoice(_said_most(best, seen, members), support, round(score[best], 4), alternatives)
     return out
+
+
+def _follows(answer, after_previous: Counter, min_support: int) -> bool:
+    """Does ``answer`` usually follow the previous action, whatever the customer said: in at least
+    :data:`FOLLOWS` of the replies after it (``after_previous``), and ``min_support`` times?"""
+    return after_previous.get(answer, 0) >= max(min_support, FOLLOWS * sum(after_previous.values()))
 
 
 def product_scores(pair: Counter, by_customer: Counter, by_previous: Counter, prior: dict) -> dict:

@@ -18,7 +18,16 @@ alpha in purple" is no "can i get this in black"); members like none stay.  Clus
 together by a name and answered one way ("tell me about the boat cruise to
 antarctica") stay as they are: their name is what they say; and the topic's
 word still moves the topic state of a moved member ("how much is the boat
-cruise to antarctica", now with "how much is it").
+cruise to antarctica", now with "how much is it").  A cluster that gained
+or lost members is told again from those it holds: its typical utterance and
+its examples ("so where is the boat cruise to antarctica", once the typical
+utterance of a mixed cluster, is no phrasing of the "tell me about"s its
+cluster became).  Only their strays move:
+a member whose reply is not one of its cluster's usual ones ("what comes with
+the city break in london" among the "tell me about"s, answered with what the
+package includes) goes, by the same test, to the cluster it is most like
+whose usual reply that is.  A moved member is no longer an example of the
+cluster it left.
 """
 
 from __future__ import annotations
@@ -32,6 +41,7 @@ from cuecard.runtime.text import stem_word, tokens
 from cuecard.runtime.vectorizer import UtteranceVectorizer
 
 from .speech_clustering import unit_centroids
+from .stages.speech_actions import typical_and_examples
 from .state import CompileState, SpeechActions
 
 ONE_ANSWER = 2 / 3
@@ -56,9 +66,9 @@ def regrouped(state: CompileState, replies: dict, topics: dict) -> SpeechActions
     answered = _answers(labels, replies, n)
     moved = labels.copy()
     for k in range(n):
+        members = np.flatnonzero(labels == k)
         if naming[k] < 0.5 or not _mixed(labels, k, replies, topics):
             continue
-        members = np.flatnonzero(labels == k)
         similarity = np.asarray((vectors[members] @ centroids.T).todense())
         similarity[:, naming >= 0.5] = -1.0  # to a cluster that names no topic: what is left is its question
         for row, member in enumerate(members):
@@ -70,8 +80,22 @@ def regrouped(state: CompileState, replies: dict, topics: dict) -> SpeechActions
                 moved[member] = usual[0]
     if np.array_equal(moved, labels):
         return found
-    sizes = np.bincount(moved[moved >= 0], minlength=n)
-    return replace(found, labels=moved, sizes=tuple(int(n) for n in sizes))
+    return _retold(state, found, moved, texts)
+
+
+def _retold(state: CompileState, found: SpeechActions, moved: np.ndarray, texts: list[str]) -> SpeechActions:
+    """``found`` with the members ``moved``: a cluster that gained or lost members gets its typical utterance
+    and examples again from those it holds now (one that lost all keeps its old ones and size 0)."""
+    says, examples = list(found.says), list(found.examples)
+    vectors = state.vectors["customer"].matrix
+    rng = np.random.default_rng(state.params.speech.seed)
+    changed = np.unique(np.concatenate([found.labels[moved != found.labels], moved[moved != found.labels]]))
+    for k in changed[changed >= 0]:
+        members = np.flatnonzero(moved == k)
+        if len(members):
+            says[k], examples[k] = typical_and_examples(texts, vectors, members, state.params, rng)
+    sizes = np.bincount(moved[moved >= 0], minlength=len(found.ids))
+    return replace(found, labels=moved, says=tuple(says), examples=tuple(examples), sizes=tuple(int(n) for n in sizes))
 
 
 def _answers(labels: np.ndarray, replies: dict, n: int) -> list[dict]:

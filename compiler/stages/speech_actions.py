@@ -30,12 +30,18 @@ def speech_actions(state: CompileState, role: str) -> CompileState:
     rng = np.random.default_rng(params.speech.seed)
     for k in range(len(order)):
         members = np.flatnonzero(labels == k)
-        centre = int(members[medoid([texts[i] for i in members], rng)])
-        says.append(texts[centre])
-        picked = examples_of(vectors, members, centre, params.max_examples, params.examples)
-        examples.append(tuple(dict.fromkeys(texts[i] for i in picked)))
+        typical, shown = typical_and_examples(texts, vectors, members, params, rng)
+        says.append(typical)
+        examples.append(shown)
         sizes.append(len(members))
     taken = {WAIT} | {aid for other in state.actions.values() for aid in other.ids}
     ids = unique_ids(says, taken)
     found = SpeechActions(labels, tuple(ids), tuple(says), tuple(examples), tuple(sizes), clusters.share_clustered)
     return replace(state, actions={**state.actions, role: found})
+
+
+def typical_and_examples(texts, vectors, members: np.ndarray, params, rng) -> tuple[str, tuple[str, ...]]:
+    """A cluster's typical utterance (its medoid) and the examples shown for it."""
+    centre = int(members[medoid([texts[i] for i in members], rng)])
+    picked = examples_of(vectors, members, centre, params.max_examples, params.examples)
+    return texts[centre], tuple(dict.fromkeys(texts[i] for i in picked))

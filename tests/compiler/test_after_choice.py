@@ -71,10 +71,24 @@ def test_a_family_counts_as_one_answer_and_says_the_member_said_most():
         ("ok", "hello"): {"rain_in_chicago": 2, "snow_in_boston": 2, "for_what_location": 3},
     }
     families = {"sunny_in_detroit": "forecast", "rain_in_chicago": "forecast", "snow_in_boston": "forecast"}
-    without = product_choices(_counts(pairs), CompileParams())[("where", "hello")]
+    without = product_choices(_counts(pairs), CompileParams(min_support=1))[("where", "hello")]
     with_families = product_choices(_counts(pairs), CompileParams(), families)[("where", "hello")]
     assert without.action == "for_what_location"  # each forecast outnumbered by the question
     assert with_families.action == "sunny_in_detroit"  # the family's member said after the pair
+    # the question, said once after the pair, follows "hello" 4 times of 9: no rule rests on that one turn
+    assert ("where", "hello") not in product_choices(_counts(pairs), CompileParams())
+
+
+def test_a_pair_seen_once_keeps_a_rule_only_where_its_answer_usually_follows_the_previous_action():
+    params = CompileParams(after_rules=True)
+    assert product_choices(_counts(BANK), params)[("a_number", "ask_account")].action == "ask_pin"  # 21 of 22
+    scattered = dict(BANK)  # after ask_account, as often one thing as another
+    scattered[("a_name", "ask_account")] = {"ask_pin": 4, "ask_address": 4, "ask_email": 4}
+    scattered[("i_forgot", "ask_account")] = {"ask_pin": 2, "ask_address": 3, "ask_email": 3}
+    assert ("a_number", "ask_account") not in product_choices(_counts(scattered), params)
+    seen_twice = dict(scattered)
+    seen_twice[("a_number", "ask_account")] = {"ask_date_of_birth": 1, "ask_pin": 2}
+    assert product_choices(_counts(seen_twice), params)[("a_number", "ask_account")].action == "ask_pin"
 
 
 def test_after_choice_is_validated_and_written_only_when_used():
