@@ -101,7 +101,7 @@ topics:
       - hi_or_hello
       - camera
       - family_pictures
-      - come_tell
+      - come
       - subject
       - what_but_nikon
       - about
@@ -381,7 +381,7 @@ topics:
       - full_of_artistic_modes_which_makes_it_great-at-sony
       - no_it_is_not_a_dslr-at-sony
       - tell_he_about
-      - purple
+      - come_in_purple
       - fully_manual_if_you_want-at-sony
       - available-at-sony
       - mirrorless_camera-at-sony
@@ -626,7 +626,7 @@ rules:
     alternatives: {let_me_know-at-counter: 0.1554}
     source: compiled
     evidence: [camera-shop-0-000009#2, camera-shop-0-000012#3, camera-shop-0-000016#2]
-  - rule: IF customer purple THEN say available_in_purple-at-nikon
+  - rule: IF customer come_in_purple THEN say available_in_purple-at-nikon
     support: 38
     probability: 0.2452
     alternatives: {no_it_is_not_available-at-canon: 0.2452, no_it_is_not_available-at-sony: 0.2, not_really_no-at-sony: 0.1161}
@@ -684,7 +684,7 @@ rules:
     alternatives: {time-at-canon: 0.131}
     source: compiled
     evidence: [camera-shop-0-000004#1, camera-shop-0-000017#2, camera-shop-0-000049#9]
-  - rule: IF customer expensive_or_weigh_a_lot_or_pricey THEN say not_really_no-at-sony
+  - rule: IF customer expensive_or_sony THEN say not_really_no-at-sony
     support: 22
     probability: 0.2529
     alternatives: {not_really_no-at-nikon: 0.2184, expensive_side-at-canon: 0.1264}
@@ -869,7 +869,7 @@ rules:
     probability: 0.9524
     source: compiled
     evidence: [camera-shop-0-000000#4, camera-shop-0-000115#4, camera-shop-0-000118#3]
-  - rule: IF customer what_colors_does_this_come THEN say no_not_available_in_lots_of_colors-at-sony
+  - rule: IF customer what_colors_come THEN say no_not_available_in_lots_of_colors-at-sony
     support: 13
     probability: 0.325
     alternatives: {not_really_no-at-sony: 0.275, available_in_lots_of_colors-at-nikon: 0.225, no_not_available_in_lots_of_colors-at-canon: 0.1}
@@ -931,7 +931,7 @@ rules:
     alternatives: {anything_else-at-sony: 0.1304}
     source: compiled
     evidence: [camera-shop-0-000075#8, camera-shop-0-000133#13, camera-shop-0-000159#1]
-  - rule: IF customer can_i_get THEN say available-at-nikon
+  - rule: IF customer black_3 THEN say available-at-nikon
     support: 8
     probability: 0.25
     alternatives: {available-at-canon: 0.1562, available-at-sony: 0.1562, available_in_red-at-nikon: 0.1562}
@@ -1027,7 +1027,7 @@ rules:
     alternatives: {not_really_no-at-canon: 0.2727}
     source: compiled
     evidence: [camera-shop-0-000079#15, camera-shop-0-000245#2, camera-shop-0-000335#4]
-  - rule: IF customer modes_eos THEN say no_not_full_of_preset_modes-at-canon
+  - rule: IF customer modes_on_the_eos THEN say no_not_full_of_preset_modes-at-canon
     support: 13
     probability: 0.65
     alternatives: {not_really_no-at-canon: 0.25, one_is_full_of_preset_modes-at-sony: 0.1}
@@ -1085,7 +1085,7 @@ rules:
     alternatives: {no_it_is_not_available_in_red-at-sony: 0.1176, not_really_no-at-sony: 0.1176}
     source: compiled
     evidence: [camera-shop-0-000042#6, camera-shop-0-000114#4, camera-shop-0-000176#3]
-  - rule: IF customer can_i_get_black THEN say available-at-nikon
+  - rule: IF customer can_i_get_this_nikon THEN say available-at-nikon
     support: 12
     probability: 1.0
     source: compiled
@@ -1095,7 +1095,7 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000044#6, camera-shop-0-000190#12, camera-shop-0-000221#17]
-  - rule: IF customer come_in_pink_2 THEN say no_it_is_not_available_in_pink-at-sony
+  - rule: IF customer sony_come_in_pink THEN say no_it_is_not_available_in_pink-at-sony
     support: 9
     probability: 0.6
     alternatives: {available_in_pink-at-nikon: 0.2667, no_it_is_not_available_in_pink-at-canon: 0.1333}
@@ -1215,10 +1215,10 @@ rules:
     evidence: [camera-shop-0-000147#6, camera-shop-0-000240#8, camera-shop-0-000412#7]
   - rule: IF customer most_thank_exposure THEN say nikon_the_sony_and_the_canon-at-counter
     support: 2
-    probability: 0.0457
+    probability: 0.0456
     source: compiled
     evidence: [camera-shop-0-000013#5, camera-shop-0-000552#15, camera-shop-0-000612#5]
-  - rule: IF customer come THEN say available_in_purple-at-nikon
+  - rule: IF customer purple THEN say available_in_purple-at-nikon
     support: 9
     probability: 1.0
     source: compiled
@@ -1317,7 +1317,7 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000250#5, camera-shop-0-000254#3, camera-shop-0-000319#3]
-  - rule: IF customer sony_retouch THEN say not_really_no-at-sony
+  - rule: IF customer sony_alpha_have_retouch THEN say not_really_no-at-sony
     support: 4
     probability: 0.6667
     alternatives: {no_not_equipped_with_glamour_retouch_effects-at-sony: 0.3333}
@@ -1329,7 +1329,7 @@ rules:
     alternatives: {not_really_no-at-sony: 0.375, no_it_is_not_a_dslr-at-sony: 0.25}
     source: compiled
     evidence: [camera-shop-0-000197#4, camera-shop-0-000221#20, camera-shop-0-000407#4]
-  - rule: IF customer come_tell THEN say how_can_i_help-at-middle
+  - rule: IF customer come THEN say how_can_i_help-at-middle
     support: 3
     probability: 0.6
     alternatives: {thanks_2-at-canon: 0.4}
@@ -1386,7 +1386,7 @@ rules:
     alternatives: {not_really_no-at-canon: 0.4}
     source: compiled
     evidence: [camera-shop-0-000440#8, camera-shop-0-000819#18, camera-shop-0-001073#2]
-  - rule: IF customer coolpix_come THEN say available_in_pink-at-nikon
+  - rule: IF customer nikon_coolpix_come_in_pink THEN say available_in_pink-at-nikon
     support: 8
     probability: 1.0
     source: compiled
@@ -1456,7 +1456,7 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000038#8, camera-shop-0-000674#8, camera-shop-0-000995#12]
-  - rule: IF customer canon_how THEN say not_really_no-at-canon
+  - rule: IF customer how_much_is_this_canon THEN say not_really_no-at-canon
     support: 5
     probability: 1.0
     source: compiled
@@ -1564,7 +1564,7 @@ rules:
     alternatives: {one_is_full_of_preset_modes-at-sony: 0.5}
     source: compiled
     evidence: [camera-shop-0-000130#13, camera-shop-0-000144#8, camera-shop-0-000268#3]
-  - rule: IF customer coolpix_pricey THEN say no_unfortunately_this_one_is_not-at-nikon
+  - rule: IF customer nikon_coolpix_pricey THEN say no_unfortunately_this_one_is_not-at-nikon
     support: 3
     probability: 1.0
     source: compiled
@@ -1624,7 +1624,7 @@ rules:
     alternatives: {thanks_2-at-sony: 0.1416, counter-at-sony: 0.1149}
     source: compiled
     evidence: [camera-shop-0-000247#15, camera-shop-0-001846#12]
-  - rule: IF customer expensive_or_weigh_a_lot_or_pricey, topic closing THEN say counter-at-sony
+  - rule: IF customer expensive_or_sony, topic closing THEN say counter-at-sony
     support: 6
     probability: 0.993
     source: compiled
@@ -1794,7 +1794,7 @@ rules:
     evidence: [camera-shop-0-000001#8, camera-shop-0-000007#34, camera-shop-0-000014#4]
   - rule: IF customer one, topic canon THEN say not_really_no-at-canon
     support: 27
-    probability: 0.1292
+    probability: 0.1293
     source: compiled
     evidence: [camera-shop-0-000003#2, camera-shop-0-000077#18, camera-shop-0-000078#6]
   - rule: IF customer can_long_exposure, topic canon THEN say able_to_do_long_exposures_one-at-canon
@@ -1808,7 +1808,7 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000356#4, camera-shop-0-000361#6, camera-shop-0-000385#4]
-  - rule: IF customer purple, topic canon THEN say not_really_no-at-canon
+  - rule: IF customer come_in_purple, topic canon THEN say not_really_no-at-canon
     support: 41
     probability: 0.215
     alternatives: {no_it_is_not_available-at-canon: 0.198, available-at-canon: 0.1167, no_it_is_not_available_in_red-at-canon: 0.1048}
@@ -1849,7 +1849,7 @@ rules:
     probability: 0.1078
     source: compiled
     evidence: [camera-shop-0-000049#9, camera-shop-0-000049#12, camera-shop-0-000161#5]
-  - rule: IF customer expensive_or_weigh_a_lot_or_pricey, topic canon THEN say not_really_no-at-canon
+  - rule: IF customer expensive_or_sony, topic canon THEN say not_really_no-at-canon
     support: 30
     probability: 0.111
     source: compiled
@@ -1897,7 +1897,7 @@ rules:
     evidence: [camera-shop-0-000007#31, camera-shop-0-000062#7, camera-shop-0-000133#7]
   - rule: IF customer alpha, topic canon THEN say not_really_no-at-canon
     support: 8
-    probability: 0.1071
+    probability: 0.1072
     source: compiled
     evidence: [camera-shop-0-000009#11, camera-shop-0-000099#7, camera-shop-0-000782#9]
   - rule: IF customer one_2, topic canon THEN say not_really_no-at-canon
@@ -1920,8 +1920,8 @@ rules:
     evidence: [camera-shop-0-000070#7, camera-shop-0-000071#7, camera-shop-0-000076#4]
   - rule: IF customer high_iso, topic canon THEN say great_at_high_iso-at-canon
     support: 44
-    probability: 0.4381
-    alternatives: {not_really_no-at-canon: 0.2289, which_makes_it_good_or_art_school-at-canon: 0.1672}
+    probability: 0.4394
+    alternatives: {not_really_no-at-canon: 0.2295, which_makes_it_good_or_art_school-at-canon: 0.1677}
     source: compiled
     evidence: [camera-shop-0-000140#6, camera-shop-0-000211#3, camera-shop-0-000221#4]
   - rule: IF customer come_in_different_colors, topic canon THEN say not_really_no-at-canon
@@ -1950,8 +1950,8 @@ rules:
     evidence: [camera-shop-0-000079#4, camera-shop-0-000187#16, camera-shop-0-000473#5]
   - rule: IF customer iso_on_the_nikon, topic canon THEN say great_at_high_iso-at-canon
     support: 41
-    probability: 0.5589
-    alternatives: {not_really_no-at-canon: 0.2139, which_makes_it_good_or_art_school-at-canon: 0.2113}
+    probability: 0.5608
+    alternatives: {not_really_no-at-canon: 0.2147, which_makes_it_good_or_art_school-at-canon: 0.212}
     source: compiled
     evidence: [camera-shop-0-000008#7, camera-shop-0-000073#3, camera-shop-0-000103#8]
   - rule: IF customer tell_me_about, topic canon THEN say canon_2-at-canon
@@ -1990,7 +1990,7 @@ rules:
     alternatives: {not_really_no-at-canon: 0.3559, not_all_no-at-canon: 0.1359}
     source: compiled
     evidence: [camera-shop-0-001286#15]
-  - rule: IF customer what_colors_does_this_come, topic canon THEN say not_really_no-at-canon
+  - rule: IF customer what_colors_come, topic canon THEN say not_really_no-at-canon
     support: 14
     probability: 0.2372
     alternatives: {no_not_available_in_lots_of_colors-at-canon: 0.1637}
@@ -2038,7 +2038,7 @@ rules:
     alternatives: {what-at-canon: 0.3518}
     source: compiled
     evidence: [camera-shop-0-000280#4, camera-shop-0-001413#4, camera-shop-0-001650#3]
-  - rule: IF customer can_i_get, topic canon THEN say available-at-canon
+  - rule: IF customer black_3, topic canon THEN say available-at-canon
     support: 21
     probability: 0.2088
     alternatives: {not_really_no-at-canon: 0.1612, no_it_is_not_available_in_red-at-canon: 0.1332, available_i_back-at-canon: 0.1268}
@@ -2127,7 +2127,7 @@ rules:
     alternatives: {no_not_equipped_with_glamour_retouch_effects-at-canon: 0.3162, not_all_no-at-canon: 0.1241, lot_really_no-at-canon: 0.1224}
     source: compiled
     evidence: [camera-shop-0-000079#15, camera-shop-0-000245#2, camera-shop-0-000335#4]
-  - rule: IF customer modes_eos, topic canon THEN say not_really_no-at-canon
+  - rule: IF customer modes_on_the_eos, topic canon THEN say not_really_no-at-canon
     support: 9
     probability: 0.2858
     alternatives: {no_not_full_of_preset_modes-at-canon: 0.2226, not_all_no-at-canon: 0.1308, no_it_is_not_full_of_artistic_modes-at-canon: 0.107}
@@ -2175,7 +2175,7 @@ rules:
     alternatives: {not_really_no-at-canon: 0.2112, available-at-canon: 0.1421, no_it_is_not_available-at-canon: 0.1393}
     source: compiled
     evidence: [camera-shop-0-000042#6, camera-shop-0-000114#4, camera-shop-0-000176#3]
-  - rule: IF customer can_i_get_black, topic canon THEN say available-at-canon
+  - rule: IF customer can_i_get_this_nikon, topic canon THEN say available-at-canon
     support: 13
     probability: 0.3228
     alternatives: {available_i_back-at-canon: 0.2101, no_it_is_not_available_in_red-at-canon: 0.1409, no_it_is_not_available-at-canon: 0.1366}
@@ -2187,7 +2187,7 @@ rules:
     alternatives: {not_really_no-at-canon: 0.4134}
     source: compiled
     evidence: [camera-shop-0-001237#19]
-  - rule: IF customer come_in_pink_2, topic canon THEN say no_it_is_not_available_in_pink-at-canon
+  - rule: IF customer sony_come_in_pink, topic canon THEN say no_it_is_not_available_in_pink-at-canon
     support: 14
     probability: 0.3633
     alternatives: {not_really_no-at-canon: 0.2049, now_unfortunately_this_one_is_not_available-at-canon: 0.1635, no_not_available_in_silver-at-canon: 0.1264}
@@ -2259,7 +2259,7 @@ rules:
     alternatives: {one_nice_thing_is_that_it_is_fully_manual-at-canon: 0.3195, not_really_no-at-canon: 0.1305}
     source: compiled
     evidence: [camera-shop-0-000464#3, camera-shop-0-000504#5, camera-shop-0-000539#7]
-  - rule: IF customer come, topic canon THEN say no_it_is_not_available-at-canon
+  - rule: IF customer purple, topic canon THEN say no_it_is_not_available-at-canon
     support: 9
     probability: 0.2492
     alternatives: {not_really_no-at-canon: 0.216, available-at-canon: 0.1465, no_it_is_not_available_in_red-at-canon: 0.1317}
@@ -2321,7 +2321,7 @@ rules:
   - rule: IF customer one_a_proper_dslr_camera, topic canon THEN say not_really_no-at-canon
     support: 3
     probability: 0.1595
-    alternatives: {dslr_one-at-canon: 0.1553}
+    alternatives: {dslr_one-at-canon: 0.1554}
     source: compiled
     evidence: [camera-shop-0-001209#16]
   - rule: IF customer thank_which, topic canon THEN say thanks_3-at-canon
@@ -2354,7 +2354,7 @@ rules:
     alternatives: {no_not_available_in_white-at-canon: 0.106}
     source: compiled
     evidence: [camera-shop-0-000819#18, camera-shop-0-001243#7, camera-shop-0-001494#11]
-  - rule: IF customer coolpix_come, topic canon THEN say no_it_is_not_available_in_pink-at-canon
+  - rule: IF customer nikon_coolpix_come_in_pink, topic canon THEN say no_it_is_not_available_in_pink-at-canon
     support: 8
     probability: 0.4254
     alternatives: {not_really_no-at-canon: 0.2198, now_unfortunately_this_one_is_not_available-at-canon: 0.1897, no_not_available_in_silver-at-canon: 0.1475}
@@ -2362,8 +2362,8 @@ rules:
     evidence: [camera-shop-0-000067#12, camera-shop-0-000308#4, camera-shop-0-000404#3]
   - rule: IF customer how_is_the_iso_on_this_sony, topic canon THEN say great_at_high_iso-at-canon
     support: 5
-    probability: 0.5677
-    alternatives: {which_makes_it_good_or_art_school-at-canon: 0.2122, not_really_no-at-canon: 0.1507}
+    probability: 0.5698
+    alternatives: {which_makes_it_good_or_art_school-at-canon: 0.213, not_really_no-at-canon: 0.1513}
     source: compiled
     evidence: [camera-shop-0-000223#19]
   - rule: IF customer white_version_of_the_nikon, topic canon THEN say no_not_available_in_white-at-canon
@@ -2380,8 +2380,8 @@ rules:
     evidence: [camera-shop-0-000703#14, camera-shop-0-001094#4]
   - rule: IF customer many_outdoors_points, topic canon THEN say no_it_is_not_equipped_with_many_autofocus_points-at-canon
     support: 4
-    probability: 0.2672
-    alternatives: {not_really_no-at-canon: 0.2354, great_at_high_iso-at-canon: 0.1742}
+    probability: 0.2674
+    alternatives: {not_really_no-at-canon: 0.2356, great_at_high_iso-at-canon: 0.1744}
     source: compiled
     evidence: [camera-shop-0-000581#17, camera-shop-0-001237#14]
   - rule: IF customer one_that_is_more_equipped_autofocus_points, topic canon THEN say no_it_is_not_equipped_with_many_autofocus_points-at-canon
@@ -2525,7 +2525,7 @@ rules:
     probability: 0.083
     source: compiled
     evidence: [camera-shop-0-000262#8, camera-shop-0-000490#14, camera-shop-0-000590#3]
-  - rule: IF customer expensive_or_weigh_a_lot_or_pricey, topic nikon THEN say not_really_no-at-nikon
+  - rule: IF customer expensive_or_sony, topic nikon THEN say not_really_no-at-nikon
     support: 38
     probability: 0.1104
     source: compiled
@@ -2672,7 +2672,7 @@ rules:
     alternatives: {no_unfortunately_this_one_is_not_quite_heavy-at-nikon: 0.1225, no_it_is_not_quite_heavy-at-nikon: 0.1208}
     source: compiled
     evidence: [camera-shop-0-000105#42, camera-shop-0-000270#10, camera-shop-0-000288#10]
-  - rule: IF customer what_colors_does_this_come, topic nikon THEN say available_in_lots_of_colors-at-nikon
+  - rule: IF customer what_colors_come, topic nikon THEN say available_in_lots_of_colors-at-nikon
     support: 28
     probability: 0.2065
     alternatives: {not_really_no-at-nikon: 0.123}
@@ -2791,7 +2791,7 @@ rules:
     alternatives: {camera_is_equipped_with_glamour_retouch_effects-at-nikon: 0.1982, not_really_no-at-nikon: 0.1328}
     source: compiled
     evidence: [camera-shop-0-000079#15, camera-shop-0-000245#2, camera-shop-0-000335#4]
-  - rule: IF customer modes_eos, topic nikon THEN say one_is_full_of_preset_modes-at-nikon
+  - rule: IF customer modes_on_the_eos, topic nikon THEN say one_is_full_of_preset_modes-at-nikon
     support: 17
     probability: 0.4949
     alternatives: {not_really_no-at-nikon: 0.1775, camera_is_all_in_red-at-nikon: 0.1623, no_it_is_not_full_of_artistic_modes-at-nikon: 0.1437}
@@ -2844,7 +2844,7 @@ rules:
     alternatives: {not_really_no-at-nikon: 0.3098, not_all_no-at-nikon: 0.1432}
     source: compiled
     evidence: [camera-shop-0-000044#6, camera-shop-0-000190#12, camera-shop-0-000221#17]
-  - rule: IF customer come_in_pink_2, topic nikon THEN say available_in_pink-at-nikon
+  - rule: IF customer sony_come_in_pink, topic nikon THEN say available_in_pink-at-nikon
     support: 15
     probability: 0.5344
     alternatives: {available_silver-at-nikon: 0.1751, available_an_pink-at-nikon: 0.151, available_in_purple-at-nikon: 0.1394}
@@ -2918,8 +2918,8 @@ rules:
     evidence: [camera-shop-0-000774#14, camera-shop-0-001084#8]
   - rule: IF customer something_great_at_high_iso_instead, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 3
-    probability: 0.405
-    alternatives: {not_really_no-at-nikon: 0.2884, canon_is_the_one_that_is_great_at_high_iso-at-canon: 0.2529}
+    probability: 0.4082
+    alternatives: {not_really_no-at-nikon: 0.2907, canon_is_the_one_that_is_great_at_high_iso-at-canon: 0.2549}
     source: compiled
     evidence: [camera-shop-0-000703#21, camera-shop-0-001424#10]
   - rule: IF customer nikon_2, topic nikon THEN say not_really_no-at-nikon
@@ -3162,7 +3162,7 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000008#9, camera-shop-0-000009#12, camera-shop-0-000034#4]
-  - rule: IF customer purple, topic sony THEN say not_really_no-at-sony
+  - rule: IF customer come_in_purple, topic sony THEN say not_really_no-at-sony
     support: 49
     probability: 0.1944
     alternatives: {no_it_is_not_available-at-sony: 0.1679, available-at-sony: 0.1166, no_it_is_not_available_in_red-at-sony: 0.1027}
@@ -3336,7 +3336,7 @@ rules:
     alternatives: {expensive_side-at-sony: 0.1175}
     source: compiled
     evidence: [camera-shop-0-000630#4, camera-shop-0-001042#7]
-  - rule: IF customer what_colors_does_this_come, topic sony THEN say not_really_no-at-sony
+  - rule: IF customer what_colors_come, topic sony THEN say not_really_no-at-sony
     support: 17
     probability: 0.1923
     alternatives: {no_not_available_in_lots_of_colors-at-sony: 0.1173}
@@ -3389,7 +3389,7 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000133#13, camera-shop-0-001252#20, camera-shop-0-001284#33]
-  - rule: IF customer can_i_get, topic sony THEN say available-at-sony
+  - rule: IF customer black_3, topic sony THEN say available-at-sony
     support: 21
     probability: 0.1832
     alternatives: {not_really_no-at-sony: 0.1404, available_fine-at-sony: 0.1275, no_it_is_not_available_in_red-at-sony: 0.1134}
@@ -3460,7 +3460,7 @@ rules:
     alternatives: {not_really_no-at-sony: 0.3841, one_is_full_of_preset_modes-at-sony: 0.1236}
     source: compiled
     evidence: [camera-shop-0-000079#15, camera-shop-0-000245#2, camera-shop-0-000335#4]
-  - rule: IF customer modes_eos, topic sony THEN say one_is_full_of_preset_modes-at-sony
+  - rule: IF customer modes_on_the_eos, topic sony THEN say one_is_full_of_preset_modes-at-sony
     support: 17
     probability: 0.3873
     alternatives: {full_of_preset_modes_which_makes-at-sony: 0.331, not_really_no-at-sony: 0.1203, full_of_artistic_modes_which_makes_it_great-at-sony: 0.111}
@@ -3512,7 +3512,7 @@ rules:
     alternatives: {no_it_is_not_available_in_red-at-sony: 0.2017, available-at-sony: 0.1349, no_it_is_not_available-at-sony: 0.1251}
     source: compiled
     evidence: [camera-shop-0-000182#16, camera-shop-0-000951#13, camera-shop-0-001245#7]
-  - rule: IF customer can_i_get_black, topic sony THEN say available-at-sony
+  - rule: IF customer can_i_get_this_nikon, topic sony THEN say available-at-sony
     support: 13
     probability: 0.2523
     alternatives: {available_fine-at-sony: 0.17, available_i_back-at-sony: 0.1499, no_it_is_not_available-at-sony: 0.1112}
@@ -3570,7 +3570,7 @@ rules:
     alternatives: {not_really_no-at-sony: 0.233}
     source: compiled
     evidence: [camera-shop-0-000464#3, camera-shop-0-000504#5, camera-shop-0-000539#7]
-  - rule: IF customer come, topic sony THEN say no_it_is_not_available-at-sony
+  - rule: IF customer purple, topic sony THEN say no_it_is_not_available-at-sony
     support: 9
     probability: 0.2003
     alternatives: {not_really_no-at-sony: 0.1689, available-at-sony: 0.1366, no_it_is_not_available_in_red-at-sony: 0.1167}
@@ -3659,7 +3659,7 @@ rules:
     probability: 0.1545
     source: compiled
     evidence: [camera-shop-0-000197#4, camera-shop-0-000221#20, camera-shop-0-000418#16]
-  - rule: IF customer come_tell, topic sony THEN say available_silver-at-sony
+  - rule: IF customer come, topic sony THEN say available_silver-at-sony
     support: 3
     probability: 0.2525
     alternatives: {sony_3-at-sony: 0.135, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-sony: 0.1224, nikon_3-at-sony: 0.1126}
@@ -3689,7 +3689,7 @@ rules:
     alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-sony: 0.2446, no_not_equipped_with_glamour_retouch_effects-at-sony: 0.1058, no_it_is_not_great_at_high_iso-at-sony: 0.1028}
     source: compiled
     evidence: [camera-shop-0-000016#24, camera-shop-0-000359#7, camera-shop-0-000698#4]
-  - rule: IF customer coolpix_come, topic sony THEN say no_it_is_not_available_in_pink-at-sony
+  - rule: IF customer nikon_coolpix_come_in_pink, topic sony THEN say no_it_is_not_available_in_pink-at-sony
     support: 8
     probability: 0.6733
     alternatives: {not_really_no-at-sony: 0.3129}
@@ -3782,7 +3782,7 @@ rules:
     alternatives: {thanks_2-at-canon: 0.1172, coming-at-canon: 0.1097, counter-at-canon: 0.104}
     source: compiled
     evidence: [camera-shop-0-000129#7, camera-shop-0-000295#7, camera-shop-0-000299#10]
-  - rule: IF customer expensive_or_weigh_a_lot_or_pricey, topic closing_3 THEN say counter-at-canon
+  - rule: IF customer expensive_or_sony, topic closing_3 THEN say counter-at-canon
     support: 6
     probability: 1.0
     source: compiled
@@ -3816,7 +3816,7 @@ rules:
     alternatives: {coming-at-canon: 0.4557}
     source: compiled
     evidence: [camera-shop-0-000276#8]
-  - rule: IF customer come_tell, topic closing_3 THEN say thanks_2-at-canon
+  - rule: IF customer come, topic closing_3 THEN say thanks_2-at-canon
     support: 2
     probability: 0.536
     alternatives: {coming-at-canon: 0.4556}
@@ -3880,7 +3880,7 @@ rules:
     alternatives: {thanks_2-at-nikon: 0.1417, counter-at-nikon: 0.1262}
     source: compiled
     evidence: [camera-shop-0-000017#2, camera-shop-0-000631#3, camera-shop-0-000924#15]
-  - rule: IF customer expensive_or_weigh_a_lot_or_pricey, topic closing_2 THEN say counter-at-nikon
+  - rule: IF customer expensive_or_sony, topic closing_2 THEN say counter-at-nikon
     support: 6
     probability: 1.0
     source: compiled
@@ -3961,7 +3961,7 @@ rules:
     evidence: [camera-shop-0-000007#4, camera-shop-0-000009#5, camera-shop-0-000016#6]
   - rule: IF customer camera, topic opening_2 THEN say nikon_the_sony_and_the_canon-at-counter
     support: 472
-    probability: 1.0
+    probability: 0.9873
     source: compiled
     evidence: [camera-shop-0-000025#1, camera-shop-0-000036#1, camera-shop-0-000050#5]
   - rule: IF customer thank_much_or_excuse_or_snapshots, topic opening_2 THEN say let-at-counter
@@ -3984,8 +3984,8 @@ rules:
     evidence: [camera-shop-0-000291#1, camera-shop-0-000334#2]
   - rule: IF customer subject, topic opening_2 THEN say let-at-counter
     support: 2
-    probability: 0.6846
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3154}
+    probability: 0.6817
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.314}
     source: compiled
     evidence: [camera-shop-0-001645#7]
   - rule: IF unknown, topic opening_2 THEN say let-at-counter
@@ -4117,7 +4117,7 @@ actions:
     role: customer
     says:
       - and is this easy to just point and shoot
-      - is it a point and shoot
+      - um is it a point and shoot
       - is it easy to just point and shoot
       - is that camera easy to just point and shoot
       - um is that one a point and shoot
@@ -4157,7 +4157,7 @@ actions:
     role: customer
     says:
       - does this have retouch effects
-      - can this do beauty retouching
+      - and can this do beauty retouching
       - does it have retouch effects
       - can this one do beauty retouching
       - does this camera have retouch effects
@@ -4168,13 +4168,12 @@ actions:
       - um does this one have retouch effects
     size: 295
     examples:
-      - and can this do beauty retouching
       - um does it have retouch effects
       - um does that camera have retouch effects
   iso:
     role: customer
     says:
-      - how is the iso on this camera
+      - um how is the iso on this camera
       - how is the iso on that one
       - and does that one have high iso
       - and is thing one pricey
@@ -4266,13 +4265,13 @@ actions:
       - i'm just having a look around
       - just looking thanks
     size: 199
-  purple:
+  come_in_purple:
     role: customer
     says:
       - can i get this in purple
       - um does it come in purple
       - can i get it in purple
-      - um does this in purple
+      - um does this come i purple
       - um does this come in purple
       - does that camera come in purple
     size: 192
@@ -4280,6 +4279,7 @@ actions:
       - and can i get this in purple
       - does it come in purple
       - and can i get it in purple
+      - um does this sony come i purple
       - does this come in purple
       - um does it come purple
   buy:
@@ -4361,7 +4361,7 @@ actions:
   scene_modes:
     role: customer
     says:
-      - are there scene modes on this
+      - are there scene modes on this camera
       - um does this have preset modes
       - are there scene modes on that one
     size: 149
@@ -4400,7 +4400,7 @@ actions:
       - osaka
       - later exposures
       - um does that have buy mode
-  expensive_or_weigh_a_lot_or_pricey:
+  expensive_or_sony:
     role: customer
     says:
       - is this expensive
@@ -4408,7 +4408,7 @@ actions:
       - and is it pricey
       - does this sony some in pink
       - um is it expensive
-      - are um there at filters on this one
+      - are there at filters on the sony
     size: 132
     examples:
       - does this weigh a lot
@@ -4419,7 +4419,7 @@ actions:
   red:
     role: customer
     says:
-      - um does this come in red
+      - does this come in red
       - and can i get that one in red
       - does that one come in red
       - um does this camera come in red
@@ -4429,7 +4429,7 @@ actions:
       - and can i get it in red
     size: 130
     examples:
-      - does this come in red
+      - um does this come in red
       - can i get that one in red
       - does this camera come in red
       - can i get this cameras in red
@@ -4483,28 +4483,31 @@ actions:
   canon_eos:
     role: customer
     says:
-      - are there scene modes on the canon
-      - um does the canon eos come in white
+      - are there scene modes on the canon eos
+      - does the canon eos come in
       - is the canon eos expensive
     size: 122
     examples:
-      - does the canon eos come in white
+      - and are there scene modes on the canon eos
+      - does the canon eos come in black
       - um is the canon eos expensive
-      - does the canon eos come in
+      - are there scene modes on the canon
+      - does the canon eos come in white
       - um is the canon you eos expensive
+      - and are there scene modes on the canon
       - um does the canon eos come
   modes:
     role: customer
     says:
       - um does that camera have preset modes
-      - and are there scene modes on it
-      - does this camera come in white
+      - are there scene modes on it
+      - um does this camera come in white
       - does thing have art modes
       - does this one have pet modes
       - is that camera all point and shoot
     size: 110
     examples:
-      - um does this camera come in white
+      - does this camera come in white
       - does this canon have art modes
       - does that camera have pet modes
       - is all point and shoot
@@ -4527,14 +4530,14 @@ actions:
     says:
       - and is this a proper dslr camera
       - is this a dslr
-      - is this camera a dslr
+      - um is this camera a dslr
       - is that camera a dslr
       - um is that one a dslr
       - is this camera a proper dslr camera
     size: 104
     examples:
       - um is this a dslr
-      - is this cameras a dslr
+      - is this camera a dslr
       - um is that camera a dslr
       - is that one a dslr
       - this camera a proper dslr camera
@@ -4542,20 +4545,21 @@ actions:
     role: customer
     says:
       - and can i get this camera in black
-      - does this come in black
-      - and can i get it in black
+      - does the eos come in black
+      - can i get it in black
       - can i get that camera in black
       - does that one come in black
       - um does this one come in black
     size: 100
     examples:
       - can i get this camera in black
-      - um does this come in black
-      - can i get it in black
+      - um does the canon eos come in black
+      - and can i get it in black
       - and can i get that camera in black
       - um does that one come in black
       - does this one come in black
       - and can i get this camera in simple
+      - does this come in black
   alpha:
     role: customer
     says:
@@ -4564,9 +4568,9 @@ actions:
       - how is the iso on the sony
       - can you tell me glamour this sony
       - um is the sony full frame
-      - um is the sony alpha a point and shoot
-      - does the alpha come in red
-      - and can i get the sony alpha in black
+      - is the sony alpha a point and shoot
+      - um does the alpha come in red
+      - can i get the sony alpha in black
       - and is the alpha pricey
     size: 100
     examples:
@@ -4574,9 +4578,9 @@ actions:
       - um is the alpha
       - um how is the iso on the sony
       - can you tell me glamour the coolpix
-      - is the sony alpha a point and shoot
-      - um does the alpha come in red
-      - can i get the sony alpha in black
+      - is the sony full frame
+      - does the alpha come in red
+      - can i get the sony alpha in purple
       - is the alpha pricey
   one_2:
     role: customer
@@ -4668,11 +4672,11 @@ actions:
   high_iso:
     role: customer
     says:
-      - does this have high iso
+      - and does this have high iso
       - does it have high iso
     size: 71
     examples:
-      - this have high iso
+      - does this have high iso
   come_in_different_colors:
     role: customer
     says:
@@ -4902,18 +4906,18 @@ actions:
       - um how many autofocus points does the nikon have
       - how good is the autofocus on the nikon
       - um how many autofocus points does the coolpix have
-  what_colors_does_this_come:
+  what_colors_come:
     role: customer
     says:
-      - and what colors does this come in
+      - and what colors does this sony come in
       - what colors does it come in
       - and what colors does that one come in
     size: 48
     examples:
-      - what colors does this come in
+      - and what colors does the sony come in
       - and what colors does it come in
       - what colors does that one come in
-      - what colors does this come
+      - and what colors does this come in
       - and what colors does this camera come in
   alpha_2:
     role: customer
@@ -4990,7 +4994,7 @@ actions:
       - does the canon have a full frame sensor
       - is the eos full frame
       - um is the canon eos full frame
-      - um is this canon light
+      - is this canon
       - is this canon full
       - the eos have a full frame sensor
   tell_me_about_2:
@@ -5062,19 +5066,19 @@ actions:
       - is she
       - good version
       - version maybe
-  can_i_get:
+  black_3:
     role: customer
     says:
-      - can i get this in red
+      - and can i get this canon in black
       - um does that camera come in black
     size: 40
     examples:
-      - and can i get this in red
+      - can i get this canon in black
       - does that camera come in black
-      - can i get this in black
+      - and can i get this canon in red
       - um does that camera come and in black
+      - can i get this canon in red
       - and can i get this in black
-      - can i get this in friends
   thank_2:
     role: customer
     says:
@@ -5217,12 +5221,12 @@ actions:
   canon:
     role: customer
     says:
-      - um is this heavy
+      - is this heavy
       - and does this canon weigh a lot
       - um is the canon heavy
     size: 31
     examples:
-      - is this heavy
+      - um is this heavy
       - does this canon weigh a lot
       - is the canon heavy you
       - and does this canon weigh
@@ -5261,7 +5265,7 @@ actions:
     size: 28
     examples:
       - and can the canon eos do beauty retouching
-  modes_eos:
+  modes_on_the_eos:
     role: customer
     says:
       - are there scene modes on the eos
@@ -5271,7 +5275,6 @@ actions:
     examples:
       - and are there scene modes on the eos
       - does the canon eos have preset modes
-      - um does the canon have preset modes
       - are there scene modes on the
   canon_a_dslr:
     role: customer
@@ -5366,7 +5369,7 @@ actions:
       - does it come in red
       - um does the nikon come in red
       - this nikon come in red
-  can_i_get_black:
+  can_i_get_this_nikon:
     role: customer
     says:
       - can i get this nikon in black
@@ -5378,8 +5381,8 @@ actions:
       - and can i get this nikon in black
       - um does the nikon come in black
       - can i get the nikon in black
-      - and can i get the coolpix in black
-      - and can i get the nikon in black oh
+      - can i get the coolpix in red
+      - can i get the nikon in purple
   sony_mirrorless:
     role: customer
     says:
@@ -5395,14 +5398,17 @@ actions:
       - um is the alpha mirrorless
       - um oh is the sony alpha mirrorless
       - is uh the sony mirrorless
-  come_in_pink_2:
+  sony_come_in_pink:
     role: customer
-    says: um does this come in pink
+    says: um does the sony come in pink
     size: 23
     examples:
-      - does this come in pink
-      - does come in pink
-      - um does come in pink
+      - does the sony come in pink
+      - um does this sony come in pink
+      - does this sony come in pink
+      - um does the sony alpha come in pink
+      - does the sony alpha come in pink
+      - um does the come in pink
   nikon_come_colors:
     role: customer
     says:
@@ -5508,7 +5514,6 @@ actions:
     size: 17
     examples:
       - and is the canon one of those mirrorless cameras
-      - is the canon eos heavy
       - is this canon one of those mirrorless cameras
   points:
     role: customer
@@ -5534,14 +5539,14 @@ actions:
     says:
       - and is there a white version of the sony
       - does this sony come in white
-      - does the sony come in pink
+      - does the sony come in red
     size: 16
     examples:
       - is there a white version of the sony
       - does the sony come in white
-      - um does the sony come in pink
+      - do the sony come in red
       - um dog this sony come in white
-      - does the sony come in red
+      - does the sony come in purple
       - us does sony come in white
   can_i_control_everything_manually_on_the_nikon:
     role: customer
@@ -5576,17 +5581,16 @@ actions:
     role: customer
     says: most thank exposure exposure
     size: 14
-  come:
+  purple:
     role: customer
     says:
       - does this nikon come in purple
       - and can i get that one in purple
-      - um does the coolpix come in black
+      - the coolpix camera an black
     size: 14
     examples:
       - um does this nikon come in purple
       - can i get that one in purple
-      - does the coolpix come in black
   one_that_is_more_equipped:
     role: customer
     says: do you have one that is more equipped with bulb mode
@@ -5636,14 +5640,14 @@ actions:
     says:
       - is the nikon coolpix mirrorless
       - is the nikon expensive
-      - is this nikon pricey
+      - and its the nikon pricey
     size: 13
     examples:
       - um is the nikon coolpix mirrorless
       - um is the nikon expensive
       - is the nikon pricey
       - but as the nikon coolpix mirrorless
-      - is this nikon expensive
+      - and is the nikon pricey and
   tell_he_about:
     role: customer
     says:
@@ -5739,15 +5743,13 @@ actions:
       - and can the nikon do bulb exposures
       - does this nikon have bulb mode
       - do these nikon have bulb mode
-  sony_retouch:
+  sony_alpha_have_retouch:
     role: customer
     says:
       - um does the sony alpha have retouch effects
       - and is the sony pricey
     size: 11
     examples:
-      - does the sony alpha have retouch effects
-      - is the sony pricey
       - does the sony alpha have retouch perfect
       - and is this sony pricey
       - modes the sony alpha have retouch you effects
@@ -5757,7 +5759,7 @@ actions:
     size: 11
     examples:
       - and is this one a proper dslr camera
-  come_tell:
+  come:
     role: customer
     says: tell come the
     size: 11
@@ -5818,6 +5820,7 @@ actions:
     examples:
       - um is the eos cheap
       - as the eos cheap
+      - is the canon eos cheap
   can_it_do_bulb_exposures:
     role: customer
     says: and can it do bulb exposures
@@ -5832,26 +5835,23 @@ actions:
       - and is there a white version of the eos
       - is there a white version of the alpha
       - any is there a white version of the eos i
-  coolpix_come:
+  nikon_coolpix_come_in_pink:
     role: customer
     says:
       - does the nikon coolpix come in pink
-      - does the coolpix come in purple
+      - does the coolpix come pink
     size: 9
     examples:
       - um does the nikon coolpix come in pink
-      - um does the coolpix come in purple
   sony_heavy:
     role: customer
     says:
       - is the sony heavy
-      - um is this sony heavy
+      - is this sony heavy
     size: 9
     examples:
       - um is the sony heavy
-      - is this sony heavy
       - does the sony heavy high iso
-      - heavy is this sony
   you:
     role: customer
     says: you
@@ -5930,15 +5930,14 @@ actions:
     examples:
       - um does that camera come in red
       - do his camera come in red
-  canon_how:
+  how_much_is_this_canon:
     role: customer
     says:
       - and how much is this canon
-      - is the canon a point and shoot
+      - um is the canon a point
     size: 7
     examples:
       - how much is this canon
-      - um the canon a point and shoot
   thanks:
     role: customer
     says: thanks be
@@ -6061,20 +6060,17 @@ actions:
     role: customer
     says: and are other see modes on this canon
     size: 5
-  coolpix_pricey:
+  nikon_coolpix_pricey:
     role: customer
     says: is the nikon coolpix pricey
     size: 4
     examples:
       - and is the nikon coolpix pricey
-      - is the coolpix pricey
-      - and is the coolpix pricey
   sony_have_high_iso:
     role: customer
     says: does the sony have high iso
     size: 3
     examples:
-      - and does the sony have high iso
       - does this sony have high iso
       - does sony have high iso
   wait-at-counter:

@@ -9,11 +9,11 @@ description: 'The curiosity learner (thesis sections 3.4.2-3.4.3): from the cust
   th, at most l).'
 weights:
   file: camera_shop_curiosity.curiosity.safetensors
-  sha256: af6d75b190b2d8ba7fd248856314c9d4dc33a6f8e74d30e7b2595f036395fa93
+  sha256: bf7a283c12cfac096e50f95634c4394282abf6f458f8640dca9ee715b49a1f26
 trained_against:
   ruleset:
     file: camera_shop_curiosity.yaml
-    sha256: 49920184dc144e7e840c5287e7636539043f27823b56255ea7c92ef750cf830a
+    sha256: 97f9690aac6e5ac52359e9ad151caaf19b32ecfea58a982cc6d73d1882363f84
     customer_actions: 188
   corpus:
     file: camera-shop.jsonl
@@ -51,11 +51,11 @@ training:
   seed: 0
   epochs_run: 11
   best_epoch: 5
-  seconds: 6.8
+  seconds: 7.6
 metrics:
-  validation_loss: 2.7893
-  top1: 0.3945
-  top5: 0.6337
+  validation_loss: 2.7996
+  top1: 0.39
+  top5: 0.6288
   triples: 2446
 reactions:
 - family_pictures
@@ -78,7 +78,7 @@ reactions:
 - can_long_exposure
 - ll_canon
 - look
-- purple
+- come_in_purple
 - buy
 - no_idea_yet_or_not_sure
 - light
@@ -88,7 +88,7 @@ reactions:
 - scene_modes
 - full_frame_sensor
 - help_or_high_or_osaka
-- expensive_or_weigh_a_lot_or_pricey
+- expensive_or_sony
 - red
 - come_in_silver
 - come_in_white
@@ -120,7 +120,7 @@ reactions:
 - one_of_those_mirrorless_cameras
 - weigh_a_lot
 - how_autofocus_on_the_nikon
-- what_colors_does_this_come
+- what_colors_come
 - alpha_2
 - something_camera_instead
 - come_in_silver_2
@@ -131,7 +131,7 @@ reactions:
 - something_dslr_instead
 - nikon
 - version_or_shoot_afternoon
-- can_i_get
+- black_3
 - thank_2
 - sony
 - canon_point_and_shoot
@@ -148,7 +148,7 @@ reactions:
 - dslr
 - come_in_silver_3
 - can_the_canon_eos_do_beauty_retouching
-- modes_eos
+- modes_on_the_eos
 - canon_a_dslr
 - weigh_a_lot_2
 - sony_full_manual_control
@@ -158,9 +158,9 @@ reactions:
 - subject
 - what_but_nikon
 - nikon_come_in_red
-- can_i_get_black
+- can_i_get_this_nikon
 - sony_mirrorless
-- come_in_pink_2
+- sony_come_in_pink
 - nikon_come_colors
 - want_to_buy_the_eos
 - art_filters_on_that_one
@@ -181,7 +181,7 @@ reactions:
 - something_equipped_with_many_autofocus_points
 - something_fully_manual_if_you_want_instead
 - most_thank_exposure
-- come
+- purple
 - one_that_is_more_equipped
 - um
 - something_full_of_preset_modes_instead
@@ -198,9 +198,9 @@ reactions:
 - how_heavy_is_the_canon
 - canon_have_bulb
 - nikon_bulb
-- sony_retouch
+- sony_alpha_have_retouch
 - one_a_proper_dslr_camera
-- come_tell
+- come
 - thank_which
 - can_long_exposure_2
 - thank_about
@@ -210,7 +210,7 @@ reactions:
 - eos_cheap
 - can_it_do_bulb_exposures
 - white_version_of_the_eos
-- coolpix_come
+- nikon_coolpix_come_in_pink
 - sony_heavy
 - you
 - how_is_the_iso_on_this_sony
@@ -223,7 +223,7 @@ reactions:
 - night_iso
 - one_that_is_more_equipped_autofocus_points
 - camera_come_in_red
-- canon_how
+- how_much_is_this_canon
 - thanks
 - i
 - i_2
@@ -244,7 +244,7 @@ reactions:
 - canon_come_in_silver
 - sony_come_in_black
 - other_see_modes_on_this_canon
-- coolpix_pricey
+- nikon_coolpix_pricey
 - sony_have_high_iso
 - <silence>
 - <unknown>

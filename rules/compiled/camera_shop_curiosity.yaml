@@ -1,5 +1,5 @@
 # camera-shop-curiosity: compiled by cuecard from build/camera-shop.jsonl (2000 interactions, 26129 turns).
-# 8 topics (closing, opening, canon, nikon, sony, closing_3, closing_2, opening_2), 188 customer acts, 216 agent acts, 1425 rules.
+# 8 topics (closing, opening, canon, nikon, sony, closing_3, closing_2, opening_2), 188 customer acts, 216 agent acts, 1427 rules.
 # Below: the topics (what moves the state to each: its triggers and words), the rules (those without a
 # topic, then each topic's), and the acts (what each says, its size, examples).
 # `cuecard show FILE` prints the rules as a table; `cuecard show FILE --action ACT` one act.
@@ -66,7 +66,7 @@ compiled:
     customer_clustered: 0.9017
     agent_clustered: 0.8482
     topics: 8
-    rules: 1425
+    rules: 1427
 matcher:
   threshold: 0.4
   keyword_weight: 0.5
@@ -103,7 +103,7 @@ topics:
       - hi_or_hello
       - camera
       - family_pictures
-      - come_tell
+      - come
       - subject
       - what_but_nikon
       - about
@@ -412,7 +412,7 @@ topics:
       - full_of_artistic_modes_which_makes_it_great-at-sony
       - no_it_is_not_a_dslr-at-sony
       - tell_he_about
-      - purple
+      - come_in_purple
       - not_suitable_in_white-at-sony
       - fully_manual_if_you_want-at-sony
       - available-at-sony
@@ -669,7 +669,7 @@ rules:
     alternatives: {let_me_know-at-counter: 0.1554, how_can_i_help-at-middle: 0.027, not_really_no-at-nikon: 0.0203, thanks_2-at-canon: 0.0203}
     source: compiled
     evidence: [camera-shop-0-000009#2, camera-shop-0-000012#3, camera-shop-0-000016#2]
-  - rule: IF customer purple THEN say available_in_purple-at-nikon
+  - rule: IF customer come_in_purple THEN say available_in_purple-at-nikon
     support: 38
     probability: 0.2452
     alternatives: {no_it_is_not_available-at-canon: 0.2452, no_it_is_not_available-at-sony: 0.2, not_really_no-at-sony: 0.1161, not_really_no-at-canon: 0.071}
@@ -729,7 +729,7 @@ rules:
     alternatives: {time-at-canon: 0.131, let-at-middle: 0.0714, not_really_no-at-canon: 0.0714, anything_else-at-nikon: 0.0476}
     source: compiled
     evidence: [camera-shop-0-000004#1, camera-shop-0-000017#2, camera-shop-0-000049#9]
-  - rule: IF customer expensive_or_weigh_a_lot_or_pricey THEN say not_really_no-at-sony
+  - rule: IF customer expensive_or_sony THEN say not_really_no-at-sony
     support: 22
     probability: 0.2529
     alternatives: {not_really_no-at-nikon: 0.2184, expensive_side-at-canon: 0.1264, no_unfortunately_this_one_is_not-at-sony: 0.0575, not_really_no-at-canon: 0.046}
@@ -920,7 +920,7 @@ rules:
     alternatives: {equipped_with_many_autofocus_points-at-sony: 0.0476}
     source: compiled
     evidence: [camera-shop-0-000000#4, camera-shop-0-000115#4, camera-shop-0-000118#3]
-  - rule: IF customer what_colors_does_this_come THEN say no_not_available_in_lots_of_colors-at-sony
+  - rule: IF customer what_colors_come THEN say no_not_available_in_lots_of_colors-at-sony
     support: 13
     probability: 0.325
     alternatives: {not_really_no-at-sony: 0.275, available_in_lots_of_colors-at-nikon: 0.225, no_not_available_in_lots_of_colors-at-canon: 0.1, not_really_no-at-canon: 0.075}
@@ -984,7 +984,7 @@ rules:
     alternatives: {anything_else-at-sony: 0.1304, anything_else-at-nikon: 0.087}
     source: compiled
     evidence: [camera-shop-0-000075#8, camera-shop-0-000133#13, camera-shop-0-000159#1]
-  - rule: IF customer can_i_get THEN say available-at-nikon
+  - rule: IF customer black_3 THEN say available-at-nikon
     support: 8
     probability: 0.25
     alternatives: {available-at-canon: 0.1562, available-at-sony: 0.1562, available_in_red-at-nikon: 0.1562, no_it_is_not_available_in_red-at-canon: 0.0938}
@@ -1081,7 +1081,7 @@ rules:
     alternatives: {not_really_no-at-canon: 0.2727}
     source: compiled
     evidence: [camera-shop-0-000079#15, camera-shop-0-000245#2, camera-shop-0-000335#4]
-  - rule: IF customer modes_eos THEN say no_not_full_of_preset_modes-at-canon
+  - rule: IF customer modes_on_the_eos THEN say no_not_full_of_preset_modes-at-canon
     support: 13
     probability: 0.65
     alternatives: {not_really_no-at-canon: 0.25, one_is_full_of_preset_modes-at-sony: 0.1}
@@ -1139,7 +1139,7 @@ rules:
     alternatives: {no_it_is_not_available_in_red-at-sony: 0.1176, not_really_no-at-sony: 0.1176}
     source: compiled
     evidence: [camera-shop-0-000042#6, camera-shop-0-000114#4, camera-shop-0-000176#3]
-  - rule: IF customer can_i_get_black THEN say available-at-nikon
+  - rule: IF customer can_i_get_this_nikon THEN say available-at-nikon
     support: 12
     probability: 1.0
     source: compiled
@@ -1149,7 +1149,7 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000044#6, camera-shop-0-000190#12, camera-shop-0-000221#17]
-  - rule: IF customer come_in_pink_2 THEN say no_it_is_not_available_in_pink-at-sony
+  - rule: IF customer sony_come_in_pink THEN say no_it_is_not_available_in_pink-at-sony
     support: 9
     probability: 0.6
     alternatives: {available_in_pink-at-nikon: 0.2667, no_it_is_not_available_in_pink-at-canon: 0.1333}
@@ -1269,10 +1269,10 @@ rules:
     evidence: [camera-shop-0-000147#6, camera-shop-0-000240#8, camera-shop-0-000412#7]
   - rule: IF customer most_thank_exposure THEN say nikon_the_sony_and_the_canon-at-counter
     support: 2
-    probability: 0.0457
+    probability: 0.0456
     source: compiled
     evidence: [camera-shop-0-000013#5, camera-shop-0-000552#15, camera-shop-0-000612#5]
-  - rule: IF customer come THEN say available_in_purple-at-nikon
+  - rule: IF customer purple THEN say available_in_purple-at-nikon
     support: 9
     probability: 1.0
     source: compiled
@@ -1371,7 +1371,7 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000250#5, camera-shop-0-000254#3, camera-shop-0-000319#3]
-  - rule: IF customer sony_retouch THEN say not_really_no-at-sony
+  - rule: IF customer sony_alpha_have_retouch THEN say not_really_no-at-sony
     support: 4
     probability: 0.6667
     alternatives: {no_not_equipped_with_glamour_retouch_effects-at-sony: 0.3333}
@@ -1383,7 +1383,7 @@ rules:
     alternatives: {not_really_no-at-sony: 0.375, no_it_is_not_a_dslr-at-sony: 0.25}
     source: compiled
     evidence: [camera-shop-0-000197#4, camera-shop-0-000221#20, camera-shop-0-000407#4]
-  - rule: IF customer come_tell THEN say how_can_i_help-at-middle
+  - rule: IF customer come THEN say how_can_i_help-at-middle
     support: 3
     probability: 0.6
     alternatives: {thanks_2-at-canon: 0.4}
@@ -1440,7 +1440,7 @@ rules:
     alternatives: {not_really_no-at-canon: 0.4}
     source: compiled
     evidence: [camera-shop-0-000440#8, camera-shop-0-000819#18, camera-shop-0-001073#2]
-  - rule: IF customer coolpix_come THEN say available_in_pink-at-nikon
+  - rule: IF customer nikon_coolpix_come_in_pink THEN say available_in_pink-at-nikon
     support: 8
     probability: 1.0
     source: compiled
@@ -1510,7 +1510,7 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camera-shop-0-000038#8, camera-shop-0-000674#8, camera-shop-0-000995#12]
-  - rule: IF customer canon_how THEN say not_really_no-at-canon
+  - rule: IF customer how_much_is_this_canon THEN say not_really_no-at-canon
     support: 5
     probability: 1.0
     source: compiled
@@ -1618,7 +1618,7 @@ rules:
     alternatives: {one_is_full_of_preset_modes-at-sony: 0.5}
     source: compiled
     evidence: [camera-shop-0-000130#13, camera-shop-0-000144#8, camera-shop-0-000268#3]
-  - rule: IF customer coolpix_pricey THEN say no_unfortunately_this_one_is_not-at-nikon
+  - rule: IF customer nikon_coolpix_pricey THEN say no_unfortunately_this_one_is_not-at-nikon
     support: 3
     probability: 1.0
     source: compiled
@@ -1761,7 +1761,7 @@ rules:
     alternatives: {let_me_know-at-counter: 0.0845, thanks_2-at-sony: 0.3446, think_for_stopping-at-sony: 0.1761, counter-at-sony: 0.0092}
     source: compiled
     evidence: [camera-shop-0-001428#9, camera-shop-0-001668#11]
-  - rule: IF customer purple, topic closing THEN say available_in_purple-at-nikon
+  - rule: IF customer come_in_purple, topic closing THEN say available_in_purple-at-nikon
     support: 38
     probability: 0.2452
     alternatives: {no_it_is_not_available-at-canon: 0.2452, no_it_is_not_available-at-sony: 0.2, not_really_no-at-sony: 0.1161, counter-at-sony: 0.1087}
@@ -1821,7 +1821,7 @@ rules:
     alternatives: {thanks_2-at-sony: 0.1323, counter-at-sony: 0.1074, think_for_stopping-at-sony: 0.0675}
     source: compiled
     evidence: [camera-shop-0-000247#15, camera-shop-0-001846#12]
-  - rule: IF customer expensive_or_weigh_a_lot_or_pricey, topic closing THEN say counter-at-sony
+  - rule: IF customer expensive_or_sony, topic closing THEN say counter-at-sony
     support: 6
     probability: 0.5121
     alternatives: {thanks_2-at-sony: 0.218, time-at-sony: 0.1585, think_for_stopping-at-sony: 0.1113}
@@ -2007,7 +2007,7 @@ rules:
     alternatives: {counter-at-sony: 0.3856, time-at-sony: 0.0397, thanks_2-at-sony: 0.033, think_for_stopping-at-sony: 0.0168}
     source: compiled
     evidence: [camera-shop-0-000000#4, camera-shop-0-000115#4, camera-shop-0-000118#3]
-  - rule: IF customer what_colors_does_this_come, topic closing THEN say no_not_available_in_lots_of_colors-at-sony
+  - rule: IF customer what_colors_come, topic closing THEN say no_not_available_in_lots_of_colors-at-sony
     support: 13
     probability: 0.2699
     alternatives: {not_really_no-at-sony: 0.2284, available_in_lots_of_colors-at-nikon: 0.1869, no_not_available_in_lots_of_colors-at-canon: 0.083, time-at-sony: 0.2318}
@@ -2067,7 +2067,7 @@ rules:
     alternatives: {anything_else-at-sony: 0.0704, thanks_2-at-sony: 0.2073, time-at-sony: 0.1941, think_for_stopping-at-sony: 0.1059}
     source: compiled
     evidence: [camera-shop-0-000519#29]
-  - rule: IF customer can_i_get, topic closing THEN say available-at-nikon
+  - rule: IF customer black_3, topic closing THEN say available-at-nikon
     support: 8
     probability: 0.25
     alternatives: {available-at-canon: 0.1562, available-at-sony: 0.1562, available_in_red-at-nikon: 0.1562, thanks_2-at-sony: 0.0653}
@@ -2169,7 +2169,7 @@ rules:
     alternatives: {not_really_no-at-canon: 0.1444, counter-at-sony: 0.362, time-at-sony: 0.0587, thanks_2-at-sony: 0.0499}
     source: compiled
     evidence: [camera-shop-0-000079#15, camera-shop-0-000245#2, camera-shop-0-000335#4]
-  - rule: IF customer modes_eos, topic closing THEN say no_not_full_of_preset_modes-at-canon
+  - rule: IF customer modes_on_the_eos, topic closing THEN say no_not_full_of_preset_modes-at-canon
     support: 13
     probability: 0.371
     alternatives: {not_really_no-at-canon: 0.1427, one_is_full_of_preset_modes-at-sony: 0.0571, counter-at-sony: 0.2738, thanks_2-at-sony: 0.1555}
@@ -2217,7 +2217,7 @@ rules:
     alternatives: {no_it_is_not_available_in_red-at-sony: 0.0629, not_really_no-at-sony: 0.0629, counter-at-sony: 0.2814, time-at-sony: 0.1834}
     source: compiled
     evidence: [camera-shop-0-000042#6, camera-shop-0-000114#4, camera-shop-0-000176#3]
-  - rule: IF customer can_i_get_black, topic closing THEN say available-at-nikon
+  - rule: IF customer can_i_get_this_nikon, topic closing THEN say available-at-nikon
     support: 12
     probability: 0.5074
     alternatives: {counter-at-sony: 0.326, time-at-sony: 0.1291, thanks_2-at-sony: 0.0249, think_for_stopping-at-sony: 0.0126}
@@ -2229,7 +2229,7 @@ rules:
     alternatives: {counter-at-sony: 0.4017, time-at-sony: 0.0578, thanks_2-at-sony: 0.022, think_for_stopping-at-sony: 0.0112}
     source: compiled
     evidence: [camera-shop-0-000044#6, camera-shop-0-000190#12, camera-shop-0-000221#17]
-  - rule: IF customer come_in_pink_2, topic closing THEN say no_it_is_not_available_in_pink-at-sony
+  - rule: IF customer sony_come_in_pink, topic closing THEN say no_it_is_not_available_in_pink-at-sony
     support: 9
     probability: 0.319
     alternatives: {available_in_pink-at-nikon: 0.1418, no_it_is_not_available_in_pink-at-canon: 0.0709, counter-at-sony: 0.2588, time-at-sony: 0.2094}
@@ -2331,7 +2331,7 @@ rules:
     alternatives: {want_the_canon_it_is_equipped_with_a_bulb_mode-at-canon: 0.225, equipped_with_many_autofocus_points_sony-at-nikon: 0.15, think_for_stopping-at-sony: 0.2485, counter-at-sony: 0.0015}
     source: compiled
     evidence: [camera-shop-0-000491#4, camera-shop-0-000510#6, camera-shop-0-001183#3]
-  - rule: IF customer come, topic closing THEN say available_in_purple-at-nikon
+  - rule: IF customer purple, topic closing THEN say available_in_purple-at-nikon
     support: 9
     probability: 0.5076
     alternatives: {counter-at-sony: 0.302, time-at-sony: 0.15, thanks_2-at-sony: 0.0267, think_for_stopping-at-sony: 0.0136}
@@ -2439,7 +2439,7 @@ rules:
     alternatives: {counter-at-sony: 0.2512, thanks_2-at-sony: 0.1432, think_for_stopping-at-sony: 0.0721, time-at-sony: 0.0264}
     source: compiled
     evidence: [camera-shop-0-000025#11, camera-shop-0-000429#4, camera-shop-0-000682#8]
-  - rule: IF customer coolpix_come, topic closing THEN say available_in_pink-at-nikon
+  - rule: IF customer nikon_coolpix_come_in_pink, topic closing THEN say available_in_pink-at-nikon
     support: 8
     probability: 0.5179
     alternatives: {counter-at-sony: 0.2878, time-at-sony: 0.175, thanks_2-at-sony: 0.0128, think_for_stopping-at-sony: 0.0065}
@@ -2457,7 +2457,7 @@ rules:
     alternatives: {counter-at-sony: 0.3756, thanks_2-at-sony: 0.0563, time-at-sony: 0.0334, think_for_stopping-at-sony: 0.0285}
     source: compiled
     evidence: [camera-shop-0-000083#4, camera-shop-0-000105#21, camera-shop-0-000750#5]
-  - rule: IF customer canon_how, topic closing THEN say not_really_no-at-canon
+  - rule: IF customer how_much_is_this_canon, topic closing THEN say not_really_no-at-canon
     support: 5
     probability: 0.5116
     alternatives: {counter-at-sony: 0.3137, thanks_2-at-sony: 0.0729, time-at-sony: 0.0651, think_for_stopping-at-sony: 0.0368}
@@ -2515,7 +2515,7 @@ rules:
   - rule: IF customer thank, topic opening THEN say thanks_2-at-canon
     support: 378
     probability: 0.2283
-    alternatives: {thanks_2-at-sony: 0.221, thanks_2-at-nikon: 0.209, let_me_know-at-middle: 0.1733, let_me_know-at-counter: 0.1684}
+    alternatives: {thanks_2-at-sony: 0.2211, thanks_2-at-nikon: 0.209, let_me_know-at-middle: 0.1732, let_me_know-at-counter: 0.1684}
     source: compiled
     evidence: [camera-shop-0-000001#10, camera-shop-0-000002#11, camera-shop-0-000003#5]
   - rule: IF customer hi_or_hello, topic opening THEN say how_can_i_help-at-middle
@@ -2527,13 +2527,13 @@ rules:
   - rule: IF customer think_about, topic opening THEN say time-at-canon
     support: 258
     probability: 0.2542
-    alternatives: {time-at-sony: 0.2286, time-at-nikon: 0.2246, let-at-middle: 0.1726, nikon_the_sony_and_the_canon-at-middle: 0.1201}
+    alternatives: {time-at-sony: 0.2286, time-at-nikon: 0.2246, let-at-middle: 0.1725, nikon_the_sony_and_the_canon-at-middle: 0.12}
     source: compiled
     evidence: [camera-shop-0-000008#1]
   - rule: IF customer huh_or_see, topic opening THEN say anything_else-at-canon
     support: 200
     probability: 0.2423
-    alternatives: {anything_else-at-sony: 0.2216, anything_else-at-nikon: 0.2168, let-at-middle: 0.1991, nikon_the_sony_and_the_canon-at-middle: 0.1201}
+    alternatives: {anything_else-at-sony: 0.2217, anything_else-at-nikon: 0.2169, let-at-middle: 0.199, nikon_the_sony_and_the_canon-at-middle: 0.1201}
     source: compiled
     evidence: [camera-shop-0-000001#2, camera-shop-0-000168#2, camera-shop-0-000168#3]
   - rule: IF customer camera, topic opening THEN say nikon_the_sony_and_the_canon-at-middle
@@ -2544,14 +2544,14 @@ rules:
     evidence: [camera-shop-0-000000#2, camera-shop-0-000002#3, camera-shop-0-000006#3]
   - rule: IF customer about_the_nikon, topic opening THEN say nikon_3-at-nikon
     support: 277
-    probability: 0.5268
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.22, what-at-middle: 0.155, how_can_i_help-at-middle: 0.0541, let-at-middle: 0.0441}
+    probability: 0.5269
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2199, what-at-middle: 0.155, how_can_i_help-at-middle: 0.0541, let-at-middle: 0.0441}
     source: compiled
     evidence: [camera-shop-0-000003#3, camera-shop-0-000006#4, camera-shop-0-000017#1]
   - rule: IF customer about, topic opening THEN say canon_2-at-canon
     support: 287
     probability: 0.5263
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.227, what-at-middle: 0.1676, how_can_i_help-at-middle: 0.0528, let-at-middle: 0.0264}
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2269, what-at-middle: 0.1675, how_can_i_help-at-middle: 0.0528, let-at-middle: 0.0264}
     source: compiled
     evidence: [camera-shop-0-000000#3, camera-shop-0-000028#15, camera-shop-0-000029#2]
   - rule: IF customer thank_much_or_excuse_or_snapshots, topic opening THEN say how_can_i_help-at-middle
@@ -2562,32 +2562,32 @@ rules:
     evidence: [camera-shop-0-000015#1, camera-shop-0-000070#2, camera-shop-0-000093#1]
   - rule: IF customer about_the_sony, topic opening THEN say sony_3-at-sony
     support: 249
-    probability: 0.5292
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2233, what-at-middle: 0.1591, how_can_i_help-at-middle: 0.056, let-at-middle: 0.0324}
+    probability: 0.5293
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2233, what-at-middle: 0.159, how_can_i_help-at-middle: 0.056, let-at-middle: 0.0324}
     source: compiled
     evidence: [camera-shop-0-000001#6, camera-shop-0-000004#8, camera-shop-0-000008#4]
   - rule: IF customer point_and_shoot, topic opening THEN say point_and_shoot_camera-at-nikon
     support: 73
-    probability: 0.248
-    alternatives: {no_it_is_not_a_point_and_shoot_camera-at-sony: 0.2345, no_it_is_not_a_point_and_shoot_camera-at-canon: 0.1597, not_really_no-at-sony: 0.1393, let-at-middle: 0.2186}
+    probability: 0.2482
+    alternatives: {no_it_is_not_a_point_and_shoot_camera-at-sony: 0.2347, no_it_is_not_a_point_and_shoot_camera-at-canon: 0.1598, not_really_no-at-sony: 0.1394, let-at-middle: 0.2179}
     source: compiled
     evidence: [camera-shop-0-001655#4]
   - rule: IF customer how_autofocus, topic opening THEN say equipped_with_many_autofocus_points-at-nikon
     support: 70
-    probability: 0.2469
-    alternatives: {equipped_with_many_autofocus_points-at-sony: 0.2398, no_it_is_not_equipped_with_many_autofocus_points-at-canon: 0.2187, not_really_no-at-canon: 0.1587, how_can_i_help-at-middle: 0.1359}
+    probability: 0.247
+    alternatives: {equipped_with_many_autofocus_points-at-sony: 0.2399, no_it_is_not_equipped_with_many_autofocus_points-at-canon: 0.2188, not_really_no-at-canon: 0.1588, how_can_i_help-at-middle: 0.1355}
     source: compiled
     evidence: [camera-shop-0-000939#4]
   - rule: IF customer retouch, topic opening THEN say equipped_with_glamour_retouch_effects-at-nikon
     support: 64
-    probability: 0.2477
-    alternatives: {no_not_equipped_with_glamour_retouch_effects-at-sony: 0.2128, no_not_equipped_with_glamour_retouch_effects-at-canon: 0.1973, not_really_no-at-canon: 0.1199, how_can_i_help-at-middle: 0.2222}
+    probability: 0.2478
+    alternatives: {no_not_equipped_with_glamour_retouch_effects-at-sony: 0.2129, no_not_equipped_with_glamour_retouch_effects-at-canon: 0.1974, not_really_no-at-canon: 0.12, how_can_i_help-at-middle: 0.222}
     source: compiled
     evidence: [camera-shop-0-000739#1, camera-shop-0-000846#1, camera-shop-0-000987#1]
   - rule: IF customer iso, topic opening THEN say great_at_high_iso-at-canon
     support: 63
-    probability: 0.3035
-    alternatives: {no_it_is_not_great_at_high_iso-at-sony: 0.1879, no_it_is_not_great_at_high_iso-at-nikon: 0.1445, not_really_no-at-sony: 0.1253, nikon_the_sony_and_the_canon-at-middle: 0.2389}
+    probability: 0.3038
+    alternatives: {no_it_is_not_great_at_high_iso-at-sony: 0.1881, no_it_is_not_great_at_high_iso-at-nikon: 0.1446, not_really_no-at-sony: 0.1254, nikon_the_sony_and_the_canon-at-middle: 0.2381}
     source: compiled
     evidence: [camera-shop-0-000221#3, camera-shop-0-001563#1]
   - rule: IF customer ll, topic opening THEN say counter-at-nikon
@@ -2598,20 +2598,20 @@ rules:
     evidence: [camera-shop-0-000605#1, camera-shop-0-000776#1]
   - rule: IF customer artistic_modes, topic opening THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 53
-    probability: 0.299
-    alternatives: {full_of_artistic_modes_which_makes_it_great-at-sony: 0.1974, no_it_is_not_full_of_artistic_modes-at-canon: 0.1748, not_really_no-at-canon: 0.1184, let-at-middle: 0.2103}
+    probability: 0.2994
+    alternatives: {full_of_artistic_modes_which_makes_it_great-at-sony: 0.1977, no_it_is_not_full_of_artistic_modes-at-canon: 0.1751, not_really_no-at-canon: 0.1186, let-at-middle: 0.2093}
     source: compiled
     evidence: [camera-shop-0-000001#8, camera-shop-0-000007#34, camera-shop-0-000014#4]
   - rule: IF customer one, topic opening THEN say not_really_no-at-nikon
     support: 39
-    probability: 0.3758
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1912, how_can_i_help-at-middle: 0.1883, let-at-middle: 0.1247, what-at-middle: 0.1201}
+    probability: 0.3781
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1905, how_can_i_help-at-middle: 0.1876, let-at-middle: 0.1242, what-at-middle: 0.1196}
     source: compiled
     evidence: [camera-shop-0-000026#1]
   - rule: IF customer can_long_exposure, topic opening THEN say no_it_is_not_able_to_do_long_exposures-at-nikon
     support: 56
-    probability: 0.242
-    alternatives: {able_to_do_long_exposures_one-at-canon: 0.1901, able_to_do_long_exposures_one-at-sony: 0.1901, nikon_the_sony_and_the_canon-at-middle: 0.2316, let-at-middle: 0.1462}
+    probability: 0.2422
+    alternatives: {able_to_do_long_exposures_one-at-canon: 0.1903, able_to_do_long_exposures_one-at-sony: 0.1903, nikon_the_sony_and_the_canon-at-middle: 0.2312, let-at-middle: 0.1459}
     source: compiled
     evidence: [camera-shop-0-000028#9, camera-shop-0-000044#4, camera-shop-0-000058#9]
   - rule: IF customer ll_canon, topic opening THEN say counter-at-canon
@@ -2626,10 +2626,10 @@ rules:
     alternatives: {let_me_know-at-counter: 0.3776, not_all_no-at-middle: 0.1432, what-at-middle: 0.0663, nikon_the_sony_and_the_canon-at-middle: 0.0272}
     source: compiled
     evidence: [camera-shop-0-000009#2, camera-shop-0-000012#3, camera-shop-0-000016#2]
-  - rule: IF customer purple, topic opening THEN say available_in_purple-at-nikon
+  - rule: IF customer come_in_purple, topic opening THEN say available_in_purple-at-nikon
     support: 38
-    probability: 0.2353
-    alternatives: {no_it_is_not_available-at-canon: 0.2353, no_it_is_not_available-at-sony: 0.1919, not_really_no-at-sony: 0.1114, how_can_i_help-at-middle: 0.2261}
+    probability: 0.2354
+    alternatives: {no_it_is_not_available-at-canon: 0.2354, no_it_is_not_available-at-sony: 0.192, not_really_no-at-sony: 0.1115, how_can_i_help-at-middle: 0.2257}
     source: compiled
     evidence: [camera-shop-0-001204#1, camera-shop-0-001384#1, camera-shop-0-001712#3]
   - rule: IF customer buy, topic opening THEN say counter-at-sony
@@ -2646,38 +2646,38 @@ rules:
     evidence: [camera-shop-0-000122#3, camera-shop-0-000216#3, camera-shop-0-000228#3]
   - rule: IF customer light, topic opening THEN say light_2-at-sony
     support: 39
-    probability: 0.2842
-    alternatives: {light_2-at-nikon: 0.2332, no_not_very_light-at-canon: 0.2041, not_really_no-at-canon: 0.1531, what-at-middle: 0.1255}
+    probability: 0.2843
+    alternatives: {light_2-at-nikon: 0.2333, no_not_very_light-at-canon: 0.2042, not_really_no-at-canon: 0.1531, what-at-middle: 0.1251}
     source: compiled
     evidence: [camera-shop-0-000342#3, camera-shop-0-000437#4]
   - rule: IF customer preset_modes, topic opening THEN say one_is_full_of_preset_modes-at-sony
     support: 45
-    probability: 0.2977
-    alternatives: {one_is_full_of_preset_modes-at-nikon: 0.2845, not_really_no-at-canon: 0.1125, no_not_full_of_preset_modes-at-canon: 0.1059, nikon_the_sony_and_the_canon-at-middle: 0.1995}
+    probability: 0.2981
+    alternatives: {one_is_full_of_preset_modes-at-nikon: 0.2849, not_really_no-at-canon: 0.1126, no_not_full_of_preset_modes-at-canon: 0.106, nikon_the_sony_and_the_canon-at-middle: 0.1984}
     source: compiled
     evidence: [camera-shop-0-000006#6, camera-shop-0-000026#5, camera-shop-0-000049#6]
   - rule: IF customer control_manually_on_this_one, topic opening THEN say fully_manual_if_you_want-at-canon
     support: 45
-    probability: 0.2843
-    alternatives: {no_not_fully_manual_if_you_want-at-nikon: 0.278, fully_manual_if_you_want-at-sony: 0.2401, let_s_have_a_look-at-middle: 0.0996, what-at-counter: 0.098}
+    probability: 0.2844
+    alternatives: {no_not_fully_manual_if_you_want-at-nikon: 0.2782, fully_manual_if_you_want-at-sony: 0.2402, let_s_have_a_look-at-middle: 0.0994, what-at-counter: 0.0978}
     source: compiled
     evidence: [camera-shop-0-001562#2, camera-shop-0-001905#2]
   - rule: IF customer come_in_pink, topic opening THEN say available_in_pink-at-nikon
     support: 38
-    probability: 0.2729
-    alternatives: {no_it_is_not_available_in_pink-at-canon: 0.2154, no_it_is_not_available_in_pink-at-sony: 0.1723, not_really_no-at-sony: 0.1078, nikon_the_sony_and_the_canon-at-middle: 0.2316}
+    probability: 0.2735
+    alternatives: {no_it_is_not_available_in_pink-at-canon: 0.2159, no_it_is_not_available_in_pink-at-sony: 0.1727, not_really_no-at-sony: 0.108, nikon_the_sony_and_the_canon-at-middle: 0.2298}
     source: compiled
     evidence: [camera-shop-0-000969#4, camera-shop-0-001959#4]
   - rule: IF customer scene_modes, topic opening THEN say no_not_full_of_preset_modes-at-canon
     support: 45
-    probability: 0.2859
-    alternatives: {one_is_full_of_preset_modes-at-sony: 0.2096, one_is_full_of_preset_modes-at-nikon: 0.2033, nikon_the_sony_and_the_canon-at-middle: 0.1763, let-at-middle: 0.1248}
+    probability: 0.2864
+    alternatives: {one_is_full_of_preset_modes-at-sony: 0.21, one_is_full_of_preset_modes-at-nikon: 0.2037, nikon_the_sony_and_the_canon-at-middle: 0.1756, let-at-middle: 0.1243}
     source: compiled
     evidence: [camera-shop-0-000007#20, camera-shop-0-000022#23, camera-shop-0-000028#5]
   - rule: IF customer full_frame_sensor, topic opening THEN say no_not_a_full_frame_camera-at-sony
     support: 38
-    probability: 0.2989
-    alternatives: {full_frame_camera-at-canon: 0.1966, no_not_a_full_frame_camera-at-nikon: 0.1809, not_really_no-at-sony: 0.0866, how_can_i_help-at-middle: 0.237}
+    probability: 0.2997
+    alternatives: {full_frame_camera-at-canon: 0.1972, no_not_a_full_frame_camera-at-nikon: 0.1814, not_really_no-at-sony: 0.0868, how_can_i_help-at-middle: 0.2349}
     source: compiled
     evidence: [camera-shop-0-000102#5, camera-shop-0-001471#1]
   - rule: IF customer help_or_high_or_osaka, topic opening THEN say how_can_i_help-at-middle
@@ -2686,220 +2686,226 @@ rules:
     alternatives: {what-at-middle: 0.1677, how_cats_i_help-at-middle: 0.1447, let-at-middle: 0.1178, nikon_the_sony_and_the_canon-at-middle: 0.0601}
     source: compiled
     evidence: [camera-shop-0-000004#1, camera-shop-0-000077#3, camera-shop-0-000130#1]
-  - rule: IF customer expensive_or_weigh_a_lot_or_pricey, topic opening THEN say not_really_no-at-sony
+  - rule: IF customer expensive_or_sony, topic opening THEN say not_really_no-at-sony
     support: 22
-    probability: 0.2437
-    alternatives: {not_really_no-at-nikon: 0.2105, expensive_side-at-canon: 0.1218, how_can_i_help-at-middle: 0.2336, let-at-middle: 0.1904}
+    probability: 0.2439
+    alternatives: {not_really_no-at-nikon: 0.2107, expensive_side-at-canon: 0.1219, how_can_i_help-at-middle: 0.2333, let-at-middle: 0.1902}
     source: compiled
     evidence: [camera-shop-0-000150#2, camera-shop-0-000468#1, camera-shop-0-000533#2]
   - rule: IF customer red, topic opening THEN say no_it_is_not_available_in_red-at-canon
     support: 27
-    probability: 0.2342
-    alternatives: {available_in_red-at-nikon: 0.2081, no_it_is_not_available_in_red-at-sony: 0.2081, not_really_no-at-canon: 0.1301, let-at-middle: 0.2194}
+    probability: 0.2344
+    alternatives: {available_in_red-at-nikon: 0.2083, no_it_is_not_available_in_red-at-sony: 0.2083, not_really_no-at-canon: 0.1302, let-at-middle: 0.2187}
     source: compiled
     evidence: [camera-shop-0-000007#32, camera-shop-0-000042#17, camera-shop-0-000049#17]
   - rule: IF customer come_in_silver, topic opening THEN say available_silver-at-sony
     support: 34
-    probability: 0.2676
-    alternatives: {available_silver-at-nikon: 0.2361, no_not_available_in_silver-at-canon: 0.1968, nikon_the_sony_and_the_canon-at-middle: 0.172, let-at-middle: 0.1275}
+    probability: 0.2687
+    alternatives: {available_silver-at-nikon: 0.2371, no_not_available_in_silver-at-canon: 0.1976, nikon_the_sony_and_the_canon-at-middle: 0.1703, let-at-middle: 0.1263}
     source: compiled
     evidence: [camera-shop-0-000007#8, camera-shop-0-000007#26, camera-shop-0-000022#21]
   - rule: IF customer come_in_white, topic opening THEN say no_not_available_in_white-at-nikon
     support: 32
-    probability: 0.316
-    alternatives: {no_not_available_in_white-at-canon: 0.1777, available_in_white-at-sony: 0.1579, not_really_no-at-canon: 0.1086, nikon_the_sony_and_the_canon-at-middle: 0.2397}
+    probability: 0.3169
+    alternatives: {no_not_available_in_white-at-canon: 0.1782, available_in_white-at-sony: 0.1584, not_really_no-at-canon: 0.1089, nikon_the_sony_and_the_canon-at-middle: 0.2376}
     source: compiled
     evidence: [camera-shop-0-000029#11, camera-shop-0-000045#14, camera-shop-0-000108#3]
   - rule: IF customer can_i_control_everything_manually, topic opening THEN say fully_manual_if_you_want-at-sony
     support: 35
-    probability: 0.2807
-    alternatives: {fully_manual_if_you_want-at-canon: 0.1925, not_really_no-at-nikon: 0.1925, no_not_fully_manual_if_you_want-at-nikon: 0.0882, nikon_the_sony_and_the_canon-at-middle: 0.2462}
+    probability: 0.2813
+    alternatives: {fully_manual_if_you_want-at-canon: 0.1929, not_really_no-at-nikon: 0.1929, no_not_fully_manual_if_you_want-at-nikon: 0.0884, nikon_the_sony_and_the_canon-at-middle: 0.2445}
     source: compiled
     evidence: [camera-shop-0-000005#6, camera-shop-0-000049#4, camera-shop-0-000091#6]
   - rule: IF customer canon_eos, topic opening THEN say expensive_side-at-canon
     support: 12
-    probability: 0.3308
-    alternatives: {available-at-canon: 0.1378, nikon_the_sony_and_the_canon-at-middle: 0.2561, let-at-middle: 0.1679, what-at-middle: 0.1073}
+    probability: 0.332
+    alternatives: {available-at-canon: 0.1383, nikon_the_sony_and_the_canon-at-middle: 0.2553, let-at-middle: 0.1674, what-at-middle: 0.107}
     source: compiled
     evidence: [camera-shop-0-000002#7, camera-shop-0-000094#10, camera-shop-0-000094#12]
   - rule: IF customer modes, topic opening THEN say not_really_no-at-canon
     support: 34
-    probability: 0.3955
-    alternatives: {one_is_full_of_preset_modes-at-nikon: 0.1629, one_is_full_of_preset_modes-at-sony: 0.1047, no_not_full_of_preset_modes-at-canon: 0.0931, how_can_i_help-at-middle: 0.2439}
+    probability: 0.3957
+    alternatives: {one_is_full_of_preset_modes-at-nikon: 0.1629, one_is_full_of_preset_modes-at-sony: 0.1048, no_not_full_of_preset_modes-at-canon: 0.0931, how_can_i_help-at-middle: 0.2435}
     source: compiled
     evidence: [camera-shop-0-000720#1, camera-shop-0-001704#2, camera-shop-0-001873#1]
   - rule: IF customer how_much, topic opening THEN say quite_cheap-at-nikon
     support: 21
-    probability: 0.2572
-    alternatives: {no_it_is_not_quite_cheap-at-canon: 0.1837, quite_cheap-at-sony: 0.1714, not_really_no-at-canon: 0.1469, nikon_the_sony_and_the_canon-at-middle: 0.2408}
+    probability: 0.2574
+    alternatives: {no_it_is_not_quite_cheap-at-canon: 0.1838, quite_cheap-at-sony: 0.1715, not_really_no-at-canon: 0.147, nikon_the_sony_and_the_canon-at-middle: 0.2402}
     source: compiled
     evidence: [camera-shop-0-000022#25, camera-shop-0-000031#8, camera-shop-0-000053#13]
   - rule: IF customer dslr_camera, topic opening THEN say no_it_is_not_a_dslr-at-sony
     support: 18
-    probability: 0.2402
-    alternatives: {not_really_no-at-sony: 0.2135, dslr_one-at-canon: 0.1868, no_it_is_not_a_dslr-at-nikon: 0.1868, nikon_the_sony_and_the_canon-at-middle: 0.1726}
+    probability: 0.2405
+    alternatives: {not_really_no-at-sony: 0.2138, dslr_one-at-canon: 0.1871, no_it_is_not_a_dslr-at-nikon: 0.1871, nikon_the_sony_and_the_canon-at-middle: 0.1715}
     source: compiled
     evidence: [camera-shop-0-000879#1, camera-shop-0-001649#1]
   - rule: IF customer black, topic opening THEN say available-at-canon
     support: 34
-    probability: 0.283
-    alternatives: {available-at-nikon: 0.2413, available-at-sony: 0.1248, nikon_the_sony_and_the_canon-at-middle: 0.2298, let-at-middle: 0.121}
+    probability: 0.2832
+    alternatives: {available-at-nikon: 0.2415, available-at-sony: 0.1249, nikon_the_sony_and_the_canon-at-middle: 0.2295, let-at-middle: 0.1209}
     source: compiled
     evidence: [camera-shop-0-000022#11, camera-shop-0-000022#16, camera-shop-0-000105#16]
+  - rule: IF customer alpha, topic opening THEN say anything_else-at-sony
+    support: 3
+    probability: 0.1111
+    alternatives: {nikon_is_the_one_that_is_equipped_with_glamour-at-nikon: 0.1111, not_really_no-at-sony: 0.1111, let_s_have_a_look-at-middle: 0.0958, what-at-counter: 0.0947}
+    source: compiled
+    evidence: [camera-shop-0-000009#11, camera-shop-0-000010#5, camera-shop-0-000099#7]
   - rule: IF customer one_2, topic opening THEN say quite_cheap-at-sony
     support: 29
-    probability: 0.2714
-    alternatives: {no_it_is_not_quite_cheap-at-canon: 0.1778, not_really_no-at-canon: 0.1497, quite_cheap-at-nikon: 0.1404, let-at-middle: 0.2606}
+    probability: 0.2717
+    alternatives: {no_it_is_not_quite_cheap-at-canon: 0.178, not_really_no-at-canon: 0.1498, quite_cheap-at-nikon: 0.1405, let-at-middle: 0.26}
     source: compiled
     evidence: [camera-shop-0-001707#2]
   - rule: IF customer mirrorless_cameras, topic opening THEN say mirrorless_camera-at-sony
     support: 19
-    probability: 0.2393
-    alternatives: {no_it_is_not_a_mirrorless_camera-at-nikon: 0.2267, no_it_is_not_a_mirrorless_camera-at-canon: 0.1889, not_really_no-at-canon: 0.1512, let-at-middle: 0.1939}
+    probability: 0.2394
+    alternatives: {no_it_is_not_a_mirrorless_camera-at-nikon: 0.2268, no_it_is_not_a_mirrorless_camera-at-canon: 0.189, not_really_no-at-canon: 0.1512, let-at-middle: 0.1935}
     source: compiled
     evidence: [camera-shop-0-001420#1]
   - rule: IF customer one_expensive, topic opening THEN say expensive_side-at-canon
     support: 21
     probability: 0.3231
-    alternatives: {no_it_is_not_on_the_expensive_side-at-nikon: 0.2, no_unfortunately_this_one_is_not-at-sony: 0.1385, no_it_is_not_on_the_expensive_side-at-sony: 0.1231, nikon_the_sony_and_the_canon-at-middle: 0.1701}
+    alternatives: {no_it_is_not_on_the_expensive_side-at-nikon: 0.2, no_unfortunately_this_one_is_not-at-sony: 0.1385, no_it_is_not_on_the_expensive_side-at-sony: 0.1231, nikon_the_sony_and_the_canon-at-middle: 0.1697}
     source: compiled
     evidence: [camera-shop-0-001428#1, camera-shop-0-001448#1]
   - rule: IF customer full_frame, topic opening THEN say full_frame_camera-at-canon
     support: 27
-    probability: 0.3885
-    alternatives: {no_not_a_full_frame_camera-at-nikon: 0.1871, not_really_no-at-nikon: 0.1871, no_not_a_full_frame_camera-at-sony: 0.115, what-at-middle: 0.1224}
+    probability: 0.3891
+    alternatives: {no_not_a_full_frame_camera-at-nikon: 0.1873, not_really_no-at-nikon: 0.1873, no_not_a_full_frame_camera-at-sony: 0.1152, what-at-middle: 0.1211}
     source: compiled
     evidence: [camera-shop-0-000560#3]
   - rule: IF customer control_manually_on_the_canon, topic opening THEN say fully_manual_if_you_want-at-canon
     support: 40
-    probability: 0.4834
-    alternatives: {fully_manual_if_you_want-at-sony: 0.1329, nikon_the_sony_and_the_canon-at-middle: 0.1938, let-at-middle: 0.1316, what-at-middle: 0.0583}
+    probability: 0.4847
+    alternatives: {fully_manual_if_you_want-at-sony: 0.1333, nikon_the_sony_and_the_canon-at-middle: 0.193, let-at-middle: 0.131, what-at-middle: 0.058}
     source: compiled
     evidence: [camera-shop-0-000025#9, camera-shop-0-000027#2, camera-shop-0-000037#7]
   - rule: IF customer modes_on_the_nikon, topic opening THEN say one_is_full_of_preset_modes-at-nikon
     support: 57
-    probability: 0.6057
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1474, what-at-middle: 0.0931, let-at-middle: 0.0875, how_can_i_help-at-middle: 0.0664}
+    probability: 0.6073
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1468, what-at-middle: 0.0927, let-at-middle: 0.0872, how_can_i_help-at-middle: 0.0661}
     source: compiled
     evidence: [camera-shop-0-000070#7, camera-shop-0-000071#7, camera-shop-0-000076#4]
   - rule: IF customer high_iso, topic opening THEN say no_it_is_not_great_at_high_iso-at-sony
     support: 22
-    probability: 0.3156
-    alternatives: {not_really_no-at-sony: 0.1578, great_at_high_iso-at-canon: 0.1291, not_really_no-at-nikon: 0.1291, nikon_the_sony_and_the_canon-at-middle: 0.2684}
+    probability: 0.3163
+    alternatives: {not_really_no-at-sony: 0.1581, great_at_high_iso-at-canon: 0.1294, not_really_no-at-nikon: 0.1294, nikon_the_sony_and_the_canon-at-middle: 0.2668}
     source: compiled
     evidence: [camera-shop-0-000005#8, camera-shop-0-000053#9, camera-shop-0-000082#5]
   - rule: IF customer come_in_different_colors, topic opening THEN say available_in_lots_of_colors-at-nikon
     support: 22
-    probability: 0.3269
-    alternatives: {no_not_available_in_lots_of_colors-at-canon: 0.1634, no_not_available_in_lots_of_colors-at-sony: 0.1188, not_really_no-at-canon: 0.0891, how_can_i_help-at-middle: 0.3018}
+    probability: 0.327
+    alternatives: {no_not_available_in_lots_of_colors-at-canon: 0.1635, no_not_available_in_lots_of_colors-at-sony: 0.1189, not_really_no-at-canon: 0.0892, how_can_i_help-at-middle: 0.3015}
     source: compiled
     evidence: [camera-shop-0-001074#1]
   - rule: IF customer nikon_a_point_and_shoot, topic opening THEN say point_and_shoot_camera-at-nikon
     support: 53
-    probability: 0.6361
-    alternatives: {let-at-middle: 0.1752, let_me_know-at-middle: 0.065, let_me_know-at-counter: 0.0635, let_s_have_a_look-at-middle: 0.0602}
+    probability: 0.6365
+    alternatives: {let-at-middle: 0.175, let_me_know-at-middle: 0.0649, let_me_know-at-counter: 0.0634, let_s_have_a_look-at-middle: 0.0602}
     source: compiled
     evidence: [camera-shop-0-000007#24, camera-shop-0-000025#8, camera-shop-0-000054#5]
   - rule: IF customer modes_on_the_sony, topic opening THEN say one_is_full_of_preset_modes-at-sony
     support: 47
-    probability: 0.5739
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1604, let-at-middle: 0.1115, what-at-middle: 0.0962, how_can_i_help-at-middle: 0.058}
+    probability: 0.576
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1596, let-at-middle: 0.111, what-at-middle: 0.0957, how_can_i_help-at-middle: 0.0577}
     source: compiled
     evidence: [camera-shop-0-000069#4, camera-shop-0-000082#7, camera-shop-0-000137#2]
   - rule: IF customer iso_on_this_canon, topic opening THEN say great_at_high_iso-at-canon
     support: 48
-    probability: 0.5895
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2114, let-at-middle: 0.1017, what-at-middle: 0.0631, let_s_have_a_look-at-middle: 0.0343}
+    probability: 0.5917
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2103, let-at-middle: 0.1011, what-at-middle: 0.0627, let_s_have_a_look-at-middle: 0.0341}
     source: compiled
     evidence: [camera-shop-0-000019#2, camera-shop-0-000039#3, camera-shop-0-000045#8]
   - rule: IF customer can_long_exposure_canon, topic opening THEN say able_to_do_long_exposures_one-at-canon
     support: 39
-    probability: 0.5443
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.228, let-at-middle: 0.1262, what-at-middle: 0.0631, let_s_have_a_look-at-middle: 0.0385}
+    probability: 0.5445
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2278, let-at-middle: 0.1261, what-at-middle: 0.0631, let_s_have_a_look-at-middle: 0.0384}
     source: compiled
     evidence: [camera-shop-0-000049#8, camera-shop-0-000102#6, camera-shop-0-000117#11]
   - rule: IF customer art_filters_on_this_one, topic opening THEN say no_it_is_not_full_of_artistic_modes-at-canon
     support: 12
-    probability: 0.255
-    alternatives: {full_of_artistic_modes_which_makes_it_great-at-sony: 0.2337, not_really_no-at-canon: 0.17, no_it_is_not_full_of_artistic_modes-at-nikon: 0.1274, nikon_the_sony_and_the_canon-at-middle: 0.2139}
+    probability: 0.2553
+    alternatives: {full_of_artistic_modes_which_makes_it_great-at-sony: 0.2339, not_really_no-at-canon: 0.1702, no_it_is_not_full_of_artistic_modes-at-nikon: 0.1276, nikon_the_sony_and_the_canon-at-middle: 0.213}
     source: compiled
     evidence: [camera-shop-0-000079#4, camera-shop-0-000130#5, camera-shop-0-000187#16]
   - rule: IF customer camera_do_bulb, topic opening THEN say equipped-at-canon
     support: 21
-    probability: 0.3444
-    alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-sony: 0.1476, not_really_no-at-sony: 0.1476, no_it_is_not_equipped_with_a_bulb_mode-at-nikon: 0.1148, let-at-middle: 0.2456}
+    probability: 0.3446
+    alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-sony: 0.1477, not_really_no-at-sony: 0.1477, no_it_is_not_equipped_with_a_bulb_mode-at-nikon: 0.1149, let-at-middle: 0.2451}
     source: compiled
     evidence: [camera-shop-0-000011#4, camera-shop-0-000144#26, camera-shop-0-000177#12]
   - rule: IF customer iso_on_the_nikon, topic opening THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 39
-    probability: 0.4705
-    alternatives: {not_really_no-at-nikon: 0.1448, nikon_the_sony_and_the_canon-at-middle: 0.2022, let-at-middle: 0.1216, what-at-middle: 0.0609}
+    probability: 0.4722
+    alternatives: {not_really_no-at-nikon: 0.1453, nikon_the_sony_and_the_canon-at-middle: 0.201, let-at-middle: 0.1209, what-at-middle: 0.0605}
     source: compiled
     evidence: [camera-shop-0-000008#7, camera-shop-0-000073#3, camera-shop-0-000103#8]
   - rule: IF customer can_it_do_long_exposure, topic opening THEN say able_to_do_long_exposures_one-at-sony
     support: 35
-    probability: 0.568
-    alternatives: {how_can_i_help-at-middle: 0.1828, let-at-middle: 0.1068, what-at-middle: 0.0768, nikon_the_sony_and_the_canon-at-middle: 0.0656}
+    probability: 0.5681
+    alternatives: {how_can_i_help-at-middle: 0.1827, let-at-middle: 0.1068, what-at-middle: 0.0768, nikon_the_sony_and_the_canon-at-middle: 0.0656}
     source: compiled
     evidence: [camera-shop-0-000295#1]
   - rule: IF customer black_2, topic opening THEN say available-at-sony
     support: 18
-    probability: 0.3958
-    alternatives: {available-at-canon: 0.1539, available-at-nikon: 0.0879, nikon_the_sony_and_the_canon-at-middle: 0.2391, let-at-middle: 0.1232}
+    probability: 0.3962
+    alternatives: {available-at-canon: 0.1541, available-at-nikon: 0.088, nikon_the_sony_and_the_canon-at-middle: 0.2387, let-at-middle: 0.123}
     source: compiled
     evidence: [camera-shop-0-000005#11, camera-shop-0-000031#10, camera-shop-0-000066#7]
   - rule: IF customer one_of_those_mirrorless_cameras, topic opening THEN say mirrorless_camera-at-sony
     support: 17
-    probability: 0.3273
-    alternatives: {not_really_no-at-nikon: 0.2118, no_it_is_not_a_mirrorless_camera-at-nikon: 0.0963, nikon_the_sony_and_the_canon-at-middle: 0.2323, let-at-middle: 0.1323}
+    probability: 0.3285
+    alternatives: {not_really_no-at-nikon: 0.2126, no_it_is_not_a_mirrorless_camera-at-nikon: 0.0966, nikon_the_sony_and_the_canon-at-middle: 0.2308, let-at-middle: 0.1315}
     source: compiled
     evidence: [camera-shop-0-000006#10, camera-shop-0-000009#8, camera-shop-0-000022#12]
   - rule: IF customer weigh_a_lot, topic opening THEN say no_it_is_not_quite_heavy-at-nikon
     support: 10
     probability: 0.2273
-    alternatives: {not_really_no-at-nikon: 0.2273, quite_heavy-at-canon: 0.2273, no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.1364, let-at-middle: 0.1574}
+    alternatives: {not_really_no-at-nikon: 0.2273, quite_heavy-at-canon: 0.2273, no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.1364, let-at-middle: 0.1569}
     source: compiled
     evidence: [camera-shop-0-000884#4, camera-shop-0-001575#4]
   - rule: IF customer how_autofocus_on_the_nikon, topic opening THEN say equipped_with_many_autofocus_points-at-nikon
     support: 40
-    probability: 0.5772
-    alternatives: {how_can_i_help-at-middle: 0.1817, what-at-middle: 0.1004, nikon_the_sony_and_the_canon-at-middle: 0.0855, how_cats_i_help-at-middle: 0.0552}
+    probability: 0.5778
+    alternatives: {how_can_i_help-at-middle: 0.1815, what-at-middle: 0.1002, nikon_the_sony_and_the_canon-at-middle: 0.0853, how_cats_i_help-at-middle: 0.0551}
     source: compiled
     evidence: [camera-shop-0-000000#4, camera-shop-0-000115#4, camera-shop-0-000118#3]
-  - rule: IF customer what_colors_does_this_come, topic opening THEN say no_not_available_in_lots_of_colors-at-sony
+  - rule: IF customer what_colors_come, topic opening THEN say no_not_available_in_lots_of_colors-at-sony
     support: 13
-    probability: 0.298
-    alternatives: {not_really_no-at-sony: 0.2521, available_in_lots_of_colors-at-nikon: 0.2063, no_not_available_in_lots_of_colors-at-canon: 0.0917, let-at-middle: 0.1519}
+    probability: 0.2982
+    alternatives: {not_really_no-at-sony: 0.2523, available_in_lots_of_colors-at-nikon: 0.2065, no_not_available_in_lots_of_colors-at-canon: 0.0918, let-at-middle: 0.1512}
     source: compiled
     evidence: [camera-shop-0-000048#6, camera-shop-0-000088#15, camera-shop-0-000105#14]
   - rule: IF customer alpha_2, topic opening THEN say full_of_artistic_modes_which_makes_it_great-at-sony
     support: 28
-    probability: 0.5257
-    alternatives: {how_can_i_help-at-middle: 0.2639, what-at-middle: 0.0961, how_cats_i_help-at-middle: 0.0815, let-at-middle: 0.0328}
+    probability: 0.5259
+    alternatives: {how_can_i_help-at-middle: 0.2638, what-at-middle: 0.096, how_cats_i_help-at-middle: 0.0814, let-at-middle: 0.0328}
     source: compiled
     evidence: [camera-shop-0-000843#1]
   - rule: IF customer something_camera_instead, topic opening THEN say sony_it_is_available_in_white-at-sony
     support: 20
-    probability: 0.335
-    alternatives: {want_the_nikon_it_is_available-at-nikon: 0.1843, nikon_the_sony_and_the_canon-at-middle: 0.3312, what-at-middle: 0.0907, let-at-middle: 0.0588}
+    probability: 0.3709
+    alternatives: {want_the_nikon_it_is_available-at-nikon: 0.204, nikon_the_sony_and_the_canon-at-middle: 0.2928, what-at-middle: 0.0802, let-at-middle: 0.052}
     source: compiled
     evidence: [camera-shop-0-000025#4, camera-shop-0-000077#19, camera-shop-0-000223#4]
   - rule: IF customer come_in_silver_2, topic opening THEN say no_not_available_in_silver-at-canon
     support: 12
-    probability: 0.3485
-    alternatives: {available_silver-at-nikon: 0.2323, nikon_the_sony_and_the_canon-at-middle: 0.1905, what-at-middle: 0.1166, let-at-middle: 0.1122}
+    probability: 0.3504
+    alternatives: {available_silver-at-nikon: 0.2335, nikon_the_sony_and_the_canon-at-middle: 0.1891, what-at-middle: 0.1157, let-at-middle: 0.1114}
     source: compiled
     evidence: [camera-shop-0-000028#16, camera-shop-0-000049#19, camera-shop-0-000187#6]
   - rule: IF customer nikon_retouching, topic opening THEN say equipped_with_glamour_retouch_effects-at-nikon
     support: 35
-    probability: 0.5581
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.251, let_me_shot-at-middle: 0.0681, let-at-middle: 0.0615, what-at-middle: 0.0612}
+    probability: 0.5589
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2506, let_me_shot-at-middle: 0.068, let-at-middle: 0.0614, what-at-middle: 0.0611}
     source: compiled
     evidence: [camera-shop-0-000056#7, camera-shop-0-000197#12, camera-shop-0-000199#4]
   - rule: IF customer full_frame_eos, topic opening THEN say full_frame_camera-at-canon
     support: 32
-    probability: 0.584
-    alternatives: {how_can_i_help-at-middle: 0.1949, let-at-middle: 0.0901, what-at-middle: 0.0707, how_cats_i_help-at-middle: 0.0603}
+    probability: 0.5852
+    alternatives: {how_can_i_help-at-middle: 0.1944, let-at-middle: 0.0898, what-at-middle: 0.0705, how_cats_i_help-at-middle: 0.0601}
     source: compiled
     evidence: [camera-shop-0-001186#1]
   - rule: IF customer tell_me_about_2, topic opening THEN say sony_3-at-sony
@@ -2910,20 +2916,20 @@ rules:
     evidence: [camera-shop-0-001453#1, camera-shop-0-001914#2, camera-shop-0-001937#1]
   - rule: IF customer art_filters_on_the_canon, topic opening THEN say no_it_is_not_full_of_artistic_modes-at-canon
     support: 29
-    probability: 0.5399
-    alternatives: {not_really_no-at-canon: 0.1117, let-at-middle: 0.1488, nikon_the_sony_and_the_canon-at-middle: 0.1296, what-at-middle: 0.07}
+    probability: 0.5409
+    alternatives: {not_really_no-at-canon: 0.1119, let-at-middle: 0.1483, nikon_the_sony_and_the_canon-at-middle: 0.1292, what-at-middle: 0.0698}
     source: compiled
     evidence: [camera-shop-0-000052#5, camera-shop-0-000151#5, camera-shop-0-000252#13]
   - rule: IF customer something_dslr_instead, topic opening THEN say want_the_nikon_it_is_available-at-nikon
     support: 14
-    probability: 0.4154
-    alternatives: {sony_is_the_one-at-sony: 0.1187, want_the_canon-at-canon: 0.1187, how_can_i_help-at-middle: 0.236, let-at-middle: 0.1113}
+    probability: 0.4211
+    alternatives: {sony_is_the_one-at-sony: 0.1203, want_the_canon-at-canon: 0.1203, how_can_i_help-at-middle: 0.2299, let-at-middle: 0.1084}
     source: compiled
     evidence: [camera-shop-0-000971#1]
   - rule: IF customer nikon, topic opening THEN say quite_cheap-at-nikon
     support: 26
-    probability: 0.6125
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1501, let-at-middle: 0.1382, what-at-counter: 0.0574, what-at-middle: 0.0419}
+    probability: 0.615
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1491, let-at-middle: 0.1373, what-at-counter: 0.0571, what-at-middle: 0.0416}
     source: compiled
     evidence: [camera-shop-0-000081#3, camera-shop-0-000136#3, camera-shop-0-000158#4]
   - rule: IF customer version_or_shoot_afternoon, topic opening THEN say how_can_i_help-at-middle
@@ -2932,10 +2938,10 @@ rules:
     alternatives: {what-at-middle: 0.1906, how_cats_i_help-at-middle: 0.1842, not_all_no-at-middle: 0.0196, nikon_the_sony_and_the_canon-at-middle: 0.0092}
     source: compiled
     evidence: [camera-shop-0-000159#1, camera-shop-0-000161#1, camera-shop-0-000286#1]
-  - rule: IF customer can_i_get, topic opening THEN say available-at-nikon
+  - rule: IF customer black_3, topic opening THEN say available-at-nikon
     support: 8
     probability: 0.25
-    alternatives: {available-at-canon: 0.1562, available-at-sony: 0.1562, available_in_red-at-nikon: 0.1562, let-at-middle: 0.1909}
+    alternatives: {available-at-canon: 0.1562, available-at-sony: 0.1562, available_in_red-at-nikon: 0.1562, let-at-middle: 0.1902}
     source: compiled
     evidence: [camera-shop-0-000002#6, camera-shop-0-000007#12, camera-shop-0-000194#13]
   - rule: IF customer thank_2, topic opening THEN say how_can_i_help-at-middle
@@ -2946,44 +2952,44 @@ rules:
     evidence: [camera-shop-0-000050#2, camera-shop-0-000772#1, camera-shop-0-000950#2]
   - rule: IF customer sony, topic opening THEN say quite_cheap-at-sony
     support: 32
-    probability: 0.5847
-    alternatives: {let-at-middle: 0.2293, what-at-counter: 0.0757, let_s_have_a_look-at-middle: 0.0698, thing_2-at-middle: 0.0405}
+    probability: 0.5854
+    alternatives: {let-at-middle: 0.229, what-at-counter: 0.0756, let_s_have_a_look-at-middle: 0.0697, thing_2-at-middle: 0.0404}
     source: compiled
     evidence: [camera-shop-0-000016#19, camera-shop-0-000050#6, camera-shop-0-000103#10]
   - rule: IF customer canon_point_and_shoot, topic opening THEN say no_it_is_not_a_point_and_shoot_camera-at-canon
     support: 25
-    probability: 0.4896
-    alternatives: {not_really_no-at-canon: 0.1958, let-at-middle: 0.1629, nikon_the_sony_and_the_canon-at-middle: 0.0954, let_me_know-at-middle: 0.0563}
+    probability: 0.4901
+    alternatives: {not_really_no-at-canon: 0.196, let-at-middle: 0.1626, nikon_the_sony_and_the_canon-at-middle: 0.0952, let_me_know-at-middle: 0.0561}
     source: compiled
     evidence: [camera-shop-0-000036#3, camera-shop-0-000111#3, camera-shop-0-000331#10]
   - rule: IF customer sony_2, topic opening THEN say light_2-at-sony
     support: 25
-    probability: 0.5939
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1948, let-at-middle: 0.113, what-at-middle: 0.0632, let_s_have_a_look-at-middle: 0.035}
+    probability: 0.5964
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1936, let-at-middle: 0.1123, what-at-middle: 0.0628, let_s_have_a_look-at-middle: 0.0348}
     source: compiled
     evidence: [camera-shop-0-000000#7, camera-shop-0-000054#4, camera-shop-0-000081#7]
   - rule: IF customer bulb_mode, topic opening THEN say no_it_is_not_equipped_with_a_bulb_mode-at-nikon
     support: 8
-    probability: 0.2757
-    alternatives: {not_really_no-at-sony: 0.2068, equipped-at-canon: 0.1723, no_it_is_not_equipped_with_a_bulb_mode-at-sony: 0.1723, let-at-middle: 0.1729}
+    probability: 0.276
+    alternatives: {not_really_no-at-sony: 0.207, equipped-at-canon: 0.1725, no_it_is_not_equipped_with_a_bulb_mode-at-sony: 0.1725, let-at-middle: 0.1721}
     source: compiled
     evidence: [camera-shop-0-000027#3, camera-shop-0-000086#26, camera-shop-0-000105#10]
   - rule: IF customer more_available, topic opening THEN say want_the_nikon_it_is_available-at-nikon
     support: 26
-    probability: 0.5572
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.3018, what-at-middle: 0.0773, let-at-middle: 0.048, let_s_have_a_look-at-middle: 0.0157}
+    probability: 0.5809
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2856, what-at-middle: 0.0732, let-at-middle: 0.0455, let_s_have_a_look-at-middle: 0.0148}
     source: compiled
     evidence: [camera-shop-0-000007#17, camera-shop-0-000049#15, camera-shop-0-000067#8]
   - rule: IF customer heavy_is_the_nikon, topic opening THEN say light_2-at-nikon
     support: 25
-    probability: 0.5841
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2169, let-at-middle: 0.1067, what-at-middle: 0.0593, let_s_have_a_look-at-middle: 0.033}
+    probability: 0.5868
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2155, let-at-middle: 0.106, what-at-middle: 0.059, let_s_have_a_look-at-middle: 0.0328}
     source: compiled
     evidence: [camera-shop-0-000005#12, camera-shop-0-000117#5, camera-shop-0-000147#9]
   - rule: IF customer how_autofocus_sony, topic opening THEN say equipped_with_many_autofocus_points-at-sony
     support: 28
-    probability: 0.6163
-    alternatives: {how_can_i_help-at-middle: 0.1556, let-at-middle: 0.0865, what-at-middle: 0.0829, nikon_the_sony_and_the_canon-at-middle: 0.0587}
+    probability: 0.6168
+    alternatives: {how_can_i_help-at-middle: 0.1554, let-at-middle: 0.0864, what-at-middle: 0.0828, nikon_the_sony_and_the_canon-at-middle: 0.0586}
     source: compiled
     evidence: [camera-shop-0-000040#7, camera-shop-0-000047#3, camera-shop-0-000108#10]
   - rule: IF customer camera_mirrorless, topic opening THEN say how_can_i_help-at-middle
@@ -2994,86 +3000,86 @@ rules:
     evidence: [camera-shop-0-000138#1, camera-shop-0-000376#1, camera-shop-0-000494#1]
   - rule: IF customer much, topic opening THEN say thanks_2-at-sony
     support: 13
-    probability: 0.3037
-    alternatives: {thanks_2-at-nikon: 0.2336, thanks_2-at-canon: 0.0934, let_me_know-at-middle: 0.1872, let_me_know-at-counter: 0.182}
+    probability: 0.3038
+    alternatives: {thanks_2-at-nikon: 0.2337, thanks_2-at-canon: 0.0934, let_me_know-at-middle: 0.1872, let_me_know-at-counter: 0.1819}
     source: compiled
     evidence: [camera-shop-0-000011#11, camera-shop-0-000160#12, camera-shop-0-000166#12]
   - rule: IF customer bulb, topic opening THEN say no_it_is_not_equipped_with_a_bulb_mode-at-sony
     support: 12
-    probability: 0.3656
-    alternatives: {equipped-at-canon: 0.2132, not_really_no-at-sony: 0.0914, nikon_the_sony_and_the_canon-at-middle: 0.2398, let-at-middle: 0.09}
+    probability: 0.3662
+    alternatives: {equipped-at-canon: 0.2136, not_really_no-at-sony: 0.0916, nikon_the_sony_and_the_canon-at-middle: 0.2389, let-at-middle: 0.0897}
     source: compiled
     evidence: [camera-shop-0-000244#9, camera-shop-0-000245#5, camera-shop-0-000320#8]
   - rule: IF customer canon, topic opening THEN say quite_heavy-at-canon
     support: 19
-    probability: 0.5484
-    alternatives: {how_can_i_help-at-middle: 0.2511, what-at-middle: 0.0924, how_cats_i_help-at-middle: 0.0775, nikon_the_sony_and_the_canon-at-middle: 0.0306}
+    probability: 0.5486
+    alternatives: {how_can_i_help-at-middle: 0.251, what-at-middle: 0.0923, how_cats_i_help-at-middle: 0.0775, nikon_the_sony_and_the_canon-at-middle: 0.0306}
     source: compiled
     evidence: [camera-shop-0-001260#1]
   - rule: IF customer can_that_one_do_long_exposure, topic opening THEN say able_to_do_long_exposures_one-at-sony
     support: 11
-    probability: 0.3564
-    alternatives: {able_to_do_long_exposures_one-at-canon: 0.2268, no_it_is_not_able_to_do_long_exposures-at-nikon: 0.0648, nikon_the_sony_and_the_canon-at-middle: 0.2175, let-at-middle: 0.1344}
+    probability: 0.3567
+    alternatives: {able_to_do_long_exposures_one-at-canon: 0.227, no_it_is_not_able_to_do_long_exposures-at-nikon: 0.0649, nikon_the_sony_and_the_canon-at-middle: 0.2172, let-at-middle: 0.1342}
     source: compiled
     evidence: [camera-shop-0-000026#4, camera-shop-0-000054#6, camera-shop-0-000062#20]
   - rule: IF customer dslr, topic opening THEN say dslr_one-at-canon
     support: 11
-    probability: 0.4157
-    alternatives: {no_it_is_not_a_dslr-at-sony: 0.1512, no_it_is_not_a_dslr-at-nikon: 0.0756, not_really_no-at-sony: 0.0756, nikon_the_sony_and_the_canon-at-middle: 0.2819}
+    probability: 0.4181
+    alternatives: {no_it_is_not_a_dslr-at-sony: 0.152, no_it_is_not_a_dslr-at-nikon: 0.076, not_really_no-at-sony: 0.076, nikon_the_sony_and_the_canon-at-middle: 0.2778}
     source: compiled
     evidence: [camera-shop-0-000062#13, camera-shop-0-000083#5, camera-shop-0-000101#5]
   - rule: IF customer come_in_silver_3, topic opening THEN say available_silver-at-nikon
     support: 15
-    probability: 0.4495
-    alternatives: {available_silver-at-sony: 0.1798, nikon_the_sony_and_the_canon-at-middle: 0.1518, what-at-middle: 0.1156, let-at-middle: 0.1033}
+    probability: 0.4523
+    alternatives: {available_silver-at-sony: 0.1809, nikon_the_sony_and_the_canon-at-middle: 0.1502, what-at-middle: 0.1144, let-at-middle: 0.1022}
     source: compiled
     evidence: [camera-shop-0-000005#13, camera-shop-0-000159#4, camera-shop-0-000185#8]
   - rule: IF customer can_the_canon_eos_do_beauty_retouching, topic opening THEN say no_not_equipped_with_glamour_retouch_effects-at-canon
     support: 16
-    probability: 0.4588
-    alternatives: {not_really_no-at-canon: 0.172, nikon_the_sony_and_the_canon-at-middle: 0.1977, let-at-middle: 0.101, what-at-middle: 0.0705}
+    probability: 0.4595
+    alternatives: {not_really_no-at-canon: 0.1723, nikon_the_sony_and_the_canon-at-middle: 0.1972, let-at-middle: 0.1007, what-at-middle: 0.0703}
     source: compiled
     evidence: [camera-shop-0-000079#15, camera-shop-0-000245#2, camera-shop-0-000335#4]
-  - rule: IF customer modes_eos, topic opening THEN say no_not_full_of_preset_modes-at-canon
+  - rule: IF customer modes_on_the_eos, topic opening THEN say no_not_full_of_preset_modes-at-canon
     support: 13
-    probability: 0.4545
-    alternatives: {not_really_no-at-canon: 0.1748, one_is_full_of_preset_modes-at-sony: 0.0699, nikon_the_sony_and_the_canon-at-middle: 0.1742, let-at-middle: 0.1266}
+    probability: 0.4553
+    alternatives: {not_really_no-at-canon: 0.1751, one_is_full_of_preset_modes-at-sony: 0.07, nikon_the_sony_and_the_canon-at-middle: 0.1735, let-at-middle: 0.126}
     source: compiled
     evidence: [camera-shop-0-000117#7, camera-shop-0-000140#7, camera-shop-0-000258#6]
   - rule: IF customer canon_a_dslr, topic opening THEN say dslr_one-at-canon
     support: 23
-    probability: 0.5671
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2663, let-at-middle: 0.0742, what-at-middle: 0.069, let_s_have_a_look-at-middle: 0.0235}
+    probability: 0.5729
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2627, let-at-middle: 0.0732, what-at-middle: 0.0681, let_s_have_a_look-at-middle: 0.0232}
     source: compiled
     evidence: [camera-shop-0-000012#4, camera-shop-0-000053#3, camera-shop-0-000106#5]
   - rule: IF customer weigh_a_lot_2, topic opening THEN say quite_heavy-at-canon
     support: 9
-    probability: 0.3373
-    alternatives: {not_really_no-at-sony: 0.2249, no_it_is_not_quite_heavy-at-sony: 0.1125, no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.1125, nikon_the_sony_and_the_canon-at-middle: 0.2129}
+    probability: 0.3377
+    alternatives: {not_really_no-at-sony: 0.2251, no_it_is_not_quite_heavy-at-sony: 0.1126, no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.1126, nikon_the_sony_and_the_canon-at-middle: 0.212}
     source: compiled
     evidence: [camera-shop-0-000021#6, camera-shop-0-000123#9, camera-shop-0-000282#4]
   - rule: IF customer sony_full_manual_control, topic opening THEN say fully_manual_if_you_want-at-sony
     support: 22
-    probability: 0.5976
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2059, let-at-middle: 0.1079, what-at-middle: 0.0556, let_s_have_a_look-at-middle: 0.033}
+    probability: 0.5991
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2051, let-at-middle: 0.1074, what-at-middle: 0.0554, let_s_have_a_look-at-middle: 0.0329}
     source: compiled
     evidence: [camera-shop-0-000051#5, camera-shop-0-000052#20, camera-shop-0-000460#3]
   - rule: IF customer much_2, topic opening THEN say thanks_2-at-nikon
     support: 7
-    probability: 0.319
-    alternatives: {anything_else-at-nikon: 0.2279, thanks_2-at-canon: 0.1367, what-at-sony: 0.1367, let_me_know-at-middle: 0.1797}
+    probability: 0.3191
+    alternatives: {anything_else-at-nikon: 0.2279, thanks_2-at-canon: 0.1367, what-at-sony: 0.1367, let_me_know-at-middle: 0.1795}
     source: compiled
     evidence: [camera-shop-0-000007#25, camera-shop-0-000044#10, camera-shop-0-000236#11]
   - rule: IF customer come_in_different_colors_2, topic opening THEN say not_really_no-at-canon
     support: 8
-    probability: 0.2735
-    alternatives: {no_not_available_in_lots_of_colors-at-canon: 0.2052, no_not_available_in_lots_of_colors-at-sony: 0.2052, nikon_the_sony_and_the_canon-at-middle: 0.1966, let-at-middle: 0.1195}
+    probability: 0.274
+    alternatives: {no_not_available_in_lots_of_colors-at-canon: 0.2055, no_not_available_in_lots_of_colors-at-sony: 0.2055, nikon_the_sony_and_the_canon-at-middle: 0.1959, let-at-middle: 0.1191}
     source: compiled
     evidence: [camera-shop-0-000010#11, camera-shop-0-000027#4, camera-shop-0-000107#8]
   - rule: IF customer thank_3, topic opening THEN say thanks_2-at-nikon
     support: 12
-    probability: 0.391
-    alternatives: {thanks_2-at-canon: 0.1303, thanks_2-at-sony: 0.1303, let_me_know-at-middle: 0.1766, let_me_know-at-counter: 0.1716}
+    probability: 0.3911
+    alternatives: {thanks_2-at-canon: 0.1304, thanks_2-at-sony: 0.1304, let_me_know-at-middle: 0.1766, let_me_know-at-counter: 0.1716}
     source: compiled
     evidence: [camera-shop-0-000031#12, camera-shop-0-000057#10, camera-shop-0-000119#13]
   - rule: IF customer subject, topic opening THEN say how_can_i_help-at-middle
@@ -3090,32 +3096,32 @@ rules:
     evidence: [camera-shop-0-000052#1, camera-shop-0-000106#1, camera-shop-0-000966#1]
   - rule: IF customer nikon_come_in_red, topic opening THEN say available_in_red-at-nikon
     support: 13
-    probability: 0.5045
-    alternatives: {no_it_is_not_available_in_red-at-sony: 0.0776, not_really_no-at-sony: 0.0776, nikon_the_sony_and_the_canon-at-middle: 0.2246, let-at-middle: 0.1157}
+    probability: 0.5051
+    alternatives: {no_it_is_not_available_in_red-at-sony: 0.0777, not_really_no-at-sony: 0.0777, nikon_the_sony_and_the_canon-at-middle: 0.2241, let-at-middle: 0.1155}
     source: compiled
     evidence: [camera-shop-0-000042#6, camera-shop-0-000114#4, camera-shop-0-000176#3]
-  - rule: IF customer can_i_get_black, topic opening THEN say available-at-nikon
+  - rule: IF customer can_i_get_this_nikon, topic opening THEN say available-at-nikon
     support: 12
-    probability: 0.5856
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2048, let-at-middle: 0.1129, what-at-middle: 0.0614, what-at-counter: 0.0352}
+    probability: 0.5861
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2046, let-at-middle: 0.1128, what-at-middle: 0.0614, what-at-counter: 0.0351}
     source: compiled
     evidence: [camera-shop-0-000153#5, camera-shop-0-000160#3, camera-shop-0-000447#5]
   - rule: IF customer sony_mirrorless, topic opening THEN say mirrorless_camera-at-sony
     support: 19
-    probability: 0.5758
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2319, let-at-middle: 0.1019, what-at-middle: 0.0585, let_s_have_a_look-at-middle: 0.0319}
+    probability: 0.5791
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2302, let-at-middle: 0.1011, what-at-middle: 0.058, let_s_have_a_look-at-middle: 0.0316}
     source: compiled
     evidence: [camera-shop-0-000044#6, camera-shop-0-000190#12, camera-shop-0-000221#17]
-  - rule: IF customer come_in_pink_2, topic opening THEN say no_it_is_not_available_in_pink-at-sony
+  - rule: IF customer sony_come_in_pink, topic opening THEN say no_it_is_not_available_in_pink-at-sony
     support: 9
-    probability: 0.4225
-    alternatives: {available_in_pink-at-nikon: 0.1878, no_it_is_not_available_in_pink-at-canon: 0.0939, nikon_the_sony_and_the_canon-at-middle: 0.1637, what-at-middle: 0.1321}
+    probability: 0.4245
+    alternatives: {available_in_pink-at-nikon: 0.1887, no_it_is_not_available_in_pink-at-canon: 0.0943, nikon_the_sony_and_the_canon-at-middle: 0.1618, what-at-middle: 0.1306}
     source: compiled
     evidence: [camera-shop-0-000128#3, camera-shop-0-000195#3, camera-shop-0-000390#4]
   - rule: IF customer nikon_come_colors, topic opening THEN say available_in_lots_of_colors-at-nikon
     support: 18
-    probability: 0.567
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2454, what-at-middle: 0.1162, let-at-middle: 0.0483, how_can_i_help-at-middle: 0.0231}
+    probability: 0.5676
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2451, what-at-middle: 0.116, let-at-middle: 0.0483, how_can_i_help-at-middle: 0.0231}
     source: compiled
     evidence: [camera-shop-0-000049#3, camera-shop-0-000214#10, camera-shop-0-000288#7]
   - rule: IF customer want_to_buy_the_eos, topic opening THEN say counter-at-canon
@@ -3126,14 +3132,14 @@ rules:
     evidence: [camera-shop-0-000085#3, camera-shop-0-000115#11, camera-shop-0-000269#7]
   - rule: IF customer art_filters_on_that_one, topic opening THEN say no_it_is_not_full_of_artistic_modes-at-canon
     support: 6
-    probability: 0.266
-    alternatives: {no_it_is_not_full_of_artistic_modes-at-nikon: 0.2217, not_really_no-at-canon: 0.2217, full_of_artistic_modes_which_makes_it_great-at-sony: 0.0887, nikon_the_sony_and_the_canon-at-middle: 0.2019}
+    probability: 0.2663
+    alternatives: {no_it_is_not_full_of_artistic_modes-at-nikon: 0.222, not_really_no-at-canon: 0.222, full_of_artistic_modes_which_makes_it_great-at-sony: 0.0888, nikon_the_sony_and_the_canon-at-middle: 0.201}
     source: compiled
     evidence: [camera-shop-0-000140#4, camera-shop-0-000278#11, camera-shop-0-000390#12]
   - rule: IF customer sony_points_and_shoot, topic opening THEN say no_it_is_not_a_point_and_shoot_camera-at-sony
     support: 11
-    probability: 0.5273
-    alternatives: {not_really_no-at-sony: 0.1438, let-at-middle: 0.1677, nikon_the_sony_and_the_canon-at-middle: 0.1048, let_s_have_a_look-at-middle: 0.0563}
+    probability: 0.5278
+    alternatives: {not_really_no-at-sony: 0.144, let-at-middle: 0.1673, nikon_the_sony_and_the_canon-at-middle: 0.1047, let_s_have_a_look-at-middle: 0.0562}
     source: compiled
     evidence: [camera-shop-0-000230#2, camera-shop-0-000424#5, camera-shop-0-000605#10]
   - rule: IF customer most_right_see_out, topic opening THEN say how_can_i_help-at-middle
@@ -3144,32 +3150,32 @@ rules:
     evidence: [camera-shop-0-000712#1, camera-shop-0-000760#3, camera-shop-0-000823#3]
   - rule: IF customer coolpix_a_dslr, topic opening THEN say no_it_is_not_a_dslr-at-nikon
     support: 13
-    probability: 0.5155
-    alternatives: {not_really_no-at-nikon: 0.0793, nikon_the_sony_and_the_canon-at-middle: 0.2465, let-at-middle: 0.093, what-at-middle: 0.0657}
+    probability: 0.5201
+    alternatives: {not_really_no-at-nikon: 0.08, nikon_the_sony_and_the_canon-at-middle: 0.2433, let-at-middle: 0.0918, what-at-middle: 0.0648}
     source: compiled
     evidence: [camera-shop-0-000057#8, camera-shop-0-000320#4, camera-shop-0-000425#6]
   - rule: IF customer one_that_is_more_fully_manual_if_you_want, topic opening THEN say want_the_sony_it_is_fully_manual-at-sony
     support: 8
-    probability: 0.3273
-    alternatives: {canon_fully_manual_if_you_want-at-canon: 0.2864, let-at-middle: 0.24, let_s_have_a_look-at-middle: 0.0735, what-at-counter: 0.0728}
+    probability: 0.3281
+    alternatives: {canon_fully_manual_if_you_want-at-canon: 0.2871, let-at-middle: 0.2391, let_s_have_a_look-at-middle: 0.0733, what-at-counter: 0.0725}
     source: compiled
     evidence: [camera-shop-0-000007#27, camera-shop-0-000060#6, camera-shop-0-000238#20]
   - rule: IF customer able_to_do_long_exposures, topic opening THEN say want_the_canon_it_is_able-at-canon
     support: 5
-    probability: 0.2517
-    alternatives: {want_the_canon_it_is_able-at-sony: 0.2517, able_to_do_long_exposures_one-at-sony: 0.1511, nikon_the_sony_and_the_canon-at-middle: 0.2415, let-at-middle: 0.104}
+    probability: 0.2584
+    alternatives: {want_the_canon_it_is_able-at-sony: 0.2584, able_to_do_long_exposures_one-at-sony: 0.1551, nikon_the_sony_and_the_canon-at-middle: 0.2294, let-at-middle: 0.0988}
     source: compiled
     evidence: [camera-shop-0-000004#6, camera-shop-0-000147#7, camera-shop-0-000187#13]
   - rule: IF customer one_that_is_more_quite, topic opening THEN say canon_is_the_one-at-canon
     support: 9
-    probability: 0.351
-    alternatives: {want_quite_cheap-at-nikon: 0.156, sony_is_the_one-at-sony: 0.078, nikon_the_sony_and_the_canon-at-middle: 0.3364, what-at-middle: 0.0786}
+    probability: 0.3703
+    alternatives: {want_quite_cheap-at-nikon: 0.1646, sony_is_the_one-at-sony: 0.0823, nikon_the_sony_and_the_canon-at-middle: 0.3103, what-at-middle: 0.0725}
     source: compiled
     evidence: [camera-shop-0-000094#8, camera-shop-0-000184#8, camera-shop-0-000213#13]
   - rule: IF customer canon_one_of_those_mirrorless_cameras, topic opening THEN say no_it_is_not_a_mirrorless_camera-at-canon
     support: 7
-    probability: 0.4274
-    alternatives: {not_really_no-at-canon: 0.1832, nikon_the_sony_and_the_canon-at-middle: 0.2067, let-at-middle: 0.1176, what-at-middle: 0.0652}
+    probability: 0.4284
+    alternatives: {not_really_no-at-canon: 0.1836, nikon_the_sony_and_the_canon-at-middle: 0.2059, let-at-middle: 0.1172, what-at-middle: 0.065}
     source: compiled
     evidence: [camera-shop-0-000011#2, camera-shop-0-000110#2, camera-shop-0-000190#13]
   - rule: IF customer points, topic opening THEN say how_can_i_help-at-middle
@@ -3180,56 +3186,56 @@ rules:
     evidence: [camera-shop-0-000006#1, camera-shop-0-000012#1, camera-shop-0-000030#1]
   - rule: IF customer what_colors_does_this_canon_come, topic opening THEN say no_not_available_in_lots_of_colors-at-canon
     support: 9
-    probability: 0.4316
-    alternatives: {not_really_no-at-canon: 0.1918, nikon_the_sony_and_the_canon-at-middle: 0.1829, let-at-middle: 0.0987, what-at-middle: 0.095}
+    probability: 0.4323
+    alternatives: {not_really_no-at-canon: 0.1921, nikon_the_sony_and_the_canon-at-middle: 0.1824, let-at-middle: 0.0984, what-at-middle: 0.0947}
     source: compiled
     evidence: [camera-shop-0-000094#13, camera-shop-0-000192#8, camera-shop-0-000556#20]
   - rule: IF customer sony_come, topic opening THEN say available_in_white-at-sony
     support: 10
-    probability: 0.6294
-    alternatives: {let-at-middle: 0.1282, nikon_the_sony_and_the_canon-at-middle: 0.1016, what-at-middle: 0.08, how_can_i_help-at-middle: 0.0607}
+    probability: 0.6335
+    alternatives: {let-at-middle: 0.1268, nikon_the_sony_and_the_canon-at-middle: 0.1005, what-at-middle: 0.0791, how_can_i_help-at-middle: 0.06}
     source: compiled
     evidence: [camera-shop-0-000009#6, camera-shop-0-000082#6, camera-shop-0-000088#8]
   - rule: IF customer can_i_control_everything_manually_on_the_nikon, topic opening THEN say no_not_fully_manual_if_you_want-at-nikon
     support: 9
-    probability: 0.51
-    alternatives: {not_really_no-at-nikon: 0.1133, nikon_the_sony_and_the_canon-at-middle: 0.1869, let-at-middle: 0.1284, what-at-middle: 0.0614}
+    probability: 0.5116
+    alternatives: {not_really_no-at-nikon: 0.1137, nikon_the_sony_and_the_canon-at-middle: 0.1859, let-at-middle: 0.1277, what-at-middle: 0.0611}
     source: compiled
     evidence: [camera-shop-0-000464#3, camera-shop-0-000504#5, camera-shop-0-000539#7]
   - rule: IF customer something_equipped_with_many_autofocus_points, topic opening THEN say equipped_with_many_autofocus_points_sony-at-sony
     support: 5
-    probability: 0.3531
-    alternatives: {want_the_canon_it_is_equipped_with_a_bulb_mode-at-canon: 0.2118, equipped_with_many_autofocus_points_sony-at-nikon: 0.1412, nikon_the_sony_and_the_canon-at-middle: 0.208, let_me_know-at-middle: 0.0858}
+    probability: 0.3695
+    alternatives: {want_the_canon_it_is_equipped_with_a_bulb_mode-at-canon: 0.2217, equipped_with_many_autofocus_points_sony-at-nikon: 0.1478, nikon_the_sony_and_the_canon-at-middle: 0.1847, let_me_know-at-middle: 0.0762}
     source: compiled
     evidence: [camera-shop-0-000491#4, camera-shop-0-000510#6, camera-shop-0-001183#3]
-  - rule: IF customer come, topic opening THEN say available_in_purple-at-nikon
+  - rule: IF customer purple, topic opening THEN say available_in_purple-at-nikon
     support: 9
-    probability: 0.5932
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1969, let-at-middle: 0.1093, what-at-middle: 0.0666, let_s_have_a_look-at-middle: 0.0341}
+    probability: 0.5939
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1966, let-at-middle: 0.1091, what-at-middle: 0.0665, let_s_have_a_look-at-middle: 0.034}
     source: compiled
     evidence: [camera-shop-0-000007#41, camera-shop-0-000026#13, camera-shop-0-000112#3]
   - rule: IF customer something_great_at_high_iso_instead, topic opening THEN say canon_is_the_one_that_is_great_at_high_iso-at-canon
     support: 6
-    probability: 0.4171
-    alternatives: {great_at_high_iso-at-canon: 0.2085, let-at-middle: 0.1736, nikon_the_sony_and_the_canon-at-middle: 0.1475, let_s_have_a_look-at-middle: 0.0534}
+    probability: 0.4182
+    alternatives: {great_at_high_iso-at-canon: 0.2091, let-at-middle: 0.1728, nikon_the_sony_and_the_canon-at-middle: 0.1468, let_s_have_a_look-at-middle: 0.0531}
     source: compiled
     evidence: [camera-shop-0-001013#2]
   - rule: IF customer nikon_have_artistic_modes, topic opening THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 8
-    probability: 0.51
-    alternatives: {not_really_no-at-nikon: 0.1275, nikon_the_sony_and_the_canon-at-middle: 0.152, let-at-middle: 0.1489, what-at-middle: 0.0616}
+    probability: 0.5114
+    alternatives: {not_really_no-at-nikon: 0.1278, nikon_the_sony_and_the_canon-at-middle: 0.1512, let-at-middle: 0.1482, what-at-middle: 0.0613}
     source: compiled
     evidence: [camera-shop-0-000171#5, camera-shop-0-000178#4, camera-shop-0-000513#9]
   - rule: IF customer shot_photos_canon, topic opening THEN say sony_3-at-sony
     support: 2
-    probability: 0.3137
-    alternatives: {thanks_2-at-nikon: 0.3137, how_can_i_help-at-middle: 0.1677, nikon_the_sony_and_the_canon-at-middle: 0.1181, what-at-middle: 0.0867}
+    probability: 0.3138
+    alternatives: {thanks_2-at-nikon: 0.3138, how_can_i_help-at-middle: 0.1677, nikon_the_sony_and_the_canon-at-middle: 0.1181, what-at-middle: 0.0867}
     source: compiled
     evidence: [camera-shop-0-000239#1, camera-shop-0-000611#2]
   - rule: IF customer nikon_2, topic opening THEN say no_it_is_not_on_the_expensive_side-at-nikon
     support: 5
-    probability: 0.464
-    alternatives: {no_unfortunately_this_one_is_not-at-nikon: 0.1856, nikon_the_sony_and_the_canon-at-middle: 0.1919, let-at-middle: 0.097, what-at-middle: 0.0615}
+    probability: 0.4658
+    alternatives: {no_unfortunately_this_one_is_not-at-nikon: 0.1863, nikon_the_sony_and_the_canon-at-middle: 0.1905, let-at-middle: 0.0963, what-at-middle: 0.061}
     source: compiled
     evidence: [camera-shop-0-000040#4, camera-shop-0-000257#14, camera-shop-0-000440#3]
   - rule: IF customer tell_he_about, topic opening THEN say sony_3-at-sony
@@ -3240,41 +3246,41 @@ rules:
     evidence: [camera-shop-0-000569#3, camera-shop-0-000595#3, camera-shop-0-000657#4]
   - rule: IF customer one_expensive_side, topic opening THEN say expensive_side-at-canon
     support: 5
-    probability: 0.3136
-    alternatives: {want_the_canon_it_is_on_the_expensive_side-at-canon: 0.3136, nikon_the_sony_and_the_canon-at-middle: 0.2325, let-at-middle: 0.0745, what-at-middle: 0.066}
+    probability: 0.3208
+    alternatives: {want_the_canon_it_is_on_the_expensive_side-at-canon: 0.3208, nikon_the_sony_and_the_canon-at-middle: 0.2235, let-at-middle: 0.0716, what-at-middle: 0.0634}
     source: compiled
     evidence: [camera-shop-0-000001#7, camera-shop-0-000088#21, camera-shop-0-000464#4]
   - rule: IF customer nikon_mirrorless, topic opening THEN say no_it_is_not_a_mirrorless_camera-at-nikon
     support: 9
-    probability: 0.415
-    alternatives: {not_really_no-at-nikon: 0.1845, nikon_the_sony_and_the_canon-at-middle: 0.2257, let-at-middle: 0.1134, what-at-middle: 0.0614}
+    probability: 0.4165
+    alternatives: {not_really_no-at-nikon: 0.1851, nikon_the_sony_and_the_canon-at-middle: 0.2245, let-at-middle: 0.1128, what-at-middle: 0.0611}
     source: compiled
     evidence: [camera-shop-0-000066#3, camera-shop-0-000082#9, camera-shop-0-000144#28]
   - rule: IF customer heavy, topic opening THEN say quite_heavy-at-canon
     support: 5
-    probability: 0.4569
-    alternatives: {no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.1828, let-at-middle: 0.1676, nikon_the_sony_and_the_canon-at-middle: 0.1323, what-at-middle: 0.0604}
+    probability: 0.4577
+    alternatives: {no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.1831, let-at-middle: 0.1671, nikon_the_sony_and_the_canon-at-middle: 0.1319, what-at-middle: 0.0602}
     source: compiled
     evidence: [camera-shop-0-000170#7, camera-shop-0-000258#7, camera-shop-0-000680#12]
   - rule: IF customer how_heavy_is_the_canon, topic opening THEN say no_not_very_light-at-canon
     support: 6
-    probability: 0.4715
-    alternatives: {not_really_no-at-canon: 0.1572, nikon_the_sony_and_the_canon-at-middle: 0.1861, let-at-middle: 0.116, what-at-middle: 0.0694}
+    probability: 0.4727
+    alternatives: {not_really_no-at-canon: 0.1576, nikon_the_sony_and_the_canon-at-middle: 0.1853, let-at-middle: 0.1154, what-at-middle: 0.069}
     source: compiled
     evidence: [camera-shop-0-000093#11, camera-shop-0-000338#19, camera-shop-0-000664#9]
   - rule: IF customer canon_have_bulb, topic opening THEN say equipped-at-canon
     support: 10
-    probability: 0.5615
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2418, let_me_shot-at-middle: 0.1069, what-at-middle: 0.0576, let-at-middle: 0.0322}
+    probability: 0.562
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2416, let_me_shot-at-middle: 0.1068, what-at-middle: 0.0575, let-at-middle: 0.0321}
     source: compiled
     evidence: [camera-shop-0-000105#17, camera-shop-0-000194#4, camera-shop-0-000357#3]
   - rule: IF customer nikon_bulb, topic opening THEN say no_it_is_not_equipped_with_a_bulb_mode-at-nikon
     support: 8
-    probability: 0.5943
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2049, let-at-middle: 0.0834, what-at-middle: 0.0619, let_me_shot-at-middle: 0.0556}
+    probability: 0.5954
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2043, let-at-middle: 0.0832, what-at-middle: 0.0617, let_me_shot-at-middle: 0.0554}
     source: compiled
     evidence: [camera-shop-0-000250#5, camera-shop-0-000254#3, camera-shop-0-000319#3]
-  - rule: IF customer come_tell, topic opening THEN say how_can_i_help-at-middle
+  - rule: IF customer come, topic opening THEN say how_can_i_help-at-middle
     support: 3
     probability: 0.5928
     alternatives: {what-at-middle: 0.1918, how_cats_i_help-at-middle: 0.183, not_all_no-at-middle: 0.0201, nikon_the_sony_and_the_canon-at-middle: 0.0123}
@@ -3282,56 +3288,56 @@ rules:
     evidence: [camera-shop-0-000024#1, camera-shop-0-000399#1, camera-shop-0-000677#1]
   - rule: IF customer thank_which, topic opening THEN say thanks_2-at-canon
     support: 6
-    probability: 0.3532
-    alternatives: {thanks_2-at-sony: 0.2355, let_me_know-at-middle: 0.1767, let_me_know-at-counter: 0.1717, nikon_the_sony_and_the_canon-at-middle: 0.063}
+    probability: 0.3533
+    alternatives: {thanks_2-at-sony: 0.2355, let_me_know-at-middle: 0.1766, let_me_know-at-counter: 0.1717, nikon_the_sony_and_the_canon-at-middle: 0.063}
     source: compiled
     evidence: [camera-shop-0-000051#10, camera-shop-0-000355#9, camera-shop-0-000575#7]
   - rule: IF customer can_long_exposure_2, topic opening THEN say no_it_is_not_able_to_do_long_exposures-at-nikon
     support: 7
-    probability: 0.4295
-    alternatives: {not_really_no-at-nikon: 0.1841, nikon_the_sony_and_the_canon-at-middle: 0.1951, let-at-middle: 0.1339, what-at-middle: 0.0574}
+    probability: 0.4304
+    alternatives: {not_really_no-at-nikon: 0.1845, nikon_the_sony_and_the_canon-at-middle: 0.1944, let-at-middle: 0.1334, what-at-middle: 0.0573}
     source: compiled
     evidence: [camera-shop-0-000059#7, camera-shop-0-000448#11, camera-shop-0-000652#3]
   - rule: IF customer thank_about, topic opening THEN say thanks_2-at-sony
     support: 2
     probability: 0.3124
-    alternatives: {time-at-nikon: 0.3124, let_me_know-at-middle: 0.1367, let_me_know-at-counter: 0.1328, nikon_the_sony_and_the_canon-at-middle: 0.1059}
+    alternatives: {time-at-nikon: 0.3124, let_me_know-at-middle: 0.1366, let_me_know-at-counter: 0.1327, nikon_the_sony_and_the_canon-at-middle: 0.1058}
     source: compiled
     evidence: [camera-shop-0-000070#8, camera-shop-0-000303#9, camera-shop-0-000414#15]
   - rule: IF customer one_that_is_more_full_modes, topic opening THEN say sony_full_modes-at-sony
     support: 6
-    probability: 0.583
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2247, let-at-middle: 0.0979, what-at-middle: 0.063, let_s_have_a_look-at-middle: 0.0315}
+    probability: 0.6529
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.187, let-at-middle: 0.0815, what-at-middle: 0.0524, let_s_have_a_look-at-middle: 0.0262}
     source: compiled
     evidence: [camera-shop-0-000194#12, camera-shop-0-000448#10, camera-shop-0-000581#18]
   - rule: IF customer camera_expensive, topic opening THEN say expensive_side-at-canon
     support: 6
-    probability: 0.5975
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2055, let-at-middle: 0.0998, what-at-middle: 0.0657, let_s_have_a_look-at-middle: 0.0316}
+    probability: 0.6006
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2039, let-at-middle: 0.099, what-at-middle: 0.0652, let_s_have_a_look-at-middle: 0.0314}
     source: compiled
     evidence: [camera-shop-0-000061#5, camera-shop-0-000331#25, camera-shop-0-000404#17]
   - rule: IF customer sony_have_a_full_frame_sensor, topic opening THEN say no_not_a_full_frame_camera-at-sony
     support: 7
-    probability: 0.5021
-    alternatives: {not_really_no-at-sony: 0.1434, nikon_the_sony_and_the_canon-at-middle: 0.1839, let-at-middle: 0.1088, what-at-middle: 0.0618}
+    probability: 0.5055
+    alternatives: {not_really_no-at-sony: 0.1444, nikon_the_sony_and_the_canon-at-middle: 0.1816, let-at-middle: 0.1074, what-at-middle: 0.0611}
     source: compiled
     evidence: [camera-shop-0-000428#5, camera-shop-0-000546#3, camera-shop-0-000712#11]
   - rule: IF customer eos_cheap, topic opening THEN say no_it_is_not_quite_cheap-at-canon
     support: 5
-    probability: 0.5939
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1687, let-at-middle: 0.1355, what-at-counter: 0.0593, what-at-middle: 0.0427}
+    probability: 0.5969
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1674, let-at-middle: 0.1345, what-at-counter: 0.0588, what-at-middle: 0.0424}
     source: compiled
     evidence: [camera-shop-0-000025#11, camera-shop-0-000429#4, camera-shop-0-000682#8]
   - rule: IF customer can_it_do_bulb_exposures, topic opening THEN say no_it_is_not_equipped_with_a_bulb_mode-at-sony
     support: 3
-    probability: 0.2855
-    alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-nikon: 0.1903, not_really_no-at-sony: 0.1903, nikon_the_sony_and_the_canon-at-middle: 0.2276, let-at-middle: 0.1064}
+    probability: 0.286
+    alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-nikon: 0.1907, not_really_no-at-sony: 0.1907, nikon_the_sony_and_the_canon-at-middle: 0.2267, let-at-middle: 0.1059}
     source: compiled
     evidence: [camera-shop-0-000016#24, camera-shop-0-000080#8, camera-shop-0-000241#2]
-  - rule: IF customer coolpix_come, topic opening THEN say available_in_pink-at-nikon
+  - rule: IF customer nikon_coolpix_come_in_pink, topic opening THEN say available_in_pink-at-nikon
     support: 8
-    probability: 0.5987
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1483, what-at-middle: 0.1111, let-at-middle: 0.073, how_can_i_help-at-middle: 0.0689}
+    probability: 0.603
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1468, what-at-middle: 0.1099, let-at-middle: 0.0722, how_can_i_help-at-middle: 0.0682}
     source: compiled
     evidence: [camera-shop-0-000067#12, camera-shop-0-000308#4, camera-shop-0-000404#3]
   - rule: IF customer you, topic opening THEN say anything_else-at-nikon
@@ -3342,8 +3348,8 @@ rules:
     evidence: [camera-shop-0-000508#1]
   - rule: IF customer canon_eos_pricey, topic opening THEN say expensive_side-at-canon
     support: 7
-    probability: 0.5797
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2342, let-at-middle: 0.0951, what-at-middle: 0.0619, let_s_have_a_look-at-middle: 0.0291}
+    probability: 0.5852
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.2312, let-at-middle: 0.0939, what-at-middle: 0.061, let_s_have_a_look-at-middle: 0.0287}
     source: compiled
     evidence: [camera-shop-0-000083#4, camera-shop-0-000105#21, camera-shop-0-000750#5]
   - rule: IF customer and, topic opening THEN say no_it_is_not_great_at_high_iso-at-sony
@@ -3360,22 +3366,28 @@ rules:
     evidence: [camera-shop-0-000363#1, camera-shop-0-001027#1]
   - rule: IF customer many_outdoors_points, topic opening THEN say equipped_with_many_autofocus_points-at-sony
     support: 4
-    probability: 0.5937
-    alternatives: {how_can_i_help-at-middle: 0.1483, nikon_the_sony_and_the_canon-at-middle: 0.1069, what-at-middle: 0.09, let-at-middle: 0.0611}
+    probability: 0.5944
+    alternatives: {how_can_i_help-at-middle: 0.148, nikon_the_sony_and_the_canon-at-middle: 0.1067, what-at-middle: 0.0899, let-at-middle: 0.0609}
     source: compiled
     evidence: [camera-shop-0-000505#11, camera-shop-0-000581#17, camera-shop-0-000907#17]
   - rule: IF customer night_iso, topic opening THEN say great_at_high_iso-at-canon
     support: 2
-    probability: 0.5124
-    alternatives: {how_can_i_help-at-middle: 0.2934, what-at-middle: 0.0941, how_cats_i_help-at-middle: 0.0906, not_all_no-at-middle: 0.0095}
+    probability: 0.5125
+    alternatives: {how_can_i_help-at-middle: 0.2933, what-at-middle: 0.0941, how_cats_i_help-at-middle: 0.0906, not_all_no-at-middle: 0.0095}
     source: compiled
     evidence: [camera-shop-0-001785#1]
-  - rule: IF customer canon_how, topic opening THEN say not_really_no-at-canon
+  - rule: IF customer how_much_is_this_canon, topic opening THEN say not_really_no-at-canon
     support: 5
-    probability: 0.6145
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1507, let-at-middle: 0.1263, what-at-middle: 0.0686, let_s_have_a_look-at-middle: 0.0398}
+    probability: 0.616
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1502, let-at-middle: 0.1258, what-at-middle: 0.0684, let_s_have_a_look-at-middle: 0.0397}
     source: compiled
     evidence: [camera-shop-0-000042#9, camera-shop-0-000849#5, camera-shop-0-001438#1]
+  - rule: IF customer thanks, topic opening THEN say thanks_2-at-sony
+    support: 3
+    probability: 0.2044
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1078, not_all_no-at-middle: 0.1066, what-at-middle: 0.0592, let-at-middle: 0.0263}
+    source: compiled
+    evidence: [camera-shop-0-000522#4, camera-shop-0-000580#15, camera-shop-0-000829#9]
   - rule: IF customer i, topic opening THEN say anything_else-at-sony
     support: 3
     probability: 0.5289
@@ -3384,32 +3396,32 @@ rules:
     evidence: [camera-shop-0-000248#3, camera-shop-0-001899#1]
   - rule: IF customer i_2, topic opening THEN say anything_else-at-nikon
     support: 2
-    probability: 0.6042
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1678, let-at-middle: 0.1308, what-at-middle: 0.0569, what-at-counter: 0.0403}
+    probability: 0.6045
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1677, let-at-middle: 0.1307, what-at-middle: 0.0568, what-at-counter: 0.0402}
     source: compiled
     evidence: [camera-shop-0-000232#4, camera-shop-0-000526#13, camera-shop-0-001324#21]
   - rule: IF customer point_any_shoot, topic opening THEN say point_and_shoot_camera-at-nikon
     support: 3
-    probability: 0.6402
-    alternatives: {let-at-middle: 0.1711, let_me_know-at-middle: 0.0657, let_me_know-at-counter: 0.0641, let_s_have_a_look-at-middle: 0.0589}
+    probability: 0.6404
+    alternatives: {let-at-middle: 0.171, let_me_know-at-middle: 0.0656, let_me_know-at-counter: 0.0641, let_s_have_a_look-at-middle: 0.0589}
     source: compiled
     evidence: [camera-shop-0-000816#11, camera-shop-0-001520#20, camera-shop-0-001534#4]
   - rule: IF customer one_come_in_fine, topic opening THEN say available_in_pink-at-nikon
     support: 2
-    probability: 0.5916
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1584, what-at-middle: 0.0864, how_can_i_help-at-middle: 0.085, let-at-middle: 0.0787}
+    probability: 0.5965
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1565, what-at-middle: 0.0853, how_can_i_help-at-middle: 0.084, let-at-middle: 0.0777}
     source: compiled
     evidence: [camera-shop-0-000226#4, camera-shop-0-000605#8, camera-shop-0-001426#4]
   - rule: IF customer uh, topic opening THEN say anything_else-at-sony
     support: 3
-    probability: 0.6235
-    alternatives: {let-at-middle: 0.1113, let_me_know-at-middle: 0.1049, let_me_know-at-counter: 0.1019, nikon_the_sony_and_the_canon-at-middle: 0.0584}
+    probability: 0.6236
+    alternatives: {let-at-middle: 0.1113, let_me_know-at-middle: 0.1049, let_me_know-at-counter: 0.1019, nikon_the_sony_and_the_canon-at-middle: 0.0583}
     source: compiled
     evidence: [camera-shop-0-000015#7, camera-shop-0-000016#12, camera-shop-0-000307#9]
   - rule: IF customer sony_come_in_black, topic opening THEN say available-at-sony
     support: 5
-    probability: 0.5991
-    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1871, let-at-middle: 0.1184, what-at-middle: 0.0585, what-at-counter: 0.037}
+    probability: 0.5998
+    alternatives: {nikon_the_sony_and_the_canon-at-middle: 0.1868, let-at-middle: 0.1182, what-at-middle: 0.0584, what-at-counter: 0.0369}
     source: compiled
     evidence: [camera-shop-0-000086#19, camera-shop-0-000134#2, camera-shop-0-000194#21]
   - rule: IF silence, topic opening THEN say wait-at-counter
@@ -3439,8 +3451,8 @@ rules:
     evidence: [camera-shop-0-000019#4, camera-shop-0-000129#8, camera-shop-0-000149#8]
   - rule: IF customer hi_or_hello, topic canon THEN say how_can_i_help-at-middle
     support: 1069
-    probability: 0.7835
-    alternatives: {not_really_no-at-canon: 0.0767, canon_2-at-canon: 0.0573, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon: 0.0468, not_all_no-at-canon: 0.0357}
+    probability: 0.7834
+    alternatives: {not_really_no-at-canon: 0.0767, canon_2-at-canon: 0.0574, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon: 0.0468, not_all_no-at-canon: 0.0357}
     source: compiled
     evidence: [camera-shop-0-000049#13, camera-shop-0-000182#12, camera-shop-0-000206#5]
   - rule: IF customer think_about, topic canon THEN say what_kind_of_photos_do_you_like_to_take-at-canon
@@ -3476,7 +3488,7 @@ rules:
   - rule: IF customer thank_much_or_excuse_or_snapshots, topic canon THEN say not_really_no-at-canon
     support: 29
     probability: 0.0934
-    alternatives: {canon_2-at-canon: 0.0549, anything_else-at-canon: 0.0508, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon: 0.0467, not_all_no-at-canon: 0.0421}
+    alternatives: {canon_2-at-canon: 0.0549, anything_else-at-canon: 0.0508, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon: 0.0468, not_all_no-at-canon: 0.0421}
     source: compiled
     evidence: [camera-shop-0-000007#28, camera-shop-0-000073#5, camera-shop-0-000107#11]
   - rule: IF customer about_the_sony, topic canon THEN say canon_2-at-canon
@@ -3523,8 +3535,8 @@ rules:
     evidence: [camera-shop-0-000001#8, camera-shop-0-000007#34, camera-shop-0-000014#4]
   - rule: IF customer one, topic canon THEN say not_really_no-at-canon
     support: 27
-    probability: 0.1292
-    alternatives: {fully_manual_if_you_want-at-canon: 0.0617, full_frame_camera-at-canon: 0.0587, not_all_no-at-canon: 0.054, great_at_high_iso-at-canon: 0.0515}
+    probability: 0.1293
+    alternatives: {fully_manual_if_you_want-at-canon: 0.0617, full_frame_camera-at-canon: 0.0587, not_all_no-at-canon: 0.054, great_at_high_iso-at-canon: 0.0516}
     source: compiled
     evidence: [camera-shop-0-000003#2, camera-shop-0-000077#18, camera-shop-0-000078#6]
   - rule: IF customer can_long_exposure, topic canon THEN say able_to_do_long_exposures_one-at-canon
@@ -3542,10 +3554,10 @@ rules:
   - rule: IF customer look, topic canon THEN say let_me_know-at-middle
     support: 105
     probability: 0.6777
-    alternatives: {let_me_know-at-counter: 0.1484, not_really_no-at-canon: 0.0795, canon_2-at-canon: 0.0513, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon: 0.043}
+    alternatives: {let_me_know-at-counter: 0.1484, not_really_no-at-canon: 0.0795, canon_2-at-canon: 0.0514, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon: 0.043}
     source: compiled
     evidence: [camera-shop-0-000044#7, camera-shop-0-000117#10, camera-shop-0-000264#5]
-  - rule: IF customer purple, topic canon THEN say not_really_no-at-canon
+  - rule: IF customer come_in_purple, topic canon THEN say not_really_no-at-canon
     support: 41
     probability: 0.215
     alternatives: {no_it_is_not_available-at-canon: 0.198, available-at-canon: 0.1167, no_it_is_not_available_in_red-at-canon: 0.1048, not_all_no-at-canon: 0.0815}
@@ -3602,10 +3614,10 @@ rules:
   - rule: IF customer help_or_high_or_osaka, topic canon THEN say not_really_no-at-canon
     support: 14
     probability: 0.1078
-    alternatives: {anything_else-at-canon: 0.0581, canon_2-at-canon: 0.0488, not_all_no-at-canon: 0.0465, great_at_high_iso-at-canon: 0.0458}
+    alternatives: {anything_else-at-canon: 0.0582, canon_2-at-canon: 0.0488, not_all_no-at-canon: 0.0466, great_at_high_iso-at-canon: 0.0458}
     source: compiled
     evidence: [camera-shop-0-000049#9, camera-shop-0-000049#12, camera-shop-0-000161#5]
-  - rule: IF customer expensive_or_weigh_a_lot_or_pricey, topic canon THEN say not_really_no-at-canon
+  - rule: IF customer expensive_or_sony, topic canon THEN say not_really_no-at-canon
     support: 30
     probability: 0.111
     alternatives: {expensive_side-at-canon: 0.0592, not_all_no-at-canon: 0.0438, great_at_high_iso-at-canon: 0.0369, no_it_is_not_full_of_artistic_modes-at-canon: 0.0322}
@@ -3667,7 +3679,7 @@ rules:
     evidence: [camera-shop-0-000022#16, camera-shop-0-000178#5, camera-shop-0-000238#28]
   - rule: IF customer alpha, topic canon THEN say not_really_no-at-canon
     support: 8
-    probability: 0.1071
+    probability: 0.1072
     alternatives: {no_not_equipped_with_glamour_retouch_effects-at-canon: 0.0496, not_all_no-at-canon: 0.0415, great_at_high_iso-at-canon: 0.0408, anything_else-at-canon: 0.0373}
     source: compiled
     evidence: [camera-shop-0-000009#11, camera-shop-0-000099#7, camera-shop-0-000782#9]
@@ -3709,8 +3721,8 @@ rules:
     evidence: [camera-shop-0-000070#7, camera-shop-0-000071#7, camera-shop-0-000076#4]
   - rule: IF customer high_iso, topic canon THEN say great_at_high_iso-at-canon
     support: 44
-    probability: 0.4381
-    alternatives: {not_really_no-at-canon: 0.2289, which_makes_it_good_or_art_school-at-canon: 0.1672, not_all_no-at-canon: 0.0872, no_it_is_not_equipped_with_many_autofocus_points-at-canon: 0.0752}
+    probability: 0.4394
+    alternatives: {not_really_no-at-canon: 0.2295, which_makes_it_good_or_art_school-at-canon: 0.1677, not_all_no-at-canon: 0.0874, no_it_is_not_equipped_with_many_autofocus_points-at-canon: 0.0754}
     source: compiled
     evidence: [camera-shop-0-000140#6, camera-shop-0-000211#3, camera-shop-0-000221#4]
   - rule: IF customer come_in_different_colors, topic canon THEN say not_really_no-at-canon
@@ -3734,7 +3746,7 @@ rules:
   - rule: IF customer iso_on_this_canon, topic canon THEN say great_at_high_iso-at-canon
     support: 51
     probability: 0.5424
-    alternatives: {which_makes_it_good_or_art_school-at-canon: 0.2023, not_really_no-at-canon: 0.1405, no_it_is_not_equipped_with_many_autofocus_points-at-canon: 0.0629, not_all_no-at-canon: 0.0519}
+    alternatives: {which_makes_it_good_or_art_school-at-canon: 0.2024, not_really_no-at-canon: 0.1405, no_it_is_not_equipped_with_many_autofocus_points-at-canon: 0.0629, not_all_no-at-canon: 0.0519}
     source: compiled
     evidence: [camera-shop-0-000019#2, camera-shop-0-000039#3, camera-shop-0-000045#8]
   - rule: IF customer can_long_exposure_canon, topic canon THEN say able_to_do_long_exposures_one-at-canon
@@ -3757,8 +3769,8 @@ rules:
     evidence: [camera-shop-0-000192#9, camera-shop-0-000255#7, camera-shop-0-000560#7]
   - rule: IF customer iso_on_the_nikon, topic canon THEN say great_at_high_iso-at-canon
     support: 41
-    probability: 0.4869
-    alternatives: {not_really_no-at-canon: 0.1863, which_makes_it_good_or_art_school-at-canon: 0.1841, not_all_no-at-canon: 0.0724, no_it_is_not_equipped_with_many_autofocus_points-at-canon: 0.0703}
+    probability: 0.4868
+    alternatives: {not_really_no-at-canon: 0.1864, which_makes_it_good_or_art_school-at-canon: 0.1841, not_all_no-at-canon: 0.0724, no_it_is_not_equipped_with_many_autofocus_points-at-canon: 0.0703}
     source: compiled
     evidence: [camera-shop-0-000008#7, camera-shop-0-000073#3, camera-shop-0-000103#8]
   - rule: IF customer tell_me_about, topic canon THEN say canon_2-at-canon
@@ -3797,7 +3809,7 @@ rules:
     alternatives: {not_really_no-at-canon: 0.3159, not_all_no-at-canon: 0.1206, great_at_high_iso-at-canon: 0.0844, no_it_is_not_quite_cheap-at-canon: 0.0781}
     source: compiled
     evidence: [camera-shop-0-001286#15]
-  - rule: IF customer what_colors_does_this_come, topic canon THEN say not_really_no-at-canon
+  - rule: IF customer what_colors_come, topic canon THEN say not_really_no-at-canon
     support: 14
     probability: 0.2372
     alternatives: {no_not_available_in_lots_of_colors-at-canon: 0.1637, not_all_no-at-canon: 0.0883, no_it_is_not_available-at-canon: 0.083, no_not_available_in_silver-at-canon: 0.0676}
@@ -3863,7 +3875,7 @@ rules:
     alternatives: {what-at-canon: 0.2299, not_really_no-at-canon: 0.1563, great_at_high_iso-at-canon: 0.103, fully_manual_if_you_want-at-canon: 0.0919}
     source: compiled
     evidence: [camera-shop-0-000280#4, camera-shop-0-001413#4, camera-shop-0-001650#3]
-  - rule: IF customer can_i_get, topic canon THEN say available-at-canon
+  - rule: IF customer black_3, topic canon THEN say available-at-canon
     support: 21
     probability: 0.2088
     alternatives: {not_really_no-at-canon: 0.1612, no_it_is_not_available_in_red-at-canon: 0.1332, available_i_back-at-canon: 0.1268, no_it_is_not_available-at-canon: 0.1202}
@@ -3965,7 +3977,7 @@ rules:
     alternatives: {no_not_equipped_with_glamour_retouch_effects-at-canon: 0.3162, not_all_no-at-canon: 0.1241, lot_really_no-at-canon: 0.1224, no_not_full_of_preset_modes-at-canon: 0.0968}
     source: compiled
     evidence: [camera-shop-0-000079#15, camera-shop-0-000245#2, camera-shop-0-000335#4]
-  - rule: IF customer modes_eos, topic canon THEN say not_really_no-at-canon
+  - rule: IF customer modes_on_the_eos, topic canon THEN say not_really_no-at-canon
     support: 9
     probability: 0.2858
     alternatives: {no_not_full_of_preset_modes-at-canon: 0.2226, not_all_no-at-canon: 0.1308, no_it_is_not_full_of_artistic_modes-at-canon: 0.107, lot_really_no-at-canon: 0.0917}
@@ -4025,7 +4037,7 @@ rules:
     alternatives: {not_really_no-at-canon: 0.2112, available-at-canon: 0.1421, no_it_is_not_available-at-canon: 0.1393, not_all_no-at-canon: 0.0836}
     source: compiled
     evidence: [camera-shop-0-000042#6, camera-shop-0-000114#4, camera-shop-0-000176#3]
-  - rule: IF customer can_i_get_black, topic canon THEN say available-at-canon
+  - rule: IF customer can_i_get_this_nikon, topic canon THEN say available-at-canon
     support: 13
     probability: 0.3228
     alternatives: {available_i_back-at-canon: 0.2101, no_it_is_not_available_in_red-at-canon: 0.1409, no_it_is_not_available-at-canon: 0.1366, not_really_no-at-canon: 0.1175}
@@ -4037,7 +4049,7 @@ rules:
     alternatives: {not_really_no-at-canon: 0.2889, expensive_side-at-canon: 0.1189, not_all_no-at-canon: 0.0991, no_it_is_not_quite_cheap-at-canon: 0.0983}
     source: compiled
     evidence: [camera-shop-0-001237#19]
-  - rule: IF customer come_in_pink_2, topic canon THEN say no_it_is_not_available_in_pink-at-canon
+  - rule: IF customer sony_come_in_pink, topic canon THEN say no_it_is_not_available_in_pink-at-canon
     support: 14
     probability: 0.3633
     alternatives: {not_really_no-at-canon: 0.2049, now_unfortunately_this_one_is_not_available-at-canon: 0.1635, no_not_available_in_silver-at-canon: 0.1264, no_it_is_not_available-at-canon: 0.1244}
@@ -4147,11 +4159,11 @@ rules:
     evidence: [camera-shop-0-000147#6, camera-shop-0-000412#7]
   - rule: IF customer most_thank_exposure, topic canon THEN say nikon_the_sony_and_the_canon-at-counter
     support: 2
-    probability: 0.0457
+    probability: 0.0456
     alternatives: {no_not_very_light-at-canon: 0.0348, not_all_no-at-canon: 0.0341, no_it_is_not_a_mirrorless_camera-at-canon: 0.0301, expensive_side-at-canon: 0.0293}
     source: compiled
     evidence: [camera-shop-0-000859#5, camera-shop-0-000920#8]
-  - rule: IF customer come, topic canon THEN say no_it_is_not_available-at-canon
+  - rule: IF customer purple, topic canon THEN say no_it_is_not_available-at-canon
     support: 9
     probability: 0.2492
     alternatives: {not_really_no-at-canon: 0.216, available-at-canon: 0.1465, no_it_is_not_available_in_red-at-canon: 0.1317, no_not_available_in_lots_of_colors-at-canon: 0.0837}
@@ -4250,7 +4262,7 @@ rules:
   - rule: IF customer one_a_proper_dslr_camera, topic canon THEN say not_really_no-at-canon
     support: 3
     probability: 0.1595
-    alternatives: {dslr_one-at-canon: 0.1553, not_all_no-at-canon: 0.063, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon: 0.0566, expensive_side-at-canon: 0.0545}
+    alternatives: {dslr_one-at-canon: 0.1554, not_all_no-at-canon: 0.0631, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon: 0.0566, expensive_side-at-canon: 0.0545}
     source: compiled
     evidence: [camera-shop-0-001209#16]
   - rule: IF customer thank_which, topic canon THEN say thanks_3-at-canon
@@ -4307,7 +4319,7 @@ rules:
     alternatives: {no_not_available_in_white-at-canon: 0.106, not_all_no-at-canon: 0.0902, no_not_full_of_preset_modes-at-canon: 0.0609, no_not_available_in_silver-at-canon: 0.0555}
     source: compiled
     evidence: [camera-shop-0-000819#18, camera-shop-0-001243#7, camera-shop-0-001494#11]
-  - rule: IF customer coolpix_come, topic canon THEN say no_it_is_not_available_in_pink-at-canon
+  - rule: IF customer nikon_coolpix_come_in_pink, topic canon THEN say no_it_is_not_available_in_pink-at-canon
     support: 8
     probability: 0.3937
     alternatives: {not_really_no-at-canon: 0.2034, now_unfortunately_this_one_is_not_available-at-canon: 0.1756, no_not_available_in_silver-at-canon: 0.1365, no_not_available_in_white-at-canon: 0.0908}
@@ -4345,8 +4357,8 @@ rules:
     evidence: [camera-shop-0-000369#7, camera-shop-0-000651#5, camera-shop-0-000722#8]
   - rule: IF customer and, topic canon THEN say no_it_is_not_great_at_high_iso-at-sony
     support: 2
-    probability: 0.6516
-    alternatives: {anything_else-at-canon: 0.1335, great_at_high_iso-at-canon: 0.1052, what-at-canon: 0.0703, which_makes_it_good_or_art_school-at-canon: 0.0394}
+    probability: 0.6513
+    alternatives: {anything_else-at-canon: 0.1336, great_at_high_iso-at-canon: 0.1053, what-at-canon: 0.0703, which_makes_it_good_or_art_school-at-canon: 0.0394}
     source: compiled
     evidence: [camera-shop-0-000762#4, camera-shop-0-001884#39]
   - rule: IF customer say_, topic canon THEN say anything_else-at-canon
@@ -4357,14 +4369,14 @@ rules:
     evidence: [camera-shop-0-000703#14, camera-shop-0-001094#4]
   - rule: IF customer many_outdoors_points, topic canon THEN say no_it_is_not_equipped_with_many_autofocus_points-at-canon
     support: 4
-    probability: 0.2672
-    alternatives: {not_really_no-at-canon: 0.2354, great_at_high_iso-at-canon: 0.1742, not_all_no-at-canon: 0.0894, available-at-canon: 0.086}
+    probability: 0.2674
+    alternatives: {not_really_no-at-canon: 0.2356, great_at_high_iso-at-canon: 0.1744, not_all_no-at-canon: 0.0895, available-at-canon: 0.0861}
     source: compiled
     evidence: [camera-shop-0-000581#17, camera-shop-0-001237#14]
   - rule: IF customer night_iso, topic canon THEN say great_at_high_iso-at-canon
     support: 3
-    probability: 0.4029
-    alternatives: {anything_else-at-canon: 0.1655, which_makes_it_good_or_art_school-at-canon: 0.1502, not_really_no-at-canon: 0.1176, what-at-canon: 0.0925}
+    probability: 0.4039
+    alternatives: {anything_else-at-canon: 0.1659, which_makes_it_good_or_art_school-at-canon: 0.1506, not_really_no-at-canon: 0.1179, what-at-canon: 0.0927}
     source: compiled
     evidence: [camera-shop-0-000511#10, camera-shop-0-000598#8]
   - rule: IF customer one_that_is_more_equipped_autofocus_points, topic canon THEN say no_it_is_not_equipped_with_many_autofocus_points-at-canon
@@ -4379,7 +4391,7 @@ rules:
     alternatives: {not_really_no-at-canon: 0.0941, no_it_is_not_available_in_red-at-canon: 0.0576, no_it_is_not_available-at-canon: 0.0396, not_all_no-at-canon: 0.036}
     source: compiled
     evidence: [camera-shop-0-000038#8]
-  - rule: IF customer canon_how, topic canon THEN say not_really_no-at-canon
+  - rule: IF customer how_much_is_this_canon, topic canon THEN say not_really_no-at-canon
     support: 5
     probability: 0.1839
     alternatives: {not_all_no-at-canon: 0.0702, no_not_full_of_preset_modes-at-canon: 0.0586, no_it_is_not_equipped_with_many_autofocus_points-at-canon: 0.0537, no_it_is_not_quite_cheap-at-canon: 0.0534}
@@ -4490,7 +4502,7 @@ rules:
   - rule: IF unknown, topic canon THEN say not_really_no-at-canon
     support: 192
     probability: 0.0948
-    alternatives: {canon_2-at-canon: 0.0504, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon: 0.0436, not_all_no-at-canon: 0.0428, no_not_full_of_preset_modes-at-canon: 0.0336}
+    alternatives: {canon_2-at-canon: 0.0504, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon: 0.0437, not_all_no-at-canon: 0.0428, no_not_full_of_preset_modes-at-canon: 0.0336}
     source: compiled
     evidence: [camera-shop-0-000008#8, camera-shop-0-000019#3, camera-shop-0-000022#30]
   # topic nikon (its words: nikon, coolpix, available)
@@ -4509,7 +4521,7 @@ rules:
   - rule: IF customer hi_or_hello, topic nikon THEN say how_can_i_help-at-middle
     support: 1069
     probability: 0.806
-    alternatives: {nikon_3-at-nikon: 0.0529, not_really_no-at-nikon: 0.0499, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-nikon: 0.0466, sony_3-at-nikon: 0.0445}
+    alternatives: {nikon_3-at-nikon: 0.0529, not_really_no-at-nikon: 0.05, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-nikon: 0.0466, sony_3-at-nikon: 0.0445}
     source: compiled
     evidence: [camera-shop-0-000026#12, camera-shop-0-000086#22, camera-shop-0-000258#17]
   - rule: IF customer think_about, topic nikon THEN say time-at-canon
@@ -4614,7 +4626,7 @@ rules:
     alternatives: {let_me_know-at-counter: 0.1513, not_really_no-at-nikon: 0.0743, nikon_3-at-nikon: 0.0444, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-nikon: 0.0394}
     source: compiled
     evidence: [camera-shop-0-000026#14, camera-shop-0-000177#18, camera-shop-0-000307#4]
-  - rule: IF customer purple, topic nikon THEN say available_in_purple-at-nikon
+  - rule: IF customer come_in_purple, topic nikon THEN say available_in_purple-at-nikon
     support: 111
     probability: 0.1716
     alternatives: {available-at-nikon: 0.1272, manual_in_black-at-nikon: 0.1083, available_in_red-at-nikon: 0.106, available_fine-at-nikon: 0.0898}
@@ -4674,7 +4686,7 @@ rules:
     alternatives: {anything_else-at-nikon: 0.0589, nikon_3-at-nikon: 0.0481, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-nikon: 0.0429, what-at-nikon: 0.0428}
     source: compiled
     evidence: [camera-shop-0-000262#8, camera-shop-0-000490#14, camera-shop-0-000590#3]
-  - rule: IF customer expensive_or_weigh_a_lot_or_pricey, topic nikon THEN say not_really_no-at-nikon
+  - rule: IF customer expensive_or_sony, topic nikon THEN say not_really_no-at-nikon
     support: 38
     probability: 0.1104
     alternatives: {no_it_is_not_great_at_high_iso-at-nikon: 0.0385, now-at-nikon: 0.0365, no_not_fully_manual_if_you_want-at-nikon: 0.0319, no_it_is_not_on_the_expensive_side-at-nikon: 0.0311}
@@ -4866,7 +4878,7 @@ rules:
     alternatives: {many_autofocus_points-at-nikon: 0.3922, not_really_no-at-nikon: 0.0637, equipped_with_many_autofocus_points_sony-at-sony: 0.0598, no_it_is_not_great_at_high_iso-at-nikon: 0.0494}
     source: compiled
     evidence: [camera-shop-0-000000#4, camera-shop-0-000115#4, camera-shop-0-000118#3]
-  - rule: IF customer what_colors_does_this_come, topic nikon THEN say available_in_lots_of_colors-at-nikon
+  - rule: IF customer what_colors_come, topic nikon THEN say available_in_lots_of_colors-at-nikon
     support: 28
     probability: 0.2065
     alternatives: {not_really_no-at-nikon: 0.123, available_in_purple-at-nikon: 0.0792, available_in_red-at-nikon: 0.0753, available-at-nikon: 0.0695}
@@ -4880,8 +4892,8 @@ rules:
     evidence: [camera-shop-0-000233#6]
   - rule: IF customer something_camera_instead, topic nikon THEN say want_the_nikon_it_is_available-at-nikon
     support: 28
-    probability: 0.2783
-    alternatives: {sony_it_is_available_in_white-at-sony: 0.2389, canon_is_the_one-at-canon: 0.2079, want_the_sony_it_is_fully_manual-at-sony: 0.0914, want_the_canon_it_is_on_the_expensive_side-at-canon: 0.0635}
+    probability: 0.2789
+    alternatives: {sony_it_is_available_in_white-at-sony: 0.2394, canon_is_the_one-at-canon: 0.2083, want_the_sony_it_is_fully_manual-at-sony: 0.0916, want_the_canon_it_is_on_the_expensive_side-at-canon: 0.0637}
     source: compiled
     evidence: [camera-shop-0-000077#19, camera-shop-0-000223#4, camera-shop-0-000245#11]
   - rule: IF customer come_in_silver_2, topic nikon THEN say available_silver-at-nikon
@@ -4916,8 +4928,8 @@ rules:
     evidence: [camera-shop-0-000052#5, camera-shop-0-000151#5, camera-shop-0-000252#13]
   - rule: IF customer something_dslr_instead, topic nikon THEN say want_the_nikon_it_is_available-at-nikon
     support: 18
-    probability: 0.2741
-    alternatives: {sony_it_is_available_in_white-at-sony: 0.2226, canon_is_the_one-at-canon: 0.2082, want_the_sony_it_is_fully_manual-at-sony: 0.0927, want_the_canon_it_is_on_the_expensive_side-at-canon: 0.0632}
+    probability: 0.2748
+    alternatives: {sony_it_is_available_in_white-at-sony: 0.2233, canon_is_the_one-at-canon: 0.2088, want_the_sony_it_is_fully_manual-at-sony: 0.093, want_the_canon_it_is_on_the_expensive_side-at-canon: 0.0634}
     source: compiled
     evidence: [camera-shop-0-000011#9, camera-shop-0-000086#12, camera-shop-0-000161#7]
   - rule: IF customer nikon, topic nikon THEN say quite_cheap-at-nikon
@@ -4932,7 +4944,7 @@ rules:
     alternatives: {what_kind_of_photos_do_you_like_to_take-at-nikon: 0.2077, what-at-nikon: 0.1846, not_really_no-at-nikon: 0.1447, no_it_is_not_great_at_high_iso-at-nikon: 0.0718}
     source: compiled
     evidence: [camera-shop-0-000075#8, camera-shop-0-000197#9, camera-shop-0-001829#5]
-  - rule: IF customer can_i_get, topic nikon THEN say available-at-nikon
+  - rule: IF customer black_3, topic nikon THEN say available-at-nikon
     support: 21
     probability: 0.1792
     alternatives: {available_i_back-at-nikon: 0.1316, manual_in_black-at-nikon: 0.1265, available_in_red-at-nikon: 0.1208, available_in_purple-at-nikon: 0.106}
@@ -4970,8 +4982,8 @@ rules:
     evidence: [camera-shop-0-000086#26, camera-shop-0-000236#14, camera-shop-0-000402#7]
   - rule: IF customer more_available, topic nikon THEN say want_the_nikon_it_is_available-at-nikon
     support: 26
-    probability: 0.2875
-    alternatives: {sony_it_is_available_in_white-at-sony: 0.2318, canon_is_the_one-at-canon: 0.213, want_the_sony_it_is_fully_manual-at-sony: 0.0941, want_the_canon_it_is_on_the_expensive_side-at-canon: 0.0643}
+    probability: 0.2877
+    alternatives: {sony_it_is_available_in_white-at-sony: 0.232, canon_is_the_one-at-canon: 0.2132, want_the_sony_it_is_fully_manual-at-sony: 0.0942, want_the_canon_it_is_on_the_expensive_side-at-canon: 0.0644}
     source: compiled
     evidence: [camera-shop-0-000007#17, camera-shop-0-000049#15, camera-shop-0-000067#8]
   - rule: IF customer heavy_is_the_nikon, topic nikon THEN say light_2-at-nikon
@@ -5034,7 +5046,7 @@ rules:
     alternatives: {camera_is_equipped_with_glamour_retouch_effects-at-nikon: 0.1982, not_really_no-at-nikon: 0.1328, now-at-nikon: 0.0765, manual_in_black-at-nikon: 0.062}
     source: compiled
     evidence: [camera-shop-0-000079#15, camera-shop-0-000245#2, camera-shop-0-000335#4]
-  - rule: IF customer modes_eos, topic nikon THEN say one_is_full_of_preset_modes-at-nikon
+  - rule: IF customer modes_on_the_eos, topic nikon THEN say one_is_full_of_preset_modes-at-nikon
     support: 17
     probability: 0.4708
     alternatives: {not_really_no-at-nikon: 0.1689, camera_is_all_in_red-at-nikon: 0.1544, no_it_is_not_full_of_artistic_modes-at-nikon: 0.1367, no_it_is_not_equipped_with_a_bulb_mode-at-nikon: 0.0692}
@@ -5094,7 +5106,7 @@ rules:
     alternatives: {available-at-nikon: 0.1429, available_in_purple-at-nikon: 0.116, manual_in_black-at-nikon: 0.1055, available_i_back-at-nikon: 0.086}
     source: compiled
     evidence: [camera-shop-0-000042#6, camera-shop-0-000114#4, camera-shop-0-000176#3]
-  - rule: IF customer can_i_get_black, topic nikon THEN say available-at-nikon
+  - rule: IF customer can_i_get_this_nikon, topic nikon THEN say available-at-nikon
     support: 14
     probability: 0.2407
     alternatives: {available_i_back-at-nikon: 0.1912, manual_in_black-at-nikon: 0.1647, available_fine-at-nikon: 0.1225, available_in_purple-at-nikon: 0.1165}
@@ -5106,7 +5118,7 @@ rules:
     alternatives: {not_really_no-at-nikon: 0.2673, not_all_no-at-nikon: 0.1236, quite_cheap-at-nikon: 0.0805, light_2-at-nikon: 0.0775}
     source: compiled
     evidence: [camera-shop-0-000044#6, camera-shop-0-000190#12, camera-shop-0-000221#17]
-  - rule: IF customer come_in_pink_2, topic nikon THEN say available_in_pink-at-nikon
+  - rule: IF customer sony_come_in_pink, topic nikon THEN say available_in_pink-at-nikon
     support: 15
     probability: 0.484
     alternatives: {available_silver-at-nikon: 0.1586, available_an_pink-at-nikon: 0.1367, available_in_purple-at-nikon: 0.1262, available_in_red-at-nikon: 0.0945}
@@ -5132,8 +5144,8 @@ rules:
     evidence: [camera-shop-0-000492#5, camera-shop-0-000803#10, camera-shop-0-000870#3]
   - rule: IF customer thank_i_ll_buy, topic nikon THEN say counter-at-canon
     support: 4
-    probability: 0.3097
-    alternatives: {counter-at-sony: 0.3097, counter-at-nikon: 0.2322, point_and_shoot_camera-at-nikon: 0.0867, not_really_no-at-nikon: 0.0618}
+    probability: 0.3096
+    alternatives: {counter-at-sony: 0.3096, counter-at-nikon: 0.2322, point_and_shoot_camera-at-nikon: 0.0867, not_really_no-at-nikon: 0.0618}
     source: compiled
     evidence: [camera-shop-0-001748#6]
   - rule: IF customer sony_points_and_shoot, topic nikon THEN say point_and_shoot_camera-at-nikon
@@ -5180,8 +5192,8 @@ rules:
     evidence: [camera-shop-0-000076#8, camera-shop-0-001503#6, camera-shop-0-001893#4]
   - rule: IF customer one_that_is_more_quite, topic nikon THEN say want_the_nikon_it_is_available-at-nikon
     support: 9
-    probability: 0.2696
-    alternatives: {canon_is_the_one-at-canon: 0.2264, sony_it_is_available_in_white-at-sony: 0.2172, want_the_sony_it_is_fully_manual-at-sony: 0.1002, want_the_canon_it_is_on_the_expensive_side-at-canon: 0.066}
+    probability: 0.27
+    alternatives: {canon_is_the_one-at-canon: 0.2267, sony_it_is_available_in_white-at-sony: 0.2175, want_the_sony_it_is_fully_manual-at-sony: 0.1003, want_the_canon_it_is_on_the_expensive_side-at-canon: 0.0661}
     source: compiled
     evidence: [camera-shop-0-000094#8, camera-shop-0-000184#8, camera-shop-0-000280#6]
   - rule: IF customer canon_one_of_those_mirrorless_cameras, topic nikon THEN say no_it_is_not_a_mirrorless_camera-at-nikon
@@ -5226,7 +5238,7 @@ rules:
     alternatives: {want_the_nikon_it_is_available-at-nikon: 0.2367, canon_is_the_one-at-canon: 0.1991, sony_it_is_available_in_white-at-sony: 0.1875, want_the_canon_it_is_on_the_expensive_side-at-canon: 0.0675}
     source: compiled
     evidence: [camera-shop-0-000455#5, camera-shop-0-000588#4, camera-shop-0-001386#16]
-  - rule: IF customer come, topic nikon THEN say available_in_purple-at-nikon
+  - rule: IF customer purple, topic nikon THEN say available_in_purple-at-nikon
     support: 10
     probability: 0.2
     alternatives: {available-at-nikon: 0.1458, manual_in_black-at-nikon: 0.1227, available_in_red-at-nikon: 0.1202, available_fine-at-nikon: 0.1029}
@@ -5246,8 +5258,8 @@ rules:
     evidence: [camera-shop-0-000774#14, camera-shop-0-001084#8]
   - rule: IF customer something_full_of_preset_modes_instead, topic nikon THEN say sony_full_modes-at-sony
     support: 4
-    probability: 0.363
-    alternatives: {one_that_is_full_of_preset_modes-at-nikon: 0.2722, one_that_is_full_of_preset_modes-at-sony: 0.1815, want_the_nikon_it_is_available-at-nikon: 0.0991, sony_it_is_available_in_white-at-sony: 0.0841}
+    probability: 0.3627
+    alternatives: {one_that_is_full_of_preset_modes-at-nikon: 0.272, one_that_is_full_of_preset_modes-at-sony: 0.1814, want_the_nikon_it_is_available-at-nikon: 0.0995, sony_it_is_available_in_white-at-sony: 0.0844}
     source: compiled
     evidence: [camera-shop-0-001387#5]
   - rule: IF customer something_great_at_high_iso_instead, topic nikon THEN say no_it_is_not_great_at_high_iso-at-nikon
@@ -5348,8 +5360,8 @@ rules:
     evidence: [camera-shop-0-000070#8, camera-shop-0-000303#9, camera-shop-0-000414#15]
   - rule: IF customer one_that_is_more_full_modes, topic nikon THEN say sony_full_modes-at-sony
     support: 6
-    probability: 0.6736
-    alternatives: {want_the_nikon_it_is_available-at-nikon: 0.108, sony_it_is_available_in_white-at-sony: 0.0892, canon_is_the_one-at-canon: 0.0862, want_the_sony_it_is_fully_manual-at-sony: 0.043}
+    probability: 0.6731
+    alternatives: {want_the_nikon_it_is_available-at-nikon: 0.1082, sony_it_is_available_in_white-at-sony: 0.0893, canon_is_the_one-at-canon: 0.0863, want_the_sony_it_is_fully_manual-at-sony: 0.0431}
     source: compiled
     evidence: [camera-shop-0-000194#12, camera-shop-0-000448#10, camera-shop-0-000581#18]
   - rule: IF customer camera_expensive, topic nikon THEN say expensive_side-at-canon
@@ -5376,7 +5388,7 @@ rules:
     alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-nikon: 0.2617, now-at-nikon: 0.142, no_it_is_not_great_at_high_iso-at-nikon: 0.1193, no_it_is_not_full_of_artistic_modes-at-nikon: 0.1109}
     source: compiled
     evidence: [camera-shop-0-000241#2, camera-shop-0-001671#9, camera-shop-0-001945#6]
-  - rule: IF customer coolpix_come, topic nikon THEN say available_in_pink-at-nikon
+  - rule: IF customer nikon_coolpix_come_in_pink, topic nikon THEN say available_in_pink-at-nikon
     support: 8
     probability: 0.5259
     alternatives: {available_silver-at-nikon: 0.165, available_an_pink-at-nikon: 0.1457, available_in_lots_of_colors-at-nikon: 0.0848, no_not_available_in_white-at-nikon: 0.0786}
@@ -5402,8 +5414,8 @@ rules:
     evidence: [camera-shop-0-000083#4, camera-shop-0-000105#21, camera-shop-0-000750#5]
   - rule: IF customer something_quite_cheap_instead, topic nikon THEN say want_quite_cheap-at-nikon
     support: 3
-    probability: 0.4196
-    alternatives: {want_quite_cheap-at-sony: 0.2797, want_the_nikon_it_is_available-at-nikon: 0.1127, canon_is_the_one-at-canon: 0.0958, sony_it_is_available_in_white-at-sony: 0.0921}
+    probability: 0.4194
+    alternatives: {want_quite_cheap-at-sony: 0.2796, want_the_nikon_it_is_available-at-nikon: 0.1129, canon_is_the_one-at-canon: 0.0959, sony_it_is_available_in_white-at-sony: 0.0923}
     source: compiled
     evidence: [camera-shop-0-000445#17, camera-shop-0-000675#15, camera-shop-0-001424#7]
   - rule: IF customer white_version_of_the_nikon, topic nikon THEN say no_not_available_in_white-at-nikon
@@ -5514,7 +5526,7 @@ rules:
     alternatives: {nikon_3-at-nikon: 0.0816, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-nikon: 0.0715, what-at-nikon: 0.0709, sony_3-at-nikon: 0.0671}
     source: compiled
     evidence: [camera-shop-0-000028#17, camera-shop-0-000414#14, camera-shop-0-000588#13]
-  - rule: IF customer coolpix_pricey, topic nikon THEN say no_unfortunately_this_one_is_not-at-nikon
+  - rule: IF customer nikon_coolpix_pricey, topic nikon THEN say no_unfortunately_this_one_is_not-at-nikon
     support: 3
     probability: 0.3718
     alternatives: {not_really_no-at-nikon: 0.2728, quite_cheap-at-nikon: 0.1302, light_2-at-nikon: 0.1218, no_it_is_not_a_mirrorless_camera-at-nikon: 0.1034}
@@ -5653,7 +5665,7 @@ rules:
     alternatives: {let_me_know-at-counter: 0.1489, not_really_no-at-sony: 0.0704, sony_3-at-sony: 0.0524, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-sony: 0.0486}
     source: compiled
     evidence: [camera-shop-0-000223#13, camera-shop-0-000340#6, camera-shop-0-000503#11]
-  - rule: IF customer purple, topic sony THEN say not_really_no-at-sony
+  - rule: IF customer come_in_purple, topic sony THEN say not_really_no-at-sony
     support: 49
     probability: 0.1944
     alternatives: {no_it_is_not_available-at-sony: 0.1679, available-at-sony: 0.1166, no_it_is_not_available_in_red-at-sony: 0.1027, available_fine-at-sony: 0.0877}
@@ -5713,7 +5725,7 @@ rules:
     alternatives: {anything_else-at-sony: 0.0564, sony_3-at-sony: 0.0519, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-sony: 0.049, nikon_3-at-sony: 0.0437}
     source: compiled
     evidence: [camera-shop-0-000202#7, camera-shop-0-000353#8, camera-shop-0-000598#32]
-  - rule: IF customer expensive_or_weigh_a_lot_or_pricey, topic sony THEN say not_really_no-at-sony
+  - rule: IF customer expensive_or_sony, topic sony THEN say not_really_no-at-sony
     support: 40
     probability: 0.1127
     alternatives: {no_unfortunately_this_one_is_not-at-sony: 0.0404, no_it_is_not_a_point_and_shoot_camera-at-sony: 0.037, no_it_is_not_great_at_high_iso-at-sony: 0.0348, no_it_is_not_on_the_expensive_side-at-sony: 0.0332}
@@ -5905,7 +5917,7 @@ rules:
     alternatives: {expensive_side-at-sony: 0.0882, not_really_no-at-sony: 0.1139, quite_cheap-at-sony: 0.0716, light_2-at-sony: 0.0698}
     source: compiled
     evidence: [camera-shop-0-000630#4, camera-shop-0-001042#7]
-  - rule: IF customer what_colors_does_this_come, topic sony THEN say not_really_no-at-sony
+  - rule: IF customer what_colors_come, topic sony THEN say not_really_no-at-sony
     support: 17
     probability: 0.1923
     alternatives: {no_not_available_in_lots_of_colors-at-sony: 0.1173, no_it_is_not_available-at-sony: 0.0725, no_it_is_not_available_in_red-at-sony: 0.0624, available-at-sony: 0.0618}
@@ -5971,7 +5983,7 @@ rules:
     alternatives: {not_really_no-at-sony: 0.1717, what_kind_of_photos_do_you_like_to_take-at-sony: 0.1698, what-at-sony: 0.1142, light_2-at-sony: 0.0849}
     source: compiled
     evidence: [camera-shop-0-000133#13, camera-shop-0-001252#20, camera-shop-0-001284#33]
-  - rule: IF customer can_i_get, topic sony THEN say available-at-sony
+  - rule: IF customer black_3, topic sony THEN say available-at-sony
     support: 21
     probability: 0.1832
     alternatives: {not_really_no-at-sony: 0.1404, available_fine-at-sony: 0.1275, no_it_is_not_available_in_red-at-sony: 0.1134, no_it_is_not_available-at-sony: 0.1055}
@@ -6073,7 +6085,7 @@ rules:
     alternatives: {not_really_no-at-sony: 0.3286, one_is_full_of_preset_modes-at-sony: 0.1058, no_it_is_not_a_point_and_shoot_camera-at-sony: 0.087, full_of_preset_modes_which_makes-at-sony: 0.0825}
     source: compiled
     evidence: [camera-shop-0-000079#15, camera-shop-0-000245#2, camera-shop-0-000335#4]
-  - rule: IF customer modes_eos, topic sony THEN say one_is_full_of_preset_modes-at-sony
+  - rule: IF customer modes_on_the_eos, topic sony THEN say one_is_full_of_preset_modes-at-sony
     support: 17
     probability: 0.3873
     alternatives: {full_of_preset_modes_which_makes-at-sony: 0.331, not_really_no-at-sony: 0.1203, full_of_artistic_modes_which_makes_it_great-at-sony: 0.111, one_3-at-sony: 0.0471}
@@ -6133,7 +6145,7 @@ rules:
     alternatives: {no_it_is_not_available_in_red-at-sony: 0.2017, available-at-sony: 0.1349, no_it_is_not_available-at-sony: 0.1251, available_fine-at-sony: 0.1032}
     source: compiled
     evidence: [camera-shop-0-000182#16, camera-shop-0-000951#13, camera-shop-0-001245#7]
-  - rule: IF customer can_i_get_black, topic sony THEN say available-at-sony
+  - rule: IF customer can_i_get_this_nikon, topic sony THEN say available-at-sony
     support: 13
     probability: 0.2523
     alternatives: {available_fine-at-sony: 0.17, available_i_back-at-sony: 0.1499, no_it_is_not_available-at-sony: 0.1112, not_really_no-at-sony: 0.1039}
@@ -6145,7 +6157,7 @@ rules:
     alternatives: {not_really_no-at-sony: 0.1729, no_unfortunately_this_one_is_not-at-sony: 0.0875, quite_cheap-at-sony: 0.0845, light_2-at-sony: 0.0831}
     source: compiled
     evidence: [camera-shop-0-000044#6, camera-shop-0-000190#12, camera-shop-0-000221#17]
-  - rule: IF customer come_in_pink_2, topic sony THEN say no_it_is_not_available_in_pink-at-sony
+  - rule: IF customer sony_come_in_pink, topic sony THEN say no_it_is_not_available_in_pink-at-sony
     support: 15
     probability: 0.4231
     alternatives: {not_really_no-at-sony: 0.216, no_it_is_not_available-at-sony: 0.134, available_silver-at-sony: 0.1273, available-at-sony: 0.0996}
@@ -6247,7 +6259,7 @@ rules:
     alternatives: {fully_manual_if_you_want-at-sony: 0.1728, nikon_is_the_one_that_is_equipped_with_glamour-at-nikon: 0.0579, want_the_canon_it_is_able-at-canon: 0.0552, not_really_no-at-sony: 0.0413}
     source: compiled
     evidence: [camera-shop-0-000240#8, camera-shop-0-000546#12, camera-shop-0-001350#15]
-  - rule: IF customer come, topic sony THEN say no_it_is_not_available-at-sony
+  - rule: IF customer purple, topic sony THEN say no_it_is_not_available-at-sony
     support: 9
     probability: 0.2003
     alternatives: {not_really_no-at-sony: 0.1689, available-at-sony: 0.1366, no_it_is_not_available_in_red-at-sony: 0.1167, available_fine-at-sony: 0.1021}
@@ -6343,7 +6355,7 @@ rules:
     alternatives: {not_really_no-at-sony: 0.2582, one_is_full_of_preset_modes-at-sony: 0.1426, able_to_do_long_exposures_one-at-sony: 0.1393, full_of_preset_modes_which_makes-at-sony: 0.114}
     source: compiled
     evidence: [camera-shop-0-000250#5, camera-shop-0-000254#3, camera-shop-0-000319#3]
-  - rule: IF customer sony_retouch, topic sony THEN say not_really_no-at-sony
+  - rule: IF customer sony_alpha_have_retouch, topic sony THEN say not_really_no-at-sony
     support: 5
     probability: 0.1682
     alternatives: {no_not_equipped_with_glamour_retouch_effects-at-sony: 0.0809, no_it_is_not_a_point_and_shoot_camera-at-sony: 0.0581, no_unfortunately_this_one_is_not-at-sony: 0.0518, no_it_is_not_great_at_high_iso-at-sony: 0.0463}
@@ -6355,7 +6367,7 @@ rules:
     alternatives: {no_it_is_not_a_dslr-at-sony: 0.0771, no_it_is_not_a_point_and_shoot_camera-at-sony: 0.053, no_it_is_not_great_at_high_iso-at-sony: 0.0439, expensive_side-at-sony: 0.0399}
     source: compiled
     evidence: [camera-shop-0-000197#4, camera-shop-0-000221#20, camera-shop-0-000418#16]
-  - rule: IF customer come_tell, topic sony THEN say available_silver-at-sony
+  - rule: IF customer come, topic sony THEN say available_silver-at-sony
     support: 3
     probability: 0.2525
     alternatives: {sony_3-at-sony: 0.135, one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-sony: 0.1224, nikon_3-at-sony: 0.1126, not_really_no-at-sony: 0.0915}
@@ -6409,7 +6421,7 @@ rules:
     alternatives: {not_really_no-at-sony: 0.1433, one_3-at-sony: 0.1072, one_is_full_of_preset_modes-at-sony: 0.0562, no_it_is_not_available-at-sony: 0.0515}
     source: compiled
     evidence: [camera-shop-0-000440#8, camera-shop-0-001073#2, camera-shop-0-001523#5]
-  - rule: IF customer coolpix_come, topic sony THEN say no_it_is_not_available_in_pink-at-sony
+  - rule: IF customer nikon_coolpix_come_in_pink, topic sony THEN say no_it_is_not_available_in_pink-at-sony
     support: 8
     probability: 0.4583
     alternatives: {not_really_no-at-sony: 0.213, available_silver-at-sony: 0.1359, no_it_is_not_available-at-sony: 0.0998, available_in_white-at-sony: 0.093}
@@ -6716,7 +6728,7 @@ rules:
     alternatives: {let_me_know-at-counter: 0.0841, thanks_2-at-canon: 0.283, coming-at-canon: 0.2406, counter-at-canon: 0.0084}
     source: compiled
     evidence: [camera-shop-0-000147#17, camera-shop-0-000609#15, camera-shop-0-001178#17]
-  - rule: IF customer purple, topic closing_3 THEN say available_in_purple-at-nikon
+  - rule: IF customer come_in_purple, topic closing_3 THEN say available_in_purple-at-nikon
     support: 38
     probability: 0.2452
     alternatives: {no_it_is_not_available-at-canon: 0.2452, no_it_is_not_available-at-sony: 0.2, not_really_no-at-sony: 0.1161, counter-at-canon: 0.0949}
@@ -6776,7 +6788,7 @@ rules:
     alternatives: {thanks_2-at-canon: 0.1172, coming-at-canon: 0.1097, counter-at-canon: 0.104}
     source: compiled
     evidence: [camera-shop-0-000129#7, camera-shop-0-000295#7, camera-shop-0-000299#10]
-  - rule: IF customer expensive_or_weigh_a_lot_or_pricey, topic closing_3 THEN say counter-at-canon
+  - rule: IF customer expensive_or_sony, topic closing_3 THEN say counter-at-canon
     support: 6
     probability: 0.4979
     alternatives: {thanks_2-at-canon: 0.1884, coming-at-canon: 0.1638, time-at-canon: 0.1498}
@@ -6962,7 +6974,7 @@ rules:
     alternatives: {counter-at-canon: 0.3715, time-at-canon: 0.0481, thanks_2-at-canon: 0.0469, coming-at-canon: 0.0416}
     source: compiled
     evidence: [camera-shop-0-000000#4, camera-shop-0-000115#4, camera-shop-0-000118#3]
-  - rule: IF customer what_colors_does_this_come, topic closing_3 THEN say no_not_available_in_lots_of_colors-at-sony
+  - rule: IF customer what_colors_come, topic closing_3 THEN say no_not_available_in_lots_of_colors-at-sony
     support: 13
     probability: 0.2706
     alternatives: {not_really_no-at-sony: 0.229, available_in_lots_of_colors-at-nikon: 0.1874, no_not_available_in_lots_of_colors-at-canon: 0.0833, time-at-canon: 0.2297}
@@ -7022,7 +7034,7 @@ rules:
     alternatives: {anything_else-at-sony: 0.0702, time-at-canon: 0.1825, thanks_2-at-canon: 0.1747, coming-at-canon: 0.1512}
     source: compiled
     evidence: [camera-shop-0-001684#5]
-  - rule: IF customer can_i_get, topic closing_3 THEN say available-at-nikon
+  - rule: IF customer black_3, topic closing_3 THEN say available-at-nikon
     support: 8
     probability: 0.25
     alternatives: {available-at-canon: 0.1562, available-at-sony: 0.1562, available_in_red-at-nikon: 0.1562, time-at-canon: 0.2468}
@@ -7124,7 +7136,7 @@ rules:
     alternatives: {not_really_no-at-canon: 0.1446, counter-at-canon: 0.3554, time-at-canon: 0.0646, thanks_2-at-canon: 0.0499}
     source: compiled
     evidence: [camera-shop-0-000079#15, camera-shop-0-000245#2, camera-shop-0-000335#4]
-  - rule: IF customer modes_eos, topic closing_3 THEN say no_not_full_of_preset_modes-at-canon
+  - rule: IF customer modes_on_the_eos, topic closing_3 THEN say no_not_full_of_preset_modes-at-canon
     support: 13
     probability: 0.3867
     alternatives: {not_really_no-at-canon: 0.1487, one_is_full_of_preset_modes-at-sony: 0.0595, counter-at-canon: 0.2579, thanks_2-at-canon: 0.1472}
@@ -7184,7 +7196,7 @@ rules:
     alternatives: {no_it_is_not_available_in_red-at-sony: 0.0646, not_really_no-at-sony: 0.0646, counter-at-canon: 0.2711, time-at-canon: 0.1797}
     source: compiled
     evidence: [camera-shop-0-000042#6, camera-shop-0-000114#4, camera-shop-0-000176#3]
-  - rule: IF customer can_i_get_black, topic closing_3 THEN say available-at-nikon
+  - rule: IF customer can_i_get_this_nikon, topic closing_3 THEN say available-at-nikon
     support: 12
     probability: 0.5099
     alternatives: {counter-at-canon: 0.318, time-at-canon: 0.1246, thanks_2-at-canon: 0.0241, coming-at-canon: 0.0234}
@@ -7196,7 +7208,7 @@ rules:
     alternatives: {counter-at-canon: 0.3129, time-at-canon: 0.0392, thanks_2-at-canon: 0.0175, coming-at-canon: 0.0164}
     source: compiled
     evidence: [camera-shop-0-000044#6, camera-shop-0-000190#12, camera-shop-0-000221#17]
-  - rule: IF customer come_in_pink_2, topic closing_3 THEN say no_it_is_not_available_in_pink-at-sony
+  - rule: IF customer sony_come_in_pink, topic closing_3 THEN say no_it_is_not_available_in_pink-at-sony
     support: 9
     probability: 0.3162
     alternatives: {available_in_pink-at-nikon: 0.1406, no_it_is_not_available_in_pink-at-canon: 0.0703, time-at-canon: 0.246, counter-at-canon: 0.227}
@@ -7292,7 +7304,7 @@ rules:
     alternatives: {want_the_canon_it_is_equipped_with_a_bulb_mode-at-canon: 0.206, equipped_with_many_autofocus_points_sony-at-nikon: 0.1374, coming-at-canon: 0.3116, counter-at-canon: 0.0016}
     source: compiled
     evidence: [camera-shop-0-001211#10]
-  - rule: IF customer come, topic closing_3 THEN say available_in_purple-at-nikon
+  - rule: IF customer purple, topic closing_3 THEN say available_in_purple-at-nikon
     support: 9
     probability: 0.5085
     alternatives: {counter-at-canon: 0.2965, time-at-canon: 0.1448, thanks_2-at-canon: 0.0254, coming-at-canon: 0.0248}
@@ -7364,7 +7376,7 @@ rules:
     alternatives: {time-at-canon: 0.1468, thanks_2-at-canon: 0.1279, counter-at-canon: 0.1114, coming-at-canon: 0.1114}
     source: compiled
     evidence: [camera-shop-0-000250#5, camera-shop-0-000254#3, camera-shop-0-000319#3]
-  - rule: IF customer come_tell, topic closing_3 THEN say thanks_2-at-canon
+  - rule: IF customer come, topic closing_3 THEN say thanks_2-at-canon
     support: 2
     probability: 0.532
     alternatives: {coming-at-canon: 0.4522, counter-at-canon: 0.0092, time-at-canon: 0.0066}
@@ -7412,7 +7424,7 @@ rules:
     alternatives: {counter-at-canon: 0.2396, thanks_2-at-canon: 0.1148, coming-at-canon: 0.0983, time-at-canon: 0.02}
     source: compiled
     evidence: [camera-shop-0-000025#11, camera-shop-0-000429#4, camera-shop-0-000682#8]
-  - rule: IF customer coolpix_come, topic closing_3 THEN say available_in_pink-at-nikon
+  - rule: IF customer nikon_coolpix_come_in_pink, topic closing_3 THEN say available_in_pink-at-nikon
     support: 8
     probability: 0.5072
     alternatives: {counter-at-canon: 0.2729, time-at-canon: 0.1941, coming-at-canon: 0.0139, thanks_2-at-canon: 0.0119}
@@ -7442,7 +7454,7 @@ rules:
     alternatives: {counter-at-canon: 0.2795, time-at-canon: 0.1257, thanks_2-at-canon: 0.0443, coming-at-canon: 0.0404}
     source: compiled
     evidence: [camera-shop-0-000038#8, camera-shop-0-000674#8, camera-shop-0-000995#12]
-  - rule: IF customer canon_how, topic closing_3 THEN say not_really_no-at-canon
+  - rule: IF customer how_much_is_this_canon, topic closing_3 THEN say not_really_no-at-canon
     support: 5
     probability: 0.5121
     alternatives: {counter-at-canon: 0.2897, thanks_2-at-canon: 0.0706, time-at-canon: 0.0657, coming-at-canon: 0.0619}
@@ -7617,7 +7629,7 @@ rules:
     alternatives: {let_me_know-at-counter: 0.0843, thanks_2-at-nikon: 0.3395, thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.1828, counter-at-nikon: 0.0083}
     source: compiled
     evidence: [camera-shop-0-001656#5]
-  - rule: IF customer purple, topic closing_2 THEN say available_in_purple-at-nikon
+  - rule: IF customer come_in_purple, topic closing_2 THEN say available_in_purple-at-nikon
     support: 38
     probability: 0.2452
     alternatives: {no_it_is_not_available-at-canon: 0.2452, no_it_is_not_available-at-sony: 0.2, not_really_no-at-sony: 0.1161, counter-at-nikon: 0.0972}
@@ -7677,7 +7689,7 @@ rules:
     alternatives: {thanks_2-at-nikon: 0.1319, counter-at-nikon: 0.1175, thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.0722}
     source: compiled
     evidence: [camera-shop-0-000017#2, camera-shop-0-000631#3, camera-shop-0-000924#15]
-  - rule: IF customer expensive_or_weigh_a_lot_or_pricey, topic closing_2 THEN say counter-at-nikon
+  - rule: IF customer expensive_or_sony, topic closing_2 THEN say counter-at-nikon
     support: 6
     probability: 0.5327
     alternatives: {thanks_2-at-nikon: 0.2043, time-at-nikon: 0.1526, thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.1104}
@@ -7863,7 +7875,7 @@ rules:
     alternatives: {counter-at-nikon: 0.3773, time-at-nikon: 0.0535, thanks_2-at-nikon: 0.0513, thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.0281}
     source: compiled
     evidence: [camera-shop-0-000000#4, camera-shop-0-000115#4, camera-shop-0-000118#3]
-  - rule: IF customer what_colors_does_this_come, topic closing_2 THEN say no_not_available_in_lots_of_colors-at-sony
+  - rule: IF customer what_colors_come, topic closing_2 THEN say no_not_available_in_lots_of_colors-at-sony
     support: 13
     probability: 0.2635
     alternatives: {not_really_no-at-sony: 0.223, available_in_lots_of_colors-at-nikon: 0.1824, no_not_available_in_lots_of_colors-at-canon: 0.0811, time-at-nikon: 0.25}
@@ -7923,7 +7935,7 @@ rules:
     alternatives: {anything_else-at-sony: 0.0704, thanks_2-at-nikon: 0.2058, time-at-nikon: 0.1899, thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.1111}
     source: compiled
     evidence: [camera-shop-0-000075#8, camera-shop-0-000133#13, camera-shop-0-000159#1]
-  - rule: IF customer can_i_get, topic closing_2 THEN say available-at-nikon
+  - rule: IF customer black_3, topic closing_2 THEN say available-at-nikon
     support: 8
     probability: 0.25
     alternatives: {available-at-canon: 0.1562, available-at-sony: 0.1562, available_in_red-at-nikon: 0.1562, thanks_2-at-nikon: 0.0726}
@@ -8019,7 +8031,7 @@ rules:
     alternatives: {not_really_no-at-canon: 0.1415, counter-at-nikon: 0.3505, time-at-nikon: 0.0724, thanks_2-at-nikon: 0.0582}
     source: compiled
     evidence: [camera-shop-0-000079#15, camera-shop-0-000245#2, camera-shop-0-000335#4]
-  - rule: IF customer modes_eos, topic closing_2 THEN say no_not_full_of_preset_modes-at-canon
+  - rule: IF customer modes_on_the_eos, topic closing_2 THEN say no_not_full_of_preset_modes-at-canon
     support: 13
     probability: 0.3772
     alternatives: {not_really_no-at-canon: 0.1451, one_is_full_of_preset_modes-at-sony: 0.058, counter-at-nikon: 0.2462, thanks_2-at-nikon: 0.1734}
@@ -8079,7 +8091,7 @@ rules:
     alternatives: {no_it_is_not_available_in_red-at-sony: 0.0627, not_really_no-at-sony: 0.0627, counter-at-nikon: 0.2715, time-at-nikon: 0.1958}
     source: compiled
     evidence: [camera-shop-0-000042#6, camera-shop-0-000114#4, camera-shop-0-000176#3]
-  - rule: IF customer can_i_get_black, topic closing_2 THEN say available-at-nikon
+  - rule: IF customer can_i_get_this_nikon, topic closing_2 THEN say available-at-nikon
     support: 12
     probability: 0.5015
     alternatives: {counter-at-nikon: 0.3205, time-at-nikon: 0.1343, thanks_2-at-nikon: 0.0283, thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.0154}
@@ -8091,7 +8103,7 @@ rules:
     alternatives: {counter-at-nikon: 0.284, thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.0995, thanks_2-at-nikon: 0.0664, time-at-nikon: 0.0472}
     source: compiled
     evidence: [camera-shop-0-000044#6, camera-shop-0-000190#12, camera-shop-0-000221#17]
-  - rule: IF customer come_in_pink_2, topic closing_2 THEN say no_it_is_not_available_in_pink-at-sony
+  - rule: IF customer sony_come_in_pink, topic closing_2 THEN say no_it_is_not_available_in_pink-at-sony
     support: 9
     probability: 0.3694
     alternatives: {available_in_pink-at-nikon: 0.1642, no_it_is_not_available_in_pink-at-canon: 0.0821, time-at-nikon: 0.2125, counter-at-nikon: 0.1718}
@@ -8187,7 +8199,7 @@ rules:
     alternatives: {want_the_canon_it_is_equipped_with_a_bulb_mode-at-canon: 0.2229, equipped_with_many_autofocus_points_sony-at-nikon: 0.1486, thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.2556, counter-at-nikon: 0.0015}
     source: compiled
     evidence: [camera-shop-0-000491#4, camera-shop-0-000510#6, camera-shop-0-001183#3]
-  - rule: IF customer come, topic closing_2 THEN say available_in_purple-at-nikon
+  - rule: IF customer purple, topic closing_2 THEN say available_in_purple-at-nikon
     support: 9
     probability: 0.5014
     alternatives: {counter-at-nikon: 0.291, time-at-nikon: 0.1611, thanks_2-at-nikon: 0.0297, thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.0167}
@@ -8301,7 +8313,7 @@ rules:
     alternatives: {counter-at-nikon: 0.2357, thanks_2-at-nikon: 0.1509, thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.0817, time-at-nikon: 0.0252}
     source: compiled
     evidence: [camera-shop-0-000025#11, camera-shop-0-000429#4, camera-shop-0-000682#8]
-  - rule: IF customer coolpix_come, topic closing_2 THEN say available_in_pink-at-nikon
+  - rule: IF customer nikon_coolpix_come_in_pink, topic closing_2 THEN say available_in_pink-at-nikon
     support: 8
     probability: 0.5866
     alternatives: {counter-at-nikon: 0.2143, time-at-nikon: 0.1848, thanks_2-at-nikon: 0.009, thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.0053}
@@ -8325,7 +8337,7 @@ rules:
     alternatives: {canon_2-at-canon: 0.2457, how_can_i_help-at-middle: 0.2457, thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.2404, counter-at-nikon: 0.0225}
     source: compiled
     evidence: [camera-shop-0-001887#6]
-  - rule: IF customer canon_how, topic closing_2 THEN say not_really_no-at-canon
+  - rule: IF customer how_much_is_this_canon, topic closing_2 THEN say not_really_no-at-canon
     support: 5
     probability: 0.5035
     alternatives: {counter-at-nikon: 0.2848, thanks_2-at-nikon: 0.0855, time-at-nikon: 0.0782, thanks_for_your_time_have_a_preset_afternoon-at-nikon: 0.048}
@@ -8394,8 +8406,8 @@ rules:
     evidence: [camera-shop-0-000007#4, camera-shop-0-000009#5, camera-shop-0-000016#6]
   - rule: IF customer hi_or_hello, topic opening_2 THEN say how_can_i_help-at-middle
     support: 1069
-    probability: 0.4828
-    alternatives: {let-at-counter: 0.4027, nikon_the_sony_and_the_canon-at-counter: 0.1144}
+    probability: 0.4839
+    alternatives: {let-at-counter: 0.4019, nikon_the_sony_and_the_canon-at-counter: 0.1142}
     source: compiled
     evidence: [camera-shop-0-000000#1, camera-shop-0-000001#1, camera-shop-0-000002#1]
   - rule: IF customer camera, topic opening_2 THEN say nikon_the_sony_and_the_canon-at-counter
@@ -8406,14 +8418,14 @@ rules:
     evidence: [camera-shop-0-000025#1, camera-shop-0-000036#1, camera-shop-0-000050#5]
   - rule: IF customer about_the_nikon, topic opening_2 THEN say nikon_3-at-nikon
     support: 277
-    probability: 0.4609
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.4221, let-at-counter: 0.117}
+    probability: 0.4638
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.4199, let-at-counter: 0.1164}
     source: compiled
     evidence: [camera-shop-0-000003#3, camera-shop-0-000006#4, camera-shop-0-000017#1]
   - rule: IF customer about, topic opening_2 THEN say canon_2-at-canon
     support: 287
-    probability: 0.4682
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.4619, let-at-counter: 0.0699}
+    probability: 0.4705
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.4599, let-at-counter: 0.0696}
     source: compiled
     evidence: [camera-shop-0-000504#2]
   - rule: IF customer thank_much_or_excuse_or_snapshots, topic opening_2 THEN say let-at-counter
@@ -8424,14 +8436,14 @@ rules:
     evidence: [camera-shop-0-000155#3, camera-shop-0-000309#6, camera-shop-0-000343#1]
   - rule: IF customer about_the_sony, topic opening_2 THEN say sony_3-at-sony
     support: 249
-    probability: 0.4681
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.4416, let-at-counter: 0.0903}
+    probability: 0.4709
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.4393, let-at-counter: 0.0898}
     source: compiled
     evidence: [camera-shop-0-000001#6, camera-shop-0-000004#8, camera-shop-0-000008#4]
   - rule: IF customer iso, topic opening_2 THEN say great_at_high_iso-at-canon
     support: 63
-    probability: 0.3114
-    alternatives: {no_it_is_not_great_at_high_iso-at-sony: 0.1928, no_it_is_not_great_at_high_iso-at-nikon: 0.1483, not_really_no-at-sony: 0.1285, let-at-counter: 0.219}
+    probability: 0.3123
+    alternatives: {no_it_is_not_great_at_high_iso-at-sony: 0.1933, no_it_is_not_great_at_high_iso-at-nikon: 0.1487, not_really_no-at-sony: 0.1289, let-at-counter: 0.2168}
     source: compiled
     evidence: [camera-shop-0-001207#2]
   - rule: IF customer ll, topic opening_2 THEN say counter-at-nikon
@@ -8443,7 +8455,7 @@ rules:
   - rule: IF customer one, topic opening_2 THEN say not_really_no-at-nikon
     support: 39
     probability: 0.4062
-    alternatives: {let-at-counter: 0.3756}
+    alternatives: {let-at-counter: 0.3703}
     source: compiled
     evidence: [camera-shop-0-000003#2, camera-shop-0-000022#13, camera-shop-0-000026#1]
   - rule: IF customer ll_canon, topic opening_2 THEN say counter-at-canon
@@ -8454,8 +8466,8 @@ rules:
     evidence: [camera-shop-0-000008#9, camera-shop-0-000009#12, camera-shop-0-000034#4]
   - rule: IF customer look, topic opening_2 THEN say let_me_know-at-middle
     support: 105
-    probability: 0.3805
-    alternatives: {let_me_know-at-counter: 0.0833, nikon_the_sony_and_the_canon-at-counter: 0.3326, let-at-counter: 0.2036}
+    probability: 0.3855
+    alternatives: {let_me_know-at-counter: 0.0844, nikon_the_sony_and_the_canon-at-counter: 0.3288, let-at-counter: 0.2013}
     source: compiled
     evidence: [camera-shop-0-001916#1]
   - rule: IF customer buy, topic opening_2 THEN say counter-at-sony
@@ -8472,20 +8484,20 @@ rules:
     evidence: [camera-shop-0-000067#2, camera-shop-0-000400#2, camera-shop-0-000545#2]
   - rule: IF customer light, topic opening_2 THEN say light_2-at-sony
     support: 39
-    probability: 0.2689
-    alternatives: {light_2-at-nikon: 0.2206, no_not_very_light-at-canon: 0.1931, not_really_no-at-canon: 0.1448, let-at-counter: 0.1727}
+    probability: 0.2694
+    alternatives: {light_2-at-nikon: 0.2211, no_not_very_light-at-canon: 0.1935, not_really_no-at-canon: 0.1451, let-at-counter: 0.171}
     source: compiled
     evidence: [camera-shop-0-000002#5, camera-shop-0-000022#28, camera-shop-0-000038#9]
   - rule: IF customer control_manually_on_this_one, topic opening_2 THEN say fully_manual_if_you_want-at-canon
     support: 45
-    probability: 0.2856
-    alternatives: {no_not_fully_manual_if_you_want-at-nikon: 0.2792, fully_manual_if_you_want-at-sony: 0.2411, nikon_the_sony_and_the_canon-at-counter: 0.1941}
+    probability: 0.2858
+    alternatives: {no_not_fully_manual_if_you_want-at-nikon: 0.2795, fully_manual_if_you_want-at-sony: 0.2414, nikon_the_sony_and_the_canon-at-counter: 0.1933}
     source: compiled
     evidence: [camera-shop-0-000005#14, camera-shop-0-000013#4, camera-shop-0-000016#10]
   - rule: IF customer full_frame_sensor, topic opening_2 THEN say no_not_a_full_frame_camera-at-sony
     support: 38
-    probability: 0.291
-    alternatives: {full_frame_camera-at-canon: 0.1914, no_not_a_full_frame_camera-at-nikon: 0.1761, not_really_no-at-sony: 0.0843, let-at-counter: 0.2571}
+    probability: 0.292
+    alternatives: {full_frame_camera-at-canon: 0.1921, no_not_a_full_frame_camera-at-nikon: 0.1767, not_really_no-at-sony: 0.0845, let-at-counter: 0.2547}
     source: compiled
     evidence: [camera-shop-0-000029#4, camera-shop-0-000039#6, camera-shop-0-000049#16]
   - rule: IF customer help_or_high_or_osaka, topic opening_2 THEN say let-at-counter
@@ -8496,356 +8508,356 @@ rules:
     evidence: [camera-shop-0-000291#1, camera-shop-0-000334#2]
   - rule: IF customer modes, topic opening_2 THEN say not_really_no-at-canon
     support: 34
-    probability: 0.3435
-    alternatives: {one_is_full_of_preset_modes-at-nikon: 0.1414, one_is_full_of_preset_modes-at-sony: 0.0909, no_not_full_of_preset_modes-at-canon: 0.0808, let-at-counter: 0.3433}
+    probability: 0.3448
+    alternatives: {one_is_full_of_preset_modes-at-nikon: 0.142, one_is_full_of_preset_modes-at-sony: 0.0913, no_not_full_of_preset_modes-at-canon: 0.0812, let-at-counter: 0.3407}
     source: compiled
     evidence: [camera-shop-0-000001#5, camera-shop-0-000029#3, camera-shop-0-000077#16]
   - rule: IF customer black, topic opening_2 THEN say available-at-canon
     support: 34
-    probability: 0.3218
-    alternatives: {available-at-nikon: 0.2745, available-at-sony: 0.142, let-at-counter: 0.2617}
+    probability: 0.324
+    alternatives: {available-at-nikon: 0.2764, available-at-sony: 0.1429, let-at-counter: 0.2567}
     source: compiled
     evidence: [camera-shop-0-000022#11, camera-shop-0-000022#16, camera-shop-0-000105#16]
   - rule: IF customer one_2, topic opening_2 THEN say quite_cheap-at-sony
     support: 29
-    probability: 0.2969
-    alternatives: {no_it_is_not_quite_cheap-at-canon: 0.1945, not_really_no-at-canon: 0.1638, quite_cheap-at-nikon: 0.1536, nikon_the_sony_and_the_canon-at-counter: 0.1911}
+    probability: 0.2972
+    alternatives: {no_it_is_not_quite_cheap-at-canon: 0.1947, not_really_no-at-canon: 0.1639, quite_cheap-at-nikon: 0.1537, nikon_the_sony_and_the_canon-at-counter: 0.1905}
     source: compiled
     evidence: [camera-shop-0-000021#11, camera-shop-0-000048#4, camera-shop-0-000079#14]
   - rule: IF customer one_expensive, topic opening_2 THEN say expensive_side-at-canon
     support: 21
     probability: 0.3231
-    alternatives: {no_it_is_not_on_the_expensive_side-at-nikon: 0.2, no_unfortunately_this_one_is_not-at-sony: 0.1385, no_it_is_not_on_the_expensive_side-at-sony: 0.1231, let-at-counter: 0.1363}
+    alternatives: {no_it_is_not_on_the_expensive_side-at-nikon: 0.2, no_unfortunately_this_one_is_not-at-sony: 0.1385, no_it_is_not_on_the_expensive_side-at-sony: 0.1231, let-at-counter: 0.1346}
     source: compiled
     evidence: [camera-shop-0-001897#2]
   - rule: IF customer full_frame, topic opening_2 THEN say full_frame_camera-at-canon
     support: 27
-    probability: 0.3619
-    alternatives: {no_not_a_full_frame_camera-at-nikon: 0.1743, not_really_no-at-nikon: 0.1743, no_not_a_full_frame_camera-at-sony: 0.1072, let-at-counter: 0.1823}
+    probability: 0.3628
+    alternatives: {no_not_a_full_frame_camera-at-nikon: 0.1747, not_really_no-at-nikon: 0.1747, no_not_a_full_frame_camera-at-sony: 0.1074, let-at-counter: 0.1804}
     source: compiled
     evidence: [camera-shop-0-000007#38, camera-shop-0-000107#7, camera-shop-0-000184#10]
   - rule: IF customer control_manually_on_the_canon, topic opening_2 THEN say fully_manual_if_you_want-at-canon
     support: 40
-    probability: 0.3846
-    alternatives: {fully_manual_if_you_want-at-sony: 0.1058, nikon_the_sony_and_the_canon-at-counter: 0.3111, let-at-counter: 0.1986}
+    probability: 0.3882
+    alternatives: {fully_manual_if_you_want-at-sony: 0.1067, nikon_the_sony_and_the_canon-at-counter: 0.3083, let-at-counter: 0.1968}
     source: compiled
     evidence: [camera-shop-0-000025#9, camera-shop-0-000027#2, camera-shop-0-000037#7]
   - rule: IF customer modes_on_the_nikon, topic opening_2 THEN say one_is_full_of_preset_modes-at-nikon
     support: 57
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3374, let-at-counter: 0.1626}
+    probability: 0.5027
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3356, let-at-counter: 0.1617}
     source: compiled
     evidence: [camera-shop-0-000070#7, camera-shop-0-000071#7, camera-shop-0-000076#4]
   - rule: IF customer high_iso, topic opening_2 THEN say no_it_is_not_great_at_high_iso-at-sony
     support: 22
-    probability: 0.3065
-    alternatives: {not_really_no-at-sony: 0.1532, great_at_high_iso-at-canon: 0.1253, not_really_no-at-nikon: 0.1253, let-at-counter: 0.2896}
+    probability: 0.3077
+    alternatives: {not_really_no-at-sony: 0.1538, great_at_high_iso-at-canon: 0.1258, not_really_no-at-nikon: 0.1258, let-at-counter: 0.2869}
     source: compiled
     evidence: [camera-shop-0-000005#8, camera-shop-0-000053#9, camera-shop-0-000082#5]
   - rule: IF customer come_in_different_colors, topic opening_2 THEN say available_in_lots_of_colors-at-nikon
     support: 22
-    probability: 0.3544
-    alternatives: {no_not_available_in_lots_of_colors-at-canon: 0.1771, no_not_available_in_lots_of_colors-at-sony: 0.1288, not_really_no-at-canon: 0.0967, let-at-counter: 0.243}
+    probability: 0.3551
+    alternatives: {no_not_available_in_lots_of_colors-at-canon: 0.1775, no_not_available_in_lots_of_colors-at-sony: 0.1291, not_really_no-at-canon: 0.0969, let-at-counter: 0.2414}
     source: compiled
     evidence: [camera-shop-0-000025#3, camera-shop-0-000042#7, camera-shop-0-000067#4]
   - rule: IF customer nikon_a_point_and_shoot, topic opening_2 THEN say point_and_shoot_camera-at-nikon
     support: 53
-    probability: 0.4907
-    alternatives: {let-at-counter: 0.3388, nikon_the_sony_and_the_canon-at-counter: 0.1705}
+    probability: 0.4921
+    alternatives: {let-at-counter: 0.3379, nikon_the_sony_and_the_canon-at-counter: 0.17}
     source: compiled
     evidence: [camera-shop-0-000007#24, camera-shop-0-000025#8, camera-shop-0-000054#5]
   - rule: IF customer modes_on_the_sony, topic opening_2 THEN say one_is_full_of_preset_modes-at-sony
     support: 47
-    probability: 0.4608
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3392, let-at-counter: 0.2}
+    probability: 0.4634
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3376, let-at-counter: 0.199}
     source: compiled
     evidence: [camera-shop-0-000069#4, camera-shop-0-000082#7, camera-shop-0-000137#2]
   - rule: IF customer iso_on_this_canon, topic opening_2 THEN say great_at_high_iso-at-canon
     support: 48
-    probability: 0.4898
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3646, let-at-counter: 0.1455}
+    probability: 0.493
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3623, let-at-counter: 0.1446}
     source: compiled
     evidence: [camera-shop-0-000019#2, camera-shop-0-000039#3, camera-shop-0-000045#8]
   - rule: IF customer can_long_exposure_canon, topic opening_2 THEN say able_to_do_long_exposures_one-at-canon
     support: 39
-    probability: 0.4588
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3166, let-at-counter: 0.2246}
+    probability: 0.4654
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3127, let-at-counter: 0.2218}
     source: compiled
     evidence: [camera-shop-0-000049#8, camera-shop-0-000102#6, camera-shop-0-000117#11]
   - rule: IF customer camera_do_bulb, topic opening_2 THEN say equipped-at-canon
     support: 21
-    probability: 0.3422
-    alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-sony: 0.1466, not_really_no-at-sony: 0.1466, no_it_is_not_equipped_with_a_bulb_mode-at-nikon: 0.1141, nikon_the_sony_and_the_canon-at-counter: 0.2505}
+    probability: 0.3428
+    alternatives: {no_it_is_not_equipped_with_a_bulb_mode-at-sony: 0.1469, not_really_no-at-sony: 0.1469, no_it_is_not_equipped_with_a_bulb_mode-at-nikon: 0.1143, nikon_the_sony_and_the_canon-at-counter: 0.2491}
     source: compiled
     evidence: [camera-shop-0-001845#1]
   - rule: IF customer iso_on_the_nikon, topic opening_2 THEN say no_it_is_not_great_at_high_iso-at-nikon
     support: 39
-    probability: 0.3824
-    alternatives: {not_really_no-at-nikon: 0.1177, nikon_the_sony_and_the_canon-at-counter: 0.3242, let-at-counter: 0.1758}
+    probability: 0.385
+    alternatives: {not_really_no-at-nikon: 0.1185, nikon_the_sony_and_the_canon-at-counter: 0.322, let-at-counter: 0.1746}
     source: compiled
     evidence: [camera-shop-0-000008#7, camera-shop-0-000073#3, camera-shop-0-000103#8]
   - rule: IF customer tell_me_about, topic opening_2 THEN say nikon_3-at-nikon
     support: 17
     probability: 0.5
-    alternatives: {canon_2-at-canon: 0.1765, sony_3-at-sony: 0.1471, let-at-counter: 0.121}
+    alternatives: {canon_2-at-canon: 0.1765, sony_3-at-sony: 0.1471, let-at-counter: 0.1193}
     source: compiled
     evidence: [camera-shop-0-000028#12, camera-shop-0-000075#7, camera-shop-0-000180#2]
   - rule: IF customer can_it_do_long_exposure, topic opening_2 THEN say able_to_do_long_exposures_one-at-sony
     support: 35
-    probability: 0.4667
-    alternatives: {let-at-counter: 0.3519, nikon_the_sony_and_the_canon-at-counter: 0.1815}
+    probability: 0.4701
+    alternatives: {let-at-counter: 0.3496, nikon_the_sony_and_the_canon-at-counter: 0.1803}
     source: compiled
     evidence: [camera-shop-0-000002#4, camera-shop-0-000005#3, camera-shop-0-000097#5]
   - rule: IF customer black_2, topic opening_2 THEN say available-at-sony
     support: 18
-    probability: 0.4581
-    alternatives: {available-at-canon: 0.1782, available-at-nikon: 0.1018, let-at-counter: 0.2619}
+    probability: 0.4609
+    alternatives: {available-at-canon: 0.1792, available-at-nikon: 0.1024, let-at-counter: 0.2575}
     source: compiled
     evidence: [camera-shop-0-000005#11, camera-shop-0-000031#10, camera-shop-0-000066#7]
   - rule: IF customer one_of_those_mirrorless_cameras, topic opening_2 THEN say mirrorless_camera-at-sony
     support: 17
-    probability: 0.3745
-    alternatives: {not_really_no-at-nikon: 0.2424, no_it_is_not_a_mirrorless_camera-at-nikon: 0.1102, let-at-counter: 0.273}
+    probability: 0.376
+    alternatives: {not_really_no-at-nikon: 0.2433, no_it_is_not_a_mirrorless_camera-at-nikon: 0.1106, let-at-counter: 0.2701}
     source: compiled
     evidence: [camera-shop-0-000006#10, camera-shop-0-000009#8, camera-shop-0-000022#12]
   - rule: IF customer how_autofocus_on_the_nikon, topic opening_2 THEN say equipped_with_many_autofocus_points-at-nikon
     support: 40
-    probability: 0.4878
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3271, let-at-counter: 0.1851}
+    probability: 0.4911
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.325, let-at-counter: 0.1839}
     source: compiled
     evidence: [camera-shop-0-000000#4, camera-shop-0-000115#4, camera-shop-0-000118#3]
-  - rule: IF customer what_colors_does_this_come, topic opening_2 THEN say no_not_available_in_lots_of_colors-at-sony
+  - rule: IF customer what_colors_come, topic opening_2 THEN say no_not_available_in_lots_of_colors-at-sony
     support: 13
-    probability: 0.2638
-    alternatives: {not_really_no-at-sony: 0.2232, available_in_lots_of_colors-at-nikon: 0.1826, no_not_available_in_lots_of_colors-at-canon: 0.0812, let-at-counter: 0.2491}
+    probability: 0.2645
+    alternatives: {not_really_no-at-sony: 0.2238, available_in_lots_of_colors-at-nikon: 0.1831, no_not_available_in_lots_of_colors-at-canon: 0.0814, let-at-counter: 0.2473}
     source: compiled
     evidence: [camera-shop-0-000048#6, camera-shop-0-000088#15, camera-shop-0-000105#14]
   - rule: IF customer alpha_2, topic opening_2 THEN say full_of_artistic_modes_which_makes_it_great-at-sony
     support: 28
-    probability: 0.4746
-    alternatives: {let-at-counter: 0.3412, nikon_the_sony_and_the_canon-at-counter: 0.1843}
+    probability: 0.4763
+    alternatives: {let-at-counter: 0.34, nikon_the_sony_and_the_canon-at-counter: 0.1837}
     source: compiled
     evidence: [camera-shop-0-000016#9, camera-shop-0-000086#5, camera-shop-0-000086#14]
   - rule: IF customer something_camera_instead, topic opening_2 THEN say sony_it_is_available_in_white-at-sony
     support: 20
     probability: 0.5128
-    alternatives: {want_the_nikon_it_is_available-at-nikon: 0.2821, let-at-counter: 0.1603}
+    alternatives: {want_the_nikon_it_is_available-at-nikon: 0.2821, let-at-counter: 0.1591}
     source: compiled
     evidence: [camera-shop-0-000025#4, camera-shop-0-000077#19, camera-shop-0-000223#4]
   - rule: IF customer come_in_silver_2, topic opening_2 THEN say no_not_available_in_silver-at-canon
     support: 12
-    probability: 0.4121
-    alternatives: {available_silver-at-nikon: 0.2747, let-at-counter: 0.3132}
+    probability: 0.4138
+    alternatives: {available_silver-at-nikon: 0.2758, let-at-counter: 0.3104}
     source: compiled
     evidence: [camera-shop-0-000028#16, camera-shop-0-000049#19, camera-shop-0-000187#6]
   - rule: IF customer nikon_retouching, topic opening_2 THEN say equipped_with_glamour_retouch_effects-at-nikon
     support: 35
-    probability: 0.4861
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.4, let-at-counter: 0.1139}
+    probability: 0.4915
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3958, let-at-counter: 0.1127}
     source: compiled
     evidence: [camera-shop-0-000056#7, camera-shop-0-000197#12, camera-shop-0-000199#4]
   - rule: IF customer full_frame_eos, topic opening_2 THEN say full_frame_camera-at-canon
     support: 32
-    probability: 0.5
-    alternatives: {let-at-counter: 0.3784, nikon_the_sony_and_the_canon-at-counter: 0.1216}
+    probability: 0.5009
+    alternatives: {let-at-counter: 0.3777, nikon_the_sony_and_the_canon-at-counter: 0.1213}
     source: compiled
     evidence: [camera-shop-0-000006#8, camera-shop-0-000033#1, camera-shop-0-000045#7]
   - rule: IF customer tell_me_about_2, topic opening_2 THEN say sony_3-at-sony
     support: 15
-    probability: 0.4652
-    alternatives: {canon_2-at-canon: 0.2171, nikon_3-at-nikon: 0.1861, nikon_the_sony_and_the_canon-at-counter: 0.1316}
+    probability: 0.4653
+    alternatives: {canon_2-at-canon: 0.2171, nikon_3-at-nikon: 0.1861, nikon_the_sony_and_the_canon-at-counter: 0.1314}
     source: compiled
     evidence: [camera-shop-0-000431#1]
   - rule: IF customer art_filters_on_the_canon, topic opening_2 THEN say no_it_is_not_full_of_artistic_modes-at-canon
     support: 29
-    probability: 0.4143
-    alternatives: {not_really_no-at-canon: 0.0857, let-at-counter: 0.2875, nikon_the_sony_and_the_canon-at-counter: 0.2125}
+    probability: 0.4157
+    alternatives: {not_really_no-at-canon: 0.086, let-at-counter: 0.2865, nikon_the_sony_and_the_canon-at-counter: 0.2117}
     source: compiled
     evidence: [camera-shop-0-000052#5, camera-shop-0-000151#5, camera-shop-0-000252#13]
   - rule: IF customer something_dslr_instead, topic opening_2 THEN say want_the_nikon_it_is_available-at-nikon
     support: 14
-    probability: 0.4351
-    alternatives: {sony_is_the_one-at-sony: 0.1243, want_the_canon-at-canon: 0.1243, nikon_the_sony_and_the_canon-at-counter: 0.3163}
+    probability: 0.4357
+    alternatives: {sony_is_the_one-at-sony: 0.1245, want_the_canon-at-canon: 0.1245, nikon_the_sony_and_the_canon-at-counter: 0.3153}
     source: compiled
     evidence: [camera-shop-0-000011#9, camera-shop-0-000086#12, camera-shop-0-000161#7]
   - rule: IF customer nikon, topic opening_2 THEN say quite_cheap-at-nikon
     support: 26
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.2852, let-at-counter: 0.2148}
+    probability: 0.5034
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.2833, let-at-counter: 0.2133}
     source: compiled
     evidence: [camera-shop-0-000081#3, camera-shop-0-000136#3, camera-shop-0-000158#4]
   - rule: IF customer version_or_shoot_afternoon, topic opening_2 THEN say how_can_i_help-at-middle
     support: 18
-    probability: 0.4091
-    alternatives: {anything_else-at-sony: 0.0682, let-at-counter: 0.4068, nikon_the_sony_and_the_canon-at-counter: 0.1159}
+    probability: 0.4101
+    alternatives: {anything_else-at-sony: 0.0683, let-at-counter: 0.4059, nikon_the_sony_and_the_canon-at-counter: 0.1156}
     source: compiled
     evidence: [camera-shop-0-000075#8, camera-shop-0-000133#13, camera-shop-0-000159#1]
   - rule: IF customer thank_2, topic opening_2 THEN say thanks_2-at-canon
     support: 6
-    probability: 0.2693
-    alternatives: {thanks_2-at-nikon: 0.2693, thanks_2-at-sony: 0.2244, how_can_i_help-at-middle: 0.1347, let-at-counter: 0.1023}
+    probability: 0.2697
+    alternatives: {thanks_2-at-nikon: 0.2697, thanks_2-at-sony: 0.2248, how_can_i_help-at-middle: 0.1349, let-at-counter: 0.101}
     source: compiled
     evidence: [camera-shop-0-000050#2, camera-shop-0-000177#22, camera-shop-0-000206#8]
   - rule: IF customer sony, topic opening_2 THEN say quite_cheap-at-sony
     support: 32
-    probability: 0.5
-    alternatives: {let-at-counter: 0.4223, nikon_the_sony_and_the_canon-at-counter: 0.0777}
+    probability: 0.5006
+    alternatives: {let-at-counter: 0.4218, nikon_the_sony_and_the_canon-at-counter: 0.0776}
     source: compiled
     evidence: [camera-shop-0-000016#19, camera-shop-0-000050#6, camera-shop-0-000103#10]
   - rule: IF customer canon_point_and_shoot, topic opening_2 THEN say no_it_is_not_a_point_and_shoot_camera-at-canon
     support: 25
-    probability: 0.3572
-    alternatives: {not_really_no-at-canon: 0.1429, let-at-counter: 0.2979, nikon_the_sony_and_the_canon-at-counter: 0.2021}
+    probability: 0.3584
+    alternatives: {not_really_no-at-canon: 0.1433, let-at-counter: 0.2969, nikon_the_sony_and_the_canon-at-counter: 0.2014}
     source: compiled
     evidence: [camera-shop-0-000036#3, camera-shop-0-000111#3, camera-shop-0-000331#10]
   - rule: IF customer sony_2, topic opening_2 THEN say light_2-at-sony
     support: 25
-    probability: 0.4808
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3442, let-at-counter: 0.175}
+    probability: 0.4841
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.342, let-at-counter: 0.1739}
     source: compiled
     evidence: [camera-shop-0-000000#7, camera-shop-0-000054#4, camera-shop-0-000081#7]
   - rule: IF customer more_available, topic opening_2 THEN say want_the_nikon_it_is_available-at-nikon
     support: 26
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.4252, let-at-counter: 0.0748}
+    probability: 0.5017
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.4238, let-at-counter: 0.0745}
     source: compiled
     evidence: [camera-shop-0-000007#17, camera-shop-0-000049#15, camera-shop-0-000067#8]
   - rule: IF customer heavy_is_the_nikon, topic opening_2 THEN say light_2-at-nikon
     support: 25
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3467, let-at-counter: 0.1533}
+    probability: 0.5046
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3435, let-at-counter: 0.1519}
     source: compiled
     evidence: [camera-shop-0-000005#12, camera-shop-0-000117#5, camera-shop-0-000147#9]
   - rule: IF customer how_autofocus_sony, topic opening_2 THEN say equipped_with_many_autofocus_points-at-sony
     support: 28
-    probability: 0.5
-    alternatives: {let-at-counter: 0.2966, nikon_the_sony_and_the_canon-at-counter: 0.2034}
+    probability: 0.5017
+    alternatives: {let-at-counter: 0.2956, nikon_the_sony_and_the_canon-at-counter: 0.2027}
     source: compiled
     evidence: [camera-shop-0-000040#7, camera-shop-0-000047#3, camera-shop-0-000108#10]
   - rule: IF customer camera_mirrorless, topic opening_2 THEN say how_can_i_help-at-middle
     support: 6
-    probability: 0.3317
-    alternatives: {not_really_no-at-nikon: 0.1658, mirrorless_camera-at-sony: 0.1105, no_it_is_not_a_mirrorless_camera-at-canon: 0.1105, let-at-counter: 0.2815}
+    probability: 0.3331
+    alternatives: {not_really_no-at-nikon: 0.1666, mirrorless_camera-at-sony: 0.111, no_it_is_not_a_mirrorless_camera-at-canon: 0.111, let-at-counter: 0.2783}
     source: compiled
     evidence: [camera-shop-0-000038#5, camera-shop-0-000082#8, camera-shop-0-000138#1]
   - rule: IF customer much, topic opening_2 THEN say thanks_2-at-sony
     support: 13
-    probability: 0.3802
-    alternatives: {thanks_2-at-nikon: 0.2925, thanks_2-at-canon: 0.1169, let-at-counter: 0.2103}
+    probability: 0.3841
+    alternatives: {thanks_2-at-nikon: 0.2955, thanks_2-at-canon: 0.1181, let-at-counter: 0.2023}
     source: compiled
     evidence: [camera-shop-0-000011#11, camera-shop-0-000160#12, camera-shop-0-000166#12]
   - rule: IF customer bulb, topic opening_2 THEN say no_it_is_not_equipped_with_a_bulb_mode-at-sony
     support: 12
-    probability: 0.4244
-    alternatives: {equipped-at-canon: 0.2476, not_really_no-at-sony: 0.1061, let-at-counter: 0.2219}
+    probability: 0.4263
+    alternatives: {equipped-at-canon: 0.2487, not_really_no-at-sony: 0.1066, let-at-counter: 0.2185}
     source: compiled
     evidence: [camera-shop-0-000244#9, camera-shop-0-000245#5, camera-shop-0-000320#8]
   - rule: IF customer canon, topic opening_2 THEN say quite_heavy-at-canon
     support: 19
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.2927, let-at-counter: 0.2073}
+    probability: 0.5028
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.2911, let-at-counter: 0.2061}
     source: compiled
     evidence: [camera-shop-0-000014#8, camera-shop-0-000098#6, camera-shop-0-000103#6]
   - rule: IF customer can_that_one_do_long_exposure, topic opening_2 THEN say able_to_do_long_exposures_one-at-sony
     support: 11
-    probability: 0.382
-    alternatives: {able_to_do_long_exposures_one-at-canon: 0.2431, no_it_is_not_able_to_do_long_exposures-at-nikon: 0.0695, let-at-counter: 0.3054}
+    probability: 0.2784
+    alternatives: {able_to_do_long_exposures_one-at-canon: 0.1772, no_it_is_not_able_to_do_long_exposures-at-nikon: 0.0506, nikon_the_sony_and_the_canon-at-counter: 0.2767, let-at-counter: 0.2171}
     source: compiled
     evidence: [camera-shop-0-000026#4, camera-shop-0-000054#6, camera-shop-0-000062#20]
   - rule: IF customer dslr, topic opening_2 THEN say dslr_one-at-canon
     support: 11
-    probability: 0.4627
-    alternatives: {no_it_is_not_a_dslr-at-sony: 0.1683, no_it_is_not_a_dslr-at-nikon: 0.0842, not_really_no-at-sony: 0.0842, let-at-counter: 0.2006}
+    probability: 0.4641
+    alternatives: {no_it_is_not_a_dslr-at-sony: 0.1687, no_it_is_not_a_dslr-at-nikon: 0.0844, not_really_no-at-sony: 0.0844, let-at-counter: 0.1984}
     source: compiled
     evidence: [camera-shop-0-000062#13, camera-shop-0-000083#5, camera-shop-0-000101#5]
   - rule: IF customer come_in_silver_3, topic opening_2 THEN say available_silver-at-nikon
     support: 15
-    probability: 0.3409
-    alternatives: {available_silver-at-sony: 0.1364, nikon_the_sony_and_the_canon-at-counter: 0.3364, let-at-counter: 0.1863}
+    probability: 0.3428
+    alternatives: {available_silver-at-sony: 0.1371, nikon_the_sony_and_the_canon-at-counter: 0.3347, let-at-counter: 0.1853}
     source: compiled
     evidence: [camera-shop-0-000005#13, camera-shop-0-000159#4, camera-shop-0-000185#8]
   - rule: IF customer can_the_canon_eos_do_beauty_retouching, topic opening_2 THEN say no_not_equipped_with_glamour_retouch_effects-at-canon
     support: 16
-    probability: 0.3637
-    alternatives: {not_really_no-at-canon: 0.1364, nikon_the_sony_and_the_canon-at-counter: 0.3206, let-at-counter: 0.1794}
+    probability: 0.3666
+    alternatives: {not_really_no-at-canon: 0.1375, nikon_the_sony_and_the_canon-at-counter: 0.318, let-at-counter: 0.1779}
     source: compiled
     evidence: [camera-shop-0-000079#15, camera-shop-0-000245#2, camera-shop-0-000335#4]
-  - rule: IF customer modes_eos, topic opening_2 THEN say no_not_full_of_preset_modes-at-canon
+  - rule: IF customer modes_on_the_eos, topic opening_2 THEN say no_not_full_of_preset_modes-at-canon
     support: 13
-    probability: 0.325
-    alternatives: {not_really_no-at-canon: 0.125, one_is_full_of_preset_modes-at-sony: 0.05, nikon_the_sony_and_the_canon-at-counter: 0.2971, let-at-counter: 0.2029}
+    probability: 0.327
+    alternatives: {not_really_no-at-canon: 0.1258, one_is_full_of_preset_modes-at-sony: 0.0503, nikon_the_sony_and_the_canon-at-counter: 0.2953, let-at-counter: 0.2017}
     source: compiled
     evidence: [camera-shop-0-000117#7, camera-shop-0-000140#7, camera-shop-0-000258#6]
   - rule: IF customer canon_a_dslr, topic opening_2 THEN say dslr_one-at-canon
     support: 23
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3967, let-at-counter: 0.1033}
+    probability: 0.5037
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3938, let-at-counter: 0.1026}
     source: compiled
     evidence: [camera-shop-0-000012#4, camera-shop-0-000053#3, camera-shop-0-000106#5]
   - rule: IF customer weigh_a_lot_2, topic opening_2 THEN say quite_heavy-at-canon
     support: 9
-    probability: 0.3116
-    alternatives: {not_really_no-at-sony: 0.2077, no_it_is_not_quite_heavy-at-sony: 0.1039, no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.1039, let-at-counter: 0.2728}
+    probability: 0.3127
+    alternatives: {not_really_no-at-sony: 0.2084, no_it_is_not_quite_heavy-at-sony: 0.1043, no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.1043, let-at-counter: 0.2703}
     source: compiled
     evidence: [camera-shop-0-000021#6, camera-shop-0-000123#9, camera-shop-0-000282#4]
   - rule: IF customer sony_full_manual_control, topic opening_2 THEN say fully_manual_if_you_want-at-sony
     support: 22
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3385, let-at-counter: 0.1615}
+    probability: 0.5051
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3351, let-at-counter: 0.1598}
     source: compiled
     evidence: [camera-shop-0-000051#5, camera-shop-0-000052#20, camera-shop-0-000460#3]
   - rule: IF customer come_in_different_colors_2, topic opening_2 THEN say not_really_no-at-canon
     support: 8
-    probability: 0.2935
-    alternatives: {no_not_available_in_lots_of_colors-at-canon: 0.2201, no_not_available_in_lots_of_colors-at-sony: 0.2201, let-at-counter: 0.2662}
+    probability: 0.2942
+    alternatives: {no_not_available_in_lots_of_colors-at-canon: 0.2207, no_not_available_in_lots_of_colors-at-sony: 0.2207, let-at-counter: 0.2644}
     source: compiled
     evidence: [camera-shop-0-000010#11, camera-shop-0-000027#4, camera-shop-0-000107#8]
   - rule: IF customer thank_3, topic opening_2 THEN say thanks_2-at-nikon
     support: 12
-    probability: 0.3
-    alternatives: {thanks_2-at-canon: 0.1, thanks_2-at-sony: 0.1, nikon_the_sony_and_the_canon-at-counter: 0.2914, let-at-counter: 0.2086}
+    probability: 0.3058
+    alternatives: {thanks_2-at-canon: 0.1019, thanks_2-at-sony: 0.1019, nikon_the_sony_and_the_canon-at-counter: 0.2858, let-at-counter: 0.2046}
     source: compiled
     evidence: [camera-shop-0-000031#12, camera-shop-0-000057#10, camera-shop-0-000119#13]
   - rule: IF customer subject, topic opening_2 THEN say let-at-counter
     support: 2
-    probability: 0.6846
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3154}
+    probability: 0.6817
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.314}
     source: compiled
     evidence: [camera-shop-0-001645#7]
   - rule: IF customer what_but_nikon, topic opening_2 THEN say how_can_i_help-at-middle
     support: 10
-    probability: 0.4167
-    alternatives: {nikon_3-at-nikon: 0.0834, let-at-counter: 0.2676, nikon_the_sony_and_the_canon-at-counter: 0.2324}
+    probability: 0.4188
+    alternatives: {nikon_3-at-nikon: 0.0838, let-at-counter: 0.2663, nikon_the_sony_and_the_canon-at-counter: 0.2312}
     source: compiled
     evidence: [camera-shop-0-000052#1, camera-shop-0-000106#1, camera-shop-0-000194#23]
   - rule: IF customer nikon_come_in_red, topic opening_2 THEN say available_in_red-at-nikon
     support: 13
-    probability: 0.3824
-    alternatives: {no_it_is_not_available_in_red-at-sony: 0.0588, not_really_no-at-sony: 0.0588, nikon_the_sony_and_the_canon-at-counter: 0.3387, let-at-counter: 0.1613}
+    probability: 0.386
+    alternatives: {no_it_is_not_available_in_red-at-sony: 0.0594, not_really_no-at-sony: 0.0594, nikon_the_sony_and_the_canon-at-counter: 0.3355, let-at-counter: 0.1598}
     source: compiled
     evidence: [camera-shop-0-000042#6, camera-shop-0-000114#4, camera-shop-0-000176#3]
-  - rule: IF customer can_i_get_black, topic opening_2 THEN say available-at-nikon
+  - rule: IF customer can_i_get_this_nikon, topic opening_2 THEN say available-at-nikon
     support: 12
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3174, let-at-counter: 0.1826}
+    probability: 0.5069
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.313, let-at-counter: 0.1801}
     source: compiled
     evidence: [camera-shop-0-000153#5, camera-shop-0-000160#3, camera-shop-0-000447#5]
   - rule: IF customer sony_mirrorless, topic opening_2 THEN say mirrorless_camera-at-sony
     support: 19
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3529, let-at-counter: 0.1471}
+    probability: 0.5038
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3502, let-at-counter: 0.146}
     source: compiled
     evidence: [camera-shop-0-000044#6, camera-shop-0-000190#12, camera-shop-0-000221#17]
-  - rule: IF customer come_in_pink_2, topic opening_2 THEN say no_it_is_not_available_in_pink-at-sony
+  - rule: IF customer sony_come_in_pink, topic opening_2 THEN say no_it_is_not_available_in_pink-at-sony
     support: 9
-    probability: 0.4541
-    alternatives: {available_in_pink-at-nikon: 0.2019, no_it_is_not_available_in_pink-at-canon: 0.1009, let-at-counter: 0.2431}
+    probability: 0.4554
+    alternatives: {available_in_pink-at-nikon: 0.2024, no_it_is_not_available_in_pink-at-canon: 0.1012, let-at-counter: 0.241}
     source: compiled
     evidence: [camera-shop-0-000128#3, camera-shop-0-000195#3, camera-shop-0-000390#4]
   - rule: IF customer nikon_come_colors, topic opening_2 THEN say available_in_lots_of_colors-at-nikon
     support: 18
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.4238, let-at-counter: 0.0762}
+    probability: 0.5011
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.4229, let-at-counter: 0.0761}
     source: compiled
     evidence: [camera-shop-0-000049#3, camera-shop-0-000214#10, camera-shop-0-000288#7]
   - rule: IF customer want_to_buy_the_eos, topic opening_2 THEN say counter-at-canon
@@ -8856,200 +8868,200 @@ rules:
     evidence: [camera-shop-0-000085#3, camera-shop-0-000115#11, camera-shop-0-000269#7]
   - rule: IF customer sony_points_and_shoot, topic opening_2 THEN say no_it_is_not_a_point_and_shoot_camera-at-sony
     support: 11
-    probability: 0.3929
-    alternatives: {not_really_no-at-sony: 0.1072, let-at-counter: 0.2771, nikon_the_sony_and_the_canon-at-counter: 0.2229}
+    probability: 0.3944
+    alternatives: {not_really_no-at-sony: 0.1076, let-at-counter: 0.2759, nikon_the_sony_and_the_canon-at-counter: 0.222}
     source: compiled
     evidence: [camera-shop-0-000230#2, camera-shop-0-000424#5, camera-shop-0-000605#10]
   - rule: IF customer coolpix_a_dslr, topic opening_2 THEN say no_it_is_not_a_dslr-at-nikon
     support: 13
-    probability: 0.4334
-    alternatives: {not_really_no-at-nikon: 0.0667, nikon_the_sony_and_the_canon-at-counter: 0.3785, let-at-counter: 0.1215}
+    probability: 0.4365
+    alternatives: {not_really_no-at-nikon: 0.0671, nikon_the_sony_and_the_canon-at-counter: 0.3758, let-at-counter: 0.1206}
     source: compiled
     evidence: [camera-shop-0-000057#8, camera-shop-0-000320#4, camera-shop-0-000425#6]
   - rule: IF customer one_that_is_more_fully_manual_if_you_want, topic opening_2 THEN say want_the_sony_it_is_fully_manual-at-sony
     support: 8
-    probability: 0.4822
-    alternatives: {canon_fully_manual_if_you_want-at-canon: 0.422, nikon_the_sony_and_the_canon-at-counter: 0.0958}
+    probability: 0.4823
+    alternatives: {canon_fully_manual_if_you_want-at-canon: 0.422, nikon_the_sony_and_the_canon-at-counter: 0.0957}
     source: compiled
     evidence: [camera-shop-0-000060#6]
   - rule: IF customer able_to_do_long_exposures, topic opening_2 THEN say want_the_canon_it_is_able-at-canon
     support: 5
-    probability: 0.2887
-    alternatives: {want_the_canon_it_is_able-at-sony: 0.2887, able_to_do_long_exposures_one-at-sony: 0.1733, let-at-counter: 0.2493}
+    probability: 0.2898
+    alternatives: {want_the_canon_it_is_able-at-sony: 0.2898, able_to_do_long_exposures_one-at-sony: 0.1739, let-at-counter: 0.2465}
     source: compiled
     evidence: [camera-shop-0-000004#6, camera-shop-0-000147#7, camera-shop-0-000187#13]
   - rule: IF customer one_that_is_more_quite, topic opening_2 THEN say canon_is_the_one-at-canon
     support: 9
-    probability: 0.5332
-    alternatives: {want_quite_cheap-at-nikon: 0.237, sony_is_the_one-at-sony: 0.1185, let-at-counter: 0.1113}
+    probability: 0.5336
+    alternatives: {want_quite_cheap-at-nikon: 0.2372, sony_is_the_one-at-sony: 0.1185, let-at-counter: 0.1107}
     source: compiled
     evidence: [camera-shop-0-000094#8, camera-shop-0-000184#8, camera-shop-0-000213#13]
   - rule: IF customer canon_one_of_those_mirrorless_cameras, topic opening_2 THEN say no_it_is_not_a_mirrorless_camera-at-canon
     support: 7
-    probability: 0.35
-    alternatives: {not_really_no-at-canon: 0.15, nikon_the_sony_and_the_canon-at-counter: 0.3269, let-at-counter: 0.1731}
+    probability: 0.3524
+    alternatives: {not_really_no-at-canon: 0.151, nikon_the_sony_and_the_canon-at-counter: 0.3246, let-at-counter: 0.1719}
     source: compiled
     evidence: [camera-shop-0-000011#2, camera-shop-0-000110#2, camera-shop-0-000190#13]
   - rule: IF customer points, topic opening_2 THEN say how_can_i_help-at-middle
     support: 7
-    probability: 0.3889
-    alternatives: {thanks_2-at-sony: 0.1111, let-at-counter: 0.2597, nikon_the_sony_and_the_canon-at-counter: 0.2403}
+    probability: 0.3901
+    alternatives: {thanks_2-at-sony: 0.1114, let-at-counter: 0.2589, nikon_the_sony_and_the_canon-at-counter: 0.2396}
     source: compiled
     evidence: [camera-shop-0-000006#1, camera-shop-0-000012#1, camera-shop-0-000030#1]
   - rule: IF customer what_colors_does_this_canon_come, topic opening_2 THEN say no_not_available_in_lots_of_colors-at-canon
     support: 9
-    probability: 0.3462
-    alternatives: {not_really_no-at-canon: 0.1539, nikon_the_sony_and_the_canon-at-counter: 0.3305, let-at-counter: 0.1695}
+    probability: 0.3475
+    alternatives: {not_really_no-at-canon: 0.1545, nikon_the_sony_and_the_canon-at-counter: 0.3292, let-at-counter: 0.1689}
     source: compiled
     evidence: [camera-shop-0-000094#13, camera-shop-0-000192#8, camera-shop-0-000556#20]
   - rule: IF customer sony_come, topic opening_2 THEN say available_in_white-at-sony
     support: 10
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.2591, let-at-counter: 0.2409}
+    probability: 0.502
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.2581, let-at-counter: 0.2399}
     source: compiled
     evidence: [camera-shop-0-000009#6, camera-shop-0-000082#6, camera-shop-0-000088#8]
   - rule: IF customer can_i_control_everything_manually_on_the_nikon, topic opening_2 THEN say no_not_fully_manual_if_you_want-at-nikon
     support: 9
-    probability: 0.4091
-    alternatives: {not_really_no-at-nikon: 0.0909, nikon_the_sony_and_the_canon-at-counter: 0.2976, let-at-counter: 0.2024}
+    probability: 0.4123
+    alternatives: {not_really_no-at-nikon: 0.0916, nikon_the_sony_and_the_canon-at-counter: 0.2953, let-at-counter: 0.2008}
     source: compiled
     evidence: [camera-shop-0-000464#3, camera-shop-0-000504#5, camera-shop-0-000539#7]
   - rule: IF customer something_equipped_with_many_autofocus_points, topic opening_2 THEN say equipped_with_many_autofocus_points_sony-at-sony
     support: 5
-    probability: 0.3955
-    alternatives: {want_the_canon_it_is_equipped_with_a_bulb_mode-at-canon: 0.2373, equipped_with_many_autofocus_points_sony-at-nikon: 0.1582, let-at-counter: 0.209}
+    probability: 0.3966
+    alternatives: {want_the_canon_it_is_equipped_with_a_bulb_mode-at-canon: 0.2379, equipped_with_many_autofocus_points_sony-at-nikon: 0.1586, let-at-counter: 0.2069}
     source: compiled
     evidence: [camera-shop-0-000491#4, camera-shop-0-000510#6, camera-shop-0-001183#3]
-  - rule: IF customer come, topic opening_2 THEN say available_in_purple-at-nikon
+  - rule: IF customer purple, topic opening_2 THEN say available_in_purple-at-nikon
     support: 9
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3305, let-at-counter: 0.1695}
+    probability: 0.505
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3272, let-at-counter: 0.1678}
     source: compiled
     evidence: [camera-shop-0-000007#41, camera-shop-0-000026#13, camera-shop-0-000112#3]
   - rule: IF customer something_great_at_high_iso_instead, topic opening_2 THEN say canon_is_the_one_that_is_great_at_high_iso-at-canon
     support: 6
-    probability: 0.3334
-    alternatives: {great_at_high_iso-at-canon: 0.1667, let-at-counter: 0.2543, nikon_the_sony_and_the_canon-at-counter: 0.2457}
+    probability: 0.3343
+    alternatives: {great_at_high_iso-at-canon: 0.1671, let-at-counter: 0.2535, nikon_the_sony_and_the_canon-at-counter: 0.245}
     source: compiled
     evidence: [camera-shop-0-001532#6]
   - rule: IF customer nikon_have_artistic_modes, topic opening_2 THEN say no_it_is_not_full_of_artistic_modes-at-nikon
     support: 8
-    probability: 0.4
-    alternatives: {not_really_no-at-nikon: 0.1, let-at-counter: 0.2612, nikon_the_sony_and_the_canon-at-counter: 0.2388}
+    probability: 0.4019
+    alternatives: {not_really_no-at-nikon: 0.1005, let-at-counter: 0.26, nikon_the_sony_and_the_canon-at-counter: 0.2376}
     source: compiled
     evidence: [camera-shop-0-000171#5, camera-shop-0-000178#4, camera-shop-0-000513#9]
   - rule: IF customer nikon_2, topic opening_2 THEN say no_it_is_not_on_the_expensive_side-at-nikon
     support: 5
-    probability: 0.3572
-    alternatives: {no_unfortunately_this_one_is_not-at-nikon: 0.1429, nikon_the_sony_and_the_canon-at-counter: 0.3452, let-at-counter: 0.1548}
+    probability: 0.3601
+    alternatives: {no_unfortunately_this_one_is_not-at-nikon: 0.144, nikon_the_sony_and_the_canon-at-counter: 0.3423, let-at-counter: 0.1535}
     source: compiled
     evidence: [camera-shop-0-000040#4, camera-shop-0-000257#14, camera-shop-0-000440#3]
   - rule: IF customer tell_he_about, topic opening_2 THEN say sony_3-at-sony
     support: 5
-    probability: 0.4787
-    alternatives: {nikon_3-at-nikon: 0.3829, let-at-counter: 0.1384}
+    probability: 0.4795
+    alternatives: {nikon_3-at-nikon: 0.3835, let-at-counter: 0.137}
     source: compiled
     evidence: [camera-shop-0-000569#3, camera-shop-0-000595#3, camera-shop-0-000657#4]
   - rule: IF customer one_expensive_side, topic opening_2 THEN say expensive_side-at-canon
     support: 5
-    probability: 0.4116
-    alternatives: {want_the_canon_it_is_on_the_expensive_side-at-canon: 0.4116, let-at-counter: 0.1768}
+    probability: 0.4126
+    alternatives: {want_the_canon_it_is_on_the_expensive_side-at-canon: 0.4126, let-at-counter: 0.1747}
     source: compiled
     evidence: [camera-shop-0-000001#7, camera-shop-0-000088#21, camera-shop-0-000464#4]
   - rule: IF customer nikon_mirrorless, topic opening_2 THEN say no_it_is_not_a_mirrorless_camera-at-nikon
     support: 9
-    probability: 0.3462
-    alternatives: {not_really_no-at-nikon: 0.1539, nikon_the_sony_and_the_canon-at-counter: 0.3389, let-at-counter: 0.1611}
+    probability: 0.3487
+    alternatives: {not_really_no-at-nikon: 0.155, nikon_the_sony_and_the_canon-at-counter: 0.3365, let-at-counter: 0.1599}
     source: compiled
     evidence: [camera-shop-0-000066#3, camera-shop-0-000082#9, camera-shop-0-000144#28]
   - rule: IF customer heavy, topic opening_2 THEN say quite_heavy-at-canon
     support: 5
-    probability: 0.3572
-    alternatives: {no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.1429, nikon_the_sony_and_the_canon-at-counter: 0.2734, let-at-counter: 0.2266}
+    probability: 0.3592
+    alternatives: {no_unfortunately_this_one_is_not_quite_heavy-at-sony: 0.1437, nikon_the_sony_and_the_canon-at-counter: 0.2718, let-at-counter: 0.2253}
     source: compiled
     evidence: [camera-shop-0-000170#7, camera-shop-0-000258#7, camera-shop-0-000680#12]
   - rule: IF customer how_heavy_is_the_canon, topic opening_2 THEN say no_not_very_light-at-canon
     support: 6
-    probability: 0.375
-    alternatives: {not_really_no-at-canon: 0.125, nikon_the_sony_and_the_canon-at-counter: 0.3174, let-at-counter: 0.1826}
+    probability: 0.3773
+    alternatives: {not_really_no-at-canon: 0.1258, nikon_the_sony_and_the_canon-at-counter: 0.3154, let-at-counter: 0.1815}
     source: compiled
     evidence: [camera-shop-0-000093#11, camera-shop-0-000338#19, camera-shop-0-000664#9]
   - rule: IF customer canon_have_bulb, topic opening_2 THEN say equipped-at-canon
     support: 10
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.4118, let-at-counter: 0.0882}
+    probability: 0.5068
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.4062, let-at-counter: 0.087}
     source: compiled
     evidence: [camera-shop-0-000105#17, camera-shop-0-000194#4, camera-shop-0-000357#3]
   - rule: IF customer nikon_bulb, topic opening_2 THEN say no_it_is_not_equipped_with_a_bulb_mode-at-nikon
     support: 8
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3422, let-at-counter: 0.1578}
+    probability: 0.5042
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3393, let-at-counter: 0.1565}
     source: compiled
     evidence: [camera-shop-0-000250#5, camera-shop-0-000254#3, camera-shop-0-000319#3]
   - rule: IF customer thank_which, topic opening_2 THEN say thanks_2-at-canon
     support: 6
-    probability: 0.4718
-    alternatives: {thanks_2-at-sony: 0.3145, let-at-counter: 0.2136}
+    probability: 0.4766
+    alternatives: {thanks_2-at-sony: 0.3177, let-at-counter: 0.2057}
     source: compiled
     evidence: [camera-shop-0-000051#10, camera-shop-0-000355#9, camera-shop-0-000575#7]
   - rule: IF customer can_long_exposure_2, topic opening_2 THEN say no_it_is_not_able_to_do_long_exposures-at-nikon
     support: 7
-    probability: 0.35
-    alternatives: {not_really_no-at-nikon: 0.15, nikon_the_sony_and_the_canon-at-counter: 0.2854, let-at-counter: 0.2146}
+    probability: 0.3535
+    alternatives: {not_really_no-at-nikon: 0.1515, nikon_the_sony_and_the_canon-at-counter: 0.2825, let-at-counter: 0.2125}
     source: compiled
     evidence: [camera-shop-0-000059#7, camera-shop-0-000448#11, camera-shop-0-000652#3]
   - rule: IF customer one_that_is_more_full_modes, topic opening_2 THEN say sony_full_modes-at-sony
     support: 6
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3284, let-at-counter: 0.1716}
+    probability: 0.5011
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3277, let-at-counter: 0.1712}
     source: compiled
     evidence: [camera-shop-0-000194#12, camera-shop-0-000448#10, camera-shop-0-000581#18]
   - rule: IF customer camera_expensive, topic opening_2 THEN say expensive_side-at-canon
     support: 6
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3631, let-at-counter: 0.1369}
+    probability: 0.5034
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3606, let-at-counter: 0.136}
     source: compiled
     evidence: [camera-shop-0-000061#5, camera-shop-0-000331#25, camera-shop-0-000404#17]
   - rule: IF customer sony_have_a_full_frame_sensor, topic opening_2 THEN say no_not_a_full_frame_camera-at-sony
     support: 7
-    probability: 0.3889
-    alternatives: {not_really_no-at-sony: 0.1111, nikon_the_sony_and_the_canon-at-counter: 0.3359, let-at-counter: 0.1641}
+    probability: 0.3913
+    alternatives: {not_really_no-at-sony: 0.1118, nikon_the_sony_and_the_canon-at-counter: 0.3338, let-at-counter: 0.1631}
     source: compiled
     evidence: [camera-shop-0-000428#5, camera-shop-0-000546#3, camera-shop-0-000712#11]
   - rule: IF customer eos_cheap, topic opening_2 THEN say no_it_is_not_quite_cheap-at-canon
     support: 5
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3019, let-at-counter: 0.198}
+    probability: 0.5033
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3, let-at-counter: 0.1968}
     source: compiled
     evidence: [camera-shop-0-000025#11, camera-shop-0-000429#4, camera-shop-0-000682#8]
-  - rule: IF customer coolpix_come, topic opening_2 THEN say available_in_pink-at-nikon
+  - rule: IF customer nikon_coolpix_come_in_pink, topic opening_2 THEN say available_in_pink-at-nikon
     support: 8
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3713, let-at-counter: 0.1287}
+    probability: 0.5026
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3694, let-at-counter: 0.128}
     source: compiled
     evidence: [camera-shop-0-000067#12, camera-shop-0-000308#4, camera-shop-0-000404#3]
   - rule: IF customer canon_eos_pricey, topic opening_2 THEN say expensive_side-at-canon
     support: 7
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3884, let-at-counter: 0.1116}
+    probability: 0.5033
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3858, let-at-counter: 0.1108}
     source: compiled
     evidence: [camera-shop-0-000083#4, camera-shop-0-000105#21, camera-shop-0-000750#5]
-  - rule: IF customer canon_how, topic opening_2 THEN say not_really_no-at-canon
+  - rule: IF customer how_much_is_this_canon, topic opening_2 THEN say not_really_no-at-canon
     support: 5
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.2788, let-at-counter: 0.2212}
+    probability: 0.5026
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.2774, let-at-counter: 0.22}
     source: compiled
     evidence: [camera-shop-0-000042#9, camera-shop-0-000849#5, camera-shop-0-001438#1]
   - rule: IF customer uh, topic opening_2 THEN say anything_else-at-sony
     support: 3
-    probability: 0.5
-    alternatives: {let-at-counter: 0.3202, nikon_the_sony_and_the_canon-at-counter: 0.1798}
+    probability: 0.5042
+    alternatives: {let-at-counter: 0.3175, nikon_the_sony_and_the_canon-at-counter: 0.1783}
     source: compiled
     evidence: [camera-shop-0-000015#7, camera-shop-0-000016#12, camera-shop-0-000307#9]
   - rule: IF customer sony_come_in_black, topic opening_2 THEN say available-at-sony
     support: 5
-    probability: 0.5
-    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3138, let-at-counter: 0.1862}
+    probability: 0.5065
+    alternatives: {nikon_the_sony_and_the_canon-at-counter: 0.3097, let-at-counter: 0.1838}
     source: compiled
     evidence: [camera-shop-0-000086#19, camera-shop-0-000134#2, camera-shop-0-000194#21]
   - rule: IF unknown, topic opening_2 THEN say let-at-counter
@@ -9181,7 +9193,7 @@ actions:
     role: customer
     says:
       - and is this easy to just point and shoot
-      - is it a point and shoot
+      - um is it a point and shoot
       - is it easy to just point and shoot
       - is that camera easy to just point and shoot
       - um is that one a point and shoot
@@ -9221,7 +9233,7 @@ actions:
     role: customer
     says:
       - does this have retouch effects
-      - can this do beauty retouching
+      - and can this do beauty retouching
       - does it have retouch effects
       - can this one do beauty retouching
       - does this camera have retouch effects
@@ -9232,13 +9244,12 @@ actions:
       - um does this one have retouch effects
     size: 295
     examples:
-      - and can this do beauty retouching
       - um does it have retouch effects
       - um does that camera have retouch effects
   iso:
     role: customer
     says:
-      - how is the iso on this camera
+      - um how is the iso on this camera
       - how is the iso on that one
       - and does that one have high iso
       - and is thing one pricey
@@ -9330,13 +9341,13 @@ actions:
       - i'm just having a look around
       - just looking thanks
     size: 199
-  purple:
+  come_in_purple:
     role: customer
     says:
       - can i get this in purple
       - um does it come in purple
       - can i get it in purple
-      - um does this in purple
+      - um does this come i purple
       - um does this come in purple
       - does that camera come in purple
     size: 192
@@ -9344,6 +9355,7 @@ actions:
       - and can i get this in purple
       - does it come in purple
       - and can i get it in purple
+      - um does this sony come i purple
       - does this come in purple
       - um does it come purple
   buy:
@@ -9425,7 +9437,7 @@ actions:
   scene_modes:
     role: customer
     says:
-      - are there scene modes on this
+      - are there scene modes on this camera
       - um does this have preset modes
       - are there scene modes on that one
     size: 149
@@ -9464,7 +9476,7 @@ actions:
       - osaka
       - later exposures
       - um does that have buy mode
-  expensive_or_weigh_a_lot_or_pricey:
+  expensive_or_sony:
     role: customer
     says:
       - is this expensive
@@ -9472,7 +9484,7 @@ actions:
       - and is it pricey
       - does this sony some in pink
       - um is it expensive
-      - are um there at filters on this one
+      - are there at filters on the sony
     size: 132
     examples:
       - does this weigh a lot
@@ -9483,7 +9495,7 @@ actions:
   red:
     role: customer
     says:
-      - um does this come in red
+      - does this come in red
       - and can i get that one in red
       - does that one come in red
       - um does this camera come in red
@@ -9493,7 +9505,7 @@ actions:
       - and can i get it in red
     size: 130
     examples:
-      - does this come in red
+      - um does this come in red
       - can i get that one in red
       - does this camera come in red
       - can i get this cameras in red
@@ -9547,28 +9559,31 @@ actions:
   canon_eos:
     role: customer
     says:
-      - are there scene modes on the canon
-      - um does the canon eos come in white
+      - are there scene modes on the canon eos
+      - does the canon eos come in
       - is the canon eos expensive
     size: 122
     examples:
-      - does the canon eos come in white
+      - and are there scene modes on the canon eos
+      - does the canon eos come in black
       - um is the canon eos expensive
-      - does the canon eos come in
+      - are there scene modes on the canon
+      - does the canon eos come in white
       - um is the canon you eos expensive
+      - and are there scene modes on the canon
       - um does the canon eos come
   modes:
     role: customer
     says:
       - um does that camera have preset modes
-      - and are there scene modes on it
-      - does this camera come in white
+      - are there scene modes on it
+      - um does this camera come in white
       - does thing have art modes
       - does this one have pet modes
       - is that camera all point and shoot
     size: 110
     examples:
-      - um does this camera come in white
+      - does this camera come in white
       - does this canon have art modes
       - does that camera have pet modes
       - is all point and shoot
@@ -9591,14 +9606,14 @@ actions:
     says:
       - and is this a proper dslr camera
       - is this a dslr
-      - is this camera a dslr
+      - um is this camera a dslr
       - is that camera a dslr
       - um is that one a dslr
       - is this camera a proper dslr camera
     size: 104
     examples:
       - um is this a dslr
-      - is this cameras a dslr
+      - is this camera a dslr
       - um is that camera a dslr
       - is that one a dslr
       - this camera a proper dslr camera
@@ -9606,20 +9621,21 @@ actions:
     role: customer
     says:
       - and can i get this camera in black
-      - does this come in black
-      - and can i get it in black
+      - does the eos come in black
+      - can i get it in black
       - can i get that camera in black
       - does that one come in black
       - um does this one come in black
     size: 100
     examples:
       - can i get this camera in black
-      - um does this come in black
-      - can i get it in black
+      - um does the canon eos come in black
+      - and can i get it in black
       - and can i get that camera in black
       - um does that one come in black
       - does this one come in black
       - and can i get this camera in simple
+      - does this come in black
   alpha:
     role: customer
     says:
@@ -9628,9 +9644,9 @@ actions:
       - how is the iso on the sony
       - can you tell me glamour this sony
       - um is the sony full frame
-      - um is the sony alpha a point and shoot
-      - does the alpha come in red
-      - and can i get the sony alpha in black
+      - is the sony alpha a point and shoot
+      - um does the alpha come in red
+      - can i get the sony alpha in black
       - and is the alpha pricey
     size: 100
     examples:
@@ -9638,9 +9654,9 @@ actions:
       - um is the alpha
       - um how is the iso on the sony
       - can you tell me glamour the coolpix
-      - is the sony alpha a point and shoot
-      - um does the alpha come in red
-      - can i get the sony alpha in black
+      - is the sony full frame
+      - does the alpha come in red
+      - can i get the sony alpha in purple
       - is the alpha pricey
   one_2:
     role: customer
@@ -9732,11 +9748,11 @@ actions:
   high_iso:
     role: customer
     says:
-      - does this have high iso
+      - and does this have high iso
       - does it have high iso
     size: 71
     examples:
-      - this have high iso
+      - does this have high iso
   come_in_different_colors:
     role: customer
     says:
@@ -9966,18 +9982,18 @@ actions:
       - um how many autofocus points does the nikon have
       - how good is the autofocus on the nikon
       - um how many autofocus points does the coolpix have
-  what_colors_does_this_come:
+  what_colors_come:
     role: customer
     says:
-      - and what colors does this come in
+      - and what colors does this sony come in
       - what colors does it come in
       - and what colors does that one come in
     size: 48
     examples:
-      - what colors does this come in
+      - and what colors does the sony come in
       - and what colors does it come in
       - what colors does that one come in
-      - what colors does this come
+      - and what colors does this come in
       - and what colors does this camera come in
   alpha_2:
     role: customer
@@ -10054,7 +10070,7 @@ actions:
       - does the canon have a full frame sensor
       - is the eos full frame
       - um is the canon eos full frame
-      - um is this canon light
+      - is this canon
       - is this canon full
       - the eos have a full frame sensor
   tell_me_about_2:
@@ -10126,19 +10142,19 @@ actions:
       - is she
       - good version
       - version maybe
-  can_i_get:
+  black_3:
     role: customer
     says:
-      - can i get this in red
+      - and can i get this canon in black
       - um does that camera come in black
     size: 40
     examples:
-      - and can i get this in red
+      - can i get this canon in black
       - does that camera come in black
-      - can i get this in black
+      - and can i get this canon in red
       - um does that camera come and in black
+      - can i get this canon in red
       - and can i get this in black
-      - can i get this in friends
   thank_2:
     role: customer
     says:
@@ -10281,12 +10297,12 @@ actions:
   canon:
     role: customer
     says:
-      - um is this heavy
+      - is this heavy
       - and does this canon weigh a lot
       - um is the canon heavy
     size: 31
     examples:
-      - is this heavy
+      - um is this heavy
       - does this canon weigh a lot
       - is the canon heavy you
       - and does this canon weigh
@@ -10325,7 +10341,7 @@ actions:
     size: 28
     examples:
       - and can the canon eos do beauty retouching
-  modes_eos:
+  modes_on_the_eos:
     role: customer
     says:
       - are there scene modes on the eos
@@ -10335,7 +10351,6 @@ actions:
     examples:
       - and are there scene modes on the eos
       - does the canon eos have preset modes
-      - um does the canon have preset modes
       - are there scene modes on the
   canon_a_dslr:
     role: customer
@@ -10430,7 +10445,7 @@ actions:
       - does it come in red
       - um does the nikon come in red
       - this nikon come in red
-  can_i_get_black:
+  can_i_get_this_nikon:
     role: customer
     says:
       - can i get this nikon in black
@@ -10442,8 +10457,8 @@ actions:
       - and can i get this nikon in black
       - um does the nikon come in black
       - can i get the nikon in black
-      - and can i get the coolpix in black
-      - and can i get the nikon in black oh
+      - can i get the coolpix in red
+      - can i get the nikon in purple
   sony_mirrorless:
     role: customer
     says:
@@ -10459,14 +10474,17 @@ actions:
       - um is the alpha mirrorless
       - um oh is the sony alpha mirrorless
       - is uh the sony mirrorless
-  come_in_pink_2:
+  sony_come_in_pink:
     role: customer
-    says: um does this come in pink
+    says: um does the sony come in pink
     size: 23
     examples:
-      - does this come in pink
-      - does come in pink
-      - um does come in pink
+      - does the sony come in pink
+      - um does this sony come in pink
+      - does this sony come in pink
+      - um does the sony alpha come in pink
+      - does the sony alpha come in pink
+      - um does the come in pink
   nikon_come_colors:
     role: customer
     says:
@@ -10572,7 +10590,6 @@ actions:
     size: 17
     examples:
       - and is the canon one of those mirrorless cameras
-      - is the canon eos heavy
       - is this canon one of those mirrorless cameras
   points:
     role: customer
@@ -10598,14 +10615,14 @@ actions:
     says:
       - and is there a white version of the sony
       - does this sony come in white
-      - does the sony come in pink
+      - does the sony come in red
     size: 16
     examples:
       - is there a white version of the sony
       - does the sony come in white
-      - um does the sony come in pink
+      - do the sony come in red
       - um dog this sony come in white
-      - does the sony come in red
+      - does the sony come in purple
       - us does sony come in white
   can_i_control_everything_manually_on_the_nikon:
     role: customer
@@ -10640,17 +10657,16 @@ actions:
     role: customer
     says: most thank exposure exposure
     size: 14
-  come:
+  purple:
     role: customer
     says:
       - does this nikon come in purple
       - and can i get that one in purple
-      - um does the coolpix come in black
+      - the coolpix camera an black
     size: 14
     examples:
       - um does this nikon come in purple
       - can i get that one in purple
-      - does the coolpix come in black
   one_that_is_more_equipped:
     role: customer
     says: do you have one that is more equipped with bulb mode
@@ -10700,14 +10716,14 @@ actions:
     says:
       - is the nikon coolpix mirrorless
       - is the nikon expensive
-      - is this nikon pricey
+      - and its the nikon pricey
     size: 13
     examples:
       - um is the nikon coolpix mirrorless
       - um is the nikon expensive
       - is the nikon pricey
       - but as the nikon coolpix mirrorless
-      - is this nikon expensive
+      - and is the nikon pricey and
   tell_he_about:
     role: customer
     says:
@@ -10803,15 +10819,13 @@ actions:
       - and can the nikon do bulb exposures
       - does this nikon have bulb mode
       - do these nikon have bulb mode
-  sony_retouch:
+  sony_alpha_have_retouch:
     role: customer
     says:
       - um does the sony alpha have retouch effects
       - and is the sony pricey
     size: 11
     examples:
-      - does the sony alpha have retouch effects
-      - is the sony pricey
       - does the sony alpha have retouch perfect
       - and is this sony pricey
       - modes the sony alpha have retouch you effects
@@ -10821,7 +10835,7 @@ actions:
     size: 11
     examples:
       - and is this one a proper dslr camera
-  come_tell:
+  come:
     role: customer
     says: tell come the
     size: 11
@@ -10882,6 +10896,7 @@ actions:
     examples:
       - um is the eos cheap
       - as the eos cheap
+      - is the canon eos cheap
   can_it_do_bulb_exposures:
     role: customer
     says: and can it do bulb exposures
@@ -10896,26 +10911,23 @@ actions:
       - and is there a white version of the eos
       - is there a white version of the alpha
       - any is there a white version of the eos i
-  coolpix_come:
+  nikon_coolpix_come_in_pink:
     role: customer
     says:
       - does the nikon coolpix come in pink
-      - does the coolpix come in purple
+      - does the coolpix come pink
     size: 9
     examples:
       - um does the nikon coolpix come in pink
-      - um does the coolpix come in purple
   sony_heavy:
     role: customer
     says:
       - is the sony heavy
-      - um is this sony heavy
+      - is this sony heavy
     size: 9
     examples:
       - um is the sony heavy
-      - is this sony heavy
       - does the sony heavy high iso
-      - heavy is this sony
   you:
     role: customer
     says: you
@@ -10994,15 +11006,14 @@ actions:
     examples:
       - um does that camera come in red
       - do his camera come in red
-  canon_how:
+  how_much_is_this_canon:
     role: customer
     says:
       - and how much is this canon
-      - is the canon a point and shoot
+      - um is the canon a point
     size: 7
     examples:
       - how much is this canon
-      - um the canon a point and shoot
   thanks:
     role: customer
     says: thanks be
@@ -11125,20 +11136,17 @@ actions:
     role: customer
     says: and are other see modes on this canon
     size: 5
-  coolpix_pricey:
+  nikon_coolpix_pricey:
     role: customer
     says: is the nikon coolpix pricey
     size: 4
     examples:
       - and is the nikon coolpix pricey
-      - is the coolpix pricey
-      - and is the coolpix pricey
   sony_have_high_iso:
     role: customer
     says: does the sony have high iso
     size: 3
     examples:
-      - and does the sony have high iso
       - does this sony have high iso
       - does sony have high iso
   wait-at-counter:
@@ -12754,4 +12762,4 @@ actions:
 plugins:
   - kind: curiosity-mlp
     path: camera_shop_curiosity.curiosity.yaml
-    sha256: 51a906177e9da60fac2ec02261f504b06c2ce29aa26b23723a9e8a018fc124b5
+    sha256: ad43c41c47f90dc953908dbd68fcbf16bb77dd734896b5dbbf2ac97fa2ee8c2c

@@ -8,11 +8,11 @@ description: 'The memory GRU (thesis sections 2.5.2-2.5.4): per customer turn, a
   agent actions.'
 weights:
   file: camera_shop_memory.memory.safetensors
-  sha256: d9a62a7ed0a00278a6ff987b24da3b41a955924e1cce15f493eee19eea36ad3e
+  sha256: 38deaaa4cf9ef7432fb2f3ac85488f3e0afab38aab8c30249e067c9b82b43019
 trained_against:
   ruleset:
     file: camera_shop_memory.yaml
-    sha256: 8ffb7308acb2d997b4f39dac570150271362bbc8363b859d8f485c420d8b2814
+    sha256: 6c6a41f761fba584b857eb48ca6a3481d00a48028826ac92aaa4fc2c29b7b91d
     agent_actions: 327
   corpus:
     file: camera-shop.jsonl
@@ -53,247 +53,247 @@ training:
   recall: 5.0
   min_count: 2
   seed: 0
-  epochs_run: 60
-  best_epoch: 56
-  seconds: 334.8
+  epochs_run: 40
+  best_epoch: 28
+  seconds: 287.4
 metrics:
-  validation_accuracy: 0.5989
+  validation_accuracy: 0.5676
   validation_turns: 2114
 annotations:
 - label: art_school
-  unit: 45
-  mi_bits: 0.2379
-  mean_mi_bits_all_units: 0.0531
+  unit: 40
+  mi_bits: 0.2255
+  mean_mi_bits_all_units: 0.0596
   activation:
-    set: -0.883
-    unset: 0.358
+    set: 0.879
+    unset: -0.017
   holds_when:
-    below: -0.8785
-    balanced_accuracy: 0.8577
+    above: 0.8997
+    balanced_accuracy: 0.858
   gates_binary:
-    update: 0.8097
-    reset: 0.6644
+    update: 0.823
+    reset: 0.6978
+  set_by:
+  - action: want_to_make_pictures_of_family
+    says: i don't know
+    turns: 80
+  - action: nothing_fancy_just_everyday_photos
+    says: nothing fancy just everyday photos
+    turns: 56
+  - action: <silence>
+    says: (silence)
+    turns: 54
+- label: everyday_photos
+  unit: 20
+  mi_bits: 0.1313
+  mean_mi_bits_all_units: 0.0445
+  activation:
+    set: -0.784
+    unset: 0.22
+  holds_when:
+    below: -0.8101
+    balanced_accuracy: 0.7828
+  gates_binary:
+    update: 0.8264
+    reset: 0.5524
+  set_by:
+  - action: look
+    says: i'm just browsing
+    turns: 160
+  - action: want_to_make_pictures_of_family
+    says: i don't know
+    turns: 111
+  - action: nothing_fancy_just_everyday_photos
+    says: nothing fancy just everyday photos
+    turns: 99
+- label: expert_user
+  unit: 115
+  mi_bits: 0.1548
+  mean_mi_bits_all_units: 0.0463
+  activation:
+    set: 0.605
+    unset: -0.457
+  holds_when:
+    above: 0.7419
+    balanced_accuracy: 0.7919
+  gates_binary:
+    update: 0.8302
+    reset: 0.6246
+  set_by:
+  - action: <silence>
+    says: (silence)
+    turns: 67
+  - action: no_idea_yet_or_not_sure
+    says: no idea yet
+    turns: 60
+  - action: thank_much_or_excuse_or_help
+    says: excuse he
+    turns: 47
+- label: family_and_friends
+  unit: 36
+  mi_bits: 0.1713
+  mean_mi_bits_all_units: 0.0473
+  activation:
+    set: -0.916
+    unset: 0.008
+  holds_when:
+    below: -0.8281
+    balanced_accuracy: 0.8313
+  gates_binary:
+    update: 0.8695
+    reset: 0.5474
+  set_by:
+  - action: want_to_make_pictures_of_family
+    says: i don't know
+    turns: 82
+  - action: mostly_or_family_pictures
+    says: for family pictures
+    turns: 78
+  - action: no_idea_yet_or_not_sure
+    says: no idea yet
+    turns: 74
+- label: nighttime
+  unit: 47
+  mi_bits: 0.1175
+  mean_mi_bits_all_units: 0.0436
+  activation:
+    set: -0.704
+    unset: 0.082
+  holds_when:
+    below: -0.6107
+    balanced_accuracy: 0.7225
+  gates_binary:
+    update: 0.9259
+    reset: 0.714
+  set_by:
+  - action: <silence>
+    says: (silence)
+    turns: 180
+  - action: look
+    says: i'm just browsing
+    turns: 155
+  - action: nothing_fancy_just_everyday_photos
+    says: nothing fancy just everyday photos
+    turns: 99
+- label: novice_user
+  unit: 34
+  mi_bits: 0.1208
+  mean_mi_bits_all_units: 0.0481
+  activation:
+    set: -0.303
+    unset: 0.26
+  holds_when:
+    below: 0.8324
+    balanced_accuracy: 0.6661
+  gates_binary:
+    update: 0.9267
+    reset: 0.7265
+  set_by:
+  - action: camera
+    says: i need a new camera
+    turns: 239
+  - action: about_the_sony
+    says: can you tell me about the sony
+    turns: 139
+  - action: thank_much_or_excuse_or_help
+    says: excuse he
+    turns: 64
+- label: outdoors
+  unit: 92
+  mi_bits: 0.1042
+  mean_mi_bits_all_units: 0.0381
+  activation:
+    set: -0.633
+    unset: -0.071
+  holds_when:
+    below: -0.452
+    balanced_accuracy: 0.6771
+  gates_binary:
+    update: 0.8748
+    reset: 0.6568
   set_by:
   - action: hi_or_hello
     says: hi
     turns: 1280
   - action: <silence>
     says: (silence)
-    turns: 88
+    turns: 90
   - action: nothing_fancy_just_everyday_photos
     says: nothing fancy just everyday photos
-    turns: 23
-- label: everyday_photos
-  unit: 20
-  mi_bits: 0.1571
-  mean_mi_bits_all_units: 0.0437
-  activation:
-    set: -0.782
-    unset: 0.407
-  holds_when:
-    below: -0.8472
-    balanced_accuracy: 0.8473
-  gates_binary:
-    update: 0.8751
-    reset: 0.754
-  set_by:
-  - action: nothing_fancy_just_everyday_photos
-    says: nothing fancy just everyday photos
-    turns: 102
-  - action: <silence>
-    says: (silence)
-    turns: 42
-  - action: thank_much_or_excuse_or_help
-    says: excuse he
-    turns: 38
-- label: expert_user
-  unit: 92
-  mi_bits: 0.128
-  mean_mi_bits_all_units: 0.0501
-  activation:
-    set: 0.577
-    unset: -0.182
-  holds_when:
-    above: 0.1129
-    balanced_accuracy: 0.7887
-  gates_binary:
-    update: 0.918
-    reset: 0.6415
-  set_by:
-  - action: want_to_make_pictures_of_family
-    says: i don't know
-    turns: 75
-  - action: <silence>
-    says: (silence)
-    turns: 69
-  - action: mostly_or_family_pictures
-    says: for family pictures
-    turns: 60
-- label: family_and_friends
-  unit: 72
-  mi_bits: 0.1286
-  mean_mi_bits_all_units: 0.0446
-  activation:
-    set: -0.945
-    unset: 0.0
-  holds_when:
-    below: -0.9335
-    balanced_accuracy: 0.768
-  gates_binary:
-    update: 0.9484
-    reset: 0.7129
-  set_by:
-  - action: mostly_or_family_pictures
-    says: for family pictures
-    turns: 91
-  - action: want_to_make_pictures_of_family
-    says: i don't know
-    turns: 83
-  - action: no_idea_yet_or_not_sure
-    says: no idea yet
-    turns: 73
-- label: nighttime
-  unit: 10
-  mi_bits: 0.0969
-  mean_mi_bits_all_units: 0.0445
-  activation:
-    set: -0.606
-    unset: 0.016
-  holds_when:
-    below: 0.1457
-    balanced_accuracy: 0.683
-  gates_binary:
-    update: 0.8273
-    reset: 0.7667
-  set_by:
-  - action: camera
-    says: i need a new camera
-    turns: 204
-  - action: look
-    says: i'm just browsing
-    turns: 156
-  - action: thank_much_or_excuse_or_help
-    says: excuse he
-    turns: 103
-- label: novice_user
-  unit: 3
-  mi_bits: 0.1805
-  mean_mi_bits_all_units: 0.0524
-  activation:
-    set: 0.849
-    unset: -0.333
-  holds_when:
-    above: 0.7228
-    balanced_accuracy: 0.841
-  gates_binary:
-    update: 0.901
-    reset: 0.7351
-  set_by:
-  - action: look
-    says: i'm just browsing
-    turns: 165
-  - action: <silence>
-    says: (silence)
-    turns: 87
-  - action: want_to_make_pictures_of_family
-    says: i don't know
-    turns: 76
-- label: outdoors
-  unit: 47
-  mi_bits: 0.088
-  mean_mi_bits_all_units: 0.0399
-  activation:
-    set: -0.585
-    unset: 0.219
-  holds_when:
-    below: 0.508
-    balanced_accuracy: 0.7312
-  gates_binary:
-    update: 0.8826
-    reset: 0.7733
-  set_by:
-  - action: <silence>
-    says: (silence)
-    turns: 176
-  - action: look
-    says: i'm just browsing
-    turns: 162
-  - action: mostly_or_family_pictures
-    says: for family pictures
-    turns: 100
+    turns: 37
 - label: pets
-  unit: 123
-  mi_bits: 0.0903
-  mean_mi_bits_all_units: 0.0452
+  unit: 15
+  mi_bits: 0.1229
+  mean_mi_bits_all_units: 0.044
   activation:
-    set: 0.191
-    unset: -0.048
+    set: 0.794
+    unset: -0.166
   holds_when:
-    above: 0.8549
-    balanced_accuracy: 0.5811
+    above: 0.5919
+    balanced_accuracy: 0.799
   gates_binary:
-    update: 0.8143
-    reset: 0.7502
-  set_by:
-  - action: <silence>
-    says: (silence)
-    turns: 93
-  - action: camera
-    says: i need a new camera
-    turns: 92
-  - action: no_idea_yet_or_not_sure
-    says: no idea yet
-    turns: 77
-- label: sports
-  unit: 40
-  mi_bits: 0.1254
-  mean_mi_bits_all_units: 0.0455
-  activation:
-    set: 0.796
-    unset: -0.149
-  holds_when:
-    above: 0.5568
-    balanced_accuracy: 0.7987
-  gates_binary:
-    update: 0.7178
-    reset: 0.7769
-  set_by:
-  - action: want_to_make_pictures_of_family
-    says: i don't know
-    turns: 152
-  - action: camera
-    says: i need a new camera
-    turns: 123
-  - action: huh_or_see
-    says: right
-    turns: 98
-- label: travel
-  unit: 78
-  mi_bits: 0.1282
-  mean_mi_bits_all_units: 0.0398
-  activation:
-    set: -0.841
-    unset: 0.252
-  holds_when:
-    below: -0.4933
-    balanced_accuracy: 0.8225
-  gates_binary:
-    update: 0.7941
-    reset: 0.6598
+    update: 0.7985
+    reset: 0.6372
   set_by:
   - action: mostly_or_family_pictures
     says: for family pictures
+    turns: 103
+  - action: want_to_make_pictures_of_family
+    says: i don't know
+    turns: 81
+  - action: no_idea_yet_or_not_sure
+    says: no idea yet
+    turns: 79
+- label: sports
+  unit: 84
+  mi_bits: 0.1694
+  mean_mi_bits_all_units: 0.0451
+  activation:
+    set: -0.817
+    unset: 0.313
+  holds_when:
+    below: -0.8485
+    balanced_accuracy: 0.8234
+  gates_binary:
+    update: 0.8467
+    reset: 0.6669
+  set_by:
+  - action: want_to_make_pictures_of_family
+    says: i don't know
+    turns: 67
+  - action: no_idea_yet_or_not_sure
+    says: no idea yet
     turns: 63
   - action: thank_much_or_excuse_or_help
     says: excuse he
-    turns: 50
-  - action: <silence>
-    says: (silence)
-    turns: 30
+    turns: 37
+- label: travel
+  unit: 111
+  mi_bits: 0.1215
+  mean_mi_bits_all_units: 0.0394
+  activation:
+    set: 0.734
+    unset: -0.131
+  holds_when:
+    above: 0.0018
+    balanced_accuracy: 0.7506
+  gates_binary:
+    update: 0.8981
+    reset: 0.7549
+  set_by:
+  - action: mostly_or_family_pictures
+    says: for family pictures
+    turns: 101
+  - action: want_to_make_pictures_of_family
+    says: i don't know
+    turns: 77
+  - action: thank_much_or_excuse_or_help
+    says: excuse he
+    turns: 64
 gates:
   binary_share_all_units:
-    update: 0.7989
-    reset: 0.7144
+    update: 0.7905
+    reset: 0.6834
   bar: a gate value within 0.1 of 0 or 1 counts as binary
   turns: 26129
 annotation_method: mutual information between each gold memory label and each GRU unit's activation, k-nearest-neighbour estimator
@@ -302,7 +302,7 @@ actions:
 - wait-at-counter
 - how_can_i_help-at-middle
 - nikon_the_sony_and_the_canon-at-middle
-- canon_3-at-canon
+- canon_2-at-canon
 - equipped_with_many_autofocus_points-at-nikon
 - no_not_fully_manual_if_you_want-at-nikon
 - anything_else-at-nikon
@@ -312,7 +312,7 @@ actions:
 - equipped_with_glamour_retouch_effects_which-at-nikon
 - not_all_no-at-nikon
 - full_which_makes_it_suitable_for_everyday-at-nikon
-- sony_2-at-sony
+- sony-at-sony
 - not_really_no-at-canon
 - thanks_2-at-canon
 - one_is_bye_into_long_so_exposures-at-sony
@@ -469,7 +469,7 @@ actions:
 - available_in_pink-at-nikon
 - one_is_full_of_preset_modes-at-sony
 - should_mention_it_is_available_in_silver-at-sony
-- sony_2-at-canon
+- sony-at-canon
 - one_nice_thing_is_that_it_is_available_in_black-at-canon
 - one_nice_thing_is_that_it_is_available_in_silver-at-nikon
 - no_not_a_full_frame_camera-at-nikon
@@ -503,7 +503,7 @@ actions:
 - one_is_very_light-at-sony
 - fully_manual_if_you_want_which_makes_it_suitable-at-sony
 - camera_is_able_to_do_long_exposures-at-canon
-- sony_2-at-nikon
+- sony-at-nikon
 - white_cheap-at-nikon
 - no_problem_camera_back_any-at-nikon
 - available_um_i_black-at-nikon
@@ -538,7 +538,7 @@ actions:
 - light_which_makes_it_good_for_the_outdoors-at-sony
 - full_frame_camera_which_makes_it_good_outdoors-at-canon
 - fully_manual_if_you_want_which_makes_it_good-at-sony
-- canon_3-at-nikon
+- canon_2-at-nikon
 - one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-nikon
 - sony_is_the_one-at-sony
 - nikon_is_the_one_that_is_equipped_with_glamour-at-nikon
@@ -574,7 +574,7 @@ actions:
 - could_for_coming-at-canon
 - lot_really_no-at-sony
 - thank_4-at-sony
-- canon_3-at-sony
+- canon_2-at-sony
 - not_suitable_in_white-at-canon
 - coming-at-nikon
 - want_the_canon_it_is_equipped_with_a_bulb_mode-at-canon
@@ -657,13 +657,13 @@ customer_actions:
 - easy_to_just_point_and_shoot
 - ll_canon
 - look
-- purple
+- come_in_purple
 - buy
-- canon
+- canon_eos
 - can_it_do_long_exposure
 - no_idea_yet_or_not_sure
 - full_frame
-- weigh_a_lot_or_one_or_camera_full_frame
+- weigh_a_lot_or_sony_or_camera_full_frame
 - come_in_pink
 - modes_2
 - how_heavy
@@ -672,7 +672,7 @@ customer_actions:
 - come_in_silver
 - come_in_white
 - dslr_camera
-- high_iso
+- sony_have_high_iso
 - one_a_point_and_shoot
 - black
 - can_long_exposure
@@ -689,7 +689,7 @@ customer_actions:
 - tell_me_about
 - black_2
 - weigh_a_lot
-- what_colors_does_this_come
+- what_colors_come
 - something_camera_instead
 - tell_me_about_2
 - art_filters_on_the_canon
@@ -697,24 +697,24 @@ customer_actions:
 - nikon_a_point_and_shoot
 - version_or_shoot_afternoon
 - one_light
-- can_i_get
+- black_3
 - thank_2
 - canon_point_and_shoot
 - bulb_mode
 - more_available
 - can_i_control_everything_manually
-- point_and_shoot
+- camera_a_point_and_shoot
 - camera_mirrorless
 - bulb
 - much
-- canon_2
+- canon
 - dslr
 - want_to_make_pictures_of_family
 - much_is_the_nikon
 - come_in_silver_2
 - can_the_canon_eos_do_beauty_retouching
 - one_have_a_full_frame_sensor
-- modes_canon
+- modes_on_the_eos
 - canon_a_dslr
 - full_frame_sensor
 - canon_have_full_manual_control
@@ -726,7 +726,7 @@ customer_actions:
 - what_but_nikon
 - nikon_come_in_red
 - sony_mirrorless
-- come_in_pink_2
+- sony_come_in_pink
 - art_filters_on_the_sony_alpha
 - how_heavy_is_that_one
 - nikon_come_colors
@@ -754,8 +754,8 @@ customer_actions:
 - something_fully_manual_if_you_want_instead
 - most_thank_exposure
 - can_the_nikon_beauty_retouching
-- point_and_shoot_sony
-- come
+- point_and_shoot
+- purple
 - one_that_is_more_equipped
 - something_full_of_preset_modes_instead
 - something_great_at_high_iso_instead
@@ -769,11 +769,11 @@ customer_actions:
 - camera_heavy
 - heavy
 - how_heavy_is_the_canon
-- sony
+- sony_alpha_have_retouch
 - canon_have_bulb
 - nikon_bulb
 - nikon_light
-- come_tell
+- come
 - thank_which
 - can_long_exposure_2
 - thank_about
@@ -785,9 +785,9 @@ customer_actions:
 - eos_cheap
 - can_it_do_bulb_exposures
 - nikon_have_retouch_effects
-- coolpix_come
+- nikon_coolpix_come_in_pink
 - sony_heavy
-- how_is_the_iso_on_the_canon
+- how_is_the_iso
 - alpha_have_artistic_modes
 - you
 - how_is_the_iso_on_this_sony
@@ -800,11 +800,11 @@ customer_actions:
 - say_
 - many_outdoors_points
 - night_iso
-- scene_modes_on_the_sony_alpha
+- scene_modes_on_the_sony
 - one_that_is_more_equipped_autofocus_points
 - camera_come_in_red
 - sony_have_full_manual_control
-- canon_much
+- how_much_is_this_canon
 - thanks
 - i
 - i_2
@@ -815,7 +815,7 @@ customer_actions:
 - one_have_full_manual
 - how_good_is_the_autofocus_on_the_nikon_coolpix
 - alpha_expensive
-- sony_modes
+- sony_have_preset_modes
 - sony_cheap_2
 - uh
 - this
@@ -829,9 +829,9 @@ customer_actions:
 - alpha_have_preset_modes
 - scene_modes_on_this_nikon
 - nikon_have_preset_modes
-- coolpix_pricey
+- nikon_coolpix_pricey
 - nikon_coolpix_light
-- sony_have_high_iso
+- sony_have_high_iso_2
 customer_vocabulary:
 - a
 - able

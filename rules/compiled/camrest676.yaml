@@ -1,5 +1,5 @@
 # camrest676: compiled by cuecard from build/camrest676.jsonl (676 interactions, 2744 turns).
-# 10 topics (pizzeria, bangkok, bennys, curry, chiquito, hut, lucky, binh, nirala, chop), 131 customer acts, 85 agent acts, 523 rules.
+# 10 topics (pizzeria, bangkok, bennys, curry, chiquito, hut, lucky, binh, nirala, chop), 121 customer acts, 73 agent acts, 269 rules.
 # Below: the topics (what moves the state to each: its triggers and words), the rules (those without a
 # topic, then each topic's), and the acts (what each says, its size, examples).
 # `cuecard show FILE` prints the rules as a table; `cuecard show FILE --action ACT` one act.
@@ -71,7 +71,7 @@ compiled:
     customer_clustered: 0.9974
     agent_clustered: 0.9909
     topics: 10
-    rules: 523
+    rules: 269
 matcher:
   threshold: 0.2
   keyword_weight: 0.5
@@ -141,11 +141,9 @@ topics:
       - g4_cambridge_leisure_park_clifton_way
       - moderately_priced_restaurant_in_the_south_part
       - address_is_cambridge_leisure_park_clifton_way_2
-      - galleria_serves_european_food_moderate_price
       - cow_pizza_kitchen_and_bar_centre_number
       - restaurant
       - price_range
-      - re_welcome_have_a_good_evening
       - address_is_quayside_off_bridge_street
     triggers:
       - south_part_of_town_and_is_in_the_moderate_price
@@ -154,8 +152,6 @@ topics:
       - price_range
       - cow_pizza_kitchen_and_bar_centre_number
       - address_is_cambridge_leisure_park_clifton_way_2
-      - re_welcome_have_a_good_evening
-      - galleria_serves_european_food_moderate_price
       - address_is_quayside_off_bridge_street
   lucky:
     actions:
@@ -202,47 +198,17 @@ topics:
       - thompsons_lane_fen_phone_number_is_01223
 rules:
   # whatever the topic
-  - rule: IF customer thank THEN say thank_4
+  - rule: IF customer thank THEN say thank_3
     support: 327
     probability: 0.6827
     source: compiled
     evidence: [camrest-train-3#3, camrest-train-4#3, camrest-train-5#3]
-  - rule: IF customer thank, after cheap_price_range THEN say thank_you_for_choosing_our_system_good_bye
-    support: 10
-    probability: 0.2778
-    alternatives: {re_welcome_thank_you_for_calling_goodbye: 0.2503, thank_you_and_good_bye_2: 0.2489, thank_4: 0.1534}
-    source: compiled
-    evidence: [camrest-train-45#3, camrest-train-185#6, camrest-val-423#5]
-  - rule: IF customer thank, after welcome THEN say welcome
-    support: 10
-    probability: 0.5059
-    alternatives: {thank_4: 0.3406}
-    source: compiled
-    evidence: [camrest-train-196#6]
-  - rule: IF customer thank, after sorry_there_is_no_restaurant_serving_fusion_food THEN say welcome
-    support: 10
-    probability: 0.4996
-    alternatives: {thank_4: 0.3355}
-    source: compiled
-    evidence: [camrest-test-583#1]
   - rule: IF customer looking_restaurant_part_of_town THEN say what_type_of_food_are_you_looking
-    support: 127
-    probability: 0.6649
-    alternatives: {no_restaurants_would: 0.1361}
+    support: 128
+    probability: 0.6667
+    alternatives: {no_restaurants_would: 0.1354}
     source: compiled
     evidence: [camrest-train-4#0, camrest-train-6#0, camrest-train-8#0]
-  - rule: IF customer looking_restaurant_part_of_town, after two_they_are_da_vinci_pizzeria_and_royal_spice THEN say two_they_are_da_vinci_pizzeria_and_royal_spice
-    support: 5
-    probability: 0.5804
-    alternatives: {chesterton_do_you_need_any_other_information: 0.1544, what_type_of_food_are_you_looking: 0.1297}
-    source: compiled
-    evidence: [camrest-train-301#2, camrest-train-327#2]
-  - rule: IF customer looking_restaurant_part_of_town, after 529_newmarket_road_fen_01223_248882 THEN say yu_garden_is_a_chinese_restaurant_in_the_east
-    support: 3
-    probability: 0.4244
-    alternatives: {what_type_of_food_are_you_looking: 0.3288}
-    source: compiled
-    evidence: [camrest-val-428#2]
   - rule: IF customer restaurant_that_serves_food THEN say no_restaurants_would
     support: 87
     probability: 0.635
@@ -255,133 +221,35 @@ rules:
     alternatives: {price_range: 0.2468}
     source: compiled
     evidence: [camrest-train-0#1, camrest-train-7#1, camrest-train-19#1]
-  - rule: IF customer how_about_modern_european_food, after anatolia_is_in_the_moderate_price_range THEN say anything_else_i_can_help
-    support: 5
-    probability: 0.4057
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.1709, what_type_of_food_are_you_looking: 0.1205}
-    source: compiled
-    evidence: [camrest-train-44#1]
   - rule: IF customer how_about_modern_european_food, after no_restaurants_would THEN say price_range
     support: 43
     probability: 0.4027
     alternatives: {what_type_of_food_are_you_looking: 0.1592}
     source: compiled
     evidence: [camrest-train-48#1, camrest-train-63#1, camrest-train-117#1]
-  - rule: IF customer how_about_modern_european_food, after restaurant_two_serves_french_food_and_is_located THEN say restaurant_two_address_is_22_chesterton_road
-    support: 7
-    probability: 0.8557
-    source: compiled
-    evidence: [camrest-train-52#3]
-  - rule: IF customer how_about_modern_european_food, after restaurant THEN say g4_cambridge_leisure_park_clifton_way
-    support: 14
-    probability: 0.26
-    alternatives: {what_type_of_food_are_you_looking: 0.2096, price_range: 0.1372, anything_else_i_can_help: 0.1037}
-    source: compiled
-    evidence: [camrest-train-98#1, camrest-train-187#1, camrest-train-404#1]
-  - rule: IF customer how_about_modern_european_food, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_serves_thai_food_in_the_centre
-    support: 5
-    probability: 0.6855
-    source: compiled
-    evidence: [camrest-train-196#2]
   - rule: IF customer how_about_modern_european_food, after price_range THEN say price_range
     support: 26
     probability: 0.403
     alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.2216}
     source: compiled
     evidence: [camrest-train-294#2, camrest-train-359#3, camrest-val-500#1]
-  - rule: IF customer how_about_modern_european_food, after two_restaurants_serving_portuguese_food_nandos THEN say cambridge_leisure_park_clifton_way_cherry
-    support: 2
-    probability: 0.4091
-    alternatives: {what_type_of_food_are_you_looking: 0.1536, price_range: 0.1062}
-    source: compiled
-    evidence: [camrest-test-547#2]
-  - rule: IF customer thank_2 THEN say thank_4
-    support: 44
-    probability: 0.6667
+  - rule: IF customer thank_all THEN say thank_3
+    support: 43
+    probability: 0.6615
     source: compiled
     evidence: [camrest-train-1#4, camrest-train-22#6, camrest-train-46#4]
-  - rule: IF customer thank_2, after phone_number_is_01223_368786_may_i_help THEN say pleasure_goodbye
-    support: 3
-    probability: 0.3836
-    alternatives: {thank_4: 0.3737, welcome_good_bye: 0.1304}
-    source: compiled
-    evidence: [camrest-train-125#4, camrest-train-236#5, camrest-train-318#4]
-  - rule: IF customer thank_2, after address_is_quayside_off_bridge_street THEN say pleasure_goodbye
-    support: 3
-    probability: 0.4596
-    alternatives: {thank_4: 0.2444, re_welcome_enjoy: 0.1443, re_welcome_have_a_good_evening: 0.1283}
-    source: compiled
-    evidence: [camrest-train-255#4, camrest-train-370#4, camrest-test-662#3]
-  - rule: IF customer thank_2, after cow_pizza_kitchen_and_bar_centre_number THEN say re_welcome_thank_you_for_calling_goodbye
-    support: 4
-    probability: 0.2878
-    alternatives: {thank_4: 0.2858, good_day: 0.219, thank_you_and_good_bye_2: 0.1135}
-    source: compiled
-    evidence: [camrest-val-442#2]
   - rule: IF customer anything_else THEN say what_type_of_food_are_you_looking
     support: 10
     probability: 0.2857
     alternatives: {no_restaurants_would: 0.1429, lucky_star_is_also_a_cheap_restaurant: 0.1143}
     source: compiled
     evidence: [camrest-train-26#1, camrest-train-65#1, camrest-train-69#2]
-  - rule: IF customer anything_else, after south_part_of_town_and_is_in_the_moderate_price THEN say g4_cambridge_leisure_park_clifton_way
-    support: 21
-    probability: 0.48
-    alternatives: {south_part_of_town_and_is_in_the_moderate_price: 0.3085}
-    source: compiled
-    evidence: [camrest-train-69#2, camrest-val-409#2, camrest-test-567#2]
-  - rule: IF customer anything_else, after mediterranean_restaurants_in_the_centre_of_town THEN say mediterranean_restaurants_in_the_centre_of_town
-    support: 2
-    probability: 0.3894
-    alternatives: {phone_number_is_01223_566388: 0.2371, thompsons_lane_fen_phone_number_is_01223: 0.1642}
-    source: compiled
-    evidence: [camrest-train-109#1, camrest-train-258#1]
-  - rule: IF customer anything_else, after thompsons_lane_fen_phone_number_is_01223 THEN say thank_4
+  - rule: IF customer anything_else, after thompsons_lane_fen_phone_number_is_01223 THEN say thank_3
     support: 97
     probability: 0.4
     alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.148, what_type_of_food_are_you_looking: 0.1297, no_restaurants_would: 0.1009}
     source: compiled
     evidence: [camrest-train-128#3, camrest-train-300#4, camrest-val-509#3]
-  - rule: IF customer anything_else, after restaurant THEN say g4_cambridge_leisure_park_clifton_way
-    support: 13
-    probability: 0.471
-    alternatives: {what_type_of_food_are_you_looking: 0.1647, restaurant: 0.111}
-    source: compiled
-    evidence: [camrest-train-181#1, camrest-test-548#1]
-  - rule: IF customer anything_else, after price_range THEN say lucky_star_is_also_a_cheap_restaurant
-    support: 5
-    probability: 0.2137
-    alternatives: {pizza_hut_fen_ditton_their_phone_number: 0.1204, what_type_of_food_are_you_looking: 0.1123, nandos_address_phone_number_is_01223_327908: 0.1107}
-    source: compiled
-    evidence: [camrest-train-223#1, camrest-train-337#1, camrest-val-536#2]
-  - rule: IF customer anything_else, after golden_wok_191_histon_road_chesterton THEN say golden_wok_191_histon_road_chesterton
-    support: 6
-    probability: 0.2951
-    alternatives: {nirala_is_a_moderately_priced_restaurant: 0.2767, thank_4: 0.2374}
-    source: compiled
-    evidence: [camrest-train-374#3, camrest-val-481#1]
-  - rule: IF customer anything_else, after meghna_restaurant_in_the_west_part_of_town THEN say phone_number_road
-    support: 13
-    probability: 0.6507
-    source: compiled
-    evidence: [camrest-val-441#1]
-  - rule: IF customer anything_else, after lucky_star_is_also_a_cheap_restaurant THEN say lucky_star_is_also_a_cheap_restaurant
-    support: 5
-    probability: 0.8127
-    source: compiled
-    evidence: [camrest-val-459#2]
-  - rule: IF customer anything_else, after phone_number_is_01223_566388 THEN say phone_number_is_01223_566388
-    support: 4
-    probability: 0.5404
-    alternatives: {thank_4: 0.1834}
-    source: compiled
-    evidence: [camrest-val-482#2]
-  - rule: IF customer anything_else, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_serves_thai_food_in_the_centre
-    support: 3
-    probability: 0.5122
-    alternatives: {located_in_the_centre_part_of_town: 0.1092}
-    source: compiled
-    evidence: [camrest-val-498#1]
   - rule: IF customer what_is_the_address_and_phone_number THEN say thompsons_lane_fen_phone_number_is_01223
     support: 13
     probability: 0.3939
@@ -399,23 +267,6 @@ rules:
     probability: 0.9407
     source: compiled
     evidence: [camrest-train-26#2, camrest-train-211#3]
-  - rule: IF customer what_is_the_address_and_phone_number, after cow_pizza_kitchen_and_bar_centre_number THEN say cow_pizza_kitchen_and_bar_centre_number
-    support: 3
-    probability: 0.5656
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.1896, phone_number_is_01223_566388: 0.1375}
-    source: compiled
-    evidence: [camrest-train-54#2]
-  - rule: IF customer what_is_the_address_and_phone_number, after located_in_the_north_part_of_town THEN say golden_wok_191_histon_road_chesterton
-    support: 3
-    probability: 0.3638
-    alternatives: {da_vinci_pizzeria_20_milton_road: 0.3149}
-    source: compiled
-    evidence: [camrest-train-68#1]
-  - rule: IF customer what_is_the_address_and_phone_number, after south_part_of_town_and_is_in_the_moderate_price THEN say g4_cambridge_leisure_park_clifton_way
-    support: 20
-    probability: 0.9404
-    source: compiled
-    evidence: [camrest-train-103#1, camrest-train-254#3, camrest-test-576#2]
   - rule: IF customer what_is_the_address_and_phone_number, after bangkok_city_serves_thai_food_in_the_centre THEN say city_24_green_phone_number_is_01223
     support: 13
     probability: 0.9583
@@ -426,107 +277,24 @@ rules:
     probability: 0.8734
     source: compiled
     evidence: [camrest-train-247#2, camrest-val-490#1]
-  - rule: IF customer what_is_the_address_and_phone_number, after restaurant THEN say address_is_quayside_off_bridge_street
-    support: 5
-    probability: 0.5861
-    alternatives: {g4_cambridge_leisure_park_clifton_way: 0.3124}
-    source: compiled
-    evidence: [camrest-train-271#1]
-  - rule: IF customer what_is_the_address_and_phone_number, after frankie_and_bennys_italian_south_part_of_town THEN say address_is_cambridge_leisure_park_clifton_way
-    support: 5
-    probability: 0.8942
-    source: compiled
-    evidence: [camrest-train-395#1]
-  - rule: IF customer what_is_the_address_and_phone_number, after saint_johns_chop_house_serves_british THEN say phone_number_road
-    support: 7
-    probability: 0.7696
-    source: compiled
-    evidence: [camrest-val-441#3]
   - rule: IF customer what_is_the_phone_number THEN say thompsons_lane_fen_phone_number_is_01223
     support: 7
-    probability: 0.1944
-    alternatives: {phone_number_is_01223_302010: 0.1667}
+    probability: 0.2059
+    alternatives: {phone_number_is_01223_302010: 0.1765}
     source: compiled
     evidence: [camrest-train-6#2, camrest-train-50#3, camrest-train-119#1]
   - rule: IF customer what_is_the_phone_number, after da_vinci_pizzeria_20_milton_road THEN say da_vinci_pizzeria_cheap_price_range
     support: 2
-    probability: 0.5963
-    alternatives: {anything_else_i_can_help: 0.1671}
+    probability: 0.6003
+    alternatives: {anything_else_i_can_help: 0.1686}
     source: compiled
     evidence: [camrest-train-6#2, camrest-train-139#2]
   - rule: IF customer what_is_the_phone_number, after what_type_of_food_are_you_looking THEN say phone_number_is_01223_302010
     support: 12
-    probability: 0.2347
-    alternatives: {phone_number_is_01223_566388: 0.1706, golden_wok_191_histon_road_chesterton: 0.1587, anything_else_i_can_help: 0.1207}
+    probability: 0.2541
+    alternatives: {golden_wok_191_histon_road_chesterton: 0.172, anything_else_i_can_help: 0.1288, phone_number_is_01223_566388: 0.1075}
     source: compiled
-    evidence: [camrest-train-50#3, camrest-train-234#2, camrest-train-241#1]
-  - rule: IF customer what_is_the_phone_number, after meghna_restaurant_in_the_west_part_of_town THEN say phone_number_road
-    support: 13
-    probability: 0.6877
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.1669}
-    source: compiled
-    evidence: [camrest-train-119#1, camrest-train-388#4]
-  - rule: IF customer what_is_the_phone_number, after no_restaurants_would THEN say sitar_tandoori_is_an_expensive_indian_restaurant
-    support: 4
-    probability: 0.2564
-    alternatives: {nandos_address_phone_number_is_01223_327908: 0.1949, thompsons_lane_fen_phone_number_is_01223: 0.16}
-    source: compiled
-    evidence: [camrest-train-130#1, camrest-val-533#1]
-  - rule: IF customer what_is_the_phone_number, after two_they_are_da_vinci_pizzeria_and_royal_spice THEN say two_they_are_da_vinci_pizzeria_and_royal_spice
-    support: 4
-    probability: 0.7075
-    alternatives: {chesterton_do_you_need_any_other_information: 0.1749}
-    source: compiled
-    evidence: [camrest-train-185#3]
-  - rule: IF customer what_is_the_phone_number, after cambridge_leisure_park_clifton_way_cherry THEN say phone_number_for_the_lucky_star_is_01223_244277
-    support: 2
-    probability: 0.8025
-    source: compiled
-    evidence: [camrest-train-195#3]
-  - rule: IF customer what_is_the_phone_number, after yu_garden_is_a_chinese_restaurant_in_the_east THEN say phone_number_is_01223_368786_may_i_help
-    support: 3
-    probability: 0.7323
-    source: compiled
-    evidence: [camrest-train-236#4]
-  - rule: IF customer what_is_the_phone_number, after sitar_tandoori_is_an_expensive_indian_restaurant THEN say sitar_tandoori_is_an_expensive_indian_restaurant
-    support: 3
-    probability: 0.8225
-    source: compiled
-    evidence: [camrest-train-304#2]
-  - rule: IF customer what_is_the_phone_number, after lucky_star_is_also_a_cheap_restaurant THEN say phone_number_for_the_lucky_star_is_01223_244277
-    support: 2
-    probability: 0.8074
-    source: compiled
-    evidence: [camrest-val-459#3]
-  - rule: IF customer what_is_the_phone_number, after located_in_the_north_part_of_town THEN say sitar_tandoori_is_an_expensive_indian_restaurant
-    support: 3
-    probability: 0.5303
-    alternatives: {phone_number_is_01223_302010: 0.2907}
-    source: compiled
-    evidence: [camrest-val-528#2]
-  - rule: IF customer what_is_the_phone_number, after g4_cambridge_leisure_park_clifton_way THEN say phone_number_is_01223_302010
-    support: 6
-    probability: 0.4132
-    alternatives: {g4_cambridge_leisure_park_clifton_way: 0.282, anything_else_i_can_help: 0.1052}
-    source: compiled
-    evidence: [camrest-test-548#2, camrest-test-651#2]
-  - rule: IF customer what_is_the_phone_number, after golden_wok_191_histon_road_chesterton THEN say golden_wok_191_histon_road_chesterton
-    support: 7
-    probability: 0.485
-    alternatives: {phone_number_is_01223_368786_may_i_help: 0.2696}
-    source: compiled
-    evidence: [camrest-test-584#4]
-  - rule: IF customer what_is_the_phone_number, after restaurant_two_serves_french_food_and_is_located THEN say phone_number_is_01223_302010
-    support: 7
-    probability: 0.8421
-    source: compiled
-    evidence: [camrest-test-615#2]
-  - rule: IF customer what_is_the_phone_number, after phone_number_is_01223_302010 THEN say phone_number_is_01223_368786_may_i_help
-    support: 3
-    probability: 0.6333
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.1286}
-    source: compiled
-    evidence: [camrest-test-615#3]
+    evidence: [camrest-train-50#3, camrest-train-241#1, camrest-train-329#1]
   - rule: IF customer restaurant_town THEN say no_restaurants_would
     support: 22
     probability: 0.5366
@@ -539,63 +307,17 @@ rules:
     alternatives: {no_restaurants_would: 0.2109}
     source: compiled
     evidence: [camrest-train-94#1, camrest-test-542#1]
-  - rule: IF customer restaurant_town, after g4_cambridge_leisure_park_clifton_way THEN say g4_cambridge_leisure_park_clifton_way
-    support: 8
-    probability: 0.4268
-    alternatives: {south_part_of_town_and_is_in_the_moderate_price: 0.1594}
-    source: compiled
-    evidence: [camrest-test-587#2]
   - rule: IF customer can_i_get_the_address_and_phone_number_please THEN say thompsons_lane_fen_phone_number_is_01223
     support: 11
     probability: 0.6111
     alternatives: {g4_cambridge_leisure_park_clifton_way: 0.1667, nandos_address_phone_number_is_01223_327908: 0.1111, no_restaurants_would: 0.1111}
     source: compiled
     evidence: [camrest-train-20#2, camrest-train-41#0, camrest-train-47#3]
-  - rule: IF customer can_i_get_the_address_and_phone_number_please, after restaurant_two_serves_french_food_and_is_located THEN say restaurant_two_serves_french_food_and_is_located
-    support: 2
-    probability: 0.5039
-    alternatives: {phone_number_is_01223_302010: 0.2382}
-    source: compiled
-    evidence: [camrest-train-47#3]
-  - rule: IF customer can_i_get_the_address_and_phone_number_please, after golden_wok_191_histon_road_chesterton THEN say golden_wok_191_histon_road_chesterton
-    support: 5
-    probability: 0.3486
-    alternatives: {postcode_2: 0.1994, phone_number_is_01223_368786_may_i_help: 0.17, thank_4: 0.112}
-    source: compiled
-    evidence: [camrest-train-200#1]
-  - rule: IF customer can_i_get_the_address_and_phone_number_please, after meghna_restaurant_in_the_west_part_of_town THEN say phone_number_road
-    support: 13
-    probability: 0.717
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.134}
-    source: compiled
-    evidence: [camrest-train-208#2]
-  - rule: IF customer can_i_get_the_address_and_phone_number_please, after thanh_binh_is_a_vietnamese_west_of_town THEN say phone_number_is_01223_368786_may_i_help
-    support: 2
-    probability: 0.4632
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.3594}
-    source: compiled
-    evidence: [camrest-train-318#3]
-  - rule: IF customer can_i_get_the_address_and_phone_number_please, after restaurant THEN say address_is_quayside_off_bridge_street
-    support: 5
-    probability: 0.5904
-    alternatives: {g4_cambridge_leisure_park_clifton_way: 0.3152}
-    source: compiled
-    evidence: [camrest-train-370#3]
   - rule: IF customer can_i_get_the_address_and_phone_number_please, after yu_garden_is_a_chinese_restaurant_in_the_east THEN say 529_newmarket_road_fen_01223_248882
     support: 7
     probability: 0.8249
     source: compiled
     evidence: [camrest-val-439#3]
-  - rule: IF customer can_i_get_the_address_and_phone_number_please, after g4_cambridge_leisure_park_clifton_way THEN say g4_cambridge_leisure_park_clifton_way
-    support: 10
-    probability: 0.7137
-    source: compiled
-    evidence: [camrest-test-552#3]
-  - rule: IF customer can_i_get_the_address_and_phone_number_please, after south_part_of_town_and_is_in_the_moderate_price THEN say g4_cambridge_leisure_park_clifton_way
-    support: 22
-    probability: 0.929
-    source: compiled
-    evidence: [camrest-test-567#3]
   - rule: IF customer can_i_get_the_address_and_phone_number_please, after bangkok_city_serves_thai_food_in_the_centre THEN say city_24_green_phone_number_is_01223
     support: 13
     probability: 0.8349
@@ -618,125 +340,40 @@ rules:
     probability: 0.9267
     source: compiled
     evidence: [camrest-train-13#2, camrest-test-616#2]
-  - rule: IF customer what_is_the_address, after south_part_of_town_and_is_in_the_moderate_price THEN say g4_cambridge_leisure_park_clifton_way
-    support: 20
-    probability: 0.8591
-    source: compiled
-    evidence: [camrest-train-19#4, camrest-test-552#2]
-  - rule: IF customer what_is_the_address, after phone_number_is_01223_362456 THEN say thompsons_lane_fen_phone_number_is_01223
-    support: 3
-    probability: 0.3034
-    source: compiled
-    evidence: [camrest-train-42#2]
-  - rule: IF customer what_is_the_address, after price_range THEN say price_range
-    support: 11
-    probability: 0.2184
-    alternatives: {city_24_green_phone_number_is_01223: 0.1688, thompsons_lane_fen_phone_number_is_01223: 0.1542, cambridge_leisure_park_clifton_way_cherry: 0.1128}
-    source: compiled
-    evidence: [camrest-train-121#2, camrest-val-440#2]
   - rule: IF customer what_is_the_address, after da_vinci_pizzeria_cheap_price_range THEN say da_vinci_pizzeria_20_milton_road
     support: 14
     probability: 0.9509
     source: compiled
     evidence: [camrest-train-139#3, camrest-test-614#2]
-  - rule: IF customer what_is_the_address, after anatolia_and_efes_restaurant_are_moderately THEN say price_range
-    support: 3
-    probability: 0.347
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.164}
-    source: compiled
-    evidence: [camrest-train-143#4]
-  - rule: IF customer what_is_the_address, after serve_italian_food THEN say da_vinci_pizzeria_20_milton_road
-    support: 3
-    probability: 0.3089
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.1976, phone_number_is_01223_566388: 0.1963}
-    source: compiled
-    evidence: [camrest-train-167#2, camrest-train-229#2]
-  - rule: IF customer what_is_the_address, after phone_number_is_01223_566388 THEN say phone_number_is_01223_566388
-    support: 5
-    probability: 0.5087
-    alternatives: {curry_451_newmarket_road_fen_ditton: 0.223}
-    source: compiled
-    evidence: [camrest-train-180#2, camrest-train-365#5]
-  - rule: IF customer what_is_the_address, after yu_garden_is_a_chinese_restaurant_in_the_east THEN say yu_garden_s_address_is_529_newmarket_road
-    support: 3
-    probability: 0.8538
-    source: compiled
-    evidence: [camrest-train-216#2]
-  - rule: IF customer what_is_the_address, after la_margherita_is_an_italian_restaurant_west THEN say phone_number_road
-    support: 4
-    probability: 0.5026
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.3158}
-    source: compiled
-    evidence: [camrest-train-256#2]
   - rule: IF customer what_is_the_address, after la_spanish_restaurant_centre_price THEN say thompsons_lane_fen_phone_number_is_01223
     support: 9
     probability: 0.6584
     source: compiled
     evidence: [camrest-train-369#1]
-  - rule: IF customer what_is_the_address, after restaurant_two_serves_french_food_and_is_located THEN say restaurant_two_address_is_22_chesterton_road
-    support: 6
-    probability: 0.895
-    source: compiled
-    evidence: [camrest-train-373#2]
-  - rule: IF customer what_is_the_address, after pizza_hut_fen_ditton_their_phone_number THEN say pizza_hut_fen_ditton_their_phone_number
-    support: 3
-    probability: 0.5729
-    alternatives: {phone_number_is_01223_566388: 0.1908}
-    source: compiled
-    evidence: [camrest-val-464#2]
-  - rule: IF customer what_is_the_address, after saint_johns_chop_house_serves_british THEN say phone_number_road
-    support: 8
-    probability: 0.8591
-    source: compiled
-    evidence: [camrest-test-629#1]
-  - rule: IF customer how_about_chinese_food THEN say what_type_of_food_are_you_looking
-    support: 13
-    probability: 0.4194
-    alternatives: {yu_garden_is_a_chinese_restaurant_in_the_east: 0.2258, price_range: 0.1935, no_restaurants_would: 0.1613}
+  - rule: IF customer chinese THEN say what_type_of_food_are_you_looking
+    support: 12
+    probability: 0.4
+    alternatives: {yu_garden_is_a_chinese_restaurant_in_the_east: 0.2333, price_range: 0.2, no_restaurants_would: 0.1667}
     source: compiled
     evidence: [camrest-train-1#1, camrest-train-16#1, camrest-train-28#1]
-  - rule: IF customer how_about_chinese_food, after what_type_of_food_are_you_looking THEN say yu_garden_is_a_chinese_restaurant_in_the_east
+  - rule: IF customer chinese, after what_type_of_food_are_you_looking THEN say yu_garden_is_a_chinese_restaurant_in_the_east
     support: 10
-    probability: 0.3097
-    alternatives: {what_type_of_food_are_you_looking: 0.3077, price_range: 0.1001}
+    probability: 0.3137
+    alternatives: {what_type_of_food_are_you_looking: 0.2981, price_range: 0.1023}
     source: compiled
     evidence: [camrest-train-16#1, camrest-train-387#1, camrest-val-428#1]
-  - rule: IF customer how_about_chinese_food, after yu_garden_is_a_chinese_restaurant_in_the_east THEN say yu_garden_is_a_chinese_restaurant_in_the_east
-    support: 7
-    probability: 0.4877
-    alternatives: {529_newmarket_road_fen_01223_248882: 0.467}
-    source: compiled
-    evidence: [camrest-train-236#3]
-  - rule: IF customer how_about_chinese_food, after meghna_restaurant_in_the_west_part_of_town THEN say price_range
-    support: 7
-    probability: 0.5498
-    alternatives: {what_type_of_food_are_you_looking: 0.1919}
-    source: compiled
-    evidence: [camrest-train-353#1]
-  - rule: IF customer how_about_chinese_food, after south_part_of_town_and_is_in_the_moderate_price THEN say no_restaurants_would
-    support: 5
-    probability: 0.2861
-    alternatives: {g4_cambridge_leisure_park_clifton_way: 0.2344, what_type_of_food_are_you_looking: 0.1599}
-    source: compiled
-    evidence: [camrest-val-515#1]
   - rule: IF customer any_other THEN say what_type_of_food_are_you_looking
     support: 7
     probability: 0.28
     alternatives: {no_restaurants_would: 0.24}
     source: compiled
     evidence: [camrest-train-11#3, camrest-train-14#1, camrest-train-48#2]
-  - rule: IF customer any_other, after phone_number_road THEN say saint_johns_chop_house_serves_british
-    support: 5
-    probability: 0.7358
-    alternatives: {meghna_restaurant_in_the_west_part_of_town: 0.1415}
-    source: compiled
-    evidence: [camrest-train-11#3, camrest-val-441#2]
   - rule: IF customer any_other, after bangkok_city_serves_thai_food_in_the_centre THEN say city_24_green_phone_number_is_01223
     support: 13
     probability: 0.8941
     source: compiled
     evidence: [camrest-train-48#2]
-  - rule: IF customer any_other, after phone_number_is_01223_302010 THEN say thank_4
+  - rule: IF customer any_other, after phone_number_is_01223_302010 THEN say thank_3
     support: 17
     probability: 0.5038
     source: compiled
@@ -747,53 +384,12 @@ rules:
     alternatives: {pizza_hut_fen_ditton_their_phone_number: 0.1492, serves_food_is_located_part_of_town: 0.1287}
     source: compiled
     evidence: [camrest-train-137#3, camrest-train-291#2, camrest-train-341#1]
-  - rule: IF customer any_other, after south_part_of_town_and_is_in_the_moderate_price THEN say south_part_of_town_and_is_in_the_moderate_price
-    support: 4
-    probability: 0.543
-    alternatives: {g4_cambridge_leisure_park_clifton_way: 0.1172, no_restaurants_would: 0.1154}
-    source: compiled
-    evidence: [camrest-train-172#1]
-  - rule: IF customer any_other, after meghna_restaurant_in_the_west_part_of_town THEN say saint_johns_chop_house_serves_british
-    support: 2
-    probability: 0.4042
-    alternatives: {meghna_restaurant_in_the_west_part_of_town: 0.319}
-    source: compiled
-    evidence: [camrest-train-194#2]
-  - rule: IF customer any_other, after lucky_star_is_also_a_cheap_restaurant THEN say no_restaurants_would
-    support: 6
-    probability: 0.3629
-    alternatives: {cambridge_leisure_park_clifton_way_cherry: 0.1242, what_type_of_food_are_you_looking: 0.1061}
-    source: compiled
-    evidence: [camrest-train-299#1]
-  - rule: IF customer any_other, after curry_451_newmarket_road_fen_ditton THEN say meghna_restaurant_in_the_west_part_of_town
-    support: 2
-    probability: 0.4235
-    alternatives: {thank_4: 0.1946}
-    source: compiled
-    evidence: [camrest-train-379#4]
-  - rule: IF customer any_other, after three_restaurants_serving_turkish_food THEN say anatolia_is_in_the_moderate_price_range
-    support: 2
-    probability: 0.7154
-    source: compiled
-    evidence: [camrest-val-508#2]
   - rule: IF customer not_care THEN say price_range
     support: 9
-    probability: 0.4737
-    alternatives: {no_restaurants_would: 0.3158, what_type_of_food_are_you_looking: 0.2105}
+    probability: 0.4286
+    alternatives: {no_restaurants_would: 0.2857, what_type_of_food_are_you_looking: 0.1905}
     source: compiled
     evidence: [camrest-train-3#1, camrest-train-21#2, camrest-train-46#1]
-  - rule: IF customer not_care, after three_restaurants_serving_turkish_food THEN say anatolia_is_in_the_moderate_price_range
-    support: 2
-    probability: 0.4547
-    alternatives: {anatolia_is_located_at_30_bridge_street_city: 0.4116}
-    source: compiled
-    evidence: [camrest-train-91#1, camrest-train-292#2]
-  - rule: IF customer not_care, after restaurant THEN say what_type_of_food_are_you_looking
-    support: 9
-    probability: 0.2744
-    alternatives: {price_range: 0.2618, no_restaurants_would: 0.2491}
-    source: compiled
-    evidence: [camrest-train-147#1]
   - rule: IF customer looking_for_a_restaurant THEN say no_restaurants_would
     support: 10
     probability: 0.4348
@@ -805,7 +401,7 @@ rules:
     probability: 0.6
     alternatives: {no_restaurants_would: 0.2, restaurant: 0.2}
     source: compiled
-    evidence: [camrest-train-94#2, camrest-train-115#1, camrest-train-204#1]
+    evidence: [camrest-train-94#2, camrest-train-115#1, camrest-train-214#2]
   - rule: IF customer can_you_please_give_me_the_address THEN say thompsons_lane_fen_phone_number_is_01223
     support: 6
     probability: 0.5455
@@ -818,47 +414,25 @@ rules:
     alternatives: {meghna_restaurant_in_the_west_part_of_town: 0.1359}
     source: compiled
     evidence: [camrest-train-11#2, camrest-train-22#3, camrest-train-116#4]
-  - rule: IF customer can_you_please_give_me_the_address, after what_type_of_food_are_you_looking THEN say phone_number_road
-    support: 8
-    probability: 0.1907
-    alternatives: {restaurant_bar_2g_cambridge_leisure_park: 0.1849, thompsons_lane_fen_phone_number_is_01223: 0.1799}
-    source: compiled
-    evidence: [camrest-train-59#3, camrest-val-485#1, camrest-test-605#2]
   - rule: IF customer can_you_please_give_me_the_address, after da_vinci_pizzeria_cheap_price_range THEN say da_vinci_pizzeria_20_milton_road
     support: 13
     probability: 0.9227
     source: compiled
     evidence: [camrest-train-296#2]
-  - rule: IF customer can_you_please_give_me_the_address, after frankie_and_bennys_italian_south_part_of_town THEN say address_is_cambridge_leisure_park_clifton_way
-    support: 5
-    probability: 0.9327
-    source: compiled
-    evidence: [camrest-train-380#3]
-  - rule: IF customer can_you_please_give_me_the_address, after phone_number_for_the_lucky_star_is_01223_244277 THEN say cambridge_leisure_park_clifton_way_cherry
-    support: 2
-    probability: 0.7249
-    source: compiled
-    evidence: [camrest-val-444#2]
   - rule: IF customer can_you_please_give_me_the_address, after bangkok_city_serves_thai_food_in_the_centre THEN say city_24_green_phone_number_is_01223
     support: 13
     probability: 0.8923
     source: compiled
     evidence: [camrest-val-497#2]
-  - rule: IF customer can_you_please_give_me_the_address, after cow_pizza_kitchen_and_bar_centre_number THEN say cow_pizza_kitchen_and_bar_centre_number
-    support: 3
-    probability: 0.6779
-    alternatives: {anything_else_i_can_help: 0.1241, thompsons_lane_fen_phone_number_is_01223: 0.1112}
-    source: compiled
-    evidence: [camrest-test-558#2]
-  - rule: IF customer goodbye THEN say thank_4
+  - rule: IF customer goodbye THEN say thank_3
     support: 22
     probability: 0.9167
     source: compiled
     evidence: [camrest-train-2#3, camrest-train-90#4, camrest-train-129#2]
   - rule: IF customer moderately_priced_restaurant_in_the_south_part THEN say what_type_of_food_are_you_looking
-    support: 12
-    probability: 0.4286
-    alternatives: {south_part_of_town_and_is_in_the_moderate_price: 0.3571, g4_cambridge_leisure_park_clifton_way: 0.1429}
+    support: 11
+    probability: 0.4074
+    alternatives: {south_part_of_town_and_is_in_the_moderate_price: 0.3704, g4_cambridge_leisure_park_clifton_way: 0.1481}
     source: compiled
     evidence: [camrest-train-69#0, camrest-train-88#0, camrest-train-115#0]
   - rule: IF customer looking_restaurant_in_the_west_part_of_town THEN say what_type_of_food_are_you_looking
@@ -879,172 +453,58 @@ rules:
     alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.15, what_type_of_food_are_you_looking: 0.1}
     source: compiled
     evidence: [camrest-train-5#1, camrest-train-55#1, camrest-train-128#1]
-  - rule: IF customer how_about_asian_oriental_food, after thompsons_lane_fen_phone_number_is_01223 THEN say thompsons_lane_fen_phone_number_is_01223
-    support: 19
-    probability: 0.5531
-    alternatives: {thank_4: 0.2441}
-    source: compiled
-    evidence: [camrest-train-243#3]
   - rule: IF customer please THEN say chesterton_do_you_need_any_other_information
     support: 2
     probability: 0.3333
     alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.3333, what_type_of_food_are_you_looking: 0.3333}
     source: compiled
     evidence: [camrest-train-75#1, camrest-train-99#2, camrest-train-116#3]
-  - rule: IF customer please, after what_type_of_food_are_you_looking THEN say grafton_hotel_619_newmarket_road_fen
-    support: 12
-    probability: 0.1623
-    alternatives: {what_type_of_food_are_you_looking: 0.1285, golden_wok_191_histon_road_chesterton: 0.1284}
-    source: compiled
-    evidence: [camrest-train-75#1, camrest-train-321#1, camrest-train-396#3]
-  - rule: IF customer please, after meghna_restaurant_in_the_west_part_of_town THEN say meghna_restaurant_in_the_west_part_of_town
-    support: 3
-    probability: 0.4247
-    alternatives: {bangkok_city_serves_thai_food_in_the_centre: 0.167}
-    source: compiled
-    evidence: [camrest-train-116#3]
-  - rule: IF customer please, after two_they_are_da_vinci_pizzeria_and_royal_spice THEN say two_they_are_da_vinci_pizzeria_and_royal_spice
-    support: 4
-    probability: 0.6093
-    alternatives: {chesterton_do_you_need_any_other_information: 0.292}
-    source: compiled
-    evidence: [camrest-train-185#2]
-  - rule: IF customer please, after price_range THEN say peking_restaurant_located_at_10_homerton_street
-    support: 3
-    probability: 0.2377
-    alternatives: {address_is_100_mill_road_city_centre: 0.1747, price_range: 0.1526, thompsons_lane_fen_phone_number_is_01223: 0.1494}
-    source: compiled
-    evidence: [camrest-train-209#3, camrest-train-376#2]
   - rule: IF customer please, after la_spanish_restaurant_centre_price THEN say thompsons_lane_fen_phone_number_is_01223
     support: 8
-    probability: 0.6912
+    probability: 0.6837
     source: compiled
     evidence: [camrest-train-220#1]
-  - rule: IF customer please, after south_part_of_town_and_is_in_the_moderate_price THEN say g4_cambridge_leisure_park_clifton_way
-    support: 20
-    probability: 0.7437
-    alternatives: {peking_restaurant_located_at_10_homerton_street: 0.1504}
-    source: compiled
-    evidence: [camrest-train-245#3]
-  - rule: IF customer please, after no_restaurants_would THEN say thompsons_lane_fen_phone_number_is_01223
-    support: 17
-    probability: 0.1928
-    alternatives: {price_range: 0.1744, what_type_of_food_are_you_looking: 0.1393, bangkok_city_serves_thai_food_in_the_centre: 0.1199}
-    source: compiled
-    evidence: [camrest-train-300#5]
-  - rule: IF customer please, after bangkok_city_serves_thai_food_in_the_centre THEN say bangkok_city_serves_thai_food_in_the_centre
-    support: 3
-    probability: 0.6838
-    source: compiled
-    evidence: [camrest-test-588#2]
   - rule: IF customer please, after da_vinci_pizzeria_cheap_price_range THEN say da_vinci_pizzeria_20_milton_road
     support: 13
-    probability: 0.9005
+    probability: 0.898
     source: compiled
     evidence: [camrest-test-642#1]
-  - rule: IF customer will_be_all_thank THEN say thank_4
+  - rule: IF customer will_be_all_thank THEN say thank_3
     support: 13
     probability: 0.7647
     alternatives: {re_welcome_enjoy: 0.1176, thank_you_and_good_bye_2: 0.1176}
     source: compiled
     evidence: [camrest-train-6#3, camrest-train-127#2, camrest-train-130#2]
-  - rule: IF customer will_be_all_thank, after thank_you_for_choosing_our_system_good_bye THEN say thank_you_and_good_bye_2
-    support: 2
-    probability: 0.5773
-    alternatives: {thank_4: 0.3791}
-    source: compiled
-    evidence: [camrest-train-368#3]
-  - rule: IF customer address_and_phone_number THEN say thompsons_lane_fen_phone_number_is_01223
+  - rule: IF customer could_you_tell_phone_number THEN say thompsons_lane_fen_phone_number_is_01223
     support: 12
-    probability: 0.6316
-    alternatives: {golden_wok_191_histon_road_chesterton: 0.1579, no_restaurants_would: 0.1053, phone_number_is_01223_566388: 0.1053}
+    probability: 0.7059
+    alternatives: {golden_wok_191_histon_road_chesterton: 0.1765, phone_number_is_01223_566388: 0.1176}
     source: compiled
     evidence: [camrest-train-33#0, camrest-train-46#3, camrest-train-55#2]
-  - rule: IF customer address_and_phone_number, after what_type_of_food_are_you_looking THEN say golden_wok_191_histon_road_chesterton
-    support: 24
-    probability: 0.2506
-    alternatives: {phone_number_is_01223_566388: 0.2145, lucky_star_is_also_a_cheap_restaurant: 0.1285, thompsons_lane_fen_phone_number_is_01223: 0.1142}
-    source: compiled
-    evidence: [camrest-train-92#2, camrest-val-505#2, camrest-test-543#2]
-  - rule: IF customer address_and_phone_number, after thanh_binh_is_a_vietnamese_west_of_town THEN say address_is_17_magdalene_street_city_centre
+  - rule: IF customer could_you_tell_phone_number, after thanh_binh_is_a_vietnamese_west_of_town THEN say address_is_17_magdalene_street_city_centre
     support: 10
-    probability: 0.7906
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.1706}
+    probability: 0.7921
+    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.171}
     source: compiled
     evidence: [camrest-train-238#3]
-  - rule: IF customer address_and_phone_number, after peking_restaurant_located_at_10_homerton_street THEN say peking_restaurant_located_at_10_homerton_street
-    support: 2
-    probability: 0.7573
-    source: compiled
-    evidence: [camrest-train-284#3]
   - rule: IF customer what_phone_number_and_price_range THEN say city_24_green_phone_number_is_01223
     support: 4
     probability: 0.3636
     alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.2727, anything_else_i_can_help: 0.1818, phone_number_is_01223_302010: 0.1818}
     source: compiled
     evidence: [camrest-train-51#2, camrest-train-78#3, camrest-train-80#2]
-  - rule: IF customer what_phone_number_and_price_range, after price_range THEN say thompsons_lane_fen_phone_number_is_01223
-    support: 20
-    probability: 0.2789
-    alternatives: {city_24_green_phone_number_is_01223: 0.2066, phone_number_is_01223_302010: 0.1745, peking_restaurant_located_at_10_homerton_street: 0.1356}
-    source: compiled
-    evidence: [camrest-train-78#3]
-  - rule: IF customer what_phone_number_and_price_range, after city_24_green_phone_number_is_01223 THEN say anything_else_i_can_help
-    support: 2
-    probability: 0.491
-    source: compiled
-    evidence: [camrest-train-80#2]
-  - rule: IF customer what_phone_number_and_price_range, after what_type_of_food_are_you_looking THEN say grafton_hotel_619_newmarket_road_fen
-    support: 12
-    probability: 0.1603
-    alternatives: {address_is_victoria_avenue_chesterton_and_phone: 0.1566, phone_number_is_01223_302010: 0.1504, peking_restaurant_located_at_10_homerton_street: 0.1133}
-    source: compiled
-    evidence: [camrest-train-111#1, camrest-train-203#1, camrest-train-314#1]
-  - rule: IF customer what_phone_number_and_price_range, after sitar_tandoori_is_an_expensive_indian_restaurant THEN say restaurant_bar_2g_cambridge_leisure_park
-    support: 2
-    probability: 0.7303
-    source: compiled
-    evidence: [camrest-train-246#1]
-  - rule: IF customer what_phone_number_and_price_range, after address_is_14_16_bridge_street_phone THEN say phone_number_is_01223_302010
-    support: 2
-    probability: 0.6107
-    source: compiled
-    evidence: [camrest-train-311#1]
-  - rule: IF customer what_phone_number_and_price_range, after anatolia_and_efes_restaurant_are_moderately THEN say thompsons_lane_fen_phone_number_is_01223
-    support: 3
-    probability: 0.3922
-    alternatives: {price_range: 0.1737}
-    source: compiled
-    evidence: [camrest-train-363#3]
   - rule: IF customer what_phone_number_and_price_range, after little_seoul_restaurant_korean THEN say thompsons_lane_fen_phone_number_is_01223
     support: 12
     probability: 0.7136
     alternatives: {anything_else_i_can_help: 0.1687}
     source: compiled
     evidence: [camrest-train-391#2]
-  - rule: IF customer what_phone_number_and_price_range, after restaurant_two_serves_french_food_and_is_located THEN say restaurant_two_address_is_22_chesterton_road
-    support: 6
-    probability: 0.8009
-    alternatives: {phone_number_is_01223_302010: 0.1558}
-    source: compiled
-    evidence: [camrest-test-549#1]
   - rule: IF customer what_is_the_address_phone_number_and_postcode THEN say address_is_14_16_bridge_street_phone
     support: 4
     probability: 0.5
     alternatives: {529_newmarket_road_fen_01223_248882: 0.25, thompsons_lane_fen_phone_number_is_01223: 0.25}
     source: compiled
     evidence: [camrest-train-14#2, camrest-train-15#1, camrest-train-15#2]
-  - rule: IF customer what_is_the_address_phone_number_and_postcode, after no_restaurants_would THEN say gourmet_burger_kitchen_expensive_price_range
-    support: 4
-    probability: 0.298
-    alternatives: {address_is_14_16_bridge_street_phone: 0.2878, thompsons_lane_fen_phone_number_is_01223: 0.105}
-    source: compiled
-    evidence: [camrest-train-15#1, camrest-test-635#2]
-  - rule: IF customer what_is_the_address_phone_number_and_postcode, after saint_johns_chop_house_serves_british THEN say phone_number_road
-    support: 7
-    probability: 0.9048
-    source: compiled
-    evidence: [camrest-train-194#3]
   - rule: IF customer what_is_the_address_phone_number_and_postcode, after yu_garden_is_a_chinese_restaurant_in_the_east THEN say 529_newmarket_road_fen_01223_248882
     support: 7
     probability: 0.979
@@ -1060,11 +520,6 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camrest-train-62#1, camrest-train-100#2, camrest-train-325#3]
-  - rule: IF customer phone_number_and_postcode_please, after thanh_binh_is_a_vietnamese_west_of_town THEN say phone_number_is_01223_362456
-    support: 3
-    probability: 0.8863
-    source: compiled
-    evidence: [camrest-train-100#2]
   - rule: IF customer phone_number_and_postcode_please, after yu_garden_is_a_chinese_restaurant_in_the_east THEN say 529_newmarket_road_fen_01223_248882
     support: 7
     probability: 0.9596
@@ -1076,47 +531,12 @@ rules:
     alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.25}
     source: compiled
     evidence: [camrest-train-1#3, camrest-train-19#5, camrest-train-47#4]
-  - rule: IF customer what_is_the_phone_number_and_area, after phone_number_is_01223_362456 THEN say located_in_the_centre_part_of_town
-    support: 6
-    probability: 0.8719
-    source: compiled
-    evidence: [camrest-train-121#4]
-  - rule: IF customer what_is_the_phone_number_and_area, after restaurant THEN say g4_cambridge_leisure_park_clifton_way
-    support: 12
-    probability: 0.6723
-    alternatives: {address_is_14_16_bridge_street_phone: 0.1441}
-    source: compiled
-    evidence: [camrest-train-181#2]
   - rule: IF customer what_is_the_phone_number_and_area, after saigon_city_serves_asian_oriental_food THEN say thompsons_lane_fen_phone_number_is_01223
     support: 15
     probability: 0.4981
     alternatives: {located_in_the_north_part_of_town: 0.4656}
     source: compiled
     evidence: [camrest-train-334#2, camrest-train-355#2, camrest-val-466#2]
-  - rule: IF customer what_is_the_phone_number_and_area, after little_seoul_restaurant_korean THEN say little_seoul_restaurant_korean
-    support: 2
-    probability: 0.4711
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.4328}
-    source: compiled
-    evidence: [camrest-train-398#2]
-  - rule: IF customer what_is_the_phone_number_and_area, after thompsons_lane_fen_phone_number_is_01223 THEN say located_in_the_centre_part_of_town
-    support: 7
-    probability: 0.4994
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.2095, thank_4: 0.1585}
-    source: compiled
-    evidence: [camrest-val-521#3]
-  - rule: IF customer what_is_the_phone_number_and_area, after la_spanish_restaurant_centre_price THEN say address_is_14_16_bridge_street_phone
-    support: 6
-    probability: 0.7537
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.2006}
-    source: compiled
-    evidence: [camrest-test-618#1]
-  - rule: IF customer what_is_the_phone_number_and_area, after la_margherita_is_an_italian_restaurant_west THEN say phone_number_road
-    support: 3
-    probability: 0.4711
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.3951}
-    source: compiled
-    evidence: [camrest-test-669#4]
   - rule: IF customer can_you_give_me_the_address THEN say cambridge_leisure_park_clifton_way_cherry
     support: 2
     probability: 0.25
@@ -1129,68 +549,23 @@ rules:
     alternatives: {phone_number_is_01223_368786_may_i_help: 0.1578, golden_wok_191_histon_road_chesterton: 0.1265}
     source: compiled
     evidence: [camrest-train-6#1, camrest-train-9#1, camrest-train-12#2]
-  - rule: IF customer can_you_give_me_the_address, after three_restaurants_serving_turkish_food THEN say anatolia_is_located_at_30_bridge_street_city
-    support: 3
-    probability: 0.738
-    alternatives: {no_restaurants_would: 0.1046}
-    source: compiled
-    evidence: [camrest-train-76#1, camrest-train-107#3]
-  - rule: IF customer can_you_give_me_the_address, after phone_number_is_01223_368786_may_i_help THEN say address_is_17_magdalene_street_city_centre
-    support: 2
-    probability: 0.7127
-    source: compiled
-    evidence: [camrest-val-530#2]
-  - rule: IF customer thank_you_very_much THEN say thank_4
+  - rule: IF customer thank_you_very_much THEN say thank_3
     support: 14
     probability: 0.875
     alternatives: {welcome_good_bye: 0.125}
     source: compiled
     evidence: [camrest-train-9#2, camrest-train-18#2, camrest-train-48#3]
-  - rule: IF customer thank_you_very_much, after la_margherita_is_an_italian_restaurant_west THEN say welcome_good_bye
-    support: 2
-    probability: 0.6229
-    alternatives: {welcome: 0.1755, thank_4: 0.135}
-    source: compiled
-    evidence: [camrest-train-402#4]
-  - rule: IF customer how_about_italian_food THEN say frankie_and_bennys_italian_south_part_of_town
+  - rule: IF customer how_about_italian THEN say la_margherita_is_an_italian_restaurant_west
     support: 4
-    probability: 0.2857
-    alternatives: {la_margherita_is_an_italian_restaurant_west: 0.2857, da_vinci_pizzeria_cheap_price_range: 0.2143, no_restaurants_would: 0.2143}
+    probability: 0.3333
+    alternatives: {da_vinci_pizzeria_cheap_price_range: 0.25, frankie_and_bennys_italian_south_part_of_town: 0.25, no_restaurants_would: 0.1667}
     source: compiled
-    evidence: [camrest-train-27#1, camrest-train-45#2, camrest-train-147#2]
-  - rule: IF customer how_about_italian_food, after what_type_of_food_are_you_looking THEN say la_margherita_is_an_italian_restaurant_west
-    support: 6
-    probability: 0.229
-    alternatives: {da_vinci_pizzeria_cheap_price_range: 0.1797, no_restaurants_would: 0.1531, frankie_and_bennys_italian_south_part_of_town: 0.1498}
-    source: compiled
-    evidence: [camrest-train-27#1, camrest-train-147#2, camrest-train-388#2]
-  - rule: IF customer how_about_italian_food, after thompsons_lane_fen_phone_number_is_01223 THEN say la_margherita_is_an_italian_restaurant_west
-    support: 4
-    probability: 0.4104
-    alternatives: {thank_4: 0.2196, thompsons_lane_fen_phone_number_is_01223: 0.1647}
-    source: compiled
-    evidence: [camrest-train-402#3]
+    evidence: [camrest-train-27#1, camrest-train-45#2, camrest-train-54#1]
   - rule: IF customer what_type_of_food_do_they_serve THEN say serve_italian_food
     support: 5
     probability: 1.0
     source: compiled
     evidence: [camrest-train-4#1, camrest-train-62#2, camrest-train-66#3]
-  - rule: IF customer what_type_of_food_do_they_serve, after phone_number_road THEN say saint_johns_chop_house_serves_british
-    support: 4
-    probability: 0.8484
-    source: compiled
-    evidence: [camrest-val-485#2]
-  - rule: IF customer what_type_of_food_do_they_serve, after south_part_of_town_and_is_in_the_moderate_price THEN say south_part_of_town_and_is_in_the_moderate_price
-    support: 4
-    probability: 0.6761
-    alternatives: {g4_cambridge_leisure_park_clifton_way: 0.1517}
-    source: compiled
-    evidence: [camrest-test-576#1]
-  - rule: IF customer what_type_of_food_do_they_serve, after saint_johns_chop_house_serves_british THEN say phone_number_road
-    support: 7
-    probability: 0.8862
-    source: compiled
-    evidence: [camrest-test-629#3]
   - rule: IF customer may_i_have_the_address_and_phone_number_please THEN say thompsons_lane_fen_phone_number_is_01223
     support: 5
     probability: 0.5556
@@ -1202,40 +577,17 @@ rules:
     probability: 0.9747
     source: compiled
     evidence: [camrest-train-36#1, camrest-test-675#2]
-  - rule: IF customer may_i_have_the_address_and_phone_number_please, after cheap_price_range THEN say nandos_address_phone_number_is_01223_327908
-    support: 4
-    probability: 0.6194
-    alternatives: {da_vinci_pizzeria_20_milton_road: 0.2265, thompsons_lane_fen_phone_number_is_01223: 0.1085}
-    source: compiled
-    evidence: [camrest-train-85#2]
-  - rule: IF customer may_i_have_the_address_and_phone_number_please, after what_type_of_food_are_you_looking THEN say grafton_hotel_619_newmarket_road_fen
-    support: 12
-    probability: 0.2896
-    alternatives: {curry_451_newmarket_road_fen_ditton: 0.238, g4_cambridge_leisure_park_clifton_way: 0.1241, thompsons_lane_fen_phone_number_is_01223: 0.1074}
-    source: compiled
-    evidence: [camrest-train-321#2, camrest-val-451#1, camrest-test-611#2]
   - rule: IF customer may_i_have_the_address_and_phone_number_please, after bangkok_city_serves_thai_food_in_the_centre THEN say city_24_green_phone_number_is_01223
     support: 13
     probability: 0.9163
     source: compiled
     evidence: [camrest-val-498#2]
-  - rule: IF customer may_i_have_the_address_and_phone_number_please, after south_part_of_town_and_is_in_the_moderate_price THEN say g4_cambridge_leisure_park_clifton_way
-    support: 21
-    probability: 0.9493
-    source: compiled
-    evidence: [camrest-test-668#1]
-  - rule: IF customer thank_good THEN say thank_4
+  - rule: IF customer thank_good THEN say thank_3
     support: 15
     probability: 0.8333
     alternatives: {no_restaurants_would: 0.1667}
     source: compiled
     evidence: [camrest-train-21#5, camrest-train-57#0, camrest-train-78#4]
-  - rule: IF customer thank_good, after what_type_of_food_are_you_looking THEN say restaurant_bar_2g_cambridge_leisure_park
-    support: 9
-    probability: 0.3296
-    alternatives: {no_restaurants_would: 0.1665, thank_4: 0.1031}
-    source: compiled
-    evidence: [camrest-val-479#1]
   - rule: IF customer looking_for_a_restaurant_the_serves_spanish_food THEN say la_spanish_restaurant_centre_price
     support: 9
     probability: 0.6
@@ -1248,134 +600,47 @@ rules:
     alternatives: {no_restaurants_would: 0.25, what_type_of_food_are_you_looking: 0.25}
     source: compiled
     evidence: [camrest-train-13#0, camrest-train-49#1, camrest-train-85#1]
-  - rule: IF customer how_about_a_restaurant_that_serves_european_food, after no_restaurants_would THEN say fitzbillies_restaurant_serves_british_food
-    support: 4
-    probability: 0.1596
-    alternatives: {price_range: 0.1349, restaurant: 0.1272, cheap_price_range: 0.1211}
-    source: compiled
-    evidence: [camrest-train-85#1, camrest-train-113#2, camrest-train-156#1]
   - rule: IF customer need_the_address_and_phone_number THEN say thompsons_lane_fen_phone_number_is_01223
     support: 3
     probability: 0.4286
     alternatives: {no_restaurants_would: 0.2857, what_type_of_food_are_you_looking: 0.2857}
     source: compiled
     evidence: [camrest-train-19#0, camrest-train-32#2, camrest-train-73#3]
-  - rule: IF customer need_the_address_and_phone_number, after meghna_restaurant_in_the_west_part_of_town THEN say phone_number_road
-    support: 13
-    probability: 0.8398
-    source: compiled
-    evidence: [camrest-train-32#2]
-  - rule: IF customer need_the_address_and_phone_number, after no_restaurants_would THEN say what_type_of_food_are_you_looking
-    support: 44
-    probability: 0.2041
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.1186, cheap_price_range: 0.1147}
-    source: compiled
-    evidence: [camrest-train-84#1]
-  - rule: IF customer need_the_address_and_phone_number, after phone_number_is_01223_368786_may_i_help THEN say address_is_17_magdalene_street_city_centre
-    support: 2
-    probability: 0.7255
-    source: compiled
-    evidence: [camrest-train-136#3]
-  - rule: IF customer need_the_address_and_phone_number, after restaurant THEN say g4_cambridge_leisure_park_clifton_way
-    support: 12
-    probability: 0.4871
-    alternatives: {cheap_price_range: 0.1841, no_restaurants_would: 0.1581}
-    source: compiled
-    evidence: [camrest-train-343#3, camrest-val-457#2]
-  - rule: IF customer need_the_address_and_phone_number, after peking_restaurant_located_at_10_homerton_street THEN say peking_restaurant_located_at_10_homerton_street
-    support: 2
-    probability: 0.7911
-    source: compiled
-    evidence: [camrest-val-448#2]
   - rule: IF customer can_i_have_the_address THEN say phone_number_is_01223_566388
     support: 3
     probability: 0.2308
     alternatives: {anything_else_i_can_help: 0.1538, cambridge_leisure_park_clifton_way_cherry: 0.1538, g4_cambridge_leisure_park_clifton_way: 0.1538}
     source: compiled
     evidence: [camrest-train-87#3, camrest-train-123#2, camrest-train-177#1]
-  - rule: IF customer can_i_have_the_address, after lucky_star_is_also_a_cheap_restaurant THEN say cambridge_leisure_park_clifton_way_cherry
-    support: 9
-    probability: 0.9556
-    source: compiled
-    evidence: [camrest-train-87#3, camrest-test-592#2]
-  - rule: IF customer can_i_have_the_address, after restaurant THEN say g4_cambridge_leisure_park_clifton_way
-    support: 13
-    probability: 0.5125
-    alternatives: {galleria_serves_european_food_moderate_price: 0.202, address_is_14_16_bridge_street_phone: 0.1392}
-    source: compiled
-    evidence: [camrest-train-123#2, camrest-val-445#5]
   - rule: IF customer can_i_have_the_address, after no_restaurants_would THEN say nandos_address_phone_number_is_01223_327908
     support: 5
     probability: 0.2672
     alternatives: {cow_pizza_kitchen_and_bar_centre_number: 0.1369, phone_number_road: 0.1187}
     source: compiled
     evidence: [camrest-train-177#1, camrest-train-288#2, camrest-train-352#1]
-  - rule: IF customer can_i_have_the_address, after g4_cambridge_leisure_park_clifton_way THEN say g4_cambridge_leisure_park_clifton_way
-    support: 9
-    probability: 0.6029
-    source: compiled
-    evidence: [camrest-train-213#2]
-  - rule: IF customer can_i_have_the_address, after pizza_hut_fen_ditton_their_phone_number THEN say pizza_hut_fen_ditton_their_phone_number
-    support: 3
-    probability: 0.6665
-    alternatives: {phone_number_is_01223_566388: 0.2279}
-    source: compiled
-    evidence: [camrest-test-553#3]
-  - rule: IF customer can_i_have_the_address, after thompsons_lane_fen_phone_number_is_01223 THEN say thompsons_lane_fen_phone_number_is_01223
-    support: 17
-    probability: 0.2525
-    alternatives: {thank_4: 0.2154, anything_else_i_can_help: 0.1882, phone_number_is_01223_566388: 0.1341}
-    source: compiled
-    evidence: [camrest-test-653#1]
   - rule: IF customer would_like_the_address_and_phone_number THEN say thompsons_lane_fen_phone_number_is_01223
     support: 7
-    probability: 0.3684
-    alternatives: {g4_cambridge_leisure_park_clifton_way: 0.2632, no_restaurants_would: 0.1579, golden_wok_191_histon_road_chesterton: 0.1053}
+    probability: 0.3333
+    alternatives: {g4_cambridge_leisure_park_clifton_way: 0.2381, no_restaurants_would: 0.2381}
     source: compiled
     evidence: [camrest-train-8#2, camrest-train-23#2, camrest-train-81#2]
-  - rule: IF customer would_like_the_address_and_phone_number, after thanh_binh_is_a_vietnamese_west_of_town THEN say phone_number_is_01223_368786_may_i_help
-    support: 3
-    probability: 0.6293
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.2557}
-    source: compiled
-    evidence: [camrest-train-23#2, camrest-train-136#2]
-  - rule: IF customer would_like_the_address_and_phone_number, after what_type_of_food_are_you_looking THEN say golden_wok_191_histon_road_chesterton
-    support: 22
-    probability: 0.2781
-    alternatives: {g4_cambridge_leisure_park_clifton_way: 0.13, no_restaurants_would: 0.1193}
+  - rule: IF customer would_like_the_address_and_phone_number, after what_type_of_food_are_you_looking THEN say no_restaurants_would
+    support: 29
+    probability: 0.2488
+    alternatives: {golden_wok_191_histon_road_chesterton: 0.235, g4_cambridge_leisure_park_clifton_way: 0.1101}
     source: compiled
     evidence: [camrest-train-88#1, camrest-train-175#1, camrest-train-262#1]
-  - rule: IF customer would_like_the_address_and_phone_number, after restaurant_two_serves_french_food_and_is_located THEN say restaurant_two_address_is_22_chesterton_road
-    support: 6
-    probability: 0.914
-    source: compiled
-    evidence: [camrest-train-137#4]
-  - rule: IF customer would_like_the_address_and_phone_number, after saint_johns_chop_house_serves_british THEN say phone_number_road
-    support: 7
-    probability: 0.8217
-    source: compiled
-    evidence: [camrest-train-146#3]
   - rule: IF customer would_like_the_address_and_phone_number, after da_vinci_pizzeria_cheap_price_range THEN say da_vinci_pizzeria_20_milton_road
     support: 13
-    probability: 0.9065
+    probability: 0.8991
     source: compiled
     evidence: [camrest-train-198#2]
-  - rule: IF customer would_like_the_address_and_phone_number, after south_part_of_town_and_is_in_the_moderate_price THEN say g4_cambridge_leisure_park_clifton_way
-    support: 23
-    probability: 0.9657
-    source: compiled
-    evidence: [camrest-train-302#1, camrest-test-577#1]
   - rule: IF customer what_is_their_address_and_phone_number THEN say thompsons_lane_fen_phone_number_is_01223
     support: 5
     probability: 0.7143
     alternatives: {nandos_address_phone_number_is_01223_327908: 0.2857}
     source: compiled
     evidence: [camrest-train-56#1, camrest-train-118#2, camrest-train-149#2]
-  - rule: IF customer what_is_their_address_and_phone_number, after saint_johns_chop_house_serves_british THEN say phone_number_road
-    support: 7
-    probability: 0.8962
-    source: compiled
-    evidence: [camrest-train-149#2]
   - rule: IF customer what_is_their_address_and_phone_number, after cheap_price_range THEN say nandos_address_phone_number_is_01223_327908
     support: 4
     probability: 0.8254
@@ -1386,12 +651,6 @@ rules:
     probability: 0.8804
     source: compiled
     evidence: [camrest-train-386#1]
-  - rule: IF customer what_is_their_address_and_phone_number, after what_type_of_food_are_you_looking THEN say curry_451_newmarket_road_fen_ditton
-    support: 12
-    probability: 0.2403
-    alternatives: {golden_wok_191_histon_road_chesterton: 0.216, anatolia_is_located_at_30_bridge_street_city: 0.122, thompsons_lane_fen_phone_number_is_01223: 0.1089}
-    source: compiled
-    evidence: [camrest-val-422#3, camrest-test-542#2, camrest-test-634#5]
   - rule: IF customer what_is_their_address_and_phone_number, after da_vinci_pizzeria_cheap_price_range THEN say da_vinci_pizzeria_20_milton_road
     support: 13
     probability: 0.942
@@ -1403,100 +662,22 @@ rules:
     alternatives: {address_is_14_16_bridge_street_phone: 0.2857, golden_wok_191_histon_road_chesterton: 0.2857}
     source: compiled
     evidence: [camrest-train-42#1, camrest-train-65#3, camrest-train-112#1]
-  - rule: IF customer what_is_their_phone_number, after no_restaurants_would THEN say price_range
-    support: 30
-    probability: 0.318
-    alternatives: {address_is_14_16_bridge_street_phone: 0.1303}
-    source: compiled
-    evidence: [camrest-train-112#1]
-  - rule: IF customer what_is_their_phone_number, after lucky_star_is_also_a_cheap_restaurant THEN say cambridge_leisure_park_clifton_way_cherry
-    support: 9
-    probability: 0.7702
-    alternatives: {address_is_cambridge_leisure_park_clifton_way: 0.1866}
-    source: compiled
-    evidence: [camrest-val-453#2]
-  - rule: IF customer what_is_their_phone_number, after frankie_and_bennys_italian_south_part_of_town THEN say address_is_cambridge_leisure_park_clifton_way
-    support: 5
-    probability: 0.9518
-    source: compiled
-    evidence: [camrest-val-523#2]
-  - rule: IF customer what_is_their_phone_number, after two_they_are_da_vinci_pizzeria_and_royal_spice THEN say two_they_are_da_vinci_pizzeria_and_royal_spice
-    support: 4
-    probability: 0.9359
-    source: compiled
-    evidence: [camrest-test-590#2]
-  - rule: IF customer what_is_their_phone_number, after gourmet_burger_kitchen_expensive_price_range THEN say address_is_14_16_bridge_street_phone
-    support: 5
-    probability: 0.9366
-    source: compiled
-    evidence: [camrest-test-664#2]
   - rule: IF customer what_is_the_postcode THEN say postcode
     support: 7
     probability: 0.5385
     alternatives: {postcode_2: 0.4615}
     source: compiled
     evidence: [camrest-train-57#1, camrest-train-69#3, camrest-train-156#3]
-  - rule: IF customer what_is_the_postcode, after anatolia_is_located_at_30_bridge_street_city THEN say postcode_2
-    support: 6
-    probability: 0.9404
-    source: compiled
-    evidence: [camrest-train-156#3]
-  - rule: IF customer what_is_the_postcode, after what_type_of_food_are_you_looking THEN say postcode_2
-    support: 6
-    probability: 0.3606
-    alternatives: {postcode: 0.1762}
-    source: compiled
-    evidence: [camrest-train-166#1]
-  - rule: IF customer what_is_the_postcode, after phone_number_is_01223_368786_may_i_help THEN say postcode_2
-    support: 6
-    probability: 0.9357
-    source: compiled
-    evidence: [camrest-train-175#3]
-  - rule: IF customer what_is_the_postcode, after two_they_are_da_vinci_pizzeria_and_royal_spice THEN say postcode_2
-    support: 6
-    probability: 0.9482
-    source: compiled
-    evidence: [camrest-train-185#4]
-  - rule: IF customer what_is_the_postcode, after city_24_green_phone_number_is_01223 THEN say postcode_2
-    support: 6
-    probability: 0.5666
-    alternatives: {postcode: 0.399}
-    source: compiled
-    evidence: [camrest-train-201#3, camrest-val-497#3]
-  - rule: IF customer what_is_the_postcode, after cambridge_leisure_park_clifton_way_cherry THEN say postcode_2
-    support: 6
-    probability: 0.7439
-    alternatives: {address_is_cambridge_leisure_park_clifton_way_2: 0.1993}
-    source: compiled
-    evidence: [camrest-train-218#3]
   - rule: IF customer what_is_the_price_range THEN say cheap_price_range
     support: 5
     probability: 0.625
     alternatives: {price_range: 0.375}
     source: compiled
     evidence: [camrest-train-19#3, camrest-train-21#4, camrest-train-34#1]
-  - rule: IF customer what_is_the_price_range, after three_restaurants_serving_turkish_food THEN say anatolia_and_efes_restaurant_are_moderately
-    support: 2
-    probability: 0.5098
-    alternatives: {anatolia_is_in_the_moderate_price_range: 0.4188}
-    source: compiled
-    evidence: [camrest-train-143#3]
-  - rule: IF customer what_is_the_price_range, after anatolia_is_located_at_30_bridge_street_city THEN say anatolia_is_in_the_moderate_price_range
-    support: 2
-    probability: 0.6048
-    alternatives: {chesterton_do_you_need_any_other_information: 0.3137}
-    source: compiled
-    evidence: [camrest-train-207#4, camrest-val-415#3]
-  - rule: IF customer what_is_the_price_range, after yu_garden_s_address_is_529_newmarket_road THEN say price_range
-    support: 3
-    probability: 0.5802
-    alternatives: {cheap_price_range: 0.1131}
-    source: compiled
-    evidence: [camrest-train-216#3]
   - rule: IF customer would_like_a_cheap_restaurant_that_serves_food THEN say no_restaurants_would
     support: 9
-    probability: 0.6923
-    alternatives: {what_type_of_food_are_you_looking: 0.3077}
+    probability: 0.6429
+    alternatives: {what_type_of_food_are_you_looking: 0.3571}
     source: compiled
     evidence: [camrest-train-84#0, camrest-train-87#2, camrest-train-93#0]
   - rule: IF customer want_don_t_care_about_the_price_range THEN say restaurant
@@ -1505,19 +686,7 @@ rules:
     alternatives: {no_restaurants_would: 0.4}
     source: compiled
     evidence: [camrest-train-71#0, camrest-train-79#1, camrest-train-107#2]
-  - rule: IF customer want_don_t_care_about_the_price_range, after no_restaurants_would THEN say price_range
-    support: 30
-    probability: 0.2092
-    alternatives: {restaurant: 0.1567, thanh_binh_is_a_vietnamese_west_of_town: 0.1298}
-    source: compiled
-    evidence: [camrest-train-79#1]
-  - rule: IF customer want_don_t_care_about_the_price_range, after three_restaurants_serving_turkish_food THEN say three_restaurants_serving_turkish_food
-    support: 2
-    probability: 0.6153
-    alternatives: {thank_you_for_using_the_cambridge_system_good: 0.1951}
-    source: compiled
-    evidence: [camrest-train-107#2]
-  - rule: IF customer want_don_t_care_about_the_price_range, after thank_4 THEN say thank_4
+  - rule: IF customer want_don_t_care_about_the_price_range, after thank_3 THEN say thank_3
     support: 39
     probability: 0.4647
     alternatives: {thank_you_for_using_the_cambridge_system_good: 0.4204}
@@ -1529,64 +698,18 @@ rules:
     alternatives: {da_vinci_pizzeria_cheap_price_range: 0.1818, price_range: 0.1818, restaurant: 0.1818}
     source: compiled
     evidence: [camrest-train-158#1, camrest-train-209#1, camrest-train-289#2]
-  - rule: IF customer any_will, after no_restaurants_would THEN say price_range
-    support: 31
-    probability: 0.3333
-    alternatives: {no_restaurants_would: 0.2266, restaurant: 0.1204, da_vinci_pizzeria_cheap_price_range: 0.1098}
-    source: compiled
-    evidence: [camrest-train-289#2, camrest-test-555#1]
-  - rule: IF customer any_will, after restaurant_bar_2g_cambridge_leisure_park THEN say thank_4
+  - rule: IF customer any_will, after restaurant_bar_2g_cambridge_leisure_park THEN say thank_3
     support: 9
     probability: 0.5338
     alternatives: {no_restaurants_would: 0.1163}
     source: compiled
     evidence: [camrest-train-385#3]
-  - rule: IF customer any_will, after price_range THEN say price_range
-    support: 10
-    probability: 0.4399
-    alternatives: {da_vinci_pizzeria_cheap_price_range: 0.2592}
-    source: compiled
-    evidence: [camrest-val-416#2, camrest-val-425#2]
   - rule: IF customer please_give_me_their_address THEN say thompsons_lane_fen_phone_number_is_01223
     support: 3
     probability: 0.3333
     alternatives: {address_is_17_magdalene_street_city_centre: 0.2222, golden_wok_191_histon_road_chesterton: 0.2222, phone_number_is_01223_302010: 0.2222}
     source: compiled
     evidence: [camrest-train-127#0, camrest-train-164#0, camrest-train-178#2]
-  - rule: IF customer please_give_me_their_address, after what_type_of_food_are_you_looking THEN say golden_wok_191_histon_road_chesterton
-    support: 23
-    probability: 0.2257
-    alternatives: {grafton_hotel_619_newmarket_road_fen: 0.1968, address_is_victoria_avenue_chesterton_and_phone: 0.1153, phone_number_is_01223_302010: 0.1077}
-    source: compiled
-    evidence: [camrest-train-178#2, camrest-train-259#2, camrest-val-506#1]
-  - rule: IF customer please_give_me_their_address, after serve_italian_food THEN say golden_wok_191_histon_road_chesterton
-    support: 2
-    probability: 0.3222
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.298, anything_else_i_can_help: 0.1302}
-    source: compiled
-    evidence: [camrest-train-268#2]
-  - rule: IF customer please_give_me_their_address, after south_part_of_town_and_is_in_the_moderate_price THEN say g4_cambridge_leisure_park_clifton_way
-    support: 20
-    probability: 0.842
-    source: compiled
-    evidence: [camrest-train-319#1]
-  - rule: IF customer please_give_me_their_address, after no_restaurants_would THEN say gourmet_burger_kitchen_expensive_price_range
-    support: 4
-    probability: 0.2358
-    alternatives: {address_is_17_magdalene_street_city_centre: 0.2208, thompsons_lane_fen_phone_number_is_01223: 0.1068}
-    source: compiled
-    evidence: [camrest-train-346#1, camrest-val-529#1]
-  - rule: IF customer please_give_me_their_address, after yu_garden_is_a_chinese_restaurant_in_the_east THEN say yu_garden_s_address_is_529_newmarket_road
-    support: 3
-    probability: 0.9122
-    source: compiled
-    evidence: [camrest-train-383#2]
-  - rule: IF customer please_give_me_their_address, after nandos_address_phone_number_is_01223_327908 THEN say anything_else_i_can_help
-    support: 2
-    probability: 0.4857
-    alternatives: {thank_4: 0.1721}
-    source: compiled
-    evidence: [camrest-test-620#4]
   - rule: IF customer please_give_me_their_address, after thanh_binh_is_a_vietnamese_west_of_town THEN say address_is_17_magdalene_street_city_centre
     support: 11
     probability: 0.9448
@@ -1594,39 +717,16 @@ rules:
     evidence: [camrest-test-631#4]
   - rule: IF customer west_part_of_town THEN say meghna_restaurant_in_the_west_part_of_town
     support: 8
-    probability: 0.3636
-    alternatives: {what_type_of_food_are_you_looking: 0.2727}
+    probability: 0.381
+    alternatives: {what_type_of_food_are_you_looking: 0.2381}
     source: compiled
     evidence: [camrest-train-11#1, camrest-train-22#1, camrest-train-51#0]
-  - rule: IF customer west_part_of_town, after restaurant THEN say what_type_of_food_are_you_looking
-    support: 11
-    probability: 0.4458
-    alternatives: {no_restaurants_would: 0.1297}
-    source: compiled
-    evidence: [camrest-train-388#1]
-  - rule: IF customer west_part_of_town, after phone_number_road THEN say saint_johns_chop_house_serves_british
-    support: 4
-    probability: 0.5541
-    alternatives: {meghna_restaurant_in_the_west_part_of_town: 0.3207}
-    source: compiled
-    evidence: [camrest-test-629#2]
   - rule: IF customer would_like_a_restaurant_in_the_centre_of_town THEN say no_restaurants_would
     support: 5
     probability: 0.5
     alternatives: {three_restaurants_serving_turkish_food: 0.3, bangkok_city_serves_thai_food_in_the_centre: 0.2}
     source: compiled
     evidence: [camrest-train-25#0, camrest-train-80#0, camrest-train-107#0]
-  - rule: IF customer would_like_a_restaurant_in_the_centre_of_town, after no_restaurants_would THEN say three_restaurants_serving_turkish_food
-    support: 5
-    probability: 0.3858
-    alternatives: {bangkok_city_serves_thai_food_in_the_centre: 0.215, no_restaurants_would: 0.1692}
-    source: compiled
-    evidence: [camrest-train-107#1]
-  - rule: IF customer would_like_a_restaurant_in_the_centre_of_town, after anatolia_and_efes_restaurant_are_moderately THEN say three_restaurants_serving_turkish_food
-    support: 3
-    probability: 0.9014
-    source: compiled
-    evidence: [camrest-train-143#2]
   - rule: IF customer want_to_find_a_cheap_restaurant_part_of_town THEN say what_type_of_food_are_you_looking
     support: 5
     probability: 0.4167
@@ -1634,9 +734,9 @@ rules:
     source: compiled
     evidence: [camrest-train-31#0, camrest-train-47#0, camrest-train-106#0]
   - rule: IF customer how_about_vietnamese_food THEN say thanh_binh_is_a_vietnamese_west_of_town
-    support: 6
-    probability: 0.75
-    alternatives: {address_is_17_magdalene_street_city_centre: 0.25}
+    support: 7
+    probability: 0.7778
+    alternatives: {address_is_17_magdalene_street_city_centre: 0.2222}
     source: compiled
     evidence: [camrest-train-100#1, camrest-train-124#1, camrest-train-238#2]
   - rule: IF customer what_is_their_address THEN say cambridge_leisure_park_clifton_way_cherry
@@ -1645,12 +745,6 @@ rules:
     alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.5}
     source: compiled
     evidence: [camrest-train-0#2, camrest-train-16#2, camrest-train-93#1]
-  - rule: IF customer what_is_their_address, after what_type_of_food_are_you_looking THEN say golden_wok_191_histon_road_chesterton
-    support: 22
-    probability: 0.2285
-    alternatives: {restaurant_bar_2g_cambridge_leisure_park: 0.225}
-    source: compiled
-    evidence: [camrest-train-0#2, camrest-val-527#1]
   - rule: IF customer what_is_their_address, after yu_garden_is_a_chinese_restaurant_in_the_east THEN say 529_newmarket_road_fen_01223_248882
     support: 7
     probability: 0.952
@@ -1661,46 +755,17 @@ rules:
     probability: 0.9443
     source: compiled
     evidence: [camrest-train-93#1]
-  - rule: IF customer what_is_their_address, after price_range THEN say thompsons_lane_fen_phone_number_is_01223
-    support: 19
-    probability: 0.2894
-    alternatives: {pizza_hut_fen_ditton_their_phone_number: 0.1493, address_is_cambridge_leisure_park_clifton_way_2: 0.1357, nandos_address_phone_number_is_01223_327908: 0.1197}
-    source: compiled
-    evidence: [camrest-train-134#2]
-  - rule: IF customer what_is_their_address, after cheap_price_range THEN say nandos_address_phone_number_is_01223_327908
-    support: 4
-    probability: 0.7253
-    alternatives: {da_vinci_pizzeria_20_milton_road: 0.139}
-    source: compiled
-    evidence: [camrest-train-144#1]
   - rule: IF customer what_is_their_address, after little_seoul_restaurant_korean THEN say thompsons_lane_fen_phone_number_is_01223
     support: 11
     probability: 0.7296
     alternatives: {anything_else_i_can_help: 0.1284}
     source: compiled
     evidence: [camrest-train-250#2]
-  - rule: IF customer what_is_their_address, after pizza_hut_fen_ditton_their_phone_number THEN say pizza_hut_fen_ditton_their_phone_number
-    support: 3
-    probability: 0.8923
-    source: compiled
-    evidence: [camrest-test-554#1]
-  - rule: IF customer what_is_their_address, after south_part_of_town_and_is_in_the_moderate_price THEN say g4_cambridge_leisure_park_clifton_way
-    support: 20
-    probability: 0.6509
-    alternatives: {address_is_cambridge_leisure_park_clifton_way_2: 0.2525}
-    source: compiled
-    evidence: [camrest-test-640#1]
   - rule: IF customer not_have_a_preference THEN say what_type_of_food_are_you_looking
     support: 3
     probability: 1.0
     source: compiled
     evidence: [camrest-train-87#1, camrest-train-235#2, camrest-train-256#1]
-  - rule: IF customer not_have_a_preference, after price_range THEN say price_range
-    support: 9
-    probability: 0.4176
-    alternatives: {what_type_of_food_are_you_looking: 0.1536}
-    source: compiled
-    evidence: [camrest-train-263#2]
   - rule: IF customer any_restaurants_that_serve_british_food THEN say what_type_of_food_are_you_looking
     support: 8
     probability: 0.4706
@@ -1724,12 +789,7 @@ rules:
     probability: 0.6667
     alternatives: {gourmet_burger_kitchen_expensive_price_range: 0.3333}
     source: compiled
-    evidence: [camrest-train-51#1, camrest-train-54#1, camrest-train-186#3]
-  - rule: IF customer how_about_thai_food, after anything_else_i_can_help THEN say gourmet_burger_kitchen_expensive_price_range
-    support: 2
-    probability: 0.7396
-    source: compiled
-    evidence: [camrest-test-633#1]
+    evidence: [camrest-train-51#1, camrest-train-186#3, camrest-train-196#1]
   - rule: IF customer about_turkish_food THEN say anatolia_and_efes_restaurant_are_moderately
     support: 2
     probability: 0.25
@@ -1771,60 +831,12 @@ rules:
     probability: 0.9491
     source: compiled
     evidence: [camrest-train-25#1]
-  - rule: IF customer phone_number_and_address_please, after what_type_of_food_are_you_looking THEN say phone_number_is_01223_566388
-    support: 17
-    probability: 0.2821
-    alternatives: {restaurant_bar_2g_cambridge_leisure_park: 0.1664, anatolia_is_located_at_30_bridge_street_city: 0.1386}
-    source: compiled
-    evidence: [camrest-train-101#1, camrest-train-221#2]
-  - rule: IF customer phone_number_and_address_please, after two_restaurants_serving_portuguese_food_nandos THEN say cambridge_leisure_park_clifton_way_cherry
-    support: 3
-    probability: 0.8958
-    source: compiled
-    evidence: [camrest-val-450#2]
-  - rule: IF customer phone_number_and_address_please, after meghna_restaurant_in_the_west_part_of_town THEN say phone_number_road
-    support: 13
-    probability: 0.8861
-    source: compiled
-    evidence: [camrest-test-595#2]
-  - rule: IF customer phone_number_and_address_please, after sitar_tandoori_is_an_expensive_indian_restaurant THEN say restaurant_bar_2g_cambridge_leisure_park
-    support: 2
-    probability: 0.7966
-    source: compiled
-    evidence: [camrest-test-602#2]
   - rule: IF customer what_is_the_address_one THEN say thompsons_lane_fen_phone_number_is_01223
     support: 4
     probability: 0.5
     alternatives: {curry_451_newmarket_road_fen_ditton: 0.25, g4_cambridge_leisure_park_clifton_way: 0.25}
     source: compiled
     evidence: [camrest-train-240#3, camrest-train-261#1, camrest-train-293#1]
-  - rule: IF customer what_is_the_address_one, after what_type_of_food_are_you_looking THEN say curry_451_newmarket_road_fen_ditton
-    support: 13
-    probability: 0.3299
-    alternatives: {nirala_is_a_moderately_priced_restaurant: 0.2034, peking_restaurant_located_at_10_homerton_street: 0.1652}
-    source: compiled
-    evidence: [camrest-train-240#3, camrest-train-307#1, camrest-train-308#2]
-  - rule: IF customer what_is_the_address_one, after restaurant THEN say g4_cambridge_leisure_park_clifton_way
-    support: 13
-    probability: 0.7436
-    alternatives: {curry_451_newmarket_road_fen_ditton: 0.1593}
-    source: compiled
-    evidence: [camrest-train-293#1]
-  - rule: IF customer what_is_the_address_one, after g4_cambridge_leisure_park_clifton_way THEN say g4_cambridge_leisure_park_clifton_way
-    support: 9
-    probability: 0.7433
-    source: compiled
-    evidence: [camrest-train-303#1]
-  - rule: IF customer what_is_the_address_one, after saint_johns_chop_house_serves_british THEN say phone_number_road
-    support: 7
-    probability: 0.9084
-    source: compiled
-    evidence: [camrest-train-344#1]
-  - rule: IF customer what_is_the_address_one, after pizza_hut_fen_ditton_their_phone_number THEN say curry_451_newmarket_road_fen_ditton
-    support: 2
-    probability: 0.7628
-    source: compiled
-    evidence: [camrest-val-517#3]
   - rule: IF customer what_is_their_phone_number_and_post_code THEN say thompsons_lane_fen_phone_number_is_01223
     support: 3
     probability: 0.4286
@@ -1837,53 +849,24 @@ rules:
     alternatives: {529_newmarket_road_fen_01223_248882: 0.1487, address_is_cambridge_leisure_park_clifton_way_2: 0.1069}
     source: compiled
     evidence: [camrest-train-35#1, camrest-train-86#2, camrest-train-161#2]
-  - rule: IF customer what_is_their_phone_number_and_post_code, after la_spanish_restaurant_centre_price THEN say address_is_14_16_bridge_street_phone
-    support: 6
-    probability: 0.7057
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.2665}
-    source: compiled
-    evidence: [camrest-train-348#2]
   - rule: IF customer what_is_their_phone_number_and_post_code, after yu_garden_is_a_chinese_restaurant_in_the_east THEN say 529_newmarket_road_fen_01223_248882
     support: 8
     probability: 0.7351
     alternatives: {yu_garden_s_address_is_529_newmarket_road: 0.2535}
     source: compiled
     evidence: [camrest-test-551#3]
-  - rule: IF customer good_bye THEN say thank_4
+  - rule: IF customer good_bye THEN say thank_3
     support: 8
     probability: 0.8
     alternatives: {re_welcome_enjoy: 0.2}
     source: compiled
     evidence: [camrest-train-65#5, camrest-train-71#3, camrest-train-71#4]
-  - rule: IF customer good_bye, after what_type_of_food_are_you_looking THEN say re_welcome_enjoy
-    support: 3
-    probability: 0.1927
-    alternatives: {what_type_of_food_are_you_looking: 0.1368, thank_4: 0.1215}
-    source: compiled
-    evidence: [camrest-train-131#1]
   - rule: IF customer dont_care THEN say meghna_restaurant_in_the_west_part_of_town
     support: 2
     probability: 0.5
     alternatives: {what_type_of_food_are_you_looking: 0.5}
     source: compiled
     evidence: [camrest-train-30#1, camrest-train-32#1, camrest-train-162#1]
-  - rule: IF customer dont_care, after la_margherita_is_an_italian_restaurant_west THEN say phone_number_road
-    support: 3
-    probability: 0.737
-    source: compiled
-    evidence: [camrest-train-30#1]
-  - rule: IF customer dont_care, after no_restaurants_would THEN say what_type_of_food_are_you_looking
-    support: 44
-    probability: 0.3261
-    alternatives: {meghna_restaurant_in_the_west_part_of_town: 0.2508}
-    source: compiled
-    evidence: [camrest-train-349#1, camrest-test-595#1]
-  - rule: IF customer dont_care, after restaurant THEN say what_type_of_food_are_you_looking
-    support: 7
-    probability: 0.4538
-    alternatives: {g4_cambridge_leisure_park_clifton_way: 0.1732}
-    source: compiled
-    evidence: [camrest-test-639#1]
   - rule: IF customer how_about_korean_food THEN say little_seoul_restaurant_korean
     support: 7
     probability: 1.0
@@ -1907,48 +890,21 @@ rules:
     alternatives: {postcode: 0.25}
     source: compiled
     evidence: [camrest-train-17#1, camrest-train-72#0, camrest-train-133#1]
-  - rule: IF customer what_is_the_phone_number_and_postcode, after what_type_of_food_are_you_looking THEN say phone_number_is_01223_566388
-    support: 17
-    probability: 0.3257
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.1934, postcode: 0.1246}
-    source: compiled
-    evidence: [camrest-train-269#2, camrest-val-534#2]
-  - rule: IF customer what_is_the_phone_number_and_postcode, after frankie_and_bennys_italian_south_part_of_town THEN say postcode
-    support: 4
-    probability: 0.9165
-    source: compiled
-    evidence: [camrest-train-335#3]
-  - rule: IF customer what_is_the_phone_number_and_postcode, after restaurant_two_serves_french_food_and_is_located THEN say restaurant_two_address_is_22_chesterton_road
-    support: 6
-    probability: 0.9589
-    source: compiled
-    evidence: [camrest-test-571#2]
   - rule: IF customer no_preference THEN say price_range
     support: 2
-    probability: 0.0908
+    probability: 0.1122
     source: compiled
-    evidence: [camrest-train-81#1, camrest-train-110#1, camrest-train-122#1]
-  - rule: IF customer no_preference, after what_type_of_food_are_you_looking THEN say two_they_are_da_vinci_pizzeria_and_royal_spice
-    support: 3
-    probability: 0.1158
-    alternatives: {meghna_restaurant_in_the_west_part_of_town: 0.1117, chiquito_restaurant_bar_serves_mexican_food: 0.1066, south_part_of_town_and_is_in_the_moderate_price: 0.1051}
-    source: compiled
-    evidence: [camrest-train-81#1, camrest-train-110#1, camrest-train-122#1]
-  - rule: IF customer no_preference, after three_restaurants_serving_turkish_food THEN say three_restaurants_serving_turkish_food
-    support: 2
-    probability: 0.8148
-    source: compiled
-    evidence: [camrest-train-207#2]
-  - rule: IF customer bye THEN say thank_4
+    evidence: [camrest-train-81#1, camrest-train-122#1, camrest-train-207#2]
+  - rule: IF customer bye THEN say thank_3
     support: 3
     probability: 0.6
     alternatives: {thank_you_for_using_the_cambridge_system_good: 0.4}
     source: compiled
     evidence: [camrest-train-157#5, camrest-train-178#4, camrest-train-330#4]
-  - rule: IF customer bye, after thank_4 THEN say thank_you_for_using_the_cambridge_system_good
+  - rule: IF customer bye, after thank_3 THEN say thank_you_for_using_the_cambridge_system_good
     support: 3
     probability: 0.3569
-    alternatives: {thank_4: 0.2775, good_evening: 0.1617}
+    alternatives: {thank_3: 0.2775, good_evening: 0.1617}
     source: compiled
     evidence: [camrest-train-157#5, camrest-train-178#4, camrest-train-330#4]
   - rule: IF customer can_i_have_a_thai_instead THEN say bangkok_city_serves_thai_food_in_the_centre
@@ -1958,40 +914,22 @@ rules:
     evidence: [camrest-train-66#1, camrest-train-212#1, camrest-train-343#2]
   - rule: IF customer address_and_phone_number_please THEN say thompsons_lane_fen_phone_number_is_01223
     support: 4
-    probability: 0.6667
-    alternatives: {city_24_green_phone_number_is_01223: 0.3333}
+    probability: 1.0
     source: compiled
     evidence: [camrest-train-10#2, camrest-train-21#3, camrest-train-27#2]
-  - rule: IF customer address_and_phone_number_please, after what_type_of_food_are_you_looking THEN say grafton_hotel_619_newmarket_road_fen
-    support: 12
-    probability: 0.1769
-    alternatives: {address_is_victoria_avenue_chesterton_and_phone: 0.1727, curry_451_newmarket_road_fen_ditton: 0.1501, phone_number_is_01223_566388: 0.1495}
-    source: compiled
-    evidence: [camrest-train-10#2, camrest-train-188#3, camrest-train-199#2]
-  - rule: IF customer address_and_phone_number_please, after frankie_and_bennys_italian_south_part_of_town THEN say address_is_cambridge_leisure_park_clifton_way
-    support: 5
-    probability: 0.9393
-    source: compiled
-    evidence: [camrest-train-27#2]
   - rule: IF customer address_and_phone_number_please, after bangkok_city_serves_thai_food_in_the_centre THEN say city_24_green_phone_number_is_01223
-    support: 14
-    probability: 0.9546
+    support: 13
+    probability: 0.915
     source: compiled
     evidence: [camrest-train-66#2]
   - rule: IF customer address_and_phone_number_please, after anatolia_and_efes_restaurant_are_moderately THEN say anatolia_is_located_at_30_bridge_street_city
     support: 4
-    probability: 0.8618
+    probability: 0.8653
     source: compiled
     evidence: [camrest-train-156#2]
-  - rule: IF customer address_and_phone_number_please, after g4_cambridge_leisure_park_clifton_way THEN say g4_cambridge_leisure_park_clifton_way
-    support: 8
-    probability: 0.5875
-    alternatives: {thank_4: 0.1193}
-    source: compiled
-    evidence: [camrest-train-295#3]
   - rule: IF customer address_and_phone_number_please, after da_vinci_pizzeria_cheap_price_range THEN say da_vinci_pizzeria_20_milton_road
     support: 13
-    probability: 0.923
+    probability: 0.9256
     source: compiled
     evidence: [camrest-train-394#2]
   - rule: IF customer can_i_have_the_address_please THEN say thompsons_lane_fen_phone_number_is_01223
@@ -2004,69 +942,28 @@ rules:
     probability: 0.9209
     source: compiled
     evidence: [camrest-train-124#2]
-  - rule: IF customer can_i_have_the_address_please, after restaurant THEN say g4_cambridge_leisure_park_clifton_way
-    support: 12
-    probability: 0.8088
-    source: compiled
-    evidence: [camrest-test-646#1]
   - rule: IF customer phone_number THEN say no_restaurants_would
     support: 2
     probability: 1.0
     source: compiled
     evidence: [camrest-train-97#1, camrest-train-197#2, camrest-train-275#1]
-  - rule: IF customer phone_number, after no_restaurants_would THEN say price_range
-    support: 30
-    probability: 0.3067
-    alternatives: {no_restaurants_would: 0.1875, no_jamaican_restaurants_would_you_care: 0.1811}
-    source: compiled
-    evidence: [camrest-train-97#1, camrest-train-275#1, camrest-test-586#1]
   - rule: IF customer phone_number, after saigon_city_serves_asian_oriental_food THEN say thompsons_lane_fen_phone_number_is_01223
     support: 15
     probability: 0.6988
     alternatives: {no_restaurants_would: 0.156}
     source: compiled
     evidence: [camrest-train-197#2, camrest-val-434#1]
-  - rule: IF customer phone_number, after golden_wok_191_histon_road_chesterton THEN say golden_wok_191_histon_road_chesterton
-    support: 5
-    probability: 0.6176
-    alternatives: {thank_4: 0.2289}
-    source: compiled
-    evidence: [camrest-train-366#1]
-  - rule: IF customer phone_number, after what_type_of_food_are_you_looking THEN say phone_number_is_01223_302010
-    support: 9
-    probability: 0.2489
-    alternatives: {golden_wok_191_histon_road_chesterton: 0.2218, price_range: 0.1165, no_restaurants_would: 0.1077}
-    source: compiled
-    evidence: [camrest-test-572#2]
-  - rule: IF customer thanks_so_much THEN say thank_4
+  - rule: IF customer thanks_so_much THEN say thank_3
     support: 4
     probability: 0.6667
     alternatives: {anything_else_i_can_help: 0.3333}
     source: compiled
     evidence: [camrest-train-72#1, camrest-train-120#4, camrest-train-125#3]
-  - rule: IF customer thanks_so_much, after what_type_of_food_are_you_looking THEN say anything_else_i_can_help
-    support: 9
-    probability: 0.3711
-    alternatives: {phone_number_is_01223_368786_may_i_help: 0.1093}
-    source: compiled
-    evidence: [camrest-train-244#3]
-  - rule: IF customer no_that_is_it_thank THEN say thank_4
+  - rule: IF customer no_that_is_it_thank THEN say thank_3
     support: 2
     probability: 1.0
     source: compiled
     evidence: [camrest-train-40#3, camrest-train-69#4, camrest-train-155#2]
-  - rule: IF customer no_that_is_it_thank, after chesterton_do_you_need_any_other_information THEN say thank_you_have_a_nice_day
-    support: 2
-    probability: 0.6361
-    alternatives: {thank_4: 0.2313}
-    source: compiled
-    evidence: [camrest-val-415#4]
-  - rule: IF customer no_that_is_it_thank, after address_is_14_16_bridge_street_phone THEN say thank_you_for_choosing_our_system_good_bye
-    support: 2
-    probability: 0.7145
-    alternatives: {thank_4: 0.2061}
-    source: compiled
-    evidence: [camrest-test-618#2]
   - rule: IF customer sounds_good_what_is_their_phone_number THEN say thompsons_lane_fen_phone_number_is_01223
     support: 3
     probability: 0.6
@@ -2084,71 +981,27 @@ rules:
     probability: 0.7477
     source: compiled
     evidence: [camrest-train-37#1]
-  - rule: IF customer address_and_phone_number_please_postcode, after no_restaurants_would THEN say what_type_of_food_are_you_looking
-    support: 44
-    probability: 0.2073
-    alternatives: {little_seoul_restaurant_korean: 0.1868, gourmet_burger_kitchen_expensive_price_range: 0.1739, price_range: 0.1457}
-    source: compiled
-    evidence: [camrest-train-281#1]
-  - rule: IF customer address_and_phone_number_please_postcode, after what_type_of_food_are_you_looking THEN say curry_451_newmarket_road_fen_ditton
-    support: 12
-    probability: 0.2219
-    alternatives: {grafton_hotel_619_newmarket_road_fen: 0.1915, price_range: 0.1418, no_restaurants_would: 0.1369}
-    source: compiled
-    evidence: [camrest-train-289#1, camrest-val-452#3, camrest-test-674#1]
   - rule: IF customer could_you_give_me_the_phone_number THEN say golden_wok_191_histon_road_chesterton
     support: 2
     probability: 1.0
     source: compiled
     evidence: [camrest-train-7#2, camrest-train-79#3, camrest-train-83#1]
-  - rule: IF customer could_you_give_me_the_phone_number, after two_restaurants_serving_portuguese_food_nandos THEN say nandos_address_phone_number_is_01223_327908
-    support: 2
-    probability: 0.8061
-    source: compiled
-    evidence: [camrest-train-79#3]
-  - rule: IF customer could_you_give_me_the_phone_number, after south_part_of_town_and_is_in_the_moderate_price THEN say g4_cambridge_leisure_park_clifton_way
-    support: 20
-    probability: 0.8639
-    source: compiled
-    evidence: [camrest-val-496#2]
-  - rule: IF customer could_you_give_me_the_phone_number, after restaurant_two_serves_french_food_and_is_located THEN say restaurant_two_serves_french_food_and_is_located
-    support: 2
-    probability: 0.7805
-    source: compiled
-    evidence: [camrest-test-659#2]
-  - rule: IF customer could_you_give_me_the_phone_number, after gourmet_burger_kitchen_expensive_price_range THEN say address_is_14_16_bridge_street_phone
-    support: 4
-    probability: 0.8937
-    source: compiled
-    evidence: [camrest-test-664#4]
   - rule: IF customer course THEN say address_is_quayside_off_bridge_street
     support: 2
     probability: 1.0
     source: compiled
-    evidence: [camrest-train-63#2, camrest-train-154#1, camrest-train-173#2]
-  - rule: IF customer course, after price_range THEN say address_is_100_mill_road_city_centre
-    support: 2
-    probability: 0.4877
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.1926, city_24_green_phone_number_is_01223: 0.1374}
-    source: compiled
-    evidence: [camrest-train-63#2]
+    evidence: [camrest-train-63#2, camrest-train-130#1, camrest-train-154#1]
   - rule: IF customer course, after bangkok_city_serves_thai_food_in_the_centre THEN say city_24_green_phone_number_is_01223
     support: 13
-    probability: 0.959
+    probability: 0.9566
     source: compiled
     evidence: [camrest-train-154#1]
   - rule: IF customer course, after saigon_city_serves_asian_oriental_food THEN say thompsons_lane_fen_phone_number_is_01223
     support: 15
-    probability: 0.8495
+    probability: 0.8397
     source: compiled
     evidence: [camrest-train-173#2]
-  - rule: IF customer course, after what_type_of_food_are_you_looking THEN say address_is_victoria_avenue_chesterton_and_phone
-    support: 7
-    probability: 0.4555
-    alternatives: {chesterton_do_you_need_any_other_information: 0.1175}
-    source: compiled
-    evidence: [camrest-train-281#2]
-  - rule: IF customer thank_you_for_the_information THEN say thank_4
+  - rule: IF customer thank_you_for_the_information THEN say thank_3
     support: 5
     probability: 1.0
     source: compiled
@@ -2159,12 +1012,6 @@ rules:
     alternatives: {what_type_of_food_are_you_looking: 0.2857}
     source: compiled
     evidence: [camrest-train-34#0, camrest-train-52#1, camrest-train-88#2]
-  - rule: IF customer which_part_of_town, after phone_number_is_01223_302010 THEN say located_in_the_centre_part_of_town
-    support: 5
-    probability: 0.8104
-    alternatives: {thank_4: 0.1206}
-    source: compiled
-    evidence: [camrest-val-518#5]
   - rule: IF customer centre_part_of_town THEN say no_restaurants_would
     support: 2
     probability: 0.0547
@@ -2172,7 +1019,8 @@ rules:
     evidence: [camrest-train-44#0, camrest-train-78#0, camrest-train-196#3]
   - rule: IF customer want_moderately_priced_restaurant_part_of_town THEN say what_type_of_food_are_you_looking
     support: 7
-    probability: 1.0
+    probability: 0.7778
+    alternatives: {specific_looking: 0.2222}
     source: compiled
     evidence: [camrest-train-7#0, camrest-train-9#0, camrest-train-29#0]
   - rule: IF customer looking_for_an_expensive_french_restaurant THEN say what_type_of_food_are_you_looking
@@ -2181,18 +1029,6 @@ rules:
     alternatives: {restaurant_two_serves_french_food_and_is_located: 0.4}
     source: compiled
     evidence: [camrest-train-22#2, camrest-train-52#0, camrest-train-95#0]
-  - rule: IF customer looking_for_an_expensive_french_restaurant, after meghna_restaurant_in_the_west_part_of_town THEN say meghna_restaurant_in_the_west_part_of_town
-    support: 3
-    probability: 0.5104
-    alternatives: {bangkok_city_serves_thai_food_in_the_centre: 0.2098}
-    source: compiled
-    evidence: [camrest-train-22#2]
-  - rule: IF customer looking_for_an_expensive_french_restaurant, after no_restaurants_would THEN say little_seoul_restaurant_korean
-    support: 8
-    probability: 0.2601
-    alternatives: {restaurant_two_serves_french_food_and_is_located: 0.2113, bangkok_city_serves_thai_food_in_the_centre: 0.1781, what_type_of_food_are_you_looking: 0.1506}
-    source: compiled
-    evidence: [camrest-val-497#1, camrest-test-667#1]
   - rule: IF customer how_about_european_food THEN say what_type_of_food_are_you_looking
     support: 3
     probability: 0.6
@@ -2204,12 +1040,6 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camrest-train-241#2, camrest-train-284#4, camrest-train-299#2]
-  - rule: IF customer what_is_the_food_type_of_that_restaurant, after no_restaurants_would THEN say price_range
-    support: 30
-    probability: 0.2913
-    alternatives: {serve_italian_food: 0.2706, thanh_binh_is_a_vietnamese_west_of_town: 0.2198}
-    source: compiled
-    evidence: [camrest-train-299#2]
   - rule: IF customer address_for_anatolia THEN say anatolia_is_located_at_30_bridge_street_city
     support: 5
     probability: 1.0
@@ -2227,98 +1057,26 @@ rules:
     alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.2176, anything_else_i_can_help: 0.2129, nandos_address_phone_number_is_01223_327908: 0.1313}
     source: compiled
     evidence: [camrest-train-12#3, camrest-val-443#3, camrest-test-586#3]
-  - rule: IF customer may_i_have_the_phone_number, after thompsons_lane_fen_phone_number_is_01223 THEN say thompsons_lane_fen_phone_number_is_01223
-    support: 18
-    probability: 0.3581
-    alternatives: {thank_4: 0.2022, anything_else_i_can_help: 0.1766, phone_number_is_01223_566388: 0.1258}
-    source: compiled
-    evidence: [camrest-train-197#3]
-  - rule: IF customer may_i_have_the_phone_number, after fitzbillies_restaurant_serves_british_food THEN say thompsons_lane_fen_phone_number_is_01223
-    support: 3
-    probability: 0.5634
-    source: compiled
-    evidence: [camrest-train-226#3]
-  - rule: IF customer may_i_have_the_phone_number, after two_restaurants_serving_portuguese_food_nandos THEN say nandos_address_phone_number_is_01223_327908
-    support: 2
-    probability: 0.809
-    source: compiled
-    evidence: [camrest-test-608#2]
   - rule: IF customer may_phone_number THEN say g4_cambridge_leisure_park_clifton_way
     support: 2
     probability: 1.0
     source: compiled
     evidence: [camrest-train-90#1, camrest-train-115#2, camrest-train-117#2]
-  - rule: IF customer may_phone_number, after price_range THEN say city_24_green_phone_number_is_01223
-    support: 2
-    probability: 0.2757
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.2591, g4_cambridge_leisure_park_clifton_way: 0.2036}
-    source: compiled
-    evidence: [camrest-train-117#2]
   - rule: IF customer phone_number_please THEN say golden_wok_191_histon_road_chesterton
     support: 2
     probability: 1.0
     source: compiled
-    evidence: [camrest-train-1#2, camrest-train-189#2, camrest-train-341#2]
-  - rule: IF customer phone_number_please, after south_part_of_town_and_is_in_the_moderate_price THEN say g4_cambridge_leisure_park_clifton_way
-    support: 20
-    probability: 0.8806
-    source: compiled
-    evidence: [camrest-test-587#1]
-  - rule: IF customer phone_number_please, after meghna_restaurant_in_the_west_part_of_town THEN say phone_number_road
-    support: 13
-    probability: 0.9092
-    source: compiled
-    evidence: [camrest-test-641#2]
+    evidence: [camrest-train-1#2, camrest-train-189#2, camrest-train-234#2]
   - rule: IF customer could_i_have_the_address_and_phone_number THEN say phone_number_is_01223_362456
     support: 2
     probability: 1.0
     source: compiled
     evidence: [camrest-train-95#3, camrest-train-157#3, camrest-val-410#2]
-  - rule: IF customer could_i_have_the_address_and_phone_number, after price_range THEN say phone_number_is_01223_302010
-    support: 4
-    probability: 0.3447
-    alternatives: {postcode: 0.1583, cow_pizza_kitchen_and_bar_centre_number: 0.1305}
-    source: compiled
-    evidence: [camrest-train-95#3]
-  - rule: IF customer could_i_have_the_address_and_phone_number, after la_spanish_restaurant_centre_price THEN say address_is_14_16_bridge_street_phone
-    support: 6
-    probability: 0.9094
-    source: compiled
-    evidence: [camrest-train-157#3]
-  - rule: IF customer could_i_have_the_address_and_phone_number, after south_part_of_town_and_is_in_the_moderate_price THEN say g4_cambridge_leisure_park_clifton_way
-    support: 20
-    probability: 0.8217
-    alternatives: {postcode: 0.104}
-    source: compiled
-    evidence: [camrest-val-410#2]
-  - rule: IF customer could_i_have_the_address_and_phone_number, after what_type_of_food_are_you_looking THEN say curry_451_newmarket_road_fen_ditton
-    support: 12
-    probability: 0.216
-    alternatives: {golden_wok_191_histon_road_chesterton: 0.1946, restaurant_bar_2g_cambridge_leisure_park: 0.1916}
-    source: compiled
-    evidence: [camrest-val-461#1, camrest-val-532#3, camrest-test-566#1]
   - rule: IF customer would_like_to_know_phone_number THEN say thompsons_lane_fen_phone_number_is_01223
     support: 2
     probability: 1.0
     source: compiled
     evidence: [camrest-train-35#2, camrest-train-104#1, camrest-train-165#1]
-  - rule: IF customer would_like_to_know_phone_number, after what_type_of_food_are_you_looking THEN say address_is_victoria_avenue_chesterton_and_phone
-    support: 7
-    probability: 0.3482
-    alternatives: {curry_451_newmarket_road_fen_ditton: 0.2026}
-    source: compiled
-    evidence: [camrest-train-104#1]
-  - rule: IF customer would_like_to_know_phone_number, after lucky_star_is_also_a_cheap_restaurant THEN say cambridge_leisure_park_clifton_way_cherry
-    support: 9
-    probability: 0.9558
-    source: compiled
-    evidence: [camrest-val-429#3]
-  - rule: IF customer would_like_to_know_phone_number, after no_restaurants_would THEN say thanh_binh_is_a_vietnamese_west_of_town
-    support: 8
-    probability: 0.3217
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.2103}
-    source: compiled
-    evidence: [camrest-val-492#1, camrest-test-616#1]
   - rule: IF customer also_postcode_please THEN say postcode_2
     support: 2
     probability: 1.0
@@ -2329,34 +1087,22 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camrest-train-271#0, camrest-val-445#3, camrest-val-457#1]
-  - rule: IF customer european_please, after what_type_of_food_are_you_looking THEN say what_type_of_food_are_you_looking
-    support: 76
-    probability: 0.318
-    alternatives: {restaurant: 0.3041}
-    source: compiled
-    evidence: [camrest-val-445#3]
-  - rule: IF customer nope_that_ll_do_it_thank THEN say thank_4
+  - rule: IF customer nope_that_ll_do_it_thank THEN say thank_3
     support: 4
     probability: 0.598
     source: compiled
     evidence: [camrest-train-0#4, camrest-train-122#2, camrest-train-194#4]
-  - rule: IF customer nope_that_ll_do_it_thank, after phone_number_road THEN say re_welcome_enjoy
-    support: 3
-    probability: 0.4042
-    alternatives: {thank_4: 0.2848, thank_you_for_using_the_cambridge_system_good: 0.2303}
-    source: compiled
-    evidence: [camrest-train-194#4]
-  - rule: IF customer thank_you_and_good_bye THEN say thank_4
+  - rule: IF customer thank_you_and_good_bye THEN say thank_3
     support: 6
     probability: 1.0
     source: compiled
     evidence: [camrest-train-199#3, camrest-train-209#4, camrest-train-219#3]
-  - rule: IF customer thank_you_and_goodbye THEN say thank_4
+  - rule: IF customer thank_you_and_goodbye THEN say thank_3
     support: 7
     probability: 1.0
     source: compiled
     evidence: [camrest-train-96#3, camrest-train-241#3, camrest-train-316#2]
-  - rule: IF customer too THEN say thank_4
+  - rule: IF customer too THEN say thank_3
     support: 3
     probability: 1.0
     source: compiled
@@ -2366,28 +1112,11 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camrest-train-38#0, camrest-train-77#0, camrest-train-107#4]
-  - rule: IF customer no_any_price_range_is_fine, after anatolia_is_located_at_30_bridge_street_city THEN say anatolia_is_in_the_moderate_price_range
-    support: 2
-    probability: 0.9038
-    source: compiled
-    evidence: [camrest-train-107#4]
-  - rule: IF customer no_any_price_range_is_fine, after price_range THEN say peking_restaurant_located_at_10_homerton_street
-    support: 3
-    probability: 0.4143
-    alternatives: {price_range: 0.3928}
-    source: compiled
-    evidence: [camrest-val-486#2]
   - rule: IF customer want_an_expensive_restaurant_and_serves_food THEN say sorry_there_is_no_restaurant_serving_fusion_food
     support: 2
     probability: 1.0
     source: compiled
     evidence: [camrest-train-163#0, camrest-val-440#1, camrest-val-466#0]
-  - rule: IF customer want_an_expensive_restaurant_and_serves_food, after what_type_of_food_are_you_looking THEN say price_range
-    support: 22
-    probability: 0.3333
-    alternatives: {what_type_of_food_are_you_looking: 0.1225}
-    source: compiled
-    evidence: [camrest-val-440#1]
   - rule: IF customer looking_for_a_moderately_priced_restaurant THEN say no_restaurants_would
     support: 9
     probability: 0.4737
@@ -2405,81 +1134,37 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [camrest-train-242#2, camrest-train-260#1, camrest-train-267#1]
-  - rule: IF customer another_one, after mediterranean_restaurants_in_the_centre_of_town THEN say mediterranean_restaurants_in_the_centre_of_town
-    support: 2
-    probability: 0.8483
-    source: compiled
-    evidence: [camrest-train-267#1]
-  - rule: IF customer another_one, after south_part_of_town_and_is_in_the_moderate_price THEN say south_part_of_town_and_is_in_the_moderate_price
-    support: 4
-    probability: 0.7381
-    alternatives: {g4_cambridge_leisure_park_clifton_way: 0.1678}
-    source: compiled
-    evidence: [camrest-test-552#1]
   - rule: IF customer can_i_please_have_their_address THEN say phone_number_road
     support: 2
     probability: 0.5
     alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.5}
     source: compiled
     evidence: [camrest-train-58#0, camrest-train-345#1, camrest-val-512#1]
-  - rule: IF customer can_i_please_have_their_address, after located_in_the_centre_part_of_town THEN say thompsons_lane_fen_phone_number_is_01223
-    support: 7
-    probability: 0.8187
-    source: compiled
-    evidence: [camrest-train-345#1]
   - rule: IF customer address_and_postcode_please THEN say thompsons_lane_fen_phone_number_is_01223
     support: 2
     probability: 1.0
     source: compiled
     evidence: [camrest-train-97#3, camrest-train-378#1, camrest-val-467#1]
-  - rule: IF customer address_and_postcode_please, after la_spanish_restaurant_centre_price THEN say address_is_14_16_bridge_street_phone
-    support: 6
-    probability: 0.7767
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.2075}
-    source: compiled
-    evidence: [camrest-train-378#1]
-  - rule: IF customer address_and_postcode_please, after meghna_restaurant_in_the_west_part_of_town THEN say phone_number_road
-    support: 13
-    probability: 0.8144
-    source: compiled
-    evidence: [camrest-val-467#1]
-  - rule: IF customer address_and_postcode_please, after price_range THEN say address_is_100_mill_road_city_centre
-    support: 2
-    probability: 0.432
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.2918, postcode: 0.1237}
-    source: compiled
-    evidence: [camrest-val-537#1]
   - rule: IF customer no THEN say what_type_of_food_are_you_looking
     support: 2
     probability: 0.1433
     source: compiled
     evidence: [camrest-train-33#1, camrest-train-272#1, camrest-val-420#1]
-  - rule: IF customer no, after address_is_17_magdalene_street_city_centre THEN say thank_you_and_good_bye_2
-    support: 2
-    probability: 0.7789
-    source: compiled
-    evidence: [camrest-test-631#5]
-  - rule: IF customer thank_3 THEN say thank_4
-    support: 2
+  - rule: IF customer thank_2 THEN say thank_3
+    support: 3
     probability: 1.0
     source: compiled
-    evidence: [camrest-train-151#1, camrest-train-183#2, camrest-train-357#1]
-  - rule: IF customer thanks_again THEN say thank_4
+    evidence: [camrest-train-106#2, camrest-train-151#1, camrest-train-183#2]
+  - rule: IF customer thanks_again THEN say thank_3
     support: 5
     probability: 1.0
     source: compiled
     evidence: [camrest-train-94#5, camrest-train-192#5, camrest-test-576#5]
-  - rule: IF customer thank_you_for_all_your_help_and_have_a_nice THEN say thank_4
+  - rule: IF customer thank_you_for_all_your_help_and_have_a_nice THEN say thank_3
     support: 3
     probability: 0.6538
     source: compiled
     evidence: [camrest-train-145#2, camrest-train-379#5, camrest-test-572#3]
-  - rule: IF customer thank_you_for_all_your_help_and_have_a_nice, after g4_cambridge_leisure_park_clifton_way THEN say thank_you_and_good_bye_2
-    support: 2
-    probability: 0.4689
-    alternatives: {thank_4: 0.2764}
-    source: compiled
-    evidence: [camrest-train-145#2]
   - rule: IF customer any_long_as_it_s_moderately_priced_part_of_town THEN say meghna_restaurant_in_the_west_part_of_town
     support: 2
     probability: 0.5
@@ -2498,254 +1183,78 @@ rules:
     alternatives: {what_type_of_food_are_you_looking: 0.5}
     source: compiled
     evidence: [camrest-train-21#0, camrest-train-119#0, camrest-train-155#1]
-  - rule: IF customer find_me_a_corsica_restaurant, after price_range THEN say restaurant_two_serves_french_food_and_is_located
-    support: 3
-    probability: 0.4906
-    alternatives: {meghna_restaurant_in_the_west_part_of_town: 0.1303}
-    source: compiled
-    evidence: [camrest-test-571#1]
   - rule: IF customer how_about_french THEN say price_range
     support: 2
     probability: 0.5
     alternatives: {restaurant_two_serves_french_food_and_is_located: 0.5}
     source: compiled
     evidence: [camrest-train-47#2, camrest-train-137#1, camrest-train-189#1]
-  - rule: IF customer how_about_french, after what_type_of_food_are_you_looking THEN say what_type_of_food_are_you_looking
-    support: 76
-    probability: 0.2288
-    alternatives: {price_range: 0.2235, restaurant_two_address_is_22_chesterton_road: 0.1937, restaurant_two_serves_french_food_and_is_located: 0.1266}
+  - rule: IF customer how_about_an_italian_restaurant THEN say what_type_of_food_are_you_looking
+    support: 2
+    probability: 1.0
     source: compiled
-    evidence: [camrest-train-137#1, camrest-train-189#1]
+    evidence: [camrest-train-222#1, camrest-train-245#1, camrest-train-251#1]
   - rule: IF customer what_is_the_food_type THEN say serve_italian_food
     support: 3
     probability: 1.0
     source: compiled
     evidence: [camrest-train-0#3, camrest-train-22#4, camrest-train-52#2]
-  - rule: IF customer what_is_the_food_type, after price_range THEN say pizza_hut_fen_ditton_their_phone_number
-    support: 2
-    probability: 0.3873
-    alternatives: {restaurant_two_serves_french_food_and_is_located: 0.3506}
-    source: compiled
-    evidence: [camrest-val-517#2]
   - rule: IF customer address_phone_number_and_type_of_food THEN say phone_number_is_01223_566388
     support: 2
     probability: 0.5
     alternatives: {what_type_of_food_are_you_looking: 0.5}
     source: compiled
     evidence: [camrest-train-73#1, camrest-train-166#2, camrest-train-172#2]
-  - rule: IF customer address_phone_number_and_type_of_food, after south_part_of_town_and_is_in_the_moderate_price THEN say g4_cambridge_leisure_park_clifton_way
-    support: 20
-    probability: 0.9247
-    source: compiled
-    evidence: [camrest-train-172#2]
-  - rule: IF customer address_phone_number_and_type_of_food, after no_restaurants_would THEN say price_range
-    support: 30
-    probability: 0.4019
-    alternatives: {what_type_of_food_are_you_looking: 0.2484}
-    source: compiled
-    evidence: [camrest-val-432#1]
   - rule: IF customer please_and_the_address THEN say phone_number_road
     support: 2
     probability: 1.0
     source: compiled
-    evidence: [camrest-train-43#2, camrest-train-215#2, camrest-train-243#4]
-  - rule: IF customer please_and_the_address, after yu_garden_is_a_chinese_restaurant_in_the_east THEN say yu_garden_s_address_is_529_newmarket_road
-    support: 3
-    probability: 0.9488
-    source: compiled
-    evidence: [camrest-train-43#2]
+    evidence: [camrest-train-43#2, camrest-train-89#1, camrest-train-215#2]
   - rule: IF customer please_and_the_address, after thanh_binh_is_a_vietnamese_west_of_town THEN say address_is_17_magdalene_street_city_centre
     support: 10
-    probability: 0.9476
+    probability: 0.9454
     source: compiled
     evidence: [camrest-train-272#3]
-  - rule: IF customer please_and_the_address, after restaurant THEN say g4_cambridge_leisure_park_clifton_way
-    support: 12
-    probability: 0.8085
-    source: compiled
-    evidence: [camrest-val-489#3]
   - rule: IF customer address_please THEN say cambridge_leisure_park_clifton_way_cherry
     support: 2
-    probability: 0.0689
+    probability: 0.0947
     source: compiled
-    evidence: [camrest-train-89#1, camrest-train-292#3, camrest-train-353#2]
-  - rule: IF customer address_please, after price_range THEN say peking_restaurant_located_at_10_homerton_street
-    support: 3
-    probability: 0.4063
-    alternatives: {pizza_hut_fen_ditton_their_phone_number: 0.2296, anatolia_is_located_at_30_bridge_street_city: 0.1067}
-    source: compiled
-    evidence: [camrest-train-353#2]
+    evidence: [camrest-train-292#3, camrest-train-353#2, camrest-train-362#3]
   - rule: IF customer will_need_their_address THEN say thompsons_lane_fen_phone_number_is_01223
     support: 3
     probability: 0.1495
     source: compiled
     evidence: [camrest-train-196#4, camrest-train-235#3, camrest-val-522#0]
-  - rule: IF customer will_need_their_address, after phone_number_is_01223_566388 THEN say curry_451_newmarket_road_fen_ditton
-    support: 2
-    probability: 0.6298
-    alternatives: {thank_4: 0.1399}
-    source: compiled
-    evidence: [camrest-test-582#4]
-  - rule: IF customer will_need_their_address, after price_range THEN say nandos_address_phone_number_is_01223_327908
-    support: 3
-    probability: 0.3528
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.2464, city_24_green_phone_number_is_01223: 0.1757}
-    source: compiled
-    evidence: [camrest-test-620#3]
   - rule: IF customer phone_number_address THEN say phone_number_is_01223_302010
     support: 2
     probability: 1.0
     source: compiled
     evidence: [camrest-train-74#1, camrest-train-182#2, camrest-train-290#1]
-  - rule: IF customer phone_number_address, after restaurant THEN say g4_cambridge_leisure_park_clifton_way
-    support: 12
-    probability: 0.813
-    source: compiled
-    evidence: [camrest-test-647#2]
-  - rule: IF customer would_like_their_phone_number_and_postcode THEN say golden_wok_191_histon_road_chesterton
+  - rule: IF customer would_like_their_phone_number_please THEN say golden_wok_191_histon_road_chesterton
     support: 2
     probability: 1.0
     source: compiled
     evidence: [camrest-train-28#3, camrest-val-406#3, camrest-val-463#3]
-  - rule: IF customer would_like_their_phone_number_and_postcode, after yu_garden_is_a_chinese_restaurant_in_the_east THEN say 529_newmarket_road_fen_01223_248882
+  - rule: IF customer would_like_their_phone_number_please, after yu_garden_is_a_chinese_restaurant_in_the_east THEN say 529_newmarket_road_fen_01223_248882
     support: 7
     probability: 0.9697
     source: compiled
     evidence: [camrest-val-463#3]
-  - rule: IF customer would_like_their_phone_number_and_postcode, after gourmet_burger_kitchen_expensive_price_range THEN say address_is_14_16_bridge_street_phone
-    support: 4
-    probability: 0.9224
-    source: compiled
-    evidence: [camrest-test-633#2]
-  - rule: IF customer would_like_their_phone_number_and_postcode, after g4_cambridge_leisure_park_clifton_way THEN say g4_cambridge_leisure_park_clifton_way
-    support: 8
-    probability: 0.6308
-    alternatives: {thank_4: 0.1297}
-    source: compiled
-    evidence: [camrest-test-646#2]
   - rule: IF unknown THEN say what_type_of_food_are_you_looking
     support: 2
     probability: 1.0
     source: compiled
     evidence: [camrest-train-96#2, camrest-train-118#4, camrest-train-247#1]
-  - rule: IF unknown, after cow_pizza_kitchen_and_bar_centre_number THEN say cow_pizza_kitchen_and_bar_centre_number
-    support: 3
-    probability: 0.9048
-    source: compiled
-    evidence: [camrest-val-442#1]
   - rule: IF unknown, after da_vinci_pizzeria_cheap_price_range THEN say da_vinci_pizzeria_20_milton_road
     support: 13
     probability: 0.9423
     source: compiled
     evidence: [camrest-test-562#2]
-  - rule: IF customer phone_number_for_one_of_the_restaurants, after no_restaurants_would THEN say thompsons_lane_fen_phone_number_is_01223
-    support: 16
-    probability: 0.2196
-    alternatives: {what_type_of_food_are_you_looking: 0.2077, anything_else_i_can_help: 0.1706}
-    source: compiled
-    evidence: [camrest-train-2#2, camrest-train-94#3]
-  - rule: IF customer what_ids_the_address_and_phone_number, after restaurant THEN say g4_cambridge_leisure_park_clifton_way
-    support: 12
-    probability: 0.8342
-    source: compiled
-    evidence: [camrest-train-71#1]
-  - rule: IF customer think_that_does_it_thanks, after phone_number_is_01223_302010 THEN say thank_4
+  - rule: IF customer think_that_does_it_thanks, after phone_number_is_01223_302010 THEN say thank_3
     support: 17
     probability: 0.7438
     source: compiled
     evidence: [camrest-train-95#4]
-  - rule: IF customer think_that_does_it_thanks, after what_type_of_food_are_you_looking THEN say what_type_of_food_are_you_looking
-    support: 76
-    probability: 0.2668
-    alternatives: {serves_food_is_located_part_of_town: 0.221, no_restaurants_would: 0.1639}
-    source: compiled
-    evidence: [camrest-train-253#1, camrest-val-504#2, camrest-test-669#1]
-  - rule: IF customer think_that_does_it_thanks, after cambridge_leisure_park_clifton_way_cherry THEN say thank_you_for_choosing_our_system_good_bye
-    support: 4
-    probability: 0.8486
-    alternatives: {thank_4: 0.1011}
-    source: compiled
-    evidence: [camrest-val-453#3]
-  - rule: IF customer what_part_of_town, after what_type_of_food_are_you_looking THEN say no_restaurants_would
-    support: 27
-    probability: 0.1738
-    alternatives: {serves_food_is_located_part_of_town: 0.1499, g4_cambridge_leisure_park_clifton_way: 0.1396, frankie_and_bennys_italian_south_part_of_town: 0.1205}
-    source: compiled
-    evidence: [camrest-train-113#1, camrest-val-539#1]
-  - rule: IF customer what_part_of_town, after little_seoul_restaurant_korean THEN say little_seoul_restaurant_korean
-    support: 2
-    probability: 0.7744
-    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.1052}
-    source: compiled
-    evidence: [camrest-val-473#1]
-  - rule: IF customer don_either_one_is_fine, after what_type_of_food_are_you_looking THEN say what_type_of_food_are_you_looking
-    support: 76
-    probability: 0.222
-    alternatives: {south_part_of_town_and_is_in_the_moderate_price: 0.1981, price_range: 0.1963, phone_number_road: 0.1562}
-    source: compiled
-    evidence: [camrest-train-127#1, camrest-val-410#1, camrest-val-447#1]
-  - rule: IF customer how_about_an_italian_restaurant, after no_restaurants_would THEN say la_margherita_is_an_italian_restaurant_west
-    support: 4
-    probability: 0.2369
-    alternatives: {what_type_of_food_are_you_looking: 0.1954, frankie_and_bennys_italian_south_part_of_town: 0.1897, postcode: 0.1101}
-    source: compiled
-    evidence: [camrest-train-222#1, camrest-train-251#1, camrest-train-323#1]
-  - rule: IF customer what_kind_of_food_do_they_serve, after south_part_of_town_and_is_in_the_moderate_price THEN say g4_cambridge_leisure_park_clifton_way
-    support: 20
-    probability: 0.9368
-    source: compiled
-    evidence: [camrest-train-227#1]
-  - rule: IF customer not_have_a_preference_please_make_a_suggestion, after what_type_of_food_are_you_looking THEN say la_margherita_is_an_italian_restaurant_west
-    support: 4
-    probability: 0.2064
-    alternatives: {south_part_of_town_and_is_in_the_moderate_price: 0.1345, serves_food_is_located_part_of_town: 0.1213, restaurant: 0.1105}
-    source: compiled
-    evidence: [camrest-train-251#2, camrest-val-470#3]
-  - rule: IF customer can_you_tell_me_what_type_of_food_they_serve, after frankie_and_bennys_italian_south_part_of_town THEN say address_is_cambridge_leisure_park_clifton_way
-    support: 5
-    probability: 0.9712
-    source: compiled
-    evidence: [camrest-train-285#2]
-  - rule: IF customer can_you_tell_me_what_type_of_food_they_serve, after g4_cambridge_leisure_park_clifton_way THEN say g4_cambridge_leisure_park_clifton_way
-    support: 8
-    probability: 0.5113
-    alternatives: {located_in_the_centre_part_of_town: 0.2199, thank_4: 0.101}
-    source: compiled
-    evidence: [camrest-test-654#1]
-  - rule: IF customer sounds_great_may_please, after restaurant_two_serves_french_food_and_is_located THEN say restaurant_two_address_is_22_chesterton_road
-    support: 6
-    probability: 0.9654
-    source: compiled
-    evidence: [camrest-train-291#3]
-  - rule: IF customer sounds_great_may_please, after thanh_binh_is_a_vietnamese_west_of_town THEN say phone_number_is_01223_362456
-    support: 3
-    probability: 0.7153
-    alternatives: {phone_number_is_01223_368786_may_i_help: 0.2283}
-    source: compiled
-    evidence: [camrest-train-350#2]
-  - rule: IF customer sounds_great_may_please, after restaurant THEN say address_is_quayside_off_bridge_street
-    support: 5
-    probability: 0.9371
-    source: compiled
-    evidence: [camrest-val-477#2]
-  - rule: IF customer sounds_great_may_please, after what_type_of_food_are_you_looking THEN say address_is_victoria_avenue_chesterton_and_phone
-    support: 7
-    probability: 0.4659
-    alternatives: {restaurant_two_address_is_22_chesterton_road: 0.1209}
-    source: compiled
-    evidence: [camrest-test-561#3]
-  - rule: IF customer can_i_have_the_address_and_telephone_number, after what_type_of_food_are_you_looking THEN say restaurant_bar_2g_cambridge_leisure_park
-    support: 9
-    probability: 0.434
-    alternatives: {phone_number_is_01223_368786_may_i_help: 0.1055}
-    source: compiled
-    evidence: [camrest-train-385#2]
-  - rule: IF customer looking_for_international_food_anywhere_in_town, after restaurant THEN say what_type_of_food_are_you_looking
-    support: 6
-    probability: 0.3473
-    alternatives: {g4_cambridge_leisure_park_clifton_way: 0.1935, price_range: 0.1281}
-    source: compiled
-    evidence: [camrest-val-427#1]
   # topic pizzeria
   - rule: IF customer what_is_the_address_and_phone_number, topic pizzeria THEN say da_vinci_pizzeria_20_milton_road
     support: 24
@@ -2767,8 +1276,8 @@ rules:
     evidence: [camrest-train-296#2]
   - rule: IF customer please, topic pizzeria THEN say da_vinci_pizzeria_20_milton_road
     support: 6
-    probability: 0.326
-    alternatives: {address_is_victoria_avenue_chesterton_and_phone: 0.2063, da_vinci_pizzeria_cheap_price_range: 0.186, two_they_are_da_vinci_pizzeria_and_royal_spice: 0.1829}
+    probability: 0.3229
+    alternatives: {address_is_victoria_avenue_chesterton_and_phone: 0.2036, da_vinci_pizzeria_cheap_price_range: 0.1909, two_they_are_da_vinci_pizzeria_and_royal_spice: 0.1853}
     source: compiled
     evidence: [camrest-train-185#2, camrest-test-642#1]
   - rule: IF customer may_i_have_the_address_and_phone_number_please, topic pizzeria THEN say da_vinci_pizzeria_20_milton_road
@@ -2779,8 +1288,8 @@ rules:
     evidence: [camrest-train-36#1, camrest-test-675#2]
   - rule: IF customer would_like_the_address_and_phone_number, topic pizzeria THEN say da_vinci_pizzeria_20_milton_road
     support: 13
-    probability: 0.3945
-    alternatives: {address_is_victoria_avenue_chesterton_and_phone: 0.2531, da_vinci_pizzeria_cheap_price_range: 0.1752, two_they_are_da_vinci_pizzeria_and_royal_spice: 0.1595}
+    probability: 0.3881
+    alternatives: {address_is_victoria_avenue_chesterton_and_phone: 0.2475, da_vinci_pizzeria_cheap_price_range: 0.1867, two_they_are_da_vinci_pizzeria_and_royal_spice: 0.1604}
     source: compiled
     evidence: [camrest-train-198#2]
   - rule: IF customer what_is_their_address_and_phone_number, topic pizzeria THEN say da_vinci_pizzeria_20_milton_road
@@ -2802,9 +1311,9 @@ rules:
     source: compiled
     evidence: [camrest-train-261#1]
   - rule: IF customer address_and_phone_number_please, topic pizzeria THEN say da_vinci_pizzeria_20_milton_road
-    support: 9
-    probability: 0.4038
-    alternatives: {address_is_victoria_avenue_chesterton_and_phone: 0.2709, da_vinci_pizzeria_cheap_price_range: 0.1541, two_they_are_da_vinci_pizzeria_and_royal_spice: 0.1488}
+    support: 8
+    probability: 0.4018
+    alternatives: {address_is_victoria_avenue_chesterton_and_phone: 0.2693, da_vinci_pizzeria_cheap_price_range: 0.156, two_they_are_da_vinci_pizzeria_and_royal_spice: 0.1502}
     source: compiled
     evidence: [camrest-train-188#3, camrest-train-394#2]
   # topic bangkok
@@ -2846,10 +1355,10 @@ rules:
     source: compiled
     evidence: [camrest-train-25#1]
   - rule: IF customer address_and_phone_number_please, topic bangkok THEN say city_24_green_phone_number_is_01223
-    support: 10
+    support: 9
     probability: 1.0
     source: compiled
-    evidence: [camrest-train-66#2, camrest-val-507#1]
+    evidence: [camrest-train-66#2]
   - rule: IF customer will_need_their_address, topic bangkok THEN say city_24_green_phone_number_is_01223
     support: 3
     probability: 1.0
@@ -2876,8 +1385,8 @@ rules:
     evidence: [camrest-val-523#2]
   - rule: IF customer address_and_phone_number_please, topic bennys THEN say address_is_cambridge_leisure_park_clifton_way
     support: 6
-    probability: 0.734
-    alternatives: {postcode: 0.266}
+    probability: 0.7334
+    alternatives: {postcode: 0.2666}
     source: compiled
     evidence: [camrest-train-27#2]
   # topic curry
@@ -2889,16 +1398,22 @@ rules:
     evidence: [camrest-train-23#0, camrest-train-49#0, camrest-train-94#1]
   - rule: IF customer please, topic curry THEN say what_type_of_food_are_you_looking
     support: 4
-    probability: 0.2977
-    alternatives: {phone_number_is_01223_566388: 0.1073, curry_451_newmarket_road_fen_ditton: 0.1017}
+    probability: 0.3014
+    alternatives: {phone_number_is_01223_566388: 0.1059, curry_451_newmarket_road_fen_ditton: 0.1003}
     source: compiled
     evidence: [camrest-train-75#1, camrest-train-277#3, camrest-train-321#1]
-  - rule: IF customer address_and_phone_number, topic curry THEN say phone_number_is_01223_566388
+  - rule: IF customer could_you_tell_phone_number, topic curry THEN say phone_number_is_01223_566388
     support: 15
-    probability: 0.1662
-    alternatives: {what_type_of_food_are_you_looking: 0.1603, curry_451_newmarket_road_fen_ditton: 0.1573, grafton_hotel_619_newmarket_road_fen: 0.1506}
+    probability: 0.1716
+    alternatives: {curry_451_newmarket_road_fen_ditton: 0.1624, grafton_hotel_619_newmarket_road_fen: 0.1557, what_type_of_food_are_you_looking: 0.1387}
     source: compiled
     evidence: [camrest-train-284#3, camrest-train-351#2, camrest-test-665#1]
+  - rule: IF customer what_phone_number_and_price_range, topic curry THEN say what_type_of_food_are_you_looking
+    support: 2
+    probability: 0.1759
+    alternatives: {phone_number_is_01223_566388: 0.1588, curry_451_newmarket_road_fen_ditton: 0.1501, grafton_hotel_619_newmarket_road_fen: 0.1452}
+    source: compiled
+    evidence: [camrest-train-111#1, camrest-train-203#1, camrest-train-314#1]
   - rule: IF customer can_you_give_me_the_address, topic curry THEN say what_type_of_food_are_you_looking
     support: 4
     probability: 0.2788
@@ -2918,8 +1433,8 @@ rules:
     evidence: [camrest-train-101#1, camrest-train-221#2]
   - rule: IF customer address_and_phone_number_please, topic curry THEN say phone_number_is_01223_566388
     support: 9
-    probability: 0.1665
-    alternatives: {curry_451_newmarket_road_fen_ditton: 0.1603, what_type_of_food_are_you_looking: 0.1582, grafton_hotel_619_newmarket_road_fen: 0.1538}
+    probability: 0.1648
+    alternatives: {what_type_of_food_are_you_looking: 0.1647, curry_451_newmarket_road_fen_ditton: 0.1587, grafton_hotel_619_newmarket_road_fen: 0.1522}
     source: compiled
     evidence: [camrest-train-10#2, camrest-train-110#0, camrest-train-199#2]
   - rule: IF customer looking_for_a_moderately_priced_restaurant, topic curry THEN say what_type_of_food_are_you_looking
@@ -2942,8 +1457,8 @@ rules:
     evidence: [camrest-train-279#2, camrest-test-630#2]
   - rule: IF customer please, topic chiquito THEN say restaurant_bar_2g_cambridge_leisure_park
     support: 7
-    probability: 0.735
-    alternatives: {chiquito_restaurant_bar_serves_mexican_food: 0.1584}
+    probability: 0.7255
+    alternatives: {chiquito_restaurant_bar_serves_mexican_food: 0.169}
     source: compiled
     evidence: [camrest-train-170#2, camrest-train-170#3]
   - rule: IF customer what_is_the_address_phone_number_and_postcode, topic chiquito THEN say restaurant_bar_2g_cambridge_leisure_park
@@ -2970,9 +1485,9 @@ rules:
     source: compiled
     evidence: [camrest-train-54#2, camrest-train-103#1, camrest-train-254#3]
   - rule: IF customer what_is_the_phone_number, topic hut THEN say g4_cambridge_leisure_park_clifton_way
-    support: 19
-    probability: 0.2835
-    alternatives: {price_range: 0.1707, cow_pizza_kitchen_and_bar_centre_number: 0.1189}
+    support: 18
+    probability: 0.2829
+    alternatives: {price_range: 0.171, cow_pizza_kitchen_and_bar_centre_number: 0.1189}
     source: compiled
     evidence: [camrest-train-276#2, camrest-test-548#2, camrest-test-651#2]
   - rule: IF customer what_is_the_address, topic hut THEN say g4_cambridge_leisure_park_clifton_way
@@ -2981,6 +1496,12 @@ rules:
     alternatives: {price_range: 0.2266, cow_pizza_kitchen_and_bar_centre_number: 0.1265}
     source: compiled
     evidence: [camrest-train-19#4, camrest-train-40#2, camrest-train-143#4]
+  - rule: IF customer please, topic hut THEN say price_range
+    support: 4
+    probability: 0.2296
+    alternatives: {g4_cambridge_leisure_park_clifton_way: 0.2189, restaurant: 0.1056, south_part_of_town_and_is_in_the_moderate_price: 0.1027}
+    source: compiled
+    evidence: [camrest-train-209#3, camrest-train-245#3, camrest-train-376#2]
   - rule: IF customer may_i_have_the_address_and_phone_number_please, topic hut THEN say g4_cambridge_leisure_park_clifton_way
     support: 10
     probability: 0.3708
@@ -2994,9 +1515,9 @@ rules:
     source: compiled
     evidence: [camrest-train-123#2, camrest-train-213#2, camrest-train-224#1]
   - rule: IF customer would_like_the_address_and_phone_number, topic hut THEN say g4_cambridge_leisure_park_clifton_way
-    support: 16
-    probability: 0.2903
-    alternatives: {price_range: 0.1883, cow_pizza_kitchen_and_bar_centre_number: 0.124}
+    support: 17
+    probability: 0.2754
+    alternatives: {price_range: 0.1996, cow_pizza_kitchen_and_bar_centre_number: 0.1204}
     source: compiled
     evidence: [camrest-train-88#1, camrest-train-137#4, camrest-train-193#2]
   - rule: IF customer what_is_their_address, topic hut THEN say g4_cambridge_leisure_park_clifton_way
@@ -3005,6 +1526,12 @@ rules:
     alternatives: {price_range: 0.1853, cow_pizza_kitchen_and_bar_centre_number: 0.1403, address_is_quayside_off_bridge_street: 0.1019}
     source: compiled
     evidence: [camrest-test-547#3, camrest-test-640#1]
+  - rule: IF customer not_have_a_preference, topic hut THEN say price_range
+    support: 2
+    probability: 0.3707
+    alternatives: {restaurant: 0.1885, south_part_of_town_and_is_in_the_moderate_price: 0.1735, g4_cambridge_leisure_park_clifton_way: 0.1231}
+    source: compiled
+    evidence: [camrest-train-263#2]
   - rule: IF customer what_is_the_address_one, topic hut THEN say g4_cambridge_leisure_park_clifton_way
     support: 8
     probability: 0.3688
@@ -3024,9 +1551,9 @@ rules:
     source: compiled
     evidence: [camrest-train-12#3, camrest-val-443#3, camrest-test-586#3]
   - rule: IF customer phone_number_please, topic hut THEN say g4_cambridge_leisure_park_clifton_way
-    support: 4
-    probability: 0.3597
-    alternatives: {price_range: 0.1751, cow_pizza_kitchen_and_bar_centre_number: 0.1446}
+    support: 5
+    probability: 0.3631
+    alternatives: {price_range: 0.1703, cow_pizza_kitchen_and_bar_centre_number: 0.1455}
     source: compiled
     evidence: [camrest-test-587#1]
   - rule: IF customer could_i_have_the_address_and_phone_number, topic hut THEN say g4_cambridge_leisure_park_clifton_way
@@ -3035,6 +1562,18 @@ rules:
     alternatives: {cow_pizza_kitchen_and_bar_centre_number: 0.1603, price_range: 0.1527, address_is_quayside_off_bridge_street: 0.1025}
     source: compiled
     evidence: [camrest-train-95#3, camrest-val-410#2, camrest-val-532#3]
+  - rule: IF customer please_and_the_address, topic hut THEN say g4_cambridge_leisure_park_clifton_way
+    support: 4
+    probability: 0.3695
+    alternatives: {price_range: 0.176, cow_pizza_kitchen_and_bar_centre_number: 0.1506, address_is_quayside_off_bridge_street: 0.1063}
+    source: compiled
+    evidence: [camrest-val-489#3]
+  - rule: IF customer would_like_their_phone_number_please, topic hut THEN say g4_cambridge_leisure_park_clifton_way
+    support: 3
+    probability: 0.3655
+    alternatives: {price_range: 0.1506, cow_pizza_kitchen_and_bar_centre_number: 0.1452, address_is_quayside_off_bridge_street: 0.1095}
+    source: compiled
+    evidence: [camrest-test-646#2]
   # topic lucky
   - rule: IF customer any_other, topic lucky THEN say no_restaurants_would
     support: 13
@@ -3077,12 +1616,18 @@ rules:
     alternatives: {phone_number_is_01223_362456: 0.3244}
     source: compiled
     evidence: [camrest-train-13#2, camrest-test-616#2]
-  - rule: IF customer address_and_phone_number, topic binh THEN say address_is_17_magdalene_street_city_centre
+  - rule: IF customer could_you_tell_phone_number, topic binh THEN say address_is_17_magdalene_street_city_centre
     support: 13
-    probability: 0.5857
-    alternatives: {phone_number_is_01223_362456: 0.3522}
+    probability: 0.5865
+    alternatives: {phone_number_is_01223_362456: 0.3513}
     source: compiled
     evidence: [camrest-train-238#3]
+  - rule: IF customer phone_number_and_postcode_please, topic binh THEN say phone_number_is_01223_362456
+    support: 3
+    probability: 0.4847
+    alternatives: {address_is_17_magdalene_street_city_centre: 0.4584}
+    source: compiled
+    evidence: [camrest-train-100#2]
   - rule: IF customer need_the_address_and_phone_number, topic binh THEN say address_is_17_magdalene_street_city_centre
     support: 6
     probability: 0.6221
@@ -3109,8 +1654,8 @@ rules:
     source: compiled
     evidence: [camrest-train-65#1, camrest-train-374#3, camrest-val-437#1]
   - rule: IF customer what_is_the_phone_number, topic nirala THEN say golden_wok_191_histon_road_chesterton
-    support: 20
-    probability: 0.9504
+    support: 19
+    probability: 0.9508
     source: compiled
     evidence: [camrest-train-372#3, camrest-train-374#2, camrest-test-584#4]
   - rule: IF customer can_i_get_the_address_and_phone_number_please, topic nirala THEN say golden_wok_191_histon_road_chesterton
@@ -3129,6 +1674,12 @@ rules:
     probability: 0.9504
     source: compiled
     evidence: [camrest-train-65#3, camrest-val-449#3]
+  - rule: IF customer phone_number, topic nirala THEN say golden_wok_191_histon_road_chesterton
+    support: 3
+    probability: 0.795
+    alternatives: {nirala_is_a_moderately_priced_restaurant: 0.1639}
+    source: compiled
+    evidence: [camrest-train-366#1]
   - rule: IF customer sounds_good_what_is_their_phone_number, topic nirala THEN say golden_wok_191_histon_road_chesterton
     support: 5
     probability: 0.97
@@ -3141,6 +1692,12 @@ rules:
     alternatives: {phone_number_road: 0.3139, meghna_restaurant_in_the_west_part_of_town: 0.2136, saint_johns_chop_house_serves_british: 0.109}
     source: compiled
     evidence: [camrest-train-53#0, camrest-train-70#2, camrest-train-128#2]
+  - rule: IF customer how_about_asian_oriental_food, topic chop THEN say thompsons_lane_fen_phone_number_is_01223
+    support: 3
+    probability: 0.5398
+    alternatives: {phone_number_road: 0.4602}
+    source: compiled
+    evidence: [camrest-train-128#1, camrest-train-243#2, camrest-train-243#3]
   - rule: IF customer what_type_of_food_do_they_serve, topic chop THEN say thompsons_lane_fen_phone_number_is_01223
     support: 3
     probability: 0.4331
@@ -3153,6 +1710,12 @@ rules:
     alternatives: {phone_number_road: 0.4376}
     source: compiled
     evidence: [camrest-train-288#2, camrest-test-653#1, camrest-test-666#1]
+  - rule: IF customer looking_for_an_expensive_french_restaurant, topic chop THEN say meghna_restaurant_in_the_west_part_of_town
+    support: 3
+    probability: 0.4756
+    alternatives: {thompsons_lane_fen_phone_number_is_01223: 0.3098, saint_johns_chop_house_serves_british: 0.1952}
+    source: compiled
+    evidence: [camrest-train-22#2]
   - rule: IF customer may_i_have_the_phone_number, topic chop THEN say thompsons_lane_fen_phone_number_is_01223
     support: 6
     probability: 0.4909
@@ -3168,11 +1731,6 @@ actions:
       - Thank you
       - No, thank you, goodbye.
     size: 521
-    examples:
-      - Thank you goodbye.
-      - thank you. good bye.
-      - Thank you.
-      - No. Thank you, goodbye.
   looking_restaurant_part_of_town:
     role: customer
     says:
@@ -3187,7 +1745,6 @@ actions:
     size: 303
     examples:
       - I'm looking for a cheap restaurant in the north part of town.
-      - I would like a moderately priced restaurant in the north part of town
       - looking for a restaurant in the moderately priced range
       - I am looking for a cheap restaurant in the south part of town.
       - I'm looking for an expensive restaurant in the east part of town.
@@ -3224,9 +1781,8 @@ actions:
       - How about modern european food?
     size: 101
     examples:
-      - i don't care
       - Yes, how about modern European food?
-  thank_2:
+  thank_all:
     role: customer
     says:
       - Thank you for your help.
@@ -3234,9 +1790,7 @@ actions:
       - That's it. Thank you, goodbye
     size: 58
     examples:
-      - Thank you for your help!
       - Thank you, that is all I need. Goodbye!
-      - That's it, Thank you, goodbye
       - OK thank you for your help!
       - No, thank you. That is all I needed.
       - Okay, thank you for your help!
@@ -3279,14 +1833,12 @@ actions:
     role: customer
     says: What is the address?
     size: 36
-  how_about_chinese_food:
+  chinese:
     role: customer
     says:
       - How about chinese food?
       - Is there a chinese restaurant in the south part of town?
     size: 32
-    examples:
-      - How about Chinese food?
   any_other:
     role: customer
     says: Are there any other restaurants?
@@ -3327,8 +1879,6 @@ actions:
     role: customer
     says: It doesn't matter.
     size: 23
-    examples:
-      - it doesn't matter
   can_you_please_give_me_the_address:
     role: customer
     says: Can you please give me the address and phone number?
@@ -3344,8 +1894,6 @@ actions:
     role: customer
     says: Goodbye.
     size: 21
-    examples:
-      - Goodbye!
   moderately_priced_restaurant_in_the_south_part:
     role: customer
     says: I am looking for a moderately priced restaurant in the south part of town.
@@ -3368,7 +1916,6 @@ actions:
     says: How about indian food?
     size: 20
     examples:
-      - How about Indian food?
       - Yes, how about indian food
       - How about Indian food instead?
   how_about_asian_oriental_food:
@@ -3382,8 +1929,6 @@ actions:
     role: customer
     says: Yes, please.
     size: 20
-    examples:
-      - Yes please
   will_be_all_thank:
     role: customer
     says:
@@ -3399,7 +1944,7 @@ actions:
       - No, that is all I needed. Thank you. Bye bye.
       - That will be all. Thank you very much!
       - No, that will be all. Thank you and goodbye!
-  address_and_phone_number:
+  could_you_tell_phone_number:
     role: customer
     says:
       - Could you tell me the address and phone number please?
@@ -3407,7 +1952,6 @@ actions:
     size: 19
     examples:
       - Yes, thank you. Could you tell me the address and phone number of that restaurant?
-      - yes I would like their address and phone number
       - Could you tell me the phone number of Graffiti?
       - Yes. I would like their address and phone number, please.
       - Yes, please. Could you tell me both the address and phone number?
@@ -3424,7 +1968,6 @@ actions:
     says: What is the address, phone number, and postcode?
     size: 17
     examples:
-      - What is the address, phone number and postcode?
       - What is their address, phone number, and postcode?
   phone_number_and_postcode_please:
     role: customer
@@ -3459,30 +2002,26 @@ actions:
     says: Thank you very much.
     size: 16
     examples:
-      - thank you very much!
       - Thank you very much. bye.
       - Thank you very much! Goodbye!
       - Great! Thank you very much.
-  how_about_italian_food:
+  how_about_italian:
     role: customer
     says: How about italian food?
     size: 16
     examples:
-      - How about Italian food?
       - How about italian?
   what_type_of_food_do_they_serve:
     role: customer
     says: What type of food do they serve?
     size: 16
     examples:
-      - what type of food do they serve?
       - Sorry what type of food do they serve?
   may_i_have_the_address_and_phone_number_please:
     role: customer
     says: May I have the address and phone number please?
     size: 16
     examples:
-      - May I have the address and phone number please
       - May I have the address and phone number?
       - Yes, may I have the address and phone number please?
       - Perfect, may I have the address and phone number please?
@@ -3559,7 +2098,6 @@ actions:
     says: What is their phone number?
     size: 15
     examples:
-      - What is their phone number
       - Okay. What is their phone number?
       - What is their phone number and postcode?
       - Yes, what is their phone number and address?
@@ -3572,8 +2110,6 @@ actions:
     role: customer
     says: what is the price range ?
     size: 14
-    examples:
-      - What is the price range?
   would_like_a_cheap_restaurant_that_serves_food:
     role: customer
     says: I would like a cheap restaurant that serves greek food
@@ -3645,7 +2181,6 @@ actions:
     says: How about vietnamese food?
     size: 12
     examples:
-      - How about Vietnamese food?
       - ok, how about Vietnamese food?
       - How about vietnamese food, please?
       - vietnamese food
@@ -3654,7 +2189,6 @@ actions:
     says: What is their address?
     size: 12
     examples:
-      - what is their address
       - What is their address please?
       - What is their address and postcode?
   not_have_a_preference:
@@ -3692,7 +2226,6 @@ actions:
     says: How about thai food?
     size: 11
     examples:
-      - How about Thai food?
       - How about thai?
       - How about thai food instead?
       - How about Thai food in the west part of town?
@@ -3708,7 +2241,6 @@ actions:
     says: How about portuguese food?
     size: 11
     examples:
-      - How about Portuguese food?
       - Yes, how about portuguese food?
       - How about Portuguese food instead?
       - portuguese food
@@ -3744,14 +2276,12 @@ actions:
     says: Good bye
     size: 10
     examples:
-      - Good bye.
       - Thanks, good bye
   dont_care:
     role: customer
     says: i dont care.
     size: 10
     examples:
-      - I dont care.
       - No, i dont care about the cuisine.
   how_about_korean_food:
     role: customer
@@ -3786,19 +2316,7 @@ actions:
     says: Bye.
     size: 9
     examples:
-      - Bye!
       - Bye bye.
-  don_either_one_is_fine:
-    role: customer
-    says: I don't care. Either one is fine.
-    size: 9
-    examples:
-      - Either one is fine.
-      - I don't have a preference. Either one is fine.
-  what_part_of_town:
-    role: customer
-    says: What part of town is that in?
-    size: 9
   can_i_have_a_thai_instead:
     role: customer
     says: Can i have a thai restaurant instead ?
@@ -3810,7 +2328,6 @@ actions:
     says: address and phone number please
     size: 9
     examples:
-      - address and phone number, please
       - address and phone number
       - Yes, the address and phone number please.
       - I'd like their address and phone number please.
@@ -3819,7 +2336,6 @@ actions:
     says: Can I have the address please?
     size: 9
     examples:
-      - Can I have the address please
       - Thank you. Can I have the address please?
   phone_number:
     role: customer
@@ -3830,7 +2346,6 @@ actions:
     says: Thanks so much!
     size: 8
     examples:
-      - Thanks so much
       - Thanks so much. Bye bye.
       - Thank you so much.
   no_that_is_it_thank:
@@ -3838,7 +2353,6 @@ actions:
     says: No, that is it. Thank you.
     size: 8
     examples:
-      - No that is it, Thank you
       - That is it. Thank you.
       - No, This is it. Thank you
   sounds_good_what_is_their_phone_number:
@@ -3869,8 +2383,6 @@ actions:
     role: customer
     says: Of course!
     size: 8
-    examples:
-      - Of course
   thank_you_for_the_information:
     role: customer
     says: Thank you for the information. Goodbye.
@@ -3953,7 +2465,6 @@ actions:
     says: Phone number please
     size: 7
     examples:
-      - Phone number, please.
       - Their phone number please.
       - Yes. phone number please
       - Phone number?
@@ -3962,7 +2473,6 @@ actions:
     says: could I have the address and phone number please?
     size: 7
     examples:
-      - could i have the address and phone number please?
       - could i have the phone number please?
       - Could I have the address and phone number for the British restaurant?
   would_like_to_know_phone_number:
@@ -3975,8 +2485,6 @@ actions:
     role: customer
     says: and also postcode please?
     size: 7
-    examples:
-      - and also postcode please
   european_please:
     role: customer
     says: European, please.
@@ -4001,7 +2509,6 @@ actions:
     says: Thank you and goodbye!
     size: 6
     examples:
-      - Thank you and goodbye.
       - No, thank you, that does it. Thank you and goodbye!
       - No, that does it. Thank you and goodbye!
   too:
@@ -4009,7 +2516,6 @@ actions:
     says: You too!
     size: 6
     examples:
-      - You, too.
       - Thanks! You too!
   no_any_price_range_is_fine:
     role: customer
@@ -4039,13 +2545,6 @@ actions:
     role: customer
     says: is there another one as well?
     size: 6
-  what_kind_of_food_do_they_serve:
-    role: customer
-    says: What kind of food do they serve?
-    size: 6
-    examples:
-      - Yes. What kind of food do they serve?
-      - I do not care what kind of food.
   can_i_please_have_their_address:
     role: customer
     says: Can I please have their address and phone number?
@@ -4061,25 +2560,15 @@ actions:
     examples:
       - address and postcode please
       - What are the address and postcode, please?
-  can_you_tell_me_what_type_of_food_they_serve:
-    role: customer
-    says: Can you tell me what type of food they serve?
-    size: 6
-    examples:
-      - can you tell me what type of food they serve and give me the phone number?
-      - Can you tell me what kind of food they serve?
   'no':
     role: customer
     says: No.
     size: 5
-    examples:
-      - 'no'
-  thank_3:
+  thank_2:
     role: customer
     says: Ok, thank you
     size: 5
     examples:
-      - OK, Thank you
       - Ok. Thanks.
   thanks_again:
     role: customer
@@ -4097,15 +2586,6 @@ actions:
     size: 5
     examples:
       - No, I think that does it. Thank you for the info.
-  not_have_a_preference_please_make_a_suggestion:
-    role: customer
-    says: I do not have a preference, please make a suggestion.
-    size: 5
-    examples:
-      - I do not have a preference. Please make a suggestion.
-      - I don't have a preference, please make a suggestion.
-      - I have no preference, please make a suggestion.
-      - I do not have a preference of area as long as it's cheap. Please make a suggestion.
   any_long_as_it_s_moderately_priced_part_of_town:
     role: customer
     says: any type of food will be fine as long as it's moderately priced and in the north part of town.
@@ -4120,10 +2600,6 @@ actions:
     size: 5
     examples:
       - Please find me a corsica restaurant.
-  looking_for_international_food_anywhere_in_town:
-    role: customer
-    says: I am looking for international food anywhere in town.
-    size: 5
   how_about_french:
     role: customer
     says: How about french food?
@@ -4158,19 +2634,13 @@ actions:
     says: Yes please. And the address as well.
     size: 5
     examples:
-      - YES PLEASE AND THE ADDRESS AS WELL.
       - Yes, please, and the address and postcode also.
   address_please:
     role: customer
     says: Address, please.
     size: 5
     examples:
-      - Address please
       - Just their address, please.
-  can_i_have_the_address_and_telephone_number:
-    role: customer
-    says: Can I have the address and telephone number?
-    size: 5
   will_need_their_address:
     role: customer
     says: Yes, I will need their address and phone number.
@@ -4178,14 +2648,6 @@ actions:
     examples:
       - Yes, also I will need their address.
       - I need their address and phone number please
-  sounds_great_may_please:
-    role: customer
-    says: That sounds great! May I have their address and postcode, please?
-    size: 5
-    examples:
-      - That sounds great. May I have their address please?
-      - That sounds great! May I have their phone number please?
-      - That sounds good. may I have their address and postcode, please?
   phone_number_address:
     role: customer
     says: Could I have their phone number and address?
@@ -4194,26 +2656,15 @@ actions:
       - Yes, could I have their phone number?
       - Can I have their phone number?
       - I'd like to have their phone number and address.
-  would_like_their_phone_number_and_postcode:
+  would_like_their_phone_number_please:
     role: customer
     says: Yes, I would like their phone number and postcode, please.
     size: 5
     examples:
-      - yes, I would like their phone number and postcode, please.
       - Yes, I would like their address, phone number and postcode, please.
       - I would like their phone number, please.
       - I would like their phone number and address, please.
-  what_ids_the_address_and_phone_number:
-    role: customer
-    says: What ids the address and phone number?
-    size: 5
-  phone_number_for_one_of_the_restaurants:
-    role: customer
-    says: Please provide a phone number for one of the restaurants.
-    size: 5
-    examples:
-      - Could I have the phone number for one of the restaurants?
-  thank_4:
+  thank_3:
     role: agent
     says:
       - Thank you, goodbye.
@@ -4226,12 +2677,6 @@ actions:
       - Thank you for using the Cambridge restaurant system. Goodbye.
       - enjoy your meal!
     size: 490
-    examples:
-      - You're welcome, goodbye.
-      - You're welcome. good bye!
-      - You're welcome!
-      - Thank you for using our system..good bye
-      - Thank you for using the Cambridge restaurant system, goodbye.
   what_type_of_food_are_you_looking:
     role: agent
     says: What type of food are you looking for?
@@ -4277,7 +2722,6 @@ actions:
     examples:
       - Cote is a French restaurant in the city centre in the expensive price range.
       - Nandos is cheap restaurant in the south part of town serving Portuguese food. Would you like their phone number?
-      - Which area would you like?
       - May I recommend Bloomsbury Restaurant which is an International restaurant in the centre and is moderately priced?
       - There are three restaurants in the south part of town that serve Chinese food. What price range would you like?
       - Does the price range matter?
@@ -4333,7 +2777,6 @@ actions:
     size: 37
     examples:
       - cambridge lodge restaurant serves european food in the expensive price range.
-      - what area are you looking for?
       - The the river bar steakhouse and grill is cheap and serves modern european food
       - Cambridge Lodge Restaurant is in the west part of town, and it serves European food.
       - What area of town are you looking for?
@@ -4399,7 +2842,6 @@ actions:
       - You're welcome, enjoy your food.
     size: 28
     examples:
-      - Thank you, and have a great day!
       - you're welcome, enjoy!
       - You're welcome. Enjoy your meal!
   da_vinci_pizzeria_20_milton_road:
@@ -4426,15 +2868,6 @@ actions:
     examples:
       - cotto's phone number is 01223 302010.
       - Is there anything else I can do for you?
-  re_welcome_thank_you_for_calling_goodbye:
-    role: agent
-    says: You're welcome. Thank you for calling. Goodbye.
-    size: 23
-    examples:
-      - You're welcome, thank you for calling. Goodbye.
-      - Thank you for calling. Goodbye.
-      - You're welcome and thank you for calling. Goodbye.
-      - You're welcome. Thank you for calling us today.
   nandos_address_phone_number_is_01223_327908:
     role: agent
     says:
@@ -4472,7 +2905,6 @@ actions:
     says: They serve italian food.
     size: 20
     examples:
-      - They serve italian food .
       - They serve italian food. Can I help you with anything else?
   da_vinci_pizzeria_cheap_price_range:
     role: agent
@@ -4566,7 +2998,6 @@ actions:
     says: Thank you for using the Cambridge restaurant system. Good bye.
     size: 18
     examples:
-      - Thank you for using the Cambridge Restaurant system. Good bye.
       - Thank you for using Cambridge restaurant system. Good bye.
       - Thank you for using the system. Good bye.
   restaurant_bar_2g_cambridge_leisure_park:
@@ -4633,13 +3064,6 @@ actions:
       - grafton hotel restaurant is an expensive british restaurant in the east part of town. Their address is Grafton Hotel 619 Newmarket road Fen Ditton and their phone number is 01223 241387
       - The address of the Grafton Hotel Restaurant is Grafton Hotel 619 Newmarket Road Fen Ditton.
       - grafton hotel restaurant's address is 619 Newmarket Road Fen Ditton their phone number is 01223 241387 and it is listed in the expensive price range
-  welcome:
-    role: agent
-    says: you are welcome goodbye
-    size: 14
-    examples:
-      - you are welcome, goodbye
-      - You are welcome
   located_in_the_centre_part_of_town:
     role: agent
     says: it is located in the centre part of town
@@ -4674,12 +3098,6 @@ actions:
       - La Tasca is a moderately priced Spanish restaurant in Centre.
       - La Raza is a Spanish restaurant, it is in the cheap price range, and it is located in the centre part of town. Would you like the phone number?
       - La Raza is a cheap Spanish restaurant in the centre of town.
-  thank_you_for_choosing_our_system_good_bye:
-    role: agent
-    says: Thank you for choosing our system. Good bye
-    size: 13
-    examples:
-      - thank you for choosing our system. Good bye
   yu_garden_is_a_chinese_restaurant_in_the_east:
     role: agent
     says: Yu Garden is a Chinese restaurant in the east part of town.
@@ -4726,19 +3144,11 @@ actions:
     says: Anatolia is located at 30 bridge street city centre. Is there anything else I can help you with?
     size: 12
     examples:
-      - anatolia is located at 30 bridge street city centre. Is there anything else I can help you with?
       - Anatolia is located at 30 Bridge Street City Centre.
       - Anatolia is located at 30 Bridge Street City Centre, phone number is 01223 362372
       - the anatolia is located at 30 Bridge Street City Centre. Is there any other information you need?
       - Anatolia is in the moderate price range and is located at 30 Bridge Street City Centre.
       - anatolia is a turkish restaurant in the moderate price range and in the centre. It is located at 30 bridge street city centre and its phone number is 01223 362372. Is there anything else I can help you with?
-  peking_restaurant_located_at_10_homerton_street:
-    role: agent
-    says: Peking Restaurant is a Chinese food restaurant located at 10 Homerton Street City Centre. Their phone number is 01223 354755.
-    size: 12
-    examples:
-      - The peking restaurant is located at 10 Homerton Street City Centre, and the phone number is 01223 354755.
-      - Okay, Peking Restaurant's number is 01223 354755 and they are located at 10 Homerton Street City Centre. Is there anything else I can do for you?
   postcode_2:
     role: agent
     says: Their postcode is C.B 2, 1 U.J.
@@ -4826,16 +3236,6 @@ actions:
     size: 9
     examples:
       - Their phone number is 01733 553355 and their address is Victoria Avenue Chesterton C.B 4, 1 E.H
-  thank_you_have_a_nice_day:
-    role: agent
-    says: Thank you, have a nice day!
-    size: 8
-    examples:
-      - Thank you. Have a nice day.
-  sitar_tandoori_is_an_expensive_indian_restaurant:
-    role: agent
-    says: Sitar Tandoori is an expensive indian restaurant in the east part of town.
-    size: 8
   serves_food_is_located_part_of_town:
     role: agent
     says: the lucky star serves chinese food, is located in the south part of town and is in the cheap price range. Would you like more information for them?
@@ -4843,10 +3243,6 @@ actions:
     examples:
       - Yes, the lucky star serves chinese food, is located in the south part of town and is in the cheap price range. Would you like their location?
       - la raza serves spanish food, is located in the centre part of town and is in the cheap price range. Would you like more information for them?
-  restaurant_two_address_is_22_chesterton_road:
-    role: agent
-    says: restaurant two two's Address is 22 Chesterton Road Chesterton, their postcode is C.B 4, 3 A.X
-    size: 8
   address_is_cambridge_leisure_park_clifton_way:
     role: agent
     says: The address is Cambridge Leisure Park Clifton Way Cherry Hinton and the phone number is 01223 412430.
@@ -4875,12 +3271,12 @@ actions:
     size: 7
     examples:
       - Thank you, and have a good evening!
-  anatolia_is_in_the_moderate_price_range:
+  specific_looking:
     role: agent
-    says: Anatolia is in the moderate price range.
+    says: Is there a specific price range you are looking for?
     size: 7
     examples:
-      - Anatolia is in the moderate price range
+      - Ok. Is there a specific restaurant you are looking for?
   chiquito_restaurant_bar_serves_mexican_food:
     role: agent
     says: chiquito restaurant bar serves mexican food, in the expensive price range and in the south part of town
@@ -4902,10 +3298,6 @@ actions:
     size: 7
     examples:
       - There is a Lebanese restaurant in the centre of town called Ali Baba. Would you like their address?
-  address_is_100_mill_road_city_centre:
-    role: agent
-    says: The address is 100 Mill Road City Centre.
-    size: 7
   phone_number_is_01223_362456:
     role: agent
     says: The phone number is 01223 362456.
@@ -4929,30 +3321,6 @@ actions:
     role: agent
     says: Yu Garden's address is 529 Newmarket Road Fen Ditton. Is there anything else I can help you with today?
     size: 6
-  re_welcome_have_a_good_evening:
-    role: agent
-    says: You're welcome. Have a good evening.
-    size: 5
-    examples:
-      - You're welcome. Have a good evening and enjoy.
-      - You're very welcome. Have a good evening.
-  good_day:
-    role: agent
-    says: Good day!
-    size: 5
-    examples:
-      - good day!
-      - Thank you. Good day!
-  pleasure_goodbye:
-    role: agent
-    says: My pleasure. Goodbye.
-    size: 5
-  galleria_serves_european_food_moderate_price:
-    role: agent
-    says: Galleria serves European food and is in the centre part of town and has a moderate price range.
-    size: 5
-    examples:
-      - galleria serves european food and is in the moderate price range. Would you like their location?
   phone_number_for_the_lucky_star_is_01223_244277:
     role: agent
     says: The phone number for The Lucky Star is 01223 244277. May I help you with anything else?

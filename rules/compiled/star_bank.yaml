@@ -1,5 +1,5 @@
 # star-bank: compiled by cuecard from build/star_bank.jsonl (519 interactions, 3605 turns).
-# 3 topics (closing, authenticate, opening), 59 customer acts, 29 agent acts, 226 rules.
+# 3 topics (closing, authenticate, opening), 59 customer acts, 23 agent acts, 161 rules.
 # Below: the topics (what moves the state to each: its triggers and words), the rules (those without a
 # topic, then each topic's), and the acts (what each says, its size, examples).
 # `cuecard show FILE` prints the rules as a table; `cuecard show FILE --action ACT` one act.
@@ -71,7 +71,7 @@ compiled:
     customer_clustered: 0.8638
     agent_clustered: 0.9796
     topics: 3
-    rules: 226
+    rules: 161
 matcher:
   threshold: 0.2
   keyword_weight: 0.5
@@ -83,13 +83,10 @@ topics:
       - report_has_been_successfully_submitted_we_will
       - anything_else_that_i_can
       - thank_you_and_goodbye
-      - unfortunately_i_cannot_find_your_account
       - sorry_i_m_only_able_to_file_a_fraud_report
       - sorry_i_cannot_do_more_without_information
       - good_day
-      - used_to_collect_stamps_would_you_like_to_file
-      - please_end_the_chat
-      - pin_is_7402
+      - '7402'
       - sorry_i_don_t_quite_understand_what_you_mean
       - can_you_confirm_the_report_was_submitted
       - hate_banks
@@ -120,26 +117,23 @@ topics:
       - anything_else_that_i_can
       - sorry_i_don_t_quite_understand_what_you_mean
       - good_day
-      - unfortunately_i_cannot_find_your_account
       - sorry_i_m_only_able_to_file_a_fraud_report
       - sorry_i_cannot_do_more_without_information
-      - please_end_the_chat
-      - used_to_collect_stamps_would_you_like_to_file
   authenticate:
     actions:
       - mother_s_maiden_name_is_cooper
-      - don
+      - don_t_know
       - don_t_give_that_out_i_can_mother_s_maiden
       - miller
       - '12_2001'
       - can_t_remember_but_my_childhood_pets
-      - 06_or_don_t_remember_my_pin
+      - 06_or_15_09_1940
       - what_information_do_you_need
       - can_t_remember_date_much_less_birth
       - remember
       - what_am_i_doing
       - wong
-      - nemo_or_poppy
+      - charlie_or_nemo
       - buddy
     triggers:
       - wong
@@ -150,13 +144,12 @@ topics:
       - right_and_your_pin_as_well_please
       - could_i_get_your_full_name_please
       - hello_how_can_i_help
-      - account_number_and_pin
       - what_is_your_pin_number
       - tyler_jones_or_john_smith_or_jane_doe
-      - 351531510_or_95381901_or_68318931
+      - 351531510_or_68318931_or_9931939443153
       - hello
       - account
-      - transferred
+      - someone_or_transfers
       - hi
       - name_fraud_report
       - account_number_pin
@@ -167,15 +160,13 @@ topics:
       - customer_service_ai_of_the_international_banking
       - need_verify_your_identity
       - sorry_but_i_cannot_authenticate
-      - can_you_try_to_remember_your_birthday
       - what_was_the_name_of_the_pet_you_had_as_a_child
       - need_it_to_authenticate_your_account
-      - lost_your_debit_card
     triggers:
       - hello
       - tyler_jones_or_john_smith_or_jane_doe
       - account
-      - 351531510_or_95381901_or_68318931
+      - 351531510_or_68318931_or_9931939443153
       - name_fraud_report
       - hi_would_like_to_submit_a_fraud_report
       - could_you_provide_your_date_of_birth_please
@@ -186,545 +177,393 @@ topics:
       - what_was_your_mother_s_maiden_name
       - what_was_the_name_of_the_pet_you_had_as_a_child
       - hello_how_can_i_help
-      - account_number_and_pin
       - need_it_to_authenticate_your_account
       - need_verify_your_identity
       - what_is_your_pin_number
       - customer_service_ai_of_the_international_banking
-      - lost_your_debit_card
-      - can_you_try_to_remember_your_birthday
 rules:
   # whatever the topic
-  - rule: IF customer transferred THEN say could_i_get_your_full_name_please
-    support: 210
-    probability: 0.5949
-    alternatives: {report_has_been_successfully_submitted_we_will: 0.1615}
+  - rule: IF customer someone_or_transfers THEN say could_i_get_your_full_name_please
+    support: 214
+    probability: 0.5978
+    alternatives: {report_has_been_successfully_submitted_we_will: 0.1592}
     source: compiled
     evidence: [star-579#5, star-607#0, star-614#5]
-  - rule: IF customer transferred, after report_has_been_successfully_submitted_we_will THEN say anything_else_that_i_can
+  - rule: IF customer someone_or_transfers, after report_has_been_successfully_submitted_we_will THEN say anything_else_that_i_can
     support: 118
-    probability: 0.4645
-    alternatives: {report_has_been_successfully_submitted_we_will: 0.2616, sorry_i_don_t_quite_understand_what_you_mean: 0.1727}
+    probability: 0.4644
+    alternatives: {report_has_been_successfully_submitted_we_will: 0.2615, sorry_i_don_t_quite_understand_what_you_mean: 0.1727}
     source: compiled
     evidence: [star-579#5, star-1086#5, star-1342#5]
-  - rule: IF customer transferred, after could_you_provide_a_detailed_fraud_report_now THEN say report_has_been_successfully_submitted_we_will
+  - rule: IF customer someone_or_transfers, after could_you_provide_a_detailed_fraud_report_now THEN say report_has_been_successfully_submitted_we_will
     support: 79
-    probability: 0.761
+    probability: 0.7606
     source: compiled
     evidence: [star-614#5, star-664#5, star-677#5]
-  - rule: IF customer transferred, after could_i_get_your_full_name_please THEN say can_you_tell_me_your_account_number_please
-    support: 277
-    probability: 0.7217
+  - rule: IF customer someone_or_transfers, after sorry_i_don_t_quite_understand_what_you_mean THEN say sorry_i_don_t_quite_understand_what_you_mean
+    support: 43
+    probability: 0.3238
+    alternatives: {anything_else_that_i_can: 0.1526, sorry_but_i_cannot_authenticate: 0.1139, report_has_been_successfully_submitted_we_will: 0.1133}
+    source: compiled
+    evidence: [star-680#7, star-1176#5, star-1268#4]
+  - rule: IF customer someone_or_transfers, after could_i_get_your_full_name_please THEN say can_you_tell_me_your_account_number_please
+    support: 278
+    probability: 0.7307
     source: compiled
     evidence: [star-718#1, star-1060#1, star-1156#6]
-  - rule: IF customer transferred, after sorry_i_don_t_quite_understand_what_you_mean THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 43
-    probability: 0.3413
-    alternatives: {anything_else_that_i_can: 0.1608, report_has_been_successfully_submitted_we_will: 0.1196}
-    source: compiled
-    evidence: [star-1176#5, star-1268#4, star-1447#7]
-  - rule: IF customer transferred, after sorry_but_i_cannot_authenticate THEN say sorry_i_don_t_quite_understand_what_you_mean
+  - rule: IF customer someone_or_transfers, after sorry_but_i_cannot_authenticate THEN say sorry_i_don_t_quite_understand_what_you_mean
     support: 33
-    probability: 0.2412
-    alternatives: {report_has_been_successfully_submitted_we_will: 0.2205, sorry_but_i_cannot_authenticate: 0.2007}
+    probability: 0.2245
+    alternatives: {report_has_been_successfully_submitted_we_will: 0.2033, sorry_but_i_cannot_authenticate: 0.1956, can_you_tell_me_your_account_number_please: 0.1098}
     source: compiled
     evidence: [star-1397#5, star-1488#4, star-2170#8]
-  - rule: IF customer transferred, after thank_you_and_goodbye THEN say report_has_been_successfully_submitted_we_will
-    support: 66
-    probability: 0.5434
-    source: compiled
-    evidence: [star-2884#7]
   - rule: IF customer tyler_jones_or_john_smith_or_jane_doe THEN say can_you_tell_me_your_account_number_please
-    support: 255
-    probability: 0.7658
+    support: 257
+    probability: 0.7718
     source: compiled
     evidence: [star-579#1, star-591#2, star-601#2]
   - rule: IF customer tyler_jones_or_john_smith_or_jane_doe, after what_was_your_mother_s_maiden_name THEN say what_was_the_name_of_the_pet_you_had_as_a_child
-    support: 89
-    probability: 0.795
+    support: 91
+    probability: 0.8247
     source: compiled
     evidence: [star-1262#5, star-1331#8, star-1429#6]
-  - rule: IF customer don THEN say could_you_provide_your_date_of_birth_please
-    support: 71
-    probability: 0.2679
-    alternatives: {sorry_but_i_cannot_authenticate: 0.2642}
+  - rule: IF customer don_t_know THEN say could_you_provide_your_date_of_birth_please
+    support: 76
+    probability: 0.2846
+    alternatives: {sorry_but_i_cannot_authenticate: 0.2622}
     source: compiled
     evidence: [star-579#3, star-601#3, star-607#3]
-  - rule: IF customer don, after could_you_provide_your_date_of_birth_please THEN say sorry_but_i_cannot_authenticate
+  - rule: IF customer don_t_know, after could_you_provide_your_date_of_birth_please THEN say sorry_but_i_cannot_authenticate
     support: 113
-    probability: 0.4743
-    alternatives: {what_was_your_mother_s_maiden_name: 0.1662}
+    probability: 0.4802
+    alternatives: {what_was_your_mother_s_maiden_name: 0.1682}
     source: compiled
     evidence: [star-607#3, star-732#3, star-747#2]
-  - rule: IF customer don, after what_was_your_mother_s_maiden_name THEN say sorry_but_i_cannot_authenticate
+  - rule: IF customer don_t_know, after what_was_your_mother_s_maiden_name THEN say sorry_but_i_cannot_authenticate
     support: 77
-    probability: 0.3537
-    alternatives: {what_was_the_name_of_the_pet_you_had_as_a_child: 0.2225, could_you_provide_your_date_of_birth_please: 0.1275}
+    probability: 0.3556
+    alternatives: {what_was_the_name_of_the_pet_you_had_as_a_child: 0.2167, could_you_provide_your_date_of_birth_please: 0.131}
     source: compiled
     evidence: [star-607#8, star-648#2, star-680#5]
-  - rule: IF customer don, after what_was_the_name_of_the_pet_you_had_as_a_child THEN say sorry_but_i_cannot_authenticate
+  - rule: IF customer don_t_know, after what_was_the_name_of_the_pet_you_had_as_a_child THEN say sorry_but_i_cannot_authenticate
     support: 84
-    probability: 0.4992
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.1359, report_has_been_successfully_submitted_we_will: 0.1016}
+    probability: 0.499
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.1399}
     source: compiled
     evidence: [star-646#3, star-815#5, star-913#6]
-  - rule: IF customer don, after sorry_but_i_cannot_authenticate THEN say sorry_i_don_t_quite_understand_what_you_mean
+  - rule: IF customer don_t_know, after sorry_but_i_cannot_authenticate THEN say sorry_i_don_t_quite_understand_what_you_mean
     support: 40
-    probability: 0.2711
-    alternatives: {sorry_but_i_cannot_authenticate: 0.2669, could_you_provide_your_date_of_birth_please: 0.1089}
+    probability: 0.2709
+    alternatives: {sorry_but_i_cannot_authenticate: 0.2663, could_you_provide_your_date_of_birth_please: 0.1128}
     source: compiled
     evidence: [star-648#3, star-747#3, star-776#5]
-  - rule: IF customer don, after report_has_been_successfully_submitted_we_will THEN say anything_else_that_i_can
+  - rule: IF customer don_t_know, after report_has_been_successfully_submitted_we_will THEN say anything_else_that_i_can
     support: 122
-    probability: 0.4515
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1884, thank_you_and_goodbye: 0.1549}
+    probability: 0.4525
+    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1887, thank_you_and_goodbye: 0.1552}
     source: compiled
     evidence: [star-825#5, star-890#5, star-1276#5]
-  - rule: IF customer don, after anything_else_that_i_can THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 33
-    probability: 0.276
-    alternatives: {thank_you_and_goodbye: 0.253, anything_else_that_i_can: 0.1117}
-    source: compiled
-    evidence: [star-828#5, star-851#5, star-1076#6]
-  - rule: IF customer don, after thank_you_and_goodbye THEN say good_day
+  - rule: IF customer don_t_know, after thank_you_and_goodbye THEN say good_day
     support: 9
-    probability: 0.3371
-    alternatives: {thank_you_and_goodbye: 0.226, sorry_but_i_cannot_authenticate: 0.1444, sorry_i_don_t_quite_understand_what_you_mean: 0.1378}
+    probability: 0.3379
+    alternatives: {thank_you_and_goodbye: 0.2266, sorry_but_i_cannot_authenticate: 0.145, sorry_i_don_t_quite_understand_what_you_mean: 0.1381}
     source: compiled
     evidence: [star-943#6, star-3273#6, star-3492#7]
-  - rule: IF customer don, after sorry_i_don_t_quite_understand_what_you_mean THEN say sorry_i_don_t_quite_understand_what_you_mean
+  - rule: IF customer don_t_know, after sorry_i_don_t_quite_understand_what_you_mean THEN say sorry_i_don_t_quite_understand_what_you_mean
     support: 52
-    probability: 0.4723
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.1515, sorry_but_i_cannot_authenticate: 0.134, anything_else_that_i_can: 0.1317}
+    probability: 0.4711
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.1572, sorry_but_i_cannot_authenticate: 0.1333, anything_else_that_i_can: 0.1313}
     source: compiled
     evidence: [star-1275#5, star-1494#7, star-2000#5]
-  - rule: IF customer don, after may_mother_s_maiden_name_childhood_pet THEN say sorry_but_i_cannot_authenticate
+  - rule: IF customer don_t_know, after may_mother_s_maiden_name_childhood_pet THEN say sorry_but_i_cannot_authenticate
     support: 73
-    probability: 0.593
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.2206}
+    probability: 0.5875
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.2325}
     source: compiled
     evidence: [star-2196#6, star-2491#4, star-3439#9]
-  - rule: IF customer don, after could_you_provide_a_detailed_fraud_report_now THEN say report_has_been_successfully_submitted_we_will
-    support: 81
-    probability: 0.4413
-    alternatives: {sorry_but_i_cannot_authenticate: 0.224}
+  - rule: IF customer don_t_know, after could_you_provide_a_detailed_fraud_report_now THEN say report_has_been_successfully_submitted_we_will
+    support: 80
+    probability: 0.4159
+    alternatives: {sorry_but_i_cannot_authenticate: 0.2324, could_you_provide_your_date_of_birth_please: 0.1048}
     source: compiled
     evidence: [star-2907#5]
-  - rule: IF customer don, after good_day THEN say need_it_to_authenticate_your_account
-    support: 3
-    probability: 0.3353
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.1282, sorry_but_i_cannot_authenticate: 0.1259, thank_you_and_goodbye: 0.1155}
-    source: compiled
-    evidence: [star-3083#3]
-  - rule: IF customer don, after need_it_to_authenticate_your_account THEN say sorry_but_i_cannot_authenticate
-    support: 71
-    probability: 0.3528
-    alternatives: {sorry_i_cannot_do_more_without_information: 0.1865, could_you_provide_your_date_of_birth_please: 0.1534}
-    source: compiled
-    evidence: [star-3083#4, star-3380#6]
   - rule: IF customer remember THEN say could_you_provide_your_date_of_birth_please
-    support: 103
-    probability: 0.4682
+    support: 105
+    probability: 0.4688
     source: compiled
     evidence: [star-579#7, star-607#2, star-680#8]
   - rule: IF customer remember, after anything_else_that_i_can THEN say thank_you_and_goodbye
     support: 149
-    probability: 0.499
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1462}
+    probability: 0.445
+    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1542}
     source: compiled
-    evidence: [star-579#7, star-719#6, star-4288#6]
+    evidence: [star-579#7, star-4288#6, star-4355#7]
   - rule: IF customer remember, after could_you_provide_your_date_of_birth_please THEN say sorry_but_i_cannot_authenticate
-    support: 82
-    probability: 0.2576
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.2464, what_was_your_mother_s_maiden_name: 0.1673, sorry_i_don_t_quite_understand_what_you_mean: 0.1027}
+    support: 81
+    probability: 0.2874
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.2473, what_was_your_mother_s_maiden_name: 0.1664}
     source: compiled
     evidence: [star-732#6, star-784#3, star-901#2]
   - rule: IF customer remember, after report_has_been_successfully_submitted_we_will THEN say anything_else_that_i_can
     support: 121
-    probability: 0.5173
-    alternatives: {thank_you_and_goodbye: 0.1804, sorry_i_don_t_quite_understand_what_you_mean: 0.1615}
+    probability: 0.5248
+    alternatives: {thank_you_and_goodbye: 0.1718, sorry_i_don_t_quite_understand_what_you_mean: 0.1561}
     source: compiled
     evidence: [star-801#5, star-2137#5, star-2308#5]
   - rule: IF customer remember, after could_you_provide_a_detailed_fraud_report_now THEN say report_has_been_successfully_submitted_we_will
-    support: 77
-    probability: 0.3244
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.1677, could_you_provide_a_detailed_fraud_report_now: 0.1249}
+    support: 78
+    probability: 0.3538
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.1615, could_you_provide_a_detailed_fraud_report_now: 0.1222}
     source: compiled
     evidence: [star-1019#5, star-1215#3, star-1298#5]
   - rule: IF customer remember, after sorry_i_don_t_quite_understand_what_you_mean THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 47
-    probability: 0.3844
-    alternatives: {thank_you_and_goodbye: 0.2095, anything_else_that_i_can: 0.1687, could_you_provide_your_date_of_birth_please: 0.1388}
+    support: 46
+    probability: 0.3533
+    alternatives: {thank_you_and_goodbye: 0.1946, anything_else_that_i_can: 0.1605, could_you_provide_your_date_of_birth_please: 0.1349}
     source: compiled
     evidence: [star-1044#8, star-1069#6, star-1185#4]
   - rule: IF customer remember, after thank_you_and_goodbye THEN say thank_you_and_goodbye
-    support: 108
-    probability: 0.4973
+    support: 107
+    probability: 0.4764
     source: compiled
     evidence: [star-2021#6, star-3538#7]
   - rule: IF customer remember, after hello_how_can_i_help THEN say could_i_get_your_full_name_please
     support: 72
-    probability: 0.6075
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.1154}
+    probability: 0.6061
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.1173}
     source: compiled
     evidence: [star-2987#1]
   - rule: IF customer remember, after what_was_your_mother_s_maiden_name THEN say what_was_the_name_of_the_pet_you_had_as_a_child
     support: 95
-    probability: 0.4455
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.2016, sorry_but_i_cannot_authenticate: 0.1395}
+    probability: 0.4416
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.2033, sorry_but_i_cannot_authenticate: 0.1389}
     source: compiled
     evidence: [star-3367#5, star-3426#5, star-4360#2]
   - rule: IF customer thanks THEN say thank_you_and_goodbye
-    support: 141
-    probability: 0.7306
+    support: 142
+    probability: 0.6995
     source: compiled
-    evidence: [star-591#7, star-648#7, star-649#0]
+    evidence: [star-591#7, star-646#5, star-648#7]
+  - rule: IF customer thanks, after could_you_provide_a_detailed_fraud_report_now THEN say report_has_been_successfully_submitted_we_will
+    support: 77
+    probability: 0.5745
+    source: compiled
+    evidence: [star-646#5]
   - rule: IF customer thanks, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
     support: 122
-    probability: 0.4921
-    alternatives: {sorry_but_i_cannot_authenticate: 0.1452, thank_you_and_goodbye: 0.1195}
+    probability: 0.5195
+    alternatives: {sorry_but_i_cannot_authenticate: 0.1437, thank_you_and_goodbye: 0.1065}
     source: compiled
     evidence: [star-802#4, star-828#2, star-1023#2]
   - rule: IF customer thanks, after what_was_your_mother_s_maiden_name THEN say what_was_the_name_of_the_pet_you_had_as_a_child
     support: 86
-    probability: 0.2512
-    alternatives: {thank_you_and_goodbye: 0.1915, could_you_provide_your_date_of_birth_please: 0.134, sorry_i_don_t_quite_understand_what_you_mean: 0.1044}
+    probability: 0.2379
+    alternatives: {thank_you_and_goodbye: 0.179, could_you_provide_your_date_of_birth_please: 0.1338, sorry_i_don_t_quite_understand_what_you_mean: 0.1065}
     source: compiled
     evidence: [star-1107#5, star-1804#6, star-2505#7]
-  - rule: IF customer thanks, after could_you_provide_your_date_of_birth_please THEN say could_you_provide_your_date_of_birth_please
-    support: 66
-    probability: 0.2391
-    alternatives: {sorry_but_i_cannot_authenticate: 0.1858, what_was_your_mother_s_maiden_name: 0.1849, sorry_i_don_t_quite_understand_what_you_mean: 0.1117}
+  - rule: IF customer thanks, after could_you_provide_your_date_of_birth_please THEN say sorry_but_i_cannot_authenticate
+    support: 81
+    probability: 0.2137
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.2093, what_was_your_mother_s_maiden_name: 0.1582, sorry_i_don_t_quite_understand_what_you_mean: 0.1365}
     source: compiled
-    evidence: [star-1410#3, star-1503#3, star-2000#8]
+    evidence: [star-1107#8, star-1410#3, star-1503#3]
   - rule: IF customer thanks, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
-    support: 101
-    probability: 0.6559
+    support: 102
+    probability: 0.5855
+    alternatives: {could_you_provide_a_detailed_fraud_report_now: 0.1225}
     source: compiled
-    evidence: [star-1522#3, star-1529#4]
-  - rule: IF customer thanks, after may_mother_s_maiden_name_childhood_pet THEN say sorry_but_i_cannot_authenticate
-    support: 12
-    probability: 0.3197
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.2549, thank_you_and_goodbye: 0.2014}
-    source: compiled
-    evidence: [star-2921#3]
-  - rule: IF customer 351531510_or_95381901_or_68318931 THEN say right_and_your_pin_as_well_please
-    support: 134
-    probability: 0.8758
+    evidence: [star-1500#3, star-1522#3, star-1529#4]
+  - rule: IF customer 351531510_or_68318931_or_9931939443153 THEN say right_and_your_pin_as_well_please
+    support: 133
+    probability: 0.875
     source: compiled
     evidence: [star-579#2, star-591#3, star-614#2]
   - rule: IF customer pin_it_s_either THEN say report_has_been_successfully_submitted_we_will
-    support: 69
-    probability: 0.4929
-    alternatives: {could_you_provide_a_detailed_fraud_report_now: 0.2, could_you_provide_your_date_of_birth_please: 0.1}
+    support: 67
+    probability: 0.4621
+    alternatives: {could_you_provide_a_detailed_fraud_report_now: 0.1931, could_you_provide_your_date_of_birth_please: 0.1103}
     source: compiled
     evidence: [star-591#4, star-614#4, star-646#4]
   - rule: IF customer pin_it_s_either, after could_i_get_your_full_name_please THEN say could_you_provide_your_date_of_birth_please
-    support: 61
-    probability: 0.3776
-    alternatives: {can_you_tell_me_your_account_number_please: 0.3101, could_you_provide_a_detailed_fraud_report_now: 0.1427}
+    support: 63
+    probability: 0.3939
+    alternatives: {can_you_tell_me_your_account_number_please: 0.303, could_you_provide_a_detailed_fraud_report_now: 0.1394}
     source: compiled
     evidence: [star-2669#1, star-4114#2, star-4295#2]
-  - rule: IF customer pin_it_s_either, after sorry_i_don_t_quite_understand_what_you_mean THEN say could_you_provide_a_detailed_fraud_report_now
-    support: 32
-    probability: 0.32
-    alternatives: {report_has_been_successfully_submitted_we_will: 0.2366, sorry_i_don_t_quite_understand_what_you_mean: 0.1391, sorry_but_i_cannot_authenticate: 0.1256}
-    source: compiled
-    evidence: [star-3492#4, star-4714#6]
   - rule: IF customer thank THEN say thank_you_and_goodbye
-    support: 89
-    probability: 0.5669
-    alternatives: {anything_else_that_i_can: 0.3439}
+    support: 85
+    probability: 0.5484
+    alternatives: {anything_else_that_i_can: 0.3484}
     source: compiled
     evidence: [star-591#6, star-614#7, star-664#7]
   - rule: IF customer thank, after report_has_been_successfully_submitted_we_will THEN say anything_else_that_i_can
     support: 142
-    probability: 0.4691
-    alternatives: {thank_you_and_goodbye: 0.4505}
+    probability: 0.4779
+    alternatives: {thank_you_and_goodbye: 0.4404}
     source: compiled
     evidence: [star-591#6, star-681#6, star-806#5]
-  - rule: IF customer thank, after may_mother_s_maiden_name_childhood_pet THEN say sorry_but_i_cannot_authenticate
-    support: 10
-    probability: 0.3928
-    alternatives: {thank_you_and_goodbye: 0.2319, anything_else_that_i_can: 0.1405}
-    source: compiled
-    evidence: [star-1069#3]
   - rule: IF customer thank, after current_balance_is_660_in_credit THEN say anything_else_that_i_can
     support: 67
-    probability: 0.5998
-    alternatives: {thank_you_and_goodbye: 0.3969}
+    probability: 0.604
+    alternatives: {thank_you_and_goodbye: 0.3926}
     source: compiled
     evidence: [star-2055#4, star-2134#6, star-2183#5]
-  - rule: IF customer thank, after could_you_provide_your_date_of_birth_please THEN say sorry_but_i_cannot_authenticate
-    support: 79
-    probability: 0.3217
-    alternatives: {anything_else_that_i_can: 0.2119, thank_you_and_goodbye: 0.1892}
-    source: compiled
-    evidence: [star-2614#8, star-4503#5]
   - rule: IF customer account THEN say could_i_get_your_full_name_please
-    support: 100
-    probability: 0.5747
+    support: 98
+    probability: 0.5833
     source: compiled
-    evidence: [star-601#1, star-601#5, star-614#0]
+    evidence: [star-601#1, star-614#0, star-618#0]
   - rule: IF customer account, after anything_else_that_i_can THEN say sorry_i_don_t_quite_understand_what_you_mean
     support: 24
-    probability: 0.2843
-    alternatives: {could_i_get_your_full_name_please: 0.2124, thank_you_and_goodbye: 0.1637, sorry_i_cannot_do_more_without_information: 0.1426}
+    probability: 0.2629
+    alternatives: {could_i_get_your_full_name_please: 0.2394, sorry_i_cannot_do_more_without_information: 0.162, thank_you_and_goodbye: 0.1615}
     source: compiled
-    evidence: [star-601#1, star-901#6, star-982#7]
+    evidence: [star-601#1, star-982#7, star-1044#5]
   - rule: IF customer account, after could_you_provide_a_detailed_fraud_report_now THEN say report_has_been_successfully_submitted_we_will
     support: 74
-    probability: 0.4138
-    alternatives: {could_i_get_your_full_name_please: 0.1624, what_was_your_mother_s_maiden_name: 0.1172}
+    probability: 0.3566
+    alternatives: {could_i_get_your_full_name_please: 0.1835, what_was_your_mother_s_maiden_name: 0.1247}
     source: compiled
-    evidence: [star-646#5, star-725#6, star-732#2]
+    evidence: [star-725#6, star-732#2, star-1537#5]
   - rule: IF customer account, after sorry_i_don_t_quite_understand_what_you_mean THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 46
-    probability: 0.3296
-    alternatives: {anything_else_that_i_can: 0.1869, sorry_i_m_only_able_to_file_a_fraud_report: 0.1163}
+    support: 45
+    probability: 0.3386
+    alternatives: {anything_else_that_i_can: 0.1989, sorry_i_m_only_able_to_file_a_fraud_report: 0.1234}
     source: compiled
-    evidence: [star-680#7, star-982#5, star-1011#6]
+    evidence: [star-982#5, star-1011#6, star-1076#7]
   - rule: IF customer account, after could_you_provide_your_date_of_birth_please THEN say could_you_provide_your_date_of_birth_please
-    support: 62
-    probability: 0.2265
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1707, sorry_but_i_cannot_authenticate: 0.167, what_was_your_mother_s_maiden_name: 0.1239}
+    support: 61
+    probability: 0.2226
+    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1716, sorry_but_i_cannot_authenticate: 0.1445, what_was_your_mother_s_maiden_name: 0.1362}
     source: compiled
     evidence: [star-1035#3, star-1076#4, star-1494#3]
   - rule: IF customer account, after report_has_been_successfully_submitted_we_will THEN say anything_else_that_i_can
     support: 119
-    probability: 0.6458
-    alternatives: {thank_you_and_goodbye: 0.1139}
+    probability: 0.6611
+    alternatives: {thank_you_and_goodbye: 0.104}
     source: compiled
     evidence: [star-1285#5, star-1497#5, star-1529#6]
-  - rule: IF customer account, after customer_service_ai_of_the_international_banking THEN say customer_service_ai_of_the_international_banking
-    support: 2
-    probability: 0.4887
-    alternatives: {could_i_get_your_full_name_please: 0.2227}
-    source: compiled
-    evidence: [star-1291#7]
   - rule: IF customer account, after could_i_get_your_full_name_please THEN say can_you_tell_me_your_account_number_please
-    support: 265
-    probability: 0.6759
+    support: 266
+    probability: 0.7064
     source: compiled
     evidence: [star-3243#1]
   - rule: IF customer thanks_2 THEN say anything_else_that_i_can
     support: 57
-    probability: 0.5044
-    alternatives: {thank_you_and_goodbye: 0.4336}
+    probability: 0.4914
+    alternatives: {thank_you_and_goodbye: 0.431}
     source: compiled
     evidence: [star-579#6, star-614#6, star-618#7]
   - rule: IF customer thanks_2, after thank_you_and_goodbye THEN say thank_you_and_goodbye
     support: 139
-    probability: 0.8427
+    probability: 0.8508
     source: compiled
     evidence: [star-618#7, star-648#8, star-1259#7]
-  - rule: IF customer thanks_2, after hello_how_can_i_help THEN say thank_you_and_goodbye
-    support: 52
-    probability: 0.4372
-    alternatives: {anything_else_that_i_can: 0.4185}
-    source: compiled
-    evidence: [star-1214#7]
   - rule: IF customer thanks_2, after what_was_your_mother_s_maiden_name THEN say what_was_the_name_of_the_pet_you_had_as_a_child
     support: 86
-    probability: 0.4682
-    alternatives: {anything_else_that_i_can: 0.1693, thank_you_and_goodbye: 0.1401}
+    probability: 0.4601
+    alternatives: {anything_else_that_i_can: 0.1657, thank_you_and_goodbye: 0.1399}
     source: compiled
     evidence: [star-1487#6, star-4125#5]
   - rule: IF customer thanks_2, after anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 188
-    probability: 0.9044
+    support: 189
+    probability: 0.905
     source: compiled
     evidence: [star-1529#7, star-3612#7]
-  - rule: IF customer nemo_or_poppy THEN say current_balance_is_660_in_credit
+  - rule: IF customer charlie_or_nemo THEN say current_balance_is_660_in_credit
     support: 18
-    probability: 0.1957
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.163, what_was_your_mother_s_maiden_name: 0.163, could_you_provide_a_detailed_fraud_report_now: 0.1304}
+    probability: 0.1978
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.1648, what_was_your_mother_s_maiden_name: 0.1648, could_you_provide_a_detailed_fraud_report_now: 0.1319}
     source: compiled
     evidence: [star-749#6, star-808#6, star-815#4]
-  - rule: IF customer nemo_or_poppy, after what_was_your_mother_s_maiden_name THEN say what_was_the_name_of_the_pet_you_had_as_a_child
+  - rule: IF customer charlie_or_nemo, after what_was_your_mother_s_maiden_name THEN say what_was_the_name_of_the_pet_you_had_as_a_child
     support: 85
-    probability: 0.4093
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.1489, sorry_but_i_cannot_authenticate: 0.1175, what_was_your_mother_s_maiden_name: 0.1034}
+    probability: 0.4346
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.1577, what_was_your_mother_s_maiden_name: 0.1098, report_has_been_successfully_submitted_we_will: 0.1095}
     source: compiled
-    evidence: [star-815#4, star-1176#3, star-1185#8]
-  - rule: IF customer nemo_or_poppy, after sorry_but_i_cannot_authenticate THEN say sorry_but_i_cannot_authenticate
-    support: 34
-    probability: 0.2569
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.2177, what_was_your_mother_s_maiden_name: 0.1323, could_you_provide_a_detailed_fraud_report_now: 0.1248}
-    source: compiled
-    evidence: [star-1772#7, star-2091#5, star-2385#2]
-  - rule: IF customer nemo_or_poppy, after may_mother_s_maiden_name_childhood_pet THEN say what_was_your_mother_s_maiden_name
+    evidence: [star-815#4, star-1185#8, star-1268#6]
+  - rule: IF customer charlie_or_nemo, after may_mother_s_maiden_name_childhood_pet THEN say what_was_your_mother_s_maiden_name
     support: 16
-    probability: 0.2608
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.1891, may_mother_s_maiden_name_childhood_pet: 0.1863, sorry_but_i_cannot_authenticate: 0.1299}
+    probability: 0.263
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.1912, may_mother_s_maiden_name_childhood_pet: 0.1884, current_balance_is_660_in_credit: 0.1286}
     source: compiled
     evidence: [star-2196#2, star-2270#5, star-2491#6]
-  - rule: IF customer nemo_or_poppy, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
+  - rule: IF customer charlie_or_nemo, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
     support: 96
-    probability: 0.3283
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.1798, report_has_been_successfully_submitted_we_will: 0.1349, could_you_provide_a_detailed_fraud_report_now: 0.1192}
+    probability: 0.3322
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.1809, report_has_been_successfully_submitted_we_will: 0.1363, could_you_provide_a_detailed_fraud_report_now: 0.1203}
     source: compiled
     evidence: [star-2445#2, star-3061#5, star-3328#3]
-  - rule: IF customer nemo_or_poppy, after can_you_try_to_remember_your_birthday THEN say could_you_provide_your_date_of_birth_please
-    support: 15
-    probability: 0.2957
-    alternatives: {sorry_but_i_cannot_authenticate: 0.2307, sorry_i_don_t_quite_understand_what_you_mean: 0.1157}
-    source: compiled
-    evidence: [star-2603#5, star-4288#7]
-  - rule: IF customer nemo_or_poppy, after need_it_to_authenticate_your_account THEN say what_was_your_mother_s_maiden_name
-    support: 16
-    probability: 0.3839
-    alternatives: {sorry_but_i_cannot_authenticate: 0.1696, report_has_been_successfully_submitted_we_will: 0.1477, could_you_provide_your_date_of_birth_please: 0.1436}
-    source: compiled
-    evidence: [star-3243#4]
-  - rule: IF customer 06_or_don_t_remember_my_pin THEN say what_was_your_mother_s_maiden_name
-    support: 39
-    probability: 0.6
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.1692}
+  - rule: IF customer 06_or_15_09_1940 THEN say what_was_your_mother_s_maiden_name
+    support: 38
+    probability: 0.6032
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.1746}
     source: compiled
     evidence: [star-718#3, star-1129#5, star-1156#2]
-  - rule: IF customer 06_or_don_t_remember_my_pin, after report_has_been_successfully_submitted_we_will THEN say anything_else_that_i_can
-    support: 113
-    probability: 0.4043
-    alternatives: {what_was_your_mother_s_maiden_name: 0.2462, report_has_been_successfully_submitted_we_will: 0.1776}
-    source: compiled
-    evidence: [star-1161#5]
-  - rule: IF customer 06_or_don_t_remember_my_pin, after could_you_provide_a_detailed_fraud_report_now THEN say report_has_been_successfully_submitted_we_will
-    support: 77
-    probability: 0.636
-    alternatives: {what_was_your_mother_s_maiden_name: 0.2102}
-    source: compiled
-    evidence: [star-1266#4]
   - rule: IF customer hello THEN say hello_how_can_i_help
     support: 47
     probability: 0.8246
     alternatives: {wait: 0.1053}
     source: compiled
     evidence: [star-591#0, star-688#0, star-757#0]
-  - rule: IF customer hello, after could_you_provide_your_date_of_birth_please THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 18
-    probability: 0.2685
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.2609}
-    source: compiled
-    evidence: [star-1179#3, star-1430#3]
   - rule: IF customer all_thank THEN say thank_you_and_goodbye
-    support: 65
-    probability: 0.9286
+    support: 68
+    probability: 0.9067
     source: compiled
     evidence: [star-601#6, star-618#5, star-648#5]
   - rule: IF customer good_bye THEN say thank_you_and_goodbye
-    support: 46
-    probability: 0.9388
+    support: 45
+    probability: 0.9375
     source: compiled
     evidence: [star-618#6, star-618#8, star-719#8]
   - rule: IF customer name_fraud_report THEN say can_you_tell_me_your_account_number_please
-    support: 16
-    probability: 0.4211
-    alternatives: {could_i_get_your_full_name_please: 0.3947}
+    support: 15
+    probability: 0.4054
+    alternatives: {could_i_get_your_full_name_please: 0.4054}
     source: compiled
     evidence: [star-718#0, star-1011#3, star-1129#6]
   - rule: IF customer name_fraud_report, after hello_how_can_i_help THEN say could_i_get_your_full_name_please
     support: 74
-    probability: 0.6567
-    alternatives: {can_you_tell_me_your_account_number_please: 0.2247}
+    probability: 0.7054
+    alternatives: {can_you_tell_me_your_account_number_please: 0.1675}
     source: compiled
-    evidence: [star-2098#1, star-2294#1, star-2754#1]
-  - rule: IF customer name_fraud_report, after report_has_been_successfully_submitted_we_will THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 22
-    probability: 0.4605
-    alternatives: {anything_else_that_i_can: 0.2063, thank_you_and_goodbye: 0.1651}
-    source: compiled
-    evidence: [star-2420#5]
-  - rule: IF customer pin_is_7402 THEN say current_balance_is_660_in_credit
+    evidence: [star-2098#1, star-2754#1, star-4344#1]
+  - rule: IF customer 7402 THEN say current_balance_is_660_in_credit
     support: 12
-    probability: 0.2667
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.2444, report_has_been_successfully_submitted_we_will: 0.2444}
+    probability: 0.2727
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.25, report_has_been_successfully_submitted_we_will: 0.25}
     source: compiled
     evidence: [star-649#3, star-776#2, star-802#2]
-  - rule: IF customer pin_is_7402, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
+  - rule: IF customer 7402, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
     support: 121
-    probability: 0.5433
-    alternatives: {current_balance_is_660_in_credit: 0.1475}
+    probability: 0.5445
+    alternatives: {current_balance_is_660_in_credit: 0.1478}
     source: compiled
     evidence: [star-649#3, star-2017#3, star-2091#1]
-  - rule: IF customer pin_is_7402, after account_number_and_pin THEN say could_you_provide_your_date_of_birth_please
-    support: 20
-    probability: 0.4979
-    alternatives: {current_balance_is_660_in_credit: 0.3701}
-    source: compiled
-    evidence: [star-776#2, star-4806#1]
-  - rule: IF customer pin_is_7402, after sorry_but_i_cannot_authenticate THEN say report_has_been_successfully_submitted_we_will
+  - rule: IF customer 7402, after sorry_but_i_cannot_authenticate THEN say report_has_been_successfully_submitted_we_will
     support: 23
-    probability: 0.3668
-    alternatives: {sorry_but_i_cannot_authenticate: 0.1867, could_you_provide_a_detailed_fraud_report_now: 0.152, could_you_provide_your_date_of_birth_please: 0.1166}
+    probability: 0.3939
+    alternatives: {sorry_but_i_cannot_authenticate: 0.2009, could_you_provide_a_detailed_fraud_report_now: 0.1635, could_you_provide_your_date_of_birth_please: 0.126}
     source: compiled
     evidence: [star-1011#4, star-1435#4, star-2118#6]
-  - rule: IF customer pin_is_7402, after could_you_provide_your_date_of_birth_please THEN say report_has_been_successfully_submitted_we_will
+  - rule: IF customer 7402, after could_you_provide_your_date_of_birth_please THEN say report_has_been_successfully_submitted_we_will
     support: 72
-    probability: 0.4242
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.2146, sorry_but_i_cannot_authenticate: 0.1773}
+    probability: 0.4249
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.2151, sorry_but_i_cannot_authenticate: 0.1776}
     source: compiled
     evidence: [star-1214#5, star-1522#4, star-1918#4]
-  - rule: IF customer pin_is_7402, after sorry_i_don_t_quite_understand_what_you_mean THEN say customer_service_ai_of_the_international_banking
-    support: 2
-    probability: 0.23
-    alternatives: {could_you_provide_a_detailed_fraud_report_now: 0.192, could_you_provide_your_date_of_birth_please: 0.1578, report_has_been_successfully_submitted_we_will: 0.121}
-    source: compiled
-    evidence: [star-1309#5, star-3749#4]
-  - rule: IF customer pin_is_7402, after thank_you_and_goodbye THEN say report_has_been_successfully_submitted_we_will
-    support: 20
-    probability: 0.5615
-    alternatives: {thank_you_and_goodbye: 0.1647}
-    source: compiled
-    evidence: [star-2321#7]
-  - rule: IF customer pin_is_7402, after what_was_your_mother_s_maiden_name THEN say report_has_been_successfully_submitted_we_will
-    support: 25
-    probability: 0.3416
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.175, current_balance_is_660_in_credit: 0.1685, sorry_but_i_cannot_authenticate: 0.1118}
-    source: compiled
-    evidence: [star-3117#4]
   - rule: IF customer mother_s_maiden_name_is_cooper THEN say what_was_the_name_of_the_pet_you_had_as_a_child
     support: 13
     probability: 0.4194
     alternatives: {could_you_provide_your_date_of_birth_please: 0.2581, sorry_but_i_cannot_authenticate: 0.1613}
     source: compiled
     evidence: [star-646#2, star-664#3, star-806#3]
-  - rule: IF customer mother_s_maiden_name_is_cooper, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
-    support: 97
-    probability: 0.4888
-    alternatives: {what_was_the_name_of_the_pet_you_had_as_a_child: 0.2667}
-    source: compiled
-    evidence: [star-664#3, star-2610#3]
-  - rule: IF customer mother_s_maiden_name_is_cooper, after may_mother_s_maiden_name_childhood_pet THEN say may_mother_s_maiden_name_childhood_pet
-    support: 5
-    probability: 0.3014
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.2725, what_was_the_name_of_the_pet_you_had_as_a_child: 0.239, sorry_but_i_cannot_authenticate: 0.1336}
-    source: compiled
-    evidence: [star-1069#2, star-1285#2, star-3727#2]
-  - rule: IF customer mother_s_maiden_name_is_cooper, after could_i_get_your_full_name_please THEN say could_you_provide_your_date_of_birth_please
-    support: 57
-    probability: 0.4313
-    alternatives: {may_mother_s_maiden_name_childhood_pet: 0.2695, can_you_tell_me_your_account_number_please: 0.1159}
-    source: compiled
-    evidence: [star-2135#1]
-  - rule: IF customer mother_s_maiden_name_is_cooper, after what_was_the_name_of_the_pet_you_had_as_a_child THEN say sorry_but_i_cannot_authenticate
-    support: 26
-    probability: 0.2788
-    alternatives: {report_has_been_successfully_submitted_we_will: 0.2048, what_was_the_name_of_the_pet_you_had_as_a_child: 0.195, current_balance_is_660_in_credit: 0.1332}
-    source: compiled
-    evidence: [star-2135#3, star-3265#1]
   - rule: IF customer mother_s_maiden_name_is_cooper, after sorry_but_i_cannot_authenticate THEN say sorry_but_i_cannot_authenticate
     support: 28
-    probability: 0.4449
-    alternatives: {what_was_the_name_of_the_pet_you_had_as_a_child: 0.1262, could_you_provide_your_date_of_birth_please: 0.1202}
+    probability: 0.4536
+    alternatives: {what_was_the_name_of_the_pet_you_had_as_a_child: 0.1301, could_you_provide_your_date_of_birth_please: 0.124}
     source: compiled
     evidence: [star-2420#2, star-4831#3]
-  - rule: IF customer mother_s_maiden_name_is_cooper, after sorry_i_don_t_quite_understand_what_you_mean THEN say could_you_provide_your_date_of_birth_please
-    support: 16
-    probability: 0.2629
-    alternatives: {may_mother_s_maiden_name_childhood_pet: 0.1816, sorry_but_i_cannot_authenticate: 0.1625, thank_you_and_goodbye: 0.1212}
-    source: compiled
-    evidence: [star-4801#6]
   - rule: IF customer wong THEN say what_was_the_name_of_the_pet_you_had_as_a_child
     support: 31
     probability: 0.9394
@@ -732,38 +571,20 @@ rules:
     evidence: [star-1019#2, star-1019#3, star-1156#3]
   - rule: IF customer why_are_you_contacting THEN say sorry_i_don_t_quite_understand_what_you_mean
     support: 12
-    probability: 0.3529
-    alternatives: {sorry_but_i_cannot_authenticate: 0.1765, could_you_provide_your_date_of_birth_please: 0.1471, can_you_tell_me_your_account_number_please: 0.1176}
+    probability: 0.3636
+    alternatives: {sorry_but_i_cannot_authenticate: 0.1818, can_you_tell_me_your_account_number_please: 0.1212, could_you_provide_your_date_of_birth_please: 0.1212}
     source: compiled
     evidence: [star-601#4, star-601#7, star-648#4]
   - rule: IF customer why_are_you_contacting, after could_you_provide_your_date_of_birth_please THEN say sorry_but_i_cannot_authenticate
     support: 78
-    probability: 0.3346
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.2538, need_verify_your_identity: 0.1587, could_you_provide_your_date_of_birth_please: 0.1121}
+    probability: 0.3382
+    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.2558, need_verify_your_identity: 0.1609, could_you_provide_your_date_of_birth_please: 0.1024}
     source: compiled
     evidence: [star-601#4, star-1291#3, star-1336#4]
-  - rule: IF customer why_are_you_contacting, after thank_you_and_goodbye THEN say please_end_the_chat
-    support: 3
-    probability: 0.2692
-    alternatives: {thank_you_and_goodbye: 0.2125, sorry_i_don_t_quite_understand_what_you_mean: 0.1757, used_to_collect_stamps_would_you_like_to_file: 0.154}
-    source: compiled
-    evidence: [star-601#7, star-2147#6, star-2445#8]
-  - rule: IF customer why_are_you_contacting, after what_was_your_mother_s_maiden_name THEN say sorry_but_i_cannot_authenticate
-    support: 21
-    probability: 0.3639
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.338, could_you_provide_your_date_of_birth_please: 0.1105}
-    source: compiled
-    evidence: [star-776#4, star-4203#4]
-  - rule: IF customer why_are_you_contacting, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
-    support: 94
-    probability: 0.4814
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.2798}
-    source: compiled
-    evidence: [star-3196#3, star-3492#3, star-4273#3]
   - rule: IF customer pin_is_either THEN say report_has_been_successfully_submitted_we_will
     support: 21
-    probability: 0.75
-    alternatives: {could_you_provide_a_detailed_fraud_report_now: 0.1786}
+    probability: 0.7241
+    alternatives: {could_you_provide_a_detailed_fraud_report_now: 0.2069}
     source: compiled
     evidence: [star-741#2, star-801#4, star-890#4]
   - rule: IF customer miller THEN say what_was_the_name_of_the_pet_you_had_as_a_child
@@ -773,29 +594,17 @@ rules:
     source: compiled
     evidence: [star-677#3, star-784#2, star-913#5]
   - rule: IF customer need_help THEN say could_i_get_your_full_name_please
-    support: 12
-    probability: 0.4138
-    alternatives: {hello_how_can_i_help: 0.1379, anything_else_that_i_can: 0.1034, sorry_i_don_t_quite_understand_what_you_mean: 0.1034}
+    support: 11
+    probability: 0.4231
+    alternatives: {hello_how_can_i_help: 0.1538, anything_else_that_i_can: 0.1154, sorry_i_don_t_quite_understand_what_you_mean: 0.1154}
     source: compiled
     evidence: [star-771#5, star-802#6, star-885#0]
   - rule: IF customer need_help, after sorry_but_i_cannot_authenticate THEN say sorry_i_don_t_quite_understand_what_you_mean
     support: 26
-    probability: 0.3363
-    alternatives: {anything_else_that_i_can: 0.1836, sorry_but_i_cannot_authenticate: 0.1091}
+    probability: 0.3471
+    alternatives: {anything_else_that_i_can: 0.192, sorry_but_i_cannot_authenticate: 0.1124}
     source: compiled
     evidence: [star-802#6, star-1311#6, star-1500#8]
-  - rule: IF customer need_help, after report_has_been_successfully_submitted_we_will THEN say anything_else_that_i_can
-    support: 115
-    probability: 0.4606
-    alternatives: {thank_you_and_goodbye: 0.2347, report_has_been_successfully_submitted_we_will: 0.182}
-    source: compiled
-    evidence: [star-2693#5, star-2837#6, star-4831#5]
-  - rule: IF customer need_help, after could_you_provide_your_date_of_birth_please THEN say unfortunately_i_cannot_find_your_account
-    support: 3
-    probability: 0.1936
-    alternatives: {what_was_your_mother_s_maiden_name: 0.1849, report_has_been_successfully_submitted_we_will: 0.16, sorry_but_i_cannot_authenticate: 0.1458}
-    source: compiled
-    evidence: [star-4164#8]
   - rule: IF customer forgot_my_pin THEN say could_you_provide_your_date_of_birth_please
     support: 20
     probability: 0.6897
@@ -809,59 +618,41 @@ rules:
     source: compiled
     evidence: [star-1172#5]
   - rule: IF customer what_am_i_doing THEN say could_you_provide_your_date_of_birth_please
-    support: 8
-    probability: 0.2222
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1667, thank_you_and_goodbye: 0.1111}
+    support: 7
+    probability: 0.2
+    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1714, thank_you_and_goodbye: 0.1143}
     source: compiled
     evidence: [star-618#4, star-741#7, star-948#4]
-  - rule: IF customer what_am_i_doing, after sorry_but_i_cannot_authenticate THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 31
-    probability: 0.2035
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.1596, need_it_to_authenticate_your_account: 0.1331, thank_you_and_goodbye: 0.1056}
+  - rule: IF customer what_am_i_doing, after could_you_provide_your_date_of_birth_please THEN say sorry_i_don_t_quite_understand_what_you_mean
+    support: 20
+    probability: 0.1875
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.169, sorry_but_i_cannot_authenticate: 0.1319, what_was_your_mother_s_maiden_name: 0.1232}
     source: compiled
-    evidence: [star-741#7, star-1410#6, star-1833#3]
+    evidence: [star-618#4, star-948#4, star-1110#3]
   - rule: IF customer what_am_i_doing, after anything_else_that_i_can THEN say thank_you_and_goodbye
     support: 144
-    probability: 0.5438
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.2034, report_has_been_successfully_submitted_we_will: 0.1118}
+    probability: 0.5449
+    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.2039, report_has_been_successfully_submitted_we_will: 0.1119}
     source: compiled
     evidence: [star-2135#6, star-3346#5]
   - rule: IF customer what_am_i_doing, after thank_you_and_goodbye THEN say thank_you_and_goodbye
     support: 102
-    probability: 0.6622
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1377}
+    probability: 0.6627
+    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1378}
     source: compiled
     evidence: [star-2306#6]
-  - rule: IF customer what_am_i_doing, after may_mother_s_maiden_name_childhood_pet THEN say may_mother_s_maiden_name_childhood_pet
-    support: 6
-    probability: 0.5509
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.174, sorry_but_i_cannot_authenticate: 0.1115}
-    source: compiled
-    evidence: [star-2491#3]
-  - rule: IF customer name_is_sarah_brown THEN say can_you_tell_me_your_account_number_please
-    support: 10
-    probability: 0.4167
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.375, may_mother_s_maiden_name_childhood_pet: 0.125}
+  - rule: IF customer name_is_sarah_brown THEN say could_you_provide_your_date_of_birth_please
+    support: 9
+    probability: 0.4286
+    alternatives: {can_you_tell_me_your_account_number_please: 0.381}
     source: compiled
     evidence: [star-1064#2, star-1110#1, star-1176#1]
-  - rule: IF customer name_is_sarah_brown, after account_number_and_pin THEN say could_you_provide_your_date_of_birth_please
-    support: 17
-    probability: 0.8052
-    alternatives: {can_you_tell_me_your_account_number_please: 0.1107}
+  - rule: IF customer name_is_sarah_brown, after could_i_get_your_full_name_please THEN say can_you_tell_me_your_account_number_please
+    support: 261
+    probability: 0.4099
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.2379, may_mother_s_maiden_name_childhood_pet: 0.1115}
     source: compiled
-    evidence: [star-3723#2, star-4510#2]
-  - rule: IF customer name_is_sarah_brown, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
-    support: 121
-    probability: 0.6535
-    alternatives: {right_and_your_pin_as_well_please: 0.1903}
-    source: compiled
-    evidence: [star-4203#2]
-  - rule: IF customer name_is_sarah_brown, after could_you_provide_your_date_of_birth_please THEN say could_you_provide_your_date_of_birth_please
-    support: 65
-    probability: 0.4263
-    alternatives: {what_was_your_mother_s_maiden_name: 0.2718, sorry_but_i_cannot_authenticate: 0.1186}
-    source: compiled
-    evidence: [star-4383#3]
+    evidence: [star-1110#1, star-1176#1, star-1298#1]
   - rule: IF customer hi THEN say hello_how_can_i_help
     support: 14
     probability: 0.7368
@@ -870,20 +661,14 @@ rules:
     evidence: [star-648#0, star-704#0, star-725#0]
   - rule: IF customer what_information_do_you_need THEN say sorry_i_don_t_quite_understand_what_you_mean
     support: 5
-    probability: 0.25
-    alternatives: {sorry_but_i_cannot_authenticate: 0.2, could_you_provide_a_detailed_fraud_report_now: 0.15, may_mother_s_maiden_name_childhood_pet: 0.15}
+    probability: 0.2632
+    alternatives: {sorry_but_i_cannot_authenticate: 0.2105, may_mother_s_maiden_name_childhood_pet: 0.1579, need_it_to_authenticate_your_account: 0.1579}
     source: compiled
     evidence: [star-718#6, star-1320#7, star-1390#4]
-  - rule: IF customer what_information_do_you_need, after right_and_your_pin_as_well_please THEN say could_you_provide_a_detailed_fraud_report_now
-    support: 20
-    probability: 0.2914
-    alternatives: {need_it_to_authenticate_your_account: 0.2412, could_you_provide_your_date_of_birth_please: 0.1453}
-    source: compiled
-    evidence: [star-1500#3, star-3052#3]
   - rule: IF customer what_information_do_you_need, after could_you_provide_your_date_of_birth_please THEN say need_it_to_authenticate_your_account
     support: 5
-    probability: 0.2332
-    alternatives: {sorry_but_i_cannot_authenticate: 0.2109, need_verify_your_identity: 0.1602, could_you_provide_a_detailed_fraud_report_now: 0.1401}
+    probability: 0.2368
+    alternatives: {sorry_but_i_cannot_authenticate: 0.2185, need_verify_your_identity: 0.1635, could_you_provide_a_detailed_fraud_report_now: 0.1187}
     source: compiled
     evidence: [star-2170#3, star-2647#6, star-3054#4]
   - rule: IF customer can_t_remember_but_my_childhood_pets THEN say could_you_provide_your_date_of_birth_please
@@ -898,12 +683,6 @@ rules:
     alternatives: {what_was_your_mother_s_maiden_name: 0.2794, could_you_provide_your_date_of_birth_please: 0.1448, could_you_provide_a_detailed_fraud_report_now: 0.139}
     source: compiled
     evidence: [star-618#2, star-1215#2, star-1511#3]
-  - rule: IF customer can_t_remember_but_my_childhood_pets, after what_was_the_name_of_the_pet_you_had_as_a_child THEN say could_you_provide_a_detailed_fraud_report_now
-    support: 23
-    probability: 0.296
-    alternatives: {what_was_your_mother_s_maiden_name: 0.1519, right_and_your_pin_as_well_please: 0.1494, could_you_provide_your_date_of_birth_please: 0.1218}
-    source: compiled
-    evidence: [star-677#4, star-1156#5, star-2505#6]
   - rule: IF customer can_t_remember_but_my_childhood_pets, after what_was_your_mother_s_maiden_name THEN say what_was_the_name_of_the_pet_you_had_as_a_child
     support: 85
     probability: 0.4985
@@ -916,12 +695,6 @@ rules:
     alternatives: {could_you_provide_a_detailed_fraud_report_now: 0.1207}
     source: compiled
     evidence: [star-1470#4, star-3160#6, star-3160#7]
-  - rule: IF customer can_t_remember_but_my_childhood_pets, after sorry_but_i_cannot_authenticate THEN say can_you_try_to_remember_your_birthday
-    support: 2
-    probability: 0.236
-    alternatives: {sorry_but_i_cannot_authenticate: 0.1776, sorry_i_don_t_quite_understand_what_you_mean: 0.1526, could_you_provide_a_detailed_fraud_report_now: 0.128}
-    source: compiled
-    evidence: [star-2603#4]
   - rule: IF customer ok THEN say anything_else_that_i_can
     support: 8
     probability: 0.4211
@@ -942,48 +715,35 @@ rules:
     evidence: [star-3307#7]
   - rule: IF customer can_you_confirm_the_report_was_submitted THEN say report_has_been_successfully_submitted_we_will
     support: 15
-    probability: 0.7895
-    alternatives: {could_you_provide_a_detailed_fraud_report_now: 0.1053, sorry_but_i_cannot_authenticate: 0.1053}
+    probability: 0.7143
     source: compiled
     evidence: [star-579#4, star-713#4, star-1000#4]
   - rule: IF customer noticed_suspicious_activity_on_my_account_over THEN say could_i_get_your_full_name_please
-    support: 10
-    probability: 0.5263
-    alternatives: {report_has_been_successfully_submitted_we_will: 0.3684, could_you_provide_a_detailed_fraud_report_now: 0.1053}
+    support: 9
+    probability: 0.5
+    alternatives: {report_has_been_successfully_submitted_we_will: 0.3889, could_you_provide_a_detailed_fraud_report_now: 0.1111}
     source: compiled
     evidence: [star-579#0, star-704#5, star-825#6]
   - rule: IF customer noticed_suspicious_activity_on_my_account_over, after could_you_provide_a_detailed_fraud_report_now THEN say report_has_been_successfully_submitted_we_will
     support: 74
-    probability: 0.8445
+    probability: 0.8447
     source: compiled
     evidence: [star-704#5, star-864#5, star-1041#5]
-  - rule: IF customer noticed_suspicious_activity_on_my_account_over, after report_has_been_successfully_submitted_we_will THEN say report_has_been_successfully_submitted_we_will
-    support: 26
-    probability: 0.5503
-    alternatives: {anything_else_that_i_can: 0.1435, sorry_i_don_t_quite_understand_what_you_mean: 0.142, thank_you_and_goodbye: 0.1149}
-    source: compiled
-    evidence: [star-1984#5]
   - rule: IF customer don_t_give_that_out_i_can_mother_s_maiden THEN say could_you_provide_your_date_of_birth_please
     support: 4
-    probability: 0.4
-    alternatives: {sorry_but_i_cannot_authenticate: 0.3, what_was_your_mother_s_maiden_name: 0.3}
+    probability: 0.4444
+    alternatives: {what_was_your_mother_s_maiden_name: 0.3333, sorry_but_i_cannot_authenticate: 0.2222}
     source: compiled
-    evidence: [star-1035#2, star-1069#4, star-1107#8]
+    evidence: [star-1035#2, star-1111#3, star-1176#2]
   - rule: IF customer don_t_give_that_out_i_can_mother_s_maiden, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
     support: 83
-    probability: 0.3505
-    alternatives: {sorry_but_i_cannot_authenticate: 0.2538, could_you_provide_your_date_of_birth_please: 0.1838}
+    probability: 0.402
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.207, sorry_but_i_cannot_authenticate: 0.1818}
     source: compiled
-    evidence: [star-1035#2, star-1107#8, star-1111#3]
-  - rule: IF customer don_t_give_that_out_i_can_mother_s_maiden, after sorry_but_i_cannot_authenticate THEN say sorry_but_i_cannot_authenticate
-    support: 27
-    probability: 0.3649
-    alternatives: {report_has_been_successfully_submitted_we_will: 0.1338, what_was_your_mother_s_maiden_name: 0.1337, could_you_provide_your_date_of_birth_please: 0.1045}
-    source: compiled
-    evidence: [star-1069#4, star-4347#7]
+    evidence: [star-1035#2, star-1111#3, star-1176#2]
   - rule: IF customer don_t_give_that_out_i_can_mother_s_maiden, after anything_else_that_i_can THEN say thank_you_and_goodbye
     support: 141
-    probability: 0.6749
+    probability: 0.6997
     source: compiled
     evidence: [star-2824#7]
   - rule: IF customer buddy THEN say current_balance_is_660_in_credit
@@ -998,42 +758,30 @@ rules:
     alternatives: {report_has_been_successfully_submitted_we_will: 0.1288, sorry_but_i_cannot_authenticate: 0.1056}
     source: compiled
     evidence: [star-3492#6]
-  - rule: IF customer account_number_pin THEN say right_and_your_pin_as_well_please
-    support: 5
-    probability: 0.2941
-    alternatives: {current_balance_is_660_in_credit: 0.2353, could_you_provide_a_detailed_fraud_report_now: 0.1765, could_you_provide_your_date_of_birth_please: 0.1765}
-    source: compiled
-    evidence: [star-1069#1, star-1224#2, star-1341#3]
-  - rule: IF customer account_number_pin, after account_number_and_pin THEN say could_you_provide_your_date_of_birth_please
-    support: 12
-    probability: 0.486
-    alternatives: {current_balance_is_660_in_credit: 0.2994, right_and_your_pin_as_well_please: 0.1341}
-    source: compiled
-    evidence: [star-1341#3]
-  - rule: IF customer pin_is_1596 THEN say could_you_provide_a_detailed_fraud_report_now
+  - rule: IF customer account_number_pin THEN say current_balance_is_660_in_credit
     support: 4
     probability: 0.25
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.25, report_has_been_successfully_submitted_we_will: 0.25, can_you_tell_me_your_account_number_please: 0.125}
+    alternatives: {right_and_your_pin_as_well_please: 0.25, could_you_provide_a_detailed_fraud_report_now: 0.1875, could_you_provide_your_date_of_birth_please: 0.1875}
+    source: compiled
+    evidence: [star-1069#1, star-1224#2, star-1341#3]
+  - rule: IF customer account_number_pin, after could_i_get_your_full_name_please THEN say may_mother_s_maiden_name_childhood_pet
+    support: 12
+    probability: 0.2408
+    alternatives: {right_and_your_pin_as_well_please: 0.228, current_balance_is_660_in_credit: 0.2049, could_you_provide_a_detailed_fraud_report_now: 0.133}
+    source: compiled
+    evidence: [star-1069#1, star-1537#1, star-2102#1]
+  - rule: IF customer account_number_pin, after can_you_tell_me_your_account_number_please THEN say right_and_your_pin_as_well_please
+    support: 154
+    probability: 0.5647
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.2115, current_balance_is_660_in_credit: 0.105}
+    source: compiled
+    evidence: [star-1224#2, star-3524#2, star-3531#2]
+  - rule: IF customer pin_is_1596 THEN say could_you_provide_a_detailed_fraud_report_now
+    support: 4
+    probability: 0.3077
+    alternatives: {report_has_been_successfully_submitted_we_will: 0.3077, could_you_provide_your_date_of_birth_please: 0.2308, can_you_tell_me_your_account_number_please: 0.1538}
     source: compiled
     evidence: [star-1363#4, star-1363#5, star-2175#4]
-  - rule: IF customer pin_is_1596, after could_you_provide_your_date_of_birth_please THEN say report_has_been_successfully_submitted_we_will
-    support: 67
-    probability: 0.3282
-    alternatives: {could_you_provide_a_detailed_fraud_report_now: 0.2702, could_you_provide_your_date_of_birth_please: 0.165}
-    source: compiled
-    evidence: [star-2175#4, star-2360#5]
-  - rule: IF customer pin_is_1596, after right_and_your_pin_as_well_please THEN say could_you_provide_your_date_of_birth_please
-    support: 93
-    probability: 0.2628
-    alternatives: {could_you_provide_a_detailed_fraud_report_now: 0.2455, report_has_been_successfully_submitted_we_will: 0.1943, can_you_tell_me_your_account_number_please: 0.1284}
-    source: compiled
-    evidence: [star-2601#2, star-3154#6, star-3452#3]
-  - rule: IF customer pin_is_1596, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
-    support: 116
-    probability: 0.4235
-    alternatives: {right_and_your_pin_as_well_please: 0.2454}
-    source: compiled
-    evidence: [star-3400#2, star-4068#8, star-4535#1]
   - rule: IF customer hate_banks THEN say anything_else_that_i_can
     support: 6
     probability: 0.5455
@@ -1046,45 +794,27 @@ rules:
     alternatives: {anything_else_that_i_can: 0.1371}
     source: compiled
     evidence: [star-591#1]
-  - rule: IF customer hate_banks, after could_you_provide_your_date_of_birth_please THEN say sorry_but_i_cannot_authenticate
-    support: 75
-    probability: 0.3071
-    alternatives: {could_you_provide_a_detailed_fraud_report_now: 0.1718, sorry_i_don_t_quite_understand_what_you_mean: 0.1518, report_has_been_successfully_submitted_we_will: 0.1391}
-    source: compiled
-    evidence: [star-2186#5]
   - rule: IF customer why_am_i_talking THEN say sorry_i_don_t_quite_understand_what_you_mean
     support: 6
     probability: 0.5455
     alternatives: {could_you_provide_your_date_of_birth_please: 0.2727, sorry_but_i_cannot_authenticate: 0.1818}
     source: compiled
-    evidence: [star-784#5, star-1110#8, star-1275#4]
-  - rule: IF customer why_am_i_talking, after could_you_provide_your_date_of_birth_please THEN say sorry_but_i_cannot_authenticate
-    support: 76
-    probability: 0.2374
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.2347, customer_service_ai_of_the_international_banking: 0.1426, sorry_i_don_t_quite_understand_what_you_mean: 0.1299}
-    source: compiled
-    evidence: [star-2112#4, star-2449#4, star-3186#3]
+    evidence: [star-784#5, star-1275#4, star-1420#3]
   - rule: IF customer yes THEN say could_you_provide_your_date_of_birth_please
     support: 3
     probability: 0.375
     alternatives: {report_has_been_successfully_submitted_we_will: 0.375, sorry_i_don_t_quite_understand_what_you_mean: 0.25}
     source: compiled
     evidence: [star-802#7, star-982#1, star-1261#5]
-  - rule: IF customer yes, after sorry_i_don_t_quite_understand_what_you_mean THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 39
-    probability: 0.5991
-    alternatives: {thank_you_and_goodbye: 0.1403}
-    source: compiled
-    evidence: [star-3196#7]
   - rule: IF customer can_t_remember_date_much_less_birth THEN say sorry_but_i_cannot_authenticate
-    support: 7
-    probability: 0.7
-    alternatives: {what_was_your_mother_s_maiden_name: 0.3}
+    support: 6
+    probability: 0.6667
+    alternatives: {what_was_your_mother_s_maiden_name: 0.3333}
     source: compiled
     evidence: [star-741#4, star-1041#3, star-1110#5]
   - rule: IF customer can_t_remember_date_much_less_birth, after anything_else_that_i_can THEN say thank_you_and_goodbye
     support: 141
-    probability: 0.7748
+    probability: 0.7815
     source: compiled
     evidence: [star-3204#6]
   - rule: IF customer 12_2001 THEN say what_was_your_mother_s_maiden_name
@@ -1092,80 +822,39 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [star-680#3, star-808#4, star-1262#4]
-  - rule: IF customer missing_money THEN say could_you_provide_your_date_of_birth_please
-    support: 3
-    probability: 0.25
-    alternatives: {report_has_been_successfully_submitted_we_will: 0.25, right_and_your_pin_as_well_please: 0.1667, sorry_i_don_t_quite_understand_what_you_mean: 0.1667}
+  - rule: IF customer missing_money THEN say report_has_been_successfully_submitted_we_will
+    support: 4
+    probability: 0.3077
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.2308, right_and_your_pin_as_well_please: 0.1538, sorry_i_don_t_quite_understand_what_you_mean: 0.1538}
     source: compiled
     evidence: [star-591#5, star-736#5, star-784#6]
-  - rule: IF customer missing_money, after could_you_provide_a_detailed_fraud_report_now THEN say report_has_been_successfully_submitted_we_will
-    support: 73
-    probability: 0.7842
-    source: compiled
-    evidence: [star-591#5, star-736#5, star-1500#4]
-  - rule: IF customer missing_money, after sorry_i_don_t_quite_understand_what_you_mean THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 39
-    probability: 0.3044
-    alternatives: {thank_you_and_goodbye: 0.2259, could_you_provide_your_date_of_birth_please: 0.1577}
-    source: compiled
-    evidence: [star-784#6, star-1185#5, star-1331#5]
-  - rule: IF customer missing_money, after sorry_but_i_cannot_authenticate THEN say need_it_to_authenticate_your_account
-    support: 4
-    probability: 0.2234
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1935, sorry_but_i_cannot_authenticate: 0.1714}
-    source: compiled
-    evidence: [star-1060#4, star-3380#5]
-  - rule: IF customer missing_money, after report_has_been_successfully_submitted_we_will THEN say anything_else_that_i_can
-    support: 113
-    probability: 0.3999
-    alternatives: {thank_you_and_goodbye: 0.2432, sorry_i_don_t_quite_understand_what_you_mean: 0.1375, report_has_been_successfully_submitted_we_will: 0.1131}
-    source: compiled
-    evidence: [star-1214#6, star-1492#5]
   - rule: IF customer hello_i_need_some_help THEN say could_i_get_your_full_name_please
     support: 3
-    probability: 0.2308
-    alternatives: {hello_how_can_i_help: 0.2308, sorry_i_don_t_quite_understand_what_you_mean: 0.2308, anything_else_that_i_can: 0.1538}
+    probability: 0.1765
+    alternatives: {hello_how_can_i_help: 0.1765, sorry_i_don_t_quite_understand_what_you_mean: 0.1765, anything_else_that_i_can: 0.1176}
     source: compiled
     evidence: [star-601#0, star-646#6, star-732#4]
-  - rule: IF customer hello_i_need_some_help, after report_has_been_successfully_submitted_we_will THEN say anything_else_that_i_can
-    support: 114
-    probability: 0.4687
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.2135, thank_you_and_goodbye: 0.1802, report_has_been_successfully_submitted_we_will: 0.1049}
-    source: compiled
-    evidence: [star-646#6, star-2849#5, star-3245#6]
-  - rule: IF customer hello_i_need_some_help, after sorry_but_i_cannot_authenticate THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 28
-    probability: 0.2842
-    alternatives: {need_it_to_authenticate_your_account: 0.1778, sorry_but_i_cannot_authenticate: 0.1383, anything_else_that_i_can: 0.1161}
-    source: compiled
-    evidence: [star-732#4, star-1044#6, star-2583#5]
-  - rule: IF customer hello_i_need_some_help, after sorry_i_don_t_quite_understand_what_you_mean THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 40
-    probability: 0.4926
-    alternatives: {could_you_provide_a_detailed_fraud_report_now: 0.1368, anything_else_that_i_can: 0.1251}
-    source: compiled
-    evidence: [star-1044#7, star-3325#4]
   - rule: IF customer 93_i_forgot_what_i_was_doing_for_a_second THEN say could_you_provide_your_date_of_birth_please
     support: 6
-    probability: 0.4
-    alternatives: {anything_else_that_i_can: 0.2667, sorry_but_i_cannot_authenticate: 0.2, may_mother_s_maiden_name_childhood_pet: 0.1333}
+    probability: 0.4615
+    alternatives: {anything_else_that_i_can: 0.3077, sorry_but_i_cannot_authenticate: 0.2308}
     source: compiled
     evidence: [star-618#3, star-664#6, star-1023#8]
   - rule: IF customer 93_i_forgot_what_i_was_doing_for_a_second, after could_you_provide_your_date_of_birth_please THEN say sorry_but_i_cannot_authenticate
     support: 75
-    probability: 0.3358
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.293, need_verify_your_identity: 0.1555}
+    probability: 0.3359
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.2931, need_verify_your_identity: 0.1556}
     source: compiled
     evidence: [star-618#3, star-1035#4, star-1035#6]
   - rule: IF customer 93_i_forgot_what_i_was_doing_for_a_second, after report_has_been_successfully_submitted_we_will THEN say anything_else_that_i_can
     support: 114
-    probability: 0.8723
+    probability: 0.8731
     source: compiled
     evidence: [star-664#6, star-1023#8, star-4728#5]
   - rule: IF customer 93_i_forgot_what_i_was_doing_for_a_second, after hello_how_can_i_help THEN say could_i_get_your_full_name_please
     support: 62
-    probability: 0.6092
-    alternatives: {anything_else_that_i_can: 0.1788}
+    probability: 0.6132
+    alternatives: {anything_else_that_i_can: 0.1795}
     source: compiled
     evidence: [star-2126#1, star-4355#8]
   - rule: IF customer name_is_john_smith_check_my_bank_balance THEN say can_you_tell_me_your_account_number_please
@@ -1180,119 +869,57 @@ rules:
     alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.5}
     source: compiled
     evidence: [star-680#6, star-1420#4, star-2170#5]
-  - rule: IF customer don_t_understand, after sorry_but_i_cannot_authenticate THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 28
-    probability: 0.3551
-    alternatives: {anything_else_that_i_can: 0.2941, thank_you_and_goodbye: 0.139}
-    source: compiled
-    evidence: [star-680#6, star-2214#3, star-2702#3]
-  - rule: IF customer don_t_understand, after sorry_i_don_t_quite_understand_what_you_mean THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 40
-    probability: 0.4764
-    alternatives: {lost_your_debit_card: 0.2354, anything_else_that_i_can: 0.172}
-    source: compiled
-    evidence: [star-1420#4, star-2170#5]
-  - rule: IF customer don_t_understand, after could_you_provide_a_detailed_fraud_report_now THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 7
-    probability: 0.427
-    alternatives: {report_has_been_successfully_submitted_we_will: 0.3405}
-    source: compiled
-    evidence: [star-4355#5]
   - rule: IF customer 29_02_1980 THEN say what_was_your_mother_s_maiden_name
-    support: 5
-    probability: 0.7143
-    alternatives: {right_and_your_pin_as_well_please: 0.2857}
+    support: 6
+    probability: 0.75
+    alternatives: {right_and_your_pin_as_well_please: 0.25}
     source: compiled
     evidence: [star-913#3, star-1185#7, star-1320#4]
-  - rule: IF customer remembered_my_pin_is_3941_or_9503 THEN say report_has_been_successfully_submitted_we_will
+  - rule: IF customer pin_is_3941_or_9503 THEN say report_has_been_successfully_submitted_we_will
     support: 4
-    probability: 0.6667
-    alternatives: {could_you_provide_a_detailed_fraud_report_now: 0.3333}
+    probability: 1.0
     source: compiled
-    evidence: [star-771#4, star-1199#4, star-1984#4]
-  - rule: IF customer remembered_my_pin_is_3941_or_9503, after right_and_your_pin_as_well_please THEN say could_you_provide_a_detailed_fraud_report_now
-    support: 19
-    probability: 0.3387
-    alternatives: {report_has_been_successfully_submitted_we_will: 0.2955, could_you_provide_your_date_of_birth_please: 0.2532}
-    source: compiled
-    evidence: [star-4520#3]
+    evidence: [star-1984#4, star-2249#4, star-2610#4]
   - rule: IF customer too THEN say sorry_but_i_cannot_authenticate
     support: 4
-    probability: 0.4
-    alternatives: {thank_you_and_goodbye: 0.4, could_you_provide_your_date_of_birth_please: 0.2}
+    probability: 0.5
+    alternatives: {thank_you_and_goodbye: 0.5}
     source: compiled
     evidence: [star-680#9, star-718#5, star-802#3]
-  - rule: IF customer too, after sorry_i_don_t_quite_understand_what_you_mean THEN say thank_you_and_goodbye
-    support: 43
-    probability: 0.4113
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.3185, sorry_but_i_cannot_authenticate: 0.1278}
+  - rule: IF customer confused THEN say can_you_tell_me_your_account_number_please
+    support: 2
+    probability: 0.1667
+    alternatives: {report_has_been_successfully_submitted_we_will: 0.1667, sorry_but_i_cannot_authenticate: 0.1667, sorry_i_don_t_quite_understand_what_you_mean: 0.1667}
     source: compiled
-    evidence: [star-680#9, star-1179#4]
-  - rule: IF customer too, after report_has_been_successfully_submitted_we_will THEN say thank_you_and_goodbye
-    support: 93
-    probability: 0.7271
-    alternatives: {anything_else_that_i_can: 0.1148, sorry_i_don_t_quite_understand_what_you_mean: 0.1136}
-    source: compiled
-    evidence: [star-1435#5]
-  - rule: IF customer too, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
-    support: 114
-    probability: 0.5422
-    alternatives: {sorry_but_i_cannot_authenticate: 0.1771, right_and_your_pin_as_well_please: 0.1348}
-    source: compiled
-    evidence: [star-1511#2]
-  - rule: IF customer confused THEN say thank_you_and_goodbye
-    support: 3
-    probability: 0.2727
-    alternatives: {can_you_tell_me_your_account_number_please: 0.1818, report_has_been_successfully_submitted_we_will: 0.1818, sorry_but_i_cannot_authenticate: 0.1818}
-    source: compiled
-    evidence: [star-725#5, star-1235#5, star-1309#8]
-  - rule: IF customer confused, after right_and_your_pin_as_well_please THEN say report_has_been_successfully_submitted_we_will
-    support: 28
-    probability: 0.2543
-    alternatives: {what_was_your_mother_s_maiden_name: 0.2142, could_you_provide_a_detailed_fraud_report_now: 0.1408}
-    source: compiled
-    evidence: [star-1342#4, star-4368#3]
-  - rule: IF customer confused, after what_was_your_mother_s_maiden_name THEN say sorry_but_i_cannot_authenticate
-    support: 17
-    probability: 0.3312
-    alternatives: {report_has_been_successfully_submitted_we_will: 0.164, what_was_the_name_of_the_pet_you_had_as_a_child: 0.1566, what_was_your_mother_s_maiden_name: 0.1245}
-    source: compiled
-    evidence: [star-1772#6]
+    evidence: [star-725#5, star-756#5, star-1235#5]
   - rule: IF customer confused, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
     support: 83
-    probability: 0.3735
-    alternatives: {sorry_but_i_cannot_authenticate: 0.2473, need_verify_your_identity: 0.1416, report_has_been_successfully_submitted_we_will: 0.1051}
+    probability: 0.3541
+    alternatives: {sorry_but_i_cannot_authenticate: 0.2323, need_verify_your_identity: 0.1291}
     source: compiled
     evidence: [star-2017#4, star-2583#3, star-3154#3]
+  - rule: IF customer confused, after thank_you_and_goodbye THEN say thank_you_and_goodbye
+    support: 100
+    probability: 0.673
+    source: compiled
+    evidence: [star-3445#8]
   - rule: IF customer cooper THEN say what_was_the_name_of_the_pet_you_had_as_a_child
     support: 3
     probability: 1.0
     source: compiled
     evidence: [star-1341#5, star-1363#3, star-1832#5]
-  - rule: IF customer pin_is_9431 THEN say could_you_provide_a_detailed_fraud_report_now
-    support: 2
-    probability: 0.3333
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.3333, report_has_been_successfully_submitted_we_will: 0.3333}
+  - rule: IF customer pin_is_9431 THEN say report_has_been_successfully_submitted_we_will
+    support: 3
+    probability: 0.4286
+    alternatives: {could_you_provide_a_detailed_fraud_report_now: 0.2857, could_you_provide_your_date_of_birth_please: 0.2857}
     source: compiled
     evidence: [star-680#2, star-681#4, star-806#4]
-  - rule: IF customer pin_is_9431, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
-    support: 114
-    probability: 0.3894
-    alternatives: {right_and_your_pin_as_well_please: 0.3851, report_has_been_successfully_submitted_we_will: 0.1022}
-    source: compiled
-    evidence: [star-680#2, star-4186#6]
   - rule: IF customer pin_its_either_3941_or_0314 THEN say report_has_been_successfully_submitted_we_will
     support: 5
     probability: 0.625
     alternatives: {could_you_provide_a_detailed_fraud_report_now: 0.375}
     source: compiled
-    evidence: [star-664#4, star-821#4, star-1492#4]
-  - rule: IF customer pin_its_either_3941_or_0314, after right_and_your_pin_as_well_please THEN say could_you_provide_a_detailed_fraud_report_now
-    support: 20
-    probability: 0.3228
-    alternatives: {report_has_been_successfully_submitted_we_will: 0.3228, current_balance_is_660_in_credit: 0.2212}
-    source: compiled
-    evidence: [star-821#4, star-3829#2, star-3961#4]
+    evidence: [star-664#4, star-821#4, star-1497#4]
   - rule: IF customer don_t_know_it_off_the_top_of_my_head THEN say could_you_provide_your_date_of_birth_please
     support: 2
     probability: 0.5
@@ -1322,11 +949,6 @@ rules:
     alternatives: {customer_service_ai_of_the_international_banking: 0.3333}
     source: compiled
     evidence: [star-1011#5, star-1224#5, star-1291#4]
-  - rule: IF customer chicken, after customer_service_ai_of_the_international_banking THEN say customer_service_ai_of_the_international_banking
-    support: 3
-    probability: 0.9717
-    source: compiled
-    evidence: [star-1291#6]
   - rule: IF customer great_that_s_more_than_i_thought_thanks THEN say anything_else_that_i_can
     support: 2
     probability: 0.5
@@ -1340,16 +962,10 @@ rules:
     evidence: [star-681#5]
   - rule: IF customer jane_doe_my_account_85731890_i_can_t_remember THEN say could_you_provide_your_date_of_birth_please
     support: 7
-    probability: 0.7778
-    alternatives: {right_and_your_pin_as_well_please: 0.2222}
+    probability: 0.7
+    alternatives: {right_and_your_pin_as_well_please: 0.3}
     source: compiled
     evidence: [star-614#3, star-646#1, star-741#1]
-  - rule: IF customer jane_doe_my_account_85731890_i_can_t_remember, after report_has_been_successfully_submitted_we_will THEN say anything_else_that_i_can
-    support: 113
-    probability: 0.7618
-    alternatives: {thank_you_and_goodbye: 0.1301}
-    source: compiled
-    evidence: [star-1814#5]
   - rule: IF customer hi_would_like_to_submit_a_fraud_report THEN say can_you_tell_me_your_account_number_please
     support: 3
     probability: 0.6
@@ -1363,111 +979,81 @@ rules:
     source: compiled
     evidence: [star-3471#1, star-4873#1]
   - rule: IF unknown THEN say thank_you_and_goodbye
-    support: 26
-    probability: 0.1605
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1481, anything_else_that_i_can: 0.1111}
+    support: 27
+    probability: 0.1698
+    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1384, anything_else_that_i_can: 0.1069, what_was_your_mother_s_maiden_name: 0.1006}
     source: compiled
-    evidence: [star-607#4, star-607#7, star-648#6]
-  - rule: IF unknown, after sorry_but_i_cannot_authenticate THEN say sorry_but_i_cannot_authenticate
-    support: 31
-    probability: 0.2149
-    alternatives: {thank_you_and_goodbye: 0.1914, sorry_i_don_t_quite_understand_what_you_mean: 0.1497, anything_else_that_i_can: 0.1196}
-    source: compiled
-    evidence: [star-607#4, star-607#7, star-901#4]
+    evidence: [star-601#5, star-607#4, star-607#7]
   - rule: IF unknown, after could_you_provide_your_date_of_birth_please THEN say what_was_your_mother_s_maiden_name
-    support: 88
-    probability: 0.3136
-    alternatives: {could_you_provide_your_date_of_birth_please: 0.1887, report_has_been_successfully_submitted_we_will: 0.1288}
+    support: 89
+    probability: 0.3269
+    alternatives: {could_you_provide_your_date_of_birth_please: 0.1672, report_has_been_successfully_submitted_we_will: 0.1324}
     source: compiled
     evidence: [star-681#3, star-747#4, star-776#3]
   - rule: IF unknown, after report_has_been_successfully_submitted_we_will THEN say anything_else_that_i_can
     support: 120
-    probability: 0.4362
-    alternatives: {thank_you_and_goodbye: 0.1832, sorry_i_don_t_quite_understand_what_you_mean: 0.1554}
+    probability: 0.4287
+    alternatives: {thank_you_and_goodbye: 0.1992, sorry_i_don_t_quite_understand_what_you_mean: 0.1326, report_has_been_successfully_submitted_we_will: 0.1048}
     source: compiled
     evidence: [star-704#6, star-713#5, star-736#6]
   - rule: IF unknown, after what_was_your_mother_s_maiden_name THEN say what_was_the_name_of_the_pet_you_had_as_a_child
     support: 89
-    probability: 0.6728
+    probability: 0.6486
     source: compiled
     evidence: [star-749#5, star-808#5, star-1268#3]
-  - rule: IF unknown, after can_you_tell_me_your_account_number_please THEN say could_you_provide_your_date_of_birth_please
-    support: 124
-    probability: 0.3358
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1197, sorry_but_i_cannot_authenticate: 0.1091}
+  - rule: IF unknown, after sorry_i_don_t_quite_understand_what_you_mean THEN say sorry_i_don_t_quite_understand_what_you_mean
+    support: 57
+    probability: 0.3592
+    alternatives: {thank_you_and_goodbye: 0.2458, anything_else_that_i_can: 0.1195}
     source: compiled
-    evidence: [star-771#3, star-771#6, star-1246#3]
+    evidence: [star-771#4, star-885#6, star-1179#7]
   - rule: IF unknown, after what_was_the_name_of_the_pet_you_had_as_a_child THEN say report_has_been_successfully_submitted_we_will
     support: 44
-    probability: 0.2642
-    alternatives: {could_you_provide_a_detailed_fraud_report_now: 0.1548, sorry_but_i_cannot_authenticate: 0.1248, what_was_the_name_of_the_pet_you_had_as_a_child: 0.1158}
+    probability: 0.2662
+    alternatives: {could_you_provide_a_detailed_fraud_report_now: 0.1562, sorry_but_i_cannot_authenticate: 0.1171, what_was_the_name_of_the_pet_you_had_as_a_child: 0.1165}
     source: compiled
     evidence: [star-815#6, star-1129#8, star-1185#9]
-  - rule: IF unknown, after sorry_i_don_t_quite_understand_what_you_mean THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 59
-    probability: 0.3881
-    alternatives: {thank_you_and_goodbye: 0.2511, anything_else_that_i_can: 0.1268}
-    source: compiled
-    evidence: [star-885#6, star-1179#7, star-1390#5]
-  - rule: IF unknown, after hello_how_can_i_help THEN say account_number_and_pin
-    support: 3
-    probability: 0.1843
-    alternatives: {thank_you_and_goodbye: 0.134, can_you_tell_me_your_account_number_please: 0.1041}
-    source: compiled
-    evidence: [star-1246#4]
-  - rule: IF unknown, after may_mother_s_maiden_name_childhood_pet THEN say what_was_your_mother_s_maiden_name
-    support: 17
-    probability: 0.2151
-    alternatives: {sorry_but_i_cannot_authenticate: 0.1965, sorry_i_don_t_quite_understand_what_you_mean: 0.1627, could_you_provide_your_date_of_birth_please: 0.1201}
-    source: compiled
-    evidence: [star-1876#5, star-2270#3, star-2491#7]
   - rule: IF unknown, after current_balance_is_660_in_credit THEN say anything_else_that_i_can
-    support: 39
-    probability: 0.6051
-    alternatives: {thank_you_and_goodbye: 0.2968}
+    support: 38
+    probability: 0.5888
+    alternatives: {thank_you_and_goodbye: 0.3154}
     source: compiled
     evidence: [star-3659#4]
   # topic closing
-  - rule: IF customer transferred, topic closing THEN say report_has_been_successfully_submitted_we_will
-    support: 106
-    probability: 0.6505
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.2432}
+  - rule: IF customer someone_or_transfers, topic closing THEN say report_has_been_successfully_submitted_we_will
+    support: 107
+    probability: 0.6472
+    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.2434}
     source: compiled
     evidence: [star-579#5, star-614#5, star-664#5]
-  - rule: IF customer don, topic closing THEN say sorry_i_don_t_quite_understand_what_you_mean
+  - rule: IF customer don_t_know, topic closing THEN say sorry_i_don_t_quite_understand_what_you_mean
     support: 46
-    probability: 0.2162
-    alternatives: {report_has_been_successfully_submitted_we_will: 0.2049, thank_you_and_goodbye: 0.1926, anything_else_that_i_can: 0.1822}
+    probability: 0.2161
+    alternatives: {report_has_been_successfully_submitted_we_will: 0.2034, thank_you_and_goodbye: 0.1911, anything_else_that_i_can: 0.181}
     source: compiled
     evidence: [star-607#8, star-719#4, star-725#8]
-  - rule: IF customer remember, topic closing THEN say report_has_been_successfully_submitted_we_will
-    support: 39
-    probability: 0.2464
-    alternatives: {thank_you_and_goodbye: 0.2383, anything_else_that_i_can: 0.2175, sorry_i_don_t_quite_understand_what_you_mean: 0.2048}
-    source: compiled
-    evidence: [star-579#7, star-680#8, star-719#1]
   - rule: IF customer account, topic closing THEN say report_has_been_successfully_submitted_we_will
-    support: 31
-    probability: 0.2821
-    alternatives: {thank_you_and_goodbye: 0.2324, sorry_i_don_t_quite_understand_what_you_mean: 0.2287, anything_else_that_i_can: 0.2279}
+    support: 29
+    probability: 0.3682
+    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.2967, anything_else_that_i_can: 0.2953}
     source: compiled
-    evidence: [star-601#5, star-646#5, star-982#5]
-  - rule: IF customer pin_is_7402, topic closing THEN say report_has_been_successfully_submitted_we_will
-    support: 19
-    probability: 0.6797
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1451, could_you_provide_a_detailed_fraud_report_now: 0.1022}
+    evidence: [star-982#5, star-982#7, star-1011#6]
+  - rule: IF customer 7402, topic closing THEN say report_has_been_successfully_submitted_we_will
+    support: 18
+    probability: 0.6705
+    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1427, could_you_provide_a_detailed_fraud_report_now: 0.1081}
     source: compiled
     evidence: [star-649#3, star-1214#5, star-1333#4]
   - rule: IF customer need_help, topic closing THEN say thank_you_and_goodbye
     support: 5
-    probability: 0.2772
-    alternatives: {anything_else_that_i_can: 0.2433, report_has_been_successfully_submitted_we_will: 0.1473, good_day: 0.1429}
+    probability: 0.2844
+    alternatives: {anything_else_that_i_can: 0.2489, good_day: 0.1465, sorry_i_don_t_quite_understand_what_you_mean: 0.1407}
     source: compiled
     evidence: [star-1311#6, star-1500#8, star-2196#4]
   - rule: IF customer what_am_i_doing, topic closing THEN say thank_you_and_goodbye
     support: 6
-    probability: 0.252
-    alternatives: {anything_else_that_i_can: 0.2191, sorry_i_don_t_quite_understand_what_you_mean: 0.1845, report_has_been_successfully_submitted_we_will: 0.1353}
+    probability: 0.2534
+    alternatives: {anything_else_that_i_can: 0.2201, sorry_i_don_t_quite_understand_what_you_mean: 0.1837, report_has_been_successfully_submitted_we_will: 0.1319}
     source: compiled
     evidence: [star-618#4, star-741#7, star-982#3]
   - rule: IF customer hi, topic closing THEN say sorry_i_don_t_quite_understand_what_you_mean
@@ -1478,55 +1064,67 @@ rules:
     evidence: [star-3540#6, star-4052#5]
   - rule: IF customer can_t_remember_but_my_childhood_pets, topic closing THEN say report_has_been_successfully_submitted_we_will
     support: 6
-    probability: 0.4937
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.3382}
+    probability: 0.4884
+    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.3345, could_you_provide_a_detailed_fraud_report_now: 0.1042}
     source: compiled
     evidence: [star-677#4, star-1470#4, star-3160#6]
   - rule: IF customer noticed_suspicious_activity_on_my_account_over, topic closing THEN say report_has_been_successfully_submitted_we_will
     support: 10
-    probability: 0.6762
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.2003}
+    probability: 0.6723
+    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1973}
     source: compiled
     evidence: [star-704#5, star-825#6, star-864#5]
   - rule: IF customer yes, topic closing THEN say report_has_been_successfully_submitted_we_will
     support: 4
-    probability: 0.3152
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.2117, thank_you_and_goodbye: 0.1717, anything_else_that_i_can: 0.1424}
+    probability: 0.3141
+    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.2111, thank_you_and_goodbye: 0.1706, anything_else_that_i_can: 0.1415}
     source: compiled
     evidence: [star-802#7, star-1261#5, star-1447#6]
+  - rule: IF customer hello_i_need_some_help, topic closing THEN say thank_you_and_goodbye
+    support: 3
+    probability: 0.2598
+    alternatives: {anything_else_that_i_can: 0.2291, sorry_i_don_t_quite_understand_what_you_mean: 0.1657, good_day: 0.1343}
+    source: compiled
+    evidence: [star-601#0, star-646#6, star-1044#6]
   - rule: IF customer too, topic closing THEN say thank_you_and_goodbye
     support: 4
-    probability: 0.3405
-    alternatives: {anything_else_that_i_can: 0.2514, good_day: 0.1748, sorry_i_don_t_quite_understand_what_you_mean: 0.1}
+    probability: 0.3294
+    alternatives: {anything_else_that_i_can: 0.2434, good_day: 0.1691}
     source: compiled
-    evidence: [star-680#9, star-1179#4, star-1435#5]
+    evidence: [star-680#9, star-1069#4, star-1179#4]
   # topic opening
   - rule: IF customer thanks, topic opening THEN say could_you_provide_your_date_of_birth_please
-    support: 21
-    probability: 0.5561
-    alternatives: {sorry_but_i_cannot_authenticate: 0.4439}
+    support: 23
+    probability: 0.3993
+    alternatives: {sorry_but_i_cannot_authenticate: 0.3218, what_was_your_mother_s_maiden_name: 0.2789}
     source: compiled
     evidence: [star-649#0, star-802#4, star-802#5]
   - rule: IF customer ok, topic opening THEN say could_you_provide_your_date_of_birth_please
     support: 4
-    probability: 0.4005
-    alternatives: {sorry_but_i_cannot_authenticate: 0.2888, what_was_your_mother_s_maiden_name: 0.2604}
+    probability: 0.4014
+    alternatives: {sorry_but_i_cannot_authenticate: 0.2895, what_was_your_mother_s_maiden_name: 0.261}
     source: compiled
     evidence: [star-828#6, star-2175#3, star-2669#2]
+  - rule: IF customer confused, topic opening THEN say could_you_provide_your_date_of_birth_please
+    support: 4
+    probability: 0.1811
+    alternatives: {sorry_but_i_cannot_authenticate: 0.1476, what_was_your_mother_s_maiden_name: 0.1412, can_you_tell_me_your_account_number_please: 0.1152}
+    source: compiled
+    evidence: [star-725#5, star-1235#5, star-1312#4]
   - rule: IF customer pin_is_9431, topic opening THEN say could_you_provide_your_date_of_birth_please
-    support: 3
-    probability: 0.2146
-    alternatives: {what_was_your_mother_s_maiden_name: 0.1398, sorry_but_i_cannot_authenticate: 0.1336, can_you_tell_me_your_account_number_please: 0.114}
+    support: 4
+    probability: 0.2222
+    alternatives: {what_was_your_mother_s_maiden_name: 0.146, sorry_but_i_cannot_authenticate: 0.1392, can_you_tell_me_your_account_number_please: 0.1127}
     source: compiled
     evidence: [star-680#2, star-1035#7, star-1036#5]
   - rule: IF unknown, topic opening THEN say could_you_provide_your_date_of_birth_please
-    support: 35
-    probability: 0.2021
-    alternatives: {sorry_but_i_cannot_authenticate: 0.1643, what_was_your_mother_s_maiden_name: 0.1552}
+    support: 34
+    probability: 0.2097
+    alternatives: {sorry_but_i_cannot_authenticate: 0.1697, what_was_your_mother_s_maiden_name: 0.1629, what_was_the_name_of_the_pet_you_had_as_a_child: 0.1047}
     source: compiled
     evidence: [star-607#4, star-607#7, star-681#3]
 actions:
-  transferred:
+  someone_or_transfers:
     role: customer
     says:
       - I lost my debit card and before I could cancel it, somebody withdrew $300 at an ATM.
@@ -1540,12 +1138,8 @@ actions:
       - Hello someone has transferred 500 from my account !
     size: 408
     examples:
-      - I lost my debit card and before I could cancel it, somebody withdrew $300 at an ATM
-      - Somebody has transferred $500 from my account
-      - There has been suspicious behavior on my account recently, with frequent money transfers of $10 over the past week
       - Hi, I need to file a fraud report, please
       - Hi. I lost my debit card and someone withdrew $300 from an ATM. Please help!
-      - Someone transferred $500 from my account!
       - Hi, there have been frequent money transfers of 10 over the past week
       - I lost my debit card and someone took out $300 from my account. Can you help me?
   tyler_jones_or_john_smith_or_jane_doe:
@@ -1558,12 +1152,7 @@ actions:
       - Sarah Brown
       - Katarina Miller
     size: 339
-    examples:
-      - Tyler Jones.
-      - John Smith.
-      - Jane Doe.
-      - Sarah brown
-  don:
+  don_t_know:
     role: customer
     says:
       - I can't remember
@@ -1573,10 +1162,7 @@ actions:
       - I don't know it
     size: 273
     examples:
-      - I can't remember.
       - I don't know
-      - i don't remember it
-      - I don't know it.
   remember:
     role: customer
     says:
@@ -1591,13 +1177,7 @@ actions:
       - I don't remember it, I'm sorry
     size: 218
     examples:
-      - I forgot it.
-      - i forgot my account number
-      - I forgot
       - I'm sorry. I do not remember what it is.
-      - I can't remember it right now..
-      - i don't remember my account number
-      - I don't have it
       - Sorry but I can not remember that.
   thanks:
     role: customer
@@ -1612,15 +1192,9 @@ actions:
       - No, thank you. Goodbye.
     size: 184
     examples:
-      - Bye
-      - No.
-      - Thanks again
-      - Thanks goodbye!
-      - I'm good
       - OK, thank you. Have a nice day.
       - No.Thanks again. Have a good day.
-      - No thank you goodbye.
-  351531510_or_95381901_or_68318931:
+  351531510_or_68318931_or_9931939443153:
     role: customer
     says:
       - '68318931'
@@ -1634,7 +1208,6 @@ actions:
       - Sure. My account number is 351531510.
     size: 160
     examples:
-      - '95381901.'
       - My account number is 351531510.
   pin_it_s_either:
     role: customer
@@ -1669,9 +1242,7 @@ actions:
       - Thanks for the help!
     size: 148
     examples:
-      - thank you
       - Thank you for your help
-      - That's all. Thanks for your help.
       - have a great day
       - Alright. Thank you very much. Goodbye.
       - That's it thanks for the help!
@@ -1689,7 +1260,6 @@ actions:
     examples:
       - Hi I want to report fraud on my account
       - Hello, I need to check my bank balance, please.
-      - Someone took 500 out of my account
       - Hi, there is fraud activity in my account. Can you help?
       - Help! Someone stole $500 from me!
       - I need help with my account.
@@ -1705,13 +1275,11 @@ actions:
       - wow that was fast!
     size: 98
     examples:
-      - thanks
-      - Thank you so much
       - Great. Thank you
       - Great. Thanks for all of your help. Bye!
       - That was fast
       - Great thanks
-  nemo_or_poppy:
+  charlie_or_nemo:
     role: customer
     says:
       - Charlie
@@ -1719,11 +1287,7 @@ actions:
       - Poppy
       - Molly
     size: 93
-    examples:
-      - nemo
-      - poppy
-      - molly
-  06_or_don_t_remember_my_pin:
+  06_or_15_09_1940:
     role: customer
     says:
       - 06/08/1985
@@ -1736,15 +1300,11 @@ actions:
     examples:
       - date of birth is 06/08/1985
       - I don't remember my account number or pin. My birthday is 15/09/1940.
-      - 31/06/1996.
       - My pets name was Buddy and my date of birth is 04/04/1990.
-      - I don't remember my pin,
   hello:
     role: customer
     says: Hello
     size: 59
-    examples:
-      - hello
   all_thank:
     role: customer
     says:
@@ -1755,10 +1315,6 @@ actions:
       - That is all for today. Thanks
     size: 58
     examples:
-      - That's all. Thank you!
-      - no thank you.
-      - That is all, thank you
-      - That is all for today. thanks.
       - that's all thanks
   good_bye:
     role: customer
@@ -1766,9 +1322,6 @@ actions:
       - Goodbye
       - Good bye.
     size: 44
-    examples:
-      - goodbye
-      - good bye
   name_fraud_report:
     role: customer
     says:
@@ -1777,7 +1330,6 @@ actions:
       - My name is Sarah Brown and I would like to report fraud
     size: 43
     examples:
-      - HI I would like to check my bank balance
       - My name is Tyler Jones and I want to submit a fraud report. Someone took $500 from me!
       - My name is Sarah Brown and I would like to report fraud on my bank account. I lost my debit card, and before I could cancel it, someone withdrew $300 at an ATM.
       - Hi I would like to check my balance.
@@ -1785,21 +1337,18 @@ actions:
       - Hello. I would like to check my bank balance please.
       - My name is Brian White and I want to submit a fraud report.
       - Hi! I would like to check my balance please
-  pin_is_7402:
+  '7402':
     role: customer
     says:
       - '7402'
       - '3941'
       - My PIN is 7402
     size: 40
-    examples:
-      - My PIN is 7402.
   mother_s_maiden_name_is_cooper:
     role: customer
     says: My mother's maiden name is Cooper.
     size: 36
     examples:
-      - My mother's maiden name is Cooper
       - Mother's maiden name is Cooper
       - I forgot it, my mother's maiden name is Cooper
       - Poppy. Mother's maiden name is Cooper.
@@ -1810,9 +1359,6 @@ actions:
       - Wong
       - Sanders
     size: 35
-    examples:
-      - Wong?
-      - sanders
   why_are_you_contacting:
     role: customer
     says: why are you contacting me?
@@ -1835,14 +1381,11 @@ actions:
       - Miller
       - Sanchez
     size: 29
-    examples:
-      - miller
   need_help:
     role: customer
     says: I need help.
     size: 28
     examples:
-      - I need help!
       - Hi i need help
       - I need help please
       - Hello! I need help please
@@ -1853,8 +1396,6 @@ actions:
       - I forgot my PIN
       - I've forgotten it
     size: 28
-    examples:
-      - I forgot my PIN.
   what_am_i_doing:
     role: customer
     says: What am I doing on this chat?
@@ -1868,15 +1409,12 @@ actions:
       - My name is Brian White. My PIN is 9431 I do not remember my account number.
     size: 23
     examples:
-      - My name is Sarah Brown
       - Yes my name is Sarah Brown.
       - My name is Sarah Brown, I don't remember my PIN
   hi:
     role: customer
     says: Hi
     size: 21
-    examples:
-      - hi
   what_information_do_you_need:
     role: customer
     says: What information do you need?
@@ -1894,8 +1432,6 @@ actions:
     role: customer
     says: ok
     size: 17
-    examples:
-      - Ok
   can_you_confirm_the_report_was_submitted:
     role: customer
     says:
@@ -1921,8 +1457,6 @@ actions:
     role: customer
     says: Buddy
     size: 15
-    examples:
-      - Buddy!
   account_number_pin:
     role: customer
     says:
@@ -1939,7 +1473,6 @@ actions:
     says: My pin is 1596.
     size: 14
     examples:
-      - My pin is 1596
       - I think my pin is 1596
       - 84318931431 and my pin is 1596
   hate_banks:
@@ -1949,7 +1482,6 @@ actions:
     examples:
       - God I hate banks
       - I hate banks so much
-      - I don't know it, I hate banks.
       - Thanks a lot, I hate banks!
       - That is all, I hate banks so much
       - I really hate banks
@@ -1961,8 +1493,6 @@ actions:
     role: customer
     says: 'Yes'
     size: 13
-    examples:
-      - Yes.
   can_t_remember_date_much_less_birth:
     role: customer
     says: I can't remember today's date much less my date of birth.
@@ -1988,8 +1518,6 @@ actions:
     role: customer
     says: Hello, I need some help!
     size: 11
-    examples:
-      - Hello I need some help!
   93_i_forgot_what_i_was_doing_for_a_second:
     role: customer
     says: oh I'm 93. I forgot what I was doing for a second.
@@ -2015,12 +1543,11 @@ actions:
     size: 7
     examples:
       - My birthday is 29/02/1980
-  remembered_my_pin_is_3941_or_9503:
+  pin_is_3941_or_9503:
     role: customer
     says: I just remembered! my PIN is 3941 or 9503
     size: 7
     examples:
-      - I just remembered my pin is 3941 or 9503
       - Oh wait, I think my pin is 3941 or 9503
   too:
     role: customer
@@ -2037,14 +1564,12 @@ actions:
     says: Cooper
     size: 6
     examples:
-      - Cooper.
       - It was Cooper
   pin_is_9431:
     role: customer
     says: my pin is 9431
     size: 6
     examples:
-      - My pin is 9431
       - sorry my pin is 9431
       - I just remembered my pin is 9431 or 9503
       - I just remembered my pin is 9431 or 3941
@@ -2157,12 +1682,6 @@ actions:
     examples:
       - May I have your date of birth, mother's maiden name and the name of your childhood pet?
       - May I have your mother's maiden name and the name of your childhood pet?
-  account_number_and_pin:
-    role: agent
-    says: Full name account number and pin
-    size: 17
-    examples:
-      - Account number and pin
   need_it_to_authenticate_your_account:
     role: agent
     says: I need it to authenticate your account.
@@ -2175,16 +1694,9 @@ actions:
     says: Have a good day.
     size: 14
     examples:
-      - Have a good day
       - Okay, great. Have a good day.
       - You're welcome, have a good day.
       - Sorry I am not able to help with the information provided. Have a good day
-  unfortunately_i_cannot_find_your_account:
-    role: agent
-    says: Unfortunately I cannot find your account.
-    size: 12
-    examples:
-      - Unfortunately I cannot find a balance for your account.
   need_verify_your_identity:
     role: agent
     says: I need information to verify your identity.
@@ -2210,24 +1722,6 @@ actions:
     examples:
       - I am the customer service AI of the international banking system.
       - Im a customer service AI of the international banking system. I am only able to help you issue fraud reports.
-  lost_your_debit_card:
-    role: agent
-    says: You stated you lost your debit card.
-    size: 7
-    examples:
-      - You said you lost your debit card Mr. White
-  can_you_try_to_remember_your_birthday:
-    role: agent
-    says: Can you try to remember your birthday?
-    size: 6
-  please_end_the_chat:
-    role: agent
-    says: Please end the chat.
-    size: 6
-  used_to_collect_stamps_would_you_like_to_file:
-    role: agent
-    says: I used to collect stamps. Would you like to file the fraud report?
-    size: 5
   wait:
     role: agent
     says: ''

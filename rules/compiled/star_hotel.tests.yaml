@@ -9,4 +9,4 @@ dialogues:
       - {customer: i need to book a room at the hilton, expect: may_i_have_your_name_please}
       - {customer: my name is carla, expect: when_are_you_arriving}
       - {customer: yes please, expect: {says: successfully completed}}
-      - {customer: no thanks goodbye, expect: goodbye_2}
+      - {customer: no thanks goodbye, expect: {says: goodbye}}

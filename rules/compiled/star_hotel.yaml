@@ -1,5 +1,5 @@
 # star-hotel: compiled by cuecard from build/star_hotel.jsonl (635 interactions, 3860 turns).
-# 5 topics (rated, closing, opening, category, door), 157 customer acts, 96 agent acts, 818 rules.
+# 5 topics (rated, closing, opening, category, door), 154 customer acts, 83 agent acts, 383 rules.
 # Below: the topics (what moves the state to each: its triggers and words), the rules (those without a
 # topic, then each topic's), and the acts (what each says, its size, examples).
 # `cuecard show FILE` prints the rules as a table; `cuecard show FILE --action ACT` one act.
@@ -71,7 +71,7 @@ compiled:
     customer_clustered: 0.9145
     agent_clustered: 0.9963
     topics: 5
-    rules: 818
+    rules: 383
 matcher:
   threshold: 0.2
   keyword_weight: 0.5
@@ -80,7 +80,7 @@ matcher:
 topics:
   rated:
     actions:
-      - goodbye_2
+      - goodbye
       - sorry_i_don_t_quite_understand_what_you_mean
       - old_town_inn_has_an_average_rating
       - shadyside_inn_has_an_average_rating
@@ -88,7 +88,7 @@ topics:
       - hilton_hotel_has_an_average_rating
       - thanks_for_your_help
       - what_s_it_s_rating
-      - no_thanks_goodbye
+      - thanks_goodbye_no
       - hilton_hotel_part_of_town
       - can_shadyside_inn_in_the_north_now
       - what_about_the_one
@@ -99,7 +99,6 @@ topics:
       - all_i_needed
       - what_is_the_rating_of_the_hyatt_hotel_part
       - north_part_of_town_is_noisy_what_about
-      - moderate_price_range
       - rating_of_old_town_inn_near
       - shadyside_inn_part_of_town
       - hi_what_is_the_rating_center
@@ -118,9 +117,8 @@ topics:
       - shadyside_inn_in_the_east_part_of_town
       - remembered_that_the_west_part_of_town_is_pretty
       - can_you_get_the_rating_town_near_part
-      - lot_of_great_amenities_in_the_area
     triggers:
-      - goodbye_2
+      - goodbye
       - old_town_inn_has_an_average_rating
       - sorry_i_don_t_quite_understand_what_you_mean
       - shadyside_inn_has_an_average_rating
@@ -128,9 +126,7 @@ topics:
       - hyatt_hotel_has_an_average_rating
       - hotel_is_south
       - sounds_fun_enjoy
-      - moderate_price_range
       - hyatt_hotel_in_the_west_rating
-      - lot_of_great_amenities_in_the_area
   closing:
     actions:
       - ve_successfully_completed_this_hotel_booking
@@ -142,17 +138,14 @@ topics:
       - alright_the_hilton_hotel_ticks_all_of_your_boxes
       - sorry_but_there_is_no_room_available_dates
       - sorry_but_there_is_no_room_available_requested
-      - anything_else_i_can
       - sorry_i_don_t_quite_understand_what
-      - unfortunately_there_are_no_hotels_that_match
-      - any_special_requests_that_you_want_to_let
       - would_you_like_to_try_a_different
       - actually_it_was_an_old_town_in_in_a_different
-      - goodbye
-      - thank_2
-      - please
+      - thanks_goodbye
+      - thank_day
+      - please_book
       - thank
-      - thanks_anyway_or_thats_fine
+      - thats_fine
       - would_like_two_beds_please
       - may_23rd
       - sorry_but_there_is_no_room_available_at_the_old
@@ -172,7 +165,6 @@ topics:
       - omg_i_just_got_a_text_the_wedding_in_london
       - can_we_try_old_town_inn_instead
       - wait_i_just_remembered_a_friend_recommended
-      - name_is_angela_i_will_be_there_may_12_20th
       - alright_i_read_on_a_blog_that_the_hilton_hotel
       - would_like_to_change_that_to_the_old_town_inn
       - actually_i_need_to_change_it_to_the_11th_22nd
@@ -184,16 +176,15 @@ topics:
       - appreciate
       - thanks
       - available_would_you_like_me_to_book
-      - dates_are_available_shall_i_book
       - available_then_should_i_book
       - can_i_help_you_with_anything_else
       - good_bye
     triggers:
       - now_i_just_got_a_text_from_my_partner_saying
       - omg_i_just_got_a_text_the_wedding_in_london
-      - thanks_anyway_or_thats_fine
-      - goodbye
-      - please
+      - thats_fine
+      - thanks_goodbye
+      - please_book
       - don_t_really_want_to_go_to_london_brother
       - can_we_try_old_town_inn_instead
       - actually_it_was_an_old_town_in_in_a_different
@@ -210,17 +201,13 @@ topics:
       - sorry_but_there_is_no_room_available_requested
       - available_would_you_like_me_to_book
       - sorry_i_don_t_quite_understand_what
-      - anything_else_i_can
-      - unfortunately_there_are_no_hotels_that_match
       - request_has_been_submitted_successfully_a_member
       - request_has_been_submitted_successfully_a_member_450
-      - any_special_requests_that_you_want_to_let
       - can_i_help_you_with_anything_else
       - available_then_should_i_book
       - request_has_been_submitted_successfully_a_member_301
       - would_you_like_to_try_a_different
       - good_bye
-      - dates_are_available_shall_i_book
   opening:
     actions:
       - may_i_have_your_name_please
@@ -252,8 +239,6 @@ topics:
       - any_other_requests
       - any_customer_requests
       - can_i_have_your_name_please
-      - start_and_end
-      - found_inn_located_south_it_is_in_the_moderate
       - hotel_is_called_inn
     triggers:
       - hello
@@ -272,9 +257,7 @@ topics:
       - can_i_have_your_name_please
       - any_requests
       - any_customer_requests
-      - start_and_end
       - any_other_requests
-      - found_inn_located_south_it_is_in_the_moderate
       - what_is_your_name
       - hotel_is_called_inn
   category:
@@ -284,7 +267,7 @@ topics:
       - found_inn_located_south_it_is_in_the_cheap_price
       - found_inn_located_west_it_is_in_the_cheap_price
       - found_inn_located_north_it_is_in_the_cheap_price
-      - thank_3
+      - thank_2
       - great_thanks_for_your_help
     triggers:
       - found_located_north_price_category
@@ -316,7 +299,7 @@ topics:
       - pm_please
       - order_a_cheeseburger_fries_and_two_beers
       - staying_in_room_483
-      - old_town_inn_room_351
+      - old_town_inn_room
       - request_has_been_submitted_successfully_a_member_359
       - unfortunately_there_are_no_services_available
     triggers:
@@ -334,115 +317,57 @@ topics:
 rules:
   # whatever the topic
   - rule: IF customer reservation_inn THEN say may_i_have_your_name_please
-    support: 100
-    probability: 0.5988
+    support: 101
+    probability: 0.6084
     source: compiled
     evidence: [star-75#4, star-75#5, star-78#1]
   - rule: IF customer reservation_inn, after when_are_you_arriving THEN say any_other_requests
     support: 21
-    probability: 0.2727
-    alternatives: {may_i_have_your_name_please: 0.2268, when_will_you_be_leaving_again: 0.2257, when_are_you_arriving: 0.1413}
+    probability: 0.2733
+    alternatives: {may_i_have_your_name_please: 0.2304, when_will_you_be_leaving_again: 0.2263, when_are_you_arriving: 0.1418}
     source: compiled
     evidence: [star-75#4, star-75#5, star-1134#2]
-  - rule: IF customer reservation_inn, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 42
-    probability: 0.4683
-    alternatives: {may_i_have_your_name_please: 0.2862, any_customer_requests: 0.112}
-    source: compiled
-    evidence: [star-675#2, star-2279#1, star-4167#2]
-  - rule: IF customer reservation_inn, after shadyside_inn_has_an_average_rating THEN say anything_else_that_i_can
-    support: 33
-    probability: 0.3769
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2321, goodbye_2: 0.1479, may_i_have_your_name_please: 0.1151}
-    source: compiled
-    evidence: [star-1552#7]
   - rule: IF customer reservation_inn, after alright_the_old_town_inn_ticks_all THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 20
-    probability: 0.3629
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.3078}
+    probability: 0.3934
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.3061}
     source: compiled
     evidence: [star-1769#6, star-2312#5]
-  - rule: IF customer reservation_inn, after sorry_but_there_is_no_room_available_dates THEN say sorry_but_there_is_no_room_available_dates
-    support: 23
-    probability: 0.3224
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.2198}
-    source: compiled
-    evidence: [star-3662#2]
   - rule: IF customer thank THEN say thank_you_and_goodbye
     support: 63
-    probability: 0.4809
-    alternatives: {goodbye_2: 0.3588}
+    probability: 0.4884
+    alternatives: {goodbye: 0.3566}
     source: compiled
     evidence: [star-7#7, star-39#4, star-75#7]
   - rule: IF customer thank, after any_other_requests THEN say sorry_but_there_is_no_room_available_requested
     support: 7
-    probability: 0.2776
-    alternatives: {thank_you_and_goodbye: 0.2562, goodbye_2: 0.191, may_i_have_your_name_please: 0.1071}
+    probability: 0.2795
+    alternatives: {thank_you_and_goodbye: 0.2587, goodbye: 0.1888, may_i_have_your_name_please: 0.1073}
     source: compiled
     evidence: [star-399#2, star-413#2]
-  - rule: IF customer thank, after hilton_hotel_has_an_average_rating THEN say goodbye_2
-    support: 60
-    probability: 0.774
-    alternatives: {anything_else_that_i_can: 0.1107}
-    source: compiled
-    evidence: [star-597#7]
-  - rule: IF customer thank, after would_you_like_to_search_for_any_more_hotels THEN say goodbye_2
-    support: 52
-    probability: 0.9727
+  - rule: IF customer thank, after would_you_like_to_search_for_any_more_hotels THEN say goodbye
+    support: 51
+    probability: 0.9723
     source: compiled
     evidence: [star-690#8, star-1871#4, star-2684#8]
-  - rule: IF customer thank, after hyatt_hotel_has_an_average_rating THEN say goodbye_2
-    support: 68
-    probability: 0.7957
-    alternatives: {anything_else_that_i_can: 0.166}
-    source: compiled
-    evidence: [star-840#5, star-2993#7]
-  - rule: IF customer thank, after goodbye_2 THEN say goodbye_2
-    support: 47
-    probability: 0.765
-    alternatives: {anything_else_that_i_can: 0.1127}
+  - rule: IF customer thank, after goodbye THEN say goodbye
+    support: 46
+    probability: 0.7658
+    alternatives: {anything_else_that_i_can: 0.1092}
     source: compiled
     evidence: [star-840#8, star-2203#9, star-3989#8]
-  - rule: IF customer thank, after shadyside_inn_has_an_average_rating THEN say goodbye_2
-    support: 68
-    probability: 0.7394
-    alternatives: {anything_else_that_i_can: 0.1446}
+  - rule: IF customer thank, after shadyside_inn_has_an_average_rating THEN say goodbye
+    support: 67
+    probability: 0.7448
+    alternatives: {anything_else_that_i_can: 0.1379}
     source: compiled
     evidence: [star-1112#5, star-1236#7, star-1375#7]
   - rule: IF customer thank, after any_customer_requests THEN say alright_the_shadyside_inn_ticks_all
     support: 11
-    probability: 0.4487
-    alternatives: {thank_you_and_goodbye: 0.2158, goodbye_2: 0.1609, sorry_but_there_is_no_room_available_at_the_old: 0.1028}
+    probability: 0.4514
+    alternatives: {thank_you_and_goodbye: 0.2174, goodbye: 0.1587, sorry_but_there_is_no_room_available_at_the_old: 0.1036}
     source: compiled
     evidence: [star-1234#2]
-  - rule: IF customer thank, after found_hotel_located_west_it_is_in_the_expensive THEN say goodbye_2
-    support: 49
-    probability: 0.8077
-    source: compiled
-    evidence: [star-1456#9]
-  - rule: IF customer thank, after when_are_you_arriving THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 25
-    probability: 0.4946
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.187}
-    source: compiled
-    evidence: [star-3077#3]
-  - rule: IF customer thank, after found_the_hyatt_hotel_located_south THEN say goodbye_2
-    support: 48
-    probability: 0.696
-    alternatives: {anything_else_that_i_can: 0.1692}
-    source: compiled
-    evidence: [star-3169#5, star-3169#7]
-  - rule: IF customer thank, after found_inn_located_south_it_is_in_the_moderate THEN say goodbye_2
-    support: 47
-    probability: 0.7166
-    alternatives: {thank_you_and_goodbye: 0.1512}
-    source: compiled
-    evidence: [star-4040#9]
-  - rule: IF customer thank, after found_inn_located_north_it_is_in_the_expensive THEN say goodbye_2
-    support: 48
-    probability: 0.7723
-    source: compiled
-    evidence: [star-4158#7]
   - rule: IF customer hello THEN say hello_how_can_i_help
     support: 139
     probability: 0.9026
@@ -450,44 +375,38 @@ rules:
     evidence: [star-7#0, star-35#0, star-68#0]
   - rule: IF customer don_t_really_want_to_go_to_london_brother THEN say anything_else_that_i_can
     support: 28
-    probability: 0.2029
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.1957, thank_you_and_goodbye: 0.1812, sorry_but_your_booking_request_failed: 0.1232}
+    probability: 0.2014
+    alternatives: {ve_successfully_completed_this_hotel_booking: 0.1942, thank_you_and_goodbye: 0.1871, sorry_but_your_booking_request_failed: 0.1223}
     source: compiled
     evidence: [star-584#5, star-587#6, star-594#6]
   - rule: IF customer don_t_really_want_to_go_to_london_brother, after sorry_but_there_is_no_room_available_requested THEN say thank_you_and_goodbye
-    support: 37
-    probability: 0.3563
-    alternatives: {anything_else_that_i_can: 0.2265, sorry_i_don_t_quite_understand_what: 0.1086}
+    support: 38
+    probability: 0.3605
+    alternatives: {anything_else_that_i_can: 0.2249, sorry_i_don_t_quite_understand_what: 0.1079}
     source: compiled
     evidence: [star-587#6, star-958#6, star-1136#6]
   - rule: IF customer don_t_really_want_to_go_to_london_brother, after when_are_you_arriving THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
     support: 28
-    probability: 0.3654
-    alternatives: {when_are_you_arriving: 0.1601, sorry_but_there_is_no_room_available_at_the_old: 0.1494}
+    probability: 0.3652
+    alternatives: {when_are_you_arriving: 0.1601, sorry_but_there_is_no_room_available_at_the_old: 0.1493}
     source: compiled
     evidence: [star-594#6, star-1400#6, star-2828#4]
-  - rule: IF customer don_t_really_want_to_go_to_london_brother, after found_inn_located_north_it_is_in_the_expensive THEN say would_you_like_to_search_for_any_more_hotels
-    support: 8
-    probability: 0.4073
-    alternatives: {anything_else_that_i_can: 0.3353}
-    source: compiled
-    evidence: [star-652#5]
   - rule: IF customer don_t_really_want_to_go_to_london_brother, after alright_the_old_town_inn_ticks_all THEN say ve_successfully_completed_this_hotel_booking
     support: 45
-    probability: 0.4933
-    alternatives: {sorry_but_your_booking_request_failed: 0.4033}
+    probability: 0.4932
+    alternatives: {sorry_but_your_booking_request_failed: 0.4032}
     source: compiled
     evidence: [star-663#6, star-734#6, star-2040#6]
   - rule: IF customer don_t_really_want_to_go_to_london_brother, after ve_successfully_completed_this_hotel_booking THEN say thank_you_and_goodbye
-    support: 71
-    probability: 0.4483
-    alternatives: {anything_else_that_i_can: 0.2246, ve_successfully_completed_this_hotel_booking: 0.1154}
+    support: 72
+    probability: 0.4518
+    alternatives: {anything_else_that_i_can: 0.2239, ve_successfully_completed_this_hotel_booking: 0.1141}
     source: compiled
     evidence: [star-716#6, star-859#6, star-978#6]
   - rule: IF customer don_t_really_want_to_go_to_london_brother, after found_located_center_price_category THEN say would_you_like_to_search_for_any_more_hotels
     support: 9
-    probability: 0.4028
-    alternatives: {anything_else_that_i_can: 0.1808}
+    probability: 0.4019
+    alternatives: {anything_else_that_i_can: 0.1801}
     source: compiled
     evidence: [star-855#5, star-3756#5]
   - rule: IF customer don_t_really_want_to_go_to_london_brother, after alright_the_shadyside_inn_ticks_all THEN say ve_successfully_completed_this_hotel_booking
@@ -499,181 +418,98 @@ rules:
   - rule: IF customer don_t_really_want_to_go_to_london_brother, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say ve_successfully_completed_this_hotel_booking
     support: 42
     probability: 0.4995
-    alternatives: {sorry_but_your_booking_request_failed: 0.2884, alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.1438}
+    alternatives: {sorry_but_your_booking_request_failed: 0.2884, alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.1437}
     source: compiled
     evidence: [star-971#6, star-1289#6, star-2082#6]
   - rule: IF customer don_t_really_want_to_go_to_london_brother, after sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
-    support: 52
-    probability: 0.3582
-    alternatives: {sorry_but_your_booking_request_failed: 0.2081, anything_else_that_i_can: 0.121, ve_successfully_completed_this_hotel_booking: 0.1157}
+    support: 53
+    probability: 0.364
+    alternatives: {sorry_but_your_booking_request_failed: 0.2072, anything_else_that_i_can: 0.1194, ve_successfully_completed_this_hotel_booking: 0.1142}
     source: compiled
     evidence: [star-1021#6, star-1891#6, star-3876#6]
   - rule: IF customer don_t_really_want_to_go_to_london_brother, after alright_the_hyatt_hotel_ticks_all_of_your_boxes THEN say ve_successfully_completed_this_hotel_booking
     support: 40
-    probability: 0.438
-    alternatives: {sorry_but_your_booking_request_failed: 0.2903}
+    probability: 0.4378
+    alternatives: {sorry_but_your_booking_request_failed: 0.2901}
     source: compiled
     evidence: [star-1153#6, star-1196#6, star-1533#6]
-  - rule: IF customer don_t_really_want_to_go_to_london_brother, after anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 86
-    probability: 0.5519
-    alternatives: {sorry_but_there_is_no_room_available_requested: 0.1218}
-    source: compiled
-    evidence: [star-1401#7, star-3682#6, star-4776#5]
-  - rule: IF customer don_t_really_want_to_go_to_london_brother, after available_then_should_i_book THEN say ve_successfully_completed_this_hotel_booking
-    support: 27
-    probability: 0.3686
-    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.1301, any_special_requests_that_you_want_to_let: 0.109, can_i_help_you_with_anything_else: 0.109}
-    source: compiled
-    evidence: [star-3937#6]
-  - rule: IF customer don_t_really_want_to_go_to_london_brother, after found_inn_located_south_it_is_in_the_moderate THEN say would_you_like_to_search_for_any_more_hotels
-    support: 8
-    probability: 0.5491
-    source: compiled
-    evidence: [star-4040#5]
-  - rule: IF customer thanks_for_your_help THEN say goodbye_2
-    support: 59
-    probability: 0.4609
-    alternatives: {anything_else_that_i_can: 0.3203, thank_you_and_goodbye: 0.1797}
+  - rule: IF customer thanks_for_your_help THEN say goodbye
+    support: 60
+    probability: 0.4688
+    alternatives: {anything_else_that_i_can: 0.3125, thank_you_and_goodbye: 0.1797}
     source: compiled
     evidence: [star-70#5, star-86#6, star-129#4]
   - rule: IF customer thanks_for_your_help, after request_has_been_submitted_successfully_a_member_450 THEN say thank_you_and_goodbye
     support: 27
-    probability: 0.6062
-    alternatives: {anything_else_that_i_can: 0.3229}
+    probability: 0.6079
+    alternatives: {anything_else_that_i_can: 0.3163}
     source: compiled
     evidence: [star-70#5, star-2901#7]
   - rule: IF customer thanks_for_your_help, after sorry_but_there_is_no_room_available THEN say anything_else_that_i_can
-    support: 63
-    probability: 0.6404
-    alternatives: {thank_you_and_goodbye: 0.2876}
+    support: 62
+    probability: 0.6354
+    alternatives: {thank_you_and_goodbye: 0.2906}
     source: compiled
     evidence: [star-86#6, star-190#5, star-1526#6]
   - rule: IF customer thanks_for_your_help, after sorry_but_there_is_no_room_available_at_the_old THEN say anything_else_that_i_can
-    support: 63
-    probability: 0.6607
-    alternatives: {thank_you_and_goodbye: 0.2139}
+    support: 62
+    probability: 0.6553
+    alternatives: {thank_you_and_goodbye: 0.2168}
     source: compiled
     evidence: [star-129#4, star-3129#2]
   - rule: IF customer thanks_for_your_help, after request_has_been_submitted_successfully_a_member_301 THEN say thank_you_and_goodbye
     support: 26
-    probability: 0.6296
-    alternatives: {anything_else_that_i_can: 0.2862}
+    probability: 0.6308
+    alternatives: {anything_else_that_i_can: 0.2801}
     source: compiled
     evidence: [star-166#5, star-535#6]
   - rule: IF customer thanks_for_your_help, after sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
     support: 49
-    probability: 0.5717
-    alternatives: {anything_else_that_i_can: 0.3757}
+    probability: 0.5751
+    alternatives: {anything_else_that_i_can: 0.3712}
     source: compiled
     evidence: [star-430#7, star-971#8, star-975#7]
   - rule: IF customer thanks_for_your_help, after ve_successfully_completed_this_hotel_booking THEN say thank_you_and_goodbye
     support: 69
-    probability: 0.6408
-    alternatives: {anything_else_that_i_can: 0.2499}
+    probability: 0.6419
+    alternatives: {anything_else_that_i_can: 0.2476}
     source: compiled
     evidence: [star-594#8, star-927#7, star-1153#7]
   - rule: IF customer thanks_for_your_help, after sorry_but_there_is_no_room_available_dates THEN say anything_else_that_i_can
-    support: 56
-    probability: 0.5483
-    alternatives: {thank_you_and_goodbye: 0.1801, would_you_like_to_try_a_different: 0.1347}
+    support: 55
+    probability: 0.5435
+    alternatives: {thank_you_and_goodbye: 0.1815, would_you_like_to_try_a_different: 0.1355}
     source: compiled
     evidence: [star-958#2, star-1211#6, star-2049#4]
-  - rule: IF customer thanks_for_your_help, after sorry_but_there_is_no_room_available_requested THEN say anything_else_that_i_can
-    support: 55
-    probability: 0.4823
-    alternatives: {thank_you_and_goodbye: 0.3936}
-    source: compiled
-    evidence: [star-1026#6, star-4050#2, star-4144#7]
-  - rule: IF customer thanks_for_your_help, after found_hotel_located_south_it_is_in_the_moderate THEN say anything_else_that_i_can
-    support: 42
-    probability: 0.6304
-    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.1525, goodbye_2: 0.1372}
-    source: compiled
-    evidence: [star-2806#3]
   - rule: IF customer thanks THEN say anything_else_that_i_can
-    support: 57
-    probability: 0.5938
-    alternatives: {thank_you_and_goodbye: 0.1042, would_you_like_to_search_for_any_more_hotels: 0.1042}
+    support: 58
+    probability: 0.5859
+    alternatives: {thank_you_and_goodbye: 0.1111, would_you_like_to_search_for_any_more_hotels: 0.101}
     source: compiled
     evidence: [star-83#3, star-127#7, star-266#4]
   - rule: IF customer thanks, after ve_successfully_completed_this_hotel_booking THEN say thank_you_and_goodbye
     support: 58
-    probability: 0.5658
-    alternatives: {anything_else_that_i_can: 0.3319}
+    probability: 0.5998
+    alternatives: {anything_else_that_i_can: 0.3066}
     source: compiled
-    evidence: [star-83#3, star-127#7, star-1308#6]
-  - rule: IF customer thanks, after alright_the_hyatt_hotel_ticks_all_of_your_boxes THEN say sorry_but_your_booking_request_failed
-    support: 17
-    probability: 0.3937
-    alternatives: {anything_else_that_i_can: 0.2464, thank_you_and_goodbye: 0.1228}
-    source: compiled
-    evidence: [star-1167#7, star-2674#4]
-  - rule: IF customer thanks, after alright_the_shadyside_inn_ticks_all THEN say sorry_but_your_booking_request_failed
-    support: 16
-    probability: 0.5409
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.1221}
-    source: compiled
-    evidence: [star-1401#4]
-  - rule: IF customer thanks, after found_hotel_located_west_it_is_in_the_moderate THEN say would_you_like_to_search_for_any_more_hotels
-    support: 11
-    probability: 0.4485
-    alternatives: {anything_else_that_i_can: 0.3169}
-    source: compiled
-    evidence: [star-3206#2]
-  - rule: IF customer thanks, after hotel_is_called_inn THEN say would_you_like_to_search_for_any_more_hotels
-    support: 10
-    probability: 0.5402
-    alternatives: {anything_else_that_i_can: 0.2298}
-    source: compiled
-    evidence: [star-3924#2]
-  - rule: IF customer thanks, after found_inn_located_south_it_is_in_the_moderate THEN say would_you_like_to_search_for_any_more_hotels
-    support: 11
-    probability: 0.6384
-    alternatives: {anything_else_that_i_can: 0.1466}
-    source: compiled
-    evidence: [star-4166#1]
-  - rule: IF customer please THEN say ve_successfully_completed_this_hotel_booking
+    evidence: [star-83#3, star-127#7, star-1247#7]
+  - rule: IF customer please_book THEN say ve_successfully_completed_this_hotel_booking
     support: 50
-    probability: 0.4902
-    alternatives: {sorry_but_your_booking_request_failed: 0.2745}
+    probability: 0.4808
+    alternatives: {sorry_but_your_booking_request_failed: 0.2885}
     source: compiled
     evidence: [star-70#4, star-75#3, star-122#5]
-  - rule: IF customer please, after what_time_would_you_like_us_to_provide THEN say request_has_been_submitted_successfully_a_member
+  - rule: IF customer please_book, after what_time_would_you_like_us_to_provide THEN say request_has_been_submitted_successfully_a_member
     support: 20
-    probability: 0.8632
+    probability: 0.8628
     source: compiled
     evidence: [star-70#4, star-535#5, star-2635#3]
-  - rule: IF customer please, after request_has_been_submitted_successfully_a_member_359 THEN say request_has_been_submitted_successfully_a_member_359
-    support: 6
-    probability: 0.5248
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.1559, anything_else_that_i_can: 0.1092}
-    source: compiled
-    evidence: [star-160#4]
-  - rule: IF customer please, after would_you_like_to_search_for_any_more_hotels THEN say hilton_hotel_has_an_average_rating
-    support: 24
-    probability: 0.3747
-    alternatives: {found_located_north_price_category: 0.2413, found_located_center_price_category: 0.1157}
-    source: compiled
-    evidence: [star-952#4]
-  - rule: IF customer please, after anything_else_that_i_can THEN say hyatt_hotel_has_an_average_rating
+  - rule: IF customer please_book, after anything_else_that_i_can THEN say hyatt_hotel_has_an_average_rating
     support: 77
-    probability: 0.2875
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2558, sorry_but_your_booking_request_failed: 0.2314}
+    probability: 0.2863
+    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2533, sorry_but_your_booking_request_failed: 0.2454}
     source: compiled
     evidence: [star-1375#6, star-1996#1]
-  - rule: IF customer please, after shadyside_inn_has_an_average_rating THEN say anything_else_that_i_can
-    support: 34
-    probability: 0.3256
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2574, ve_successfully_completed_this_hotel_booking: 0.2269}
-    source: compiled
-    evidence: [star-1808#7]
-  - rule: IF customer please, after any_special_requests THEN say alright_the_old_town_inn_ticks_all
-    support: 10
-    probability: 0.4119
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2332, ve_successfully_completed_this_hotel_booking: 0.1504}
-    source: compiled
-    evidence: [star-2279#3, star-2828#6]
   - rule: IF customer shadyside_inn_part_of_town THEN say shadyside_inn_has_an_average_rating
     support: 56
     probability: 0.6512
@@ -685,400 +521,180 @@ rules:
     probability: 0.7788
     source: compiled
     evidence: [star-597#3, star-2421#4, star-2519#4]
-  - rule: IF customer shadyside_inn_part_of_town, after found_hotel_located_west_it_is_in_the_cheap THEN say found_inn_located_west_it_is_in_the_moderate
-    support: 20
-    probability: 0.5495
-    alternatives: {found_located_north_price_category: 0.2175, shadyside_inn_has_an_average_rating: 0.1667}
-    source: compiled
-    evidence: [star-760#6]
   - rule: IF customer shadyside_inn_part_of_town, after would_you_like_to_search_for_any_more_hotels THEN say hyatt_hotel_has_an_average_rating
     support: 74
     probability: 0.4805
     alternatives: {found_hotel_located_south_it_is_in_the_expensive: 0.2718, found_inn_located_north_it_is_in_the_expensive: 0.1195, what_price_range_are_you_looking: 0.1009}
     source: compiled
     evidence: [star-836#6, star-2553#6, star-3192#4]
-  - rule: IF customer shadyside_inn_part_of_town, after found_inn_located_center_it_is_in_the_cheap THEN say found_located_center_price_category
-    support: 21
-    probability: 0.617
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1348, anything_else_that_i_can: 0.1159}
-    source: compiled
-    evidence: [star-950#4, star-2240#2]
-  - rule: IF customer shadyside_inn_part_of_town, after sorry_i_don_t_quite_understand_what_you_mean THEN say hyatt_hotel_has_an_average_rating
-    support: 62
-    probability: 0.7021
-    alternatives: {found_hotel_located_north_average_rating: 0.2118}
-    source: compiled
-    evidence: [star-952#6, star-1112#6, star-1188#6]
-  - rule: IF customer shadyside_inn_part_of_town, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 27
-    probability: 0.636
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1387}
-    source: compiled
-    evidence: [star-1451#3]
-  - rule: IF customer shadyside_inn_part_of_town, after alright_the_shadyside_inn_ticks_all THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 18
-    probability: 0.3391
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2141, sorry_but_there_is_no_room_available_at_the_old: 0.1428}
-    source: compiled
-    evidence: [star-1875#4]
-  - rule: IF customer shadyside_inn_part_of_town, after any_particular_location_you_would_like_to_stay THEN say hyatt_hotel_has_an_average_rating
-    support: 59
-    probability: 0.3132
-    alternatives: {found_hotel_located_west_it_is_in_the_expensive: 0.2984, found_located_center_price_category: 0.2145}
-    source: compiled
-    evidence: [star-2074#2, star-2421#3]
-  - rule: IF customer shadyside_inn_part_of_town, after found_the_hyatt_hotel_located_center THEN say found_inn_located_center_it_is_in_the_cheap
-    support: 25
-    probability: 0.6889
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2665}
-    source: compiled
-    evidence: [star-2472#4]
-  - rule: IF customer shadyside_inn_part_of_town, after sounds_fun_enjoy THEN say hilton_hotel_has_an_average_rating
-    support: 61
-    probability: 0.9378
-    source: compiled
-    evidence: [star-2604#6, star-3016#6]
-  - rule: IF customer shadyside_inn_part_of_town, after available_then_should_i_book THEN say available_then_should_i_book
-    support: 2
-    probability: 0.4791
-    alternatives: {shadyside_inn_has_an_average_rating: 0.3784}
-    source: compiled
-    evidence: [star-3389#4]
-  - rule: IF customer shadyside_inn_part_of_town, after found_inn_located_center_it_is_in_the_moderate THEN say found_hotel_located_west_it_is_in_the_expensive
-    support: 5
-    probability: 0.5766
-    alternatives: {found_located_center_price_category: 0.1754, shadyside_inn_has_an_average_rating: 0.1134}
-    source: compiled
-    evidence: [star-4003#3]
-  - rule: IF customer shadyside_inn_part_of_town, after found_hotel_located_west_it_is_in_the_expensive THEN say found_inn_located_west_it_is_in_the_moderate
-    support: 24
-    probability: 0.5865
-    alternatives: {shadyside_inn_has_an_average_rating: 0.256}
-    source: compiled
-    evidence: [star-4003#4]
   - rule: IF customer great_travel_blog_that_i_rely THEN say anything_else_that_i_can
     support: 20
-    probability: 0.2299
-    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.1724}
+    probability: 0.2326
+    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.1744}
     source: compiled
     evidence: [star-583#5, star-587#4, star-651#4]
   - rule: IF customer great_travel_blog_that_i_rely, after alright_the_hyatt_hotel_ticks_all_of_your_boxes THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
     support: 29
-    probability: 0.2449
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2067, sorry_i_don_t_quite_understand_what: 0.1359, sorry_but_your_booking_request_failed: 0.1254}
+    probability: 0.2479
+    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2101, sorry_i_don_t_quite_understand_what: 0.1386, sorry_but_your_booking_request_failed: 0.1134}
     source: compiled
     evidence: [star-583#5, star-716#4, star-1108#4]
   - rule: IF customer great_travel_blog_that_i_rely, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say sorry_but_your_booking_request_failed
     support: 19
-    probability: 0.2905
-    alternatives: {available_would_you_like_me_to_book: 0.2097, anything_else_that_i_can: 0.1485, ve_successfully_completed_this_hotel_booking: 0.1391}
+    probability: 0.2469
+    alternatives: {available_would_you_like_me_to_book: 0.222, anything_else_that_i_can: 0.1558, ve_successfully_completed_this_hotel_booking: 0.1488}
     source: compiled
     evidence: [star-587#4, star-958#4, star-971#4]
   - rule: IF customer great_travel_blog_that_i_rely, after ve_successfully_completed_this_hotel_booking THEN say ve_successfully_completed_this_hotel_booking
     support: 20
-    probability: 0.2492
-    alternatives: {sorry_i_don_t_quite_understand_what: 0.1714, anything_else_that_i_can: 0.1621, thank_you_and_goodbye: 0.1067}
+    probability: 0.2502
+    alternatives: {sorry_i_don_t_quite_understand_what: 0.1721, anything_else_that_i_can: 0.1634, thank_you_and_goodbye: 0.1074}
     source: compiled
     evidence: [star-651#4, star-1021#4, star-1147#4]
   - rule: IF customer great_travel_blog_that_i_rely, after alright_the_old_town_inn_ticks_all THEN say ve_successfully_completed_this_hotel_booking
     support: 29
-    probability: 0.2419
-    alternatives: {sorry_but_your_booking_request_failed: 0.1908, alright_the_old_town_inn_ticks_all: 0.1319, anything_else_that_i_can: 0.1233}
+    probability: 0.247
+    alternatives: {sorry_but_your_booking_request_failed: 0.1779, alright_the_old_town_inn_ticks_all: 0.1348, anything_else_that_i_can: 0.1241}
     source: compiled
     evidence: [star-663#4, star-1800#4, star-2064#4]
   - rule: IF customer great_travel_blog_that_i_rely, after alright_the_shadyside_inn_ticks_all THEN say alright_the_shadyside_inn_ticks_all
     support: 30
-    probability: 0.2937
-    alternatives: {sorry_but_your_booking_request_failed: 0.253, ve_successfully_completed_this_hotel_booking: 0.159, sounds_fun_enjoy: 0.1009}
+    probability: 0.2971
+    alternatives: {sorry_but_your_booking_request_failed: 0.2398, ve_successfully_completed_this_hotel_booking: 0.1636, sounds_fun_enjoy: 0.1021}
     source: compiled
     evidence: [star-772#4, star-965#4, star-1277#4]
   - rule: IF customer great_travel_blog_that_i_rely, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
     support: 28
-    probability: 0.4523
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.1485}
+    probability: 0.454
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.1494}
     source: compiled
     evidence: [star-989#4, star-1418#4]
-  - rule: IF customer great_travel_blog_that_i_rely, after may_i_have_your_name_please THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 58
-    probability: 0.3958
-    alternatives: {what_hotel_would_you_like_to_stay: 0.1714, when_are_you_arriving: 0.1444}
-    source: compiled
-    evidence: [star-1196#4]
-  - rule: IF customer great_travel_blog_that_i_rely, after available_then_should_i_book THEN say alright_the_shadyside_inn_ticks_all
-    support: 16
-    probability: 0.3802
-    alternatives: {any_special_requests_that_you_want_to_let: 0.2023, ve_successfully_completed_this_hotel_booking: 0.1553}
-    source: compiled
-    evidence: [star-2742#6]
   - rule: IF customer great_travel_blog_that_i_rely, after when_are_you_arriving THEN say when_will_you_be_leaving_again
     support: 27
-    probability: 0.3677
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.1617}
+    probability: 0.3682
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.1621}
     source: compiled
     evidence: [star-3142#4, star-3876#4, star-4778#4]
   - rule: IF customer now_i_just_got_a_text_from_my_partner_saying THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
     support: 32
-    probability: 0.3596
-    alternatives: {sorry_but_there_is_no_room_available: 0.3371, ve_successfully_completed_this_hotel_booking: 0.1461}
+    probability: 0.3636
+    alternatives: {sorry_but_there_is_no_room_available: 0.3295, ve_successfully_completed_this_hotel_booking: 0.1477}
     source: compiled
     evidence: [star-583#4, star-583#6, star-641#4]
   - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after alright_the_hyatt_hotel_ticks_all_of_your_boxes THEN say sorry_but_there_is_no_room_available
     support: 39
-    probability: 0.4167
-    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.2855, ve_successfully_completed_this_hotel_booking: 0.1501, sorry_but_your_booking_request_failed: 0.1246}
+    probability: 0.3788
+    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.3038, ve_successfully_completed_this_hotel_booking: 0.1603, sorry_but_your_booking_request_failed: 0.1325}
     source: compiled
     evidence: [star-583#6, star-787#3, star-1153#5]
   - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say alright_the_shadyside_inn_ticks_all
     support: 46
-    probability: 0.4137
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2708, sorry_but_there_is_no_room_available_dates: 0.2133}
+    probability: 0.4152
+    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2723, sorry_but_there_is_no_room_available_dates: 0.2095}
     source: compiled
     evidence: [star-641#4, star-791#3, star-1277#3]
   - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after anything_else_that_i_can THEN say sorry_but_there_is_no_room_available
-    support: 45
-    probability: 0.3671
-    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.3479, ve_successfully_completed_this_hotel_booking: 0.1494}
+    support: 44
+    probability: 0.3638
+    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.35, ve_successfully_completed_this_hotel_booking: 0.1498}
     source: compiled
     evidence: [star-651#5, star-859#5, star-958#5]
   - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after ve_successfully_completed_this_hotel_booking THEN say ve_successfully_completed_this_hotel_booking
     support: 25
-    probability: 0.3945
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2836, alright_the_old_town_inn_ticks_all: 0.1288, sorry_but_your_booking_request_failed: 0.1057}
+    probability: 0.3958
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2807, alright_the_old_town_inn_ticks_all: 0.1296, sorry_but_your_booking_request_failed: 0.1059}
     source: compiled
     evidence: [star-716#5, star-859#3, star-978#4]
-  - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after sorry_but_there_is_no_room_available_requested THEN say alright_the_shadyside_inn_ticks_all
-    support: 41
-    probability: 0.4468
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.3162, ve_successfully_completed_this_hotel_booking: 0.1465}
-    source: compiled
-    evidence: [star-772#3, star-978#5]
-  - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after sorry_but_your_booking_request_failed THEN say sorry_but_there_is_no_room_available_dates
+  - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after sorry_but_there_is_no_room_available THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
     support: 38
-    probability: 0.3493
-    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.2508, ve_successfully_completed_this_hotel_booking: 0.1678}
+    probability: 0.394
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.3836, anything_else_that_i_can: 0.1047}
+    source: compiled
+    evidence: [star-965#3, star-1915#5, star-4819#3]
+  - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after sorry_but_your_booking_request_failed THEN say sorry_but_there_is_no_room_available_dates
+    support: 37
+    probability: 0.3452
+    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.2524, ve_successfully_completed_this_hotel_booking: 0.1691}
     source: compiled
     evidence: [star-965#5, star-1247#5, star-1486#3]
-  - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after sorry_i_don_t_quite_understand_what_you_mean THEN say sorry_but_there_is_no_room_available_dates
-    support: 30
-    probability: 0.553
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.1352}
-    source: compiled
-    evidence: [star-1247#3]
   - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after when_are_you_arriving THEN say when_will_you_be_leaving_again
     support: 28
-    probability: 0.4191
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.2702, sorry_but_there_is_no_room_available_at_the_old: 0.2219}
+    probability: 0.4214
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.2725, sorry_but_there_is_no_room_available_at_the_old: 0.2165}
     source: compiled
     evidence: [star-1343#4, star-3030#4]
-  - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after available_then_should_i_book THEN say alright_the_old_town_inn_ticks_all
-    support: 33
-    probability: 0.6225
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2184}
-    source: compiled
-    evidence: [star-1769#5]
-  - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after what_hotel_would_you_like_to_stay THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 35
-    probability: 0.3351
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.3026, ve_successfully_completed_this_hotel_booking: 0.1572}
-    source: compiled
-    evidence: [star-1853#5, star-3572#5]
-  - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after sounds_fun_enjoy THEN say alright_the_old_town_inn_ticks_all
-    support: 32
-    probability: 0.4452
-    alternatives: {dates_are_available_shall_i_book: 0.2692, ve_successfully_completed_this_hotel_booking: 0.1956}
-    source: compiled
-    evidence: [star-1993#5, star-2508#5, star-3962#5]
   - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after sorry_but_there_is_no_room_available_at_the_old THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
     support: 46
-    probability: 0.5951
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2867}
+    probability: 0.6
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2804}
     source: compiled
     evidence: [star-2040#5, star-3812#3]
-  - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after available_would_you_like_me_to_book THEN say alright_the_shadyside_inn_ticks_all
-    support: 34
-    probability: 0.3195
-    alternatives: {hilton_is_available_for_those_dates: 0.1967, sorry_but_there_is_no_room_available_at_the_old: 0.1698, ve_successfully_completed_this_hotel_booking: 0.1057}
-    source: compiled
-    evidence: [star-2848#5, star-3798#5, star-4144#5]
-  - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after any_special_requests THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 41
-    probability: 0.5331
-    alternatives: {alright_the_shadyside_inn_ticks_all: 0.4373}
-    source: compiled
-    evidence: [star-2984#4, star-4628#3]
   - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after any_other_requests THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 34
-    probability: 0.5542
-    alternatives: {hilton_is_available_for_those_dates: 0.2783, alright_the_old_town_inn_ticks_all: 0.1241}
+    support: 33
+    probability: 0.5466
+    alternatives: {hilton_is_available_for_those_dates: 0.283, alright_the_old_town_inn_ticks_all: 0.1262}
     source: compiled
     evidence: [star-3546#3]
-  - rule: IF customer thank_2 THEN say thank_you_and_goodbye
+  - rule: IF customer thank_day THEN say thank_you_and_goodbye
     support: 35
     probability: 0.3646
-    alternatives: {anything_else_that_i_can: 0.2292, goodbye_2: 0.1979}
+    alternatives: {anything_else_that_i_can: 0.2292, goodbye: 0.1979}
     source: compiled
     evidence: [star-68#4, star-78#5, star-160#5]
-  - rule: IF customer thank_2, after available_would_you_like_me_to_book THEN say anything_else_i_can_help
-    support: 4
-    probability: 0.5666
-    alternatives: {goodbye_2: 0.141}
-    source: compiled
-    evidence: [star-487#3]
-  - rule: IF customer thank_2, after found_hotel_located_east_it_is_in_the_cheap THEN say goodbye_2
-    support: 20
-    probability: 0.5459
-    alternatives: {anything_else_that_i_can: 0.2954}
-    source: compiled
-    evidence: [star-946#7]
-  - rule: IF customer thank_2, after hyatt_hotel_has_an_average_rating THEN say goodbye_2
+  - rule: IF customer thank_day, after hyatt_hotel_has_an_average_rating THEN say goodbye
     support: 37
     probability: 0.5872
     alternatives: {anything_else_that_i_can: 0.243}
     source: compiled
     evidence: [star-1303#7, star-1983#7, star-1994#1]
-  - rule: IF customer thank_2, after old_town_inn_has_an_average_rating THEN say anything_else_that_i_can
+  - rule: IF customer thank_day, after old_town_inn_has_an_average_rating THEN say anything_else_that_i_can
     support: 48
     probability: 0.4903
-    alternatives: {goodbye_2: 0.3701}
+    alternatives: {goodbye: 0.3701}
     source: compiled
     evidence: [star-1362#1, star-1874#1, star-1964#1]
-  - rule: IF customer thank_2, after shadyside_inn_has_an_average_rating THEN say goodbye_2
+  - rule: IF customer thank_day, after shadyside_inn_has_an_average_rating THEN say goodbye
     support: 40
     probability: 0.5653
     alternatives: {anything_else_that_i_can: 0.3196}
     source: compiled
     evidence: [star-1362#7, star-2803#7]
-  - rule: IF customer thank_2, after found_located_north_price_category THEN say goodbye_2
-    support: 21
-    probability: 0.3426
-    alternatives: {anything_else_that_i_can: 0.2515, would_you_like_to_search_for_any_more_hotels: 0.1709, anything_else_i_can_help: 0.1622}
-    source: compiled
-    evidence: [star-1405#7]
-  - rule: IF customer thank_2, after found_inn_located_north_it_is_in_the_cheap_price THEN say goodbye_2
-    support: 20
-    probability: 0.7031
-    alternatives: {thank_you_and_goodbye: 0.1114}
-    source: compiled
-    evidence: [star-1471#8]
-  - rule: IF customer thank_2, after hilton_hotel_has_an_average_rating THEN say goodbye_2
+  - rule: IF customer thank_day, after hilton_hotel_has_an_average_rating THEN say goodbye
     support: 31
     probability: 0.489
     alternatives: {anything_else_that_i_can: 0.3415}
     source: compiled
     evidence: [star-1994#8, star-4387#7]
-  - rule: IF customer thank_2, after found_located_center_price_category THEN say good_bye
-    support: 2
-    probability: 0.2654
-    alternatives: {goodbye_2: 0.1977, thank_you_and_goodbye: 0.1832, anything_else_that_i_can: 0.1249}
-    source: compiled
-    evidence: [star-1996#7, star-2277#7]
-  - rule: IF customer thank_2, after found_hotel_located_north_average_rating THEN say anything_else_that_i_can
-    support: 24
-    probability: 0.3727
-    alternatives: {goodbye_2: 0.3158, would_you_like_to_search_for_any_more_hotels: 0.1904}
-    source: compiled
-    evidence: [star-2369#2, star-4509#7]
-  - rule: IF customer thank_2, after found_inn_located_center_it_is_in_the_moderate THEN say anything_else_that_i_can
-    support: 23
-    probability: 0.5064
-    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.2169, thank_you_and_goodbye: 0.1164}
-    source: compiled
-    evidence: [star-2472#7]
-  - rule: IF customer thank_2, after inn_is_in_the_cheap_price_range THEN say anything_else_that_i_can
-    support: 23
-    probability: 0.5394
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1638, thank_you_and_goodbye: 0.1278}
-    source: compiled
-    evidence: [star-2481#1, star-3192#8]
-  - rule: IF customer thank_2, after found_inn_located_south_it_is_in_the_expensive THEN say goodbye_2
-    support: 19
-    probability: 0.4793
-    alternatives: {anything_else_that_i_can: 0.2703, thank_you_and_goodbye: 0.1286}
-    source: compiled
-    evidence: [star-2520#7]
-  - rule: IF customer thank_2, after available_then_should_i_book THEN say goodbye_2
-    support: 19
-    probability: 0.3055
-    alternatives: {can_i_help_you_with_anything_else: 0.2639, any_special_requests_that_you_want_to_let: 0.133}
-    source: compiled
-    evidence: [star-3029#7]
-  - rule: IF customer thank_2, after found_the_hyatt_hotel_located_east THEN say anything_else_that_i_can
+  - rule: IF customer thank_day, after found_the_hyatt_hotel_located_east THEN say anything_else_that_i_can
     support: 25
     probability: 0.622
     alternatives: {would_you_like_to_search_for_any_more_hotels: 0.2385}
     source: compiled
     evidence: [star-3158#7, star-3406#1, star-4343#3]
-  - rule: IF customer thank_2, after found_inn_located_north_it_is_in_the_expensive THEN say goodbye_2
-    support: 20
-    probability: 0.4775
-    alternatives: {anything_else_that_i_can: 0.251, would_you_like_to_search_for_any_more_hotels: 0.1311}
-    source: compiled
-    evidence: [star-3484#1]
-  - rule: IF customer thank_2, after found_the_hyatt_hotel_located_south THEN say anything_else_i_can_help
-    support: 4
-    probability: 0.4837
-    alternatives: {goodbye_2: 0.2119, anything_else_that_i_can: 0.1941}
-    source: compiled
-    evidence: [star-3500#5]
-  - rule: IF customer thank_2, after alright_the_old_town_inn_ticks_all THEN say ve_successfully_completed_this_hotel_booking
+  - rule: IF customer thank_day, after alright_the_old_town_inn_ticks_all THEN say ve_successfully_completed_this_hotel_booking
     support: 23
     probability: 0.4336
     alternatives: {can_i_help_you_with_anything_else: 0.1373}
     source: compiled
     evidence: [star-3507#4, star-3572#2, star-4069#3]
-  - rule: IF customer thank_2, after sorry_i_don_t_quite_understand_what_you_mean THEN say goodbye_2
-    support: 21
-    probability: 0.5211
-    alternatives: {anything_else_that_i_can: 0.2717}
-    source: compiled
-    evidence: [star-4079#4]
-  - rule: IF customer thank_2, after found_inn_located_west_it_is_in_the_cheap_price THEN say anything_else_that_i_can
-    support: 24
-    probability: 0.582
-    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.1817}
-    source: compiled
-    evidence: [star-4766#7]
-  - rule: IF customer thanks_anyway_or_thats_fine THEN say anything_else_that_i_can
+  - rule: IF customer thats_fine THEN say anything_else_that_i_can
     support: 25
-    probability: 0.4545
-    alternatives: {thank_you_and_goodbye: 0.4182}
+    probability: 0.463
+    alternatives: {thank_you_and_goodbye: 0.4074}
     source: compiled
     evidence: [star-7#6, star-75#8, star-122#7]
-  - rule: IF customer thanks_anyway_or_thats_fine, after unfortunately_there_are_no_hotels_that_match THEN say thank_you_and_goodbye
-    support: 27
-    probability: 0.7955
-    alternatives: {anything_else_that_i_can: 0.1575}
-    source: compiled
-    evidence: [star-122#7]
-  - rule: IF customer thanks_anyway_or_thats_fine, after anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 84
-    probability: 0.8035
-    source: compiled
-    evidence: [star-216#4, star-589#7]
-  - rule: IF customer thanks_anyway_or_thats_fine, after sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
-    support: 43
-    probability: 0.562
-    alternatives: {anything_else_that_i_can: 0.3788}
+  - rule: IF customer thats_fine, after sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
+    support: 42
+    probability: 0.5582
+    alternatives: {anything_else_that_i_can: 0.382}
     source: compiled
     evidence: [star-843#8, star-1090#6, star-1135#6]
-  - rule: IF customer thanks_anyway_or_thats_fine, after sorry_but_there_is_no_room_available_requested THEN say thank_you_and_goodbye
-    support: 36
-    probability: 0.5748
-    alternatives: {anything_else_that_i_can: 0.2833}
+  - rule: IF customer thats_fine, after sorry_but_there_is_no_room_available_requested THEN say thank_you_and_goodbye
+    support: 35
+    probability: 0.567
+    alternatives: {anything_else_that_i_can: 0.2896}
     source: compiled
     evidence: [star-1993#1, star-2936#6, star-3005#5]
-  - rule: IF customer thanks_anyway_or_thats_fine, after alright_the_shadyside_inn_ticks_all THEN say sorry_but_your_booking_request_failed
-    support: 13
-    probability: 0.4417
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.23, sounds_fun_enjoy: 0.1058, alright_the_old_town_inn_ticks_all: 0.1051}
-    source: compiled
-    evidence: [star-2961#7]
-  - rule: IF customer thanks_anyway_or_thats_fine, after found_hotel_located_west_it_is_in_the_cheap THEN say would_you_like_to_search_for_any_more_hotels
-    support: 4
-    probability: 0.5449
-    alternatives: {anything_else_that_i_can: 0.1754, thank_you_and_goodbye: 0.1609}
-    source: compiled
-    evidence: [star-4193#3]
   - rule: IF customer need_reservation THEN say may_i_have_your_name_please
     support: 28
     probability: 0.6087
@@ -1088,19 +704,13 @@ rules:
   - rule: IF customer no THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 11
     probability: 0.2619
-    alternatives: {thank_you_and_goodbye: 0.2143, goodbye_2: 0.119}
+    alternatives: {thank_you_and_goodbye: 0.2143, goodbye: 0.119}
     source: compiled
     evidence: [star-35#5, star-115#6, star-194#5]
-  - rule: IF customer no, after sorry_i_don_t_quite_understand_what_you_mean THEN say would_you_like_to_try_a_different
-    support: 3
-    probability: 0.4955
-    alternatives: {found_located_center_price_category: 0.1246, goodbye_2: 0.1188}
-    source: compiled
-    evidence: [star-35#5]
   - rule: IF customer no, after anything_else_that_i_can THEN say thank_you_and_goodbye
     support: 65
     probability: 0.5695
-    alternatives: {goodbye_2: 0.2393}
+    alternatives: {goodbye: 0.2393}
     source: compiled
     evidence: [star-194#5, star-289#7, star-456#7]
   - rule: IF customer no, after any_other_requests THEN say sorry_but_there_is_no_room_available_requested
@@ -1108,52 +718,12 @@ rules:
     probability: 0.7747
     source: compiled
     evidence: [star-424#2]
-  - rule: IF customer no, after sorry_to_inform_you_that_your_request_could_not THEN say would_you_like_to_try_a_different
-    support: 3
-    probability: 0.554
-    alternatives: {thank_you_and_goodbye: 0.1701, anything_else_that_i_can: 0.1654}
-    source: compiled
-    evidence: [star-434#5, star-2954#7]
-  - rule: IF customer no, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say sorry_but_there_is_no_room_available_dates
-    support: 22
-    probability: 0.4739
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2367, alright_the_old_town_inn_ticks_all: 0.202}
-    source: compiled
-    evidence: [star-1539#3]
-  - rule: IF customer no, after any_preferences_ratingwise THEN say found_hotel_located_south_it_is_in_the_expensive
-    support: 7
-    probability: 0.5801
-    source: compiled
-    evidence: [star-1871#2]
-  - rule: IF customer no, after found_the_hyatt_hotel_located_center THEN say found_hotel_located_south_it_is_in_the_moderate
-    support: 10
-    probability: 0.5282
-    alternatives: {goodbye_2: 0.1146}
-    source: compiled
-    evidence: [star-2684#1]
-  - rule: IF customer no, after any_particular_location_you_would_like_to_stay THEN say found_inn_located_south_it_is_in_the_moderate
-    support: 3
-    probability: 0.4127
-    alternatives: {found_inn_located_east_it_is_in_the_cheap_price: 0.368}
-    source: compiled
-    evidence: [star-2732#2, star-3220#2]
-  - rule: IF customer no, after unfortunately_there_are_no_hotels_that_match THEN say thank_you_and_goodbye
-    support: 13
-    probability: 0.4015
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2716, unfortunately_there_are_no_hotels_that_match: 0.1099}
-    source: compiled
-    evidence: [star-2984#7]
-  - rule: IF customer no, after would_you_like_to_search_for_any_more_hotels THEN say goodbye_2
+  - rule: IF customer no, after would_you_like_to_search_for_any_more_hotels THEN say goodbye
     support: 17
     probability: 0.5557
     alternatives: {found_located_center_price_category: 0.2322}
     source: compiled
     evidence: [star-3924#3, star-4235#2]
-  - rule: IF customer no, after what_price_range_are_you_looking THEN say found_inn_located_center_it_is_in_the_moderate
-    support: 8
-    probability: 0.5952
-    source: compiled
-    evidence: [star-4089#4]
   - rule: IF customer what_about_the_old_town_inn THEN say old_town_inn_has_an_average_rating
     support: 18
     probability: 0.5625
@@ -1172,24 +742,6 @@ rules:
     alternatives: {shadyside_inn_has_an_average_rating: 0.1214}
     source: compiled
     evidence: [star-1134#3]
-  - rule: IF customer what_about_the_old_town_inn, after found_inn_located_east_it_is_in_the_expensive THEN say found_inn_located_east_it_is_in_the_moderate
-    support: 7
-    probability: 0.4764
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2176}
-    source: compiled
-    evidence: [star-2553#4]
-  - rule: IF customer what_about_the_old_town_inn, after sorry_but_there_is_no_room_available THEN say alright_the_old_town_inn_ticks_all
-    support: 12
-    probability: 0.3702
-    alternatives: {anything_else_that_i_can: 0.1942, sorry_but_there_is_no_room_available_at_the_old: 0.1258, shadyside_inn_has_an_average_rating: 0.1103}
-    source: compiled
-    evidence: [star-2673#3]
-  - rule: IF customer what_about_the_old_town_inn, after what_hotel_are_you_currently_staying THEN say what_time_would_you_like_us_to_provide
-    support: 9
-    probability: 0.3983
-    alternatives: {could_i_get_your_name_please: 0.3979}
-    source: compiled
-    evidence: [star-2807#3, star-2901#5]
   - rule: IF customer what_about_the_old_town_inn, after found_located_center_price_category THEN say found_located_center_price_category
     support: 18
     probability: 0.6231
@@ -1202,162 +754,64 @@ rules:
     alternatives: {anything_else_that_i_can: 0.1464, sorry_but_there_is_no_room_available_at_the_old: 0.1144}
     source: compiled
     evidence: [star-4144#2, star-4178#3]
-  - rule: IF customer what_about_the_old_town_inn, after shadyside_inn_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
-    support: 68
-    probability: 0.7954
-    source: compiled
-    evidence: [star-4632#4]
-  - rule: IF customer what_about_the_old_town_inn, after found_hotel_located_west_it_is_in_the_cheap THEN say found_inn_located_west_it_is_in_the_moderate
-    support: 8
-    probability: 0.4542
-    alternatives: {found_located_north_price_category: 0.3084, shadyside_inn_has_an_average_rating: 0.1152}
-    source: compiled
-    evidence: [star-4766#4]
-  - rule: IF customer goodbye THEN say thank_you_and_goodbye
-    support: 37
-    probability: 0.7708
-    alternatives: {anything_else_that_i_can: 0.2292}
+  - rule: IF customer thanks_goodbye THEN say thank_you_and_goodbye
+    support: 38
+    probability: 0.7755
+    alternatives: {anything_else_that_i_can: 0.2245}
     source: compiled
     evidence: [star-35#7, star-115#7, star-166#6]
-  - rule: IF customer goodbye, after hilton_hotel_has_an_average_rating THEN say anything_else_that_i_can
-    support: 35
-    probability: 0.8472
-    source: compiled
-    evidence: [star-1273#7]
   - rule: IF customer what_is_the_rating_of_the_hyatt_hotel_part THEN say hyatt_hotel_has_an_average_rating
-    support: 24
-    probability: 0.6857
-    alternatives: {found_located_center_price_category: 0.2286}
+    support: 23
+    probability: 0.6571
+    alternatives: {found_located_center_price_category: 0.2571}
     source: compiled
     evidence: [star-597#2, star-652#6, star-690#6]
-  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel_part, after can_narrow_the_search_down_by_name_of_the_hotel THEN say found_located_center_price_category
-    support: 19
-    probability: 0.5711
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2245, name_location_cost_rating: 0.149}
-    source: compiled
-    evidence: [star-739#6]
   - rule: IF customer what_is_the_rating_of_the_hyatt_hotel_part, after found_located_center_price_category THEN say found_hotel_located_east_it_is_in_the_expensive
-    support: 19
-    probability: 0.6151
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2352, found_located_north_price_category: 0.1258}
+    support: 20
+    probability: 0.6437
+    alternatives: {shadyside_inn_has_an_average_rating: 0.2142, found_located_north_price_category: 0.1194}
     source: compiled
     evidence: [star-855#4, star-2993#3]
-  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel_part, after old_town_inn_has_an_average_rating THEN say old_town_inn_has_an_average_rating
-    support: 87
-    probability: 0.9059
-    source: compiled
-    evidence: [star-1279#2]
-  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel_part, after goodbye_2 THEN say hilton_hotel_has_an_average_rating
-    support: 30
-    probability: 0.952
+  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel_part, after goodbye THEN say hilton_hotel_has_an_average_rating
+    support: 29
+    probability: 0.9476
     source: compiled
     evidence: [star-1764#6, star-2481#6]
-  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel_part, after hello_how_can_i_help THEN say hilton_hotel_has_an_average_rating
-    support: 46
-    probability: 0.688
-    alternatives: {found_located_center_price_category: 0.1704}
-    source: compiled
-    evidence: [star-1994#7]
-  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel_part, after sounds_fun_enjoy THEN say shadyside_inn_has_an_average_rating
-    support: 29
-    probability: 0.9491
-    source: compiled
-    evidence: [star-2363#6, star-4267#6]
-  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel_part, after found_inn_located_south_it_is_in_the_expensive THEN say found_hotel_located_south_it_is_in_the_expensive
-    support: 11
-    probability: 0.5921
-    alternatives: {found_located_north_price_category: 0.2949}
-    source: compiled
-    evidence: [star-3621#4]
   - rule: IF customer remebered_a_friend_stayed_at_the_old_town_inn THEN say old_town_inn_has_an_average_rating
     support: 8
     probability: 0.8
     alternatives: {found_inn_located_east_it_is_in_the_expensive: 0.2}
     source: compiled
     evidence: [star-1101#6, star-1150#7, star-2565#6]
-  - rule: IF customer remebered_a_friend_stayed_at_the_old_town_inn, after would_you_like_to_search_for_any_more_hotels THEN say hyatt_hotel_has_an_average_rating
-    support: 28
-    probability: 0.6846
-    alternatives: {found_located_center_price_category: 0.2324}
-    source: compiled
-    evidence: [star-3802#6]
-  - rule: IF customer remebered_a_friend_stayed_at_the_old_town_inn, after can_i_help_you_with_anything_else THEN say shadyside_inn_has_an_average_rating
-    support: 9
-    probability: 0.6527
-    alternatives: {found_located_center_price_category: 0.1714}
-    source: compiled
-    evidence: [star-3989#6]
-  - rule: IF customer remebered_a_friend_stayed_at_the_old_town_inn, after found_hotel_located_east_it_is_in_the_cheap THEN say found_inn_located_east_it_is_in_the_expensive
-    support: 4
-    probability: 0.5983
-    alternatives: {shadyside_inn_has_an_average_rating: 0.166, anything_else_that_i_can: 0.1539}
-    source: compiled
-    evidence: [star-4166#6]
   - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy THEN say hilton_hotel_has_an_average_rating
     support: 13
-    probability: 0.619
-    alternatives: {found_hotel_located_east_it_is_in_the_cheap: 0.2857}
+    probability: 0.5909
+    alternatives: {found_hotel_located_east_it_is_in_the_cheap: 0.2727, alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.1364}
     source: compiled
     evidence: [star-711#3, star-812#4, star-840#3]
   - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy, after shadyside_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
     support: 61
-    probability: 0.592
-    alternatives: {hotel_is_south: 0.1574, sorry_i_don_t_quite_understand_what_you_mean: 0.108}
+    probability: 0.7068
+    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1237, found_inn_located_center_it_is_in_the_moderate: 0.1136}
     source: compiled
-    evidence: [star-711#3, star-1996#3, star-2065#3]
-  - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 27
-    probability: 0.6822
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.1354}
-    source: compiled
-    evidence: [star-812#4]
-  - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy, after found_the_hyatt_hotel_located_center THEN say found_hotel_located_east_it_is_in_the_cheap
-    support: 12
-    probability: 0.7231
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2088}
-    source: compiled
-    evidence: [star-1126#3]
-  - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy, after alright_the_old_town_inn_ticks_all THEN say can_i_help_you_with_anything_else
-    support: 2
-    probability: 0.3144
-    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.3139}
+    evidence: [star-711#3, star-1996#3, star-2494#3]
+  - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy, after alright_the_old_town_inn_ticks_all THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
+    support: 15
+    probability: 0.3632
+    alternatives: {can_i_help_you_with_anything_else: 0.2959}
     source: compiled
     evidence: [star-1134#4, star-1153#4, star-1483#4]
   - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy, after old_town_inn_has_an_average_rating THEN say old_town_inn_has_an_average_rating
     support: 75
-    probability: 0.76
+    probability: 0.78
     source: compiled
     evidence: [star-1301#3, star-3802#3]
   - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy, after hyatt_hotel_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
     support: 54
-    probability: 0.595
+    probability: 0.5951
     alternatives: {hyatt_hotel_in_the_west_rating: 0.1336, found_located_center_price_category: 0.1047}
     source: compiled
     evidence: [star-1407#3, star-1416#3, star-2179#3]
-  - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy, after found_hotel_located_south_it_is_in_the_expensive THEN say found_hotel_located_west_it_is_in_the_cheap
-    support: 8
-    probability: 0.4503
-    alternatives: {found_hotel_located_west_it_is_in_the_expensive: 0.2421, shadyside_inn_has_an_average_rating: 0.1688}
-    source: compiled
-    evidence: [star-2803#3, star-3170#3]
-  - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy, after found_inn_located_east_it_is_in_the_moderate THEN say found_inn_located_south_it_is_in_the_expensive
-    support: 8
-    probability: 0.7359
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1208}
-    source: compiled
-    evidence: [star-3621#3]
-  - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy, after found_inn_located_south_it_is_in_the_expensive THEN say found_inn_located_east_it_is_in_the_cheap_price
-    support: 9
-    probability: 0.6793
-    alternatives: {found_located_north_price_category: 0.1607}
-    source: compiled
-    evidence: [star-3865#3]
-  - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy, after found_hotel_located_south_it_is_in_the_moderate THEN say found_located_center_price_category
-    support: 7
-    probability: 0.5499
-    alternatives: {shadyside_inn_has_an_average_rating: 0.3037}
-    source: compiled
-    evidence: [star-4490#3]
   - rule: IF customer omg_i_just_got_a_text_the_wedding_in_london THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
     support: 11
     probability: 0.44
@@ -1382,72 +836,18 @@ rules:
     alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.3065}
     source: compiled
     evidence: [star-1451#5]
-  - rule: IF customer omg_i_just_got_a_text_the_wedding_in_london, after can_i_help_you_with_anything_else THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 12
-    probability: 0.6331
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.15}
-    source: compiled
-    evidence: [star-1483#5]
-  - rule: IF customer omg_i_just_got_a_text_the_wedding_in_london, after ve_successfully_completed_this_hotel_booking THEN say ve_successfully_completed_this_hotel_booking
-    support: 17
-    probability: 0.2963
-    alternatives: {sorry_but_there_is_no_room_available: 0.2454, alright_the_old_town_inn_ticks_all: 0.1829, sorry_i_don_t_quite_understand_what: 0.1009}
-    source: compiled
-    evidence: [star-1892#5, star-2665#5]
-  - rule: IF customer omg_i_just_got_a_text_the_wedding_in_london, after sorry_but_your_booking_request_failed THEN say sorry_but_there_is_no_room_available_requested
-    support: 21
-    probability: 0.3398
-    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.3356, ve_successfully_completed_this_hotel_booking: 0.178}
-    source: compiled
-    evidence: [star-2473#5, star-2936#5, star-3378#5]
-  - rule: IF customer omg_i_just_got_a_text_the_wedding_in_london, after good_bye THEN say sorry_but_there_is_no_room_available_requested
-    support: 11
-    probability: 0.6639
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.1574}
-    source: compiled
-    evidence: [star-3697#5]
-  - rule: IF customer omg_i_just_got_a_text_the_wedding_in_london, after alright_the_old_town_inn_ticks_all THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 20
-    probability: 0.2924
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.2721, ve_successfully_completed_this_hotel_booking: 0.2484}
-    source: compiled
-    evidence: [star-3725#5]
-  - rule: IF customer thank_3 THEN say anything_else_that_i_can
+  - rule: IF customer thank_2 THEN say anything_else_that_i_can
     support: 18
     probability: 0.4615
-    alternatives: {goodbye_2: 0.1795, thank_you_and_goodbye: 0.1795, would_you_like_to_search_for_any_more_hotels: 0.1795}
+    alternatives: {goodbye: 0.1795, thank_you_and_goodbye: 0.1795, would_you_like_to_search_for_any_more_hotels: 0.1795}
     source: compiled
     evidence: [star-597#5, star-710#7, star-861#6]
-  - rule: IF customer thank_3, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say ve_successfully_completed_this_hotel_booking
-    support: 20
-    probability: 0.4167
-    alternatives: {anything_else_that_i_can: 0.3806}
-    source: compiled
-    evidence: [star-2785#2]
-  - rule: IF customer thank_3, after ve_successfully_completed_this_hotel_booking THEN say thank_you_and_goodbye
+  - rule: IF customer thank_2, after ve_successfully_completed_this_hotel_booking THEN say thank_you_and_goodbye
     support: 59
     probability: 0.6355
     alternatives: {anything_else_that_i_can: 0.272}
     source: compiled
     evidence: [star-4146#3, star-4530#4]
-  - rule: IF customer thank_3, after found_inn_located_east_it_is_in_the_expensive THEN say would_you_like_to_search_for_any_more_hotels
-    support: 8
-    probability: 0.62
-    alternatives: {anything_else_that_i_can: 0.2141}
-    source: compiled
-    evidence: [star-4379#1]
-  - rule: IF customer thank_3, after found_the_hyatt_hotel_located_center THEN say would_you_like_to_search_for_any_more_hotels
-    support: 8
-    probability: 0.5204
-    alternatives: {anything_else_that_i_can: 0.295, goodbye_2: 0.1141}
-    source: compiled
-    evidence: [star-4499#1]
-  - rule: IF customer thank_3, after anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 68
-    probability: 0.4849
-    alternatives: {goodbye_2: 0.3764}
-    source: compiled
-    evidence: [star-4694#7]
   - rule: IF customer mark THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
     support: 7
     probability: 0.25
@@ -1477,30 +877,12 @@ rules:
     alternatives: {sorry_but_there_is_no_room_available: 0.25, sorry_but_your_booking_request_failed: 0.1875}
     source: compiled
     evidence: [star-190#4, star-194#3, star-232#4]
-  - rule: IF customer would_extra_towels_please, after when_will_you_be_leaving_again THEN say alright_the_shadyside_inn_ticks_all
-    support: 15
-    probability: 0.3452
-    alternatives: {sorry_but_there_is_no_room_available: 0.2053, unfortunately_there_are_no_hotels_that_match: 0.157, available_would_you_like_me_to_book: 0.1051}
-    source: compiled
-    evidence: [star-232#4, star-3697#2, star-4589#5]
-  - rule: IF customer would_extra_towels_please, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 25
-    probability: 0.361
-    alternatives: {sorry_but_your_booking_request_failed: 0.2662, anything_else_i_can: 0.1146}
-    source: compiled
-    evidence: [star-1477#4, star-2508#2]
   - rule: IF customer would_extra_towels_please, after may_i_have_your_name_please THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
     support: 51
-    probability: 0.6176
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1868}
+    probability: 0.618
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.187}
     source: compiled
     evidence: [star-1778#1, star-4470#3]
-  - rule: IF customer would_extra_towels_please, after alright_the_old_town_inn_ticks_all THEN say sorry_but_your_booking_request_failed
-    support: 16
-    probability: 0.3846
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.2714, ve_successfully_completed_this_hotel_booking: 0.1122}
-    source: compiled
-    evidence: [star-2625#1]
   - rule: IF customer what_about_the_one THEN say old_town_inn_has_an_average_rating
     support: 24
     probability: 0.6857
@@ -1512,148 +894,28 @@ rules:
     probability: 0.8566
     source: compiled
     evidence: [star-626#2, star-626#3, star-1301#5]
-  - rule: IF customer what_about_the_one, after found_inn_located_south_it_is_in_the_expensive THEN say found_located_center_price_category
-    support: 8
-    probability: 0.52
-    alternatives: {found_located_north_price_category: 0.2677, shadyside_inn_has_an_average_rating: 0.1321}
-    source: compiled
-    evidence: [star-690#1]
-  - rule: IF customer what_about_the_one, after found_inn_located_south_it_is_in_the_cheap_price THEN say found_inn_located_north_it_is_in_the_expensive
-    support: 4
-    probability: 0.4317
-    alternatives: {found_inn_located_east_it_is_in_the_cheap_price: 0.2846, shadyside_inn_has_an_average_rating: 0.1163, sorry_i_don_t_quite_understand_what_you_mean: 0.1131}
-    source: compiled
-    evidence: [star-690#3, star-2203#3]
-  - rule: IF customer what_about_the_one, after found_hotel_located_east_it_is_in_the_cheap THEN say found_hotel_located_west_it_is_in_the_expensive
-    support: 2
-    probability: 0.4261
-    alternatives: {found_located_center_price_category: 0.3311, shadyside_inn_has_an_average_rating: 0.133}
-    source: compiled
-    evidence: [star-760#4]
-  - rule: IF customer what_about_the_one, after sorry_but_there_is_no_room_available_requested THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 10
-    probability: 0.228
-    alternatives: {shadyside_inn_has_an_average_rating: 0.224, sorry_but_there_is_no_room_available_at_the_old: 0.2177, anything_else_that_i_can: 0.1886}
-    source: compiled
-    evidence: [star-843#6]
-  - rule: IF customer what_about_the_one, after found_inn_located_west_it_is_in_the_moderate THEN say found_located_center_price_category
-    support: 7
-    probability: 0.453
-    alternatives: {found_located_north_price_category: 0.1535, shadyside_inn_has_an_average_rating: 0.1455, sorry_i_don_t_quite_understand_what_you_mean: 0.1416}
-    source: compiled
-    evidence: [star-855#3]
-  - rule: IF customer what_about_the_one, after hyatt_hotel_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
-    support: 66
-    probability: 0.7773
-    source: compiled
-    evidence: [star-998#3]
-  - rule: IF customer what_about_the_one, after sorry_but_there_is_no_room_available THEN say sorry_but_there_is_no_room_available
-    support: 15
-    probability: 0.2843
-    alternatives:
-      'yes': 0.2596
-      anything_else_that_i_can: 0.173
-      shadyside_inn_has_an_average_rating: 0.1297
-    source: compiled
-    evidence: [star-1167#4]
   - rule: IF customer what_about_the_one, after shadyside_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
     support: 70
     probability: 0.8805
     source: compiled
     evidence: [star-1186#3, star-1456#4, star-4378#3]
-  - rule: IF customer what_about_the_one, after found_the_hyatt_hotel_located_east THEN say found_hotel_located_west_it_is_in_the_expensive
-    support: 2
-    probability: 0.4404
-    alternatives: {found_located_center_price_category: 0.2401, shadyside_inn_has_an_average_rating: 0.1387, anything_else_that_i_can: 0.101}
-    source: compiled
-    evidence: [star-1438#2]
-  - rule: IF customer what_about_the_one, after found_hotel_located_west_it_is_in_the_expensive THEN say shadyside_inn_has_an_average_rating
-    support: 25
-    probability: 0.3726
-    alternatives: {found_located_center_price_category: 0.3429, found_located_north_price_category: 0.1458}
-    source: compiled
-    evidence: [star-1456#2]
-  - rule: IF customer what_about_the_one, after any_particular_location_you_would_like_to_stay THEN say shadyside_inn_has_an_average_rating
-    support: 27
-    probability: 0.3703
-    alternatives: {found_hotel_located_west_it_is_in_the_expensive: 0.3108, found_inn_located_center_it_is_in_the_moderate: 0.2517}
-    source: compiled
-    evidence: [star-2005#1, star-4378#2]
-  - rule: IF customer what_about_the_one, after found_hotel_located_south_it_is_in_the_moderate THEN say hyatt_hotel_has_an_average_rating
-    support: 24
-    probability: 0.5297
-    alternatives: {found_located_center_price_category: 0.3092}
-    source: compiled
-    evidence: [star-3376#3]
   - rule: IF customer hyatt THEN say hyatt_hotel_has_an_average_rating
     support: 5
-    probability: 0.2083
-    alternatives: {sorry_but_there_is_no_room_available: 0.2083, when_are_you_arriving: 0.2083, alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.1667}
+    probability: 0.2273
+    alternatives: {sorry_but_there_is_no_room_available: 0.2273, when_are_you_arriving: 0.2273, alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.1818}
     source: compiled
     evidence: [star-190#2, star-430#3, star-539#2]
   - rule: IF customer hyatt, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
     support: 27
-    probability: 0.5236
+    probability: 0.5237
     source: compiled
     evidence: [star-190#2, star-430#3, star-927#1]
-  - rule: IF customer hyatt, after what_hotel_are_you_currently_staying THEN say what_time_would_you_like_us_to_provide
-    support: 9
-    probability: 0.5112
-    alternatives: {could_i_get_your_name_please: 0.2593}
-    source: compiled
-    evidence: [star-539#2, star-2823#1, star-3765#2]
-  - rule: IF customer hyatt, after would_you_like_to_search_for_any_more_hotels THEN say found_located_center_price_category
-    support: 15
-    probability: 0.2827
-    alternatives:
-      'yes': 0.2399
-      shadyside_inn_has_an_average_rating: 0.2318
-      found_located_north_price_category: 0.1624
-    source: compiled
-    evidence: [star-855#6, star-2684#3]
-  - rule: IF customer hyatt, after found_inn_located_north_it_is_in_the_cheap_price THEN say found_located_north_price_category
-    support: 3
-    probability: 0.4467
-    alternatives: {found_located_center_price_category: 0.1377, shadyside_inn_has_an_average_rating: 0.129}
-    source: compiled
-    evidence: [star-1096#4]
   - rule: IF customer hyatt, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say sorry_but_there_is_no_room_available
     support: 15
-    probability: 0.4579
-    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.4161}
+    probability: 0.4586
+    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.4169}
     source: compiled
     evidence: [star-1134#5, star-1167#3, star-1982#2]
-  - rule: IF customer hyatt, after alright_the_shadyside_inn_ticks_all THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 21
-    probability: 0.4802
-    alternatives:
-      sorry_but_there_is_no_room_available_at_the_old: 0.2767
-      'yes': 0.1147
-    source: compiled
-    evidence: [star-1891#3]
-  - rule: IF customer hyatt, after sorry_but_there_is_no_room_available_at_the_old THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 19
-    probability: 0.4079
-    alternatives: {sorry_but_there_is_no_room_available: 0.3671}
-    source: compiled
-    evidence: [star-2082#2, star-4716#3]
-  - rule: IF customer hyatt, after found_the_hyatt_hotel_located_east THEN say found_the_hyatt_hotel_located_east
-    support: 4
-    probability: 0.4228
-    source: compiled
-    evidence: [star-2565#4]
-  - rule: IF customer hyatt, after when_will_you_be_leaving_again THEN say sorry_but_there_is_no_room_available
-    support: 11
-    probability: 0.2933
-    alternatives: {any_special_requests: 0.1727, alright_the_old_town_inn_ticks_all: 0.161, when_are_you_arriving: 0.1407}
-    source: compiled
-    evidence: [star-4153#1]
-  - rule: IF customer hyatt, after what_price_range_are_you_looking THEN say found_located_center_price_category
-    support: 7
-    probability: 0.4539
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1804, found_located_north_price_category: 0.1539}
-    source: compiled
-    evidence: [star-4343#1]
   - rule: IF customer hilton_hotel_part_of_town THEN say hilton_hotel_has_an_average_rating
     support: 19
     probability: 0.6552
@@ -1666,66 +928,18 @@ rules:
     alternatives: {hotel_is_south: 0.1324}
     source: compiled
     evidence: [star-640#5, star-2782#4, star-3192#2]
-  - rule: IF customer hilton_hotel_part_of_town, after can_narrow_the_search_down_by_name_of_the_hotel THEN say found_located_center_price_category
-    support: 19
-    probability: 0.5798
-    alternatives: {hilton_hotel_has_an_average_rating: 0.2644, found_hotel_located_west_it_is_in_the_expensive: 0.121}
-    source: compiled
-    evidence: [star-946#2, star-3158#1, star-4595#1]
-  - rule: IF customer hilton_hotel_part_of_town, after found_inn_located_south_it_is_in_the_moderate THEN say found_inn_located_west_it_is_in_the_moderate
-    support: 10
-    probability: 0.7062
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1257}
-    source: compiled
-    evidence: [star-950#2]
-  - rule: IF customer hilton_hotel_part_of_town, after found_located_center_price_category THEN say found_the_hyatt_hotel_located_center
-    support: 20
-    probability: 0.6425
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2307}
-    source: compiled
-    evidence: [star-1330#4]
-  - rule: IF customer hilton_hotel_part_of_town, after found_located_north_price_category THEN say found_located_center_price_category
-    support: 12
-    probability: 0.4465
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2424, found_located_north_price_category: 0.1456, sorry_i_don_t_quite_understand_what_you_mean: 0.1078}
-    source: compiled
-    evidence: [star-3756#3]
-  - rule: IF customer hilton_hotel_part_of_town, after any_particular_location_you_would_like_to_stay THEN say found_the_hyatt_hotel_located_center
-    support: 12
-    probability: 0.3918
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2608, found_hotel_located_west_it_is_in_the_expensive: 0.1801, hotel_is_south: 0.1187}
-    source: compiled
-    evidence: [star-3756#7]
-  - rule: IF customer hilton_hotel_part_of_town, after lot_of_great_amenities_in_the_area THEN say lot_of_great_amenities_in_the_area
-    support: 2
-    probability: 0.7061
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2507}
-    source: compiled
-    evidence: [star-4430#4]
   - rule: IF customer rating_hotel_in_the_south_part_of_town THEN say old_town_inn_has_an_average_rating
     support: 17
     probability: 0.5152
     alternatives: {found_the_hyatt_hotel_located_south: 0.3939}
     source: compiled
     evidence: [star-652#1, star-652#2, star-699#3]
-  - rule: IF customer rating_hotel_in_the_south_part_of_town, after can_narrow_the_search_down_by_name_of_the_hotel THEN say found_hotel_located_north_average_rating
-    support: 23
-    probability: 0.7587
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1236}
-    source: compiled
-    evidence: [star-652#1, star-2369#1]
   - rule: IF customer rating_hotel_in_the_south_part_of_town, after found_the_hyatt_hotel_located_south THEN say found_hotel_located_east_it_is_in_the_cheap
     support: 14
     probability: 0.4813
     alternatives: {found_hotel_located_west_it_is_in_the_expensive: 0.2032, old_town_inn_has_an_average_rating: 0.1666}
     source: compiled
     evidence: [star-652#2, star-699#4, star-766#6]
-  - rule: IF customer rating_hotel_in_the_south_part_of_town, after found_the_hyatt_hotel_located_east THEN say found_the_hyatt_hotel_located_south
-    support: 14
-    probability: 0.4876
-    alternatives: {found_hotel_located_west_it_is_in_the_expensive: 0.3426}
-    source: compiled
-    evidence: [star-699#3]
   - rule: IF customer rating_hotel_in_the_south_part_of_town, after found_hotel_located_north_average_rating THEN say found_hotel_located_south_it_is_in_the_expensive
     support: 15
     probability: 0.6151
@@ -1738,54 +952,18 @@ rules:
     alternatives: {found_located_center_price_category: 0.1873}
     source: compiled
     evidence: [star-952#2, star-974#6, star-1043#6]
-  - rule: IF customer rating_hotel_in_the_south_part_of_town, after any_particular_location_you_would_like_to_stay THEN say found_inn_located_south_it_is_in_the_moderate
-    support: 5
-    probability: 0.4046
-    alternatives: {found_hotel_located_south_it_is_in_the_moderate: 0.3767, shadyside_inn_has_an_average_rating: 0.1425}
-    source: compiled
-    evidence: [star-1096#2, star-1471#2]
-  - rule: IF customer rating_hotel_in_the_south_part_of_town, after found_located_north_price_category THEN say found_hotel_located_south_it_is_in_the_moderate
-    support: 17
-    probability: 0.5527
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1764, found_located_north_price_category: 0.1179}
-    source: compiled
-    evidence: [star-1188#3]
-  - rule: IF customer rating_hotel_in_the_south_part_of_town, after hello_how_can_i_help THEN say found_inn_located_south_it_is_in_the_moderate
-    support: 7
-    probability: 0.2331
-    alternatives: {shadyside_inn_has_an_average_rating: 0.211, any_particular_location_you_would_like_to_stay: 0.1831, found_located_center_price_category: 0.1348}
-    source: compiled
-    evidence: [star-2806#1, star-3220#1, star-3530#1]
   - rule: IF customer rating_hotel_in_the_south_part_of_town, after hilton_hotel_has_an_average_rating THEN say hilton_hotel_has_an_average_rating
     support: 70
     probability: 0.8247
     alternatives: {found_located_center_price_category: 0.1072}
     source: compiled
     evidence: [star-3364#3, star-3364#4, star-3647#3]
-  - rule: IF customer rating_hotel_in_the_south_part_of_town, after anything_else_i_can_help THEN say found_hotel_located_south_it_is_in_the_moderate
-    support: 15
-    probability: 0.6698
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2593}
-    source: compiled
-    evidence: [star-3376#2]
-  - rule: IF customer rating_hotel_in_the_south_part_of_town, after found_the_hyatt_hotel_located_center THEN say found_hotel_located_south_it_is_in_the_expensive
-    support: 19
-    probability: 0.8112
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1454}
-    source: compiled
-    evidence: [star-4158#2]
   - rule: IF customer alexis THEN say when_are_you_arriving
     support: 8
     probability: 0.4444
     alternatives: {alright_the_shadyside_inn_ticks_all: 0.2778, sorry_but_there_is_no_room_available_at_the_old: 0.1667, what_hotel_would_you_like_to_stay: 0.1111}
     source: compiled
     evidence: [star-373#1, star-430#2, star-539#3]
-  - rule: IF customer alexis, after could_i_get_your_name_please THEN say could_you_provide_your_room_number_please
-    support: 3
-    probability: 0.5984
-    alternatives: {request_has_been_submitted_successfully_a_member: 0.2421}
-    source: compiled
-    evidence: [star-539#3, star-3765#4]
   - rule: IF customer ben THEN say what_hotel_would_you_like_to_stay
     support: 6
     probability: 0.25
@@ -1805,61 +983,28 @@ rules:
     source: compiled
     evidence: [star-7#2, star-70#3, star-83#2]
   - rule: IF customer can_you_tell_me_the_rating_part_of_town THEN say hilton_hotel_has_an_average_rating
-    support: 22
-    probability: 0.8148
-    alternatives: {found_hotel_located_west_it_is_in_the_moderate: 0.1111}
+    support: 21
+    probability: 0.8077
+    alternatives: {found_hotel_located_west_it_is_in_the_moderate: 0.1154}
     source: compiled
     evidence: [star-626#4, star-961#0, star-1101#0]
-  - rule: IF customer can_you_tell_me_the_rating_part_of_town, after good_bye THEN say hyatt_hotel_has_an_average_rating
-    support: 22
-    probability: 0.8495
-    source: compiled
-    evidence: [star-1983#6]
   - rule: IF customer can_you_tell_me_the_rating_part_of_town, after shadyside_inn_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
-    support: 71
-    probability: 0.9172
+    support: 70
+    probability: 0.9137
     source: compiled
     evidence: [star-3016#1, star-3016#4]
-  - rule: IF customer can_you_tell_me_the_rating_part_of_town, after available_then_should_i_book THEN say available_then_should_i_book
-    support: 2
-    probability: 0.6944
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2355}
-    source: compiled
-    evidence: [star-3029#6]
-  - rule: IF customer can_you_tell_me_the_rating_part_of_town, after lot_of_great_amenities_in_the_area THEN say hyatt_hotel_has_an_average_rating
-    support: 24
-    probability: 0.9177
-    source: compiled
-    evidence: [star-3386#6]
-  - rule: IF customer can_you_tell_me_the_rating_part_of_town, after hyatt_hotel_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
-    support: 64
-    probability: 0.788
-    source: compiled
-    evidence: [star-3389#2]
   - rule: IF customer would_like_to_change_my_reservation_following THEN say sorry_but_there_is_no_room_available_dates
     support: 15
     probability: 0.6522
     alternatives: {alright_the_old_town_inn_ticks_all: 0.2609}
     source: compiled
     evidence: [star-587#5, star-641#6, star-734#5]
-  - rule: IF customer would_like_to_change_my_reservation_following, after available_would_you_like_me_to_book THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 17
-    probability: 0.4639
-    alternatives: {anything_else_i_can_help: 0.2114, alright_the_old_town_inn_ticks_all: 0.1257, what_hotel_would_you_like_to_stay: 0.1158}
-    source: compiled
-    evidence: [star-587#5, star-2743#5, star-3151#5]
   - rule: IF customer would_like_to_change_my_reservation_following, after alright_the_hyatt_hotel_ticks_all_of_your_boxes THEN say sorry_but_there_is_no_room_available
     support: 27
     probability: 0.5598
     alternatives: {alright_the_old_town_inn_ticks_all: 0.1922, ve_successfully_completed_this_hotel_booking: 0.1394}
     source: compiled
     evidence: [star-1134#7, star-4682#5]
-  - rule: IF customer would_like_to_change_my_reservation_following, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say sorry_but_there_is_no_room_available_requested
-    support: 26
-    probability: 0.5002
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.2324, ve_successfully_completed_this_hotel_booking: 0.1871}
-    source: compiled
-    evidence: [star-1519#5]
   - rule: IF customer would_like_to_change_my_reservation_following, after ve_successfully_completed_this_hotel_booking THEN say alright_the_old_town_inn_ticks_all
     support: 11
     probability: 0.2884
@@ -1867,199 +1012,77 @@ rules:
     source: compiled
     evidence: [star-3558#5, star-4526#5]
   - rule: IF customer alright_i_read_on_a_blog_that_the_hilton_hotel THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 6
+    support: 5
     probability: 0.5
-    alternatives: {sorry_but_there_is_no_room_available_requested: 0.25, ve_successfully_completed_this_hotel_booking: 0.25}
+    alternatives: {ve_successfully_completed_this_hotel_booking: 0.3, sorry_but_there_is_no_room_available_requested: 0.2}
     source: compiled
     evidence: [star-651#3, star-958#3, star-971#3]
-  - rule: IF customer alright_i_read_on_a_blog_that_the_hilton_hotel, after ve_successfully_completed_this_hotel_booking THEN say ve_successfully_completed_this_hotel_booking
-    support: 17
-    probability: 0.5207
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.207}
-    source: compiled
-    evidence: [star-651#3]
-  - rule: IF customer alright_i_read_on_a_blog_that_the_hilton_hotel, after shadyside_inn_has_an_average_rating THEN say would_you_like_to_search_for_any_more_hotels
-    support: 9
-    probability: 0.2868
-    alternatives: {hilton_is_available_for_those_dates: 0.2521, shadyside_inn_has_an_average_rating: 0.2458}
-    source: compiled
-    evidence: [star-1505#7]
-  - rule: IF customer alright_i_read_on_a_blog_that_the_hilton_hotel, after sorry_but_your_booking_request_failed THEN say ve_successfully_completed_this_hotel_booking
-    support: 10
-    probability: 0.3708
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.2839, sorry_but_there_is_no_room_available_at_the_old: 0.2093}
-    source: compiled
-    evidence: [star-1913#3]
-  - rule: IF customer alright_i_read_on_a_blog_that_the_hilton_hotel, after sorry_but_there_is_no_room_available_dates THEN say sorry_but_there_is_no_room_available_requested
-    support: 13
-    probability: 0.416
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.3851}
-    source: compiled
-    evidence: [star-2874#3, star-3682#4]
-  - rule: IF customer alright_i_read_on_a_blog_that_the_hilton_hotel, after thank_you_and_goodbye THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 7
-    probability: 0.4424
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2701, ve_successfully_completed_this_hotel_booking: 0.1771}
-    source: compiled
-    evidence: [star-4682#3]
   - rule: IF customer north_part_of_town_is_noisy_what_about THEN say hilton_hotel_has_an_average_rating
     support: 17
     probability: 0.7727
     alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.1364}
     source: compiled
     evidence: [star-640#4, star-650#3, star-711#4]
-  - rule: IF customer north_part_of_town_is_noisy_what_about, after hilton_hotel_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 73
-    probability: 0.9368
-    source: compiled
-    evidence: [star-640#4]
   - rule: IF customer north_part_of_town_is_noisy_what_about, after shadyside_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
     support: 65
-    probability: 0.8352
+    probability: 0.7017
+    alternatives: {hotel_is_south: 0.1577}
     source: compiled
-    evidence: [star-650#3, star-711#4, star-2494#5]
-  - rule: IF customer north_part_of_town_is_noisy_what_about, after found_hotel_located_west_it_is_in_the_moderate THEN say found_inn_located_west_it_is_in_the_cheap_price
-    support: 4
-    probability: 0.6052
-    alternatives: {found_located_center_price_category: 0.2136, shadyside_inn_has_an_average_rating: 0.1248}
-    source: compiled
-    evidence: [star-1150#4, star-4040#2]
-  - rule: IF customer north_part_of_town_is_noisy_what_about, after found_located_north_price_category THEN say found_inn_located_north_it_is_in_the_expensive
-    support: 7
-    probability: 0.5743
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2547, found_located_center_price_category: 0.1146}
-    source: compiled
-    evidence: [star-1271#4]
-  - rule: IF customer north_part_of_town_is_noisy_what_about, after inn_is_in_the_cheap_price_range THEN say shadyside_inn_has_an_average_rating
-    support: 21
-    probability: 0.9255
-    source: compiled
-    evidence: [star-1273#2]
-  - rule: IF customer north_part_of_town_is_noisy_what_about, after found_located_center_price_category THEN say old_town_inn_has_an_average_rating
-    support: 21
-    probability: 0.355
-    alternatives: {can_i_help_you_with_anything_else: 0.2059, found_located_north_price_category: 0.2029, found_located_center_price_category: 0.1992}
-    source: compiled
-    evidence: [star-3511#3, star-4490#4]
-  - rule: IF customer north_part_of_town_is_noisy_what_about, after found_hotel_located_west_it_is_in_the_expensive THEN say found_located_north_price_category
-    support: 4
-    probability: 0.4191
-    alternatives: {shadyside_inn_has_an_average_rating: 0.3071, found_located_center_price_category: 0.2254}
-    source: compiled
-    evidence: [star-3756#2]
+    evidence: [star-650#3, star-711#4, star-2065#3]
   - rule: IF customer remembered_the_north_is_noisy THEN say shadyside_inn_has_an_average_rating
     support: 14
-    probability: 0.5
-    alternatives: {found_located_center_price_category: 0.3571, found_located_north_price_category: 0.1429}
+    probability: 0.5185
+    alternatives: {found_located_center_price_category: 0.3333, found_located_north_price_category: 0.1481}
     source: compiled
     evidence: [star-711#2, star-760#2, star-836#2]
   - rule: IF customer remembered_the_north_is_noisy, after would_you_like_to_search_for_any_more_hotels THEN say found_inn_located_west_it_is_in_the_moderate
-    support: 21
-    probability: 0.3499
-    alternatives: {found_located_north_price_category: 0.2785, old_town_inn_has_an_average_rating: 0.2743}
+    support: 20
+    probability: 0.3353
+    alternatives: {found_located_north_price_category: 0.2854, old_town_inn_has_an_average_rating: 0.2811}
     source: compiled
     evidence: [star-760#2, star-2889#2, star-2999#2]
   - rule: IF customer remembered_the_north_is_noisy, after old_town_inn_has_an_average_rating THEN say old_town_inn_has_an_average_rating
     support: 74
-    probability: 0.7853
-    alternatives: {found_located_center_price_category: 0.1252}
+    probability: 0.7898
+    alternatives: {found_located_center_price_category: 0.1199}
     source: compiled
     evidence: [star-836#2, star-879#2, star-1552#2]
   - rule: IF customer remembered_the_north_is_noisy, after anything_else_that_i_can THEN say hilton_hotel_has_an_average_rating
     support: 87
-    probability: 0.6839
-    alternatives: {found_located_center_price_category: 0.2012}
+    probability: 0.6964
+    alternatives: {found_located_center_price_category: 0.186}
     source: compiled
     evidence: [star-1207#2, star-2179#2]
-  - rule: IF customer remembered_the_north_is_noisy, after found_hotel_located_west_it_is_in_the_moderate THEN say found_located_north_price_category
-    support: 5
-    probability: 0.4886
-    alternatives: {found_located_center_price_category: 0.3378}
-    source: compiled
-    evidence: [star-1236#2]
-  - rule: IF customer remembered_the_north_is_noisy, after found_located_center_price_category THEN say found_the_hyatt_hotel_located_east
-    support: 22
-    probability: 0.5796
-    alternatives: {found_located_north_price_category: 0.2318, shadyside_inn_has_an_average_rating: 0.1247}
-    source: compiled
-    evidence: [star-1271#3, star-4343#2]
-  - rule: IF customer remembered_the_north_is_noisy, after found_hotel_located_west_it_is_in_the_expensive THEN say found_located_center_price_category
-    support: 15
-    probability: 0.6176
-    alternatives: {found_located_north_price_category: 0.2253, shadyside_inn_has_an_average_rating: 0.1322}
-    source: compiled
-    evidence: [star-1438#3]
-  - rule: IF customer remembered_the_north_is_noisy, after goodbye_2 THEN say hyatt_hotel_has_an_average_rating
+  - rule: IF customer remembered_the_north_is_noisy, after goodbye THEN say hyatt_hotel_has_an_average_rating
     support: 21
-    probability: 0.7989
-    alternatives: {found_hotel_located_west_it_is_in_the_expensive: 0.1205}
+    probability: 0.8019
+    alternatives: {found_hotel_located_west_it_is_in_the_expensive: 0.121}
     source: compiled
     evidence: [star-1764#2]
   - rule: IF customer remembered_the_north_is_noisy, after hyatt_hotel_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
     support: 55
-    probability: 0.7292
-    alternatives: {found_located_center_price_category: 0.2036}
+    probability: 0.7429
+    alternatives: {found_located_center_price_category: 0.1883}
     source: compiled
     evidence: [star-1996#2, star-2363#2]
-  - rule: IF customer remembered_the_north_is_noisy, after found_inn_located_center_it_is_in_the_moderate THEN say found_inn_located_west_it_is_in_the_cheap_price
-    support: 4
-    probability: 0.3211
-    alternatives: {found_hotel_located_west_it_is_in_the_expensive: 0.2807, found_located_center_price_category: 0.2109, would_you_like_to_search_for_any_more_hotels: 0.1053}
-    source: compiled
-    evidence: [star-2005#2]
   - rule: IF customer remembered_the_north_is_noisy, after found_the_hyatt_hotel_located_center THEN say found_hotel_located_south_it_is_in_the_expensive
-    support: 15
-    probability: 0.7879
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1345}
+    support: 14
+    probability: 0.7713
+    alternatives: {shadyside_inn_has_an_average_rating: 0.145}
     source: compiled
     evidence: [star-2277#4, star-3170#2]
-  - rule: IF customer remembered_the_north_is_noisy, after found_located_north_price_category THEN say found_the_hyatt_hotel_located_center
-    support: 14
-    probability: 0.3867
-    alternatives: {found_located_north_price_category: 0.3667, shadyside_inn_has_an_average_rating: 0.1212, would_you_like_to_search_for_any_more_hotels: 0.1042}
-    source: compiled
-    evidence: [star-2472#3]
-  - rule: IF customer remembered_the_north_is_noisy, after found_hotel_located_north_average_rating THEN say found_hotel_located_north_average_rating
-    support: 13
-    probability: 0.6568
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2084}
-    source: compiled
-    evidence: [star-3989#2]
   - rule: IF customer sounds_good THEN say anything_else_that_i_can
     support: 12
-    probability: 0.5217
-    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.2609, goodbye_2: 0.1304}
+    probability: 0.5455
+    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.2727}
     source: compiled
     evidence: [star-86#0, star-419#2, star-711#1]
-  - rule: IF customer sounds_good, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 27
-    probability: 0.6247
-    source: compiled
-    evidence: [star-419#2]
   - rule: IF customer sounds_good, after found_located_north_price_category THEN say would_you_like_to_search_for_any_more_hotels
     support: 10
-    probability: 0.5549
-    alternatives: {anything_else_that_i_can: 0.2432}
+    probability: 0.5632
+    alternatives: {anything_else_that_i_can: 0.2466}
     source: compiled
     evidence: [star-760#1, star-1096#5, star-4854#3]
-  - rule: IF customer sounds_good, after anything_else_that_i_can THEN say goodbye_2
-    support: 42
-    probability: 0.4828
-    alternatives: {shadyside_inn_has_an_average_rating: 0.197}
-    source: compiled
-    evidence: [star-950#8]
-  - rule: IF customer sounds_good, after alright_the_old_town_inn_ticks_all THEN say ve_successfully_completed_this_hotel_booking
-    support: 23
-    probability: 0.4342
-    alternatives: {anything_else_that_i_can: 0.2355, alright_the_old_town_inn_ticks_all: 0.1228}
-    source: compiled
-    evidence: [star-1993#2]
-  - rule: IF customer sounds_good, after found_inn_located_north_it_is_in_the_expensive THEN say would_you_like_to_search_for_any_more_hotels
-    support: 7
-    probability: 0.5102
-    alternatives: {anything_else_that_i_can: 0.2261, goodbye_2: 0.1053}
-    source: compiled
-    evidence: [star-3621#1]
   - rule: IF customer can_you_also_search_for_the_shadyside_inn THEN say shadyside_inn_has_an_average_rating
     support: 8
     probability: 0.8
@@ -2071,64 +1094,13 @@ rules:
     probability: 0.9058
     source: compiled
     evidence: [star-961#3, star-3364#2]
-  - rule: IF customer can_you_also_search_for_the_shadyside_inn, after would_you_like_to_search_for_any_more_hotels THEN say found_inn_located_west_it_is_in_the_cheap_price
-    support: 11
-    probability: 0.32
-    alternatives:
-      shadyside_inn_has_an_average_rating: 0.2601
-      what_price_range_are_you_looking: 0.1189
-      'yes': 0.115
-    source: compiled
-    evidence: [star-1150#6]
-  - rule: IF customer can_you_also_search_for_the_shadyside_inn, after found_located_center_price_category THEN say old_town_inn_has_an_average_rating
-    support: 12
-    probability: 0.371
-    alternatives: {found_located_north_price_category: 0.288, found_located_center_price_category: 0.235}
-    source: compiled
-    evidence: [star-3158#2]
   - rule: IF customer shadyside_inn THEN say anything_else_that_i_can
     support: 3
     probability: 0.2
     alternatives: {sorry_but_there_is_no_room_available_dates: 0.2, what_time_would_you_like_us_to_provide: 0.2, could_i_get_your_name_please: 0.1333}
     source: compiled
     evidence: [star-35#2, star-122#2, star-160#2]
-  - rule: IF customer shadyside_inn, after what_hotel_are_you_currently_staying THEN say what_time_would_you_like_us_to_provide
-    support: 11
-    probability: 0.3742
-    alternatives: {could_i_get_your_name_please: 0.3464, right_please_let_us_know_your_request_now: 0.2207}
-    source: compiled
-    evidence: [star-35#2, star-160#2, star-288#2]
-  - rule: IF customer shadyside_inn, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 27
-    probability: 0.4507
-    alternatives: {any_preferences_ratingwise: 0.1381, anything_else_i_can_help: 0.107}
-    source: compiled
-    evidence: [star-122#2]
-  - rule: IF customer shadyside_inn, after could_you_provide_your_room_number_please THEN say what_time_would_you_like_us_to_provide
-    support: 6
-    probability: 0.6388
-    alternatives: {could_i_get_your_name_please: 0.209, request_has_been_submitted_successfully_a_member: 0.1156}
-    source: compiled
-    evidence: [star-544#2]
-  - rule: IF customer shadyside_inn, after alright_the_shadyside_inn_ticks_all THEN say sorry_but_there_is_no_room_available_dates
-    support: 12
-    probability: 0.5771
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.1217}
-    source: compiled
-    evidence: [star-641#5]
-  - rule: IF customer shadyside_inn, after old_town_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 65
-    probability: 0.4305
-    alternatives: {anything_else_that_i_can: 0.4034}
-    source: compiled
-    evidence: [star-699#5, star-4776#7]
-  - rule: IF customer shadyside_inn, after found_the_hyatt_hotel_located_south THEN say anything_else_i_can_help
-    support: 2
-    probability: 0.7005
-    alternatives: {anything_else_that_i_can: 0.1367}
-    source: compiled
-    evidence: [star-1236#5]
-  - rule: IF customer shadyside_inn, after goodbye_2 THEN say shadyside_inn_has_an_average_rating
+  - rule: IF customer shadyside_inn, after goodbye THEN say shadyside_inn_has_an_average_rating
     support: 9
     probability: 0.5472
     alternatives: {anything_else_that_i_can: 0.1525}
@@ -2140,16 +1112,6 @@ rules:
     alternatives: {what_time_would_you_like_us_to_provide: 0.1917, could_i_get_your_name_please: 0.129}
     source: compiled
     evidence: [star-2014#4, star-3921#6, star-3946#5]
-  - rule: IF customer shadyside_inn, after would_you_like_to_try_a_different THEN say sorry_but_there_is_no_room_available_dates
-    support: 5
-    probability: 0.5956
-    source: compiled
-    evidence: [star-3899#3]
-  - rule: IF customer shadyside_inn, after what_price_range_are_you_looking THEN say any_preferences_ratingwise
-    support: 3
-    probability: 0.8501
-    source: compiled
-    evidence: [star-4267#1]
   - rule: IF customer would_love_to_have_a_balcony THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
     support: 7
     probability: 0.5
@@ -2159,31 +1121,16 @@ rules:
       'yes': 0.1429
     source: compiled
     evidence: [star-220#5, star-373#5, star-409#1]
-  - rule: IF customer would_love_to_have_a_balcony, after ve_successfully_completed_this_hotel_booking THEN say thank_you_and_goodbye
-    support: 54
-    probability: 0.3185
-    alternatives:
-      'yes': 0.2137
-      alright_the_old_town_inn_ticks_all: 0.1509
-      anything_else_i_can: 0.1005
-    source: compiled
-    evidence: [star-373#5, star-1247#7]
   - rule: IF customer would_love_to_have_a_balcony, after any_other_requests THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 7
-    probability: 0.5966
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.2779}
+    probability: 0.6112
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.286}
     source: compiled
     evidence: [star-409#1]
-  - rule: IF customer would_love_to_have_a_balcony, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say alright_the_shadyside_inn_ticks_all
-    support: 23
-    probability: 0.4258
-    alternatives: {sorry_but_your_booking_request_failed: 0.2771, sorry_but_there_is_no_room_available_at_the_old: 0.112, available_would_you_like_me_to_book: 0.1057}
-    source: compiled
-    evidence: [star-859#1]
   - rule: IF customer would_love_to_have_a_balcony, after any_customer_requests THEN say alright_the_shadyside_inn_ticks_all
     support: 12
-    probability: 0.7669
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1679}
+    probability: 0.7771
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1705}
     source: compiled
     evidence: [star-1032#2]
   - rule: IF customer angela THEN say sorry_but_there_is_no_room_available
@@ -2198,373 +1145,99 @@ rules:
     alternatives: {sorry_but_there_is_no_room_available: 0.2276, when_are_you_arriving: 0.1875, alright_the_shadyside_inn_ticks_all: 0.1426}
     source: compiled
     evidence: [star-115#2, star-459#2, star-927#2]
-  - rule: IF customer angela, after could_i_get_your_name_please THEN say what_hotel_are_you_currently_staying
-    support: 12
-    probability: 0.4972
-    alternatives: {what_time_would_you_like_us_to_provide: 0.2077, any_preferences_ratingwise: 0.1403}
-    source: compiled
-    evidence: [star-166#3, star-535#2]
   - rule: IF customer know_what_i_just_remembered_my_friend THEN say alright_the_shadyside_inn_ticks_all
     support: 8
     probability: 0.4444
     alternatives: {sorry_but_there_is_no_room_available_dates: 0.3889, any_special_requests: 0.1667}
     source: compiled
     evidence: [star-430#5, star-641#3, star-965#1]
-  - rule: IF customer know_what_i_just_remembered_my_friend, after alright_the_hyatt_hotel_ticks_all_of_your_boxes THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 24
-    probability: 0.4437
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2693, sorry_i_don_t_quite_understand_what: 0.2359}
-    source: compiled
-    evidence: [star-430#5, star-1277#2]
-  - rule: IF customer know_what_i_just_remembered_my_friend, after alright_the_old_town_inn_ticks_all THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 21
-    probability: 0.4871
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2632, sorry_i_don_t_quite_understand_what_you_mean: 0.1146}
-    source: compiled
-    evidence: [star-641#3, star-1247#2]
-  - rule: IF customer know_what_i_just_remembered_my_friend, after when_are_you_arriving THEN say any_special_requests
-    support: 17
-    probability: 0.2975
-    alternatives: {when_will_you_be_leaving_again: 0.2667, alright_the_old_town_inn_ticks_all: 0.1526, sorry_but_there_is_no_room_available_at_the_old: 0.1175}
-    source: compiled
-    evidence: [star-965#1, star-1196#1, star-2473#1]
   - rule: IF customer know_what_i_just_remembered_my_friend, after may_i_have_your_name_please THEN say sorry_but_there_is_no_room_available_requested
     support: 42
-    probability: 0.3303
-    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.265, any_customer_requests: 0.1764}
+    probability: 0.3304
+    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.2651, any_customer_requests: 0.1764}
     source: compiled
     evidence: [star-1234#1, star-1343#2, star-2874#2]
-  - rule: IF customer know_what_i_just_remembered_my_friend, after hyatt_hotel_has_an_average_rating THEN say found_hotel_located_south_it_is_in_the_expensive
-    support: 9
-    probability: 0.2212
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.2161, any_special_requests: 0.1398, shadyside_inn_has_an_average_rating: 0.1349}
+  - rule: IF customer hilton_hotel THEN say when_are_you_arriving
+    support: 6
+    probability: 0.4286
+    alternatives: {sorry_but_there_is_no_room_available_requested: 0.3571, hilton_hotel_has_an_average_rating: 0.2143}
     source: compiled
-    evidence: [star-1407#4]
-  - rule: IF customer know_what_i_just_remembered_my_friend, after sorry_but_there_is_no_room_available_dates THEN say sorry_but_there_is_no_room_available_requested
-    support: 18
-    probability: 0.3738
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.3531}
+    evidence: [star-487#4, star-663#0, star-772#2]
+  - rule: IF customer hilton_hotel, after sorry_but_there_is_no_room_available THEN say sorry_but_there_is_no_room_available_requested
+    support: 17
+    probability: 0.6215
+    alternatives: {anything_else_that_i_can: 0.1799}
     source: compiled
-    evidence: [star-3982#1, star-4804#1]
-  - rule: IF customer know_what_i_just_remembered_my_friend, after sorry_but_there_is_no_room_available_requested THEN say sorry_but_there_is_no_room_available_dates
+    evidence: [star-1026#3, star-2064#2]
+  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can THEN say shadyside_inn_has_an_average_rating
     support: 15
-    probability: 0.3815
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.3562, sorry_i_don_t_quite_understand_what: 0.127}
-    source: compiled
-    evidence: [star-4045#1]
-  - rule: IF customer hilton_hotel THEN say sorry_but_there_is_no_room_available_requested
-    support: 5
-    probability: 0.3846
-    alternatives: {when_are_you_arriving: 0.3846, hilton_hotel_has_an_average_rating: 0.2308}
-    source: compiled
-    evidence: [star-424#1, star-487#4, star-663#0]
-  - rule: IF customer hilton_hotel, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 28
-    probability: 0.5951
-    alternatives: {start_and_end: 0.1192}
-    source: compiled
-    evidence: [star-812#2, star-1090#3, star-1135#2]
-  - rule: IF customer hilton_hotel, after anything_else_that_i_can THEN say hilton_hotel_has_an_average_rating
-    support: 77
-    probability: 0.4078
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2258}
-    source: compiled
-    evidence: [star-1141#2]
-  - rule: IF customer hilton_hotel, after may_i_have_your_name_please THEN say when_are_you_arriving
-    support: 44
-    probability: 0.5997
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2041}
-    source: compiled
-    evidence: [star-1451#2]
-  - rule: IF customer hilton_hotel, after would_you_like_to_search_for_any_more_hotels THEN say hilton_hotel_has_an_average_rating
-    support: 23
-    probability: 0.3475
-    alternatives: {found_located_north_price_category: 0.2773, any_particular_location_you_would_like_to_stay: 0.1949}
-    source: compiled
-    evidence: [star-1532#6]
-  - rule: IF customer hilton_hotel, after found_inn_located_north_it_is_in_the_cheap_price THEN say found_located_north_price_category
-    support: 3
-    probability: 0.5642
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1112}
-    source: compiled
-    evidence: [star-2203#6]
-  - rule: IF customer hilton_hotel, after found_hotel_located_south_it_is_in_the_moderate THEN say would_you_like_to_search_for_any_more_hotels
-    support: 2
-    probability: 0.4214
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1282, anything_else_that_i_can: 0.114}
-    source: compiled
-    evidence: [star-2337#1]
-  - rule: IF customer hilton_hotel, after what_hotel_are_you_currently_staying THEN say what_time_would_you_like_us_to_provide
-    support: 9
-    probability: 0.641
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1271, when_are_you_arriving: 0.1033}
-    source: compiled
-    evidence: [star-3930#2]
-  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can THEN say old_town_inn_has_an_average_rating
-    support: 14
-    probability: 0.4828
-    alternatives: {found_the_hyatt_hotel_located_south: 0.2759, found_inn_located_west_it_is_in_the_cheap_price: 0.1724}
+    probability: 0.5
+    alternatives: {found_the_hyatt_hotel_located_south: 0.2667, found_inn_located_west_it_is_in_the_cheap_price: 0.1667}
     source: compiled
     evidence: [star-652#4, star-760#5, star-766#5]
-  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after available_would_you_like_me_to_book THEN say found_inn_located_north_it_is_in_the_expensive
-    support: 5
-    probability: 0.4877
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2255}
-    source: compiled
-    evidence: [star-652#4]
-  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after found_hotel_located_west_it_is_in_the_expensive THEN say found_hotel_located_west_it_is_in_the_cheap
-    support: 13
-    probability: 0.4766
-    alternatives: {found_located_north_price_category: 0.2599, old_town_inn_has_an_average_rating: 0.2059}
-    source: compiled
-    evidence: [star-760#5, star-3170#4]
   - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after found_hotel_located_south_it_is_in_the_expensive THEN say found_the_hyatt_hotel_located_south
     support: 9
-    probability: 0.4935
-    alternatives: {found_located_north_price_category: 0.2153, shadyside_inn_has_an_average_rating: 0.1224, found_hotel_located_west_it_is_in_the_expensive: 0.1072}
+    probability: 0.4902
+    alternatives: {found_located_north_price_category: 0.2132, shadyside_inn_has_an_average_rating: 0.1294, found_hotel_located_west_it_is_in_the_expensive: 0.1062}
     source: compiled
     evidence: [star-766#5, star-3500#4]
   - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after hilton_hotel_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
     support: 67
-    probability: 0.8372
+    probability: 0.8556
     source: compiled
-    evidence: [star-840#4, star-961#4, star-3647#4]
-  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after found_hotel_located_east_it_is_in_the_cheap THEN say found_inn_located_east_it_is_in_the_expensive
-    support: 10
-    probability: 0.6184
-    alternatives: {found_hotel_located_west_it_is_in_the_expensive: 0.1731}
+    evidence: [star-840#4, star-961#4, star-1101#4]
+  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after hyatt_hotel_has_an_average_rating THEN say old_town_inn_has_an_average_rating
+    support: 55
+    probability: 0.6483
+    alternatives: {anything_else_that_i_can: 0.2051, found_located_center_price_category: 0.1224}
     source: compiled
-    evidence: [star-1126#4]
-  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after anything_else_that_i_can THEN say hilton_hotel_has_an_average_rating
-    support: 88
-    probability: 0.6054
-    alternatives: {found_hotel_located_west_it_is_in_the_moderate: 0.2469}
-    source: compiled
-    evidence: [star-1375#4, star-4343#4]
-  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after found_inn_located_north_it_is_in_the_expensive THEN say found_located_north_price_category
-    support: 6
-    probability: 0.5577
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2201, found_located_center_price_category: 0.1441}
-    source: compiled
-    evidence: [star-1405#4]
+    evidence: [star-1141#5, star-1764#4, star-1994#5]
   - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after shadyside_inn_has_an_average_rating THEN say hilton_hotel_has_an_average_rating
-    support: 63
-    probability: 0.7479
+    support: 64
+    probability: 0.7593
     source: compiled
     evidence: [star-1446#4, star-3522#4]
   - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after old_town_inn_has_an_average_rating THEN say hilton_hotel_has_an_average_rating
-    support: 75
-    probability: 0.7521
-    alternatives: {found_the_hyatt_hotel_located_center: 0.1203}
+    support: 76
+    probability: 0.7607
+    alternatives: {found_the_hyatt_hotel_located_center: 0.1179}
     source: compiled
     evidence: [star-1808#4, star-1874#4, star-2565#1]
-  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after found_inn_located_west_it_is_in_the_cheap_price THEN say found_inn_located_west_it_is_in_the_cheap_price
-    support: 6
-    probability: 0.6708
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1717}
-    source: compiled
-    evidence: [star-2317#4]
-  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after would_you_like_to_try_a_different THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 3
-    probability: 0.3231
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2771, found_located_center_price_category: 0.1562}
-    source: compiled
-    evidence: [star-2607#3]
-  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after found_hotel_located_west_it_is_in_the_cheap THEN say found_inn_located_west_it_is_in_the_cheap_price
-    support: 6
-    probability: 0.6123
-    alternatives: {found_located_center_price_category: 0.2866}
-    source: compiled
-    evidence: [star-2803#4]
-  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after found_inn_located_south_it_is_in_the_expensive THEN say found_inn_located_south_it_is_in_the_cheap_price
-    support: 6
-    probability: 0.4954
-    alternatives: {found_located_center_price_category: 0.4171}
-    source: compiled
-    evidence: [star-3491#4]
-  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after found_inn_located_east_it_is_in_the_cheap_price THEN say found_inn_located_east_it_is_in_the_cheap_price
-    support: 11
-    probability: 0.6535
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2572}
-    source: compiled
-    evidence: [star-3865#4]
-  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after can_narrow_the_search_down_by_name_of_the_hotel THEN say found_hotel_located_east_it_is_in_the_cheap
-    support: 19
-    probability: 0.6733
-    alternatives: {shadyside_inn_has_an_average_rating: 0.162, found_located_north_price_category: 0.1026}
-    source: compiled
-    evidence: [star-4166#5]
   - rule: IF customer actually_my_friend_recommended_instead THEN say sorry_but_there_is_no_room_available_dates
     support: 7
     probability: 0.3684
     alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.2632, when_are_you_arriving: 0.1579, any_customer_requests: 0.1053}
     source: compiled
     evidence: [star-675#3, star-1093#1, star-1211#1]
-  - rule: IF customer actually_my_friend_recommended_instead, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 27
-    probability: 0.2452
-    alternatives: {when_are_you_arriving: 0.2357, sorry_but_there_is_no_room_available_dates: 0.1772, any_special_requests: 0.14}
-    source: compiled
-    evidence: [star-1093#1, star-2414#2, star-2848#1]
-  - rule: IF customer actually_my_friend_recommended_instead, after ve_successfully_completed_this_hotel_booking THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 11
-    probability: 0.2639
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2193, sorry_but_your_booking_request_failed: 0.1694, ve_successfully_completed_this_hotel_booking: 0.166}
-    source: compiled
-    evidence: [star-1421#4, star-1486#2]
-  - rule: IF customer actually_my_friend_recommended_instead, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say alright_the_old_town_inn_ticks_all
-    support: 21
-    probability: 0.3745
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.284, sorry_but_your_booking_request_failed: 0.1698, ve_successfully_completed_this_hotel_booking: 0.1472}
-    source: compiled
-    evidence: [star-1892#1]
-  - rule: IF customer actually_my_friend_recommended_instead, after sorry_but_there_is_no_room_available_requested THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 14
-    probability: 0.416
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.4129}
-    source: compiled
-    evidence: [star-2040#2]
-  - rule: IF customer actually_my_friend_recommended_instead, after sorry_but_there_is_no_room_available THEN say sorry_but_there_is_no_room_available_requested
-    support: 20
-    probability: 0.5605
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.1979}
-    source: compiled
-    evidence: [star-2312#2, star-3937#3]
-  - rule: IF customer actually_my_friend_recommended_instead, after sorry_but_there_is_no_room_available_dates THEN say sorry_but_there_is_no_room_available_requested
-    support: 18
-    probability: 0.5196
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.2557}
-    source: compiled
-    evidence: [star-2945#2]
-  - rule: IF customer actually_my_friend_recommended_instead, after sorry_but_there_is_no_room_available_at_the_old THEN say alright_the_shadyside_inn_ticks_all
-    support: 20
-    probability: 0.478
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.3781}
-    source: compiled
-    evidence: [star-4366#3]
   - rule: IF customer hi_what_is_the_rating_center THEN say old_town_inn_has_an_average_rating
     support: 12
     probability: 0.8
     alternatives: {found_located_center_price_category: 0.2}
     source: compiled
     evidence: [star-1188#7, star-1207#0, star-1207#6]
-  - rule: IF customer hi_what_is_the_rating_center, after hyatt_hotel_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 54
-    probability: 0.8078
-    source: compiled
-    evidence: [star-3517#1]
   - rule: IF customer ve_changed_my_mind_and_want_to_stay THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 7
-    probability: 0.4118
-    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.3529, any_special_requests: 0.1176, when_are_you_arriving: 0.1176}
+    support: 8
+    probability: 0.4444
+    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.3333, any_special_requests: 0.1111, when_are_you_arriving: 0.1111}
     source: compiled
     evidence: [star-587#3, star-868#1, star-868#3]
   - rule: IF customer ve_changed_my_mind_and_want_to_stay, after anything_else_that_i_can THEN say sorry_but_there_is_no_room_available_dates
-    support: 25
-    probability: 0.4475
-    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.362}
+    support: 26
+    probability: 0.4699
+    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.35}
     source: compiled
     evidence: [star-587#3, star-925#3, star-2058#3]
-  - rule: IF customer ve_changed_my_mind_and_want_to_stay, after sorry_but_there_is_no_room_available_at_the_old THEN say sorry_but_there_is_no_room_available_dates
-    support: 17
-    probability: 0.4592
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.447}
-    source: compiled
-    evidence: [star-868#3]
-  - rule: IF customer ve_changed_my_mind_and_want_to_stay, after alright_the_old_town_inn_ticks_all THEN say alright_the_shadyside_inn_ticks_all
-    support: 19
-    probability: 0.4771
-    alternatives: {sorry_but_there_is_no_room_available: 0.4204}
-    source: compiled
-    evidence: [star-925#1, star-1136#1]
-  - rule: IF customer ve_changed_my_mind_and_want_to_stay, after ve_successfully_completed_this_hotel_booking THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 12
-    probability: 0.3965
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.313, thank_you_and_goodbye: 0.1367}
-    source: compiled
-    evidence: [star-1136#3]
-  - rule: IF customer ve_changed_my_mind_and_want_to_stay, after may_i_have_your_name_please THEN say when_are_you_arriving
-    support: 41
-    probability: 0.3135
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2933, alright_the_old_town_inn_ticks_all: 0.2859}
-    source: compiled
-    evidence: [star-1533#1]
-  - rule: IF customer ve_changed_my_mind_and_want_to_stay, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 22
-    probability: 0.4966
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.4325}
-    source: compiled
-    evidence: [star-2058#1, star-2665#3]
-  - rule: IF customer ve_changed_my_mind_and_want_to_stay, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 28
-    probability: 0.57
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1551, alright_the_old_town_inn_ticks_all: 0.1515}
-    source: compiled
-    evidence: [star-3876#2]
   - rule: IF customer want_to_stay_instead THEN say sorry_but_there_is_no_room_available
     support: 6
     probability: 0.2308
     alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.1154, anything_else_that_i_can: 0.1154}
     source: compiled
     evidence: [star-594#4, star-663#2, star-711#5]
-  - rule: IF customer want_to_stay_instead, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 28
-    probability: 0.3942
-    alternatives: {any_requests: 0.2012, when_are_you_arriving: 0.1061, may_i_have_your_name_please: 0.1018}
-    source: compiled
-    evidence: [star-663#2, star-3590#1, star-3876#3]
-  - rule: IF customer want_to_stay_instead, after hilton_hotel_has_an_average_rating THEN say anything_else_that_i_can
-    support: 27
-    probability: 0.4075
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.3034, goodbye_2: 0.1269}
-    source: compiled
-    evidence: [star-711#5, star-952#5]
-  - rule: IF customer want_to_stay_instead, after shadyside_inn_has_an_average_rating THEN say anything_else_that_i_can
-    support: 33
-    probability: 0.3713
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.2552, goodbye_2: 0.145}
-    source: compiled
-    evidence: [star-754#5]
-  - rule: IF customer want_to_stay_instead, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say sorry_but_there_is_no_room_available_dates
-    support: 17
-    probability: 0.3127
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2445, available_would_you_like_me_to_book: 0.2186, alright_the_old_town_inn_ticks_all: 0.1611}
-    source: compiled
-    evidence: [star-818#3]
-  - rule: IF customer want_to_stay_instead, after sorry_but_there_is_no_room_available_dates THEN say sorry_but_there_is_no_room_available_requested
-    support: 17
-    probability: 0.3572
-    alternatives: {anything_else_that_i_can: 0.1814, alright_the_old_town_inn_ticks_all: 0.1188}
-    source: compiled
-    evidence: [star-843#3, star-1859#1]
-  - rule: IF customer want_to_stay_instead, after hello_how_can_i_help THEN say any_particular_location_you_would_like_to_stay
-    support: 8
-    probability: 0.3969
-    alternatives: {may_i_have_your_name_please: 0.257}
-    source: compiled
-    evidence: [star-1096#1]
-  - rule: IF customer want_to_stay_instead, after ve_successfully_completed_this_hotel_booking THEN say ve_successfully_completed_this_hotel_booking
-    support: 16
-    probability: 0.3623
-    alternatives: {anything_else_that_i_can: 0.2043, sorry_but_there_is_no_room_available_at_the_old: 0.1686, alright_the_old_town_inn_ticks_all: 0.101}
-    source: compiled
-    evidence: [star-1147#3]
   - rule: IF customer want_to_stay_instead, after any_other_requests THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 10
     probability: 0.708
     source: compiled
     evidence: [star-2725#4]
-  - rule: IF customer want_to_stay_instead, after sorry_but_there_is_no_room_available_requested THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 14
-    probability: 0.3447
-    alternatives: {anything_else_that_i_can: 0.2023, available_would_you_like_me_to_book: 0.1989, alright_the_old_town_inn_ticks_all: 0.1497}
-    source: compiled
-    evidence: [star-3151#1, star-4144#4]
-  - rule: IF customer want_to_stay_instead, after found_inn_located_south_it_is_in_the_cheap_price THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 2
-    probability: 0.6007
-    source: compiled
-    evidence: [star-3491#5]
   - rule: IF customer need_moderate_hotel_with_a_rating_higher THEN say found_hotel_located_south_it_is_in_the_moderate
     support: 4
     probability: 0.3077
@@ -2577,17 +1250,6 @@ rules:
     alternatives: {any_particular_location_you_would_like_to_stay: 0.317}
     source: compiled
     evidence: [star-1938#1, star-2558#1, star-2732#1]
-  - rule: IF customer need_moderate_hotel_with_a_rating_higher, after can_narrow_the_search_down_by_name_of_the_hotel THEN say found_hotel_located_west_it_is_in_the_moderate
-    support: 14
-    probability: 0.5195
-    alternatives: {found_hotel_located_west_it_is_in_the_expensive: 0.2335, can_narrow_the_search_down_by_name_of_the_hotel: 0.2156}
-    source: compiled
-    evidence: [star-3206#1, star-4099#1]
-  - rule: IF customer need_moderate_hotel_with_a_rating_higher, after any_preferences_ratingwise THEN say found_the_hyatt_hotel_located_east
-    support: 7
-    probability: 0.7881
-    source: compiled
-    evidence: [star-4869#4]
   - rule: IF customer order_a_medium_rare_steak_and_glass_of_red THEN say request_has_been_submitted_successfully_a_member_359
     support: 6
     probability: 0.4286
@@ -2600,12 +1262,6 @@ rules:
     alternatives: {request_has_been_submitted_successfully_a_member_450: 0.2111, could_i_get_your_name_please: 0.1597}
     source: compiled
     evidence: [star-39#1, star-539#1, star-2807#1]
-  - rule: IF customer order_a_medium_rare_steak_and_glass_of_red, after found_inn_located_west_it_is_in_the_cheap_price THEN say would_you_like_to_search_for_any_more_hotels
-    support: 2
-    probability: 0.5347
-    alternatives: {request_has_been_submitted_successfully_a_member: 0.1155}
-    source: compiled
-    evidence: [star-1150#5]
   - rule: IF customer order_a_medium_rare_steak_and_glass_of_red, after what_time_would_you_like_us_to_provide THEN say request_has_been_submitted_successfully_a_member_483
     support: 23
     probability: 0.7292
@@ -2618,148 +1274,47 @@ rules:
     alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.3125, old_town_inn_has_an_average_rating: 0.1875, found_hotel_located_north_average_rating: 0.125}
     source: compiled
     evidence: [star-739#2, star-902#4, star-927#3]
-  - rule: IF customer actually_now_that_i_think_about_it_my_friend, after hilton_hotel_has_an_average_rating THEN say old_town_inn_has_an_average_rating
-    support: 59
-    probability: 0.6559
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1276}
-    source: compiled
-    evidence: [star-902#4]
-  - rule: IF customer actually_now_that_i_think_about_it_my_friend, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 27
-    probability: 0.4059
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.186, sorry_but_there_is_no_room_available_at_the_old: 0.1389, any_special_requests_that_you_want_to_let: 0.1013}
-    source: compiled
-    evidence: [star-1289#2]
-  - rule: IF customer actually_now_that_i_think_about_it_my_friend, after sorry_but_there_is_no_room_available THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 18
-    probability: 0.4385
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.3229, can_i_help_you_with_anything_else: 0.1149}
-    source: compiled
-    evidence: [star-1853#3, star-1982#3]
-  - rule: IF customer actually_now_that_i_think_about_it_my_friend, after anything_else_i_can_help THEN say found_inn_located_south_it_is_in_the_expensive
-    support: 4
-    probability: 0.3993
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2276, shadyside_inn_has_an_average_rating: 0.1676}
-    source: compiled
-    evidence: [star-3500#6]
-  - rule: IF customer actually_now_that_i_think_about_it_my_friend, after found_located_north_price_category THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 2
-    probability: 0.2996
-    alternatives: {found_located_north_price_category: 0.2819, found_located_center_price_category: 0.1897}
-    source: compiled
-    evidence: [star-4141#5]
-  - rule: IF customer actually_now_that_i_think_about_it_my_friend, after sorry_but_there_is_no_room_available_requested THEN say sorry_but_there_is_no_room_available_dates
-    support: 13
-    probability: 0.3754
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.3644, can_i_help_you_with_anything_else: 0.1411}
-    source: compiled
-    evidence: [star-4178#2]
   - rule: IF customer hilton_in_the_east THEN say hilton_hotel_has_an_average_rating
-    support: 12
-    probability: 0.6316
-    alternatives: {found_the_hyatt_hotel_located_east: 0.3684}
+    support: 13
+    probability: 0.65
+    alternatives: {found_the_hyatt_hotel_located_east: 0.35}
     source: compiled
     evidence: [star-640#2, star-740#3, star-740#6]
-  - rule: IF customer hilton_in_the_east, after shadyside_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 62
-    probability: 0.8143
-    source: compiled
-    evidence: [star-740#3]
-  - rule: IF customer hilton_in_the_east, after found_hotel_located_west_it_is_in_the_expensive THEN say found_hotel_located_east_it_is_in_the_expensive
-    support: 12
-    probability: 0.7442
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2}
-    source: compiled
-    evidence: [star-946#3]
-  - rule: IF customer hilton_in_the_east, after can_narrow_the_search_down_by_name_of_the_hotel THEN say found_hotel_located_east_it_is_in_the_cheap
-    support: 17
-    probability: 0.8081
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1752}
-    source: compiled
-    evidence: [star-946#6, star-1438#1]
-  - rule: IF customer hilton_in_the_east, after sounds_fun_enjoy THEN say shadyside_inn_has_an_average_rating
-    support: 18
-    probability: 0.6856
-    alternatives:
-      'yes': 0.2562
-    source: compiled
-    evidence: [star-1964#6]
   - rule: IF customer need_to_make_a_service_request THEN say could_i_get_your_name_please
     support: 5
     probability: 0.7143
     alternatives: {right_please_let_us_know_your_request_now: 0.2857}
     source: compiled
     evidence: [star-7#1, star-289#1, star-535#1]
-  - rule: IF customer need_to_make_a_service_request, after sorry_i_don_t_quite_understand_what_you_mean THEN say right_please_let_us_know_your_request_now
-    support: 2
-    probability: 0.6361
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1111}
-    source: compiled
-    evidence: [star-3921#2]
   - rule: IF customer name_want_to_reserve_a_room_at_the_hilton_hotel THEN say sorry_but_there_is_no_room_available_requested
     support: 5
-    probability: 0.3846
-    alternatives: {alright_the_shadyside_inn_ticks_all: 0.2308, may_i_have_your_name_please: 0.2308, any_requests: 0.1538}
+    probability: 0.3571
+    alternatives: {alright_the_shadyside_inn_ticks_all: 0.2143, any_other_requests: 0.2143, may_i_have_your_name_please: 0.2143}
     source: compiled
-    evidence: [star-461#1, star-818#0, star-868#0]
+    evidence: [star-424#1, star-461#1, star-818#0]
   - rule: IF customer name_want_to_reserve_a_room_at_the_hilton_hotel, after hello_how_can_i_help THEN say may_i_have_your_name_please
     support: 62
-    probability: 0.6926
-    alternatives: {any_special_requests: 0.1088}
+    probability: 0.6158
+    alternatives: {any_other_requests: 0.2117}
     source: compiled
-    evidence: [star-461#1, star-2086#1, star-2966#1]
+    evidence: [star-424#1, star-461#1, star-2086#1]
   - rule: IF customer hi_there_i_am_looking_hotel THEN say hyatt_hotel_has_an_average_rating
     support: 2
     probability: 1.0
     source: compiled
     evidence: [star-950#0, star-1188#0, star-1316#1]
-  - rule: IF customer hi_there_i_am_looking_hotel, after hello_how_can_i_help THEN say inn_is_in_the_cheap_price_range
-    support: 2
-    probability: 0.1457
-    alternatives: {any_particular_location_you_would_like_to_stay: 0.1455, may_i_have_your_name_please: 0.1355, hyatt_hotel_has_an_average_rating: 0.1153}
-    source: compiled
-    evidence: [star-1316#1, star-2363#1, star-2553#1]
   - rule: IF customer remembered_west_is_a_bit_noisy_can_you_check THEN say hilton_hotel_has_an_average_rating
     support: 3
     probability: 0.6
     alternatives: {found_hotel_located_east_it_is_in_the_expensive: 0.4}
     source: compiled
     evidence: [star-879#3, star-902#2, star-1126#2]
-  - rule: IF customer remembered_west_is_a_bit_noisy_can_you_check, after old_town_inn_has_an_average_rating THEN say old_town_inn_has_an_average_rating
-    support: 66
-    probability: 0.7894
-    source: compiled
-    evidence: [star-879#3]
-  - rule: IF customer remembered_west_is_a_bit_noisy_can_you_check, after found_hotel_located_south_it_is_in_the_moderate THEN say found_hotel_located_east_it_is_in_the_expensive
-    support: 3
-    probability: 0.5985
-    alternatives: {shadyside_inn_has_an_average_rating: 0.249}
-    source: compiled
-    evidence: [star-1471#3]
   - rule: IF customer what_s_it_s_rating THEN say old_town_inn_has_an_average_rating
     support: 8
     probability: 0.8
     alternatives: {found_hotel_located_east_it_is_in_the_cheap: 0.2}
     source: compiled
     evidence: [star-122#6, star-698#1, star-1271#1]
-  - rule: IF customer what_s_it_s_rating, after sorry_but_your_booking_request_failed THEN say unfortunately_there_are_no_hotels_that_match
-    support: 3
-    probability: 0.6564
-    alternatives: {thank_you_and_goodbye: 0.1051}
-    source: compiled
-    evidence: [star-122#6]
-  - rule: IF customer what_s_it_s_rating, after found_hotel_located_south_it_is_in_the_expensive THEN say hyatt_hotel_has_an_average_rating
-    support: 8
-    probability: 0.4339
-    alternatives: {found_located_center_price_category: 0.4267}
-    source: compiled
-    evidence: [star-1271#1]
-  - rule: IF customer what_s_it_s_rating, after hotel_is_south THEN say hyatt_hotel_has_an_average_rating
-    support: 12
-    probability: 0.8166
-    alternatives: {found_located_center_price_category: 0.1046}
-    source: compiled
-    evidence: [star-4378#7]
   - rule: IF customer want_to_know_the_rating THEN say old_town_inn_has_an_average_rating
     support: 11
     probability: 0.8462
@@ -2772,11 +1327,6 @@ rules:
     alternatives: {found_located_center_price_category: 0.2001}
     source: compiled
     evidence: [star-1186#2, star-1983#2]
-  - rule: IF customer want_to_know_the_rating, after inn_is_in_the_cheap_price_range THEN say hilton_hotel_has_an_average_rating
-    support: 15
-    probability: 0.9162
-    source: compiled
-    evidence: [star-1228#1]
   - rule: IF customer want_to_know_the_rating, after hello_how_can_i_help THEN say any_particular_location_you_would_like_to_stay
     support: 7
     probability: 0.5191
@@ -2789,32 +1339,12 @@ rules:
     alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2222}
     source: compiled
     evidence: [star-754#2, star-1405#2, star-1405#3]
-  - rule: IF customer check_whether_part_of_town_and_note_down, after anything_else_that_i_can THEN say old_town_inn_has_an_average_rating
-    support: 81
-    probability: 0.7477
-    source: compiled
-    evidence: [star-754#2]
   - rule: IF customer check_whether_part_of_town_and_note_down, after would_you_like_to_search_for_any_more_hotels THEN say hyatt_hotel_has_an_average_rating
     support: 26
     probability: 0.4806
     alternatives: {found_inn_located_south_it_is_in_the_cheap_price: 0.4021}
     source: compiled
     evidence: [star-1405#2, star-2519#2, star-2604#2]
-  - rule: IF customer check_whether_part_of_town_and_note_down, after found_inn_located_south_it_is_in_the_cheap_price THEN say found_inn_located_north_it_is_in_the_expensive
-    support: 4
-    probability: 0.7973
-    source: compiled
-    evidence: [star-1405#3]
-  - rule: IF customer check_whether_part_of_town_and_note_down, after hyatt_hotel_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
-    support: 49
-    probability: 0.8217
-    source: compiled
-    evidence: [star-2519#3]
-  - rule: IF customer check_whether_part_of_town_and_note_down, after shadyside_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 57
-    probability: 0.8091
-    source: compiled
-    evidence: [star-2604#3]
   - rule: IF customer search_near_part_of_town_and_note_its_rating THEN say shadyside_inn_has_an_average_rating
     support: 5
     probability: 0.625
@@ -2834,52 +1364,23 @@ rules:
     source: compiled
     evidence: [star-321#2, star-2014#1, star-2901#6]
   - rule: IF customer need_to_find_a_hotel_can_you_help THEN say found_the_hyatt_hotel_located_east
-    support: 4
-    probability: 0.2857
-    alternatives: {can_narrow_the_search_down_by_name_of_the_hotel: 0.2143, sorry_i_don_t_quite_understand_what_you_mean: 0.2143, old_town_inn_has_an_average_rating: 0.1429}
+    support: 5
+    probability: 0.3333
+    alternatives: {can_narrow_the_search_down_by_name_of_the_hotel: 0.2, sorry_i_don_t_quite_understand_what_you_mean: 0.2, old_town_inn_has_an_average_rating: 0.1333}
     source: compiled
     evidence: [star-652#0, star-690#5, star-739#0]
-  - rule: IF customer need_to_find_a_hotel_can_you_help, after found_located_north_price_category THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 4
-    probability: 0.4663
-    alternatives: {found_located_center_price_category: 0.2199, found_located_north_price_category: 0.1741}
-    source: compiled
-    evidence: [star-690#5]
-  - rule: IF customer need_to_find_a_hotel_can_you_help, after inn_is_in_the_cheap_price_range THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 4
-    probability: 0.7794
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1119}
-    source: compiled
-    evidence: [star-746#5]
-  - rule: IF customer need_to_find_a_hotel_can_you_help, after hello_how_can_i_help THEN say what_hotel_would_you_like_to_stay
-    support: 8
-    probability: 0.2381
-    alternatives: {can_narrow_the_search_down_by_name_of_the_hotel: 0.2302, found_located_center_price_category: 0.1288}
-    source: compiled
-    evidence: [star-4490#1]
   - rule: IF customer actually_i_need_to_change_it_to_the_11th_22nd THEN say sorry_but_there_is_no_room_available
-    support: 11
-    probability: 0.6471
-    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.1176, may_i_have_your_name_please: 0.1176, ve_successfully_completed_this_hotel_booking: 0.1176}
+    support: 12
+    probability: 0.6316
+    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.1579, may_i_have_your_name_please: 0.1053, ve_successfully_completed_this_hotel_booking: 0.1053}
     source: compiled
     evidence: [star-791#5, star-861#5, star-1147#1]
-  - rule: IF customer actually_i_need_to_change_it_to_the_11th_22nd, after sorry_but_there_is_no_room_available_dates THEN say sorry_but_there_is_no_room_available_dates
-    support: 22
-    probability: 0.5995
-    alternatives: {dates_are_available_shall_i_book: 0.1779}
-    source: compiled
-    evidence: [star-791#5]
   - rule: IF customer actually_i_need_to_change_it_to_the_11th_22nd, after thank_you_and_goodbye THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 12
-    probability: 0.7532
+    support: 13
+    probability: 0.7444
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.1088}
     source: compiled
     evidence: [star-861#5, star-1913#5]
-  - rule: IF customer actually_i_need_to_change_it_to_the_11th_22nd, after ve_successfully_completed_this_hotel_booking THEN say ve_successfully_completed_this_hotel_booking
-    support: 16
-    probability: 0.2936
-    alternatives: {dates_are_available_shall_i_book: 0.2415, sorry_but_there_is_no_room_available_at_the_old: 0.233}
-    source: compiled
-    evidence: [star-2978#5, star-3359#3]
   - rule: IF customer need_more_towels THEN say request_has_been_submitted_successfully_a_member_301
     support: 5
     probability: 0.5
@@ -2892,24 +1393,6 @@ rules:
     alternatives: {what_time_would_you_like_us_to_provide: 0.1356, sorry_to_inform_you_that_your_request_could_not: 0.1283}
     source: compiled
     evidence: [star-35#4, star-289#5, star-2247#4]
-  - rule: IF customer need_more_towels, after found_located_center_price_category THEN say found_hotel_located_east_it_is_in_the_expensive
-    support: 13
-    probability: 0.4951
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1609}
-    source: compiled
-    evidence: [star-746#1]
-  - rule: IF customer need_more_towels, after could_you_provide_your_room_number_please THEN say what_time_would_you_like_us_to_provide
-    support: 5
-    probability: 0.4756
-    alternatives: {request_has_been_submitted_successfully_a_member: 0.2955, what_hotel_are_you_currently_staying: 0.1248}
-    source: compiled
-    evidence: [star-1914#2]
-  - rule: IF customer need_more_towels, after hello_how_can_i_help THEN say what_hotel_are_you_currently_staying
-    support: 14
-    probability: 0.4036
-    alternatives: {may_i_have_your_name_please: 0.1359, request_has_been_submitted_successfully_a_member: 0.1303, what_hotel_would_you_like_to_stay: 0.1191}
-    source: compiled
-    evidence: [star-2635#1, star-4167#1]
   - rule: IF customer may_3rd THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
     support: 5
     probability: 0.4545
@@ -2928,12 +1411,6 @@ rules:
     alternatives: {found_the_hyatt_hotel_located_south: 0.25, found_inn_located_north_it_is_in_the_cheap_price: 0.125}
     source: compiled
     evidence: [star-902#3, star-998#2, star-1186#4]
-  - rule: IF customer what_about_hear_that_part_is_very_trendy, after hilton_hotel_has_an_average_rating THEN say hilton_hotel_has_an_average_rating
-    support: 66
-    probability: 0.7538
-    alternatives: {goodbye_2: 0.1423}
-    source: compiled
-    evidence: [star-902#3, star-2782#5]
   - rule: IF customer what_about_hear_that_part_is_very_trendy, after hyatt_hotel_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
     support: 51
     probability: 0.6768
@@ -2951,29 +1428,12 @@ rules:
     alternatives: {found_located_north_price_category: 0.2025, shadyside_inn_has_an_average_rating: 0.1693}
     source: compiled
     evidence: [star-2277#3, star-4026#3]
-  - rule: IF customer what_about_hear_that_part_is_very_trendy, after alright_the_old_town_inn_ticks_all THEN say sorry_but_your_booking_request_failed
-    support: 14
-    probability: 0.5834
-    source: compiled
-    evidence: [star-2874#8]
-  - rule: IF customer what_about_hear_that_part_is_very_trendy, after found_located_center_price_category THEN say found_the_hyatt_hotel_located_south
-    support: 16
-    probability: 0.5496
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2014, found_located_north_price_category: 0.1683}
-    source: compiled
-    evidence: [star-4040#3]
   - rule: IF customer what_is_the_rating_near_the_north_part_of_town THEN say hilton_hotel_has_an_average_rating
     support: 6
     probability: 0.6667
     alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.3333}
     source: compiled
     evidence: [star-840#0, star-889#0, star-1301#4]
-  - rule: IF customer what_is_the_rating_near_the_north_part_of_town, after found_located_north_price_category THEN say found_located_north_price_category
-    support: 7
-    probability: 0.597
-    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.1904, shadyside_inn_has_an_average_rating: 0.1008}
-    source: compiled
-    evidence: [star-4141#4]
   - rule: IF customer can_we_try_old_town_inn_instead THEN say alright_the_old_town_inn_ticks_all
     support: 8
     probability: 0.6667
@@ -2986,111 +1446,35 @@ rules:
     alternatives: {alright_the_old_town_inn_ticks_all: 0.1414}
     source: compiled
     evidence: [star-946#4]
-  - rule: IF customer can_we_try_old_town_inn_instead, after sorry_but_your_booking_request_failed THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 15
-    probability: 0.4774
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2811, ve_successfully_completed_this_hotel_booking: 0.1084}
-    source: compiled
-    evidence: [star-1800#2]
   - rule: IF customer can_we_try_old_town_inn_instead, after sorry_but_there_is_no_room_available THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 15
     probability: 0.5398
     alternatives: {alright_the_old_town_inn_ticks_all: 0.3362}
     source: compiled
     evidence: [star-2742#4, star-2820#3, star-4809#2]
-  - rule: IF customer can_we_try_old_town_inn_instead, after sorry_but_there_is_no_room_available_at_the_old THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 23
-    probability: 0.6741
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2171}
-    source: compiled
-    evidence: [star-4809#3]
   - rule: IF customer old_town_inn_in_the_south_part THEN say old_town_inn_has_an_average_rating
     support: 11
     probability: 0.8462
     alternatives: {found_hotel_located_north_average_rating: 0.1538}
     source: compiled
     evidence: [star-692#3, star-861#3, star-1350#2]
-  - rule: IF customer old_town_inn_in_the_south_part, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 12
-    probability: 0.4205
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.1476, alright_the_old_town_inn_ticks_all: 0.1271, sorry_but_your_booking_request_failed: 0.1105}
-    source: compiled
-    evidence: [star-861#3]
-  - rule: IF customer old_town_inn_in_the_south_part, after shadyside_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 61
-    probability: 0.8687
-    source: compiled
-    evidence: [star-2481#3]
-  - rule: IF customer old_town_inn_in_the_south_part, after found_inn_located_east_it_is_in_the_moderate THEN say found_inn_located_center_it_is_in_the_cheap
-    support: 4
-    probability: 0.5905
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2199}
-    source: compiled
-    evidence: [star-2490#3]
   - rule: IF customer shadyside_inn_in_the_east_part_of_town THEN say hilton_hotel_has_an_average_rating
     support: 9
     probability: 0.5
     alternatives: {found_inn_located_east_it_is_in_the_cheap_price: 0.3889, inn_is_in_the_cheap_price_range: 0.1111}
     source: compiled
     evidence: [star-739#1, star-754#4, star-974#2]
-  - rule: IF customer shadyside_inn_in_the_east_part_of_town, after can_narrow_the_search_down_by_name_of_the_hotel THEN say found_inn_located_east_it_is_in_the_cheap_price
-    support: 18
-    probability: 0.8226
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1526}
-    source: compiled
-    evidence: [star-739#1]
   - rule: IF customer shadyside_inn_in_the_east_part_of_town, after old_town_inn_has_an_average_rating THEN say old_town_inn_has_an_average_rating
     support: 71
     probability: 0.783
     source: compiled
     evidence: [star-754#4, star-1894#2]
-  - rule: IF customer shadyside_inn_in_the_east_part_of_town, after hotel_is_south THEN say hyatt_hotel_has_an_average_rating
-    support: 13
-    probability: 0.6627
-    alternatives: {found_located_center_price_category: 0.2358}
-    source: compiled
-    evidence: [star-2065#4]
-  - rule: IF customer shadyside_inn_in_the_east_part_of_town, after any_preferences_ratingwise THEN say inn_is_in_the_cheap_price_range
-    support: 2
-    probability: 0.5481
-    alternatives: {found_located_center_price_category: 0.3222, shadyside_inn_has_an_average_rating: 0.1105}
-    source: compiled
-    evidence: [star-3098#1]
   - rule: IF customer shadyside_inn_in_the_east_part_of_town, after found_hotel_located_east_it_is_in_the_expensive THEN say found_inn_located_east_it_is_in_the_cheap_price
     support: 13
     probability: 0.8192
     alternatives: {shadyside_inn_has_an_average_rating: 0.1469}
     source: compiled
     evidence: [star-3158#4]
-  - rule: IF customer shadyside_inn_in_the_east_part_of_town, after would_you_like_to_search_for_any_more_hotels THEN say found_inn_located_east_it_is_in_the_moderate
-    support: 19
-    probability: 0.4597
-    alternatives: {shadyside_inn_has_an_average_rating: 0.3292, inn_is_in_the_cheap_price_range: 0.1687}
-    source: compiled
-    evidence: [star-3621#2]
-  - rule: IF customer shadyside_inn_in_the_east_part_of_town, after found_located_north_price_category THEN say found_hotel_located_east_it_is_in_the_expensive
-    support: 11
-    probability: 0.6322
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2065}
-    source: compiled
-    evidence: [star-4026#2]
-  - rule: IF customer shadyside_inn_in_the_east_part_of_town, after what_hotel_are_you_currently_staying THEN say found_inn_located_east_it_is_in_the_cheap_price
-    support: 7
-    probability: 0.4222
-    source: compiled
-    evidence: [star-4193#1]
-  - rule: IF customer shadyside_inn_in_the_east_part_of_town, after found_inn_located_east_it_is_in_the_cheap_price THEN say found_hotel_located_west_it_is_in_the_cheap
-    support: 10
-    probability: 0.7123
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2131}
-    source: compiled
-    evidence: [star-4193#2]
-  - rule: IF customer shadyside_inn_in_the_east_part_of_town, after found_located_center_price_category THEN say found_inn_located_east_it_is_in_the_cheap_price
-    support: 19
-    probability: 0.7715
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1593}
-    source: compiled
-    evidence: [star-4509#3]
   - rule: IF customer can_you_tell_me_about_the_old_town_inn THEN say old_town_inn_has_an_average_rating
     support: 7
     probability: 0.7778
@@ -3103,12 +1487,6 @@ rules:
     alternatives: {can_narrow_the_search_down_by_name_of_the_hotel: 0.2818, shadyside_inn_has_an_average_rating: 0.2193}
     source: compiled
     evidence: [star-710#4, star-2203#4]
-  - rule: IF customer can_you_tell_me_about_the_old_town_inn, after hello_how_can_i_help THEN say shadyside_inn_has_an_average_rating
-    support: 29
-    probability: 0.3434
-    alternatives: {inn_is_in_the_cheap_price_range: 0.1493, hilton_is_available_for_those_dates: 0.124}
-    source: compiled
-    evidence: [star-4408#1]
   - rule: IF customer book_a_room_at_at_old_town_inn_from_may THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 2
     probability: 1.0
@@ -3119,35 +1497,6 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [star-226#1, star-640#1, star-3506#2]
-  - rule: IF customer ben_i_would_like_to_stay_at_the_hilton_hotel, after hello_how_can_i_help THEN say may_i_have_your_name_please
-    support: 62
-    probability: 0.6134
-    source: compiled
-    evidence: [star-226#1]
-  - rule: IF customer ben_i_would_like_to_stay_at_the_hilton_hotel, after hilton_hotel_has_an_average_rating THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 3
-    probability: 0.4225
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2734, anything_else_that_i_can: 0.1205}
-    source: compiled
-    evidence: [star-640#1]
-  - rule: IF customer ben_i_would_like_to_stay_at_the_hilton_hotel, after any_customer_requests THEN say sorry_but_there_is_no_room_available_requested
-    support: 4
-    probability: 0.6527
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.169}
-    source: compiled
-    evidence: [star-4526#1]
-  - rule: IF customer ben_i_would_like_to_stay_at_the_hilton_hotel, after may_i_have_your_name_please THEN say when_are_you_arriving
-    support: 40
-    probability: 0.4645
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2964}
-    source: compiled
-    evidence: [star-4707#1]
-  - rule: IF customer ben_i_would_like_to_stay_at_the_hilton_hotel, after ve_successfully_completed_this_hotel_booking THEN say ve_successfully_completed_this_hotel_booking
-    support: 15
-    probability: 0.4459
-    alternatives: {thank_you_and_goodbye: 0.2048, sorry_but_there_is_no_room_available_at_the_old: 0.1512}
-    source: compiled
-    evidence: [star-4787#3]
   - rule: IF customer would_like_to_search_hotel_near_part_of_town THEN say hyatt_hotel_has_an_average_rating
     support: 7
     probability: 0.5385
@@ -3160,41 +1509,12 @@ rules:
     alternatives: {hilton_hotel_has_an_average_rating: 0.5}
     source: compiled
     evidence: [star-1186#5, star-1207#4, star-1271#6]
-  - rule: IF customer ugh_ok_my_boyfriend_just_told_me_he_hates, after shadyside_inn_has_an_average_rating THEN say hilton_hotel_has_an_average_rating
-    support: 52
-    probability: 0.628
-    alternatives: {found_located_north_price_category: 0.1328}
-    source: compiled
-    evidence: [star-1186#5]
-  - rule: IF customer ugh_ok_my_boyfriend_just_told_me_he_hates, after hilton_hotel_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 58
-    probability: 0.7976
-    source: compiled
-    evidence: [star-1207#4]
   - rule: IF customer wow_ok_is_there_any_other_hilton_in_the_west THEN say found_hotel_located_west_it_is_in_the_cheap
     support: 2
     probability: 0.3333
     alternatives: {hyatt_hotel_has_an_average_rating: 0.3333, would_you_like_to_search_for_any_more_hotels: 0.3333}
     source: compiled
     evidence: [star-652#3, star-950#6, star-1188#1]
-  - rule: IF customer wow_ok_is_there_any_other_hilton_in_the_west, after what_price_range_are_you_looking THEN say found_the_hyatt_hotel_located_south
-    support: 6
-    probability: 0.6096
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1751}
-    source: compiled
-    evidence: [star-1969#3]
-  - rule: IF customer wow_ok_is_there_any_other_hilton_in_the_west, after shadyside_inn_has_an_average_rating THEN say would_you_like_to_search_for_any_more_hotels
-    support: 10
-    probability: 0.4334
-    alternatives: {shadyside_inn_has_an_average_rating: 0.3584}
-    source: compiled
-    evidence: [star-2413#2]
-  - rule: IF customer wow_ok_is_there_any_other_hilton_in_the_west, after found_located_center_price_category THEN say would_you_like_to_search_for_any_more_hotels
-    support: 5
-    probability: 0.4164
-    alternatives: {found_located_center_price_category: 0.4017}
-    source: compiled
-    evidence: [star-4089#2]
   - rule: IF customer heard_the_west_part_of_town_is_quite_trendy THEN say hilton_hotel_has_an_average_rating
     support: 11
     probability: 0.7333
@@ -3206,48 +1526,18 @@ rules:
     probability: 0.7792
     source: compiled
     evidence: [star-739#3, star-1446#3]
-  - rule: IF customer heard_the_west_part_of_town_is_quite_trendy, after old_town_inn_has_an_average_rating THEN say old_town_inn_has_an_average_rating
-    support: 74
-    probability: 0.7497
-    alternatives: {anything_else_that_i_can: 0.1423}
-    source: compiled
-    evidence: [star-754#1, star-836#3]
-  - rule: IF customer heard_the_west_part_of_town_is_quite_trendy, after found_the_hyatt_hotel_located_center THEN say found_hotel_located_west_it_is_in_the_moderate
-    support: 10
-    probability: 0.6172
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2178, would_you_like_to_search_for_any_more_hotels: 0.1111}
-    source: compiled
-    evidence: [star-1150#3]
   - rule: IF customer heard_the_west_part_of_town_is_quite_trendy, after hyatt_hotel_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
     support: 52
     probability: 0.6316
     alternatives: {available_then_should_i_book: 0.1687}
     source: compiled
     evidence: [star-1764#3, star-2452#4, star-3389#3]
-  - rule: IF customer heard_the_west_part_of_town_is_quite_trendy, after found_hotel_located_east_it_is_in_the_cheap THEN say found_the_hyatt_hotel_located_south
-    support: 6
-    probability: 0.6872
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1399}
-    source: compiled
-    evidence: [star-2520#3]
-  - rule: IF customer heard_the_west_part_of_town_is_quite_trendy, after found_inn_located_south_it_is_in_the_cheap_price THEN say found_inn_located_east_it_is_in_the_expensive
-    support: 5
-    probability: 0.5669
-    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.1679, shadyside_inn_has_an_average_rating: 0.1606}
-    source: compiled
-    evidence: [star-2553#3]
   - rule: IF customer rating_of_old_town_inn_near THEN say old_town_inn_has_an_average_rating
     support: 9
     probability: 0.8182
     alternatives: {what_price_range_are_you_looking: 0.1818}
     source: compiled
     evidence: [star-754#0, star-879#1, star-897#1]
-  - rule: IF customer rating_of_old_town_inn_near, after what_hotel_would_you_like_to_stay THEN say what_price_range_are_you_looking
-    support: 3
-    probability: 0.4934
-    alternatives: {shadyside_inn_has_an_average_rating: 0.3315}
-    source: compiled
-    evidence: [star-4117#1]
   - rule: IF customer order_a_cheeseburger_fries_and_two_beers THEN say request_has_been_submitted_successfully_a_member
     support: 6
     probability: 0.75
@@ -3260,201 +1550,59 @@ rules:
     alternatives: {unfortunately_there_are_no_services_available: 0.2921, could_i_get_your_name_please: 0.1013}
     source: compiled
     evidence: [star-160#3, star-434#3, star-1897#3]
-  - rule: IF customer order_a_cheeseburger_fries_and_two_beers, after hello_how_can_i_help THEN say could_i_get_your_name_please
-    support: 9
-    probability: 0.2761
-    alternatives: {request_has_been_submitted_successfully_a_member_301: 0.2356, may_i_have_your_name_please: 0.2139, could_you_provide_your_room_number_please: 0.1073}
-    source: compiled
-    evidence: [star-246#1, star-247#1, star-262#1]
   - rule: IF customer name_is_angela THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 5
-    probability: 0.4545
-    alternatives: {what_hotel_would_you_like_to_stay: 0.3636, when_are_you_arriving: 0.1818}
+    probability: 0.3571
+    alternatives: {what_hotel_would_you_like_to_stay: 0.3571, alright_the_shadyside_inn_ticks_all: 0.1429, when_are_you_arriving: 0.1429}
     source: compiled
     evidence: [star-122#1, star-471#2, star-1358#1]
-  - rule: IF customer name_is_angela, after could_i_get_your_name_please THEN say could_you_provide_your_room_number_please
-    support: 3
-    probability: 0.7352
-    alternatives: {what_hotel_would_you_like_to_stay: 0.1195}
+  - rule: IF customer name_is_angela, after may_i_have_your_name_please THEN say what_hotel_would_you_like_to_stay
+    support: 35
+    probability: 0.3931
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.3221, when_are_you_arriving: 0.1351}
     source: compiled
-    evidence: [star-1914#1]
+    evidence: [star-122#1, star-471#2, star-1358#1]
   - rule: IF customer would_like_to_change_that_to_the_old_town_inn THEN say alright_the_old_town_inn_ticks_all
     support: 5
     probability: 0.5
     alternatives: {may_i_have_your_name_please: 0.3, sorry_but_there_is_no_room_available_at_the_old: 0.2}
     source: compiled
     evidence: [star-763#3, star-1118#2, star-1308#1]
-  - rule: IF customer would_like_to_change_that_to_the_old_town_inn, after hello_how_can_i_help THEN say may_i_have_your_name_please
-    support: 64
-    probability: 0.6775
-    source: compiled
-    evidence: [star-1308#1]
-  - rule: IF customer would_like_to_change_that_to_the_old_town_inn, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 27
-    probability: 0.4235
-    alternatives: {any_requests: 0.2214, alright_the_old_town_inn_ticks_all: 0.1757}
-    source: compiled
-    evidence: [star-1872#2, star-3952#1]
-  - rule: IF customer would_like_to_change_that_to_the_old_town_inn, after when_will_you_be_leaving_again THEN say may_i_have_your_name_please
-    support: 9
-    probability: 0.2816
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.2278, any_special_requests: 0.199, when_will_you_be_leaving_again: 0.1373}
-    source: compiled
-    evidence: [star-1940#1]
-  - rule: IF customer would_like_to_change_that_to_the_old_town_inn, after sorry_but_your_booking_request_failed THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 12
-    probability: 0.4375
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2132, ve_successfully_completed_this_hotel_booking: 0.1513}
-    source: compiled
-    evidence: [star-2785#1]
-  - rule: IF customer would_like_to_change_that_to_the_old_town_inn, after ve_successfully_completed_this_hotel_booking THEN say ve_successfully_completed_this_hotel_booking
-    support: 15
-    probability: 0.3223
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.2518, thank_you_and_goodbye: 0.1335}
-    source: compiled
-    evidence: [star-2785#3]
   - rule: IF customer not_the_biggest_fan_of_hilton_is_there_a_hyatt THEN say hyatt_hotel_has_an_average_rating
     support: 3
     probability: 1.0
     source: compiled
     evidence: [star-692#5, star-1150#2, star-1407#1]
-  - rule: IF customer not_the_biggest_fan_of_hilton_is_there_a_hyatt, after hyatt_hotel_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 45
-    probability: 0.6017
-    alternatives: {anything_else_that_i_can: 0.2049}
-    source: compiled
-    evidence: [star-2452#5]
   - rule: IF customer would_like_two_beds_please THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
     support: 4
     probability: 0.4
     alternatives: {sorry_but_there_is_no_room_available: 0.4, may_i_have_your_name_please: 0.2}
     source: compiled
     evidence: [star-86#4, star-86#5, star-965#2]
-  - rule: IF customer would_like_two_beds_please, after any_special_requests THEN say sorry_but_there_is_no_room_available
-    support: 14
-    probability: 0.6306
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.3433}
-    source: compiled
-    evidence: [star-965#2, star-3378#2]
-  - rule: IF customer would_like_two_beds_please, after alright_the_hyatt_hotel_ticks_all_of_your_boxes THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 20
-    probability: 0.3717
-    alternatives: {sorry_i_don_t_quite_understand_what: 0.3167, sorry_but_there_is_no_room_available_at_the_old: 0.2445}
-    source: compiled
-    evidence: [star-1765#2, star-3737#2]
-  - rule: IF customer would_like_two_beds_please, after when_will_you_be_leaving_again THEN say may_i_have_your_name_please
-    support: 8
-    probability: 0.2685
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2545, alright_the_old_town_inn_ticks_all: 0.2486, any_special_requests_2: 0.1698}
-    source: compiled
-    evidence: [star-3590#2]
   - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn THEN say hyatt_hotel_has_an_average_rating
     support: 4
     probability: 0.6667
     alternatives: {found_located_north_price_category: 0.3333}
     source: compiled
     evidence: [star-1043#4, star-1456#5, star-1471#5]
-  - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn, after found_located_north_price_category THEN say found_located_north_price_category
-    support: 6
-    probability: 0.7344
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1329}
-    source: compiled
-    evidence: [star-1471#5]
-  - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn, after found_inn_located_north_it_is_in_the_cheap_price THEN say found_located_north_price_category
-    support: 4
-    probability: 0.8298
-    alternatives: {shadyside_inn_has_an_average_rating: 0.115}
-    source: compiled
-    evidence: [star-2999#4]
-  - rule: IF customer name_is_mark_i_want_to_reserve_a_room_may THEN say may_i_have_your_name_please
-    support: 3
-    probability: 0.3333
-    alternatives: {alright_the_shadyside_inn_ticks_all: 0.2222, any_requests: 0.2222, sorry_but_there_is_no_room_available_dates: 0.2222}
+  - rule: IF customer name_is_mark_i_want_to_reserve_a_room_may THEN say alright_the_shadyside_inn_ticks_all
+    support: 2
+    probability: 0.25
+    alternatives: {any_requests: 0.25, may_i_have_your_name_please: 0.25, sorry_but_there_is_no_room_available_dates: 0.25}
     source: compiled
     evidence: [star-83#1, star-1168#0, star-1856#0]
-  - rule: IF customer name_is_mark_i_want_to_reserve_a_room_may, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 27
-    probability: 0.3777
-    alternatives: {any_special_requests: 0.2308, may_i_have_your_name_please: 0.1612}
-    source: compiled
-    evidence: [star-4226#1, star-4508#4]
   - rule: IF customer what_about_the_15th_to_the_23rd_i_have_to_go THEN say sorry_but_there_is_no_room_available
-    support: 12
-    probability: 0.5217
-    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.3043}
+    support: 11
+    probability: 0.5
+    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.3182}
     source: compiled
     evidence: [star-640#6, star-663#5, star-843#5]
-  - rule: IF customer what_about_the_15th_to_the_23rd_i_have_to_go, after anything_else_i_can_help THEN say sorry_but_there_is_no_room_available_requested
-    support: 12
-    probability: 0.559
-    source: compiled
-    evidence: [star-843#5]
-  - rule: IF customer what_about_the_15th_to_the_23rd_i_have_to_go, after shadyside_inn_has_an_average_rating THEN say sounds_fun_enjoy
-    support: 2
-    probability: 0.1953
-    alternatives: {goodbye_2: 0.1932, would_you_like_to_search_for_any_more_hotels: 0.1743, anything_else_that_i_can: 0.1593}
-    source: compiled
-    evidence: [star-1101#5, star-1994#6, star-2363#5]
   - rule: IF customer what_about_the_15th_to_the_23rd_i_have_to_go, after ve_successfully_completed_this_hotel_booking THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 16
-    probability: 0.3678
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.1734, alright_the_old_town_inn_ticks_all: 0.144, sorry_i_don_t_quite_understand_what: 0.1224}
+    support: 15
+    probability: 0.3578
+    alternatives: {ve_successfully_completed_this_hotel_booking: 0.177, alright_the_old_town_inn_ticks_all: 0.1493, sorry_i_don_t_quite_understand_what: 0.127}
     source: compiled
     evidence: [star-1118#5, star-1800#5, star-3359#5]
-  - rule: IF customer what_about_the_15th_to_the_23rd_i_have_to_go, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 23
-    probability: 0.4203
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.4037, ve_successfully_completed_this_hotel_booking: 0.1247}
-    source: compiled
-    evidence: [star-1421#5]
-  - rule: IF customer what_about_the_15th_to_the_23rd_i_have_to_go, after sorry_but_there_is_no_room_available_at_the_old THEN say alright_the_old_town_inn_ticks_all
-    support: 22
-    probability: 0.3465
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.3055, anything_else_that_i_can: 0.1127, sounds_fun_enjoy: 0.1077}
-    source: compiled
-    evidence: [star-1539#5]
-  - rule: IF customer what_about_the_15th_to_the_23rd_i_have_to_go, after alright_the_old_town_inn_ticks_all THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 21
-    probability: 0.4303
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.2733, ve_successfully_completed_this_hotel_booking: 0.1436}
-    source: compiled
-    evidence: [star-1982#5]
-  - rule: IF customer what_about_the_15th_to_the_23rd_i_have_to_go, after anything_else_that_i_can THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 31
-    probability: 0.4399
-    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.2601, goodbye_2: 0.1194}
-    source: compiled
-    evidence: [star-2820#5, star-3952#5]
-  - rule: IF customer what_about_the_15th_to_the_23rd_i_have_to_go, after alright_the_shadyside_inn_ticks_all THEN say alright_the_shadyside_inn_ticks_all
-    support: 24
-    probability: 0.4327
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.3321, ve_successfully_completed_this_hotel_booking: 0.1406}
-    source: compiled
-    evidence: [star-2961#6]
-  - rule: IF customer what_about_the_15th_to_the_23rd_i_have_to_go, after old_town_inn_has_an_average_rating THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 7
-    probability: 0.3119
-    alternatives: {anything_else_that_i_can: 0.2258, would_you_like_to_search_for_any_more_hotels: 0.2059, goodbye_2: 0.1078}
-    source: compiled
-    evidence: [star-3170#5]
-  - rule: IF customer what_about_the_15th_to_the_23rd_i_have_to_go, after hyatt_hotel_has_an_average_rating THEN say available_then_should_i_book
-    support: 2
-    probability: 0.2437
-    alternatives: {sounds_fun_enjoy: 0.21, anything_else_that_i_can: 0.1709, goodbye_2: 0.1319}
-    source: compiled
-    evidence: [star-3937#5]
-  - rule: IF customer what_about_the_15th_to_the_23rd_i_have_to_go, after found_inn_located_south_it_is_in_the_cheap_price THEN say would_you_like_to_search_for_any_more_hotels
-    support: 2
-    probability: 0.3405
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.2569, sorry_but_there_is_no_room_available_at_the_old: 0.1324}
-    source: compiled
-    evidence: [star-4026#5]
-  - rule: IF customer what_about_the_15th_to_the_23rd_i_have_to_go, after may_i_have_your_name_please THEN say sorry_but_there_is_no_room_available_requested
-    support: 49
-    probability: 0.5789
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.3279}
-    source: compiled
-    evidence: [star-4778#5]
   - rule: IF customer name_is_mark THEN say when_are_you_arriving
     support: 5
     probability: 0.5
@@ -3472,36 +1620,12 @@ rules:
     alternatives: {found_inn_located_center_it_is_in_the_moderate: 0.2727, what_price_range_are_you_looking: 0.1818}
     source: compiled
     evidence: [star-2005#6, star-2742#8, star-3121#2]
-  - rule: IF customer hotel_in_the_same_part_of_town_but_with_higher, after anything_else_that_i_can THEN say shadyside_inn_has_an_average_rating
-    support: 80
-    probability: 0.5933
-    alternatives: {found_located_center_price_category: 0.137, moderate_price_range: 0.1185}
-    source: compiled
-    evidence: [star-2005#6]
-  - rule: IF customer hotel_in_the_same_part_of_town_but_with_higher, after sorry_but_there_is_no_room_available_dates THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 10
-    probability: 0.4034
-    alternatives: {anything_else_that_i_can: 0.1468, sorry_but_there_is_no_room_available_at_the_old: 0.1042}
-    source: compiled
-    evidence: [star-2742#8]
   - rule: IF customer hotel_in_the_same_part_of_town_but_with_higher, after found_located_center_price_category THEN say found_inn_located_center_it_is_in_the_moderate
     support: 14
     probability: 0.7024
     alternatives: {shadyside_inn_has_an_average_rating: 0.192}
     source: compiled
     evidence: [star-3121#2, star-4089#1]
-  - rule: IF customer hotel_in_the_same_part_of_town_but_with_higher, after found_inn_located_east_it_is_in_the_moderate THEN say found_the_hyatt_hotel_located_east
-    support: 5
-    probability: 0.7122
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1088}
-    source: compiled
-    evidence: [star-3458#1]
-  - rule: IF customer hotel_in_the_same_part_of_town_but_with_higher, after would_you_like_to_search_for_any_more_hotels THEN say what_price_range_are_you_looking
-    support: 4
-    probability: 0.4371
-    alternatives: {shadyside_inn_has_an_average_rating: 0.295, found_located_center_price_category: 0.2158}
-    source: compiled
-    evidence: [star-4089#3]
   - rule: IF customer hilton_in_room_301 THEN say right_please_let_us_know_your_request_now
     support: 3
     probability: 0.4286
@@ -3522,91 +1646,27 @@ rules:
     evidence: [star-35#1, star-70#1, star-205#1]
   - rule: IF customer want_a_room THEN say may_i_have_your_name_please
     support: 5
-    probability: 0.5556
-    alternatives: {when_are_you_arriving: 0.4444}
+    probability: 0.625
+    alternatives: {when_are_you_arriving: 0.375}
     source: compiled
     evidence: [star-1072#1, star-1090#1, star-1421#0]
-  - rule: IF customer want_a_room, after may_i_have_your_name_please THEN say when_are_you_arriving
-    support: 43
-    probability: 0.6493
-    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.1652, may_i_have_your_name_please: 0.1301}
-    source: compiled
-    evidence: [star-2156#4, star-2414#1]
-  - rule: IF customer want_a_room, after found_hotel_located_west_it_is_in_the_moderate THEN say found_inn_located_center_it_is_in_the_cheap
-    support: 2
-    probability: 0.4018
-    alternatives: {may_i_have_your_name_please: 0.1582, when_are_you_arriving: 0.1245}
-    source: compiled
-    evidence: [star-2240#1]
-  - rule: IF customer want_a_room, after when_are_you_arriving THEN say when_are_you_arriving
-    support: 18
-    probability: 0.5646
-    alternatives: {may_i_have_your_name_please: 0.2668}
-    source: compiled
-    evidence: [star-2961#3]
-  - rule: IF customer want_a_room, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 30
-    probability: 0.8349
-    source: compiled
-    evidence: [star-3077#2]
   - rule: IF customer ac_isn_t_working_in_my_room_i_need_it_fixed THEN say what_time_would_you_like_us_to_provide
     support: 3
     probability: 0.4286
     alternatives: {request_has_been_submitted_successfully_a_member: 0.2857, what_hotel_are_you_currently_staying: 0.2857}
     source: compiled
     evidence: [star-7#5, star-68#2, star-321#4]
-  - rule: IF customer ac_isn_t_working_in_my_room_i_need_it_fixed, after hello_how_can_i_help THEN say what_hotel_are_you_currently_staying
-    support: 13
-    probability: 0.379
-    alternatives: {may_i_have_your_name_please: 0.1865, what_time_would_you_like_us_to_provide: 0.1329, available_would_you_like_me_to_book: 0.1065}
-    source: compiled
-    evidence: [star-487#2, star-3765#1]
   - rule: IF customer sure_it_s_mark THEN say alright_the_old_town_inn_ticks_all
     support: 2
     probability: 1.0
     source: compiled
     evidence: [star-232#2, star-399#3, star-1136#2]
-  - rule: IF customer sure_it_s_mark, after alright_the_shadyside_inn_ticks_all THEN say ve_successfully_completed_this_hotel_booking
-    support: 23
-    probability: 0.5031
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.324, sorry_but_there_is_no_room_available_at_the_old: 0.1084}
-    source: compiled
-    evidence: [star-1136#2]
-  - rule: IF customer sure_it_s_mark, after alright_the_old_town_inn_ticks_all THEN say can_i_help_you_with_anything_else
-    support: 2
-    probability: 0.3589
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2936, alright_the_old_town_inn_ticks_all: 0.1806}
-    source: compiled
-    evidence: [star-3043#2]
   - rule: IF customer would_like_to_request_a_rating_for_the_hyatt THEN say found_the_hyatt_hotel_located_south
     support: 4
     probability: 0.4
     alternatives: {hyatt_hotel_has_an_average_rating: 0.4, found_hotel_located_west_it_is_in_the_expensive: 0.2}
     source: compiled
     evidence: [star-950#1, star-1236#3, star-1757#5]
-  - rule: IF customer would_like_to_request_a_rating_for_the_hyatt, after what_hotel_would_you_like_to_stay THEN say hyatt_hotel_has_an_average_rating
-    support: 12
-    probability: 0.2834
-    alternatives: {found_inn_located_south_it_is_in_the_moderate: 0.2715, found_located_center_price_category: 0.1507}
-    source: compiled
-    evidence: [star-950#1, star-4766#1]
-  - rule: IF customer would_like_to_request_a_rating_for_the_hyatt, after hilton_hotel_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
-    support: 60
-    probability: 0.7452
-    alternatives: {found_located_center_price_category: 0.1584}
-    source: compiled
-    evidence: [star-2452#3]
-  - rule: IF customer would_like_to_request_a_rating_for_the_hyatt, after shadyside_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 54
-    probability: 0.7231
-    alternatives: {found_located_center_price_category: 0.1164}
-    source: compiled
-    evidence: [star-2481#2]
-  - rule: IF customer would_like_to_request_a_rating_for_the_hyatt, after when_are_you_arriving THEN say any_special_requests
-    support: 15
-    probability: 0.6799
-    source: compiled
-    evidence: [star-2820#1]
   - rule: IF customer shadyside_inn_359 THEN say request_has_been_submitted_successfully_a_member
     support: 2
     probability: 0.3333
@@ -3619,18 +1679,6 @@ rules:
     alternatives: {could_you_provide_your_room_number_please: 0.1835, could_i_get_your_name_please: 0.1699, what_time_would_you_like_us_to_provide: 0.1034}
     source: compiled
     evidence: [star-39#2, star-2014#2, star-2129#2]
-  - rule: IF customer shadyside_inn_359, after when_will_you_be_leaving_again THEN say any_customer_requests
-    support: 6
-    probability: 0.5107
-    alternatives: {when_are_you_arriving: 0.1428, sorry_but_there_is_no_room_available_at_the_old: 0.1261}
-    source: compiled
-    evidence: [star-1451#4]
-  - rule: IF customer shadyside_inn_359, after alright_the_shadyside_inn_ticks_all THEN say ve_successfully_completed_this_hotel_booking
-    support: 23
-    probability: 0.6544
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1482}
-    source: compiled
-    evidence: [star-2176#3]
   - rule: IF customer shadyside_inn_359, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
     support: 27
     probability: 0.7865
@@ -3647,18 +1695,6 @@ rules:
     alternatives: {right_please_let_us_know_your_request_now: 0.25}
     source: compiled
     evidence: [star-166#4, star-266#3, star-1897#2]
-  - rule: IF customer pm_please, after sorry_to_inform_you_that_your_request_could_not THEN say request_has_been_submitted_successfully_a_member_450
-    support: 7
-    probability: 0.509
-    alternatives: {sorry_to_inform_you_that_your_request_could_not: 0.3733}
-    source: compiled
-    evidence: [star-2989#4, star-3792#2]
-  - rule: IF customer pm_please, after found_inn_located_center_it_is_in_the_cheap THEN say found_located_center_price_category
-    support: 3
-    probability: 0.4962
-    alternatives: {request_has_been_submitted_successfully_a_member: 0.1651}
-    source: compiled
-    evidence: [star-4031#3]
   - rule: IF customer dope_blog_and_it_said_to_check_out THEN say anything_else_that_i_can
     support: 8
     probability: 0.4
@@ -3677,60 +1713,20 @@ rules:
     alternatives: {when_will_you_be_leaving_again: 0.3568}
     source: compiled
     evidence: [star-589#4, star-3999#4]
-  - rule: IF customer dope_blog_and_it_said_to_check_out, after alright_the_hyatt_hotel_ticks_all_of_your_boxes THEN say ve_successfully_completed_this_hotel_booking
-    support: 19
-    probability: 0.3613
-    alternatives: {sorry_i_don_t_quite_understand_what: 0.2072, sorry_but_your_booking_request_failed: 0.1633}
-    source: compiled
-    evidence: [star-2978#4]
-  - rule: IF customer dope_blog_and_it_said_to_check_out, after found_inn_located_south_it_is_in_the_expensive THEN say found_the_hyatt_hotel_located_south
-    support: 5
-    probability: 0.4517
-    alternatives: {anything_else_that_i_can: 0.2907}
-    source: compiled
-    evidence: [star-3169#4]
-  - rule: IF customer dope_blog_and_it_said_to_check_out, after found_inn_located_west_it_is_in_the_moderate THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 3
-    probability: 0.403
-    alternatives: {anything_else_that_i_can: 0.2113, sorry_i_don_t_quite_understand_what: 0.1805, found_located_center_price_category: 0.1184}
-    source: compiled
-    evidence: [star-4766#5]
-  - rule: IF customer dope_blog_and_it_said_to_check_out, after what_hotel_are_you_currently_staying THEN say when_are_you_arriving
-    support: 5
-    probability: 0.3794
-    source: compiled
-    evidence: [star-4778#3]
-  - rule: IF customer dope_blog_and_it_said_to_check_out, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say ve_successfully_completed_this_hotel_booking
-    support: 21
-    probability: 0.4297
-    alternatives: {sorry_but_your_booking_request_failed: 0.2125}
-    source: compiled
-    evidence: [star-4819#4]
   - rule: IF customer changed_my_mind_get_me_hilton_hotel THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
     support: 2
     probability: 1.0
     source: compiled
     evidence: [star-861#2, star-2231#3, star-4040#8]
-  - rule: IF customer changed_my_mind_get_me_hilton_hotel, after found_inn_located_center_it_is_in_the_moderate THEN say found_inn_located_south_it_is_in_the_moderate
-    support: 2
-    probability: 0.8707
-    source: compiled
-    evidence: [star-4040#8]
   - rule: IF customer partner_actually_doesn_t_like_hilton_what_about THEN say old_town_inn_has_an_average_rating
-    support: 7
+    support: 6
     probability: 1.0
     source: compiled
     evidence: [star-1316#4, star-1539#4, star-1863#4]
-  - rule: IF customer partner_actually_doesn_t_like_hilton_what_about, after sorry_but_there_is_no_room_available_dates THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 12
-    probability: 0.4567
-    alternatives: {anything_else_that_i_can: 0.1414}
-    source: compiled
-    evidence: [star-1539#4]
   - rule: IF customer partner_actually_doesn_t_like_hilton_what_about, after old_town_inn_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
-    support: 69
-    probability: 0.7732
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1356}
+    support: 68
+    probability: 0.7495
+    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1497}
     source: compiled
     evidence: [star-1863#4, star-2889#3]
   - rule: IF customer can_you_get_the_rating_town_near_part THEN say old_town_inn_has_an_average_rating
@@ -3738,69 +1734,29 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [star-262#6, star-746#0, star-974#0]
-  - rule: IF customer can_you_get_the_rating_town_near_part, after sorry_to_inform_you_that_your_request_could_not THEN say what_time_would_you_like_us_to_provide
-    support: 2
-    probability: 0.5493
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1842}
-    source: compiled
-    evidence: [star-262#6]
-  - rule: IF customer can_you_get_the_rating_town_near_part, after sorry_but_your_booking_request_failed THEN say ve_successfully_completed_this_hotel_booking
-    support: 8
-    probability: 0.4094
-    alternatives: {thank_you_and_goodbye: 0.184, anything_else_that_i_can: 0.1156}
-    source: compiled
-    evidence: [star-1289#8]
   - rule: IF customer can_shadyside_inn_in_the_north_now THEN say found_hotel_located_east_it_is_in_the_expensive
     support: 2
     probability: 0.3333
     alternatives: {found_inn_located_north_it_is_in_the_cheap_price: 0.3333, hilton_hotel_has_an_average_rating: 0.3333}
     source: compiled
     evidence: [star-597#4, star-597#6, star-698#5]
-  - rule: IF customer can_shadyside_inn_in_the_north_now, after hyatt_hotel_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 44
-    probability: 0.3814
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.2053, moderate_price_range: 0.1525, found_located_center_price_category: 0.1309}
-    source: compiled
-    evidence: [star-597#4, star-698#5]
-  - rule: IF customer can_shadyside_inn_in_the_north_now, after lot_of_great_amenities_in_the_area THEN say hilton_hotel_has_an_average_rating
+  - rule: IF customer name_would_like_to_request_a_two_bed_room THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 4
-    probability: 0.6225
-    source: compiled
-    evidence: [star-597#6]
-  - rule: IF customer name_would_like_to_request_a_two_bed_room THEN say sorry_but_there_is_no_room_available
-    support: 3
     probability: 1.0
     source: compiled
-    evidence: [star-2082#3, star-3032#1, star-3134#1]
-  - rule: IF customer name_would_like_to_request_a_two_bed_room, after alright_the_hyatt_hotel_ticks_all_of_your_boxes THEN say sorry_but_there_is_no_room_available_requested
-    support: 16
-    probability: 0.6915
+    evidence: [star-1289#3, star-2082#3, star-3032#1]
+  - rule: IF customer name_would_like_to_request_a_two_bed_room, after hello_how_can_i_help THEN say sorry_but_there_is_no_room_available
+    support: 8
+    probability: 0.2908
+    alternatives: {any_requests: 0.243, what_hotel_would_you_like_to_stay: 0.1399, may_i_have_your_name_please: 0.1156}
     source: compiled
-    evidence: [star-2082#3]
-  - rule: IF customer name_would_like_to_request_a_two_bed_room, after may_i_have_your_name_please THEN say what_hotel_would_you_like_to_stay
-    support: 33
-    probability: 0.4372
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.3378, any_special_requests: 0.1027}
-    source: compiled
-    evidence: [star-3032#1]
+    evidence: [star-3134#1, star-3536#1, star-4182#1]
   - rule: IF customer name_staying_in_room_351_the_ac_is_not THEN say request_has_been_submitted_successfully_a_member
     support: 2
     probability: 0.5
     alternatives: {what_hotel_are_you_currently_staying: 0.5}
     source: compiled
     evidence: [star-39#0, star-68#1, star-443#1]
-  - rule: IF customer name_staying_in_room_351_the_ac_is_not, after hello_how_can_i_help THEN say what_hotel_are_you_currently_staying
-    support: 13
-    probability: 0.3964
-    alternatives: {request_has_been_submitted_successfully_a_member: 0.1559, sorry_to_inform_you_that_your_request_could_not: 0.1306, right_please_let_us_know_your_request_now: 0.1171}
-    source: compiled
-    evidence: [star-68#1, star-443#1, star-2291#1]
-  - rule: IF customer name_staying_in_room_351_the_ac_is_not, after what_hotel_are_you_currently_staying THEN say could_you_provide_your_room_number_please
-    support: 3
-    probability: 0.4095
-    alternatives: {right_please_let_us_know_your_request_now: 0.4051}
-    source: compiled
-    evidence: [star-2989#1]
   - rule: IF customer may_12th_and_leaving_20th THEN say alright_the_old_town_inn_ticks_all
     support: 4
     probability: 0.3333
@@ -3813,29 +1769,11 @@ rules:
     alternatives: {alright_the_old_town_inn_ticks_all: 0.2453, any_requests: 0.1345, sorry_but_there_is_no_room_available_at_the_old: 0.1306}
     source: compiled
     evidence: [star-127#5, star-232#3, star-419#3]
-  - rule: IF customer may_12th_and_leaving_20th, after when_will_you_be_leaving_again THEN say any_special_requests
-    support: 7
-    probability: 0.324
-    alternatives: {when_will_you_be_leaving_again: 0.2494, sorry_but_there_is_no_room_available: 0.1751, alright_the_old_town_inn_ticks_all: 0.1161}
-    source: compiled
-    evidence: [star-419#4, star-4327#3]
   - rule: IF customer actually_it_was_an_old_town_in_in_a_different THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
     support: 3
     probability: 1.0
     source: compiled
     evidence: [star-1163#3, star-1400#3, star-2064#3]
-  - rule: IF customer actually_it_was_an_old_town_in_in_a_different, after alright_the_old_town_inn_ticks_all THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 16
-    probability: 0.4419
-    alternatives: {available_then_should_i_book: 0.2057, sorry_but_there_is_no_room_available: 0.1914}
-    source: compiled
-    evidence: [star-1163#3, star-3618#5]
-  - rule: IF customer actually_it_was_an_old_town_in_in_a_different, after sorry_but_there_is_no_room_available_requested THEN say alright_the_old_town_inn_ticks_all
-    support: 12
-    probability: 0.5792
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1842}
-    source: compiled
-    evidence: [star-2064#3]
   - rule: IF customer hi_can_you_help THEN say may_i_have_your_name_please
     support: 4
     probability: 0.5714
@@ -3848,24 +1786,6 @@ rules:
     alternatives: {shadyside_inn_has_an_average_rating: 0.5}
     source: compiled
     evidence: [star-766#1, star-766#3, star-1127#7]
-  - rule: IF customer near_town_and_please_let_me_know_the_rating, after anything_else_that_i_can THEN say shadyside_inn_has_an_average_rating
-    support: 79
-    probability: 0.5326
-    alternatives: {found_the_hyatt_hotel_located_south: 0.3152}
-    source: compiled
-    evidence: [star-1127#7, star-3169#6]
-  - rule: IF customer near_town_and_please_let_me_know_the_rating, after shadyside_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 55
-    probability: 0.659
-    alternatives: {found_located_north_price_category: 0.1184, found_located_center_price_category: 0.1078}
-    source: compiled
-    evidence: [star-3029#3, star-3396#2]
-  - rule: IF customer near_town_and_please_let_me_know_the_rating, after what_hotel_would_you_like_to_stay THEN say found_the_hyatt_hotel_located_center
-    support: 7
-    probability: 0.3523
-    alternatives: {shadyside_inn_has_an_average_rating: 0.3413, when_are_you_arriving: 0.1155}
-    source: compiled
-    evidence: [star-4158#1]
   - rule: IF customer search_for_hilton_hotel THEN say hyatt_hotel_has_an_average_rating
     support: 4
     probability: 0.6667
@@ -3878,98 +1798,37 @@ rules:
     alternatives: {right_please_let_us_know_your_request_now: 0.5}
     source: compiled
     evidence: [star-262#3, star-321#3, star-487#1]
-  - rule: IF customer staying_in_room_483, after what_hotel_are_you_currently_staying THEN say right_please_let_us_know_your_request_now
-    support: 10
-    probability: 0.5895
-    alternatives: {what_time_would_you_like_us_to_provide: 0.1812, request_has_been_submitted_successfully_a_member_483: 0.1267}
-    source: compiled
-    evidence: [star-262#3, star-321#3, star-3921#4]
-  - rule: IF customer staying_in_room_483, after hello_how_can_i_help THEN say right_please_let_us_know_your_request_now
-    support: 6
-    probability: 0.3756
-    alternatives: {may_i_have_your_name_please: 0.2554, hello_how_can_i_help: 0.1022, request_has_been_submitted_successfully_a_member: 0.1001}
-    source: compiled
-    evidence: [star-487#1, star-4043#1]
-  - rule: IF customer staying_in_room_483, after could_you_provide_your_room_number_please THEN say what_time_would_you_like_us_to_provide
-    support: 4
-    probability: 0.6232
-    alternatives: {request_has_been_submitted_successfully_a_member: 0.3271}
-    source: compiled
-    evidence: [star-2014#3]
   - rule: IF customer won_t_do_i_ve_heard_good_things_about THEN say hyatt_hotel_has_an_average_rating
     support: 5
     probability: 0.625
     alternatives: {would_you_like_to_search_for_any_more_hotels: 0.375}
     source: compiled
     evidence: [star-698#3, star-946#1, star-1477#3]
-  - rule: IF customer won_t_do_i_ve_heard_good_things_about, after shadyside_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 55
-    probability: 0.4545
-    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.3307, sorry_i_don_t_quite_understand_what_you_mean: 0.1005}
-    source: compiled
-    evidence: [star-698#3, star-2889#5]
-  - rule: IF customer won_t_do_i_ve_heard_good_things_about, after alright_the_old_town_inn_ticks_all THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 14
-    probability: 0.3758
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1331, ve_successfully_completed_this_hotel_booking: 0.1285}
-    source: compiled
-    evidence: [star-1477#3]
-  - rule: IF customer won_t_do_i_ve_heard_good_things_about, after found_hotel_located_south_it_is_in_the_expensive THEN say would_you_like_to_search_for_any_more_hotels
-    support: 5
-    probability: 0.7449
-    alternatives: {found_located_center_price_category: 0.1004}
-    source: compiled
-    evidence: [star-1871#3]
-  - rule: IF customer won_t_do_i_ve_heard_good_things_about, after what_hotel_would_you_like_to_stay THEN say shadyside_inn_has_an_average_rating
-    support: 13
-    probability: 0.4743
-    alternatives: {when_are_you_arriving: 0.1297, alright_the_old_town_inn_ticks_all: 0.1261}
-    source: compiled
-    evidence: [star-2065#1]
   - rule: IF customer won_t_do_i_ve_heard_good_things_about, after hyatt_hotel_has_an_average_rating THEN say hilton_hotel_has_an_average_rating
     support: 46
-    probability: 0.5192
+    probability: 0.5186
     alternatives:
-      'yes': 0.1225
-      found_hotel_located_west_it_is_in_the_moderate: 0.1195
+      'yes': 0.1223
+      found_hotel_located_west_it_is_in_the_moderate: 0.1194
     source: compiled
     evidence: [star-2260#3, star-2260#4, star-3890#3]
-  - rule: IF customer won_t_do_i_ve_heard_good_things_about, after found_inn_located_west_it_is_in_the_cheap_price THEN say would_you_like_to_search_for_any_more_hotels
-    support: 4
-    probability: 0.7407
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1379}
-    source: compiled
-    evidence: [star-4499#5]
   - rule: IF customer may_30th THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 5
     probability: 0.7143
     alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.2857}
     source: compiled
     evidence: [star-129#3, star-190#3, star-734#3]
-  - rule: IF customer may_30th, after when_are_you_arriving THEN say sorry_but_there_is_no_room_available_dates
-    support: 21
-    probability: 0.4477
-    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.2681, what_is_your_name: 0.165}
-    source: compiled
-    evidence: [star-843#2, star-1090#4]
   - rule: IF customer may_14th_to_17th THEN say any_customer_requests
     support: 2
     probability: 0.3333
     alternatives: {may_i_have_your_name_please: 0.3333, sorry_but_there_is_no_room_available: 0.3333}
     source: compiled
     evidence: [star-417#3, star-1533#2, star-1821#2]
-  - rule: IF customer may_14th_to_17th, after what_hotel_are_you_currently_staying THEN say sorry_but_there_is_no_room_available
-    support: 4
-    probability: 0.3522
-    alternatives: {may_i_have_your_name_please: 0.1288, what_time_would_you_like_us_to_provide: 0.1113, right_please_let_us_know_your_request_now: 0.1111}
+  - rule: IF customer why THEN say found_hotel_located_south_it_is_in_the_expensive
+    support: 2
+    probability: 1.0
     source: compiled
-    evidence: [star-2742#3]
-  - rule: IF customer may_14th_to_17th, after when_will_you_be_leaving_again THEN say any_special_requests
-    support: 7
-    probability: 0.5183
-    alternatives: {available_would_you_like_me_to_book: 0.1728, may_i_have_your_name_please: 0.1473, sorry_but_there_is_no_room_available_at_the_old: 0.1147}
-    source: compiled
-    evidence: [star-4628#2]
+    evidence: [star-787#4, star-1167#2, star-1330#1]
   - rule: IF customer hello_can_you_help_hotel THEN say hello_how_can_i_help
     support: 3
     probability: 1.0
@@ -3981,101 +1840,35 @@ rules:
     alternatives: {anything_else_that_i_can: 0.4}
     source: compiled
     evidence: [star-729#8, star-760#7, star-961#7]
-  - rule: IF customer thanks_a_lot, after found_inn_located_west_it_is_in_the_moderate THEN say anything_else_that_i_can
-    support: 3
-    probability: 0.5381
-    alternatives: {thank_you_and_goodbye: 0.1089, found_located_center_price_category: 0.1073}
-    source: compiled
-    evidence: [star-760#7]
-  - rule: IF customer thanks_a_lot, after shadyside_inn_has_an_average_rating THEN say anything_else_that_i_can
-    support: 32
-    probability: 0.3839
-    alternatives: {goodbye_2: 0.3027, would_you_like_to_search_for_any_more_hotels: 0.1722}
-    source: compiled
-    evidence: [star-961#7, star-2260#7]
-  - rule: IF customer thanks_a_lot, after hyatt_hotel_has_an_average_rating THEN say can_i_help_you_with_anything_else
-    support: 2
-    probability: 0.3184
-    alternatives: {anything_else_that_i_can: 0.277, goodbye_2: 0.2138}
-    source: compiled
-    evidence: [star-3989#5]
   - rule: IF customer change_my_mind_i_want_to_stay THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
     support: 7
     probability: 0.5
     alternatives: {sorry_but_there_is_no_room_available: 0.2143, can_i_have_your_name_please: 0.1429, when_are_you_arriving: 0.1429}
     source: compiled
     evidence: [star-594#3, star-651#1, star-812#3]
-  - rule: IF customer change_my_mind_i_want_to_stay, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say alright_the_shadyside_inn_ticks_all
-    support: 23
-    probability: 0.4574
-    alternatives: {sorry_but_there_is_no_room_available: 0.2042, dates_do_you_want_to_book: 0.1597, ve_successfully_completed_this_hotel_booking: 0.144}
-    source: compiled
-    evidence: [star-651#1, star-1526#3, star-4363#3]
-  - rule: IF customer change_my_mind_i_want_to_stay, after sorry_but_there_is_no_room_available THEN say alright_the_shadyside_inn_ticks_all
-    support: 14
-    probability: 0.4228
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2673, dates_do_you_want_to_book: 0.1498}
-    source: compiled
-    evidence: [star-1404#1]
-  - rule: IF customer change_my_mind_i_want_to_stay, after sorry_but_there_is_no_room_available_at_the_old THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 22
-    probability: 0.6756
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1907}
-    source: compiled
-    evidence: [star-3378#3]
   - rule: IF customer remembered_that_center_is_kind_of_a_noisy THEN say found_hotel_located_east_it_is_in_the_expensive
     support: 3
     probability: 0.6
     alternatives: {hyatt_hotel_has_an_average_rating: 0.4}
     source: compiled
     evidence: [star-1271#2, star-1994#2, star-2277#2]
-  - rule: IF customer remembered_that_center_is_kind_of_a_noisy, after hyatt_hotel_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
-    support: 44
-    probability: 0.3435
-    alternatives: {found_located_center_price_category: 0.2477, anything_else_that_i_can: 0.1432, moderate_price_range: 0.1331}
-    source: compiled
-    evidence: [star-1271#2, star-3517#3]
-  - rule: IF customer remembered_that_center_is_kind_of_a_noisy, after found_inn_located_north_it_is_in_the_cheap_price THEN say found_inn_located_center_it_is_in_the_cheap
-    support: 3
-    probability: 0.524
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1917}
-    source: compiled
-    evidence: [star-2317#2]
-  - rule: IF customer remembered_that_center_is_kind_of_a_noisy, after found_inn_located_west_it_is_in_the_cheap_price THEN say anything_else_that_i_can
-    support: 3
-    probability: 0.4536
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2107, found_located_center_price_category: 0.1048}
-    source: compiled
-    evidence: [star-2803#5]
-  - rule: IF customer remembered_that_center_is_kind_of_a_noisy, after would_you_like_to_search_for_any_more_hotels THEN say what_price_range_are_you_looking
-    support: 3
-    probability: 0.3752
-    alternatives: {found_located_center_price_category: 0.3501, shadyside_inn_has_an_average_rating: 0.1923}
-    source: compiled
-    evidence: [star-3406#2]
   - rule: IF customer what_part_of_town THEN say hotel_is_south
     support: 5
     probability: 1.0
     source: compiled
     evidence: [star-1350#1, star-2661#3, star-2793#3]
   - rule: IF customer staying_in_room_450_at_old_town_inn THEN say what_time_would_you_like_us_to_provide
-    support: 3
-    probability: 0.6
-    alternatives: {could_i_get_your_name_please: 0.4}
+    support: 4
+    probability: 0.6667
+    alternatives: {could_i_get_your_name_please: 0.3333}
     source: compiled
     evidence: [star-70#2, star-539#4, star-2178#0]
   - rule: IF customer looking_for_the_hyatt_hotel_near_the_center THEN say found_located_center_price_category
-    support: 6
-    probability: 0.75
-    alternatives: {hilton_hotel_has_an_average_rating: 0.25}
+    support: 5
+    probability: 0.7143
+    alternatives: {hilton_hotel_has_an_average_rating: 0.2857}
     source: compiled
     evidence: [star-597#0, star-950#3, star-1330#3]
-  - rule: IF customer looking_for_the_hyatt_hotel_near_the_center, after found_inn_located_west_it_is_in_the_moderate THEN say found_inn_located_center_it_is_in_the_cheap
-    support: 8
-    probability: 0.7693
-    alternatives: {found_located_north_price_category: 0.1259}
-    source: compiled
-    evidence: [star-950#3]
   - rule: IF customer hey_i_need_a_rating_for_a_hotel_please THEN say what_hotel_would_you_like_to_stay
     support: 3
     probability: 1.0
@@ -4087,200 +1880,58 @@ rules:
     alternatives: {when_are_you_arriving: 0.3, anything_else_that_i_can: 0.2}
     source: compiled
     evidence: [star-729#1, star-889#5, star-1093#3]
-  - rule: IF customer wait_i_just_remembered_a_friend_recommended, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 29
-    probability: 0.7415
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.1184}
-    source: compiled
-    evidence: [star-729#1]
-  - rule: IF customer wait_i_just_remembered_a_friend_recommended, after hilton_hotel_has_an_average_rating THEN say anything_else_that_i_can
-    support: 26
-    probability: 0.4765
-    alternatives: {shadyside_inn_has_an_average_rating: 0.3824}
-    source: compiled
-    evidence: [star-889#5]
-  - rule: IF customer wait_i_just_remembered_a_friend_recommended, after alright_the_old_town_inn_ticks_all THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 18
-    probability: 0.3356
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.1763, sorry_but_your_booking_request_failed: 0.1653, dates_are_available_shall_i_book: 0.1597}
-    source: compiled
-    evidence: [star-1118#3]
-  - rule: IF customer wait_i_just_remembered_a_friend_recommended, after anything_else_that_i_can THEN say hilton_hotel_has_an_average_rating
-    support: 75
-    probability: 0.3089
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.2826}
-    source: compiled
-    evidence: [star-1446#6]
-  - rule: IF customer wait_i_just_remembered_a_friend_recommended, after may_i_have_your_name_please THEN say when_are_you_arriving
-    support: 42
-    probability: 0.4783
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.2921, can_i_have_your_name_please: 0.1123}
-    source: compiled
-    evidence: [star-1769#1, star-3142#2]
-  - rule: IF customer wait_i_just_remembered_a_friend_recommended, after sorry_but_there_is_no_room_available_requested THEN say alright_the_shadyside_inn_ticks_all
-    support: 14
-    probability: 0.496
-    alternatives: {anything_else_that_i_can: 0.2439}
-    source: compiled
-    evidence: [star-1794#3]
-  - rule: IF customer wait_i_just_remembered_a_friend_recommended, after old_town_inn_has_an_average_rating THEN say anything_else_that_i_can
-    support: 30
-    probability: 0.4806
-    alternatives: {shadyside_inn_has_an_average_rating: 0.3745}
-    source: compiled
-    evidence: [star-1802#5]
-  - rule: IF customer wait_i_just_remembered_a_friend_recommended, after ve_successfully_completed_this_hotel_booking THEN say ve_successfully_completed_this_hotel_booking
-    support: 15
-    probability: 0.2201
-    alternatives: {dates_are_available_shall_i_book: 0.1892, sorry_but_your_booking_request_failed: 0.1543, alright_the_old_town_inn_ticks_all: 0.1488}
-    source: compiled
-    evidence: [star-2085#3, star-3572#3]
-  - rule: IF customer wait_i_just_remembered_a_friend_recommended, after when_are_you_arriving THEN say when_are_you_arriving
-    support: 17
-    probability: 0.4284
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.3038}
-    source: compiled
-    evidence: [star-3030#3]
   - rule: IF customer actually_my_wife_hates_old_town_inns THEN say shadyside_inn_has_an_average_rating
     support: 4
     probability: 0.6667
     alternatives: {found_hotel_located_east_it_is_in_the_cheap: 0.3333}
     source: compiled
     evidence: [star-692#4, star-836#4, star-1127#5]
-  - rule: IF customer actually_my_wife_hates_old_town_inns, after found_inn_located_center_it_is_in_the_cheap THEN say found_the_hyatt_hotel_located_center
-    support: 4
-    probability: 0.7456
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1156}
-    source: compiled
-    evidence: [star-2490#4]
   - rule: IF customer part_of_town_i_also_need_to_know_the_rating THEN say hilton_hotel_has_an_average_rating
     support: 3
     probability: 1.0
     source: compiled
     evidence: [star-115#4, star-998#1, star-1279#1]
-  - rule: IF customer part_of_town_i_also_need_to_know_the_rating, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 27
-    probability: 0.8581
-    source: compiled
-    evidence: [star-115#4]
-  - rule: IF customer part_of_town_i_also_need_to_know_the_rating, after hotel_is_south THEN say old_town_inn_has_an_average_rating
-    support: 7
-    probability: 0.7188
-    alternatives: {found_located_center_price_category: 0.1198}
-    source: compiled
-    evidence: [star-1279#1]
-  - rule: IF customer part_of_town_i_also_need_to_know_the_rating, after what_price_range_are_you_looking THEN say found_hotel_located_east_it_is_in_the_expensive
-    support: 5
-    probability: 0.4876
-    alternatives: {shadyside_inn_has_an_average_rating: 0.3272}
-    source: compiled
-    evidence: [star-2472#1]
   - rule: IF customer remembered_that_the_west_part_of_town_is_pretty THEN say hyatt_hotel_has_an_average_rating
     support: 9
     probability: 0.8182
     alternatives: {found_inn_located_south_it_is_in_the_cheap_price: 0.1818}
     source: compiled
     evidence: [star-690#2, star-710#2, star-1316#2]
-  - rule: IF customer remembered_that_the_west_part_of_town_is_pretty, after found_located_center_price_category THEN say found_inn_located_south_it_is_in_the_cheap_price
-    support: 4
-    probability: 0.3338
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2635, found_located_center_price_category: 0.1982, would_you_like_to_search_for_any_more_hotels: 0.1497}
-    source: compiled
-    evidence: [star-690#2]
   - rule: IF customer remembered_that_the_west_part_of_town_is_pretty, after shadyside_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
     support: 58
     probability: 0.7044
     alternatives: {any_particular_location_you_would_like_to_stay: 0.1107}
     source: compiled
     evidence: [star-710#2, star-1446#2, star-2421#2]
-  - rule: IF customer remembered_that_the_west_part_of_town_is_pretty, after inn_is_in_the_cheap_price_range THEN say hilton_hotel_has_an_average_rating
-    support: 13
-    probability: 0.8905
-    source: compiled
-    evidence: [star-1316#2]
   - rule: IF customer remembered_that_the_west_part_of_town_is_pretty, after anything_else_that_i_can THEN say hilton_hotel_has_an_average_rating
     support: 82
     probability: 0.7998
     source: compiled
     evidence: [star-2352#2, star-3647#2]
-  - rule: IF customer remembered_that_the_west_part_of_town_is_pretty, after found_inn_located_west_it_is_in_the_cheap_price THEN say found_inn_located_south_it_is_in_the_cheap_price
-    support: 3
-    probability: 0.5285
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2082, would_you_like_to_search_for_any_more_hotels: 0.2042}
-    source: compiled
-    evidence: [star-2553#2]
-  - rule: IF customer remembered_that_the_west_part_of_town_is_pretty, after found_hotel_located_south_it_is_in_the_moderate THEN say would_you_like_to_search_for_any_more_hotels
-    support: 2
-    probability: 0.4221
-    alternatives: {shadyside_inn_has_an_average_rating: 0.3377, found_located_center_price_category: 0.1472}
-    source: compiled
-    evidence: [star-2684#2]
-  - rule: IF customer remembered_that_the_west_part_of_town_is_pretty, after any_preferences_ratingwise THEN say shadyside_inn_has_an_average_rating
-    support: 10
-    probability: 0.6159
-    alternatives: {found_located_center_price_category: 0.2695}
-    source: compiled
-    evidence: [star-3029#2]
   - rule: IF customer reserve_a_room_at_hyatt_hotel_from_may_4th THEN say may_i_have_your_name_please
     support: 6
     probability: 0.5455
     alternatives: {any_special_requests: 0.2727, sorry_but_there_is_no_room_available: 0.1818}
     source: compiled
     evidence: [star-78#3, star-587#0, star-641#1]
-  - rule: IF customer reserve_a_room_at_hyatt_hotel_from_may_4th, after when_are_you_arriving THEN say any_special_requests
-    support: 17
-    probability: 0.3605
-    alternatives: {when_will_you_be_leaving_again: 0.3208, may_i_have_your_name_please: 0.2004}
-    source: compiled
-    evidence: [star-78#3, star-641#1, star-2279#2]
   - rule: IF customer starting_on_may_6th_to_the_29th THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
     support: 2
     probability: 0.5
     alternatives: {sorry_but_your_booking_request_failed: 0.5}
     source: compiled
     evidence: [star-122#3, star-226#3, star-1292#5]
-  - rule: IF customer starting_on_may_6th_to_the_29th, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 27
-    probability: 0.4829
-    alternatives: {any_special_requests: 0.2417, alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.1699}
-    source: compiled
-    evidence: [star-122#3, star-2936#3, star-3378#1]
-  - rule: IF customer starting_on_may_6th_to_the_29th, after sorry_but_your_booking_request_failed THEN say sorry_but_your_booking_request_failed
-    support: 6
-    probability: 0.4687
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.2104, thank_you_and_goodbye: 0.1197}
-    source: compiled
-    evidence: [star-1292#5]
-  - rule: IF customer starting_on_may_6th_to_the_29th, after anything_else_that_i_can THEN say sorry_but_your_booking_request_failed
-    support: 5
-    probability: 0.2473
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.2243, shadyside_inn_has_an_average_rating: 0.1589, thank_you_and_goodbye: 0.1309}
-    source: compiled
-    evidence: [star-3340#6]
   - rule: IF customer name_is_alexis THEN say when_are_you_arriving
     support: 3
     probability: 0.4286
     alternatives: {sorry_but_there_is_no_room_available_requested: 0.2857, what_hotel_would_you_like_to_stay: 0.2857}
     source: compiled
     evidence: [star-1526#0, star-1982#1, star-2040#1]
-  - rule: IF customer name_is_alexis, after could_i_get_your_name_please THEN say what_hotel_would_you_like_to_stay
-    support: 2
-    probability: 0.3991
-    alternatives: {what_hotel_are_you_currently_staying: 0.1663, sorry_but_there_is_no_room_available_at_the_old: 0.1196}
-    source: compiled
-    evidence: [star-3507#2]
   - rule: IF customer name_is_john THEN say what_hotel_would_you_like_to_stay
     support: 3
     probability: 0.6
     alternatives: {when_are_you_arriving: 0.4}
     source: compiled
     evidence: [star-35#3, star-127#2, star-419#1]
-  - rule: IF customer name_is_john, after hello_how_can_i_help THEN say what_hotel_are_you_currently_staying
-    support: 12
-    probability: 0.327
-    alternatives: {what_hotel_would_you_like_to_stay: 0.215, right_please_let_us_know_your_request_now: 0.1686}
-    source: compiled
-    evidence: [star-3656#1]
   - rule: IF customer name_s_angela_but_you_know_what_actually_i_think THEN say when_are_you_arriving
     support: 2
     probability: 1.0
@@ -4292,60 +1943,31 @@ rules:
     alternatives: {found_hotel_located_north_average_rating: 0.2857}
     source: compiled
     evidence: [star-698#6, star-740#1, star-946#0]
-  - rule: IF customer need_to_search_for_a_hilton_in_the_north, after anything_else_that_i_can THEN say hyatt_hotel_has_an_average_rating
-    support: 79
-    probability: 0.6585
-    alternatives: {found_located_center_price_category: 0.1265}
-    source: compiled
-    evidence: [star-1416#2]
   - rule: IF customer may_5th_and_i_ll_be_staying_till_the_19th THEN say alright_the_shadyside_inn_ticks_all
     support: 5
     probability: 1.0
     source: compiled
     evidence: [star-1093#2, star-2269#2, star-2989#5]
-  - rule: IF customer may_5th_and_i_ll_be_staying_till_the_19th, after when_will_you_be_leaving_again THEN say available_would_you_like_me_to_book
-    support: 2
-    probability: 0.275
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.2697, any_special_requests: 0.2356, any_special_requests_2: 0.15}
-    source: compiled
-    evidence: [star-1093#2]
-  - rule: IF customer may_5th_and_i_ll_be_staying_till_the_19th, after may_i_have_your_name_please THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 48
-    probability: 0.5728
-    alternatives: {any_special_requests_2: 0.1761}
-    source: compiled
-    evidence: [star-3340#2]
-  - rule: IF customer may_5th_and_i_ll_be_staying_till_the_19th, after alright_the_old_town_inn_ticks_all THEN say alright_the_old_town_inn_ticks_all
-    support: 18
-    probability: 0.5909
-    alternatives: {any_special_requests_2: 0.1428}
-    source: compiled
-    evidence: [star-4153#5]
-  - rule: IF customer all_i_needed THEN say goodbye_2
-    support: 7
-    probability: 0.6364
-    alternatives: {thank_you_and_goodbye: 0.3636}
+  - rule: IF customer all_i_needed THEN say goodbye
+    support: 8
+    probability: 0.6667
+    alternatives: {thank_you_and_goodbye: 0.3333}
     source: compiled
     evidence: [star-663#7, star-690#7, star-840#7]
-  - rule: IF customer all_i_needed, after sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
-    support: 32
-    probability: 0.8652
-    source: compiled
-    evidence: [star-663#7]
   - rule: IF customer all_i_needed, after request_has_been_submitted_successfully_a_member_450 THEN say thank_you_and_goodbye
     support: 9
-    probability: 0.8572
+    probability: 0.8495
     source: compiled
     evidence: [star-2605#5]
   - rule: IF customer thank_you_very_much THEN say anything_else_that_i_can
-    support: 5
+    support: 6
     probability: 1.0
     source: compiled
     evidence: [star-39#3, star-216#2, star-998#5]
   - rule: IF customer great_thanks_for_your_help THEN say would_you_like_to_search_for_any_more_hotels
     support: 3
     probability: 0.4286
-    alternatives: {anything_else_that_i_can: 0.2857, goodbye_2: 0.2857}
+    alternatives: {anything_else_that_i_can: 0.2857, goodbye: 0.2857}
     source: compiled
     evidence: [star-1813#2, star-2421#7, star-2895#3]
   - rule: IF customer great_thanks_for_your_help, after request_has_been_submitted_successfully_a_member_301 THEN say thank_you_and_goodbye
@@ -4360,47 +1982,12 @@ rules:
     alternatives: {found_hotel_located_south_it_is_in_the_expensive: 0.4}
     source: compiled
     evidence: [star-1505#3, star-1532#3, star-2352#3]
-  - rule: IF customer town_is_trendy_search, after old_town_inn_has_an_average_rating THEN say old_town_inn_has_an_average_rating
-    support: 66
-    probability: 0.7894
-    source: compiled
-    evidence: [star-1532#3]
-  - rule: IF customer town_is_trendy_search, after hyatt_hotel_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
-    support: 45
-    probability: 0.5915
-    alternatives: {found_hotel_located_south_it_is_in_the_expensive: 0.246}
-    source: compiled
-    evidence: [star-2352#3, star-4776#3]
-  - rule: IF customer town_is_trendy_search, after found_hotel_located_west_it_is_in_the_expensive THEN say found_inn_located_east_it_is_in_the_cheap_price
-    support: 7
-    probability: 0.6984
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1725}
-    source: compiled
-    evidence: [star-4166#3]
   - rule: IF customer remember_from_a_previous_visit_town_is_typically THEN say found_located_center_price_category
     support: 3
     probability: 0.6
     alternatives: {hilton_hotel_has_an_average_rating: 0.4}
     source: compiled
     evidence: [star-1802#2, star-3500#2, star-4267#2]
-  - rule: IF customer remember_from_a_previous_visit_town_is_typically, after hotel_is_called_inn THEN say hilton_hotel_has_an_average_rating
-    support: 4
-    probability: 0.7525
-    alternatives: {found_located_center_price_category: 0.1505}
-    source: compiled
-    evidence: [star-1802#2]
-  - rule: IF customer remember_from_a_previous_visit_town_is_typically, after found_located_center_price_category THEN say found_hotel_located_north_average_rating
-    support: 15
-    probability: 0.7947
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1014}
-    source: compiled
-    evidence: [star-3500#2]
-  - rule: IF customer remember_from_a_previous_visit_town_is_typically, after hilton_hotel_has_an_average_rating THEN say hilton_hotel_has_an_average_rating
-    support: 58
-    probability: 0.6711
-    alternatives: {found_located_center_price_category: 0.1878}
-    source: compiled
-    evidence: [star-4314#2]
   - rule: IF customer would_like_to_search_inn_near_part_of_town THEN say shadyside_inn_has_an_average_rating
     support: 5
     probability: 1.0
@@ -4411,454 +1998,194 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [star-840#6, star-897#6, star-1456#8]
-  - rule: IF customer can_you_give_me_rating_of_hilton_hotel, after anything_else_that_i_can THEN say old_town_inn_has_an_average_rating
-    support: 79
-    probability: 0.7513
-    source: compiled
-    evidence: [star-840#6]
-  - rule: IF customer can_you_give_me_rating_of_hilton_hotel, after found_located_north_price_category THEN say would_you_like_to_search_for_any_more_hotels
-    support: 6
-    probability: 0.59
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2247}
-    source: compiled
-    evidence: [star-4003#1]
   - rule: IF customer hi_i_m_looking_for_the_rating_of_a_hotel THEN say hyatt_hotel_has_an_average_rating
     support: 2
     probability: 1.0
     source: compiled
     evidence: [star-952#0, star-1279#4, star-3135#0]
-  - rule: IF customer hi_i_m_looking_for_the_rating_of_a_hotel, after hello_how_can_i_help THEN say any_particular_location_you_would_like_to_stay
-    support: 7
-    probability: 0.4925
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1212}
-    source: compiled
-    evidence: [star-4854#1]
   - rule: IF customer hello_my_name_is_angela_and_i_would_like_to_make THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
     support: 3
     probability: 0.6
     alternatives: {any_other_requests: 0.4}
     source: compiled
     evidence: [star-409#0, star-651#0, star-734#0]
-  - rule: IF customer hello_my_name_is_angela_and_i_would_like_to_make, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 27
-    probability: 0.4531
-    alternatives: {any_special_requests: 0.284, alright_the_old_town_inn_ticks_all: 0.1176}
-    source: compiled
-    evidence: [star-1196#2]
   - rule: IF customer name_is_john_i_want_a_reservation_at_hilton THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
     support: 2
     probability: 1.0
     source: compiled
     evidence: [star-1796#2, star-3899#0, star-4385#2]
-  - rule: IF customer name_is_john_i_want_a_reservation_at_hilton, after when_are_you_arriving THEN say alright_the_old_town_inn_ticks_all
-    support: 21
-    probability: 0.4694
-    alternatives: {sorry_but_there_is_no_room_available: 0.2784}
-    source: compiled
-    evidence: [star-1796#2, star-4385#2]
   - rule: IF customer can_you_help_me_make_a_reservation THEN say may_i_have_your_name_please
     support: 3
     probability: 0.6
     alternatives: {when_are_you_arriving: 0.4}
     source: compiled
     evidence: [star-791#0, star-1153#0, star-1451#1]
-  - rule: IF customer no_thanks_goodbye THEN say goodbye_2
+  - rule: IF customer thanks_goodbye_no THEN say goodbye
     support: 5
     probability: 1.0
     source: compiled
     evidence: [star-226#7, star-362#4, star-855#8]
-  - rule: IF customer no_thanks_goodbye, after sorry_but_there_is_no_room_available_at_the_old THEN say would_you_like_to_try_a_different
-    support: 3
-    probability: 0.7041
-    alternatives: {thank_you_and_goodbye: 0.1359}
-    source: compiled
-    evidence: [star-226#7]
   - rule: IF customer appreciate THEN say thank_you_and_goodbye
     support: 2
     probability: 1.0
     source: compiled
     evidence: [star-1108#7, star-3634#3, star-3921#7]
-  - rule: IF customer appreciate, after alright_the_hyatt_hotel_ticks_all_of_your_boxes THEN say ve_successfully_completed_this_hotel_booking
-    support: 18
-    probability: 0.6395
-    source: compiled
-    evidence: [star-1108#7]
   - rule: IF customer fine_i_ve_just_read_on_a_blog_that_shayside_inn THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 2
     probability: 1.0
     source: compiled
     evidence: [star-843#4, star-1358#4, star-1769#4]
-  - rule: IF customer fine_i_ve_just_read_on_a_blog_that_shayside_inn, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 27
-    probability: 0.5414
-    alternatives: {anything_else_i_can_help: 0.2196}
-    source: compiled
-    evidence: [star-843#4, star-3999#3]
-  - rule: IF customer fine_i_ve_just_read_on_a_blog_that_shayside_inn, after sorry_but_there_is_no_room_available_at_the_old THEN say sorry_but_there_is_no_room_available_dates
-    support: 12
-    probability: 0.33
-    alternatives: {anything_else_that_i_can: 0.2703, available_then_should_i_book: 0.2404}
-    source: compiled
-    evidence: [star-2160#3]
   - rule: IF customer may_actually_a_friend_recommended_let THEN say when_will_you_be_leaving_again
     support: 5
     probability: 0.7143
     alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.2857}
     source: compiled
     evidence: [star-729#3, star-971#2, star-2473#3]
-  - rule: IF customer may_actually_a_friend_recommended_let, after sorry_but_there_is_no_room_available THEN say alright_the_old_town_inn_ticks_all
-    support: 9
-    probability: 0.3693
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2829, anything_else_that_i_can: 0.132}
-    source: compiled
-    evidence: [star-971#2]
-  - rule: IF customer may_actually_a_friend_recommended_let, after alright_the_shadyside_inn_ticks_all THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 19
-    probability: 0.6064
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1725, ve_successfully_completed_this_hotel_booking: 0.1058}
-    source: compiled
-    evidence: [star-2871#3]
-  - rule: IF customer old_town_inn_room_351 THEN say what_time_would_you_like_us_to_provide
+  - rule: IF customer old_town_inn_room THEN say what_time_would_you_like_us_to_provide
     support: 4
     probability: 0.3333
     alternatives: {right_please_let_us_know_your_request_now: 0.25, when_are_you_arriving: 0.25, could_i_get_your_name_please: 0.1667}
     source: compiled
     evidence: [star-115#3, star-220#3, star-266#2]
-  - rule: IF customer old_town_inn_room_351, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
+  - rule: IF customer old_town_inn_room, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
     support: 27
     probability: 0.6585
     alternatives: {when_will_you_be_leaving_again: 0.1142}
     source: compiled
     evidence: [star-115#3, star-220#3, star-373#3]
-  - rule: IF customer old_town_inn_room_351, after what_hotel_are_you_currently_staying THEN say right_please_let_us_know_your_request_now
+  - rule: IF customer old_town_inn_room, after what_hotel_are_you_currently_staying THEN say right_please_let_us_know_your_request_now
     support: 9
     probability: 0.3726
     alternatives: {what_time_would_you_like_us_to_provide: 0.3555, could_i_get_your_name_please: 0.1511, could_you_provide_your_room_number_please: 0.1107}
     source: compiled
     evidence: [star-289#3, star-434#2, star-537#3]
-  - rule: IF customer old_town_inn_room_351, after sorry_but_your_booking_request_failed THEN say sorry_but_your_booking_request_failed
-    support: 5
-    probability: 0.3259
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.1442, thank_you_and_goodbye: 0.1411, what_hotel_would_you_like_to_stay: 0.1075}
-    source: compiled
-    evidence: [star-1404#3]
   - rule: IF customer nice_i_just_remembered_my_partner_isn_t_a_fan THEN say hilton_hotel_has_an_average_rating
     support: 3
     probability: 1.0
     source: compiled
     evidence: [star-2074#4, star-2179#4, star-3010#4]
-  - rule: IF customer nice_i_just_remembered_my_partner_isn_t_a_fan, after found_located_north_price_category THEN say found_located_north_price_category
-    support: 5
-    probability: 0.5485
-    alternatives: {found_located_center_price_category: 0.173, shadyside_inn_has_an_average_rating: 0.1427}
-    source: compiled
-    evidence: [star-2074#4]
-  - rule: IF customer nice_i_just_remembered_my_partner_isn_t_a_fan, after old_town_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 66
-    probability: 0.7761
-    source: compiled
-    evidence: [star-3010#4]
   - rule: IF customer part_of_town_can_you_tell_me_its_rating THEN say hilton_hotel_has_an_average_rating
     support: 3
     probability: 1.0
     source: compiled
     evidence: [star-739#5, star-1150#0, star-1894#3]
-  - rule: IF customer part_of_town_can_you_tell_me_its_rating, after old_town_inn_has_an_average_rating THEN say old_town_inn_has_an_average_rating
-    support: 66
-    probability: 0.812
-    source: compiled
-    evidence: [star-1894#3]
-  - rule: IF customer part_of_town_can_you_tell_me_its_rating, after what_hotel_would_you_like_to_stay THEN say shadyside_inn_has_an_average_rating
-    support: 11
-    probability: 0.4339
-    alternatives: {when_are_you_arriving: 0.179}
-    source: compiled
-    evidence: [star-2413#1]
   - rule: IF customer let_s_move_to_to_june_4th_to_27th THEN say sorry_but_there_is_no_room_available
     support: 2
     probability: 1.0
     source: compiled
     evidence: [star-1915#6, star-2828#5, star-3508#5]
-  - rule: IF customer let_s_move_to_to_june_4th_to_27th, after when_are_you_arriving THEN say any_special_requests
-    support: 15
-    probability: 0.5734
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2373}
-    source: compiled
-    evidence: [star-2828#5]
-  - rule: IF customer let_s_move_to_to_june_4th_to_27th, after sorry_but_there_is_no_room_available THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 15
-    probability: 0.6104
-    alternatives: {anything_else_that_i_can: 0.1404}
-    source: compiled
-    evidence: [star-3508#5]
   - rule: IF customer may_23rd THEN say may_i_have_your_name_please
     support: 3
-    probability: 0.3
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.3, sorry_but_your_booking_request_failed: 0.2, ve_successfully_completed_this_hotel_booking: 0.2}
+    probability: 0.4286
+    alternatives: {sorry_but_there_is_no_room_available_dates: 0.2857, sorry_but_your_booking_request_failed: 0.2857}
     source: compiled
-    evidence: [star-78#4, star-115#5, star-122#4]
-  - rule: IF customer may_23rd, after when_will_you_be_leaving_again THEN say any_special_requests
-    support: 6
-    probability: 0.209
-    alternatives: {may_i_have_your_name_please: 0.2029, sorry_but_there_is_no_room_available_dates: 0.1704, ve_successfully_completed_this_hotel_booking: 0.1659}
-    source: compiled
-    evidence: [star-78#4, star-115#5, star-122#4]
-  - rule: IF customer may_23rd, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 27
-    probability: 0.3704
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2195, may_i_have_your_name_please: 0.2136, any_special_requests: 0.1233}
-    source: compiled
-    evidence: [star-583#2, star-1135#3, star-1289#3]
+    evidence: [star-115#5, star-122#4, star-373#4]
   - rule: IF unknown THEN say anything_else_that_i_can
     support: 29
-    probability: 0.2231
+    probability: 0.2197
     source: compiled
-    evidence: [star-166#1, star-205#3, star-216#3]
+    evidence: [star-78#4, star-166#1, star-205#3]
+  - rule: IF unknown, after when_will_you_be_leaving_again THEN say may_i_have_your_name_please
+    support: 8
+    probability: 0.2719
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.13, alright_the_old_town_inn_ticks_all: 0.1268, ve_successfully_completed_this_hotel_booking: 0.1193}
+    source: compiled
+    evidence: [star-78#4, star-729#4, star-2156#3]
   - rule: IF unknown, after sorry_to_inform_you_that_your_request_could_not THEN say sorry_to_inform_you_that_your_request_could_not
     support: 6
-    probability: 0.5068
-    alternatives: {anything_else_that_i_can: 0.1839, request_has_been_submitted_successfully_a_member: 0.102}
+    probability: 0.5063
+    alternatives: {anything_else_that_i_can: 0.1836, request_has_been_submitted_successfully_a_member: 0.1019}
     source: compiled
     evidence: [star-205#3, star-3905#2]
   - rule: IF unknown, after what_time_would_you_like_us_to_provide THEN say request_has_been_submitted_successfully_a_member_450
     support: 20
-    probability: 0.5719
-    alternatives: {sorry_to_inform_you_that_your_request_could_not: 0.1452}
+    probability: 0.5716
+    alternatives: {sorry_to_inform_you_that_your_request_could_not: 0.1451}
     source: compiled
     evidence: [star-216#3, star-262#5, star-262#7]
-  - rule: IF unknown, after could_i_get_your_name_please THEN say request_has_been_submitted_successfully_a_member
-    support: 10
-    probability: 0.3518
-    alternatives: {sorry_to_inform_you_that_your_request_could_not: 0.2381, what_hotel_are_you_currently_staying: 0.1485, any_preferences_ratingwise: 0.1001}
-    source: compiled
-    evidence: [star-288#3]
   - rule: IF unknown, after when_are_you_arriving THEN say sorry_but_there_is_no_room_available
     support: 25
-    probability: 0.2369
-    alternatives: {any_requests: 0.1632, when_will_you_be_leaving_again: 0.1284, alright_the_old_town_inn_ticks_all: 0.1279}
+    probability: 0.2362
+    alternatives: {any_requests: 0.1626, when_will_you_be_leaving_again: 0.1276, alright_the_old_town_inn_ticks_all: 0.1271}
     source: compiled
     evidence: [star-373#2, star-589#5, star-989#5]
   - rule: IF unknown, after anything_else_that_i_can THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
     support: 25
-    probability: 0.2263
-    alternatives: {thank_you_and_goodbye: 0.1568, anything_else_that_i_can: 0.1239}
+    probability: 0.2258
+    alternatives: {thank_you_and_goodbye: 0.1558, anything_else_that_i_can: 0.1236}
     source: compiled
     evidence: [star-650#6, star-2160#5, star-4716#5]
-  - rule: IF unknown, after when_will_you_be_leaving_again THEN say may_i_have_your_name_please
-    support: 8
-    probability: 0.2922
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1409, alright_the_old_town_inn_ticks_all: 0.1375, any_special_requests: 0.1204}
-    source: compiled
-    evidence: [star-729#4, star-2156#3, star-2857#5]
-  - rule: IF unknown, after found_inn_located_east_it_is_in_the_moderate THEN say can_narrow_the_search_down_by_name_of_the_hotel
-    support: 3
-    probability: 0.2584
-    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.2559, anything_else_that_i_can: 0.2542}
-    source: compiled
-    evidence: [star-946#5, star-2553#5]
   - rule: IF unknown, after hello_how_can_i_help THEN say hello_how_can_i_help
     support: 10
-    probability: 0.1936
-    alternatives: {may_i_have_your_name_please: 0.1845}
+    probability: 0.1935
+    alternatives: {may_i_have_your_name_please: 0.1836}
     source: compiled
     evidence: [star-989#1, star-1418#1]
-  - rule: IF unknown, after alright_the_old_town_inn_ticks_all THEN say ve_successfully_completed_this_hotel_booking
-    support: 28
-    probability: 0.3847
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.1553, sorry_but_your_booking_request_failed: 0.1378, sorry_but_there_is_no_room_available_at_the_old: 0.115}
-    source: compiled
-    evidence: [star-989#7, star-2725#6]
-  - rule: IF unknown, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 26
-    probability: 0.268
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2476, sorry_but_there_is_no_room_available_at_the_old: 0.1294}
-    source: compiled
-    evidence: [star-1032#5]
   - rule: IF unknown, after alright_the_hyatt_hotel_ticks_all_of_your_boxes THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
     support: 25
-    probability: 0.3121
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.1993, sorry_but_there_is_no_room_available_at_the_old: 0.1343, sorry_i_don_t_quite_understand_what: 0.131}
+    probability: 0.3057
+    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2221, sorry_but_there_is_no_room_available_at_the_old: 0.1288, sorry_i_don_t_quite_understand_what: 0.1288}
     source: compiled
     evidence: [star-1134#6, star-1875#5, star-2966#5]
   - rule: IF unknown, after what_price_range_are_you_looking THEN say any_preferences_ratingwise
     support: 3
-    probability: 0.3523
-    alternatives: {hotel_is_called_inn: 0.1458, wait: 0.1263, hyatt_hotel_in_the_west_rating: 0.1192}
+    probability: 0.352
+    alternatives: {hotel_is_called_inn: 0.1456, wait: 0.1262, hyatt_hotel_in_the_west_rating: 0.1191}
     source: compiled
     evidence: [star-1174#1, star-2203#2, star-3029#1]
-  - rule: IF unknown, after found_located_center_price_category THEN say would_you_like_to_search_for_any_more_hotels
-    support: 13
-    probability: 0.3156
-    alternatives: {found_located_center_price_category: 0.1951, anything_else_that_i_can: 0.1294}
-    source: compiled
-    evidence: [star-1438#4, star-3010#1]
   - rule: IF unknown, after found_located_north_price_category THEN say would_you_like_to_search_for_any_more_hotels
-    support: 14
-    probability: 0.4852
-    alternatives: {anything_else_that_i_can: 0.1888}
+    support: 15
+    probability: 0.5038
+    alternatives: {anything_else_that_i_can: 0.1818}
     source: compiled
     evidence: [star-1471#6, star-2074#5]
-  - rule: IF unknown, after unfortunately_there_are_no_hotels_that_match THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 13
-    probability: 0.3344
-    alternatives: {anything_else_that_i_can: 0.1975, thank_you_and_goodbye: 0.1744}
-    source: compiled
-    evidence: [star-1940#5]
   - rule: IF unknown, after any_preferences_ratingwise THEN say what_price_range_are_you_looking
     support: 2
-    probability: 0.4968
-    alternatives: {found_located_center_price_category: 0.1293}
+    probability: 0.4952
+    alternatives: {found_located_center_price_category: 0.1287}
     source: compiled
     evidence: [star-1969#2, star-2203#1]
-  - rule: IF unknown, after request_has_been_submitted_successfully_a_member_483 THEN say sorry_to_inform_you_that_your_request_could_not
-    support: 5
-    probability: 0.3715
-    alternatives: {anything_else_that_i_can: 0.2453, request_has_been_submitted_successfully_a_member: 0.1285, thank_you_and_goodbye: 0.1037}
-    source: compiled
-    evidence: [star-2014#8]
   - rule: IF unknown, after thank_you_and_goodbye THEN say thank_you_and_goodbye
     support: 8
-    probability: 0.3034
-    alternatives: {good_bye: 0.2069, sorry_but_there_is_no_room_available_at_the_old: 0.1473, alright_the_old_town_inn_ticks_all: 0.1014}
+    probability: 0.3015
+    alternatives: {good_bye: 0.2041, sorry_but_there_is_no_room_available_at_the_old: 0.1453, alright_the_old_town_inn_ticks_all: 0.1001}
     source: compiled
     evidence: [star-2014#11, star-2936#7]
   - rule: IF unknown, after alright_the_shadyside_inn_ticks_all THEN say ve_successfully_completed_this_hotel_booking
-    support: 27
-    probability: 0.5008
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.22, sorry_but_there_is_no_room_available_at_the_old: 0.1275}
+    support: 28
+    probability: 0.531
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.2065, sorry_but_there_is_no_room_available_at_the_old: 0.1196}
     source: compiled
     evidence: [star-2160#6, star-4131#4]
-  - rule: IF unknown, after found_inn_located_east_it_is_in_the_expensive THEN say would_you_like_to_search_for_any_more_hotels
-    support: 11
-    probability: 0.4077
-    alternatives: {anything_else_that_i_can: 0.1439, anything_else_i_can: 0.1381, sorry_i_don_t_quite_understand_what_you_mean: 0.1373}
-    source: compiled
-    evidence: [star-2684#7]
-  - rule: IF unknown, after found_hotel_located_west_it_is_in_the_cheap THEN say would_you_like_to_search_for_any_more_hotels
-    support: 11
-    probability: 0.4366
-    alternatives: {hyatt_hotel_in_the_west_rating: 0.1803, found_located_north_price_category: 0.1192}
-    source: compiled
-    evidence: [star-3192#6]
-  - rule: IF unknown, after found_hotel_located_south_it_is_in_the_expensive THEN say would_you_like_to_search_for_any_more_hotels
-    support: 12
-    probability: 0.5156
-    alternatives: {anything_else_that_i_can: 0.2218}
-    source: compiled
-    evidence: [star-3621#5]
-  - rule: IF unknown, after available_would_you_like_me_to_book THEN say sorry_but_there_is_no_room_available_requested
-    support: 13
-    probability: 0.2766
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.1814, ve_successfully_completed_this_hotel_booking: 0.1589}
-    source: compiled
-    evidence: [star-3952#3]
-  - rule: IF unknown, after any_particular_location_you_would_like_to_stay THEN say hotel_is_called_inn
-    support: 2
-    probability: 0.3629
-    alternatives: {found_inn_located_center_it_is_in_the_moderate: 0.1507, any_preferences_ratingwise: 0.1444, found_located_north_price_category: 0.1124}
-    source: compiled
-    evidence: [star-4015#1, star-4040#7, star-4854#2]
-  - rule: IF unknown, after found_inn_located_east_it_is_in_the_cheap_price THEN say can_narrow_the_search_down_by_name_of_the_hotel
-    support: 3
-    probability: 0.2619
-    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.1686, anything_else_that_i_can: 0.1462, sorry_i_don_t_quite_understand_what_you_mean: 0.1395}
-    source: compiled
-    evidence: [star-4166#4]
-  - rule: IF unknown, after found_hotel_located_east_it_is_in_the_expensive THEN say would_you_like_to_search_for_any_more_hotels
-    support: 10
-    probability: 0.3232
-    alternatives: {found_located_center_price_category: 0.2286, found_located_north_price_category: 0.153}
-    source: compiled
-    evidence: [star-4235#1]
-  - rule: IF customer actually_i_just_remembered_my_friend_was_raving, after would_you_like_to_try_a_different THEN say sorry_to_inform_you_that_your_request_could_not
-    support: 2
-    probability: 0.794
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1134}
-    source: compiled
-    evidence: [star-35#6]
-  - rule: IF customer actually_i_just_remembered_my_friend_was_raving, after sorry_but_there_is_no_room_available_requested THEN say alright_the_shadyside_inn_ticks_all
-    support: 10
-    probability: 0.3456
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2345, thank_you_and_goodbye: 0.1121, anything_else_that_i_can: 0.1059}
-    source: compiled
-    evidence: [star-583#3]
-  - rule: IF customer actually_i_just_remembered_my_friend_was_raving, after may_i_have_your_name_please THEN say sorry_but_there_is_no_room_available_dates
-    support: 38
-    probability: 0.3188
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.267, may_i_have_your_name_please: 0.1861}
-    source: compiled
-    evidence: [star-958#1, star-1108#1]
-  - rule: IF customer actually_i_just_remembered_my_friend_was_raving, after old_town_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 64
-    probability: 0.6369
-    alternatives: {anything_else_that_i_can: 0.1011}
-    source: compiled
-    evidence: [star-1350#4]
-  - rule: IF customer actually_i_just_remembered_my_friend_was_raving, after found_hotel_located_east_it_is_in_the_expensive THEN say found_located_north_price_category
-    support: 2
-    probability: 0.5805
-    alternatives: {found_located_center_price_category: 0.1369, shadyside_inn_has_an_average_rating: 0.124}
-    source: compiled
-    evidence: [star-1471#4]
-  - rule: IF customer trying_to_find_the_rating_for_a_hotel, after hello_how_can_i_help THEN say can_narrow_the_search_down_by_name_of_the_hotel
-    support: 2
-    probability: 0.2759
-    alternatives: {what_hotel_would_you_like_to_stay: 0.1828, may_i_have_your_name_please: 0.151, shadyside_inn_has_an_average_rating: 0.1411}
-    source: compiled
-    evidence: [star-692#1]
-  - rule: IF customer name_is_angela_i_will_be_there_may_12_20th, after when_are_you_arriving THEN say when_will_you_be_leaving_again
-    support: 27
-    probability: 0.6839
-    alternatives: {any_special_requests_that_you_want_to_let: 0.1559}
-    source: compiled
-    evidence: [star-729#2, star-4386#1]
-  - rule: IF customer name_is_angela_i_will_be_there_may_12_20th, after may_i_have_your_name_please THEN say alright_the_old_town_inn_ticks_all
-    support: 44
-    probability: 0.3743
-    alternatives: {wait: 0.1435, any_special_requests_that_you_want_to_let: 0.1213}
-    source: compiled
-    evidence: [star-4145#1, star-4528#1]
-  - rule: IF customer why, after sorry_but_there_is_no_room_available_dates THEN say would_you_like_to_try_a_different
-    support: 3
-    probability: 0.63
-    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.1612}
-    source: compiled
-    evidence: [star-787#4, star-1167#2]
-  - rule: IF customer why, after sorry_but_your_booking_request_failed THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 11
-    probability: 0.295
-    alternatives: {what_hotel_would_you_like_to_stay: 0.1974, alright_the_old_town_inn_ticks_all: 0.153, thank_you_and_goodbye: 0.1498}
-    source: compiled
-    evidence: [star-1404#6, star-1404#9]
   # topic rated
   - rule: IF customer reservation_inn, topic rated THEN say shadyside_inn_has_an_average_rating
     support: 12
-    probability: 0.5004
-    alternatives: {old_town_inn_has_an_average_rating: 0.4874}
+    probability: 0.4997
+    alternatives: {old_town_inn_has_an_average_rating: 0.488}
     source: compiled
     evidence: [star-650#0, star-652#7, star-1127#2]
-  - rule: IF customer thank, topic rated THEN say goodbye_2
-    support: 97
-    probability: 0.6338
-    alternatives: {anything_else_that_i_can: 0.3228}
+  - rule: IF customer thank, topic rated THEN say goodbye
+    support: 96
+    probability: 0.6395
+    alternatives: {anything_else_that_i_can: 0.3169}
     source: compiled
     evidence: [star-584#8, star-597#7, star-640#7]
-  - rule: IF customer thank_2, topic rated THEN say goodbye_2
+  - rule: IF customer thank_day, topic rated THEN say goodbye
     support: 58
-    probability: 0.5675
-    alternatives: {anything_else_that_i_can: 0.3785}
+    probability: 0.5722
+    alternatives: {anything_else_that_i_can: 0.3734}
     source: compiled
     evidence: [star-946#7, star-1303#7, star-1362#1]
-  - rule: IF customer no, topic rated THEN say goodbye_2
+  - rule: IF customer no, topic rated THEN say goodbye
     support: 15
-    probability: 0.2765
-    alternatives: {anything_else_that_i_can: 0.1792, shadyside_inn_has_an_average_rating: 0.1315, hyatt_hotel_has_an_average_rating: 0.1295}
+    probability: 0.2775
+    alternatives: {anything_else_that_i_can: 0.176, shadyside_inn_has_an_average_rating: 0.132, hyatt_hotel_has_an_average_rating: 0.13}
     source: compiled
     evidence: [star-1141#4, star-1303#1, star-1416#8]
   - rule: IF customer hilton_hotel, topic rated THEN say hilton_hotel_has_an_average_rating
     support: 5
-    probability: 0.1752
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1661, hyatt_hotel_has_an_average_rating: 0.1643, old_town_inn_has_an_average_rating: 0.1499}
+    probability: 0.1828
+    alternatives: {shadyside_inn_has_an_average_rating: 0.1742, hyatt_hotel_has_an_average_rating: 0.1721, old_town_inn_has_an_average_rating: 0.1573}
     source: compiled
     evidence: [star-1141#2, star-1532#6, star-3098#2]
   - rule: IF customer actually_now_that_i_think_about_it_my_friend, topic rated THEN say old_town_inn_has_an_average_rating
@@ -4870,9 +2197,15 @@ rules:
   - rule: IF customer actually_i_need_to_change_it_to_the_11th_22nd, topic rated THEN say hyatt_hotel_has_an_average_rating
     support: 2
     probability: 0.2562
-    alternatives: {shadyside_inn_has_an_average_rating: 0.25, hilton_hotel_has_an_average_rating: 0.242, old_town_inn_has_an_average_rating: 0.2267}
+    alternatives: {shadyside_inn_has_an_average_rating: 0.2498, hilton_hotel_has_an_average_rating: 0.2388, old_town_inn_has_an_average_rating: 0.2303}
     source: compiled
     evidence: [star-2565#2]
+  - rule: IF customer ugh_ok_my_boyfriend_just_told_me_he_hates, topic rated THEN say shadyside_inn_has_an_average_rating
+    support: 2
+    probability: 0.1902
+    alternatives: {hyatt_hotel_has_an_average_rating: 0.1771, hilton_hotel_has_an_average_rating: 0.1768, old_town_inn_has_an_average_rating: 0.1666}
+    source: compiled
+    evidence: [star-1186#5, star-1207#4]
   - rule: IF customer would_like_to_request_a_rating_for_the_hyatt, topic rated THEN say hyatt_hotel_has_an_average_rating
     support: 6
     probability: 0.1892
@@ -4891,130 +2224,148 @@ rules:
     alternatives: {hyatt_hotel_has_an_average_rating: 0.1819, old_town_inn_has_an_average_rating: 0.1717, hilton_hotel_has_an_average_rating: 0.1639}
     source: compiled
     evidence: [star-1127#7, star-1894#6, star-2494#6]
-  - rule: IF customer thanks_a_lot, topic rated THEN say goodbye_2
+  - rule: IF customer thanks_a_lot, topic rated THEN say goodbye
     support: 5
-    probability: 0.5363
-    alternatives: {anything_else_that_i_can: 0.3935}
+    probability: 0.5409
+    alternatives: {anything_else_that_i_can: 0.3883}
     source: compiled
     evidence: [star-961#7, star-2260#7, star-4278#7]
   # topic closing
   - rule: IF customer reservation_inn, topic closing THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 45
-    probability: 0.1332
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.1274, sorry_but_there_is_no_room_available: 0.1218, sorry_but_there_is_no_room_available_dates: 0.1193}
+    probability: 0.1337
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.128, sorry_but_there_is_no_room_available: 0.1214, sorry_but_there_is_no_room_available_dates: 0.1194}
     source: compiled
     evidence: [star-472#1, star-859#0, star-861#1]
   - rule: IF customer don_t_really_want_to_go_to_london_brother, topic closing THEN say ve_successfully_completed_this_hotel_booking
     support: 47
-    probability: 0.1282
-    alternatives: {sorry_but_your_booking_request_failed: 0.1219}
+    probability: 0.1276
+    alternatives: {sorry_but_your_booking_request_failed: 0.1213}
     source: compiled
     evidence: [star-587#6, star-594#6, star-663#6]
   - rule: IF customer thanks_for_your_help, topic closing THEN say thank_you_and_goodbye
     support: 91
-    probability: 0.4506
-    alternatives: {anything_else_that_i_can: 0.2355, good_bye: 0.1161}
+    probability: 0.4485
+    alternatives: {anything_else_that_i_can: 0.239, good_bye: 0.1156}
     source: compiled
     evidence: [star-70#5, star-86#6, star-129#4]
-  - rule: IF customer thanks_anyway_or_thats_fine, topic closing THEN say thank_you_and_goodbye
-    support: 39
-    probability: 0.3203
-    alternatives: {anything_else_that_i_can: 0.1782}
+  - rule: IF customer thats_fine, topic closing THEN say thank_you_and_goodbye
+    support: 38
+    probability: 0.3168
+    alternatives: {anything_else_that_i_can: 0.1828}
     source: compiled
     evidence: [star-7#6, star-75#8, star-122#7]
   - rule: IF customer no, topic closing THEN say thank_you_and_goodbye
     support: 16
-    probability: 0.1097
+    probability: 0.1095
     source: compiled
     evidence: [star-35#5, star-115#6, star-194#5]
   - rule: IF customer what_about_the_old_town_inn, topic closing THEN say alright_the_old_town_inn_ticks_all
     support: 11
-    probability: 0.1593
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1571, alright_the_shadyside_inn_ticks_all: 0.1147, sorry_but_there_is_no_room_available_dates: 0.1122}
+    probability: 0.1589
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1567, alright_the_shadyside_inn_ticks_all: 0.1144, sorry_but_there_is_no_room_available_dates: 0.1119}
     source: compiled
     evidence: [star-1126#7, star-1134#3, star-1778#4]
-  - rule: IF customer thank_3, topic closing THEN say thank_you_and_goodbye
+  - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy, topic closing THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
+    support: 4
+    probability: 0.1211
+    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.1166, sorry_but_there_is_no_room_available: 0.1146, sorry_but_there_is_no_room_available_requested: 0.1115}
+    source: compiled
+    evidence: [star-1134#4, star-1153#4, star-1289#4]
+  - rule: IF customer thank_2, topic closing THEN say thank_you_and_goodbye
     support: 24
-    probability: 0.3954
-    alternatives: {anything_else_that_i_can: 0.2518, good_bye: 0.1017}
+    probability: 0.3928
+    alternatives: {anything_else_that_i_can: 0.2568, good_bye: 0.101}
     source: compiled
     evidence: [star-861#6, star-1859#2, star-2201#4]
   - rule: IF customer what_about_the_one, topic closing THEN say sorry_but_there_is_no_room_available
     support: 5
-    probability: 0.1271
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.126, alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.1232, alright_the_old_town_inn_ticks_all: 0.1198}
+    probability: 0.1266
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1256, alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.1228, alright_the_old_town_inn_ticks_all: 0.1194}
     source: compiled
-    evidence: [star-843#6, star-1167#4, star-1915#4]
+    evidence: [star-843#6, star-855#3, star-1167#4]
   - rule: IF customer hyatt, topic closing THEN say sorry_but_there_is_no_room_available
     support: 10
-    probability: 0.1086
-    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.1047}
+    probability: 0.1087
+    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.1048}
     source: compiled
     evidence: [star-855#6, star-1134#5, star-1167#3]
   - rule: IF customer shadyside_inn, topic closing THEN say sorry_but_there_is_no_room_available_dates
     support: 5
-    probability: 0.0881
+    probability: 0.088
     source: compiled
     evidence: [star-641#5, star-734#1, star-3899#3]
-  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, topic closing THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 3
-    probability: 0.1208
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.1141, sorry_but_there_is_no_room_available: 0.104, alright_the_shadyside_inn_ticks_all: 0.1038}
-    source: compiled
-    evidence: [star-2607#3]
-  - rule: IF customer all_i_needed, topic closing THEN say thank_you_and_goodbye
+  - rule: IF customer hilton_hotel, topic closing THEN say sorry_but_there_is_no_room_available_requested
     support: 9
-    probability: 0.4872
-    alternatives: {anything_else_that_i_can: 0.188, good_bye: 0.1258}
+    probability: 0.1057
+    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.1019}
+    source: compiled
+    evidence: [star-487#4, star-772#2, star-1026#3]
+  - rule: IF customer hotel_in_the_same_part_of_town_but_with_higher, topic closing THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
+    support: 2
+    probability: 0.1419
+    alternatives: {sorry_but_there_is_no_room_available: 0.1333, sorry_but_there_is_no_room_available_at_the_old: 0.1222, alright_the_old_town_inn_ticks_all: 0.114}
+    source: compiled
+    evidence: [star-2742#8]
+  - rule: IF customer partner_actually_doesn_t_like_hilton_what_about, topic closing THEN say sorry_but_there_is_no_room_available_at_the_old
+    support: 2
+    probability: 0.1755
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.165, alright_the_shadyside_inn_ticks_all: 0.1269, sorry_but_there_is_no_room_available_dates: 0.1232}
+    source: compiled
+    evidence: [star-1539#4]
+  - rule: IF customer won_t_do_i_ve_heard_good_things_about, topic closing THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
+    support: 2
+    probability: 0.1051
+    alternatives: {sorry_but_there_is_no_room_available_requested: 0.1026}
+    source: compiled
+    evidence: [star-1477#3, star-2874#3]
+  - rule: IF customer all_i_needed, topic closing THEN say thank_you_and_goodbye
+    support: 10
+    probability: 0.4846
+    alternatives: {anything_else_that_i_can: 0.1926, good_bye: 0.1252}
     source: compiled
     evidence: [star-663#7, star-2605#5, star-3429#5]
   # topic opening
   - rule: IF customer great_travel_blog_that_i_rely, topic opening THEN say may_i_have_your_name_please
     support: 8
     probability: 0.1554
-    alternatives: {when_are_you_arriving: 0.1542, what_hotel_would_you_like_to_stay: 0.1191}
+    alternatives: {when_are_you_arriving: 0.1543, what_hotel_would_you_like_to_stay: 0.1191}
     source: compiled
     evidence: [star-925#4, star-989#4, star-1308#4]
   - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, topic opening THEN say may_i_have_your_name_please
     support: 15
-    probability: 0.1614
-    alternatives: {when_are_you_arriving: 0.1544, what_hotel_would_you_like_to_stay: 0.1134}
+    probability: 0.1615
+    alternatives: {when_are_you_arriving: 0.1546, what_hotel_would_you_like_to_stay: 0.1137}
     source: compiled
     evidence: [star-729#5, star-812#5, star-1343#4]
   - rule: IF customer hyatt, topic opening THEN say may_i_have_your_name_please
     support: 6
-    probability: 0.1433
-    alternatives: {when_are_you_arriving: 0.1427, what_hotel_would_you_like_to_stay: 0.1046}
+    probability: 0.1431
+    alternatives: {when_are_you_arriving: 0.1425, what_hotel_would_you_like_to_stay: 0.1043}
     source: compiled
     evidence: [star-190#2, star-430#3, star-675#4]
   - rule: IF customer alright_i_read_on_a_blog_that_the_hilton_hotel, topic opening THEN say when_are_you_arriving
-    support: 4
-    probability: 0.1631
-    alternatives: {may_i_have_your_name_please: 0.1559, what_hotel_would_you_like_to_stay: 0.114}
+    support: 3
+    probability: 0.1634
+    alternatives: {may_i_have_your_name_please: 0.1556, what_hotel_would_you_like_to_stay: 0.1133}
     source: compiled
     evidence: [star-1378#3, star-3142#3, star-4827#3]
-  - rule: IF customer hilton_hotel, topic opening THEN say when_are_you_arriving
-    support: 8
-    probability: 0.1598
-    alternatives: {may_i_have_your_name_please: 0.1583, what_hotel_would_you_like_to_stay: 0.1106}
-    source: compiled
-    evidence: [star-424#1, star-663#0, star-812#2]
   - rule: IF customer ve_changed_my_mind_and_want_to_stay, topic opening THEN say when_are_you_arriving
     support: 7
-    probability: 0.1669
-    alternatives: {may_i_have_your_name_please: 0.1648, what_hotel_would_you_like_to_stay: 0.1129}
+    probability: 0.167
+    alternatives: {may_i_have_your_name_please: 0.1656, what_hotel_would_you_like_to_stay: 0.113}
     source: compiled
     evidence: [star-868#1, star-1533#1, star-2743#1]
   - rule: IF customer name_want_to_reserve_a_room_at_the_hilton_hotel, topic opening THEN say may_i_have_your_name_please
     support: 5
-    probability: 0.1903
+    probability: 0.1896
     alternatives: {when_are_you_arriving: 0.1418}
     source: compiled
-    evidence: [star-461#1, star-868#0, star-1800#0]
+    evidence: [star-424#1, star-461#1, star-868#0]
   - rule: IF customer need_to_find_a_hotel_can_you_help, topic opening THEN say what_hotel_would_you_like_to_stay
     support: 3
-    probability: 0.141
-    alternatives: {when_are_you_arriving: 0.1284, may_i_have_your_name_please: 0.127}
+    probability: 0.1383
+    alternatives: {when_are_you_arriving: 0.1273, may_i_have_your_name_please: 0.1258}
     source: compiled
     evidence: [star-1127#0, star-4490#1]
   - rule: IF customer would_like_to_change_that_to_the_old_town_inn, topic opening THEN say may_i_have_your_name_please
@@ -5023,6 +2374,12 @@ rules:
     alternatives: {when_are_you_arriving: 0.1409}
     source: compiled
     evidence: [star-1308#1, star-1872#2, star-1940#1]
+  - rule: IF customer name_is_mark_i_want_to_reserve_a_room_may, topic opening THEN say may_i_have_your_name_please
+    support: 4
+    probability: 0.186
+    alternatives: {when_are_you_arriving: 0.1522, what_hotel_would_you_like_to_stay: 0.1022}
+    source: compiled
+    evidence: [star-83#1, star-1856#0, star-2231#0]
   - rule: IF customer shadyside_inn_359, topic opening THEN say when_are_you_arriving
     support: 4
     probability: 0.1667
@@ -5041,7 +2398,7 @@ rules:
     alternatives: {may_i_have_your_name_please: 0.1544, what_hotel_would_you_like_to_stay: 0.1127}
     source: compiled
     evidence: [star-729#1, star-1769#1, star-3030#3]
-  - rule: IF customer old_town_inn_room_351, topic opening THEN say when_are_you_arriving
+  - rule: IF customer old_town_inn_room, topic opening THEN say when_are_you_arriving
     support: 6
     probability: 0.166
     alternatives: {may_i_have_your_name_please: 0.161, what_hotel_would_you_like_to_stay: 0.1233}
@@ -5049,72 +2406,114 @@ rules:
     evidence: [star-115#3, star-220#3, star-373#3]
   - rule: IF unknown, topic opening THEN say hello_how_can_i_help
     support: 9
-    probability: 0.1454
+    probability: 0.1447
     alternatives: {may_i_have_your_name_please: 0.1276, when_are_you_arriving: 0.1101}
     source: compiled
     evidence: [star-373#2, star-729#4, star-734#2]
   # topic category
   - rule: IF customer what_is_the_rating_of_the_hyatt_hotel_part, topic category THEN say found_located_north_price_category
-    support: 14
-    probability: 0.3234
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2092, found_inn_located_north_it_is_in_the_cheap_price: 0.1431}
+    support: 13
+    probability: 0.3288
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2126, found_inn_located_north_it_is_in_the_cheap_price: 0.1453}
     source: compiled
-    evidence: [star-652#6, star-855#4, star-2472#2]
+    evidence: [star-652#6, star-2472#2, star-2472#3]
   - rule: IF customer hyatt, topic category THEN say found_located_north_price_category
     support: 5
-    probability: 0.3291
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2029, found_inn_located_north_it_is_in_the_cheap_price: 0.139}
+    probability: 0.3386
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2084, found_inn_located_north_it_is_in_the_cheap_price: 0.1427}
     source: compiled
     evidence: [star-1096#4]
   - rule: IF customer hilton_hotel_part_of_town, topic category THEN say found_located_north_price_category
     support: 11
-    probability: 0.3176
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2033, found_inn_located_north_it_is_in_the_cheap_price: 0.1384}
+    probability: 0.324
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2074, found_inn_located_north_it_is_in_the_cheap_price: 0.1413}
     source: compiled
     evidence: [star-690#4, star-3756#3]
   - rule: IF customer can_you_tell_me_the_rating_part_of_town, topic category THEN say found_located_north_price_category
     support: 10
-    probability: 0.3071
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2097, found_inn_located_north_it_is_in_the_cheap_price: 0.1521}
+    probability: 0.3141
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2125, found_inn_located_north_it_is_in_the_cheap_price: 0.1542}
     source: compiled
     evidence: [star-1188#2, star-2074#6, star-2472#6]
   - rule: IF customer north_part_of_town_is_noisy_what_about, topic category THEN say found_located_north_price_category
     support: 8
-    probability: 0.3033
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.214, found_inn_located_north_it_is_in_the_cheap_price: 0.1449, found_inn_located_west_it_is_in_the_cheap_price: 0.1086}
+    probability: 0.3076
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2174, found_inn_located_north_it_is_in_the_cheap_price: 0.147, found_inn_located_west_it_is_in_the_cheap_price: 0.1098}
     source: compiled
     evidence: [star-1150#4, star-1271#4, star-3756#2]
+  - rule: IF customer can_you_also_search_for_the_shadyside_inn, topic category THEN say found_located_north_price_category
+    support: 4
+    probability: 0.2579
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2024, found_inn_located_west_it_is_in_the_cheap_price: 0.1677, found_inn_located_north_it_is_in_the_cheap_price: 0.1415}
+    source: compiled
+    evidence: [star-1150#6, star-4766#6]
+  - rule: IF customer hilton_hotel, topic category THEN say found_located_north_price_category
+    support: 3
+    probability: 0.3472
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2075, found_inn_located_north_it_is_in_the_cheap_price: 0.1411}
+    source: compiled
+    evidence: [star-2203#6]
   - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, topic category THEN say found_located_north_price_category
     support: 8
-    probability: 0.2632
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.1981, found_inn_located_north_it_is_in_the_cheap_price: 0.1341, found_inn_located_west_it_is_in_the_cheap_price: 0.1224}
+    probability: 0.2663
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2016, found_inn_located_north_it_is_in_the_cheap_price: 0.1368, found_inn_located_west_it_is_in_the_cheap_price: 0.1239}
     source: compiled
     evidence: [star-652#4, star-1405#4, star-2317#4]
   - rule: IF customer check_whether_part_of_town_and_note_down, topic category THEN say found_located_north_price_category
     support: 3
-    probability: 0.2722
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2203, found_inn_located_north_it_is_in_the_cheap_price: 0.1426, found_inn_located_south_it_is_in_the_cheap_price: 0.1336}
+    probability: 0.2758
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2232, found_inn_located_north_it_is_in_the_cheap_price: 0.1444, found_inn_located_south_it_is_in_the_cheap_price: 0.1354}
     source: compiled
     evidence: [star-1405#2, star-1405#3, star-3491#3]
   - rule: IF customer what_is_the_rating_near_the_north_part_of_town, topic category THEN say found_located_north_price_category
     support: 5
-    probability: 0.3231
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2306, found_inn_located_north_it_is_in_the_cheap_price: 0.1426}
+    probability: 0.3269
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2334, found_inn_located_north_it_is_in_the_cheap_price: 0.1443}
     source: compiled
     evidence: [star-3484#0, star-3491#2, star-4141#4]
   - rule: IF customer can_you_tell_me_about_the_old_town_inn, topic category THEN say found_located_north_price_category
     support: 3
-    probability: 0.2629
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2085, found_inn_located_north_it_is_in_the_cheap_price: 0.1653, found_inn_located_south_it_is_in_the_cheap_price: 0.1106}
+    probability: 0.2671
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2118, found_inn_located_north_it_is_in_the_cheap_price: 0.1679, found_inn_located_south_it_is_in_the_cheap_price: 0.1123}
     source: compiled
     evidence: [star-2203#4, star-2203#5]
+  - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn, topic category THEN say found_located_north_price_category
+    support: 4
+    probability: 0.3732
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2239, found_inn_located_north_it_is_in_the_cheap_price: 0.1476}
+    source: compiled
+    evidence: [star-1471#5, star-2999#4]
   - rule: IF customer can_shadyside_inn_in_the_north_now, topic category THEN say found_located_north_price_category
     support: 3
-    probability: 0.3319
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.219, found_inn_located_north_it_is_in_the_cheap_price: 0.1744}
+    probability: 0.3352
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2212, found_inn_located_north_it_is_in_the_cheap_price: 0.1762}
     source: compiled
     evidence: [star-1096#6, star-2563#3]
+  - rule: IF customer remembered_that_the_west_part_of_town_is_pretty, topic category THEN say found_located_north_price_category
+    support: 4
+    probability: 0.275
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2011, found_inn_located_south_it_is_in_the_cheap_price: 0.1359, found_inn_located_north_it_is_in_the_cheap_price: 0.1347}
+    source: compiled
+    evidence: [star-690#2, star-2553#2]
+  - rule: IF customer nice_i_just_remembered_my_partner_isn_t_a_fan, topic category THEN say found_located_north_price_category
+    support: 2
+    probability: 0.3472
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2199, found_inn_located_north_it_is_in_the_cheap_price: 0.1487}
+    source: compiled
+    evidence: [star-2074#4]
   # topic door
+  - rule: IF customer reservation_inn, topic door THEN say could_i_get_your_name_please
+    support: 36
+    probability: 0.2518
+    alternatives: {right_please_let_us_know_your_request_now: 0.2196, what_time_would_you_like_us_to_provide: 0.2106, what_hotel_are_you_currently_staying: 0.1795}
+    source: compiled
+    evidence: [star-216#0, star-1777#4, star-1821#1]
+  - rule: IF customer what_about_the_old_town_inn, topic door THEN say what_time_would_you_like_us_to_provide
+    support: 4
+    probability: 0.3059
+    alternatives: {could_i_get_your_name_please: 0.2674, right_please_let_us_know_your_request_now: 0.2565, could_you_provide_your_room_number_please: 0.1702}
+    source: compiled
+    evidence: [star-2807#3, star-2901#5]
   - rule: IF customer mark, topic door THEN say what_hotel_are_you_currently_staying
     support: 9
     probability: 0.2029
@@ -5122,11 +2521,11 @@ rules:
     source: compiled
     evidence: [star-262#2, star-434#4, star-544#4]
   - rule: IF customer hyatt, topic door THEN say what_time_would_you_like_us_to_provide
-    support: 5
-    probability: 0.1996
-    alternatives: {what_hotel_are_you_currently_staying: 0.1743, right_please_let_us_know_your_request_now: 0.1658, could_i_get_your_name_please: 0.1487}
+    support: 4
+    probability: 0.1879
+    alternatives: {what_hotel_are_you_currently_staying: 0.1787, right_please_let_us_know_your_request_now: 0.1643, could_i_get_your_name_please: 0.1523}
     source: compiled
-    evidence: [star-539#2, star-2823#1, star-3765#2]
+    evidence: [star-539#2, star-2823#1]
   - rule: IF customer ben, topic door THEN say what_hotel_are_you_currently_staying
     support: 8
     probability: 0.2319
@@ -5135,8 +2534,8 @@ rules:
     evidence: [star-160#1, star-289#2, star-1777#1]
   - rule: IF customer sounds_good, topic door THEN say sorry_to_inform_you_that_your_request_could_not
     support: 2
-    probability: 0.6845
-    alternatives: {anything_else_that_i_can: 0.3155}
+    probability: 0.686
+    alternatives: {anything_else_that_i_can: 0.314}
     source: compiled
     evidence: [star-2490#5]
   - rule: IF customer shadyside_inn, topic door THEN say what_time_would_you_like_us_to_provide
@@ -5145,6 +2544,18 @@ rules:
     alternatives: {right_please_let_us_know_your_request_now: 0.1343, could_i_get_your_name_please: 0.1285, what_hotel_are_you_currently_staying: 0.1069}
     source: compiled
     evidence: [star-35#2, star-160#2, star-288#2]
+  - rule: IF customer angela, topic door THEN say what_hotel_are_you_currently_staying
+    support: 4
+    probability: 0.218
+    alternatives: {what_time_would_you_like_us_to_provide: 0.1625, right_please_let_us_know_your_request_now: 0.1379, request_has_been_submitted_successfully_a_member: 0.1107}
+    source: compiled
+    evidence: [star-166#3, star-535#2]
+  - rule: IF customer hilton_hotel, topic door THEN say what_time_would_you_like_us_to_provide
+    support: 3
+    probability: 0.2067
+    alternatives: {what_hotel_are_you_currently_staying: 0.2014, right_please_let_us_know_your_request_now: 0.1869, could_i_get_your_name_please: 0.1463}
+    source: compiled
+    evidence: [star-3930#2]
   - rule: IF customer name_is_ben, topic door THEN say what_hotel_are_you_currently_staying
     support: 5
     probability: 0.2312
@@ -5173,7 +2584,6 @@ actions:
       - Hi. I need a room at the Hyatt from 5/15 to 5/17 please
     size: 186
     examples:
-      - Hi, I need to make a reservation at Shadyside Inn
       - I want to reserve a room at the Shadyside Inn from May 9th to 18th. I want a balcony.
       - Hi. I would like to make a reservation at Old Town Inn
       - Hi, I would like to book a room at the Shadyside Inn. I need it from May 9th to the 18 please.
@@ -5194,20 +2604,14 @@ actions:
       - Nope, thank you.
     size: 184
     examples:
-      - No, thank you. Goodbye.
-      - that is all thanks.
-      - No thank you.
       - thanks, bye
       - No thats it thanks! Bye!
-      - That's all. Thanks
       - No, that will be all today.
       - Nope
   hello:
     role: customer
     says: Hello
     size: 161
-    examples:
-      - hello!
   don_t_really_want_to_go_to_london_brother:
     role: customer
     says:
@@ -5216,7 +2620,6 @@ actions:
       - great! i really don't wont to go to this wedding but i guess since he is my brother
     size: 153
     examples:
-      - Yes. I don't really want to go to London because my partner's brother is a bit of a show-off, but obviously I'll be going to the wedding
       - That's too bad. I don't even want to go to London for this wedding, my boyfriends brother is such a show off, but we have to be there. Well, let me talk to my boyfriend and I will contact you later about making new reservations. Thanks
       - I don't really want to go to London because my partner's brother is a bit of a show-off, but obviously I'll be going to the wedding.
   thanks_for_your_help:
@@ -5234,13 +2637,9 @@ actions:
     size: 116
     examples:
       - Thanks for your help
-      - Thanks so much.
-      - Great thanks for all your help
       - Great, thanks so much for your help!
-      - Thank you for your help
       - Thanks for all the help!
       - No, thank you. That's all I needed. Goodbye.
-      - Thank you for your help. Goodbye
   thanks:
     role: customer
     says:
@@ -5253,13 +2652,9 @@ actions:
       - awesome thanks!
     size: 99
     examples:
-      - Thanks
-      - Ok great! thanks
       - That's too bad.
-      - Ok
-      - perfect..thanks
       - Awesome.
-  please:
+  please_book:
     role: customer
     says:
       - Yes please.
@@ -5269,11 +2664,7 @@ actions:
       - yes go ahead.
     size: 92
     examples:
-      - Yes, please.
-      - 'Yes'
-      - Yes. Please book it
       - Yeah. I don't even wanna go to this damn wedding but whatever. Book please
-      - Yes, go ahead.
   shadyside_inn_part_of_town:
     role: customer
     says:
@@ -5307,7 +2698,7 @@ actions:
       - Well now I just got a text from my partner saying his brother invited us to his wedding in London on the 30th and he booked a flight! I guess we will have to change the reservation to the 12th-21st of the following month.
       - No, wait. I remember my friend stayed at a Hilton in another town, but I read on a blog that Shadyside Inn is the most authentic. Let's look at that one.
     size: 84
-  thank_2:
+  thank_day:
     role: customer
     says:
       - Thank you
@@ -5315,10 +2706,8 @@ actions:
       - Thank you, have a great day!
     size: 73
     examples:
-      - Thank you!
-      - thank you so much!
       - Great, thank you! Have a great day
-  thanks_anyway_or_thats_fine:
+  thats_fine:
     role: customer
     says:
       - ok. Thanks anyway.
@@ -5326,8 +2715,6 @@ actions:
       - ok thats fine. goodbye
     size: 53
     examples:
-      - Ok. Thanks anyway.
-      - okay,
       - Ok that's fine
       - ok thanks anyways
       - Oh, ok that's fine
@@ -5347,8 +2734,6 @@ actions:
     role: customer
     says: 'no'
     size: 44
-    examples:
-      - 'No'
   what_about_the_old_town_inn:
     role: customer
     says: What about the Old Town Inn in the East part of town
@@ -5358,7 +2743,7 @@ actions:
       - What about the Old Town Inn in the Center?
       - Old Town Inn in the Center part of town
       - rating of the Old Town Inn in the Center part of town?
-  goodbye:
+  thanks_goodbye:
     role: customer
     says:
       - goodbye
@@ -5367,7 +2752,6 @@ actions:
       - OK, then nevermind. Good bye
     size: 41
     examples:
-      - Goodbye
       - That is okay Thanks for trying. Goodbye.
       - Okay. Thanks anyway. Goodbye.
       - Okay. Goodbye
@@ -5379,7 +2763,6 @@ actions:
       - I just remembered my friend stayed at the Hyatt before. What is the rating of the Hyatt in the North?
     size: 39
     examples:
-      - What is the rating of the Hyatt Hotel in the East part of town.
       - What is the rating of a Hyatt Hotel in the East part of town?
       - What is the rating of a Hilton Hotel in the East part of town?
       - what's the rating of the Hyatt Hotel in the North part of town.
@@ -5402,7 +2785,7 @@ actions:
     examples:
       - No, omg I just got a text. The wedding in London has been moved. I need to change my reservation to June 12th through the 22nd.
       - omg I just got a text. The wedding in London has been moved. I need to change my reservation to June 2nd through the 20th.
-  thank_3:
+  thank_2:
     role: customer
     says:
       - okay, thank you
@@ -5411,8 +2794,6 @@ actions:
       - Alright thanks
     size: 34
     examples:
-      - Okay, thank you!
-      - okay, great
       - cool thanks for your help
       - alright. Thank you
       - Okay, great, thanks!
@@ -5420,14 +2801,10 @@ actions:
     role: customer
     says: Mark
     size: 32
-    examples:
-      - Mark.
   hi:
     role: customer
     says: Hi
     size: 32
-    examples:
-      - Hi.
   would_extra_towels_please:
     role: customer
     says: I would like to request extra towels please.
@@ -5533,7 +2910,6 @@ actions:
     says: That sounds good.
     size: 25
     examples:
-      - That sounds good!
       - sounds good
       - That sounds good to me!
       - Ok that sounds good, thank you
@@ -5558,8 +2934,6 @@ actions:
     role: customer
     says: Angela
     size: 23
-    examples:
-      - angela
   know_what_i_just_remembered_my_friend:
     role: customer
     says: Ben. You know what I just remembered my friend recommended the hilton. Can I look there instead?
@@ -5574,7 +2948,6 @@ actions:
     says: The Hilton Hotel.
     size: 22
     examples:
-      - The Hilton Hotel
       - Hilton Hotel
       - The Hilton.
   partner_is_not_a_fan_of_the_franchise_can:
@@ -5602,7 +2975,6 @@ actions:
     says: I've changed my mind and want to stay at Shadyside Inn.
     size: 19
     examples:
-      - I've changed my mind and want to stay at Shadyside Inn
       - I change my mind and want to stay at Shadyside Inn.
       - I've changed my mind and want to stay at the Hyatt.
       - I've changed my mind and want to stay at Old Town Inn.
@@ -5631,7 +3003,6 @@ actions:
     says: I'd like to order a medium-rare steak and glass of red wine
     size: 17
     examples:
-      - I'd like to order a medium-rare steak and glass of red wine..
       - I'd like to order a medium-rare steak and glass of red wine for 4PM
       - I would like to order a medium rare steak and a glass of red wine
       - Order a medium-rare steak and glass of red wine at 8pm
@@ -5654,7 +3025,6 @@ actions:
     says: I need to make a service request.
     size: 16
     examples:
-      - I need to make a service request
       - I need to make a service request. Can you help?
       - Hi, I need to make a service request. Can you help me please?
       - Hi I need to make a service request if I could please.
@@ -5720,7 +3090,6 @@ actions:
     says: My name is Ben.
     size: 15
     examples:
-      - My name is Ben
       - Yeah, my name is Ben.
       - Yes my name is Ben. Thank you.
   need_to_find_a_hotel_can_you_help:
@@ -5893,8 +3262,6 @@ actions:
     role: customer
     says: My name is Mark.
     size: 11
-    examples:
-      - My name is Mark
   hotel_in_the_same_part_of_town_but_with_higher:
     role: customer
     says: try to find another hotel in the same part of town, but with higher rating.
@@ -5945,8 +3312,6 @@ actions:
     role: customer
     says: Sure, it's Mark.
     size: 11
-    examples:
-      - Sure, it's Mark
   would_like_to_request_a_rating_for_the_hyatt:
     role: customer
     says: I would like to request a rating for the Hyatt hotel on the south side of town
@@ -6027,10 +3392,6 @@ actions:
       - Hi! Can you help me please?
       - Hi can you help me book a room?
       - Hi! Cna you help me reserve a room at the Shadyside?
-  actually_i_just_remembered_my_friend_was_raving:
-    role: customer
-    says: Actually, I just remembered my friend was raving about Shadyside Inn. How about we try that one?
-    size: 9
   near_town_and_please_let_me_know_the_rating:
     role: customer
     says: Shadyside Inn near the south part of town and please let me know the rating.
@@ -6067,8 +3428,6 @@ actions:
     role: customer
     says: Why
     size: 8
-    examples:
-      - why
   hello_can_you_help_hotel:
     role: customer
     says: Hello, can you help me find a hotel?
@@ -6103,7 +3462,6 @@ actions:
     says: what part of town is it in?
     size: 8
     examples:
-      - What part of town is it in
       - What part of the town is it in?
       - Sure that works. What part of town is it in?
       - What area of town is it in?
@@ -6154,23 +3512,13 @@ actions:
     says: My name is Alexis
     size: 7
     examples:
-      - My name is Alexis.
       - I would like a reservation for Old Town Inn, My name is Alexis
   name_is_john:
     role: customer
     says: My name is John.
     size: 7
     examples:
-      - My name is John
       - Sure. My name is John.
-  name_is_angela_i_will_be_there_may_12_20th:
-    role: customer
-    says: My name is Angela. I will be there May 12-20th
-    size: 7
-  trying_to_find_the_rating_for_a_hotel:
-    role: customer
-    says: I'm trying to find the rating for a hotel.
-    size: 7
   name_s_angela_but_you_know_what_actually_i_think:
     role: customer
     says: My name's Angela. But you know what, actually, I think I'd rather stay at the Hilton.
@@ -6263,12 +3611,11 @@ actions:
       - Can you help me make a reservation at Shadyside Inn?
       - Hello, can you help me make a reservation at the Hyatt Hotel?
       - Hello, can you help me make a reservation at the Old Town Inn? My name is John.
-  no_thanks_goodbye:
+  thanks_goodbye_no:
     role: customer
     says: No thanks. Goodbye!
     size: 5
     examples:
-      - no thanks goodbye
       - Thanks. Goodbye
   appreciate:
     role: customer
@@ -6287,12 +3634,11 @@ actions:
     examples:
       - May 15th. Actually a friend recommended the Old Town Inn, let me do that one instead.
       - May 10th. Actually a friend recommended the Hilton Hotel, let me do that one instead.
-  old_town_inn_room_351:
+  old_town_inn_room:
     role: customer
     says: Old Town Inn room 351
     size: 5
     examples:
-      - Old Town Inn, room 351.
       - We are at the Old Town Inn room 351
       - Old Town Inn room 359
       - Old Town Inn room 450
@@ -6330,7 +3676,7 @@ actions:
     role: agent
     says: Hello, how can I help?
     size: 193
-  goodbye_2:
+  goodbye:
     role: agent
     says: Goodbye!
     size: 169
@@ -6371,7 +3717,6 @@ actions:
       - The Hyatt Hotel in the center of town has a rating of 5
     size: 130
     examples:
-      - The "Hyatt Hotel" has an average rating of 1.
       - Hyatt has a rating of 1
       - The rating of the Hyatt Hotel in the Center of town is a 5 also.
   hilton_hotel_has_an_average_rating:
@@ -6526,16 +3871,6 @@ actions:
       - OK, I have found the 'Hilton Hotel', located West. It is in the Expensive price category and has an average rating of 4.
       - OK, I have found the 'Hilton Hotel', located West. It is in the Expensive price category and has an average rating of 3.
       - OK, I have found the 'Hyatt Hotel', located West. It is in the Expensive price category and has an average rating of 5.
-  anything_else_i_can:
-    role: agent
-    says: Is there anything else I can do for you?
-    size: 17
-    examples:
-      - anything else I can do?
-      - Great! Is there anything else I can do for you?
-      - Is there anything else I can do for you today?
-      - Thats unfortunate, is there anything else i can do for you?
-      - That's nice. Is there anything else I can do for you?
   found_the_hyatt_hotel_located_south:
     role: agent
     says: OK, I have found the 'Hyatt Hotel', located South. It is in the Cheap price category and has an average rating of 3.
@@ -6554,10 +3889,6 @@ actions:
       - OK, I have found the 'Hyatt Hotel', located North. It is in the Expensive price category and has an average rating of 3.
       - OK, I have found the 'Hilton Hotel', located North. It is in the Expensive price category and has an average rating of 5.
       - OK, I have found the 'Hilton Hotel', located North. It is in the Expensive price category and has an average rating of 1.
-  unfortunately_there_are_no_hotels_that_match:
-    role: agent
-    says: Unfortunately there are no hotels that match your search. Would you like to change any of your criteria?
-    size: 15
   found_the_hyatt_hotel_located_center:
     role: agent
     says: OK, I have found the 'Hyatt Hotel', located Center. It is in the Expensive price category and has an average rating of 4.
@@ -6581,17 +3912,9 @@ actions:
     says: Hello, can I have your name please?
     size: 14
     examples:
-      - Hello. Can I have your name please?
       - Can I have your name, please.
       - OK, can I have your name please?
       - Sure, can I have your name please?
-  any_special_requests_2:
-    role: agent
-    says: Any special requests?
-    size: 14
-    examples:
-      - Any special request ?
-      - any special requests
   found_the_hyatt_hotel_located_east:
     role: agent
     says: OK, I have found the 'Hyatt Hotel', located East. It is in the Moderate price category and has an average rating of 2.
@@ -6610,7 +3933,6 @@ actions:
     says: Do you have any requests?
     size: 13
     examples:
-      - Do you have any requests
       - Do you have any requests for your room?
   anything_else_i_can_help:
     role: agent
@@ -6642,10 +3964,6 @@ actions:
     examples:
       - That sounds fun!
       - Sounds fun! Enjoy it.
-  any_special_requests_that_you_want_to_let:
-    role: agent
-    says: Do you have any special requests that you want to let the hotel know about?
-    size: 12
   can_i_help_you_with_anything_else:
     role: agent
     says: You're welcome. Can I help you with anything else?
@@ -6662,12 +3980,6 @@ actions:
       - OK, I have found the 'Hilton Hotel', located East. It is in the Expensive price category and has an average rating of 1.
       - OK, I have found the 'Hilton Hotel', located East. It is in the Expensive price category and has an average rating of 4.
       - OK, I have found the 'Hyatt Hotel', located East. It is in the Expensive price category and has an average rating of 3.
-  dates_do_you_want_to_book:
-    role: agent
-    says: Yes, what dates do you want to book?
-    size: 11
-    examples:
-      - Hyatt is available for those dates, do you want to book?
   any_customer_requests:
     role: agent
     says: Do you have any customer requests?
@@ -6711,14 +4023,6 @@ actions:
       - OK, I have found the 'Shadyside Inn', located North. It is in the Expensive price category and has an average rating of 3.
       - OK, I have found the 'Old Town Inn', located North. It is in the Expensive price category and has an average rating of 2.
       - OK, I have found the 'Old Town Inn', located North. It is in the Expensive price category and has an average rating of 1.
-  start_and_end:
-    role: agent
-    says: start and end dates
-    size: 10
-    examples:
-      - Start and end date?
-      - Start and end day
-      - Start and end day please
   could_you_provide_your_room_number_please:
     role: agent
     says: Could you provide your room number, please?
@@ -6778,14 +4082,6 @@ actions:
       - Would you like to try a different location?
       - Would you like me to try a different time?
       - Would you like to try different dates?
-  moderate_price_range:
-    role: agent
-    says: The 'Old Town Inn' is in the Moderate price range
-    size: 9
-    examples:
-      - The 'Shadyside Inn' is in the Moderate price range
-      - The 'Hilton Hotel' is in the Moderate price range
-      - The 'Hyatt Hotel' is in the Moderate price range
   found_hotel_located_west_it_is_in_the_moderate:
     role: agent
     says: OK, I have found the 'Hyatt Hotel', located West. It is in the Moderate price category and has an average rating of 2.
@@ -6867,24 +4163,6 @@ actions:
       - OK, I have found the 'Hilton Hotel', located South. It is in the Moderate price category and has an average rating of 3.
       - OK, I have found the 'Hyatt Hotel', located South. It is in the Moderate price category and has an average rating of 2.
       - OK, I have found the 'Hyatt Hotel', located South. It is in the Moderate price category and has an average rating of 3.
-  found_inn_located_south_it_is_in_the_moderate:
-    role: agent
-    says: OK, I have found the 'Shadyside Inn', located South. It is in the Moderate price category and has an average rating of 1.
-    size: 8
-    examples:
-      - OK, I have found the 'Shadyside Inn', located South. It is in the Moderate price category and has an average rating of 5.
-      - OK, I have found the 'Shadyside Inn', located South. It is in the Moderate price category and has an average rating of 3.
-      - OK, I have found the 'Old Town Inn', located South. It is in the Moderate price category and has an average rating of 1.
-      - OK, I have found the 'Old Town Inn', located South. It is in the Moderate price category and has an average rating of 2.
-  found_inn_located_south_it_is_in_the_expensive:
-    role: agent
-    says: OK, I have found the 'Shadyside Inn', located South. It is in the Expensive price category and has an average rating of 5.
-    size: 8
-    examples:
-      - OK, I have found the 'Shadyside Inn', located South. It is in the Expensive price category and has an average rating of 2.
-      - OK, I have found the 'Shadyside Inn', located South. It is in the Expensive price category and has an average rating of 3.
-      - OK, I have found the 'Old Town Inn', located South. It is in the Expensive price category and has an average rating of 5.
-      - OK, I have found the 'Old Town Inn', located South. It is in the Expensive price category and has an average rating of 1.
   found_inn_located_south_it_is_in_the_cheap_price:
     role: agent
     says: OK, I have found the 'Shadyside Inn', located South. It is in the Cheap price category and has an average rating of 1.
@@ -6919,15 +4197,6 @@ actions:
       - OK, I have found the 'Shadyside Inn', located East. It is in the Expensive price category and has an average rating of 5.
       - OK, I have found the 'Old Town Inn', located East. It is in the Expensive price category and has an average rating of 1.
       - OK, I have found the 'Old Town Inn', located East. It is in the Expensive price category and has an average rating of 5.
-  found_inn_located_center_it_is_in_the_cheap:
-    role: agent
-    says: OK, I have found the 'Old Town Inn', located Center. It is in the Cheap price category and has an average rating of 2.
-    size: 7
-    examples:
-      - OK, I have found the 'Old Town Inn', located Center. It is in the Cheap price category and has an average rating of 4.
-      - OK, I have found the 'Shadyside Inn', located Center. It is in the Cheap price category and has an average rating of 2.
-      - OK, I have found the 'Shadyside Inn', located Center. It is in the Cheap price category and has an average rating of 4.
-      - OK, I have found the 'Shadyside Inn', located Center. It is in the Cheap price category and has an average rating of 3.
   hyatt_hotel_in_the_west_rating:
     role: agent
     says: The Hyatt Hotel in the West has an average rating of 5.
@@ -6935,16 +4204,6 @@ actions:
     examples:
       - The Hyatt Hotel in the West has a 5 rating.
       - The Hyatt West has an average rating of 5.
-  name_location_cost_rating:
-    role: agent
-    says: Name, location cost rating?
-    size: 7
-    examples:
-      - Name location cost rating.
-  lot_of_great_amenities_in_the_area:
-    role: agent
-    says: There are a lot of great amenities in the area.
-    size: 6
   good_bye:
     role: agent
     says: Good bye.
@@ -6956,14 +4215,6 @@ actions:
     role: agent
     says: Unfortunately there are no services available that match your search. Would you like to change any of your criteria?
     size: 6
-  dates_are_available_shall_i_book:
-    role: agent
-    says: Hello. Those dates are available. Shall I book this for you?
-    size: 6
-    examples:
-      - Those dates are available at Old Town Inn. Shall I book this for you?
-      - Great, those dates are available. Shall I book the reservation for you?
-      - Shall I book this?
   hilton_is_available_for_those_dates:
     role: agent
     says: The Hilton is available for those dates

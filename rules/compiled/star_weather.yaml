@@ -1,5 +1,5 @@
 # star-weather: compiled by cuecard from build/star_weather.jsonl (222 interactions, 1099 turns).
-# 4 topics (opening, anything, opening_3, opening_2), 23 customer acts, 21 agent acts, 46 rules.
+# 3 topics (opening, opening_3, opening_2), 23 customer acts, 17 agent acts, 33 rules.
 # Below: the topics (what moves the state to each: its triggers and words), the rules (those without a
 # topic, then each topic's), and the acts (what each says, its size, examples).
 # `cuecard show FILE` prints the rules as a table; `cuecard show FILE --action ACT` one act.
@@ -70,8 +70,8 @@ compiled:
     agent_acts: 29
     customer_clustered: 0.9227
     agent_clustered: 0.9753
-    topics: 4
-    rules: 46
+    topics: 3
+    rules: 33
 matcher:
   threshold: 0.2
   keyword_weight: 0.5
@@ -83,7 +83,6 @@ topics:
       - hello_how_can_i_help
       - what_would_you_like_the_weather_forecast
       - will_all_day_temperatures_of_around_5_degrees
-      - will_all_day_los_angeles_with_temperatures
       - will_all_day_new_york_city
       - hello
       - want_to_know_the_weather_tuesday
@@ -94,14 +93,7 @@ topics:
       - hello_how_can_i_help
       - what_would_you_like_the_weather_forecast
       - will_all_day_new_york_city
-      - will_all_day_los_angeles_with_temperatures
       - will_all_day_temperatures_of_around_5_degrees
-  anything:
-    actions:
-      - will_all_day_on_monday_temperatures_of_around
-      - will_it_rain
-    triggers:
-      - will_all_day_on_monday_temperatures_of_around
   opening_3:
     actions:
       - will_all_day_new_york_city_tuesday
@@ -111,99 +103,62 @@ topics:
     actions:
       - will_all_day_temperatures_of_around_21
       - will_all_day_temperatures_of_around_11
-      - re_welcome_have_a_good_day_goodbye
     triggers:
       - will_all_day_temperatures_of_around_21
       - will_all_day_temperatures_of_around_11
-      - re_welcome_have_a_good_day_goodbye
 rules:
   # whatever the topic
   - rule: IF customer what_the_weather THEN say will_all_day_temperatures_of_around_21
     support: 160
-    probability: 0.6639
-    alternatives: {will_all_day_temperatures_of_around_26: 0.1245}
+    probability: 0.6695
+    alternatives: {will_all_day_temperatures_of_around_26: 0.1213}
     source: compiled
     evidence: [star-25#3, star-28#1, star-28#3]
-  - rule: IF customer what_the_weather, after re_welcome_have_a_good_day_goodbye THEN say will_all_day_temperatures_of_around_11
-    support: 160
-    probability: 0.6819
-    alternatives: {will_all_day_on_saturday_in_new_york: 0.2245}
-    source: compiled
-    evidence: [star-526#7, star-2869#3, star-4664#3]
   - rule: IF customer what_the_weather, after will_all_day_temperatures_of_around_11 THEN say will_all_day_temperatures_of_around_11
     support: 164
-    probability: 0.8251
+    probability: 0.8036
     source: compiled
     evidence: [star-3974#1, star-4746#1]
   - rule: IF customer when_will_it_be_nice THEN say will_all_day_temperatures_of_around_21
-    support: 120
-    probability: 0.7229
+    support: 119
+    probability: 0.7256
     source: compiled
     evidence: [star-25#1, star-28#2, star-30#1]
   - rule: IF customer weather THEN say will_all_day_temperatures_of_around_21
-    support: 75
-    probability: 0.5597
-    alternatives: {will_all_day_temperatures_of_around_0_degrees: 0.2313}
+    support: 73
+    probability: 0.553
+    alternatives: {will_all_day_temperatures_of_around_0_degrees: 0.2348}
     source: compiled
     evidence: [star-28#4, star-30#3, star-51#1]
-  - rule: IF customer weather, after anything_else_i_can_help THEN say will_all_day_new_york_city_wednesday
-    support: 32
-    probability: 0.3434
-    alternatives: {will_all_day_temperatures_of_around_21: 0.2048, will_all_day_on_monday_temperatures_of_around: 0.1871, anything_else_i_can_help: 0.1233}
-    source: compiled
-    evidence: [star-30#3, star-303#4, star-2934#5]
-  - rule: IF customer weather, after will_all_day_new_york_city THEN say will_all_day_new_york_city
-    support: 8
-    probability: 0.2882
-    alternatives: {will_all_day_temperatures_of_around_0_degrees: 0.2814, will_all_day_temperatures_of_around_21: 0.2803}
-    source: compiled
-    evidence: [star-753#1]
-  - rule: IF customer weather, after will_all_day_temperatures_of_around_26 THEN say will_all_day_on_monday_in_chicago
-    support: 32
-    probability: 0.4304
-    alternatives: {will_all_day_temperatures_of_around_21: 0.4206}
-    source: compiled
-    evidence: [star-4744#2]
   - rule: IF customer thanks THEN say anything_else_that_i_can
-    support: 55
-    probability: 0.5612
-    alternatives: {thank_you_and_goodbye: 0.3571}
+    support: 54
+    probability: 0.5567
+    alternatives: {thank_you_and_goodbye: 0.3711}
     source: compiled
     evidence: [star-4#2, star-25#2, star-252#4]
   - rule: IF customer thanks, after anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 68
-    probability: 0.913
+    support: 69
+    probability: 0.9206
     source: compiled
     evidence: [star-916#5, star-1105#6, star-1761#5]
   - rule: IF customer thanks, after will_be_partly_cloudy_all_day_temperatures THEN say thank_you_and_goodbye
-    support: 37
-    probability: 0.7999
-    alternatives: {anything_else_that_i_can: 0.155}
+    support: 38
+    probability: 0.8082
+    alternatives: {anything_else_that_i_can: 0.1501}
     source: compiled
     evidence: [star-1999#4, star-2623#4]
   - rule: IF customer weather_be_like_tomorrow THEN say will_all_day_temperatures_of_around_21
-    support: 47
-    probability: 0.5802
-    alternatives: {will_all_day_on_monday_in_chicago: 0.1852}
+    support: 50
+    probability: 0.6173
+    alternatives: {will_all_day_on_monday_in_chicago: 0.1728}
     source: compiled
     evidence: [star-34#3, star-55#0, star-261#1]
-  - rule: IF customer weather_be_like_tomorrow, after anything_else_i_can_help THEN say will_all_day_on_monday_in_chicago
-    support: 16
-    probability: 0.3647
-    alternatives: {will_all_day_temperatures_of_around_21: 0.2666, will_all_day_on_monday_temperatures_of_around: 0.2364}
-    source: compiled
-    evidence: [star-3974#3]
   - rule: IF customer thanks_2 THEN say thank_you_and_goodbye
-    support: 33
-    probability: 0.7857
+    support: 30
+    probability: 0.75
+    alternatives: {anything_else_that_i_can: 0.125}
     source: compiled
     evidence: [star-4#3, star-34#4, star-55#5]
-  - rule: IF customer thanks_2, after will_all_day_temperatures_of_around_11 THEN say re_welcome_have_a_good_day_goodbye
-    support: 3
-    probability: 0.5836
-    alternatives: {thank_you_and_goodbye: 0.1969}
-    source: compiled
-    evidence: [star-526#8]
   - rule: IF customer hello THEN say hello_how_can_i_help
     support: 36
     probability: 0.878
@@ -211,21 +166,21 @@ rules:
     source: compiled
     evidence: [star-4#0, star-28#0, star-34#0]
   - rule: IF customer thanks_3 THEN say thank_you_and_goodbye
-    support: 35
-    probability: 0.7778
-    alternatives: {anything_else_that_i_can: 0.2222}
+    support: 37
+    probability: 0.7872
+    alternatives: {anything_else_that_i_can: 0.2128}
     source: compiled
     evidence: [star-30#6, star-281#4, star-281#5]
   - rule: IF customer thanks_3, after will_all_day_temperatures_of_around_5_degrees THEN say anything_else_that_i_can
     support: 11
-    probability: 0.6358
-    alternatives: {thank_you_and_goodbye: 0.2844}
+    probability: 0.627
+    alternatives: {thank_you_and_goodbye: 0.2947}
     source: compiled
     evidence: [star-4137#2, star-4791#3]
   - rule: IF customer thanks_good_day THEN say thank_you_and_goodbye
     support: 15
-    probability: 0.75
-    alternatives: {anything_else_that_i_can: 0.15, will_all_day_temperatures_of_around_21: 0.1}
+    probability: 0.7143
+    alternatives: {anything_else_that_i_can: 0.1429, will_all_day_temperatures_of_around_21: 0.1429}
     source: compiled
     evidence: [star-25#4, star-254#4, star-276#4]
   - rule: IF customer hi THEN say hello_how_can_i_help
@@ -234,17 +189,11 @@ rules:
     source: compiled
     evidence: [star-309#0, star-520#0, star-529#0]
   - rule: IF customer thank THEN say thank_you_and_goodbye
-    support: 12
-    probability: 0.6316
-    alternatives: {anything_else_that_i_can: 0.3684}
+    support: 13
+    probability: 0.65
+    alternatives: {anything_else_that_i_can: 0.35}
     source: compiled
     evidence: [star-55#4, star-250#1, star-278#4]
-  - rule: IF customer thank, after will_all_day_los_angeles_with_temperatures THEN say anything_else_that_i_can
-    support: 10
-    probability: 0.5371
-    alternatives: {thank_you_and_goodbye: 0.388}
-    source: compiled
-    evidence: [star-529#4]
   - rule: IF customer monday THEN say will_all_day_temperatures_of_around_21
     support: 5
     probability: 0.5
@@ -252,29 +201,17 @@ rules:
     source: compiled
     evidence: [star-307#6, star-501#3, star-502#2]
   - rule: IF customer what_about_friday THEN say will_all_day_temperatures_of_around_21
-    support: 5
-    probability: 0.7143
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.2857}
+    support: 6
+    probability: 0.5
+    alternatives: {will_all_day_chicago_with_temperatures_of_around: 0.3333, sorry_i_don_t_quite_understand_what_you_mean: 0.1667}
     source: compiled
-    evidence: [star-258#2, star-285#3, star-325#1]
+    evidence: [star-258#2, star-285#3, star-307#5]
   - rule: IF customer need_to_know_the_weather THEN say what_would_you_like_the_weather_forecast
     support: 4
     probability: 0.5
     alternatives: {anything_else_that_i_can: 0.25, will_all_day_new_york_city_wednesday: 0.25}
     source: compiled
     evidence: [star-254#2, star-283#0, star-305#6]
-  - rule: IF customer need_to_know_the_weather, after will_all_day_temperatures_of_around_21 THEN say anything_else_that_i_can
-    support: 102
-    probability: 0.2786
-    alternatives: {will_cloudy_all_day_temperatures_of_around_francisco: 0.1699, sorry_i_don_t_quite_understand_what_you_mean: 0.1581, anything_else_i_can_help: 0.1424}
-    source: compiled
-    evidence: [star-254#2, star-1462#2, star-2934#4]
-  - rule: IF customer need_to_know_the_weather, after sorry_i_don_t_quite_understand_what_you_mean THEN say will_all_day_new_york_city_wednesday
-    support: 8
-    probability: 0.3543
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.204, what_would_you_like_the_weather_forecast: 0.1634, will_all_day_temperatures_of_around_21: 0.1627}
-    source: compiled
-    evidence: [star-1286#1]
   - rule: IF customer can_you_compare_the_weather_tomorrow_in_detroit THEN say will_all_day_temperatures_of_around_21
     support: 10
     probability: 0.7692
@@ -282,9 +219,9 @@ rules:
     source: compiled
     evidence: [star-278#3, star-332#3, star-819#4]
   - rule: IF customer perfect_thanks THEN say thank_you_and_goodbye
-    support: 11
-    probability: 0.7857
-    alternatives: {anything_else_that_i_can: 0.2143}
+    support: 9
+    probability: 0.75
+    alternatives: {anything_else_that_i_can: 0.25}
     source: compiled
     evidence: [star-274#4, star-530#4, star-723#4]
   - rule: IF customer will_it_rain THEN say will_be_partly_cloudy_all_day_temperatures
@@ -293,36 +230,18 @@ rules:
     alternatives: {anything_else_that_i_can: 0.2222, will_all_day_new_york_city_tuesday: 0.2222}
     source: compiled
     evidence: [star-252#3, star-507#0, star-534#3]
-  - rule: IF customer will_it_rain, after will_all_day_temperatures_of_around_26 THEN say will_all_day_temperatures_of_around_26
-    support: 6
-    probability: 0.5141
-    alternatives: {anything_else_that_i_can: 0.2351, will_all_day_temperatures_of_around_21: 0.1202}
-    source: compiled
-    evidence: [star-252#3]
   - rule: IF customer will_it_rain, after will_all_day_temperatures_of_around_21 THEN say will_all_day_new_york_city_wednesday
     support: 43
     probability: 0.297
     alternatives: {anything_else_that_i_can: 0.2901, will_all_day_temperatures_of_around_21: 0.1492, sorry_i_don_t_quite_understand_what_you_mean: 0.131}
     source: compiled
     evidence: [star-534#3, star-819#3, star-2855#2]
-  - rule: IF customer will_it_rain, after will_all_day_new_york_city_tuesday THEN say will_all_day_new_york_city_tuesday
-    support: 2
-    probability: 0.6026
-    alternatives: {will_all_day_temperatures_of_around_0_degrees: 0.1616, anything_else_that_i_can: 0.108}
-    source: compiled
-    evidence: [star-682#1]
   - rule: IF customer thanks_have_a_great_day THEN say anything_else_that_i_can
     support: 12
     probability: 0.6316
     alternatives: {thank_you_and_goodbye: 0.2632, sorry_i_don_t_quite_understand_what_you_mean: 0.1053}
     source: compiled
     evidence: [star-723#2, star-888#4, star-1399#2]
-  - rule: IF customer thanks_have_a_great_day, after sorry_i_don_t_quite_understand_what_you_mean THEN say sorry_i_don_t_quite_understand_what_you_mean
-    support: 4
-    probability: 0.4147
-    alternatives: {anything_else_that_i_can: 0.3123, will_all_day_temperatures_of_around_21: 0.1368}
-    source: compiled
-    evidence: [star-4688#3]
   - rule: IF customer want_to_know_the_weather_tuesday THEN say will_all_day_temperatures_of_around_21
     support: 8
     probability: 0.4706
@@ -345,17 +264,11 @@ rules:
     support: 3
     probability: 1.0
     source: compiled
-    evidence: [star-55#3, star-2918#0, star-3563#3]
-  - rule: IF customer what_will_the_weather_be_there_on_thursday, after will_all_day_temperatures_of_around_11 THEN say will_all_day_los_angeles_with_temperatures
-    support: 3
-    probability: 0.6283
-    alternatives: {will_all_day_temperatures_of_around_21: 0.2581}
-    source: compiled
-    evidence: [star-3563#3]
+    evidence: [star-2918#0, star-3563#3, star-4124#0]
   - rule: IF customer what_is_the_weather_going_los_angeles THEN say will_all_day_temperatures_of_around_21
-    support: 9
-    probability: 0.6923
-    alternatives: {will_all_day_temperatures_of_around_26: 0.3077}
+    support: 8
+    probability: 0.6667
+    alternatives: {will_all_day_temperatures_of_around_26: 0.3333}
     source: compiled
     evidence: [star-323#3, star-580#3, star-888#3]
   - rule: IF customer no_thank_you_have_a_nice_day THEN say thank_you_and_goodbye
@@ -380,12 +293,13 @@ rules:
     alternatives: {will_all_day_temperatures_of_around_21: 0.2442, sorry_i_don_t_quite_understand_what_you_mean: 0.1134}
     source: compiled
     evidence: [star-2115#2, star-2595#1, star-4678#4]
-  - rule: IF unknown, after will_all_day_temperatures_of_around_11 THEN say anything_else_i_can_help
-    support: 2
-    probability: 0.5959
-    alternatives: {will_all_day_new_york_city: 0.1514, will_all_day_temperatures_of_around_21: 0.1066}
+  # topic opening_3
+  - rule: IF customer will_it_rain, topic opening_3 THEN say will_all_day_new_york_city_tuesday
+    support: 3
+    probability: 0.7969
+    alternatives: {anything_else_that_i_can: 0.1476}
     source: compiled
-    evidence: [star-3974#2]
+    evidence: [star-682#1, star-2869#4]
 actions:
   what_the_weather:
     role: customer
@@ -413,7 +327,6 @@ actions:
       - Hello, can you check the weather for me tomorrow
       - I'd like to know what the weather will be in Pittsburgh tomorrow.
       - Do you know when the weather will be nicer, like sunny weather?
-      - I would like to know the weather for saturday
   when_will_it_be_nice:
     role: customer
     says:
@@ -425,10 +338,7 @@ actions:
       - when will the weather be bad?
     size: 175
     examples:
-      - when will it be nice again
       - Can you tell me when it will be nice?
-      - when will it be sunny
-      - when will the weather be nice?
       - Could you tell me tomorrows weather in Pittsburgh, too please?
       - When will the weather be bad again?
       - Hm.. Can you tell me when it will be nice?
@@ -451,7 +361,6 @@ actions:
       - What's the weather in Chicago Friday
       - What about Tuesday is it sunny?
       - compare tomorrow's weather in Los Angeles to the weather in San Francisco
-      - What about Wednesday
       - Monday in Detroit please
       - I need the weather forecast for Tuesday in Pittsburgh please.
       - What will the weather be like in New York City on Wednesday?
@@ -467,10 +376,6 @@ actions:
       - Thank you very much.
     size: 99
     examples:
-      - Thanks.
-      - Thank You
-      - ok thank you
-      - Great, thank you!!!
       - Ok, thank you for your help!
       - Alright. Thank you very much.
   weather_be_like_tomorrow:
@@ -484,7 +389,6 @@ actions:
       - How does tomorrow's weather compare to San Francisco?
     size: 76
     examples:
-      - what will the weather be like tomorrow in Detroit
       - Can you tell me the weather tomorrow in Chicago?
       - Yeah just show me tomorrows weather for detroit.
       - what will the weather be like tomorrow in Chicago
@@ -497,8 +401,6 @@ actions:
       - OK. Thanks and goodbye.
     size: 45
     examples:
-      - That is all thanks!!
-      - No thanks
       - Excellent! Thanks and goodbye.
       - No, thank you.
       - That is all, thanks again.
@@ -506,8 +408,6 @@ actions:
     role: customer
     says: Hello
     size: 44
-    examples:
-      - hello
   thanks_3:
     role: customer
     says:
@@ -530,8 +430,6 @@ actions:
     role: customer
     says: Hi
     size: 18
-    examples:
-      - Hi.
   thank:
     role: customer
     says:
@@ -539,7 +437,6 @@ actions:
       - Omg Pittsburgh rules! Ok thats it for now thanks!
     size: 17
     examples:
-      - Okay, thank you.
       - Okay, thanks!
   monday:
     role: customer
@@ -654,16 +551,6 @@ actions:
       - It will be Cloudy all day on Wednesday in New York City, with temperatures of around 0 degrees celsius.
       - It will be Sunny all day on Saturday in Chicago, with temperatures of around 0 degrees celsius.
       - It will be Sunny all day on Friday in Pittsburgh, with temperatures of around 0 degrees celsius.
-  will_all_day_on_saturday_in_new_york:
-    role: agent
-    says: It will be Sunny all day on Saturday in New York City, with temperatures of around -1 degrees celsius.
-    size: 13
-    examples:
-      - It will be Sunny all day on Saturday in New York City, with temperatures of around -5 degrees celsius.
-      - It will be Sunny all day on Saturday in New York City, with temperatures of around 19 degrees celsius.
-      - It will be Sunny all day on Saturday in New York City, with temperatures of around 21 degrees celsius.
-      - It will be Snowing all day on Saturday in New York City, with temperatures of around 6 degrees celsius.
-      - It will be Snowing all day on Saturday in New York City, with temperatures of around 21 degrees celsius.
   will_all_day_new_york_city:
     role: agent
     says: It will be Cloudy all day on Wednesday in New York City, with temperatures of around 5 degrees celsius.
@@ -686,16 +573,6 @@ actions:
       - It will be Sunny all day on Monday in Chicago, with temperatures of around 6 degrees celsius. It will be Cloudy all day on Monday in Pittsburgh, with temperatures of around 26 degrees celsius.
       - It will be Sunny all day on Monday in San Francisco, with temperatures of around 26 degrees celsius.
       - It will be Cloudy all day on Saturday in Los Angeles, with temperatures of around 26 degrees celsius.
-  will_all_day_los_angeles_with_temperatures:
-    role: agent
-    says: It will be Snowing all day on Tuesday in Los Angeles, with temperatures of around 17 degrees celsius.
-    size: 10
-    examples:
-      - It will be Snowing all day on Saturday in Los Angeles, with temperatures of around 17 degrees celsius.
-      - It will be Snowing all day on Tuesday in Los Angeles, with temperatures of around 3 degrees celsius.
-      - It will be Raining all day on Tuesday in Los Angeles, with temperatures of around -1 degrees celsius.
-      - It will be Raining all day on Tuesday in Los Angeles, with temperatures of around 13 degrees celsius.
-      - It will be Raining all day on Tuesday in Los Angeles, with temperatures of around 29 degrees celsius.
   will_all_day_temperatures_of_around_5_degrees:
     role: agent
     says: It will be Cloudy all day on Thursday in Pittsburgh, with temperatures of around 5 degrees celsius.
@@ -748,26 +625,12 @@ actions:
       - It will be Sunny all day on Monday in Chicago, with temperatures of around 23 degrees celsius.
       - It will be Cloudy all day on Monday in Chicago, with temperatures of around -4 degrees celsius.
       - It will be Raining all day on Monday in Chicago, with temperatures of around -4 degrees celsius.
-  re_welcome_have_a_good_day_goodbye:
-    role: agent
-    says: You're welcome. Have a good day. Goodbye.
-    size: 8
   anything_else_i_can_help:
     role: agent
     says: Yes, that will be a great idea. Is there anything else I can help you with?
     size: 8
     examples:
       - Is there anything else I can help you with?
-  will_cloudy_all_day_temperatures_of_around_francisco:
-    role: agent
-    says: It will be Partly Cloudy all day on Thursday in San Francisco, with temperatures of around 6 degrees celsius.
-    size: 7
-    examples:
-      - It will be Partly Cloudy all day on Wednesday in San Francisco, with temperatures of around 6 degrees celsius.
-      - It will be Cloudy all day on Tuesday in San Francisco, with temperatures of around 6 degrees celsius.
-      - It will be Partly Cloudy all day on Tuesday in Detroit, with temperatures of around 6 degrees celsius.
-      - It will be Partly Cloudy all day on Friday in Pittsburgh, with temperatures of around 6 degrees celsius.
-      - It will be Partly Cloudy all day on Wednesday in Chicago, with temperatures of around 6 degrees celsius.
   will_be_partly_cloudy_all_day_temperatures:
     role: agent
     says: It will be Partly Cloudy all day on Tuesday in Los Angeles, with temperatures of around 20 degrees celsius.
@@ -777,12 +640,12 @@ actions:
       - It will be Partly Cloudy all day on Tuesday in Los Angeles, with temperatures of around 21 degrees celsius.
       - It will be Partly Cloudy all day on Saturday in Los Angeles, with temperatures of around -4 degrees celsius.
       - It will be Partly Cloudy all day on Saturday in Los Angeles, with temperatures of around 16 degrees celsius.
-  will_all_day_on_monday_temperatures_of_around:
+  will_all_day_chicago_with_temperatures_of_around:
     role: agent
-    says: It will be Raining all day on Monday in Detroit, with temperatures of around 16 degrees celsius.
-    size: 7
+    says: It will be Raining all day on Sunday in Chicago, with temperatures of around 2 degrees celsius.
+    size: 6
     examples:
-      - It will be Partly Cloudy all day on Monday in Detroit, with temperatures of around 16 degrees celsius.
-      - It will be Raining all day on Monday in Chicago, with temperatures of around 16 degrees celsius.
-      - It will be Raining all day on Monday in Pittsburgh, with temperatures of around 16 degrees celsius.
-      - It will be Raining all day on Monday in Los Angeles, with temperatures of around 16 degrees celsius.
+      - It will be Snowing all day on Sunday in Chicago, with temperatures of around -2 degrees celsius.
+      - It will be Raining all day on Monday in Chicago, with temperatures of around 2 degrees celsius.
+      - It will be Raining all day on Saturday in Chicago, with temperatures of around 2 degrees celsius.
+      - It will be Cloudy all day on Friday in Chicago, with temperatures of around 2 degrees celsius.

@@ -180,7 +180,7 @@ topics:
       - about_a_hundred_passengers_and_a_team_decide
       - lasts_ten_days
       - antarctic_cruise_peninsula_sailing_from_ushuaia
-      - how_boat_cruise_to_antarctica
+      - boat_cruise_to_antarctica
       - how_long_is_that_one
     triggers:
       - antarctic_cruise_peninsula_sailing_from_ushuaia
@@ -412,7 +412,7 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000004#0, travel-agent-0-000026#7, travel-agent-0-000100#7]
-  - rule: IF customer how_boat_cruise_to_antarctica THEN say ten_days
+  - rule: IF customer boat_cruise_to_antarctica THEN say ten_days
     support: 4
     probability: 1.0
     source: compiled
@@ -961,7 +961,7 @@ actions:
       - so where is that one
       - where is that again
       - uh where would this package take me
-      - where does that one go
+      - where does that trip go
       - where does the trip go
       - uh where would that package take me
       - so where is that package
@@ -972,7 +972,6 @@ actions:
       - so where is that
       - where is that trip again
       - uh where would the london package take me
-      - where does that go
       - where does the trip go uh
       - where would that packages take come
       - so where is than package
@@ -1077,7 +1076,7 @@ actions:
     role: customer
     says:
       - tell me about the antarctic cruise
-      - what about the boat cruise to antarctica
+      - tell me about the boat cruise to antarctica
       - so um the boat cruise to antarctica what is that like
       - what about the antarctica trip
       - so um the antarctic cruise what is that like
@@ -1085,7 +1084,7 @@ actions:
     size: 51
     examples:
       - what about the antarctic cruise
-      - tell me about the boat cruise to antarctica
+      - what about the boat cruise to antarctica
       - so um the boat cruise to antarctica what is so than like
       - about the antarctica trip
       - so um the antarctic cruise what is
@@ -1283,13 +1282,13 @@ actions:
     role: customer
     says: sure kind or cabin him
     size: 7
-  how_boat_cruise_to_antarctica:
+  boat_cruise_to_antarctica:
     role: customer
-    says: how much is the boat cruise to antarctica
+    says: how many nights is the boat cruise to antarctica
     size: 6
     examples:
-      - how many nights is the boat cruise to antarctica
       - where is the boat cruise to antarctica again
+      - is the boat cruise to antarctica a group trip
   gear_sahara_trip_includes_later:
     role: customer
     says: gear sahara trip includes later
