@@ -18,6 +18,7 @@ import statistics
 import sys
 import time
 
+from compile_quality import seeds_of
 from results_file import write_results
 
 from cuecard.compiler.params import params_from_options
@@ -36,14 +37,6 @@ ROWS = (
     ("lines", "lines of the file", "{:.0f}"),
     ("seconds", "compile seconds", "{:.0f}"),
 )
-
-
-def seeds_of(text: str) -> list[int]:
-    out = []
-    for part in text.split(","):
-        low, _, high = part.partition("-")
-        out.extend(range(int(low), int(high or low) + 1))
-    return out
 
 
 def measure(scenario: str, n: int, seed: int, params) -> dict:
