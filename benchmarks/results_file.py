@@ -28,10 +28,19 @@ def _commit() -> str:
         return "unknown"
 
 
+def _portable(argument: str) -> str:
+    """A path outside the checkout by its last name, in capitals (``DATA`` for ``/somewhere/data``): the table
+    says what was run, not where this machine keeps its corpora."""
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    if os.path.isabs(argument) and os.path.exists(argument) and not argument.startswith(root + os.sep):
+        return os.path.basename(argument.rstrip(os.sep)).upper() or argument
+    return argument
+
+
 def write_results(name: str, title: str, table: str, argv=None) -> str:
     """Write ``table`` (Markdown or preformatted text) as ``benchmarks/results/NAME.md``; returns the path."""
     argv = sys.argv if argv is None else argv
-    command = "python " + " ".join(shlex.quote(a) for a in [os.path.relpath(argv[0]), *argv[1:]])
+    command = "python " + " ".join(shlex.quote(_portable(a)) for a in [os.path.relpath(argv[0]), *argv[1:]])
     machine = f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}"
     when = datetime.datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z")
     body = (
