@@ -22,12 +22,7 @@ cruise to antarctica", now with "how much is it").  A cluster that gained
 or lost members is told again from those it holds: its typical utterance and
 its examples ("so where is the boat cruise to antarctica", once the typical
 utterance of a mixed cluster, is no phrasing of the "tell me about"s its
-cluster became).  Only their strays move:
-a member whose reply is not one of its cluster's usual ones ("what comes with
-the city break in london" among the "tell me about"s, answered with what the
-package includes) goes, by the same test, to the cluster it is most like
-whose usual reply that is.  A moved member is no longer an example of the
-cluster it left.
+cluster became).
 """
 
 from __future__ import annotations
@@ -66,9 +61,9 @@ def regrouped(state: CompileState, replies: dict, topics: dict) -> SpeechActions
     answered = _answers(labels, replies, n)
     moved = labels.copy()
     for k in range(n):
-        members = np.flatnonzero(labels == k)
         if naming[k] < 0.5 or not _mixed(labels, k, replies, topics):
             continue
+        members = np.flatnonzero(labels == k)
         similarity = np.asarray((vectors[members] @ centroids.T).todense())
         similarity[:, naming >= 0.5] = -1.0  # to a cluster that names no topic: what is left is its question
         for row, member in enumerate(members):
