@@ -184,3 +184,36 @@ def test_a_merged_act_renamed_and_given_a_phrasing_by_hand_survives_a_recompile(
     assert recompiled.action("my_act") == replace(edited.action("my_act"), span=None)
     assert any(r.line == line and r.source == "hand" for r in recompiled.rules)
     assert (tmp_path / "rules.yaml.bak").exists()
+
+
+@pytest.mark.parametrize("seed", [1, 3])
+def test_every_phrasing_of_an_act_is_said_by_its_own_utterances(seed):
+    """A phrasing is a typical utterance of the act's own members: a customer cluster the regrouping gave most of
+    its members away from is told again from those it kept (seed 3: "so where is the boat cruise to antarctica"
+    was the typical utterance of a cluster whose "where is" members moved, and stayed a "tell me about" phrasing)."""
+    _, _, after = _before_and_after_acts(seed)
+    for role in ("customer", "agent"):
+        found = after.actions[role]
+        said: dict = {}
+        for u, label in zip(after.utterances[role], found.labels):
+            if label >= 0:
+                said.setdefault(int(label), set()).add(u.text)
+        also = found.also_says or ((),) * len(found.ids)
+        for k, (says, more) in enumerate(zip(found.says, also)):
+            if found.sizes[k]:
+                assert {says, *more} <= said[k], (role, found.ids[k], {says, *more} - said[k])
+
+
+def test_an_example_repeating_a_phrasings_words_is_not_shown():
+    from cuecard.compiler.example_cleaning import clean_examples
+    from cuecard.runtime.model import Action
+
+    goodbye = Action(
+        "goodbye",
+        "agent",
+        "Thank you, goodbye.",
+        examples=("Thank you goodbye.", "thanks, bye", "Have a nice day!", "have a nice day"),
+        also_says=("Have a nice day.",),
+    )
+    (cleaned,) = clean_examples([goodbye], settings=None)
+    assert cleaned.examples == ("thanks, bye",)  # the others say a phrasing's words (or another example's)
