@@ -4,7 +4,7 @@ Each corpus is imported (``cuecard corpus import``) into a temporary folder,
 then cross-validated as ``cuecard eval`` does: every fold compiles its
 training dialogues, every condition answers the held-out customer turns, and
 an answer is right when it carries the act the recorded agent answered with
-(see "Importing real corpora" in the README).  Printed per corpus: percent
+(see "Importing real corpora" in docs/corpora.md).  Printed per corpus: percent
 correct on ambiguous / unambiguous / all judged turns, the topics each
 fold's compile found, proposed's error breakdown; with ``--star-compile``,
 the time and peak memory of compiling all of STAR in one ``cuecard compile``.

@@ -1,7 +1,7 @@
 """Where a benchmark's table goes: ``benchmarks/results/NAME.md``, with the command, date and machine that made it.
 
 Every run writes its own file anew (atomically), so a table in ``benchmarks/results/`` is always what its
-command printed last; the README links to these files rather than copying their numbers.
+command printed last; the README and docs/ link to these files rather than copying their numbers.
 """
 
 from __future__ import annotations

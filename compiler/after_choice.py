@@ -22,8 +22,8 @@ after the pair at least once, and, where it was said after the pair fewer than
 ``min_support`` times (the pruning of every other rule), only where it usually
 follows the previous action (:data:`FOLLOWS` of what follows it): a pair seen
 once whose answer neither half bears out adds a rule that says what one turn
-said.  Measured with ``--preset human`` (README, "On
-real corpora"): all of STAR 45.6% -> 47.5% right, STAR hotel 45.5% -> 47.0%,
+said.  Measured with ``--preset human`` (docs/evaluation.md,
+"On real corpora"): all of STAR 45.6% -> 47.5% right, STAR hotel 45.5% -> 47.0%,
 bank 56.4% -> 57.6%; CamRest676 16.3% -> 15.7% and weather 74.7% -> 74.5%,
 whose pairs are few; the rule sets grow with the after rules (CamRest676 299
 -> 850 rules).

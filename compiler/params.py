@@ -4,7 +4,7 @@ Kept apart from the stages so that ``cuecard compile --help`` can show the
 defaults without importing numpy, scipy or networkx.  The thesis's
 thresholds are counts on its 192-interaction corpus; theta1 and theta2 are
 stored per interaction and multiplied by the corpus size, so they transfer to
-corpora of other sizes.  Where a default differs from the thesis, the README
+corpora of other sizes.  Where a default differs from the thesis, docs/compiler.md
 ("Departures from the thesis") says why, with the figures measured.
 """
 
@@ -28,7 +28,7 @@ CUTS = ("dynamic", "height")
 MERGES = ("both", "agent", "customer", "none")
 EARLIER = ("fold", "apart", "merge")
 # SpeechClusteringParams.cut_height per representation of the clustered vectors: the middle of the heights at which
-# the height cut found DSTC11's development intents best (README, "Benchmarks"); cosine distances between stem n-gram
+# the height cut found DSTC11's development intents best (docs/benchmarks.md); cosine distances between stem n-gram
 # vectors run higher than between sentence embeddings
 CUT_HEIGHTS = {"ngram": 0.86, "embedding": 0.44}
 
@@ -44,7 +44,7 @@ class SpeechClusteringParams:
     deep_split: int = 2
     max_mean_distance: float = 0.85  # a cluster whose members are farther apart on average is noise
     max_assign_distance: float = 0.6  # farther than this from every centroid: unclustered
-    # chosen by benchmarks/sample_size.py (README, "The compiler"): past 8,000 utterances the clusters agree with
+    # chosen by benchmarks/sample_size.py (docs/compiler.md): past 8,000 utterances the clusters agree with
     # gold no better, and the clustering's time and memory grow with the square of the sample
     sample_size: int = 8_000
     seed: int = 0
@@ -52,7 +52,7 @@ class SpeechClusteringParams:
     # cut_height kept, so each cluster's members are no farther from its parts, on average, than that cosine
     # distance; clusters under min_cluster_size go to the second pass like the dynamic cut's leftovers.  On real
     # customer-service utterances (DSTC11's development set) the height cut found the intents far better than the
-    # dynamic one, for n-grams and sentence embeddings alike (README, "Benchmarks": benchmarks/intent_clustering.py)
+    # dynamic one, for n-grams and sentence embeddings alike (docs/benchmarks.md: benchmarks/intent_clustering.py)
     cut: str = "dynamic"
     cut_height: float = CUT_HEIGHTS["ngram"]  # the compiler clusters stem n-grams; CUT_HEIGHTS has the embedding's
 
@@ -181,7 +181,7 @@ class CompileParams:
     min_trigger_count: int = 5  # P_trans from fewer occurrences is chance: no trigger
     topic_words: bool = True  # P_trans for the customer's words too (see compiler.topic_words); False: the thesis
     # a topic word's turns move to its topic at these odds or more times the odds of any turn (compiler.topic_words;
-    # chosen by measurement: README, 'The compiler'); 0: no such test
+    # chosen by measurement: docs/compiler.md); 0: no such test
     word_odds: float = 5.0
     # a topic also takes the actions outside every cluster whose P_trans names it; False: the thesis
     complete_topics: bool = True
@@ -275,8 +275,8 @@ class CompileParams:
         return out
 
 
-# The departures measured on human corpora (README, "On real corpora"), as flat options: customer acts merged only
-# where their replies are nearly one act's, a person's name or an
+# The departures measured on human corpora (docs/evaluation.md, "On real corpora"), as flat options: customer acts
+# merged only where their replies are nearly one act's, a person's name or an
 # account number is no topic word, long and varied human turns are placed farther from their cluster, "yes"
 # answers what the agent asked last (chosen from what answers the customer action and what follows the agent's
 # action, where the pair is seen too rarely to say), a reply carrying what a database said is one answer, and a
@@ -284,7 +284,8 @@ class CompileParams:
 # Not the defaults: the defaults are the thesis's, measured on the simulated shops, where product names carry topics.
 HUMAN_CORPUS = {
     # two customer clusters are one act only where the acts replying to them are nearly the same: a human corpus's
-    # replies, merged into few acts, are alike for many requests (CamRest676, STAR: README, "On real corpora")
+    # replies, merged into few acts, are alike for many requests (CamRest676, STAR: docs/evaluation.md, "On real
+    # corpora")
     "act_replies": 0.85,
     "topic_words": False,
     "max_assign_distance": 0.8,

@@ -230,7 +230,7 @@ def role_support(support: sparse.csr_matrix, is_agent, pairs: str) -> sparse.csr
     then join topics after the loop, by P_trans (equation 4.5.3: the topic
     of the agent's replies; ``CompileParams.complete_topics``), and move the
     state as triggers, as before.
-    The figures, measured on the simulated travel agent, are in the README
+    The figures, measured on the simulated travel agent, are in docs/compiler.md
     ("The compiler", the departures from the thesis): more actions in the
     right topic, and ambiguous questions answered by topic far more often.
     """

@@ -110,7 +110,7 @@ def topic_words(
     every "is this one light?", the replays then said the other cameras'
     answers there, and one topic held all three cameras.  The cameras'
     names had 10 to 75 times the base odds (traced by a one-off
-    instrumentation).  Measured end to end: README, "The compiler".
+    instrumentation).  Measured end to end: docs/compiler.md.
 
     >>> moves_to = {"canon_answer": "canon", "nikon_answer": "nikon"}
     >>> turns = [("does the canon come in red", "canon_answer")] * 40

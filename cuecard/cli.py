@@ -32,7 +32,7 @@ def _add_chat(sub):
     p.add_argument(
         "--no-cache",
         action="store_true",
-        help="load and fit the rule set afresh, neither reading nor writing the load cache (see README: load cache)",
+        help="load and fit the rule set afresh, neither reading nor writing the load cache (docs/runtime.md)",
     )
     p.add_argument(
         "--seed",
@@ -84,7 +84,7 @@ def _add_test(sub):
     p.add_argument(
         "--no-cache",
         action="store_true",
-        help="load and fit the rule set afresh, neither reading nor writing the load cache (see README: load cache)",
+        help="load and fit the rule set afresh, neither reading nor writing the load cache (docs/runtime.md)",
     )
     p.set_defaults(func=cmd_test)
 
@@ -232,7 +232,7 @@ def _add_tuning(p):
 
     defaults = CompileParams()
     speech, topics = defaults.speech, defaults.topics
-    tuning = p.add_argument_group("parameters (the README explains each)")
+    tuning = p.add_argument_group("parameters (docs/compiler.md explains each)")
     tuning.add_argument(
         "--preset",
         choices=tuple(PRESETS),
@@ -449,7 +449,7 @@ def _add_compile(sub):
         "--no-cache",
         action="store_true",
         help="do not fit the written rule set into the load cache, from which the next cuecard chat or test of "
-        "the file starts (see README: load cache)",
+        "the file starts (see docs/runtime.md, the load cache)",
     )
     _memory_options(p)
     p.set_defaults(func=cmd_compile)
@@ -460,7 +460,7 @@ def _memory_options(p):
     from cuecard.compiler.memory.training import INPUTS
 
     d = MemoryParams()
-    g = p.add_argument_group("network and training (the README explains each)")
+    g = p.add_argument_group("network and training (docs/memory-plugin.md explains each)")
     g.add_argument(
         "--architecture",
         choices=("gru", "perceptron"),

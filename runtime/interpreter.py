@@ -485,8 +485,8 @@ class Interpreter:
         # a topic's own word ("sahara") says which topic.  Not in an utterance like nothing in the rule set
         # (below matcher.word_threshold), as for the estimator: recognition noise is made of the corpus's words too
         # (measured on the simulated travel agent while developing it, 5 folds: topic state right on 80% of ambiguous
-        # turns, not 76%; README, "Topic words").  The bar can be lower than the matcher's own: "the cruise sounds
-        # interesting" is like no action well enough to be placed, and still names the cruise.
+        # turns, not 76%; docs/compiler.md, "Topic words").  The bar can be lower than the matcher's own: "the cruise
+        # sounds interesting" is like no action well enough to be placed, and still names the cruise.
         heard_words = best is not None and similarity >= self.ruleset.matcher.word_threshold
         said = dict(self.topic_words[s] for s in stems if s in self.topic_words) if heard_words else {}
         said_as: dict = {}

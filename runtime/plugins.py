@@ -1,6 +1,6 @@
 """Scoring plugins: rescore the candidate agent actions a rule allows.
 
-The contract, one for every scorer, stateless or not (README, "Scoring plugins"):
+The contract, one for every scorer, stateless or not (docs/runtime.md, "Scoring plugins"):
 
 - ``fit(path, ruleset)`` loads the plugin's file (already checked against the
   rule set's ``sha256``) and checks it against the rule set; it returns
@@ -165,7 +165,7 @@ def get_scorer(kind: str) -> type[Scorer]:
             if not (isinstance(cls, type) and issubclass(cls, Scorer)):
                 raise PluginError(
                     f"plugin kind {kind!r} (entry point {ep.value}) is not a cuecard.Scorer subclass; "
-                    "see the README, 'Scoring plugins', for the contract"
+                    "see docs/runtime.md, 'Scoring plugins', for the contract"
                 )
             return cls
     raise PluginError(f"unknown plugin kind {kind!r}; known kinds: {', '.join(known_kinds())}")

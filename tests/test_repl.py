@@ -122,7 +122,7 @@ def test_the_camera_shop_answers_from_what_the_customer_said_turns_earlier():
 
     said = _committed_chat(CAMERA_MEMORY, "camera_shop", "memory_chat.txt", "memory_transcript.txt")
     conversations = said.split("(new conversation)")
-    # the customer who said what they are hears a type's phrase (the wrong type's: README, "The memory plugin") ...
+    # the customer who said what they are hears a type's phrase (the wrong type's: docs/memory-plugin.md) ...
     assert "agent> yes it is a point and shoot camera which makes it suitable for" in conversations[0]
     assert "agent> it is a point and shoot camera\n" in conversations[1]  # ... one who said nothing, none
     assert "agent> yes it is a point and shoot camera which makes it" in conversations[3]  # a type's phrase again
@@ -138,7 +138,7 @@ CAMERA_CURIOSITY = os.path.join(ROOT, "rules", "compiled", "camera_shop_curiosit
 
 
 def test_the_curious_camera_shop_answers_the_same_okay_differently_once_it_learned_the_reply():
-    """The committed camera shop with its curiosity plugin: the scripted chat of README, 'The curiosity plugin'."""
+    """The committed camera shop with its curiosity plugin: the scripted chat of docs/curiosity-plugin.md."""
     from cuecard.runtime.interpreter import Interpreter, Session
     from cuecard.runtime.loader import load
 

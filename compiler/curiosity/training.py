@@ -43,7 +43,7 @@ class CuriosityParams:
     k: int = 5
     th: float = 0.05
     l: int = 10  # noqa: E741 - the thesis's name
-    online_learning_rate: float = 0.01  # chosen by measurement: README, 'The curiosity plugin'
+    online_learning_rate: float = 0.01  # chosen by measurement: docs/curiosity-plugin.md
 
     def validate(self) -> None:
         problems = []

@@ -9,7 +9,7 @@ action that is a topic trigger moves the state.  An utterance too far from
 every agent action (under the matcher's threshold) is ``agent_did(None)``:
 the system's own reply was not said, so its move of the topic is undone
 (measured while developing it, 5 folds: topic state right on 80% of the
-ambiguous turns, not 76%, when the reply's move is undone; README, "Topic
+ambiguous turns, not 76%, when the reply's move is undone; docs/compiler.md, "Topic
 words").
 """
 

@@ -9,7 +9,7 @@ and loaded by the runtime as a chat would load it, at weight 1.  Between
 customer turns the recorded agent's reply is the history, as for proposed.
 
 Not among the default conditions: it trains a network per fold.  Real data
-is where it was measured (README, "On real corpora").
+is where it was measured (docs/evaluation.md, "On real corpora").
 """
 
 from __future__ import annotations

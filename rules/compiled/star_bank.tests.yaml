@@ -1,6 +1,6 @@
 # Conversation tests for star_bank.yaml (STAR's bank domain compiled with --preset human), in words of our own,
 # not the corpus's:  cuecard test rules/compiled/star_bank.yaml
-# Regression tests of what the compile answers, not a measure (the README's "On real corpora" is); they expect
+# Regression tests of what the compile answers, not a measure (docs/evaluation.md, "On real corpora", is); they expect
 # words of the reply, whichever act says them, so that they hold across the acts a compile names.
 cuecard-tests: 1
 dialogues:

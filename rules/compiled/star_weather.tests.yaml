@@ -1,6 +1,6 @@
 # Conversation tests for star_weather.yaml (STAR's weather domain compiled with --preset human), in words of
 # our own, not the corpus's:  cuecard test rules/compiled/star_weather.yaml
-# Regression tests of what the compile answers, not a measure (the README's "On real corpora" is).
+# Regression tests of what the compile answers, not a measure (docs/evaluation.md, "On real corpora", is).
 cuecard-tests: 1
 dialogues:
   - name: a forecast asked for is answered with one (which one is the recording's, not a database's)

@@ -159,7 +159,7 @@ def test_names_come_from_the_words_most_utterances_share():
 
 
 def test_a_merged_act_renamed_and_given_a_phrasing_by_hand_survives_a_recompile(tmp_path):
-    """The README's "Hand-editing a compiled rule set", through the real CLI on real files."""
+    """docs/hand-editing.md, through the real CLI on real files."""
     corpus = tmp_path / "travel.jsonl"
     assert cuecard("simulate", "travel-agent", "-o", str(corpus), "--no-progress").returncode == 0
     rules = tmp_path / "rules.yaml"

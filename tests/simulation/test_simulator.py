@@ -136,7 +136,7 @@ def test_unknown_scenario_name_lists_bundled_ones():
 
 @pytest.mark.parametrize("name", ["travel_agent", "camera_shop"])
 def test_bundled_samples_are_what_the_simulator_makes(tmp_path, name):
-    """The README says the samples are `cuecard simulate NAME -n 50 --seed 1`."""
+    """docs/corpora.md says the samples are `cuecard simulate NAME -n 50 --seed 1`."""
     from helpers import ROOT
 
     from cuecard.corpus.readers import write_corpus
