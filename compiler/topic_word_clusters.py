@@ -36,8 +36,8 @@ from cuecard.runtime.text import stem_word, tokens
 from cuecard.runtime.vectorizer import UtteranceVectorizer
 
 from .speech_clustering import unit_centroids
-from .stages.speech_actions import typical_and_examples
 from .state import CompileState, SpeechActions
+from .typical_utterances import typical_and_examples
 
 ONE_ANSWER = 2 / 3
 USUAL = 0.1  # a member moves only to a cluster this share of whose replies are the reply it had

@@ -101,3 +101,10 @@ def representative(vectors, members: np.ndarray, start: int, k: int) -> list[int
         chosen.append(nxt)
         best = np.minimum(best, 1.0 - (sub @ sub[nxt].T).toarray().ravel())
     return [int(members[i]) for i in chosen]
+
+
+def typical_and_examples(texts, vectors, members: np.ndarray, params, rng) -> tuple[str, tuple[str, ...]]:
+    """A cluster's typical utterance (its medoid) and the examples shown for it."""
+    centre = int(members[medoid([texts[i] for i in members], rng)])
+    picked = examples_of(vectors, members, centre, params.max_examples, params.examples)
+    return texts[centre], tuple(dict.fromkeys(texts[i] for i in picked))

@@ -13,7 +13,7 @@ import numpy as np
 
 from ..speech_clustering import UNCLUSTERED, cluster_speech
 from ..state import WAIT, CompileState, SpeechActions
-from ..typical_utterances import examples_of, medoid, unique_ids
+from ..typical_utterances import typical_and_examples, unique_ids
 
 
 def speech_actions(state: CompileState, role: str) -> CompileState:
@@ -38,10 +38,3 @@ def speech_actions(state: CompileState, role: str) -> CompileState:
     ids = unique_ids(says, taken)
     found = SpeechActions(labels, tuple(ids), tuple(says), tuple(examples), tuple(sizes), clusters.share_clustered)
     return replace(state, actions={**state.actions, role: found})
-
-
-def typical_and_examples(texts, vectors, members: np.ndarray, params, rng) -> tuple[str, tuple[str, ...]]:
-    """A cluster's typical utterance (its medoid) and the examples shown for it."""
-    centre = int(members[medoid([texts[i] for i in members], rng)])
-    picked = examples_of(vectors, members, centre, params.max_examples, params.examples)
-    return texts[centre], tuple(dict.fromkeys(texts[i] for i in picked))
