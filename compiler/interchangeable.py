@@ -17,9 +17,10 @@ is where they are said, not what they say.  Two clusters are one act when
    was chosen under and where the customer stood), a permutation test of the largest standardised difference of a
    context's rate between the two (all contexts at once, so that testing many
    is not many chances) finds none at level ``act_alpha``; and, for agent
-   clusters, the same test on the customer's words earlier in the interaction,
-   its :data:`EARLIER_WORDS` largest differences summed, finds none at level
-   ``act_earlier_alpha``: a phrasing that speaks to what the customer said of
+   clusters, the same test on the customer's words earlier in the interaction
+   finds none at level ``act_earlier_alpha`` (two statistics, each at half
+   of it: the :data:`EARLIER_WORDS` largest differences summed, and all of
+   them squared and summed): a phrasing that speaks to what the customer said of
    themselves (thesis chapter 2's memory-dependent phrasings, "... which is
    good value on a student budget") is said after a few words of theirs that
    the plain phrasing is not.
@@ -52,9 +53,13 @@ from scipy import sparse
 SAMPLE = 300  # occurrences of a group a test looks at
 MIN_COUNT = 2  # a context seen fewer times in a pair cannot tell the two apart
 POWERED = 10  # occurrences from which a group is tried first (see _Alike)
-# the customer's earlier words are tested by their few largest differences summed: what a customer says of
-# themselves ("i'm a student", "my budget is small") is several words, each before a part of the occurrences
-EARLIER_WORDS = 4
+# the customer's earlier words are tested by their few largest differences summed (what a customer says of
+# themselves, "i'm a student", is a few words, each before a part of the occurrences) and by the squares of all of
+# them summed (said in many words, "my budget is small", "money is tight", no few stand out).  Measured on the travel
+# agent (seed 0): a plain phrasing of ten occurrences against one said after a budget, p 0.17 by the four largest,
+# 0.014 by the squares; two plain phrasings 0.48 and 0.14; the squares alone merged "that is three thousand dollars
+# so it should fit your budget" into the plain price act, which the four largest keep apart
+EARLIER_WORDS = (4, "squares")
 EARLIER = "earlier"  # the family of the customer's words said earlier in the interaction
 
 
@@ -210,7 +215,8 @@ class _Tests:
             return True
         if not self.earlier_alpha or not len(self.earlier):
             return False
-        return self._differ(a, b, self.earlier, EARLIER_WORDS, self.earlier_alpha)
+        half = self.earlier_alpha / 2  # two statistics, each at half the level
+        return any(self._differ(a, b, self.earlier, top, half) for top in EARLIER_WORDS)
 
     def _sample(self, rows: np.ndarray) -> np.ndarray:
         if len(rows) <= SAMPLE:
@@ -235,9 +241,9 @@ class _Tests:
                 split[rows[self.rng.permutation(len(rows))[:in_a]], k] = 1.0
         return split
 
-    def _differ(self, a: np.ndarray, b: np.ndarray, columns: np.ndarray, top: int, alpha: float) -> bool:
-        """The permutation test: are the ``top`` largest standardised differences of a context's rate, summed,
-        beyond chance?"""
+    def _differ(self, a: np.ndarray, b: np.ndarray, columns: np.ndarray, top: int | str, alpha: float) -> bool:
+        """The permutation test: are the ``top`` largest standardised differences of a context's rate summed (or,
+        ``top="squares"``, all of them squared), beyond chance?"""
         x = self.features[np.concatenate([a, b])][:, columns]
         counts = np.asarray(x.sum(axis=0)).ravel()
         seen = np.flatnonzero(counts >= MIN_COUNT)
@@ -252,7 +258,9 @@ class _Tests:
         in_a = np.asarray(x.T @ split) / n_a
         in_b = (counts[:, None] - in_a * n_a) / (n - n_a)
         z = np.abs(in_a - in_b) / spread[:, None]
-        if top == 1 or z.shape[0] <= top:
+        if top == "squares":
+            largest = np.square(z).sum(axis=0)
+        elif top == 1 or z.shape[0] <= top:
             largest = z.max(axis=0) if top == 1 else z.sum(axis=0)
         else:
             largest = -np.partition(-z, top - 1, axis=0)[:top].sum(axis=0)

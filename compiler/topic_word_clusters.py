@@ -37,7 +37,7 @@ from cuecard.runtime.vectorizer import UtteranceVectorizer
 
 from .speech_clustering import unit_centroids
 from .state import CompileState, SpeechActions
-from .typical_utterances import typical_and_examples
+from .typical_utterances import HeardPairs, typical_and_examples
 
 ONE_ANSWER = 2 / 3
 USUAL = 0.1  # a member moves only to a cluster this share of whose replies are the reply it had
@@ -84,11 +84,12 @@ def _retold(state: CompileState, found: SpeechActions, moved: np.ndarray, texts:
     says, examples = list(found.says), list(found.examples)
     vectors = state.vectors["customer"].matrix
     rng = np.random.default_rng(state.params.speech.seed)
+    heard = HeardPairs(texts)
     changed = np.unique(np.concatenate([found.labels[moved != found.labels], moved[moved != found.labels]]))
     for k in changed[changed >= 0]:
         members = np.flatnonzero(moved == k)
         if len(members):
-            says[k], examples[k] = typical_and_examples(texts, vectors, members, state.params, rng)
+            says[k], examples[k] = typical_and_examples(texts, vectors, members, state.params, rng, heard)
     sizes = np.bincount(moved[moved >= 0], minlength=len(found.ids))
     return replace(found, labels=moved, says=tuple(says), examples=tuple(examples), sizes=tuple(int(n) for n in sizes))
 

@@ -228,14 +228,14 @@ class Interpreter:
         self.scorers = load_scorers(ruleset) if scorers is None else list(scorers)
 
     def topic_named_by(self, action_id: str | None) -> tuple[str, str] | None:
-        """(topic, topic word) when the customer action's examples name that topic, nearly all of them (an
-        utterance placed on "what about the antarctica trip" is about antarctica, though it says "that south pole
-        ship trip"); None otherwise, or with ``matcher.topic_from_examples`` off."""
+        """(topic, topic word) when the customer action's utterances (its phrasings and examples) name that topic,
+        nearly all of them (an utterance placed on "what about the antarctica trip" is about antarctica, though it
+        says "that south pole ship trip"); None otherwise, or with ``matcher.topic_from_examples`` off."""
         if action_id is None or not self.ruleset.matcher.topic_from_examples:
             return None
         if action_id not in self._topic_named_by:
-            examples = self.ruleset.action(action_id).examples
-            self._topic_named_by[action_id] = _topic_named(examples, self.topic_words)
+            utterances = self.ruleset.action(action_id).utterances
+            self._topic_named_by[action_id] = _topic_named(utterances, self.topic_words)
         return self._topic_named_by[action_id]
 
     def _texts(self):

@@ -15,6 +15,7 @@ draft's topics name acts instead of clusters.
 
 from __future__ import annotations
 
+from collections import Counter
 from dataclasses import replace
 
 import numpy as np
@@ -28,10 +29,11 @@ from ..example_cleaning import clean_examples
 from ..interchangeable import EARLIER, Occurrences, interchangeable
 from ..speech_clustering import UNCLUSTERED
 from ..state import AT, WAIT, CompileState, SpeechActions
-from ..topic_word_clusters import regrouped
+from ..topic_word_clusters import USUAL, regrouped
 from .sequences import sequences
 from .topic_actions import topics_of_exchanges
 
+AGAIN = 2  # a reply an act was given fewer times than this is no way it is answered
 NONE = "-"  # the context where there is none: no previous agent act, no topic yet, the end of the interaction
 
 
@@ -53,6 +55,7 @@ def acts(state: CompileState) -> CompileState:
         customer = regrouped(state, _replies(state, agent), _customer_topics(state, topic_of))
         found = _customer_occurrences(state, topic_of, customer, agent)
         customer = _merged(customer, _groups(found, len(customer.ids), state), state)
+        customer = _answered_as_usual(state, customer, _replies(state, agent))
     customer, agent = _named(state, customer, agent)
     renamed = {**_renames(state.actions["customer"], customer), **_renames(state.actions["agent"], agent)}
     after = sequences(replace(state, actions={"customer": customer, "agent": agent}))
@@ -78,8 +81,10 @@ def _groups(found: Occurrences, n: int, state: CompileState, *, earlier: bool = 
 
 def _folded(coarse: list[list[int]], fine: list[list[int]], sizes) -> tuple[list[list[int]], set[int]]:
     """The groups found without the test on the customer's earlier words, and the clusters of each that the test
-    keeps apart from its largest part: said only to a customer who said something of themselves, they are part of
-    the act (what it answers, how often) but not phrasings a robot without memory says in turn."""
+    keeps apart from the part holding its largest cluster: said only to a customer who said something of
+    themselves, they are part of the act (what it answers, how often) but not phrasings a robot without memory says
+    in turn.  The part with the largest cluster, not the largest part: a phrasing said to every customer is said
+    more often than one said to some, while parts of a few clusters each can be within a turn of one size."""
     home = {k: i for i, group in enumerate(coarse) for k in group}
     parts: dict[int, list[list[int]]] = {}
     for group in fine:
@@ -89,7 +94,7 @@ def _folded(coarse: list[list[int]], fine: list[list[int]], sizes) -> tuple[list
         parts.setdefault(max(votes, key=lambda i: (votes[i], -i)), []).append(group)
     groups, unsaid = [], set()
     for pieces in parts.values():
-        pieces = sorted(pieces, key=lambda g: (-sum(sizes[k] for k in g), g[0]))
+        pieces = sorted(pieces, key=lambda g: (-max(sizes[k] for k in g), -sum(sizes[k] for k in g), g[0]))
         groups.append(sorted(k for g in pieces for k in g))
         unsaid.update(k for g in pieces[1:] for k in g)
     return sorted(groups), unsaid
@@ -293,13 +298,42 @@ def _covering(member_examples: list[tuple[str, ...]], sizes: list[int], k: int, 
     return tuple(out)
 
 
+def _answered_as_usual(state: CompileState, found: SpeechActions, replies: dict) -> SpeechActions:
+    """The customer's acts without the phrasings and examples the agent answered as the act seldom is: every turn
+    saying one got a reply under :data:`USUAL` of the act's, or one given to the act once (no way it is answered).
+    "let's book the city break in london", clustered with "tell me about the city break in london" for the name
+    they share, is answered "great choice"; shown as a phrasing or an example of the "tell me about" it would tell
+    a reader, and the matcher, what that act is not.  An act keeps its typical utterance whatever it says, where no
+    phrasing of it is answered as usual."""
+    texts = [u.text for u in state.utterances["customer"]]
+    counts: list[Counter] = [Counter() for _ in found.ids]
+    by_text: list[dict] = [{} for _ in found.ids]
+    for i, label in enumerate(found.labels):
+        reply = replies.get(i)
+        if label >= 0 and reply is not None:
+            counts[label][reply] += 1
+            by_text[label].setdefault(texts[i], set()).add(reply)
+    also = found.also_says or ((),) * len(found.ids)
+    says, more, examples = [], [], []
+    for k in range(len(found.ids)):
+        total = sum(counts[k].values()) or 1
+        usual = {reply for reply, n in counts[k].items() if n >= max(USUAL * total, AGAIN)}
+        denied = {text for text, got in by_text[k].items() if not got & usual}
+        phrasings = [p for p in (found.says[k], *also[k]) if p not in denied] or [found.says[k]]
+        says.append(phrasings[0])
+        more.append(tuple(phrasings[1:]))
+        examples.append(tuple(e for e in found.examples[k] if e not in denied and e not in phrasings))
+    return replace(found, says=tuple(says), also_says=tuple(more), examples=tuple(examples))
+
+
 def _named(state: CompileState, customer: SpeechActions, agent: SpeechActions):
     """Both roles' acts named from the words their utterances in the file (phrasings and examples) share: what a
-    reader, and lint's CC403, judges the name by.  Unique across roles and ``wait``.  The customer's examples
-    are first cleaned as the file's will be (none the matcher gives another act: :mod:`..example_cleaning`)."""
+    reader, and lint's CC403, judges the name by.  Unique across roles and ``wait``.  The examples are first
+    cleaned as the file's will be (:mod:`..example_cleaning`: no repeats, no customer's the matcher gives another
+    act), so the name is judged on what the file shows."""
     taken = {WAIT}
     out = []
-    customer = _cleaned(customer, state.draft.matcher)
+    customer, agent = _cleaned(customer, agent, state.draft.matcher)
     for found in (customer, agent):
         words = []
         for index, says in enumerate(found.says):
@@ -309,13 +343,20 @@ def _named(state: CompileState, customer: SpeechActions, agent: SpeechActions):
     return out[0], out[1]
 
 
-def _cleaned(found: SpeechActions, settings) -> SpeechActions:
-    also = found.also_says or ((),) * len(found.ids)
-    acts = [
-        Action(f"act{k}", "customer", says, examples, also_says=more)
-        for k, (says, examples, more) in enumerate(zip(found.says, found.examples, also))
-    ]
-    return replace(found, examples=tuple(a.examples for a in clean_examples(acts, settings)))
+def _cleaned(customer: SpeechActions, agent: SpeechActions, settings) -> tuple[SpeechActions, SpeechActions]:
+    acts = []
+    for role, found in (("customer", customer), ("agent", agent)):
+        also = found.also_says or ((),) * len(found.ids)
+        acts.extend(
+            Action(f"{role}{k}", role, says, examples, also_says=more)
+            for k, (says, examples, more) in enumerate(zip(found.says, found.examples, also))
+        )
+    cleaned = clean_examples(acts, settings)
+    n = len(customer.ids)
+    return (
+        replace(customer, examples=tuple(a.examples for a in cleaned[:n])),
+        replace(agent, examples=tuple(a.examples for a in cleaned[n:])),
+    )
 
 
 def _renames(before: SpeechActions, after: SpeechActions) -> dict[str, str]:

@@ -13,7 +13,7 @@ import numpy as np
 
 from ..speech_clustering import UNCLUSTERED, cluster_speech
 from ..state import WAIT, CompileState, SpeechActions
-from ..typical_utterances import typical_and_examples, unique_ids
+from ..typical_utterances import HeardPairs, typical_and_examples, unique_ids
 
 
 def speech_actions(state: CompileState, role: str) -> CompileState:
@@ -28,9 +28,10 @@ def speech_actions(state: CompileState, role: str) -> CompileState:
     labels = np.where(labels >= 0, relabel[np.maximum(labels, 0)], UNCLUSTERED)
     says, examples, sizes = [], [], []
     rng = np.random.default_rng(params.speech.seed)
+    heard = HeardPairs(texts)
     for k in range(len(order)):
         members = np.flatnonzero(labels == k)
-        typical, shown = typical_and_examples(texts, vectors, members, params, rng)
+        typical, shown = typical_and_examples(texts, vectors, members, params, rng, heard)
         says.append(typical)
         examples.append(shown)
         sizes.append(len(members))

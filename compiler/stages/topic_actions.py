@@ -35,7 +35,7 @@ from cuecard.runtime.text import content_stems
 from ..replay import EstimatorTracker, replay
 from ..speech_clustering import UNCLUSTERED
 from ..state import WAIT, CompileState, SpeechActions, speech_id
-from ..typical_utterances import examples_of, medoid, unique_ids
+from ..typical_utterances import HeardPairs, examples_of, medoid, unique_ids
 from .sequences import sequences
 
 
@@ -112,6 +112,7 @@ def _split(state: CompileState, found: SpeechActions, parts: dict[int, list], to
     says, examples, sizes, topic_of = list(found.says), list(found.examples), list(found.sizes), {}
     ids: list = list(found.ids)
     rng = np.random.default_rng(params.speech.seed)
+    heard = HeardPairs(texts)
     taken = {WAIT} | set(found.ids) | set(state.actions["customer"].ids)
     for label, topics in sorted(parts.items()):
         members = np.flatnonzero(found.labels == label)
@@ -130,7 +131,7 @@ def _split(state: CompileState, found: SpeechActions, parts: dict[int, list], to
                 ids.append(None), says.append(None), examples.append(None), sizes.append(None)
             labels[chosen] = index
             ids[index], says[index], sizes[index] = new_id, texts[centres[t]], len(chosen)
-            picked = examples_of(vectors, chosen, centres[t], params.max_examples, params.examples)
+            picked = examples_of(texts, vectors, chosen, centres[t], params.max_examples, params.examples, heard)
             examples[index] = tuple(dict.fromkeys(texts[i] for i in picked))
             topic_of[new_id] = t
     split = SpeechActions(labels, tuple(ids), tuple(says), tuple(examples), tuple(sizes), found.share_clustered)

@@ -217,3 +217,57 @@ def test_an_example_repeating_a_phrasings_words_is_not_shown():
     )
     (cleaned,) = clean_examples([goodbye], settings=None)
     assert cleaned.examples == ("thanks, bye",)  # the others say a phrasing's words (or another example's)
+
+
+def test_examples_are_distinct_wordings_heard_again_the_most_said_first():
+    """At scale the members most like the typical utterance are its own copies: the examples are distinct wordings,
+    the most said first.  A wording said once is one only where each pair of its neighbouring words was said
+    elsewhere too: a recognition error puts words side by side that nobody said."""
+    from cuecard.compiler.typical_utterances import HeardPairs, most_typical
+    from cuecard.runtime.vectorizer import UtteranceVectorizer
+
+    texts = (
+        ["how much is the desert trip"] * 20
+        + ["so how much is the desert trip"] * 3
+        + ["how much is the desert trip again"] * 5
+        + ["how much is the desert trip now"]  # said once, its pair "trip now" by nobody else
+        + ["so how much is the desert trip again"]  # said once, every pair of it said elsewhere
+    )
+    vectors = UtteranceVectorizer().fit_transform(texts)
+    members = np.arange(len(texts))
+    picked = [texts[i] for i in most_typical(texts, vectors, members, 0, 8)]
+    assert picked == [
+        "how much is the desert trip",
+        "how much is the desert trip again",
+        "so how much is the desert trip",
+    ]
+    heard = HeardPairs(texts)
+    assert heard.heard_elsewhere("so how much is the desert trip again")
+    assert not heard.heard_elsewhere("how much is the desert trip now")
+    picked = [texts[i] for i in most_typical(texts, vectors, members, 0, 8, heard)]
+    assert picked[:3] == [
+        "how much is the desert trip",
+        "how much is the desert trip again",
+        "so how much is the desert trip",
+    ]
+    assert picked[3:] == ["so how much is the desert trip again"]
+
+
+def test_a_customer_act_shows_no_wording_its_replies_deny():
+    """Every phrasing and example of a compiled customer act was answered, somewhere in the corpus, as the act
+    usually is (the simulator's gold judges the result: seed 4 had "i'd like to book the city break in london" as
+    a phrasing of the "tell me about london" its cluster joined for the name they share)."""
+    corpus = list(simulate(load_scenario("travel-agent"), 192, seed=4))
+    ruleset, _ = compile_corpus(corpus)
+    normal = [normalise_turns(i) for i in corpus]
+    intent: dict = {}
+    for interaction in normal:
+        for turn in interaction.turns:
+            if turn.speaker == "customer" and turn.text:
+                intent.setdefault(turn.text, Counter())[(turn.gold or {}).get("intent")] += 1
+    mixed = []
+    for action in ruleset.actions_of("customer"):
+        gold = {intent[t].most_common(1)[0][0] for t in action.utterances if t in intent}
+        if len(gold) > 1:
+            mixed.append(action.id)
+    assert len(mixed) <= 1, mixed

@@ -276,15 +276,28 @@ def test_an_utterance_placed_on_an_action_whose_examples_name_a_topic_is_about_t
 
 
 @pytest.mark.parametrize("naming, named", [(9, True), (8, False)])
-def test_an_action_names_a_topic_when_nine_in_ten_of_its_examples_do(naming, named):
-    # the examples that name nothing come first: counting stops once too few are left to name a topic
-    examples = [f"tell me more {k}" for k in range(10 - naming)] + [f"the sahara trip {k}" for k in range(naming)]
+def test_an_action_names_a_topic_when_nine_in_ten_of_its_utterances_do(naming, named):
+    # what it says ("tell me about it") and the examples that name nothing come first: counting stops once too
+    # few are left to name a topic
+    examples = [f"tell me more {k}" for k in range(9 - naming)] + [f"the sahara trip {k}" for k in range(naming)]
     listed = ", ".join(examples)
     text = NAMED.replace("examples: [tell me about london, tell me about the sahara]", f"examples: [{listed}]")
     interpreter = Interpreter(loads(text), scorers=[])
     assert interpreter.topic_named_by("tell_me_about") == (("desert", "sahara") if named else None)
     assert interpreter.topic_named_by("about_the_sahara") == ("desert", "sahara")
     assert interpreter.topic_named_by("how_much_is_it") is None  # no examples but what it says
+
+
+def test_an_act_whose_phrasings_name_a_topic_names_it_with_one_example():
+    """A compiled act shows its phrasings and few examples beside them: they count alike."""
+    text = NAMED.replace(
+        "says: what about the sahara trip\n    examples: [what about the sahara trip, so the sahara trip then, and "
+        "the sahara trip]",
+        "says: [what about the sahara trip, so the sahara trip then, and the sahara trip]\n    examples: [the sahara one]",
+    )
+    assert "examples: [the sahara one]" in text
+    interpreter = Interpreter(loads(text), scorers=[])
+    assert interpreter.topic_named_by("about_the_sahara") == ("desert", "sahara")
 
 
 def test_topic_from_examples_false_leaves_the_topic_to_the_utterances_words():
