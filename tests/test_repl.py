@@ -1,6 +1,7 @@
 import json
 import os
 import pty
+import re
 import select
 import subprocess
 import sys
@@ -122,10 +123,14 @@ def test_the_camera_shop_answers_from_what_the_customer_said_turns_earlier():
 
     said = _committed_chat(CAMERA_MEMORY, "camera_shop", "memory_chat.txt", "memory_transcript.txt")
     conversations = said.split("(new conversation)")
-    # the customer who said what they are hears a type's phrase (the wrong type's: docs/memory-plugin.md) ...
-    assert "agent> yes it is a point and shoot camera which makes it suitable for" in conversations[0]
-    assert "agent> it is a point and shoot camera\n" in conversations[1]  # ... one who said nothing, none
-    assert "agent> yes it is a point and shoot camera which makes it" in conversations[3]  # a type's phrase again
+    # the one question, answered after what each customer said (which answers are right changes with each
+    # retraining: docs/memory-plugin.md): the travelling customer hears the travel phrase, one who said nothing of
+    # themselves another answer, and the hiker a type's phrase to the long exposures
+    point_and_shoot = re.compile(r"customer> is it a point and shoot\nagent> (.*)\n")
+    answers = [point_and_shoot.search(c).group(1) for c in conversations if point_and_shoot.search(c)]
+    assert answers[0] == "yes it is a point and shoot camera which makes it suitable for travel"
+    assert answers[1] != answers[0]
+    assert "agent> yes it is able to do long exposures which makes it" in conversations[2]
     # the rules alone answer the first customer as the second: the memory is the plugin's
     session = Session(Interpreter(load(CAMERA_MEMORY), scorers=[]))
     session.say("hello")

@@ -8,28 +8,28 @@ description: 'The memory GRU (thesis sections 2.5.2-2.5.4): per customer turn, a
   agent actions.'
 weights:
   file: camera_shop_memory.memory.safetensors
-  sha256: 38deaaa4cf9ef7432fb2f3ac85488f3e0afab38aab8c30249e067c9b82b43019
+  sha256: 4ddb1de8c2ff0dec74f85f525ca34d405ec505b7086bfdb8cfb00bd514342083
 trained_against:
   ruleset:
     file: camera_shop_memory.yaml
-    sha256: 6c6a41f761fba584b857eb48ca6a3481d00a48028826ac92aaa4fc2c29b7b91d
-    agent_actions: 327
+    sha256: 7c7aacde65b8a8248f9b0fd8c86a8d5dc41f377e8b0925c9709946f5349a901e
+    agent_actions: 328
   corpus:
     file: camera-shop.jsonl
     sha256: 06191a779a21838e29d8ae5bf5cb3824682a1422b02223c9da729e89c7f8ea00
     interactions: 2000
     customer_turns: 26129
-    agent_turns_placed: 0.8584
+    agent_turns_placed: 0.859
 network:
-  inputs: 688
+  inputs: 687
   dense:
   - 256
   - 256
   - 256
   activation: leaky relu (slope 0.01)
   gru_units: 128
-  outputs: 327
-  parameters: 498375
+  outputs: 328
+  parameters: 498248
 training:
   loss: cross entropy, each action weighted inversely to its frequency
   optimiser: adam
@@ -53,493 +53,491 @@ training:
   recall: 5.0
   min_count: 2
   seed: 0
-  epochs_run: 40
-  best_epoch: 28
-  seconds: 287.4
+  epochs_run: 48
+  best_epoch: 36
+  seconds: 697.3
 metrics:
-  validation_accuracy: 0.5676
-  validation_turns: 2114
+  validation_accuracy: 0.5432
+  validation_turns: 2119
 annotations:
 - label: art_school
-  unit: 40
-  mi_bits: 0.2255
-  mean_mi_bits_all_units: 0.0596
+  unit: 31
+  mi_bits: 0.1885
+  mean_mi_bits_all_units: 0.0475
   activation:
-    set: 0.879
-    unset: -0.017
+    set: -0.787
+    unset: 0.334
   holds_when:
-    above: 0.8997
-    balanced_accuracy: 0.858
+    below: -0.7905
+    balanced_accuracy: 0.8244
   gates_binary:
-    update: 0.823
-    reset: 0.6978
-  set_by:
-  - action: want_to_make_pictures_of_family
-    says: i don't know
-    turns: 80
-  - action: nothing_fancy_just_everyday_photos
-    says: nothing fancy just everyday photos
-    turns: 56
-  - action: <silence>
-    says: (silence)
-    turns: 54
-- label: everyday_photos
-  unit: 20
-  mi_bits: 0.1313
-  mean_mi_bits_all_units: 0.0445
-  activation:
-    set: -0.784
-    unset: 0.22
-  holds_when:
-    below: -0.8101
-    balanced_accuracy: 0.7828
-  gates_binary:
-    update: 0.8264
-    reset: 0.5524
-  set_by:
-  - action: look
-    says: i'm just browsing
-    turns: 160
-  - action: want_to_make_pictures_of_family
-    says: i don't know
-    turns: 111
-  - action: nothing_fancy_just_everyday_photos
-    says: nothing fancy just everyday photos
-    turns: 99
-- label: expert_user
-  unit: 115
-  mi_bits: 0.1548
-  mean_mi_bits_all_units: 0.0463
-  activation:
-    set: 0.605
-    unset: -0.457
-  holds_when:
-    above: 0.7419
-    balanced_accuracy: 0.7919
-  gates_binary:
-    update: 0.8302
-    reset: 0.6246
-  set_by:
-  - action: <silence>
-    says: (silence)
-    turns: 67
-  - action: no_idea_yet_or_not_sure
-    says: no idea yet
-    turns: 60
-  - action: thank_much_or_excuse_or_help
-    says: excuse he
-    turns: 47
-- label: family_and_friends
-  unit: 36
-  mi_bits: 0.1713
-  mean_mi_bits_all_units: 0.0473
-  activation:
-    set: -0.916
-    unset: 0.008
-  holds_when:
-    below: -0.8281
-    balanced_accuracy: 0.8313
-  gates_binary:
-    update: 0.8695
-    reset: 0.5474
-  set_by:
-  - action: want_to_make_pictures_of_family
-    says: i don't know
-    turns: 82
-  - action: mostly_or_family_pictures
-    says: for family pictures
-    turns: 78
-  - action: no_idea_yet_or_not_sure
-    says: no idea yet
-    turns: 74
-- label: nighttime
-  unit: 47
-  mi_bits: 0.1175
-  mean_mi_bits_all_units: 0.0436
-  activation:
-    set: -0.704
-    unset: 0.082
-  holds_when:
-    below: -0.6107
-    balanced_accuracy: 0.7225
-  gates_binary:
-    update: 0.9259
-    reset: 0.714
-  set_by:
-  - action: <silence>
-    says: (silence)
-    turns: 180
-  - action: look
-    says: i'm just browsing
-    turns: 155
-  - action: nothing_fancy_just_everyday_photos
-    says: nothing fancy just everyday photos
-    turns: 99
-- label: novice_user
-  unit: 34
-  mi_bits: 0.1208
-  mean_mi_bits_all_units: 0.0481
-  activation:
-    set: -0.303
-    unset: 0.26
-  holds_when:
-    below: 0.8324
-    balanced_accuracy: 0.6661
-  gates_binary:
-    update: 0.9267
-    reset: 0.7265
+    update: 0.7883
+    reset: 0.6405
   set_by:
   - action: camera
     says: i need a new camera
-    turns: 239
-  - action: about_the_sony
-    says: can you tell me about the sony
-    turns: 139
-  - action: thank_much_or_excuse_or_help
-    says: excuse he
-    turns: 64
-- label: outdoors
-  unit: 92
-  mi_bits: 0.1042
-  mean_mi_bits_all_units: 0.0381
+    turns: 232
+  - action: want_to_make_pictures_of_family
+    says: i don't know
+    turns: 46
+  - action: <unknown>
+    says: i'm studying photography at art school
+    turns: 46
+- label: everyday_photos
+  unit: 63
+  mi_bits: 0.1079
+  mean_mi_bits_all_units: 0.0399
   activation:
-    set: -0.633
-    unset: -0.071
+    set: -0.886
+    unset: 0.016
   holds_when:
-    below: -0.452
-    balanced_accuracy: 0.6771
+    below: -0.786
+    balanced_accuracy: 0.7552
   gates_binary:
-    update: 0.8748
-    reset: 0.6568
+    update: 0.9475
+    reset: 0.6846
   set_by:
+  - action: excuse_or_snapshots
+    says: excuse he
+    turns: 97
+  - action: want_to_make_pictures_of_family
+    says: i don't know
+    turns: 80
+  - action: <unknown>
+    says: i'm studying photography at art school
+    turns: 46
+- label: expert_user
+  unit: 69
+  mi_bits: 0.1487
+  mean_mi_bits_all_units: 0.0466
+  activation:
+    set: -0.852
+    unset: 0.333
+  holds_when:
+    below: -0.511
+    balanced_accuracy: 0.841
+  gates_binary:
+    update: 0.8955
+    reset: 0.6789
+  set_by:
+  - action: thank_would_or_high_or_osaka
+    says: help
+    turns: 76
   - action: hi_or_hello
     says: hi
-    turns: 1280
+    turns: 36
+  - action: version
+    says: version
+    turns: 28
+- label: family_and_friends
+  unit: 16
+  mi_bits: 0.1356
+  mean_mi_bits_all_units: 0.0435
+  activation:
+    set: 0.779
+    unset: -0.205
+  holds_when:
+    above: 0.729
+    balanced_accuracy: 0.7826
+  gates_binary:
+    update: 0.89
+    reset: 0.5318
+  set_by:
+  - action: camera
+    says: i need a new camera
+    turns: 187
+  - action: want_to_make_pictures_of_family
+    says: i don't know
+    turns: 80
+  - action: <unknown>
+    says: i'm studying photography at art school
+    turns: 46
+- label: nighttime
+  unit: 22
+  mi_bits: 0.1062
+  mean_mi_bits_all_units: 0.0384
+  activation:
+    set: 0.614
+    unset: -0.248
+  holds_when:
+    above: -0.1494
+    balanced_accuracy: 0.7478
+  gates_binary:
+    update: 0.83
+    reset: 0.5978
+  set_by:
+  - action: want_to_make_pictures_of_family
+    says: i don't know
+    turns: 155
+  - action: excuse_or_snapshots
+    says: excuse he
+    turns: 105
+  - action: idea_yet_or_hard_to_say
+    says: no idea yet
+    turns: 86
+- label: novice_user
+  unit: 108
+  mi_bits: 0.1311
+  mean_mi_bits_all_units: 0.046
+  activation:
+    set: 0.729
+    unset: -0.084
+  holds_when:
+    above: 0.1845
+    balanced_accuracy: 0.7345
+  gates_binary:
+    update: 0.8826
+    reset: 0.5859
+  set_by:
+  - action: having_a_look_around
+    says: i'm just browsing
+    turns: 172
   - action: <silence>
     says: (silence)
-    turns: 90
-  - action: nothing_fancy_just_everyday_photos
-    says: nothing fancy just everyday photos
-    turns: 37
-- label: pets
-  unit: 15
-  mi_bits: 0.1229
-  mean_mi_bits_all_units: 0.044
+    turns: 107
+  - action: excuse_or_snapshots
+    says: excuse he
+    turns: 97
+- label: outdoors
+  unit: 81
+  mi_bits: 0.1259
+  mean_mi_bits_all_units: 0.0408
   activation:
-    set: 0.794
-    unset: -0.166
+    set: 0.495
+    unset: -0.126
   holds_when:
-    above: 0.5919
-    balanced_accuracy: 0.799
+    above: -0.8705
+    balanced_accuracy: 0.6916
   gates_binary:
-    update: 0.7985
-    reset: 0.6372
+    update: 0.8625
+    reset: 0.6783
   set_by:
-  - action: mostly_or_family_pictures
-    says: for family pictures
-    turns: 103
-  - action: want_to_make_pictures_of_family
-    says: i don't know
-    turns: 81
-  - action: no_idea_yet_or_not_sure
+  - action: thank_would_or_high_or_osaka
+    says: help
+    turns: 132
+  - action: <silence>
+    says: (silence)
+    turns: 100
+  - action: idea_yet_or_hard_to_say
     says: no idea yet
-    turns: 79
-- label: sports
-  unit: 84
-  mi_bits: 0.1694
-  mean_mi_bits_all_units: 0.0451
+    turns: 90
+- label: pets
+  unit: 44
+  mi_bits: 0.1053
+  mean_mi_bits_all_units: 0.0397
   activation:
-    set: -0.817
-    unset: 0.313
+    set: 0.57
+    unset: -0.366
   holds_when:
-    below: -0.8485
-    balanced_accuracy: 0.8234
+    above: -0.2036
+    balanced_accuracy: 0.7822
   gates_binary:
-    update: 0.8467
-    reset: 0.6669
+    update: 0.8205
+    reset: 0.6077
   set_by:
+  - action: having_a_look_around
+    says: i'm just browsing
+    turns: 164
   - action: want_to_make_pictures_of_family
     says: i don't know
+    turns: 152
+  - action: <silence>
+    says: (silence)
+    turns: 95
+- label: sports
+  unit: 99
+  mi_bits: 0.1654
+  mean_mi_bits_all_units: 0.0432
+  activation:
+    set: 0.877
+    unset: -0.132
+  holds_when:
+    above: 0.9094
+    balanced_accuracy: 0.8381
+  gates_binary:
+    update: 0.8967
+    reset: 0.6623
+  set_by:
+  - action: excuse_or_snapshots
+    says: excuse he
     turns: 67
-  - action: no_idea_yet_or_not_sure
+  - action: idea_yet_or_hard_to_say
     says: no idea yet
     turns: 63
-  - action: thank_much_or_excuse_or_help
-    says: excuse he
-    turns: 37
+  - action: ll
+    says: i'll take the canon
+    turns: 29
 - label: travel
   unit: 111
-  mi_bits: 0.1215
-  mean_mi_bits_all_units: 0.0394
+  mi_bits: 0.1431
+  mean_mi_bits_all_units: 0.0383
   activation:
-    set: 0.734
-    unset: -0.131
+    set: 0.779
+    unset: -0.12
   holds_when:
-    above: 0.0018
-    balanced_accuracy: 0.7506
+    above: 0.4062
+    balanced_accuracy: 0.803
   gates_binary:
-    update: 0.8981
-    reset: 0.7549
+    update: 0.7451
+    reset: 0.6692
   set_by:
-  - action: mostly_or_family_pictures
-    says: for family pictures
-    turns: 101
-  - action: want_to_make_pictures_of_family
-    says: i don't know
-    turns: 77
-  - action: thank_much_or_excuse_or_help
+  - action: thank_would_or_high_or_osaka
+    says: help
+    turns: 109
+  - action: idea_yet_or_hard_to_say
+    says: no idea yet
+    turns: 83
+  - action: excuse_or_snapshots
     says: excuse he
-    turns: 64
+    turns: 54
 gates:
   binary_share_all_units:
-    update: 0.7905
-    reset: 0.6834
+    update: 0.7802
+    reset: 0.6903
   bar: a gate value within 0.1 of 0 or 1 counts as binary
   turns: 26129
 annotation_method: mutual information between each gold memory label and each GRU unit's activation, k-nearest-neighbour estimator
   (Ross 2014, k=3) on 8000 of 26129 training turns, in bits
 actions:
 - wait-at-counter
-- how_can_i_help-at-middle
-- nikon_the_sony_and_the_canon-at-middle
-- canon_2-at-canon
+- can_i_help-at-middle
+- nikon_the_sony-at-middle
+- canon_introduce-at-canon
 - equipped_with_many_autofocus_points-at-nikon
 - no_not_fully_manual_if_you_want-at-nikon
 - anything_else-at-nikon
-- light-at-sony
+- light_2-at-sony
 - time-at-sony
 - let-at-middle
-- equipped_with_glamour_retouch_effects_which-at-nikon
-- not_all_no-at-nikon
-- full_which_makes_it_suitable_for_everyday-at-nikon
-- sony-at-sony
+- equipped_with_glamour_retouch_which_makes-at-nikon
+- all_no-at-nikon
+- full_of_preset_modes_which-at-nikon
+- sony_2-at-sony
 - not_really_no-at-canon
 - thanks_2-at-canon
 - one_is_bye_into_long_so_exposures-at-sony
-- no_not_very_light-at-canon
+- not_very_light-at-canon
 - expensive_side-at-canon
 - point_and_shoot_camera-at-nikon
-- counter-at-nikon
+- ll_3-at-nikon
 - thanks_2-at-nikon
-- not_all_no-at-middle
+- all_no-at-middle
 - nikon_2-at-nikon
 - what-at-middle
 - want_the_canon_it_is_able-at-sony
 - not_suitable_in_white-at-sony
 - thanks_2-at-sony
 - able_to_do_long_exposures_which_makes_it_good_2-at-sony
-- available-at-sony
+- available_in_black-at-sony
 - fully_manual_if_you_want_which_makes-at-sony
-- no_it_is_not_great_at_high_iso-at-sony
+- not_great_at_high_iso-at-sony
 - equipped_with_many_autofocus_points-at-sony
 - light_which_makes_it_good_for_the_outdoors-at-nikon
-- available_silver-at-nikon
+- available_in_silver-at-nikon
 - time-at-nikon
-- one_nice_thing_is_that_it_is_able_to_do_long-at-canon
+- nice_thing_is_that_it_is_able_to_do_long-at-canon
 - full_frame_camera-at-canon
 - mirrorless_camera-at-sony
-- counter-at-sony
+- ll_3-at-sony
 - let-at-counter
-- preset_modes_makes_it_great_for_family-at-sony
-- no_unfortunately_this_one_is_not_quite_heavy-at-sony
-- available_silver-at-sony
+- full_of_preset_modes_which_great_for_family-at-sony
+- no_unfortunately_this_one_quite_heavy-at-sony
+- available_in_silver-at-sony
 - not_really_no-at-sony
-- no_not_available_in_lots_of_colors-at-sony
-- want_the_canon_available-at-canon
-- available-at-canon
+- no_not_available_in_lots-at-sony
+- canon_is_the_one-at-canon
+- available_in_black-at-canon
 - no_it_is_not_a_point_and_shoot_camera-at-canon
-- how_can_i_help-at-canon
-- want_the_nikon_it_is_available-at-nikon
-- equipped_with_glamour_retouch_effects_which_family-at-nikon
+- can_i_help-at-canon
+- nikon_it_is_available-at-nikon
+- equipped_with_glamour_retouch_effects_which_friends-at-nikon
 - equipped_with_many_autofocus_points_which_makes_family-at-nikon
-- preset_modes_makes_it_great_for_family-at-nikon
-- camera_is_all_in_red-at-nikon
+- full_of_preset_modes_which_great_for_family-at-nikon
+- all_in_red-at-nikon
 - equipped_with_glamour_retouch_effects-at-nikon
-- point_and_shoot_camera_which_makes_it_great-at-nikon
+- point_and_shoot_camera_which_great_for_family-at-nikon
 - want_the_sony_it_is_fully_manual-at-sony
-- no_not_equipped_with_glamour_retouch_effects-at-canon
-- dslr_one-at-canon
-- no_it_is_not_available_in_red-at-canon
+- canon_it_is_a_great_camera-at-canon
+- no_not_equipped_with_glamour_retouch-at-canon
+- dslr_2-at-canon
+- not_available_in_red-at-canon
 - anything_else-at-canon
-- not_all_no-at-canon
-- no_it_is_not_available-at-canon
+- all_no-at-canon
+- not_available_in_purple-at-canon
 - no_it_is_not_quite_heavy-at-nikon
 - available_in_purple-at-nikon
 - okay-at-middle
-- no_unfortunately_this_one_is_not_2-at-sony
+- no_unfortunately_this_one-at-sony
 - not_really_no-at-nikon
-- one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-canon
-- counter-at-canon
+- one_of_our_most_popular_models-at-canon
+- ll_3-at-canon
 - let_me_know-at-middle
 - what-at-counter
 - available_in_white-at-sony
-- available_black-at-sony
-- no_not_equipped_with_glamour_retouch_effects-at-sony
+- available-at-sony
+- no_not_equipped_with_glamour_retouch-at-sony
 - anything_else-at-sony
 - no_it_is_not_a_dslr-at-sony
-- no_not_available_in_lots_of_colors-at-canon
-- no_it_is_not_a_mirrorless_camera-at-canon
+- no_not_available_in_lots-at-canon
+- not_a_mirrorless_camera-at-canon
 - no_it_is_not_equipped_with_a_bulb_mode-at-nikon
-- camera_is_available_in_silver-at-nikon
 - fully_manual_if_you_want_which_an_expert-at-sony
 - now_unfortunately_this_one_is_not_available-at-canon
 - should_mention_it_is_a_dslr-at-canon
 - quite_heavy-at-canon
 - one_is_very_light-at-nikon
-- no_it_is_not_great_at_high_iso-at-nikon
-- able_to_do_long_exposures_one-at-sony
+- not_great_at_high_iso-at-nikon
+- able_to_do_long_exposures_2-at-sony
 - equipped_with_many_autofocus_points_which_makes_family-at-sony
-- full_of_artistic_modes_which_makes_it_great-at-sony
+- full_of_artistic_modes-at-sony
 - fully_manual_if_you_want-at-sony
 - no_know_available-at-sony
 - quite_cheap-at-sony
 - great_at_high_iso-at-canon
 - equipped_with_many_autofocus_points_sony-at-nikon
-- what_kind_of_photos_do_you_like_to_take-at-canon
-- available_i_back-at-nikon
+- what_kind_of_photos-at-canon
+- should_mention_it_is_available-at-nikon
 - quite_cheap-at-nikon
-- what_kind_of_photos_do_you_like_to_take-at-middle
+- what_kind_of_photos-at-middle
 - point_and_shoot_camera_which_makes_it_suitable-at-nikon
-- available-at-nikon
+- available_in_black-at-nikon
 - should_mention_it_is_available_in_purple-at-nikon
 - no_it_is_not_available_in_pink-at-sony
 - light_which_makes_it_suitable_for_travel-at-sony
 - canon_fully_manual_if_you_want-at-canon
 - time-at-canon
 - let_me_know-at-counter
-- nikon_the_sony_and_the_canon-at-counter
+- nikon_the_sony-at-counter
 - want_the_canon-at-canon
 - what-at-canon
 - let-at-canon
 - fully_manual_if_you_want-at-canon
-- no_it_is_not_quite_cheap-at-canon
+- not_quite_cheap-at-canon
 - full_of_preset_modes_which_makes_it_great-at-sony
 - now-at-nikon
 - available_in_red-at-nikon
 - fully_manual_if_you_want_which_makes-at-canon
-- equipped-at-canon
+- equipped_with_a_bulb-at-canon
 - available_in_lots_of_colors-at-nikon
-- full_which_makes_it_suitable_for_everyday-at-sony
+- full_of_preset_modes_which-at-sony
 - no_it_is_not_a_point_and_shoot_camera-at-sony
-- no_not_available_in_silver-at-canon
-- one_is_quite_cheap_which_is_perfect-at-nikon
-- no_it_is_not_available-at-sony
+- no_unfortunately_this_one_is_not_available-at-canon
+- quite_cheap_which_is_perfect_for_a_beginner-at-nikon
+- not_available_in_purple-at-sony
 - thing-at-middle
+- ring_you_up_at_the_counter-at-sony
 - full_of_preset_modes_which_is_perfect-at-sony
 - one_nice_thing_is_that_it_is_available_in_red-at-nikon
 - quite_cheap_which_makes_it_good_for_art-at-nikon
 - thanks_3-at-sony
 - thank_4-at-canon
-- no_it_is_not_full_of_artistic_modes-at-nikon
-- great_at_high_iso_which_makes_it_good_2-at-canon
+- not_full_of_artistic_modes-at-nikon
+- ring_you_up_at_the_counter-at-canon
+- great_at_high_iso_which_good_for_the_outdoors-at-canon
+- great_at_high_iso_which_an_expert_like_you_will-at-canon
 - fully_manual_if_you_want_which_an_expert-at-canon
 - full_frame_camera_which_an_expert_like_you_will-at-canon
-- no_not_full_of_preset_modes-at-canon
+- no_not_full_of_preset-at-canon
 - camera_is_available_in_black-at-sony
 - able_to_do_long_exposures_which_makes_it_good_2-at-canon
 - thanks_for_your_time_have_a_preset_afternoon-at-nikon
 - able_to_do_long_exposures_which_makes-at-sony
 - no_it_is_not_available_in_pink-at-canon
 - able_to_do_long_exposures_which_an_expert-at-canon
-- no_it_is_not_full_of_artistic_modes-at-canon
+- not_full_of_artistic_modes-at-canon
 - let-at-sony
-- no_not_available_in_white-at-nikon
-- no_it_is_not_able_to_do_long_exposures-at-nikon
+- not_available_in_white-at-nikon
+- no_it_is_not_able-at-nikon
 - no_it_is_not_a_dslr-at-nikon
-- light-at-nikon
-- camera_is_full_of_preset_modes-at-nikon
-- able_to_do_long_exposures_one-at-canon
+- light_2-at-nikon
+- able_to_do_long_exposures_2-at-canon
 - which_makes_it_good_or_art_school-at-canon
 - great_at_high_iso_which_makes_it_good-at-canon
 - no_it_is_not_on_the_expensive_side-at-sony
 - camera_is_on_the_expensive_side-at-canon
-- no_it_is_not_available_in_red-at-sony
+- not_available_in_red-at-sony
 - full_of_preset_modes_which_makes_it_suitable-at-nikon
-- counter-at-middle
-- no_it_is_not_equipped_with_many_autofocus_points-at-canon
+- not-at-sony
+- not_equipped_with_many_autofocus_points-at-canon
 - camera_is_available_in_white-at-sony
-- great_at_high_iso_which_makes_it_suitable-at-canon
 - one_nice_thing_is_that_it_is_fully_manual-at-canon
 - full_of_preset_modes_which_makes_it_suitable-at-sony
-- no_it_is_not_a_mirrorless_camera-at-nikon
-- one_nice_thing_is_that_it_is_available_in_pink-at-nikon
+- not_a_mirrorless_camera-at-nikon
+- one_nice_available_in_pink-at-nikon
 - able_to_do_long_exposures_which_makes_it_good-at-sony
 - fully_manual_if_you_want_which_makes_it_good-at-canon
-- one_is_full_of_preset_modes-at-nikon
+- full_of_preset_modes-at-nikon
 - available_in_pink-at-nikon
-- one_is_full_of_preset_modes-at-sony
-- should_mention_it_is_available_in_silver-at-sony
-- sony-at-canon
-- one_nice_thing_is_that_it_is_available_in_black-at-canon
+- full_of_preset_modes-at-sony
+- sony_2-at-canon
+- nice_thing_is_that_it_is_available-at-canon
 - one_nice_thing_is_that_it_is_available_in_silver-at-nikon
-- no_not_a_full_frame_camera-at-nikon
-- available_i_back-at-canon
-- light-at-canon
-- point_and_shoot_camera_which_makes_it_suitable_3-at-nikon
+- not_a_full_frame_camera-at-nikon
+- should_mention_it_is_available-at-canon
+- light_2-at-canon
+- point_and_shoot_camera_which_makes_it_suitable_2-at-nikon
 - should_mention_it_is_quite_heavy-at-canon
 - camera_is_a_dslr-at-canon
-- point_and_shoot_camera_which_makes_it_suitable_2-at-nikon
-- sony_it_is_available_in_white-at-sony
+- point_and_shoot_which_suitable_for_everyday-at-nikon
+- sony_it_is_available-at-sony
 - what-at-sony
-- one_nice_thing_is_that_it_is_a_dslr-at-canon
+- one_thing_is_that_it_is_a_dslr-at-canon
 - equipped_with_many_autofocus_points_which_makes_great-at-sony
+- equipped_with_glamour_retouch_effects_which-at-nikon
 - equipped_with_many_autofocus_points_which_makes_sports-at-nikon
-- no_unfortunately_this_one_is_not-at-sony
+- one_is_not_on_the_expensive_side-at-sony
 - want_the_canon_it_is_on_the_expensive_side-at-canon
-- what_kind_of_photos_do_you_like_to_take-at-counter
+- what_kind_of_photos-at-counter
 - help-at-middle
 - let_me_retouch-at-nikon
 - full_frame_camera_which_makes_it_good-at-canon
 - let_me_shot-at-middle
-- canon_is_the_one-at-canon
-- lot_really_no-at-canon
+- lot-at-canon
 - camera_is_equipped_with_a_bulb_mode-at-canon
-- one_nice_thing_is_that_it_is_equipped-at-canon
+- one_nice_thing_bulb-at-canon
 - no_it_is_not_quite_heavy-at-sony
-- one_is_quite_cheap_which_is_perfect-at-sony
-- no_unfortunately_this_one_is_not_quite_heavy-at-nikon
+- quite_cheap_which_is_perfect_for_a_beginner-at-sony
+- no_unfortunately_this_one_quite_heavy-at-nikon
 - light_which_makes_it_suitable_for_travel-at-nikon
 - equipped_with_many_autofocus_points_which_makes_sports-at-sony
 - one_is_very_light-at-sony
-- fully_manual_if_you_want_which_makes_it_suitable-at-sony
+- manual_if_you_want_which_makes_it_suitable-at-sony
 - camera_is_able_to_do_long_exposures-at-canon
-- sony-at-nikon
+- sony_2-at-nikon
 - white_cheap-at-nikon
 - no_problem_camera_back_any-at-nikon
 - available_um_i_black-at-nikon
 - able_to_do_long_exposures_which_an_expert-at-sony
 - quite_cheap_which_makes_it_good_for_art-at-sony
-- one_nice_thing_is_that_it_is_available_in_black-at-nikon
+- nice_thing_is_that_it_is_available-at-nikon
 - what-at-nikon
 - let-at-nikon
-- should_mention_it_is_available_in_lots_of_colors-at-nikon
-- great_at_high_iso_which_makes_it_suitable_2-at-canon
+- great_at_high_iso_which_makes_it_suitable-at-canon
 - equipped_with_many_autofocus_points_which_makes_great-at-nikon
 - canon_is_the_one_that_is_great_at_high_iso-at-canon
-- one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-sony
+- one_of_our_most_popular_models-at-sony
 - full_of_preset_modes_which_makes-at-sony
 - not_real_no-at-canon
-- no_not_a_full_frame_camera-at-sony
+- not_a_full_frame_camera-at-sony
 - take_your_fine-at-sony
 - point_and_shot_camera-at-canon
 - camera_is_available_in_black-at-canon
-- no_not_available_in_white-at-canon
-- what_kind_of_photos_do_you_like_to_take-at-nikon
+- not_available_in_white-at-canon
+- what_kind_of_photos-at-nikon
 - full_of_preset_modes_which_makes_it_good-at-sony
 - equipped_with_many_autofocus_points_which_makes-at-nikon
-- artistic_modes_which_makes_it_suitable-at-sony
+- artistic_modes_which_suitable_for_everyday-at-sony
 - camera_is_very_light-at-sony
-- should_mention_it_is_full_of_preset_modes-at-nikon
-- no_unfortunately_this_one_is_not-at-nikon
+- one_is_not_on_the_expensive_side-at-nikon
 - full_of_preset_modes_which_makes_it_good_2-at-sony
 - full_of_preset_modes_which_makes_it_good_2-at-nikon
-- one-at-sony
+- one_2-at-sony
 - thanks_3-at-canon
 - light_which_makes_it_good_for_the_outdoors-at-sony
 - full_frame_camera_which_makes_it_good_outdoors-at-canon
 - fully_manual_if_you_want_which_makes_it_good-at-sony
-- canon_2-at-nikon
-- one_of_our_most_popular_models_or_sony_it_is_all_great_camera-at-nikon
+- canon_introduce-at-nikon
+- one_of_our_most_popular_models-at-nikon
 - sony_is_the_one-at-sony
 - nikon_is_the_one_that_is_equipped_with_glamour-at-nikon
 - nikon_2-at-sony
@@ -547,40 +545,43 @@ actions:
 - full_of_preset_modes_which_makes_it_good-at-nikon
 - camera_is_available_in_red-at-nikon
 - expensive_side-at-sony
-- sony_full_modes-at-sony
+- want_the_sony_it_is_full_modes-at-sony
 - how_cats_i_help-at-middle
 - full_of_artistic_modes_which_is_perfect-at-sony
 - equipped_with_glamour_retouch_effects_which_beginner-at-nikon
-- one_nice_thing_is_that_it_is_quite_heavy-at-canon
-- available_i_back-at-sony
+- point_and_shoot_camera_which_is_perfect-at-nikon
+- nice_thing_is_that_it_is_quite_heavy-at-canon
+- should_mention_it_is_available-at-sony
 - not_really_no-at-middle
-- camera_is_full_of_preset_modes-at-sony
 - no_it_is_not-at-sony
-- camera_is_able_to_do_long_exposures-at-sony
+- thank_4-at-sony
 - want_quite_cheap-at-nikon
 - full_of_preset_modes_which_is_perfect-at-nikon
-- dslr_one-at-sony
+- ring_you_up_at_the_counter-at-nikon
+- dslr_2-at-sony
 - one_of_or_most_popular_models-at-canon
+- great_i_ll_ring_you_but_at_the_counter-at-nikon
 - full_of_preset_modes_which_makes_it_great-at-nikon
 - no_it_is_not_equipped_with_a_bulb_mode-at-sony
-- what_kind_of_photos_do_you_like_to_take-at-sony
+- what_kind_of_photos-at-sony
 - unfortunately_this_come_is_not-at-canon
 - not_suitable_in_white-at-nikon
-- no_not_equipped_with_glamour_retouch_effects-at-nikon
+- no_not_equipped_with_glamour_retouch-at-nikon
+- thank_4-at-nikon
 - manual_in_black-at-nikon
 - fully_manual_if_you_want-at-nikon
 - quite_great-at-nikon
-- fully_manual_if_you_want_which_makes_it_suitable-at-canon
-- could_for_coming-at-canon
-- lot_really_no-at-sony
-- thank_4-at-sony
-- canon_2-at-sony
+- able_to_do_long_exposures_which_makes-at-canon
+- manual_if_you_want_which_makes_it_suitable-at-canon
+- thank_could_for_coming-at-canon
+- lot-at-sony
+- thanks_for_your_time_have_a_preset_afternoon-at-canon
 - not_suitable_in_white-at-canon
 - coming-at-nikon
 - want_the_canon_it_is_equipped_with_a_bulb_mode-at-canon
 - able_to_do_long_exposures_which_makes_it_good-at-canon
 - camera_is_very_light-at-nikon
-- counter_2-at-canon
+- counter-at-canon
 - no_problem_camera_back_any-at-canon
 - coming-at-canon
 - now-at-sony
@@ -589,10 +590,12 @@ actions:
 - no_it_is_not_on_the_expensive_side-at-nikon
 - available_fine-at-nikon
 - available_fine-at-sony
-- great_ring_you_but_at_the_counter-at-canon
+- no_not_equipped_which_glamour_retouch-at-sony
+- great_i_ll_ring_you_but_at_the_counter-at-canon
 - coming-at-sony
-- no_not_full_of_preset_modes-at-nikon
+- no_not_full_of_preset-at-nikon
 - equipped_with_many_autofocus_points_sony-at-sony
+- sony_is_the_one_that_is_full_modes-at-sony
 - let_me_retouch-at-sony
 - nikon_the_long_and_the_canon-at-counter
 - expensive_side-at-nikon
@@ -605,11 +608,10 @@ actions:
 - know-at-sony
 - one_that_is_full_of_preset_modes-at-sony
 - excellent_choice_let_s_go-at-sony
-- camera_is_equipped_with_glamour_retouch_effects-at-nikon
+- camera_is_equipped_retouch_effects-at-nikon
+- canon_introduce-at-sony
 - nikon_the_long_and_the_canon-at-middle
 - one_is_available-at-nikon
-- able_to_do_long_exposures_which_makes-at-canon
-- fine_of_our_most_popular_models-at-nikon
 - want_quite_cheap-at-sony
 - available_um_i_black-at-sony
 - available_an_pink-at-nikon
@@ -621,9 +623,8 @@ actions:
 - many_autofocus_points-at-canon
 - think_for_stopping-at-sony
 - nice_day-at-nikon
-- no_it_is_not_great_at_high_iso-at-canon
+- not_great_at_high_iso-at-canon
 - which_makes_it_good_or_art_school-at-sony
-- thank_4-at-nikon
 - point_and_shoot_camera-at-sony
 - coming-at-middle
 locations:
@@ -635,126 +636,124 @@ locations:
 - sony
 customer_actions:
 - thank
+- family_pictures
 - hi_or_hello
-- nothing_fancy_just_everyday_photos
 - think_about
 - huh_or_see
 - camera
-- thank_much_or_excuse_or_help
 - about_the_nikon
-- about
 - modes
 - about_the_sony
-- retouching
-- full_manual_control
+- point_and_shoot
+- expensive_or_frame
 - how_autofocus
 - one_have_bulb_mode
-- mostly_or_family_pictures
+- what_s_this_canon
+- how_is_the_iso
+- retouch
+- thank_would_or_high_or_osaka
 - cheap
 - ll
-- iso
+- ll_2
 - artistic_modes
-- easy_to_just_point_and_shoot
-- ll_canon
-- look
+- idea_yet_or_hard_to_say
+- having_a_look_around
+- full_manual_control
+- eos_have_full_manual_control
+- excuse_or_snapshots
 - come_in_purple
-- buy
-- canon_eos
-- can_it_do_long_exposure
-- no_idea_yet_or_not_sure
 - full_frame
-- weigh_a_lot_or_sony_or_camera_full_frame
+- buy
+- can_it_do_long_exposure
 - come_in_pink
-- modes_2
-- how_heavy
+- control_manually
 - can_this_do_long_exposure
+- how_heavy
 - red
-- come_in_silver
+- silver_one
 - come_in_white
+- modes_2
 - dslr_camera
-- sony_have_high_iso
-- one_a_point_and_shoot
-- black
-- can_long_exposure
-- how_many_autofocus_points
-- mirrorless_cameras
-- one_expensive
-- come_in_different_colors
-- one_of_those_mirrorless_cameras
-- can_i_take_long_exposure_shots_with_this_one
-- pricey
-- art_filters_on_this_one
-- camera_do_bulb
-- iso_on_the_nikon
 - tell_me_about
-- black_2
-- weigh_a_lot
-- what_colors_come
-- something_camera_instead
+- black
+- how_many_autofocus_points
+- mirrorless
+- can_long_exposure
+- pricey
+- high_iso
 - tell_me_about_2
-- art_filters_on_the_canon
+- come_in_different_colors
+- can_i_take_long_exposure_shots
+- one
+- can_this_do_bulb
+- iso_on_the_nikon
+- retouch_2
+- light
+- one_of_those_mirrorless_cameras
+- weigh_a_lot
+- tell_about
+- what_colors_come
+- one_that_is_more_available
+- come_in_silver_or_one_that_is_more_full_of_artistic_modes
+- canon
 - something_dslr_instead
-- nikon_a_point_and_shoot
-- version_or_shoot_afternoon
-- one_light
-- black_3
-- thank_2
-- canon_point_and_shoot
+- black_come
+- black_camera
+- canon_easy_to_just_point
 - bulb_mode
-- more_available
-- can_i_control_everything_manually
+- one_that_is_more_available_2
 - camera_a_point_and_shoot
 - camera_mirrorless
-- bulb
+- one_have_a_full_frame
+- canon_have_high_iso
+- can_bulb_exposures
+- thank_2
+- nikon_a_point_and_shoot
 - much
-- canon
+- canon_weigh_a_lot
 - dslr
 - want_to_make_pictures_of_family
-- much_is_the_nikon
-- come_in_silver_2
-- can_the_canon_eos_do_beauty_retouching
-- one_have_a_full_frame_sensor
-- modes_on_the_eos
+- come_in_silver
+- eos_do_beauty_retouching
+- version
+- canon_eos_have_preset_modes
 - canon_a_dslr
-- full_frame_sensor
-- canon_have_full_manual_control
+- weigh_a_lot_2
+- how_many_autofocus_camera
 - much_2
 - come_in_different_colors_2
 - thank_3
-- subject
-- can
+- coming_before_a_camera
 - what_but_nikon
-- nikon_come_in_red
+- come_in_red
+- much_is_the_nikon
 - sony_mirrorless
 - sony_come_in_pink
-- art_filters_on_the_sony_alpha
-- how_heavy_is_that_one
+- art_filters_on_the_sony
 - nikon_come_colors
-- want_to_buy_the_eos
 - art_filters_on_that_one
-- thank_i_ll_buy
-- camera_2
-- thing_one_pricey
 - mode_one_fine
-- camera_weigh
+- nikon_retouching
 - coolpix_a_dslr
-- can_i_get_black
+- can_i_get_this_nikon_in_black
 - one_that_is_more_fully_manual_if_you_want
-- sony_cheap
+- sony
+- can_this_sony_do_beauty_retouching
 - able_to_do_long_exposures
-- come_in_silver_camera
+- camera_come_in_silver
 - white_version
 - one_that_is_more_quite
 - canon_one_of_those_mirrorless_cameras
 - points
 - what_colors_does_this_canon_come
-- sony_come
-- can_i_control_everything_manually_on_the_nikon
+- white_sony
+- can_i_control_everything_manually_coolpix
+- camera_have_a_full_frame_sensor
+- can_could_tell_me_about
 - something_equipped_with_many_autofocus_points
 - something_fully_manual_if_you_want_instead
 - most_thank_exposure
-- can_the_nikon_beauty_retouching
-- point_and_shoot
+- point_and_shoot_sony
 - purple
 - one_that_is_more_equipped
 - something_full_of_preset_modes_instead
@@ -763,34 +762,31 @@ customer_actions:
 - shot_photos_canon
 - eos_have_a_full_frame_sensor
 - nikon
-- tell_he_about
 - one_expensive_side
 - nikon_mirrorless
+- can_i_control_nothing_manually_on_this_one
 - camera_heavy
 - heavy
 - how_heavy_is_the_canon
-- sony_alpha_have_retouch
 - canon_have_bulb
+- thank_i_ll_buy
 - nikon_bulb
 - nikon_light
 - come
 - thank_which
 - can_long_exposure_2
 - thank_about
-- one_that_is_more_full_modes
 - camera_expensive
 - alpha_light
 - sony_have_a_full_frame_sensor
-- canon_have_high_iso
 - eos_cheap
 - can_it_do_bulb_exposures
 - nikon_have_retouch_effects
+- white_version_of_the_eos
 - nikon_coolpix_come_in_pink
 - sony_heavy
-- how_is_the_iso
 - alpha_have_artistic_modes
 - you
-- how_is_the_iso_on_this_sony
 - canon_eos_pricey
 - something_equipped_with_glamour_retouch_effects
 - something_quite_cheap_instead
@@ -798,40 +794,42 @@ customer_actions:
 - nikon_full_frame
 - and
 - say_
-- many_outdoors_points
-- night_iso
 - scene_modes_on_the_sony
-- one_that_is_more_equipped_autofocus_points
+- one_that_is_more_equipped_with_many_autofocus
 - camera_come_in_red
+- eos_full_frame
 - sony_have_full_manual_control
 - how_much_is_this_canon
 - thanks
 - i
 - i_2
+- tell_me_about_sony
 - point_any_shoot
-- one_come_in_fine
+- come_in_fine
 - one_come_in_purple
 - bulb_mode_2
-- one_have_full_manual
+- one_have_full_manual_colors
 - how_good_is_the_autofocus_on_the_nikon_coolpix
 - alpha_expensive
 - sony_have_preset_modes
-- sony_cheap_2
+- sony_pricey
+- sony_cheap
 - uh
 - this
 - thank_you_everyday_much
-- proper_mostly_camera
+- one_a_proper_mostly_camera
 - ll_think_over
 - how_easy
+- pricey_modes
 - alpha_heavy
 - canon_come_in_silver
 - sony_come_in_black
 - alpha_have_preset_modes
-- scene_modes_on_this_nikon
-- nikon_have_preset_modes
+- modes_on_this_nikon
+- nikon_have_preset
 - nikon_coolpix_pricey
 - nikon_coolpix_light
-- sony_have_high_iso_2
+- sony_have_high_iso
 customer_vocabulary:
 - a
 - able
@@ -1209,6 +1207,7 @@ agent_vocabulary:
 - if
 - in
 - into
+- introduce
 - is
 - iso
 - it
@@ -1299,6 +1298,7 @@ agent_vocabulary:
 - travel
 - um
 - unfortunately
+- up
 - very
 - want
 - we

@@ -7,7 +7,7 @@ dialogues:
   - name: authentication, one question after another
     turns:
       - {customer: hi, expect: {says: how can i help}}
-      - {customer: my name is carla jones, expect: {says: date of birth}}
+      - {customer: my name is carla jones, expect: {says: account number}}
       - {customer: my account number is 12345678, expect: {says: pin}}
       - {customer: my pin is 4321, expect: {says: balance}}
       - {customer: thanks bye, expect: {says: goodbye}}

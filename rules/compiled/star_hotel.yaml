@@ -1,5 +1,5 @@
 # star-hotel: compiled by cuecard from build/star_hotel.jsonl (635 interactions, 3860 turns).
-# 5 topics (rated, closing, opening, category, door), 154 customer acts, 83 agent acts, 383 rules.
+# 5 topics (rated, closing, opening, category, door), 149 customer acts, 86 agent acts, 392 rules.
 # Below: the topics (what moves the state to each: its triggers and words), the rules (those without a
 # topic, then each topic's), and the acts (what each says, its size, examples).
 # `cuecard show FILE` prints the rules as a table; `cuecard show FILE --action ACT` one act.
@@ -66,12 +66,12 @@ compiled:
   counts:
     interactions: 635
     turns: 3860
-    customer_acts: 158
+    customer_acts: 154
     agent_acts: 98
     customer_clustered: 0.9145
     agent_clustered: 0.9963
     topics: 5
-    rules: 383
+    rules: 392
 matcher:
   threshold: 0.2
   keyword_weight: 0.5
@@ -84,7 +84,7 @@ topics:
       - sorry_i_don_t_quite_understand_what_you_mean
       - old_town_inn_has_an_average_rating
       - shadyside_inn_has_an_average_rating
-      - hyatt_hotel_has_an_average_rating
+      - hyatt_hotel_rating
       - hilton_hotel_has_an_average_rating
       - thanks_for_your_help
       - what_s_it_s_rating
@@ -92,20 +92,20 @@ topics:
       - hilton_hotel_part_of_town
       - can_shadyside_inn_in_the_north_now
       - what_about_the_one
-      - can_you_tell_me_the_rating_part_of_town
-      - can_you_tell_me_about_the_old_town_inn
-      - rating_hotel_in_the_south_part_of_town
+      - rating_hotel_part_of_town
+      - what_can_you_tell_me_about_east
+      - rating_of_the_hilton_hotel_in_the_south_part
       - partner_is_not_a_fan_of_the_franchise_can
-      - all_i_needed
-      - what_is_the_rating_of_the_hyatt_hotel_part
-      - north_part_of_town_is_noisy_what_about
-      - rating_of_old_town_inn_near
-      - shadyside_inn_part_of_town
+      - no_that_s_all_i_needed
+      - moderate_price_range
+      - rating_of_old_town_inn_near_the_south
       - hi_what_is_the_rating_center
-      - what_is_the_rating_near_the_north_part_of_town
+      - what_is_the_rating_for_hyatt_hotel_near
+      - what_about_the_shadyside_inn_part_of_town
       - remembered_west_is_a_bit_noisy_can_you_check
       - hotel_is_south
-      - part_of_town_i_also_need_to_know_the_rating
+      - what_is_the_rating_inn_in_the_west_part_of_town
+      - hilton_hotel_near_the_east_part_of_town
       - want_to_know_the_rating
       - actually_my_wife_hates_old_town_inns
       - heard_the_west_part_of_town_is_quite_trendy
@@ -113,7 +113,6 @@ topics:
       - would_like_to_request_a_rating_for_the_hyatt
       - partner_actually_doesn_t_like_hilton_what_about
       - hyatt_hotel_in_the_west_rating
-      - sounds_fun_enjoy
       - shadyside_inn_in_the_east_part_of_town
       - remembered_that_the_west_part_of_town_is_pretty
       - can_you_get_the_rating_town_near_part
@@ -123,9 +122,9 @@ topics:
       - sorry_i_don_t_quite_understand_what_you_mean
       - shadyside_inn_has_an_average_rating
       - hilton_hotel_has_an_average_rating
-      - hyatt_hotel_has_an_average_rating
+      - hyatt_hotel_rating
       - hotel_is_south
-      - sounds_fun_enjoy
+      - moderate_price_range
       - hyatt_hotel_in_the_west_rating
   closing:
     actions:
@@ -134,41 +133,41 @@ topics:
       - alright_the_old_town_inn_ticks_all
       - sorry_but_your_booking_request_failed
       - sorry_but_there_is_no_room_available
-      - alright_the_hyatt_hotel_ticks_all_of_your_boxes
+      - can_i_book_this_room
       - alright_the_hilton_hotel_ticks_all_of_your_boxes
       - sorry_but_there_is_no_room_available_dates
       - sorry_but_there_is_no_room_available_requested
       - sorry_i_don_t_quite_understand_what
-      - would_you_like_to_try_a_different
+      - unfortunately_there_are_no_hotels_that_match
       - actually_it_was_an_old_town_in_in_a_different
       - thanks_goodbye
-      - thank_day
-      - please_book
+      - thank_2
+      - please
       - thank
-      - thats_fine
+      - thanks_anyway
       - would_like_two_beds_please
       - may_23rd
       - sorry_but_there_is_no_room_available_at_the_old
       - starting_on_may_6th_to_the_29th
       - alright_the_shadyside_inn_ticks_all
-      - would_extra_towels_please
+      - would_like_to_request_extra_towels_please
       - 'no'
       - sure_it_s_mark
-      - would_love_to_have_a_balcony
-      - know_what_i_just_remembered_my_friend
+      - would_love_to_have_a_balcony_please
+      - ben_you_know_what_i_just_remembered_my_friend
       - great_travel_blog_that_i_rely
       - now_i_just_got_a_text_from_my_partner_saying
       - ve_changed_my_mind_and_want_to_stay
-      - would_like_to_change_my_reservation_following
+      - would_like_to_change_my_reservation_to_9th_26th
       - don_t_really_want_to_go_to_london_brother
-      - want_to_stay_instead
-      - omg_i_just_got_a_text_the_wedding_in_london
+      - want_to_stay_at_the_hilton_instead
+      - no_omg_i_just_got_a_text_the_wedding_in_london
       - can_we_try_old_town_inn_instead
       - wait_i_just_remembered_a_friend_recommended
       - alright_i_read_on_a_blog_that_the_hilton_hotel
       - would_like_to_change_that_to_the_old_town_inn
       - actually_i_need_to_change_it_to_the_11th_22nd
-      - change_my_mind_i_want_to_stay
+      - actually_i_change_my_mind_i_want_to_stay
       - may_14th_to_17th
       - changed_my_mind_get_me_hilton_hotel
       - actually_my_friend_recommended_instead
@@ -181,10 +180,10 @@ topics:
       - good_bye
     triggers:
       - now_i_just_got_a_text_from_my_partner_saying
-      - omg_i_just_got_a_text_the_wedding_in_london
-      - thats_fine
+      - no_omg_i_just_got_a_text_the_wedding_in_london
+      - thanks_anyway
       - thanks_goodbye
-      - please_book
+      - please
       - don_t_really_want_to_go_to_london_brother
       - can_we_try_old_town_inn_instead
       - actually_it_was_an_old_town_in_in_a_different
@@ -194,29 +193,29 @@ topics:
       - sorry_but_there_is_no_room_available_at_the_old
       - alright_the_old_town_inn_ticks_all
       - sorry_but_there_is_no_room_available
-      - alright_the_hyatt_hotel_ticks_all_of_your_boxes
+      - can_i_book_this_room
       - alright_the_hilton_hotel_ticks_all_of_your_boxes
       - alright_the_shadyside_inn_ticks_all
       - sorry_but_there_is_no_room_available_dates
       - sorry_but_there_is_no_room_available_requested
       - available_would_you_like_me_to_book
       - sorry_i_don_t_quite_understand_what
+      - unfortunately_there_are_no_hotels_that_match
       - request_has_been_submitted_successfully_a_member
       - request_has_been_submitted_successfully_a_member_450
       - can_i_help_you_with_anything_else
       - available_then_should_i_book
       - request_has_been_submitted_successfully_a_member_301
-      - would_you_like_to_try_a_different
       - good_bye
   opening:
     actions:
-      - may_i_have_your_name_please
+      - may_i_have_your_name
       - when_are_you_arriving
       - hello_how_can_i_help
       - what_hotel_would_you_like_to_stay
       - when_will_you_be_leaving_again
       - any_special_requests
-      - found_hotel_located_west_it_is_in_the_expensive
+      - found_located_west_it_is_in_the_expensive_price
       - any_particular_location_you_would_like_to_stay
       - any_requests
       - hello
@@ -224,42 +223,46 @@ topics:
       - hi
       - need_reservation
       - book_a_room_at_at_old_town_inn_from_may
-      - reservation_inn
+      - room
       - name_is_john_i_want_a_reservation_at_hilton
       - hello_can_you_help_hotel
-      - hi_can_you_help
+      - hi_can_you_help_me_reserve_a_room
       - reserve_a_room_at_hyatt_hotel_from_may_4th
       - dope_blog_and_it_said_to_check_out
       - hello_my_name_is_angela_and_i_would_like_to_make
-      - want_a_room
+      - want_a_room_at_the_hilton
       - hey_i_need_a_rating_for_a_hotel_please
-      - need_moderate_hotel_with_a_rating_higher
-      - may_actually_a_friend_recommended_let
+      - hi_find_a_moderate_hotel_with_a_rating_higher
+      - may_5th_actually_a_friend_recommended
       - what_is_your_name
       - any_other_requests
       - any_customer_requests
       - can_i_have_your_name_please
-      - hotel_is_called_inn
+      - start_and_end_dates
+      - found_inn_located_south_it_is_in_the_moderate
+      - hotel_is_called
     triggers:
       - hello
       - need_reservation
-      - want_a_room
+      - want_a_room_at_the_hilton
       - hello_can_you_help_hotel
       - hey_i_need_a_rating_for_a_hotel_please
-      - may_i_have_your_name_please
+      - may_i_have_your_name
       - hello_how_can_i_help
       - when_are_you_arriving
       - what_hotel_would_you_like_to_stay
       - when_will_you_be_leaving_again
       - any_special_requests
       - any_particular_location_you_would_like_to_stay
-      - found_hotel_located_west_it_is_in_the_expensive
+      - found_located_west_it_is_in_the_expensive_price
       - can_i_have_your_name_please
       - any_requests
       - any_customer_requests
+      - start_and_end_dates
       - any_other_requests
+      - found_inn_located_south_it_is_in_the_moderate
       - what_is_your_name
-      - hotel_is_called_inn
+      - hotel_is_called
   category:
     actions:
       - found_located_north_price_category
@@ -267,7 +270,7 @@ topics:
       - found_inn_located_south_it_is_in_the_cheap_price
       - found_inn_located_west_it_is_in_the_cheap_price
       - found_inn_located_north_it_is_in_the_cheap_price
-      - thank_2
+      - thank_3
       - great_thanks_for_your_help
     triggers:
       - found_located_north_price_category
@@ -289,11 +292,11 @@ topics:
       - request_has_been_submitted_successfully_a_member_301
       - need_to_make_a_service_request
       - hilton_in_room_301
-      - order_a_medium_rare_steak_and_glass_of_red
-      - ac_isn_t_working_in_my_room_i_need_it_fixed
+      - medium_rare_steak_and_glass_of_red_wine
+      - need_it_fixed_immediately
       - would_like_to_make_a_service_request
       - need_more_towels
-      - name_staying_in_room_351_the_ac_is_not
+      - name_is_angela_and_i_am_staying_in_room_351
       - shadyside_inn_359
       - staying_in_room_450_at_old_town_inn
       - pm_please
@@ -303,7 +306,7 @@ topics:
       - request_has_been_submitted_successfully_a_member_359
       - unfortunately_there_are_no_services_available
     triggers:
-      - order_a_medium_rare_steak_and_glass_of_red
+      - medium_rare_steak_and_glass_of_red_wine
       - would_like_to_make_a_service_request
       - what_hotel_are_you_currently_staying
       - what_time_would_you_like_us_to_provide
@@ -316,545 +319,616 @@ topics:
       - unfortunately_there_are_no_services_available
 rules:
   # whatever the topic
-  - rule: IF customer reservation_inn THEN say may_i_have_your_name_please
-    support: 101
-    probability: 0.6084
-    source: compiled
-    evidence: [star-75#4, star-75#5, star-78#1]
-  - rule: IF customer reservation_inn, after when_are_you_arriving THEN say any_other_requests
-    support: 21
-    probability: 0.2733
-    alternatives: {may_i_have_your_name_please: 0.2304, when_will_you_be_leaving_again: 0.2263, when_are_you_arriving: 0.1418}
-    source: compiled
-    evidence: [star-75#4, star-75#5, star-1134#2]
-  - rule: IF customer reservation_inn, after alright_the_old_town_inn_ticks_all THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 20
-    probability: 0.3934
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.3061}
-    source: compiled
-    evidence: [star-1769#6, star-2312#5]
   - rule: IF customer thank THEN say thank_you_and_goodbye
     support: 63
-    probability: 0.4884
-    alternatives: {goodbye: 0.3566}
+    probability: 0.4809
+    alternatives: {goodbye: 0.3511}
     source: compiled
     evidence: [star-7#7, star-39#4, star-75#7]
   - rule: IF customer thank, after any_other_requests THEN say sorry_but_there_is_no_room_available_requested
     support: 7
-    probability: 0.2795
-    alternatives: {thank_you_and_goodbye: 0.2587, goodbye: 0.1888, may_i_have_your_name_please: 0.1073}
+    probability: 0.276
+    alternatives: {thank_you_and_goodbye: 0.2541, goodbye: 0.1854, may_i_have_your_name: 0.1069}
     source: compiled
     evidence: [star-399#2, star-413#2]
+  - rule: IF customer thank, after any_requests THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
+    support: 12
+    probability: 0.5478
+    alternatives: {thank_you_and_goodbye: 0.1751, goodbye: 0.1278}
+    source: compiled
+    evidence: [star-461#3, star-4131#3]
+  - rule: IF customer thank, after hilton_hotel_has_an_average_rating THEN say goodbye
+    support: 61
+    probability: 0.7753
+    alternatives: {anything_else_that_i_can: 0.1151}
+    source: compiled
+    evidence: [star-597#7, star-1236#7]
   - rule: IF customer thank, after would_you_like_to_search_for_any_more_hotels THEN say goodbye
     support: 51
-    probability: 0.9723
+    probability: 0.967
     source: compiled
     evidence: [star-690#8, star-1871#4, star-2684#8]
   - rule: IF customer thank, after goodbye THEN say goodbye
     support: 46
-    probability: 0.7658
-    alternatives: {anything_else_that_i_can: 0.1092}
+    probability: 0.7463
+    alternatives: {anything_else_that_i_can: 0.1165}
     source: compiled
     evidence: [star-840#8, star-2203#9, star-3989#8]
-  - rule: IF customer thank, after shadyside_inn_has_an_average_rating THEN say goodbye
-    support: 67
-    probability: 0.7448
-    alternatives: {anything_else_that_i_can: 0.1379}
-    source: compiled
-    evidence: [star-1112#5, star-1236#7, star-1375#7]
   - rule: IF customer thank, after any_customer_requests THEN say alright_the_shadyside_inn_ticks_all
     support: 11
-    probability: 0.4514
-    alternatives: {thank_you_and_goodbye: 0.2174, goodbye: 0.1587, sorry_but_there_is_no_room_available_at_the_old: 0.1036}
+    probability: 0.4464
+    alternatives: {thank_you_and_goodbye: 0.2144, goodbye: 0.1565, sorry_but_there_is_no_room_available_at_the_old: 0.1021}
     source: compiled
     evidence: [star-1234#2]
+  - rule: IF customer room THEN say may_i_have_your_name
+    support: 97
+    probability: 0.6258
+    source: compiled
+    evidence: [star-86#1, star-122#0, star-127#1]
+  - rule: IF customer room, after shadyside_inn_has_an_average_rating THEN say anything_else_that_i_can
+    support: 26
+    probability: 0.3726
+    alternatives: {goodbye: 0.1146, would_you_like_to_search_for_any_more_hotels: 0.1033}
+    source: compiled
+    evidence: [star-754#5, star-1552#7]
+  - rule: IF customer room, after any_requests THEN say alright_the_old_town_inn_ticks_all
+    support: 21
+    probability: 0.5959
+    alternatives: {may_i_have_your_name: 0.1582, sorry_but_there_is_no_room_available_at_the_old: 0.1507}
+    source: compiled
+    evidence: [star-1769#3]
   - rule: IF customer hello THEN say hello_how_can_i_help
     support: 139
-    probability: 0.9026
+    probability: 0.8968
     source: compiled
     evidence: [star-7#0, star-35#0, star-68#0]
   - rule: IF customer don_t_really_want_to_go_to_london_brother THEN say anything_else_that_i_can
-    support: 28
-    probability: 0.2014
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.1942, thank_you_and_goodbye: 0.1871, sorry_but_your_booking_request_failed: 0.1223}
+    support: 30
+    probability: 0.2128
+    alternatives: {ve_successfully_completed_this_hotel_booking: 0.1915, thank_you_and_goodbye: 0.1773, sorry_but_your_booking_request_failed: 0.1135}
     source: compiled
     evidence: [star-584#5, star-587#6, star-594#6]
   - rule: IF customer don_t_really_want_to_go_to_london_brother, after sorry_but_there_is_no_room_available_requested THEN say thank_you_and_goodbye
-    support: 38
-    probability: 0.3605
-    alternatives: {anything_else_that_i_can: 0.2249, sorry_i_don_t_quite_understand_what: 0.1079}
+    support: 37
+    probability: 0.3529
+    alternatives: {anything_else_that_i_can: 0.2324, sorry_i_don_t_quite_understand_what: 0.1073}
     source: compiled
     evidence: [star-587#6, star-958#6, star-1136#6]
   - rule: IF customer don_t_really_want_to_go_to_london_brother, after when_are_you_arriving THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 28
-    probability: 0.3652
-    alternatives: {when_are_you_arriving: 0.1601, sorry_but_there_is_no_room_available_at_the_old: 0.1493}
+    support: 29
+    probability: 0.3793
+    alternatives: {when_are_you_arriving: 0.1578, sorry_but_there_is_no_room_available_at_the_old: 0.1453}
     source: compiled
     evidence: [star-594#6, star-1400#6, star-2828#4]
   - rule: IF customer don_t_really_want_to_go_to_london_brother, after alright_the_old_town_inn_ticks_all THEN say ve_successfully_completed_this_hotel_booking
     support: 45
-    probability: 0.4932
-    alternatives: {sorry_but_your_booking_request_failed: 0.4032}
+    probability: 0.4958
+    alternatives: {sorry_but_your_booking_request_failed: 0.3958}
     source: compiled
     evidence: [star-663#6, star-734#6, star-2040#6]
   - rule: IF customer don_t_really_want_to_go_to_london_brother, after ve_successfully_completed_this_hotel_booking THEN say thank_you_and_goodbye
-    support: 72
-    probability: 0.4518
-    alternatives: {anything_else_that_i_can: 0.2239, ve_successfully_completed_this_hotel_booking: 0.1141}
+    support: 71
+    probability: 0.4476
+    alternatives: {anything_else_that_i_can: 0.2271, ve_successfully_completed_this_hotel_booking: 0.115}
     source: compiled
     evidence: [star-716#6, star-859#6, star-978#6]
   - rule: IF customer don_t_really_want_to_go_to_london_brother, after found_located_center_price_category THEN say would_you_like_to_search_for_any_more_hotels
-    support: 9
-    probability: 0.4019
-    alternatives: {anything_else_that_i_can: 0.1801}
+    support: 10
+    probability: 0.4213
+    alternatives: {anything_else_that_i_can: 0.1829}
     source: compiled
     evidence: [star-855#5, star-3756#5]
   - rule: IF customer don_t_really_want_to_go_to_london_brother, after alright_the_shadyside_inn_ticks_all THEN say ve_successfully_completed_this_hotel_booking
     support: 46
-    probability: 0.4864
-    alternatives: {sorry_but_your_booking_request_failed: 0.3071}
+    probability: 0.5159
+    alternatives: {sorry_but_your_booking_request_failed: 0.2607}
     source: compiled
-    evidence: [star-925#6, star-1247#6, star-1451#6]
+    evidence: [star-925#6, star-1247#6, star-2473#6]
   - rule: IF customer don_t_really_want_to_go_to_london_brother, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say ve_successfully_completed_this_hotel_booking
     support: 42
-    probability: 0.4995
-    alternatives: {sorry_but_your_booking_request_failed: 0.2884, alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.1437}
+    probability: 0.5021
+    alternatives: {sorry_but_your_booking_request_failed: 0.2796, alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.1479}
     source: compiled
     evidence: [star-971#6, star-1289#6, star-2082#6]
   - rule: IF customer don_t_really_want_to_go_to_london_brother, after sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
-    support: 53
-    probability: 0.364
-    alternatives: {sorry_but_your_booking_request_failed: 0.2072, anything_else_that_i_can: 0.1194, ve_successfully_completed_this_hotel_booking: 0.1142}
+    support: 52
+    probability: 0.356
+    alternatives: {sorry_but_your_booking_request_failed: 0.2031, anything_else_that_i_can: 0.1283, ve_successfully_completed_this_hotel_booking: 0.1146}
     source: compiled
     evidence: [star-1021#6, star-1891#6, star-3876#6]
-  - rule: IF customer don_t_really_want_to_go_to_london_brother, after alright_the_hyatt_hotel_ticks_all_of_your_boxes THEN say ve_successfully_completed_this_hotel_booking
+  - rule: IF customer don_t_really_want_to_go_to_london_brother, after can_i_book_this_room THEN say ve_successfully_completed_this_hotel_booking
     support: 40
-    probability: 0.4378
-    alternatives: {sorry_but_your_booking_request_failed: 0.2901}
+    probability: 0.4394
+    alternatives: {sorry_but_your_booking_request_failed: 0.2831}
     source: compiled
-    evidence: [star-1153#6, star-1196#6, star-1533#6]
+    evidence: [star-1153#6, star-1196#6, star-1859#6]
+  - rule: IF customer don_t_really_want_to_go_to_london_brother, after any_requests THEN say can_i_book_this_room
+    support: 18
+    probability: 0.4479
+    alternatives: {sorry_but_your_booking_request_failed: 0.2235, sorry_but_there_is_no_room_available_at_the_old: 0.1087}
+    source: compiled
+    evidence: [star-1343#6]
+  - rule: IF customer rating_hotel_part_of_town THEN say hyatt_hotel_rating
+    support: 96
+    probability: 0.7059
+    alternatives: {found_located_center_price_category: 0.1912, found_located_north_price_category: 0.1029}
+    source: compiled
+    evidence: [star-626#4, star-650#3, star-652#6]
+  - rule: IF customer rating_hotel_part_of_town, after shadyside_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
+    support: 135
+    probability: 0.8466
+    source: compiled
+    evidence: [star-650#3, star-698#4, star-711#4]
+  - rule: IF customer rating_hotel_part_of_town, after anything_else_that_i_can THEN say shadyside_inn_has_an_average_rating
+    support: 152
+    probability: 0.7527
+    alternatives: {found_hotel_located_center: 0.1729}
+    source: compiled
+    evidence: [star-699#2, star-699#6, star-711#6]
+  - rule: IF customer rating_hotel_part_of_town, after can_narrow_the_search_down_by_name_of_the_hotel THEN say found_hotel_located_east_it_is_in_the_moderate
+    support: 36
+    probability: 0.5715
+    alternatives: {hilton_hotel_has_an_average_rating: 0.3178}
+    source: compiled
+    evidence: [star-739#6, star-1126#1, star-1438#1]
+  - rule: IF customer rating_hotel_part_of_town, after old_town_inn_has_an_average_rating THEN say old_town_inn_has_an_average_rating
+    support: 153
+    probability: 0.8761
+    source: compiled
+    evidence: [star-836#2, star-879#4, star-897#3]
+  - rule: IF customer rating_hotel_part_of_town, after found_located_center_price_category THEN say found_hotel_located_east_it_is_in_the_expensive
+    support: 37
+    probability: 0.4382
+    alternatives: {old_town_inn_has_an_average_rating: 0.264, found_located_north_price_category: 0.1897}
+    source: compiled
+    evidence: [star-855#4, star-1271#3, star-2993#3]
+  - rule: IF customer rating_hotel_part_of_town, after found_hotel_located_west_it_is_in_the_moderate THEN say found_inn_located_west_it_is_in_the_cheap_price
+    support: 14
+    probability: 0.5195
+    alternatives: {found_located_center_price_category: 0.3072, old_town_inn_has_an_average_rating: 0.1047}
+    source: compiled
+    evidence: [star-1150#4, star-1236#2, star-4040#2]
+  - rule: IF customer rating_hotel_part_of_town, after found_located_north_price_category THEN say found_inn_located_north_it_is_in_the_expensive
+    support: 17
+    probability: 0.4393
+    alternatives: {hyatt_hotel_rating: 0.2585, found_hotel_located_center: 0.2488}
+    source: compiled
+    evidence: [star-1271#4, star-2074#4, star-2472#3]
+  - rule: IF customer rating_hotel_part_of_town, after hello_how_can_i_help THEN say hilton_hotel_has_an_average_rating
+    support: 114
+    probability: 0.7969
+    alternatives: {found_located_center_price_category: 0.1072}
+    source: compiled
+    evidence: [star-1994#7, star-3389#1, star-4278#1]
+  - rule: IF customer rating_hotel_part_of_town, after goodbye THEN say shadyside_inn_has_an_average_rating
+    support: 103
+    probability: 0.8577
+    alternatives: {wait: 0.1041}
+    source: compiled
+    evidence: [star-2044#6, star-2782#6]
   - rule: IF customer thanks_for_your_help THEN say goodbye
-    support: 60
-    probability: 0.4688
-    alternatives: {anything_else_that_i_can: 0.3125, thank_you_and_goodbye: 0.1797}
+    support: 61
+    probability: 0.4621
+    alternatives: {anything_else_that_i_can: 0.2955, thank_you_and_goodbye: 0.1894}
     source: compiled
     evidence: [star-70#5, star-86#6, star-129#4]
   - rule: IF customer thanks_for_your_help, after request_has_been_submitted_successfully_a_member_450 THEN say thank_you_and_goodbye
-    support: 27
-    probability: 0.6079
-    alternatives: {anything_else_that_i_can: 0.3163}
+    support: 29
+    probability: 0.6292
+    alternatives: {anything_else_that_i_can: 0.2978}
     source: compiled
     evidence: [star-70#5, star-2901#7]
   - rule: IF customer thanks_for_your_help, after sorry_but_there_is_no_room_available THEN say anything_else_that_i_can
-    support: 62
-    probability: 0.6354
-    alternatives: {thank_you_and_goodbye: 0.2906}
+    support: 61
+    probability: 0.6295
+    alternatives: {thank_you_and_goodbye: 0.3119}
     source: compiled
     evidence: [star-86#6, star-190#5, star-1526#6]
   - rule: IF customer thanks_for_your_help, after sorry_but_there_is_no_room_available_at_the_old THEN say anything_else_that_i_can
-    support: 62
-    probability: 0.6553
-    alternatives: {thank_you_and_goodbye: 0.2168}
+    support: 61
+    probability: 0.6715
+    alternatives: {thank_you_and_goodbye: 0.2493}
     source: compiled
     evidence: [star-129#4, star-3129#2]
   - rule: IF customer thanks_for_your_help, after request_has_been_submitted_successfully_a_member_301 THEN say thank_you_and_goodbye
-    support: 26
-    probability: 0.6308
-    alternatives: {anything_else_that_i_can: 0.2801}
+    support: 28
+    probability: 0.6516
+    alternatives: {anything_else_that_i_can: 0.2628}
     source: compiled
     evidence: [star-166#5, star-535#6]
   - rule: IF customer thanks_for_your_help, after sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
     support: 49
-    probability: 0.5751
-    alternatives: {anything_else_that_i_can: 0.3712}
+    probability: 0.641
+    alternatives: {anything_else_that_i_can: 0.3077}
     source: compiled
-    evidence: [star-430#7, star-971#8, star-975#7]
+    evidence: [star-430#7, star-663#7, star-971#8]
   - rule: IF customer thanks_for_your_help, after ve_successfully_completed_this_hotel_booking THEN say thank_you_and_goodbye
-    support: 69
-    probability: 0.6419
-    alternatives: {anything_else_that_i_can: 0.2476}
+    support: 71
+    probability: 0.6501
+    alternatives: {anything_else_that_i_can: 0.2392}
     source: compiled
     evidence: [star-594#8, star-927#7, star-1153#7]
   - rule: IF customer thanks_for_your_help, after sorry_but_there_is_no_room_available_dates THEN say anything_else_that_i_can
-    support: 55
-    probability: 0.5435
-    alternatives: {thank_you_and_goodbye: 0.1815, would_you_like_to_try_a_different: 0.1355}
+    support: 54
+    probability: 0.6128
+    alternatives: {thank_you_and_goodbye: 0.2173}
     source: compiled
-    evidence: [star-958#2, star-1211#6, star-2049#4]
+    evidence: [star-958#2, star-2049#4, star-2728#3]
+  - rule: IF customer thanks_for_your_help, after sorry_but_there_is_no_room_available_requested THEN say anything_else_that_i_can
+    support: 52
+    probability: 0.496
+    alternatives: {thank_you_and_goodbye: 0.3861}
+    source: compiled
+    evidence: [star-1026#6, star-1234#7, star-4050#2]
   - rule: IF customer thanks THEN say anything_else_that_i_can
-    support: 58
-    probability: 0.5859
-    alternatives: {thank_you_and_goodbye: 0.1111, would_you_like_to_search_for_any_more_hotels: 0.101}
+    support: 55
+    probability: 0.5851
+    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.1064}
     source: compiled
-    evidence: [star-83#3, star-127#7, star-266#4]
+    evidence: [star-127#7, star-266#4, star-288#5]
   - rule: IF customer thanks, after ve_successfully_completed_this_hotel_booking THEN say thank_you_and_goodbye
     support: 58
-    probability: 0.5998
-    alternatives: {anything_else_that_i_can: 0.3066}
+    probability: 0.5294
+    alternatives: {anything_else_that_i_can: 0.3598}
     source: compiled
-    evidence: [star-83#3, star-127#7, star-1247#7]
-  - rule: IF customer please_book THEN say ve_successfully_completed_this_hotel_booking
-    support: 50
-    probability: 0.4808
-    alternatives: {sorry_but_your_booking_request_failed: 0.2885}
+    evidence: [star-127#7, star-1308#6, star-2508#7]
+  - rule: IF customer please THEN say ve_successfully_completed_this_hotel_booking
+    support: 51
+    probability: 0.4857
+    alternatives: {sorry_but_your_booking_request_failed: 0.2762}
     source: compiled
     evidence: [star-70#4, star-75#3, star-122#5]
-  - rule: IF customer please_book, after what_time_would_you_like_us_to_provide THEN say request_has_been_submitted_successfully_a_member
+  - rule: IF customer please, after what_time_would_you_like_us_to_provide THEN say request_has_been_submitted_successfully_a_member
     support: 20
-    probability: 0.8628
+    probability: 0.8633
     source: compiled
     evidence: [star-70#4, star-535#5, star-2635#3]
-  - rule: IF customer please_book, after anything_else_that_i_can THEN say hyatt_hotel_has_an_average_rating
+  - rule: IF customer please, after anything_else_that_i_can THEN say hyatt_hotel_rating
     support: 77
-    probability: 0.2863
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2533, sorry_but_your_booking_request_failed: 0.2454}
+    probability: 0.284
+    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2532, sorry_but_your_booking_request_failed: 0.2326}
     source: compiled
     evidence: [star-1375#6, star-1996#1]
-  - rule: IF customer shadyside_inn_part_of_town THEN say shadyside_inn_has_an_average_rating
-    support: 56
-    probability: 0.6512
-    alternatives: {found_inn_located_west_it_is_in_the_moderate: 0.2209}
+  - rule: IF customer please, after any_special_requests THEN say alright_the_old_town_inn_ticks_all
+    support: 10
+    probability: 0.4102
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2315, ve_successfully_completed_this_hotel_booking: 0.1523}
     source: compiled
-    evidence: [star-584#4, star-597#3, star-626#6]
-  - rule: IF customer shadyside_inn_part_of_town, after hyatt_hotel_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
-    support: 96
-    probability: 0.7788
-    source: compiled
-    evidence: [star-597#3, star-2421#4, star-2519#4]
-  - rule: IF customer shadyside_inn_part_of_town, after would_you_like_to_search_for_any_more_hotels THEN say hyatt_hotel_has_an_average_rating
-    support: 74
-    probability: 0.4805
-    alternatives: {found_hotel_located_south_it_is_in_the_expensive: 0.2718, found_inn_located_north_it_is_in_the_expensive: 0.1195, what_price_range_are_you_looking: 0.1009}
-    source: compiled
-    evidence: [star-836#6, star-2553#6, star-3192#4]
+    evidence: [star-2279#3, star-2828#6]
   - rule: IF customer great_travel_blog_that_i_rely THEN say anything_else_that_i_can
-    support: 20
-    probability: 0.2326
-    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.1744}
+    support: 18
+    probability: 0.2222
+    alternatives: {can_i_book_this_room: 0.1852, sorry_but_your_booking_request_failed: 0.1111}
     source: compiled
     evidence: [star-583#5, star-587#4, star-651#4]
-  - rule: IF customer great_travel_blog_that_i_rely, after alright_the_hyatt_hotel_ticks_all_of_your_boxes THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
+  - rule: IF customer great_travel_blog_that_i_rely, after can_i_book_this_room THEN say can_i_book_this_room
     support: 29
-    probability: 0.2479
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2101, sorry_i_don_t_quite_understand_what: 0.1386, sorry_but_your_booking_request_failed: 0.1134}
+    probability: 0.2445
+    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2063, sorry_but_your_booking_request_failed: 0.1403, sorry_i_don_t_quite_understand_what: 0.1356}
     source: compiled
     evidence: [star-583#5, star-716#4, star-1108#4]
   - rule: IF customer great_travel_blog_that_i_rely, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say sorry_but_your_booking_request_failed
-    support: 19
-    probability: 0.2469
-    alternatives: {available_would_you_like_me_to_book: 0.222, anything_else_that_i_can: 0.1558, ve_successfully_completed_this_hotel_booking: 0.1488}
+    support: 20
+    probability: 0.3033
+    alternatives: {available_would_you_like_me_to_book: 0.2087, anything_else_that_i_can: 0.1465, ve_successfully_completed_this_hotel_booking: 0.1379}
     source: compiled
     evidence: [star-587#4, star-958#4, star-971#4]
   - rule: IF customer great_travel_blog_that_i_rely, after ve_successfully_completed_this_hotel_booking THEN say ve_successfully_completed_this_hotel_booking
     support: 20
-    probability: 0.2502
-    alternatives: {sorry_i_don_t_quite_understand_what: 0.1721, anything_else_that_i_can: 0.1634, thank_you_and_goodbye: 0.1074}
+    probability: 0.2543
+    alternatives: {sorry_i_don_t_quite_understand_what: 0.1751, anything_else_that_i_can: 0.1569}
     source: compiled
     evidence: [star-651#4, star-1021#4, star-1147#4]
   - rule: IF customer great_travel_blog_that_i_rely, after alright_the_old_town_inn_ticks_all THEN say ve_successfully_completed_this_hotel_booking
     support: 29
-    probability: 0.247
-    alternatives: {sorry_but_your_booking_request_failed: 0.1779, alright_the_old_town_inn_ticks_all: 0.1348, anything_else_that_i_can: 0.1241}
+    probability: 0.24
+    alternatives: {sorry_but_your_booking_request_failed: 0.206, alright_the_old_town_inn_ticks_all: 0.1308, anything_else_that_i_can: 0.1207}
     source: compiled
     evidence: [star-663#4, star-1800#4, star-2064#4]
-  - rule: IF customer great_travel_blog_that_i_rely, after alright_the_shadyside_inn_ticks_all THEN say alright_the_shadyside_inn_ticks_all
-    support: 30
-    probability: 0.2971
-    alternatives: {sorry_but_your_booking_request_failed: 0.2398, ve_successfully_completed_this_hotel_booking: 0.1636, sounds_fun_enjoy: 0.1021}
+  - rule: IF customer great_travel_blog_that_i_rely, after alright_the_shadyside_inn_ticks_all THEN say sorry_but_your_booking_request_failed
+    support: 18
+    probability: 0.3084
+    alternatives: {alright_the_shadyside_inn_ticks_all: 0.276, ve_successfully_completed_this_hotel_booking: 0.1482}
     source: compiled
     evidence: [star-772#4, star-965#4, star-1277#4]
   - rule: IF customer great_travel_blog_that_i_rely, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
     support: 28
-    probability: 0.454
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.1494}
+    probability: 0.457
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.1509}
     source: compiled
     evidence: [star-989#4, star-1418#4]
   - rule: IF customer great_travel_blog_that_i_rely, after when_are_you_arriving THEN say when_will_you_be_leaving_again
     support: 27
-    probability: 0.3682
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.1621}
+    probability: 0.3725
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.1653}
     source: compiled
     evidence: [star-3142#4, star-3876#4, star-4778#4]
-  - rule: IF customer now_i_just_got_a_text_from_my_partner_saying THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 32
-    probability: 0.3636
-    alternatives: {sorry_but_there_is_no_room_available: 0.3295, ve_successfully_completed_this_hotel_booking: 0.1477}
+  - rule: IF customer now_i_just_got_a_text_from_my_partner_saying THEN say can_i_book_this_room
+    support: 34
+    probability: 0.3617
+    alternatives: {sorry_but_there_is_no_room_available: 0.3511, ve_successfully_completed_this_hotel_booking: 0.1383}
     source: compiled
     evidence: [star-583#4, star-583#6, star-641#4]
-  - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after alright_the_hyatt_hotel_ticks_all_of_your_boxes THEN say sorry_but_there_is_no_room_available
-    support: 39
-    probability: 0.3788
-    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.3038, ve_successfully_completed_this_hotel_booking: 0.1603, sorry_but_your_booking_request_failed: 0.1325}
+  - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after can_i_book_this_room THEN say sorry_but_there_is_no_room_available
+    support: 42
+    probability: 0.424
+    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.2884, ve_successfully_completed_this_hotel_booking: 0.1437, sorry_but_your_booking_request_failed: 0.1217}
     source: compiled
     evidence: [star-583#6, star-787#3, star-1153#5]
   - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say alright_the_shadyside_inn_ticks_all
-    support: 46
-    probability: 0.4152
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2723, sorry_but_there_is_no_room_available_dates: 0.2095}
+    support: 48
+    probability: 0.4178
+    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2626, sorry_but_there_is_no_room_available_dates: 0.2213}
     source: compiled
     evidence: [star-641#4, star-791#3, star-1277#3]
   - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after anything_else_that_i_can THEN say sorry_but_there_is_no_room_available
-    support: 44
-    probability: 0.3638
-    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.35, ve_successfully_completed_this_hotel_booking: 0.1498}
+    support: 47
+    probability: 0.3779
+    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.3183, ve_successfully_completed_this_hotel_booking: 0.136}
     source: compiled
     evidence: [star-651#5, star-859#5, star-958#5]
   - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after ve_successfully_completed_this_hotel_booking THEN say ve_successfully_completed_this_hotel_booking
     support: 25
-    probability: 0.3958
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2807, alright_the_old_town_inn_ticks_all: 0.1296, sorry_but_your_booking_request_failed: 0.1059}
+    probability: 0.3876
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2905, alright_the_old_town_inn_ticks_all: 0.1325, sorry_but_your_booking_request_failed: 0.1042}
     source: compiled
     evidence: [star-716#5, star-859#3, star-978#4]
-  - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after sorry_but_there_is_no_room_available THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 38
-    probability: 0.394
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.3836, anything_else_that_i_can: 0.1047}
-    source: compiled
-    evidence: [star-965#3, star-1915#5, star-4819#3]
   - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after sorry_but_your_booking_request_failed THEN say sorry_but_there_is_no_room_available_dates
-    support: 37
-    probability: 0.3452
-    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.2524, ve_successfully_completed_this_hotel_booking: 0.1691}
+    support: 41
+    probability: 0.358
+    alternatives: {alright_the_shadyside_inn_ticks_all: 0.2526, ve_successfully_completed_this_hotel_booking: 0.1626}
     source: compiled
     evidence: [star-965#5, star-1247#5, star-1486#3]
   - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after when_are_you_arriving THEN say when_will_you_be_leaving_again
     support: 28
-    probability: 0.4214
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.2725, sorry_but_there_is_no_room_available_at_the_old: 0.2165}
+    probability: 0.3765
+    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.3299, sorry_but_there_is_no_room_available_at_the_old: 0.215}
     source: compiled
-    evidence: [star-1343#4, star-3030#4]
+    evidence: [star-1343#4, star-1418#5, star-3030#4]
   - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after sorry_but_there_is_no_room_available_at_the_old THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 46
-    probability: 0.6
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2804}
+    support: 48
+    probability: 0.5933
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2954}
     source: compiled
     evidence: [star-2040#5, star-3812#3]
+  - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after any_special_requests THEN say sorry_but_there_is_no_room_available_at_the_old
+    support: 44
+    probability: 0.5405
+    alternatives: {alright_the_shadyside_inn_ticks_all: 0.431}
+    source: compiled
+    evidence: [star-2984#4, star-4628#3]
   - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, after any_other_requests THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 33
-    probability: 0.5466
-    alternatives: {hilton_is_available_for_those_dates: 0.283, alright_the_old_town_inn_ticks_all: 0.1262}
+    support: 37
+    probability: 0.5708
+    alternatives: {hilton_is_available_for_those_dates: 0.2623, alright_the_old_town_inn_ticks_all: 0.1242}
     source: compiled
     evidence: [star-3546#3]
-  - rule: IF customer thank_day THEN say thank_you_and_goodbye
-    support: 35
-    probability: 0.3646
-    alternatives: {anything_else_that_i_can: 0.2292, goodbye: 0.1979}
+  - rule: IF customer thank_2 THEN say thank_you_and_goodbye
+    support: 37
+    probability: 0.3627
+    alternatives: {anything_else_that_i_can: 0.2451, goodbye: 0.1961}
     source: compiled
     evidence: [star-68#4, star-78#5, star-160#5]
-  - rule: IF customer thank_day, after hyatt_hotel_has_an_average_rating THEN say goodbye
+  - rule: IF customer thank_2, after hyatt_hotel_rating THEN say goodbye
     support: 37
-    probability: 0.5872
-    alternatives: {anything_else_that_i_can: 0.243}
+    probability: 0.6067
+    alternatives: {anything_else_that_i_can: 0.2403}
     source: compiled
     evidence: [star-1303#7, star-1983#7, star-1994#1]
-  - rule: IF customer thank_day, after old_town_inn_has_an_average_rating THEN say anything_else_that_i_can
-    support: 48
-    probability: 0.4903
-    alternatives: {goodbye: 0.3701}
+  - rule: IF customer thank_2, after old_town_inn_has_an_average_rating THEN say anything_else_that_i_can
+    support: 51
+    probability: 0.5054
+    alternatives: {goodbye: 0.3645}
     source: compiled
     evidence: [star-1362#1, star-1874#1, star-1964#1]
-  - rule: IF customer thank_day, after shadyside_inn_has_an_average_rating THEN say goodbye
-    support: 40
-    probability: 0.5653
-    alternatives: {anything_else_that_i_can: 0.3196}
+  - rule: IF customer thank_2, after shadyside_inn_has_an_average_rating THEN say goodbye
+    support: 38
+    probability: 0.5606
+    alternatives: {anything_else_that_i_can: 0.3163}
     source: compiled
     evidence: [star-1362#7, star-2803#7]
-  - rule: IF customer thank_day, after hilton_hotel_has_an_average_rating THEN say goodbye
-    support: 31
-    probability: 0.489
-    alternatives: {anything_else_that_i_can: 0.3415}
+  - rule: IF customer thank_2, after hilton_hotel_has_an_average_rating THEN say goodbye
+    support: 35
+    probability: 0.4887
+    alternatives: {anything_else_that_i_can: 0.3752}
     source: compiled
     evidence: [star-1994#8, star-4387#7]
-  - rule: IF customer thank_day, after found_the_hyatt_hotel_located_east THEN say anything_else_that_i_can
-    support: 25
-    probability: 0.622
-    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.2385}
+  - rule: IF customer thank_2, after found_hotel_located_north_average_rating THEN say anything_else_that_i_can
+    support: 26
+    probability: 0.4362
+    alternatives: {goodbye: 0.286, would_you_like_to_search_for_any_more_hotels: 0.1691}
+    source: compiled
+    evidence: [star-2369#2, star-4379#7, star-4509#7]
+  - rule: IF customer thank_2, after found_hotel_located_east_it_is_in_the_moderate THEN say anything_else_that_i_can
+    support: 28
+    probability: 0.6405
+    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.2251}
     source: compiled
     evidence: [star-3158#7, star-3406#1, star-4343#3]
-  - rule: IF customer thank_day, after alright_the_old_town_inn_ticks_all THEN say ve_successfully_completed_this_hotel_booking
+  - rule: IF customer thank_2, after alright_the_old_town_inn_ticks_all THEN say ve_successfully_completed_this_hotel_booking
     support: 23
-    probability: 0.4336
-    alternatives: {can_i_help_you_with_anything_else: 0.1373}
+    probability: 0.429
+    alternatives: {can_i_help_you_with_anything_else: 0.1341, anything_else_that_i_can: 0.1039}
     source: compiled
     evidence: [star-3507#4, star-3572#2, star-4069#3]
-  - rule: IF customer thats_fine THEN say anything_else_that_i_can
-    support: 25
-    probability: 0.463
-    alternatives: {thank_you_and_goodbye: 0.4074}
+  - rule: IF customer need_reservation THEN say may_i_have_your_name
+    support: 34
+    probability: 0.6415
+    alternatives: {what_hotel_would_you_like_to_stay: 0.1132}
+    source: compiled
+    evidence: [star-75#1, star-78#1, star-115#1]
+  - rule: IF customer thanks_anyway THEN say thank_you_and_goodbye
+    support: 21
+    probability: 0.5122
+    alternatives: {anything_else_that_i_can: 0.439}
     source: compiled
     evidence: [star-7#6, star-75#8, star-122#7]
-  - rule: IF customer thats_fine, after sorry_but_your_booking_request_failed THEN say thank_you_and_goodbye
-    support: 42
-    probability: 0.5582
-    alternatives: {anything_else_that_i_can: 0.382}
+  - rule: IF customer thanks_anyway, after sorry_but_there_is_no_room_available_at_the_old THEN say anything_else_that_i_can
+    support: 38
+    probability: 0.4994
+    alternatives: {thank_you_and_goodbye: 0.4133}
     source: compiled
-    evidence: [star-843#8, star-1090#6, star-1135#6]
-  - rule: IF customer thats_fine, after sorry_but_there_is_no_room_available_requested THEN say thank_you_and_goodbye
-    support: 35
-    probability: 0.567
-    alternatives: {anything_else_that_i_can: 0.2896}
+    evidence: [star-409#2, star-1940#6, star-2674#2]
+  - rule: IF customer thanks_anyway, after sorry_but_there_is_no_room_available THEN say anything_else_that_i_can
+    support: 38
+    probability: 0.525
+    alternatives: {thank_you_and_goodbye: 0.3754}
     source: compiled
-    evidence: [star-1993#1, star-2936#6, star-3005#5]
-  - rule: IF customer need_reservation THEN say may_i_have_your_name_please
-    support: 28
-    probability: 0.6087
-    alternatives: {what_hotel_would_you_like_to_stay: 0.1304}
-    source: compiled
-    evidence: [star-75#1, star-115#1, star-129#1]
+    evidence: [star-583#7, star-1072#5, star-2150#2]
   - rule: IF customer no THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 11
-    probability: 0.2619
-    alternatives: {thank_you_and_goodbye: 0.2143, goodbye: 0.119}
+    probability: 0.2683
+    alternatives: {thank_you_and_goodbye: 0.1951, alright_the_shadyside_inn_ticks_all: 0.122, found_hotel_located_south_it_is_in_the_expensive: 0.122}
     source: compiled
     evidence: [star-35#5, star-115#6, star-194#5]
   - rule: IF customer no, after anything_else_that_i_can THEN say thank_you_and_goodbye
-    support: 65
-    probability: 0.5695
-    alternatives: {goodbye: 0.2393}
+    support: 64
+    probability: 0.5593
+    alternatives: {goodbye: 0.2221}
     source: compiled
     evidence: [star-194#5, star-289#7, star-456#7]
   - rule: IF customer no, after any_other_requests THEN say sorry_but_there_is_no_room_available_requested
     support: 15
-    probability: 0.7747
+    probability: 0.7697
     source: compiled
     evidence: [star-424#2]
-  - rule: IF customer no, after would_you_like_to_search_for_any_more_hotels THEN say goodbye
-    support: 17
-    probability: 0.5557
-    alternatives: {found_located_center_price_category: 0.2322}
-    source: compiled
-    evidence: [star-3924#3, star-4235#2]
   - rule: IF customer what_about_the_old_town_inn THEN say old_town_inn_has_an_average_rating
-    support: 18
-    probability: 0.5625
-    alternatives: {found_inn_located_east_it_is_in_the_moderate: 0.2188, alright_the_old_town_inn_ticks_all: 0.1562}
+    support: 16
+    probability: 0.4571
+    alternatives: {found_inn_located_east_it_is_in_the_moderate: 0.1714, alright_the_old_town_inn_ticks_all: 0.1143}
     source: compiled
-    evidence: [star-127#3, star-692#2, star-746#4]
-  - rule: IF customer what_about_the_old_town_inn, after anything_else_that_i_can THEN say hyatt_hotel_has_an_average_rating
-    support: 91
-    probability: 0.7217
-    alternatives: {found_located_center_price_category: 0.1202}
+    evidence: [star-127#3, star-626#6, star-650#6]
+  - rule: IF customer what_about_the_old_town_inn, after anything_else_that_i_can THEN say hyatt_hotel_rating
+    support: 89
+    probability: 0.644
+    alternatives: {found_located_center_price_category: 0.1025}
     source: compiled
-    evidence: [star-902#6, star-4387#2]
+    evidence: [star-626#6, star-650#6, star-902#6]
   - rule: IF customer what_about_the_old_town_inn, after any_customer_requests THEN say alright_the_old_town_inn_ticks_all
-    support: 10
-    probability: 0.6664
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1214}
+    support: 9
+    probability: 0.5871
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1461, old_town_inn_has_an_average_rating: 0.1148}
     source: compiled
     evidence: [star-1134#3]
-  - rule: IF customer what_about_the_old_town_inn, after found_located_center_price_category THEN say found_located_center_price_category
-    support: 18
-    probability: 0.6231
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2061}
+  - rule: IF customer what_about_the_old_town_inn, after would_you_like_to_search_for_any_more_hotels THEN say found_inn_located_center_it_is_in_the_moderate
+    support: 17
+    probability: 0.3448
+    alternatives: {old_town_inn_has_an_average_rating: 0.3403, found_inn_located_north_it_is_in_the_cheap_price: 0.2329}
     source: compiled
-    evidence: [star-3756#4, star-4476#4]
+    evidence: [star-1471#7, star-2684#6, star-4003#2]
   - rule: IF customer what_about_the_old_town_inn, after sorry_but_there_is_no_room_available_dates THEN say alright_the_old_town_inn_ticks_all
-    support: 13
-    probability: 0.532
-    alternatives: {anything_else_that_i_can: 0.1464, sorry_but_there_is_no_room_available_at_the_old: 0.1144}
+    support: 12
+    probability: 0.3929
+    alternatives: {anything_else_that_i_can: 0.2666, sorry_but_there_is_no_room_available_at_the_old: 0.1501}
     source: compiled
     evidence: [star-4144#2, star-4178#3]
   - rule: IF customer thanks_goodbye THEN say thank_you_and_goodbye
-    support: 38
-    probability: 0.7755
-    alternatives: {anything_else_that_i_can: 0.2245}
+    support: 39
+    probability: 0.75
+    alternatives: {anything_else_that_i_can: 0.25}
     source: compiled
     evidence: [star-35#7, star-115#7, star-166#6]
-  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel_part THEN say hyatt_hotel_has_an_average_rating
-    support: 23
-    probability: 0.6571
-    alternatives: {found_located_center_price_category: 0.2571}
-    source: compiled
-    evidence: [star-597#2, star-652#6, star-690#6]
-  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel_part, after found_located_center_price_category THEN say found_hotel_located_east_it_is_in_the_expensive
-    support: 20
-    probability: 0.6437
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2142, found_located_north_price_category: 0.1194}
-    source: compiled
-    evidence: [star-855#4, star-2993#3]
-  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel_part, after goodbye THEN say hilton_hotel_has_an_average_rating
-    support: 29
-    probability: 0.9476
-    source: compiled
-    evidence: [star-1764#6, star-2481#6]
   - rule: IF customer remebered_a_friend_stayed_at_the_old_town_inn THEN say old_town_inn_has_an_average_rating
-    support: 8
-    probability: 0.8
-    alternatives: {found_inn_located_east_it_is_in_the_expensive: 0.2}
+    support: 9
+    probability: 0.75
+    alternatives: {found_inn_located_east_it_is_in_the_expensive: 0.25}
     source: compiled
-    evidence: [star-1101#6, star-1150#7, star-2565#6]
-  - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy THEN say hilton_hotel_has_an_average_rating
-    support: 13
-    probability: 0.5909
-    alternatives: {found_hotel_located_east_it_is_in_the_cheap: 0.2727, alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.1364}
-    source: compiled
-    evidence: [star-711#3, star-812#4, star-840#3]
-  - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy, after shadyside_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 61
-    probability: 0.7068
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1237, found_inn_located_center_it_is_in_the_moderate: 0.1136}
-    source: compiled
-    evidence: [star-711#3, star-1996#3, star-2494#3]
-  - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy, after alright_the_old_town_inn_ticks_all THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
+    evidence: [star-1101#6, star-1150#7, star-1764#6]
+  - rule: IF customer remebered_a_friend_stayed_at_the_old_town_inn, after goodbye THEN say hilton_hotel_has_an_average_rating
     support: 15
-    probability: 0.3632
-    alternatives: {can_i_help_you_with_anything_else: 0.2959}
+    probability: 0.9113
     source: compiled
-    evidence: [star-1134#4, star-1153#4, star-1483#4]
+    evidence: [star-1101#6, star-1764#6]
+  - rule: IF customer what_is_the_rating_inn_in_the_west_part_of_town THEN say shadyside_inn_has_an_average_rating
+    support: 13
+    probability: 0.52
+    alternatives: {found_inn_located_west_it_is_in_the_moderate: 0.24, found_located_west_it_is_in_the_expensive_price: 0.16}
+    source: compiled
+    evidence: [star-855#2, star-974#4, star-1273#4]
+  - rule: IF customer what_is_the_rating_inn_in_the_west_part_of_town, after hyatt_hotel_rating THEN say old_town_inn_has_an_average_rating
+    support: 54
+    probability: 0.6299
+    alternatives: {found_located_center_price_category: 0.1099}
+    source: compiled
+    evidence: [star-2421#4, star-2519#4]
+  - rule: IF customer hilton_hotel_part_of_town THEN say hilton_hotel_has_an_average_rating
+    support: 22
+    probability: 0.6286
+    alternatives: {found_located_center_price_category: 0.3143}
+    source: compiled
+    evidence: [star-584#2, star-584#6, star-626#1]
+  - rule: IF customer hilton_hotel_part_of_town, after can_narrow_the_search_down_by_name_of_the_hotel THEN say found_located_center_price_category
+    support: 22
+    probability: 0.6658
+    alternatives: {old_town_inn_has_an_average_rating: 0.1837, found_located_west_it_is_in_the_expensive_price: 0.1208}
+    source: compiled
+    evidence: [star-946#2, star-3158#1]
+  - rule: IF customer hilton_hotel_part_of_town, after found_located_center_price_category THEN say found_hotel_located_center
+    support: 22
+    probability: 0.714
+    alternatives: {old_town_inn_has_an_average_rating: 0.1937}
+    source: compiled
+    evidence: [star-1330#4, star-3500#2]
+  - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy THEN say hilton_hotel_has_an_average_rating
+    support: 9
+    probability: 0.5
+    alternatives: {found_hotel_located_east_it_is_in_the_expensive: 0.3889, alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.1111}
+    source: compiled
+    evidence: [star-711#3, star-812#4, star-1134#4]
+  - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy, after alright_the_old_town_inn_ticks_all THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
+    support: 14
+    probability: 0.4212
+    alternatives: {unfortunately_there_are_no_hotels_that_match: 0.1534}
+    source: compiled
+    evidence: [star-1134#4, star-1153#4]
   - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy, after old_town_inn_has_an_average_rating THEN say old_town_inn_has_an_average_rating
-    support: 75
-    probability: 0.78
+    support: 71
+    probability: 0.7145
     source: compiled
     evidence: [star-1301#3, star-3802#3]
-  - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy, after hyatt_hotel_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
-    support: 54
-    probability: 0.5951
-    alternatives: {hyatt_hotel_in_the_west_rating: 0.1336, found_located_center_price_category: 0.1047}
+  - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy, after hyatt_hotel_rating THEN say hyatt_hotel_rating
+    support: 50
+    probability: 0.5203
+    alternatives: {found_hotel_located_west_it_is_in_the_moderate: 0.2181, hyatt_hotel_in_the_west_rating: 0.1399}
     source: compiled
     evidence: [star-1407#3, star-1416#3, star-2179#3]
-  - rule: IF customer omg_i_just_got_a_text_the_wedding_in_london THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 11
-    probability: 0.44
-    alternatives: {sorry_but_there_is_no_room_available_requested: 0.44, ve_successfully_completed_this_hotel_booking: 0.12}
+  - rule: IF customer no_omg_i_just_got_a_text_the_wedding_in_london THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
+    support: 9
+    probability: 0.45
+    alternatives: {sorry_but_there_is_no_room_available_requested: 0.4, ve_successfully_completed_this_hotel_booking: 0.15}
     source: compiled
-    evidence: [star-594#5, star-975#5, star-1032#3]
-  - rule: IF customer omg_i_just_got_a_text_the_wedding_in_london, after anything_else_that_i_can THEN say sorry_but_there_is_no_room_available_dates
-    support: 29
-    probability: 0.3603
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.1956, hilton_hotel_has_an_average_rating: 0.1339}
-    source: compiled
-    evidence: [star-594#5, star-1186#7, star-1234#6]
-  - rule: IF customer omg_i_just_got_a_text_the_wedding_in_london, after alright_the_hyatt_hotel_ticks_all_of_your_boxes THEN say sorry_but_there_is_no_room_available
-    support: 23
-    probability: 0.3693
-    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.3307, ve_successfully_completed_this_hotel_booking: 0.1504}
+    evidence: [star-594#5, star-975#5, star-1196#5]
+  - rule: IF customer no_omg_i_just_got_a_text_the_wedding_in_london, after can_i_book_this_room THEN say sorry_but_there_is_no_room_available
+    support: 20
+    probability: 0.3368
+    alternatives: {can_i_book_this_room: 0.3182, ve_successfully_completed_this_hotel_booking: 0.1734}
     source: compiled
     evidence: [star-1196#5, star-1378#5, star-3812#5]
-  - rule: IF customer omg_i_just_got_a_text_the_wedding_in_london, after any_customer_requests THEN say alright_the_shadyside_inn_ticks_all
-    support: 16
-    probability: 0.6556
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.3065}
+  - rule: IF customer no_omg_i_just_got_a_text_the_wedding_in_london, after any_customer_requests THEN say alright_the_shadyside_inn_ticks_all
+    support: 14
+    probability: 0.6755
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2834}
     source: compiled
     evidence: [star-1451#5]
-  - rule: IF customer thank_2 THEN say anything_else_that_i_can
-    support: 18
-    probability: 0.4615
-    alternatives: {goodbye: 0.1795, thank_you_and_goodbye: 0.1795, would_you_like_to_search_for_any_more_hotels: 0.1795}
+  - rule: IF customer thank_3 THEN say anything_else_that_i_can
+    support: 22
+    probability: 0.4889
+    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.2, thank_you_and_goodbye: 0.1778, goodbye: 0.1333}
     source: compiled
-    evidence: [star-597#5, star-710#7, star-861#6]
-  - rule: IF customer thank_2, after ve_successfully_completed_this_hotel_booking THEN say thank_you_and_goodbye
+    evidence: [star-597#5, star-710#7, star-861#4]
+  - rule: IF customer thank_3, after ve_successfully_completed_this_hotel_booking THEN say thank_you_and_goodbye
     support: 59
-    probability: 0.6355
-    alternatives: {anything_else_that_i_can: 0.272}
+    probability: 0.6604
+    alternatives: {anything_else_that_i_can: 0.2669}
     source: compiled
-    evidence: [star-4146#3, star-4530#4]
+    evidence: [star-1913#4, star-4146#3, star-4530#4]
   - rule: IF customer mark THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
     support: 7
     probability: 0.25
     alternatives: {what_hotel_are_you_currently_staying: 0.1786, when_are_you_arriving: 0.1786, what_hotel_would_you_like_to_stay: 0.1429}
     source: compiled
     evidence: [star-220#2, star-262#2, star-434#4]
-  - rule: IF customer mark, after may_i_have_your_name_please THEN say when_are_you_arriving
+  - rule: IF customer mark, after may_i_have_your_name THEN say when_are_you_arriving
     support: 40
     probability: 0.2519
     alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.2468, what_hotel_would_you_like_to_stay: 0.2168, sorry_but_there_is_no_room_available_at_the_old: 0.1178}
@@ -871,109 +945,110 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [star-75#0, star-129#0, star-232#0]
-  - rule: IF customer would_extra_towels_please THEN say alright_the_old_town_inn_ticks_all
-    support: 9
-    probability: 0.5625
-    alternatives: {sorry_but_there_is_no_room_available: 0.25, sorry_but_your_booking_request_failed: 0.1875}
+  - rule: IF customer would_like_to_request_extra_towels_please THEN say alright_the_shadyside_inn_ticks_all
+    support: 8
+    probability: 0.5333
+    alternatives: {sorry_but_there_is_no_room_available: 0.2667, sorry_but_your_booking_request_failed: 0.2}
     source: compiled
-    evidence: [star-190#4, star-194#3, star-232#4]
-  - rule: IF customer would_extra_towels_please, after may_i_have_your_name_please THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 51
-    probability: 0.618
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.187}
+    evidence: [star-194#3, star-232#4, star-456#4]
+  - rule: IF customer would_like_to_request_extra_towels_please, after any_requests THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
+    support: 14
+    probability: 0.6801
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1109, available_would_you_like_me_to_book: 0.1006}
+    source: compiled
+    evidence: [star-456#4, star-2665#2]
+  - rule: IF customer would_like_to_request_extra_towels_please, after any_special_requests THEN say alright_the_old_town_inn_ticks_all
+    support: 15
+    probability: 0.6318
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.3288}
+    source: compiled
+    evidence: [star-1526#1, star-4345#1]
+  - rule: IF customer would_like_to_request_extra_towels_please, after may_i_have_your_name THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
+    support: 50
+    probability: 0.5878
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1953}
     source: compiled
     evidence: [star-1778#1, star-4470#3]
   - rule: IF customer what_about_the_one THEN say old_town_inn_has_an_average_rating
-    support: 24
-    probability: 0.6857
-    alternatives: {found_located_center_price_category: 0.1429}
+    support: 26
+    probability: 0.6667
+    alternatives: {found_located_center_price_category: 0.1795}
     source: compiled
     evidence: [star-626#2, star-626#3, star-690#1]
   - rule: IF customer what_about_the_one, after hilton_hotel_has_an_average_rating THEN say hilton_hotel_has_an_average_rating
-    support: 76
-    probability: 0.8566
+    support: 80
+    probability: 0.8366
     source: compiled
     evidence: [star-626#2, star-626#3, star-1301#5]
   - rule: IF customer what_about_the_one, after shadyside_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 70
-    probability: 0.8805
+    support: 68
+    probability: 0.9114
     source: compiled
-    evidence: [star-1186#3, star-1456#4, star-4378#3]
-  - rule: IF customer hyatt THEN say hyatt_hotel_has_an_average_rating
+    evidence: [star-1186#3, star-1456#3, star-1456#4]
+  - rule: IF customer what_about_the_one, after goodbye THEN say hyatt_hotel_rating
+    support: 33
+    probability: 0.8128
+    alternatives: {found_located_west_it_is_in_the_expensive_price: 0.133}
+    source: compiled
+    evidence: [star-1764#2]
+  - rule: IF customer hyatt THEN say when_are_you_arriving
     support: 5
-    probability: 0.2273
-    alternatives: {sorry_but_there_is_no_room_available: 0.2273, when_are_you_arriving: 0.2273, alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.1818}
+    probability: 0.2941
+    alternatives: {sorry_but_there_is_no_room_available: 0.2353, found_located_center_price_category: 0.1765, hyatt_hotel_rating: 0.1765}
     source: compiled
     evidence: [star-190#2, star-430#3, star-539#2]
-  - rule: IF customer hyatt, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 27
-    probability: 0.5237
-    source: compiled
-    evidence: [star-190#2, star-430#3, star-927#1]
-  - rule: IF customer hyatt, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say sorry_but_there_is_no_room_available
+  - rule: IF customer rating_of_the_hilton_hotel_in_the_south_part THEN say hilton_hotel_has_an_average_rating
     support: 15
-    probability: 0.4586
-    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.4169}
-    source: compiled
-    evidence: [star-1134#5, star-1167#3, star-1982#2]
-  - rule: IF customer hilton_hotel_part_of_town THEN say hilton_hotel_has_an_average_rating
-    support: 19
-    probability: 0.6552
-    alternatives: {found_located_center_price_category: 0.2759}
-    source: compiled
-    evidence: [star-584#2, star-584#6, star-626#1]
-  - rule: IF customer hilton_hotel_part_of_town, after shadyside_inn_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
-    support: 67
-    probability: 0.6033
-    alternatives: {hotel_is_south: 0.1324}
-    source: compiled
-    evidence: [star-640#5, star-2782#4, star-3192#2]
-  - rule: IF customer rating_hotel_in_the_south_part_of_town THEN say old_town_inn_has_an_average_rating
-    support: 17
-    probability: 0.5152
-    alternatives: {found_the_hyatt_hotel_located_south: 0.3939}
+    probability: 0.5
+    alternatives: {found_hotel_located_south_it_is_in_the_cheap: 0.4333}
     source: compiled
     evidence: [star-652#1, star-652#2, star-699#3]
-  - rule: IF customer rating_hotel_in_the_south_part_of_town, after found_the_hyatt_hotel_located_south THEN say found_hotel_located_east_it_is_in_the_cheap
+  - rule: IF customer rating_of_the_hilton_hotel_in_the_south_part, after can_narrow_the_search_down_by_name_of_the_hotel THEN say found_hotel_located_north_average_rating
+    support: 22
+    probability: 0.8182
+    alternatives: {old_town_inn_has_an_average_rating: 0.1088}
+    source: compiled
+    evidence: [star-652#1, star-2369#1, star-4141#2]
+  - rule: IF customer rating_of_the_hilton_hotel_in_the_south_part, after found_hotel_located_south_it_is_in_the_cheap THEN say found_hotel_located_east_it_is_in_the_cheap
     support: 14
-    probability: 0.4813
-    alternatives: {found_hotel_located_west_it_is_in_the_expensive: 0.2032, old_town_inn_has_an_average_rating: 0.1666}
+    probability: 0.5396
+    alternatives: {old_town_inn_has_an_average_rating: 0.1704, found_located_west_it_is_in_the_expensive_price: 0.1597, anything_else_that_i_can: 0.1006}
     source: compiled
     evidence: [star-652#2, star-699#4, star-766#6]
-  - rule: IF customer rating_hotel_in_the_south_part_of_town, after found_hotel_located_north_average_rating THEN say found_hotel_located_south_it_is_in_the_expensive
+  - rule: IF customer rating_of_the_hilton_hotel_in_the_south_part, after found_hotel_located_north_average_rating THEN say found_hotel_located_south_it_is_in_the_expensive
     support: 15
-    probability: 0.6151
-    alternatives: {inn_is_in_the_cheap_price_range: 0.1756, shadyside_inn_has_an_average_rating: 0.1539}
+    probability: 0.6272
+    alternatives: {inn_is_in_the_cheap_price_range: 0.1803, old_town_inn_has_an_average_rating: 0.1402}
     source: compiled
     evidence: [star-766#4, star-3500#3]
-  - rule: IF customer rating_hotel_in_the_south_part_of_town, after anything_else_that_i_can THEN say shadyside_inn_has_an_average_rating
-    support: 88
-    probability: 0.7346
-    alternatives: {found_located_center_price_category: 0.1873}
+  - rule: IF customer rating_of_the_hilton_hotel_in_the_south_part, after anything_else_that_i_can THEN say shadyside_inn_has_an_average_rating
+    support: 86
+    probability: 0.7243
+    alternatives: {found_located_center_price_category: 0.2063}
     source: compiled
     evidence: [star-952#2, star-974#6, star-1043#6]
-  - rule: IF customer rating_hotel_in_the_south_part_of_town, after hilton_hotel_has_an_average_rating THEN say hilton_hotel_has_an_average_rating
-    support: 70
-    probability: 0.8247
-    alternatives: {found_located_center_price_category: 0.1072}
+  - rule: IF customer rating_of_the_hilton_hotel_in_the_south_part, after found_hotel_located_center THEN say found_hotel_located_south_it_is_in_the_expensive
+    support: 18
+    probability: 0.8425
+    alternatives: {old_town_inn_has_an_average_rating: 0.121}
     source: compiled
-    evidence: [star-3364#3, star-3364#4, star-3647#3]
+    evidence: [star-3170#2, star-4158#2]
   - rule: IF customer alexis THEN say when_are_you_arriving
     support: 8
-    probability: 0.4444
-    alternatives: {alright_the_shadyside_inn_ticks_all: 0.2778, sorry_but_there_is_no_room_available_at_the_old: 0.1667, what_hotel_would_you_like_to_stay: 0.1111}
+    probability: 0.4211
+    alternatives: {alright_the_shadyside_inn_ticks_all: 0.2632, sorry_but_there_is_no_room_available_at_the_old: 0.1579, what_hotel_would_you_like_to_stay: 0.1579}
     source: compiled
     evidence: [star-373#1, star-430#2, star-539#3]
   - rule: IF customer ben THEN say what_hotel_would_you_like_to_stay
     support: 6
     probability: 0.25
-    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.2083, sorry_but_there_is_no_room_available: 0.1667, what_hotel_are_you_currently_staying: 0.1667}
+    alternatives: {can_i_book_this_room: 0.2083, sorry_but_there_is_no_room_available: 0.1667, what_hotel_are_you_currently_staying: 0.1667}
     source: compiled
     evidence: [star-75#2, star-160#1, star-289#2]
   - rule: IF customer ben, after could_i_get_your_name_please THEN say what_hotel_are_you_currently_staying
     support: 12
-    probability: 0.7902
-    alternatives: {what_time_would_you_like_us_to_provide: 0.1467}
+    probability: 0.7896
+    alternatives: {what_time_would_you_like_us_to_provide: 0.1466}
     source: compiled
     evidence: [star-160#1, star-289#2, star-1777#1]
   - rule: IF customer john THEN say what_hotel_would_you_like_to_stay
@@ -981,156 +1056,98 @@ rules:
     probability: 0.3158
     alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.2105, sorry_but_there_is_no_room_available_dates: 0.2105, when_are_you_arriving: 0.1579}
     source: compiled
-    evidence: [star-7#2, star-70#3, star-83#2]
-  - rule: IF customer can_you_tell_me_the_rating_part_of_town THEN say hilton_hotel_has_an_average_rating
-    support: 21
-    probability: 0.8077
-    alternatives: {found_hotel_located_west_it_is_in_the_moderate: 0.1154}
+    evidence: [star-7#2, star-83#2, star-194#2]
+  - rule: IF customer would_like_to_change_my_reservation_to_9th_26th THEN say sorry_but_there_is_no_room_available_dates
+    support: 13
+    probability: 0.619
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.2381, ve_successfully_completed_this_hotel_booking: 0.1429}
     source: compiled
-    evidence: [star-626#4, star-961#0, star-1101#0]
-  - rule: IF customer can_you_tell_me_the_rating_part_of_town, after shadyside_inn_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
-    support: 70
-    probability: 0.9137
-    source: compiled
-    evidence: [star-3016#1, star-3016#4]
-  - rule: IF customer would_like_to_change_my_reservation_following THEN say sorry_but_there_is_no_room_available_dates
-    support: 15
-    probability: 0.6522
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.2609}
-    source: compiled
-    evidence: [star-587#5, star-641#6, star-734#5]
-  - rule: IF customer would_like_to_change_my_reservation_following, after alright_the_hyatt_hotel_ticks_all_of_your_boxes THEN say sorry_but_there_is_no_room_available
-    support: 27
-    probability: 0.5598
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.1922, ve_successfully_completed_this_hotel_booking: 0.1394}
-    source: compiled
-    evidence: [star-1134#7, star-4682#5]
-  - rule: IF customer would_like_to_change_my_reservation_following, after ve_successfully_completed_this_hotel_booking THEN say alright_the_old_town_inn_ticks_all
-    support: 11
-    probability: 0.2884
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2599, ve_successfully_completed_this_hotel_booking: 0.1735, anything_else_i_can_help: 0.1216}
+    evidence: [star-78#4, star-587#5, star-589#5]
+  - rule: IF customer would_like_to_change_my_reservation_to_9th_26th, after ve_successfully_completed_this_hotel_booking THEN say alright_the_old_town_inn_ticks_all
+    support: 10
+    probability: 0.2662
+    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2449, sorry_but_there_is_no_room_available_at_the_old: 0.2192, anything_else_i_can_help: 0.1179}
     source: compiled
     evidence: [star-3558#5, star-4526#5]
   - rule: IF customer alright_i_read_on_a_blog_that_the_hilton_hotel THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 5
-    probability: 0.5
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.3, sorry_but_there_is_no_room_available_requested: 0.2}
+    support: 7
+    probability: 0.4118
+    alternatives: {sorry_but_there_is_no_room_available_requested: 0.2941, ve_successfully_completed_this_hotel_booking: 0.1765, old_town_inn_has_an_average_rating: 0.1176}
     source: compiled
     evidence: [star-651#3, star-958#3, star-971#3]
-  - rule: IF customer north_part_of_town_is_noisy_what_about THEN say hilton_hotel_has_an_average_rating
-    support: 17
-    probability: 0.7727
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.1364}
+  - rule: IF customer alright_i_read_on_a_blog_that_the_hilton_hotel, after sorry_but_there_is_no_room_available_dates THEN say sorry_but_there_is_no_room_available_requested
+    support: 15
+    probability: 0.4844
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.3565}
     source: compiled
-    evidence: [star-640#4, star-650#3, star-711#4]
-  - rule: IF customer north_part_of_town_is_noisy_what_about, after shadyside_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 65
-    probability: 0.7017
-    alternatives: {hotel_is_south: 0.1577}
-    source: compiled
-    evidence: [star-650#3, star-711#4, star-2065#3]
-  - rule: IF customer remembered_the_north_is_noisy THEN say shadyside_inn_has_an_average_rating
-    support: 14
-    probability: 0.5185
-    alternatives: {found_located_center_price_category: 0.3333, found_located_north_price_category: 0.1481}
-    source: compiled
-    evidence: [star-711#2, star-760#2, star-836#2]
-  - rule: IF customer remembered_the_north_is_noisy, after would_you_like_to_search_for_any_more_hotels THEN say found_inn_located_west_it_is_in_the_moderate
-    support: 20
-    probability: 0.3353
-    alternatives: {found_located_north_price_category: 0.2854, old_town_inn_has_an_average_rating: 0.2811}
-    source: compiled
-    evidence: [star-760#2, star-2889#2, star-2999#2]
-  - rule: IF customer remembered_the_north_is_noisy, after old_town_inn_has_an_average_rating THEN say old_town_inn_has_an_average_rating
-    support: 74
-    probability: 0.7898
-    alternatives: {found_located_center_price_category: 0.1199}
-    source: compiled
-    evidence: [star-836#2, star-879#2, star-1552#2]
-  - rule: IF customer remembered_the_north_is_noisy, after anything_else_that_i_can THEN say hilton_hotel_has_an_average_rating
-    support: 87
-    probability: 0.6964
-    alternatives: {found_located_center_price_category: 0.186}
-    source: compiled
-    evidence: [star-1207#2, star-2179#2]
-  - rule: IF customer remembered_the_north_is_noisy, after goodbye THEN say hyatt_hotel_has_an_average_rating
-    support: 21
-    probability: 0.8019
-    alternatives: {found_hotel_located_west_it_is_in_the_expensive: 0.121}
-    source: compiled
-    evidence: [star-1764#2]
-  - rule: IF customer remembered_the_north_is_noisy, after hyatt_hotel_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
-    support: 55
-    probability: 0.7429
-    alternatives: {found_located_center_price_category: 0.1883}
-    source: compiled
-    evidence: [star-1996#2, star-2363#2]
-  - rule: IF customer remembered_the_north_is_noisy, after found_the_hyatt_hotel_located_center THEN say found_hotel_located_south_it_is_in_the_expensive
-    support: 14
-    probability: 0.7713
-    alternatives: {shadyside_inn_has_an_average_rating: 0.145}
-    source: compiled
-    evidence: [star-2277#4, star-3170#2]
+    evidence: [star-2874#3, star-3682#4]
   - rule: IF customer sounds_good THEN say anything_else_that_i_can
     support: 12
-    probability: 0.5455
-    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.2727}
+    probability: 0.6
+    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.3, goodbye: 0.1}
     source: compiled
-    evidence: [star-86#0, star-419#2, star-711#1]
+    evidence: [star-86#0, star-419#2, star-760#1]
   - rule: IF customer sounds_good, after found_located_north_price_category THEN say would_you_like_to_search_for_any_more_hotels
     support: 10
-    probability: 0.5632
-    alternatives: {anything_else_that_i_can: 0.2466}
+    probability: 0.5664
+    alternatives: {anything_else_that_i_can: 0.2479}
     source: compiled
     evidence: [star-760#1, star-1096#5, star-4854#3]
   - rule: IF customer can_you_also_search_for_the_shadyside_inn THEN say shadyside_inn_has_an_average_rating
-    support: 8
-    probability: 0.8
-    alternatives: {found_inn_located_west_it_is_in_the_cheap_price: 0.2}
+    support: 5
+    probability: 0.7143
+    alternatives: {found_inn_located_west_it_is_in_the_cheap_price: 0.2857}
     source: compiled
-    evidence: [star-650#2, star-698#0, star-698#2]
-  - rule: IF customer can_you_also_search_for_the_shadyside_inn, after hilton_hotel_has_an_average_rating THEN say hilton_hotel_has_an_average_rating
-    support: 63
-    probability: 0.9058
-    source: compiled
-    evidence: [star-961#3, star-3364#2]
+    evidence: [star-650#2, star-698#0, star-961#6]
   - rule: IF customer shadyside_inn THEN say anything_else_that_i_can
     support: 3
-    probability: 0.2
-    alternatives: {sorry_but_there_is_no_room_available_dates: 0.2, what_time_would_you_like_us_to_provide: 0.2, could_i_get_your_name_please: 0.1333}
+    probability: 0.1765
+    alternatives: {sorry_but_there_is_no_room_available_dates: 0.1765, what_time_would_you_like_us_to_provide: 0.1765, could_i_get_your_name_please: 0.1176}
     source: compiled
-    evidence: [star-35#2, star-122#2, star-160#2]
+    evidence: [star-35#2, star-115#4, star-122#2]
+  - rule: IF customer shadyside_inn, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.7143
+    alternatives: {any_special_requests: 0.114}
+    source: compiled
+    evidence: [star-115#4, star-4589#4]
   - rule: IF customer shadyside_inn, after goodbye THEN say shadyside_inn_has_an_average_rating
     support: 9
-    probability: 0.5472
-    alternatives: {anything_else_that_i_can: 0.1525}
+    probability: 0.5338
+    alternatives: {anything_else_that_i_can: 0.148}
     source: compiled
     evidence: [star-1874#6]
   - rule: IF customer shadyside_inn, after what_time_would_you_like_us_to_provide THEN say request_has_been_submitted_successfully_a_member_301
     support: 18
-    probability: 0.5708
-    alternatives: {what_time_would_you_like_us_to_provide: 0.1917, could_i_get_your_name_please: 0.129}
+    probability: 0.5699
+    alternatives: {what_time_would_you_like_us_to_provide: 0.1914, could_i_get_your_name_please: 0.1287}
     source: compiled
     evidence: [star-2014#4, star-3921#6, star-3946#5]
-  - rule: IF customer would_love_to_have_a_balcony THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 7
-    probability: 0.5
+  - rule: IF customer would_love_to_have_a_balcony_please THEN say can_i_book_this_room
+    support: 9
+    probability: 0.5625
     alternatives:
-      sorry_but_there_is_no_room_available_at_the_old: 0.2143
-      sorry_but_your_booking_request_failed: 0.1429
-      'yes': 0.1429
+      sorry_but_there_is_no_room_available_at_the_old: 0.1875
+      sorry_but_your_booking_request_failed: 0.125
+      'yes': 0.125
     source: compiled
     evidence: [star-220#5, star-373#5, star-409#1]
-  - rule: IF customer would_love_to_have_a_balcony, after any_other_requests THEN say sorry_but_there_is_no_room_available_at_the_old
+  - rule: IF customer would_love_to_have_a_balcony_please, after any_other_requests THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 7
-    probability: 0.6112
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.286}
+    probability: 0.5701
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.3347}
     source: compiled
     evidence: [star-409#1]
-  - rule: IF customer would_love_to_have_a_balcony, after any_customer_requests THEN say alright_the_shadyside_inn_ticks_all
-    support: 12
-    probability: 0.7771
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1705}
+  - rule: IF customer would_love_to_have_a_balcony_please, after any_requests THEN say alright_the_old_town_inn_ticks_all
+    support: 16
+    probability: 0.6604
+    alternatives: {available_would_you_like_me_to_book: 0.1844}
+    source: compiled
+    evidence: [star-989#6, star-3952#2]
+  - rule: IF customer would_love_to_have_a_balcony_please, after any_customer_requests THEN say alright_the_shadyside_inn_ticks_all
+    support: 14
+    probability: 0.7251
+    alternatives: {any_special_requests: 0.1255, sorry_but_there_is_no_room_available_at_the_old: 0.124}
     source: compiled
     evidence: [star-1032#2]
   - rule: IF customer angela THEN say sorry_but_there_is_no_room_available
@@ -1139,147 +1156,190 @@ rules:
     alternatives: {what_hotel_would_you_like_to_stay: 0.2353, alright_the_shadyside_inn_ticks_all: 0.1765, when_are_you_arriving: 0.1765}
     source: compiled
     evidence: [star-115#2, star-166#3, star-459#2]
-  - rule: IF customer angela, after may_i_have_your_name_please THEN say what_hotel_would_you_like_to_stay
+  - rule: IF customer angela, after may_i_have_your_name THEN say what_hotel_would_you_like_to_stay
     support: 33
     probability: 0.27
     alternatives: {sorry_but_there_is_no_room_available: 0.2276, when_are_you_arriving: 0.1875, alright_the_shadyside_inn_ticks_all: 0.1426}
     source: compiled
     evidence: [star-115#2, star-459#2, star-927#2]
-  - rule: IF customer know_what_i_just_remembered_my_friend THEN say alright_the_shadyside_inn_ticks_all
-    support: 8
-    probability: 0.4444
-    alternatives: {sorry_but_there_is_no_room_available_dates: 0.3889, any_special_requests: 0.1667}
-    source: compiled
-    evidence: [star-430#5, star-641#3, star-965#1]
-  - rule: IF customer know_what_i_just_remembered_my_friend, after may_i_have_your_name_please THEN say sorry_but_there_is_no_room_available_requested
-    support: 42
-    probability: 0.3304
-    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.2651, any_customer_requests: 0.1764}
-    source: compiled
-    evidence: [star-1234#1, star-1343#2, star-2874#2]
-  - rule: IF customer hilton_hotel THEN say when_are_you_arriving
+  - rule: IF customer ben_you_know_what_i_just_remembered_my_friend THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
     support: 6
-    probability: 0.4286
-    alternatives: {sorry_but_there_is_no_room_available_requested: 0.3571, hilton_hotel_has_an_average_rating: 0.2143}
+    probability: 0.5455
+    alternatives: {sorry_but_there_is_no_room_available_dates: 0.4545}
+    source: compiled
+    evidence: [star-430#5, star-641#3, star-1234#1]
+  - rule: IF customer ben_you_know_what_i_just_remembered_my_friend, after may_i_have_your_name THEN say sorry_but_there_is_no_room_available_requested
+    support: 40
+    probability: 0.4433
+    alternatives: {can_i_book_this_room: 0.3919, any_customer_requests: 0.1131}
+    source: compiled
+    evidence: [star-1234#1, star-2874#2, star-3655#1]
+  - rule: IF customer ben_you_know_what_i_just_remembered_my_friend, after sorry_but_there_is_no_room_available_at_the_old THEN say alright_the_shadyside_inn_ticks_all
+    support: 20
+    probability: 0.5934
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2563}
+    source: compiled
+    evidence: [star-1401#1, star-3842#2]
+  - rule: IF customer hilton_hotel THEN say sorry_but_there_is_no_room_available_requested
+    support: 5
+    probability: 0.3125
+    alternatives: {when_are_you_arriving: 0.3125, alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.1875, hilton_hotel_has_an_average_rating: 0.1875}
     source: compiled
     evidence: [star-487#4, star-663#0, star-772#2]
-  - rule: IF customer hilton_hotel, after sorry_but_there_is_no_room_available THEN say sorry_but_there_is_no_room_available_requested
-    support: 17
-    probability: 0.6215
-    alternatives: {anything_else_that_i_can: 0.1799}
+  - rule: IF customer hilton_hotel, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
+    support: 28
+    probability: 0.5928
+    alternatives: {start_and_end_dates: 0.1188}
     source: compiled
-    evidence: [star-1026#3, star-2064#2]
-  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can THEN say shadyside_inn_has_an_average_rating
-    support: 15
-    probability: 0.5
-    alternatives: {found_the_hyatt_hotel_located_south: 0.2667, found_inn_located_west_it_is_in_the_cheap_price: 0.1667}
+    evidence: [star-812#2, star-1090#3, star-1135#2]
+  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can THEN say old_town_inn_has_an_average_rating
+    support: 16
+    probability: 0.4848
+    alternatives: {found_hotel_located_south_it_is_in_the_cheap: 0.2424, found_inn_located_west_it_is_in_the_cheap_price: 0.1515}
     source: compiled
     evidence: [star-652#4, star-760#5, star-766#5]
-  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after found_hotel_located_south_it_is_in_the_expensive THEN say found_the_hyatt_hotel_located_south
+  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after found_hotel_located_south_it_is_in_the_expensive THEN say found_hotel_located_south_it_is_in_the_cheap
     support: 9
-    probability: 0.4902
-    alternatives: {found_located_north_price_category: 0.2132, shadyside_inn_has_an_average_rating: 0.1294, found_hotel_located_west_it_is_in_the_expensive: 0.1062}
+    probability: 0.4858
+    alternatives: {found_located_north_price_category: 0.2103, old_town_inn_has_an_average_rating: 0.1358, found_located_west_it_is_in_the_expensive_price: 0.1047}
     source: compiled
     evidence: [star-766#5, star-3500#4]
-  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after hilton_hotel_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
-    support: 67
-    probability: 0.8556
+  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after hilton_hotel_has_an_average_rating THEN say hyatt_hotel_rating
+    support: 69
+    probability: 0.8487
     source: compiled
     evidence: [star-840#4, star-961#4, star-1101#4]
-  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after hyatt_hotel_has_an_average_rating THEN say old_town_inn_has_an_average_rating
-    support: 55
-    probability: 0.6483
-    alternatives: {anything_else_that_i_can: 0.2051, found_located_center_price_category: 0.1224}
-    source: compiled
-    evidence: [star-1141#5, star-1764#4, star-1994#5]
-  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after shadyside_inn_has_an_average_rating THEN say hilton_hotel_has_an_average_rating
-    support: 64
-    probability: 0.7593
-    source: compiled
-    evidence: [star-1446#4, star-3522#4]
   - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after old_town_inn_has_an_average_rating THEN say hilton_hotel_has_an_average_rating
-    support: 76
-    probability: 0.7607
-    alternatives: {found_the_hyatt_hotel_located_center: 0.1179}
+    support: 77
+    probability: 0.7683
+    alternatives: {found_hotel_located_center: 0.1157}
     source: compiled
     evidence: [star-1808#4, star-1874#4, star-2565#1]
+  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, after can_narrow_the_search_down_by_name_of_the_hotel THEN say found_hotel_located_east_it_is_in_the_cheap
+    support: 19
+    probability: 0.6586
+    alternatives: {old_town_inn_has_an_average_rating: 0.1793}
+    source: compiled
+    evidence: [star-4166#5]
+  - rule: IF customer hilton_in_the_east THEN say hilton_hotel_has_an_average_rating
+    support: 16
+    probability: 0.6957
+    alternatives: {found_hotel_located_east_it_is_in_the_moderate: 0.3043}
+    source: compiled
+    evidence: [star-640#2, star-740#3, star-740#6]
+  - rule: IF customer hilton_in_the_east, after can_narrow_the_search_down_by_name_of_the_hotel THEN say found_hotel_located_east_it_is_in_the_cheap
+    support: 18
+    probability: 0.7261
+    alternatives: {old_town_inn_has_an_average_rating: 0.2282}
+    source: compiled
+    evidence: [star-946#6]
   - rule: IF customer actually_my_friend_recommended_instead THEN say sorry_but_there_is_no_room_available_dates
-    support: 7
-    probability: 0.3684
-    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.2632, when_are_you_arriving: 0.1579, any_customer_requests: 0.1053}
+    support: 11
+    probability: 0.3793
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.1724, any_special_requests: 0.1724, when_are_you_arriving: 0.1379}
     source: compiled
-    evidence: [star-675#3, star-1093#1, star-1211#1]
+    evidence: [star-675#3, star-965#1, star-971#2]
+  - rule: IF customer actually_my_friend_recommended_instead, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.2821
+    alternatives: {any_special_requests: 0.2793, when_are_you_arriving: 0.1774, sorry_but_there_is_no_room_available_dates: 0.1393}
+    source: compiled
+    evidence: [star-965#1, star-1093#1, star-2414#2]
+  - rule: IF customer actually_my_friend_recommended_instead, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say sorry_but_there_is_no_room_available
+    support: 21
+    probability: 0.469
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.281, sorry_but_your_booking_request_failed: 0.1222, ve_successfully_completed_this_hotel_booking: 0.1059}
+    source: compiled
+    evidence: [star-1892#1, star-1982#2, star-4716#2]
+  - rule: IF customer actually_my_friend_recommended_instead, after sorry_but_there_is_no_room_available_dates THEN say sorry_but_there_is_no_room_available_requested
+    support: 21
+    probability: 0.6047
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.1694}
+    source: compiled
+    evidence: [star-2945#2, star-3982#1]
   - rule: IF customer hi_what_is_the_rating_center THEN say old_town_inn_has_an_average_rating
-    support: 12
-    probability: 0.8
-    alternatives: {found_located_center_price_category: 0.2}
+    support: 15
+    probability: 0.8333
+    alternatives: {found_located_center_price_category: 0.1667}
     source: compiled
-    evidence: [star-1188#7, star-1207#0, star-1207#6]
+    evidence: [star-766#8, star-1188#7, star-1207#0]
+  - rule: IF customer hi_what_is_the_rating_center, after goodbye THEN say hilton_hotel_has_an_average_rating
+    support: 22
+    probability: 0.9433
+    source: compiled
+    evidence: [star-2481#6]
   - rule: IF customer ve_changed_my_mind_and_want_to_stay THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 8
-    probability: 0.4444
-    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.3333, any_special_requests: 0.1111, when_are_you_arriving: 0.1111}
+    probability: 0.4211
+    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.3684, any_special_requests: 0.1053, when_are_you_arriving: 0.1053}
     source: compiled
-    evidence: [star-587#3, star-868#1, star-868#3]
+    evidence: [star-587#3, star-651#1, star-868#1]
   - rule: IF customer ve_changed_my_mind_and_want_to_stay, after anything_else_that_i_can THEN say sorry_but_there_is_no_room_available_dates
     support: 26
-    probability: 0.4699
-    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.35}
+    probability: 0.4557
+    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.372}
     source: compiled
     evidence: [star-587#3, star-925#3, star-2058#3]
-  - rule: IF customer want_to_stay_instead THEN say sorry_but_there_is_no_room_available
-    support: 6
-    probability: 0.2308
-    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.1154, anything_else_that_i_can: 0.1154}
+  - rule: IF customer ve_changed_my_mind_and_want_to_stay, after alright_the_hilton_hotel_ticks_all_of_your_boxes THEN say alright_the_shadyside_inn_ticks_all
+    support: 22
+    probability: 0.5428
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.3995}
+    source: compiled
+    evidence: [star-651#1, star-2058#1, star-2665#3]
+  - rule: IF customer want_to_stay_at_the_hilton_instead THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
+    support: 5
+    probability: 0.2632
+    alternatives: {sorry_but_there_is_no_room_available: 0.2632, may_i_have_your_name: 0.1579, any_requests: 0.1053}
     source: compiled
     evidence: [star-594#4, star-663#2, star-711#5]
-  - rule: IF customer want_to_stay_instead, after any_other_requests THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 10
-    probability: 0.708
+  - rule: IF customer hi_find_a_moderate_hotel_with_a_rating_higher THEN say found_hotel_located_south_it_is_in_the_moderate
+    support: 5
+    probability: 0.4167
+    alternatives: {can_narrow_the_search_down_by_name_of_the_hotel: 0.25, any_particular_location_you_would_like_to_stay: 0.1667, found_located_west_it_is_in_the_expensive_price: 0.1667}
     source: compiled
-    evidence: [star-2725#4]
-  - rule: IF customer need_moderate_hotel_with_a_rating_higher THEN say found_hotel_located_south_it_is_in_the_moderate
-    support: 4
-    probability: 0.3077
-    alternatives: {found_hotel_located_west_it_is_in_the_expensive: 0.3077, can_narrow_the_search_down_by_name_of_the_hotel: 0.2308, any_particular_location_you_would_like_to_stay: 0.1538}
+    evidence: [star-1938#1, star-2337#0, star-2558#1]
+  - rule: IF customer hi_find_a_moderate_hotel_with_a_rating_higher, after can_narrow_the_search_down_by_name_of_the_hotel THEN say found_hotel_located_west_it_is_in_the_moderate
+    support: 15
+    probability: 0.6185
+    alternatives: {can_narrow_the_search_down_by_name_of_the_hotel: 0.2238, found_located_west_it_is_in_the_expensive_price: 0.1222}
     source: compiled
-    evidence: [star-1938#1, star-2558#1, star-2558#3]
-  - rule: IF customer need_moderate_hotel_with_a_rating_higher, after hello_how_can_i_help THEN say found_hotel_located_west_it_is_in_the_expensive
-    support: 7
-    probability: 0.3858
-    alternatives: {any_particular_location_you_would_like_to_stay: 0.317}
-    source: compiled
-    evidence: [star-1938#1, star-2558#1, star-2732#1]
-  - rule: IF customer order_a_medium_rare_steak_and_glass_of_red THEN say request_has_been_submitted_successfully_a_member_359
+    evidence: [star-3206#1, star-4099#1]
+  - rule: IF customer medium_rare_steak_and_glass_of_red_wine THEN say request_has_been_submitted_successfully_a_member_359
     support: 6
     probability: 0.4286
     alternatives: {what_hotel_are_you_currently_staying: 0.2143, what_time_would_you_like_us_to_provide: 0.2143, unfortunately_there_are_no_services_available: 0.1429}
     source: compiled
     evidence: [star-7#4, star-39#1, star-205#2]
-  - rule: IF customer order_a_medium_rare_steak_and_glass_of_red, after hello_how_can_i_help THEN say what_hotel_are_you_currently_staying
+  - rule: IF customer medium_rare_steak_and_glass_of_red_wine, after hello_how_can_i_help THEN say what_hotel_are_you_currently_staying
     support: 13
     probability: 0.4296
     alternatives: {request_has_been_submitted_successfully_a_member_450: 0.2111, could_i_get_your_name_please: 0.1597}
     source: compiled
     evidence: [star-39#1, star-539#1, star-2807#1]
-  - rule: IF customer order_a_medium_rare_steak_and_glass_of_red, after what_time_would_you_like_us_to_provide THEN say request_has_been_submitted_successfully_a_member_483
+  - rule: IF customer medium_rare_steak_and_glass_of_red_wine, after what_time_would_you_like_us_to_provide THEN say request_has_been_submitted_successfully_a_member_483
     support: 23
     probability: 0.7292
     alternatives: {unfortunately_there_are_no_services_available: 0.1137}
     source: compiled
     evidence: [star-3930#3]
   - rule: IF customer actually_now_that_i_think_about_it_my_friend THEN say alright_the_old_town_inn_ticks_all
-    support: 6
-    probability: 0.375
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.3125, old_town_inn_has_an_average_rating: 0.1875, found_hotel_located_north_average_rating: 0.125}
+    support: 7
+    probability: 0.4118
+    alternatives: {old_town_inn_has_an_average_rating: 0.2941, sorry_but_there_is_no_room_available_at_the_old: 0.2941}
     source: compiled
-    evidence: [star-739#2, star-902#4, star-927#3]
-  - rule: IF customer hilton_in_the_east THEN say hilton_hotel_has_an_average_rating
-    support: 13
-    probability: 0.65
-    alternatives: {found_the_hyatt_hotel_located_east: 0.35}
+    evidence: [star-739#2, star-766#7, star-902#4]
+  - rule: IF customer actually_now_that_i_think_about_it_my_friend, after anything_else_that_i_can THEN say hyatt_hotel_rating
+    support: 78
+    probability: 0.3756
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.261, moderate_price_range: 0.1339, sorry_but_there_is_no_room_available_at_the_old: 0.1119}
     source: compiled
-    evidence: [star-640#2, star-740#3, star-740#6]
+    evidence: [star-766#7, star-1301#2, star-3535#3]
+  - rule: IF customer actually_now_that_i_think_about_it_my_friend, after any_other_requests THEN say sorry_but_there_is_no_room_available_at_the_old
+    support: 9
+    probability: 0.6655
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.1984}
+    source: compiled
+    evidence: [star-2725#4]
   - rule: IF customer need_to_make_a_service_request THEN say could_i_get_your_name_please
     support: 5
     probability: 0.7143
@@ -1288,27 +1348,22 @@ rules:
     evidence: [star-7#1, star-289#1, star-535#1]
   - rule: IF customer name_want_to_reserve_a_room_at_the_hilton_hotel THEN say sorry_but_there_is_no_room_available_requested
     support: 5
-    probability: 0.3571
-    alternatives: {alright_the_shadyside_inn_ticks_all: 0.2143, any_other_requests: 0.2143, may_i_have_your_name_please: 0.2143}
+    probability: 0.625
+    alternatives: {any_other_requests: 0.375}
     source: compiled
-    evidence: [star-424#1, star-461#1, star-818#0]
-  - rule: IF customer name_want_to_reserve_a_room_at_the_hilton_hotel, after hello_how_can_i_help THEN say may_i_have_your_name_please
-    support: 62
-    probability: 0.6158
-    alternatives: {any_other_requests: 0.2117}
-    source: compiled
-    evidence: [star-424#1, star-461#1, star-2086#1]
-  - rule: IF customer hi_there_i_am_looking_hotel THEN say hyatt_hotel_has_an_average_rating
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence: [star-950#0, star-1188#0, star-1316#1]
-  - rule: IF customer remembered_west_is_a_bit_noisy_can_you_check THEN say hilton_hotel_has_an_average_rating
+    evidence: [star-424#1, star-818#0, star-868#0]
+  - rule: IF customer hi_there_i_am_looking_for_a_hilton_hotel_near THEN say found_hotel_located_center
     support: 3
-    probability: 0.6
-    alternatives: {found_hotel_located_east_it_is_in_the_expensive: 0.4}
+    probability: 0.5
+    alternatives: {hyatt_hotel_rating: 0.5}
     source: compiled
-    evidence: [star-879#3, star-902#2, star-1126#2]
+    evidence: [star-897#5, star-950#0, star-1188#0]
+  - rule: IF customer remembered_west_is_a_bit_noisy_can_you_check THEN say old_town_inn_has_an_average_rating
+    support: 6
+    probability: 0.75
+    alternatives: {found_hotel_located_center: 0.25}
+    source: compiled
+    evidence: [star-879#2, star-879#3, star-902#2]
   - rule: IF customer what_s_it_s_rating THEN say old_town_inn_has_an_average_rating
     support: 8
     probability: 0.8
@@ -1316,21 +1371,20 @@ rules:
     source: compiled
     evidence: [star-122#6, star-698#1, star-1271#1]
   - rule: IF customer want_to_know_the_rating THEN say old_town_inn_has_an_average_rating
-    support: 11
-    probability: 0.8462
-    alternatives: {any_particular_location_you_would_like_to_stay: 0.1538}
+    support: 12
+    probability: 0.8571
+    alternatives: {any_particular_location_you_would_like_to_stay: 0.1429}
     source: compiled
     evidence: [star-1112#0, star-1112#3, star-1186#2]
   - rule: IF customer want_to_know_the_rating, after what_price_range_are_you_looking THEN say shadyside_inn_has_an_average_rating
-    support: 12
-    probability: 0.6898
-    alternatives: {found_located_center_price_category: 0.2001}
+    support: 13
+    probability: 0.8143
     source: compiled
     evidence: [star-1186#2, star-1983#2]
   - rule: IF customer want_to_know_the_rating, after hello_how_can_i_help THEN say any_particular_location_you_would_like_to_stay
     support: 7
-    probability: 0.5191
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2426, can_narrow_the_search_down_by_name_of_the_hotel: 0.1228}
+    probability: 0.5113
+    alternatives: {old_town_inn_has_an_average_rating: 0.2576, can_narrow_the_search_down_by_name_of_the_hotel: 0.1218}
     source: compiled
     evidence: [star-1471#1, star-4141#1, star-4378#1]
   - rule: IF customer check_whether_part_of_town_and_note_down THEN say hilton_hotel_has_an_average_rating
@@ -1339,7 +1393,7 @@ rules:
     alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2222}
     source: compiled
     evidence: [star-754#2, star-1405#2, star-1405#3]
-  - rule: IF customer check_whether_part_of_town_and_note_down, after would_you_like_to_search_for_any_more_hotels THEN say hyatt_hotel_has_an_average_rating
+  - rule: IF customer check_whether_part_of_town_and_note_down, after would_you_like_to_search_for_any_more_hotels THEN say hyatt_hotel_rating
     support: 26
     probability: 0.4806
     alternatives: {found_inn_located_south_it_is_in_the_cheap_price: 0.4021}
@@ -1350,7 +1404,7 @@ rules:
     probability: 0.625
     alternatives: {found_hotel_located_west_it_is_in_the_moderate: 0.375}
     source: compiled
-    evidence: [star-699#0, star-760#0, star-1174#0]
+    evidence: [star-699#0, star-760#0, star-1228#0]
   - rule: IF customer name_is_ben THEN say when_are_you_arriving
     support: 4
     probability: 0.3636
@@ -1363,24 +1417,35 @@ rules:
     alternatives: {could_you_provide_your_room_number_please: 0.2358, request_has_been_submitted_successfully_a_member_450: 0.1221}
     source: compiled
     evidence: [star-321#2, star-2014#1, star-2901#6]
-  - rule: IF customer need_to_find_a_hotel_can_you_help THEN say found_the_hyatt_hotel_located_east
-    support: 5
-    probability: 0.3333
-    alternatives: {can_narrow_the_search_down_by_name_of_the_hotel: 0.2, sorry_i_don_t_quite_understand_what_you_mean: 0.2, old_town_inn_has_an_average_rating: 0.1333}
+  - rule: IF customer need_to_find_a_hotel_can_you_help THEN say can_narrow_the_search_down_by_name_of_the_hotel
+    support: 3
+    probability: 0.2308
+    alternatives: {found_hotel_located_east_it_is_in_the_moderate: 0.2308, sorry_i_don_t_quite_understand_what_you_mean: 0.2308, hilton_hotel_has_an_average_rating: 0.1538}
     source: compiled
     evidence: [star-652#0, star-690#5, star-739#0]
+  - rule: IF customer need_to_find_a_hotel_can_you_help, after can_narrow_the_search_down_by_name_of_the_hotel THEN say found_hotel_located_east_it_is_in_the_moderate
+    support: 14
+    probability: 0.5421
+    alternatives: {can_narrow_the_search_down_by_name_of_the_hotel: 0.3597}
+    source: compiled
+    evidence: [star-3302#1]
   - rule: IF customer actually_i_need_to_change_it_to_the_11th_22nd THEN say sorry_but_there_is_no_room_available
     support: 12
-    probability: 0.6316
-    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.1579, may_i_have_your_name_please: 0.1053, ve_successfully_completed_this_hotel_booking: 0.1053}
+    probability: 0.5714
+    alternatives: {can_i_book_this_room: 0.1905, ve_successfully_completed_this_hotel_booking: 0.1429}
     source: compiled
-    evidence: [star-791#5, star-861#5, star-1147#1]
-  - rule: IF customer actually_i_need_to_change_it_to_the_11th_22nd, after thank_you_and_goodbye THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 13
-    probability: 0.7444
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.1088}
+    evidence: [star-791#5, star-1093#5, star-1147#1]
+  - rule: IF customer what_about_the_shadyside_inn_part_of_town THEN say shadyside_inn_has_an_average_rating
+    support: 14
+    probability: 0.7778
+    alternatives: {found_inn_located_center_it_is_in_the_cheap: 0.2222}
     source: compiled
-    evidence: [star-861#5, star-1913#5]
+    evidence: [star-584#4, star-597#3, star-690#0]
+  - rule: IF customer what_about_the_shadyside_inn_part_of_town, after hyatt_hotel_rating THEN say hyatt_hotel_rating
+    support: 55
+    probability: 0.8176
+    source: compiled
+    evidence: [star-597#3, star-3396#4]
   - rule: IF customer need_more_towels THEN say request_has_been_submitted_successfully_a_member_301
     support: 5
     probability: 0.5
@@ -1393,161 +1458,179 @@ rules:
     alternatives: {what_time_would_you_like_us_to_provide: 0.1356, sorry_to_inform_you_that_your_request_could_not: 0.1283}
     source: compiled
     evidence: [star-35#4, star-289#5, star-2247#4]
-  - rule: IF customer may_3rd THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 5
-    probability: 0.4545
-    alternatives: {may_i_have_your_name_please: 0.2727, sorry_but_there_is_no_room_available_at_the_old: 0.2727}
+  - rule: IF customer may_3rd_to_16th THEN say alright_the_shadyside_inn_ticks_all
+    support: 4
+    probability: 0.4
+    alternatives: {may_i_have_your_name: 0.3, sorry_but_there_is_no_room_available_at_the_old: 0.3}
     source: compiled
     evidence: [star-86#3, star-220#4, star-364#3]
-  - rule: IF customer may_3rd, after what_hotel_would_you_like_to_stay THEN say alright_the_old_town_inn_ticks_all
-    support: 10
-    probability: 0.2836
-    alternatives: {when_are_you_arriving: 0.2827, sorry_but_there_is_no_room_available_at_the_old: 0.1497, may_i_have_your_name_please: 0.1407}
+  - rule: IF customer may_3rd_to_16th, after when_are_you_arriving THEN say alright_the_old_town_inn_ticks_all
+    support: 21
+    probability: 0.3034
+    alternatives: {may_i_have_your_name: 0.1967, sorry_but_there_is_no_room_available: 0.1507, when_are_you_arriving: 0.1252}
     source: compiled
-    evidence: [star-220#4, star-1163#2, star-1875#1]
+    evidence: [star-364#3, star-364#4, star-430#4]
   - rule: IF customer what_about_hear_that_part_is_very_trendy THEN say old_town_inn_has_an_average_rating
     support: 10
-    probability: 0.625
-    alternatives: {found_the_hyatt_hotel_located_south: 0.25, found_inn_located_north_it_is_in_the_cheap_price: 0.125}
+    probability: 0.5882
+    alternatives: {found_hotel_located_south_it_is_in_the_cheap: 0.2941, found_inn_located_north_it_is_in_the_cheap_price: 0.1176}
     source: compiled
     evidence: [star-902#3, star-998#2, star-1186#4]
-  - rule: IF customer what_about_hear_that_part_is_very_trendy, after hyatt_hotel_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
+  - rule: IF customer what_about_hear_that_part_is_very_trendy, after hyatt_hotel_rating THEN say hyatt_hotel_rating
     support: 51
-    probability: 0.6768
-    alternatives: {found_located_center_price_category: 0.1853}
+    probability: 0.6602
+    alternatives: {found_located_center_price_category: 0.2063}
     source: compiled
     evidence: [star-998#2, star-3189#3, star-4476#3]
   - rule: IF customer what_about_hear_that_part_is_very_trendy, after shadyside_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 58
-    probability: 0.788
+    support: 56
+    probability: 0.8
     source: compiled
     evidence: [star-1186#4, star-1273#3, star-3396#3]
-  - rule: IF customer what_about_hear_that_part_is_very_trendy, after found_hotel_located_east_it_is_in_the_expensive THEN say found_the_hyatt_hotel_located_center
-    support: 9
-    probability: 0.6142
-    alternatives: {found_located_north_price_category: 0.2025, shadyside_inn_has_an_average_rating: 0.1693}
+  - rule: IF customer what_about_hear_that_part_is_very_trendy, after found_hotel_located_east_it_is_in_the_expensive THEN say found_hotel_located_center
+    support: 10
+    probability: 0.6572
+    alternatives: {found_located_north_price_category: 0.1799, old_town_inn_has_an_average_rating: 0.1505}
     source: compiled
     evidence: [star-2277#3, star-4026#3]
-  - rule: IF customer what_is_the_rating_near_the_north_part_of_town THEN say hilton_hotel_has_an_average_rating
-    support: 6
-    probability: 0.6667
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.3333}
+  - rule: IF customer what_about_hear_that_part_is_very_trendy, after found_located_center_price_category THEN say found_hotel_located_south_it_is_in_the_cheap
+    support: 16
+    probability: 0.6306
+    alternatives: {old_town_inn_has_an_average_rating: 0.1652, found_located_north_price_category: 0.138}
     source: compiled
-    evidence: [star-840#0, star-889#0, star-1301#4]
+    evidence: [star-4040#3, star-4509#3]
+  - rule: IF customer what_is_the_rating_for_hyatt_hotel_near THEN say found_inn_located_north_it_is_in_the_expensive
+    support: 2
+    probability: 0.5
+    alternatives: {hilton_hotel_has_an_average_rating: 0.5}
+    source: compiled
+    evidence: [star-889#0, star-1301#4, star-2472#2]
   - rule: IF customer can_we_try_old_town_inn_instead THEN say alright_the_old_town_inn_ticks_all
-    support: 8
-    probability: 0.6667
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.3333}
+    support: 7
+    probability: 0.6364
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.3636}
     source: compiled
     evidence: [star-663#3, star-946#4, star-1277#7]
   - rule: IF customer can_we_try_old_town_inn_instead, after found_hotel_located_east_it_is_in_the_expensive THEN say found_inn_located_east_it_is_in_the_moderate
     support: 7
-    probability: 0.6487
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.1414}
+    probability: 0.6724
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.1298}
     source: compiled
     evidence: [star-946#4]
   - rule: IF customer can_we_try_old_town_inn_instead, after sorry_but_there_is_no_room_available THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 15
-    probability: 0.5398
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.3362}
+    probability: 0.562
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.3174}
     source: compiled
     evidence: [star-2742#4, star-2820#3, star-4809#2]
   - rule: IF customer old_town_inn_in_the_south_part THEN say old_town_inn_has_an_average_rating
-    support: 11
-    probability: 0.8462
-    alternatives: {found_hotel_located_north_average_rating: 0.1538}
+    support: 12
+    probability: 0.7059
+    alternatives: {found_hotel_located_north_average_rating: 0.1765, when_are_you_arriving: 0.1176}
     source: compiled
-    evidence: [star-692#3, star-861#3, star-1350#2]
-  - rule: IF customer shadyside_inn_in_the_east_part_of_town THEN say hilton_hotel_has_an_average_rating
+    evidence: [star-115#3, star-692#3, star-861#3]
+  - rule: IF customer old_town_inn_in_the_south_part, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
+    support: 27
+    probability: 0.6275
+    alternatives: {old_town_inn_has_an_average_rating: 0.2147}
+    source: compiled
+    evidence: [star-115#3, star-4589#3]
+  - rule: IF customer shadyside_inn_in_the_east_part_of_town THEN say shadyside_inn_has_an_average_rating
     support: 9
-    probability: 0.5
-    alternatives: {found_inn_located_east_it_is_in_the_cheap_price: 0.3889, inn_is_in_the_cheap_price_range: 0.1111}
+    probability: 0.5294
+    alternatives: {found_inn_located_east_it_is_in_the_cheap_price: 0.4706}
     source: compiled
-    evidence: [star-739#1, star-754#4, star-974#2]
+    evidence: [star-640#4, star-698#3, star-739#1]
+  - rule: IF customer shadyside_inn_in_the_east_part_of_town, after can_narrow_the_search_down_by_name_of_the_hotel THEN say found_inn_located_east_it_is_in_the_cheap_price
+    support: 19
+    probability: 0.776
+    alternatives: {old_town_inn_has_an_average_rating: 0.1256}
+    source: compiled
+    evidence: [star-739#1]
   - rule: IF customer shadyside_inn_in_the_east_part_of_town, after old_town_inn_has_an_average_rating THEN say old_town_inn_has_an_average_rating
     support: 71
-    probability: 0.783
+    probability: 0.7936
     source: compiled
     evidence: [star-754#4, star-1894#2]
   - rule: IF customer shadyside_inn_in_the_east_part_of_town, after found_hotel_located_east_it_is_in_the_expensive THEN say found_inn_located_east_it_is_in_the_cheap_price
-    support: 13
-    probability: 0.8192
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1469}
+    support: 14
+    probability: 0.7766
+    alternatives: {old_town_inn_has_an_average_rating: 0.1216}
     source: compiled
     evidence: [star-3158#4]
-  - rule: IF customer can_you_tell_me_about_the_old_town_inn THEN say old_town_inn_has_an_average_rating
-    support: 7
-    probability: 0.7778
-    alternatives: {found_located_center_price_category: 0.2222}
+  - rule: IF customer what_can_you_tell_me_about_east THEN say old_town_inn_has_an_average_rating
+    support: 8
+    probability: 1.0
     source: compiled
     evidence: [star-640#0, star-710#4, star-710#6]
-  - rule: IF customer can_you_tell_me_about_the_old_town_inn, after found_inn_located_east_it_is_in_the_cheap_price THEN say found_located_center_price_category
-    support: 4
-    probability: 0.4191
-    alternatives: {can_narrow_the_search_down_by_name_of_the_hotel: 0.2818, shadyside_inn_has_an_average_rating: 0.2193}
+  - rule: IF customer book_a_room_at_at_old_town_inn_from_may THEN say any_other_requests
+    support: 3
+    probability: 0.6
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.4}
     source: compiled
-    evidence: [star-710#4, star-2203#4]
-  - rule: IF customer book_a_room_at_at_old_town_inn_from_may THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 2
-    probability: 1.0
+    evidence: [star-75#6, star-399#1, star-1032#0]
+  - rule: IF customer book_a_room_at_at_old_town_inn_from_may, after what_time_would_you_like_us_to_provide THEN say request_has_been_submitted_successfully_a_member_301
+    support: 18
+    probability: 0.6746
+    alternatives: {could_i_get_your_name_please: 0.2633}
     source: compiled
-    evidence: [star-75#6, star-399#1, star-1108#0]
+    evidence: [star-1777#4, star-3765#3]
   - rule: IF customer ben_i_would_like_to_stay_at_the_hilton_hotel THEN say sorry_but_there_is_no_room_available
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives: {when_are_you_arriving: 0.5}
     source: compiled
-    evidence: [star-226#1, star-640#1, star-3506#2]
-  - rule: IF customer would_like_to_search_hotel_near_part_of_town THEN say hyatt_hotel_has_an_average_rating
+    evidence: [star-226#1, star-640#1, star-1308#3]
+  - rule: IF customer would_like_to_search_for_hyatt_hotel_near_part THEN say hyatt_hotel_rating
     support: 7
-    probability: 0.5385
-    alternatives: {found_located_center_price_category: 0.3077, what_price_range_are_you_looking: 0.1538}
+    probability: 0.4667
+    alternatives: {found_located_center_price_category: 0.3333, what_price_range_are_you_looking: 0.2}
     source: compiled
-    evidence: [star-584#1, star-1994#0, star-2352#0]
+    evidence: [star-584#1, star-1174#0, star-1271#0]
   - rule: IF customer ugh_ok_my_boyfriend_just_told_me_he_hates THEN say found_inn_located_north_it_is_in_the_cheap_price
     support: 2
     probability: 0.5
     alternatives: {hilton_hotel_has_an_average_rating: 0.5}
     source: compiled
     evidence: [star-1186#5, star-1207#4, star-1271#6]
-  - rule: IF customer wow_ok_is_there_any_other_hilton_in_the_west THEN say found_hotel_located_west_it_is_in_the_cheap
+  - rule: IF customer wow_ok_is_there_any_other_hilton_in_the_west THEN say found_hotel_located_south_it_is_in_the_cheap
     support: 2
-    probability: 0.3333
-    alternatives: {hyatt_hotel_has_an_average_rating: 0.3333, would_you_like_to_search_for_any_more_hotels: 0.3333}
+    probability: 0.25
+    alternatives: {found_located_west_it_is_in_the_expensive_price: 0.25, hyatt_hotel_rating: 0.25, would_you_like_to_search_for_any_more_hotels: 0.25}
     source: compiled
     evidence: [star-652#3, star-950#6, star-1188#1]
   - rule: IF customer heard_the_west_part_of_town_is_quite_trendy THEN say hilton_hotel_has_an_average_rating
-    support: 11
-    probability: 0.7333
-    alternatives: {found_hotel_located_east_it_is_in_the_expensive: 0.2667}
+    support: 13
+    probability: 0.8125
+    alternatives: {found_hotel_located_south_it_is_in_the_cheap: 0.1875}
     source: compiled
-    evidence: [star-640#3, star-739#3, star-754#1]
+    evidence: [star-640#3, star-739#3, star-836#3]
   - rule: IF customer heard_the_west_part_of_town_is_quite_trendy, after shadyside_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 60
-    probability: 0.7792
+    support: 58
+    probability: 0.8447
     source: compiled
-    evidence: [star-739#3, star-1446#3]
-  - rule: IF customer heard_the_west_part_of_town_is_quite_trendy, after hyatt_hotel_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
-    support: 52
-    probability: 0.6316
-    alternatives: {available_then_should_i_book: 0.1687}
+    evidence: [star-739#3, star-1446#3, star-2782#3]
+  - rule: IF customer heard_the_west_part_of_town_is_quite_trendy, after hyatt_hotel_rating THEN say hyatt_hotel_rating
+    support: 54
+    probability: 0.6725
+    alternatives: {available_then_should_i_book: 0.162}
     source: compiled
     evidence: [star-1764#3, star-2452#4, star-3389#3]
-  - rule: IF customer rating_of_old_town_inn_near THEN say old_town_inn_has_an_average_rating
-    support: 9
-    probability: 0.8182
-    alternatives: {what_price_range_are_you_looking: 0.1818}
+  - rule: IF customer rating_of_old_town_inn_near_the_south THEN say old_town_inn_has_an_average_rating
+    support: 10
+    probability: 0.8333
+    alternatives: {what_price_range_are_you_looking: 0.1667}
     source: compiled
     evidence: [star-754#0, star-879#1, star-897#1]
   - rule: IF customer order_a_cheeseburger_fries_and_two_beers THEN say request_has_been_submitted_successfully_a_member
     support: 6
-    probability: 0.75
-    alternatives: {could_i_get_your_name_please: 0.25}
+    probability: 1.0
     source: compiled
     evidence: [star-160#3, star-246#1, star-247#1]
   - rule: IF customer order_a_cheeseburger_fries_and_two_beers, after right_please_let_us_know_your_request_now THEN say request_has_been_submitted_successfully_a_member_301
     support: 12
-    probability: 0.5123
-    alternatives: {unfortunately_there_are_no_services_available: 0.2921, could_i_get_your_name_please: 0.1013}
+    probability: 0.52
+    alternatives: {unfortunately_there_are_no_services_available: 0.2967}
     source: compiled
     evidence: [star-160#3, star-434#3, star-1897#3]
   - rule: IF customer name_is_angela THEN say sorry_but_there_is_no_room_available_at_the_old
@@ -1556,51 +1639,56 @@ rules:
     alternatives: {what_hotel_would_you_like_to_stay: 0.3571, alright_the_shadyside_inn_ticks_all: 0.1429, when_are_you_arriving: 0.1429}
     source: compiled
     evidence: [star-122#1, star-471#2, star-1358#1]
-  - rule: IF customer name_is_angela, after may_i_have_your_name_please THEN say what_hotel_would_you_like_to_stay
+  - rule: IF customer name_is_angela, after may_i_have_your_name THEN say what_hotel_would_you_like_to_stay
     support: 35
     probability: 0.3931
     alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.3221, when_are_you_arriving: 0.1351}
     source: compiled
     evidence: [star-122#1, star-471#2, star-1358#1]
   - rule: IF customer would_like_to_change_that_to_the_old_town_inn THEN say alright_the_old_town_inn_ticks_all
-    support: 5
-    probability: 0.5
-    alternatives: {may_i_have_your_name_please: 0.3, sorry_but_there_is_no_room_available_at_the_old: 0.2}
+    support: 6
+    probability: 0.5455
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2727, may_i_have_your_name: 0.1818}
     source: compiled
-    evidence: [star-763#3, star-1118#2, star-1308#1]
-  - rule: IF customer not_the_biggest_fan_of_hilton_is_there_a_hyatt THEN say hyatt_hotel_has_an_average_rating
+    evidence: [star-763#3, star-974#5, star-1118#2]
+  - rule: IF customer not_the_biggest_fan_of_hilton_is_there_a_hyatt THEN say hyatt_hotel_rating
     support: 3
     probability: 1.0
     source: compiled
-    evidence: [star-692#5, star-1150#2, star-1407#1]
+    evidence: [star-1407#1, star-2044#4, star-2452#5]
   - rule: IF customer would_like_two_beds_please THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
     support: 4
-    probability: 0.4
-    alternatives: {sorry_but_there_is_no_room_available: 0.4, may_i_have_your_name_please: 0.2}
+    probability: 0.4444
+    alternatives: {sorry_but_there_is_no_room_available: 0.3333, may_i_have_your_name: 0.2222}
     source: compiled
     evidence: [star-86#4, star-86#5, star-965#2]
-  - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn THEN say hyatt_hotel_has_an_average_rating
-    support: 4
-    probability: 0.6667
-    alternatives: {found_located_north_price_category: 0.3333}
+  - rule: IF customer would_like_two_beds_please, after any_special_requests THEN say sorry_but_there_is_no_room_available
+    support: 13
+    probability: 0.5768
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.3933}
     source: compiled
-    evidence: [star-1043#4, star-1456#5, star-1471#5]
-  - rule: IF customer name_is_mark_i_want_to_reserve_a_room_may THEN say alright_the_shadyside_inn_ticks_all
+    evidence: [star-965#2, star-3378#2]
+  - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn_hyatt THEN say hyatt_hotel_rating
+    support: 6
+    probability: 0.75
+    alternatives: {found_located_north_price_category: 0.25}
+    source: compiled
+    evidence: [star-961#1, star-1043#4, star-1316#4]
+  - rule: IF customer name_is_mark_i_want_to_reserve_a_room THEN say may_i_have_your_name
     support: 2
-    probability: 0.25
-    alternatives: {any_requests: 0.25, may_i_have_your_name_please: 0.25, sorry_but_there_is_no_room_available_dates: 0.25}
+    probability: 1.0
     source: compiled
-    evidence: [star-83#1, star-1168#0, star-1856#0]
+    evidence: [star-83#1, star-1856#0, star-1940#5]
   - rule: IF customer what_about_the_15th_to_the_23rd_i_have_to_go THEN say sorry_but_there_is_no_room_available
     support: 11
-    probability: 0.5
-    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.3182}
+    probability: 0.5238
+    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.381}
     source: compiled
     evidence: [star-640#6, star-663#5, star-843#5]
   - rule: IF customer what_about_the_15th_to_the_23rd_i_have_to_go, after ve_successfully_completed_this_hotel_booking THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 15
-    probability: 0.3578
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.177, alright_the_old_town_inn_ticks_all: 0.1493, sorry_i_don_t_quite_understand_what: 0.127}
+    probability: 0.3532
+    alternatives: {ve_successfully_completed_this_hotel_booking: 0.1747, alright_the_old_town_inn_ticks_all: 0.1657, sorry_i_don_t_quite_understand_what: 0.1241}
     source: compiled
     evidence: [star-1118#5, star-1800#5, star-3359#5]
   - rule: IF customer name_is_mark THEN say when_are_you_arriving
@@ -1611,19 +1699,19 @@ rules:
     evidence: [star-78#2, star-129#2, star-364#2]
   - rule: IF customer name_is_mark, after could_i_get_your_name_please THEN say what_hotel_are_you_currently_staying
     support: 13
-    probability: 0.8866
+    probability: 0.8965
     source: compiled
     evidence: [star-537#2, star-2807#2]
-  - rule: IF customer hotel_in_the_same_part_of_town_but_with_higher THEN say hyatt_hotel_has_an_average_rating
-    support: 6
-    probability: 0.5455
-    alternatives: {found_inn_located_center_it_is_in_the_moderate: 0.2727, what_price_range_are_you_looking: 0.1818}
+  - rule: IF customer try_to_find_hotel_in_the_same_part_of_town THEN say hyatt_hotel_rating
+    support: 5
+    probability: 0.5
+    alternatives: {found_hotel_located_east_it_is_in_the_moderate: 0.3, what_price_range_are_you_looking: 0.2}
     source: compiled
-    evidence: [star-2005#6, star-2742#8, star-3121#2]
-  - rule: IF customer hotel_in_the_same_part_of_town_but_with_higher, after found_located_center_price_category THEN say found_inn_located_center_it_is_in_the_moderate
+    evidence: [star-2005#6, star-3121#2, star-3434#2]
+  - rule: IF customer try_to_find_hotel_in_the_same_part_of_town, after found_located_center_price_category THEN say found_inn_located_center_it_is_in_the_moderate
     support: 14
-    probability: 0.7024
-    alternatives: {shadyside_inn_has_an_average_rating: 0.192}
+    probability: 0.7302
+    alternatives: {old_town_inn_has_an_average_rating: 0.1718}
     source: compiled
     evidence: [star-3121#2, star-4089#1]
   - rule: IF customer hilton_in_room_301 THEN say right_please_let_us_know_your_request_now
@@ -1644,13 +1732,13 @@ rules:
     alternatives: {could_i_get_your_name_please: 0.2857, request_has_been_submitted_successfully_a_member_450: 0.1429, right_please_let_us_know_your_request_now: 0.1429}
     source: compiled
     evidence: [star-35#1, star-70#1, star-205#1]
-  - rule: IF customer want_a_room THEN say may_i_have_your_name_please
-    support: 5
-    probability: 0.625
-    alternatives: {when_are_you_arriving: 0.375}
+  - rule: IF customer want_a_room_at_the_hilton THEN say may_i_have_your_name
+    support: 4
+    probability: 0.5
+    alternatives: {when_are_you_arriving: 0.5}
     source: compiled
     evidence: [star-1072#1, star-1090#1, star-1421#0]
-  - rule: IF customer ac_isn_t_working_in_my_room_i_need_it_fixed THEN say what_time_would_you_like_us_to_provide
+  - rule: IF customer need_it_fixed_immediately THEN say what_time_would_you_like_us_to_provide
     support: 3
     probability: 0.4286
     alternatives: {request_has_been_submitted_successfully_a_member: 0.2857, what_hotel_are_you_currently_staying: 0.2857}
@@ -1661,12 +1749,12 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [star-232#2, star-399#3, star-1136#2]
-  - rule: IF customer would_like_to_request_a_rating_for_the_hyatt THEN say found_the_hyatt_hotel_located_south
-    support: 4
-    probability: 0.4
-    alternatives: {hyatt_hotel_has_an_average_rating: 0.4, found_hotel_located_west_it_is_in_the_expensive: 0.2}
+  - rule: IF customer would_like_to_request_a_rating_for_the_hyatt THEN say found_hotel_located_north_average_rating
+    support: 6
+    probability: 0.4615
+    alternatives: {hyatt_hotel_rating: 0.3846, found_inn_located_south_it_is_in_the_moderate: 0.1538}
     source: compiled
-    evidence: [star-950#1, star-1236#3, star-1757#5]
+    evidence: [star-597#2, star-950#1, star-1236#3]
   - rule: IF customer shadyside_inn_359 THEN say request_has_been_submitted_successfully_a_member
     support: 2
     probability: 0.3333
@@ -1675,13 +1763,13 @@ rules:
     evidence: [star-39#2, star-1451#4, star-1828#0]
   - rule: IF customer shadyside_inn_359, after what_hotel_are_you_currently_staying THEN say right_please_let_us_know_your_request_now
     support: 9
-    probability: 0.4259
-    alternatives: {could_you_provide_your_room_number_please: 0.1835, could_i_get_your_name_please: 0.1699, what_time_would_you_like_us_to_provide: 0.1034}
+    probability: 0.4253
+    alternatives: {could_you_provide_your_room_number_please: 0.1832, could_i_get_your_name_please: 0.1697, what_time_would_you_like_us_to_provide: 0.1032}
     source: compiled
     evidence: [star-39#2, star-2014#2, star-2129#2]
   - rule: IF customer shadyside_inn_359, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
     support: 27
-    probability: 0.7865
+    probability: 0.7686
     source: compiled
     evidence: [star-2725#2, star-3599#3]
   - rule: IF customer hi_i_m_looking_for_a_moderate_hotel_here_in_town THEN say what_hotel_would_you_like_to_stay
@@ -1696,62 +1784,74 @@ rules:
     source: compiled
     evidence: [star-166#4, star-266#3, star-1897#2]
   - rule: IF customer dope_blog_and_it_said_to_check_out THEN say anything_else_that_i_can
-    support: 8
-    probability: 0.4
-    alternatives: {when_are_you_arriving: 0.25, sorry_i_don_t_quite_understand_what_you_mean: 0.15, found_located_center_price_category: 0.1}
+    support: 11
+    probability: 0.4783
+    alternatives: {when_are_you_arriving: 0.2174, sorry_i_don_t_quite_understand_what_you_mean: 0.1304}
     source: compiled
     evidence: [star-589#3, star-589#4, star-1234#5]
   - rule: IF customer dope_blog_and_it_said_to_check_out, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
     support: 30
-    probability: 0.7727
-    alternatives: {when_will_you_be_leaving_again: 0.1185}
+    probability: 0.7711
+    alternatives: {when_will_you_be_leaving_again: 0.1184}
     source: compiled
     evidence: [star-589#3, star-2828#3, star-2857#3]
   - rule: IF customer dope_blog_and_it_said_to_check_out, after when_are_you_arriving THEN say when_are_you_arriving
     support: 18
-    probability: 0.5013
-    alternatives: {when_will_you_be_leaving_again: 0.3568}
+    probability: 0.5005
+    alternatives: {when_will_you_be_leaving_again: 0.356}
     source: compiled
     evidence: [star-589#4, star-3999#4]
   - rule: IF customer changed_my_mind_get_me_hilton_hotel THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
     support: 2
     probability: 1.0
     source: compiled
-    evidence: [star-861#2, star-2231#3, star-4040#8]
+    evidence: [star-861#2, star-2231#3, star-4363#3]
   - rule: IF customer partner_actually_doesn_t_like_hilton_what_about THEN say old_town_inn_has_an_average_rating
-    support: 6
-    probability: 1.0
-    source: compiled
-    evidence: [star-1316#4, star-1539#4, star-1863#4]
-  - rule: IF customer partner_actually_doesn_t_like_hilton_what_about, after old_town_inn_has_an_average_rating THEN say hyatt_hotel_has_an_average_rating
-    support: 68
-    probability: 0.7495
-    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1497}
-    source: compiled
-    evidence: [star-1863#4, star-2889#3]
-  - rule: IF customer can_you_get_the_rating_town_near_part THEN say old_town_inn_has_an_average_rating
-    support: 7
-    probability: 1.0
-    source: compiled
-    evidence: [star-262#6, star-746#0, star-974#0]
-  - rule: IF customer can_shadyside_inn_in_the_north_now THEN say found_hotel_located_east_it_is_in_the_expensive
-    support: 2
-    probability: 0.3333
-    alternatives: {found_inn_located_north_it_is_in_the_cheap_price: 0.3333, hilton_hotel_has_an_average_rating: 0.3333}
-    source: compiled
-    evidence: [star-597#4, star-597#6, star-698#5]
-  - rule: IF customer name_would_like_to_request_a_two_bed_room THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 4
     probability: 1.0
     source: compiled
-    evidence: [star-1289#3, star-2082#3, star-3032#1]
-  - rule: IF customer name_would_like_to_request_a_two_bed_room, after hello_how_can_i_help THEN say sorry_but_there_is_no_room_available
-    support: 8
-    probability: 0.2908
-    alternatives: {any_requests: 0.243, what_hotel_would_you_like_to_stay: 0.1399, may_i_have_your_name_please: 0.1156}
+    evidence: [star-1539#4, star-1863#4, star-1996#4]
+  - rule: IF customer partner_actually_doesn_t_like_hilton_what_about, after old_town_inn_has_an_average_rating THEN say hyatt_hotel_rating
+    support: 66
+    probability: 0.6833
+    alternatives: {sorry_i_don_t_quite_understand_what_you_mean: 0.1894}
     source: compiled
-    evidence: [star-3134#1, star-3536#1, star-4182#1]
-  - rule: IF customer name_staying_in_room_351_the_ac_is_not THEN say request_has_been_submitted_successfully_a_member
+    evidence: [star-1863#4, star-2889#3]
+  - rule: IF customer can_you_get_the_rating_town_near_part THEN say old_town_inn_has_an_average_rating
+    support: 9
+    probability: 1.0
+    source: compiled
+    evidence: [star-746#0, star-974#0, star-1289#8]
+  - rule: IF customer can_shadyside_inn_in_the_north_now THEN say shadyside_inn_has_an_average_rating
+    support: 5
+    probability: 0.4167
+    alternatives: {found_located_north_price_category: 0.3333, found_hotel_located_east_it_is_in_the_expensive: 0.25}
+    source: compiled
+    evidence: [star-262#6, star-597#4, star-597#6]
+  - rule: IF customer can_shadyside_inn_in_the_north_now, after found_hotel_located_east_it_is_in_the_expensive THEN say found_hotel_located_east_it_is_in_the_expensive
+    support: 8
+    probability: 0.5021
+    alternatives: {found_located_north_price_category: 0.3877}
+    source: compiled
+    evidence: [star-746#2, star-746#3]
+  - rule: IF customer can_shadyside_inn_in_the_north_now, after anything_else_that_i_can THEN say hyatt_hotel_rating
+    support: 78
+    probability: 0.4637
+    alternatives: {found_located_north_price_category: 0.1456, sorry_but_there_is_no_room_available_requested: 0.1094, found_located_center_price_category: 0.1029}
+    source: compiled
+    evidence: [star-1026#5, star-1096#6, star-1416#2]
+  - rule: IF customer name_is_ben_i_would_like_to_request_a_two_bed THEN say sorry_but_there_is_no_room_available_at_the_old
+    support: 3
+    probability: 1.0
+    source: compiled
+    evidence: [star-1289#3, star-3032#1, star-3134#1]
+  - rule: IF customer name_is_ben_i_would_like_to_request_a_two_bed, after hello_how_can_i_help THEN say sorry_but_there_is_no_room_available
+    support: 7
+    probability: 0.3177
+    alternatives: {what_hotel_would_you_like_to_stay: 0.1999, may_i_have_your_name: 0.1651}
+    source: compiled
+    evidence: [star-3134#1, star-3536#1]
+  - rule: IF customer name_is_angela_and_i_am_staying_in_room_351 THEN say request_has_been_submitted_successfully_a_member
     support: 2
     probability: 0.5
     alternatives: {what_hotel_are_you_currently_staying: 0.5}
@@ -1774,156 +1874,163 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [star-1163#3, star-1400#3, star-2064#3]
-  - rule: IF customer hi_can_you_help THEN say may_i_have_your_name_please
+  - rule: IF customer hi_can_you_help_me_reserve_a_room THEN say may_i_have_your_name
     support: 4
     probability: 0.5714
     alternatives: {what_hotel_would_you_like_to_stay: 0.4286}
     source: compiled
     evidence: [star-232#1, star-288#0, star-594#1]
-  - rule: IF customer near_town_and_please_let_me_know_the_rating THEN say found_hotel_located_north_average_rating
+  - rule: IF customer shadyside_inn_near_the_south_part_of_town THEN say found_hotel_located_north_average_rating
     support: 5
     probability: 0.5
     alternatives: {shadyside_inn_has_an_average_rating: 0.5}
     source: compiled
-    evidence: [star-766#1, star-766#3, star-1127#7]
-  - rule: IF customer search_for_hilton_hotel THEN say hyatt_hotel_has_an_average_rating
-    support: 4
-    probability: 0.6667
-    alternatives: {found_hotel_located_east_it_is_in_the_cheap: 0.3333}
+    evidence: [star-766#1, star-766#3, star-979#1]
+  - rule: IF customer would_like_to_search_for_hilton_hotel THEN say found_hotel_located_east_it_is_in_the_expensive
+    support: 5
+    probability: 0.5556
+    alternatives: {hilton_hotel_has_an_average_rating: 0.4444}
     source: compiled
-    evidence: [star-692#6, star-1141#0, star-1416#0]
+    evidence: [star-650#4, star-650#5, star-692#6]
   - rule: IF customer staying_in_room_483 THEN say request_has_been_submitted_successfully_a_member_483
     support: 2
     probability: 0.5
     alternatives: {right_please_let_us_know_your_request_now: 0.5}
     source: compiled
     evidence: [star-262#3, star-321#3, star-487#1]
-  - rule: IF customer won_t_do_i_ve_heard_good_things_about THEN say hyatt_hotel_has_an_average_rating
-    support: 5
-    probability: 0.625
-    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.375}
+  - rule: IF customer won_t_do_i_ve_heard_good_things_about THEN say hyatt_hotel_rating
+    support: 4
+    probability: 0.5714
+    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.4286}
     source: compiled
-    evidence: [star-698#3, star-946#1, star-1477#3]
-  - rule: IF customer won_t_do_i_ve_heard_good_things_about, after hyatt_hotel_has_an_average_rating THEN say hilton_hotel_has_an_average_rating
-    support: 46
-    probability: 0.5186
+    evidence: [star-946#1, star-1477#3, star-1871#3]
+  - rule: IF customer won_t_do_i_ve_heard_good_things_about, after hyatt_hotel_rating THEN say hilton_hotel_has_an_average_rating
+    support: 45
+    probability: 0.5402
     alternatives:
-      'yes': 0.1223
-      found_hotel_located_west_it_is_in_the_moderate: 0.1194
+      'yes': 0.152
+      would_you_like_to_search_for_any_more_hotels: 0.1217
     source: compiled
-    evidence: [star-2260#3, star-2260#4, star-3890#3]
+    evidence: [star-2260#3, star-2260#4]
   - rule: IF customer may_30th THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 5
-    probability: 0.7143
-    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.2857}
+    probability: 0.3571
+    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.2857, may_i_have_your_name: 0.2143, when_will_you_be_leaving_again: 0.1429}
     source: compiled
-    evidence: [star-129#3, star-190#3, star-734#3]
+    evidence: [star-190#3, star-373#4, star-583#2]
+  - rule: IF customer may_30th, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.4572
+    alternatives: {sorry_but_there_is_no_room_available_dates: 0.1962, alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.1909, may_i_have_your_name: 0.1049}
+    source: compiled
+    evidence: [star-583#2, star-843#2, star-1090#4]
   - rule: IF customer may_14th_to_17th THEN say any_customer_requests
     support: 2
     probability: 0.3333
-    alternatives: {may_i_have_your_name_please: 0.3333, sorry_but_there_is_no_room_available: 0.3333}
+    alternatives: {may_i_have_your_name: 0.3333, sorry_but_there_is_no_room_available: 0.3333}
     source: compiled
     evidence: [star-417#3, star-1533#2, star-1821#2]
-  - rule: IF customer why THEN say found_hotel_located_south_it_is_in_the_expensive
-    support: 2
-    probability: 1.0
-    source: compiled
-    evidence: [star-787#4, star-1167#2, star-1330#1]
   - rule: IF customer hello_can_you_help_hotel THEN say hello_how_can_i_help
     support: 3
     probability: 1.0
     source: compiled
     evidence: [star-246#0, star-2661#0, star-2673#0]
-  - rule: IF customer thanks_a_lot THEN say thank_you_and_goodbye
+  - rule: IF customer great_thanks_a_lot THEN say thank_you_and_goodbye
     support: 3
     probability: 0.6
     alternatives: {anything_else_that_i_can: 0.4}
     source: compiled
     evidence: [star-729#8, star-760#7, star-961#7]
-  - rule: IF customer change_my_mind_i_want_to_stay THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 7
-    probability: 0.5
-    alternatives: {sorry_but_there_is_no_room_available: 0.2143, can_i_have_your_name_please: 0.1429, when_are_you_arriving: 0.1429}
+  - rule: IF customer actually_i_change_my_mind_i_want_to_stay THEN say can_i_book_this_room
+    support: 5
+    probability: 0.3333
+    alternatives: {can_i_have_your_name_please: 0.2, sorry_but_there_is_no_room_available: 0.2, ve_successfully_completed_this_hotel_booking: 0.1333}
     source: compiled
-    evidence: [star-594#3, star-651#1, star-812#3]
-  - rule: IF customer remembered_that_center_is_kind_of_a_noisy THEN say found_hotel_located_east_it_is_in_the_expensive
-    support: 3
-    probability: 0.6
-    alternatives: {hyatt_hotel_has_an_average_rating: 0.4}
+    evidence: [star-594#3, star-812#3, star-1026#1]
+  - rule: IF customer actually_i_change_my_mind_i_want_to_stay, after when_are_you_arriving THEN say when_are_you_arriving
+    support: 15
+    probability: 0.3448
+    alternatives: {can_i_book_this_room: 0.3287, sorry_but_there_is_no_room_available_at_the_old: 0.1382, may_i_have_your_name: 0.1289}
     source: compiled
-    evidence: [star-1271#2, star-1994#2, star-2277#2]
+    evidence: [star-594#3, star-812#3, star-4508#3]
+  - rule: IF customer remembered_that_center_is_kind_of_a_noisy THEN say hyatt_hotel_rating
+    support: 4
+    probability: 0.6667
+    alternatives: {found_inn_located_center_it_is_in_the_cheap: 0.3333}
+    source: compiled
+    evidence: [star-711#2, star-1271#2, star-1994#2]
   - rule: IF customer what_part_of_town THEN say hotel_is_south
     support: 5
     probability: 1.0
     source: compiled
-    evidence: [star-1350#1, star-2661#3, star-2793#3]
+    evidence: [star-589#6, star-1350#1, star-2661#3]
   - rule: IF customer staying_in_room_450_at_old_town_inn THEN say what_time_would_you_like_us_to_provide
     support: 4
     probability: 0.6667
     alternatives: {could_i_get_your_name_please: 0.3333}
     source: compiled
     evidence: [star-70#2, star-539#4, star-2178#0]
-  - rule: IF customer looking_for_the_hyatt_hotel_near_the_center THEN say found_located_center_price_category
-    support: 5
-    probability: 0.7143
-    alternatives: {hilton_hotel_has_an_average_rating: 0.2857}
+  - rule: IF customer looking_for_the_hyatt_hotel_near_the_center THEN say found_hotel_located_center
+    support: 3
+    probability: 0.4286
+    alternatives: {can_i_book_this_room: 0.2857, hilton_hotel_has_an_average_rating: 0.2857}
     source: compiled
-    evidence: [star-597#0, star-950#3, star-1330#3]
+    evidence: [star-597#0, star-950#3, star-1134#5]
   - rule: IF customer hey_i_need_a_rating_for_a_hotel_please THEN say what_hotel_would_you_like_to_stay
     support: 3
     probability: 1.0
     source: compiled
     evidence: [star-2413#0, star-2684#0, star-2886#0]
   - rule: IF customer wait_i_just_remembered_a_friend_recommended THEN say alright_the_old_town_inn_ticks_all
-    support: 5
-    probability: 0.5
-    alternatives: {when_are_you_arriving: 0.3, anything_else_that_i_can: 0.2}
-    source: compiled
-    evidence: [star-729#1, star-889#5, star-1093#3]
-  - rule: IF customer actually_my_wife_hates_old_town_inns THEN say shadyside_inn_has_an_average_rating
-    support: 4
-    probability: 0.6667
-    alternatives: {found_hotel_located_east_it_is_in_the_cheap: 0.3333}
-    source: compiled
-    evidence: [star-692#4, star-836#4, star-1127#5]
-  - rule: IF customer part_of_town_i_also_need_to_know_the_rating THEN say hilton_hotel_has_an_average_rating
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence: [star-115#4, star-998#1, star-1279#1]
-  - rule: IF customer remembered_that_the_west_part_of_town_is_pretty THEN say hyatt_hotel_has_an_average_rating
-    support: 9
-    probability: 0.8182
-    alternatives: {found_inn_located_south_it_is_in_the_cheap_price: 0.1818}
-    source: compiled
-    evidence: [star-690#2, star-710#2, star-1316#2]
-  - rule: IF customer remembered_that_the_west_part_of_town_is_pretty, after shadyside_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
-    support: 58
-    probability: 0.7044
-    alternatives: {any_particular_location_you_would_like_to_stay: 0.1107}
-    source: compiled
-    evidence: [star-710#2, star-1446#2, star-2421#2]
-  - rule: IF customer remembered_that_the_west_part_of_town_is_pretty, after anything_else_that_i_can THEN say hilton_hotel_has_an_average_rating
-    support: 82
-    probability: 0.7998
-    source: compiled
-    evidence: [star-2352#2, star-3647#2]
-  - rule: IF customer reserve_a_room_at_hyatt_hotel_from_may_4th THEN say may_i_have_your_name_please
     support: 6
     probability: 0.5455
-    alternatives: {any_special_requests: 0.2727, sorry_but_there_is_no_room_available: 0.1818}
+    alternatives: {when_are_you_arriving: 0.2727, anything_else_that_i_can: 0.1818}
+    source: compiled
+    evidence: [star-373#3, star-729#1, star-889#5]
+  - rule: IF customer actually_my_wife_hates_old_town_inns THEN say shadyside_inn_has_an_average_rating
+    support: 4
+    probability: 0.5714
+    alternatives: {found_hotel_located_center: 0.4286}
+    source: compiled
+    evidence: [star-692#4, star-836#4, star-1127#5]
+  - rule: IF customer hilton_hotel_near_the_east_part_of_town THEN say hilton_hotel_has_an_average_rating
+    support: 2
+    probability: 1.0
+    source: compiled
+    evidence: [star-1279#1, star-2472#1, star-4133#1]
+  - rule: IF customer remembered_that_the_west_part_of_town_is_pretty THEN say hilton_hotel_has_an_average_rating
+    support: 10
+    probability: 0.7143
+    alternatives: {found_hotel_located_east_it_is_in_the_cheap: 0.1429, found_inn_located_south_it_is_in_the_cheap_price: 0.1429}
+    source: compiled
+    evidence: [star-690#2, star-710#2, star-1126#3]
+  - rule: IF customer remembered_that_the_west_part_of_town_is_pretty, after shadyside_inn_has_an_average_rating THEN say shadyside_inn_has_an_average_rating
+    support: 57
+    probability: 0.7207
+    alternatives: {any_particular_location_you_would_like_to_stay: 0.1097}
+    source: compiled
+    evidence: [star-710#2, star-1446#2, star-2421#2]
+  - rule: IF customer remembered_that_the_west_part_of_town_is_pretty, after hyatt_hotel_rating THEN say hyatt_hotel_rating
+    support: 50
+    probability: 0.684
+    alternatives: {found_hotel_located_north_average_rating: 0.1201, dates_do_you_want_to_book: 0.1179}
+    source: compiled
+    evidence: [star-1407#2, star-2286#5, star-4318#2]
+  - rule: IF customer reserve_a_room_at_hyatt_hotel_from_may_4th THEN say any_special_requests
+    support: 4
+    probability: 0.4
+    alternatives: {may_i_have_your_name: 0.4, sorry_but_there_is_no_room_available: 0.2}
     source: compiled
     evidence: [star-78#3, star-587#0, star-641#1]
-  - rule: IF customer starting_on_may_6th_to_the_29th THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
+  - rule: IF customer starting_on_may_6th_to_the_29th THEN say sorry_but_your_booking_request_failed
     support: 2
-    probability: 0.5
-    alternatives: {sorry_but_your_booking_request_failed: 0.5}
+    probability: 1.0
     source: compiled
-    evidence: [star-122#3, star-226#3, star-1292#5]
-  - rule: IF customer name_is_alexis THEN say when_are_you_arriving
-    support: 3
-    probability: 0.4286
-    alternatives: {sorry_but_there_is_no_room_available_requested: 0.2857, what_hotel_would_you_like_to_stay: 0.2857}
+    evidence: [star-122#3, star-129#3, star-226#3]
+  - rule: IF customer name_is_alexis THEN say any_requests
+    support: 2
+    probability: 0.25
+    alternatives: {sorry_but_there_is_no_room_available_requested: 0.25, what_hotel_would_you_like_to_stay: 0.25, when_are_you_arriving: 0.25}
     source: compiled
     evidence: [star-1526#0, star-1982#1, star-2040#1]
   - rule: IF customer name_is_john THEN say what_hotel_would_you_like_to_stay
@@ -1931,36 +2038,38 @@ rules:
     probability: 0.6
     alternatives: {when_are_you_arriving: 0.4}
     source: compiled
-    evidence: [star-35#3, star-127#2, star-419#1]
+    evidence: [star-35#3, star-70#3, star-127#2]
   - rule: IF customer name_s_angela_but_you_know_what_actually_i_think THEN say when_are_you_arriving
     support: 2
     probability: 1.0
     source: compiled
     evidence: [star-1757#6, star-2490#2, star-2961#1]
-  - rule: IF customer need_to_search_for_a_hilton_in_the_north THEN say hilton_hotel_has_an_average_rating
-    support: 5
-    probability: 0.7143
-    alternatives: {found_hotel_located_north_average_rating: 0.2857}
+  - rule: IF customer need_to_search_for_a_hilton_in_the_north_part THEN say hilton_hotel_has_an_average_rating
+    support: 4
+    probability: 0.5714
+    alternatives: {found_hotel_located_north_average_rating: 0.4286}
     source: compiled
     evidence: [star-698#6, star-740#1, star-946#0]
-  - rule: IF customer may_5th_and_i_ll_be_staying_till_the_19th THEN say alright_the_shadyside_inn_ticks_all
-    support: 5
-    probability: 1.0
+  - rule: IF customer may_5th_and_i_ll_be_staying_till_the_19th THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
+    support: 4
+    probability: 0.6667
+    alternatives: {when_will_you_be_leaving_again: 0.3333}
     source: compiled
-    evidence: [star-1093#2, star-2269#2, star-2989#5]
-  - rule: IF customer all_i_needed THEN say goodbye
-    support: 8
+    evidence: [star-75#4, star-75#5, star-1093#2]
+  - rule: IF customer may_5th_and_i_ll_be_staying_till_the_19th, after when_are_you_arriving THEN say when_will_you_be_leaving_again
+    support: 27
+    probability: 0.4956
+    alternatives: {alright_the_shadyside_inn_ticks_all: 0.1424, any_special_requests: 0.1396, when_are_you_arriving: 0.1023}
+    source: compiled
+    evidence: [star-75#4, star-75#5, star-2269#2]
+  - rule: IF customer no_that_s_all_i_needed THEN say goodbye
+    support: 6
     probability: 0.6667
     alternatives: {thank_you_and_goodbye: 0.3333}
     source: compiled
-    evidence: [star-663#7, star-690#7, star-840#7]
-  - rule: IF customer all_i_needed, after request_has_been_submitted_successfully_a_member_450 THEN say thank_you_and_goodbye
-    support: 9
-    probability: 0.8495
-    source: compiled
-    evidence: [star-2605#5]
+    evidence: [star-690#7, star-840#7, star-1330#8]
   - rule: IF customer thank_you_very_much THEN say anything_else_that_i_can
-    support: 6
+    support: 4
     probability: 1.0
     source: compiled
     evidence: [star-39#3, star-216#2, star-998#5]
@@ -1976,37 +2085,31 @@ rules:
     alternatives: {anything_else_that_i_can: 0.3072}
     source: compiled
     evidence: [star-3905#4]
-  - rule: IF customer town_is_trendy_search THEN say hilton_hotel_has_an_average_rating
+  - rule: IF customer actually_the_west_of_town_is_trendy_search THEN say hilton_hotel_has_an_average_rating
     support: 3
-    probability: 0.6
-    alternatives: {found_hotel_located_south_it_is_in_the_expensive: 0.4}
+    probability: 1.0
     source: compiled
     evidence: [star-1505#3, star-1532#3, star-2352#3]
-  - rule: IF customer remember_from_a_previous_visit_town_is_typically THEN say found_located_center_price_category
-    support: 3
-    probability: 0.6
-    alternatives: {hilton_hotel_has_an_average_rating: 0.4}
-    source: compiled
-    evidence: [star-1802#2, star-3500#2, star-4267#2]
-  - rule: IF customer would_like_to_search_inn_near_part_of_town THEN say shadyside_inn_has_an_average_rating
+  - rule: IF customer would_like_to_search_for_shadyside_inn_near THEN say shadyside_inn_has_an_average_rating
     support: 5
     probability: 1.0
     source: compiled
-    evidence: [star-710#1, star-711#0, star-1894#1]
+    evidence: [star-650#0, star-710#1, star-1894#1]
   - rule: IF customer can_you_give_me_rating_of_hilton_hotel THEN say hilton_hotel_has_an_average_rating
     support: 5
     probability: 1.0
     source: compiled
     evidence: [star-840#6, star-897#6, star-1456#8]
-  - rule: IF customer hi_i_m_looking_for_the_rating_of_a_hotel THEN say hyatt_hotel_has_an_average_rating
+  - rule: IF customer hi_i_m_looking_for_the_rating_of_a_hotel THEN say hyatt_hotel_rating
     support: 2
-    probability: 1.0
+    probability: 0.5
+    alternatives: {would_you_like_to_search_for_any_more_hotels: 0.5}
     source: compiled
     evidence: [star-952#0, star-1279#4, star-3135#0]
   - rule: IF customer hello_my_name_is_angela_and_i_would_like_to_make THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
     support: 3
-    probability: 0.6
-    alternatives: {any_other_requests: 0.4}
+    probability: 0.4286
+    alternatives: {any_other_requests: 0.2857, may_i_have_your_name: 0.2857}
     source: compiled
     evidence: [star-409#0, star-651#0, star-734#0]
   - rule: IF customer name_is_john_i_want_a_reservation_at_hilton THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
@@ -2014,12 +2117,12 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [star-1796#2, star-3899#0, star-4385#2]
-  - rule: IF customer can_you_help_me_make_a_reservation THEN say may_i_have_your_name_please
+  - rule: IF customer can_you_help_me_make_a_reservation THEN say when_are_you_arriving
     support: 3
     probability: 0.6
-    alternatives: {when_are_you_arriving: 0.4}
+    alternatives: {may_i_have_your_name: 0.4}
     source: compiled
-    evidence: [star-791#0, star-1153#0, star-1451#1]
+    evidence: [star-791#0, star-1153#0, star-1196#0]
   - rule: IF customer thanks_goodbye_no THEN say goodbye
     support: 5
     probability: 1.0
@@ -2029,489 +2132,451 @@ rules:
     support: 2
     probability: 1.0
     source: compiled
-    evidence: [star-1108#7, star-3634#3, star-3921#7]
+    evidence: [star-1108#7, star-1211#6, star-3634#3]
   - rule: IF customer fine_i_ve_just_read_on_a_blog_that_shayside_inn THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 2
     probability: 1.0
     source: compiled
     evidence: [star-843#4, star-1358#4, star-1769#4]
-  - rule: IF customer may_actually_a_friend_recommended_let THEN say when_will_you_be_leaving_again
-    support: 5
-    probability: 0.7143
-    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.2857}
+  - rule: IF customer may_5th_actually_a_friend_recommended THEN say when_will_you_be_leaving_again
+    support: 4
+    probability: 1.0
     source: compiled
-    evidence: [star-729#3, star-971#2, star-2473#3]
+    evidence: [star-2473#3, star-3697#1, star-3725#1]
   - rule: IF customer old_town_inn_room THEN say what_time_would_you_like_us_to_provide
     support: 4
-    probability: 0.3333
-    alternatives: {right_please_let_us_know_your_request_now: 0.25, when_are_you_arriving: 0.25, could_i_get_your_name_please: 0.1667}
+    probability: 0.5714
+    alternatives: {right_please_let_us_know_your_request_now: 0.4286}
     source: compiled
-    evidence: [star-115#3, star-220#3, star-266#2]
-  - rule: IF customer old_town_inn_room, after what_hotel_would_you_like_to_stay THEN say when_are_you_arriving
-    support: 27
-    probability: 0.6585
-    alternatives: {when_will_you_be_leaving_again: 0.1142}
-    source: compiled
-    evidence: [star-115#3, star-220#3, star-373#3]
+    evidence: [star-220#3, star-266#2, star-289#3]
   - rule: IF customer old_town_inn_room, after what_hotel_are_you_currently_staying THEN say right_please_let_us_know_your_request_now
     support: 9
-    probability: 0.3726
-    alternatives: {what_time_would_you_like_us_to_provide: 0.3555, could_i_get_your_name_please: 0.1511, could_you_provide_your_room_number_please: 0.1107}
+    probability: 0.3933
+    alternatives: {what_time_would_you_like_us_to_provide: 0.3744, could_you_provide_your_room_number_please: 0.1162, could_i_get_your_name_please: 0.1092}
     source: compiled
     evidence: [star-289#3, star-434#2, star-537#3]
-  - rule: IF customer nice_i_just_remembered_my_partner_isn_t_a_fan THEN say hilton_hotel_has_an_average_rating
-    support: 3
-    probability: 1.0
+  - rule: IF customer looking_for_a_hilton_hotel_in_the_east_part THEN say hilton_hotel_has_an_average_rating
+    support: 4
+    probability: 0.6667
+    alternatives: {found_hotel_located_north_average_rating: 0.3333}
     source: compiled
-    evidence: [star-2074#4, star-2179#4, star-3010#4]
-  - rule: IF customer part_of_town_can_you_tell_me_its_rating THEN say hilton_hotel_has_an_average_rating
-    support: 3
-    probability: 1.0
-    source: compiled
-    evidence: [star-739#5, star-1150#0, star-1894#3]
+    evidence: [star-739#5, star-1101#2, star-1813#1]
   - rule: IF customer let_s_move_to_to_june_4th_to_27th THEN say sorry_but_there_is_no_room_available
     support: 2
     probability: 1.0
     source: compiled
     evidence: [star-1915#6, star-2828#5, star-3508#5]
-  - rule: IF customer may_23rd THEN say may_i_have_your_name_please
-    support: 3
-    probability: 0.4286
-    alternatives: {sorry_but_there_is_no_room_available_dates: 0.2857, sorry_but_your_booking_request_failed: 0.2857}
+  - rule: IF customer may_23rd THEN say may_i_have_your_name
+    support: 2
+    probability: 0.5
+    alternatives: {sorry_but_your_booking_request_failed: 0.5}
     source: compiled
-    evidence: [star-115#5, star-122#4, star-373#4]
+    evidence: [star-115#5, star-122#4, star-1135#3]
   - rule: IF unknown THEN say anything_else_that_i_can
-    support: 29
-    probability: 0.2197
+    support: 25
+    probability: 0.2155
     source: compiled
-    evidence: [star-78#4, star-166#1, star-205#3]
-  - rule: IF unknown, after when_will_you_be_leaving_again THEN say may_i_have_your_name_please
-    support: 8
-    probability: 0.2719
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.13, alright_the_old_town_inn_ticks_all: 0.1268, ve_successfully_completed_this_hotel_booking: 0.1193}
-    source: compiled
-    evidence: [star-78#4, star-729#4, star-2156#3]
-  - rule: IF unknown, after sorry_to_inform_you_that_your_request_could_not THEN say sorry_to_inform_you_that_your_request_could_not
-    support: 6
-    probability: 0.5063
-    alternatives: {anything_else_that_i_can: 0.1836, request_has_been_submitted_successfully_a_member: 0.1019}
-    source: compiled
-    evidence: [star-205#3, star-3905#2]
+    evidence: [star-83#3, star-166#1, star-205#3]
   - rule: IF unknown, after what_time_would_you_like_us_to_provide THEN say request_has_been_submitted_successfully_a_member_450
     support: 20
-    probability: 0.5716
-    alternatives: {sorry_to_inform_you_that_your_request_could_not: 0.1451}
+    probability: 0.5994
+    alternatives: {sorry_to_inform_you_that_your_request_could_not: 0.133}
     source: compiled
     evidence: [star-216#3, star-262#5, star-262#7]
-  - rule: IF unknown, after when_are_you_arriving THEN say sorry_but_there_is_no_room_available
-    support: 25
-    probability: 0.2362
-    alternatives: {any_requests: 0.1626, when_will_you_be_leaving_again: 0.1276, alright_the_old_town_inn_ticks_all: 0.1271}
+  - rule: IF unknown, after when_will_you_be_leaving_again THEN say may_i_have_your_name
+    support: 8
+    probability: 0.2282
+    alternatives: {available_would_you_like_me_to_book: 0.1964, sorry_but_there_is_no_room_available_at_the_old: 0.1585, alright_the_old_town_inn_ticks_all: 0.1217}
     source: compiled
-    evidence: [star-373#2, star-589#5, star-989#5]
-  - rule: IF unknown, after anything_else_that_i_can THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 25
-    probability: 0.2258
-    alternatives: {thank_you_and_goodbye: 0.1558, anything_else_that_i_can: 0.1236}
-    source: compiled
-    evidence: [star-650#6, star-2160#5, star-4716#5]
-  - rule: IF unknown, after hello_how_can_i_help THEN say hello_how_can_i_help
+    evidence: [star-729#4, star-2156#3, star-2857#5]
+  - rule: IF unknown, after thank_you_and_goodbye THEN say thank_you_and_goodbye
     support: 10
-    probability: 0.1935
-    alternatives: {may_i_have_your_name_please: 0.1836}
+    probability: 0.333
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.2037, good_bye: 0.1972}
     source: compiled
-    evidence: [star-989#1, star-1418#1]
-  - rule: IF unknown, after alright_the_hyatt_hotel_ticks_all_of_your_boxes THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
-    support: 25
-    probability: 0.3057
-    alternatives: {ve_successfully_completed_this_hotel_booking: 0.2221, sorry_but_there_is_no_room_available_at_the_old: 0.1288, sorry_i_don_t_quite_understand_what: 0.1288}
-    source: compiled
-    evidence: [star-1134#6, star-1875#5, star-2966#5]
+    evidence: [star-861#5, star-2014#11, star-2936#7]
   - rule: IF unknown, after what_price_range_are_you_looking THEN say any_preferences_ratingwise
     support: 3
-    probability: 0.352
-    alternatives: {hotel_is_called_inn: 0.1456, wait: 0.1262, hyatt_hotel_in_the_west_rating: 0.1191}
+    probability: 0.3588
+    alternatives: {hotel_is_called: 0.2916, wait: 0.1281}
     source: compiled
     evidence: [star-1174#1, star-2203#2, star-3029#1]
   - rule: IF unknown, after found_located_north_price_category THEN say would_you_like_to_search_for_any_more_hotels
-    support: 15
-    probability: 0.5038
-    alternatives: {anything_else_that_i_can: 0.1818}
+    support: 14
+    probability: 0.5132
+    alternatives: {anything_else_that_i_can: 0.1774, sorry_i_don_t_quite_understand_what_you_mean: 0.1011}
     source: compiled
     evidence: [star-1471#6, star-2074#5]
   - rule: IF unknown, after any_preferences_ratingwise THEN say what_price_range_are_you_looking
     support: 2
-    probability: 0.4952
-    alternatives: {found_located_center_price_category: 0.1287}
+    probability: 0.5415
     source: compiled
     evidence: [star-1969#2, star-2203#1]
-  - rule: IF unknown, after thank_you_and_goodbye THEN say thank_you_and_goodbye
-    support: 8
-    probability: 0.3015
-    alternatives: {good_bye: 0.2041, sorry_but_there_is_no_room_available_at_the_old: 0.1453, alright_the_old_town_inn_ticks_all: 0.1001}
-    source: compiled
-    evidence: [star-2014#11, star-2936#7]
   - rule: IF unknown, after alright_the_shadyside_inn_ticks_all THEN say ve_successfully_completed_this_hotel_booking
-    support: 28
-    probability: 0.531
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.2065, sorry_but_there_is_no_room_available_at_the_old: 0.1196}
+    support: 25
+    probability: 0.4228
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.1772, sorry_but_there_is_no_room_available_at_the_old: 0.1304, sorry_but_your_booking_request_failed: 0.1111}
     source: compiled
     evidence: [star-2160#6, star-4131#4]
-  # topic rated
-  - rule: IF customer reservation_inn, topic rated THEN say shadyside_inn_has_an_average_rating
-    support: 12
-    probability: 0.4997
-    alternatives: {old_town_inn_has_an_average_rating: 0.488}
+  - rule: IF unknown, after any_requests THEN say sorry_but_there_is_no_room_available_at_the_old
+    support: 10
+    probability: 0.3231
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.2979, available_would_you_like_me_to_book: 0.1306}
     source: compiled
-    evidence: [star-650#0, star-652#7, star-1127#2]
+    evidence: [star-2231#1, star-4182#2]
+  # topic rated
   - rule: IF customer thank, topic rated THEN say goodbye
-    support: 96
-    probability: 0.6395
-    alternatives: {anything_else_that_i_can: 0.3169}
+    support: 97
+    probability: 0.6338
+    alternatives: {anything_else_that_i_can: 0.317}
     source: compiled
     evidence: [star-584#8, star-597#7, star-640#7]
-  - rule: IF customer thank_day, topic rated THEN say goodbye
-    support: 58
-    probability: 0.5722
-    alternatives: {anything_else_that_i_can: 0.3734}
+  - rule: IF customer thank_2, topic rated THEN say goodbye
+    support: 62
+    probability: 0.567
+    alternatives: {anything_else_that_i_can: 0.3722}
     source: compiled
     evidence: [star-946#7, star-1303#7, star-1362#1]
   - rule: IF customer no, topic rated THEN say goodbye
-    support: 15
-    probability: 0.2775
-    alternatives: {anything_else_that_i_can: 0.176, shadyside_inn_has_an_average_rating: 0.132, hyatt_hotel_has_an_average_rating: 0.13}
+    support: 12
+    probability: 0.2112
+    alternatives: {hyatt_hotel_rating: 0.1335, anything_else_that_i_can: 0.1331, shadyside_inn_has_an_average_rating: 0.1288}
     source: compiled
     evidence: [star-1141#4, star-1303#1, star-1416#8]
+  - rule: IF customer hyatt, topic rated THEN say hyatt_hotel_rating
+    support: 6
+    probability: 0.1905
+    alternatives: {hilton_hotel_has_an_average_rating: 0.1733, shadyside_inn_has_an_average_rating: 0.1674, old_town_inn_has_an_average_rating: 0.1621}
+    source: compiled
+    evidence: [star-740#4, star-2565#4, star-3779#5]
+  - rule: IF customer alright_i_read_on_a_blog_that_the_hilton_hotel, topic rated THEN say shadyside_inn_has_an_average_rating
+    support: 2
+    probability: 0.2076
+    alternatives: {hilton_hotel_has_an_average_rating: 0.2072, hyatt_hotel_rating: 0.2022, old_town_inn_has_an_average_rating: 0.202}
+    source: compiled
+    evidence: [star-1127#2, star-1552#6]
   - rule: IF customer hilton_hotel, topic rated THEN say hilton_hotel_has_an_average_rating
     support: 5
-    probability: 0.1828
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1742, hyatt_hotel_has_an_average_rating: 0.1721, old_town_inn_has_an_average_rating: 0.1573}
+    probability: 0.191
+    alternatives: {hyatt_hotel_rating: 0.1715, shadyside_inn_has_an_average_rating: 0.1626, old_town_inn_has_an_average_rating: 0.1558}
     source: compiled
     evidence: [star-1141#2, star-1532#6, star-3098#2]
-  - rule: IF customer actually_now_that_i_think_about_it_my_friend, topic rated THEN say old_town_inn_has_an_average_rating
-    support: 5
-    probability: 0.1869
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1858, hyatt_hotel_has_an_average_rating: 0.1706, hilton_hotel_has_an_average_rating: 0.1529}
+  - rule: IF customer want_to_stay_at_the_hilton_instead, topic rated THEN say hilton_hotel_has_an_average_rating
+    support: 3
+    probability: 0.1774
+    alternatives: {hyatt_hotel_rating: 0.1692, shadyside_inn_has_an_average_rating: 0.1613, old_town_inn_has_an_average_rating: 0.1548}
     source: compiled
-    evidence: [star-739#2, star-902#4, star-1301#2]
-  - rule: IF customer actually_i_need_to_change_it_to_the_11th_22nd, topic rated THEN say hyatt_hotel_has_an_average_rating
-    support: 2
-    probability: 0.2562
-    alternatives: {shadyside_inn_has_an_average_rating: 0.2498, hilton_hotel_has_an_average_rating: 0.2388, old_town_inn_has_an_average_rating: 0.2303}
+    evidence: [star-711#5, star-2352#6, star-4854#4]
+  - rule: IF customer actually_now_that_i_think_about_it_my_friend, topic rated THEN say old_town_inn_has_an_average_rating
+    support: 7
+    probability: 0.1753
+    alternatives: {shadyside_inn_has_an_average_rating: 0.1667, hyatt_hotel_rating: 0.1652, hilton_hotel_has_an_average_rating: 0.1555}
+    source: compiled
+    evidence: [star-739#2, star-766#7, star-902#4]
+  - rule: IF customer actually_i_need_to_change_it_to_the_11th_22nd, topic rated THEN say hyatt_hotel_rating
+    support: 3
+    probability: 0.2571
+    alternatives: {hilton_hotel_has_an_average_rating: 0.25, shadyside_inn_has_an_average_rating: 0.2364, old_town_inn_has_an_average_rating: 0.2242}
     source: compiled
     evidence: [star-2565#2]
-  - rule: IF customer ugh_ok_my_boyfriend_just_told_me_he_hates, topic rated THEN say shadyside_inn_has_an_average_rating
+  - rule: IF customer what_is_the_rating_for_hyatt_hotel_near, topic rated THEN say hyatt_hotel_rating
+    support: 3
+    probability: 0.1863
+    alternatives: {hilton_hotel_has_an_average_rating: 0.1823, shadyside_inn_has_an_average_rating: 0.1717, old_town_inn_has_an_average_rating: 0.1654}
+    source: compiled
+    evidence: [star-889#0, star-1301#4, star-4379#6]
+  - rule: IF customer ugh_ok_my_boyfriend_just_told_me_he_hates, topic rated THEN say hilton_hotel_has_an_average_rating
     support: 2
-    probability: 0.1902
-    alternatives: {hyatt_hotel_has_an_average_rating: 0.1771, hilton_hotel_has_an_average_rating: 0.1768, old_town_inn_has_an_average_rating: 0.1666}
+    probability: 0.1845
+    alternatives: {shadyside_inn_has_an_average_rating: 0.1819, hyatt_hotel_rating: 0.1772, old_town_inn_has_an_average_rating: 0.1669}
     source: compiled
     evidence: [star-1186#5, star-1207#4]
-  - rule: IF customer would_like_to_request_a_rating_for_the_hyatt, topic rated THEN say hyatt_hotel_has_an_average_rating
+  - rule: IF customer shadyside_inn_near_the_south_part_of_town, topic rated THEN say hyatt_hotel_rating
     support: 6
-    probability: 0.1892
-    alternatives: {shadyside_inn_has_an_average_rating: 0.1833, old_town_inn_has_an_average_rating: 0.1676, hilton_hotel_has_an_average_rating: 0.1645}
-    source: compiled
-    evidence: [star-2452#3, star-2481#2, star-2520#4]
-  - rule: IF customer can_shadyside_inn_in_the_north_now, topic rated THEN say shadyside_inn_has_an_average_rating
-    support: 3
-    probability: 0.1829
-    alternatives: {hyatt_hotel_has_an_average_rating: 0.175, hilton_hotel_has_an_average_rating: 0.1704, old_town_inn_has_an_average_rating: 0.1624}
-    source: compiled
-    evidence: [star-597#4, star-597#6, star-698#5]
-  - rule: IF customer near_town_and_please_let_me_know_the_rating, topic rated THEN say shadyside_inn_has_an_average_rating
-    support: 6
-    probability: 0.1896
-    alternatives: {hyatt_hotel_has_an_average_rating: 0.1819, old_town_inn_has_an_average_rating: 0.1717, hilton_hotel_has_an_average_rating: 0.1639}
+    probability: 0.1812
+    alternatives: {shadyside_inn_has_an_average_rating: 0.1809, hilton_hotel_has_an_average_rating: 0.1727, old_town_inn_has_an_average_rating: 0.1718}
     source: compiled
     evidence: [star-1127#7, star-1894#6, star-2494#6]
-  - rule: IF customer thanks_a_lot, topic rated THEN say goodbye
+  - rule: IF customer would_like_to_search_for_hilton_hotel, topic rated THEN say hyatt_hotel_rating
     support: 5
-    probability: 0.5409
-    alternatives: {anything_else_that_i_can: 0.3883}
+    probability: 0.1799
+    alternatives: {hilton_hotel_has_an_average_rating: 0.1782, shadyside_inn_has_an_average_rating: 0.1607, old_town_inn_has_an_average_rating: 0.1552}
+    source: compiled
+    evidence: [star-650#4, star-650#5, star-692#6]
+  - rule: IF customer great_thanks_a_lot, topic rated THEN say goodbye
+    support: 5
+    probability: 0.5379
+    alternatives: {anything_else_that_i_can: 0.3833}
     source: compiled
     evidence: [star-961#7, star-2260#7, star-4278#7]
+  - rule: IF customer thank_you_very_much, topic rated THEN say goodbye
+    support: 3
+    probability: 0.249
+    alternatives: {anything_else_that_i_can: 0.2417, old_town_inn_has_an_average_rating: 0.1321, shadyside_inn_has_an_average_rating: 0.1156}
+    source: compiled
+    evidence: [star-998#5, star-4476#7]
   # topic closing
-  - rule: IF customer reservation_inn, topic closing THEN say sorry_but_there_is_no_room_available_at_the_old
-    support: 45
-    probability: 0.1337
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.128, sorry_but_there_is_no_room_available: 0.1214, sorry_but_there_is_no_room_available_dates: 0.1194}
+  - rule: IF customer room, topic closing THEN say sorry_but_there_is_no_room_available_at_the_old
+    support: 41
+    probability: 0.1371
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.1312, sorry_but_there_is_no_room_available: 0.1259, sorry_but_there_is_no_room_available_dates: 0.1235}
     source: compiled
-    evidence: [star-472#1, star-859#0, star-861#1]
-  - rule: IF customer don_t_really_want_to_go_to_london_brother, topic closing THEN say ve_successfully_completed_this_hotel_booking
-    support: 47
-    probability: 0.1276
-    alternatives: {sorry_but_your_booking_request_failed: 0.1213}
-    source: compiled
-    evidence: [star-587#6, star-594#6, star-663#6]
+    evidence: [star-373#6, star-472#1, star-861#1]
   - rule: IF customer thanks_for_your_help, topic closing THEN say thank_you_and_goodbye
-    support: 91
-    probability: 0.4485
-    alternatives: {anything_else_that_i_can: 0.239, good_bye: 0.1156}
+    support: 93
+    probability: 0.4521
+    alternatives: {anything_else_that_i_can: 0.2361, good_bye: 0.1165}
     source: compiled
     evidence: [star-70#5, star-86#6, star-129#4]
-  - rule: IF customer thats_fine, topic closing THEN say thank_you_and_goodbye
-    support: 38
-    probability: 0.3168
-    alternatives: {anything_else_that_i_can: 0.1828}
-    source: compiled
-    evidence: [star-7#6, star-75#8, star-122#7]
   - rule: IF customer no, topic closing THEN say thank_you_and_goodbye
-    support: 16
-    probability: 0.1095
+    support: 14
+    probability: 0.0948
     source: compiled
     evidence: [star-35#5, star-115#6, star-194#5]
-  - rule: IF customer what_about_the_old_town_inn, topic closing THEN say alright_the_old_town_inn_ticks_all
-    support: 11
-    probability: 0.1589
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1567, alright_the_shadyside_inn_ticks_all: 0.1144, sorry_but_there_is_no_room_available_dates: 0.1119}
+  - rule: IF customer what_about_the_old_town_inn, topic closing THEN say sorry_but_there_is_no_room_available_at_the_old
+    support: 9
+    probability: 0.1376
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.1368, alright_the_shadyside_inn_ticks_all: 0.1026}
     source: compiled
     evidence: [star-1126#7, star-1134#3, star-1778#4]
-  - rule: IF customer read_in_a_blog_the_west_of_town_is_trendy, topic closing THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 4
-    probability: 0.1211
-    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.1166, sorry_but_there_is_no_room_available: 0.1146, sorry_but_there_is_no_room_available_requested: 0.1115}
+  - rule: IF customer thank_3, topic closing THEN say thank_you_and_goodbye
+    support: 28
+    probability: 0.3912
+    alternatives: {anything_else_that_i_can: 0.2634, good_bye: 0.1006}
     source: compiled
-    evidence: [star-1134#4, star-1153#4, star-1289#4]
-  - rule: IF customer thank_2, topic closing THEN say thank_you_and_goodbye
-    support: 24
-    probability: 0.3928
-    alternatives: {anything_else_that_i_can: 0.2568, good_bye: 0.101}
-    source: compiled
-    evidence: [star-861#6, star-1859#2, star-2201#4]
+    evidence: [star-861#4, star-861#6, star-1778#7]
   - rule: IF customer what_about_the_one, topic closing THEN say sorry_but_there_is_no_room_available
     support: 5
-    probability: 0.1266
-    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1256, alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.1228, alright_the_old_town_inn_ticks_all: 0.1194}
+    probability: 0.127
+    alternatives: {sorry_but_there_is_no_room_available_at_the_old: 0.1265, can_i_book_this_room: 0.1233, alright_the_old_town_inn_ticks_all: 0.1205}
     source: compiled
-    evidence: [star-843#6, star-855#3, star-1167#4]
+    evidence: [star-843#6, star-1167#4, star-1915#4]
   - rule: IF customer hyatt, topic closing THEN say sorry_but_there_is_no_room_available
-    support: 10
-    probability: 0.1087
-    alternatives: {alright_the_hyatt_hotel_ticks_all_of_your_boxes: 0.1048}
+    support: 8
+    probability: 0.1074
+    alternatives: {can_i_book_this_room: 0.1016}
     source: compiled
-    evidence: [star-855#6, star-1134#5, star-1167#3]
+    evidence: [star-855#6, star-1167#3, star-2082#2]
   - rule: IF customer shadyside_inn, topic closing THEN say sorry_but_there_is_no_room_available_dates
     support: 5
-    probability: 0.088
+    probability: 0.0885
     source: compiled
     evidence: [star-641#5, star-734#1, star-3899#3]
-  - rule: IF customer hilton_hotel, topic closing THEN say sorry_but_there_is_no_room_available_requested
-    support: 9
-    probability: 0.1057
-    alternatives: {alright_the_hilton_hotel_ticks_all_of_your_boxes: 0.1019}
+  - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, topic closing THEN say sorry_but_there_is_no_room_available_at_the_old
+    support: 4
+    probability: 0.135
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.1263, alright_the_shadyside_inn_ticks_all: 0.1116, sorry_but_there_is_no_room_available: 0.1106}
     source: compiled
-    evidence: [star-487#4, star-772#2, star-1026#3]
-  - rule: IF customer hotel_in_the_same_part_of_town_but_with_higher, topic closing THEN say alright_the_hyatt_hotel_ticks_all_of_your_boxes
+    evidence: [star-1778#5, star-2607#3]
+  - rule: IF customer need_to_make_a_service_request, topic closing THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 2
-    probability: 0.1419
-    alternatives: {sorry_but_there_is_no_room_available: 0.1333, sorry_but_there_is_no_room_available_at_the_old: 0.1222, alright_the_old_town_inn_ticks_all: 0.114}
+    probability: 0.1378
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.1283, sorry_but_there_is_no_room_available: 0.11, alright_the_shadyside_inn_ticks_all: 0.1095}
     source: compiled
-    evidence: [star-2742#8]
-  - rule: IF customer partner_actually_doesn_t_like_hilton_what_about, topic closing THEN say sorry_but_there_is_no_room_available_at_the_old
+    evidence: [star-2312#5]
+  - rule: IF customer old_town_inn_in_the_south_part, topic closing THEN say sorry_but_there_is_no_room_available_at_the_old
+    support: 5
+    probability: 0.1798
+    alternatives: {alright_the_old_town_inn_ticks_all: 0.1745, alright_the_shadyside_inn_ticks_all: 0.1288, sorry_but_there_is_no_room_available_dates: 0.125}
+    source: compiled
+    evidence: [star-861#3]
+  - rule: IF customer name_is_mark_i_want_to_reserve_a_room, topic closing THEN say sorry_but_there_is_no_room_available_at_the_old
     support: 2
-    probability: 0.1755
-    alternatives: {alright_the_old_town_inn_ticks_all: 0.165, alright_the_shadyside_inn_ticks_all: 0.1269, sorry_but_there_is_no_room_available_dates: 0.1232}
+    probability: 0.0958
     source: compiled
-    evidence: [star-1539#4]
-  - rule: IF customer won_t_do_i_ve_heard_good_things_about, topic closing THEN say alright_the_hilton_hotel_ticks_all_of_your_boxes
-    support: 2
-    probability: 0.1051
-    alternatives: {sorry_but_there_is_no_room_available_requested: 0.1026}
+    evidence: [star-1940#5, star-4370#1, star-4446#0]
+  - rule: IF customer actually_i_change_my_mind_i_want_to_stay, topic closing THEN say sorry_but_there_is_no_room_available
+    support: 6
+    probability: 0.0969
     source: compiled
-    evidence: [star-1477#3, star-2874#3]
-  - rule: IF customer all_i_needed, topic closing THEN say thank_you_and_goodbye
-    support: 10
-    probability: 0.4846
-    alternatives: {anything_else_that_i_can: 0.1926, good_bye: 0.1252}
+    evidence: [star-594#3, star-1168#3, star-1404#1]
+  - rule: IF customer looking_for_the_hyatt_hotel_near_the_center, topic closing THEN say can_i_book_this_room
+    support: 3
+    probability: 0.1169
+    alternatives: {sorry_but_there_is_no_room_available: 0.1056}
     source: compiled
-    evidence: [star-663#7, star-2605#5, star-3429#5]
-  # topic opening
-  - rule: IF customer great_travel_blog_that_i_rely, topic opening THEN say may_i_have_your_name_please
+    evidence: [star-1134#5, star-1875#5, star-2344#0]
+  - rule: IF customer no_that_s_all_i_needed, topic closing THEN say thank_you_and_goodbye
     support: 8
-    probability: 0.1554
-    alternatives: {when_are_you_arriving: 0.1543, what_hotel_would_you_like_to_stay: 0.1191}
+    probability: 0.4855
+    alternatives: {anything_else_that_i_can: 0.194, good_bye: 0.1254}
+    source: compiled
+    evidence: [star-3429#5, star-3725#7, star-4386#4]
+  - rule: IF customer may_5th_actually_a_friend_recommended, topic closing THEN say alright_the_shadyside_inn_ticks_all
+    support: 2
+    probability: 0.134
+    alternatives: {sorry_but_there_is_no_room_available_dates: 0.1314, sorry_but_there_is_no_room_available_at_the_old: 0.1215, sorry_but_there_is_no_room_available: 0.1186}
+    source: compiled
+    evidence: [star-2473#3, star-3781#1]
+  # topic opening
+  - rule: IF customer great_travel_blog_that_i_rely, topic opening THEN say may_i_have_your_name
+    support: 8
+    probability: 0.1549
+    alternatives: {when_are_you_arriving: 0.1527, what_hotel_would_you_like_to_stay: 0.1186}
     source: compiled
     evidence: [star-925#4, star-989#4, star-1308#4]
-  - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, topic opening THEN say may_i_have_your_name_please
-    support: 15
-    probability: 0.1615
-    alternatives: {when_are_you_arriving: 0.1546, what_hotel_would_you_like_to_stay: 0.1137}
+  - rule: IF customer now_i_just_got_a_text_from_my_partner_saying, topic opening THEN say may_i_have_your_name
+    support: 16
+    probability: 0.1608
+    alternatives: {when_are_you_arriving: 0.1543, what_hotel_would_you_like_to_stay: 0.1135}
     source: compiled
     evidence: [star-729#5, star-812#5, star-1343#4]
-  - rule: IF customer hyatt, topic opening THEN say may_i_have_your_name_please
-    support: 6
-    probability: 0.1431
-    alternatives: {when_are_you_arriving: 0.1425, what_hotel_would_you_like_to_stay: 0.1043}
-    source: compiled
-    evidence: [star-190#2, star-430#3, star-675#4]
   - rule: IF customer alright_i_read_on_a_blog_that_the_hilton_hotel, topic opening THEN say when_are_you_arriving
-    support: 3
-    probability: 0.1634
-    alternatives: {may_i_have_your_name_please: 0.1556, what_hotel_would_you_like_to_stay: 0.1133}
+    support: 5
+    probability: 0.1623
+    alternatives: {may_i_have_your_name: 0.1568, what_hotel_would_you_like_to_stay: 0.1134}
     source: compiled
     evidence: [star-1378#3, star-3142#3, star-4827#3]
+  - rule: IF customer hilton_hotel, topic opening THEN say when_are_you_arriving
+    support: 9
+    probability: 0.1606
+    alternatives: {may_i_have_your_name: 0.1576, what_hotel_would_you_like_to_stay: 0.1113}
+    source: compiled
+    evidence: [star-663#0, star-812#2, star-1090#3]
   - rule: IF customer ve_changed_my_mind_and_want_to_stay, topic opening THEN say when_are_you_arriving
     support: 7
-    probability: 0.167
-    alternatives: {may_i_have_your_name_please: 0.1656, what_hotel_would_you_like_to_stay: 0.113}
+    probability: 0.1673
+    alternatives: {may_i_have_your_name: 0.1651, what_hotel_would_you_like_to_stay: 0.1134}
     source: compiled
     evidence: [star-868#1, star-1533#1, star-2743#1]
-  - rule: IF customer name_want_to_reserve_a_room_at_the_hilton_hotel, topic opening THEN say may_i_have_your_name_please
-    support: 5
-    probability: 0.1896
-    alternatives: {when_are_you_arriving: 0.1418}
+  - rule: IF customer want_to_stay_at_the_hilton_instead, topic opening THEN say may_i_have_your_name
+    support: 6
+    probability: 0.1743
+    alternatives: {when_are_you_arriving: 0.1441, what_hotel_would_you_like_to_stay: 0.1051}
     source: compiled
-    evidence: [star-424#1, star-461#1, star-868#0]
+    evidence: [star-663#2, star-791#1, star-843#3]
   - rule: IF customer need_to_find_a_hotel_can_you_help, topic opening THEN say what_hotel_would_you_like_to_stay
     support: 3
-    probability: 0.1383
-    alternatives: {when_are_you_arriving: 0.1273, may_i_have_your_name_please: 0.1258}
+    probability: 0.1457
+    alternatives: {when_are_you_arriving: 0.1303, may_i_have_your_name: 0.1285}
     source: compiled
-    evidence: [star-1127#0, star-4490#1]
-  - rule: IF customer would_like_to_change_that_to_the_old_town_inn, topic opening THEN say may_i_have_your_name_please
-    support: 5
-    probability: 0.1911
-    alternatives: {when_are_you_arriving: 0.1409}
-    source: compiled
-    evidence: [star-1308#1, star-1872#2, star-1940#1]
-  - rule: IF customer name_is_mark_i_want_to_reserve_a_room_may, topic opening THEN say may_i_have_your_name_please
+    evidence: [star-1127#0, star-3098#0, star-4490#1]
+  - rule: IF customer old_town_inn_in_the_south_part, topic opening THEN say when_are_you_arriving
     support: 4
-    probability: 0.186
-    alternatives: {when_are_you_arriving: 0.1522, what_hotel_would_you_like_to_stay: 0.1022}
+    probability: 0.2046
+    alternatives: {may_i_have_your_name: 0.1909, what_hotel_would_you_like_to_stay: 0.1353, any_special_requests: 0.107}
     source: compiled
-    evidence: [star-83#1, star-1856#0, star-2231#0]
+    evidence: [star-115#3, star-2806#1, star-4117#2]
   - rule: IF customer shadyside_inn_359, topic opening THEN say when_are_you_arriving
     support: 4
-    probability: 0.1667
-    alternatives: {may_i_have_your_name_please: 0.1622, what_hotel_would_you_like_to_stay: 0.1168}
+    probability: 0.1611
+    alternatives: {may_i_have_your_name: 0.1566, what_hotel_would_you_like_to_stay: 0.1128}
     source: compiled
     evidence: [star-1451#4, star-2725#2, star-3599#3]
   - rule: IF customer dope_blog_and_it_said_to_check_out, topic opening THEN say when_are_you_arriving
     support: 6
-    probability: 0.1706
-    alternatives: {may_i_have_your_name_please: 0.1509, what_hotel_would_you_like_to_stay: 0.1158}
+    probability: 0.1698
+    alternatives: {may_i_have_your_name: 0.1506, what_hotel_would_you_like_to_stay: 0.1155}
     source: compiled
     evidence: [star-589#3, star-589#4, star-2828#3]
   - rule: IF customer wait_i_just_remembered_a_friend_recommended, topic opening THEN say when_are_you_arriving
-    support: 5
-    probability: 0.1642
-    alternatives: {may_i_have_your_name_please: 0.1544, what_hotel_would_you_like_to_stay: 0.1127}
-    source: compiled
-    evidence: [star-729#1, star-1769#1, star-3030#3]
-  - rule: IF customer old_town_inn_room, topic opening THEN say when_are_you_arriving
     support: 6
-    probability: 0.166
-    alternatives: {may_i_have_your_name_please: 0.161, what_hotel_would_you_like_to_stay: 0.1233}
+    probability: 0.1769
+    alternatives: {may_i_have_your_name: 0.1633, what_hotel_would_you_like_to_stay: 0.118}
     source: compiled
-    evidence: [star-115#3, star-220#3, star-373#3]
-  - rule: IF unknown, topic opening THEN say hello_how_can_i_help
-    support: 9
-    probability: 0.1447
-    alternatives: {may_i_have_your_name_please: 0.1276, when_are_you_arriving: 0.1101}
+    evidence: [star-373#3, star-729#1, star-3030#3]
+  - rule: IF customer reserve_a_room_at_hyatt_hotel_from_may_4th, topic opening THEN say may_i_have_your_name
+    support: 6
+    probability: 0.204
+    alternatives: {when_are_you_arriving: 0.1382}
     source: compiled
-    evidence: [star-373#2, star-729#4, star-734#2]
+    evidence: [star-78#3, star-587#0, star-641#1]
+  - rule: IF customer hello_my_name_is_angela_and_i_would_like_to_make, topic opening THEN say may_i_have_your_name
+    support: 3
+    probability: 0.1985
+    alternatives: {when_are_you_arriving: 0.1435}
+    source: compiled
+    evidence: [star-409#0, star-1778#0, star-2543#0]
+  - rule: IF customer fine_i_ve_just_read_on_a_blog_that_shayside_inn, topic opening THEN say may_i_have_your_name
+    support: 2
+    probability: 0.181
+    alternatives: {when_are_you_arriving: 0.1536, what_hotel_would_you_like_to_stay: 0.1029}
+    source: compiled
+    evidence: [star-843#4, star-3999#3, star-4259#3]
   # topic category
-  - rule: IF customer what_is_the_rating_of_the_hyatt_hotel_part, topic category THEN say found_located_north_price_category
-    support: 13
-    probability: 0.3288
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2126, found_inn_located_north_it_is_in_the_cheap_price: 0.1453}
+  - rule: IF customer rating_hotel_part_of_town, topic category THEN say found_located_north_price_category
+    support: 50
+    probability: 0.3076
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2113, found_inn_located_north_it_is_in_the_cheap_price: 0.1462}
     source: compiled
-    evidence: [star-652#6, star-2472#2, star-2472#3]
-  - rule: IF customer hyatt, topic category THEN say found_located_north_price_category
-    support: 5
-    probability: 0.3386
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2084, found_inn_located_north_it_is_in_the_cheap_price: 0.1427}
+    evidence: [star-652#6, star-760#2, star-855#4]
+  - rule: IF customer what_about_the_old_town_inn, topic category THEN say found_located_north_price_category
+    support: 7
+    probability: 0.2464
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2007, found_inn_located_north_it_is_in_the_cheap_price: 0.1487, found_inn_located_south_it_is_in_the_cheap_price: 0.1073}
     source: compiled
-    evidence: [star-1096#4]
+    evidence: [star-692#2, star-1471#7, star-2553#4]
   - rule: IF customer hilton_hotel_part_of_town, topic category THEN say found_located_north_price_category
-    support: 11
-    probability: 0.324
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2074, found_inn_located_north_it_is_in_the_cheap_price: 0.1413}
+    support: 13
+    probability: 0.3133
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2037, found_inn_located_north_it_is_in_the_cheap_price: 0.1395}
     source: compiled
     evidence: [star-690#4, star-3756#3]
-  - rule: IF customer can_you_tell_me_the_rating_part_of_town, topic category THEN say found_located_north_price_category
-    support: 10
-    probability: 0.3141
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2125, found_inn_located_north_it_is_in_the_cheap_price: 0.1542}
+  - rule: IF customer what_about_the_one, topic category THEN say found_located_north_price_category
+    support: 12
+    probability: 0.2764
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2076, found_inn_located_north_it_is_in_the_cheap_price: 0.1436, found_inn_located_south_it_is_in_the_cheap_price: 0.1034}
     source: compiled
-    evidence: [star-1188#2, star-2074#6, star-2472#6]
-  - rule: IF customer north_part_of_town_is_noisy_what_about, topic category THEN say found_located_north_price_category
-    support: 8
-    probability: 0.3076
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2174, found_inn_located_north_it_is_in_the_cheap_price: 0.147, found_inn_located_west_it_is_in_the_cheap_price: 0.1098}
-    source: compiled
-    evidence: [star-1150#4, star-1271#4, star-3756#2]
-  - rule: IF customer can_you_also_search_for_the_shadyside_inn, topic category THEN say found_located_north_price_category
+    evidence: [star-690#3, star-760#3, star-855#3]
+  - rule: IF customer hyatt, topic category THEN say found_located_north_price_category
     support: 4
-    probability: 0.2579
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2024, found_inn_located_west_it_is_in_the_cheap_price: 0.1677, found_inn_located_north_it_is_in_the_cheap_price: 0.1415}
+    probability: 0.334
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2041, found_inn_located_north_it_is_in_the_cheap_price: 0.1397}
+    source: compiled
+    evidence: [star-1096#4]
+  - rule: IF customer can_you_also_search_for_the_shadyside_inn, topic category THEN say found_located_north_price_category
+    support: 3
+    probability: 0.2478
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.1976, found_inn_located_west_it_is_in_the_cheap_price: 0.1822, found_inn_located_north_it_is_in_the_cheap_price: 0.1375}
     source: compiled
     evidence: [star-1150#6, star-4766#6]
-  - rule: IF customer hilton_hotel, topic category THEN say found_located_north_price_category
-    support: 3
-    probability: 0.3472
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2075, found_inn_located_north_it_is_in_the_cheap_price: 0.1411}
-    source: compiled
-    evidence: [star-2203#6]
   - rule: IF customer partner_is_not_a_fan_of_the_franchise_can, topic category THEN say found_located_north_price_category
     support: 8
-    probability: 0.2663
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2016, found_inn_located_north_it_is_in_the_cheap_price: 0.1368, found_inn_located_west_it_is_in_the_cheap_price: 0.1239}
+    probability: 0.263
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.1987, found_inn_located_north_it_is_in_the_cheap_price: 0.1354, found_inn_located_west_it_is_in_the_cheap_price: 0.1212}
     source: compiled
     evidence: [star-652#4, star-1405#4, star-2317#4]
+  - rule: IF customer hilton_in_the_east, topic category THEN say found_located_north_price_category
+    support: 8
+    probability: 0.3208
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2051, found_inn_located_north_it_is_in_the_cheap_price: 0.1413}
+    source: compiled
+    evidence: [star-2203#6]
   - rule: IF customer check_whether_part_of_town_and_note_down, topic category THEN say found_located_north_price_category
     support: 3
-    probability: 0.2758
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2232, found_inn_located_north_it_is_in_the_cheap_price: 0.1444, found_inn_located_south_it_is_in_the_cheap_price: 0.1354}
+    probability: 0.2705
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2207, found_inn_located_north_it_is_in_the_cheap_price: 0.1429, found_inn_located_south_it_is_in_the_cheap_price: 0.1345}
     source: compiled
     evidence: [star-1405#2, star-1405#3, star-3491#3]
-  - rule: IF customer what_is_the_rating_near_the_north_part_of_town, topic category THEN say found_located_north_price_category
-    support: 5
-    probability: 0.3269
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2334, found_inn_located_north_it_is_in_the_cheap_price: 0.1443}
-    source: compiled
-    evidence: [star-3484#0, star-3491#2, star-4141#4]
-  - rule: IF customer can_you_tell_me_about_the_old_town_inn, topic category THEN say found_located_north_price_category
-    support: 3
-    probability: 0.2671
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2118, found_inn_located_north_it_is_in_the_cheap_price: 0.1679, found_inn_located_south_it_is_in_the_cheap_price: 0.1123}
-    source: compiled
-    evidence: [star-2203#4, star-2203#5]
-  - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn, topic category THEN say found_located_north_price_category
+  - rule: IF customer shadyside_inn_in_the_east_part_of_town, topic category THEN say found_located_north_price_category
     support: 4
-    probability: 0.3732
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2239, found_inn_located_north_it_is_in_the_cheap_price: 0.1476}
+    probability: 0.2466
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.1996, found_inn_located_north_it_is_in_the_cheap_price: 0.1366, found_inn_located_south_it_is_in_the_cheap_price: 0.1271}
+    source: compiled
+    evidence: [star-3621#2, star-4026#2, star-4026#4]
+  - rule: IF customer what_can_you_tell_me_about_east, topic category THEN say found_located_north_price_category
+    support: 3
+    probability: 0.274
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2094, found_inn_located_north_it_is_in_the_cheap_price: 0.1656, found_inn_located_south_it_is_in_the_cheap_price: 0.107}
+    source: compiled
+    evidence: [star-2203#5]
+  - rule: IF customer ugh_i_just_remembered_my_boyfriend_doesn_hyatt, topic category THEN say found_located_north_price_category
+    support: 5
+    probability: 0.35
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2181, found_inn_located_north_it_is_in_the_cheap_price: 0.1464}
     source: compiled
     evidence: [star-1471#5, star-2999#4]
-  - rule: IF customer can_shadyside_inn_in_the_north_now, topic category THEN say found_located_north_price_category
-    support: 3
-    probability: 0.3352
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2212, found_inn_located_north_it_is_in_the_cheap_price: 0.1762}
-    source: compiled
-    evidence: [star-1096#6, star-2563#3]
   - rule: IF customer remembered_that_the_west_part_of_town_is_pretty, topic category THEN say found_located_north_price_category
-    support: 4
-    probability: 0.275
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2011, found_inn_located_south_it_is_in_the_cheap_price: 0.1359, found_inn_located_north_it_is_in_the_cheap_price: 0.1347}
+    support: 5
+    probability: 0.2799
+    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.1974, found_inn_located_north_it_is_in_the_cheap_price: 0.1324, found_inn_located_south_it_is_in_the_cheap_price: 0.1269}
     source: compiled
     evidence: [star-690#2, star-2553#2]
-  - rule: IF customer nice_i_just_remembered_my_partner_isn_t_a_fan, topic category THEN say found_located_north_price_category
-    support: 2
-    probability: 0.3472
-    alternatives: {found_inn_located_north_it_is_in_the_expensive: 0.2199, found_inn_located_north_it_is_in_the_cheap_price: 0.1487}
-    source: compiled
-    evidence: [star-2074#4]
   # topic door
-  - rule: IF customer reservation_inn, topic door THEN say could_i_get_your_name_please
-    support: 36
-    probability: 0.2518
-    alternatives: {right_please_let_us_know_your_request_now: 0.2196, what_time_would_you_like_us_to_provide: 0.2106, what_hotel_are_you_currently_staying: 0.1795}
-    source: compiled
-    evidence: [star-216#0, star-1777#4, star-1821#1]
   - rule: IF customer what_about_the_old_town_inn, topic door THEN say what_time_would_you_like_us_to_provide
     support: 4
-    probability: 0.3059
-    alternatives: {could_i_get_your_name_please: 0.2674, right_please_let_us_know_your_request_now: 0.2565, could_you_provide_your_room_number_please: 0.1702}
+    probability: 0.3049
+    alternatives: {could_i_get_your_name_please: 0.259, right_please_let_us_know_your_request_now: 0.2524, could_you_provide_your_room_number_please: 0.1668}
     source: compiled
     evidence: [star-2807#3, star-2901#5]
   - rule: IF customer mark, topic door THEN say what_hotel_are_you_currently_staying
@@ -2521,39 +2586,33 @@ rules:
     source: compiled
     evidence: [star-262#2, star-434#4, star-544#4]
   - rule: IF customer hyatt, topic door THEN say what_time_would_you_like_us_to_provide
-    support: 4
-    probability: 0.1879
-    alternatives: {what_hotel_are_you_currently_staying: 0.1787, right_please_let_us_know_your_request_now: 0.1643, could_i_get_your_name_please: 0.1523}
+    support: 3
+    probability: 0.1876
+    alternatives: {what_hotel_are_you_currently_staying: 0.1793, right_please_let_us_know_your_request_now: 0.165, could_i_get_your_name_please: 0.1545}
     source: compiled
     evidence: [star-539#2, star-2823#1]
   - rule: IF customer ben, topic door THEN say what_hotel_are_you_currently_staying
     support: 8
-    probability: 0.2319
-    alternatives: {what_time_would_you_like_us_to_provide: 0.1457, right_please_let_us_know_your_request_now: 0.1225, request_has_been_submitted_successfully_a_member: 0.1034}
+    probability: 0.2305
+    alternatives: {what_time_would_you_like_us_to_provide: 0.1456, right_please_let_us_know_your_request_now: 0.1227, request_has_been_submitted_successfully_a_member: 0.1032}
     source: compiled
     evidence: [star-160#1, star-289#2, star-1777#1]
-  - rule: IF customer sounds_good, topic door THEN say sorry_to_inform_you_that_your_request_could_not
-    support: 2
-    probability: 0.686
-    alternatives: {anything_else_that_i_can: 0.314}
-    source: compiled
-    evidence: [star-2490#5]
   - rule: IF customer shadyside_inn, topic door THEN say what_time_would_you_like_us_to_provide
     support: 5
-    probability: 0.1595
-    alternatives: {right_please_let_us_know_your_request_now: 0.1343, could_i_get_your_name_please: 0.1285, what_hotel_are_you_currently_staying: 0.1069}
+    probability: 0.1594
+    alternatives: {right_please_let_us_know_your_request_now: 0.1347, could_i_get_your_name_please: 0.1288, what_hotel_are_you_currently_staying: 0.1068}
     source: compiled
     evidence: [star-35#2, star-160#2, star-288#2]
   - rule: IF customer angela, topic door THEN say what_hotel_are_you_currently_staying
     support: 4
-    probability: 0.218
-    alternatives: {what_time_would_you_like_us_to_provide: 0.1625, right_please_let_us_know_your_request_now: 0.1379, request_has_been_submitted_successfully_a_member: 0.1107}
+    probability: 0.2179
+    alternatives: {what_time_would_you_like_us_to_provide: 0.1625, right_please_let_us_know_your_request_now: 0.1379, request_has_been_submitted_successfully_a_member: 0.1106}
     source: compiled
     evidence: [star-166#3, star-535#2]
   - rule: IF customer hilton_hotel, topic door THEN say what_time_would_you_like_us_to_provide
     support: 3
-    probability: 0.2067
-    alternatives: {what_hotel_are_you_currently_staying: 0.2014, right_please_let_us_know_your_request_now: 0.1869, could_i_get_your_name_please: 0.1463}
+    probability: 0.206
+    alternatives: {what_hotel_are_you_currently_staying: 0.2014, right_please_let_us_know_your_request_now: 0.1871, could_i_get_your_name_please: 0.1451}
     source: compiled
     evidence: [star-3930#2]
   - rule: IF customer name_is_ben, topic door THEN say what_hotel_are_you_currently_staying
@@ -2564,33 +2623,11 @@ rules:
     evidence: [star-86#2, star-321#2, star-2014#1]
   - rule: IF customer name_is_mark, topic door THEN say what_hotel_are_you_currently_staying
     support: 5
-    probability: 0.2272
-    alternatives: {what_time_would_you_like_us_to_provide: 0.114, right_please_let_us_know_your_request_now: 0.1086}
+    probability: 0.2268
+    alternatives: {what_time_would_you_like_us_to_provide: 0.1132, right_please_let_us_know_your_request_now: 0.1084}
     source: compiled
     evidence: [star-129#2, star-537#2, star-2372#0]
 actions:
-  reservation_inn:
-    role: customer
-    says:
-      - Hi I need to make a reservation at Shadyside Inn.
-      - I want to reserve a room at the Shadyside Inn from May 9th to 18th.
-      - HI I would like to make a reservation at the Hilton
-      - Hi I would like to book a room at the Hyatt Hotel from May 9th to 25th
-      - I'd like to reserve a room at the Old Town Inn.
-      - I want to make a reservation at Old Town Inn from May 5th to 25th.
-      - I need to make a reservation for a hotel
-      - i want to make a reservation at Shadyside Inn from May 15th to 22nd.
-      - I want to book a room at the Hyatt Hotel
-      - Hi. I need a room at the Hyatt from 5/15 to 5/17 please
-    size: 186
-    examples:
-      - I want to reserve a room at the Shadyside Inn from May 9th to 18th. I want a balcony.
-      - Hi. I would like to make a reservation at Old Town Inn
-      - Hi, I would like to book a room at the Shadyside Inn. I need it from May 9th to the 18 please.
-      - I'd like to reserve a room at the Hilton Hotel.
-      - My name is Alexis and I want to make a reservation at Old Town Inn from May 5th to 30th.
-      - I need to make a reservation.
-      - Hello. I'd like to make a reservation at Shadyside Inn from May 9th to 22nd.
   thank:
     role: customer
     says:
@@ -2604,14 +2641,34 @@ actions:
       - Nope, thank you.
     size: 184
     examples:
+      - That is all.
       - thanks, bye
       - No thats it thanks! Bye!
+      - thats all
       - No, that will be all today.
-      - Nope
+  room:
+    role: customer
+    says:
+      - Hi I need to make a reservation at Shadyside Inn.
+      - I want to reserve a room at the Shadyside Inn from May 9th to 18th.
+      - HI I would like to make a reservation at the Hilton
+      - Hi I would like to book a room at the Hyatt Hotel from May 9th to 25th
+      - I want to make a reservation at Old Town Inn from May 5th to 25th.
+      - I want to book a room at the Hyatt Hotel
+      - Hi. I need a room at the Hyatt from 5/15 to 5/17 please
+    size: 173
+    examples:
+      - I want to reserve a room at the Shadyside Inn.
+      - I would like to make a reservation
+      - I would like to book a room at the Shadyside inn
+      - I'd like to reserve a room at the Hilton Hotel.
+      - I want to book a room
   hello:
     role: customer
     says: Hello
     size: 161
+    examples:
+      - Hello there.
   don_t_really_want_to_go_to_london_brother:
     role: customer
     says:
@@ -2620,15 +2677,30 @@ actions:
       - great! i really don't wont to go to this wedding but i guess since he is my brother
     size: 153
     examples:
-      - That's too bad. I don't even want to go to London for this wedding, my boyfriends brother is such a show off, but we have to be there. Well, let me talk to my boyfriend and I will contact you later about making new reservations. Thanks
       - I don't really want to go to London because my partner's brother is a bit of a show-off, but obviously I'll be going to the wedding.
+      - That's too bad. I don't even want to go to London for this wedding, my boyfriends brother is such a show off, but we have to be there. Well, let me talk to my boyfriend and I will contact you later about making new reservations. Thanks
+      - Yes, please. I don't really want to go to London because my partner's brother is a bit of a show-off, but obviously I'll be going to the wedding.
+      - Please try again. I don't really want to go to London because my partner's brother is a bit of a show-off, but obviously I'll be going to the wedding.
+      - Thanks.... I don't really want to go to London because my partner's brother is a bit of a show-off but obviously I'll be going to the wedding. Thanks for your help.
+  rating_hotel_part_of_town:
+    role: customer
+    says:
+      - Can you tell me the rating of the Hilton Hotel in the north part of town?
+      - Please compare the rating of the Shadyside Inn to that of the Hyatt Hotel in the Center part of town
+      - What is the rating of the Hyatt Hotel in the East part of town?
+      - I just remembered my friend stayed at the Hyatt before. What is the rating of the Hyatt in the North?
+      - My partner doesn't like the franchise that the Hyatt belongs to. What's the rating of the Shadyside Inn in the East?
+      - North part of town is noisy, what about the east side?
+    size: 153
+    examples:
+      - Now Can you tell me the rating of the Hilton Hotel in the center part of town?
+      - I just remembered the Center is noisy. Is there a Shadyside Inn in the North?
   thanks_for_your_help:
     role: customer
     says:
       - Okay, thanks for your help.
       - Thanks so much!
       - Great, thanks for all your help.
-      - Thanks so much for your help!
       - Thank you for your help.
       - Thanks for all the help, that's all I need!
       - Thank you! That's all I needed. Goodbye--
@@ -2637,6 +2709,7 @@ actions:
     size: 116
     examples:
       - Thanks for your help
+      - okay thanks so much
       - Great, thanks so much for your help!
       - Thanks for all the help!
       - No, thank you. That's all I needed. Goodbye.
@@ -2649,12 +2722,10 @@ actions:
       - That's too bad. Thanks anyways
       - ok
       - perfect thanks
-      - awesome thanks!
     size: 99
     examples:
       - That's too bad.
-      - Awesome.
-  please_book:
+  please:
     role: customer
     says:
       - Yes please.
@@ -2663,73 +2734,50 @@ actions:
       - Yeah. I don't even wanna go to this stupid wedding. But yeah, book it please.
       - yes go ahead.
     size: 92
-    examples:
-      - Yeah. I don't even wanna go to this damn wedding but whatever. Book please
-  shadyside_inn_part_of_town:
-    role: customer
-    says:
-      - What is the rating of the Shadyside Inn in the West part of town?
-      - Please compare the rating of the Shadyside Inn to that of the Hyatt Hotel in the Center part of town
-      - What about the Shadyside Inn in the Center part of town
-      - Can you compare the Shadyside Inn in the west part of town to the Hilton in the west? My friend stayed at the Shadyside.
-    size: 88
-    examples:
-      - Shadyside Inn in the West part of town
-      - compare the rating of the Old Town Inn to that of the Hyatt Hotel in the Center part of town
-      - What about the Shadyside Inn in the North part of town and its rating
-      - Would you compare the Shadyside Inn to Hilton Hotel in the West? My friend stayed at the Shadyside Inn and said it was nice.
-      - What is the rating of Old Town Inn in the West part of town?
-      - Compare the rating of the Shadyside Inn to that of the Hyatt Hotel in the West part of town.
-      - what's the rating of the Old Town Inn in the West part of town
   great_travel_blog_that_i_rely:
     role: customer
     says: There is this great travel blog that I rely on and it has never let me down on my journeys.
     size: 84
     examples:
       - There's this great travel blog that I rely on and that it has never let me down on my journeys.
-      - I use a great travel blog that I rely on and it has never let me down on my journeys
-      - Yes please. There is this great travel blog that I rely on. It has never let me down on my journeys.
-      - There's this great travel blog that I rely on and that its never let me down on my journeys
-      - That's this great travel blog that I rely on and that its never let me down on my journeys.
-      - Yes. There's this great travel blog that I rely on and that its never let me down on my journeys.
   now_i_just_got_a_text_from_my_partner_saying:
     role: customer
     says:
       - Well now I just got a text from my partner saying his brother invited us to his wedding in London on the 30th and he booked a flight! I guess we will have to change the reservation to the 12th-21st of the following month.
       - No, wait. I remember my friend stayed at a Hilton in another town, but I read on a blog that Shadyside Inn is the most authentic. Let's look at that one.
     size: 84
-  thank_day:
+  thank_2:
     role: customer
     says:
       - Thank you
       - Thank you so much!
       - Thank you, have a great day!
     size: 73
-    examples:
-      - Great, thank you! Have a great day
-  thats_fine:
-    role: customer
-    says:
-      - ok. Thanks anyway.
-      - okay
-      - ok thats fine. goodbye
-    size: 53
-    examples:
-      - Ok that's fine
-      - ok thanks anyways
-      - Oh, ok that's fine
   need_reservation:
     role: customer
     says:
       - Hi. I need a hotel reservation.
+      - i want to make a reservation at Shadyside Inn from May 15th to 22nd.
       - I need to reserve a room at the Old Town Inn.
       - I wanna book a hotel please
-    size: 45
+    size: 58
     examples:
-      - Hi i need a hotel
+      - Hi i need a reservation
+      - Hello. I'd like to make a reservation at Shadyside Inn from May 9th to 22nd.
       - Hi, I need to reserve a room at the Old Town Inn for May.
       - I'd like to book a hotel please
       - Hello, I need to reserve a room at the Shadyside Inn.
+  thanks_anyway:
+    role: customer
+    says:
+      - ok. Thanks anyway.
+      - ok thats fine. goodbye
+    size: 53
+    examples:
+      - thanks anyway
+      - Ok that's fine
+      - Oh, ok that's fine
+      - ok thanks anyways
   'no':
     role: customer
     says: 'no'
@@ -2741,7 +2789,6 @@ actions:
     examples:
       - What about the Old Town Inn in the East?
       - What about the Old Town Inn in the Center?
-      - Old Town Inn in the Center part of town
       - rating of the Old Town Inn in the Center part of town?
   thanks_goodbye:
     role: customer
@@ -2756,47 +2803,54 @@ actions:
       - Okay. Thanks anyway. Goodbye.
       - Okay. Goodbye
       - okay, thanks for trying
-  what_is_the_rating_of_the_hyatt_hotel_part:
-    role: customer
-    says:
-      - What is the rating of the Hyatt Hotel in the East part of town?
-      - I just remembered my friend stayed at the Hyatt before. What is the rating of the Hyatt in the North?
-    size: 39
-    examples:
-      - What is the rating of a Hyatt Hotel in the East part of town?
-      - What is the rating of a Hilton Hotel in the East part of town?
-      - what's the rating of the Hyatt Hotel in the North part of town.
-      - What's the rating of the Hyatt Hotel in the Center part of town?
   remebered_a_friend_stayed_at_the_old_town_inn:
     role: customer
     says: Oh I remebered a friend stayed at the Old Town Inn before, how is the rating for that?
     size: 38
+  what_is_the_rating_inn_in_the_west_part_of_town:
+    role: customer
+    says: What is the rating of the Shadyside Inn in the West part of town?
+    size: 37
+    examples:
+      - What is the rating of Old Town Inn in the West part of town?
+      - what's the rating of the Old Town Inn in the West part of town
+      - Is there a Shadyside Inn in the West part of town?
+      - Is there a Shadyside Inn in the West part of town and what is its rating?
+      - What is the rating of Old Town Inn in the Center part of town?
+  hilton_hotel_part_of_town:
+    role: customer
+    says:
+      - What's the rating for the Hilton in the West?
+      - Rating of Hilton Hotel in the Center part of town?
+      - OH man, I just remember from a previous visit that the Center of town is typically very noisy. Make sure to check whether there is a Hilton Hotel in the East part of town and tell me its raiting
+    size: 37
+    examples:
+      - What about the Hilton in the West?
+      - Hilton Hotel. In the Center part of town.
+      - just remember from a previous visit that the South of town is typically very noisy. Is there an Old Town Inn in the Center part of town and what the rating
+      - rating of Hilton Hotel in the North part of town?
+      - How about the Hilton Hotel in the Center part of town?
   read_in_a_blog_the_west_of_town_is_trendy:
     role: customer
     says: I read in a blog the West of town is trendy. Is there a Hyatt Hotel there?
     size: 36
-    examples:
-      - I read in a blog the west is the most trendy. Is there a Hilton there?
-      - I read in a blog the West of town is very trendy. can you check to see if there is Shadyside Inn there?
-  omg_i_just_got_a_text_the_wedding_in_london:
+  no_omg_i_just_got_a_text_the_wedding_in_london:
     role: customer
     says: No, omg I just got a text. The wedding in London has been moved. I need to change my reservation to June 11th through the 16th.
     size: 34
-    examples:
-      - No, omg I just got a text. The wedding in London has been moved. I need to change my reservation to June 12th through the 22nd.
-      - omg I just got a text. The wedding in London has been moved. I need to change my reservation to June 2nd through the 20th.
-  thank_2:
+  thank_3:
     role: customer
     says:
       - okay, thank you
-      - okay great
       - Okay cool. Thanks for the help.
       - Alright thanks
     size: 34
     examples:
+      - Great.
       - cool thanks for your help
       - alright. Thank you
-      - Okay, great, thanks!
+      - okay, great
+      - okay thanks
   mark:
     role: customer
     says: Mark
@@ -2805,45 +2859,25 @@ actions:
     role: customer
     says: Hi
     size: 32
-  would_extra_towels_please:
+    examples:
+      - hi there
+  would_like_to_request_extra_towels_please:
     role: customer
     says: I would like to request extra towels please.
     size: 31
-    examples:
-      - I would like to have extra towels please.
-      - Ok, well I was going to request extra towels
   what_about_the_one:
     role: customer
     says: What about the one in the East?
     size: 31
     examples:
-      - Thanks. What about the one in the East?
       - What about the one in the west
       - what about the one in the south?
-      - Nice. What about the one in the center?
-      - Sweet. What about the one in the south?
-      - Yikes. How about the one in the east?
       - What about the one in the North? I heard it's very trendy.
   hyatt:
     role: customer
     says: Hyatt
     size: 31
-    examples:
-      - the hyatt
-      - Hyatt hotel
-  hilton_hotel_part_of_town:
-    role: customer
-    says:
-      - What's the rating for the Hilton in the West?
-      - Rating of Hilton Hotel in the Center part of town?
-    size: 31
-    examples:
-      - What about the Hilton in the West?
-      - Hilton Hotel. In the Center part of town.
-      - rating of Hilton Hotel in the North part of town?
-      - How about the Hilton Hotel in the Center part of town?
-      - I want to know the rating of the hilton hotel in the center part of town
-  rating_hotel_in_the_south_part_of_town:
+  rating_of_the_hilton_hotel_in_the_south_part:
     role: customer
     says: What about the rating of the Hilton Hotel in the South part of town?
     size: 30
@@ -2852,7 +2886,6 @@ actions:
       - Rating of the Hyatt Hotel in the South part of town?
       - What is the rating of the Hilton Hotel near the South part of town?
       - I need to know the rating of the Hilton Hotel near the south part of town please.
-      - what about the south part of town Old Town
   alexis:
     role: customer
     says: Alexis
@@ -2861,50 +2894,20 @@ actions:
     role: customer
     says: Ben
     size: 28
+    examples:
+      - It's Ben.
   john:
     role: customer
     says: John
     size: 27
-  can_you_tell_me_the_rating_part_of_town:
-    role: customer
-    says: Can you tell me the rating of the Hilton Hotel in the north part of town?
-    size: 27
-    examples:
-      - Now Can you tell me the rating of the Hilton Hotel in the center part of town?
-      - Can you tell me the rating of the Hyatt Hotel near the North part of town.
-      - Hello? Can you tell me the rating of the Shadyside Inn in the North?
-      - Can you tell me the Hilton Hotel in the West part of towns rating, please?
-      - Yes, I have a friend staying at the Shadyside. Can you tell me the rating of the Shadyside Inn in the North part of town?
-      - Hello? Can you tell me the rating of the Shadyside Inn?
-      - Can you tell me the rating of Shadyside Inn in the center part of town?
-  would_like_to_change_my_reservation_following:
+  would_like_to_change_my_reservation_to_9th_26th:
     role: customer
     says: I would like to change my reservation to 9th-26th the following month.
     size: 26
-    examples:
-      - I would like to change my reservation to 9th-30th the following month.
-      - I would like to change my reservation to 10th-26th the following month.
-      - I would like to change my reservation to 10th-29th the following month
-      - I would like to change my reservation to 12th-22nd the following month.
-      - I would like to change my reservation to 4th-22nd the following month
   alright_i_read_on_a_blog_that_the_hilton_hotel:
     role: customer
     says: It's alright. I read on a blog that the Hilton Hotel is better. I'd like to stay there instead.
     size: 26
-  north_part_of_town_is_noisy_what_about:
-    role: customer
-    says:
-      - My partner doesn't like the franchise that the Hyatt belongs to. What's the rating of the Shadyside Inn in the East?
-      - North part of town is noisy, what about the east side?
-    size: 26
-    examples:
-      - Actually this part of town is noisy. What about the Old Town Inn in the north?
-  remembered_the_north_is_noisy:
-    role: customer
-    says: I just remembered the North is noisy. Is there one in the South?
-    size: 25
-    examples:
-      - I just remembered the Center is noisy. Is there a Shadyside Inn in the North?
   sounds_good:
     role: customer
     says: That sounds good.
@@ -2913,8 +2916,6 @@ actions:
       - sounds good
       - That sounds good to me!
       - Ok that sounds good, thank you
-      - Alright, that sounds good. Thank you!
-      - Yeah, sounds good.
   can_you_also_search_for_the_shadyside_inn:
     role: customer
     says: Oh okay can you also search for the Shadyside Inn on the west side?
@@ -2923,26 +2924,18 @@ actions:
     role: customer
     says: I am in the shadyside Inn
     size: 25
-  would_love_to_have_a_balcony:
+  would_love_to_have_a_balcony_please:
     role: customer
     says: I would love to have a balcony, please!
     size: 24
-    examples:
-      - I would love to have two beds.
-      - I would love a balcony
   angela:
     role: customer
     says: Angela
     size: 23
-  know_what_i_just_remembered_my_friend:
+  ben_you_know_what_i_just_remembered_my_friend:
     role: customer
     says: Ben. You know what I just remembered my friend recommended the hilton. Can I look there instead?
     size: 23
-    examples:
-      - Ben. You know what I just remembered my friend recommended the hyatt. Can I look there instead?
-      - You know what, I just remembered my friend recommended the Hyatt. Can you look there?
-      - you know what I just remembered my friend recommended the old town inn. can i make a reservation there instead
-      - I just remembered my friend recommending the Hilton Hotel.
   hilton_hotel:
     role: customer
     says: The Hilton Hotel.
@@ -2956,7 +2949,14 @@ actions:
     size: 22
     examples:
       - My partner is not a fan of the franchise. Can you check Old Town Inn in the West?
-      - I just remember my partner is not a fan of the Hyatt franchise. She had a very bad experience there. Can you check the rating of the Hilton Hotel in the South part of town?
+  hilton_in_the_east:
+    role: customer
+    says:
+      - and the Hilton in the East?
+      - 4 okay nice. I just remembered my partner isn't a fan of that franchise - what's the ratting of the hilton hotel in the west part?
+    size: 21
+    examples:
+      - How about the Hilton in the East?
   actually_my_friend_recommended_instead:
     role: customer
     says: Actually, my friend recommended the Hyatt, book that instead
@@ -2981,45 +2981,28 @@ actions:
       - I've changed my mind and want to stay at Hyatt Hotel
       - I've changed my mind and want to stay at Hilton Hotel.
       - I've changed your mind and want to stay at Shadyside Inn.
-  want_to_stay_instead:
+  want_to_stay_at_the_hilton_instead:
     role: customer
     says: I want to stay at the Hilton instead.
     size: 19
-    examples:
-      - Actually I want to stay at the Hilton
-      - I want to stay at Shadyside Inn instead.
-      - I want to stay at Old Town Inn instead.
-      - Actually I want to stay at the Hyatt hotel.
-  need_moderate_hotel_with_a_rating_higher:
+  hi_find_a_moderate_hotel_with_a_rating_higher:
     role: customer
     says: Hi I need to find a moderate hotel with a rating higher than 2.
     size: 17
     examples:
       - hi I want to find a moderate hotel with a rating higher than 5
-      - I need a Moderate hotel with a rating higher than 4 please
-      - I don't care I only need a moderate hotel with a rating higher than 5
-  order_a_medium_rare_steak_and_glass_of_red:
+  medium_rare_steak_and_glass_of_red_wine:
     role: customer
     says: I'd like to order a medium-rare steak and glass of red wine
     size: 17
     examples:
       - I'd like to order a medium-rare steak and glass of red wine for 4PM
       - I would like to order a medium rare steak and a glass of red wine
-      - Order a medium-rare steak and glass of red wine at 8pm
-      - I'd like to order a medium-rare steak and a glass of red mine
-      - So I cannot order a medium-rare steak and a glass of red wine?
-      - I want to order medium rare steak and a glass of red wine
+      - I need a medium rare steak and a glass of red wine, please.
   actually_now_that_i_think_about_it_my_friend:
     role: customer
     says: Actually now that I think about it, my friend stayed at Old Town Inn - can I stay there instead?
     size: 17
-  hilton_in_the_east:
-    role: customer
-    says: and the Hilton in the East?
-    size: 16
-    examples:
-      - How about the Hilton in the East?
-      - In the east?
   need_to_make_a_service_request:
     role: customer
     says: I need to make a service request.
@@ -3027,23 +3010,16 @@ actions:
     examples:
       - I need to make a service request. Can you help?
       - Hi, I need to make a service request. Can you help me please?
-      - Hi I need to make a service request if I could please.
-      - Hi, I need to make a service request1
   name_want_to_reserve_a_room_at_the_hilton_hotel:
     role: customer
     says: My name is Ben. I want to reserve a room at the Hilton Hotel from May 1st to 18th.
     size: 16
     examples:
       - My name is John and I want to reserve a room at the Hilton Hotel from May 1st to 30th.
-  hi_there_i_am_looking_hotel:
+  hi_there_i_am_looking_for_a_hilton_hotel_near:
     role: customer
     says: Hi there! I am looking for a Hilton Hotel near the west part of town.
     size: 16
-    examples:
-      - Hello, I am looking for a Hilton hotel near the west part of town
-      - Hi there I am looking for a hotel
-      - Hi there I am looking for a hotel, can you help?
-      - I need to look for a Hilton Hotel on the West part of town
   remembered_west_is_a_bit_noisy_can_you_check:
     role: customer
     says: Ah i just remembered west is a bit noisy can you check the center of the town please
@@ -3052,14 +3028,11 @@ actions:
     role: customer
     says: What's it's rating?
     size: 15
-    examples:
-      - What's it rated?
   want_to_know_the_rating:
     role: customer
     says: I want to know the rating of the one on the center
     size: 15
     examples:
-      - I want to know the rating.
       - I wanted to know the rating of the Hilton Hotel
   check_whether_part_of_town_and_note_down:
     role: customer
@@ -3071,27 +3044,18 @@ actions:
       - check whether there is a Hyatt Hotel in the South part of town and note down its rating
       - check whether there is a Hyatt Hotel in the West part of town and note down its rating
       - I remember reading on a blog that the North of town is very trendy at the moment, check whether there is a Old Town Inn in the North part of town and note down its rating
-      - South of town is typically very noisy. Can you check whether there is a Old Town Inn in the West part of town and note down its rating?
       - I remember reading on a blog that the North of town is very trendy at the moment, check whether there is a Hilton Hotel in the North part of town and note down its rating.
   search_near_part_of_town_and_note_its_rating:
     role: customer
     says: Search for Hyatt Hotel near the West part of town and note its rating
     size: 15
     examples:
-      - Search for Hyatt Hotel near the Center part of town and note its rating
-      - Search for Hyatt Hotel near the East part of town and note its rating
-      - Search for Hilton Hotel near the East part of town and note its rating
-      - Search for Old Town Inn near the Center part of town and note its rating
       - Search for Shadyside Inn near the Center part of town and note its rating.
-      - hello. i want to search Hilton Hotel near the North part of town and note its rating
       - I want to search for Shadyside Inn near the south part of town and note its rating
   name_is_ben:
     role: customer
     says: My name is Ben.
     size: 15
-    examples:
-      - Yeah, my name is Ben.
-      - Yes my name is Ben. Thank you.
   need_to_find_a_hotel_can_you_help:
     role: customer
     says: I need to find a hotel can you help me?
@@ -3103,6 +3067,13 @@ actions:
     role: customer
     says: Actually I need to change it to the 11th-22nd
     size: 15
+  what_about_the_shadyside_inn_part_of_town:
+    role: customer
+    says: What about the Shadyside Inn in the Center part of town
+    size: 15
+    examples:
+      - What about the Shadyside Inn in the North part of town and its rating
+      - what about the Shadyside Inn near the west part of town
   need_more_towels:
     role: customer
     says: I need more towels, please.
@@ -3110,28 +3081,21 @@ actions:
     examples:
       - I need more towels
       - So I need more towels.
-      - I need more towels, thanks.
-      - I am going for a swim so I need more towels please.
       - Hello. I need more towels in room 351
-  may_3rd:
+  may_3rd_to_16th:
     role: customer
     says: May 3rd to 16th
     size: 14
-    examples:
-      - May 3rd
   what_about_hear_that_part_is_very_trendy:
     role: customer
     says: What about in the North? I hear that part is very trendy these days
     size: 14
     examples:
       - What about in the South? I hear that part is very trendy these days
-  what_is_the_rating_near_the_north_part_of_town:
+  what_is_the_rating_for_hyatt_hotel_near:
     role: customer
     says: What is the rating for Hyatt Hotel near the North part of town?
     size: 14
-    examples:
-      - What is the rating of Shadyside Inn near the North part of town?
-      - I need a Hilton Hotel near the North part of town.
   can_we_try_old_town_inn_instead:
     role: customer
     says: OK, can we try Old Town Inn instead then?
@@ -3149,18 +3113,12 @@ actions:
     role: customer
     says: Is there a Shadyside Inn in the East part of town?
     size: 13
-    examples:
-      - HI, what's the rating for Shadyside Inn in the East part of town?
-      - yes, the east part of town
-  can_you_tell_me_about_the_old_town_inn:
+  what_can_you_tell_me_about_east:
     role: customer
     says: What can you tell me about the Old Town Inn in the East?
     size: 13
     examples:
       - What can you tell me about the Hilton in the East?
-      - What can you tell me about the Old Town Inn? I don't like the Shadyside Inn franchise.
-      - Can you tell me about the Old Town Inn in the West? I've heard the East is noisy.
-      - Hi, can you tell me about the Hyatt?
       - Can you tell me about old town inn on the east part of town
   book_a_room_at_at_old_town_inn_from_may:
     role: customer
@@ -3170,14 +3128,12 @@ actions:
     role: customer
     says: It's Ben. I would like to stay at the Hilton Hotel.
     size: 13
-  would_like_to_search_hotel_near_part_of_town:
+  would_like_to_search_for_hyatt_hotel_near_part:
     role: customer
     says: I would like to search for Hyatt Hotel near the West part of town and get its rating
     size: 13
     examples:
       - '*I would like to search for Hyatt Hotel near the East part of town'
-      - I would like to search for the Hilton Hotel near the West part of town please.
-      - Yes i would like to search for the Hyatt Hotel near the Center part of town and would like to now its rating
       - I would like to search for a Hyatt Hotel near the Center part of town. What is its rating?
   ugh_ok_my_boyfriend_just_told_me_he_hates:
     role: customer
@@ -3191,7 +3147,7 @@ actions:
     role: customer
     says: I heard the West part of town is quite trendy right now, is there a Hyatt there and what's its rating?
     size: 12
-  rating_of_old_town_inn_near:
+  rating_of_old_town_inn_near_the_south:
     role: customer
     says: What is the rating of Old Town Inn near the South part of town?
     size: 12
@@ -3200,32 +3156,23 @@ actions:
       - I want to know the rating of Old Town Inn near the South part of town
       - I'd like to know the rating of Old Town Inn near the south part of town
       - I need the rating of Old Town Inn on the South part of town
-      - I was thinking the Old Town Inn near the South part of town.
   order_a_cheeseburger_fries_and_two_beers:
     role: customer
     says: I would like to order a cheeseburger, fries and two beers.
     size: 12
     examples:
-      - I'd like to order a cheeseburger, fries and two beers.
-      - I would like to order a cheeseburger, fries, and two beers to my room at the Hilton Hotel.
-      - My name is Alexis and I am staying in room 483. At 11pm I would like to order a cheeseburger, fries and two beers.
-      - Its one cheeseburger, fries and two beers please
-      - I need to order a cheeseburger, fries and 2 beers for the service please.
+      - I'd like to order a cheeseburger, fries and two beers..
   name_is_angela:
     role: customer
     says: My name is Angela.
     size: 12
     examples:
-      - Hi, my name is Angela.
       - Sure my name is Angela.
-      - Yes, robot. My name is Angela.
-      - My name is Angela im at the Old town Inn
   would_like_to_change_that_to_the_old_town_inn:
     role: customer
     says: I would like to change that to the Old Town Inn please
     size: 12
     examples:
-      - i would like to change that to the shadyside inn
       - Angela and i would like to change the hotel to the Old Town Inn
   not_the_biggest_fan_of_hilton_is_there_a_hyatt:
     role: customer
@@ -3235,25 +3182,16 @@ actions:
     role: customer
     says: Yes I would like two beds please
     size: 12
-    examples:
-      - Yes I would like two beds
-      - yes please. I would like two beds
-  ugh_i_just_remembered_my_boyfriend_doesn:
+  ugh_i_just_remembered_my_boyfriend_doesn_hyatt:
     role: customer
     says: ugh I just remembered my boyfriend doesn't like the old town inns. How about the hyatt in north
     size: 12
     examples:
-      - Ugh I just remembered my boyfriend doesn't like the old town inns. What is the rating of the hilton hotel in south?
       - ugh I just remembered my boyfriend doesn't like that franchise. what is the rating of the hyatt in south
-  name_is_mark_i_want_to_reserve_a_room_may:
+  name_is_mark_i_want_to_reserve_a_room:
     role: customer
     says: My name is Mark I want to reserve a room at the Shadyside Inn from May 13th to the 16th
     size: 12
-    examples:
-      - My name is Mark I want to reserve a room at the Hilton Hotel May 13th to the 29th
-      - Hello. My name is Mark. I want to reserve a room at the Shadyside Inn from May 2nd to 29th.
-      - Hello. My name is Mark I would like to stay at the Shadyside inn from May 13th-16th.
-      - I want to reserve a room at the Shadyside in from May 13th to 15th please
   what_about_the_15th_to_the_23rd_i_have_to_go:
     role: customer
     says: okay what about the 15th to the 23rd I have to go to a wedding
@@ -3262,22 +3200,18 @@ actions:
     role: customer
     says: My name is Mark.
     size: 11
-  hotel_in_the_same_part_of_town_but_with_higher:
+  try_to_find_hotel_in_the_same_part_of_town:
     role: customer
     says: try to find another hotel in the same part of town, but with higher rating.
     size: 11
     examples:
-      - Can you find another hotel in the same part of town, but with higher rating?
       - Can we try to find a hotel in the same part of town but with a higher rating, please!
-      - Hmm Idk about this one. Can you try to find another hotel in the same part of town with a higher rating?
-      - I would like to search for another hotel in the same part of town with a higher rating.
   hilton_in_room_301:
     role: customer
     says: I am at the Hilton in room 301
     size: 11
     examples:
       - The Hilton Hotel in room 301
-      - I am staying in room 301.
   hi_i_need_help_looking_for_a_hotel:
     role: customer
     says: Hi, I need help looking for a hotel.
@@ -3290,24 +3224,19 @@ actions:
       - I would like to make a service request for 10pm
       - I would like to make a service request for more towels.
       - I would like to make a service request for 6 am
-  want_a_room:
+  want_a_room_at_the_hilton:
     role: customer
     says: I want a room at the Hilton.
     size: 11
     examples:
       - I want a room at the Shadyside.
       - I'm Alexis and I want a room at the Hilton Hotel.
-      - I want a room at the Old Town Inn. I'm John
-  ac_isn_t_working_in_my_room_i_need_it_fixed:
+  need_it_fixed_immediately:
     role: customer
     says: The AC isn't working in my room. I need it fixed immediately!.
     size: 11
     examples:
-      - I need help. The AC isn't working in my room. I need it fixed immediately!
-      - The AC isn't working in my room and i need it fixed immediately
-      - I wanted to report that the AC isn't working in my room. I need it fixed immediately!.
       - I need it fixed immediately!
-      - The AC isn't working in my room. I need it fixed ASAP. Iwould like to request a service call for 2 pm.
   sure_it_s_mark:
     role: customer
     says: Sure, it's Mark.
@@ -3352,28 +3281,22 @@ actions:
     size: 10
     examples:
       - now can you get the rating for the Old Town Inn near the south part of town
-      - now can you get the rating for the Hilton Hotel near the north part of town
       - can you get the rating for the Old Town Inn near the Center part of town
       - Can I get the rating for the Hyatt Hotel near the North part of town
-      - Can I get the rating of the Shadyside Inn near the North part of town
   can_shadyside_inn_in_the_north_now:
     role: customer
     says: Can I get the rating of the Shadyside inn in the north now?
     size: 10
     examples:
       - Can you check the Shadyside Inn in the north now
-  name_would_like_to_request_a_two_bed_room:
+  name_is_ben_i_would_like_to_request_a_two_bed:
     role: customer
     says: My name is Ben, I would like to request a two bed room from May 7th-19th.
     size: 10
-    examples:
-      - My name is Angela, I would like to request a two bed room at the Shadyside Inn May 12th-24th
-  name_staying_in_room_351_the_ac_is_not:
+  name_is_angela_and_i_am_staying_in_room_351:
     role: customer
     says: My name is Angela and I am staying in room 351. the AC is not working.
     size: 10
-    examples:
-      - My name is Mark I am staying in room 351 at the Shadyside Inn, I want a request for 4pm the AC is not working
   may_12th_and_leaving_20th:
     role: customer
     says: May 12th and leaving on May 20th.
@@ -3382,28 +3305,21 @@ actions:
     role: customer
     says: actually, it was an old town in in a different city, i whant Hyatt hotel its more authentic
     size: 10
-  hi_can_you_help:
+  hi_can_you_help_me_reserve_a_room:
     role: customer
     says: Hi can you help me reserve a room?
     size: 9
     examples:
       - Hi, can you help me reserve a room at Old town Inn?
       - Can you help me reserve a room at the Old Town Inn.
-      - Hi! Can you help me please?
-      - Hi can you help me book a room?
-      - Hi! Cna you help me reserve a room at the Shadyside?
-  near_town_and_please_let_me_know_the_rating:
+  shadyside_inn_near_the_south_part_of_town:
     role: customer
     says: Shadyside Inn near the south part of town and please let me know the rating.
     size: 9
-    examples:
-      - The Hyatt Hotel near the Center of town and please let me know the rating.
-  search_for_hilton_hotel:
+  would_like_to_search_for_hilton_hotel:
     role: customer
     says: I would like to search for Hilton Hotel on the East Side
     size: 9
-    examples:
-      - I'd like to search for Hilton Hotel
   staying_in_room_483:
     role: customer
     says: Hi, my name is Ben and I'm staying in room 483 of the Hilton Hotel.
@@ -3418,41 +3334,28 @@ actions:
     role: customer
     says: May 30th
     size: 9
-    examples:
-      - May3rd to May 30th.
   may_14th_to_17th:
     role: customer
     says: Ah, yes from May 14th to 17th
     size: 9
-  why:
-    role: customer
-    says: Why
-    size: 8
   hello_can_you_help_hotel:
     role: customer
     says: Hello, can you help me find a hotel?
     size: 8
     examples:
-      - hello? can you help me?
+      - hello can you help me?
       - Hello can you help me at the Hyatt Hotel?
-  thanks_a_lot:
+  great_thanks_a_lot:
     role: customer
     says: Great! Thanks a lot.
     size: 8
     examples:
       - Ok great thanks a lot
       - Thanks a lot!
-      - thanks a lot for your help
-  change_my_mind_i_want_to_stay:
+  actually_i_change_my_mind_i_want_to_stay:
     role: customer
     says: Actually, I change my mind, I want to stay at the Hilton Hotel.
     size: 8
-    examples:
-      - Actually I change my mind... I want to stay at Shadyside Inn
-      - Actually, I've changed my mind. I want to stay at Hyatt Hotel.
-      - I change my mind I want Shadyside
-      - I changed my mind, I want the Hyatt!
-      - Angela. I changed my mind, I want to stay at the Hyatt based off my friends recommendation.
   remembered_that_center_is_kind_of_a_noisy:
     role: customer
     says: I just remembered that Center is kind of a noisy location. Is there a Hyatt in the East?
@@ -3463,7 +3366,6 @@ actions:
     size: 8
     examples:
       - What part of the town is it in?
-      - Sure that works. What part of town is it in?
       - What area of town is it in?
   staying_in_room_450_at_old_town_inn:
     role: customer
@@ -3485,12 +3387,10 @@ actions:
     role: customer
     says: Actually my wife hates Old Town Inns, how is th Hyatt hotel in the west side
     size: 8
-  part_of_town_i_also_need_to_know_the_rating:
+  hilton_hotel_near_the_east_part_of_town:
     role: customer
     says: Hilton Hotel near the East part of town. I also need to know the rating please.
     size: 8
-    examples:
-      - In the west part of town. I also need to know its rating, please
   remembered_that_the_west_part_of_town_is_pretty:
     role: customer
     says: I just remembered that the West part of town is pretty noisy. Can you check and see if there is a Hyatt Hotel in the East part of town and let me know what its rating is?
@@ -3500,7 +3400,6 @@ actions:
     says: Hi I'd like to reserve a room at Hyatt Hotel from May 4th to 31st.
     size: 8
     examples:
-      - I'm ben. I'll like to reserve a room at the Hyatt Hotel from May 4th to 31st
       - I'll like to reserve a room at the Hilton Hotel from May 4th to 19th
       - My name is Mark. I want to reserve a room at the Hyatt Hotel from May 4th to 17th.
   starting_on_may_6th_to_the_29th:
@@ -3523,65 +3422,43 @@ actions:
     role: customer
     says: My name's Angela. But you know what, actually, I think I'd rather stay at the Hilton.
     size: 7
-  need_to_search_for_a_hilton_in_the_north:
+  need_to_search_for_a_hilton_in_the_north_part:
     role: customer
     says: I need to search for a hilton in the north part of town
     size: 7
-    examples:
-      - I need to search for the Shadyside in the North part of town, what is the rating?
-      - I need to search for the Hilton in the North. Tell me its rating.
   may_5th_and_i_ll_be_staying_till_the_19th:
     role: customer
     says: May 5th and I'll be staying till the 19th.
     size: 7
-  all_i_needed:
+  no_that_s_all_i_needed:
     role: customer
     says: No, that's all I needed
     size: 6
     examples:
       - No, that's all I need.
       - No, that's all I needed. Goodbye robot!
-      - Thanks. That's all I need. Goodbye!
       - Great, that's all I need to know.
-      - Oh well. That's all I needed. Goodbye.
   thank_you_very_much:
     role: customer
     says: Thank you very much.
     size: 6
     examples:
       - Thank you very much. Goodbye.
-      - Thank you very much! That's it.
-      - Thanks very much!
   great_thanks_for_your_help:
     role: customer
     says: okay great! Thanks for your help
     size: 6
     examples:
-      - Great! Thanks for your help.
       - okay, great! thanks for your help today
-      - ok great thanks for your help
-      - Sounds great! Thanks for your help!
       - That sounds great. Thanks for your help!
-  town_is_trendy_search:
+  actually_the_west_of_town_is_trendy_search:
     role: customer
     says: Actually the west of town is trendy. Search there
     size: 6
-    examples:
-      - I just remembered the North part of town is trendy, search there.
-  remember_from_a_previous_visit_town_is_typically:
-    role: customer
-    says: OH man, I just remember from a previous visit that the Center of town is typically very noisy. Make sure to check whether there is a Hilton Hotel in the East part of town and tell me its raiting
-    size: 6
-    examples:
-      - I remember from a previous visit that the East of town is typically very noisy. Could you check whether there is a Hilton Hotel in the West and tell me its rating?
-      - just remember from a previous visit that the South of town is typically very noisy. Is there an Old Town Inn in the Center part of town and what the rating
-  would_like_to_search_inn_near_part_of_town:
+  would_like_to_search_for_shadyside_inn_near:
     role: customer
     says: I would like to search for Shadyside Inn near the Center part of town and get the rating
     size: 6
-    examples:
-      - I like to search for Old Town Inn near the Center part of town
-      - I would like to search Shadyside Inn near the South part of town and its rating
   can_you_give_me_rating_of_hilton_hotel:
     role: customer
     says: can you give me rating of Hilton Hotel in the West my friend likes it there
@@ -3596,8 +3473,6 @@ actions:
     role: customer
     says: Hello my name is Angela and i would like to make a reservation at Hilton Hotel from May 1st to 20th
     size: 6
-    examples:
-      - Hello, my name is Angela and I would like to make a reservation at the Old Town Inn from May 10th to 22nd.
   name_is_john_i_want_a_reservation_at_hilton:
     role: customer
     says: My name is John. I want a reservation at Hilton from May 2nd - 27th.
@@ -3607,9 +3482,7 @@ actions:
     says: Hi, can you help me make a reservation?
     size: 5
     examples:
-      - Hi, can you help me make a hotel reservation?
       - Can you help me make a reservation at Shadyside Inn?
-      - Hello, can you help me make a reservation at the Hyatt Hotel?
       - Hello, can you help me make a reservation at the Old Town Inn? My name is John.
   thanks_goodbye_no:
     role: customer
@@ -3621,37 +3494,24 @@ actions:
     role: customer
     says: That's it! I appreciate it.
     size: 5
-    examples:
-      - Yes. I appreciate it.
   fine_i_ve_just_read_on_a_blog_that_shayside_inn:
     role: customer
     says: That's fine, I've just read on a blog that Shayside Inn is the place to stay! I want to stay there on the same dates.
     size: 5
-  may_actually_a_friend_recommended_let:
+  may_5th_actually_a_friend_recommended:
     role: customer
     says: May 5th. Actually a friend recommended the Shadyside Inn, let me do that one instead.
     size: 5
-    examples:
-      - May 15th. Actually a friend recommended the Old Town Inn, let me do that one instead.
-      - May 10th. Actually a friend recommended the Hilton Hotel, let me do that one instead.
   old_town_inn_room:
     role: customer
     says: Old Town Inn room 351
     size: 5
     examples:
-      - We are at the Old Town Inn room 351
       - Old Town Inn room 359
-      - Old Town Inn room 450
-  nice_i_just_remembered_my_partner_isn_t_a_fan:
-    role: customer
-    says: 4 okay nice. I just remembered my partner isn't a fan of that franchise - what's the ratting of the hilton hotel in the west part?
-    size: 5
-  part_of_town_can_you_tell_me_its_rating:
+  looking_for_a_hilton_hotel_in_the_east_part:
     role: customer
     says: I'm looking for a Hilton Hotel in the East part of town. Can you tell me its rating?
     size: 5
-    examples:
-      - Shadyside Inn near the North part of town. Can you tell me it's rating?
   let_s_move_to_to_june_4th_to_27th:
     role: customer
     says: Let's move to to June 4th to 27th
@@ -3668,14 +3528,22 @@ actions:
     role: agent
     says: Thank you and goodbye.
     size: 254
-  may_i_have_your_name_please:
+  may_i_have_your_name:
     role: agent
     says: May I have your name, please?
     size: 200
+    examples:
+      - May I have your name ?
+      - your name please
   hello_how_can_i_help:
     role: agent
     says: Hello, how can I help?
     size: 193
+    examples:
+      - Hello, how can I help you?
+      - How can I help
+      - How can I help you?
+      - Hello, how can I help you today?
   goodbye:
     role: agent
     says: Goodbye!
@@ -3684,18 +3552,6 @@ actions:
     role: agent
     says: OK, I've successfully completed this Hotel booking for you!
     size: 148
-  shadyside_inn_has_an_average_rating:
-    role: agent
-    says:
-      - The 'Shadyside Inn' has an average rating of 5
-      - The 'Shadyside Inn' has an average rating of 2
-      - The 'Shadyside Inn' has an average rating of 3
-      - The 'Shadyside Inn' has an average rating of 1
-      - The 'Shadyside Inn' has an average rating of 4
-      - The Hyatt in the East is rated a 4
-    size: 143
-    examples:
-      - The Shadyside Inn in the East is rated a 5
   old_town_inn_has_an_average_rating:
     role: agent
     says:
@@ -3705,7 +3561,21 @@ actions:
       - The 'Old Town Inn' has an average rating of 3
       - The 'Old Town Inn' has an average rating of 2
     size: 137
-  hyatt_hotel_has_an_average_rating:
+    examples:
+      - Old Town Inn East has an average rating of 5.
+  hilton_hotel_has_an_average_rating:
+    role: agent
+    says:
+      - The 'Hilton Hotel' has an average rating of 4
+      - The 'Hilton Hotel' has an average rating of 5
+      - The 'Hilton Hotel' has an average rating of 1
+      - The 'Hilton Hotel' has an average rating of 2
+      - The 'Hilton Hotel' has an average rating of 3
+      - The Hyatt in the East is rated a 4
+    size: 134
+    examples:
+      - The Shadyside Inn in the East is rated a 5
+  hyatt_hotel_rating:
     role: agent
     says:
       - The 'Hyatt Hotel' has an average rating of 1
@@ -3717,21 +3587,23 @@ actions:
       - The Hyatt Hotel in the center of town has a rating of 5
     size: 130
     examples:
+      - It has an average rating of 3.
       - Hyatt has a rating of 1
-      - The rating of the Hyatt Hotel in the Center of town is a 5 also.
-  hilton_hotel_has_an_average_rating:
+  shadyside_inn_has_an_average_rating:
     role: agent
     says:
-      - The 'Hilton Hotel' has an average rating of 4
-      - The 'Hilton Hotel' has an average rating of 5
-      - The 'Hilton Hotel' has an average rating of 1
-      - The 'Hilton Hotel' has an average rating of 2
-      - The 'Hilton Hotel' has an average rating of 3
-    size: 118
+      - The 'Shadyside Inn' has an average rating of 5
+      - The 'Shadyside Inn' has an average rating of 2
+      - The 'Shadyside Inn' has an average rating of 3
+      - The 'Shadyside Inn' has an average rating of 1
+      - The 'Shadyside Inn' has an average rating of 4
+    size: 127
   when_are_you_arriving:
     role: agent
     says: When are you arriving?
     size: 117
+    examples:
+      - Yes. When are you arriving?
   sorry_but_your_booking_request_failed:
     role: agent
     says: I'm sorry, but your booking request failed.
@@ -3756,10 +3628,12 @@ actions:
     role: agent
     says: Would you like to search for any more hotels?
     size: 76
-  alright_the_hyatt_hotel_ticks_all_of_your_boxes:
+  can_i_book_this_room:
     role: agent
     says: Alright, the Hyatt Hotel ticks all of your boxes, can I book this room for you?
     size: 76
+    examples:
+      - Can I book this room for you?
   alright_the_hilton_hotel_ticks_all_of_your_boxes:
     role: agent
     says: Alright, the Hilton Hotel ticks all of your boxes, can I book this room for you?
@@ -3793,12 +3667,13 @@ actions:
     size: 40
     examples:
       - OK, I have found the 'Hyatt Hotel', located Center. It is in the Cheap price category and has an average rating of 5.
-      - OK, I have found the 'Hyatt Hotel', located Center. It is in the Moderate price category and has an average rating of 5.
+      - OK, I have found the 'Hyatt Hotel', located Center. It is in the Moderate price category and has an average rating of 2.
       - OK, I have found the 'Shadyside Inn', located Center. It is in the Expensive price category and has an average rating of 1.
       - OK, I have found the 'Hyatt Hotel', located Center. It is in the Cheap price category and has an average rating of 2.
-      - OK, I have found the 'Hyatt Hotel', located Center. It is in the Moderate price category and has an average rating of 2.
-      - OK, I have found the 'Shadyside Inn', located Center. It is in the Expensive price category and has an average rating of 2.
+      - OK, I have found the 'Hilton Hotel', located Center. It is in the Moderate price category and has an average rating of 4.
+      - OK, I have found the 'Old Town Inn', located Center. It is in the Expensive price category and has an average rating of 4.
       - OK, I have found the 'Hyatt Hotel', located Center. It is in the Cheap price category and has an average rating of 4.
+      - OK, I have found the 'Hyatt Hotel', located Center. It is in the Cheap price category and has an average rating of 3.
   sorry_i_don_t_quite_understand_what_you_mean:
     role: agent
     says: I am sorry, I don't quite understand what you mean. I am only able to help you search for hotels.
@@ -3818,11 +3693,14 @@ actions:
       - OK, I have found the 'Hilton Hotel', located North. It is in the Moderate price category and has an average rating of 5.
     size: 31
     examples:
-      - OK, I have found the 'Hyatt Hotel', located North. It is in the Cheap price category and has an average rating of 5.
-      - OK, I have found the 'Hilton Hotel', located North. It is in the Moderate price category and has an average rating of 1.
       - OK, I have found the 'Hyatt Hotel', located North. It is in the Cheap price category and has an average rating of 1.
-      - OK, I have found the 'Hilton Hotel', located North. It is in the Moderate price category and has an average rating of 2.
+      - OK, I have found the 'Hilton Hotel', located North. It is in the Moderate price category and has an average rating of 1.
+      - OK, I have found the 'Hyatt Hotel', located North. It is in the Cheap price category and has an average rating of 5.
       - OK, I have found the 'Shadyside Inn', located North. It is in the Moderate price category and has an average rating of 5.
+      - OK, I have found the 'Hyatt Hotel', located North. It is in the Cheap price category and has an average rating of 2.
+      - OK, I have found the 'Hyatt Hotel', located North. It is in the Moderate price category and has an average rating of 4.
+      - OK, I have found the 'Hilton Hotel', located North. It is in the Cheap price category and has an average rating of 4.
+      - OK, I have found the 'Hyatt Hotel', located North. It is in the Moderate price category and has an average rating of 3.
   right_please_let_us_know_your_request_now:
     role: agent
     says: Right, please let us know your request now.
@@ -3831,6 +3709,9 @@ actions:
     role: agent
     says: Do you have any special requests?
     size: 24
+    examples:
+      - Do you have any special requests for the room?
+      - Do you have any special requests for your room?
   available_would_you_like_me_to_book:
     role: agent
     says: The room is available. Would you like me to book it?
@@ -3839,10 +3720,8 @@ actions:
       - Your room is available. Would you like me to book it for you?
       - The Hyatt is available. Would you like me to book it?
       - Available would you like me to book
-      - OK it is available, would you like me to book it for you?
       - Would you like me to book it?
       - Alright. The Hyatt Hotel is available. Would you like me to book that for you?
-      - Would you like me to book anything?
   sorry_to_inform_you_that_your_request_could_not:
     role: agent
     says: I am sorry to inform you that your request could not be processed at this time.
@@ -3863,7 +3742,7 @@ actions:
     role: agent
     says: Any particular location you would like to stay at?
     size: 18
-  found_hotel_located_west_it_is_in_the_expensive:
+  found_located_west_it_is_in_the_expensive_price:
     role: agent
     says: OK, I have found the 'Hilton Hotel', located West. It is in the Expensive price category and has an average rating of 5.
     size: 18
@@ -3871,13 +3750,22 @@ actions:
       - OK, I have found the 'Hilton Hotel', located West. It is in the Expensive price category and has an average rating of 4.
       - OK, I have found the 'Hilton Hotel', located West. It is in the Expensive price category and has an average rating of 3.
       - OK, I have found the 'Hyatt Hotel', located West. It is in the Expensive price category and has an average rating of 5.
-  found_the_hyatt_hotel_located_south:
+      - OK, I have found the 'Hyatt Hotel', located West. It is in the Expensive price category and has an average rating of 2.
+      - OK, I have found the 'Shadyside Inn', located West. It is in the Expensive price category and has an average rating of 1.
+      - OK, I have found the 'Old Town Inn', located West. It is in the Expensive price category and has an average rating of 4.
+      - OK, I have found the 'Hyatt Hotel', located West. It is in the Expensive price category and has an average rating of 3.
+  found_hotel_located_south_it_is_in_the_cheap:
     role: agent
     says: OK, I have found the 'Hyatt Hotel', located South. It is in the Cheap price category and has an average rating of 3.
     size: 16
     examples:
       - OK, I have found the 'Hyatt Hotel', located South. It is in the Cheap price category and has an average rating of 5.
       - OK, I have found the 'Hyatt Hotel', located South. It is in the Cheap price category and has an average rating of 2.
+      - OK, I have found the 'Hilton Hotel', located South. It is in the Cheap price category and has an average rating of 3.
+      - OK, I have found the 'Hilton Hotel', located South. It is in the Cheap price category and has an average rating of 4.
+      - OK, I have found the 'Hyatt Hotel', located South. It is in the Cheap price category and has an average rating of 4.
+      - OK, I have found the 'Hilton Hotel', located South. It is in the Cheap price category and has an average rating of 5.
+      - OK, I have found the 'Hilton Hotel', located South. It is in the Cheap price category and has an average rating of 1.
   found_hotel_located_north_average_rating:
     role: agent
     says:
@@ -3885,45 +3773,57 @@ actions:
       - The Hyatt in the north has an average rating of 1. Can I look up anything else?
     size: 16
     examples:
-      - OK, I have found the 'Hyatt Hotel', located North. It is in the Expensive price category and has an average rating of 1.
       - OK, I have found the 'Hyatt Hotel', located North. It is in the Expensive price category and has an average rating of 3.
+      - OK, I have found the 'Hyatt Hotel', located North. It is in the Expensive price category and has an average rating of 1.
       - OK, I have found the 'Hilton Hotel', located North. It is in the Expensive price category and has an average rating of 5.
       - OK, I have found the 'Hilton Hotel', located North. It is in the Expensive price category and has an average rating of 1.
-  found_the_hyatt_hotel_located_center:
+  unfortunately_there_are_no_hotels_that_match:
+    role: agent
+    says: Unfortunately there are no hotels that match your search. Would you like to change any of your criteria?
+    size: 15
+  found_hotel_located_center:
     role: agent
     says: OK, I have found the 'Hyatt Hotel', located Center. It is in the Expensive price category and has an average rating of 4.
     size: 15
     examples:
-      - OK, I have found the 'Hyatt Hotel', located Center. It is in the Expensive price category and has an average rating of 5.
       - OK, I have found the 'Hyatt Hotel', located Center. It is in the Expensive price category and has an average rating of 1.
+      - OK, I have found the 'Hilton Hotel', located Center. It is in the Expensive price category and has an average rating of 1.
+      - OK, I have found the 'Hilton Hotel', located Center. It is in the Expensive price category and has an average rating of 3.
+      - OK, I have found the 'Hyatt Hotel', located Center. It is in the Expensive price category and has an average rating of 5.
+      - OK, I have found the 'Hyatt Hotel', located Center. It is in the Expensive price category and has an average rating of 3.
+      - OK, I have found the 'Hilton Hotel', located Center. It is in the Expensive price category and has an average rating of 4.
+      - OK, I have found the 'Hilton Hotel', located Center. It is in the Expensive price category and has an average rating of 5.
   request_has_been_submitted_successfully_a_member:
     role: agent
     says: Your request has been submitted successfully. A member of the service team will knock on the door of room 351 at 6 am!
     size: 15
     examples:
+      - Your request has been submitted successfully. A member of the service team will knock on the door of room 351 at 9 am!
+      - Your request has been submitted successfully. A member of the service team will knock on the door of room 351 at 4 pm!
       - Your request has been submitted successfully. A member of the service team will knock on the door of room 351 at 6 pm!
       - Your request has been submitted successfully. A member of the service team will knock on the door of room 351 at 5 am!
-      - Your request has been submitted successfully. A member of the service team will knock on the door of room 351 at 9 am!
       - Your request has been submitted successfully. A member of the service team will knock on the door of room 351 at 3 pm!
       - Your request has been submitted successfully. A member of the service team will knock on the door of room 351 at 8 am!
-      - Your request has been submitted successfully. A member of the service team will knock on the door of room 351 at 4 pm!
+      - Your request has been submitted successfully. A member of the service team will knock on the door of room 351 at 12 am!
   can_i_have_your_name_please:
     role: agent
     says: Hello, can I have your name please?
     size: 14
     examples:
-      - Can I have your name, please.
       - OK, can I have your name please?
-      - Sure, can I have your name please?
-  found_the_hyatt_hotel_located_east:
+      - Can I have your name, please.
+  found_hotel_located_east_it_is_in_the_moderate:
     role: agent
     says: OK, I have found the 'Hyatt Hotel', located East. It is in the Moderate price category and has an average rating of 2.
     size: 14
     examples:
       - OK, I have found the 'Hyatt Hotel', located East. It is in the Moderate price category and has an average rating of 5.
+      - OK, I have found the 'Hyatt Hotel', located East. It is in the Moderate price category and has an average rating of 3.
+      - OK, I have found the 'Hilton Hotel', located East. It is in the Moderate price category and has an average rating of 4.
       - OK, I have found the 'Hyatt Hotel', located East. It is in the Moderate price category and has an average rating of 1.
       - OK, I have found the 'Hyatt Hotel', located East. It is in the Moderate price category and has an average rating of 4.
-      - OK, I have found the 'Hyatt Hotel', located East. It is in the Moderate price category and has an average rating of 3.
+      - OK, I have found the 'Hilton Hotel', located East. It is in the Moderate price category and has an average rating of 5.
+      - OK, I have found the 'Hilton Hotel', located East. It is in the Moderate price category and has an average rating of 1.
   'yes':
     role: agent
     says: 'Yes'
@@ -3934,16 +3834,14 @@ actions:
     size: 13
     examples:
       - Do you have any requests for your room?
+      - any requests
   anything_else_i_can_help:
     role: agent
     says: You're welcome. Is there anything else I can help you with?
     size: 13
     examples:
-      - Sounds fun! You're welcome. Is there anything else I can help you with?
       - Is there anything else I can help you with?
       - Anything else I can help you with?
-      - Thank you. Is there anything else I can help you with?
-      - How nice! Is there anything else I can help you with?
   hotel_is_south:
     role: agent
     says: The hotel is South
@@ -3957,13 +3855,9 @@ actions:
       - Your request has been submitted successfully. A member of the service team will knock on the door of room 450 at 6 pm!
       - Your request has been submitted successfully. A member of the service team will knock on the door of room 450 at 9 pm!
       - Your request has been submitted successfully. A member of the service team will knock on the door of room 450 at 1 am!
-  sounds_fun_enjoy:
-    role: agent
-    says: that sounds fun, enjoy!
-    size: 12
-    examples:
-      - That sounds fun!
-      - Sounds fun! Enjoy it.
+      - Your request has been submitted successfully. A member of the service team will knock on the door of room 450 at 4 am!
+      - Your request has been submitted successfully. A member of the service team will knock on the door of room 450 at 3 am!
+      - Your request has been submitted successfully. A member of the service team will knock on the door of room 450 at 6 am!
   can_i_help_you_with_anything_else:
     role: agent
     says: You're welcome. Can I help you with anything else?
@@ -3976,39 +3870,48 @@ actions:
     says: OK, I have found the 'Hilton Hotel', located East. It is in the Expensive price category and has an average rating of 3.
     size: 12
     examples:
+      - OK, I have found the 'Hyatt Hotel', located East. It is in the Expensive price category and has an average rating of 3.
       - OK, I have found the 'Hilton Hotel', located East. It is in the Expensive price category and has an average rating of 5.
       - OK, I have found the 'Hilton Hotel', located East. It is in the Expensive price category and has an average rating of 1.
       - OK, I have found the 'Hilton Hotel', located East. It is in the Expensive price category and has an average rating of 4.
-      - OK, I have found the 'Hyatt Hotel', located East. It is in the Expensive price category and has an average rating of 3.
+      - OK, I have found the 'Hyatt Hotel', located East. It is in the Expensive price category and has an average rating of 1.
+      - OK, I have found the 'Hyatt Hotel', located East. It is in the Expensive price category and has an average rating of 4.
+  dates_do_you_want_to_book:
+    role: agent
+    says: Yes, what dates do you want to book?
+    size: 11
+    examples:
+      - Hyatt is available for those dates, do you want to book?
   any_customer_requests:
     role: agent
     says: Do you have any customer requests?
     size: 11
     examples:
       - Do you have any customer request?
-      - Do you have any particular customer requests?
   available_then_should_i_book:
     role: agent
     says: The Hyatt is available then. Should I book it for you?
     size: 11
     examples:
-      - Shadyside Inn is available to book, should I book it for you?
       - It is available should I book it?
   found_inn_located_east_it_is_in_the_cheap_price:
     role: agent
     says: OK, I have found the 'Shadyside Inn', located East. It is in the Cheap price category and has an average rating of 2.
     size: 11
     examples:
-      - OK, I have found the 'Shadyside Inn', located East. It is in the Cheap price category and has an average rating of 5.
       - OK, I have found the 'Shadyside Inn', located East. It is in the Cheap price category and has an average rating of 1.
+      - OK, I have found the 'Old Town Inn', located East. It is in the Cheap price category and has an average rating of 5.
+      - OK, I have found the 'Shadyside Inn', located East. It is in the Cheap price category and has an average rating of 5.
       - OK, I have found the 'Shadyside Inn', located East. It is in the Cheap price category and has an average rating of 3.
       - OK, I have found the 'Old Town Inn', located East. It is in the Cheap price category and has an average rating of 2.
-      - OK, I have found the 'Old Town Inn', located East. It is in the Cheap price category and has an average rating of 5.
+      - OK, I have found the 'Old Town Inn', located East. It is in the Cheap price category and has an average rating of 1.
+      - OK, I have found the 'Old Town Inn', located East. It is in the Cheap price category and has an average rating of 3.
   found_hotel_located_south_it_is_in_the_expensive:
     role: agent
     says: OK, I have found the 'Hyatt Hotel', located South. It is in the Expensive price category and has an average rating of 5.
     size: 11
     examples:
+      - OK, I have found the 'Hilton Hotel', located South. It is in the Expensive price category and has an average rating of 3.
       - OK, I have found the 'Hyatt Hotel', located South. It is in the Expensive price category and has an average rating of 1.
       - OK, I have found the 'Hyatt Hotel', located South. It is in the Expensive price category and has an average rating of 2.
       - OK, I have found the 'Hilton Hotel', located South. It is in the Expensive price category and has an average rating of 1.
@@ -4018,11 +3921,19 @@ actions:
     says: OK, I have found the 'Shadyside Inn', located North. It is in the Expensive price category and has an average rating of 2.
     size: 11
     examples:
+      - OK, I have found the 'Old Town Inn', located North. It is in the Expensive price category and has an average rating of 1.
       - OK, I have found the 'Shadyside Inn', located North. It is in the Expensive price category and has an average rating of 1.
       - OK, I have found the 'Shadyside Inn', located North. It is in the Expensive price category and has an average rating of 4.
       - OK, I have found the 'Shadyside Inn', located North. It is in the Expensive price category and has an average rating of 3.
       - OK, I have found the 'Old Town Inn', located North. It is in the Expensive price category and has an average rating of 2.
-      - OK, I have found the 'Old Town Inn', located North. It is in the Expensive price category and has an average rating of 1.
+      - OK, I have found the 'Old Town Inn', located North. It is in the Expensive price category and has an average rating of 3.
+  start_and_end_dates:
+    role: agent
+    says: start and end dates
+    size: 10
+    examples:
+      - Start and end date?
+      - Start and end day
   could_you_provide_your_room_number_please:
     role: agent
     says: Could you provide your room number, please?
@@ -4036,9 +3947,9 @@ actions:
     says: The 'Old Town Inn' is in the Cheap price range
     size: 10
     examples:
+      - The 'Hilton Hotel' is in the Cheap price range
       - The 'Shadyside Inn' is in the Cheap price range
       - The 'Old Town Inn' is in the Cheap price range, and has an average rating of 1.
-      - The 'Hilton Hotel' is in the Cheap price range
   request_has_been_submitted_successfully_a_member_483:
     role: agent
     says: Your request has been submitted successfully. A member of the service team will knock on the door of room 483 at 3 am!
@@ -4056,11 +3967,13 @@ actions:
     says: Your request has been submitted successfully. A member of the service team will knock on the door of room 301 at 1 pm!
     size: 10
     examples:
-      - Your request has been submitted successfully. A member of the service team will knock on the door of room 301 at 3 pm!
       - Your request has been submitted successfully. A member of the service team will knock on the door of room 301 at 12 pm!
+      - Your request has been submitted successfully. A member of the service team will knock on the door of room 301 at 3 pm!
       - Your request has been submitted successfully. A member of the service team will knock on the door of room 301 at 8 pm!
       - Your request has been submitted successfully. A member of the service team will knock on the door of room 301 at 10 pm!
       - Your request has been submitted successfully. A member of the service team will knock on the door of room 301 at 5 am!
+      - Your request has been submitted successfully. A member of the service team will knock on the door of room 301 at 11 am!
+      - Your request has been submitted successfully. A member of the service team will knock on the door of room 483 at 10 pm!
   request_has_been_submitted_successfully_a_member_359:
     role: agent
     says: Your request has been submitted successfully. A member of the service team will knock on the door of room 359 at 6 pm!
@@ -4073,15 +3986,14 @@ actions:
       - Your request has been submitted successfully. A member of the service team will knock on the door of room 359 at 9 pm!
       - Your request has been submitted successfully. A member of the service team will knock on the door of room 359 at 4 am!
       - Your request has been submitted successfully. A member of the service team will knock on the door of room 359 at 11 am!
-  would_you_like_to_try_a_different:
+  moderate_price_range:
     role: agent
-    says: Would you like to try a different hotel?
+    says: The 'Old Town Inn' is in the Moderate price range
     size: 9
     examples:
-      - Would you like to try a different date?
-      - Would you like to try a different location?
-      - Would you like me to try a different time?
-      - Would you like to try different dates?
+      - The 'Shadyside Inn' is in the Moderate price range
+      - The 'Hilton Hotel' is in the Moderate price range
+      - The 'Hyatt Hotel' is in the Moderate price range
   found_hotel_located_west_it_is_in_the_moderate:
     role: agent
     says: OK, I have found the 'Hyatt Hotel', located West. It is in the Moderate price category and has an average rating of 2.
@@ -4091,60 +4003,53 @@ actions:
       - OK, I have found the 'Hyatt Hotel', located West. It is in the Moderate price category and has an average rating of 4.
       - OK, I have found the 'Hyatt Hotel', located West. It is in the Moderate price category and has an average rating of 3.
       - OK, I have found the 'Hilton Hotel', located West. It is in the Moderate price category and has an average rating of 2.
+      - OK, I have found the 'Hilton Hotel', located West. It is in the Moderate price category and has an average rating of 3.
   found_inn_located_west_it_is_in_the_moderate:
     role: agent
     says: OK, I have found the 'Shadyside Inn', located West. It is in the Moderate price category and has an average rating of 2.
     size: 9
     examples:
+      - OK, I have found the 'Old Town Inn', located West. It is in the Moderate price category and has an average rating of 3.
       - OK, I have found the 'Shadyside Inn', located West. It is in the Moderate price category and has an average rating of 4.
       - OK, I have found the 'Shadyside Inn', located West. It is in the Moderate price category and has an average rating of 3.
       - OK, I have found the 'Old Town Inn', located West. It is in the Moderate price category and has an average rating of 5.
       - OK, I have found the 'Old Town Inn', located West. It is in the Moderate price category and has an average rating of 4.
-      - OK, I have found the 'Old Town Inn', located West. It is in the Moderate price category and has an average rating of 3.
   found_inn_located_west_it_is_in_the_cheap_price:
     role: agent
     says: OK, I have found the 'Old Town Inn', located West. It is in the Cheap price category and has an average rating of 5.
     size: 9
     examples:
+      - OK, I have found the 'Shadyside Inn', located West. It is in the Cheap price category and has an average rating of 2.
       - OK, I have found the 'Old Town Inn', located West. It is in the Cheap price category and has an average rating of 2.
       - OK, I have found the 'Old Town Inn', located West. It is in the Cheap price category and has an average rating of 3.
       - OK, I have found the 'Shadyside Inn', located West. It is in the Cheap price category and has an average rating of 1.
-      - OK, I have found the 'Shadyside Inn', located West. It is in the Cheap price category and has an average rating of 2.
+      - OK, I have found the 'Shadyside Inn', located West. It is in the Cheap price category and has an average rating of 3.
   found_hotel_located_east_it_is_in_the_cheap:
     role: agent
     says: OK, I have found the 'Hilton Hotel', located East. It is in the Cheap price category and has an average rating of 3.
     size: 9
     examples:
       - OK, I have found the 'Hilton Hotel', located East. It is in the Cheap price category and has an average rating of 5.
+      - OK, I have found the 'Hyatt Hotel', located East. It is in the Cheap price category and has an average rating of 1.
       - OK, I have found the 'Hilton Hotel', located East. It is in the Cheap price category and has an average rating of 2.
       - OK, I have found the 'Hyatt Hotel', located East. It is in the Cheap price category and has an average rating of 3.
-      - OK, I have found the 'Hyatt Hotel', located East. It is in the Cheap price category and has an average rating of 1.
+      - OK, I have found the 'Hyatt Hotel', located East. It is in the Cheap price category and has an average rating of 4.
   found_inn_located_center_it_is_in_the_moderate:
     role: agent
     says: OK, I have found the 'Old Town Inn', located Center. It is in the Moderate price category and has an average rating of 4.
     size: 9
     examples:
+      - OK, I have found the 'Shadyside Inn', located Center. It is in the Moderate price category and has an average rating of 4.
       - OK, I have found the 'Old Town Inn', located Center. It is in the Moderate price category and has an average rating of 2.
       - OK, I have found the 'Old Town Inn', located Center. It is in the Moderate price category and has an average rating of 3.
-      - OK, I have found the 'Shadyside Inn', located Center. It is in the Moderate price category and has an average rating of 4.
       - OK, I have found the 'Shadyside Inn', located Center. It is in the Moderate price category and has an average rating of 5.
+      - OK, I have found the 'Shadyside Inn', located Center. It is in the Moderate price category and has an average rating of 2.
   any_other_requests:
     role: agent
     says: Do you have any other requests?
     size: 8
     examples:
       - Any other requests?
-      - Of course. Do you have any other requests?
-  found_hotel_located_west_it_is_in_the_cheap:
-    role: agent
-    says: OK, I have found the 'Hilton Hotel', located West. It is in the Cheap price category and has an average rating of 3.
-    size: 8
-    examples:
-      - OK, I have found the 'Hilton Hotel', located West. It is in the Cheap price category and has an average rating of 5.
-      - OK, I have found the 'Hilton Hotel', located West. It is in the Cheap price category and has an average rating of 1.
-      - OK, I have found the 'Hyatt Hotel', located West. It is in the Cheap price category and has an average rating of 5.
-      - OK, I have found the 'Hyatt Hotel', located West. It is in the Cheap price category and has an average rating of 1.
-      - OK, I have found the 'Hyatt Hotel', located West. It is in the Cheap price category and has an average rating of 4.
   found_inn_located_east_it_is_in_the_moderate:
     role: agent
     says: OK, I have found the 'Shadyside Inn', located East. It is in the Moderate price category and has an average rating of 5.
@@ -4163,6 +4068,15 @@ actions:
       - OK, I have found the 'Hilton Hotel', located South. It is in the Moderate price category and has an average rating of 3.
       - OK, I have found the 'Hyatt Hotel', located South. It is in the Moderate price category and has an average rating of 2.
       - OK, I have found the 'Hyatt Hotel', located South. It is in the Moderate price category and has an average rating of 3.
+  found_inn_located_south_it_is_in_the_moderate:
+    role: agent
+    says: OK, I have found the 'Shadyside Inn', located South. It is in the Moderate price category and has an average rating of 1.
+    size: 8
+    examples:
+      - OK, I have found the 'Old Town Inn', located South. It is in the Moderate price category and has an average rating of 2.
+      - OK, I have found the 'Shadyside Inn', located South. It is in the Moderate price category and has an average rating of 5.
+      - OK, I have found the 'Shadyside Inn', located South. It is in the Moderate price category and has an average rating of 3.
+      - OK, I have found the 'Old Town Inn', located South. It is in the Moderate price category and has an average rating of 1.
   found_inn_located_south_it_is_in_the_cheap_price:
     role: agent
     says: OK, I have found the 'Shadyside Inn', located South. It is in the Cheap price category and has an average rating of 1.
@@ -4178,8 +4092,8 @@ actions:
     says: OK, I have found the 'Shadyside Inn', located North. It is in the Cheap price category and has an average rating of 5.
     size: 8
     examples:
-      - OK, I have found the 'Shadyside Inn', located North. It is in the Cheap price category and has an average rating of 2.
       - OK, I have found the 'Shadyside Inn', located North. It is in the Cheap price category and has an average rating of 4.
+      - OK, I have found the 'Shadyside Inn', located North. It is in the Cheap price category and has an average rating of 2.
       - OK, I have found the 'Old Town Inn', located North. It is in the Cheap price category and has an average rating of 5.
       - OK, I have found the 'Old Town Inn', located North. It is in the Cheap price category and has an average rating of 1.
       - OK, I have found the 'Old Town Inn', located North. It is in the Cheap price category and has an average rating of 4.
@@ -4197,6 +4111,15 @@ actions:
       - OK, I have found the 'Shadyside Inn', located East. It is in the Expensive price category and has an average rating of 5.
       - OK, I have found the 'Old Town Inn', located East. It is in the Expensive price category and has an average rating of 1.
       - OK, I have found the 'Old Town Inn', located East. It is in the Expensive price category and has an average rating of 5.
+  found_inn_located_center_it_is_in_the_cheap:
+    role: agent
+    says: OK, I have found the 'Old Town Inn', located Center. It is in the Cheap price category and has an average rating of 2.
+    size: 7
+    examples:
+      - OK, I have found the 'Old Town Inn', located Center. It is in the Cheap price category and has an average rating of 4.
+      - OK, I have found the 'Shadyside Inn', located Center. It is in the Cheap price category and has an average rating of 2.
+      - OK, I have found the 'Shadyside Inn', located Center. It is in the Cheap price category and has an average rating of 4.
+      - OK, I have found the 'Shadyside Inn', located Center. It is in the Cheap price category and has an average rating of 3.
   hyatt_hotel_in_the_west_rating:
     role: agent
     says: The Hyatt Hotel in the West has an average rating of 5.
@@ -4208,9 +4131,6 @@ actions:
     role: agent
     says: Good bye.
     size: 6
-    examples:
-      - Good bye and thank you
-      - You're welcome. Good bye.
   unfortunately_there_are_no_services_available:
     role: agent
     says: Unfortunately there are no services available that match your search. Would you like to change any of your criteria?
@@ -4221,12 +4141,11 @@ actions:
     size: 6
     examples:
       - The Hilton is available for those dates. Can I book that for you?
-  hotel_is_called_inn:
+  hotel_is_called:
     role: agent
     says: The hotel is called 'Old Town Inn'.
     size: 5
     examples:
-      - The hotel is called 'Shadyside Inn'.
       - The hotel is called 'Hyatt Hotel'.
   wait:
     role: agent

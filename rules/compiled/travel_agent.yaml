@@ -1,5 +1,5 @@
 # travel-agent: compiled by cuecard from build/travel-agent.jsonl (192 interactions, 2528 turns).
-# 5 topics (closing, london, opening, desert, antarctica), 47 customer acts, 31 agent acts, 111 rules.
+# 5 topics (closing, london, opening, desert, antarctica), 46 customer acts, 31 agent acts, 109 rules.
 # Below: the topics (what moves the state to each: its triggers and words), the rules (those without a
 # topic, then each topic's), and the acts (what each says, its size, examples).
 # `cuecard show FILE` prints the rules as a table; `cuecard show FILE --action ACT` one act.
@@ -60,12 +60,12 @@ compiled:
   counts:
     interactions: 192
     turns: 2528
-    customer_acts: 52
+    customer_acts: 51
     agent_acts: 33
     customer_clustered: 0.9157
     agent_clustered: 0.8877
     topics: 5
-    rules: 111
+    rules: 109
 matcher:
   threshold: 0.4
   keyword_weight: 0.5
@@ -74,24 +74,24 @@ matcher:
 topics:
   closing:
     actions:
-      - great_choice
+      - wonderful_let
       - thanks_2
-      - time
+      - sure_come_back
       - let_s_book_london
       - thanks
-      - sahara
+      - guess_i_ll_go
       - let_s_book
       - ll
       - let_me_think_it_over
     triggers:
       - thanks
-      - sahara
+      - guess_i_ll_go
       - let_me_think_it_over
       - let_s_book_london
       - let_s_book
       - thanks_2
-      - great_choice
-      - time
+      - wonderful_let
+      - sure_come_back
   london:
     actions:
       - travel_on_your_own_with_a_city_guide
@@ -104,7 +104,7 @@ topics:
       - how_long
       - london_trip_central_england
       - what_can_i_do_on_that_package
-      - how_much_cost
+      - how_much_2
       - what
     triggers:
       - travel_on_your_own_with_a_city_guide
@@ -121,20 +121,20 @@ topics:
   opening:
     actions:
       - trips_the_sahara_desert_london_antarctic_cruise
-      - see_or_great_let_me_help
+      - sure_no_or_understand_or_see
       - how_can_i_help
-      - hey_or_hello
-      - adventurous_or_looking
+      - good_or_hey
+      - something_or_love_adventure_and_extreme
       - what_3
-      - hi
-      - collecting_some
+      - budget_is_pretty_small
+      - hello_how
     triggers:
-      - hi
+      - hello_how
       - what_3
-      - adventurous_or_looking
+      - something_or_love_adventure_and_extreme
       - how_can_i_help
       - trips_the_sahara_desert_london_antarctic_cruise
-      - see_or_great_let_me_help
+      - sure_no_or_understand_or_see
   desert:
     actions:
       - group_of_eight_travelers_with_a_desert_survival
@@ -142,14 +142,14 @@ topics:
       - sahara_desert_in_morocco_starting_in_marrakesh
       - camel_trekking_sandboarding_and_stargazing
       - three_thousand_dollars
-      - flights_the_camel_caravan_tent_camps_and_all
+      - flights_the_camel_tent_camps_and_all_meals
       - sahara_desert_trip_morocco_starting_in_marrakesh
-      - about_desert
+      - desert
       - where
       - where_is_the_trip_again
-      - what_can
+      - what_one
       - what_comes
-      - trip
+      - who
     triggers:
       - group_of_eight_travelers_with_a_desert_survival
       - sahara_desert_trip_morocco_starting_in_marrakesh
@@ -157,7 +157,7 @@ topics:
       - sahara_desert_in_morocco_starting_in_marrakesh
       - camel_trekking_sandboarding_and_stargazing
       - three_thousand_dollars
-      - flights_the_camel_caravan_tent_camps_and_all
+      - flights_the_camel_tent_camps_and_all_meals
     words:
       - desert
       - sahara
@@ -169,7 +169,7 @@ topics:
       - eight_thousand_dollars
       - cabin_all_meals_and_the_expedition_gear
       - ten_days
-      - about_a_hundred_team_of_naturalist_guides
+      - about_a_hundred_passengers_and_a_team_can
       - about_a_hundred_passengers_and_a_team_decide
       - lasts_ten_days
       - antarctic_cruise_peninsula_sailing_from_ushuaia
@@ -183,7 +183,7 @@ topics:
       - eight_thousand_dollars
       - cabin_all_meals_and_the_expedition_gear
       - ten_days
-      - about_a_hundred_team_of_naturalist_guides
+      - about_a_hundred_passengers_and_a_team_can
       - about_a_hundred_passengers_and_a_team_decide
       - lasts_ten_days
     words:
@@ -209,12 +209,11 @@ rules:
     probability: 0.7717
     source: compiled
     evidence: [travel-agent-0-000001#13, travel-agent-0-000001#17, travel-agent-0-000001#22]
-  - rule: IF customer trip THEN say travel_on_your_own_with_a_city_guide
-    support: 47
-    probability: 0.4017
-    alternatives: {group_of_eight_travelers_with_a_desert_survival: 0.3675, about_a_hundred_passengers_and_a_team: 0.1624}
+  - rule: IF customer good_or_hey THEN say how_can_i_help
+    support: 81
+    probability: 0.7431
     source: compiled
-    evidence: [travel-agent-0-000000#4, travel-agent-0-000000#7, travel-agent-0-000001#4]
+    evidence: [travel-agent-0-000000#0, travel-agent-0-000003#0, travel-agent-0-000005#0]
   - rule: IF customer how_much THEN say twelve_hundred_dollars
     support: 38
     probability: 0.3248
@@ -227,7 +226,13 @@ rules:
     alternatives: {five_nights: 0.2991, ten_days: 0.215}
     source: compiled
     evidence: [travel-agent-0-000001#27, travel-agent-0-000001#29, travel-agent-0-000001#30]
-  - rule: IF customer adventurous_or_looking THEN say see_or_great_let_me_help
+  - rule: IF customer who THEN say travel_on_your_own_with_a_city_guide
+    support: 43
+    probability: 0.4135
+    alternatives: {group_of_eight_travelers_with_a_desert_survival: 0.3558, about_a_hundred_passengers_and_a_team: 0.1731}
+    source: compiled
+    evidence: [travel-agent-0-000000#4, travel-agent-0-000000#7, travel-agent-0-000001#25]
+  - rule: IF customer something_or_love_adventure_and_extreme THEN say sure_no_or_understand_or_see
     support: 68
     probability: 0.7473
     source: compiled
@@ -235,20 +240,15 @@ rules:
   - rule: IF customer what_2 THEN say flights_a_central_hotel_and_one_theater_ticket
     support: 38
     probability: 0.4634
-    alternatives: {flights_the_camel_caravan_tent_camps_and_all: 0.3171, cabin_all_meals_and_the_expedition_gear: 0.1707}
+    alternatives: {flights_the_camel_tent_camps_and_all_meals: 0.3171, cabin_all_meals_and_the_expedition_gear: 0.1707}
     source: compiled
     evidence: [travel-agent-0-000001#24, travel-agent-0-000002#1, travel-agent-0-000004#6]
-  - rule: IF customer london THEN say london_trip_central_england
+  - rule: IF customer about_the_london THEN say london_trip_central_england
     support: 56
     probability: 0.6747
     alternatives: {antarctic_cruise_peninsula_sailing_from_ushuaia: 0.1807}
     source: compiled
     evidence: [travel-agent-0-000000#3, travel-agent-0-000000#6, travel-agent-0-000001#31]
-  - rule: IF customer hey_or_hello THEN say how_can_i_help
-    support: 60
-    probability: 0.7317
-    source: compiled
-    evidence: [travel-agent-0-000000#0, travel-agent-0-000005#0, travel-agent-0-000007#7]
   - rule: IF customer where THEN say central_london_in_england
     support: 31
     probability: 0.3924
@@ -260,21 +260,27 @@ rules:
     probability: 0.9487
     source: compiled
     evidence: [travel-agent-0-000000#2, travel-agent-0-000001#2, travel-agent-0-000005#2]
-  - rule: IF customer hi THEN say how_can_i_help
-    support: 62
-    probability: 0.9538
-    source: compiled
-    evidence: [travel-agent-0-000003#0, travel-agent-0-000017#0, travel-agent-0-000018#0]
-  - rule: IF customer about_desert THEN say sahara_desert_trip_morocco_starting_in_marrakesh
+  - rule: IF customer desert THEN say sahara_desert_trip_morocco_starting_in_marrakesh
     support: 56
     probability: 0.7273
     alternatives: {london_trip_central_england: 0.1039}
     source: compiled
     evidence: [travel-agent-0-000000#5, travel-agent-0-000001#8, travel-agent-0-000001#12]
+  - rule: IF customer trip THEN say group_of_eight_travelers_with_a_desert_survival
+    support: 21
+    probability: 0.5
+    alternatives: {travel_on_your_own_with_a_city_guide: 0.2143, about_a_hundred_passengers_and_a_team: 0.1667}
+    source: compiled
+    evidence: [travel-agent-0-000001#4, travel-agent-0-000001#11, travel-agent-0-000001#23]
+  - rule: IF customer hello_how THEN say how_can_i_help
+    support: 41
+    probability: 1.0
+    source: compiled
+    evidence: [travel-agent-0-000019#0, travel-agent-0-000020#0, travel-agent-0-000024#0]
   - rule: IF customer what_is_included THEN say cabin_all_meals_and_the_expedition_gear
     support: 19
     probability: 0.3958
-    alternatives: {flights_the_camel_caravan_tent_camps_and_all: 0.2708, flights_a_central_hotel_and_one_theater_ticket: 0.25}
+    alternatives: {flights_the_camel_tent_camps_and_all_meals: 0.2708, flights_a_central_hotel_and_one_theater_ticket: 0.25}
     source: compiled
     evidence: [travel-agent-0-000001#26, travel-agent-0-000002#5, travel-agent-0-000007#1]
   - rule: IF customer cruise THEN say antarctic_cruise_peninsula_sailing_from_ushuaia
@@ -282,18 +288,18 @@ rules:
     probability: 0.9189
     source: compiled
     evidence: [travel-agent-0-000001#3, travel-agent-0-000006#5, travel-agent-0-000015#12]
-  - rule: IF customer sahara THEN say great_choice
+  - rule: IF customer guess_i_ll_go THEN say wonderful_let
     support: 36
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000002#10, travel-agent-0-000005#6, travel-agent-0-000007#10]
-  - rule: IF customer how THEN say five_nights
+  - rule: IF customer length THEN say five_nights
     support: 18
     probability: 0.6
     alternatives: {fourteen_nights: 0.2333, ten_days: 0.1}
     source: compiled
     evidence: [travel-agent-0-000023#6, travel-agent-0-000024#5, travel-agent-0-000035#5]
-  - rule: IF customer ll THEN say time
+  - rule: IF customer ll THEN say sure_come_back
     support: 27
     probability: 1.0
     source: compiled
@@ -304,19 +310,13 @@ rules:
     alternatives: {antarctic_peninsula_sailing_from_ushuaia: 0.3478, sahara_desert_in_morocco_starting_in_marrakesh: 0.1739}
     source: compiled
     evidence: [travel-agent-0-000001#37, travel-agent-0-000012#9, travel-agent-0-000018#7]
-  - rule: IF customer who_would THEN say group_of_eight_travelers_with_a_desert_survival
-    support: 12
-    probability: 0.5
-    alternatives: {about_a_hundred_passengers_and_a_team: 0.25, about_a_hundred_team_of_naturalist_guides: 0.125, travel_on_your_own_with_a_city_guide: 0.125}
-    source: compiled
-    evidence: [travel-agent-0-000001#11, travel-agent-0-000001#23, travel-agent-0-000007#4]
-  - rule: IF customer collecting_some THEN say see_or_great_let_me_help
+  - rule: IF customer budget_is_pretty_small THEN say sure_no_or_understand_or_see
     support: 13
     probability: 0.5909
     alternatives: {thanks_2: 0.1364}
     source: compiled
     evidence: [travel-agent-0-000001#16, travel-agent-0-000011#4, travel-agent-0-000015#0]
-  - rule: IF customer let_s_book THEN say great_choice
+  - rule: IF customer let_s_book THEN say wonderful_let
     support: 19
     probability: 1.0
     source: compiled
@@ -327,19 +327,19 @@ rules:
     alternatives: {central_london_in_england: 0.1905, antarctic_peninsula_sailing_from_ushuaia: 0.1429}
     source: compiled
     evidence: [travel-agent-0-000004#4, travel-agent-0-000009#6, travel-agent-0-000022#7]
-  - rule: IF customer need_some_time_to_decide THEN say time
+  - rule: IF customer need_some_time THEN say sure_come_back
     support: 11
     probability: 0.7857
     alternatives: {how_can_i_help: 0.2143}
     source: compiled
     evidence: [travel-agent-0-000001#0, travel-agent-0-000011#8, travel-agent-0-000024#6]
-  - rule: IF customer let_me_think_it_over THEN say time
+  - rule: IF customer let_me_think_it_over THEN say sure_come_back
     support: 14
     probability: 0.875
     alternatives: {anything_else: 0.125}
     source: compiled
     evidence: [travel-agent-0-000008#8, travel-agent-0-000054#7, travel-agent-0-000058#17]
-  - rule: IF customer how_much_cost THEN say twelve_hundred_dollars
+  - rule: IF customer how_much_2 THEN say twelve_hundred_dollars
     support: 11
     probability: 0.5789
     alternatives: {three_thousand_dollars: 0.3158, eight_thousand_dollars: 0.1053}
@@ -351,17 +351,17 @@ rules:
     alternatives: {eight_thousand_dollars: 0.3529}
     source: compiled
     evidence: [travel-agent-0-000012#8, travel-agent-0-000016#8, travel-agent-0-000023#9]
-  - rule: IF customer let_s_book_london THEN say great_choice
+  - rule: IF customer let_s_book_london THEN say wonderful_let
     support: 14
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000000#8, travel-agent-0-000025#4, travel-agent-0-000028#12]
-  - rule: IF customer what_can THEN say camel_trekking_sandboarding_and_stargazing
+  - rule: IF customer what_one THEN say camel_trekking_sandboarding_and_stargazing
     support: 12
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000004#7, travel-agent-0-000007#9, travel-agent-0-000010#9]
-  - rule: IF customer what_comes THEN say flights_the_camel_caravan_tent_camps_and_all
+  - rule: IF customer what_comes THEN say flights_the_camel_tent_camps_and_all_meals
     support: 11
     probability: 1.0
     source: compiled
@@ -400,7 +400,7 @@ rules:
     alternatives: {penguin_watching_kayaking_among_icebergs: 0.4}
     source: compiled
     evidence: [travel-agent-0-000078#3, travel-agent-0-000083#3, travel-agent-0-000110#10]
-  - rule: IF customer what_about_the_desert THEN say sahara_desert_trip_morocco_starting_in_marrakesh
+  - rule: IF customer what_about THEN say sahara_desert_trip_morocco_starting_in_marrakesh
     support: 4
     probability: 0.4444
     alternatives: {london_trip_central_england: 0.3333, antarctic_cruise_peninsula_sailing_from_ushuaia: 0.2222}
@@ -432,12 +432,6 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000089#1, travel-agent-0-000105#6, travel-agent-0-000113#0]
-  - rule: IF customer trip_a_group THEN say group_of_eight_travelers_with_a_desert_survival
-    support: 3
-    probability: 0.6
-    alternatives: {travel_on_your_own_with_a_city_guide: 0.4}
-    source: compiled
-    evidence: [travel-agent-0-000052#8, travel-agent-0-000086#3, travel-agent-0-000125#5]
   - rule: IF customer um THEN say how_can_i_help
     support: 2
     probability: 1.0
@@ -448,7 +442,7 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000043#2, travel-agent-0-000069#6, travel-agent-0-000084#0]
-  - rule: IF customer would_i_do_on_the_boat_cruise_to_antarctica THEN say penguin_watching_kayaking_among_icebergs
+  - rule: IF customer what_boat_cruise_to_antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 3
     probability: 1.0
     source: compiled
@@ -459,30 +453,37 @@ rules:
     source: compiled
     evidence: [travel-agent-0-000001#9, travel-agent-0-000001#14, travel-agent-0-000001#20]
   # topic closing
-  - rule: IF unknown, topic closing THEN say great_choice
+  - rule: IF unknown, topic closing THEN say wonderful_let
     support: 14
     probability: 0.4658
-    alternatives: {thanks_2: 0.3242, time: 0.1786}
+    alternatives: {thanks_2: 0.3242, sure_come_back: 0.1786}
     source: compiled
     evidence: [travel-agent-0-000007#0, travel-agent-0-000030#7, travel-agent-0-000055#13]
   # topic london (its words: london, city, break)
+  - rule: IF customer good_or_hey, topic london THEN say five_nights
+    support: 10
+    probability: 0.5287
+    alternatives: {twelve_hundred_dollars: 0.4713}
+    source: compiled
+    evidence: [travel-agent-0-000012#14, travel-agent-0-000040#10, travel-agent-0-000046#3]
   - rule: IF customer how_long, topic london THEN say five_nights
     support: 90
     probability: 0.7913
     alternatives: {twelve_hundred_dollars: 0.1817}
     source: compiled
     evidence: [travel-agent-0-000001#30, travel-agent-0-000002#2, travel-agent-0-000010#5]
-  - rule: IF customer hey_or_hello, topic london THEN say five_nights
-    support: 7
-    probability: 1.0
-    source: compiled
-    evidence: [travel-agent-0-000012#14, travel-agent-0-000046#3, travel-agent-0-000066#16]
-  - rule: IF customer about_desert, topic london THEN say london_trip_central_england
+  - rule: IF customer desert, topic london THEN say london_trip_central_england
     support: 57
     probability: 0.8374
     alternatives: {central_london_in_england: 0.1626}
     source: compiled
     evidence: [travel-agent-0-000004#13, travel-agent-0-000026#8, travel-agent-0-000060#4]
+  - rule: IF customer trip, topic london THEN say travel_on_your_own_with_a_city_guide
+    support: 34
+    probability: 0.8389
+    alternatives: {museums_a_west_end_show_and_a_cruise: 0.1611}
+    source: compiled
+    evidence: [travel-agent-0-000040#8, travel-agent-0-000054#3, travel-agent-0-000083#7]
   - rule: IF customer what_is_included, topic london THEN say flights_a_central_hotel_and_one_theater_ticket
     support: 39
     probability: 0.8185
@@ -495,13 +496,7 @@ rules:
     alternatives: {museums_a_west_end_show_and_a_cruise: 0.1463, central_london_in_england: 0.1361}
     source: compiled
     evidence: [travel-agent-0-000043#5]
-  - rule: IF customer who_would, topic london THEN say travel_on_your_own_with_a_city_guide
-    support: 19
-    probability: 0.7317
-    alternatives: {museums_a_west_end_show_and_a_cruise: 0.162, five_nights: 0.1062}
-    source: compiled
-    evidence: [travel-agent-0-000040#8, travel-agent-0-000054#3, travel-agent-0-000083#7]
-  - rule: IF customer collecting_some, topic london THEN say twelve_hundred_dollars
+  - rule: IF customer budget_is_pretty_small, topic london THEN say twelve_hundred_dollars
     support: 3
     probability: 0.1735
     alternatives: {museums_a_west_end_show_and_a_cruise: 0.161, central_london_in_england: 0.1472, london_trip_central_england: 0.1467}
@@ -518,7 +513,7 @@ rules:
     alternatives: {five_nights: 0.163, museums_a_west_end_show_and_a_cruise: 0.14}
     source: compiled
     evidence: [travel-agent-0-000074#12, travel-agent-0-000112#9]
-  - rule: IF customer what_can, topic london THEN say museums_a_west_end_show_and_a_cruise
+  - rule: IF customer what_one, topic london THEN say museums_a_west_end_show_and_a_cruise
     support: 11
     probability: 1.0
     source: compiled
@@ -557,16 +552,11 @@ rules:
     alternatives: {central_london_in_england: 0.1558, flights_a_central_hotel_and_one_theater_ticket: 0.1315, five_nights: 0.1163}
     source: compiled
     evidence: [travel-agent-0-000083#3, travel-agent-0-000146#14]
-  - rule: IF customer what_about_the_desert, topic london THEN say london_trip_central_england
+  - rule: IF customer what_about, topic london THEN say london_trip_central_england
     support: 8
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000099#2, travel-agent-0-000158#1, travel-agent-0-000184#1]
-  - rule: IF customer trip_a_group, topic london THEN say travel_on_your_own_with_a_city_guide
-    support: 5
-    probability: 1.0
-    source: compiled
-    evidence: [travel-agent-0-000086#3, travel-agent-0-000129#17]
   - rule: IF unknown, topic london THEN say museums_a_west_end_show_and_a_cruise
     support: 28
     probability: 0.1841
@@ -577,49 +567,50 @@ rules:
   - rule: IF unknown, topic opening THEN say how_can_i_help
     support: 12
     probability: 0.3929
-    alternatives: {trips_the_sahara_desert_london_antarctic_cruise: 0.3186, see_or_great_let_me_help: 0.2737}
+    alternatives: {trips_the_sahara_desert_london_antarctic_cruise: 0.3186, sure_no_or_understand_or_see: 0.2737}
     source: compiled
     evidence: [travel-agent-0-000006#0, travel-agent-0-000018#2, travel-agent-0-000020#1]
   # topic desert (its words: desert, sahara)
   - rule: IF customer what, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 115
     probability: 0.8306
-    alternatives: {flights_the_camel_caravan_tent_camps_and_all: 0.1694}
+    alternatives: {flights_the_camel_tent_camps_and_all_meals: 0.1694}
     source: compiled
     evidence: [travel-agent-0-000008#5, travel-agent-0-000012#11, travel-agent-0-000016#10]
-  - rule: IF customer trip, topic desert THEN say group_of_eight_travelers_with_a_desert_survival
-    support: 101
-    probability: 1.0
+  - rule: IF customer good_or_hey, topic desert THEN say fourteen_nights
+    support: 10
+    probability: 0.5753
+    alternatives: {three_thousand_dollars: 0.4247}
     source: compiled
-    evidence: [travel-agent-0-000001#25, travel-agent-0-000006#2, travel-agent-0-000012#7]
+    evidence: [travel-agent-0-000003#0, travel-agent-0-000030#0, travel-agent-0-000031#2]
   - rule: IF customer how_much, topic desert THEN say three_thousand_dollars
     support: 97
     probability: 0.7702
     alternatives: {fourteen_nights: 0.1947}
     source: compiled
     evidence: [travel-agent-0-000001#18, travel-agent-0-000001#19, travel-agent-0-000001#28]
-  - rule: IF customer what_2, topic desert THEN say flights_the_camel_caravan_tent_camps_and_all
+  - rule: IF customer who, topic desert THEN say group_of_eight_travelers_with_a_desert_survival
+    support: 91
+    probability: 1.0
+    source: compiled
+    evidence: [travel-agent-0-000001#25, travel-agent-0-000006#2, travel-agent-0-000012#7]
+  - rule: IF customer what_2, topic desert THEN say flights_the_camel_tent_camps_and_all_meals
     support: 69
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000001#24, travel-agent-0-000004#6, travel-agent-0-000004#11]
-  - rule: IF customer london, topic desert THEN say sahara_desert_trip_morocco_starting_in_marrakesh
+  - rule: IF customer about_the_london, topic desert THEN say sahara_desert_trip_morocco_starting_in_marrakesh
     support: 58
     probability: 0.8162
     alternatives: {sahara_desert_in_morocco_starting_in_marrakesh: 0.1838}
     source: compiled
     evidence: [travel-agent-0-000005#3, travel-agent-0-000107#4]
-  - rule: IF customer hey_or_hello, topic desert THEN say fourteen_nights
-    support: 7
-    probability: 1.0
-    source: compiled
-    evidence: [travel-agent-0-000030#0, travel-agent-0-000031#2, travel-agent-0-000062#4]
   - rule: IF customer where, topic desert THEN say sahara_desert_in_morocco_starting_in_marrakesh
     support: 70
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000001#21, travel-agent-0-000010#7, travel-agent-0-000012#3]
-  - rule: IF customer what_is_included, topic desert THEN say flights_the_camel_caravan_tent_camps_and_all
+  - rule: IF customer what_is_included, topic desert THEN say flights_the_camel_tent_camps_and_all_meals
     support: 38
     probability: 0.8363
     alternatives: {three_thousand_dollars: 0.1637}
@@ -631,7 +622,7 @@ rules:
     alternatives: {sahara_desert_in_morocco_starting_in_marrakesh: 0.16}
     source: compiled
     evidence: [travel-agent-0-000081#2]
-  - rule: IF customer how, topic desert THEN say fourteen_nights
+  - rule: IF customer length, topic desert THEN say fourteen_nights
     support: 26
     probability: 0.7156
     alternatives: {three_thousand_dollars: 0.177, sahara_desert_trip_morocco_starting_in_marrakesh: 0.102}
@@ -648,7 +639,7 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000100#3]
-  - rule: IF customer how_much_cost, topic desert THEN say three_thousand_dollars
+  - rule: IF customer how_much_2, topic desert THEN say three_thousand_dollars
     support: 17
     probability: 0.7728
     alternatives: {fourteen_nights: 0.1921}
@@ -665,7 +656,7 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000121#3, travel-agent-0-000183#22]
-  - rule: IF customer how_which_does_these_one_cost, topic desert THEN say flights_the_camel_caravan_tent_camps_and_all
+  - rule: IF customer how_which_does_these_one_cost, topic desert THEN say flights_the_camel_tent_camps_and_all_meals
     support: 2
     probability: 0.2279
     alternatives: {sahara_desert_trip_morocco_starting_in_marrakesh: 0.2272, three_thousand_dollars: 0.2262, camel_trekking_sandboarding_and_stargazing: 0.1373}
@@ -674,7 +665,7 @@ rules:
   - rule: IF customer where_go, topic desert THEN say sahara_desert_in_morocco_starting_in_marrakesh
     support: 7
     probability: 0.8553
-    alternatives: {flights_the_camel_caravan_tent_camps_and_all: 0.1447}
+    alternatives: {flights_the_camel_tent_camps_and_all_meals: 0.1447}
     source: compiled
     evidence: [travel-agent-0-000133#9, travel-agent-0-000171#7]
   - rule: IF customer what_can_i_do_on_that_package, topic desert THEN say camel_trekking_sandboarding_and_stargazing
@@ -685,7 +676,7 @@ rules:
   - rule: IF customer sure_kind_or_cabin, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 3
     probability: 0.3642
-    alternatives: {flights_the_camel_caravan_tent_camps_and_all: 0.217, three_thousand_dollars: 0.1902, anything_else: 0.1337}
+    alternatives: {flights_the_camel_tent_camps_and_all_meals: 0.217, three_thousand_dollars: 0.1902, anything_else: 0.1337}
     source: compiled
     evidence: [travel-agent-0-000026#7, travel-agent-0-000100#7, travel-agent-0-000176#9]
   - rule: IF unknown, topic desert THEN say camel_trekking_sandboarding_and_stargazing
@@ -701,12 +692,11 @@ rules:
     alternatives: {about_a_hundred_passengers_and_a_team: 0.161}
     source: compiled
     evidence: [travel-agent-0-000007#8, travel-agent-0-000015#13, travel-agent-0-000018#8]
-  - rule: IF customer trip, topic antarctica THEN say about_a_hundred_passengers_and_a_team
-    support: 90
-    probability: 0.4891
-    alternatives: {about_a_hundred_team_of_naturalist_guides: 0.3264, about_a_hundred_passengers_and_a_team_decide: 0.1845}
+  - rule: IF customer good_or_hey, topic antarctica THEN say ten_days
+    support: 10
+    probability: 1.0
     source: compiled
-    evidence: [travel-agent-0-000000#4, travel-agent-0-000001#4, travel-agent-0-000002#9]
+    evidence: [travel-agent-0-000020#4, travel-agent-0-000022#3, travel-agent-0-000092#3]
   - rule: IF customer how_much, topic antarctica THEN say eight_thousand_dollars
     support: 97
     probability: 0.8079
@@ -719,34 +709,41 @@ rules:
     alternatives: {lasts_ten_days: 0.1667, eight_thousand_dollars: 0.1601}
     source: compiled
     evidence: [travel-agent-0-000002#7, travel-agent-0-000006#4, travel-agent-0-000013#3]
+  - rule: IF customer who, topic antarctica THEN say about_a_hundred_passengers_and_a_team
+    support: 81
+    probability: 0.4889
+    alternatives: {about_a_hundred_passengers_and_a_team_can: 0.3262, about_a_hundred_passengers_and_a_team_decide: 0.1849}
+    source: compiled
+    evidence: [travel-agent-0-000000#4, travel-agent-0-000002#9, travel-agent-0-000015#14]
   - rule: IF customer what_2, topic antarctica THEN say cabin_all_meals_and_the_expedition_gear
     support: 64
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000008#4, travel-agent-0-000021#9, travel-agent-0-000023#8]
-  - rule: IF customer london, topic antarctica THEN say antarctic_cruise_peninsula_sailing_from_ushuaia
+  - rule: IF customer about_the_london, topic antarctica THEN say antarctic_cruise_peninsula_sailing_from_ushuaia
     support: 60
     probability: 0.8141
     alternatives: {antarctic_peninsula_sailing_from_ushuaia: 0.1859}
     source: compiled
     evidence: [travel-agent-0-000000#3, travel-agent-0-000006#3, travel-agent-0-000025#2]
-  - rule: IF customer hey_or_hello, topic antarctica THEN say ten_days
-    support: 6
-    probability: 1.0
-    source: compiled
-    evidence: [travel-agent-0-000020#4, travel-agent-0-000092#3, travel-agent-0-000117#6]
   - rule: IF customer where, topic antarctica THEN say antarctic_peninsula_sailing_from_ushuaia
     support: 64
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000019#6, travel-agent-0-000021#10, travel-agent-0-000022#13]
-  - rule: IF customer about_desert, topic antarctica THEN say antarctic_cruise_peninsula_sailing_from_ushuaia
+  - rule: IF customer desert, topic antarctica THEN say antarctic_cruise_peninsula_sailing_from_ushuaia
     support: 57
     probability: 0.8342
     alternatives: {antarctic_peninsula_sailing_from_ushuaia: 0.1658}
     source: compiled
     evidence: [travel-agent-0-000002#6, travel-agent-0-000009#5, travel-agent-0-000126#2]
-  - rule: IF customer how, topic antarctica THEN say ten_days
+  - rule: IF customer trip, topic antarctica THEN say about_a_hundred_passengers_and_a_team
+    support: 33
+    probability: 0.4862
+    alternatives: {about_a_hundred_passengers_and_a_team_can: 0.3336, about_a_hundred_passengers_and_a_team_decide: 0.1802}
+    source: compiled
+    evidence: [travel-agent-0-000001#4, travel-agent-0-000019#5, travel-agent-0-000023#3]
+  - rule: IF customer length, topic antarctica THEN say ten_days
     support: 22
     probability: 0.5764
     alternatives: {eight_thousand_dollars: 0.1627, lasts_ten_days: 0.1579, antarctic_cruise_peninsula_sailing_from_ushuaia: 0.1031}
@@ -758,18 +755,12 @@ rules:
     alternatives: {antarctic_cruise_peninsula_sailing_from_ushuaia: 0.1424, eight_thousand_dollars: 0.1238}
     source: compiled
     evidence: [travel-agent-0-000001#37, travel-agent-0-000018#7, travel-agent-0-000023#14]
-  - rule: IF customer who_would, topic antarctica THEN say about_a_hundred_passengers_and_a_team
-    support: 20
-    probability: 0.4058
-    alternatives: {about_a_hundred_team_of_naturalist_guides: 0.2832, about_a_hundred_passengers_and_a_team_decide: 0.1507}
-    source: compiled
-    evidence: [travel-agent-0-000019#5, travel-agent-0-000023#3, travel-agent-0-000028#3]
   - rule: IF customer where_is_the_trip_again, topic antarctica THEN say antarctic_peninsula_sailing_from_ushuaia
     support: 16
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000009#6, travel-agent-0-000022#7, travel-agent-0-000129#9]
-  - rule: IF customer how_much_cost, topic antarctica THEN say eight_thousand_dollars
+  - rule: IF customer how_much_2, topic antarctica THEN say eight_thousand_dollars
     support: 17
     probability: 0.8106
     alternatives: {ten_days: 0.1894}
@@ -781,7 +772,7 @@ rules:
     alternatives: {ten_days: 0.1945}
     source: compiled
     evidence: [travel-agent-0-000023#9, travel-agent-0-000073#4, travel-agent-0-000078#13]
-  - rule: IF customer what_can, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
+  - rule: IF customer what_one, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 12
     probability: 1.0
     source: compiled
@@ -803,7 +794,7 @@ rules:
     alternatives: {ten_days: 0.1735, antarctic_peninsula_sailing_from_ushuaia: 0.1426}
     source: compiled
     evidence: [travel-agent-0-000078#3, travel-agent-0-000116#15, travel-agent-0-000166#4]
-  - rule: IF customer what_about_the_desert, topic antarctica THEN say antarctic_cruise_peninsula_sailing_from_ushuaia
+  - rule: IF customer what_about, topic antarctica THEN say antarctic_cruise_peninsula_sailing_from_ushuaia
     support: 8
     probability: 1.0
     source: compiled
@@ -828,6 +819,10 @@ actions:
       - thanks bye
       - thank you goodbye
     size: 172
+    examples:
+      - for your helps
+      - goodbye
+      - thanks for your
   what:
     role: customer
     says:
@@ -843,13 +838,13 @@ actions:
     size: 159
     examples:
       - what activities are there on that trip
-      - what is there to do on that trip
+      - what is there to do on it
       - what can i do on that one
-      - so what would i do on
+      - so what would i do on that package
       - what can i do on the london trip
       - what activities are there on the trip
+      - so what would i do on antarctica
       - what activities are there on this package
-      - so what would i do on the london trip
   nice_or_right_or_huh:
     role: customer
     says:
@@ -860,29 +855,18 @@ actions:
       - hmm okay
       - okay
     size: 154
-  trip:
+    examples:
+      - nice
+  good_or_hey:
     role: customer
     says:
-      - who else goes on that one
-      - will there be other people on that
-      - will there be other people on the trip
-      - is it a group trip
-      - who else goes on the trip
-      - who would i be with on the trip
-      - will there be other people on this one
-      - who would i be with on this one
-      - is that one a group trip
-      - who else goes on this one
-    size: 138
+      - hey
+      - hi
+      - hello
+      - good morning
+    size: 130
     examples:
-      - who else goes on that
-      - will there be other people on that trip
-      - will there be other people on the trip to london
-      - a group trip
-      - who else goes on the trip to london
-      - who would i be with on the trip to london
-      - will there be other people on this package
-      - who would i be with on this package
+      - good
   how_much:
     role: customer
     says:
@@ -897,12 +881,12 @@ actions:
       - how much does the trip cost
     size: 128
     examples:
-      - what is the price of that
+      - what is the price of that one
       - okay how much is that
-      - so uh what does that trips cost
+      - so uh what does that package cost
       - how much is the trip
-      - so uh what does the london trip cost
-      - how much does that trip cost
+      - so uh what does the antarctica trip cost
+      - how much does it cost
       - how much is this package
       - uh what does that one cost
   how_long:
@@ -917,14 +901,36 @@ actions:
     size: 127
     examples:
       - how long is that
-      - how many nights is that
-      - okay and how long is
-      - um how long would the london trip be
+      - how many nights is that one
+      - okay and how long is that package
+      - um how long would the sahara desert trip be
       - and the length of the trip to london
       - how long is this one
-      - how many nights is that package
-      - okay and how long is the desert
-  adventurous_or_looking:
+      - how long is it
+      - how many nights is this package
+  who:
+    role: customer
+    says:
+      - who else goes on that one
+      - will there be other people on that
+      - is it a group trip
+      - who else goes on the trip
+      - who would i be with on the trip
+      - will there be other people on this one
+      - who would i be with on this one
+      - is that one a group trip
+      - who else goes on this one
+    size: 123
+    examples:
+      - who else goes on that trip
+      - will there be other people on that package
+      - a group trip
+      - who else goes on the trip to london
+      - who would i be with on the desert package
+      - will there be other people on this package
+      - who would i be with on this package
+      - is this one a group trip
+  something_or_love_adventure_and_extreme:
     role: customer
     says:
       - i want something really adventurous
@@ -937,6 +943,7 @@ actions:
     size: 113
     examples:
       - i love adventure and extreme
+      - am looking for something cheap i'm a student
       - i'm not sure what
   what_2:
     role: customer
@@ -950,15 +957,14 @@ actions:
       - does that one include meals
     size: 104
     examples:
-      - what comes with that
-      - what do i get with that trip
-      - what is included in the london package
+      - what comes with that trip
+      - what do i get with that one
+      - what is included in the trip
       - does this package include meals
       - what do i get with this package
-      - do i get with the trip
-      - does that one include um meals
-      - what comes with that trip
-  london:
+      - does this one include meals
+      - what comes with that
+  about_the_london:
     role: customer
     says:
       - tell me about the london trip
@@ -976,19 +982,12 @@ actions:
     examples:
       - tell me about the london package
       - can you tell me more about antarctica
-      - what about the city break in
+      - tell me about the city break in london
       - tell me about antarctica
       - i'm interested in
       - tell me about the trip to london
-      - interested in the london package
-      - so um then london trip what is that
-  hey_or_hello:
-    role: customer
-    says:
-      - hey
-      - hello
-      - good morning
-    size: 96
+      - i'm interested in the london trip
+      - so um the trip to london what is that like
   where:
     role: customer
     says:
@@ -1005,10 +1004,10 @@ actions:
       - so where is that
       - where is that trip again
       - where does that go
-      - where does the trip go uh
-      - where would that packages take come
+      - where does the london trip go
       - so where is than package
-      - so where is that trip
+      - where exactly is that package
+      - so where is this one
   what_3:
     role: customer
     says:
@@ -1017,14 +1016,13 @@ actions:
       - what kind of packages do you offer
       - what vacations do you have
     size: 92
-  hi:
-    role: customer
-    says:
-      - hi
-      - hello how are you
-      - hi there
-    size: 89
-  about_desert:
+    examples:
+      - what's available
+      - what trips do you
+      - what kind of packages do
+      - do you have
+      - packages do you offer
+  desert:
     role: customer
     says:
       - can you tell me more about the sahara desert
@@ -1036,14 +1034,39 @@ actions:
       - so um the desert package what is that like
     size: 89
     examples:
-      - can you tell me more about the sahara
+      - can you tell me more about the desert package
       - i'm interested in the desert package
       - so um the sahara desert trip what is that like
-      - tell me about the sahara desert
-      - what about the sahara desert trip
+      - tell me about the sahara
+      - what about the sahara
       - tell me about the desert package
       - so um the london package what is that like
-      - can you tell me more about the desert trip
+      - can you tell me more about the sahara
+  trip:
+    role: customer
+    says:
+      - who would i be with on that
+      - will there be other people on the trip
+      - is that package a group trip
+      - is the trip a group trip
+    size: 57
+    examples:
+      - who would i be with on that package
+      - will there be other people on the trip to london
+      - is this package a group trip
+      - is the sahara desert trip a group trip
+      - who would i be with on it
+      - will there be other people on the sahara desert
+      - is the desert package a group trip
+      - who would i be with on that trip
+  hello_how:
+    role: customer
+    says:
+      - hello how are you
+      - hi there
+    size: 55
+    examples:
+      - hello how are
   what_is_included:
     role: customer
     says:
@@ -1055,9 +1078,9 @@ actions:
       - what is included in that
       - does the trip include meals
       - what is included in this one
-      - at is included in that one
-      - what is includes in that package
       - what is included in that package
+      - what is included in that trip
+      - at is included in that one
   cruise:
     role: customer
     says:
@@ -1071,12 +1094,11 @@ actions:
     examples:
       - what about the antarctic cruise
       - what about the boat cruise to antarctica
-      - so um the boat cruise to antarctica what is so than like
+      - so um antarctica what is that like
       - about the antarctica trip
       - so um the antarctic cruise what is
-      - can you tell me more about the antarctica oh price
       - interested in the boat cruise to antarctica
-  sahara:
+  guess_i_ll_go:
     role: customer
     says:
       - okay i guess i'll go with the sahara desert
@@ -1084,11 +1106,14 @@ actions:
     size: 44
     examples:
       - okay i guess i'll go with the sahara desert trip
-      - i'd like to book the london trip
+      - i'd like to book london
       - okay i guess i'll go with the sahara
-      - i'd like to book
-      - i'd like to book the sahara
-  how:
+      - i'd like to book the desert package
+      - okay i guess i'll go with the antarctica trip
+      - i'd like to book the cruise
+      - okay i guess i'll go with the trip to london
+      - okay i guess i'll go with
+  length:
     role: customer
     says:
       - and the length of that one
@@ -1096,17 +1121,25 @@ actions:
       - okay and how is that
     size: 42
     examples:
-      - and the length of that
-      - um long would that one be
-      - how is that
       - and the length of that trip
       - um how long would that be
+      - how is that
+      - and the length of
+      - um how long would that trip be
+      - and the length of it
+      - and the length of this package
   ll:
     role: customer
     says:
       - i'll come back later
       - i'll think about it
     size: 38
+    examples:
+      - come back later
+      - i'll think about
+      - i'll come back after
+      - think about it
+      - i'll come
   where_would_take:
     role: customer
     says:
@@ -1115,31 +1148,18 @@ actions:
       - so where is the trip to london
     size: 37
     examples:
-      - uh where would the trip take me
+      - uh where would that one take me
       - uh where would the london package take me
-      - so where is the trip
-      - uh where would that take me
-      - eh where would it this package take me
-      - where is the trip to london kayaking
-      - much where would that trip take make
+      - where exactly is the trip to london
       - uh where would the antarctica trip take me
-  who_would:
-    role: customer
-    says:
-      - who would i be with on that
-      - is that package a group trip
-    size: 36
-    examples:
-      - who would i be with on that trip
-      - who would i be with on that package
-  collecting_some:
+      - so where is the trip
+      - uh where would the trip take me
+  budget_is_pretty_small:
     role: customer
     says:
       - my budget is pretty small
       - i'm just collecting some information
     size: 35
-    examples:
-      - i'm just collecting some expedition
   let_s_book:
     role: customer
     says:
@@ -1165,15 +1185,20 @@ actions:
     examples:
       - where is the desert trip again
       - where is the london trip again
-  need_some_time_to_decide:
+  need_some_time:
     role: customer
     says: i need some time to decide
     size: 22
+    examples:
+      - i need some time to
+      - i need some time
   let_me_think_it_over:
     role: customer
     says: let me think it over
     size: 21
-  how_much_cost:
+    examples:
+      - let come think it over
+  how_much_2:
     role: customer
     says:
       - okay how much is it
@@ -1183,7 +1208,6 @@ actions:
       - how much is it
       - know much does this package cost
       - how much does this one cost
-      - how much does his package cost
   what_is_the_price:
     role: customer
     says:
@@ -1204,21 +1228,17 @@ actions:
       - let's book the city break in london
     size: 17
     examples:
-      - let's book the london trip
-      - i'd like to book the city break in london
-      - let's booked the trip two london
-      - let's book the city break i long
       - let's book the london package
-  what_can:
+      - i'd like to book the city break in london
+      - let's book the london trip
+  what_one:
     role: customer
     says:
       - what can i do on this one
       - so what would i do on this package
     size: 16
     examples:
-      - what can i do on this package
       - so what would i do on this one
-      - what can i do on this package uh
   what_comes:
     role: customer
     says:
@@ -1229,9 +1249,8 @@ actions:
       - what comes with the sahara
       - does the sahara desert trip include meals
       - what comes with the desert trip
-      - does the sahara include meals
       - what comes with the it
-      - what comes with the cruise
+      - what comes with the sahara desert trip
   how_long_is_that_one:
     role: customer
     says:
@@ -1239,9 +1258,9 @@ actions:
       - um how long would this package be
     size: 14
     examples:
-      - and how long is that one
-      - um how long would this one
       - okay and how long is that one
+      - um how long would this one
+      - and how long is that one
       - how long would this one be
   where_exactly:
     role: customer
@@ -1258,7 +1277,6 @@ actions:
     says: where does this package go
     size: 10
     examples:
-      - these does this package go
       - where does this one go
   how_much_is_the_desert:
     role: customer
@@ -1269,31 +1287,29 @@ actions:
       - how much is the desert trip
       - how much is the desert you trip
       - how much is the sahara desert
-      - okay how much is the sahara desert
+      - okay how much is the sahara desert trip
   what_would_i_do_on_that_trip:
     role: customer
     says: so what would i do on that trip
     size: 9
     examples:
       - what would i do on that trip
-      - so what would i do on activities trip
-      - so what would i one that trip
-  what_about_the_desert:
+  what_about:
     role: customer
     says: what about the desert
     size: 9
     examples:
-      - what about the desert trip
       - what about the desert package
       - what about the
       - what about the cruise
+      - what about the desert trip
+      - what about the city
   what_can_i_do_on_that_package:
     role: customer
     says: what can i do on that package
     size: 8
     examples:
       - can i do on that package
-      - what can i do oh on that package
       - what can do on that package
   sure_kind_or_cabin:
     role: customer
@@ -1305,7 +1321,6 @@ actions:
     size: 6
     examples:
       - where is the boat cruise to antarctica again
-      - is the boat cruise to antarctica a group trip
   gear_sahara_trip_includes_later:
     role: customer
     says: gear sahara trip includes later
@@ -1314,13 +1329,6 @@ actions:
     role: customer
     says: the plenty of it
     size: 6
-  trip_a_group:
-    role: customer
-    says: is the trip a group trip
-    size: 6
-    examples:
-      - is the sahara desert trip a group trip
-      - is that trip a group
   um:
     role: customer
     says: um
@@ -1329,14 +1337,12 @@ actions:
     role: customer
     says: what is her to no on this one
     size: 5
-  would_i_do_on_the_boat_cruise_to_antarctica:
+  what_boat_cruise_to_antarctica:
     role: customer
     says: so what would i do on the boat cruise to antarctica
     size: 5
     examples:
       - what can i do on the boat cruise to antarctica
-      - who would i be with on the boat cruise to antarctica
-      - who would if by it on the boat cruise to antarctica
   thanks_2:
     role: agent
     says:
@@ -1344,6 +1350,14 @@ actions:
       - thank you for coming have a great day
       - bye have a nice day
     size: 174
+    examples:
+      - for stopping by
+      - thank you for coming have a great
+      - have a nice day
+      - thanks for
+      - thank you for coming have a
+      - bye have a day
+      - you for coming have a great day
   how_can_i_help:
     role: agent
     says:
@@ -1352,6 +1366,15 @@ actions:
       - hi how can i help
       - hi there how can i help you today
     size: 160
+    examples:
+      - good morning what can i do for
+      - hello welcome how can i
+      - how can i help
+      - hi there how can i help you
+      - what can i do for you
+      - hello welcome how can help
+      - his how can i help
+      - hi how can i help you today
   anything_else:
     role: agent
     says:
@@ -1359,20 +1382,38 @@ actions:
       - is there anything else you would like to know
       - anything else
     size: 140
-  see_or_great_let_me_help:
+    examples:
+      - you have any other questions
+      - there anything else you would like to know
+      - do you have any other
+      - is there anything else you would like to
+      - have any other questions
+      - is there anything else you would
+  sure_no_or_understand_or_see:
     role: agent
     says:
+      - i understand
       - okay i see
       - great let me help you with that
       - sure no problem
     size: 119
-  great_choice:
+    examples:
+      - okay i
+      - sure no
+      - no problem
+  wonderful_let:
     role: agent
     says:
       - okay that's a great choice
       - wonderful let's get you booked
       - great choice i'll book it for you
     size: 98
+    examples:
+      - that's a great choice
+      - wonderful let's get you looking
+      - okay that's a great
+      - wonderful let's get you
+      - wonderful let's
   trips_the_sahara_desert_london_antarctic_cruise:
     role: agent
     says:
@@ -1380,6 +1421,15 @@ actions:
       - we have three packages the sahara desert trip, the london trip and the antarctic cruise
       - right now we offer the sahara desert trip, the london trip and the antarctic cruise
     size: 96
+    examples:
+      - three trips the sahara desert trip, the london trip and the antarctic cruise
+      - three packages the sahara desert trip, the london trip and the antarctic cruise
+      - right now we offer the sahara desert the london trip and the antarctic cruise so
+      - there are three trips the sahara desert trip, the london trip and
+      - we have three packages the sahara desert trip, the london trip and
+      - we offer the sahara desert trip, the london trip and them antarctic cruise
+      - there are three trips the sahara desert trip, london trip and the antarctic cruise
+      - three packages the sahara desert the london trip and the antarctic cruise
   museums_a_west_end_show_and_a_cruise:
     role: agent
     says:
@@ -1389,14 +1439,22 @@ actions:
       - there is museums a west end show and a cruise on the thames which is perfect for an adventurer
     size: 84
     examples:
+      - museums a west end show and a cruise on the thames
+      - the highlights are museums a west end she and a cruise on the thames
       - enjoy museums a west end show and a cruise on the thames
-      - museums a west end show and a cruise on the thames which is perfect for an adventurer
+      - you can enjoy museums a west end show and a cruise on the thames which is perfect for an adventurer
+      - there is museums a west end show and a cruise on the
   sahara_desert_trip_morocco_starting_in_marrakesh:
     role: agent
     says:
       - the sahara desert trip goes to the sahara desert in morocco starting in marrakesh it's a great trip
       - the sahara desert trip takes you to the sahara desert in morocco starting in marrakesh
     size: 82
+    examples:
+      - desert trip takes you to the sahara desert in morocco starting in marrakesh
+      - the sahara desert trip takes you to the sahara desert in morocco
+      - the ushuaia desert trip takes you to the sahara desert in morocco starting in marrakesh
+      - the sahara desert trip thames you to the sahara desert in morocco starting in marrakesh
   fourteen_nights:
     role: agent
     says:
@@ -1406,7 +1464,11 @@ actions:
       - it lasts fourteen nights
     size: 81
     examples:
+      - nights
+      - the trip is fourteen eight
+      - that is fourteen
       - it lasts fourteen eight
+      - fourteen nights a
   london_trip_central_england:
     role: agent
     says:
@@ -1414,6 +1476,10 @@ actions:
       - the london trip goes to central london in england it's a great trip
       - the london trip takes you to central london in england
     size: 80
+    examples:
+      - sure the london trip visits central long in
+      - the london trip takes you
+      - the trip takes you to central london england
   three_thousand_dollars:
     role: agent
     says:
@@ -1423,37 +1489,56 @@ actions:
       - the price is three thousand dollars
     size: 73
     examples:
+      - fit costs three thousand dollars
+      - three thousand dollars
       - three thousand dollars in
+      - it costs three thousand dollars i
+      - that is three thousand
   group_of_eight_travelers_with_a_desert_survival:
     role: agent
     says:
       - a group of eight travelers with a desert survival guide
       - you will be with a group of eight travelers with a desert survival guide
     size: 70
-  time:
+    examples:
+      - it is a group of eight travelers with a desert survival guide
+      - will be with a group of eight travelers with a desert survival guide
+      - a group of eight travelers with a desert survival guide if that helps you decide
+      - you will be with a group of eight travelers with a desert survival
+      - fit is a group of eight travelers with a desert survival guide
+      - it is a group of eight travelers with a desert survival guide if that helps you decide
+      - a group on eight travelers with a desert survival guide
+      - you will he with a group on eight travelers with a desert survival guide
+  sure_come_back:
     role: agent
     says:
       - sure come back any time
       - of course here is a brochure
       - no problem take your time
     size: 70
+    examples:
+      - sure come back
   camel_trekking_sandboarding_and_stargazing:
     role: agent
     says:
       - camel trekking sandboarding and stargazing
-      - you can enjoy camel trekking sandboarding and stargazing which is perfect for an adventurer
       - there is camel trekking sandboarding and stargazing
       - you can enjoy camel trekking sandboarding and stargazing
     size: 70
     examples:
-      - camel trekking sandboarding and stargazing which is perfect for an adventurer
-      - you can enjoy camel thing sandboarding and stargazing which is pretty an adventurer
+      - the highlights are camel trekking sandboarding and stargazing
+      - you can enjoy camel trekking sandboarding end stargazing
+      - camel trekking sandboarding
   travel_on_your_own_with_a_city_guide:
     role: agent
     says:
       - you travel on your own with a city guide on the first day
       - you will be with you travel on your own with a city guide on the first day
     size: 68
+    examples:
+      - it is you travel on your own with a city guide on the first day
+      - your own with a city guide on the first day
+      - you travel on your own with a city guide on the first day just so you can compare
   central_london_in_england:
     role: agent
     says:
@@ -1463,6 +1548,7 @@ actions:
       - you would be in central london in england
     size: 68
     examples:
+      - london in england
       - would be in central london in england
   antarctic_cruise_peninsula_sailing_from_ushuaia:
     role: agent
@@ -1471,6 +1557,12 @@ actions:
       - sure the antarctic cruise visits the antarctic peninsula sailing from ushuaia
       - the antarctic cruise goes to the antarctic peninsula sailing from ushuaia it's a great trip
     size: 67
+    examples:
+      - them antarctic cruise takes you to the antarctic peninsula sailing from ushuaia
+      - sure the antarctic cruise visits the antarctic peninsula
+      - takes you to the antarctic peninsula sailing from ushuaia
+      - are the antarctic cruise visits the antarctic peninsula sailing ushuaia
+      - the antarctic cruise takes you to the antarctic peninsula sailing group ushuaia
   sahara_desert_in_morocco_starting_in_marrakesh:
     role: agent
     says:
@@ -1482,10 +1574,11 @@ actions:
       - it goes to the sahara desert in morocco starting in marrakesh so you will get plenty of adventure
     size: 67
     examples:
+      - it a goes to the sahara desert in morocco starting in marrakesh
+      - to the sahara desert in morocco starting in marrakesh
       - that is the sahara desert
-      - about good be in the sahara in morocco starting in marrakesh
       - it goes to the sahara desert in morocco starting in marrakesh which is perfect for an adventurer
-      - it goes to the sahara desert in morocco stargazing in it marrakesh so you will get plenty of adventure
+      - the sahara desert in morocco starting in
   flights_a_central_hotel_and_one_theater_ticket:
     role: agent
     says:
@@ -1495,9 +1588,10 @@ actions:
       - it comes with flights a central hotel and one theater ticket
     size: 67
     examples:
+      - flights a central hotel and one theater ticket
+      - flights a central hotel and one theater ticket are included so it should fit your budget
       - that includes flights a central hotel and one
-      - it comes with flights a central hotel and one theater takes
-  flights_the_camel_caravan_tent_camps_and_all:
+  flights_the_camel_tent_camps_and_all_meals:
     role: agent
     says:
       - it comes with flights the camel caravan tent camps and all meals
@@ -1507,6 +1601,7 @@ actions:
     examples:
       - flights the camel caravan tent camps and all meals are included
       - get flights the camel caravan tent camps and all meals
+      - that includes flights the camel tent camps and all meals
       - flights the camel caravan tent camps and all meals
   twelve_hundred_dollars:
     role: agent
@@ -1517,7 +1612,10 @@ actions:
       - twelve hundred dollars in total
     size: 64
     examples:
+      - the price is there hundred dollars
+      - that is twelve hundred
       - twelve hundred dollars in today
+      - twelve hundred dollars total
   five_nights:
     role: agent
     says:
@@ -1526,15 +1624,23 @@ actions:
       - that is five nights
       - the trip is five nights
     size: 63
+    examples:
+      - lasts five nights
   penguin_watching_kayaking_among_icebergs:
     role: agent
     says:
       - penguin watching kayaking among icebergs and zodiac landings
       - the highlights are penguin watching kayaking among icebergs and zodiac landings
       - you can enjoy penguin watching kayaking among icebergs and zodiac landings
+      - are penguin watching kayaking among icebergs and zodiac landings which is perfect for an adventurer
     size: 56
     examples:
+      - there is penguin watching kayaking among icebergs and zodiac landings
+      - then highlights are penguin watching kayaking among icebergs and zodiac london
       - enjoy penguin watching kayaking among icebergs and zodiac landings
+      - penguin watching kayaking among icebergs and zodiac landings which is perfect for an adventurer
+      - there is penguin watching kayaking among icebergs and today landings
+      - there is penguin watching kayaking among
   eight_thousand_dollars:
     role: agent
     says:
@@ -1544,6 +1650,7 @@ actions:
       - the price is eight thousand dollars
     size: 52
     examples:
+      - that eight thousand dollars
       - costs eight thousand dollars
       - eight thousand dollars in today
       - the price is eight thousand compare
@@ -1555,9 +1662,13 @@ actions:
       - that is the antarctic peninsula sailing from ushuaia
     size: 49
     examples:
+      - it goes to the antarctic peninsula sailing from ushuaia
+      - you would be in the antarctic peninsula sailing from ushuaia
+      - that is the antarctic peninsula sailing ushuaia
       - antarctic peninsula sailing from ushuaia
       - the antarctic peninsula sailing from ushuaia so you will get plenty of adventure
-      - you would be in the antarctic peninsula sailing from ushuaia
+      - it goes the antarctic peninsula sailing from ushuaia
+      - sailing from ushuaia
   ten_days:
     role: agent
     says:
@@ -1568,10 +1679,9 @@ actions:
     size: 48
     examples:
       - ten day
-      - that his ten days just so you can compare
-      - the trip is ten day
-      - it as ten days
       - it lasts ten days just so you can compare
+      - the trip is ten day
+      - that his ten days just so you can compare
   cabin_all_meals_and_the_expedition_gear:
     role: agent
     says:
@@ -1579,29 +1689,32 @@ actions:
       - you get your cabin all meals and the expedition gear
     size: 41
     examples:
-      - you get your cabin all meals and gear
+      - that includes your cabin all meals and the expedition gear
+      - it comes with your cabin all meals and the expedition gear
   about_a_hundred_passengers_and_a_team:
     role: agent
     says:
       - it is about a hundred passengers and a team of naturalist guides
       - you will be with about a hundred passengers and a team of naturalist guides
     size: 38
-  about_a_hundred_team_of_naturalist_guides:
+    examples:
+      - about a hundred passengers and a team of naturalist guides
+      - you will be about a hundred passengers and a team of naturalist guides
+      - passengers and a team of naturalist guides
+      - you will bye with about as hundred passengers and a team of naturalist guides
+  about_a_hundred_passengers_and_a_team_can:
     role: agent
     says: it is about a hundred passengers and a team of naturalist guides just so you can compare
     size: 10
     examples:
       - about a hundred passengers and a team of naturalist guides just so you can compare
       - you will be with about a hundred passengers and a team of naturalist guides just so you can compare
-      - about a hundred adventure and a team on naturalist guides just so you can compare
-      - you will be and with about a hundred adventure and team naturalist guides just so you can compare
   about_a_hundred_passengers_and_a_team_decide:
     role: agent
     says: about a hundred passengers and a team of naturalist guides if that helps you decide
     size: 6
     examples:
       - it is about a hundred passengers and a team of naturalist guides if that helps you decide
-      - it is about a hundred passengers and a team of naturalist guides if helps decide
   lasts_ten_days:
     role: agent
     says: it lasts ten days

@@ -1,5 +1,5 @@
 # travel-agent-meaning: compiled by cuecard from build/travel-agent.jsonl (192 interactions, 2528 turns).
-# 5 topics (closing, london, opening, desert, antarctica), 45 customer acts, 33 agent acts, 112 rules.
+# 5 topics (closing, london, opening, desert, antarctica), 43 customer acts, 33 agent acts, 105 rules.
 # Below: the topics (what moves the state to each: its triggers and words), the rules (those without a
 # topic, then each topic's), and the acts (what each says, its size, examples).
 # `cuecard show FILE` prints the rules as a table; `cuecard show FILE --action ACT` one act.
@@ -61,12 +61,12 @@ compiled:
   counts:
     interactions: 192
     turns: 2528
-    customer_acts: 50
+    customer_acts: 48
     agent_acts: 35
     customer_clustered: 0.9157
     agent_clustered: 0.8877
     topics: 5
-    rules: 112
+    rules: 105
 matcher:
   threshold: 0.4
   keyword_weight: 0.5
@@ -78,24 +78,24 @@ matcher:
 topics:
   closing:
     actions:
-      - great_choice
+      - wonderful_let
       - thanks_2
-      - time
+      - sure_come_back
       - let_s_book_london
       - thanks
-      - guess_i_ll_go_with_the_sahara
+      - guess_i_ll_go
       - let_s_book
       - ll
-      - let_me_think_it_over
+      - need_some_time
     triggers:
       - thanks
-      - guess_i_ll_go_with_the_sahara
-      - let_me_think_it_over
+      - guess_i_ll_go
+      - need_some_time
       - let_s_book_london
       - let_s_book
       - thanks_2
-      - great_choice
-      - time
+      - wonderful_let
+      - sure_come_back
   london:
     actions:
       - travel_on_your_own_with_a_city_guide
@@ -108,7 +108,7 @@ topics:
       - how_long
       - london_trip_central_england
       - what_can_i_do_on_that_package
-      - how_much_cost
+      - how_much_2
       - what
       - would_be_in_central_london_in_england
     triggers:
@@ -127,19 +127,19 @@ topics:
   opening:
     actions:
       - trips_the_sahara_desert_london_antarctic_cruise
-      - understand_or_see
+      - sure_no_or_understand_or_see
       - how_can_i_help
-      - hey_or_hello
-      - adventurous_or_looking_or_collecting_some
+      - good
+      - something_or_love_adventure_and_extreme_or_not_sure_what
       - what_3
-      - hi
+      - hello
     triggers:
-      - hi
+      - hello
       - what_3
-      - adventurous_or_looking_or_collecting_some
+      - something_or_love_adventure_and_extreme_or_not_sure_what
       - how_can_i_help
       - trips_the_sahara_desert_london_antarctic_cruise
-      - understand_or_see
+      - sure_no_or_understand_or_see
   desert:
     actions:
       - group_of_eight_travelers_with_a_desert_survival
@@ -147,15 +147,15 @@ topics:
       - sahara_desert_in_morocco_starting_in_marrakesh
       - camel_trekking_sandboarding_and_stargazing
       - three_thousand_dollars
-      - flights_caravan_tent_camps_and_all_meals
+      - flights_the_camel_tent_camps_and_all_meals
       - sahara_desert_trip_morocco_starting_in_marrakesh
-      - about_desert
+      - desert
       - where
-      - where_is_the_trip_again
-      - what_can
-      - what_comes
-      - sahara_morocco_starting_in_marrakesh
-      - trip
+      - where_again
+      - what_one
+      - what_comes_with_the_trip
+      - would_be_in_the_sahara_desert_in_morocco
+      - who
     triggers:
       - group_of_eight_travelers_with_a_desert_survival
       - sahara_desert_trip_morocco_starting_in_marrakesh
@@ -163,8 +163,8 @@ topics:
       - sahara_desert_in_morocco_starting_in_marrakesh
       - camel_trekking_sandboarding_and_stargazing
       - three_thousand_dollars
-      - flights_caravan_tent_camps_and_all_meals
-      - sahara_morocco_starting_in_marrakesh
+      - flights_the_camel_tent_camps_and_all_meals
+      - would_be_in_the_sahara_desert_in_morocco
     words:
       - desert
       - sahara
@@ -176,7 +176,6 @@ topics:
       - eight_thousand_dollars
       - cabin_all_meals_and_the_expedition_gear
       - ten_days
-      - about_a_hundred_team_of_naturalist_guides
       - about_a_hundred_passengers_and_a_team_decide
       - lasts_ten_days
       - antarctic_cruise_peninsula_sailing_from_ushuaia
@@ -190,7 +189,6 @@ topics:
       - eight_thousand_dollars
       - cabin_all_meals_and_the_expedition_gear
       - ten_days
-      - about_a_hundred_team_of_naturalist_guides
       - about_a_hundred_passengers_and_a_team_decide
       - lasts_ten_days
     words:
@@ -216,15 +214,9 @@ rules:
     probability: 0.7717
     source: compiled
     evidence: [travel-agent-0-000001#13, travel-agent-0-000001#17, travel-agent-0-000001#22]
-  - rule: IF customer trip THEN say travel_on_your_own_with_a_city_guide
-    support: 47
-    probability: 0.4017
-    alternatives: {group_of_eight_travelers_with_a_desert_survival: 0.3675, about_a_hundred_passengers_and_a_team: 0.1624}
-    source: compiled
-    evidence: [travel-agent-0-000000#4, travel-agent-0-000000#7, travel-agent-0-000001#4]
-  - rule: IF customer adventurous_or_looking_or_collecting_some THEN say understand_or_see
+  - rule: IF customer something_or_love_adventure_and_extreme_or_not_sure_what THEN say sure_no_or_understand_or_see
     support: 73
-    probability: 0.7019
+    probability: 0.7157
     source: compiled
     evidence: [travel-agent-0-000000#1, travel-agent-0-000001#1, travel-agent-0-000001#15]
   - rule: IF customer how_much THEN say twelve_hundred_dollars
@@ -239,6 +231,17 @@ rules:
     alternatives: {five_nights: 0.2991, ten_days: 0.215}
     source: compiled
     evidence: [travel-agent-0-000001#27, travel-agent-0-000001#29, travel-agent-0-000001#30]
+  - rule: IF customer who THEN say travel_on_your_own_with_a_city_guide
+    support: 43
+    probability: 0.4135
+    alternatives: {group_of_eight_travelers_with_a_desert_survival: 0.3558, about_a_hundred_passengers_and_a_team: 0.1923}
+    source: compiled
+    evidence: [travel-agent-0-000000#4, travel-agent-0-000000#7, travel-agent-0-000001#25]
+  - rule: IF customer hello THEN say how_can_i_help
+    support: 82
+    probability: 0.8913
+    source: compiled
+    evidence: [travel-agent-0-000003#0, travel-agent-0-000012#14, travel-agent-0-000017#0]
   - rule: IF customer where THEN say central_london_in_england
     support: 34
     probability: 0.3617
@@ -248,7 +251,7 @@ rules:
   - rule: IF customer what_2 THEN say flights_a_central_hotel_and_one_theater_ticket
     support: 38
     probability: 0.4634
-    alternatives: {flights_caravan_tent_camps_and_all_meals: 0.3171, cabin_all_meals_and_the_expedition_gear: 0.1707}
+    alternatives: {flights_the_camel_tent_camps_and_all_meals: 0.3171, cabin_all_meals_and_the_expedition_gear: 0.1707}
     source: compiled
     evidence: [travel-agent-0-000001#24, travel-agent-0-000002#1, travel-agent-0-000004#6]
   - rule: IF customer about_the_london THEN say london_trip_central_england
@@ -257,31 +260,32 @@ rules:
     alternatives: {antarctic_cruise_peninsula_sailing_from_ushuaia: 0.1807}
     source: compiled
     evidence: [travel-agent-0-000000#3, travel-agent-0-000000#6, travel-agent-0-000001#31]
-  - rule: IF customer hey_or_hello THEN say how_can_i_help
-    support: 60
-    probability: 0.7317
-    source: compiled
-    evidence: [travel-agent-0-000000#0, travel-agent-0-000005#0, travel-agent-0-000007#7]
   - rule: IF customer what_3 THEN say trips_the_sahara_desert_london_antarctic_cruise
     support: 74
-    probability: 0.9487
+    probability: 0.9737
     source: compiled
     evidence: [travel-agent-0-000000#2, travel-agent-0-000001#2, travel-agent-0-000005#2]
-  - rule: IF customer hi THEN say how_can_i_help
-    support: 62
-    probability: 0.9538
-    source: compiled
-    evidence: [travel-agent-0-000003#0, travel-agent-0-000017#0, travel-agent-0-000018#0]
-  - rule: IF customer about_desert THEN say sahara_desert_trip_morocco_starting_in_marrakesh
+  - rule: IF customer desert THEN say sahara_desert_trip_morocco_starting_in_marrakesh
     support: 56
     probability: 0.7273
     alternatives: {london_trip_central_england: 0.1039}
     source: compiled
     evidence: [travel-agent-0-000000#5, travel-agent-0-000001#8, travel-agent-0-000001#12]
+  - rule: IF customer good THEN say how_can_i_help
+    support: 40
+    probability: 0.7843
+    source: compiled
+    evidence: [travel-agent-0-000000#0, travel-agent-0-000005#0, travel-agent-0-000007#7]
+  - rule: IF customer group_trip THEN say group_of_eight_travelers_with_a_desert_survival
+    support: 21
+    probability: 0.5
+    alternatives: {about_a_hundred_passengers_and_a_team: 0.2381, travel_on_your_own_with_a_city_guide: 0.2143}
+    source: compiled
+    evidence: [travel-agent-0-000001#4, travel-agent-0-000001#11, travel-agent-0-000001#23]
   - rule: IF customer what_is_included THEN say cabin_all_meals_and_the_expedition_gear
     support: 19
     probability: 0.3958
-    alternatives: {flights_caravan_tent_camps_and_all_meals: 0.2708, flights_a_central_hotel_and_one_theater_ticket: 0.25}
+    alternatives: {flights_the_camel_tent_camps_and_all_meals: 0.2708, flights_a_central_hotel_and_one_theater_ticket: 0.25}
     source: compiled
     evidence: [travel-agent-0-000001#26, travel-agent-0-000002#5, travel-agent-0-000007#1]
   - rule: IF customer cruise THEN say antarctic_cruise_peninsula_sailing_from_ushuaia
@@ -289,64 +293,53 @@ rules:
     probability: 0.9189
     source: compiled
     evidence: [travel-agent-0-000001#3, travel-agent-0-000006#5, travel-agent-0-000015#12]
-  - rule: IF customer guess_i_ll_go_with_the_sahara THEN say great_choice
+  - rule: IF customer guess_i_ll_go THEN say wonderful_let
     support: 36
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000002#10, travel-agent-0-000005#6, travel-agent-0-000007#10]
-  - rule: IF customer how THEN say five_nights
+  - rule: IF customer need_some_time THEN say sure_come_back
+    support: 21
+    probability: 0.7
+    alternatives: {course_here_is_a_brochure: 0.1333, how_can_i_help: 0.1}
+    source: compiled
+    evidence: [travel-agent-0-000001#0, travel-agent-0-000008#8, travel-agent-0-000011#8]
+  - rule: IF customer length THEN say five_nights
     support: 18
     probability: 0.6
     alternatives: {fourteen_nights: 0.2333, ten_days: 0.1}
     source: compiled
     evidence: [travel-agent-0-000023#6, travel-agent-0-000024#5, travel-agent-0-000035#5]
-  - rule: IF customer where_would_take THEN say antarctic_peninsula_sailing_from_ushuaia
+  - rule: IF customer where_take THEN say antarctic_peninsula_sailing_from_ushuaia
     support: 11
     probability: 0.4583
     alternatives: {central_london_in_england: 0.2917, sahara_desert_in_morocco_starting_in_marrakesh: 0.1667}
     source: compiled
     evidence: [travel-agent-0-000001#7, travel-agent-0-000021#5, travel-agent-0-000040#6]
-  - rule: IF customer ll THEN say time
-    support: 27
-    probability: 1.0
+  - rule: IF customer ll THEN say sure_come_back
+    support: 18
+    probability: 0.6667
+    alternatives: {course_here_is_a_brochure: 0.3333}
     source: compiled
     evidence: [travel-agent-0-000001#38, travel-agent-0-000003#7, travel-agent-0-000017#10]
-  - rule: IF customer who_would THEN say group_of_eight_travelers_with_a_desert_survival
-    support: 12
-    probability: 0.5
-    alternatives: {about_a_hundred_passengers_and_a_team: 0.25, about_a_hundred_team_of_naturalist_guides: 0.125, travel_on_your_own_with_a_city_guide: 0.125}
-    source: compiled
-    evidence: [travel-agent-0-000001#11, travel-agent-0-000001#23, travel-agent-0-000007#4]
-  - rule: IF customer let_s_book THEN say great_choice
+  - rule: IF customer let_s_book THEN say wonderful_let
     support: 19
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000009#1, travel-agent-0-000010#10, travel-agent-0-000016#13]
-  - rule: IF customer where_is_the_trip_again THEN say sahara_desert_in_morocco_starting_in_marrakesh
+  - rule: IF customer where_again THEN say sahara_desert_in_morocco_starting_in_marrakesh
     support: 14
     probability: 0.6667
     alternatives: {central_london_in_england: 0.1905, antarctic_peninsula_sailing_from_ushuaia: 0.1429}
     source: compiled
     evidence: [travel-agent-0-000004#4, travel-agent-0-000009#6, travel-agent-0-000022#7]
-  - rule: IF customer need_some_time_to_decide THEN say time
-    support: 11
-    probability: 0.7857
-    alternatives: {how_can_i_help: 0.2143}
-    source: compiled
-    evidence: [travel-agent-0-000001#0, travel-agent-0-000011#8, travel-agent-0-000024#6]
-  - rule: IF customer let_me_think_it_over THEN say time
-    support: 14
-    probability: 0.875
-    alternatives: {anything_else: 0.125}
-    source: compiled
-    evidence: [travel-agent-0-000008#8, travel-agent-0-000054#7, travel-agent-0-000058#17]
-  - rule: IF customer how_much_cost THEN say twelve_hundred_dollars
+  - rule: IF customer how_much_2 THEN say twelve_hundred_dollars
     support: 11
     probability: 0.5789
     alternatives: {three_thousand_dollars: 0.3158, eight_thousand_dollars: 0.1053}
     source: compiled
     evidence: [travel-agent-0-000001#32, travel-agent-0-000017#9, travel-agent-0-000020#6]
-  - rule: IF customer budget_is_pretty_small THEN say understand_or_see
+  - rule: IF customer budget_is_pretty_small THEN say sure_no_or_understand_or_see
     support: 8
     probability: 0.8
     alternatives: {thanks_2: 0.2}
@@ -358,17 +351,17 @@ rules:
     alternatives: {eight_thousand_dollars: 0.3529}
     source: compiled
     evidence: [travel-agent-0-000012#8, travel-agent-0-000016#8, travel-agent-0-000023#9]
-  - rule: IF customer let_s_book_london THEN say great_choice
+  - rule: IF customer let_s_book_london THEN say wonderful_let
     support: 14
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000000#8, travel-agent-0-000025#4, travel-agent-0-000028#12]
-  - rule: IF customer what_can THEN say camel_trekking_sandboarding_and_stargazing
+  - rule: IF customer what_one THEN say camel_trekking_sandboarding_and_stargazing
     support: 12
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000004#7, travel-agent-0-000007#9, travel-agent-0-000010#9]
-  - rule: IF customer what_comes THEN say flights_caravan_tent_camps_and_all_meals
+  - rule: IF customer what_comes_with_the_trip THEN say flights_the_camel_tent_camps_and_all_meals
     support: 11
     probability: 1.0
     source: compiled
@@ -395,7 +388,7 @@ rules:
     alternatives: {penguin_watching_kayaking_among_icebergs: 0.4}
     source: compiled
     evidence: [travel-agent-0-000078#3, travel-agent-0-000083#3, travel-agent-0-000110#10]
-  - rule: IF customer what_about_the_desert THEN say sahara_desert_trip_morocco_starting_in_marrakesh
+  - rule: IF customer what_about THEN say sahara_desert_trip_morocco_starting_in_marrakesh
     support: 4
     probability: 0.4444
     alternatives: {london_trip_central_england: 0.3333, antarctic_cruise_peninsula_sailing_from_ushuaia: 0.2222}
@@ -427,12 +420,6 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000089#1, travel-agent-0-000105#6, travel-agent-0-000113#0]
-  - rule: IF customer trip_a_group THEN say group_of_eight_travelers_with_a_desert_survival
-    support: 3
-    probability: 0.6
-    alternatives: {travel_on_your_own_with_a_city_guide: 0.4}
-    source: compiled
-    evidence: [travel-agent-0-000052#8, travel-agent-0-000086#3, travel-agent-0-000125#5]
   - rule: IF customer um THEN say how_can_i_help
     support: 2
     probability: 1.0
@@ -443,25 +430,25 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000043#2, travel-agent-0-000069#6, travel-agent-0-000084#0]
-  - rule: IF customer would_i_do_on_the_boat_cruise_to_antarctica THEN say penguin_watching_kayaking_among_icebergs
+  - rule: IF customer what_boat_cruise_to_antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 3
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000001#5, travel-agent-0-000023#13, travel-agent-0-000061#3]
   - rule: IF unknown THEN say anything_else
     support: 14
-    probability: 0.0761
+    probability: 0.0765
     source: compiled
     evidence: [travel-agent-0-000001#9, travel-agent-0-000001#14, travel-agent-0-000001#20]
   # topic closing
-  - rule: IF unknown, topic closing THEN say great_choice
+  - rule: IF unknown, topic closing THEN say wonderful_let
     support: 14
-    probability: 0.4656
-    alternatives: {thanks_2: 0.3244, time: 0.1786}
+    probability: 0.487
+    alternatives: {thanks_2: 0.3404, sure_come_back: 0.1336}
     source: compiled
-    evidence: [travel-agent-0-000007#0, travel-agent-0-000030#7, travel-agent-0-000055#13]
+    evidence: [travel-agent-0-000030#7, travel-agent-0-000055#13, travel-agent-0-000061#6]
   # topic london (its words: london, city, break)
-  - rule: IF customer adventurous_or_looking_or_collecting_some, topic london THEN say london_trip_central_england
+  - rule: IF customer something_or_love_adventure_and_extreme_or_not_sure_what, topic london THEN say london_trip_central_england
     support: 8
     probability: 1.0
     source: compiled
@@ -469,45 +456,40 @@ rules:
   - rule: IF customer how_long, topic london THEN say five_nights
     support: 90
     probability: 0.7913
-    alternatives: {twelve_hundred_dollars: 0.1817}
+    alternatives: {twelve_hundred_dollars: 0.1816}
     source: compiled
     evidence: [travel-agent-0-000001#30, travel-agent-0-000002#2, travel-agent-0-000010#5]
-  - rule: IF customer hey_or_hello, topic london THEN say five_nights
-    support: 7
-    probability: 1.0
-    source: compiled
-    evidence: [travel-agent-0-000012#14, travel-agent-0-000046#3, travel-agent-0-000066#16]
-  - rule: IF customer about_desert, topic london THEN say london_trip_central_england
+  - rule: IF customer desert, topic london THEN say london_trip_central_england
     support: 57
-    probability: 0.8331
-    alternatives: {central_london_in_england: 0.1669}
+    probability: 0.8332
+    alternatives: {central_london_in_england: 0.1668}
     source: compiled
     evidence: [travel-agent-0-000004#13, travel-agent-0-000026#8, travel-agent-0-000060#4]
+  - rule: IF customer group_trip, topic london THEN say travel_on_your_own_with_a_city_guide
+    support: 35
+    probability: 0.8381
+    alternatives: {museums_a_west_end_show_and_a_cruise: 0.1619}
+    source: compiled
+    evidence: [travel-agent-0-000040#8, travel-agent-0-000054#3, travel-agent-0-000083#7]
   - rule: IF customer what_is_included, topic london THEN say flights_a_central_hotel_and_one_theater_ticket
     support: 39
-    probability: 0.8185
-    alternatives: {museums_a_west_end_show_and_a_cruise: 0.1815}
+    probability: 0.8175
+    alternatives: {museums_a_west_end_show_and_a_cruise: 0.1825}
     source: compiled
     evidence: [travel-agent-0-000002#5, travel-agent-0-000015#7, travel-agent-0-000055#7]
   - rule: IF customer cruise, topic london THEN say london_trip_central_england
     support: 28
-    probability: 0.7137
-    alternatives: {museums_a_west_end_show_and_a_cruise: 0.1455, central_london_in_england: 0.1408}
+    probability: 0.7139
+    alternatives: {museums_a_west_end_show_and_a_cruise: 0.1453, central_london_in_england: 0.1408}
     source: compiled
     evidence: [travel-agent-0-000043#5]
-  - rule: IF customer where_would_take, topic london THEN say central_london_in_england
+  - rule: IF customer where_take, topic london THEN say central_london_in_england
     support: 20
     probability: 0.5757
     alternatives: {would_be_in_central_london_in_england: 0.3302}
     source: compiled
     evidence: [travel-agent-0-000021#5, travel-agent-0-000040#6, travel-agent-0-000051#5]
-  - rule: IF customer who_would, topic london THEN say travel_on_your_own_with_a_city_guide
-    support: 19
-    probability: 0.7317
-    alternatives: {museums_a_west_end_show_and_a_cruise: 0.162, five_nights: 0.1062}
-    source: compiled
-    evidence: [travel-agent-0-000040#8, travel-agent-0-000054#3, travel-agent-0-000083#7]
-  - rule: IF customer where_is_the_trip_again, topic london THEN say central_london_in_england
+  - rule: IF customer where_again, topic london THEN say central_london_in_england
     support: 18
     probability: 0.6385
     alternatives: {would_be_in_central_london_in_england: 0.3615}
@@ -515,102 +497,97 @@ rules:
     evidence: [travel-agent-0-000024#7, travel-agent-0-000043#3, travel-agent-0-000056#8]
   - rule: IF customer budget_is_pretty_small, topic london THEN say museums_a_west_end_show_and_a_cruise
     support: 2
-    probability: 0.2577
-    alternatives: {travel_on_your_own_with_a_city_guide: 0.168, flights_a_central_hotel_and_one_theater_ticket: 0.1655, central_london_in_england: 0.1468}
+    probability: 0.2578
+    alternatives: {travel_on_your_own_with_a_city_guide: 0.1669, flights_a_central_hotel_and_one_theater_ticket: 0.1657, central_london_in_england: 0.1471}
     source: compiled
     evidence: [travel-agent-0-000138#13, travel-agent-0-000140#7]
   - rule: IF customer what_is_the_price, topic london THEN say twelve_hundred_dollars
     support: 16
-    probability: 0.667
-    alternatives: {five_nights: 0.163, museums_a_west_end_show_and_a_cruise: 0.14}
+    probability: 0.6671
+    alternatives: {five_nights: 0.163, museums_a_west_end_show_and_a_cruise: 0.1398}
     source: compiled
     evidence: [travel-agent-0-000074#12, travel-agent-0-000112#9]
-  - rule: IF customer what_can, topic london THEN say museums_a_west_end_show_and_a_cruise
+  - rule: IF customer what_one, topic london THEN say museums_a_west_end_show_and_a_cruise
     support: 11
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000176#19]
-  - rule: IF customer what_comes, topic london THEN say flights_a_central_hotel_and_one_theater_ticket
+  - rule: IF customer what_comes_with_the_trip, topic london THEN say flights_a_central_hotel_and_one_theater_ticket
     support: 11
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000014#4]
   - rule: IF customer how_long_is_that_one, topic london THEN say five_nights
     support: 10
-    probability: 0.7949
+    probability: 0.7948
     alternatives: {twelve_hundred_dollars: 0.1785}
     source: compiled
     evidence: [travel-agent-0-000036#5, travel-agent-0-000097#8]
   - rule: IF customer how_much_is_the_desert, topic london THEN say twelve_hundred_dollars
     support: 5
-    probability: 0.682
-    alternatives: {five_nights: 0.2868}
+    probability: 0.6821
+    alternatives: {five_nights: 0.2867}
     source: compiled
     evidence: [travel-agent-0-000091#4]
   - rule: IF customer what_would_i_do_on_that_trip, topic london THEN say museums_a_west_end_show_and_a_cruise
     support: 5
-    probability: 0.5983
-    alternatives: {central_london_in_england: 0.153, flights_a_central_hotel_and_one_theater_ticket: 0.1318, five_nights: 0.1169}
+    probability: 0.5981
+    alternatives: {central_london_in_england: 0.1532, flights_a_central_hotel_and_one_theater_ticket: 0.1318, five_nights: 0.1169}
     source: compiled
     evidence: [travel-agent-0-000083#3, travel-agent-0-000146#14]
-  - rule: IF customer what_about_the_desert, topic london THEN say london_trip_central_england
+  - rule: IF customer what_about, topic london THEN say london_trip_central_england
     support: 8
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000099#2, travel-agent-0-000158#1, travel-agent-0-000184#1]
-  - rule: IF customer trip_a_group, topic london THEN say travel_on_your_own_with_a_city_guide
-    support: 5
-    probability: 1.0
-    source: compiled
-    evidence: [travel-agent-0-000086#3, travel-agent-0-000129#17]
   - rule: IF unknown, topic london THEN say museums_a_west_end_show_and_a_cruise
     support: 28
-    probability: 0.1766
-    alternatives: {travel_on_your_own_with_a_city_guide: 0.144, flights_a_central_hotel_and_one_theater_ticket: 0.1288, london_trip_central_england: 0.1228}
+    probability: 0.1755
+    alternatives: {travel_on_your_own_with_a_city_guide: 0.144, flights_a_central_hotel_and_one_theater_ticket: 0.1281, london_trip_central_england: 0.1219}
     source: compiled
     evidence: [travel-agent-0-000008#1, travel-agent-0-000008#2, travel-agent-0-000010#1]
   # topic opening
-  - rule: IF customer need_some_time_to_decide, topic opening THEN say how_can_i_help
+  - rule: IF customer need_some_time, topic opening THEN say how_can_i_help
     support: 3
-    probability: 1.0
+    probability: 0.977
     source: compiled
     evidence: [travel-agent-0-000001#0, travel-agent-0-000058#0, travel-agent-0-000082#6]
   - rule: IF unknown, topic opening THEN say how_can_i_help
     support: 12
-    probability: 0.3892
-    alternatives: {trips_the_sahara_desert_london_antarctic_cruise: 0.3156, understand_or_see: 0.2711}
+    probability: 0.3891
+    alternatives: {trips_the_sahara_desert_london_antarctic_cruise: 0.3155, sure_no_or_understand_or_see: 0.2712}
     source: compiled
     evidence: [travel-agent-0-000006#0, travel-agent-0-000018#2, travel-agent-0-000020#1]
   # topic desert (its words: desert, sahara)
   - rule: IF customer what, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 115
-    probability: 0.8305
-    alternatives: {flights_caravan_tent_camps_and_all_meals: 0.1695}
+    probability: 0.8304
+    alternatives: {flights_the_camel_tent_camps_and_all_meals: 0.1696}
     source: compiled
     evidence: [travel-agent-0-000008#5, travel-agent-0-000012#11, travel-agent-0-000016#10]
-  - rule: IF customer trip, topic desert THEN say group_of_eight_travelers_with_a_desert_survival
-    support: 101
-    probability: 1.0
-    source: compiled
-    evidence: [travel-agent-0-000001#25, travel-agent-0-000006#2, travel-agent-0-000012#7]
-  - rule: IF customer adventurous_or_looking_or_collecting_some, topic desert THEN say sahara_desert_trip_morocco_starting_in_marrakesh
+  - rule: IF customer something_or_love_adventure_and_extreme_or_not_sure_what, topic desert THEN say sahara_desert_trip_morocco_starting_in_marrakesh
     support: 7
     probability: 1.0
     source: compiled
-    evidence: [travel-agent-0-000001#15, travel-agent-0-000022#20, travel-agent-0-000072#10]
+    evidence: [travel-agent-0-000001#15, travel-agent-0-000001#16, travel-agent-0-000022#20]
   - rule: IF customer how_much, topic desert THEN say three_thousand_dollars
     support: 97
-    probability: 0.7703
+    probability: 0.7704
     alternatives: {fourteen_nights: 0.1946}
     source: compiled
     evidence: [travel-agent-0-000001#18, travel-agent-0-000001#19, travel-agent-0-000001#28]
+  - rule: IF customer who, topic desert THEN say group_of_eight_travelers_with_a_desert_survival
+    support: 91
+    probability: 1.0
+    source: compiled
+    evidence: [travel-agent-0-000001#25, travel-agent-0-000006#2, travel-agent-0-000012#7]
   - rule: IF customer where, topic desert THEN say sahara_desert_in_morocco_starting_in_marrakesh
     support: 77
     probability: 0.6501
-    alternatives: {sahara_morocco_starting_in_marrakesh: 0.3499}
+    alternatives: {would_be_in_the_sahara_desert_in_morocco: 0.3499}
     source: compiled
     evidence: [travel-agent-0-000001#21, travel-agent-0-000010#7, travel-agent-0-000012#3]
-  - rule: IF customer what_2, topic desert THEN say flights_caravan_tent_camps_and_all_meals
+  - rule: IF customer what_2, topic desert THEN say flights_the_camel_tent_camps_and_all_meals
     support: 69
     probability: 1.0
     source: compiled
@@ -621,33 +598,28 @@ rules:
     alternatives: {sahara_desert_in_morocco_starting_in_marrakesh: 0.1843}
     source: compiled
     evidence: [travel-agent-0-000005#3, travel-agent-0-000107#4]
-  - rule: IF customer hey_or_hello, topic desert THEN say fourteen_nights
-    support: 7
-    probability: 1.0
-    source: compiled
-    evidence: [travel-agent-0-000030#0, travel-agent-0-000031#2, travel-agent-0-000062#4]
-  - rule: IF customer what_is_included, topic desert THEN say flights_caravan_tent_camps_and_all_meals
+  - rule: IF customer what_is_included, topic desert THEN say flights_the_camel_tent_camps_and_all_meals
     support: 38
-    probability: 0.8363
-    alternatives: {three_thousand_dollars: 0.1637}
+    probability: 0.8358
+    alternatives: {three_thousand_dollars: 0.1642}
     source: compiled
     evidence: [travel-agent-0-000001#26, travel-agent-0-000019#16, travel-agent-0-000029#9]
   - rule: IF customer cruise, topic desert THEN say sahara_desert_trip_morocco_starting_in_marrakesh
     support: 29
-    probability: 0.8366
-    alternatives: {sahara_desert_in_morocco_starting_in_marrakesh: 0.1634}
+    probability: 0.8367
+    alternatives: {sahara_desert_in_morocco_starting_in_marrakesh: 0.1633}
     source: compiled
     evidence: [travel-agent-0-000081#2]
-  - rule: IF customer how, topic desert THEN say fourteen_nights
+  - rule: IF customer length, topic desert THEN say fourteen_nights
     support: 26
     probability: 0.7156
-    alternatives: {three_thousand_dollars: 0.1771, sahara_desert_trip_morocco_starting_in_marrakesh: 0.102}
+    alternatives: {three_thousand_dollars: 0.177, sahara_desert_trip_morocco_starting_in_marrakesh: 0.102}
     source: compiled
     evidence: [travel-agent-0-000037#11, travel-agent-0-000056#3, travel-agent-0-000111#5]
-  - rule: IF customer where_would_take, topic desert THEN say sahara_desert_in_morocco_starting_in_marrakesh
+  - rule: IF customer where_take, topic desert THEN say sahara_desert_in_morocco_starting_in_marrakesh
     support: 19
     probability: 0.5799
-    alternatives: {sahara_morocco_starting_in_marrakesh: 0.3177, sahara_desert_trip_morocco_starting_in_marrakesh: 0.1024}
+    alternatives: {would_be_in_the_sahara_desert_in_morocco: 0.3177, sahara_desert_trip_morocco_starting_in_marrakesh: 0.1024}
     source: compiled
     evidence: [travel-agent-0-000060#6, travel-agent-0-000072#13, travel-agent-0-000117#9]
   - rule: IF customer let_s_book, topic desert THEN say sahara_desert_trip_morocco_starting_in_marrakesh
@@ -655,7 +627,7 @@ rules:
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000100#3]
-  - rule: IF customer how_much_cost, topic desert THEN say three_thousand_dollars
+  - rule: IF customer how_much_2, topic desert THEN say three_thousand_dollars
     support: 17
     probability: 0.7729
     alternatives: {fourteen_nights: 0.192}
@@ -663,8 +635,8 @@ rules:
     evidence: [travel-agent-0-000017#9, travel-agent-0-000109#4, travel-agent-0-000130#10]
   - rule: IF customer budget_is_pretty_small, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 2
-    probability: 0.246
-    alternatives: {flights_caravan_tent_camps_and_all_meals: 0.1811, three_thousand_dollars: 0.1639, group_of_eight_travelers_with_a_desert_survival: 0.1592}
+    probability: 0.2456
+    alternatives: {flights_the_camel_tent_camps_and_all_meals: 0.1809, three_thousand_dollars: 0.1638, group_of_eight_travelers_with_a_desert_survival: 0.1575}
     source: compiled
     evidence: [travel-agent-0-000011#4, travel-agent-0-000101#9]
   - rule: IF customer how_long_is_that_one, topic desert THEN say fourteen_nights
@@ -673,10 +645,10 @@ rules:
     alternatives: {three_thousand_dollars: 0.1755}
     source: compiled
     evidence: [travel-agent-0-000070#6, travel-agent-0-000078#20, travel-agent-0-000144#12]
-  - rule: IF customer how_which_does_these_one_cost, topic desert THEN say flights_caravan_tent_camps_and_all_meals
+  - rule: IF customer how_which_does_these_one_cost, topic desert THEN say flights_the_camel_tent_camps_and_all_meals
     support: 2
     probability: 0.2276
-    alternatives: {sahara_desert_trip_morocco_starting_in_marrakesh: 0.2269, three_thousand_dollars: 0.2261, camel_trekking_sandboarding_and_stargazing: 0.1371}
+    alternatives: {sahara_desert_trip_morocco_starting_in_marrakesh: 0.2271, three_thousand_dollars: 0.2262, camel_trekking_sandboarding_and_stargazing: 0.137}
     source: compiled
     evidence: [travel-agent-0-000027#4, travel-agent-0-000070#5, travel-agent-0-000097#3]
   - rule: IF customer what_can_i_do_on_that_package, topic desert THEN say camel_trekking_sandboarding_and_stargazing
@@ -686,47 +658,41 @@ rules:
     evidence: [travel-agent-0-000162#8, travel-agent-0-000183#10]
   - rule: IF customer sure_kind_or_cabin, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 3
-    probability: 0.3663
-    alternatives: {flights_caravan_tent_camps_and_all_meals: 0.2183, three_thousand_dollars: 0.1915, anything_else: 0.1284}
+    probability: 0.365
+    alternatives: {flights_the_camel_tent_camps_and_all_meals: 0.2177, three_thousand_dollars: 0.191, anything_else: 0.1312}
     source: compiled
     evidence: [travel-agent-0-000026#7, travel-agent-0-000176#9, travel-agent-0-000186#3]
-  - rule: IF customer would_i_do_on_the_boat_cruise_to_antarctica, topic desert THEN say camel_trekking_sandboarding_and_stargazing
-    support: 3
-    probability: 0.6735
-    alternatives: {group_of_eight_travelers_with_a_desert_survival: 0.3265}
-    source: compiled
-    evidence: [travel-agent-0-000001#5, travel-agent-0-000023#13, travel-agent-0-000061#3]
   - rule: IF unknown, topic desert THEN say camel_trekking_sandboarding_and_stargazing
     support: 27
-    probability: 0.1472
-    alternatives: {group_of_eight_travelers_with_a_desert_survival: 0.1437, sahara_desert_trip_morocco_starting_in_marrakesh: 0.1351, fourteen_nights: 0.1297}
+    probability: 0.1461
+    alternatives: {group_of_eight_travelers_with_a_desert_survival: 0.1437, sahara_desert_trip_morocco_starting_in_marrakesh: 0.134, fourteen_nights: 0.1287}
     source: compiled
     evidence: [travel-agent-0-000001#9, travel-agent-0-000001#14, travel-agent-0-000001#20]
   # topic antarctica (its words: antarctica, cruise, boat, antarctic)
   - rule: IF customer what, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 112
-    probability: 0.8389
-    alternatives: {about_a_hundred_passengers_and_a_team: 0.1611}
+    probability: 0.8286
+    alternatives: {about_a_hundred_passengers_and_a_team: 0.1714}
     source: compiled
-    evidence: [travel-agent-0-000007#8, travel-agent-0-000015#13, travel-agent-0-000018#8]
-  - rule: IF customer trip, topic antarctica THEN say about_a_hundred_passengers_and_a_team
-    support: 90
-    probability: 0.4891
-    alternatives: {about_a_hundred_team_of_naturalist_guides: 0.3264, about_a_hundred_passengers_and_a_team_decide: 0.1845}
-    source: compiled
-    evidence: [travel-agent-0-000000#4, travel-agent-0-000001#4, travel-agent-0-000002#9]
+    evidence: [travel-agent-0-000007#8, travel-agent-0-000015#13, travel-agent-0-000017#4]
   - rule: IF customer how_much, topic antarctica THEN say eight_thousand_dollars
     support: 97
-    probability: 0.8079
-    alternatives: {ten_days: 0.1921}
+    probability: 0.808
+    alternatives: {ten_days: 0.192}
     source: compiled
     evidence: [travel-agent-0-000001#6, travel-agent-0-000018#10, travel-agent-0-000022#8]
   - rule: IF customer how_long, topic antarctica THEN say ten_days
     support: 87
     probability: 0.6732
-    alternatives: {lasts_ten_days: 0.1666, eight_thousand_dollars: 0.1601}
+    alternatives: {lasts_ten_days: 0.1667, eight_thousand_dollars: 0.1601}
     source: compiled
     evidence: [travel-agent-0-000002#7, travel-agent-0-000006#4, travel-agent-0-000013#3]
+  - rule: IF customer who, topic antarctica THEN say about_a_hundred_passengers_and_a_team
+    support: 79
+    probability: 0.7392
+    alternatives: {about_a_hundred_passengers_and_a_team_decide: 0.2608}
+    source: compiled
+    evidence: [travel-agent-0-000000#4, travel-agent-0-000002#9, travel-agent-0-000015#14]
   - rule: IF customer where, topic antarctica THEN say antarctic_peninsula_sailing_from_ushuaia
     support: 72
     probability: 1.0
@@ -743,35 +709,30 @@ rules:
     alternatives: {antarctic_peninsula_sailing_from_ushuaia: 0.1878}
     source: compiled
     evidence: [travel-agent-0-000000#3, travel-agent-0-000006#3, travel-agent-0-000025#2]
-  - rule: IF customer hey_or_hello, topic antarctica THEN say ten_days
-    support: 6
-    probability: 1.0
-    source: compiled
-    evidence: [travel-agent-0-000020#4, travel-agent-0-000092#3, travel-agent-0-000117#6]
-  - rule: IF customer about_desert, topic antarctica THEN say antarctic_cruise_peninsula_sailing_from_ushuaia
+  - rule: IF customer desert, topic antarctica THEN say antarctic_cruise_peninsula_sailing_from_ushuaia
     support: 57
-    probability: 0.8318
-    alternatives: {antarctic_peninsula_sailing_from_ushuaia: 0.1682}
+    probability: 0.8319
+    alternatives: {antarctic_peninsula_sailing_from_ushuaia: 0.1681}
     source: compiled
     evidence: [travel-agent-0-000002#6, travel-agent-0-000009#5, travel-agent-0-000126#2]
-  - rule: IF customer how, topic antarctica THEN say ten_days
+  - rule: IF customer group_trip, topic antarctica THEN say about_a_hundred_passengers_and_a_team
+    support: 33
+    probability: 0.7421
+    alternatives: {about_a_hundred_passengers_and_a_team_decide: 0.2579}
+    source: compiled
+    evidence: [travel-agent-0-000001#4, travel-agent-0-000019#5, travel-agent-0-000023#3]
+  - rule: IF customer length, topic antarctica THEN say ten_days
     support: 22
-    probability: 0.5764
+    probability: 0.5763
     alternatives: {eight_thousand_dollars: 0.1628, lasts_ten_days: 0.1578, antarctic_cruise_peninsula_sailing_from_ushuaia: 0.103}
     source: compiled
     evidence: [travel-agent-0-000023#6, travel-agent-0-000035#5, travel-agent-0-000054#4]
-  - rule: IF customer who_would, topic antarctica THEN say about_a_hundred_passengers_and_a_team
-    support: 20
-    probability: 0.4058
-    alternatives: {about_a_hundred_team_of_naturalist_guides: 0.2832, about_a_hundred_passengers_and_a_team_decide: 0.1507}
-    source: compiled
-    evidence: [travel-agent-0-000019#5, travel-agent-0-000023#3, travel-agent-0-000028#3]
-  - rule: IF customer where_is_the_trip_again, topic antarctica THEN say antarctic_peninsula_sailing_from_ushuaia
+  - rule: IF customer where_again, topic antarctica THEN say antarctic_peninsula_sailing_from_ushuaia
     support: 16
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000009#6, travel-agent-0-000022#7, travel-agent-0-000129#9]
-  - rule: IF customer how_much_cost, topic antarctica THEN say eight_thousand_dollars
+  - rule: IF customer how_much_2, topic antarctica THEN say eight_thousand_dollars
     support: 17
     probability: 0.8106
     alternatives: {ten_days: 0.1894}
@@ -779,8 +740,8 @@ rules:
     evidence: [travel-agent-0-000020#6, travel-agent-0-000071#9]
   - rule: IF customer budget_is_pretty_small, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 2
-    probability: 0.2654
-    alternatives: {eight_thousand_dollars: 0.168, about_a_hundred_passengers_and_a_team: 0.1401, cabin_all_meals_and_the_expedition_gear: 0.1316}
+    probability: 0.2629
+    alternatives: {eight_thousand_dollars: 0.1662, about_a_hundred_passengers_and_a_team: 0.1486, cabin_all_meals_and_the_expedition_gear: 0.1303}
     source: compiled
     evidence: [travel-agent-0-000058#14, travel-agent-0-000096#5, travel-agent-0-000149#1]
   - rule: IF customer what_is_the_price, topic antarctica THEN say eight_thousand_dollars
@@ -789,12 +750,12 @@ rules:
     alternatives: {ten_days: 0.1944}
     source: compiled
     evidence: [travel-agent-0-000023#9, travel-agent-0-000073#4, travel-agent-0-000078#13]
-  - rule: IF customer what_can, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
+  - rule: IF customer what_one, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 12
     probability: 1.0
     source: compiled
     evidence: [travel-agent-0-000007#9]
-  - rule: IF customer what_comes, topic antarctica THEN say cabin_all_meals_and_the_expedition_gear
+  - rule: IF customer what_comes_with_the_trip, topic antarctica THEN say cabin_all_meals_and_the_expedition_gear
     support: 10
     probability: 1.0
     source: compiled
@@ -807,11 +768,11 @@ rules:
     evidence: [travel-agent-0-000028#1, travel-agent-0-000078#24, travel-agent-0-000080#6]
   - rule: IF customer what_would_i_do_on_that_trip, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 5
-    probability: 0.6834
-    alternatives: {ten_days: 0.1735, antarctic_peninsula_sailing_from_ushuaia: 0.1431}
+    probability: 0.6831
+    alternatives: {ten_days: 0.1737, antarctic_peninsula_sailing_from_ushuaia: 0.1432}
     source: compiled
     evidence: [travel-agent-0-000078#3, travel-agent-0-000116#15, travel-agent-0-000166#4]
-  - rule: IF customer what_about_the_desert, topic antarctica THEN say antarctic_cruise_peninsula_sailing_from_ushuaia
+  - rule: IF customer what_about, topic antarctica THEN say antarctic_cruise_peninsula_sailing_from_ushuaia
     support: 8
     probability: 1.0
     source: compiled
@@ -823,14 +784,14 @@ rules:
     evidence: [travel-agent-0-000015#10, travel-agent-0-000015#11, travel-agent-0-000053#10]
   - rule: IF customer sure_kind_or_cabin, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 3
-    probability: 0.409
-    alternatives: {eight_thousand_dollars: 0.1906, cabin_all_meals_and_the_expedition_gear: 0.174, anything_else: 0.1397}
+    probability: 0.4059
+    alternatives: {eight_thousand_dollars: 0.1893, cabin_all_meals_and_the_expedition_gear: 0.1726, anything_else: 0.1388}
     source: compiled
     evidence: [travel-agent-0-000100#7]
   - rule: IF unknown, topic antarctica THEN say penguin_watching_kayaking_among_icebergs
     support: 27
-    probability: 0.1487
-    alternatives: {about_a_hundred_passengers_and_a_team: 0.1258, antarctic_cruise_peninsula_sailing_from_ushuaia: 0.1249, ten_days: 0.1029}
+    probability: 0.1607
+    alternatives: {about_a_hundred_passengers_and_a_team: 0.1497, antarctic_cruise_peninsula_sailing_from_ushuaia: 0.134, ten_days: 0.111}
     source: compiled
     evidence: [travel-agent-0-000004#3, travel-agent-0-000005#1, travel-agent-0-000011#7]
 actions:
@@ -842,6 +803,10 @@ actions:
       - thanks bye
       - thank you goodbye
     size: 172
+    examples:
+      - for your helps
+      - goodbye
+      - thanks for your
   what:
     role: customer
     says:
@@ -857,13 +822,12 @@ actions:
     size: 159
     examples:
       - what activities are there on that trip
-      - what is there to do on that trip
+      - what is there to do on it
       - what can i do on that one
-      - so what would i do on
       - what can i do on the london trip
       - what activities are there on the trip
+      - so what would i do on antarctica
       - what activities are there on this package
-      - so what would i do on the london trip
   nice_or_right_or_huh:
     role: customer
     says:
@@ -874,30 +838,9 @@ actions:
       - hmm okay
       - okay
     size: 154
-  trip:
-    role: customer
-    says:
-      - who else goes on that one
-      - will there be other people on that
-      - will there be other people on the trip
-      - is it a group trip
-      - who else goes on the trip
-      - who would i be with on the trip
-      - will there be other people on this one
-      - who would i be with on this one
-      - is that one a group trip
-      - who else goes on this one
-    size: 138
     examples:
-      - who else goes on that
-      - will there be other people on that trip
-      - will there be other people on the trip to london
-      - a group trip
-      - who else goes on the trip to london
-      - who would i be with on the trip to london
-      - will there be other people on this package
-      - who would i be with on this package
-  adventurous_or_looking_or_collecting_some:
+      - nice
+  something_or_love_adventure_and_extreme_or_not_sure_what:
     role: customer
     says:
       - i want something really adventurous
@@ -910,8 +853,8 @@ actions:
       - i'm not sure what i want
     size: 129
     examples:
-      - i'm just collecting some expedition
       - i love adventure and extreme
+      - am looking for something cheap i'm a student
       - i'm not sure what
   how_much:
     role: customer
@@ -927,12 +870,12 @@ actions:
       - how much does the trip cost
     size: 128
     examples:
-      - what is the price of that
+      - what is the price of that one
       - okay how much is that
-      - so uh what does that trips cost
+      - so uh what does that package cost
       - how much is the trip
-      - so uh what does the london trip cost
-      - how much does that trip cost
+      - so uh what does the antarctica trip cost
+      - how much does it cost
       - how much is this package
       - uh what does that one cost
   how_long:
@@ -947,13 +890,44 @@ actions:
     size: 127
     examples:
       - how long is that
-      - how many nights is that
-      - okay and how long is
-      - um how long would the london trip be
+      - how many nights is that one
+      - um how long would the sahara desert trip be
       - and the length of the trip to london
       - how long is this one
-      - how many nights is that package
-      - okay and how long is the desert
+      - how long is it
+      - how many nights is this package
+  who:
+    role: customer
+    says:
+      - who else goes on that one
+      - will there be other people on that
+      - is it a group trip
+      - who else goes on the trip
+      - who would i be with on the trip
+      - will there be other people on this one
+      - who would i be with on this one
+      - is that one a group trip
+      - who else goes on this one
+    size: 123
+    examples:
+      - who else goes on that trip
+      - will there be other people on that package
+      - a group trip
+      - who else goes on the trip to london
+      - who would i be with on the desert package
+      - will there be other people on this package
+      - who would i be with on this package
+      - is this one a group trip
+  hello:
+    role: customer
+    says:
+      - hi
+      - hello
+      - hello how are you
+      - hi there
+    size: 121
+    examples:
+      - hello how are
   where:
     role: customer
     says:
@@ -972,9 +946,9 @@ actions:
       - so where is that
       - where is that trip again
       - uh where would the london package take me
-      - where does the trip go uh
-      - where would that packages take come
+      - where does the london trip go
       - so where is than package
+      - where exactly is the trip to london
   what_2:
     role: customer
     says:
@@ -987,14 +961,13 @@ actions:
       - does that one include meals
     size: 104
     examples:
-      - what comes with that
-      - what do i get with that trip
-      - what is included in the london package
+      - what comes with that trip
+      - what do i get with that one
+      - what is included in the trip
       - does this package include meals
       - what do i get with this package
-      - do i get with the trip
-      - does that one include um meals
-      - what comes with that trip
+      - does this one include meals
+      - what comes with that
   about_the_london:
     role: customer
     says:
@@ -1012,18 +985,12 @@ actions:
     size: 98
     examples:
       - tell me about the london package
-      - what about the city break in
+      - tell me about the city break in london
+      - tell me about antarctica
       - i'm interested in
       - tell me about the trip to london
-      - interested in the london package
-      - so um then london trip what is that
-  hey_or_hello:
-    role: customer
-    says:
-      - hey
-      - hello
-      - good morning
-    size: 96
+      - i'm interested in the london trip
+      - so um the trip to london what is that like
   what_3:
     role: customer
     says:
@@ -1032,14 +999,13 @@ actions:
       - what kind of packages do you offer
       - what vacations do you have
     size: 92
-  hi:
-    role: customer
-    says:
-      - hi
-      - hello how are you
-      - hi there
-    size: 89
-  about_desert:
+    examples:
+      - what's available
+      - what trips do you
+      - what kind of packages do
+      - do you have
+      - packages do you offer
+  desert:
     role: customer
     says:
       - can you tell me more about the sahara desert
@@ -1051,13 +1017,36 @@ actions:
       - so um the desert package what is that like
     size: 89
     examples:
-      - can you tell me more about the sahara
+      - can you tell me more about the desert package
       - i'm interested in the desert package
       - so um the sahara desert trip what is that like
-      - tell me about the sahara desert
-      - what about the sahara desert trip
+      - tell me about the sahara
+      - what about the sahara
       - tell me about the desert package
-      - can you tell me more about the desert trip
+      - can you tell me more about the sahara
+  good:
+    role: customer
+    says:
+      - hey
+      - good morning
+    size: 64
+    examples:
+      - good
+  group_trip:
+    role: customer
+    says:
+      - who would i be with on that
+      - will there be other people on the trip
+      - is that package a group trip
+      - is the trip a group trip
+    size: 57
+    examples:
+      - will there be other people on the trip to london
+      - is this package a group trip
+      - is the sahara desert trip a group trip
+      - who would i be with on it
+      - is the desert package a group trip
+      - who would i be with on that trip
   what_is_included:
     role: customer
     says:
@@ -1069,9 +1058,8 @@ actions:
       - what is included in that
       - does the trip include meals
       - what is included in this one
-      - at is included in that one
-      - what is includes in that package
       - what is included in that package
+      - at is included in that one
   cruise:
     role: customer
     says:
@@ -1085,12 +1073,11 @@ actions:
     examples:
       - what about the antarctic cruise
       - what about the boat cruise to antarctica
-      - so um the boat cruise to antarctica what is so than like
+      - so um antarctica what is that like
       - about the antarctica trip
       - so um the antarctic cruise what is
-      - can you tell me more about the antarctica oh price
       - interested in the boat cruise to antarctica
-  guess_i_ll_go_with_the_sahara:
+  guess_i_ll_go:
     role: customer
     says:
       - okay i guess i'll go with the sahara desert
@@ -1098,10 +1085,21 @@ actions:
     size: 44
     examples:
       - okay i guess i'll go with the sahara desert trip
-      - i'd like to book the london trip
+      - i'd like to book london
       - okay i guess i'll go with the sahara
-      - i'd like to book
-  how:
+      - i'd like to book the cruise
+      - okay i guess i'll go with
+  need_some_time:
+    role: customer
+    says:
+      - i need some time to decide
+      - let me think it over
+    size: 43
+    examples:
+      - i need some time to
+      - let come think it over
+      - i need some time
+  length:
     role: customer
     says:
       - and the length of that one
@@ -1109,11 +1107,12 @@ actions:
       - okay and how is that
     size: 42
     examples:
-      - and the length of that
-      - um long would that one be
-      - how is that
       - um how long would that be
-  where_would_take:
+      - how is that
+      - and the length of
+      - and the length of it
+      - and the length of this package
+  where_take:
     role: customer
     says:
       - uh where would that trip take me
@@ -1121,24 +1120,22 @@ actions:
       - where does this package go
     size: 39
     examples:
+      - uh where would that one take me
+      - where exactly is this package
+      - uh where would the antarctica trip take me
       - uh where would the trip take me
-      - these does this package go
-      - uh where would that take me
-      - much where would that trip take make
   ll:
     role: customer
     says:
       - i'll come back later
       - i'll think about it
     size: 38
-  who_would:
-    role: customer
-    says:
-      - who would i be with on that
-      - is that package a group trip
-    size: 36
     examples:
-      - who would i be with on that trip
+      - come back later
+      - i'll think about
+      - i'll come back after
+      - think about it
+      - i'll come
   let_s_book:
     role: customer
     says:
@@ -1149,9 +1146,11 @@ actions:
       - let's book the sahara desert
       - i think i'll take the desert package
       - let's book the sahara desert trip
+      - i think i'll take the sahara desert
       - let's book the cruise
+      - i think i'll take
       - let's book the desert trip
-  where_is_the_trip_again:
+  where_again:
     role: customer
     says:
       - where is the trip again
@@ -1160,16 +1159,7 @@ actions:
     size: 23
     examples:
       - where is the desert trip again
-      - where is the london trip again
-  need_some_time_to_decide:
-    role: customer
-    says: i need some time to decide
-    size: 22
-  let_me_think_it_over:
-    role: customer
-    says: let me think it over
-    size: 21
-  how_much_cost:
+  how_much_2:
     role: customer
     says:
       - okay how much is it
@@ -1179,7 +1169,6 @@ actions:
       - how much is it
       - know much does this package cost
       - how much does this one cost
-      - how much does his package cost
   budget_is_pretty_small:
     role: customer
     says: my budget is pretty small
@@ -1204,21 +1193,18 @@ actions:
       - let's book the city break in london
     size: 17
     examples:
-      - let's book the london trip
+      - let's book the london package
       - i'd like to book the city break in london
-      - let's booked the trip two london
-      - let's book the city break i long
-  what_can:
+      - let's book the london trip
+  what_one:
     role: customer
     says:
       - what can i do on this one
       - so what would i do on this package
     size: 16
     examples:
-      - what can i do on this package
       - so what would i do on this one
-      - what can i do on this package uh
-  what_comes:
+  what_comes_with_the_trip:
     role: customer
     says:
       - what comes with the trip
@@ -1228,8 +1214,7 @@ actions:
       - what comes with the sahara
       - does the sahara desert trip include meals
       - what comes with the desert trip
-      - does the sahara include meals
-      - what comes with the cruise
+      - what comes with the sahara desert trip
   how_long_is_that_one:
     role: customer
     says:
@@ -1237,9 +1222,9 @@ actions:
       - um how long would this package be
     size: 14
     examples:
-      - and how long is that one
-      - um how long would this one
       - okay and how long is that one
+      - um how long would this one
+      - and how long is that one
       - how long would this one be
   how_which_does_these_one_cost:
     role: customer
@@ -1254,21 +1239,18 @@ actions:
       - how much is the desert trip
       - how much is the desert you trip
       - how much is the sahara desert
-      - okay how much is the sahara desert
+      - okay how much is the sahara desert trip
   what_would_i_do_on_that_trip:
     role: customer
     says: so what would i do on that trip
     size: 9
     examples:
       - what would i do on that trip
-      - so what would i do on activities trip
-      - so what would i one that trip
-  what_about_the_desert:
+  what_about:
     role: customer
     says: what about the desert
     size: 9
     examples:
-      - what about the desert trip
       - what about the
   what_can_i_do_on_that_package:
     role: customer
@@ -1276,7 +1258,6 @@ actions:
     size: 8
     examples:
       - can i do on that package
-      - what can i do oh on that package
       - what can do on that package
   sure_kind_or_cabin:
     role: customer
@@ -1288,7 +1269,6 @@ actions:
     size: 6
     examples:
       - where is the boat cruise to antarctica again
-      - is the boat cruise to antarctica a group trip
   gear_sahara_trip_includes_later:
     role: customer
     says: gear sahara trip includes later
@@ -1297,12 +1277,6 @@ actions:
     role: customer
     says: the plenty of it
     size: 6
-  trip_a_group:
-    role: customer
-    says: is the trip a group trip
-    size: 6
-    examples:
-      - is the sahara desert trip a group trip
   um:
     role: customer
     says: um
@@ -1311,14 +1285,12 @@ actions:
     role: customer
     says: what is her to no on this one
     size: 5
-  would_i_do_on_the_boat_cruise_to_antarctica:
+  what_boat_cruise_to_antarctica:
     role: customer
     says: so what would i do on the boat cruise to antarctica
     size: 5
     examples:
       - what can i do on the boat cruise to antarctica
-      - who would i be with on the boat cruise to antarctica
-      - who would if by it on the boat cruise to antarctica
   thanks_2:
     role: agent
     says:
@@ -1326,6 +1298,14 @@ actions:
       - thank you for coming have a great day
       - bye have a nice day
     size: 174
+    examples:
+      - for stopping by
+      - thank you for coming have a great
+      - have a nice day
+      - thanks for
+      - thank you for coming have a
+      - bye have a day
+      - you for coming have a great day
   how_can_i_help:
     role: agent
     says:
@@ -1334,6 +1314,15 @@ actions:
       - hi how can i help
       - hi there how can i help you today
     size: 160
+    examples:
+      - good morning what can i do for
+      - hello welcome how can i
+      - how can i help
+      - hi there how can i help you
+      - what can i do for you
+      - hello welcome how can help
+      - his how can i help
+      - hi how can i help you today
   anything_else:
     role: agent
     says:
@@ -1341,7 +1330,14 @@ actions:
       - is there anything else you would like to know
       - anything else
     size: 140
-  understand_or_see:
+    examples:
+      - you have any other questions
+      - there anything else you would like to know
+      - do you have any other
+      - is there anything else you would like to
+      - have any other questions
+      - is there anything else you would
+  sure_no_or_understand_or_see:
     role: agent
     says:
       - i understand
@@ -1349,13 +1345,23 @@ actions:
       - great let me help you with that
       - sure no problem
     size: 119
-  great_choice:
+    examples:
+      - okay i
+      - sure no
+      - no problem
+  wonderful_let:
     role: agent
     says:
       - okay that's a great choice
       - wonderful let's get you booked
       - great choice i'll book it for you
     size: 98
+    examples:
+      - that's a great choice
+      - wonderful let's get you looking
+      - okay that's a great
+      - wonderful let's get you
+      - wonderful let's
   trips_the_sahara_desert_london_antarctic_cruise:
     role: agent
     says:
@@ -1363,6 +1369,15 @@ actions:
       - we have three packages the sahara desert trip, the london trip and the antarctic cruise
       - right now we offer the sahara desert trip, the london trip and the antarctic cruise
     size: 96
+    examples:
+      - three trips the sahara desert trip, the london trip and the antarctic cruise
+      - three packages the sahara desert trip, the london trip and the antarctic cruise
+      - right now we offer the sahara desert the london trip and the antarctic cruise so
+      - there are three trips the sahara desert trip, the london trip and
+      - we have three packages the sahara desert trip, the london trip and
+      - we offer the sahara desert trip, the london trip and them antarctic cruise
+      - there are three trips the sahara desert trip, london trip and the antarctic cruise
+      - three packages the sahara desert the london trip and the antarctic cruise
   museums_a_west_end_show_and_a_cruise:
     role: agent
     says:
@@ -1372,15 +1387,22 @@ actions:
       - there is museums a west end show and a cruise on the thames which is perfect for an adventurer
     size: 84
     examples:
+      - museums a west end show and a cruise on the thames
+      - the highlights are museums a west end she and a cruise on the thames
       - enjoy museums a west end show and a cruise on the thames
-      - museums a west end show and a cruise on the thames which is perfect for an adventurer
+      - you can enjoy museums a west end show and a cruise on the thames which is perfect for an adventurer
+      - there is museums a west end show and a cruise on the
   sahara_desert_trip_morocco_starting_in_marrakesh:
     role: agent
     says:
       - the sahara desert trip goes to the sahara desert in morocco starting in marrakesh it's a great trip
       - the sahara desert trip takes you to the sahara desert in morocco starting in marrakesh
-      - sure the sahara desert trip visits the sahara desert in morocco starting in marrakesh
     size: 82
+    examples:
+      - desert trip takes you to the sahara desert in morocco starting in marrakesh
+      - the sahara desert trip takes you to the sahara desert in morocco
+      - the ushuaia desert trip takes you to the sahara desert in morocco starting in marrakesh
+      - the sahara desert trip thames you to the sahara desert in morocco starting in marrakesh
   fourteen_nights:
     role: agent
     says:
@@ -1390,7 +1412,11 @@ actions:
       - it lasts fourteen nights
     size: 81
     examples:
+      - nights
+      - the trip is fourteen eight
+      - that is fourteen
       - it lasts fourteen eight
+      - fourteen nights a
   london_trip_central_england:
     role: agent
     says:
@@ -1398,6 +1424,10 @@ actions:
       - the london trip goes to central london in england it's a great trip
       - the london trip takes you to central london in england
     size: 80
+    examples:
+      - sure the london trip visits central long in
+      - the london trip takes you
+      - the trip takes you to central london england
   three_thousand_dollars:
     role: agent
     says:
@@ -1407,37 +1437,47 @@ actions:
       - the price is three thousand dollars
     size: 73
     examples:
+      - fit costs three thousand dollars
+      - three thousand dollars
       - three thousand dollars in
+      - it costs three thousand dollars i
+      - that is three thousand
   group_of_eight_travelers_with_a_desert_survival:
     role: agent
     says:
       - a group of eight travelers with a desert survival guide
       - you will be with a group of eight travelers with a desert survival guide
     size: 70
-  time:
-    role: agent
-    says:
-      - sure come back any time
-      - of course here is a brochure
-      - no problem take your time
-    size: 70
+    examples:
+      - it is a group of eight travelers with a desert survival guide
+      - will be with a group of eight travelers with a desert survival guide
+      - a group of eight travelers with a desert survival guide if that helps you decide
+      - you will be with a group of eight travelers with a desert survival
+      - fit is a group of eight travelers with a desert survival guide
+      - it is a group of eight travelers with a desert survival guide if that helps you decide
+      - a group on eight travelers with a desert survival guide
+      - you will he with a group on eight travelers with a desert survival guide
   camel_trekking_sandboarding_and_stargazing:
     role: agent
     says:
       - camel trekking sandboarding and stargazing
-      - you can enjoy camel trekking sandboarding and stargazing which is perfect for an adventurer
       - there is camel trekking sandboarding and stargazing
       - you can enjoy camel trekking sandboarding and stargazing
     size: 70
     examples:
-      - camel trekking sandboarding and stargazing which is perfect for an adventurer
-      - you can enjoy camel thing sandboarding and stargazing which is pretty an adventurer
+      - the highlights are camel trekking sandboarding and stargazing
+      - you can enjoy camel trekking sandboarding end stargazing
+      - camel trekking sandboarding
   travel_on_your_own_with_a_city_guide:
     role: agent
     says:
       - you travel on your own with a city guide on the first day
       - you will be with you travel on your own with a city guide on the first day
     size: 68
+    examples:
+      - it is you travel on your own with a city guide on the first day
+      - your own with a city guide on the first day
+      - you travel on your own with a city guide on the first day just so you can compare
   antarctic_cruise_peninsula_sailing_from_ushuaia:
     role: agent
     says:
@@ -1445,6 +1485,12 @@ actions:
       - sure the antarctic cruise visits the antarctic peninsula sailing from ushuaia
       - the antarctic cruise goes to the antarctic peninsula sailing from ushuaia it's a great trip
     size: 67
+    examples:
+      - them antarctic cruise takes you to the antarctic peninsula sailing from ushuaia
+      - sure the antarctic cruise visits the antarctic peninsula
+      - takes you to the antarctic peninsula sailing from ushuaia
+      - are the antarctic cruise visits the antarctic peninsula sailing ushuaia
+      - the antarctic cruise takes you to the antarctic peninsula sailing group ushuaia
   flights_a_central_hotel_and_one_theater_ticket:
     role: agent
     says:
@@ -1454,23 +1500,21 @@ actions:
       - it comes with flights a central hotel and one theater ticket
     size: 67
     examples:
+      - flights a central hotel and one theater ticket
+      - flights a central hotel and one theater ticket are included so it should fit your budget
       - that includes flights a central hotel and one
-      - it comes with flights a central hotel and one theater takes
-  flights_caravan_tent_camps_and_all_meals:
+  flights_the_camel_tent_camps_and_all_meals:
     role: agent
     says:
       - it comes with flights the camel caravan tent camps and all meals
       - that includes flights the camel caravan tent camps and all meals
-      - flights the camel caravan tent camps and all meals are included so it should fit your budget
       - you get flights the camel caravan tent camps and all meals
-      - that includes flights the camel caravan tent camps and all meals which is good value on a student budget
     size: 65
     examples:
       - flights the camel caravan tent camps and all meals are included
-      - highlights the camel caravan tent camps and all meals are included so it should fit your budget
       - get flights the camel caravan tent camps and all meals
-      - that includes flights the camel caravan tent camps and all meals which is good value
-      - flights caravan tent camps and all meals are included so it should fit your budget
+      - that includes flights the camel tent camps and all meals
+      - flights the camel caravan tent camps and all meals
   twelve_hundred_dollars:
     role: agent
     says:
@@ -1480,7 +1524,10 @@ actions:
       - twelve hundred dollars in total
     size: 64
     examples:
+      - the price is there hundred dollars
+      - that is twelve hundred
       - twelve hundred dollars in today
+      - twelve hundred dollars total
   five_nights:
     role: agent
     says:
@@ -1489,6 +1536,8 @@ actions:
       - that is five nights
       - the trip is five nights
     size: 63
+    examples:
+      - lasts five nights
   sahara_desert_in_morocco_starting_in_marrakesh:
     role: agent
     says:
@@ -1499,9 +1548,11 @@ actions:
       - it goes to the sahara desert in morocco starting in marrakesh so you will get plenty of adventure
     size: 60
     examples:
+      - it a goes to the sahara desert in morocco starting in marrakesh
+      - to the sahara desert in morocco starting in marrakesh
       - that is the sahara desert
       - it goes to the sahara desert in morocco starting in marrakesh which is perfect for an adventurer
-      - it goes to the sahara desert in morocco stargazing in it marrakesh so you will get plenty of adventure
+      - the sahara desert in morocco starting in
   central_london_in_england:
     role: agent
     says:
@@ -1512,6 +1563,7 @@ actions:
       - that is central london in england which is perfect for an adventurer
     size: 60
     examples:
+      - london in england
       - central london in england so you will get plenty of adventure
       - it goes to central london in england which is perfect for an adventurer
   penguin_watching_kayaking_among_icebergs:
@@ -1522,7 +1574,11 @@ actions:
       - you can enjoy penguin watching kayaking among icebergs and zodiac landings
     size: 56
     examples:
+      - there is penguin watching kayaking among icebergs and zodiac landings
+      - then highlights are penguin watching kayaking among icebergs and zodiac london
       - enjoy penguin watching kayaking among icebergs and zodiac landings
+      - there is penguin watching kayaking among icebergs and today landings
+      - there is penguin watching kayaking among
   eight_thousand_dollars:
     role: agent
     says:
@@ -1532,6 +1588,7 @@ actions:
       - the price is eight thousand dollars
     size: 52
     examples:
+      - that eight thousand dollars
       - costs eight thousand dollars
       - eight thousand dollars in today
       - the price is eight thousand compare
@@ -1543,9 +1600,35 @@ actions:
       - that is the antarctic peninsula sailing from ushuaia
     size: 49
     examples:
+      - it goes to the antarctic peninsula sailing from ushuaia
+      - you would be in the antarctic peninsula sailing from ushuaia
+      - that is the antarctic peninsula sailing ushuaia
       - antarctic peninsula sailing from ushuaia
       - the antarctic peninsula sailing from ushuaia so you will get plenty of adventure
-      - you would be in the antarctic peninsula sailing from ushuaia
+      - it goes the antarctic peninsula sailing from ushuaia
+      - sailing from ushuaia
+  about_a_hundred_passengers_and_a_team:
+    role: agent
+    says:
+      - it is about a hundred passengers and a team of naturalist guides
+      - you will be with about a hundred passengers and a team of naturalist guides
+      - it is about a hundred passengers and a team of naturalist guides just so you can compare
+    size: 48
+    examples:
+      - about a hundred passengers and a team of naturalist guides
+      - you will be about a hundred passengers and a team of naturalist guides
+      - about a hundred passengers and a team of naturalist guides just so you can compare
+      - passengers and a team of naturalist guides
+      - you will bye with about as hundred passengers and a team of naturalist guides
+      - you will be with about a hundred passengers and a team of naturalist guides just so you can compare
+  sure_come_back:
+    role: agent
+    says:
+      - sure come back any time
+      - no problem take your time
+    size: 48
+    examples:
+      - sure come back
   ten_days:
     role: agent
     says:
@@ -1556,10 +1639,9 @@ actions:
     size: 48
     examples:
       - ten day
-      - that his ten days just so you can compare
-      - the trip is ten day
-      - it as ten days
       - it lasts ten days just so you can compare
+      - the trip is ten day
+      - that his ten days just so you can compare
   cabin_all_meals_and_the_expedition_gear:
     role: agent
     says:
@@ -1567,22 +1649,12 @@ actions:
       - you get your cabin all meals and the expedition gear
     size: 41
     examples:
-      - you get your cabin all meals and gear
-  about_a_hundred_passengers_and_a_team:
+      - that includes your cabin all meals and the expedition gear
+      - it comes with your cabin all meals and the expedition gear
+  course_here_is_a_brochure:
     role: agent
-    says:
-      - it is about a hundred passengers and a team of naturalist guides
-      - you will be with about a hundred passengers and a team of naturalist guides
-    size: 38
-  about_a_hundred_team_of_naturalist_guides:
-    role: agent
-    says: it is about a hundred passengers and a team of naturalist guides just so you can compare
-    size: 10
-    examples:
-      - about a hundred passengers and a team of naturalist guides just so you can compare
-      - you will be with about a hundred passengers and a team of naturalist guides just so you can compare
-      - about a hundred adventure and a team on naturalist guides just so you can compare
-      - you will be and with about a hundred adventure and team naturalist guides just so you can compare
+    says: of course here is a brochure
+    size: 22
   would_be_in_central_london_in_england:
     role: agent
     says: you would be in central london in england
@@ -1590,20 +1662,16 @@ actions:
     examples:
       - would be in central london in england
       - about would be in central london in england
-      - you would be in tent london in england
-  sahara_morocco_starting_in_marrakesh:
+  would_be_in_the_sahara_desert_in_morocco:
     role: agent
     says: you would be in the sahara desert in morocco starting in marrakesh
     size: 7
-    examples:
-      - about good be in the sahara in morocco starting in marrakesh
   about_a_hundred_passengers_and_a_team_decide:
     role: agent
     says: about a hundred passengers and a team of naturalist guides if that helps you decide
     size: 6
     examples:
       - it is about a hundred passengers and a team of naturalist guides if that helps you decide
-      - it is about a hundred passengers and a team of naturalist guides if helps decide
   lasts_ten_days:
     role: agent
     says: it lasts ten days
