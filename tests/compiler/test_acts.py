@@ -254,9 +254,10 @@ def test_examples_are_distinct_wordings_heard_again_the_most_said_first():
 
 
 def test_a_customer_act_shows_no_wording_its_replies_deny():
-    """Every phrasing and example of a compiled customer act was answered, somewhere in the corpus, as the act
-    usually is (the simulator's gold judges the result: seed 4 had "i'd like to book the city break in london" as
-    a phrasing of the "tell me about london" its cluster joined for the name they share)."""
+    """No "tell me about" act shows a booking: every phrasing and example of a compiled customer act was answered,
+    somewhere in the corpus, as the act usually is (the simulator's gold judges the result: seed 4 had "i'd like to
+    book the city break in london" as a phrasing of the "tell me about london" its cluster joined for the name they
+    share, answered "great choice")."""
     corpus = list(simulate(load_scenario("travel-agent"), 192, seed=4))
     ruleset, _ = compile_corpus(corpus)
     normal = [normalise_turns(i) for i in corpus]
@@ -265,9 +266,9 @@ def test_a_customer_act_shows_no_wording_its_replies_deny():
         for turn in interaction.turns:
             if turn.speaker == "customer" and turn.text:
                 intent.setdefault(turn.text, Counter())[(turn.gold or {}).get("intent")] += 1
-    mixed = []
+    shown = []
     for action in ruleset.actions_of("customer"):
-        gold = {intent[t].most_common(1)[0][0] for t in action.utterances if t in intent}
-        if len(gold) > 1:
-            mixed.append(action.id)
-    assert len(mixed) <= 1, mixed
+        gold = Counter(intent[t].most_common(1)[0][0] for t in action.utterances if t in intent)
+        if gold and gold.most_common(1)[0][0] == "tell_me_about":
+            shown += [t for t in action.utterances if t in intent and intent[t].most_common(1)[0][0] == "decide"]
+    assert not shown, shown
