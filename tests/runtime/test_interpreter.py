@@ -293,7 +293,8 @@ def test_an_act_whose_phrasings_name_a_topic_names_it_with_one_example():
     text = NAMED.replace(
         "says: what about the sahara trip\n    examples: [what about the sahara trip, so the sahara trip then, and "
         "the sahara trip]",
-        "says: [what about the sahara trip, so the sahara trip then, and the sahara trip]\n    examples: [the sahara one]",
+        "says: [what about the sahara trip, so the sahara trip then, and the sahara trip]\n"
+        "    examples: [the sahara one]",
     )
     assert "examples: [the sahara one]" in text
     interpreter = Interpreter(loads(text), scorers=[])
