@@ -52,10 +52,11 @@ def acts(state: CompileState) -> CompileState:
         agent = _merged(agent, groups, state, unsaid)
     customer = state.actions["customer"]
     if params.acts in ("both", "customer"):
-        customer = regrouped(state, _replies(state, agent), _customer_topics(state, topic_of))
+        replies = _replies(state, agent)
+        customer = regrouped(state, replies, _customer_topics(state, topic_of))
         found = _customer_occurrences(state, topic_of, customer, agent)
         customer = _merged(customer, _groups(found, len(customer.ids), state), state)
-        customer = _answered_as_usual(state, customer, _replies(state, agent))
+        customer = _answered_as_usual(state, customer, replies)
     customer, agent = _named(state, customer, agent)
     renamed = {**_renames(state.actions["customer"], customer), **_renames(state.actions["agent"], agent)}
     after = sequences(replace(state, actions={"customer": customer, "agent": agent}))
