@@ -323,7 +323,7 @@ def _answered_as_usual(state: CompileState, found: SpeechActions, replies: dict)
         phrasings = [p for p in (found.says[k], *also[k]) if p not in denied] or [found.says[k]]
         says.append(phrasings[0])
         more.append(tuple(phrasings[1:]))
-        examples.append(tuple(e for e in found.examples[k] if e not in denied and e not in phrasings))
+        examples.append(tuple(e for e in found.examples[k] if e not in denied))  # _covering left out the phrasings
     return replace(found, says=tuple(says), also_says=tuple(more), examples=tuple(examples))
 
 
